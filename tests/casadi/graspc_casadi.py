@@ -264,8 +264,9 @@ def load_model(model_dir):
     q0 = _floats(hand.get("q0"), n_q, f"{tpath}: [hand].q0")
     for j in joints.values():
         if j.type != "fixed" and j.mimic is None and j.name not in qn:
-            # unlisted, non-mimic movable joint: held at 0 (only matters if on a path)
-            pass
+            # neither actuated nor mimic: held at theta = 0
+            print(f"graspc_casadi: warning: URDF joint '{j.name}' is movable but neither in "
+                  f"[hand].joints nor a mimic joint; holding it at 0", file=sys.stderr)
         if j.mimic is not None and j.mimic[0] not in joints:
             raise ModelError(f"URDF joint '{j.name}': mimic leader '{j.mimic[0]}' unknown")
 
