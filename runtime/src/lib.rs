@@ -1,1 +1,29 @@
-#![no_std]
+//! graspc's solvers: equilibrium, the Fundamental Grasp Matrix in canonical form, grasp
+//! compliance and its regulation (Algorithm 1 of the paper).
+//!
+//! - [`solve_equilibrium`]: the inner loop, E(φ) = 0 for φ_d with φ_i fixed (eqs. 17,
+//!   37–41).
+//! - [`tangent`] / [`compliance`]: Φ_i = Φ_d*⁻¹ Φ_i* (eq. 33), its blocks (eq. 35) and
+//!   C_g = Ω_u (eq. 36).
+//! - `regulate` (feature `std`): the outer loop, moving k_q and/or σ until C_g reaches a
+//!   target (eqs. 42, 52).
+//!
+//! The core (errors, equilibrium, tangent) is `no_std` and allocation-free for models
+//! with `Const` dimensions.
+#![cfg_attr(not(feature = "std"), no_std)]
+#![deny(missing_docs)]
+
+pub mod equilibrium;
+pub mod errors;
+mod eval;
+mod linalg;
+pub mod model;
+pub mod tangent;
+
+pub use equilibrium::{InnerOptions, InnerReport, InnerStop, solve_equilibrium};
+pub use errors::{DominantVariables, RuntimeError};
+pub use model::{Dims, GraspModel};
+pub use tangent::{
+    Dependent, Independent, Tangent, TangentOptions, compliance, compliance_derivative, tangent,
+    tangent_with,
+};

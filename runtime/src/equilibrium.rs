@@ -1,0 +1,258 @@
+//! The inner loop of Algorithm 1: with φ_i fixed, find φ_d with E(φ_d, φ_i) = 0
+//! (eq. 17) by a trust-region method on l = ½ r_eᵀ W_e r_e (eqs. 37–41).
+//!
+//! Variables are scaled by [`GraspModel::variable_scale`] (x = S_v⁻¹ φ_d) and rows by
+//! [`GraspModel::residual_scale`] (W_e = diag(1 / residual_scale²)), so the problem
+//! solved is min ½ ‖r̃(x)‖² with r̃ = W_e^{1/2} E and Jacobian J̃ = W_e^{1/2} Φ_d* S_v.
+//! Φ_d* is square, so the Gauss-Newton step of the quadratic model (38)–(41) is the
+//! Newton step −J̃⁻¹ r̃; the trust region is handled by Powell's dogleg between it and
+//! the Cauchy point along −∇l_Q = −J̃ᵀ r̃ (eq. 40). Near a regular solution the full
+//! Newton step is taken and convergence is quadratic.
+
+use nalgebra::allocator::Allocator;
+use nalgebra::{DefaultAllocator, OMatrix, OVector, U1};
+
+use crate::errors::RuntimeError;
+use crate::eval::{check_model, check_point, jacobians, scale_jd, scaled_residual};
+use crate::linalg::{Lu, dot, norm_inf, norm2, sqrt};
+use crate::model::GraspModel;
+
+/// Options of [`solve_equilibrium`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InnerOptions {
+    /// Maximum number of trust-region steps (trial points evaluated).
+    pub max_iter: usize,
+    /// Convergence: ‖W_e^{1/2} E‖_∞ ≤ `tolerance` (every row of E within `tolerance`
+    /// times its residual scale).
+    pub tolerance: f64,
+    /// Initial trust radius, in scaled variables (2-norm of S_v⁻¹ δφ_d).
+    pub initial_radius: f64,
+    /// Largest trust radius, in scaled variables.
+    pub max_radius: f64,
+    /// The solve stalls when the radius falls below `min_radius · (1 + ‖S_v⁻¹ φ_d‖)`.
+    pub min_radius: f64,
+}
+
+impl Default for InnerOptions {
+    fn default() -> Self {
+        InnerOptions {
+            max_iter: 100,
+            tolerance: 1e-11,
+            initial_radius: 10.0,
+            max_radius: 1e4,
+            min_radius: 1e-15,
+        }
+    }
+}
+
+/// Why [`solve_equilibrium`] stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InnerStop {
+    /// ‖W_e^{1/2} E‖_∞ ≤ tolerance.
+    Converged,
+    /// `max_iter` steps were taken without converging.
+    IterationLimit,
+    /// The trust radius collapsed (or the model could not predict any decrease): a
+    /// local minimum of l with E ≠ 0, a singular Φ_d*, or the limit of precision.
+    Stalled,
+}
+
+/// The outcome of [`solve_equilibrium`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InnerReport {
+    /// Whether the tolerance was met.
+    pub converged: bool,
+    /// Why the solve stopped.
+    pub stop: InnerStop,
+    /// Trust-region steps taken (trial points evaluated).
+    pub iterations: usize,
+    /// ‖W_e^{1/2} E‖_∞ at the returned φ_d.
+    pub residual_norm: f64,
+    /// ‖E‖_∞ at the returned φ_d, in the rows' own units.
+    pub raw_residual_inf: f64,
+}
+
+/// Solves E(φ_d, φ_i) = 0 for φ_d (eq. 17) with φ_i fixed: the inner loop of Algorithm 1
+/// (eqs. 37–41), a dogleg trust-region method in scaled variables (see the module
+/// documentation).
+///
+/// `phi_d` is the start and receives the best point found (the last accepted one; the
+/// objective decreases monotonically). A solve that does not converge returns
+/// `Ok(report)` with `converged == false`. Errors: sizes that disagree with
+/// [`GraspModel::dims`] ([`RuntimeError::DimensionMismatch`]), bad scales
+/// ([`RuntimeError::InvalidModel`]), NaN/∞ in the inputs or produced by the model at an
+/// accepted point ([`RuntimeError::NonFinite`]; a trial point where the residual is not
+/// finite is merely rejected and the radius shrunk).
+///
+/// No heap allocation when `M::D` and `M::I` are `Const`.
+pub fn solve_equilibrium<M: GraspModel>(
+    m: &M,
+    phi_d: &mut OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+    opts: &InnerOptions,
+) -> Result<InnerReport, RuntimeError>
+where
+    DefaultAllocator:
+        Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+{
+    let dims = check_model(m)?;
+    check_point(&dims, phi_d, phi_i)?;
+    if opts.tolerance.is_nan() || opts.tolerance < 0.0 {
+        return Err(RuntimeError::InvalidOption {
+            what: "InnerOptions::tolerance must be >= 0",
+        });
+    }
+    if opts.initial_radius.is_nan()
+        || opts.initial_radius <= 0.0
+        || opts.max_radius.is_nan()
+        || opts.max_radius < opts.initial_radius
+    {
+        return Err(RuntimeError::InvalidOption {
+            what: "InnerOptions: need 0 < initial_radius <= max_radius",
+        });
+    }
+    let d = phi_d.shape_generic().0;
+    let i = phi_i.shape_generic().0;
+    let vs = m.variable_scale();
+    let rs = m.residual_scale();
+    let pi = phi_i.as_slice();
+
+    let mut r = OVector::<f64, M::D>::zeros_generic(d, U1);
+    scaled_residual(m, phi_d.as_slice(), pi, r.as_mut_slice())?;
+    let report = |converged, stop, iterations, r: &OVector<f64, M::D>| {
+        let raw = r
+            .iter()
+            .zip(rs)
+            .fold(0.0_f64, |a, (x, s)| a.max((x * s).abs()));
+        InnerReport {
+            converged,
+            stop,
+            iterations,
+            residual_norm: norm_inf(r.as_slice()),
+            raw_residual_inf: raw,
+        }
+    };
+    if norm_inf(r.as_slice()) <= opts.tolerance {
+        return Ok(report(true, InnerStop::Converged, 0, &r));
+    }
+
+    let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
+    let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
+    jacobians(m, phi_d.as_slice(), pi, &mut jd, &mut ji)?;
+    scale_jd(m, &mut jd);
+    let mut lu = Lu::new(jd.clone());
+
+    let mut radius = opts.initial_radius;
+    let mut s_n = OVector::<f64, M::D>::zeros_generic(d, U1);
+    let mut s = OVector::<f64, M::D>::zeros_generic(d, U1);
+    let mut trial = OVector::<f64, M::D>::zeros_generic(d, U1);
+    let mut r_t = OVector::<f64, M::D>::zeros_generic(d, U1);
+    let mut iterations = 0;
+    loop {
+        if iterations >= opts.max_iter {
+            return Ok(report(false, InnerStop::IterationLimit, iterations, &r));
+        }
+        // Gauss-Newton (= Newton) step of the quadratic model (38).
+        s_n.copy_from(&r);
+        s_n.neg_mut();
+        let newton_ok = lu.zero_pivot().is_none() && {
+            lu.solve_in_place(s_n.as_mut_slice());
+            s_n.iter().all(|x| x.is_finite())
+        };
+        // Gradient of the model (40) and the Cauchy point.
+        let g = jd.tr_mul(&r);
+        let gnorm = norm2(g.as_slice());
+        let n_norm = if newton_ok {
+            norm2(s_n.as_slice())
+        } else {
+            f64::INFINITY
+        };
+        if newton_ok && n_norm <= radius {
+            s.copy_from(&s_n);
+        } else if gnorm == 0.0 || !gnorm.is_finite() {
+            if newton_ok {
+                s.copy_from(&s_n);
+                s *= radius / n_norm;
+            } else {
+                return Ok(report(false, InnerStop::Stalled, iterations, &r));
+            }
+        } else {
+            let jg = &jd * &g;
+            let jgn = norm2(jg.as_slice());
+            let alpha = if jgn > 0.0 {
+                (gnorm / jgn) * (gnorm / jgn)
+            } else {
+                f64::INFINITY
+            };
+            let c_norm = alpha * gnorm;
+            if c_norm >= radius || (!newton_ok && !c_norm.is_finite()) {
+                s.copy_from(&g);
+                s *= -radius / gnorm;
+            } else if !newton_ok {
+                s.copy_from(&g);
+                s *= -alpha;
+            } else {
+                // Dogleg: s = s_c + t (s_n − s_c) with ‖s‖ = radius, t ∈ [0, 1].
+                s.copy_from(&g);
+                s *= -alpha;
+                let dlt = &s_n - &s;
+                let a = dot(dlt.as_slice(), dlt.as_slice());
+                let b = 2.0 * dot(s.as_slice(), dlt.as_slice());
+                let c = c_norm * c_norm - radius * radius;
+                let disc = sqrt((b * b - 4.0 * a * c).max(0.0));
+                let t = if b > 0.0 {
+                    -2.0 * c / (b + disc)
+                } else {
+                    (disc - b) / (2.0 * a)
+                };
+                s.axpy(t.clamp(0.0, 1.0), &dlt, 1.0);
+            }
+        }
+        let snorm = norm2(s.as_slice());
+        // Predicted reduction of the quadratic model (39).
+        let mut lin = &jd * &s;
+        lin += &r;
+        let r2 = dot(r.as_slice(), r.as_slice());
+        let pred = 0.5 * (r2 - dot(lin.as_slice(), lin.as_slice()));
+
+        // Trial point.
+        for k in 0..dims.n_d() {
+            trial[k] = phi_d[k] + vs[k] * s[k];
+        }
+        iterations += 1;
+        let ok = scaled_residual(m, trial.as_slice(), pi, r_t.as_mut_slice()).is_ok();
+        let (ared, t_inf) = if ok {
+            (
+                0.5 * (r2 - dot(r_t.as_slice(), r_t.as_slice())),
+                norm_inf(r_t.as_slice()),
+            )
+        } else {
+            (f64::NEG_INFINITY, f64::INFINITY)
+        };
+        let ratio = if pred > 0.0 { ared / pred } else { -1.0 };
+        if ratio < 0.25 {
+            radius = 0.25 * snorm.min(radius);
+        } else if ratio > 0.75 && snorm >= 0.99 * radius {
+            radius = (2.0 * radius).min(opts.max_radius);
+        }
+        let accept = ok && ared > 0.0 && (ratio > 1e-4 || t_inf <= opts.tolerance);
+        if accept {
+            phi_d.copy_from(&trial);
+            r.copy_from(&r_t);
+            if t_inf <= opts.tolerance {
+                return Ok(report(true, InnerStop::Converged, iterations, &r));
+            }
+            jacobians(m, phi_d.as_slice(), pi, &mut jd, &mut ji)?;
+            scale_jd(m, &mut jd);
+            lu = Lu::new(jd.clone());
+        } else {
+            let xnorm = phi_d
+                .iter()
+                .zip(vs)
+                .fold(0.0_f64, |a, (x, s)| a.max((x / s).abs()));
+            if radius < opts.min_radius * (1.0 + xnorm) || pred <= 0.0 {
+                return Ok(report(false, InnerStop::Stalled, iterations, &r));
+            }
+        }
+    }
+}

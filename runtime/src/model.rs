@@ -1,0 +1,107 @@
+//! The interface between a grasp model (generated code or the codegen interpreter)
+//! and the solvers.
+
+use nalgebra::Dim;
+
+/// Sizes of a grasp model. `n_d` and `n_i` follow from them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Dims {
+    /// Virtual-chain coordinates (3 planar, 6 spatial).
+    pub n_u: usize,
+    /// Contact force components (sum of the contacts' selected directions).
+    pub n_c: usize,
+    /// Actuated joints, #q.
+    pub n_q: usize,
+    /// Synergies, #σ.
+    pub n_s: usize,
+}
+
+impl Dims {
+    /// Dependent variables φ_d = [u, f, τ, q, η]; also the number of rows of E.
+    pub const fn n_d(&self) -> usize {
+        self.n_u + self.n_c + 2 * self.n_q + self.n_s
+    }
+    /// Independent variables φ_i = [w, k_q, σ].
+    pub const fn n_i(&self) -> usize {
+        self.n_u + self.n_q + self.n_s
+    }
+    /// Offsets of u, f, τ, q, η inside φ_d.
+    pub const fn d_offsets(&self) -> [usize; 5] {
+        let u = 0;
+        let f = u + self.n_u;
+        let t = f + self.n_c;
+        let q = t + self.n_q;
+        let e = q + self.n_q;
+        [u, f, t, q, e]
+    }
+    /// Offsets of w, k_q, σ inside φ_i.
+    pub const fn i_offsets(&self) -> [usize; 3] {
+        [0, self.n_u, self.n_u + self.n_q]
+    }
+    /// Offsets of the five row groups of E: [w + ᵛG f, τ − Jᵀf, f − K_c p, τ − K_q(Sσ − q), η − Sᵀτ].
+    pub const fn row_offsets(&self) -> [usize; 5] {
+        let a = 0;
+        let b = a + self.n_u;
+        let c = b + self.n_q;
+        let d = c + self.n_c;
+        let e = d + self.n_q;
+        [a, b, c, d, e]
+    }
+}
+
+/// A grasp model: E(φ) (paper eq. 17) and its exact derivative Φ* = [Φ_d* Φ_i*]
+/// (eqs. 29, 32), plus the data the solvers need to scale and bound the problem.
+///
+/// `D`, `I` and `U` are nalgebra dimensions of size `n_d`, `n_i` and `n_u`:
+/// `Const<N>` for generated models (no heap allocation anywhere in the solvers),
+/// `Dyn` for models evaluated by the interpreter.
+pub trait GraspModel {
+    /// Dimension n_d of φ_d and of E.
+    type D: Dim;
+    /// Dimension n_i of φ_i.
+    type I: Dim;
+    /// Dimension n_u of u and w.
+    type U: Dim;
+
+    /// The model's name.
+    fn name(&self) -> &str;
+    /// The model's sizes.
+    fn dims(&self) -> Dims;
+    /// `n_d` as a nalgebra dimension.
+    fn dim_d(&self) -> Self::D;
+    /// `n_i` as a nalgebra dimension.
+    fn dim_i(&self) -> Self::I;
+    /// `n_u` as a nalgebra dimension.
+    fn dim_u(&self) -> Self::U;
+
+    /// E(φ) in the row order of [`Dims::row_offsets`]. `phi_d.len() == n_d`,
+    /// `phi_i.len() == n_i`, `out.len() == n_d`.
+    fn residual(&self, phi_d: &[f64], phi_i: &[f64], out: &mut [f64]);
+
+    /// Φ_d* (n_d × n_d) and Φ_i* (n_d × n_i) at φ, dense and column-major (nalgebra's
+    /// storage order); every entry is written (structural zeros as 0.0).
+    fn jacobians(&self, phi_d: &[f64], phi_i: &[f64], jac_d: &mut [f64], jac_i: &mut [f64]);
+
+    /// Characteristic magnitude of every row of E (n_d values, > 0): 1 N for force rows,
+    /// the model's length scale (N·mm per N) for moment and torque rows. The inner loop
+    /// weights row r by `1 / residual_scale[r]²` (W_e).
+    fn residual_scale(&self) -> &[f64];
+
+    /// Characteristic magnitude of every entry of φ_d (n_d values, > 0): the length
+    /// scale for lengths, 1 for angles and forces, the length scale for torques.
+    fn variable_scale(&self) -> &[f64];
+
+    /// The initial state φ_d0 = [u0, 0, 0, 0, 0] (n_d values).
+    fn initial_phi_d(&self, out: &mut [f64]);
+    /// Initial joint stiffness (n_q values).
+    fn kq0(&self) -> &[f64];
+    /// Lower joint stiffness bounds (n_q values).
+    fn kq_min(&self) -> &[f64];
+    /// Upper joint stiffness bounds (n_q values).
+    fn kq_max(&self) -> &[f64];
+    /// Optional σ bounds (n_s values each).
+    fn sigma_bounds(&self) -> Option<(&[f64], &[f64])>;
+    /// For each of the n_u virtual-chain coordinates, whether it is an angle (a revolute
+    /// joint of the virtual chain): used to make C_g entries comparable (W_c).
+    fn u_is_angle(&self) -> &[bool];
+}

@@ -1,0 +1,382 @@
+//! The tangent space of the equilibrium manifold: the canonical form of the Fundamental
+//! Grasp Matrix (eq. 33), its blocks Ω_x, X_x, Ψ_x (eq. 35) and the grasp compliance
+//! C_g = Ω_u (eq. 36).
+
+use nalgebra::allocator::Allocator;
+use nalgebra::base::storage::RawStorage;
+use nalgebra::{DefaultAllocator, Dim, Dyn, MatrixView, OMatrix, OVector, Owned, U1};
+
+use crate::errors::{DominantVariables, RuntimeError};
+use crate::eval::{check_model, check_point, jacobians, scale_jd};
+use crate::linalg::Lu;
+use crate::model::{Dims, GraspModel};
+
+/// Options of [`tangent_with`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TangentOptions {
+    /// [`RuntimeError::Singular`] when the estimated reciprocal condition number of the
+    /// scaled Φ_d* is below this.
+    pub rcond_min: f64,
+}
+
+impl Default for TangentOptions {
+    fn default() -> Self {
+        TangentOptions { rcond_min: 1e-13 }
+    }
+}
+
+/// A group of dependent variables, φ_d = [u, f, τ, q, η].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dependent {
+    /// Object pose u (n_u).
+    U,
+    /// Contact forces f (n_c).
+    F,
+    /// Joint torques τ (#q).
+    Tau,
+    /// Joint displacements q (#q).
+    Q,
+    /// Synergy forces η (#σ).
+    Eta,
+}
+
+/// A group of independent variables, φ_i = [w, k_q, σ].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Independent {
+    /// External generalized force w (n_u).
+    W,
+    /// Joint stiffness k_q (#q).
+    Kq,
+    /// Synergy references σ (#σ).
+    Sigma,
+}
+
+/// (offset, length) of a dependent group inside φ_d.
+pub fn dependent_range(dims: &Dims, x: Dependent) -> (usize, usize) {
+    let o = dims.d_offsets();
+    match x {
+        Dependent::U => (o[0], dims.n_u),
+        Dependent::F => (o[1], dims.n_c),
+        Dependent::Tau => (o[2], dims.n_q),
+        Dependent::Q => (o[3], dims.n_q),
+        Dependent::Eta => (o[4], dims.n_s),
+    }
+}
+
+/// (offset, length) of an independent group inside φ_i.
+pub fn independent_range(dims: &Dims, y: Independent) -> (usize, usize) {
+    let o = dims.i_offsets();
+    match y {
+        Independent::W => (o[0], dims.n_u),
+        Independent::Kq => (o[1], dims.n_q),
+        Independent::Sigma => (o[2], dims.n_s),
+    }
+}
+
+/// A view of a block of Φ_i (see [`Tangent::phi_i_block`]).
+pub type PhiIView<'a, D, I> = MatrixView<
+    'a,
+    f64,
+    Dyn,
+    Dyn,
+    <Owned<f64, D, I> as RawStorage<f64, D, I>>::RStride,
+    <Owned<f64, D, I> as RawStorage<f64, D, I>>::CStride,
+>;
+
+/// The canonical form of the Fundamental Grasp Matrix at an equilibrium (eq. 33):
+/// Φ = [I Φ_i] with Φ_i = Φ_d*⁻¹ Φ_i*, so that δφ_d = −Φ_i δφ_i (eq. 34).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tangent<D: Dim, I: Dim>
+where
+    DefaultAllocator: Allocator<D, I>,
+{
+    /// Φ_i = Φ_d*⁻¹ Φ_i* (n_d × n_i), eq. 33.
+    pub phi_i: OMatrix<f64, D, I>,
+    /// Estimated reciprocal 1-norm condition number of the scaled Φ_d*
+    /// (W_e^{1/2} Φ_d* S_v).
+    pub rcond: f64,
+}
+
+impl<D: Dim, I: Dim> Tangent<D, I>
+where
+    DefaultAllocator: Allocator<D, I>,
+{
+    /// The block of Φ_i with the rows of `x` and the columns of `y` (a view, no copy).
+    /// Note the sign: the paper's blocks (eq. 35) are those of **−Φ_i**; see
+    /// [`Tangent::block`] / [`Tangent::copy_block`].
+    pub fn phi_i_block(&self, dims: &Dims, x: Dependent, y: Independent) -> PhiIView<'_, D, I> {
+        let (r0, nr) = dependent_range(dims, x);
+        let (c0, nc) = independent_range(dims, y);
+        self.phi_i.view((r0, c0), (nr, nc))
+    }
+
+    /// Writes the block of −Φ_i with the rows of `x` and the columns of `y` into `out`
+    /// (column-major, `#x · #y` values): Ω_x for `y = W`, X_x for `Kq`, Ψ_x for `Sigma`
+    /// (eq. 35).
+    pub fn copy_block(
+        &self,
+        dims: &Dims,
+        x: Dependent,
+        y: Independent,
+        out: &mut [f64],
+    ) -> Result<(), RuntimeError> {
+        let v = self.phi_i_block(dims, x, y);
+        let (nr, nc) = v.shape();
+        if out.len() != nr * nc {
+            return Err(RuntimeError::DimensionMismatch {
+                what: "block output",
+                expected: nr * nc,
+                found: out.len(),
+            });
+        }
+        for c in 0..nc {
+            for r in 0..nr {
+                out[r + c * nr] = -v[(r, c)];
+            }
+        }
+        Ok(())
+    }
+
+    /// The block of −Φ_i with the rows of `x` and the columns of `y` (eq. 35).
+    #[cfg(feature = "std")]
+    pub fn block(&self, dims: &Dims, x: Dependent, y: Independent) -> nalgebra::DMatrix<f64> {
+        let v = self.phi_i_block(dims, x, y);
+        nalgebra::DMatrix::from_fn(v.nrows(), v.ncols(), |r, c| -v[(r, c)])
+    }
+
+    /// Ω_x = ∂x/∂w (eq. 35); Ω_u is the grasp compliance C_g (eq. 36).
+    #[cfg(feature = "std")]
+    pub fn omega(&self, dims: &Dims, x: Dependent) -> nalgebra::DMatrix<f64> {
+        self.block(dims, x, Independent::W)
+    }
+
+    /// X_x = ∂x/∂k_q (eq. 35).
+    #[cfg(feature = "std")]
+    pub fn chi(&self, dims: &Dims, x: Dependent) -> nalgebra::DMatrix<f64> {
+        self.block(dims, x, Independent::Kq)
+    }
+
+    /// Ψ_x = ∂x/∂σ (eq. 35).
+    #[cfg(feature = "std")]
+    pub fn psi(&self, dims: &Dims, x: Dependent) -> nalgebra::DMatrix<f64> {
+        self.block(dims, x, Independent::Sigma)
+    }
+}
+
+/// The factorisation behind a [`Tangent`]: LU of the scaled Φ_d* (W_e^{1/2} Φ_d* S_v).
+pub(crate) struct Factored<D: Dim>
+where
+    DefaultAllocator: Allocator<D, D> + Allocator<D>,
+{
+    pub(crate) lu: Lu<D>,
+}
+
+impl<D: Dim> Factored<D>
+where
+    DefaultAllocator: Allocator<D, D> + Allocator<D>,
+{
+    /// Overwrites the column-major `b` (n_d rows) with Φ_d*⁻¹ b
+    /// = S_v (W_e^{1/2} Φ_d* S_v)⁻¹ W_e^{1/2} b.
+    pub(crate) fn solve_columns<M: GraspModel>(&self, m: &M, b: &mut [f64]) {
+        let rs = m.residual_scale();
+        let vs = m.variable_scale();
+        let n = rs.len();
+        if n == 0 {
+            return;
+        }
+        for col in b.chunks_exact_mut(n) {
+            for (x, s) in col.iter_mut().zip(rs) {
+                *x /= s;
+            }
+            self.lu.solve_in_place(col);
+            for (x, s) in col.iter_mut().zip(vs) {
+                *x *= s;
+            }
+        }
+    }
+}
+
+/// A tangent and the factorisation it came from.
+pub(crate) type TangentAndFactors<M> = (
+    Tangent<<M as GraspModel>::D, <M as GraspModel>::I>,
+    Factored<<M as GraspModel>::D>,
+);
+
+/// [`tangent_with`] that also returns the factorisation.
+pub(crate) fn tangent_factored<M: GraspModel>(
+    m: &M,
+    phi_d: &OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+    opts: &TangentOptions,
+) -> Result<TangentAndFactors<M>, RuntimeError>
+where
+    DefaultAllocator:
+        Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+{
+    let dims = check_model(m)?;
+    check_point(&dims, phi_d, phi_i)?;
+    let d = phi_d.shape_generic().0;
+    let i = phi_i.shape_generic().0;
+    let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
+    let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
+    jacobians(m, phi_d.as_slice(), phi_i.as_slice(), &mut jd, &mut ji)?;
+    scale_jd(m, &mut jd);
+    let lu = Lu::new(jd);
+    let mut z = OVector::<f64, M::D>::zeros_generic(d, U1);
+    let rcond = lu.rcond(z.as_mut_slice());
+    if rcond.is_nan() || rcond < opts.rcond_min || lu.zero_pivot().is_some() {
+        return Err(RuntimeError::Singular {
+            rcond,
+            variables: DominantVariables::from_vector(z.as_slice()),
+        });
+    }
+    let f = Factored { lu };
+    f.solve_columns(m, ji.as_mut_slice());
+    if let Some(index) = crate::linalg::first_non_finite(ji.as_slice()) {
+        return Err(RuntimeError::NonFinite {
+            what: "phi_i (canonical form)",
+            index,
+        });
+    }
+    Ok((Tangent { phi_i: ji, rcond }, f))
+}
+
+/// The canonical form Φ_i = Φ_d*⁻¹ Φ_i* (eq. 33) at φ, with default [`TangentOptions`].
+/// φ should be an equilibrium (see [`crate::solve_equilibrium`]).
+pub fn tangent<M: GraspModel>(
+    m: &M,
+    phi_d: &OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+) -> Result<Tangent<M::D, M::I>, RuntimeError>
+where
+    DefaultAllocator:
+        Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+{
+    tangent_with(m, phi_d, phi_i, &TangentOptions::default())
+}
+
+/// The canonical form Φ_i = Φ_d*⁻¹ Φ_i* (eq. 33) at φ.
+///
+/// Evaluates Φ* (eq. 32), factorises the scaled Φ_d* = W_e^{1/2} Φ_d* S_v by LU with
+/// partial pivoting, estimates its reciprocal 1-norm condition number (Hager/Higham)
+/// and fails with [`RuntimeError::Singular`] below `opts.rcond_min`, naming the φ_d
+/// entries that dominate the estimator's near-null vector. No heap allocation for
+/// `Const` dimensions.
+pub fn tangent_with<M: GraspModel>(
+    m: &M,
+    phi_d: &OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+    opts: &TangentOptions,
+) -> Result<Tangent<M::D, M::I>, RuntimeError>
+where
+    DefaultAllocator:
+        Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+{
+    tangent_factored(m, phi_d, phi_i, opts).map(|(t, _)| t)
+}
+
+/// The grasp compliance C_g = Ω_u = −Φ_i[u rows, w columns] (eqs. 35–36), as computed
+/// (not symmetrised: its asymmetry measures the solution's accuracy).
+pub fn compliance<M: GraspModel>(m: &M, t: &Tangent<M::D, M::I>) -> OMatrix<f64, M::U, M::U>
+where
+    DefaultAllocator: Allocator<M::D, M::I> + Allocator<M::U, M::U>,
+{
+    let u = m.dim_u();
+    // u and w are the first n_u entries of φ_d and φ_i.
+    OMatrix::from_fn_generic(u, u, |r, c| -t.phi_i[(r, c)])
+}
+
+/// dΦ_i/dp · [w columns] rows of u, i.e. −dC_g/dφ_i[k], along the equilibrium manifold
+/// (helper of [`compliance_derivative`]).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn compliance_derivative_factored<M: GraspModel>(
+    m: &M,
+    phi_d: &OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+    t: &Tangent<M::D, M::I>,
+    f: &Factored<M::D>,
+    k: usize,
+    h: f64,
+) -> Result<OMatrix<f64, M::U, M::U>, RuntimeError>
+where
+    DefaultAllocator: Allocator<M::D>
+        + Allocator<M::I>
+        + Allocator<M::D, M::D>
+        + Allocator<M::D, M::I>
+        + Allocator<M::D, M::U>
+        + Allocator<M::U, M::U>,
+{
+    let d = phi_d.shape_generic().0;
+    let i = phi_i.shape_generic().0;
+    let u = m.dim_u();
+    let n_u = u.value();
+    if k >= i.value() {
+        return Err(RuntimeError::DimensionMismatch {
+            what: "parameter index (< n_i)",
+            expected: i.value(),
+            found: k,
+        });
+    }
+    if !(h > 0.0 && h.is_finite()) {
+        return Err(RuntimeError::InvalidOption {
+            what: "finite-difference step must be finite and > 0",
+        });
+    }
+    // Tangent direction t_k = (−Φ_i e_k, e_k).
+    let mut pd = phi_d.clone();
+    let mut pi = phi_i.clone();
+    let mut jd_p = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
+    let mut ji_p = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
+    let mut jd_m = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
+    let mut ji_m = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
+    for (sign, jd, ji) in [(1.0, &mut jd_p, &mut ji_p), (-1.0, &mut jd_m, &mut ji_m)] {
+        for r in 0..d.value() {
+            pd[r] = phi_d[r] - sign * h * t.phi_i[(r, k)];
+        }
+        pi[k] = phi_i[k] + sign * h;
+        jacobians(m, pd.as_slice(), pi.as_slice(), jd, ji)?;
+    }
+    // DΦ*[t] by central differences; M = DΦ_i*[t] − DΦ_d*[t] Φ_i on the w columns.
+    let inv2h = 1.0 / (2.0 * h);
+    let mut rhs = OMatrix::<f64, M::D, M::U>::zeros_generic(d, u);
+    for c in 0..n_u {
+        for r in 0..d.value() {
+            let mut v = ji_p[(r, c)] - ji_m[(r, c)];
+            for j in 0..d.value() {
+                v -= (jd_p[(r, j)] - jd_m[(r, j)]) * t.phi_i[(j, c)];
+            }
+            rhs[(r, c)] = v * inv2h;
+        }
+    }
+    // dΦ_i/dp_k = Φ_d*⁻¹ M; dC_g/dp_k = −(dΦ_i/dp_k)[u rows, w cols].
+    f.solve_columns(m, rhs.as_mut_slice());
+    Ok(OMatrix::from_fn_generic(u, u, |r, c| -rhs[(r, c)]))
+}
+
+/// dC_g/dφ_i[k]: the derivative of the grasp compliance along the equilibrium manifold
+/// when the independent variable φ_i[k] (a k_q or σ entry, or w) moves and φ_d follows
+/// (δφ_d = −Φ_i e_k, eq. 34). With Φ_i = Φ_d*⁻¹ Φ_i* (eq. 33),
+/// dΦ_i/dp = Φ_d*⁻¹ (DΦ_i*[t] − DΦ_d*[t] Φ_i), where the directional derivatives of Φ*
+/// along t = (−Φ_i e_k, e_k) are central differences of the model's exact Jacobians
+/// with step `h` (in φ_i[k]'s unit; ≈ 6·10⁻⁶ × its typical magnitude is a good choice).
+/// No re-solve is needed. `t` must be the tangent at (φ_d, φ_i).
+pub fn compliance_derivative<M: GraspModel>(
+    m: &M,
+    phi_d: &OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+    t: &Tangent<M::D, M::I>,
+    k: usize,
+    h: f64,
+) -> Result<OMatrix<f64, M::U, M::U>, RuntimeError>
+where
+    DefaultAllocator: Allocator<M::D>
+        + Allocator<M::I>
+        + Allocator<M::D, M::D>
+        + Allocator<M::D, M::I>
+        + Allocator<M::D, M::U>
+        + Allocator<M::U, M::U>,
+{
+    let opts = TangentOptions { rcond_min: 0.0 };
+    let (_, f) = tangent_factored(m, phi_d, phi_i, &opts)?;
+    compliance_derivative_factored(m, phi_d, phi_i, t, &f, k, h)
+}
