@@ -1,0 +1,378 @@
+//! Rust emission: straight-line `let` code for every output of a [`GraspSystem`],
+//! built with `quote` and formatted with `prettyplease`. Only `core` and a two-function
+//! math shim (std or libm) are used, so the file can be vendored alone.
+
+use std::collections::HashMap;
+
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::quote;
+
+use crate::errors::CodegenError;
+use crate::expr::{Graph, Id, Node, OpCount};
+use crate::grasp::GraspSystem;
+
+/// Version of the generator, written into every file.
+pub const GENERATOR: &str = concat!("graspc-codegen ", env!("CARGO_PKG_VERSION"));
+
+fn lit_f64(v: f64) -> TokenStream {
+    // values in the graph are finite by construction
+    let a = Literal::f64_unsuffixed(v.abs());
+    if v.is_sign_negative() && v != 0.0 {
+        quote!((-#a))
+    } else {
+        quote!(#a)
+    }
+}
+
+fn lit_usize(v: usize) -> Literal {
+    Literal::usize_unsuffixed(v)
+}
+
+fn ident(s: &str) -> Ident {
+    Ident::new(s, Span::call_site())
+}
+
+/// Straight-line body computing `outputs`, assigning output `k` with `assign(k, value)`.
+fn body(g: &Graph, outputs: &[Id], assign: &dyn Fn(usize, TokenStream) -> TokenStream) -> (TokenStream, OpCount) {
+    let order = g.reachable(outputs);
+    let mut names: HashMap<Id, Ident> = HashMap::with_capacity(order.len());
+    let operand = |id: Id, names: &HashMap<Id, Ident>| -> TokenStream {
+        match g.node(id) {
+            Node::Const(b) => lit_f64(f64::from_bits(b)),
+            Node::Var(i) => {
+                let i = lit_usize(i as usize);
+                quote!(phi[#i])
+            }
+            _ => {
+                let n = &names[&id];
+                quote!(#n)
+            }
+        }
+    };
+    let mut stmts = Vec::with_capacity(order.len() + outputs.len());
+    for (k, &id) in order.iter().enumerate() {
+        let expr = match g.node(id) {
+            Node::Add(a, b) => {
+                // a + (−b) is emitted as a subtraction
+                match (g.node(a), g.node(b)) {
+                    (_, Node::Neg(nb)) => {
+                        let (x, y) = (operand(a, &names), operand(nb, &names));
+                        quote!(#x - #y)
+                    }
+                    (Node::Neg(na), _) => {
+                        let (x, y) = (operand(b, &names), operand(na, &names));
+                        quote!(#x - #y)
+                    }
+                    _ => {
+                        let (x, y) = (operand(a, &names), operand(b, &names));
+                        quote!(#x + #y)
+                    }
+                }
+            }
+            Node::Mul(a, b) => {
+                let (x, y) = (operand(a, &names), operand(b, &names));
+                quote!(#x * #y)
+            }
+            Node::Neg(a) => {
+                let x = operand(a, &names);
+                quote!(-#x)
+            }
+            Node::Sin(a) => {
+                let x = operand(a, &names);
+                quote!(math::sin(#x))
+            }
+            Node::Cos(a) => {
+                let x = operand(a, &names);
+                quote!(math::cos(#x))
+            }
+            Node::Const(_) | Node::Var(_) => continue,
+        };
+        let n = ident(&format!("t{k}"));
+        stmts.push(quote!(let #n = #expr;));
+        names.insert(id, n);
+    }
+    for (k, &o) in outputs.iter().enumerate() {
+        stmts.push(assign(k, operand(o, &names)));
+    }
+    (quote!(#(#stmts)*), g.op_count(outputs))
+}
+
+fn count_doc(c: &OpCount) -> String {
+    format!(
+        "{} operations ({} add, {} mul, {} neg, {} sin/cos).",
+        c.total(),
+        c.add,
+        c.mul,
+        c.neg,
+        c.trig
+    )
+}
+
+fn f64_array(v: &[f64]) -> TokenStream {
+    let items = v.iter().map(|&x| lit_f64(x));
+    quote!([#(#items),*])
+}
+
+fn str_array(v: &[String]) -> TokenStream {
+    quote!([#(#v),*])
+}
+
+/// Generate the Rust source of a model (deterministic: same model, same bytes).
+pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
+    let g = &sys.graph;
+    let sz = sys.sizes;
+    let m = &sys.model;
+    let (n_u, n_c, n_q, n_s) = (lit_usize(sz.n_u), lit_usize(sz.n_c), lit_usize(sz.n_q), lit_usize(sz.n_s));
+    let n_d = lit_usize(sz.n_d());
+    let n_i = lit_usize(sz.n_i());
+    let n_phi = lit_usize(sz.n_phi());
+    let n_k = lit_usize(m.contacts.len());
+    let name = &m.name;
+    let planar = m.kind == crate::model::Kind::Planar;
+    let mut counts: Vec<(String, OpCount)> = Vec::new();
+    let mut fns = Vec::new();
+
+    // residual
+    let (b, c) = body(g, &sys.residual, &|k, v| {
+        let k = lit_usize(k);
+        quote!(out[#k] = #v;)
+    });
+    let doc = format!(
+        " E(φ), paper eq. (17), rows [w + ᵛG f; τ − Jᵀ f; f − K_c p_oh; τ − K_q (S σ − q); η − Sᵀ τ]. {}",
+        count_doc(&c)
+    );
+    counts.push(("residual".into(), c));
+    fns.push(quote! {
+        #[doc = #doc]
+        pub fn residual(phi: &[f64; N_PHI], out: &mut [f64; N_D]) {
+            #b
+        }
+    });
+
+    // Φ_d*, Φ_i*
+    for (fname, nz, what, cols) in [
+        ("phi_d_star", &sys.phi_d_star, "Φ_d* = ∂E/∂φ_d (eqs. 29, 32)", "φ_d"),
+        ("phi_i_star", &sys.phi_i_star, "Φ_i* = ∂E/∂φ_i (eqs. 29, 32)", "φ_i"),
+    ] {
+        let exprs: Vec<Id> = nz.iter().map(|&(_, _, e)| e).collect();
+        let (b, c) = body(g, &exprs, &|k, v| {
+            let k = lit_usize(k);
+            quote!(out[#k] = #v;)
+        });
+        let upper = fname.to_uppercase();
+        let nnz_c = ident(&format!("{upper}_NNZ"));
+        let rows_c = ident(&format!("{upper}_ROWS"));
+        let cols_c = ident(&format!("{upper}_COLS"));
+        let nnz = lit_usize(nz.len());
+        let rows = nz.iter().map(|&(r, _, _)| Literal::u16_unsuffixed(r as u16));
+        let colsv = nz.iter().map(|&(_, c, _)| Literal::u16_unsuffixed(c as u16));
+        let fdoc = format!(
+            " {what}: the structural non-zeros, row-major, at `({rows_c}[k], {cols_c}[k])`. {}",
+            count_doc(&c)
+        );
+        let nnz_doc = format!(" Number of structural non-zeros of {what}.");
+        let rows_doc = format!(" Row (in E) of each non-zero of {what}.");
+        let cols_doc = format!(" Column (in {cols}) of each non-zero of {what}.");
+        let f = ident(fname);
+        counts.push((fname.into(), c));
+        fns.push(quote! {
+            #[doc = #nnz_doc]
+            pub const #nnz_c: usize = #nnz;
+            #[doc = #rows_doc]
+            pub const #rows_c: [u16; #nnz_c] = [#(#rows),*];
+            #[doc = #cols_doc]
+            pub const #cols_c: [u16; #nnz_c] = [#(#colsv),*];
+            #[doc = #fdoc]
+            pub fn #f(phi: &[f64; N_PHI], out: &mut [f64; #nnz_c]) {
+                #b
+            }
+        });
+    }
+
+    // named blocks
+    for blk in &sys.blocks {
+        let cols = blk.cols;
+        let (b, c) = body(g, &blk.entries, &|k, v| {
+            let (r, cc) = (lit_usize(k / cols), lit_usize(k % cols));
+            quote!(out[#r][#cc] = #v;)
+        });
+        let doc = format!(" {}. {}", blk.doc, count_doc(&c));
+        let f = ident(&format!("block_{}", blk.name));
+        let (r, cc) = (lit_usize(blk.rows), lit_usize(blk.cols));
+        counts.push((format!("block_{}", blk.name), c));
+        fns.push(quote! {
+            #[doc = #doc]
+            pub fn #f(phi: &[f64; N_PHI], out: &mut [[f64; #cc]; #r]) {
+                #b
+            }
+        });
+    }
+
+    // contact frames
+    let (b, c) = body(g, &sys.frames, &|k, v| {
+        let (ci, e) = (lit_usize(k / 24), lit_usize(k % 24));
+        quote!(out[#ci][#e] = #v;)
+    });
+    let doc = format!(
+        " Contact frames in {{A}}: per contact, {{H_i}} then {{O_i}}, each position (mm, 3) then rotation (row-major, 9). {}",
+        count_doc(&c)
+    );
+    counts.push(("contact_frames".into(), c));
+    fns.push(quote! {
+        #[doc = #doc]
+        pub fn contact_frames(phi: &[f64; N_PHI], out: &mut [[f64; 24]; N_CONTACTS]) {
+            #b
+        }
+    });
+
+    let phi_names = str_array(&sys.names);
+    let units: Vec<String> = sys.units.iter().map(|s| s.to_string()).collect();
+    let phi_units = str_array(&units);
+    let contact_names: Vec<String> = m.contacts.iter().map(|c| c.name.clone()).collect();
+    let contact_names = str_array(&contact_names);
+    let joint_names = str_array(&m.joints);
+    let syn_names = str_array(&m.synergies);
+    let residual_scale = f64_array(&sys.residual_scale);
+    let variable_scale = f64_array(&sys.variable_scale);
+    let u0 = f64_array(&m.u0);
+    let q0 = f64_array(&m.q0);
+    let kq0 = f64_array(&m.kq0);
+    let kq_min = f64_array(&m.kq_min);
+    let kq_max = f64_array(&m.kq_max);
+    let s_rows = m.s.iter().map(|r| f64_array(r));
+    let u_is_angle: Vec<bool> = (0..sz.n_u).map(|i| m.kind.u_is_angle(i)).collect();
+    let sigma_bounds = match &m.sigma_bounds {
+        Some((lo, hi)) => {
+            let (lo, hi) = (f64_array(lo), f64_array(hi));
+            quote!(Some((#lo, #hi)))
+        }
+        None => quote!(None),
+    };
+    let object_frames = sys.object_frames.iter().map(|p| {
+        let mut v = p.p.to_vec();
+        v.extend(p.r.0.iter().flatten());
+        f64_array(&v)
+    });
+    let length_scale = lit_f64(sys.length_scale);
+    let description = &m.description;
+
+    let file = quote! {
+        /// Model name.
+        pub const NAME: &str = #name;
+        /// The model file's description.
+        pub const DESCRIPTION: &str = #description;
+        /// Whether the model is planar (n_u = 3) rather than spatial (n_u = 6).
+        pub const PLANAR: bool = #planar;
+        /// Virtual-chain coordinates u (and generalized forces w).
+        pub const N_U: usize = #n_u;
+        /// Contact force components f.
+        pub const N_C: usize = #n_c;
+        /// Actuated joints q (and torques τ, stiffnesses k_q).
+        pub const N_Q: usize = #n_q;
+        /// Synergies σ (and synergy forces η).
+        pub const N_S: usize = #n_s;
+        /// Dependent variables φ_d = [u, f, τ, q, η]; rows of E.
+        pub const N_D: usize = #n_d;
+        /// Independent variables φ_i = [w, k_q, σ].
+        pub const N_I: usize = #n_i;
+        /// All variables φ = [φ_d, φ_i].
+        pub const N_PHI: usize = #n_phi;
+        /// Contacts.
+        pub const N_CONTACTS: usize = #n_k;
+        /// Variable names, φ order.
+        pub const PHI_NAMES: [&str; N_PHI] = #phi_names;
+        /// Variable units, φ order.
+        pub const PHI_UNITS: [&str; N_PHI] = #phi_units;
+        /// Actuated joints, q order.
+        pub const JOINT_NAMES: [&str; N_Q] = #joint_names;
+        /// Synergies, σ order.
+        pub const SYNERGY_NAMES: [&str; N_S] = #syn_names;
+        /// Contacts, file order.
+        pub const CONTACT_NAMES: [&str; N_CONTACTS] = #contact_names;
+        /// Characteristic length of the model, mm.
+        pub const LENGTH_SCALE: f64 = #length_scale;
+        /// Characteristic magnitude of each row of E (N for forces, LENGTH_SCALE N·mm for moments).
+        pub const RESIDUAL_SCALE: [f64; N_D] = #residual_scale;
+        /// Characteristic magnitude of each entry of φ_d.
+        pub const VARIABLE_SCALE: [f64; N_D] = #variable_scale;
+        /// Which virtual-chain coordinates are angles.
+        pub const U_IS_ANGLE: [bool; N_U] = [#(#u_is_angle),*];
+        /// Initial object pose u0.
+        pub const U0: [f64; N_U] = #u0;
+        /// Initial configuration q0 (q is relative to it).
+        pub const Q0: [f64; N_Q] = #q0;
+        /// Initial joint stiffness.
+        pub const KQ0: [f64; N_Q] = #kq0;
+        /// Lower joint stiffness bounds.
+        pub const KQ_MIN: [f64; N_Q] = #kq_min;
+        /// Upper joint stiffness bounds.
+        pub const KQ_MAX: [f64; N_Q] = #kq_max;
+        /// Optional σ bounds (lower, upper).
+        pub const SIGMA_BOUNDS: Option<([f64; N_S], [f64; N_S])> = #sigma_bounds;
+        /// Synergy matrix S, N_Q rows of N_S values.
+        pub const SYNERGY_MATRIX: [[f64; N_S]; N_Q] = [#(#s_rows),*];
+        /// Object-side contact frames {O_i} in {B}: position (mm, 3) then rotation (row-major, 9).
+        pub const OBJECT_FRAMES: [[f64; 12]; N_CONTACTS] = [#(#object_frames),*];
+
+        #(#fns)*
+
+        /// The math the generated functions use: `std` by default, `libm` with the
+        /// `libm` feature of the crate that includes this file (for `no_std` targets).
+        mod math {
+            #[cfg(not(feature = "libm"))]
+            #[inline(always)]
+            pub fn sin(x: f64) -> f64 { x.sin() }
+            #[cfg(not(feature = "libm"))]
+            #[inline(always)]
+            pub fn cos(x: f64) -> f64 { x.cos() }
+            #[cfg(feature = "libm")]
+            #[inline(always)]
+            pub fn sin(x: f64) -> f64 { libm::sin(x) }
+            #[cfg(feature = "libm")]
+            #[inline(always)]
+            pub fn cos(x: f64) -> f64 { libm::cos(x) }
+        }
+    };
+    let parsed: syn::File = syn::parse2(file).map_err(|e| CodegenError::Emit {
+        model: m.name.clone(),
+        message: e.to_string(),
+    })?;
+    let code = prettyplease::unparse(&parsed);
+    let total: usize = counts.iter().map(|(_, c)| c.total()).sum();
+    let mut header = String::new();
+    header.push_str(&format!(
+        "// @generated by {GENERATOR} from models/{name}/model.toml. Do not edit.\n"
+    ));
+    header.push_str("// Regenerate with `cargo build` (build.rs) or `graspc codegen MODEL_DIR`.\n");
+    header.push_str("//\n");
+    header.push_str(&format!(
+        "// {} model: n_u = {}, n_c = {}, n_q = {}, n_s = {}; φ = [u, f, τ, q, η, w, k_q, σ] (paper eq. 17).\n",
+        if planar { "planar" } else { "spatial" },
+        sz.n_u,
+        sz.n_c,
+        sz.n_q,
+        sz.n_s
+    ));
+    header.push_str("// Units: mm, N, rad, N·mm, N·mm/rad, N/mm. Depends on `core` and a math shim only.\n");
+    header.push_str(&format!(
+        "// Operation count: {total} in all; Φ_d* has {} and Φ_i* {} structural non-zeros.\n",
+        sys.phi_d_star.len(),
+        sys.phi_i_star.len()
+    ));
+    for (n, c) in &counts {
+        header.push_str(&format!("//   {n:<22} {}\n", count_doc(c)));
+    }
+    header.push('\n');
+    Ok(header + &code)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn negative_literals_are_parenthesised() {
+        assert_eq!(lit_f64(-1.5).to_string(), "(- 1.5)");
+        assert_eq!(lit_f64(2.0).to_string(), "2.0");
+    }
+}

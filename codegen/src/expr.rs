@@ -1,0 +1,576 @@
+//! The symbolic engine: an expression graph with structural sharing (hash-consing),
+//! constant folding and algebraic simplification at construction, exact forward
+//! differentiation with memoisation, and a tape interpreter over the same graph.
+//!
+//! Every node is created through [`Graph`], which returns the existing node when an
+//! identical one is already present, so equal subexpressions are one node: common
+//! subexpression elimination is a property of the graph, and the emitter binds every
+//! node used by an output exactly once.
+
+use std::collections::HashMap;
+
+/// Handle of a node in a [`Graph`]. Handles are ordered topologically: a node's
+/// operands always have smaller handles than the node.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Id(pub u32);
+
+impl Id {
+    fn ix(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// One operation of the graph.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Node {
+    /// A constant, stored by its bit pattern (never NaN; `-0.0` is normalised to `0.0`).
+    Const(u64),
+    /// The input variable with this index.
+    Var(u32),
+    /// Sum of two nodes (operands in canonical order).
+    Add(Id, Id),
+    /// Product of two nodes (operands in canonical order).
+    Mul(Id, Id),
+    /// Negation.
+    Neg(Id),
+    /// Sine.
+    Sin(Id),
+    /// Cosine.
+    Cos(Id),
+}
+
+/// An expression graph over `n_vars` input variables.
+#[derive(Debug, Clone)]
+pub struct Graph {
+    nodes: Vec<Node>,
+    lookup: HashMap<Node, Id>,
+    /// For every node, the variables it depends on (bit set, `words` u64 per node).
+    deps: Vec<u64>,
+    words: usize,
+    n_vars: usize,
+    diff_memo: HashMap<(Id, u32), Id>,
+}
+
+impl Graph {
+    /// A graph over `n_vars` variables.
+    pub fn new(n_vars: usize) -> Self {
+        let words = n_vars.div_ceil(64).max(1);
+        let mut g = Graph {
+            nodes: Vec::new(),
+            lookup: HashMap::new(),
+            deps: Vec::new(),
+            words,
+            n_vars,
+            diff_memo: HashMap::new(),
+        };
+        // handles 0 and 1 are the constants 0 and 1
+        g.constant(0.0);
+        g.constant(1.0);
+        g
+    }
+
+    /// Number of input variables.
+    pub fn n_vars(&self) -> usize {
+        self.n_vars
+    }
+
+    /// Number of nodes.
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Whether the graph has no nodes (never true: 0 and 1 always exist).
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    /// The node behind a handle.
+    pub fn node(&self, id: Id) -> Node {
+        self.nodes[id.ix()]
+    }
+
+    /// The constant 0.
+    pub fn zero(&self) -> Id {
+        Id(0)
+    }
+
+    /// The constant 1.
+    pub fn one(&self) -> Id {
+        Id(1)
+    }
+
+    /// The value of a constant node.
+    pub fn const_value(&self, id: Id) -> Option<f64> {
+        match self.nodes[id.ix()] {
+            Node::Const(b) => Some(f64::from_bits(b)),
+            _ => None,
+        }
+    }
+
+    /// Whether `id` is the constant 0.
+    pub fn is_zero(&self, id: Id) -> bool {
+        self.const_value(id) == Some(0.0)
+    }
+
+    fn intern(&mut self, node: Node) -> Id {
+        if let Some(&id) = self.lookup.get(&node) {
+            return id;
+        }
+        let id = Id(u32::try_from(self.nodes.len()).unwrap_or(u32::MAX));
+        let mut d = vec![0u64; self.words];
+        match node {
+            Node::Const(_) => {}
+            Node::Var(v) => d[v as usize / 64] |= 1u64 << (v % 64),
+            Node::Add(a, b) | Node::Mul(a, b) => {
+                for (w, slot) in d.iter_mut().enumerate() {
+                    *slot = self.deps[a.ix() * self.words + w] | self.deps[b.ix() * self.words + w];
+                }
+            }
+            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) => {
+                d.copy_from_slice(&self.deps[a.ix() * self.words..(a.ix() + 1) * self.words]);
+            }
+        }
+        self.nodes.push(node);
+        self.deps.extend_from_slice(&d);
+        self.lookup.insert(node, id);
+        id
+    }
+
+    /// Whether node `id` depends on variable `var`.
+    pub fn depends_on(&self, id: Id, var: u32) -> bool {
+        self.deps[id.ix() * self.words + var as usize / 64] & (1u64 << (var % 64)) != 0
+    }
+
+    /// A constant. Non-finite values are a bug of the caller (model values are validated
+    /// before they reach the graph); they are stored as 0 to keep the graph well formed.
+    pub fn constant(&mut self, v: f64) -> Id {
+        let v = if v == 0.0 || !v.is_finite() { 0.0 } else { v };
+        self.intern(Node::Const(v.to_bits()))
+    }
+
+    /// Input variable `i`.
+    pub fn var(&mut self, i: usize) -> Id {
+        self.intern(Node::Var(u32::try_from(i).unwrap_or(u32::MAX)))
+    }
+
+    /// a + b, simplified.
+    pub fn add(&mut self, a: Id, b: Id) -> Id {
+        match (self.const_value(a), self.const_value(b)) {
+            (Some(x), Some(y)) => return self.constant(x + y),
+            (Some(x), None) if x == 0.0 => return b,
+            (None, Some(y)) if y == 0.0 => return a,
+            _ => {}
+        }
+        // a + (-a) = 0
+        if let Node::Neg(n) = self.node(b)
+            && n == a
+        {
+            return self.zero();
+        }
+        if let Node::Neg(n) = self.node(a)
+            && n == b
+        {
+            return self.zero();
+        }
+        // (-x) + (-y) = -(x + y)
+        if let (Node::Neg(x), Node::Neg(y)) = (self.node(a), self.node(b)) {
+            let s = self.add(x, y);
+            return self.neg(s);
+        }
+        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+        self.intern(Node::Add(a, b))
+    }
+
+    /// a − b, simplified.
+    pub fn sub(&mut self, a: Id, b: Id) -> Id {
+        let nb = self.neg(b);
+        self.add(a, nb)
+    }
+
+    /// a · b, simplified.
+    pub fn mul(&mut self, a: Id, b: Id) -> Id {
+        match (self.const_value(a), self.const_value(b)) {
+            (Some(x), Some(y)) => return self.constant(x * y),
+            (Some(x), _) if x == 0.0 => return self.zero(),
+            (_, Some(y)) if y == 0.0 => return self.zero(),
+            (Some(x), _) if x == 1.0 => return b,
+            (_, Some(y)) if y == 1.0 => return a,
+            (Some(x), _) if x == -1.0 => return self.neg(b),
+            (_, Some(y)) if y == -1.0 => return self.neg(a),
+            _ => {}
+        }
+        // pull negations out: (-x)·y = -(x·y)
+        if let Node::Neg(x) = self.node(a) {
+            let p = self.mul(x, b);
+            return self.neg(p);
+        }
+        if let Node::Neg(y) = self.node(b) {
+            let p = self.mul(a, y);
+            return self.neg(p);
+        }
+        // c1 · (c2 · x) = (c1 c2) · x
+        if let Some(c1) = self.const_value(a)
+            && let Node::Mul(l, r) = self.node(b)
+            && let Some(c2) = self.const_value(l)
+        {
+            let c = self.constant(c1 * c2);
+            return self.mul(c, r);
+        }
+        if let Some(c1) = self.const_value(b)
+            && let Node::Mul(l, r) = self.node(a)
+            && let Some(c2) = self.const_value(l)
+        {
+            let c = self.constant(c1 * c2);
+            return self.mul(c, r);
+        }
+        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+        self.intern(Node::Mul(a, b))
+    }
+
+    /// −a, simplified.
+    pub fn neg(&mut self, a: Id) -> Id {
+        if let Some(x) = self.const_value(a) {
+            return self.constant(-x);
+        }
+        if let Node::Neg(x) = self.node(a) {
+            return x;
+        }
+        self.intern(Node::Neg(a))
+    }
+
+    /// sin(a), simplified.
+    pub fn sin(&mut self, a: Id) -> Id {
+        if let Some(x) = self.const_value(a) {
+            return self.constant(x.sin());
+        }
+        if let Node::Neg(x) = self.node(a) {
+            let s = self.sin(x);
+            return self.neg(s);
+        }
+        self.intern(Node::Sin(a))
+    }
+
+    /// cos(a), simplified.
+    pub fn cos(&mut self, a: Id) -> Id {
+        if let Some(x) = self.const_value(a) {
+            return self.constant(x.cos());
+        }
+        if let Node::Neg(x) = self.node(a) {
+            return self.cos(x);
+        }
+        self.intern(Node::Cos(a))
+    }
+
+    /// Sum of several nodes.
+    pub fn sum(&mut self, terms: impl IntoIterator<Item = Id>) -> Id {
+        let mut acc = self.zero();
+        for t in terms {
+            acc = self.add(acc, t);
+        }
+        acc
+    }
+
+    /// Exact derivative ∂a/∂x_var, memoised (forward mode over the graph).
+    pub fn diff(&mut self, a: Id, var: usize) -> Id {
+        let v = u32::try_from(var).unwrap_or(u32::MAX);
+        self.diff_inner(a, v)
+    }
+
+    fn diff_inner(&mut self, a: Id, v: u32) -> Id {
+        if !self.depends_on(a, v) {
+            return self.zero();
+        }
+        if let Some(&d) = self.diff_memo.get(&(a, v)) {
+            return d;
+        }
+        let d = match self.node(a) {
+            Node::Const(_) => self.zero(),
+            Node::Var(i) => {
+                if i == v {
+                    self.one()
+                } else {
+                    self.zero()
+                }
+            }
+            Node::Add(x, y) => {
+                let dx = self.diff_inner(x, v);
+                let dy = self.diff_inner(y, v);
+                self.add(dx, dy)
+            }
+            Node::Mul(x, y) => {
+                let dx = self.diff_inner(x, v);
+                let dy = self.diff_inner(y, v);
+                let l = self.mul(dx, y);
+                let r = self.mul(x, dy);
+                self.add(l, r)
+            }
+            Node::Neg(x) => {
+                let dx = self.diff_inner(x, v);
+                self.neg(dx)
+            }
+            Node::Sin(x) => {
+                let dx = self.diff_inner(x, v);
+                let c = self.cos(x);
+                self.mul(c, dx)
+            }
+            Node::Cos(x) => {
+                let dx = self.diff_inner(x, v);
+                let s = self.sin(x);
+                let ns = self.neg(s);
+                self.mul(ns, dx)
+            }
+        };
+        self.diff_memo.insert((a, v), d);
+        d
+    }
+
+    /// The nodes the given outputs need, in topological (handle) order, without
+    /// constants and variables.
+    pub fn reachable(&self, outputs: &[Id]) -> Vec<Id> {
+        let mut mark = vec![false; self.nodes.len()];
+        let mut stack: Vec<Id> = outputs.to_vec();
+        while let Some(id) = stack.pop() {
+            if mark[id.ix()] {
+                continue;
+            }
+            mark[id.ix()] = true;
+            match self.nodes[id.ix()] {
+                Node::Add(a, b) | Node::Mul(a, b) => {
+                    stack.push(a);
+                    stack.push(b);
+                }
+                Node::Neg(a) | Node::Sin(a) | Node::Cos(a) => stack.push(a),
+                Node::Const(_) | Node::Var(_) => {}
+            }
+        }
+        (0..self.nodes.len())
+            .filter(|&i| mark[i] && !matches!(self.nodes[i], Node::Const(_) | Node::Var(_)))
+            .map(|i| Id(u32::try_from(i).unwrap_or(u32::MAX)))
+            .collect()
+    }
+
+    /// Compile the outputs into a [`Tape`] for repeated numeric evaluation.
+    pub fn tape(&self, outputs: &[Id]) -> Tape {
+        let order = self.reachable(outputs);
+        let mut slot_of: HashMap<Id, Operand> = HashMap::new();
+        let mut ops = Vec::with_capacity(order.len());
+        let operand = |id: Id, slot_of: &HashMap<Id, Operand>| -> Operand {
+            match self.nodes[id.ix()] {
+                Node::Const(b) => Operand::Const(f64::from_bits(b)),
+                Node::Var(i) => Operand::Var(i as usize),
+                _ => slot_of[&id],
+            }
+        };
+        for (slot, &id) in order.iter().enumerate() {
+            let op = match self.nodes[id.ix()] {
+                Node::Add(a, b) => TapeOp::Add(operand(a, &slot_of), operand(b, &slot_of)),
+                Node::Mul(a, b) => TapeOp::Mul(operand(a, &slot_of), operand(b, &slot_of)),
+                Node::Neg(a) => TapeOp::Neg(operand(a, &slot_of)),
+                Node::Sin(a) => TapeOp::Sin(operand(a, &slot_of)),
+                Node::Cos(a) => TapeOp::Cos(operand(a, &slot_of)),
+                Node::Const(_) | Node::Var(_) => continue,
+            };
+            ops.push(op);
+            slot_of.insert(id, Operand::Slot(slot));
+        }
+        let outputs = outputs.iter().map(|&o| operand(o, &slot_of)).collect();
+        Tape {
+            ops,
+            outputs,
+            n_vars: self.n_vars,
+        }
+    }
+
+    /// Count the arithmetic operations (one per non-leaf node) the outputs need.
+    pub fn op_count(&self, outputs: &[Id]) -> OpCount {
+        let mut c = OpCount::default();
+        for id in self.reachable(outputs) {
+            match self.nodes[id.ix()] {
+                Node::Add(..) => c.add += 1,
+                Node::Mul(..) => c.mul += 1,
+                Node::Neg(..) => c.neg += 1,
+                Node::Sin(..) | Node::Cos(..) => c.trig += 1,
+                _ => {}
+            }
+        }
+        c
+    }
+}
+
+/// Operation counts of a generated function.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct OpCount {
+    /// Additions.
+    pub add: usize,
+    /// Multiplications.
+    pub mul: usize,
+    /// Negations.
+    pub neg: usize,
+    /// Sines and cosines.
+    pub trig: usize,
+}
+
+impl OpCount {
+    /// Total number of operations.
+    pub fn total(&self) -> usize {
+        self.add + self.mul + self.neg + self.trig
+    }
+}
+
+/// An operand of a tape operation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Operand {
+    /// A constant.
+    Const(f64),
+    /// An input variable.
+    Var(usize),
+    /// The result of an earlier operation.
+    Slot(usize),
+}
+
+/// One tape operation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TapeOp {
+    /// a + b
+    Add(Operand, Operand),
+    /// a · b
+    Mul(Operand, Operand),
+    /// −a
+    Neg(Operand),
+    /// sin a
+    Sin(Operand),
+    /// cos a
+    Cos(Operand),
+}
+
+/// A straight-line program evaluating a set of outputs: the interpreter's form of the
+/// same graph the emitter turns into Rust.
+#[derive(Debug, Clone)]
+pub struct Tape {
+    ops: Vec<TapeOp>,
+    outputs: Vec<Operand>,
+    n_vars: usize,
+}
+
+impl Tape {
+    /// Number of outputs.
+    pub fn n_outputs(&self) -> usize {
+        self.outputs.len()
+    }
+
+    /// Number of input variables.
+    pub fn n_vars(&self) -> usize {
+        self.n_vars
+    }
+
+    /// Evaluate at `vars` into `out`, using `work` as scratch (resized as needed).
+    /// Panics if `vars` or `out` have the wrong length (a caller bug, not user input).
+    pub fn eval(&self, vars: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
+        assert_eq!(vars.len(), self.n_vars, "tape input length");
+        assert_eq!(out.len(), self.outputs.len(), "tape output length");
+        work.clear();
+        work.reserve(self.ops.len());
+        let get = |o: Operand, work: &Vec<f64>| -> f64 {
+            match o {
+                Operand::Const(c) => c,
+                Operand::Var(i) => vars[i],
+                Operand::Slot(s) => work[s],
+            }
+        };
+        for op in &self.ops {
+            let v = match *op {
+                TapeOp::Add(a, b) => get(a, work) + get(b, work),
+                TapeOp::Mul(a, b) => get(a, work) * get(b, work),
+                TapeOp::Neg(a) => -get(a, work),
+                TapeOp::Sin(a) => get(a, work).sin(),
+                TapeOp::Cos(a) => get(a, work).cos(),
+            };
+            work.push(v);
+        }
+        for (o, &src) in out.iter_mut().zip(&self.outputs) {
+            *o = get(src, work);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hash_consing_shares_equal_subexpressions() {
+        let mut g = Graph::new(2);
+        let x = g.var(0);
+        let y = g.var(1);
+        let a = g.mul(x, y);
+        let b = g.mul(y, x);
+        assert_eq!(a, b);
+        let n = g.len();
+        let s1 = g.sin(a);
+        let s2 = g.sin(b);
+        assert_eq!(s1, s2);
+        assert_eq!(g.len(), n + 1);
+    }
+
+    #[test]
+    fn simplification_folds_constants_and_identities() {
+        let mut g = Graph::new(1);
+        let x = g.var(0);
+        let two = g.constant(2.0);
+        let three = g.constant(3.0);
+        let five = g.add(two, three);
+        assert_eq!(g.const_value(five), Some(5.0));
+        let z = g.zero();
+        assert_eq!(g.add(x, z), x);
+        let o = g.one();
+        assert_eq!(g.mul(x, o), x);
+        assert!(g.is_zero(g.mul(x, z)));
+        let nx = g.neg(x);
+        assert_eq!(g.neg(nx), x);
+        assert!(g.is_zero(g.add(x, nx)));
+        let c = g.cos(nx);
+        let cx = g.cos(x);
+        assert_eq!(c, cx);
+        let t = g.mul(two, x);
+        let u = g.mul(three, t);
+        let six = g.constant(6.0);
+        assert_eq!(u, g.mul(six, x));
+    }
+
+    #[test]
+    fn derivatives_match_calculus() {
+        // f = sin(x·y) + cos(x)·x
+        let mut g = Graph::new(2);
+        let x = g.var(0);
+        let y = g.var(1);
+        let xy = g.mul(x, y);
+        let s = g.sin(xy);
+        let c = g.cos(x);
+        let cx = g.mul(c, x);
+        let f = g.add(s, cx);
+        let dfdx = g.diff(f, 0);
+        let dfdy = g.diff(f, 1);
+        let d2 = g.diff(dfdx, 1);
+        let tape = g.tape(&[f, dfdx, dfdy, d2]);
+        let (xv, yv) = (0.7_f64, -1.3_f64);
+        let mut out = [0.0; 4];
+        tape.eval(&[xv, yv], &mut Vec::new(), &mut out);
+        let exact = [
+            (xv * yv).sin() + xv.cos() * xv,
+            yv * (xv * yv).cos() - xv.sin() * xv + xv.cos(),
+            xv * (xv * yv).cos(),
+            (xv * yv).cos() - xv * yv * (xv * yv).sin(),
+        ];
+        for (a, b) in out.iter().zip(exact) {
+            assert!((a - b).abs() <= 1e-14 * (1.0 + b.abs()), "{a} vs {b}");
+        }
+    }
+
+    #[test]
+    fn independent_variables_have_zero_derivative() {
+        let mut g = Graph::new(3);
+        let x = g.var(0);
+        let s = g.sin(x);
+        assert!(g.is_zero(g.diff(s, 2)));
+    }
+}

@@ -1,0 +1,539 @@
+//! The grasp system: E(φ) (paper eq. 17) and its exact derivative Φ* = [Φ_d* Φ_i*]
+//! (eqs. 29, 32) built symbolically from a validated [`Model`], with the named blocks
+//! and the contact frames. Conventions are DESIGN.md's (see `docs/model-format.md`).
+
+use crate::expr::{Graph, Id};
+use crate::kinematics::{Pose, Rot3, SymPose, chain_pose};
+use crate::model::{ChainJoint, JointMotion, JointValue, Kind, Model};
+
+/// A sparse matrix of expressions: (row, column, expression) in row-major order, only
+/// structural non-zeros.
+pub type SparseExprs = Vec<(usize, usize, Id)>;
+
+/// A named sub-matrix the users inspect (dense, row-major).
+#[derive(Debug, Clone)]
+pub struct Block {
+    /// Name as emitted (`u_g`, `q_j`, ...).
+    pub name: &'static str,
+    /// One-line definition for the docs.
+    pub doc: &'static str,
+    /// Rows.
+    pub rows: usize,
+    /// Columns.
+    pub cols: usize,
+    /// Entries, row-major.
+    pub entries: Vec<Id>,
+}
+
+/// Sizes of the system.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Sizes {
+    /// Virtual-chain coordinates.
+    pub n_u: usize,
+    /// Contact force components.
+    pub n_c: usize,
+    /// Joints.
+    pub n_q: usize,
+    /// Synergies.
+    pub n_s: usize,
+}
+
+impl Sizes {
+    /// Dependent variables (= rows of E).
+    pub fn n_d(&self) -> usize {
+        self.n_u + self.n_c + 2 * self.n_q + self.n_s
+    }
+    /// Independent variables.
+    pub fn n_i(&self) -> usize {
+        self.n_u + self.n_q + self.n_s
+    }
+    /// All variables.
+    pub fn n_phi(&self) -> usize {
+        self.n_d() + self.n_i()
+    }
+    /// Index of u_i in φ.
+    pub fn u(&self, i: usize) -> usize {
+        i
+    }
+    /// Index of f_i in φ.
+    pub fn f(&self, i: usize) -> usize {
+        self.n_u + i
+    }
+    /// Index of τ_i in φ.
+    pub fn tau(&self, i: usize) -> usize {
+        self.n_u + self.n_c + i
+    }
+    /// Index of q_i in φ.
+    pub fn q(&self, i: usize) -> usize {
+        self.n_u + self.n_c + self.n_q + i
+    }
+    /// Index of η_i in φ.
+    pub fn eta(&self, i: usize) -> usize {
+        self.n_u + self.n_c + 2 * self.n_q + i
+    }
+    /// Index of w_i in φ.
+    pub fn w(&self, i: usize) -> usize {
+        self.n_d() + i
+    }
+    /// Index of k_q,i in φ.
+    pub fn kq(&self, i: usize) -> usize {
+        self.n_d() + self.n_u + i
+    }
+    /// Index of σ_i in φ.
+    pub fn sigma(&self, i: usize) -> usize {
+        self.n_d() + self.n_u + self.n_q + i
+    }
+}
+
+/// E(φ), Φ* and everything emitted for one model.
+#[derive(Debug, Clone)]
+pub struct GraspSystem {
+    /// The model.
+    pub model: Model,
+    /// The expression graph over φ.
+    pub graph: Graph,
+    /// Sizes.
+    pub sizes: Sizes,
+    /// E(φ), n_d rows.
+    pub residual: Vec<Id>,
+    /// Φ_d* non-zeros.
+    pub phi_d_star: SparseExprs,
+    /// Φ_i* non-zeros (column index relative to φ_i).
+    pub phi_i_star: SparseExprs,
+    /// Named blocks.
+    pub blocks: Vec<Block>,
+    /// Per contact: {H_i} then {O_i} in {A}, each position (3) + rotation row-major (9).
+    pub frames: Vec<Id>,
+    /// {O_i} in {B}, per contact.
+    pub object_frames: Vec<Pose>,
+    /// Characteristic length, mm.
+    pub length_scale: f64,
+    /// Variable names, φ order.
+    pub names: Vec<String>,
+    /// Variable units, φ order.
+    pub units: Vec<&'static str>,
+    /// Scale of each row of E.
+    pub residual_scale: Vec<f64>,
+    /// Scale of each entry of φ_d.
+    pub variable_scale: Vec<f64>,
+}
+
+/// Numeric forward kinematics of a chain at absolute joint values from q0 (q = 0).
+pub fn chain_pose_numeric(chain: &[ChainJoint], q_abs: &[f64]) -> Pose {
+    let mut t = Pose {
+        r: Rot3::identity(),
+        p: [0.0; 3],
+    };
+    for j in chain {
+        t = t.compose(&Pose::from_xyz_rpy(j.xyz, j.rpy));
+        let v = match j.value {
+            JointValue::Actuated(k) => q_abs[k],
+            JointValue::Mimic {
+                leader,
+                multiplier,
+                offset,
+            } => multiplier * q_abs[leader] + offset,
+            JointValue::None => 0.0,
+        };
+        let m = match j.motion {
+            JointMotion::Revolute(a) => Pose {
+                r: axis_angle(a, v),
+                p: [0.0; 3],
+            },
+            JointMotion::Prismatic(a) => Pose {
+                r: Rot3::identity(),
+                p: a.map(|x| x * v),
+            },
+            JointMotion::Fixed => continue,
+        };
+        t = t.compose(&m);
+    }
+    t
+}
+
+fn axis_angle(a: [f64; 3], th: f64) -> Rot3 {
+    let (s, c) = th.sin_cos();
+    let k = [[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]];
+    let mut r = [[0.0; 3]; 3];
+    for (i, row) in r.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            let d = if i == j { 1.0 } else { 0.0 };
+            *x = a[i] * a[j] + (d - a[i] * a[j]) * c + k[i][j] * s;
+        }
+    }
+    Rot3(r)
+}
+
+/// The object pose T_AB(u) for numeric u.
+pub fn object_pose_numeric(kind: Kind, u: &[f64]) -> Pose {
+    match kind {
+        Kind::Planar => Pose {
+            r: axis_angle([0.0, 0.0, 1.0], u[2]),
+            p: [u[0], u[1], 0.0],
+        },
+        Kind::Spatial => {
+            let r = axis_angle([1.0, 0.0, 0.0], u[3])
+                .mul(&axis_angle([0.0, 1.0, 0.0], u[4]))
+                .mul(&axis_angle([0.0, 0.0, 1.0], u[5]));
+            Pose {
+                r,
+                p: [u[0], u[1], u[2]],
+            }
+        }
+    }
+}
+
+fn object_pose_symbolic(g: &mut Graph, kind: Kind, sz: &Sizes) -> SymPose {
+    let x = g.var(sz.u(0));
+    let y = g.var(sz.u(1));
+    match kind {
+        Kind::Planar => {
+            let z = g.zero();
+            let t = SymPose::translation_xyz(g, [x, y, z]);
+            let th = g.var(sz.u(2));
+            let r = SymPose::rotation(g, [0.0, 0.0, 1.0], th);
+            t.compose(g, &r)
+        }
+        Kind::Spatial => {
+            let z = g.var(sz.u(2));
+            let mut t = SymPose::translation_xyz(g, [x, y, z]);
+            for (k, axis) in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].into_iter().enumerate() {
+                let a = g.var(sz.u(3 + k));
+                let r = SymPose::rotation(g, axis, a);
+                t = t.compose(g, &r);
+            }
+            t
+        }
+    }
+}
+
+const DIRS: [&str; 6] = ["x", "y", "z", "rx", "ry", "rz"];
+
+impl GraspSystem {
+    /// Build E and Φ* for a model.
+    pub fn build(model: Model) -> GraspSystem {
+        let kind = model.kind;
+        let sz = Sizes {
+            n_u: model.n_u(),
+            n_c: model.n_c(),
+            n_q: model.n_q(),
+            n_s: model.n_s(),
+        };
+        let mut g = Graph::new(sz.n_phi());
+
+        // {O_i} in {B}: given, or {H_i} at the start
+        let t_ab0 = object_pose_numeric(kind, &model.u0);
+        let object_frames: Vec<Pose> = model
+            .contacts
+            .iter()
+            .map(|c| match c.object_pose {
+                Some((xyz, rpy)) => Pose::from_xyz_rpy(xyz, rpy),
+                None => {
+                    let t_al = chain_pose_numeric(&c.chain, &model.q0);
+                    let t_ah = t_al.compose(&Pose::from_xyz_rpy(c.xyz, c.rpy));
+                    t_ab0.inverse().compose(&t_ah)
+                }
+            })
+            .collect();
+        let length_scale = model.length_scale.unwrap_or_else(|| {
+            let mean = object_frames
+                .iter()
+                .map(|p| p.p.iter().map(|x| x * x).sum::<f64>().sqrt())
+                .sum::<f64>()
+                / object_frames.len().max(1) as f64;
+            if mean > 1e-9 { mean } else { 1.0 }
+        });
+
+        // strains p (eq. 13 with DESIGN's p_oh)
+        let t_ab = object_pose_symbolic(&mut g, kind, &sz);
+        let qv = |k: usize| sz.q(k);
+        let mut p: Vec<Id> = Vec::with_capacity(sz.n_c);
+        let mut kc: Vec<f64> = Vec::with_capacity(sz.n_c);
+        let mut frames = Vec::new();
+        for (c, t_bo) in model.contacts.iter().zip(&object_frames) {
+            let t_al = chain_pose(&mut g, &c.chain, &model.q0, &qv);
+            let t_lh = SymPose::constant(&mut g, &Pose::from_xyz_rpy(c.xyz, c.rpy));
+            let h = t_al.compose(&mut g, &t_lh);
+            let t_bo_s = SymPose::constant(&mut g, t_bo);
+            let o = t_ab.compose(&mut g, &t_bo_s);
+            for fr in [&h, &o] {
+                frames.extend_from_slice(&fr.p);
+                frames.extend(fr.r.iter().flatten().copied());
+            }
+            // d = R_oᵀ (p_h − p_o)
+            let diff: Vec<Id> = (0..3).map(|i| g.sub(h.p[i], o.p[i])).collect();
+            let mut full = [g.zero(); 6];
+            for (i, slot) in full.iter_mut().enumerate().take(3) {
+                let terms: Vec<Id> = (0..3).map(|k| g.mul(o.r[k][i], diff[k])).collect();
+                *slot = g.sum(terms);
+            }
+            // R_rel = R_oᵀ R_h, only the off-diagonal entries ρ needs
+            let needs_rot = c.selection.iter().any(|&s| s >= 3);
+            if needs_rot {
+                let rel = |i: usize, j: usize, g: &mut Graph| -> Id {
+                    let terms: Vec<Id> = (0..3).map(|k| g.mul(o.r[k][i], h.r[k][j])).collect();
+                    g.sum(terms)
+                };
+                let half = g.constant(0.5);
+                for (slot, (i, j)) in [(3, (2, 1)), (4, (0, 2)), (5, (1, 0))] {
+                    let a = rel(i, j, &mut g);
+                    let b = rel(j, i, &mut g);
+                    let d = g.sub(a, b);
+                    full[slot] = g.mul(half, d);
+                }
+            }
+            for (&s, &k) in c.selection.iter().zip(&c.stiffness) {
+                p.push(full[s]);
+                kc.push(k);
+            }
+        }
+
+        // energy-consistent J = ∂p/∂q and ᵛG = −(∂p/∂u)ᵀ
+        let mut jac = vec![vec![g.zero(); sz.n_q]; sz.n_c];
+        let mut gmat = vec![vec![g.zero(); sz.n_c]; sz.n_u];
+        for (j, &pj) in p.iter().enumerate() {
+            for k in 0..sz.n_q {
+                jac[j][k] = g.diff(pj, sz.q(k));
+            }
+            for i in 0..sz.n_u {
+                let d = g.diff(pj, sz.u(i));
+                gmat[i][j] = g.neg(d);
+            }
+        }
+        let fv: Vec<Id> = (0..sz.n_c).map(|i| g.var(sz.f(i))).collect();
+        let gf: Vec<Id> = (0..sz.n_u)
+            .map(|i| {
+                let t: Vec<Id> = (0..sz.n_c).map(|j| g.mul(gmat[i][j], fv[j])).collect();
+                g.sum(t)
+            })
+            .collect();
+        let jtf: Vec<Id> = (0..sz.n_q)
+            .map(|k| {
+                let t: Vec<Id> = (0..sz.n_c).map(|j| g.mul(jac[j][k], fv[j])).collect();
+                g.sum(t)
+            })
+            .collect();
+
+        // E (eq. 17)
+        let mut residual = Vec::with_capacity(sz.n_d());
+        for (i, &gfi) in gf.iter().enumerate() {
+            let w = g.var(sz.w(i));
+            residual.push(g.add(w, gfi));
+        }
+        for (k, &jtfk) in jtf.iter().enumerate() {
+            let t = g.var(sz.tau(k));
+            residual.push(g.sub(t, jtfk));
+        }
+        for (j, &pj) in p.iter().enumerate() {
+            let k = g.constant(kc[j]);
+            let kp = g.mul(k, pj);
+            residual.push(g.sub(fv[j], kp));
+        }
+        let mut ref_minus_q = Vec::with_capacity(sz.n_q);
+        for k in 0..sz.n_q {
+            let terms: Vec<Id> = (0..sz.n_s)
+                .map(|s| {
+                    let c = g.constant(model.s[k][s]);
+                    let v = g.var(sz.sigma(s));
+                    g.mul(c, v)
+                })
+                .collect();
+            let ss = g.sum(terms);
+            let q = g.var(sz.q(k));
+            let d = g.sub(ss, q);
+            ref_minus_q.push(d);
+            let kq = g.var(sz.kq(k));
+            let t = g.var(sz.tau(k));
+            let spring = g.mul(kq, d);
+            residual.push(g.sub(t, spring));
+        }
+        for s in 0..sz.n_s {
+            let terms: Vec<Id> = (0..sz.n_q)
+                .map(|k| {
+                    let c = g.constant(model.s[k][s]);
+                    let t = g.var(sz.tau(k));
+                    g.mul(c, t)
+                })
+                .collect();
+            let st = g.sum(terms);
+            let e = g.var(sz.eta(s));
+            residual.push(g.sub(e, st));
+        }
+
+        // Φ* (exact)
+        let mut phi_d_star = Vec::new();
+        let mut phi_i_star = Vec::new();
+        for (r, &e) in residual.iter().enumerate() {
+            for v in 0..sz.n_phi() {
+                let d = g.diff(e, v);
+                if g.is_zero(d) {
+                    continue;
+                }
+                if v < sz.n_d() {
+                    phi_d_star.push((r, v, d));
+                } else {
+                    phi_i_star.push((r, v - sz.n_d(), d));
+                }
+            }
+        }
+
+        // named blocks (eq. 29 and DESIGN.md's Q_g)
+        let dense = |g: &mut Graph, outs: &[Id], vars: &[usize]| -> Vec<Id> {
+            let mut e = Vec::new();
+            for &o in outs {
+                for &v in vars {
+                    e.push(g.diff(o, v));
+                }
+            }
+            e
+        };
+        let uvars: Vec<usize> = (0..sz.n_u).map(|i| sz.u(i)).collect();
+        let qvars: Vec<usize> = (0..sz.n_q).map(|i| sz.q(i)).collect();
+        let blocks = vec![
+            Block {
+                name: "grasp_matrix",
+                doc: "ᵛG = −(∂p_oh/∂u)ᵀ, n_u × n_c (energy-consistent grasp matrix)",
+                rows: sz.n_u,
+                cols: sz.n_c,
+                entries: gmat.iter().flatten().copied().collect(),
+            },
+            Block {
+                name: "hand_jacobian",
+                doc: "J = ∂p_oh/∂q, n_c × n_q (energy-consistent hand Jacobian)",
+                rows: sz.n_c,
+                cols: sz.n_q,
+                entries: jac.iter().flatten().copied().collect(),
+            },
+            Block {
+                name: "u_g",
+                doc: "U_g = ∂(ᵛG f)/∂u, n_u × n_u (eq. 29)",
+                rows: sz.n_u,
+                cols: sz.n_u,
+                entries: dense(&mut g, &gf, &uvars),
+            },
+            Block {
+                name: "q_g",
+                doc: "Q_g = ∂(ᵛG f)/∂q, n_u × n_q (DESIGN.md; absent from eq. 29)",
+                rows: sz.n_u,
+                cols: sz.n_q,
+                entries: dense(&mut g, &gf, &qvars),
+            },
+            Block {
+                name: "u_j",
+                doc: "U_j = ∂(Jᵀ f)/∂u, n_q × n_u (eq. 29)",
+                rows: sz.n_q,
+                cols: sz.n_u,
+                entries: dense(&mut g, &jtf, &uvars),
+            },
+            Block {
+                name: "q_j",
+                doc: "Q_j = ∂(Jᵀ f)/∂q, n_q × n_q (eq. 29)",
+                rows: sz.n_q,
+                cols: sz.n_q,
+                entries: dense(&mut g, &jtf, &qvars),
+            },
+            Block {
+                name: "d_kq",
+                doc: "D_kq = diag(S σ − q), n_q × n_q (eq. 29; Φ_i*'s k_q block is −D_kq)",
+                rows: sz.n_q,
+                cols: sz.n_q,
+                entries: (0..sz.n_q * sz.n_q)
+                    .map(|i| {
+                        if i / sz.n_q == i % sz.n_q {
+                            ref_minus_q[i / sz.n_q]
+                        } else {
+                            g.zero()
+                        }
+                    })
+                    .collect(),
+            },
+        ];
+
+        // names, units and scales
+        let l = length_scale;
+        let mut names = Vec::with_capacity(sz.n_phi());
+        let mut units = Vec::with_capacity(sz.n_phi());
+        let u_names: &[&str] = match kind {
+            Kind::Planar => &["x", "y", "theta"],
+            Kind::Spatial => &["x", "y", "z", "alpha", "beta", "gamma"],
+        };
+        let w_units = |i: usize| if kind.u_is_angle(i) { "N·mm" } else { "N" };
+        for (i, n) in u_names.iter().enumerate() {
+            names.push(format!("u_{n}"));
+            units.push(if kind.u_is_angle(i) { "rad" } else { "mm" });
+        }
+        let mut f_is_moment = Vec::new();
+        for c in &model.contacts {
+            for &s in &c.selection {
+                names.push(format!("f_{}_{}", c.name, DIRS[s]));
+                units.push(if s >= 3 { "N·mm" } else { "N" });
+                f_is_moment.push(s >= 3);
+            }
+        }
+        for (k, j) in model.joints.iter().enumerate() {
+            names.push(format!("tau_{j}"));
+            units.push(if model.prismatic[k] { "N" } else { "N·mm" });
+        }
+        for (k, j) in model.joints.iter().enumerate() {
+            names.push(format!("q_{j}"));
+            units.push(if model.prismatic[k] { "mm" } else { "rad" });
+        }
+        for s in &model.synergies {
+            names.push(format!("eta_{s}"));
+            units.push("N·mm");
+        }
+        for (i, n) in u_names.iter().enumerate() {
+            names.push(format!("w_{n}"));
+            units.push(w_units(i));
+        }
+        for (k, j) in model.joints.iter().enumerate() {
+            names.push(format!("kq_{j}"));
+            units.push(if model.prismatic[k] { "N/mm" } else { "N·mm/rad" });
+        }
+        for s in &model.synergies {
+            names.push(format!("sigma_{s}"));
+            units.push("rad");
+        }
+        let torque_scale = |k: usize| if model.prismatic[k] { 1.0 } else { l };
+        let mut residual_scale = Vec::with_capacity(sz.n_d());
+        residual_scale.extend((0..sz.n_u).map(|i| if kind.u_is_angle(i) { l } else { 1.0 }));
+        residual_scale.extend((0..sz.n_q).map(torque_scale));
+        residual_scale.extend(f_is_moment.iter().map(|&m| if m { l } else { 1.0 }));
+        residual_scale.extend((0..sz.n_q).map(torque_scale));
+        residual_scale.extend((0..sz.n_s).map(|_| l));
+        let mut variable_scale = Vec::with_capacity(sz.n_d());
+        variable_scale.extend((0..sz.n_u).map(|i| if kind.u_is_angle(i) { 1.0 } else { l }));
+        variable_scale.extend(f_is_moment.iter().map(|&m| if m { l } else { 1.0 }));
+        variable_scale.extend((0..sz.n_q).map(torque_scale));
+        variable_scale.extend((0..sz.n_q).map(|k| if model.prismatic[k] { l } else { 1.0 }));
+        variable_scale.extend((0..sz.n_s).map(|_| l));
+
+        GraspSystem {
+            model,
+            graph: g,
+            sizes: sz,
+            residual,
+            phi_d_star,
+            phi_i_star,
+            blocks,
+            frames,
+            object_frames,
+            length_scale,
+            names,
+            units,
+            residual_scale,
+            variable_scale,
+        }
+    }
+
+    /// The initial state: φ_d0 = [u0, 0, 0, 0, 0], φ_i0 = [0, k_q0, 0].
+    pub fn initial_phi(&self) -> Vec<f64> {
+        let sz = &self.sizes;
+        let mut phi = vec![0.0; sz.n_phi()];
+        phi[..sz.n_u].copy_from_slice(&self.model.u0);
+        for (k, &kq) in self.model.kq0.iter().enumerate() {
+            phi[sz.kq(k)] = kq;
+        }
+        phi
+    }
+}

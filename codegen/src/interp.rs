@@ -1,0 +1,80 @@
+//! The interpreter: the same graph the emitter turns into Rust, evaluated by tapes. It
+//! checks the generated code in tests and runs models that were not compiled in.
+
+use crate::expr::Tape;
+use crate::grasp::GraspSystem;
+
+/// Tapes for every output of a [`GraspSystem`].
+#[derive(Debug, Clone)]
+pub struct Interpreted {
+    /// The system the tapes come from.
+    pub system: GraspSystem,
+    residual: Tape,
+    phi_d_star: Tape,
+    phi_i_star: Tape,
+    blocks: Vec<Tape>,
+    frames: Tape,
+}
+
+impl Interpreted {
+    /// Compile the tapes.
+    pub fn new(system: GraspSystem) -> Self {
+        let g = &system.graph;
+        let ids = |v: &[(usize, usize, crate::expr::Id)]| -> Vec<crate::expr::Id> { v.iter().map(|x| x.2).collect() };
+        let residual = g.tape(&system.residual);
+        let phi_d_star = g.tape(&ids(&system.phi_d_star));
+        let phi_i_star = g.tape(&ids(&system.phi_i_star));
+        let blocks = system.blocks.iter().map(|b| g.tape(&b.entries)).collect();
+        let frames = g.tape(&system.frames);
+        Interpreted {
+            system,
+            residual,
+            phi_d_star,
+            phi_i_star,
+            blocks,
+            frames,
+        }
+    }
+
+    /// E(φ) into `out` (n_d).
+    pub fn residual(&self, phi: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
+        self.residual.eval(phi, work, out);
+    }
+
+    /// The structural non-zeros of Φ_d* (order of `system.phi_d_star`).
+    pub fn phi_d_star_nz(&self, phi: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
+        self.phi_d_star.eval(phi, work, out);
+    }
+
+    /// The structural non-zeros of Φ_i* (order of `system.phi_i_star`).
+    pub fn phi_i_star_nz(&self, phi: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
+        self.phi_i_star.eval(phi, work, out);
+    }
+
+    /// Dense column-major Φ_d* (n_d × n_d) and Φ_i* (n_d × n_i).
+    pub fn jacobians_dense(&self, phi: &[f64], work: &mut Vec<f64>, jd: &mut [f64], ji: &mut [f64]) {
+        let n_d = self.system.sizes.n_d();
+        let mut nz = vec![0.0; self.system.phi_d_star.len()];
+        self.phi_d_star.eval(phi, work, &mut nz);
+        jd.fill(0.0);
+        for (&(r, c, _), v) in self.system.phi_d_star.iter().zip(&nz) {
+            jd[c * n_d + r] = *v;
+        }
+        let mut nz = vec![0.0; self.system.phi_i_star.len()];
+        self.phi_i_star.eval(phi, work, &mut nz);
+        ji.fill(0.0);
+        for (&(r, c, _), v) in self.system.phi_i_star.iter().zip(&nz) {
+            ji[c * n_d + r] = *v;
+        }
+    }
+
+    /// Named block `k` (order of `system.blocks`), row-major.
+    pub fn block(&self, k: usize, phi: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
+        self.blocks[k].eval(phi, work, out);
+    }
+
+    /// Contact frames, 24 values per contact ({H_i} then {O_i}: position, rotation row-major).
+    pub fn frames(&self, phi: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
+        self.frames.eval(phi, work, out);
+    }
+}

@@ -1,0 +1,102 @@
+//! The models compiled in by `build.rs`: one module of generated code per model under
+//! `models/`, and a zero-sized type per model implementing
+//! [`GraspModel`](graspc_runtime::GraspModel) with fixed sizes (no heap allocation).
+
+/// Implements `GraspModel` for the generated module `$m` as the unit struct `$ty`.
+macro_rules! compiled_model {
+    ($m:ident, $ty:ident) => {
+        /// The compiled-in model of the same name (fixed sizes, no heap allocation).
+        #[derive(Debug, Clone, Copy, Default)]
+        pub struct $ty;
+
+        impl $ty {
+            #[inline]
+            fn phi(phi_d: &[f64], phi_i: &[f64]) -> [f64; $m::N_PHI] {
+                let mut phi = [0.0; $m::N_PHI];
+                phi[..$m::N_D].copy_from_slice(phi_d);
+                phi[$m::N_D..].copy_from_slice(phi_i);
+                phi
+            }
+        }
+
+        impl graspc_runtime::GraspModel for $ty {
+            type D = nalgebra::Const<{ $m::N_D }>;
+            type I = nalgebra::Const<{ $m::N_I }>;
+            type U = nalgebra::Const<{ $m::N_U }>;
+
+            fn name(&self) -> &str {
+                $m::NAME
+            }
+            fn dims(&self) -> graspc_runtime::Dims {
+                graspc_runtime::Dims {
+                    n_u: $m::N_U,
+                    n_c: $m::N_C,
+                    n_q: $m::N_Q,
+                    n_s: $m::N_S,
+                }
+            }
+            fn dim_d(&self) -> Self::D {
+                nalgebra::Const
+            }
+            fn dim_i(&self) -> Self::I {
+                nalgebra::Const
+            }
+            fn dim_u(&self) -> Self::U {
+                nalgebra::Const
+            }
+            fn residual(&self, phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
+                let phi = Self::phi(phi_d, phi_i);
+                let mut r = [0.0; $m::N_D];
+                $m::residual(&phi, &mut r);
+                out.copy_from_slice(&r);
+            }
+            fn jacobians(&self, phi_d: &[f64], phi_i: &[f64], jac_d: &mut [f64], jac_i: &mut [f64]) {
+                let phi = Self::phi(phi_d, phi_i);
+                let mut nz = [0.0; $m::PHI_D_STAR_NNZ];
+                $m::phi_d_star(&phi, &mut nz);
+                jac_d.fill(0.0);
+                for k in 0..$m::PHI_D_STAR_NNZ {
+                    let (r, c) = ($m::PHI_D_STAR_ROWS[k] as usize, $m::PHI_D_STAR_COLS[k] as usize);
+                    jac_d[c * $m::N_D + r] = nz[k];
+                }
+                let mut nz = [0.0; $m::PHI_I_STAR_NNZ];
+                $m::phi_i_star(&phi, &mut nz);
+                jac_i.fill(0.0);
+                for k in 0..$m::PHI_I_STAR_NNZ {
+                    let (r, c) = ($m::PHI_I_STAR_ROWS[k] as usize, $m::PHI_I_STAR_COLS[k] as usize);
+                    jac_i[c * $m::N_D + r] = nz[k];
+                }
+            }
+            fn residual_scale(&self) -> &[f64] {
+                &$m::RESIDUAL_SCALE
+            }
+            fn variable_scale(&self) -> &[f64] {
+                &$m::VARIABLE_SCALE
+            }
+            fn initial_phi_d(&self, out: &mut [f64]) {
+                out.fill(0.0);
+                out[..$m::N_U].copy_from_slice(&$m::U0);
+            }
+            fn kq0(&self) -> &[f64] {
+                &$m::KQ0
+            }
+            fn kq_min(&self) -> &[f64] {
+                &$m::KQ_MIN
+            }
+            fn kq_max(&self) -> &[f64] {
+                &$m::KQ_MAX
+            }
+            fn sigma_bounds(&self) -> Option<(&[f64], &[f64])> {
+                match &$m::SIGMA_BOUNDS {
+                    Some((lo, hi)) => Some((&lo[..], &hi[..])),
+                    None => None,
+                }
+            }
+            fn u_is_angle(&self) -> &[bool] {
+                &$m::U_IS_ANGLE
+            }
+        }
+    };
+}
+
+include!(concat!(env!("OUT_DIR"), "/models.rs"));

@@ -1,0 +1,119 @@
+//! Models that were not compiled in: the codegen interpreter evaluates the same graph the
+//! generator would emit, behind the same [`GraspModel`] trait (dynamic sizes).
+
+use std::cell::RefCell;
+use std::path::Path;
+
+use graspc_codegen::{Interpreted, ModelError};
+use graspc_runtime::{Dims, GraspModel};
+use nalgebra::Dyn;
+
+/// A model evaluated by the interpreter.
+#[derive(Debug)]
+pub struct InterpretedModel {
+    interp: Interpreted,
+    phi: RefCell<Vec<f64>>,
+    work: RefCell<Vec<f64>>,
+    u_is_angle: Vec<bool>,
+}
+
+impl InterpretedModel {
+    /// Load the model directory `dir` and compile its tapes.
+    pub fn load(dir: &Path) -> Result<Self, ModelError> {
+        let sys = graspc_codegen::build_system(dir)?;
+        Ok(Self::from_interpreted(Interpreted::new(sys)))
+    }
+
+    /// Wrap compiled tapes.
+    pub fn from_interpreted(interp: Interpreted) -> Self {
+        let sz = interp.system.sizes;
+        let kind = interp.system.model.kind;
+        InterpretedModel {
+            phi: RefCell::new(vec![0.0; sz.n_phi()]),
+            work: RefCell::new(Vec::new()),
+            u_is_angle: (0..sz.n_u).map(|i| kind.u_is_angle(i)).collect(),
+            interp,
+        }
+    }
+
+    /// The interpreter (graph, model, tapes).
+    pub fn interpreted(&self) -> &Interpreted {
+        &self.interp
+    }
+
+    fn with_phi<R>(&self, phi_d: &[f64], phi_i: &[f64], f: impl FnOnce(&[f64], &mut Vec<f64>) -> R) -> R {
+        let mut phi = self.phi.borrow_mut();
+        let n_d = phi_d.len();
+        phi[..n_d].copy_from_slice(phi_d);
+        phi[n_d..].copy_from_slice(phi_i);
+        let mut work = self.work.borrow_mut();
+        f(&phi, &mut work)
+    }
+}
+
+impl GraspModel for InterpretedModel {
+    type D = Dyn;
+    type I = Dyn;
+    type U = Dyn;
+
+    fn name(&self) -> &str {
+        &self.interp.system.model.name
+    }
+    fn dims(&self) -> Dims {
+        let s = self.interp.system.sizes;
+        Dims {
+            n_u: s.n_u,
+            n_c: s.n_c,
+            n_q: s.n_q,
+            n_s: s.n_s,
+        }
+    }
+    fn dim_d(&self) -> Dyn {
+        Dyn(self.interp.system.sizes.n_d())
+    }
+    fn dim_i(&self) -> Dyn {
+        Dyn(self.interp.system.sizes.n_i())
+    }
+    fn dim_u(&self) -> Dyn {
+        Dyn(self.interp.system.sizes.n_u)
+    }
+    fn residual(&self, phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
+        self.with_phi(phi_d, phi_i, |phi, work| self.interp.residual(phi, work, out));
+    }
+    fn jacobians(&self, phi_d: &[f64], phi_i: &[f64], jac_d: &mut [f64], jac_i: &mut [f64]) {
+        self.with_phi(phi_d, phi_i, |phi, work| {
+            self.interp.jacobians_dense(phi, work, jac_d, jac_i)
+        });
+    }
+    fn residual_scale(&self) -> &[f64] {
+        &self.interp.system.residual_scale
+    }
+    fn variable_scale(&self) -> &[f64] {
+        &self.interp.system.variable_scale
+    }
+    fn initial_phi_d(&self, out: &mut [f64]) {
+        let m = &self.interp.system.model;
+        out.fill(0.0);
+        out[..m.u0.len()].copy_from_slice(&m.u0);
+    }
+    fn kq0(&self) -> &[f64] {
+        &self.interp.system.model.kq0
+    }
+    fn kq_min(&self) -> &[f64] {
+        &self.interp.system.model.kq_min
+    }
+    fn kq_max(&self) -> &[f64] {
+        &self.interp.system.model.kq_max
+    }
+    fn sigma_bounds(&self) -> Option<(&[f64], &[f64])> {
+        self.interp
+            .system
+            .model
+            .sigma_bounds
+            .as_ref()
+            .map(|(a, b)| (a.as_slice(), b.as_slice()))
+    }
+    fn u_is_angle(&self) -> &[bool] {
+        &self.u_is_angle
+    }
+}

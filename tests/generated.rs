@@ -1,0 +1,229 @@
+//! The generator's output (issue: generator): committed files up to date, no heap or
+//! std in the generated code, generated == interpreted, Φ* == finite differences of E,
+//! named blocks == sub-blocks of Φ*, E = 0 at the initial configuration.
+
+mod common;
+
+use common::{Rng, model_dir, random_phi};
+use graspc::codegen::GraspSystem;
+
+#[test]
+fn committed_generated_files_are_up_to_date() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("generated");
+    assert!(!graspc::compiled::SOURCES.is_empty());
+    for (name, src) in graspc::compiled::SOURCES {
+        let file = dir.join(format!("{name}.rs"));
+        let committed = std::fs::read_to_string(&file)
+            .unwrap_or_else(|e| panic!("{}: {e}; run `cargo run -- codegen --all`", file.display()));
+        assert!(
+            committed == *src,
+            "{} differs from what build.rs generates; run `cargo run -- codegen --all`",
+            file.display()
+        );
+    }
+}
+
+#[test]
+fn generation_is_deterministic() {
+    for (name, src) in graspc::compiled::SOURCES {
+        let again = graspc::codegen::generate(&model_dir(name)).expect("shipped model generates");
+        assert!(again == *src, "model {name}: a second generation gave different bytes");
+    }
+}
+
+#[test]
+fn generated_code_uses_no_heap_and_no_std() {
+    for (name, src) in graspc::compiled::SOURCES {
+        for bad in ["Vec", "Box", "alloc", "std::", "String"] {
+            assert!(!src.contains(bad), "generated code of {name} contains `{bad}`");
+        }
+    }
+}
+
+/// Relative difference with a floor: |a − b| / max(|b|, floor).
+fn rel(a: f64, b: f64, floor: f64) -> f64 {
+    (a - b).abs() / b.abs().max(floor)
+}
+
+macro_rules! model_tests {
+    ($m:ident) => {
+        mod $m {
+            use super::*;
+            use graspc::compiled::$m as g;
+
+            fn system() -> GraspSystem {
+                graspc::codegen::build_system(&model_dir(stringify!($m))).expect("shipped model loads")
+            }
+
+            fn arr(v: &[f64]) -> [f64; g::N_PHI] {
+                v.try_into().expect("φ has N_PHI entries")
+            }
+
+            #[test]
+            fn sizes_agree_with_the_model() {
+                let s = system();
+                assert_eq!(s.sizes.n_d(), g::N_D);
+                assert_eq!(s.sizes.n_i(), g::N_I);
+                assert_eq!(g::PHI_NAMES.len(), s.names.len());
+            }
+
+            #[test]
+            fn initial_configuration_is_an_equilibrium_for_any_kq() {
+                let s = system();
+                let mut rng = Rng::new(1);
+                for trial in 0..10 {
+                    let mut phi = s.initial_phi();
+                    if trial > 0 {
+                        for k in 0..s.sizes.n_q {
+                            phi[s.sizes.kq(k)] = rng.range(s.model.kq_min[k], s.model.kq_max[k]);
+                        }
+                    }
+                    let mut r = [0.0; g::N_D];
+                    g::residual(&arr(&phi), &mut r);
+                    for (i, v) in r.iter().enumerate() {
+                        // rounding of the frame constants only: 1e-12 of the row scale
+                        assert!(v.abs() <= 1e-12 * g::RESIDUAL_SCALE[i], "row {i}: E = {v}");
+                    }
+                }
+            }
+
+            #[test]
+            fn generated_equals_interpreted_at_random_points() {
+                let s = system();
+                let it = graspc::codegen::Interpreted::new(s.clone());
+                let mut rng = Rng::new(2);
+                let mut work = Vec::new();
+                for _ in 0..60 {
+                    let phi = random_phi(&s, &mut rng);
+                    let mut a = [0.0; g::N_D];
+                    g::residual(&arr(&phi), &mut a);
+                    let mut b = vec![0.0; g::N_D];
+                    it.residual(&phi, &mut work, &mut b);
+                    for i in 0..g::N_D {
+                        assert!(rel(a[i], b[i], 1.0) <= 1e-12, "residual row {i}: {} vs {}", a[i], b[i]);
+                    }
+                    let mut a = [0.0; g::PHI_D_STAR_NNZ];
+                    g::phi_d_star(&arr(&phi), &mut a);
+                    let mut b = vec![0.0; g::PHI_D_STAR_NNZ];
+                    it.phi_d_star_nz(&phi, &mut work, &mut b);
+                    for k in 0..a.len() {
+                        assert!(rel(a[k], b[k], 1.0) <= 1e-12, "Φ_d* nz {k}: {} vs {}", a[k], b[k]);
+                    }
+                    let mut a = [0.0; g::PHI_I_STAR_NNZ];
+                    g::phi_i_star(&arr(&phi), &mut a);
+                    let mut b = vec![0.0; g::PHI_I_STAR_NNZ];
+                    it.phi_i_star_nz(&phi, &mut work, &mut b);
+                    for k in 0..a.len() {
+                        assert!(rel(a[k], b[k], 1.0) <= 1e-12, "Φ_i* nz {k}: {} vs {}", a[k], b[k]);
+                    }
+                }
+            }
+
+            /// Dense Φ* (n_d × n_phi, row-major) from the generated non-zeros.
+            fn dense_phi_star(phi: &[f64]) -> Vec<Vec<f64>> {
+                let mut m = vec![vec![0.0; g::N_PHI]; g::N_D];
+                let mut nz = [0.0; g::PHI_D_STAR_NNZ];
+                g::phi_d_star(&arr(phi), &mut nz);
+                for k in 0..nz.len() {
+                    m[g::PHI_D_STAR_ROWS[k] as usize][g::PHI_D_STAR_COLS[k] as usize] = nz[k];
+                }
+                let mut nz = [0.0; g::PHI_I_STAR_NNZ];
+                g::phi_i_star(&arr(phi), &mut nz);
+                for k in 0..nz.len() {
+                    m[g::PHI_I_STAR_ROWS[k] as usize][g::N_D + g::PHI_I_STAR_COLS[k] as usize] = nz[k];
+                }
+                m
+            }
+
+            #[test]
+            fn phi_star_matches_central_differences_of_the_residual() {
+                let s = system();
+                let mut rng = Rng::new(3);
+                for _ in 0..60 {
+                    let phi = random_phi(&s, &mut rng);
+                    let exact = dense_phi_star(&phi);
+                    for j in 0..g::N_PHI {
+                        let h = 1e-6 * phi[j].abs().max(1.0);
+                        let (mut p, mut m) = (phi.clone(), phi.clone());
+                        p[j] += h;
+                        m[j] -= h;
+                        let (mut rp, mut rm) = ([0.0; g::N_D], [0.0; g::N_D]);
+                        g::residual(&arr(&p), &mut rp);
+                        g::residual(&arr(&m), &mut rm);
+                        for i in 0..g::N_D {
+                            let fd = (rp[i] - rm[i]) / (2.0 * h);
+                            // rounding in the difference scales with the row's largest
+                            // entry, so that is the floor of the relative error
+                            let row_max = exact[i].iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+                            let e = rel(fd, exact[i][j], row_max.max(1.0));
+                            assert!(
+                                e <= 1e-6,
+                                "∂E[{i}]/∂{}: exact {} vs central difference {fd} (rel {e:.2e})",
+                                g::PHI_NAMES[j],
+                                exact[i][j]
+                            );
+                        }
+                    }
+                }
+            }
+
+            #[test]
+            fn named_blocks_are_the_sub_blocks_of_phi_star() {
+                let s = system();
+                let sz = s.sizes;
+                let mut rng = Rng::new(4);
+                let r_wg = 0; // rows w + G f
+                let r_tj = sz.n_u; // rows τ − Jᵀ f
+                let r_kq = sz.n_u + sz.n_q + sz.n_c; // rows τ − K_q (S σ − q)
+                for _ in 0..20 {
+                    let phi = random_phi(&s, &mut rng);
+                    let d = dense_phi_star(&phi);
+                    let p = arr(&phi);
+                    let close = |a: f64, b: f64, what: &str| {
+                        assert!(rel(a, b, 1.0) <= 1e-12, "{what}: block {a} vs Φ* {b}");
+                    };
+                    let mut gm = [[0.0; g::N_C]; g::N_U];
+                    g::block_grasp_matrix(&p, &mut gm);
+                    let mut jm = [[0.0; g::N_Q]; g::N_C];
+                    g::block_hand_jacobian(&p, &mut jm);
+                    let mut ug = [[0.0; g::N_U]; g::N_U];
+                    g::block_u_g(&p, &mut ug);
+                    let mut qg = [[0.0; g::N_Q]; g::N_U];
+                    g::block_q_g(&p, &mut qg);
+                    let mut uj = [[0.0; g::N_U]; g::N_Q];
+                    g::block_u_j(&p, &mut uj);
+                    let mut qj = [[0.0; g::N_Q]; g::N_Q];
+                    g::block_q_j(&p, &mut qj);
+                    let mut dk = [[0.0; g::N_Q]; g::N_Q];
+                    g::block_d_kq(&p, &mut dk);
+                    for i in 0..g::N_U {
+                        for j in 0..g::N_C {
+                            close(gm[i][j], d[r_wg + i][sz.f(j)], "G = ∂E_1/∂f");
+                        }
+                        for j in 0..g::N_U {
+                            close(ug[i][j], d[r_wg + i][sz.u(j)], "U_g = ∂E_1/∂u");
+                        }
+                        for k in 0..g::N_Q {
+                            close(qg[i][k], d[r_wg + i][sz.q(k)], "Q_g = ∂E_1/∂q");
+                        }
+                    }
+                    for k in 0..g::N_Q {
+                        for j in 0..g::N_C {
+                            close(jm[j][k], -d[r_tj + k][sz.f(j)], "Jᵀ = −∂E_2/∂f");
+                        }
+                        for j in 0..g::N_U {
+                            close(uj[k][j], -d[r_tj + k][sz.u(j)], "U_j = −∂E_2/∂u");
+                        }
+                        for l in 0..g::N_Q {
+                            close(qj[k][l], -d[r_tj + k][sz.q(l)], "Q_j = −∂E_2/∂q");
+                            close(dk[k][l], -d[r_kq + k][sz.kq(l)], "D_kq = −∂E_4/∂k_q");
+                        }
+                    }
+                }
+            }
+        }
+    };
+}
+
+model_tests!(rrr2d);
+model_tests!(pinch3d);
