@@ -24,6 +24,6 @@ pub use equilibrium::{InnerOptions, InnerReport, InnerStop, solve_equilibrium};
 pub use errors::{DominantVariables, RuntimeError};
 pub use model::{Dims, GraspModel};
 pub use tangent::{
-    Dependent, Independent, Tangent, TangentOptions, compliance, compliance_derivative, tangent,
-    tangent_with,
+    Dependent, Independent, Stencil, Tangent, TangentOptions, compliance, compliance_derivative,
+    tangent, tangent_with,
 };

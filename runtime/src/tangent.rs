@@ -286,6 +286,17 @@ where
     OMatrix::from_fn_generic(u, u, |r, c| -t.phi_i[(r, c)])
 }
 
+/// Finite-difference stencil of [`compliance_derivative`]; all are second-order accurate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stencil {
+    /// (f(x + h) − f(x − h)) / 2h.
+    Central,
+    /// (−3 f(x) + 4 f(x + h) − f(x + 2h)) / 2h: never evaluates below x.
+    Forward,
+    /// (3 f(x) − 4 f(x − h) + f(x − 2h)) / 2h: never evaluates above x.
+    Backward,
+}
+
 /// dΦ_i/dp · [w columns] rows of u, i.e. −dC_g/dφ_i[k], along the equilibrium manifold
 /// (helper of [`compliance_derivative`]).
 #[allow(clippy::too_many_arguments)]
@@ -297,6 +308,7 @@ pub(crate) fn compliance_derivative_factored<M: GraspModel>(
     f: &Factored<M::D>,
     k: usize,
     h: f64,
+    stencil: Stencil,
 ) -> Result<OMatrix<f64, M::U, M::U>, RuntimeError>
 where
     DefaultAllocator: Allocator<M::D>
@@ -322,30 +334,42 @@ where
             what: "finite-difference step must be finite and > 0",
         });
     }
-    // Tangent direction t_k = (−Φ_i e_k, e_k).
+    // Tangent direction t_k = (−Φ_i e_k, e_k); DΦ*[t] by a finite-difference stencil
+    // (offsets in units of h, weights in units of 1/h).
+    let (pts, nps): ([(f64, f64); 3], usize) = match stencil {
+        Stencil::Central => ([(1.0, 0.5), (-1.0, -0.5), (0.0, 0.0)], 2),
+        Stencil::Forward => ([(0.0, -1.5), (1.0, 2.0), (2.0, -0.5)], 3),
+        Stencil::Backward => ([(0.0, 1.5), (-1.0, -2.0), (-2.0, 0.5)], 3),
+    };
     let mut pd = phi_d.clone();
     let mut pi = phi_i.clone();
-    let mut jd_p = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
-    let mut ji_p = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
-    let mut jd_m = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
-    let mut ji_m = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
-    for (sign, jd, ji) in [(1.0, &mut jd_p, &mut ji_p), (-1.0, &mut jd_m, &mut ji_m)] {
+    let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
+    let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
+    let mut dd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
+    let mut di = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
+    for &(off, wt) in &pts[..nps] {
         for r in 0..d.value() {
-            pd[r] = phi_d[r] - sign * h * t.phi_i[(r, k)];
+            pd[r] = phi_d[r] - off * h * t.phi_i[(r, k)];
         }
-        pi[k] = phi_i[k] + sign * h;
-        jacobians(m, pd.as_slice(), pi.as_slice(), jd, ji)?;
+        pi[k] = phi_i[k] + off * h;
+        jacobians(m, pd.as_slice(), pi.as_slice(), &mut jd, &mut ji)?;
+        let c = wt / h;
+        for (a, b) in dd.as_mut_slice().iter_mut().zip(jd.as_slice()) {
+            *a += c * b;
+        }
+        for (a, b) in di.as_mut_slice().iter_mut().zip(ji.as_slice()) {
+            *a += c * b;
+        }
     }
-    // DΦ*[t] by central differences; M = DΦ_i*[t] − DΦ_d*[t] Φ_i on the w columns.
-    let inv2h = 1.0 / (2.0 * h);
+    // M = DΦ_i*[t] − DΦ_d*[t] Φ_i on the w columns.
     let mut rhs = OMatrix::<f64, M::D, M::U>::zeros_generic(d, u);
     for c in 0..n_u {
         for r in 0..d.value() {
-            let mut v = ji_p[(r, c)] - ji_m[(r, c)];
+            let mut v = di[(r, c)];
             for j in 0..d.value() {
-                v -= (jd_p[(r, j)] - jd_m[(r, j)]) * t.phi_i[(j, c)];
+                v -= dd[(r, j)] * t.phi_i[(j, c)];
             }
-            rhs[(r, c)] = v * inv2h;
+            rhs[(r, c)] = v;
         }
     }
     // dΦ_i/dp_k = Φ_d*⁻¹ M; dC_g/dp_k = −(dΦ_i/dp_k)[u rows, w cols].
@@ -359,7 +383,9 @@ where
 /// dΦ_i/dp = Φ_d*⁻¹ (DΦ_i*[t] − DΦ_d*[t] Φ_i), where the directional derivatives of Φ*
 /// along t = (−Φ_i e_k, e_k) are central differences of the model's exact Jacobians
 /// with step `h` (in φ_i[k]'s unit; ≈ 6·10⁻⁶ × its typical magnitude is a good choice).
-/// No re-solve is needed. `t` must be the tangent at (φ_d, φ_i).
+/// No re-solve is needed. `t` must be the tangent at (φ_d, φ_i). `stencil` chooses
+/// central differences (points φ ± h t) or one-sided second-order ones (φ, φ ± h t,
+/// φ ± 2h t), e.g. to stay inside the stiffness bounds.
 pub fn compliance_derivative<M: GraspModel>(
     m: &M,
     phi_d: &OVector<f64, M::D>,
@@ -367,6 +393,7 @@ pub fn compliance_derivative<M: GraspModel>(
     t: &Tangent<M::D, M::I>,
     k: usize,
     h: f64,
+    stencil: Stencil,
 ) -> Result<OMatrix<f64, M::U, M::U>, RuntimeError>
 where
     DefaultAllocator: Allocator<M::D>
@@ -378,5 +405,5 @@ where
 {
     let opts = TangentOptions { rcond_min: 0.0 };
     let (_, f) = tangent_factored(m, phi_d, phi_i, &opts)?;
-    compliance_derivative_factored(m, phi_d, phi_i, t, &f, k, h)
+    compliance_derivative_factored(m, phi_d, phi_i, t, &f, k, h, stencil)
 }

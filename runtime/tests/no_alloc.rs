@@ -8,7 +8,8 @@ use std::cell::Cell;
 
 use common::{Toy1, Toy2};
 use graspc_runtime::{
-    GraspModel, InnerOptions, compliance, compliance_derivative, solve_equilibrium, tangent,
+    GraspModel, InnerOptions, Stencil, compliance, compliance_derivative, solve_equilibrium,
+    tangent,
 };
 use nalgebra::SVector;
 
@@ -67,7 +68,7 @@ fn hot_path_does_not_allocate() {
 
     let before = allocations();
     let c = compliance(&m, &t);
-    let dc = compliance_derivative(&m, &d, &i, &t, 2, 1e-3);
+    let dc = compliance_derivative(&m, &d, &i, &t, 2, 1e-3, Stencil::Forward);
     // A singular point (error path) must not allocate either.
     let mut m1 = Toy1::<nalgebra::Const<5>, nalgebra::Const<3>, nalgebra::Const<1>>::new();
     m1.kc = 0.0;

@@ -5,7 +5,7 @@ mod common;
 use common::{Toy1, Toy1Dyn, Toy2, Toy2Dyn};
 use graspc_runtime::tangent::{Dependent, Independent};
 use graspc_runtime::{
-    GraspModel, InnerOptions, InnerStop, RuntimeError, compliance, compliance_derivative,
+    GraspModel, InnerOptions, InnerStop, RuntimeError, Stencil, compliance, compliance_derivative,
     solve_equilibrium, tangent,
 };
 use nalgebra::{DMatrix, DVector, SVector};
@@ -341,7 +341,7 @@ fn compliance_derivative_matches_resolved_compliance() {
         (6, 1e-4, 6e-6),
         (7, 1e-4, 6e-6),
     ] {
-        let an = compliance_derivative(&m, &d, &i, &t, k, h).unwrap();
+        let an = compliance_derivative(&m, &d, &i, &t, k, h, Stencil::Central).unwrap();
         let mut ip = i.clone();
         ip[k] += h_fd;
         let mut im = i.clone();
@@ -349,6 +349,11 @@ fn compliance_derivative_matches_resolved_compliance() {
         let fd = (cg(&ip) - cg(&im)) / (2.0 * h_fd);
         let rel = (&an - &fd).norm() / fd.norm();
         assert!(rel < 1e-6, "k = {k}: {an} vs {fd} ({rel})");
+        for st in [Stencil::Forward, Stencil::Backward] {
+            let one = compliance_derivative(&m, &d, &i, &t, k, h, st).unwrap();
+            let rel = (&one - &fd).norm() / fd.norm();
+            assert!(rel < 1e-6, "k = {k}, {st:?}: {one} vs {fd} ({rel})");
+        }
         assert!(fd.norm() > 0.0);
     }
 }
