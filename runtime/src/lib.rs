@@ -18,11 +18,17 @@ pub mod errors;
 mod eval;
 mod linalg;
 pub mod model;
+#[cfg(feature = "std")]
+pub mod regulate;
 pub mod tangent;
 
 pub use equilibrium::{InnerOptions, InnerReport, InnerStop, solve_equilibrium};
 pub use errors::{DominantVariables, RuntimeError};
 pub use model::{Dims, GraspModel};
+#[cfg(feature = "std")]
+pub use regulate::{
+    ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, RegulateReport, Vary, regulate,
+};
 pub use tangent::{
     Dependent, Independent, Stencil, Tangent, TangentOptions, compliance, compliance_derivative,
     tangent, tangent_with,

@@ -1,0 +1,817 @@
+//! The outer loop of Algorithm 1: move the joint stiffness k_q and/or the synergy
+//! references σ until the grasp compliance C_g reaches a target (eq. 42), optionally
+//! steering the configuration too (eq. 52). Requires the `std` feature.
+//!
+//! The parameters p ⊂ φ_i are scaled (k_q by its bound range, σ by 1 rad) and box
+//! bounded (k_q by `kq_min`/`kq_max`, σ by the optional `sigma_bounds`). The objective
+//! l = ½ ‖r‖², r = [W_c^{1/2} vec(C_des − C_g); W_φ^{1/2} (φ_m − φ_des)] (eqs. 42, 51,
+//! 52), is minimised by a bounded trust-region Levenberg-Marquardt method: at every
+//! iteration the variables on a bound whose gradient points outward are fixed (active
+//! set), the trust-region subproblem is solved on the others through an SVD of their
+//! Jacobian (rank-deficient problems, e.g. more parameters than independent entries of
+//! C_g, get minimum-norm steps), and the step is projected onto / truncated at the box,
+//! or replaced by the box-truncated Cauchy step, whichever the model predicts best. The
+//! bounds are honoured exactly: no point outside the box is ever evaluated (also not by
+//! the finite differences of the Jacobian, which go one-sided at a bound).
+//!
+//! Every trial point is re-equilibrated (inner loop, [`solve_equilibrium`]) from the
+//! tangent predictor δφ_d = −Φ_i δφ_i (eq. 34), then from the current φ_d; a trial
+//! whose inner solve fails (or whose Φ_d* is singular) is rejected and shrinks the
+//! radius.
+//!
+//! The Jacobian of C_g with respect to p_k is exact up to a small directional finite
+//! difference of Φ* along the manifold ([`crate::compliance_derivative`]); that of the
+//! configuration term is dφ_d/dp_k = −Φ_i e_k (eq. 34).
+
+use nalgebra::allocator::Allocator;
+use nalgebra::{DMatrix, DVector, DefaultAllocator, OMatrix, OVector, U1};
+
+use crate::equilibrium::{InnerOptions, solve_equilibrium};
+use crate::errors::RuntimeError;
+use crate::eval::check_model;
+use crate::model::{Dims, GraspModel};
+use crate::tangent::{
+    Factored, Stencil, Tangent, TangentOptions, compliance, compliance_derivative_factored,
+    tangent_factored,
+};
+
+/// Which inputs the regulation moves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Vary {
+    /// Joint stiffness k_q only (paper Sec. VI-A).
+    Kq,
+    /// Synergy references σ only (Sec. VI-B).
+    Sigma,
+    /// Both (Sec. VI-C).
+    Both,
+}
+
+/// One term of the configuration residual r_φ = φ_m − φ_des (eq. 51).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ConfigEntry {
+    /// Index into φ_d = [u, f, τ, q, η].
+    pub index: usize,
+    /// Desired value φ_des (in φ_d[index]'s unit).
+    pub desired: f64,
+    /// Diagonal entry of W_φ (eq. 52), ≥ 0, in 1/unit². The compliance term is
+    /// normalised (≈ ½ relative error² with the default W_c), so a weight w makes an
+    /// error of 1/√w in φ_d[index] cost as much as a 100 % compliance error.
+    pub weight: f64,
+}
+
+/// The configuration target of eq. (52).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ConfigTarget {
+    /// The terms of r_φ.
+    pub entries: Vec<ConfigEntry>,
+}
+
+/// Options of [`regulate`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct RegulateOptions {
+    /// Maximum number of outer trust-region iterations (trial points).
+    pub max_iter: usize,
+    /// Converged when the relative compliance residual
+    /// ‖W_c^{1/2} vec(C_des − C_g)‖ / ‖W_c^{1/2} vec(C_des)‖ ≤ `tol` (with the default
+    /// W_c: ‖S(C_des − C_g)S‖_F / ‖S C_des S‖_F, see [`RegulateOptions::compliance_weights`])
+    /// and every configuration term satisfies √w |φ_m − φ_des| ≤ `config_tol`.
+    pub tol: f64,
+    /// See `tol`.
+    pub config_tol: f64,
+    /// Also converged when the objective l ≤ `objective_tol`.
+    pub objective_tol: f64,
+    /// Stationary when, for every free parameter k, |∇_k l| / (max(‖J_k‖, 1) ‖r‖) ≤
+    /// `gradient_tol`, with J_k = ∂r/∂p̃_k in scaled parameters: the cosine between the
+    /// residual and the Jacobian's column, or, for a column shorter than 1 (a relative
+    /// change of C_g smaller than 100 % over the scaled unit), its component along r.
+    pub gradient_tol: f64,
+    /// The loop stalls when the trust radius falls below `step_tol · (1 + ‖p̃‖)`
+    /// (p̃ the scaled parameters).
+    pub step_tol: f64,
+    /// Initial trust radius in scaled parameters (k_q / its bound range, σ / 1 rad).
+    pub initial_radius: f64,
+    /// Diagonal of W_c over vec(C) (n_u² entries, column-major, ≥ 0). Default: entry
+    /// (i, j) weighs (s_i s_j)² / ‖S C_des S‖_F², S = diag(s), with s_i the moment-row
+    /// scale (`residual_scale()[i]`, the model's length scale) for angle coordinates
+    /// ([`GraspModel::u_is_angle`]) and 1 for lengths: C entries in comparable units
+    /// (mm/N) and a relative objective.
+    pub compliance_weights: Option<Vec<f64>>,
+    /// Options of the inner loop at every trial point.
+    pub inner: InnerOptions,
+    /// Options of the canonical form (singularity threshold).
+    pub tangent: TangentOptions,
+}
+
+impl Default for RegulateOptions {
+    fn default() -> Self {
+        RegulateOptions {
+            max_iter: 200,
+            tol: 1e-10,
+            config_tol: 1e-8,
+            objective_tol: 1e-24,
+            gradient_tol: 1e-8,
+            step_tol: 1e-13,
+            initial_radius: 0.5,
+            compliance_weights: None,
+            inner: InnerOptions::default(),
+            tangent: TangentOptions::default(),
+        }
+    }
+}
+
+/// Why [`regulate`] stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum OuterStop {
+    /// The target was reached (see [`RegulateOptions::tol`]).
+    Converged,
+    /// A local minimum that does not reach the target, with parameters held on their
+    /// bounds ([`RegulateReport::active_bounds`]).
+    StationaryOnBounds,
+    /// A local minimum inside the box that does not reach the target.
+    Stationary,
+    /// `max_iter` iterations without converging.
+    IterationLimit,
+    /// The equilibrium could not be solved at the start, or at any trial point near the
+    /// current one: the report holds the best state.
+    InnerFailure,
+    /// The trust radius collapsed without meeting a stationarity test (typically the
+    /// limit of precision of C_g).
+    Stalled,
+}
+
+/// The outcome of [`regulate`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct RegulateReport {
+    /// Why it stopped.
+    pub stop: OuterStop,
+    /// `stop == OuterStop::Converged`.
+    pub converged: bool,
+    /// Outer iterations (trial points evaluated).
+    pub outer_iterations: usize,
+    /// Inner iterations, in total.
+    pub inner_iterations: usize,
+    /// Dependent variables at the returned (best) state.
+    pub phi_d: DVector<f64>,
+    /// Independent variables at the returned state (the regulated k_q / σ inside).
+    pub phi_i: DVector<f64>,
+    /// C_g at the returned state (NaN if even the start could not be equilibrated).
+    pub compliance: DMatrix<f64>,
+    /// Relative compliance residual in the W_c metric (see [`RegulateOptions::tol`]).
+    pub compliance_residual: f64,
+    /// ‖C_des − C_g‖_F / ‖C_des‖_F, unweighted (mixes units when u has angles).
+    pub compliance_residual_raw: f64,
+    /// max √w |φ_m − φ_des| over the configuration terms (0 without them).
+    pub config_residual: f64,
+    /// The objective l = ½ ‖r‖² (eq. 52).
+    pub objective: f64,
+    /// Largest |∇_k l| / (max(‖J_k‖, 1) ‖r‖) over the free parameters at the returned
+    /// state (see [`RegulateOptions::gradient_tol`]).
+    pub stationarity: f64,
+    /// Indices into φ_i of the parameters held on a bound (gradient pointing outward).
+    pub active_bounds: Vec<usize>,
+}
+
+/// The state at an equilibrium point.
+struct State<M: GraspModel>
+where
+    DefaultAllocator: Allocator<M::D>
+        + Allocator<M::I>
+        + Allocator<M::D, M::D>
+        + Allocator<M::D, M::I>
+        + Allocator<M::U, M::U>,
+{
+    phi_d: OVector<f64, M::D>,
+    phi_i: OVector<f64, M::I>,
+    t: Tangent<M::D, M::I>,
+    f: Factored<M::D>,
+    c: OMatrix<f64, M::U, M::U>,
+    r: DVector<f64>,
+    obj: f64,
+}
+
+/// The problem data.
+struct Problem<'a, M: GraspModel> {
+    m: &'a M,
+    dims: Dims,
+    /// Regulated entries of φ_i.
+    params: Vec<usize>,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    scale: Vec<f64>,
+    target: &'a DMatrix<f64>,
+    /// √W_c over vec(C), column-major.
+    sqrt_wc: Vec<f64>,
+    /// ‖W_c^{1/2} vec(C_des)‖.
+    target_norm: f64,
+    /// (index, desired, √weight).
+    cfg: Vec<(usize, f64, f64)>,
+    opts: &'a RegulateOptions,
+}
+
+impl<M: GraspModel> Problem<'_, M>
+where
+    DefaultAllocator: Allocator<M::D>
+        + Allocator<M::I>
+        + Allocator<M::D, M::D>
+        + Allocator<M::D, M::I>
+        + Allocator<M::D, M::U>
+        + Allocator<M::U, M::U>,
+{
+    fn n_res(&self) -> usize {
+        self.dims.n_u * self.dims.n_u + self.cfg.len()
+    }
+
+    /// Equilibrium, tangent and residual at φ_i from the start `phi_d`. `Ok(None)` when
+    /// the inner loop does not converge or Φ_d* is singular (at a trial point, also
+    /// when the model produces NaN).
+    fn evaluate(
+        &self,
+        mut phi_d: OVector<f64, M::D>,
+        phi_i: OVector<f64, M::I>,
+        inner_total: &mut usize,
+        strict: bool,
+    ) -> Result<Option<State<M>>, RuntimeError> {
+        let rep = match solve_equilibrium(self.m, &mut phi_d, &phi_i, &self.opts.inner) {
+            Ok(rep) => rep,
+            Err(e) if strict => return Err(e),
+            Err(_) => return Ok(None),
+        };
+        *inner_total += rep.iterations;
+        if !rep.converged {
+            return Ok(None);
+        }
+        let (t, f) = match tangent_factored(self.m, &phi_d, &phi_i, &self.opts.tangent) {
+            Ok(x) => x,
+            Err(e) if strict => return Err(e),
+            Err(_) => return Ok(None),
+        };
+        let c = compliance(self.m, &t);
+        let r = self.residual(&phi_d, &c);
+        let obj = 0.5 * r.norm_squared();
+        Ok(Some(State {
+            phi_d,
+            phi_i,
+            t,
+            f,
+            c,
+            r,
+            obj,
+        }))
+    }
+
+    /// r = [W_c^{1/2} vec(C_des − C_g); W_φ^{1/2} r_φ] (eqs. 42, 52).
+    fn residual(&self, phi_d: &OVector<f64, M::D>, c: &OMatrix<f64, M::U, M::U>) -> DVector<f64> {
+        let n_u = self.dims.n_u;
+        let mut r = DVector::zeros(self.n_res());
+        for j in 0..n_u {
+            for i in 0..n_u {
+                let k = i + j * n_u;
+                r[k] = self.sqrt_wc[k] * (self.target[(i, j)] - c[(i, j)]);
+            }
+        }
+        for (e, &(index, desired, sw)) in self.cfg.iter().enumerate() {
+            r[n_u * n_u + e] = sw * (phi_d[index] - desired);
+        }
+        r
+    }
+
+    /// ∂r/∂p̃ (scaled parameters), n_res × n_p.
+    fn jacobian(&self, st: &State<M>) -> Result<DMatrix<f64>, RuntimeError> {
+        let n_u = self.dims.n_u;
+        let mut jac = DMatrix::zeros(self.n_res(), self.params.len());
+        for (col, &pk) in self.params.iter().enumerate() {
+            let (lo, hi, sc) = (self.lo[col], self.hi[col], self.scale[col]);
+            let p = st.phi_i[pk];
+            let mut h = 6e-6 * sc;
+            let stencil = if p - h >= lo && p + h <= hi {
+                Stencil::Central
+            } else if p + 2.0 * h <= hi {
+                Stencil::Forward
+            } else if p - 2.0 * h >= lo {
+                Stencil::Backward
+            } else if hi - p >= p - lo {
+                h = 0.5 * (hi - p);
+                Stencil::Forward
+            } else {
+                h = 0.5 * (p - lo);
+                Stencil::Backward
+            };
+            if h > 0.0 {
+                let dc = compliance_derivative_factored(
+                    self.m, &st.phi_d, &st.phi_i, &st.t, &st.f, pk, h, stencil,
+                )?;
+                for j in 0..n_u {
+                    for i in 0..n_u {
+                        let k = i + j * n_u;
+                        jac[(k, col)] = -self.sqrt_wc[k] * dc[(i, j)] * sc;
+                    }
+                }
+            }
+            for (e, &(index, _, sw)) in self.cfg.iter().enumerate() {
+                jac[(n_u * n_u + e, col)] = -sw * st.t.phi_i[(index, pk)] * sc;
+            }
+        }
+        Ok(jac)
+    }
+
+    /// (relative compliance residual, raw relative residual, config residual).
+    fn measures(&self, st: &State<M>) -> (f64, f64, f64) {
+        let n2 = self.dims.n_u * self.dims.n_u;
+        let rc = st.r.rows(0, n2).norm() / self.target_norm;
+        let mut num = 0.0;
+        for j in 0..self.dims.n_u {
+            for i in 0..self.dims.n_u {
+                let d = self.target[(i, j)] - st.c[(i, j)];
+                num += d * d;
+            }
+        }
+        let raw = num.sqrt() / self.target.norm();
+        let cfg =
+            st.r.rows(n2, self.cfg.len())
+                .iter()
+                .fold(0.0_f64, |a, x| a.max(x.abs()));
+        (rc, raw, cfg)
+    }
+
+    fn converged(&self, st: &State<M>) -> bool {
+        let (rc, _, cfg) = self.measures(st);
+        (rc <= self.opts.tol && cfg <= self.opts.config_tol) || st.obj <= self.opts.objective_tol
+    }
+}
+
+/// Minimiser of ½‖r + J s‖² subject to ‖s‖ ≤ radius (Levenberg-Marquardt: s(λ) =
+/// −(JᵀJ + λI)⁻¹ Jᵀ r, λ ≥ 0 found by bisection on ‖s(λ)‖), through the SVD of J;
+/// singular values below 1e-12 σ_max are dropped (minimum-norm steps).
+fn lm_step(j: &DMatrix<f64>, r: &DVector<f64>, radius: f64) -> DVector<f64> {
+    let n = j.ncols();
+    let svd = j.clone().svd(true, true);
+    let (Some(u), Some(v_t)) = (svd.u.as_ref(), svd.v_t.as_ref()) else {
+        // Invariant: both factors were requested.
+        return DVector::zeros(n);
+    };
+    let sv = &svd.singular_values;
+    let smax = sv.iter().fold(0.0_f64, |a, &x| a.max(x));
+    let beta = u.tr_mul(r);
+    let keep: Vec<bool> = sv.iter().map(|&s| s > 1e-12 * smax && s > 0.0).collect();
+    let coef = |lambda: f64| -> Vec<f64> {
+        (0..sv.len())
+            .map(|i| {
+                if keep[i] {
+                    -sv[i] * beta[i] / (sv[i] * sv[i] + lambda)
+                } else {
+                    0.0
+                }
+            })
+            .collect()
+    };
+    let norm = |c: &[f64]| c.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let mut c = coef(0.0);
+    if norm(&c) > radius {
+        let g = (0..sv.len())
+            .filter(|&i| keep[i])
+            .map(|i| (sv[i] * beta[i]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        let mut hi = g / radius;
+        let mut lo = hi * 1e-20;
+        for _ in 0..200 {
+            let mid = (lo * hi).sqrt();
+            let nm = norm(&coef(mid));
+            if nm > radius {
+                lo = mid;
+            } else {
+                hi = mid;
+                if nm >= 0.9 * radius {
+                    break;
+                }
+            }
+        }
+        c = coef(hi);
+    }
+    let mut s = DVector::zeros(n);
+    for (i, ci) in c.iter().enumerate() {
+        if *ci != 0.0 {
+            s.axpy(*ci, &v_t.row(i).transpose(), 1.0);
+        }
+    }
+    s
+}
+
+/// Predicted reduction ½‖r‖² − ½‖r + J s‖² of the Gauss-Newton model.
+fn predicted(j: &DMatrix<f64>, r: &DVector<f64>, s: &DVector<f64>) -> f64 {
+    let lin = j * s + r;
+    0.5 * (r.norm_squared() - lin.norm_squared())
+}
+
+/// Regulates the grasp compliance: moves k_q and/or σ (per `vary`) from the state
+/// (φ_d0, φ_i0) until C_g reaches `target` (eq. 42), optionally also steering φ_d
+/// towards `config` (eq. 52); Algorithm 1 with the bounded trust-region method
+/// described in the module documentation.
+///
+/// `phi_d0` is the start of the first equilibrium solve (need not be an equilibrium);
+/// `phi_i0` holds w (kept fixed) and the start values of k_q and σ, which must lie
+/// inside their bounds. The returned report always holds the best state found and why
+/// the loop stopped; `Err` only for unusable inputs ([`RuntimeError::DimensionMismatch`],
+/// [`RuntimeError::InvalidTarget`], [`RuntimeError::InvalidModel`],
+/// [`RuntimeError::OutOfBounds`], [`RuntimeError::InvalidOption`]) and for a start
+/// where the model produces NaN or Φ_d* is singular.
+pub fn regulate<M: GraspModel>(
+    m: &M,
+    phi_d0: &[f64],
+    phi_i0: &[f64],
+    target: &DMatrix<f64>,
+    vary: Vary,
+    config: Option<&ConfigTarget>,
+    opts: &RegulateOptions,
+) -> Result<RegulateReport, RuntimeError>
+where
+    DefaultAllocator: Allocator<M::D>
+        + Allocator<M::I>
+        + Allocator<M::D, M::D>
+        + Allocator<M::D, M::I>
+        + Allocator<M::D, M::U>
+        + Allocator<M::U, M::U>,
+{
+    let pb = setup(m, phi_i0, target, vary, config, opts)?;
+    if phi_d0.len() != pb.dims.n_d() {
+        return Err(RuntimeError::DimensionMismatch {
+            what: "phi_d0",
+            expected: pb.dims.n_d(),
+            found: phi_d0.len(),
+        });
+    }
+    run(&pb, phi_d0, phi_i0)
+}
+
+/// Validates the inputs and builds the problem.
+fn setup<'a, M: GraspModel>(
+    m: &'a M,
+    phi_i0: &[f64],
+    target: &'a DMatrix<f64>,
+    vary: Vary,
+    config: Option<&ConfigTarget>,
+    opts: &'a RegulateOptions,
+) -> Result<Problem<'a, M>, RuntimeError> {
+    let dims = check_model(m)?;
+    let (n_u, n_q, n_s) = (dims.n_u, dims.n_q, dims.n_s);
+    let mismatch = |what, expected: usize, found: usize| {
+        if expected == found {
+            Ok(())
+        } else {
+            Err(RuntimeError::DimensionMismatch {
+                what,
+                expected,
+                found,
+            })
+        }
+    };
+    mismatch("phi_i0", dims.n_i(), phi_i0.len())?;
+    mismatch("target rows", n_u, target.nrows())?;
+    mismatch("target columns", n_u, target.ncols())?;
+    mismatch("kq_min", n_q, m.kq_min().len())?;
+    mismatch("kq_max", n_q, m.kq_max().len())?;
+    mismatch("u_is_angle", n_u, m.u_is_angle().len())?;
+    if let Some(index) = target.iter().position(|x| !x.is_finite()) {
+        return Err(RuntimeError::InvalidTarget {
+            what: "non-finite compliance entry",
+            index,
+        });
+    }
+    if opts.tol.is_nan()
+        || opts.tol < 0.0
+        || opts.initial_radius.is_nan()
+        || opts.initial_radius <= 0.0
+    {
+        return Err(RuntimeError::InvalidOption {
+            what: "RegulateOptions: need tol >= 0 and initial_radius > 0",
+        });
+    }
+
+    // Parameters, bounds, scales.
+    let io = dims.i_offsets();
+    let mut params = Vec::new();
+    let mut lo = Vec::new();
+    let mut hi = Vec::new();
+    let mut scale = Vec::new();
+    if matches!(vary, Vary::Kq | Vary::Both) {
+        for k in 0..n_q {
+            let (a, b) = (m.kq_min()[k], m.kq_max()[k]);
+            if !(a.is_finite() && b.is_finite() && a > 0.0 && a <= b) {
+                return Err(RuntimeError::InvalidModel {
+                    what: "stiffness bounds need 0 < kq_min <= kq_max, finite",
+                    index: k,
+                });
+            }
+            params.push(io[1] + k);
+            lo.push(a);
+            hi.push(b);
+            scale.push(if b > a { b - a } else { b.max(1.0) });
+        }
+    }
+    if matches!(vary, Vary::Sigma | Vary::Both) {
+        let bounds = m.sigma_bounds();
+        if let Some((a, b)) = bounds {
+            mismatch("sigma_min", n_s, a.len())?;
+            mismatch("sigma_max", n_s, b.len())?;
+        }
+        for k in 0..n_s {
+            let (a, b) = bounds.map_or((f64::NEG_INFINITY, f64::INFINITY), |(a, b)| (a[k], b[k]));
+            if a.is_nan() || b.is_nan() || a > b {
+                return Err(RuntimeError::InvalidModel {
+                    what: "synergy bounds need sigma_min <= sigma_max",
+                    index: k,
+                });
+            }
+            params.push(io[2] + k);
+            lo.push(a);
+            hi.push(b);
+            scale.push(1.0);
+        }
+    }
+    for (c, &pk) in params.iter().enumerate() {
+        let v = phi_i0[pk];
+        if !(v >= lo[c] && v <= hi[c]) {
+            return Err(RuntimeError::OutOfBounds {
+                index: pk,
+                value: v,
+                lower: lo[c],
+                upper: hi[c],
+            });
+        }
+    }
+
+    // Weights.
+    let n2 = n_u * n_u;
+    let sqrt_wc: Vec<f64> = match &opts.compliance_weights {
+        Some(w) => {
+            mismatch("compliance_weights", n2, w.len())?;
+            if let Some(index) = w.iter().position(|x| !(x.is_finite() && *x >= 0.0)) {
+                return Err(RuntimeError::InvalidTarget {
+                    what: "compliance weights must be finite and >= 0",
+                    index,
+                });
+            }
+            w.iter().map(|x| x.sqrt()).collect()
+        }
+        None => {
+            let s: Vec<f64> = (0..n_u)
+                .map(|i| {
+                    if m.u_is_angle()[i] {
+                        m.residual_scale()[i]
+                    } else {
+                        1.0
+                    }
+                })
+                .collect();
+            let mut nrm = 0.0;
+            for j in 0..n_u {
+                for i in 0..n_u {
+                    nrm += (s[i] * s[j] * target[(i, j)]).powi(2);
+                }
+            }
+            let nrm = nrm.sqrt();
+            (0..n2).map(|k| s[k % n_u] * s[k / n_u] / nrm).collect()
+        }
+    };
+    let target_norm = (0..n2)
+        .map(|k| (sqrt_wc[k] * target[(k % n_u, k / n_u)]).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    if !(target_norm > 0.0 && target_norm.is_finite()) {
+        return Err(RuntimeError::InvalidTarget {
+            what: "the (weighted) target compliance is zero",
+            index: 0,
+        });
+    }
+    let mut cfg = Vec::new();
+    if let Some(ct) = config {
+        for (e, en) in ct.entries.iter().enumerate() {
+            if en.index >= dims.n_d() {
+                return Err(RuntimeError::InvalidTarget {
+                    what: "configuration index out of range (>= n_d)",
+                    index: e,
+                });
+            }
+            if !(en.desired.is_finite() && en.weight.is_finite() && en.weight >= 0.0) {
+                return Err(RuntimeError::InvalidTarget {
+                    what: "configuration entry needs a finite value and a weight >= 0",
+                    index: e,
+                });
+            }
+            cfg.push((en.index, en.desired, en.weight.sqrt()));
+        }
+    }
+    Ok(Problem {
+        m,
+        dims,
+        params,
+        lo,
+        hi,
+        scale,
+        target,
+        sqrt_wc,
+        target_norm,
+        cfg,
+        opts,
+    })
+}
+
+/// The trust-region loop.
+fn run<M: GraspModel>(
+    pb: &Problem<'_, M>,
+    phi_d0: &[f64],
+    phi_i0: &[f64],
+) -> Result<RegulateReport, RuntimeError>
+where
+    DefaultAllocator: Allocator<M::D>
+        + Allocator<M::I>
+        + Allocator<M::D, M::D>
+        + Allocator<M::D, M::I>
+        + Allocator<M::D, M::U>
+        + Allocator<M::U, M::U>,
+{
+    let m = pb.m;
+    let opts = pb.opts;
+    let (d, i) = (m.dim_d(), m.dim_i());
+    let np = pb.params.len();
+    let mut inner_total = 0;
+    let pd0 = OVector::<f64, M::D>::from_iterator_generic(d, U1, phi_d0.iter().copied());
+    let pi0 = OVector::<f64, M::I>::from_iterator_generic(i, U1, phi_i0.iter().copied());
+    let Some(mut st) = pb.evaluate(pd0.clone(), pi0.clone(), &mut inner_total, true)? else {
+        let mut pd = pd0;
+        // Best state of the failed start: rerun to get the inner loop's best point.
+        let _ = solve_equilibrium(m, &mut pd, &pi0, &opts.inner);
+        let n_u = pb.dims.n_u;
+        return Ok(RegulateReport {
+            stop: OuterStop::InnerFailure,
+            converged: false,
+            outer_iterations: 0,
+            inner_iterations: inner_total,
+            phi_d: DVector::from_column_slice(pd.as_slice()),
+            phi_i: DVector::from_column_slice(pi0.as_slice()),
+            compliance: DMatrix::from_element(n_u, n_u, f64::NAN),
+            compliance_residual: f64::NAN,
+            compliance_residual_raw: f64::NAN,
+            config_residual: f64::NAN,
+            objective: f64::NAN,
+            stationarity: f64::NAN,
+            active_bounds: Vec::new(),
+        });
+    };
+    let mut jac = pb.jacobian(&st)?;
+    let mut radius = opts.initial_radius;
+    let mut outer = 0;
+    let mut failures = 0usize;
+    let mut fixed = vec![false; np];
+    let mut cos_max;
+    let stop = loop {
+        // Gradient, active set and stationarity measure at the current state.
+        let g = jac.tr_mul(&st.r);
+        let rnorm = st.r.norm();
+        cos_max = 0.0_f64;
+        for k in 0..np {
+            let p = st.phi_i[pb.params[k]];
+            let at_lo = p <= pb.lo[k];
+            let at_hi = p >= pb.hi[k];
+            let degenerate = pb.lo[k] == pb.hi[k];
+            fixed[k] = degenerate || (at_lo && g[k] > 0.0) || (at_hi && g[k] < 0.0);
+            if !fixed[k] {
+                let jn = jac.column(k).norm().max(1.0);
+                if rnorm > 0.0 {
+                    cos_max = cos_max.max(g[k].abs() / (jn * rnorm));
+                }
+            }
+        }
+        if pb.converged(&st) {
+            break OuterStop::Converged;
+        }
+        let any_fixed = fixed.iter().any(|&x| x);
+        if cos_max <= opts.gradient_tol {
+            break if any_fixed {
+                OuterStop::StationaryOnBounds
+            } else {
+                OuterStop::Stationary
+            };
+        }
+        if outer >= opts.max_iter {
+            break OuterStop::IterationLimit;
+        }
+        let zn = (0..np)
+            .map(|k| (st.phi_i[pb.params[k]] / pb.scale[k]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        if radius < opts.step_tol * (1.0 + zn) {
+            break if failures > 0 {
+                OuterStop::InnerFailure
+            } else {
+                OuterStop::Stalled
+            };
+        }
+
+        // Subproblem on the free parameters.
+        let free: Vec<usize> = (0..np).filter(|&k| !fixed[k]).collect();
+        let jf = jac.select_columns(free.iter());
+        let s_lm = lm_step(&jf, &st.r, radius);
+        let gf = jf.tr_mul(&st.r);
+        // Candidates in full scaled coordinates: projected LM, truncated LM, truncated
+        // Cauchy.
+        let to_full = |sf: &DVector<f64>| {
+            let mut s = DVector::zeros(np);
+            for (a, &k) in free.iter().enumerate() {
+                s[k] = sf[a];
+            }
+            s
+        };
+        let cur = |k: usize| st.phi_i[pb.params[k]];
+        let project = |s: &DVector<f64>| -> DVector<f64> {
+            DVector::from_fn(np, |k, _| {
+                let p = (cur(k) + pb.scale[k] * s[k]).clamp(pb.lo[k], pb.hi[k]);
+                (p - cur(k)) / pb.scale[k]
+            })
+        };
+        let truncate = |s: &DVector<f64>| -> DVector<f64> {
+            let mut alpha = 1.0_f64;
+            for k in 0..np {
+                let ds = pb.scale[k] * s[k];
+                if ds > 0.0 {
+                    alpha = alpha.min((pb.hi[k] - cur(k)) / ds);
+                } else if ds < 0.0 {
+                    alpha = alpha.min((pb.lo[k] - cur(k)) / ds);
+                }
+            }
+            project(&(s * alpha.max(0.0)))
+        };
+        let s_full = to_full(&s_lm);
+        let gn = gf.norm();
+        let jg = &jf * &gf;
+        let tau = if jg.norm_squared() > 0.0 {
+            (gn * gn / jg.norm_squared()).min(radius / gn)
+        } else {
+            radius / gn
+        };
+        let s_c = to_full(&(-&gf * tau));
+        let mut best: Option<(DVector<f64>, f64)> = None;
+        for cand in [project(&s_full), truncate(&s_full), truncate(&s_c)] {
+            let pr = predicted(&jac, &st.r, &cand);
+            if pr > 0.0 && best.as_ref().is_none_or(|(_, b)| pr > *b) {
+                best = Some((cand, pr));
+            }
+        }
+        outer += 1;
+        let Some((step, pred)) = best else {
+            radius *= 0.25;
+            continue;
+        };
+        let snorm = step.norm();
+
+        // Trial point: exact bounds, predictor δφ_d = −Φ_i δφ_i (eq. 34).
+        let mut pi_t = st.phi_i.clone();
+        for k in 0..np {
+            pi_t[pb.params[k]] = (cur(k) + pb.scale[k] * step[k]).clamp(pb.lo[k], pb.hi[k]);
+        }
+        let dpi = &pi_t - &st.phi_i;
+        let pd_pred = &st.phi_d - &st.t.phi_i * &dpi;
+        let mut trial = pb.evaluate(pd_pred, pi_t.clone(), &mut inner_total, false)?;
+        if trial.is_none() {
+            trial = pb.evaluate(st.phi_d.clone(), pi_t, &mut inner_total, false)?;
+        }
+        let Some(new) = trial else {
+            failures += 1;
+            radius = 0.25 * snorm.min(radius);
+            continue;
+        };
+        failures = 0;
+        let ared = st.obj - new.obj;
+        let ratio = ared / pred;
+        if ratio < 0.25 {
+            radius = 0.25 * snorm.min(radius);
+        } else if ratio > 0.75 && snorm >= 0.99 * radius {
+            radius *= 2.0;
+        }
+        if ratio > 1e-4 {
+            st = new;
+            jac = pb.jacobian(&st)?;
+        }
+    };
+    let (rc, raw, cfg) = pb.measures(&st);
+    let active_bounds = (0..np)
+        .filter(|&k| fixed[k])
+        .map(|k| pb.params[k])
+        .collect();
+    Ok(RegulateReport {
+        stop,
+        converged: stop == OuterStop::Converged,
+        outer_iterations: outer,
+        inner_iterations: inner_total,
+        phi_d: DVector::from_column_slice(st.phi_d.as_slice()),
+        phi_i: DVector::from_column_slice(st.phi_i.as_slice()),
+        compliance: DMatrix::from_fn(pb.dims.n_u, pb.dims.n_u, |r, c| st.c[(r, c)]),
+        compliance_residual: rc,
+        compliance_residual_raw: raw,
+        config_residual: cfg,
+        objective: st.obj,
+        stationarity: cos_max,
+        active_bounds,
+    })
+}
