@@ -25,6 +25,14 @@ pub struct InnerOptions {
     /// Convergence: ‖W_e^{1/2} E‖_∞ ≤ `tolerance` (every row of E within `tolerance`
     /// times its residual scale).
     pub tolerance: f64,
+    /// Also converged when the Newton correction is at the rounding level,
+    /// ‖S_v⁻¹ δφ_d‖_∞ ≤ `step_tolerance · (1 + ‖S_v⁻¹ φ_d‖_∞)`, and
+    /// ‖W_e^{1/2} E‖_∞ ≤ `floor_tolerance`: E cannot be evaluated more accurately than
+    /// its cancellation error (≈ ε · k_c · the hand's size), which can exceed
+    /// `tolerance` for large or stiff hands.
+    pub step_tolerance: f64,
+    /// See `step_tolerance`.
+    pub floor_tolerance: f64,
     /// Initial trust radius, in scaled variables (2-norm of S_v⁻¹ δφ_d).
     pub initial_radius: f64,
     /// Largest trust radius, in scaled variables.
@@ -38,6 +46,8 @@ impl Default for InnerOptions {
         InnerOptions {
             max_iter: 100,
             tolerance: 1e-11,
+            step_tolerance: 1e-14,
+            floor_tolerance: 1e-8,
             initial_radius: 10.0,
             max_radius: 1e4,
             min_radius: 1e-15,
@@ -48,7 +58,8 @@ impl Default for InnerOptions {
 /// Why [`solve_equilibrium`] stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum InnerStop {
-    /// ‖W_e^{1/2} E‖_∞ ≤ tolerance.
+    /// ‖W_e^{1/2} E‖_∞ ≤ tolerance, or the Newton correction is at the rounding level
+    /// (see [`InnerOptions::step_tolerance`]).
     Converged,
     /// `max_iter` steps were taken without converging.
     IterationLimit,
@@ -149,9 +160,6 @@ where
     let mut r_t = OVector::<f64, M::D>::zeros_generic(d, U1);
     let mut iterations = 0;
     loop {
-        if iterations >= opts.max_iter {
-            return Ok(report(false, InnerStop::IterationLimit, iterations, &r));
-        }
         // Gauss-Newton (= Newton) step of the quadratic model (38).
         s_n.copy_from(&r);
         s_n.neg_mut();
@@ -159,6 +167,20 @@ where
             lu.solve_in_place(s_n.as_mut_slice());
             s_n.iter().all(|x| x.is_finite())
         };
+        // Newton correction at the rounding level: as converged as f64 allows.
+        let r_inf = norm_inf(r.as_slice());
+        if newton_ok && r_inf <= opts.floor_tolerance {
+            let xinf = phi_d
+                .iter()
+                .zip(vs)
+                .fold(0.0_f64, |a, (x, s)| a.max((x / s).abs()));
+            if norm_inf(s_n.as_slice()) <= opts.step_tolerance * (1.0 + xinf) {
+                return Ok(report(true, InnerStop::Converged, iterations, &r));
+            }
+        }
+        if iterations >= opts.max_iter {
+            return Ok(report(false, InnerStop::IterationLimit, iterations, &r));
+        }
         // Gradient of the model (40) and the Cauchy point.
         let g = jd.tr_mul(&r);
         let gnorm = norm2(g.as_slice());

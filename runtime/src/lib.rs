@@ -3,7 +3,7 @@
 //!
 //! - [`solve_equilibrium`]: the inner loop, E(φ) = 0 for φ_d with φ_i fixed (eqs. 17,
 //!   37–41).
-//! - [`tangent`] / [`compliance`]: Φ_i = Φ_d*⁻¹ Φ_i* (eq. 33), its blocks (eq. 35) and
+//! - [`tangent()`] / [`compliance`]: Φ_i = Φ_d*⁻¹ Φ_i* (eq. 33), its blocks (eq. 35) and
 //!   C_g = Ω_u (eq. 36).
 //! - `regulate` (feature `std`): the outer loop, moving k_q and/or σ until C_g reaches a
 //!   target (eqs. 42, 52).
@@ -21,6 +21,13 @@ pub mod model;
 #[cfg(feature = "std")]
 pub mod regulate;
 pub mod tangent;
+
+// The toy models of the integration tests, for the unit tests.
+#[cfg(test)]
+extern crate self as graspc_runtime;
+#[cfg(test)]
+#[path = "../tests/common/mod.rs"]
+mod test_models;
 
 pub use equilibrium::{InnerOptions, InnerReport, InnerStop, solve_equilibrium};
 pub use errors::{DominantVariables, RuntimeError};

@@ -51,11 +51,11 @@ pub enum Vary {
 pub struct ConfigEntry {
     /// Index into φ_d = [u, f, τ, q, η].
     pub index: usize,
-    /// Desired value φ_des (in φ_d[index]'s unit).
+    /// Desired value φ_des (in φ_d\[index\]'s unit).
     pub desired: f64,
     /// Diagonal entry of W_φ (eq. 52), ≥ 0, in 1/unit². The compliance term is
     /// normalised (≈ ½ relative error² with the default W_c), so a weight w makes an
-    /// error of 1/√w in φ_d[index] cost as much as a 100 % compliance error.
+    /// error of 1/√w in φ_d\[index\] cost as much as a 100 % compliance error.
     pub weight: f64,
 }
 
@@ -92,7 +92,7 @@ pub struct RegulateOptions {
     pub initial_radius: f64,
     /// Diagonal of W_c over vec(C) (n_u² entries, column-major, ≥ 0). Default: entry
     /// (i, j) weighs (s_i s_j)² / ‖S C_des S‖_F², S = diag(s), with s_i the moment-row
-    /// scale (`residual_scale()[i]`, the model's length scale) for angle coordinates
+    /// scale (`residual_scale()\[i\]`, the model's length scale) for angle coordinates
     /// ([`GraspModel::u_is_angle`]) and 1 for lengths: C entries in comparable units
     /// (mm/N) and a relative objective.
     pub compliance_weights: Option<Vec<f64>>,
@@ -814,4 +814,79 @@ where
         stationarity: cos_max,
         active_bounds,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_models::Toy2Dyn;
+
+    /// The outer loop's Jacobian (scaled, weighted, with the configuration term) against
+    /// central / one-sided differences of re-solved residuals.
+    #[test]
+    fn jacobian_matches_resolved_finite_differences() {
+        let m = Toy2Dyn::default();
+        let mut d0 = vec![0.0; 16];
+        m.initial_phi_d(&mut d0);
+        let target = DMatrix::from_row_slice(2, 2, &[15.0, 0.3, 0.3, 0.2]);
+        let config = ConfigTarget {
+            entries: vec![
+                ConfigEntry {
+                    index: 3,
+                    desired: 0.5,
+                    weight: 0.1,
+                },
+                ConfigEntry {
+                    index: 11,
+                    desired: -0.1,
+                    weight: 2.0,
+                },
+            ],
+        };
+        let mut opts = RegulateOptions::default();
+        opts.inner.tolerance = 1e-13;
+        // Interior point, then a point with k_q[0] on its upper bound and k_q[1] on its
+        // lower one (one-sided stencils).
+        for kq in [[300.0, 250.0, 350.0, 320.0], [400.0, 200.0, 350.0, 320.0]] {
+            let pi0: Vec<f64> = [0.0, 0.0]
+                .iter()
+                .chain(kq.iter())
+                .chain([0.3, -0.2].iter())
+                .copied()
+                .collect();
+            let pb = setup(&m, &pi0, &target, Vary::Both, Some(&config), &opts).unwrap();
+            let mut n = 0;
+            let pd = DVector::from_column_slice(&d0);
+            let pi = DVector::from_column_slice(&pi0);
+            let st = pb.evaluate(pd, pi, &mut n, true).unwrap().unwrap();
+            let jac = pb.jacobian(&st).unwrap();
+            let r_at = |k: usize, delta: f64| {
+                let mut pi = st.phi_i.clone();
+                pi[k] += delta;
+                let mut count = 0;
+                pb.evaluate(st.phi_d.clone(), pi, &mut count, true)
+                    .unwrap()
+                    .unwrap()
+                    .r
+            };
+            for (col, &pk) in pb.params.iter().enumerate() {
+                let sc = pb.scale[col];
+                let dl = 1e-4 * sc;
+                let p = st.phi_i[pk];
+                let fd = if p + dl > pb.hi[col] {
+                    (&st.r * 3.0 - r_at(pk, -dl) * 4.0 + r_at(pk, -2.0 * dl)) / (2.0 * dl)
+                } else if p - dl < pb.lo[col] {
+                    (&st.r * -3.0 + r_at(pk, dl) * 4.0 - r_at(pk, 2.0 * dl)) / (2.0 * dl)
+                } else {
+                    (r_at(pk, dl) - r_at(pk, -dl)) / (2.0 * dl)
+                } * sc;
+                let an = jac.column(col);
+                let err = (an - &fd).norm();
+                assert!(
+                    err <= 1e-6 * fd.norm() + 1e-12,
+                    "φ_i[{pk}] at {kq:?}: {an} vs {fd} ({err})"
+                );
+            }
+        }
+    }
 }

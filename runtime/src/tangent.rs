@@ -297,7 +297,7 @@ pub enum Stencil {
     Backward,
 }
 
-/// dΦ_i/dp · [w columns] rows of u, i.e. −dC_g/dφ_i[k], along the equilibrium manifold
+/// dΦ_i/dp · [w columns] rows of u, i.e. −dC_g/dφ_i\[k\], along the equilibrium manifold
 /// (helper of [`compliance_derivative`]).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn compliance_derivative_factored<M: GraspModel>(
@@ -377,12 +377,12 @@ where
     Ok(OMatrix::from_fn_generic(u, u, |r, c| -rhs[(r, c)]))
 }
 
-/// dC_g/dφ_i[k]: the derivative of the grasp compliance along the equilibrium manifold
-/// when the independent variable φ_i[k] (a k_q or σ entry, or w) moves and φ_d follows
+/// dC_g/dφ_i\[k\]: the derivative of the grasp compliance along the equilibrium manifold
+/// when the independent variable φ_i\[k\] (a k_q or σ entry, or w) moves and φ_d follows
 /// (δφ_d = −Φ_i e_k, eq. 34). With Φ_i = Φ_d*⁻¹ Φ_i* (eq. 33),
-/// dΦ_i/dp = Φ_d*⁻¹ (DΦ_i*[t] − DΦ_d*[t] Φ_i), where the directional derivatives of Φ*
+/// dΦ_i/dp = Φ_d*⁻¹ (DΦ_i*\[t\] − DΦ_d*\[t\] Φ_i), where the directional derivatives of Φ*
 /// along t = (−Φ_i e_k, e_k) are central differences of the model's exact Jacobians
-/// with step `h` (in φ_i[k]'s unit; ≈ 6·10⁻⁶ × its typical magnitude is a good choice).
+/// with step `h` (in φ_i\[k\]'s unit; ≈ 6·10⁻⁶ × its typical magnitude is a good choice).
 /// No re-solve is needed. `t` must be the tangent at (φ_d, φ_i). `stencil` chooses
 /// central differences (points φ ± h t) or one-sided second-order ones (φ, φ ± h t,
 /// φ ± 2h t), e.g. to stay inside the stiffness bounds.

@@ -139,6 +139,20 @@ fn recovers_a_known_stiffness_toy1() {
     assert!((rep.phi_i[1] - 450.0).abs() < 1e-6, "{}", rep.phi_i[1]);
     assert!(rep.compliance_residual <= 1e-10);
     assert!(rep.outer_iterations < 30, "{rep:?}");
+    // The same with Dyn dimensions.
+    let rep_dyn = regulate(
+        &m,
+        &[0.0; 5],
+        &[0.0, 300.0, 0.2],
+        &target,
+        Vary::Kq,
+        None,
+        &RegulateOptions::default(),
+    )
+    .unwrap();
+    assert!(rep_dyn.converged);
+    assert_eq!(rep_dyn.outer_iterations, rep.outer_iterations);
+    assert!((rep_dyn.phi_i[1] - rep.phi_i[1]).abs() < 1e-9);
 }
 
 #[test]

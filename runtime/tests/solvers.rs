@@ -153,6 +153,31 @@ fn inner_reports_non_convergence() {
 }
 
 #[test]
+fn inner_converges_at_the_rounding_floor() {
+    // A zero tolerance cannot be met in floating point: the solve still converges once
+    // the Newton correction is at the rounding level, instead of stalling.
+    let m = Toy2::default();
+    let (mut d, i) = toy2_start(&m, [0.3, -0.2]);
+    let opts = InnerOptions {
+        tolerance: 0.0,
+        ..Default::default()
+    };
+    let rep = solve_equilibrium(&m, &mut d, &i, &opts).unwrap();
+    assert!(rep.converged && rep.stop == InnerStop::Converged, "{rep:?}");
+    assert!(rep.residual_norm < 1e-12, "{rep:?}");
+    // Without the floor criterion it is reported as not converged.
+    let (mut d, i) = toy2_start(&m, [0.3, -0.2]);
+    let opts = InnerOptions {
+        tolerance: 0.0,
+        step_tolerance: 0.0,
+        ..Default::default()
+    };
+    let rep = solve_equilibrium(&m, &mut d, &i, &opts).unwrap();
+    assert!(!rep.converged, "{rep:?}");
+    assert!(rep.residual_norm < 1e-12, "{rep:?}");
+}
+
+#[test]
 fn inner_errors() {
     // NaN produced by the model.
     let mut m = Toy1::<nalgebra::Const<5>, nalgebra::Const<3>, nalgebra::Const<1>>::new();
