@@ -95,6 +95,12 @@ pub struct RegulateOptions {
     /// scale (`residual_scale()\[i\]`, the model's length scale) for angle coordinates
     /// ([`GraspModel::u_is_angle`]) and 1 for lengths: C entries in comparable units
     /// (mm/N) and a relative objective.
+    ///
+    /// The paper's Sec. VI results correspond to W_c = I on the raw entries
+    /// (`Some(vec![1.0; n_u * n_u])`): on the 2-RRR gripper that reproduces (47) (k_q on
+    /// the bounds [200, 200, 400, 200, 200, 400]) and (48), whereas the default weights,
+    /// which count C_θθ in mm/N (×L²), give a different — in that metric better —
+    /// compromise for unreachable targets. Reachable targets give the same answer.
     pub compliance_weights: Option<Vec<f64>>,
     /// Options of the inner loop at every trial point.
     pub inner: InnerOptions,
@@ -787,7 +793,7 @@ where
         if ratio < 0.25 {
             radius = 0.25 * snorm.min(radius);
         } else if ratio > 0.75 && snorm >= 0.99 * radius {
-            radius *= 2.0;
+            radius = (2.0 * radius).min(1e6);
         }
         if ratio > 1e-4 {
             st = new;
