@@ -4,7 +4,13 @@
 //! ([`graspc_runtime`]) and the models compiled in by `build.rs` ([`compiled`]).
 #![deny(missing_docs)]
 
+#[macro_use]
 pub mod compiled;
+pub mod api;
+pub mod errors;
+pub mod paper;
+pub mod regulation;
+pub mod report;
 pub mod interpreted;
 
 pub use interpreted::InterpretedModel;

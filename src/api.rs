@@ -1,0 +1,451 @@
+//! The operations behind the CLI, generic over any [`GraspModel`], with serde-ready
+//! results: solve an equilibrium and its compliance, evaluate a state, regulate.
+
+use std::path::{Path, PathBuf};
+
+use graspc_runtime::{Dims, GraspModel, InnerOptions, InnerReport, RuntimeError};
+use nalgebra::allocator::Allocator;
+use nalgebra::{DMatrix, DefaultAllocator, OVector};
+use serde::{Deserialize, Serialize};
+
+use crate::errors::Error;
+
+/// Which implementation evaluated the model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Evaluation {
+    /// The generated code compiled into this binary.
+    Compiled,
+    /// The codegen interpreter (the model directory was not compiled in, or changed
+    /// since it was).
+    Interpreted,
+}
+
+/// A grasp state, in the units of `docs/model-format.md`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct State {
+    /// Object pose.
+    pub u: Vec<f64>,
+    /// Contact forces.
+    pub f: Vec<f64>,
+    /// Joint torques.
+    pub tau: Vec<f64>,
+    /// Joint displacements relative to q0.
+    pub q: Vec<f64>,
+    /// Synergy forces.
+    pub eta: Vec<f64>,
+    /// External generalized force on the object.
+    pub w: Vec<f64>,
+    /// Joint stiffness.
+    pub kq: Vec<f64>,
+    /// Synergy references relative to q0.
+    pub sigma: Vec<f64>,
+}
+
+impl State {
+    /// Split φ_d and φ_i into named parts.
+    pub fn from_phi(d: &Dims, phi_d: &[f64], phi_i: &[f64]) -> State {
+        let [u, f, t, q, e] = d.d_offsets();
+        let [w, k, s] = d.i_offsets();
+        State {
+            u: phi_d[u..f].to_vec(),
+            f: phi_d[f..t].to_vec(),
+            tau: phi_d[t..q].to_vec(),
+            q: phi_d[q..e].to_vec(),
+            eta: phi_d[e..].to_vec(),
+            w: phi_i[w..k].to_vec(),
+            kq: phi_i[k..s].to_vec(),
+            sigma: phi_i[s..].to_vec(),
+        }
+    }
+
+    /// Join into φ_d and φ_i, checking every size and that every value is finite.
+    pub fn to_phi(&self, d: &Dims) -> Result<(Vec<f64>, Vec<f64>), String> {
+        let parts: [(&str, &Vec<f64>, usize); 8] = [
+            ("u", &self.u, d.n_u),
+            ("f", &self.f, d.n_c),
+            ("tau", &self.tau, d.n_q),
+            ("q", &self.q, d.n_q),
+            ("eta", &self.eta, d.n_s),
+            ("w", &self.w, d.n_u),
+            ("kq", &self.kq, d.n_q),
+            ("sigma", &self.sigma, d.n_s),
+        ];
+        let mut phi_d = Vec::with_capacity(d.n_d());
+        let mut phi_i = Vec::with_capacity(d.n_i());
+        for (k, (name, v, n)) in parts.iter().enumerate() {
+            if v.len() != *n {
+                return Err(format!("field `{name}` has {} values, expected {n}", v.len()));
+            }
+            if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+                return Err(format!("field `{name}[{i}]` is not finite"));
+            }
+            if k < 5 {
+                phi_d.extend_from_slice(v);
+            } else {
+                phi_i.extend_from_slice(v);
+            }
+        }
+        Ok((phi_d, phi_i))
+    }
+}
+
+/// Nested rows of a matrix.
+pub fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows()).map(|r| m.row(r).iter().copied().collect()).collect()
+}
+
+/// Result of `compliance`: the equilibrium reached and its compliance.
+#[derive(Debug, Clone, Serialize)]
+pub struct SolveOutput {
+    /// Model name.
+    pub model: String,
+    /// Which implementation ran.
+    pub evaluation: Evaluation,
+    /// Whether the equilibrium solve converged.
+    pub converged: bool,
+    /// Why the solve stopped.
+    pub stop_reason: String,
+    /// The state.
+    pub state: State,
+    /// C_g (eq. 36), nested rows, n_u × n_u.
+    pub compliance: Vec<Vec<f64>>,
+    /// ‖E‖_∞ at the state, in the rows' own units.
+    pub equilibrium_residual: f64,
+    /// ‖W_e^{1/2} E‖_∞ (rows divided by their scale).
+    pub scaled_residual: f64,
+    /// Inner trust-region iterations.
+    pub inner_iterations: usize,
+    /// Estimated reciprocal condition number of the scaled Φ_d*.
+    pub rcond: f64,
+    /// max |C − Cᵀ| / max |C|: symmetric at every equilibrium.
+    pub asymmetry: f64,
+}
+
+/// Independent variables for `compliance`; `None` keeps the model's initial value.
+#[derive(Debug, Clone, Default)]
+pub struct Inputs {
+    /// k_q: one value for every joint, or one per joint.
+    pub kq: Option<Vec<f64>>,
+    /// σ, one per synergy.
+    pub sigma: Option<Vec<f64>>,
+    /// w, n_u values.
+    pub w: Option<Vec<f64>>,
+}
+
+fn check_values(option: &str, v: &[f64], n: usize, allow_one: bool) -> Result<Vec<f64>, Error> {
+    if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+        return Err(Error::Usage {
+            option: option.into(),
+            message: format!("value {} (entry {i}) is not finite", v[i]),
+        });
+    }
+    if allow_one && v.len() == 1 {
+        return Ok(vec![v[0]; n]);
+    }
+    if v.len() != n {
+        return Err(Error::Usage {
+            option: option.into(),
+            message: format!(
+                "expected {n} values{}, found {}",
+                if allow_one { " (or one for all)" } else { "" },
+                v.len()
+            ),
+        });
+    }
+    Ok(v.to_vec())
+}
+
+/// The model's initial φ_i with the given overrides (validated: sizes, finiteness,
+/// k_q > 0).
+pub fn initial_phi_i<M: GraspModel>(m: &M, inputs: &Inputs) -> Result<Vec<f64>, Error> {
+    let d = m.dims();
+    let [w0, k0, s0] = d.i_offsets();
+    let mut phi_i = vec![0.0; d.n_i()];
+    phi_i[k0..s0].copy_from_slice(m.kq0());
+    if let Some(kq) = &inputs.kq {
+        let kq = check_values("--kq", kq, d.n_q, true)?;
+        if let Some(i) = kq.iter().position(|&k| k <= 0.0) {
+            return Err(Error::Usage {
+                option: "--kq".into(),
+                message: format!("joint stiffness must be positive, entry {i} is {}", kq[i]),
+            });
+        }
+        phi_i[k0..s0].copy_from_slice(&kq);
+    }
+    if let Some(s) = &inputs.sigma {
+        let s = check_values("--sigma", s, d.n_s, false)?;
+        phi_i[s0..].copy_from_slice(&s);
+    }
+    if let Some(w) = &inputs.w {
+        let w = check_values("--w", w, d.n_u, false)?;
+        phi_i[w0..k0].copy_from_slice(&w);
+    }
+    Ok(phi_i)
+}
+
+fn stop_name(r: &InnerReport) -> String {
+    match r.stop {
+        graspc_runtime::InnerStop::Converged => "converged".into(),
+        graspc_runtime::InnerStop::IterationLimit => "iteration_limit".into(),
+        graspc_runtime::InnerStop::Stalled => "stalled".into(),
+        #[allow(unreachable_patterns)]
+        _ => format!("{:?}", r.stop).to_lowercase(),
+    }
+}
+
+/// ‖E‖_∞ per row group, for messages.
+pub fn residual_groups<M: GraspModel>(m: &M, phi_d: &[f64], phi_i: &[f64]) -> String {
+    let d = m.dims();
+    let mut r = vec![0.0; d.n_d()];
+    m.residual(phi_d, phi_i, &mut r);
+    let o = d.row_offsets();
+    let names = ["w + G f", "τ − Jᵀf", "f − K_c p", "τ − K_q(Sσ − q)", "η − Sᵀτ"];
+    (0..5)
+        .map(|g| {
+            let end = if g == 4 { d.n_d() } else { o[g + 1] };
+            let v = r[o[g]..end].iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+            format!("{} {:.3e}", names[g], v)
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// C_g from a solved state, with the condition estimate.
+pub fn compliance_at<M: GraspModel>(
+    m: &M,
+    phi_d: &OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+) -> Result<(DMatrix<f64>, f64), RuntimeError>
+where
+    DefaultAllocator: Allocator<M::D>
+        + Allocator<M::I>
+        + Allocator<M::D, M::D>
+        + Allocator<M::D, M::I>
+        + Allocator<M::U, M::U>,
+{
+    let t = graspc_runtime::tangent(m, phi_d, phi_i)?;
+    let c = graspc_runtime::compliance(m, &t);
+    let n = m.dims().n_u;
+    Ok((DMatrix::from_fn(n, n, |r, k| c[(r, k)]), t.rcond))
+}
+
+/// max |C − Cᵀ| / max |C|.
+pub fn asymmetry(c: &DMatrix<f64>) -> f64 {
+    let scale = c.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    let d = (c - c.transpose()).iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    if scale > 0.0 { d / scale } else { 0.0 }
+}
+
+/// Solve the equilibrium from the model's initial state for the given independent
+/// variables and compute C_g (the `compliance` command).
+pub fn compliance<M: GraspModel>(m: &M, evaluation: Evaluation, inputs: &Inputs) -> Result<SolveOutput, Error>
+where
+    DefaultAllocator: Allocator<M::D>
+        + Allocator<M::I>
+        + Allocator<M::D, M::D>
+        + Allocator<M::D, M::I>
+        + Allocator<M::U, M::U>,
+{
+    let d = m.dims();
+    let phi_i_v = initial_phi_i(m, inputs)?;
+    let mut phi_d = OVector::<f64, M::D>::zeros_generic(m.dim_d(), nalgebra::U1);
+    m.initial_phi_d(phi_d.as_mut_slice());
+    let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &phi_i_v);
+    let rep = graspc_runtime::solve_equilibrium(m, &mut phi_d, &phi_i, &InnerOptions::default())?;
+    if !rep.converged {
+        return Err(Error::NoEquilibrium {
+            reason: stop_name(&rep),
+            groups: residual_groups(m, phi_d.as_slice(), phi_i.as_slice()),
+        });
+    }
+    let (c, rcond) = compliance_at(m, &phi_d, &phi_i)?;
+    Ok(SolveOutput {
+        model: m.name().to_string(),
+        evaluation,
+        converged: rep.converged,
+        stop_reason: stop_name(&rep),
+        state: State::from_phi(&d, phi_d.as_slice(), phi_i.as_slice()),
+        asymmetry: asymmetry(&c),
+        compliance: rows(&c),
+        equilibrium_residual: rep.raw_residual_inf,
+        scaled_residual: rep.residual_norm,
+        inner_iterations: rep.iterations,
+        rcond,
+    })
+}
+
+/// Result of `eval`.
+#[derive(Debug, Clone, Serialize)]
+pub struct EvalOutput {
+    /// Model name.
+    pub model: String,
+    /// Which implementation ran.
+    pub evaluation: Evaluation,
+    /// E(φ), rows in DESIGN.md's order.
+    pub residual: Vec<f64>,
+    /// Φ_d*, dense rows.
+    pub phi_d: Vec<Vec<f64>>,
+    /// Φ_i*, dense rows.
+    pub phi_i: Vec<Vec<f64>>,
+    /// C_g = −(Φ_d*⁻¹ Φ_i*)[u, w] at this state (meaningful at an equilibrium).
+    pub compliance: Vec<Vec<f64>>,
+    /// Estimated reciprocal condition number of the scaled Φ_d*.
+    pub rcond: f64,
+    /// ‖E‖_∞.
+    pub equilibrium_residual: f64,
+}
+
+/// Read a state file (JSON with the fields of [`State`]).
+pub fn read_state(file: &Path) -> Result<State, Error> {
+    let text = std::fs::read_to_string(file).map_err(|e| Error::InputFile {
+        file: file.to_path_buf(),
+        message: format!("cannot read: {e}"),
+    })?;
+    // accept a bare state or a solve output with a `state` field
+    let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| Error::InputFile {
+        file: file.to_path_buf(),
+        message: format!("invalid JSON at line {}, column {}: {e}", e.line(), e.column()),
+    })?;
+    let v = match v.get("state") {
+        Some(s) => s.clone(),
+        None => v,
+    };
+    serde_json::from_value(v).map_err(|e| Error::InputFile {
+        file: file.to_path_buf(),
+        message: format!("not a state: {e}"),
+    })
+}
+
+/// Evaluate E, Φ* and C_g at a state (the `eval` command), no solve.
+pub fn eval<M: GraspModel>(m: &M, evaluation: Evaluation, state: &State, file: &Path) -> Result<EvalOutput, Error>
+where
+    DefaultAllocator: Allocator<M::D>
+        + Allocator<M::I>
+        + Allocator<M::D, M::D>
+        + Allocator<M::D, M::I>
+        + Allocator<M::U, M::U>,
+{
+    let d = m.dims();
+    let (pd, pi) = state.to_phi(&d).map_err(|message| Error::InputFile {
+        file: file.to_path_buf(),
+        message,
+    })?;
+    let mut r = vec![0.0; d.n_d()];
+    m.residual(&pd, &pi, &mut r);
+    let mut jd = vec![0.0; d.n_d() * d.n_d()];
+    let mut ji = vec![0.0; d.n_d() * d.n_i()];
+    m.jacobians(&pd, &pi, &mut jd, &mut ji);
+    for (what, v) in [("residual", &r), ("phi_d", &jd), ("phi_i", &ji)] {
+        if let Some(index) = v.iter().position(|x| !x.is_finite()) {
+            return Err(Error::Numerical(RuntimeError::NonFinite { what, index }));
+        }
+    }
+    let phi_d = OVector::<f64, M::D>::from_column_slice_generic(m.dim_d(), nalgebra::U1, &pd);
+    let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &pi);
+    let (c, rcond) = compliance_at(m, &phi_d, &phi_i)?;
+    let jd = DMatrix::from_column_slice(d.n_d(), d.n_d(), &jd);
+    let ji = DMatrix::from_column_slice(d.n_d(), d.n_i(), &ji);
+    Ok(EvalOutput {
+        model: m.name().to_string(),
+        evaluation,
+        equilibrium_residual: r.iter().fold(0.0_f64, |a, x| a.max(x.abs())),
+        residual: r,
+        phi_d: rows(&jd),
+        phi_i: rows(&ji),
+        compliance: rows(&c),
+        rcond,
+    })
+}
+
+/// A model given on the command line: a directory or a compiled-in name.
+#[derive(Debug, Clone)]
+pub struct ModelSpec {
+    /// The model's name.
+    pub name: String,
+    /// Its directory, when one exists.
+    pub dir: Option<PathBuf>,
+}
+
+impl ModelSpec {
+    /// Resolve `arg`: a directory containing `model.toml`, else a compiled-in name (whose
+    /// directory `models/<name>` is used when present).
+    pub fn resolve(arg: &str) -> Result<ModelSpec, Error> {
+        let p = Path::new(arg);
+        if p.join("model.toml").is_file() {
+            let name = p
+                .canonicalize()
+                .ok()
+                .and_then(|c| c.file_name().and_then(|n| n.to_str()).map(str::to_string))
+                .unwrap_or_else(|| arg.to_string());
+            return Ok(ModelSpec {
+                name,
+                dir: Some(p.to_path_buf()),
+            });
+        }
+        if crate::compiled::MODELS.contains(&arg) {
+            return Ok(ModelSpec {
+                name: arg.to_string(),
+                dir: None,
+            });
+        }
+        Err(Error::UnknownModel {
+            name: arg.to_string(),
+            known: crate::compiled::MODELS.iter().map(|s| s.to_string()).collect(),
+        })
+    }
+
+    /// Whether the compiled-in code is the code this model would generate now (a
+    /// directory whose files changed since the build runs in the interpreter).
+    pub fn compiled_is_current(&self) -> Result<bool, Error> {
+        let Some(src) = crate::compiled::SOURCES.iter().find(|(n, _)| *n == self.name).map(|(_, s)| *s) else {
+            return Ok(false);
+        };
+        match &self.dir {
+            None => Ok(true),
+            Some(dir) => Ok(graspc_codegen::generate(dir)? == src),
+        }
+    }
+}
+
+/// Something to run on a model, whatever its implementation.
+pub trait Job {
+    /// The result.
+    type Output;
+    /// Run on model `m`.
+    fn run<M: GraspModel>(self, m: &M, evaluation: Evaluation) -> Self::Output
+    where
+        DefaultAllocator: Allocator<M::D>
+            + Allocator<M::I>
+            + Allocator<M::D, M::D>
+            + Allocator<M::D, M::I>
+            + Allocator<M::U, M::U>
+            + Allocator<M::D, M::U>
+            + Allocator<M::U>;
+}
+
+/// Run `job` on the model named by `arg`: the compiled code when it is current, the
+/// interpreter otherwise.
+pub fn with_model<J: Job>(arg: &str, job: J) -> Result<J::Output, Error> {
+    let spec = ModelSpec::resolve(arg)?;
+    if spec.compiled_is_current()? {
+        let name = spec.name.as_str();
+        let out: Option<J::Output> = with_compiled_model!(name, |m| job.run(&m, Evaluation::Compiled));
+        if let Some(o) = out {
+            return Ok(o);
+        }
+        return Err(Error::UnknownModel {
+            name: spec.name.clone(),
+            known: crate::compiled::MODELS.iter().map(|s| s.to_string()).collect(),
+        });
+    }
+    let Some(dir) = spec.dir else {
+        return Err(Error::UnknownModel {
+            name: spec.name,
+            known: crate::compiled::MODELS.iter().map(|s| s.to_string()).collect(),
+        });
+    };
+    let m = crate::InterpretedModel::load(&dir)?;
+    Ok(job.run(&m, Evaluation::Interpreted))
+}

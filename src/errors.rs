@@ -1,0 +1,72 @@
+//! The facade's error type: everything the CLI can report, each with its exit status.
+
+use std::path::PathBuf;
+
+use graspc_codegen::{CodegenError, ModelError};
+use graspc_runtime::RuntimeError;
+
+/// Exit status for bad usage, bad model files and bad input files.
+pub const EXIT_INPUT: i32 = 2;
+/// Exit status for numerical failure: no valid answer (singular grasp, no equilibrium,
+/// a solver that did not converge).
+pub const EXIT_NUMERICAL: i32 = 3;
+/// Exit status of `regulate` when the target is not reachable: the answer is the best
+/// reachable compliance (a local minimum, possibly on the bounds), not the target.
+pub const EXIT_UNREACHED: i32 = 4;
+
+/// An error of the graspc library or CLI.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// The model directory or its files are invalid.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// Code generation failed.
+    #[error(transparent)]
+    Codegen(#[from] CodegenError),
+    /// No compiled-in model and no model directory of that name.
+    #[error("unknown model `{name}`: not a directory with a model.toml and not a compiled-in model ({})", known.join(", "))]
+    UnknownModel {
+        /// What was given.
+        name: String,
+        /// The compiled-in models.
+        known: Vec<String>,
+    },
+    /// A command-line value is invalid.
+    #[error("{option}: {message}")]
+    Usage {
+        /// The option (`--kq`, `--target`, ...).
+        option: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// An input file (state, target, configuration target) is invalid.
+    #[error("{}: {message}", file.display())]
+    InputFile {
+        /// The file.
+        file: PathBuf,
+        /// What is wrong (field, expected vs found).
+        message: String,
+    },
+    /// The solvers failed (singular Φ_d*, non-finite values, ...).
+    #[error("numerical failure: {0}")]
+    Numerical(#[from] RuntimeError),
+    /// The equilibrium solve did not converge.
+    #[error("the equilibrium solve did not converge ({reason}); residual per row group: {groups}")]
+    NoEquilibrium {
+        /// The solver's stop reason.
+        reason: String,
+        /// ‖E‖_∞ per row group, in the rows' units.
+        groups: String,
+    },
+}
+
+impl Error {
+    /// The process exit status for this error.
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            Error::Numerical(_) | Error::NoEquilibrium { .. } => EXIT_NUMERICAL,
+            _ => EXIT_INPUT,
+        }
+    }
+}

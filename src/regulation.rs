@@ -1,0 +1,368 @@
+//! The `regulate` command: Algorithm 1 from the model's initial state.
+
+use std::path::{Path, PathBuf};
+
+use graspc_runtime::GraspModel;
+use graspc_runtime::regulate::{ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, RegulateReport, Vary};
+use nalgebra::allocator::Allocator;
+use nalgebra::{DMatrix, DefaultAllocator};
+use serde::Serialize;
+
+use crate::api::{self, Evaluation, Inputs, State};
+use crate::errors::{EXIT_NUMERICAL, EXIT_UNREACHED, Error};
+
+/// Result of `regulate`.
+#[derive(Debug, Clone, Serialize)]
+pub struct RegulateOutput {
+    /// Model name.
+    pub model: String,
+    /// Which implementation ran.
+    pub evaluation: Evaluation,
+    /// Whether the target was reached.
+    pub converged: bool,
+    /// converged, stationary_on_bounds, stationary, iteration_limit, inner_failure, stalled.
+    pub stop_reason: String,
+    /// The final (best) state.
+    pub state: State,
+    /// C_g at the final state.
+    pub compliance: Vec<Vec<f64>>,
+    /// The target.
+    pub target: Vec<Vec<f64>>,
+    /// ‖C_des − C_g‖_F / ‖C_des‖_F.
+    pub compliance_residual: f64,
+    /// Configuration residual of eq. (52) (0 without a configuration target).
+    pub config_residual: f64,
+    /// ‖E‖_∞ at the final state.
+    pub equilibrium_residual: f64,
+    /// Outer iterations.
+    pub outer_iterations: usize,
+    /// Inner iterations, all equilibrium solves together.
+    pub inner_iterations: usize,
+    /// Regulated variables that ended on a bound (names like `kq[2]`).
+    pub active_bounds: Vec<String>,
+}
+
+/// Stop reason as a snake-case word.
+pub fn stop_name(s: OuterStop) -> String {
+    match s {
+        OuterStop::Converged => "converged",
+        OuterStop::StationaryOnBounds => "stationary_on_bounds",
+        OuterStop::Stationary => "stationary",
+        OuterStop::IterationLimit => "iteration_limit",
+        OuterStop::InnerFailure => "inner_failure",
+        OuterStop::Stalled => "stalled",
+        #[allow(unreachable_patterns)]
+        _ => "other",
+    }
+    .to_string()
+}
+
+/// Parse `--vary`.
+pub fn parse_vary(s: &str) -> Result<Vary, Error> {
+    let mut parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    parts.sort_unstable();
+    parts.dedup();
+    match parts.as_slice() {
+        ["kq"] => Ok(Vary::Kq),
+        ["sigma"] => Ok(Vary::Sigma),
+        ["kq", "sigma"] => Ok(Vary::Both),
+        _ => Err(Error::Usage {
+            option: "--vary".into(),
+            message: format!("`{s}` is not one of kq, sigma, kq,sigma"),
+        }),
+    }
+}
+
+/// Parse a target: a JSON file with nested rows, or the flattening
+/// C11,..,Cnn, C12,..,C1n, C23,.. (diagonal first, then the upper triangle by rows).
+pub fn parse_target(arg: &str, n: usize) -> Result<DMatrix<f64>, Error> {
+    let p = Path::new(arg);
+    if p.is_file() {
+        let text = std::fs::read_to_string(p).map_err(|e| Error::InputFile {
+            file: p.to_path_buf(),
+            message: format!("cannot read: {e}"),
+        })?;
+        let rows: Vec<Vec<f64>> = serde_json::from_str(&text).map_err(|e| Error::InputFile {
+            file: p.to_path_buf(),
+            message: format!("expected the target matrix as nested rows of numbers: {e}"),
+        })?;
+        if rows.len() != n || rows.iter().any(|r| r.len() != n) {
+            return Err(Error::InputFile {
+                file: p.to_path_buf(),
+                message: format!("the target must be {n}×{n} (n_u = {n})"),
+            });
+        }
+        let m = DMatrix::from_fn(n, n, |r, c| rows[r][c]);
+        if m.iter().any(|x| !x.is_finite()) {
+            return Err(Error::InputFile {
+                file: p.to_path_buf(),
+                message: "the target has non-finite entries".into(),
+            });
+        }
+        return Ok(m);
+    }
+    let vals: Result<Vec<f64>, _> = arg.split(',').map(|s| s.trim().parse::<f64>()).collect();
+    let vals = vals.map_err(|e| Error::Usage {
+        option: "--target".into(),
+        message: format!("`{arg}` is neither a file nor a comma list of numbers ({e})"),
+    })?;
+    let need = n * (n + 1) / 2;
+    if vals.len() != need {
+        return Err(Error::Usage {
+            option: "--target".into(),
+            message: format!(
+                "expected {need} values (diagonal, then upper triangle by rows) for n_u = {n}, found {}",
+                vals.len()
+            ),
+        });
+    }
+    if let Some(i) = vals.iter().position(|x| !x.is_finite()) {
+        return Err(Error::Usage {
+            option: "--target".into(),
+            message: format!("value {i} is not finite"),
+        });
+    }
+    let mut m = DMatrix::zeros(n, n);
+    for i in 0..n {
+        m[(i, i)] = vals[i];
+    }
+    let mut k = n;
+    for i in 0..n {
+        for j in i + 1..n {
+            m[(i, j)] = vals[k];
+            m[(j, i)] = vals[k];
+            k += 1;
+        }
+    }
+    Ok(m)
+}
+
+/// Check that a target is symmetric positive definite (a compliance must be).
+pub fn check_target(m: &DMatrix<f64>) -> Result<(), String> {
+    let scale = m.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    if scale == 0.0 {
+        return Err("the target is zero".into());
+    }
+    let asym = (m - m.transpose()).iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    if asym > 1e-9 * scale {
+        return Err(format!("the target is not symmetric (max |C − Cᵀ| = {asym:e}); a compliance always is"));
+    }
+    if nalgebra::Cholesky::new(m.clone()).is_none() {
+        return Err("the target is not positive definite; a stable grasp's compliance always is".into());
+    }
+    Ok(())
+}
+
+/// Read a configuration target (eq. 52): JSON with optional arrays `u, f, tau, q, eta`
+/// (desired values; `null` entries are free) and an optional `weight` (default 1),
+/// applied to each entry divided by its variable scale squared.
+pub fn read_config_target<M: GraspModel>(m: &M, file: &Path) -> Result<ConfigTarget, Error> {
+    let bad = |message: String| Error::InputFile {
+        file: file.to_path_buf(),
+        message,
+    };
+    let text = std::fs::read_to_string(file).map_err(|e| bad(format!("cannot read: {e}")))?;
+    let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| bad(format!("invalid JSON: {e}")))?;
+    let obj = v.as_object().ok_or_else(|| bad("expected a JSON object".into()))?;
+    let d = m.dims();
+    let off = d.d_offsets();
+    let sizes = [d.n_u, d.n_c, d.n_q, d.n_q, d.n_s];
+    let weight = match obj.get("weight") {
+        None => 1.0,
+        Some(w) => w
+            .as_f64()
+            .filter(|w| w.is_finite() && *w > 0.0)
+            .ok_or_else(|| bad("`weight` must be a positive number".into()))?,
+    };
+    let mut entries = Vec::new();
+    for key in obj.keys() {
+        if !["u", "f", "tau", "q", "eta", "weight"].contains(&key.as_str()) {
+            return Err(bad(format!("unknown field `{key}` (use u, f, tau, q, eta, weight)")));
+        }
+    }
+    for (g, key) in ["u", "f", "tau", "q", "eta"].iter().enumerate() {
+        let Some(arr) = obj.get(*key) else { continue };
+        let arr = arr.as_array().ok_or_else(|| bad(format!("`{key}` must be an array")))?;
+        if arr.len() != sizes[g] {
+            return Err(bad(format!("`{key}` has {} values, expected {}", arr.len(), sizes[g])));
+        }
+        for (i, x) in arr.iter().enumerate() {
+            if x.is_null() {
+                continue;
+            }
+            let val = x
+                .as_f64()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| bad(format!("`{key}[{i}]` must be a finite number or null")))?;
+            let index = off[g] + i;
+            let s = m.variable_scale()[index];
+            entries.push(ConfigEntry {
+                index,
+                desired: val,
+                weight: weight / (s * s),
+            });
+        }
+    }
+    if entries.is_empty() {
+        return Err(bad("the configuration target names no value".into()));
+    }
+    Ok(ConfigTarget { entries })
+}
+
+/// Regulate from the model's initial state (solved for the start stiffness first).
+#[allow(clippy::too_many_arguments)]
+pub fn regulate<M: GraspModel>(
+    m: &M,
+    evaluation: Evaluation,
+    target: &DMatrix<f64>,
+    vary: Vary,
+    start: &Inputs,
+    config: Option<&ConfigTarget>,
+    opts: &RegulateOptions,
+) -> Result<(RegulateOutput, RegulateReport), Error>
+where
+    DefaultAllocator: Allocator<M::D>
+        + Allocator<M::I>
+        + Allocator<M::D, M::D>
+        + Allocator<M::D, M::I>
+        + Allocator<M::D, M::U>
+        + Allocator<M::U, M::U>,
+{
+    let d = m.dims();
+    let phi_i0 = api::initial_phi_i(m, start)?;
+    let mut phi_d0 = vec![0.0; d.n_d()];
+    m.initial_phi_d(&mut phi_d0);
+    let rep = graspc_runtime::regulate::regulate(m, &phi_d0, &phi_i0, target, vary, config, opts)?;
+    let names = ["w", "kq", "sigma"];
+    let off = d.i_offsets();
+    let active = rep
+        .active_bounds
+        .iter()
+        .map(|&i| {
+            let g = if i >= off[2] { 2 } else if i >= off[1] { 1 } else { 0 };
+            format!("{}[{}]", names[g], i - off[g])
+        })
+        .collect();
+    let mut r = vec![0.0; d.n_d()];
+    m.residual(rep.phi_d.as_slice(), rep.phi_i.as_slice(), &mut r);
+    let out = RegulateOutput {
+        model: m.name().to_string(),
+        evaluation,
+        converged: rep.converged,
+        stop_reason: stop_name(rep.stop),
+        state: State::from_phi(&d, rep.phi_d.as_slice(), rep.phi_i.as_slice()),
+        compliance: api::rows(&rep.compliance),
+        target: api::rows(target),
+        compliance_residual: rep.compliance_residual,
+        config_residual: rep.config_residual,
+        equilibrium_residual: r.iter().fold(0.0_f64, |a, x| a.max(x.abs())),
+        outer_iterations: rep.outer_iterations,
+        inner_iterations: rep.inner_iterations,
+        active_bounds: active,
+    };
+    Ok((out, rep))
+}
+
+struct RegulateJob {
+    target: String,
+    vary: Vary,
+    start: Inputs,
+    config: Option<PathBuf>,
+    force: bool,
+}
+
+impl api::Job for RegulateJob {
+    type Output = Result<RegulateOutput, Error>;
+    fn run<M: GraspModel>(self, m: &M, ev: Evaluation) -> Self::Output
+    where
+        DefaultAllocator: Allocator<M::D>
+            + Allocator<M::I>
+            + Allocator<M::D, M::D>
+            + Allocator<M::D, M::I>
+            + Allocator<M::U, M::U>
+            + Allocator<M::D, M::U>
+            + Allocator<M::U>,
+    {
+        let n = m.dims().n_u;
+        let target = parse_target(&self.target, n)?;
+        if let Err(msg) = check_target(&target) {
+            if self.force {
+                eprintln!("graspc: warning: {msg}; continuing because of --force");
+            } else {
+                return Err(Error::Usage {
+                    option: "--target".into(),
+                    message: format!("{msg} (use --force to regulate towards it anyway)"),
+                });
+            }
+        }
+        let config = match &self.config {
+            Some(f) => Some(read_config_target(m, f)?),
+            None => None,
+        };
+        let (out, _) = regulate(m, ev, &target, self.vary, &self.start, config.as_ref(), &RegulateOptions::default())?;
+        Ok(out)
+    }
+}
+
+/// The `regulate` command.
+pub fn run_cli(
+    model: &str,
+    target: &str,
+    vary: &str,
+    kq_start: Option<Vec<f64>>,
+    config: Option<PathBuf>,
+    force: bool,
+    json: bool,
+) -> Result<i32, Error> {
+    let job = RegulateJob {
+        target: target.to_string(),
+        vary: parse_vary(vary)?,
+        start: Inputs {
+            kq: kq_start,
+            ..Inputs::default()
+        },
+        config,
+        force,
+    };
+    let out = api::with_model(model, job)??;
+    if json {
+        let s = serde_json::to_string_pretty(&out).map_err(|e| Error::Usage {
+            option: "--json".into(),
+            message: e.to_string(),
+        })?;
+        println!("{s}");
+    } else {
+        println!(
+            "model {}: {} after {} outer / {} inner iterations; ‖C_des − C_g‖/‖C_des‖ = {:.3e}{}",
+            out.model,
+            out.stop_reason,
+            out.outer_iterations,
+            out.inner_iterations,
+            out.compliance_residual,
+            if out.active_bounds.is_empty() {
+                String::new()
+            } else {
+                format!("; on bounds: {}", out.active_bounds.join(", "))
+            }
+        );
+        print!("{}", crate::report::state_table(&out.state));
+        let n = out.compliance.len();
+        let labels: Vec<String> = (1..=n).map(|i| format!("u{i}")).collect();
+        print!("{}", crate::report::matrix_table("C_g reached", &out.compliance, &labels));
+        print!("{}", crate::report::matrix_table("target", &out.target, &labels));
+    }
+    Ok(match out.stop_reason.as_str() {
+        "converged" => 0,
+        "stationary" | "stationary_on_bounds" => {
+            eprintln!(
+                "graspc: the target is not reachable: {} (the state shown is the closest reachable)",
+                out.stop_reason
+            );
+            EXIT_UNREACHED
+        }
+        other => {
+            eprintln!("graspc: regulation did not converge: {other}");
+            EXIT_NUMERICAL
+        }
+    })
+}

@@ -1,0 +1,91 @@
+//! Readable tables for the CLI's non-JSON output.
+
+use std::fmt::Write as _;
+
+use crate::api::{EvalOutput, SolveOutput, State};
+
+/// Labels of the object coordinates (planar or spatial).
+pub fn u_labels<M: graspc_runtime::GraspModel>(m: &M) -> Vec<String> {
+    let n = m.dims().n_u;
+    let names: &[&str] = if n == 3 { &["x", "y", "θ"] } else { &["x", "y", "z", "α", "β", "γ"] };
+    names.iter().map(|s| s.to_string()).collect()
+}
+
+fn vec_line(out: &mut String, name: &str, unit: &str, v: &[f64]) {
+    let vals: Vec<String> = v.iter().map(|x| format!("{x:.6}")).collect();
+    let _ = writeln!(out, "  {name:<6} [{}]  {unit}", vals.join(", "));
+}
+
+/// The state, group by group.
+pub fn state_table(s: &State) -> String {
+    let mut out = String::new();
+    vec_line(&mut out, "u", "mm, rad", &s.u);
+    vec_line(&mut out, "f", "N (N·mm)", &s.f);
+    vec_line(&mut out, "tau", "N·mm", &s.tau);
+    vec_line(&mut out, "q", "rad, relative to q0", &s.q);
+    vec_line(&mut out, "eta", "N·mm", &s.eta);
+    vec_line(&mut out, "w", "N, N·mm", &s.w);
+    vec_line(&mut out, "kq", "N·mm/rad", &s.kq);
+    vec_line(&mut out, "sigma", "rad, relative to q0", &s.sigma);
+    out
+}
+
+/// A matrix with a title and labels.
+pub fn matrix_table(title: &str, m: &[Vec<f64>], labels: &[String]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "{title}");
+    let _ = write!(out, "  {:>4}", "");
+    for l in labels {
+        let _ = write!(out, " {l:>13}");
+    }
+    let _ = writeln!(out);
+    for (r, row) in m.iter().enumerate() {
+        let _ = write!(out, "  {:>4}", labels.get(r).map(String::as_str).unwrap_or(""));
+        for x in row {
+            let _ = write!(out, " {x:>13.6e}");
+        }
+        let _ = writeln!(out);
+    }
+    out
+}
+
+/// Output of `compliance`.
+pub fn solve_table(o: &SolveOutput, labels: &[String]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "model {} ({} code): equilibrium {} after {} iterations, ‖E‖∞ = {:.3e}, rcond(Φ_d*) = {:.2e}",
+        o.model,
+        match o.evaluation {
+            crate::api::Evaluation::Compiled => "compiled",
+            crate::api::Evaluation::Interpreted => "interpreted",
+        },
+        o.stop_reason,
+        o.inner_iterations,
+        o.equilibrium_residual,
+        o.rcond
+    );
+    out.push_str(&state_table(&o.state));
+    out.push_str(&matrix_table(
+        "grasp compliance C_g (mm/N, rad/N, rad/(N·mm))",
+        &o.compliance,
+        labels,
+    ));
+    out
+}
+
+/// Output of `eval`.
+pub fn eval_table(o: &EvalOutput) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "model {}: ‖E‖∞ = {:.3e}, rcond(Φ_d*) = {:.2e}",
+        o.model, o.equilibrium_residual, o.rcond
+    );
+    vec_line(&mut out, "E", "rows: w+Gf, τ−Jᵀf, f−K_c p, τ−K_q(Sσ−q), η−Sᵀτ", &o.residual);
+    let n = o.compliance.len();
+    let labels: Vec<String> = (1..=n).map(|i| format!("u{i}")).collect();
+    out.push_str(&matrix_table("C_g (at this state)", &o.compliance, &labels));
+    let _ = writeln!(out, "(Φ_d*, Φ_i* and the full output: --json)");
+    out
+}
