@@ -1,0 +1,136 @@
+//! C_g (eq. 36) against the truth it stands for: apply δw, re-solve the equilibrium,
+//! measure δu; and its symmetry at every equilibrium (E is the stationarity of the
+//! grasp's potential energy, DESIGN.md).
+
+mod common;
+
+use common::Rng;
+use graspc::runtime::{GraspModel, InnerOptions, solve_equilibrium};
+use nalgebra::{DMatrix, OVector};
+
+fn solved<M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>>, const ND: usize, const NI: usize>(
+    m: &M,
+    start: &OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+) -> OVector<f64, M::D> {
+    let mut d = start.clone();
+    let rep = solve_equilibrium(m, &mut d, phi_i, &InnerOptions::default()).expect("solve");
+    assert!(rep.converged, "equilibrium did not converge: {rep:?}");
+    d
+}
+
+/// C_g by central differences of re-solved equilibria, column j = (u(w + h e_j) − u(w − h e_j)) / 2h.
+fn fd_compliance<M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>>, const ND: usize, const NI: usize>(
+    m: &M,
+    phi_d: &OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+) -> DMatrix<f64> {
+    let n = m.dims().n_u;
+    let mut c = DMatrix::zeros(n, n);
+    for j in 0..n {
+        // 1e-4 N or 1e-4·L N·mm: large against the solver tolerance (1e-11 of the row
+        // scale: ≤ 1e-7 relative error from the solves), small enough for the O(h²)
+        // truncation error (1e-3 gave 1.2e-4 on a small pinch3d entry)
+        let h = 1e-4 * m.residual_scale()[j];
+        let mut p = phi_i.clone();
+        p[j] += h;
+        let up = solved(m, phi_d, &p);
+        p[j] -= 2.0 * h;
+        let um = solved(m, phi_d, &p);
+        for i in 0..n {
+            c[(i, j)] = (up[i] - um[i]) / (2.0 * h);
+        }
+    }
+    c
+}
+
+fn check_against_fd<M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>, U = nalgebra::Const<NU>>, const ND: usize, const NI: usize, const NU: usize>(
+    m: &M,
+    sigma: &[f64],
+    label: &str,
+) {
+    let d = m.dims();
+    let mut phi_d = OVector::<f64, M::D>::zeros();
+    m.initial_phi_d(phi_d.as_mut_slice());
+    let mut phi_i = OVector::<f64, M::I>::zeros();
+    let [_, k0, s0] = d.i_offsets();
+    phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
+    // continuation towards the preload
+    for step in 1..=4 {
+        for (k, s) in sigma.iter().enumerate() {
+            phi_i[s0 + k] = s * f64::from(step) / 4.0;
+        }
+        phi_d = solved(m, &phi_d, &phi_i);
+    }
+    let t = graspc::runtime::tangent(m, &phi_d, &phi_i).expect("tangent");
+    let c = graspc::runtime::compliance(m, &t);
+    let fd = fd_compliance(m, &phi_d, &phi_i);
+    let scale = c.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    for i in 0..d.n_u {
+        for j in 0..d.n_u {
+            let e = (c[(i, j)] - fd[(i, j)]).abs() / c[(i, j)].abs().max(1e-3 * scale);
+            assert!(
+                e <= 1e-4,
+                "{label}: C_g[{i}][{j}] = {} but re-solved finite differences give {} (rel {e:.2e})",
+                c[(i, j)],
+                fd[(i, j)]
+            );
+        }
+    }
+}
+
+#[test]
+fn rrr2d_compliance_matches_resolved_equilibria_unloaded_and_preloaded() {
+    let m = graspc::compiled::Rrr2d;
+    check_against_fd(&m, &[0.0; 3], "rrr2d initial");
+    check_against_fd(&m, &[-0.76, 0.21, 0.54], "rrr2d Fig. 3 preload");
+    check_against_fd(&m, &[-0.3, 0.1, 0.2], "rrr2d mild preload");
+}
+
+#[test]
+fn pinch3d_compliance_matches_resolved_equilibria_unloaded_and_preloaded() {
+    let m = graspc::compiled::Pinch3d;
+    check_against_fd(&m, &[0.0; 2], "pinch3d initial");
+    check_against_fd(&m, &[0.15, 0.05], "pinch3d preload");
+}
+
+fn check_symmetry<M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>, U = nalgebra::Const<NU>>, const ND: usize, const NI: usize, const NU: usize>(
+    m: &M,
+    seed: u64,
+) {
+    let d = m.dims();
+    let mut rng = Rng::new(seed);
+    let [w0, k0, s0] = d.i_offsets();
+    let mut checked = 0;
+    for _ in 0..30 {
+        let mut phi_d = OVector::<f64, M::D>::zeros();
+        m.initial_phi_d(phi_d.as_mut_slice());
+        let mut phi_i = OVector::<f64, M::I>::zeros();
+        for k in 0..d.n_q {
+            phi_i[k0 + k] = rng.range(m.kq_min()[k], m.kq_max()[k]);
+        }
+        for s in 0..d.n_s {
+            phi_i[s0 + s] = rng.sym(0.2);
+        }
+        for i in 0..d.n_u {
+            phi_i[w0 + i] = rng.sym(0.5) * m.residual_scale()[i];
+        }
+        let rep = solve_equilibrium(m, &mut phi_d, &phi_i, &InnerOptions::default()).expect("solve");
+        if !rep.converged {
+            continue;
+        }
+        let t = graspc::runtime::tangent(m, &phi_d, &phi_i).expect("tangent");
+        let c = graspc::runtime::compliance(m, &t);
+        let scale = c.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+        let asym = (c - c.transpose()).iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+        assert!(asym <= 1e-9 * scale, "C_g not symmetric: max |C − Cᵀ| = {asym:e} of {scale:e}");
+        checked += 1;
+    }
+    assert!(checked >= 25, "only {checked} of 30 random equilibria converged");
+}
+
+#[test]
+fn compliance_is_symmetric_at_random_equilibria() {
+    check_symmetry(&graspc::compiled::Rrr2d, 11);
+    check_symmetry(&graspc::compiled::Pinch3d, 12);
+}

@@ -1,0 +1,97 @@
+//! Algorithm 1 on the paper's planar gripper (Sec. VI) and the guarantees around it:
+//! every `graspc paper` row within its tolerance, bounds never violated, and a run that
+//! cannot converge says so.
+
+use graspc::compiled::Rrr2d;
+use graspc::runtime::GraspModel;
+use graspc::runtime::regulate::{OuterStop, RegulateOptions, Vary};
+use nalgebra::DMatrix;
+
+#[test]
+fn every_paper_row_is_within_tolerance() {
+    let r = graspc::paper::run().expect("paper experiments run");
+    assert!(r.rows.len() >= 70, "paper table has {} rows", r.rows.len());
+    let failed: Vec<String> = r
+        .rows
+        .iter()
+        .filter(|x| !x.pass)
+        .map(|x| format!("{} {}: paper {:?}, graspc {} ({})", x.experiment, x.quantity, x.paper, x.graspc, x.tolerance))
+        .collect();
+    assert!(failed.is_empty(), "rows outside tolerance:\n{}", failed.join("\n"));
+    assert!(r.pass);
+}
+
+fn run(target: &DMatrix<f64>, vary: Vary, opts: &RegulateOptions) -> graspc::runtime::regulate::RegulateReport {
+    let (_, rep) = graspc::regulation::regulate(
+        &Rrr2d,
+        graspc::api::Evaluation::Compiled,
+        target,
+        vary,
+        &graspc::api::Inputs::default(),
+        None,
+        opts,
+    )
+    .expect("regulation runs");
+    rep
+}
+
+#[test]
+fn stiffness_bounds_are_never_violated() {
+    let m = Rrr2d;
+    let d = m.dims();
+    let [_, k0, s0] = d.i_offsets();
+    // very soft and very stiff targets, far outside what [200, 400] can reach
+    for scale in [0.05, 0.5, 2.0, 20.0] {
+        let (_, _, c) = graspc::paper::fig3_state().expect("Fig. 3 state");
+        let target = c * scale;
+        for vary in [Vary::Kq, Vary::Both] {
+            let rep = run(&target, vary, &graspc::paper::paper_options());
+            for k in 0..d.n_q {
+                let v = rep.phi_i[k0 + k];
+                assert!(
+                    v >= m.kq_min()[k] && v <= m.kq_max()[k],
+                    "k_q[{k}] = {v} outside [{}, {}] (target scale {scale}, {vary:?})",
+                    m.kq_min()[k],
+                    m.kq_max()[k]
+                );
+            }
+            assert_eq!(rep.phi_i.len(), s0 + d.n_s);
+        }
+    }
+}
+
+#[test]
+fn a_run_that_cannot_converge_says_so() {
+    let (_, _, c) = graspc::paper::fig3_state().expect("Fig. 3 state");
+    let opts = RegulateOptions {
+        max_iter: 1,
+        ..graspc::paper::paper_options()
+    };
+    let rep = run(&c, Vary::Both, &opts);
+    assert!(!rep.converged);
+    assert_eq!(rep.stop, OuterStop::IterationLimit);
+    assert!(rep.compliance_residual > 1e-6);
+    // the best state found is still reported, and it is an equilibrium
+    let mut r = vec![0.0; Rrr2d.dims().n_d()];
+    Rrr2d.residual(rep.phi_d.as_slice(), rep.phi_i.as_slice(), &mut r);
+    assert!(r.iter().all(|x| x.abs() < 1e-8), "best state is not an equilibrium: {r:?}");
+}
+
+#[test]
+fn inner_solve_that_cannot_converge_says_so() {
+    let m = Rrr2d;
+    let d = m.dims();
+    let mut phi_d = nalgebra::SVector::<f64, 22>::zeros();
+    m.initial_phi_d(phi_d.as_mut_slice());
+    let mut phi_i = nalgebra::SVector::<f64, 12>::zeros();
+    let [_, k0, s0] = d.i_offsets();
+    phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
+    phi_i[s0] = -1.2;
+    let opts = graspc::runtime::InnerOptions {
+        max_iter: 1,
+        ..Default::default()
+    };
+    let rep = graspc::runtime::solve_equilibrium(&m, &mut phi_d, &phi_i, &opts).expect("runs");
+    assert!(!rep.converged);
+    assert_eq!(rep.stop, graspc::runtime::InnerStop::IterationLimit);
+}
