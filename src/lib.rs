@@ -4,6 +4,21 @@
 //! ([`graspc_runtime`]) and the models compiled in by `build.rs` ([`compiled`]).
 #![deny(missing_docs)]
 
+/// Print to stdout, ignoring a closed pipe (`graspc ... | head` must not panic).
+macro_rules! say {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = write!(std::io::stdout().lock(), $($t)*);
+    }};
+}
+/// [`say!`] with a newline.
+macro_rules! sayln {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout().lock(), $($t)*);
+    }};
+}
+
 #[macro_use]
 pub mod compiled;
 pub mod api;

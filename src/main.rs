@@ -1,5 +1,6 @@
 //! The `graspc` command-line tool.
 
+use std::io::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -111,7 +112,7 @@ fn print_json<T: serde::Serialize>(v: &T) -> Result<(), Error> {
         option: "--json".into(),
         message: e.to_string(),
     })?;
-    println!("{s}");
+    let _ = writeln!(std::io::stdout().lock(), "{s}");
     Ok(())
 }
 
@@ -162,7 +163,7 @@ fn run(cli: Cli) -> Result<i32, Error> {
             if json {
                 print_json(&out)?;
             } else {
-                print!("{}", graspc::report::solve_table(&out, &labels));
+                let _ = write!(std::io::stdout().lock(), "{}", graspc::report::solve_table(&out, &labels));
             }
             Ok(0)
         }
@@ -172,7 +173,7 @@ fn run(cli: Cli) -> Result<i32, Error> {
             if json {
                 print_json(&out)?;
             } else {
-                print!("{}", graspc::report::eval_table(&out));
+                let _ = write!(std::io::stdout().lock(), "{}", graspc::report::eval_table(&out));
             }
             Ok(0)
         }

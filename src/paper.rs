@@ -337,11 +337,11 @@ pub fn run_cli(json: bool) -> Result<i32, Error> {
             option: "--json".into(),
             message: e.to_string(),
         })?;
-        println!("{s}");
+        sayln!("{s}");
     } else {
-        print!("{}", table(&r));
+        say!("{}", table(&r));
         let failed = r.rows.iter().filter(|x| !x.pass).count();
-        println!(
+        sayln!(
             "\n{} of {} rows within tolerance{}",
             r.rows.len() - failed,
             r.rows.len(),

@@ -330,9 +330,9 @@ pub fn run_cli(
             option: "--json".into(),
             message: e.to_string(),
         })?;
-        println!("{s}");
+        sayln!("{s}");
     } else {
-        println!(
+        sayln!(
             "model {}: {} after {} outer / {} inner iterations; ‖C_des − C_g‖/‖C_des‖ = {:.3e}{}",
             out.model,
             out.stop_reason,
@@ -345,11 +345,11 @@ pub fn run_cli(
                 format!("; on bounds: {}", out.active_bounds.join(", "))
             }
         );
-        print!("{}", crate::report::state_table(&out.state));
+        say!("{}", crate::report::state_table(&out.state));
         let n = out.compliance.len();
         let labels: Vec<String> = (1..=n).map(|i| format!("u{i}")).collect();
-        print!("{}", crate::report::matrix_table("C_g reached", &out.compliance, &labels));
-        print!("{}", crate::report::matrix_table("target", &out.target, &labels));
+        say!("{}", crate::report::matrix_table("C_g reached", &out.compliance, &labels));
+        say!("{}", crate::report::matrix_table("target", &out.target, &labels));
     }
     Ok(match out.stop_reason.as_str() {
         "converged" => 0,
