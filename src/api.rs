@@ -76,7 +76,10 @@ impl State {
         let mut phi_i = Vec::with_capacity(d.n_i());
         for (k, (name, v, n)) in parts.iter().enumerate() {
             if v.len() != *n {
-                return Err(format!("field `{name}` has {} values, expected {n}", v.len()));
+                return Err(format!(
+                    "field `{name}` has {} values, expected {n}",
+                    v.len()
+                ));
             }
             if let Some(i) = v.iter().position(|x| !x.is_finite()) {
                 return Err(format!("field `{name}[{i}]` is not finite"));
@@ -93,7 +96,9 @@ impl State {
 
 /// Nested rows of a matrix.
 pub fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
-    (0..m.nrows()).map(|r| m.row(r).iter().copied().collect()).collect()
+    (0..m.nrows())
+        .map(|r| m.row(r).iter().copied().collect())
+        .collect()
 }
 
 /// Result of `compliance`: the equilibrium reached and its compliance.
@@ -201,7 +206,13 @@ pub fn residual_groups<M: GraspModel>(m: &M, phi_d: &[f64], phi_i: &[f64]) -> St
     let mut r = vec![0.0; d.n_d()];
     m.residual(phi_d, phi_i, &mut r);
     let o = d.row_offsets();
-    let names = ["w + G f", "τ − Jᵀf", "f − K_c p", "τ − K_q(Sσ − q)", "η − Sᵀτ"];
+    let names = [
+        "w + G f",
+        "τ − Jᵀf",
+        "f − K_c p",
+        "τ − K_q(Sσ − q)",
+        "η − Sᵀτ",
+    ];
     (0..5)
         .map(|g| {
             let end = if g == 4 { d.n_d() } else { o[g + 1] };
@@ -234,13 +245,19 @@ where
 /// max |C − Cᵀ| / max |C|.
 pub fn asymmetry(c: &DMatrix<f64>) -> f64 {
     let scale = c.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
-    let d = (c - c.transpose()).iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    let d = (c - c.transpose())
+        .iter()
+        .fold(0.0_f64, |a, x| a.max(x.abs()));
     if scale > 0.0 { d / scale } else { 0.0 }
 }
 
 /// Solve the equilibrium from the model's initial state for the given independent
 /// variables and compute C_g (the `compliance` command).
-pub fn compliance<M: GraspModel>(m: &M, evaluation: Evaluation, inputs: &Inputs) -> Result<SolveOutput, Error>
+pub fn compliance<M: GraspModel>(
+    m: &M,
+    evaluation: Evaluation,
+    inputs: &Inputs,
+) -> Result<SolveOutput, Error>
 where
     DefaultAllocator: Allocator<M::D>
         + Allocator<M::I>
@@ -306,7 +323,11 @@ pub fn read_state(file: &Path) -> Result<State, Error> {
     // accept a bare state or a solve output with a `state` field
     let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| Error::InputFile {
         file: file.to_path_buf(),
-        message: format!("invalid JSON at line {}, column {}: {e}", e.line(), e.column()),
+        message: format!(
+            "invalid JSON at line {}, column {}: {e}",
+            e.line(),
+            e.column()
+        ),
     })?;
     let v = match v.get("state") {
         Some(s) => s.clone(),
@@ -319,7 +340,12 @@ pub fn read_state(file: &Path) -> Result<State, Error> {
 }
 
 /// Evaluate E, Φ* and C_g at a state (the `eval` command), no solve.
-pub fn eval<M: GraspModel>(m: &M, evaluation: Evaluation, state: &State, file: &Path) -> Result<EvalOutput, Error>
+pub fn eval<M: GraspModel>(
+    m: &M,
+    evaluation: Evaluation,
+    state: &State,
+    file: &Path,
+) -> Result<EvalOutput, Error>
 where
     DefaultAllocator: Allocator<M::D>
         + Allocator<M::I>
@@ -392,14 +418,21 @@ impl ModelSpec {
         }
         Err(Error::UnknownModel {
             name: arg.to_string(),
-            known: crate::compiled::MODELS.iter().map(|s| s.to_string()).collect(),
+            known: crate::compiled::MODELS
+                .iter()
+                .map(|s| s.to_string())
+                .collect(),
         })
     }
 
     /// Whether the compiled-in code is the code this model would generate now (a
     /// directory whose files changed since the build runs in the interpreter).
     pub fn compiled_is_current(&self) -> Result<bool, Error> {
-        let Some(src) = crate::compiled::SOURCES.iter().find(|(n, _)| *n == self.name).map(|(_, s)| *s) else {
+        let Some(src) = crate::compiled::SOURCES
+            .iter()
+            .find(|(n, _)| *n == self.name)
+            .map(|(_, s)| *s)
+        else {
             return Ok(false);
         };
         match &self.dir {
@@ -431,19 +464,26 @@ pub fn with_model<J: Job>(arg: &str, job: J) -> Result<J::Output, Error> {
     let spec = ModelSpec::resolve(arg)?;
     if spec.compiled_is_current()? {
         let name = spec.name.as_str();
-        let out: Option<J::Output> = with_compiled_model!(name, |m| job.run(&m, Evaluation::Compiled));
+        let out: Option<J::Output> =
+            with_compiled_model!(name, |m| job.run(&m, Evaluation::Compiled));
         if let Some(o) = out {
             return Ok(o);
         }
         return Err(Error::UnknownModel {
             name: spec.name.clone(),
-            known: crate::compiled::MODELS.iter().map(|s| s.to_string()).collect(),
+            known: crate::compiled::MODELS
+                .iter()
+                .map(|s| s.to_string())
+                .collect(),
         });
     }
     let Some(dir) = spec.dir else {
         return Err(Error::UnknownModel {
             name: spec.name,
-            known: crate::compiled::MODELS.iter().map(|s| s.to_string()).collect(),
+            known: crate::compiled::MODELS
+                .iter()
+                .map(|s| s.to_string())
+                .collect(),
         });
     };
     let m = crate::InterpretedModel::load(&dir)?;

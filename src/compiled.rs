@@ -50,20 +50,32 @@ macro_rules! compiled_model {
                 $m::residual(&phi, &mut r);
                 out.copy_from_slice(&r);
             }
-            fn jacobians(&self, phi_d: &[f64], phi_i: &[f64], jac_d: &mut [f64], jac_i: &mut [f64]) {
+            fn jacobians(
+                &self,
+                phi_d: &[f64],
+                phi_i: &[f64],
+                jac_d: &mut [f64],
+                jac_i: &mut [f64],
+            ) {
                 let phi = Self::phi(phi_d, phi_i);
                 let mut nz = [0.0; $m::PHI_D_STAR_NNZ];
                 $m::phi_d_star(&phi, &mut nz);
                 jac_d.fill(0.0);
                 for k in 0..$m::PHI_D_STAR_NNZ {
-                    let (r, c) = ($m::PHI_D_STAR_ROWS[k] as usize, $m::PHI_D_STAR_COLS[k] as usize);
+                    let (r, c) = (
+                        $m::PHI_D_STAR_ROWS[k] as usize,
+                        $m::PHI_D_STAR_COLS[k] as usize,
+                    );
                     jac_d[c * $m::N_D + r] = nz[k];
                 }
                 let mut nz = [0.0; $m::PHI_I_STAR_NNZ];
                 $m::phi_i_star(&phi, &mut nz);
                 jac_i.fill(0.0);
                 for k in 0..$m::PHI_I_STAR_NNZ {
-                    let (r, c) = ($m::PHI_I_STAR_ROWS[k] as usize, $m::PHI_I_STAR_COLS[k] as usize);
+                    let (r, c) = (
+                        $m::PHI_I_STAR_ROWS[k] as usize,
+                        $m::PHI_I_STAR_COLS[k] as usize,
+                    );
                     jac_i[c * $m::N_D + r] = nz[k];
                 }
             }

@@ -20,10 +20,10 @@ pub const EXIT_UNREACHED: i32 = 4;
 pub enum Error {
     /// The model directory or its files are invalid.
     #[error(transparent)]
-    Model(#[from] ModelError),
+    Model(Box<ModelError>),
     /// Code generation failed.
     #[error(transparent)]
-    Codegen(#[from] CodegenError),
+    Codegen(Box<CodegenError>),
     /// No compiled-in model and no model directory of that name.
     #[error("unknown model `{name}`: not a directory with a model.toml and not a compiled-in model ({})", known.join(", "))]
     UnknownModel {
@@ -59,6 +59,21 @@ pub enum Error {
         /// ‖E‖_∞ per row group, in the rows' units.
         groups: String,
     },
+}
+
+impl From<ModelError> for Error {
+    fn from(e: ModelError) -> Self {
+        Error::Model(Box::new(e))
+    }
+}
+
+impl From<CodegenError> for Error {
+    fn from(e: CodegenError) -> Self {
+        match e {
+            CodegenError::Model(m) => Error::Model(Box::new(m)),
+            other => Error::Codegen(Box::new(other)),
+        }
+    }
 }
 
 impl Error {

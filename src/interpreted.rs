@@ -41,7 +41,12 @@ impl InterpretedModel {
         &self.interp
     }
 
-    fn with_phi<R>(&self, phi_d: &[f64], phi_i: &[f64], f: impl FnOnce(&[f64], &mut Vec<f64>) -> R) -> R {
+    fn with_phi<R>(
+        &self,
+        phi_d: &[f64],
+        phi_i: &[f64],
+        f: impl FnOnce(&[f64], &mut Vec<f64>) -> R,
+    ) -> R {
         let mut phi = self.phi.borrow_mut();
         let n_d = phi_d.len();
         phi[..n_d].copy_from_slice(phi_d);
@@ -78,7 +83,9 @@ impl GraspModel for InterpretedModel {
         Dyn(self.interp.system.sizes.n_u)
     }
     fn residual(&self, phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
-        self.with_phi(phi_d, phi_i, |phi, work| self.interp.residual(phi, work, out));
+        self.with_phi(phi_d, phi_i, |phi, work| {
+            self.interp.residual(phi, work, out)
+        });
     }
     fn jacobians(&self, phi_d: &[f64], phi_i: &[f64], jac_d: &mut [f64], jac_i: &mut [f64]) {
         self.with_phi(phi_d, phi_i, |phi, work| {

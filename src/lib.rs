@@ -23,10 +23,10 @@ macro_rules! sayln {
 pub mod compiled;
 pub mod api;
 pub mod errors;
+pub mod interpreted;
 pub mod paper;
 pub mod regulation;
 pub mod report;
-pub mod interpreted;
 
 pub use interpreted::InterpretedModel;
 

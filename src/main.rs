@@ -9,7 +9,11 @@ use graspc::api::{self, Evaluation, Inputs};
 use graspc::errors::Error;
 
 #[derive(Parser, Debug)]
-#[command(name = "graspc", version, about = "Grasp compliance regulation for synergistic, variable-stiffness hands")]
+#[command(
+    name = "graspc",
+    version,
+    about = "Grasp compliance regulation for synergistic, variable-stiffness hands"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -93,7 +97,11 @@ fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
-            let code = if e.use_stderr() { graspc::errors::EXIT_INPUT } else { 0 };
+            let code = if e.use_stderr() {
+                graspc::errors::EXIT_INPUT
+            } else {
+                0
+            };
             let _ = e.print();
             return ExitCode::from(code as u8);
         }
@@ -129,7 +137,10 @@ impl api::Job for ComplianceJob {
             + nalgebra::allocator::Allocator<M::D, M::U>
             + nalgebra::allocator::Allocator<M::U>,
     {
-        Ok((api::compliance(m, ev, &self.0)?, graspc::report::u_labels(m)))
+        Ok((
+            api::compliance(m, ev, &self.0)?,
+            graspc::report::u_labels(m),
+        ))
     }
 }
 
@@ -163,7 +174,11 @@ fn run(cli: Cli) -> Result<i32, Error> {
             if json {
                 print_json(&out)?;
             } else {
-                let _ = write!(std::io::stdout().lock(), "{}", graspc::report::solve_table(&out, &labels));
+                let _ = write!(
+                    std::io::stdout().lock(),
+                    "{}",
+                    graspc::report::solve_table(&out, &labels)
+                );
             }
             Ok(0)
         }
@@ -173,7 +188,11 @@ fn run(cli: Cli) -> Result<i32, Error> {
             if json {
                 print_json(&out)?;
             } else {
-                let _ = write!(std::io::stdout().lock(), "{}", graspc::report::eval_table(&out));
+                let _ = write!(
+                    std::io::stdout().lock(),
+                    "{}",
+                    graspc::report::eval_table(&out)
+                );
             }
             Ok(0)
         }
@@ -185,7 +204,15 @@ fn run(cli: Cli) -> Result<i32, Error> {
             config_target,
             force,
             json,
-        } => graspc::regulation::run_cli(&model, &target, &vary, kq_start, config_target, force, json),
+        } => graspc::regulation::run_cli(
+            &model,
+            &target,
+            &vary,
+            kq_start,
+            config_target,
+            force,
+            json,
+        ),
         Command::Paper { json } => graspc::paper::run_cli(json),
         Command::Codegen { models, out, all } => {
             let root = PathBuf::from(".");
@@ -214,14 +241,14 @@ fn run(cli: Cli) -> Result<i32, Error> {
                 };
                 if let Some(parent) = file.parent() {
                     std::fs::create_dir_all(parent).map_err(|source| {
-                        Error::Codegen(graspc::codegen::CodegenError::Write {
+                        Error::from(graspc::codegen::CodegenError::Write {
                             file: parent.to_path_buf(),
                             source,
                         })
                     })?;
                 }
                 std::fs::write(&file, code).map_err(|source| {
-                    Error::Codegen(graspc::codegen::CodegenError::Write {
+                    Error::from(graspc::codegen::CodegenError::Write {
                         file: file.clone(),
                         source,
                     })

@@ -71,16 +71,28 @@ struct Table(Vec<Row>);
 impl Table {
     fn add(&mut self, exp: &str, q: &str, paper: Option<f64>, ours: f64, tol: Tol) {
         let (diff, ok, text) = match (tol, paper) {
-            (Tol::Printed, Some(p)) => ((ours - p).abs(), (ours - p).abs() <= 0.01, "0.01 abs (printed digits)".to_string()),
+            (Tol::Printed, Some(p)) => (
+                (ours - p).abs(),
+                (ours - p).abs() <= 0.01,
+                "0.01 abs (printed digits)".to_string(),
+            ),
             (Tol::Preloaded, Some(p)) => {
                 let d = (ours - p).abs();
-                (d / p.abs().max(1e-300), d <= (0.02 * p.abs()).max(0.01), "2 % or 0.01 abs".to_string())
+                (
+                    d / p.abs().max(1e-300),
+                    d <= (0.02 * p.abs()).max(0.01),
+                    "2 % or 0.01 abs".to_string(),
+                )
             }
             (Tol::Rel(r), Some(p)) => {
                 let d = (ours - p).abs() / p.abs().max(1e-300);
                 (d, d <= r, format!("{r:e} rel"))
             }
-            (Tol::Abs(a), Some(p)) => ((ours - p).abs(), (ours - p).abs() <= a, format!("{a:e} abs")),
+            (Tol::Abs(a), Some(p)) => (
+                (ours - p).abs(),
+                (ours - p).abs() <= a,
+                format!("{a:e} abs"),
+            ),
             (Tol::AtMost(a), _) => (ours, ours <= a, format!("≤ {a:e}")),
             (Tol::AtLeast(a), _) => (ours, ours >= a, format!("≥ {a:e}")),
             (_, None) => (f64::NAN, false, "n/a".to_string()),
@@ -99,7 +111,14 @@ impl Table {
 
 /// C_g flattened as [(1,1), (2,2), (3,3), (1,2), (1,3), (2,3)].
 pub fn flatten(c: &DMatrix<f64>) -> [f64; 6] {
-    [c[(0, 0)], c[(1, 1)], c[(2, 2)], c[(0, 1)], c[(0, 2)], c[(1, 2)]]
+    [
+        c[(0, 0)],
+        c[(1, 1)],
+        c[(2, 2)],
+        c[(0, 1)],
+        c[(0, 2)],
+        c[(1, 2)],
+    ]
 }
 
 const FLAT: [&str; 6] = ["C11", "C22", "C33", "C12", "C13", "C23"];
@@ -131,8 +150,8 @@ fn solve(phi_d: &mut VecD, phi_i: &VecI) -> Result<Eq, Error> {
     }
     let (c, _) = api::compliance_at(&m, phi_d, phi_i)?;
     Ok(Eq {
-        phi_d: phi_d.clone(),
-        phi_i: phi_i.clone(),
+        phi_d: *phi_d,
+        phi_i: *phi_i,
         c,
     })
 }
@@ -149,12 +168,17 @@ pub fn fig3_state() -> Result<(VecD, VecI, DMatrix<f64>), Error> {
     let kq = [350.0; 6];
     let mut last = None;
     for step in 1..=4 {
-        let s: Vec<f64> = sigma_paper.iter().map(|x| x * f64::from(step) / 4.0).collect();
+        let s: Vec<f64> = sigma_paper
+            .iter()
+            .map(|x| x * f64::from(step) / 4.0)
+            .collect();
         last = Some(solve(&mut phi_d, &phi_i_with(&kq, &s))?);
     }
-    let eq = last.ok_or(Error::Numerical(graspc_runtime::RuntimeError::InvalidOption {
-        what: "Fig. 3 continuation",
-    }))?;
+    let eq = last.ok_or(Error::Numerical(
+        graspc_runtime::RuntimeError::InvalidOption {
+            what: "Fig. 3 continuation",
+        },
+    ))?;
     Ok((eq.phi_d, eq.phi_i, eq.c))
 }
 
@@ -200,24 +224,54 @@ pub fn run() -> Result<Report, Error> {
     let e0 = solve(&mut pd, &phi_i_with(&[300.0; 6], &[0.0; 3]))?;
     let c43 = flatten(&e0.c);
     for (i, p) in [8.38, 6.31, 0.01, 0.0, 0.16, 0.0].iter().enumerate() {
-        t.add("(43) initial, k_q = 300", FLAT[i], Some(*p), c43[i], Tol::Printed);
+        t.add(
+            "(43) initial, k_q = 300",
+            FLAT[i],
+            Some(*p),
+            c43[i],
+            Tol::Printed,
+        );
     }
 
     // (45): the Fig. 3 target
     let (fd, _, c45m) = fig3_state()?;
     let c45 = flatten(&c45m);
     for (i, p) in [56.15, 3.64, 0.03, 0.0, 1.07, 0.0].iter().enumerate() {
-        t.add("(45) Fig. 3 target", FLAT[i], Some(*p), c45[i], Tol::Preloaded);
+        t.add(
+            "(45) Fig. 3 target",
+            FLAT[i],
+            Some(*p),
+            c45[i],
+            Tol::Preloaded,
+        );
     }
     for (i, p) in [-0.48, 0.43, 0.62].iter().enumerate() {
-        t.add("Fig. 3 state", &format!("q{}", i + 1), Some(*p), fd[q0 + i], Tol::Preloaded);
+        t.add(
+            "Fig. 3 state",
+            &format!("q{}", i + 1),
+            Some(*p),
+            fd[q0 + i],
+            Tol::Preloaded,
+        );
     }
     for (i, p) in [-100.0, -77.03, -27.09].iter().enumerate() {
-        t.add("Fig. 3 state", &format!("tau{}", i + 1), Some(*p), fd[t0 + i], Tol::Preloaded);
+        t.add(
+            "Fig. 3 state",
+            &format!("tau{}", i + 1),
+            Some(*p),
+            fd[t0 + i],
+            Tol::Preloaded,
+        );
     }
     t.add("Fig. 3 state", "u_y", Some(100.0), fd[1], Tol::Preloaded);
     for (i, p) in [1.0, 0.0, -1.0, 0.0].iter().enumerate() {
-        t.add("Fig. 3 state", &format!("f{}", i + 1), Some(*p), fd[f0 + i], Tol::Preloaded);
+        t.add(
+            "Fig. 3 state",
+            &format!("f{}", i + 1),
+            Some(*p),
+            fd[f0 + i],
+            Tol::Preloaded,
+        );
     }
 
     // VI-A reachable: the initial configuration with k_q = 350
@@ -226,12 +280,30 @@ pub fn run() -> Result<Report, Error> {
     let e46 = solve(&mut pd, &phi_i_with(&[350.0; 6], &[0.0; 3]))?;
     let c46 = flatten(&e46.c);
     for (i, p) in [7.19, 5.42, 0.01, 0.0, 0.14, 0.0].iter().enumerate() {
-        t.add("(46) VI-A target, k_q = 350", FLAT[i], Some(*p), c46[i], Tol::Printed);
+        t.add(
+            "(46) VI-A target, k_q = 350",
+            FLAT[i],
+            Some(*p),
+            c46[i],
+            Tol::Printed,
+        );
     }
     let r = regulate(&e46.c, Vary::Kq, None)?;
-    t.add("VI-A reachable", "converged (1 = yes)", Some(1.0), f64::from(u8::from(r.stop == OuterStop::Converged)), Tol::Abs(0.0));
+    t.add(
+        "VI-A reachable",
+        "converged (1 = yes)",
+        Some(1.0),
+        f64::from(u8::from(r.stop == OuterStop::Converged)),
+        Tol::Abs(0.0),
+    );
     for k in 0..6 {
-        t.add("VI-A reachable", &format!("kq{} recovered", k + 1), Some(350.0), r.phi_i[k0 + k], Tol::Rel(1e-6));
+        t.add(
+            "VI-A reachable",
+            &format!("kq{} recovered", k + 1),
+            Some(350.0),
+            r.phi_i[k0 + k],
+            Tol::Rel(1e-6),
+        );
     }
 
     // VI-A unreachable: target (45) with k_q only stops on the bounds
@@ -243,8 +315,17 @@ pub fn run() -> Result<Report, Error> {
         f64::from(u8::from(r.stop == OuterStop::StationaryOnBounds)),
         Tol::Abs(0.0),
     );
-    for (k, b) in [200.0, 200.0, 400.0, 200.0, 200.0, 400.0].iter().enumerate() {
-        t.add("VI-A unreachable", &format!("kq{}", k + 1), Some(*b), r.phi_i[k0 + k], Tol::Abs(1e-9));
+    for (k, b) in [200.0, 200.0, 400.0, 200.0, 200.0, 400.0]
+        .iter()
+        .enumerate()
+    {
+        t.add(
+            "VI-A unreachable",
+            &format!("kq{}", k + 1),
+            Some(*b),
+            r.phi_i[k0 + k],
+            Tol::Abs(1e-9),
+        );
     }
     let c47 = flatten(&r.compliance);
     for (i, p) in [12.55, 6.31, 0.01, 0.0, 0.25, 0.0].iter().enumerate() {
@@ -255,31 +336,81 @@ pub fn run() -> Result<Report, Error> {
     let r = regulate(&c45m, Vary::Sigma, None)?;
     let c48 = flatten(&r.compliance);
     for (i, p) in [56.16, 3.7, 0.03, 0.0, 1.09, 0.0].iter().enumerate() {
-        t.add("(48) VI-B reached", FLAT[i], Some(*p), c48[i], Tol::Preloaded);
+        t.add(
+            "(48) VI-B reached",
+            FLAT[i],
+            Some(*p),
+            c48[i],
+            Tol::Preloaded,
+        );
     }
     for (i, p) in [0.75, 0.0, -0.75, 0.0].iter().enumerate() {
-        t.add("(49) VI-B state", &format!("f{}", i + 1), Some(*p), r.phi_d[f0 + i], Tol::Preloaded);
+        t.add(
+            "(49) VI-B state",
+            &format!("f{}", i + 1),
+            Some(*p),
+            r.phi_d[f0 + i],
+            Tol::Preloaded,
+        );
     }
     for (i, p) in [-68.0, -60.41, -23.36].iter().enumerate() {
-        t.add("(49) VI-B state", &format!("tau{}", i + 1), Some(*p), r.phi_d[t0 + i], Tol::Preloaded);
+        t.add(
+            "(49) VI-B state",
+            &format!("tau{}", i + 1),
+            Some(*p),
+            r.phi_d[t0 + i],
+            Tol::Preloaded,
+        );
     }
     for (i, p) in [-0.20, 0.01, 0.86].iter().enumerate() {
-        t.add("(49) VI-B state", &format!("q{}", i + 1), Some(*p), r.phi_d[q0 + i], Tol::Preloaded);
+        t.add(
+            "(49) VI-B state",
+            &format!("q{}", i + 1),
+            Some(*p),
+            r.phi_d[q0 + i],
+            Tol::Preloaded,
+        );
     }
     // σ of an unreachable target's compromise is printed with less precision than C
     // needs: the paper's own σ = [−0.42, −0.19, 0.78] gives C11 = 54.34 in this model,
     // 3.2 % off its (48); so σ passes within 0.02 rad, C (above) within 2 %.
     for (i, p) in [-0.42, -0.19, 0.78].iter().enumerate() {
-        t.add("(49) VI-B state", &format!("sigma{}", i + 1), Some(*p), r.phi_i[s0 + i], Tol::Abs(0.02));
+        t.add(
+            "(49) VI-B state",
+            &format!("sigma{}", i + 1),
+            Some(*p),
+            r.phi_i[s0 + i],
+            Tol::Abs(0.02),
+        );
     }
 
     // VI-C: both, target reached exactly at another configuration
     let r = regulate(&c45m, Vary::Both, None)?;
-    t.add("VI-C both", "‖C_des − C_g‖/‖C_des‖", None, r.compliance_residual, Tol::AtMost(1e-8));
-    let dq = (0..6).map(|k| (r.phi_d[q0 + k] - fd[q0 + k]).abs()).fold(0.0_f64, f64::max);
-    t.add("VI-C both", "‖q − q_Fig.3‖∞ (another solution)", None, dq, Tol::AtLeast(1e-3));
+    t.add(
+        "VI-C both",
+        "‖C_des − C_g‖/‖C_des‖",
+        None,
+        r.compliance_residual,
+        Tol::AtMost(1e-8),
+    );
+    let dq = (0..6)
+        .map(|k| (r.phi_d[q0 + k] - fd[q0 + k]).abs())
+        .fold(0.0_f64, f64::max);
+    t.add(
+        "VI-C both",
+        "‖q − q_Fig.3‖∞ (another solution)",
+        None,
+        dq,
+        Tol::AtLeast(1e-3),
+    );
     let kq_ok = (0..6).all(|k| r.phi_i[k0 + k] >= 200.0 && r.phi_i[k0 + k] <= 400.0);
-    t.add("VI-C both", "k_q within [200, 400] (1 = yes)", Some(1.0), f64::from(u8::from(kq_ok)), Tol::Abs(0.0));
+    t.add(
+        "VI-C both",
+        "k_q within [200, 400] (1 = yes)",
+        Some(1.0),
+        f64::from(u8::from(kq_ok)),
+        Tol::Abs(0.0),
+    );
 
     // (52): configuration term φ_des = [q_des, f_des] from Fig. 3
     let mut entries = Vec::new();
@@ -298,11 +429,31 @@ pub fn run() -> Result<Report, Error> {
         });
     }
     let r = regulate(&c45m, Vary::Both, Some(&ConfigTarget { entries }))?;
-    t.add("(52) VI-C + configuration", "‖C_des − C_g‖/‖C_des‖", None, r.compliance_residual, Tol::AtMost(1e-8));
-    let dq = (0..6).map(|k| (r.phi_d[q0 + k] - fd[q0 + k]).abs()).fold(0.0_f64, f64::max);
-    t.add("(52) VI-C + configuration", "‖q − q_Fig.3‖∞ (rad)", None, dq, Tol::AtMost(1e-6));
+    t.add(
+        "(52) VI-C + configuration",
+        "‖C_des − C_g‖/‖C_des‖",
+        None,
+        r.compliance_residual,
+        Tol::AtMost(1e-8),
+    );
+    let dq = (0..6)
+        .map(|k| (r.phi_d[q0 + k] - fd[q0 + k]).abs())
+        .fold(0.0_f64, f64::max);
+    t.add(
+        "(52) VI-C + configuration",
+        "‖q − q_Fig.3‖∞ (rad)",
+        None,
+        dq,
+        Tol::AtMost(1e-6),
+    );
     for k in 0..6 {
-        t.add("(52) VI-C + configuration", &format!("kq{}", k + 1), Some(350.0), r.phi_i[k0 + k], Tol::Rel(1e-6));
+        t.add(
+            "(52) VI-C + configuration",
+            &format!("kq{}", k + 1),
+            Some(350.0),
+            r.phi_i[k0 + k],
+            Tol::Rel(1e-6),
+        );
     }
 
     let pass = t.0.iter().all(|r| r.pass);

@@ -3,7 +3,9 @@
 use std::path::{Path, PathBuf};
 
 use graspc_runtime::GraspModel;
-use graspc_runtime::regulate::{ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, RegulateReport, Vary};
+use graspc_runtime::regulate::{
+    ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, RegulateReport, Vary,
+};
 use nalgebra::allocator::Allocator;
 use nalgebra::{DMatrix, DefaultAllocator};
 use serde::Serialize;
@@ -143,12 +145,18 @@ pub fn check_target(m: &DMatrix<f64>) -> Result<(), String> {
     if scale == 0.0 {
         return Err("the target is zero".into());
     }
-    let asym = (m - m.transpose()).iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    let asym = (m - m.transpose())
+        .iter()
+        .fold(0.0_f64, |a, x| a.max(x.abs()));
     if asym > 1e-9 * scale {
-        return Err(format!("the target is not symmetric (max |C − Cᵀ| = {asym:e}); a compliance always is"));
+        return Err(format!(
+            "the target is not symmetric (max |C − Cᵀ| = {asym:e}); a compliance always is"
+        ));
     }
     if nalgebra::Cholesky::new(m.clone()).is_none() {
-        return Err("the target is not positive definite; a stable grasp's compliance always is".into());
+        return Err(
+            "the target is not positive definite; a stable grasp's compliance always is".into(),
+        );
     }
     Ok(())
 }
@@ -162,8 +170,11 @@ pub fn read_config_target<M: GraspModel>(m: &M, file: &Path) -> Result<ConfigTar
         message,
     };
     let text = std::fs::read_to_string(file).map_err(|e| bad(format!("cannot read: {e}")))?;
-    let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| bad(format!("invalid JSON: {e}")))?;
-    let obj = v.as_object().ok_or_else(|| bad("expected a JSON object".into()))?;
+    let v: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| bad(format!("invalid JSON: {e}")))?;
+    let obj = v
+        .as_object()
+        .ok_or_else(|| bad("expected a JSON object".into()))?;
     let d = m.dims();
     let off = d.d_offsets();
     let sizes = [d.n_u, d.n_c, d.n_q, d.n_q, d.n_s];
@@ -177,14 +188,22 @@ pub fn read_config_target<M: GraspModel>(m: &M, file: &Path) -> Result<ConfigTar
     let mut entries = Vec::new();
     for key in obj.keys() {
         if !["u", "f", "tau", "q", "eta", "weight"].contains(&key.as_str()) {
-            return Err(bad(format!("unknown field `{key}` (use u, f, tau, q, eta, weight)")));
+            return Err(bad(format!(
+                "unknown field `{key}` (use u, f, tau, q, eta, weight)"
+            )));
         }
     }
     for (g, key) in ["u", "f", "tau", "q", "eta"].iter().enumerate() {
         let Some(arr) = obj.get(*key) else { continue };
-        let arr = arr.as_array().ok_or_else(|| bad(format!("`{key}` must be an array")))?;
+        let arr = arr
+            .as_array()
+            .ok_or_else(|| bad(format!("`{key}` must be an array")))?;
         if arr.len() != sizes[g] {
-            return Err(bad(format!("`{key}` has {} values, expected {}", arr.len(), sizes[g])));
+            return Err(bad(format!(
+                "`{key}` has {} values, expected {}",
+                arr.len(),
+                sizes[g]
+            )));
         }
         for (i, x) in arr.iter().enumerate() {
             if x.is_null() {
@@ -239,7 +258,13 @@ where
         .active_bounds
         .iter()
         .map(|&i| {
-            let g = if i >= off[2] { 2 } else if i >= off[1] { 1 } else { 0 };
+            let g = if i >= off[2] {
+                2
+            } else if i >= off[1] {
+                1
+            } else {
+                0
+            };
             format!("{}[{}]", names[g], i - off[g])
         })
         .collect();
@@ -299,7 +324,15 @@ impl api::Job for RegulateJob {
             Some(f) => Some(read_config_target(m, f)?),
             None => None,
         };
-        let (out, _) = regulate(m, ev, &target, self.vary, &self.start, config.as_ref(), &RegulateOptions::default())?;
+        let (out, _) = regulate(
+            m,
+            ev,
+            &target,
+            self.vary,
+            &self.start,
+            config.as_ref(),
+            &RegulateOptions::default(),
+        )?;
         Ok(out)
     }
 }
@@ -348,8 +381,14 @@ pub fn run_cli(
         say!("{}", crate::report::state_table(&out.state));
         let n = out.compliance.len();
         let labels: Vec<String> = (1..=n).map(|i| format!("u{i}")).collect();
-        say!("{}", crate::report::matrix_table("C_g reached", &out.compliance, &labels));
-        say!("{}", crate::report::matrix_table("target", &out.target, &labels));
+        say!(
+            "{}",
+            crate::report::matrix_table("C_g reached", &out.compliance, &labels)
+        );
+        say!(
+            "{}",
+            crate::report::matrix_table("target", &out.target, &labels)
+        );
     }
     Ok(match out.stop_reason.as_str() {
         "converged" => 0,

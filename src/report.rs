@@ -7,7 +7,11 @@ use crate::api::{EvalOutput, SolveOutput, State};
 /// Labels of the object coordinates (planar or spatial).
 pub fn u_labels<M: graspc_runtime::GraspModel>(m: &M) -> Vec<String> {
     let n = m.dims().n_u;
-    let names: &[&str] = if n == 3 { &["x", "y", "θ"] } else { &["x", "y", "z", "α", "β", "γ"] };
+    let names: &[&str] = if n == 3 {
+        &["x", "y", "θ"]
+    } else {
+        &["x", "y", "z", "α", "β", "γ"]
+    };
     names.iter().map(|s| s.to_string()).collect()
 }
 
@@ -40,7 +44,11 @@ pub fn matrix_table(title: &str, m: &[Vec<f64>], labels: &[String]) -> String {
     }
     let _ = writeln!(out);
     for (r, row) in m.iter().enumerate() {
-        let _ = write!(out, "  {:>4}", labels.get(r).map(String::as_str).unwrap_or(""));
+        let _ = write!(
+            out,
+            "  {:>4}",
+            labels.get(r).map(String::as_str).unwrap_or("")
+        );
         for x in row {
             let _ = write!(out, " {x:>13.6e}");
         }
@@ -82,7 +90,12 @@ pub fn eval_table(o: &EvalOutput) -> String {
         "model {}: ‖E‖∞ = {:.3e}, rcond(Φ_d*) = {:.2e}",
         o.model, o.equilibrium_residual, o.rcond
     );
-    vec_line(&mut out, "E", "rows: w+Gf, τ−Jᵀf, f−K_c p, τ−K_q(Sσ−q), η−Sᵀτ", &o.residual);
+    vec_line(
+        &mut out,
+        "E",
+        "rows: w+Gf, τ−Jᵀf, f−K_c p, τ−K_q(Sσ−q), η−Sᵀτ",
+        &o.residual,
+    );
     let n = o.compliance.len();
     let labels: Vec<String> = (1..=n).map(|i| format!("u{i}")).collect();
     out.push_str(&matrix_table("C_g (at this state)", &o.compliance, &labels));

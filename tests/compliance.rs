@@ -8,19 +8,27 @@ use common::Rng;
 use graspc::runtime::{GraspModel, InnerOptions, solve_equilibrium};
 use nalgebra::{DMatrix, OVector};
 
-fn solved<M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>>, const ND: usize, const NI: usize>(
+fn solved<
+    M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>>,
+    const ND: usize,
+    const NI: usize,
+>(
     m: &M,
     start: &OVector<f64, M::D>,
     phi_i: &OVector<f64, M::I>,
 ) -> OVector<f64, M::D> {
-    let mut d = start.clone();
+    let mut d = *start;
     let rep = solve_equilibrium(m, &mut d, phi_i, &InnerOptions::default()).expect("solve");
     assert!(rep.converged, "equilibrium did not converge: {rep:?}");
     d
 }
 
 /// C_g by central differences of re-solved equilibria, column j = (u(w + h e_j) − u(w − h e_j)) / 2h.
-fn fd_compliance<M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>>, const ND: usize, const NI: usize>(
+fn fd_compliance<
+    M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>>,
+    const ND: usize,
+    const NI: usize,
+>(
     m: &M,
     phi_d: &OVector<f64, M::D>,
     phi_i: &OVector<f64, M::I>,
@@ -32,7 +40,7 @@ fn fd_compliance<M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>>
         // scale: ≤ 1e-7 relative error from the solves), small enough for the O(h²)
         // truncation error (1e-3 gave 1.2e-4 on a small pinch3d entry)
         let h = 1e-4 * m.residual_scale()[j];
-        let mut p = phi_i.clone();
+        let mut p = *phi_i;
         p[j] += h;
         let up = solved(m, phi_d, &p);
         p[j] -= 2.0 * h;
@@ -44,7 +52,12 @@ fn fd_compliance<M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>>
     c
 }
 
-fn check_against_fd<M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>, U = nalgebra::Const<NU>>, const ND: usize, const NI: usize, const NU: usize>(
+fn check_against_fd<
+    M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>, U = nalgebra::Const<NU>>,
+    const ND: usize,
+    const NI: usize,
+    const NU: usize,
+>(
     m: &M,
     sigma: &[f64],
     label: &str,
@@ -94,7 +107,12 @@ fn pinch3d_compliance_matches_resolved_equilibria_unloaded_and_preloaded() {
     check_against_fd(&m, &[0.15, 0.05], "pinch3d preload");
 }
 
-fn check_symmetry<M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>, U = nalgebra::Const<NU>>, const ND: usize, const NI: usize, const NU: usize>(
+fn check_symmetry<
+    M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>, U = nalgebra::Const<NU>>,
+    const ND: usize,
+    const NI: usize,
+    const NU: usize,
+>(
     m: &M,
     seed: u64,
 ) {
@@ -115,18 +133,27 @@ fn check_symmetry<M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>
         for i in 0..d.n_u {
             phi_i[w0 + i] = rng.sym(0.5) * m.residual_scale()[i];
         }
-        let rep = solve_equilibrium(m, &mut phi_d, &phi_i, &InnerOptions::default()).expect("solve");
+        let rep =
+            solve_equilibrium(m, &mut phi_d, &phi_i, &InnerOptions::default()).expect("solve");
         if !rep.converged {
             continue;
         }
         let t = graspc::runtime::tangent(m, &phi_d, &phi_i).expect("tangent");
         let c = graspc::runtime::compliance(m, &t);
         let scale = c.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
-        let asym = (c - c.transpose()).iter().fold(0.0_f64, |a, x| a.max(x.abs()));
-        assert!(asym <= 1e-9 * scale, "C_g not symmetric: max |C − Cᵀ| = {asym:e} of {scale:e}");
+        let asym = (c - c.transpose())
+            .iter()
+            .fold(0.0_f64, |a, x| a.max(x.abs()));
+        assert!(
+            asym <= 1e-9 * scale,
+            "C_g not symmetric: max |C − Cᵀ| = {asym:e} of {scale:e}"
+        );
         checked += 1;
     }
-    assert!(checked >= 25, "only {checked} of 30 random equilibria converged");
+    assert!(
+        checked >= 25,
+        "only {checked} of 30 random equilibria converged"
+    );
 }
 
 #[test]

@@ -13,8 +13,9 @@ fn committed_generated_files_are_up_to_date() {
     assert!(!graspc::compiled::SOURCES.is_empty());
     for (name, src) in graspc::compiled::SOURCES {
         let file = dir.join(format!("{name}.rs"));
-        let committed = std::fs::read_to_string(&file)
-            .unwrap_or_else(|e| panic!("{}: {e}; run `cargo run -- codegen --all`", file.display()));
+        let committed = std::fs::read_to_string(&file).unwrap_or_else(|e| {
+            panic!("{}: {e}; run `cargo run -- codegen --all`", file.display())
+        });
         assert!(
             committed == *src,
             "{} differs from what build.rs generates; run `cargo run -- codegen --all`",
@@ -27,7 +28,10 @@ fn committed_generated_files_are_up_to_date() {
 fn generation_is_deterministic() {
     for (name, src) in graspc::compiled::SOURCES {
         let again = graspc::codegen::generate(&model_dir(name)).expect("shipped model generates");
-        assert!(again == *src, "model {name}: a second generation gave different bytes");
+        assert!(
+            again == *src,
+            "model {name}: a second generation gave different bytes"
+        );
     }
 }
 
@@ -35,7 +39,10 @@ fn generation_is_deterministic() {
 fn generated_code_uses_no_heap_and_no_std() {
     for (name, src) in graspc::compiled::SOURCES {
         for bad in ["Vec", "Box", "alloc", "std::", "String"] {
-            assert!(!src.contains(bad), "generated code of {name} contains `{bad}`");
+            assert!(
+                !src.contains(bad),
+                "generated code of {name} contains `{bad}`"
+            );
         }
     }
 }
@@ -52,7 +59,8 @@ macro_rules! model_tests {
             use graspc::compiled::$m as g;
 
             fn system() -> GraspSystem {
-                graspc::codegen::build_system(&model_dir(stringify!($m))).expect("shipped model loads")
+                graspc::codegen::build_system(&model_dir(stringify!($m)))
+                    .expect("shipped model loads")
             }
 
             fn arr(v: &[f64]) -> [f64; g::N_PHI] {
@@ -100,21 +108,36 @@ macro_rules! model_tests {
                     let mut b = vec![0.0; g::N_D];
                     it.residual(&phi, &mut work, &mut b);
                     for i in 0..g::N_D {
-                        assert!(rel(a[i], b[i], 1.0) <= 1e-12, "residual row {i}: {} vs {}", a[i], b[i]);
+                        assert!(
+                            rel(a[i], b[i], 1.0) <= 1e-12,
+                            "residual row {i}: {} vs {}",
+                            a[i],
+                            b[i]
+                        );
                     }
                     let mut a = [0.0; g::PHI_D_STAR_NNZ];
                     g::phi_d_star(&arr(&phi), &mut a);
                     let mut b = vec![0.0; g::PHI_D_STAR_NNZ];
                     it.phi_d_star_nz(&phi, &mut work, &mut b);
                     for k in 0..a.len() {
-                        assert!(rel(a[k], b[k], 1.0) <= 1e-12, "Φ_d* nz {k}: {} vs {}", a[k], b[k]);
+                        assert!(
+                            rel(a[k], b[k], 1.0) <= 1e-12,
+                            "Φ_d* nz {k}: {} vs {}",
+                            a[k],
+                            b[k]
+                        );
                     }
                     let mut a = [0.0; g::PHI_I_STAR_NNZ];
                     g::phi_i_star(&arr(&phi), &mut a);
                     let mut b = vec![0.0; g::PHI_I_STAR_NNZ];
                     it.phi_i_star_nz(&phi, &mut work, &mut b);
                     for k in 0..a.len() {
-                        assert!(rel(a[k], b[k], 1.0) <= 1e-12, "Φ_i* nz {k}: {} vs {}", a[k], b[k]);
+                        assert!(
+                            rel(a[k], b[k], 1.0) <= 1e-12,
+                            "Φ_i* nz {k}: {} vs {}",
+                            a[k],
+                            b[k]
+                        );
                     }
                 }
             }
@@ -130,7 +153,8 @@ macro_rules! model_tests {
                 let mut nz = [0.0; g::PHI_I_STAR_NNZ];
                 g::phi_i_star(&arr(phi), &mut nz);
                 for k in 0..nz.len() {
-                    m[g::PHI_I_STAR_ROWS[k] as usize][g::N_D + g::PHI_I_STAR_COLS[k] as usize] = nz[k];
+                    m[g::PHI_I_STAR_ROWS[k] as usize][g::N_D + g::PHI_I_STAR_COLS[k] as usize] =
+                        nz[k];
                 }
                 m
             }

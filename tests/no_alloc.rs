@@ -29,7 +29,16 @@ fn allocations() -> usize {
     COUNT.with(|c| c.get())
 }
 
-fn check<M: graspc::runtime::GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>, U = nalgebra::Const<NU>>, const ND: usize, const NI: usize, const NU: usize>(
+fn check<
+    M: graspc::runtime::GraspModel<
+            D = nalgebra::Const<ND>,
+            I = nalgebra::Const<NI>,
+            U = nalgebra::Const<NU>,
+        >,
+    const ND: usize,
+    const NI: usize,
+    const NU: usize,
+>(
     m: &M,
     sigma0: f64,
 ) {
@@ -48,7 +57,12 @@ fn check<M: graspc::runtime::GraspModel<D = nalgebra::Const<ND>, I = nalgebra::C
     let after = allocations();
     assert!(rep.converged);
     assert!(c[(0, 0)] > 0.0);
-    assert_eq!(after - before, 0, "{} allocations in solve + tangent + C_g", after - before);
+    assert_eq!(
+        after - before,
+        0,
+        "{} allocations in solve + tangent + C_g",
+        after - before
+    );
 }
 
 #[test]

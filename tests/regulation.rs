@@ -15,13 +15,26 @@ fn every_paper_row_is_within_tolerance() {
         .rows
         .iter()
         .filter(|x| !x.pass)
-        .map(|x| format!("{} {}: paper {:?}, graspc {} ({})", x.experiment, x.quantity, x.paper, x.graspc, x.tolerance))
+        .map(|x| {
+            format!(
+                "{} {}: paper {:?}, graspc {} ({})",
+                x.experiment, x.quantity, x.paper, x.graspc, x.tolerance
+            )
+        })
         .collect();
-    assert!(failed.is_empty(), "rows outside tolerance:\n{}", failed.join("\n"));
+    assert!(
+        failed.is_empty(),
+        "rows outside tolerance:\n{}",
+        failed.join("\n")
+    );
     assert!(r.pass);
 }
 
-fn run(target: &DMatrix<f64>, vary: Vary, opts: &RegulateOptions) -> graspc::runtime::regulate::RegulateReport {
+fn run(
+    target: &DMatrix<f64>,
+    vary: Vary,
+    opts: &RegulateOptions,
+) -> graspc::runtime::regulate::RegulateReport {
     let (_, rep) = graspc::regulation::regulate(
         &Rrr2d,
         graspc::api::Evaluation::Compiled,
@@ -74,7 +87,10 @@ fn a_run_that_cannot_converge_says_so() {
     // the best state found is still reported, and it is an equilibrium
     let mut r = vec![0.0; Rrr2d.dims().n_d()];
     Rrr2d.residual(rep.phi_d.as_slice(), rep.phi_i.as_slice(), &mut r);
-    assert!(r.iter().all(|x| x.abs() < 1e-8), "best state is not an equilibrium: {r:?}");
+    assert!(
+        r.iter().all(|x| x.abs() < 1e-8),
+        "best state is not an equilibrium: {r:?}"
+    );
 }
 
 #[test]

@@ -33,7 +33,11 @@ fn ident(s: &str) -> Ident {
 }
 
 /// Straight-line body computing `outputs`, assigning output `k` with `assign(k, value)`.
-fn body(g: &Graph, outputs: &[Id], assign: &dyn Fn(usize, TokenStream) -> TokenStream) -> (TokenStream, OpCount) {
+fn body(
+    g: &Graph,
+    outputs: &[Id],
+    assign: &dyn Fn(usize, TokenStream) -> TokenStream,
+) -> (TokenStream, OpCount) {
     let order = g.reachable(outputs);
     let mut names: HashMap<Id, Ident> = HashMap::with_capacity(order.len());
     let operand = |id: Id, names: &HashMap<Id, Ident>| -> TokenStream {
@@ -122,7 +126,12 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     let g = &sys.graph;
     let sz = sys.sizes;
     let m = &sys.model;
-    let (n_u, n_c, n_q, n_s) = (lit_usize(sz.n_u), lit_usize(sz.n_c), lit_usize(sz.n_q), lit_usize(sz.n_s));
+    let (n_u, n_c, n_q, n_s) = (
+        lit_usize(sz.n_u),
+        lit_usize(sz.n_c),
+        lit_usize(sz.n_q),
+        lit_usize(sz.n_s),
+    );
     let n_d = lit_usize(sz.n_d());
     let n_i = lit_usize(sz.n_i());
     let n_phi = lit_usize(sz.n_phi());
@@ -151,8 +160,18 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
 
     // Φ_d*, Φ_i*
     for (fname, nz, what, cols) in [
-        ("phi_d_star", &sys.phi_d_star, "Φ_d* = ∂E/∂φ_d (eqs. 29, 32)", "φ_d"),
-        ("phi_i_star", &sys.phi_i_star, "Φ_i* = ∂E/∂φ_i (eqs. 29, 32)", "φ_i"),
+        (
+            "phi_d_star",
+            &sys.phi_d_star,
+            "Φ_d* = ∂E/∂φ_d (eqs. 29, 32)",
+            "φ_d",
+        ),
+        (
+            "phi_i_star",
+            &sys.phi_i_star,
+            "Φ_i* = ∂E/∂φ_i (eqs. 29, 32)",
+            "φ_i",
+        ),
     ] {
         let exprs: Vec<Id> = nz.iter().map(|&(_, _, e)| e).collect();
         let (b, c) = body(g, &exprs, &|k, v| {
@@ -164,8 +183,12 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         let rows_c = ident(&format!("{upper}_ROWS"));
         let cols_c = ident(&format!("{upper}_COLS"));
         let nnz = lit_usize(nz.len());
-        let rows = nz.iter().map(|&(r, _, _)| Literal::u16_unsuffixed(r as u16));
-        let colsv = nz.iter().map(|&(_, c, _)| Literal::u16_unsuffixed(c as u16));
+        let rows = nz
+            .iter()
+            .map(|&(r, _, _)| Literal::u16_unsuffixed(r as u16));
+        let colsv = nz
+            .iter()
+            .map(|&(_, c, _)| Literal::u16_unsuffixed(c as u16));
         let fdoc = format!(
             " {what}: the structural non-zeros, row-major, at `({rows_c}[k], {cols_c}[k])`. {}",
             count_doc(&c)
@@ -353,7 +376,9 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         sz.n_q,
         sz.n_s
     ));
-    header.push_str("// Units: mm, N, rad, N·mm, N·mm/rad, N/mm. Depends on `core` and a math shim only.\n");
+    header.push_str(
+        "// Units: mm, N, rad, N·mm, N·mm/rad, N/mm. Depends on `core` and a math shim only.\n",
+    );
     header.push_str(&format!(
         "// Operation count: {total} in all; Φ_d* has {} and Φ_i* {} structural non-zeros.\n",
         sys.phi_d_star.len(),

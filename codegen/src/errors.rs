@@ -17,7 +17,10 @@ impl Location {
         let offset = offset.min(source.len());
         let before = &source.as_bytes()[..offset];
         let line = before.iter().filter(|&&b| b == b'\n').count() + 1;
-        let line_start = before.iter().rposition(|&b| b == b'\n').map_or(0, |p| p + 1);
+        let line_start = before
+            .iter()
+            .rposition(|&b| b == b'\n')
+            .map_or(0, |p| p + 1);
         let column = source
             .get(line_start..offset)
             .map_or(offset - line_start, |s| s.chars().count())

@@ -154,6 +154,8 @@ impl Graph {
     }
 
     /// a + b, simplified.
+    // float comparisons read better as guards than as float literal patterns
+    #[allow(clippy::redundant_guards)]
     pub fn add(&mut self, a: Id, b: Id) -> Id {
         match (self.const_value(a), self.const_value(b)) {
             (Some(x), Some(y)) => return self.constant(x + y),
@@ -188,6 +190,7 @@ impl Graph {
     }
 
     /// a · b, simplified.
+    #[allow(clippy::redundant_guards)]
     pub fn mul(&mut self, a: Id, b: Id) -> Id {
         match (self.const_value(a), self.const_value(b)) {
             (Some(x), Some(y)) => return self.constant(x * y),
@@ -524,10 +527,12 @@ mod tests {
         assert_eq!(g.add(x, z), x);
         let o = g.one();
         assert_eq!(g.mul(x, o), x);
-        assert!(g.is_zero(g.mul(x, z)));
+        let xz = g.mul(x, z);
+        assert!(g.is_zero(xz));
         let nx = g.neg(x);
         assert_eq!(g.neg(nx), x);
-        assert!(g.is_zero(g.add(x, nx)));
+        let sum = g.add(x, nx);
+        assert!(g.is_zero(sum));
         let c = g.cos(nx);
         let cx = g.cos(x);
         assert_eq!(c, cx);
@@ -571,6 +576,7 @@ mod tests {
         let mut g = Graph::new(3);
         let x = g.var(0);
         let s = g.sin(x);
-        assert!(g.is_zero(g.diff(s, 2)));
+        let ds = g.diff(s, 2);
+        assert!(g.is_zero(ds));
     }
 }

@@ -197,7 +197,10 @@ fn object_pose_symbolic(g: &mut Graph, kind: Kind, sz: &Sizes) -> SymPose {
         Kind::Spatial => {
             let z = g.var(sz.u(2));
             let mut t = SymPose::translation_xyz(g, [x, y, z]);
-            for (k, axis) in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].into_iter().enumerate() {
+            for (k, axis) in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+                .into_iter()
+                .enumerate()
+            {
                 let a = g.var(sz.u(3 + k));
                 let r = SymPose::rotation(g, axis, a);
                 t = t.compose(g, &r);
@@ -292,12 +295,12 @@ impl GraspSystem {
         let mut jac = vec![vec![g.zero(); sz.n_q]; sz.n_c];
         let mut gmat = vec![vec![g.zero(); sz.n_c]; sz.n_u];
         for (j, &pj) in p.iter().enumerate() {
-            for k in 0..sz.n_q {
-                jac[j][k] = g.diff(pj, sz.q(k));
+            for (k, entry) in jac[j].iter_mut().enumerate() {
+                *entry = g.diff(pj, sz.q(k));
             }
-            for i in 0..sz.n_u {
+            for (i, row) in gmat.iter_mut().enumerate() {
                 let d = g.diff(pj, sz.u(i));
-                gmat[i][j] = g.neg(d);
+                row[j] = g.neg(d);
             }
         }
         let fv: Vec<Id> = (0..sz.n_c).map(|i| g.var(sz.f(i))).collect();
@@ -488,7 +491,11 @@ impl GraspSystem {
         }
         for (k, j) in model.joints.iter().enumerate() {
             names.push(format!("kq_{j}"));
-            units.push(if model.prismatic[k] { "N/mm" } else { "N·mm/rad" });
+            units.push(if model.prismatic[k] {
+                "N/mm"
+            } else {
+                "N·mm/rad"
+            });
         }
         for s in &model.synergies {
             names.push(format!("sigma_{s}"));

@@ -20,7 +20,9 @@ impl Interpreted {
     /// Compile the tapes.
     pub fn new(system: GraspSystem) -> Self {
         let g = &system.graph;
-        let ids = |v: &[(usize, usize, crate::expr::Id)]| -> Vec<crate::expr::Id> { v.iter().map(|x| x.2).collect() };
+        let ids = |v: &[(usize, usize, crate::expr::Id)]| -> Vec<crate::expr::Id> {
+            v.iter().map(|x| x.2).collect()
+        };
         let residual = g.tape(&system.residual);
         let phi_d_star = g.tape(&ids(&system.phi_d_star));
         let phi_i_star = g.tape(&ids(&system.phi_i_star));
@@ -52,7 +54,13 @@ impl Interpreted {
     }
 
     /// Dense column-major Φ_d* (n_d × n_d) and Φ_i* (n_d × n_i).
-    pub fn jacobians_dense(&self, phi: &[f64], work: &mut Vec<f64>, jd: &mut [f64], ji: &mut [f64]) {
+    pub fn jacobians_dense(
+        &self,
+        phi: &[f64],
+        work: &mut Vec<f64>,
+        jd: &mut [f64],
+        ji: &mut [f64],
+    ) {
         let n_d = self.system.sizes.n_d();
         let mut nz = vec![0.0; self.system.phi_d_star.len()];
         self.phi_d_star.eval(phi, work, &mut nz);

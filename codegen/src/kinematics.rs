@@ -198,7 +198,12 @@ impl SymPose {
 
 /// Forward kinematics of a chain from {A}: `q_var(k)` is the graph variable of q_k
 /// (relative to `q0`); the joint value is `q0[k] + q_k` or the mimic rule.
-pub fn chain_pose(g: &mut Graph, chain: &[ChainJoint], q0: &[f64], q_var: &dyn Fn(usize) -> usize) -> SymPose {
+pub fn chain_pose(
+    g: &mut Graph,
+    chain: &[ChainJoint],
+    q0: &[f64],
+    q_var: &dyn Fn(usize) -> usize,
+) -> SymPose {
     let mut t = SymPose::identity(g);
     for j in chain {
         let origin = SymPose::constant(g, &Pose::from_xyz_rpy(j.xyz, j.rpy));

@@ -264,7 +264,12 @@ impl Ctx<'_> {
     fn loc(&self, span: std::ops::Range<usize>) -> Option<Location> {
         Some(Location::of_offset(self.src, span.start))
     }
-    fn invalid(&self, field: impl Into<String>, span: std::ops::Range<usize>, message: impl Into<String>) -> ModelError {
+    fn invalid(
+        &self,
+        field: impl Into<String>,
+        span: std::ops::Range<usize>,
+        message: impl Into<String>,
+    ) -> ModelError {
         ModelError::InvalidField {
             file: self.file.to_path_buf(),
             field: field.into(),
@@ -272,7 +277,14 @@ impl Ctx<'_> {
             message: message.into(),
         }
     }
-    fn dim(&self, field: impl Into<String>, span: std::ops::Range<usize>, what: &'static str, expected: usize, found: usize) -> ModelError {
+    fn dim(
+        &self,
+        field: impl Into<String>,
+        span: std::ops::Range<usize>,
+        what: &'static str,
+        expected: usize,
+        found: usize,
+    ) -> ModelError {
         ModelError::Dimension {
             file: self.file.to_path_buf(),
             field: field.into(),
@@ -282,7 +294,12 @@ impl Ctx<'_> {
             found,
         }
     }
-    fn positive(&self, field: String, span: std::ops::Range<usize>, v: f64) -> Result<(), ModelError> {
+    fn positive(
+        &self,
+        field: String,
+        span: std::ops::Range<usize>,
+        v: f64,
+    ) -> Result<(), ModelError> {
         if v.is_finite() && v > 0.0 {
             Ok(())
         } else {
@@ -294,13 +311,27 @@ impl Ctx<'_> {
             })
         }
     }
-    fn finite(&self, field: &str, span: std::ops::Range<usize>, v: &[f64]) -> Result<(), ModelError> {
+    fn finite(
+        &self,
+        field: &str,
+        span: std::ops::Range<usize>,
+        v: &[f64],
+    ) -> Result<(), ModelError> {
         match v.iter().position(|x| !x.is_finite()) {
-            Some(i) => Err(self.invalid(format!("{field}[{i}]"), span, format!("value {} is not finite", v[i]))),
+            Some(i) => Err(self.invalid(
+                format!("{field}[{i}]"),
+                span,
+                format!("value {} is not finite", v[i]),
+            )),
             None => Ok(()),
         }
     }
-    fn expand(&self, field: &str, v: &Spanned<OneOrMany>, n: usize) -> Result<Vec<f64>, ModelError> {
+    fn expand(
+        &self,
+        field: &str,
+        v: &Spanned<OneOrMany>,
+        n: usize,
+    ) -> Result<Vec<f64>, ModelError> {
         match v.get_ref() {
             OneOrMany::One(x) => Ok(vec![*x; n]),
             OneOrMany::Many(xs) if xs.len() == n => Ok(xs.clone()),
@@ -420,11 +451,20 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
     }
     let n_q = joints.len();
     if n_q == 0 {
-        return Err(cx.invalid("hand.joints", joints_sp.span(), "at least one actuated joint is needed"));
+        return Err(cx.invalid(
+            "hand.joints",
+            joints_sp.span(),
+            "at least one actuated joint is needed",
+        ));
     }
     let prismatic: Vec<bool> = joints
         .iter()
-        .map(|j| matches!(tree.joint(j).map(|u| u.motion), Some(JointMotion::Prismatic(_))))
+        .map(|j| {
+            matches!(
+                tree.joint(j).map(|u| u.motion),
+                Some(JointMotion::Prismatic(_))
+            )
+        })
         .collect();
     let q0 = raw.hand.q0.get_ref().clone();
     if q0.len() != n_q {
@@ -435,7 +475,13 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
     // --- object
     let u0 = raw.object.u0.get_ref().clone();
     if u0.len() != kind.n_u() {
-        return Err(cx.dim("object.u0", raw.object.u0.span(), "values", kind.n_u(), u0.len()));
+        return Err(cx.dim(
+            "object.u0",
+            raw.object.u0.span(),
+            "values",
+            kind.n_u(),
+            u0.len(),
+        ));
     }
     cx.finite("object.u0", raw.object.u0.span(), &u0)?;
 
@@ -483,7 +529,11 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
     let names = sy.names.get_ref().clone();
     let n_s = names.len();
     if n_s == 0 {
-        return Err(cx.invalid("synergy.names", sy.names.span(), "at least one synergy is needed"));
+        return Err(cx.invalid(
+            "synergy.names",
+            sy.names.span(),
+            "at least one synergy is needed",
+        ));
     }
     let mut seen = HashSet::new();
     for n in &names {
@@ -499,7 +549,13 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
     }
     let s = sy.matrix.get_ref().clone();
     if s.len() != n_q {
-        return Err(cx.dim("synergy.matrix", sy.matrix.span(), "rows (one per joint)", n_q, s.len()));
+        return Err(cx.dim(
+            "synergy.matrix",
+            sy.matrix.span(),
+            "rows (one per joint)",
+            n_q,
+            s.len(),
+        ));
     }
     for (r, row) in s.iter().enumerate() {
         if row.len() != n_s {
@@ -590,7 +646,11 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
             message: "at least one [[contact]] is needed".into(),
         });
     }
-    let index_of: HashMap<&str, usize> = joints.iter().enumerate().map(|(i, j)| (j.as_str(), i)).collect();
+    let index_of: HashMap<&str, usize> = joints
+        .iter()
+        .enumerate()
+        .map(|(i, j)| (j.as_str(), i))
+        .collect();
     let mut contacts = Vec::new();
     let mut names_seen = HashSet::new();
     let mut frames_seen: Vec<(String, [f64; 3], [f64; 3], usize)> = Vec::new();
@@ -645,13 +705,23 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
             }
             OneOrMany::Many(ks) => {
                 if ks.len() != sel.len() {
-                    return Err(cx.dim(field("stiffness"), rc.stiffness.span(), "values (one per selected direction)", sel.len(), ks.len()));
+                    return Err(cx.dim(
+                        field("stiffness"),
+                        rc.stiffness.span(),
+                        "values (one per selected direction)",
+                        sel.len(),
+                        ks.len(),
+                    ));
                 }
                 ks.clone()
             }
         };
         for (i, k) in stiffness.iter().enumerate() {
-            cx.positive(format!("{}[{i}]", field("stiffness")), rc.stiffness.span(), *k)?;
+            cx.positive(
+                format!("{}[{i}]", field("stiffness")),
+                rc.stiffness.span(),
+                *k,
+            )?;
         }
         let xyz = rc.xyz.as_ref().map_or([0.0; 3], |v| *v.get_ref());
         let rpy = rc.rpy.as_ref().map_or([0.0; 3], |v| *v.get_ref());
@@ -879,7 +949,11 @@ impl UrdfTree {
                 }
             };
             // a prismatic follower's offset is a length: convert it like the origins
-            let offset_unit = if matches!(motion, JointMotion::Prismatic(_)) { unit } else { 1.0 };
+            let offset_unit = if matches!(motion, JointMotion::Prismatic(_)) {
+                unit
+            } else {
+                1.0
+            };
             let mimic = j.mimic.as_ref().map(|m| {
                 (
                     m.joint.clone(),
@@ -909,7 +983,10 @@ impl UrdfTree {
                 if !m.is_finite() || !o.is_finite() {
                     return Err(ModelError::Chain {
                         file: file.to_path_buf(),
-                        message: format!("mimic joint `{}` has a non-finite multiplier or offset", j.name),
+                        message: format!(
+                            "mimic joint `{}` has a non-finite multiplier or offset",
+                            j.name
+                        ),
                     });
                 }
             }
@@ -945,7 +1022,10 @@ impl UrdfTree {
                 message: format!(
                     "the URDF has {} root links ({}); connect them or set `root_link`",
                     many.len(),
-                    many.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")
+                    many.iter()
+                        .map(|s| s.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
                 ),
             }),
         }
@@ -1042,16 +1122,24 @@ impl UrdfTree {
                 JointMotion::Revolute(a) => {
                     let wa = r.apply(a);
                     (bad_frame || (wa[2].abs() - 1.0).abs() > 1e-9).then(|| {
-                        format!("revolute axis in {{A}} is ({:.3}, {:.3}, {:.3})", wa[0], wa[1], wa[2])
+                        format!(
+                            "revolute axis in {{A}} is ({:.3}, {:.3}, {:.3})",
+                            wa[0], wa[1], wa[2]
+                        )
                     })
                 }
                 JointMotion::Prismatic(a) => {
                     let wa = r.apply(a);
                     (bad_frame || wa[2].abs() > 1e-9).then(|| {
-                        format!("prismatic axis in {{A}} is ({:.3}, {:.3}, {:.3})", wa[0], wa[1], wa[2])
+                        format!(
+                            "prismatic axis in {{A}} is ({:.3}, {:.3}, {:.3})",
+                            wa[0], wa[1], wa[2]
+                        )
                     })
                 }
-                JointMotion::Fixed => bad_frame.then(|| "its origin tilts the frame out of the x-y plane".to_string()),
+                JointMotion::Fixed => {
+                    bad_frame.then(|| "its origin tilts the frame out of the x-y plane".to_string())
+                }
             };
             if let Some(message) = msg {
                 return Err(ModelError::OutOfPlane {

@@ -34,7 +34,9 @@ impl Rng {
 
 /// The repository's `models/<name>` directory.
 pub fn model_dir(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("models").join(name)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("models")
+        .join(name)
 }
 
 /// A random state φ around the model's initial one: object displaced by ~10 % of the
@@ -46,8 +48,16 @@ pub fn random_phi(sys: &graspc::codegen::GraspSystem, rng: &mut Rng) -> Vec<f64>
     let l = sys.length_scale;
     let mut phi = sys.initial_phi();
     for i in 0..sz.n_u {
-        phi[sz.u(i)] += if m.kind.u_is_angle(i) { rng.sym(0.2) } else { rng.sym(0.1 * l) };
-        phi[sz.w(i)] = if m.kind.u_is_angle(i) { rng.sym(5.0 * l) } else { rng.sym(5.0) };
+        phi[sz.u(i)] += if m.kind.u_is_angle(i) {
+            rng.sym(0.2)
+        } else {
+            rng.sym(0.1 * l)
+        };
+        phi[sz.w(i)] = if m.kind.u_is_angle(i) {
+            rng.sym(5.0 * l)
+        } else {
+            rng.sym(5.0)
+        };
     }
     for i in 0..sz.n_c {
         phi[sz.f(i)] = rng.sym(5.0) * sys.variable_scale[sz.f(i)];
