@@ -28,7 +28,11 @@ fn main() {
             Ok(c) => c,
             Err(e) => fail(&e.to_string()),
         };
-        let name = dir.file_name().and_then(|n| n.to_str()).unwrap_or_default().to_string();
+        let name = dir
+            .file_name()
+            .and_then(|n| n.to_str())
+            .unwrap_or_default()
+            .to_string();
         let file = Path::new(&out).join(format!("{name}.rs"));
         if let Err(e) = std::fs::write(&file, &code) {
             fail(&format!("cannot write {}: {e}", file.display()));
@@ -37,7 +41,9 @@ fn main() {
             .split('_')
             .map(|p| {
                 let mut c = p.chars();
-                c.next().map(|f| f.to_ascii_uppercase().to_string() + c.as_str()).unwrap_or_default()
+                c.next()
+                    .map(|f| f.to_ascii_uppercase().to_string() + c.as_str())
+                    .unwrap_or_default()
             })
             .collect();
         let _ = writeln!(
