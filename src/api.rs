@@ -306,12 +306,40 @@ pub struct EvalOutput {
     pub phi_d: Vec<Vec<f64>>,
     /// Φ_i*, dense rows.
     pub phi_i: Vec<Vec<f64>>,
+    /// The named blocks (eq. 29 and DESIGN.md), nested rows: `grasp_matrix` ᵛG,
+    /// `hand_jacobian` J, `u_g`, `q_g`, `u_j`, `q_j`, `d_kq`.
+    pub blocks: std::collections::BTreeMap<String, Vec<Vec<f64>>>,
     /// C_g = −(Φ_d*⁻¹ Φ_i*)[u, w] at this state (meaningful at an equilibrium).
     pub compliance: Vec<Vec<f64>>,
     /// Estimated reciprocal condition number of the scaled Φ_d*.
     pub rcond: f64,
     /// ‖E‖_∞.
     pub equilibrium_residual: f64,
+}
+
+/// The named blocks as the sub-blocks of Φ* they are (signs from E's rows, eq. 17):
+/// ᵛG = ∂E₁/∂f, J = −(∂E₂/∂f)ᵀ, U_g = ∂E₁/∂u, Q_g = ∂E₁/∂q, U_j = −∂E₂/∂u,
+/// Q_j = −∂E₂/∂q, D_kq = −∂E₄/∂k_q.
+pub fn named_blocks(
+    d: &Dims,
+    jd: &DMatrix<f64>,
+    ji: &DMatrix<f64>,
+) -> std::collections::BTreeMap<String, Vec<Vec<f64>>> {
+    let [u, f, _, q, _] = d.d_offsets();
+    let [r1, r2, _, r4, _] = d.row_offsets();
+    let [_, k, _] = d.i_offsets();
+    let sub = |m: &DMatrix<f64>, r: usize, nr: usize, c: usize, nc: usize, sign: f64| -> DMatrix<f64> {
+        m.view((r, c), (nr, nc)).map(|x| sign * x)
+    };
+    let mut b = std::collections::BTreeMap::new();
+    b.insert("grasp_matrix".into(), rows(&sub(jd, r1, d.n_u, f, d.n_c, 1.0)));
+    b.insert("hand_jacobian".into(), rows(&sub(jd, r2, d.n_q, f, d.n_c, -1.0).transpose()));
+    b.insert("u_g".into(), rows(&sub(jd, r1, d.n_u, u, d.n_u, 1.0)));
+    b.insert("q_g".into(), rows(&sub(jd, r1, d.n_u, q, d.n_q, 1.0)));
+    b.insert("u_j".into(), rows(&sub(jd, r2, d.n_q, u, d.n_u, -1.0)));
+    b.insert("q_j".into(), rows(&sub(jd, r2, d.n_q, q, d.n_q, -1.0)));
+    b.insert("d_kq".into(), rows(&sub(ji, r4, d.n_q, k, d.n_q, -1.0)));
+    b
 }
 
 /// Read a state file (JSON with the fields of [`State`]).
@@ -373,7 +401,9 @@ where
     let (c, rcond) = compliance_at(m, &phi_d, &phi_i)?;
     let jd = DMatrix::from_column_slice(d.n_d(), d.n_d(), &jd);
     let ji = DMatrix::from_column_slice(d.n_d(), d.n_i(), &ji);
+    let blocks = named_blocks(&d, &jd, &ji);
     Ok(EvalOutput {
+        blocks,
         model: m.name().to_string(),
         evaluation,
         equilibrium_residual: r.iter().fold(0.0_f64, |a, x| a.max(x.abs())),

@@ -22,6 +22,7 @@ macro_rules! sayln {
 #[macro_use]
 pub mod compiled;
 pub mod api;
+pub mod cli;
 pub mod errors;
 pub mod interpreted;
 pub mod paper;

@@ -1,0 +1,246 @@
+//! The command line: argument parsing (clap) and the commands, usable as a library so
+//! that tests and fuzzers drive exactly what the `graspc` binary runs.
+
+use std::io::Write as _;
+use std::path::PathBuf;
+
+use clap::{Parser, Subcommand};
+
+use crate::api::{self, Evaluation, Inputs};
+use crate::errors::Error;
+
+/// The `graspc` command line.
+#[derive(Parser, Debug)]
+#[command(
+    name = "graspc",
+    version,
+    about = "Grasp compliance regulation for synergistic, variable-stiffness hands"
+)]
+pub struct Cli {
+    /// The command.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Solve the equilibrium from the model's initial state and report the state and C_g.
+    Compliance {
+        /// A models/<name> directory or the name of a compiled-in model.
+        model: String,
+        /// Joint stiffness, N·mm/rad: one value for every joint or one per joint.
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        kq: Option<Vec<f64>>,
+        /// Synergy references σ (relative to q0), rad, one per synergy.
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        sigma: Option<Vec<f64>>,
+        /// External generalized force w on the object (N, N·mm), n_u values.
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        w: Option<Vec<f64>>,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Run Algorithm 1: change k_q and/or σ until C_g matches the target.
+    Regulate {
+        /// A models/<name> directory or the name of a compiled-in model.
+        model: String,
+        /// Target compliance: the flattening C11,C22,..,C12,C13,.. (diagonal, then the
+        /// upper triangle row by row), or a JSON file with the full matrix as nested rows.
+        #[arg(long, allow_hyphen_values = true)]
+        target: String,
+        /// What to vary: kq, sigma or kq,sigma.
+        #[arg(long, default_value = "kq,sigma")]
+        vary: String,
+        /// Start stiffness (one value or one per joint); default: the model's kq.
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        kq_start: Option<Vec<f64>>,
+        /// JSON file with desired values for parts of the state (eq. 52), e.g.
+        /// {"q": [...], "f": [...], "weight": 1.0}.
+        #[arg(long)]
+        config_target: Option<PathBuf>,
+        /// Accept a target that is not symmetric positive definite.
+        #[arg(long)]
+        force: bool,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Evaluate E, Φ_d*, Φ_i*, the named blocks and C_g at a given state (no solve).
+    Eval {
+        /// A models/<name> directory or the name of a compiled-in model.
+        model: String,
+        /// JSON file with the state fields u, f, tau, q, eta, w, kq, sigma.
+        #[arg(long)]
+        state: PathBuf,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Run the paper's Sec. VI experiments and compare with the printed values.
+    Paper {
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Write the generated Rust for a model directory (or every model under models/ with --all).
+    Codegen {
+        /// Model directories.
+        models: Vec<PathBuf>,
+        /// Output file (one model) or directory (default: generated/).
+        #[arg(long, short)]
+        out: Option<PathBuf>,
+        /// Regenerate every model under models/ into generated/.
+        #[arg(long)]
+        all: bool,
+    },
+}
+
+fn print_json<T: serde::Serialize>(v: &T) -> Result<(), Error> {
+    let s = serde_json::to_string_pretty(v).map_err(|e| Error::Usage {
+        option: "--json".into(),
+        message: e.to_string(),
+    })?;
+    let _ = writeln!(std::io::stdout().lock(), "{s}");
+    Ok(())
+}
+
+/// `compliance` as a [`api::Job`].
+pub struct ComplianceJob(pub Inputs);
+impl api::Job for ComplianceJob {
+    type Output = Result<(api::SolveOutput, Vec<String>), Error>;
+    fn run<M: crate::runtime::GraspModel>(self, m: &M, ev: Evaluation) -> Self::Output
+    where
+        nalgebra::DefaultAllocator: nalgebra::allocator::Allocator<M::D>
+            + nalgebra::allocator::Allocator<M::I>
+            + nalgebra::allocator::Allocator<M::D, M::D>
+            + nalgebra::allocator::Allocator<M::D, M::I>
+            + nalgebra::allocator::Allocator<M::U, M::U>
+            + nalgebra::allocator::Allocator<M::D, M::U>
+            + nalgebra::allocator::Allocator<M::U>,
+    {
+        Ok((
+            api::compliance(m, ev, &self.0)?,
+            crate::report::u_labels(m),
+        ))
+    }
+}
+
+/// `eval` as a [`api::Job`].
+pub struct EvalJob(pub api::State, pub PathBuf);
+impl api::Job for EvalJob {
+    type Output = Result<api::EvalOutput, Error>;
+    fn run<M: crate::runtime::GraspModel>(self, m: &M, ev: Evaluation) -> Self::Output
+    where
+        nalgebra::DefaultAllocator: nalgebra::allocator::Allocator<M::D>
+            + nalgebra::allocator::Allocator<M::I>
+            + nalgebra::allocator::Allocator<M::D, M::D>
+            + nalgebra::allocator::Allocator<M::D, M::I>
+            + nalgebra::allocator::Allocator<M::U, M::U>
+            + nalgebra::allocator::Allocator<M::D, M::U>
+            + nalgebra::allocator::Allocator<M::U>,
+    {
+        api::eval(m, ev, &self.0, &self.1)
+    }
+}
+
+/// Run a parsed command line; the result is the exit status.
+pub fn run(cli: Cli) -> Result<i32, Error> {
+    match cli.command {
+        Command::Compliance {
+            model,
+            kq,
+            sigma,
+            w,
+            json,
+        } => {
+            let (out, labels) = api::with_model(&model, ComplianceJob(Inputs { kq, sigma, w }))??;
+            if json {
+                print_json(&out)?;
+            } else {
+                let _ = write!(
+                    std::io::stdout().lock(),
+                    "{}",
+                    crate::report::solve_table(&out, &labels)
+                );
+            }
+            Ok(0)
+        }
+        Command::Eval { model, state, json } => {
+            let st = api::read_state(&state)?;
+            let out = api::with_model(&model, EvalJob(st, state.clone()))??;
+            if json {
+                print_json(&out)?;
+            } else {
+                let _ = write!(
+                    std::io::stdout().lock(),
+                    "{}",
+                    crate::report::eval_table(&out)
+                );
+            }
+            Ok(0)
+        }
+        Command::Regulate {
+            model,
+            target,
+            vary,
+            kq_start,
+            config_target,
+            force,
+            json,
+        } => crate::regulation::run_cli(
+            &model,
+            &target,
+            &vary,
+            kq_start,
+            config_target,
+            force,
+            json,
+        ),
+        Command::Paper { json } => crate::paper::run_cli(json),
+        Command::Codegen { models, out, all } => {
+            let root = PathBuf::from(".");
+            let dirs = if all {
+                crate::codegen::model_dirs(&root.join("models"))?
+            } else {
+                models
+            };
+            if dirs.is_empty() {
+                return Err(Error::Usage {
+                    option: "codegen".into(),
+                    message: "give model directories or --all".into(),
+                });
+            }
+            for dir in &dirs {
+                let code = crate::codegen::generate(dir)?;
+                let name = dir
+                    .canonicalize()
+                    .ok()
+                    .and_then(|c| c.file_name().and_then(|n| n.to_str()).map(str::to_string))
+                    .unwrap_or_else(|| "model".into());
+                let file = match (&out, dirs.len()) {
+                    (Some(o), 1) if o.extension().is_some() => o.clone(),
+                    (Some(o), _) => o.join(format!("{name}.rs")),
+                    (None, _) => root.join("generated").join(format!("{name}.rs")),
+                };
+                if let Some(parent) = file.parent() {
+                    std::fs::create_dir_all(parent).map_err(|source| {
+                        Error::from(crate::codegen::CodegenError::Write {
+                            file: parent.to_path_buf(),
+                            source,
+                        })
+                    })?;
+                }
+                std::fs::write(&file, code).map_err(|source| {
+                    Error::from(crate::codegen::CodegenError::Write {
+                        file: file.clone(),
+                        source,
+                    })
+                })?;
+                eprintln!("graspc: wrote {}", file.display());
+            }
+            Ok(0)
+        }
+    }
+}
