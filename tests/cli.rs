@@ -1,0 +1,288 @@
+//! The `graspc` binary end to end: JSON output, exit statuses, one-sentence errors, the
+//! interpreted path for a model that was not compiled in.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn graspc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_graspc"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("graspc runs")
+}
+
+fn json(o: &Output) -> serde_json::Value {
+    let s = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        !s.contains("NaN") && !s.contains("null"),
+        "non-finite value in output: {s}"
+    );
+    serde_json::from_str(&s).unwrap_or_else(|e| panic!("not JSON ({e}): {s}"))
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).to_string()
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("cli")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("tmp dir");
+    d
+}
+
+fn matrix(v: &serde_json::Value) -> Vec<Vec<f64>> {
+    serde_json::from_value(v.clone()).expect("nested rows")
+}
+
+#[test]
+fn compliance_json_has_the_documented_fields() {
+    let o = graspc(&["compliance", "rrr2d", "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["converged"], true);
+    assert_eq!(v["evaluation"], "compiled");
+    for f in ["u", "f", "tau", "q", "eta", "w", "kq", "sigma"] {
+        assert!(v["state"][f].is_array(), "state.{f}");
+    }
+    let c = matrix(&v["compliance"]);
+    assert_eq!(c.len(), 3);
+    // the paper's (43), C11 = 8.38 (truncated)
+    assert!((c[0][0] - 8.3833).abs() < 1e-3);
+    assert!(v["equilibrium_residual"].as_f64().expect("number") < 1e-9);
+}
+
+#[test]
+fn a_model_directory_that_was_not_compiled_in_runs_interpreted_with_the_same_answer() {
+    let dir = tmp("myhand").join("myhand");
+    std::fs::create_dir_all(&dir).expect("dir");
+    for f in ["model.toml", "rrr2d.urdf"] {
+        std::fs::copy(
+            Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("models/rrr2d")
+                .join(f),
+            dir.join(f),
+        )
+        .expect("copy");
+    }
+    let d = dir.to_str().expect("utf-8 path");
+    let a = json(&graspc(&[
+        "compliance",
+        d,
+        "--kq",
+        "350",
+        "--sigma=-0.3,0.1,0.2",
+        "--json",
+    ]));
+    let b = json(&graspc(&[
+        "compliance",
+        "rrr2d",
+        "--kq",
+        "350",
+        "--sigma=-0.3,0.1,0.2",
+        "--json",
+    ]));
+    assert_eq!(a["evaluation"], "interpreted");
+    assert_eq!(b["evaluation"], "compiled");
+    let (ca, cb) = (matrix(&a["compliance"]), matrix(&b["compliance"]));
+    for i in 0..3 {
+        for j in 0..3 {
+            assert!(
+                (ca[i][j] - cb[i][j]).abs() <= 1e-10 * cb[0][0].abs(),
+                "C[{i}][{j}]: {} vs {}",
+                ca[i][j],
+                cb[i][j]
+            );
+        }
+    }
+}
+
+#[test]
+fn bad_values_are_usage_errors_with_one_sentence() {
+    for (args, needle) in [
+        (vec!["compliance", "rrr2d", "--kq", "nan"], "--kq"),
+        (
+            vec!["compliance", "rrr2d", "--kq", "1,2"],
+            "expected 6 values",
+        ),
+        (vec!["compliance", "rrr2d", "--kq", "-5"], "positive"),
+        (vec!["compliance", "rrr2d", "--sigma", "1"], "--sigma"),
+        (vec!["compliance", "rrr2d", "--w", "1,2,inf"], "--w"),
+        (vec!["compliance", "no_such_model"], "unknown model"),
+        (
+            vec!["regulate", "rrr2d", "--target", "1,2,3"],
+            "expected 6 values",
+        ),
+        (
+            vec![
+                "regulate",
+                "rrr2d",
+                "--target",
+                "8,6,0.01,0,0.16,0",
+                "--vary",
+                "stiffness",
+            ],
+            "--vary",
+        ),
+        (
+            vec!["regulate", "rrr2d", "--target", "-8,6,0.01,0,0.16,0"],
+            "positive definite",
+        ),
+        (vec!["compliance"], "MODEL"),
+    ] {
+        let o = graspc(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        let e = stderr(&o);
+        assert!(
+            e.contains(needle),
+            "{args:?}: stderr `{e}` does not mention `{needle}`"
+        );
+        assert!(o.stdout.is_empty(), "{args:?}: printed an answer");
+    }
+}
+
+#[test]
+fn eval_reports_a_state_file_with_a_missing_field() {
+    let d = tmp("state");
+    let f = d.join("state.json");
+    std::fs::write(&f, r#"{"u": [0, 50, 0], "f": [0, 0, 0, 0]}"#).expect("write");
+    let o = graspc(&["eval", "rrr2d", "--state", f.to_str().expect("path")]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("state.json") && stderr(&o).contains("tau"),
+        "{}",
+        stderr(&o)
+    );
+    std::fs::write(&f, r#"{"u": [0, 50, 0], "f": [0, 0, 0, 0], "tau": [0,0,0,0,0,0], "q": [0,0,0,0,0,0], "eta": [0,0,0], "w": [0,0,0], "kq": [300,300,300,300,300], "sigma": [0,0,0]}"#).expect("write");
+    let o = graspc(&["eval", "rrr2d", "--state", f.to_str().expect("path")]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("kq") && stderr(&o).contains("expected 6"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn eval_prints_residual_jacobians_blocks_and_compliance() {
+    let o = graspc(&[
+        "eval",
+        "rrr2d",
+        "--state",
+        "docs/examples/rrr2d-state-kq350.json",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["residual"].as_array().map(Vec::len), Some(22));
+    assert_eq!(matrix(&v["phi_d"]).len(), 22);
+    assert_eq!(matrix(&v["phi_i"])[0].len(), 12);
+    for b in [
+        "grasp_matrix",
+        "hand_jacobian",
+        "u_g",
+        "q_g",
+        "u_j",
+        "q_j",
+        "d_kq",
+    ] {
+        assert!(v["blocks"][b].is_array(), "block {b}");
+    }
+}
+
+#[test]
+fn regulate_reachable_unreachable_and_forced() {
+    let o = graspc(&[
+        "regulate",
+        "rrr2d",
+        "--target",
+        "docs/examples/rrr2d-target-kq350.json",
+        "--vary",
+        "kq",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["converged"], true);
+    for k in v["state"]["kq"].as_array().expect("kq") {
+        assert!((k.as_f64().expect("number") - 350.0).abs() < 1e-6);
+    }
+    for f in [
+        "target",
+        "compliance_residual",
+        "outer_iterations",
+        "inner_iterations",
+    ] {
+        assert!(!v[f].is_null(), "{f}");
+    }
+    // VI-A: the Fig. 3 compliance is out of reach of k_q alone
+    let o = graspc(&[
+        "regulate",
+        "rrr2d",
+        "--target",
+        "56.23,3.66,0.029,0,1.08,0",
+        "--vary",
+        "kq",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(4), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["converged"], false);
+    assert!(
+        v["stop_reason"]
+            .as_str()
+            .expect("reason")
+            .starts_with("stationary")
+    );
+    assert!(stderr(&o).contains("not reachable"));
+    // a non-symmetric target needs --force
+    let o = graspc(&[
+        "regulate",
+        "rrr2d",
+        "--target",
+        "tests/data/nonsymmetric-target.json",
+        "--vary",
+        "kq",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("not symmetric"), "{}", stderr(&o));
+    let o = graspc(&[
+        "regulate",
+        "rrr2d",
+        "--target",
+        "tests/data/nonsymmetric-target.json",
+        "--vary",
+        "kq",
+        "--force",
+        "--json",
+    ]);
+    assert!(stderr(&o).contains("warning"), "{}", stderr(&o));
+    assert!(
+        matches!(o.status.code(), Some(0) | Some(4)),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn a_model_error_names_file_field_and_line() {
+    let d = tmp("badmodel").join("bad");
+    std::fs::create_dir_all(&d).expect("dir");
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/rrr2d");
+    std::fs::copy(src.join("rrr2d.urdf"), d.join("rrr2d.urdf")).expect("copy");
+    let text = std::fs::read_to_string(src.join("model.toml"))
+        .expect("read")
+        .replace("kq_max = 400.0", "kq_max = 100.0");
+    std::fs::write(d.join("model.toml"), text).expect("write");
+    let o = graspc(&["compliance", d.to_str().expect("path")]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("model.toml") && e.contains("stiffness.kq_min[0]") && e.contains("line"),
+        "{e}"
+    );
+    assert_eq!(e.trim().lines().count(), 1, "more than one line: {e}");
+}
