@@ -190,6 +190,58 @@ pub fn initial_phi_i<M: GraspModel>(m: &M, inputs: &Inputs) -> Result<Vec<f64>, 
     Ok(phi_i)
 }
 
+/// Turn a solver error into the facade's error, naming variables and the point.
+pub fn named<M: GraspModel>(m: &M, e: RuntimeError, phi_d: &[f64], phi_i: &[f64]) -> Error {
+    let d = m.dims();
+    let name = |i: usize| -> String {
+        let n = m.variable_name(i);
+        if n.is_empty() {
+            format!("φ[{i}]")
+        } else {
+            n.to_string()
+        }
+    };
+    let groups = [
+        "w + G f",
+        "τ − Jᵀf",
+        "f − K_c p",
+        "τ − K_q(Sσ − q)",
+        "η − Sᵀτ",
+    ];
+    let row = |r: usize| -> String {
+        let o = d.row_offsets();
+        let g = (0..5).rev().find(|&g| r >= o[g]).unwrap_or(0);
+        format!("row {r} ({} [{}])", groups[g], r - o[g])
+    };
+    match e {
+        RuntimeError::Singular { rcond, variables } => Error::Singular {
+            rcond,
+            variables: variables.as_slice().iter().map(|&i| name(i)).collect(),
+        },
+        RuntimeError::NonFinite { what, index } => {
+            let n_d = d.n_d();
+            let entry = match what {
+                "residual" => row(index),
+                "jacobian_d" => format!("{}, ∂/∂{}", row(index % n_d), name(index / n_d)),
+                "jacobian_i" => format!("{}, ∂/∂{}", row(index % n_d), name(n_d + index / n_d)),
+                "phi_d" => name(index),
+                "phi_i" => name(n_d + index),
+                _ => format!("{index}"),
+            };
+            let st = State::from_phi(&d, phi_d, phi_i);
+            Error::NonFinite {
+                what: what.to_string(),
+                entry,
+                state: format!(
+                    "u = {:?}, q = {:?}, kq = {:?}, sigma = {:?}",
+                    st.u, st.q, st.kq, st.sigma
+                ),
+            }
+        }
+        other => Error::Numerical(other),
+    }
+}
+
 fn stop_name(r: &InnerReport) -> String {
     match r.stop {
         graspc_runtime::InnerStop::Converged => "converged".into(),
@@ -270,14 +322,16 @@ where
     let mut phi_d = OVector::<f64, M::D>::zeros_generic(m.dim_d(), nalgebra::U1);
     m.initial_phi_d(phi_d.as_mut_slice());
     let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &phi_i_v);
-    let rep = graspc_runtime::solve_equilibrium(m, &mut phi_d, &phi_i, &InnerOptions::default())?;
+    let rep = graspc_runtime::solve_equilibrium(m, &mut phi_d, &phi_i, &InnerOptions::default())
+        .map_err(|e| named(m, e, phi_d.as_slice(), phi_i.as_slice()))?;
     if !rep.converged {
         return Err(Error::NoEquilibrium {
             reason: stop_name(&rep),
             groups: residual_groups(m, phi_d.as_slice(), phi_i.as_slice()),
         });
     }
-    let (c, rcond) = compliance_at(m, &phi_d, &phi_i)?;
+    let (c, rcond) = compliance_at(m, &phi_d, &phi_i)
+        .map_err(|e| named(m, e, phi_d.as_slice(), phi_i.as_slice()))?;
     Ok(SolveOutput {
         model: m.name().to_string(),
         evaluation,
@@ -328,12 +382,19 @@ pub fn named_blocks(
     let [u, f, _, q, _] = d.d_offsets();
     let [r1, r2, _, r4, _] = d.row_offsets();
     let [_, k, _] = d.i_offsets();
-    let sub = |m: &DMatrix<f64>, r: usize, nr: usize, c: usize, nc: usize, sign: f64| -> DMatrix<f64> {
-        m.view((r, c), (nr, nc)).map(|x| sign * x)
-    };
+    let sub =
+        |m: &DMatrix<f64>, r: usize, nr: usize, c: usize, nc: usize, sign: f64| -> DMatrix<f64> {
+            m.view((r, c), (nr, nc)).map(|x| sign * x)
+        };
     let mut b = std::collections::BTreeMap::new();
-    b.insert("grasp_matrix".into(), rows(&sub(jd, r1, d.n_u, f, d.n_c, 1.0)));
-    b.insert("hand_jacobian".into(), rows(&sub(jd, r2, d.n_q, f, d.n_c, -1.0).transpose()));
+    b.insert(
+        "grasp_matrix".into(),
+        rows(&sub(jd, r1, d.n_u, f, d.n_c, 1.0)),
+    );
+    b.insert(
+        "hand_jacobian".into(),
+        rows(&sub(jd, r2, d.n_q, f, d.n_c, -1.0).transpose()),
+    );
     b.insert("u_g".into(), rows(&sub(jd, r1, d.n_u, u, d.n_u, 1.0)));
     b.insert("q_g".into(), rows(&sub(jd, r1, d.n_u, q, d.n_q, 1.0)));
     b.insert("u_j".into(), rows(&sub(jd, r2, d.n_q, u, d.n_u, -1.0)));
@@ -393,12 +454,12 @@ where
     m.jacobians(&pd, &pi, &mut jd, &mut ji);
     for (what, v) in [("residual", &r), ("phi_d", &jd), ("phi_i", &ji)] {
         if let Some(index) = v.iter().position(|x| !x.is_finite()) {
-            return Err(Error::Numerical(RuntimeError::NonFinite { what, index }));
+            return Err(named(m, RuntimeError::NonFinite { what, index }, &pd, &pi));
         }
     }
     let phi_d = OVector::<f64, M::D>::from_column_slice_generic(m.dim_d(), nalgebra::U1, &pd);
     let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &pi);
-    let (c, rcond) = compliance_at(m, &phi_d, &phi_i)?;
+    let (c, rcond) = compliance_at(m, &phi_d, &phi_i).map_err(|e| named(m, e, &pd, &pi))?;
     let jd = DMatrix::from_column_slice(d.n_d(), d.n_d(), &jd);
     let ji = DMatrix::from_column_slice(d.n_d(), d.n_i(), &ji);
     let blocks = named_blocks(&d, &jd, &ji);

@@ -120,10 +120,7 @@ impl api::Job for ComplianceJob {
             + nalgebra::allocator::Allocator<M::D, M::U>
             + nalgebra::allocator::Allocator<M::U>,
     {
-        Ok((
-            api::compliance(m, ev, &self.0)?,
-            crate::report::u_labels(m),
-        ))
+        Ok((api::compliance(m, ev, &self.0)?, crate::report::u_labels(m)))
     }
 }
 
@@ -189,15 +186,9 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             config_target,
             force,
             json,
-        } => crate::regulation::run_cli(
-            &model,
-            &target,
-            &vary,
-            kq_start,
-            config_target,
-            force,
-            json,
-        ),
+        } => {
+            crate::regulation::run_cli(&model, &target, &vary, kq_start, config_target, force, json)
+        }
         Command::Paper { json } => crate::paper::run_cli(json),
         Command::Codegen { models, out, all } => {
             let root = PathBuf::from(".");

@@ -107,6 +107,9 @@ macro_rules! compiled_model {
             fn u_is_angle(&self) -> &[bool] {
                 &$m::U_IS_ANGLE
             }
+            fn variable_name(&self, i: usize) -> &str {
+                $m::PHI_NAMES.get(i).copied().unwrap_or("")
+            }
         }
     };
 }

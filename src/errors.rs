@@ -51,6 +51,25 @@ pub enum Error {
     /// The solvers failed (singular Φ_d*, non-finite values, ...).
     #[error("numerical failure: {0}")]
     Numerical(#[from] RuntimeError),
+    /// Φ_d* is singular or too ill-conditioned at the state: the grasp does not
+    /// determine these variables.
+    #[error("the grasp is singular at this state: Φ_d* has estimated rcond {rcond:.1e}; the equilibrium does not determine {}", variables.join(", "))]
+    Singular {
+        /// Estimated reciprocal condition number of the scaled Φ_d*.
+        rcond: f64,
+        /// Names of the φ_d entries dominating the near-null direction.
+        variables: Vec<String>,
+    },
+    /// NaN or ∞ was produced while evaluating the model.
+    #[error("the model produced a non-finite {what} (entry {entry}) at the state {state}")]
+    NonFinite {
+        /// The quantity (`residual`, `jacobian_d`, ...).
+        what: String,
+        /// The entry, named where possible.
+        entry: String,
+        /// The state where it happened (a short summary).
+        state: String,
+    },
     /// The equilibrium solve did not converge.
     #[error("the equilibrium solve did not converge ({reason}); residual per row group: {groups}")]
     NoEquilibrium {
@@ -80,7 +99,10 @@ impl Error {
     /// The process exit status for this error.
     pub fn exit_code(&self) -> i32 {
         match self {
-            Error::Numerical(_) | Error::NoEquilibrium { .. } => EXIT_NUMERICAL,
+            Error::Numerical(_)
+            | Error::NoEquilibrium { .. }
+            | Error::Singular { .. }
+            | Error::NonFinite { .. } => EXIT_NUMERICAL,
             _ => EXIT_INPUT,
         }
     }

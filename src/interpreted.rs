@@ -123,4 +123,7 @@ impl GraspModel for InterpretedModel {
     fn u_is_angle(&self) -> &[bool] {
         &self.u_is_angle
     }
+    fn variable_name(&self, i: usize) -> &str {
+        self.interp.system.names.get(i).map_or("", String::as_str)
+    }
 }

@@ -251,7 +251,8 @@ where
     let phi_i0 = api::initial_phi_i(m, start)?;
     let mut phi_d0 = vec![0.0; d.n_d()];
     m.initial_phi_d(&mut phi_d0);
-    let rep = graspc_runtime::regulate::regulate(m, &phi_d0, &phi_i0, target, vary, config, opts)?;
+    let rep = graspc_runtime::regulate::regulate(m, &phi_d0, &phi_i0, target, vary, config, opts)
+        .map_err(|e| api::named(m, e, &phi_d0, &phi_i0))?;
     let names = ["w", "kq", "sigma"];
     let off = d.i_offsets();
     let active = rep

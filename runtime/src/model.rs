@@ -101,6 +101,12 @@ pub trait GraspModel {
     fn kq_max(&self) -> &[f64];
     /// Optional σ bounds (n_s values each).
     fn sigma_bounds(&self) -> Option<(&[f64], &[f64])>;
+    /// Name of φ entry `i` (φ = [φ_d, φ_i]), for messages; empty when unknown.
+    fn variable_name(&self, i: usize) -> &str {
+        let _ = i;
+        ""
+    }
+
     /// For each of the n_u virtual-chain coordinates, whether it is an angle (a revolute
     /// joint of the virtual chain): used to make C_g entries comparable (W_c).
     fn u_is_angle(&self) -> &[bool];
