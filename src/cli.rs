@@ -84,6 +84,24 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Run the paper's Sec. VI-D round trip (DLR/HIT Hand II grasping a ball).
+    Example {
+        /// The example: dlr-hit.
+        #[arg(default_value = "dlr-hit")]
+        name: String,
+        /// Run it on another model instead of dlr_hit_ii.
+        #[arg(long)]
+        model: Option<String>,
+        /// Stiffness increment on every joint, N·mm/rad.
+        #[arg(long, default_value_t = 100.0, allow_hyphen_values = true)]
+        dkq: f64,
+        /// Increment of every synergy reference, rad.
+        #[arg(long, default_value_t = 0.6, allow_hyphen_values = true)]
+        dsigma: f64,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
     /// Write the generated Rust for a model directory (or every model under models/ with --all).
     Codegen {
         /// Model directories.
@@ -190,6 +208,37 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             crate::regulation::run_cli(&model, &target, &vary, kq_start, config_target, force, json)
         }
         Command::Paper { json } => crate::paper::run_cli(json),
+        Command::Example {
+            name,
+            model,
+            dkq,
+            dsigma,
+            json,
+        } => {
+            if name != "dlr-hit" {
+                return Err(Error::Usage {
+                    option: "example".into(),
+                    message: format!("unknown example `{name}`; the examples are: dlr-hit"),
+                });
+            }
+            if !dkq.is_finite() || !dsigma.is_finite() {
+                return Err(Error::Usage {
+                    option: "--dkq/--dsigma".into(),
+                    message: "increments must be finite".into(),
+                });
+            }
+            let r = crate::example::run(model.as_deref().unwrap_or("dlr_hit_ii"), dkq, dsigma)?;
+            if json {
+                print_json(&r)?;
+            } else {
+                let _ = write!(std::io::stdout().lock(), "{}", crate::example::table(&r));
+            }
+            Ok(if crate::example::passes(&r) {
+                0
+            } else {
+                crate::errors::EXIT_NUMERICAL
+            })
+        }
         Command::Codegen { models, out, all } => {
             let root = PathBuf::from(".");
             let dirs = if all {

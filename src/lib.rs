@@ -24,6 +24,7 @@ pub mod compiled;
 pub mod api;
 pub mod cli;
 pub mod errors;
+pub mod example;
 pub mod interpreted;
 pub mod paper;
 pub mod regulation;
