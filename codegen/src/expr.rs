@@ -211,20 +211,24 @@ impl Graph {
             let p = self.mul(a, y);
             return self.neg(p);
         }
-        // c1 · (c2 · x) = (c1 c2) · x
-        if let Some(c1) = self.const_value(a)
-            && let Node::Mul(l, r) = self.node(b)
-            && let Some(c2) = self.const_value(l)
+        // c1 · (c2 · x) = (c1 c2) · x, whichever side the constants are on
+        let (c, other) = match (self.const_value(a), self.const_value(b)) {
+            (Some(c), None) => (Some(c), b),
+            (None, Some(c)) => (Some(c), a),
+            _ => (None, a),
+        };
+        if let Some(c1) = c
+            && let Node::Mul(l, r) = self.node(other)
         {
-            let c = self.constant(c1 * c2);
-            return self.mul(c, r);
-        }
-        if let Some(c1) = self.const_value(b)
-            && let Node::Mul(l, r) = self.node(a)
-            && let Some(c2) = self.const_value(l)
-        {
-            let c = self.constant(c1 * c2);
-            return self.mul(c, r);
+            let inner = match (self.const_value(l), self.const_value(r)) {
+                (Some(c2), _) => Some((c2, r)),
+                (_, Some(c2)) => Some((c2, l)),
+                _ => None,
+            };
+            if let Some((c2, x)) = inner {
+                let k = self.constant(c1 * c2);
+                return self.mul(k, x);
+            }
         }
         let (a, b) = if a <= b { (a, b) } else { (b, a) };
         self.intern(Node::Mul(a, b))
