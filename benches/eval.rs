@@ -85,6 +85,7 @@ fn bench_model<
 fn benches(c: &mut Criterion) {
     bench_model(c, &graspc::compiled::Rrr2d, "rrr2d", -0.3);
     bench_model(c, &graspc::compiled::Pinch3d, "pinch3d", 0.1);
+    bench_model(c, &graspc::compiled::DlrHitIi, "dlr_hit_ii", 0.3);
 }
 
 criterion_group!(eval, benches);

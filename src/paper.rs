@@ -480,24 +480,44 @@ pub fn table(r: &Report) -> String {
     s
 }
 
-/// The `paper` command.
+/// The `paper` command: the planar table, then the Sec. VI-D round trip on the DLR/HIT
+/// Hand II model.
 pub fn run_cli(json: bool) -> Result<i32, Error> {
     let r = run()?;
+    let dlr = crate::example::run("dlr_hit_ii", 100.0, 0.6)?;
+    let pass = r.pass && crate::example::passes(&dlr);
     if json {
-        let s = serde_json::to_string_pretty(&r).map_err(|e| Error::Usage {
+        #[derive(Serialize)]
+        struct Both<'a> {
+            planar: &'a Report,
+            dlr_hit_ii: &'a crate::example::RoundTrip,
+            pass: bool,
+        }
+        let s = serde_json::to_string_pretty(&Both {
+            planar: &r,
+            dlr_hit_ii: &dlr,
+            pass,
+        })
+        .map_err(|e| Error::Usage {
             option: "--json".into(),
             message: e.to_string(),
         })?;
         sayln!("{s}");
     } else {
+        sayln!("Sec. VI-A/B/C: the 2-RRR gripper (models/rrr2d)\n");
         say!("{}", table(&r));
         let failed = r.rows.iter().filter(|x| !x.pass).count();
         sayln!(
-            "\n{} of {} rows within tolerance{}",
+            "\n{} of {} rows within tolerance{}\n",
             r.rows.len() - failed,
             r.rows.len(),
             if failed > 0 { "" } else { " — all pass" }
         );
+        say!("{}", crate::example::table(&dlr));
+        sayln!(
+            "\nSec. VI-D round trip: {}",
+            if crate::example::passes(&dlr) { "recovered — pass" } else { "NOT recovered" }
+        );
     }
-    Ok(if r.pass { 0 } else { EXIT_NUMERICAL })
+    Ok(if pass { 0 } else { EXIT_NUMERICAL })
 }

@@ -377,7 +377,7 @@ macro_rules! compiled_blocks {
         }
     };
 }
-compiled_blocks!(rrr2d, pinch3d);
+compiled_blocks!(rrr2d, pinch3d, dlr_hit_ii);
 
 // ----------------------------------------------------------------------------------
 // comparison

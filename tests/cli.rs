@@ -294,16 +294,24 @@ fn numerical_failures_are_named_with_status_3() {
     std::fs::create_dir_all(&d).expect("dir");
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/rrr2d");
     std::fs::copy(src.join("rrr2d.urdf"), d.join("rrr2d.urdf")).expect("copy");
-    let text = std::fs::read_to_string(src.join("model.toml")).expect("read").replace("stiffness = 10.0", "stiffness = 1e-20");
+    let text = std::fs::read_to_string(src.join("model.toml"))
+        .expect("read")
+        .replace("stiffness = 10.0", "stiffness = 1e-20");
     std::fs::write(d.join("model.toml"), text).expect("write");
     let o = graspc(&["compliance", d.to_str().expect("path"), "--json"]);
     assert_eq!(o.status.code(), Some(3));
     let e = stderr(&o);
-    assert!(e.contains("singular") && e.contains("rcond") && e.contains("u_x"), "{e}");
+    assert!(
+        e.contains("singular") && e.contains("rcond") && e.contains("u_x"),
+        "{e}"
+    );
     assert!(o.stdout.is_empty());
     // a squeeze far beyond the hand's range: no equilibrium, residual per row group
     let o = graspc(&["compliance", "rrr2d", "--sigma=100,100,100", "--kq", "200"]);
     assert_eq!(o.status.code(), Some(3));
     let e = stderr(&o);
-    assert!(e.contains("did not converge") && e.contains("τ − Jᵀf"), "{e}");
+    assert!(
+        e.contains("did not converge") && e.contains("τ − Jᵀf"),
+        "{e}"
+    );
 }

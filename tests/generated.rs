@@ -251,3 +251,4 @@ macro_rules! model_tests {
 
 model_tests!(rrr2d);
 model_tests!(pinch3d);
+model_tests!(dlr_hit_ii);

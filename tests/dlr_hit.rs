@@ -1,0 +1,124 @@
+//! Sec. VI-D on the DLR/HIT Hand II model (`models/dlr_hit_ii`): the start is an
+//! unloaded equilibrium, the round trip δk_q = +100, δσ = +0.6 is recovered by the
+//! regulation, and C_g agrees with finite differences of re-solved equilibria.
+
+use graspc::compiled::DlrHitIi;
+use graspc::runtime::{GraspModel, InnerOptions, solve_equilibrium};
+use nalgebra::SVector;
+
+type Pd = SVector<f64, { graspc::compiled::dlr_hit_ii::N_D }>;
+type Pi = SVector<f64, { graspc::compiled::dlr_hit_ii::N_I }>;
+
+#[test]
+fn start_is_an_unloaded_equilibrium() {
+    let m = DlrHitIi;
+    let d = m.dims();
+    assert_eq!(
+        (d.n_u, d.n_q, d.n_s),
+        (6, 15, 1),
+        "15 actuated joints (distal joints are mimics), one synergy"
+    );
+    let mut pd = Pd::zeros();
+    m.initial_phi_d(pd.as_mut_slice());
+    let mut pi = Pi::zeros();
+    let [_, k0, s0] = d.i_offsets();
+    pi.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
+    let mut r = vec![0.0; d.n_d()];
+    m.residual(pd.as_slice(), pi.as_slice(), &mut r);
+    for (i, (x, s)) in r.iter().zip(m.residual_scale()).enumerate() {
+        assert!((x / s).abs() <= 1e-9, "row {i}: E = {x}");
+    }
+    let rep = solve_equilibrium(&m, &mut pd, &pi, &InnerOptions::default()).expect("solve");
+    assert!(rep.converged);
+    let [_, f0, t0, ..] = d.d_offsets();
+    assert!(
+        pd.as_slice()[f0..t0].iter().all(|f| f.abs() <= 1e-6),
+        "contact forces at the start"
+    );
+}
+
+#[test]
+fn the_loaded_configuration_and_stiffness_are_recovered() {
+    let r = graspc::example::run("dlr_hit_ii", 100.0, 0.6).expect("round trip runs");
+    assert_eq!(r.evaluation, graspc::api::Evaluation::Compiled);
+    assert!(
+        r.start_residual <= 1e-9,
+        "start residual {}",
+        r.start_residual
+    );
+    assert!(
+        r.start_max_force <= 1e-6,
+        "start force {}",
+        r.start_max_force
+    );
+    assert!(
+        r.loaded_max_force > 0.1,
+        "the loaded state is preloaded ({} N)",
+        r.loaded_max_force
+    );
+    assert_eq!(r.stop_reason, "converged");
+    assert!(r.kq_error <= 1.0, "‖Δk_q‖∞ = {}", r.kq_error);
+    assert!(r.q_error <= 1e-4, "‖Δq‖∞ = {}", r.q_error);
+    assert!(
+        r.compliance_error <= 1e-6,
+        "C_g relative error {}",
+        r.compliance_error
+    );
+    assert!(graspc::example::passes(&r));
+}
+
+fn check_fd(sigma: f64, dkq: f64) {
+    let m = DlrHitIi;
+    let d = m.dims();
+    let mut pd = Pd::zeros();
+    m.initial_phi_d(pd.as_mut_slice());
+    let mut pi = Pi::zeros();
+    let [_, k0, s0] = d.i_offsets();
+    for k in 0..d.n_q {
+        pi[k0 + k] = m.kq0()[k] + dkq;
+    }
+    for step in 1..=6 {
+        pi[s0] = sigma * f64::from(step) / 6.0;
+        assert!(
+            solve_equilibrium(&m, &mut pd, &pi, &InnerOptions::default())
+                .expect("solve")
+                .converged
+        );
+    }
+    let t = graspc::runtime::tangent(&m, &pd, &pi).expect("tangent");
+    let c = graspc::runtime::compliance(&m, &t);
+    let scale = c.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    for j in 0..d.n_u {
+        // 1e-4 N or 1e-4·L N·mm, as in tests/compliance.rs
+        let h = 1e-4 * m.residual_scale()[j];
+        let (mut p, mut q) = (pi, pi);
+        p[j] += h;
+        q[j] -= h;
+        let (mut up, mut um) = (pd, pd);
+        assert!(
+            solve_equilibrium(&m, &mut up, &p, &InnerOptions::default())
+                .expect("solve")
+                .converged
+        );
+        assert!(
+            solve_equilibrium(&m, &mut um, &q, &InnerOptions::default())
+                .expect("solve")
+                .converged
+        );
+        for i in 0..d.n_u {
+            let fd = (up[i] - um[i]) / (2.0 * h);
+            let e = (c[(i, j)] - fd).abs() / c[(i, j)].abs().max(1e-3 * scale);
+            assert!(
+                e <= 1e-4,
+                "σ = {sigma}: C_g[{i}][{j}] = {} vs re-solved {fd} (rel {e:.2e})",
+                c[(i, j)]
+            );
+        }
+    }
+}
+
+#[test]
+fn compliance_matches_resolved_equilibria_at_start_and_loaded() {
+    check_fd(0.0, 0.0);
+    check_fd(0.6, 100.0);
+}
