@@ -328,6 +328,11 @@ where
         return Err(Error::NoEquilibrium {
             reason: stop_name(&rep),
             groups: residual_groups(m, phi_d.as_slice(), phi_i.as_slice()),
+            best: Some(Box::new(State::from_phi(
+                &d,
+                phi_d.as_slice(),
+                phi_i.as_slice(),
+            ))),
         });
     }
     let (c, rcond) = compliance_at(m, &phi_d, &phi_i)

@@ -170,7 +170,31 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             w,
             json,
         } => {
-            let (out, labels) = api::with_model(&model, ComplianceJob(Inputs { kq, sigma, w }))??;
+            let (out, labels) =
+                match api::with_model(&model, ComplianceJob(Inputs { kq, sigma, w }))? {
+                    Ok(o) => o,
+                    Err(Error::NoEquilibrium {
+                        reason,
+                        groups,
+                        best,
+                    }) => {
+                        // the answer is not valid, but the best state is still worth seeing
+                        if let (true, Some(state)) = (json, &best) {
+                            print_json(&serde_json::json!({
+                                "model": model,
+                                "converged": false,
+                                "stop_reason": reason,
+                                "state": state,
+                            }))?;
+                        }
+                        return Err(Error::NoEquilibrium {
+                            reason,
+                            groups,
+                            best,
+                        });
+                    }
+                    Err(e) => return Err(e),
+                };
             if json {
                 print_json(&out)?;
             } else {

@@ -77,6 +77,8 @@ pub enum Error {
         reason: String,
         /// ‖E‖_∞ per row group, in the rows' units.
         groups: String,
+        /// The best (last accepted) state of the solve, when there is one.
+        best: Option<Box<crate::api::State>>,
     },
 }
 

@@ -107,6 +107,7 @@ where
                     rep.stop
                 ),
                 groups: api::residual_groups(m, phi_d.as_slice(), phi_i.as_slice()),
+                best: None,
             });
         }
     }

@@ -146,6 +146,7 @@ fn solve(phi_d: &mut VecD, phi_i: &VecI) -> Result<Eq, Error> {
         return Err(Error::NoEquilibrium {
             reason: format!("{:?}", rep.stop),
             groups: api::residual_groups(&m, phi_d.as_slice(), phi_i.as_slice()),
+            best: None,
         });
     }
     let (c, _) = api::compliance_at(&m, phi_d, phi_i)?;
@@ -516,7 +517,11 @@ pub fn run_cli(json: bool) -> Result<i32, Error> {
         say!("{}", crate::example::table(&dlr));
         sayln!(
             "\nSec. VI-D round trip: {}",
-            if crate::example::passes(&dlr) { "recovered — pass" } else { "NOT recovered" }
+            if crate::example::passes(&dlr) {
+                "recovered — pass"
+            } else {
+                "NOT recovered"
+            }
         );
     }
     Ok(if pass { 0 } else { EXIT_NUMERICAL })
