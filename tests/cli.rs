@@ -238,6 +238,19 @@ fn regulate_reachable_unreachable_and_forced() {
             .starts_with("stationary")
     );
     assert!(stderr(&o).contains("not reachable"));
+    // a reachable target rounded to 6 digits is (slightly) out of reach: the closest
+    // reachable state is a stationary point, not a failure
+    let o = graspc(&[
+        "regulate",
+        "rrr2d",
+        "--target",
+        "7.192857142857143,5.419556,0.011509,0,0.142857,0",
+        "--vary",
+        "kq",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(4), "{}", stderr(&o));
+    assert_eq!(json(&o)["stop_reason"], "stationary");
     // a non-symmetric target needs --force
     let o = graspc(&[
         "regulate",

@@ -710,6 +710,15 @@ where
         if radius < opts.step_tol * (1.0 + zn) {
             break if failures > 0 {
                 OuterStop::InnerFailure
+            } else if cos_max <= opts.gradient_tol.sqrt() {
+                // no step decreases l any more and the gradient is small to within the
+                // accuracy of the finite-difference derivative of C_g (≈ √tol): a
+                // minimum at the limit of precision, not a failure
+                if any_fixed {
+                    OuterStop::StationaryOnBounds
+                } else {
+                    OuterStop::Stationary
+                }
             } else {
                 OuterStop::Stalled
             };
