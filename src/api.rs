@@ -3,8 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use graspc_runtime::{Dims, GraspModel, InnerOptions, InnerReport, RuntimeError};
-use nalgebra::allocator::Allocator;
+use graspc_runtime::{Dims, GraspModel, InnerOptions, InnerReport, ModelAllocator, RuntimeError};
 use nalgebra::{DMatrix, DefaultAllocator, OVector};
 use serde::{Deserialize, Serialize};
 
@@ -282,11 +281,7 @@ pub fn compliance_at<M: GraspModel>(
     phi_i: &OVector<f64, M::I>,
 ) -> Result<(DMatrix<f64>, f64), RuntimeError>
 where
-    DefaultAllocator: Allocator<M::D>
-        + Allocator<M::I>
-        + Allocator<M::D, M::D>
-        + Allocator<M::D, M::I>
-        + Allocator<M::U, M::U>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let t = graspc_runtime::tangent(m, phi_d, phi_i)?;
     let c = graspc_runtime::compliance(m, &t);
@@ -311,11 +306,7 @@ pub fn compliance<M: GraspModel>(
     inputs: &Inputs,
 ) -> Result<SolveOutput, Error>
 where
-    DefaultAllocator: Allocator<M::D>
-        + Allocator<M::I>
-        + Allocator<M::D, M::D>
-        + Allocator<M::D, M::I>
-        + Allocator<M::U, M::U>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let d = m.dims();
     let phi_i_v = initial_phi_i(m, inputs)?;
@@ -441,11 +432,7 @@ pub fn eval<M: GraspModel>(
     file: &Path,
 ) -> Result<EvalOutput, Error>
 where
-    DefaultAllocator: Allocator<M::D>
-        + Allocator<M::I>
-        + Allocator<M::D, M::D>
-        + Allocator<M::D, M::I>
-        + Allocator<M::U, M::U>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let d = m.dims();
     let (pd, pi) = state.to_phi(&d).map_err(|message| Error::InputFile {
@@ -545,13 +532,7 @@ pub trait Job {
     /// Run on model `m`.
     fn run<M: GraspModel>(self, m: &M, evaluation: Evaluation) -> Self::Output
     where
-        DefaultAllocator: Allocator<M::D>
-            + Allocator<M::I>
-            + Allocator<M::D, M::D>
-            + Allocator<M::D, M::I>
-            + Allocator<M::U, M::U>
-            + Allocator<M::D, M::U>
-            + Allocator<M::U>;
+        DefaultAllocator: ModelAllocator<M::D, M::I, M::U>;
 }
 
 /// Run `job` on the model named by `arg`: the compiled code when it is current, the

@@ -6,6 +6,8 @@ use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
 
+use graspc_runtime::ModelAllocator;
+
 use crate::api::{self, Evaluation, Inputs};
 use crate::errors::Error;
 
@@ -130,13 +132,7 @@ impl api::Job for ComplianceJob {
     type Output = Result<(api::SolveOutput, Vec<String>), Error>;
     fn run<M: crate::runtime::GraspModel>(self, m: &M, ev: Evaluation) -> Self::Output
     where
-        nalgebra::DefaultAllocator: nalgebra::allocator::Allocator<M::D>
-            + nalgebra::allocator::Allocator<M::I>
-            + nalgebra::allocator::Allocator<M::D, M::D>
-            + nalgebra::allocator::Allocator<M::D, M::I>
-            + nalgebra::allocator::Allocator<M::U, M::U>
-            + nalgebra::allocator::Allocator<M::D, M::U>
-            + nalgebra::allocator::Allocator<M::U>,
+        nalgebra::DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
     {
         Ok((api::compliance(m, ev, &self.0)?, crate::report::u_labels(m)))
     }
@@ -148,13 +144,7 @@ impl api::Job for EvalJob {
     type Output = Result<api::EvalOutput, Error>;
     fn run<M: crate::runtime::GraspModel>(self, m: &M, ev: Evaluation) -> Self::Output
     where
-        nalgebra::DefaultAllocator: nalgebra::allocator::Allocator<M::D>
-            + nalgebra::allocator::Allocator<M::I>
-            + nalgebra::allocator::Allocator<M::D, M::D>
-            + nalgebra::allocator::Allocator<M::D, M::I>
-            + nalgebra::allocator::Allocator<M::U, M::U>
-            + nalgebra::allocator::Allocator<M::D, M::U>
-            + nalgebra::allocator::Allocator<M::U>,
+        nalgebra::DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
     {
         api::eval(m, ev, &self.0, &self.1)
     }

@@ -7,8 +7,7 @@
 use std::time::Instant;
 
 use graspc_runtime::regulate::{RegulateOptions, Vary};
-use graspc_runtime::{GraspModel, InnerOptions};
-use nalgebra::allocator::Allocator;
+use graspc_runtime::{GraspModel, InnerOptions, ModelAllocator};
 use nalgebra::{DMatrix, DefaultAllocator, OVector};
 use serde::Serialize;
 
@@ -66,12 +65,7 @@ pub fn round_trip<M: GraspModel>(
     dsigma: f64,
 ) -> Result<RoundTrip, Error>
 where
-    DefaultAllocator: Allocator<M::D>
-        + Allocator<M::I>
-        + Allocator<M::D, M::D>
-        + Allocator<M::D, M::I>
-        + Allocator<M::D, M::U>
-        + Allocator<M::U, M::U>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let d = m.dims();
     let [_, f0, _, q0, e0] = d.d_offsets();
@@ -155,13 +149,7 @@ impl api::Job for RoundTripJob {
     type Output = Result<RoundTrip, Error>;
     fn run<M: GraspModel>(self, m: &M, ev: Evaluation) -> Self::Output
     where
-        DefaultAllocator: Allocator<M::D>
-            + Allocator<M::I>
-            + Allocator<M::D, M::D>
-            + Allocator<M::D, M::I>
-            + Allocator<M::U, M::U>
-            + Allocator<M::D, M::U>
-            + Allocator<M::U>,
+        DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
     {
         round_trip(m, ev, self.0, self.1)
     }

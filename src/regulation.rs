@@ -2,11 +2,10 @@
 
 use std::path::{Path, PathBuf};
 
-use graspc_runtime::GraspModel;
 use graspc_runtime::regulate::{
     ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, RegulateReport, Vary,
 };
-use nalgebra::allocator::Allocator;
+use graspc_runtime::{GraspModel, ModelAllocator};
 use nalgebra::{DMatrix, DefaultAllocator};
 use serde::Serialize;
 
@@ -240,12 +239,7 @@ pub fn regulate<M: GraspModel>(
     opts: &RegulateOptions,
 ) -> Result<(RegulateOutput, RegulateReport), Error>
 where
-    DefaultAllocator: Allocator<M::D>
-        + Allocator<M::I>
-        + Allocator<M::D, M::D>
-        + Allocator<M::D, M::I>
-        + Allocator<M::D, M::U>
-        + Allocator<M::U, M::U>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let d = m.dims();
     let phi_i0 = api::initial_phi_i(m, start)?;
@@ -301,13 +295,7 @@ impl api::Job for RegulateJob {
     type Output = Result<RegulateOutput, Error>;
     fn run<M: GraspModel>(self, m: &M, ev: Evaluation) -> Self::Output
     where
-        DefaultAllocator: Allocator<M::D>
-            + Allocator<M::I>
-            + Allocator<M::D, M::D>
-            + Allocator<M::D, M::I>
-            + Allocator<M::U, M::U>
-            + Allocator<M::D, M::U>
-            + Allocator<M::U>,
+        DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
     {
         let n = m.dims().n_u;
         let target = parse_target(&self.target, n)?;

@@ -26,7 +26,6 @@ use std::process::Command;
 use common::{Rng, model_dir, random_phi};
 use graspc::codegen::{GraspSystem, Interpreted};
 use graspc_runtime::{GraspModel, InnerOptions, solve_equilibrium};
-use nalgebra::allocator::Allocator;
 use nalgebra::{DefaultAllocator, OVector, U1};
 use serde_json::Value;
 
@@ -222,8 +221,7 @@ fn random_points(sys: &GraspSystem, rng: &mut Rng) -> Vec<Point> {
 /// moderate w (±1 N, ±1 N·length scale), k_q within its bounds, σ ±0.3.
 fn equilibrium_points<M: GraspModel>(m: &M, sys: &GraspSystem, rng: &mut Rng) -> Vec<Point>
 where
-    DefaultAllocator:
-        Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+    DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
 {
     let sz = sys.sizes;
     let (n_d, n_i) = (sz.n_d(), sz.n_i());
@@ -303,11 +301,7 @@ struct Ours {
 /// E, Φ*, C_g from a [`GraspModel`] (the compiled model).
 fn evaluate<M: GraspModel>(m: &M, points: &[Point]) -> Vec<Ours>
 where
-    DefaultAllocator: Allocator<M::D>
-        + Allocator<M::I>
-        + Allocator<M::D, M::D>
-        + Allocator<M::D, M::I>
-        + Allocator<M::U, M::U>,
+    DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
 {
     let dims = m.dims();
     let (n_d, n_i, n_u) = (dims.n_d(), dims.n_i(), dims.n_u);

@@ -228,13 +228,7 @@ impl Job for Check {
     type Output = Result<bool, graspc::errors::Error>;
     fn run<M: graspc::runtime::GraspModel>(self, _: &M, _: api::Evaluation) -> Self::Output
     where
-        nalgebra::DefaultAllocator: nalgebra::allocator::Allocator<M::D>
-            + nalgebra::allocator::Allocator<M::I>
-            + nalgebra::allocator::Allocator<M::D, M::D>
-            + nalgebra::allocator::Allocator<M::D, M::I>
-            + nalgebra::allocator::Allocator<M::U, M::U>
-            + nalgebra::allocator::Allocator<M::D, M::U>
-            + nalgebra::allocator::Allocator<M::U>,
+        nalgebra::DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
     {
         Ok(true)
     }

@@ -31,7 +31,7 @@ mod test_models;
 
 pub use equilibrium::{InnerOptions, InnerReport, InnerStop, solve_equilibrium};
 pub use errors::{DominantVariables, RuntimeError};
-pub use model::{Dims, GraspModel};
+pub use model::{Dims, GraspModel, ModelAllocator};
 #[cfg(feature = "std")]
 pub use regulate::{
     ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, RegulateReport, Vary, regulate,

@@ -2,6 +2,7 @@
 //! and the solvers.
 
 use nalgebra::Dim;
+use nalgebra::allocator::Allocator;
 
 /// Sizes of a grasp model. `n_d` and `n_i` follow from them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -110,4 +111,29 @@ pub trait GraspModel {
     /// For each of the n_u virtual-chain coordinates, whether it is an angle (a revolute
     /// joint of the virtual chain): used to make C_g entries comparable (W_c).
     fn u_is_angle(&self) -> &[bool];
+}
+
+/// Every nalgebra allocation the solvers need for a model's dimensions, as one bound:
+/// `where DefaultAllocator: ModelAllocator<M::D, M::I, M::U>` (implemented for every
+/// allocator that provides them, so it holds for `Const` and `Dyn` sizes alike).
+pub trait ModelAllocator<D: Dim, I: Dim, U: Dim>:
+    Allocator<D>
+    + Allocator<I>
+    + Allocator<U>
+    + Allocator<D, D>
+    + Allocator<D, I>
+    + Allocator<D, U>
+    + Allocator<U, U>
+{
+}
+
+impl<T, D: Dim, I: Dim, U: Dim> ModelAllocator<D, I, U> for T where
+    T: Allocator<D>
+        + Allocator<I>
+        + Allocator<U>
+        + Allocator<D, D>
+        + Allocator<D, I>
+        + Allocator<D, U>
+        + Allocator<U, U>
+{
 }
