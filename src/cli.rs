@@ -65,6 +65,10 @@ pub enum Command {
         /// Accept a target that is not symmetric positive definite.
         #[arg(long)]
         force: bool,
+        /// W_c of eq. (42): `scaled` (rotational entries scaled by the model's length so
+        /// every entry counts alike) or `identity` (the paper's plain vec(C) distance).
+        #[arg(long, default_value = "scaled")]
+        weights: String,
         /// Print JSON.
         #[arg(long)]
         json: bool,
@@ -217,10 +221,18 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             kq_start,
             config_target,
             force,
+            weights,
             json,
-        } => {
-            crate::regulation::run_cli(&model, &target, &vary, kq_start, config_target, force, json)
-        }
+        } => crate::regulation::run_cli(crate::regulation::RegulateArgs {
+            model,
+            target,
+            vary,
+            kq_start,
+            config: config_target,
+            force,
+            weights,
+            json,
+        }),
         Command::Paper { json } => crate::paper::run_cli(json),
         Command::Example {
             name,

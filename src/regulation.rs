@@ -289,6 +289,7 @@ struct RegulateJob {
     start: Inputs,
     config: Option<PathBuf>,
     force: bool,
+    identity_weights: bool,
 }
 
 impl api::Job for RegulateJob {
@@ -313,6 +314,10 @@ impl api::Job for RegulateJob {
             Some(f) => Some(read_config_target(m, f)?),
             None => None,
         };
+        let opts = RegulateOptions {
+            compliance_weights: self.identity_weights.then(|| vec![1.0; n * n]),
+            ..RegulateOptions::default()
+        };
         let (out, _) = regulate(
             m,
             ev,
@@ -320,33 +325,59 @@ impl api::Job for RegulateJob {
             self.vary,
             &self.start,
             config.as_ref(),
-            &RegulateOptions::default(),
+            &opts,
         )?;
         Ok(out)
     }
 }
 
+/// The `regulate` command's arguments.
+#[derive(Debug, Clone)]
+pub struct RegulateArgs {
+    /// Model directory or compiled-in name.
+    pub model: String,
+    /// `--target`.
+    pub target: String,
+    /// `--vary`.
+    pub vary: String,
+    /// `--kq-start`.
+    pub kq_start: Option<Vec<f64>>,
+    /// `--config-target`.
+    pub config: Option<PathBuf>,
+    /// `--force`.
+    pub force: bool,
+    /// `--weights`: scaled or identity.
+    pub weights: String,
+    /// `--json`.
+    pub json: bool,
+}
+
 /// The `regulate` command.
-pub fn run_cli(
-    model: &str,
-    target: &str,
-    vary: &str,
-    kq_start: Option<Vec<f64>>,
-    config: Option<PathBuf>,
-    force: bool,
-    json: bool,
-) -> Result<i32, Error> {
+pub fn run_cli(a: RegulateArgs) -> Result<i32, Error> {
+    let identity_weights = match a.weights.as_str() {
+        "scaled" => false,
+        "identity" => true,
+        other => {
+            return Err(Error::Usage {
+                option: "--weights".into(),
+                message: format!("`{other}` is not one of scaled, identity"),
+            });
+        }
+    };
     let job = RegulateJob {
-        target: target.to_string(),
-        vary: parse_vary(vary)?,
+        target: a.target,
+        vary: parse_vary(&a.vary)?,
         start: Inputs {
-            kq: kq_start,
+            kq: a.kq_start,
             ..Inputs::default()
         },
-        config,
-        force,
+        config: a.config,
+        force: a.force,
+        identity_weights,
     };
-    let out = api::with_model(model, job)??;
+    let json = a.json;
+    let model = a.model;
+    let out = api::with_model(&model, job)??;
     if json {
         let s = serde_json::to_string_pretty(&out).map_err(|e| Error::Usage {
             option: "--json".into(),

@@ -132,6 +132,17 @@ fn bad_values_are_usage_errors_with_one_sentence() {
             "positive definite",
         ),
         (vec!["compliance"], "MODEL"),
+        (
+            vec![
+                "regulate",
+                "rrr2d",
+                "--target",
+                "8,6,0.01,0,0.16,0",
+                "--weights",
+                "bogus",
+            ],
+            "--weights",
+        ),
     ] {
         let o = graspc(&args);
         assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
@@ -251,6 +262,23 @@ fn regulate_reachable_unreachable_and_forced() {
     ]);
     assert_eq!(o.status.code(), Some(4), "{}", stderr(&o));
     assert_eq!(json(&o)["stop_reason"], "stationary");
+    // the paper's W_c = I from the command line: VI-A stops on the bounds
+    let o = graspc(&[
+        "regulate",
+        "rrr2d",
+        "--target",
+        "56.23,3.66,0.029,0,1.08,0",
+        "--vary",
+        "kq",
+        "--weights",
+        "identity",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(4), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["stop_reason"], "stationary_on_bounds");
+    let kq: Vec<f64> = serde_json::from_value(v["state"]["kq"].clone()).expect("kq");
+    assert_eq!(kq, vec![200.0, 200.0, 400.0, 200.0, 200.0, 400.0]);
     // a non-symmetric target needs --force
     let o = graspc(&[
         "regulate",
