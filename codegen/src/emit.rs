@@ -53,52 +53,88 @@ fn body(
             }
         }
     };
+    // which negations are needed as values: a + (−b) is emitted as a − b, so a negation
+    // consumed only by sums never becomes a statement of its own
+    let sub_of = |a: Id, b: Id| -> Option<(Id, Id)> {
+        match (g.node(a), g.node(b)) {
+            (_, Node::Neg(nb)) => Some((a, nb)),
+            (Node::Neg(na), _) => Some((b, na)),
+            _ => None,
+        }
+    };
+    let mut needed: std::collections::HashSet<Id> = outputs.iter().copied().collect();
+    for &id in &order {
+        match g.node(id) {
+            Node::Add(a, b) => match sub_of(a, b) {
+                Some((x, y)) => {
+                    needed.insert(x);
+                    needed.insert(y);
+                }
+                None => {
+                    needed.insert(a);
+                    needed.insert(b);
+                }
+            },
+            Node::Mul(a, b) => {
+                needed.insert(a);
+                needed.insert(b);
+            }
+            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) => {
+                needed.insert(a);
+            }
+            Node::Const(_) | Node::Var(_) => {}
+        }
+    }
+    let mut count = OpCount::default();
     let mut stmts = Vec::with_capacity(order.len() + outputs.len());
-    for (k, &id) in order.iter().enumerate() {
+    for &id in &order {
         let expr = match g.node(id) {
             Node::Add(a, b) => {
-                // a + (−b) is emitted as a subtraction
-                match (g.node(a), g.node(b)) {
-                    (_, Node::Neg(nb)) => {
-                        let (x, y) = (operand(a, &names), operand(nb, &names));
+                count.add += 1;
+                match sub_of(a, b) {
+                    Some((x, y)) => {
+                        let (x, y) = (operand(x, &names), operand(y, &names));
                         quote!(#x - #y)
                     }
-                    (Node::Neg(na), _) => {
-                        let (x, y) = (operand(b, &names), operand(na, &names));
-                        quote!(#x - #y)
-                    }
-                    _ => {
+                    None => {
                         let (x, y) = (operand(a, &names), operand(b, &names));
                         quote!(#x + #y)
                     }
                 }
             }
             Node::Mul(a, b) => {
+                count.mul += 1;
                 let (x, y) = (operand(a, &names), operand(b, &names));
                 quote!(#x * #y)
             }
             Node::Neg(a) => {
+                if !needed.contains(&id) {
+                    continue;
+                }
+                count.neg += 1;
                 let x = operand(a, &names);
                 quote!(-#x)
             }
             Node::Sin(a) => {
+                count.trig += 1;
                 let x = operand(a, &names);
                 quote!(math::sin(#x))
             }
             Node::Cos(a) => {
+                count.trig += 1;
                 let x = operand(a, &names);
                 quote!(math::cos(#x))
             }
             Node::Const(_) | Node::Var(_) => continue,
         };
-        let n = ident(&format!("t{k}"));
+        let n = ident(&format!("t{}", names.len()));
         stmts.push(quote!(let #n = #expr;));
         names.insert(id, n);
     }
     for (k, &o) in outputs.iter().enumerate() {
         stmts.push(assign(k, operand(o, &names)));
     }
-    (quote!(#(#stmts)*), g.op_count(outputs))
+    (quote!(#(#stmts)*), count)
 }
 
 fn count_doc(c: &OpCount) -> String {
