@@ -238,6 +238,23 @@ pub const OBJECT_FRAMES: [[f64; 12]; N_CONTACTS] = [
         1.0,
     ],
 ];
+/// Contact types: 0 hard finger, 1 soft finger, 2 complete.
+pub const CONTACT_TYPES: [u8; N_CONTACTS] = [0, 0];
+/// Index in f of each contact's first force component.
+pub const CONTACT_OFFSETS: [usize; N_CONTACTS] = [0, 2];
+/// Direction of every component of f in its {O_i}: 0..=2 forces along x, y, z, 3..=5 moments about them.
+pub const CONTACT_DIRECTIONS: [u8; N_C] = [0, 1, 0, 1];
+/// Inward unit normal of each contact (into the object), in its {O_i}.
+pub const CONTACT_NORMALS: [[f64; 3]; N_CONTACTS] = [
+    [1.0, 0.0, 0.0],
+    [(-1.0), 0.0, 0.0],
+];
+/// Friction coefficient μ of each contact (|f_t| ≤ μ f_n), when declared.
+pub const CONTACT_FRICTION: [Option<f64>; N_CONTACTS] = [Some(0.5), Some(0.5)];
+/// Torsional friction coefficient μ_t of each soft contact, mm (|m_n| ≤ μ_t f_n), when declared.
+pub const CONTACT_TORSIONAL_FRICTION: [Option<f64>; N_CONTACTS] = [None, None];
+/// Smallest admissible normal force of each contact, N.
+pub const CONTACT_MIN_NORMAL_FORCE: [f64; N_CONTACTS] = [0.0, 0.0];
 /// E(φ), paper eq. (17), rows [w + ᵛG f; τ − Jᵀ f; f − K_c p_oh; τ − K_q (S σ − q); η − Sᵀ τ]. 251 operations (121 add, 116 mul, 0 neg, 14 sin/cos).
 pub fn residual(phi: &[f64; N_PHI], out: &mut [f64; N_D]) {
     let t0 = math::cos(phi[2]);

@@ -83,6 +83,14 @@ impl State {
             if let Some(i) = v.iter().position(|x| !x.is_finite()) {
                 return Err(format!("field `{name}[{i}]` is not finite"));
             }
+            if *name == "kq"
+                && let Some(i) = v.iter().position(|&x| x <= 0.0)
+            {
+                return Err(format!(
+                    "field `kq[{i}]` = {}: joint stiffness must be positive (a non-positive stiffness is no spring)",
+                    v[i]
+                ));
+            }
             if k < 5 {
                 phi_d.extend_from_slice(v);
             } else {
@@ -98,6 +106,165 @@ pub fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
     (0..m.nrows())
         .map(|r| m.row(r).iter().copied().collect())
         .collect()
+}
+
+/// One contact's force and its physical conditions (DESIGN.md, "Physical validity").
+#[derive(Debug, Clone, Serialize)]
+pub struct ContactReport {
+    /// The contact's name.
+    pub name: String,
+    /// `hard`, `soft` or `complete`.
+    #[serde(rename = "type")]
+    pub kind: &'static str,
+    /// f_n = nᵀ f, N, along the inward normal n: positive when the hand pushes.
+    pub normal_force: f64,
+    /// |f_t|, N.
+    pub tangential_force: f64,
+    /// Soft contacts: the moment about the normal, N·mm.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub normal_moment: Option<f64>,
+    /// μ, when the model declares it.
+    pub friction_coefficient: Option<f64>,
+    /// |f_t| / (μ f_n) (soft contacts with μ_t: also |m_n| / (μ_t f_n)); null without μ
+    /// or when the contact does not push (f_n ≤ 0).
+    pub friction_usage: Option<f64>,
+    /// The smallest admissible normal force, N.
+    pub min_normal_force: f64,
+    /// f_n ≥ min_normal_force (within 1e-9 N); bonded (complete) contacts: true.
+    pub pushing: bool,
+    /// Inside the friction cone (within 1e-9 N); true when no μ is declared.
+    pub in_cone: bool,
+}
+
+/// Whether a state is a physical grasp: per-contact forces, stability, validity.
+#[derive(Debug, Clone, Serialize)]
+pub struct Physics {
+    /// Every contact, in model order.
+    pub contacts: Vec<ContactReport>,
+    /// A strict local minimum of the potential energy in (u, q) at fixed k_q, σ, w.
+    pub stable: bool,
+    /// Smallest eigenvalue of D H D, N·mm (H the energy Hessian, D the variable scales).
+    pub min_stiffness_eigenvalue: f64,
+    /// Stable, every contact pushing with f_n ≥ min_normal_force, and inside its cone
+    /// where μ is given.
+    pub valid: bool,
+    /// One sentence per violated condition, naming the contact.
+    pub warnings: Vec<String>,
+}
+
+impl Physics {
+    /// The text report: one line per contact and a verdict.
+    pub fn table(&self) -> String {
+        let mut s = String::from(
+            "contacts (f_n > 0 pushes; usage = |f_t| / (μ f_n))\n     name            type       f_n (N)    |f_t| (N)     μ    usage  pushing  in cone\n",
+        );
+        for c in &self.contacts {
+            let opt =
+                |v: Option<f64>, p: usize| v.map_or("—".to_string(), |x| format!("{x:.p$}"));
+            s.push_str(&format!(
+                "     {:<15} {:<8} {:>10.4} {:>12.4} {:>5} {:>8} {:>8} {:>8}\n",
+                c.name,
+                c.kind,
+                c.normal_force,
+                c.tangential_force,
+                opt(c.friction_coefficient, 2),
+                opt(c.friction_usage, 3),
+                if c.pushing { "yes" } else { "NO" },
+                if c.in_cone { "yes" } else { "NO" },
+            ));
+        }
+        s.push_str(&format!(
+            "{} (smallest scaled stiffness eigenvalue {:.4e} N·mm); {}\n",
+            if self.stable { "stable" } else { "NOT STABLE" },
+            self.min_stiffness_eigenvalue,
+            if self.valid {
+                "a valid grasp"
+            } else {
+                "NOT a valid grasp"
+            }
+        ));
+        s
+    }
+}
+
+/// The physical checks at a state (meaningful at an equilibrium).
+pub fn physics<M: GraspModel>(
+    m: &M,
+    phi_d: &OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+) -> Result<Physics, RuntimeError>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    let d = m.dims();
+    let [_, fo, to, _, _] = d.d_offsets();
+    let f = &phi_d.as_slice()[fo..to];
+    let mut contacts = Vec::new();
+    let mut warnings = Vec::new();
+    for i in 0..m.n_contacts() {
+        let Some(c) = m.contact(i) else { continue };
+        let r = graspc_runtime::contact_force(&c, f);
+        if !r.pushing {
+            warnings.push(if c.min_normal_force > 0.0 {
+                format!(
+                    "contact `{}` pushes with only {:.4} N, below its min_normal_force {} N",
+                    c.name, r.normal_force, c.min_normal_force
+                )
+            } else {
+                format!(
+                    "contact `{}` pulls on the object (normal force {:.4} N)",
+                    c.name, r.normal_force
+                )
+            });
+        }
+        if !r.in_cone {
+            warnings.push(match r.friction_usage {
+                Some(u) => format!(
+                    "contact `{}` slips: its force is outside the friction cone (usage {:.3} > 1, μ = {})",
+                    c.name,
+                    u,
+                    c.friction.unwrap_or(0.0)
+                ),
+                None => format!(
+                    "contact `{}` is outside its friction cone (it does not push)",
+                    c.name
+                ),
+            });
+        }
+        contacts.push(ContactReport {
+            name: c.name.to_string(),
+            kind: match c.kind {
+                graspc_runtime::ContactKind::Hard => "hard",
+                graspc_runtime::ContactKind::Soft => "soft",
+                graspc_runtime::ContactKind::Complete => "complete",
+            },
+            normal_force: r.normal_force,
+            tangential_force: r.tangential_force,
+            normal_moment: r.normal_moment,
+            friction_coefficient: c.friction,
+            friction_usage: r.friction_usage,
+            min_normal_force: c.min_normal_force,
+            pushing: r.pushing,
+            in_cone: r.in_cone,
+        });
+    }
+    let st = graspc_runtime::stability(m, phi_d, phi_i)?;
+    if !st.stable {
+        warnings.push(format!(
+            "the equilibrium is not stable: the energy Hessian's smallest scaled eigenvalue is {:.4e} N·mm (needs > {:.1e} of its largest, {:.4e})",
+            st.min_eigenvalue,
+            graspc_runtime::STABILITY_MARGIN,
+            st.max_eigenvalue
+        ));
+    }
+    let valid = st.stable && contacts.iter().all(|c| c.pushing && c.in_cone);
+    Ok(Physics {
+        contacts,
+        stable: st.stable,
+        min_stiffness_eigenvalue: st.min_eigenvalue,
+        valid,
+        warnings,
+    })
 }
 
 /// Result of `compliance`: the equilibrium reached and its compliance.
@@ -125,6 +292,9 @@ pub struct SolveOutput {
     pub rcond: f64,
     /// max |C − Cᵀ| / max |C|: symmetric at every equilibrium.
     pub asymmetry: f64,
+    /// Whether the equilibrium is a physical grasp.
+    #[serde(flatten)]
+    pub physics: Physics,
 }
 
 /// Independent variables for `compliance`; `None` keeps the model's initial value.
@@ -328,7 +498,10 @@ where
     }
     let (c, rcond) = compliance_at(m, &phi_d, &phi_i)
         .map_err(|e| named(m, e, phi_d.as_slice(), phi_i.as_slice()))?;
+    let physics =
+        physics(m, &phi_d, &phi_i).map_err(|e| named(m, e, phi_d.as_slice(), phi_i.as_slice()))?;
     Ok(SolveOutput {
+        physics,
         model: m.name().to_string(),
         evaluation,
         converged: rep.converged,
@@ -365,6 +538,9 @@ pub struct EvalOutput {
     pub rcond: f64,
     /// ‖E‖_∞.
     pub equilibrium_residual: f64,
+    /// Whether the state is a physical grasp (meaningful at an equilibrium).
+    #[serde(flatten)]
+    pub physics: Physics,
 }
 
 /// The named blocks as the sub-blocks of Φ* they are (signs from E's rows, eq. 17):
@@ -452,10 +628,12 @@ where
     let phi_d = OVector::<f64, M::D>::from_column_slice_generic(m.dim_d(), nalgebra::U1, &pd);
     let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &pi);
     let (c, rcond) = compliance_at(m, &phi_d, &phi_i).map_err(|e| named(m, e, &pd, &pi))?;
+    let physics = physics(m, &phi_d, &phi_i).map_err(|e| named(m, e, &pd, &pi))?;
     let jd = DMatrix::from_column_slice(d.n_d(), d.n_d(), &jd);
     let ji = DMatrix::from_column_slice(d.n_d(), d.n_i(), &ji);
     let blocks = named_blocks(&d, &jd, &ji);
     Ok(EvalOutput {
+        physics,
         blocks,
         model: m.name().to_string(),
         evaluation,

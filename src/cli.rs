@@ -19,6 +19,10 @@ use crate::errors::Error;
     about = "Grasp compliance regulation for synergistic, variable-stiffness hands"
 )]
 pub struct Cli {
+    /// Exit with status 5 when the answer is not a valid grasp (a contact pulls or
+    /// slips, or the equilibrium is unstable); the answer is still printed.
+    #[arg(long, global = true)]
+    pub strict: bool,
     /// The command.
     #[command(subcommand)]
     pub command: Command,
@@ -69,6 +73,13 @@ pub enum Command {
         /// every entry counts alike) or `identity` (the paper's plain vec(C) distance).
         #[arg(long, default_value = "scaled")]
         weights: String,
+        /// Regulate among valid grasps only (contacts pushing, inside their friction cones,
+        /// stable equilibrium): the default when the model declares friction.
+        #[arg(long, conflicts_with = "no_contact_constraints")]
+        contact_constraints: bool,
+        /// The paper's unconstrained Algorithm 1, even when the model declares friction.
+        #[arg(long)]
+        no_contact_constraints: bool,
         /// Print JSON.
         #[arg(long)]
         json: bool,
@@ -154,8 +165,23 @@ impl api::Job for EvalJob {
     }
 }
 
+/// Prints one warning line per violated physical condition to stderr; the exit status
+/// for an answer that is (`valid`) or is not a valid grasp under `--strict`.
+fn physics_status(p: &api::Physics, strict: bool) -> i32 {
+    for w in &p.warnings {
+        eprintln!("graspc: warning: {w}");
+    }
+    if strict && !p.valid {
+        eprintln!("graspc: the answer is not a valid grasp (--strict)");
+        crate::errors::EXIT_INVALID
+    } else {
+        0
+    }
+}
+
 /// Run a parsed command line; the result is the exit status.
 pub fn run(cli: Cli) -> Result<i32, Error> {
+    let strict = cli.strict;
     match cli.command {
         Command::Compliance {
             model,
@@ -194,11 +220,12 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             } else {
                 let _ = write!(
                     std::io::stdout().lock(),
-                    "{}",
-                    crate::report::solve_table(&out, &labels)
+                    "{}{}",
+                    crate::report::solve_table(&out, &labels),
+                    out.physics.table()
                 );
             }
-            Ok(0)
+            Ok(physics_status(&out.physics, strict))
         }
         Command::Eval { model, state, json } => {
             let st = api::read_state(&state)?;
@@ -208,11 +235,12 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             } else {
                 let _ = write!(
                     std::io::stdout().lock(),
-                    "{}",
-                    crate::report::eval_table(&out)
+                    "{}{}",
+                    crate::report::eval_table(&out),
+                    out.physics.table()
                 );
             }
-            Ok(0)
+            Ok(physics_status(&out.physics, strict))
         }
         Command::Regulate {
             model,
@@ -222,6 +250,8 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             config_target,
             force,
             weights,
+            contact_constraints,
+            no_contact_constraints,
             json,
         } => crate::regulation::run_cli(crate::regulation::RegulateArgs {
             model,
@@ -231,6 +261,14 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             config: config_target,
             force,
             weights,
+            constraints: if contact_constraints {
+                Some(true)
+            } else if no_contact_constraints {
+                Some(false)
+            } else {
+                None
+            },
+            strict,
             json,
         }),
         Command::Paper { json } => crate::paper::run_cli(json),

@@ -110,6 +110,30 @@ macro_rules! compiled_model {
             fn variable_name(&self, i: usize) -> &str {
                 $m::PHI_NAMES.get(i).copied().unwrap_or("")
             }
+            fn n_contacts(&self) -> usize {
+                $m::N_CONTACTS
+            }
+            fn contact(&self, i: usize) -> Option<graspc_runtime::ContactSpec<'_>> {
+                if i >= $m::N_CONTACTS {
+                    return None;
+                }
+                let offset = $m::CONTACT_OFFSETS[i];
+                let end = $m::CONTACT_OFFSETS.get(i + 1).copied().unwrap_or($m::N_C);
+                Some(graspc_runtime::ContactSpec {
+                    name: $m::CONTACT_NAMES[i],
+                    kind: match $m::CONTACT_TYPES[i] {
+                        0 => graspc_runtime::ContactKind::Hard,
+                        1 => graspc_runtime::ContactKind::Soft,
+                        _ => graspc_runtime::ContactKind::Complete,
+                    },
+                    offset,
+                    directions: &$m::CONTACT_DIRECTIONS[offset..end],
+                    normal: $m::CONTACT_NORMALS[i],
+                    friction: $m::CONTACT_FRICTION[i],
+                    torsional_friction: $m::CONTACT_TORSIONAL_FRICTION[i],
+                    min_normal_force: $m::CONTACT_MIN_NORMAL_FORCE[i],
+                })
+            }
         }
     };
 }

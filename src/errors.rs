@@ -13,6 +13,9 @@ pub const EXIT_NUMERICAL: i32 = 3;
 /// Exit status of `regulate` when the target is not reachable: the answer is the best
 /// reachable compliance (a local minimum, possibly on the bounds), not the target.
 pub const EXIT_UNREACHED: i32 = 4;
+/// Exit status under `--strict` when the answer is not a valid grasp (a contact pulls
+/// or slips, or the equilibrium is unstable); the answer is printed all the same.
+pub const EXIT_INVALID: i32 = 5;
 
 /// An error of the graspc library or CLI.
 #[derive(Debug, thiserror::Error)]

@@ -51,6 +51,11 @@ pub struct RoundTrip {
     pub loaded_solve_seconds: f64,
     /// Wall time of the regulation, s.
     pub regulation_seconds: f64,
+    /// Whether the start is a physical grasp.
+    pub start_physics: api::Physics,
+    /// Whether the loaded state (the target) is a physical grasp. The round trip runs the
+    /// paper's unconstrained algorithm whatever the answer.
+    pub loaded_physics: api::Physics,
 }
 
 fn inf_norm(v: impl Iterator<Item = f64>) -> f64 {
@@ -70,6 +75,17 @@ where
     let d = m.dims();
     let [_, f0, _, q0, e0] = d.d_offsets();
     let [_, k0, s0] = d.i_offsets();
+    if let Some(k) = (0..d.n_q).find(|&k| m.kq0()[k] + dkq <= 0.0) {
+        return Err(Error::Usage {
+            option: "--dkq".into(),
+            message: format!(
+                "k_q + δk_q = {} + {dkq} = {} for joint {k} ({}): joint stiffness must stay positive",
+                m.kq0()[k],
+                m.kq0()[k] + dkq,
+                m.variable_name(d.n_d() + d.n_u + k)
+            ),
+        });
+    }
     // the start
     let start = api::compliance(m, evaluation, &Inputs::default())?;
     let mut r = vec![0.0; d.n_d()];
@@ -108,6 +124,8 @@ where
     let (target, _) = api::compliance_at(m, &phi_d, &phi_i)
         .map_err(|e| api::named(m, e, phi_d.as_slice(), phi_i.as_slice()))?;
     let loaded_solve_seconds = t.elapsed().as_secs_f64();
+    let loaded_physics = api::physics(m, &phi_d, &phi_i)
+        .map_err(|e| api::named(m, e, phi_d.as_slice(), phi_i.as_slice()))?;
     // the regulation from the start
     let t = Instant::now();
     let rep = graspc_runtime::regulate::regulate(
@@ -123,6 +141,8 @@ where
     let regulation_seconds = t.elapsed().as_secs_f64();
     let diff = &rep.compliance - &target;
     Ok(RoundTrip {
+        start_physics: start.physics.clone(),
+        loaded_physics,
         model: m.name().to_string(),
         evaluation,
         dkq,
@@ -223,6 +243,21 @@ pub fn table(r: &RoundTrip) -> String {
     s.push_str(&format!(
         "| time: loaded solve / regulation (s) | {:.4} / {:.3} | — |\n",
         r.loaded_solve_seconds, r.regulation_seconds
+    ));
+    let verdict = |p: &api::Physics| {
+        if p.valid {
+            "valid grasp".to_string()
+        } else {
+            format!("NOT a valid grasp: {}", p.warnings.join("; "))
+        }
+    };
+    s.push_str(&format!(
+        "| start: physical validity | {} | reported |\n",
+        verdict(&r.start_physics)
+    ));
+    s.push_str(&format!(
+        "| loaded: physical validity | {} | reported (the round trip keeps the paper's unconstrained algorithm) |\n",
+        verdict(&r.loaded_physics)
     ));
     s
 }

@@ -15,6 +15,9 @@ pub struct InterpretedModel {
     phi: RefCell<Vec<f64>>,
     work: RefCell<Vec<f64>>,
     u_is_angle: Vec<bool>,
+    /// Per contact: offset in f, and the directions of all components (f order).
+    offsets: Vec<usize>,
+    directions: Vec<u8>,
 }
 
 impl InterpretedModel {
@@ -28,7 +31,15 @@ impl InterpretedModel {
     pub fn from_interpreted(interp: Interpreted) -> Self {
         let sz = interp.system.sizes;
         let kind = interp.system.model.kind;
+        let mut offsets = Vec::new();
+        let mut directions = Vec::new();
+        for c in &interp.system.model.contacts {
+            offsets.push(directions.len());
+            directions.extend(c.selection.iter().map(|&d| d as u8));
+        }
         InterpretedModel {
+            offsets,
+            directions,
             phi: RefCell::new(vec![0.0; sz.n_phi()]),
             work: RefCell::new(Vec::new()),
             u_is_angle: (0..sz.n_u).map(|i| kind.u_is_angle(i)).collect(),
@@ -125,5 +136,29 @@ impl GraspModel for InterpretedModel {
     }
     fn variable_name(&self, i: usize) -> &str {
         self.interp.system.names.get(i).map_or("", String::as_str)
+    }
+    fn n_contacts(&self) -> usize {
+        self.offsets.len()
+    }
+    fn contact(&self, i: usize) -> Option<graspc_runtime::ContactSpec<'_>> {
+        let sys = &self.interp.system;
+        let c = sys.model.contacts.get(i)?;
+        let offset = self.offsets[i];
+        Some(graspc_runtime::ContactSpec {
+            name: &c.name,
+            kind: match c.ctype {
+                graspc_codegen::model::ContactType::Hard => graspc_runtime::ContactKind::Hard,
+                graspc_codegen::model::ContactType::Soft => graspc_runtime::ContactKind::Soft,
+                graspc_codegen::model::ContactType::Complete => {
+                    graspc_runtime::ContactKind::Complete
+                }
+            },
+            offset,
+            directions: &self.directions[offset..offset + c.selection.len()],
+            normal: sys.normals[i].0,
+            friction: c.friction,
+            torsional_friction: c.torsional_friction,
+            min_normal_force: c.min_normal_force,
+        })
     }
 }

@@ -41,6 +41,14 @@ pub struct RegulateOutput {
     pub inner_iterations: usize,
     /// Regulated variables that ended on a bound (names like `kq[2]`).
     pub active_bounds: Vec<String>,
+    /// Whether the regulation kept to valid grasps (contacts pushing, inside their
+    /// cones, stable).
+    pub contact_constraints: bool,
+    /// With contact constraints: the constraints that bind at the answer.
+    pub binding_constraints: Vec<String>,
+    /// Whether the answer is a physical grasp.
+    #[serde(flatten)]
+    pub physics: api::Physics,
 }
 
 /// Stop reason as a snake-case word.
@@ -52,6 +60,8 @@ pub fn stop_name(s: OuterStop) -> String {
         OuterStop::IterationLimit => "iteration_limit",
         OuterStop::InnerFailure => "inner_failure",
         OuterStop::Stalled => "stalled",
+        OuterStop::StationaryOnConstraints => "stationary_on_constraints",
+        OuterStop::NoValidGrasp => "no_valid_grasp",
         #[allow(unreachable_patterns)]
         _ => "other",
     }
@@ -265,7 +275,22 @@ where
         .collect();
     let mut r = vec![0.0; d.n_d()];
     m.residual(rep.phi_d.as_slice(), rep.phi_i.as_slice(), &mut r);
+    let pd = nalgebra::OVector::<f64, M::D>::from_column_slice_generic(
+        m.dim_d(),
+        nalgebra::U1,
+        rep.phi_d.as_slice(),
+    );
+    let pi = nalgebra::OVector::<f64, M::I>::from_column_slice_generic(
+        m.dim_i(),
+        nalgebra::U1,
+        rep.phi_i.as_slice(),
+    );
+    let physics = api::physics(m, &pd, &pi)
+        .map_err(|e| api::named(m, e, rep.phi_d.as_slice(), rep.phi_i.as_slice()))?;
     let out = RegulateOutput {
+        contact_constraints: opts.contact_constraints,
+        binding_constraints: rep.binding_constraints.clone(),
+        physics,
         model: m.name().to_string(),
         evaluation,
         converged: rep.converged,
@@ -290,6 +315,13 @@ struct RegulateJob {
     config: Option<PathBuf>,
     force: bool,
     identity_weights: bool,
+    constraints: Option<bool>,
+}
+
+/// Whether any contact of the model declares a friction coefficient (then `regulate`
+/// keeps to valid grasps unless told otherwise).
+pub fn declares_friction<M: GraspModel>(m: &M) -> bool {
+    (0..m.n_contacts()).any(|i| m.contact(i).is_some_and(|c| c.friction.is_some()))
 }
 
 impl api::Job for RegulateJob {
@@ -316,6 +348,7 @@ impl api::Job for RegulateJob {
         };
         let opts = RegulateOptions {
             compliance_weights: self.identity_weights.then(|| vec![1.0; n * n]),
+            contact_constraints: self.constraints.unwrap_or_else(|| declares_friction(m)),
             ..RegulateOptions::default()
         };
         let (out, _) = regulate(
@@ -348,6 +381,11 @@ pub struct RegulateArgs {
     pub force: bool,
     /// `--weights`: scaled or identity.
     pub weights: String,
+    /// `--contact-constraints` (Some(true)), `--no-contact-constraints` (Some(false)), or
+    /// neither (on when the model declares friction).
+    pub constraints: Option<bool>,
+    /// `--strict`: exit 5 when the answer is not a valid grasp.
+    pub strict: bool,
     /// `--json`.
     pub json: bool,
 }
@@ -374,6 +412,7 @@ pub fn run_cli(a: RegulateArgs) -> Result<i32, Error> {
         config: a.config,
         force: a.force,
         identity_weights,
+        constraints: a.constraints,
     };
     let json = a.json;
     let model = a.model;
@@ -409,9 +448,37 @@ pub fn run_cli(a: RegulateArgs) -> Result<i32, Error> {
             "{}",
             crate::report::matrix_table("target", &out.target, &labels)
         );
+        say!("{}", out.physics.table());
+    }
+    if !json && !out.binding_constraints.is_empty() {
+        sayln!(
+            "binding contact constraints: {}",
+            out.binding_constraints.join("; ")
+        );
+    }
+    for w in &out.physics.warnings {
+        eprintln!("graspc: warning: {w}");
+    }
+    if a.strict && !out.physics.valid {
+        eprintln!("graspc: the answer is not a valid grasp (--strict)");
+        return Ok(crate::errors::EXIT_INVALID);
     }
     Ok(match out.stop_reason.as_str() {
         "converged" => 0,
+        "stationary_on_constraints" => {
+            eprintln!(
+                "graspc: no valid grasp reaches the target: the state shown is the closest valid one; binding: {}",
+                out.binding_constraints.join("; ")
+            );
+            EXIT_UNREACHED
+        }
+        "no_valid_grasp" => {
+            eprintln!(
+                "graspc: no valid grasp found from the start (violated: {}); the state shown violates the least",
+                out.binding_constraints.join("; ")
+            );
+            EXIT_UNREACHED
+        }
         "stationary" | "stationary_on_bounds" => {
             eprintln!(
                 "graspc: the target is not reachable: {} (the state shown is the closest reachable)",

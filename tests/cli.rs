@@ -14,11 +14,28 @@ fn graspc(args: &[&str]) -> Output {
 
 fn json(o: &Output) -> serde_json::Value {
     let s = String::from_utf8_lossy(&o.stdout);
-    assert!(
-        !s.contains("NaN") && !s.contains("null"),
-        "non-finite value in output: {s}"
-    );
-    serde_json::from_str(&s).unwrap_or_else(|e| panic!("not JSON ({e}): {s}"))
+    assert!(!s.contains("NaN"), "non-finite value in output: {s}");
+    let v: serde_json::Value =
+        serde_json::from_str(&s).unwrap_or_else(|e| panic!("not JSON ({e}): {s}"));
+    no_null_but_documented(&v, "", &s);
+    v
+}
+
+/// serde_json writes a non-finite number as null: a null is allowed only where the
+/// output documents one (a contact's friction data when the model declares no μ, or
+/// when the contact does not push).
+fn no_null_but_documented(v: &serde_json::Value, key: &str, all: &str) {
+    match v {
+        serde_json::Value::Null => assert!(
+            matches!(key, "friction_coefficient" | "friction_usage"),
+            "null (non-finite?) value at `{key}` in output: {all}"
+        ),
+        serde_json::Value::Array(a) => a.iter().for_each(|x| no_null_but_documented(x, key, all)),
+        serde_json::Value::Object(m) => m
+            .iter()
+            .for_each(|(k, x)| no_null_but_documented(x, k, all)),
+        _ => {}
+    }
 }
 
 fn stderr(o: &Output) -> String {

@@ -314,6 +314,35 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     });
     let length_scale = lit_f64(sys.length_scale);
     let description = &m.description;
+    // contact physics (DESIGN.md, "Physical validity")
+    let contact_types = m.contacts.iter().map(|c| {
+        Literal::u8_unsuffixed(match c.ctype {
+            crate::model::ContactType::Hard => 0,
+            crate::model::ContactType::Soft => 1,
+            crate::model::ContactType::Complete => 2,
+        })
+    });
+    let mut offsets = Vec::new();
+    let mut acc = 0usize;
+    for c in &m.contacts {
+        offsets.push(lit_usize(acc));
+        acc += c.selection.len();
+    }
+    let selection = m
+        .contacts
+        .iter()
+        .flat_map(|c| c.selection.iter().map(|&d| Literal::u8_unsuffixed(d as u8)));
+    let normals = sys.normals.iter().map(|(n, _)| f64_array(n));
+    let opt = |v: Option<f64>| match v {
+        Some(x) => {
+            let x = lit_f64(x);
+            quote!(Some(#x))
+        }
+        None => quote!(None),
+    };
+    let friction = m.contacts.iter().map(|c| opt(c.friction));
+    let torsional = m.contacts.iter().map(|c| opt(c.torsional_friction));
+    let min_fn = m.contacts.iter().map(|c| lit_f64(c.min_normal_force));
 
     let file = quote! {
         /// Model name.
@@ -372,6 +401,20 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         pub const SYNERGY_MATRIX: [[f64; N_S]; N_Q] = [#(#s_rows),*];
         /// Object-side contact frames {O_i} in {B}: position (mm, 3) then rotation (row-major, 9).
         pub const OBJECT_FRAMES: [[f64; 12]; N_CONTACTS] = [#(#object_frames),*];
+        /// Contact types: 0 hard finger, 1 soft finger, 2 complete.
+        pub const CONTACT_TYPES: [u8; N_CONTACTS] = [#(#contact_types),*];
+        /// Index in f of each contact's first force component.
+        pub const CONTACT_OFFSETS: [usize; N_CONTACTS] = [#(#offsets),*];
+        /// Direction of every component of f in its {O_i}: 0..=2 forces along x, y, z, 3..=5 moments about them.
+        pub const CONTACT_DIRECTIONS: [u8; N_C] = [#(#selection),*];
+        /// Inward unit normal of each contact (into the object), in its {O_i}.
+        pub const CONTACT_NORMALS: [[f64; 3]; N_CONTACTS] = [#(#normals),*];
+        /// Friction coefficient μ of each contact (|f_t| ≤ μ f_n), when declared.
+        pub const CONTACT_FRICTION: [Option<f64>; N_CONTACTS] = [#(#friction),*];
+        /// Torsional friction coefficient μ_t of each soft contact, mm (|m_n| ≤ μ_t f_n), when declared.
+        pub const CONTACT_TORSIONAL_FRICTION: [Option<f64>; N_CONTACTS] = [#(#torsional),*];
+        /// Smallest admissible normal force of each contact, N.
+        pub const CONTACT_MIN_NORMAL_FORCE: [f64; N_CONTACTS] = [#(#min_fn),*];
 
         #(#fns)*
 

@@ -25,6 +25,61 @@ pub struct Block {
     pub entries: Vec<Id>,
 }
 
+/// Where a contact's inward normal comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NormalSource {
+    /// The model's `normal` field.
+    Given,
+    /// A soft contact's normal: the z axis of {O}.
+    SoftZ,
+    /// Not given: the unit vector from the contact point towards the object origin {B}
+    /// (inward for a convex object around its origin, e.g. a ball about its centre).
+    TowardsObjectOrigin,
+}
+
+impl NormalSource {
+    /// Short name for reports.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            NormalSource::Given => "given",
+            NormalSource::SoftZ => "soft_z",
+            NormalSource::TowardsObjectOrigin => "towards_object_origin",
+        }
+    }
+}
+
+/// The inward normal of every contact in its {O} (see [`NormalSource`]). A contact at
+/// the object origin without a given normal gets +z of {O} (spatial) or +x (planar),
+/// flagged as derived.
+pub fn contact_normals(model: &Model, object_frames: &[Pose]) -> Vec<([f64; 3], NormalSource)> {
+    model
+        .contacts
+        .iter()
+        .zip(object_frames)
+        .map(|(c, t_bo)| {
+            if let Some(n) = c.normal {
+                return (n, NormalSource::Given);
+            }
+            if c.ctype == crate::model::ContactType::Soft {
+                return ([0.0, 0.0, 1.0], NormalSource::SoftZ);
+            }
+            // −p_bo in {O}: R_boᵀ (0 − p_bo)
+            let mut v = t_bo.r.transpose().apply(t_bo.p.map(|x| -x));
+            if model.kind == Kind::Planar {
+                v[2] = 0.0;
+            }
+            let len = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+            if len > 1e-9 {
+                (v.map(|x| x / len), NormalSource::TowardsObjectOrigin)
+            } else if model.kind == Kind::Planar {
+                ([1.0, 0.0, 0.0], NormalSource::TowardsObjectOrigin)
+            } else {
+                ([0.0, 0.0, 1.0], NormalSource::TowardsObjectOrigin)
+            }
+        })
+        .collect()
+}
+
 /// Sizes of the system.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Sizes {
@@ -106,6 +161,9 @@ pub struct GraspSystem {
     pub frames: Vec<Id>,
     /// {O_i} in {B}, per contact.
     pub object_frames: Vec<Pose>,
+    /// Per contact: the inward unit normal in {O_i} (into the object) and where it comes
+    /// from (see [`NormalSource`]).
+    pub normals: Vec<([f64; 3], NormalSource)>,
     /// Characteristic length, mm.
     pub length_scale: f64,
     /// Variable names, φ order.
@@ -238,6 +296,7 @@ impl GraspSystem {
                 }
             })
             .collect();
+        let normals = contact_normals(&model, &object_frames);
         let length_scale = model.length_scale.unwrap_or_else(|| {
             let mean = object_frames
                 .iter()
@@ -525,6 +584,7 @@ impl GraspSystem {
             blocks,
             frames,
             object_frames,
+            normals,
             length_scale,
             names,
             units,

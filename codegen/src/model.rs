@@ -130,6 +130,10 @@ struct RawContact {
     rpy: Option<Spanned<[f64; 3]>>,
     object_xyz: Option<Spanned<[f64; 3]>>,
     object_rpy: Option<Spanned<[f64; 3]>>,
+    normal: Option<Spanned<Vec<f64>>>,
+    friction: Option<Spanned<f64>>,
+    torsional_friction: Option<Spanned<f64>>,
+    min_normal_force: Option<Spanned<f64>>,
 }
 
 /// How a URDF joint moves.
@@ -195,6 +199,16 @@ pub struct Contact {
     pub rpy: [f64; 3],
     /// {O} in the object frame {B}, when given; otherwise {O} = {H} at the start.
     pub object_pose: Option<([f64; 3], [f64; 3])>,
+    /// The inward unit normal (into the object) in {O}, when the model gives it (soft
+    /// contacts: always ±z of {O}). Without it the normal is derived when the system is
+    /// built (see [`crate::grasp::GraspSystem::normals`]).
+    pub normal: Option<[f64; 3]>,
+    /// Coulomb friction coefficient μ (|f_t| ≤ μ f_n), when given.
+    pub friction: Option<f64>,
+    /// Soft contacts: torsional friction coefficient μ_t, mm (|m_n| ≤ μ_t f_n), when given.
+    pub torsional_friction: Option<f64>,
+    /// Smallest admissible normal force, N (default 0).
+    pub min_normal_force: f64,
     /// Joints from {A} to the link, root first.
     pub chain: Vec<ChainJoint>,
 }
@@ -338,6 +352,90 @@ impl Ctx<'_> {
             OneOrMany::Many(xs) => Err(self.dim(field, v.span(), "values", n, xs.len())),
         }
     }
+}
+
+/// The physical data of a contact (DESIGN.md, "Physical validity"): its inward normal in
+/// {O} (normalised), μ, μ_t and the smallest admissible normal force, validated.
+type ContactPhysics = (Option<[f64; 3]>, Option<f64>, Option<f64>, f64);
+
+fn contact_physics(
+    cx: &Ctx<'_>,
+    kind: Kind,
+    ctype: ContactType,
+    rc: &RawContact,
+    field: &dyn Fn(&str) -> String,
+) -> Result<ContactPhysics, ModelError> {
+    let normal = match &rc.normal {
+        None => None,
+        Some(n) => {
+            let v = n.get_ref();
+            let want = match kind {
+                Kind::Planar => 2,
+                Kind::Spatial => 3,
+            };
+            if v.len() != want {
+                return Err(cx.dim(field("normal"), n.span(), "values", want, v.len()));
+            }
+            cx.finite(&field("normal"), n.span(), v)?;
+            let mut a = [0.0; 3];
+            a[..v.len()].copy_from_slice(v);
+            let len = a.iter().map(|x| x * x).sum::<f64>().sqrt();
+            if len == 0.0 {
+                return Err(cx.invalid(
+                    field("normal"),
+                    n.span(),
+                    "the normal must not be the zero vector",
+                ));
+            }
+            let a = a.map(|x| x / len);
+            if ctype == ContactType::Soft && (a[0].abs() > 1e-9 || a[1].abs() > 1e-9) {
+                return Err(cx.invalid(
+                    field("normal"),
+                    n.span(),
+                    "a soft contact's normal is the z axis of {O} ([0, 0, 1] or [0, 0, -1]); turn {O} with `rpy`/`object_rpy` instead",
+                ));
+            }
+            Some(a)
+        }
+    };
+    let nonneg = |name: &str, v: &Option<Spanned<f64>>| -> Result<Option<f64>, ModelError> {
+        match v {
+            None => Ok(None),
+            Some(x) if x.get_ref().is_finite() && *x.get_ref() >= 0.0 => Ok(Some(*x.get_ref())),
+            Some(x) => Err(cx.invalid(
+                field(name),
+                x.span(),
+                format!("must be finite and >= 0, found {}", x.get_ref()),
+            )),
+        }
+    };
+    let friction = nonneg("friction", &rc.friction)?;
+    let torsional_friction = nonneg("torsional_friction", &rc.torsional_friction)?;
+    let min_normal_force = nonneg("min_normal_force", &rc.min_normal_force)?.unwrap_or(0.0);
+    if let (ContactType::Complete, Some(x)) = (ctype, &rc.friction) {
+        return Err(cx.invalid(
+            field("friction"),
+            x.span(),
+            "a complete contact is bonded (it transmits every force and moment): it has no friction cone",
+        ));
+    }
+    if let Some(x) = &rc.torsional_friction {
+        if ctype != ContactType::Soft {
+            return Err(cx.invalid(
+                field("torsional_friction"),
+                x.span(),
+                "only soft contacts transmit a moment about the normal, so only they take `torsional_friction`",
+            ));
+        }
+        if friction.is_none() {
+            return Err(cx.invalid(
+                field("torsional_friction"),
+                x.span(),
+                "`torsional_friction` needs `friction` too",
+            ));
+        }
+    }
+    Ok((normal, friction, torsional_friction, min_normal_force))
 }
 
 /// Whether `name` can name a Rust module.
@@ -754,6 +852,8 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
             ));
         }
         frames_seen.push((link.clone(), xyz, rpy, ci));
+        let (normal, friction, torsional_friction, min_normal_force) =
+            contact_physics(&cx, kind, ctype, rc, &field)?;
         let chain = tree.chain(&root, &link, &index_of, kind, &cname)?;
         contacts.push(Contact {
             name: cname,
@@ -764,6 +864,10 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
             xyz,
             rpy,
             object_pose,
+            normal,
+            friction,
+            torsional_friction,
+            min_normal_force,
             chain,
         });
     }

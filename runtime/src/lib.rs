@@ -21,6 +21,7 @@ pub mod model;
 #[cfg(feature = "std")]
 pub mod regulate;
 pub mod tangent;
+pub mod validity;
 
 // The toy models of the integration tests, for the unit tests.
 #[cfg(test)]
@@ -31,7 +32,7 @@ mod test_models;
 
 pub use equilibrium::{InnerOptions, InnerReport, InnerStop, solve_equilibrium};
 pub use errors::{DominantVariables, RuntimeError};
-pub use model::{Dims, GraspModel, ModelAllocator};
+pub use model::{ContactKind, ContactSpec, Dims, GraspModel, ModelAllocator};
 #[cfg(feature = "std")]
 pub use regulate::{
     ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, RegulateReport, Vary, regulate,
@@ -40,3 +41,6 @@ pub use tangent::{
     Dependent, Independent, Stencil, Tangent, TangentOptions, compliance, compliance_derivative,
     tangent, tangent_with,
 };
+pub use validity::{ContactForce, FORCE_TOLERANCE, contact_force};
+#[cfg(feature = "std")]
+pub use validity::{STABILITY_MARGIN, Stability, stability};

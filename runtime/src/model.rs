@@ -50,6 +50,40 @@ impl Dims {
     }
 }
 
+/// The kind of a contact (paper Sec. II).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ContactKind {
+    /// Hard finger: forces only.
+    Hard,
+    /// Soft finger: forces and the moment about the normal (z of {O}).
+    Soft,
+    /// Complete (bonded): every force and moment; no friction cone.
+    Complete,
+}
+
+/// What the physical checks need to know of one contact (DESIGN.md, "Physical
+/// validity"): where its components sit in f, its inward normal and its friction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactSpec<'a> {
+    /// The contact's name.
+    pub name: &'a str,
+    /// Its kind.
+    pub kind: ContactKind,
+    /// Index in f of its first component.
+    pub offset: usize,
+    /// Direction of each of its components in {O}: 0..=2 forces along x, y, z; 3..=5
+    /// moments about x, y, z.
+    pub directions: &'a [u8],
+    /// Inward unit normal (into the object) in {O}.
+    pub normal: [f64; 3],
+    /// Friction coefficient μ (|f_t| ≤ μ f_n), when declared.
+    pub friction: Option<f64>,
+    /// Torsional friction coefficient μ_t of a soft contact, mm (|m_n| ≤ μ_t f_n).
+    pub torsional_friction: Option<f64>,
+    /// Smallest admissible normal force, N.
+    pub min_normal_force: f64,
+}
+
 /// A grasp model: E(φ) (paper eq. 17) and its exact derivative Φ* = [Φ_d* Φ_i*]
 /// (eqs. 29, 32), plus the data the solvers need to scale and bound the problem.
 ///
@@ -111,6 +145,17 @@ pub trait GraspModel {
     /// For each of the n_u virtual-chain coordinates, whether it is an angle (a revolute
     /// joint of the virtual chain): used to make C_g entries comparable (W_c).
     fn u_is_angle(&self) -> &[bool];
+
+    /// Number of contacts the model describes for the physical checks (0: none).
+    fn n_contacts(&self) -> usize {
+        0
+    }
+
+    /// Contact `i` (`i < n_contacts()`), for the physical checks.
+    fn contact(&self, i: usize) -> Option<ContactSpec<'_>> {
+        let _ = i;
+        None
+    }
 }
 
 /// Every nalgebra allocation the solvers need for a model's dimensions, as one bound:

@@ -29,11 +29,13 @@ use nalgebra::{DMatrix, DVector, DefaultAllocator, OMatrix, OVector, U1};
 use crate::equilibrium::{InnerOptions, solve_equilibrium};
 use crate::errors::RuntimeError;
 use crate::eval::check_model;
+use crate::model::ContactSpec;
 use crate::model::{Dims, GraspModel};
 use crate::tangent::{
     Factored, Stencil, Tangent, TangentOptions, compliance, compliance_derivative_factored,
     tangent_factored,
 };
+use crate::validity::{ConstraintKind, FORCE_TOLERANCE, contact_constraints, stability};
 
 /// Which inputs the regulation moves.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -106,6 +108,12 @@ pub struct RegulateOptions {
     pub inner: InnerOptions,
     /// Options of the canonical form (singularity threshold).
     pub tangent: TangentOptions,
+    /// Regulate among physically valid grasps only (DESIGN.md, "Regulation among valid
+    /// grasps"): every contact of [`GraspModel::contact`] pushes with f_n ≥ f_min, stays
+    /// inside its exact friction cone where μ is declared (and its torsional limit), and
+    /// the equilibrium is stable. `false` (the default) is the paper's unconstrained
+    /// Algorithm 1.
+    pub contact_constraints: bool,
 }
 
 impl Default for RegulateOptions {
@@ -121,6 +129,7 @@ impl Default for RegulateOptions {
             compliance_weights: None,
             inner: InnerOptions::default(),
             tangent: TangentOptions::default(),
+            contact_constraints: false,
         }
     }
 }
@@ -144,6 +153,13 @@ pub enum OuterStop {
     /// The trust radius collapsed without meeting a stationarity test (typically the
     /// limit of precision of C_g).
     Stalled,
+    /// With contact constraints: the closest valid grasp, a local minimum with contact
+    /// constraints binding ([`RegulateReport::binding_constraints`]).
+    StationaryOnConstraints,
+    /// With contact constraints: no valid grasp was found from the start (the start
+    /// violates the constraints and no step restored them); the report holds the least
+    /// violating state.
+    NoValidGrasp,
 }
 
 /// The outcome of [`regulate`].
@@ -176,6 +192,12 @@ pub struct RegulateReport {
     pub stationarity: f64,
     /// Indices into φ_i of the parameters held on a bound (gradient pointing outward).
     pub active_bounds: Vec<usize>,
+    /// With contact constraints: the constraints that bind at the returned state, e.g.
+    /// `index_tip: pushing (f_n >= 0 N)` or `stability`.
+    pub binding_constraints: Vec<String>,
+    /// With contact constraints: the largest violation at the returned state, N (0 when
+    /// every contact constraint holds; +∞ when it is unstable).
+    pub constraint_violation: f64,
 }
 
 /// The state at an equilibrium point.
@@ -194,7 +216,35 @@ where
     c: OMatrix<f64, M::U, M::U>,
     r: DVector<f64>,
     obj: f64,
+    /// Contact constraints: (contact, kind, value g ≥ 0 in N, ∂g/∂p̃ over all params).
+    cons: Vec<(usize, ConstraintKind, f64, Vec<f64>)>,
+    /// Stable equilibrium (true without contact constraints).
+    stable: bool,
 }
+
+impl<M: GraspModel> State<M>
+where
+    DefaultAllocator: Allocator<M::D>
+        + Allocator<M::I>
+        + Allocator<M::D, M::D>
+        + Allocator<M::D, M::I>
+        + Allocator<M::U, M::U>,
+{
+    /// Largest violation of the contact constraints, N; +∞ when unstable.
+    fn violation(&self) -> f64 {
+        if !self.stable {
+            return f64::INFINITY;
+        }
+        self.cons
+            .iter()
+            .fold(0.0_f64, |a, c| a.max(-c.2 - FORCE_TOLERANCE))
+            .max(0.0)
+    }
+}
+
+/// Constraint values at which a contact constraint counts as active, N (a micronewton:
+/// far below what a fingertip sensor resolves, far above the equilibrium's accuracy).
+const ACTIVE_TOLERANCE: f64 = 1e-6;
 
 /// The problem data.
 struct Problem<'a, M: GraspModel> {
@@ -213,6 +263,8 @@ struct Problem<'a, M: GraspModel> {
     /// (index, desired, √weight).
     cfg: Vec<(usize, f64, f64)>,
     opts: &'a RegulateOptions,
+    /// The contacts, when constraints are on.
+    specs: Vec<ContactSpec<'a>>,
 }
 
 impl<M: GraspModel> Problem<'_, M>
@@ -255,6 +307,26 @@ where
         let c = compliance(self.m, &t);
         let r = self.residual(&phi_d, &c);
         let obj = 0.5 * r.norm_squared();
+        let (cons, stable) = if self.opts.contact_constraints {
+            let [_, fo, to, _, _] = self.dims.d_offsets();
+            let fv = &phi_d.as_slice()[fo..to];
+            // δf = −Φ_i δφ_i (eq. 34), per scaled parameter
+            let df: Vec<Vec<f64>> = self
+                .params
+                .iter()
+                .zip(&self.scale)
+                .map(|(&pk, &sc)| (fo..to).map(|row| -t.phi_i[(row, pk)] * sc).collect())
+                .collect();
+            let cons = contact_constraints(&self.specs, fv, &df);
+            let stable = match stability(self.m, &phi_d, &phi_i) {
+                Ok(s) => s.stable,
+                Err(e) if strict => return Err(e),
+                Err(_) => return Ok(None),
+            };
+            (cons, stable)
+        } else {
+            (Vec::new(), true)
+        };
         Ok(Some(State {
             phi_d,
             phi_i,
@@ -263,7 +335,34 @@ where
             c,
             r,
             obj,
+            cons,
+            stable,
         }))
+    }
+
+    /// Names of the constraints in `idx` of state `st`.
+    fn constraint_names(&self, st: &State<M>, idx: &[usize]) -> Vec<String> {
+        idx.iter()
+            .map(|&k| {
+                let (ci, kind, _, _) = &st.cons[k];
+                let c = &self.specs[*ci];
+                match kind {
+                    ConstraintKind::Pushing => {
+                        format!("{}: pushing (f_n >= {} N)", c.name, c.min_normal_force)
+                    }
+                    ConstraintKind::Cone => format!(
+                        "{}: friction cone (|f_t| <= {} f_n)",
+                        c.name,
+                        c.friction.unwrap_or(0.0)
+                    ),
+                    ConstraintKind::Torsion => format!(
+                        "{}: torsional friction (|m_n| <= {} mm f_n)",
+                        c.name,
+                        c.torsional_friction.unwrap_or(0.0)
+                    ),
+                }
+            })
+            .collect()
     }
 
     /// r = [W_c^{1/2} vec(C_des − C_g); W_φ^{1/2} r_φ] (eqs. 42, 52).
@@ -408,6 +507,111 @@ fn lm_step(j: &DMatrix<f64>, r: &DVector<f64>, radius: f64) -> DVector<f64> {
 fn predicted(j: &DMatrix<f64>, r: &DVector<f64>, s: &DVector<f64>) -> f64 {
     let lin = j * s + r;
     0.5 * (r.norm_squared() - lin.norm_squared())
+}
+
+/// The contact constraints' rows restricted to the free parameters: (values, gradients).
+fn constraint_rows<M: GraspModel>(st: &State<M>, free: &[usize]) -> (Vec<f64>, DMatrix<f64>)
+where
+    DefaultAllocator: Allocator<M::D>
+        + Allocator<M::I>
+        + Allocator<M::D, M::D>
+        + Allocator<M::D, M::I>
+        + Allocator<M::U, M::U>,
+{
+    let g: Vec<f64> = st.cons.iter().map(|c| c.2).collect();
+    let gm = DMatrix::from_fn(st.cons.len(), free.len(), |k, a| st.cons[k].3[free[a]]);
+    (g, gm)
+}
+
+/// Orthonormal basis of the null space of `a` (columns) and the minimum-norm solution
+/// of `a s = c`, through the SVD.
+fn null_space(a: &DMatrix<f64>, c: &DVector<f64>) -> (DVector<f64>, DMatrix<f64>) {
+    let n = a.ncols();
+    // pad to a square-or-tall matrix so that the SVD's V is complete
+    let mut tall = DMatrix::zeros(a.nrows().max(n), n);
+    tall.view_mut((0, 0), (a.nrows(), n)).copy_from(a);
+    let mut cc = DVector::zeros(tall.nrows());
+    cc.rows_mut(0, c.len()).copy_from(c);
+    let svd = tall.svd(true, true);
+    let (Some(u), Some(v_t)) = (svd.u.as_ref(), svd.v_t.as_ref()) else {
+        return (DVector::zeros(n), DMatrix::identity(n, n));
+    };
+    let sv = &svd.singular_values;
+    let smax = sv.iter().fold(0.0_f64, |a, &x| a.max(x));
+    let mut s0 = DVector::zeros(n);
+    let mut null = Vec::new();
+    for i in 0..n {
+        let vi = v_t.row(i).transpose();
+        if sv[i] > 1e-10 * smax && sv[i] > 0.0 {
+            let beta = u.column(i).dot(&cc);
+            s0.axpy(beta / sv[i], &vi, 1.0);
+        } else {
+            null.push(vi);
+        }
+    }
+    let nm = if null.is_empty() {
+        DMatrix::zeros(n, 0)
+    } else {
+        DMatrix::from_columns(&null)
+    };
+    (s0, nm)
+}
+
+/// The Levenberg-Marquardt step of [`lm_step`] subject to the linearised contact
+/// constraints g + G s ≥ 0 (an active-set method: the most violated constraint joins
+/// the active set, held as an equality with a tenth of its slack kept, until the step
+/// violates none).
+fn constrained_step(
+    j: &DMatrix<f64>,
+    r: &DVector<f64>,
+    g: &[f64],
+    gm: &DMatrix<f64>,
+    radius: f64,
+) -> DVector<f64> {
+    let m = g.len();
+    let mut active: Vec<usize> = Vec::new();
+    let mut s = lm_step(j, r, radius);
+    for _ in 0..=m {
+        let worst = (0..m)
+            .filter(|k| !active.contains(k))
+            .map(|k| (k, g[k] + gm.row(k).transpose().dot(&s)))
+            .filter(|&(_, v)| v < -FORCE_TOLERANCE)
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        let Some((k, _)) = worst else {
+            return s;
+        };
+        active.push(k);
+        let ga = gm.select_rows(active.iter());
+        // keep a tenth of the slack of satisfied constraints; restore violated ones
+        let c = DVector::from_iterator(
+            active.len(),
+            active.iter().map(|&k| {
+                if g[k] > 0.0 {
+                    -0.9 * g[k]
+                } else {
+                    -g[k] + FORCE_TOLERANCE
+                }
+            }),
+        );
+        let (mut s0, nm) = null_space(&ga, &c);
+        let n0 = s0.norm();
+        if n0 > radius {
+            s0 *= radius / n0;
+        }
+        if nm.ncols() == 0 {
+            s = s0;
+            continue;
+        }
+        let rest = (radius * radius - s0.norm_squared()).max(0.0).sqrt();
+        let r0 = r + j * &s0;
+        let z = if rest > 0.0 {
+            lm_step(&(j * &nm), &r0, rest)
+        } else {
+            DVector::zeros(nm.ncols())
+        };
+        s = s0 + nm * z;
+    }
+    s
 }
 
 /// Regulates the grasp compliance: moves k_q and/or σ (per `vary`) from the state
@@ -608,6 +812,11 @@ fn setup<'a, M: GraspModel>(
             cfg.push((en.index, en.desired, en.weight.sqrt()));
         }
     }
+    let specs = if opts.contact_constraints {
+        (0..m.n_contacts()).filter_map(|i| m.contact(i)).collect()
+    } else {
+        Vec::new()
+    };
     Ok(Problem {
         m,
         dims,
@@ -620,6 +829,7 @@ fn setup<'a, M: GraspModel>(
         target_norm,
         cfg,
         opts,
+        specs,
     })
 }
 
@@ -663,8 +873,12 @@ where
             objective: f64::NAN,
             stationarity: f64::NAN,
             active_bounds: Vec::new(),
+            binding_constraints: Vec::new(),
+            constraint_violation: f64::NAN,
         });
     };
+    let cons_on = opts.contact_constraints;
+    let mut act: Vec<usize> = Vec::new();
     let mut jac = pb.jacobian(&st)?;
     let mut radius = opts.initial_radius;
     let mut outer = 0;
@@ -682,19 +896,48 @@ where
             let at_hi = p >= pb.hi[k];
             let degenerate = pb.lo[k] == pb.hi[k];
             fixed[k] = degenerate || (at_lo && g[k] > 0.0) || (at_hi && g[k] < 0.0);
-            if !fixed[k] {
-                let jn = jac.column(k).norm().max(1.0);
-                if rnorm > 0.0 {
-                    cos_max = cos_max.max(g[k].abs() / (jn * rnorm));
+        }
+        // Contact constraints that are active and that the steepest descent would break:
+        // the gradient that counts for stationarity is projected onto their null space.
+        let mut gp = g.clone();
+        act.clear();
+        if cons_on {
+            let free_now: Vec<usize> = (0..np).filter(|&k| !fixed[k]).collect();
+            for (k, c) in st.cons.iter().enumerate() {
+                let along: f64 = free_now.iter().map(|&p| -c.3[p] * g[p]).sum();
+                if c.2 <= ACTIVE_TOLERANCE && along < 0.0 {
+                    act.push(k);
+                }
+            }
+            if !act.is_empty() && !free_now.is_empty() {
+                let ga = DMatrix::from_fn(act.len(), free_now.len(), |a, b| {
+                    st.cons[act[a]].3[free_now[b]]
+                });
+                let (_, nm) = null_space(&ga, &DVector::zeros(act.len()));
+                let gf = DVector::from_iterator(free_now.len(), free_now.iter().map(|&p| g[p]));
+                let pg = &nm * nm.tr_mul(&gf);
+                for (a, &p) in free_now.iter().enumerate() {
+                    gp[p] = pg[a];
                 }
             }
         }
-        if pb.converged(&st) {
+        for k in 0..np {
+            if !fixed[k] {
+                let jn = jac.column(k).norm().max(1.0);
+                if rnorm > 0.0 {
+                    cos_max = cos_max.max(gp[k].abs() / (jn * rnorm));
+                }
+            }
+        }
+        let violated = cons_on && st.violation() > 0.0;
+        if pb.converged(&st) && !violated {
             break OuterStop::Converged;
         }
         let any_fixed = fixed.iter().any(|&x| x);
-        if cos_max <= opts.gradient_tol {
-            break if any_fixed {
+        if cos_max <= opts.gradient_tol && !violated {
+            break if !act.is_empty() {
+                OuterStop::StationaryOnConstraints
+            } else if any_fixed {
                 OuterStop::StationaryOnBounds
             } else {
                 OuterStop::Stationary
@@ -708,17 +951,24 @@ where
             .sum::<f64>()
             .sqrt();
         if radius < opts.step_tol * (1.0 + zn) {
-            break if failures > 0 {
+            break if violated {
+                OuterStop::NoValidGrasp
+            } else if failures > 0 {
                 OuterStop::InnerFailure
             } else if cos_max <= opts.gradient_tol.sqrt() {
                 // no step decreases l any more and the gradient is small to within the
                 // accuracy of the finite-difference derivative of C_g (≈ √tol): a
                 // minimum at the limit of precision, not a failure
-                if any_fixed {
+                if !act.is_empty() {
+                    OuterStop::StationaryOnConstraints
+                } else if any_fixed {
                     OuterStop::StationaryOnBounds
                 } else {
                     OuterStop::Stationary
                 }
+            } else if !act.is_empty() {
+                // every descent direction is blocked by a contact constraint
+                OuterStop::StationaryOnConstraints
             } else {
                 OuterStop::Stalled
             };
@@ -774,6 +1024,26 @@ where
             }
         }
         outer += 1;
+        if cons_on && !st.cons.is_empty() {
+            // the step must keep (or, from an invalid state, restore) the linearised
+            // contact constraints g + G s ≥ 0
+            let lin_ok = |cand: &DVector<f64>| {
+                st.cons.iter().all(|c| {
+                    let v = c.2 + (0..np).map(|p| c.3[p] * cand[p]).sum::<f64>();
+                    v >= -FORCE_TOLERANCE
+                })
+            };
+            if violated || best.as_ref().is_some_and(|(c, _)| !lin_ok(c)) {
+                let (gv, gm) = constraint_rows(&st, &free);
+                let cand = truncate(&to_full(&constrained_step(&jf, &st.r, &gv, &gm, radius)));
+                let pr = predicted(&jac, &st.r, &cand);
+                best = if violated || pr > 0.0 {
+                    Some((cand, pr))
+                } else {
+                    None
+                };
+            }
+        }
         let Some((step, pred)) = best else {
             radius *= 0.25;
             continue;
@@ -797,6 +1067,24 @@ where
             continue;
         };
         failures = 0;
+        if cons_on {
+            let (vc, vn) = (st.violation(), new.violation());
+            if vc > 0.0 {
+                // restoration: accept what reduces the violation
+                if vn < vc {
+                    st = new;
+                    jac = pb.jacobian(&st)?;
+                } else {
+                    radius = 0.25 * snorm.min(radius);
+                }
+                continue;
+            }
+            if vn > 0.0 {
+                // never accept an invalid trial state
+                radius = 0.25 * snorm.min(radius);
+                continue;
+            }
+        }
         let ared = st.obj - new.obj;
         let ratio = ared / pred;
         if ratio < 0.25 {
@@ -814,6 +1102,26 @@ where
         .filter(|&k| fixed[k])
         .map(|k| pb.params[k])
         .collect();
+    let mut binding_constraints = if cons_on {
+        let idx: Vec<usize> = if stop == OuterStop::NoValidGrasp {
+            (0..st.cons.len())
+                .filter(|&k| st.cons[k].2 < -FORCE_TOLERANCE)
+                .collect()
+        } else {
+            act.clone()
+        };
+        pb.constraint_names(&st, &idx)
+    } else {
+        Vec::new()
+    };
+    if cons_on && !st.stable {
+        binding_constraints.push("stability".to_string());
+    }
+    let constraint_violation = st
+        .cons
+        .iter()
+        .fold(0.0_f64, |a, c| a.max(-c.2 - FORCE_TOLERANCE))
+        .max(0.0);
     Ok(RegulateReport {
         stop,
         converged: stop == OuterStop::Converged,
@@ -828,6 +1136,8 @@ where
         objective: st.obj,
         stationarity: cos_max,
         active_bounds,
+        binding_constraints,
+        constraint_violation,
     })
 }
 
