@@ -3,7 +3,9 @@
 
 use std::path::{Path, PathBuf};
 
-use graspc_runtime::{Dims, GraspModel, InnerOptions, InnerReport, ModelAllocator, RuntimeError};
+use graspc_runtime::{
+    Chart, Dims, GraspModel, InnerOptions, InnerReport, ModelAllocator, RuntimeError,
+};
 use nalgebra::{DMatrix, DefaultAllocator, OVector};
 use serde::{Deserialize, Serialize};
 
@@ -24,7 +26,8 @@ pub enum Evaluation {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct State {
-    /// Object pose.
+    /// Object pose: planar (x, y, θ); spatial (x, y, z, ω_x, ω_y, ω_z), the rotation
+    /// coordinates ω about the axes of {A} relative to `rotation` (0 at every answer).
     pub u: Vec<f64>,
     /// Contact forces.
     pub f: Vec<f64>,
@@ -40,11 +43,17 @@ pub struct State {
     pub kq: Vec<f64>,
     /// Synergy references relative to q0.
     pub sigma: Vec<f64>,
+    /// Spatial models: the reference orientation R_ref of the object frame {B} in {A}
+    /// (3 rows of 3); the object's orientation is R(ω) R_ref, which is `rotation` itself
+    /// at every answer (ω = 0). Absent for planar models; in a state file read by
+    /// `eval`, optional (default: the model's start orientation).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rotation: Option<Vec<Vec<f64>>>,
 }
 
 impl State {
-    /// Split φ_d and φ_i into named parts.
-    pub fn from_phi(d: &Dims, phi_d: &[f64], phi_i: &[f64]) -> State {
+    /// Split φ_d and φ_i into named parts, with the chart's orientation.
+    pub fn from_phi(d: &Dims, chart: &Chart, phi_d: &[f64], phi_i: &[f64]) -> State {
         let [u, f, t, q, e] = d.d_offsets();
         let [w, k, s] = d.i_offsets();
         State {
@@ -56,11 +65,36 @@ impl State {
             w: phi_i[w..k].to_vec(),
             kq: phi_i[k..s].to_vec(),
             sigma: phi_i[s..].to_vec(),
+            rotation: chart.rotation().map(|r| r.iter().map(|row| row.to_vec()).collect()),
         }
     }
 
-    /// Join into φ_d and φ_i, checking every size and that every value is finite.
-    pub fn to_phi(&self, d: &Dims) -> Result<(Vec<f64>, Vec<f64>), String> {
+    /// Join into φ_d, φ_i and the chart, checking every size, that every value is
+    /// finite and that `rotation` is a rotation matrix. `start` is the model's start
+    /// chart: the default orientation, and [`Chart::NONE`] for a model without a chart
+    /// (which then rejects `rotation`).
+    pub fn to_phi(&self, d: &Dims, start: &Chart) -> Result<(Vec<f64>, Vec<f64>, Chart), String> {
+        let chart = match (&self.rotation, start.rotation()) {
+            (None, _) => *start,
+            (Some(_), None) => {
+                return Err("field `rotation` is for spatial models only".into());
+            }
+            (Some(rows), Some(_)) => {
+                if rows.len() != 3 || rows.iter().any(|r| r.len() != 3) {
+                    return Err("field `rotation` must be 3 rows of 3 numbers".into());
+                }
+                let mut r = [[0.0; 3]; 3];
+                for (i, row) in rows.iter().enumerate() {
+                    r[i].copy_from_slice(row);
+                }
+                Chart::from_rotation(r).map_err(|e| match e {
+                    RuntimeError::NonFinite { index, .. } => {
+                        format!("field `rotation[{}][{}]` is not finite", index / 3, index % 3)
+                    }
+                    _ => "field `rotation` is not a rotation matrix (need RᵀR = I within 1e-6 and det = +1)".into(),
+                })?
+            }
+        };
         let parts: [(&str, &Vec<f64>, usize); 8] = [
             ("u", &self.u, d.n_u),
             ("f", &self.f, d.n_c),
@@ -89,7 +123,7 @@ impl State {
                 phi_i.extend_from_slice(v);
             }
         }
-        Ok((phi_d, phi_i))
+        Ok((phi_d, phi_i, chart))
     }
 }
 
@@ -190,7 +224,13 @@ pub fn initial_phi_i<M: GraspModel>(m: &M, inputs: &Inputs) -> Result<Vec<f64>, 
 }
 
 /// Turn a solver error into the facade's error, naming variables and the point.
-pub fn named<M: GraspModel>(m: &M, e: RuntimeError, phi_d: &[f64], phi_i: &[f64]) -> Error {
+pub fn named<M: GraspModel>(
+    m: &M,
+    e: RuntimeError,
+    chart: &Chart,
+    phi_d: &[f64],
+    phi_i: &[f64],
+) -> Error {
     let d = m.dims();
     let name = |i: usize| -> String {
         let n = m.variable_name(i);
@@ -227,7 +267,7 @@ pub fn named<M: GraspModel>(m: &M, e: RuntimeError, phi_d: &[f64], phi_i: &[f64]
                 "phi_i" => name(n_d + index),
                 _ => format!("{index}"),
             };
-            let st = State::from_phi(&d, phi_d, phi_i);
+            let st = State::from_phi(&d, chart, phi_d, phi_i);
             Error::NonFinite {
                 what: what.to_string(),
                 entry,
@@ -252,10 +292,15 @@ fn stop_name(r: &InnerReport) -> String {
 }
 
 /// ‖E‖_∞ per row group, for messages.
-pub fn residual_groups<M: GraspModel>(m: &M, phi_d: &[f64], phi_i: &[f64]) -> String {
+pub fn residual_groups<M: GraspModel>(
+    m: &M,
+    chart: &Chart,
+    phi_d: &[f64],
+    phi_i: &[f64],
+) -> String {
     let d = m.dims();
     let mut r = vec![0.0; d.n_d()];
-    m.residual(phi_d, phi_i, &mut r);
+    m.residual(chart.as_slice(), phi_d, phi_i, &mut r);
     let o = d.row_offsets();
     let names = [
         "w + G f",
@@ -277,13 +322,14 @@ pub fn residual_groups<M: GraspModel>(m: &M, phi_d: &[f64], phi_i: &[f64]) -> St
 /// C_g from a solved state, with the condition estimate.
 pub fn compliance_at<M: GraspModel>(
     m: &M,
+    chart: &Chart,
     phi_d: &OVector<f64, M::D>,
     phi_i: &OVector<f64, M::I>,
 ) -> Result<(DMatrix<f64>, f64), RuntimeError>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    let t = graspc_runtime::tangent(m, phi_d, phi_i)?;
+    let t = graspc_runtime::tangent(m, chart, phi_d, phi_i)?;
     let c = graspc_runtime::compliance(m, &t);
     let n = m.dims().n_u;
     Ok((DMatrix::from_fn(n, n, |r, k| c[(r, k)]), t.rcond))
@@ -313,27 +359,35 @@ where
     let mut phi_d = OVector::<f64, M::D>::zeros_generic(m.dim_d(), nalgebra::U1);
     m.initial_phi_d(phi_d.as_mut_slice());
     let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &phi_i_v);
-    let rep = graspc_runtime::solve_equilibrium(m, &mut phi_d, &phi_i, &InnerOptions::default())
-        .map_err(|e| named(m, e, phi_d.as_slice(), phi_i.as_slice()))?;
+    let mut chart = Chart::initial(m);
+    let rep = graspc_runtime::solve_equilibrium(
+        m,
+        &mut chart,
+        &mut phi_d,
+        &phi_i,
+        &InnerOptions::default(),
+    )
+    .map_err(|e| named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
     if !rep.converged {
         return Err(Error::NoEquilibrium {
             reason: stop_name(&rep),
-            groups: residual_groups(m, phi_d.as_slice(), phi_i.as_slice()),
+            groups: residual_groups(m, &chart, phi_d.as_slice(), phi_i.as_slice()),
             best: Some(Box::new(State::from_phi(
                 &d,
+                &chart,
                 phi_d.as_slice(),
                 phi_i.as_slice(),
             ))),
         });
     }
-    let (c, rcond) = compliance_at(m, &phi_d, &phi_i)
-        .map_err(|e| named(m, e, phi_d.as_slice(), phi_i.as_slice()))?;
+    let (c, rcond) = compliance_at(m, &chart, &phi_d, &phi_i)
+        .map_err(|e| named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
     Ok(SolveOutput {
         model: m.name().to_string(),
         evaluation,
         converged: rep.converged,
         stop_reason: stop_name(&rep),
-        state: State::from_phi(&d, phi_d.as_slice(), phi_i.as_slice()),
+        state: State::from_phi(&d, &chart, phi_d.as_slice(), phi_i.as_slice()),
         asymmetry: asymmetry(&c),
         compliance: rows(&c),
         equilibrium_residual: rep.raw_residual_inf,
@@ -435,23 +489,32 @@ where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let d = m.dims();
-    let (pd, pi) = state.to_phi(&d).map_err(|message| Error::InputFile {
-        file: file.to_path_buf(),
-        message,
-    })?;
+    let (pd, pi, chart) =
+        state
+            .to_phi(&d, &Chart::initial(m))
+            .map_err(|message| Error::InputFile {
+                file: file.to_path_buf(),
+                message,
+            })?;
     let mut r = vec![0.0; d.n_d()];
-    m.residual(&pd, &pi, &mut r);
+    m.residual(chart.as_slice(), &pd, &pi, &mut r);
     let mut jd = vec![0.0; d.n_d() * d.n_d()];
     let mut ji = vec![0.0; d.n_d() * d.n_i()];
-    m.jacobians(&pd, &pi, &mut jd, &mut ji);
+    m.jacobians(chart.as_slice(), &pd, &pi, &mut jd, &mut ji);
     for (what, v) in [("residual", &r), ("phi_d", &jd), ("phi_i", &ji)] {
         if let Some(index) = v.iter().position(|x| !x.is_finite()) {
-            return Err(named(m, RuntimeError::NonFinite { what, index }, &pd, &pi));
+            return Err(named(
+                m,
+                RuntimeError::NonFinite { what, index },
+                &chart,
+                &pd,
+                &pi,
+            ));
         }
     }
     let phi_d = OVector::<f64, M::D>::from_column_slice_generic(m.dim_d(), nalgebra::U1, &pd);
     let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &pi);
-    let (c, rcond) = compliance_at(m, &phi_d, &phi_i).map_err(|e| named(m, e, &pd, &pi))?;
+    let (c, rcond) = compliance_at(m, &chart, &phi_d, &phi_i).map_err(|e| named(m, e, &chart, &pd, &pi))?;
     let jd = DMatrix::from_column_slice(d.n_d(), d.n_d(), &jd);
     let ji = DMatrix::from_column_slice(d.n_d(), d.n_i(), &ji);
     let blocks = named_blocks(&d, &jd, &ji);

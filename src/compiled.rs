@@ -17,6 +17,13 @@ macro_rules! compiled_model {
                 phi[$m::N_D..].copy_from_slice(phi_i);
                 phi
             }
+
+            #[inline]
+            fn chart(chart: &[f64]) -> [f64; $m::N_CHART] {
+                let mut c = [0.0; $m::N_CHART];
+                c.copy_from_slice(chart);
+                c
+            }
         }
 
         impl graspc_runtime::GraspModel for $ty {
@@ -44,22 +51,31 @@ macro_rules! compiled_model {
             fn dim_u(&self) -> Self::U {
                 nalgebra::Const
             }
-            fn residual(&self, phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
+            fn chart_len(&self) -> usize {
+                $m::N_CHART
+            }
+            fn initial_chart(&self, out: &mut [f64]) {
+                out.copy_from_slice(&$m::CHART0);
+            }
+            fn residual(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
                 let phi = Self::phi(phi_d, phi_i);
+                let chart = Self::chart(chart);
                 let mut r = [0.0; $m::N_D];
-                $m::residual(&phi, &mut r);
+                $m::residual(&phi, &chart, &mut r);
                 out.copy_from_slice(&r);
             }
             fn jacobians(
                 &self,
+                chart: &[f64],
                 phi_d: &[f64],
                 phi_i: &[f64],
                 jac_d: &mut [f64],
                 jac_i: &mut [f64],
             ) {
                 let phi = Self::phi(phi_d, phi_i);
+                let chart = Self::chart(chart);
                 let mut nz = [0.0; $m::PHI_D_STAR_NNZ];
-                $m::phi_d_star(&phi, &mut nz);
+                $m::phi_d_star(&phi, &chart, &mut nz);
                 jac_d.fill(0.0);
                 for k in 0..$m::PHI_D_STAR_NNZ {
                     let (r, c) = (
@@ -69,7 +85,7 @@ macro_rules! compiled_model {
                     jac_d[c * $m::N_D + r] = nz[k];
                 }
                 let mut nz = [0.0; $m::PHI_I_STAR_NNZ];
-                $m::phi_i_star(&phi, &mut nz);
+                $m::phi_i_star(&phi, &chart, &mut nz);
                 jac_i.fill(0.0);
                 for k in 0..$m::PHI_I_STAR_NNZ {
                     let (r, c) = (

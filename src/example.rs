@@ -7,7 +7,7 @@
 use std::time::Instant;
 
 use graspc_runtime::regulate::{RegulateOptions, Vary};
-use graspc_runtime::{GraspModel, InnerOptions, ModelAllocator};
+use graspc_runtime::{Chart, GraspModel, InnerOptions, ModelAllocator};
 use nalgebra::{DMatrix, DefaultAllocator, OVector};
 use serde::Serialize;
 
@@ -73,11 +73,15 @@ where
     // the start
     let start = api::compliance(m, evaluation, &Inputs::default())?;
     let mut r = vec![0.0; d.n_d()];
-    let (pd0, pi0) = start.state.to_phi(&d).map_err(|message| Error::Usage {
-        option: "round trip".into(),
-        message,
-    })?;
-    m.residual(&pd0, &pi0, &mut r);
+    let (pd0, pi0, chart0) =
+        start
+            .state
+            .to_phi(&d, &Chart::initial(m))
+            .map_err(|message| Error::Usage {
+                option: "round trip".into(),
+                message,
+            })?;
+    m.residual(chart0.as_slice(), &pd0, &pi0, &mut r);
     let start_residual = inf_norm(r.iter().zip(m.residual_scale()).map(|(x, s)| x / s));
     // the loaded equilibrium, by continuation in σ
     let t = Instant::now();
@@ -86,32 +90,39 @@ where
     for k in 0..d.n_q {
         phi_i[k0 + k] += dkq;
     }
+    let mut chart = chart0;
     let steps = 6;
     for step in 1..=steps {
         for s in 0..d.n_s {
             phi_i[s0 + s] = dsigma * f64::from(step) / f64::from(steps);
         }
-        let rep =
-            graspc_runtime::solve_equilibrium(m, &mut phi_d, &phi_i, &InnerOptions::default())
-                .map_err(|e| api::named(m, e, phi_d.as_slice(), phi_i.as_slice()))?;
+        let rep = graspc_runtime::solve_equilibrium(
+            m,
+            &mut chart,
+            &mut phi_d,
+            &phi_i,
+            &InnerOptions::default(),
+        )
+        .map_err(|e| api::named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
         if !rep.converged {
             return Err(Error::NoEquilibrium {
                 reason: format!(
                     "loaded equilibrium, continuation step {step}: {:?}",
                     rep.stop
                 ),
-                groups: api::residual_groups(m, phi_d.as_slice(), phi_i.as_slice()),
+                groups: api::residual_groups(m, &chart, phi_d.as_slice(), phi_i.as_slice()),
                 best: None,
             });
         }
     }
-    let (target, _) = api::compliance_at(m, &phi_d, &phi_i)
-        .map_err(|e| api::named(m, e, phi_d.as_slice(), phi_i.as_slice()))?;
+    let (target, _) = api::compliance_at(m, &chart, &phi_d, &phi_i)
+        .map_err(|e| api::named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
     let loaded_solve_seconds = t.elapsed().as_secs_f64();
     // the regulation from the start
     let t = Instant::now();
     let rep = graspc_runtime::regulate::regulate(
         m,
+        &chart0,
         &pd0,
         &pi0,
         &target,
@@ -119,7 +130,7 @@ where
         None,
         &RegulateOptions::default(),
     )
-    .map_err(|e| api::named(m, e, &pd0, &pi0))?;
+    .map_err(|e| api::named(m, e, &chart0, &pd0, &pi0))?;
     let regulation_seconds = t.elapsed().as_secs_f64();
     let diff = &rep.compliance - &target;
     Ok(RoundTrip {

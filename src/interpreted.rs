@@ -29,7 +29,7 @@ impl InterpretedModel {
         let sz = interp.system.sizes;
         let kind = interp.system.model.kind;
         InterpretedModel {
-            phi: RefCell::new(vec![0.0; sz.n_phi()]),
+            phi: RefCell::new(vec![0.0; sz.n_phi() + interp.system.chart_len()]),
             work: RefCell::new(Vec::new()),
             u_is_angle: (0..sz.n_u).map(|i| kind.u_is_angle(i)).collect(),
             interp,
@@ -43,14 +43,17 @@ impl InterpretedModel {
 
     fn with_phi<R>(
         &self,
+        chart: &[f64],
         phi_d: &[f64],
         phi_i: &[f64],
         f: impl FnOnce(&[f64], &mut Vec<f64>) -> R,
     ) -> R {
         let mut phi = self.phi.borrow_mut();
         let n_d = phi_d.len();
+        let n_phi = n_d + phi_i.len();
         phi[..n_d].copy_from_slice(phi_d);
-        phi[n_d..].copy_from_slice(phi_i);
+        phi[n_d..n_phi].copy_from_slice(phi_i);
+        phi[n_phi..].copy_from_slice(chart);
         let mut work = self.work.borrow_mut();
         f(&phi, &mut work)
     }
@@ -82,13 +85,26 @@ impl GraspModel for InterpretedModel {
     fn dim_u(&self) -> Dyn {
         Dyn(self.interp.system.sizes.n_u)
     }
-    fn residual(&self, phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
-        self.with_phi(phi_d, phi_i, |phi, work| {
+    fn chart_len(&self) -> usize {
+        self.interp.system.chart_len()
+    }
+    fn initial_chart(&self, out: &mut [f64]) {
+        out.copy_from_slice(&self.interp.system.chart0);
+    }
+    fn residual(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
+        self.with_phi(chart, phi_d, phi_i, |phi, work| {
             self.interp.residual(phi, work, out)
         });
     }
-    fn jacobians(&self, phi_d: &[f64], phi_i: &[f64], jac_d: &mut [f64], jac_i: &mut [f64]) {
-        self.with_phi(phi_d, phi_i, |phi, work| {
+    fn jacobians(
+        &self,
+        chart: &[f64],
+        phi_d: &[f64],
+        phi_i: &[f64],
+        jac_d: &mut [f64],
+        jac_i: &mut [f64],
+    ) {
+        self.with_phi(chart, phi_d, phi_i, |phi, work| {
             self.interp.jacobians_dense(phi, work, jac_d, jac_i)
         });
     }
@@ -99,9 +115,9 @@ impl GraspModel for InterpretedModel {
         &self.interp.system.variable_scale
     }
     fn initial_phi_d(&self, out: &mut [f64]) {
-        let m = &self.interp.system.model;
+        let u0 = &self.interp.system.u0;
         out.fill(0.0);
-        out[..m.u0.len()].copy_from_slice(&m.u0);
+        out[..u0.len()].copy_from_slice(u0);
     }
     fn kq0(&self) -> &[f64] {
         &self.interp.system.model.kq0

@@ -10,7 +10,7 @@
 //! target residuals) have their own tolerances, stated per row.
 
 use graspc_runtime::regulate::{ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, Vary};
-use graspc_runtime::{GraspModel, InnerOptions};
+use graspc_runtime::{Chart, GraspModel, InnerOptions};
 use nalgebra::{DMatrix, OVector};
 use serde::Serialize;
 
@@ -141,15 +141,21 @@ fn phi_i_with(kq: &[f64], sigma: &[f64]) -> VecI {
 
 fn solve(phi_d: &mut VecD, phi_i: &VecI) -> Result<Eq, Error> {
     let m = Rrr2d;
-    let rep = graspc_runtime::solve_equilibrium(&m, phi_d, phi_i, &InnerOptions::default())?;
+    let rep = graspc_runtime::solve_equilibrium(
+        &m,
+        &mut Chart::default(),
+        phi_d,
+        phi_i,
+        &InnerOptions::default(),
+    )?;
     if !rep.converged {
         return Err(Error::NoEquilibrium {
             reason: format!("{:?}", rep.stop),
-            groups: api::residual_groups(&m, phi_d.as_slice(), phi_i.as_slice()),
+            groups: api::residual_groups(&m, &Chart::NONE, phi_d.as_slice(), phi_i.as_slice()),
             best: None,
         });
     }
-    let (c, _) = api::compliance_at(&m, phi_d, phi_i)?;
+    let (c, _) = api::compliance_at(&m, &Chart::NONE, phi_d, phi_i)?;
     Ok(Eq {
         phi_d: *phi_d,
         phi_i: *phi_i,

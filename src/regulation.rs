@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use graspc_runtime::regulate::{
     ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, RegulateReport, Vary,
 };
-use graspc_runtime::{GraspModel, ModelAllocator};
+use graspc_runtime::{Chart, GraspModel, ModelAllocator};
 use nalgebra::{DMatrix, DefaultAllocator};
 use serde::Serialize;
 
@@ -245,8 +245,11 @@ where
     let phi_i0 = api::initial_phi_i(m, start)?;
     let mut phi_d0 = vec![0.0; d.n_d()];
     m.initial_phi_d(&mut phi_d0);
-    let rep = graspc_runtime::regulate::regulate(m, &phi_d0, &phi_i0, target, vary, config, opts)
-        .map_err(|e| api::named(m, e, &phi_d0, &phi_i0))?;
+    let chart0 = Chart::initial(m);
+    let rep = graspc_runtime::regulate::regulate(
+        m, &chart0, &phi_d0, &phi_i0, target, vary, config, opts,
+    )
+    .map_err(|e| api::named(m, e, &chart0, &phi_d0, &phi_i0))?;
     let names = ["w", "kq", "sigma"];
     let off = d.i_offsets();
     let active = rep
@@ -264,13 +267,18 @@ where
         })
         .collect();
     let mut r = vec![0.0; d.n_d()];
-    m.residual(rep.phi_d.as_slice(), rep.phi_i.as_slice(), &mut r);
+    m.residual(
+        rep.chart.as_slice(),
+        rep.phi_d.as_slice(),
+        rep.phi_i.as_slice(),
+        &mut r,
+    );
     let out = RegulateOutput {
         model: m.name().to_string(),
         evaluation,
         converged: rep.converged,
         stop_reason: stop_name(rep.stop),
-        state: State::from_phi(&d, rep.phi_d.as_slice(), rep.phi_i.as_slice()),
+        state: State::from_phi(&d, &rep.chart, rep.phi_d.as_slice(), rep.phi_i.as_slice()),
         compliance: api::rows(&rep.compliance),
         target: api::rows(target),
         compliance_residual: rep.compliance_residual,

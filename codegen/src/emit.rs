@@ -35,6 +35,7 @@ fn ident(s: &str) -> Ident {
 /// Straight-line body computing `outputs`, assigning output `k` with `assign(k, value)`.
 fn body(
     g: &Graph,
+    n_phi: usize,
     outputs: &[Id],
     assign: &dyn Fn(usize, TokenStream) -> TokenStream,
 ) -> (TokenStream, OpCount) {
@@ -43,9 +44,13 @@ fn body(
     let operand = |id: Id, names: &HashMap<Id, Ident>| -> TokenStream {
         match g.node(id) {
             Node::Const(b) => lit_f64(f64::from_bits(b)),
-            Node::Var(i) => {
+            Node::Var(i) if (i as usize) < n_phi => {
                 let i = lit_usize(i as usize);
                 quote!(phi[#i])
+            }
+            Node::Var(i) => {
+                let i = lit_usize(i as usize - n_phi);
+                quote!(chart[#i])
             }
             _ => {
                 let n = &names[&id];
@@ -174,11 +179,15 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     let n_k = lit_usize(m.contacts.len());
     let name = &m.name;
     let planar = m.kind == crate::model::Kind::Planar;
+    let np = sz.n_phi();
+    let n_chart = lit_usize(sys.chart_len());
+    // planar models read no chart parameter
+    let chart_arg = if planar { ident("_chart") } else { ident("chart") };
     let mut counts: Vec<(String, OpCount)> = Vec::new();
     let mut fns = Vec::new();
 
     // residual
-    let (b, c) = body(g, &sys.residual, &|k, v| {
+    let (b, c) = body(g, np, &sys.residual, &|k, v| {
         let k = lit_usize(k);
         quote!(out[#k] = #v;)
     });
@@ -189,7 +198,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     counts.push(("residual".into(), c));
     fns.push(quote! {
         #[doc = #doc]
-        pub fn residual(phi: &[f64; N_PHI], out: &mut [f64; N_D]) {
+        pub fn residual(phi: &[f64; N_PHI], #chart_arg: &[f64; N_CHART], out: &mut [f64; N_D]) {
             #b
         }
     });
@@ -210,7 +219,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         ),
     ] {
         let exprs: Vec<Id> = nz.iter().map(|&(_, _, e)| e).collect();
-        let (b, c) = body(g, &exprs, &|k, v| {
+        let (b, c) = body(g, np, &exprs, &|k, v| {
             let k = lit_usize(k);
             quote!(out[#k] = #v;)
         });
@@ -242,7 +251,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
             #[doc = #cols_doc]
             pub const #cols_c: [u16; #nnz_c] = [#(#colsv),*];
             #[doc = #fdoc]
-            pub fn #f(phi: &[f64; N_PHI], out: &mut [f64; #nnz_c]) {
+            pub fn #f(phi: &[f64; N_PHI], #chart_arg: &[f64; N_CHART], out: &mut [f64; #nnz_c]) {
                 #b
             }
         });
@@ -251,7 +260,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     // named blocks
     for blk in &sys.blocks {
         let cols = blk.cols;
-        let (b, c) = body(g, &blk.entries, &|k, v| {
+        let (b, c) = body(g, np, &blk.entries, &|k, v| {
             let (r, cc) = (lit_usize(k / cols), lit_usize(k % cols));
             quote!(out[#r][#cc] = #v;)
         });
@@ -261,14 +270,14 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         counts.push((format!("block_{}", blk.name), c));
         fns.push(quote! {
             #[doc = #doc]
-            pub fn #f(phi: &[f64; N_PHI], out: &mut [[f64; #cc]; #r]) {
+            pub fn #f(phi: &[f64; N_PHI], #chart_arg: &[f64; N_CHART], out: &mut [[f64; #cc]; #r]) {
                 #b
             }
         });
     }
 
     // contact frames
-    let (b, c) = body(g, &sys.frames, &|k, v| {
+    let (b, c) = body(g, np, &sys.frames, &|k, v| {
         let (ci, e) = (lit_usize(k / 24), lit_usize(k % 24));
         quote!(out[#ci][#e] = #v;)
     });
@@ -279,7 +288,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     counts.push(("contact_frames".into(), c));
     fns.push(quote! {
         #[doc = #doc]
-        pub fn contact_frames(phi: &[f64; N_PHI], out: &mut [[f64; 24]; N_CONTACTS]) {
+        pub fn contact_frames(phi: &[f64; N_PHI], #chart_arg: &[f64; N_CHART], out: &mut [[f64; 24]; N_CONTACTS]) {
             #b
         }
     });
@@ -293,7 +302,8 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     let syn_names = str_array(&m.synergies);
     let residual_scale = f64_array(&sys.residual_scale);
     let variable_scale = f64_array(&sys.variable_scale);
-    let u0 = f64_array(&m.u0);
+    let u0 = f64_array(&sys.u0);
+    let chart0 = f64_array(&sys.chart0);
     let q0 = f64_array(&m.q0);
     let kq0 = f64_array(&m.kq0);
     let kq_min = f64_array(&m.kq_min);
@@ -356,7 +366,14 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         pub const VARIABLE_SCALE: [f64; N_D] = #variable_scale;
         /// Which virtual-chain coordinates are angles.
         pub const U_IS_ANGLE: [bool; N_U] = [#(#u_is_angle),*];
-        /// Initial object pose u0.
+        /// Chart parameters: the reference orientation R_ref of the object (rows of a
+        /// rotation matrix in {A}, row-major) that every function takes beside φ; the
+        /// object's rotation is R = R(ω) R_ref with ω = u[3..6] (see `docs/model-format.md`).
+        /// 9 for spatial models, 0 for planar ones.
+        pub const N_CHART: usize = #n_chart;
+        /// The start orientation R_ref (row-major; the model file's `u0` angles).
+        pub const CHART0: [f64; N_CHART] = #chart0;
+        /// Initial object pose u0 (spatial: x, y, z and ω = 0, the orientation is CHART0).
         pub const U0: [f64; N_U] = #u0;
         /// Initial configuration q0 (q is relative to it).
         pub const Q0: [f64; N_Q] = #q0;

@@ -110,6 +110,12 @@ pub struct GraspSystem {
     pub length_scale: f64,
     /// Variable names, φ order.
     pub names: Vec<String>,
+    /// φ's u at the start: the model file's `u0` with the rotation coordinates ω = 0
+    /// (spatial; the start orientation is `chart0`).
+    pub u0: Vec<f64>,
+    /// The start orientation R_ref (row-major, 9 values; empty for planar models). The
+    /// graph's variables after φ are the chart parameters, in this layout.
+    pub chart0: Vec<f64>,
     /// Variable units, φ order.
     pub units: Vec<&'static str>,
     /// Scale of each row of E.
@@ -164,19 +170,69 @@ fn axis_angle(a: [f64; 3], th: f64) -> Rot3 {
     Rot3(r)
 }
 
-/// The object pose T_AB(u) for numeric u.
-pub fn object_pose_numeric(kind: Kind, u: &[f64]) -> Pose {
+/// The local rotation chart of spatial models: R(ω) = Rz(ω_z/2) Ry(ω_y/2) Rx(ω_x)
+/// Ry(ω_y/2) Rz(ω_z/2), applied on the left of the reference orientation R_ref.
+///
+/// The palindromic product equals exp([ω]×) up to third-order terms (symmetric
+/// Baker–Campbell–Hausdorff), so at ω = 0 its first and second derivatives are those of
+/// the exponential map: E, Φ* and C_g evaluated at ω = 0 are the same as with rotation
+/// vectors, while the chart needs only sin and cos. The angles, applied in this order,
+/// as (axis, fraction of ω_axis).
+pub const CHART_FACTORS: [(usize, f64); 5] = [(2, 0.5), (1, 0.5), (0, 1.0), (1, 0.5), (2, 0.5)];
+
+/// Number of chart parameters (entries of R_ref, row-major) of a model kind: 9 for
+/// spatial models, 0 for planar ones (one angle needs no chart).
+pub fn chart_len(kind: Kind) -> usize {
+    match kind {
+        Kind::Planar => 0,
+        Kind::Spatial => 9,
+    }
+}
+
+const AXES: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
+/// The chart's rotation R(ω) (see [`CHART_FACTORS`]).
+pub fn chart_rotation(omega: [f64; 3]) -> Rot3 {
+    CHART_FACTORS
+        .iter()
+        .fold(Rot3::identity(), |r, &(a, frac)| {
+            r.mul(&axis_angle(AXES[a], frac * omega[a]))
+        })
+}
+
+/// The start pose of the model file (`u0`: x, y, z and the angles α, β, γ of
+/// R = Rx(α)·Ry(β)·Rz(γ) for spatial models) split into φ's u (rotation coordinates 0) and the chart R_ref
+/// (row-major, [`chart_len`] values).
+pub fn start_pose(kind: Kind, u0: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    match kind {
+        Kind::Planar => (u0.to_vec(), Vec::new()),
+        Kind::Spatial => {
+            let r = (0..3).fold(Rot3::identity(), |r, a| {
+                r.mul(&axis_angle(AXES[a], u0[3 + a]))
+            });
+            (
+                vec![u0[0], u0[1], u0[2], 0.0, 0.0, 0.0],
+                r.0.iter().flatten().copied().collect(),
+            )
+        }
+    }
+}
+
+/// The object pose T_AB for numeric u and chart (R_ref row-major, [`chart_len`] values):
+/// planar (x, y, θ); spatial p = (x, y, z), R = R(ω) R_ref.
+pub fn object_pose_numeric(kind: Kind, u: &[f64], chart: &[f64]) -> Pose {
     match kind {
         Kind::Planar => Pose {
             r: axis_angle([0.0, 0.0, 1.0], u[2]),
             p: [u[0], u[1], 0.0],
         },
         Kind::Spatial => {
-            let r = axis_angle([1.0, 0.0, 0.0], u[3])
-                .mul(&axis_angle([0.0, 1.0, 0.0], u[4]))
-                .mul(&axis_angle([0.0, 0.0, 1.0], u[5]));
+            let mut r_ref = [[0.0; 3]; 3];
+            for (i, row) in r_ref.iter_mut().enumerate() {
+                row.copy_from_slice(&chart[3 * i..3 * i + 3]);
+            }
             Pose {
-                r,
+                r: chart_rotation([u[3], u[4], u[5]]).mul(&Rot3(r_ref)),
                 p: [u[0], u[1], u[2]],
             }
         }
@@ -197,15 +253,25 @@ fn object_pose_symbolic(g: &mut Graph, kind: Kind, sz: &Sizes) -> SymPose {
         Kind::Spatial => {
             let z = g.var(sz.u(2));
             let mut t = SymPose::translation_xyz(g, [x, y, z]);
-            for (k, axis) in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-                .into_iter()
-                .enumerate()
-            {
-                let a = g.var(sz.u(3 + k));
-                let r = SymPose::rotation(g, axis, a);
+            for &(a, frac) in &CHART_FACTORS {
+                let w = g.var(sz.u(3 + a));
+                let angle = if frac == 1.0 {
+                    w
+                } else {
+                    let c = g.constant(frac);
+                    g.mul(c, w)
+                };
+                let r = SymPose::rotation(g, AXES[a], angle);
                 t = t.compose(g, &r);
             }
-            t
+            // R_ref: the chart parameters, graph variables after φ
+            let mut r_ref = SymPose::identity(g);
+            for (i, row) in r_ref.r.iter_mut().enumerate() {
+                for (j, e) in row.iter_mut().enumerate() {
+                    *e = g.var(sz.n_phi() + 3 * i + j);
+                }
+            }
+            t.compose(g, &r_ref)
         }
     }
 }
@@ -222,10 +288,12 @@ impl GraspSystem {
             n_q: model.n_q(),
             n_s: model.n_s(),
         };
-        let mut g = Graph::new(sz.n_phi());
+        let n_chart = chart_len(kind);
+        let mut g = Graph::new(sz.n_phi() + n_chart);
 
         // {O_i} in {B}: given, or {H_i} at the start
-        let t_ab0 = object_pose_numeric(kind, &model.u0);
+        let (u0, chart0) = start_pose(kind, &model.u0);
+        let t_ab0 = object_pose_numeric(kind, &u0, &chart0);
         let object_frames: Vec<Pose> = model
             .contacts
             .iter()
@@ -458,7 +526,7 @@ impl GraspSystem {
         let mut units = Vec::with_capacity(sz.n_phi());
         let u_names: &[&str] = match kind {
             Kind::Planar => &["x", "y", "theta"],
-            Kind::Spatial => &["x", "y", "z", "alpha", "beta", "gamma"],
+            Kind::Spatial => &["x", "y", "z", "rx", "ry", "rz"],
         };
         let w_units = |i: usize| if kind.u_is_angle(i) { "N·mm" } else { "N" };
         for (i, n) in u_names.iter().enumerate() {
@@ -527,17 +595,25 @@ impl GraspSystem {
             object_frames,
             length_scale,
             names,
+            u0,
+            chart0,
             units,
             residual_scale,
             variable_scale,
         }
     }
 
-    /// The initial state: φ_d0 = [u0, 0, 0, 0, 0], φ_i0 = [0, k_q0, 0].
+    /// Number of chart parameters (9 spatial, 0 planar): the graph's inputs after φ.
+    pub fn chart_len(&self) -> usize {
+        self.chart0.len()
+    }
+
+    /// The initial state: φ_d0 = [u0, 0, 0, 0, 0], φ_i0 = [0, k_q0, 0] (u0 with ω = 0;
+    /// the start orientation is [`GraspSystem::chart0`]).
     pub fn initial_phi(&self) -> Vec<f64> {
         let sz = &self.sizes;
         let mut phi = vec![0.0; sz.n_phi()];
-        phi[..sz.n_u].copy_from_slice(&self.model.u0);
+        phi[..sz.n_u].copy_from_slice(&self.u0);
         for (k, &kq) in self.model.kq0.iter().enumerate() {
             phi[sz.kq(k)] = kq;
         }

@@ -4,7 +4,8 @@
 use crate::expr::Tape;
 use crate::grasp::GraspSystem;
 
-/// Tapes for every output of a [`GraspSystem`].
+/// Tapes for every output of a [`GraspSystem`]. Every method reads `vars` = φ followed by
+/// the chart parameters R_ref (row-major; `n_phi + system.chart_len()` values).
 #[derive(Debug, Clone)]
 pub struct Interpreted {
     /// The system the tapes come from.
@@ -39,37 +40,37 @@ impl Interpreted {
     }
 
     /// E(φ) into `out` (n_d).
-    pub fn residual(&self, phi: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
-        self.residual.eval(phi, work, out);
+    pub fn residual(&self, vars: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
+        self.residual.eval(vars, work, out);
     }
 
     /// The structural non-zeros of Φ_d* (order of `system.phi_d_star`).
-    pub fn phi_d_star_nz(&self, phi: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
-        self.phi_d_star.eval(phi, work, out);
+    pub fn phi_d_star_nz(&self, vars: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
+        self.phi_d_star.eval(vars, work, out);
     }
 
     /// The structural non-zeros of Φ_i* (order of `system.phi_i_star`).
-    pub fn phi_i_star_nz(&self, phi: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
-        self.phi_i_star.eval(phi, work, out);
+    pub fn phi_i_star_nz(&self, vars: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
+        self.phi_i_star.eval(vars, work, out);
     }
 
     /// Dense column-major Φ_d* (n_d × n_d) and Φ_i* (n_d × n_i).
     pub fn jacobians_dense(
         &self,
-        phi: &[f64],
+        vars: &[f64],
         work: &mut Vec<f64>,
         jd: &mut [f64],
         ji: &mut [f64],
     ) {
         let n_d = self.system.sizes.n_d();
         let mut nz = vec![0.0; self.system.phi_d_star.len()];
-        self.phi_d_star.eval(phi, work, &mut nz);
+        self.phi_d_star.eval(vars, work, &mut nz);
         jd.fill(0.0);
         for (&(r, c, _), v) in self.system.phi_d_star.iter().zip(&nz) {
             jd[c * n_d + r] = *v;
         }
         let mut nz = vec![0.0; self.system.phi_i_star.len()];
-        self.phi_i_star.eval(phi, work, &mut nz);
+        self.phi_i_star.eval(vars, work, &mut nz);
         ji.fill(0.0);
         for (&(r, c, _), v) in self.system.phi_i_star.iter().zip(&nz) {
             ji[c * n_d + r] = *v;
@@ -77,12 +78,12 @@ impl Interpreted {
     }
 
     /// Named block `k` (order of `system.blocks`), row-major.
-    pub fn block(&self, k: usize, phi: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
-        self.blocks[k].eval(phi, work, out);
+    pub fn block(&self, k: usize, vars: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
+        self.blocks[k].eval(vars, work, out);
     }
 
     /// Contact frames, 24 values per contact ({H_i} then {O_i}: position, rotation row-major).
-    pub fn frames(&self, phi: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
-        self.frames.eval(phi, work, out);
+    pub fn frames(&self, vars: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
+        self.frames.eval(vars, work, out);
     }
 }

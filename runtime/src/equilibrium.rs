@@ -12,6 +12,7 @@
 use nalgebra::allocator::Allocator;
 use nalgebra::{DefaultAllocator, OMatrix, OVector, U1};
 
+use crate::chart::Chart;
 use crate::errors::RuntimeError;
 use crate::eval::{check_model, check_point, jacobians, scale_jd, scaled_residual};
 use crate::linalg::{Lu, dot, norm_inf, norm2, sqrt};
@@ -39,6 +40,10 @@ pub struct InnerOptions {
     pub max_radius: f64,
     /// The solve stalls when the radius falls below `min_radius · (1 + ‖S_v⁻¹ φ_d‖)`.
     pub min_radius: f64,
+    /// Models with a rotation chart ([`crate::chart`]): the largest change of the
+    /// rotation coordinates ω in one step, rad (2-norm; a longer step is shortened along
+    /// its direction). Far inside the ball ‖ω‖ < 2.5 rad where the chart is regular.
+    pub max_rotation_step: f64,
 }
 
 impl Default for InnerOptions {
@@ -51,6 +56,7 @@ impl Default for InnerOptions {
             initial_radius: 10.0,
             max_radius: 1e4,
             min_radius: 1e-15,
+            max_rotation_step: 0.5,
         }
     }
 }
@@ -87,6 +93,12 @@ pub struct InnerReport {
 /// (eqs. 37–41), a dogleg trust-region method in scaled variables (see the module
 /// documentation).
 ///
+/// For a model with a rotation chart, `chart` is the reference orientation of the start
+/// `phi_d` and receives the one of the returned `phi_d`: the chart is re-centred
+/// (R_ref ← R(ω) R_ref, ω ← 0) at the start and after every accepted step, and no step
+/// changes ω by more than [`InnerOptions::max_rotation_step`], so the returned state has
+/// ω = 0 and its E is the wrench balance in {A} (see [`crate::chart`]).
+///
 /// `phi_d` is the start and receives the best point found (the last accepted one; the
 /// objective decreases monotonically). A solve that does not converge returns
 /// `Ok(report)` with `converged == false`. Errors: sizes that disagree with
@@ -98,6 +110,7 @@ pub struct InnerReport {
 /// No heap allocation when `M::D` and `M::I` are `Const`.
 pub fn solve_equilibrium<M: GraspModel>(
     m: &M,
+    chart: &mut Chart,
     phi_d: &mut OVector<f64, M::D>,
     phi_i: &OVector<f64, M::I>,
     opts: &InnerOptions,
@@ -107,7 +120,7 @@ where
         Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
 {
     let dims = check_model(m)?;
-    check_point(&dims, phi_d, phi_i)?;
+    check_point(m, &dims, chart, phi_d, phi_i)?;
     if opts.tolerance.is_nan() || opts.tolerance < 0.0 {
         return Err(RuntimeError::InvalidOption {
             what: "InnerOptions::tolerance must be >= 0",
@@ -122,6 +135,15 @@ where
             what: "InnerOptions: need 0 < initial_radius <= max_radius",
         });
     }
+    if opts.max_rotation_step.is_nan() || opts.max_rotation_step <= 0.0 {
+        return Err(RuntimeError::InvalidOption {
+            what: "InnerOptions::max_rotation_step must be > 0",
+        });
+    }
+    let charted = m.chart_len() > 0 && dims.n_u >= 6;
+    if charted {
+        chart.recentre(&mut phi_d.as_mut_slice()[..6]);
+    }
     let d = phi_d.shape_generic().0;
     let i = phi_i.shape_generic().0;
     let vs = m.variable_scale();
@@ -129,7 +151,7 @@ where
     let pi = phi_i.as_slice();
 
     let mut r = OVector::<f64, M::D>::zeros_generic(d, U1);
-    scaled_residual(m, phi_d.as_slice(), pi, r.as_mut_slice())?;
+    scaled_residual(m, chart, phi_d.as_slice(), pi, r.as_mut_slice())?;
     let report = |converged, stop, iterations, r: &OVector<f64, M::D>| {
         let raw = r
             .iter()
@@ -149,7 +171,7 @@ where
 
     let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
     let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
-    jacobians(m, phi_d.as_slice(), pi, &mut jd, &mut ji)?;
+    jacobians(m, chart, phi_d.as_slice(), pi, &mut jd, &mut ji)?;
     scale_jd(m, &mut jd);
     let mut lu = Lu::new(jd.clone());
 
@@ -230,6 +252,14 @@ where
                 s.axpy(t.clamp(0.0, 1.0), &dlt, 1.0);
             }
         }
+        if charted {
+            // shorten the step along its direction (the model still decreases on the
+            // segment from 0 to s, so the predicted reduction stays positive)
+            let dw = sqrt((3..6).map(|k| (vs[k] * s[k]) * (vs[k] * s[k])).sum::<f64>());
+            if dw > opts.max_rotation_step {
+                s *= opts.max_rotation_step / dw;
+            }
+        }
         let snorm = norm2(s.as_slice());
         // Predicted reduction of the quadratic model (39).
         let mut lin = &jd * &s;
@@ -242,7 +272,7 @@ where
             trial[k] = phi_d[k] + vs[k] * s[k];
         }
         iterations += 1;
-        let ok = scaled_residual(m, trial.as_slice(), pi, r_t.as_mut_slice()).is_ok();
+        let ok = scaled_residual(m, chart, trial.as_slice(), pi, r_t.as_mut_slice()).is_ok();
         let (ared, t_inf) = if ok {
             (
                 0.5 * (r2 - dot(r_t.as_slice(), r_t.as_slice())),
@@ -261,10 +291,18 @@ where
         if accept {
             phi_d.copy_from(&trial);
             r.copy_from(&r_t);
+            let mut t_inf = t_inf;
+            if charted && phi_d.as_slice()[3..6].iter().any(|&w| w != 0.0) {
+                // the same pose in the re-centred chart; E's first rows change meaning
+                // (generalized forces of the new chart), so evaluate it again
+                chart.recentre(&mut phi_d.as_mut_slice()[..6]);
+                scaled_residual(m, chart, phi_d.as_slice(), pi, r.as_mut_slice())?;
+                t_inf = norm_inf(r.as_slice());
+            }
             if t_inf <= opts.tolerance {
                 return Ok(report(true, InnerStop::Converged, iterations, &r));
             }
-            jacobians(m, phi_d.as_slice(), pi, &mut jd, &mut ji)?;
+            jacobians(m, chart, phi_d.as_slice(), pi, &mut jd, &mut ji)?;
             scale_jd(m, &mut jd);
             lu = Lu::new(jd.clone());
         } else {

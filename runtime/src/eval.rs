@@ -5,6 +5,7 @@ use nalgebra::{DefaultAllocator, Dim, OMatrix, OVector};
 
 use crate::errors::RuntimeError;
 use crate::linalg::first_non_finite;
+use crate::chart::Chart;
 use crate::model::{Dims, GraspModel};
 
 /// Checks the model's sizes and scales; returns its [`Dims`].
@@ -38,9 +39,11 @@ pub(crate) fn check_model<M: GraspModel>(m: &M) -> Result<Dims, RuntimeError> {
     Ok(dims)
 }
 
-/// Checks the lengths and finiteness of φ_d and φ_i.
-pub(crate) fn check_point<D: Dim, I: Dim>(
+/// Checks the lengths and finiteness of the chart, φ_d and φ_i.
+pub(crate) fn check_point<M: GraspModel + ?Sized, D: Dim, I: Dim>(
+    m: &M,
     dims: &Dims,
+    chart: &Chart,
     phi_d: &OVector<f64, D>,
     phi_i: &OVector<f64, I>,
 ) -> Result<(), RuntimeError>
@@ -48,6 +51,7 @@ where
     DefaultAllocator: Allocator<D> + Allocator<I>,
 {
     for (what, expected, v) in [
+        ("chart", m.chart_len(), chart.as_slice()),
         ("phi_d", dims.n_d(), phi_d.as_slice()),
         ("phi_i", dims.n_i(), phi_i.as_slice()),
     ] {
@@ -68,11 +72,12 @@ where
 /// The scaled residual W_e^{1/2} E(φ) (row r divided by `residual_scale[r]`).
 pub(crate) fn scaled_residual<M: GraspModel>(
     m: &M,
+    chart: &Chart,
     phi_d: &[f64],
     phi_i: &[f64],
     out: &mut [f64],
 ) -> Result<(), RuntimeError> {
-    m.residual(phi_d, phi_i, out);
+    m.residual(chart.as_slice(), phi_d, phi_i, out);
     if let Some(index) = first_non_finite(out) {
         return Err(RuntimeError::NonFinite {
             what: "residual",
@@ -88,6 +93,7 @@ pub(crate) fn scaled_residual<M: GraspModel>(
 /// Φ_d* and Φ_i* (eq. 32) at φ, checked for finiteness, unscaled.
 pub(crate) fn jacobians<M: GraspModel>(
     m: &M,
+    chart: &Chart,
     phi_d: &[f64],
     phi_i: &[f64],
     jd: &mut OMatrix<f64, M::D, M::D>,
@@ -96,7 +102,13 @@ pub(crate) fn jacobians<M: GraspModel>(
 where
     DefaultAllocator: Allocator<M::D, M::D> + Allocator<M::D, M::I>,
 {
-    m.jacobians(phi_d, phi_i, jd.as_mut_slice(), ji.as_mut_slice());
+    m.jacobians(
+        chart.as_slice(),
+        phi_d,
+        phi_i,
+        jd.as_mut_slice(),
+        ji.as_mut_slice(),
+    );
     if let Some(index) = first_non_finite(jd.as_slice()) {
         return Err(RuntimeError::NonFinite {
             what: "jacobian_d",

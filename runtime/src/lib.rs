@@ -13,6 +13,7 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(missing_docs)]
 
+pub mod chart;
 pub mod equilibrium;
 pub mod errors;
 mod eval;
@@ -29,6 +30,7 @@ extern crate self as graspc_runtime;
 #[path = "../tests/common/mod.rs"]
 mod test_models;
 
+pub use chart::Chart;
 pub use equilibrium::{InnerOptions, InnerReport, InnerStop, solve_equilibrium};
 pub use errors::{DominantVariables, RuntimeError};
 pub use model::{Dims, GraspModel, ModelAllocator};

@@ -75,13 +75,35 @@ pub trait GraspModel {
     /// `n_u` as a nalgebra dimension.
     fn dim_u(&self) -> Self::U;
 
-    /// E(φ) in the row order of [`Dims::row_offsets`]. `phi_d.len() == n_d`,
-    /// `phi_i.len() == n_i`, `out.len() == n_d`.
-    fn residual(&self, phi_d: &[f64], phi_i: &[f64], out: &mut [f64]);
+    /// Number of chart parameters the model reads beside φ: 9 for a spatial model with
+    /// the local rotation chart of [`crate::chart`] (R = R(ω) R_ref, ω = u[3..6], R_ref
+    /// row-major), 0 for a model whose u needs no chart (planar models). The default is 0.
+    fn chart_len(&self) -> usize {
+        0
+    }
 
-    /// Φ_d* (n_d × n_d) and Φ_i* (n_d × n_i) at φ, dense and column-major (nalgebra's
-    /// storage order); every entry is written (structural zeros as 0.0).
-    fn jacobians(&self, phi_d: &[f64], phi_i: &[f64], jac_d: &mut [f64], jac_i: &mut [f64]);
+    /// The start orientation R_ref (`chart_len()` values, row-major rows in {A}). The
+    /// default writes nothing (no chart).
+    fn initial_chart(&self, out: &mut [f64]) {
+        let _ = out;
+    }
+
+    /// E(φ) in the row order of [`Dims::row_offsets`] for the chart parameters `chart`
+    /// (`chart_len()` values; see [`crate::Chart`]). `phi_d.len() == n_d`,
+    /// `phi_i.len() == n_i`, `out.len() == n_d`.
+    fn residual(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]);
+
+    /// Φ_d* (n_d × n_d) and Φ_i* (n_d × n_i) at φ and `chart`, dense and column-major
+    /// (nalgebra's storage order); every entry is written (structural zeros as 0.0).
+    /// Derivatives are with respect to φ only (the chart is a parameter).
+    fn jacobians(
+        &self,
+        chart: &[f64],
+        phi_d: &[f64],
+        phi_i: &[f64],
+        jac_d: &mut [f64],
+        jac_i: &mut [f64],
+    );
 
     /// Characteristic magnitude of every row of E (n_d values, > 0): 1 N for force rows,
     /// the model's length scale (N·mm per N) for moment and torque rows. The inner loop
@@ -92,7 +114,8 @@ pub trait GraspModel {
     /// scale for lengths, 1 for angles and forces, the length scale for torques.
     fn variable_scale(&self) -> &[f64];
 
-    /// The initial state φ_d0 = [u0, 0, 0, 0, 0] (n_d values).
+    /// The initial state φ_d0 = [u0, 0, 0, 0, 0] (n_d values; with a chart, u0's
+    /// rotation coordinates are 0 and the start orientation is `initial_chart`).
     fn initial_phi_d(&self, out: &mut [f64]);
     /// Initial joint stiffness (n_q values).
     fn kq0(&self) -> &[f64];

@@ -26,6 +26,7 @@
 use nalgebra::allocator::Allocator;
 use nalgebra::{DMatrix, DVector, DefaultAllocator, OMatrix, OVector, U1};
 
+use crate::chart::Chart;
 use crate::equilibrium::{InnerOptions, solve_equilibrium};
 use crate::errors::RuntimeError;
 use crate::eval::check_model;
@@ -157,8 +158,11 @@ pub struct RegulateReport {
     pub outer_iterations: usize,
     /// Inner iterations, in total.
     pub inner_iterations: usize,
-    /// Dependent variables at the returned (best) state.
+    /// Dependent variables at the returned (best) state (rotation coordinates 0 for a
+    /// model with a rotation chart).
     pub phi_d: DVector<f64>,
+    /// The chart of the returned state: its orientation ([`Chart::NONE`] without one).
+    pub chart: Chart,
     /// Independent variables at the returned state (the regulated k_q / σ inside).
     pub phi_i: DVector<f64>,
     /// C_g at the returned state (NaN if even the start could not be equilibrated).
@@ -188,6 +192,7 @@ where
         + Allocator<M::U, M::U>,
 {
     phi_d: OVector<f64, M::D>,
+    chart: Chart,
     phi_i: OVector<f64, M::I>,
     t: Tangent<M::D, M::I>,
     f: Factored<M::D>,
@@ -234,11 +239,12 @@ where
     fn evaluate(
         &self,
         mut phi_d: OVector<f64, M::D>,
+        mut chart: Chart,
         phi_i: OVector<f64, M::I>,
         inner_total: &mut usize,
         strict: bool,
     ) -> Result<Option<State<M>>, RuntimeError> {
-        let rep = match solve_equilibrium(self.m, &mut phi_d, &phi_i, &self.opts.inner) {
+        let rep = match solve_equilibrium(self.m, &mut chart, &mut phi_d, &phi_i, &self.opts.inner) {
             Ok(rep) => rep,
             Err(e) if strict => return Err(e),
             Err(_) => return Ok(None),
@@ -247,7 +253,7 @@ where
         if !rep.converged {
             return Ok(None);
         }
-        let (t, f) = match tangent_factored(self.m, &phi_d, &phi_i, &self.opts.tangent) {
+        let (t, f) = match tangent_factored(self.m, &chart, &phi_d, &phi_i, &self.opts.tangent) {
             Ok(x) => x,
             Err(e) if strict => return Err(e),
             Err(_) => return Ok(None),
@@ -257,6 +263,7 @@ where
         let obj = 0.5 * r.norm_squared();
         Ok(Some(State {
             phi_d,
+            chart,
             phi_i,
             t,
             f,
@@ -305,7 +312,7 @@ where
             };
             if h > 0.0 {
                 let dc = compliance_derivative_factored(
-                    self.m, &st.phi_d, &st.phi_i, &st.t, &st.f, pk, h, stencil,
+                    self.m, &st.chart, &st.phi_d, &st.phi_i, &st.t, &st.f, pk, h, stencil,
                 )?;
                 for j in 0..n_u {
                     for i in 0..n_u {
@@ -415,15 +422,18 @@ fn predicted(j: &DMatrix<f64>, r: &DVector<f64>, s: &DVector<f64>) -> f64 {
 /// towards `config` (eq. 52); Algorithm 1 with the bounded trust-region method
 /// described in the module documentation.
 ///
-/// `phi_d0` is the start of the first equilibrium solve (need not be an equilibrium);
+/// `phi_d0` (with its chart `chart0`, [`Chart::NONE`] for a model without one) is the
+/// start of the first equilibrium solve (need not be an equilibrium);
 /// `phi_i0` holds w (kept fixed) and the start values of k_q and σ, which must lie
 /// inside their bounds. The returned report always holds the best state found and why
 /// the loop stopped; `Err` only for unusable inputs ([`RuntimeError::DimensionMismatch`],
 /// [`RuntimeError::InvalidTarget`], [`RuntimeError::InvalidModel`],
 /// [`RuntimeError::OutOfBounds`], [`RuntimeError::InvalidOption`]) and for a start
 /// where the model produces NaN or Φ_d* is singular.
+#[allow(clippy::too_many_arguments)]
 pub fn regulate<M: GraspModel>(
     m: &M,
+    chart0: &Chart,
     phi_d0: &[f64],
     phi_i0: &[f64],
     target: &DMatrix<f64>,
@@ -447,7 +457,7 @@ where
             found: phi_d0.len(),
         });
     }
-    run(&pb, phi_d0, phi_i0)
+    run(&pb, chart0, phi_d0, phi_i0)
 }
 
 /// Validates the inputs and builds the problem.
@@ -593,6 +603,12 @@ fn setup<'a, M: GraspModel>(
     let mut cfg = Vec::new();
     if let Some(ct) = config {
         for (e, en) in ct.entries.iter().enumerate() {
+            if m.chart_len() > 0 && (3..6).contains(&en.index) && n_u >= 6 {
+                return Err(RuntimeError::InvalidTarget {
+                    what: "configuration entry on a rotation coordinate: with a rotation chart they are local and 0 at every answer",
+                    index: e,
+                });
+            }
             if en.index >= dims.n_d() {
                 return Err(RuntimeError::InvalidTarget {
                     what: "configuration index out of range (>= n_d)",
@@ -626,6 +642,7 @@ fn setup<'a, M: GraspModel>(
 /// The trust-region loop.
 fn run<M: GraspModel>(
     pb: &Problem<'_, M>,
+    chart0: &Chart,
     phi_d0: &[f64],
     phi_i0: &[f64],
 ) -> Result<RegulateReport, RuntimeError>
@@ -644,10 +661,11 @@ where
     let mut inner_total = 0;
     let pd0 = OVector::<f64, M::D>::from_iterator_generic(d, U1, phi_d0.iter().copied());
     let pi0 = OVector::<f64, M::I>::from_iterator_generic(i, U1, phi_i0.iter().copied());
-    let Some(mut st) = pb.evaluate(pd0.clone(), pi0.clone(), &mut inner_total, true)? else {
+    let Some(mut st) = pb.evaluate(pd0.clone(), *chart0, pi0.clone(), &mut inner_total, true)? else {
         let mut pd = pd0;
+        let mut chart = *chart0;
         // Best state of the failed start: rerun to get the inner loop's best point.
-        let _ = solve_equilibrium(m, &mut pd, &pi0, &opts.inner);
+        let _ = solve_equilibrium(m, &mut chart, &mut pd, &pi0, &opts.inner);
         let n_u = pb.dims.n_u;
         return Ok(RegulateReport {
             stop: OuterStop::InnerFailure,
@@ -655,6 +673,7 @@ where
             outer_iterations: 0,
             inner_iterations: inner_total,
             phi_d: DVector::from_column_slice(pd.as_slice()),
+            chart,
             phi_i: DVector::from_column_slice(pi0.as_slice()),
             compliance: DMatrix::from_element(n_u, n_u, f64::NAN),
             compliance_residual: f64::NAN,
@@ -787,9 +806,9 @@ where
         }
         let dpi = &pi_t - &st.phi_i;
         let pd_pred = &st.phi_d - &st.t.phi_i * &dpi;
-        let mut trial = pb.evaluate(pd_pred, pi_t.clone(), &mut inner_total, false)?;
+        let mut trial = pb.evaluate(pd_pred, st.chart, pi_t.clone(), &mut inner_total, false)?;
         if trial.is_none() {
-            trial = pb.evaluate(st.phi_d.clone(), pi_t, &mut inner_total, false)?;
+            trial = pb.evaluate(st.phi_d.clone(), st.chart, pi_t, &mut inner_total, false)?;
         }
         let Some(new) = trial else {
             failures += 1;
@@ -820,6 +839,7 @@ where
         outer_iterations: outer,
         inner_iterations: inner_total,
         phi_d: DVector::from_column_slice(st.phi_d.as_slice()),
+        chart: st.chart,
         phi_i: DVector::from_column_slice(st.phi_i.as_slice()),
         compliance: DMatrix::from_fn(pb.dims.n_u, pb.dims.n_u, |r, c| st.c[(r, c)]),
         compliance_residual: rc,
@@ -873,13 +893,13 @@ mod tests {
             let mut n = 0;
             let pd = DVector::from_column_slice(&d0);
             let pi = DVector::from_column_slice(&pi0);
-            let st = pb.evaluate(pd, pi, &mut n, true).unwrap().unwrap();
+            let st = pb.evaluate(pd, Chart::NONE, pi, &mut n, true).unwrap().unwrap();
             let jac = pb.jacobian(&st).unwrap();
             let r_at = |k: usize, delta: f64| {
                 let mut pi = st.phi_i.clone();
                 pi[k] += delta;
                 let mut count = 0;
-                pb.evaluate(st.phi_d.clone(), pi, &mut count, true)
+                pb.evaluate(st.phi_d.clone(), st.chart, pi, &mut count, true)
                     .unwrap()
                     .unwrap()
                     .r

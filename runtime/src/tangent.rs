@@ -6,6 +6,7 @@ use nalgebra::allocator::Allocator;
 use nalgebra::base::storage::RawStorage;
 use nalgebra::{DefaultAllocator, Dim, Dyn, MatrixView, OMatrix, OVector, Owned, U1};
 
+use crate::chart::Chart;
 use crate::errors::{DominantVariables, RuntimeError};
 use crate::eval::{check_model, check_point, jacobians, scale_jd};
 use crate::linalg::Lu;
@@ -205,6 +206,7 @@ pub(crate) type TangentAndFactors<M> = (
 /// [`tangent_with`] that also returns the factorisation.
 pub(crate) fn tangent_factored<M: GraspModel>(
     m: &M,
+    chart: &Chart,
     phi_d: &OVector<f64, M::D>,
     phi_i: &OVector<f64, M::I>,
     opts: &TangentOptions,
@@ -214,12 +216,12 @@ where
         Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
 {
     let dims = check_model(m)?;
-    check_point(&dims, phi_d, phi_i)?;
+    check_point(m, &dims, chart, phi_d, phi_i)?;
     let d = phi_d.shape_generic().0;
     let i = phi_i.shape_generic().0;
     let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
     let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
-    jacobians(m, phi_d.as_slice(), phi_i.as_slice(), &mut jd, &mut ji)?;
+    jacobians(m, chart, phi_d.as_slice(), phi_i.as_slice(), &mut jd, &mut ji)?;
     scale_jd(m, &mut jd);
     let lu = Lu::new(jd);
     let mut z = OVector::<f64, M::D>::zeros_generic(d, U1);
@@ -245,6 +247,7 @@ where
 /// φ should be an equilibrium (see [`crate::solve_equilibrium`]).
 pub fn tangent<M: GraspModel>(
     m: &M,
+    chart: &Chart,
     phi_d: &OVector<f64, M::D>,
     phi_i: &OVector<f64, M::I>,
 ) -> Result<Tangent<M::D, M::I>, RuntimeError>
@@ -252,10 +255,13 @@ where
     DefaultAllocator:
         Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
 {
-    tangent_with(m, phi_d, phi_i, &TangentOptions::default())
+    tangent_with(m, chart, phi_d, phi_i, &TangentOptions::default())
 }
 
-/// The canonical form Φ_i = Φ_d*⁻¹ Φ_i* (eq. 33) at φ.
+/// The canonical form Φ_i = Φ_d*⁻¹ Φ_i* (eq. 33) at φ and `chart` (the model's chart
+/// parameters, [`Chart::NONE`] for a planar model). At a state with ω = 0 (every answer
+/// of [`crate::solve_equilibrium`]) the rotational rows and columns are rotations about,
+/// and moments about, the axes of {A} (see [`crate::chart`]).
 ///
 /// Evaluates Φ* (eq. 32), factorises the scaled Φ_d* = W_e^{1/2} Φ_d* S_v by LU with
 /// partial pivoting, estimates its reciprocal 1-norm condition number (Hager/Higham)
@@ -264,6 +270,7 @@ where
 /// `Const` dimensions.
 pub fn tangent_with<M: GraspModel>(
     m: &M,
+    chart: &Chart,
     phi_d: &OVector<f64, M::D>,
     phi_i: &OVector<f64, M::I>,
     opts: &TangentOptions,
@@ -272,7 +279,7 @@ where
     DefaultAllocator:
         Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
 {
-    tangent_factored(m, phi_d, phi_i, opts).map(|(t, _)| t)
+    tangent_factored(m, chart, phi_d, phi_i, opts).map(|(t, _)| t)
 }
 
 /// The grasp compliance C_g = Ω_u = −Φ_i[u rows, w columns] (eqs. 35–36), as computed
@@ -302,6 +309,7 @@ pub enum Stencil {
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn compliance_derivative_factored<M: GraspModel>(
     m: &M,
+    chart: &Chart,
     phi_d: &OVector<f64, M::D>,
     phi_i: &OVector<f64, M::I>,
     t: &Tangent<M::D, M::I>,
@@ -352,7 +360,7 @@ where
             pd[r] = phi_d[r] - off * h * t.phi_i[(r, k)];
         }
         pi[k] = phi_i[k] + off * h;
-        jacobians(m, pd.as_slice(), pi.as_slice(), &mut jd, &mut ji)?;
+        jacobians(m, chart, pd.as_slice(), pi.as_slice(), &mut jd, &mut ji)?;
         let c = wt / h;
         for (a, b) in dd.as_mut_slice().iter_mut().zip(jd.as_slice()) {
             *a += c * b;
@@ -388,6 +396,7 @@ where
 /// φ ± 2h t), e.g. to stay inside the stiffness bounds.
 pub fn compliance_derivative<M: GraspModel>(
     m: &M,
+    chart: &Chart,
     phi_d: &OVector<f64, M::D>,
     phi_i: &OVector<f64, M::I>,
     t: &Tangent<M::D, M::I>,
@@ -404,6 +413,6 @@ where
         + Allocator<M::U, M::U>,
 {
     let opts = TangentOptions { rcond_min: 0.0 };
-    let (_, f) = tangent_factored(m, phi_d, phi_i, &opts)?;
-    compliance_derivative_factored(m, phi_d, phi_i, t, &f, k, h, stencil)
+    let (_, f) = tangent_factored(m, chart, phi_d, phi_i, &opts)?;
+    compliance_derivative_factored(m, chart, phi_d, phi_i, t, &f, k, h, stencil)
 }

@@ -5,6 +5,7 @@ mod common;
 use std::cell::Cell;
 
 use common::{Toy1, Toy2, Toy2Dyn};
+use graspc_runtime::Chart;
 use graspc_runtime::{
     ConfigEntry, ConfigTarget, Dims, GraspModel, InnerOptions, OuterStop, RegulateOptions,
     RuntimeError, Vary, compliance, regulate, solve_equilibrium, tangent,
@@ -21,9 +22,9 @@ fn equilibrium<M: GraspModel<D = Dyn, I = Dyn, U = Dyn>>(
     let mut d = DVector::zeros(m.dims().n_d());
     m.initial_phi_d(d.as_mut_slice());
     let i = DVector::from_column_slice(phi_i);
-    let rep = solve_equilibrium(m, &mut d, &i, &InnerOptions::default()).unwrap();
+    let rep = solve_equilibrium(m, &mut Chart::default(), &mut d, &i, &InnerOptions::default()).unwrap();
     assert!(rep.converged, "{rep:?}");
-    let c = compliance(m, &tangent(m, &d, &i).unwrap());
+    let c = compliance(m, &tangent(m, &Chart::NONE, &d, &i).unwrap());
     (d, c)
 }
 
@@ -82,13 +83,13 @@ impl<M: GraspModel> GraspModel for Spy<'_, M> {
     fn dim_u(&self) -> M::U {
         self.inner.dim_u()
     }
-    fn residual(&self, d: &[f64], i: &[f64], out: &mut [f64]) {
+    fn residual(&self, chart: &[f64], d: &[f64], i: &[f64], out: &mut [f64]) {
         self.see(i);
-        self.inner.residual(d, i, out)
+        self.inner.residual(chart, d, i, out)
     }
-    fn jacobians(&self, d: &[f64], i: &[f64], jd: &mut [f64], ji: &mut [f64]) {
+    fn jacobians(&self, chart: &[f64], d: &[f64], i: &[f64], jd: &mut [f64], ji: &mut [f64]) {
         self.see(i);
-        self.inner.jacobians(d, i, jd, ji)
+        self.inner.jacobians(chart, d, i, jd, ji)
     }
     fn residual_scale(&self) -> &[f64] {
         self.inner.residual_scale()
@@ -123,6 +124,7 @@ fn recovers_a_known_stiffness_toy1() {
     let mc = Toy1C::new();
     let rep = regulate(
         &mc,
+        &Chart::NONE,
         &[0.0; 5],
         &[0.0, 300.0, 0.2],
         &target,
@@ -142,6 +144,7 @@ fn recovers_a_known_stiffness_toy1() {
     // The same with Dyn dimensions.
     let rep_dyn = regulate(
         &m,
+        &Chart::NONE,
         &[0.0; 5],
         &[0.0, 300.0, 0.2],
         &target,
@@ -168,6 +171,7 @@ fn reaches_reachable_targets_toy2() {
     let pi0 = toy2_phi_i([300.0; 4], sstar);
     let rep = regulate(
         &m,
+        &Chart::NONE,
         &d0,
         &pi0,
         &target,
@@ -191,6 +195,7 @@ fn reaches_reachable_targets_toy2() {
     let pi0 = toy2_phi_i(kstar, [0.3, -0.2]);
     let rep = regulate(
         &m,
+        &Chart::NONE,
         &d0,
         &pi0,
         &target,
@@ -219,6 +224,7 @@ fn reaches_reachable_targets_toy2() {
     let pi0 = toy2_phi_i([300.0; 4], [0.3, -0.2]);
     let rep = regulate(
         &m,
+        &Chart::NONE,
         &d0,
         &pi0,
         &target,
@@ -250,6 +256,7 @@ fn unreachable_target_stops_on_bounds_never_leaving_them() {
     let spy = Spy::new(&m);
     let rep = regulate(
         &spy,
+        &Chart::NONE,
         &start_phi_d(&m),
         &toy2_phi_i([300.0; 4], sigma),
         &target,
@@ -280,6 +287,7 @@ fn unreachable_target_stops_on_bounds_never_leaving_them() {
     let spy = Spy::new(&m);
     let rep = regulate(
         &spy,
+        &Chart::NONE,
         &start_phi_d(&m),
         &toy2_phi_i([300.0; 4], sigma),
         &target,
@@ -327,6 +335,7 @@ fn unreachable_target_inside_the_box_is_stationary() {
     let target = DMatrix::from_element(1, 1, 1.05 * c_best);
     let rep = regulate(
         &mc,
+        &Chart::NONE,
         &[0.0; 5],
         &[0.0, 300.0, 0.2],
         &target,
@@ -364,6 +373,7 @@ fn inner_failure_at_the_start_is_reported() {
     };
     let rep = regulate(
         &m,
+        &Chart::NONE,
         &start_phi_d(&m),
         &toy2_phi_i([300.0; 4], [0.8, 0.6]),
         &target,
@@ -389,6 +399,7 @@ fn invalid_inputs_are_errors() {
     let o = RegulateOptions::default();
     let e = regulate(
         &m,
+        &Chart::NONE,
         &d0,
         &toy2_phi_i([450.0; 4], [0.0; 2]),
         &target,
@@ -402,6 +413,7 @@ fn invalid_inputs_are_errors() {
     );
     let e = regulate(
         &m,
+        &Chart::NONE,
         &d0,
         &toy2_phi_i([300.0; 4], [0.0; 2]),
         &DMatrix::zeros(2, 2),
@@ -415,6 +427,7 @@ fn invalid_inputs_are_errors() {
     );
     let e = regulate(
         &m,
+        &Chart::NONE,
         &d0,
         &toy2_phi_i([300.0; 4], [0.0; 2]),
         &DMatrix::zeros(3, 3),
@@ -435,6 +448,7 @@ fn invalid_inputs_are_errors() {
     };
     let e = regulate(
         &m,
+        &Chart::NONE,
         &d0,
         &toy2_phi_i([300.0; 4], [0.0; 2]),
         &target,

@@ -3,6 +3,7 @@
 mod common;
 
 use common::{Toy1, Toy1Dyn, Toy2, Toy2Dyn};
+use graspc_runtime::Chart;
 use graspc_runtime::tangent::{Dependent, Independent};
 use graspc_runtime::{
     GraspModel, InnerOptions, InnerStop, RuntimeError, Stencil, compliance, compliance_derivative,
@@ -29,7 +30,7 @@ fn check_jacobians<M: GraspModel>(m: &M, d: &[f64], i: &[f64]) {
     let ni = i.len();
     let mut jd = vec![0.0; nd * nd];
     let mut ji = vec![0.0; nd * ni];
-    m.jacobians(d, i, &mut jd, &mut ji);
+    m.jacobians(&[], d, i, &mut jd, &mut ji);
     let mut rp = vec![0.0; nd];
     let mut rm = vec![0.0; nd];
     for (which, n) in [(0, nd), (1, ni)] {
@@ -44,8 +45,8 @@ fn check_jacobians<M: GraspModel>(m: &M, d: &[f64], i: &[f64]) {
                 ip[c] += h;
                 im[c] -= h;
             }
-            m.residual(&dp, &ip, &mut rp);
-            m.residual(&dm, &im, &mut rm);
+            m.residual(&[], &dp, &ip, &mut rp);
+            m.residual(&[], &dm, &im, &mut rm);
             for r in 0..nd {
                 let fd = (rp[r] - rm[r]) / (2.0 * h);
                 let an = if which == 0 {
@@ -80,7 +81,7 @@ fn toy_jacobians_match_finite_differences() {
 fn inner_converges_const_and_dyn_agree() {
     let m = Toy2::default();
     let (mut d, i) = toy2_start(&m, [0.3, -0.2]);
-    let rep = solve_equilibrium(&m, &mut d, &i, &InnerOptions::default()).unwrap();
+    let rep = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &InnerOptions::default()).unwrap();
     assert!(rep.converged, "{rep:?}");
     assert_eq!(rep.stop, InnerStop::Converged);
     assert!(rep.iterations <= 15, "{rep:?}");
@@ -92,7 +93,7 @@ fn inner_converges_const_and_dyn_agree() {
     let mut dd = DVector::zeros(16);
     md.initial_phi_d(dd.as_mut_slice());
     let id = DVector::from_column_slice(i.as_slice());
-    let rep2 = solve_equilibrium(&md, &mut dd, &id, &InnerOptions::default()).unwrap();
+    let rep2 = solve_equilibrium(&md, &mut Chart::default(), &mut dd, &id, &InnerOptions::default()).unwrap();
     assert!(rep2.converged);
     assert_eq!(rep2.iterations, rep.iterations);
     assert!((dd - DVector::from_column_slice(d.as_slice())).norm() < 1e-12);
@@ -103,7 +104,7 @@ fn inner_converges_quadratically() {
     let m = Toy2::default();
     let (d0, i) = toy2_start(&m, [0.3, -0.2]);
     let mut d = d0;
-    let full = solve_equilibrium(&m, &mut d, &i, &InnerOptions::default()).unwrap();
+    let full = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &InnerOptions::default()).unwrap();
     assert!(full.converged);
     // The iterates are deterministic: the state after k steps is the report of a solve
     // capped at k steps.
@@ -114,7 +115,7 @@ fn inner_converges_quadratically() {
             max_iter: k,
             ..Default::default()
         };
-        let rep = solve_equilibrium(&m, &mut d, &i, &opts).unwrap();
+        let rep = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &opts).unwrap();
         norms.push(rep.residual_norm);
     }
     // The last steps: r_{k+1} ≤ C r_k² with a moderate C.
@@ -134,7 +135,7 @@ fn inner_reports_non_convergence() {
         max_iter: 1,
         ..Default::default()
     };
-    let rep = solve_equilibrium(&m, &mut d, &i, &opts).unwrap();
+    let rep = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &opts).unwrap();
     assert!(!rep.converged);
     assert_eq!(rep.stop, InnerStop::IterationLimit);
     assert_eq!(rep.iterations, 1);
@@ -142,7 +143,7 @@ fn inner_reports_non_convergence() {
     // φ_d holds the best point found: the objective ½‖W_e^{1/2} E‖² did not increase.
     let l = |d: &V16| {
         let mut r = [0.0; 16];
-        m.residual(d.as_slice(), i.as_slice(), &mut r);
+        m.residual(&[], d.as_slice(), i.as_slice(), &mut r);
         r.iter()
             .zip(m.residual_scale())
             .map(|(x, s)| (x / s) * (x / s))
@@ -162,7 +163,7 @@ fn inner_converges_at_the_rounding_floor() {
         tolerance: 0.0,
         ..Default::default()
     };
-    let rep = solve_equilibrium(&m, &mut d, &i, &opts).unwrap();
+    let rep = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &opts).unwrap();
     assert!(rep.converged && rep.stop == InnerStop::Converged, "{rep:?}");
     assert!(rep.residual_norm < 1e-12, "{rep:?}");
     // Without the floor criterion it is reported as not converged.
@@ -172,7 +173,7 @@ fn inner_converges_at_the_rounding_floor() {
         step_tolerance: 0.0,
         ..Default::default()
     };
-    let rep = solve_equilibrium(&m, &mut d, &i, &opts).unwrap();
+    let rep = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &opts).unwrap();
     assert!(!rep.converged, "{rep:?}");
     assert!(rep.residual_norm < 1e-12, "{rep:?}");
 }
@@ -184,7 +185,7 @@ fn inner_errors() {
     m.l = f64::NAN;
     let mut d = SVector::<f64, 5>::zeros();
     let i = SVector::<f64, 3>::new(0.0, 300.0, 0.1);
-    let e = solve_equilibrium(&m, &mut d, &i, &InnerOptions::default()).unwrap_err();
+    let e = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &InnerOptions::default()).unwrap_err();
     assert!(
         matches!(
             e,
@@ -199,7 +200,7 @@ fn inner_errors() {
     let m = Toy1Dyn::new();
     let mut d = DVector::zeros(5);
     let i = DVector::from_vec(vec![f64::NAN, 300.0, 0.0]);
-    let e = solve_equilibrium(&m, &mut d, &i, &InnerOptions::default()).unwrap_err();
+    let e = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &InnerOptions::default()).unwrap_err();
     assert_eq!(
         e,
         RuntimeError::NonFinite {
@@ -210,7 +211,7 @@ fn inner_errors() {
     // Wrong length.
     let mut d = DVector::zeros(4);
     let i = DVector::from_vec(vec![0.0, 300.0, 0.0]);
-    let e = solve_equilibrium(&m, &mut d, &i, &InnerOptions::default()).unwrap_err();
+    let e = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &InnerOptions::default()).unwrap_err();
     assert_eq!(
         e,
         RuntimeError::DimensionMismatch {
@@ -226,7 +227,7 @@ fn toy1_unloaded_compliance_is_series_springs() {
     let m = Toy1::<nalgebra::Const<5>, nalgebra::Const<3>, nalgebra::Const<1>>::new();
     let d = SVector::<f64, 5>::zeros();
     let i = SVector::<f64, 3>::new(0.0, 300.0, 0.0);
-    let t = tangent(&m, &d, &i).unwrap();
+    let t = tangent(&m, &Chart::NONE, &d, &i).unwrap();
     let c = compliance(&m, &t);
     let j = m.l * m.q0.cos();
     let expect = 1.0 / m.kc + j * j / 300.0;
@@ -249,7 +250,7 @@ fn resolve<M: GraspModel<D = nalgebra::Dyn, I = nalgebra::Dyn>>(
         tolerance: 1e-14,
         ..Default::default()
     };
-    let rep = solve_equilibrium(m, &mut d, i, &opts).unwrap();
+    let rep = solve_equilibrium(m, &mut Chart::default(), &mut d, i, &opts).unwrap();
     assert!(rep.converged || rep.stop == InnerStop::Stalled && rep.residual_norm < 1e-12);
     d
 }
@@ -278,7 +279,7 @@ fn fd_column(m: &Toy2Dyn, d: &DVector<f64>, i: &DVector<f64>, k: usize, h: f64) 
 #[test]
 fn compliance_and_blocks_match_resolved_equilibria() {
     let (m, d, i) = toy2_dyn_equilibrium([0.3, -0.2], [300.0, 250.0, 350.0, 320.0]);
-    let t = tangent(&m, &d, &i).unwrap();
+    let t = tangent(&m, &Chart::NONE, &d, &i).unwrap();
     let c = compliance(&m, &t);
     let dims = m.dims();
     // C_g: apply δw, re-solve, measure δu.
@@ -326,7 +327,7 @@ fn compliance_symmetric_at_preloaded_equilibria() {
         ([-0.4, 0.5], [210.0, 390.0, 250.0, 300.0]),
     ] {
         let (m, d, i) = toy2_dyn_equilibrium(sigma, kq);
-        let c = compliance(&m, &tangent(&m, &d, &i).unwrap());
+        let c = compliance(&m, &tangent(&m, &Chart::NONE, &d, &i).unwrap());
         let asym = (&c - c.transpose()).norm() / c.norm();
         assert!(asym < 1e-12, "asymmetry {asym}: {c}");
         assert!(c.symmetric_eigenvalues().min() > 0.0, "{c}");
@@ -339,7 +340,7 @@ fn singular_model_names_the_undetermined_variable() {
     m.kc = 0.0; // no contact stiffness: the object pose u is undetermined
     let d = SVector::<f64, 5>::zeros();
     let i = SVector::<f64, 3>::new(0.0, 300.0, 0.0);
-    match tangent(&m, &d, &i) {
+    match tangent(&m, &Chart::NONE, &d, &i) {
         Err(RuntimeError::Singular { rcond, variables }) => {
             assert!(rcond < 1e-13);
             assert_eq!(variables.as_slice()[0], 0, "{variables}");
@@ -348,17 +349,17 @@ fn singular_model_names_the_undetermined_variable() {
     }
     // Nearly singular (tiny but non-zero k_c) is also caught by the estimator.
     m.kc = 1e-16;
-    let e = tangent(&m, &d, &i).unwrap_err();
+    let e = tangent(&m, &Chart::NONE, &d, &i).unwrap_err();
     assert!(matches!(e, RuntimeError::Singular { .. }), "{e}");
 }
 
 #[test]
 fn compliance_derivative_matches_resolved_compliance() {
     let (m, d, i) = toy2_dyn_equilibrium([0.3, -0.2], [300.0, 250.0, 350.0, 320.0]);
-    let t = tangent(&m, &d, &i).unwrap();
+    let t = tangent(&m, &Chart::NONE, &d, &i).unwrap();
     let cg = |ii: &DVector<f64>| {
         let dd = resolve(&m, &d, ii);
-        compliance(&m, &tangent(&m, &dd, ii).unwrap())
+        compliance(&m, &tangent(&m, &Chart::NONE, &dd, ii).unwrap())
     };
     for (k, h_fd, h) in [
         (2, 1e-1, 2e-3),
@@ -366,7 +367,7 @@ fn compliance_derivative_matches_resolved_compliance() {
         (6, 1e-4, 6e-6),
         (7, 1e-4, 6e-6),
     ] {
-        let an = compliance_derivative(&m, &d, &i, &t, k, h, Stencil::Central).unwrap();
+        let an = compliance_derivative(&m, &Chart::NONE, &d, &i, &t, k, h, Stencil::Central).unwrap();
         let mut ip = i.clone();
         ip[k] += h_fd;
         let mut im = i.clone();
@@ -375,7 +376,7 @@ fn compliance_derivative_matches_resolved_compliance() {
         let rel = (&an - &fd).norm() / fd.norm();
         assert!(rel < 1e-6, "k = {k}: {an} vs {fd} ({rel})");
         for st in [Stencil::Forward, Stencil::Backward] {
-            let one = compliance_derivative(&m, &d, &i, &t, k, h, st).unwrap();
+            let one = compliance_derivative(&m, &Chart::NONE, &d, &i, &t, k, h, st).unwrap();
             let rel = (&one - &fd).norm() / fd.norm();
             assert!(rel < 1e-6, "k = {k}, {st:?}: {one} vs {fd} ({rel})");
         }

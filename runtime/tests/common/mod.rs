@@ -79,7 +79,7 @@ impl<D: Dim, I: Dim, U: Dim> GraspModel for Toy1<D, I, U> {
     fn dim_u(&self) -> U {
         U::from_usize(1)
     }
-    fn residual(&self, d: &[f64], i: &[f64], out: &mut [f64]) {
+    fn residual(&self, _chart: &[f64], d: &[f64], i: &[f64], out: &mut [f64]) {
         let (u, f, t, q, e) = (d[0], d[1], d[2], d[3], d[4]);
         let (w, k, s) = (i[0], i[1], i[2]);
         let p = self.l * ((self.q0 + q).sin() - self.q0.sin()) - u - self.a * u * u;
@@ -91,7 +91,7 @@ impl<D: Dim, I: Dim, U: Dim> GraspModel for Toy1<D, I, U> {
         out[3] = t - k * (s - q);
         out[4] = e - t;
     }
-    fn jacobians(&self, d: &[f64], i: &[f64], jd: &mut [f64], ji: &mut [f64]) {
+    fn jacobians(&self, _chart: &[f64], d: &[f64], i: &[f64], jd: &mut [f64], ji: &mut [f64]) {
         let (u, f, _t, q, _e) = (d[0], d[1], d[2], d[3], d[4]);
         let (_w, k, s) = (i[0], i[1], i[2]);
         let g = 1.0 + 2.0 * self.a * u;
@@ -285,7 +285,7 @@ impl<D: Dim, I: Dim, U: Dim> GraspModel for Toy2<D, I, U> {
     fn dim_u(&self) -> U {
         U::from_usize(2)
     }
-    fn residual(&self, d: &[f64], i: &[f64], out: &mut [f64]) {
+    fn residual(&self, _chart: &[f64], d: &[f64], i: &[f64], out: &mut [f64]) {
         let u = [d[0], d[1]];
         let f = &d[2..6];
         let t = &d[6..10];
@@ -321,7 +321,7 @@ impl<D: Dim, I: Dim, U: Dim> GraspModel for Toy2<D, I, U> {
             out[14 + c] = e[c] - st;
         }
     }
-    fn jacobians(&self, d: &[f64], i: &[f64], jd: &mut [f64], ji: &mut [f64]) {
+    fn jacobians(&self, _chart: &[f64], d: &[f64], i: &[f64], jd: &mut [f64], ji: &mut [f64]) {
         let n = 16;
         jd.iter_mut().for_each(|x| *x = 0.0);
         ji.iter_mut().for_each(|x| *x = 0.0);
