@@ -33,7 +33,9 @@ fn bench_model<
     phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
     phi_i[s0] = sigma0;
     let start = phi_d;
-    graspc::runtime::solve_equilibrium(m, &mut phi_d, &phi_i, &InnerOptions::default())
+    let chart0 = graspc::runtime::Chart::initial(m);
+    let mut chart = chart0;
+    graspc::runtime::solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &InnerOptions::default())
         .expect("solve");
     let mut r = vec![0.0; ND];
     let mut jd = vec![0.0; ND * ND];
@@ -41,8 +43,11 @@ fn bench_model<
     let mut g = c.benchmark_group(name);
     g.bench_function("E + Φ* generated", |b| {
         b.iter(|| {
-            m.residual(black_box(phi_d.as_slice()), phi_i.as_slice(), &mut r);
+            m.residual(
+                chart.as_slice(),
+                black_box(phi_d.as_slice()), phi_i.as_slice(), &mut r);
             m.jacobians(
+                chart.as_slice(),
                 black_box(phi_d.as_slice()),
                 phi_i.as_slice(),
                 &mut jd,
@@ -52,8 +57,11 @@ fn bench_model<
     });
     g.bench_function("E + Φ* interpreted (baseline)", |b| {
         b.iter(|| {
-            interp.residual(black_box(phi_d.as_slice()), phi_i.as_slice(), &mut r);
+            interp.residual(
+                chart.as_slice(),
+                black_box(phi_d.as_slice()), phi_i.as_slice(), &mut r);
             interp.jacobians(
+                chart.as_slice(),
                 black_box(phi_d.as_slice()),
                 phi_i.as_slice(),
                 &mut jd,
@@ -64,8 +72,10 @@ fn bench_model<
     g.bench_function("equilibrium solve from the start", |b| {
         b.iter(|| {
             let mut p = start;
+            let mut c = chart0;
             graspc::runtime::solve_equilibrium(
                 m,
+                &mut c,
                 &mut p,
                 black_box(&phi_i),
                 &InnerOptions::default(),
@@ -75,7 +85,7 @@ fn bench_model<
     });
     g.bench_function("tangent + C_g", |b| {
         b.iter(|| {
-            let t = graspc::runtime::tangent(m, black_box(&phi_d), &phi_i).expect("tangent");
+            let t = graspc::runtime::tangent(m, &chart, black_box(&phi_d), &phi_i).expect("tangent");
             graspc::runtime::compliance(m, &t)
         })
     });

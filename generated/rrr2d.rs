@@ -179,7 +179,14 @@ pub const VARIABLE_SCALE: [f64; N_D] = [
 ];
 /// Which virtual-chain coordinates are angles.
 pub const U_IS_ANGLE: [bool; N_U] = [false, false, true];
-/// Initial object pose u0.
+/// Chart parameters: the reference orientation R_ref of the object (rows of a
+/// rotation matrix in {A}, row-major) that every function takes beside φ; the
+/// object's rotation is R = R(ω) R_ref with ω = u[3..6] (see `docs/model-format.md`).
+/// 9 for spatial models, 0 for planar ones.
+pub const N_CHART: usize = 0;
+/// The start orientation R_ref (row-major; the model file's `u0` angles).
+pub const CHART0: [f64; N_CHART] = [];
+/// Initial object pose u0 (spatial: x, y, z and ω = 0, the orientation is CHART0).
 pub const U0: [f64; N_U] = [0.0, 50.0, 0.0];
 /// Initial configuration q0 (q is relative to it).
 pub const Q0: [f64; N_Q] = [
@@ -239,7 +246,7 @@ pub const OBJECT_FRAMES: [[f64; 12]; N_CONTACTS] = [
     ],
 ];
 /// E(φ), paper eq. (17), rows [w + ᵛG f; τ − Jᵀ f; f − K_c p_oh; τ − K_q (S σ − q); η − Sᵀ τ]. 251 operations (121 add, 116 mul, 0 neg, 14 sin/cos).
-pub fn residual(phi: &[f64; N_PHI], out: &mut [f64; N_D]) {
+pub fn residual(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [f64; N_D]) {
     let t0 = math::cos(phi[2]);
     let t1 = math::sin(phi[2]);
     let t2 = 3.141592653589793 + phi[13];
@@ -533,7 +540,11 @@ pub const PHI_D_STAR_COLS: [u16; PHI_D_STAR_NNZ] = [
     15, 10, 16, 11, 17, 12, 18, 7, 10, 19, 8, 11, 20, 9, 12, 21,
 ];
 /// Φ_d* = ∂E/∂φ_d (eqs. 29, 32): the structural non-zeros, row-major, at `(PHI_D_STAR_ROWS[k], PHI_D_STAR_COLS[k])`. 321 operations (118 add, 147 mul, 42 neg, 14 sin/cos).
-pub fn phi_d_star(phi: &[f64; N_PHI], out: &mut [f64; PHI_D_STAR_NNZ]) {
+pub fn phi_d_star(
+    phi: &[f64; N_PHI],
+    _chart: &[f64; N_CHART],
+    out: &mut [f64; PHI_D_STAR_NNZ],
+) {
     let t0 = math::cos(phi[2]);
     let t1 = math::sin(phi[2]);
     let t2 = -t1;
@@ -981,7 +992,11 @@ pub const PHI_I_STAR_COLS: [u16; PHI_I_STAR_NNZ] = [
     0, 1, 2, 3, 9, 4, 10, 5, 11, 6, 9, 7, 10, 8, 11,
 ];
 /// Φ_i* = ∂E/∂φ_i (eqs. 29, 32): the structural non-zeros, row-major, at `(PHI_I_STAR_ROWS[k], PHI_I_STAR_COLS[k])`. 12 operations (6 add, 0 mul, 6 neg, 0 sin/cos).
-pub fn phi_i_star(phi: &[f64; N_PHI], out: &mut [f64; PHI_I_STAR_NNZ]) {
+pub fn phi_i_star(
+    phi: &[f64; N_PHI],
+    _chart: &[f64; N_CHART],
+    out: &mut [f64; PHI_I_STAR_NNZ],
+) {
     let t0 = phi[31] - phi[13];
     let t1 = phi[32] - phi[14];
     let t2 = phi[33] - phi[15];
@@ -1011,7 +1026,11 @@ pub fn phi_i_star(phi: &[f64; N_PHI], out: &mut [f64; PHI_I_STAR_NNZ]) {
     out[14] = phi[30];
 }
 /// ᵛG = −(∂p_oh/∂u)ᵀ, n_u × n_c (energy-consistent grasp matrix). 123 operations (51 add, 54 mul, 4 neg, 14 sin/cos).
-pub fn block_grasp_matrix(phi: &[f64; N_PHI], out: &mut [[f64; 4]; 3]) {
+pub fn block_grasp_matrix(
+    phi: &[f64; N_PHI],
+    _chart: &[f64; N_CHART],
+    out: &mut [[f64; 4]; 3],
+) {
     let t0 = math::cos(phi[2]);
     let t1 = math::sin(phi[2]);
     let t2 = -t1;
@@ -1149,7 +1168,11 @@ pub fn block_grasp_matrix(phi: &[f64; N_PHI], out: &mut [[f64; 4]; 3]) {
     out[2][3] = t122;
 }
 /// J = ∂p_oh/∂q, n_c × n_q (energy-consistent hand Jacobian). 111 operations (41 add, 56 mul, 0 neg, 14 sin/cos).
-pub fn block_hand_jacobian(phi: &[f64; N_PHI], out: &mut [[f64; 6]; 4]) {
+pub fn block_hand_jacobian(
+    phi: &[f64; N_PHI],
+    _chart: &[f64; N_CHART],
+    out: &mut [[f64; 6]; 4],
+) {
     let t0 = math::cos(phi[2]);
     let t1 = math::sin(phi[2]);
     let t2 = 3.141592653589793 + phi[13];
@@ -1287,7 +1310,7 @@ pub fn block_hand_jacobian(phi: &[f64; N_PHI], out: &mut [[f64; 6]; 4]) {
     out[3][5] = t110;
 }
 /// U_g = ∂(ᵛG f)/∂u, n_u × n_u (eq. 29). 153 operations (72 add, 66 mul, 1 neg, 14 sin/cos).
-pub fn block_u_g(phi: &[f64; N_PHI], out: &mut [[f64; 3]; 3]) {
+pub fn block_u_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 3]; 3]) {
     let t0 = math::cos(phi[2]);
     let t1 = math::sin(phi[2]);
     let t2 = 3.141592653589793 + phi[13];
@@ -1452,7 +1475,7 @@ pub fn block_u_g(phi: &[f64; N_PHI], out: &mut [[f64; 3]; 3]) {
     out[2][2] = t152;
 }
 /// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (DESIGN.md; absent from eq. 29). 132 operations (47 add, 68 mul, 3 neg, 14 sin/cos).
-pub fn block_q_g(phi: &[f64; N_PHI], out: &mut [[f64; 6]; 3]) {
+pub fn block_q_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6]; 3]) {
     let t0 = math::cos(phi[2]);
     let t1 = math::sin(phi[2]);
     let t2 = 3.141592653589793 + phi[13];
@@ -1605,7 +1628,7 @@ pub fn block_q_g(phi: &[f64; N_PHI], out: &mut [[f64; 6]; 3]) {
     out[2][5] = t131;
 }
 /// U_j = ∂(Jᵀ f)/∂u, n_q × n_u (eq. 29). 129 operations (47 add, 68 mul, 0 neg, 14 sin/cos).
-pub fn block_u_j(phi: &[f64; N_PHI], out: &mut [[f64; 3]; 6]) {
+pub fn block_u_j(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 3]; 6]) {
     let t0 = math::cos(phi[2]);
     let t1 = math::sin(phi[2]);
     let t2 = 3.141592653589793 + phi[13];
@@ -1755,7 +1778,7 @@ pub fn block_u_j(phi: &[f64; N_PHI], out: &mut [[f64; 3]; 6]) {
     out[5][2] = t119;
 }
 /// Q_j = ∂(Jᵀ f)/∂q, n_q × n_q (eq. 29). 132 operations (47 add, 68 mul, 3 neg, 14 sin/cos).
-pub fn block_q_j(phi: &[f64; N_PHI], out: &mut [[f64; 6]; 6]) {
+pub fn block_q_j(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
     let t0 = math::cos(phi[2]);
     let t1 = math::sin(phi[2]);
     let t2 = 3.141592653589793 + phi[13];
@@ -1926,7 +1949,7 @@ pub fn block_q_j(phi: &[f64; N_PHI], out: &mut [[f64; 6]; 6]) {
     out[5][5] = t131;
 }
 /// D_kq = diag(S σ − q), n_q × n_q (eq. 29; Φ_i*'s k_q block is −D_kq). 9 operations (6 add, 0 mul, 3 neg, 0 sin/cos).
-pub fn block_d_kq(phi: &[f64; N_PHI], out: &mut [[f64; 6]; 6]) {
+pub fn block_d_kq(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
     let t0 = phi[31] - phi[13];
     let t1 = phi[32] - phi[14];
     let t2 = phi[33] - phi[15];
@@ -1974,7 +1997,11 @@ pub fn block_d_kq(phi: &[f64; N_PHI], out: &mut [[f64; 6]; 6]) {
     out[5][5] = t8;
 }
 /// Contact frames in {A}: per contact, {H_i} then {O_i}, each position (mm, 3) then rotation (row-major, 9). 98 operations (39 add, 42 mul, 3 neg, 14 sin/cos).
-pub fn contact_frames(phi: &[f64; N_PHI], out: &mut [[f64; 24]; N_CONTACTS]) {
+pub fn contact_frames(
+    phi: &[f64; N_PHI],
+    _chart: &[f64; N_CHART],
+    out: &mut [[f64; 24]; N_CONTACTS],
+) {
     let t0 = math::cos(phi[2]);
     let t1 = math::sin(phi[2]);
     let t2 = -t1;

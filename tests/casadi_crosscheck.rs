@@ -23,9 +23,9 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use common::{Rng, model_dir, random_phi};
+use common::{Rng, model_dir, random_chart, random_phi, vars};
 use graspc::codegen::{GraspSystem, Interpreted};
-use graspc_runtime::{GraspModel, InnerOptions, solve_equilibrium};
+use graspc_runtime::{Chart, GraspModel, InnerOptions, solve_equilibrium};
 use nalgebra::{DefaultAllocator, OVector, U1};
 use serde_json::Value;
 
@@ -177,6 +177,8 @@ fn matrix(v: &Value, rows: usize, cols: usize, what: &str) -> Vec<f64> {
 /// A point of the comparison and where it comes from.
 struct Point {
     phi: Vec<f64>,
+    /// The chart parameters R_ref (row-major; empty for planar models).
+    chart: Vec<f64>,
     kind: &'static str,
 }
 
@@ -196,10 +198,12 @@ fn stretch(sys: &GraspSystem, phi: &[f64], alpha: f64) -> Vec<f64> {
 }
 
 /// The initial state, then random states near it (5 % of `random_phi`'s displacements),
-/// at `random_phi`'s size and three times as far.
+/// at `random_phi`'s size and three times as far, each at a random reference orientation
+/// R_ref (spatial models).
 fn random_points(sys: &GraspSystem, rng: &mut Rng) -> Vec<Point> {
     let mut pts = vec![Point {
         phi: sys.initial_phi(),
+        chart: sys.chart0.clone(),
         kind: "initial state",
     }];
     for k in 0..N_RANDOM {
@@ -211,6 +215,7 @@ fn random_points(sys: &GraspSystem, rng: &mut Rng) -> Vec<Point> {
         };
         pts.push(Point {
             phi: stretch(sys, &phi, alpha),
+            chart: random_chart(sys, rng),
             kind,
         });
     }
@@ -218,7 +223,8 @@ fn random_points(sys: &GraspSystem, rng: &mut Rng) -> Vec<Point> {
 }
 
 /// Equilibria solved by graspc's inner loop from the initial φ_d for random φ_i:
-/// moderate w (±1 N, ±1 N·length scale), k_q within its bounds, σ ±0.3.
+/// moderate w (±1 N, ±1 N·length scale), k_q within its bounds, σ ±0.3. Each keeps
+/// the chart the solver ended in (re-centred: ω = 0, R_ref the object's orientation).
 fn equilibrium_points<M: GraspModel>(m: &M, sys: &GraspSystem, rng: &mut Rng) -> Vec<Point>
 where
     DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
@@ -257,12 +263,14 @@ where
         m.initial_phi_d(&mut pd0);
         let mut phi_d = OVector::<f64, M::D>::from_column_slice_generic(m.dim_d(), U1, &pd0);
         let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), U1, &pi);
-        match solve_equilibrium(m, &mut phi_d, &phi_i, &InnerOptions::default()) {
+        let mut chart = Chart::initial(m);
+        match solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &InnerOptions::default()) {
             Ok(rep) if rep.converged => {
                 let mut phi = phi_d.as_slice().to_vec();
                 phi.extend_from_slice(&pi);
                 pts.push(Point {
                     phi,
+                    chart: chart.as_slice().to_vec(),
                     kind: "solved equilibrium",
                 });
             }
@@ -311,13 +319,22 @@ where
             let (pd, pi) = p.phi.split_at(n_d);
             assert_eq!(pi.len(), n_i);
             let mut residual = vec![0.0; n_d];
-            m.residual(pd, pi, &mut residual);
+            m.residual(&p.chart, pd, pi, &mut residual);
             let mut jd = vec![0.0; n_d * n_d];
             let mut ji = vec![0.0; n_d * n_i];
-            m.jacobians(pd, pi, &mut jd, &mut ji);
+            m.jacobians(&p.chart, pd, pi, &mut jd, &mut ji);
             let phi_d = OVector::<f64, M::D>::from_column_slice_generic(m.dim_d(), U1, pd);
             let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), U1, pi);
-            let compliance = graspc_runtime::tangent(m, &phi_d, &phi_i)
+            let chart = match p.chart.len() {
+                0 => Chart::NONE,
+                _ => {
+                    let c = &p.chart;
+                    Chart::from_rotation([[c[0], c[1], c[2]], [c[3], c[4], c[5]], [c[6], c[7], c[8]]])
+                        .expect("the points' charts are rotations")
+                }
+            };
+            assert_eq!(chart.as_slice(), &p.chart[..], "the chart is already orthonormal");
+            let compliance = graspc_runtime::tangent(m, &chart, &phi_d, &phi_i)
                 .map(|t| {
                     let c = graspc_runtime::compliance(m, &t);
                     let v = (0..n_u * n_u).map(|k| c[(k / n_u, k % n_u)]).collect();
@@ -335,13 +352,15 @@ where
 }
 
 /// Calls a generated block function (nested row-major array) and flattens its output.
-fn run_block<const N: usize, const R: usize, const C: usize>(
-    f: fn(&[f64; N], &mut [[f64; C]; R]),
+fn run_block<const N: usize, const K: usize, const R: usize, const C: usize>(
+    f: fn(&[f64; N], &[f64; K], &mut [[f64; C]; R]),
     phi: &[f64],
+    chart: &[f64],
 ) -> (usize, usize, Vec<f64>) {
     let phi: &[f64; N] = phi.try_into().expect("φ has N_PHI entries");
+    let chart: &[f64; K] = chart.try_into().expect("N_CHART chart parameters");
     let mut out = [[f64::NAN; C]; R];
-    f(phi, &mut out);
+    f(phi, chart, &mut out);
     (R, C, out.iter().flatten().copied().collect())
 }
 
@@ -351,19 +370,19 @@ fn run_block<const N: usize, const R: usize, const C: usize>(
 /// only, and the test says so). Add new models to the list.
 macro_rules! compiled_blocks {
     ($($m:ident),* $(,)?) => {
-        fn compiled_blocks(name: &str, phi: &[f64]) -> Option<Vec<(&'static str, usize, usize, Vec<f64>)>> {
+        fn compiled_blocks(name: &str, phi: &[f64], chart: &[f64]) -> Option<Vec<(&'static str, usize, usize, Vec<f64>)>> {
             match name {
                 $(stringify!($m) => {
                     use graspc::compiled::$m as g;
                     let b = |n: &'static str, (r, c, v): (usize, usize, Vec<f64>)| (n, r, c, v);
                     Some(vec![
-                        b("grasp_matrix", run_block(g::block_grasp_matrix, phi)),
-                        b("hand_jacobian", run_block(g::block_hand_jacobian, phi)),
-                        b("u_g", run_block(g::block_u_g, phi)),
-                        b("q_g", run_block(g::block_q_g, phi)),
-                        b("u_j", run_block(g::block_u_j, phi)),
-                        b("q_j", run_block(g::block_q_j, phi)),
-                        b("d_kq", run_block(g::block_d_kq, phi)),
+                        b("grasp_matrix", run_block(g::block_grasp_matrix, phi, chart)),
+                        b("hand_jacobian", run_block(g::block_hand_jacobian, phi, chart)),
+                        b("u_g", run_block(g::block_u_g, phi, chart)),
+                        b("q_g", run_block(g::block_q_g, phi, chart)),
+                        b("u_j", run_block(g::block_u_j, phi, chart)),
+                        b("q_j", run_block(g::block_q_j, phi, chart)),
+                        b("d_kq", run_block(g::block_d_kq, phi, chart)),
                     ])
                 })*
                 _ => None,
@@ -603,6 +622,7 @@ fn check_model(py: &Path, name: &str) -> Tally {
             "kind": p.kind,
             "phi_d": &p.phi[..n_d],
             "phi_i": &p.phi[n_d..],
+            "chart": &p.chart,
         })).collect::<Vec<_>>(),
     });
     std::fs::write(&pts_file, serde_json::to_string(&json).expect("serialises"))
@@ -765,7 +785,7 @@ fn check_model(py: &Path, name: &str) -> Tally {
         }
 
         // named blocks: CasADi's vs the compiled functions and vs the interpreter
-        let compiled = compiled_blocks(name, &p.phi);
+        let compiled = compiled_blocks(name, &p.phi, &p.chart);
         let blocks = &res["blocks"];
         let mut work = Vec::new();
         for (bi, (gname, cname)) in BLOCKS.iter().enumerate() {
@@ -841,7 +861,7 @@ fn check_model(py: &Path, name: &str) -> Tally {
                 );
             }
             let mut v = vec![f64::NAN; rows * cols];
-            interp.block(bi, &p.phi, &mut work, &mut v);
+            interp.block(bi, &vars(&p.phi, &p.chart), &mut work, &mut v);
             compare_matrix(
                 &mut t,
                 k,
@@ -913,7 +933,7 @@ fn check_model(py: &Path, name: &str) -> Tally {
         } else {
             format!(", singular on both sides at {}: {:?}", no_cg.len(), no_cg)
         },
-        if compiled_blocks(name, &points[0].phi).is_none() {
+        if compiled_blocks(name, &points[0].phi, &points[0].chart).is_none() {
             "; NOTE: no compiled block functions listed for this model (compiled_blocks!), blocks checked via the interpreter only"
         } else {
             ""

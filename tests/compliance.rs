@@ -5,7 +5,7 @@
 mod common;
 
 use common::Rng;
-use graspc::runtime::{GraspModel, InnerOptions, solve_equilibrium};
+use graspc::runtime::{Chart, GraspModel, InnerOptions, solve_equilibrium};
 use nalgebra::{DMatrix, OVector};
 
 fn solved<
@@ -14,22 +14,26 @@ fn solved<
     const NI: usize,
 >(
     m: &M,
+    chart: &Chart,
     start: &OVector<f64, M::D>,
     phi_i: &OVector<f64, M::I>,
-) -> OVector<f64, M::D> {
+) -> (Chart, OVector<f64, M::D>) {
     let mut d = *start;
-    let rep = solve_equilibrium(m, &mut d, phi_i, &InnerOptions::default()).expect("solve");
+    let mut c = *chart;
+    let rep = solve_equilibrium(m, &mut c, &mut d, phi_i, &InnerOptions::default()).expect("solve");
     assert!(rep.converged, "equilibrium did not converge: {rep:?}");
-    d
+    (c, d)
 }
 
-/// C_g by central differences of re-solved equilibria, column j = (u(w + h e_j) − u(w − h e_j)) / 2h.
+/// C_g by central differences of re-solved equilibria, column j = (u(w + h e_j) − u(w − h e_j)) / 2h,
+/// rotations measured as rotation vectors about {A}'s axes (the solver re-centres its chart).
 fn fd_compliance<
     M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>>,
     const ND: usize,
     const NI: usize,
 >(
     m: &M,
+    chart: &Chart,
     phi_d: &OVector<f64, M::D>,
     phi_i: &OVector<f64, M::I>,
 ) -> DMatrix<f64> {
@@ -42,11 +46,12 @@ fn fd_compliance<
         let h = 1e-4 * m.residual_scale()[j];
         let mut p = *phi_i;
         p[j] += h;
-        let up = solved(m, phi_d, &p);
+        let (cp, up) = solved(m, chart, phi_d, &p);
         p[j] -= 2.0 * h;
-        let um = solved(m, phi_d, &p);
+        let (cm, um) = solved(m, chart, phi_d, &p);
+        let du = common::pose_difference(&up.as_slice()[..n], &cp, &um.as_slice()[..n], &cm);
         for i in 0..n {
-            c[(i, j)] = (up[i] - um[i]) / (2.0 * h);
+            c[(i, j)] = du[i] / (2.0 * h);
         }
     }
     c
@@ -68,16 +73,17 @@ fn check_against_fd<
     let mut phi_i = OVector::<f64, M::I>::zeros();
     let [_, k0, s0] = d.i_offsets();
     phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
+    let mut chart = Chart::initial(m);
     // continuation towards the preload
     for step in 1..=4 {
         for (k, s) in sigma.iter().enumerate() {
             phi_i[s0 + k] = s * f64::from(step) / 4.0;
         }
-        phi_d = solved(m, &phi_d, &phi_i);
+        (chart, phi_d) = solved(m, &chart, &phi_d, &phi_i);
     }
-    let t = graspc::runtime::tangent(m, &phi_d, &phi_i).expect("tangent");
+    let t = graspc::runtime::tangent(m, &chart, &phi_d, &phi_i).expect("tangent");
     let c = graspc::runtime::compliance(m, &t);
-    let fd = fd_compliance(m, &phi_d, &phi_i);
+    let fd = fd_compliance(m, &chart, &phi_d, &phi_i);
     let scale = c.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
     for i in 0..d.n_u {
         for j in 0..d.n_u {
@@ -133,12 +139,13 @@ fn check_symmetry<
         for i in 0..d.n_u {
             phi_i[w0 + i] = rng.sym(0.5) * m.residual_scale()[i];
         }
-        let rep =
-            solve_equilibrium(m, &mut phi_d, &phi_i, &InnerOptions::default()).expect("solve");
+        let mut chart = Chart::initial(m);
+        let rep = solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &InnerOptions::default())
+            .expect("solve");
         if !rep.converged {
             continue;
         }
-        let t = graspc::runtime::tangent(m, &phi_d, &phi_i).expect("tangent");
+        let t = graspc::runtime::tangent(m, &chart, &phi_d, &phi_i).expect("tangent");
         let c = graspc::runtime::compliance(m, &t);
         let scale = c.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
         let asym = (c - c.transpose())

@@ -2,8 +2,10 @@
 //! unloaded equilibrium, the round trip δk_q = +100, δσ = +0.6 is recovered by the
 //! regulation, and C_g agrees with finite differences of re-solved equilibria.
 
+mod common;
+
 use graspc::compiled::DlrHitIi;
-use graspc::runtime::{GraspModel, InnerOptions, solve_equilibrium};
+use graspc::runtime::{Chart, GraspModel, InnerOptions, solve_equilibrium};
 use nalgebra::SVector;
 
 type Pd = SVector<f64, { graspc::compiled::dlr_hit_ii::N_D }>;
@@ -24,11 +26,13 @@ fn start_is_an_unloaded_equilibrium() {
     let [_, k0, s0] = d.i_offsets();
     pi.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
     let mut r = vec![0.0; d.n_d()];
-    m.residual(pd.as_slice(), pi.as_slice(), &mut r);
+    let mut chart = Chart::initial(&m);
+    m.residual(chart.as_slice(), pd.as_slice(), pi.as_slice(), &mut r);
     for (i, (x, s)) in r.iter().zip(m.residual_scale()).enumerate() {
         assert!((x / s).abs() <= 1e-9, "row {i}: E = {x}");
     }
-    let rep = solve_equilibrium(&m, &mut pd, &pi, &InnerOptions::default()).expect("solve");
+    let rep =
+        solve_equilibrium(&m, &mut chart, &mut pd, &pi, &InnerOptions::default()).expect("solve");
     assert!(rep.converged);
     let [_, f0, t0, ..] = d.d_offsets();
     assert!(
@@ -77,15 +81,16 @@ fn check_fd(sigma: f64, dkq: f64) {
     for k in 0..d.n_q {
         pi[k0 + k] = m.kq0()[k] + dkq;
     }
+    let mut chart = Chart::initial(&m);
     for step in 1..=6 {
         pi[s0] = sigma * f64::from(step) / 6.0;
         assert!(
-            solve_equilibrium(&m, &mut pd, &pi, &InnerOptions::default())
+            solve_equilibrium(&m, &mut chart, &mut pd, &pi, &InnerOptions::default())
                 .expect("solve")
                 .converged
         );
     }
-    let t = graspc::runtime::tangent(&m, &pd, &pi).expect("tangent");
+    let t = graspc::runtime::tangent(&m, &chart, &pd, &pi).expect("tangent");
     let c = graspc::runtime::compliance(&m, &t);
     let scale = c.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
     for j in 0..d.n_u {
@@ -95,18 +100,21 @@ fn check_fd(sigma: f64, dkq: f64) {
         p[j] += h;
         q[j] -= h;
         let (mut up, mut um) = (pd, pd);
+        let (mut cp, mut cm) = (chart, chart);
         assert!(
-            solve_equilibrium(&m, &mut up, &p, &InnerOptions::default())
+            solve_equilibrium(&m, &mut cp, &mut up, &p, &InnerOptions::default())
                 .expect("solve")
                 .converged
         );
         assert!(
-            solve_equilibrium(&m, &mut um, &q, &InnerOptions::default())
+            solve_equilibrium(&m, &mut cm, &mut um, &q, &InnerOptions::default())
                 .expect("solve")
                 .converged
         );
+        // rotations as rotation vectors about {A}'s axes (the solver re-centres its chart)
+        let du = common::pose_difference(&up.as_slice()[..6], &cp, &um.as_slice()[..6], &cm);
         for i in 0..d.n_u {
-            let fd = (up[i] - um[i]) / (2.0 * h);
+            let fd = du[i] / (2.0 * h);
             let e = (c[(i, j)] - fd).abs() / c[(i, j)].abs().max(1e-3 * scale);
             assert!(
                 e <= 1e-4,

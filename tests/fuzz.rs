@@ -152,7 +152,7 @@ fn model_loader_never_panics_on_mutated_files() {
                         // a model that loads must evaluate to finite numbers at its start
                         let sys = graspc::codegen::GraspSystem::build(m);
                         let it = graspc::codegen::Interpreted::new(sys);
-                        let phi = it.system.initial_phi();
+                        let phi = it.system.initial_vars();
                         let mut out = vec![0.0; it.system.sizes.n_d()];
                         it.residual(&phi, &mut Vec::new(), &mut out);
                         assert!(all_finite(&out), "non-finite residual at the start");

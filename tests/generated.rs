@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{Rng, model_dir, random_phi};
+use common::{Rng, model_dir, random_chart, random_phi, vars};
 use graspc::codegen::GraspSystem;
 
 #[test]
@@ -67,6 +67,10 @@ macro_rules! model_tests {
                 v.try_into().expect("φ has N_PHI entries")
             }
 
+            fn chart(v: &[f64]) -> [f64; g::N_CHART] {
+                v.try_into().expect("N_CHART chart parameters")
+            }
+
             #[test]
             fn sizes_agree_with_the_model() {
                 let s = system();
@@ -81,13 +85,14 @@ macro_rules! model_tests {
                 let mut rng = Rng::new(1);
                 for trial in 0..10 {
                     let mut phi = s.initial_phi();
+                    let ch = chart(&s.chart0);
                     if trial > 0 {
                         for k in 0..s.sizes.n_q {
                             phi[s.sizes.kq(k)] = rng.range(s.model.kq_min[k], s.model.kq_max[k]);
                         }
                     }
                     let mut r = [0.0; g::N_D];
-                    g::residual(&arr(&phi), &mut r);
+                    g::residual(&arr(&phi), &ch, &mut r);
                     for (i, v) in r.iter().enumerate() {
                         // rounding of the frame constants only: 1e-12 of the row scale
                         assert!(v.abs() <= 1e-12 * g::RESIDUAL_SCALE[i], "row {i}: E = {v}");
@@ -103,10 +108,11 @@ macro_rules! model_tests {
                 let mut work = Vec::new();
                 for _ in 0..60 {
                     let phi = random_phi(&s, &mut rng);
+                    let ch = chart(&random_chart(&s, &mut rng));
                     let mut a = [0.0; g::N_D];
-                    g::residual(&arr(&phi), &mut a);
+                    g::residual(&arr(&phi), &ch, &mut a);
                     let mut b = vec![0.0; g::N_D];
-                    it.residual(&phi, &mut work, &mut b);
+                    it.residual(&vars(&phi, &ch), &mut work, &mut b);
                     for i in 0..g::N_D {
                         assert!(
                             rel(a[i], b[i], 1.0) <= 1e-12,
@@ -116,9 +122,9 @@ macro_rules! model_tests {
                         );
                     }
                     let mut a = [0.0; g::PHI_D_STAR_NNZ];
-                    g::phi_d_star(&arr(&phi), &mut a);
+                    g::phi_d_star(&arr(&phi), &ch, &mut a);
                     let mut b = vec![0.0; g::PHI_D_STAR_NNZ];
-                    it.phi_d_star_nz(&phi, &mut work, &mut b);
+                    it.phi_d_star_nz(&vars(&phi, &ch), &mut work, &mut b);
                     for k in 0..a.len() {
                         assert!(
                             rel(a[k], b[k], 1.0) <= 1e-12,
@@ -128,9 +134,9 @@ macro_rules! model_tests {
                         );
                     }
                     let mut a = [0.0; g::PHI_I_STAR_NNZ];
-                    g::phi_i_star(&arr(&phi), &mut a);
+                    g::phi_i_star(&arr(&phi), &ch, &mut a);
                     let mut b = vec![0.0; g::PHI_I_STAR_NNZ];
-                    it.phi_i_star_nz(&phi, &mut work, &mut b);
+                    it.phi_i_star_nz(&vars(&phi, &ch), &mut work, &mut b);
                     for k in 0..a.len() {
                         assert!(
                             rel(a[k], b[k], 1.0) <= 1e-12,
@@ -143,15 +149,15 @@ macro_rules! model_tests {
             }
 
             /// Dense Φ* (n_d × n_phi, row-major) from the generated non-zeros.
-            fn dense_phi_star(phi: &[f64]) -> Vec<Vec<f64>> {
+            fn dense_phi_star(phi: &[f64], ch: &[f64; g::N_CHART]) -> Vec<Vec<f64>> {
                 let mut m = vec![vec![0.0; g::N_PHI]; g::N_D];
                 let mut nz = [0.0; g::PHI_D_STAR_NNZ];
-                g::phi_d_star(&arr(phi), &mut nz);
+                g::phi_d_star(&arr(phi), &ch, &mut nz);
                 for k in 0..nz.len() {
                     m[g::PHI_D_STAR_ROWS[k] as usize][g::PHI_D_STAR_COLS[k] as usize] = nz[k];
                 }
                 let mut nz = [0.0; g::PHI_I_STAR_NNZ];
-                g::phi_i_star(&arr(phi), &mut nz);
+                g::phi_i_star(&arr(phi), &ch, &mut nz);
                 for k in 0..nz.len() {
                     m[g::PHI_I_STAR_ROWS[k] as usize][g::N_D + g::PHI_I_STAR_COLS[k] as usize] =
                         nz[k];
@@ -165,15 +171,16 @@ macro_rules! model_tests {
                 let mut rng = Rng::new(3);
                 for _ in 0..60 {
                     let phi = random_phi(&s, &mut rng);
-                    let exact = dense_phi_star(&phi);
+                    let ch = chart(&random_chart(&s, &mut rng));
+                    let exact = dense_phi_star(&phi, &ch);
                     for j in 0..g::N_PHI {
                         let h = 1e-6 * phi[j].abs().max(1.0);
                         let (mut p, mut m) = (phi.clone(), phi.clone());
                         p[j] += h;
                         m[j] -= h;
                         let (mut rp, mut rm) = ([0.0; g::N_D], [0.0; g::N_D]);
-                        g::residual(&arr(&p), &mut rp);
-                        g::residual(&arr(&m), &mut rm);
+                        g::residual(&arr(&p), &ch, &mut rp);
+                        g::residual(&arr(&m), &ch, &mut rm);
                         for i in 0..g::N_D {
                             let fd = (rp[i] - rm[i]) / (2.0 * h);
                             // rounding in the difference scales with the row's largest
@@ -201,25 +208,26 @@ macro_rules! model_tests {
                 let r_kq = sz.n_u + sz.n_q + sz.n_c; // rows τ − K_q (S σ − q)
                 for _ in 0..20 {
                     let phi = random_phi(&s, &mut rng);
-                    let d = dense_phi_star(&phi);
+                    let ch = chart(&random_chart(&s, &mut rng));
+                    let d = dense_phi_star(&phi, &ch);
                     let p = arr(&phi);
                     let close = |a: f64, b: f64, what: &str| {
                         assert!(rel(a, b, 1.0) <= 1e-12, "{what}: block {a} vs Φ* {b}");
                     };
                     let mut gm = [[0.0; g::N_C]; g::N_U];
-                    g::block_grasp_matrix(&p, &mut gm);
+                    g::block_grasp_matrix(&p, &ch, &mut gm);
                     let mut jm = [[0.0; g::N_Q]; g::N_C];
-                    g::block_hand_jacobian(&p, &mut jm);
+                    g::block_hand_jacobian(&p, &ch, &mut jm);
                     let mut ug = [[0.0; g::N_U]; g::N_U];
-                    g::block_u_g(&p, &mut ug);
+                    g::block_u_g(&p, &ch, &mut ug);
                     let mut qg = [[0.0; g::N_Q]; g::N_U];
-                    g::block_q_g(&p, &mut qg);
+                    g::block_q_g(&p, &ch, &mut qg);
                     let mut uj = [[0.0; g::N_U]; g::N_Q];
-                    g::block_u_j(&p, &mut uj);
+                    g::block_u_j(&p, &ch, &mut uj);
                     let mut qj = [[0.0; g::N_Q]; g::N_Q];
-                    g::block_q_j(&p, &mut qj);
+                    g::block_q_j(&p, &ch, &mut qj);
                     let mut dk = [[0.0; g::N_Q]; g::N_Q];
-                    g::block_d_kq(&p, &mut dk);
+                    g::block_d_kq(&p, &ch, &mut dk);
                     for i in 0..g::N_U {
                         for j in 0..g::N_C {
                             close(gm[i][j], d[r_wg + i][sz.f(j)], "G = ∂E_1/∂f");

@@ -50,9 +50,11 @@ fn check<
     phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
     phi_i[s0] = sigma0;
     let opts = graspc::runtime::InnerOptions::default();
+    let mut chart = graspc::runtime::Chart::initial(m);
     let before = allocations();
-    let rep = graspc::runtime::solve_equilibrium(m, &mut phi_d, &phi_i, &opts).expect("solve");
-    let t = graspc::runtime::tangent(m, &phi_d, &phi_i).expect("tangent");
+    let rep = graspc::runtime::solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &opts)
+        .expect("solve");
+    let t = graspc::runtime::tangent(m, &chart, &phi_d, &phi_i).expect("tangent");
     let c = graspc::runtime::compliance(m, &t);
     let after = allocations();
     assert!(rep.converged);

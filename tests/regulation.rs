@@ -86,7 +86,7 @@ fn a_run_that_cannot_converge_says_so() {
     assert!(rep.compliance_residual > 1e-6);
     // the best state found is still reported, and it is an equilibrium
     let mut r = vec![0.0; Rrr2d.dims().n_d()];
-    Rrr2d.residual(rep.phi_d.as_slice(), rep.phi_i.as_slice(), &mut r);
+    Rrr2d.residual(&[], rep.phi_d.as_slice(), rep.phi_i.as_slice(), &mut r);
     assert!(
         r.iter().all(|x| x.abs() < 1e-8),
         "best state is not an equilibrium: {r:?}"
@@ -107,7 +107,9 @@ fn inner_solve_that_cannot_converge_says_so() {
         max_iter: 1,
         ..Default::default()
     };
-    let rep = graspc::runtime::solve_equilibrium(&m, &mut phi_d, &phi_i, &opts).expect("runs");
+    let mut chart = graspc::runtime::Chart::NONE;
+    let rep = graspc::runtime::solve_equilibrium(&m, &mut chart, &mut phi_d, &phi_i, &opts)
+        .expect("runs");
     assert!(!rep.converged);
     assert_eq!(rep.stop, graspc::runtime::InnerStop::IterationLimit);
 }

@@ -603,6 +603,14 @@ impl GraspSystem {
         }
     }
 
+    /// The interpreter's input at the initial state: [`GraspSystem::initial_phi`]
+    /// followed by the start chart [`GraspSystem::chart0`].
+    pub fn initial_vars(&self) -> Vec<f64> {
+        let mut v = self.initial_phi();
+        v.extend_from_slice(&self.chart0);
+        v
+    }
+
     /// Number of chart parameters (9 spatial, 0 planar): the graph's inputs after φ.
     pub fn chart_len(&self) -> usize {
         self.chart0.len()

@@ -73,3 +73,83 @@ pub fn random_phi(sys: &graspc::codegen::GraspSystem, rng: &mut Rng) -> Vec<f64>
     }
     phi
 }
+
+/// A uniformly random rotation (rows, row-major 9 values): a unit quaternion drawn by
+/// rejection from the unit ball of R⁴.
+pub fn random_rotation(rng: &mut Rng) -> Vec<f64> {
+    let q = loop {
+        let q = [rng.sym(1.0), rng.sym(1.0), rng.sym(1.0), rng.sym(1.0)];
+        let n2: f64 = q.iter().map(|x| x * x).sum();
+        if n2 > 1e-2 && n2 <= 1.0 {
+            let n = n2.sqrt();
+            break q.map(|x| x / n);
+        }
+    };
+    let [w, x, y, z] = q;
+    vec![
+        1.0 - 2.0 * (y * y + z * z),
+        2.0 * (x * y - w * z),
+        2.0 * (x * z + w * y),
+        2.0 * (x * y + w * z),
+        1.0 - 2.0 * (x * x + z * z),
+        2.0 * (y * z - w * x),
+        2.0 * (x * z - w * y),
+        2.0 * (y * z + w * x),
+        1.0 - 2.0 * (x * x + y * y),
+    ]
+}
+
+/// The rotation vector (about the axes of {A}) of R_p R_mᵀ: the log map, exact for any
+/// angle below π.
+pub fn rotation_vector(rp: &[[f64; 3]; 3], rm: &[[f64; 3]; 3]) -> [f64; 3] {
+    let mut m = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            m[i][j] = (0..3).map(|k| rp[i][k] * rm[j][k]).sum();
+        }
+    }
+    let v = [
+        0.5 * (m[2][1] - m[1][2]),
+        0.5 * (m[0][2] - m[2][0]),
+        0.5 * (m[1][0] - m[0][1]),
+    ];
+    let s = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let c = 0.5 * (m[0][0] + m[1][1] + m[2][2] - 1.0);
+    let th = s.atan2(c);
+    let k = if s > 1e-300 { th / s } else { 1.0 };
+    v.map(|x| k * x)
+}
+
+/// u_p − u_m as a pose difference: translations (and a planar angle) subtracted; with a
+/// rotation chart, the rotational part is the rotation vector of R_p R_mᵀ about {A}'s
+/// axes, R = R(ω) R_ref of each state.
+pub fn pose_difference(
+    up: &[f64],
+    cp: &graspc::runtime::Chart,
+    um: &[f64],
+    cm: &graspc::runtime::Chart,
+) -> Vec<f64> {
+    let mut d: Vec<f64> = up.iter().zip(um).map(|(a, b)| a - b).collect();
+    if let (Some(rp), Some(rm)) = (
+        cp.orientation([up[3], up[4], up[5]]),
+        cm.orientation([um[3], um[4], um[5]]),
+    ) {
+        d[3..6].copy_from_slice(&rotation_vector(&rp, &rm));
+    }
+    d
+}
+
+/// Chart parameters for a random state of `sys`: a random rotation for spatial models,
+/// nothing for planar ones.
+pub fn random_chart(sys: &graspc::codegen::GraspSystem, rng: &mut Rng) -> Vec<f64> {
+    if sys.chart_len() == 0 {
+        Vec::new()
+    } else {
+        random_rotation(rng)
+    }
+}
+
+/// The interpreter's input: φ followed by the chart parameters.
+pub fn vars(phi: &[f64], chart: &[f64]) -> Vec<f64> {
+    phi.iter().chain(chart).copied().collect()
+}
