@@ -382,7 +382,43 @@ where
     }
     // dΦ_i/dp_k = Φ_d*⁻¹ M; dC_g/dp_k = −(dΦ_i/dp_k)[u rows, w cols].
     f.solve_columns(m, rhs.as_mut_slice());
-    Ok(OMatrix::from_fn_generic(u, u, |r, c| -rhs[(r, c)]))
+    let mut dc = OMatrix::from_fn_generic(u, u, |r, c| -rhs[(r, c)]);
+    if m.chart_len() > 0 && n_u >= 6 {
+        // The chart is re-centred at every answer, so the C_g that is reported along the
+        // manifold is J C Jᵀ, with J = diag(I, J_l(ω)) the chart's Jacobian (spatial
+        // rotation per δω) at the state's ω in this chart: J = I at ω = 0 and
+        // dJ/dp_k = diag(0, ½[v]×), v = dω/dp_k (the chart equals exp([ω]×) to second
+        // order, so its Jacobian is I + ½[ω]× + O(‖ω‖²)). Hence
+        // d(J C Jᵀ)/dp_k = dC/dp_k + K C + C Kᵀ with K = diag(0, ½[v]×).
+        let v = [
+            -t.phi_i[(3, k)],
+            -t.phi_i[(4, k)],
+            -t.phi_i[(5, k)],
+        ];
+        let kx = [
+            [0.0, -0.5 * v[2], 0.5 * v[1]],
+            [0.5 * v[2], 0.0, -0.5 * v[0]],
+            [-0.5 * v[1], 0.5 * v[0], 0.0],
+        ];
+        let kk = |r: usize, c: usize| -> f64 {
+            if (3..6).contains(&r) && (3..6).contains(&c) {
+                kx[r - 3][c - 3]
+            } else {
+                0.0
+            }
+        };
+        let cg = |r: usize, c: usize| -t.phi_i[(r, c)];
+        for r in 0..n_u {
+            for c in 0..n_u {
+                let mut x = 0.0;
+                for j in 3..6 {
+                    x += kk(r, j) * cg(j, c) + cg(r, j) * kk(c, j);
+                }
+                dc[(r, c)] += x;
+            }
+        }
+    }
+    Ok(dc)
 }
 
 /// dC_g/dφ_i\[k\]: the derivative of the grasp compliance along the equilibrium manifold
@@ -394,6 +430,10 @@ where
 /// No re-solve is needed. `t` must be the tangent at (φ_d, φ_i). `stencil` chooses
 /// central differences (points φ ± h t) or one-sided second-order ones (φ, φ ± h t,
 /// φ ± 2h t), e.g. to stay inside the stiffness bounds.
+///
+/// For a model with a rotation chart the derivative is that of the chart-free C_g
+/// (rotations about {A}'s axes at every state, as reported after the chart is
+/// re-centred), not of the compliance in the fixed chart of `chart`.
 pub fn compliance_derivative<M: GraspModel>(
     m: &M,
     chart: &Chart,

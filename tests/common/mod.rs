@@ -130,6 +130,9 @@ pub fn pose_difference(
     cm: &graspc::runtime::Chart,
 ) -> Vec<f64> {
     let mut d: Vec<f64> = up.iter().zip(um).map(|(a, b)| a - b).collect();
+    if up.len() < 6 {
+        return d;
+    }
     if let (Some(rp), Some(rm)) = (
         cp.orientation([up[3], up[4], up[5]]),
         cm.orientation([um[3], um[4], um[5]]),
