@@ -102,10 +102,13 @@ impl api::Job for HessianJob {
     {
         let out = api::compliance(m, ev, &self.0).expect("the equilibrium solves");
         let d = m.dims();
-        let (pd, pi) = out.state.to_phi(&d).unwrap();
+        let (pd, pi, chart) = out
+            .state
+            .to_phi(&d, &graspc::runtime::Chart::initial(m))
+            .unwrap();
         let pd = OVector::<f64, M::D>::from_column_slice_generic(m.dim_d(), nalgebra::U1, &pd);
         let pi = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &pi);
-        let st = graspc::runtime::stability(m, &pd, &pi).unwrap();
+        let st = graspc::runtime::stability(m, &chart, &pd, &pi).unwrap();
         // H⁻¹ = D (D H D)⁻¹ D; its u block
         let n_u = d.n_u;
         let inv = st
@@ -171,13 +174,13 @@ fn compliance_is_the_inverse_hessian_block_on_every_shipped_model() {
     }
 }
 
-/// pinch3d pressed down with 100 N: the equilibrium exists but is not stable. Oracle
+/// pinch3d pressed down with 30 N: the equilibrium exists but is not stable. Oracle
 /// independent of the Hessian: C_g there has a negative eigenvalue, and a positive
 /// definite C_g is necessary for a strict energy minimum (C_g⁻¹ = H_uu − H_uq H_qq⁻¹ H_qu
 /// is a Schur complement of H).
 #[test]
 fn an_unstable_equilibrium_is_flagged_and_strict_exits_5() {
-    let args = ["compliance", "pinch3d", "--w", "0,0,-100,0,0,0", "--json"];
+    let args = ["compliance", "pinch3d", "--w", "0,0,-30,0,0,0", "--json"];
     let o = graspc(&args);
     assert_eq!(
         o.status.code(),

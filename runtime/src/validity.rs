@@ -199,6 +199,7 @@ mod stability_impl {
     use nalgebra::allocator::Allocator;
     use nalgebra::{DMatrix, DefaultAllocator, OMatrix, OVector};
 
+    use crate::chart::Chart;
     use crate::errors::RuntimeError;
     use crate::eval::{check_model, check_point, jacobians};
     use crate::model::GraspModel;
@@ -237,6 +238,7 @@ mod stability_impl {
     /// conversely: a negative joint stiffness can hide inside H_qq.
     pub fn stability<M: GraspModel>(
         m: &M,
+        chart: &Chart,
         phi_d: &OVector<f64, M::D>,
         phi_i: &OVector<f64, M::I>,
     ) -> Result<Stability, RuntimeError>
@@ -245,11 +247,18 @@ mod stability_impl {
             Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
     {
         let dims = check_model(m)?;
-        check_point(&dims, phi_d, phi_i)?;
+        check_point(m, &dims, chart, phi_d, phi_i)?;
         let (d, i) = (m.dim_d(), m.dim_i());
         let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
         let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
-        jacobians(m, phi_d.as_slice(), phi_i.as_slice(), &mut jd, &mut ji)?;
+        jacobians(
+            m,
+            chart,
+            phi_d.as_slice(),
+            phi_i.as_slice(),
+            &mut jd,
+            &mut ji,
+        )?;
         let [u, _f, _t, q, _e] = dims.d_offsets();
         let (n_u, n_q, n_d) = (dims.n_u, dims.n_q, dims.n_d());
         let x: Vec<usize> = (u..u + n_u).chain(q..q + n_q).collect();
