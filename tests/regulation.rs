@@ -8,17 +8,18 @@ use graspc::runtime::regulate::{OuterStop, RegulateOptions, Vary};
 use nalgebra::DMatrix;
 
 #[test]
-fn every_paper_row_is_within_tolerance() {
+fn every_paper_row_is_within_its_derived_tolerance() {
+    use graspc::paper::{DiffKind, PRINT, Status};
     let r = graspc::paper::run().expect("paper experiments run");
-    assert!(r.rows.len() >= 70, "paper table has {} rows", r.rows.len());
+    assert!(r.rows.len() >= 90, "paper table has {} rows", r.rows.len());
     let failed: Vec<String> = r
         .rows
         .iter()
-        .filter(|x| !x.pass)
+        .filter(|x| x.status == Status::Fail)
         .map(|x| {
             format!(
-                "{} {}: paper {:?}, graspc {} ({})",
-                x.experiment, x.quantity, x.paper, x.graspc, x.tolerance
+                "{} {}: paper {:?}, graspc {:?}, tolerance {:?} ({})",
+                x.experiment, x.quantity, x.paper, x.graspc, x.tolerance, x.tolerance_source
             )
         })
         .collect();
@@ -28,6 +29,36 @@ fn every_paper_row_is_within_tolerance() {
         failed.join("\n")
     );
     assert!(r.pass);
+    for x in &r.rows {
+        // a row comparing with a printed figure allows at least the printing unit, and
+        // its difference is absolute (never divided by a printed 0)
+        if x.paper.is_some() {
+            assert_eq!(x.difference_kind, DiffKind::Absolute, "{}", x.quantity);
+            assert!(x.tolerance.expect("derived") >= PRINT);
+        }
+        if x.paper == Some(0.0) {
+            assert!(x.relative_difference.is_none());
+            assert!(x.difference.expect("a number") < 1.0);
+        }
+        assert!(!x.tolerance_source.is_empty());
+    }
+    // the one documented discrepancy: σ alone reaches (45) in this model, the paper's
+    // (48) stops 0.06 short in C22 (printed 3.70 against 3.64, ±0.02)
+    let differ: Vec<(&str, &str)> = r
+        .rows
+        .iter()
+        .filter(|x| x.status == Status::ExpectedToDiffer)
+        .map(|x| (x.experiment.as_str(), x.quantity.as_str()))
+        .collect();
+    assert_eq!(differ, vec![("(48) − (45): what σ alone misses", "C22")]);
+    // VI-B: the σ-only descent from the paper's σ (49) ends at graspc's optimum
+    assert!(r.vi_b.same_optimum_distance < 1e-6);
+    assert!(r.vi_b.residual_at_paper_sigma > 10.0 * r.vi_b.residual);
+    // VI-C: (50) agrees with the nearest solution found (eq. (52) towards it) within
+    // the derived tolerances, and the multi-start finds a family, not one point
+    let n = r.vi_c_nearest_to_50.expect("solutions found");
+    assert!(r.vi_c_solutions[n].distance_to_50 <= 1.0);
+    assert!(r.vi_c_solutions.len() >= 3);
 }
 
 fn run(
