@@ -85,7 +85,8 @@ pub enum DiffKind {
     Value,
 }
 
-/// One row of the table.
+/// One row of the table (in JSON, a field that is `None` — no paper figure, or a value
+/// that is not a number, which the text table shows as NaN — is left out).
 #[derive(Debug, Clone, Serialize)]
 pub struct Row {
     /// Experiment (paper section / equation).
@@ -93,17 +94,22 @@ pub struct Row {
     /// Quantity.
     pub quantity: String,
     /// The paper's value (None where the row checks a bound, not a printed figure).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub paper: Option<f64>,
     /// graspc's value (None if it is not a number).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub graspc: Option<f64>,
     /// The difference (see `difference_kind`); None if not a number.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub difference: Option<f64>,
     /// What `difference` is.
     pub difference_kind: DiffKind,
     /// |graspc − paper| / |paper| where the paper's figure is not 0.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub relative_difference: Option<f64>,
     /// The allowed |difference| (or the bound on the value); None if it could not be
     /// derived (the row then fails).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub tolerance: Option<f64>,
     /// Whether the value must be at most (`true`) or, for `Value` rows, at least the bound.
     pub at_most: bool,
@@ -115,6 +121,7 @@ pub struct Row {
     pub pass: bool,
     /// Why the row is expected to differ (for `ExpectedToDiffer`, or a row that was
     /// expected to differ and agrees).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
 }
 
@@ -176,6 +183,7 @@ pub struct Report {
     /// VI-C: the distinct exact solutions found (multi-start and eq. (52) towards (50)).
     pub vi_c_solutions: Vec<Solution>,
     /// Index into `vi_c_solutions` of the one nearest to (50).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub vi_c_nearest_to_50: Option<usize>,
     /// Footnotes of the table.
     pub footnotes: Vec<String>,

@@ -50,8 +50,10 @@ fn compliance_json_has_the_documented_fields() {
     }
     let c = matrix(&v["compliance"]);
     assert_eq!(c.len(), 3);
-    // the paper's (43), C11 = 8.38 (truncated)
-    assert!((c[0][0] - 8.3833).abs() < 1e-3);
+    // exact value: the unloaded C11 = 503/60 (closed form derived in tests/compliance.rs;
+    // the paper's (43) prints it truncated, 8.38); JSON carries full precision, so the
+    // tolerance is rounding only (1e-12 relative, see the closed-form test for the bound)
+    assert!((c[0][0] - 503.0 / 60.0).abs() <= 1e-12 * 503.0 / 60.0);
     assert!(v["equilibrium_residual"].as_f64().expect("number") < 1e-9);
 }
 
@@ -218,8 +220,32 @@ fn regulate_reachable_unreachable_and_forced() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let v = json(&o);
     assert_eq!(v["converged"], true);
+    // the file is the paper's (46) target, C_g at k_q = 350, written at full precision:
+    // check it against the closed form [1007/140, 764049/140980, 1007/87500, 0, 1/7, 0]
+    // (tests/compliance.rs) so that this test's oracle is not graspc's own output
+    let file: Vec<Vec<f64>> = serde_json::from_str(
+        &std::fs::read_to_string(
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/examples/rrr2d-target-kq350.json"),
+        )
+        .expect("example target"),
+    )
+    .expect("nested rows");
+    let exact = [
+        [1007.0 / 140.0, 0.0, 1.0 / 7.0],
+        [0.0, 764049.0 / 140980.0, 0.0],
+        [1.0 / 7.0, 0.0, 1007.0 / 87500.0],
+    ];
+    for i in 0..3 {
+        for j in 0..3 {
+            assert!(
+                (file[i][j] - exact[i][j]).abs() <= 1e-14 * 7.2,
+                "({i}, {j})"
+            );
+        }
+    }
+    // k_q = 350 comes back, at the paper's printing unit 0.01
     for k in v["state"]["kq"].as_array().expect("kq") {
-        assert!((k.as_f64().expect("number") - 350.0).abs() < 1e-6);
+        assert!((k.as_f64().expect("number") - 350.0).abs() <= 0.01);
     }
     for f in [
         "target",
@@ -229,12 +255,13 @@ fn regulate_reachable_unreachable_and_forced() {
     ] {
         assert!(!v[f].is_null(), "{f}");
     }
-    // VI-A: the Fig. 3 compliance is out of reach of k_q alone
+    // VI-A, the paper's printed (45) as the target: out of reach of k_q alone (the
+    // paper: "the method converges to a minimum ... hitting the boundary limits")
     let o = graspc(&[
         "regulate",
         "rrr2d",
         "--target",
-        "56.23,3.66,0.029,0,1.08,0",
+        "56.15,3.64,0.03,0,1.07,0",
         "--vary",
         "kq",
         "--json",
@@ -249,25 +276,44 @@ fn regulate_reachable_unreachable_and_forced() {
             .starts_with("stationary")
     );
     assert!(stderr(&o).contains("not reachable"));
-    // a reachable target rounded to 6 digits is (slightly) out of reach: the closest
-    // reachable state is a stationary point, not a failure
+    // the paper's (46) target in exact form (closed form of tests/compliance.rs, k = 350:
+    // [1007/140, 764049/140980, 1007/87500, 0, 1/7, 0] at 17 digits) is reached and
+    // k_q = 350 comes back (the paper prints 350; its printing unit is 0.01)
     let o = graspc(&[
         "regulate",
         "rrr2d",
         "--target",
-        "7.192857142857143,5.419556,0.011509,0,0.142857,0",
+        "7.192857142857143,5.419555965385161,0.011508571428571429,0,0.14285714285714285,0",
+        "--vary",
+        "kq",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    for k in json(&o)["state"]["kq"].as_array().expect("kq") {
+        assert!((k.as_f64().expect("number") - 350.0).abs() <= 0.01);
+    }
+    // regression (graspc's own behaviour, not an oracle): the same target rounded to 6
+    // significant digits is slightly out of reach; the closest reachable state is a
+    // stationary point (exit 4), not a failure (exit 3)
+    let o = graspc(&[
+        "regulate",
+        "rrr2d",
+        "--target",
+        "7.19286,5.41956,0.0115086,0,0.142857,0",
         "--vary",
         "kq",
         "--json",
     ]);
     assert_eq!(o.status.code(), Some(4), "{}", stderr(&o));
     assert_eq!(json(&o)["stop_reason"], "stationary");
-    // the paper's W_c = I from the command line: VI-A stops on the bounds
+    // the paper's W_c = I from the command line: VI-A stops on the bounds of (47),
+    // k_q = [200, 200, 400, 200, 200, 400], with C_g = (47) = [12.55, 6.31, 0.01, 0,
+    // 0.25, 0] within the paper's printing unit 0.01 (truncated figures)
     let o = graspc(&[
         "regulate",
         "rrr2d",
         "--target",
-        "56.23,3.66,0.029,0,1.08,0",
+        "56.15,3.64,0.03,0,1.07,0",
         "--vary",
         "kq",
         "--weights",
@@ -279,6 +325,19 @@ fn regulate_reachable_unreachable_and_forced() {
     assert_eq!(v["stop_reason"], "stationary_on_bounds");
     let kq: Vec<f64> = serde_json::from_value(v["state"]["kq"].clone()).expect("kq");
     assert_eq!(kq, vec![200.0, 200.0, 400.0, 200.0, 200.0, 400.0]);
+    let c = matrix(&v["compliance"]);
+    for ((i, j), p) in [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)]
+        .iter()
+        .zip([12.55, 6.31, 0.01, 0.0, 0.25, 0.0])
+    {
+        assert!(
+            (c[*i][*j] - p).abs() <= 0.01,
+            "C{}{} = {}",
+            i + 1,
+            j + 1,
+            c[*i][*j]
+        );
+    }
     // a non-symmetric target needs --force
     let o = graspc(&[
         "regulate",
@@ -355,4 +414,38 @@ fn numerical_failures_are_named_with_status_3() {
         e.contains("did not converge") && e.contains("τ − Jᵀf"),
         "{e}"
     );
+}
+
+#[test]
+fn paper_json_has_absolute_differences_where_the_paper_prints_zero() {
+    let o = graspc(&["paper", "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["pass"], true);
+    let rows = v["planar"]["rows"].as_array().expect("rows");
+    for r in rows {
+        let kind = r["difference_kind"].as_str().expect("kind");
+        assert!(kind == "absolute" || kind == "value", "{kind}");
+        assert!(!r["tolerance_source"].as_str().expect("source").is_empty());
+        if r["paper"].as_f64() == Some(0.0) {
+            assert_eq!(kind, "absolute");
+            let d = r["difference"].as_f64().expect("a number, not NaN");
+            assert!(
+                d <= 1.0,
+                "{}: difference {d} where the paper prints 0",
+                r["quantity"]
+            );
+            assert!(r["relative_difference"].is_null());
+        }
+        let status = r["status"].as_str().expect("status");
+        assert!(["pass", "fail", "expected_to_differ"].contains(&status));
+    }
+    assert!(
+        v["planar"]["vi_c_solutions"]
+            .as_array()
+            .expect("solutions")
+            .len()
+            >= 2
+    );
+    assert!(v["planar"]["vi_b"]["verdict"].is_string());
 }

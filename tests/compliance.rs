@@ -161,3 +161,86 @@ fn compliance_is_symmetric_at_random_equilibria() {
     check_symmetry(&graspc::compiled::Rrr2d, 11);
     check_symmetry(&graspc::compiled::Pinch3d, 12);
 }
+
+/// The unloaded 2-RRR gripper in closed form (an oracle independent of graspc's code).
+///
+/// At the initial configuration no contact carries force, so C_g is the classical
+/// compliance C_g = (Σ_i G_i (C_c + J_i C_q J_iᵀ)⁻¹ G_iᵀ)⁻¹ (the geometric terms U_g, Q_j,
+/// U_j, Q_g of eq. (29) vanish without force). With L = 50 mm links, ball radius R = 25,
+/// bases at (∓25, 0), finger 1 going left, up, right to touch at (−25, 50):
+///
+/// - J_1 = [[−50, −50, 0], [0, 50, 50]] (columns ẑ × (p_tip − p_joint)), J_2 its mirror
+///   [[−50, −50, 0], [0, −50, −50]]; with C_q = I/k (every joint k_q = k),
+///   J_i C_q J_iᵀ = (L²/k) [[2, ∓1], [∓1, 2]].
+/// - C_i = C_c + J_i C_q J_iᵀ = [[a, ∓b], [∓b, a]], a = 1/k_c + 2L²/k, b = L²/k.
+/// - G_i = [[1, 0], [0, 1], [0, ∓R]] (the moment of a force at (∓R, 0) about the centre).
+/// - K_g = Σ G_i C_i⁻¹ G_iᵀ = (1/(a² − b²)) [[2a, 0, −2Rb], [0, 2a, 0], [−2Rb, 0, 2R²a]].
+/// - Inverting: C11 = a/2, C22 = (a² − b²)/(2a), C33 = a/(2R²), C13 = b/(2R),
+///   C12 = C23 = 0.
+///
+/// For k = 300, k_c = 10: a = 503/30, b = 25/3, so C11 = 503/60, C22 = 63503/10060,
+/// C33 = 503/37500, C13 = 1/6 (the paper's (43) prints them truncated: 8.38, 6.31,
+/// 0.01, 0.16); for k = 350, C = [1007/140, 764049/140980, 1007/87500, 1/7] ((46)).
+#[test]
+fn rrr2d_unloaded_compliance_equals_the_closed_form() {
+    let m = graspc::compiled::Rrr2d;
+    for k in [200.0_f64, 300.0, 350.0, 400.0] {
+        let (kc, l, r) = (10.0_f64, 50.0_f64, 25.0_f64);
+        let a = 1.0 / kc + 2.0 * l * l / k;
+        let b = l * l / k;
+        let exact: [[f64; 3]; 3] = [
+            [a / 2.0, 0.0, b / (2.0 * r)],
+            [0.0, (a * a - b * b) / (2.0 * a), 0.0],
+            [b / (2.0 * r), 0.0, a / (2.0 * r * r)],
+        ];
+        if k == 300.0 {
+            // the rationals of the derivation above
+            assert!((exact[0][0] - 503.0 / 60.0).abs() <= 4.0 * f64::EPSILON * 8.4);
+            assert!((exact[1][1] - 63503.0 / 10060.0).abs() <= 4.0 * f64::EPSILON * 6.4);
+            assert!((exact[2][2] - 503.0 / 37500.0).abs() <= 4.0 * f64::EPSILON * 0.014);
+            assert!((exact[0][2] - 1.0 / 6.0).abs() <= 4.0 * f64::EPSILON);
+        }
+        for ev in [
+            graspc::api::Evaluation::Compiled,
+            graspc::api::Evaluation::Interpreted,
+        ] {
+            let out = match ev {
+                graspc::api::Evaluation::Compiled => graspc::api::compliance(
+                    &m,
+                    ev,
+                    &graspc::api::Inputs {
+                        kq: Some(vec![k]),
+                        ..Default::default()
+                    },
+                ),
+                graspc::api::Evaluation::Interpreted => {
+                    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/rrr2d");
+                    let sys = graspc::interpreted::InterpretedModel::load(&dir).expect("loads");
+                    graspc::api::compliance(
+                        &sys,
+                        ev,
+                        &graspc::api::Inputs {
+                            kq: Some(vec![k]),
+                            ..Default::default()
+                        },
+                    )
+                }
+            }
+            .expect("solves");
+            // rounding: the solve of Φ_d* loses at most ~1/rcond digits; 100 ε / rcond
+            // relative to the largest entry
+            let tol = 100.0 * f64::EPSILON / out.rcond * a;
+            for (i, row) in exact.iter().enumerate() {
+                for (j, e) in row.iter().enumerate() {
+                    let g = out.compliance[i][j];
+                    assert!(
+                        (g - e).abs() <= tol,
+                        "k = {k} ({ev:?}): C{}{} = {g}, exact {e} (tol {tol:e})",
+                        i + 1,
+                        j + 1
+                    );
+                }
+            }
+        }
+    }
+}
