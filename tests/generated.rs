@@ -1,5 +1,5 @@
 //! The generator's output (issue: generator): committed files up to date, no heap or
-//! std in the generated code, generated == interpreted, Φ* == finite differences of E,
+//! std in the generated code (built as `examples/nostd-check`), generated == interpreted, Φ* == finite differences of E,
 //! named blocks == sub-blocks of Φ*, E = 0 at the initial configuration.
 
 mod common;
@@ -35,16 +35,37 @@ fn generation_is_deterministic() {
     }
 }
 
+/// No heap, no std: proven by a build, not a text search. `examples/nostd-check` is a
+/// `#![no_std]` crate without `alloc` that includes every committed generated file;
+/// `scripts/test` (and any `cargo build --workspace`) compiles it, and it fails to build
+/// if generated code names `std`, `Vec`, `Box`, `String` or any other heap type. This
+/// test keeps that crate honest: it must stay `no_std`, must not link `alloc`, and must
+/// include every generated file.
 #[test]
-fn generated_code_uses_no_heap_and_no_std() {
-    for (name, src) in graspc::compiled::SOURCES {
-        for bad in ["Vec", "Box", "alloc", "std::", "String"] {
+fn the_no_std_check_crate_includes_every_generated_file() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let lib = std::fs::read_to_string(root.join("examples/nostd-check/src/lib.rs"))
+        .expect("examples/nostd-check/src/lib.rs");
+    assert!(lib.contains("#![no_std]"));
+    assert!(!lib.contains("extern crate alloc") && !lib.contains("extern crate std"));
+    let mut n = 0;
+    for e in std::fs::read_dir(root.join("generated")).expect("generated/") {
+        let name = e.expect("entry").file_name().to_string_lossy().into_owned();
+        if name.ends_with(".rs") {
+            n += 1;
+            let inc = format!("include!(\"../../../generated/{name}\");");
             assert!(
-                !src.contains(bad),
-                "generated code of {name} contains `{bad}`"
+                lib.contains(&inc),
+                "nostd-check does not include generated/{name}"
             );
         }
     }
+    assert_eq!(n, graspc::compiled::SOURCES.len());
+    let members = std::fs::read_to_string(root.join("Cargo.toml")).expect("Cargo.toml");
+    assert!(
+        members.contains("\"examples/nostd-check\""),
+        "not a workspace member"
+    );
 }
 
 /// Relative difference with a floor: |a − b| / max(|b|, floor).

@@ -1,5 +1,6 @@
-//! The hot path on a compiled model allocates nothing: the equilibrium solve, the
-//! canonical form and C_g run on fixed-size stack matrices (counting global allocator).
+//! The hot path on every compiled model allocates nothing: the equilibrium solve, the
+//! canonical form, C_g and its derivative dC_g/dφ_i run on fixed-size stack matrices
+//! (counting global allocator, which the test first shows to count).
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -54,19 +55,66 @@ fn check<
     let rep = graspc::runtime::solve_equilibrium(m, &mut phi_d, &phi_i, &opts).expect("solve");
     let t = graspc::runtime::tangent(m, &phi_d, &phi_i).expect("tangent");
     let c = graspc::runtime::compliance(m, &t);
+    // dC_g/dk_q[0] and dC_g/dσ[0] along the manifold
+    let dk = graspc::runtime::compliance_derivative(
+        m,
+        &phi_d,
+        &phi_i,
+        &t,
+        k0,
+        1e-3,
+        graspc::runtime::Stencil::Central,
+    );
+    let ds = graspc::runtime::compliance_derivative(
+        m,
+        &phi_d,
+        &phi_i,
+        &t,
+        s0,
+        1e-6,
+        graspc::runtime::Stencil::Forward,
+    );
     let after = allocations();
-    assert!(rep.converged);
+    assert!(rep.converged, "{}: {rep:?}", m.name());
     assert!(c[(0, 0)] > 0.0);
+    assert!(dk.is_ok() && ds.is_ok());
     assert_eq!(
         after - before,
         0,
-        "{} allocations in solve + tangent + C_g",
+        "{}: {} allocations in solve + tangent + C_g + dC_g",
+        m.name(),
         after - before
     );
 }
 
+/// The counter sees allocations (otherwise the checks above prove nothing).
+#[test]
+fn the_counter_counts() {
+    let before = allocations();
+    let v = std::hint::black_box(vec![1u8; 16]);
+    assert!(allocations() > before);
+    drop(v);
+}
+
 #[test]
 fn equilibrium_and_compliance_do_not_allocate() {
-    check(&graspc::compiled::Rrr2d, -0.3);
-    check(&graspc::compiled::Pinch3d, 0.1);
+    // every model under models/ is compiled in: a new model must be added here
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .expect("models/")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["dlr_hit_ii", "pinch3d", "rrr2d"]);
+    // the large model's fixed-size matrices need more than a test thread's default stack
+    std::thread::Builder::new()
+        .stack_size(64 << 20)
+        .spawn(|| {
+            check(&graspc::compiled::Rrr2d, -0.3);
+            check(&graspc::compiled::Pinch3d, 0.1);
+            check(&graspc::compiled::DlrHitIi, 0.05);
+        })
+        .expect("thread")
+        .join()
+        .expect("the checks ran");
 }

@@ -14,7 +14,10 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import graspc_casadi as g  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-RRR2D_CG = np.array([[8.38, 0, 0.16], [0, 6.31, 0], [0.16, 0, 0.01]])  # paper eq. (43), rounded
+RRR2D_CG = np.array([[8.38, 0, 0.16], [0, 6.31, 0], [0.16, 0, 0.01]])  # paper eq. (43), truncated
+# exact value: the closed form of tests/compliance.rs at k_q = 300, k_c = 10 (C11 = 503/60,
+# C22 = 63503/10060, C33 = 503/37500, C13 = 1/6)
+RRR2D_CG_EXACT = np.array([[503 / 60, 0, 1 / 6], [0, 63503 / 10060, 0], [1 / 6, 0, 503 / 37500]])
 
 failures = []
 
@@ -59,6 +62,9 @@ def run(model):
     print(f"C_g(initial) =\n{C0}")
     if M.name == "rrr2d":
         check(np.abs(C0 - RRR2D_CG).max() < 0.01, "rrr2d: C_g(initial) matches paper eq. (43)")
+        # rounding only: 1e-12 relative to the largest entry
+        err = np.abs(C0 - RRR2D_CG_EXACT).max()
+        check(err < 1e-12 * 503 / 60, f"rrr2d: C_g(initial) equals the closed form ({err:.2g})")
     # loaded equilibrium
     pi = pi0.copy()
     pi[:M.n_u] = np.r_[[1.0] * (M.n_u // 2), [10.0] * (M.n_u - M.n_u // 2)] * rng.standard_normal(M.n_u)
