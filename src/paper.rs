@@ -1035,7 +1035,7 @@ pub fn run() -> Result<Report, Error> {
 fn num(x: Option<f64>) -> String {
     match x {
         None => "NaN".into(),
-        Some(v) if v == 0.0 => "0".into(),
+        Some(0.0) => "0".into(),
         Some(v) if v.abs() < 1e-3 || v.abs() >= 1e5 => format!("{v:.2e}"),
         Some(v) => format!("{v:.6}"),
     }
@@ -1101,7 +1101,7 @@ pub fn notes(r: &Report) -> String {
         b.from_paper_sigma_residual,
         b.verdict
     ));
-    s.push_str("VI-C (k_q and σ, target (45)): distinct exact solutions found from 55 starts (finger 1; distance to (50) = max over f, τ, q, σ of |x − x(50)| / that entry's derived tolerance, ≤ 1 = agrees)\n\n");
+    s.push_str("VI-C (k_q and σ, target (45)): distinct solutions found from 55 starts and eq. (52) (finger 1; distance to (50) = max over f, τ, q, σ of |x − x(50)| / that entry's derived tolerance, ≤ 1 = agrees)\n\n");
     s.push_str("| # | found by | residual | q | σ | f1 | τ | k_q | distance to (50) |\n|---|---|---|---|---|---|---|---|---|\n");
     for (i, x) in r.vi_c_solutions.iter().enumerate() {
         s.push_str(&format!(
