@@ -21,11 +21,16 @@
 //!   [`PRINT`]. The difference is always absolute (the column says so) and the relative
 //!   difference is shown beside it wherever the paper's figure is not 0, so no absolute
 //!   allowance hides a large relative error.
-//! - **Exact recoveries** (k_q recovered by a reachable regulation) are bounded by the
-//!   outer loop's stopping test propagated through graspc's tangent: the relative
-//!   compliance residual ≤ `tol` moves k_q by at most ‖δvec C‖ / s_min(∂vec C/∂k_q),
-//!   with ∂C/∂k_q from [`graspc_runtime::compliance_derivative`]. Configuration terms of
-//!   eq. (52) converge at `config_tol`, which bounds their rows directly.
+//! - **Recoveries** (k_q = 350 recovered in VI-A and with eq. (52)): the paper states
+//!   them as exact ("the correct joint stiffness values"), so they are checked at its
+//!   printing unit. A bound from the outer loop's stopping test through ∂C/∂k_q does not
+//!   exist here: on this symmetric gripper ∂vec C/∂k_q is rank-deficient at the unloaded
+//!   state (six k_q, at most four independent entries of C), so C alone does not pin k_q.
+//!   Bounds without a paper figure are the outer loop's own tests (`tol`, `config_tol`).
+//! - **What σ alone misses**: (48) − (45), printed difference against graspc's, within
+//!   two printing units plus the spread; this is the row that tells whether the
+//!   regulation reached the target or a compromise, which (48) alone cannot (it differs
+//!   from (45) by less than its tolerance).
 //!
 //! Rows that differ beyond their tolerance for a reason this module establishes
 //! numerically (VI-B: the paper's (48)/(49) is not an optimum of this model) are marked
