@@ -510,13 +510,13 @@ impl Table {
         }
         self.0.push(r);
     }
-    /// Marks the rows of `exp` whose quantity starts with one of `qs` as expected to
-    /// differ for `why` (a failing row becomes `ExpectedToDiffer`; a passing one keeps
-    /// `Pass` and the note).
+    /// Marks the rows of experiment `exp` as expected to differ for `why`: a row that
+    /// fails with a number and a derived tolerance becomes `ExpectedToDiffer`; a passing
+    /// one keeps `Pass` and the note; a NaN or an underivable tolerance stays `Fail`.
     fn expect_differ(&mut self, exp: &str, why: &str) {
         for r in self.0.iter_mut().filter(|r| r.experiment == exp) {
             r.note = Some(why.to_string());
-            if r.status == Status::Fail && r.graspc.is_some() {
+            if r.status == Status::Fail && r.graspc.is_some() && r.tolerance.is_some() {
                 r.status = Status::ExpectedToDiffer;
                 r.pass = true;
             }
@@ -1210,4 +1210,68 @@ pub fn run_cli(json: bool) -> Result<i32, Error> {
         );
     }
     Ok(if pass { 0 } else { EXIT_NUMERICAL })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn differences_are_absolute_and_nan_fails_and_shows_as_nan() {
+        let mut t = Table(Vec::new());
+        // a printed 0: the absolute difference, no relative one (never 0.01 / 1e-300)
+        t.cmp("x", "zero", 0.0, 0.004, PRINT, "printing".into());
+        t.cmp("x", "far", 2.0, 2.5, PRINT, "printing".into());
+        t.cmp("x", "nan", 1.0, f64::NAN, PRINT, "printing".into());
+        t.cmp(
+            "x",
+            "underivable",
+            1.0,
+            1.0,
+            f64::NAN,
+            "corner failed".into(),
+        );
+        let r = &t.0;
+        assert_eq!(r[0].status, Status::Pass);
+        assert_eq!(r[0].difference, Some(0.004));
+        assert_eq!(r[0].relative_difference, None);
+        assert_eq!(r[1].status, Status::Fail);
+        assert_eq!(r[1].relative_difference, Some(0.25));
+        assert_eq!(r[2].status, Status::Fail);
+        assert_eq!((r[2].graspc, r[2].difference), (None, None));
+        assert_eq!(r[3].status, Status::Fail);
+        assert_eq!(r[3].tolerance, None);
+        // a failing row marked as expected to differ keeps its note; a NaN never does
+        t.expect_differ("x", "because");
+        assert_eq!(t.0[1].status, Status::ExpectedToDiffer);
+        assert_eq!(t.0[2].status, Status::Fail);
+        assert_eq!(t.0[3].status, Status::Fail);
+        let rep = Report {
+            rows: t.0,
+            vi_b: ViB {
+                stop_reason: String::new(),
+                residual: 0.0,
+                sigma: [0.0; 3],
+                residual_at_paper_sigma: 0.0,
+                from_paper_sigma_stop: String::new(),
+                from_paper_sigma_iterations: 0,
+                from_paper_sigma_sigma: [0.0; 3],
+                from_paper_sigma_residual: 0.0,
+                same_optimum_distance: 0.0,
+                verdict: String::new(),
+            },
+            vi_c_solutions: Vec::new(),
+            vi_c_nearest_to_50: None,
+            footnotes: Vec::new(),
+            pass: false,
+        };
+        let text = table(&rep);
+        let nan_line = text.lines().find(|l| l.contains("| nan |")).expect("row");
+        assert!(
+            nan_line.contains("NaN") && nan_line.contains("**FAIL**"),
+            "{nan_line}"
+        );
+        let json = serde_json::to_string(&rep).expect("serialises");
+        assert!(!json.contains("NaN") && !json.contains("null"));
+    }
 }
