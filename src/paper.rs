@@ -397,6 +397,19 @@ fn push_c(o: &mut Outputs, tag: &str, c: &DMatrix<f64>) {
     }
 }
 
+/// 1 when the rrr2d state is a valid grasp (DESIGN.md, "Physical validity": both
+/// contacts push, inside μ = 0.5, stable equilibrium), 0 otherwise or when it cannot be
+/// checked.
+fn valid01(pd: &[f64], pi: &[f64]) -> f64 {
+    let m = Rrr2d;
+    let pd = VecD::from_column_slice(pd);
+    let pi = VecI::from_column_slice(pi);
+    api::physics(&m, &Chart::NONE, &pd, &pi).map_or(0.0, |p| f64::from(u8::from(p.valid)))
+}
+
+/// Source of the validity rows.
+const VALID_SRC: &str = "physical validity (DESIGN.md): both contacts push, inside μ = 0.5, stable";
+
 /// Every σ(44)-dependent experiment, run for the Fig. 3 σ `s44`.
 fn dependent(s44: &[f64; 3]) -> Result<Outputs, Error> {
     let d = Rrr2d.dims();
@@ -406,8 +419,16 @@ fn dependent(s44: &[f64; 3]) -> Result<Outputs, Error> {
     push_c(&mut o, "45", &fig3.c);
     push_state(&mut o, "fig3", fig3.phi_d.as_slice(), fig3.phi_i.as_slice());
     o.push("fig3.u_y".into(), fig3.phi_d[1]);
+    o.push(
+        "fig3.valid".into(),
+        valid01(fig3.phi_d.as_slice(), fig3.phi_i.as_slice()),
+    );
     // VI-A unreachable: (47)
     let r = regulate(&fig3.c, Vary::Kq, None)?;
+    o.push(
+        "47.valid".into(),
+        valid01(r.phi_d.as_slice(), r.phi_i.as_slice()),
+    );
     push_c(&mut o, "47", &r.compliance);
     for k in 0..6 {
         o.push(format!("47.kq{}", k + 1), r.phi_i[k0 + k]);
@@ -417,9 +438,17 @@ fn dependent(s44: &[f64; 3]) -> Result<Outputs, Error> {
     push_c(&mut o, "48", &r.compliance);
     push_c(&mut o, "48gap", &(&r.compliance - &fig3.c));
     push_state(&mut o, "49", r.phi_d.as_slice(), r.phi_i.as_slice());
+    o.push(
+        "49.valid".into(),
+        valid01(r.phi_d.as_slice(), r.phi_i.as_slice()),
+    );
     // VI-C with eq. (52) towards the configuration of (50)
     let ct = config_target(&mirrored(&Q_50), &F_50);
     let r = regulate(&fig3.c, Vary::Both, Some(&ct))?;
+    o.push(
+        "52to50.valid".into(),
+        valid01(r.phi_d.as_slice(), r.phi_i.as_slice()),
+    );
     push_state(&mut o, "52to50", r.phi_d.as_slice(), r.phi_i.as_slice());
     o.push("52to50.residual".into(), r.compliance_residual_raw);
     Ok(o)
@@ -648,6 +677,14 @@ pub fn run() -> Result<Report, Error> {
             src,
         );
     }
+    t.bound(
+        "(43) initial, k_q = 300",
+        "valid grasp (1 = yes)",
+        valid01(e0.phi_d.as_slice(), e0.phi_i.as_slice()),
+        1.0,
+        false,
+        VALID_SRC,
+    );
     let e46 = equilibrium(&[350.0; 6], &[0.0; 3])?;
     for (i, p) in [7.19, 5.42, 0.01, 0.0, 0.14, 0.0].iter().enumerate() {
         let src = fmt_src_printed(None, "");
@@ -692,6 +729,15 @@ pub fn run() -> Result<Report, Error> {
             .position(|x| x == k)
             .map_or(f64::NAN, |i| sp[i])
     };
+    for (key, exp) in [
+        ("fig3.valid", "(44) Fig. 3 state"),
+        ("47.valid", "(47) VI-A reached"),
+        ("49.valid", "(49) VI-B state"),
+        ("52to50.valid", "VI-C, eq. (52) towards (50)"),
+    ] {
+        let v = nom.get(key);
+        t.bound(exp, "valid grasp (1 = yes)", v, 1.0, false, VALID_SRC);
+    }
     let corner = "σ(44) ± 0.01 (8 corners re-solved)";
     let mut cmp = |t: &mut Table, exp: &str, q: &str, key: &str, p: f64| {
         let s = spread(key);
@@ -936,6 +982,14 @@ pub fn run() -> Result<Report, Error> {
     let r = regulate(&target, Vary::Both, None)?;
     t.bound(
         "VI-C both",
+        "valid grasp (1 = yes)",
+        valid01(r.phi_d.as_slice(), r.phi_i.as_slice()),
+        1.0,
+        false,
+        VALID_SRC,
+    );
+    t.bound(
+        "VI-C both",
         "‖C_des − C_g‖/‖C_des‖",
         r.compliance_residual_raw,
         opts.tol,
@@ -991,6 +1045,14 @@ pub fn run() -> Result<Report, Error> {
         &fig3.phi_d.as_slice()[d.d_offsets()[1]..d.d_offsets()[1] + 4],
     );
     let r = regulate(&target, Vary::Both, Some(&ct))?;
+    t.bound(
+        "(52) VI-C + configuration",
+        "valid grasp (1 = yes)",
+        valid01(r.phi_d.as_slice(), r.phi_i.as_slice()),
+        1.0,
+        false,
+        VALID_SRC,
+    );
     t.bound(
         "(52) VI-C + Fig. 3 configuration",
         "converged (config residual)",
