@@ -71,6 +71,16 @@ fn main() {
         "/// The generated source of every compiled-in model, as built.\npub const SOURCES: &[(&str, &str)] = &[{}];",
         srcs.join(", ")
     );
+    let hashes: Vec<String> = dirs
+        .iter()
+        .zip(&names)
+        .map(|(d, (n, _))| format!("(\"{n}\", \"{}\")", graspc_codegen::input_hash(d)))
+        .collect();
+    let _ = writeln!(
+        index,
+        "/// The content hash of every compiled-in model's inputs (`graspc_codegen::input_hash`), as built.\npub const INPUT_HASHES: &[(&str, &str)] = &[{}];",
+        hashes.join(", ")
+    );
     let arms: Vec<String> = names
         .iter()
         .map(|(n, t)| format!("\"{n}\" => {{ let $m = $crate::compiled::{t}; Some($body) }}"))

@@ -755,18 +755,20 @@ impl ModelSpec {
     }
 
     /// Whether the compiled-in code is the code this model would generate now (a
-    /// directory whose files changed since the build runs in the interpreter).
+    /// directory whose files changed since the build runs in the interpreter). Compares
+    /// the content hash of the directory's inputs with the one embedded at build time,
+    /// so a directory answers as fast as the compiled-in name.
     pub fn compiled_is_current(&self) -> Result<bool, Error> {
-        let Some(src) = crate::compiled::SOURCES
+        let Some(built) = crate::compiled::INPUT_HASHES
             .iter()
             .find(|(n, _)| *n == self.name)
-            .map(|(_, s)| *s)
+            .map(|(_, h)| *h)
         else {
             return Ok(false);
         };
         match &self.dir {
             None => Ok(true),
-            Some(dir) => Ok(graspc_codegen::generate(dir)? == src),
+            Some(dir) => Ok(graspc_codegen::input_hash(dir) == built),
         }
     }
 }

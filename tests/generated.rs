@@ -281,3 +281,39 @@ macro_rules! model_tests {
 model_tests!(rrr2d);
 model_tests!(pinch3d);
 model_tests!(dlr_hit_ii);
+
+/// A model directory whose inputs are byte-identical to a compiled-in model's runs the
+/// compiled code (found by the content hash embedded at build time, without generating
+/// again); one changed byte in its URDF and it runs in the interpreter.
+#[test]
+fn a_directory_runs_compiled_exactly_when_its_inputs_are_unchanged() {
+    let src = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/rrr2d");
+    let base = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("hash-check");
+    let dir = base.join("rrr2d");
+    let _ = std::fs::remove_dir_all(&base);
+    std::fs::create_dir_all(&dir).unwrap();
+    for f in ["model.toml", "rrr2d.urdf"] {
+        std::fs::copy(src.join(f), dir.join(f)).unwrap();
+    }
+    let evaluation = |d: &std::path::Path| {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_graspc"))
+            .args(["compliance", d.to_str().unwrap(), "--json"])
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(0));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        v["evaluation"].as_str().unwrap().to_string()
+    };
+    assert_eq!(
+        graspc::codegen::input_hash(&dir),
+        graspc::codegen::input_hash(&src)
+    );
+    assert_eq!(evaluation(&dir), "compiled");
+    let urdf = std::fs::read_to_string(dir.join("rrr2d.urdf")).unwrap();
+    std::fs::write(dir.join("rrr2d.urdf"), urdf + "\n<!-- changed -->\n").unwrap();
+    assert_ne!(
+        graspc::codegen::input_hash(&dir),
+        graspc::codegen::input_hash(&src)
+    );
+    assert_eq!(evaluation(&dir), "interpreted");
+}

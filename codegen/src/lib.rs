@@ -30,6 +30,49 @@ pub fn generate(dir: &Path) -> Result<String, CodegenError> {
     emit::emit(&sys)
 }
 
+/// A content hash (SHA-256, hex) of everything the generator reads for the model in
+/// `dir` — the generator's version, `model.toml` and the URDF it names — so that a
+/// binary can tell whether its compiled-in code is that model's without generating it
+/// again. A file that is missing, not a regular file, or larger than 64 MiB enters the
+/// hash as unreadable (so it never matches; loading the model then names the problem).
+pub fn input_hash(dir: &Path) -> String {
+    use sha2::{Digest, Sha256};
+    #[derive(serde::Deserialize)]
+    struct UrdfField {
+        urdf: Option<String>,
+    }
+    fn read_bounded(p: &Path) -> Option<Vec<u8>> {
+        let md = std::fs::metadata(p).ok()?;
+        if !md.is_file() || md.len() > 64 << 20 {
+            return None;
+        }
+        std::fs::read(p).ok()
+    }
+    let mut h = Sha256::new();
+    let mut part = |name: &str, bytes: Option<&[u8]>| {
+        h.update(name.as_bytes());
+        match bytes {
+            Some(b) => {
+                h.update((b.len() as u64).to_le_bytes());
+                h.update(b);
+            }
+            None => h.update(b"unreadable"),
+        }
+    };
+    part(emit::GENERATOR, Some(b""));
+    let toml_bytes = read_bounded(&dir.join("model.toml"));
+    part("model.toml", toml_bytes.as_deref());
+    let urdf = toml_bytes
+        .as_deref()
+        .and_then(|b| std::str::from_utf8(b).ok())
+        .and_then(|t| toml::from_str::<UrdfField>(t).ok())
+        .and_then(|u| u.urdf);
+    if let Some(u) = urdf {
+        part("urdf", read_bounded(&dir.join(u)).as_deref());
+    }
+    h.finalize().iter().map(|b| format!("{b:02x}")).collect()
+}
+
 /// The model directories (those with a `model.toml`) under `models_dir`, sorted by name.
 pub fn model_dirs(models_dir: &Path) -> Result<Vec<PathBuf>, ModelError> {
     let rd = std::fs::read_dir(models_dir).map_err(|source| ModelError::Io {
