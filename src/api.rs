@@ -138,11 +138,35 @@ pub struct Inputs {
     pub w: Option<Vec<f64>>,
 }
 
-fn check_values(option: &str, v: &[f64], n: usize, allow_one: bool) -> Result<Vec<f64>, Error> {
+/// The user's name of φ_i entry `k` of group `group` (0 w, 1 k_q, 2 σ): the joint, synergy
+/// or coordinate name (`f1_j3`), or the index when the model has no names.
+pub fn input_name<M: GraspModel>(m: &M, group: usize, k: usize) -> String {
+    let d = m.dims();
+    let i = d.n_d() + d.i_offsets()[group] + k;
+    let prefix = ["w_", "kq_", "sigma_"][group];
+    let n = m.variable_name(i);
+    n.strip_prefix(prefix)
+        .filter(|s| !s.is_empty())
+        .map_or_else(|| k.to_string(), str::to_string)
+}
+
+fn check_values(
+    option: &str,
+    v: &[f64],
+    n: usize,
+    allow_one: bool,
+    name: &dyn Fn(usize) -> String,
+) -> Result<Vec<f64>, Error> {
+    let var = option.trim_start_matches("--").replace('-', "_");
     if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+        let which = if allow_one && v.len() == 1 {
+            var.clone()
+        } else {
+            format!("{var}[{}]", name(i))
+        };
         return Err(Error::Usage {
             option: option.into(),
-            message: format!("value {} (entry {i}) is not finite", v[i]),
+            message: format!("{which} = {} is not finite", v[i]),
         });
     }
     if allow_one && v.len() == 1 {
@@ -164,26 +188,41 @@ fn check_values(option: &str, v: &[f64], n: usize, allow_one: bool) -> Result<Ve
 /// The model's initial φ_i with the given overrides (validated: sizes, finiteness,
 /// k_q > 0).
 pub fn initial_phi_i<M: GraspModel>(m: &M, inputs: &Inputs) -> Result<Vec<f64>, Error> {
+    initial_phi_i_as(m, inputs, "--kq")
+}
+
+/// [`initial_phi_i`] with k_q given by option `kq_option` (`--kq`, `--kq-start`), the
+/// name messages use.
+pub fn initial_phi_i_as<M: GraspModel>(
+    m: &M,
+    inputs: &Inputs,
+    kq_option: &str,
+) -> Result<Vec<f64>, Error> {
     let d = m.dims();
     let [w0, k0, s0] = d.i_offsets();
     let mut phi_i = vec![0.0; d.n_i()];
     phi_i[k0..s0].copy_from_slice(m.kq0());
     if let Some(kq) = &inputs.kq {
-        let kq = check_values("--kq", kq, d.n_q, true)?;
+        let kq = check_values(kq_option, kq, d.n_q, true, &|k| input_name(m, 1, k))?;
         if let Some(i) = kq.iter().position(|&k| k <= 0.0) {
             return Err(Error::Usage {
-                option: "--kq".into(),
-                message: format!("joint stiffness must be positive, entry {i} is {}", kq[i]),
+                option: kq_option.into(),
+                message: format!(
+                    "{}[{}] = {} must be positive (a joint stiffness)",
+                    kq_option.trim_start_matches("--").replace('-', "_"),
+                    input_name(m, 1, i),
+                    kq[i]
+                ),
             });
         }
         phi_i[k0..s0].copy_from_slice(&kq);
     }
     if let Some(s) = &inputs.sigma {
-        let s = check_values("--sigma", s, d.n_s, false)?;
+        let s = check_values("--sigma", s, d.n_s, false, &|k| input_name(m, 2, k))?;
         phi_i[s0..].copy_from_slice(&s);
     }
     if let Some(w) = &inputs.w {
-        let w = check_values("--w", w, d.n_u, false)?;
+        let w = check_values("--w", w, d.n_u, false, &|k| input_name(m, 0, k))?;
         phi_i[w0..k0].copy_from_slice(&w);
     }
     Ok(phi_i)
@@ -237,6 +276,22 @@ pub fn named<M: GraspModel>(m: &M, e: RuntimeError, phi_d: &[f64], phi_i: &[f64]
                 ),
             }
         }
+        RuntimeError::OutOfBounds {
+            index,
+            value,
+            lower,
+            upper,
+        } => Error::Usage {
+            option: "start".into(),
+            message: format!(
+                "{} = {value} is outside its bounds [{lower}, {upper}]",
+                name(d.n_d() + index)
+            ),
+        },
+        RuntimeError::InvalidTarget { what, index } => Error::Usage {
+            option: "--target".into(),
+            message: format!("{what} (entry {index})"),
+        },
         other => Error::Numerical(other),
     }
 }
@@ -401,19 +456,9 @@ pub fn named_blocks(
 
 /// Read a state file (JSON with the fields of [`State`]).
 pub fn read_state(file: &Path) -> Result<State, Error> {
-    let text = std::fs::read_to_string(file).map_err(|e| Error::InputFile {
-        file: file.to_path_buf(),
-        message: format!("cannot read: {e}"),
-    })?;
+    // bounded, regular files only, no duplicate keys
+    let v = crate::input::read_json(file)?;
     // accept a bare state or a solve output with a `state` field
-    let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| Error::InputFile {
-        file: file.to_path_buf(),
-        message: format!(
-            "invalid JSON at line {}, column {}: {e}",
-            e.line(),
-            e.column()
-        ),
-    })?;
     let v = match v.get("state") {
         Some(s) => s.clone(),
         None => v,

@@ -1,7 +1,6 @@
 //! The command line: argument parsing (clap) and the commands, usable as a library so
 //! that tests and fuzzers drive exactly what the `graspc` binary runs.
 
-use std::io::Write as _;
 use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
@@ -126,8 +125,77 @@ fn print_json<T: serde::Serialize>(v: &T) -> Result<(), Error> {
         option: "--json".into(),
         message: e.to_string(),
     })?;
-    let _ = writeln!(std::io::stdout().lock(), "{s}");
+    sayln!("{s}");
     Ok(())
+}
+
+/// Print a JSON result with an `error` member added (a failure that still has an
+/// answer worth seeing: an unreachable target, a round trip that did not recover).
+pub fn print_json_with_error<T: serde::Serialize>(
+    v: &T,
+    kind: &str,
+    message: &str,
+    exit_status: i32,
+) -> Result<(), Error> {
+    let mut v = serde_json::to_value(v).map_err(|e| Error::Usage {
+        option: "--json".into(),
+        message: e.to_string(),
+    })?;
+    if let Some(o) = v.as_object_mut() {
+        o.insert(
+            "error".into(),
+            crate::errors::error_object(kind, message, exit_status),
+        );
+    }
+    print_json(&v)
+}
+
+impl Cli {
+    /// Whether the command asked for JSON output (`--json`).
+    pub fn json(&self) -> bool {
+        match &self.command {
+            Command::Compliance { json, .. }
+            | Command::Regulate { json, .. }
+            | Command::Eval { json, .. }
+            | Command::Paper { json }
+            | Command::Example { json, .. } => *json,
+            Command::Codegen { .. } => false,
+        }
+    }
+}
+
+/// Report a failure: one sentence on stderr and, under `--json`, the JSON error object
+/// on stdout ([`Error::to_json`]).
+pub fn report_error(e: &Error, json: bool) {
+    if json {
+        sayln!(
+            "{}",
+            serde_json::to_string_pretty(&e.to_json()).unwrap_or_default()
+        );
+    }
+    eprintln!("graspc: error: {e}");
+}
+
+/// Run a parsed command line as the `graspc` binary does: the result is the exit status,
+/// failures are reported ([`report_error`]), and a result that could not be written to
+/// stdout fails the command with exit status 2.
+pub fn execute(cli: Cli) -> i32 {
+    let json = cli.json();
+    let code = match run(cli) {
+        Ok(c) => c,
+        Err(e) => {
+            report_error(&e, json);
+            e.exit_code()
+        }
+    };
+    match crate::output::finish_stdout() {
+        Ok(()) => code,
+        Err(kind) => {
+            let e = Error::Stdout(kind);
+            eprintln!("graspc: error: {e}");
+            e.exit_code()
+        }
+    }
 }
 
 /// `compliance` as a [`api::Job`].
@@ -164,39 +232,12 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             w,
             json,
         } => {
-            let (out, labels) =
-                match api::with_model(&model, ComplianceJob(Inputs { kq, sigma, w }))? {
-                    Ok(o) => o,
-                    Err(Error::NoEquilibrium {
-                        reason,
-                        groups,
-                        best,
-                    }) => {
-                        // the answer is not valid, but the best state is still worth seeing
-                        if let (true, Some(state)) = (json, &best) {
-                            print_json(&serde_json::json!({
-                                "model": model,
-                                "converged": false,
-                                "stop_reason": reason,
-                                "state": state,
-                            }))?;
-                        }
-                        return Err(Error::NoEquilibrium {
-                            reason,
-                            groups,
-                            best,
-                        });
-                    }
-                    Err(e) => return Err(e),
-                };
+            // a failed solve reports its best state through Error::to_json
+            let (out, labels) = api::with_model(&model, ComplianceJob(Inputs { kq, sigma, w }))??;
             if json {
                 print_json(&out)?;
             } else {
-                let _ = write!(
-                    std::io::stdout().lock(),
-                    "{}",
-                    crate::report::solve_table(&out, &labels)
-                );
+                say!("{}", crate::report::solve_table(&out, &labels));
             }
             Ok(0)
         }
@@ -206,11 +247,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             if json {
                 print_json(&out)?;
             } else {
-                let _ = write!(
-                    std::io::stdout().lock(),
-                    "{}",
-                    crate::report::eval_table(&out)
-                );
+                say!("{}", crate::report::eval_table(&out));
             }
             Ok(0)
         }
@@ -247,23 +284,35 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                     message: format!("unknown example `{name}`; the examples are: dlr-hit"),
                 });
             }
-            if !dkq.is_finite() || !dsigma.is_finite() {
-                return Err(Error::Usage {
-                    option: "--dkq/--dsigma".into(),
-                    message: "increments must be finite".into(),
-                });
+            for (option, v) in [("--dkq", dkq), ("--dsigma", dsigma)] {
+                if !v.is_finite() {
+                    return Err(Error::Usage {
+                        option: option.into(),
+                        message: format!("the increment must be finite, found {v}"),
+                    });
+                }
             }
             let r = crate::example::run(model.as_deref().unwrap_or("dlr_hit_ii"), dkq, dsigma)?;
-            if json {
-                print_json(&r)?;
-            } else {
-                let _ = write!(std::io::stdout().lock(), "{}", crate::example::table(&r));
+            if crate::example::passes(&r) {
+                if json {
+                    print_json(&r)?;
+                } else {
+                    say!("{}", crate::example::table(&r));
+                }
+                return Ok(0);
             }
-            Ok(if crate::example::passes(&r) {
-                0
+            let message = format!(
+                "the round trip did not recover the loaded state (regulation stopped: {})",
+                r.stop_reason
+            );
+            let code = crate::errors::EXIT_NUMERICAL;
+            if json {
+                print_json_with_error(&r, "not_recovered", &message, code)?;
             } else {
-                crate::errors::EXIT_NUMERICAL
-            })
+                say!("{}", crate::example::table(&r));
+            }
+            eprintln!("graspc: error: {message}");
+            Ok(code)
         }
         Command::Codegen { models, out, all } => {
             let root = PathBuf::from(".");
@@ -290,7 +339,9 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                     (Some(o), _) => o.join(format!("{name}.rs")),
                     (None, _) => root.join("generated").join(format!("{name}.rs")),
                 };
-                if let Some(parent) = file.parent() {
+                if let Some(parent) = file.parent()
+                    && !parent.as_os_str().is_empty()
+                {
                     std::fs::create_dir_all(parent).map_err(|source| {
                         Error::from(crate::codegen::CodegenError::Write {
                             file: parent.to_path_buf(),
@@ -298,10 +349,11 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                         })
                     })?;
                 }
-                std::fs::write(&file, code).map_err(|source| {
+                // atomic: a failure or a concurrent run never leaves a partial or mixed file
+                crate::output::write_atomic(&file, code.as_bytes()).map_err(|e| {
                     Error::from(crate::codegen::CodegenError::Write {
-                        file: file.clone(),
-                        source,
+                        file: e.file,
+                        source: e.source,
                     })
                 })?;
                 eprintln!("graspc: wrote {}", file.display());

@@ -13,6 +13,9 @@ pub const EXIT_NUMERICAL: i32 = 3;
 /// Exit status of `regulate` when the target is not reachable: the answer is the best
 /// reachable compliance (a local minimum, possibly on the bounds), not the target.
 pub const EXIT_UNREACHED: i32 = 4;
+/// Exit status reserved for an invalid grasp (a contact force outside its friction cone,
+/// a pulling contact...) when `--strict` asks for physically valid answers only.
+pub const EXIT_INVALID_GRASP: i32 = 5;
 
 /// An error of the graspc library or CLI.
 #[derive(Debug, thiserror::Error)]
@@ -80,6 +83,10 @@ pub enum Error {
         /// The best (last accepted) state of the solve, when there is one.
         best: Option<Box<crate::api::State>>,
     },
+    /// Writing the result to standard output failed (a full disk, an I/O error); the
+    /// result is lost, so the command fails.
+    #[error("cannot write the result to standard output: {}", std::io::Error::from(*.0))]
+    Stdout(std::io::ErrorKind),
 }
 
 impl From<ModelError> for Error {
@@ -108,4 +115,47 @@ impl Error {
             _ => EXIT_INPUT,
         }
     }
+
+    /// A stable one-word name of the error's kind, the `error.kind` of the JSON error
+    /// object (README, "Exit statuses and errors").
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Error::Model(_) => "model",
+            Error::Codegen(c) => match **c {
+                CodegenError::Write { .. } => "output",
+                _ => "internal",
+            },
+            Error::UnknownModel { .. } => "unknown_model",
+            Error::Usage { .. } => "usage",
+            Error::InputFile { .. } => "input_file",
+            Error::Numerical(_) => "numerical",
+            Error::Singular { .. } => "singular",
+            Error::NonFinite { .. } => "non_finite",
+            Error::NoEquilibrium { .. } => "no_equilibrium",
+            Error::Stdout(_) => "output",
+        }
+    }
+
+    /// The JSON error object printed on stdout under `--json`: `{"error": {"kind",
+    /// "message", "exit_status"}}`, plus `converged`, `stop_reason` and `state` (the best
+    /// state reached) when the failure has one.
+    pub fn to_json(&self) -> serde_json::Value {
+        let mut v = serde_json::json!({ "error": error_object(self.kind(), &self.to_string(), self.exit_code()) });
+        if let Error::NoEquilibrium {
+            reason,
+            best: Some(state),
+            ..
+        } = self
+        {
+            v["converged"] = false.into();
+            v["stop_reason"] = reason.clone().into();
+            v["state"] = serde_json::to_value(state).unwrap_or_default();
+        }
+        v
+    }
+}
+
+/// The `error` member of a JSON failure: `{"kind", "message", "exit_status"}`.
+pub fn error_object(kind: &str, message: &str, exit_status: i32) -> serde_json::Value {
+    serde_json::json!({ "kind": kind, "message": message, "exit_status": exit_status })
 }

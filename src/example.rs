@@ -70,6 +70,35 @@ where
     let d = m.dims();
     let [_, f0, _, q0, e0] = d.d_offsets();
     let [_, k0, s0] = d.i_offsets();
+    // the loaded stiffness must be one the regulation can reach (inside the bounds)
+    for k in 0..d.n_q {
+        let (k_0, lo, hi) = (m.kq0()[k], m.kq_min()[k], m.kq_max()[k]);
+        let v = k_0 + dkq;
+        if !(v >= lo && v <= hi) {
+            return Err(Error::Usage {
+                option: "--dkq".into(),
+                message: format!(
+                    "the loaded kq[{}] = {k_0} + {dkq} = {v} is outside [kq_min, kq_max] = [{lo}, {hi}]",
+                    api::input_name(m, 1, k)
+                ),
+            });
+        }
+    }
+    if let Some((lo, hi)) = m.sigma_bounds() {
+        for s in 0..d.n_s {
+            if !(dsigma >= lo[s] && dsigma <= hi[s]) {
+                return Err(Error::Usage {
+                    option: "--dsigma".into(),
+                    message: format!(
+                        "the loaded sigma[{}] = {dsigma} is outside [sigma_min, sigma_max] = [{}, {}]",
+                        api::input_name(m, 2, s),
+                        lo[s],
+                        hi[s]
+                    ),
+                });
+            }
+        }
+    }
     // the start
     let start = api::compliance(m, evaluation, &Inputs::default())?;
     let mut r = vec![0.0; d.n_d()];

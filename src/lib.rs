@@ -4,18 +4,20 @@
 //! ([`graspc_runtime`]) and the models compiled in by `build.rs` ([`compiled`]).
 #![deny(missing_docs)]
 
-/// Print to stdout, ignoring a closed pipe (`graspc ... | head` must not panic).
+/// Print to stdout; a closed pipe (`graspc ... | head`) is ignored, any other write
+/// error is remembered and fails the command ([`output::finish_stdout`]).
 macro_rules! say {
     ($($t:tt)*) => {{
-        use std::io::Write as _;
-        let _ = write!(std::io::stdout().lock(), $($t)*);
+        $crate::output::stdout_fmt(format_args!($($t)*));
     }};
 }
 /// [`say!`] with a newline.
 macro_rules! sayln {
+    () => {{
+        $crate::output::stdout_fmt(format_args!("\n"));
+    }};
     ($($t:tt)*) => {{
-        use std::io::Write as _;
-        let _ = writeln!(std::io::stdout().lock(), $($t)*);
+        $crate::output::stdout_fmt(format_args!("{}\n", format_args!($($t)*)));
     }};
 }
 
@@ -25,7 +27,9 @@ pub mod api;
 pub mod cli;
 pub mod errors;
 pub mod example;
+pub mod input;
 pub mod interpreted;
+pub mod output;
 pub mod paper;
 pub mod regulation;
 pub mod report;

@@ -3,26 +3,39 @@
 use std::process::ExitCode;
 
 use clap::Parser;
-use graspc::cli::{Cli, run};
+use graspc::cli::{Cli, execute};
 
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
-            let code = if e.use_stderr() {
-                graspc::errors::EXIT_INPUT
-            } else {
-                0
-            };
+            if !e.use_stderr() {
+                // --help, --version
+                let _ = e.print();
+                return ExitCode::from(0);
+            }
+            let code = graspc::errors::EXIT_INPUT;
+            // the JSON promise holds for a command line clap rejects, too
+            if std::env::args().any(|a| a == "--json") {
+                let msg = e.kind().to_string();
+                let detail = e.to_string();
+                let first = detail
+                    .lines()
+                    .next()
+                    .unwrap_or(&msg)
+                    .trim_start_matches("error: ");
+                let v = serde_json::json!({
+                    "error": graspc::errors::error_object("usage", first, code)
+                });
+                graspc::output::stdout_fmt(format_args!(
+                    "{}\n",
+                    serde_json::to_string_pretty(&v).unwrap_or_default()
+                ));
+                let _ = graspc::output::finish_stdout();
+            }
             let _ = e.print();
             return ExitCode::from(code as u8);
         }
     };
-    match run(cli) {
-        Ok(code) => ExitCode::from(code as u8),
-        Err(e) => {
-            eprintln!("graspc: error: {e}");
-            ExitCode::from(e.exit_code() as u8)
-        }
-    }
+    ExitCode::from(execute(cli) as u8)
 }

@@ -62,7 +62,12 @@ pub fn stop_name(s: OuterStop) -> String {
 pub fn parse_vary(s: &str) -> Result<Vary, Error> {
     let mut parts: Vec<&str> = s.split(',').map(str::trim).collect();
     parts.sort_unstable();
-    parts.dedup();
+    if let Some(w) = parts.windows(2).find(|w| w[0] == w[1]) {
+        return Err(Error::Usage {
+            option: "--vary".into(),
+            message: format!("`{}` is given twice in `{s}`", w[0]),
+        });
+    }
     match parts.as_slice() {
         ["kq"] => Ok(Vary::Kq),
         ["sigma"] => Ok(Vary::Sigma),
@@ -78,12 +83,9 @@ pub fn parse_vary(s: &str) -> Result<Vary, Error> {
 /// C11,..,Cnn, C12,..,C1n, C23,.. (diagonal first, then the upper triangle by rows).
 pub fn parse_target(arg: &str, n: usize) -> Result<DMatrix<f64>, Error> {
     let p = Path::new(arg);
-    if p.is_file() {
-        let text = std::fs::read_to_string(p).map_err(|e| Error::InputFile {
-            file: p.to_path_buf(),
-            message: format!("cannot read: {e}"),
-        })?;
-        let rows: Vec<Vec<f64>> = serde_json::from_str(&text).map_err(|e| Error::InputFile {
+    if p.exists() {
+        let v = crate::input::read_json(p)?;
+        let rows: Vec<Vec<f64>> = serde_json::from_value(v).map_err(|e| Error::InputFile {
             file: p.to_path_buf(),
             message: format!("expected the target matrix as nested rows of numbers: {e}"),
         })?;
@@ -138,12 +140,33 @@ pub fn parse_target(arg: &str, n: usize) -> Result<DMatrix<f64>, Error> {
     Ok(m)
 }
 
-/// Check that a target is symmetric positive definite (a compliance must be).
-pub fn check_target(m: &DMatrix<f64>) -> Result<(), String> {
+/// Smallest and largest ‖C_des‖_F accepted (any unit system's compliance lies far inside;
+/// beyond, the squared entries of the distance (42), weighted by the length scale, under-
+/// or overflow).
+pub const TARGET_NORM_RANGE: (f64, f64) = (1e-100, 1e100);
+
+/// Check that a target is usable at all (not bypassed by `--force`): its Frobenius norm
+/// lies in [`TARGET_NORM_RANGE`].
+pub fn check_target_magnitude(m: &DMatrix<f64>) -> Result<(), String> {
     let scale = m.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
     if scale == 0.0 {
         return Err("the target is zero".into());
     }
+    // ‖C‖_F without overflow: scale · ‖C / scale‖_F
+    let fro = scale * m.map(|x| x / scale).norm();
+    let (lo, hi) = TARGET_NORM_RANGE;
+    if !(fro >= lo && fro <= hi) {
+        return Err(format!(
+            "the target's magnitude ‖C_des‖_F = {fro:e} is outside the usable range [{lo:e}, {hi:e}]"
+        ));
+    }
+    Ok(())
+}
+
+/// Check that a target is symmetric positive definite (a compliance must be).
+pub fn check_target(m: &DMatrix<f64>) -> Result<(), String> {
+    check_target_magnitude(m)?;
+    let scale = m.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
     let asym = (m - m.transpose())
         .iter()
         .fold(0.0_f64, |a, x| a.max(x.abs()));
@@ -168,9 +191,7 @@ pub fn read_config_target<M: GraspModel>(m: &M, file: &Path) -> Result<ConfigTar
         file: file.to_path_buf(),
         message,
     };
-    let text = std::fs::read_to_string(file).map_err(|e| bad(format!("cannot read: {e}")))?;
-    let v: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| bad(format!("invalid JSON: {e}")))?;
+    let v = crate::input::read_json(file)?;
     let obj = v
         .as_object()
         .ok_or_else(|| bad("expected a JSON object".into()))?;
@@ -283,6 +304,54 @@ where
     Ok((out, rep))
 }
 
+/// The start values of the regulated parameters must lie inside their bounds (eq. 42's
+/// box): `kq_start[f1_j3] = 1000 is above kq_max = 400`.
+fn check_start<M: GraspModel>(m: &M, vary: Vary, start: &Inputs) -> Result<(), Error> {
+    let phi_i = api::initial_phi_i_as(m, start, "--kq-start")?;
+    let d = m.dims();
+    let [_, k0, s0] = d.i_offsets();
+    let option = if start.kq.is_some() {
+        "--kq-start"
+    } else {
+        "model kq"
+    };
+    if matches!(vary, Vary::Kq | Vary::Both) {
+        for k in 0..d.n_q {
+            let v = phi_i[k0 + k];
+            let (lo, hi) = (m.kq_min()[k], m.kq_max()[k]);
+            let which = format!("kq_start[{}] = {v}", api::input_name(m, 1, k));
+            let message = if v < lo {
+                format!("{which} is below kq_min = {lo}")
+            } else if v > hi {
+                format!("{which} is above kq_max = {hi}")
+            } else {
+                continue;
+            };
+            return Err(Error::Usage {
+                option: option.into(),
+                message,
+            });
+        }
+    }
+    if let (Vary::Sigma | Vary::Both, Some((lo, hi))) = (vary, m.sigma_bounds()) {
+        for s in 0..d.n_s {
+            let v = phi_i[s0 + s];
+            if !(v >= lo[s] && v <= hi[s]) {
+                return Err(Error::Usage {
+                    option: "model sigma bounds".into(),
+                    message: format!(
+                        "the start sigma[{}] = {v} is outside [sigma_min, sigma_max] = [{}, {}]",
+                        api::input_name(m, 2, s),
+                        lo[s],
+                        hi[s]
+                    ),
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
 struct RegulateJob {
     target: String,
     vary: Vary,
@@ -300,6 +369,13 @@ impl api::Job for RegulateJob {
     {
         let n = m.dims().n_u;
         let target = parse_target(&self.target, n)?;
+        if let Err(message) = check_target_magnitude(&target) {
+            return Err(Error::Usage {
+                option: "--target".into(),
+                message,
+            });
+        }
+        check_start(m, self.vary, &self.start)?;
         if let Err(msg) = check_target(&target) {
             if self.force {
                 eprintln!("graspc: warning: {msg}; continuing because of --force");
@@ -378,12 +454,32 @@ pub fn run_cli(a: RegulateArgs) -> Result<i32, Error> {
     let json = a.json;
     let model = a.model;
     let out = api::with_model(&model, job)??;
+    let failure = match out.stop_reason.as_str() {
+        "converged" => None,
+        r @ ("stationary" | "stationary_on_bounds") => Some((
+            "unreachable",
+            format!("the target is not reachable: {r} (the state shown is the closest reachable)"),
+            EXIT_UNREACHED,
+        )),
+        other => Some((
+            "not_converged",
+            format!("regulation did not converge: {other}"),
+            EXIT_NUMERICAL,
+        )),
+    };
     if json {
-        let s = serde_json::to_string_pretty(&out).map_err(|e| Error::Usage {
-            option: "--json".into(),
-            message: e.to_string(),
-        })?;
-        sayln!("{s}");
+        match &failure {
+            None => {
+                let s = serde_json::to_string_pretty(&out).map_err(|e| Error::Usage {
+                    option: "--json".into(),
+                    message: e.to_string(),
+                })?;
+                sayln!("{s}");
+            }
+            Some((kind, message, code)) => {
+                crate::cli::print_json_with_error(&out, kind, message, *code)?;
+            }
+        }
     } else {
         sayln!(
             "model {}: {} after {} outer / {} inner iterations; ‖C_des − C_g‖/‖C_des‖ = {:.3e}{}",
@@ -410,18 +506,11 @@ pub fn run_cli(a: RegulateArgs) -> Result<i32, Error> {
             crate::report::matrix_table("target", &out.target, &labels)
         );
     }
-    Ok(match out.stop_reason.as_str() {
-        "converged" => 0,
-        "stationary" | "stationary_on_bounds" => {
-            eprintln!(
-                "graspc: the target is not reachable: {} (the state shown is the closest reachable)",
-                out.stop_reason
-            );
-            EXIT_UNREACHED
-        }
-        other => {
-            eprintln!("graspc: regulation did not converge: {other}");
-            EXIT_NUMERICAL
+    Ok(match failure {
+        None => 0,
+        Some((_, message, code)) => {
+            eprintln!("graspc: {message}");
+            code
         }
     })
 }

@@ -52,6 +52,26 @@ pub enum ModelError {
         /// The operating-system error.
         source: std::io::Error,
     },
+    /// A path that must be a regular file is a FIFO, a device, a directory...
+    #[error("{}: {what}, not a regular file; graspc reads model and input files only from regular files", file.display())]
+    NotRegular {
+        /// The path.
+        file: PathBuf,
+        /// What it is ("a FIFO", "a device", "a directory").
+        what: String,
+    },
+    /// The model exceeds one of graspc's resource limits (see `limits`).
+    #[error("{}: the model exceeds graspc's limit on the {limit}: {found} > {max}", file.display())]
+    Limit {
+        /// The file.
+        file: PathBuf,
+        /// Which limit ("number of contacts", "XML nesting depth", ...).
+        limit: &'static str,
+        /// The value found (or reached when the check stopped).
+        found: u64,
+        /// The limit.
+        max: u64,
+    },
     /// `model.toml` is not valid TOML or does not have the expected shape (a missing
     /// field, a wrong type, an unknown field).
     #[error("{}{}: {message}", file.display(), at(location))]

@@ -49,6 +49,9 @@ pub struct Graph {
     words: usize,
     n_vars: usize,
     diff_memo: HashMap<(Id, u32), Id>,
+    /// Set when a node was refused because the graph reached
+    /// [`crate::limits::MAX_GRAPH_NODES`]; the graph is then unusable.
+    overflowed: bool,
 }
 
 impl Graph {
@@ -62,6 +65,7 @@ impl Graph {
             words,
             n_vars,
             diff_memo: HashMap::new(),
+            overflowed: false,
         };
         // handles 0 and 1 are the constants 0 and 1
         g.constant(0.0);
@@ -112,9 +116,20 @@ impl Graph {
         self.const_value(id) == Some(0.0)
     }
 
+    /// Whether the graph hit [`crate::limits::MAX_GRAPH_NODES`]: nodes beyond it were
+    /// replaced by 0, so the expressions are wrong and must not be used.
+    pub fn overflowed(&self) -> bool {
+        self.overflowed
+    }
+
     fn intern(&mut self, node: Node) -> Id {
         if let Some(&id) = self.lookup.get(&node) {
             return id;
+        }
+        if self.nodes.len() >= crate::limits::MAX_GRAPH_NODES {
+            // refuse to grow; the builder reports the limit when it is done
+            self.overflowed = true;
+            return Id(0);
         }
         let id = Id(u32::try_from(self.nodes.len()).unwrap_or(u32::MAX));
         let mut d = vec![0u64; self.words];

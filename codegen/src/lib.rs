@@ -10,6 +10,7 @@ pub mod expr;
 pub mod grasp;
 pub mod interp;
 pub mod kinematics;
+pub mod limits;
 pub mod model;
 
 use std::path::{Path, PathBuf};
@@ -21,7 +22,16 @@ pub use model::Model;
 
 /// Load a model directory and build its grasp system.
 pub fn build_system(dir: &Path) -> Result<GraspSystem, ModelError> {
-    Ok(GraspSystem::build(model::load(dir)?))
+    let sys = GraspSystem::build(model::load(dir)?);
+    if sys.graph.overflowed() {
+        return Err(limits::exceeded(
+            &dir.join("model.toml"),
+            "number of expression-graph nodes",
+            limits::MAX_GRAPH_NODES as u64 + 1,
+            limits::MAX_GRAPH_NODES as u64,
+        ));
+    }
+    Ok(sys)
 }
 
 /// Generate the Rust source for the model in `dir`.

@@ -348,13 +348,44 @@ pub fn is_identifier(name: &str) -> bool {
         && name != "_"
 }
 
+/// The model's sizes against [`crate::limits`], before anything is built from them.
+fn check_size_limits(file: &Path, raw: &RawModel, kind: Kind) -> Result<(), ModelError> {
+    use crate::limits::{MAX_CONTACTS, MAX_JOINTS, MAX_VARIABLES, exceeded};
+    let n_q = raw.hand.joints.get_ref().len();
+    let n_c = raw.contact.len();
+    if n_q > MAX_JOINTS {
+        return Err(exceeded(
+            file,
+            "number of actuated joints",
+            n_q as u64,
+            MAX_JOINTS as u64,
+        ));
+    }
+    if n_c > MAX_CONTACTS {
+        return Err(exceeded(
+            file,
+            "number of contacts",
+            n_c as u64,
+            MAX_CONTACTS as u64,
+        ));
+    }
+    // n_d + n_i = 2 n_u + n_c·(≤ 6) + 3 n_q + 2 n_s, with n_s ≤ n_q (full column rank)
+    let n_vars = 2 * kind.n_u() + 6 * n_c + 5 * n_q;
+    if n_vars > MAX_VARIABLES {
+        return Err(exceeded(
+            file,
+            "number of variables (bound 2·n_u + 6·contacts + 5·joints)",
+            n_vars as u64,
+            MAX_VARIABLES as u64,
+        ));
+    }
+    Ok(())
+}
+
 /// Load and validate the model in directory `dir` (its `model.toml` and URDF).
 pub fn load(dir: &Path) -> Result<Model, ModelError> {
     let file = dir.join("model.toml");
-    let src = std::fs::read_to_string(&file).map_err(|source| ModelError::Io {
-        file: file.clone(),
-        source,
-    })?;
+    let src = crate::limits::read_bounded(&file, crate::limits::MAX_FILE_BYTES)?;
     let name = dir
         .file_name()
         .and_then(|n| n.to_str())
@@ -383,6 +414,7 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         message: e.message().trim().to_string(),
     })?;
     let kind = *raw.kind.get_ref();
+    check_size_limits(file, &raw, kind)?;
 
     // --- length unit and URDF
     let unit = match raw.urdf_length_unit.as_ref() {
@@ -400,10 +432,16 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         },
     };
     let urdf_path = dir.join(raw.urdf.get_ref());
-    let urdf_src = std::fs::read_to_string(&urdf_path).map_err(|source| ModelError::Io {
-        file: urdf_path.clone(),
-        source,
-    })?;
+    let urdf_src = crate::limits::read_bounded(&urdf_path, crate::limits::MAX_FILE_BYTES)?;
+    // the XML reader recurses per element: bound the depth before it runs
+    if let Err(depth) = crate::limits::xml_depth(&urdf_src, crate::limits::MAX_XML_DEPTH) {
+        return Err(crate::limits::exceeded(
+            &urdf_path,
+            "XML nesting depth",
+            depth as u64,
+            crate::limits::MAX_XML_DEPTH as u64,
+        ));
+    }
     let robot = urdf_rs::read_from_string(&urdf_src).map_err(|e| ModelError::Urdf {
         file: urdf_path.clone(),
         message: e.to_string(),
@@ -882,6 +920,14 @@ impl UrdfTree {
                     location: None,
                 });
             }
+        }
+        if robot.joints.len() > crate::limits::MAX_URDF_JOINTS {
+            return Err(crate::limits::exceeded(
+                file,
+                "number of URDF joints",
+                robot.joints.len() as u64,
+                crate::limits::MAX_URDF_JOINTS as u64,
+            ));
         }
         let mut joints = Vec::new();
         let mut by_name = HashMap::new();
