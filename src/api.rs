@@ -205,14 +205,15 @@ pub fn initial_phi_i_as<M: GraspModel>(
     if let Some(kq) = &inputs.kq {
         let kq = check_values(kq_option, kq, d.n_q, true, &|k| input_name(m, 1, k))?;
         if let Some(i) = kq.iter().position(|&k| k <= 0.0) {
+            let var = kq_option.trim_start_matches("--").replace('-', "_");
+            let which = if inputs.kq.as_ref().is_some_and(|v| v.len() == 1) {
+                format!("{var} = {} (every joint)", kq[i])
+            } else {
+                format!("{var}[{}] = {}", input_name(m, 1, i), kq[i])
+            };
             return Err(Error::Usage {
                 option: kq_option.into(),
-                message: format!(
-                    "{}[{}] = {} must be positive (a joint stiffness)",
-                    kq_option.trim_start_matches("--").replace('-', "_"),
-                    input_name(m, 1, i),
-                    kq[i]
-                ),
+                message: format!("{which} must be positive (a joint stiffness)"),
             });
         }
         phi_i[k0..s0].copy_from_slice(&kq);

@@ -83,6 +83,33 @@ pub struct InnerReport {
     pub raw_residual_inf: f64,
 }
 
+/// Whether every scaled residual row is within the rounding error that storing φ_d in
+/// f64 causes: |r̃_r| ≤ 4 ε Σ_j |J̃_rj| (|x_j| + 1) with x = S_v⁻¹ φ_d. Each x_j carries
+/// an error ε (|x_j| + 1) (relative, or absolute at the variable's own scale near zero),
+/// which moves row r by |J̃_rj| times that; the factor 4 covers the few roundings of the
+/// evaluation itself. This is what bounds the accuracy of a grasp
+/// described from a far reference point: E's rows are differences of large, nearly equal
+/// positions, so no φ_d makes them smaller, and the Newton corrections are noise. The
+/// test is invariant to the choice of scales (J̃_rj x_j = ∂E_r/∂φ_j · φ_j / s_r) and is
+/// vacuous where the positions are of the hand's size (the floor is then ~1e-14, below
+/// [`InnerOptions::tolerance`]).
+fn at_rounding_floor<D: nalgebra::Dim>(
+    jd: &OMatrix<f64, D, D>,
+    phi_d: &[f64],
+    vs: &[f64],
+    r: &[f64],
+) -> bool
+where
+    DefaultAllocator: Allocator<D, D>,
+{
+    (0..r.len()).all(|row| {
+        let noise = (0..phi_d.len()).fold(0.0, |a, j| {
+            a + jd[(row, j)].abs() * ((phi_d[j] / vs[j]).abs() + 1.0)
+        });
+        r[row].abs() <= 4.0 * f64::EPSILON * noise
+    })
+}
+
 /// Solves E(φ_d, φ_i) = 0 for φ_d (eq. 17) with φ_i fixed: the inner loop of Algorithm 1
 /// (eqs. 37–41), a dogleg trust-region method in scaled variables (see the module
 /// documentation).
@@ -174,7 +201,9 @@ where
                 .iter()
                 .zip(vs)
                 .fold(0.0_f64, |a, (x, s)| a.max((x / s).abs()));
-            if norm_inf(s_n.as_slice()) <= opts.step_tolerance * (1.0 + xinf) {
+            if norm_inf(s_n.as_slice()) <= opts.step_tolerance * (1.0 + xinf)
+                || at_rounding_floor(&jd, phi_d.as_slice(), vs, r.as_slice())
+            {
                 return Ok(report(true, InnerStop::Converged, iterations, &r));
             }
         }
