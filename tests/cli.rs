@@ -346,7 +346,10 @@ fn numerical_failures_are_named_with_status_3() {
         e.contains("singular") && e.contains("rcond") && e.contains("u_x"),
         "{e}"
     );
-    assert!(o.stdout.is_empty());
+    // under --json the failure is a JSON error object on stdout (README, exit statuses)
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON error on stdout");
+    assert_eq!(v["error"]["kind"], "singular", "{v}");
+    assert_eq!(v["error"]["exit_status"], 3, "{v}");
     // a squeeze far beyond the hand's range: no equilibrium, residual per row group
     let o = graspc(&["compliance", "rrr2d", "--sigma=100,100,100", "--kq", "200"]);
     assert_eq!(o.status.code(), Some(3));

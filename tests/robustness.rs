@@ -59,7 +59,10 @@ fn json_error(o: &Output) -> serde_json::Value {
     );
     // the sentence on stderr as well (clap's own format for a rejected command line)
     let e = stderr(o);
-    assert!(e.starts_with("graspc:") || e.starts_with("error:"), "stderr: {e}");
+    assert!(
+        e.starts_with("graspc:") || e.starts_with("error:"),
+        "stderr: {e}"
+    );
     v
 }
 
@@ -500,14 +503,23 @@ fn every_subcommands_failures_print_the_json_error_with_the_right_status() {
 /// rrr2d with the object's reference point moved to u0 = (1e6, 1e6) mm: the contacts and
 /// the hand are unchanged, so the object frames {O_i} are given relative to the new point
 /// (rrr2d's {O_1} = (−25, 0), {O_2} = (25, 0) from the ball centre (0, 50), both with
-/// the identity rotation). The length scale is rrr2d's (25 mm): the model's size.
-fn far_rrr2d(dir: &Path) -> PathBuf {
-    rrr2d_copy(dir, "far", |t| {
+/// the identity rotation). With `length_scale`, that is set explicitly; without, the
+/// default must not be the 1.4e6 mm distance to the far point.
+fn far_rrr2d(dir: &Path, length_scale: Option<f64>) -> PathBuf {
+    let name = if length_scale.is_some() {
+        "far_l"
+    } else {
+        "far"
+    };
+    rrr2d_copy(dir, name, |t| {
         let t = t.replace("u0 = [0.0, 50.0, 0.0]", "u0 = [1000000.0, 1000000.0, 0.0]");
-        let t = t.replace(
-            "urdf_length_unit = \"m\"",
-            "urdf_length_unit = \"m\"\nlength_scale = 25.0",
-        );
+        let t = match length_scale {
+            Some(l) => t.replace(
+                "urdf_length_unit = \"m\"",
+                &format!("urdf_length_unit = \"m\"\nlength_scale = {l:?}"),
+            ),
+            None => t,
+        };
         let t = t.replacen(
             "rpy = [0.0, 0.0, 0.0]\n",
             "rpy = [0.0, 0.0, 0.0]\nobject_xyz = [-1000025.0, -999950.0, 0.0]\nobject_rpy = [0.0, 0.0, 0.0]\n",
@@ -527,7 +539,17 @@ fn the_far_reference_point_copy_converges_and_its_compliance_is_the_moved_one() 
     };
     use nalgebra::{DMatrix, DVector};
     let d = tmp("far");
-    let far = graspc::InterpretedModel::load(&far_rrr2d(&d)).expect("far model loads");
+    let fars = [
+        graspc::InterpretedModel::load(&far_rrr2d(&d, None)).expect("far model loads"),
+        graspc::InterpretedModel::load(&far_rrr2d(&d, Some(50.0))).expect("far model loads"),
+    ];
+    // the default length scale is the grasp's (rrr2d's contacts are 50 mm apart and 25 mm
+    // from the ball centre), not the distance to the far point
+    let l_default = fars[0].residual_scale()[2];
+    assert!(
+        (l_default - 50.0).abs() < 1e-6,
+        "default length scale {l_default}"
+    );
     let near = graspc::InterpretedModel::load(&root().join("models/rrr2d")).expect("rrr2d loads");
     let solve = |m: &graspc::InterpretedModel, sigma: [f64; 3]| {
         let dims = m.dims();
@@ -545,9 +567,12 @@ fn the_far_reference_point_copy_converges_and_its_compliance_is_the_moved_one() 
         let c = graspc::runtime::compliance(m, &t);
         (DMatrix::from_fn(3, 3, |r, k| c[(r, k)]), pd)
     };
-    for sigma in [[0.0, 0.0, 0.0], [0.1, 0.0, 0.0], [0.05, -0.05, 0.1]] {
+    for (far, sigma) in fars
+        .iter()
+        .flat_map(|f| [[0.0, 0.0, 0.0], [0.1, 0.0, 0.0], [0.05, -0.05, 0.1]].map(|s| (f, s)))
+    {
         let (c, pd_near) = solve(&near, sigma);
-        let (c_far, pd_far) = solve(&far, sigma);
+        let (c_far, pd_far) = solve(far, sigma);
         // the same grasp: the same joint displacements
         let dims = near.dims();
         let [_, _, _, q0, e0] = dims.d_offsets();
@@ -563,7 +588,14 @@ fn the_far_reference_point_copy_converges_and_its_compliance_is_the_moved_one() 
         let centre = [pd_near[0], pd_near[1]];
         let far_p = [pd_far[0], pd_far[1]];
         let r = [far_p[0] - centre[0], far_p[1] - centre[1]];
-        assert!((pd_far[2] - th).abs() < 1e-12);
+        // the far coordinates carry ε·|u| ≈ 3e-10 mm of rounding, which over the
+        // contacts' 50 mm and the grasp's conditioning (~100) is ≲ 1e-9 rad
+        assert!(
+            (pd_far[2] - th).abs() < 1e-9,
+            "θ {} vs {} at {sigma:?}",
+            pd_far[2],
+            th
+        );
         let a = DMatrix::from_row_slice(3, 3, &[1.0, 0.0, -r[1], 0.0, 1.0, r[0], 0.0, 0.0, 1.0]);
         let moved = &a * &c * a.transpose();
         // entry (i, j) compared relative to sqrt(C_ii C_jj) of the far compliance: the

@@ -238,13 +238,33 @@ impl GraspSystem {
                 }
             })
             .collect();
+        // default: the mean distance of the contacts from the object origin, but no more
+        // than the grasp's extent (the largest distance between two contacts), so that a
+        // reference point far from the grasp does not set the scale
         let length_scale = model.length_scale.unwrap_or_else(|| {
+            let dist = |a: &[f64; 3], b: &[f64; 3]| {
+                a.iter()
+                    .zip(b)
+                    .map(|(x, y)| (x - y) * (x - y))
+                    .sum::<f64>()
+                    .sqrt()
+            };
             let mean = object_frames
                 .iter()
-                .map(|p| p.p.iter().map(|x| x * x).sum::<f64>().sqrt())
+                .map(|p| dist(&p.p, &[0.0; 3]))
                 .sum::<f64>()
                 / object_frames.len().max(1) as f64;
-            if mean > 1e-9 { mean } else { 1.0 }
+            let extent = object_frames
+                .iter()
+                .enumerate()
+                .flat_map(|(i, a)| object_frames[i + 1..].iter().map(move |b| dist(&a.p, &b.p)))
+                .fold(0.0_f64, f64::max);
+            let l = if extent > 1e-9 {
+                mean.min(extent)
+            } else {
+                mean
+            };
+            if l > 1e-9 { l } else { 1.0 }
         });
 
         // strains p (eq. 13 with DESIGN's p_oh)
