@@ -428,8 +428,8 @@ pub struct RegulateArgs {
     pub json: bool,
 }
 
-/// The `regulate` command.
-pub fn run_cli(a: RegulateArgs) -> Result<i32, Error> {
+/// Run `regulate` as the command does, without printing: the output, or the error.
+pub fn regulate_args(a: RegulateArgs) -> Result<RegulateOutput, Error> {
     let identity_weights = match a.weights.as_str() {
         "scaled" => false,
         "identity" => true,
@@ -451,9 +451,13 @@ pub fn run_cli(a: RegulateArgs) -> Result<i32, Error> {
         force: a.force,
         identity_weights,
     };
+    api::with_model(&a.model, job)?
+}
+
+/// The `regulate` command.
+pub fn run_cli(a: RegulateArgs) -> Result<i32, Error> {
     let json = a.json;
-    let model = a.model;
-    let out = api::with_model(&model, job)??;
+    let out = regulate_args(a)?;
     let failure = match out.stop_reason.as_str() {
         "converged" => None,
         r @ ("stationary" | "stationary_on_bounds") => Some((

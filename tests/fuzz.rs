@@ -1,14 +1,19 @@
 //! Fuzzing on the stable toolchain (issue: bad input): the model loader on mutated model
-//! files, the CLI on random argument vectors, and (proptest) random valid models at
-//! random states. Nothing may panic and no answer may carry a NaN.
+//! files, the CLI on random argument vectors (regulations run the outer loop), structural
+//! generators (deep XML nesting, long chains, many contacts, huge and tiny magnitudes,
+//! non-regular files), and (proptest) random valid models at random states, of which at
+//! most [`MAX_NUMERICAL_FRACTION`] may end in a numerical failure. Nothing may panic, abort
+//! or answer NaN.
 //!
 //! The number of cases comes from `GRASPC_FUZZ_CASES` (default 2000, a bounded smoke for
-//! CI; the full run used 10⁶). Mutations are deterministic per seed (`GRASPC_FUZZ_SEED`).
+//! CI; structural cases are a hundredth of it, random hands a fortieth, at least 25 and
+//! 48). Mutations are deterministic per seed (`GRASPC_FUZZ_SEED`).
 
 mod common;
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::Parser;
 use common::Rng;
@@ -216,12 +221,23 @@ const ARGS: &[&str] = &[
     "0",
     "1,2,3,4,5,6",
     "8,6,0.01,0,0.16,0",
+    "8.4,6.1,0.0125,0,0.12,0",
+    "1e308,1e308,1e308,0,0,0",
+    "0,0,0,0,0,0",
+    "1000,1000,1,0,0,0",
+    "kq,kq",
+    "--weights",
+    "identity",
+    "250",
     "--config-target",
     "x",
     "",
     "--",
     "-h",
 ];
+
+/// Regulations of the CLI fuzz that returned an answer (the outer loop ran).
+static REGULATED: AtomicUsize = AtomicUsize::new(0);
 
 struct Check;
 impl Job for Check {
@@ -257,6 +273,16 @@ fn cli_parsing_and_inputs_never_panic_nor_answer_nan() {
                     .to_string(),
             );
         }
+        if argv.get(1).is_some_and(|c| c == "regulate") && rng.unit() < 0.7 {
+            // a target that parses, so that most regulations reach the outer loop
+            argv.push("--target".into());
+            let t = [
+                "8.4,6.1,0.0125,0,0.12,0",
+                "8,6,0.01,0,0.16,0",
+                "5,4,0.02,0,0.1,0",
+            ];
+            argv.push(t[(rng.next_u64() % 3) as usize].into());
+        }
         for _ in 0..k {
             argv.push(ARGS[(rng.next_u64() as usize) % ARGS.len()].to_string());
         }
@@ -291,15 +317,42 @@ fn cli_parsing_and_inputs_never_panic_nor_answer_nan() {
                     model,
                     target,
                     vary,
-                    ..
+                    kq_start,
+                    config_target,
+                    force,
+                    weights,
+                    json,
                 } => {
-                    let _ = graspc::regulation::parse_vary(&vary);
                     for n_u in [3, 6] {
                         if let Ok(t) = graspc::regulation::parse_target(&target, n_u) {
                             let _ = graspc::regulation::check_target(&t);
                         }
                     }
-                    api::with_model(&model, Check).map(|_| false)
+                    api::with_model(&model, Check)??;
+                    // the whole command: target checks, start checks, the outer loop
+                    let a = graspc::regulation::RegulateArgs {
+                        model,
+                        target,
+                        vary,
+                        kq_start,
+                        config: config_target,
+                        force,
+                        weights,
+                        json,
+                    };
+                    match graspc::regulation::regulate_args(a) {
+                        Ok(out) => {
+                            assert!(out.compliance.iter().all(|r| all_finite(r)), "NaN in C_g");
+                            assert!(all_finite(&out.state.kq) && all_finite(&out.state.q));
+                            assert!(out.compliance_residual.is_finite());
+                            REGULATED.fetch_add(1, Ordering::Relaxed);
+                            Ok(true)
+                        }
+                        Err(e) => {
+                            assert!(!e.to_string().is_empty());
+                            Ok(false)
+                        }
+                    }
                 }
                 Command::Eval { state, .. } => api::read_state(Path::new(&state)).map(|_| false),
                 _ => Ok(false),
@@ -313,7 +366,8 @@ fn cli_parsing_and_inputs_never_panic_nor_answer_nan() {
     }
     std::panic::set_hook(prev);
     eprintln!(
-        "cli fuzz: {n} argument vectors, {solved} solved, {} panics",
+        "cli fuzz: {n} argument vectors, {solved} answered ({} of them regulations that ran the outer loop), {} panics",
+        REGULATED.load(Ordering::Relaxed),
         panics.len()
     );
     assert!(
@@ -322,6 +376,196 @@ fn cli_parsing_and_inputs_never_panic_nor_answer_nan() {
         panics.len(),
         panics[0]
     );
+}
+
+/// Magnitudes a hostile model might carry: huge, tiny, subnormal, negative.
+const MAGNITUDES: &[f64] = &[
+    1e300, 1e-300, 5e-324, 1e154, 1e-154, -1e300, 1e20, 1e-20, 0.0,
+];
+
+/// One structural case: a model directory built to stress a limit, and what it stresses.
+fn structural_case(dir: &Path, rng: &mut Rng) -> (PathBuf, String) {
+    let m = dir.join("m");
+    let _ = std::fs::remove_dir_all(&m);
+    std::fs::create_dir_all(&m).expect("dir");
+    let src = common::model_dir("rrr2d");
+    let toml = std::fs::read_to_string(src.join("model.toml")).expect("toml");
+    let urdf = std::fs::read_to_string(src.join("rrr2d.urdf")).expect("urdf");
+    let mut toml_out = toml.clone();
+    let mut urdf_out = urdf.clone();
+    let what;
+    match rng.next_u64() % 5 {
+        0 => {
+            // deep nesting, around the limit and far beyond it
+            let depth = [100, 127, 128, 129, 1000, 30_000, 100_000][(rng.next_u64() % 7) as usize];
+            what = format!("XML nesting {depth}");
+            let deep = format!("{}{}", "<a>".repeat(depth), "</a>".repeat(depth));
+            urdf_out = urdf.replacen("</robot>", &format!("{deep}</robot>"), 1);
+        }
+        1 => {
+            // a long chain on finger 1: n revolute joints after f1_l3, the contact at its end
+            let n = [10, 200, 999, 1001, 3000][(rng.next_u64() % 5) as usize];
+            let actuated = rng.unit() < 0.5;
+            what = format!("chain of {n} joints (actuated: {actuated})");
+            let mut extra = String::new();
+            let mut names = Vec::new();
+            for i in 0..n {
+                let parent = if i == 0 {
+                    "f1_l3".to_string()
+                } else {
+                    format!("x{}", i - 1)
+                };
+                let ty = if actuated { "revolute" } else { "fixed" };
+                extra.push_str(&format!(
+                    "<link name=\"x{i}\"/><joint name=\"xj{i}\" type=\"{ty}\"><parent link=\"{parent}\"/><child link=\"x{i}\"/><origin xyz=\"0.0001 0 0\"/><axis xyz=\"0 0 1\"/><limit lower=\"-3\" upper=\"3\" effort=\"1\" velocity=\"1\"/></joint>\n"
+                ));
+                names.push(format!("\"xj{i}\""));
+            }
+            urdf_out = urdf.replacen("</robot>", &format!("{extra}</robot>"), 1);
+            toml_out = toml.replacen("link = \"f1_l3\"", &format!("link = \"x{}\"", n - 1), 1);
+            if actuated {
+                // every chain joint actuated: joints, q0 and synergy rows grow with it
+                let joints = toml_out
+                    .lines()
+                    .find(|l| l.starts_with("joints = ["))
+                    .map(str::to_string)
+                    .unwrap_or_default();
+                let new = joints.replacen(']', &format!(", {}]", names.join(", ")), 1);
+                toml_out = toml_out.replacen(&joints, &new, 1);
+                let q0_end = toml_out
+                    .find("0.0, 1.5707963267948966, 1.5707963267948966]")
+                    .unwrap_or(0);
+                if q0_end > 0 {
+                    toml_out.insert_str(
+                        q0_end + "0.0, 1.5707963267948966, 1.5707963267948966".len(),
+                        &", 0.0".repeat(n),
+                    );
+                }
+                let rows_end = toml_out.find("  [0.0, 0.0, -1.0],\n").unwrap_or(0);
+                if rows_end > 0 {
+                    toml_out.insert_str(
+                        rows_end + "  [0.0, 0.0, -1.0],\n".len(),
+                        &"  [0.0, 0.0, 0.0],\n".repeat(n),
+                    );
+                }
+            }
+        }
+        2 => {
+            let n = [1, 100, 255, 257, 10_000][(rng.next_u64() % 5) as usize];
+            what = format!("{n} extra contacts");
+            for i in 0..n {
+                toml_out.push_str(&format!(
+                    "\n[[contact]]\nname = \"x{i}\"\nlink = \"f1_l3\"\ntype = \"hard\"\nstiffness = 10.0\nxyz = [{}, 0.0, 0.0]\n",
+                    40.0 + (i % 10) as f64
+                ));
+            }
+        }
+        3 => {
+            // huge and tiny magnitudes in the numbers the model carries
+            let v = MAGNITUDES[(rng.next_u64() as usize) % MAGNITUDES.len()];
+            let field = [
+                ("kq = 300.0", "kq = "),
+                ("stiffness = 10.0", "stiffness = "),
+                ("u0 = [0.0, 50.0, 0.0]", "u0 = [0.0, 50.0, "),
+                ("xyz = [50.0, 0.0, 0.0]", "xyz = [50.0, 0.0, "),
+                ("u0 = [0.0, 50.0, 0.0]", "u0 = ["),
+            ][(rng.next_u64() % 5) as usize];
+            what = format!("{} {v:e}", field.1);
+            let closing = if field.1.ends_with('[') {
+                if field.1 == "u0 = [" {
+                    ", 50.0, 0.0]"
+                } else {
+                    "]"
+                }
+            } else if field.1.ends_with(", ") {
+                "]"
+            } else {
+                ""
+            };
+            toml_out = toml.replacen(field.0, &format!("{}{v:?}{closing}", field.1), 1);
+            let l = 0.05 * MAGNITUDES[(rng.next_u64() as usize) % MAGNITUDES.len()];
+            if rng.unit() < 0.3 {
+                urdf_out = urdf.replacen("0.05 0 0", &format!("{l:?} 0 0"), 1);
+            }
+        }
+        _ => {
+            // a non-regular file where the URDF or model.toml should be
+            let target = ["/dev/zero", "/dev/null", "."][(rng.next_u64() % 3) as usize];
+            what = format!("URDF is {target}");
+            toml_out = toml.replace("urdf = \"rrr2d.urdf\"", "urdf = \"x.urdf\"");
+            #[cfg(unix)]
+            {
+                let t = if target == "." {
+                    m.clone()
+                } else {
+                    PathBuf::from(target)
+                };
+                std::os::unix::fs::symlink(t, m.join("x.urdf")).expect("symlink");
+            }
+        }
+    }
+    std::fs::write(m.join("model.toml"), toml_out).expect("toml");
+    std::fs::write(m.join("rrr2d.urdf"), urdf_out).expect("urdf");
+    (m, what)
+}
+
+#[test]
+fn structural_inputs_end_with_an_answer_or_a_named_error() {
+    // each case writes and loads files of up to a few MB: a hundredth of the cases
+    let n = (cases() / 100).max(25);
+    let mut rng = Rng::new(seed() ^ 0x5eed);
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fuzz-structural");
+    let prev = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    let (mut answered, mut named, mut panics) = (0usize, 0usize, Vec::new());
+    let mut slowest = (0.0_f64, String::new());
+    for case in 0..n {
+        let (m, what) = structural_case(&dir, &mut rng);
+        let t = std::time::Instant::now();
+        let r = guarded(|| match graspc::InterpretedModel::load(&m) {
+            Ok(model) => {
+                match api::compliance(&model, api::Evaluation::Interpreted, &Inputs::default()) {
+                    Ok(out) => {
+                        assert!(out.compliance.iter().all(|r| all_finite(r)), "NaN in C_g");
+                        assert!(all_finite(&out.state.u) && all_finite(&out.state.f));
+                        true
+                    }
+                    Err(e) => {
+                        assert!(!e.to_string().is_empty());
+                        false
+                    }
+                }
+            }
+            Err(e) => {
+                assert!(!e.to_string().is_empty());
+                false
+            }
+        });
+        let el = t.elapsed().as_secs_f64();
+        if el > slowest.0 {
+            slowest = (el, what.clone());
+        }
+        match r {
+            Ok(true) => answered += 1,
+            Ok(false) => named += 1,
+            Err(msg) => panics.push(format!("case {case} ({what}): {msg}")),
+        }
+    }
+    std::panic::set_hook(prev);
+    eprintln!(
+        "structural fuzz: {n} models, {answered} answered, {named} named errors, {} panics; slowest {:.2} s ({})",
+        panics.len(),
+        slowest.0,
+        slowest.1
+    );
+    assert!(
+        panics.is_empty(),
+        "{} panics, first: {}",
+        panics.len(),
+        panics[0]
+    );
+    // the 60 s bound of the structural cases (issue: 10 000 contacts, 2 000 joints)
+    assert!(slowest.0 < 60.0, "{:.1} s for {}", slowest.0, slowest.1);
 }
 
 /// A random planar two-finger hand (link lengths, joint offsets, stiffnesses) as files.
@@ -359,34 +603,74 @@ fn write_random_planar(dir: &Path, links: &[f64; 6], q0: &[f64; 6], kq: f64, kc:
     std::fs::write(dir.join("model.toml"), toml).expect("toml");
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, failure_persistence: None, .. ProptestConfig::default() })]
+/// Largest fraction of valid random hands whose equilibrium may end in a numerical failure
+/// (a singular grasp or no equilibrium). Their start is an unloaded equilibrium (the
+/// contacts are unstrained at q0) and σ, w are moderate, so a failure is the solver's, not
+/// the hand's, except where the random q0 folds a finger onto a singular configuration.
+/// Observed: 0 of 48 (and 0 of 2 500 in a 10⁵-case run); 5 % leaves room for such folds.
+const MAX_NUMERICAL_FRACTION: f64 = 0.05;
 
-    #[test]
-    fn random_valid_models_at_random_states_give_finite_answers_or_named_errors(
-        links in proptest::array::uniform6(10.0f64..80.0),
-        q0 in proptest::array::uniform6(-3.0f64..3.0),
-        kq in 10.0f64..5000.0,
-        kc in 0.1f64..100.0,
-        sigma in proptest::array::uniform2(-0.5f64..0.5),
-        w in proptest::array::uniform3(-2.0f64..2.0),
-        id in 0u32..1_000_000,
-    ) {
-        let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fuzz-models").join(format!("m{id}"));
+#[test]
+fn random_valid_models_at_random_states_give_finite_answers_or_named_errors() {
+    use proptest::test_runner::{Config, TestRunner};
+    let mut runner = TestRunner::new(Config {
+        cases: u32::try_from((cases() / 40).max(48)).unwrap_or(u32::MAX),
+        failure_persistence: None,
+        ..Config::default()
+    });
+    let total = AtomicUsize::new(0);
+    let numerical = AtomicUsize::new(0);
+    let strategy = (
+        proptest::array::uniform6(10.0f64..80.0),
+        proptest::array::uniform6(-3.0f64..3.0),
+        10.0f64..5000.0,
+        0.1f64..100.0,
+        proptest::array::uniform2(-0.5f64..0.5),
+        proptest::array::uniform3(-2.0f64..2.0),
+        0u32..1_000_000,
+    );
+    let r = runner.run(&strategy, |(links, q0, kq, kc, sigma, w, id)| {
+        let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+            .join("fuzz-models")
+            .join(format!("m{id}"));
         write_random_planar(&dir, &links, &q0, kq, kc);
         let m = graspc::InterpretedModel::load(&dir).expect("valid model loads");
-        let inputs = Inputs { kq: None, sigma: Some(sigma.to_vec()), w: Some(w.to_vec()) };
+        let inputs = Inputs {
+            kq: None,
+            sigma: Some(sigma.to_vec()),
+            w: Some(w.to_vec()),
+        };
+        total.fetch_add(1, Ordering::Relaxed);
         match api::compliance(&m, api::Evaluation::Interpreted, &inputs) {
             Ok(out) => {
                 prop_assert!(out.compliance.iter().all(|r| all_finite(r)));
-                prop_assert!(all_finite(&out.state.u) && all_finite(&out.state.q) && all_finite(&out.state.f));
+                prop_assert!(
+                    all_finite(&out.state.u)
+                        && all_finite(&out.state.q)
+                        && all_finite(&out.state.f)
+                );
                 prop_assert!(out.converged);
             }
             Err(e) => {
                 // a singular grasp or no equilibrium is a named numerical failure
                 prop_assert_eq!(e.exit_code(), graspc::errors::EXIT_NUMERICAL, "{}", e);
+                numerical.fetch_add(1, Ordering::Relaxed);
             }
         }
         let _ = std::fs::remove_dir_all(&dir);
+        Ok(())
+    });
+    if let Err(e) = r {
+        panic!("{e}");
     }
+    let (t, f) = (
+        total.load(Ordering::Relaxed),
+        numerical.load(Ordering::Relaxed),
+    );
+    let frac = f as f64 / t.max(1) as f64;
+    eprintln!("random valid hands: {t} solved, {f} numerical failures ({frac:.3})");
+    assert!(
+        frac <= MAX_NUMERICAL_FRACTION,
+        "{f} of {t} valid random hands ended in a numerical failure (more than {MAX_NUMERICAL_FRACTION})"
+    );
 }
