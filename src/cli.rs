@@ -173,7 +173,7 @@ pub fn report_error(e: &Error, json: bool) {
             serde_json::to_string_pretty(&e.to_json()).unwrap_or_default()
         );
     }
-    eprintln!("graspc: error: {e}");
+    note!("graspc: error: {e}");
 }
 
 /// Run a parsed command line as the `graspc` binary does: the result is the exit status,
@@ -192,7 +192,7 @@ pub fn execute(cli: Cli) -> i32 {
         Ok(()) => code,
         Err(kind) => {
             let e = Error::Stdout(kind);
-            eprintln!("graspc: error: {e}");
+            note!("graspc: error: {e}");
             e.exit_code()
         }
     }
@@ -311,7 +311,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             } else {
                 say!("{}", crate::example::table(&r));
             }
-            eprintln!("graspc: error: {message}");
+            note!("graspc: error: {message}");
             Ok(code)
         }
         Command::Codegen { models, out, all } => {
@@ -356,7 +356,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                         source: e.source,
                     })
                 })?;
-                eprintln!("graspc: wrote {}", file.display());
+                note!("graspc: wrote {}", file.display());
             }
             Ok(0)
         }

@@ -21,6 +21,15 @@ macro_rules! sayln {
     }};
 }
 
+/// Print a line to stderr; a failing stderr is ignored (`eprintln!` would panic, and the
+/// exit status already tells the story).
+macro_rules! note {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr().lock(), $($t)*);
+    }};
+}
+
 #[macro_use]
 pub mod compiled;
 pub mod api;

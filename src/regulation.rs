@@ -378,7 +378,7 @@ impl api::Job for RegulateJob {
         check_start(m, self.vary, &self.start)?;
         if let Err(msg) = check_target(&target) {
             if self.force {
-                eprintln!("graspc: warning: {msg}; continuing because of --force");
+                note!("graspc: warning: {msg}; continuing because of --force");
             } else {
                 return Err(Error::Usage {
                     option: "--target".into(),
@@ -513,7 +513,7 @@ pub fn run_cli(a: RegulateArgs) -> Result<i32, Error> {
     Ok(match failure {
         None => 0,
         Some((_, message, code)) => {
-            eprintln!("graspc: {message}");
+            note!("graspc: {message}");
             code
         }
     })
