@@ -198,6 +198,18 @@ fn a_full_stdout_is_an_error_and_a_closed_pipe_is_not() {
         e.contains("standard output") && e.lines().count() == 1,
         "{e}"
     );
+    // a full stderr is no panic (exit 101) either: the status still says what happened
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .expect("/dev/full");
+    let o = Command::new(env!("CARGO_BIN_EXE_graspc"))
+        .args(["compliance", "nosuch"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stderr(full)
+        .output()
+        .expect("runs");
+    assert_eq!(o.status.code(), Some(2));
     // a reader that stops early: quiet, exit 0
     let mut c = Command::new(env!("CARGO_BIN_EXE_graspc"))
         .args(["paper", "--json"])
