@@ -229,12 +229,39 @@ fn a_full_stdout_is_an_error_and_a_closed_pipe_is_not() {
 
 // ---------------------------------------------------------------- bounded inputs
 
-/// Runs `compliance` on `model` with a time limit; returns the output.
+/// Runs `compliance` on `model` with a time limit; returns the output. Where GNU time is
+/// installed, the peak memory is measured too and must stay below 2 GB.
 fn bounded_run(model: &Path, limit: Duration) -> (Output, Duration) {
     let t = Instant::now();
-    let o = graspc(&["compliance", model.to_str().expect("utf-8"), "--json"]);
+    let args = ["compliance", model.to_str().expect("utf-8"), "--json"];
+    let gnu_time = Path::new("/usr/bin/time");
+    let rss_file = model.with_extension("rss");
+    let o = if gnu_time.exists() {
+        Command::new(gnu_time)
+            .arg("-f")
+            .arg("%M")
+            .arg("-o")
+            .arg(&rss_file)
+            .arg(env!("CARGO_BIN_EXE_graspc"))
+            .args(args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .expect("graspc runs")
+    } else {
+        graspc(&args)
+    };
     let el = t.elapsed();
     assert!(el < limit, "took {el:?}");
+    if let Ok(s) = std::fs::read_to_string(&rss_file) {
+        // GNU time writes "Command exited with non-zero status N" before the figure
+        let kib: u64 = s
+            .lines()
+            .last()
+            .and_then(|l| l.trim().parse().ok())
+            .unwrap_or_else(|| panic!("GNU time output: {s}"));
+        assert!(kib < 2 * 1024 * 1024, "peak memory {kib} KiB");
+        eprintln!("{}: {el:?}, peak {kib} KiB", model.display());
+    }
     (o, el)
 }
 
