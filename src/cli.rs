@@ -164,14 +164,28 @@ impl Cli {
     }
 }
 
+impl Cli {
+    /// The model the command names, when it names one.
+    pub fn model(&self) -> Option<&str> {
+        match &self.command {
+            Command::Compliance { model, .. }
+            | Command::Regulate { model, .. }
+            | Command::Eval { model, .. } => Some(model),
+            Command::Example { model, .. } => Some(model.as_deref().unwrap_or("dlr_hit_ii")),
+            Command::Paper { .. } | Command::Codegen { .. } => None,
+        }
+    }
+}
+
 /// Report a failure: one sentence on stderr and, under `--json`, the JSON error object
-/// on stdout ([`Error::to_json`]).
-pub fn report_error(e: &Error, json: bool) {
+/// on stdout ([`Error::to_json`], with `model` when the command names one).
+pub fn report_error(e: &Error, json: bool, model: Option<&str>) {
     if json {
-        sayln!(
-            "{}",
-            serde_json::to_string_pretty(&e.to_json()).unwrap_or_default()
-        );
+        let mut v = e.to_json();
+        if let (Some(m), Some(o)) = (model, v.as_object_mut()) {
+            o.insert("model".into(), m.into());
+        }
+        sayln!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
     }
     note!("graspc: error: {e}");
 }
@@ -181,10 +195,11 @@ pub fn report_error(e: &Error, json: bool) {
 /// stdout fails the command with exit status 2.
 pub fn execute(cli: Cli) -> i32 {
     let json = cli.json();
+    let model = cli.model().map(str::to_string);
     let code = match run(cli) {
         Ok(c) => c,
         Err(e) => {
-            report_error(&e, json);
+            report_error(&e, json, model.as_deref());
             e.exit_code()
         }
     };

@@ -120,7 +120,10 @@ impl Error {
     /// object (README, "Exit statuses and errors").
     pub fn kind(&self) -> &'static str {
         match self {
-            Error::Model(_) => "model",
+            Error::Model(m) => match **m {
+                ModelError::Limit { .. } => "limit",
+                _ => "model",
+            },
             Error::Codegen(c) => match **c {
                 CodegenError::Write { .. } => "output",
                 _ => "internal",

@@ -319,7 +319,7 @@ fn a_30000_deep_urdf_is_a_named_error_not_a_stack_overflow() {
     std::fs::write(m.join("rrr2d.urdf"), urdf).expect("write");
     let (o, _) = bounded_run(&m, Duration::from_secs(20));
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    json_error(&o);
+    assert_eq!(json_error(&o)["error"]["kind"], "limit");
     assert!(stderr(&o).contains("XML nesting depth"), "{}", stderr(&o));
 }
 
@@ -371,7 +371,7 @@ fn a_2000_joint_chain_ends_with_a_named_limit() {
     std::fs::write(m.join("model.toml"), toml).expect("write");
     let (o, _) = bounded_run(&m, Duration::from_secs(60));
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    json_error(&o);
+    assert_eq!(json_error(&o)["error"]["kind"], "limit");
     assert!(
         stderr(&o).contains("number of actuated joints: 2000 > 256"),
         "{}",
@@ -526,6 +526,9 @@ fn every_subcommands_failures_print_the_json_error_with_the_right_status() {
             !msg.contains("φ_i[") && !msg.contains("φ_d["),
             "internal index in `{msg}`"
         );
+        if args[0] != "example" && args[1] != "nosuch" && !args.contains(&"--bogus") {
+            assert_eq!(v["model"], args[1], "{args:?}: {v}");
+        }
         if kind == "unreachable" {
             // the best state reached is part of the answer
             assert!(v["state"]["kq"].is_array(), "{v}");
