@@ -285,7 +285,13 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             weights,
             json,
         }),
-        Command::Paper { json } => crate::paper::run_cli(json),
+        Command::Paper { json } => {
+            let code = crate::paper::run_cli(json)?;
+            if code != 0 {
+                note!("graspc: error: a paper row or the round trip is outside its tolerance");
+            }
+            Ok(code)
+        }
         Command::Example {
             name,
             model,
