@@ -39,6 +39,10 @@ pub struct InnerOptions {
     pub max_radius: f64,
     /// The solve stalls when the radius falls below `min_radius · (1 + ‖S_v⁻¹ φ_d‖)`.
     pub min_radius: f64,
+    /// Also converged when ‖W_e^{1/2} E‖_∞ ≤ `floor_tolerance` and every scaled row is
+    /// within `residual_floor_factor · ε · Σ_j |J̃_rj| (|x_j| + 1)`, the rounding error of
+    /// E at this point (a grasp described from a far reference point); 0 disables it.
+    pub residual_floor_factor: f64,
 }
 
 impl Default for InnerOptions {
@@ -51,6 +55,7 @@ impl Default for InnerOptions {
             initial_radius: 10.0,
             max_radius: 1e4,
             min_radius: 1e-15,
+            residual_floor_factor: 4.0,
         }
     }
 }
@@ -84,10 +89,11 @@ pub struct InnerReport {
 }
 
 /// Whether every scaled residual row is within the rounding error that storing φ_d in
-/// f64 causes: |r̃_r| ≤ 4 ε Σ_j |J̃_rj| (|x_j| + 1) with x = S_v⁻¹ φ_d. Each x_j carries
+/// f64 causes: |r̃_r| ≤ c ε Σ_j |J̃_rj| (|x_j| + 1) with x = S_v⁻¹ φ_d and c =
+/// [`InnerOptions::residual_floor_factor`] (default 4). Each x_j carries
 /// an error ε (|x_j| + 1) (relative, or absolute at the variable's own scale near zero),
 /// which moves row r by |J̃_rj| times that; the factor 4 covers the few roundings of the
-/// evaluation itself. This is what bounds the accuracy of a grasp
+/// evaluation itself (c = 4). This is what bounds the accuracy of a grasp
 /// described from a far reference point: E's rows are differences of large, nearly equal
 /// positions, so no φ_d makes them smaller, and the Newton corrections are noise. The
 /// test is invariant to the choice of scales (J̃_rj x_j = ∂E_r/∂φ_j · φ_j / s_r) and is
@@ -98,15 +104,19 @@ fn at_rounding_floor<D: nalgebra::Dim>(
     phi_d: &[f64],
     vs: &[f64],
     r: &[f64],
+    factor: f64,
 ) -> bool
 where
     DefaultAllocator: Allocator<D, D>,
 {
+    if factor.is_nan() || factor <= 0.0 {
+        return false;
+    }
     (0..r.len()).all(|row| {
         let noise = (0..phi_d.len()).fold(0.0, |a, j| {
             a + jd[(row, j)].abs() * ((phi_d[j] / vs[j]).abs() + 1.0)
         });
-        r[row].abs() <= 4.0 * f64::EPSILON * noise
+        r[row].abs() <= factor * f64::EPSILON * noise
     })
 }
 
@@ -202,7 +212,13 @@ where
                 .zip(vs)
                 .fold(0.0_f64, |a, (x, s)| a.max((x / s).abs()));
             if norm_inf(s_n.as_slice()) <= opts.step_tolerance * (1.0 + xinf)
-                || at_rounding_floor(&jd, phi_d.as_slice(), vs, r.as_slice())
+                || at_rounding_floor(
+                    &jd,
+                    phi_d.as_slice(),
+                    vs,
+                    r.as_slice(),
+                    opts.residual_floor_factor,
+                )
             {
                 return Ok(report(true, InnerStop::Converged, iterations, &r));
             }

@@ -165,11 +165,13 @@ fn inner_converges_at_the_rounding_floor() {
     let rep = solve_equilibrium(&m, &mut d, &i, &opts).unwrap();
     assert!(rep.converged && rep.stop == InnerStop::Converged, "{rep:?}");
     assert!(rep.residual_norm < 1e-12, "{rep:?}");
-    // Without the floor criterion it is reported as not converged.
+    // Without the floor criteria (Newton step and residual at the rounding level) it is
+    // reported as not converged.
     let (mut d, i) = toy2_start(&m, [0.3, -0.2]);
     let opts = InnerOptions {
         tolerance: 0.0,
         step_tolerance: 0.0,
+        residual_floor_factor: 0.0,
         ..Default::default()
     };
     let rep = solve_equilibrium(&m, &mut d, &i, &opts).unwrap();
