@@ -75,6 +75,13 @@ fn a_failed_write_keeps_the_old_file_and_leaves_no_temporary() {
     std::fs::write(&f, "old contents\n").expect("write");
     let r = graspc::output::write_atomic_with(&f, |w| {
         w.write_all(&[b'x'; 409_600])?;
+        w.flush()?;
+        // this is the state a kill at this moment would leave: the target untouched
+        let now = std::fs::read_to_string(&f).map_err(std::io::Error::other)?;
+        assert_eq!(
+            now, "old contents\n",
+            "the target changed before the rename"
+        );
         Err(std::io::Error::other("injected: no space left on device"))
     });
     let e = r.expect_err("the injected failure is reported");
