@@ -1,7 +1,6 @@
 //! The command line: argument parsing (clap) and the commands, usable as a library so
 //! that tests and fuzzers drive exactly what the `graspc` binary runs.
 
-use std::io::Write as _;
 use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
@@ -137,8 +136,92 @@ fn print_json<T: serde::Serialize>(v: &T) -> Result<(), Error> {
         option: "--json".into(),
         message: e.to_string(),
     })?;
-    let _ = writeln!(std::io::stdout().lock(), "{s}");
+    sayln!("{s}");
     Ok(())
+}
+
+/// Print a JSON result with an `error` member added (a failure that still has an
+/// answer worth seeing: an unreachable target, a round trip that did not recover).
+pub fn print_json_with_error<T: serde::Serialize>(
+    v: &T,
+    kind: &str,
+    message: &str,
+    exit_status: i32,
+) -> Result<(), Error> {
+    let mut v = serde_json::to_value(v).map_err(|e| Error::Usage {
+        option: "--json".into(),
+        message: e.to_string(),
+    })?;
+    if let Some(o) = v.as_object_mut() {
+        o.insert(
+            "error".into(),
+            crate::errors::error_object(kind, message, exit_status),
+        );
+    }
+    print_json(&v)
+}
+
+impl Cli {
+    /// Whether the command asked for JSON output (`--json`).
+    pub fn json(&self) -> bool {
+        match &self.command {
+            Command::Compliance { json, .. }
+            | Command::Regulate { json, .. }
+            | Command::Eval { json, .. }
+            | Command::Paper { json }
+            | Command::Example { json, .. } => *json,
+            Command::Codegen { .. } => false,
+        }
+    }
+}
+
+impl Cli {
+    /// The model the command names, when it names one.
+    pub fn model(&self) -> Option<&str> {
+        match &self.command {
+            Command::Compliance { model, .. }
+            | Command::Regulate { model, .. }
+            | Command::Eval { model, .. } => Some(model),
+            Command::Example { model, .. } => Some(model.as_deref().unwrap_or("dlr_hit_ii")),
+            Command::Paper { .. } | Command::Codegen { .. } => None,
+        }
+    }
+}
+
+/// Report a failure: one sentence on stderr and, under `--json`, the JSON error object
+/// on stdout ([`Error::to_json`], with `model` when the command names one).
+pub fn report_error(e: &Error, json: bool, model: Option<&str>) {
+    if json {
+        let mut v = e.to_json();
+        if let (Some(m), Some(o)) = (model, v.as_object_mut()) {
+            o.insert("model".into(), m.into());
+        }
+        sayln!("{}", serde_json::to_string_pretty(&v).unwrap_or_default());
+    }
+    note!("graspc: error: {e}");
+}
+
+/// Run a parsed command line as the `graspc` binary does: the result is the exit status,
+/// failures are reported ([`report_error`]), and a result that could not be written to
+/// stdout fails the command with exit status 2.
+pub fn execute(cli: Cli) -> i32 {
+    let json = cli.json();
+    let model = cli.model().map(str::to_string);
+    let code = match run(cli) {
+        Ok(c) => c,
+        Err(e) => {
+            report_error(&e, json, model.as_deref());
+            e.exit_code()
+        }
+    };
+    match crate::output::finish_stdout() {
+        Ok(()) => code,
+        Err(kind) => {
+            let e = Error::Stdout(kind);
+            note!("graspc: error: {e}");
+            e.exit_code()
+        }
+    }
 }
 
 /// `compliance` as a [`api::Job`].
@@ -169,13 +252,39 @@ impl api::Job for EvalJob {
 /// for an answer that is (`valid`) or is not a valid grasp under `--strict`.
 fn physics_status(p: &api::Physics, strict: bool) -> i32 {
     for w in &p.warnings {
-        eprintln!("graspc: warning: {w}");
+        note!("graspc: warning: {w}");
     }
     if strict && !p.valid {
-        eprintln!("graspc: the answer is not a valid grasp (--strict)");
+        note!("graspc: {}", invalid_message(p));
         crate::errors::EXIT_INVALID
     } else {
         0
+    }
+}
+
+fn invalid_message(p: &api::Physics) -> String {
+    format!(
+        "the answer is not a valid grasp (--strict): {}",
+        p.warnings.join("; ")
+    )
+}
+
+/// Prints `out` as JSON; under `--strict`, an invalid grasp carries the error object
+/// (kind `invalid_grasp`, exit status 5) beside the answer.
+fn print_json_checked<T: serde::Serialize>(
+    out: &T,
+    p: &api::Physics,
+    strict: bool,
+) -> Result<(), Error> {
+    if strict && !p.valid {
+        print_json_with_error(
+            out,
+            "invalid_grasp",
+            &invalid_message(p),
+            crate::errors::EXIT_INVALID,
+        )
+    } else {
+        print_json(out)
     }
 }
 
@@ -190,36 +299,12 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             w,
             json,
         } => {
-            let (out, labels) =
-                match api::with_model(&model, ComplianceJob(Inputs { kq, sigma, w }))? {
-                    Ok(o) => o,
-                    Err(Error::NoEquilibrium {
-                        reason,
-                        groups,
-                        best,
-                    }) => {
-                        // the answer is not valid, but the best state is still worth seeing
-                        if let (true, Some(state)) = (json, &best) {
-                            print_json(&serde_json::json!({
-                                "model": model,
-                                "converged": false,
-                                "stop_reason": reason,
-                                "state": state,
-                            }))?;
-                        }
-                        return Err(Error::NoEquilibrium {
-                            reason,
-                            groups,
-                            best,
-                        });
-                    }
-                    Err(e) => return Err(e),
-                };
+            // a failed solve reports its best state through Error::to_json
+            let (out, labels) = api::with_model(&model, ComplianceJob(Inputs { kq, sigma, w }))??;
             if json {
-                print_json(&out)?;
+                print_json_checked(&out, &out.physics, strict)?;
             } else {
-                let _ = write!(
-                    std::io::stdout().lock(),
+                say!(
                     "{}{}",
                     crate::report::solve_table(&out, &labels),
                     out.physics.table()
@@ -231,14 +316,9 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             let st = api::read_state(&state)?;
             let out = api::with_model(&model, EvalJob(st, state.clone()))??;
             if json {
-                print_json(&out)?;
+                print_json_checked(&out, &out.physics, strict)?;
             } else {
-                let _ = write!(
-                    std::io::stdout().lock(),
-                    "{}{}",
-                    crate::report::eval_table(&out),
-                    out.physics.table()
-                );
+                say!("{}{}", crate::report::eval_table(&out), out.physics.table());
             }
             Ok(physics_status(&out.physics, strict))
         }
@@ -271,7 +351,13 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             strict,
             json,
         }),
-        Command::Paper { json } => crate::paper::run_cli(json),
+        Command::Paper { json } => {
+            let code = crate::paper::run_cli(json)?;
+            if code != 0 {
+                note!("graspc: error: a paper row or the round trip is outside its tolerance");
+            }
+            Ok(code)
+        }
         Command::Example {
             name,
             model,
@@ -285,23 +371,35 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                     message: format!("unknown example `{name}`; the examples are: dlr-hit"),
                 });
             }
-            if !dkq.is_finite() || !dsigma.is_finite() {
-                return Err(Error::Usage {
-                    option: "--dkq/--dsigma".into(),
-                    message: "increments must be finite".into(),
-                });
+            for (option, v) in [("--dkq", dkq), ("--dsigma", dsigma)] {
+                if !v.is_finite() {
+                    return Err(Error::Usage {
+                        option: option.into(),
+                        message: format!("the increment must be finite, found {v}"),
+                    });
+                }
             }
             let r = crate::example::run(model.as_deref().unwrap_or("dlr_hit_ii"), dkq, dsigma)?;
-            if json {
-                print_json(&r)?;
-            } else {
-                let _ = write!(std::io::stdout().lock(), "{}", crate::example::table(&r));
+            if crate::example::passes(&r) {
+                if json {
+                    print_json(&r)?;
+                } else {
+                    say!("{}", crate::example::table(&r));
+                }
+                return Ok(0);
             }
-            Ok(if crate::example::passes(&r) {
-                0
+            let message = format!(
+                "the round trip did not recover the loaded state (regulation stopped: {})",
+                r.stop_reason
+            );
+            let code = crate::errors::EXIT_NUMERICAL;
+            if json {
+                print_json_with_error(&r, "not_recovered", &message, code)?;
             } else {
-                crate::errors::EXIT_NUMERICAL
-            })
+                say!("{}", crate::example::table(&r));
+            }
+            note!("graspc: error: {message}");
+            Ok(code)
         }
         Command::Codegen { models, out, all } => {
             let root = PathBuf::from(".");
@@ -328,7 +426,9 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                     (Some(o), _) => o.join(format!("{name}.rs")),
                     (None, _) => root.join("generated").join(format!("{name}.rs")),
                 };
-                if let Some(parent) = file.parent() {
+                if let Some(parent) = file.parent()
+                    && !parent.as_os_str().is_empty()
+                {
                     std::fs::create_dir_all(parent).map_err(|source| {
                         Error::from(crate::codegen::CodegenError::Write {
                             file: parent.to_path_buf(),
@@ -336,13 +436,14 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                         })
                     })?;
                 }
-                std::fs::write(&file, code).map_err(|source| {
+                // atomic: a failure or a concurrent run never leaves a partial or mixed file
+                crate::output::write_atomic(&file, code.as_bytes()).map_err(|e| {
                     Error::from(crate::codegen::CodegenError::Write {
-                        file: file.clone(),
-                        source,
+                        file: e.file,
+                        source: e.source,
                     })
                 })?;
-                eprintln!("graspc: wrote {}", file.display());
+                note!("graspc: wrote {}", file.display());
             }
             Ok(0)
         }
