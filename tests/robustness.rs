@@ -227,10 +227,8 @@ fn a_full_stdout_is_an_error_and_a_closed_pipe_is_not() {
         .expect("spawn");
     drop(c.stdout.take());
     let o = c.wait_with_output().expect("wait");
-    assert!(
-        o.status.code() == Some(0) || o.status.code() == Some(2),
-        "{o:?}"
-    );
+    // the paper passes, and the closed pipe does not change that
+    assert_eq!(o.status.code(), Some(0), "{o:?}");
     assert!(!stderr(&o).contains("standard output"), "{}", stderr(&o));
 }
 
