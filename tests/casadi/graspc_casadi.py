@@ -415,13 +415,35 @@ def fk(M, link, qabs):
     return T
 
 
-def T_AB(M, u):
+def chart_rotation(w):
+    """The local rotation chart of docs/model-format.md:
+    R(w) = Rz(wz/2) Ry(wy/2) Rx(wx) Ry(wy/2) Rz(wz/2)."""
+    return ca.mtimes([rot_z(w[2] / 2), rot_y(w[1] / 2), rot_x(w[0]), rot_y(w[1] / 2),
+                      rot_z(w[2] / 2)])
+
+
+def start_chart(M):
+    """R_ref at the start: u0's angles as Rx(alpha) Ry(beta) Rz(gamma), row-major (9);
+    empty for planar models."""
+    if M.kind == "planar":
+        return []
+    a, b, g = M.u0[3:6]
+    R = np.array(ca.mtimes([rot_x(a), rot_y(b), rot_z(g)]))
+    return [float(x) for x in R.ravel()]
+
+
+def start_u(M):
+    """phi's u at the start: u0 with the rotation coordinates 0 (spatial)."""
+    return list(M.u0) if M.kind == "planar" else list(M.u0[0:3]) + [0.0, 0.0, 0.0]
+
+
+def T_AB(M, u, chart):
+    """T_AB(u) for the chart parameters `chart` (R_ref row-major; unused for planar)."""
     if M.kind == "planar":
         return ca.mtimes(trans(u[0], u[1], 0), hom(rot_z(u[2]), ca.DM.zeros(3, 1)))
-    return ca.mtimes([trans(u[0], u[1], u[2]),
-                      hom(rot_x(u[3]), ca.DM.zeros(3, 1)),
-                      hom(rot_y(u[4]), ca.DM.zeros(3, 1)),
-                      hom(rot_z(u[5]), ca.DM.zeros(3, 1))])
+    R_ref = ca.reshape(chart, 3, 3).T  # row-major -> matrix
+    return ca.mtimes(trans(u[0], u[1], u[2]),
+                     hom(ca.mtimes(chart_rotation(u[3:6]), R_ref), ca.DM.zeros(3, 1)))
 
 
 def vee_rho(R):
@@ -449,12 +471,12 @@ def check_planar(M):
             raise ModelError(f"planar model: prismatic joint '{jn}' axis {a} not in the x-y plane")
 
 
-def strain(M, q, u):
-    """p(q, u): stacked selected contact strains."""
+def strain(M, q, u, chart):
+    """p(q, u; R_ref): stacked selected contact strains."""
     qabs = [M.q0[i] + q[i] for i in range(M.n_q)]
     q00 = [ca.DM(v) for v in M.q0]
-    TAB = T_AB(M, u)
-    TAB0_inv = hom_inv(T_AB(M, ca.DM(M.u0)))
+    TAB = T_AB(M, u, chart)
+    TAB0_inv = hom_inv(T_AB(M, ca.DM(start_u(M)), ca.DM(start_chart(M))))
     parts = []
     for c in M.contacts:
         THl = xyz_rpy(c["xyz"], c["rpy"])
@@ -483,6 +505,8 @@ class Equations:
         self.n_i = n_u + n_q + n_s
         phi_d = ca.SX.sym("phi_d", self.n_d)
         phi_i = ca.SX.sym("phi_i", self.n_i)
+        self.n_chart = 0 if M.kind == "planar" else 9
+        chart = ca.SX.sym("chart", self.n_chart)
         o = 0
         u = phi_d[o:o + n_u]; o += n_u
         f = phi_d[o:o + n_c]; o += n_c
@@ -494,7 +518,7 @@ class Equations:
         sigma = phi_i[n_u + n_q:]
         S = ca.DM(M.S)
         Kc = ca.diag(ca.DM(M.kc))
-        p = strain(M, q, u)
+        p = strain(M, q, u, chart)
         Gv = -ca.jacobian(p, u).T
         J = ca.jacobian(p, q)
         Gf = ca.mtimes(Gv, f)
@@ -504,23 +528,27 @@ class Equations:
                        eta - ca.mtimes(S.T, tau))
         Pd = ca.jacobian(E, phi_d)
         Pi = ca.jacobian(E, phi_i)
-        self.phi_d, self.phi_i = phi_d, phi_i
+        self.phi_d, self.phi_i, self.chart = phi_d, phi_i, chart
         self.E, self.Pd, self.Pi = E, Pd, Pi
         self.blocks = dict(G=Gv, J=J, U_g=ca.jacobian(Gf, u), Q_g=ca.jacobian(Gf, q),
                            U_j=ca.jacobian(Jf, u), Q_j=ca.jacobian(Jf, q),
                            D_kq=ca.diag(ref))
         self.bnames = list(self.blocks)
-        self.F = ca.Function("all", [phi_d, phi_i],
+        self.F = ca.Function("all", [phi_d, phi_i, chart],
                              [E, Pd, Pi] + [self.blocks[b] for b in self.bnames])
 
     def initial(self):
         M = self.M
-        phi_d = list(M.u0) + [0.0] * (M.n_c + 2 * M.n_q + M.n_s)
+        phi_d = start_u(M) + [0.0] * (M.n_c + 2 * M.n_q + M.n_s)
         phi_i = [0.0] * M.n_u + list(M.kq0) + [0.0] * M.n_s
         return phi_d, phi_i
 
-    def evaluate(self, phi_d, phi_i):
-        out = self.F(ca.DM(phi_d), ca.DM(phi_i))
+    def evaluate(self, phi_d, phi_i, chart=None):
+        """E, Phi_d*, Phi_i*, blocks, C_g at phi and the chart R_ref (row-major; default:
+        the start orientation)."""
+        if chart is None:
+            chart = start_chart(self.M)
+        out = self.F(ca.DM(phi_d), ca.DM(phi_i), ca.DM(chart))
         dense = [np.array(ca.densify(x)) for x in out]
         E, Pd, Pi = dense[0].ravel(), dense[1], dense[2]
         blocks = {b: dense[3 + k] for k, b in enumerate(self.bnames)}
@@ -551,7 +579,8 @@ def cmd_info(args):
     pd, pi = eq.initial()
     print(json.dumps(dict(model=M.name, kind=M.kind, n_u=M.n_u, n_c=M.n_c, n_q=M.n_q,
                           n_s=M.n_s, n_phi_d=eq.n_d, n_phi_i=eq.n_i, joints=M.qnames,
-                          contacts=[c["name"] for c in M.contacts], phi_d=pd, phi_i=pi),
+                          contacts=[c["name"] for c in M.contacts], phi_d=pd, phi_i=pi,
+                          chart=start_chart(M)),
                      indent=1))
 
 
@@ -573,7 +602,8 @@ def cmd_eval(args):
             raise ModelError(f"{args.points}: point #{k} is not an object")
         pd = _floats(pt.get("phi_d"), eq.n_d, f"{args.points}: point #{k} phi_d")
         pi = _floats(pt.get("phi_i"), eq.n_i, f"{args.points}: point #{k} phi_i")
-        E, Pd, Pi, blocks, C = eq.evaluate(pd, pi)
+        ch = _floats(pt.get("chart", []), eq.n_chart, f"{args.points}: point #{k} chart")
+        E, Pd, Pi, blocks, C = eq.evaluate(pd, pi, ch)
         results.append(dict(residual=[float(x) for x in E], phi_d_star=_rows(Pd),
                             phi_i_star=_rows(Pi),
                             blocks={b: _rows(v) for b, v in blocks.items()},
@@ -591,10 +621,13 @@ def cmd_gen_c(args):
     fopts = {"cse": True}
     n = M.name
     funcs = [
-        ca.Function(f"{n}_E", [eq.phi_d, eq.phi_i], [eq.E], ["phi_d", "phi_i"], ["E"], fopts),
-        ca.Function(f"{n}_phi_d_star", [eq.phi_d, eq.phi_i], [eq.Pd], ["phi_d", "phi_i"],
+        ca.Function(f"{n}_E", [eq.phi_d, eq.phi_i, eq.chart], [eq.E], ["phi_d", "phi_i", "chart"],
+                    ["E"], fopts),
+        ca.Function(f"{n}_phi_d_star", [eq.phi_d, eq.phi_i, eq.chart], [eq.Pd],
+                    ["phi_d", "phi_i", "chart"],
                     ["phi_d_star"], fopts),
-        ca.Function(f"{n}_phi_i_star", [eq.phi_d, eq.phi_i], [eq.Pi], ["phi_d", "phi_i"],
+        ca.Function(f"{n}_phi_i_star", [eq.phi_d, eq.phi_i, eq.chart], [eq.Pi],
+                    ["phi_d", "phi_i", "chart"],
                     ["phi_i_star"], fopts),
     ]
     os.makedirs(args.out_dir, exist_ok=True)
