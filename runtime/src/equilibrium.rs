@@ -172,6 +172,9 @@ where
     let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
     let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
     jacobians(m, chart, phi_d.as_slice(), pi, &mut jd, &mut ji)?;
+    if charted {
+        recentred_jacobian(&mut jd, r.as_slice(), rs, pi);
+    }
     scale_jd(m, &mut jd);
     let mut lu = Lu::new(jd.clone());
 
@@ -303,6 +306,9 @@ where
                 return Ok(report(true, InnerStop::Converged, iterations, &r));
             }
             jacobians(m, chart, phi_d.as_slice(), pi, &mut jd, &mut ji)?;
+            if charted {
+                recentred_jacobian(&mut jd, r.as_slice(), rs, pi);
+            }
             scale_jd(m, &mut jd);
             lu = Lu::new(jd.clone());
         } else {
@@ -313,6 +319,33 @@ where
             if radius < opts.min_radius * (1.0 + xnorm) || pred <= 0.0 {
                 return Ok(report(false, InnerStop::Stalled, iterations, &r));
             }
+        }
+    }
+}
+
+/// The Jacobian of the iteration that re-centres the chart after every step, at ω = 0.
+///
+/// After a step δω the moment rows are evaluated in the re-centred chart, where they
+/// are w + J_l(δω)⁻ᵀ g(δω) with g = ᵛG f the chart's generalized contact moment and
+/// J_l = I + ½[δω]× + O(‖δω‖²) the chart's Jacobian (see [`crate::chart`]); their
+/// derivative at δω = 0 is ∂g/∂ω − ½[g]×. The unscaled Φ_d* gets that correction on the
+/// moment rows (3..6) and ω columns (3..6), with g = E − w from the unscaled residual
+/// (`r` scaled by `rs`). This makes Newton's method quadratically convergent on the
+/// equilibrium whose w is fixed in {A} (what re-centring solves); the tangent and C_g
+/// use Φ_d* itself (the chart's generalized forces, a symmetric C_g).
+fn recentred_jacobian<D: nalgebra::Dim>(
+    jd: &mut OMatrix<f64, D, D>,
+    r: &[f64],
+    rs: &[f64],
+    phi_i: &[f64],
+) where
+    nalgebra::DefaultAllocator: Allocator<D, D>,
+{
+    let g = [3, 4, 5].map(|k| r[k] * rs[k] - phi_i[k]);
+    let gx = [[0.0, -g[2], g[1]], [g[2], 0.0, -g[0]], [-g[1], g[0], 0.0]];
+    for (a, row) in gx.iter().enumerate() {
+        for (b, x) in row.iter().enumerate() {
+            jd[(3 + a, 3 + b)] -= 0.5 * x;
         }
     }
 }

@@ -146,10 +146,18 @@ pub fn pose_difference(
 /// nothing for planar ones.
 pub fn random_chart(sys: &graspc::codegen::GraspSystem, rng: &mut Rng) -> Vec<f64> {
     if sys.chart_len() == 0 {
-        Vec::new()
-    } else {
-        random_rotation(rng)
+        return Vec::new();
     }
+    // made orthonormal to rounding as the solvers' charts are
+    let r = random_rotation(rng);
+    graspc::runtime::Chart::from_rotation([
+        [r[0], r[1], r[2]],
+        [r[3], r[4], r[5]],
+        [r[6], r[7], r[8]],
+    ])
+    .expect("a rotation")
+    .as_slice()
+    .to_vec()
 }
 
 /// The interpreter's input: φ followed by the chart parameters.
