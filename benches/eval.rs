@@ -45,7 +45,10 @@ fn bench_model<
         b.iter(|| {
             m.residual(
                 chart.as_slice(),
-                black_box(phi_d.as_slice()), phi_i.as_slice(), &mut r);
+                black_box(phi_d.as_slice()),
+                phi_i.as_slice(),
+                &mut r,
+            );
             m.jacobians(
                 chart.as_slice(),
                 black_box(phi_d.as_slice()),
@@ -59,7 +62,10 @@ fn bench_model<
         b.iter(|| {
             interp.residual(
                 chart.as_slice(),
-                black_box(phi_d.as_slice()), phi_i.as_slice(), &mut r);
+                black_box(phi_d.as_slice()),
+                phi_i.as_slice(),
+                &mut r,
+            );
             interp.jacobians(
                 chart.as_slice(),
                 black_box(phi_d.as_slice()),
@@ -85,7 +91,8 @@ fn bench_model<
     });
     g.bench_function("tangent + C_g", |b| {
         b.iter(|| {
-            let t = graspc::runtime::tangent(m, &chart, black_box(&phi_d), &phi_i).expect("tangent");
+            let t =
+                graspc::runtime::tangent(m, &chart, black_box(&phi_d), &phi_i).expect("tangent");
             graspc::runtime::compliance(m, &t)
         })
     });

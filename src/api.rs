@@ -65,7 +65,9 @@ impl State {
             w: phi_i[w..k].to_vec(),
             kq: phi_i[k..s].to_vec(),
             sigma: phi_i[s..].to_vec(),
-            rotation: chart.rotation().map(|r| r.iter().map(|row| row.to_vec()).collect()),
+            rotation: chart
+                .rotation()
+                .map(|r| r.iter().map(|row| row.to_vec()).collect()),
         }
     }
 
@@ -514,7 +516,8 @@ where
     }
     let phi_d = OVector::<f64, M::D>::from_column_slice_generic(m.dim_d(), nalgebra::U1, &pd);
     let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &pi);
-    let (c, rcond) = compliance_at(m, &chart, &phi_d, &phi_i).map_err(|e| named(m, e, &chart, &pd, &pi))?;
+    let (c, rcond) =
+        compliance_at(m, &chart, &phi_d, &phi_i).map_err(|e| named(m, e, &chart, &pd, &pi))?;
     let jd = DMatrix::from_column_slice(d.n_d(), d.n_d(), &jd);
     let ji = DMatrix::from_column_slice(d.n_d(), d.n_i(), &ji);
     let blocks = named_blocks(&d, &jd, &ji);

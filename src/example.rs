@@ -73,14 +73,13 @@ where
     // the start
     let start = api::compliance(m, evaluation, &Inputs::default())?;
     let mut r = vec![0.0; d.n_d()];
-    let (pd0, pi0, chart0) =
-        start
-            .state
-            .to_phi(&d, &Chart::initial(m))
-            .map_err(|message| Error::Usage {
-                option: "round trip".into(),
-                message,
-            })?;
+    let (pd0, pi0, chart0) = start
+        .state
+        .to_phi(&d, &Chart::initial(m))
+        .map_err(|message| Error::Usage {
+            option: "round trip".into(),
+            message,
+        })?;
     m.residual(chart0.as_slice(), &pd0, &pi0, &mut r);
     let start_residual = inf_norm(r.iter().zip(m.residual_scale()).map(|(x, s)| x / s));
     // the loaded equilibrium, by continuation in σ

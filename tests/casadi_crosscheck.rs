@@ -329,11 +329,19 @@ where
                 0 => Chart::NONE,
                 _ => {
                     let c = &p.chart;
-                    Chart::from_rotation([[c[0], c[1], c[2]], [c[3], c[4], c[5]], [c[6], c[7], c[8]]])
-                        .expect("the points' charts are rotations")
+                    Chart::from_rotation([
+                        [c[0], c[1], c[2]],
+                        [c[3], c[4], c[5]],
+                        [c[6], c[7], c[8]],
+                    ])
+                    .expect("the points' charts are rotations")
                 }
             };
-            assert_eq!(chart.as_slice(), &p.chart[..], "the chart is already orthonormal");
+            assert_eq!(
+                chart.as_slice(),
+                &p.chart[..],
+                "the chart is already orthonormal"
+            );
             let compliance = graspc_runtime::tangent(m, &chart, &phi_d, &phi_i)
                 .map(|t| {
                     let c = graspc_runtime::compliance(m, &t);

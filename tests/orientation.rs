@@ -34,7 +34,10 @@ fn rotated_copy(tag: &str, angles: [f64; 3]) -> PathBuf {
     std::fs::create_dir_all(&dir).expect("tmp dir");
     let toml = std::fs::read_to_string(src.join("model.toml")).expect("model file");
     let shipped = "u0 = [0.0, 0.0, 80.0, 0.1, -0.05, 0.2]";
-    assert!(toml.contains(shipped), "pinch3d's u0 changed; update this test");
+    assert!(
+        toml.contains(shipped),
+        "pinch3d's u0 changed; update this test"
+    );
     let u0 = format!(
         "u0 = [0.0, 0.0, 80.0, {:?}, {:?}, {:?}]",
         angles[0], angles[1], angles[2]
@@ -82,7 +85,11 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 
 /// The orientation of an answer's object frame (its `rotation`, with u's ω = 0).
 fn rotation_of(out: &SolveOutput) -> [[f64; 3]; 3] {
-    let r = out.state.rotation.as_ref().expect("spatial state has a rotation");
+    let r = out
+        .state
+        .rotation
+        .as_ref()
+        .expect("spatial state has a rotation");
     assert_eq!(&out.state.u[3..], &[0.0; 3], "answers have ω = 0");
     [0, 1, 2].map(|i| [r[i][0], r[i][1], r[i][2]])
 }
@@ -94,7 +101,9 @@ fn wrench_imbalance(sys: &GraspSystem, out: &SolveOutput) -> [f64; 6] {
     let r = rotation_of(out);
     let chart: Vec<f64> = r.iter().flatten().copied().collect();
     let mut phi = Vec::new();
-    for v in [&st.u, &st.f, &st.tau, &st.q, &st.eta, &st.w, &st.kq, &st.sigma] {
+    for v in [
+        &st.u, &st.f, &st.tau, &st.q, &st.eta, &st.w, &st.kq, &st.sigma,
+    ] {
         phi.extend_from_slice(v);
     }
     let it = Interpreted::new(sys.clone());
@@ -119,9 +128,8 @@ fn wrench_imbalance(sys: &GraspSystem, out: &SolveOutput) -> [f64; 6] {
         let tr = q[0][0] + q[1][1] + q[2][2];
         let m = [f6[3], f6[4], f6[5]];
         // ½ (tr Q · I − Qᵀ) m, then into {A}
-        let local = [0, 1, 2].map(|i| {
-            0.5 * (tr * m[i] - (q[0][i] * m[0] + q[1][i] * m[1] + q[2][i] * m[2]))
-        });
+        let local = [0, 1, 2]
+            .map(|i| 0.5 * (tr * m[i] - (q[0][i] * m[0] + q[1][i] * m[1] + q[2][i] * m[2])));
         let rot = apply(&r_o, local);
         for i in 0..3 {
             moment[i] += rot[i];
@@ -284,8 +292,8 @@ fn the_issues_pinch3d_case_reaches_a_true_equilibrium_or_reports_failure() {
 fn a_state_file_gives_the_orientation_and_defaults_to_the_start() {
     let m = graspc::compiled::Pinch3d;
     let d = m.dims();
-    let out = api::compliance(&m, Evaluation::Compiled, &inputs([0.2, 0.1], [0.0; 6]))
-        .expect("solves");
+    let out =
+        api::compliance(&m, Evaluation::Compiled, &inputs([0.2, 0.1], [0.0; 6])).expect("solves");
     // the answer's own state evaluates to E ≈ 0 (its rotation is read back)
     let file = Path::new(env!("CARGO_TARGET_TMPDIR")).join("orientation-state.json");
     let e = api::eval(&m, Evaluation::Compiled, &out.state, &file).expect("eval");
@@ -299,7 +307,11 @@ fn a_state_file_gives_the_orientation_and_defaults_to_the_start() {
     assert!(e.equilibrium_residual > 1e-3);
     // a rotation that is not one is an input error, and so is one on a planar model
     let mut bad = out.state.clone();
-    bad.rotation = Some(vec![vec![1.0, 0.0, 0.0], vec![0.0, 1.0, 0.0], vec![0.0, 0.0, -1.0]]);
+    bad.rotation = Some(vec![
+        vec![1.0, 0.0, 0.0],
+        vec![0.0, 1.0, 0.0],
+        vec![0.0, 0.0, -1.0],
+    ]);
     let err = api::eval(&m, Evaluation::Compiled, &bad, &file).unwrap_err();
     assert!(err.to_string().contains("rotation"), "{err}");
     let p = graspc::compiled::Rrr2d;

@@ -182,7 +182,11 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     let np = sz.n_phi();
     let n_chart = lit_usize(sys.chart_len());
     // planar models read no chart parameter
-    let chart_arg = if planar { ident("_chart") } else { ident("chart") };
+    let chart_arg = if planar {
+        ident("_chart")
+    } else {
+        ident("chart")
+    };
     let mut counts: Vec<(String, OpCount)> = Vec::new();
     let mut fns = Vec::new();
 

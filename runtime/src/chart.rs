@@ -108,7 +108,8 @@ fn orthonormalise(mut r: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
 }
 
 fn det(r: &[[f64; 3]; 3]) -> f64 {
-    r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0])
+    r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1])
+        - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0])
         + r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0])
 }
 
@@ -149,8 +150,8 @@ impl Chart {
 
     fn from_rotation_unchecked(r: [[f64; 3]; 3]) -> Chart {
         let mut c = Chart::IDENTITY;
-        for i in 0..3 {
-            c.r_ref[3 * i..3 * i + 3].copy_from_slice(&r[i]);
+        for (dst, row) in c.r_ref.chunks_exact_mut(3).zip(&r) {
+            dst.copy_from_slice(row);
         }
         c
     }
@@ -228,7 +229,9 @@ mod tests {
         let err = |s: f64| {
             let w = d.map(|x| x * s);
             let (a, b) = (chart_rotation(w), exp_so3(w));
-            (0..9).fold(0.0_f64, |m, k| m.max((a[k / 3][k % 3] - b[k / 3][k % 3]).abs()))
+            (0..9).fold(0.0_f64, |m, k| {
+                m.max((a[k / 3][k % 3] - b[k / 3][k % 3]).abs())
+            })
         };
         let ratio = err(1.0) / err(0.5);
         assert!((7.0..9.0).contains(&ratio), "error ratio {ratio}");

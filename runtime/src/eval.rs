@@ -3,9 +3,9 @@
 use nalgebra::allocator::Allocator;
 use nalgebra::{DefaultAllocator, Dim, OMatrix, OVector};
 
+use crate::chart::Chart;
 use crate::errors::RuntimeError;
 use crate::linalg::first_non_finite;
-use crate::chart::Chart;
 use crate::model::{Dims, GraspModel};
 
 /// Checks the model's sizes and scales; returns its [`Dims`].

@@ -244,7 +244,8 @@ where
         inner_total: &mut usize,
         strict: bool,
     ) -> Result<Option<State<M>>, RuntimeError> {
-        let rep = match solve_equilibrium(self.m, &mut chart, &mut phi_d, &phi_i, &self.opts.inner) {
+        let rep = match solve_equilibrium(self.m, &mut chart, &mut phi_d, &phi_i, &self.opts.inner)
+        {
             Ok(rep) => rep,
             Err(e) if strict => return Err(e),
             Err(_) => return Ok(None),
@@ -661,7 +662,8 @@ where
     let mut inner_total = 0;
     let pd0 = OVector::<f64, M::D>::from_iterator_generic(d, U1, phi_d0.iter().copied());
     let pi0 = OVector::<f64, M::I>::from_iterator_generic(i, U1, phi_i0.iter().copied());
-    let Some(mut st) = pb.evaluate(pd0.clone(), *chart0, pi0.clone(), &mut inner_total, true)? else {
+    let Some(mut st) = pb.evaluate(pd0.clone(), *chart0, pi0.clone(), &mut inner_total, true)?
+    else {
         let mut pd = pd0;
         let mut chart = *chart0;
         // Best state of the failed start: rerun to get the inner loop's best point.
@@ -893,7 +895,10 @@ mod tests {
             let mut n = 0;
             let pd = DVector::from_column_slice(&d0);
             let pi = DVector::from_column_slice(&pi0);
-            let st = pb.evaluate(pd, Chart::NONE, pi, &mut n, true).unwrap().unwrap();
+            let st = pb
+                .evaluate(pd, Chart::NONE, pi, &mut n, true)
+                .unwrap()
+                .unwrap();
             let jac = pb.jacobian(&st).unwrap();
             let r_at = |k: usize, delta: f64| {
                 let mut pi = st.phi_i.clone();

@@ -221,7 +221,14 @@ where
     let i = phi_i.shape_generic().0;
     let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
     let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
-    jacobians(m, chart, phi_d.as_slice(), phi_i.as_slice(), &mut jd, &mut ji)?;
+    jacobians(
+        m,
+        chart,
+        phi_d.as_slice(),
+        phi_i.as_slice(),
+        &mut jd,
+        &mut ji,
+    )?;
     scale_jd(m, &mut jd);
     let lu = Lu::new(jd);
     let mut z = OVector::<f64, M::D>::zeros_generic(d, U1);
@@ -390,11 +397,7 @@ where
         // dJ/dp_k = diag(0, ½[v]×), v = dω/dp_k (the chart equals exp([ω]×) to second
         // order, so its Jacobian is I + ½[ω]× + O(‖ω‖²)). Hence
         // d(J C Jᵀ)/dp_k = dC/dp_k + K C + C Kᵀ with K = diag(0, ½[v]×).
-        let v = [
-            -t.phi_i[(3, k)],
-            -t.phi_i[(4, k)],
-            -t.phi_i[(5, k)],
-        ];
+        let v = [-t.phi_i[(3, k)], -t.phi_i[(4, k)], -t.phi_i[(5, k)]];
         let kx = [
             [0.0, -0.5 * v[2], 0.5 * v[1]],
             [0.5 * v[2], 0.0, -0.5 * v[0]],
@@ -434,6 +437,7 @@ where
 /// For a model with a rotation chart the derivative is that of the chart-free C_g
 /// (rotations about {A}'s axes at every state, as reported after the chart is
 /// re-centred), not of the compliance in the fixed chart of `chart`.
+#[allow(clippy::too_many_arguments)]
 pub fn compliance_derivative<M: GraspModel>(
     m: &M,
     chart: &Chart,

@@ -22,7 +22,14 @@ fn equilibrium<M: GraspModel<D = Dyn, I = Dyn, U = Dyn>>(
     let mut d = DVector::zeros(m.dims().n_d());
     m.initial_phi_d(d.as_mut_slice());
     let i = DVector::from_column_slice(phi_i);
-    let rep = solve_equilibrium(m, &mut Chart::default(), &mut d, &i, &InnerOptions::default()).unwrap();
+    let rep = solve_equilibrium(
+        m,
+        &mut Chart::default(),
+        &mut d,
+        &i,
+        &InnerOptions::default(),
+    )
+    .unwrap();
     assert!(rep.converged, "{rep:?}");
     let c = compliance(m, &tangent(m, &Chart::NONE, &d, &i).unwrap());
     (d, c)

@@ -81,7 +81,14 @@ fn toy_jacobians_match_finite_differences() {
 fn inner_converges_const_and_dyn_agree() {
     let m = Toy2::default();
     let (mut d, i) = toy2_start(&m, [0.3, -0.2]);
-    let rep = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &InnerOptions::default()).unwrap();
+    let rep = solve_equilibrium(
+        &m,
+        &mut Chart::default(),
+        &mut d,
+        &i,
+        &InnerOptions::default(),
+    )
+    .unwrap();
     assert!(rep.converged, "{rep:?}");
     assert_eq!(rep.stop, InnerStop::Converged);
     assert!(rep.iterations <= 15, "{rep:?}");
@@ -93,7 +100,14 @@ fn inner_converges_const_and_dyn_agree() {
     let mut dd = DVector::zeros(16);
     md.initial_phi_d(dd.as_mut_slice());
     let id = DVector::from_column_slice(i.as_slice());
-    let rep2 = solve_equilibrium(&md, &mut Chart::default(), &mut dd, &id, &InnerOptions::default()).unwrap();
+    let rep2 = solve_equilibrium(
+        &md,
+        &mut Chart::default(),
+        &mut dd,
+        &id,
+        &InnerOptions::default(),
+    )
+    .unwrap();
     assert!(rep2.converged);
     assert_eq!(rep2.iterations, rep.iterations);
     assert!((dd - DVector::from_column_slice(d.as_slice())).norm() < 1e-12);
@@ -104,7 +118,14 @@ fn inner_converges_quadratically() {
     let m = Toy2::default();
     let (d0, i) = toy2_start(&m, [0.3, -0.2]);
     let mut d = d0;
-    let full = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &InnerOptions::default()).unwrap();
+    let full = solve_equilibrium(
+        &m,
+        &mut Chart::default(),
+        &mut d,
+        &i,
+        &InnerOptions::default(),
+    )
+    .unwrap();
     assert!(full.converged);
     // The iterates are deterministic: the state after k steps is the report of a solve
     // capped at k steps.
@@ -185,7 +206,14 @@ fn inner_errors() {
     m.l = f64::NAN;
     let mut d = SVector::<f64, 5>::zeros();
     let i = SVector::<f64, 3>::new(0.0, 300.0, 0.1);
-    let e = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &InnerOptions::default()).unwrap_err();
+    let e = solve_equilibrium(
+        &m,
+        &mut Chart::default(),
+        &mut d,
+        &i,
+        &InnerOptions::default(),
+    )
+    .unwrap_err();
     assert!(
         matches!(
             e,
@@ -200,7 +228,14 @@ fn inner_errors() {
     let m = Toy1Dyn::new();
     let mut d = DVector::zeros(5);
     let i = DVector::from_vec(vec![f64::NAN, 300.0, 0.0]);
-    let e = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &InnerOptions::default()).unwrap_err();
+    let e = solve_equilibrium(
+        &m,
+        &mut Chart::default(),
+        &mut d,
+        &i,
+        &InnerOptions::default(),
+    )
+    .unwrap_err();
     assert_eq!(
         e,
         RuntimeError::NonFinite {
@@ -211,7 +246,14 @@ fn inner_errors() {
     // Wrong length.
     let mut d = DVector::zeros(4);
     let i = DVector::from_vec(vec![0.0, 300.0, 0.0]);
-    let e = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &InnerOptions::default()).unwrap_err();
+    let e = solve_equilibrium(
+        &m,
+        &mut Chart::default(),
+        &mut d,
+        &i,
+        &InnerOptions::default(),
+    )
+    .unwrap_err();
     assert_eq!(
         e,
         RuntimeError::DimensionMismatch {
@@ -367,7 +409,8 @@ fn compliance_derivative_matches_resolved_compliance() {
         (6, 1e-4, 6e-6),
         (7, 1e-4, 6e-6),
     ] {
-        let an = compliance_derivative(&m, &Chart::NONE, &d, &i, &t, k, h, Stencil::Central).unwrap();
+        let an =
+            compliance_derivative(&m, &Chart::NONE, &d, &i, &t, k, h, Stencil::Central).unwrap();
         let mut ip = i.clone();
         ip[k] += h_fd;
         let mut im = i.clone();
