@@ -10,7 +10,8 @@ pub fn u_labels<M: graspc_runtime::GraspModel>(m: &M) -> Vec<String> {
     let names: &[&str] = if n == 3 {
         &["x", "y", "θ"]
     } else {
-        &["x", "y", "z", "α", "β", "γ"]
+        // rotations about the axes of {A} (the chart is re-centred at every answer)
+        &["x", "y", "z", "rx", "ry", "rz"]
     };
     names.iter().map(|s| s.to_string()).collect()
 }
@@ -23,7 +24,12 @@ fn vec_line(out: &mut String, name: &str, unit: &str, v: &[f64]) {
 /// The state, group by group.
 pub fn state_table(s: &State) -> String {
     let mut out = String::new();
-    vec_line(&mut out, "u", "mm, rad", &s.u);
+    let unit = if s.rotation.is_some() {
+        "mm; rad about {A}'s axes, relative to `R`"
+    } else {
+        "mm, rad"
+    };
+    vec_line(&mut out, "u", unit, &s.u);
     vec_line(&mut out, "f", "N (N·mm)", &s.f);
     vec_line(&mut out, "tau", "N·mm", &s.tau);
     vec_line(&mut out, "q", "rad, relative to q0", &s.q);
@@ -31,6 +37,17 @@ pub fn state_table(s: &State) -> String {
     vec_line(&mut out, "w", "N, N·mm", &s.w);
     vec_line(&mut out, "kq", "N·mm/rad", &s.kq);
     vec_line(&mut out, "sigma", "rad, relative to q0", &s.sigma);
+    if let Some(r) = &s.rotation {
+        for (i, row) in r.iter().enumerate() {
+            let name = if i == 0 { "R" } else { "" };
+            let unit = if i == 0 {
+                "object orientation in {A}, rows"
+            } else {
+                ""
+            };
+            vec_line(&mut out, name, unit, row);
+        }
+    }
     out
 }
 
