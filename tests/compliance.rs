@@ -168,3 +168,63 @@ fn compliance_is_symmetric_at_random_equilibria() {
     check_symmetry(&graspc::compiled::Rrr2d, 11);
     check_symmetry(&graspc::compiled::Pinch3d, 12);
 }
+
+/// dC_g/dσ_k ([`graspc::runtime::compliance_derivative`], along the manifold) against
+/// central differences of C_g at re-solved equilibria σ ± h e_k. The solver re-centres its
+/// chart, so the re-solved C_g are in rotations about {A}'s axes at each state: the
+/// derivative must include the chart's rotation along the manifold.
+#[test]
+fn pinch3d_compliance_derivative_matches_resolved_compliances() {
+    let m = graspc::compiled::Pinch3d;
+    let d = m.dims();
+    let mut phi_d = OVector::<f64, <graspc::compiled::Pinch3d as GraspModel>::D>::zeros();
+    m.initial_phi_d(phi_d.as_mut_slice());
+    let mut phi_i = OVector::<f64, <graspc::compiled::Pinch3d as GraspModel>::I>::zeros();
+    let [_, k0, s0] = d.i_offsets();
+    phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
+    phi_i[s0] = 0.15;
+    phi_i[s0 + 1] = 0.05;
+    // w = 0: under an external moment the re-solved states follow the moment held fixed
+    // in {A}, whose tangent differs from Φ_i's by the load stiffness ½[m]× (docs)
+    let mut chart = Chart::initial(&m);
+    for _ in 0..2 {
+        (chart, phi_d) = solved(&m, &chart, &phi_d, &phi_i);
+    }
+    let t = graspc::runtime::tangent(&m, &chart, &phi_d, &phi_i).expect("tangent");
+    let c0 = graspc::runtime::compliance(&m, &t);
+    let scale = c0.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    for k in 0..d.n_s {
+        let idx = s0 + k;
+        let an = graspc::runtime::compliance_derivative(
+            &m,
+            &chart,
+            &phi_d,
+            &phi_i,
+            &t,
+            idx,
+            6e-6,
+            graspc::runtime::Stencil::Central,
+        )
+        .expect("derivative");
+        // h = 1e-4 rad: O(h²) truncation ≈ 1e-8 relative, re-solve noise 1e-11 / h
+        let h = 1e-4;
+        let c_at = |delta: f64| {
+            let mut p = phi_i;
+            p[idx] += delta;
+            let (cc, dd) = solved(&m, &chart, &phi_d, &p);
+            let t = graspc::runtime::tangent(&m, &cc, &dd, &p).expect("tangent");
+            graspc::runtime::compliance(&m, &t)
+        };
+        let fd = (c_at(h) - c_at(-h)) / (2.0 * h);
+        let dscale = fd.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+        let err = (an - &fd).iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+        // 1e-5 of the derivative's largest entry: the analytic one is a 6e-6 central
+        // difference of exact Jacobians (≈ 1e-10 relative), the reference is limited by
+        // the re-solves (1e-11 / 1e-4 ≈ 1e-7 of C_g); without the chart term the two
+        // differ by ≈ ½ |dω/dσ| |C_g|, 4e-2 of the largest entry here.
+        assert!(
+            err <= 1e-5 * dscale.max(1e-3 * scale),
+            "dC_g/dσ_{k}: max error {err:e} of {dscale:e}\n{an}\n{fd}"
+        );
+    }
+}
