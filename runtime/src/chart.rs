@@ -150,8 +150,8 @@ impl Chart {
 
     fn from_rotation_unchecked(r: [[f64; 3]; 3]) -> Chart {
         let mut c = Chart::IDENTITY;
-        for i in 0..3 {
-            c.r_ref[3 * i..3 * i + 3].copy_from_slice(&r[i]);
+        for (dst, row) in c.r_ref.chunks_exact_mut(3).zip(&r) {
+            dst.copy_from_slice(row);
         }
         c
     }

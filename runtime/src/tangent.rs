@@ -437,6 +437,7 @@ where
 /// For a model with a rotation chart the derivative is that of the chart-free C_g
 /// (rotations about {A}'s axes at every state, as reported after the chart is
 /// re-centred), not of the compliance in the fixed chart of `chart`.
+#[allow(clippy::too_many_arguments)]
 pub fn compliance_derivative<M: GraspModel>(
     m: &M,
     chart: &Chart,
