@@ -304,6 +304,8 @@ struct Ours {
     ji: Vec<f64>,
     /// C_g row-major n_u × n_u and the rcond of the scaled Φ_d*, or the tangent's error.
     compliance: Result<(Vec<f64>, f64), String>,
+    /// Per contact: (f_n, |f_t|) along its inward normal (DESIGN.md, "Physical validity").
+    forces: Vec<(f64, f64)>,
 }
 
 /// E, Φ*, C_g from a [`GraspModel`] (the compiled model).
@@ -349,11 +351,20 @@ where
                     (v, t.rcond)
                 })
                 .map_err(|e| e.to_string());
+            let [_, fo, to, _, _] = dims.d_offsets();
+            let forces = (0..m.n_contacts())
+                .filter_map(|i| m.contact(i))
+                .map(|c| {
+                    let r = graspc::runtime::contact_force(&c, &pd[fo..to]);
+                    (r.normal_force, r.tangential_force)
+                })
+                .collect();
             Ours {
                 residual,
                 jd,
                 ji,
                 compliance,
+                forces,
             }
         })
         .collect()
@@ -680,6 +691,46 @@ fn check_model(py: &Path, name: &str) -> Tally {
     let w_rs = &rs[..n_u];
     let ones = vec![1.0; n_q.max(n_u).max(n_c)];
     let nm = |i: usize| labels.names[i].clone();
+
+    // the inward normals (given, soft +z, or towards the object origin) and every point's
+    // normal and tangential contact forces, computed by CasADi's side on its own: the
+    // same arithmetic on independently derived normals, so 1e-12 of the force (relative)
+    // bounds rounding and nothing else
+    let ours_normals = graspc::with_compiled_model!(name, |m| (0..m.n_contacts())
+        .filter_map(|i| m.contact(i).map(|c| c.normal))
+        .collect::<Vec<_>>())
+    .expect("compiled");
+    let cas_normals = out["normals"].as_array().expect("CasADi output: normals");
+    assert_eq!(
+        cas_normals.len(),
+        ours_normals.len(),
+        "model {name}: contacts"
+    );
+    for (i, (a, b)) in ours_normals.iter().zip(cas_normals).enumerate() {
+        let b = vector(b, 3, "normal");
+        for k in 0..3 {
+            assert!(
+                (a[k] - b[k]).abs() <= 1e-12,
+                "model {name}: contact {i}'s normal {a:?} vs CasADi's {b:?}"
+            );
+        }
+    }
+    for (k, (o, res)) in ours.iter().zip(results).enumerate() {
+        let cf = res["contact_forces"]
+            .as_array()
+            .expect("CasADi output: contact_forces");
+        assert_eq!(cf.len(), o.forces.len());
+        for (i, (&(fn_o, ft_o), c)) in o.forces.iter().zip(cf).enumerate() {
+            let c = vector(c, 2, "contact force");
+            let tol = 1e-12 * (1.0 + fn_o.abs() + ft_o.abs());
+            assert!(
+                (fn_o - c[0]).abs() <= tol && (ft_o - c[1]).abs() <= tol,
+                "model {name}, point {k}, contact {i}: (f_n, |f_t|) = ({fn_o}, {ft_o}) vs CasADi's ({}, {})",
+                c[0],
+                c[1]
+            );
+        }
+    }
 
     let mut t = Tally::new(name);
     let mut n_cg = 0;

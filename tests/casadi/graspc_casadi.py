@@ -349,8 +349,11 @@ def load_model(model_dir):
         if oxyz is not None or orpy is not None:
             oxyz = _floats(oxyz if oxyz is not None else [0.0, 0.0, 0.0], 3, f"{w}: object_xyz")
             orpy = _floats(orpy if orpy is not None else [0.0, 0.0, 0.0], 3, f"{w}: object_rpy")
+        normal = c.get("normal")
+        if normal is not None:
+            normal = _floats(normal, 2 if M.kind == "planar" else 3, f"{w}: normal")
         M.contacts.append(dict(name=nm, link=c["link"], type=ctype, sel=sel, k=k,
-                               xyz=xyz, rpy=rpy, oxyz=oxyz, orpy=orpy))
+                               xyz=xyz, rpy=rpy, oxyz=oxyz, orpy=orpy, normal=normal))
     M.n_c = sum(len(c["sel"]) for c in M.contacts)
     M.kc = [k for c in M.contacts for k in c["k"]]
     return M
@@ -493,6 +496,47 @@ def strain(M, q, u, chart):
     return ca.vertcat(*parts)
 
 
+def contact_normals(M):
+    """Each contact's inward unit normal in its {O} (DESIGN.md, "Physical validity"):
+    the model's `normal`; soft contacts +z of {O}; otherwise the unit vector from the
+    contact point towards the object origin {B}."""
+    q00 = [ca.DM(v) for v in M.q0]
+    TAB0_inv = hom_inv(T_AB(M, ca.DM(start_u(M)), ca.DM(start_chart(M))))
+    out = []
+    for c in M.contacts:
+        if c["normal"] is not None:
+            n = np.zeros(3)
+            n[: len(c["normal"])] = c["normal"]
+        elif c["type"] == "soft":
+            n = np.array([0.0, 0.0, 1.0])
+        else:
+            if c["oxyz"] is not None:
+                TBO = xyz_rpy(c["oxyz"], c["orpy"])
+            else:
+                TBO = ca.mtimes([TAB0_inv, fk(M, c["link"], q00), xyz_rpy(c["xyz"], c["rpy"])])
+            T = np.array(ca.evalf(TBO))
+            n = T[0:3, 0:3].T @ (-T[0:3, 3])
+            if M.kind == "planar":
+                n[2] = 0.0
+        out.append(n / np.linalg.norm(n))
+    return out
+
+
+def normal_forces(M, normals, f):
+    """Per contact: (f_n, |f_t|) of the force components `f` (in {O})."""
+    res = []
+    off = 0
+    for c, n in zip(M.contacts, normals):
+        lin = np.zeros(3)
+        for k, d in enumerate(c["sel"]):
+            if d < 3:
+                lin[d] = f[off + k]
+        off += len(c["sel"])
+        fn = float(n @ lin)
+        res.append([fn, float(np.linalg.norm(lin - fn * n))])
+    return res
+
+
 # --------------------------------------------------------------------------------------
 # E(phi) and its Jacobians
 
@@ -597,6 +641,7 @@ def cmd_eval(args):
     if not isinstance(pts, list):
         raise ModelError(f"{args.points}: expected {{\"points\": [...]}}")
     results = []
+    normals = contact_normals(M)
     for k, pt in enumerate(pts):
         if not isinstance(pt, dict):
             raise ModelError(f"{args.points}: point #{k} is not an object")
@@ -607,8 +652,10 @@ def cmd_eval(args):
         results.append(dict(residual=[float(x) for x in E], phi_d_star=_rows(Pd),
                             phi_i_star=_rows(Pi),
                             blocks={b: _rows(v) for b, v in blocks.items()},
-                            compliance=None if C is None else _rows(C)))
-    out = dict(model=M.name, n_u=M.n_u, n_c=M.n_c, n_q=M.n_q, n_s=M.n_s, results=results)
+                            compliance=None if C is None else _rows(C),
+                            contact_forces=normal_forces(M, normals, pd[M.n_u:M.n_u + M.n_c])))
+    out = dict(model=M.name, n_u=M.n_u, n_c=M.n_c, n_q=M.n_q, n_s=M.n_s, results=results,
+               normals=[[float(x) for x in n] for n in normals])
     with open(args.out, "w") as fh:
         json.dump(out, fh)
         fh.write("\n")
