@@ -38,21 +38,13 @@ fn main() {
         if let Err(e) = std::fs::write(&file, &code) {
             fail(&format!("cannot write {}: {e}", file.display()));
         }
-        let ty: String = name
-            .split('_')
-            .map(|p| {
-                let mut c = p.chars();
-                c.next()
-                    .map(|f| f.to_ascii_uppercase().to_string() + c.as_str())
-                    .unwrap_or_default()
-            })
-            .collect();
+        let ty = graspc_codegen::emit::type_name(&name);
         let _ = writeln!(
             index,
             "/// Generated code of model `{name}` (models/{name}).\n\
              #[allow(clippy::all, clippy::pedantic, unused)]\n\
              pub mod {name} {{ include!(concat!(env!(\"OUT_DIR\"), \"/{name}.rs\")); }}\n\
-             compiled_model!({name}, {ty});"
+             pub use {name}::{ty};"
         );
         names.push((name, ty));
     }

@@ -162,6 +162,165 @@ fn str_array(v: &[String]) -> TokenStream {
     quote!([#(#v),*])
 }
 
+/// The name of a model's type in its generated file: the model name in upper camel
+/// case (`dlr_hit_ii` → `DlrHitIi`).
+pub fn type_name(model: &str) -> String {
+    model
+        .split('_')
+        .map(|p| {
+            let mut c = p.chars();
+            c.next()
+                .map(|f| f.to_ascii_uppercase().to_string() + c.as_str())
+                .unwrap_or_default()
+        })
+        .collect()
+}
+
+/// The model type of a generated file: a zero-sized struct implementing
+/// `graspc_runtime::GraspModel` with fixed sizes over the file's functions and constants,
+/// so that the file and the `graspc-runtime` crate are a complete embedded model.
+fn model_impl(model: &str) -> TokenStream {
+    let ty = ident(&type_name(model));
+    let doc = format!(
+        " The model `{model}` for the solvers of `graspc-runtime`: fixed sizes, no heap allocation."
+    );
+    quote! {
+        #[doc = #doc]
+        #[derive(Debug, Clone, Copy, Default)]
+        pub struct #ty;
+
+        impl #ty {
+            #[inline]
+            fn phi(phi_d: &[f64], phi_i: &[f64]) -> [f64; N_PHI] {
+                let mut phi = [0.0; N_PHI];
+                phi[..N_D].copy_from_slice(phi_d);
+                phi[N_D..].copy_from_slice(phi_i);
+                phi
+            }
+            #[inline]
+            fn chart(chart: &[f64]) -> [f64; N_CHART] {
+                let mut c = [0.0; N_CHART];
+                c.copy_from_slice(chart);
+                c
+            }
+        }
+
+        impl graspc_runtime::GraspModel for #ty {
+            type D = graspc_runtime::nalgebra::Const<N_D>;
+            type I = graspc_runtime::nalgebra::Const<N_I>;
+            type U = graspc_runtime::nalgebra::Const<N_U>;
+            fn name(&self) -> &str {
+                NAME
+            }
+            fn dims(&self) -> graspc_runtime::Dims {
+                graspc_runtime::Dims { n_u: N_U, n_c: N_C, n_q: N_Q, n_s: N_S }
+            }
+            fn dim_d(&self) -> Self::D {
+                graspc_runtime::nalgebra::Const
+            }
+            fn dim_i(&self) -> Self::I {
+                graspc_runtime::nalgebra::Const
+            }
+            fn dim_u(&self) -> Self::U {
+                graspc_runtime::nalgebra::Const
+            }
+            fn chart_len(&self) -> usize {
+                N_CHART
+            }
+            fn initial_chart(&self, out: &mut [f64]) {
+                out.copy_from_slice(&CHART0);
+            }
+            fn residual(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
+                let phi = Self::phi(phi_d, phi_i);
+                let chart = Self::chart(chart);
+                let mut r = [0.0; N_D];
+                residual(&phi, &chart, &mut r);
+                out.copy_from_slice(&r);
+            }
+            fn jacobians(
+                &self,
+                chart: &[f64],
+                phi_d: &[f64],
+                phi_i: &[f64],
+                jac_d: &mut [f64],
+                jac_i: &mut [f64],
+            ) {
+                let phi = Self::phi(phi_d, phi_i);
+                let chart = Self::chart(chart);
+                let mut nz = [0.0; PHI_D_STAR_NNZ];
+                phi_d_star(&phi, &chart, &mut nz);
+                jac_d.fill(0.0);
+                for k in 0..PHI_D_STAR_NNZ {
+                    let (r, c) = (PHI_D_STAR_ROWS[k] as usize, PHI_D_STAR_COLS[k] as usize);
+                    jac_d[c * N_D + r] = nz[k];
+                }
+                let mut nz = [0.0; PHI_I_STAR_NNZ];
+                phi_i_star(&phi, &chart, &mut nz);
+                jac_i.fill(0.0);
+                for k in 0..PHI_I_STAR_NNZ {
+                    let (r, c) = (PHI_I_STAR_ROWS[k] as usize, PHI_I_STAR_COLS[k] as usize);
+                    jac_i[c * N_D + r] = nz[k];
+                }
+            }
+            fn residual_scale(&self) -> &[f64] {
+                &RESIDUAL_SCALE
+            }
+            fn variable_scale(&self) -> &[f64] {
+                &VARIABLE_SCALE
+            }
+            fn initial_phi_d(&self, out: &mut [f64]) {
+                out.fill(0.0);
+                out[..N_U].copy_from_slice(&U0);
+            }
+            fn kq0(&self) -> &[f64] {
+                &KQ0
+            }
+            fn kq_min(&self) -> &[f64] {
+                &KQ_MIN
+            }
+            fn kq_max(&self) -> &[f64] {
+                &KQ_MAX
+            }
+            fn sigma_bounds(&self) -> Option<(&[f64], &[f64])> {
+                match &SIGMA_BOUNDS {
+                    Some((lo, hi)) => Some((&lo[..], &hi[..])),
+                    None => None,
+                }
+            }
+            fn u_is_angle(&self) -> &[bool] {
+                &U_IS_ANGLE
+            }
+            fn variable_name(&self, i: usize) -> &str {
+                PHI_NAMES.get(i).copied().unwrap_or("")
+            }
+            fn n_contacts(&self) -> usize {
+                N_CONTACTS
+            }
+            fn contact(&self, i: usize) -> Option<graspc_runtime::ContactSpec<'_>> {
+                if i >= N_CONTACTS {
+                    return None;
+                }
+                let offset = CONTACT_OFFSETS[i];
+                let end = if i + 1 < N_CONTACTS { CONTACT_OFFSETS[i + 1] } else { N_C };
+                Some(graspc_runtime::ContactSpec {
+                    name: CONTACT_NAMES[i],
+                    kind: match CONTACT_TYPES[i] {
+                        0 => graspc_runtime::ContactKind::Hard,
+                        1 => graspc_runtime::ContactKind::Soft,
+                        _ => graspc_runtime::ContactKind::Complete,
+                    },
+                    offset,
+                    directions: &CONTACT_DIRECTIONS[offset..end],
+                    normal: CONTACT_NORMALS[i],
+                    friction: CONTACT_FRICTION[i],
+                    torsional_friction: CONTACT_TORSIONAL_FRICTION[i],
+                    min_normal_force: CONTACT_MIN_NORMAL_FORCE[i],
+                })
+            }
+        }
+    }
+}
+
 /// Generate the Rust source of a model (deterministic: same model, same bytes).
 pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     let g = &sys.graph;
@@ -328,6 +487,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     });
     let length_scale = lit_f64(sys.length_scale);
     let description = &m.description;
+    let model_impl = model_impl(&m.name);
     // contact physics (DESIGN.md, "Physical validity")
     let contact_types = m.contacts.iter().map(|c| {
         Literal::u8_unsuffixed(match c.ctype {
@@ -439,6 +599,8 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
 
         #(#fns)*
 
+        #model_impl
+
         /// The math the generated functions use: `std` by default, `libm` with the
         /// `libm` feature of the crate that includes this file (for `no_std` targets).
         mod math {
@@ -477,7 +639,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         sz.n_s
     ));
     header.push_str(
-        "// Units: mm, N, rad, N·mm, N·mm/rad, N/mm. Depends on `core` and a math shim only.\n",
+        "// Units: mm, N, rad, N·mm, N·mm/rad, N/mm. Depends on `core`, a math shim and, for the\n// model type at the end (`GraspModel`), the `graspc-runtime` crate (no_std, no heap).\n",
     );
     header.push_str(&format!(
         "// Operation count: {total} in all; Φ_d* has {} and Φ_i* {} structural non-zeros.\n",

@@ -5,7 +5,9 @@
 //! that every generated file is included here.
 //!
 //! Deliberately thin: the files are included as they are and their functions are
-//! public items of this library (so they are compiled), whatever their signatures.
+//! public items of this library (so they are compiled), whatever their signatures. Each
+//! file's model type implements `graspc_runtime::GraspModel`, so the runtime (without
+//! its `std` feature) is the one dependency.
 
 #![no_std]
 #![allow(missing_docs, unused, clippy::all, clippy::pedantic)]
