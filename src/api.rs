@@ -742,5 +742,8 @@ pub fn with_model<J: Job>(arg: &str, job: J) -> Result<J::Output, Error> {
         });
     };
     let m = crate::InterpretedModel::load(&dir)?;
+    for w in &m.interpreted().system.model.warnings {
+        eprintln!("graspc: warning: {w}");
+    }
     Ok(job.run(&m, Evaluation::Interpreted))
 }

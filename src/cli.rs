@@ -23,6 +23,10 @@ pub struct Cli {
     /// slips, or the equilibrium is unstable); the answer is still printed.
     #[arg(long, global = true)]
     pub strict: bool,
+    /// Accept contacts that do not touch the declared object shape at the start (a
+    /// warning naming the distance instead of an error).
+    #[arg(long, global = true)]
+    pub allow_gap: bool,
     /// The command.
     #[command(subcommand)]
     pub command: Command,
@@ -119,6 +123,17 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Print every link frame and contact frame in {A}, mm (forward kinematics).
+    Fk {
+        /// A model directory (or the name of a model under models/).
+        model: String,
+        /// JSON state file (u and q are used); default: the model's start.
+        #[arg(long)]
+        state: Option<PathBuf>,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
     /// Write the generated Rust for a model directory (or every model under models/ with --all).
     Codegen {
         /// Model directories.
@@ -182,7 +197,19 @@ fn physics_status(p: &api::Physics, strict: bool) -> i32 {
 /// Run a parsed command line; the result is the exit status.
 pub fn run(cli: Cli) -> Result<i32, Error> {
     let strict = cli.strict;
+    graspc_codegen::model::set_allow_gap(cli.allow_gap);
     match cli.command {
+        Command::Fk { model, state, json } => {
+            let m = crate::fk::load_model(&model)?;
+            let (u, q) = crate::fk::state_uq(&m, state.as_deref())?;
+            let out = crate::fk::forward(&m, &q, &u);
+            if json {
+                print_json(&out)?;
+            } else {
+                let _ = write!(std::io::stdout().lock(), "{}", crate::fk::table(&out));
+            }
+            Ok(0)
+        }
         Command::Compliance {
             model,
             kq,

@@ -25,6 +25,7 @@ pub mod api;
 pub mod cli;
 pub mod errors;
 pub mod example;
+pub mod fk;
 pub mod interpreted;
 pub mod paper;
 pub mod regulation;

@@ -164,6 +164,22 @@ pub enum ModelError {
         location: Option<Location>,
     },
     /// The URDF's joints do not connect the root link to a contact link, or connect it
+    /// A contact point of the start state is not on the declared object shape.
+    #[error("{}{}: {message}", file.display(), at(location))]
+    OffSurface {
+        /// The model file.
+        file: PathBuf,
+        /// The contact's name.
+        contact: String,
+        /// Where the contact is declared.
+        location: Option<Location>,
+        /// Signed distance from the surface, mm (positive: outside).
+        distance: f64,
+        /// The tolerance that was exceeded, mm.
+        tolerance: f64,
+        /// The full message.
+        message: String,
+    },
     /// through a joint graspc cannot treat.
     #[error("{}: {message}", file.display())]
     Chain {

@@ -35,6 +35,9 @@ pub enum NormalSource {
     /// Not given: the unit vector from the contact point towards the object origin {B}
     /// (inward for a convex object around its origin, e.g. a ball about its centre).
     TowardsObjectOrigin,
+    /// Not given, and the object declares a shape: the inward surface normal at the
+    /// contact point.
+    Surface,
 }
 
 impl NormalSource {
@@ -44,6 +47,7 @@ impl NormalSource {
             NormalSource::Given => "given",
             NormalSource::SoftZ => "soft_z",
             NormalSource::TowardsObjectOrigin => "towards_object_origin",
+            NormalSource::Surface => "surface",
         }
     }
 }
@@ -62,6 +66,17 @@ pub fn contact_normals(model: &Model, object_frames: &[Pose]) -> Vec<([f64; 3], 
             }
             if c.ctype == crate::model::ContactType::Soft {
                 return ([0.0, 0.0, 1.0], NormalSource::SoftZ);
+            }
+            if let Some(shape) = &model.shape {
+                let (_, n_out) = shape.distance_and_normal(model.kind, t_bo.p);
+                let mut v = t_bo.r.transpose().apply(n_out.map(|x| -x));
+                if model.kind == Kind::Planar {
+                    v[2] = 0.0;
+                }
+                let len = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                if len > 1e-9 {
+                    return (v.map(|x| x / len), NormalSource::Surface);
+                }
             }
             // −p_bo in {O}: R_boᵀ (0 − p_bo)
             let mut v = t_bo.r.transpose().apply(t_bo.p.map(|x| -x));
@@ -176,6 +191,37 @@ pub struct GraspSystem {
     pub variable_scale: Vec<f64>,
 }
 
+/// {O_i} in {B} for every contact: given (`object_xyz`/`object_rpy`), or {H_i} at the
+/// start (q0, u0), where the contact is unstrained.
+pub fn start_object_frames(model: &Model) -> Vec<Pose> {
+    let t_ab0 = object_pose_numeric(model.kind, &model.u0);
+    model
+        .contacts
+        .iter()
+        .map(|c| match c.object_pose {
+            Some((xyz, rpy)) => Pose::from_xyz_rpy(xyz, rpy),
+            None => {
+                let t_al = chain_pose_numeric(&c.chain, &model.q0);
+                let t_ah = t_al.compose(&Pose::from_xyz_rpy(c.xyz, c.rpy));
+                t_ab0.inverse().compose(&t_ah)
+            }
+        })
+        .collect()
+}
+
+/// The model's length scale: given, or the mean distance of the contact points {O_i}
+/// from the object origin (1 mm when they are all at the origin).
+pub fn default_length_scale(model: &Model, object_frames: &[Pose]) -> f64 {
+    model.length_scale.unwrap_or_else(|| {
+        let mean = object_frames
+            .iter()
+            .map(|p| p.p.iter().map(|x| x * x).sum::<f64>().sqrt())
+            .sum::<f64>()
+            / object_frames.len().max(1) as f64;
+        if mean > 1e-9 { mean } else { 1.0 }
+    })
+}
+
 /// Numeric forward kinematics of a chain at absolute joint values from q0 (q = 0).
 pub fn chain_pose_numeric(chain: &[ChainJoint], q_abs: &[f64]) -> Pose {
     let mut t = Pose {
@@ -282,29 +328,9 @@ impl GraspSystem {
         };
         let mut g = Graph::new(sz.n_phi());
 
-        // {O_i} in {B}: given, or {H_i} at the start
-        let t_ab0 = object_pose_numeric(kind, &model.u0);
-        let object_frames: Vec<Pose> = model
-            .contacts
-            .iter()
-            .map(|c| match c.object_pose {
-                Some((xyz, rpy)) => Pose::from_xyz_rpy(xyz, rpy),
-                None => {
-                    let t_al = chain_pose_numeric(&c.chain, &model.q0);
-                    let t_ah = t_al.compose(&Pose::from_xyz_rpy(c.xyz, c.rpy));
-                    t_ab0.inverse().compose(&t_ah)
-                }
-            })
-            .collect();
+        let object_frames = start_object_frames(&model);
         let normals = contact_normals(&model, &object_frames);
-        let length_scale = model.length_scale.unwrap_or_else(|| {
-            let mean = object_frames
-                .iter()
-                .map(|p| p.p.iter().map(|x| x * x).sum::<f64>().sqrt())
-                .sum::<f64>()
-                / object_frames.len().max(1) as f64;
-            if mean > 1e-9 { mean } else { 1.0 }
-        });
+        let length_scale = default_length_scale(&model, &object_frames);
 
         // strains p (eq. 13 with DESIGN's p_oh)
         let t_ab = object_pose_symbolic(&mut g, kind, &sz);

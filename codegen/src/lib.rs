@@ -11,6 +11,7 @@ pub mod grasp;
 pub mod interp;
 pub mod kinematics;
 pub mod model;
+pub mod shape;
 
 use std::path::{Path, PathBuf};
 

@@ -8,6 +8,7 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use crate::errors::{Location, ModelError};
+use crate::shape::Shape;
 
 /// Planar (n_u = 3) or spatial (n_u = 6) grasp. The single switch between the two.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
@@ -96,6 +97,10 @@ struct RawHand {
 #[serde(deny_unknown_fields)]
 struct RawObject {
     u0: Spanned<Vec<f64>>,
+    shape: Option<Spanned<String>>,
+    radius: Option<Spanned<f64>>,
+    size: Option<Spanned<Vec<f64>>>,
+    length: Option<Spanned<f64>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -134,6 +139,7 @@ struct RawContact {
     friction: Option<Spanned<f64>>,
     torsional_friction: Option<Spanned<f64>>,
     min_normal_force: Option<Spanned<f64>>,
+    gap: Option<Spanned<f64>>,
 }
 
 /// How a URDF joint moves.
@@ -178,6 +184,8 @@ pub struct ChainJoint {
     pub motion: JointMotion,
     /// Where its value comes from.
     pub value: JointValue,
+    /// The joint's child link (its frame is the chain's pose after this joint).
+    pub child: String,
 }
 
 /// A validated contact.
@@ -209,6 +217,9 @@ pub struct Contact {
     pub torsional_friction: Option<f64>,
     /// Smallest admissible normal force, N (default 0).
     pub min_normal_force: f64,
+    /// Declared distance of the contact point from the object's surface at the start, mm
+    /// (positive: outside), when the model gives `gap`; checked against the shape.
+    pub gap: Option<f64>,
     /// Joints from {A} to the link, root first.
     pub chain: Vec<ChainJoint>,
 }
@@ -248,6 +259,20 @@ pub struct Model {
     pub contacts: Vec<Contact>,
     /// Length scale given in the file, mm.
     pub length_scale: Option<f64>,
+    /// The object's shape in {B}, when `[object]` declares one.
+    pub shape: Option<Shape>,
+    /// The link whose frame is {A}.
+    pub root_link: String,
+    /// URDF position limits of the actuated joints (q order; absolute, rad or mm), when
+    /// the URDF gives them (revolute and prismatic joints; continuous joints have none).
+    pub joint_limits: Vec<Option<(f64, f64)>>,
+    /// The URDF file.
+    pub urdf_file: PathBuf,
+    /// mm per URDF length unit (1000 for metres, 1 for millimetres).
+    pub urdf_unit: f64,
+    /// Warnings found while loading (e.g. a likely wrong `urdf_length_unit`, a contact
+    /// allowed off the surface by `--allow-gap`).
+    pub warnings: Vec<String>,
 }
 
 impl Model {
@@ -582,6 +607,7 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         ));
     }
     cx.finite("object.u0", raw.object.u0.span(), &u0)?;
+    let shape = object_shape(&cx, kind, &raw.object)?;
 
     // --- stiffness
     let st = &raw.stiffness;
@@ -854,6 +880,20 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         frames_seen.push((link.clone(), xyz, rpy, ci));
         let (normal, friction, torsional_friction, min_normal_force) =
             contact_physics(&cx, kind, ctype, rc, &field)?;
+        let gap = match &rc.gap {
+            None => None,
+            Some(g) => {
+                cx.finite(&field("gap"), g.span(), &[*g.get_ref()])?;
+                if shape.is_none() {
+                    return Err(cx.invalid(
+                        field("gap"),
+                        g.span(),
+                        "`gap` is the contact's distance from the object's surface: declare the object's `shape` in [object]",
+                    ));
+                }
+                Some(*g.get_ref())
+            }
+        };
         let chain = tree.chain(&root, &link, &index_of, kind, &cname)?;
         contacts.push(Contact {
             name: cname,
@@ -868,6 +908,7 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
             friction,
             torsional_friction,
             min_normal_force,
+            gap,
             chain,
         });
     }
@@ -897,7 +938,11 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         None => None,
     };
 
-    Ok(Model {
+    let joint_limits = joints
+        .iter()
+        .map(|j| tree.joint(j).and_then(|u| u.limit))
+        .collect();
+    let mut model = Model {
         name: name.to_string(),
         dir: dir.to_path_buf(),
         description: raw.description.unwrap_or_default(),
@@ -914,6 +959,243 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         sigma_bounds,
         contacts,
         length_scale,
+        shape,
+        root_link: root,
+        joint_limits,
+        urdf_file: urdf_path,
+        urdf_unit: unit,
+        warnings: Vec::new(),
+    };
+    let contact_spans: Vec<_> = raw.contact.iter().map(|c| c.name.span()).collect();
+    check_surface(&cx, &mut model, &contact_spans)?;
+    if let Some(w) = unit_warning(&model) {
+        model.warnings.push(w);
+    }
+    Ok(model)
+}
+
+/// Whether contacts off the declared surface are accepted (with a warning) instead of
+/// refused: the CLI's `--allow-gap`. Process-wide, off by default.
+static ALLOW_GAP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Accept (`true`) or refuse (`false`, the default) contacts that do not touch the
+/// declared object shape at the start; accepted misses become [`Model::warnings`].
+pub fn set_allow_gap(allow: bool) {
+    ALLOW_GAP.store(allow, std::sync::atomic::Ordering::Relaxed);
+}
+
+/// Relative tolerance of the surface checks: a contact point lies on the surface when
+/// its distance is at most `SURFACE_TOLERANCE` × the model's length scale (printed
+/// geometry has three to four significant digits), and a given normal is the surface
+/// normal when the angle between them is at most `SURFACE_TOLERANCE` rad.
+pub const SURFACE_TOLERANCE: f64 = 1e-3;
+
+fn object_shape(cx: &Ctx<'_>, kind: Kind, o: &RawObject) -> Result<Option<Shape>, ModelError> {
+    let Some(name) = &o.shape else {
+        for (f, sp) in [
+            ("object.radius", o.radius.as_ref().map(|x| x.span())),
+            ("object.size", o.size.as_ref().map(|x| x.span())),
+            ("object.length", o.length.as_ref().map(|x| x.span())),
+        ] {
+            if let Some(sp) = sp {
+                return Err(cx.invalid(
+                    f,
+                    sp,
+                    "a dimension without `shape`: add shape = \"sphere\", \"box\" or \"cylinder\"",
+                ));
+            }
+        }
+        return Ok(None);
+    };
+    let positive = |f: &str, v: &Option<Spanned<f64>>| -> Result<f64, ModelError> {
+        match v {
+            Some(x) => {
+                cx.positive(f.to_string(), x.span(), *x.get_ref())?;
+                Ok(*x.get_ref())
+            }
+            None => Err(cx.invalid(
+                f,
+                name.span(),
+                format!("a {} needs `{}` (mm)", name.get_ref(), &f[7..]),
+            )),
+        }
+    };
+    let unexpected = |f: &str, present: Option<std::ops::Range<usize>>| -> Result<(), ModelError> {
+        match present {
+            Some(sp) => {
+                Err(cx.invalid(f, sp, format!("a {} has no `{}`", name.get_ref(), &f[7..])))
+            }
+            None => Ok(()),
+        }
+    };
+    let shape = match name.get_ref().as_str() {
+        "sphere" => {
+            unexpected("object.size", o.size.as_ref().map(|x| x.span()))?;
+            unexpected("object.length", o.length.as_ref().map(|x| x.span()))?;
+            Shape::Sphere {
+                radius: positive("object.radius", &o.radius)?,
+            }
+        }
+        "cylinder" => {
+            unexpected("object.size", o.size.as_ref().map(|x| x.span()))?;
+            let radius = positive("object.radius", &o.radius)?;
+            let length = match (kind, &o.length) {
+                (Kind::Planar, None) => f64::INFINITY,
+                _ => positive("object.length", &o.length)?,
+            };
+            Shape::Cylinder { radius, length }
+        }
+        "box" => {
+            unexpected("object.radius", o.radius.as_ref().map(|x| x.span()))?;
+            unexpected("object.length", o.length.as_ref().map(|x| x.span()))?;
+            let Some(sz) = &o.size else {
+                return Err(cx.invalid(
+                    "object.size",
+                    name.span(),
+                    "a box needs `size` (edge lengths, mm)",
+                ));
+            };
+            let want = match kind {
+                Kind::Planar => 2,
+                Kind::Spatial => 3,
+            };
+            let v = sz.get_ref();
+            if v.len() != want {
+                return Err(cx.dim("object.size", sz.span(), "values", want, v.len()));
+            }
+            for (i, x) in v.iter().enumerate() {
+                cx.positive(format!("object.size[{i}]"), sz.span(), *x)?;
+            }
+            let mut size = [f64::INFINITY; 3];
+            size[..want].copy_from_slice(v);
+            Shape::Box { size }
+        }
+        other => {
+            return Err(cx.invalid(
+                "object.shape",
+                name.span(),
+                format!("unknown shape `{other}`; use \"sphere\", \"box\" or \"cylinder\""),
+            ));
+        }
+    };
+    Ok(Some(shape))
+}
+
+/// With a declared shape: every contact point {O} of the start state lies on the
+/// surface (or at its declared `gap`), and every given normal (soft contacts: z of {O})
+/// is the inward surface normal, within [`SURFACE_TOLERANCE`].
+fn check_surface(
+    cx: &Ctx<'_>,
+    model: &mut Model,
+    spans: &[std::ops::Range<usize>],
+) -> Result<(), ModelError> {
+    let Some(shape) = model.shape else {
+        return Ok(());
+    };
+    let frames = crate::grasp::start_object_frames(model);
+    let scale = crate::grasp::default_length_scale(model, &frames);
+    let tol = SURFACE_TOLERANCE * scale;
+    let allow = ALLOW_GAP.load(std::sync::atomic::Ordering::Relaxed);
+    for (ci, (c, t_bo)) in model.contacts.iter().zip(&frames).enumerate() {
+        let (d, n_out) = shape.distance_and_normal(model.kind, t_bo.p);
+        let want = c.gap.unwrap_or(0.0);
+        if (d - want).abs() > tol {
+            let message = format!(
+                "contact `{}`'s point ({:.4}, {:.4}, {:.4}) mm in {{B}} is {:.4} mm {} the object's {} surface{} (tolerance {:.2e} mm = {:.0e} of the length scale {:.4} mm); fix q0/u0/xyz, run `graspc place`, declare `gap = {:.4}` or pass --allow-gap",
+                c.name,
+                t_bo.p[0],
+                t_bo.p[1],
+                t_bo.p[2],
+                d.abs(),
+                if d >= 0.0 { "outside" } else { "inside" },
+                shape.kind_name(),
+                if c.gap.is_some() {
+                    format!(", not at its declared gap {want} mm")
+                } else {
+                    String::new()
+                },
+                tol,
+                SURFACE_TOLERANCE,
+                scale,
+                d,
+            );
+            if allow {
+                model.warnings.push(message);
+            } else {
+                return Err(ModelError::OffSurface {
+                    file: cx.file.to_path_buf(),
+                    contact: c.name.clone(),
+                    location: cx.loc(spans[ci].clone()),
+                    distance: d,
+                    tolerance: tol,
+                    message,
+                });
+            }
+        }
+        let given = match (c.normal, c.ctype) {
+            (Some(n), _) => Some(n),
+            (None, ContactType::Soft) => Some([0.0, 0.0, 1.0]),
+            (None, _) => None,
+        };
+        if let Some(n) = given {
+            // the inward normal in {O}: −R_boᵀ n_out
+            let inward = t_bo.r.transpose().apply(n_out.map(|x| -x));
+            let dot: f64 = n.iter().zip(&inward).map(|(a, b)| a * b).sum();
+            let angle = dot.clamp(-1.0, 1.0).acos();
+            if angle > SURFACE_TOLERANCE {
+                return Err(cx.invalid(
+                    format!("contact[{ci}].normal"),
+                    spans[ci].clone(),
+                    format!(
+                        "contact `{}`'s normal ({:.4}, {:.4}, {:.4}) in {{O}} is {:.3e} rad from the {}'s inward surface normal ({:.4}, {:.4}, {:.4}) there (tolerance {:.0e} rad); omit `normal` to derive it from the shape",
+                        c.name, n[0], n[1], n[2], angle, shape.kind_name(), inward[0], inward[1], inward[2], SURFACE_TOLERANCE
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The signature of a wrong `urdf_length_unit`: the URDF's hand size (the largest
+/// distance of a link origin from {A} at q0), the largest contact offset `xyz` and the
+/// object's distance from {A} disagree by more than a factor of 100.
+fn unit_warning(model: &Model) -> Option<String> {
+    let len = |p: [f64; 3]| (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+    let mut hand: f64 = 0.0;
+    for c in &model.contacts {
+        for k in 1..=c.chain.len() {
+            let t = crate::grasp::chain_pose_numeric(&c.chain[..k], &model.q0);
+            hand = hand.max(len(t.p));
+        }
+    }
+    let offsets = model
+        .contacts
+        .iter()
+        .map(|c| len(c.xyz))
+        .fold(0.0, f64::max);
+    let object = len([
+        model.u0[0],
+        model.u0[1],
+        if model.kind == Kind::Planar {
+            0.0
+        } else {
+            model.u0[2]
+        },
+    ]);
+    let named = [
+        ("hand", hand),
+        ("contact offsets", offsets),
+        ("object distance", object),
+    ];
+    let present: Vec<f64> = named.iter().map(|x| x.1).filter(|&x| x > 1e-9).collect();
+    let hi = present.iter().copied().fold(0.0, f64::max);
+    let lo = present.iter().copied().fold(f64::INFINITY, f64::min);
+    (present.len() >= 2 && hi > 100.0 * lo).then(|| {
+        format!(
+            "the URDF's hand measures {hand:.4} mm from {{A}}, the contact offsets reach {offsets:.4} mm and the object is {object:.4} mm from {{A}}: they differ by more than a factor of 100, the signature of a wrong `urdf_length_unit` (now \"{}\")",
+            if (model.urdf_unit - 1000.0).abs() < 1e-9 { "m" } else { "mm" }
+        )
     })
 }
 
@@ -963,6 +1245,8 @@ struct UrdfJoint {
     rpy: [f64; 3],
     motion: JointMotion,
     mimic: Option<(String, f64, f64)>,
+    child: String,
+    limit: Option<(f64, f64)>,
 }
 
 struct UrdfTree {
@@ -1065,6 +1349,23 @@ impl UrdfTree {
                     m.offset.unwrap_or(0.0) * offset_unit,
                 )
             });
+            // position limits: revolute (rad) and prismatic (length) joints; a limit
+            // of lower = upper = 0 is what an absent <limit> reads as
+            let limit = match j.joint_type {
+                T::Revolute | T::Prismatic
+                    if j.limit.lower.is_finite()
+                        && j.limit.upper.is_finite()
+                        && j.limit.lower < j.limit.upper =>
+                {
+                    let s = if j.joint_type == T::Prismatic {
+                        unit
+                    } else {
+                        1.0
+                    };
+                    Some((j.limit.lower * s, j.limit.upper * s))
+                }
+                _ => None,
+            };
             joints.push(UrdfJoint {
                 name: j.name.clone(),
                 parent: j.parent.link.clone(),
@@ -1072,6 +1373,8 @@ impl UrdfTree {
                 rpy,
                 motion,
                 mimic,
+                child: j.child.link.clone(),
+                limit,
             });
         }
         for j in &joints {
@@ -1193,6 +1496,7 @@ impl UrdfTree {
                 rpy: j.rpy,
                 motion: j.motion,
                 value,
+                child: j.child.clone(),
             });
             cur = j.parent.clone();
             guard += 1;

@@ -1,0 +1,222 @@
+//! Forward kinematics of a model at a state (the `fk` command): every link frame on a
+//! contact's chain and every contact's hand-side and object-side frames, in {A}, mm.
+//!
+//! All numeric kinematics of the facade (fk, place, draw) go through [`object_pose`]
+//! and [`link_pose`], so a change of the object's orientation chart is made here once.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use graspc_codegen::Model;
+use graspc_codegen::grasp::{
+    NormalSource, chain_pose_numeric, contact_normals, object_pose_numeric, start_object_frames,
+};
+use graspc_codegen::kinematics::Pose;
+use serde::Serialize;
+
+use crate::errors::Error;
+
+/// The object frame {B} in {A} at the object coordinates `u` (DESIGN.md's chart).
+pub fn object_pose(model: &Model, u: &[f64]) -> Pose {
+    object_pose_numeric(model.kind, u)
+}
+
+/// The frame of the link at the end of `chain` (a prefix of a contact's chain), in {A},
+/// at joint displacements `q` relative to q0.
+pub fn link_pose(model: &Model, chain: &[graspc_codegen::model::ChainJoint], q: &[f64]) -> Pose {
+    let q_abs: Vec<f64> = model.q0.iter().zip(q).map(|(a, b)| a + b).collect();
+    chain_pose_numeric(chain, &q_abs)
+}
+
+/// A frame in {A}: origin (mm) and rotation (rows).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Frame {
+    /// Origin in {A}, mm.
+    pub position: [f64; 3],
+    /// Rotation matrix, rows (columns are the frame's axes in {A}).
+    pub rotation: [[f64; 3]; 3],
+}
+
+impl From<&Pose> for Frame {
+    fn from(p: &Pose) -> Self {
+        Frame {
+            position: p.p,
+            rotation: p.r.0,
+        }
+    }
+}
+
+/// One contact's frames in {A}.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ContactFrames {
+    /// The contact's name.
+    pub name: String,
+    /// Origin of {H} (on the hand link), mm.
+    pub hand_position: [f64; 3],
+    /// Origin of {O} (on the object), mm.
+    pub object_position: [f64; 3],
+    /// The inward unit normal (into the object) in {A}.
+    pub normal: [f64; 3],
+    /// Where the normal comes from (`given`, `soft_z`, `surface`, `towards_object_origin`).
+    pub normal_source: &'static str,
+    /// Signed distance of the hand point from the object's surface, mm (positive:
+    /// outside), when the object declares a shape.
+    pub surface_distance: Option<f64>,
+    /// Rotation of {H}, rows.
+    pub hand_rotation: [[f64; 3]; 3],
+    /// Rotation of {O}, rows.
+    pub object_rotation: [[f64; 3]; 3],
+}
+
+/// The forward kinematics at one state.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Fk {
+    /// The model's name.
+    pub model: String,
+    /// Object pose u.
+    pub u: Vec<f64>,
+    /// Joint displacements relative to q0.
+    pub q: Vec<f64>,
+    /// The object frame {B}.
+    pub object: Frame,
+    /// The object's shape (`sphere`, `box`, `cylinder`), when declared.
+    pub shape: Option<&'static str>,
+    /// Every link on a contact's chain (and the root link), by name.
+    pub links: BTreeMap<String, Frame>,
+    /// Every contact, file order.
+    pub contacts: Vec<ContactFrames>,
+}
+
+/// Forward kinematics at object pose `u` and joint displacements `q` (relative to q0).
+pub fn forward(model: &Model, q: &[f64], u: &[f64]) -> Fk {
+    let t_ab = object_pose(model, u);
+    let frames_b = start_object_frames(model);
+    let normals = contact_normals(model, &frames_b);
+    let mut links = BTreeMap::new();
+    links.insert(
+        model.root_link.clone(),
+        Frame {
+            position: [0.0; 3],
+            rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        },
+    );
+    let mut contacts = Vec::new();
+    for ((c, t_bo), (n, src)) in model.contacts.iter().zip(&frames_b).zip(&normals) {
+        for k in 1..=c.chain.len() {
+            links
+                .entry(c.chain[k - 1].child.clone())
+                .or_insert_with(|| Frame::from(&link_pose(model, &c.chain[..k], q)));
+        }
+        let t_al = link_pose(model, &c.chain, q);
+        let h = t_al.compose(&Pose::from_xyz_rpy(c.xyz, c.rpy));
+        let o = t_ab.compose(t_bo);
+        let surface_distance = model.shape.map(|s| {
+            let p_b = t_ab.inverse().compose(&h).p;
+            s.distance_and_normal(model.kind, p_b).0
+        });
+        contacts.push(ContactFrames {
+            name: c.name.clone(),
+            hand_position: h.p,
+            object_position: o.p,
+            normal: o.r.apply(*n),
+            normal_source: NormalSource::as_str(*src),
+            surface_distance,
+            hand_rotation: h.r.0,
+            object_rotation: o.r.0,
+        });
+    }
+    Fk {
+        model: model.name.clone(),
+        u: u.to_vec(),
+        q: q.to_vec(),
+        object: Frame::from(&t_ab),
+        shape: model.shape.map(|s| s.kind_name()),
+        links,
+        contacts,
+    }
+}
+
+/// The model directory for a command-line model argument: the directory itself, or
+/// `models/<name>` for a shipped model's name.
+pub fn model_dir(arg: &str) -> Result<PathBuf, Error> {
+    let p = Path::new(arg);
+    if p.join("model.toml").is_file() {
+        return Ok(p.to_path_buf());
+    }
+    let shipped = Path::new("models").join(arg);
+    if shipped.join("model.toml").is_file() {
+        return Ok(shipped);
+    }
+    Err(Error::Usage {
+        option: "MODEL".into(),
+        message: format!(
+            "`{arg}` is not a model directory (a directory with a model.toml), nor is there a models/{arg}: this command reads the model's files"
+        ),
+    })
+}
+
+/// Load a model directory, printing its load warnings to stderr.
+pub fn load_model(arg: &str) -> Result<Model, Error> {
+    let dir = model_dir(arg)?;
+    let m = graspc_codegen::model::load(&dir)?;
+    for w in &m.warnings {
+        eprintln!("graspc: warning: {w}");
+    }
+    Ok(m)
+}
+
+/// u and q of a state file (a bare state or a solve output), checked against the model;
+/// the model's start (u0, q = 0) without a file.
+pub fn state_uq(model: &Model, state: Option<&Path>) -> Result<(Vec<f64>, Vec<f64>), Error> {
+    let Some(file) = state else {
+        return Ok((model.u0.clone(), vec![0.0; model.n_q()]));
+    };
+    let st = crate::api::read_state(file)?;
+    for (name, v, n) in [("u", &st.u, model.n_u()), ("q", &st.q, model.n_q())] {
+        if v.len() != n {
+            return Err(Error::InputFile {
+                file: file.to_path_buf(),
+                message: format!("field `{name}` has {} values, expected {n}", v.len()),
+            });
+        }
+        if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+            return Err(Error::InputFile {
+                file: file.to_path_buf(),
+                message: format!("field `{name}[{i}]` is not finite"),
+            });
+        }
+    }
+    Ok((st.u, st.q))
+}
+
+/// A text table of the forward kinematics.
+pub fn table(fk: &Fk) -> String {
+    use std::fmt::Write as _;
+    let v3 = |p: &[f64; 3]| format!("({:10.4}, {:10.4}, {:10.4})", p[0], p[1], p[2]);
+    let mut s = String::new();
+    let _ = writeln!(s, "model {}: frames in {{A}}, mm", fk.model);
+    let _ = writeln!(
+        s,
+        "object {{B}} at {}{}",
+        v3(&fk.object.position),
+        fk.shape.map(|x| format!(" ({x})")).unwrap_or_default()
+    );
+    let _ = writeln!(s, "links:");
+    for (name, f) in &fk.links {
+        let _ = writeln!(s, "  {name:<20} {}", v3(&f.position));
+    }
+    let _ = writeln!(s, "contacts:");
+    for c in &fk.contacts {
+        let _ = writeln!(
+            s,
+            "  {:<10} hand {}  object {}  normal {}  surface distance {}",
+            c.name,
+            v3(&c.hand_position),
+            v3(&c.object_position),
+            v3(&c.normal),
+            c.surface_distance
+                .map_or("-".to_string(), |d| format!("{d:.6} mm"))
+        );
+    }
+    s
+}

@@ -1,0 +1,269 @@
+//! Grasp setup: forward kinematics (`fk`) against the generated `contact_frames` and the
+//! interpreter, object shapes checked at load, the unit-mix-up warning.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use common::{Rng, model_dir, random_phi};
+use graspc::codegen::Interpreted;
+
+fn graspc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_graspc"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("graspc runs")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("setup")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("tmp dir");
+    d
+}
+
+/// A copy of models/rrr2d with `edit` applied to its model.toml.
+fn rrr2d_variant(name: &str, edit: impl Fn(String) -> String) -> PathBuf {
+    let d = tmp(name).join(name);
+    std::fs::create_dir_all(&d).expect("dir");
+    let src = model_dir("rrr2d");
+    std::fs::copy(src.join("rrr2d.urdf"), d.join("rrr2d.urdf")).expect("copy");
+    let text = std::fs::read_to_string(src.join("model.toml")).expect("read");
+    std::fs::write(d.join("model.toml"), edit(text)).expect("write");
+    d
+}
+
+fn max_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).fold(0.0, |m, (x, y)| m.max((x - y).abs()))
+}
+
+/// fk's contact frames as the generated/interpreted layout: per contact {H} position,
+/// rotation rows, then {O}.
+fn fk_layout(fk: &graspc::fk::Fk) -> Vec<f64> {
+    let mut v = Vec::new();
+    for c in &fk.contacts {
+        v.extend_from_slice(&c.hand_position);
+        v.extend(c.hand_rotation.iter().flatten());
+        v.extend_from_slice(&c.object_position);
+        v.extend(c.object_rotation.iter().flatten());
+    }
+    v
+}
+
+macro_rules! fk_matches_generated {
+    ($test:ident, $name:ident) => {
+        #[test]
+        fn $test() {
+            use graspc::compiled::$name as g;
+            let sys = graspc::codegen::build_system(&model_dir(stringify!($name))).expect("model");
+            let interp = Interpreted::new(sys.clone());
+            let sz = sys.sizes;
+            let mut rng = Rng::new(0x5e7_u64);
+            let mut work = Vec::new();
+            for _ in 0..50 {
+                let phi = random_phi(&sys, &mut rng);
+                let u = &phi[..sz.n_u];
+                let q: Vec<f64> = (0..sz.n_q).map(|k| phi[sz.q(k)]).collect();
+                let fk = graspc::fk::forward(&sys.model, &q, u);
+                let mine = fk_layout(&fk);
+                let mut arr = [0.0; g::N_PHI];
+                arr.copy_from_slice(&phi);
+                let mut out = [[0.0; 24]; g::N_CONTACTS];
+                g::contact_frames(&arr, &mut out);
+                let generated: Vec<f64> = out.iter().flatten().copied().collect();
+                let mut interpreted = vec![0.0; generated.len()];
+                interp.frames(&phi, &mut work, &mut interpreted);
+                // positions are O(100) mm, rotations O(1): 1e-12 relative to the larger
+                // is a few hundred ulps of accumulated rounding along a 4-joint chain
+                let scale = mine.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+                assert!(
+                    max_diff(&mine, &generated) <= 1e-12 * scale,
+                    "fk vs generated: {}",
+                    max_diff(&mine, &generated)
+                );
+                assert!(
+                    max_diff(&mine, &interpreted) <= 1e-12 * scale,
+                    "fk vs interpreter: {}",
+                    max_diff(&mine, &interpreted)
+                );
+                // every contact link is among the link frames, at the chain's end
+                for (c, cf) in sys.model.contacts.iter().zip(&fk.contacts) {
+                    let l = &fk.links[&c.link];
+                    let h = graspc::codegen::kinematics::Pose {
+                        r: graspc::codegen::kinematics::Rot3(l.rotation),
+                        p: l.position,
+                    }
+                    .compose(&graspc::codegen::kinematics::Pose::from_xyz_rpy(
+                        c.xyz, c.rpy,
+                    ));
+                    assert!(max_diff(&h.p, &cf.hand_position) <= 1e-12 * scale);
+                }
+            }
+        }
+    };
+}
+
+fk_matches_generated!(fk_matches_generated_rrr2d, rrr2d);
+fk_matches_generated!(fk_matches_generated_pinch3d, pinch3d);
+fk_matches_generated!(fk_matches_generated_dlr_hit_ii, dlr_hit_ii);
+
+#[test]
+fn fk_json_has_the_documented_keys_and_the_paper_geometry() {
+    let o = graspc(&["fk", "models/rrr2d", "--json"]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    // DESIGN.md's geometry: finger 1's third link starts at (−75, 50), its tip touches
+    // the ball's left equator (−25, 50); the ball (radius 25) is centred at (0, 50)
+    let l3 = &v["links"]["f1_l3"];
+    assert_eq!(l3["position"][0].as_f64(), Some(-75.0));
+    assert!((l3["position"][1].as_f64().unwrap() - 50.0).abs() < 1e-12);
+    assert_eq!(l3["rotation"].as_array().map(|r| r.len()), Some(3));
+    let c = &v["contacts"][0];
+    for k in [
+        "name",
+        "hand_position",
+        "object_position",
+        "normal",
+        "surface_distance",
+    ] {
+        assert!(c.get(k).is_some(), "missing `{k}`");
+    }
+    assert_eq!(c["name"], "tip1");
+    assert!((c["hand_position"][0].as_f64().unwrap() + 25.0).abs() < 1e-12);
+    // the tip is on the 25 mm ball: |(−25, 50) − (0, 50)| − 25 = 0 up to rounding of π
+    assert!(c["surface_distance"].as_f64().unwrap().abs() < 1e-12);
+    assert_eq!(c["normal"][0].as_f64(), Some(1.0));
+    // without a shape the distance is null
+    let p = graspc(&["fk", "models/pinch3d", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&p.stdout).expect("json");
+    assert!(v["contacts"][0]["surface_distance"].is_null());
+}
+
+#[test]
+fn fk_reads_a_state_file() {
+    let d = tmp("fkstate");
+    let f = d.join("state.json");
+    // finger 1's first joint turned by −π/2 from q0: the finger turns about its base
+    // (−25, 0) by −90°, the tip's offset from the base (0, 50) becomes (50, 0): the tip
+    // is at (25, 0)
+    let state = serde_json::json!({
+        "u": [0.0, 50.0, 0.0], "f": [0.0, 0.0, 0.0, 0.0],
+        "tau": vec![0.0; 6], "q": [-std::f64::consts::FRAC_PI_2, 0.0, 0.0, 0.0, 0.0, 0.0],
+        "eta": vec![0.0; 3], "w": vec![0.0; 3], "kq": vec![300.0; 6], "sigma": vec![0.0; 3]
+    });
+    std::fs::write(&f, state.to_string()).expect("write");
+    let o = graspc(&[
+        "fk",
+        "models/rrr2d",
+        "--state",
+        f.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    let h = &v["contacts"][0]["hand_position"];
+    assert!((h[0].as_f64().unwrap() - 25.0).abs() < 1e-12, "{h}");
+    assert!(h[1].as_f64().unwrap().abs() < 1e-12, "{h}");
+    // the tip (25, 0) is √(25² + 50²) − 25 mm from the ball's surface
+    let d = v["contacts"][0]["surface_distance"].as_f64().unwrap();
+    assert!((d - (25.0_f64.hypot(50.0) - 25.0)).abs() < 1e-12);
+}
+
+#[test]
+fn a_contact_that_misses_the_ball_by_2_mm_is_refused_with_the_distance() {
+    // a 23 mm ball around the same centre: both tips are 2 mm outside it
+    let d = rrr2d_variant("miss", |t| t.replace("radius = 25.0", "radius = 23.0"));
+    let o = graspc(&["compliance", d.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        e.contains("tip1") && e.contains("2.0000 mm outside") && e.contains("--allow-gap"),
+        "{e}"
+    );
+    assert_eq!(e.trim().lines().count(), 1, "{e}");
+    // --allow-gap accepts it with a warning naming the distance
+    let o = graspc(&["compliance", d.to_str().unwrap(), "--allow-gap"]);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(0), "{e}");
+    assert!(
+        e.contains("warning") && e.contains("2.0000 mm outside"),
+        "{e}"
+    );
+    // a declared gap of 2 mm on both contacts is accepted without warning
+    let d = rrr2d_variant("gap", |t| {
+        t.replace("radius = 25.0", "radius = 23.0")
+            .replace("stiffness = 10.0", "stiffness = 10.0\ngap = 2.0")
+    });
+    let o = graspc(&["fk", d.to_str().unwrap()]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("warning"));
+}
+
+#[test]
+fn a_normal_that_is_not_the_surface_normal_is_refused_and_a_missing_one_derived() {
+    let d = rrr2d_variant("badnormal", |t| {
+        t.replacen("normal = [1.0, 0.0]", "normal = [1.0, 0.1]", 1)
+    });
+    let o = graspc(&["fk", d.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = String::from_utf8_lossy(&o.stderr);
+    // atan(0.1) = 0.0997 rad from the surface normal
+    assert!(e.contains("tip1") && e.contains("9.967e-2 rad"), "{e}");
+    // without normals the box derives them: the tips touch the faces x = ∓25 of a
+    // 50 × 80 box, inward normals ±x
+    let d = rrr2d_variant("boxnormal", |t| {
+        t.replace("normal = [1.0, 0.0]\n", "")
+            .replace("normal = [-1.0, 0.0]\n", "")
+            .replace(
+                "shape = \"sphere\"\nradius = 25.0",
+                "shape = \"box\"\nsize = [50.0, 80.0]",
+            )
+    });
+    let m = graspc::codegen::model::load(&d).expect("loads");
+    let fk = graspc::fk::forward(&m, &[0.0; 6], &m.u0);
+    assert_eq!(fk.contacts[0].normal_source, "surface");
+    assert!(max_diff(&fk.contacts[0].normal, &[1.0, 0.0, 0.0]) < 1e-12);
+    assert!(max_diff(&fk.contacts[1].normal, &[-1.0, 0.0, 0.0]) < 1e-12);
+}
+
+#[test]
+fn a_metre_urdf_read_as_millimetres_is_warned() {
+    let d = rrr2d_variant("mm", |t| {
+        t.replace("urdf_length_unit = \"m\"", "urdf_length_unit = \"mm\"")
+            .replace("shape = \"sphere\"\nradius = 25.0\n", "")
+    });
+    let m = graspc::codegen::model::load(&d).expect("loads");
+    // links of 0.05 mm against contact offsets of 50 mm: a factor of 1000
+    assert_eq!(m.warnings.len(), 1, "{:?}", m.warnings);
+    assert!(
+        m.warnings[0].contains("urdf_length_unit"),
+        "{}",
+        m.warnings[0]
+    );
+    let o = graspc(&["fk", d.to_str().unwrap()]);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("urdf_length_unit"));
+    // the shipped models are consistent
+    for name in ["rrr2d", "pinch3d", "dlr_hit_ii"] {
+        let m = graspc::codegen::model::load(&model_dir(name)).expect("loads");
+        assert!(m.warnings.is_empty(), "{name}: {:?}", m.warnings);
+    }
+}
