@@ -134,6 +134,39 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Find a start posture q0 (inside the URDF joint limits) that puts every contact
+    /// on an object shape, normals along the surface normal; write the placed model.
+    Place {
+        /// A model directory (or the name of a model under models/).
+        model: String,
+        /// The object: sphere, box or cylinder (axis z of {B}).
+        #[arg(long)]
+        object: String,
+        /// Sphere or cylinder radius, mm.
+        #[arg(long)]
+        radius: Option<f64>,
+        /// Box edge lengths, mm (planar 2, spatial 3 values).
+        #[arg(long, value_delimiter = ',')]
+        size: Option<Vec<f64>>,
+        /// Cylinder length, mm.
+        #[arg(long)]
+        length: Option<f64>,
+        /// Object centre in {A}, mm (planar x,y; spatial x,y,z); default: the model's u0.
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        center: Option<Vec<f64>>,
+        /// Start the search from the zero posture instead of the model's q0.
+        #[arg(long, conflicts_with = "start")]
+        from_zero: bool,
+        /// Start the search from these absolute joint values (q order).
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        start: Option<Vec<f64>>,
+        /// Write the placed model directory here (its name is the model's name).
+        #[arg(long, short)]
+        out: Option<PathBuf>,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
     /// Write the generated Rust for a model directory (or every model under models/ with --all).
     Codegen {
         /// Model directories.
@@ -199,6 +232,40 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
     let strict = cli.strict;
     graspc_codegen::model::set_allow_gap(cli.allow_gap);
     match cli.command {
+        Command::Place {
+            model,
+            object,
+            radius,
+            size,
+            length,
+            center,
+            from_zero,
+            start,
+            out,
+            json,
+        } => {
+            let p = crate::place::run(&crate::place::PlaceArgs {
+                model,
+                object,
+                radius,
+                size,
+                length,
+                center,
+                from_zero,
+                start,
+                out,
+            })?;
+            if json {
+                print_json(&p)?;
+            } else {
+                let _ = write!(std::io::stdout().lock(), "{}", crate::place::table(&p));
+            }
+            Ok(if p.solves == Some(false) {
+                crate::errors::EXIT_NUMERICAL
+            } else {
+                0
+            })
+        }
         Command::Fk { model, state, json } => {
             let m = crate::fk::load_model(&model)?;
             let (u, q) = crate::fk::state_uq(&m, state.as_deref())?;

@@ -83,6 +83,14 @@ pub enum Error {
         /// The best (last accepted) state of the solve, when there is one.
         best: Option<Box<crate::api::State>>,
     },
+    /// `graspc place` found no posture that puts every contact on the object.
+    #[error("{message}")]
+    Placement {
+        /// The worst contact.
+        contact: String,
+        /// What was reached (distance, normal error, penetration).
+        message: String,
+    },
 }
 
 impl From<ModelError> for Error {
@@ -107,7 +115,8 @@ impl Error {
             Error::Numerical(_)
             | Error::NoEquilibrium { .. }
             | Error::Singular { .. }
-            | Error::NonFinite { .. } => EXIT_NUMERICAL,
+            | Error::NonFinite { .. }
+            | Error::Placement { .. } => EXIT_NUMERICAL,
             _ => EXIT_INPUT,
         }
     }

@@ -28,6 +28,7 @@ pub mod example;
 pub mod fk;
 pub mod interpreted;
 pub mod paper;
+pub mod place;
 pub mod regulation;
 pub mod report;
 

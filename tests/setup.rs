@@ -267,3 +267,187 @@ fn a_metre_urdf_read_as_millimetres_is_warned() {
         assert!(m.warnings.is_empty(), "{name}: {:?}", m.warnings);
     }
 }
+
+fn place_json(args: &[&str]) -> (Option<i32>, serde_json::Value, String) {
+    let mut a = vec!["place"];
+    a.extend_from_slice(args);
+    a.push("--json");
+    let o = graspc(&a);
+    let err = String::from_utf8_lossy(&o.stderr).to_string();
+    let v = serde_json::from_slice(&o.stdout).unwrap_or(serde_json::Value::Null);
+    (o.status.code(), v, err)
+}
+
+fn floats(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array()
+        .expect("array")
+        .iter()
+        .map(|x| x.as_f64().expect("number"))
+        .collect()
+}
+
+#[test]
+fn place_rederives_rrr2d_q0_from_the_ball_alone() {
+    // rrr2d without its q0: every joint at 0, the contact points named on the ball (its
+    // left and right equator), the ball of radius 25 at (0, 50)
+    let d = rrr2d_variant("rrr2d_bare", |t| {
+        let start = t.find("q0 = [").expect("q0");
+        let end = start + t[start..].find(']').expect("]") + 1;
+        let t = format!(
+            "{}q0 = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]{}",
+            &t[..start],
+            &t[end..]
+        );
+        t.replace(
+            "name = \"tip1\"",
+            "name = \"tip1\"\nobject_xyz = [-25.0, 0.0, 0.0]",
+        )
+        .replace(
+            "name = \"tip2\"",
+            "name = \"tip2\"\nobject_xyz = [25.0, 0.0, 0.0]",
+        )
+    });
+    let out = d.parent().unwrap().join("rrr2d_placed");
+    // from an open pre-grasp: fingers spread, 1.07 rad from q0 at the first joints
+    let (code, v, err) = place_json(&[
+        d.to_str().unwrap(),
+        "--object",
+        "sphere",
+        "--radius",
+        "25",
+        "--center",
+        "0,50",
+        "--start",
+        "2.0,-0.5,-0.5,1.1416,0.5,0.5",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let q0 = floats(&v["q0"]);
+    let paper = [
+        std::f64::consts::PI,
+        -std::f64::consts::FRAC_PI_2,
+        -std::f64::consts::FRAC_PI_2,
+        0.0,
+        std::f64::consts::FRAC_PI_2,
+        std::f64::consts::FRAC_PI_2,
+    ];
+    for (a, b) in q0.iter().zip(&paper) {
+        // angles compare modulo 2π; the issue asks for 1e-6 rad
+        let e = (a - b).rem_euclid(std::f64::consts::TAU);
+        let e = e.min(std::f64::consts::TAU - e);
+        assert!(e < 1e-6, "q0 {q0:?} vs {paper:?}");
+    }
+    assert_eq!(v["solves"], true);
+    // the written model loads (its contacts pass the surface check) and solves
+    let o = graspc(&["compliance", out.to_str().unwrap(), "--json"]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
+
+#[test]
+fn place_grasps_a_70_mm_ball_with_the_dlr_hit_hand_from_zero_posture() {
+    let out = tmp("dlr").join("dlr_placed");
+    let (code, v, err) = place_json(&[
+        "models/dlr_hit_ii",
+        "--object",
+        "sphere",
+        "--radius",
+        "35",
+        "--from-zero",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    assert_eq!(v["contacts"].as_array().map(|c| c.len()), Some(5));
+    assert_eq!(v["solves"], true);
+    // every joint inside its URDF limits less the 1 % margin
+    let m = graspc::codegen::model::load(&out).expect("the placed model loads");
+    for (k, (q, lim)) in m.q0.iter().zip(&m.joint_limits).enumerate() {
+        let (lo, hi) = lim.expect("the DLR/HIT URDF limits every joint");
+        let margin = 0.01 * (hi - lo) * (1.0 - 1e-9);
+        assert!(
+            *q >= lo + margin && *q <= hi - margin,
+            "joint {k}: {q} not in [{lo}, {hi}]"
+        );
+    }
+    // independent check of the geometry: each fingertip's distance from the ball centre
+    // is 35 mm and its {H} z axis (the soft contact's normal) points at the centre; the
+    // solver stops at ~1e-14 mm, the check allows 1e-9 mm and 1e-6 rad
+    let fk = graspc::fk::forward(&m, &vec![0.0; m.n_q()], &m.u0);
+    let c = [m.u0[0], m.u0[1], m.u0[2]];
+    for k in &fk.contacts {
+        let d: Vec<f64> = (0..3).map(|i| c[i] - k.hand_position[i]).collect();
+        let r = d.iter().map(|x| x * x).sum::<f64>().sqrt();
+        assert!((r - 35.0).abs() < 1e-9, "{}: {r}", k.name);
+        let z: Vec<f64> = (0..3).map(|i| k.hand_rotation[i][2]).collect();
+        let cos: f64 = (0..3).map(|i| z[i] * d[i] / r).sum();
+        assert!(cos > (1e-6_f64).cos(), "{}: cos {cos}", k.name);
+    }
+}
+
+#[test]
+fn place_puts_an_unshipped_four_finger_metre_hand_on_a_ball_and_it_solves() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/four_finger");
+    let out = tmp("four").join("four_placed");
+    let (code, v, err) = place_json(&[
+        src.to_str().unwrap(),
+        "--object",
+        "sphere",
+        "--radius",
+        "30",
+        "--center",
+        "0,0,60",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    assert_eq!(v["solves"], true);
+    let q = floats(&v["q0"]);
+    // by hand, in each finger's plane: the tip is at radius 50 − 40 sin q1 − 30 sin(q1+q2)
+    // and height 40 cos q1 + 30 cos(q1+q2) (metre URDF: 0.04 m and 0.03 m links), 30 mm
+    // from the centre (0, 60), its pad normal (−cos(q1+q2), −sin(q1+q2)) towards it
+    for f in 0..4 {
+        let (q1, q2) = (q[2 * f], q[2 * f + 1]);
+        let r = 50.0 - 40.0 * q1.sin() - 30.0 * (q1 + q2).sin();
+        let z = 40.0 * q1.cos() + 30.0 * (q1 + q2).cos();
+        let dist = r.hypot(z - 60.0);
+        assert!((dist - 30.0).abs() < 1e-9, "finger {f}: {dist}");
+        let n = (-(q1 + q2).cos(), -(q1 + q2).sin());
+        let to_c = (-r / dist, (60.0 - z) / dist);
+        assert!((n.0 - to_c.0).abs() < 1e-6 && (n.1 - to_c.1).abs() < 1e-6);
+    }
+    // and the placed model's compliance is positive definite
+    let o = graspc(&["compliance", out.to_str().unwrap(), "--json"]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
+
+#[test]
+fn place_fails_with_a_named_error_when_the_ball_is_out_of_reach() {
+    let (code, _, err) = place_json(&[
+        "models/dlr_hit_ii",
+        "--object",
+        "sphere",
+        "--radius",
+        "35",
+        "--center",
+        "0,0,-600",
+    ]);
+    assert_eq!(code, Some(3), "{err}");
+    assert!(
+        err.contains("no placement found") && err.contains("_tip"),
+        "{err}"
+    );
+    let (code, _, err) = place_json(&["models/rrr2d", "--object", "torus", "--radius", "3"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("unknown object"), "{err}");
+}

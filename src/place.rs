@@ -1,0 +1,613 @@
+//! `graspc place`: find a start posture q0 inside the URDF joint limits so that every
+//! contact's fingertip point lies on a given object shape, with the contact normal along
+//! the inward surface normal and no link segment inside the object; write the placed
+//! model directory.
+//!
+//! The solver is MINPACK's Levenberg-Marquardt (the `levenberg-marquardt` crate), a
+//! bounded least squares through the change of variables q = m + h sin z (m, h the
+//! middle and half-width of the joint's limits less a margin), so every iterate is
+//! inside the limits. Residuals, per contact, scaled to be dimensionless:
+//! - the fingertip's signed distance to the surface / L (or, when the contact gives
+//!   `object_xyz`, its offset from that object point / L, so the contact location is
+//!   prescribed), L the object's extent;
+//! - when the contact's normal is known in {H} (given `normal`, or z of a soft contact):
+//!   R_h n_H − n_surface (inward), in {A};
+//! - the penetration max(0, −d)/L of points along every link segment of its chain (link
+//!   origins joint to joint, the last to the fingertip); the URDF's collision and visual
+//!   geometry is not read (meshes cannot be, and segments are what the kinematics knows).
+//!
+//! The Jacobian is by central differences of the numeric forward kinematics (step 1e-6 in
+//! z: truncation O(1e-12), rounding O(1e-10), far below the solver's tolerances).
+
+use std::path::{Path, PathBuf};
+
+use graspc_codegen::Model;
+use graspc_codegen::kinematics::Pose;
+use graspc_codegen::model::{ContactType, Kind, SURFACE_TOLERANCE};
+use graspc_codegen::shape::Shape;
+use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
+use nalgebra034::{DMatrix, DVector, Dyn, Owned};
+use serde::Serialize;
+
+use crate::errors::Error;
+
+/// Clearance every link origin (joint) keeps from the object, as a fraction of its
+/// extent L.
+pub const CLEARANCE: f64 = 0.01;
+
+/// Margin kept from every URDF joint limit: this fraction of the joint's range.
+pub const LIMIT_MARGIN: f64 = 0.01;
+
+/// The command line of `place`.
+#[derive(Debug, Clone)]
+pub struct PlaceArgs {
+    /// Model directory (or a name under models/).
+    pub model: String,
+    /// `sphere`, `box` or `cylinder`.
+    pub object: String,
+    /// Sphere/cylinder radius, mm.
+    pub radius: Option<f64>,
+    /// Box edge lengths, mm.
+    pub size: Option<Vec<f64>>,
+    /// Cylinder length, mm.
+    pub length: Option<f64>,
+    /// Object centre in {A}, mm; default: the model's u0 position.
+    pub center: Option<Vec<f64>>,
+    /// Start from q = 0 (absolute) instead of the model's q0.
+    pub from_zero: bool,
+    /// Start from these absolute joint values instead of the model's q0.
+    pub start: Option<Vec<f64>>,
+    /// Output model directory.
+    pub out: Option<PathBuf>,
+}
+
+/// One contact's placement.
+#[derive(Debug, Clone, Serialize)]
+pub struct PlacedContact {
+    /// Name.
+    pub name: String,
+    /// Signed distance of the fingertip point from the surface, mm.
+    pub surface_distance: f64,
+    /// Angle between the contact's normal and the inward surface normal, rad (null when
+    /// the contact's normal is derived from the surface).
+    pub normal_error: Option<f64>,
+    /// Deepest penetration of a sampled point of its chain's link segments, mm (0: none).
+    pub penetration: f64,
+}
+
+/// The result of `place`.
+#[derive(Debug, Clone, Serialize)]
+pub struct Placement {
+    /// The placed q0 (absolute), joint order.
+    pub q0: Vec<f64>,
+    /// The object pose u0.
+    pub u0: Vec<f64>,
+    /// Per contact.
+    pub contacts: Vec<PlacedContact>,
+    /// Largest |surface distance|, mm.
+    pub max_surface_distance: f64,
+    /// Largest normal error, rad.
+    pub max_normal_error: f64,
+    /// Residual evaluations of the solver.
+    pub evaluations: usize,
+    /// The solver's stop reason.
+    pub termination: String,
+    /// The model directory written, when `-o` was given.
+    pub out_dir: Option<String>,
+    /// Whether the written model's equilibrium was solved (it loads and solves).
+    pub solves: Option<bool>,
+}
+
+/// Build the shape from the command line.
+pub fn shape_from_args(kind: Kind, a: &PlaceArgs) -> Result<Shape, Error> {
+    let usage = |m: String| Error::Usage {
+        option: "--object".into(),
+        message: m,
+    };
+    let pos = |name: &str, v: Option<f64>| -> Result<f64, Error> {
+        match v {
+            Some(x) if x.is_finite() && x > 0.0 => Ok(x),
+            Some(x) => Err(usage(format!(
+                "--{name} must be positive and finite, got {x}"
+            ))),
+            None => Err(usage(format!("a {} needs --{name} (mm)", a.object))),
+        }
+    };
+    match a.object.as_str() {
+        "sphere" => Ok(Shape::Sphere {
+            radius: pos("radius", a.radius)?,
+        }),
+        "cylinder" => Ok(Shape::Cylinder {
+            radius: pos("radius", a.radius)?,
+            length: match kind {
+                Kind::Planar => a
+                    .length
+                    .map_or(Ok(f64::INFINITY), |l| pos("length", Some(l)))?,
+                Kind::Spatial => pos("length", a.length)?,
+            },
+        }),
+        "box" => {
+            let want = if kind == Kind::Planar { 2 } else { 3 };
+            let s = a
+                .size
+                .as_ref()
+                .ok_or_else(|| usage("a box needs --size a,b[,c] (edge lengths, mm)".into()))?;
+            if s.len() != want {
+                return Err(usage(format!(
+                    "--size needs {want} values for this model, got {}",
+                    s.len()
+                )));
+            }
+            let mut size = [f64::INFINITY; 3];
+            for (i, x) in s.iter().enumerate() {
+                size[i] = pos("size", Some(*x))?;
+            }
+            Ok(Shape::Box { size })
+        }
+        other => Err(usage(format!(
+            "unknown object `{other}`; use sphere, box or cylinder"
+        ))),
+    }
+}
+
+/// What every contact asks of the placement.
+struct Target {
+    /// The prescribed object point in {B}, when the contact gives `object_xyz`.
+    point: Option<[f64; 3]>,
+    /// The contact normal in {H}, when known.
+    normal_h: Option<[f64; 3]>,
+}
+
+struct Problem<'a> {
+    model: &'a Model,
+    shape: Shape,
+    t_ab: Pose,
+    targets: Vec<Target>,
+    scale: f64,
+    mid: Vec<f64>,
+    half: Vec<f64>,
+    z: DVector<f64>,
+    evals: std::cell::Cell<usize>,
+    /// Continuation stage: 1 positions and normals, 2 + penetration and clearance.
+    stage: u8,
+}
+
+fn planar_dims(kind: Kind) -> usize {
+    if kind == Kind::Planar { 2 } else { 3 }
+}
+
+impl Problem<'_> {
+    fn q_of(&self, z: &DVector<f64>) -> Vec<f64> {
+        (0..z.len())
+            .map(|k| {
+                if self.half[k].is_finite() {
+                    self.mid[k] + self.half[k] * z[k].sin()
+                } else {
+                    z[k]
+                }
+            })
+            .collect()
+    }
+
+    fn z_of(&self, q: &[f64]) -> DVector<f64> {
+        DVector::from_iterator(
+            q.len(),
+            q.iter().enumerate().map(|(k, &x)| {
+                if self.half[k].is_finite() {
+                    // dq/dz = h cos z vanishes on the bounds: a start on a bound (a zero
+                    // posture at a joint's lower limit) is moved 5 % of the range inside
+                    ((x - self.mid[k]) / self.half[k]).clamp(-0.9, 0.9).asin()
+                } else {
+                    x
+                }
+            }),
+        )
+    }
+
+    /// (fingertip pose, points of the chain with the clearance each must keep from the
+    /// object, mm) of contact `i` at absolute q: points along every link segment (no
+    /// clearance) and the link origins (joints) but the root's and the contact link's
+    /// ([`CLEARANCE`] × L, so that no joint rests on the object beside the fingertip).
+    fn contact_geometry(&self, i: usize, q_abs: &[f64]) -> (Pose, Vec<([f64; 3], f64)>) {
+        let c = &self.model.contacts[i];
+        let q_rel: Vec<f64> = q_abs
+            .iter()
+            .zip(&self.model.q0)
+            .map(|(a, b)| a - b)
+            .collect();
+        let mut pts = Vec::new();
+        let mut prev = [0.0; 3];
+        let add_segment = |a: [f64; 3], b: [f64; 3], pts: &mut Vec<([f64; 3], f64)>| {
+            for t in [0.25, 0.5, 0.75] {
+                pts.push(([0, 1, 2].map(|k| a[k] + t * (b[k] - a[k])), 0.0));
+            }
+        };
+        for k in 1..=c.chain.len() {
+            let p = crate::fk::link_pose(self.model, &c.chain[..k], &q_rel).p;
+            add_segment(prev, p, &mut pts);
+            if k < c.chain.len() {
+                pts.push((p, CLEARANCE * self.scale));
+            }
+            prev = p;
+        }
+        let t_al = crate::fk::link_pose(self.model, &c.chain, &q_rel);
+        let h = t_al.compose(&Pose::from_xyz_rpy(c.xyz, c.rpy));
+        add_segment(prev, h.p, &mut pts);
+        (h, pts)
+    }
+
+    /// Per contact: (distance or point-offset residuals, normal residuals, penetration).
+    fn eval(&self, q_abs: &[f64]) -> Vec<f64> {
+        self.evals.set(self.evals.get() + 1);
+        let kind = self.model.kind;
+        let nd = planar_dims(kind);
+        let inv = self.t_ab.inverse();
+        let mut r = Vec::new();
+        for (i, t) in self.targets.iter().enumerate() {
+            let (h, pts) = self.contact_geometry(i, q_abs);
+            let p_b = inv.compose(&h).p;
+            match t.point {
+                Some(target) => r.extend((0..nd).map(|k| (p_b[k] - target[k]) / self.scale)),
+                None => r.push(self.shape.distance_and_normal(kind, p_b).0 / self.scale),
+            }
+            if let Some(n_h) = t.normal_h {
+                let at = t.point.unwrap_or(p_b);
+                let (_, n_out) = self.shape.distance_and_normal(kind, at);
+                let want = self.t_ab.r.apply(n_out.map(|x| -x));
+                let have = h.r.apply(n_h);
+                r.extend((0..nd).map(|k| have[k] - want[k]));
+            }
+            for (p, clearance) in pts.iter().filter(|_| self.stage >= 2) {
+                let d = self
+                    .shape
+                    .distance_and_normal(kind, inv.compose(&Pose::from_xyz_rpy(*p, [0.0; 3])).p)
+                    .0;
+                r.push((clearance - d).max(0.0) / self.scale);
+            }
+        }
+        r
+    }
+}
+
+impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
+    type ResidualStorage = Owned<f64, Dyn>;
+    type JacobianStorage = Owned<f64, Dyn, Dyn>;
+    type ParameterStorage = Owned<f64, Dyn>;
+
+    fn set_params(&mut self, z: &DVector<f64>) {
+        self.z.copy_from(z);
+    }
+    fn params(&self) -> DVector<f64> {
+        self.z.clone()
+    }
+    fn residuals(&self) -> Option<DVector<f64>> {
+        let r = self.eval(&self.q_of(&self.z));
+        r.iter()
+            .all(|x| x.is_finite())
+            .then(|| DVector::from_vec(r))
+    }
+    fn jacobian(&self) -> Option<DMatrix<f64>> {
+        const H: f64 = 1e-6;
+        let n = self.z.len();
+        let m = self.eval(&self.q_of(&self.z)).len();
+        let mut j = DMatrix::zeros(m, n);
+        for k in 0..n {
+            let mut zp = self.z.clone();
+            zp[k] += H;
+            let mut zm = self.z.clone();
+            zm[k] -= H;
+            let rp = self.eval(&self.q_of(&zp));
+            let rm = self.eval(&self.q_of(&zm));
+            for i in 0..m {
+                j[(i, k)] = (rp[i] - rm[i]) / (2.0 * H);
+            }
+        }
+        j.iter().all(|x| x.is_finite()).then_some(j)
+    }
+}
+
+/// Place `model`'s contacts on `shape` centred at `center` (object orientation: the
+/// model's), starting from `start` (absolute joint values).
+pub fn place(
+    model: &Model,
+    shape: Shape,
+    center: &[f64],
+    start: &[f64],
+) -> Result<Placement, Error> {
+    let kind = model.kind;
+    let mut u0 = model.u0.clone();
+    u0[..center.len()].copy_from_slice(center);
+    let t_ab = crate::fk::object_pose(model, &u0);
+    let scale = shape.extent(kind);
+    let targets: Vec<Target> = model
+        .contacts
+        .iter()
+        .map(|c| Target {
+            point: c.object_pose.map(|(x, _)| x),
+            // the written model has {O} = {H} at the placed start, so the normal given
+            // in {O} is the normal in {H}
+            normal_h: match (c.normal, c.ctype) {
+                (Some(n), _) => Some(n),
+                (None, ContactType::Soft) => Some([0.0, 0.0, 1.0]),
+                _ => None,
+            },
+        })
+        .collect();
+    let mut mid = Vec::new();
+    let mut half = Vec::new();
+    for lim in &model.joint_limits {
+        match lim {
+            Some((lo, hi)) => {
+                let m = LIMIT_MARGIN * (hi - lo);
+                mid.push(0.5 * (lo + hi));
+                half.push(0.5 * (hi - lo) - m);
+            }
+            None => {
+                mid.push(0.0);
+                half.push(f64::INFINITY);
+            }
+        }
+    }
+    let mut prob = Problem {
+        model,
+        shape,
+        t_ab,
+        targets,
+        scale,
+        mid,
+        half,
+        z: DVector::zeros(model.n_q()),
+        evals: std::cell::Cell::new(0),
+        stage: 0,
+    };
+    prob.z = prob.z_of(start);
+    // continuation: put the fingertips on the surface with their normals first, then
+    // push the links out of the object (the second stage starts where the first ended)
+    let lm = LevenbergMarquardt::new().with_tol(1e-15).with_patience(400);
+    let mut report = None;
+    for stage in 1..=2 {
+        prob.stage = stage;
+        let (p, r) = lm.minimize(prob);
+        prob = p;
+        report = Some(r);
+    }
+    let report = report.expect("two stages ran");
+    let q0 = prob.q_of(&prob.z);
+    // per-contact report
+    let inv = prob.t_ab.inverse();
+    let mut contacts = Vec::new();
+    for (i, c) in model.contacts.iter().enumerate() {
+        let (h, pts) = prob.contact_geometry(i, &q0);
+        let p_b = inv.compose(&h).p;
+        let (d, n_out) = shape.distance_and_normal(kind, p_b);
+        let normal_error = prob.targets[i].normal_h.map(|n_h| {
+            let want = prob.t_ab.r.apply(n_out.map(|x| -x));
+            let have = h.r.apply(n_h);
+            let dot: f64 = (0..3).map(|k| want[k] * have[k]).sum();
+            dot.clamp(-1.0, 1.0).acos()
+        });
+        let penetration = pts
+            .iter()
+            .map(|(p, _)| {
+                -shape
+                    .distance_and_normal(kind, inv.compose(&Pose::from_xyz_rpy(*p, [0.0; 3])).p)
+                    .0
+            })
+            .fold(0.0, f64::max);
+        contacts.push(PlacedContact {
+            name: c.name.clone(),
+            surface_distance: d,
+            normal_error,
+            penetration,
+        });
+    }
+    let max_surface_distance = contacts
+        .iter()
+        .map(|c| c.surface_distance.abs())
+        .fold(0.0, f64::max);
+    let max_normal_error = contacts
+        .iter()
+        .filter_map(|c| c.normal_error)
+        .fold(0.0, f64::max);
+    // success: a tenth of the load check's tolerances, so the written model loads
+    let tol_d = 0.1 * SURFACE_TOLERANCE * scale;
+    let tol_n = 0.1 * SURFACE_TOLERANCE;
+    if let Some(bad) = contacts.iter().find(|c| {
+        c.surface_distance.abs() > tol_d
+            || c.normal_error.is_some_and(|e| e > tol_n)
+            || c.penetration > tol_d
+    }) {
+        return Err(Error::Placement {
+            contact: bad.name.clone(),
+            message: format!(
+                "no placement found: contact `{}` ends {:.4} mm from the {}'s surface (tolerance {:.1e} mm), normal error {} rad, link penetration {:.4} mm, after {} evaluations ({:?}); try another --center, start posture (--from-zero) or object size",
+                bad.name,
+                bad.surface_distance,
+                shape.kind_name(),
+                tol_d,
+                bad.normal_error.map_or("-".into(), |e| format!("{e:.3e}")),
+                bad.penetration,
+                prob.evals.get(),
+                report.termination
+            ),
+        });
+    }
+    Ok(Placement {
+        q0,
+        u0,
+        contacts,
+        max_surface_distance,
+        max_normal_error,
+        evaluations: prob.evals.get(),
+        termination: format!("{:?}", report.termination),
+        out_dir: None,
+        solves: None,
+    })
+}
+
+/// Write the placed model: `model.toml` with the new q0, u0 and shape (contacts' {O}
+/// defaults to {H} at the new start), and the URDF copied.
+pub fn write_model(model: &Model, shape: Shape, p: &Placement, out: &Path) -> Result<(), Error> {
+    let io = |e: std::io::Error, f: &Path| Error::InputFile {
+        file: f.to_path_buf(),
+        message: format!("cannot write: {e}"),
+    };
+    let src_file = model.dir.join("model.toml");
+    let text = std::fs::read_to_string(&src_file).map_err(|e| io(e, &src_file))?;
+    let mut t: toml::Table = toml::from_str(&text).map_err(|e| Error::InputFile {
+        file: src_file.clone(),
+        message: e.to_string(),
+    })?;
+    let arr = |v: &[f64]| toml::Value::Array(v.iter().map(|x| toml::Value::Float(*x)).collect());
+    let urdf_name = model
+        .urdf_file
+        .file_name()
+        .map(|n| n.to_string_lossy().to_string())
+        .unwrap_or_else(|| "hand.urdf".into());
+    t.insert("urdf".into(), toml::Value::String(urdf_name.clone()));
+    if let Some(toml::Value::Table(h)) = t.get_mut("hand") {
+        h.insert("q0".into(), arr(&p.q0));
+    }
+    if let Some(toml::Value::Table(o)) = t.get_mut("object") {
+        o.insert("u0".into(), arr(&p.u0));
+        for k in ["shape", "radius", "size", "length"] {
+            o.remove(k);
+        }
+        o.insert(
+            "shape".into(),
+            toml::Value::String(shape.kind_name().into()),
+        );
+        let planar = model.kind == Kind::Planar;
+        match shape {
+            Shape::Sphere { radius } => {
+                o.insert("radius".into(), toml::Value::Float(radius));
+            }
+            Shape::Cylinder { radius, length } => {
+                o.insert("radius".into(), toml::Value::Float(radius));
+                if length.is_finite() {
+                    o.insert("length".into(), toml::Value::Float(length));
+                }
+            }
+            Shape::Box { size } => {
+                o.insert("size".into(), arr(&size[..if planar { 2 } else { 3 }]));
+            }
+        }
+    }
+    if let Some(toml::Value::Array(cs)) = t.get_mut("contact") {
+        for c in cs.iter_mut() {
+            if let toml::Value::Table(c) = c {
+                // {O} = {H} at the placed start; a prescribed object point was matched
+                c.remove("object_xyz");
+                c.remove("object_rpy");
+                c.remove("gap");
+            }
+        }
+    }
+    std::fs::create_dir_all(out).map_err(|e| io(e, out))?;
+    let body = toml::to_string(&t).map_err(|e| Error::InputFile {
+        file: out.join("model.toml"),
+        message: e.to_string(),
+    })?;
+    let header = format!(
+        "# Placed by `graspc place` from {}: fingertips on a {} (largest surface distance {:.2e} mm, normal error {:.2e} rad).\n",
+        model.name,
+        shape.kind_name(),
+        p.max_surface_distance,
+        p.max_normal_error
+    );
+    let f = out.join("model.toml");
+    std::fs::write(&f, header + &body).map_err(|e| io(e, &f))?;
+    let dst = out.join(&urdf_name);
+    std::fs::copy(&model.urdf_file, &dst).map_err(|e| io(e, &dst))?;
+    Ok(())
+}
+
+/// Run `place` from the command line.
+pub fn run(a: &PlaceArgs) -> Result<Placement, Error> {
+    let model = crate::fk::load_model(&a.model)?;
+    let shape = shape_from_args(model.kind, a)?;
+    let nd = planar_dims(model.kind);
+    let center = match &a.center {
+        Some(c) if c.len() == nd && c.iter().all(|x| x.is_finite()) => c.clone(),
+        Some(c) => {
+            return Err(Error::Usage {
+                option: "--center".into(),
+                message: format!("needs {nd} finite values (mm), got {c:?}"),
+            });
+        }
+        None => model.u0[..nd].to_vec(),
+    };
+    let start = match (&a.start, a.from_zero) {
+        (Some(s), _) if s.len() == model.n_q() && s.iter().all(|x| x.is_finite()) => s.clone(),
+        (Some(s), _) => {
+            return Err(Error::Usage {
+                option: "--start".into(),
+                message: format!(
+                    "needs {} finite joint values (rad, mm), got {}",
+                    model.n_q(),
+                    s.len()
+                ),
+            });
+        }
+        (None, true) => vec![0.0; model.n_q()],
+        (None, false) => model.q0.clone(),
+    };
+    let mut p = place(&model, shape, &center, &start)?;
+    if let Some(out) = &a.out {
+        let name = out.file_name().and_then(|n| n.to_str()).unwrap_or_default();
+        if !graspc_codegen::model::is_identifier(name) {
+            return Err(Error::Usage {
+                option: "-o".into(),
+                message: format!(
+                    "the output directory's name `{name}` names the model: use lower-case letters, digits and `_`"
+                ),
+            });
+        }
+        write_model(&model, shape, &p, out)?;
+        p.out_dir = Some(out.display().to_string());
+        let job = crate::cli::ComplianceJob(crate::api::Inputs {
+            kq: None,
+            sigma: None,
+            w: None,
+        });
+        let solved = crate::api::with_model(&out.display().to_string(), job)?;
+        p.solves = Some(solved.is_ok());
+    }
+    Ok(p)
+}
+
+/// A text report.
+pub fn table(p: &Placement) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "placed: largest surface distance {:.3e} mm, largest normal error {:.3e} rad ({} evaluations, {})",
+        p.max_surface_distance, p.max_normal_error, p.evaluations, p.termination
+    );
+    let _ = writeln!(s, "q0 = {:?}", p.q0);
+    let _ = writeln!(s, "u0 = {:?}", p.u0);
+    for c in &p.contacts {
+        let _ = writeln!(
+            s,
+            "  {:<12} surface distance {:+.3e} mm  normal error {}  penetration {:.3e} mm",
+            c.name,
+            c.surface_distance,
+            c.normal_error
+                .map_or("-".into(), |e| format!("{e:.3e} rad")),
+            c.penetration
+        );
+    }
+    if let Some(d) = &p.out_dir {
+        let _ = writeln!(
+            s,
+            "wrote {d} (its equilibrium {})",
+            if p.solves == Some(true) {
+                "solves"
+            } else {
+                "does NOT solve"
+            }
+        );
+    }
+    s
+}
