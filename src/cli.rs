@@ -104,6 +104,9 @@ pub enum Command {
         /// Print JSON.
         #[arg(long)]
         json: bool,
+        /// Also write the paper's configuration figures (SVG) into this directory.
+        #[arg(long)]
+        figures: Option<PathBuf>,
     },
     /// Run the paper's Sec. VI-D round trip (DLR/HIT Hand II grasping a ball).
     Example {
@@ -122,6 +125,17 @@ pub enum Command {
         /// Print JSON.
         #[arg(long)]
         json: bool,
+    },
+    /// Draw the grasp as SVG: hand, object, contact frames, forces, compliance ellipse.
+    Draw {
+        /// A model directory (or the name of a model under models/).
+        model: String,
+        /// JSON state file to draw (evaluated, not solved); default: the solved start.
+        #[arg(long)]
+        state: Option<PathBuf>,
+        /// Output SVG file (default: <model>.svg).
+        #[arg(long, short)]
+        out: Option<PathBuf>,
     },
     /// Print every link frame and contact frame in {A}, mm (forward kinematics).
     Fk {
@@ -266,6 +280,21 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                 0
             })
         }
+        Command::Draw { model, state, out } => {
+            let doc = crate::draw::draw_model(&model, state.as_deref())?;
+            let file = out.unwrap_or_else(|| {
+                PathBuf::from(format!(
+                    "{}.svg",
+                    std::path::Path::new(&model)
+                        .file_name()
+                        .and_then(|n| n.to_str())
+                        .unwrap_or("grasp")
+                ))
+            });
+            crate::draw::save(&doc, &file)?;
+            eprintln!("graspc: wrote {}", file.display());
+            Ok(0)
+        }
         Command::Fk { model, state, json } => {
             let m = crate::fk::load_model(&model)?;
             let (u, q) = crate::fk::state_uq(&m, state.as_deref())?;
@@ -365,7 +394,14 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             strict,
             json,
         }),
-        Command::Paper { json } => crate::paper::run_cli(json),
+        Command::Paper { json, figures } => {
+            if let Some(dir) = figures {
+                for f in crate::figures::write(&dir)? {
+                    eprintln!("graspc: wrote {}", f.display());
+                }
+            }
+            crate::paper::run_cli(json)
+        }
         Command::Example {
             name,
             model,
