@@ -47,13 +47,23 @@ pub struct View {
 impl View {
     /// A view of `axes` fitting `bounds` (grown by 10 %) into a `size` px square at
     /// `origin`.
-    pub fn fit(axes: (usize, usize), bounds: (f64, f64, f64, f64), origin: (f64, f64), size: f64) -> View {
+    pub fn fit(
+        axes: (usize, usize),
+        bounds: (f64, f64, f64, f64),
+        origin: (f64, f64),
+        size: f64,
+    ) -> View {
         let (x0, y0, x1, y1) = bounds;
         let span = (x1 - x0).max(y1 - y0).max(1e-6) * 1.2;
         let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
         View {
             axes,
-            bounds: (cx - 0.5 * span, cy - 0.5 * span, cx + 0.5 * span, cy + 0.5 * span),
+            bounds: (
+                cx - 0.5 * span,
+                cy - 0.5 * span,
+                cx + 0.5 * span,
+                cy + 0.5 * span,
+            ),
             origin,
             scale: size / span,
         }
@@ -185,14 +195,18 @@ fn object_outline(model: &Model, t_ab: &Pose, shape: &Shape, view: &View) -> Vec
             // an orthographic view of a ball is a disc of its radius about its centre
             let c = view.px(t_ab.p);
             let r = radius * view.scale;
-            vec![(0..72)
-                .map(|i| {
-                    let a = i as f64 * std::f64::consts::TAU / 72.0;
-                    (c.0 + r * a.cos(), c.1 + r * a.sin())
-                })
-                .collect()]
+            vec![
+                (0..72)
+                    .map(|i| {
+                        let a = i as f64 * std::f64::consts::TAU / 72.0;
+                        (c.0 + r * a.cos(), c.1 + r * a.sin())
+                    })
+                    .collect(),
+            ]
         }
-        Shape::Cylinder { radius, length } if planar || !length.is_finite() => vec![circle(radius, 0.0)],
+        Shape::Cylinder { radius, length } if planar || !length.is_finite() => {
+            vec![circle(radius, 0.0)]
+        }
         Shape::Cylinder { radius, length } => {
             let h = 0.5 * length;
             let mut v = vec![circle(radius, -h), circle(radius, h)];
@@ -218,10 +232,17 @@ fn object_outline(model: &Model, t_ab: &Pose, shape: &Shape, view: &View) -> Vec
                 let sgn = |bit: usize| if (i >> bit) & 1 == 1 { 1.0 } else { -1.0 };
                 at([sgn(0) * h[0], sgn(1) * h[1], sgn(2) * h[2]])
             };
-            [[0, 1, 3, 2], [4, 5, 7, 6], [0, 1, 5, 4], [2, 3, 7, 6], [0, 2, 6, 4], [1, 3, 7, 5]]
-                .iter()
-                .map(|f| f.iter().map(|&i| corner(i)).collect())
-                .collect()
+            [
+                [0, 1, 3, 2],
+                [4, 5, 7, 6],
+                [0, 1, 5, 4],
+                [2, 3, 7, 6],
+                [0, 2, 6, 4],
+                [1, 3, 7, 5],
+            ]
+            .iter()
+            .map(|f| f.iter().map(|&i| corner(i)).collect())
+            .collect()
         }
     }
 }
@@ -229,7 +250,12 @@ fn object_outline(model: &Model, t_ab: &Pose, shape: &Shape, view: &View) -> Vec
 /// Semi-axes (page px per the given mm-per-N factor) of the projection onto a view of the
 /// compliance ellipsoid {C f : |f| = 1}: M = P C Cᵀ Pᵀ, axes √eig(M) along its
 /// eigenvectors.
-fn ellipse_points(c: &[Vec<f64>], view: &View, centre: (f64, f64), mm_per_n: f64) -> Vec<(f64, f64)> {
+fn ellipse_points(
+    c: &[Vec<f64>],
+    view: &View,
+    centre: (f64, f64),
+    mm_per_n: f64,
+) -> Vec<(f64, f64)> {
     let n = c.len();
     let (a, b) = view.axes;
     let pick = |i: usize| if i < n { Some(i) } else { None };
@@ -257,7 +283,10 @@ fn ellipse_points(c: &[Vec<f64>], view: &View, centre: (f64, f64), mm_per_n: f64
             };
             let (x, y) = (t.cos(), t.sin());
             let (h, v) = (r11 * x + r12 * y, r12 * x + r22 * y);
-            (centre.0 + h * mm_per_n * view.scale, centre.1 - v * mm_per_n * view.scale)
+            (
+                centre.0 + h * mm_per_n * view.scale,
+                centre.1 - v * mm_per_n * view.scale,
+            )
         })
         .collect()
 }
@@ -287,12 +316,27 @@ pub fn views(model: &Model, fk: &Fk, q: &[f64]) -> Vec<View> {
         .enumerate()
         .map(|(i, axes)| {
             let b = pts.iter().fold(
-                (f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY),
+                (
+                    f64::INFINITY,
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                    f64::NEG_INFINITY,
+                ),
                 |(a, b, c, d), p| {
-                    (a.min(p[axes.0]), b.min(p[axes.1]), c.max(p[axes.0]), d.max(p[axes.1]))
+                    (
+                        a.min(p[axes.0]),
+                        b.min(p[axes.1]),
+                        c.max(p[axes.0]),
+                        d.max(p[axes.1]),
+                    )
                 },
             );
-            View::fit(*axes, b, (MARGIN + i as f64 * (SIZE + MARGIN), MARGIN + 30.0), SIZE)
+            View::fit(
+                *axes,
+                b,
+                (MARGIN + i as f64 * (SIZE + MARGIN), MARGIN + 30.0),
+                SIZE,
+            )
         })
         .collect()
 }
@@ -303,13 +347,19 @@ pub fn grasp(model: &Model, fk: &Fk, q: &[f64], overlay: &Overlay) -> Document {
     let segs = link_segments(model, q);
     let views = views(model, fk, q);
     let (size, margin, legend_h) = (SIZE, MARGIN, 110.0);
-    let width = views.len() as f64 * (size + margin) + margin;
+    // wide enough for the legend's lines
+    let width = (views.len() as f64 * (size + margin) + margin).max(640.0);
     let height = size + 2.0 * margin + 30.0 + legend_h;
     let mut doc = Document::new()
         .set("width", width)
         .set("height", height)
         .set("viewBox", (0, 0, width, height))
-        .add(Rectangle::new().set("width", width).set("height", height).set("fill", "#ffffff"));
+        .add(
+            Rectangle::new()
+                .set("width", width)
+                .set("height", height)
+                .set("fill", "#ffffff"),
+        );
     doc = doc.add(Svg::text((margin, 22.0), &overlay.title, 15.0));
     let lscale = fk_length_scale(model);
     // the compliance ellipse: its largest semi-axis is drawn as 0.3 × the scene size
@@ -338,7 +388,10 @@ pub fn grasp(model: &Model, fk: &Fk, q: &[f64], overlay: &Overlay) -> Document {
         if let Some(shape) = &model.shape {
             for poly in object_outline(model, &t_ab, shape, &view) {
                 if poly.len() > 2 {
-                    g = g.add(Svg::polygon(&poly, colour::OBJECT, colour::OBJECT_EDGE).set("fill-opacity", 0.6));
+                    g = g.add(
+                        Svg::polygon(&poly, colour::OBJECT, colour::OBJECT_EDGE)
+                            .set("fill-opacity", 0.6),
+                    );
                 } else {
                     g = g.add(Svg::polyline(&poly, colour::OBJECT_EDGE, 1.5));
                 }
@@ -346,7 +399,13 @@ pub fn grasp(model: &Model, fk: &Fk, q: &[f64], overlay: &Overlay) -> Document {
         }
         for (a, b) in &segs {
             g = g.add(Svg::line(view.px(*a), view.px(*b), colour::HAND, 5.0));
-            g = g.add(Circle::new().set("cx", view.px(*a).0).set("cy", view.px(*a).1).set("r", 3.5).set("fill", "#808080"));
+            g = g.add(
+                Circle::new()
+                    .set("cx", view.px(*a).0)
+                    .set("cy", view.px(*a).1)
+                    .set("r", 3.5)
+                    .set("fill", "#808080"),
+            );
         }
         // contact frames {O}: x red, y green, z blue, 0.25 × the length scale
         for c in &fk.contacts {
@@ -355,24 +414,43 @@ pub fn grasp(model: &Model, fk: &Fk, q: &[f64], overlay: &Overlay) -> Document {
                 if model.kind == Kind::Planar && k == 2 {
                     continue;
                 }
-                let tip = [0, 1, 2].map(|i| c.object_position[i] + 0.25 * lscale * c.object_rotation[i][k]);
+                let tip = [0, 1, 2]
+                    .map(|i| c.object_position[i] + 0.25 * lscale * c.object_rotation[i][k]);
                 g = g.add(Svg::line(o, view.px(tip), col, 1.5));
             }
         }
         // forces on the object: 1 N drawn as 0.5 × the length scale
-        let fmax = overlay.forces.iter().map(|(f, _)| norm(*f)).fold(0.0, f64::max);
+        let fmax = overlay
+            .forces
+            .iter()
+            .map(|(f, _)| norm(*f))
+            .fold(0.0, f64::max);
         let n_scale = if fmax > 0.0 { 0.8 * lscale / fmax } else { 0.0 };
         for (c, (f, ok)) in fk.contacts.iter().zip(&overlay.forces) {
             if norm(*f) == 0.0 {
                 continue;
             }
             let tip = [0, 1, 2].map(|i| c.object_position[i] + n_scale * f[i]);
-            let col = if *ok { colour::FORCE_VALID } else { colour::FORCE_INVALID };
-            g = g.add(Svg::arrow(view.px(c.object_position), view.px(tip), col, 2.5));
+            let col = if *ok {
+                colour::FORCE_VALID
+            } else {
+                colour::FORCE_INVALID
+            };
+            g = g.add(Svg::arrow(
+                view.px(c.object_position),
+                view.px(tip),
+                col,
+                2.5,
+            ));
         }
         if let Some(cm) = &overlay.compliance {
-            let largest = cm.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs())) * (cm.len() as f64).sqrt();
-            let k = *mm_per_n.get_or_insert(if largest > 0.0 { 0.3 * scene(&view) / largest } else { 0.0 });
+            let largest =
+                cm.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs())) * (cm.len() as f64).sqrt();
+            let k = *mm_per_n.get_or_insert(if largest > 0.0 {
+                0.3 * scene(&view) / largest
+            } else {
+                0.0
+            });
             let pts = ellipse_points(cm, &view, view.px(t_ab.p), k);
             g = g.add(Svg::polyline(&pts, colour::ELLIPSE, 2.0));
         }
@@ -382,20 +460,40 @@ pub fn grasp(model: &Model, fk: &Fk, q: &[f64], overlay: &Overlay) -> Document {
     if let Some(view) = first_view {
         let target = 0.25 * (view.bounds.2 - view.bounds.0);
         let p = 10f64.powf(target.log10().floor());
-        let bar = [5.0, 2.0, 1.0].iter().map(|m| m * p).find(|b| *b <= target).unwrap_or(p);
+        let bar = [5.0, 2.0, 1.0]
+            .iter()
+            .map(|m| m * p)
+            .find(|b| *b <= target)
+            .unwrap_or(p);
         let y = view.origin.1 + size + 16.0;
         let x = view.origin.0;
         doc = doc
             .add(Svg::line((x, y), (x + bar * view.scale, y), "#000000", 3.0))
-            .add(Svg::text((x + bar * view.scale + 8.0, y + 4.0), &format!("{bar} mm"), 12.0));
+            .add(Svg::text(
+                (x + bar * view.scale + 8.0, y + 4.0),
+                &format!("{bar} mm"),
+                12.0,
+            ));
         // legend
         let ly = y + 24.0;
         let mut items: Vec<(&str, String)> = vec![
-            (colour::HAND, "hand links (joint to joint, to the fingertip)".into()),
+            (
+                colour::HAND,
+                "hand links (joint to joint, to the fingertip)".into(),
+            ),
             (colour::OBJECT_EDGE, "object".into()),
-            ("#e41a1c", "contact frames {O}: x red, y green, z blue".into()),
-            (colour::FORCE_VALID, "force on the object: valid contact (pushing, in its cone)".into()),
-            (colour::FORCE_INVALID, "force on the object: invalid contact (pulling or slipping)".into()),
+            (
+                "#e41a1c",
+                "contact frames {O}: x red, y green, z blue".into(),
+            ),
+            (
+                colour::FORCE_VALID,
+                "force on the object: valid contact (pushing, in its cone)".into(),
+            ),
+            (
+                colour::FORCE_INVALID,
+                "force on the object: invalid contact (pulling or slipping)".into(),
+            ),
         ];
         if let Some(k) = mm_per_n {
             items.push((
@@ -447,7 +545,11 @@ pub fn overlay_of(
         forces.push((fa, valid.get(forces.len()).copied().unwrap_or(true)));
     }
     let nt = if model.kind == Kind::Planar { 2 } else { 3 };
-    let ct: Vec<Vec<f64>> = compliance.iter().take(nt).map(|r| r[..nt].to_vec()).collect();
+    let ct: Vec<Vec<f64>> = compliance
+        .iter()
+        .take(nt)
+        .map(|r| r[..nt].to_vec())
+        .collect();
     Overlay {
         title,
         forces,
@@ -462,7 +564,15 @@ pub fn draw_model(arg: &str, state: Option<&std::path::Path>) -> Result<Document
             let st = crate::api::read_state(file)?;
             draw_state(arg, st, &format!("state {}", file.display()))
         }
-        None => draw_solved(arg, crate::api::Inputs { kq: None, sigma: None, w: None }, "start equilibrium"),
+        None => draw_solved(
+            arg,
+            crate::api::Inputs {
+                kq: None,
+                sigma: None,
+                w: None,
+            },
+            "start equilibrium",
+        ),
     }
 }
 
@@ -470,13 +580,22 @@ pub fn draw_model(arg: &str, state: Option<&std::path::Path>) -> Result<Document
 pub fn draw_solved(arg: &str, inputs: crate::api::Inputs, what: &str) -> Result<Document, Error> {
     let model = crate::fk::load_model(arg)?;
     let (out, _) = crate::api::with_model(arg, crate::cli::ComplianceJob(inputs))??;
-    Ok(draw_with(&model, &out.state, &out.physics, &out.compliance, what))
+    Ok(draw_with(
+        &model,
+        &out.state,
+        &out.physics,
+        &out.compliance,
+        what,
+    ))
 }
 
 /// Evaluate (no solve) the state `st` of `arg` and draw it.
 pub fn draw_state(arg: &str, st: crate::api::State, what: &str) -> Result<Document, Error> {
     let model = crate::fk::load_model(arg)?;
-    let out = crate::api::with_model(arg, crate::cli::EvalJob(st.clone(), std::path::PathBuf::from(what)))??;
+    let out = crate::api::with_model(
+        arg,
+        crate::cli::EvalJob(st.clone(), std::path::PathBuf::from(what)),
+    )??;
     Ok(draw_with(&model, &st, &out.physics, &out.compliance, what))
 }
 
@@ -488,14 +607,26 @@ fn draw_with(
     what: &str,
 ) -> Document {
     let fk = crate::fk::forward(model, &st.q, &st.u);
-    let valid: Vec<bool> = physics.contacts.iter().map(|c| c.pushing && c.in_cone).collect();
+    let valid: Vec<bool> = physics
+        .contacts
+        .iter()
+        .map(|c| c.pushing && c.in_cone)
+        .collect();
     let overlay = overlay_of(
         model,
         &fk,
         &st.f,
         &valid,
         compliance,
-        format!("{}: {what}{}", model.name, if physics.valid { "" } else { " (not a valid grasp)" }),
+        format!(
+            "{}: {what}{}",
+            model.name,
+            if physics.valid {
+                ""
+            } else {
+                " (not a valid grasp)"
+            }
+        ),
     );
     grasp(model, &fk, &st.q, &overlay)
 }

@@ -49,7 +49,11 @@ pub fn write(dir: &Path) -> Result<Vec<PathBuf>, Error> {
     };
     put(
         "fig7_dlr_hit_ii_loaded.svg",
-        crate::draw::draw_solved("dlr_hit_ii", loaded, "Fig. 7, loaded: δk_q = +100, δσ = +0.6")?,
+        crate::draw::draw_solved(
+            "dlr_hit_ii",
+            loaded,
+            "Fig. 7, loaded: δk_q = +100, δσ = +0.6",
+        )?,
     )?;
     Ok(files)
 }

@@ -23,11 +23,11 @@ macro_rules! sayln {
 pub mod compiled;
 pub mod api;
 pub mod cli;
-pub mod errors;
 pub mod draw;
+pub mod errors;
 pub mod example;
-pub mod fk;
 pub mod figures;
+pub mod fk;
 pub mod interpreted;
 pub mod paper;
 pub mod place;

@@ -10,10 +10,15 @@ fn render(doc: &svg::Document, png: Option<&Path>) -> Pixmap {
     let mut opt = resvg::usvg::Options::default();
     // labels need a font; the pixel checks do not (they sample shapes, not text)
     opt.fontdb_mut().load_system_fonts();
+    opt.fontdb_mut().set_sans_serif_family("DejaVu Sans");
     let tree = resvg::usvg::Tree::from_str(&text, &opt).expect("valid SVG");
     let size = tree.size().to_int_size();
     let mut pixmap = Pixmap::new(size.width(), size.height()).expect("pixmap");
-    resvg::render(&tree, resvg::tiny_skia::Transform::default(), &mut pixmap.as_mut());
+    resvg::render(
+        &tree,
+        resvg::tiny_skia::Transform::default(),
+        &mut pixmap.as_mut(),
+    );
     if let Some(p) = png {
         pixmap.save_png(p).expect("png");
     }
@@ -47,7 +52,12 @@ fn fig3_shows_the_ball_the_fingers_the_pushing_forces_and_the_ellipse() {
         assert_eq!(files.len(), 4);
         let (phi_d, phi_i, _) = graspc::paper::fig3_state().expect("fig 3");
         let m = graspc::fk::load_model("rrr2d").expect("model");
-        let dims = graspc::runtime::Dims { n_u: 3, n_c: 4, n_q: 6, n_s: 3 };
+        let dims = graspc::runtime::Dims {
+            n_u: 3,
+            n_c: 4,
+            n_q: 6,
+            n_s: 3,
+        };
         let st = graspc::api::State::from_phi(&dims, phi_d.as_slice(), phi_i.as_slice());
         let doc = graspc::draw::draw_state("rrr2d", st.clone(), "Fig. 3").expect("draw");
         let pix = render(&doc, Some(&out_dir().join("fig3.png")));
