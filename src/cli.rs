@@ -22,6 +22,10 @@ pub struct Cli {
     /// slips, or the equilibrium is unstable); the answer is still printed.
     #[arg(long, global = true)]
     pub strict: bool,
+    /// Accept contacts that do not touch the declared object shape at the start (a
+    /// warning naming the distance instead of an error).
+    #[arg(long, global = true)]
+    pub allow_gap: bool,
     /// The command.
     #[command(subcommand)]
     pub command: Command,
@@ -99,6 +103,9 @@ pub enum Command {
         /// Print JSON.
         #[arg(long)]
         json: bool,
+        /// Also write the paper's configuration figures (SVG) into this directory.
+        #[arg(long)]
+        figures: Option<PathBuf>,
     },
     /// Run the paper's Sec. VI-D round trip (DLR/HIT Hand II grasping a ball).
     Example {
@@ -114,6 +121,61 @@ pub enum Command {
         /// Increment of every synergy reference, rad.
         #[arg(long, default_value_t = 0.6, allow_hyphen_values = true)]
         dsigma: f64,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Draw the grasp as SVG: hand, object, contact frames, forces, compliance ellipse.
+    Draw {
+        /// A model directory (or the name of a model under models/).
+        model: String,
+        /// JSON state file to draw (evaluated, not solved); default: the solved start.
+        #[arg(long)]
+        state: Option<PathBuf>,
+        /// Output SVG file (default: <model>.svg).
+        #[arg(long, short)]
+        out: Option<PathBuf>,
+    },
+    /// Print every link frame and contact frame in {A}, mm (forward kinematics).
+    Fk {
+        /// A model directory (or the name of a model under models/).
+        model: String,
+        /// JSON state file (u and q are used); default: the model's start.
+        #[arg(long)]
+        state: Option<PathBuf>,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Find a start posture q0 (inside the URDF joint limits) that puts every contact
+    /// on an object shape, normals along the surface normal; write the placed model.
+    Place {
+        /// A model directory (or the name of a model under models/).
+        model: String,
+        /// The object: sphere, box or cylinder (axis z of {B}).
+        #[arg(long)]
+        object: String,
+        /// Sphere or cylinder radius, mm.
+        #[arg(long)]
+        radius: Option<f64>,
+        /// Box edge lengths, mm (planar 2, spatial 3 values).
+        #[arg(long, value_delimiter = ',')]
+        size: Option<Vec<f64>>,
+        /// Cylinder length, mm.
+        #[arg(long)]
+        length: Option<f64>,
+        /// Object centre in {A}, mm (planar x,y; spatial x,y,z); default: the model's u0.
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        center: Option<Vec<f64>>,
+        /// Start the search from the zero posture instead of the model's q0.
+        #[arg(long, conflicts_with = "start")]
+        from_zero: bool,
+        /// Start the search from these absolute joint values (q order).
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        start: Option<Vec<f64>>,
+        /// Write the placed model directory here (its name is the model's name).
+        #[arg(long, short)]
+        out: Option<PathBuf>,
         /// Print JSON.
         #[arg(long)]
         json: bool,
@@ -168,9 +230,11 @@ impl Cli {
             Command::Compliance { json, .. }
             | Command::Regulate { json, .. }
             | Command::Eval { json, .. }
-            | Command::Paper { json }
+            | Command::Paper { json, .. }
+            | Command::Fk { json, .. }
+            | Command::Place { json, .. }
             | Command::Example { json, .. } => *json,
-            Command::Codegen { .. } => false,
+            Command::Codegen { .. } | Command::Draw { .. } => false,
         }
     }
 }
@@ -181,7 +245,10 @@ impl Cli {
         match &self.command {
             Command::Compliance { model, .. }
             | Command::Regulate { model, .. }
-            | Command::Eval { model, .. } => Some(model),
+            | Command::Eval { model, .. }
+            | Command::Fk { model, .. }
+            | Command::Place { model, .. }
+            | Command::Draw { model, .. } => Some(model),
             Command::Example { model, .. } => Some(model.as_deref().unwrap_or("dlr_hit_ii")),
             Command::Paper { .. } | Command::Codegen { .. } => None,
         }
@@ -291,7 +358,68 @@ fn print_json_checked<T: serde::Serialize>(
 /// Run a parsed command line; the result is the exit status.
 pub fn run(cli: Cli) -> Result<i32, Error> {
     let strict = cli.strict;
+    graspc_codegen::model::set_allow_gap(cli.allow_gap);
     match cli.command {
+        Command::Place {
+            model,
+            object,
+            radius,
+            size,
+            length,
+            center,
+            from_zero,
+            start,
+            out,
+            json,
+        } => {
+            let p = crate::place::run(&crate::place::PlaceArgs {
+                model,
+                object,
+                radius,
+                size,
+                length,
+                center,
+                from_zero,
+                start,
+                out,
+            })?;
+            if json {
+                print_json(&p)?;
+            } else {
+                say!("{}", crate::place::table(&p));
+            }
+            Ok(if p.solves == Some(false) {
+                crate::errors::EXIT_NUMERICAL
+            } else {
+                0
+            })
+        }
+        Command::Draw { model, state, out } => {
+            let doc = crate::draw::draw_model(&model, state.as_deref())?;
+            let file = out.unwrap_or_else(|| {
+                PathBuf::from(format!(
+                    "{}.svg",
+                    std::path::Path::new(&model)
+                        .file_name()
+                        .and_then(|n| n.to_str())
+                        .unwrap_or("grasp")
+                ))
+            });
+            crate::draw::save(&doc, &file)?;
+            note!("graspc: wrote {}", file.display());
+            Ok(0)
+        }
+        Command::Fk { model, state, json } => {
+            let m = crate::fk::load_model(&model)?;
+            let (u, chart, q) = crate::fk::state_uq(&m, state.as_deref())?;
+            let out = crate::fk::forward(&m, &q, &u, &chart);
+            if json {
+                print_json(&out)?;
+            } else {
+                say!("{}", crate::fk::table(&out));
+            }
+            Ok(0)
+        }
         Command::Compliance {
             model,
             kq,
@@ -351,7 +479,12 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             strict,
             json,
         }),
-        Command::Paper { json } => {
+        Command::Paper { json, figures } => {
+            if let Some(dir) = figures {
+                for f in crate::figures::write(&dir)? {
+                    note!("graspc: wrote {}", f.display());
+                }
+            }
             let code = crate::paper::run_cli(json)?;
             if code != 0 {
                 note!("graspc: error: a paper row or the round trip is outside its tolerance");

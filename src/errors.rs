@@ -87,6 +87,14 @@ pub enum Error {
     /// result is lost, so the command fails.
     #[error("cannot write the result to standard output: {}", std::io::Error::from(*.0))]
     Stdout(std::io::ErrorKind),
+    /// `graspc place` found no posture that puts every contact on the object.
+    #[error("{message}")]
+    Placement {
+        /// The worst contact.
+        contact: String,
+        /// What was reached (distance, normal error, penetration).
+        message: String,
+    },
 }
 
 impl From<ModelError> for Error {
@@ -111,7 +119,8 @@ impl Error {
             Error::Numerical(_)
             | Error::NoEquilibrium { .. }
             | Error::Singular { .. }
-            | Error::NonFinite { .. } => EXIT_NUMERICAL,
+            | Error::NonFinite { .. }
+            | Error::Placement { .. } => EXIT_NUMERICAL,
             _ => EXIT_INPUT,
         }
     }
@@ -136,6 +145,7 @@ impl Error {
             Error::NonFinite { .. } => "non_finite",
             Error::NoEquilibrium { .. } => "no_equilibrium",
             Error::Stdout(_) => "output",
+            Error::Placement { .. } => "placement",
         }
     }
 

@@ -34,12 +34,16 @@ macro_rules! note {
 pub mod compiled;
 pub mod api;
 pub mod cli;
+pub mod draw;
 pub mod errors;
 pub mod example;
+pub mod figures;
+pub mod fk;
 pub mod input;
 pub mod interpreted;
 pub mod output;
 pub mod paper;
+pub mod place;
 pub mod regulation;
 pub mod report;
 

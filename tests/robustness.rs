@@ -560,6 +560,9 @@ fn far_rrr2d(dir: &Path, length_scale: Option<f64>) -> PathBuf {
     };
     rrr2d_copy(dir, name, |t| {
         let t = t.replace("u0 = [0.0, 50.0, 0.0]", "u0 = [1000000.0, 1000000.0, 0.0]");
+        // a declared shape is centred on {B}, which is now the far point: the copy
+        // describes the ball by its contacts only
+        let t = t.replace("shape = \"sphere\"\nradius = 25.0\n", "");
         let t = match length_scale {
             Some(l) => t.replace(
                 "urdf_length_unit = \"m\"",
