@@ -62,6 +62,20 @@ pub enum Command {
         /// Start stiffness (one value or one per joint); default: the model's kq.
         #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
         kq_start: Option<Vec<f64>>,
+        /// Start synergy references σ (one per synergy, rad); default: the model's σ.
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        sigma_start: Option<Vec<f64>>,
+        /// Relative compliance residual accepted as reached; default: what the target's
+        /// printed digits resolve (half a unit in the last digit of every entry), at
+        /// least 1e-10.
+        #[arg(long)]
+        tol: Option<f64>,
+        /// Maximum number of outer iterations (default 200).
+        #[arg(long)]
+        max_iter: Option<usize>,
+        /// Print one line per outer iteration to stderr.
+        #[arg(short, long)]
+        verbose: bool,
         /// JSON file with desired values for parts of the state (eq. 52), e.g.
         /// {"q": [...], "f": [...], "weight": 1.0}.
         #[arg(long)]
@@ -247,6 +261,10 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             target,
             vary,
             kq_start,
+            sigma_start,
+            tol,
+            max_iter,
+            verbose,
             config_target,
             force,
             weights,
@@ -258,6 +276,10 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             target,
             vary,
             kq_start,
+            sigma_start,
+            tol,
+            max_iter,
+            verbose,
             config: config_target,
             force,
             weights,

@@ -46,9 +46,64 @@ pub struct RegulateOutput {
     pub contact_constraints: bool,
     /// With contact constraints: the constraints that bind at the answer.
     pub binding_constraints: Vec<String>,
+    /// The relative compliance residual accepted as reached (`--tol`).
+    pub tol: f64,
+    /// One entry per outer iteration (iteration 0 is the start), ending with the answer.
+    pub history: Vec<IterationOutput>,
     /// Whether the answer is a physical grasp.
     #[serde(flatten)]
     pub physics: api::Physics,
+}
+
+/// One outer iteration of Algorithm 1 (an entry of [`RegulateOutput::history`]).
+#[derive(Debug, Clone, Serialize)]
+pub struct IterationOutput {
+    /// Trial points evaluated before this one (0: the start).
+    pub iteration: usize,
+    /// Relative compliance residual in the W_c metric (as `compliance_residual`).
+    pub compliance_residual: f64,
+    /// Configuration residual of eq. (52) (0 without a configuration target).
+    pub config_residual: f64,
+    /// The objective l = ½‖r‖² of eq. (52).
+    pub objective: f64,
+    /// Trust radius of the next step, in scaled parameters (k_q over its bound range,
+    /// σ over 1 rad).
+    pub trust_radius: f64,
+    /// Largest cosine between the residual and a free parameter's Jacobian column.
+    pub stationarity: f64,
+    /// Regulated variables held on a bound (names like `kq[2]`).
+    pub active_bounds: Vec<String>,
+    /// With contact constraints: the constraints that block steepest descent here.
+    pub active_constraints: Vec<String>,
+    /// With contact constraints: the largest violation of a force constraint, N (absent
+    /// without contact constraints or when the state is unstable).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub constraint_violation: Option<f64>,
+    /// With contact constraints: whether the state is a valid grasp.
+    pub valid: bool,
+}
+
+impl IterationOutput {
+    /// The `-v` line: iteration, residual, trust radius, active bounds and constraints.
+    pub fn line(&self) -> String {
+        let list = |v: &[String]| {
+            if v.is_empty() {
+                "-".to_string()
+            } else {
+                v.join(",")
+            }
+        };
+        format!(
+            "iter {:>3}  residual {:.3e}  radius {:.3e}  stationarity {:.2e}  bounds {}  constraints {}{}",
+            self.iteration,
+            self.compliance_residual,
+            self.trust_radius,
+            self.stationarity,
+            list(&self.active_bounds),
+            list(&self.active_constraints),
+            if self.valid { "" } else { "  (not valid)" }
+        )
+    }
 }
 
 /// Stop reason as a snake-case word.
@@ -259,18 +314,32 @@ where
         .map_err(|e| api::named(m, e, &phi_d0, &phi_i0))?;
     let names = ["w", "kq", "sigma"];
     let off = d.i_offsets();
-    let active = rep
-        .active_bounds
+    let name = |i: usize| {
+        let g = if i >= off[2] {
+            2
+        } else if i >= off[1] {
+            1
+        } else {
+            0
+        };
+        format!("{}[{}]", names[g], i - off[g])
+    };
+    let active = rep.active_bounds.iter().map(|&i| name(i)).collect();
+    let history = rep
+        .history
         .iter()
-        .map(|&i| {
-            let g = if i >= off[2] {
-                2
-            } else if i >= off[1] {
-                1
-            } else {
-                0
-            };
-            format!("{}[{}]", names[g], i - off[g])
+        .map(|h| IterationOutput {
+            iteration: h.iteration,
+            compliance_residual: h.compliance_residual,
+            config_residual: h.config_residual,
+            objective: h.objective,
+            trust_radius: h.trust_radius,
+            stationarity: h.stationarity,
+            active_bounds: h.active_bounds.iter().map(|&i| name(i)).collect(),
+            active_constraints: h.active_constraints.clone(),
+            constraint_violation: (opts.contact_constraints && h.constraint_violation.is_finite())
+                .then_some(h.constraint_violation),
+            valid: h.constraint_violation == 0.0,
         })
         .collect();
     let mut r = vec![0.0; d.n_d()];
@@ -304,11 +373,108 @@ where
         outer_iterations: rep.outer_iterations,
         inner_iterations: rep.inner_iterations,
         active_bounds: active,
+        tol: opts.tol.max(opts.accept_tol),
+        history,
     };
     Ok((out, rep))
 }
 
+/// The tolerance the CLI accepts when no `--tol` is given for the full-precision case:
+/// the runtime's exact-match default, which a reachable target meets to 1e-13..1e-15
+/// (`graspc paper`), so it asks for no more than the method delivers.
+pub const EXACT_TOL: f64 = 1e-10;
+
+/// Half a unit in the last printed digit of a decimal number (`7.1929` → 5e-5,
+/// `1.2e-3` → 5e-5, `350` → 0.5); a printed zero is taken as exact (a structural
+/// zero of the compliance, such as C12 of a symmetric grasp).
+fn half_unit(token: &str) -> Option<f64> {
+    let t = token.trim().trim_start_matches(['+', '-']);
+    let v: f64 = t.parse().ok()?;
+    if v == 0.0 {
+        return Some(0.0);
+    }
+    let (mant, exp) = match t.find(['e', 'E']) {
+        Some(k) => (&t[..k], t[k + 1..].parse::<i32>().ok()?),
+        None => (t, 0),
+    };
+    let decimals = mant.find('.').map_or(0, |k| mant.len() - k - 1) as i32;
+    Some(0.5 * 10f64.powi(exp - decimals))
+}
+
+/// The relative compliance residual that the target's printed precision cannot resolve:
+/// with δ the matrix of half-units of the last printed digit of every entry, the true
+/// compliance the target was rounded from lies within ‖W^{1/2} vec δ‖ / ‖W^{1/2} vec
+/// C_des‖ of it (|e_ij| ≤ δ_ij implies ‖e‖ ≤ ‖δ‖ in any diagonal weighting), so a state
+/// that close is as consistent with the typed numbers as the true one. `None` when the
+/// printed digits are not available (a Python array).
+pub fn printed_tolerance<M: GraspModel>(
+    m: &M,
+    arg: &str,
+    target: &DMatrix<f64>,
+    identity_weights: bool,
+) -> Option<f64> {
+    let n = target.nrows();
+    let p = Path::new(arg);
+    let tokens: Vec<String> = if p.is_file() {
+        // number tokens of the JSON file, in order (row-major nested rows)
+        let text = std::fs::read_to_string(p).ok()?;
+        text.split(|c: char| !(c.is_ascii_digit() || "+-.eE".contains(c)))
+            .filter(|t| !t.is_empty())
+            .map(str::to_string)
+            .collect()
+    } else {
+        arg.split(',').map(str::to_string).collect()
+    };
+    let h: Vec<f64> = tokens.iter().map(|t| half_unit(t)).collect::<Option<_>>()?;
+    let mut delta = DMatrix::zeros(n, n);
+    if p.is_file() {
+        if h.len() != n * n {
+            return None;
+        }
+        for r in 0..n {
+            for c in 0..n {
+                delta[(r, c)] = h[r * n + c];
+            }
+        }
+    } else {
+        if h.len() != n * (n + 1) / 2 {
+            return None;
+        }
+        for i in 0..n {
+            delta[(i, i)] = h[i];
+        }
+        let mut k = n;
+        for i in 0..n {
+            for j in i + 1..n {
+                delta[(i, j)] = h[k];
+                delta[(j, i)] = h[k];
+                k += 1;
+            }
+        }
+    }
+    let s: Vec<f64> = (0..n)
+        .map(|i| {
+            if !identity_weights && m.u_is_angle()[i] {
+                m.residual_scale()[i]
+            } else {
+                1.0
+            }
+        })
+        .collect();
+    let (mut num, mut den) = (0.0, 0.0);
+    for r in 0..n {
+        for c in 0..n {
+            let w = s[r] * s[c];
+            num += (w * delta[(r, c)]).powi(2);
+            den += (w * target[(r, c)]).powi(2);
+        }
+    }
+    (den > 0.0).then(|| (num / den).sqrt())
+}
+
 struct RegulateJob {
+    tol: Option<f64>,
+    max_iter: Option<usize>,
     target: String,
     vary: Vary,
     start: Inputs,
@@ -346,10 +512,18 @@ impl api::Job for RegulateJob {
             Some(f) => Some(read_config_target(m, f)?),
             None => None,
         };
+        let defaults = RegulateOptions::default();
+        let tol = self.tol.unwrap_or_else(|| {
+            printed_tolerance(m, &self.target, &target, self.identity_weights)
+                .map_or(EXACT_TOL, |t| t.max(EXACT_TOL))
+        });
         let opts = RegulateOptions {
             compliance_weights: self.identity_weights.then(|| vec![1.0; n * n]),
             contact_constraints: self.constraints.unwrap_or_else(|| declares_friction(m)),
-            ..RegulateOptions::default()
+            tol: tol.min(defaults.tol),
+            accept_tol: tol,
+            max_iter: self.max_iter.unwrap_or(defaults.max_iter),
+            ..defaults
         };
         let (out, _) = regulate(
             m,
@@ -375,6 +549,15 @@ pub struct RegulateArgs {
     pub vary: String,
     /// `--kq-start`.
     pub kq_start: Option<Vec<f64>>,
+    /// `--sigma-start`.
+    pub sigma_start: Option<Vec<f64>>,
+    /// `--tol`: relative compliance residual accepted as reached (default: what the
+    /// target's printed digits resolve, at least [`EXACT_TOL`]).
+    pub tol: Option<f64>,
+    /// `--max-iter`: outer iterations.
+    pub max_iter: Option<usize>,
+    /// `-v`: one line per outer iteration on stderr.
+    pub verbose: bool,
     /// `--config-target`.
     pub config: Option<PathBuf>,
     /// `--force`.
@@ -402,11 +585,22 @@ pub fn run_cli(a: RegulateArgs) -> Result<i32, Error> {
             });
         }
     };
+    if let Some(t) = a.tol
+        && !(t.is_finite() && t >= 0.0)
+    {
+        return Err(Error::Usage {
+            option: "--tol".into(),
+            message: format!("`{t}` must be a finite number ≥ 0"),
+        });
+    }
     let job = RegulateJob {
+        tol: a.tol,
+        max_iter: a.max_iter,
         target: a.target,
         vary: parse_vary(&a.vary)?,
         start: Inputs {
             kq: a.kq_start,
+            sigma: a.sigma_start,
             ..Inputs::default()
         },
         config: a.config,
@@ -417,6 +611,11 @@ pub fn run_cli(a: RegulateArgs) -> Result<i32, Error> {
     let json = a.json;
     let model = a.model;
     let out = api::with_model(&model, job)??;
+    if a.verbose {
+        for h in &out.history {
+            eprintln!("graspc: {}", h.line());
+        }
+    }
     if json {
         let s = serde_json::to_string_pretty(&out).map_err(|e| Error::Usage {
             option: "--json".into(),

@@ -266,8 +266,10 @@ fn regulate_reachable_unreachable_and_forced() {
             .starts_with("stationary")
     );
     assert!(stderr(&o).contains("not reachable"));
-    // a reachable target rounded to 6 digits is (slightly) out of reach: the closest
-    // reachable state is a stationary point, not a failure
+    // a reachable target rounded to 6 digits is (slightly) out of reach of an exact
+    // match: the closest reachable state is a stationary point, not a failure (by
+    // default the printed digits set the tolerance and it converges:
+    // tests/regulate_controls.rs)
     let o = graspc(&[
         "regulate",
         "rrr2d",
@@ -275,6 +277,8 @@ fn regulate_reachable_unreachable_and_forced() {
         "7.192857142857143,5.419556,0.011509,0,0.142857,0",
         "--vary",
         "kq",
+        "--tol",
+        "1e-10",
         "--json",
     ]);
     assert_eq!(o.status.code(), Some(4), "{}", stderr(&o));

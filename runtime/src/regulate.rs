@@ -80,6 +80,14 @@ pub struct RegulateOptions {
     pub tol: f64,
     /// See `tol`.
     pub config_tol: f64,
+    /// A target that is reached only approximately (a target typed with few digits):
+    /// when the loop stops at a stationary point (or stalls, or hits `max_iter`) whose
+    /// relative compliance residual is ≤ `accept_tol` (configuration within
+    /// `config_tol`, contact constraints holding), the stop counts as
+    /// [`OuterStop::Converged`]. Unlike `tol` it does not stop the loop early, so the
+    /// answer is the closest state, not the first one within the tolerance. 0 (the
+    /// default): only `tol` counts.
+    pub accept_tol: f64,
     /// Also converged when the objective l ≤ `objective_tol`.
     pub objective_tol: f64,
     /// Stationary when, for every free parameter k, |∇_k l| / (max(‖J_k‖, 1) ‖r‖) ≤
@@ -122,6 +130,7 @@ impl Default for RegulateOptions {
             max_iter: 200,
             tol: 1e-10,
             config_tol: 1e-8,
+            accept_tol: 0.0,
             objective_tol: 1e-24,
             gradient_tol: 1e-8,
             step_tol: 1e-13,
@@ -197,6 +206,33 @@ pub struct RegulateReport {
     pub binding_constraints: Vec<String>,
     /// With contact constraints: the largest violation at the returned state, N (0 when
     /// every contact constraint holds; +∞ when it is unstable).
+    pub constraint_violation: f64,
+    /// One record per outer iteration, in order: the state the loop stands at when it
+    /// decides on the next trial point (iteration 0 is the start), ending with the
+    /// returned state.
+    pub history: Vec<IterationRecord>,
+}
+
+/// The outer loop's state at the top of one iteration (see [`RegulateReport::history`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct IterationRecord {
+    /// Trial points evaluated before this record (0: the start).
+    pub iteration: usize,
+    /// Relative compliance residual in the W_c metric (see [`RegulateOptions::tol`]).
+    pub compliance_residual: f64,
+    /// max √w |φ_m − φ_des| over the configuration terms (0 without them).
+    pub config_residual: f64,
+    /// Objective l = ½ ‖r‖² (eq. 52).
+    pub objective: f64,
+    /// Trust radius for the next step, in scaled parameters.
+    pub trust_radius: f64,
+    /// Stationarity measure (see [`RegulateOptions::gradient_tol`]).
+    pub stationarity: f64,
+    /// Indices into φ_i of the parameters held on a bound.
+    pub active_bounds: Vec<usize>,
+    /// With contact constraints: the active constraints that block steepest descent.
+    pub active_constraints: Vec<String>,
+    /// With contact constraints: the largest violation, N (0 when all hold, +∞ unstable).
     pub constraint_violation: f64,
 }
 
@@ -690,11 +726,13 @@ fn setup<'a, M: GraspModel>(
     }
     if opts.tol.is_nan()
         || opts.tol < 0.0
+        || opts.accept_tol.is_nan()
+        || opts.accept_tol < 0.0
         || opts.initial_radius.is_nan()
         || opts.initial_radius <= 0.0
     {
         return Err(RuntimeError::InvalidOption {
-            what: "RegulateOptions: need tol >= 0 and initial_radius > 0",
+            what: "RegulateOptions: need tol >= 0, accept_tol >= 0 and initial_radius > 0",
         });
     }
 
@@ -875,6 +913,7 @@ where
             active_bounds: Vec::new(),
             binding_constraints: Vec::new(),
             constraint_violation: f64::NAN,
+            history: Vec::new(),
         });
     };
     let cons_on = opts.contact_constraints;
@@ -885,6 +924,7 @@ where
     let mut failures = 0usize;
     let mut fixed = vec![false; np];
     let mut cos_max;
+    let mut history: Vec<IterationRecord> = Vec::new();
     let stop = loop {
         // Gradient, active set and stationarity measure at the current state.
         let g = jac.tr_mul(&st.r);
@@ -930,6 +970,27 @@ where
             }
         }
         let violated = cons_on && st.violation() > 0.0;
+        {
+            let (rc, _, cfg) = pb.measures(&st);
+            history.push(IterationRecord {
+                iteration: outer,
+                compliance_residual: rc,
+                config_residual: cfg,
+                objective: st.obj,
+                trust_radius: radius,
+                stationarity: cos_max,
+                active_bounds: (0..np)
+                    .filter(|&k| fixed[k])
+                    .map(|k| pb.params[k])
+                    .collect(),
+                active_constraints: if cons_on {
+                    pb.constraint_names(&st, &act)
+                } else {
+                    Vec::new()
+                },
+                constraint_violation: if cons_on { st.violation() } else { 0.0 },
+            });
+        }
         if pb.converged(&st) && !violated {
             break OuterStop::Converged;
         }
@@ -1098,6 +1159,20 @@ where
         }
     };
     let (rc, raw, cfg) = pb.measures(&st);
+    let stop = match stop {
+        OuterStop::Stationary
+        | OuterStop::StationaryOnBounds
+        | OuterStop::StationaryOnConstraints
+        | OuterStop::Stalled
+        | OuterStop::IterationLimit
+            if rc <= opts.accept_tol
+                && cfg <= opts.config_tol
+                && !(cons_on && st.violation() > 0.0) =>
+        {
+            OuterStop::Converged
+        }
+        other => other,
+    };
     let active_bounds = (0..np)
         .filter(|&k| fixed[k])
         .map(|k| pb.params[k])
@@ -1138,6 +1213,7 @@ where
         active_bounds,
         binding_constraints,
         constraint_violation,
+        history,
     })
 }
 
