@@ -26,6 +26,7 @@ pub mod cli;
 pub mod errors;
 pub mod example;
 pub mod interpreted;
+pub mod loaded;
 pub mod paper;
 pub mod regulation;
 pub mod report;

@@ -236,6 +236,20 @@ pub fn read_config_target<M: GraspModel>(m: &M, file: &Path) -> Result<ConfigTar
     let text = std::fs::read_to_string(file).map_err(|e| bad(format!("cannot read: {e}")))?;
     let v: serde_json::Value =
         serde_json::from_str(&text).map_err(|e| bad(format!("invalid JSON: {e}")))?;
+    config_target_from_value(m, &v, file)
+}
+
+/// The configuration target of eq. (52) from its JSON object (see
+/// [`read_config_target`]); errors name `source`.
+pub fn config_target_from_value<M: GraspModel>(
+    m: &M,
+    v: &serde_json::Value,
+    source: &Path,
+) -> Result<ConfigTarget, Error> {
+    let bad = |message: String| Error::InputFile {
+        file: source.to_path_buf(),
+        message,
+    };
     let obj = v
         .as_object()
         .ok_or_else(|| bad("expected a JSON object".into()))?;
@@ -472,16 +486,65 @@ pub fn printed_tolerance<M: GraspModel>(
     (den > 0.0).then(|| (num / den).sqrt())
 }
 
-struct RegulateJob {
-    tol: Option<f64>,
-    max_iter: Option<usize>,
-    target: String,
-    vary: Vary,
-    start: Inputs,
-    config: Option<PathBuf>,
-    force: bool,
-    identity_weights: bool,
-    constraints: Option<bool>,
+/// The regulation target of a [`RegulateRequest`].
+#[derive(Debug, Clone)]
+pub enum TargetSpec {
+    /// As `--target` takes it: a JSON file of nested rows, or the flattening (its
+    /// printed digits set the default tolerance).
+    Text(String),
+    /// The full n_u × n_u matrix (full precision: the default tolerance is
+    /// [`EXACT_TOL`]).
+    Matrix(DMatrix<f64>),
+}
+
+/// The configuration target of a [`RegulateRequest`] (eq. 52).
+#[derive(Debug, Clone)]
+pub enum ConfigSpec {
+    /// A JSON file as `--config-target` takes it.
+    File(PathBuf),
+    /// The same object, already parsed.
+    Value(serde_json::Value),
+}
+
+/// Everything `regulate` takes: the command line's options, usable from the library
+/// (run it with [`api::with_model`] or [`crate::loaded::LoadedModel::run`]).
+#[derive(Debug, Clone)]
+pub struct RegulateRequest {
+    /// `--tol`: relative compliance residual accepted as reached.
+    pub tol: Option<f64>,
+    /// `--max-iter`.
+    pub max_iter: Option<usize>,
+    /// `--target`.
+    pub target: TargetSpec,
+    /// `--vary`.
+    pub vary: Vary,
+    /// The start: `--kq-start`, `--sigma-start` (and w).
+    pub start: Inputs,
+    /// `--config-target`.
+    pub config: Option<ConfigSpec>,
+    /// `--force`: accept a target that is not symmetric positive definite.
+    pub force: bool,
+    /// `--weights identity` (the paper's W_c = I) instead of `scaled`.
+    pub identity_weights: bool,
+    /// `--contact-constraints` / `--no-contact-constraints` / neither.
+    pub constraints: Option<bool>,
+}
+
+impl RegulateRequest {
+    /// A request with the command line's defaults.
+    pub fn new(target: TargetSpec, vary: Vary) -> Self {
+        RegulateRequest {
+            tol: None,
+            max_iter: None,
+            target,
+            vary,
+            start: Inputs::default(),
+            config: None,
+            force: false,
+            identity_weights: false,
+            constraints: None,
+        }
+    }
 }
 
 /// Whether any contact of the model declares a friction coefficient (then `regulate`
@@ -490,14 +553,45 @@ pub fn declares_friction<M: GraspModel>(m: &M) -> bool {
     (0..m.n_contacts()).any(|i| m.contact(i).is_some_and(|c| c.friction.is_some()))
 }
 
-impl api::Job for RegulateJob {
+impl api::Job for RegulateRequest {
     type Output = Result<RegulateOutput, Error>;
     fn run<M: GraspModel>(self, m: &M, ev: Evaluation) -> Self::Output
     where
         DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
     {
+        self.run_ref(m, ev)
+    }
+}
+
+impl RegulateRequest {
+    /// Run on `m` (the [`api::Job`] without consuming the request: sweeps reuse it).
+    pub fn run_ref<M: GraspModel>(&self, m: &M, ev: Evaluation) -> Result<RegulateOutput, Error>
+    where
+        DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+    {
         let n = m.dims().n_u;
-        let target = parse_target(&self.target, n)?;
+        let target = match &self.target {
+            TargetSpec::Text(t) => parse_target(t, n)?,
+            TargetSpec::Matrix(t) => {
+                if t.nrows() != n || t.ncols() != n {
+                    return Err(Error::Usage {
+                        option: "target".into(),
+                        message: format!(
+                            "the target must be {n}×{n} (n_u = {n}), found {}×{}",
+                            t.nrows(),
+                            t.ncols()
+                        ),
+                    });
+                }
+                if t.iter().any(|x| !x.is_finite()) {
+                    return Err(Error::Usage {
+                        option: "target".into(),
+                        message: "the target has non-finite entries".into(),
+                    });
+                }
+                t.clone()
+            }
+        };
         if let Err(msg) = check_target(&target) {
             if self.force {
                 eprintln!("graspc: warning: {msg}; continuing because of --force");
@@ -509,13 +603,25 @@ impl api::Job for RegulateJob {
             }
         }
         let config = match &self.config {
-            Some(f) => Some(read_config_target(m, f)?),
+            Some(ConfigSpec::File(f)) => Some(read_config_target(m, f)?),
+            Some(ConfigSpec::Value(v)) => {
+                Some(config_target_from_value(m, v, Path::new("config_target"))?)
+            }
             None => None,
         };
+        if let Some(t) = self.tol
+            && !(t.is_finite() && t >= 0.0)
+        {
+            return Err(Error::Usage {
+                option: "--tol".into(),
+                message: format!("`{t}` must be a finite number ≥ 0"),
+            });
+        }
         let defaults = RegulateOptions::default();
-        let tol = self.tol.unwrap_or_else(|| {
-            printed_tolerance(m, &self.target, &target, self.identity_weights)
-                .map_or(EXACT_TOL, |t| t.max(EXACT_TOL))
+        let tol = self.tol.unwrap_or_else(|| match &self.target {
+            TargetSpec::Text(text) => printed_tolerance(m, text, &target, self.identity_weights)
+                .map_or(EXACT_TOL, |t| t.max(EXACT_TOL)),
+            TargetSpec::Matrix(_) => EXACT_TOL,
         });
         let opts = RegulateOptions {
             compliance_weights: self.identity_weights.then(|| vec![1.0; n * n]),
@@ -585,25 +691,17 @@ pub fn run_cli(a: RegulateArgs) -> Result<i32, Error> {
             });
         }
     };
-    if let Some(t) = a.tol
-        && !(t.is_finite() && t >= 0.0)
-    {
-        return Err(Error::Usage {
-            option: "--tol".into(),
-            message: format!("`{t}` must be a finite number ≥ 0"),
-        });
-    }
-    let job = RegulateJob {
+    let job = RegulateRequest {
         tol: a.tol,
         max_iter: a.max_iter,
-        target: a.target,
+        target: TargetSpec::Text(a.target),
         vary: parse_vary(&a.vary)?,
         start: Inputs {
             kq: a.kq_start,
             sigma: a.sigma_start,
             ..Inputs::default()
         },
-        config: a.config,
+        config: a.config.map(ConfigSpec::File),
         force: a.force,
         identity_weights,
         constraints: a.constraints,

@@ -1,0 +1,218 @@
+"""graspc from Python: grasp compliance and its regulation for synergistic,
+variable-stiffness robotic hands.
+
+>>> import graspc
+>>> m = graspc.load("rrr2d")            # a compiled-in model, or a models/<name> directory
+>>> c = m.compliance()                  # the paper's (43)
+>>> c["compliance"].round(2)[0]
+array([8.38, 0.  , 0.17])
+
+Every answer is a dict with the same keys as the CLI's ``--json`` output, vectors and
+matrices as numpy arrays. Errors raise :class:`GraspcError` carrying the CLI's ``kind``,
+``message`` and ``exit_code``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from typing import Any, Iterable, Mapping, Optional, Sequence, Union
+
+import numpy as np
+
+from . import _graspc
+from ._graspc import GraspcError
+
+__all__ = ["GraspcError", "Model", "load", "sweep"]
+
+ArrayLike = Union[float, Sequence[float], np.ndarray]
+
+
+def _error(kind: str, message: str) -> GraspcError:
+    """A GraspcError raised by the Python layer (bad arguments): kind ``usage``, exit
+    code 2, as the CLI reports bad usage."""
+    e = GraspcError(message)
+    e.kind, e.message, e.exit_code, e.best_state_json = kind, message, 2, None
+    return e
+
+
+def _is_number(x: Any) -> bool:
+    return x is None or (isinstance(x, (int, float)) and not isinstance(x, bool))
+
+
+def _convert(v: Any) -> Any:
+    """JSON value -> Python: lists of numbers (and rectangular nested lists of numbers)
+    become float numpy arrays (a JSON null inside them, a non-finite number, becomes
+    nan); objects are converted recursively; everything else is kept."""
+    if isinstance(v, dict):
+        return {k: _convert(x) for k, x in v.items()}
+    if isinstance(v, list) and v:
+        if all(_is_number(x) for x in v):
+            return np.array([math.nan if x is None else x for x in v], dtype=float)
+        if all(isinstance(r, list) and r and all(_is_number(x) for x in r) for r in v):
+            if len({len(r) for r in v}) == 1:
+                return np.array(
+                    [[math.nan if x is None else x for x in r] for r in v], dtype=float
+                )
+        return [_convert(x) for x in v]
+    return v
+
+
+def _plain(v: Any) -> Any:
+    """numpy arrays and scalars -> JSON-able Python values."""
+    if isinstance(v, np.ndarray):
+        return v.tolist()
+    if isinstance(v, np.generic):
+        return v.item()
+    if isinstance(v, Mapping):
+        return {k: _plain(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_plain(x) for x in v]
+    return v
+
+
+def _vector(name: str, v: Optional[ArrayLike]) -> Optional[list]:
+    if v is None:
+        return None
+    a = np.atleast_1d(np.asarray(v, dtype=float))
+    if a.ndim != 1:
+        raise _error("usage", f"{name}: expected a number or a vector, got shape {a.shape}")
+    return [float(x) for x in a]
+
+
+def _wrap_errors(f):
+    def call(*args, **kwargs):
+        try:
+            return f(*args, **kwargs)
+        except GraspcError as e:
+            best = getattr(e, "best_state_json", None)
+            e.best_state = _convert(json.loads(best)) if best else None
+            raise
+
+    call.__name__ = f.__name__
+    call.__doc__ = f.__doc__
+    return call
+
+
+class Model:
+    """A grasp model: the compiled-in code when it is current, the interpreter otherwise
+    (``evaluation`` says which). Create it with :func:`load`."""
+
+    def __init__(self, native: "_graspc.Model", source: str):
+        self._m = native
+        self.source = source
+
+    @property
+    def name(self) -> str:
+        """The model's name."""
+        return self._m.name
+
+    @property
+    def evaluation(self) -> str:
+        """``"compiled"`` or ``"interpreted"``."""
+        return self._m.evaluation
+
+    @property
+    def dims(self) -> dict:
+        """Sizes: ``n_u`` (object coordinates), ``n_c`` (contact force components),
+        ``n_q`` (joints), ``n_s`` (synergies)."""
+        n_u, n_c, n_q, n_s = self._m.dims()
+        return {"n_u": n_u, "n_c": n_c, "n_q": n_q, "n_s": n_s}
+
+    def __repr__(self) -> str:
+        return f"graspc.Model({self.name!r}, {self.evaluation})"
+
+    @_wrap_errors
+    def compliance(
+        self,
+        kq: Optional[ArrayLike] = None,
+        sigma: Optional[ArrayLike] = None,
+        w: Optional[ArrayLike] = None,
+    ) -> dict:
+        """Solve the equilibrium from the model's initial state and return the state
+        and the grasp compliance C_g (paper eq. 36), as ``graspc compliance --json``.
+
+        kq: joint stiffness, N·mm/rad, one value for every joint or one per joint
+        (default: the model's); sigma: synergy references relative to q0, rad; w: the
+        external generalized force on the object (N, N·mm). Raises GraspcError (kind
+        ``no_equilibrium``, with ``best_state``) when the solve does not converge.
+        """
+        s = self._m.compliance_json(
+            _vector("kq", kq), _vector("sigma", sigma), _vector("w", w)
+        )
+        return _convert(json.loads(s))
+
+    @_wrap_errors
+    def regulate(
+        self,
+        target: ArrayLike,
+        vary: str = "kq,sigma",
+        tol: Optional[float] = None,
+        max_iter: Optional[int] = None,
+        kq_start: Optional[ArrayLike] = None,
+        sigma_start: Optional[ArrayLike] = None,
+        weights: str = "scaled",
+        contact_constraints: Optional[bool] = None,
+        config_target: Optional[Mapping[str, Any]] = None,
+        force: bool = False,
+    ) -> dict:
+        """Algorithm 1: change k_q and/or σ from the initial state until C_g matches
+        ``target`` (eq. 42; eq. 52 with ``config_target``), as ``graspc regulate
+        --json``.
+
+        target: the n_u × n_u matrix, or its flattening (diagonal, then the upper
+        triangle by rows). vary: ``"kq"``, ``"sigma"`` or ``"kq,sigma"``. tol: relative
+        compliance residual accepted as reached (default 1e-10: a numpy target carries
+        no printed digits to derive a looser one from). weights: W_c, ``"scaled"`` or
+        ``"identity"`` (the paper's). contact_constraints: regulate among valid grasps
+        (default: when the model declares friction). config_target: e.g.
+        ``{"q": [...], "weight": 1.0}``. An unreachable target is not an error: the
+        answer has ``converged = False`` and the closest state (the CLI exits 4).
+        """
+        t = np.asarray(target, dtype=float)
+        n = self.dims["n_u"]
+        if t.ndim == 1 and t.size == n * (n + 1) // 2:
+            full = np.zeros((n, n))
+            full[np.diag_indices(n)] = t[:n]
+            iu = np.triu_indices(n, 1)
+            full[iu] = t[n:]
+            full[(iu[1], iu[0])] = t[n:]
+            t = full
+        if t.ndim != 2:
+            raise _error(
+                "usage",
+                f"target: expected an {n}×{n} matrix or its {n * (n + 1) // 2} values",
+            )
+        s = self._m.regulate_json(
+            t.tolist(),
+            vary,
+            tol,
+            max_iter,
+            _vector("kq_start", kq_start),
+            _vector("sigma_start", sigma_start),
+            weights,
+            contact_constraints,
+            None if config_target is None else json.dumps(_plain(config_target)),
+            force,
+        )
+        return _convert(json.loads(s))
+
+    @_wrap_errors
+    def eval(self, state: Mapping[str, Any]) -> dict:
+        """E, Φ_d*, Φ_i*, the named blocks and C_g at a given state, no solve, as
+        ``graspc eval --json``. ``state`` has the fields u, f, tau, q, eta, w, kq, sigma
+        (a ``compliance()`` result, or its ``"state"``, works)."""
+        st = state.get("state", state) if isinstance(state, Mapping) else state
+        keys = ["u", "f", "tau", "q", "eta", "w", "kq", "sigma"]
+        plain = {k: _plain(st[k]) for k in keys if k in st}
+        extra = sorted(set(st) - set(keys))
+        if extra:
+            raise _error("input_file", f"state: unknown field(s) {', '.join(extra)}")
+        return _convert(json.loads(self._m.eval_json(json.dumps(plain))))
+
+
+@_wrap_errors
+def load(path_or_name: str) -> Model:
+    """Load a ``models/<name>`` directory or a compiled-in model (``rrr2d``,
+    ``pinch3d``, ``dlr_hit_ii``)."""
+    return Model(_graspc.Model.load(str(path_or_name)), str(path_or_name))

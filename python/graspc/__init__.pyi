@@ -1,0 +1,73 @@
+"""Type stubs of the graspc Python package (see the module docstring)."""
+
+from typing import Any, Iterable, Mapping, Optional, Sequence, Union
+
+import numpy as np
+
+ArrayLike = Union[float, Sequence[float], np.ndarray]
+
+class GraspcError(Exception):
+    """An error of graspc, as the CLI reports it."""
+
+    kind: str
+    """The CLI's error kind: usage, input_file, model, codegen, unknown_model,
+    numerical, singular, non_finite, no_equilibrium."""
+    message: str
+    """The CLI's one-sentence message."""
+    exit_code: int
+    """The CLI's exit status for this error (2 input, 3 numerical)."""
+    best_state: Optional[dict[str, np.ndarray]]
+    """For ``no_equilibrium``: the best state of the failed solve."""
+
+class Model:
+    """A grasp model (compiled code when current, the interpreter otherwise)."""
+
+    source: str
+    @property
+    def name(self) -> str: ...
+    @property
+    def evaluation(self) -> str:
+        """``"compiled"`` or ``"interpreted"``."""
+    @property
+    def dims(self) -> dict[str, int]:
+        """``n_u``, ``n_c``, ``n_q``, ``n_s``."""
+    def compliance(
+        self,
+        kq: Optional[ArrayLike] = None,
+        sigma: Optional[ArrayLike] = None,
+        w: Optional[ArrayLike] = None,
+    ) -> dict[str, Any]:
+        """Equilibrium and C_g (eq. 36), the keys of ``graspc compliance --json``."""
+    def regulate(
+        self,
+        target: ArrayLike,
+        vary: str = "kq,sigma",
+        tol: Optional[float] = None,
+        max_iter: Optional[int] = None,
+        kq_start: Optional[ArrayLike] = None,
+        sigma_start: Optional[ArrayLike] = None,
+        weights: str = "scaled",
+        contact_constraints: Optional[bool] = None,
+        config_target: Optional[Mapping[str, Any]] = None,
+        force: bool = False,
+    ) -> dict[str, Any]:
+        """Algorithm 1 (eqs. 42, 52), the keys of ``graspc regulate --json``."""
+    def eval(self, state: Mapping[str, Any]) -> dict[str, Any]:
+        """E, Φ*, the named blocks and C_g at a state, the keys of ``graspc eval --json``."""
+    def sweep(
+        self, cases: Iterable[Mapping[str, Any]], jobs: Optional[int] = None
+    ) -> list[dict[str, Any]]:
+        """One answer per case, in order, the keys of ``graspc sweep`` lines."""
+
+def load(path_or_name: str) -> Model:
+    """Load a ``models/<name>`` directory or a compiled-in model."""
+
+def sweep(
+    model: Union[str, Model],
+    cases: Iterable[Mapping[str, Any]],
+    client: Any = None,
+    jobs: Optional[int] = None,
+    chunk: int = 64,
+) -> list[dict[str, Any]]:
+    """Run the cases serially (threads) or on a Dask cluster (``client``); one answer
+    per case in input order."""

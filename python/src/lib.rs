@@ -1,0 +1,226 @@
+//! The native part of the `graspc` Python package: a loaded model and its questions,
+//! answered with the library's output structs serialized to JSON (the same keys as the
+//! CLI's `--json`); the Python layer (`graspc/__init__.py`) turns vectors and matrices
+//! into numpy arrays.
+#![deny(missing_docs)]
+
+use graspc::api::{Inputs, Job};
+use graspc::cli::{ComplianceJob, EvalJob};
+use graspc::errors::Error;
+use graspc::loaded::LoadedModel;
+use graspc::regulation::{ConfigSpec, RegulateRequest, TargetSpec, parse_vary};
+use graspc::runtime::{GraspModel, ModelAllocator};
+use nalgebra::{DMatrix, DefaultAllocator};
+use pyo3::create_exception;
+use pyo3::exceptions::PyException;
+use pyo3::prelude::*;
+
+create_exception!(
+    _graspc,
+    GraspcError,
+    PyException,
+    "An error of graspc: `kind` names it as the CLI does, `message` is the CLI's sentence, `exit_code` the CLI's exit status."
+);
+
+/// The error's kind: the snake-case name of its [`Error`] variant.
+fn kind(e: &Error) -> &'static str {
+    match e {
+        Error::Model(_) => "model",
+        Error::Codegen(_) => "codegen",
+        Error::UnknownModel { .. } => "unknown_model",
+        Error::Usage { .. } => "usage",
+        Error::InputFile { .. } => "input_file",
+        Error::Numerical(_) => "numerical",
+        Error::Singular { .. } => "singular",
+        Error::NonFinite { .. } => "non_finite",
+        Error::NoEquilibrium { .. } => "no_equilibrium",
+        _ => "error",
+    }
+}
+
+fn to_py(py: Python<'_>, e: Error) -> PyErr {
+    let message = e.to_string();
+    let err = GraspcError::new_err(message.clone());
+    let v = err.value(py);
+    let best = match &e {
+        Error::NoEquilibrium { best: Some(b), .. } => serde_json::to_string(b).ok(),
+        _ => None,
+    };
+    let _ = v.setattr("kind", kind(&e));
+    let _ = v.setattr("message", message);
+    let _ = v.setattr("exit_code", e.exit_code());
+    let _ = v.setattr("best_state_json", best);
+    err
+}
+
+fn json<T: serde::Serialize>(v: &T) -> Result<String, Error> {
+    serde_json::to_string(v).map_err(|e| Error::Usage {
+        option: "json".into(),
+        message: e.to_string(),
+    })
+}
+
+/// Dimensions of a model.
+struct DimsJob;
+impl Job for DimsJob {
+    type Output = (usize, usize, usize, usize);
+    fn run<M: GraspModel>(self, m: &M, _: graspc::api::Evaluation) -> Self::Output
+    where
+        DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+    {
+        let d = m.dims();
+        (d.n_u, d.n_c, d.n_q, d.n_s)
+    }
+}
+
+/// A grasp model, resolved once (compiled code when current, the interpreter otherwise).
+#[pyclass(frozen, module = "graspc._graspc")]
+struct Model {
+    inner: LoadedModel,
+}
+
+#[pymethods]
+impl Model {
+    /// Load a `models/<name>` directory or a compiled-in model by name.
+    #[staticmethod]
+    fn load(py: Python<'_>, arg: &str) -> PyResult<Self> {
+        let arg = arg.to_string();
+        py.detach(|| LoadedModel::load(&arg))
+            .map(|inner| Model { inner })
+            .map_err(|e| to_py(py, e))
+    }
+
+    /// The model's name.
+    #[getter]
+    fn name(&self) -> String {
+        self.inner.name().to_string()
+    }
+
+    /// `compiled` or `interpreted`.
+    #[getter]
+    fn evaluation(&self) -> &'static str {
+        match self.inner.evaluation() {
+            graspc::api::Evaluation::Compiled => "compiled",
+            _ => "interpreted",
+        }
+    }
+
+    /// (n_u, n_c, n_q, n_s): object coordinates, contact force components, joints,
+    /// synergies.
+    fn dims(&self, py: Python<'_>) -> PyResult<(usize, usize, usize, usize)> {
+        self.inner.run(DimsJob).map_err(|e| to_py(py, e))
+    }
+
+    /// `compliance --json` as a JSON string.
+    #[pyo3(signature = (kq=None, sigma=None, w=None))]
+    fn compliance_json(
+        &self,
+        py: Python<'_>,
+        kq: Option<Vec<f64>>,
+        sigma: Option<Vec<f64>>,
+        w: Option<Vec<f64>>,
+    ) -> PyResult<String> {
+        py.detach(|| {
+            let (out, _) = self.inner.run(ComplianceJob(Inputs { kq, sigma, w }))??;
+            json(&out)
+        })
+        .map_err(|e| to_py(py, e))
+    }
+
+    /// `regulate --json` as a JSON string; `target` is the full n_u × n_u matrix.
+    #[pyo3(signature = (target, vary, tol=None, max_iter=None, kq_start=None, sigma_start=None, weights="scaled", contact_constraints=None, config_target=None, force=false))]
+    #[allow(clippy::too_many_arguments)]
+    fn regulate_json(
+        &self,
+        py: Python<'_>,
+        target: Vec<Vec<f64>>,
+        vary: &str,
+        tol: Option<f64>,
+        max_iter: Option<usize>,
+        kq_start: Option<Vec<f64>>,
+        sigma_start: Option<Vec<f64>>,
+        weights: &str,
+        contact_constraints: Option<bool>,
+        config_target: Option<String>,
+        force: bool,
+    ) -> PyResult<String> {
+        let vary = parse_vary(vary).map_err(|e| to_py(py, e))?;
+        let identity_weights = match weights {
+            "scaled" => false,
+            "identity" => true,
+            other => {
+                return Err(to_py(
+                    py,
+                    Error::Usage {
+                        option: "weights".into(),
+                        message: format!("`{other}` is not one of scaled, identity"),
+                    },
+                ));
+            }
+        };
+        let n = target.len();
+        if target.iter().any(|r| r.len() != n) {
+            return Err(to_py(
+                py,
+                Error::Usage {
+                    option: "target".into(),
+                    message: "the target must be a square matrix".into(),
+                },
+            ));
+        }
+        let config = match config_target {
+            None => None,
+            Some(s) => Some(ConfigSpec::Value(serde_json::from_str(&s).map_err(|e| {
+                to_py(
+                    py,
+                    Error::Usage {
+                        option: "config_target".into(),
+                        message: e.to_string(),
+                    },
+                )
+            })?)),
+        };
+        let mut req = RegulateRequest::new(
+            TargetSpec::Matrix(DMatrix::from_fn(n, n, |r, c| target[r][c])),
+            vary,
+        );
+        req.tol = tol;
+        req.max_iter = max_iter;
+        req.start = Inputs {
+            kq: kq_start,
+            sigma: sigma_start,
+            w: None,
+        };
+        req.config = config;
+        req.force = force;
+        req.identity_weights = identity_weights;
+        req.constraints = contact_constraints;
+        py.detach(|| json(&self.inner.run(req)??))
+            .map_err(|e| to_py(py, e))
+    }
+
+    /// `eval --json` at a state given as a JSON object (the fields u, f, tau, q, eta, w,
+    /// kq, sigma), as a JSON string.
+    fn eval_json(&self, py: Python<'_>, state: &str) -> PyResult<String> {
+        let label = std::path::PathBuf::from("state");
+        let st: graspc::api::State = serde_json::from_str(state).map_err(|e| {
+            to_py(
+                py,
+                Error::InputFile {
+                    file: label.clone(),
+                    message: format!("not a state: {e}"),
+                },
+            )
+        })?;
+        py.detach(|| json(&self.inner.run(EvalJob(st, label))??))
+            .map_err(|e| to_py(py, e))
+    }
+}
+
+/// The native module `graspc._graspc`.
+#[pymodule]
+fn _graspc(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Model>()?;
+    m.add("GraspcError", m.py().get_type::<GraspcError>())?;
+    Ok(())
+}

@@ -1,0 +1,156 @@
+"""The graspc Python package against the paper's planar example (Sec. VI) and the CLI's
+contract (same keys, same errors)."""
+
+import json
+import math
+import subprocess
+from fractions import Fraction
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import graspc
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_paper_43_initial_compliance_exactly():
+    m = graspc.load("rrr2d")
+    assert m.evaluation == "compiled"
+    c = m.compliance()
+    assert c["converged"] is True
+    C = c["compliance"]
+    assert isinstance(C, np.ndarray) and C.shape == (3, 3)
+    # (43) at the unloaded start is rational (links 50 mm, k_c = 10 N/mm, k_q = 300):
+    # the equilibrium is solved to ‖E‖ ≈ 1e-13 and C_g comes from Φ_d* with
+    # rcond ≈ 3e-5, so floating point leaves ≲ 1e-16 / 3e-5 ≈ 4e-12 relative: 1e-9
+    exact = {
+        (0, 0): Fraction(503, 60),
+        (1, 1): Fraction(63503, 10060),
+        (2, 2): Fraction(503, 37500),
+        (0, 2): Fraction(1, 6),
+        (2, 0): Fraction(1, 6),
+    }
+    for (i, j), v in exact.items():
+        assert C[i, j] == pytest.approx(float(v), rel=1e-9), (i, j)
+    for i, j in [(0, 1), (1, 0), (1, 2), (2, 1)]:
+        assert abs(C[i, j]) < 1e-12 * C[0, 0]
+    # the paper prints them truncated to two decimals: 8.38, 6.31, 0.01, 0.16
+    printed = [math.floor(C[i, j] * 100) / 100 for i, j in [(0, 0), (1, 1), (2, 2), (0, 2)]]
+    assert printed == [8.38, 6.31, 0.01, 0.16]
+
+
+def test_vi_a_regulation_recovers_kq_350():
+    m = graspc.load("rrr2d")
+    target = m.compliance(kq=350)["compliance"]
+    r = m.regulate(target, vary="kq")
+    assert r["converged"] is True and r["stop_reason"] == "converged"
+    # an exact target (full precision): the regulation meets it to 1e-10 relative
+    # residual, i.e. k_q to ≈ 1e-10 relative; 1e-6 as the CLI's test of VI-A
+    np.testing.assert_allclose(r["state"]["kq"], 350.0, rtol=1e-6)
+    assert r["compliance_residual"] <= 1e-10
+    h = r["history"]
+    assert [e["iteration"] for e in h] == list(range(len(h)))
+    assert all(e["trust_radius"] > 0 for e in h)
+
+
+def test_vi_a_from_a_4_digit_target_within_tol():
+    m = graspc.load("rrr2d")
+    r = m.regulate([7.1929, 5.4196, 0.0115, 0, 0.1429, 0], vary="kq", tol=1e-3)
+    assert r["converged"] is True
+    assert r["compliance_residual"] <= 1e-3
+    # the issue's acceptance: k_q within 0.5 of 350 (the CLI test derives why)
+    assert np.all(np.abs(r["state"]["kq"] - 350.0) < 0.5)
+    # without a tolerance a numpy target counts as exact: not reachable exactly
+    r = m.regulate([7.1929, 5.4196, 0.0115, 0, 0.1429, 0], vary="kq")
+    assert r["converged"] is False and r["stop_reason"] == "stationary"
+    r = m.regulate([7.1929, 5.4196, 0.0115, 0, 0.1429, 0], vary="kq", max_iter=1)
+    assert r["stop_reason"] == "iteration_limit" and r["outer_iterations"] == 1
+
+
+def cli_json(*args):
+    out = subprocess.run(
+        [str(ROOT / "target" / "release" / "graspc"), *args, "--json"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    return json.loads(out.stdout)
+
+
+def keys(v, prefix=""):
+    if isinstance(v, dict):
+        out = set()
+        for k, x in v.items():
+            out |= {prefix + k} | keys(x, prefix + k + ".")
+        return out
+    if isinstance(v, list) and v and isinstance(v[0], dict):
+        return keys(v[0], prefix + "[].")
+    return set()
+
+
+def test_same_keys_and_values_as_the_cli():
+    m = graspc.load("rrr2d")
+    py = m.compliance(kq=350, sigma=[-0.76, 0.21, 0.54])
+    cli = cli_json("compliance", "rrr2d", "--kq", "350", "--sigma=-0.76,0.21,0.54")
+    assert keys(py) == keys(cli)
+    # the same library call: bit-identical numbers
+    np.testing.assert_array_equal(py["compliance"], np.array(cli["compliance"]))
+    ev = m.eval(py)
+    ev_cli_keys = keys(
+        cli_json("eval", "rrr2d", "--state", "docs/examples/rrr2d-state-kq350.json")
+    )
+    assert keys(ev) == ev_cli_keys
+    np.testing.assert_allclose(ev["compliance"], py["compliance"], rtol=0, atol=1e-12)
+    r = m.regulate([7.1929, 5.4196, 0.0115, 0, 0.1429, 0], vary="kq", tol=1e-3)
+    r_cli = cli_json(
+        "regulate", "rrr2d", "--target", "7.1929,5.4196,0.0115,0,0.1429,0", "--vary", "kq",
+        "--tol", "1e-3",
+    )
+    assert keys(r) == keys(r_cli)
+    np.testing.assert_allclose(r["state"]["kq"], r_cli["state"]["kq"], rtol=1e-12)
+
+
+def test_a_model_directory_runs_the_compiled_code_when_current():
+    m = graspc.load(str(ROOT / "models" / "rrr2d"))
+    assert m.evaluation == "compiled"
+    c = m.compliance()
+    assert c["compliance"][0, 0] == pytest.approx(503 / 60, rel=1e-9)
+
+
+def test_interpreter_for_a_changed_model(tmp_path):
+    src = ROOT / "models" / "rrr2d"
+    dst = tmp_path / "rrr2d_soft"
+    dst.mkdir()
+    for f in src.iterdir():
+        text = f.read_text()
+        dst.joinpath(f.name).write_text(text)
+    m = graspc.load(str(dst))
+    # a model directory that was not compiled in runs in the interpreter: same answer
+    assert m.evaluation == "interpreted"
+    assert m.compliance()["compliance"][0, 0] == pytest.approx(503 / 60, rel=1e-9)
+
+
+def test_errors_carry_the_cli_kind_and_message():
+    with pytest.raises(graspc.GraspcError) as e:
+        graspc.load("no_such_model")
+    assert e.value.kind == "unknown_model" and e.value.exit_code == 2
+    assert "unknown model `no_such_model`" in e.value.message
+    m = graspc.load("rrr2d")
+    with pytest.raises(graspc.GraspcError) as e:
+        m.compliance(kq=[1.0, 2.0])
+    assert e.value.kind == "usage"
+    assert e.value.message == "--kq: expected 6 values (or one for all), found 2"
+    with pytest.raises(graspc.GraspcError) as e:
+        m.compliance(kq=-5)
+    assert e.value.kind == "usage" and e.value.exit_code == 2
+    with pytest.raises(graspc.GraspcError) as e:
+        m.regulate(np.eye(2), vary="kq")
+    assert e.value.kind == "usage"
+    with pytest.raises(graspc.GraspcError) as e:
+        m.regulate(np.eye(3), vary="stiffness")
+    assert e.value.kind == "usage" and "--vary" in e.value.message
+    with pytest.raises(graspc.GraspcError) as e:
+        m.eval({"u": [0, 0]})
+    assert e.value.kind == "input_file"

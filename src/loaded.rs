@@ -1,0 +1,93 @@
+//! A model resolved once and kept: the compiled-in code when it is current, the
+//! interpreter's tapes otherwise. For programs that ask many questions of one model
+//! (the Python bindings, sweeps) without resolving it — and, for a model directory,
+//! regenerating it to compare with the compiled code — every time.
+
+use graspc_codegen::Interpreted;
+
+use crate::api::{Evaluation, Job, ModelSpec};
+use crate::errors::Error;
+
+/// A resolved model (`Send + Sync`: share it between threads; every run gets its own
+/// evaluator).
+#[derive(Debug, Clone)]
+pub struct LoadedModel {
+    name: String,
+    interpreted: Option<Interpreted>,
+}
+
+impl LoadedModel {
+    /// Resolve `arg` as the CLI does: a `models/<name>` directory (compiled code when it
+    /// is current, else the interpreter) or the name of a compiled-in model.
+    pub fn load(arg: &str) -> Result<Self, Error> {
+        let spec = ModelSpec::resolve(arg)?;
+        if spec.compiled_is_current()? {
+            return Ok(LoadedModel {
+                name: spec.name,
+                interpreted: None,
+            });
+        }
+        let Some(dir) = spec.dir else {
+            return Err(Error::UnknownModel {
+                name: spec.name,
+                known: crate::compiled::MODELS
+                    .iter()
+                    .map(|s| s.to_string())
+                    .collect(),
+            });
+        };
+        let sys = graspc_codegen::build_system(&dir)?;
+        Ok(LoadedModel {
+            name: spec.name,
+            interpreted: Some(Interpreted::new(sys)),
+        })
+    }
+
+    /// The model's name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Which implementation runs.
+    pub fn evaluation(&self) -> Evaluation {
+        if self.interpreted.is_some() {
+            Evaluation::Interpreted
+        } else {
+            Evaluation::Compiled
+        }
+    }
+
+    /// Run `job` on the model.
+    pub fn run<J: Job>(&self, job: J) -> Result<J::Output, Error> {
+        match &self.interpreted {
+            Some(interp) => {
+                let m = crate::InterpretedModel::from_interpreted(interp.clone());
+                Ok(job.run(&m, Evaluation::Interpreted))
+            }
+            None => {
+                let name = self.name.as_str();
+                let out: Option<J::Output> =
+                    with_compiled_model!(name, |m| job.run(&m, Evaluation::Compiled));
+                out.ok_or_else(|| Error::UnknownModel {
+                    name: self.name.clone(),
+                    known: crate::compiled::MODELS
+                        .iter()
+                        .map(|s| s.to_string())
+                        .collect(),
+                })
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn assert_send_sync<T: Send + Sync>() {}
+
+    #[test]
+    fn shareable_between_threads() {
+        assert_send_sync::<LoadedModel>();
+    }
+}
