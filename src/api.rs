@@ -478,10 +478,28 @@ pub fn compliance<M: GraspModel>(
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
+    compliance_from(m, evaluation, inputs, None)
+}
+
+/// [`compliance`] with the equilibrium solve started from `start` (φ_d of a
+/// neighbouring solution, for continuation along a branch) instead of the model's
+/// initial state.
+pub fn compliance_from<M: GraspModel>(
+    m: &M,
+    evaluation: Evaluation,
+    inputs: &Inputs,
+    start: Option<&[f64]>,
+) -> Result<SolveOutput, Error>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
     let d = m.dims();
     let phi_i_v = initial_phi_i(m, inputs)?;
     let mut phi_d = OVector::<f64, M::D>::zeros_generic(m.dim_d(), nalgebra::U1);
-    m.initial_phi_d(phi_d.as_mut_slice());
+    match start {
+        Some(s) if s.len() == d.n_d() => phi_d.as_mut_slice().copy_from_slice(s),
+        _ => m.initial_phi_d(phi_d.as_mut_slice()),
+    }
     let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &phi_i_v);
     let rep = graspc_runtime::solve_equilibrium(m, &mut phi_d, &phi_i, &InnerOptions::default())
         .map_err(|e| named(m, e, phi_d.as_slice(), phi_i.as_slice()))?;

@@ -109,6 +109,9 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Solve many cases on one model (a JSON-lines file or a grid), in parallel, streamed
+    /// in input order.
+    Sweep(crate::sweep::SweepCommand),
     /// Run the paper's Sec. VI experiments and compare with the printed values.
     Paper {
         /// Print JSON.
@@ -293,6 +296,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             strict,
             json,
         }),
+        Command::Sweep(c) => crate::sweep::run_cli(c.into_args(strict)),
         Command::Paper { json } => crate::paper::run_cli(json),
         Command::Example {
             name,

@@ -30,6 +30,7 @@ pub mod loaded;
 pub mod paper;
 pub mod regulation;
 pub mod report;
+pub mod sweep;
 
 pub use interpreted::InterpretedModel;
 
