@@ -210,8 +210,17 @@ pub fn read_cases(file: &Path) -> Result<Vec<Case>, Error> {
         file: file.to_path_buf(),
         message: format!("cannot read: {e}"),
     })?;
+    cases_from_lines(text.lines(), file)
+}
+
+/// Parse cases, one JSON object a line (blank lines and `#` lines skipped); errors name
+/// `file` and the line.
+pub fn cases_from_lines<'a>(
+    lines: impl Iterator<Item = &'a str>,
+    file: &Path,
+) -> Result<Vec<Case>, Error> {
     let mut cases = Vec::new();
-    for (ln, line) in text.lines().enumerate() {
+    for (ln, line) in lines.enumerate() {
         let line = line.trim();
         if line.is_empty() || line.starts_with('#') {
             continue;

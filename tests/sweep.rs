@@ -52,9 +52,9 @@ fn a_1000_case_sigma_sweep_equals_single_compliance_calls() {
     let model = LoadedModel::load("dlr_hit_ii").expect("model");
     let n = 1000;
     for (flag, tol) in [
-        // without continuation every case is the single call's computation: identical up
-        // to reading the printed JSON back (≤ 1 ulp per entry, 2.2e-16 relative)
-        (Some("--no-continuation"), 2.3e-16),
+        // without continuation every case is the single call's computation: identical
+        // (serde_json prints and reads f64 exactly, `float_roundtrip`)
+        (Some("--no-continuation"), 0.0),
         // with continuation the solve starts from the neighbour's equilibrium and stops
         // at ‖W_e E‖∞ ≤ 1e-12 (InnerOptions), where the single call stops too; both
         // equilibria lie within that residual of the exact one, which moves C_g by
@@ -83,13 +83,10 @@ fn a_1000_case_sigma_sweep_equals_single_compliance_calls() {
         let mut worst = 0.0_f64;
         for (k, line) in v.iter().enumerate() {
             assert_eq!(line["case"], k);
-            // the grid's value, computed as the grid does; the JSON numbers are read back
-            // by serde_json to within an ulp
+            // the grid's value, computed as the grid does
             let s = 0.0 + (0.6 - 0.0) * k as f64 / (n - 1) as f64;
-            for x in [&line["input"]["sigma1"], &line["state"]["sigma"][0]] {
-                let x = x.as_f64().expect("number");
-                assert!((x - s).abs() <= 2.0 * f64::EPSILON * s, "{x} vs {s}");
-            }
+            assert_eq!(line["input"]["sigma1"].as_f64(), Some(s));
+            assert_eq!(line["state"]["sigma"][0].as_f64(), Some(s));
             let (single, _) = model
                 .run(ComplianceJob(Inputs {
                     sigma: Some(vec![s]),
@@ -251,9 +248,9 @@ fn the_plot_renders_one_panel_per_entry_with_its_curves() {
         "sweep",
         "rrr2d",
         "--grid",
-        "sigma1=-0.3:0.3:31",
-        "--grid",
         "kq=200:400:3",
+        "--grid",
+        "sigma1=-0.3:0.3:31",
         "--plot",
         svg.to_str().expect("path"),
         "--plot-entries",
@@ -281,8 +278,8 @@ fn the_plot_renders_one_panel_per_entry_with_its_curves() {
     let (w, h) = (pm.width(), pm.height());
     assert_eq!((w, h), (720, 520), "two panels of 260 px");
     // every panel has coloured curves across its whole plotting width (x is the last
-    // axis, k_q from 200 to 400 — a curve per σ1 value joins its three points), in its
-    // left, middle and right thirds
+    // axis, σ1 from −0.3 to 0.3, one curve per k_q), in its left, middle and right
+    // thirds
     for panel in 0..2 {
         let (y0, y1) = (panel * 260 + 30, panel * 260 + 225);
         let plot_x0 = 90;

@@ -211,6 +211,71 @@ class Model:
         return _convert(json.loads(self._m.eval_json(json.dumps(plain))))
 
 
+    @_wrap_errors
+    def sweep(
+        self,
+        cases: Iterable[Mapping[str, Any]],
+        jobs: Optional[int] = None,
+        continuation: bool = True,
+    ) -> list:
+        """``graspc sweep`` on this model: one answer per case, in order, with the keys
+        of ``compliance`` (or ``regulate`` for a case with a ``target``) plus ``case``
+        and ``input``; a case without an answer has ``error`` (kind, message,
+        exit_code) instead of raising. A case has any of ``kq``, ``sigma``, ``w`` (and
+        ``target``, ``vary``, ``tol``). ``jobs``: threads (default: one per core).
+        ``continuation``: start each solve from the previous case's equilibrium."""
+        lines = [json.dumps(_plain(c)) for c in cases]
+        out = self._m.sweep_json(lines, jobs, continuation)
+        return [_convert(json.loads(s)) for s in out]
+
+
+def _sweep_chunk(source: str, first: int, cases: list, continuation: bool) -> list:
+    """A Dask task: load the model on the worker and sweep one chunk serially."""
+    out = load(source).sweep(cases, jobs=1, continuation=continuation)
+    for r in out:
+        r["case"] += first
+    return out
+
+
+def sweep(
+    model: Union[str, Model],
+    cases: Iterable[Mapping[str, Any]],
+    client: Any = None,
+    jobs: Optional[int] = None,
+    chunk: int = 64,
+    continuation: bool = True,
+) -> list:
+    """Sweep ``cases`` on ``model`` (a :class:`Model`, a name or a directory).
+
+    Without ``client`` the sweep runs here on ``jobs`` threads (:meth:`Model.sweep`).
+    With a ``dask.distributed.Client`` the cases are split into contiguous chunks of
+    ``chunk`` cases, each run on a worker (which loads the model itself, so the
+    workers need graspc installed and, for a directory, the same path), and gathered
+    in input order. Continuation runs inside a chunk; every chunk's first case starts
+    from the model's initial state, as a single ``compliance`` call does.
+    """
+    cases = [_plain(c) for c in cases]
+    if client is None:
+        m = model if isinstance(model, Model) else load(model)
+        return m.sweep(cases, jobs=jobs, continuation=continuation)
+    if chunk < 1:
+        raise _error("usage", "chunk: needs at least 1")
+    source = model.source if isinstance(model, Model) else str(model)
+    starts = list(range(0, len(cases), chunk))
+    futures = client.map(
+        _sweep_chunk,
+        [source] * len(starts),
+        starts,
+        [cases[s : s + chunk] for s in starts],
+        [continuation] * len(starts),
+        pure=False,
+    )
+    out: list = []
+    for part in client.gather(futures):
+        out.extend(part)
+    return out
+
+
 @_wrap_errors
 def load(path_or_name: str) -> Model:
     """Load a ``models/<name>`` directory or a compiled-in model (``rrr2d``,

@@ -199,6 +199,31 @@ impl Model {
             .map_err(|e| to_py(py, e))
     }
 
+    /// `graspc sweep` on JSON-object cases (one string each): one JSON line per case, in
+    /// order (a failed case's line carries `error`).
+    #[pyo3(signature = (cases, jobs=None, continuation=true))]
+    fn sweep_json(
+        &self,
+        py: Python<'_>,
+        cases: Vec<String>,
+        jobs: Option<usize>,
+        continuation: bool,
+    ) -> PyResult<Vec<String>> {
+        py.detach(|| {
+            let cases = graspc::sweep::cases_from_lines(
+                cases.iter().map(String::as_str),
+                std::path::Path::new("cases"),
+            )?;
+            let mut out = Vec::with_capacity(cases.len());
+            graspc::sweep::run_cases(&self.inner, &cases, jobs.unwrap_or(0), continuation, |r| {
+                out.push(json(&r.json)?);
+                Ok(())
+            })?;
+            Ok(out)
+        })
+        .map_err(|e| to_py(py, e))
+    }
+
     /// `eval --json` at a state given as a JSON object (the fields u, f, tau, q, eta, w,
     /// kq, sigma), as a JSON string.
     fn eval_json(&self, py: Python<'_>, state: &str) -> PyResult<String> {
