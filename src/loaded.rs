@@ -57,6 +57,16 @@ impl LoadedModel {
         }
     }
 
+    /// The model's dimensions.
+    pub fn dims(&self) -> Result<graspc_runtime::Dims, Error> {
+        self.run(Initial).map(|(d, _)| d)
+    }
+
+    /// The model's initial independent variables φ_i = [w, k_q, σ] (eq. 17).
+    pub fn initial_phi_i(&self) -> Result<Vec<f64>, Error> {
+        self.run(Initial)?.1
+    }
+
     /// Run `job` on the model.
     pub fn run<J: Job>(&self, job: J) -> Result<J::Output, Error> {
         match &self.interpreted {
@@ -77,6 +87,20 @@ impl LoadedModel {
                 })
             }
         }
+    }
+}
+
+struct Initial;
+impl Job for Initial {
+    type Output = (graspc_runtime::Dims, Result<Vec<f64>, Error>);
+    fn run<M: graspc_runtime::GraspModel>(self, m: &M, _: Evaluation) -> Self::Output
+    where
+        nalgebra::DefaultAllocator: graspc_runtime::ModelAllocator<M::D, M::I, M::U>,
+    {
+        (
+            m.dims(),
+            crate::api::initial_phi_i(m, &crate::api::Inputs::default()),
+        )
     }
 }
 

@@ -722,12 +722,13 @@ pub fn run_cli(a: RegulateArgs) -> Result<i32, Error> {
         sayln!("{s}");
     } else {
         sayln!(
-            "model {}: {} after {} outer / {} inner iterations; ‖C_des − C_g‖/‖C_des‖ = {:.3e}{}",
+            "model {}: {} after {} outer / {} inner iterations; ‖C_des − C_g‖/‖C_des‖ = {:.3e} (tol {:.3e}){}",
             out.model,
             out.stop_reason,
             out.outer_iterations,
             out.inner_iterations,
             out.compliance_residual,
+            out.tol,
             if out.active_bounds.is_empty() {
                 String::new()
             } else {

@@ -325,12 +325,9 @@ pub struct CaseResult {
 
 /// The flattening C11..Cnn, C12.., C23.. of nested rows.
 pub fn flatten(rows: &[Vec<f64>]) -> Vec<f64> {
-    let n = rows.len();
-    let mut v: Vec<f64> = (0..n).map(|i| rows[i][i]).collect();
-    for i in 0..n {
-        for j in i + 1..n {
-            v.push(rows[i][j]);
-        }
+    let mut v: Vec<f64> = rows.iter().enumerate().map(|(i, r)| r[i]).collect();
+    for (i, r) in rows.iter().enumerate() {
+        v.extend(r.iter().skip(i + 1));
     }
     v
 }
@@ -548,7 +545,7 @@ pub struct SweepArgs {
 
 enum Out {
     Lines(Box<dyn Write>),
-    Csv(csv::Writer<std::fs::File>, usize),
+    Csv(Box<csv::Writer<std::fs::File>>, usize),
 }
 
 fn write_err(file: &Path, e: impl std::fmt::Display) -> Error {
@@ -561,7 +558,7 @@ fn write_err(file: &Path, e: impl std::fmt::Display) -> Error {
 /// The `sweep` command.
 pub fn run_cli(a: SweepArgs) -> Result<i32, Error> {
     let model = LoadedModel::load(&a.model)?;
-    let (dims, phi_i0) = model.run(InitialJob)??;
+    let (dims, phi_i0) = (model.dims()?, model.initial_phi_i()?);
     let cases = match (&a.cases, a.grid.is_empty()) {
         (Some(f), true) => read_cases(f)?,
         (None, false) => {
@@ -621,7 +618,7 @@ pub fn run_cli(a: SweepArgs) -> Result<i32, Error> {
             head.extend(names.iter().cloned());
             head.push("error".into());
             w.write_record(&head).map_err(|e| write_err(p, e))?;
-            Out::Csv(w, names.len())
+            Out::Csv(Box::new(w), names.len())
         }
         Some(p) => Out::Lines(Box::new(std::io::BufWriter::new(
             std::fs::File::create(p).map_err(|e| write_err(p, e))?,
@@ -740,17 +737,6 @@ pub fn run_cli(a: SweepArgs) -> Result<i32, Error> {
         );
     }
     Ok(worst)
-}
-
-struct InitialJob;
-impl Job for InitialJob {
-    type Output = Result<(graspc_runtime::Dims, Vec<f64>), Error>;
-    fn run<M: GraspModel>(self, m: &M, _: Evaluation) -> Self::Output
-    where
-        DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
-    {
-        Ok((m.dims(), api::initial_phi_i(m, &Inputs::default())?))
-    }
 }
 
 /// An SVG figure of the chosen C_g entries over a one- or two-axis grid: one panel per

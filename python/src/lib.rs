@@ -170,15 +170,17 @@ impl Model {
         }
         let config = match config_target {
             None => None,
-            Some(s) => Some(ConfigSpec::Value(serde_json::from_str(&s).map_err(|e| {
-                to_py(
-                    py,
-                    Error::Usage {
-                        option: "config_target".into(),
-                        message: e.to_string(),
-                    },
-                )
-            })?)),
+            Some(s) => Some(ConfigSpec::Value(serde_json::from_str(&s).map_err(
+                |e| {
+                    to_py(
+                        py,
+                        Error::Usage {
+                            option: "config_target".into(),
+                            message: e.to_string(),
+                        },
+                    )
+                },
+            )?)),
         };
         let mut req = RegulateRequest::new(
             TargetSpec::Matrix(DMatrix::from_fn(n, n, |r, c| target[r][c])),
