@@ -33,7 +33,7 @@ pub struct Cli {
 pub enum Command {
     /// Solve the equilibrium from the model's initial state and report the state and C_g.
     Compliance {
-        /// A models/<name> directory or the name of a compiled-in model.
+        /// A models/NAME directory or the name of a compiled-in model.
         model: String,
         /// Joint stiffness, N·mm/rad: one value for every joint or one per joint.
         #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
@@ -50,7 +50,7 @@ pub enum Command {
     },
     /// Run Algorithm 1: change k_q and/or σ until C_g matches the target.
     Regulate {
-        /// A models/<name> directory or the name of a compiled-in model.
+        /// A models/NAME directory or the name of a compiled-in model.
         model: String,
         /// Target compliance: the flattening C11,C22,..,C12,C13,.. (diagonal, then the
         /// upper triangle row by row), or a JSON file with the full matrix as nested rows.
@@ -100,7 +100,7 @@ pub enum Command {
     },
     /// Evaluate E, Φ_d*, Φ_i*, the named blocks and C_g at a given state (no solve).
     Eval {
-        /// A models/<name> directory or the name of a compiled-in model.
+        /// A models/NAME directory or the name of a compiled-in model.
         model: String,
         /// JSON file with the state fields u, f, tau, q, eta, w, kq, sigma.
         #[arg(long)]

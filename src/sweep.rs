@@ -865,7 +865,7 @@ fn axis_label(name: &str) -> String {
 /// `graspc sweep` on the command line (kept here so that the CLI needs one hook).
 #[derive(clap::Args, Debug)]
 pub struct SweepCommand {
-    /// A models/<name> directory or the name of a compiled-in model.
+    /// A models/NAME directory or the name of a compiled-in model.
     pub model: String,
     /// JSON-lines file: one case a line, with any of `kq` (one number or one per joint),
     /// `sigma`, `w`, and optionally a regulation `target` (flattening or nested rows),
