@@ -36,7 +36,7 @@ pub struct Cli {
 pub enum Command {
     /// Solve the equilibrium from the model's initial state and report the state and C_g.
     Compliance {
-        /// A models/<name> directory or the name of a compiled-in model.
+        /// A models/NAME directory or the name of a compiled-in model.
         model: String,
         /// Joint stiffness, N·mm/rad: one value for every joint or one per joint.
         #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
@@ -53,7 +53,7 @@ pub enum Command {
     },
     /// Run Algorithm 1: change k_q and/or σ until C_g matches the target.
     Regulate {
-        /// A models/<name> directory or the name of a compiled-in model.
+        /// A models/NAME directory or the name of a compiled-in model.
         model: String,
         /// Target compliance: the flattening C11,C22,..,C12,C13,.. (diagonal, then the
         /// upper triangle row by row), or a JSON file with the full matrix as nested rows.
@@ -65,6 +65,20 @@ pub enum Command {
         /// Start stiffness (one value or one per joint); default: the model's kq.
         #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
         kq_start: Option<Vec<f64>>,
+        /// Start synergy references σ (one per synergy, rad); default: the model's σ.
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        sigma_start: Option<Vec<f64>>,
+        /// Relative compliance residual accepted as reached; default: what the target's
+        /// printed digits resolve (half a unit in the last digit of every entry), at
+        /// least 1e-10.
+        #[arg(long)]
+        tol: Option<f64>,
+        /// Maximum number of outer iterations (default 200).
+        #[arg(long)]
+        max_iter: Option<usize>,
+        /// Print one line per outer iteration to stderr.
+        #[arg(short, long)]
+        verbose: bool,
         /// JSON file with desired values for parts of the state (eq. 52), e.g.
         /// {"q": [...], "f": [...], "weight": 1.0}.
         #[arg(long)]
@@ -89,7 +103,7 @@ pub enum Command {
     },
     /// Evaluate E, Φ_d*, Φ_i*, the named blocks and C_g at a given state (no solve).
     Eval {
-        /// A models/<name> directory or the name of a compiled-in model.
+        /// A models/NAME directory or the name of a compiled-in model.
         model: String,
         /// JSON file with the state fields u, f, tau, q, eta, w, kq, sigma.
         #[arg(long)]
@@ -98,6 +112,9 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Solve many cases on one model (a JSON-lines file or a grid), in parallel, streamed
+    /// in input order.
+    Sweep(crate::sweep::SweepCommand),
     /// Run the paper's Sec. VI experiments and compare with the printed values.
     Paper {
         /// Print JSON.
@@ -234,7 +251,7 @@ impl Cli {
             | Command::Fk { json, .. }
             | Command::Place { json, .. }
             | Command::Example { json, .. } => *json,
-            Command::Codegen { .. } | Command::Draw { .. } => false,
+            Command::Codegen { .. } | Command::Draw { .. } | Command::Sweep(_) => false,
         }
     }
 }
@@ -249,6 +266,7 @@ impl Cli {
             | Command::Fk { model, .. }
             | Command::Place { model, .. }
             | Command::Draw { model, .. } => Some(model),
+            Command::Sweep(c) => Some(&c.model),
             Command::Example { model, .. } => Some(model.as_deref().unwrap_or("dlr_hit_ii")),
             Command::Paper { .. } | Command::Codegen { .. } => None,
         }
@@ -455,6 +473,10 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             target,
             vary,
             kq_start,
+            sigma_start,
+            tol,
+            max_iter,
+            verbose,
             config_target,
             force,
             weights,
@@ -466,6 +488,10 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             target,
             vary,
             kq_start,
+            sigma_start,
+            tol,
+            max_iter,
+            verbose,
             config: config_target,
             force,
             weights,
@@ -479,6 +505,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             strict,
             json,
         }),
+        Command::Sweep(c) => crate::sweep::run_cli(c.into_args(strict)),
         Command::Paper { json, figures } => {
             if let Some(dir) = figures {
                 for f in crate::figures::write(&dir)? {

@@ -41,11 +41,13 @@ pub mod figures;
 pub mod fk;
 pub mod input;
 pub mod interpreted;
+pub mod loaded;
 pub mod output;
 pub mod paper;
 pub mod place;
 pub mod regulation;
 pub mod report;
+pub mod sweep;
 
 pub use interpreted::InterpretedModel;
 

@@ -46,9 +46,64 @@ pub struct RegulateOutput {
     pub contact_constraints: bool,
     /// With contact constraints: the constraints that bind at the answer.
     pub binding_constraints: Vec<String>,
+    /// The relative compliance residual accepted as reached (`--tol`).
+    pub tol: f64,
+    /// One entry per outer iteration (iteration 0 is the start), ending with the answer.
+    pub history: Vec<IterationOutput>,
     /// Whether the answer is a physical grasp.
     #[serde(flatten)]
     pub physics: api::Physics,
+}
+
+/// One outer iteration of Algorithm 1 (an entry of [`RegulateOutput::history`]).
+#[derive(Debug, Clone, Serialize)]
+pub struct IterationOutput {
+    /// Trial points evaluated before this one (0: the start).
+    pub iteration: usize,
+    /// Relative compliance residual in the W_c metric (as `compliance_residual`).
+    pub compliance_residual: f64,
+    /// Configuration residual of eq. (52) (0 without a configuration target).
+    pub config_residual: f64,
+    /// The objective l = ½‖r‖² of eq. (52).
+    pub objective: f64,
+    /// Trust radius of the next step, in scaled parameters (k_q over its bound range,
+    /// σ over 1 rad).
+    pub trust_radius: f64,
+    /// Largest cosine between the residual and a free parameter's Jacobian column.
+    pub stationarity: f64,
+    /// Regulated variables held on a bound (names like `kq[2]`).
+    pub active_bounds: Vec<String>,
+    /// With contact constraints: the constraints that block steepest descent here.
+    pub active_constraints: Vec<String>,
+    /// With contact constraints: the largest violation of a force constraint, N (absent
+    /// without contact constraints or when the state is unstable).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub constraint_violation: Option<f64>,
+    /// With contact constraints: whether the state is a valid grasp.
+    pub valid: bool,
+}
+
+impl IterationOutput {
+    /// The `-v` line: iteration, residual, trust radius, active bounds and constraints.
+    pub fn line(&self) -> String {
+        let list = |v: &[String]| {
+            if v.is_empty() {
+                "-".to_string()
+            } else {
+                v.join(",")
+            }
+        };
+        format!(
+            "iter {:>3}  residual {:.3e}  radius {:.3e}  stationarity {:.2e}  bounds {}  constraints {}{}",
+            self.iteration,
+            self.compliance_residual,
+            self.trust_radius,
+            self.stationarity,
+            list(&self.active_bounds),
+            list(&self.active_constraints),
+            if self.valid { "" } else { "  (not valid)" }
+        )
+    }
 }
 
 /// Stop reason as a snake-case word.
@@ -197,11 +252,21 @@ pub fn check_target(m: &DMatrix<f64>) -> Result<(), String> {
 /// (desired values; `null` entries are free) and an optional `weight` (default 1),
 /// applied to each entry divided by its variable scale squared.
 pub fn read_config_target<M: GraspModel>(m: &M, file: &Path) -> Result<ConfigTarget, Error> {
+    let v = crate::input::read_json(file)?;
+    config_target_from_value(m, &v, file)
+}
+
+/// The configuration target of eq. (52) from its JSON object (see
+/// [`read_config_target`]); errors name `source`.
+pub fn config_target_from_value<M: GraspModel>(
+    m: &M,
+    v: &serde_json::Value,
+    source: &Path,
+) -> Result<ConfigTarget, Error> {
     let bad = |message: String| Error::InputFile {
-        file: file.to_path_buf(),
+        file: source.to_path_buf(),
         message,
     };
-    let v = crate::input::read_json(file)?;
     let obj = v
         .as_object()
         .ok_or_else(|| bad("expected a JSON object".into()))?;
@@ -283,18 +348,32 @@ where
     .map_err(|e| api::named(m, e, &chart0, &phi_d0, &phi_i0))?;
     let names = ["w", "kq", "sigma"];
     let off = d.i_offsets();
-    let active = rep
-        .active_bounds
+    let name = |i: usize| {
+        let g = if i >= off[2] {
+            2
+        } else if i >= off[1] {
+            1
+        } else {
+            0
+        };
+        format!("{}[{}]", names[g], i - off[g])
+    };
+    let active = rep.active_bounds.iter().map(|&i| name(i)).collect();
+    let history = rep
+        .history
         .iter()
-        .map(|&i| {
-            let g = if i >= off[2] {
-                2
-            } else if i >= off[1] {
-                1
-            } else {
-                0
-            };
-            format!("{}[{}]", names[g], i - off[g])
+        .map(|h| IterationOutput {
+            iteration: h.iteration,
+            compliance_residual: h.compliance_residual,
+            config_residual: h.config_residual,
+            objective: h.objective,
+            trust_radius: h.trust_radius,
+            stationarity: h.stationarity,
+            active_bounds: h.active_bounds.iter().map(|&i| name(i)).collect(),
+            active_constraints: h.active_constraints.clone(),
+            constraint_violation: (opts.contact_constraints && h.constraint_violation.is_finite())
+                .then_some(h.constraint_violation),
+            valid: h.constraint_violation == 0.0,
         })
         .collect();
     let mut r = vec![0.0; d.n_d()];
@@ -333,6 +412,8 @@ where
         outer_iterations: rep.outer_iterations,
         inner_iterations: rep.inner_iterations,
         active_bounds: active,
+        tol: opts.tol.max(opts.accept_tol),
+        history,
     };
     Ok((out, rep))
 }
@@ -385,14 +466,158 @@ fn check_start<M: GraspModel>(m: &M, vary: Vary, start: &Inputs) -> Result<(), E
     Ok(())
 }
 
-struct RegulateJob {
-    target: String,
-    vary: Vary,
-    start: Inputs,
-    config: Option<PathBuf>,
-    force: bool,
+/// The tolerance the CLI accepts when no `--tol` is given for the full-precision case:
+/// the runtime's exact-match default, which a reachable target meets to 1e-13..1e-15
+/// (`graspc paper`), so it asks for no more than the method delivers.
+pub const EXACT_TOL: f64 = 1e-10;
+
+/// Half a unit in the last printed digit of a decimal number (`7.1929` → 5e-5,
+/// `1.2e-3` → 5e-5, `350` → 0.5); a printed zero is taken as exact (a structural
+/// zero of the compliance, such as C12 of a symmetric grasp).
+fn half_unit(token: &str) -> Option<f64> {
+    let t = token.trim().trim_start_matches(['+', '-']);
+    let v: f64 = t.parse().ok()?;
+    if v == 0.0 {
+        return Some(0.0);
+    }
+    let (mant, exp) = match t.find(['e', 'E']) {
+        Some(k) => (&t[..k], t[k + 1..].parse::<i32>().ok()?),
+        None => (t, 0),
+    };
+    let decimals = mant.find('.').map_or(0, |k| mant.len() - k - 1) as i32;
+    Some(0.5 * 10f64.powi(exp - decimals))
+}
+
+/// The relative compliance residual that the target's printed precision cannot resolve:
+/// with δ the matrix of half-units of the last printed digit of every entry, the true
+/// compliance the target was rounded from lies within ‖W^{1/2} vec δ‖ / ‖W^{1/2} vec
+/// C_des‖ of it (|e_ij| ≤ δ_ij implies ‖e‖ ≤ ‖δ‖ in any diagonal weighting), so a state
+/// that close is as consistent with the typed numbers as the true one. `None` when the
+/// printed digits are not available (a Python array).
+pub fn printed_tolerance<M: GraspModel>(
+    m: &M,
+    arg: &str,
+    target: &DMatrix<f64>,
     identity_weights: bool,
-    constraints: Option<bool>,
+) -> Option<f64> {
+    let n = target.nrows();
+    let p = Path::new(arg);
+    let tokens: Vec<String> = if p.is_file() {
+        // number tokens of the JSON file, in order (row-major nested rows)
+        let text = std::fs::read_to_string(p).ok()?;
+        text.split(|c: char| !(c.is_ascii_digit() || "+-.eE".contains(c)))
+            .filter(|t| !t.is_empty())
+            .map(str::to_string)
+            .collect()
+    } else {
+        arg.split(',').map(str::to_string).collect()
+    };
+    let h: Vec<f64> = tokens.iter().map(|t| half_unit(t)).collect::<Option<_>>()?;
+    let mut delta = DMatrix::zeros(n, n);
+    if p.is_file() {
+        if h.len() != n * n {
+            return None;
+        }
+        for r in 0..n {
+            for c in 0..n {
+                delta[(r, c)] = h[r * n + c];
+            }
+        }
+    } else {
+        if h.len() != n * (n + 1) / 2 {
+            return None;
+        }
+        for i in 0..n {
+            delta[(i, i)] = h[i];
+        }
+        let mut k = n;
+        for i in 0..n {
+            for j in i + 1..n {
+                delta[(i, j)] = h[k];
+                delta[(j, i)] = h[k];
+                k += 1;
+            }
+        }
+    }
+    let s: Vec<f64> = (0..n)
+        .map(|i| {
+            if !identity_weights && m.u_is_angle()[i] {
+                m.residual_scale()[i]
+            } else {
+                1.0
+            }
+        })
+        .collect();
+    let (mut num, mut den) = (0.0, 0.0);
+    for r in 0..n {
+        for c in 0..n {
+            let w = s[r] * s[c];
+            num += (w * delta[(r, c)]).powi(2);
+            den += (w * target[(r, c)]).powi(2);
+        }
+    }
+    (den > 0.0).then(|| (num / den).sqrt())
+}
+
+/// The regulation target of a [`RegulateRequest`].
+#[derive(Debug, Clone)]
+pub enum TargetSpec {
+    /// As `--target` takes it: a JSON file of nested rows, or the flattening (its
+    /// printed digits set the default tolerance).
+    Text(String),
+    /// The full n_u × n_u matrix (full precision: the default tolerance is
+    /// [`EXACT_TOL`]).
+    Matrix(DMatrix<f64>),
+}
+
+/// The configuration target of a [`RegulateRequest`] (eq. 52).
+#[derive(Debug, Clone)]
+pub enum ConfigSpec {
+    /// A JSON file as `--config-target` takes it.
+    File(PathBuf),
+    /// The same object, already parsed.
+    Value(serde_json::Value),
+}
+
+/// Everything `regulate` takes: the command line's options, usable from the library
+/// (run it with [`api::with_model`] or [`crate::loaded::LoadedModel::run`]).
+#[derive(Debug, Clone)]
+pub struct RegulateRequest {
+    /// `--tol`: relative compliance residual accepted as reached.
+    pub tol: Option<f64>,
+    /// `--max-iter`.
+    pub max_iter: Option<usize>,
+    /// `--target`.
+    pub target: TargetSpec,
+    /// `--vary`.
+    pub vary: Vary,
+    /// The start: `--kq-start`, `--sigma-start` (and w).
+    pub start: Inputs,
+    /// `--config-target`.
+    pub config: Option<ConfigSpec>,
+    /// `--force`: accept a target that is not symmetric positive definite.
+    pub force: bool,
+    /// `--weights identity` (the paper's W_c = I) instead of `scaled`.
+    pub identity_weights: bool,
+    /// `--contact-constraints` / `--no-contact-constraints` / neither.
+    pub constraints: Option<bool>,
+}
+
+impl RegulateRequest {
+    /// A request with the command line's defaults.
+    pub fn new(target: TargetSpec, vary: Vary) -> Self {
+        RegulateRequest {
+            tol: None,
+            max_iter: None,
+            target,
+            vary,
+            start: Inputs::default(),
+            config: None,
+            force: false,
+            identity_weights: false,
+            constraints: None,
+        }
+    }
 }
 
 /// Whether any contact of the model declares a friction coefficient (then `regulate`
@@ -401,14 +626,45 @@ pub fn declares_friction<M: GraspModel>(m: &M) -> bool {
     (0..m.n_contacts()).any(|i| m.contact(i).is_some_and(|c| c.friction.is_some()))
 }
 
-impl api::Job for RegulateJob {
+impl api::Job for RegulateRequest {
     type Output = Result<RegulateOutput, Error>;
     fn run<M: GraspModel>(self, m: &M, ev: Evaluation) -> Self::Output
     where
         DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
     {
+        self.run_ref(m, ev)
+    }
+}
+
+impl RegulateRequest {
+    /// Run on `m` (the [`api::Job`] without consuming the request: sweeps reuse it).
+    pub fn run_ref<M: GraspModel>(&self, m: &M, ev: Evaluation) -> Result<RegulateOutput, Error>
+    where
+        DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+    {
         let n = m.dims().n_u;
-        let target = parse_target(&self.target, n)?;
+        let target = match &self.target {
+            TargetSpec::Text(t) => parse_target(t, n)?,
+            TargetSpec::Matrix(t) => {
+                if t.nrows() != n || t.ncols() != n {
+                    return Err(Error::Usage {
+                        option: "target".into(),
+                        message: format!(
+                            "the target must be {n}×{n} (n_u = {n}), found {}×{}",
+                            t.nrows(),
+                            t.ncols()
+                        ),
+                    });
+                }
+                if t.iter().any(|x| !x.is_finite()) {
+                    return Err(Error::Usage {
+                        option: "target".into(),
+                        message: "the target has non-finite entries".into(),
+                    });
+                }
+                t.clone()
+            }
+        };
         if let Err(message) = check_target_magnitude(&target) {
             return Err(Error::Usage {
                 option: "--target".into(),
@@ -427,13 +683,33 @@ impl api::Job for RegulateJob {
             }
         }
         let config = match &self.config {
-            Some(f) => Some(read_config_target(m, f)?),
+            Some(ConfigSpec::File(f)) => Some(read_config_target(m, f)?),
+            Some(ConfigSpec::Value(v)) => {
+                Some(config_target_from_value(m, v, Path::new("config_target"))?)
+            }
             None => None,
         };
+        if let Some(t) = self.tol
+            && !(t.is_finite() && t >= 0.0)
+        {
+            return Err(Error::Usage {
+                option: "--tol".into(),
+                message: format!("`{t}` must be a finite number ≥ 0"),
+            });
+        }
+        let defaults = RegulateOptions::default();
+        let tol = self.tol.unwrap_or_else(|| match &self.target {
+            TargetSpec::Text(text) => printed_tolerance(m, text, &target, self.identity_weights)
+                .map_or(EXACT_TOL, |t| t.max(EXACT_TOL)),
+            TargetSpec::Matrix(_) => EXACT_TOL,
+        });
         let opts = RegulateOptions {
             compliance_weights: self.identity_weights.then(|| vec![1.0; n * n]),
             contact_constraints: self.constraints.unwrap_or_else(|| declares_friction(m)),
-            ..RegulateOptions::default()
+            tol: tol.min(defaults.tol),
+            accept_tol: tol,
+            max_iter: self.max_iter.unwrap_or(defaults.max_iter),
+            ..defaults
         };
         let (out, _) = regulate(
             m,
@@ -459,6 +735,15 @@ pub struct RegulateArgs {
     pub vary: String,
     /// `--kq-start`.
     pub kq_start: Option<Vec<f64>>,
+    /// `--sigma-start`.
+    pub sigma_start: Option<Vec<f64>>,
+    /// `--tol`: relative compliance residual accepted as reached (default: what the
+    /// target's printed digits resolve, at least [`EXACT_TOL`]).
+    pub tol: Option<f64>,
+    /// `--max-iter`: outer iterations.
+    pub max_iter: Option<usize>,
+    /// `-v`: one line per outer iteration on stderr.
+    pub verbose: bool,
     /// `--config-target`.
     pub config: Option<PathBuf>,
     /// `--force`.
@@ -486,14 +771,17 @@ pub fn regulate_args(a: RegulateArgs) -> Result<RegulateOutput, Error> {
             });
         }
     };
-    let job = RegulateJob {
-        target: a.target,
+    let job = RegulateRequest {
+        tol: a.tol,
+        max_iter: a.max_iter,
+        target: TargetSpec::Text(a.target),
         vary: parse_vary(&a.vary)?,
         start: Inputs {
             kq: a.kq_start,
+            sigma: a.sigma_start,
             ..Inputs::default()
         },
-        config: a.config,
+        config: a.config.map(ConfigSpec::File),
         force: a.force,
         identity_weights,
         constraints: a.constraints,
@@ -505,7 +793,13 @@ pub fn regulate_args(a: RegulateArgs) -> Result<RegulateOutput, Error> {
 pub fn run_cli(a: RegulateArgs) -> Result<i32, Error> {
     let json = a.json;
     let strict = a.strict;
+    let verbose = a.verbose;
     let out = regulate_args(a)?;
+    if verbose {
+        for h in &out.history {
+            note!("graspc: {}", h.line());
+        }
+    }
     let failure = match out.stop_reason.as_str() {
         "converged" if strict && !out.physics.valid => Some((
             "invalid_grasp",
@@ -558,12 +852,13 @@ pub fn run_cli(a: RegulateArgs) -> Result<i32, Error> {
         }
     } else {
         sayln!(
-            "model {}: {} after {} outer / {} inner iterations; ‖C_des − C_g‖/‖C_des‖ = {:.3e}{}",
+            "model {}: {} after {} outer / {} inner iterations; ‖C_des − C_g‖/‖C_des‖ = {:.3e} (tol {:.3e}){}",
             out.model,
             out.stop_reason,
             out.outer_iterations,
             out.inner_iterations,
             out.compliance_residual,
+            out.tol,
             if out.active_bounds.is_empty() {
                 String::new()
             } else {

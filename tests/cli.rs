@@ -319,6 +319,8 @@ fn regulate_reachable_unreachable_and_forced() {
         "7.19286,5.41956,0.0115086,0,0.142857,0",
         "--vary",
         "kq",
+        "--tol",
+        "1e-10",
         "--json",
     ]);
     assert_eq!(o.status.code(), Some(4), "{}", stderr(&o));
