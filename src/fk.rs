@@ -173,6 +173,15 @@ pub fn model_dir(arg: &str) -> Result<PathBuf, Error> {
     if shipped.join("model.toml").is_file() {
         return Ok(shipped);
     }
+    // a compiled-in model's own directory, where this binary was built from
+    if crate::compiled::MODELS.contains(&arg) {
+        let built = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("models")
+            .join(arg);
+        if built.join("model.toml").is_file() {
+            return Ok(built);
+        }
+    }
     Err(Error::Usage {
         option: "MODEL".into(),
         message: format!(

@@ -212,6 +212,17 @@ class Model:
 
 
     @_wrap_errors
+    def fk(self, state: Optional[Mapping[str, Any]] = None) -> dict:
+        """Every link frame and every contact (hand and object points, normal, distance
+        to the object's surface) in {A}, mm, at the start or at ``state`` (a
+        ``compliance()`` result, or its ``"state"``, works), as ``graspc fk --json``."""
+        if state is None:
+            return _convert(json.loads(self._m.fk_json(None)))
+        st = state.get("state", state) if isinstance(state, Mapping) else state
+        plain = {k: _plain(st[k]) for k in ["u", "f", "tau", "q", "eta", "w", "kq", "sigma", "rotation"] if k in st}
+        return _convert(json.loads(self._m.fk_json(json.dumps(plain))))
+
+    @_wrap_errors
     def sweep(
         self,
         cases: Iterable[Mapping[str, Any]],

@@ -54,6 +54,8 @@ class Model:
         """Algorithm 1 (eqs. 42, 52), the keys of ``graspc regulate --json``."""
     def eval(self, state: Mapping[str, Any]) -> dict[str, Any]:
         """E, Φ*, the named blocks and C_g at a state, the keys of ``graspc eval --json``."""
+    def fk(self, state: Optional[Mapping[str, Any]] = None) -> dict[str, Any]:
+        """Link and contact frames in {A}, mm, the keys of ``graspc fk --json``."""
     def sweep(
         self, cases: Iterable[Mapping[str, Any]], jobs: Optional[int] = None
     ) -> list[dict[str, Any]]:

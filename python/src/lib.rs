@@ -66,6 +66,8 @@ impl Job for DimsJob {
 #[pyclass(frozen, module = "graspc._graspc")]
 struct Model {
     inner: LoadedModel,
+    /// What `load` was given (the model directory or name), for `fk`.
+    arg: String,
 }
 
 #[pymethods]
@@ -75,7 +77,10 @@ impl Model {
     fn load(py: Python<'_>, arg: &str) -> PyResult<Self> {
         let arg = arg.to_string();
         py.detach(|| LoadedModel::load(&arg))
-            .map(|inner| Model { inner })
+            .map(|inner| Model {
+                inner,
+                arg: arg.clone(),
+            })
             .map_err(|e| to_py(py, e))
     }
 
@@ -230,6 +235,50 @@ impl Model {
         })?;
         py.detach(|| json(&self.inner.run(EvalJob(st, label))??))
             .map_err(|e| to_py(py, e))
+    }
+}
+
+#[pymethods]
+impl Model {
+    /// `fk --json` at the start or at a state given as a JSON object (`u`, `q` and, for
+    /// spatial models, optionally `rotation`), as a JSON string. Reads the model's files
+    /// (a compiled-in name resolves to `models/<name>`).
+    #[pyo3(signature = (state=None))]
+    fn fk_json(&self, py: Python<'_>, state: Option<&str>) -> PyResult<String> {
+        let label = std::path::PathBuf::from("state");
+        let st: Option<graspc::api::State> = match state {
+            None => None,
+            Some(s) => Some(serde_json::from_str(s).map_err(|e| {
+                to_py(
+                    py,
+                    Error::InputFile {
+                        file: label.clone(),
+                        message: format!("not a state: {e}"),
+                    },
+                )
+            })?),
+        };
+        py.detach(|| {
+            let m = graspc::fk::load_model(&self.arg)?;
+            let (u, chart, q) = match &st {
+                None => {
+                    let (u, chart) = graspc::fk::start(&m);
+                    (u, chart, vec![0.0; m.n_q()])
+                }
+                Some(st) => {
+                    if st.u.len() != m.n_u() || st.q.len() != m.n_q() {
+                        return Err(Error::InputFile {
+                            file: label.clone(),
+                            message: format!("`u` needs {} values and `q` {}", m.n_u(), m.n_q()),
+                        });
+                    }
+                    let (u, chart) = graspc::fk::state_pose(&m, st);
+                    (u, chart, st.q.clone())
+                }
+            };
+            json(&graspc::fk::forward(&m, &q, &u, &chart))
+        })
+        .map_err(|e| to_py(py, e))
     }
 }
 

@@ -112,6 +112,23 @@ def test_same_keys_and_values_as_the_cli():
     np.testing.assert_allclose(r["state"]["kq"], r_cli["state"]["kq"], rtol=1e-12)
 
 
+def test_fk_has_the_cli_keys_and_values():
+    m = graspc.load("rrr2d")
+    py = m.fk()
+    cli = cli_json("fk", "rrr2d")
+    assert keys(py) == keys(cli)
+    for a, b in zip(py["contacts"], cli["contacts"]):
+        assert a["name"] == b["name"]
+        np.testing.assert_array_equal(a["hand_position"], np.array(b["hand_position"]))
+    # at the start the fingertips touch the ball (radius 25 mm, declared shape): the
+    # paper's geometry, (∓25, 50) mm
+    np.testing.assert_allclose(py["contacts"][0]["hand_position"][:2], [-25.0, 50.0], atol=1e-9)
+    # at a solved state, the state's u and q are used
+    s = m.compliance(kq=350, sigma=[-0.76, 0.21, 0.54])
+    at = m.fk(s)
+    np.testing.assert_allclose(at["u"], s["state"]["u"], rtol=0, atol=0)
+
+
 def test_a_model_directory_runs_the_compiled_code_when_current():
     m = graspc.load(str(ROOT / "models" / "rrr2d"))
     assert m.evaluation == "compiled"
