@@ -236,10 +236,7 @@ impl Model {
         py.detach(|| json(&self.inner.run(EvalJob(st, label))??))
             .map_err(|e| to_py(py, e))
     }
-}
 
-#[pymethods]
-impl Model {
     /// `fk --json` at the start or at a state given as a JSON object (`u`, `q` and, for
     /// spatial models, optionally `rotation`), as a JSON string. Reads the model's files
     /// (a compiled-in name resolves to `models/<name>`).
