@@ -1,7 +1,8 @@
 //! The paper's configuration figures as SVG (`graspc paper --figures DIR`): the rrr2d
 //! gripper at the start (Fig. 2) and at the Sec. VI target (Fig. 3), the DLR/HIT Hand II
-//! at the start (Fig. 6) and loaded by δk_q = +100, δσ = +0.6 (Fig. 7). Figs. 4–5 (the
-//! regulated configurations of Sec. VI-B/C) are not drawn yet.
+//! at the start (Fig. 6) and loaded by δk_q = +100, δσ = +0.6 (Fig. 7), and the
+//! configurations the regulation reaches towards the Fig. 3 compliance with σ alone
+//! (Sec. VI-B, Fig. 4) and with k_q and σ (Sec. VI-C, Fig. 5).
 
 use std::path::{Path, PathBuf};
 
@@ -42,6 +43,22 @@ pub fn write(dir: &Path) -> Result<Vec<PathBuf>, Error> {
         "fig3_rrr2d_target.svg",
         crate::draw::draw_state("rrr2d", st, "Fig. 3, the Sec. VI target (k_q = 350)")?,
     )?;
+    for (name, vary, what) in [
+        (
+            "fig4_rrr2d_sigma_only.svg",
+            graspc_runtime::Vary::Sigma,
+            "Fig. 4, Sec. VI-B: σ alone towards (45)",
+        ),
+        (
+            "fig5_rrr2d_kq_and_sigma.svg",
+            graspc_runtime::Vary::Both,
+            "Fig. 5, Sec. VI-C: k_q and σ towards (45)",
+        ),
+    ] {
+        let (pd, pi) = crate::paper::regulated_state(vary)?;
+        let st = crate::api::State::from_phi(&dims, &graspc_runtime::Chart::NONE, &pd, &pi);
+        put(name, crate::draw::draw_state("rrr2d", st, what)?)?;
+    }
     put(
         "fig6_dlr_hit_ii_start.svg",
         crate::draw::draw_solved("dlr_hit_ii", none(), "Fig. 6, start")?,

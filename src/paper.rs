@@ -272,6 +272,15 @@ pub fn fig3_state() -> Result<(VecD, VecI, DMatrix<f64>), Error> {
     Ok((e.phi_d, e.phi_i, e.c))
 }
 
+/// The regulated state of Sec. VI-B (`Vary::Sigma`, the paper's Fig. 4) or VI-C
+/// (`Vary::Both`, Fig. 5): Algorithm 1 from the start towards the Fig. 3 compliance (45),
+/// with the paper's W_c; φ_d and φ_i of the answer.
+pub fn regulated_state(vary: Vary) -> Result<(Vec<f64>, Vec<f64>), Error> {
+    let (_, _, target) = fig3_state()?;
+    let r = regulate(&target, vary, None)?;
+    Ok((r.phi_d.as_slice().to_vec(), r.phi_i.as_slice().to_vec()))
+}
+
 /// The paper's W_c: the identity over vec(C) (eq. 42 gives no other weighting, and it is
 /// the one that reproduces (47)–(49); the CLI's default scales the rotational entries by
 /// the model's length instead, which changes the compromise for unreachable targets).

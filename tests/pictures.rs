@@ -49,7 +49,8 @@ fn in_repo<T>(f: impl FnOnce() -> T) -> T {
 fn fig3_shows_the_ball_the_fingers_the_pushing_forces_and_the_ellipse() {
     in_repo(|| {
         let files = graspc::figures::write(&out_dir()).expect("figures");
-        assert_eq!(files.len(), 4);
+        // Figs. 2–7 of the paper
+        assert_eq!(files.len(), 6);
         let (phi_d, phi_i, _) = graspc::paper::fig3_state().expect("fig 3");
         let m = graspc::fk::load_model("rrr2d").expect("model");
         let dims = graspc::runtime::Dims {
@@ -110,6 +111,39 @@ fn the_dlr_hit_picture_has_three_views_with_the_ball_in_each() {
             p[v.axes.0] += 15.0;
             let (r, _, b) = rgb(&pix, v.px(p));
             assert!(b > r + 20, "view {:?}: ({r}, _, {b})", v.axes);
+        }
+    });
+}
+
+/// Figs. 4 and 5: the states the regulation reaches towards (45) with σ alone (Sec. VI-B)
+/// and with k_q and σ (VI-C), each drawn with the ball where that state puts it (Fig. 4's
+/// ball sits lower than Fig. 3's: the σ-only compromise has less squeeze).
+#[test]
+fn figs_4_and_5_show_the_regulated_states_with_the_ball_in_place() {
+    in_repo(|| {
+        let m = graspc::fk::load_model("rrr2d").expect("model");
+        let dims = graspc::runtime::Dims {
+            n_u: 3,
+            n_c: 4,
+            n_q: 6,
+            n_s: 3,
+        };
+        for vary in [graspc::runtime::Vary::Sigma, graspc::runtime::Vary::Both] {
+            let (pd, pi) = graspc::paper::regulated_state(vary).expect("regulated");
+            let st = graspc::api::State::from_phi(&dims, &graspc::runtime::Chart::NONE, &pd, &pi);
+            let doc = graspc::draw::draw_state("rrr2d", st.clone(), "regulated").expect("draw");
+            let pix = render(&doc, None);
+            let (u, chart) = graspc::fk::state_pose(&m, &st);
+            let fk = graspc::fk::forward(&m, &st.q, &u, &chart);
+            let view = graspc::draw::views(&m, &fk, &st.q)[0];
+            // the ball's fill 15 mm above its centre: inside the 25 mm ball, clear of the
+            // compliance ellipse, which is long along x and thin along y here (C11 ≫ C22)
+            let (r, g, b) = rgb(&pix, view.px([st.u[0] - 5.0, st.u[1] + 15.0, 0.0]));
+            assert!(
+                b > 230 && r < 215 && r > 170,
+                "{vary:?}: ball pixel ({r}, {g}, {b}) at u = {:?}",
+                st.u
+            );
         }
     });
 }
