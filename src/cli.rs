@@ -495,13 +495,10 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             config: config_target,
             force,
             weights,
-            constraints: if contact_constraints {
-                Some(true)
-            } else if no_contact_constraints {
-                Some(false)
-            } else {
-                None
-            },
+            constraints: crate::regulation::constraint_choice(
+                contact_constraints,
+                no_contact_constraints,
+            ),
             strict,
             json,
         }),

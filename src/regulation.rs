@@ -620,6 +620,18 @@ impl RegulateRequest {
     }
 }
 
+/// The contact-constraint choice of `--contact-constraints` / `--no-contact-constraints`:
+/// on, off, or (neither flag) the model's default.
+pub fn constraint_choice(on: bool, off: bool) -> Option<bool> {
+    if on {
+        Some(true)
+    } else if off {
+        Some(false)
+    } else {
+        None
+    }
+}
+
 /// Whether any contact of the model declares a friction coefficient (then `regulate`
 /// keeps to valid grasps unless told otherwise).
 pub fn declares_friction<M: GraspModel>(m: &M) -> bool {

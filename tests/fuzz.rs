@@ -352,13 +352,10 @@ fn cli_parsing_and_inputs_never_panic_nor_answer_nan() {
                         config: config_target,
                         force,
                         weights,
-                        constraints: if contact_constraints {
-                            Some(true)
-                        } else if no_contact_constraints {
-                            Some(false)
-                        } else {
-                            None
-                        },
+                        constraints: graspc::regulation::constraint_choice(
+                            contact_constraints,
+                            no_contact_constraints,
+                        ),
                         strict: false,
                         json,
                     };
