@@ -20163,6 +20163,16 @@ impl graspc_runtime::GraspModel for Pinch3d {
     fn variable_name(&self, i: usize) -> &str {
         PHI_NAMES.get(i).copied().unwrap_or("")
     }
+    fn grasp_centre(
+        &self,
+        chart: &[f64],
+        phi_d: &[f64],
+        phi_i: &[f64],
+    ) -> Option<[f64; 3]> {
+        let mut frames = [[0.0; 24]; N_CONTACTS];
+        contact_frames(&Self::phi(phi_d, phi_i), &Self::chart(chart), &mut frames);
+        graspc_runtime::model::contact_centre(frames.iter().map(|f| &f[..]))
+    }
     fn n_contacts(&self) -> usize {
         N_CONTACTS
     }

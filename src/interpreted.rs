@@ -156,6 +156,17 @@ impl GraspModel for InterpretedModel {
     fn n_contacts(&self) -> usize {
         self.offsets.len()
     }
+    fn grasp_centre(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64]) -> Option<[f64; 3]> {
+        let n = self.offsets.len();
+        if n == 0 {
+            return None;
+        }
+        let mut frames = vec![0.0; 24 * n];
+        self.with_phi(chart, phi_d, phi_i, |phi, work| {
+            self.interp.frames(phi, work, &mut frames)
+        });
+        graspc_runtime::model::contact_centre(frames.chunks_exact(24))
+    }
     fn contact(&self, i: usize) -> Option<graspc_runtime::ContactSpec<'_>> {
         let sys = &self.interp.system;
         let c = sys.model.contacts.get(i)?;

@@ -613,19 +613,27 @@ fn the_far_reference_point_copy_converges_and_its_compliance_is_the_moved_one() 
         let rep = solve_equilibrium(m, &mut chart, &mut pd, &pi, &InnerOptions::default())
             .expect("solve");
         assert!(rep.converged, "{}: {rep:?}", m.name());
-        // the far system's Φ_d* is badly scaled by the 1e6 mm lever arm (rcond ~1e-17),
-        // which is a property of the coordinates, not a singular grasp: no rcond gate
-        let t =
-            tangent_with(m, &chart, &pd, &pi, &TangentOptions { rcond_min: 0.0 }).expect("tangent");
+        // the default rcond gate: the tangent is factorised about the grasp centre, so the
+        // 1e6 mm lever arm does not make the far copy look singular
+        let t = tangent_with(m, &chart, &pd, &pi, &TangentOptions::default())
+            .unwrap_or_else(|e| panic!("{}: tangent at σ = {sigma:?}: {e}", m.name()));
         let c = graspc::runtime::compliance(m, &t);
-        (DMatrix::from_fn(3, 3, |r, k| c[(r, k)]), pd)
+        (DMatrix::from_fn(3, 3, |r, k| c[(r, k)]), pd, t.rcond)
     };
     for (far, sigma) in fars
         .iter()
         .flat_map(|f| [[0.0, 0.0, 0.0], [0.1, 0.0, 0.0], [0.05, -0.05, 0.1]].map(|s| (f, s)))
     {
-        let (c, pd_near) = solve(&near, sigma);
-        let (c_far, pd_far) = solve(far, sigma);
+        let (c, pd_near, rcond_near) = solve(&near, sigma);
+        let (c_far, pd_far, rcond_far) = solve(far, sigma);
+        // what is factorised is the same grasp-centred matrix for both, up to the far
+        // copy's rounding of its coordinates (ε·|u| ≈ 2e-10 mm against 50 mm): the
+        // condition estimates agree well within a factor 2 (Hager's estimator is exact
+        // to that factor at worst on matrices this small and this close)
+        assert!(
+            (0.5..2.0).contains(&(rcond_far / rcond_near)),
+            "rcond far {rcond_far:e} vs near {rcond_near:e} at σ = {sigma:?}"
+        );
         // the same grasp: the same joint displacements
         let dims = near.dims();
         let [_, _, _, q0, e0] = dims.d_offsets();
@@ -666,5 +674,58 @@ fn the_far_reference_point_copy_converges_and_its_compliance_is_the_moved_one() 
                 );
             }
         }
+    }
+}
+
+/// The CLI on the far copy: `compliance` answers at σ = (0.1, 0, 0), where the issue saw
+/// `iteration_limit`, and `regulate --vary sigma` towards the far copy's own compliance at
+/// a known σ converges back to it. Bound on σ: 1e-6 rad, two orders below the resolution
+/// of a 16-bit encoder over a turn (1e-4 rad), i.e. the same grasp for any hardware.
+#[test]
+fn the_far_reference_point_copy_answers_and_regulates_through_the_cli() {
+    let d = tmp("far_cli");
+    let far = far_rrr2d(&d, None);
+    let far = far.to_str().expect("utf-8 path");
+    for sigma in ["0.1,0,0", "0.05,-0.05,0.1"] {
+        let o = graspc(&["compliance", far, "--sigma", sigma, "--json"]);
+        assert_eq!(o.status.code(), Some(0), "σ = {sigma}: {}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+        let c = v["compliance"].as_array().expect("compliance");
+        assert!(
+            c.iter()
+                .flat_map(|r| r.as_array().expect("row"))
+                .all(|x| x.as_f64().is_some_and(f64::is_finite)),
+            "{v}"
+        );
+        if sigma == "0.05,-0.05,0.1" {
+            std::fs::write(
+                d.join("target.json"),
+                serde_json::to_string(c).expect("JSON"),
+            )
+            .expect("write target");
+        }
+    }
+    let target = d.join("target.json");
+    let o = graspc(&[
+        "regulate",
+        far,
+        "--target",
+        target.to_str().expect("utf-8 path"),
+        "--vary",
+        "sigma",
+        "--no-contact-constraints",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    assert_eq!(v["stop_reason"], "converged", "{v}");
+    let sigma: Vec<f64> = v["state"]["sigma"]
+        .as_array()
+        .expect("sigma")
+        .iter()
+        .map(|x| x.as_f64().expect("number"))
+        .collect();
+    for (got, want) in sigma.iter().zip([0.05, -0.05, 0.1]) {
+        assert!((got - want).abs() < 1e-6, "σ = {sigma:?}");
     }
 }

@@ -21,6 +21,7 @@ mod linalg;
 pub mod model;
 #[cfg(feature = "std")]
 pub mod regulate;
+mod shift;
 pub mod tangent;
 pub mod validity;
 

@@ -179,6 +179,32 @@ pub trait GraspModel {
         let _ = i;
         None
     }
+
+    /// The grasp's centre in {A} at φ and `chart`, mm: the mean of the contacts'
+    /// object-side points {O_i} (z = 0 for a planar model). The solvers' linear algebra
+    /// uses it as the reference point of u (an exact change of coordinates), so that their
+    /// conditioning does not depend on where the model puts the object's reference
+    /// point. `None` (the default) keeps the model's own reference point.
+    fn grasp_centre(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64]) -> Option<[f64; 3]> {
+        let _ = (chart, phi_d, phi_i);
+        None
+    }
+}
+
+/// The mean of the contacts' object-side points {O_i}, for
+/// [`GraspModel::grasp_centre`]: `frames` yields 24 values per contact ({H_i} then
+/// {O_i}, each position (mm, 3) then rotation (row-major, 9)), the layout of the
+/// generated `contact_frames`. `None` without contacts.
+pub fn contact_centre<'a>(frames: impl IntoIterator<Item = &'a [f64]>) -> Option<[f64; 3]> {
+    let mut sum = [0.0; 3];
+    let mut n = 0_usize;
+    for f in frames {
+        for (s, p) in sum.iter_mut().zip(f.get(12..15)?) {
+            *s += p;
+        }
+        n += 1;
+    }
+    (n > 0).then(|| sum.map(|s| s / n as f64))
 }
 
 /// Every nalgebra allocation the solvers need for a model's dimensions, as one bound:

@@ -11,6 +11,7 @@ use crate::errors::{DominantVariables, RuntimeError};
 use crate::eval::{check_model, check_point, jacobians, scale_jd};
 use crate::linalg::Lu;
 use crate::model::{Dims, GraspModel};
+use crate::shift::Shift;
 
 /// Options of [`tangent_with`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -164,12 +165,14 @@ where
     }
 }
 
-/// The factorisation behind a [`Tangent`]: LU of the scaled Φ_d* (W_e^{1/2} Φ_d* S_v).
+/// The factorisation behind a [`Tangent`]: LU of the scaled, grasp-centred Φ_d*
+/// (W_e^{1/2} L Φ_d* T S_v, the `shift` module).
 pub(crate) struct Factored<D: Dim>
 where
     DefaultAllocator: Allocator<D, D> + Allocator<D>,
 {
     pub(crate) lu: Lu<D>,
+    pub(crate) shift: Shift,
 }
 
 impl<D: Dim> Factored<D>
@@ -177,7 +180,7 @@ where
     DefaultAllocator: Allocator<D, D> + Allocator<D>,
 {
     /// Overwrites the column-major `b` (n_d rows) with Φ_d*⁻¹ b
-    /// = S_v (W_e^{1/2} Φ_d* S_v)⁻¹ W_e^{1/2} b.
+    /// = T S_v (W_e^{1/2} L Φ_d* T S_v)⁻¹ W_e^{1/2} L b.
     pub(crate) fn solve_columns<M: GraspModel>(&self, m: &M, b: &mut [f64]) {
         let rs = m.residual_scale();
         let vs = m.variable_scale();
@@ -186,6 +189,7 @@ where
             return;
         }
         for col in b.chunks_exact_mut(n) {
+            self.shift.rhs(col);
             for (x, s) in col.iter_mut().zip(rs) {
                 *x /= s;
             }
@@ -193,6 +197,7 @@ where
             for (x, s) in col.iter_mut().zip(vs) {
                 *x *= s;
             }
+            self.shift.solution(col);
         }
     }
 }
@@ -229,6 +234,9 @@ where
         &mut jd,
         &mut ji,
     )?;
+    let shift = Shift::new(m, chart.as_slice(), phi_d.as_slice(), phi_i.as_slice());
+    shift.rows(&mut jd);
+    shift.columns(&mut jd);
     scale_jd(m, &mut jd);
     let lu = Lu::new(jd);
     let mut z = OVector::<f64, M::D>::zeros_generic(d, U1);
@@ -239,7 +247,7 @@ where
             variables: DominantVariables::from_vector(z.as_slice()),
         });
     }
-    let f = Factored { lu };
+    let f = Factored { lu, shift };
     f.solve_columns(m, ji.as_mut_slice());
     if let Some(index) = crate::linalg::first_non_finite(ji.as_slice()) {
         return Err(RuntimeError::NonFinite {
@@ -270,8 +278,11 @@ where
 /// of [`crate::solve_equilibrium`]) the rotational rows and columns are rotations about,
 /// and moments about, the axes of {A} (see [`crate::chart`]).
 ///
-/// Evaluates Φ* (eq. 32), factorises the scaled Φ_d* = W_e^{1/2} Φ_d* S_v by LU with
-/// partial pivoting, estimates its reciprocal 1-norm condition number (Hager/Higham)
+/// Evaluates Φ* (eq. 32), factorises the scaled Φ_d* = W_e^{1/2} L Φ_d* T S_v by LU
+/// with partial pivoting (T, L: u's reference point moved to the grasp centre, an exact
+/// change of coordinates that keeps the conditioning independent of where the object's
+/// reference point lies; see [`GraspModel::grasp_centre`]), estimates its reciprocal
+/// 1-norm condition number (Hager/Higham)
 /// and fails with [`RuntimeError::Singular`] below `opts.rcond_min`, naming the φ_d
 /// entries that dominate the estimator's near-null vector. No heap allocation for
 /// `Const` dimensions.

@@ -214,16 +214,20 @@ mod stability_impl {
     /// The stability of an equilibrium (DESIGN.md, "Physical validity").
     #[derive(Debug, Clone, PartialEq)]
     pub struct Stability {
-        /// Smallest eigenvalue of D H D, N·mm: H the Hessian of the potential energy
-        /// V(u, q) at fixed k_q, σ, w, D the variable scales of u and q (mm for lengths,
-        /// 1 for angles), so that every entry is an energy per unit (N·mm).
+        /// Smallest eigenvalue of D H_c D, N·mm: H_c the Hessian of the potential energy
+        /// V(u, q) at fixed k_q, σ, w, with u's reference point at the grasp centre
+        /// ([`GraspModel::grasp_centre`]; H_c = Tᵀ H T is congruent to the Hessian in the
+        /// model's u, so the sign pattern is the same, while its spread no longer grows
+        /// with the distance to the object's reference point); D the variable scales of u
+        /// and q (mm for lengths, 1 for angles), so that every entry is an energy per
+        /// unit (N·mm).
         pub min_eigenvalue: f64,
-        /// Largest eigenvalue magnitude of D H D, N·mm.
+        /// Largest eigenvalue magnitude of D H_c D, N·mm.
         pub max_eigenvalue: f64,
         /// `min_eigenvalue > STABILITY_MARGIN · max_eigenvalue`: a strict local minimum
         /// of V in (u, q).
         pub stable: bool,
-        /// D H D itself, (n_u + n_q)², rows and columns [u, q].
+        /// D H D in the model's own coordinates, (n_u + n_q)², rows and columns [u, q].
         pub scaled_hessian: DMatrix<f64>,
     }
 
@@ -259,6 +263,13 @@ mod stability_impl {
             &mut jd,
             &mut ji,
         )?;
+        // In grasp-centred coordinates (the `shift` module): H becomes Tᵀ H T, a
+        // congruence, so its inertia (the stability verdict) is unchanged, while a far
+        // reference point no longer spreads its eigenvalues by the lever arm squared.
+        let shift =
+            crate::shift::Shift::new(m, chart.as_slice(), phi_d.as_slice(), phi_i.as_slice());
+        shift.rows(&mut jd);
+        shift.columns(&mut jd);
         let [u, _f, _t, q, _e] = dims.d_offsets();
         let (n_u, n_q, n_d) = (dims.n_u, dims.n_q, dims.n_d());
         let x: Vec<usize> = (u..u + n_u).chain(q..q + n_q).collect();
@@ -275,19 +286,31 @@ mod stability_impl {
                 index: 0,
             });
         };
-        let h = -(a_ax - a_ay * elim);
+        let h_centred = -(a_ax - a_ay * elim);
+        // back to the model's own u: H = T⁻ᵀ H_c T⁻¹
+        let mut h = h_centred.clone();
+        let back = shift.inverse();
+        back.rows(&mut h);
+        back.columns(&mut h);
         let vs = m.variable_scale();
         let nx = x.len();
-        let dhd = DMatrix::from_fn(nx, nx, |r, c| {
-            0.5 * (h[(r, c)] + h[(c, r)]) * vs[x[r]] * vs[x[c]]
-        });
-        if let Some(index) = dhd.iter().position(|v| !v.is_finite()) {
+        let scaled = |h: &DMatrix<f64>| {
+            DMatrix::from_fn(nx, nx, |r, c| {
+                0.5 * (h[(r, c)] + h[(c, r)]) * vs[x[r]] * vs[x[c]]
+            })
+        };
+        let (dhd_centred, dhd) = (scaled(&h_centred), scaled(&h));
+        if let Some(index) = dhd_centred
+            .iter()
+            .chain(dhd.iter())
+            .position(|v| !v.is_finite())
+        {
             return Err(RuntimeError::NonFinite {
                 what: "jacobian_d",
                 index,
             });
         }
-        let eig = dhd.clone().symmetric_eigenvalues();
+        let eig = dhd_centred.symmetric_eigenvalues();
         let min = eig.iter().fold(f64::INFINITY, |a, &v| a.min(v));
         let max = eig.iter().fold(0.0_f64, |a, &v| a.max(v.abs()));
         Ok(Stability {
