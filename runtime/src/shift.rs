@@ -71,6 +71,7 @@ impl Shift {
     }
 
     /// The inverse change of coordinates: T(r)⁻¹ = T(−r).
+    #[cfg(feature = "std")]
     pub(crate) fn inverse(&self) -> Shift {
         Shift {
             r: [-self.r[0], -self.r[1], -self.r[2]],
@@ -127,10 +128,7 @@ impl Shift {
     /// b ← L b for one right-hand side (E's row order).
     pub(crate) fn rhs(&self, b: &mut [f64]) {
         for (row, k) in self.rotations() {
-            let mut x = 0.0;
-            for j in 0..self.n_t {
-                x += self.t(j, k) * b[j];
-            }
+            let x: f64 = (0..self.n_t).map(|j| self.t(j, k) * b[j]).sum();
             b[row] += x;
         }
     }
@@ -138,10 +136,7 @@ impl Shift {
     /// x ← T x for one solution (φ_d order): back to the model's own u.
     pub(crate) fn solution(&self, x: &mut [f64]) {
         for j in 0..self.n_t {
-            let mut v = 0.0;
-            for (row, k) in self.rotations() {
-                v += self.t(j, k) * x[row];
-            }
+            let v: f64 = self.rotations().map(|(row, k)| self.t(j, k) * x[row]).sum();
             x[j] += v;
         }
     }
