@@ -1,302 +1,24 @@
-//! Loading and validating a model directory: `model.toml` (format in
-//! `docs/model-format.md`) and the URDF it names.
+//! Validation of a raw `model.toml` against its URDF, one function per section of the
+//! file (the order of [`super::parse`]); every failure is a [`ModelError`] naming the
+//! file, the field and, where it has one, the line.
 
 use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
 
-use serde::Deserialize;
 use toml::Spanned;
 
+use super::raw::{OneOrMany, RawContact, RawModel, RawObject};
+use super::urdf::UrdfTree;
+use super::{
+    ALLOW_GAP, Contact, ContactType, JointMotion, JointValue, Kind, Model, SURFACE_TOLERANCE,
+};
 use crate::errors::{Location, ModelError};
 use crate::shape::Shape;
 
-/// Planar (n_u = 3) or spatial (n_u = 6) grasp. The single switch between the two.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Kind {
-    /// Motion in the x-y plane of {A}: u = (x, y, θ).
-    Planar,
-    /// Full 3-D motion: u = (x, y, z, α, β, γ).
-    Spatial,
-}
-
-impl Kind {
-    /// Number of virtual-chain coordinates.
-    pub fn n_u(self) -> usize {
-        match self {
-            Kind::Planar => 3,
-            Kind::Spatial => 6,
-        }
-    }
-
-    /// Whether virtual-chain coordinate `i` is an angle.
-    pub fn u_is_angle(self, i: usize) -> bool {
-        match self {
-            Kind::Planar => i == 2,
-            Kind::Spatial => i >= 3,
-        }
-    }
-
-    /// Components of the full strain [x, y, z, rx, ry, rz] a contact type selects (B_i).
-    pub fn selection(self, t: ContactType) -> Option<&'static [usize]> {
-        match (self, t) {
-            (Kind::Planar, ContactType::Hard) => Some(&[0, 1]),
-            (Kind::Planar, ContactType::Complete) => Some(&[0, 1, 5]),
-            (Kind::Planar, ContactType::Soft) => None,
-            (Kind::Spatial, ContactType::Hard) => Some(&[0, 1, 2]),
-            (Kind::Spatial, ContactType::Soft) => Some(&[0, 1, 2, 5]),
-            (Kind::Spatial, ContactType::Complete) => Some(&[0, 1, 2, 3, 4, 5]),
-        }
-    }
-}
-
-/// Contact type (paper Sec. II).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum ContactType {
-    /// Hard finger: forces only.
-    Hard,
-    /// Soft finger: forces and the moment about the contact normal (z of {O}).
-    Soft,
-    /// Complete constraint: all forces and moments.
-    Complete,
-}
-
-#[derive(Debug, Clone, Deserialize)]
-#[serde(untagged)]
-enum OneOrMany {
-    One(f64),
-    Many(Vec<f64>),
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawModel {
-    description: Option<String>,
-    kind: Spanned<Kind>,
-    urdf: Spanned<String>,
-    urdf_length_unit: Option<Spanned<String>>,
-    root_link: Option<Spanned<String>>,
-    length_scale: Option<Spanned<f64>>,
-    hand: RawHand,
-    object: RawObject,
-    stiffness: RawStiffness,
-    synergy: RawSynergy,
-    #[serde(default)]
-    contact: Vec<RawContact>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawHand {
-    joints: Spanned<Vec<Spanned<String>>>,
-    q0: Spanned<Vec<f64>>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawObject {
-    u0: Spanned<Vec<f64>>,
-    shape: Option<Spanned<String>>,
-    radius: Option<Spanned<f64>>,
-    size: Option<Spanned<Vec<f64>>>,
-    length: Option<Spanned<f64>>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawStiffness {
-    kq: Spanned<OneOrMany>,
-    kq_min: Spanned<OneOrMany>,
-    kq_max: Spanned<OneOrMany>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawSynergy {
-    names: Spanned<Vec<String>>,
-    matrix: Spanned<Vec<Vec<f64>>>,
-    sigma_min: Option<Spanned<Vec<f64>>>,
-    sigma_max: Option<Spanned<Vec<f64>>>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawContact {
-    name: Spanned<String>,
-    link: Spanned<String>,
-    #[serde(rename = "type")]
-    ctype: Spanned<ContactType>,
-    stiffness: Spanned<OneOrMany>,
-    rotational_stiffness: Option<Spanned<f64>>,
-    #[serde(default)]
-    xyz: Option<Spanned<[f64; 3]>>,
-    #[serde(default)]
-    rpy: Option<Spanned<[f64; 3]>>,
-    object_xyz: Option<Spanned<[f64; 3]>>,
-    object_rpy: Option<Spanned<[f64; 3]>>,
-    normal: Option<Spanned<Vec<f64>>>,
-    friction: Option<Spanned<f64>>,
-    torsional_friction: Option<Spanned<f64>>,
-    min_normal_force: Option<Spanned<f64>>,
-    gap: Option<Spanned<f64>>,
-}
-
-/// How a URDF joint moves.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum JointMotion {
-    /// Rotation about the unit axis (revolute and continuous joints).
-    Revolute([f64; 3]),
-    /// Translation along the unit axis, in mm.
-    Prismatic([f64; 3]),
-    /// No motion.
-    Fixed,
-}
-
-/// How a joint's value is obtained.
-#[derive(Debug, Clone, PartialEq)]
-pub enum JointValue {
-    /// q0[k] + q[k] for actuated joint number k.
-    Actuated(usize),
-    /// multiplier · (q0 + q)[k] + offset, following actuated joint k.
-    Mimic {
-        /// The leader's index in q.
-        leader: usize,
-        /// URDF mimic multiplier.
-        multiplier: f64,
-        /// URDF mimic offset.
-        offset: f64,
-    },
-    /// Fixed joints have no value.
-    None,
-}
-
-/// A URDF joint on a kinematic chain, in graspc units.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ChainJoint {
-    /// URDF name.
-    pub name: String,
-    /// Origin translation in the parent link's frame, mm.
-    pub xyz: [f64; 3],
-    /// Origin orientation (URDF roll, pitch, yaw), rad.
-    pub rpy: [f64; 3],
-    /// Motion type and axis.
-    pub motion: JointMotion,
-    /// Where its value comes from.
-    pub value: JointValue,
-    /// The joint's child link (its frame is the chain's pose after this joint).
-    pub child: String,
-}
-
-/// A validated contact.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Contact {
-    /// Unique name.
-    pub name: String,
-    /// Hand link carrying {H}.
-    pub link: String,
-    /// Contact type.
-    pub ctype: ContactType,
-    /// Selected components of the full strain [x, y, z, rx, ry, rz].
-    pub selection: Vec<usize>,
-    /// Stiffness per selected component (N/mm or N·mm/rad).
-    pub stiffness: Vec<f64>,
-    /// {H} in the link frame: translation (mm) and rpy (rad).
-    pub xyz: [f64; 3],
-    /// See `xyz`.
-    pub rpy: [f64; 3],
-    /// {O} in the object frame {B}, when given; otherwise {O} = {H} at the start.
-    pub object_pose: Option<([f64; 3], [f64; 3])>,
-    /// The inward unit normal (into the object) in {O}, when the model gives it (soft
-    /// contacts: always ±z of {O}). Without it the normal is derived when the system is
-    /// built (see [`crate::grasp::GraspSystem::normals`]).
-    pub normal: Option<[f64; 3]>,
-    /// Coulomb friction coefficient μ (|f_t| ≤ μ f_n), when given.
-    pub friction: Option<f64>,
-    /// Soft contacts: torsional friction coefficient μ_t, mm (|m_n| ≤ μ_t f_n), when given.
-    pub torsional_friction: Option<f64>,
-    /// Smallest admissible normal force, N (default 0).
-    pub min_normal_force: f64,
-    /// Declared distance of the contact point from the object's surface at the start, mm
-    /// (positive: outside), when the model gives `gap`; checked against the shape.
-    pub gap: Option<f64>,
-    /// Joints from {A} to the link, root first.
-    pub chain: Vec<ChainJoint>,
-}
-
-/// A validated model, in graspc units (mm, N, rad).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Model {
-    /// Model name (the directory name).
-    pub name: String,
-    /// The model directory.
-    pub dir: PathBuf,
-    /// Free text.
-    pub description: String,
-    /// Planar or spatial.
-    pub kind: Kind,
-    /// Actuated joints, q order.
-    pub joints: Vec<String>,
-    /// Whether each actuated joint is prismatic (its q is in mm, its k_q in N/mm).
-    pub prismatic: Vec<bool>,
-    /// Initial configuration.
-    pub q0: Vec<f64>,
-    /// Initial object pose.
-    pub u0: Vec<f64>,
-    /// Initial joint stiffness.
-    pub kq0: Vec<f64>,
-    /// Lower stiffness bounds.
-    pub kq_min: Vec<f64>,
-    /// Upper stiffness bounds.
-    pub kq_max: Vec<f64>,
-    /// Synergy names.
-    pub synergies: Vec<String>,
-    /// S, #q rows of #σ values.
-    pub s: Vec<Vec<f64>>,
-    /// Optional σ bounds.
-    pub sigma_bounds: Option<(Vec<f64>, Vec<f64>)>,
-    /// Contacts in file order.
-    pub contacts: Vec<Contact>,
-    /// Length scale given in the file, mm.
-    pub length_scale: Option<f64>,
-    /// The object's shape in {B}, when `[object]` declares one.
-    pub shape: Option<Shape>,
-    /// The link whose frame is {A}.
-    pub root_link: String,
-    /// URDF position limits of the actuated joints (q order; absolute, rad or mm), when
-    /// the URDF gives them (revolute and prismatic joints; continuous joints have none).
-    pub joint_limits: Vec<Option<(f64, f64)>>,
-    /// The URDF file.
-    pub urdf_file: PathBuf,
-    /// mm per URDF length unit (1000 for metres, 1 for millimetres).
-    pub urdf_unit: f64,
-    /// Warnings found while loading (e.g. a likely wrong `urdf_length_unit`, a contact
-    /// allowed off the surface by `--allow-gap`).
-    pub warnings: Vec<String>,
-}
-
-impl Model {
-    /// Number of contact force components.
-    pub fn n_c(&self) -> usize {
-        self.contacts.iter().map(|c| c.selection.len()).sum()
-    }
-    /// Number of actuated joints.
-    pub fn n_q(&self) -> usize {
-        self.joints.len()
-    }
-    /// Number of synergies.
-    pub fn n_s(&self) -> usize {
-        self.synergies.len()
-    }
-    /// Number of virtual-chain coordinates.
-    pub fn n_u(&self) -> usize {
-        self.kind.n_u()
-    }
-}
-
-struct Ctx<'a> {
-    file: &'a Path,
-    src: &'a str,
+/// The file being validated, for the locations in messages.
+pub(super) struct Ctx<'a> {
+    pub(super) file: &'a Path,
+    pub(super) src: &'a str,
 }
 
 impl Ctx<'_> {
@@ -463,16 +185,8 @@ fn contact_physics(
     Ok((normal, friction, torsional_friction, min_normal_force))
 }
 
-/// Whether `name` can name a Rust module.
-pub fn is_identifier(name: &str) -> bool {
-    let mut chars = name.chars();
-    matches!(chars.next(), Some(c) if c.is_ascii_lowercase() || c == '_')
-        && chars.all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
-        && name != "_"
-}
-
 /// The model's sizes against [`crate::limits`], before anything is built from them.
-fn check_size_limits(file: &Path, raw: &RawModel, kind: Kind) -> Result<(), ModelError> {
+pub(super) fn check_size_limits(file: &Path, raw: &RawModel, kind: Kind) -> Result<(), ModelError> {
     use crate::limits::{MAX_CONTACTS, MAX_JOINTS, MAX_VARIABLES, exceeded};
     let n_q = raw.hand.joints.get_ref().len();
     let n_c = raw.contact.len();
@@ -505,41 +219,13 @@ fn check_size_limits(file: &Path, raw: &RawModel, kind: Kind) -> Result<(), Mode
     Ok(())
 }
 
-/// Load and validate the model in directory `dir` (its `model.toml` and URDF).
-pub fn load(dir: &Path) -> Result<Model, ModelError> {
-    let file = dir.join("model.toml");
-    let src = crate::limits::read_bounded(&file, crate::limits::MAX_FILE_BYTES)?;
-    let name = dir
-        .file_name()
-        .and_then(|n| n.to_str())
-        .unwrap_or_default()
-        .to_string();
-    parse(&name, dir, &file, &src)
-}
-
-/// Validate a model given as text (`file` names it in messages; the URDF is read from
-/// `dir`).
-pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, ModelError> {
-    let cx = Ctx { file, src };
-    if !is_identifier(name) {
-        return Err(ModelError::InvalidField {
-            file: file.to_path_buf(),
-            field: "(model directory name)".into(),
-            location: None,
-            message: format!(
-                "`{name}` is not a valid model name: use lower-case letters, digits and `_`, not starting with a digit"
-            ),
-        });
-    }
-    let raw: RawModel = toml::from_str(src).map_err(|e| ModelError::Toml {
-        file: file.to_path_buf(),
-        location: e.span().map(|s| Location::of_offset(src, s.start)),
-        message: e.message().trim().to_string(),
-    })?;
-    let kind = *raw.kind.get_ref();
-    check_size_limits(file, &raw, kind)?;
-
-    // --- length unit and URDF
+/// `urdf_length_unit` and the URDF it scales: (mm per URDF unit, the URDF's path, its
+/// joint tree).
+pub(super) fn urdf(
+    cx: &Ctx<'_>,
+    raw: &RawModel,
+    dir: &Path,
+) -> Result<(f64, PathBuf, UrdfTree), ModelError> {
     let unit = match raw.urdf_length_unit.as_ref() {
         None => 1000.0,
         Some(u) => match u.get_ref().as_str() {
@@ -570,8 +256,20 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         message: e.to_string(),
     })?;
     let tree = UrdfTree::new(&robot, &urdf_path, unit)?;
+    Ok((unit, urdf_path, tree))
+}
 
-    // --- actuated joints
+/// `[hand]`: the actuated joints (in the URDF, not fixed, not mimic, no duplicates) and
+/// q0.
+pub(super) struct Hand {
+    pub(super) joints: Vec<String>,
+    pub(super) prismatic: Vec<bool>,
+    pub(super) q0: Vec<f64>,
+}
+
+/// Validates `[hand]`.
+pub(super) fn hand(cx: &Ctx<'_>, raw: &RawModel, tree: &UrdfTree) -> Result<Hand, ModelError> {
+    let file = cx.file;
     let joints_sp = &raw.hand.joints;
     let mut joints = Vec::new();
     let mut seen = HashSet::new();
@@ -632,8 +330,19 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         return Err(cx.dim("hand.q0", raw.hand.q0.span(), "values", n_q, q0.len()));
     }
     cx.finite("hand.q0", raw.hand.q0.span(), &q0)?;
+    Ok(Hand {
+        joints,
+        prismatic,
+        q0,
+    })
+}
 
-    // --- object
+/// `[object]`: u0 and the optional shape.
+pub(super) fn object(
+    cx: &Ctx<'_>,
+    raw: &RawModel,
+    kind: Kind,
+) -> Result<(Vec<f64>, Option<Shape>), ModelError> {
     let u0 = raw.object.u0.get_ref().clone();
     if u0.len() != kind.n_u() {
         return Err(cx.dim(
@@ -645,9 +354,21 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         ));
     }
     cx.finite("object.u0", raw.object.u0.span(), &u0)?;
-    let shape = object_shape(&cx, kind, &raw.object)?;
+    let shape = object_shape(cx, kind, &raw.object)?;
+    Ok((u0, shape))
+}
 
-    // --- stiffness
+/// (k_q, k_q min, k_q max), one value per joint.
+pub(super) type JointStiffness = (Vec<f64>, Vec<f64>, Vec<f64>);
+
+/// `[stiffness]`: (k_q, k_q min, k_q max), one per joint, positive, ordered.
+pub(super) fn stiffness(
+    cx: &Ctx<'_>,
+    raw: &RawModel,
+    joints: &[String],
+) -> Result<JointStiffness, ModelError> {
+    let file = cx.file;
+    let n_q = joints.len();
     let st = &raw.stiffness;
     let kq0 = cx.expand("stiffness.kq", &st.kq, n_q)?;
     let kq_min = cx.expand("stiffness.kq_min", &st.kq_min, n_q)?;
@@ -685,8 +406,16 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
             });
         }
     }
+    Ok((kq0, kq_min, kq_max))
+}
 
-    // --- synergy
+/// The synergies of `[synergy]`: names, S (n_q × n_s, full column rank) and the
+/// optional σ bounds.
+pub(super) type Synergies = (Vec<String>, Vec<Vec<f64>>, Option<(Vec<f64>, Vec<f64>)>);
+
+/// Validates `[synergy]` for `n_q` joints.
+pub(super) fn synergy(cx: &Ctx<'_>, raw: &RawModel, n_q: usize) -> Result<Synergies, ModelError> {
+    let file = cx.file;
     let sy = &raw.synergy;
     let names = sy.names.get_ref().clone();
     let n_s = names.len();
@@ -781,15 +510,24 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
             ));
         }
     };
+    Ok((names, s, sigma_bounds))
+}
 
-    // --- root link
+/// `root_link`, or the URDF's root.
+pub(super) fn root_link(
+    cx: &Ctx<'_>,
+    raw: &RawModel,
+    tree: &UrdfTree,
+    urdf_path: &Path,
+) -> Result<String, ModelError> {
+    let file = cx.file;
     let root = match &raw.root_link {
         Some(r) => {
             if !tree.links.contains(r.get_ref()) {
                 return Err(ModelError::UnknownLink {
                     name: r.get_ref().clone(),
                     file: file.to_path_buf(),
-                    urdf: urdf_path.clone(),
+                    urdf: urdf_path.to_path_buf(),
                     field: "root_link".into(),
                     location: cx.loc(r.span()),
                 });
@@ -798,8 +536,23 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         }
         None => tree.root()?,
     };
+    Ok(root)
+}
 
-    // --- contacts
+/// Every `[[contact]]`: names, links, types, stiffness, frames, physics and the chain
+/// from `root` to the contact's link.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn contacts(
+    cx: &Ctx<'_>,
+    raw: &RawModel,
+    kind: Kind,
+    tree: &UrdfTree,
+    urdf_path: &Path,
+    root: &str,
+    joints: &[String],
+    shape: Option<&Shape>,
+) -> Result<Vec<Contact>, ModelError> {
+    let file = cx.file;
     if raw.contact.is_empty() {
         return Err(ModelError::InvalidField {
             file: file.to_path_buf(),
@@ -833,7 +586,7 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
             return Err(ModelError::UnknownLink {
                 name: link,
                 file: file.to_path_buf(),
-                urdf: urdf_path.clone(),
+                urdf: urdf_path.to_path_buf(),
                 field: field("link"),
                 location: cx.loc(rc.link.span()),
             });
@@ -917,7 +670,7 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         }
         frames_seen.push((link.clone(), xyz, rpy, ci));
         let (normal, friction, torsional_friction, min_normal_force) =
-            contact_physics(&cx, kind, ctype, rc, &field)?;
+            contact_physics(cx, kind, ctype, rc, &field)?;
         let gap = match &rc.gap {
             None => None,
             Some(g) => {
@@ -932,7 +685,7 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
                 Some(*g.get_ref())
             }
         };
-        let chain = tree.chain(&root, &link, &index_of, kind, &cname)?;
+        let chain = tree.chain(root, &link, &index_of, kind, &cname)?;
         contacts.push(Contact {
             name: cname,
             link,
@@ -950,7 +703,18 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
             chain,
         });
     }
-    // every actuated joint should move some contact; otherwise Φ_d* is singular
+    Ok(contacts)
+}
+
+/// Every actuated joint moves some contact; otherwise nothing balances its torque and
+/// Φ_d* is singular.
+pub(super) fn every_joint_moves_a_contact(
+    cx: &Ctx<'_>,
+    raw: &RawModel,
+    joints: &[String],
+    contacts: &[Contact],
+) -> Result<(), ModelError> {
+    let joints_sp = &raw.hand.joints;
     for (k, j) in joints.iter().enumerate() {
         let used = contacts.iter().any(|c| {
             c.chain.iter().any(|cj| match cj.value {
@@ -967,7 +731,11 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
             ));
         }
     }
+    Ok(())
+}
 
+/// The optional `length_scale` (positive).
+pub(super) fn length_scale(cx: &Ctx<'_>, raw: &RawModel) -> Result<Option<f64>, ModelError> {
     let length_scale = match &raw.length_scale {
         Some(l) => {
             cx.positive("length_scale".into(), l.span(), *l.get_ref())?;
@@ -975,58 +743,8 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         }
         None => None,
     };
-
-    let joint_limits = joints
-        .iter()
-        .map(|j| tree.joint(j).and_then(|u| u.limit))
-        .collect();
-    let mut model = Model {
-        name: name.to_string(),
-        dir: dir.to_path_buf(),
-        description: raw.description.unwrap_or_default(),
-        kind,
-        joints,
-        prismatic,
-        q0,
-        u0,
-        kq0,
-        kq_min,
-        kq_max,
-        synergies: names,
-        s,
-        sigma_bounds,
-        contacts,
-        length_scale,
-        shape,
-        root_link: root,
-        joint_limits,
-        urdf_file: urdf_path,
-        urdf_unit: unit,
-        warnings: Vec::new(),
-    };
-    let contact_spans: Vec<_> = raw.contact.iter().map(|c| c.name.span()).collect();
-    check_surface(&cx, &mut model, &contact_spans)?;
-    if let Some(w) = unit_warning(&model) {
-        model.warnings.push(w);
-    }
-    Ok(model)
+    Ok(length_scale)
 }
-
-/// Whether contacts off the declared surface are accepted (with a warning) instead of
-/// refused: the CLI's `--allow-gap`. Process-wide, off by default.
-static ALLOW_GAP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
-
-/// Accept (`true`) or refuse (`false`, the default) contacts that do not touch the
-/// declared object shape at the start; accepted misses become [`Model::warnings`].
-pub fn set_allow_gap(allow: bool) {
-    ALLOW_GAP.store(allow, std::sync::atomic::Ordering::Relaxed);
-}
-
-/// Relative tolerance of the surface checks: a contact point lies on the surface when
-/// its distance is at most `SURFACE_TOLERANCE` × the model's length scale (printed
-/// geometry has three to four significant digits), and a given normal is the surface
-/// normal when the angle between them is at most `SURFACE_TOLERANCE` rad.
-pub const SURFACE_TOLERANCE: f64 = 1e-3;
 
 fn object_shape(cx: &Ctx<'_>, kind: Kind, o: &RawObject) -> Result<Option<Shape>, ModelError> {
     let Some(name) = &o.shape else {
@@ -1122,7 +840,7 @@ fn object_shape(cx: &Ctx<'_>, kind: Kind, o: &RawObject) -> Result<Option<Shape>
 /// With a declared shape: every contact point {O} of the start state lies on the
 /// surface (or at its declared `gap`), and every given normal (soft contacts: z of {O})
 /// is the inward surface normal, within [`SURFACE_TOLERANCE`].
-fn check_surface(
+pub(super) fn check_surface(
     cx: &Ctx<'_>,
     model: &mut Model,
     spans: &[std::ops::Range<usize>],
@@ -1198,7 +916,7 @@ fn check_surface(
 /// The signature of a wrong `urdf_length_unit`: the URDF's hand size (the largest
 /// distance of a link origin from {A} at q0), the largest contact offset `xyz` and the
 /// object's distance from {A} disagree by more than a factor of 100.
-fn unit_warning(model: &Model) -> Option<String> {
+pub(super) fn unit_warning(model: &Model) -> Option<String> {
     let len = |p: [f64; 3]| (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
     let mut hand: f64 = 0.0;
     for c in &model.contacts {
@@ -1273,336 +991,4 @@ fn numeric_rank(rows: &[Vec<f64>], m: usize) -> usize {
         rank += 1;
     }
     rank
-}
-
-#[derive(Debug, Clone)]
-struct UrdfJoint {
-    name: String,
-    parent: String,
-    xyz: [f64; 3],
-    rpy: [f64; 3],
-    motion: JointMotion,
-    mimic: Option<(String, f64, f64)>,
-    child: String,
-    limit: Option<(f64, f64)>,
-}
-
-struct UrdfTree {
-    file: PathBuf,
-    links: HashSet<String>,
-    joints: Vec<UrdfJoint>,
-    by_name: HashMap<String, usize>,
-    parent_joint: HashMap<String, usize>,
-}
-
-impl UrdfTree {
-    fn new(robot: &urdf_rs::Robot, file: &Path, unit: f64) -> Result<Self, ModelError> {
-        let mut links = HashSet::new();
-        for l in &robot.links {
-            if !links.insert(l.name.clone()) {
-                return Err(ModelError::Duplicate {
-                    file: file.to_path_buf(),
-                    field: "<link>".into(),
-                    what: "link",
-                    name: l.name.clone(),
-                    location: None,
-                });
-            }
-        }
-        if robot.joints.len() > crate::limits::MAX_URDF_JOINTS {
-            return Err(crate::limits::exceeded(
-                file,
-                "number of URDF joints",
-                robot.joints.len() as u64,
-                crate::limits::MAX_URDF_JOINTS as u64,
-            ));
-        }
-        let mut joints = Vec::new();
-        let mut by_name = HashMap::new();
-        let mut parent_joint = HashMap::new();
-        for (i, j) in robot.joints.iter().enumerate() {
-            if by_name.insert(j.name.clone(), i).is_some() {
-                return Err(ModelError::Duplicate {
-                    file: file.to_path_buf(),
-                    field: "<joint>".into(),
-                    what: "joint",
-                    name: j.name.clone(),
-                    location: None,
-                });
-            }
-            for (role, l) in [("parent", &j.parent.link), ("child", &j.child.link)] {
-                if !links.contains(l) {
-                    return Err(ModelError::Chain {
-                        file: file.to_path_buf(),
-                        message: format!("joint `{}` names the unknown {role} link `{l}`", j.name),
-                    });
-                }
-            }
-            if parent_joint.insert(j.child.link.clone(), i).is_some() {
-                return Err(ModelError::Chain {
-                    file: file.to_path_buf(),
-                    message: format!(
-                        "link `{}` is the child of two joints; a URDF must be a tree",
-                        j.child.link
-                    ),
-                });
-            }
-            let xyz = j.origin.xyz.0.map(|v| v * unit);
-            let rpy = j.origin.rpy.0;
-            let axis = j.axis.xyz.0;
-            if xyz.iter().chain(&rpy).chain(&axis).any(|v| !v.is_finite()) {
-                return Err(ModelError::Chain {
-                    file: file.to_path_buf(),
-                    message: format!("joint `{}` has a non-finite origin or axis", j.name),
-                });
-            }
-            let norm = axis.iter().map(|a| a * a).sum::<f64>().sqrt();
-            let unit_axis = || -> Result<[f64; 3], ModelError> {
-                if norm < 1e-9 {
-                    Err(ModelError::Chain {
-                        file: file.to_path_buf(),
-                        message: format!("joint `{}` has a zero axis", j.name),
-                    })
-                } else {
-                    Ok(axis.map(|a| a / norm))
-                }
-            };
-            use urdf_rs::JointType as T;
-            let motion = match j.joint_type {
-                T::Revolute | T::Continuous => JointMotion::Revolute(unit_axis()?),
-                T::Prismatic => JointMotion::Prismatic(unit_axis()?),
-                T::Fixed => JointMotion::Fixed,
-                ref other => {
-                    return Err(ModelError::Chain {
-                        file: file.to_path_buf(),
-                        message: format!(
-                            "joint `{}` has type {other:?}; graspc supports revolute, continuous, prismatic and fixed joints",
-                            j.name
-                        ),
-                    });
-                }
-            };
-            // a prismatic follower's offset is a length: convert it like the origins
-            let offset_unit = if matches!(motion, JointMotion::Prismatic(_)) {
-                unit
-            } else {
-                1.0
-            };
-            let mimic = j.mimic.as_ref().map(|m| {
-                (
-                    m.joint.clone(),
-                    m.multiplier.unwrap_or(1.0),
-                    m.offset.unwrap_or(0.0) * offset_unit,
-                )
-            });
-            // position limits: revolute (rad) and prismatic (length) joints; a limit
-            // of lower = upper = 0 is what an absent <limit> reads as
-            let limit = match j.joint_type {
-                T::Revolute | T::Prismatic
-                    if j.limit.lower.is_finite()
-                        && j.limit.upper.is_finite()
-                        && j.limit.lower < j.limit.upper =>
-                {
-                    let s = if j.joint_type == T::Prismatic {
-                        unit
-                    } else {
-                        1.0
-                    };
-                    Some((j.limit.lower * s, j.limit.upper * s))
-                }
-                _ => None,
-            };
-            joints.push(UrdfJoint {
-                name: j.name.clone(),
-                parent: j.parent.link.clone(),
-                xyz,
-                rpy,
-                motion,
-                mimic,
-                child: j.child.link.clone(),
-                limit,
-            });
-        }
-        for j in &joints {
-            if let Some((leader, m, o)) = &j.mimic {
-                if !by_name.contains_key(leader) {
-                    return Err(ModelError::UnknownJoint {
-                        name: leader.clone(),
-                        file: file.to_path_buf(),
-                        field: format!("<joint name=\"{}\"><mimic joint>", j.name),
-                        location: None,
-                    });
-                }
-                if !m.is_finite() || !o.is_finite() {
-                    return Err(ModelError::Chain {
-                        file: file.to_path_buf(),
-                        message: format!(
-                            "mimic joint `{}` has a non-finite multiplier or offset",
-                            j.name
-                        ),
-                    });
-                }
-            }
-        }
-        Ok(UrdfTree {
-            file: file.to_path_buf(),
-            links,
-            joints,
-            by_name,
-            parent_joint,
-        })
-    }
-
-    fn joint(&self, name: &str) -> Option<&UrdfJoint> {
-        self.by_name.get(name).map(|&i| &self.joints[i])
-    }
-
-    fn root(&self) -> Result<String, ModelError> {
-        let mut roots: Vec<&String> = self
-            .links
-            .iter()
-            .filter(|l| !self.parent_joint.contains_key(*l))
-            .collect();
-        roots.sort();
-        match roots.as_slice() {
-            [one] => Ok((*one).clone()),
-            [] => Err(ModelError::Chain {
-                file: self.file.clone(),
-                message: "the URDF has no root link (its joints form a cycle)".into(),
-            }),
-            many => Err(ModelError::Chain {
-                file: self.file.clone(),
-                message: format!(
-                    "the URDF has {} root links ({}); connect them or set `root_link`",
-                    many.len(),
-                    many.iter()
-                        .map(|s| s.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ),
-            }),
-        }
-    }
-
-    fn chain(
-        &self,
-        root: &str,
-        link: &str,
-        index_of: &HashMap<&str, usize>,
-        kind: Kind,
-        contact: &str,
-    ) -> Result<Vec<ChainJoint>, ModelError> {
-        let mut out = Vec::new();
-        let mut cur = link.to_string();
-        let mut guard = 0;
-        while cur != root {
-            let Some(&ji) = self.parent_joint.get(&cur) else {
-                return Err(ModelError::Chain {
-                    file: self.file.clone(),
-                    message: format!(
-                        "link `{link}` of contact `{contact}` is not connected to the root link `{root}`"
-                    ),
-                });
-            };
-            let j = &self.joints[ji];
-            let value = match (&j.mimic, j.motion) {
-                (_, JointMotion::Fixed) => JointValue::None,
-                (Some((leader, multiplier, offset)), _) => match index_of.get(leader.as_str()) {
-                    Some(&k) => JointValue::Mimic {
-                        leader: k,
-                        multiplier: *multiplier,
-                        offset: *offset,
-                    },
-                    None => {
-                        return Err(ModelError::Chain {
-                            file: self.file.clone(),
-                            message: format!(
-                                "mimic joint `{}` follows `{leader}`, which is not an actuated joint (list it in hand.joints)",
-                                j.name
-                            ),
-                        });
-                    }
-                },
-                (None, _) => match index_of.get(j.name.as_str()) {
-                    Some(&k) => JointValue::Actuated(k),
-                    None => {
-                        return Err(ModelError::Chain {
-                            file: self.file.clone(),
-                            message: format!(
-                                "joint `{}` on the chain of contact `{contact}` is neither actuated (listed in hand.joints) nor a mimic joint",
-                                j.name
-                            ),
-                        });
-                    }
-                },
-            };
-            out.push(ChainJoint {
-                name: j.name.clone(),
-                xyz: j.xyz,
-                rpy: j.rpy,
-                motion: j.motion,
-                value,
-                child: j.child.clone(),
-            });
-            cur = j.parent.clone();
-            guard += 1;
-            if guard > self.joints.len() {
-                return Err(ModelError::Chain {
-                    file: self.file.clone(),
-                    message: format!("the chain of link `{link}` loops"),
-                });
-            }
-        }
-        out.reverse();
-        if kind == Kind::Planar {
-            self.check_planar(&out)?;
-        }
-        Ok(out)
-    }
-
-    /// Planar models: every moving joint's axis, expressed in {A} at any configuration of
-    /// the in-plane joints before it, must be z (revolute) or in the x-y plane
-    /// (prismatic); and every origin must keep the frames parallel to the plane.
-    fn check_planar(&self, chain: &[ChainJoint]) -> Result<(), ModelError> {
-        let mut r = crate::kinematics::Rot3::identity();
-        for j in chain {
-            let ro = crate::kinematics::Rot3::from_rpy(j.rpy);
-            r = r.mul(&ro);
-            // the frame must stay parallel to the plane (its z axis along ±z of {A});
-            // offsets along z are allowed (fingers in layers move in parallel planes)
-            let z = r.col(2);
-            let bad_frame = (z[2].abs() - 1.0).abs() > 1e-9;
-            let msg = match j.motion {
-                JointMotion::Revolute(a) => {
-                    let wa = r.apply(a);
-                    (bad_frame || (wa[2].abs() - 1.0).abs() > 1e-9).then(|| {
-                        format!(
-                            "revolute axis in {{A}} is ({:.3}, {:.3}, {:.3})",
-                            wa[0], wa[1], wa[2]
-                        )
-                    })
-                }
-                JointMotion::Prismatic(a) => {
-                    let wa = r.apply(a);
-                    (bad_frame || wa[2].abs() > 1e-9).then(|| {
-                        format!(
-                            "prismatic axis in {{A}} is ({:.3}, {:.3}, {:.3})",
-                            wa[0], wa[1], wa[2]
-                        )
-                    })
-                }
-                JointMotion::Fixed => {
-                    bad_frame.then(|| "its origin tilts the frame out of the x-y plane".to_string())
-                }
-            };
-            if let Some(message) = msg {
-                return Err(ModelError::OutOfPlane {
-                    file: self.file.clone(),
-                    joint: j.name.clone(),
-                    message,
-                });
-            }
-        }
-        Ok(())
-    }
 }

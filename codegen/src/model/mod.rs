@@ -1,0 +1,338 @@
+//! Loading and validating a model directory: `model.toml` (format in
+//! `docs/model-format.md`) and the URDF it names.
+
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use crate::errors::{Location, ModelError};
+use crate::shape::Shape;
+
+mod raw;
+mod urdf;
+mod validate;
+
+use raw::RawModel;
+use validate::{Ctx, check_size_limits};
+
+/// Planar (n_u = 3) or spatial (n_u = 6) grasp. The single switch between the two.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Kind {
+    /// Motion in the x-y plane of {A}: u = (x, y, θ).
+    Planar,
+    /// Full 3-D motion: u = (x, y, z, α, β, γ).
+    Spatial,
+}
+
+impl Kind {
+    /// Number of virtual-chain coordinates.
+    pub fn n_u(self) -> usize {
+        match self {
+            Kind::Planar => 3,
+            Kind::Spatial => 6,
+        }
+    }
+
+    /// Whether virtual-chain coordinate `i` is an angle.
+    pub fn u_is_angle(self, i: usize) -> bool {
+        match self {
+            Kind::Planar => i == 2,
+            Kind::Spatial => i >= 3,
+        }
+    }
+
+    /// Components of the full strain [x, y, z, rx, ry, rz] a contact type selects (B_i).
+    pub fn selection(self, t: ContactType) -> Option<&'static [usize]> {
+        match (self, t) {
+            (Kind::Planar, ContactType::Hard) => Some(&[0, 1]),
+            (Kind::Planar, ContactType::Complete) => Some(&[0, 1, 5]),
+            (Kind::Planar, ContactType::Soft) => None,
+            (Kind::Spatial, ContactType::Hard) => Some(&[0, 1, 2]),
+            (Kind::Spatial, ContactType::Soft) => Some(&[0, 1, 2, 5]),
+            (Kind::Spatial, ContactType::Complete) => Some(&[0, 1, 2, 3, 4, 5]),
+        }
+    }
+}
+
+/// Contact type (paper Sec. II).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ContactType {
+    /// Hard finger: forces only.
+    Hard,
+    /// Soft finger: forces and the moment about the contact normal (z of {O}).
+    Soft,
+    /// Complete constraint: all forces and moments.
+    Complete,
+}
+
+/// How a URDF joint moves.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum JointMotion {
+    /// Rotation about the unit axis (revolute and continuous joints).
+    Revolute([f64; 3]),
+    /// Translation along the unit axis, in mm.
+    Prismatic([f64; 3]),
+    /// No motion.
+    Fixed,
+}
+
+/// How a joint's value is obtained.
+#[derive(Debug, Clone, PartialEq)]
+pub enum JointValue {
+    /// q0[k] + q[k] for actuated joint number k.
+    Actuated(usize),
+    /// multiplier · (q0 + q)[k] + offset, following actuated joint k.
+    Mimic {
+        /// The leader's index in q.
+        leader: usize,
+        /// URDF mimic multiplier.
+        multiplier: f64,
+        /// URDF mimic offset.
+        offset: f64,
+    },
+    /// Fixed joints have no value.
+    None,
+}
+
+/// A URDF joint on a kinematic chain, in graspc units.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChainJoint {
+    /// URDF name.
+    pub name: String,
+    /// Origin translation in the parent link's frame, mm.
+    pub xyz: [f64; 3],
+    /// Origin orientation (URDF roll, pitch, yaw), rad.
+    pub rpy: [f64; 3],
+    /// Motion type and axis.
+    pub motion: JointMotion,
+    /// Where its value comes from.
+    pub value: JointValue,
+    /// The joint's child link (its frame is the chain's pose after this joint).
+    pub child: String,
+}
+
+/// A validated contact.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Contact {
+    /// Unique name.
+    pub name: String,
+    /// Hand link carrying {H}.
+    pub link: String,
+    /// Contact type.
+    pub ctype: ContactType,
+    /// Selected components of the full strain [x, y, z, rx, ry, rz].
+    pub selection: Vec<usize>,
+    /// Stiffness per selected component (N/mm or N·mm/rad).
+    pub stiffness: Vec<f64>,
+    /// {H} in the link frame: translation (mm) and rpy (rad).
+    pub xyz: [f64; 3],
+    /// See `xyz`.
+    pub rpy: [f64; 3],
+    /// {O} in the object frame {B}, when given; otherwise {O} = {H} at the start.
+    pub object_pose: Option<([f64; 3], [f64; 3])>,
+    /// The inward unit normal (into the object) in {O}, when the model gives it (soft
+    /// contacts: always ±z of {O}). Without it the normal is derived when the system is
+    /// built (see [`crate::grasp::GraspSystem::normals`]).
+    pub normal: Option<[f64; 3]>,
+    /// Coulomb friction coefficient μ (|f_t| ≤ μ f_n), when given.
+    pub friction: Option<f64>,
+    /// Soft contacts: torsional friction coefficient μ_t, mm (|m_n| ≤ μ_t f_n), when given.
+    pub torsional_friction: Option<f64>,
+    /// Smallest admissible normal force, N (default 0).
+    pub min_normal_force: f64,
+    /// Declared distance of the contact point from the object's surface at the start, mm
+    /// (positive: outside), when the model gives `gap`; checked against the shape.
+    pub gap: Option<f64>,
+    /// Joints from {A} to the link, root first.
+    pub chain: Vec<ChainJoint>,
+}
+
+/// A validated model, in graspc units (mm, N, rad).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Model {
+    /// Model name (the directory name).
+    pub name: String,
+    /// The model directory.
+    pub dir: PathBuf,
+    /// Free text.
+    pub description: String,
+    /// Planar or spatial.
+    pub kind: Kind,
+    /// Actuated joints, q order.
+    pub joints: Vec<String>,
+    /// Whether each actuated joint is prismatic (its q is in mm, its k_q in N/mm).
+    pub prismatic: Vec<bool>,
+    /// Initial configuration.
+    pub q0: Vec<f64>,
+    /// Initial object pose.
+    pub u0: Vec<f64>,
+    /// Initial joint stiffness.
+    pub kq0: Vec<f64>,
+    /// Lower stiffness bounds.
+    pub kq_min: Vec<f64>,
+    /// Upper stiffness bounds.
+    pub kq_max: Vec<f64>,
+    /// Synergy names.
+    pub synergies: Vec<String>,
+    /// S, #q rows of #σ values.
+    pub s: Vec<Vec<f64>>,
+    /// Optional σ bounds.
+    pub sigma_bounds: Option<(Vec<f64>, Vec<f64>)>,
+    /// Contacts in file order.
+    pub contacts: Vec<Contact>,
+    /// Length scale given in the file, mm.
+    pub length_scale: Option<f64>,
+    /// The object's shape in {B}, when `[object]` declares one.
+    pub shape: Option<Shape>,
+    /// The link whose frame is {A}.
+    pub root_link: String,
+    /// URDF position limits of the actuated joints (q order; absolute, rad or mm), when
+    /// the URDF gives them (revolute and prismatic joints; continuous joints have none).
+    pub joint_limits: Vec<Option<(f64, f64)>>,
+    /// The URDF file.
+    pub urdf_file: PathBuf,
+    /// mm per URDF length unit (1000 for metres, 1 for millimetres).
+    pub urdf_unit: f64,
+    /// Warnings found while loading (e.g. a likely wrong `urdf_length_unit`, a contact
+    /// allowed off the surface by `--allow-gap`).
+    pub warnings: Vec<String>,
+}
+
+impl Model {
+    /// Number of contact force components.
+    pub fn n_c(&self) -> usize {
+        self.contacts.iter().map(|c| c.selection.len()).sum()
+    }
+    /// Number of actuated joints.
+    pub fn n_q(&self) -> usize {
+        self.joints.len()
+    }
+    /// Number of synergies.
+    pub fn n_s(&self) -> usize {
+        self.synergies.len()
+    }
+    /// Number of virtual-chain coordinates.
+    pub fn n_u(&self) -> usize {
+        self.kind.n_u()
+    }
+}
+
+/// Whether `name` can name a Rust module.
+pub fn is_identifier(name: &str) -> bool {
+    let mut chars = name.chars();
+    matches!(chars.next(), Some(c) if c.is_ascii_lowercase() || c == '_')
+        && chars.all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
+        && name != "_"
+}
+
+/// Load and validate the model in directory `dir` (its `model.toml` and URDF).
+pub fn load(dir: &Path) -> Result<Model, ModelError> {
+    let file = dir.join("model.toml");
+    let src = crate::limits::read_bounded(&file, crate::limits::MAX_FILE_BYTES)?;
+    let name = dir
+        .file_name()
+        .and_then(|n| n.to_str())
+        .unwrap_or_default()
+        .to_string();
+    parse(&name, dir, &file, &src)
+}
+
+/// Validate a model given as text (`file` names it in messages; the URDF is read from
+/// `dir`): the raw file (`raw.rs`), then each section against the URDF (`validate.rs`,
+/// `urdf.rs`), in the order below.
+pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, ModelError> {
+    let cx = Ctx { file, src };
+    if !is_identifier(name) {
+        return Err(ModelError::InvalidField {
+            file: file.to_path_buf(),
+            field: "(model directory name)".into(),
+            location: None,
+            message: format!(
+                "`{name}` is not a valid model name: use lower-case letters, digits and `_`, not starting with a digit"
+            ),
+        });
+    }
+    let raw: RawModel = toml::from_str(src).map_err(|e| ModelError::Toml {
+        file: file.to_path_buf(),
+        location: e.span().map(|s| Location::of_offset(src, s.start)),
+        message: e.message().trim().to_string(),
+    })?;
+    let kind = *raw.kind.get_ref();
+    check_size_limits(file, &raw, kind)?;
+
+    let (unit, urdf_path, tree) = validate::urdf(&cx, &raw, dir)?;
+    let validate::Hand {
+        joints,
+        prismatic,
+        q0,
+    } = validate::hand(&cx, &raw, &tree)?;
+    let (u0, shape) = validate::object(&cx, &raw, kind)?;
+    let (kq0, kq_min, kq_max) = validate::stiffness(&cx, &raw, &joints)?;
+    let (names, s, sigma_bounds) = validate::synergy(&cx, &raw, joints.len())?;
+    let root = validate::root_link(&cx, &raw, &tree, &urdf_path)?;
+    let contacts = validate::contacts(
+        &cx,
+        &raw,
+        kind,
+        &tree,
+        &urdf_path,
+        &root,
+        &joints,
+        shape.as_ref(),
+    )?;
+    validate::every_joint_moves_a_contact(&cx, &raw, &joints, &contacts)?;
+    let length_scale = validate::length_scale(&cx, &raw)?;
+
+    let joint_limits = joints
+        .iter()
+        .map(|j| tree.joint(j).and_then(|u| u.limit))
+        .collect();
+    let mut model = Model {
+        name: name.to_string(),
+        dir: dir.to_path_buf(),
+        description: raw.description.unwrap_or_default(),
+        kind,
+        joints,
+        prismatic,
+        q0,
+        u0,
+        kq0,
+        kq_min,
+        kq_max,
+        synergies: names,
+        s,
+        sigma_bounds,
+        contacts,
+        length_scale,
+        shape,
+        root_link: root,
+        joint_limits,
+        urdf_file: urdf_path,
+        urdf_unit: unit,
+        warnings: Vec::new(),
+    };
+    let contact_spans: Vec<_> = raw.contact.iter().map(|c| c.name.span()).collect();
+    validate::check_surface(&cx, &mut model, &contact_spans)?;
+    if let Some(w) = validate::unit_warning(&model) {
+        model.warnings.push(w);
+    }
+    Ok(model)
+}
+
+/// Whether contacts off the declared surface are accepted (with a warning) instead of
+/// refused: the CLI's `--allow-gap`. Process-wide, off by default.
+static ALLOW_GAP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Accept (`true`) or refuse (`false`, the default) contacts that do not touch the
+/// declared object shape at the start; accepted misses become [`Model::warnings`].
+pub fn set_allow_gap(allow: bool) {
+    ALLOW_GAP.store(allow, std::sync::atomic::Ordering::Relaxed);
+}
+
+/// Relative tolerance of the surface checks: a contact point lies on the surface when
+/// its distance is at most `SURFACE_TOLERANCE` × the model's length scale (printed
+/// geometry has three to four significant digits), and a given normal is the surface
+/// normal when the angle between them is at most `SURFACE_TOLERANCE` rad.
+pub const SURFACE_TOLERANCE: f64 = 1e-3;
