@@ -97,6 +97,10 @@ pub enum Command {
         /// The paper's unconstrained Algorithm 1, even when the model declares friction.
         #[arg(long)]
         no_contact_constraints: bool,
+        /// Write the convergence plot (SVG: compliance residual and trust radius per outer
+        /// iteration, the k_q and σ paths) to this file, for any outcome of the run.
+        #[arg(long)]
+        plot: Option<PathBuf>,
         /// Print JSON.
         #[arg(long)]
         json: bool,
@@ -482,6 +486,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             weights,
             contact_constraints,
             no_contact_constraints,
+            plot,
             json,
         } => crate::regulation::run_cli(crate::regulation::RegulateArgs {
             model,
@@ -501,6 +506,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             ),
             strict,
             json,
+            plot,
         }),
         Command::Sweep(c) => crate::sweep::run_cli(c.into_args(strict)),
         Command::Paper { json, figures } => {

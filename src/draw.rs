@@ -633,10 +633,8 @@ fn draw_with(
 }
 
 /// Write a document to a file, atomically ([`crate::output::write_atomic`]: the old file
-/// stays intact on any failure).
+/// stays intact on any failure); a failure is an `output` error (exit status 2).
 pub fn save(doc: &Document, file: &std::path::Path) -> Result<(), Error> {
-    crate::output::write_atomic(file, doc.to_string().as_bytes()).map_err(|e| Error::InputFile {
-        file: file.to_path_buf(),
-        message: format!("cannot write: {}", e.source),
-    })
+    crate::output::write_atomic(file, doc.to_string().as_bytes())
+        .map_err(crate::output::write_error)
 }

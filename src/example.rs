@@ -76,6 +76,10 @@ pub struct RoundTrip {
     /// Whether the loaded state (the target) is a physical grasp. The round trip runs the
     /// paper's unconstrained algorithm whatever the answer.
     pub loaded_physics: api::Physics,
+    /// The regulation's convergence (its history, for the plot of
+    /// [`crate::convergence`]); not serialized.
+    #[serde(skip)]
+    pub convergence: crate::convergence::Convergence,
 }
 
 fn inf_norm(v: impl Iterator<Item = f64>) -> f64 {
@@ -233,7 +237,22 @@ where
         }
         r
     };
+    let (kq_names, sigma_names) = crate::regulation::input_names(m);
+    let opts = RegulateOptions::default();
+    let convergence = crate::convergence::Convergence {
+        title: format!(
+            "{}, Sec. VI-D round trip: k_q and σ towards the loaded C_g (δk_q = {dkq:+}, δσ = {dsigma:+})\n{}, {} outer iterations",
+            m.name(),
+            crate::regulation::stop_name(rep.stop),
+            rep.outer_iterations
+        ),
+        history: crate::regulation::history_output(&d, &rep, opts.contact_constraints),
+        tol: Some(opts.tol.max(opts.accept_tol)),
+        kq_names,
+        sigma_names,
+    };
     Ok(RoundTrip {
+        convergence,
         start_physics: start.physics.clone(),
         loaded_physics,
         model: m.name().to_string(),

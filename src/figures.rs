@@ -2,7 +2,9 @@
 //! gripper at the start (Fig. 2) and at the Sec. VI target (Fig. 3), the DLR/HIT Hand II
 //! at the start (Fig. 6) and loaded by δk_q = +100, δσ = +0.6 (Fig. 7), and the
 //! configurations the regulation reaches towards the Fig. 3 compliance with σ alone
-//! (Sec. VI-B, Fig. 4) and with k_q and σ (Sec. VI-C, Fig. 5).
+//! (Sec. VI-B, Fig. 4) and with k_q and σ (Sec. VI-C, Fig. 5); and the convergence plot
+//! ([`crate::convergence`]) of every regulation the paper runs from the start (VI-A
+//! towards (46) and (45), VI-B, VI-C, VI-C with eq. (52), and the VI-D round trip).
 
 use std::path::{Path, PathBuf};
 
@@ -43,20 +45,27 @@ pub fn write(dir: &Path) -> Result<Vec<PathBuf>, Error> {
         "fig3_rrr2d_target.svg",
         crate::draw::draw_state("rrr2d", st, "Fig. 3, the Sec. VI target (k_q = 350)")?,
     )?;
-    for (name, vary, what) in [
+    let regulations = crate::paper::regulations()?;
+    for (name, stem, what) in [
         (
             "fig4_rrr2d_sigma_only.svg",
-            graspc_runtime::Vary::Sigma,
+            "convergence_vi_b_sigma_to_45",
             "Fig. 4, Sec. VI-B: σ alone towards (45)",
         ),
         (
             "fig5_rrr2d_kq_and_sigma.svg",
-            graspc_runtime::Vary::Both,
+            "convergence_vi_c_kq_sigma_to_45",
             "Fig. 5, Sec. VI-C: k_q and σ towards (45)",
         ),
     ] {
-        let (pd, pi) = crate::paper::regulated_state(vary)?;
-        let st = crate::api::State::from_phi(&dims, &graspc_runtime::Chart::NONE, &pd, &pi);
+        let st = regulations
+            .iter()
+            .find(|r| r.0 == stem)
+            .map(|r| r.2.state.clone())
+            .ok_or_else(|| Error::Usage {
+                option: "--figures".into(),
+                message: format!("no regulation {stem}"),
+            })?;
         put(name, crate::draw::draw_state("rrr2d", st, what)?)?;
     }
     put(
@@ -77,6 +86,15 @@ pub fn write(dir: &Path) -> Result<Vec<PathBuf>, Error> {
             "Fig. 7, loaded: δk_q = +100, δσ = +0.6",
         )?,
     )?;
+    for (stem, title, out) in &regulations {
+        let f = dir.join(format!("{stem}.svg"));
+        crate::convergence::write(&out.convergence(title.clone()), &f)?;
+        files.push(f);
+    }
+    let rt = crate::example::run("dlr_hit_ii", 100.0, 0.6)?;
+    let f = dir.join("convergence_vi_d_dlr_hit_ii_round_trip.svg");
+    crate::convergence::write(&rt.convergence, &f)?;
+    files.push(f);
     Ok(files)
 }
 

@@ -34,6 +34,7 @@ macro_rules! note {
 pub mod compiled;
 pub mod api;
 pub mod cli;
+pub mod convergence;
 pub mod draw;
 pub mod errors;
 pub mod example;

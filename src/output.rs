@@ -53,6 +53,15 @@ pub struct WriteError {
     pub source: io::Error,
 }
 
+/// The error a failed write of an output file is reported as: kind `output`, exit
+/// status 2, naming the file and the operating system's reason.
+pub fn write_error(e: WriteError) -> crate::errors::Error {
+    crate::errors::Error::from(graspc_codegen::CodegenError::Write {
+        file: e.file,
+        source: e.source,
+    })
+}
+
 /// Write `contents` to `file` atomically; see [`write_atomic_with`].
 pub fn write_atomic(file: &Path, contents: &[u8]) -> Result<(), WriteError> {
     write_atomic_with(file, |w| w.write_all(contents))

@@ -312,6 +312,78 @@ fn regulate(
     Ok(rep)
 }
 
+/// The regulations of Sec. VI that `graspc paper` runs from the start (σ = 0,
+/// k_q = 300, the paper's W_c), each with its whole output (history included): a file
+/// stem for its convergence plot, a title, the output. VI-A towards (46) and towards
+/// (45) (k_q only), VI-B (σ only), VI-C (k_q and σ), and VI-C with eq. (52) steering
+/// towards the Fig. 3 configuration.
+pub fn regulations() -> Result<Vec<(&'static str, String, crate::regulation::RegulateOutput)>, Error>
+{
+    let d = Rrr2d.dims();
+    let [_, f0, _, q0, _] = d.d_offsets();
+    let e46 = equilibrium(&[350.0; 6], &[0.0; 3])?;
+    let fig3 = equilibrium(&[350.0; 6], &SIGMA_44)?;
+    let ct = config_target(
+        &fig3.phi_d.as_slice()[q0..q0 + d.n_q],
+        &fig3.phi_d.as_slice()[f0..f0 + d.n_c],
+    );
+    let runs: [(&str, &str, &DMatrix<f64>, Vary, Option<&ConfigTarget>); 5] = [
+        (
+            "convergence_vi_a_kq_to_46",
+            "Sec. VI-A: k_q towards (46)",
+            &e46.c,
+            Vary::Kq,
+            None,
+        ),
+        (
+            "convergence_vi_a_kq_to_45",
+            "Sec. VI-A: k_q towards (45)",
+            &fig3.c,
+            Vary::Kq,
+            None,
+        ),
+        (
+            "convergence_vi_b_sigma_to_45",
+            "Sec. VI-B: σ towards (45)",
+            &fig3.c,
+            Vary::Sigma,
+            None,
+        ),
+        (
+            "convergence_vi_c_kq_sigma_to_45",
+            "Sec. VI-C: k_q and σ towards (45)",
+            &fig3.c,
+            Vary::Both,
+            None,
+        ),
+        (
+            "convergence_vi_c_eq52_to_fig3",
+            "Sec. VI-C, eq. (52): k_q and σ towards (45) and the Fig. 3 q, f",
+            &fig3.c,
+            Vary::Both,
+            Some(&ct),
+        ),
+    ];
+    let mut out = Vec::new();
+    for (stem, what, target, vary, config) in runs {
+        let (o, _) = crate::regulation::regulate(
+            &Rrr2d,
+            api::Evaluation::Compiled,
+            target,
+            vary,
+            &Inputs::default(),
+            config,
+            &paper_options(),
+        )?;
+        let title = format!(
+            "rrr2d, {what}\n{}, {} outer iterations (the paper's W_c = I)",
+            o.stop_reason, o.outer_iterations
+        );
+        out.push((stem, title, o));
+    }
+    Ok(out)
+}
+
 /// Algorithm 1 from the equilibrium at (k_q, σ).
 fn regulate_from(
     kq: &[f64],

@@ -53,6 +53,35 @@ pub struct RegulateOutput {
     /// Whether the answer is a physical grasp.
     #[serde(flatten)]
     pub physics: api::Physics,
+    /// The joints' names, in k_q order (for the plot's legend; not serialized).
+    #[serde(skip)]
+    pub kq_names: Vec<String>,
+    /// The synergies' names, in σ order (for the plot's legend; not serialized).
+    #[serde(skip)]
+    pub sigma_names: Vec<String>,
+}
+
+impl RegulateOutput {
+    /// The convergence plot of this regulation ([`crate::convergence`]).
+    pub fn convergence(&self, title: String) -> crate::convergence::Convergence {
+        crate::convergence::Convergence {
+            title,
+            history: self.history.clone(),
+            tol: Some(self.tol),
+            kq_names: self.kq_names.clone(),
+            sigma_names: self.sigma_names.clone(),
+        }
+    }
+}
+
+/// The names of a model's joints (k_q order) and synergies (σ order), as its model file
+/// gives them.
+pub fn input_names<M: GraspModel>(m: &M) -> (Vec<String>, Vec<String>) {
+    let d = m.dims();
+    (
+        (0..d.n_q).map(|k| api::input_name(m, 1, k)).collect(),
+        (0..d.n_s).map(|k| api::input_name(m, 2, k)).collect(),
+    )
 }
 
 /// One outer iteration of Algorithm 1 (an entry of [`RegulateOutput::history`]).
@@ -81,6 +110,10 @@ pub struct IterationOutput {
     pub constraint_violation: Option<f64>,
     /// With contact constraints: whether the state is a valid grasp.
     pub valid: bool,
+    /// Joint stiffness k_q of the state, N·mm/rad, one per joint (the k_q path).
+    pub kq: Vec<f64>,
+    /// Synergy references σ of the state, rad relative to q0, one per synergy (the σ path).
+    pub sigma: Vec<f64>,
 }
 
 impl IterationOutput {
@@ -104,6 +137,52 @@ impl IterationOutput {
             if self.valid { "" } else { "  (not valid)" }
         )
     }
+}
+
+/// The name of entry `i` of φ_i = [w, k_q, σ] as the output lists it: `w[0]`, `kq[2]`,
+/// `sigma[1]` (indices from 0 within each group).
+pub fn input_index_name(off: &[usize; 3], i: usize) -> String {
+    let names = ["w", "kq", "sigma"];
+    let g = if i >= off[2] {
+        2
+    } else if i >= off[1] {
+        1
+    } else {
+        0
+    };
+    format!("{}[{}]", names[g], i - off[g])
+}
+
+/// The report's history as the output lists it ([`RegulateOutput::history`]), for a model
+/// of dimensions `d`; `contact_constraints` as the regulation ran.
+pub fn history_output(
+    d: &graspc_runtime::Dims,
+    rep: &RegulateReport,
+    contact_constraints: bool,
+) -> Vec<IterationOutput> {
+    let off = d.i_offsets();
+    rep.history
+        .iter()
+        .map(|h| IterationOutput {
+            iteration: h.iteration,
+            compliance_residual: h.compliance_residual,
+            config_residual: h.config_residual,
+            objective: h.objective,
+            trust_radius: h.trust_radius,
+            stationarity: h.stationarity,
+            active_bounds: h
+                .active_bounds
+                .iter()
+                .map(|&i| input_index_name(&off, i))
+                .collect(),
+            active_constraints: h.active_constraints.clone(),
+            constraint_violation: (contact_constraints && h.constraint_violation.is_finite())
+                .then_some(h.constraint_violation),
+            valid: h.constraint_violation == 0.0,
+            kq: h.kq.clone(),
+            sigma: h.sigma.clone(),
+        })
+        .collect()
 }
 
 /// Stop reason as a snake-case word.
@@ -346,36 +425,13 @@ where
         m, &chart0, &phi_d0, &phi_i0, target, vary, config, opts,
     )
     .map_err(|e| api::named(m, e, &chart0, &phi_d0, &phi_i0))?;
-    let names = ["w", "kq", "sigma"];
     let off = d.i_offsets();
-    let name = |i: usize| {
-        let g = if i >= off[2] {
-            2
-        } else if i >= off[1] {
-            1
-        } else {
-            0
-        };
-        format!("{}[{}]", names[g], i - off[g])
-    };
-    let active = rep.active_bounds.iter().map(|&i| name(i)).collect();
-    let history = rep
-        .history
+    let active = rep
+        .active_bounds
         .iter()
-        .map(|h| IterationOutput {
-            iteration: h.iteration,
-            compliance_residual: h.compliance_residual,
-            config_residual: h.config_residual,
-            objective: h.objective,
-            trust_radius: h.trust_radius,
-            stationarity: h.stationarity,
-            active_bounds: h.active_bounds.iter().map(|&i| name(i)).collect(),
-            active_constraints: h.active_constraints.clone(),
-            constraint_violation: (opts.contact_constraints && h.constraint_violation.is_finite())
-                .then_some(h.constraint_violation),
-            valid: h.constraint_violation == 0.0,
-        })
+        .map(|&i| input_index_name(&off, i))
         .collect();
+    let history = history_output(&d, &rep, opts.contact_constraints);
     let mut r = vec![0.0; d.n_d()];
     m.residual(
         rep.chart.as_slice(),
@@ -414,6 +470,8 @@ where
         active_bounds: active,
         tol: opts.tol.max(opts.accept_tol),
         history,
+        kq_names: input_names(m).0,
+        sigma_names: input_names(m).1,
     };
     Ok((out, rep))
 }
@@ -769,6 +827,8 @@ pub struct RegulateArgs {
     pub strict: bool,
     /// `--json`.
     pub json: bool,
+    /// `--plot FILE.svg`: write the convergence plot ([`crate::convergence`]) there.
+    pub plot: Option<PathBuf>,
 }
 
 /// Run `regulate` as the command does, without printing: the output, or the error.
@@ -806,11 +866,26 @@ pub fn run_cli(a: RegulateArgs) -> Result<i32, Error> {
     let json = a.json;
     let strict = a.strict;
     let verbose = a.verbose;
+    let plot = a.plot.clone();
+    let vary = a.vary.clone();
     let out = regulate_args(a)?;
     if verbose {
         for h in &out.history {
             note!("graspc: {}", h.line());
         }
+    }
+    if let Some(file) = &plot {
+        // before the answer is printed: a plot that cannot be written fails the command
+        // (kind `output`, exit 2) and leaves the old file intact
+        let title = format!(
+            "{}: regulate --vary {}\n{}, {} outer iterations",
+            out.model,
+            vary,
+            out.stop_reason,
+            out.outer_iterations
+        );
+        crate::convergence::write(&out.convergence(title), file)?;
+        note!("graspc: wrote {}", file.display());
     }
     let failure = match out.stop_reason.as_str() {
         "converged" if strict && !out.physics.valid => Some((

@@ -331,6 +331,7 @@ fn cli_parsing_and_inputs_never_panic_nor_answer_nan() {
                     weights,
                     contact_constraints,
                     no_contact_constraints,
+                    plot,
                     json,
                 } => {
                     for n_u in [3, 6] {
@@ -358,12 +359,19 @@ fn cli_parsing_and_inputs_never_panic_nor_answer_nan() {
                         ),
                         strict: false,
                         json,
+                        // the fuzzer writes no files: the plot is drawn below, in memory
+                        plot: None,
                     };
                     match graspc::regulation::regulate_args(a) {
                         Ok(out) => {
                             assert!(out.compliance.iter().all(|r| all_finite(r)), "NaN in C_g");
                             assert!(all_finite(&out.state.kq) && all_finite(&out.state.q));
                             assert!(out.compliance_residual.is_finite());
+                            // every answer has a convergence plot (and drawing it never panics)
+                            let svg = graspc::convergence::plot(&out.convergence("fuzz".into()))
+                                .expect("a convergence plot");
+                            assert!(svg.contains("<svg"));
+                            let _ = plot;
                             REGULATED.fetch_add(1, Ordering::Relaxed);
                             Ok(true)
                         }

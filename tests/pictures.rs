@@ -6,12 +6,15 @@ use std::path::{Path, PathBuf};
 use resvg::tiny_skia::Pixmap;
 
 fn render(doc: &svg::Document, png: Option<&Path>) -> Pixmap {
-    let text = doc.to_string();
+    render_str(&doc.to_string(), png)
+}
+
+fn render_str(text: &str, png: Option<&Path>) -> Pixmap {
     let mut opt = resvg::usvg::Options::default();
     // labels need a font; the pixel checks do not (they sample shapes, not text)
     opt.fontdb_mut().load_system_fonts();
     opt.fontdb_mut().set_sans_serif_family("DejaVu Sans");
-    let tree = resvg::usvg::Tree::from_str(&text, &opt).expect("valid SVG");
+    let tree = resvg::usvg::Tree::from_str(text, &opt).expect("valid SVG");
     let size = tree.size().to_int_size();
     let mut pixmap = Pixmap::new(size.width(), size.height()).expect("pixmap");
     resvg::render(
@@ -49,8 +52,23 @@ fn in_repo<T>(f: impl FnOnce() -> T) -> T {
 fn fig3_shows_the_ball_the_fingers_the_pushing_forces_and_the_ellipse() {
     in_repo(|| {
         let files = graspc::figures::write(&out_dir()).expect("figures");
-        // Figs. 2–7 of the paper
-        assert_eq!(files.len(), 6);
+        // Figs. 2–7 of the paper and the convergence plots of its six regulations
+        assert_eq!(files.len(), 12);
+        for stem in [
+            "convergence_vi_a_kq_to_46",
+            "convergence_vi_a_kq_to_45",
+            "convergence_vi_b_sigma_to_45",
+            "convergence_vi_c_kq_sigma_to_45",
+            "convergence_vi_c_eq52_to_fig3",
+            "convergence_vi_d_dlr_hit_ii_round_trip",
+        ] {
+            let f = out_dir().join(format!("{stem}.svg"));
+            assert!(files.contains(&f), "{stem}");
+            let text = std::fs::read_to_string(&f).expect("read");
+            let pix = render_str(&text, Some(&out_dir().join(format!("{stem}.png"))));
+            let ink = pix.pixels().iter().filter(|p| p.red() < 200).count();
+            assert!(ink > 5000, "{stem}: {ink}");
+        }
         let (phi_d, phi_i, _) = graspc::paper::fig3_state().expect("fig 3");
         let m = graspc::fk::load_model("rrr2d").expect("model");
         let dims = graspc::runtime::Dims {
@@ -144,6 +162,189 @@ fn figs_4_and_5_show_the_regulated_states_with_the_ball_in_place() {
                 "{vary:?}: ball pixel ({r}, {g}, {b}) at u = {:?}",
                 st.u
             );
+        }
+    });
+}
+
+/// Connected regions (4-neighbours) of the pixels inside `region` (x0, y0, x1, y1) whose
+/// colour is within `tol` (sum of absolute channel differences) of `rgb`: each region's
+/// centroid and size, left to right.
+fn blobs(p: &Pixmap, region: (u32, u32, u32, u32), rgb: (u8, u8, u8), tol: i32) -> Vec<(f64, f64, usize)> {
+    let (x0, y0, x1, y1) = region;
+    let near = |x: u32, y: u32| {
+        let c = p.pixel(x, y).expect("inside").demultiply();
+        (i32::from(c.red()) - i32::from(rgb.0)).abs()
+            + (i32::from(c.green()) - i32::from(rgb.1)).abs()
+            + (i32::from(c.blue()) - i32::from(rgb.2)).abs()
+            <= tol
+    };
+    let w = (x1 - x0) as usize;
+    let mut seen = vec![false; w * (y1 - y0) as usize];
+    let mut out = Vec::new();
+    for y in y0..y1 {
+        for x in x0..x1 {
+            let i = (y - y0) as usize * w + (x - x0) as usize;
+            if seen[i] || !near(x, y) {
+                continue;
+            }
+            seen[i] = true;
+            let (mut sx, mut sy, mut n) = (0.0, 0.0, 0usize);
+            let mut stack = vec![(x, y)];
+            while let Some((cx, cy)) = stack.pop() {
+                sx += f64::from(cx);
+                sy += f64::from(cy);
+                n += 1;
+                let mut visit = |nx: u32, ny: u32| {
+                    if nx >= x0 && nx < x1 && ny >= y0 && ny < y1 {
+                        let j = (ny - y0) as usize * w + (nx - x0) as usize;
+                        if !seen[j] && near(nx, ny) {
+                            seen[j] = true;
+                            stack.push((nx, ny));
+                        }
+                    }
+                };
+                visit(cx + 1, cy);
+                visit(cx.wrapping_sub(1), cy);
+                visit(cx, cy + 1);
+                visit(cx, cy.wrapping_sub(1));
+            }
+            out.push((sx / n as f64, sy / n as f64, n));
+        }
+    }
+    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    out
+}
+
+/// Residual markers of a rendered convergence plot (top panel, left of the legend).
+fn residual_markers(pix: &Pixmap) -> Vec<(f64, f64, usize)> {
+    use graspc::convergence as cv;
+    let panel = (
+        0,
+        cv::TITLE_HEIGHT,
+        cv::WIDTH - cv::LEGEND_WIDTH,
+        cv::TITLE_HEIGHT + cv::PANEL_HEIGHT,
+    );
+    let m = cv::RESIDUAL_MARKER;
+    // a marker's core: within 60 of its colour (anti-aliased rims excluded), and a blob of
+    // at least a quarter of the disc of radius 4 px (≈ 50 px)
+    blobs(pix, panel, (m.0, m.1, m.2), 60)
+        .into_iter()
+        .filter(|b| b.2 >= 12)
+        .collect()
+}
+
+fn regulate_rrr2d(target: &str, vary: &str) -> graspc::regulation::RegulateOutput {
+    graspc::regulation::regulate_args(graspc::regulation::RegulateArgs {
+        model: "rrr2d".into(),
+        target: target.into(),
+        vary: vary.into(),
+        kq_start: None,
+        sigma_start: None,
+        tol: None,
+        max_iter: None,
+        verbose: false,
+        config: None,
+        force: false,
+        weights: "scaled".into(),
+        constraints: None,
+        strict: false,
+        json: false,
+        plot: None,
+    })
+    .expect("a regulation answer")
+}
+
+/// The convergence plot of a regulation, rendered: one residual marker per record of the
+/// report's history, the residual descending from the start (left, higher) to the answer
+/// (right, lower), never rising (the trust-region loop accepts only steps that lower the
+/// objective, which without a configuration term is ½ × the squared residual), the k_q
+/// and σ paths drawn.
+#[test]
+fn the_convergence_plot_shows_every_iteration_and_the_residual_descending() {
+    use graspc::convergence as cv;
+    in_repo(|| {
+        // VI-A (k_q only, converged, 6 records) and VI-B (σ only, stationary: exit 4, 16
+        // records): a plot for any outcome
+        for (target, vary, name) in [
+            ("7.1929,5.4196,0.0115,0,0.1429,0", "kq", "conv_vi_a.png"),
+            ("56.2288,3.6642,0.0292,0,1.0847,0", "sigma", "conv_vi_b.png"),
+        ] {
+            let out = regulate_rrr2d(target, vary);
+            let h = &out.history;
+            assert_eq!(h.len(), out.outer_iterations + 1);
+            // the history carries the paths: every record has n_q k_q and n_s σ, the last
+            // is the answer's
+            assert!(h.iter().all(|r| r.kq.len() == 6 && r.sigma.len() == 3));
+            assert_eq!(h[h.len() - 1].kq, out.state.kq);
+            assert_eq!(h[h.len() - 1].sigma, out.state.sigma);
+            assert_eq!(h[0].kq, vec![300.0; 6]);
+            let svg = cv::plot(&out.convergence(format!("rrr2d --vary {vary}"))).expect("plot");
+            let pix = render_str(&svg, Some(&out_dir().join(name)));
+            assert_eq!(
+                (pix.width(), pix.height()),
+                (cv::WIDTH, cv::TITLE_HEIGHT + cv::PANELS * cv::PANEL_HEIGHT)
+            );
+            let marks = residual_markers(&pix);
+            assert_eq!(marks.len(), h.len(), "{vary}: markers {marks:?}");
+            // equally spaced iterations 0..n (to a pixel)
+            let step = (marks[marks.len() - 1].0 - marks[0].0) / (marks.len() - 1) as f64;
+            for (k, b) in marks.iter().enumerate() {
+                assert!((b.0 - marks[0].0 - k as f64 * step).abs() < 1.0, "{vary}: {marks:?}");
+            }
+            // descending: the start is far above the answer (a log axis: VI-A goes from
+            // 1.7e-1 to 3.2e-4, VI-B from about 7e-1 to 3.2e-3), and no marker is above
+            // its predecessor by more than a pixel's rounding
+            let (first, last) = (marks[0].1, marks[marks.len() - 1].1);
+            assert!(last - first > 40.0, "{vary}: {first} → {last}");
+            for w in marks.windows(2) {
+                assert!(w[1].1 >= w[0].1 - 1.0, "{vary}: {marks:?}");
+            }
+            // the k_q and σ panels are drawn: ink of the paths' colours below the
+            // residual and trust-radius panels
+            let ink = |y0: u32| {
+                let mut n = 0;
+                for y in y0..y0 + cv::PANEL_HEIGHT {
+                    for x in 90..cv::WIDTH - cv::LEGEND_WIDTH {
+                        let c = pix.pixel(x, y).expect("inside").demultiply();
+                        let (r, g, b) = (c.red(), c.green(), c.blue());
+                        // coloured (not grey/black text or mesh)
+                        if r.max(g).max(b) - r.min(g).min(b) > 80 {
+                            n += 1;
+                        }
+                    }
+                }
+                n
+            };
+            let kq_ink = ink(cv::TITLE_HEIGHT + 2 * cv::PANEL_HEIGHT);
+            let sigma_ink = ink(cv::TITLE_HEIGHT + 3 * cv::PANEL_HEIGHT);
+            assert!(kq_ink > 300 && sigma_ink > 300, "{vary}: {kq_ink}, {sigma_ink}");
+        }
+    });
+}
+
+/// The Sec. VI-D round trip's plot (15 joints, one synergy): as many residual markers as
+/// the regulation's history has records, the residual descending, and the k_q path of a
+/// hand whose every joint goes from its start stiffness to +100 N·mm/rad.
+#[test]
+fn the_dlr_hit_round_trip_convergence_plot_has_every_iteration() {
+    in_repo(|| {
+        let rt = graspc::example::run("dlr_hit_ii", 100.0, 0.6).expect("round trip");
+        let h = &rt.convergence.history;
+        assert_eq!(h.len(), rt.outer_iterations + 1);
+        assert!(h.iter().all(|r| r.kq.len() == 15 && r.sigma.len() == 1));
+        // the path ends at the recovered stiffness: start + 100 within the round trip's
+        // own bound on k_q
+        let m = graspc::fk::load_model("dlr_hit_ii").expect("model");
+        for (k, kq) in h[h.len() - 1].kq.iter().enumerate() {
+            assert!((kq - (m.kq0[k] + 100.0)).abs() <= rt.kq_error + 1e-9);
+        }
+        let svg = graspc::convergence::plot(&rt.convergence).expect("plot");
+        let pix = render_str(&svg, Some(&out_dir().join("conv_vi_d.png")));
+        let marks = residual_markers(&pix);
+        assert_eq!(marks.len(), h.len(), "{marks:?}");
+        assert!(marks[marks.len() - 1].1 - marks[0].1 > 40.0, "{marks:?}");
+        for w in marks.windows(2) {
+            assert!(w[1].1 >= w[0].1 - 1.0, "{marks:?}");
         }
     });
 }

@@ -238,6 +238,10 @@ pub struct IterationRecord {
     pub active_constraints: Vec<String>,
     /// With contact constraints: the largest violation, N (0 when all hold, +∞ unstable).
     pub constraint_violation: f64,
+    /// Joint stiffness k_q of the state, N·mm/rad (the path of the regulated k_q).
+    pub kq: Vec<f64>,
+    /// Synergy references σ of the state, rad, relative to q_0 (the path of σ).
+    pub sigma: Vec<f64>,
 }
 
 /// The state at an equilibrium point.
@@ -946,6 +950,7 @@ where
     let mut fixed = vec![false; np];
     let mut cos_max;
     let mut history: Vec<IterationRecord> = Vec::new();
+    let [_, k_off, s_off] = pb.dims.i_offsets();
     let stop = loop {
         // Gradient, active set and stationarity measure at the current state.
         let g = jac.tr_mul(&st.r);
@@ -1010,6 +1015,8 @@ where
                     Vec::new()
                 },
                 constraint_violation: if cons_on { st.violation() } else { 0.0 },
+                kq: st.phi_i.as_slice()[k_off..k_off + pb.dims.n_q].to_vec(),
+                sigma: st.phi_i.as_slice()[s_off..s_off + pb.dims.n_s].to_vec(),
             });
         }
         if pb.converged(&st) && !violated {
