@@ -183,7 +183,12 @@ where
                             .draw_series(LineSeries::new(r.clone(), style))
                             .map_err(plot_err)?;
                     }
-                    if let Some(mc) = c.markers {
+                }
+            }
+            // the markers over every line
+            for c in curves {
+                if let Some(mc) = c.markers {
+                    for r in runs(&c.points, log) {
                         $chart
                             .draw_series(
                                 r.iter()

@@ -668,3 +668,71 @@ fn the_far_reference_point_copy_converges_and_its_compliance_is_the_moved_one() 
         }
     }
 }
+
+// ---------------------------------------------------------------- regulate --plot
+
+/// `regulate --plot`: the plot is written for any outcome (here a converged run, exit 0,
+/// and σ alone towards (45), exit 4); a plot that cannot be written is an `output` error
+/// (exit 2, the JSON error object under `--json`) that leaves the old file intact and no
+/// temporary behind.
+#[test]
+fn a_convergence_plot_that_cannot_be_written_is_an_output_error() {
+    let d = tmp("plot");
+    let run = |target: &str, vary: &str, plot: &Path| {
+        graspc(&[
+            "regulate",
+            "rrr2d",
+            "--target",
+            target,
+            "--vary",
+            vary,
+            "--plot",
+            plot.to_str().expect("utf-8"),
+            "--json",
+        ])
+    };
+    let vi_a = "7.1929,5.4196,0.0115,0,0.1429,0";
+    let good = d.join("good.svg");
+    std::fs::write(&good, "old\n").expect("write");
+    let o = run(vi_a, "kq", &good);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let svg = std::fs::read_to_string(&good).expect("read");
+    assert!(svg.starts_with("<svg") && svg.ends_with("</svg>\n"), "{svg:.80}");
+    let unreachable = d.join("vi_b.svg");
+    let o = run("56.2288,3.6642,0.0292,0,1.0847,0", "sigma", &unreachable);
+    assert_eq!(o.status.code(), Some(4), "{}", stderr(&o));
+    assert_eq!(json_error(&o)["error"]["kind"], "unreachable");
+    assert!(std::fs::read_to_string(&unreachable).expect("read").starts_with("<svg"));
+
+    let old = d.join("old.svg");
+    std::fs::write(&old, "old\n").expect("write");
+    let dir_target = d.join("dir.svg");
+    std::fs::create_dir_all(&dir_target).expect("dir");
+    std::fs::write(dir_target.join("keep"), "keep\n").expect("write");
+    for bad in [
+        d.join("missing").join("x.svg"), // no such directory
+        old.join("x.svg"),               // through a regular file
+        dir_target.clone(),              // a directory cannot be replaced by the plot
+    ] {
+        let o = run(vi_a, "kq", &bad);
+        assert_eq!(o.status.code(), Some(2), "{}: {}", bad.display(), stderr(&o));
+        let v = json_error(&o);
+        assert_eq!(v["error"]["kind"], "output", "{v}");
+        assert_eq!(v["model"], "rrr2d");
+        assert!(stderr(&o).contains("cannot write"), "{}", stderr(&o));
+    }
+    assert_eq!(std::fs::read_to_string(&old).expect("read"), "old\n");
+    assert_eq!(
+        std::fs::read_to_string(dir_target.join("keep")).expect("read"),
+        "keep\n"
+    );
+    // no temporary left in the directories written to
+    for dir in [&d, &dir_target] {
+        let tmps: Vec<_> = std::fs::read_dir(dir)
+            .expect("dir")
+            .filter_map(Result::ok)
+            .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
+            .collect();
+        assert!(tmps.is_empty(), "{tmps:?}");
+    }
+}
