@@ -106,7 +106,10 @@ fn tick(y: f64, span: f64) -> String {
         4
     };
     let t = format!("{y:.decimals$}");
-    if t.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+    if t.trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
         t.trim_start_matches('-').to_string()
     } else {
         t

@@ -28,6 +28,10 @@ pub mod colour {
     pub const FORCE_INVALID: &str = "#d7191c";
     /// The compliance ellipse.
     pub const ELLIPSE: &str = "#7b3294";
+    /// The URDF's visual geometry (fill).
+    pub const VISUAL: &str = "#e0b070";
+    /// The URDF's visual geometry (outline).
+    pub const VISUAL_EDGE: &str = "#8a5a14";
 }
 
 /// An orthographic view: which axes of {A} are drawn, the visible region (mm) and where on
@@ -156,6 +160,8 @@ pub struct Overlay {
     pub forces: Vec<([f64; 3], bool)>,
     /// The translational block of C_g (mm/N), 2×2 (planar) or 3×3 (spatial).
     pub compliance: Option<Vec<Vec<f64>>>,
+    /// The URDF's box, cylinder and sphere visuals (and how many were not drawn).
+    pub visuals: crate::visuals::Visuals,
 }
 
 /// The hand's link segments (joint to joint, the last to each fingertip), in {A}.
@@ -299,9 +305,16 @@ pub const MARGIN: f64 = 20.0;
 /// The views of [`grasp`]'s picture: x-y (planar), or x-y, x-z, y-z (spatial), each
 /// fitting the hand's links and the object.
 pub fn views(model: &Model, fk: &Fk, q: &[f64]) -> Vec<View> {
+    views_with(model, fk, q, &[])
+}
+
+/// [`views`] fitting also the points `extra` of {A} (mm), e.g. the URDF visuals'
+/// outlines ([`visual_points`]).
+pub fn views_with(model: &Model, fk: &Fk, q: &[f64], extra: &[[f64; 3]]) -> Vec<View> {
     let t_ab = crate::fk::object_pose(model, &fk.u, &fk.chart);
     let segs = link_segments(model, q);
     let mut pts: Vec<[f64; 3]> = segs.iter().flat_map(|(a, b)| [*a, *b]).collect();
+    pts.extend_from_slice(extra);
     if let Some(s) = &model.shape {
         let e = s.extent(model.kind).min(1e4);
         for d in [[e, e, e], [-e, -e, -e]] {
@@ -341,12 +354,58 @@ pub fn views(model: &Model, fk: &Fk, q: &[f64]) -> Vec<View> {
         .collect()
 }
 
+/// Points of {A} (mm) that bound the visuals' projections: each visual's outline points,
+/// and a sphere's centre ± its radius along every axis.
+pub fn visual_points(model: &Model, q: &[f64], visuals: &crate::visuals::Visuals) -> Vec<[f64; 3]> {
+    let mut pts = Vec::new();
+    for v in &visuals.items {
+        let o = v.outline_points(model, q);
+        if let crate::visuals::VisualShape::Sphere(r) = v.shape {
+            for p in &o {
+                for k in 0..3 {
+                    for s in [-r, r] {
+                        let mut x = *p;
+                        x[k] += s;
+                        pts.push(x);
+                    }
+                }
+            }
+        } else {
+            pts.extend(o);
+        }
+    }
+    pts
+}
+
+/// The page outline of one visual in a view: the convex hull of its projected outline
+/// points (a sphere: the disc of its radius).
+pub fn visual_outline(
+    model: &Model,
+    q: &[f64],
+    v: &crate::visuals::Visual,
+    view: &View,
+) -> Vec<(f64, f64)> {
+    let pts = v.outline_points(model, q);
+    if let crate::visuals::VisualShape::Sphere(r) = v.shape {
+        let c = view.px(pts[0]);
+        let r = r * view.scale;
+        return (0..72)
+            .map(|i| {
+                let a = i as f64 * std::f64::consts::TAU / 72.0;
+                (c.0 + r * a.cos(), c.1 + r * a.sin())
+            })
+            .collect();
+    }
+    let page: Vec<(f64, f64)> = pts.iter().map(|p| view.px(*p)).collect();
+    crate::visuals::convex_hull(&page)
+}
+
 /// Draw the grasp at forward kinematics `fk` (of `model` at joint displacements `q`).
 pub fn grasp(model: &Model, fk: &Fk, q: &[f64], overlay: &Overlay) -> Document {
     let t_ab = crate::fk::object_pose(model, &fk.u, &fk.chart);
     let segs = link_segments(model, q);
-    let views = views(model, fk, q);
-    let (size, margin, legend_h) = (SIZE, MARGIN, 110.0);
+    let views = views_with(model, fk, q, &visual_points(model, q, &overlay.visuals));
+    let (size, margin, legend_h) = (SIZE, MARGIN, 130.0);
     // wide enough for the legend's lines
     let width = (views.len() as f64 * (size + margin) + margin).max(640.0);
     let height = size + 2.0 * margin + 30.0 + legend_h;
@@ -395,6 +454,19 @@ pub fn grasp(model: &Model, fk: &Fk, q: &[f64], overlay: &Overlay) -> Document {
                 } else {
                     g = g.add(Svg::polyline(&poly, colour::OBJECT_EDGE, 1.5));
                 }
+            }
+        }
+        // the URDF's visuals, under the link segments
+        for v in &overlay.visuals.items {
+            let poly = visual_outline(model, q, v, &view);
+            if poly.len() > 2 {
+                g = g.add(
+                    Svg::polygon(&poly, colour::VISUAL, colour::VISUAL_EDGE)
+                        .set("fill-opacity", 0.8)
+                        .set("stroke-width", 1.0),
+                );
+            } else if poly.len() == 2 {
+                g = g.add(Svg::polyline(&poly, colour::VISUAL_EDGE, 1.5));
             }
         }
         for (a, b) in &segs {
@@ -495,6 +567,20 @@ pub fn grasp(model: &Model, fk: &Fk, q: &[f64], overlay: &Overlay) -> Document {
                 "force on the object: invalid contact (pulling or slipping)".into(),
             ),
         ];
+        let (n_vis, n_skip) = (overlay.visuals.items.len(), overlay.visuals.skipped);
+        if n_vis > 0 || n_skip > 0 {
+            items.push((
+                colour::VISUAL_EDGE,
+                format!(
+                    "URDF visuals: {n_vis} box/cylinder/sphere drawn{}",
+                    if n_skip > 0 {
+                        format!(", {n_skip} not drawn (meshes, capsules, links off the tree)")
+                    } else {
+                        String::new()
+                    }
+                ),
+            ));
+        }
         if let Some(k) = mm_per_n {
             items.push((
                 colour::ELLIPSE,
@@ -554,6 +640,7 @@ pub fn overlay_of(
         title,
         forces,
         compliance: (ct.len() == nt).then_some(ct),
+        visuals: crate::visuals::Visuals::default(),
     }
 }
 
@@ -580,13 +667,7 @@ pub fn draw_model(arg: &str, state: Option<&std::path::Path>) -> Result<Document
 pub fn draw_solved(arg: &str, inputs: crate::api::Inputs, what: &str) -> Result<Document, Error> {
     let model = crate::fk::load_model(arg)?;
     let (out, _) = crate::api::with_model(arg, crate::cli::ComplianceJob(inputs))??;
-    Ok(draw_with(
-        &model,
-        &out.state,
-        &out.physics,
-        &out.compliance,
-        what,
-    ))
+    draw_with(&model, &out.state, &out.physics, &out.compliance, what)
 }
 
 /// Evaluate (no solve) the state `st` of `arg` and draw it.
@@ -596,7 +677,7 @@ pub fn draw_state(arg: &str, st: crate::api::State, what: &str) -> Result<Docume
         arg,
         crate::cli::EvalJob(st.clone(), std::path::PathBuf::from(what)),
     )??;
-    Ok(draw_with(&model, &st, &out.physics, &out.compliance, what))
+    draw_with(&model, &st, &out.physics, &out.compliance, what)
 }
 
 fn draw_with(
@@ -605,7 +686,14 @@ fn draw_with(
     physics: &crate::api::Physics,
     compliance: &[Vec<f64>],
     what: &str,
-) -> Document {
+) -> Result<Document, Error> {
+    let visuals = crate::visuals::read(model)?;
+    if visuals.skipped > 0 {
+        note!(
+            "graspc: warning: {} of the URDF's visuals are not drawn: only boxes, cylinders and spheres are (meshes and capsules are skipped, as are visuals of links not connected to the root link)",
+            visuals.skipped
+        );
+    }
     let (u, chart) = crate::fk::state_pose(model, st);
     let fk = crate::fk::forward(model, &st.q, &u, &chart);
     let valid: Vec<bool> = physics
@@ -613,7 +701,7 @@ fn draw_with(
         .iter()
         .map(|c| c.pushing && c.in_cone)
         .collect();
-    let overlay = overlay_of(
+    let mut overlay = overlay_of(
         model,
         &fk,
         &st.f,
@@ -629,7 +717,8 @@ fn draw_with(
             }
         ),
     );
-    grasp(model, &fk, &st.q, &overlay)
+    overlay.visuals = visuals;
+    Ok(grasp(model, &fk, &st.q, &overlay))
 }
 
 /// Write a document to a file, atomically ([`crate::output::write_atomic`]: the old file

@@ -49,6 +49,7 @@ pub mod place;
 pub mod regulation;
 pub mod report;
 pub mod sweep;
+pub mod visuals;
 
 pub use interpreted::InterpretedModel;
 

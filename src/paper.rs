@@ -327,7 +327,14 @@ pub fn regulations() -> Result<Vec<(&'static str, String, crate::regulation::Reg
         &fig3.phi_d.as_slice()[q0..q0 + d.n_q],
         &fig3.phi_d.as_slice()[f0..f0 + d.n_c],
     );
-    let runs: [(&str, &str, &DMatrix<f64>, Vary, Option<&ConfigTarget>); 5] = [
+    type Run<'a> = (
+        &'static str,
+        &'static str,
+        &'a DMatrix<f64>,
+        Vary,
+        Option<&'a ConfigTarget>,
+    );
+    let runs: [Run<'_>; 5] = [
         (
             "convergence_vi_a_kq_to_46",
             "Sec. VI-A: k_q towards (46)",

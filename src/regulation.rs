@@ -879,10 +879,7 @@ pub fn run_cli(a: RegulateArgs) -> Result<i32, Error> {
         // (kind `output`, exit 2) and leaves the old file intact
         let title = format!(
             "{}: regulate --vary {}\n{}, {} outer iterations",
-            out.model,
-            vary,
-            out.stop_reason,
-            out.outer_iterations
+            out.model, vary, out.stop_reason, out.outer_iterations
         );
         crate::convergence::write(&out.convergence(title), file)?;
         note!("graspc: wrote {}", file.display());

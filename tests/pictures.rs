@@ -169,7 +169,12 @@ fn figs_4_and_5_show_the_regulated_states_with_the_ball_in_place() {
 /// Connected regions (4-neighbours) of the pixels inside `region` (x0, y0, x1, y1) whose
 /// colour is within `tol` (sum of absolute channel differences) of `rgb`: each region's
 /// centroid and size, left to right.
-fn blobs(p: &Pixmap, region: (u32, u32, u32, u32), rgb: (u8, u8, u8), tol: i32) -> Vec<(f64, f64, usize)> {
+fn blobs(
+    p: &Pixmap,
+    region: (u32, u32, u32, u32),
+    rgb: (u8, u8, u8),
+    tol: i32,
+) -> Vec<(f64, f64, usize)> {
     let (x0, y0, x1, y1) = region;
     let near = |x: u32, y: u32| {
         let c = p.pixel(x, y).expect("inside").demultiply();
@@ -289,7 +294,10 @@ fn the_convergence_plot_shows_every_iteration_and_the_residual_descending() {
             // equally spaced iterations 0..n (to a pixel)
             let step = (marks[marks.len() - 1].0 - marks[0].0) / (marks.len() - 1) as f64;
             for (k, b) in marks.iter().enumerate() {
-                assert!((b.0 - marks[0].0 - k as f64 * step).abs() < 1.0, "{vary}: {marks:?}");
+                assert!(
+                    (b.0 - marks[0].0 - k as f64 * step).abs() < 1.0,
+                    "{vary}: {marks:?}"
+                );
             }
             // descending: the start is far above the answer (a log axis: VI-A goes from
             // 1.7e-1 to 3.2e-4, VI-B from about 7e-1 to 3.2e-3), and no marker is above
@@ -317,7 +325,10 @@ fn the_convergence_plot_shows_every_iteration_and_the_residual_descending() {
             };
             let kq_ink = ink(cv::TITLE_HEIGHT + 2 * cv::PANEL_HEIGHT);
             let sigma_ink = ink(cv::TITLE_HEIGHT + 3 * cv::PANEL_HEIGHT);
-            assert!(kq_ink > 300 && sigma_ink > 300, "{vary}: {kq_ink}, {sigma_ink}");
+            assert!(
+                kq_ink > 300 && sigma_ink > 300,
+                "{vary}: {kq_ink}, {sigma_ink}"
+            );
         }
     });
 }
@@ -346,5 +357,93 @@ fn the_dlr_hit_round_trip_convergence_plot_has_every_iteration() {
         for w in marks.windows(2) {
             assert!(w[1].1 >= w[0].1 - 1.0, "{marks:?}");
         }
+    });
+}
+
+/// A copy of the four-finger metre test hand whose URDF has visuals: a 12 × 12 × 40 mm
+/// box along finger 0's first link (origin 20 mm up the link), a 6 mm sphere 10 mm beyond
+/// finger 2's fingertip (its origin), and a mesh on the palm (not drawn).
+fn hand_with_visuals() -> PathBuf {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/four_finger");
+    let d = out_dir().join("four_finger_visuals");
+    std::fs::create_dir_all(&d).expect("dir");
+    std::fs::copy(src.join("model.toml"), d.join("model.toml")).expect("copy");
+    let urdf = std::fs::read_to_string(src.join("four_finger.urdf")).expect("read");
+    let urdf = urdf
+        .replace(
+            r#"<link name="f0_l1"/>"#,
+            r#"<link name="f0_l1"><visual><origin xyz="0 0 0.02" rpy="0 0 0"/><geometry><box size="0.012 0.012 0.04"/></geometry></visual></link>"#,
+        )
+        .replace(
+            r#"<link name="f2_tip"/>"#,
+            r#"<link name="f2_tip"><visual><origin xyz="0 0 0.01"/><geometry><sphere radius="0.006"/></geometry></visual></link>"#,
+        )
+        .replace(
+            r#"<link name="palm"/>"#,
+            r#"<link name="palm"><visual><geometry><mesh filename="package://four_finger/palm.stl"/></geometry></visual></link>"#,
+        );
+    assert_eq!(urdf.matches("<visual>").count(), 3);
+    std::fs::write(d.join("four_finger.urdf"), urdf).expect("write");
+    d
+}
+
+/// `graspc draw` draws the URDF's box and sphere visuals where their link frames and
+/// origins put them (metre lengths converted), and says once that the mesh is not drawn.
+#[test]
+fn draw_shows_the_urdf_visuals_where_the_kinematics_puts_them() {
+    in_repo(|| {
+        let dir = hand_with_visuals();
+        let arg = dir.to_str().expect("utf-8");
+        let m = graspc::fk::load_model(arg).expect("model");
+        let vis = graspc::visuals::read(&m).expect("visuals");
+        assert_eq!((vis.items.len(), vis.skipped), (2, 1));
+        let doc = graspc::draw::draw_model(arg, None).expect("draw");
+        let pix = render(&doc, Some(&out_dir().join("visuals.png")));
+        // the start: q = 0 (no preload, so the solved start stays at q0), fingers straight up
+        let q = vec![0.0; m.n_q()];
+        let (u0, chart0) = graspc::fk::start(&m);
+        let fk = graspc::fk::forward(&m, &q, &u0, &chart0);
+        let extra = graspc::draw::visual_points(&m, &q, &vis);
+        let views = graspc::draw::views_with(&m, &fk, &q, &extra);
+        let xz = views.iter().find(|v| v.axes == (0, 2)).expect("x-z view");
+        // the fill #e0b070 at opacity 0.8 over white is (230, 192, 141)
+        let is_visual = |c: (u8, u8, u8)| {
+            (i32::from(c.0) - 230).abs()
+                + (i32::from(c.1) - 192).abs()
+                + (i32::from(c.2) - 141).abs()
+                < 30
+        };
+        // finger 0's base is at (50, 0, 0) and its first link runs up z to 40 mm: the box
+        // spans x 44..56, z 0..40; 4 mm beside the link's segment (drawn 5 px wide, here
+        // about 1 mm) is inside the box, 3 mm beyond its side (x = 59) is white
+        for z in [8.0, 20.0, 32.0] {
+            let c = rgb(&pix, xz.px([54.0, 0.0, z]));
+            assert!(is_visual(c), "box at z = {z}: {c:?}");
+            let c = rgb(&pix, xz.px([59.0, 0.0, z]));
+            assert_eq!(c, (255, 255, 255), "beside the box at z = {z}");
+        }
+        // finger 2's fingertip is at (−50, 0, 70): the sphere's centre 10 mm beyond it, at
+        // z = 80 (in every view that shows z; sampled 3 mm to the side, off the contact
+        // frame's z axis drawn up from the tip), and white 3 mm past its 6 mm radius
+        for v in views.iter().filter(|v| v.axes.1 == 2) {
+            let mut p = [-50.0, 0.0, 80.0];
+            p[v.axes.0] -= 3.0;
+            let c = rgb(&pix, v.px(p));
+            assert!(is_visual(c), "sphere in view {:?}: {c:?}", v.axes);
+            p[2] = 89.0;
+            assert_eq!(rgb(&pix, v.px(p)), (255, 255, 255), "above the sphere");
+        }
+        // the command warns once that a visual (the mesh) is not drawn
+        let out = out_dir().join("visuals.svg");
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_graspc"))
+            .args(["draw", arg, "-o", out.to_str().expect("utf-8")])
+            .output()
+            .expect("graspc runs");
+        assert_eq!(o.status.code(), Some(0));
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(err.matches("not drawn").count(), 1, "{err}");
+        assert!(err.contains("1 of the URDF's visuals"), "{err}");
+        let svg = std::fs::read_to_string(&out).expect("svg");
+        assert!(svg.contains("1 not drawn (meshes"), "legend");
     });
 }

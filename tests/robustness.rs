@@ -697,12 +697,19 @@ fn a_convergence_plot_that_cannot_be_written_is_an_output_error() {
     let o = run(vi_a, "kq", &good);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let svg = std::fs::read_to_string(&good).expect("read");
-    assert!(svg.starts_with("<svg") && svg.ends_with("</svg>\n"), "{svg:.80}");
+    assert!(
+        svg.starts_with("<svg") && svg.ends_with("</svg>\n"),
+        "{svg:.80}"
+    );
     let unreachable = d.join("vi_b.svg");
     let o = run("56.2288,3.6642,0.0292,0,1.0847,0", "sigma", &unreachable);
     assert_eq!(o.status.code(), Some(4), "{}", stderr(&o));
     assert_eq!(json_error(&o)["error"]["kind"], "unreachable");
-    assert!(std::fs::read_to_string(&unreachable).expect("read").starts_with("<svg"));
+    assert!(
+        std::fs::read_to_string(&unreachable)
+            .expect("read")
+            .starts_with("<svg")
+    );
 
     let old = d.join("old.svg");
     std::fs::write(&old, "old\n").expect("write");
@@ -715,7 +722,13 @@ fn a_convergence_plot_that_cannot_be_written_is_an_output_error() {
         dir_target.clone(),              // a directory cannot be replaced by the plot
     ] {
         let o = run(vi_a, "kq", &bad);
-        assert_eq!(o.status.code(), Some(2), "{}: {}", bad.display(), stderr(&o));
+        assert_eq!(
+            o.status.code(),
+            Some(2),
+            "{}: {}",
+            bad.display(),
+            stderr(&o)
+        );
         let v = json_error(&o);
         assert_eq!(v["error"]["kind"], "output", "{v}");
         assert_eq!(v["model"], "rrr2d");
