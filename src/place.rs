@@ -16,6 +16,15 @@
 //!   origins joint to joint, the last to the fingertip); the URDF's collision and visual
 //!   geometry is not read (meshes cannot be, and segments are what the kinematics knows).
 //!
+//! The start: the model's q0 (or zeros, or `--start`). When that leads to no placement,
+//! every group of contacts that share joints (a finger, mostly; its residuals depend on
+//! its joints alone) that is not placed is solved alone from [`EXTRA_STARTS`] further
+//! deterministic starts — the middle of the joint limits, then the points of a Halton
+//! sequence spread over them — and takes the accepted placement closest to the given
+//! start (Euclidean in q). A placement is accepted when every contact of it is within a
+//! tenth of the load check's tolerances, no link segment is inside the object and every
+//! joint keeps its clearance.
+//!
 //! The Jacobian is by central differences of the numeric forward kinematics (step 1e-6 in
 //! z: truncation O(1e-12), rounding O(1e-10), far below the solver's tolerances).
 
@@ -73,6 +82,10 @@ pub struct PlacedContact {
     pub normal_error: Option<f64>,
     /// Deepest penetration of a sampled point of its chain's link segments, mm (0: none).
     pub penetration: f64,
+    /// How far a joint of its chain (a link origin but the root's and the contact link's)
+    /// is inside the clearance [`CLEARANCE`] × L it must keep from the object, mm (0:
+    /// none).
+    pub clearance_violation: f64,
 }
 
 /// The result of `place`.
@@ -167,6 +180,14 @@ struct Problem<'a> {
     mid: Vec<f64>,
     half: Vec<f64>,
     z: DVector<f64>,
+    /// The joints the solver moves (z holds their coordinates), q order.
+    free: Vec<usize>,
+    /// The contacts whose residuals count.
+    active: Vec<usize>,
+    /// Absolute joint values of the joints it does not move.
+    base: Vec<f64>,
+    /// MINPACK's patience (evaluations per parameter).
+    patience: usize,
     evals: std::cell::Cell<usize>,
     /// Continuation stage: 1 positions and normals, 2 + penetration and clearance.
     stage: u8,
@@ -178,21 +199,22 @@ fn planar_dims(kind: Kind) -> usize {
 
 impl Problem<'_> {
     fn q_of(&self, z: &DVector<f64>) -> Vec<f64> {
-        (0..z.len())
-            .map(|k| {
-                if self.half[k].is_finite() {
-                    self.mid[k] + self.half[k] * z[k].sin()
-                } else {
-                    z[k]
-                }
-            })
-            .collect()
+        let mut q = self.base.clone();
+        for (i, &k) in self.free.iter().enumerate() {
+            q[k] = if self.half[k].is_finite() {
+                self.mid[k] + self.half[k] * z[i].sin()
+            } else {
+                z[i]
+            };
+        }
+        q
     }
 
     fn z_of(&self, q: &[f64]) -> DVector<f64> {
         DVector::from_iterator(
-            q.len(),
-            q.iter().enumerate().map(|(k, &x)| {
+            self.free.len(),
+            self.free.iter().map(|&k| {
+                let x = q[k];
                 if self.half[k].is_finite() {
                     // dq/dz = h cos z vanishes on the bounds: a start on a bound (a zero
                     // posture at a joint's lower limit) is moved 5 % of the range inside
@@ -243,7 +265,8 @@ impl Problem<'_> {
         let nd = planar_dims(kind);
         let inv = self.t_ab.inverse();
         let mut r = Vec::new();
-        for (i, t) in self.targets.iter().enumerate() {
+        for &i in &self.active {
+            let t = &self.targets[i];
             let (h, pts) = self.contact_geometry(i, q_abs);
             let p_b = inv.compose(&h).p;
             match t.point {
@@ -350,7 +373,7 @@ pub fn place(
             }
         }
     }
-    let mut prob = Problem {
+    let prob = Problem {
         model,
         shape,
         t_ab,
@@ -359,27 +382,146 @@ pub fn place(
         mid,
         half,
         z: DVector::zeros(model.n_q()),
+        free: (0..model.n_q()).collect(),
+        active: (0..model.contacts.len()).collect(),
+        base: start.to_vec(),
+        patience: 400,
         evals: std::cell::Cell::new(0),
         stage: 0,
     };
+    // the given start first: a placement near it is the answer
+    let (p, first) = solve_from(prob, start);
+    let mut prob = p;
+    let mut contacts = assess(&prob, &first.q);
+    let mut q0 = first.q.clone();
+    let mut evaluations = prob.evals.get();
+    let mut termination = format!("{:?}", first.termination);
+    if contacts.iter().any(|c| !accepted(scale, c)) {
+        // from further deterministic starts, each group of contacts that share joints (a
+        // finger, mostly) takes the accepted placement closest to the given start
+        let groups = contact_groups(model);
+        let mut chosen: Vec<Option<(f64, Vec<f64>)>> = vec![None; groups.len()];
+        let take = |chosen: &mut Vec<Option<(f64, Vec<f64>)>>, q: &[f64], cs: &[PlacedContact]| {
+            for (g, (cts, joints)) in groups.iter().enumerate() {
+                if !cts.iter().all(|&i| accepted(scale, &cs[i])) {
+                    continue;
+                }
+                let d: f64 = joints.iter().map(|&k| (q[k] - start[k]).powi(2)).sum();
+                if chosen[g].as_ref().is_none_or(|(best, _)| d < *best) {
+                    chosen[g] = Some((d, joints.iter().map(|&k| q[k]).collect()));
+                }
+            }
+        };
+        take(&mut chosen, &first.q, &contacts);
+        // each group not placed from the given start is solved alone (its joints, its
+        // contacts) from every further start
+        let starts = further_starts(&prob, start, EXTRA_STARTS);
+        prob.patience = 100;
+        for (g, (cts, joints)) in groups.iter().enumerate() {
+            if chosen[g].is_some() {
+                continue;
+            }
+            prob.free = joints.clone();
+            prob.active = cts.clone();
+            for s in &starts {
+                let (p, r) = solve_from(prob, s);
+                prob = p;
+                let cs = assess(&prob, &r.q);
+                take(&mut chosen, &r.q, &cs);
+            }
+        }
+        evaluations = prob.evals.get();
+        // the groups placed from some start, the others as the given start left them
+        let mut q = first.q.clone();
+        for ((_, joints), c) in groups.iter().zip(&chosen) {
+            if let Some((_, v)) = c {
+                for (&k, x) in joints.iter().zip(v) {
+                    q[k] = *x;
+                }
+            }
+        }
+        contacts = assess(&prob, &q);
+        q0 = q;
+        termination = format!(
+            "{termination} from the given start without a placement; per group of contacts, the placement closest to it from {} deterministic starts",
+            EXTRA_STARTS + 1
+        );
+    }
+    let max_surface_distance = contacts
+        .iter()
+        .map(|c| c.surface_distance.abs())
+        .fold(0.0, f64::max);
+    let max_normal_error = contacts
+        .iter()
+        .filter_map(|c| c.normal_error)
+        .fold(0.0, f64::max);
+    let tol_d = 0.1 * SURFACE_TOLERANCE * scale;
+    if let Some(bad) = contacts.iter().find(|c| !accepted(scale, c)) {
+        return Err(Error::Placement {
+            contact: bad.name.clone(),
+            message: format!(
+                "no placement found: contact `{}` ends {:.4} mm from the {}'s surface (tolerance {:.1e} mm), normal error {} rad, link penetration {:.4} mm, joint clearance short by {:.4} mm, after {} evaluations ({}); try another --center, start posture (--from-zero) or object size",
+                bad.name,
+                bad.surface_distance,
+                shape.kind_name(),
+                tol_d,
+                bad.normal_error.map_or("-".into(), |e| format!("{e:.3e}")),
+                bad.penetration,
+                bad.clearance_violation,
+                evaluations,
+                termination
+            ),
+        });
+    }
+    Ok(Placement {
+        q0,
+        u0,
+        contacts,
+        max_surface_distance,
+        max_normal_error,
+        evaluations,
+        termination,
+        out_dir: None,
+        solves: None,
+    })
+}
+
+/// Starts tried after the given one when it leads to no placement (see [`place`]).
+pub const EXTRA_STARTS: usize = 31;
+
+struct Solved {
+    q: Vec<f64>,
+    termination: levenberg_marquardt::TerminationReason,
+}
+
+/// The two-stage solve from the absolute joint values `start`.
+fn solve_from<'a>(mut prob: Problem<'a>, start: &[f64]) -> (Problem<'a>, Solved) {
+    prob.base = start.to_vec();
     prob.z = prob.z_of(start);
     // continuation: put the fingertips on the surface with their normals first, then
     // push the links out of the object (the second stage starts where the first ended)
-    let lm = LevenbergMarquardt::new().with_tol(1e-15).with_patience(400);
-    let mut report = None;
+    let lm = LevenbergMarquardt::new()
+        .with_tol(1e-15)
+        .with_patience(prob.patience);
+    let mut termination = levenberg_marquardt::TerminationReason::User("not run");
     for stage in 1..=2 {
         prob.stage = stage;
         let (p, r) = lm.minimize(prob);
         prob = p;
-        report = Some(r);
+        termination = r.termination;
     }
-    let report = report.expect("two stages ran");
-    let q0 = prob.q_of(&prob.z);
-    // per-contact report
+    let q = prob.q_of(&prob.z);
+    (prob, Solved { q, termination })
+}
+
+/// Per contact: surface distance, normal error and link penetration at absolute q.
+fn assess(prob: &Problem<'_>, q0: &[f64]) -> Vec<PlacedContact> {
+    let kind = prob.model.kind;
+    let shape = prob.shape;
     let inv = prob.t_ab.inverse();
     let mut contacts = Vec::new();
-    for (i, c) in model.contacts.iter().enumerate() {
-        let (h, pts) = prob.contact_geometry(i, &q0);
+    for (i, c) in prob.model.contacts.iter().enumerate() {
+        let (h, pts) = prob.contact_geometry(i, q0);
         let p_b = inv.compose(&h).p;
         let (d, n_out) = shape.distance_and_normal(kind, p_b);
         let normal_error = prob.targets[i].normal_h.map(|n_h| {
@@ -396,55 +538,111 @@ pub fn place(
                     .0
             })
             .fold(0.0, f64::max);
+        let clearance_violation = pts
+            .iter()
+            .filter(|(_, c)| *c > 0.0)
+            .map(|(p, c)| {
+                c - shape
+                    .distance_and_normal(kind, inv.compose(&Pose::from_xyz_rpy(*p, [0.0; 3])).p)
+                    .0
+            })
+            .fold(0.0, f64::max);
         contacts.push(PlacedContact {
             name: c.name.clone(),
             surface_distance: d,
             normal_error,
             penetration,
+            clearance_violation,
         });
     }
-    let max_surface_distance = contacts
-        .iter()
-        .map(|c| c.surface_distance.abs())
-        .fold(0.0, f64::max);
-    let max_normal_error = contacts
-        .iter()
-        .filter_map(|c| c.normal_error)
-        .fold(0.0, f64::max);
-    // success: a tenth of the load check's tolerances, so the written model loads
+    contacts
+}
+
+/// Whether a contact is placed: within a tenth of the load check's tolerances (so the
+/// written model loads), no link segment inside the object and every joint at its
+/// clearance (to the same tolerance).
+fn accepted(scale: f64, c: &PlacedContact) -> bool {
     let tol_d = 0.1 * SURFACE_TOLERANCE * scale;
     let tol_n = 0.1 * SURFACE_TOLERANCE;
-    if let Some(bad) = contacts.iter().find(|c| {
-        c.surface_distance.abs() > tol_d
-            || c.normal_error.is_some_and(|e| e > tol_n)
-            || c.penetration > tol_d
-    }) {
-        return Err(Error::Placement {
-            contact: bad.name.clone(),
-            message: format!(
-                "no placement found: contact `{}` ends {:.4} mm from the {}'s surface (tolerance {:.1e} mm), normal error {} rad, link penetration {:.4} mm, after {} evaluations ({:?}); try another --center, start posture (--from-zero) or object size",
-                bad.name,
-                bad.surface_distance,
-                shape.kind_name(),
-                tol_d,
-                bad.normal_error.map_or("-".into(), |e| format!("{e:.3e}")),
-                bad.penetration,
-                prob.evals.get(),
-                report.termination
-            ),
-        });
+    c.surface_distance.abs() <= tol_d
+        && c.normal_error.is_none_or(|e| e <= tol_n)
+        && c.penetration <= tol_d
+        && c.clearance_violation <= tol_d
+}
+
+/// Contacts that share an actuated joint (directly or as a mimic joint's leader), grouped
+/// with the union of their joints: each group's residuals depend on its joints alone.
+fn contact_groups(model: &Model) -> Vec<(Vec<usize>, Vec<usize>)> {
+    use graspc_codegen::model::JointValue;
+    let joints_of = |i: usize| -> Vec<usize> {
+        let mut v: Vec<usize> = model.contacts[i]
+            .chain
+            .iter()
+            .filter_map(|j| match j.value {
+                JointValue::Actuated(k) => Some(k),
+                JointValue::Mimic { leader, .. } => Some(leader),
+                JointValue::None => None,
+            })
+            .collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    };
+    let mut groups: Vec<(Vec<usize>, Vec<usize>)> = Vec::new();
+    for i in 0..model.contacts.len() {
+        let js = joints_of(i);
+        // merge every group that shares a joint with this contact
+        let (mut hit, rest): (Vec<_>, Vec<_>) = groups
+            .into_iter()
+            .partition(|(_, gj)| gj.iter().any(|k| js.contains(k)));
+        let mut cs = vec![i];
+        let mut all = js;
+        for (c, j) in hit.drain(..) {
+            cs.extend(c);
+            all.extend(j);
+        }
+        cs.sort_unstable();
+        all.sort_unstable();
+        all.dedup();
+        groups = rest;
+        groups.push((cs, all));
     }
-    Ok(Placement {
-        q0,
-        u0,
-        contacts,
-        max_surface_distance,
-        max_normal_error,
-        evaluations: prob.evals.get(),
-        termination: format!("{:?}", report.termination),
-        out_dir: None,
-        solves: None,
-    })
+    groups
+}
+
+/// `n` further starts, deterministic: the middle of the joint limits (less the margin),
+/// then the points of a Halton sequence (bases the first primes) spread over the limits
+/// (a continuous joint over (−π, π] about its given start value).
+fn further_starts(prob: &Problem<'_>, start: &[f64], n: usize) -> Vec<Vec<f64>> {
+    const PRIMES: [u32; 24] = [
+        2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71, 73, 79, 83, 89,
+    ];
+    let radical_inverse = |mut i: u32, b: u32| {
+        let (mut f, mut r) = (1.0, 0.0);
+        while i > 0 {
+            f /= f64::from(b);
+            r += f * f64::from(i % b);
+            i /= b;
+        }
+        r
+    };
+    let nq = start.len();
+    let at = |k: usize, t: f64| {
+        if prob.half[k].is_finite() {
+            prob.mid[k] + prob.half[k] * (2.0 * t - 1.0)
+        } else {
+            start[k] + std::f64::consts::PI * (2.0 * t - 1.0)
+        }
+    };
+    let mut out = vec![(0..nq).map(|k| at(k, 0.5)).collect::<Vec<f64>>()];
+    for i in 1..n as u32 {
+        out.push(
+            (0..nq)
+                .map(|k| at(k, radical_inverse(i, PRIMES[k % PRIMES.len()])))
+                .collect(),
+        );
+    }
+    out
 }
 
 /// Write the placed model: `model.toml` with the new q0, u0 and shape (contacts' {O}

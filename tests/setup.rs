@@ -326,23 +326,6 @@ fn place_rederives_rrr2d_q0_from_the_ball_alone() {
             "name = \"tip2\"\nobject_xyz = [25.0, 0.0, 0.0]",
         )
     });
-    let out = d.parent().unwrap().join("rrr2d_placed");
-    // from an open pre-grasp: fingers spread, 1.07 rad from q0 at the first joints
-    let (code, v, err) = place_json(&[
-        d.to_str().unwrap(),
-        "--object",
-        "sphere",
-        "--radius",
-        "25",
-        "--center",
-        "0,50",
-        "--start",
-        "2.0,-0.5,-0.5,1.1416,0.5,0.5",
-        "-o",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(code, Some(0), "{err}");
-    let q0 = floats(&v["q0"]);
     let paper = [
         std::f64::consts::PI,
         -std::f64::consts::FRAC_PI_2,
@@ -351,21 +334,48 @@ fn place_rederives_rrr2d_q0_from_the_ball_alone() {
         std::f64::consts::FRAC_PI_2,
         std::f64::consts::FRAC_PI_2,
     ];
-    for (a, b) in q0.iter().zip(&paper) {
-        // angles compare modulo 2π; the issue asks for 1e-6 rad
-        let e = (a - b).rem_euclid(std::f64::consts::TAU);
-        let e = e.min(std::f64::consts::TAU - e);
-        assert!(e < 1e-6, "q0 {q0:?} vs {paper:?}");
+    // from the geometry alone (the model's q0 = 0 start leads nowhere, so the deterministic
+    // further starts place each finger), and from an open pre-grasp (fingers spread, 1.07
+    // rad from q0 at the first joints), which places both fingers at once
+    for (tag, start) in [
+        ("alone", None),
+        ("pregrasp", Some("2.0,-0.5,-0.5,1.1416,0.5,0.5")),
+    ] {
+        let out = d.parent().unwrap().join(format!("rrr2d_placed_{tag}"));
+        let mut args = vec![
+            d.to_str().unwrap().to_string(),
+            "--object".into(),
+            "sphere".into(),
+            "--radius".into(),
+            "25".into(),
+            "--center".into(),
+            "0,50".into(),
+            "-o".into(),
+            out.to_str().unwrap().into(),
+        ];
+        if let Some(s) = start {
+            args.extend(["--start".to_string(), s.to_string()]);
+        }
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let (code, v, err) = place_json(&args);
+        assert_eq!(code, Some(0), "{tag}: {err}");
+        let q0 = floats(&v["q0"]);
+        for (a, b) in q0.iter().zip(&paper) {
+            // angles compare modulo 2π; the issue asks for 1e-6 rad
+            let e = (a - b).rem_euclid(std::f64::consts::TAU);
+            let e = e.min(std::f64::consts::TAU - e);
+            assert!(e < 1e-6, "{tag}: q0 {q0:?} vs {paper:?}");
+        }
+        assert_eq!(v["solves"], true);
+        // the written model loads (its contacts pass the surface check) and solves
+        let o = graspc(&["compliance", out.to_str().unwrap(), "--json"]);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{tag}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
     }
-    assert_eq!(v["solves"], true);
-    // the written model loads (its contacts pass the surface check) and solves
-    let o = graspc(&["compliance", out.to_str().unwrap(), "--json"]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
 }
 
 #[test]
