@@ -197,6 +197,10 @@ pub enum Command {
         /// Write the placed model directory here (its name is the model's name).
         #[arg(long, short)]
         out: Option<PathBuf>,
+        /// Let the object's centre move too (an unknown of the least squares, starting at
+        /// --center or the model's u0); the placed centre is written as u0.
+        #[arg(long)]
+        free_object: bool,
         /// Print JSON.
         #[arg(long)]
         json: bool,
@@ -392,6 +396,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             from_zero,
             start,
             out,
+            free_object,
             json,
         } => {
             let p = crate::place::run(&crate::place::PlaceArgs {
@@ -404,6 +409,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                 from_zero,
                 start,
                 out,
+                free_object,
             })?;
             if json {
                 print_json(&p)?;

@@ -25,6 +25,10 @@
 //! tenth of the load check's tolerances, no link segment is inside the object and every
 //! joint keeps its clearance.
 //!
+//! With `--free-object` the object's centre is an unknown too (its offset from the given
+//! centre over L, appended to z); then every contact moves with it and the further
+//! starts solve the whole problem.
+//!
 //! The Jacobian is by central differences of the numeric forward kinematics (step 1e-6 in
 //! z: truncation O(1e-12), rounding O(1e-10), far below the solver's tolerances).
 
@@ -68,6 +72,8 @@ pub struct PlaceArgs {
     pub start: Option<Vec<f64>>,
     /// Output model directory.
     pub out: Option<PathBuf>,
+    /// `--free-object`: the object's centre is an unknown too (from `center`).
+    pub free_object: bool,
 }
 
 /// One contact's placement.
@@ -188,6 +194,9 @@ struct Problem<'a> {
     base: Vec<f64>,
     /// MINPACK's patience (evaluations per parameter).
     patience: usize,
+    /// Whether the object's centre is an unknown: then z ends with its offset from
+    /// `t_ab`'s origin over the object's extent (planar 2, spatial 3 entries).
+    free_object: bool,
     evals: std::cell::Cell<usize>,
     /// Continuation stage: 1 positions and normals, 2 + penetration and clearance.
     stage: u8,
@@ -210,19 +219,40 @@ impl Problem<'_> {
         q
     }
 
+    /// The object frame at the unknowns z: `t_ab` moved by z's object offset.
+    fn t_of(&self, z: &DVector<f64>) -> Pose {
+        let mut t = self.t_ab.clone();
+        if self.free_object {
+            let nf = self.free.len();
+            for k in 0..planar_dims(self.model.kind) {
+                t.p[k] += self.scale * z[nf + k];
+            }
+        }
+        t
+    }
+
     fn z_of(&self, q: &[f64]) -> DVector<f64> {
+        let extra = if self.free_object {
+            planar_dims(self.model.kind)
+        } else {
+            0
+        };
         DVector::from_iterator(
-            self.free.len(),
-            self.free.iter().map(|&k| {
-                let x = q[k];
-                if self.half[k].is_finite() {
-                    // dq/dz = h cos z vanishes on the bounds: a start on a bound (a zero
-                    // posture at a joint's lower limit) is moved 5 % of the range inside
-                    ((x - self.mid[k]) / self.half[k]).clamp(-0.9, 0.9).asin()
-                } else {
-                    x
-                }
-            }),
+            self.free.len() + extra,
+            self.free
+                .iter()
+                .map(|&k| {
+                    let x = q[k];
+                    if self.half[k].is_finite() {
+                        // dq/dz = h cos z vanishes on the bounds: a start on a bound (a zero
+                        // posture at a joint's lower limit) is moved 5 % of the range inside
+                        ((x - self.mid[k]) / self.half[k]).clamp(-0.9, 0.9).asin()
+                    } else {
+                        x
+                    }
+                })
+                // the object starts at the given centre
+                .chain(std::iter::repeat_n(0.0, extra)),
         )
     }
 
@@ -258,12 +288,13 @@ impl Problem<'_> {
         (h, pts)
     }
 
-    /// Per contact: (distance or point-offset residuals, normal residuals, penetration).
-    fn eval(&self, q_abs: &[f64]) -> Vec<f64> {
+    /// Per contact: (distance or point-offset residuals, normal residuals, penetration),
+    /// at absolute q and the object frame t_ab.
+    fn eval(&self, q_abs: &[f64], t_ab: &Pose) -> Vec<f64> {
         self.evals.set(self.evals.get() + 1);
         let kind = self.model.kind;
         let nd = planar_dims(kind);
-        let inv = self.t_ab.inverse();
+        let inv = t_ab.inverse();
         let mut r = Vec::new();
         for &i in &self.active {
             let t = &self.targets[i];
@@ -276,7 +307,7 @@ impl Problem<'_> {
             if let Some(n_h) = t.normal_h {
                 let at = t.point.unwrap_or(p_b);
                 let (_, n_out) = self.shape.distance_and_normal(kind, at);
-                let want = self.t_ab.r.apply(n_out.map(|x| -x));
+                let want = t_ab.r.apply(n_out.map(|x| -x));
                 let have = h.r.apply(n_h);
                 r.extend((0..nd).map(|k| have[k] - want[k]));
             }
@@ -304,7 +335,7 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
         self.z.clone()
     }
     fn residuals(&self) -> Option<DVector<f64>> {
-        let r = self.eval(&self.q_of(&self.z));
+        let r = self.eval(&self.q_of(&self.z), &self.t_of(&self.z));
         r.iter()
             .all(|x| x.is_finite())
             .then(|| DVector::from_vec(r))
@@ -312,15 +343,15 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
     fn jacobian(&self) -> Option<DMatrix<f64>> {
         const H: f64 = 1e-6;
         let n = self.z.len();
-        let m = self.eval(&self.q_of(&self.z)).len();
+        let m = self.eval(&self.q_of(&self.z), &self.t_of(&self.z)).len();
         let mut j = DMatrix::zeros(m, n);
         for k in 0..n {
             let mut zp = self.z.clone();
             zp[k] += H;
             let mut zm = self.z.clone();
             zm[k] -= H;
-            let rp = self.eval(&self.q_of(&zp));
-            let rm = self.eval(&self.q_of(&zm));
+            let rp = self.eval(&self.q_of(&zp), &self.t_of(&zp));
+            let rm = self.eval(&self.q_of(&zm), &self.t_of(&zm));
             for i in 0..m {
                 j[(i, k)] = (rp[i] - rm[i]) / (2.0 * H);
             }
@@ -330,12 +361,14 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
 }
 
 /// Place `model`'s contacts on `shape` centred at `center` (object orientation: the
-/// model's), starting from `start` (absolute joint values).
+/// model's), starting from `start` (absolute joint values); with `free_object` the
+/// centre is an unknown too, starting at `center`.
 pub fn place(
     model: &Model,
     shape: Shape,
     center: &[f64],
     start: &[f64],
+    free_object: bool,
 ) -> Result<Placement, Error> {
     let kind = model.kind;
     let mut u0 = model.u0.clone();
@@ -386,33 +419,45 @@ pub fn place(
         active: (0..model.contacts.len()).collect(),
         base: start.to_vec(),
         patience: 400,
+        free_object,
         evals: std::cell::Cell::new(0),
         stage: 0,
     };
     // the given start first: a placement near it is the answer
     let (p, first) = solve_from(prob, start);
     let mut prob = p;
-    let mut contacts = assess(&prob, &first.q);
+    let mut contacts = assess(&prob, &first.q, &first.t_ab);
+    let mut t_placed = first.t_ab.clone();
     let mut q0 = first.q.clone();
     let mut evaluations = prob.evals.get();
     let mut termination = format!("{:?}", first.termination);
     if contacts.iter().any(|c| !accepted(scale, c)) {
         // from further deterministic starts, each group of contacts that share joints (a
         // finger, mostly) takes the accepted placement closest to the given start
-        let groups = contact_groups(model);
-        let mut chosen: Vec<Option<(f64, Vec<f64>)>> = vec![None; groups.len()];
-        let take = |chosen: &mut Vec<Option<(f64, Vec<f64>)>>, q: &[f64], cs: &[PlacedContact]| {
+        // with a free object every contact moves with it: one group
+        let groups = if free_object {
+            vec![(
+                (0..model.contacts.len()).collect(),
+                (0..model.n_q()).collect(),
+            )]
+        } else {
+            contact_groups(model)
+        };
+        type Choice = Option<(f64, Vec<f64>, Pose)>;
+        let mut chosen: Vec<Choice> = vec![None; groups.len()];
+        let take = |chosen: &mut Vec<Choice>, r: &Solved, cs: &[PlacedContact]| {
+            let q = &r.q;
             for (g, (cts, joints)) in groups.iter().enumerate() {
                 if !cts.iter().all(|&i| accepted(scale, &cs[i])) {
                     continue;
                 }
                 let d: f64 = joints.iter().map(|&k| (q[k] - start[k]).powi(2)).sum();
-                if chosen[g].as_ref().is_none_or(|(best, _)| d < *best) {
-                    chosen[g] = Some((d, joints.iter().map(|&k| q[k]).collect()));
+                if chosen[g].as_ref().is_none_or(|(best, _, _)| d < *best) {
+                    chosen[g] = Some((d, joints.iter().map(|&k| q[k]).collect(), r.t_ab.clone()));
                 }
             }
         };
-        take(&mut chosen, &first.q, &contacts);
+        take(&mut chosen, &first, &contacts);
         // each group not placed from the given start is solved alone (its joints, its
         // contacts) from every further start
         let starts = further_starts(&prob, start, EXTRA_STARTS);
@@ -426,21 +471,23 @@ pub fn place(
             for s in &starts {
                 let (p, r) = solve_from(prob, s);
                 prob = p;
-                let cs = assess(&prob, &r.q);
-                take(&mut chosen, &r.q, &cs);
+                let cs = assess(&prob, &r.q, &r.t_ab);
+                take(&mut chosen, &r, &cs);
             }
         }
         evaluations = prob.evals.get();
         // the groups placed from some start, the others as the given start left them
         let mut q = first.q.clone();
         for ((_, joints), c) in groups.iter().zip(&chosen) {
-            if let Some((_, v)) = c {
+            if let Some((_, v, t)) = c {
                 for (&k, x) in joints.iter().zip(v) {
                     q[k] = *x;
                 }
+                // (a free object makes one group: its frame is that placement's)
+                t_placed = t.clone();
             }
         }
-        contacts = assess(&prob, &q);
+        contacts = assess(&prob, &q, &t_placed);
         q0 = q;
         termination = format!(
             "{termination} from the given start without a placement; per group of contacts, the placement closest to it from {} deterministic starts",
@@ -473,6 +520,9 @@ pub fn place(
             ),
         });
     }
+    // the object's centre where the placement put it (moved only with a free object)
+    let nd = planar_dims(kind);
+    u0[..nd].copy_from_slice(&t_placed.p[..nd]);
     Ok(Placement {
         q0,
         u0,
@@ -491,6 +541,8 @@ pub const EXTRA_STARTS: usize = 31;
 
 struct Solved {
     q: Vec<f64>,
+    /// The object frame reached.
+    t_ab: Pose,
     termination: levenberg_marquardt::TerminationReason,
 }
 
@@ -511,21 +563,30 @@ fn solve_from<'a>(mut prob: Problem<'a>, start: &[f64]) -> (Problem<'a>, Solved)
         termination = r.termination;
     }
     let q = prob.q_of(&prob.z);
-    (prob, Solved { q, termination })
+    let t_ab = prob.t_of(&prob.z);
+    (
+        prob,
+        Solved {
+            q,
+            t_ab,
+            termination,
+        },
+    )
 }
 
-/// Per contact: surface distance, normal error and link penetration at absolute q.
-fn assess(prob: &Problem<'_>, q0: &[f64]) -> Vec<PlacedContact> {
+/// Per contact: surface distance, normal error and link penetration at absolute q and
+/// the object frame t_ab.
+fn assess(prob: &Problem<'_>, q0: &[f64], t_ab: &Pose) -> Vec<PlacedContact> {
     let kind = prob.model.kind;
     let shape = prob.shape;
-    let inv = prob.t_ab.inverse();
+    let inv = t_ab.inverse();
     let mut contacts = Vec::new();
     for (i, c) in prob.model.contacts.iter().enumerate() {
         let (h, pts) = prob.contact_geometry(i, q0);
         let p_b = inv.compose(&h).p;
         let (d, n_out) = shape.distance_and_normal(kind, p_b);
         let normal_error = prob.targets[i].normal_h.map(|n_h| {
-            let want = prob.t_ab.r.apply(n_out.map(|x| -x));
+            let want = t_ab.r.apply(n_out.map(|x| -x));
             let have = h.r.apply(n_h);
             let dot: f64 = (0..3).map(|k| want[k] * have[k]).sum();
             dot.clamp(-1.0, 1.0).acos()
@@ -756,7 +817,7 @@ pub fn run(a: &PlaceArgs) -> Result<Placement, Error> {
         (None, true) => vec![0.0; model.n_q()],
         (None, false) => model.q0.clone(),
     };
-    let mut p = place(&model, shape, &center, &start)?;
+    let mut p = place(&model, shape, &center, &start, a.free_object)?;
     if let Some(out) = &a.out {
         let name = out.file_name().and_then(|n| n.to_str()).unwrap_or_default();
         if !graspc_codegen::model::is_identifier(name) {

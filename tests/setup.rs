@@ -481,3 +481,54 @@ fn place_fails_with_a_named_error_when_the_ball_is_out_of_reach() {
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("unknown object"), "{err}");
 }
+
+/// `--free-object`: a ball 40 mm beyond the DLR/HIT hand's reach from its zero posture
+/// (the shipped u0 moved 40 mm along −z, away from the palm) cannot be placed where it
+/// is; with its centre an unknown too, the ball comes back into the hand and every
+/// fingertip sits on it.
+#[test]
+fn place_with_a_free_object_moves_the_ball_into_reach() {
+    let m0 = graspc::codegen::model::load(&model_dir("dlr_hit_ii")).expect("model");
+    let far = format!("{},{},{}", m0.u0[0], m0.u0[1], m0.u0[2] - 40.0);
+    let base = [
+        "models/dlr_hit_ii",
+        "--object",
+        "sphere",
+        "--radius",
+        "35",
+        "--from-zero",
+        "--center",
+        far.as_str(),
+    ];
+    let (code, _, err) = place_json(&base);
+    assert_eq!(code, Some(3), "{err}");
+    assert!(err.contains("no placement found"), "{err}");
+    let out = tmp("dlr_free").join("dlr_free");
+    let mut args = base.to_vec();
+    let o = out.to_str().unwrap();
+    args.extend(["--free-object", "-o", o]);
+    let (code, v, err) = place_json(&args);
+    assert_eq!(code, Some(0), "{err}");
+    assert_eq!(v["solves"], true);
+    let u0 = floats(&v["u0"]);
+    let moved = ((u0[0] - m0.u0[0]).powi(2)
+        + (u0[1] - m0.u0[1]).powi(2)
+        + (u0[2] - (m0.u0[2] - 40.0)).powi(2))
+    .sqrt();
+    // it had to move: from where it was given no placement exists
+    assert!(moved > 1.0, "the centre moved {moved} mm");
+    // independent check on the written model: every fingertip 35 mm from the written
+    // centre (to 1e-9 mm, the solver stopping at ~1e-14 mm), its soft contact's normal
+    // (z of {H}) at the centre to 1e-6 rad
+    let m = graspc::codegen::model::load(&out).expect("the placed model loads");
+    let (u, chart) = graspc::fk::start(&m);
+    let fk = graspc::fk::forward(&m, &vec![0.0; m.n_q()], &u, &chart);
+    for k in &fk.contacts {
+        let d: Vec<f64> = (0..3).map(|i| u0[i] - k.hand_position[i]).collect();
+        let r = d.iter().map(|x| x * x).sum::<f64>().sqrt();
+        assert!((r - 35.0).abs() < 1e-9, "{}: {r}", k.name);
+        let z: Vec<f64> = (0..3).map(|i| k.hand_rotation[i][2]).collect();
+        let cos: f64 = (0..3).map(|i| z[i] * d[i] / r).sum();
+        assert!(cos > (1e-6_f64).cos(), "{}: cos {cos}", k.name);
+    }
+}
