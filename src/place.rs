@@ -221,7 +221,7 @@ impl Problem<'_> {
 
     /// The object frame at the unknowns z: `t_ab` moved by z's object offset.
     fn t_of(&self, z: &DVector<f64>) -> Pose {
-        let mut t = self.t_ab.clone();
+        let mut t = self.t_ab;
         if self.free_object {
             let nf = self.free.len();
             for k in 0..planar_dims(self.model.kind) {
@@ -427,7 +427,7 @@ pub fn place(
     let (p, first) = solve_from(prob, start);
     let mut prob = p;
     let mut contacts = assess(&prob, &first.q, &first.t_ab);
-    let mut t_placed = first.t_ab.clone();
+    let mut t_placed = first.t_ab;
     let mut q0 = first.q.clone();
     let mut evaluations = prob.evals.get();
     let mut termination = format!("{:?}", first.termination);
@@ -453,7 +453,7 @@ pub fn place(
                 }
                 let d: f64 = joints.iter().map(|&k| (q[k] - start[k]).powi(2)).sum();
                 if chosen[g].as_ref().is_none_or(|(best, _, _)| d < *best) {
-                    chosen[g] = Some((d, joints.iter().map(|&k| q[k]).collect(), r.t_ab.clone()));
+                    chosen[g] = Some((d, joints.iter().map(|&k| q[k]).collect(), r.t_ab));
                 }
             }
         };
@@ -484,7 +484,7 @@ pub fn place(
                     q[k] = *x;
                 }
                 // (a free object makes one group: its frame is that placement's)
-                t_placed = t.clone();
+                t_placed = *t;
             }
         }
         contacts = assess(&prob, &q, &t_placed);
