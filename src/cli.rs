@@ -153,7 +153,7 @@ pub enum Command {
         /// JSON state file to draw (evaluated, not solved); default: the solved start.
         #[arg(long)]
         state: Option<PathBuf>,
-        /// Output SVG file (default: <model>.svg).
+        /// Output SVG file (default: `MODEL.svg`, the model directory's name).
         #[arg(long, short)]
         out: Option<PathBuf>,
     },
