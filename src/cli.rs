@@ -97,6 +97,10 @@ pub enum Command {
         /// The paper's unconstrained Algorithm 1, even when the model declares friction.
         #[arg(long)]
         no_contact_constraints: bool,
+        /// Write the convergence plot (SVG: compliance residual and trust radius per outer
+        /// iteration, the k_q and σ paths) to this file, for any outcome of the run.
+        #[arg(long)]
+        plot: Option<PathBuf>,
         /// Print JSON.
         #[arg(long)]
         json: bool,
@@ -149,7 +153,7 @@ pub enum Command {
         /// JSON state file to draw (evaluated, not solved); default: the solved start.
         #[arg(long)]
         state: Option<PathBuf>,
-        /// Output SVG file (default: <model>.svg).
+        /// Output SVG file (default: `MODEL.svg`, the model directory's name).
         #[arg(long, short)]
         out: Option<PathBuf>,
     },
@@ -193,6 +197,10 @@ pub enum Command {
         /// Write the placed model directory here (its name is the model's name).
         #[arg(long, short)]
         out: Option<PathBuf>,
+        /// Let the object's centre move too (an unknown of the least squares, starting at
+        /// --center or the model's u0); the placed centre is written as u0.
+        #[arg(long)]
+        free_object: bool,
         /// Print JSON.
         #[arg(long)]
         json: bool,
@@ -388,6 +396,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             from_zero,
             start,
             out,
+            free_object,
             json,
         } => {
             let p = crate::place::run(&crate::place::PlaceArgs {
@@ -400,6 +409,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                 from_zero,
                 start,
                 out,
+                free_object,
             })?;
             if json {
                 print_json(&p)?;
@@ -482,6 +492,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             weights,
             contact_constraints,
             no_contact_constraints,
+            plot,
             json,
         } => crate::regulation::run_cli(crate::regulation::RegulateArgs {
             model,
@@ -501,6 +512,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             ),
             strict,
             json,
+            plot,
         }),
         Command::Sweep(c) => crate::sweep::run_cli(c.into_args(strict)),
         Command::Paper { json, figures } => {

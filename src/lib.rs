@@ -34,6 +34,7 @@ macro_rules! note {
 pub mod compiled;
 pub mod api;
 pub mod cli;
+pub mod convergence;
 pub mod draw;
 pub mod errors;
 pub mod example;
@@ -48,6 +49,7 @@ pub mod place;
 pub mod regulation;
 pub mod report;
 pub mod sweep;
+pub mod visuals;
 
 pub use interpreted::InterpretedModel;
 

@@ -16,6 +16,19 @@
 //!   origins joint to joint, the last to the fingertip); the URDF's collision and visual
 //!   geometry is not read (meshes cannot be, and segments are what the kinematics knows).
 //!
+//! The start: the model's q0 (or zeros, or `--start`). When that leads to no placement,
+//! every group of contacts that share joints (a finger, mostly; its residuals depend on
+//! its joints alone) that is not placed is solved alone from [`EXTRA_STARTS`] further
+//! deterministic starts — the middle of the joint limits, then the points of a Halton
+//! sequence spread over them — and takes the accepted placement closest to the given
+//! start (Euclidean in q). A placement is accepted when every contact of it is within a
+//! tenth of the load check's tolerances, no link segment is inside the object and every
+//! joint keeps its clearance.
+//!
+//! With `--free-object` the object's centre is an unknown too (its offset from the given
+//! centre over L, appended to z); then every contact moves with it and the further
+//! starts solve the whole problem.
+//!
 //! The Jacobian is by central differences of the numeric forward kinematics (step 1e-6 in
 //! z: truncation O(1e-12), rounding O(1e-10), far below the solver's tolerances).
 
@@ -59,6 +72,8 @@ pub struct PlaceArgs {
     pub start: Option<Vec<f64>>,
     /// Output model directory.
     pub out: Option<PathBuf>,
+    /// `--free-object`: the object's centre is an unknown too (from `center`).
+    pub free_object: bool,
 }
 
 /// One contact's placement.
@@ -73,6 +88,10 @@ pub struct PlacedContact {
     pub normal_error: Option<f64>,
     /// Deepest penetration of a sampled point of its chain's link segments, mm (0: none).
     pub penetration: f64,
+    /// How far a joint of its chain (a link origin but the root's and the contact link's)
+    /// is inside the clearance [`CLEARANCE`] × L it must keep from the object, mm (0:
+    /// none).
+    pub clearance_violation: f64,
 }
 
 /// The result of `place`.
@@ -167,6 +186,17 @@ struct Problem<'a> {
     mid: Vec<f64>,
     half: Vec<f64>,
     z: DVector<f64>,
+    /// The joints the solver moves (z holds their coordinates), q order.
+    free: Vec<usize>,
+    /// The contacts whose residuals count.
+    active: Vec<usize>,
+    /// Absolute joint values of the joints it does not move.
+    base: Vec<f64>,
+    /// MINPACK's patience (evaluations per parameter).
+    patience: usize,
+    /// Whether the object's centre is an unknown: then z ends with its offset from
+    /// `t_ab`'s origin over the object's extent (planar 2, spatial 3 entries).
+    free_object: bool,
     evals: std::cell::Cell<usize>,
     /// Continuation stage: 1 positions and normals, 2 + penetration and clearance.
     stage: u8,
@@ -178,29 +208,51 @@ fn planar_dims(kind: Kind) -> usize {
 
 impl Problem<'_> {
     fn q_of(&self, z: &DVector<f64>) -> Vec<f64> {
-        (0..z.len())
-            .map(|k| {
-                if self.half[k].is_finite() {
-                    self.mid[k] + self.half[k] * z[k].sin()
-                } else {
-                    z[k]
-                }
-            })
-            .collect()
+        let mut q = self.base.clone();
+        for (i, &k) in self.free.iter().enumerate() {
+            q[k] = if self.half[k].is_finite() {
+                self.mid[k] + self.half[k] * z[i].sin()
+            } else {
+                z[i]
+            };
+        }
+        q
+    }
+
+    /// The object frame at the unknowns z: `t_ab` moved by z's object offset.
+    fn t_of(&self, z: &DVector<f64>) -> Pose {
+        let mut t = self.t_ab;
+        if self.free_object {
+            let nf = self.free.len();
+            for k in 0..planar_dims(self.model.kind) {
+                t.p[k] += self.scale * z[nf + k];
+            }
+        }
+        t
     }
 
     fn z_of(&self, q: &[f64]) -> DVector<f64> {
+        let extra = if self.free_object {
+            planar_dims(self.model.kind)
+        } else {
+            0
+        };
         DVector::from_iterator(
-            q.len(),
-            q.iter().enumerate().map(|(k, &x)| {
-                if self.half[k].is_finite() {
-                    // dq/dz = h cos z vanishes on the bounds: a start on a bound (a zero
-                    // posture at a joint's lower limit) is moved 5 % of the range inside
-                    ((x - self.mid[k]) / self.half[k]).clamp(-0.9, 0.9).asin()
-                } else {
-                    x
-                }
-            }),
+            self.free.len() + extra,
+            self.free
+                .iter()
+                .map(|&k| {
+                    let x = q[k];
+                    if self.half[k].is_finite() {
+                        // dq/dz = h cos z vanishes on the bounds: a start on a bound (a zero
+                        // posture at a joint's lower limit) is moved 5 % of the range inside
+                        ((x - self.mid[k]) / self.half[k]).clamp(-0.9, 0.9).asin()
+                    } else {
+                        x
+                    }
+                })
+                // the object starts at the given centre
+                .chain(std::iter::repeat_n(0.0, extra)),
         )
     }
 
@@ -236,14 +288,16 @@ impl Problem<'_> {
         (h, pts)
     }
 
-    /// Per contact: (distance or point-offset residuals, normal residuals, penetration).
-    fn eval(&self, q_abs: &[f64]) -> Vec<f64> {
+    /// Per contact: (distance or point-offset residuals, normal residuals, penetration),
+    /// at absolute q and the object frame t_ab.
+    fn eval(&self, q_abs: &[f64], t_ab: &Pose) -> Vec<f64> {
         self.evals.set(self.evals.get() + 1);
         let kind = self.model.kind;
         let nd = planar_dims(kind);
-        let inv = self.t_ab.inverse();
+        let inv = t_ab.inverse();
         let mut r = Vec::new();
-        for (i, t) in self.targets.iter().enumerate() {
+        for &i in &self.active {
+            let t = &self.targets[i];
             let (h, pts) = self.contact_geometry(i, q_abs);
             let p_b = inv.compose(&h).p;
             match t.point {
@@ -253,7 +307,7 @@ impl Problem<'_> {
             if let Some(n_h) = t.normal_h {
                 let at = t.point.unwrap_or(p_b);
                 let (_, n_out) = self.shape.distance_and_normal(kind, at);
-                let want = self.t_ab.r.apply(n_out.map(|x| -x));
+                let want = t_ab.r.apply(n_out.map(|x| -x));
                 let have = h.r.apply(n_h);
                 r.extend((0..nd).map(|k| have[k] - want[k]));
             }
@@ -281,7 +335,7 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
         self.z.clone()
     }
     fn residuals(&self) -> Option<DVector<f64>> {
-        let r = self.eval(&self.q_of(&self.z));
+        let r = self.eval(&self.q_of(&self.z), &self.t_of(&self.z));
         r.iter()
             .all(|x| x.is_finite())
             .then(|| DVector::from_vec(r))
@@ -289,15 +343,15 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
     fn jacobian(&self) -> Option<DMatrix<f64>> {
         const H: f64 = 1e-6;
         let n = self.z.len();
-        let m = self.eval(&self.q_of(&self.z)).len();
+        let m = self.eval(&self.q_of(&self.z), &self.t_of(&self.z)).len();
         let mut j = DMatrix::zeros(m, n);
         for k in 0..n {
             let mut zp = self.z.clone();
             zp[k] += H;
             let mut zm = self.z.clone();
             zm[k] -= H;
-            let rp = self.eval(&self.q_of(&zp));
-            let rm = self.eval(&self.q_of(&zm));
+            let rp = self.eval(&self.q_of(&zp), &self.t_of(&zp));
+            let rm = self.eval(&self.q_of(&zm), &self.t_of(&zm));
             for i in 0..m {
                 j[(i, k)] = (rp[i] - rm[i]) / (2.0 * H);
             }
@@ -307,12 +361,14 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
 }
 
 /// Place `model`'s contacts on `shape` centred at `center` (object orientation: the
-/// model's), starting from `start` (absolute joint values).
+/// model's), starting from `start` (absolute joint values); with `free_object` the
+/// centre is an unknown too, starting at `center`.
 pub fn place(
     model: &Model,
     shape: Shape,
     center: &[f64],
     start: &[f64],
+    free_object: bool,
 ) -> Result<Placement, Error> {
     let kind = model.kind;
     let mut u0 = model.u0.clone();
@@ -350,7 +406,7 @@ pub fn place(
             }
         }
     }
-    let mut prob = Problem {
+    let prob = Problem {
         model,
         shape,
         t_ab,
@@ -359,31 +415,178 @@ pub fn place(
         mid,
         half,
         z: DVector::zeros(model.n_q()),
+        free: (0..model.n_q()).collect(),
+        active: (0..model.contacts.len()).collect(),
+        base: start.to_vec(),
+        patience: 400,
+        free_object,
         evals: std::cell::Cell::new(0),
         stage: 0,
     };
+    // the given start first: a placement near it is the answer
+    let (p, first) = solve_from(prob, start);
+    let mut prob = p;
+    let mut contacts = assess(&prob, &first.q, &first.t_ab);
+    let mut t_placed = first.t_ab;
+    let mut q0 = first.q.clone();
+    let mut evaluations = prob.evals.get();
+    let mut termination = format!("{:?}", first.termination);
+    if contacts.iter().any(|c| !accepted(scale, c)) {
+        // from further deterministic starts, each group of contacts that share joints (a
+        // finger, mostly) takes the accepted placement closest to the given start
+        // with a free object every contact moves with it: one group
+        let groups = if free_object {
+            vec![(
+                (0..model.contacts.len()).collect(),
+                (0..model.n_q()).collect(),
+            )]
+        } else {
+            contact_groups(model)
+        };
+        type Choice = Option<(f64, Vec<f64>, Pose)>;
+        let mut chosen: Vec<Choice> = vec![None; groups.len()];
+        let take = |chosen: &mut Vec<Choice>, r: &Solved, cs: &[PlacedContact]| {
+            let q = &r.q;
+            for (g, (cts, joints)) in groups.iter().enumerate() {
+                if !cts.iter().all(|&i| accepted(scale, &cs[i])) {
+                    continue;
+                }
+                let d: f64 = joints.iter().map(|&k| (q[k] - start[k]).powi(2)).sum();
+                if chosen[g].as_ref().is_none_or(|(best, _, _)| d < *best) {
+                    chosen[g] = Some((d, joints.iter().map(|&k| q[k]).collect(), r.t_ab));
+                }
+            }
+        };
+        take(&mut chosen, &first, &contacts);
+        // each group not placed from the given start is solved alone (its joints, its
+        // contacts) from every further start
+        let starts = further_starts(&prob, start, EXTRA_STARTS);
+        prob.patience = 100;
+        for (g, (cts, joints)) in groups.iter().enumerate() {
+            if chosen[g].is_some() {
+                continue;
+            }
+            prob.free = joints.clone();
+            prob.active = cts.clone();
+            for s in &starts {
+                let (p, r) = solve_from(prob, s);
+                prob = p;
+                let cs = assess(&prob, &r.q, &r.t_ab);
+                take(&mut chosen, &r, &cs);
+            }
+        }
+        evaluations = prob.evals.get();
+        // the groups placed from some start, the others as the given start left them
+        let mut q = first.q.clone();
+        for ((_, joints), c) in groups.iter().zip(&chosen) {
+            if let Some((_, v, t)) = c {
+                for (&k, x) in joints.iter().zip(v) {
+                    q[k] = *x;
+                }
+                // (a free object makes one group: its frame is that placement's)
+                t_placed = *t;
+            }
+        }
+        contacts = assess(&prob, &q, &t_placed);
+        q0 = q;
+        termination = format!(
+            "{termination} from the given start without a placement; per group of contacts, the placement closest to it from {} deterministic starts",
+            EXTRA_STARTS + 1
+        );
+    }
+    let max_surface_distance = contacts
+        .iter()
+        .map(|c| c.surface_distance.abs())
+        .fold(0.0, f64::max);
+    let max_normal_error = contacts
+        .iter()
+        .filter_map(|c| c.normal_error)
+        .fold(0.0, f64::max);
+    let tol_d = 0.1 * SURFACE_TOLERANCE * scale;
+    if let Some(bad) = contacts.iter().find(|c| !accepted(scale, c)) {
+        return Err(Error::Placement {
+            contact: bad.name.clone(),
+            message: format!(
+                "no placement found: contact `{}` ends {:.4} mm from the {}'s surface (tolerance {:.1e} mm), normal error {} rad, link penetration {:.4} mm, joint clearance short by {:.4} mm, after {} evaluations ({}); try another --center, start posture (--from-zero) or object size",
+                bad.name,
+                bad.surface_distance,
+                shape.kind_name(),
+                tol_d,
+                bad.normal_error.map_or("-".into(), |e| format!("{e:.3e}")),
+                bad.penetration,
+                bad.clearance_violation,
+                evaluations,
+                termination
+            ),
+        });
+    }
+    // the object's centre where the placement put it (moved only with a free object)
+    let nd = planar_dims(kind);
+    u0[..nd].copy_from_slice(&t_placed.p[..nd]);
+    Ok(Placement {
+        q0,
+        u0,
+        contacts,
+        max_surface_distance,
+        max_normal_error,
+        evaluations,
+        termination,
+        out_dir: None,
+        solves: None,
+    })
+}
+
+/// Starts tried after the given one when it leads to no placement (see [`place`]).
+pub const EXTRA_STARTS: usize = 31;
+
+struct Solved {
+    q: Vec<f64>,
+    /// The object frame reached.
+    t_ab: Pose,
+    termination: levenberg_marquardt::TerminationReason,
+}
+
+/// The two-stage solve from the absolute joint values `start`.
+fn solve_from<'a>(mut prob: Problem<'a>, start: &[f64]) -> (Problem<'a>, Solved) {
+    prob.base = start.to_vec();
     prob.z = prob.z_of(start);
     // continuation: put the fingertips on the surface with their normals first, then
     // push the links out of the object (the second stage starts where the first ended)
-    let lm = LevenbergMarquardt::new().with_tol(1e-15).with_patience(400);
-    let mut report = None;
+    let lm = LevenbergMarquardt::new()
+        .with_tol(1e-15)
+        .with_patience(prob.patience);
+    let mut termination = levenberg_marquardt::TerminationReason::User("not run");
     for stage in 1..=2 {
         prob.stage = stage;
         let (p, r) = lm.minimize(prob);
         prob = p;
-        report = Some(r);
+        termination = r.termination;
     }
-    let report = report.expect("two stages ran");
-    let q0 = prob.q_of(&prob.z);
-    // per-contact report
-    let inv = prob.t_ab.inverse();
+    let q = prob.q_of(&prob.z);
+    let t_ab = prob.t_of(&prob.z);
+    (
+        prob,
+        Solved {
+            q,
+            t_ab,
+            termination,
+        },
+    )
+}
+
+/// Per contact: surface distance, normal error and link penetration at absolute q and
+/// the object frame t_ab.
+fn assess(prob: &Problem<'_>, q0: &[f64], t_ab: &Pose) -> Vec<PlacedContact> {
+    let kind = prob.model.kind;
+    let shape = prob.shape;
+    let inv = t_ab.inverse();
     let mut contacts = Vec::new();
-    for (i, c) in model.contacts.iter().enumerate() {
-        let (h, pts) = prob.contact_geometry(i, &q0);
+    for (i, c) in prob.model.contacts.iter().enumerate() {
+        let (h, pts) = prob.contact_geometry(i, q0);
         let p_b = inv.compose(&h).p;
         let (d, n_out) = shape.distance_and_normal(kind, p_b);
         let normal_error = prob.targets[i].normal_h.map(|n_h| {
-            let want = prob.t_ab.r.apply(n_out.map(|x| -x));
+            let want = t_ab.r.apply(n_out.map(|x| -x));
             let have = h.r.apply(n_h);
             let dot: f64 = (0..3).map(|k| want[k] * have[k]).sum();
             dot.clamp(-1.0, 1.0).acos()
@@ -396,55 +599,111 @@ pub fn place(
                     .0
             })
             .fold(0.0, f64::max);
+        let clearance_violation = pts
+            .iter()
+            .filter(|(_, c)| *c > 0.0)
+            .map(|(p, c)| {
+                c - shape
+                    .distance_and_normal(kind, inv.compose(&Pose::from_xyz_rpy(*p, [0.0; 3])).p)
+                    .0
+            })
+            .fold(0.0, f64::max);
         contacts.push(PlacedContact {
             name: c.name.clone(),
             surface_distance: d,
             normal_error,
             penetration,
+            clearance_violation,
         });
     }
-    let max_surface_distance = contacts
-        .iter()
-        .map(|c| c.surface_distance.abs())
-        .fold(0.0, f64::max);
-    let max_normal_error = contacts
-        .iter()
-        .filter_map(|c| c.normal_error)
-        .fold(0.0, f64::max);
-    // success: a tenth of the load check's tolerances, so the written model loads
+    contacts
+}
+
+/// Whether a contact is placed: within a tenth of the load check's tolerances (so the
+/// written model loads), no link segment inside the object and every joint at its
+/// clearance (to the same tolerance).
+fn accepted(scale: f64, c: &PlacedContact) -> bool {
     let tol_d = 0.1 * SURFACE_TOLERANCE * scale;
     let tol_n = 0.1 * SURFACE_TOLERANCE;
-    if let Some(bad) = contacts.iter().find(|c| {
-        c.surface_distance.abs() > tol_d
-            || c.normal_error.is_some_and(|e| e > tol_n)
-            || c.penetration > tol_d
-    }) {
-        return Err(Error::Placement {
-            contact: bad.name.clone(),
-            message: format!(
-                "no placement found: contact `{}` ends {:.4} mm from the {}'s surface (tolerance {:.1e} mm), normal error {} rad, link penetration {:.4} mm, after {} evaluations ({:?}); try another --center, start posture (--from-zero) or object size",
-                bad.name,
-                bad.surface_distance,
-                shape.kind_name(),
-                tol_d,
-                bad.normal_error.map_or("-".into(), |e| format!("{e:.3e}")),
-                bad.penetration,
-                prob.evals.get(),
-                report.termination
-            ),
-        });
+    c.surface_distance.abs() <= tol_d
+        && c.normal_error.is_none_or(|e| e <= tol_n)
+        && c.penetration <= tol_d
+        && c.clearance_violation <= tol_d
+}
+
+/// Contacts that share an actuated joint (directly or as a mimic joint's leader), grouped
+/// with the union of their joints: each group's residuals depend on its joints alone.
+fn contact_groups(model: &Model) -> Vec<(Vec<usize>, Vec<usize>)> {
+    use graspc_codegen::model::JointValue;
+    let joints_of = |i: usize| -> Vec<usize> {
+        let mut v: Vec<usize> = model.contacts[i]
+            .chain
+            .iter()
+            .filter_map(|j| match j.value {
+                JointValue::Actuated(k) => Some(k),
+                JointValue::Mimic { leader, .. } => Some(leader),
+                JointValue::None => None,
+            })
+            .collect();
+        v.sort_unstable();
+        v.dedup();
+        v
+    };
+    let mut groups: Vec<(Vec<usize>, Vec<usize>)> = Vec::new();
+    for i in 0..model.contacts.len() {
+        let js = joints_of(i);
+        // merge every group that shares a joint with this contact
+        let (mut hit, rest): (Vec<_>, Vec<_>) = groups
+            .into_iter()
+            .partition(|(_, gj)| gj.iter().any(|k| js.contains(k)));
+        let mut cs = vec![i];
+        let mut all = js;
+        for (c, j) in hit.drain(..) {
+            cs.extend(c);
+            all.extend(j);
+        }
+        cs.sort_unstable();
+        all.sort_unstable();
+        all.dedup();
+        groups = rest;
+        groups.push((cs, all));
     }
-    Ok(Placement {
-        q0,
-        u0,
-        contacts,
-        max_surface_distance,
-        max_normal_error,
-        evaluations: prob.evals.get(),
-        termination: format!("{:?}", report.termination),
-        out_dir: None,
-        solves: None,
-    })
+    groups
+}
+
+/// `n` further starts, deterministic: the middle of the joint limits (less the margin),
+/// then the points of a Halton sequence (bases the first primes) spread over the limits
+/// (a continuous joint over (−π, π] about its given start value).
+fn further_starts(prob: &Problem<'_>, start: &[f64], n: usize) -> Vec<Vec<f64>> {
+    const PRIMES: [u32; 24] = [
+        2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71, 73, 79, 83, 89,
+    ];
+    let radical_inverse = |mut i: u32, b: u32| {
+        let (mut f, mut r) = (1.0, 0.0);
+        while i > 0 {
+            f /= f64::from(b);
+            r += f * f64::from(i % b);
+            i /= b;
+        }
+        r
+    };
+    let nq = start.len();
+    let at = |k: usize, t: f64| {
+        if prob.half[k].is_finite() {
+            prob.mid[k] + prob.half[k] * (2.0 * t - 1.0)
+        } else {
+            start[k] + std::f64::consts::PI * (2.0 * t - 1.0)
+        }
+    };
+    let mut out = vec![(0..nq).map(|k| at(k, 0.5)).collect::<Vec<f64>>()];
+    for i in 1..n as u32 {
+        out.push(
+            (0..nq)
+                .map(|k| at(k, radical_inverse(i, PRIMES[k % PRIMES.len()])))
+                .collect(),
+        );
+    }
+    out
 }
 
 /// Write the placed model: `model.toml` with the new q0, u0 and shape (contacts' {O}
@@ -558,7 +817,7 @@ pub fn run(a: &PlaceArgs) -> Result<Placement, Error> {
         (None, true) => vec![0.0; model.n_q()],
         (None, false) => model.q0.clone(),
     };
-    let mut p = place(&model, shape, &center, &start)?;
+    let mut p = place(&model, shape, &center, &start, a.free_object)?;
     if let Some(out) = &a.out {
         let name = out.file_name().and_then(|n| n.to_str()).unwrap_or_default();
         if !graspc_codegen::model::is_identifier(name) {
