@@ -69,57 +69,107 @@ pub fn write_atomic(file: &Path, contents: &[u8]) -> Result<(), WriteError> {
 
 /// Write `file` atomically: `fill` writes the contents into a temporary file created in
 /// the target's directory, which is then flushed, synced to disk and renamed over the
-/// target. On any failure (of `fill`, of the disk, of the rename) the target keeps its
-/// old contents and the temporary file is removed; concurrent writers each rename a
-/// complete file, so the target is always one writer's whole output, never a mix. The
-/// new file keeps the permissions of the one it replaces (0644 for a new file).
+/// target ([`AtomicFile`]).
 pub fn write_atomic_with(
     file: &Path,
     fill: impl FnOnce(&mut dyn Write) -> io::Result<()>,
 ) -> Result<(), WriteError> {
-    let fail = |source: io::Error| WriteError {
+    let mut f = AtomicFile::create(file)?;
+    {
+        let mut w = io::BufWriter::new(&mut f);
+        fill(&mut w).map_err(|e| f_err(file, e))?;
+        w.flush().map_err(|e| f_err(file, e))?;
+    }
+    f.commit()
+}
+
+fn f_err(file: &Path, source: io::Error) -> WriteError {
+    WriteError {
         file: file.to_path_buf(),
         source,
-    };
-    let dir = match file.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
-    let name = file
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .ok_or_else(|| {
-            fail(io::Error::new(
-                io::ErrorKind::InvalidInput,
-                "the path names no file",
-            ))
-        })?;
-    let prefix = format!(".{name}.");
-    let mut tmp = tempfile::Builder::new()
-        .prefix(&prefix)
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .map_err(fail)?;
-    {
-        let mut w = io::BufWriter::new(tmp.as_file_mut());
-        fill(&mut w).map_err(fail)?;
-        w.flush().map_err(fail)?;
     }
-    let perms = match std::fs::metadata(file) {
-        Ok(m) => Some(m.permissions()),
-        Err(_) => default_permissions(),
-    };
-    if let Some(p) = perms {
-        tmp.as_file().set_permissions(p).map_err(fail)?;
+}
+
+/// A file written atomically, for output produced piece by piece (`sweep -o`): the bytes
+/// go to a temporary file in the target's directory; [`AtomicFile::commit`] flushes and
+/// syncs it and renames it over the target. Dropped without a commit (any failure on the
+/// way), the temporary file is removed and the target keeps its old contents; concurrent
+/// writers each rename a complete file, so the target is always one writer's whole
+/// output, never a mix. The new file keeps the permissions of the one it replaces (0644
+/// for a new file).
+pub struct AtomicFile {
+    target: PathBuf,
+    dir: PathBuf,
+    tmp: tempfile::NamedTempFile,
+}
+
+impl AtomicFile {
+    /// Start writing `file` (its temporary file is created now, so a directory that
+    /// cannot take it fails here, before any work).
+    pub fn create(file: &Path) -> Result<Self, WriteError> {
+        let fail = |source: io::Error| f_err(file, source);
+        let dir = match file.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p,
+            _ => Path::new("."),
+        };
+        let name = file
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .ok_or_else(|| {
+                fail(io::Error::new(
+                    io::ErrorKind::InvalidInput,
+                    "the path names no file",
+                ))
+            })?;
+        let prefix = format!(".{name}.");
+        let tmp = tempfile::Builder::new()
+            .prefix(&prefix)
+            .suffix(".tmp")
+            .tempfile_in(dir)
+            .map_err(fail)?;
+        Ok(AtomicFile {
+            target: file.to_path_buf(),
+            dir: dir.to_path_buf(),
+            tmp,
+        })
     }
-    tmp.as_file().sync_all().map_err(fail)?;
-    // on error the temporary file is dropped, which deletes it
-    tmp.persist(file).map_err(|e| fail(e.error))?;
-    // make the rename itself durable (best effort: not every file system syncs directories)
-    if let Ok(d) = std::fs::File::open(dir) {
-        let _ = d.sync_all();
+
+    /// Flush, sync and rename the temporary file over the target.
+    pub fn commit(mut self) -> Result<(), WriteError> {
+        let file = self.target.clone();
+        let fail = |source: io::Error| f_err(&file, source);
+        self.tmp.as_file_mut().flush().map_err(fail)?;
+        let perms = match std::fs::metadata(&file) {
+            Ok(m) => Some(m.permissions()),
+            Err(_) => default_permissions(),
+        };
+        if let Some(p) = perms {
+            self.tmp.as_file().set_permissions(p).map_err(fail)?;
+        }
+        self.tmp.as_file().sync_all().map_err(fail)?;
+        // on error the temporary file is dropped, which deletes it
+        self.tmp.persist(&file).map_err(|e| fail(e.error))?;
+        // make the rename itself durable (best effort: not every file system syncs
+        // directories)
+        if let Ok(d) = std::fs::File::open(&self.dir) {
+            let _ = d.sync_all();
+        }
+        Ok(())
     }
-    Ok(())
+
+    /// The target file.
+    pub fn target(&self) -> &Path {
+        &self.target
+    }
+}
+
+impl Write for AtomicFile {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        self.tmp.as_file_mut().write(buf)
+    }
+    fn flush(&mut self) -> io::Result<()> {
+        self.tmp.as_file_mut().flush()
+    }
 }
 
 #[cfg(unix)]

@@ -536,15 +536,28 @@ pub struct SweepArgs {
     pub strict: bool,
 }
 
+/// Where the answers go: standard output (JSON lines), or a file written atomically
+/// (JSON lines or CSV), renamed over its target only once every case is written.
 enum Out {
-    Lines(Box<dyn Write>),
-    Csv(Box<csv::Writer<std::fs::File>>, usize),
+    Stdout(std::io::BufWriter<std::io::Stdout>),
+    Lines(std::io::BufWriter<crate::output::AtomicFile>),
+    Csv(Box<csv::Writer<crate::output::AtomicFile>>, usize),
 }
 
 fn write_err(file: &Path, e: impl std::fmt::Display) -> Error {
     Error::InputFile {
         file: file.to_path_buf(),
         message: format!("cannot write: {e}"),
+    }
+}
+
+/// One answer as a JSON line; a closed pipe (`| head`) ends the output quietly.
+fn write_line(w: &mut dyn Write, json: &Value, out_name: &Path) -> Result<(), Error> {
+    let line = serde_json::to_string(json).map_err(|e| write_err(out_name, e))?;
+    match writeln!(w, "{line}") {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(write_err(out_name, e)),
     }
 }
 
@@ -602,7 +615,7 @@ pub fn run_cli(a: SweepArgs) -> Result<i32, Error> {
     }
     let mut out = match &a.out {
         Some(p) if p.extension().is_some_and(|e| e == "csv") => {
-            let f = std::fs::File::create(p).map_err(|e| write_err(p, e))?;
+            let f = crate::output::AtomicFile::create(p).map_err(crate::output::write_error)?;
             let mut w = csv::Writer::from_writer(f);
             let mut head = vec!["case".to_string(), "input".into(), "converged".into()];
             head.extend(
@@ -613,10 +626,10 @@ pub fn run_cli(a: SweepArgs) -> Result<i32, Error> {
             w.write_record(&head).map_err(|e| write_err(p, e))?;
             Out::Csv(Box::new(w), names.len())
         }
-        Some(p) => Out::Lines(Box::new(std::io::BufWriter::new(
-            std::fs::File::create(p).map_err(|e| write_err(p, e))?,
-        ))),
-        None => Out::Lines(Box::new(std::io::BufWriter::new(std::io::stdout()))),
+        Some(p) => Out::Lines(std::io::BufWriter::new(
+            crate::output::AtomicFile::create(p).map_err(crate::output::write_error)?,
+        )),
+        None => Out::Stdout(std::io::BufWriter::new(std::io::stdout())),
     };
     let out_name = a.out.clone().unwrap_or_else(|| PathBuf::from("stdout"));
     let bar = if std::io::stderr().is_terminal() {
@@ -646,16 +659,8 @@ pub fn run_cli(a: SweepArgs) -> Result<i32, Error> {
                 invalid = true;
             }
             match &mut out {
-                Out::Lines(w) => {
-                    let line =
-                        serde_json::to_string(&r.json).map_err(|e| write_err(&out_name, e))?;
-                    match writeln!(w, "{line}") {
-                        Ok(()) => {}
-                        // a closed pipe (`| head`): stop quietly
-                        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {}
-                        Err(e) => return Err(write_err(&out_name, e)),
-                    }
-                }
+                Out::Stdout(w) => write_line(w, &r.json, &out_name)?,
+                Out::Lines(w) => write_line(w, &r.json, &out_name)?,
                 Out::Csv(w, n) => {
                     let g = |k: &str| r.json.get(k).map(|v| v.to_string()).unwrap_or_default();
                     let mut rec = vec![
@@ -696,11 +701,25 @@ pub fn run_cli(a: SweepArgs) -> Result<i32, Error> {
         },
     )?;
     bar.finish_and_clear();
-    match &mut out {
+    match out {
+        Out::Stdout(mut w) => match w.flush() {
+            Ok(()) => {}
+            // a closed pipe (`| head`): the reader wanted no more
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {}
+            Err(e) => return Err(write_err(&out_name, e)),
+        },
         Out::Lines(w) => {
-            let _ = w.flush();
+            let f = w
+                .into_inner()
+                .map_err(|e| write_err(&out_name, e.error()))?;
+            f.commit().map_err(crate::output::write_error)?;
         }
-        Out::Csv(w, _) => w.flush().map_err(|e| write_err(&out_name, e))?,
+        Out::Csv(w, _) => {
+            let f = w
+                .into_inner()
+                .map_err(|e| write_err(&out_name, e.error()))?;
+            f.commit().map_err(crate::output::write_error)?;
+        }
     }
     let secs = t0.elapsed().as_secs_f64();
     note!(
@@ -717,7 +736,7 @@ pub fn run_cli(a: SweepArgs) -> Result<i32, Error> {
             .collect::<Result<Vec<_>, _>>()?;
         let sel: Vec<String> = plot_idx.iter().map(|&i| names[i].clone()).collect();
         let svg = plot_svg(&model, &axes, &plot_data, &plot_idx, &sel)?;
-        std::fs::write(p, svg).map_err(|e| write_err(p, e))?;
+        crate::output::write_atomic(p, svg.as_bytes()).map_err(crate::output::write_error)?;
         note!("graspc: wrote {}", p.display());
     }
     if a.strict && invalid {

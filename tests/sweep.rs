@@ -292,3 +292,71 @@ fn the_plot_renders_one_panel_per_entry_with_its_curves() {
     // nothing coloured outside the panels' plotting areas (the margins stay white)
     assert_eq!(coloured(&pm, 0, 10, 0, h), 0);
 }
+
+/// `sweep -o` writes atomically (as every file graspc writes): two sweeps with different
+/// grids started together into the same file leave exactly one of their complete outputs
+/// (never a mix, never a truncated file), no temporary file remains, and an output path
+/// whose directory does not exist is an `output` error (exit 2) that creates nothing.
+#[test]
+fn sweep_outputs_are_atomic_and_never_mixed() {
+    let d = tmp("atomic");
+    let target = d.join("out.jsonl");
+    let t = target.to_str().expect("path");
+    std::fs::write(&target, "old contents\n").expect("write");
+    let spawn = |grid: &str| {
+        Command::new(env!("CARGO_BIN_EXE_graspc"))
+            .args(["sweep", "rrr2d", "--grid", grid, "-o", t])
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .expect("graspc runs")
+    };
+    let (ga, gb) = ("sigma1=0:0.2:300", "sigma2=-0.1:0.1:200");
+    let (mut a, mut b) = (spawn(ga), spawn(gb));
+    assert!(a.wait().expect("wait").success());
+    assert!(b.wait().expect("wait").success());
+    let text = std::fs::read_to_string(&target).expect("read");
+    let got: Vec<serde_json::Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("every line is one whole JSON answer"))
+        .collect();
+    assert!(
+        got.len() == 300 || got.len() == 200,
+        "{} lines: not one sweep's whole output",
+        got.len()
+    );
+    // the lines all come from the one sweep whose count they have
+    let axis = if got.len() == 300 { "sigma1" } else { "sigma2" };
+    for v in &got {
+        let input = v["input"].as_object().expect("input");
+        assert!(
+            input.len() == 1 && input.contains_key(axis),
+            "a line of the other sweep: {v}"
+        );
+    }
+    let leftovers: Vec<_> = std::fs::read_dir(&d)
+        .expect("dir")
+        .filter_map(Result::ok)
+        .filter(|e| e.file_name() != "out.jsonl")
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+
+    let missing = d.join("no-such-dir").join("out.csv");
+    let o = graspc(&[
+        "sweep",
+        "rrr2d",
+        "--grid",
+        "sigma1=0:0.1:3",
+        "-o",
+        missing.to_str().expect("path"),
+        "--json",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(!missing.exists() && !d.join("no-such-dir").exists());
+}
