@@ -619,7 +619,7 @@ where
         &InnerOptions::default(),
     )
     .map_err(|e| named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
-    if !rep.converged {
+    if !rep.converged() {
         return Err(Error::NoEquilibrium {
             reason: stop_name(&rep),
             groups: residual_groups(m, &chart, phi_d.as_slice(), phi_i.as_slice()),
@@ -639,7 +639,7 @@ where
         physics,
         model: m.name().to_string(),
         evaluation,
-        converged: rep.converged,
+        converged: rep.converged(),
         stop_reason: stop_name(&rep),
         state: State::from_phi(&d, &chart, phi_d.as_slice(), phi_i.as_slice()),
         asymmetry: asymmetry(&c),

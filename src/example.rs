@@ -45,6 +45,9 @@ pub struct RoundTrip {
     pub loaded_max_force: f64,
     /// Stop reason of the regulation.
     pub stop_reason: String,
+    /// The regulation's stop (what `stop_reason` names).
+    #[serde(skip)]
+    pub stop: graspc_runtime::regulate::OuterStop,
     /// Outer iterations.
     pub outer_iterations: usize,
     /// ‖k_q − k_q,loaded‖_∞, N·mm/rad.
@@ -161,7 +164,7 @@ where
             &InnerOptions::default(),
         )
         .map_err(|e| api::named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
-        if !rep.converged {
+        if !rep.converged() {
             return Err(Error::NoEquilibrium {
                 reason: format!(
                     "loaded equilibrium, continuation step {step}: {:?}",
@@ -272,6 +275,7 @@ where
         target_compliance: api::rows(&target),
         loaded_max_force: inf_norm(phi_d.as_slice()[f0..f0 + d.n_c].iter().copied()),
         stop_reason: crate::regulation::stop_name(rep.stop),
+        stop: rep.stop,
         outer_iterations: rep.outer_iterations,
         kq_error: inf_norm((0..d.n_q).map(|k| rep.phi_i[k0 + k] - phi_i[k0 + k])),
         sigma_error: inf_norm((0..d.n_s).map(|s| rep.phi_i[s0 + s] - phi_i[s0 + s])),
@@ -428,7 +432,7 @@ pub fn table(r: &RoundTrip) -> String {
 pub fn passes(r: &RoundTrip) -> bool {
     r.start_residual <= r.start_residual_bound
         && r.start_max_force <= r.start_force_bound
-        && r.stop_reason == "converged"
+        && r.stop == graspc_runtime::regulate::OuterStop::Converged
         && r.kq_error <= r.kq_bound
         && r.sigma_error <= r.sigma_bound
         && r.q_error <= r.q_bound

@@ -235,7 +235,7 @@ fn solve(phi_d: &mut VecD, phi_i: &VecI) -> Result<Eq, Error> {
         phi_i,
         &InnerOptions::default(),
     )?;
-    if !rep.converged {
+    if !rep.converged() {
         return Err(Error::NoEquilibrium {
             reason: format!("{:?}", rep.stop),
             groups: api::residual_groups(&m, &Chart::NONE, phi_d.as_slice(), phi_i.as_slice()),
@@ -705,7 +705,7 @@ fn enumerate_vi_c(target: &DMatrix<f64>, tol: &[f64]) -> Vec<Solution> {
         }
     };
     if let Ok(r) = regulate(target, Vary::Both, None)
-        && r.converged
+        && r.converged()
     {
         add(solution(
             "start σ = 0, k_q = 300 (the table's run)".into(),
@@ -719,7 +719,7 @@ fn enumerate_vi_c(target: &DMatrix<f64>, tol: &[f64]) -> Vec<Solution> {
                 for s3 in [0.0, 0.3, 0.6] {
                     let s = [s1, s2, s3];
                     if let Ok(r) = regulate_from(&[kq; 6], &s, target, Vary::Both)
-                        && r.converged
+                        && r.converged()
                     {
                         add(solution(
                             format!("start σ = [{s1}, {s2}, {s3}], k_q = {kq}"),

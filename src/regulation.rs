@@ -457,7 +457,7 @@ where
         physics,
         model: m.name().to_string(),
         evaluation,
-        converged: rep.converged,
+        converged: rep.converged(),
         stop_reason: stop_name(rep.stop),
         state: State::from_phi(&d, &rep.chart, rep.phi_d.as_slice(), rep.phi_i.as_slice()),
         compliance: api::rows(&rep.compliance),

@@ -265,7 +265,7 @@ where
         let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), U1, &pi);
         let mut chart = Chart::initial(m);
         match solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &InnerOptions::default()) {
-            Ok(rep) if rep.converged => {
+            Ok(rep) if rep.converged() => {
                 let mut phi = phi_d.as_slice().to_vec();
                 phi.extend_from_slice(&pi);
                 pts.push(Point {

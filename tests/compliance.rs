@@ -21,7 +21,7 @@ fn solved<
     let mut d = *start;
     let mut c = *chart;
     let rep = solve_equilibrium(m, &mut c, &mut d, phi_i, &InnerOptions::default()).expect("solve");
-    assert!(rep.converged, "equilibrium did not converge: {rep:?}");
+    assert!(rep.converged(), "equilibrium did not converge: {rep:?}");
     (c, d)
 }
 
@@ -142,7 +142,7 @@ fn check_symmetry<
         let mut chart = Chart::initial(m);
         let rep = solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &InnerOptions::default())
             .expect("solve");
-        if !rep.converged {
+        if !rep.converged() {
             continue;
         }
         let t = graspc::runtime::tangent(m, &chart, &phi_d, &phi_i).expect("tangent");

@@ -33,7 +33,7 @@ fn start_is_an_unloaded_equilibrium() {
     }
     let rep =
         solve_equilibrium(&m, &mut chart, &mut pd, &pi, &InnerOptions::default()).expect("solve");
-    assert!(rep.converged);
+    assert!(rep.converged());
     let [_, f0, t0, ..] = d.d_offsets();
     assert!(
         pd.as_slice()[f0..t0].iter().all(|f| f.abs() <= 1e-6),
@@ -96,7 +96,7 @@ fn check_fd(sigma: f64, dkq: f64) {
         assert!(
             solve_equilibrium(&m, &mut chart, &mut pd, &pi, &InnerOptions::default())
                 .expect("solve")
-                .converged
+                .converged()
         );
     }
     let t = graspc::runtime::tangent(&m, &chart, &pd, &pi).expect("tangent");
@@ -113,12 +113,12 @@ fn check_fd(sigma: f64, dkq: f64) {
         assert!(
             solve_equilibrium(&m, &mut cp, &mut up, &p, &InnerOptions::default())
                 .expect("solve")
-                .converged
+                .converged()
         );
         assert!(
             solve_equilibrium(&m, &mut cm, &mut um, &q, &InnerOptions::default())
                 .expect("solve")
-                .converged
+                .converged()
         );
         // rotations as rotation vectors about {A}'s axes (the solver re-centres its chart)
         let du = common::pose_difference(&up.as_slice()[..6], &cp, &um.as_slice()[..6], &cm);

@@ -79,7 +79,7 @@ fn check<
         graspc::runtime::Stencil::Forward,
     );
     let after = allocations();
-    assert!(rep.converged, "{}: {rep:?}", m.name());
+    assert!(rep.converged(), "{}: {rep:?}", m.name());
     assert!(c[(0, 0)] > 0.0);
     assert!(dk.is_ok() && ds.is_ok());
     assert_eq!(

@@ -112,7 +112,7 @@ fn a_run_that_cannot_converge_says_so() {
         ..graspc::paper::paper_options()
     };
     let rep = run(&c, Vary::Both, &opts);
-    assert!(!rep.converged);
+    assert!(!rep.converged());
     assert_eq!(rep.stop, OuterStop::IterationLimit);
     assert!(rep.compliance_residual > 1e-6);
     // the best state found is still reported, and it is an equilibrium
@@ -141,6 +141,6 @@ fn inner_solve_that_cannot_converge_says_so() {
     let mut chart = graspc::runtime::Chart::NONE;
     let rep = graspc::runtime::solve_equilibrium(&m, &mut chart, &mut phi_d, &phi_i, &opts)
         .expect("runs");
-    assert!(!rep.converged);
+    assert!(!rep.converged());
     assert_eq!(rep.stop, graspc::runtime::InnerStop::IterationLimit);
 }

@@ -612,7 +612,7 @@ fn the_far_reference_point_copy_converges_and_its_compliance_is_the_moved_one() 
         let mut chart = graspc::runtime::Chart::NONE;
         let rep = solve_equilibrium(m, &mut chart, &mut pd, &pi, &InnerOptions::default())
             .expect("solve");
-        assert!(rep.converged, "{}: {rep:?}", m.name());
+        assert!(rep.converged(), "{}: {rep:?}", m.name());
         // the default rcond gate: the tangent is factorised about the grasp centre, so the
         // 1e6 mm lever arm does not make the far copy look singular
         let t = tangent_with(m, &chart, &pd, &pi, &TangentOptions::default())

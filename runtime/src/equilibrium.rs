@@ -82,9 +82,7 @@ pub enum InnerStop {
 /// The outcome of [`solve_equilibrium`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct InnerReport {
-    /// Whether the tolerance was met.
-    pub converged: bool,
-    /// Why the solve stopped.
+    /// Why the solve stopped ([`InnerReport::converged`]: whether the tolerance was met).
     pub stop: InnerStop,
     /// Trust-region steps taken (trial points evaluated).
     pub iterations: usize,
@@ -92,6 +90,13 @@ pub struct InnerReport {
     pub residual_norm: f64,
     /// ‖E‖_∞ at the returned φ_d, in the rows' own units.
     pub raw_residual_inf: f64,
+}
+
+impl InnerReport {
+    /// Whether the tolerance was met (`stop == InnerStop::Converged`).
+    pub fn converged(&self) -> bool {
+        self.stop == InnerStop::Converged
+    }
 }
 
 /// Whether every scaled residual row is within the rounding error that storing φ_d in
@@ -189,13 +194,12 @@ where
 
     let mut r = OVector::<f64, M::D>::zeros_generic(d, U1);
     scaled_residual(m, chart, phi_d.as_slice(), pi, r.as_mut_slice())?;
-    let report = |converged, stop, iterations, r: &OVector<f64, M::D>| {
+    let report = |stop, iterations, r: &OVector<f64, M::D>| {
         let raw = r
             .iter()
             .zip(rs)
             .fold(0.0_f64, |a, (x, s)| a.max((x * s).abs()));
         InnerReport {
-            converged,
             stop,
             iterations,
             residual_norm: norm_inf(r.as_slice()),
@@ -203,7 +207,7 @@ where
         }
     };
     if norm_inf(r.as_slice()) <= opts.tolerance {
-        return Ok(report(true, InnerStop::Converged, 0, &r));
+        return Ok(report(InnerStop::Converged, 0, &r));
     }
 
     let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
@@ -245,11 +249,11 @@ where
                     opts.residual_floor_factor,
                 )
             {
-                return Ok(report(true, InnerStop::Converged, iterations, &r));
+                return Ok(report(InnerStop::Converged, iterations, &r));
             }
         }
         if iterations >= opts.max_iter {
-            return Ok(report(false, InnerStop::IterationLimit, iterations, &r));
+            return Ok(report(InnerStop::IterationLimit, iterations, &r));
         }
         // Gradient of the model (40) and the Cauchy point.
         let g = jd.tr_mul(&r);
@@ -266,7 +270,7 @@ where
                 s.copy_from(&s_n);
                 s *= radius / n_norm;
             } else {
-                return Ok(report(false, InnerStop::Stalled, iterations, &r));
+                return Ok(report(InnerStop::Stalled, iterations, &r));
             }
         } else {
             let jg = &jd * &g;
@@ -348,7 +352,7 @@ where
                 t_inf = norm_inf(r.as_slice());
             }
             if t_inf <= opts.tolerance {
-                return Ok(report(true, InnerStop::Converged, iterations, &r));
+                return Ok(report(InnerStop::Converged, iterations, &r));
             }
             jacobians(m, chart, phi_d.as_slice(), pi, &mut jd, &mut ji)?;
             if charted {
@@ -362,7 +366,7 @@ where
                 .zip(vs)
                 .fold(0.0_f64, |a, (x, s)| a.max((x / s).abs()));
             if radius < opts.min_radius * (1.0 + xnorm) || pred <= 0.0 {
-                return Ok(report(false, InnerStop::Stalled, iterations, &r));
+                return Ok(report(InnerStop::Stalled, iterations, &r));
             }
         }
     }

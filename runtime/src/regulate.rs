@@ -175,10 +175,8 @@ pub enum OuterStop {
 /// The outcome of [`regulate`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct RegulateReport {
-    /// Why it stopped.
+    /// Why it stopped ([`RegulateReport::converged`]: whether the target was reached).
     pub stop: OuterStop,
-    /// `stop == OuterStop::Converged`.
-    pub converged: bool,
     /// Outer iterations (trial points evaluated).
     pub outer_iterations: usize,
     /// Inner iterations, in total.
@@ -215,6 +213,13 @@ pub struct RegulateReport {
     /// decides on the next trial point (iteration 0 is the start), ending with the
     /// returned state.
     pub history: Vec<IterationRecord>,
+}
+
+impl RegulateReport {
+    /// Whether the target was reached (`stop == OuterStop::Converged`).
+    pub fn converged(&self) -> bool {
+        self.stop == OuterStop::Converged
+    }
 }
 
 /// The outer loop's state at the top of one iteration (see [`RegulateReport::history`]).
@@ -343,7 +348,7 @@ where
             Err(_) => return Ok(None),
         };
         *inner_total += rep.iterations;
-        if !rep.converged {
+        if !rep.converged() {
             return Ok(None);
         }
         let (t, f) = match tangent_factored(self.m, &chart, &phi_d, &phi_i, &self.opts.tangent) {
@@ -923,7 +928,6 @@ where
         let n_u = pb.dims.n_u;
         return Ok(RegulateReport {
             stop: OuterStop::InnerFailure,
-            converged: false,
             outer_iterations: 0,
             inner_iterations: inner_total,
             phi_d: DVector::from_column_slice(pd.as_slice()),
@@ -1227,7 +1231,6 @@ where
         .max(0.0);
     Ok(RegulateReport {
         stop,
-        converged: stop == OuterStop::Converged,
         outer_iterations: outer,
         inner_iterations: inner_total,
         phi_d: DVector::from_column_slice(st.phi_d.as_slice()),

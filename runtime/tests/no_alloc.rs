@@ -64,7 +64,7 @@ fn hot_path_does_not_allocate() {
     let after = allocations();
     assert_eq!(after, before, "solve_equilibrium/tangent allocated");
     let rep = rep.unwrap();
-    assert!(rep.converged);
+    assert!(rep.converged());
     let t = t.unwrap();
 
     let before = allocations();

@@ -30,7 +30,7 @@ fn equilibrium<M: GraspModel<D = Dyn, I = Dyn, U = Dyn>>(
         &InnerOptions::default(),
     )
     .unwrap();
-    assert!(rep.converged, "{rep:?}");
+    assert!(rep.converged(), "{rep:?}");
     let c = compliance(m, &tangent(m, &Chart::NONE, &d, &i).unwrap());
     (d, c)
 }
@@ -144,7 +144,7 @@ fn recovers_a_known_stiffness_toy1() {
         "{:?}: {} outer, {} inner, residual {:e}",
         rep.stop, rep.outer_iterations, rep.inner_iterations, rep.compliance_residual
     );
-    assert!(rep.converged, "{rep:?}");
+    assert!(rep.converged(), "{rep:?}");
     assert!((rep.phi_i[1] - 450.0).abs() < 1e-6, "{}", rep.phi_i[1]);
     assert!(rep.compliance_residual <= 1e-10);
     assert!(rep.outer_iterations < 30, "{rep:?}");
@@ -160,7 +160,7 @@ fn recovers_a_known_stiffness_toy1() {
         &RegulateOptions::default(),
     )
     .unwrap();
-    assert!(rep_dyn.converged);
+    assert!(rep_dyn.converged());
     assert_eq!(rep_dyn.outer_iterations, rep.outer_iterations);
     assert!((rep_dyn.phi_i[1] - rep.phi_i[1]).abs() < 1e-9);
 }
@@ -191,7 +191,7 @@ fn reaches_reachable_targets_toy2() {
         "{:?}: {} outer, {} inner, residual {:e}",
         rep.stop, rep.outer_iterations, rep.inner_iterations, rep.compliance_residual
     );
-    assert!(rep.converged, "{rep:?}");
+    assert!(rep.converged(), "{rep:?}");
     assert!((&rep.compliance - &target).norm() <= 1e-9 * target.norm());
     assert_eq!(rep.phi_i[6], sstar[0]);
     // The returned state is an equilibrium with that compliance.
@@ -215,7 +215,7 @@ fn reaches_reachable_targets_toy2() {
         "{:?}: {} outer, {} inner, residual {:e}",
         rep.stop, rep.outer_iterations, rep.inner_iterations, rep.compliance_residual
     );
-    assert!(rep.converged, "{rep:?}");
+    assert!(rep.converged(), "{rep:?}");
     assert!((rep.phi_i[6] - sstar[0]).abs() < 1e-6 && (rep.phi_i[7] - sstar[1]).abs() < 1e-6);
 
     // Both, with the configuration term (eq. 52) on q and f: recovers the generating state.
@@ -244,7 +244,7 @@ fn reaches_reachable_targets_toy2() {
         "{:?}: {} outer, {} inner, residual {:e}",
         rep.stop, rep.outer_iterations, rep.inner_iterations, rep.compliance_residual
     );
-    assert!(rep.converged, "{rep:?}");
+    assert!(rep.converged(), "{rep:?}");
     for (k, ks) in kstar.iter().enumerate() {
         assert!((rep.phi_i[2 + k] - ks).abs() < 1e-4, "{}", rep.phi_i);
     }
@@ -277,7 +277,7 @@ fn unreachable_target_stops_on_bounds_never_leaving_them() {
         rep.stop, rep.outer_iterations, rep.inner_iterations, rep.compliance_residual
     );
     assert_eq!(rep.stop, OuterStop::StationaryOnBounds, "{rep:?}");
-    assert!(!rep.converged);
+    assert!(!rep.converged());
     assert_eq!(rep.active_bounds, vec![2, 3, 4, 5]);
     for k in 2..6 {
         assert_eq!(rep.phi_i[k], 400.0);
@@ -395,7 +395,7 @@ fn inner_failure_at_the_start_is_reported() {
     );
     assert_eq!(rep.stop, OuterStop::InnerFailure);
     assert_eq!(rep.outer_iterations, 0);
-    assert!(!rep.converged);
+    assert!(!rep.converged());
 }
 
 #[test]

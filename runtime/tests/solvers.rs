@@ -89,7 +89,7 @@ fn inner_converges_const_and_dyn_agree() {
         &InnerOptions::default(),
     )
     .unwrap();
-    assert!(rep.converged, "{rep:?}");
+    assert!(rep.converged(), "{rep:?}");
     assert_eq!(rep.stop, InnerStop::Converged);
     assert!(rep.iterations <= 15, "{rep:?}");
     assert!(rep.residual_norm <= 1e-11);
@@ -108,7 +108,7 @@ fn inner_converges_const_and_dyn_agree() {
         &InnerOptions::default(),
     )
     .unwrap();
-    assert!(rep2.converged);
+    assert!(rep2.converged());
     assert_eq!(rep2.iterations, rep.iterations);
     assert!((dd - DVector::from_column_slice(d.as_slice())).norm() < 1e-12);
 }
@@ -126,7 +126,7 @@ fn inner_converges_quadratically() {
         &InnerOptions::default(),
     )
     .unwrap();
-    assert!(full.converged);
+    assert!(full.converged());
     // The iterates are deterministic: the state after k steps is the report of a solve
     // capped at k steps.
     let mut norms = Vec::new();
@@ -157,7 +157,7 @@ fn inner_reports_non_convergence() {
         ..Default::default()
     };
     let rep = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &opts).unwrap();
-    assert!(!rep.converged);
+    assert!(!rep.converged());
     assert_eq!(rep.stop, InnerStop::IterationLimit);
     assert_eq!(rep.iterations, 1);
     assert!(rep.raw_residual_inf > 0.0 && rep.residual_norm > 1e-11);
@@ -185,7 +185,10 @@ fn inner_converges_at_the_rounding_floor() {
         ..Default::default()
     };
     let rep = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &opts).unwrap();
-    assert!(rep.converged && rep.stop == InnerStop::Converged, "{rep:?}");
+    assert!(
+        rep.converged() && rep.stop == InnerStop::Converged,
+        "{rep:?}"
+    );
     assert!(rep.residual_norm < 1e-12, "{rep:?}");
     // Without the floor criteria (Newton step and residual at the rounding level) it is
     // reported as not converged.
@@ -197,7 +200,7 @@ fn inner_converges_at_the_rounding_floor() {
         ..Default::default()
     };
     let rep = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &opts).unwrap();
-    assert!(!rep.converged, "{rep:?}");
+    assert!(!rep.converged(), "{rep:?}");
     assert!(rep.residual_norm < 1e-12, "{rep:?}");
 }
 
@@ -295,7 +298,7 @@ fn resolve<M: GraspModel<D = nalgebra::Dyn, I = nalgebra::Dyn>>(
         ..Default::default()
     };
     let rep = solve_equilibrium(m, &mut Chart::default(), &mut d, i, &opts).unwrap();
-    assert!(rep.converged || rep.stop == InnerStop::Stalled && rep.residual_norm < 1e-12);
+    assert!(rep.converged() || rep.stop == InnerStop::Stalled && rep.residual_norm < 1e-12);
     d
 }
 

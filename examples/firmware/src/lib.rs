@@ -209,7 +209,7 @@ where
         &InnerOptions::default(),
     )
     .map_err(|_| GRASPC_ERROR)?;
-    if !rep.converged {
+    if !rep.converged() {
         return Err(GRASPC_NO_EQUILIBRIUM);
     }
     let t = graspc_runtime::tangent(m, &chart, &phi_d, &phi_i).map_err(|_| GRASPC_ERROR)?;
