@@ -169,6 +169,60 @@ macro_rules! model_tests {
                 }
             }
 
+            /// The fused kernel computes the same graph nodes in the same order as the
+            /// three separate functions, so its outputs are bit-identical to theirs (and so
+            /// within 1e-12 of the interpreter, checked above); it writes exactly the
+            /// pattern's entries of the dense column-major Jacobians and nothing else.
+            #[test]
+            fn fused_kernel_equals_the_separate_functions_and_writes_only_the_pattern() {
+                let s = system();
+                let mut rng = Rng::new(5);
+                for _ in 0..20 {
+                    let phi = random_phi(&s, &mut rng);
+                    let ch = chart(&random_chart(&s, &mut rng));
+                    let pd: [f64; g::N_D] = phi[..g::N_D].try_into().expect("φ_d");
+                    let pi: [f64; g::N_I] = phi[g::N_D..].try_into().expect("φ_i");
+                    let mut e = [0.0; g::N_D];
+                    // sentinels: NaN where nothing may be written
+                    let mut jd = vec![f64::NAN; g::N_D * g::N_D];
+                    let mut ji = vec![f64::NAN; g::N_D * g::N_I];
+                    g::kernel(
+                        &pd,
+                        &pi,
+                        &ch,
+                        &mut e,
+                        Some((&mut jd[..]).try_into().expect("n_d²")),
+                        Some((&mut ji[..]).try_into().expect("n_d n_i")),
+                    );
+                    let mut r = [0.0; g::N_D];
+                    g::residual(&arr(&phi), &ch, &mut r);
+                    assert_eq!(e.map(f64::to_bits), r.map(f64::to_bits), "E");
+                    let mut e_only = [f64::NAN; g::N_D];
+                    g::kernel(&pd, &pi, &ch, &mut e_only, None, None);
+                    assert_eq!(e_only.map(f64::to_bits), r.map(f64::to_bits), "E alone");
+                    let mut nz = [0.0; g::PHI_D_STAR_NNZ];
+                    g::phi_d_star(&arr(&phi), &ch, &mut nz);
+                    let mut written = vec![false; jd.len()];
+                    for k in 0..nz.len() {
+                        let at = g::PHI_D_STAR_COLS[k] as usize * g::N_D
+                            + g::PHI_D_STAR_ROWS[k] as usize;
+                        assert_eq!(jd[at].to_bits(), nz[k].to_bits(), "Φ_d* nz {k}");
+                        written[at] = true;
+                    }
+                    assert!(jd.iter().zip(&written).all(|(v, &w)| w || v.is_nan()));
+                    let mut nz = [0.0; g::PHI_I_STAR_NNZ];
+                    g::phi_i_star(&arr(&phi), &ch, &mut nz);
+                    let mut written = vec![false; ji.len()];
+                    for k in 0..nz.len() {
+                        let at = g::PHI_I_STAR_COLS[k] as usize * g::N_D
+                            + g::PHI_I_STAR_ROWS[k] as usize;
+                        assert_eq!(ji[at].to_bits(), nz[k].to_bits(), "Φ_i* nz {k}");
+                        written[at] = true;
+                    }
+                    assert!(ji.iter().zip(&written).all(|(v, &w)| w || v.is_nan()));
+                }
+            }
+
             /// Dense Φ* (n_d × n_phi, row-major) from the generated non-zeros.
             fn dense_phi_star(phi: &[f64], ch: &[f64; g::N_CHART]) -> Vec<Vec<f64>> {
                 let mut m = vec![vec![0.0; g::N_PHI]; g::N_D];

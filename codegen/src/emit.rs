@@ -32,6 +32,224 @@ fn ident(s: &str) -> Ident {
     Ident::new(s, Span::call_site())
 }
 
+/// How the variables of the graph are named in a function's arguments.
+#[derive(Clone, Copy)]
+enum Args {
+    /// `phi[i]` for the n_phi entries of φ, `chart[i]` beyond.
+    Phi { n_phi: usize },
+    /// `phi_d[i]`, `phi_i[i]` and `chart[i]` (the fused kernel).
+    Split { n_d: usize, n_phi: usize },
+}
+
+/// Binding power of an emitted expression: a child is parenthesised when its power is
+/// below what its position needs (Rust's precedence; `a + b + c` is `(a + b) + c`, so
+/// the printed expression evaluates in exactly the graph's order).
+const P_SUM: u8 = 1;
+const P_PRODUCT: u8 = 2;
+const P_UNARY: u8 = 3;
+const P_ATOM: u8 = 4;
+
+/// Deepest expression printed inline (deeper single-use chains get a `let`): keeps the
+/// nesting far from the parser's and formatter's recursion limits.
+const MAX_INLINE_DEPTH: u32 = 24;
+
+/// Straight-line code for a set of output groups over one graph: every node the
+/// outputs need is computed once (common subexpressions across all groups), a node
+/// used exactly once is printed inline in its user (n-ary sums and products become one
+/// expression), and a negation consumed only by sums becomes a subtraction.
+struct Emitter<'g> {
+    g: &'g Graph,
+    args: Args,
+    /// Live nodes, topological order.
+    live: Vec<Id>,
+    /// Live nodes printed inline at their single use.
+    inline: std::collections::HashSet<Id>,
+    /// Names of the nodes bound by `let`.
+    names: HashMap<Id, Ident>,
+    count: OpCount,
+}
+
+impl<'g> Emitter<'g> {
+    /// The operands a node's printed expression reads.
+    fn operands(g: &Graph, id: Id) -> [Option<Id>; 2] {
+        match g.node(id) {
+            Node::Add(a, b) => match Self::sub_of(g, a, b) {
+                Some((x, y)) => [Some(x), Some(y)],
+                None => [Some(a), Some(b)],
+            },
+            Node::Mul(a, b) => [Some(a), Some(b)],
+            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) => [Some(a), None],
+            Node::Const(_) | Node::Var(_) => [None, None],
+        }
+    }
+
+    /// a + (−b) is printed a − b: the pair (minuend, subtrahend).
+    fn sub_of(g: &Graph, a: Id, b: Id) -> Option<(Id, Id)> {
+        match (g.node(a), g.node(b)) {
+            (_, Node::Neg(nb)) => Some((a, nb)),
+            (Node::Neg(na), _) => Some((b, na)),
+            _ => None,
+        }
+    }
+
+    fn is_leaf(g: &Graph, id: Id) -> bool {
+        matches!(g.node(id), Node::Const(_) | Node::Var(_))
+    }
+
+    fn new(g: &'g Graph, args: Args, outputs: &[Id]) -> Self {
+        let order = g.reachable(outputs);
+        let is_output: std::collections::HashSet<Id> = outputs.iter().copied().collect();
+        let mut uses: HashMap<Id, u32> = HashMap::with_capacity(order.len());
+        let mut alive = std::collections::HashSet::with_capacity(order.len());
+        // reverse topological order: a node's users are settled before its operands
+        for &id in order.iter().rev() {
+            if !(is_output.contains(&id) || uses.get(&id).copied().unwrap_or(0) > 0) {
+                continue;
+            }
+            alive.insert(id);
+            for op in Self::operands(g, id).into_iter().flatten() {
+                if !Self::is_leaf(g, op) {
+                    *uses.entry(op).or_default() += 1;
+                }
+            }
+        }
+        let live: Vec<Id> = order.into_iter().filter(|id| alive.contains(id)).collect();
+        let mut inline = std::collections::HashSet::new();
+        let mut depth: HashMap<Id, u32> = HashMap::new();
+        for &id in &live {
+            let d = 1 + Self::operands(g, id)
+                .into_iter()
+                .flatten()
+                .filter(|op| inline.contains(op))
+                .map(|op| depth[&op])
+                .max()
+                .unwrap_or(0);
+            if uses.get(&id) == Some(&1) && !is_output.contains(&id) && d <= MAX_INLINE_DEPTH {
+                inline.insert(id);
+                depth.insert(id, d);
+            }
+        }
+        Emitter {
+            g,
+            args,
+            live,
+            inline,
+            names: HashMap::new(),
+            count: OpCount::default(),
+        }
+    }
+
+    /// An operand as printed, with its binding power.
+    fn operand(&self, id: Id) -> (TokenStream, u8) {
+        match self.g.node(id) {
+            Node::Const(b) => (lit_f64(f64::from_bits(b)), P_ATOM),
+            Node::Var(i) => {
+                let i = i as usize;
+                let t = match self.args {
+                    Args::Phi { n_phi } if i < n_phi => {
+                        let i = lit_usize(i);
+                        quote!(phi[#i])
+                    }
+                    Args::Phi { n_phi } => {
+                        let i = lit_usize(i - n_phi);
+                        quote!(chart[#i])
+                    }
+                    Args::Split { n_d, .. } if i < n_d => {
+                        let i = lit_usize(i);
+                        quote!(phi_d[#i])
+                    }
+                    Args::Split { n_d, n_phi } if i < n_phi => {
+                        let i = lit_usize(i - n_d);
+                        quote!(phi_i[#i])
+                    }
+                    Args::Split { n_phi, .. } => {
+                        let i = lit_usize(i - n_phi);
+                        quote!(chart[#i])
+                    }
+                };
+                (t, P_ATOM)
+            }
+            _ if self.inline.contains(&id) => self.expr(id),
+            _ => {
+                let n = &self.names[&id];
+                (quote!(#n), P_ATOM)
+            }
+        }
+    }
+
+    fn child(&self, id: Id, need: u8) -> TokenStream {
+        let (t, p) = self.operand(id);
+        if p < need { quote!((#t)) } else { t }
+    }
+
+    /// The expression of a node (its operands named or inlined).
+    fn expr(&self, id: Id) -> (TokenStream, u8) {
+        let g = self.g;
+        match g.node(id) {
+            Node::Add(a, b) => match Self::sub_of(g, a, b) {
+                Some((x, y)) => {
+                    let (x, y) = (self.child(x, P_SUM), self.child(y, P_PRODUCT));
+                    (quote!(#x - #y), P_SUM)
+                }
+                None => {
+                    let (x, y) = (self.child(a, P_SUM), self.child(b, P_PRODUCT));
+                    (quote!(#x + #y), P_SUM)
+                }
+            },
+            Node::Mul(a, b) => {
+                let (x, y) = (self.child(a, P_PRODUCT), self.child(b, P_UNARY));
+                (quote!(#x * #y), P_PRODUCT)
+            }
+            Node::Neg(a) => {
+                let x = self.child(a, P_ATOM);
+                (quote!(-#x), P_UNARY)
+            }
+            Node::Sin(a) => {
+                let (x, _) = self.operand(a);
+                (quote!(math::sin(#x)), P_ATOM)
+            }
+            Node::Cos(a) => {
+                let (x, _) = self.operand(a);
+                (quote!(math::cos(#x)), P_ATOM)
+            }
+            Node::Const(_) | Node::Var(_) => self.operand(id),
+        }
+    }
+
+    /// `let` statements for the live nodes among `section` (topological order), counting
+    /// their operations; inlined nodes are counted here too and printed at their use.
+    fn stmts(&mut self, section: &dyn Fn(Id) -> bool) -> Vec<TokenStream> {
+        let mut out = Vec::new();
+        let live = std::mem::take(&mut self.live);
+        for &id in &live {
+            if !section(id) {
+                continue;
+            }
+            match self.g.node(id) {
+                Node::Add(..) => self.count.add += 1,
+                Node::Mul(..) => self.count.mul += 1,
+                Node::Neg(_) => self.count.neg += 1,
+                Node::Sin(_) | Node::Cos(_) => self.count.trig += 1,
+                Node::Const(_) | Node::Var(_) => {}
+            }
+            if self.inline.contains(&id) {
+                continue;
+            }
+            let (e, _) = self.expr(id);
+            let n = ident(&format!("t{}", self.names.len()));
+            out.push(quote!(let #n = #e;));
+            self.names.insert(id, n);
+        }
+        self.live = live;
+        out
+    }
+
+    /// The value of an output, as an assignment's right-hand side.
+    fn value(&self, id: Id) -> TokenStream {
+        self.operand(id).0
+    }
+}
+
 /// Straight-line body computing `outputs`, assigning output `k` with `assign(k, value)`.
 fn body(
     g: &Graph,
@@ -39,107 +257,126 @@ fn body(
     outputs: &[Id],
     assign: &dyn Fn(usize, TokenStream) -> TokenStream,
 ) -> (TokenStream, OpCount) {
-    let order = g.reachable(outputs);
-    let mut names: HashMap<Id, Ident> = HashMap::with_capacity(order.len());
-    let operand = |id: Id, names: &HashMap<Id, Ident>| -> TokenStream {
-        match g.node(id) {
-            Node::Const(b) => lit_f64(f64::from_bits(b)),
-            Node::Var(i) if (i as usize) < n_phi => {
-                let i = lit_usize(i as usize);
-                quote!(phi[#i])
-            }
-            Node::Var(i) => {
-                let i = lit_usize(i as usize - n_phi);
-                quote!(chart[#i])
-            }
-            _ => {
-                let n = &names[&id];
-                quote!(#n)
-            }
-        }
-    };
-    // which negations are needed as values: a + (−b) is emitted as a − b, so a negation
-    // consumed only by sums never becomes a statement of its own
-    let sub_of = |a: Id, b: Id| -> Option<(Id, Id)> {
-        match (g.node(a), g.node(b)) {
-            (_, Node::Neg(nb)) => Some((a, nb)),
-            (Node::Neg(na), _) => Some((b, na)),
-            _ => None,
-        }
-    };
-    let mut needed: std::collections::HashSet<Id> = outputs.iter().copied().collect();
-    for &id in &order {
-        match g.node(id) {
-            Node::Add(a, b) => match sub_of(a, b) {
-                Some((x, y)) => {
-                    needed.insert(x);
-                    needed.insert(y);
-                }
-                None => {
-                    needed.insert(a);
-                    needed.insert(b);
-                }
-            },
-            Node::Mul(a, b) => {
-                needed.insert(a);
-                needed.insert(b);
-            }
-            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) => {
-                needed.insert(a);
-            }
-            Node::Const(_) | Node::Var(_) => {}
-        }
-    }
-    let mut count = OpCount::default();
-    let mut stmts = Vec::with_capacity(order.len() + outputs.len());
-    for &id in &order {
-        let expr = match g.node(id) {
-            Node::Add(a, b) => {
-                count.add += 1;
-                match sub_of(a, b) {
-                    Some((x, y)) => {
-                        let (x, y) = (operand(x, &names), operand(y, &names));
-                        quote!(#x - #y)
-                    }
-                    None => {
-                        let (x, y) = (operand(a, &names), operand(b, &names));
-                        quote!(#x + #y)
-                    }
-                }
-            }
-            Node::Mul(a, b) => {
-                count.mul += 1;
-                let (x, y) = (operand(a, &names), operand(b, &names));
-                quote!(#x * #y)
-            }
-            Node::Neg(a) => {
-                if !needed.contains(&id) {
-                    continue;
-                }
-                count.neg += 1;
-                let x = operand(a, &names);
-                quote!(-#x)
-            }
-            Node::Sin(a) => {
-                count.trig += 1;
-                let x = operand(a, &names);
-                quote!(math::sin(#x))
-            }
-            Node::Cos(a) => {
-                count.trig += 1;
-                let x = operand(a, &names);
-                quote!(math::cos(#x))
-            }
-            Node::Const(_) | Node::Var(_) => continue,
-        };
-        let n = ident(&format!("t{}", names.len()));
-        stmts.push(quote!(let #n = #expr;));
-        names.insert(id, n);
-    }
+    let mut em = Emitter::new(g, Args::Phi { n_phi }, outputs);
+    let mut stmts = em.stmts(&|_| true);
     for (k, &o) in outputs.iter().enumerate() {
-        stmts.push(assign(k, operand(o, &names)));
+        stmts.push(assign(k, em.value(o)));
     }
-    (quote!(#(#stmts)*), count)
+    (quote!(#(#stmts)*), em.count)
+}
+
+/// The fused kernel: E (eq. 17) and, on request, the structural non-zeros of Φ_d* and
+/// Φ_i* (eqs. 29, 32) in one function, every subexpression shared across the three
+/// (the forward kinematics is computed once). The Jacobians are written in place into
+/// dense column-major storage (entry (r, c) at `c · N_D + r`); entries outside the
+/// pattern are not touched. Statements only E needs come first, then those both
+/// Jacobians share, then each Jacobian's own, each group behind its request.
+fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
+    let g = &sys.graph;
+    let sz = sys.sizes;
+    let (n_d, n_phi) = (sz.n_d(), sz.n_phi());
+    let jd: Vec<Id> = sys.phi_d_star.iter().map(|&(_, _, e)| e).collect();
+    let ji: Vec<Id> = sys.phi_i_star.iter().map(|&(_, _, e)| e).collect();
+    let mut outputs = sys.residual.clone();
+    outputs.extend(&jd);
+    outputs.extend(&ji);
+    let mut em = Emitter::new(g, Args::Split { n_d, n_phi }, &outputs);
+    // which output groups (1 E, 2 Φ_d*, 4 Φ_i*) need each node
+    const E: u8 = 1;
+    const D: u8 = 2;
+    const I: u8 = 4;
+    let mut mask: HashMap<Id, u8> = HashMap::new();
+    for (ids, bit) in [(&sys.residual, E), (&jd, D), (&ji, I)] {
+        for &o in ids {
+            *mask.entry(o).or_default() |= bit;
+        }
+    }
+    for &id in em.live.iter().rev() {
+        let m = mask.get(&id).copied().unwrap_or(0);
+        for op in Emitter::operands(g, id).into_iter().flatten() {
+            *mask.entry(op).or_default() |= m;
+        }
+    }
+    let group = |id: Id| -> u8 {
+        let m = mask.get(&id).copied().unwrap_or(0);
+        if m & E != 0 { E } else { m }
+    };
+    let e_stmts = em.stmts(&|id| group(id) == E);
+    let e_out = sys.residual.iter().enumerate().map(|(k, &o)| {
+        let k = lit_usize(k);
+        let v = em.value(o);
+        quote!(e[#k] = #v;)
+    });
+    let e_out: Vec<TokenStream> = e_out.collect();
+    let shared = em.stmts(&|id| group(id) == D | I);
+    let d_stmts = em.stmts(&|id| group(id) == D);
+    let d_out: Vec<TokenStream> = sys
+        .phi_d_star
+        .iter()
+        .map(|&(r, c, o)| {
+            let k = lit_usize(c * n_d + r);
+            let v = em.value(o);
+            quote!(jd[#k] = #v;)
+        })
+        .collect();
+    let i_stmts = em.stmts(&|id| group(id) == I);
+    let i_out: Vec<TokenStream> = sys
+        .phi_i_star
+        .iter()
+        .map(|&(r, c, o)| {
+            let k = lit_usize(c * n_d + r);
+            let v = em.value(o);
+            quote!(ji[#k] = #v;)
+        })
+        .collect();
+    let count = em.count;
+    let doc = format!(
+        " The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the \
+         structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in \
+         dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of \
+         `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the \
+         other entries are not written, so storage zeroed once stays a valid dense Jacobian. \
+         Every subexpression is computed once for all three outputs. {}",
+        count_doc(&count)
+    );
+    let phi_i_arg = if sys
+        .residual
+        .iter()
+        .chain(&jd)
+        .chain(&ji)
+        .any(|&o| (n_d..n_phi).any(|v| g.depends_on(o, v as u32)))
+    {
+        ident("phi_i")
+    } else {
+        ident("_phi_i")
+    };
+    let f = quote! {
+        #[doc = #doc]
+        pub fn kernel(
+            phi_d: &[f64; N_D],
+            #phi_i_arg: &[f64; N_I],
+            #chart_arg: &[f64; N_CHART],
+            e: &mut [f64; N_D],
+            jd: Option<&mut [f64; N_D * N_D]>,
+            ji: Option<&mut [f64; N_D * N_I]>,
+        ) {
+            #(#e_stmts)*
+            #(#e_out)*
+            if jd.is_none() && ji.is_none() {
+                return;
+            }
+            #(#shared)*
+            if let Some(jd) = jd {
+                #(#d_stmts)*
+                #(#d_out)*
+            }
+            if let Some(ji) = ji {
+                #(#i_stmts)*
+                #(#i_out)*
+            }
+        }
+    };
+    (f, count)
 }
 
 fn count_doc(c: &OpCount) -> String {
@@ -189,22 +426,6 @@ fn model_impl(model: &str) -> TokenStream {
         #[derive(Debug, Clone, Copy, Default)]
         pub struct #ty;
 
-        impl #ty {
-            #[inline]
-            fn phi(phi_d: &[f64], phi_i: &[f64]) -> [f64; N_PHI] {
-                let mut phi = [0.0; N_PHI];
-                phi[..N_D].copy_from_slice(phi_d);
-                phi[N_D..].copy_from_slice(phi_i);
-                phi
-            }
-            #[inline]
-            fn chart(chart: &[f64]) -> [f64; N_CHART] {
-                let mut c = [0.0; N_CHART];
-                c.copy_from_slice(chart);
-                c
-            }
-        }
-
         impl graspc_runtime::GraspModel for #ty {
             type D = graspc_runtime::nalgebra::Const<N_D>;
             type I = graspc_runtime::nalgebra::Const<N_I>;
@@ -231,11 +452,7 @@ fn model_impl(model: &str) -> TokenStream {
                 out.copy_from_slice(&CHART0);
             }
             fn residual(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
-                let phi = Self::phi(phi_d, phi_i);
-                let chart = Self::chart(chart);
-                let mut r = [0.0; N_D];
-                residual(&phi, &chart, &mut r);
-                out.copy_from_slice(&r);
+                self.evaluate(chart, phi_d, phi_i, out, None);
             }
             fn jacobians(
                 &self,
@@ -245,21 +462,56 @@ fn model_impl(model: &str) -> TokenStream {
                 jac_d: &mut [f64],
                 jac_i: &mut [f64],
             ) {
-                let phi = Self::phi(phi_d, phi_i);
-                let chart = Self::chart(chart);
-                let mut nz = [0.0; PHI_D_STAR_NNZ];
-                phi_d_star(&phi, &chart, &mut nz);
+                // the dense contract: every entry, structural zeros too
                 jac_d.fill(0.0);
-                for k in 0..PHI_D_STAR_NNZ {
-                    let (r, c) = (PHI_D_STAR_ROWS[k] as usize, PHI_D_STAR_COLS[k] as usize);
-                    jac_d[c * N_D + r] = nz[k];
-                }
-                let mut nz = [0.0; PHI_I_STAR_NNZ];
-                phi_i_star(&phi, &chart, &mut nz);
                 jac_i.fill(0.0);
-                for k in 0..PHI_I_STAR_NNZ {
-                    let (r, c) = (PHI_I_STAR_ROWS[k] as usize, PHI_I_STAR_COLS[k] as usize);
-                    jac_i[c * N_D + r] = nz[k];
+                let mut e = [0.0; N_D];
+                self.evaluate(chart, phi_d, phi_i, &mut e, Some((jac_d, jac_i)));
+            }
+            fn jacobian_pattern(&self) -> Option<graspc_runtime::JacobianPattern<'_>> {
+                Some(graspc_runtime::JacobianPattern {
+                    d_rows: &PHI_D_STAR_ROWS,
+                    d_cols: &PHI_D_STAR_COLS,
+                    i_rows: &PHI_I_STAR_ROWS,
+                    i_cols: &PHI_I_STAR_COLS,
+                })
+            }
+            fn evaluate(
+                &self,
+                chart: &[f64],
+                phi_d: &[f64],
+                phi_i: &[f64],
+                e: &mut [f64],
+                jac: Option<(&mut [f64], &mut [f64])>,
+            ) {
+                // lengths other than the model's are a caller's bug: NaN, which the
+                // solvers report as a non-finite model output, rather than a panic
+                let (Ok(pd), Ok(pi), Ok(ch), Ok(eo)) = (
+                    <&[f64; N_D]>::try_from(phi_d),
+                    <&[f64; N_I]>::try_from(phi_i),
+                    <&[f64; N_CHART]>::try_from(chart),
+                    <&mut [f64; N_D]>::try_from(&mut *e),
+                ) else {
+                    e.fill(f64::NAN);
+                    if let Some((d, i)) = jac {
+                        d.fill(f64::NAN);
+                        i.fill(f64::NAN);
+                    }
+                    return;
+                };
+                match jac {
+                    None => kernel(pd, pi, ch, eo, None, None),
+                    Some((d, i)) => match (
+                        <&mut [f64; N_D * N_D]>::try_from(&mut *d),
+                        <&mut [f64; N_D * N_I]>::try_from(&mut *i),
+                    ) {
+                        (Ok(jd), Ok(ji)) => kernel(pd, pi, ch, eo, Some(jd), Some(ji)),
+                        _ => {
+                            eo.fill(f64::NAN);
+                            d.fill(f64::NAN);
+                            i.fill(f64::NAN);
+                        }
+                    },
                 }
             }
             fn residual_scale(&self) -> &[f64] {
@@ -365,6 +617,11 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
             #b
         }
     });
+
+    // the fused kernel
+    let (kf, kc) = kernel_fn(sys, &chart_arg);
+    counts.push(("kernel".into(), kc));
+    fns.push(kf);
 
     // Φ_d*, Φ_i*
     for (fname, nz, what, cols) in [
@@ -623,7 +880,15 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         message: e.to_string(),
     })?;
     let code = prettyplease::unparse(&parsed);
-    let total: usize = counts.iter().map(|(_, c)| c.total()).sum();
+    let kernel_ops = counts
+        .iter()
+        .find(|(n, _)| n == "kernel")
+        .map_or(0, |(_, c)| c.total());
+    let separate: usize = counts
+        .iter()
+        .filter(|(n, _)| ["residual", "phi_d_star", "phi_i_star"].contains(&n.as_str()))
+        .map(|(_, c)| c.total())
+        .sum();
     let mut header = String::new();
     header.push_str(&format!(
         "// @generated by {GENERATOR} from models/{name}/model.toml. Do not edit.\n"
@@ -642,7 +907,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         "// Units: mm, N, rad, N·mm, N·mm/rad, N/mm. Depends on `core`, a math shim and, for the\n// model type at the end (`GraspModel`), the `graspc-runtime` crate (no_std, no heap).\n",
     );
     header.push_str(&format!(
-        "// Operation count: {total} in all; Φ_d* has {} and Φ_i* {} structural non-zeros.\n",
+        "// Operation count: {kernel_ops} for E + Φ_d* + Φ_i* in the fused `kernel` ({separate} in the three\n// separate functions); Φ_d* has {} and Φ_i* {} structural non-zeros.\n",
         sys.phi_d_star.len(),
         sys.phi_i_star.len()
     ));

@@ -9,6 +9,34 @@
 
 use std::collections::HashMap;
 
+/// sin and cos of a constant angle, exact at the multiples of π/2.
+///
+/// An angle written in a model file as a multiple of π/2 (an URDF `rpy` of
+/// `1.5707963267948966`, or `π/2` computed in f64) is the double nearest to it, not the
+/// multiple itself, so the library's sin/cos return rounding noise instead of 0
+/// (cos(π/2) = 6.1e-17, sin(π) = 1.2e-16) and ±(1 − ε/2) instead of ±1; that noise
+/// then spreads through every product of frame constants. The angle is taken as the
+/// exact multiple k·π/2 when the small one of |sin x|, |cos x| (which equals the
+/// distance |x − k·π/2| to first order) is at most one unit in the last place of x: the
+/// double nearest to k·π/2 is within half an ulp of it, and one computed as
+/// `k as f64 * FRAC_PI_2` within one. No angle that a file states to its printed
+/// precision is closer to a multiple of π/2 without meaning it (a 5-digit `1.5708` is
+/// 3.7e-6 away, ten orders above the threshold of 2.2e-16).
+pub fn exact_sin_cos(x: f64) -> (f64, f64) {
+    let (s, c) = x.sin_cos();
+    if !x.is_finite() || x == 0.0 {
+        return (s, c);
+    }
+    let ulp = f64::from_bits(x.abs().to_bits() + 1) - x.abs();
+    if c.abs() <= ulp {
+        (s.signum(), 0.0)
+    } else if s.abs() <= ulp {
+        (0.0, c.signum())
+    } else {
+        (s, c)
+    }
+}
+
 /// Handle of a node in a [`Graph`]. Handles are ordered topologically: a node's
 /// operands always have smaller handles than the node.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -263,7 +291,7 @@ impl Graph {
     /// sin(a), simplified.
     pub fn sin(&mut self, a: Id) -> Id {
         if let Some(x) = self.const_value(a) {
-            return self.constant(x.sin());
+            return self.constant(exact_sin_cos(x).0);
         }
         if let Node::Neg(x) = self.node(a) {
             let s = self.sin(x);
@@ -275,7 +303,7 @@ impl Graph {
     /// cos(a), simplified.
     pub fn cos(&mut self, a: Id) -> Id {
         if let Some(x) = self.const_value(a) {
-            return self.constant(x.cos());
+            return self.constant(exact_sin_cos(x).1);
         }
         if let Node::Neg(x) = self.node(a) {
             return self.cos(x);

@@ -282,7 +282,7 @@ pub fn chain_pose_numeric(chain: &[ChainJoint], q_abs: &[f64]) -> Pose {
 }
 
 fn axis_angle(a: [f64; 3], th: f64) -> Rot3 {
-    let (s, c) = th.sin_cos();
+    let (s, c) = crate::expr::exact_sin_cos(th);
     let k = [[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]];
     let mut r = [[0.0; 3]; 3];
     for (i, row) in r.iter_mut().enumerate() {

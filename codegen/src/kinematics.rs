@@ -1,7 +1,7 @@
 //! Rigid transforms, numeric (for constants fixed at generation time) and symbolic
 //! (over the expression graph), and the URDF forward kinematics built from them.
 
-use crate::expr::{Graph, Id};
+use crate::expr::{Graph, Id, exact_sin_cos};
 use crate::model::{ChainJoint, JointMotion, JointValue};
 
 /// A numeric rotation matrix.
@@ -16,9 +16,9 @@ impl Rot3 {
 
     /// URDF roll-pitch-yaw: R = Rz(yaw)·Ry(pitch)·Rx(roll).
     pub fn from_rpy(rpy: [f64; 3]) -> Self {
-        let (sr, cr) = rpy[0].sin_cos();
-        let (sp, cp) = rpy[1].sin_cos();
-        let (sy, cy) = rpy[2].sin_cos();
+        let (sr, cr) = exact_sin_cos(rpy[0]);
+        let (sp, cp) = exact_sin_cos(rpy[1]);
+        let (sy, cy) = exact_sin_cos(rpy[2]);
         Rot3([
             [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
             [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],

@@ -14,7 +14,7 @@ use nalgebra::{DefaultAllocator, OMatrix, OVector, U1};
 
 use crate::chart::Chart;
 use crate::errors::RuntimeError;
-use crate::eval::{check_model, check_point, jacobians, scale_jd, scaled_residual};
+use crate::eval::{check_model, check_point, evaluate_scaled, scale_jd, scaled_residual};
 use crate::linalg::{Lu, dot, norm_inf, norm2, sqrt};
 use crate::model::GraspModel;
 
@@ -206,20 +206,31 @@ where
         return Ok(report(true, InnerStop::Converged, 0, &r));
     }
 
+    // Zeroed once: a model with a Jacobian pattern writes only its structural non-zeros
+    // (see `eval::jacobians`); the chart's correction is undone before every evaluation.
     let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
     let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
-    jacobians(m, chart, phi_d.as_slice(), pi, &mut jd, &mut ji)?;
-    if charted {
-        recentred_jacobian(&mut jd, r.as_slice(), rs, pi);
-    }
+    let mut r_t = OVector::<f64, M::D>::zeros_generic(d, U1);
+    // E again (discarded) with Φ*: one fused evaluation of the model
+    evaluate_scaled(
+        m,
+        chart,
+        phi_d.as_slice(),
+        pi,
+        r_t.as_mut_slice(),
+        &mut jd,
+        &mut ji,
+    )?;
     scale_jd(m, &mut jd);
+    if charted {
+        recentred_jacobian(&mut jd, r.as_slice(), rs, vs, pi);
+    }
     let mut lu = Lu::new(jd.clone());
 
     let mut radius = opts.initial_radius;
     let mut s_n = OVector::<f64, M::D>::zeros_generic(d, U1);
     let mut s = OVector::<f64, M::D>::zeros_generic(d, U1);
     let mut trial = OVector::<f64, M::D>::zeros_generic(d, U1);
-    let mut r_t = OVector::<f64, M::D>::zeros_generic(d, U1);
     let mut iterations = 0;
     loop {
         // Gauss-Newton (= Newton) step of the quadratic model (38).
@@ -350,11 +361,22 @@ where
             if t_inf <= opts.tolerance {
                 return Ok(report(true, InnerStop::Converged, iterations, &r));
             }
-            jacobians(m, chart, phi_d.as_slice(), pi, &mut jd, &mut ji)?;
             if charted {
-                recentred_jacobian(&mut jd, r.as_slice(), rs, pi);
+                undo_recentred_jacobian(&mut jd);
             }
+            evaluate_scaled(
+                m,
+                chart,
+                phi_d.as_slice(),
+                pi,
+                r_t.as_mut_slice(),
+                &mut jd,
+                &mut ji,
+            )?;
             scale_jd(m, &mut jd);
+            if charted {
+                recentred_jacobian(&mut jd, r.as_slice(), rs, vs, pi);
+            }
             lu = Lu::new(jd.clone());
         } else {
             let xnorm = phi_d
@@ -378,10 +400,14 @@ where
 /// (`r` scaled by `rs`). This makes Newton's method quadratically convergent on the
 /// equilibrium whose w is fixed in {A} (what re-centring solves); the tangent and C_g
 /// use Φ_d* itself (the chart's generalized forces, a symmetric C_g).
+///
+/// `jd` is the scaled W_e^{1/2} Φ_d* S_v, so the correction is scaled the same way
+/// (row r / `rs[r]`, column c × `vs[c]`).
 fn recentred_jacobian<D: nalgebra::Dim>(
     jd: &mut OMatrix<f64, D, D>,
     r: &[f64],
     rs: &[f64],
+    vs: &[f64],
     phi_i: &[f64],
 ) where
     nalgebra::DefaultAllocator: Allocator<D, D>,
@@ -390,7 +416,20 @@ fn recentred_jacobian<D: nalgebra::Dim>(
     let gx = [[0.0, -g[2], g[1]], [g[2], 0.0, -g[0]], [-g[1], g[0], 0.0]];
     for (a, row) in gx.iter().enumerate() {
         for (b, x) in row.iter().enumerate() {
-            jd[(3 + a, 3 + b)] -= 0.5 * x;
+            jd[(3 + a, 3 + b)] -= 0.5 * x * vs[3 + b] / rs[3 + a];
+        }
+    }
+}
+
+/// Zeroes the block [`recentred_jacobian`] corrects, so that the next evaluation (which
+/// writes only the model's structural non-zeros) starts from zeros there.
+fn undo_recentred_jacobian<D: nalgebra::Dim>(jd: &mut OMatrix<f64, D, D>)
+where
+    nalgebra::DefaultAllocator: Allocator<D, D>,
+{
+    for a in 3..6 {
+        for b in 3..6 {
+            jd[(a, b)] = 0.0;
         }
     }
 }

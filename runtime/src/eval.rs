@@ -1,7 +1,7 @@
 //! Checked, scaled evaluation of a [`GraspModel`].
 
 use nalgebra::allocator::Allocator;
-use nalgebra::{DefaultAllocator, Dim, OMatrix, OVector};
+use nalgebra::{DefaultAllocator, Dim, OMatrix, OVector, U1};
 
 use crate::chart::Chart;
 use crate::errors::RuntimeError;
@@ -34,6 +34,32 @@ pub(crate) fn check_model<M: GraspModel>(m: &M) -> Result<Dims, RuntimeError> {
     ] {
         if let Some(index) = s.iter().position(|&x| !(x.is_finite() && x > 0.0)) {
             return Err(RuntimeError::InvalidModel { what, index });
+        }
+    }
+    if let Some(p) = m.jacobian_pattern() {
+        mismatch("jacobian_pattern d_cols", p.d_rows.len(), p.d_cols.len())?;
+        mismatch("jacobian_pattern i_cols", p.i_rows.len(), p.i_cols.len())?;
+        for (what, rows, cols, n_cols) in [
+            (
+                "jacobian_pattern: Φ_d* entry outside n_d × n_d",
+                p.d_rows,
+                p.d_cols,
+                nd,
+            ),
+            (
+                "jacobian_pattern: Φ_i* entry outside n_d × n_i",
+                p.i_rows,
+                p.i_cols,
+                ni,
+            ),
+        ] {
+            if let Some(index) = rows
+                .iter()
+                .zip(cols)
+                .position(|(&r, &c)| r as usize >= nd || c as usize >= n_cols)
+            {
+                return Err(RuntimeError::InvalidModel { what, index });
+            }
         }
     }
     Ok(dims)
@@ -90,7 +116,10 @@ pub(crate) fn scaled_residual<M: GraspModel>(
     Ok(())
 }
 
-/// Φ_d* and Φ_i* (eq. 32) at φ, checked for finiteness, unscaled.
+/// Φ_d* and Φ_i* (eq. 32) at φ, checked for finiteness, unscaled. A model with a
+/// [`GraspModel::jacobian_pattern`] writes (and is checked on) its structural non-zeros
+/// only, through its fused [`GraspModel::evaluate`]: `jd` and `ji` must hold 0 outside
+/// the pattern (zeroed storage that only this function writes).
 pub(crate) fn jacobians<M: GraspModel>(
     m: &M,
     chart: &Chart,
@@ -100,22 +129,93 @@ pub(crate) fn jacobians<M: GraspModel>(
     ji: &mut OMatrix<f64, M::D, M::I>,
 ) -> Result<(), RuntimeError>
 where
+    DefaultAllocator: Allocator<M::D> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+{
+    if m.jacobian_pattern().is_some() {
+        let mut e = OVector::<f64, M::D>::zeros_generic(jd.shape_generic().0, U1);
+        m.evaluate(
+            chart.as_slice(),
+            phi_d,
+            phi_i,
+            e.as_mut_slice(),
+            Some((jd.as_mut_slice(), ji.as_mut_slice())),
+        );
+    } else {
+        m.jacobians(
+            chart.as_slice(),
+            phi_d,
+            phi_i,
+            jd.as_mut_slice(),
+            ji.as_mut_slice(),
+        );
+    }
+    check_jacobians(m, jd, ji)
+}
+
+/// The scaled residual W_e^{1/2} E into `r` and the unscaled Φ_d*, Φ_i* at one point in
+/// one evaluation of the model ([`GraspModel::evaluate`]), checked for finiteness; the
+/// storage rules of [`jacobians`] apply.
+pub(crate) fn evaluate_scaled<M: GraspModel>(
+    m: &M,
+    chart: &Chart,
+    phi_d: &[f64],
+    phi_i: &[f64],
+    r: &mut [f64],
+    jd: &mut OMatrix<f64, M::D, M::D>,
+    ji: &mut OMatrix<f64, M::D, M::I>,
+) -> Result<(), RuntimeError>
+where
     DefaultAllocator: Allocator<M::D, M::D> + Allocator<M::D, M::I>,
 {
-    m.jacobians(
+    m.evaluate(
         chart.as_slice(),
         phi_d,
         phi_i,
-        jd.as_mut_slice(),
-        ji.as_mut_slice(),
+        r,
+        Some((jd.as_mut_slice(), ji.as_mut_slice())),
     );
-    if let Some(index) = first_non_finite(jd.as_slice()) {
+    if let Some(index) = first_non_finite(r) {
+        return Err(RuntimeError::NonFinite {
+            what: "residual",
+            index,
+        });
+    }
+    for (o, s) in r.iter_mut().zip(m.residual_scale()) {
+        *o /= s;
+    }
+    check_jacobians(m, jd, ji)
+}
+
+/// The first non-finite entry of `v` among the dense column-major positions
+/// `c · n + r` of a pattern (all of `v` without one).
+fn first_non_finite_in(v: &[f64], n: usize, pattern: Option<(&[u16], &[u16])>) -> Option<usize> {
+    match pattern {
+        Some((rows, cols)) => rows
+            .iter()
+            .zip(cols)
+            .map(|(&r, &c)| c as usize * n + r as usize)
+            .find(|&k| !v[k].is_finite()),
+        None => first_non_finite(v),
+    }
+}
+
+fn check_jacobians<M: GraspModel>(
+    m: &M,
+    jd: &OMatrix<f64, M::D, M::D>,
+    ji: &OMatrix<f64, M::D, M::I>,
+) -> Result<(), RuntimeError>
+where
+    DefaultAllocator: Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+{
+    let p = m.jacobian_pattern();
+    let n = jd.nrows();
+    if let Some(index) = first_non_finite_in(jd.as_slice(), n, p.map(|p| (p.d_rows, p.d_cols))) {
         return Err(RuntimeError::NonFinite {
             what: "jacobian_d",
             index,
         });
     }
-    if let Some(index) = first_non_finite(ji.as_slice()) {
+    if let Some(index) = first_non_finite_in(ji.as_slice(), n, p.map(|p| (p.i_rows, p.i_cols))) {
         return Err(RuntimeError::NonFinite {
             what: "jacobian_i",
             index,
@@ -125,7 +225,7 @@ where
 }
 
 /// Scales Φ_d* in place to W_e^{1/2} Φ_d* S_v: row r / `residual_scale[r]`, column c ×
-/// `variable_scale[c]`.
+/// `variable_scale[c]` (the structural non-zeros only, for a model with a pattern).
 pub(crate) fn scale_jd<M: GraspModel, D: Dim>(m: &M, jd: &mut OMatrix<f64, D, D>)
 where
     DefaultAllocator: Allocator<D, D>,
@@ -133,6 +233,14 @@ where
     let rs = m.residual_scale();
     let vs = m.variable_scale();
     let n = jd.nrows();
+    if let Some(p) = m.jacobian_pattern() {
+        let a = jd.as_mut_slice();
+        for (&r, &c) in p.d_rows.iter().zip(p.d_cols) {
+            let (r, c) = (r as usize, c as usize);
+            a[c * n + r] *= vs[c] / rs[r];
+        }
+        return;
+    }
     for c in 0..n {
         for r in 0..n {
             jd[(r, c)] *= vs[c] / rs[r];

@@ -34,7 +34,7 @@ mod test_models;
 pub use chart::Chart;
 pub use equilibrium::{InnerOptions, InnerReport, InnerStop, solve_equilibrium};
 pub use errors::{DominantVariables, RuntimeError};
-pub use model::{ContactKind, ContactSpec, Dims, GraspModel, ModelAllocator};
+pub use model::{ContactKind, ContactSpec, Dims, GraspModel, JacobianPattern, ModelAllocator};
 /// The linear-algebra crate of the solvers (generated models name its `Const` sizes
 /// through this, so one dependency on `graspc-runtime` is enough to embed them).
 pub use nalgebra;

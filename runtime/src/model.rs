@@ -84,6 +84,20 @@ pub struct ContactSpec<'a> {
     pub min_normal_force: f64,
 }
 
+/// The structural non-zeros of Φ_d* (n_d × n_d) and Φ_i* (n_d × n_i): entry k of each
+/// is at (`rows[k]`, `cols[k]`); every other entry is identically 0.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct JacobianPattern<'a> {
+    /// Rows (in E) of the non-zeros of Φ_d*.
+    pub d_rows: &'a [u16],
+    /// Columns (in φ_d) of the non-zeros of Φ_d*.
+    pub d_cols: &'a [u16],
+    /// Rows (in E) of the non-zeros of Φ_i*.
+    pub i_rows: &'a [u16],
+    /// Columns (in φ_i) of the non-zeros of Φ_i*.
+    pub i_cols: &'a [u16],
+}
+
 /// A grasp model: E(φ) (paper eq. 17) and its exact derivative Φ* = [Φ_d* Φ_i*]
 /// (eqs. 29, 32), plus the data the solvers need to scale and bound the problem.
 ///
@@ -138,6 +152,33 @@ pub trait GraspModel {
         jac_d: &mut [f64],
         jac_i: &mut [f64],
     );
+
+    /// The structural non-zeros of Φ_d* and Φ_i*: the entries [`GraspModel::evaluate`]
+    /// writes. `None` (the default): unknown, every entry may be non-zero.
+    fn jacobian_pattern(&self) -> Option<JacobianPattern<'_>> {
+        None
+    }
+
+    /// E (eq. 17) into `e` and, when `jac = Some((jac_d, jac_i))`, Φ_d* and Φ_i*
+    /// (eqs. 29, 32) at the same point, in one evaluation: a generated model's fused
+    /// kernel, which computes every common subexpression once. The Jacobians are dense
+    /// column-major like those of [`GraspModel::jacobians`], but only the entries of
+    /// [`GraspModel::jacobian_pattern`] are written: the caller keeps the others at 0
+    /// (storage zeroed once stays valid). The default calls [`GraspModel::residual`] and
+    /// [`GraspModel::jacobians`] (which write every entry).
+    fn evaluate(
+        &self,
+        chart: &[f64],
+        phi_d: &[f64],
+        phi_i: &[f64],
+        e: &mut [f64],
+        jac: Option<(&mut [f64], &mut [f64])>,
+    ) {
+        self.residual(chart, phi_d, phi_i, e);
+        if let Some((jd, ji)) = jac {
+            self.jacobians(chart, phi_d, phi_i, jd, ji);
+        }
+    }
 
     /// Characteristic magnitude of every row of E (n_d values, > 0): 1 N for force rows,
     /// the model's length scale (N·mm per N) for moment and torque rows. The inner loop
