@@ -676,6 +676,10 @@ def cmd_gen_c(args):
         ca.Function(f"{n}_phi_i_star", [eq.phi_d, eq.phi_i, eq.chart], [eq.Pi],
                     ["phi_d", "phi_i", "chart"],
                     ["phi_i_star"], fopts),
+        # the three outputs from one function: CasADi's own common-subexpression sharing
+        ca.Function(f"{n}_fused", [eq.phi_d, eq.phi_i, eq.chart], [eq.E, eq.Pd, eq.Pi],
+                    ["phi_d", "phi_i", "chart"],
+                    ["E", "phi_d_star", "phi_i_star"], fopts),
     ]
     os.makedirs(args.out_dir, exist_ok=True)
     try:
@@ -698,7 +702,7 @@ def main(argv=None):
     p.add_argument("--model", required=True)
     p.add_argument("--points", required=True)
     p.add_argument("--out", required=True)
-    p = sub.add_parser("gen-c", help="generate C code (CasADi codegen) for E, Phi_d*, Phi_i*")
+    p = sub.add_parser("gen-c", help="generate C code (CasADi codegen) for E, Phi_d*, Phi_i* (three functions and one fused)")
     p.add_argument("--model", required=True)
     p.add_argument("--out-dir", required=True)
     args = ap.parse_args(argv)

@@ -1,0 +1,190 @@
+//! The kernel benchmark: per shipped model, in the same run, E + Φ_d* + Φ_i* per
+//! evaluation by
+//!
+//! - graspc's fused `kernel` (the generated function, called directly),
+//! - the same through `GraspModel::evaluate` (what the solvers call),
+//! - graspc's three separate functions (`residual`, `phi_d_star`, `phi_i_star`) as the
+//!   previous trait path used them: φ copied into one array, dense Jacobians zero-filled
+//!   and the non-zeros scattered,
+//! - the three functions alone (sparse outputs, no copy or scatter),
+//! - the interpreter (the graph evaluated as a tape),
+//! - CasADi's generated C (SX with cse; three functions, and one fused function),
+//!   compiled by this crate's build script with `-O3 -march=native`,
+//!
+//! and the tangent + C_g (kernel, dense LU, condition estimate, solves) for scale.
+//! Inputs cycle through 16 states near the model's equilibrium, so no call sees the
+//! previous one's arguments.
+//!
+//! `cargo bench -p graspc-bench --bench kernel -- kernel`
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use graspc::runtime::{Chart, GraspModel, InnerOptions};
+use std::hint::black_box;
+
+/// Number of input states the benchmarks cycle through.
+const N_POINTS: usize = 16;
+
+macro_rules! bench_model {
+    ($c:expr, $m:ident, $ty:ident, $sigma0:expr) => {{
+        use graspc::compiled::$m as g;
+        let name = stringify!($m);
+        let m = graspc::compiled::$ty;
+        let interp = graspc::InterpretedModel::load(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("..")
+                .join("models")
+                .join(name),
+        )
+        .expect("shipped model");
+        // an equilibrium, then states around it
+        let d = m.dims();
+        let mut phi_d = nalgebra::SVector::<f64, { g::N_D }>::zeros();
+        let mut phi_i = nalgebra::SVector::<f64, { g::N_I }>::zeros();
+        m.initial_phi_d(phi_d.as_mut_slice());
+        let [_, k0, s0] = d.i_offsets();
+        phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
+        phi_i[s0] = $sigma0;
+        let mut chart = Chart::initial(&m);
+        graspc::runtime::solve_equilibrium(
+            &m,
+            &mut chart,
+            &mut phi_d,
+            &phi_i,
+            &InnerOptions::default(),
+        )
+        .expect("solve");
+        let ch: [f64; g::N_CHART] = chart.as_slice().try_into().expect("chart");
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let points: Vec<([f64; g::N_D], [f64; g::N_I])> = (0..N_POINTS)
+            .map(|_| {
+                let mut pd = [0.0; g::N_D];
+                let mut pi = [0.0; g::N_I];
+                for (k, x) in pd.iter_mut().enumerate() {
+                    *x = phi_d[k] + 1e-3 * g::VARIABLE_SCALE[k] * rnd();
+                }
+                for (k, x) in pi.iter_mut().enumerate() {
+                    *x = phi_i[k] * (1.0 + 1e-3 * rnd());
+                }
+                (pd, pi)
+            })
+            .collect();
+        let mut e = [0.0; g::N_D];
+        let mut jd = vec![0.0; g::N_D * g::N_D];
+        let mut ji = vec![0.0; g::N_D * g::N_I];
+        let mut grp = $c.benchmark_group(format!("kernel/{name}"));
+        let mut at = 0usize;
+        let mut next = || {
+            at = (at + 1) % N_POINTS;
+            &points[at]
+        };
+        grp.bench_function("graspc fused kernel", |b| {
+            let jd: &mut [f64; g::N_D * g::N_D] = (&mut jd[..]).try_into().expect("n_d²");
+            let ji: &mut [f64; g::N_D * g::N_I] = (&mut ji[..]).try_into().expect("n_d n_i");
+            b.iter(|| {
+                let (pd, pi) = next();
+                g::kernel(black_box(pd), pi, &ch, &mut e, Some(&mut *jd), Some(&mut *ji));
+            })
+        });
+        grp.bench_function("graspc fused, through GraspModel::evaluate", |b| {
+            b.iter(|| {
+                let (pd, pi) = next();
+                m.evaluate(&ch, black_box(pd), pi, &mut e, Some((&mut jd, &mut ji)));
+            })
+        });
+        grp.bench_function("graspc previous path (3 functions, zero-fill, scatter)", |b| {
+            b.iter(|| {
+                let (pd, pi) = next();
+                let pd = black_box(pd);
+                let mut phi = [0.0; g::N_PHI];
+                phi[..g::N_D].copy_from_slice(pd);
+                phi[g::N_D..].copy_from_slice(pi);
+                g::residual(&phi, &ch, &mut e);
+                let mut nz = [0.0; g::PHI_D_STAR_NNZ];
+                g::phi_d_star(&phi, &ch, &mut nz);
+                jd.fill(0.0);
+                for k in 0..g::PHI_D_STAR_NNZ {
+                    let (r, c) = (g::PHI_D_STAR_ROWS[k] as usize, g::PHI_D_STAR_COLS[k] as usize);
+                    jd[c * g::N_D + r] = nz[k];
+                }
+                let mut nz = [0.0; g::PHI_I_STAR_NNZ];
+                g::phi_i_star(&phi, &ch, &mut nz);
+                ji.fill(0.0);
+                for k in 0..g::PHI_I_STAR_NNZ {
+                    let (r, c) = (g::PHI_I_STAR_ROWS[k] as usize, g::PHI_I_STAR_COLS[k] as usize);
+                    ji[c * g::N_D + r] = nz[k];
+                }
+            })
+        });
+        grp.bench_function("graspc 3 functions (sparse outputs)", |b| {
+            let mut nd = [0.0; g::PHI_D_STAR_NNZ];
+            let mut ni = [0.0; g::PHI_I_STAR_NNZ];
+            let mut phi = [0.0; g::N_PHI];
+            b.iter(|| {
+                let (pd, pi) = next();
+                phi[..g::N_D].copy_from_slice(black_box(pd));
+                phi[g::N_D..].copy_from_slice(pi);
+                g::residual(&phi, &ch, &mut e);
+                g::phi_d_star(&phi, &ch, &mut nd);
+                g::phi_i_star(&phi, &ch, &mut ni);
+            })
+        });
+        grp.bench_function("interpreter", |b| {
+            b.iter(|| {
+                let (pd, pi) = next();
+                interp.residual(&ch, black_box(pd), pi, &mut e);
+                interp.jacobians(&ch, pd, pi, &mut jd, &mut ji);
+            })
+        });
+        match graspc_bench::model(name) {
+            Some((mut three, mut fused)) => {
+                grp.bench_function("CasADi C, 3 functions", |b| {
+                    b.iter(|| {
+                        let (pd, pi) = next();
+                        for f in three.iter_mut() {
+                            f.call(black_box(pd), pi, &ch);
+                        }
+                    })
+                });
+                grp.bench_function("CasADi C, fused", |b| {
+                    b.iter(|| {
+                        let (pd, pi) = next();
+                        fused.call(black_box(pd), pi, &ch);
+                    })
+                });
+            }
+            None => {
+                let at = graspc_bench::MISSING
+                    .iter()
+                    .find(|(n, _)| *n == name)
+                    .map_or("?", |(_, p)| p);
+                eprintln!(
+                    "\n!!!!!!!!!! CasADi C for `{name}` was not found at build time ({at}): its CasADi benchmarks are SKIPPED.\n!!!!!!!!!! Write it with `cargo test --release --test casadi_crosscheck` (or tests/casadi/graspc_casadi.py gen-c) and re-run.\n"
+                );
+            }
+        }
+        let pd0 = phi_d;
+        grp.bench_function("tangent + C_g (for scale)", |b| {
+            b.iter(|| {
+                let t = graspc::runtime::tangent(&m, &chart, black_box(&pd0), &phi_i)
+                    .expect("tangent");
+                graspc::runtime::compliance(&m, &t)
+            })
+        });
+        grp.finish();
+    }};
+}
+
+fn benches(c: &mut Criterion) {
+    bench_model!(c, rrr2d, Rrr2d, -0.3);
+    bench_model!(c, pinch3d, Pinch3d, 0.1);
+    bench_model!(c, dlr_hit_ii, DlrHitIi, 0.3);
+}
+
+criterion_group!(kernel, benches);
+criterion_main!(kernel);

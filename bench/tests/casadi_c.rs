@@ -1,0 +1,79 @@
+//! The compiled CasADi C computes what graspc computes (so the benchmark compares equal
+//! work): at the model's initial state with perturbed stiffness, CasADi's fused function
+//! (and its three functions) give graspc's E, and Φ_d* and Φ_i* of the same Frobenius
+//! norms (independent of the two storage orders). Tolerance:
+//! 1e-9 relative, the CasADi cross-check's (both are IEEE double evaluations of the same
+//! formulas; only rounding differs). Skipped with a message for a model whose C was not
+//! found at build time.
+
+use graspc::runtime::GraspModel;
+
+fn check<M: GraspModel>(m: &M, name: &str) {
+    let Some((mut three, mut fused)) = graspc_bench::model(name) else {
+        eprintln!("!!! CasADi C for `{name}` not found at build time: not checked");
+        return;
+    };
+    let d = m.dims();
+    let mut pd = vec![0.0; d.n_d()];
+    m.initial_phi_d(&mut pd);
+    // a state off equilibrium, so that E ≠ 0
+    for (k, x) in pd.iter_mut().enumerate() {
+        *x += 0.01 * m.variable_scale()[k] * ((k % 7) as f64 - 3.0);
+    }
+    let mut pi = vec![0.0; d.n_i()];
+    let [_, k0, s0] = d.i_offsets();
+    for (k, kq) in m.kq0().iter().enumerate() {
+        pi[k0 + k] = kq * (1.0 + 0.1 * k as f64);
+    }
+    pi[s0] = 0.1;
+    let mut ch = vec![0.0; m.chart_len()];
+    m.initial_chart(&mut ch);
+    let mut e = vec![0.0; d.n_d()];
+    let mut jd = vec![0.0; d.n_d() * d.n_d()];
+    let mut ji = vec![0.0; d.n_d() * d.n_i()];
+    m.evaluate(&ch, &pd, &pi, &mut e, Some((&mut jd, &mut ji)));
+    fused.call(&pd, &pi, &ch);
+    for f in three.iter_mut() {
+        f.call(&pd, &pi, &ch);
+    }
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1.0);
+    let out = fused.outputs();
+    for (k, (a, b)) in out[0].iter().zip(&e).enumerate() {
+        assert!(
+            rel(*a, *b) <= 1e-9,
+            "{name}: E[{k}] CasADi {a} vs graspc {b}"
+        );
+        let c = three[0].outputs()[0][k];
+        assert!(
+            rel(c, *b) <= 1e-9,
+            "{name}: E[{k}] CasADi (3 functions) {c} vs graspc {b}"
+        );
+    }
+    let sq = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>();
+    for (what, ours, theirs, sep) in [
+        ("Φ_d*", &jd, &out[1], &three[1].outputs()[0]),
+        ("Φ_i*", &ji, &out[2], &three[2].outputs()[0]),
+    ] {
+        let (a, b, c) = (sq(theirs).sqrt(), sq(ours).sqrt(), sq(sep).sqrt());
+        assert!(
+            rel(a, b) <= 1e-9,
+            "{name}: ‖{what}‖ CasADi {a} vs graspc {b}"
+        );
+        assert!(
+            rel(c, b) <= 1e-9,
+            "{name}: ‖{what}‖ CasADi (3 functions) {c} vs graspc {b}"
+        );
+        eprintln!(
+            "{name}: {what} non-zeros: graspc {}, CasADi {}",
+            ours.iter().filter(|x| **x != 0.0).count(),
+            theirs.len()
+        );
+    }
+}
+
+#[test]
+fn casadi_c_computes_what_graspc_computes() {
+    check(&graspc::compiled::Rrr2d, "rrr2d");
+    check(&graspc::compiled::Pinch3d, "pinch3d");
+    check(&graspc::compiled::DlrHitIi, "dlr_hit_ii");
+}
