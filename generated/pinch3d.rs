@@ -285,37 +285,34 @@ pub const CONTACT_MIN_NORMAL_FORCE: [f64; N_CONTACTS] = [0.0, 0.0];
 /// E(φ), paper eq. (17), rows [w + ᵛG f; τ − Jᵀ f; f − K_c p_oh; τ − K_q (S σ − q); η − Sᵀ τ]. 1766 operations (710 add, 1036 mul, 0 neg, 20 sin/cos).
 pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]) {
     let t0 = phi[5] * 0.5;
-    let t1 = math::cos(t0);
-    let t2 = math::sin(t0);
+    let (t1, t2) = math::sin_cos(t0);
     let t3 = 0.5 * phi[4];
-    let t4 = math::cos(t3);
-    let t5 = math::sin(t3);
-    let t6 = t1 * t4;
-    let t7 = t1 * t5;
-    let t8 = t2 * t4;
-    let t9 = t2 * t5;
-    let t10 = math::cos(phi[3]);
-    let t11 = math::sin(phi[3]);
-    let t12 = t2 * t10;
-    let t13 = t7 * t11;
+    let (t4, t5) = math::sin_cos(t3);
+    let t6 = t2 * t5;
+    let t7 = t2 * t4;
+    let t8 = t1 * t5;
+    let t9 = t1 * t4;
+    let (t10, t11) = math::sin_cos(phi[3]);
+    let t12 = t1 * t11;
+    let t13 = t7 * t10;
     let t14 = t13 - t12;
-    let t15 = t2 * t11 + t7 * t10;
-    let t16 = t1 * t10 + t9 * t11;
-    let t17 = t9 * t10 - t1 * t11;
-    let t18 = t4 * t11;
-    let t19 = t4 * t10;
-    let t20 = t4 * t6 - t5 * t15;
-    let t21 = t5 * t6 + t4 * t15;
-    let t22 = t4 * t8 - t5 * t17;
-    let t23 = t5 * t8 + t4 * t17;
-    let t24 = t4 * t5 + t5 * t19;
-    let t25 = t4 * t19 - t5 * t5;
-    let t26 = t1 * t20 + t2 * t14;
-    let t27 = t1 * t14 - t2 * t20;
-    let t28 = t1 * t22 + t2 * t16;
-    let t29 = t1 * t16 - t2 * t22;
-    let t30 = t2 * t18 - t1 * t24;
-    let t31 = t2 * t24 + t1 * t18;
+    let t15 = t1 * t10 + t7 * t11;
+    let t16 = t2 * t11 + t9 * t10;
+    let t17 = t9 * t11 - t2 * t10;
+    let t18 = t5 * t10;
+    let t19 = t5 * t11;
+    let t20 = t5 * t6 - t4 * t15;
+    let t21 = t4 * t6 + t5 * t15;
+    let t22 = t5 * t8 - t4 * t17;
+    let t23 = t4 * t8 + t5 * t17;
+    let t24 = t5 * t4 + t4 * t19;
+    let t25 = t5 * t19 - t4 * t4;
+    let t26 = t2 * t20 + t1 * t14;
+    let t27 = t2 * t14 - t1 * t20;
+    let t28 = t2 * t22 + t1 * t16;
+    let t29 = t2 * t16 - t1 * t22;
+    let t30 = t1 * t18 - t2 * t24;
+    let t31 = t1 * t24 + t2 * t18;
     let t32 = t21 * chart[6] + (t26 * chart[0] + t27 * chart[3]);
     let t33 = t21 * chart[7] + (t26 * chart[1] + t27 * chart[4]);
     let t34 = t21 * chart[8] + (t26 * chart[2] + t27 * chart[5]);
@@ -326,21 +323,18 @@ pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]
     let t39 = t25 * chart[7] + (t30 * chart[1] + t31 * chart[4]);
     let t40 = t25 * chart[8] + (t30 * chart[2] + t31 * chart[5]);
     let t41 = 0.1 + phi[19];
-    let t42 = math::cos(t41);
-    let t43 = math::sin(t41);
+    let (t42, t43) = math::sin_cos(t41);
     let t44 = 0.2 + phi[20];
-    let t45 = math::cos(t44);
-    let t46 = math::sin(t44);
-    let t47 = t42 * t45;
-    let t48 = t42 * t46;
-    let t49 = t43 * t45;
-    let t50 = t43 * t46;
+    let (t45, t46) = math::sin_cos(t44);
+    let t47 = t43 * t46;
+    let t48 = t43 * t45;
+    let t49 = t42 * t46;
+    let t50 = t42 * t45;
     let t51 = t48 * 50.0;
     let t52 = 0.4 + phi[21];
-    let t53 = math::cos(t52);
-    let t54 = math::sin(t52);
-    let t55 = (t47 * t54 + t48 * t53) * 30.0;
-    let t56 = t50 * 50.0 + (t49 * t54 + t50 * t53) * 30.0;
+    let (t53, t54) = math::sin_cos(t52);
+    let t55 = (t47 * t53 + t48 * t54) * 30.0;
+    let t56 = t50 * 50.0 + (t49 * t53 + t50 * t54) * 30.0;
     let t57 = t34 * (-0.7864861001412772)
         + (t32 * (-0.6173968195084524) + t33 * (-0.016148732006341593));
     let t58 = t34 * (-0.09422093170256858)
@@ -367,51 +361,47 @@ pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]
         - (phi[1]
             + (t37 * (-0.8335859045716063)
                 + (t35 * (-12.548509402143718) + t36 * 5.14143071558808)));
-    let t68 = 5.0 + t45 * 50.0 + (t45 * t53 - t46 * t54) * 30.0
+    let t68 = 5.0 + t46 * 50.0 + (t46 * t54 - t45 * t53) * 30.0
         - (phi[2]
             + (t40 * (-0.8335859045716063)
                 + (t38 * (-12.548509402143718) + t39 * 5.14143071558808)));
     let t69 = (-0.1) + phi[22];
-    let t70 = math::cos(t69);
-    let t71 = math::sin(t69);
-    let t72 = 0.09983341664682815 * t71;
-    let t73 = (-0.9950041652780258) * t70 + t72;
-    let t74 = 0.09983341664682815 * t70;
-    let t75 = t74 - (-0.9950041652780258) * t71;
-    let t76 = t74 + 0.9950041652780258 * t71;
-    let t77 = 0.9950041652780258 * t70 - t72;
+    let (t70, t71) = math::sin_cos(t69);
+    let t72 = 0.09983341664682815 * t70;
+    let t73 = (-0.9950041652780258) * t71 + t72;
+    let t74 = 0.09983341664682815 * t71;
+    let t75 = t74 - (-0.9950041652780258) * t70;
+    let t76 = t74 + 0.9950041652780258 * t70;
+    let t77 = 0.9950041652780258 * t71 - t72;
     let t78 = 0.25 + phi[23];
-    let t79 = math::cos(t78);
-    let t80 = math::sin(t78);
-    let t81 = t75 * t80;
-    let t82 = t75 * t79;
-    let t83 = t77 * t80;
-    let t84 = t77 * t79;
+    let (t79, t80) = math::sin_cos(t78);
+    let t81 = t75 * t79;
+    let t82 = t75 * t80;
+    let t83 = t77 * t79;
+    let t84 = t77 * t80;
     let t85 = 0.3 + phi[24];
-    let t86 = math::cos(t85);
-    let t87 = math::sin(t85);
-    let t88 = t87 * (-0.8);
-    let t89 = t87 * 0.6;
-    let t90 = t87 * 0.8;
-    let t91 = 0.36 + t86 * 0.64;
-    let t92 = 0.48 + t86 * (-0.48);
-    let t93 = t87 * (-0.6);
-    let t94 = 0.6400000000000001 + t86 * 0.3599999999999999;
-    let t95 = t79 * t86 + t80 * t93;
-    let t96 = t79 * t88 + t80 * t92;
-    let t97 = t79 * t89 + t80 * t94;
-    let t98 = t82 * t93 + (t73 * t90 - t81 * t86);
+    let (t86, t87) = math::sin_cos(t85);
+    let t88 = t86 * (-0.8);
+    let t89 = t86 * 0.6;
+    let t90 = t86 * 0.8;
+    let t91 = 0.36 + t87 * 0.64;
+    let t92 = 0.48 + t87 * (-0.48);
+    let t93 = t86 * (-0.6);
+    let t94 = 0.6400000000000001 + t87 * 0.3599999999999999;
+    let t95 = t80 * t87 + t79 * t93;
+    let t96 = t80 * t88 + t79 * t92;
+    let t97 = t80 * t89 + t79 * t94;
+    let t98 = t82 * t93 + (t73 * t90 - t81 * t87);
     let t99 = t82 * t92 + (t73 * t91 - t81 * t88);
     let t100 = t82 * t94 + (t73 * t92 - t81 * t89);
-    let t101 = t84 * t93 + (t76 * t90 - t83 * t86);
+    let t101 = t84 * t93 + (t76 * t90 - t83 * t87);
     let t102 = t84 * t92 + (t76 * t91 - t83 * t88);
     let t103 = t84 * t94 + (t76 * t92 - t83 * t89);
     let t104 = 0.5 * t85 + 0.05;
-    let t105 = math::cos(t104);
-    let t106 = math::sin(t104);
-    let t107 = t95 * t106 + t97 * t105;
-    let t108 = t98 * t106 + t100 * t105;
-    let t109 = t101 * t106 + t103 * t105;
+    let (t105, t106) = math::sin_cos(t104);
+    let t107 = t95 * t105 + t97 * t106;
+    let t108 = t98 * t105 + t100 * t106;
+    let t109 = t101 * t105 + t103 * t106;
     let t110 = t34 * (-0.8410663680327563)
         + (t32 * 0.5273579288430147 + t33 * (-0.1204200126664752));
     let t111 = t34 * 0.16444281195994676
@@ -430,7 +420,7 @@ pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]
         + (t38 * 0.03718740572838938 + t39 * (-0.9856853749802206));
     let t118 = t40 * (-0.5153308899715733)
         + (t38 * (-0.8488290238567471) + t39 * (-0.11799729700085579));
-    let t119 = 40.0 - t80 * 45.0 - t97 * 20.0 - t107 * 15.0
+    let t119 = 40.0 - t79 * 45.0 - t97 * 20.0 - t107 * 15.0
         - (phi[0]
             + (t34 * (-1.496147294281485)
                 + (t32 * 11.228400264050178 + t33 * (-3.854209468863141))));
@@ -443,82 +433,82 @@ pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]
             + (t40 * (-1.496147294281485)
                 + (t38 * 11.228400264050178 + t39 * (-3.854209468863141))));
     let t122 = t51 + t55;
-    let t123 = (t46 * t53 + t45 * t54) * 30.0;
-    let t124 = t46 * 50.0 + t123;
-    let t125 = (t47 * t53 - t48 * t54) * 30.0;
+    let t123 = (t45 * t54 + t46 * t53) * 30.0;
+    let t124 = t45 * 50.0 + t123;
+    let t125 = (t47 * t54 - t48 * t53) * 30.0;
     let t126 = t47 * 50.0 + t125;
-    let t127 = (t49 * t53 - t50 * t54) * 30.0;
+    let t127 = (t49 * t54 - t50 * t53) * 30.0;
     let t128 = t49 * 50.0 + t127;
-    let t129 = t4 * t18;
-    let t130 = t5 * t18;
-    let t131 = t1 * t130 + t2 * t19;
-    let t132 = t1 * t19 - t2 * t130;
+    let t129 = t5 * t18;
+    let t130 = t4 * t18;
+    let t131 = t2 * t130 + t1 * t19;
+    let t132 = t2 * t19 - t1 * t130;
     let t133 = chart[2] * t131 + chart[5] * t132 - chart[8] * t129;
     let t134 = chart[0] * t131 + chart[3] * t132 - chart[6] * t129;
     let t135 = chart[1] * t131 + chart[4] * t132 - chart[7] * t129;
     let t136 = (-0.8335859045716063) * t133
         + ((-12.548509402143718) * t134 + 5.14143071558808 * t135);
     let t137 = t12 - t13;
-    let t138 = t4 * t137;
-    let t139 = t5 * t137;
-    let t140 = t2 * t15 - t1 * t139;
-    let t141 = t2 * t139 + t1 * t15;
+    let t138 = t5 * t137;
+    let t139 = t4 * t137;
+    let t140 = t1 * t15 - t2 * t139;
+    let t141 = t1 * t139 + t2 * t15;
     let t142 = chart[8] * t138 + (chart[2] * t140 + chart[5] * t141);
     let t143 = chart[6] * t138 + (chart[0] * t140 + chart[3] * t141);
     let t144 = chart[7] * t138 + (chart[1] * t140 + chart[4] * t141);
     let t145 = (-0.8335859045716063) * t142
         + ((-12.548509402143718) * t143 + 5.14143071558808 * t144);
-    let t146 = t4 * t16;
-    let t147 = t5 * t16;
-    let t148 = t1 * t147 + t2 * t17;
-    let t149 = t1 * t17 - t2 * t147;
+    let t146 = t5 * t16;
+    let t147 = t4 * t16;
+    let t148 = t2 * t147 + t1 * t17;
+    let t149 = t2 * t17 - t1 * t147;
     let t150 = chart[2] * t148 + chart[5] * t149 - chart[8] * t146;
     let t151 = chart[0] * t148 + chart[3] * t149 - chart[6] * t146;
     let t152 = chart[1] * t148 + chart[4] * t149 - chart[7] * t146;
     let t153 = (-0.8335859045716063) * t150
         + ((-12.548509402143718) * t151 + 5.14143071558808 * t152);
-    let t154 = 0.5 * t4;
-    let t155 = t5 * t154;
-    let t156 = 0.5 * t5;
-    let t157 = t10 * t156;
-    let t158 = t155 + t155 + (t19 * t156 + t4 * t157);
-    let t159 = t4 * t154 - t5 * t156 + (t19 * t154 - t5 * t157);
-    let t160 = t11 * t156;
-    let t161 = t1 * t159 + t2 * t160;
-    let t162 = t2 * t159 - t1 * t160;
+    let t154 = 0.5 * t5;
+    let t155 = t4 * t154;
+    let t156 = 0.5 * t4;
+    let t157 = t11 * t156;
+    let t158 = t155 + t155 + (t19 * t156 + t5 * t157);
+    let t159 = t5 * t154 - t4 * t156 + (t19 * t154 - t4 * t157);
+    let t160 = t10 * t156;
+    let t161 = t2 * t159 + t1 * t160;
+    let t162 = t1 * t159 - t2 * t160;
     let t163 = chart[5] * t162 - chart[2] * t161 - chart[8] * t158;
     let t164 = chart[3] * t162 - chart[0] * t161 - chart[6] * t158;
     let t165 = chart[4] * t162 - chart[1] * t161 - chart[7] * t158;
     let t166 = (-0.8335859045716063) * t163
         + ((-12.548509402143718) * t164 + 5.14143071558808 * t165);
-    let t167 = t1 * t156;
-    let t168 = t1 * t154;
-    let t169 = t10 * t168;
-    let t170 = t6 * t154 - t5 * t167 + (t4 * t169 - t15 * t156);
-    let t171 = t6 * t156 + t4 * t167 + (t15 * t154 + t5 * t169);
-    let t172 = t11 * t168;
-    let t173 = t2 * t172 - t1 * t171;
-    let t174 = t2 * t171 + t1 * t172;
+    let t167 = t2 * t156;
+    let t168 = t2 * t154;
+    let t169 = t11 * t168;
+    let t170 = t6 * t154 - t4 * t167 + (t5 * t169 - t15 * t156);
+    let t171 = t6 * t156 + t5 * t167 + (t15 * t154 + t4 * t169);
+    let t172 = t10 * t168;
+    let t173 = t1 * t172 - t2 * t171;
+    let t174 = t1 * t171 + t2 * t172;
     let t175 = chart[8] * t170 + (chart[2] * t173 + chart[5] * t174);
     let t176 = chart[6] * t170 + (chart[0] * t173 + chart[3] * t174);
     let t177 = chart[7] * t170 + (chart[1] * t173 + chart[4] * t174);
     let t178 = (-0.8335859045716063) * t175
         + ((-12.548509402143718) * t176 + 5.14143071558808 * t177);
-    let t179 = t2 * t156;
-    let t180 = t2 * t154;
-    let t181 = t10 * t180;
-    let t182 = t8 * t154 - t5 * t179 + (t4 * t181 - t17 * t156);
-    let t183 = t8 * t156 + t4 * t179 + (t17 * t154 + t5 * t181);
-    let t184 = t11 * t180;
-    let t185 = t2 * t184 - t1 * t183;
-    let t186 = t2 * t183 + t1 * t184;
+    let t179 = t1 * t156;
+    let t180 = t1 * t154;
+    let t181 = t11 * t180;
+    let t182 = t8 * t154 - t4 * t179 + (t5 * t181 - t17 * t156);
+    let t183 = t8 * t156 + t5 * t179 + (t17 * t154 + t4 * t181);
+    let t184 = t10 * t180;
+    let t185 = t1 * t184 - t2 * t183;
+    let t186 = t1 * t183 + t2 * t184;
     let t187 = chart[8] * t182 + (chart[2] * t185 + chart[5] * t186);
     let t188 = chart[6] * t182 + (chart[0] * t185 + chart[3] * t186);
     let t189 = chart[7] * t182 + (chart[1] * t185 + chart[4] * t186);
     let t190 = (-0.8335859045716063) * t187
         + ((-12.548509402143718) * t188 + 5.14143071558808 * t189);
-    let t191 = 0.5 * t2;
-    let t192 = 0.5 * t1;
+    let t191 = 0.5 * t1;
+    let t192 = 0.5 * t2;
     let t193 = t24 * t191 + t18 * t192;
     let t194 = t24 * t192 - t18 * t191;
     let t195 = chart[2] * t193 + chart[5] * t194;
@@ -526,68 +516,68 @@ pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]
     let t197 = chart[1] * t193 + chart[4] * t194;
     let t198 = (-0.8335859045716063) * t195
         + ((-12.548509402143718) * t196 + 5.14143071558808 * t197);
-    let t199 = t4 * t191;
-    let t200 = t5 * t191;
-    let t201 = t11 * t192 - t10 * t200;
-    let t202 = t4 * t201 - t5 * t199;
-    let t203 = t4 * t199 + t5 * t201;
-    let t204 = t10 * t192 + t11 * t200;
-    let t205 = t14 * t192 - t2 * t204 - (t20 * t191 + t1 * t203);
-    let t206 = t20 * t192 - t2 * t203 + (t14 * t191 + t1 * t204);
+    let t199 = t5 * t191;
+    let t200 = t4 * t191;
+    let t201 = t10 * t192 - t11 * t200;
+    let t202 = t5 * t201 - t4 * t199;
+    let t203 = t5 * t199 + t4 * t201;
+    let t204 = t11 * t192 + t10 * t200;
+    let t205 = t14 * t192 - t1 * t204 - (t20 * t191 + t2 * t203);
+    let t206 = t20 * t192 - t1 * t203 + (t14 * t191 + t2 * t204);
     let t207 = chart[8] * t202 + (chart[2] * t205 - chart[5] * t206);
     let t208 = chart[6] * t202 + (chart[0] * t205 - chart[3] * t206);
     let t209 = chart[7] * t202 + (chart[1] * t205 - chart[4] * t206);
     let t210 = (-0.8335859045716063) * t207
         + ((-12.548509402143718) * t208 + 5.14143071558808 * t209);
-    let t211 = t4 * t192;
-    let t212 = t5 * t192;
-    let t213 = t11 * t191 + t10 * t212;
-    let t214 = t5 * t211 + t4 * t213;
-    let t215 = t4 * t211 - t5 * t213;
-    let t216 = t11 * t212 - t10 * t191;
-    let t217 = t1 * t215 - t22 * t191 + (t16 * t192 + t2 * t216);
-    let t218 = t1 * t216 - t16 * t191 - (t22 * t192 + t2 * t215);
+    let t211 = t5 * t192;
+    let t212 = t4 * t192;
+    let t213 = t10 * t191 + t11 * t212;
+    let t214 = t4 * t211 + t5 * t213;
+    let t215 = t5 * t211 - t4 * t213;
+    let t216 = t10 * t212 - t11 * t191;
+    let t217 = t2 * t215 - t22 * t191 + (t16 * t192 + t1 * t216);
+    let t218 = t2 * t216 - t16 * t191 - (t22 * t192 + t1 * t215);
     let t219 = chart[8] * t214 + (chart[2] * t217 + chart[5] * t218);
     let t220 = chart[6] * t214 + (chart[0] * t217 + chart[3] * t218);
     let t221 = chart[7] * t214 + (chart[1] * t217 + chart[4] * t218);
     let t222 = (-0.8335859045716063) * t219
         + ((-12.548509402143718) * t220 + 5.14143071558808 * t221);
-    let t223 = t76 * t79;
-    let t224 = t76 * t80;
+    let t223 = t76 * t80;
+    let t224 = t76 * t79;
     let t225 = t89 * t224 + t77 * t92 - t94 * t223;
-    let t226 = t106 * (t86 * t224 + t77 * t90 - t93 * t223) + t105 * t225;
+    let t226 = t105 * (t87 * t224 + t77 * t90 - t93 * t223) + t106 * t225;
     let t227 = 20.0 * t225 - 45.0 * t223 + 15.0 * t226;
-    let t228 = t73 * t79;
-    let t229 = t73 * t80;
+    let t228 = t73 * t80;
+    let t229 = t73 * t79;
     let t230 = t89 * t229 + t75 * t92 - t94 * t228;
-    let t231 = t106 * (t86 * t229 + t75 * t90 - t93 * t228) + t105 * t230;
+    let t231 = t105 * (t87 * t229 + t75 * t90 - t93 * t228) + t106 * t230;
     let t232 = 20.0 * t230 - 45.0 * t228 + 15.0 * t231;
     let t233 = t83 * t94 + t84 * t89;
-    let t234 = t106 * (t83 * t93 + t84 * t86) + t105 * t233;
+    let t234 = t105 * (t83 * t93 + t84 * t87) + t106 * t233;
     let t235 = t83 * 45.0 + 20.0 * t233 + 15.0 * t234;
-    let t236 = t79 * t94 - t80 * t89;
-    let t237 = t106 * (t79 * t93 - t80 * t86) + t105 * t236;
-    let t238 = t79 * 45.0 + 20.0 * t236 + 15.0 * t237;
+    let t236 = t80 * t94 - t79 * t89;
+    let t237 = t105 * (t80 * t93 - t79 * t87) + t106 * t236;
+    let t238 = t80 * 45.0 + 20.0 * t236 + 15.0 * t237;
     let t239 = t81 * t94 + t82 * t89;
-    let t240 = t106 * (t81 * t93 + t82 * t86) + t105 * t239;
+    let t240 = t105 * (t81 * t93 + t82 * t87) + t106 * t239;
     let t241 = t81 * 45.0 + 20.0 * t239 + 15.0 * t240;
-    let t242 = t87 * 0.3599999999999999;
-    let t243 = t86 * 0.6;
-    let t244 = t87 * (-0.48);
+    let t242 = t86 * 0.3599999999999999;
+    let t243 = t87 * 0.6;
+    let t244 = t86 * (-0.48);
     let t245 = t84 * t242 + (t83 * t243 + t76 * t244);
-    let t246 = t86 * (-0.6);
-    let t247 = t86 * 0.8;
-    let t248 = 0.5 * t105;
-    let t249 = 0.5 * t106;
-    let t250 = t106 * (t84 * t246 + (t83 * t87 + t76 * t247)) + t101 * t248
-        - (t105 * t245 + t103 * t249);
+    let t246 = t87 * (-0.6);
+    let t247 = t87 * 0.8;
+    let t248 = 0.5 * t106;
+    let t249 = 0.5 * t105;
+    let t250 = t105 * (t84 * t246 + (t83 * t86 + t76 * t247)) + t101 * t248
+        - (t106 * t245 + t103 * t249);
     let t251 = 15.0 * t250 - 20.0 * t245;
-    let t252 = t79 * t243 - t80 * t242;
-    let t253 = t106 * (t80 * t246 - t79 * t87) + t95 * t248 + (t105 * t252 - t97 * t249);
+    let t252 = t80 * t243 - t79 * t242;
+    let t253 = t105 * (t79 * t246 - t80 * t86) + t95 * t248 + (t106 * t252 - t97 * t249);
     let t254 = 20.0 * t252 + 15.0 * t253;
     let t255 = t82 * t242 + (t81 * t243 + t73 * t244);
-    let t256 = t106 * (t82 * t246 + (t81 * t87 + t73 * t247)) + t98 * t248
-        - (t105 * t255 + t100 * t249);
+    let t256 = t105 * (t82 * t246 + (t81 * t86 + t73 * t247)) + t98 * t248
+        - (t106 * t255 + t100 * t249);
     let t257 = 15.0 * t256 - 20.0 * t255;
     let t258 = (-0.8410663680327563) * t133
         + (0.5273579288430147 * t134 + (-0.1204200126664752) * t135);
@@ -643,8 +633,8 @@ pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]
         + (0.03718740572838938 * t208 + (-0.9856853749802206) * t209);
     let t284 = 0.16444281195994676 * t219
         + (0.03718740572838938 * t220 + (-0.9856853749802206) * t221);
-    let t285 = t86 * (-0.8);
-    let t286 = t87 * 0.64;
+    let t285 = t87 * (-0.8);
+    let t286 = t86 * 0.64;
     let t287 = t112 * phi[11]
         + (t111 * phi[10]
             + (t110 * phi[9] + (t59 * phi[8] + (t57 * phi[6] + t58 * phi[7]))))
@@ -854,7 +844,7 @@ pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]
         - (0.5
             * (t117 * t234 + (t111 * t237 + t114 * t240)
                 + (t116 * (t83 * t92 + t84 * t88)
-                    + (t110 * (t79 * t92 - t80 * t88) + t113 * (t81 * t92 + t82 * t88))))
+                    + (t110 * (t80 * t92 - t79 * t88) + t113 * (t81 * t92 + t82 * t88))))
             * phi[12]
             - ((t118 * t235 + (t112 * t238 + t115 * t241)) * phi[11]
                 + ((t116 * t235 + (t110 * t238 + t113 * t241)) * phi[9]
@@ -863,7 +853,7 @@ pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]
         - (0.5
             * (t111 * t253 - t114 * t256 - t117 * t250
                 + (t116 * (t84 * t244 + (t83 * t285 + t76 * t286))
-                    + (t110 * (t79 * t285 - t80 * t244)
+                    + (t110 * (t80 * t285 - t79 * t244)
                         + t113 * (t82 * t244 + (t81 * t285 + t73 * t286))))) * phi[12]
             + ((t118 * t251 + (t115 * t257 - t112 * t254)) * phi[11]
                 + ((t116 * t251 + (t113 * t257 - t110 * t254)) * phi[9]
@@ -923,47 +913,44 @@ pub fn kernel(
     ji: Option<&mut [f64; N_D * N_I]>,
 ) {
     let t0 = phi_d[5] * 0.5;
-    let t1 = math::cos(t0);
-    let t2 = math::sin(t0);
+    let (t1, t2) = math::sin_cos(t0);
     let t3 = 0.5 * phi_d[4];
-    let t4 = math::cos(t3);
-    let t5 = math::sin(t3);
-    let t6 = t1 * t4;
-    let t7 = t1 * t5;
-    let t8 = t2 * t4;
-    let t9 = t2 * t5;
-    let t10 = math::cos(phi_d[3]);
-    let t11 = math::sin(phi_d[3]);
-    let t12 = t2 * t10;
-    let t13 = t7 * t11;
+    let (t4, t5) = math::sin_cos(t3);
+    let t6 = t2 * t5;
+    let t7 = t2 * t4;
+    let t8 = t1 * t5;
+    let t9 = t1 * t4;
+    let (t10, t11) = math::sin_cos(phi_d[3]);
+    let t12 = t1 * t11;
+    let t13 = t7 * t10;
     let t14 = t13 - t12;
-    let t15 = t2 * t11 + t7 * t10;
-    let t16 = t1 * t10 + t9 * t11;
-    let t17 = t9 * t10 - t1 * t11;
-    let t18 = t4 * t11;
-    let t19 = t4 * t10;
-    let t20 = t5 * t15;
-    let t21 = t4 * t6 - t20;
-    let t22 = t4 * t15;
-    let t23 = t5 * t6 + t22;
-    let t24 = t5 * t17;
-    let t25 = t4 * t8 - t24;
-    let t26 = t4 * t17;
-    let t27 = t5 * t8 + t26;
-    let t28 = t5 * t19;
-    let t29 = t4 * t5 + t28;
-    let t30 = t4 * t19;
-    let t31 = t30 - t5 * t5;
-    let t32 = t1 * t21 + t2 * t14;
-    let t33 = t1 * t14 - t2 * t21;
-    let t34 = t2 * t16;
-    let t35 = t1 * t25 + t34;
-    let t36 = t1 * t16;
-    let t37 = t36 - t2 * t25;
-    let t38 = t2 * t18;
-    let t39 = t38 - t1 * t29;
-    let t40 = t1 * t18;
-    let t41 = t2 * t29 + t40;
+    let t15 = t1 * t10 + t7 * t11;
+    let t16 = t2 * t11 + t9 * t10;
+    let t17 = t9 * t11 - t2 * t10;
+    let t18 = t5 * t10;
+    let t19 = t5 * t11;
+    let t20 = t4 * t15;
+    let t21 = t5 * t6 - t20;
+    let t22 = t5 * t15;
+    let t23 = t4 * t6 + t22;
+    let t24 = t4 * t17;
+    let t25 = t5 * t8 - t24;
+    let t26 = t5 * t17;
+    let t27 = t4 * t8 + t26;
+    let t28 = t4 * t19;
+    let t29 = t5 * t4 + t28;
+    let t30 = t5 * t19;
+    let t31 = t30 - t4 * t4;
+    let t32 = t2 * t21 + t1 * t14;
+    let t33 = t2 * t14 - t1 * t21;
+    let t34 = t1 * t16;
+    let t35 = t2 * t25 + t34;
+    let t36 = t2 * t16;
+    let t37 = t36 - t1 * t25;
+    let t38 = t1 * t18;
+    let t39 = t38 - t2 * t29;
+    let t40 = t2 * t18;
+    let t41 = t1 * t29 + t40;
     let t42 = t23 * chart[6] + (t32 * chart[0] + t33 * chart[3]);
     let t43 = t23 * chart[7] + (t32 * chart[1] + t33 * chart[4]);
     let t44 = t23 * chart[8] + (t32 * chart[2] + t33 * chart[5]);
@@ -974,26 +961,23 @@ pub fn kernel(
     let t49 = t31 * chart[7] + (t39 * chart[1] + t41 * chart[4]);
     let t50 = t31 * chart[8] + (t39 * chart[2] + t41 * chart[5]);
     let t51 = 0.1 + phi_d[19];
-    let t52 = math::cos(t51);
-    let t53 = math::sin(t51);
+    let (t52, t53) = math::sin_cos(t51);
     let t54 = 0.2 + phi_d[20];
-    let t55 = math::cos(t54);
-    let t56 = math::sin(t54);
-    let t57 = t52 * t55;
-    let t58 = t52 * t56;
-    let t59 = t53 * t55;
-    let t60 = t53 * t56;
+    let (t55, t56) = math::sin_cos(t54);
+    let t57 = t53 * t56;
+    let t58 = t53 * t55;
+    let t59 = t52 * t56;
+    let t60 = t52 * t55;
     let t61 = t58 * 50.0;
-    let t62 = t55 * 50.0;
+    let t62 = t56 * 50.0;
     let t63 = 0.4 + phi_d[21];
-    let t64 = math::cos(t63);
-    let t65 = math::sin(t63);
-    let t66 = t59 * t64;
-    let t67 = t60 * t65;
-    let t68 = (t57 * t65 + t58 * t64) * 30.0;
-    let t69 = (t59 * t65 + t60 * t64) * 30.0;
+    let (t64, t65) = math::sin_cos(t63);
+    let t66 = t59 * t65;
+    let t67 = t60 * t64;
+    let t68 = (t57 * t64 + t58 * t65) * 30.0;
+    let t69 = (t59 * t64 + t60 * t65) * 30.0;
     let t70 = t60 * 50.0 + t69;
-    let t71 = (t55 * t64 - t56 * t65) * 30.0;
+    let t71 = (t56 * t65 - t55 * t64) * 30.0;
     let t72 = t44 * (-0.7864861001412772)
         + (t42 * (-0.6173968195084524) + t43 * (-0.016148732006341593));
     let t73 = t44 * (-0.09422093170256858)
@@ -1025,43 +1009,40 @@ pub fn kernel(
             + (t50 * (-0.8335859045716063)
                 + (t48 * (-12.548509402143718) + t49 * 5.14143071558808)));
     let t84 = (-0.1) + phi_d[22];
-    let t85 = math::cos(t84);
-    let t86 = math::sin(t84);
-    let t87 = 0.09983341664682815 * t86;
-    let t88 = (-0.9950041652780258) * t85 + t87;
-    let t89 = 0.09983341664682815 * t85;
-    let t90 = t89 - (-0.9950041652780258) * t86;
-    let t91 = t89 + 0.9950041652780258 * t86;
-    let t92 = 0.9950041652780258 * t85 - t87;
+    let (t85, t86) = math::sin_cos(t84);
+    let t87 = 0.09983341664682815 * t85;
+    let t88 = (-0.9950041652780258) * t86 + t87;
+    let t89 = 0.09983341664682815 * t86;
+    let t90 = t89 - (-0.9950041652780258) * t85;
+    let t91 = t89 + 0.9950041652780258 * t85;
+    let t92 = 0.9950041652780258 * t86 - t87;
     let t93 = 0.25 + phi_d[23];
-    let t94 = math::cos(t93);
-    let t95 = math::sin(t93);
-    let t96 = t90 * t95;
-    let t97 = t90 * t94;
-    let t98 = t92 * t95;
-    let t99 = t92 * t94;
-    let t100 = t95 * 45.0;
+    let (t94, t95) = math::sin_cos(t93);
+    let t96 = t90 * t94;
+    let t97 = t90 * t95;
+    let t98 = t92 * t94;
+    let t99 = t92 * t95;
+    let t100 = t94 * 45.0;
     let t101 = t97 * 45.0;
     let t102 = t99 * 45.0;
     let t103 = 0.3 + phi_d[24];
-    let t104 = math::cos(t103);
-    let t105 = math::sin(t103);
-    let t106 = t105 * (-0.8);
-    let t107 = t105 * 0.6;
-    let t108 = t105 * 0.8;
-    let t109 = t104 * 0.64;
+    let (t104, t105) = math::sin_cos(t103);
+    let t106 = t104 * (-0.8);
+    let t107 = t104 * 0.6;
+    let t108 = t104 * 0.8;
+    let t109 = t105 * 0.64;
     let t110 = 0.36 + t109;
-    let t111 = t104 * (-0.48);
+    let t111 = t105 * (-0.48);
     let t112 = 0.48 + t111;
-    let t113 = t105 * (-0.6);
-    let t114 = t104 * 0.3599999999999999;
+    let t113 = t104 * (-0.6);
+    let t114 = t105 * 0.3599999999999999;
     let t115 = 0.6400000000000001 + t114;
-    let t116 = t94 * t104 + t95 * t113;
-    let t117 = t94 * t106;
-    let t118 = t117 + t95 * t112;
-    let t119 = t94 * t107;
-    let t120 = t119 + t95 * t115;
-    let t121 = t96 * t104;
+    let t116 = t95 * t105 + t94 * t113;
+    let t117 = t95 * t106;
+    let t118 = t117 + t94 * t112;
+    let t119 = t95 * t107;
+    let t120 = t119 + t94 * t115;
+    let t121 = t96 * t105;
     let t122 = t88 * t108;
     let t123 = t97 * t113;
     let t124 = t123 + (t122 - t121);
@@ -1073,7 +1054,7 @@ pub fn kernel(
     let t130 = t88 * t112;
     let t131 = t97 * t115;
     let t132 = t131 + (t130 - t129);
-    let t133 = t98 * t104;
+    let t133 = t98 * t105;
     let t134 = t91 * t108;
     let t135 = t99 * t113;
     let t136 = t135 + (t134 - t133);
@@ -1087,12 +1068,11 @@ pub fn kernel(
     let t144 = t143 + (t142 - t141);
     let t145 = t120 * 20.0;
     let t146 = 0.5 * t103 + 0.05;
-    let t147 = math::cos(t146);
-    let t148 = math::sin(t146);
-    let t149 = t116 * t148;
-    let t150 = t149 + t120 * t147;
-    let t151 = t124 * t148 + t132 * t147;
-    let t152 = t136 * t148 + t144 * t147;
+    let (t147, t148) = math::sin_cos(t146);
+    let t149 = t116 * t147;
+    let t150 = t149 + t120 * t148;
+    let t151 = t124 * t147 + t132 * t148;
+    let t152 = t136 * t147 + t144 * t148;
     let t153 = t150 * 15.0;
     let t154 = t44 * (-0.8410663680327563)
         + (t42 * 0.5273579288430147 + t43 * (-0.1204200126664752));
@@ -1128,19 +1108,19 @@ pub fn kernel(
     let t167 = t118 * t154;
     let t168 = t61 + t68;
     let t169 = t75 * t168 - t70 * t72;
-    let t170 = (t56 * t64 + t55 * t65) * 30.0;
-    let t171 = t56 * 50.0 + t170;
-    let t172 = (t57 * t64 - t58 * t65) * 30.0;
+    let t170 = (t55 * t65 + t56 * t64) * 30.0;
+    let t171 = t55 * 50.0 + t170;
+    let t172 = (t57 * t65 - t58 * t64) * 30.0;
     let t173 = t57 * 50.0 + t172;
     let t174 = t59 * 50.0;
     let t175 = (t66 - t67) * 30.0;
     let t176 = t174 + t175;
     let t177 = t72 * t173 + t75 * t176 - t78 * t171;
     let t178 = t72 * t172 + t75 * t175 - t78 * t170;
-    let t179 = t4 * t18;
-    let t180 = t5 * t18;
-    let t181 = t1 * t180 + t2 * t19;
-    let t182 = t1 * t19 - t2 * t180;
+    let t179 = t5 * t18;
+    let t180 = t4 * t18;
+    let t181 = t2 * t180 + t1 * t19;
+    let t182 = t2 * t19 - t1 * t180;
     let t183 = chart[2] * t181 + chart[5] * t182 - chart[8] * t179;
     let t184 = chart[0] * t181 + chart[3] * t182 - chart[6] * t179;
     let t185 = chart[1] * t181 + chart[4] * t182 - chart[7] * t179;
@@ -1149,10 +1129,10 @@ pub fn kernel(
     let t187 = (-0.8335859045716063) * t183
         + ((-12.548509402143718) * t184 + 5.14143071558808 * t185);
     let t188 = t12 - t13;
-    let t189 = t4 * t188;
-    let t190 = t5 * t188;
-    let t191 = t2 * t15 - t1 * t190;
-    let t192 = t2 * t190 + t1 * t15;
+    let t189 = t5 * t188;
+    let t190 = t4 * t188;
+    let t191 = t1 * t15 - t2 * t190;
+    let t192 = t1 * t190 + t2 * t15;
     let t193 = chart[8] * t189 + (chart[2] * t191 + chart[5] * t192);
     let t194 = chart[6] * t189 + (chart[0] * t191 + chart[3] * t192);
     let t195 = chart[7] * t189 + (chart[1] * t191 + chart[4] * t192);
@@ -1160,10 +1140,10 @@ pub fn kernel(
         + ((-0.6173968195084524) * t194 + (-0.016148732006341593) * t195);
     let t197 = (-0.8335859045716063) * t193
         + ((-12.548509402143718) * t194 + 5.14143071558808 * t195);
-    let t198 = t4 * t16;
-    let t199 = t5 * t16;
-    let t200 = t1 * t199 + t2 * t17;
-    let t201 = t1 * t17 - t2 * t199;
+    let t198 = t5 * t16;
+    let t199 = t4 * t16;
+    let t200 = t2 * t199 + t1 * t17;
+    let t201 = t2 * t17 - t1 * t199;
     let t202 = chart[2] * t200 + chart[5] * t201 - chart[8] * t198;
     let t203 = chart[0] * t200 + chart[3] * t201 - chart[6] * t198;
     let t204 = chart[1] * t200 + chart[4] * t201 - chart[7] * t198;
@@ -1173,15 +1153,15 @@ pub fn kernel(
         + ((-12.548509402143718) * t203 + 5.14143071558808 * t204);
     let t207 = t83 * t186 - t78 * t187
         + (t81 * t196 - t72 * t197 + (t82 * t205 - t75 * t206));
-    let t208 = 0.5 * t4;
-    let t209 = t5 * t208;
-    let t210 = 0.5 * t5;
-    let t211 = t10 * t210;
-    let t212 = t209 + t209 + (t19 * t210 + t4 * t211);
-    let t213 = t4 * t208 - t5 * t210 + (t19 * t208 - t5 * t211);
-    let t214 = t11 * t210;
-    let t215 = t1 * t213 + t2 * t214;
-    let t216 = t2 * t213 - t1 * t214;
+    let t208 = 0.5 * t5;
+    let t209 = t4 * t208;
+    let t210 = 0.5 * t4;
+    let t211 = t11 * t210;
+    let t212 = t209 + t209 + (t19 * t210 + t5 * t211);
+    let t213 = t5 * t208 - t4 * t210 + (t19 * t208 - t4 * t211);
+    let t214 = t10 * t210;
+    let t215 = t2 * t213 + t1 * t214;
+    let t216 = t1 * t213 - t2 * t214;
     let t217 = chart[5] * t216 - chart[2] * t215 - chart[8] * t212;
     let t218 = chart[3] * t216 - chart[0] * t215 - chart[6] * t212;
     let t219 = chart[4] * t216 - chart[1] * t215 - chart[7] * t212;
@@ -1189,14 +1169,14 @@ pub fn kernel(
         + ((-0.6173968195084524) * t218 + (-0.016148732006341593) * t219);
     let t221 = (-0.8335859045716063) * t217
         + ((-12.548509402143718) * t218 + 5.14143071558808 * t219);
-    let t222 = t1 * t210;
-    let t223 = t1 * t208;
-    let t224 = t10 * t223;
-    let t225 = t6 * t208 - t5 * t222 + (t4 * t224 - t15 * t210);
-    let t226 = t6 * t210 + t4 * t222 + (t15 * t208 + t5 * t224);
-    let t227 = t11 * t223;
-    let t228 = t2 * t227 - t1 * t226;
-    let t229 = t2 * t226 + t1 * t227;
+    let t222 = t2 * t210;
+    let t223 = t2 * t208;
+    let t224 = t11 * t223;
+    let t225 = t6 * t208 - t4 * t222 + (t5 * t224 - t15 * t210);
+    let t226 = t6 * t210 + t5 * t222 + (t15 * t208 + t4 * t224);
+    let t227 = t10 * t223;
+    let t228 = t1 * t227 - t2 * t226;
+    let t229 = t1 * t226 + t2 * t227;
     let t230 = chart[8] * t225 + (chart[2] * t228 + chart[5] * t229);
     let t231 = chart[6] * t225 + (chart[0] * t228 + chart[3] * t229);
     let t232 = chart[7] * t225 + (chart[1] * t228 + chart[4] * t229);
@@ -1204,14 +1184,14 @@ pub fn kernel(
         + ((-0.6173968195084524) * t231 + (-0.016148732006341593) * t232);
     let t234 = (-0.8335859045716063) * t230
         + ((-12.548509402143718) * t231 + 5.14143071558808 * t232);
-    let t235 = t2 * t210;
-    let t236 = t2 * t208;
-    let t237 = t10 * t236;
-    let t238 = t8 * t208 - t5 * t235 + (t4 * t237 - t17 * t210);
-    let t239 = t8 * t210 + t4 * t235 + (t17 * t208 + t5 * t237);
-    let t240 = t11 * t236;
-    let t241 = t2 * t240 - t1 * t239;
-    let t242 = t2 * t239 + t1 * t240;
+    let t235 = t1 * t210;
+    let t236 = t1 * t208;
+    let t237 = t11 * t236;
+    let t238 = t8 * t208 - t4 * t235 + (t5 * t237 - t17 * t210);
+    let t239 = t8 * t210 + t5 * t235 + (t17 * t208 + t4 * t237);
+    let t240 = t10 * t236;
+    let t241 = t1 * t240 - t2 * t239;
+    let t242 = t1 * t239 + t2 * t240;
     let t243 = chart[8] * t238 + (chart[2] * t241 + chart[5] * t242);
     let t244 = chart[6] * t238 + (chart[0] * t241 + chart[3] * t242);
     let t245 = chart[7] * t238 + (chart[1] * t241 + chart[4] * t242);
@@ -1221,8 +1201,8 @@ pub fn kernel(
         + ((-12.548509402143718) * t244 + 5.14143071558808 * t245);
     let t248 = t83 * t220 - t78 * t221
         + (t81 * t233 - t72 * t234 + (t82 * t246 - t75 * t247));
-    let t249 = 0.5 * t2;
-    let t250 = 0.5 * t1;
+    let t249 = 0.5 * t1;
+    let t250 = 0.5 * t2;
     let t251 = t29 * t249 + t18 * t250;
     let t252 = t29 * t250 - t18 * t249;
     let t253 = chart[2] * t251 + chart[5] * t252;
@@ -1232,16 +1212,16 @@ pub fn kernel(
         + ((-0.6173968195084524) * t254 + (-0.016148732006341593) * t255);
     let t257 = (-0.8335859045716063) * t253
         + ((-12.548509402143718) * t254 + 5.14143071558808 * t255);
-    let t258 = t4 * t249;
-    let t259 = t11 * t250;
-    let t260 = t5 * t249;
-    let t261 = t10 * t260;
+    let t258 = t5 * t249;
+    let t259 = t10 * t250;
+    let t260 = t4 * t249;
+    let t261 = t11 * t260;
     let t262 = t259 - t261;
-    let t263 = t4 * t262 - t5 * t258;
-    let t264 = t4 * t258 + t5 * t262;
-    let t265 = t10 * t250 + t11 * t260;
-    let t266 = t14 * t250 - t2 * t265 - (t21 * t249 + t1 * t264);
-    let t267 = t21 * t250 - t2 * t264 + (t14 * t249 + t1 * t265);
+    let t263 = t5 * t262 - t4 * t258;
+    let t264 = t5 * t258 + t4 * t262;
+    let t265 = t11 * t250 + t10 * t260;
+    let t266 = t14 * t250 - t1 * t265 - (t21 * t249 + t2 * t264);
+    let t267 = t21 * t250 - t1 * t264 + (t14 * t249 + t2 * t265);
     let t268 = chart[8] * t263 + (chart[2] * t266 - chart[5] * t267);
     let t269 = chart[6] * t263 + (chart[0] * t266 - chart[3] * t267);
     let t270 = chart[7] * t263 + (chart[1] * t266 - chart[4] * t267);
@@ -1249,16 +1229,16 @@ pub fn kernel(
         + ((-0.6173968195084524) * t269 + (-0.016148732006341593) * t270);
     let t272 = (-0.8335859045716063) * t268
         + ((-12.548509402143718) * t269 + 5.14143071558808 * t270);
-    let t273 = t4 * t250;
-    let t274 = t5 * t250;
-    let t275 = t11 * t249 + t10 * t274;
-    let t276 = t5 * t273 + t4 * t275;
-    let t277 = t4 * t273 - t5 * t275;
-    let t278 = t10 * t249;
-    let t279 = t11 * t274;
+    let t273 = t5 * t250;
+    let t274 = t4 * t250;
+    let t275 = t10 * t249 + t11 * t274;
+    let t276 = t4 * t273 + t5 * t275;
+    let t277 = t5 * t273 - t4 * t275;
+    let t278 = t11 * t249;
+    let t279 = t10 * t274;
     let t280 = t279 - t278;
-    let t281 = t1 * t277 - t25 * t249 + (t16 * t250 + t2 * t280);
-    let t282 = t1 * t280 - t16 * t249 - (t25 * t250 + t2 * t277);
+    let t281 = t2 * t277 - t25 * t249 + (t16 * t250 + t1 * t280);
+    let t282 = t2 * t280 - t16 * t249 - (t25 * t250 + t1 * t277);
     let t283 = chart[8] * t276 + (chart[2] * t281 + chart[5] * t282);
     let t284 = chart[6] * t276 + (chart[0] * t281 + chart[3] * t282);
     let t285 = chart[7] * t276 + (chart[1] * t281 + chart[4] * t282);
@@ -1322,50 +1302,50 @@ pub fn kernel(
         + (0.7810031365398049 * t284 + (-0.13218195943971464) * t285);
     let t318 = t83 * t315 - t80 * t257
         + (t81 * t316 - t74 * t272 + (t82 * t317 - t77 * t287));
-    let t319 = t91 * t94;
-    let t320 = t91 * t95;
+    let t319 = t91 * t95;
+    let t320 = t91 * t94;
     let t321 = t107 * t320 + t92 * t112 - t115 * t319;
-    let t322 = t104 * t320 + t92 * t108 - t113 * t319;
-    let t323 = t148 * t322 + t147 * t321;
+    let t322 = t105 * t320 + t92 * t108 - t113 * t319;
+    let t323 = t147 * t322 + t148 * t321;
     let t324 = 20.0 * t321 - 45.0 * t319 + 15.0 * t323;
-    let t325 = t88 * t94;
-    let t326 = t88 * t95;
+    let t325 = t88 * t95;
+    let t326 = t88 * t94;
     let t327 = t107 * t326 + t90 * t112 - t115 * t325;
-    let t328 = t104 * t326 + t90 * t108 - t113 * t325;
-    let t329 = t148 * t328 + t147 * t327;
+    let t328 = t105 * t326 + t90 * t108 - t113 * t325;
+    let t329 = t147 * t328 + t148 * t327;
     let t330 = 20.0 * t327 - 45.0 * t325 + 15.0 * t329;
     let t331 = t160 * t324 + t157 * t330;
     let t332 = t98 * t115 + t99 * t107;
-    let t333 = t98 * t113 + t99 * t104;
-    let t334 = t148 * t333 + t147 * t332;
+    let t333 = t98 * t113 + t99 * t105;
+    let t334 = t147 * t333 + t148 * t332;
     let t335 = t98 * 45.0 + 20.0 * t332 + 15.0 * t334;
-    let t336 = t94 * t115 - t95 * t107;
-    let t337 = t94 * t113 - t95 * t104;
-    let t338 = t148 * t337 + t147 * t336;
-    let t339 = t94 * 45.0 + 20.0 * t336 + 15.0 * t338;
+    let t336 = t95 * t115 - t94 * t107;
+    let t337 = t95 * t113 - t94 * t105;
+    let t338 = t147 * t337 + t148 * t336;
+    let t339 = t95 * 45.0 + 20.0 * t336 + 15.0 * t338;
     let t340 = t96 * t115 + t97 * t107;
-    let t341 = t96 * t113 + t97 * t104;
-    let t342 = t148 * t341 + t147 * t340;
+    let t341 = t96 * t113 + t97 * t105;
+    let t342 = t147 * t341 + t148 * t340;
     let t343 = t96 * 45.0 + 20.0 * t340 + 15.0 * t342;
     let t344 = t160 * t335 + (t154 * t339 + t157 * t343);
-    let t345 = t105 * 0.3599999999999999;
-    let t346 = t104 * 0.6;
-    let t347 = t105 * (-0.48);
+    let t345 = t104 * 0.3599999999999999;
+    let t346 = t105 * 0.6;
+    let t347 = t104 * (-0.48);
     let t348 = t99 * t345 + (t98 * t346 + t91 * t347);
-    let t349 = t104 * (-0.6);
-    let t350 = t104 * 0.8;
-    let t351 = t99 * t349 + (t98 * t105 + t91 * t350);
-    let t352 = 0.5 * t147;
-    let t353 = 0.5 * t148;
-    let t354 = t148 * t351 + t136 * t352 - (t147 * t348 + t144 * t353);
+    let t349 = t105 * (-0.6);
+    let t350 = t105 * 0.8;
+    let t351 = t99 * t349 + (t98 * t104 + t91 * t350);
+    let t352 = 0.5 * t148;
+    let t353 = 0.5 * t147;
+    let t354 = t147 * t351 + t136 * t352 - (t148 * t348 + t144 * t353);
     let t355 = 15.0 * t354 - 20.0 * t348;
-    let t356 = t94 * t346 - t95 * t345;
-    let t357 = t95 * t349 - t94 * t105;
-    let t358 = t148 * t357 + t116 * t352 + (t147 * t356 - t120 * t353);
+    let t356 = t95 * t346 - t94 * t345;
+    let t357 = t94 * t349 - t95 * t104;
+    let t358 = t147 * t357 + t116 * t352 + (t148 * t356 - t120 * t353);
     let t359 = 20.0 * t356 + 15.0 * t358;
     let t360 = t97 * t345 + (t96 * t346 + t88 * t347);
-    let t361 = t97 * t349 + (t96 * t105 + t88 * t350);
-    let t362 = t148 * t361 + t124 * t352 - (t147 * t360 + t132 * t353);
+    let t361 = t97 * t349 + (t96 * t104 + t88 * t350);
+    let t362 = t147 * t361 + t124 * t352 - (t148 * t360 + t132 * t353);
     let t363 = 15.0 * t362 - 20.0 * t360;
     let t364 = t160 * t355 + (t157 * t363 - t154 * t359);
     let t365 = (-0.8410663680327563) * t183
@@ -1469,15 +1449,15 @@ pub fn kernel(
     let t418 = t161 * t323 + t158 * t329 + (t160 * t416 + t157 * t417);
     let t419 = 0.5 * t418;
     let t420 = t98 * t112 + t99 * t106;
-    let t421 = t94 * t112 - t95 * t106;
+    let t421 = t95 * t112 - t94 * t106;
     let t422 = t96 * t112 + t97 * t106;
     let t423 = t161 * t334 + (t155 * t338 + t158 * t342)
         + (t160 * t420 + (t154 * t421 + t157 * t422));
     let t424 = 0.5 * t423;
-    let t425 = t104 * (-0.8);
-    let t426 = t105 * 0.64;
+    let t425 = t105 * (-0.8);
+    let t426 = t104 * 0.64;
     let t427 = t99 * t347 + (t98 * t425 + t91 * t426);
-    let t428 = t94 * t425 - t95 * t347;
+    let t428 = t95 * t425 - t94 * t347;
     let t429 = t97 * t347 + (t96 * t425 + t88 * t426);
     let t430 = t155 * t358 - t158 * t362 - t161 * t354
         + (t160 * t427 + (t154 * t428 + t157 * t429));
@@ -1641,22 +1621,22 @@ pub fn kernel(
             + (t397 * phi_d[10]
                 + (t379 * phi_d[9]
                     + (t315 * phi_d[8] + (t256 * phi_d[6] + t300 * phi_d[7]))));
-        let t501 = t1 * t28 - t38;
-        let t502 = t40 + t2 * t28;
+        let t501 = t2 * t28 - t38;
+        let t502 = t40 + t1 * t28;
         let t503 = chart[2] * t501 - chart[5] * t502 - t30 * chart[8];
         let t504 = chart[0] * t501 - chart[3] * t502 - t30 * chart[6];
         let t505 = chart[1] * t501 - chart[4] * t502 - t30 * chart[7];
         let t506 = 0.16444281195994676 * t503
             + (0.03718740572838938 * t504 + (-0.9856853749802206) * t505);
-        let t507 = t1 * t20 + t2 * t188;
-        let t508 = t1 * t188 - t2 * t20;
+        let t507 = t2 * t20 + t1 * t188;
+        let t508 = t2 * t188 - t1 * t20;
         let t509 = chart[2] * t507 + chart[5] * t508 - t22 * chart[8];
         let t510 = chart[0] * t507 + chart[3] * t508 - t22 * chart[6];
         let t511 = chart[1] * t507 + chart[4] * t508 - t22 * chart[7];
         let t512 = 0.16444281195994676 * t509
             + (0.03718740572838938 * t510 + (-0.9856853749802206) * t511);
-        let t513 = t1 * t24 - t34;
-        let t514 = t36 + t2 * t24;
+        let t513 = t2 * t24 - t34;
+        let t514 = t36 + t1 * t24;
         let t515 = chart[2] * t513 - chart[5] * t514 - t26 * chart[8];
         let t516 = chart[0] * t513 - chart[3] * t514 - t26 * chart[6];
         let t517 = chart[1] * t513 - chart[4] * t514 - t26 * chart[7];
@@ -1770,15 +1750,15 @@ pub fn kernel(
                                                 * ((-0.09422093170256858) * t515
                                                     + (0.0941024334214313 * t516 + 0.9910939148502856 * t517))
                                                 - t545 - (t545 + t76 * t539))))))))));
-        let t547 = t18 * t210 + t4 * t214;
+        let t547 = t18 * t210 + t5 * t214;
         let t548 = chart[8] * t547;
         let t549 = t18 * t208;
-        let t550 = t5 * t214;
+        let t550 = t4 * t214;
         let t551 = t549 - t550;
-        let t552 = t2 * t211;
-        let t553 = t1 * t551 - t552;
-        let t554 = t1 * t211;
-        let t555 = t2 * t551 + t554;
+        let t552 = t1 * t211;
+        let t553 = t2 * t551 - t552;
+        let t554 = t2 * t211;
+        let t555 = t1 * t551 + t554;
         let t556 = t548 + (chart[2] * t553 - chart[5] * t555);
         let t557 = chart[6] * t547;
         let t558 = t557 + (chart[0] * t553 - chart[3] * t555);
@@ -1786,10 +1766,10 @@ pub fn kernel(
         let t560 = t559 + (chart[1] * t553 - chart[4] * t555);
         let t561 = 0.16444281195994676 * t556
             + (0.03718740572838938 * t558 + (-0.9856853749802206) * t560);
-        let t562 = t188 * t210 + t4 * t227;
-        let t563 = t188 * t208 - t5 * t227;
-        let t564 = t2 * t224 - t1 * t563;
-        let t565 = t2 * t563 + t1 * t224;
+        let t562 = t188 * t210 + t5 * t227;
+        let t563 = t188 * t208 - t4 * t227;
+        let t564 = t1 * t224 - t2 * t563;
+        let t565 = t1 * t563 + t2 * t224;
         let t566 = chart[2] * t564 + chart[5] * t565 - chart[8] * t562;
         let t567 = chart[0] * t564 + chart[3] * t565 - chart[6] * t562;
         let t568 = chart[1] * t564 + chart[4] * t565 - chart[7] * t562;
@@ -1797,11 +1777,11 @@ pub fn kernel(
             + (0.03718740572838938 * t567 + (-0.9856853749802206) * t568);
         let t570 = t150 * t569;
         let t571 = t16 * t210;
-        let t572 = t4 * t240;
+        let t572 = t5 * t240;
         let t573 = t572 - t571;
-        let t574 = t16 * t208 + t5 * t240;
-        let t575 = t1 * t574 + t2 * t237;
-        let t576 = t1 * t237 - t2 * t574;
+        let t574 = t16 * t208 + t4 * t240;
+        let t575 = t2 * t574 + t1 * t237;
+        let t576 = t2 * t237 - t1 * t574;
         let t577 = chart[2] * t575 + chart[5] * t576;
         let t578 = t577 - chart[8] * t573;
         let t579 = chart[0] * t575 + chart[3] * t576;
@@ -1950,15 +1930,15 @@ pub fn kernel(
         let t648 = 0.16444281195994676 * t645
             + (0.03718740572838938 * t646 + (-0.9856853749802206) * t647);
         let t649 = t152 * t648;
-        let t650 = t4 * t265;
+        let t650 = t5 * t265;
         let t651 = chart[8] * t650;
-        let t652 = t5 * t265;
-        let t653 = t1 * t652 - t190 * t249;
+        let t652 = t4 * t265;
+        let t653 = t2 * t652 - t190 * t249;
         let t654 = t15 * t250;
-        let t655 = t654 + t2 * t262 - t653;
-        let t656 = t190 * t250 + t2 * t652;
+        let t655 = t654 + t1 * t262 - t653;
+        let t656 = t190 * t250 + t1 * t652;
         let t657 = t15 * t249;
-        let t658 = t656 + (t1 * t262 - t657);
+        let t658 = t656 + (t2 * t262 - t657);
         let t659 = t651 + (chart[2] * t655 + chart[5] * t658);
         let t660 = chart[6] * t650;
         let t661 = t660 + (chart[0] * t655 + chart[3] * t658);
@@ -1966,14 +1946,14 @@ pub fn kernel(
         let t663 = t662 + (chart[1] * t655 + chart[4] * t658);
         let t664 = 0.16444281195994676 * t659
             + (0.03718740572838938 * t661 + (-0.9856853749802206) * t663);
-        let t665 = t4 * t280;
-        let t666 = t5 * t280;
+        let t665 = t5 * t280;
+        let t666 = t4 * t280;
         let t667 = t199 * t249;
-        let t668 = t17 * t250 + t2 * t275;
-        let t669 = t1 * t666 - t667 + t668;
+        let t668 = t17 * t250 + t1 * t275;
+        let t669 = t2 * t666 - t667 + t668;
         let t670 = t199 * t250;
-        let t671 = t1 * t275 - t17 * t249;
-        let t672 = t671 - (t670 + t2 * t666);
+        let t671 = t2 * t275 - t17 * t249;
+        let t672 = t671 - (t670 + t1 * t666);
         let t673 = chart[2] * t669 + chart[5] * t672 - chart[8] * t665;
         let t674 = chart[0] * t669 + chart[3] * t672 - chart[6] * t665;
         let t675 = chart[1] * t669 + chart[4] * t672 - chart[7] * t665;
@@ -2141,8 +2121,8 @@ pub fn kernel(
                 + (phi_d[10] * (t355 * t389 + (t363 * t391 - t359 * t390))
                     + phi_d[9] * (t355 * t365 + (t363 * t369 - t359 * t367)))));
         let t742 = t550 - t549;
-        let t743 = t552 + t1 * t742;
-        let t744 = t2 * t742 - t554;
+        let t743 = t552 + t2 * t742;
+        let t744 = t1 * t742 - t554;
         let t745 = t548 + (chart[5] * t744 - chart[2] * t743);
         let t746 = t557 + (chart[3] * t744 - chart[0] * t743);
         let t747 = t559 + (chart[4] * t744 - chart[1] * t743);
@@ -2223,57 +2203,57 @@ pub fn kernel(
                                                 * ((-0.09422093170256858) * t750
                                                     + (0.0941024334214313 * t751 + 0.9910939148502856 * t752))
                                                 - t641 - (t640 + t76 * t759))))))))));
-        let t761 = t5 * 0.25;
-        let t762 = t208 * t208 - t5 * t761;
-        let t763 = t4 * 0.25;
+        let t761 = t4 * 0.25;
+        let t762 = t208 * t208 - t4 * t761;
+        let t763 = t5 * 0.25;
         let t764 = t210 * t211;
-        let t765 = t10 * t763;
-        let t766 = t762 + t762 + (t19 * t763 - t764 + (t4 * t765 - t764));
+        let t765 = t11 * t763;
+        let t766 = t762 + t762 + (t19 * t763 - t764 + (t5 * t765 - t764));
         let t767 = t208 * t210;
         let t768 = t208 * t211;
-        let t769 = t767 + t5 * t763 + (t767 + t4 * t761)
-            + (t768 + t19 * t761 + (t768 + t5 * t765));
-        let t770 = t11 * t763;
-        let t771 = t2 * t770 - t1 * t769;
-        let t772 = t2 * t769 + t1 * t770;
+        let t769 = t767 + t4 * t763 + (t767 + t5 * t761)
+            + (t768 + t19 * t761 + (t768 + t4 * t765));
+        let t770 = t10 * t763;
+        let t771 = t1 * t770 - t2 * t769;
+        let t772 = t1 * t769 + t2 * t770;
         let t773 = chart[8] * t766 + (chart[2] * t771 + chart[5] * t772);
         let t774 = chart[6] * t766 + (chart[0] * t771 + chart[3] * t772);
         let t775 = chart[7] * t766 + (chart[1] * t771 + chart[4] * t772);
         let t776 = 0.16444281195994676 * t773
             + (0.03718740572838938 * t774 + (-0.9856853749802206) * t775);
         let t777 = t208 * t222;
-        let t778 = t1 * t763;
+        let t778 = t2 * t763;
         let t779 = t210 * t224;
-        let t780 = t1 * t761;
-        let t781 = t10 * t780;
-        let t782 = t777 + t6 * t761 + (t777 + t5 * t778)
-            + (t779 + t15 * t763 + (t779 + t4 * t781));
+        let t780 = t2 * t761;
+        let t781 = t11 * t780;
+        let t782 = t777 + t6 * t761 + (t777 + t4 * t778)
+            + (t779 + t15 * t763 + (t779 + t5 * t781));
         let t783 = t210 * t222;
         let t784 = t208 * t224;
-        let t785 = t6 * t763 - t783 + (t4 * t778 - t783)
-            + (t784 - t15 * t761 + (t784 - t5 * t781));
-        let t786 = t11 * t780;
-        let t787 = t1 * t785 + t2 * t786;
-        let t788 = t2 * t785 - t1 * t786;
+        let t785 = t6 * t763 - t783 + (t5 * t778 - t783)
+            + (t784 - t15 * t761 + (t784 - t4 * t781));
+        let t786 = t10 * t780;
+        let t787 = t2 * t785 + t1 * t786;
+        let t788 = t1 * t785 - t2 * t786;
         let t789 = chart[5] * t788 - chart[2] * t787 - chart[8] * t782;
         let t790 = chart[3] * t788 - chart[0] * t787 - chart[6] * t782;
         let t791 = chart[4] * t788 - chart[1] * t787 - chart[7] * t782;
         let t792 = 0.16444281195994676 * t789
             + (0.03718740572838938 * t790 + (-0.9856853749802206) * t791);
         let t793 = t208 * t235;
-        let t794 = t2 * t763;
+        let t794 = t1 * t763;
         let t795 = t210 * t237;
-        let t796 = t2 * t761;
-        let t797 = t10 * t796;
-        let t798 = t793 + t8 * t761 + (t793 + t5 * t794)
-            + (t795 + t17 * t763 + (t795 + t4 * t797));
+        let t796 = t1 * t761;
+        let t797 = t11 * t796;
+        let t798 = t793 + t8 * t761 + (t793 + t4 * t794)
+            + (t795 + t17 * t763 + (t795 + t5 * t797));
         let t799 = t210 * t235;
         let t800 = t208 * t237;
-        let t801 = t8 * t763 - t799 + (t4 * t794 - t799)
-            + (t800 - t17 * t761 + (t800 - t5 * t797));
-        let t802 = t11 * t796;
-        let t803 = t1 * t801 + t2 * t802;
-        let t804 = t2 * t801 - t1 * t802;
+        let t801 = t8 * t763 - t799 + (t5 * t794 - t799)
+            + (t800 - t17 * t761 + (t800 - t4 * t797));
+        let t802 = t10 * t796;
+        let t803 = t2 * t801 + t1 * t802;
+        let t804 = t1 * t801 - t2 * t802;
         let t805 = chart[5] * t804 - chart[2] * t803 - chart[8] * t798;
         let t806 = chart[3] * t804 - chart[0] * t803 - chart[6] * t798;
         let t807 = chart[4] * t804 - chart[1] * t803 - chart[7] * t798;
@@ -2402,17 +2382,17 @@ pub fn kernel(
             + (0.03718740572838938 * t844 + (-0.9856853749802206) * t846);
         let t848 = t208 * t258;
         let t849 = t210 * t249;
-        let t850 = t5 * t849;
+        let t850 = t4 * t849;
         let t851 = t208 * t249;
-        let t852 = t10 * t851;
-        let t853 = t210 * t262 + t4 * t852;
+        let t852 = t11 * t851;
+        let t853 = t210 * t262 + t5 * t852;
         let t854 = t850 - t848 - t853;
-        let t855 = t208 * t262 - t5 * t852 - (t210 * t258 + t4 * t849);
-        let t856 = t11 * t851;
-        let t857 = t227 * t250 - t2 * t856 - (t1 * t855 - t226 * t249);
+        let t855 = t208 * t262 - t4 * t852 - (t210 * t258 + t5 * t849);
+        let t856 = t10 * t851;
+        let t857 = t227 * t250 - t1 * t856 - (t2 * t855 - t226 * t249);
         let t858 = chart[2] * t857;
-        let t859 = t226 * t250 + t2 * t855;
-        let t860 = t227 * t249 + t1 * t856;
+        let t859 = t226 * t250 + t1 * t855;
+        let t860 = t227 * t249 + t2 * t856;
         let t861 = t859 - t860;
         let t862 = chart[8] * t854 + (t858 + chart[5] * t861);
         let t863 = chart[0] * t857;
@@ -2423,16 +2403,16 @@ pub fn kernel(
             + (0.03718740572838938 * t864 + (-0.9856853749802206) * t866);
         let t868 = t210 * t250;
         let t869 = t208 * t250;
-        let t870 = t10 * t869;
-        let t871 = t208 * t273 - t5 * t868 + (t4 * t870 - t210 * t275);
+        let t870 = t11 * t869;
+        let t871 = t208 * t273 - t4 * t868 + (t5 * t870 - t210 * t275);
         let t872 = chart[8] * t871;
-        let t873 = t210 * t273 + t4 * t868 + (t208 * t275 + t5 * t870);
+        let t873 = t210 * t273 + t5 * t868 + (t208 * t275 + t4 * t870);
         let t874 = t239 * t249;
-        let t875 = t1 * t873;
-        let t876 = t11 * t869;
-        let t877 = t240 * t250 + t2 * t876;
+        let t875 = t2 * t873;
+        let t876 = t10 * t869;
+        let t877 = t240 * t250 + t1 * t876;
         let t878 = t877 - (t875 - t874);
-        let t879 = t239 * t250 + t2 * t873 + (t1 * t876 - t240 * t249);
+        let t879 = t239 * t250 + t1 * t873 + (t2 * t876 - t240 * t249);
         let t880 = chart[5] * t879;
         let t881 = t872 + (chart[2] * t878 + t880);
         let t882 = chart[6] * t871;
@@ -2598,18 +2578,18 @@ pub fn kernel(
                 + (phi_d[10] * (t355 * t393 + (t363 * t395 - t359 * t394))
                     + phi_d[9] * (t355 * t372 + (t363 * t376 - t359 * t374)))));
         let t941 = t261 - t259;
-        let t942 = t654 - t2 * t941 - t653;
-        let t943 = t657 + t1 * t941 - t656;
+        let t942 = t654 - t1 * t941 - t653;
+        let t943 = t657 + t2 * t941 - t656;
         let t944 = t651 + (chart[2] * t942 - chart[5] * t943);
         let t945 = t660 + (chart[0] * t942 - chart[3] * t943);
         let t946 = t662 + (chart[1] * t942 - chart[4] * t943);
         let t947 = 0.16444281195994676 * t944
             + (0.03718740572838938 * t945 + (-0.9856853749802206) * t946);
         let t948 = t278 - t279;
-        let t949 = t4 * t948;
-        let t950 = t5 * t948;
-        let t951 = t668 - (t667 + t1 * t950);
-        let t952 = t671 - (t670 - t2 * t950);
+        let t949 = t5 * t948;
+        let t950 = t4 * t948;
+        let t951 = t668 - (t667 + t2 * t950);
+        let t952 = t671 - (t670 - t1 * t950);
         let t953 = chart[8] * t949 + (chart[2] * t951 + chart[5] * t952);
         let t954 = chart[6] * t949 + (chart[0] * t951 + chart[3] * t952);
         let t955 = chart[7] * t949 + (chart[1] * t951 + chart[4] * t952);
@@ -2794,8 +2774,8 @@ pub fn kernel(
                                                 * ((-0.09422093170256858) * t976
                                                     + (0.0941024334214313 * t977 + 0.9910939148502856 * t978))
                                                 - t933 - (t932 + t76 * t988))))))))));
-        let t990 = t1 * 0.25;
-        let t991 = t2 * 0.25;
+        let t990 = t2 * 0.25;
+        let t991 = t1 * 0.25;
         let t992 = t29 * t990 - t18 * t991;
         let t993 = t29 * t991 + t18 * t990;
         let t994 = chart[2] * t992 - chart[5] * t993;
@@ -2803,39 +2783,39 @@ pub fn kernel(
         let t996 = chart[1] * t992 - chart[4] * t993;
         let t997 = 0.16444281195994676 * t994
             + (0.03718740572838938 * t995 + (-0.9856853749802206) * t996);
-        let t998 = t4 * t990;
-        let t999 = t5 * t990;
-        let t1000 = t11 * t991 + t10 * t999;
-        let t1001 = t5 * t998 + t4 * t1000;
+        let t998 = t5 * t990;
+        let t999 = t4 * t990;
+        let t1000 = t10 * t991 + t11 * t999;
+        let t1001 = t4 * t998 + t5 * t1000;
         let t1002 = t249 * t264;
-        let t1003 = t4 * t998 - t5 * t1000;
+        let t1003 = t5 * t998 - t4 * t1000;
         let t1004 = t250 * t265;
-        let t1005 = t11 * t999 - t10 * t991;
-        let t1006 = t21 * t990 - t1002 + (t1 * t1003 - t1002)
-            + (t1004 + t14 * t991 + (t1004 + t2 * t1005));
+        let t1005 = t10 * t999 - t11 * t991;
+        let t1006 = t21 * t990 - t1002 + (t2 * t1003 - t1002)
+            + (t1004 + t14 * t991 + (t1004 + t1 * t1005));
         let t1007 = t250 * t264;
         let t1008 = t249 * t265;
-        let t1009 = t14 * t990 - t1008 + (t1 * t1005 - t1008)
-            - (t1007 + t21 * t991 + (t1007 + t2 * t1003));
+        let t1009 = t14 * t990 - t1008 + (t2 * t1005 - t1008)
+            - (t1007 + t21 * t991 + (t1007 + t1 * t1003));
         let t1010 = chart[8] * t1001 + (chart[2] * t1006 + chart[5] * t1009);
         let t1011 = chart[6] * t1001 + (chart[0] * t1006 + chart[3] * t1009);
         let t1012 = chart[7] * t1001 + (chart[1] * t1006 + chart[4] * t1009);
         let t1013 = 0.16444281195994676 * t1010
             + (0.03718740572838938 * t1011 + (-0.9856853749802206) * t1012);
-        let t1014 = t4 * t991;
-        let t1015 = t5 * t991;
-        let t1016 = t11 * t990 - t10 * t1015;
-        let t1017 = t4 * t1016 - t5 * t1014;
+        let t1014 = t5 * t991;
+        let t1015 = t4 * t991;
+        let t1016 = t10 * t990 - t11 * t1015;
+        let t1017 = t5 * t1016 - t4 * t1014;
         let t1018 = t249 * t277;
-        let t1019 = t4 * t1014 + t5 * t1016;
+        let t1019 = t5 * t1014 + t4 * t1016;
         let t1020 = t250 * t280;
-        let t1021 = t10 * t990 + t11 * t1015;
-        let t1022 = t1020 - t16 * t991 + (t1020 - t2 * t1021)
-            - (t1018 + t25 * t990 + (t1018 + t1 * t1019));
+        let t1021 = t11 * t990 + t10 * t1015;
+        let t1022 = t1020 - t16 * t991 + (t1020 - t1 * t1021)
+            - (t1018 + t25 * t990 + (t1018 + t2 * t1019));
         let t1023 = t250 * t277;
         let t1024 = t249 * t280;
-        let t1025 = t1023 - t25 * t991 + (t1023 - t2 * t1019)
-            + (t1024 + t16 * t990 + (t1024 + t1 * t1021));
+        let t1025 = t1023 - t25 * t991 + (t1023 - t1 * t1019)
+            + (t1024 + t16 * t990 + (t1024 + t2 * t1021));
         let t1026 = chart[8] * t1017 + (chart[2] * t1022 - chart[5] * t1025);
         let t1027 = chart[6] * t1017 + (chart[0] * t1022 - chart[3] * t1025);
         let t1028 = chart[7] * t1017 + (chart[1] * t1022 - chart[4] * t1025);
@@ -3019,12 +2999,12 @@ pub fn kernel(
         let t1092 = -t331;
         let t1093 = -t386;
         let t1094 = -t401;
-        let t1095 = t148 * (t133 - t134 - t135);
+        let t1095 = t147 * (t133 - t134 - t135);
         let t1096 = t141 - t142 - t143;
-        let t1097 = t1095 + t147 * t1096;
-        let t1098 = t148 * (t121 - t122 - t123);
+        let t1097 = t1095 + t148 * t1096;
+        let t1098 = t147 * (t121 - t122 - t123);
         let t1099 = t129 - t130 - t131;
-        let t1100 = t1098 + t147 * t1099;
+        let t1100 = t1098 + t148 * t1099;
         let t1101 = 20.0 * t1096 - t102 + 15.0 * t1097;
         let t1102 = 20.0 * t1099 - t101 + 15.0 * t1100;
         let t1103 = -(phi_d[11] * (t162 * t1101 + t159 * t1102)
@@ -3035,9 +3015,9 @@ pub fn kernel(
                     * (t161 * t1097 + t158 * t1100
                         + (t160 * (t137 - t138 - t139) + t157 * (t125 - t126 - t127)))));
         let t1104 = t115 * t320 + t107 * t319;
-        let t1105 = t148 * (t113 * t320 + t104 * t319) + t147 * t1104;
+        let t1105 = t147 * (t113 * t320 + t105 * t319) + t148 * t1104;
         let t1106 = t115 * t326 + t107 * t325;
-        let t1107 = t148 * (t113 * t326 + t104 * t325) + t147 * t1106;
+        let t1107 = t147 * (t113 * t326 + t105 * t325) + t148 * t1106;
         let t1108 = 45.0 * t320 + 20.0 * t1104 + 15.0 * t1105;
         let t1109 = 45.0 * t326 + 20.0 * t1106 + 15.0 * t1107;
         let t1110 = -(phi_d[11] * (t162 * t1108 + t159 * t1109)
@@ -3048,20 +3028,20 @@ pub fn kernel(
                     * (t161 * t1105 + t158 * t1107
                         + (t160 * (t112 * t320 + t106 * t319)
                             + t157 * (t112 * t326 + t106 * t325)))));
-        let t1111 = t322 * t352 + t148 * (t92 * t350 - t105 * t320 - t319 * t349);
+        let t1111 = t322 * t352 + t147 * (t92 * t350 - t104 * t320 - t319 * t349);
         let t1112 = t319 * t345;
         let t1113 = t320 * t346;
         let t1114 = t92 * t347;
         let t1115 = t1112 + (t1113 - t1114);
         let t1116 = t321 * t353;
-        let t1117 = t1111 + (t147 * t1115 - t1116);
-        let t1118 = t328 * t352 + t148 * (t90 * t350 - t105 * t326 - t325 * t349);
+        let t1117 = t1111 + (t148 * t1115 - t1116);
+        let t1118 = t328 * t352 + t147 * (t90 * t350 - t104 * t326 - t325 * t349);
         let t1119 = t325 * t345;
         let t1120 = t326 * t346;
         let t1121 = t90 * t347;
         let t1122 = t1119 + (t1120 - t1121);
         let t1123 = t327 * t353;
-        let t1124 = t1118 + (t147 * t1122 - t1123);
+        let t1124 = t1118 + (t148 * t1122 - t1123);
         let t1125 = t319 * t347;
         let t1126 = t320 * t425;
         let t1127 = t92 * t426;
@@ -3080,9 +3060,9 @@ pub fn kernel(
                             + t157 * (t1128 + (t1129 - t1130))))));
         let t1134 = -t424;
         let t1135 = t143 - t141;
-        let t1136 = t148 * (t135 - t133) + t147 * t1135;
+        let t1136 = t147 * (t135 - t133) + t148 * t1135;
         let t1137 = t131 - t129;
-        let t1138 = t148 * (t123 - t121) + t147 * t1137;
+        let t1138 = t147 * (t123 - t121) + t148 * t1137;
         let t1139 = t102 + 20.0 * t1135 + 15.0 * t1136;
         let t1140 = t153 + (t100 + t145);
         let t1141 = t101 + 20.0 * t1137 + 15.0 * t1138;
@@ -3094,23 +3074,23 @@ pub fn kernel(
                 + (phi_d[9] * (t160 * t1139 + (t157 * t1141 - t154 * t1140))
                     + phi_d[10] * (t161 * t1139 + (t158 * t1141 - t155 * t1140)))));
         let t1143 = t98 * t349;
-        let t1144 = t99 * t105;
+        let t1144 = t99 * t104;
         let t1145 = t333 * t352;
         let t1146 = t99 * t346 - t98 * t345;
-        let t1147 = t147 * t1146 - t332 * t353;
-        let t1148 = t1145 + t148 * (t1143 - t1144) + t1147;
-        let t1149 = t95 * t346 + t94 * t345;
-        let t1150 = t337 * t352 + t148 * (t95 * t105 + t94 * t349)
-            - (t336 * t353 + t147 * t1149);
+        let t1147 = t148 * t1146 - t332 * t353;
+        let t1148 = t1145 + t147 * (t1143 - t1144) + t1147;
+        let t1149 = t94 * t346 + t95 * t345;
+        let t1150 = t337 * t352 + t147 * (t94 * t104 + t95 * t349)
+            - (t336 * t353 + t148 * t1149);
         let t1151 = t155 * t1150;
         let t1152 = t96 * t349;
-        let t1153 = t97 * t105;
+        let t1153 = t97 * t104;
         let t1154 = t341 * t352;
         let t1155 = t97 * t346 - t96 * t345;
-        let t1156 = t147 * t1155 - t340 * t353;
-        let t1157 = t1154 + t148 * (t1152 - t1153) + t1156;
+        let t1156 = t148 * t1155 - t340 * t353;
+        let t1157 = t1154 + t147 * (t1152 - t1153) + t1156;
         let t1158 = t160 * (t99 * t425 - t98 * t347)
-            + (t157 * (t97 * t425 - t96 * t347) - t154 * (t95 * t425 + t94 * t347));
+            + (t157 * (t97 * t425 - t96 * t347) - t154 * (t94 * t425 + t95 * t347));
         let t1159 = 20.0 * t1146;
         let t1160 = t1159 + 15.0 * t1148;
         let t1161 = 15.0 * t1150 - 20.0 * t1149;
@@ -3128,9 +3108,9 @@ pub fn kernel(
         let t1170 = -t403;
         let t1171 = -t431;
         let t1172 = t1114 - t1113 - t1112;
-        let t1173 = t1111 - (t1116 + t147 * t1172);
+        let t1173 = t1111 - (t1116 + t148 * t1172);
         let t1174 = t1121 - t1120 - t1119;
-        let t1175 = t1118 - (t1123 + t147 * t1174);
+        let t1175 = t1118 - (t1123 + t148 * t1174);
         let t1176 = 15.0 * t1173 - 20.0 * t1172;
         let t1177 = 15.0 * t1175 - 20.0 * t1174;
         let t1178 = -(phi_d[12]
@@ -3140,8 +3120,8 @@ pub fn kernel(
             + (phi_d[11] * (t162 * t1176 + t159 * t1177)
                 + (phi_d[9] * (t160 * t1176 + t157 * t1177)
                     + phi_d[10] * (t161 * t1176 + t158 * t1177))));
-        let t1179 = t148 * (t1144 - t1143) - t1145 - t1147;
-        let t1180 = t148 * (t1153 - t1152) - t1154 - t1156;
+        let t1179 = t147 * (t1144 - t1143) - t1145 - t1147;
+        let t1180 = t147 * (t1153 - t1152) - t1154 - t1156;
         let t1181 = 15.0 * t1179 - t1159;
         let t1182 = 15.0 * t1180 - t1163;
         let t1183 = -(phi_d[12] * (0.5 * (t1158 + (t1151 - t158 * t1180 - t161 * t1179)))
@@ -3149,22 +3129,22 @@ pub fn kernel(
                 + (phi_d[9] * (t160 * t1181 + (t157 * t1182 - t1165))
                     + phi_d[10] * (t161 * t1181 + (t158 * t1182 - t1166)))));
         let t1184 = t351 * t352;
-        let t1185 = 0.25 * t148;
+        let t1185 = 0.25 * t147;
         let t1186 = t99 * t114 + (t91 * t111 - t141);
         let t1187 = t348 * t353;
-        let t1188 = 0.25 * t147;
+        let t1188 = 0.25 * t148;
         let t1189 = t1095 + t1184 + (t1184 - t136 * t1185)
-            - (t147 * t1186 - t1187 + (t144 * t1188 - t1187));
+            - (t148 * t1186 - t1187 + (t144 * t1188 - t1187));
         let t1190 = t352 * t357;
-        let t1191 = t119 + t95 * t114;
+        let t1191 = t119 + t94 * t114;
         let t1192 = t353 * t356;
         let t1193 = t1190 - t149 + (t1190 - t116 * t1185)
-            - (t1192 + t147 * t1191 + (t1192 + t120 * t1188));
+            - (t1192 + t148 * t1191 + (t1192 + t120 * t1188));
         let t1194 = t352 * t361;
         let t1195 = t97 * t114 + (t88 * t111 - t129);
         let t1196 = t353 * t360;
         let t1197 = t1098 + t1194 + (t1194 - t124 * t1185)
-            - (t147 * t1195 - t1196 + (t132 * t1188 - t1196));
+            - (t148 * t1195 - t1196 + (t132 * t1188 - t1196));
         let t1198 = 15.0 * t1189 - 20.0 * t1186;
         let t1199 = 15.0 * t1193 - 20.0 * t1191;
         let t1200 = 15.0 * t1197 - 20.0 * t1195;
@@ -3173,7 +3153,7 @@ pub fn kernel(
                 * (t155 * t1193 - t158 * t1197 - t161 * t1189
                     + (t160 * (t99 * t111 + (t91 * t109 - t137))
                         + (t157 * (t97 * t111 + (t88 * t109 - t125))
-                            - t154 * (t117 + t95 * t111)))))
+                            - t154 * (t117 + t94 * t111)))))
             + (phi_d[11] * (t162 * t1198 + (t159 * t1200 - t156 * t1199))
                 + (phi_d[9] * (t160 * t1198 + (t157 * t1200 - t154 * t1199))
                     + phi_d[10] * (t161 * t1198 + (t158 * t1200 - t155 * t1199)))));
@@ -3538,47 +3518,44 @@ pub fn phi_d_star(
     out: &mut [f64; PHI_D_STAR_NNZ],
 ) {
     let t0 = phi[5] * 0.5;
-    let t1 = math::cos(t0);
-    let t2 = math::sin(t0);
+    let (t1, t2) = math::sin_cos(t0);
     let t3 = 0.5 * phi[4];
-    let t4 = math::cos(t3);
-    let t5 = math::sin(t3);
-    let t6 = t1 * t4;
-    let t7 = t1 * t5;
-    let t8 = t2 * t4;
-    let t9 = t2 * t5;
-    let t10 = math::cos(phi[3]);
-    let t11 = math::sin(phi[3]);
-    let t12 = t2 * t10;
-    let t13 = t7 * t11;
+    let (t4, t5) = math::sin_cos(t3);
+    let t6 = t2 * t5;
+    let t7 = t2 * t4;
+    let t8 = t1 * t5;
+    let t9 = t1 * t4;
+    let (t10, t11) = math::sin_cos(phi[3]);
+    let t12 = t1 * t11;
+    let t13 = t7 * t10;
     let t14 = t13 - t12;
-    let t15 = t2 * t11 + t7 * t10;
-    let t16 = t1 * t10 + t9 * t11;
-    let t17 = t9 * t10 - t1 * t11;
-    let t18 = t4 * t11;
-    let t19 = t4 * t10;
-    let t20 = t5 * t15;
-    let t21 = t4 * t6 - t20;
-    let t22 = t4 * t15;
-    let t23 = t5 * t6 + t22;
-    let t24 = t5 * t17;
-    let t25 = t4 * t8 - t24;
-    let t26 = t4 * t17;
-    let t27 = t5 * t8 + t26;
-    let t28 = t5 * t19;
-    let t29 = t4 * t5 + t28;
-    let t30 = t4 * t19;
-    let t31 = t30 - t5 * t5;
-    let t32 = t1 * t21 + t2 * t14;
-    let t33 = t1 * t14 - t2 * t21;
-    let t34 = t2 * t16;
-    let t35 = t1 * t25 + t34;
-    let t36 = t1 * t16;
-    let t37 = t36 - t2 * t25;
-    let t38 = t2 * t18;
-    let t39 = t38 - t1 * t29;
-    let t40 = t1 * t18;
-    let t41 = t2 * t29 + t40;
+    let t15 = t1 * t10 + t7 * t11;
+    let t16 = t2 * t11 + t9 * t10;
+    let t17 = t9 * t11 - t2 * t10;
+    let t18 = t5 * t10;
+    let t19 = t5 * t11;
+    let t20 = t4 * t15;
+    let t21 = t5 * t6 - t20;
+    let t22 = t5 * t15;
+    let t23 = t4 * t6 + t22;
+    let t24 = t4 * t17;
+    let t25 = t5 * t8 - t24;
+    let t26 = t5 * t17;
+    let t27 = t4 * t8 + t26;
+    let t28 = t4 * t19;
+    let t29 = t5 * t4 + t28;
+    let t30 = t5 * t19;
+    let t31 = t30 - t4 * t4;
+    let t32 = t2 * t21 + t1 * t14;
+    let t33 = t2 * t14 - t1 * t21;
+    let t34 = t1 * t16;
+    let t35 = t2 * t25 + t34;
+    let t36 = t2 * t16;
+    let t37 = t36 - t1 * t25;
+    let t38 = t1 * t18;
+    let t39 = t38 - t2 * t29;
+    let t40 = t2 * t18;
+    let t41 = t1 * t29 + t40;
     let t42 = t23 * chart[6] + (t32 * chart[0] + t33 * chart[3]);
     let t43 = t23 * chart[7] + (t32 * chart[1] + t33 * chart[4]);
     let t44 = t23 * chart[8] + (t32 * chart[2] + t33 * chart[5]);
@@ -3589,26 +3566,23 @@ pub fn phi_d_star(
     let t49 = t31 * chart[7] + (t39 * chart[1] + t41 * chart[4]);
     let t50 = t31 * chart[8] + (t39 * chart[2] + t41 * chart[5]);
     let t51 = 0.1 + phi[19];
-    let t52 = math::cos(t51);
-    let t53 = math::sin(t51);
+    let (t52, t53) = math::sin_cos(t51);
     let t54 = 0.2 + phi[20];
-    let t55 = math::cos(t54);
-    let t56 = math::sin(t54);
-    let t57 = t52 * t55;
-    let t58 = t52 * t56;
-    let t59 = t53 * t55;
-    let t60 = t53 * t56;
+    let (t55, t56) = math::sin_cos(t54);
+    let t57 = t53 * t56;
+    let t58 = t53 * t55;
+    let t59 = t52 * t56;
+    let t60 = t52 * t55;
     let t61 = t58 * 50.0;
-    let t62 = t55 * 50.0;
+    let t62 = t56 * 50.0;
     let t63 = 0.4 + phi[21];
-    let t64 = math::cos(t63);
-    let t65 = math::sin(t63);
-    let t66 = t59 * t64;
-    let t67 = t60 * t65;
-    let t68 = (t57 * t65 + t58 * t64) * 30.0;
-    let t69 = (t59 * t65 + t60 * t64) * 30.0;
+    let (t64, t65) = math::sin_cos(t63);
+    let t66 = t59 * t65;
+    let t67 = t60 * t64;
+    let t68 = (t57 * t64 + t58 * t65) * 30.0;
+    let t69 = (t59 * t64 + t60 * t65) * 30.0;
     let t70 = t60 * 50.0 + t69;
-    let t71 = (t55 * t64 - t56 * t65) * 30.0;
+    let t71 = (t56 * t65 - t55 * t64) * 30.0;
     let t72 = t44 * (-0.7864861001412772)
         + (t42 * (-0.6173968195084524) + t43 * (-0.016148732006341593));
     let t73 = t44 * (-0.09422093170256858)
@@ -3640,43 +3614,40 @@ pub fn phi_d_star(
             + (t50 * (-0.8335859045716063)
                 + (t48 * (-12.548509402143718) + t49 * 5.14143071558808)));
     let t84 = (-0.1) + phi[22];
-    let t85 = math::cos(t84);
-    let t86 = math::sin(t84);
-    let t87 = 0.09983341664682815 * t86;
-    let t88 = (-0.9950041652780258) * t85 + t87;
-    let t89 = 0.09983341664682815 * t85;
-    let t90 = t89 - (-0.9950041652780258) * t86;
-    let t91 = t89 + 0.9950041652780258 * t86;
-    let t92 = 0.9950041652780258 * t85 - t87;
+    let (t85, t86) = math::sin_cos(t84);
+    let t87 = 0.09983341664682815 * t85;
+    let t88 = (-0.9950041652780258) * t86 + t87;
+    let t89 = 0.09983341664682815 * t86;
+    let t90 = t89 - (-0.9950041652780258) * t85;
+    let t91 = t89 + 0.9950041652780258 * t85;
+    let t92 = 0.9950041652780258 * t86 - t87;
     let t93 = 0.25 + phi[23];
-    let t94 = math::cos(t93);
-    let t95 = math::sin(t93);
-    let t96 = t90 * t95;
-    let t97 = t90 * t94;
-    let t98 = t92 * t95;
-    let t99 = t92 * t94;
-    let t100 = t95 * 45.0;
+    let (t94, t95) = math::sin_cos(t93);
+    let t96 = t90 * t94;
+    let t97 = t90 * t95;
+    let t98 = t92 * t94;
+    let t99 = t92 * t95;
+    let t100 = t94 * 45.0;
     let t101 = t97 * 45.0;
     let t102 = t99 * 45.0;
     let t103 = 0.3 + phi[24];
-    let t104 = math::cos(t103);
-    let t105 = math::sin(t103);
-    let t106 = t105 * (-0.8);
-    let t107 = t105 * 0.6;
-    let t108 = t105 * 0.8;
-    let t109 = t104 * 0.64;
+    let (t104, t105) = math::sin_cos(t103);
+    let t106 = t104 * (-0.8);
+    let t107 = t104 * 0.6;
+    let t108 = t104 * 0.8;
+    let t109 = t105 * 0.64;
     let t110 = 0.36 + t109;
-    let t111 = t104 * (-0.48);
+    let t111 = t105 * (-0.48);
     let t112 = 0.48 + t111;
-    let t113 = t105 * (-0.6);
-    let t114 = t104 * 0.3599999999999999;
+    let t113 = t104 * (-0.6);
+    let t114 = t105 * 0.3599999999999999;
     let t115 = 0.6400000000000001 + t114;
-    let t116 = t94 * t104 + t95 * t113;
-    let t117 = t94 * t106;
-    let t118 = t117 + t95 * t112;
-    let t119 = t94 * t107;
-    let t120 = t119 + t95 * t115;
-    let t121 = t96 * t104;
+    let t116 = t95 * t105 + t94 * t113;
+    let t117 = t95 * t106;
+    let t118 = t117 + t94 * t112;
+    let t119 = t95 * t107;
+    let t120 = t119 + t94 * t115;
+    let t121 = t96 * t105;
     let t122 = t88 * t108;
     let t123 = t97 * t113;
     let t124 = t123 + (t122 - t121);
@@ -3688,7 +3659,7 @@ pub fn phi_d_star(
     let t130 = t88 * t112;
     let t131 = t97 * t115;
     let t132 = t131 + (t130 - t129);
-    let t133 = t98 * t104;
+    let t133 = t98 * t105;
     let t134 = t91 * t108;
     let t135 = t99 * t113;
     let t136 = t135 + (t134 - t133);
@@ -3702,12 +3673,11 @@ pub fn phi_d_star(
     let t144 = t143 + (t142 - t141);
     let t145 = t120 * 20.0;
     let t146 = 0.5 * t103 + 0.05;
-    let t147 = math::cos(t146);
-    let t148 = math::sin(t146);
-    let t149 = t116 * t148;
-    let t150 = t149 + t120 * t147;
-    let t151 = t124 * t148 + t132 * t147;
-    let t152 = t136 * t148 + t144 * t147;
+    let (t147, t148) = math::sin_cos(t146);
+    let t149 = t116 * t147;
+    let t150 = t149 + t120 * t148;
+    let t151 = t124 * t147 + t132 * t148;
+    let t152 = t136 * t147 + t144 * t148;
     let t153 = t150 * 15.0;
     let t154 = t44 * (-0.8410663680327563)
         + (t42 * 0.5273579288430147 + t43 * (-0.1204200126664752));
@@ -3741,19 +3711,19 @@ pub fn phi_d_star(
                 + (t48 * 11.228400264050178 + t49 * (-3.854209468863141))));
     let t166 = t61 + t68;
     let t167 = t75 * t166 - t70 * t72;
-    let t168 = (t56 * t64 + t55 * t65) * 30.0;
-    let t169 = t56 * 50.0 + t168;
-    let t170 = (t57 * t64 - t58 * t65) * 30.0;
+    let t168 = (t55 * t65 + t56 * t64) * 30.0;
+    let t169 = t55 * 50.0 + t168;
+    let t170 = (t57 * t65 - t58 * t64) * 30.0;
     let t171 = t57 * 50.0 + t170;
     let t172 = t59 * 50.0;
     let t173 = (t66 - t67) * 30.0;
     let t174 = t172 + t173;
     let t175 = t72 * t171 + t75 * t174 - t78 * t169;
     let t176 = t72 * t170 + t75 * t173 - t78 * t168;
-    let t177 = t4 * t18;
-    let t178 = t5 * t18;
-    let t179 = t1 * t178 + t2 * t19;
-    let t180 = t1 * t19 - t2 * t178;
+    let t177 = t5 * t18;
+    let t178 = t4 * t18;
+    let t179 = t2 * t178 + t1 * t19;
+    let t180 = t2 * t19 - t1 * t178;
     let t181 = chart[2] * t179 + chart[5] * t180 - chart[8] * t177;
     let t182 = chart[0] * t179 + chart[3] * t180 - chart[6] * t177;
     let t183 = chart[1] * t179 + chart[4] * t180 - chart[7] * t177;
@@ -3762,10 +3732,10 @@ pub fn phi_d_star(
     let t185 = (-0.8335859045716063) * t181
         + ((-12.548509402143718) * t182 + 5.14143071558808 * t183);
     let t186 = t12 - t13;
-    let t187 = t4 * t186;
-    let t188 = t5 * t186;
-    let t189 = t2 * t15 - t1 * t188;
-    let t190 = t2 * t188 + t1 * t15;
+    let t187 = t5 * t186;
+    let t188 = t4 * t186;
+    let t189 = t1 * t15 - t2 * t188;
+    let t190 = t1 * t188 + t2 * t15;
     let t191 = chart[8] * t187 + (chart[2] * t189 + chart[5] * t190);
     let t192 = chart[6] * t187 + (chart[0] * t189 + chart[3] * t190);
     let t193 = chart[7] * t187 + (chart[1] * t189 + chart[4] * t190);
@@ -3773,10 +3743,10 @@ pub fn phi_d_star(
         + ((-0.6173968195084524) * t192 + (-0.016148732006341593) * t193);
     let t195 = (-0.8335859045716063) * t191
         + ((-12.548509402143718) * t192 + 5.14143071558808 * t193);
-    let t196 = t4 * t16;
-    let t197 = t5 * t16;
-    let t198 = t1 * t197 + t2 * t17;
-    let t199 = t1 * t17 - t2 * t197;
+    let t196 = t5 * t16;
+    let t197 = t4 * t16;
+    let t198 = t2 * t197 + t1 * t17;
+    let t199 = t2 * t17 - t1 * t197;
     let t200 = chart[2] * t198 + chart[5] * t199 - chart[8] * t196;
     let t201 = chart[0] * t198 + chart[3] * t199 - chart[6] * t196;
     let t202 = chart[1] * t198 + chart[4] * t199 - chart[7] * t196;
@@ -3787,15 +3757,15 @@ pub fn phi_d_star(
     let t205 = t83 * t184 - t78 * t185
         + (t81 * t194 - t72 * t195 + (t82 * t203 - t75 * t204));
     let t206 = -t205;
-    let t207 = 0.5 * t4;
-    let t208 = t5 * t207;
-    let t209 = 0.5 * t5;
-    let t210 = t10 * t209;
-    let t211 = t208 + t208 + (t19 * t209 + t4 * t210);
-    let t212 = t4 * t207 - t5 * t209 + (t19 * t207 - t5 * t210);
-    let t213 = t11 * t209;
-    let t214 = t1 * t212 + t2 * t213;
-    let t215 = t2 * t212 - t1 * t213;
+    let t207 = 0.5 * t5;
+    let t208 = t4 * t207;
+    let t209 = 0.5 * t4;
+    let t210 = t11 * t209;
+    let t211 = t208 + t208 + (t19 * t209 + t5 * t210);
+    let t212 = t5 * t207 - t4 * t209 + (t19 * t207 - t4 * t210);
+    let t213 = t10 * t209;
+    let t214 = t2 * t212 + t1 * t213;
+    let t215 = t1 * t212 - t2 * t213;
     let t216 = chart[5] * t215 - chart[2] * t214 - chart[8] * t211;
     let t217 = chart[3] * t215 - chart[0] * t214 - chart[6] * t211;
     let t218 = chart[4] * t215 - chart[1] * t214 - chart[7] * t211;
@@ -3803,14 +3773,14 @@ pub fn phi_d_star(
         + ((-0.6173968195084524) * t217 + (-0.016148732006341593) * t218);
     let t220 = (-0.8335859045716063) * t216
         + ((-12.548509402143718) * t217 + 5.14143071558808 * t218);
-    let t221 = t1 * t209;
-    let t222 = t1 * t207;
-    let t223 = t10 * t222;
-    let t224 = t6 * t207 - t5 * t221 + (t4 * t223 - t15 * t209);
-    let t225 = t6 * t209 + t4 * t221 + (t15 * t207 + t5 * t223);
-    let t226 = t11 * t222;
-    let t227 = t2 * t226 - t1 * t225;
-    let t228 = t2 * t225 + t1 * t226;
+    let t221 = t2 * t209;
+    let t222 = t2 * t207;
+    let t223 = t11 * t222;
+    let t224 = t6 * t207 - t4 * t221 + (t5 * t223 - t15 * t209);
+    let t225 = t6 * t209 + t5 * t221 + (t15 * t207 + t4 * t223);
+    let t226 = t10 * t222;
+    let t227 = t1 * t226 - t2 * t225;
+    let t228 = t1 * t225 + t2 * t226;
     let t229 = chart[8] * t224 + (chart[2] * t227 + chart[5] * t228);
     let t230 = chart[6] * t224 + (chart[0] * t227 + chart[3] * t228);
     let t231 = chart[7] * t224 + (chart[1] * t227 + chart[4] * t228);
@@ -3818,14 +3788,14 @@ pub fn phi_d_star(
         + ((-0.6173968195084524) * t230 + (-0.016148732006341593) * t231);
     let t233 = (-0.8335859045716063) * t229
         + ((-12.548509402143718) * t230 + 5.14143071558808 * t231);
-    let t234 = t2 * t209;
-    let t235 = t2 * t207;
-    let t236 = t10 * t235;
-    let t237 = t8 * t207 - t5 * t234 + (t4 * t236 - t17 * t209);
-    let t238 = t8 * t209 + t4 * t234 + (t17 * t207 + t5 * t236);
-    let t239 = t11 * t235;
-    let t240 = t2 * t239 - t1 * t238;
-    let t241 = t2 * t238 + t1 * t239;
+    let t234 = t1 * t209;
+    let t235 = t1 * t207;
+    let t236 = t11 * t235;
+    let t237 = t8 * t207 - t4 * t234 + (t5 * t236 - t17 * t209);
+    let t238 = t8 * t209 + t5 * t234 + (t17 * t207 + t4 * t236);
+    let t239 = t10 * t235;
+    let t240 = t1 * t239 - t2 * t238;
+    let t241 = t1 * t238 + t2 * t239;
     let t242 = chart[8] * t237 + (chart[2] * t240 + chart[5] * t241);
     let t243 = chart[6] * t237 + (chart[0] * t240 + chart[3] * t241);
     let t244 = chart[7] * t237 + (chart[1] * t240 + chart[4] * t241);
@@ -3836,8 +3806,8 @@ pub fn phi_d_star(
     let t247 = t83 * t219 - t78 * t220
         + (t81 * t232 - t72 * t233 + (t82 * t245 - t75 * t246));
     let t248 = -t247;
-    let t249 = 0.5 * t2;
-    let t250 = 0.5 * t1;
+    let t249 = 0.5 * t1;
+    let t250 = 0.5 * t2;
     let t251 = t29 * t249 + t18 * t250;
     let t252 = t29 * t250 - t18 * t249;
     let t253 = chart[2] * t251 + chart[5] * t252;
@@ -3847,16 +3817,16 @@ pub fn phi_d_star(
         + ((-0.6173968195084524) * t254 + (-0.016148732006341593) * t255);
     let t257 = (-0.8335859045716063) * t253
         + ((-12.548509402143718) * t254 + 5.14143071558808 * t255);
-    let t258 = t4 * t249;
-    let t259 = t11 * t250;
-    let t260 = t5 * t249;
-    let t261 = t10 * t260;
+    let t258 = t5 * t249;
+    let t259 = t10 * t250;
+    let t260 = t4 * t249;
+    let t261 = t11 * t260;
     let t262 = t259 - t261;
-    let t263 = t4 * t262 - t5 * t258;
-    let t264 = t4 * t258 + t5 * t262;
-    let t265 = t10 * t250 + t11 * t260;
-    let t266 = t14 * t250 - t2 * t265 - (t21 * t249 + t1 * t264);
-    let t267 = t21 * t250 - t2 * t264 + (t14 * t249 + t1 * t265);
+    let t263 = t5 * t262 - t4 * t258;
+    let t264 = t5 * t258 + t4 * t262;
+    let t265 = t11 * t250 + t10 * t260;
+    let t266 = t14 * t250 - t1 * t265 - (t21 * t249 + t2 * t264);
+    let t267 = t21 * t250 - t1 * t264 + (t14 * t249 + t2 * t265);
     let t268 = chart[8] * t263 + (chart[2] * t266 - chart[5] * t267);
     let t269 = chart[6] * t263 + (chart[0] * t266 - chart[3] * t267);
     let t270 = chart[7] * t263 + (chart[1] * t266 - chart[4] * t267);
@@ -3864,16 +3834,16 @@ pub fn phi_d_star(
         + ((-0.6173968195084524) * t269 + (-0.016148732006341593) * t270);
     let t272 = (-0.8335859045716063) * t268
         + ((-12.548509402143718) * t269 + 5.14143071558808 * t270);
-    let t273 = t4 * t250;
-    let t274 = t5 * t250;
-    let t275 = t11 * t249 + t10 * t274;
-    let t276 = t5 * t273 + t4 * t275;
-    let t277 = t4 * t273 - t5 * t275;
-    let t278 = t10 * t249;
-    let t279 = t11 * t274;
+    let t273 = t5 * t250;
+    let t274 = t4 * t250;
+    let t275 = t10 * t249 + t11 * t274;
+    let t276 = t4 * t273 + t5 * t275;
+    let t277 = t5 * t273 - t4 * t275;
+    let t278 = t11 * t249;
+    let t279 = t10 * t274;
     let t280 = t279 - t278;
-    let t281 = t1 * t277 - t25 * t249 + (t16 * t250 + t2 * t280);
-    let t282 = t1 * t280 - t16 * t249 - (t25 * t250 + t2 * t277);
+    let t281 = t2 * t277 - t25 * t249 + (t16 * t250 + t1 * t280);
+    let t282 = t2 * t280 - t16 * t249 - (t25 * t250 + t1 * t277);
     let t283 = chart[8] * t276 + (chart[2] * t281 + chart[5] * t282);
     let t284 = chart[6] * t276 + (chart[0] * t281 + chart[3] * t282);
     let t285 = chart[7] * t276 + (chart[1] * t281 + chart[4] * t282);
@@ -3944,50 +3914,50 @@ pub fn phi_d_star(
     let t324 = t83 * t321 - t80 * t257
         + (t81 * t322 - t74 * t272 + (t82 * t323 - t77 * t287));
     let t325 = -t324;
-    let t326 = t91 * t94;
-    let t327 = t91 * t95;
+    let t326 = t91 * t95;
+    let t327 = t91 * t94;
     let t328 = t107 * t327 + t92 * t112 - t115 * t326;
-    let t329 = t104 * t327 + t92 * t108 - t113 * t326;
-    let t330 = t148 * t329 + t147 * t328;
+    let t329 = t105 * t327 + t92 * t108 - t113 * t326;
+    let t330 = t147 * t329 + t148 * t328;
     let t331 = 20.0 * t328 - 45.0 * t326 + 15.0 * t330;
-    let t332 = t88 * t94;
-    let t333 = t88 * t95;
+    let t332 = t88 * t95;
+    let t333 = t88 * t94;
     let t334 = t107 * t333 + t90 * t112 - t115 * t332;
-    let t335 = t104 * t333 + t90 * t108 - t113 * t332;
-    let t336 = t148 * t335 + t147 * t334;
+    let t335 = t105 * t333 + t90 * t108 - t113 * t332;
+    let t336 = t147 * t335 + t148 * t334;
     let t337 = 20.0 * t334 - 45.0 * t332 + 15.0 * t336;
     let t338 = t160 * t331 + t157 * t337;
     let t339 = t98 * t115 + t99 * t107;
-    let t340 = t98 * t113 + t99 * t104;
-    let t341 = t148 * t340 + t147 * t339;
+    let t340 = t98 * t113 + t99 * t105;
+    let t341 = t147 * t340 + t148 * t339;
     let t342 = t98 * 45.0 + 20.0 * t339 + 15.0 * t341;
-    let t343 = t94 * t115 - t95 * t107;
-    let t344 = t94 * t113 - t95 * t104;
-    let t345 = t148 * t344 + t147 * t343;
-    let t346 = t94 * 45.0 + 20.0 * t343 + 15.0 * t345;
+    let t343 = t95 * t115 - t94 * t107;
+    let t344 = t95 * t113 - t94 * t105;
+    let t345 = t147 * t344 + t148 * t343;
+    let t346 = t95 * 45.0 + 20.0 * t343 + 15.0 * t345;
     let t347 = t96 * t115 + t97 * t107;
-    let t348 = t96 * t113 + t97 * t104;
-    let t349 = t148 * t348 + t147 * t347;
+    let t348 = t96 * t113 + t97 * t105;
+    let t349 = t147 * t348 + t148 * t347;
     let t350 = t96 * 45.0 + 20.0 * t347 + 15.0 * t349;
     let t351 = t160 * t342 + (t154 * t346 + t157 * t350);
-    let t352 = t105 * 0.3599999999999999;
-    let t353 = t104 * 0.6;
-    let t354 = t105 * (-0.48);
+    let t352 = t104 * 0.3599999999999999;
+    let t353 = t105 * 0.6;
+    let t354 = t104 * (-0.48);
     let t355 = t99 * t352 + (t98 * t353 + t91 * t354);
-    let t356 = t104 * (-0.6);
-    let t357 = t104 * 0.8;
-    let t358 = t99 * t356 + (t98 * t105 + t91 * t357);
-    let t359 = 0.5 * t147;
-    let t360 = 0.5 * t148;
-    let t361 = t148 * t358 + t136 * t359 - (t147 * t355 + t144 * t360);
+    let t356 = t105 * (-0.6);
+    let t357 = t105 * 0.8;
+    let t358 = t99 * t356 + (t98 * t104 + t91 * t357);
+    let t359 = 0.5 * t148;
+    let t360 = 0.5 * t147;
+    let t361 = t147 * t358 + t136 * t359 - (t148 * t355 + t144 * t360);
     let t362 = 15.0 * t361 - 20.0 * t355;
-    let t363 = t94 * t353 - t95 * t352;
-    let t364 = t95 * t356 - t94 * t105;
-    let t365 = t148 * t364 + t116 * t359 + (t147 * t363 - t120 * t360);
+    let t363 = t95 * t353 - t94 * t352;
+    let t364 = t94 * t356 - t95 * t104;
+    let t365 = t147 * t364 + t116 * t359 + (t148 * t363 - t120 * t360);
     let t366 = 20.0 * t363 + 15.0 * t365;
     let t367 = t97 * t352 + (t96 * t353 + t88 * t354);
-    let t368 = t97 * t356 + (t96 * t105 + t88 * t357);
-    let t369 = t148 * t368 + t124 * t359 - (t147 * t367 + t132 * t360);
+    let t368 = t97 * t356 + (t96 * t104 + t88 * t357);
+    let t369 = t147 * t368 + t124 * t359 - (t148 * t367 + t132 * t360);
     let t370 = 15.0 * t369 - 20.0 * t367;
     let t371 = t160 * t362 + (t157 * t370 - t154 * t366);
     let t372 = (-0.8410663680327563) * t181
@@ -4100,14 +4070,14 @@ pub fn phi_d_star(
     let t434 = t161 * t330 + t158 * t336 + (t160 * t432 + t157 * t433);
     let t435 = 0.5 * t434;
     let t436 = t98 * t112 + t99 * t106;
-    let t437 = t94 * t112 - t95 * t106;
+    let t437 = t95 * t112 - t94 * t106;
     let t438 = t96 * t112 + t97 * t106;
     let t439 = t161 * t341 + (t155 * t345 + t158 * t349)
         + (t160 * t436 + (t154 * t437 + t157 * t438));
-    let t440 = t104 * (-0.8);
-    let t441 = t105 * 0.64;
+    let t440 = t105 * (-0.8);
+    let t441 = t104 * 0.64;
     let t442 = t99 * t354 + (t98 * t440 + t91 * t441);
-    let t443 = t94 * t440 - t95 * t354;
+    let t443 = t95 * t440 - t94 * t354;
     let t444 = t97 * t354 + (t96 * t440 + t88 * t441);
     let t445 = t155 * t365 - t158 * t369 - t161 * t361
         + (t160 * t442 + (t154 * t443 + t157 * t444));
@@ -4147,22 +4117,22 @@ pub fn phi_d_star(
     let t460 = t427 * phi[11]
         + (t409 * phi[10]
             + (t388 * phi[9] + (t321 * phi[8] + (t256 * phi[6] + t303 * phi[7]))));
-    let t461 = t1 * t28 - t38;
-    let t462 = t40 + t2 * t28;
+    let t461 = t2 * t28 - t38;
+    let t462 = t40 + t1 * t28;
     let t463 = chart[2] * t461 - chart[5] * t462 - t30 * chart[8];
     let t464 = chart[0] * t461 - chart[3] * t462 - t30 * chart[6];
     let t465 = chart[1] * t461 - chart[4] * t462 - t30 * chart[7];
     let t466 = 0.16444281195994676 * t463
         + (0.03718740572838938 * t464 + (-0.9856853749802206) * t465);
-    let t467 = t1 * t20 + t2 * t186;
-    let t468 = t1 * t186 - t2 * t20;
+    let t467 = t2 * t20 + t1 * t186;
+    let t468 = t2 * t186 - t1 * t20;
     let t469 = chart[2] * t467 + chart[5] * t468 - t22 * chart[8];
     let t470 = chart[0] * t467 + chart[3] * t468 - t22 * chart[6];
     let t471 = chart[1] * t467 + chart[4] * t468 - t22 * chart[7];
     let t472 = 0.16444281195994676 * t469
         + (0.03718740572838938 * t470 + (-0.9856853749802206) * t471);
-    let t473 = t1 * t24 - t34;
-    let t474 = t36 + t2 * t24;
+    let t473 = t2 * t24 - t34;
+    let t474 = t36 + t1 * t24;
     let t475 = chart[2] * t473 - chart[5] * t474 - t26 * chart[8];
     let t476 = chart[0] * t473 - chart[3] * t474 - t26 * chart[6];
     let t477 = chart[1] * t473 - chart[4] * t474 - t26 * chart[7];
@@ -4275,15 +4245,15 @@ pub fn phi_d_star(
                                             * ((-0.09422093170256858) * t475
                                                 + (0.0941024334214313 * t476 + 0.9910939148502856 * t477))
                                             - t505 - (t505 + t76 * t499))))))))));
-    let t507 = t18 * t209 + t4 * t213;
+    let t507 = t18 * t209 + t5 * t213;
     let t508 = chart[8] * t507;
     let t509 = t18 * t207;
-    let t510 = t5 * t213;
+    let t510 = t4 * t213;
     let t511 = t509 - t510;
-    let t512 = t2 * t210;
-    let t513 = t1 * t511 - t512;
-    let t514 = t1 * t210;
-    let t515 = t2 * t511 + t514;
+    let t512 = t1 * t210;
+    let t513 = t2 * t511 - t512;
+    let t514 = t2 * t210;
+    let t515 = t1 * t511 + t514;
     let t516 = t508 + (chart[2] * t513 - chart[5] * t515);
     let t517 = chart[6] * t507;
     let t518 = t517 + (chart[0] * t513 - chart[3] * t515);
@@ -4291,10 +4261,10 @@ pub fn phi_d_star(
     let t520 = t519 + (chart[1] * t513 - chart[4] * t515);
     let t521 = 0.16444281195994676 * t516
         + (0.03718740572838938 * t518 + (-0.9856853749802206) * t520);
-    let t522 = t186 * t209 + t4 * t226;
-    let t523 = t186 * t207 - t5 * t226;
-    let t524 = t2 * t223 - t1 * t523;
-    let t525 = t2 * t523 + t1 * t223;
+    let t522 = t186 * t209 + t5 * t226;
+    let t523 = t186 * t207 - t4 * t226;
+    let t524 = t1 * t223 - t2 * t523;
+    let t525 = t1 * t523 + t2 * t223;
     let t526 = chart[2] * t524 + chart[5] * t525 - chart[8] * t522;
     let t527 = chart[0] * t524 + chart[3] * t525 - chart[6] * t522;
     let t528 = chart[1] * t524 + chart[4] * t525 - chart[7] * t522;
@@ -4302,11 +4272,11 @@ pub fn phi_d_star(
         + (0.03718740572838938 * t527 + (-0.9856853749802206) * t528);
     let t530 = t150 * t529;
     let t531 = t16 * t209;
-    let t532 = t4 * t239;
+    let t532 = t5 * t239;
     let t533 = t532 - t531;
-    let t534 = t16 * t207 + t5 * t239;
-    let t535 = t1 * t534 + t2 * t236;
-    let t536 = t1 * t236 - t2 * t534;
+    let t534 = t16 * t207 + t4 * t239;
+    let t535 = t2 * t534 + t1 * t236;
+    let t536 = t2 * t236 - t1 * t534;
     let t537 = chart[2] * t535 + chart[5] * t536;
     let t538 = t537 - chart[8] * t533;
     let t539 = chart[0] * t535 + chart[3] * t536;
@@ -4454,15 +4424,15 @@ pub fn phi_d_star(
     let t608 = 0.16444281195994676 * t605
         + (0.03718740572838938 * t606 + (-0.9856853749802206) * t607);
     let t609 = t152 * t608;
-    let t610 = t4 * t265;
+    let t610 = t5 * t265;
     let t611 = chart[8] * t610;
-    let t612 = t5 * t265;
-    let t613 = t1 * t612 - t188 * t249;
+    let t612 = t4 * t265;
+    let t613 = t2 * t612 - t188 * t249;
     let t614 = t15 * t250;
-    let t615 = t614 + t2 * t262 - t613;
-    let t616 = t188 * t250 + t2 * t612;
+    let t615 = t614 + t1 * t262 - t613;
+    let t616 = t188 * t250 + t1 * t612;
     let t617 = t15 * t249;
-    let t618 = t616 + (t1 * t262 - t617);
+    let t618 = t616 + (t2 * t262 - t617);
     let t619 = t611 + (chart[2] * t615 + chart[5] * t618);
     let t620 = chart[6] * t610;
     let t621 = t620 + (chart[0] * t615 + chart[3] * t618);
@@ -4470,14 +4440,14 @@ pub fn phi_d_star(
     let t623 = t622 + (chart[1] * t615 + chart[4] * t618);
     let t624 = 0.16444281195994676 * t619
         + (0.03718740572838938 * t621 + (-0.9856853749802206) * t623);
-    let t625 = t4 * t280;
-    let t626 = t5 * t280;
+    let t625 = t5 * t280;
+    let t626 = t4 * t280;
     let t627 = t197 * t249;
-    let t628 = t17 * t250 + t2 * t275;
-    let t629 = t1 * t626 - t627 + t628;
+    let t628 = t17 * t250 + t1 * t275;
+    let t629 = t2 * t626 - t627 + t628;
     let t630 = t197 * t250;
-    let t631 = t1 * t275 - t17 * t249;
-    let t632 = t631 - (t630 + t2 * t626);
+    let t631 = t2 * t275 - t17 * t249;
+    let t632 = t631 - (t630 + t1 * t626);
     let t633 = chart[2] * t629 + chart[5] * t632 - chart[8] * t625;
     let t634 = chart[0] * t629 + chart[3] * t632 - chart[6] * t625;
     let t635 = chart[1] * t629 + chart[4] * t632 - chart[7] * t625;
@@ -4640,8 +4610,8 @@ pub fn phi_d_star(
             + (phi[10] * (t362 * t399 + (t370 * t401 - t366 * t400))
                 + phi[9] * (t362 * t372 + (t370 * t376 - t366 * t374)))));
     let t702 = t510 - t509;
-    let t703 = t512 + t1 * t702;
-    let t704 = t2 * t702 - t514;
+    let t703 = t512 + t2 * t702;
+    let t704 = t1 * t702 - t514;
     let t705 = t508 + (chart[5] * t704 - chart[2] * t703);
     let t706 = t517 + (chart[3] * t704 - chart[0] * t703);
     let t707 = t519 + (chart[4] * t704 - chart[1] * t703);
@@ -4721,57 +4691,57 @@ pub fn phi_d_star(
                                             * ((-0.09422093170256858) * t710
                                                 + (0.0941024334214313 * t711 + 0.9910939148502856 * t712))
                                             - t601 - (t600 + t76 * t719))))))))));
-    let t721 = t5 * 0.25;
-    let t722 = t207 * t207 - t5 * t721;
-    let t723 = t4 * 0.25;
+    let t721 = t4 * 0.25;
+    let t722 = t207 * t207 - t4 * t721;
+    let t723 = t5 * 0.25;
     let t724 = t209 * t210;
-    let t725 = t10 * t723;
-    let t726 = t722 + t722 + (t19 * t723 - t724 + (t4 * t725 - t724));
+    let t725 = t11 * t723;
+    let t726 = t722 + t722 + (t19 * t723 - t724 + (t5 * t725 - t724));
     let t727 = t207 * t209;
     let t728 = t207 * t210;
-    let t729 = t727 + t5 * t723 + (t727 + t4 * t721)
-        + (t728 + t19 * t721 + (t728 + t5 * t725));
-    let t730 = t11 * t723;
-    let t731 = t2 * t730 - t1 * t729;
-    let t732 = t2 * t729 + t1 * t730;
+    let t729 = t727 + t4 * t723 + (t727 + t5 * t721)
+        + (t728 + t19 * t721 + (t728 + t4 * t725));
+    let t730 = t10 * t723;
+    let t731 = t1 * t730 - t2 * t729;
+    let t732 = t1 * t729 + t2 * t730;
     let t733 = chart[8] * t726 + (chart[2] * t731 + chart[5] * t732);
     let t734 = chart[6] * t726 + (chart[0] * t731 + chart[3] * t732);
     let t735 = chart[7] * t726 + (chart[1] * t731 + chart[4] * t732);
     let t736 = 0.16444281195994676 * t733
         + (0.03718740572838938 * t734 + (-0.9856853749802206) * t735);
     let t737 = t207 * t221;
-    let t738 = t1 * t723;
+    let t738 = t2 * t723;
     let t739 = t209 * t223;
-    let t740 = t1 * t721;
-    let t741 = t10 * t740;
-    let t742 = t737 + t6 * t721 + (t737 + t5 * t738)
-        + (t739 + t15 * t723 + (t739 + t4 * t741));
+    let t740 = t2 * t721;
+    let t741 = t11 * t740;
+    let t742 = t737 + t6 * t721 + (t737 + t4 * t738)
+        + (t739 + t15 * t723 + (t739 + t5 * t741));
     let t743 = t209 * t221;
     let t744 = t207 * t223;
-    let t745 = t6 * t723 - t743 + (t4 * t738 - t743)
-        + (t744 - t15 * t721 + (t744 - t5 * t741));
-    let t746 = t11 * t740;
-    let t747 = t1 * t745 + t2 * t746;
-    let t748 = t2 * t745 - t1 * t746;
+    let t745 = t6 * t723 - t743 + (t5 * t738 - t743)
+        + (t744 - t15 * t721 + (t744 - t4 * t741));
+    let t746 = t10 * t740;
+    let t747 = t2 * t745 + t1 * t746;
+    let t748 = t1 * t745 - t2 * t746;
     let t749 = chart[5] * t748 - chart[2] * t747 - chart[8] * t742;
     let t750 = chart[3] * t748 - chart[0] * t747 - chart[6] * t742;
     let t751 = chart[4] * t748 - chart[1] * t747 - chart[7] * t742;
     let t752 = 0.16444281195994676 * t749
         + (0.03718740572838938 * t750 + (-0.9856853749802206) * t751);
     let t753 = t207 * t234;
-    let t754 = t2 * t723;
+    let t754 = t1 * t723;
     let t755 = t209 * t236;
-    let t756 = t2 * t721;
-    let t757 = t10 * t756;
-    let t758 = t753 + t8 * t721 + (t753 + t5 * t754)
-        + (t755 + t17 * t723 + (t755 + t4 * t757));
+    let t756 = t1 * t721;
+    let t757 = t11 * t756;
+    let t758 = t753 + t8 * t721 + (t753 + t4 * t754)
+        + (t755 + t17 * t723 + (t755 + t5 * t757));
     let t759 = t209 * t234;
     let t760 = t207 * t236;
-    let t761 = t8 * t723 - t759 + (t4 * t754 - t759)
-        + (t760 - t17 * t721 + (t760 - t5 * t757));
-    let t762 = t11 * t756;
-    let t763 = t1 * t761 + t2 * t762;
-    let t764 = t2 * t761 - t1 * t762;
+    let t761 = t8 * t723 - t759 + (t5 * t754 - t759)
+        + (t760 - t17 * t721 + (t760 - t4 * t757));
+    let t762 = t10 * t756;
+    let t763 = t2 * t761 + t1 * t762;
+    let t764 = t1 * t761 - t2 * t762;
     let t765 = chart[5] * t764 - chart[2] * t763 - chart[8] * t758;
     let t766 = chart[3] * t764 - chart[0] * t763 - chart[6] * t758;
     let t767 = chart[4] * t764 - chart[1] * t763 - chart[7] * t758;
@@ -4899,17 +4869,17 @@ pub fn phi_d_star(
         + (0.03718740572838938 * t804 + (-0.9856853749802206) * t806);
     let t808 = t207 * t258;
     let t809 = t209 * t249;
-    let t810 = t5 * t809;
+    let t810 = t4 * t809;
     let t811 = t207 * t249;
-    let t812 = t10 * t811;
-    let t813 = t209 * t262 + t4 * t812;
+    let t812 = t11 * t811;
+    let t813 = t209 * t262 + t5 * t812;
     let t814 = t810 - t808 - t813;
-    let t815 = t207 * t262 - t5 * t812 - (t209 * t258 + t4 * t809);
-    let t816 = t11 * t811;
-    let t817 = t226 * t250 - t2 * t816 - (t1 * t815 - t225 * t249);
+    let t815 = t207 * t262 - t4 * t812 - (t209 * t258 + t5 * t809);
+    let t816 = t10 * t811;
+    let t817 = t226 * t250 - t1 * t816 - (t2 * t815 - t225 * t249);
     let t818 = chart[2] * t817;
-    let t819 = t225 * t250 + t2 * t815;
-    let t820 = t226 * t249 + t1 * t816;
+    let t819 = t225 * t250 + t1 * t815;
+    let t820 = t226 * t249 + t2 * t816;
     let t821 = t819 - t820;
     let t822 = chart[8] * t814 + (t818 + chart[5] * t821);
     let t823 = chart[0] * t817;
@@ -4920,16 +4890,16 @@ pub fn phi_d_star(
         + (0.03718740572838938 * t824 + (-0.9856853749802206) * t826);
     let t828 = t209 * t250;
     let t829 = t207 * t250;
-    let t830 = t10 * t829;
-    let t831 = t207 * t273 - t5 * t828 + (t4 * t830 - t209 * t275);
+    let t830 = t11 * t829;
+    let t831 = t207 * t273 - t4 * t828 + (t5 * t830 - t209 * t275);
     let t832 = chart[8] * t831;
-    let t833 = t209 * t273 + t4 * t828 + (t207 * t275 + t5 * t830);
+    let t833 = t209 * t273 + t5 * t828 + (t207 * t275 + t4 * t830);
     let t834 = t238 * t249;
-    let t835 = t1 * t833;
-    let t836 = t11 * t829;
-    let t837 = t239 * t250 + t2 * t836;
+    let t835 = t2 * t833;
+    let t836 = t10 * t829;
+    let t837 = t239 * t250 + t1 * t836;
     let t838 = t837 - (t835 - t834);
-    let t839 = t238 * t250 + t2 * t833 + (t1 * t836 - t239 * t249);
+    let t839 = t238 * t250 + t1 * t833 + (t2 * t836 - t239 * t249);
     let t840 = chart[5] * t839;
     let t841 = t832 + (chart[2] * t838 + t840);
     let t842 = chart[6] * t831;
@@ -5091,18 +5061,18 @@ pub fn phi_d_star(
             + (phi[10] * (t362 * t404 + (t370 * t406 - t366 * t405))
                 + phi[9] * (t362 * t380 + (t370 * t384 - t366 * t382)))));
     let t901 = t261 - t259;
-    let t902 = t614 - t2 * t901 - t613;
-    let t903 = t617 + t1 * t901 - t616;
+    let t902 = t614 - t1 * t901 - t613;
+    let t903 = t617 + t2 * t901 - t616;
     let t904 = t611 + (chart[2] * t902 - chart[5] * t903);
     let t905 = t620 + (chart[0] * t902 - chart[3] * t903);
     let t906 = t622 + (chart[1] * t902 - chart[4] * t903);
     let t907 = 0.16444281195994676 * t904
         + (0.03718740572838938 * t905 + (-0.9856853749802206) * t906);
     let t908 = t278 - t279;
-    let t909 = t4 * t908;
-    let t910 = t5 * t908;
-    let t911 = t628 - (t627 + t1 * t910);
-    let t912 = t631 - (t630 - t2 * t910);
+    let t909 = t5 * t908;
+    let t910 = t4 * t908;
+    let t911 = t628 - (t627 + t2 * t910);
+    let t912 = t631 - (t630 - t1 * t910);
     let t913 = chart[8] * t909 + (chart[2] * t911 + chart[5] * t912);
     let t914 = chart[6] * t909 + (chart[0] * t911 + chart[3] * t912);
     let t915 = chart[7] * t909 + (chart[1] * t911 + chart[4] * t912);
@@ -5284,8 +5254,8 @@ pub fn phi_d_star(
                                             * ((-0.09422093170256858) * t936
                                                 + (0.0941024334214313 * t937 + 0.9910939148502856 * t938))
                                             - t893 - (t892 + t76 * t948))))))))));
-    let t950 = t1 * 0.25;
-    let t951 = t2 * 0.25;
+    let t950 = t2 * 0.25;
+    let t951 = t1 * 0.25;
     let t952 = t29 * t950 - t18 * t951;
     let t953 = t29 * t951 + t18 * t950;
     let t954 = chart[2] * t952 - chart[5] * t953;
@@ -5293,39 +5263,39 @@ pub fn phi_d_star(
     let t956 = chart[1] * t952 - chart[4] * t953;
     let t957 = 0.16444281195994676 * t954
         + (0.03718740572838938 * t955 + (-0.9856853749802206) * t956);
-    let t958 = t4 * t950;
-    let t959 = t5 * t950;
-    let t960 = t11 * t951 + t10 * t959;
-    let t961 = t5 * t958 + t4 * t960;
+    let t958 = t5 * t950;
+    let t959 = t4 * t950;
+    let t960 = t10 * t951 + t11 * t959;
+    let t961 = t4 * t958 + t5 * t960;
     let t962 = t249 * t264;
-    let t963 = t4 * t958 - t5 * t960;
+    let t963 = t5 * t958 - t4 * t960;
     let t964 = t250 * t265;
-    let t965 = t11 * t959 - t10 * t951;
-    let t966 = t21 * t950 - t962 + (t1 * t963 - t962)
-        + (t964 + t14 * t951 + (t964 + t2 * t965));
+    let t965 = t10 * t959 - t11 * t951;
+    let t966 = t21 * t950 - t962 + (t2 * t963 - t962)
+        + (t964 + t14 * t951 + (t964 + t1 * t965));
     let t967 = t250 * t264;
     let t968 = t249 * t265;
-    let t969 = t14 * t950 - t968 + (t1 * t965 - t968)
-        - (t967 + t21 * t951 + (t967 + t2 * t963));
+    let t969 = t14 * t950 - t968 + (t2 * t965 - t968)
+        - (t967 + t21 * t951 + (t967 + t1 * t963));
     let t970 = chart[8] * t961 + (chart[2] * t966 + chart[5] * t969);
     let t971 = chart[6] * t961 + (chart[0] * t966 + chart[3] * t969);
     let t972 = chart[7] * t961 + (chart[1] * t966 + chart[4] * t969);
     let t973 = 0.16444281195994676 * t970
         + (0.03718740572838938 * t971 + (-0.9856853749802206) * t972);
-    let t974 = t4 * t951;
-    let t975 = t5 * t951;
-    let t976 = t11 * t950 - t10 * t975;
-    let t977 = t4 * t976 - t5 * t974;
+    let t974 = t5 * t951;
+    let t975 = t4 * t951;
+    let t976 = t10 * t950 - t11 * t975;
+    let t977 = t5 * t976 - t4 * t974;
     let t978 = t249 * t277;
-    let t979 = t4 * t974 + t5 * t976;
+    let t979 = t5 * t974 + t4 * t976;
     let t980 = t250 * t280;
-    let t981 = t10 * t950 + t11 * t975;
-    let t982 = t980 - t16 * t951 + (t980 - t2 * t981)
-        - (t978 + t25 * t950 + (t978 + t1 * t979));
+    let t981 = t11 * t950 + t10 * t975;
+    let t982 = t980 - t16 * t951 + (t980 - t1 * t981)
+        - (t978 + t25 * t950 + (t978 + t2 * t979));
     let t983 = t250 * t277;
     let t984 = t249 * t280;
-    let t985 = t983 - t25 * t951 + (t983 - t2 * t979)
-        + (t984 + t16 * t950 + (t984 + t1 * t981));
+    let t985 = t983 - t25 * t951 + (t983 - t1 * t979)
+        + (t984 + t16 * t950 + (t984 + t2 * t981));
     let t986 = chart[8] * t977 + (chart[2] * t982 - chart[5] * t985);
     let t987 = chart[6] * t977 + (chart[0] * t982 - chart[3] * t985);
     let t988 = chart[7] * t977 + (chart[1] * t982 - chart[4] * t985);
@@ -5503,12 +5473,12 @@ pub fn phi_d_star(
     let t1052 = -t338;
     let t1053 = -t396;
     let t1054 = -t414;
-    let t1055 = t148 * (t133 - t134 - t135);
+    let t1055 = t147 * (t133 - t134 - t135);
     let t1056 = t141 - t142 - t143;
-    let t1057 = t1055 + t147 * t1056;
-    let t1058 = t148 * (t121 - t122 - t123);
+    let t1057 = t1055 + t148 * t1056;
+    let t1058 = t147 * (t121 - t122 - t123);
     let t1059 = t129 - t130 - t131;
-    let t1060 = t1058 + t147 * t1059;
+    let t1060 = t1058 + t148 * t1059;
     let t1061 = 20.0 * t1056 - t102 + 15.0 * t1057;
     let t1062 = 20.0 * t1059 - t101 + 15.0 * t1060;
     let t1063 = -(phi[11] * (t162 * t1061 + t159 * t1062)
@@ -5519,9 +5489,9 @@ pub fn phi_d_star(
                 * (t161 * t1057 + t158 * t1060
                     + (t160 * (t137 - t138 - t139) + t157 * (t125 - t126 - t127)))));
     let t1064 = t115 * t327 + t107 * t326;
-    let t1065 = t148 * (t113 * t327 + t104 * t326) + t147 * t1064;
+    let t1065 = t147 * (t113 * t327 + t105 * t326) + t148 * t1064;
     let t1066 = t115 * t333 + t107 * t332;
-    let t1067 = t148 * (t113 * t333 + t104 * t332) + t147 * t1066;
+    let t1067 = t147 * (t113 * t333 + t105 * t332) + t148 * t1066;
     let t1068 = 45.0 * t327 + 20.0 * t1064 + 15.0 * t1065;
     let t1069 = 45.0 * t333 + 20.0 * t1066 + 15.0 * t1067;
     let t1070 = -(phi[11] * (t162 * t1068 + t159 * t1069)
@@ -5532,20 +5502,20 @@ pub fn phi_d_star(
                 * (t161 * t1065 + t158 * t1067
                     + (t160 * (t112 * t327 + t106 * t326)
                         + t157 * (t112 * t333 + t106 * t332)))));
-    let t1071 = t329 * t359 + t148 * (t92 * t357 - t105 * t327 - t326 * t356);
+    let t1071 = t329 * t359 + t147 * (t92 * t357 - t104 * t327 - t326 * t356);
     let t1072 = t326 * t352;
     let t1073 = t327 * t353;
     let t1074 = t92 * t354;
     let t1075 = t1072 + (t1073 - t1074);
     let t1076 = t328 * t360;
-    let t1077 = t1071 + (t147 * t1075 - t1076);
-    let t1078 = t335 * t359 + t148 * (t90 * t357 - t105 * t333 - t332 * t356);
+    let t1077 = t1071 + (t148 * t1075 - t1076);
+    let t1078 = t335 * t359 + t147 * (t90 * t357 - t104 * t333 - t332 * t356);
     let t1079 = t332 * t352;
     let t1080 = t333 * t353;
     let t1081 = t90 * t354;
     let t1082 = t1079 + (t1080 - t1081);
     let t1083 = t334 * t360;
-    let t1084 = t1078 + (t147 * t1082 - t1083);
+    let t1084 = t1078 + (t148 * t1082 - t1083);
     let t1085 = t326 * t354;
     let t1086 = t327 * t440;
     let t1087 = t92 * t441;
@@ -5564,9 +5534,9 @@ pub fn phi_d_star(
                         + t157 * (t1088 + (t1089 - t1090))))));
     let t1094 = -(0.5 * t439);
     let t1095 = t143 - t141;
-    let t1096 = t148 * (t135 - t133) + t147 * t1095;
+    let t1096 = t147 * (t135 - t133) + t148 * t1095;
     let t1097 = t131 - t129;
-    let t1098 = t148 * (t123 - t121) + t147 * t1097;
+    let t1098 = t147 * (t123 - t121) + t148 * t1097;
     let t1099 = t102 + 20.0 * t1095 + 15.0 * t1096;
     let t1100 = t153 + (t100 + t145);
     let t1101 = t101 + 20.0 * t1097 + 15.0 * t1098;
@@ -5578,23 +5548,23 @@ pub fn phi_d_star(
             + (phi[9] * (t160 * t1099 + (t157 * t1101 - t154 * t1100))
                 + phi[10] * (t161 * t1099 + (t158 * t1101 - t155 * t1100)))));
     let t1103 = t98 * t356;
-    let t1104 = t99 * t105;
+    let t1104 = t99 * t104;
     let t1105 = t340 * t359;
     let t1106 = t99 * t353 - t98 * t352;
-    let t1107 = t147 * t1106 - t339 * t360;
-    let t1108 = t1105 + t148 * (t1103 - t1104) + t1107;
-    let t1109 = t95 * t353 + t94 * t352;
-    let t1110 = t344 * t359 + t148 * (t95 * t105 + t94 * t356)
-        - (t343 * t360 + t147 * t1109);
+    let t1107 = t148 * t1106 - t339 * t360;
+    let t1108 = t1105 + t147 * (t1103 - t1104) + t1107;
+    let t1109 = t94 * t353 + t95 * t352;
+    let t1110 = t344 * t359 + t147 * (t94 * t104 + t95 * t356)
+        - (t343 * t360 + t148 * t1109);
     let t1111 = t155 * t1110;
     let t1112 = t96 * t356;
-    let t1113 = t97 * t105;
+    let t1113 = t97 * t104;
     let t1114 = t348 * t359;
     let t1115 = t97 * t353 - t96 * t352;
-    let t1116 = t147 * t1115 - t347 * t360;
-    let t1117 = t1114 + t148 * (t1112 - t1113) + t1116;
+    let t1116 = t148 * t1115 - t347 * t360;
+    let t1117 = t1114 + t147 * (t1112 - t1113) + t1116;
     let t1118 = t160 * (t99 * t440 - t98 * t354)
-        + (t157 * (t97 * t440 - t96 * t354) - t154 * (t95 * t440 + t94 * t354));
+        + (t157 * (t97 * t440 - t96 * t354) - t154 * (t94 * t440 + t95 * t354));
     let t1119 = 20.0 * t1106;
     let t1120 = t1119 + 15.0 * t1108;
     let t1121 = 15.0 * t1110 - 20.0 * t1109;
@@ -5612,9 +5582,9 @@ pub fn phi_d_star(
     let t1130 = -t416;
     let t1131 = -(0.5 * t445);
     let t1132 = t1074 - t1073 - t1072;
-    let t1133 = t1071 - (t1076 + t147 * t1132);
+    let t1133 = t1071 - (t1076 + t148 * t1132);
     let t1134 = t1081 - t1080 - t1079;
-    let t1135 = t1078 - (t1083 + t147 * t1134);
+    let t1135 = t1078 - (t1083 + t148 * t1134);
     let t1136 = 15.0 * t1133 - 20.0 * t1132;
     let t1137 = 15.0 * t1135 - 20.0 * t1134;
     let t1138 = -(phi[12]
@@ -5624,8 +5594,8 @@ pub fn phi_d_star(
         + (phi[11] * (t162 * t1136 + t159 * t1137)
             + (phi[9] * (t160 * t1136 + t157 * t1137)
                 + phi[10] * (t161 * t1136 + t158 * t1137))));
-    let t1139 = t148 * (t1104 - t1103) - t1105 - t1107;
-    let t1140 = t148 * (t1113 - t1112) - t1114 - t1116;
+    let t1139 = t147 * (t1104 - t1103) - t1105 - t1107;
+    let t1140 = t147 * (t1113 - t1112) - t1114 - t1116;
     let t1141 = 15.0 * t1139 - t1119;
     let t1142 = 15.0 * t1140 - t1123;
     let t1143 = -(phi[12] * (0.5 * (t1118 + (t1111 - t158 * t1140 - t161 * t1139)))
@@ -5633,22 +5603,22 @@ pub fn phi_d_star(
             + (phi[9] * (t160 * t1141 + (t157 * t1142 - t1125))
                 + phi[10] * (t161 * t1141 + (t158 * t1142 - t1126)))));
     let t1144 = t358 * t359;
-    let t1145 = 0.25 * t148;
+    let t1145 = 0.25 * t147;
     let t1146 = t99 * t114 + (t91 * t111 - t141);
     let t1147 = t355 * t360;
-    let t1148 = 0.25 * t147;
+    let t1148 = 0.25 * t148;
     let t1149 = t1055 + t1144 + (t1144 - t136 * t1145)
-        - (t147 * t1146 - t1147 + (t144 * t1148 - t1147));
+        - (t148 * t1146 - t1147 + (t144 * t1148 - t1147));
     let t1150 = t359 * t364;
-    let t1151 = t119 + t95 * t114;
+    let t1151 = t119 + t94 * t114;
     let t1152 = t360 * t363;
     let t1153 = t1150 - t149 + (t1150 - t116 * t1145)
-        - (t1152 + t147 * t1151 + (t1152 + t120 * t1148));
+        - (t1152 + t148 * t1151 + (t1152 + t120 * t1148));
     let t1154 = t359 * t368;
     let t1155 = t97 * t114 + (t88 * t111 - t129);
     let t1156 = t360 * t367;
     let t1157 = t1058 + t1154 + (t1154 - t124 * t1145)
-        - (t147 * t1155 - t1156 + (t132 * t1148 - t1156));
+        - (t148 * t1155 - t1156 + (t132 * t1148 - t1156));
     let t1158 = 15.0 * t1149 - 20.0 * t1146;
     let t1159 = 15.0 * t1153 - 20.0 * t1151;
     let t1160 = 15.0 * t1157 - 20.0 * t1155;
@@ -5657,7 +5627,7 @@ pub fn phi_d_star(
             * (t155 * t1153 - t158 * t1157 - t161 * t1149
                 + (t160 * (t99 * t111 + (t91 * t109 - t137))
                     + (t157 * (t97 * t111 + (t88 * t109 - t125))
-                        - t154 * (t117 + t95 * t111)))))
+                        - t154 * (t117 + t94 * t111)))))
         + (phi[11] * (t162 * t1158 + (t159 * t1160 - t156 * t1159))
             + (phi[9] * (t160 * t1158 + (t157 * t1160 - t154 * t1159))
                 + phi[10] * (t161 * t1158 + (t158 * t1160 - t155 * t1159)))));
@@ -6009,37 +5979,34 @@ pub fn block_grasp_matrix(
     out: &mut [[f64; 7]; 6],
 ) {
     let t0 = phi[5] * 0.5;
-    let t1 = math::cos(t0);
-    let t2 = math::sin(t0);
+    let (t1, t2) = math::sin_cos(t0);
     let t3 = 0.5 * phi[4];
-    let t4 = math::cos(t3);
-    let t5 = math::sin(t3);
-    let t6 = t1 * t4;
-    let t7 = t1 * t5;
-    let t8 = t2 * t4;
-    let t9 = t2 * t5;
-    let t10 = math::cos(phi[3]);
-    let t11 = math::sin(phi[3]);
-    let t12 = t2 * t10;
-    let t13 = t7 * t11;
+    let (t4, t5) = math::sin_cos(t3);
+    let t6 = t2 * t5;
+    let t7 = t2 * t4;
+    let t8 = t1 * t5;
+    let t9 = t1 * t4;
+    let (t10, t11) = math::sin_cos(phi[3]);
+    let t12 = t1 * t11;
+    let t13 = t7 * t10;
     let t14 = t13 - t12;
-    let t15 = t2 * t11 + t7 * t10;
-    let t16 = t1 * t10 + t9 * t11;
-    let t17 = t9 * t10 - t1 * t11;
-    let t18 = t4 * t11;
-    let t19 = t4 * t10;
-    let t20 = t4 * t6 - t5 * t15;
-    let t21 = t5 * t6 + t4 * t15;
-    let t22 = t4 * t8 - t5 * t17;
-    let t23 = t5 * t8 + t4 * t17;
-    let t24 = t4 * t5 + t5 * t19;
-    let t25 = t4 * t19 - t5 * t5;
-    let t26 = t1 * t20 + t2 * t14;
-    let t27 = t1 * t14 - t2 * t20;
-    let t28 = t1 * t22 + t2 * t16;
-    let t29 = t1 * t16 - t2 * t22;
-    let t30 = t2 * t18 - t1 * t24;
-    let t31 = t2 * t24 + t1 * t18;
+    let t15 = t1 * t10 + t7 * t11;
+    let t16 = t2 * t11 + t9 * t10;
+    let t17 = t9 * t11 - t2 * t10;
+    let t18 = t5 * t10;
+    let t19 = t5 * t11;
+    let t20 = t5 * t6 - t4 * t15;
+    let t21 = t4 * t6 + t5 * t15;
+    let t22 = t5 * t8 - t4 * t17;
+    let t23 = t4 * t8 + t5 * t17;
+    let t24 = t5 * t4 + t4 * t19;
+    let t25 = t5 * t19 - t4 * t4;
+    let t26 = t2 * t20 + t1 * t14;
+    let t27 = t2 * t14 - t1 * t20;
+    let t28 = t2 * t22 + t1 * t16;
+    let t29 = t2 * t16 - t1 * t22;
+    let t30 = t1 * t18 - t2 * t24;
+    let t31 = t1 * t24 + t2 * t18;
     let t32 = t21 * chart[6] + (t26 * chart[0] + t27 * chart[3]);
     let t33 = t21 * chart[7] + (t26 * chart[1] + t27 * chart[4]);
     let t34 = t21 * chart[8] + (t26 * chart[2] + t27 * chart[5]);
@@ -6050,16 +6017,13 @@ pub fn block_grasp_matrix(
     let t39 = t25 * chart[7] + (t30 * chart[1] + t31 * chart[4]);
     let t40 = t25 * chart[8] + (t30 * chart[2] + t31 * chart[5]);
     let t41 = 0.1 + phi[19];
-    let t42 = math::cos(t41);
-    let t43 = math::sin(t41);
+    let (t42, t43) = math::sin_cos(t41);
     let t44 = 0.2 + phi[20];
-    let t45 = math::cos(t44);
-    let t46 = math::sin(t44);
-    let t47 = t42 * t46;
-    let t48 = t43 * t46;
+    let (t45, t46) = math::sin_cos(t44);
+    let t47 = t43 * t45;
+    let t48 = t42 * t45;
     let t49 = 0.4 + phi[21];
-    let t50 = math::cos(t49);
-    let t51 = math::sin(t49);
+    let (t50, t51) = math::sin_cos(t49);
     let t52 = t34 * (-0.7864861001412772)
         + (t32 * (-0.6173968195084524) + t33 * (-0.016148732006341593));
     let t53 = t34 * (-0.09422093170256858)
@@ -6078,56 +6042,52 @@ pub fn block_grasp_matrix(
         + (t38 * 0.0941024334214313 + t39 * 0.9910939148502856);
     let t60 = t40 * (-0.6103785958842798)
         + (t38 * 0.7810031365398049 + t39 * (-0.13218195943971464));
-    let t61 = (-40.0) + t47 * 50.0 + (t42 * t45 * t51 + t47 * t50) * 30.0
+    let t61 = (-40.0) + t47 * 50.0 + (t43 * t46 * t50 + t47 * t51) * 30.0
         - (phi[0]
             + (t34 * (-0.8335859045716063)
                 + (t32 * (-12.548509402143718) + t33 * 5.14143071558808)));
-    let t62 = t48 * 50.0 + (t43 * t45 * t51 + t48 * t50) * 30.0
+    let t62 = t48 * 50.0 + (t42 * t46 * t50 + t48 * t51) * 30.0
         - (phi[1]
             + (t37 * (-0.8335859045716063)
                 + (t35 * (-12.548509402143718) + t36 * 5.14143071558808)));
-    let t63 = 5.0 + t45 * 50.0 + (t45 * t50 - t46 * t51) * 30.0
+    let t63 = 5.0 + t46 * 50.0 + (t46 * t51 - t45 * t50) * 30.0
         - (phi[2]
             + (t40 * (-0.8335859045716063)
                 + (t38 * (-12.548509402143718) + t39 * 5.14143071558808)));
     let t64 = (-0.1) + phi[22];
-    let t65 = math::cos(t64);
-    let t66 = math::sin(t64);
-    let t67 = 0.09983341664682815 * t66;
-    let t68 = (-0.9950041652780258) * t65 + t67;
-    let t69 = 0.09983341664682815 * t65;
-    let t70 = t69 - (-0.9950041652780258) * t66;
-    let t71 = t69 + 0.9950041652780258 * t66;
-    let t72 = 0.9950041652780258 * t65 - t67;
+    let (t65, t66) = math::sin_cos(t64);
+    let t67 = 0.09983341664682815 * t65;
+    let t68 = (-0.9950041652780258) * t66 + t67;
+    let t69 = 0.09983341664682815 * t66;
+    let t70 = t69 - (-0.9950041652780258) * t65;
+    let t71 = t69 + 0.9950041652780258 * t65;
+    let t72 = 0.9950041652780258 * t66 - t67;
     let t73 = 0.25 + phi[23];
-    let t74 = math::cos(t73);
-    let t75 = math::sin(t73);
-    let t76 = t70 * t75;
-    let t77 = t70 * t74;
-    let t78 = t72 * t75;
-    let t79 = t72 * t74;
+    let (t74, t75) = math::sin_cos(t73);
+    let t76 = t70 * t74;
+    let t77 = t70 * t75;
+    let t78 = t72 * t74;
+    let t79 = t72 * t75;
     let t80 = 0.3 + phi[24];
-    let t81 = math::cos(t80);
-    let t82 = math::sin(t80);
-    let t83 = t82 * (-0.8);
-    let t84 = t82 * 0.6;
-    let t85 = t82 * 0.8;
-    let t86 = 0.36 + t81 * 0.64;
-    let t87 = 0.48 + t81 * (-0.48);
-    let t88 = t82 * (-0.6);
-    let t89 = 0.6400000000000001 + t81 * 0.3599999999999999;
-    let t90 = t74 * t83 + t75 * t87;
-    let t91 = t74 * t84 + t75 * t89;
+    let (t81, t82) = math::sin_cos(t80);
+    let t83 = t81 * (-0.8);
+    let t84 = t81 * 0.6;
+    let t85 = t81 * 0.8;
+    let t86 = 0.36 + t82 * 0.64;
+    let t87 = 0.48 + t82 * (-0.48);
+    let t88 = t81 * (-0.6);
+    let t89 = 0.6400000000000001 + t82 * 0.3599999999999999;
+    let t90 = t75 * t83 + t74 * t87;
+    let t91 = t75 * t84 + t74 * t89;
     let t92 = t77 * t87 + (t68 * t86 - t76 * t83);
     let t93 = t77 * t89 + (t68 * t87 - t76 * t84);
     let t94 = t79 * t87 + (t71 * t86 - t78 * t83);
     let t95 = t79 * t89 + (t71 * t87 - t78 * t84);
     let t96 = 0.5 * t80 + 0.05;
-    let t97 = math::cos(t96);
-    let t98 = math::sin(t96);
-    let t99 = (t74 * t81 + t75 * t88) * t98 + t91 * t97;
-    let t100 = (t77 * t88 + (t68 * t85 - t76 * t81)) * t98 + t93 * t97;
-    let t101 = (t79 * t88 + (t71 * t85 - t78 * t81)) * t98 + t95 * t97;
+    let (t97, t98) = math::sin_cos(t96);
+    let t99 = (t75 * t82 + t74 * t88) * t97 + t91 * t98;
+    let t100 = (t77 * t88 + (t68 * t85 - t76 * t82)) * t97 + t93 * t98;
+    let t101 = (t79 * t88 + (t71 * t85 - t78 * t82)) * t97 + t95 * t98;
     let t102 = t34 * (-0.8410663680327563)
         + (t32 * 0.5273579288430147 + t33 * (-0.1204200126664752));
     let t103 = t34 * 0.16444281195994676
@@ -6146,7 +6106,7 @@ pub fn block_grasp_matrix(
         + (t38 * 0.03718740572838938 + t39 * (-0.9856853749802206));
     let t110 = t40 * (-0.5153308899715733)
         + (t38 * (-0.8488290238567471) + t39 * (-0.11799729700085579));
-    let t111 = 40.0 - t75 * 45.0 - t91 * 20.0 - t99 * 15.0
+    let t111 = 40.0 - t74 * 45.0 - t91 * 20.0 - t99 * 15.0
         - (phi[0]
             + (t34 * (-1.496147294281485)
                 + (t32 * 11.228400264050178 + t33 * (-3.854209468863141))));
@@ -6158,29 +6118,29 @@ pub fn block_grasp_matrix(
         - (phi[2]
             + (t40 * (-1.496147294281485)
                 + (t38 * 11.228400264050178 + t39 * (-3.854209468863141))));
-    let t114 = t4 * t18;
-    let t115 = t5 * t18;
-    let t116 = t1 * t115 + t2 * t19;
-    let t117 = t1 * t19 - t2 * t115;
+    let t114 = t5 * t18;
+    let t115 = t4 * t18;
+    let t116 = t2 * t115 + t1 * t19;
+    let t117 = t2 * t19 - t1 * t115;
     let t118 = chart[2] * t116 + chart[5] * t117 - chart[8] * t114;
     let t119 = chart[0] * t116 + chart[3] * t117 - chart[6] * t114;
     let t120 = chart[1] * t116 + chart[4] * t117 - chart[7] * t114;
     let t121 = (-0.8335859045716063) * t118
         + ((-12.548509402143718) * t119 + 5.14143071558808 * t120);
     let t122 = t12 - t13;
-    let t123 = t4 * t122;
-    let t124 = t5 * t122;
-    let t125 = t2 * t15 - t1 * t124;
-    let t126 = t2 * t124 + t1 * t15;
+    let t123 = t5 * t122;
+    let t124 = t4 * t122;
+    let t125 = t1 * t15 - t2 * t124;
+    let t126 = t1 * t124 + t2 * t15;
     let t127 = chart[8] * t123 + (chart[2] * t125 + chart[5] * t126);
     let t128 = chart[6] * t123 + (chart[0] * t125 + chart[3] * t126);
     let t129 = chart[7] * t123 + (chart[1] * t125 + chart[4] * t126);
     let t130 = (-0.8335859045716063) * t127
         + ((-12.548509402143718) * t128 + 5.14143071558808 * t129);
-    let t131 = t4 * t16;
-    let t132 = t5 * t16;
-    let t133 = t1 * t132 + t2 * t17;
-    let t134 = t1 * t17 - t2 * t132;
+    let t131 = t5 * t16;
+    let t132 = t4 * t16;
+    let t133 = t2 * t132 + t1 * t17;
+    let t134 = t2 * t17 - t1 * t132;
     let t135 = chart[2] * t133 + chart[5] * t134 - chart[8] * t131;
     let t136 = chart[0] * t133 + chart[3] * t134 - chart[6] * t131;
     let t137 = chart[1] * t133 + chart[4] * t134 - chart[7] * t131;
@@ -6198,41 +6158,41 @@ pub fn block_grasp_matrix(
                 * ((-0.7864861001412772) * t135
                     + ((-0.6173968195084524) * t136 + (-0.016148732006341593) * t137))
                 - t55 * t138)));
-    let t140 = 0.5 * t4;
-    let t141 = t5 * t140;
-    let t142 = 0.5 * t5;
-    let t143 = t10 * t142;
-    let t144 = t141 + t141 + (t19 * t142 + t4 * t143);
-    let t145 = t4 * t140 - t5 * t142 + (t19 * t140 - t5 * t143);
-    let t146 = t11 * t142;
-    let t147 = t1 * t145 + t2 * t146;
-    let t148 = t2 * t145 - t1 * t146;
+    let t140 = 0.5 * t5;
+    let t141 = t4 * t140;
+    let t142 = 0.5 * t4;
+    let t143 = t11 * t142;
+    let t144 = t141 + t141 + (t19 * t142 + t5 * t143);
+    let t145 = t5 * t140 - t4 * t142 + (t19 * t140 - t4 * t143);
+    let t146 = t10 * t142;
+    let t147 = t2 * t145 + t1 * t146;
+    let t148 = t1 * t145 - t2 * t146;
     let t149 = chart[5] * t148 - chart[2] * t147 - chart[8] * t144;
     let t150 = chart[3] * t148 - chart[0] * t147 - chart[6] * t144;
     let t151 = chart[4] * t148 - chart[1] * t147 - chart[7] * t144;
     let t152 = (-0.8335859045716063) * t149
         + ((-12.548509402143718) * t150 + 5.14143071558808 * t151);
-    let t153 = t1 * t142;
-    let t154 = t1 * t140;
-    let t155 = t10 * t154;
-    let t156 = t6 * t140 - t5 * t153 + (t4 * t155 - t15 * t142);
-    let t157 = t6 * t142 + t4 * t153 + (t15 * t140 + t5 * t155);
-    let t158 = t11 * t154;
-    let t159 = t2 * t158 - t1 * t157;
-    let t160 = t2 * t157 + t1 * t158;
+    let t153 = t2 * t142;
+    let t154 = t2 * t140;
+    let t155 = t11 * t154;
+    let t156 = t6 * t140 - t4 * t153 + (t5 * t155 - t15 * t142);
+    let t157 = t6 * t142 + t5 * t153 + (t15 * t140 + t4 * t155);
+    let t158 = t10 * t154;
+    let t159 = t1 * t158 - t2 * t157;
+    let t160 = t1 * t157 + t2 * t158;
     let t161 = chart[8] * t156 + (chart[2] * t159 + chart[5] * t160);
     let t162 = chart[6] * t156 + (chart[0] * t159 + chart[3] * t160);
     let t163 = chart[7] * t156 + (chart[1] * t159 + chart[4] * t160);
     let t164 = (-0.8335859045716063) * t161
         + ((-12.548509402143718) * t162 + 5.14143071558808 * t163);
-    let t165 = t2 * t142;
-    let t166 = t2 * t140;
-    let t167 = t10 * t166;
-    let t168 = t8 * t140 - t5 * t165 + (t4 * t167 - t17 * t142);
-    let t169 = t8 * t142 + t4 * t165 + (t17 * t140 + t5 * t167);
-    let t170 = t11 * t166;
-    let t171 = t2 * t170 - t1 * t169;
-    let t172 = t2 * t169 + t1 * t170;
+    let t165 = t1 * t142;
+    let t166 = t1 * t140;
+    let t167 = t11 * t166;
+    let t168 = t8 * t140 - t4 * t165 + (t5 * t167 - t17 * t142);
+    let t169 = t8 * t142 + t5 * t165 + (t17 * t140 + t4 * t167);
+    let t170 = t10 * t166;
+    let t171 = t1 * t170 - t2 * t169;
+    let t172 = t1 * t169 + t2 * t170;
     let t173 = chart[8] * t168 + (chart[2] * t171 + chart[5] * t172);
     let t174 = chart[6] * t168 + (chart[0] * t171 + chart[3] * t172);
     let t175 = chart[7] * t168 + (chart[1] * t171 + chart[4] * t172);
@@ -6250,8 +6210,8 @@ pub fn block_grasp_matrix(
                 * ((-0.7864861001412772) * t173
                     + ((-0.6173968195084524) * t174 + (-0.016148732006341593) * t175))
                 - t55 * t176)));
-    let t178 = 0.5 * t2;
-    let t179 = 0.5 * t1;
+    let t178 = 0.5 * t1;
+    let t179 = 0.5 * t2;
     let t180 = t24 * t178 + t18 * t179;
     let t181 = t24 * t179 - t18 * t178;
     let t182 = chart[2] * t180 + chart[5] * t181;
@@ -6259,27 +6219,27 @@ pub fn block_grasp_matrix(
     let t184 = chart[1] * t180 + chart[4] * t181;
     let t185 = (-0.8335859045716063) * t182
         + ((-12.548509402143718) * t183 + 5.14143071558808 * t184);
-    let t186 = t4 * t178;
-    let t187 = t5 * t178;
-    let t188 = t11 * t179 - t10 * t187;
-    let t189 = t4 * t188 - t5 * t186;
-    let t190 = t4 * t186 + t5 * t188;
-    let t191 = t10 * t179 + t11 * t187;
-    let t192 = t14 * t179 - t2 * t191 - (t20 * t178 + t1 * t190);
-    let t193 = t20 * t179 - t2 * t190 + (t14 * t178 + t1 * t191);
+    let t186 = t5 * t178;
+    let t187 = t4 * t178;
+    let t188 = t10 * t179 - t11 * t187;
+    let t189 = t5 * t188 - t4 * t186;
+    let t190 = t5 * t186 + t4 * t188;
+    let t191 = t11 * t179 + t10 * t187;
+    let t192 = t14 * t179 - t1 * t191 - (t20 * t178 + t2 * t190);
+    let t193 = t20 * t179 - t1 * t190 + (t14 * t178 + t2 * t191);
     let t194 = chart[8] * t189 + (chart[2] * t192 - chart[5] * t193);
     let t195 = chart[6] * t189 + (chart[0] * t192 - chart[3] * t193);
     let t196 = chart[7] * t189 + (chart[1] * t192 - chart[4] * t193);
     let t197 = (-0.8335859045716063) * t194
         + ((-12.548509402143718) * t195 + 5.14143071558808 * t196);
-    let t198 = t4 * t179;
-    let t199 = t5 * t179;
-    let t200 = t11 * t178 + t10 * t199;
-    let t201 = t5 * t198 + t4 * t200;
-    let t202 = t4 * t198 - t5 * t200;
-    let t203 = t11 * t199 - t10 * t178;
-    let t204 = t1 * t202 - t22 * t178 + (t16 * t179 + t2 * t203);
-    let t205 = t1 * t203 - t16 * t178 - (t22 * t179 + t2 * t202);
+    let t198 = t5 * t179;
+    let t199 = t4 * t179;
+    let t200 = t10 * t178 + t11 * t199;
+    let t201 = t4 * t198 + t5 * t200;
+    let t202 = t5 * t198 - t4 * t200;
+    let t203 = t10 * t199 - t11 * t178;
+    let t204 = t2 * t202 - t22 * t178 + (t16 * t179 + t1 * t203);
+    let t205 = t2 * t203 - t16 * t178 - (t22 * t179 + t1 * t202);
     let t206 = chart[8] * t201 + (chart[2] * t204 + chart[5] * t205);
     let t207 = chart[6] * t201 + (chart[0] * t204 + chart[3] * t205);
     let t208 = chart[7] * t201 + (chart[1] * t204 + chart[4] * t205);
@@ -6521,35 +6481,32 @@ pub fn block_hand_jacobian(
     out: &mut [[f64; 6]; 7],
 ) {
     let t0 = phi[5] * 0.5;
-    let t1 = math::cos(t0);
-    let t2 = math::sin(t0);
+    let (t1, t2) = math::sin_cos(t0);
     let t3 = 0.5 * phi[4];
-    let t4 = math::cos(t3);
-    let t5 = math::sin(t3);
-    let t6 = t1 * t4;
-    let t7 = t1 * t5;
-    let t8 = t2 * t4;
-    let t9 = t2 * t5;
-    let t10 = math::cos(phi[3]);
-    let t11 = math::sin(phi[3]);
-    let t12 = t7 * t11 - t2 * t10;
-    let t13 = t2 * t11 + t7 * t10;
-    let t14 = t1 * t10 + t9 * t11;
-    let t15 = t9 * t10 - t1 * t11;
-    let t16 = t4 * t11;
-    let t17 = t4 * t10;
-    let t18 = t4 * t6 - t5 * t13;
-    let t19 = t5 * t6 + t4 * t13;
-    let t20 = t4 * t8 - t5 * t15;
-    let t21 = t5 * t8 + t4 * t15;
-    let t22 = t4 * t5 + t5 * t17;
-    let t23 = t4 * t17 - t5 * t5;
-    let t24 = t1 * t18 + t2 * t12;
-    let t25 = t1 * t12 - t2 * t18;
-    let t26 = t1 * t20 + t2 * t14;
-    let t27 = t1 * t14 - t2 * t20;
-    let t28 = t2 * t16 - t1 * t22;
-    let t29 = t2 * t22 + t1 * t16;
+    let (t4, t5) = math::sin_cos(t3);
+    let t6 = t2 * t5;
+    let t7 = t2 * t4;
+    let t8 = t1 * t5;
+    let t9 = t1 * t4;
+    let (t10, t11) = math::sin_cos(phi[3]);
+    let t12 = t7 * t10 - t1 * t11;
+    let t13 = t1 * t10 + t7 * t11;
+    let t14 = t2 * t11 + t9 * t10;
+    let t15 = t9 * t11 - t2 * t10;
+    let t16 = t5 * t10;
+    let t17 = t5 * t11;
+    let t18 = t5 * t6 - t4 * t13;
+    let t19 = t4 * t6 + t5 * t13;
+    let t20 = t5 * t8 - t4 * t15;
+    let t21 = t4 * t8 + t5 * t15;
+    let t22 = t5 * t4 + t4 * t17;
+    let t23 = t5 * t17 - t4 * t4;
+    let t24 = t2 * t18 + t1 * t12;
+    let t25 = t2 * t12 - t1 * t18;
+    let t26 = t2 * t20 + t1 * t14;
+    let t27 = t2 * t14 - t1 * t20;
+    let t28 = t1 * t16 - t2 * t22;
+    let t29 = t1 * t22 + t2 * t16;
     let t30 = t19 * chart[6] + (t24 * chart[0] + t25 * chart[3]);
     let t31 = t19 * chart[7] + (t24 * chart[1] + t25 * chart[4]);
     let t32 = t19 * chart[8] + (t24 * chart[2] + t25 * chart[5]);
@@ -6560,19 +6517,16 @@ pub fn block_hand_jacobian(
     let t37 = t23 * chart[7] + (t28 * chart[1] + t29 * chart[4]);
     let t38 = t23 * chart[8] + (t28 * chart[2] + t29 * chart[5]);
     let t39 = 0.1 + phi[19];
-    let t40 = math::cos(t39);
-    let t41 = math::sin(t39);
+    let (t40, t41) = math::sin_cos(t39);
     let t42 = 0.2 + phi[20];
-    let t43 = math::cos(t42);
-    let t44 = math::sin(t42);
-    let t45 = t40 * t43;
-    let t46 = t40 * t44;
-    let t47 = t41 * t43;
-    let t48 = t41 * t44;
+    let (t43, t44) = math::sin_cos(t42);
+    let t45 = t41 * t44;
+    let t46 = t41 * t43;
+    let t47 = t40 * t44;
+    let t48 = t40 * t43;
     let t49 = 0.4 + phi[21];
-    let t50 = math::cos(t49);
-    let t51 = math::sin(t49);
-    let t52 = t48 * 50.0 + (t47 * t51 + t48 * t50) * 30.0;
+    let (t50, t51) = math::sin_cos(t49);
+    let t52 = t48 * 50.0 + (t47 * t50 + t48 * t51) * 30.0;
     let t53 = t32 * (-0.7864861001412772)
         + (t30 * (-0.6173968195084524) + t31 * (-0.016148732006341593));
     let t54 = t32 * (-0.09422093170256858)
@@ -6592,34 +6546,30 @@ pub fn block_hand_jacobian(
     let t61 = t38 * (-0.6103785958842798)
         + (t36 * 0.7810031365398049 + t37 * (-0.13218195943971464));
     let t62 = (-0.1) + phi[22];
-    let t63 = math::cos(t62);
-    let t64 = math::sin(t62);
-    let t65 = 0.09983341664682815 * t64;
-    let t66 = (-0.9950041652780258) * t63 + t65;
-    let t67 = 0.09983341664682815 * t63;
-    let t68 = t67 - (-0.9950041652780258) * t64;
-    let t69 = t67 + 0.9950041652780258 * t64;
-    let t70 = 0.9950041652780258 * t63 - t65;
+    let (t63, t64) = math::sin_cos(t62);
+    let t65 = 0.09983341664682815 * t63;
+    let t66 = (-0.9950041652780258) * t64 + t65;
+    let t67 = 0.09983341664682815 * t64;
+    let t68 = t67 - (-0.9950041652780258) * t63;
+    let t69 = t67 + 0.9950041652780258 * t63;
+    let t70 = 0.9950041652780258 * t64 - t65;
     let t71 = 0.25 + phi[23];
-    let t72 = math::cos(t71);
-    let t73 = math::sin(t71);
-    let t74 = t68 * t73;
-    let t75 = t68 * t72;
-    let t76 = t70 * t73;
-    let t77 = t70 * t72;
+    let (t72, t73) = math::sin_cos(t71);
+    let t74 = t68 * t72;
+    let t75 = t68 * t73;
+    let t76 = t70 * t72;
+    let t77 = t70 * t73;
     let t78 = 0.3 + phi[24];
-    let t79 = math::cos(t78);
-    let t80 = math::sin(t78);
-    let t81 = t80 * (-0.8);
-    let t82 = t80 * 0.6;
-    let t83 = t80 * 0.8;
-    let t84 = 0.36 + t79 * 0.64;
-    let t85 = 0.48 + t79 * (-0.48);
-    let t86 = t80 * (-0.6);
-    let t87 = 0.6400000000000001 + t79 * 0.3599999999999999;
+    let (t79, t80) = math::sin_cos(t78);
+    let t81 = t79 * (-0.8);
+    let t82 = t79 * 0.6;
+    let t83 = t79 * 0.8;
+    let t84 = 0.36 + t80 * 0.64;
+    let t85 = 0.48 + t80 * (-0.48);
+    let t86 = t79 * (-0.6);
+    let t87 = 0.6400000000000001 + t80 * 0.3599999999999999;
     let t88 = 0.5 * t78 + 0.05;
-    let t89 = math::cos(t88);
-    let t90 = math::sin(t88);
+    let (t89, t90) = math::sin_cos(t88);
     let t91 = t32 * (-0.8410663680327563)
         + (t30 * 0.5273579288430147 + t31 * (-0.1204200126664752));
     let t92 = t32 * 0.16444281195994676
@@ -6638,13 +6588,13 @@ pub fn block_hand_jacobian(
         + (t36 * 0.03718740572838938 + t37 * (-0.9856853749802206));
     let t99 = t38 * (-0.5153308899715733)
         + (t36 * (-0.8488290238567471) + t37 * (-0.11799729700085579));
-    let t100 = t46 * 50.0 + (t45 * t51 + t46 * t50) * 30.0;
+    let t100 = t46 * 50.0 + (t45 * t50 + t46 * t51) * 30.0;
     let t101 = t56 * t100 - t52 * t53;
-    let t102 = (t44 * t50 + t43 * t51) * 30.0;
-    let t103 = t44 * 50.0 + t102;
-    let t104 = (t45 * t50 - t46 * t51) * 30.0;
+    let t102 = (t43 * t51 + t44 * t50) * 30.0;
+    let t103 = t43 * 50.0 + t102;
+    let t104 = (t45 * t51 - t46 * t50) * 30.0;
     let t105 = t45 * 50.0 + t104;
-    let t106 = (t47 * t50 - t48 * t51) * 30.0;
+    let t106 = (t47 * t51 - t48 * t50) * 30.0;
     let t107 = t47 * 50.0 + t106;
     let t108 = t53 * t105 + t56 * t107 - t59 * t103;
     let t109 = t53 * t104 + t56 * t106 - t59 * t102;
@@ -6654,47 +6604,47 @@ pub fn block_hand_jacobian(
     let t113 = t58 * t100 - t52 * t55;
     let t114 = t55 * t105 + t58 * t107 - t61 * t103;
     let t115 = t55 * t104 + t58 * t106 - t61 * t102;
-    let t116 = t69 * t72;
-    let t117 = t69 * t73;
+    let t116 = t69 * t73;
+    let t117 = t69 * t72;
     let t118 = t82 * t117 + t70 * t85 - t87 * t116;
-    let t119 = t90 * (t79 * t117 + t70 * t83 - t86 * t116) + t89 * t118;
+    let t119 = t89 * (t80 * t117 + t70 * t83 - t86 * t116) + t90 * t118;
     let t120 = 20.0 * t118 - 45.0 * t116 + 15.0 * t119;
-    let t121 = t66 * t72;
-    let t122 = t66 * t73;
+    let t121 = t66 * t73;
+    let t122 = t66 * t72;
     let t123 = t82 * t122 + t68 * t85 - t87 * t121;
-    let t124 = t90 * (t79 * t122 + t68 * t83 - t86 * t121) + t89 * t123;
+    let t124 = t89 * (t80 * t122 + t68 * t83 - t86 * t121) + t90 * t123;
     let t125 = 20.0 * t123 - 45.0 * t121 + 15.0 * t124;
     let t126 = t97 * t120 + t94 * t125;
     let t127 = t76 * t87 + t77 * t82;
-    let t128 = t90 * (t76 * t86 + t77 * t79) + t89 * t127;
+    let t128 = t89 * (t76 * t86 + t77 * t80) + t90 * t127;
     let t129 = t76 * 45.0 + 20.0 * t127 + 15.0 * t128;
-    let t130 = t72 * t87 - t73 * t82;
-    let t131 = t90 * (t72 * t86 - t73 * t79) + t89 * t130;
-    let t132 = t72 * 45.0 + 20.0 * t130 + 15.0 * t131;
+    let t130 = t73 * t87 - t72 * t82;
+    let t131 = t89 * (t73 * t86 - t72 * t80) + t90 * t130;
+    let t132 = t73 * 45.0 + 20.0 * t130 + 15.0 * t131;
     let t133 = t74 * t87 + t75 * t82;
-    let t134 = t90 * (t74 * t86 + t75 * t79) + t89 * t133;
+    let t134 = t89 * (t74 * t86 + t75 * t80) + t90 * t133;
     let t135 = t74 * 45.0 + 20.0 * t133 + 15.0 * t134;
     let t136 = -(t97 * t129 + (t91 * t132 + t94 * t135));
-    let t137 = t80 * 0.3599999999999999;
-    let t138 = t79 * 0.6;
-    let t139 = t80 * (-0.48);
+    let t137 = t79 * 0.3599999999999999;
+    let t138 = t80 * 0.6;
+    let t139 = t79 * (-0.48);
     let t140 = t77 * t137 + (t76 * t138 + t69 * t139);
-    let t141 = t79 * (-0.6);
-    let t142 = t79 * 0.8;
-    let t143 = 0.5 * t89;
-    let t144 = 0.5 * t90;
-    let t145 = t90 * (t77 * t141 + (t76 * t80 + t69 * t142))
-        + (t77 * t86 + (t69 * t83 - t76 * t79)) * t143
-        - (t89 * t140 + (t77 * t87 + (t69 * t85 - t76 * t82)) * t144);
+    let t141 = t80 * (-0.6);
+    let t142 = t80 * 0.8;
+    let t143 = 0.5 * t90;
+    let t144 = 0.5 * t89;
+    let t145 = t89 * (t77 * t141 + (t76 * t79 + t69 * t142))
+        + (t77 * t86 + (t69 * t83 - t76 * t80)) * t143
+        - (t90 * t140 + (t77 * t87 + (t69 * t85 - t76 * t82)) * t144);
     let t146 = 15.0 * t145 - 20.0 * t140;
-    let t147 = t72 * t138 - t73 * t137;
-    let t148 = t90 * (t73 * t141 - t72 * t80) + (t72 * t79 + t73 * t86) * t143
-        + (t89 * t147 - (t72 * t82 + t73 * t87) * t144);
+    let t147 = t73 * t138 - t72 * t137;
+    let t148 = t89 * (t72 * t141 - t73 * t79) + (t73 * t80 + t72 * t86) * t143
+        + (t90 * t147 - (t73 * t82 + t72 * t87) * t144);
     let t149 = 20.0 * t147 + 15.0 * t148;
     let t150 = t75 * t137 + (t74 * t138 + t66 * t139);
-    let t151 = t90 * (t75 * t141 + (t74 * t80 + t66 * t142))
-        + (t75 * t86 + (t66 * t83 - t74 * t79)) * t143
-        - (t89 * t150 + (t75 * t87 + (t66 * t85 - t74 * t82)) * t144);
+    let t151 = t89 * (t75 * t141 + (t74 * t79 + t66 * t142))
+        + (t75 * t86 + (t66 * t83 - t74 * t80)) * t143
+        - (t90 * t150 + (t75 * t87 + (t66 * t85 - t74 * t82)) * t144);
     let t152 = 15.0 * t151 - 20.0 * t150;
     let t153 = t97 * t146 + (t94 * t152 - t91 * t149);
     let t154 = t98 * t120 + t95 * t125;
@@ -6710,13 +6660,13 @@ pub fn block_hand_jacobian(
     let t161 = 0.5
         * (t98 * t128 + (t92 * t131 + t95 * t134)
             + (t97 * (t76 * t85 + t77 * t81)
-                + (t91 * (t72 * t85 - t73 * t81) + t94 * (t74 * t85 + t75 * t81))));
-    let t162 = t79 * (-0.8);
-    let t163 = t80 * 0.64;
+                + (t91 * (t73 * t85 - t72 * t81) + t94 * (t74 * t85 + t75 * t81))));
+    let t162 = t80 * (-0.8);
+    let t163 = t79 * 0.64;
     let t164 = 0.5
         * (t92 * t148 - t95 * t151 - t98 * t145
             + (t97 * (t77 * t139 + (t76 * t162 + t69 * t163))
-                + (t91 * (t72 * t162 - t73 * t139)
+                + (t91 * (t73 * t162 - t72 * t139)
                     + t94 * (t75 * t139 + (t74 * t162 + t66 * t163)))));
     out[0][0] = t101;
     out[0][1] = t108;
@@ -6764,47 +6714,44 @@ pub fn block_hand_jacobian(
 /// U_g = ∂(ᵛG f)/∂u, n_u × n_u (eq. 29). 4112 operations (1826 add, 2257 mul, 9 neg, 20 sin/cos).
 pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
     let t0 = phi[5] * 0.5;
-    let t1 = math::cos(t0);
-    let t2 = math::sin(t0);
+    let (t1, t2) = math::sin_cos(t0);
     let t3 = 0.5 * phi[4];
-    let t4 = math::cos(t3);
-    let t5 = math::sin(t3);
-    let t6 = t1 * t4;
-    let t7 = t1 * t5;
-    let t8 = t2 * t4;
-    let t9 = t2 * t5;
-    let t10 = math::cos(phi[3]);
-    let t11 = math::sin(phi[3]);
-    let t12 = t2 * t10;
-    let t13 = t7 * t11;
+    let (t4, t5) = math::sin_cos(t3);
+    let t6 = t2 * t5;
+    let t7 = t2 * t4;
+    let t8 = t1 * t5;
+    let t9 = t1 * t4;
+    let (t10, t11) = math::sin_cos(phi[3]);
+    let t12 = t1 * t11;
+    let t13 = t7 * t10;
     let t14 = t13 - t12;
-    let t15 = t2 * t11 + t7 * t10;
-    let t16 = t1 * t10 + t9 * t11;
-    let t17 = t9 * t10 - t1 * t11;
-    let t18 = t4 * t11;
-    let t19 = t4 * t10;
-    let t20 = t5 * t15;
-    let t21 = t4 * t6 - t20;
-    let t22 = t4 * t15;
-    let t23 = t5 * t6 + t22;
-    let t24 = t5 * t17;
-    let t25 = t4 * t8 - t24;
-    let t26 = t4 * t17;
-    let t27 = t5 * t8 + t26;
-    let t28 = t5 * t19;
-    let t29 = t4 * t5 + t28;
-    let t30 = t4 * t19;
-    let t31 = t30 - t5 * t5;
-    let t32 = t1 * t21 + t2 * t14;
-    let t33 = t1 * t14 - t2 * t21;
-    let t34 = t2 * t16;
-    let t35 = t1 * t25 + t34;
-    let t36 = t1 * t16;
-    let t37 = t36 - t2 * t25;
-    let t38 = t2 * t18;
-    let t39 = t38 - t1 * t29;
-    let t40 = t1 * t18;
-    let t41 = t2 * t29 + t40;
+    let t15 = t1 * t10 + t7 * t11;
+    let t16 = t2 * t11 + t9 * t10;
+    let t17 = t9 * t11 - t2 * t10;
+    let t18 = t5 * t10;
+    let t19 = t5 * t11;
+    let t20 = t4 * t15;
+    let t21 = t5 * t6 - t20;
+    let t22 = t5 * t15;
+    let t23 = t4 * t6 + t22;
+    let t24 = t4 * t17;
+    let t25 = t5 * t8 - t24;
+    let t26 = t5 * t17;
+    let t27 = t4 * t8 + t26;
+    let t28 = t4 * t19;
+    let t29 = t5 * t4 + t28;
+    let t30 = t5 * t19;
+    let t31 = t30 - t4 * t4;
+    let t32 = t2 * t21 + t1 * t14;
+    let t33 = t2 * t14 - t1 * t21;
+    let t34 = t1 * t16;
+    let t35 = t2 * t25 + t34;
+    let t36 = t2 * t16;
+    let t37 = t36 - t1 * t25;
+    let t38 = t1 * t18;
+    let t39 = t38 - t2 * t29;
+    let t40 = t2 * t18;
+    let t41 = t1 * t29 + t40;
     let t42 = t23 * chart[6] + (t32 * chart[0] + t33 * chart[3]);
     let t43 = t23 * chart[7] + (t32 * chart[1] + t33 * chart[4]);
     let t44 = t23 * chart[8] + (t32 * chart[2] + t33 * chart[5]);
@@ -6815,16 +6762,13 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let t49 = t31 * chart[7] + (t39 * chart[1] + t41 * chart[4]);
     let t50 = t31 * chart[8] + (t39 * chart[2] + t41 * chart[5]);
     let t51 = 0.1 + phi[19];
-    let t52 = math::cos(t51);
-    let t53 = math::sin(t51);
+    let (t52, t53) = math::sin_cos(t51);
     let t54 = 0.2 + phi[20];
-    let t55 = math::cos(t54);
-    let t56 = math::sin(t54);
-    let t57 = t52 * t56;
-    let t58 = t53 * t56;
+    let (t55, t56) = math::sin_cos(t54);
+    let t57 = t53 * t55;
+    let t58 = t52 * t55;
     let t59 = 0.4 + phi[21];
-    let t60 = math::cos(t59);
-    let t61 = math::sin(t59);
+    let (t60, t61) = math::sin_cos(t59);
     let t62 = t44 * (-0.7864861001412772)
         + (t42 * (-0.6173968195084524) + t43 * (-0.016148732006341593));
     let t63 = t44 * (-0.09422093170256858)
@@ -6843,56 +6787,52 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
         + (t48 * 0.0941024334214313 + t49 * 0.9910939148502856);
     let t70 = t50 * (-0.6103785958842798)
         + (t48 * 0.7810031365398049 + t49 * (-0.13218195943971464));
-    let t71 = (-40.0) + t57 * 50.0 + (t52 * t55 * t61 + t57 * t60) * 30.0
+    let t71 = (-40.0) + t57 * 50.0 + (t53 * t56 * t60 + t57 * t61) * 30.0
         - (phi[0]
             + (t44 * (-0.8335859045716063)
                 + (t42 * (-12.548509402143718) + t43 * 5.14143071558808)));
-    let t72 = t58 * 50.0 + (t53 * t55 * t61 + t58 * t60) * 30.0
+    let t72 = t58 * 50.0 + (t52 * t56 * t60 + t58 * t61) * 30.0
         - (phi[1]
             + (t47 * (-0.8335859045716063)
                 + (t45 * (-12.548509402143718) + t46 * 5.14143071558808)));
-    let t73 = 5.0 + t55 * 50.0 + (t55 * t60 - t56 * t61) * 30.0
+    let t73 = 5.0 + t56 * 50.0 + (t56 * t61 - t55 * t60) * 30.0
         - (phi[2]
             + (t50 * (-0.8335859045716063)
                 + (t48 * (-12.548509402143718) + t49 * 5.14143071558808)));
     let t74 = (-0.1) + phi[22];
-    let t75 = math::cos(t74);
-    let t76 = math::sin(t74);
-    let t77 = 0.09983341664682815 * t76;
-    let t78 = (-0.9950041652780258) * t75 + t77;
-    let t79 = 0.09983341664682815 * t75;
-    let t80 = t79 - (-0.9950041652780258) * t76;
-    let t81 = t79 + 0.9950041652780258 * t76;
-    let t82 = 0.9950041652780258 * t75 - t77;
+    let (t75, t76) = math::sin_cos(t74);
+    let t77 = 0.09983341664682815 * t75;
+    let t78 = (-0.9950041652780258) * t76 + t77;
+    let t79 = 0.09983341664682815 * t76;
+    let t80 = t79 - (-0.9950041652780258) * t75;
+    let t81 = t79 + 0.9950041652780258 * t75;
+    let t82 = 0.9950041652780258 * t76 - t77;
     let t83 = 0.25 + phi[23];
-    let t84 = math::cos(t83);
-    let t85 = math::sin(t83);
-    let t86 = t80 * t85;
-    let t87 = t80 * t84;
-    let t88 = t82 * t85;
-    let t89 = t82 * t84;
+    let (t84, t85) = math::sin_cos(t83);
+    let t86 = t80 * t84;
+    let t87 = t80 * t85;
+    let t88 = t82 * t84;
+    let t89 = t82 * t85;
     let t90 = 0.3 + phi[24];
-    let t91 = math::cos(t90);
-    let t92 = math::sin(t90);
-    let t93 = t92 * (-0.8);
-    let t94 = t92 * 0.6;
-    let t95 = t92 * 0.8;
-    let t96 = 0.36 + t91 * 0.64;
-    let t97 = 0.48 + t91 * (-0.48);
-    let t98 = t92 * (-0.6);
-    let t99 = 0.6400000000000001 + t91 * 0.3599999999999999;
-    let t100 = t84 * t93 + t85 * t97;
-    let t101 = t84 * t94 + t85 * t99;
+    let (t91, t92) = math::sin_cos(t90);
+    let t93 = t91 * (-0.8);
+    let t94 = t91 * 0.6;
+    let t95 = t91 * 0.8;
+    let t96 = 0.36 + t92 * 0.64;
+    let t97 = 0.48 + t92 * (-0.48);
+    let t98 = t91 * (-0.6);
+    let t99 = 0.6400000000000001 + t92 * 0.3599999999999999;
+    let t100 = t85 * t93 + t84 * t97;
+    let t101 = t85 * t94 + t84 * t99;
     let t102 = t87 * t97 + (t78 * t96 - t86 * t93);
     let t103 = t87 * t99 + (t78 * t97 - t86 * t94);
     let t104 = t89 * t97 + (t81 * t96 - t88 * t93);
     let t105 = t89 * t99 + (t81 * t97 - t88 * t94);
     let t106 = 0.5 * t90 + 0.05;
-    let t107 = math::cos(t106);
-    let t108 = math::sin(t106);
-    let t109 = (t84 * t91 + t85 * t98) * t108 + t101 * t107;
-    let t110 = (t87 * t98 + (t78 * t95 - t86 * t91)) * t108 + t103 * t107;
-    let t111 = (t89 * t98 + (t81 * t95 - t88 * t91)) * t108 + t105 * t107;
+    let (t107, t108) = math::sin_cos(t106);
+    let t109 = (t85 * t92 + t84 * t98) * t107 + t101 * t108;
+    let t110 = (t87 * t98 + (t78 * t95 - t86 * t92)) * t107 + t103 * t108;
+    let t111 = (t89 * t98 + (t81 * t95 - t88 * t92)) * t107 + t105 * t108;
     let t112 = t44 * (-0.8410663680327563)
         + (t42 * 0.5273579288430147 + t43 * (-0.1204200126664752));
     let t113 = t44 * 0.16444281195994676
@@ -6911,7 +6851,7 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
         + (t48 * 0.03718740572838938 + t49 * (-0.9856853749802206));
     let t120 = t50 * (-0.5153308899715733)
         + (t48 * (-0.8488290238567471) + t49 * (-0.11799729700085579));
-    let t121 = 40.0 - t85 * 45.0 - t101 * 20.0 - t109 * 15.0
+    let t121 = 40.0 - t84 * 45.0 - t101 * 20.0 - t109 * 15.0
         - (phi[0]
             + (t44 * (-1.496147294281485)
                 + (t42 * 11.228400264050178 + t43 * (-3.854209468863141))));
@@ -6923,10 +6863,10 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
         - (phi[2]
             + (t50 * (-1.496147294281485)
                 + (t48 * 11.228400264050178 + t49 * (-3.854209468863141))));
-    let t124 = t4 * t18;
-    let t125 = t5 * t18;
-    let t126 = t1 * t125 + t2 * t19;
-    let t127 = t1 * t19 - t2 * t125;
+    let t124 = t5 * t18;
+    let t125 = t4 * t18;
+    let t126 = t2 * t125 + t1 * t19;
+    let t127 = t2 * t19 - t1 * t125;
     let t128 = chart[2] * t126 + chart[5] * t127 - chart[8] * t124;
     let t129 = chart[0] * t126 + chart[3] * t127 - chart[6] * t124;
     let t130 = chart[1] * t126 + chart[4] * t127 - chart[7] * t124;
@@ -6935,10 +6875,10 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let t132 = (-0.8335859045716063) * t128
         + ((-12.548509402143718) * t129 + 5.14143071558808 * t130);
     let t133 = t12 - t13;
-    let t134 = t4 * t133;
-    let t135 = t5 * t133;
-    let t136 = t2 * t15 - t1 * t135;
-    let t137 = t2 * t135 + t1 * t15;
+    let t134 = t5 * t133;
+    let t135 = t4 * t133;
+    let t136 = t1 * t15 - t2 * t135;
+    let t137 = t1 * t135 + t2 * t15;
     let t138 = chart[8] * t134 + (chart[2] * t136 + chart[5] * t137);
     let t139 = chart[6] * t134 + (chart[0] * t136 + chart[3] * t137);
     let t140 = chart[7] * t134 + (chart[1] * t136 + chart[4] * t137);
@@ -6946,10 +6886,10 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
         + ((-0.6173968195084524) * t139 + (-0.016148732006341593) * t140);
     let t142 = (-0.8335859045716063) * t138
         + ((-12.548509402143718) * t139 + 5.14143071558808 * t140);
-    let t143 = t4 * t16;
-    let t144 = t5 * t16;
-    let t145 = t1 * t144 + t2 * t17;
-    let t146 = t1 * t17 - t2 * t144;
+    let t143 = t5 * t16;
+    let t144 = t4 * t16;
+    let t145 = t2 * t144 + t1 * t17;
+    let t146 = t2 * t17 - t1 * t144;
     let t147 = chart[2] * t145 + chart[5] * t146 - chart[8] * t143;
     let t148 = chart[0] * t145 + chart[3] * t146 - chart[6] * t143;
     let t149 = chart[1] * t145 + chart[4] * t146 - chart[7] * t143;
@@ -6957,15 +6897,15 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
         + ((-0.6173968195084524) * t148 + (-0.016148732006341593) * t149);
     let t151 = (-0.8335859045716063) * t147
         + ((-12.548509402143718) * t148 + 5.14143071558808 * t149);
-    let t152 = 0.5 * t4;
-    let t153 = t5 * t152;
-    let t154 = 0.5 * t5;
-    let t155 = t10 * t154;
-    let t156 = t153 + t153 + (t19 * t154 + t4 * t155);
-    let t157 = t4 * t152 - t5 * t154 + (t19 * t152 - t5 * t155);
-    let t158 = t11 * t154;
-    let t159 = t1 * t157 + t2 * t158;
-    let t160 = t2 * t157 - t1 * t158;
+    let t152 = 0.5 * t5;
+    let t153 = t4 * t152;
+    let t154 = 0.5 * t4;
+    let t155 = t11 * t154;
+    let t156 = t153 + t153 + (t19 * t154 + t5 * t155);
+    let t157 = t5 * t152 - t4 * t154 + (t19 * t152 - t4 * t155);
+    let t158 = t10 * t154;
+    let t159 = t2 * t157 + t1 * t158;
+    let t160 = t1 * t157 - t2 * t158;
     let t161 = chart[5] * t160 - chart[2] * t159 - chart[8] * t156;
     let t162 = chart[3] * t160 - chart[0] * t159 - chart[6] * t156;
     let t163 = chart[4] * t160 - chart[1] * t159 - chart[7] * t156;
@@ -6973,14 +6913,14 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
         + ((-0.6173968195084524) * t162 + (-0.016148732006341593) * t163);
     let t165 = (-0.8335859045716063) * t161
         + ((-12.548509402143718) * t162 + 5.14143071558808 * t163);
-    let t166 = t1 * t154;
-    let t167 = t1 * t152;
-    let t168 = t10 * t167;
-    let t169 = t6 * t152 - t5 * t166 + (t4 * t168 - t15 * t154);
-    let t170 = t6 * t154 + t4 * t166 + (t15 * t152 + t5 * t168);
-    let t171 = t11 * t167;
-    let t172 = t2 * t171 - t1 * t170;
-    let t173 = t2 * t170 + t1 * t171;
+    let t166 = t2 * t154;
+    let t167 = t2 * t152;
+    let t168 = t11 * t167;
+    let t169 = t6 * t152 - t4 * t166 + (t5 * t168 - t15 * t154);
+    let t170 = t6 * t154 + t5 * t166 + (t15 * t152 + t4 * t168);
+    let t171 = t10 * t167;
+    let t172 = t1 * t171 - t2 * t170;
+    let t173 = t1 * t170 + t2 * t171;
     let t174 = chart[8] * t169 + (chart[2] * t172 + chart[5] * t173);
     let t175 = chart[6] * t169 + (chart[0] * t172 + chart[3] * t173);
     let t176 = chart[7] * t169 + (chart[1] * t172 + chart[4] * t173);
@@ -6988,14 +6928,14 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
         + ((-0.6173968195084524) * t175 + (-0.016148732006341593) * t176);
     let t178 = (-0.8335859045716063) * t174
         + ((-12.548509402143718) * t175 + 5.14143071558808 * t176);
-    let t179 = t2 * t154;
-    let t180 = t2 * t152;
-    let t181 = t10 * t180;
-    let t182 = t8 * t152 - t5 * t179 + (t4 * t181 - t17 * t154);
-    let t183 = t8 * t154 + t4 * t179 + (t17 * t152 + t5 * t181);
-    let t184 = t11 * t180;
-    let t185 = t2 * t184 - t1 * t183;
-    let t186 = t2 * t183 + t1 * t184;
+    let t179 = t1 * t154;
+    let t180 = t1 * t152;
+    let t181 = t11 * t180;
+    let t182 = t8 * t152 - t4 * t179 + (t5 * t181 - t17 * t154);
+    let t183 = t8 * t154 + t5 * t179 + (t17 * t152 + t4 * t181);
+    let t184 = t10 * t180;
+    let t185 = t1 * t184 - t2 * t183;
+    let t186 = t1 * t183 + t2 * t184;
     let t187 = chart[8] * t182 + (chart[2] * t185 + chart[5] * t186);
     let t188 = chart[6] * t182 + (chart[0] * t185 + chart[3] * t186);
     let t189 = chart[7] * t182 + (chart[1] * t185 + chart[4] * t186);
@@ -7003,8 +6943,8 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
         + ((-0.6173968195084524) * t188 + (-0.016148732006341593) * t189);
     let t191 = (-0.8335859045716063) * t187
         + ((-12.548509402143718) * t188 + 5.14143071558808 * t189);
-    let t192 = 0.5 * t2;
-    let t193 = 0.5 * t1;
+    let t192 = 0.5 * t1;
+    let t193 = 0.5 * t2;
     let t194 = t29 * t192 + t18 * t193;
     let t195 = t29 * t193 - t18 * t192;
     let t196 = chart[2] * t194 + chart[5] * t195;
@@ -7014,16 +6954,16 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
         + ((-0.6173968195084524) * t197 + (-0.016148732006341593) * t198);
     let t200 = (-0.8335859045716063) * t196
         + ((-12.548509402143718) * t197 + 5.14143071558808 * t198);
-    let t201 = t4 * t192;
-    let t202 = t11 * t193;
-    let t203 = t5 * t192;
-    let t204 = t10 * t203;
+    let t201 = t5 * t192;
+    let t202 = t10 * t193;
+    let t203 = t4 * t192;
+    let t204 = t11 * t203;
     let t205 = t202 - t204;
-    let t206 = t4 * t205 - t5 * t201;
-    let t207 = t4 * t201 + t5 * t205;
-    let t208 = t10 * t193 + t11 * t203;
-    let t209 = t14 * t193 - t2 * t208 - (t21 * t192 + t1 * t207);
-    let t210 = t21 * t193 - t2 * t207 + (t14 * t192 + t1 * t208);
+    let t206 = t5 * t205 - t4 * t201;
+    let t207 = t5 * t201 + t4 * t205;
+    let t208 = t11 * t193 + t10 * t203;
+    let t209 = t14 * t193 - t1 * t208 - (t21 * t192 + t2 * t207);
+    let t210 = t21 * t193 - t1 * t207 + (t14 * t192 + t2 * t208);
     let t211 = chart[8] * t206 + (chart[2] * t209 - chart[5] * t210);
     let t212 = chart[6] * t206 + (chart[0] * t209 - chart[3] * t210);
     let t213 = chart[7] * t206 + (chart[1] * t209 - chart[4] * t210);
@@ -7031,16 +6971,16 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
         + ((-0.6173968195084524) * t212 + (-0.016148732006341593) * t213);
     let t215 = (-0.8335859045716063) * t211
         + ((-12.548509402143718) * t212 + 5.14143071558808 * t213);
-    let t216 = t4 * t193;
-    let t217 = t5 * t193;
-    let t218 = t11 * t192 + t10 * t217;
-    let t219 = t5 * t216 + t4 * t218;
-    let t220 = t4 * t216 - t5 * t218;
-    let t221 = t10 * t192;
-    let t222 = t11 * t217;
+    let t216 = t5 * t193;
+    let t217 = t4 * t193;
+    let t218 = t10 * t192 + t11 * t217;
+    let t219 = t4 * t216 + t5 * t218;
+    let t220 = t5 * t216 - t4 * t218;
+    let t221 = t11 * t192;
+    let t222 = t10 * t217;
     let t223 = t222 - t221;
-    let t224 = t1 * t220 - t25 * t192 + (t16 * t193 + t2 * t223);
-    let t225 = t1 * t223 - t16 * t192 - (t25 * t193 + t2 * t220);
+    let t224 = t2 * t220 - t25 * t192 + (t16 * t193 + t1 * t223);
+    let t225 = t2 * t223 - t16 * t192 - (t25 * t193 + t1 * t220);
     let t226 = chart[8] * t219 + (chart[2] * t224 + chart[5] * t225);
     let t227 = chart[6] * t219 + (chart[0] * t224 + chart[3] * t225);
     let t228 = chart[7] * t219 + (chart[1] * t224 + chart[4] * t225);
@@ -7183,22 +7123,22 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let t293 = t282 * phi[11]
         + (t273 * phi[10]
             + (t261 * phi[9] + (t246 * phi[8] + (t199 * phi[6] + t237 * phi[7]))));
-    let t294 = t1 * t28 - t38;
-    let t295 = t40 + t2 * t28;
+    let t294 = t2 * t28 - t38;
+    let t295 = t40 + t1 * t28;
     let t296 = chart[2] * t294 - chart[5] * t295 - t30 * chart[8];
     let t297 = chart[0] * t294 - chart[3] * t295 - t30 * chart[6];
     let t298 = chart[1] * t294 - chart[4] * t295 - t30 * chart[7];
     let t299 = 0.16444281195994676 * t296
         + (0.03718740572838938 * t297 + (-0.9856853749802206) * t298);
-    let t300 = t1 * t20 + t2 * t133;
-    let t301 = t1 * t133 - t2 * t20;
+    let t300 = t2 * t20 + t1 * t133;
+    let t301 = t2 * t133 - t1 * t20;
     let t302 = chart[2] * t300 + chart[5] * t301 - t22 * chart[8];
     let t303 = chart[0] * t300 + chart[3] * t301 - t22 * chart[6];
     let t304 = chart[1] * t300 + chart[4] * t301 - t22 * chart[7];
     let t305 = 0.16444281195994676 * t302
         + (0.03718740572838938 * t303 + (-0.9856853749802206) * t304);
-    let t306 = t1 * t24 - t34;
-    let t307 = t36 + t2 * t24;
+    let t306 = t2 * t24 - t34;
+    let t307 = t36 + t1 * t24;
     let t308 = chart[2] * t306 - chart[5] * t307 - t26 * chart[8];
     let t309 = chart[0] * t306 - chart[3] * t307 - t26 * chart[6];
     let t310 = chart[1] * t306 - chart[4] * t307 - t26 * chart[7];
@@ -7311,15 +7251,15 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
                                             * ((-0.09422093170256858) * t308
                                                 + (0.0941024334214313 * t309 + 0.9910939148502856 * t310))
                                             - t338 - (t338 + t66 * t332))))))))));
-    let t340 = t18 * t154 + t4 * t158;
+    let t340 = t18 * t154 + t5 * t158;
     let t341 = chart[8] * t340;
     let t342 = t18 * t152;
-    let t343 = t5 * t158;
+    let t343 = t4 * t158;
     let t344 = t342 - t343;
-    let t345 = t2 * t155;
-    let t346 = t1 * t344 - t345;
-    let t347 = t1 * t155;
-    let t348 = t2 * t344 + t347;
+    let t345 = t1 * t155;
+    let t346 = t2 * t344 - t345;
+    let t347 = t2 * t155;
+    let t348 = t1 * t344 + t347;
     let t349 = t341 + (chart[2] * t346 - chart[5] * t348);
     let t350 = chart[6] * t340;
     let t351 = t350 + (chart[0] * t346 - chart[3] * t348);
@@ -7327,10 +7267,10 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let t353 = t352 + (chart[1] * t346 - chart[4] * t348);
     let t354 = 0.16444281195994676 * t349
         + (0.03718740572838938 * t351 + (-0.9856853749802206) * t353);
-    let t355 = t133 * t154 + t4 * t171;
-    let t356 = t133 * t152 - t5 * t171;
-    let t357 = t2 * t168 - t1 * t356;
-    let t358 = t2 * t356 + t1 * t168;
+    let t355 = t133 * t154 + t5 * t171;
+    let t356 = t133 * t152 - t4 * t171;
+    let t357 = t1 * t168 - t2 * t356;
+    let t358 = t1 * t356 + t2 * t168;
     let t359 = chart[2] * t357 + chart[5] * t358 - chart[8] * t355;
     let t360 = chart[0] * t357 + chart[3] * t358 - chart[6] * t355;
     let t361 = chart[1] * t357 + chart[4] * t358 - chart[7] * t355;
@@ -7338,11 +7278,11 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
         + (0.03718740572838938 * t360 + (-0.9856853749802206) * t361);
     let t363 = t109 * t362;
     let t364 = t16 * t154;
-    let t365 = t4 * t184;
+    let t365 = t5 * t184;
     let t366 = t365 - t364;
-    let t367 = t16 * t152 + t5 * t184;
-    let t368 = t1 * t367 + t2 * t181;
-    let t369 = t1 * t181 - t2 * t367;
+    let t367 = t16 * t152 + t4 * t184;
+    let t368 = t2 * t367 + t1 * t181;
+    let t369 = t2 * t181 - t1 * t367;
     let t370 = chart[2] * t368 + chart[5] * t369;
     let t371 = t370 - chart[8] * t366;
     let t372 = chart[0] * t368 + chart[3] * t369;
@@ -7490,15 +7430,15 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let t441 = 0.16444281195994676 * t438
         + (0.03718740572838938 * t439 + (-0.9856853749802206) * t440);
     let t442 = t111 * t441;
-    let t443 = t4 * t208;
+    let t443 = t5 * t208;
     let t444 = chart[8] * t443;
-    let t445 = t5 * t208;
-    let t446 = t1 * t445 - t135 * t192;
+    let t445 = t4 * t208;
+    let t446 = t2 * t445 - t135 * t192;
     let t447 = t15 * t193;
-    let t448 = t447 + t2 * t205 - t446;
-    let t449 = t135 * t193 + t2 * t445;
+    let t448 = t447 + t1 * t205 - t446;
+    let t449 = t135 * t193 + t1 * t445;
     let t450 = t15 * t192;
-    let t451 = t449 + (t1 * t205 - t450);
+    let t451 = t449 + (t2 * t205 - t450);
     let t452 = t444 + (chart[2] * t448 + chart[5] * t451);
     let t453 = chart[6] * t443;
     let t454 = t453 + (chart[0] * t448 + chart[3] * t451);
@@ -7506,14 +7446,14 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let t456 = t455 + (chart[1] * t448 + chart[4] * t451);
     let t457 = 0.16444281195994676 * t452
         + (0.03718740572838938 * t454 + (-0.9856853749802206) * t456);
-    let t458 = t4 * t223;
-    let t459 = t5 * t223;
+    let t458 = t5 * t223;
+    let t459 = t4 * t223;
     let t460 = t144 * t192;
-    let t461 = t17 * t193 + t2 * t218;
-    let t462 = t1 * t459 - t460 + t461;
+    let t461 = t17 * t193 + t1 * t218;
+    let t462 = t2 * t459 - t460 + t461;
     let t463 = t144 * t193;
-    let t464 = t1 * t218 - t17 * t192;
-    let t465 = t464 - (t463 + t2 * t459);
+    let t464 = t2 * t218 - t17 * t192;
+    let t465 = t464 - (t463 + t1 * t459);
     let t466 = chart[2] * t462 + chart[5] * t465 - chart[8] * t458;
     let t467 = chart[0] * t462 + chart[3] * t465 - chart[6] * t458;
     let t468 = chart[1] * t462 + chart[4] * t465 - chart[7] * t458;
@@ -7651,8 +7591,8 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
                                                 + (0.0941024334214313 * t467 + 0.9910939148502856 * t468))
                                             - t526 - (t527 + t66 * t510))))))))));
     let t529 = t343 - t342;
-    let t530 = t345 + t1 * t529;
-    let t531 = t2 * t529 - t347;
+    let t530 = t345 + t2 * t529;
+    let t531 = t1 * t529 - t347;
     let t532 = t341 + (chart[5] * t531 - chart[2] * t530);
     let t533 = t350 + (chart[3] * t531 - chart[0] * t530);
     let t534 = t352 + (chart[4] * t531 - chart[1] * t530);
@@ -7732,57 +7672,57 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
                                             * ((-0.09422093170256858) * t537
                                                 + (0.0941024334214313 * t538 + 0.9910939148502856 * t539))
                                             - t434 - (t433 + t66 * t546))))))))));
-    let t548 = t5 * 0.25;
-    let t549 = t152 * t152 - t5 * t548;
-    let t550 = t4 * 0.25;
+    let t548 = t4 * 0.25;
+    let t549 = t152 * t152 - t4 * t548;
+    let t550 = t5 * 0.25;
     let t551 = t154 * t155;
-    let t552 = t10 * t550;
-    let t553 = t549 + t549 + (t19 * t550 - t551 + (t4 * t552 - t551));
+    let t552 = t11 * t550;
+    let t553 = t549 + t549 + (t19 * t550 - t551 + (t5 * t552 - t551));
     let t554 = t152 * t154;
     let t555 = t152 * t155;
-    let t556 = t554 + t5 * t550 + (t554 + t4 * t548)
-        + (t555 + t19 * t548 + (t555 + t5 * t552));
-    let t557 = t11 * t550;
-    let t558 = t2 * t557 - t1 * t556;
-    let t559 = t2 * t556 + t1 * t557;
+    let t556 = t554 + t4 * t550 + (t554 + t5 * t548)
+        + (t555 + t19 * t548 + (t555 + t4 * t552));
+    let t557 = t10 * t550;
+    let t558 = t1 * t557 - t2 * t556;
+    let t559 = t1 * t556 + t2 * t557;
     let t560 = chart[8] * t553 + (chart[2] * t558 + chart[5] * t559);
     let t561 = chart[6] * t553 + (chart[0] * t558 + chart[3] * t559);
     let t562 = chart[7] * t553 + (chart[1] * t558 + chart[4] * t559);
     let t563 = 0.16444281195994676 * t560
         + (0.03718740572838938 * t561 + (-0.9856853749802206) * t562);
     let t564 = t152 * t166;
-    let t565 = t1 * t550;
+    let t565 = t2 * t550;
     let t566 = t154 * t168;
-    let t567 = t1 * t548;
-    let t568 = t10 * t567;
-    let t569 = t564 + t6 * t548 + (t564 + t5 * t565)
-        + (t566 + t15 * t550 + (t566 + t4 * t568));
+    let t567 = t2 * t548;
+    let t568 = t11 * t567;
+    let t569 = t564 + t6 * t548 + (t564 + t4 * t565)
+        + (t566 + t15 * t550 + (t566 + t5 * t568));
     let t570 = t154 * t166;
     let t571 = t152 * t168;
-    let t572 = t6 * t550 - t570 + (t4 * t565 - t570)
-        + (t571 - t15 * t548 + (t571 - t5 * t568));
-    let t573 = t11 * t567;
-    let t574 = t1 * t572 + t2 * t573;
-    let t575 = t2 * t572 - t1 * t573;
+    let t572 = t6 * t550 - t570 + (t5 * t565 - t570)
+        + (t571 - t15 * t548 + (t571 - t4 * t568));
+    let t573 = t10 * t567;
+    let t574 = t2 * t572 + t1 * t573;
+    let t575 = t1 * t572 - t2 * t573;
     let t576 = chart[5] * t575 - chart[2] * t574 - chart[8] * t569;
     let t577 = chart[3] * t575 - chart[0] * t574 - chart[6] * t569;
     let t578 = chart[4] * t575 - chart[1] * t574 - chart[7] * t569;
     let t579 = 0.16444281195994676 * t576
         + (0.03718740572838938 * t577 + (-0.9856853749802206) * t578);
     let t580 = t152 * t179;
-    let t581 = t2 * t550;
+    let t581 = t1 * t550;
     let t582 = t154 * t181;
-    let t583 = t2 * t548;
-    let t584 = t10 * t583;
-    let t585 = t580 + t8 * t548 + (t580 + t5 * t581)
-        + (t582 + t17 * t550 + (t582 + t4 * t584));
+    let t583 = t1 * t548;
+    let t584 = t11 * t583;
+    let t585 = t580 + t8 * t548 + (t580 + t4 * t581)
+        + (t582 + t17 * t550 + (t582 + t5 * t584));
     let t586 = t154 * t179;
     let t587 = t152 * t181;
-    let t588 = t8 * t550 - t586 + (t4 * t581 - t586)
-        + (t587 - t17 * t548 + (t587 - t5 * t584));
-    let t589 = t11 * t583;
-    let t590 = t1 * t588 + t2 * t589;
-    let t591 = t2 * t588 - t1 * t589;
+    let t588 = t8 * t550 - t586 + (t5 * t581 - t586)
+        + (t587 - t17 * t548 + (t587 - t4 * t584));
+    let t589 = t10 * t583;
+    let t590 = t2 * t588 + t1 * t589;
+    let t591 = t1 * t588 - t2 * t589;
     let t592 = chart[5] * t591 - chart[2] * t590 - chart[8] * t585;
     let t593 = chart[3] * t591 - chart[0] * t590 - chart[6] * t585;
     let t594 = chart[4] * t591 - chart[1] * t590 - chart[7] * t585;
@@ -7910,17 +7850,17 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
         + (0.03718740572838938 * t631 + (-0.9856853749802206) * t633);
     let t635 = t152 * t201;
     let t636 = t154 * t192;
-    let t637 = t5 * t636;
+    let t637 = t4 * t636;
     let t638 = t152 * t192;
-    let t639 = t10 * t638;
-    let t640 = t154 * t205 + t4 * t639;
+    let t639 = t11 * t638;
+    let t640 = t154 * t205 + t5 * t639;
     let t641 = t637 - t635 - t640;
-    let t642 = t152 * t205 - t5 * t639 - (t154 * t201 + t4 * t636);
-    let t643 = t11 * t638;
-    let t644 = t171 * t193 - t2 * t643 - (t1 * t642 - t170 * t192);
+    let t642 = t152 * t205 - t4 * t639 - (t154 * t201 + t5 * t636);
+    let t643 = t10 * t638;
+    let t644 = t171 * t193 - t1 * t643 - (t2 * t642 - t170 * t192);
     let t645 = chart[2] * t644;
-    let t646 = t170 * t193 + t2 * t642;
-    let t647 = t171 * t192 + t1 * t643;
+    let t646 = t170 * t193 + t1 * t642;
+    let t647 = t171 * t192 + t2 * t643;
     let t648 = t646 - t647;
     let t649 = chart[8] * t641 + (t645 + chart[5] * t648);
     let t650 = chart[0] * t644;
@@ -7931,16 +7871,16 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
         + (0.03718740572838938 * t651 + (-0.9856853749802206) * t653);
     let t655 = t154 * t193;
     let t656 = t152 * t193;
-    let t657 = t10 * t656;
-    let t658 = t152 * t216 - t5 * t655 + (t4 * t657 - t154 * t218);
+    let t657 = t11 * t656;
+    let t658 = t152 * t216 - t4 * t655 + (t5 * t657 - t154 * t218);
     let t659 = chart[8] * t658;
-    let t660 = t154 * t216 + t4 * t655 + (t152 * t218 + t5 * t657);
+    let t660 = t154 * t216 + t5 * t655 + (t152 * t218 + t4 * t657);
     let t661 = t183 * t192;
-    let t662 = t1 * t660;
-    let t663 = t11 * t656;
-    let t664 = t184 * t193 + t2 * t663;
+    let t662 = t2 * t660;
+    let t663 = t10 * t656;
+    let t664 = t184 * t193 + t1 * t663;
     let t665 = t664 - (t662 - t661);
-    let t666 = t183 * t193 + t2 * t660 + (t1 * t663 - t184 * t192);
+    let t666 = t183 * t193 + t1 * t660 + (t2 * t663 - t184 * t192);
     let t667 = chart[5] * t666;
     let t668 = t659 + (chart[2] * t665 + t667);
     let t669 = chart[6] * t658;
@@ -8077,18 +8017,18 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
                                                 + (0.0941024334214313 * t671 + 0.9910939148502856 * t674))
                                             - t719 - (t720 + t66 * t707))))))))));
     let t722 = t204 - t202;
-    let t723 = t447 - t2 * t722 - t446;
-    let t724 = t450 + t1 * t722 - t449;
+    let t723 = t447 - t1 * t722 - t446;
+    let t724 = t450 + t2 * t722 - t449;
     let t725 = t444 + (chart[2] * t723 - chart[5] * t724);
     let t726 = t453 + (chart[0] * t723 - chart[3] * t724);
     let t727 = t455 + (chart[1] * t723 - chart[4] * t724);
     let t728 = 0.16444281195994676 * t725
         + (0.03718740572838938 * t726 + (-0.9856853749802206) * t727);
     let t729 = t221 - t222;
-    let t730 = t4 * t729;
-    let t731 = t5 * t729;
-    let t732 = t461 - (t460 + t1 * t731);
-    let t733 = t464 - (t463 - t2 * t731);
+    let t730 = t5 * t729;
+    let t731 = t4 * t729;
+    let t732 = t461 - (t460 + t2 * t731);
+    let t733 = t464 - (t463 - t1 * t731);
     let t734 = chart[8] * t730 + (chart[2] * t732 + chart[5] * t733);
     let t735 = chart[6] * t730 + (chart[0] * t732 + chart[3] * t733);
     let t736 = chart[7] * t730 + (chart[1] * t732 + chart[4] * t733);
@@ -8270,8 +8210,8 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
                                             * ((-0.09422093170256858) * t757
                                                 + (0.0941024334214313 * t758 + 0.9910939148502856 * t759))
                                             - t720 - (t719 + t66 * t769))))))))));
-    let t771 = t1 * 0.25;
-    let t772 = t2 * 0.25;
+    let t771 = t2 * 0.25;
+    let t772 = t1 * 0.25;
     let t773 = t29 * t771 - t18 * t772;
     let t774 = t29 * t772 + t18 * t771;
     let t775 = chart[2] * t773 - chart[5] * t774;
@@ -8279,39 +8219,39 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let t777 = chart[1] * t773 - chart[4] * t774;
     let t778 = 0.16444281195994676 * t775
         + (0.03718740572838938 * t776 + (-0.9856853749802206) * t777);
-    let t779 = t4 * t771;
-    let t780 = t5 * t771;
-    let t781 = t11 * t772 + t10 * t780;
-    let t782 = t5 * t779 + t4 * t781;
+    let t779 = t5 * t771;
+    let t780 = t4 * t771;
+    let t781 = t10 * t772 + t11 * t780;
+    let t782 = t4 * t779 + t5 * t781;
     let t783 = t192 * t207;
-    let t784 = t4 * t779 - t5 * t781;
+    let t784 = t5 * t779 - t4 * t781;
     let t785 = t193 * t208;
-    let t786 = t11 * t780 - t10 * t772;
-    let t787 = t21 * t771 - t783 + (t1 * t784 - t783)
-        + (t785 + t14 * t772 + (t785 + t2 * t786));
+    let t786 = t10 * t780 - t11 * t772;
+    let t787 = t21 * t771 - t783 + (t2 * t784 - t783)
+        + (t785 + t14 * t772 + (t785 + t1 * t786));
     let t788 = t193 * t207;
     let t789 = t192 * t208;
-    let t790 = t14 * t771 - t789 + (t1 * t786 - t789)
-        - (t788 + t21 * t772 + (t788 + t2 * t784));
+    let t790 = t14 * t771 - t789 + (t2 * t786 - t789)
+        - (t788 + t21 * t772 + (t788 + t1 * t784));
     let t791 = chart[8] * t782 + (chart[2] * t787 + chart[5] * t790);
     let t792 = chart[6] * t782 + (chart[0] * t787 + chart[3] * t790);
     let t793 = chart[7] * t782 + (chart[1] * t787 + chart[4] * t790);
     let t794 = 0.16444281195994676 * t791
         + (0.03718740572838938 * t792 + (-0.9856853749802206) * t793);
-    let t795 = t4 * t772;
-    let t796 = t5 * t772;
-    let t797 = t11 * t771 - t10 * t796;
-    let t798 = t4 * t797 - t5 * t795;
+    let t795 = t5 * t772;
+    let t796 = t4 * t772;
+    let t797 = t10 * t771 - t11 * t796;
+    let t798 = t5 * t797 - t4 * t795;
     let t799 = t192 * t220;
-    let t800 = t4 * t795 + t5 * t797;
+    let t800 = t5 * t795 + t4 * t797;
     let t801 = t193 * t223;
-    let t802 = t10 * t771 + t11 * t796;
-    let t803 = t801 - t16 * t772 + (t801 - t2 * t802)
-        - (t799 + t25 * t771 + (t799 + t1 * t800));
+    let t802 = t11 * t771 + t10 * t796;
+    let t803 = t801 - t16 * t772 + (t801 - t1 * t802)
+        - (t799 + t25 * t771 + (t799 + t2 * t800));
     let t804 = t193 * t220;
     let t805 = t192 * t223;
-    let t806 = t804 - t25 * t772 + (t804 - t2 * t800)
-        + (t805 + t16 * t771 + (t805 + t1 * t802));
+    let t806 = t804 - t25 * t772 + (t804 - t1 * t800)
+        + (t805 + t16 * t771 + (t805 + t2 * t802));
     let t807 = chart[8] * t798 + (chart[2] * t803 - chart[5] * t806);
     let t808 = chart[6] * t798 + (chart[0] * t803 - chart[3] * t806);
     let t809 = chart[7] * t798 + (chart[1] * t803 - chart[4] * t806);
@@ -8465,148 +8405,138 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
 /// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (DESIGN.md; absent from eq. 29). 1335 operations (490 add, 807 mul, 18 neg, 20 sin/cos).
 pub fn block_q_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
     let t0 = phi[5] * 0.5;
-    let t1 = math::cos(t0);
-    let t2 = math::sin(t0);
+    let (t1, t2) = math::sin_cos(t0);
     let t3 = 0.5 * phi[4];
-    let t4 = math::cos(t3);
-    let t5 = math::sin(t3);
-    let t6 = t1 * t4;
-    let t7 = t1 * t5;
-    let t8 = t2 * t4;
-    let t9 = t2 * t5;
-    let t10 = math::cos(phi[3]);
-    let t11 = math::sin(phi[3]);
-    let t12 = t2 * t10;
-    let t13 = t7 * t11;
+    let (t4, t5) = math::sin_cos(t3);
+    let t6 = t2 * t5;
+    let t7 = t2 * t4;
+    let t8 = t1 * t5;
+    let t9 = t1 * t4;
+    let (t10, t11) = math::sin_cos(phi[3]);
+    let t12 = t1 * t11;
+    let t13 = t7 * t10;
     let t14 = t13 - t12;
-    let t15 = t2 * t11 + t7 * t10;
-    let t16 = t1 * t10 + t9 * t11;
-    let t17 = t9 * t10 - t1 * t11;
-    let t18 = t4 * t11;
-    let t19 = t4 * t10;
-    let t20 = t4 * t6 - t5 * t15;
-    let t21 = t4 * t8 - t5 * t17;
-    let t22 = t4 * t5 + t5 * t19;
+    let t15 = t1 * t10 + t7 * t11;
+    let t16 = t2 * t11 + t9 * t10;
+    let t17 = t9 * t11 - t2 * t10;
+    let t18 = t5 * t10;
+    let t19 = t5 * t11;
+    let t20 = t5 * t6 - t4 * t15;
+    let t21 = t5 * t8 - t4 * t17;
+    let t22 = t5 * t4 + t4 * t19;
     let t23 = 0.1 + phi[19];
-    let t24 = math::cos(t23);
-    let t25 = math::sin(t23);
+    let (t24, t25) = math::sin_cos(t23);
     let t26 = 0.2 + phi[20];
-    let t27 = math::cos(t26);
-    let t28 = math::sin(t26);
-    let t29 = t24 * t27;
-    let t30 = t24 * t28;
-    let t31 = t25 * t27;
-    let t32 = t25 * t28;
+    let (t27, t28) = math::sin_cos(t26);
+    let t29 = t25 * t28;
+    let t30 = t25 * t27;
+    let t31 = t24 * t28;
+    let t32 = t24 * t27;
     let t33 = 0.4 + phi[21];
-    let t34 = math::cos(t33);
-    let t35 = math::sin(t33);
-    let t36 = t32 * 50.0 + (t31 * t35 + t32 * t34) * 30.0;
+    let (t34, t35) = math::sin_cos(t33);
+    let t36 = t32 * 50.0 + (t31 * t34 + t32 * t35) * 30.0;
     let t37 = (-0.1) + phi[22];
-    let t38 = math::cos(t37);
-    let t39 = math::sin(t37);
-    let t40 = 0.09983341664682815 * t39;
-    let t41 = (-0.9950041652780258) * t38 + t40;
-    let t42 = 0.09983341664682815 * t38;
-    let t43 = t42 - (-0.9950041652780258) * t39;
-    let t44 = t42 + 0.9950041652780258 * t39;
-    let t45 = 0.9950041652780258 * t38 - t40;
+    let (t38, t39) = math::sin_cos(t37);
+    let t40 = 0.09983341664682815 * t38;
+    let t41 = (-0.9950041652780258) * t39 + t40;
+    let t42 = 0.09983341664682815 * t39;
+    let t43 = t42 - (-0.9950041652780258) * t38;
+    let t44 = t42 + 0.9950041652780258 * t38;
+    let t45 = 0.9950041652780258 * t39 - t40;
     let t46 = 0.25 + phi[23];
-    let t47 = math::cos(t46);
-    let t48 = math::sin(t46);
-    let t49 = t43 * t48;
-    let t50 = t43 * t47;
-    let t51 = t45 * t48;
-    let t52 = t45 * t47;
+    let (t47, t48) = math::sin_cos(t46);
+    let t49 = t43 * t47;
+    let t50 = t43 * t48;
+    let t51 = t45 * t47;
+    let t52 = t45 * t48;
     let t53 = 0.3 + phi[24];
-    let t54 = math::cos(t53);
-    let t55 = math::sin(t53);
-    let t56 = t55 * (-0.8);
-    let t57 = t55 * 0.6;
-    let t58 = t55 * 0.8;
-    let t59 = 0.36 + t54 * 0.64;
-    let t60 = 0.48 + t54 * (-0.48);
-    let t61 = t55 * (-0.6);
-    let t62 = 0.6400000000000001 + t54 * 0.3599999999999999;
+    let (t54, t55) = math::sin_cos(t53);
+    let t56 = t54 * (-0.8);
+    let t57 = t54 * 0.6;
+    let t58 = t54 * 0.8;
+    let t59 = 0.36 + t55 * 0.64;
+    let t60 = 0.48 + t55 * (-0.48);
+    let t61 = t54 * (-0.6);
+    let t62 = 0.6400000000000001 + t55 * 0.3599999999999999;
     let t63 = 0.5 * t53 + 0.05;
-    let t64 = math::cos(t63);
-    let t65 = math::sin(t63);
-    let t66 = t30 * 50.0 + (t29 * t35 + t30 * t34) * 30.0;
-    let t67 = (t28 * t34 + t27 * t35) * 30.0;
-    let t68 = t28 * 50.0 + t67;
-    let t69 = (t29 * t34 - t30 * t35) * 30.0;
+    let (t64, t65) = math::sin_cos(t63);
+    let t66 = t30 * 50.0 + (t29 * t34 + t30 * t35) * 30.0;
+    let t67 = (t27 * t35 + t28 * t34) * 30.0;
+    let t68 = t27 * 50.0 + t67;
+    let t69 = (t29 * t35 - t30 * t34) * 30.0;
     let t70 = t29 * 50.0 + t69;
-    let t71 = (t31 * t34 - t32 * t35) * 30.0;
+    let t71 = (t31 * t35 - t32 * t34) * 30.0;
     let t72 = t31 * 50.0 + t71;
-    let t73 = t4 * t18;
-    let t74 = t5 * t18;
-    let t75 = t1 * t74 + t2 * t19;
-    let t76 = t1 * t19 - t2 * t74;
+    let t73 = t5 * t18;
+    let t74 = t4 * t18;
+    let t75 = t2 * t74 + t1 * t19;
+    let t76 = t2 * t19 - t1 * t74;
     let t77 = chart[2] * t75 + chart[5] * t76 - chart[8] * t73;
     let t78 = chart[0] * t75 + chart[3] * t76 - chart[6] * t73;
     let t79 = chart[1] * t75 + chart[4] * t76 - chart[7] * t73;
     let t80 = (-0.7864861001412772) * t77
         + ((-0.6173968195084524) * t78 + (-0.016148732006341593) * t79);
     let t81 = t12 - t13;
-    let t82 = t4 * t81;
-    let t83 = t5 * t81;
-    let t84 = t2 * t15 - t1 * t83;
-    let t85 = t2 * t83 + t1 * t15;
+    let t82 = t5 * t81;
+    let t83 = t4 * t81;
+    let t84 = t1 * t15 - t2 * t83;
+    let t85 = t1 * t83 + t2 * t15;
     let t86 = chart[8] * t82 + (chart[2] * t84 + chart[5] * t85);
     let t87 = chart[6] * t82 + (chart[0] * t84 + chart[3] * t85);
     let t88 = chart[7] * t82 + (chart[1] * t84 + chart[4] * t85);
     let t89 = (-0.7864861001412772) * t86
         + ((-0.6173968195084524) * t87 + (-0.016148732006341593) * t88);
-    let t90 = t4 * t16;
-    let t91 = t5 * t16;
-    let t92 = t1 * t91 + t2 * t17;
-    let t93 = t1 * t17 - t2 * t91;
+    let t90 = t5 * t16;
+    let t91 = t4 * t16;
+    let t92 = t2 * t91 + t1 * t17;
+    let t93 = t2 * t17 - t1 * t91;
     let t94 = chart[2] * t92 + chart[5] * t93 - chart[8] * t90;
     let t95 = chart[0] * t92 + chart[3] * t93 - chart[6] * t90;
     let t96 = chart[1] * t92 + chart[4] * t93 - chart[7] * t90;
     let t97 = (-0.7864861001412772) * t94
         + ((-0.6173968195084524) * t95 + (-0.016148732006341593) * t96);
-    let t98 = 0.5 * t4;
-    let t99 = t5 * t98;
-    let t100 = 0.5 * t5;
-    let t101 = t10 * t100;
-    let t102 = t99 + t99 + (t19 * t100 + t4 * t101);
-    let t103 = t4 * t98 - t5 * t100 + (t19 * t98 - t5 * t101);
-    let t104 = t11 * t100;
-    let t105 = t1 * t103 + t2 * t104;
-    let t106 = t2 * t103 - t1 * t104;
+    let t98 = 0.5 * t5;
+    let t99 = t4 * t98;
+    let t100 = 0.5 * t4;
+    let t101 = t11 * t100;
+    let t102 = t99 + t99 + (t19 * t100 + t5 * t101);
+    let t103 = t5 * t98 - t4 * t100 + (t19 * t98 - t4 * t101);
+    let t104 = t10 * t100;
+    let t105 = t2 * t103 + t1 * t104;
+    let t106 = t1 * t103 - t2 * t104;
     let t107 = chart[5] * t106 - chart[2] * t105 - chart[8] * t102;
     let t108 = chart[3] * t106 - chart[0] * t105 - chart[6] * t102;
     let t109 = chart[4] * t106 - chart[1] * t105 - chart[7] * t102;
     let t110 = (-0.7864861001412772) * t107
         + ((-0.6173968195084524) * t108 + (-0.016148732006341593) * t109);
-    let t111 = t1 * t100;
-    let t112 = t1 * t98;
-    let t113 = t10 * t112;
-    let t114 = t6 * t98 - t5 * t111 + (t4 * t113 - t15 * t100);
-    let t115 = t6 * t100 + t4 * t111 + (t15 * t98 + t5 * t113);
-    let t116 = t11 * t112;
-    let t117 = t2 * t116 - t1 * t115;
-    let t118 = t2 * t115 + t1 * t116;
+    let t111 = t2 * t100;
+    let t112 = t2 * t98;
+    let t113 = t11 * t112;
+    let t114 = t6 * t98 - t4 * t111 + (t5 * t113 - t15 * t100);
+    let t115 = t6 * t100 + t5 * t111 + (t15 * t98 + t4 * t113);
+    let t116 = t10 * t112;
+    let t117 = t1 * t116 - t2 * t115;
+    let t118 = t1 * t115 + t2 * t116;
     let t119 = chart[8] * t114 + (chart[2] * t117 + chart[5] * t118);
     let t120 = chart[6] * t114 + (chart[0] * t117 + chart[3] * t118);
     let t121 = chart[7] * t114 + (chart[1] * t117 + chart[4] * t118);
     let t122 = (-0.7864861001412772) * t119
         + ((-0.6173968195084524) * t120 + (-0.016148732006341593) * t121);
-    let t123 = t2 * t100;
-    let t124 = t2 * t98;
-    let t125 = t10 * t124;
-    let t126 = t8 * t98 - t5 * t123 + (t4 * t125 - t17 * t100);
-    let t127 = t8 * t100 + t4 * t123 + (t17 * t98 + t5 * t125);
-    let t128 = t11 * t124;
-    let t129 = t2 * t128 - t1 * t127;
-    let t130 = t2 * t127 + t1 * t128;
+    let t123 = t1 * t100;
+    let t124 = t1 * t98;
+    let t125 = t11 * t124;
+    let t126 = t8 * t98 - t4 * t123 + (t5 * t125 - t17 * t100);
+    let t127 = t8 * t100 + t5 * t123 + (t17 * t98 + t4 * t125);
+    let t128 = t10 * t124;
+    let t129 = t1 * t128 - t2 * t127;
+    let t130 = t1 * t127 + t2 * t128;
     let t131 = chart[8] * t126 + (chart[2] * t129 + chart[5] * t130);
     let t132 = chart[6] * t126 + (chart[0] * t129 + chart[3] * t130);
     let t133 = chart[7] * t126 + (chart[1] * t129 + chart[4] * t130);
     let t134 = (-0.7864861001412772) * t131
         + ((-0.6173968195084524) * t132 + (-0.016148732006341593) * t133);
-    let t135 = 0.5 * t2;
-    let t136 = 0.5 * t1;
+    let t135 = 0.5 * t1;
+    let t136 = 0.5 * t2;
     let t137 = t22 * t135 + t18 * t136;
     let t138 = t22 * t136 - t18 * t135;
     let t139 = chart[2] * t137 + chart[5] * t138;
@@ -8614,27 +8544,27 @@ pub fn block_q_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let t141 = chart[1] * t137 + chart[4] * t138;
     let t142 = (-0.7864861001412772) * t139
         + ((-0.6173968195084524) * t140 + (-0.016148732006341593) * t141);
-    let t143 = t4 * t135;
-    let t144 = t5 * t135;
-    let t145 = t11 * t136 - t10 * t144;
-    let t146 = t4 * t145 - t5 * t143;
-    let t147 = t4 * t143 + t5 * t145;
-    let t148 = t10 * t136 + t11 * t144;
-    let t149 = t14 * t136 - t2 * t148 - (t20 * t135 + t1 * t147);
-    let t150 = t20 * t136 - t2 * t147 + (t14 * t135 + t1 * t148);
+    let t143 = t5 * t135;
+    let t144 = t4 * t135;
+    let t145 = t10 * t136 - t11 * t144;
+    let t146 = t5 * t145 - t4 * t143;
+    let t147 = t5 * t143 + t4 * t145;
+    let t148 = t11 * t136 + t10 * t144;
+    let t149 = t14 * t136 - t1 * t148 - (t20 * t135 + t2 * t147);
+    let t150 = t20 * t136 - t1 * t147 + (t14 * t135 + t2 * t148);
     let t151 = chart[8] * t146 + (chart[2] * t149 - chart[5] * t150);
     let t152 = chart[6] * t146 + (chart[0] * t149 - chart[3] * t150);
     let t153 = chart[7] * t146 + (chart[1] * t149 - chart[4] * t150);
     let t154 = (-0.7864861001412772) * t151
         + ((-0.6173968195084524) * t152 + (-0.016148732006341593) * t153);
-    let t155 = t4 * t136;
-    let t156 = t5 * t136;
-    let t157 = t11 * t135 + t10 * t156;
-    let t158 = t5 * t155 + t4 * t157;
-    let t159 = t4 * t155 - t5 * t157;
-    let t160 = t11 * t156 - t10 * t135;
-    let t161 = t1 * t159 - t21 * t135 + (t16 * t136 + t2 * t160);
-    let t162 = t1 * t160 - t16 * t135 - (t21 * t136 + t2 * t159);
+    let t155 = t5 * t136;
+    let t156 = t4 * t136;
+    let t157 = t10 * t135 + t11 * t156;
+    let t158 = t4 * t155 + t5 * t157;
+    let t159 = t5 * t155 - t4 * t157;
+    let t160 = t10 * t156 - t11 * t135;
+    let t161 = t2 * t159 - t21 * t135 + (t16 * t136 + t1 * t160);
+    let t162 = t2 * t160 - t16 * t135 - (t21 * t136 + t1 * t159);
     let t163 = chart[8] * t158 + (chart[2] * t161 + chart[5] * t162);
     let t164 = chart[6] * t158 + (chart[0] * t161 + chart[3] * t162);
     let t165 = chart[7] * t158 + (chart[1] * t161 + chart[4] * t162);
@@ -8676,45 +8606,45 @@ pub fn block_q_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
         + (0.7810031365398049 * t152 + (-0.13218195943971464) * t153);
     let t184 = (-0.6103785958842798) * t163
         + (0.7810031365398049 * t164 + (-0.13218195943971464) * t165);
-    let t185 = t44 * t47;
-    let t186 = t44 * t48;
+    let t185 = t44 * t48;
+    let t186 = t44 * t47;
     let t187 = t57 * t186 + t45 * t60 - t62 * t185;
-    let t188 = t65 * (t54 * t186 + t45 * t58 - t61 * t185) + t64 * t187;
+    let t188 = t64 * (t55 * t186 + t45 * t58 - t61 * t185) + t65 * t187;
     let t189 = 20.0 * t187 - 45.0 * t185 + 15.0 * t188;
-    let t190 = t41 * t47;
-    let t191 = t41 * t48;
+    let t190 = t41 * t48;
+    let t191 = t41 * t47;
     let t192 = t57 * t191 + t43 * t60 - t62 * t190;
-    let t193 = t65 * (t54 * t191 + t43 * t58 - t61 * t190) + t64 * t192;
+    let t193 = t64 * (t55 * t191 + t43 * t58 - t61 * t190) + t65 * t192;
     let t194 = 20.0 * t192 - 45.0 * t190 + 15.0 * t193;
     let t195 = t51 * t62 + t52 * t57;
-    let t196 = t65 * (t51 * t61 + t52 * t54) + t64 * t195;
+    let t196 = t64 * (t51 * t61 + t52 * t55) + t65 * t195;
     let t197 = t51 * 45.0 + 20.0 * t195 + 15.0 * t196;
-    let t198 = t47 * t62 - t48 * t57;
-    let t199 = t65 * (t47 * t61 - t48 * t54) + t64 * t198;
-    let t200 = t47 * 45.0 + 20.0 * t198 + 15.0 * t199;
+    let t198 = t48 * t62 - t47 * t57;
+    let t199 = t64 * (t48 * t61 - t47 * t55) + t65 * t198;
+    let t200 = t48 * 45.0 + 20.0 * t198 + 15.0 * t199;
     let t201 = t49 * t62 + t50 * t57;
-    let t202 = t65 * (t49 * t61 + t50 * t54) + t64 * t201;
+    let t202 = t64 * (t49 * t61 + t50 * t55) + t65 * t201;
     let t203 = t49 * 45.0 + 20.0 * t201 + 15.0 * t202;
-    let t204 = t55 * 0.3599999999999999;
-    let t205 = t54 * 0.6;
-    let t206 = t55 * (-0.48);
+    let t204 = t54 * 0.3599999999999999;
+    let t205 = t55 * 0.6;
+    let t206 = t54 * (-0.48);
     let t207 = t52 * t204 + (t51 * t205 + t44 * t206);
-    let t208 = t54 * (-0.6);
-    let t209 = t54 * 0.8;
-    let t210 = 0.5 * t64;
-    let t211 = 0.5 * t65;
-    let t212 = t65 * (t52 * t208 + (t51 * t55 + t44 * t209))
-        + (t52 * t61 + (t44 * t58 - t51 * t54)) * t210
-        - (t64 * t207 + (t52 * t62 + (t44 * t60 - t51 * t57)) * t211);
+    let t208 = t55 * (-0.6);
+    let t209 = t55 * 0.8;
+    let t210 = 0.5 * t65;
+    let t211 = 0.5 * t64;
+    let t212 = t64 * (t52 * t208 + (t51 * t54 + t44 * t209))
+        + (t52 * t61 + (t44 * t58 - t51 * t55)) * t210
+        - (t65 * t207 + (t52 * t62 + (t44 * t60 - t51 * t57)) * t211);
     let t213 = 15.0 * t212 - 20.0 * t207;
-    let t214 = t47 * t205 - t48 * t204;
-    let t215 = t65 * (t48 * t208 - t47 * t55) + (t47 * t54 + t48 * t61) * t210
-        + (t64 * t214 - (t47 * t57 + t48 * t62) * t211);
+    let t214 = t48 * t205 - t47 * t204;
+    let t215 = t64 * (t47 * t208 - t48 * t54) + (t48 * t55 + t47 * t61) * t210
+        + (t65 * t214 - (t48 * t57 + t47 * t62) * t211);
     let t216 = 20.0 * t214 + 15.0 * t215;
     let t217 = t50 * t204 + (t49 * t205 + t41 * t206);
-    let t218 = t65 * (t50 * t208 + (t49 * t55 + t41 * t209))
-        + (t50 * t61 + (t41 * t58 - t49 * t54)) * t210
-        - (t64 * t217 + (t50 * t62 + (t41 * t60 - t49 * t57)) * t211);
+    let t218 = t64 * (t50 * t208 + (t49 * t54 + t41 * t209))
+        + (t50 * t61 + (t41 * t58 - t49 * t55)) * t210
+        - (t65 * t217 + (t50 * t62 + (t41 * t60 - t49 * t57)) * t211);
     let t219 = 15.0 * t218 - 20.0 * t217;
     let t220 = (-0.8410663680327563) * t77
         + (0.5273579288430147 * t78 + (-0.1204200126664752) * t79);
@@ -8773,12 +8703,12 @@ pub fn block_q_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let t247 = t56 * t186 + t45 * t59 - t60 * t185;
     let t248 = t56 * t191 + t43 * t59 - t60 * t190;
     let t249 = t51 * t60 + t52 * t56;
-    let t250 = t47 * t60 - t48 * t56;
+    let t250 = t48 * t60 - t47 * t56;
     let t251 = t49 * t60 + t50 * t56;
-    let t252 = t54 * (-0.8);
-    let t253 = t55 * 0.64;
+    let t252 = t55 * (-0.8);
+    let t253 = t54 * 0.64;
     let t254 = t52 * t206 + (t51 * t252 + t44 * t253);
-    let t255 = t47 * t252 - t48 * t206;
+    let t255 = t48 * t252 - t47 * t206;
     let t256 = t50 * t206 + (t49 * t252 + t41 * t253);
     let t257 = -(phi[8] * (t66 * t178 - t36 * t177)
         + (phi[6] * (t66 * t97 - t36 * t89) + phi[7] * (t66 * t169 - t36 * t168)));
@@ -8895,148 +8825,138 @@ pub fn block_q_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
 /// U_j = ∂(Jᵀ f)/∂u, n_q × n_u (eq. 29). 1317 operations (490 add, 807 mul, 0 neg, 20 sin/cos).
 pub fn block_u_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
     let t0 = phi[5] * 0.5;
-    let t1 = math::cos(t0);
-    let t2 = math::sin(t0);
+    let (t1, t2) = math::sin_cos(t0);
     let t3 = 0.5 * phi[4];
-    let t4 = math::cos(t3);
-    let t5 = math::sin(t3);
-    let t6 = t1 * t4;
-    let t7 = t1 * t5;
-    let t8 = t2 * t4;
-    let t9 = t2 * t5;
-    let t10 = math::cos(phi[3]);
-    let t11 = math::sin(phi[3]);
-    let t12 = t2 * t10;
-    let t13 = t7 * t11;
+    let (t4, t5) = math::sin_cos(t3);
+    let t6 = t2 * t5;
+    let t7 = t2 * t4;
+    let t8 = t1 * t5;
+    let t9 = t1 * t4;
+    let (t10, t11) = math::sin_cos(phi[3]);
+    let t12 = t1 * t11;
+    let t13 = t7 * t10;
     let t14 = t13 - t12;
-    let t15 = t2 * t11 + t7 * t10;
-    let t16 = t1 * t10 + t9 * t11;
-    let t17 = t9 * t10 - t1 * t11;
-    let t18 = t4 * t11;
-    let t19 = t4 * t10;
-    let t20 = t4 * t6 - t5 * t15;
-    let t21 = t4 * t8 - t5 * t17;
-    let t22 = t4 * t5 + t5 * t19;
+    let t15 = t1 * t10 + t7 * t11;
+    let t16 = t2 * t11 + t9 * t10;
+    let t17 = t9 * t11 - t2 * t10;
+    let t18 = t5 * t10;
+    let t19 = t5 * t11;
+    let t20 = t5 * t6 - t4 * t15;
+    let t21 = t5 * t8 - t4 * t17;
+    let t22 = t5 * t4 + t4 * t19;
     let t23 = 0.1 + phi[19];
-    let t24 = math::cos(t23);
-    let t25 = math::sin(t23);
+    let (t24, t25) = math::sin_cos(t23);
     let t26 = 0.2 + phi[20];
-    let t27 = math::cos(t26);
-    let t28 = math::sin(t26);
-    let t29 = t24 * t27;
-    let t30 = t24 * t28;
-    let t31 = t25 * t27;
-    let t32 = t25 * t28;
+    let (t27, t28) = math::sin_cos(t26);
+    let t29 = t25 * t28;
+    let t30 = t25 * t27;
+    let t31 = t24 * t28;
+    let t32 = t24 * t27;
     let t33 = 0.4 + phi[21];
-    let t34 = math::cos(t33);
-    let t35 = math::sin(t33);
-    let t36 = t32 * 50.0 + (t31 * t35 + t32 * t34) * 30.0;
+    let (t34, t35) = math::sin_cos(t33);
+    let t36 = t32 * 50.0 + (t31 * t34 + t32 * t35) * 30.0;
     let t37 = (-0.1) + phi[22];
-    let t38 = math::cos(t37);
-    let t39 = math::sin(t37);
-    let t40 = 0.09983341664682815 * t39;
-    let t41 = (-0.9950041652780258) * t38 + t40;
-    let t42 = 0.09983341664682815 * t38;
-    let t43 = t42 - (-0.9950041652780258) * t39;
-    let t44 = t42 + 0.9950041652780258 * t39;
-    let t45 = 0.9950041652780258 * t38 - t40;
+    let (t38, t39) = math::sin_cos(t37);
+    let t40 = 0.09983341664682815 * t38;
+    let t41 = (-0.9950041652780258) * t39 + t40;
+    let t42 = 0.09983341664682815 * t39;
+    let t43 = t42 - (-0.9950041652780258) * t38;
+    let t44 = t42 + 0.9950041652780258 * t38;
+    let t45 = 0.9950041652780258 * t39 - t40;
     let t46 = 0.25 + phi[23];
-    let t47 = math::cos(t46);
-    let t48 = math::sin(t46);
-    let t49 = t43 * t48;
-    let t50 = t43 * t47;
-    let t51 = t45 * t48;
-    let t52 = t45 * t47;
+    let (t47, t48) = math::sin_cos(t46);
+    let t49 = t43 * t47;
+    let t50 = t43 * t48;
+    let t51 = t45 * t47;
+    let t52 = t45 * t48;
     let t53 = 0.3 + phi[24];
-    let t54 = math::cos(t53);
-    let t55 = math::sin(t53);
-    let t56 = t55 * (-0.8);
-    let t57 = t55 * 0.6;
-    let t58 = t55 * 0.8;
-    let t59 = 0.36 + t54 * 0.64;
-    let t60 = 0.48 + t54 * (-0.48);
-    let t61 = t55 * (-0.6);
-    let t62 = 0.6400000000000001 + t54 * 0.3599999999999999;
+    let (t54, t55) = math::sin_cos(t53);
+    let t56 = t54 * (-0.8);
+    let t57 = t54 * 0.6;
+    let t58 = t54 * 0.8;
+    let t59 = 0.36 + t55 * 0.64;
+    let t60 = 0.48 + t55 * (-0.48);
+    let t61 = t54 * (-0.6);
+    let t62 = 0.6400000000000001 + t55 * 0.3599999999999999;
     let t63 = 0.5 * t53 + 0.05;
-    let t64 = math::cos(t63);
-    let t65 = math::sin(t63);
-    let t66 = t30 * 50.0 + (t29 * t35 + t30 * t34) * 30.0;
-    let t67 = (t28 * t34 + t27 * t35) * 30.0;
-    let t68 = t28 * 50.0 + t67;
-    let t69 = (t29 * t34 - t30 * t35) * 30.0;
+    let (t64, t65) = math::sin_cos(t63);
+    let t66 = t30 * 50.0 + (t29 * t34 + t30 * t35) * 30.0;
+    let t67 = (t27 * t35 + t28 * t34) * 30.0;
+    let t68 = t27 * 50.0 + t67;
+    let t69 = (t29 * t35 - t30 * t34) * 30.0;
     let t70 = t29 * 50.0 + t69;
-    let t71 = (t31 * t34 - t32 * t35) * 30.0;
+    let t71 = (t31 * t35 - t32 * t34) * 30.0;
     let t72 = t31 * 50.0 + t71;
-    let t73 = t4 * t18;
-    let t74 = t5 * t18;
-    let t75 = t1 * t74 + t2 * t19;
-    let t76 = t1 * t19 - t2 * t74;
+    let t73 = t5 * t18;
+    let t74 = t4 * t18;
+    let t75 = t2 * t74 + t1 * t19;
+    let t76 = t2 * t19 - t1 * t74;
     let t77 = chart[2] * t75 + chart[5] * t76 - chart[8] * t73;
     let t78 = chart[0] * t75 + chart[3] * t76 - chart[6] * t73;
     let t79 = chart[1] * t75 + chart[4] * t76 - chart[7] * t73;
     let t80 = (-0.7864861001412772) * t77
         + ((-0.6173968195084524) * t78 + (-0.016148732006341593) * t79);
     let t81 = t12 - t13;
-    let t82 = t4 * t81;
-    let t83 = t5 * t81;
-    let t84 = t2 * t15 - t1 * t83;
-    let t85 = t2 * t83 + t1 * t15;
+    let t82 = t5 * t81;
+    let t83 = t4 * t81;
+    let t84 = t1 * t15 - t2 * t83;
+    let t85 = t1 * t83 + t2 * t15;
     let t86 = chart[8] * t82 + (chart[2] * t84 + chart[5] * t85);
     let t87 = chart[6] * t82 + (chart[0] * t84 + chart[3] * t85);
     let t88 = chart[7] * t82 + (chart[1] * t84 + chart[4] * t85);
     let t89 = (-0.7864861001412772) * t86
         + ((-0.6173968195084524) * t87 + (-0.016148732006341593) * t88);
-    let t90 = t4 * t16;
-    let t91 = t5 * t16;
-    let t92 = t1 * t91 + t2 * t17;
-    let t93 = t1 * t17 - t2 * t91;
+    let t90 = t5 * t16;
+    let t91 = t4 * t16;
+    let t92 = t2 * t91 + t1 * t17;
+    let t93 = t2 * t17 - t1 * t91;
     let t94 = chart[2] * t92 + chart[5] * t93 - chart[8] * t90;
     let t95 = chart[0] * t92 + chart[3] * t93 - chart[6] * t90;
     let t96 = chart[1] * t92 + chart[4] * t93 - chart[7] * t90;
     let t97 = (-0.7864861001412772) * t94
         + ((-0.6173968195084524) * t95 + (-0.016148732006341593) * t96);
-    let t98 = 0.5 * t4;
-    let t99 = t5 * t98;
-    let t100 = 0.5 * t5;
-    let t101 = t10 * t100;
-    let t102 = t99 + t99 + (t19 * t100 + t4 * t101);
-    let t103 = t4 * t98 - t5 * t100 + (t19 * t98 - t5 * t101);
-    let t104 = t11 * t100;
-    let t105 = t1 * t103 + t2 * t104;
-    let t106 = t2 * t103 - t1 * t104;
+    let t98 = 0.5 * t5;
+    let t99 = t4 * t98;
+    let t100 = 0.5 * t4;
+    let t101 = t11 * t100;
+    let t102 = t99 + t99 + (t19 * t100 + t5 * t101);
+    let t103 = t5 * t98 - t4 * t100 + (t19 * t98 - t4 * t101);
+    let t104 = t10 * t100;
+    let t105 = t2 * t103 + t1 * t104;
+    let t106 = t1 * t103 - t2 * t104;
     let t107 = chart[5] * t106 - chart[2] * t105 - chart[8] * t102;
     let t108 = chart[3] * t106 - chart[0] * t105 - chart[6] * t102;
     let t109 = chart[4] * t106 - chart[1] * t105 - chart[7] * t102;
     let t110 = (-0.7864861001412772) * t107
         + ((-0.6173968195084524) * t108 + (-0.016148732006341593) * t109);
-    let t111 = t1 * t100;
-    let t112 = t1 * t98;
-    let t113 = t10 * t112;
-    let t114 = t6 * t98 - t5 * t111 + (t4 * t113 - t15 * t100);
-    let t115 = t6 * t100 + t4 * t111 + (t15 * t98 + t5 * t113);
-    let t116 = t11 * t112;
-    let t117 = t2 * t116 - t1 * t115;
-    let t118 = t2 * t115 + t1 * t116;
+    let t111 = t2 * t100;
+    let t112 = t2 * t98;
+    let t113 = t11 * t112;
+    let t114 = t6 * t98 - t4 * t111 + (t5 * t113 - t15 * t100);
+    let t115 = t6 * t100 + t5 * t111 + (t15 * t98 + t4 * t113);
+    let t116 = t10 * t112;
+    let t117 = t1 * t116 - t2 * t115;
+    let t118 = t1 * t115 + t2 * t116;
     let t119 = chart[8] * t114 + (chart[2] * t117 + chart[5] * t118);
     let t120 = chart[6] * t114 + (chart[0] * t117 + chart[3] * t118);
     let t121 = chart[7] * t114 + (chart[1] * t117 + chart[4] * t118);
     let t122 = (-0.7864861001412772) * t119
         + ((-0.6173968195084524) * t120 + (-0.016148732006341593) * t121);
-    let t123 = t2 * t100;
-    let t124 = t2 * t98;
-    let t125 = t10 * t124;
-    let t126 = t8 * t98 - t5 * t123 + (t4 * t125 - t17 * t100);
-    let t127 = t8 * t100 + t4 * t123 + (t17 * t98 + t5 * t125);
-    let t128 = t11 * t124;
-    let t129 = t2 * t128 - t1 * t127;
-    let t130 = t2 * t127 + t1 * t128;
+    let t123 = t1 * t100;
+    let t124 = t1 * t98;
+    let t125 = t11 * t124;
+    let t126 = t8 * t98 - t4 * t123 + (t5 * t125 - t17 * t100);
+    let t127 = t8 * t100 + t5 * t123 + (t17 * t98 + t4 * t125);
+    let t128 = t10 * t124;
+    let t129 = t1 * t128 - t2 * t127;
+    let t130 = t1 * t127 + t2 * t128;
     let t131 = chart[8] * t126 + (chart[2] * t129 + chart[5] * t130);
     let t132 = chart[6] * t126 + (chart[0] * t129 + chart[3] * t130);
     let t133 = chart[7] * t126 + (chart[1] * t129 + chart[4] * t130);
     let t134 = (-0.7864861001412772) * t131
         + ((-0.6173968195084524) * t132 + (-0.016148732006341593) * t133);
-    let t135 = 0.5 * t2;
-    let t136 = 0.5 * t1;
+    let t135 = 0.5 * t1;
+    let t136 = 0.5 * t2;
     let t137 = t22 * t135 + t18 * t136;
     let t138 = t22 * t136 - t18 * t135;
     let t139 = chart[2] * t137 + chart[5] * t138;
@@ -9044,27 +8964,27 @@ pub fn block_u_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let t141 = chart[1] * t137 + chart[4] * t138;
     let t142 = (-0.7864861001412772) * t139
         + ((-0.6173968195084524) * t140 + (-0.016148732006341593) * t141);
-    let t143 = t4 * t135;
-    let t144 = t5 * t135;
-    let t145 = t11 * t136 - t10 * t144;
-    let t146 = t4 * t145 - t5 * t143;
-    let t147 = t4 * t143 + t5 * t145;
-    let t148 = t10 * t136 + t11 * t144;
-    let t149 = t14 * t136 - t2 * t148 - (t20 * t135 + t1 * t147);
-    let t150 = t20 * t136 - t2 * t147 + (t14 * t135 + t1 * t148);
+    let t143 = t5 * t135;
+    let t144 = t4 * t135;
+    let t145 = t10 * t136 - t11 * t144;
+    let t146 = t5 * t145 - t4 * t143;
+    let t147 = t5 * t143 + t4 * t145;
+    let t148 = t11 * t136 + t10 * t144;
+    let t149 = t14 * t136 - t1 * t148 - (t20 * t135 + t2 * t147);
+    let t150 = t20 * t136 - t1 * t147 + (t14 * t135 + t2 * t148);
     let t151 = chart[8] * t146 + (chart[2] * t149 - chart[5] * t150);
     let t152 = chart[6] * t146 + (chart[0] * t149 - chart[3] * t150);
     let t153 = chart[7] * t146 + (chart[1] * t149 - chart[4] * t150);
     let t154 = (-0.7864861001412772) * t151
         + ((-0.6173968195084524) * t152 + (-0.016148732006341593) * t153);
-    let t155 = t4 * t136;
-    let t156 = t5 * t136;
-    let t157 = t11 * t135 + t10 * t156;
-    let t158 = t5 * t155 + t4 * t157;
-    let t159 = t4 * t155 - t5 * t157;
-    let t160 = t11 * t156 - t10 * t135;
-    let t161 = t1 * t159 - t21 * t135 + (t16 * t136 + t2 * t160);
-    let t162 = t1 * t160 - t16 * t135 - (t21 * t136 + t2 * t159);
+    let t155 = t5 * t136;
+    let t156 = t4 * t136;
+    let t157 = t10 * t135 + t11 * t156;
+    let t158 = t4 * t155 + t5 * t157;
+    let t159 = t5 * t155 - t4 * t157;
+    let t160 = t10 * t156 - t11 * t135;
+    let t161 = t2 * t159 - t21 * t135 + (t16 * t136 + t1 * t160);
+    let t162 = t2 * t160 - t16 * t135 - (t21 * t136 + t1 * t159);
     let t163 = chart[8] * t158 + (chart[2] * t161 + chart[5] * t162);
     let t164 = chart[6] * t158 + (chart[0] * t161 + chart[3] * t162);
     let t165 = chart[7] * t158 + (chart[1] * t161 + chart[4] * t162);
@@ -9106,45 +9026,45 @@ pub fn block_u_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
         + (0.7810031365398049 * t152 + (-0.13218195943971464) * t153);
     let t184 = (-0.6103785958842798) * t163
         + (0.7810031365398049 * t164 + (-0.13218195943971464) * t165);
-    let t185 = t44 * t47;
-    let t186 = t44 * t48;
+    let t185 = t44 * t48;
+    let t186 = t44 * t47;
     let t187 = t57 * t186 + t45 * t60 - t62 * t185;
-    let t188 = t65 * (t54 * t186 + t45 * t58 - t61 * t185) + t64 * t187;
+    let t188 = t64 * (t55 * t186 + t45 * t58 - t61 * t185) + t65 * t187;
     let t189 = 20.0 * t187 - 45.0 * t185 + 15.0 * t188;
-    let t190 = t41 * t47;
-    let t191 = t41 * t48;
+    let t190 = t41 * t48;
+    let t191 = t41 * t47;
     let t192 = t57 * t191 + t43 * t60 - t62 * t190;
-    let t193 = t65 * (t54 * t191 + t43 * t58 - t61 * t190) + t64 * t192;
+    let t193 = t64 * (t55 * t191 + t43 * t58 - t61 * t190) + t65 * t192;
     let t194 = 20.0 * t192 - 45.0 * t190 + 15.0 * t193;
     let t195 = t51 * t62 + t52 * t57;
-    let t196 = t65 * (t51 * t61 + t52 * t54) + t64 * t195;
+    let t196 = t64 * (t51 * t61 + t52 * t55) + t65 * t195;
     let t197 = t51 * 45.0 + 20.0 * t195 + 15.0 * t196;
-    let t198 = t47 * t62 - t48 * t57;
-    let t199 = t65 * (t47 * t61 - t48 * t54) + t64 * t198;
-    let t200 = t47 * 45.0 + 20.0 * t198 + 15.0 * t199;
+    let t198 = t48 * t62 - t47 * t57;
+    let t199 = t64 * (t48 * t61 - t47 * t55) + t65 * t198;
+    let t200 = t48 * 45.0 + 20.0 * t198 + 15.0 * t199;
     let t201 = t49 * t62 + t50 * t57;
-    let t202 = t65 * (t49 * t61 + t50 * t54) + t64 * t201;
+    let t202 = t64 * (t49 * t61 + t50 * t55) + t65 * t201;
     let t203 = t49 * 45.0 + 20.0 * t201 + 15.0 * t202;
-    let t204 = t55 * 0.3599999999999999;
-    let t205 = t54 * 0.6;
-    let t206 = t55 * (-0.48);
+    let t204 = t54 * 0.3599999999999999;
+    let t205 = t55 * 0.6;
+    let t206 = t54 * (-0.48);
     let t207 = t52 * t204 + (t51 * t205 + t44 * t206);
-    let t208 = t54 * (-0.6);
-    let t209 = t54 * 0.8;
-    let t210 = 0.5 * t64;
-    let t211 = 0.5 * t65;
-    let t212 = t65 * (t52 * t208 + (t51 * t55 + t44 * t209))
-        + (t52 * t61 + (t44 * t58 - t51 * t54)) * t210
-        - (t64 * t207 + (t52 * t62 + (t44 * t60 - t51 * t57)) * t211);
+    let t208 = t55 * (-0.6);
+    let t209 = t55 * 0.8;
+    let t210 = 0.5 * t65;
+    let t211 = 0.5 * t64;
+    let t212 = t64 * (t52 * t208 + (t51 * t54 + t44 * t209))
+        + (t52 * t61 + (t44 * t58 - t51 * t55)) * t210
+        - (t65 * t207 + (t52 * t62 + (t44 * t60 - t51 * t57)) * t211);
     let t213 = 15.0 * t212 - 20.0 * t207;
-    let t214 = t47 * t205 - t48 * t204;
-    let t215 = t65 * (t48 * t208 - t47 * t55) + (t47 * t54 + t48 * t61) * t210
-        + (t64 * t214 - (t47 * t57 + t48 * t62) * t211);
+    let t214 = t48 * t205 - t47 * t204;
+    let t215 = t64 * (t47 * t208 - t48 * t54) + (t48 * t55 + t47 * t61) * t210
+        + (t65 * t214 - (t48 * t57 + t47 * t62) * t211);
     let t216 = 20.0 * t214 + 15.0 * t215;
     let t217 = t50 * t204 + (t49 * t205 + t41 * t206);
-    let t218 = t65 * (t50 * t208 + (t49 * t55 + t41 * t209))
-        + (t50 * t61 + (t41 * t58 - t49 * t54)) * t210
-        - (t64 * t217 + (t50 * t62 + (t41 * t60 - t49 * t57)) * t211);
+    let t218 = t64 * (t50 * t208 + (t49 * t54 + t41 * t209))
+        + (t50 * t61 + (t41 * t58 - t49 * t55)) * t210
+        - (t65 * t217 + (t50 * t62 + (t41 * t60 - t49 * t57)) * t211);
     let t219 = 15.0 * t218 - 20.0 * t217;
     let t220 = (-0.8410663680327563) * t77
         + (0.5273579288430147 * t78 + (-0.1204200126664752) * t79);
@@ -9203,12 +9123,12 @@ pub fn block_u_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let t247 = t56 * t186 + t45 * t59 - t60 * t185;
     let t248 = t56 * t191 + t43 * t59 - t60 * t190;
     let t249 = t51 * t60 + t52 * t56;
-    let t250 = t47 * t60 - t48 * t56;
+    let t250 = t48 * t60 - t47 * t56;
     let t251 = t49 * t60 + t50 * t56;
-    let t252 = t54 * (-0.8);
-    let t253 = t55 * 0.64;
+    let t252 = t55 * (-0.8);
+    let t253 = t54 * 0.64;
     let t254 = t52 * t206 + (t51 * t252 + t44 * t253);
-    let t255 = t47 * t252 - t48 * t206;
+    let t255 = t48 * t252 - t47 * t206;
     let t256 = t50 * t206 + (t49 * t252 + t41 * t253);
     let t257 = phi[8] * (t66 * t178 - t36 * t177)
         + (phi[6] * (t66 * t97 - t36 * t89) + phi[7] * (t66 * t169 - t36 * t168));
@@ -9325,35 +9245,32 @@ pub fn block_u_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
 /// Q_j = ∂(Jᵀ f)/∂q, n_q × n_q (eq. 29). 1009 operations (401 add, 585 mul, 3 neg, 20 sin/cos).
 pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
     let t0 = phi[5] * 0.5;
-    let t1 = math::cos(t0);
-    let t2 = math::sin(t0);
+    let (t1, t2) = math::sin_cos(t0);
     let t3 = 0.5 * phi[4];
-    let t4 = math::cos(t3);
-    let t5 = math::sin(t3);
-    let t6 = t1 * t4;
-    let t7 = t1 * t5;
-    let t8 = t2 * t4;
-    let t9 = t2 * t5;
-    let t10 = math::cos(phi[3]);
-    let t11 = math::sin(phi[3]);
-    let t12 = t7 * t11 - t2 * t10;
-    let t13 = t2 * t11 + t7 * t10;
-    let t14 = t1 * t10 + t9 * t11;
-    let t15 = t9 * t10 - t1 * t11;
-    let t16 = t4 * t11;
-    let t17 = t4 * t10;
-    let t18 = t4 * t6 - t5 * t13;
-    let t19 = t5 * t6 + t4 * t13;
-    let t20 = t4 * t8 - t5 * t15;
-    let t21 = t5 * t8 + t4 * t15;
-    let t22 = t4 * t5 + t5 * t17;
-    let t23 = t4 * t17 - t5 * t5;
-    let t24 = t1 * t18 + t2 * t12;
-    let t25 = t1 * t12 - t2 * t18;
-    let t26 = t1 * t20 + t2 * t14;
-    let t27 = t1 * t14 - t2 * t20;
-    let t28 = t2 * t16 - t1 * t22;
-    let t29 = t2 * t22 + t1 * t16;
+    let (t4, t5) = math::sin_cos(t3);
+    let t6 = t2 * t5;
+    let t7 = t2 * t4;
+    let t8 = t1 * t5;
+    let t9 = t1 * t4;
+    let (t10, t11) = math::sin_cos(phi[3]);
+    let t12 = t7 * t10 - t1 * t11;
+    let t13 = t1 * t10 + t7 * t11;
+    let t14 = t2 * t11 + t9 * t10;
+    let t15 = t9 * t11 - t2 * t10;
+    let t16 = t5 * t10;
+    let t17 = t5 * t11;
+    let t18 = t5 * t6 - t4 * t13;
+    let t19 = t4 * t6 + t5 * t13;
+    let t20 = t5 * t8 - t4 * t15;
+    let t21 = t4 * t8 + t5 * t15;
+    let t22 = t5 * t4 + t4 * t17;
+    let t23 = t5 * t17 - t4 * t4;
+    let t24 = t2 * t18 + t1 * t12;
+    let t25 = t2 * t12 - t1 * t18;
+    let t26 = t2 * t20 + t1 * t14;
+    let t27 = t2 * t14 - t1 * t20;
+    let t28 = t1 * t16 - t2 * t22;
+    let t29 = t1 * t22 + t2 * t16;
     let t30 = t19 * chart[6] + (t24 * chart[0] + t25 * chart[3]);
     let t31 = t19 * chart[7] + (t24 * chart[1] + t25 * chart[4]);
     let t32 = t19 * chart[8] + (t24 * chart[2] + t25 * chart[5]);
@@ -9364,24 +9281,21 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let t37 = t23 * chart[7] + (t28 * chart[1] + t29 * chart[4]);
     let t38 = t23 * chart[8] + (t28 * chart[2] + t29 * chart[5]);
     let t39 = 0.1 + phi[19];
-    let t40 = math::cos(t39);
-    let t41 = math::sin(t39);
+    let (t40, t41) = math::sin_cos(t39);
     let t42 = 0.2 + phi[20];
-    let t43 = math::cos(t42);
-    let t44 = math::sin(t42);
-    let t45 = t40 * t43;
-    let t46 = t40 * t44;
-    let t47 = t41 * t43;
-    let t48 = t41 * t44;
+    let (t43, t44) = math::sin_cos(t42);
+    let t45 = t41 * t44;
+    let t46 = t41 * t43;
+    let t47 = t40 * t44;
+    let t48 = t40 * t43;
     let t49 = 0.4 + phi[21];
-    let t50 = math::cos(t49);
-    let t51 = math::sin(t49);
-    let t52 = t47 * t50;
-    let t53 = t48 * t51;
-    let t54 = (t45 * t51 + t46 * t50) * 30.0;
-    let t55 = (t47 * t51 + t48 * t50) * 30.0;
+    let (t50, t51) = math::sin_cos(t49);
+    let t52 = t47 * t51;
+    let t53 = t48 * t50;
+    let t54 = (t45 * t50 + t46 * t51) * 30.0;
+    let t55 = (t47 * t50 + t48 * t51) * 30.0;
     let t56 = t48 * 50.0 + t55;
-    let t57 = (t43 * t50 - t44 * t51) * 30.0;
+    let t57 = (t44 * t51 - t43 * t50) * 30.0;
     let t58 = t32 * (-0.7864861001412772)
         + (t30 * (-0.6173968195084524) + t31 * (-0.016148732006341593));
     let t59 = t32 * (-0.09422093170256858)
@@ -9401,41 +9315,38 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let t66 = t38 * (-0.6103785958842798)
         + (t36 * 0.7810031365398049 + t37 * (-0.13218195943971464));
     let t67 = (-0.1) + phi[22];
-    let t68 = math::cos(t67);
-    let t69 = math::sin(t67);
-    let t70 = 0.09983341664682815 * t69;
-    let t71 = (-0.9950041652780258) * t68 + t70;
-    let t72 = 0.09983341664682815 * t68;
-    let t73 = t72 - (-0.9950041652780258) * t69;
-    let t74 = t72 + 0.9950041652780258 * t69;
-    let t75 = 0.9950041652780258 * t68 - t70;
+    let (t68, t69) = math::sin_cos(t67);
+    let t70 = 0.09983341664682815 * t68;
+    let t71 = (-0.9950041652780258) * t69 + t70;
+    let t72 = 0.09983341664682815 * t69;
+    let t73 = t72 - (-0.9950041652780258) * t68;
+    let t74 = t72 + 0.9950041652780258 * t68;
+    let t75 = 0.9950041652780258 * t69 - t70;
     let t76 = 0.25 + phi[23];
-    let t77 = math::cos(t76);
-    let t78 = math::sin(t76);
-    let t79 = t73 * t78;
-    let t80 = t73 * t77;
-    let t81 = t75 * t78;
-    let t82 = t75 * t77;
+    let (t77, t78) = math::sin_cos(t76);
+    let t79 = t73 * t77;
+    let t80 = t73 * t78;
+    let t81 = t75 * t77;
+    let t82 = t75 * t78;
     let t83 = t80 * 45.0;
     let t84 = t82 * 45.0;
     let t85 = 0.3 + phi[24];
-    let t86 = math::cos(t85);
-    let t87 = math::sin(t85);
-    let t88 = t87 * (-0.8);
-    let t89 = t87 * 0.6;
-    let t90 = t87 * 0.8;
-    let t91 = t86 * 0.64;
+    let (t86, t87) = math::sin_cos(t85);
+    let t88 = t86 * (-0.8);
+    let t89 = t86 * 0.6;
+    let t90 = t86 * 0.8;
+    let t91 = t87 * 0.64;
     let t92 = 0.36 + t91;
-    let t93 = t86 * (-0.48);
+    let t93 = t87 * (-0.48);
     let t94 = 0.48 + t93;
-    let t95 = t87 * (-0.6);
-    let t96 = t86 * 0.3599999999999999;
+    let t95 = t86 * (-0.6);
+    let t96 = t87 * 0.3599999999999999;
     let t97 = 0.6400000000000001 + t96;
-    let t98 = t77 * t86 + t78 * t95;
-    let t99 = t77 * t88;
-    let t100 = t77 * t89;
-    let t101 = t100 + t78 * t97;
-    let t102 = t79 * t86;
+    let t98 = t78 * t87 + t77 * t95;
+    let t99 = t78 * t88;
+    let t100 = t78 * t89;
+    let t101 = t100 + t77 * t97;
+    let t102 = t79 * t87;
     let t103 = t71 * t90;
     let t104 = t80 * t95;
     let t105 = t79 * t88;
@@ -9443,7 +9354,7 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let t107 = t79 * t89;
     let t108 = t71 * t94;
     let t109 = t80 * t97;
-    let t110 = t81 * t86;
+    let t110 = t81 * t87;
     let t111 = t74 * t90;
     let t112 = t82 * t95;
     let t113 = t81 * t88;
@@ -9452,10 +9363,9 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let t116 = t74 * t94;
     let t117 = t82 * t97;
     let t118 = 0.5 * t85 + 0.05;
-    let t119 = math::cos(t118);
-    let t120 = math::sin(t118);
-    let t121 = t98 * t120;
-    let t122 = t121 + t101 * t119;
+    let (t119, t120) = math::sin_cos(t118);
+    let t121 = t98 * t119;
+    let t122 = t121 + t101 * t120;
     let t123 = t32 * (-0.8410663680327563)
         + (t30 * 0.5273579288430147 + t31 * (-0.1204200126664752));
     let t124 = t32 * 0.16444281195994676
@@ -9475,24 +9385,24 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let t131 = t38 * (-0.5153308899715733)
         + (t36 * (-0.8488290238567471) + t37 * (-0.11799729700085579));
     let t132 = t46 * 50.0 + t54;
-    let t133 = (t45 * t50 - t46 * t51) * 30.0;
+    let t133 = (t45 * t51 - t46 * t50) * 30.0;
     let t134 = t45 * 50.0 + t133;
     let t135 = t47 * 50.0;
     let t136 = (t52 - t53) * 30.0;
     let t137 = t135 + t136;
-    let t138 = t74 * t77;
-    let t139 = t74 * t78;
-    let t140 = t71 * t77;
-    let t141 = t71 * t78;
-    let t142 = t87 * 0.3599999999999999;
-    let t143 = t86 * 0.6;
-    let t144 = t87 * (-0.48);
-    let t145 = t86 * (-0.6);
-    let t146 = t86 * 0.8;
-    let t147 = 0.5 * t119;
-    let t148 = 0.5 * t120;
-    let t149 = t86 * (-0.8);
-    let t150 = t87 * 0.64;
+    let t138 = t74 * t78;
+    let t139 = t74 * t77;
+    let t140 = t71 * t78;
+    let t141 = t71 * t77;
+    let t142 = t86 * 0.3599999999999999;
+    let t143 = t87 * 0.6;
+    let t144 = t86 * (-0.48);
+    let t145 = t87 * (-0.6);
+    let t146 = t87 * 0.8;
+    let t147 = 0.5 * t120;
+    let t148 = 0.5 * t119;
+    let t149 = t87 * (-0.8);
+    let t150 = t86 * 0.64;
     let t151 = t60 * t132 + t56 * t63;
     let t152 = t58 * t132 + t56 * t61;
     let t153 = t59 * t132 + t56 * t62;
@@ -9511,7 +9421,7 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let t164 = t163 - t135;
     let t165 = phi[8] * (t155 + t60 * t164)
         + (phi[6] * (t156 + t58 * t164) + phi[7] * (t157 + t59 * t164));
-    let t166 = t43 * 50.0 + t57;
+    let t166 = t44 * 50.0 + t57;
     let t167 = -(phi[8] * (t151 + t66 * t166)
         + (phi[6] * (t152 + t64 * t166) + phi[7] * (t153 + t65 * t166)));
     let t168 = -(phi[8] * (t57 * t66 + (t54 * t60 + t55 * t63))
@@ -9519,12 +9429,12 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
             + phi[7] * (t57 * t65 + (t54 * t59 + t55 * t62))));
     let t169 = phi[8] * (t159 + t60 * t163)
         + (phi[6] * (t160 + t58 * t163) + phi[7] * (t161 + t59 * t163));
-    let t170 = t120 * (t110 - t111 - t112);
+    let t170 = t119 * (t110 - t111 - t112);
     let t171 = t115 - t116 - t117;
-    let t172 = t170 + t119 * t171;
-    let t173 = t120 * (t102 - t103 - t104);
+    let t172 = t170 + t120 * t171;
+    let t173 = t119 * (t102 - t103 - t104);
     let t174 = t107 - t108 - t109;
-    let t175 = t173 + t119 * t174;
+    let t175 = t173 + t120 * t174;
     let t176 = 20.0 * t171 - t84 + 15.0 * t172;
     let t177 = 20.0 * t174 - t83 + 15.0 * t175;
     let t178 = phi[11] * (t131 * t176 + t128 * t177)
@@ -9535,9 +9445,9 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
                     + (t129 * (t113 - t74 * t92 - t114)
                         + t126 * (t105 - t71 * t92 - t106))));
     let t179 = t97 * t139 + t89 * t138;
-    let t180 = t120 * (t95 * t139 + t86 * t138) + t119 * t179;
+    let t180 = t119 * (t95 * t139 + t87 * t138) + t120 * t179;
     let t181 = t97 * t141 + t89 * t140;
-    let t182 = t120 * (t95 * t141 + t86 * t140) + t119 * t181;
+    let t182 = t119 * (t95 * t141 + t87 * t140) + t120 * t181;
     let t183 = 45.0 * t139 + 20.0 * t179 + 15.0 * t180;
     let t184 = 45.0 * t141 + 20.0 * t181 + 15.0 * t182;
     let t185 = phi[11] * (t131 * t183 + t128 * t184)
@@ -9547,22 +9457,22 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
                 * (t130 * t180 + t127 * t182
                     + (t129 * (t94 * t139 + t88 * t138)
                         + t126 * (t94 * t141 + t88 * t140))));
-    let t186 = (t86 * t139 + t75 * t90 - t95 * t138) * t147
-        + t120 * (t75 * t146 - t87 * t139 - t138 * t145);
+    let t186 = (t87 * t139 + t75 * t90 - t95 * t138) * t147
+        + t119 * (t75 * t146 - t86 * t139 - t138 * t145);
     let t187 = t138 * t142;
     let t188 = t139 * t143;
     let t189 = t75 * t144;
     let t190 = t187 + (t188 - t189);
     let t191 = (t89 * t139 + t75 * t94 - t97 * t138) * t148;
-    let t192 = t186 + (t119 * t190 - t191);
-    let t193 = (t86 * t141 + t73 * t90 - t95 * t140) * t147
-        + t120 * (t73 * t146 - t87 * t141 - t140 * t145);
+    let t192 = t186 + (t120 * t190 - t191);
+    let t193 = (t87 * t141 + t73 * t90 - t95 * t140) * t147
+        + t119 * (t73 * t146 - t86 * t141 - t140 * t145);
     let t194 = t140 * t142;
     let t195 = t141 * t143;
     let t196 = t73 * t144;
     let t197 = t194 + (t195 - t196);
     let t198 = (t89 * t141 + t73 * t94 - t97 * t140) * t148;
-    let t199 = t193 + (t119 * t197 - t198);
+    let t199 = t193 + (t120 * t197 - t198);
     let t200 = t138 * t144;
     let t201 = t139 * t149;
     let t202 = t75 * t150;
@@ -9578,38 +9488,38 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
                 * (t130 * t192 + t127 * t199
                     + (t129 * (t200 + (t201 - t202)) + t126 * (t203 + (t204 - t205)))));
     let t209 = t117 - t115;
-    let t210 = t120 * (t112 - t110) + t119 * t209;
+    let t210 = t119 * (t112 - t110) + t120 * t209;
     let t211 = t109 - t107;
-    let t212 = t120 * (t104 - t102) + t119 * t211;
+    let t212 = t119 * (t104 - t102) + t120 * t211;
     let t213 = t84 + 20.0 * t209 + 15.0 * t210;
-    let t214 = t122 * 15.0 + (t78 * 45.0 + t101 * 20.0);
+    let t214 = t122 * 15.0 + (t77 * 45.0 + t101 * 20.0);
     let t215 = t83 + 20.0 * t211 + 15.0 * t212;
     let t216 = phi[12]
         * (0.5
             * (t130 * t210 + (t127 * t212 - t122 * t124)
                 + (t129 * (t114 - t113)
-                    + (t126 * (t106 - t105) - (t99 + t78 * t94) * t123))))
+                    + (t126 * (t106 - t105) - (t99 + t77 * t94) * t123))))
         - (phi[11] * (t131 * t213 + (t128 * t215 - t125 * t214))
             + (phi[9] * (t129 * t213 + (t126 * t215 - t123 * t214))
                 + phi[10] * (t130 * t213 + (t127 * t215 - t124 * t214))));
     let t217 = t81 * t145;
-    let t218 = t82 * t87;
-    let t219 = (t81 * t95 + t82 * t86) * t147;
+    let t218 = t82 * t86;
+    let t219 = (t81 * t95 + t82 * t87) * t147;
     let t220 = t82 * t143 - t81 * t142;
-    let t221 = t119 * t220 - (t81 * t97 + t82 * t89) * t148;
-    let t222 = t219 + t120 * (t217 - t218) + t221;
-    let t223 = t78 * t143 + t77 * t142;
-    let t224 = (t77 * t95 - t78 * t86) * t147 + t120 * (t78 * t87 + t77 * t145)
-        - ((t77 * t97 - t78 * t89) * t148 + t119 * t223);
+    let t221 = t120 * t220 - (t81 * t97 + t82 * t89) * t148;
+    let t222 = t219 + t119 * (t217 - t218) + t221;
+    let t223 = t77 * t143 + t78 * t142;
+    let t224 = (t78 * t95 - t77 * t87) * t147 + t119 * (t77 * t86 + t78 * t145)
+        - ((t78 * t97 - t77 * t89) * t148 + t120 * t223);
     let t225 = t124 * t224;
     let t226 = t79 * t145;
-    let t227 = t80 * t87;
-    let t228 = (t79 * t95 + t80 * t86) * t147;
+    let t227 = t80 * t86;
+    let t228 = (t79 * t95 + t80 * t87) * t147;
     let t229 = t80 * t143 - t79 * t142;
-    let t230 = t119 * t229 - (t79 * t97 + t80 * t89) * t148;
-    let t231 = t228 + t120 * (t226 - t227) + t230;
+    let t230 = t120 * t229 - (t79 * t97 + t80 * t89) * t148;
+    let t231 = t228 + t119 * (t226 - t227) + t230;
     let t232 = t129 * (t82 * t149 - t81 * t144)
-        + (t126 * (t80 * t149 - t79 * t144) - t123 * (t78 * t149 + t77 * t144));
+        + (t126 * (t80 * t149 - t79 * t144) - t123 * (t77 * t149 + t78 * t144));
     let t233 = 20.0 * t220;
     let t234 = t233 + 15.0 * t222;
     let t235 = 15.0 * t224 - 20.0 * t223;
@@ -9623,9 +9533,9 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
             + (phi[9] * (t129 * t234 + (t239 + t126 * t238))
                 + phi[10] * (t130 * t234 + (t240 + t127 * t238))));
     let t242 = t189 - t188 - t187;
-    let t243 = t186 - (t191 + t119 * t242);
+    let t243 = t186 - (t191 + t120 * t242);
     let t244 = t196 - t195 - t194;
-    let t245 = t193 - (t198 + t119 * t244);
+    let t245 = t193 - (t198 + t120 * t244);
     let t246 = 15.0 * t243 - 20.0 * t242;
     let t247 = 15.0 * t245 - 20.0 * t244;
     let t248 = phi[12]
@@ -9635,31 +9545,31 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
         + (phi[11] * (t131 * t246 + t128 * t247)
             + (phi[9] * (t129 * t246 + t126 * t247)
                 + phi[10] * (t130 * t246 + t127 * t247)));
-    let t249 = t120 * (t218 - t217) - t219 - t221;
-    let t250 = t120 * (t227 - t226) - t228 - t230;
+    let t249 = t119 * (t218 - t217) - t219 - t221;
+    let t250 = t119 * (t227 - t226) - t228 - t230;
     let t251 = 15.0 * t249 - t233;
     let t252 = 15.0 * t250 - t237;
     let t253 = phi[12] * (0.5 * (t232 + (t225 - t127 * t250 - t130 * t249)))
         + (phi[11] * (t131 * t251 + (t128 * t252 - t236))
             + (phi[9] * (t129 * t251 + (t126 * t252 - t239))
                 + phi[10] * (t130 * t251 + (t127 * t252 - t240))));
-    let t254 = (t82 * t145 + (t81 * t87 + t74 * t146)) * t147;
-    let t255 = 0.25 * t120;
+    let t254 = (t82 * t145 + (t81 * t86 + t74 * t146)) * t147;
+    let t255 = 0.25 * t119;
     let t256 = t82 * t96 + (t74 * t93 - t115);
     let t257 = (t82 * t142 + (t81 * t143 + t74 * t144)) * t148;
-    let t258 = 0.25 * t119;
+    let t258 = 0.25 * t120;
     let t259 = t170 + t254 + (t254 - (t112 + (t111 - t110)) * t255)
-        - (t119 * t256 - t257 + ((t117 + (t116 - t115)) * t258 - t257));
-    let t260 = t147 * (t78 * t145 - t77 * t87);
-    let t261 = t100 + t78 * t96;
-    let t262 = t148 * (t77 * t143 - t78 * t142);
+        - (t120 * t256 - t257 + ((t117 + (t116 - t115)) * t258 - t257));
+    let t260 = t147 * (t77 * t145 - t78 * t86);
+    let t261 = t100 + t77 * t96;
+    let t262 = t148 * (t78 * t143 - t77 * t142);
     let t263 = t260 - t121 + (t260 - t98 * t255)
-        - (t262 + t119 * t261 + (t262 + t101 * t258));
-    let t264 = t147 * (t80 * t145 + (t79 * t87 + t71 * t146));
+        - (t262 + t120 * t261 + (t262 + t101 * t258));
+    let t264 = t147 * (t80 * t145 + (t79 * t86 + t71 * t146));
     let t265 = t80 * t96 + (t71 * t93 - t107);
     let t266 = t148 * (t80 * t142 + (t79 * t143 + t71 * t144));
     let t267 = t173 + t264 + (t264 - (t104 + (t103 - t102)) * t255)
-        - (t119 * t265 - t266 + ((t109 + (t108 - t107)) * t258 - t266));
+        - (t120 * t265 - t266 + ((t109 + (t108 - t107)) * t258 - t266));
     let t268 = 15.0 * t259 - 20.0 * t256;
     let t269 = 15.0 * t263 - 20.0 * t261;
     let t270 = 15.0 * t267 - 20.0 * t265;
@@ -9668,7 +9578,7 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
             * (t124 * t263 - t127 * t267 - t130 * t259
                 + (t129 * (t82 * t93 + (t74 * t91 - t113))
                     + (t126 * (t80 * t93 + (t71 * t91 - t105))
-                        - t123 * (t99 + t78 * t93)))))
+                        - t123 * (t99 + t77 * t93)))))
         + (phi[11] * (t131 * t268 + (t128 * t270 - t125 * t269))
             + (phi[9] * (t129 * t268 + (t126 * t270 - t123 * t269))
                 + phi[10] * (t130 * t268 + (t127 * t270 - t124 * t269))));
@@ -9761,35 +9671,32 @@ pub fn contact_frames(
     out: &mut [[f64; 24]; N_CONTACTS],
 ) {
     let t0 = phi[5] * 0.5;
-    let t1 = math::cos(t0);
-    let t2 = math::sin(t0);
+    let (t1, t2) = math::sin_cos(t0);
     let t3 = 0.5 * phi[4];
-    let t4 = math::cos(t3);
-    let t5 = math::sin(t3);
-    let t6 = t1 * t4;
-    let t7 = t1 * t5;
-    let t8 = t2 * t4;
-    let t9 = t2 * t5;
-    let t10 = math::cos(phi[3]);
-    let t11 = math::sin(phi[3]);
-    let t12 = t7 * t11 - t2 * t10;
-    let t13 = t2 * t11 + t7 * t10;
-    let t14 = t1 * t10 + t9 * t11;
-    let t15 = t9 * t10 - t1 * t11;
-    let t16 = t4 * t11;
-    let t17 = t4 * t10;
-    let t18 = t4 * t6 - t5 * t13;
-    let t19 = t5 * t6 + t4 * t13;
-    let t20 = t4 * t8 - t5 * t15;
-    let t21 = t5 * t8 + t4 * t15;
-    let t22 = t4 * t5 + t5 * t17;
-    let t23 = t4 * t17 - t5 * t5;
-    let t24 = t1 * t18 + t2 * t12;
-    let t25 = t1 * t12 - t2 * t18;
-    let t26 = t1 * t20 + t2 * t14;
-    let t27 = t1 * t14 - t2 * t20;
-    let t28 = t2 * t16 - t1 * t22;
-    let t29 = t2 * t22 + t1 * t16;
+    let (t4, t5) = math::sin_cos(t3);
+    let t6 = t2 * t5;
+    let t7 = t2 * t4;
+    let t8 = t1 * t5;
+    let t9 = t1 * t4;
+    let (t10, t11) = math::sin_cos(phi[3]);
+    let t12 = t7 * t10 - t1 * t11;
+    let t13 = t1 * t10 + t7 * t11;
+    let t14 = t2 * t11 + t9 * t10;
+    let t15 = t9 * t11 - t2 * t10;
+    let t16 = t5 * t10;
+    let t17 = t5 * t11;
+    let t18 = t5 * t6 - t4 * t13;
+    let t19 = t4 * t6 + t5 * t13;
+    let t20 = t5 * t8 - t4 * t15;
+    let t21 = t4 * t8 + t5 * t15;
+    let t22 = t5 * t4 + t4 * t17;
+    let t23 = t5 * t17 - t4 * t4;
+    let t24 = t2 * t18 + t1 * t12;
+    let t25 = t2 * t12 - t1 * t18;
+    let t26 = t2 * t20 + t1 * t14;
+    let t27 = t2 * t14 - t1 * t20;
+    let t28 = t1 * t16 - t2 * t22;
+    let t29 = t1 * t22 + t2 * t16;
     let t30 = t19 * chart[6] + (t24 * chart[0] + t25 * chart[3]);
     let t31 = t19 * chart[7] + (t24 * chart[1] + t25 * chart[4]);
     let t32 = t19 * chart[8] + (t24 * chart[2] + t25 * chart[5]);
@@ -9800,31 +9707,28 @@ pub fn contact_frames(
     let t37 = t23 * chart[7] + (t28 * chart[1] + t29 * chart[4]);
     let t38 = t23 * chart[8] + (t28 * chart[2] + t29 * chart[5]);
     let t39 = 0.1 + phi[19];
-    let t40 = math::cos(t39);
-    let t41 = math::sin(t39);
-    let t42 = -t41;
+    let (t40, t41) = math::sin_cos(t39);
+    let t42 = -t40;
     let t43 = 0.2 + phi[20];
-    let t44 = math::cos(t43);
-    let t45 = math::sin(t43);
-    let t46 = t40 * t44;
-    let t47 = t40 * t45;
-    let t48 = t41 * t44;
-    let t49 = t41 * t45;
+    let (t44, t45) = math::sin_cos(t43);
+    let t46 = t41 * t45;
+    let t47 = t41 * t44;
+    let t48 = t40 * t45;
+    let t49 = t40 * t44;
     let t50 = 0.4 + phi[21];
-    let t51 = math::cos(t50);
-    let t52 = math::sin(t50);
-    let t53 = t46 * t51 - t47 * t52;
-    let t54 = t46 * t52 + t47 * t51;
-    let t55 = t48 * t51 - t49 * t52;
-    let t56 = t48 * t52 + t49 * t51;
-    let t57 = -(t45 * t51 + t44 * t52);
-    let t58 = t44 * t51 - t45 * t52;
+    let (t51, t52) = math::sin_cos(t50);
+    let t53 = t46 * t52 - t47 * t51;
+    let t54 = t46 * t51 + t47 * t52;
+    let t55 = t48 * t52 - t49 * t51;
+    let t56 = t48 * t51 + t49 * t52;
+    let t57 = -(t44 * t52 + t45 * t51);
+    let t58 = t45 * t52 - t44 * t51;
     let t59 = -t54;
     let t60 = -t56;
     let t61 = -t58;
     let t62 = (-40.0) + t47 * 50.0 + t54 * 30.0;
     let t63 = t49 * 50.0 + t56 * 30.0;
-    let t64 = 5.0 + t44 * 50.0 + t58 * 30.0;
+    let t64 = 5.0 + t45 * 50.0 + t58 * 30.0;
     let t65 = t32 * (-0.7864861001412772)
         + (t30 * (-0.6173968195084524) + t31 * (-0.016148732006341593));
     let t66 = t32 * (-0.09422093170256858)
@@ -9853,52 +9757,48 @@ pub fn contact_frames(
         + (t38 * (-0.8335859045716063)
             + (t36 * (-12.548509402143718) + t37 * 5.14143071558808));
     let t77 = (-0.1) + phi[22];
-    let t78 = math::cos(t77);
-    let t79 = math::sin(t77);
-    let t80 = 0.09983341664682815 * t79;
-    let t81 = (-0.9950041652780258) * t78 + t80;
-    let t82 = 0.09983341664682815 * t78;
-    let t83 = t82 - (-0.9950041652780258) * t79;
-    let t84 = t82 + 0.9950041652780258 * t79;
-    let t85 = 0.9950041652780258 * t78 - t80;
+    let (t78, t79) = math::sin_cos(t77);
+    let t80 = 0.09983341664682815 * t78;
+    let t81 = (-0.9950041652780258) * t79 + t80;
+    let t82 = 0.09983341664682815 * t79;
+    let t83 = t82 - (-0.9950041652780258) * t78;
+    let t84 = t82 + 0.9950041652780258 * t78;
+    let t85 = 0.9950041652780258 * t79 - t80;
     let t86 = 0.25 + phi[23];
-    let t87 = math::cos(t86);
-    let t88 = math::sin(t86);
-    let t89 = t83 * t88;
-    let t90 = t83 * t87;
-    let t91 = t85 * t88;
-    let t92 = t85 * t87;
+    let (t87, t88) = math::sin_cos(t86);
+    let t89 = t83 * t87;
+    let t90 = t83 * t88;
+    let t91 = t85 * t87;
+    let t92 = t85 * t88;
     let t93 = 0.3 + phi[24];
-    let t94 = math::cos(t93);
-    let t95 = math::sin(t93);
-    let t96 = t95 * (-0.8);
-    let t97 = t95 * 0.6;
-    let t98 = t95 * 0.8;
-    let t99 = 0.36 + t94 * 0.64;
-    let t100 = 0.48 + t94 * (-0.48);
-    let t101 = t95 * (-0.6);
-    let t102 = 0.6400000000000001 + t94 * 0.3599999999999999;
-    let t103 = t87 * t94 + t88 * t101;
-    let t104 = -(t87 * t96 + t88 * t100);
-    let t105 = t87 * t97 + t88 * t102;
-    let t106 = t90 * t101 + (t81 * t98 - t89 * t94);
+    let (t94, t95) = math::sin_cos(t93);
+    let t96 = t94 * (-0.8);
+    let t97 = t94 * 0.6;
+    let t98 = t94 * 0.8;
+    let t99 = 0.36 + t95 * 0.64;
+    let t100 = 0.48 + t95 * (-0.48);
+    let t101 = t94 * (-0.6);
+    let t102 = 0.6400000000000001 + t95 * 0.3599999999999999;
+    let t103 = t88 * t95 + t87 * t101;
+    let t104 = -(t88 * t96 + t87 * t100);
+    let t105 = t88 * t97 + t87 * t102;
+    let t106 = t90 * t101 + (t81 * t98 - t89 * t95);
     let t107 = t90 * t100 + (t81 * t99 - t89 * t96);
     let t108 = t90 * t102 + (t81 * t100 - t89 * t97);
-    let t109 = t92 * t101 + (t84 * t98 - t91 * t94);
+    let t109 = t92 * t101 + (t84 * t98 - t91 * t95);
     let t110 = t92 * t100 + (t84 * t99 - t91 * t96);
     let t111 = t92 * t102 + (t84 * t100 - t91 * t97);
     let t112 = 0.5 * t93 + 0.05;
-    let t113 = math::cos(t112);
-    let t114 = math::sin(t112);
-    let t115 = t105 * t114 - t103 * t113;
-    let t116 = t103 * t114 + t105 * t113;
-    let t117 = t106 * t113 - t108 * t114;
-    let t118 = t106 * t114 + t108 * t113;
-    let t119 = t109 * t113 - t111 * t114;
-    let t120 = t109 * t114 + t111 * t113;
+    let (t113, t114) = math::sin_cos(t112);
+    let t115 = t105 * t113 - t103 * t114;
+    let t116 = t103 * t113 + t105 * t114;
+    let t117 = t106 * t114 - t108 * t113;
+    let t118 = t106 * t113 + t108 * t114;
+    let t119 = t109 * t114 - t111 * t113;
+    let t120 = t109 * t113 + t111 * t114;
     let t121 = -t118;
     let t122 = -t120;
-    let t123 = 40.0 - t88 * 45.0 - t105 * 20.0 - t116 * 15.0;
+    let t123 = 40.0 - t87 * 45.0 - t105 * 20.0 - t116 * 15.0;
     let t124 = t90 * 45.0 + t108 * 20.0 + t118 * 15.0;
     let t125 = 5.0 + t92 * 45.0 + t111 * 20.0 + t120 * 15.0;
     let t126 = t32 * (-0.8410663680327563)
@@ -9935,7 +9835,7 @@ pub fn contact_frames(
     out[0][4] = t42;
     out[0][5] = t53;
     out[0][6] = t60;
-    out[0][7] = t40;
+    out[0][7] = t41;
     out[0][8] = t55;
     out[0][9] = t61;
     out[0][10] = 0.0;
@@ -10128,27 +10028,103 @@ impl graspc_runtime::GraspModel for Pinch3d {
         })
     }
 }
-/// The math the generated functions use: `std` by default, `libm` with the
-/// `libm` feature of the crate that includes this file (for `no_std` targets).
+/// The math the generated functions use: sine and cosine together from one
+/// argument reduction (fdlibm's kernels, error below 1 ulp, as in musl and the
+/// `libm` crate) for |x| < 10⁵ rad; beyond (and for NaN, ±∞) `std`'s by default,
+/// `libm`'s with the `libm` feature of the crate that includes this file (for
+/// `no_std` targets).
 mod math {
     #[cfg(not(feature = "libm"))]
-    #[inline(always)]
-    pub fn sin(x: f64) -> f64 {
-        x.sin()
-    }
-    #[cfg(not(feature = "libm"))]
-    #[inline(always)]
-    pub fn cos(x: f64) -> f64 {
-        x.cos()
+    #[inline(never)]
+    fn far(x: f64) -> (f64, f64) {
+        (x.sin(), x.cos())
     }
     #[cfg(feature = "libm")]
+    #[inline(never)]
+    fn far(x: f64) -> (f64, f64) {
+        (libm::sin(x), libm::cos(x))
+    }
+    const S1: f64 = -1.66666666666666324348e-01;
+    const S2: f64 = 8.33333333332248946124e-03;
+    const S3: f64 = -1.98412698298579493134e-04;
+    const S4: f64 = 2.75573137070700676789e-06;
+    const S5: f64 = -2.50507602534068634195e-08;
+    const S6: f64 = 1.58969099521155010221e-10;
+    const C1: f64 = 4.16666666666666019037e-02;
+    const C2: f64 = -1.38888888888741095749e-03;
+    const C3: f64 = 2.48015872894767294178e-05;
+    const C4: f64 = -2.75573143513906633035e-07;
+    const C5: f64 = 2.08757232129817482790e-09;
+    const C6: f64 = -1.13596475577881948265e-11;
+    const TO_INT: f64 = 1.5 / f64::EPSILON;
+    const INV_PIO2: f64 = 6.36619772367581382433e-01;
+    const PIO2_1: f64 = 1.57079632673412561417e+00;
+    const PIO2_1T: f64 = 6.07710050650619224932e-11;
+    const PIO2_2: f64 = 6.07710050630396597660e-11;
+    const PIO2_2T: f64 = 2.02226624879595063154e-21;
+    const PIO2_3: f64 = 2.02226624871116645580e-21;
+    const PIO2_3T: f64 = 8.47842766036889956997e-32;
+    /// sin(x + y) on |x + y| ≤ π/4, y the tail of x.
+    #[inline(always)]
+    fn k_sin(x: f64, y: f64) -> f64 {
+        let z = x * x;
+        let w = z * z;
+        let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
+        let v = z * x;
+        x - ((z * (0.5 * y - v * r) - y) - v * S1)
+    }
+    /// cos(x + y) on |x + y| ≤ π/4, y the tail of x.
+    #[inline(always)]
+    fn k_cos(x: f64, y: f64) -> f64 {
+        let z = x * x;
+        let w = z * z;
+        let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
+        let hz = 0.5 * z;
+        let w = 1.0 - hz;
+        w + (((1.0 - w) - hz) + (z * r - x * y))
+    }
+    /// (sin x, cos x).
+    #[inline(always)]
+    pub fn sin_cos(x: f64) -> (f64, f64) {
+        if !(x.abs() < 1.0e5) {
+            return far(x);
+        }
+        let f_n = (x * INV_PIO2 + TO_INT) - TO_INT;
+        let mut r = x - f_n * PIO2_1;
+        let mut w = f_n * PIO2_1T;
+        let mut y0 = r - w;
+        let ex = ((x.to_bits() >> 52) & 0x7ff) as i32;
+        if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 16 {
+            let t = r;
+            w = f_n * PIO2_2;
+            r = t - w;
+            w = f_n * PIO2_2T - ((t - r) - w);
+            y0 = r - w;
+            if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 49 {
+                let t = r;
+                w = f_n * PIO2_3;
+                r = t - w;
+                w = f_n * PIO2_3T - ((t - r) - w);
+                y0 = r - w;
+            }
+        }
+        let y1 = (r - y0) - w;
+        let (s, c) = (k_sin(y0, y1), k_cos(y0, y1));
+        match (f_n as i64) & 3 {
+            0 => (s, c),
+            1 => (c, -s),
+            2 => (-s, -c),
+            _ => (-c, s),
+        }
+    }
+    /// sin x.
     #[inline(always)]
     pub fn sin(x: f64) -> f64 {
-        libm::sin(x)
+        sin_cos(x).0
     }
-    #[cfg(feature = "libm")]
+    /// cos x.
     #[inline(always)]
     pub fn cos(x: f64) -> f64 {
-        libm::cos(x)
+        sin_cos(x).1
     }
 }

@@ -241,78 +241,71 @@ pub const CONTACT_TORSIONAL_FRICTION: [Option<f64>; N_CONTACTS] = [None, None];
 pub const CONTACT_MIN_NORMAL_FORCE: [f64; N_CONTACTS] = [0.0, 0.0];
 /// E(φ), paper eq. (17), rows [w + ᵛG f; τ − Jᵀ f; f − K_c p_oh; τ − K_q (S σ − q); η − Sᵀ τ]. 233 operations (113 add, 106 mul, 0 neg, 14 sin/cos).
 pub fn residual(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [f64; N_D]) {
-    let t0 = math::cos(phi[2]);
-    let t1 = math::sin(phi[2]);
+    let (t0, t1) = math::sin_cos(phi[2]);
     let t2 = 3.141592653589793 + phi[13];
-    let t3 = math::cos(t2);
-    let t4 = math::sin(t2);
-    let t5 = t3 * 50.0;
+    let (t3, t4) = math::sin_cos(t2);
+    let t5 = t4 * 50.0;
     let t6 = (-1.5707963267948966) + phi[14];
-    let t7 = math::cos(t6);
-    let t8 = math::sin(t6);
-    let t9 = t3 * t7 - t4 * t8;
-    let t10 = t3 * t8 + t4 * t7;
+    let (t7, t8) = math::sin_cos(t6);
+    let t9 = t4 * t8 - t3 * t7;
+    let t10 = t4 * t7 + t3 * t8;
     let t11 = 50.0 * t9;
     let t12 = 50.0 * t10;
     let t13 = (-1.5707963267948966) + phi[15];
-    let t14 = math::cos(t13);
-    let t15 = math::sin(t13);
-    let t16 = 50.0 * (t9 * t14 - t10 * t15);
-    let t17 = 50.0 * (t9 * t15 + t10 * t14);
-    let t18 = t4 * 50.0 + t12 + t17;
-    let t19 = t0 * (-25.0);
-    let t20 = t1 * (-25.0);
+    let (t14, t15) = math::sin_cos(t13);
+    let t16 = 50.0 * (t9 * t15 - t10 * t14);
+    let t17 = 50.0 * (t9 * t14 + t10 * t15);
+    let t18 = t3 * 50.0 + t12 + t17;
+    let t19 = t1 * (-25.0);
+    let t20 = t0 * (-25.0);
     let t21 = (-25.0) + t5 + t11 + t16 - (phi[0] + t19);
     let t22 = t18 - (phi[1] + t20);
-    let t23 = t0 * t21;
-    let t24 = t1 * t22;
-    let t25 = t1 * t21;
-    let t26 = t0 * t22;
-    let t27 = math::cos(phi[16]);
-    let t28 = math::sin(phi[16]);
-    let t29 = 50.0 * t27;
+    let t23 = t1 * t21;
+    let t24 = t0 * t22;
+    let t25 = t0 * t21;
+    let t26 = t1 * t22;
+    let (t27, t28) = math::sin_cos(phi[16]);
+    let t29 = 50.0 * t28;
     let t30 = 1.5707963267948966 + phi[17];
-    let t31 = math::cos(t30);
-    let t32 = math::sin(t30);
-    let t33 = t27 * t31 - t28 * t32;
-    let t34 = t27 * t32 + t28 * t31;
+    let (t31, t32) = math::sin_cos(t30);
+    let t33 = t28 * t32 - t27 * t31;
+    let t34 = t28 * t31 + t27 * t32;
     let t35 = 50.0 * t33;
     let t36 = 50.0 * t34;
     let t37 = 1.5707963267948966 + phi[18];
-    let t38 = math::cos(t37);
-    let t39 = math::sin(t37);
-    let t40 = 50.0 * (t33 * t38 - t34 * t39);
-    let t41 = 50.0 * (t33 * t39 + t34 * t38);
-    let t42 = 50.0 * t28 + t36 + t41;
-    let t43 = t0 * 25.0;
-    let t44 = t1 * 25.0;
+    let (t38, t39) = math::sin_cos(t37);
+    let t40 = 50.0 * (t33 * t39 - t34 * t38);
+    let t41 = 50.0 * (t33 * t38 + t34 * t39);
+    let t42 = 50.0 * t27 + t36 + t41;
+    let t43 = t1 * 25.0;
+    let t44 = t0 * 25.0;
     let t45 = 25.0 + t29 + t35 + t40 - (phi[0] + t43);
     let t46 = t42 - (phi[1] + t44);
-    let t47 = t0 * t45;
-    let t48 = t1 * t46;
-    let t49 = t1 * t45;
-    let t50 = t0 * t46;
+    let t47 = t1 * t45;
+    let t48 = t0 * t46;
+    let t49 = t0 * t45;
+    let t50 = t1 * t46;
     let t51 = t16 + (t5 + t11);
     let t52 = t12 + t17;
     let t53 = t11 + t16;
     let t54 = t40 + (t29 + t35);
     let t55 = t36 + t41;
     let t56 = t35 + t40;
-    let t57 = t0 * phi[5] + (t0 * phi[3] - t1 * phi[4]) - t1 * phi[6] + phi[22];
-    let t58 = t0 * phi[6] + (t1 * phi[5] + (t1 * phi[3] + t0 * phi[4])) + phi[23];
-    let t59 = (t47 + t1 * t44 + (t48 + t0 * t43)) * phi[6]
-        + ((t23 + t1 * t20 + (t24 + t0 * t19)) * phi[4]
-            - (t0 * t20 - t25 + (t26 - t1 * t19)) * phi[3]
-            - (t0 * t44 - t49 + (t50 - t1 * t43)) * phi[5]) + phi[24];
-    let t60 = phi[7] - ((t1 * t51 - t0 * t18) * phi[3] + (t1 * t18 + t0 * t51) * phi[4]);
-    let t61 = phi[8] - ((t1 * t53 - t0 * t52) * phi[3] + (t1 * t52 + t0 * t53) * phi[4]);
-    let t62 = phi[9] - ((t1 * t16 - t0 * t17) * phi[3] + (t1 * t17 + t0 * t16) * phi[4]);
+    let t57 = t1 * phi[5] + (t1 * phi[3] - t0 * phi[4]) - t0 * phi[6] + phi[22];
+    let t58 = t1 * phi[6] + (t0 * phi[5] + (t0 * phi[3] + t1 * phi[4])) + phi[23];
+    let t59 = (t47 + t0 * t44 + (t48 + t1 * t43)) * phi[6]
+        + ((t23 + t0 * t20 + (t24 + t1 * t19)) * phi[4]
+            - (t1 * t20 - t25 + (t26 - t0 * t19)) * phi[3]
+            - (t1 * t44 - t49 + (t50 - t0 * t43)) * phi[5]) + phi[24];
+    let t60 = phi[7] - ((t0 * t51 - t1 * t18) * phi[3] + (t0 * t18 + t1 * t51) * phi[4]);
+    let t61 = phi[8] - ((t0 * t53 - t1 * t52) * phi[3] + (t0 * t52 + t1 * t53) * phi[4]);
+    let t62 = phi[9] - ((t0 * t16 - t1 * t17) * phi[3] + (t0 * t17 + t1 * t16) * phi[4]);
     let t63 = phi[10]
-        - ((t1 * t54 - t0 * t42) * phi[5] + (t1 * t42 + t0 * t54) * phi[6]);
+        - ((t0 * t54 - t1 * t42) * phi[5] + (t0 * t42 + t1 * t54) * phi[6]);
     let t64 = phi[11]
-        - ((t1 * t56 - t0 * t55) * phi[5] + (t1 * t55 + t0 * t56) * phi[6]);
+        - ((t0 * t56 - t1 * t55) * phi[5] + (t0 * t55 + t1 * t56) * phi[6]);
     let t65 = phi[12]
-        - ((t1 * t40 - t0 * t41) * phi[5] + (t1 * t41 + t0 * t40) * phi[6]);
+        - ((t0 * t40 - t1 * t41) * phi[5] + (t0 * t41 + t1 * t40) * phi[6]);
     let t66 = phi[3] - (t23 + t24) * 10.0;
     let t67 = phi[4] - (t26 - t25) * 10.0;
     let t68 = phi[5] - (t47 + t48) * 10.0;
@@ -358,109 +351,102 @@ pub fn kernel(
     jd: Option<&mut [f64; N_D * N_D]>,
     ji: Option<&mut [f64; N_D * N_I]>,
 ) {
-    let t0 = math::cos(phi_d[2]);
-    let t1 = math::sin(phi_d[2]);
+    let (t0, t1) = math::sin_cos(phi_d[2]);
     let t2 = 3.141592653589793 + phi_d[13];
-    let t3 = math::cos(t2);
-    let t4 = math::sin(t2);
-    let t5 = t3 * 50.0;
+    let (t3, t4) = math::sin_cos(t2);
+    let t5 = t4 * 50.0;
     let t6 = (-1.5707963267948966) + phi_d[14];
-    let t7 = math::cos(t6);
-    let t8 = math::sin(t6);
-    let t9 = t3 * t7 - t4 * t8;
-    let t10 = t3 * t8 + t4 * t7;
+    let (t7, t8) = math::sin_cos(t6);
+    let t9 = t4 * t8 - t3 * t7;
+    let t10 = t4 * t7 + t3 * t8;
     let t11 = 50.0 * t9;
     let t12 = 50.0 * t10;
     let t13 = (-1.5707963267948966) + phi_d[15];
-    let t14 = math::cos(t13);
-    let t15 = math::sin(t13);
-    let t16 = 50.0 * (t9 * t14 - t10 * t15);
-    let t17 = 50.0 * (t9 * t15 + t10 * t14);
-    let t18 = t4 * 50.0 + t12 + t17;
-    let t19 = t0 * (-25.0);
-    let t20 = t1 * (-25.0);
+    let (t14, t15) = math::sin_cos(t13);
+    let t16 = 50.0 * (t9 * t15 - t10 * t14);
+    let t17 = 50.0 * (t9 * t14 + t10 * t15);
+    let t18 = t3 * 50.0 + t12 + t17;
+    let t19 = t1 * (-25.0);
+    let t20 = t0 * (-25.0);
     let t21 = (-25.0) + t5 + t11 + t16 - (phi_d[0] + t19);
     let t22 = t18 - (phi_d[1] + t20);
-    let t23 = t0 * t21;
-    let t24 = t1 * t22;
-    let t25 = t1 * t21;
-    let t26 = t0 * t22;
-    let t27 = math::cos(phi_d[16]);
-    let t28 = math::sin(phi_d[16]);
-    let t29 = 50.0 * t27;
+    let t23 = t1 * t21;
+    let t24 = t0 * t22;
+    let t25 = t0 * t21;
+    let t26 = t1 * t22;
+    let (t27, t28) = math::sin_cos(phi_d[16]);
+    let t29 = 50.0 * t28;
     let t30 = 1.5707963267948966 + phi_d[17];
-    let t31 = math::cos(t30);
-    let t32 = math::sin(t30);
-    let t33 = t27 * t31 - t28 * t32;
-    let t34 = t27 * t32 + t28 * t31;
+    let (t31, t32) = math::sin_cos(t30);
+    let t33 = t28 * t32 - t27 * t31;
+    let t34 = t28 * t31 + t27 * t32;
     let t35 = 50.0 * t33;
     let t36 = 50.0 * t34;
     let t37 = 1.5707963267948966 + phi_d[18];
-    let t38 = math::cos(t37);
-    let t39 = math::sin(t37);
-    let t40 = 50.0 * (t33 * t38 - t34 * t39);
-    let t41 = 50.0 * (t33 * t39 + t34 * t38);
-    let t42 = 50.0 * t28 + t36 + t41;
-    let t43 = t0 * 25.0;
-    let t44 = t1 * 25.0;
+    let (t38, t39) = math::sin_cos(t37);
+    let t40 = 50.0 * (t33 * t39 - t34 * t38);
+    let t41 = 50.0 * (t33 * t38 + t34 * t39);
+    let t42 = 50.0 * t27 + t36 + t41;
+    let t43 = t1 * 25.0;
+    let t44 = t0 * 25.0;
     let t45 = 25.0 + t29 + t35 + t40 - (phi_d[0] + t43);
     let t46 = t42 - (phi_d[1] + t44);
-    let t47 = t0 * t45;
-    let t48 = t1 * t46;
-    let t49 = t1 * t45;
-    let t50 = t0 * t46;
-    let t51 = t0 * t18;
+    let t47 = t1 * t45;
+    let t48 = t0 * t46;
+    let t49 = t0 * t45;
+    let t50 = t1 * t46;
+    let t51 = t1 * t18;
     let t52 = t16 + (t5 + t11);
-    let t53 = t1 * t52;
+    let t53 = t0 * t52;
     let t54 = t53 - t51;
     let t55 = t12 + t17;
-    let t56 = t0 * t55;
+    let t56 = t1 * t55;
     let t57 = t11 + t16;
-    let t58 = t1 * t57;
+    let t58 = t0 * t57;
     let t59 = t58 - t56;
-    let t60 = t0 * t17;
-    let t61 = t1 * t16;
+    let t60 = t1 * t17;
+    let t61 = t0 * t16;
     let t62 = t61 - t60;
-    let t63 = t0 * t20;
+    let t63 = t1 * t20;
     let t64 = t63 - t25;
-    let t65 = t1 * t19;
+    let t65 = t0 * t19;
     let t66 = t26 - t65;
     let t67 = t64 + t66;
-    let t68 = t1 * t18 + t0 * t52;
-    let t69 = t1 * t55 + t0 * t57;
-    let t70 = t1 * t17 + t0 * t16;
-    let t71 = t1 * t20;
+    let t68 = t0 * t18 + t1 * t52;
+    let t69 = t0 * t55 + t1 * t57;
+    let t70 = t0 * t17 + t1 * t16;
+    let t71 = t0 * t20;
     let t72 = t23 + t71;
-    let t73 = t0 * t19;
+    let t73 = t1 * t19;
     let t74 = t24 + t73;
     let t75 = t72 + t74;
-    let t76 = t0 * t42;
+    let t76 = t1 * t42;
     let t77 = t40 + (t29 + t35);
-    let t78 = t1 * t77;
+    let t78 = t0 * t77;
     let t79 = t78 - t76;
     let t80 = t36 + t41;
-    let t81 = t0 * t80;
+    let t81 = t1 * t80;
     let t82 = t35 + t40;
-    let t83 = t1 * t82;
+    let t83 = t0 * t82;
     let t84 = t83 - t81;
-    let t85 = t0 * t41;
-    let t86 = t1 * t40;
+    let t85 = t1 * t41;
+    let t86 = t0 * t40;
     let t87 = t86 - t85;
-    let t88 = t0 * t44;
+    let t88 = t1 * t44;
     let t89 = t88 - t49;
-    let t90 = t1 * t43;
+    let t90 = t0 * t43;
     let t91 = t50 - t90;
     let t92 = t89 + t91;
-    let t93 = t1 * t42 + t0 * t77;
-    let t94 = t1 * t80 + t0 * t82;
-    let t95 = t1 * t41 + t0 * t40;
-    let t96 = t1 * t44;
+    let t93 = t0 * t42 + t1 * t77;
+    let t94 = t0 * t80 + t1 * t82;
+    let t95 = t0 * t41 + t1 * t40;
+    let t96 = t0 * t44;
     let t97 = t47 + t96;
-    let t98 = t0 * t43;
+    let t98 = t1 * t43;
     let t99 = t48 + t98;
     let t100 = t97 + t99;
-    let t101 = t0 * phi_d[5] + (t0 * phi_d[3] - t1 * phi_d[4]) - t1 * phi_d[6];
-    let t102 = t0 * phi_d[6] + (t1 * phi_d[5] + (t1 * phi_d[3] + t0 * phi_d[4]));
+    let t101 = t1 * phi_d[5] + (t1 * phi_d[3] - t0 * phi_d[4]) - t0 * phi_d[6];
+    let t102 = t1 * phi_d[6] + (t0 * phi_d[5] + (t0 * phi_d[3] + t1 * phi_d[4]));
     let t103 = t101 + phi_i[0];
     let t104 = t102 + phi_i[1];
     let t105 = t100 * phi_d[6] + (t75 * phi_d[4] - t67 * phi_d[3] - t92 * phi_d[5])
@@ -516,7 +502,7 @@ pub fn kernel(
         return;
     }
     if let Some(jd) = jd {
-        let t131 = -t1;
+        let t131 = -t0;
         let t132 = -t67;
         let t133 = -t92;
         let t134 = -t102;
@@ -564,8 +550,8 @@ pub fn kernel(
         let t173 = -t84;
         let t174 = -(t150 + phi_d[6] * (t85 - t86));
         let t175 = -t87;
-        let t176 = t0 * 10.0;
-        let t177 = t1 * 10.0;
+        let t176 = t1 * 10.0;
+        let t177 = t0 * 10.0;
         let t178 = -t177;
         let t179 = -(t67 * 10.0);
         let t180 = -(t54 * 10.0);
@@ -584,15 +570,15 @@ pub fn kernel(
         let t193 = -(t94 * 10.0);
         let t194 = -(t95 * 10.0);
         jd[44] = t134;
-        jd[66] = t0;
+        jd[66] = t1;
         jd[88] = t131;
-        jd[110] = t0;
+        jd[110] = t1;
         jd[132] = t131;
         jd[45] = t101;
-        jd[67] = t1;
-        jd[89] = t0;
-        jd[111] = t1;
-        jd[133] = t0;
+        jd[67] = t0;
+        jd[89] = t1;
+        jd[111] = t0;
+        jd[133] = t1;
         jd[2] = t134;
         jd[24] = t101;
         jd[46] = t139;
@@ -746,104 +732,97 @@ pub fn phi_d_star(
     _chart: &[f64; N_CHART],
     out: &mut [f64; PHI_D_STAR_NNZ],
 ) {
-    let t0 = math::cos(phi[2]);
-    let t1 = math::sin(phi[2]);
-    let t2 = -t1;
+    let (t0, t1) = math::sin_cos(phi[2]);
+    let t2 = -t0;
     let t3 = 3.141592653589793 + phi[13];
-    let t4 = math::cos(t3);
-    let t5 = math::sin(t3);
-    let t6 = t4 * 50.0;
+    let (t4, t5) = math::sin_cos(t3);
+    let t6 = t5 * 50.0;
     let t7 = (-1.5707963267948966) + phi[14];
-    let t8 = math::cos(t7);
-    let t9 = math::sin(t7);
-    let t10 = t4 * t8 - t5 * t9;
-    let t11 = t4 * t9 + t5 * t8;
+    let (t8, t9) = math::sin_cos(t7);
+    let t10 = t5 * t9 - t4 * t8;
+    let t11 = t5 * t8 + t4 * t9;
     let t12 = 50.0 * t10;
     let t13 = 50.0 * t11;
     let t14 = (-1.5707963267948966) + phi[15];
-    let t15 = math::cos(t14);
-    let t16 = math::sin(t14);
-    let t17 = 50.0 * (t10 * t15 - t11 * t16);
-    let t18 = 50.0 * (t10 * t16 + t11 * t15);
-    let t19 = t5 * 50.0 + t13 + t18;
-    let t20 = t0 * (-25.0);
-    let t21 = t1 * (-25.0);
+    let (t15, t16) = math::sin_cos(t14);
+    let t17 = 50.0 * (t10 * t16 - t11 * t15);
+    let t18 = 50.0 * (t10 * t15 + t11 * t16);
+    let t19 = t4 * 50.0 + t13 + t18;
+    let t20 = t1 * (-25.0);
+    let t21 = t0 * (-25.0);
     let t22 = (-25.0) + t6 + t12 + t17 - (phi[0] + t20);
     let t23 = t19 - (phi[1] + t21);
-    let t24 = math::cos(phi[16]);
-    let t25 = math::sin(phi[16]);
-    let t26 = 50.0 * t24;
+    let (t24, t25) = math::sin_cos(phi[16]);
+    let t26 = 50.0 * t25;
     let t27 = 1.5707963267948966 + phi[17];
-    let t28 = math::cos(t27);
-    let t29 = math::sin(t27);
-    let t30 = t24 * t28 - t25 * t29;
-    let t31 = t24 * t29 + t25 * t28;
+    let (t28, t29) = math::sin_cos(t27);
+    let t30 = t25 * t29 - t24 * t28;
+    let t31 = t25 * t28 + t24 * t29;
     let t32 = 50.0 * t30;
     let t33 = 50.0 * t31;
     let t34 = 1.5707963267948966 + phi[18];
-    let t35 = math::cos(t34);
-    let t36 = math::sin(t34);
-    let t37 = 50.0 * (t30 * t35 - t31 * t36);
-    let t38 = 50.0 * (t30 * t36 + t31 * t35);
-    let t39 = 50.0 * t25 + t33 + t38;
-    let t40 = t0 * 25.0;
-    let t41 = t1 * 25.0;
+    let (t35, t36) = math::sin_cos(t34);
+    let t37 = 50.0 * (t30 * t36 - t31 * t35);
+    let t38 = 50.0 * (t30 * t35 + t31 * t36);
+    let t39 = 50.0 * t24 + t33 + t38;
+    let t40 = t1 * 25.0;
+    let t41 = t0 * 25.0;
     let t42 = 25.0 + t26 + t32 + t37 - (phi[0] + t40);
     let t43 = t39 - (phi[1] + t41);
-    let t44 = t0 * t19;
+    let t44 = t1 * t19;
     let t45 = t17 + (t6 + t12);
-    let t46 = t1 * t45;
+    let t46 = t0 * t45;
     let t47 = t46 - t44;
     let t48 = t13 + t18;
-    let t49 = t0 * t48;
+    let t49 = t1 * t48;
     let t50 = t12 + t17;
-    let t51 = t1 * t50;
+    let t51 = t0 * t50;
     let t52 = t51 - t49;
-    let t53 = t0 * t18;
-    let t54 = t1 * t17;
+    let t53 = t1 * t18;
+    let t54 = t0 * t17;
     let t55 = t54 - t53;
-    let t56 = t0 * t21;
-    let t57 = t56 - t1 * t22;
-    let t58 = t1 * t20;
-    let t59 = t0 * t23 - t58;
+    let t56 = t1 * t21;
+    let t57 = t56 - t0 * t22;
+    let t58 = t0 * t20;
+    let t59 = t1 * t23 - t58;
     let t60 = t57 + t59;
     let t61 = -t60;
-    let t62 = t1 * t19 + t0 * t45;
-    let t63 = t1 * t48 + t0 * t50;
-    let t64 = t1 * t18 + t0 * t17;
-    let t65 = t1 * t21;
-    let t66 = t0 * t22 + t65;
-    let t67 = t0 * t20;
-    let t68 = t1 * t23 + t67;
+    let t62 = t0 * t19 + t1 * t45;
+    let t63 = t0 * t48 + t1 * t50;
+    let t64 = t0 * t18 + t1 * t17;
+    let t65 = t0 * t21;
+    let t66 = t1 * t22 + t65;
+    let t67 = t1 * t20;
+    let t68 = t0 * t23 + t67;
     let t69 = t66 + t68;
-    let t70 = t0 * t39;
+    let t70 = t1 * t39;
     let t71 = t37 + (t26 + t32);
-    let t72 = t1 * t71;
+    let t72 = t0 * t71;
     let t73 = t72 - t70;
     let t74 = t33 + t38;
-    let t75 = t0 * t74;
+    let t75 = t1 * t74;
     let t76 = t32 + t37;
-    let t77 = t1 * t76;
+    let t77 = t0 * t76;
     let t78 = t77 - t75;
-    let t79 = t0 * t38;
-    let t80 = t1 * t37;
+    let t79 = t1 * t38;
+    let t80 = t0 * t37;
     let t81 = t80 - t79;
-    let t82 = t0 * t41;
-    let t83 = t82 - t1 * t42;
-    let t84 = t1 * t40;
-    let t85 = t0 * t43 - t84;
+    let t82 = t1 * t41;
+    let t83 = t82 - t0 * t42;
+    let t84 = t0 * t40;
+    let t85 = t1 * t43 - t84;
     let t86 = t83 + t85;
     let t87 = -t86;
-    let t88 = t1 * t39 + t0 * t71;
-    let t89 = t1 * t74 + t0 * t76;
-    let t90 = t1 * t38 + t0 * t37;
-    let t91 = t1 * t41;
-    let t92 = t0 * t42 + t91;
-    let t93 = t0 * t40;
-    let t94 = t1 * t43 + t93;
+    let t88 = t0 * t39 + t1 * t71;
+    let t89 = t0 * t74 + t1 * t76;
+    let t90 = t0 * t38 + t1 * t37;
+    let t91 = t0 * t41;
+    let t92 = t1 * t42 + t91;
+    let t93 = t1 * t40;
+    let t94 = t0 * t43 + t93;
     let t95 = t92 + t94;
-    let t96 = t0 * phi[5] + (t0 * phi[3] - t1 * phi[4]) - t1 * phi[6];
-    let t97 = -(t0 * phi[6] + (t1 * phi[5] + (t1 * phi[3] + t0 * phi[4])));
+    let t96 = t1 * phi[5] + (t1 * phi[3] - t0 * phi[4]) - t0 * phi[6];
+    let t97 = -(t1 * phi[6] + (t0 * phi[5] + (t0 * phi[3] + t1 * phi[4])));
     let t98 = t82 + t84;
     let t99 = t93 - t91;
     let t100 = t67 - t65;
@@ -887,8 +866,8 @@ pub fn phi_d_star(
     let t136 = -t78;
     let t137 = -(t113 + phi[6] * (t79 - t80));
     let t138 = -t81;
-    let t139 = t0 * 10.0;
-    let t140 = t1 * 10.0;
+    let t139 = t1 * 10.0;
+    let t140 = t0 * 10.0;
     let t141 = -t140;
     let t142 = -(t60 * 10.0);
     let t143 = -(t47 * 10.0);
@@ -907,15 +886,15 @@ pub fn phi_d_star(
     let t156 = -(t89 * 10.0);
     let t157 = -(t90 * 10.0);
     out[0] = t97;
-    out[1] = t0;
+    out[1] = t1;
     out[2] = t2;
-    out[3] = t0;
+    out[3] = t1;
     out[4] = t2;
     out[5] = t96;
-    out[6] = t1;
-    out[7] = t0;
-    out[8] = t1;
-    out[9] = t0;
+    out[6] = t0;
+    out[7] = t1;
+    out[8] = t0;
+    out[9] = t1;
     out[10] = t97;
     out[11] = t96;
     out[12] = t102;
@@ -1068,52 +1047,45 @@ pub fn block_grasp_matrix(
     _chart: &[f64; N_CHART],
     out: &mut [[f64; 4]; 3],
 ) {
-    let t0 = math::cos(phi[2]);
-    let t1 = math::sin(phi[2]);
-    let t2 = -t1;
+    let (t0, t1) = math::sin_cos(phi[2]);
+    let t2 = -t0;
     let t3 = 3.141592653589793 + phi[13];
-    let t4 = math::cos(t3);
-    let t5 = math::sin(t3);
+    let (t4, t5) = math::sin_cos(t3);
     let t6 = (-1.5707963267948966) + phi[14];
-    let t7 = math::cos(t6);
-    let t8 = math::sin(t6);
-    let t9 = t4 * t7 - t5 * t8;
-    let t10 = t4 * t8 + t5 * t7;
+    let (t7, t8) = math::sin_cos(t6);
+    let t9 = t5 * t8 - t4 * t7;
+    let t10 = t5 * t7 + t4 * t8;
     let t11 = (-1.5707963267948966) + phi[15];
-    let t12 = math::cos(t11);
-    let t13 = math::sin(t11);
-    let t14 = t0 * (-25.0);
-    let t15 = t1 * (-25.0);
-    let t16 = (-25.0) + t4 * 50.0 + 50.0 * t9 + 50.0 * (t9 * t12 - t10 * t13)
+    let (t12, t13) = math::sin_cos(t11);
+    let t14 = t1 * (-25.0);
+    let t15 = t0 * (-25.0);
+    let t16 = (-25.0) + t5 * 50.0 + 50.0 * t9 + 50.0 * (t9 * t13 - t10 * t12)
         - (phi[0] + t14);
-    let t17 = t5 * 50.0 + 50.0 * t10 + 50.0 * (t9 * t13 + t10 * t12) - (phi[1] + t15);
-    let t18 = math::cos(phi[16]);
-    let t19 = math::sin(phi[16]);
+    let t17 = t4 * 50.0 + 50.0 * t10 + 50.0 * (t9 * t12 + t10 * t13) - (phi[1] + t15);
+    let (t18, t19) = math::sin_cos(phi[16]);
     let t20 = 1.5707963267948966 + phi[17];
-    let t21 = math::cos(t20);
-    let t22 = math::sin(t20);
-    let t23 = t18 * t21 - t19 * t22;
-    let t24 = t18 * t22 + t19 * t21;
+    let (t21, t22) = math::sin_cos(t20);
+    let t23 = t19 * t22 - t18 * t21;
+    let t24 = t19 * t21 + t18 * t22;
     let t25 = 1.5707963267948966 + phi[18];
-    let t26 = math::cos(t25);
-    let t27 = math::sin(t25);
-    let t28 = t0 * 25.0;
-    let t29 = t1 * 25.0;
-    let t30 = 25.0 + 50.0 * t18 + 50.0 * t23 + 50.0 * (t23 * t26 - t24 * t27)
+    let (t26, t27) = math::sin_cos(t25);
+    let t28 = t1 * 25.0;
+    let t29 = t0 * 25.0;
+    let t30 = 25.0 + 50.0 * t19 + 50.0 * t23 + 50.0 * (t23 * t27 - t24 * t26)
         - (phi[0] + t28);
-    let t31 = 50.0 * t19 + 50.0 * t24 + 50.0 * (t23 * t27 + t24 * t26) - (phi[1] + t29);
-    let t32 = -(t0 * t15 - t1 * t16 + (t0 * t17 - t1 * t14));
-    let t33 = t0 * t16 + t1 * t15 + (t1 * t17 + t0 * t14);
-    let t34 = -(t0 * t29 - t1 * t30 + (t0 * t31 - t1 * t28));
-    let t35 = t0 * t30 + t1 * t29 + (t1 * t31 + t0 * t28);
-    out[0][0] = t0;
+    let t31 = 50.0 * t18 + 50.0 * t24 + 50.0 * (t23 * t26 + t24 * t27) - (phi[1] + t29);
+    let t32 = -(t1 * t15 - t0 * t16 + (t1 * t17 - t0 * t14));
+    let t33 = t1 * t16 + t0 * t15 + (t0 * t17 + t1 * t14);
+    let t34 = -(t1 * t29 - t0 * t30 + (t1 * t31 - t0 * t28));
+    let t35 = t1 * t30 + t0 * t29 + (t0 * t31 + t1 * t28);
+    out[0][0] = t1;
     out[0][1] = t2;
-    out[0][2] = t0;
+    out[0][2] = t1;
     out[0][3] = t2;
-    out[1][0] = t1;
-    out[1][1] = t0;
-    out[1][2] = t1;
-    out[1][3] = t0;
+    out[1][0] = t0;
+    out[1][1] = t1;
+    out[1][2] = t0;
+    out[1][3] = t1;
     out[2][0] = t32;
     out[2][1] = t33;
     out[2][2] = t34;
@@ -1125,57 +1097,50 @@ pub fn block_hand_jacobian(
     _chart: &[f64; N_CHART],
     out: &mut [[f64; 6]; 4],
 ) {
-    let t0 = math::cos(phi[2]);
-    let t1 = math::sin(phi[2]);
+    let (t0, t1) = math::sin_cos(phi[2]);
     let t2 = 3.141592653589793 + phi[13];
-    let t3 = math::cos(t2);
-    let t4 = math::sin(t2);
+    let (t3, t4) = math::sin_cos(t2);
     let t5 = (-1.5707963267948966) + phi[14];
-    let t6 = math::cos(t5);
-    let t7 = math::sin(t5);
-    let t8 = t3 * t6 - t4 * t7;
-    let t9 = t3 * t7 + t4 * t6;
+    let (t6, t7) = math::sin_cos(t5);
+    let t8 = t4 * t7 - t3 * t6;
+    let t9 = t4 * t6 + t3 * t7;
     let t10 = 50.0 * t8;
     let t11 = 50.0 * t9;
     let t12 = (-1.5707963267948966) + phi[15];
-    let t13 = math::cos(t12);
-    let t14 = math::sin(t12);
-    let t15 = 50.0 * (t8 * t13 - t9 * t14);
-    let t16 = 50.0 * (t8 * t14 + t9 * t13);
-    let t17 = t4 * 50.0 + t11 + t16;
-    let t18 = math::cos(phi[16]);
-    let t19 = math::sin(phi[16]);
+    let (t13, t14) = math::sin_cos(t12);
+    let t15 = 50.0 * (t8 * t14 - t9 * t13);
+    let t16 = 50.0 * (t8 * t13 + t9 * t14);
+    let t17 = t3 * 50.0 + t11 + t16;
+    let (t18, t19) = math::sin_cos(phi[16]);
     let t20 = 1.5707963267948966 + phi[17];
-    let t21 = math::cos(t20);
-    let t22 = math::sin(t20);
-    let t23 = t18 * t21 - t19 * t22;
-    let t24 = t18 * t22 + t19 * t21;
+    let (t21, t22) = math::sin_cos(t20);
+    let t23 = t19 * t22 - t18 * t21;
+    let t24 = t19 * t21 + t18 * t22;
     let t25 = 50.0 * t23;
     let t26 = 50.0 * t24;
     let t27 = 1.5707963267948966 + phi[18];
-    let t28 = math::cos(t27);
-    let t29 = math::sin(t27);
-    let t30 = 50.0 * (t23 * t28 - t24 * t29);
-    let t31 = 50.0 * (t23 * t29 + t24 * t28);
-    let t32 = 50.0 * t19 + t26 + t31;
-    let t33 = t15 + (t3 * 50.0 + t10);
-    let t34 = t1 * t33 - t0 * t17;
+    let (t28, t29) = math::sin_cos(t27);
+    let t30 = 50.0 * (t23 * t29 - t24 * t28);
+    let t31 = 50.0 * (t23 * t28 + t24 * t29);
+    let t32 = 50.0 * t18 + t26 + t31;
+    let t33 = t15 + (t4 * 50.0 + t10);
+    let t34 = t0 * t33 - t1 * t17;
     let t35 = t11 + t16;
     let t36 = t10 + t15;
-    let t37 = t1 * t36 - t0 * t35;
-    let t38 = t1 * t15 - t0 * t16;
-    let t39 = t1 * t17 + t0 * t33;
-    let t40 = t1 * t35 + t0 * t36;
-    let t41 = t1 * t16 + t0 * t15;
-    let t42 = t30 + (50.0 * t18 + t25);
-    let t43 = t1 * t42 - t0 * t32;
+    let t37 = t0 * t36 - t1 * t35;
+    let t38 = t0 * t15 - t1 * t16;
+    let t39 = t0 * t17 + t1 * t33;
+    let t40 = t0 * t35 + t1 * t36;
+    let t41 = t0 * t16 + t1 * t15;
+    let t42 = t30 + (50.0 * t19 + t25);
+    let t43 = t0 * t42 - t1 * t32;
     let t44 = t26 + t31;
     let t45 = t25 + t30;
-    let t46 = t1 * t45 - t0 * t44;
-    let t47 = t1 * t30 - t0 * t31;
-    let t48 = t1 * t32 + t0 * t42;
-    let t49 = t1 * t44 + t0 * t45;
-    let t50 = t1 * t31 + t0 * t30;
+    let t46 = t0 * t45 - t1 * t44;
+    let t47 = t0 * t30 - t1 * t31;
+    let t48 = t0 * t32 + t1 * t42;
+    let t49 = t0 * t44 + t1 * t45;
+    let t50 = t0 * t31 + t1 * t30;
     out[0][0] = t34;
     out[0][1] = t37;
     out[0][2] = t38;
@@ -1203,57 +1168,50 @@ pub fn block_hand_jacobian(
 }
 /// U_g = ∂(ᵛG f)/∂u, n_u × n_u (eq. 29). 139 operations (64 add, 60 mul, 1 neg, 14 sin/cos).
 pub fn block_u_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 3]; 3]) {
-    let t0 = math::cos(phi[2]);
-    let t1 = math::sin(phi[2]);
+    let (t0, t1) = math::sin_cos(phi[2]);
     let t2 = 3.141592653589793 + phi[13];
-    let t3 = math::cos(t2);
-    let t4 = math::sin(t2);
+    let (t3, t4) = math::sin_cos(t2);
     let t5 = (-1.5707963267948966) + phi[14];
-    let t6 = math::cos(t5);
-    let t7 = math::sin(t5);
-    let t8 = t3 * t6 - t4 * t7;
-    let t9 = t3 * t7 + t4 * t6;
+    let (t6, t7) = math::sin_cos(t5);
+    let t8 = t4 * t7 - t3 * t6;
+    let t9 = t4 * t6 + t3 * t7;
     let t10 = (-1.5707963267948966) + phi[15];
-    let t11 = math::cos(t10);
-    let t12 = math::sin(t10);
-    let t13 = t0 * (-25.0);
-    let t14 = t1 * (-25.0);
-    let t15 = (-25.0) + t3 * 50.0 + 50.0 * t8 + 50.0 * (t8 * t11 - t9 * t12)
+    let (t11, t12) = math::sin_cos(t10);
+    let t13 = t1 * (-25.0);
+    let t14 = t0 * (-25.0);
+    let t15 = (-25.0) + t4 * 50.0 + 50.0 * t8 + 50.0 * (t8 * t12 - t9 * t11)
         - (phi[0] + t13);
-    let t16 = t4 * 50.0 + 50.0 * t9 + 50.0 * (t8 * t12 + t9 * t11) - (phi[1] + t14);
-    let t17 = math::cos(phi[16]);
-    let t18 = math::sin(phi[16]);
+    let t16 = t3 * 50.0 + 50.0 * t9 + 50.0 * (t8 * t11 + t9 * t12) - (phi[1] + t14);
+    let (t17, t18) = math::sin_cos(phi[16]);
     let t19 = 1.5707963267948966 + phi[17];
-    let t20 = math::cos(t19);
-    let t21 = math::sin(t19);
-    let t22 = t17 * t20 - t18 * t21;
-    let t23 = t17 * t21 + t18 * t20;
+    let (t20, t21) = math::sin_cos(t19);
+    let t22 = t18 * t21 - t17 * t20;
+    let t23 = t18 * t20 + t17 * t21;
     let t24 = 1.5707963267948966 + phi[18];
-    let t25 = math::cos(t24);
-    let t26 = math::sin(t24);
-    let t27 = t0 * 25.0;
-    let t28 = t1 * 25.0;
-    let t29 = 25.0 + 50.0 * t17 + 50.0 * t22 + 50.0 * (t22 * t25 - t23 * t26)
+    let (t25, t26) = math::sin_cos(t24);
+    let t27 = t1 * 25.0;
+    let t28 = t0 * 25.0;
+    let t29 = 25.0 + 50.0 * t18 + 50.0 * t22 + 50.0 * (t22 * t26 - t23 * t25)
         - (phi[0] + t27);
-    let t30 = 50.0 * t18 + 50.0 * t23 + 50.0 * (t22 * t26 + t23 * t25) - (phi[1] + t28);
-    let t31 = t0 * t14;
-    let t32 = t1 * t13;
-    let t33 = t1 * t14;
-    let t34 = t0 * t13;
-    let t35 = t0 * t28;
-    let t36 = t1 * t27;
-    let t37 = t1 * t28;
-    let t38 = t0 * t27;
-    let t39 = t0 * phi[5] + (t0 * phi[3] - t1 * phi[4]) - t1 * phi[6];
-    let t40 = -(t0 * phi[6] + (t1 * phi[5] + (t1 * phi[3] + t0 * phi[4])));
+    let t30 = 50.0 * t17 + 50.0 * t23 + 50.0 * (t22 * t25 + t23 * t26) - (phi[1] + t28);
+    let t31 = t1 * t14;
+    let t32 = t0 * t13;
+    let t33 = t0 * t14;
+    let t34 = t1 * t13;
+    let t35 = t1 * t28;
+    let t36 = t0 * t27;
+    let t37 = t0 * t28;
+    let t38 = t1 * t27;
+    let t39 = t1 * phi[5] + (t1 * phi[3] - t0 * phi[4]) - t0 * phi[6];
+    let t40 = -(t1 * phi[6] + (t0 * phi[5] + (t0 * phi[3] + t1 * phi[4])));
     let t41 = t35 + t36;
     let t42 = t38 - t37;
     let t43 = t34 - t33;
     let t44 = t31 + t32;
-    let t45 = phi[6] * (t35 - t1 * t29 + t41 + (t0 * t30 - t36 - t41))
-        + (phi[4] * (t31 - t1 * t15 + t44 + (t0 * t16 - t32 - t44))
-            - phi[3] * (t43 - (t0 * t15 + t33) - (t1 * t16 + t34 + t43))
-            - phi[5] * (t42 - (t0 * t29 + t37) - (t1 * t30 + t38 + t42)));
+    let t45 = phi[6] * (t35 - t0 * t29 + t41 + (t1 * t30 - t36 - t41))
+        + (phi[4] * (t31 - t0 * t15 + t44 + (t1 * t16 - t32 - t44))
+            - phi[3] * (t43 - (t1 * t15 + t33) - (t0 * t16 + t34 + t43))
+            - phi[5] * (t42 - (t1 * t29 + t37) - (t0 * t30 + t38 + t42)));
     out[0][0] = 0.0;
     out[0][1] = 0.0;
     out[0][2] = t40;
@@ -1266,51 +1224,44 @@ pub fn block_u_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 3
 }
 /// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (DESIGN.md; absent from eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
 pub fn block_q_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6]; 3]) {
-    let t0 = math::cos(phi[2]);
-    let t1 = math::sin(phi[2]);
+    let (t0, t1) = math::sin_cos(phi[2]);
     let t2 = 3.141592653589793 + phi[13];
-    let t3 = math::cos(t2);
-    let t4 = math::sin(t2);
+    let (t3, t4) = math::sin_cos(t2);
     let t5 = (-1.5707963267948966) + phi[14];
-    let t6 = math::cos(t5);
-    let t7 = math::sin(t5);
-    let t8 = t3 * t6 - t4 * t7;
-    let t9 = t3 * t7 + t4 * t6;
+    let (t6, t7) = math::sin_cos(t5);
+    let t8 = t4 * t7 - t3 * t6;
+    let t9 = t4 * t6 + t3 * t7;
     let t10 = 50.0 * t8;
     let t11 = 50.0 * t9;
     let t12 = (-1.5707963267948966) + phi[15];
-    let t13 = math::cos(t12);
-    let t14 = math::sin(t12);
-    let t15 = 50.0 * (t8 * t13 - t9 * t14);
-    let t16 = 50.0 * (t8 * t14 + t9 * t13);
-    let t17 = t4 * 50.0 + t11 + t16;
-    let t18 = math::cos(phi[16]);
-    let t19 = math::sin(phi[16]);
+    let (t13, t14) = math::sin_cos(t12);
+    let t15 = 50.0 * (t8 * t14 - t9 * t13);
+    let t16 = 50.0 * (t8 * t13 + t9 * t14);
+    let t17 = t3 * 50.0 + t11 + t16;
+    let (t18, t19) = math::sin_cos(phi[16]);
     let t20 = 1.5707963267948966 + phi[17];
-    let t21 = math::cos(t20);
-    let t22 = math::sin(t20);
-    let t23 = t18 * t21 - t19 * t22;
-    let t24 = t18 * t22 + t19 * t21;
+    let (t21, t22) = math::sin_cos(t20);
+    let t23 = t19 * t22 - t18 * t21;
+    let t24 = t19 * t21 + t18 * t22;
     let t25 = 50.0 * t23;
     let t26 = 50.0 * t24;
     let t27 = 1.5707963267948966 + phi[18];
-    let t28 = math::cos(t27);
-    let t29 = math::sin(t27);
-    let t30 = 50.0 * (t23 * t28 - t24 * t29);
-    let t31 = 50.0 * (t23 * t29 + t24 * t28);
-    let t32 = 50.0 * t19 + t26 + t31;
-    let t33 = t15 + (t3 * 50.0 + t10);
+    let (t28, t29) = math::sin_cos(t27);
+    let t30 = 50.0 * (t23 * t29 - t24 * t28);
+    let t31 = 50.0 * (t23 * t28 + t24 * t29);
+    let t32 = 50.0 * t18 + t26 + t31;
+    let t33 = t15 + (t4 * 50.0 + t10);
     let t34 = t11 + t16;
     let t35 = t10 + t15;
-    let t36 = t30 + (50.0 * t18 + t25);
+    let t36 = t30 + (50.0 * t19 + t25);
     let t37 = t26 + t31;
     let t38 = t25 + t30;
-    let t39 = (t1 * t33 - t0 * t17) * phi[4] - (t1 * t17 + t0 * t33) * phi[3];
-    let t40 = (t1 * t35 - t0 * t34) * phi[4] - (t1 * t34 + t0 * t35) * phi[3];
-    let t41 = (t1 * t15 - t0 * t16) * phi[4] - (t1 * t16 + t0 * t15) * phi[3];
-    let t42 = (t1 * t36 - t0 * t32) * phi[6] - (t1 * t32 + t0 * t36) * phi[5];
-    let t43 = (t1 * t38 - t0 * t37) * phi[6] - (t1 * t37 + t0 * t38) * phi[5];
-    let t44 = (t1 * t30 - t0 * t31) * phi[6] - (t1 * t31 + t0 * t30) * phi[5];
+    let t39 = (t0 * t33 - t1 * t17) * phi[4] - (t0 * t17 + t1 * t33) * phi[3];
+    let t40 = (t0 * t35 - t1 * t34) * phi[4] - (t0 * t34 + t1 * t35) * phi[3];
+    let t41 = (t0 * t15 - t1 * t16) * phi[4] - (t0 * t16 + t1 * t15) * phi[3];
+    let t42 = (t0 * t36 - t1 * t32) * phi[6] - (t0 * t32 + t1 * t36) * phi[5];
+    let t43 = (t0 * t38 - t1 * t37) * phi[6] - (t0 * t37 + t1 * t38) * phi[5];
+    let t44 = (t0 * t30 - t1 * t31) * phi[6] - (t0 * t31 + t1 * t30) * phi[5];
     out[0][0] = 0.0;
     out[0][1] = 0.0;
     out[0][2] = 0.0;
@@ -1332,51 +1283,44 @@ pub fn block_q_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6
 }
 /// U_j = ∂(Jᵀ f)/∂u, n_q × n_u (eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
 pub fn block_u_j(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 3]; 6]) {
-    let t0 = math::cos(phi[2]);
-    let t1 = math::sin(phi[2]);
+    let (t0, t1) = math::sin_cos(phi[2]);
     let t2 = 3.141592653589793 + phi[13];
-    let t3 = math::cos(t2);
-    let t4 = math::sin(t2);
+    let (t3, t4) = math::sin_cos(t2);
     let t5 = (-1.5707963267948966) + phi[14];
-    let t6 = math::cos(t5);
-    let t7 = math::sin(t5);
-    let t8 = t3 * t6 - t4 * t7;
-    let t9 = t3 * t7 + t4 * t6;
+    let (t6, t7) = math::sin_cos(t5);
+    let t8 = t4 * t7 - t3 * t6;
+    let t9 = t4 * t6 + t3 * t7;
     let t10 = 50.0 * t8;
     let t11 = 50.0 * t9;
     let t12 = (-1.5707963267948966) + phi[15];
-    let t13 = math::cos(t12);
-    let t14 = math::sin(t12);
-    let t15 = 50.0 * (t8 * t13 - t9 * t14);
-    let t16 = 50.0 * (t8 * t14 + t9 * t13);
-    let t17 = t4 * 50.0 + t11 + t16;
-    let t18 = math::cos(phi[16]);
-    let t19 = math::sin(phi[16]);
+    let (t13, t14) = math::sin_cos(t12);
+    let t15 = 50.0 * (t8 * t14 - t9 * t13);
+    let t16 = 50.0 * (t8 * t13 + t9 * t14);
+    let t17 = t3 * 50.0 + t11 + t16;
+    let (t18, t19) = math::sin_cos(phi[16]);
     let t20 = 1.5707963267948966 + phi[17];
-    let t21 = math::cos(t20);
-    let t22 = math::sin(t20);
-    let t23 = t18 * t21 - t19 * t22;
-    let t24 = t18 * t22 + t19 * t21;
+    let (t21, t22) = math::sin_cos(t20);
+    let t23 = t19 * t22 - t18 * t21;
+    let t24 = t19 * t21 + t18 * t22;
     let t25 = 50.0 * t23;
     let t26 = 50.0 * t24;
     let t27 = 1.5707963267948966 + phi[18];
-    let t28 = math::cos(t27);
-    let t29 = math::sin(t27);
-    let t30 = 50.0 * (t23 * t28 - t24 * t29);
-    let t31 = 50.0 * (t23 * t29 + t24 * t28);
-    let t32 = 50.0 * t19 + t26 + t31;
-    let t33 = t15 + (t3 * 50.0 + t10);
+    let (t28, t29) = math::sin_cos(t27);
+    let t30 = 50.0 * (t23 * t29 - t24 * t28);
+    let t31 = 50.0 * (t23 * t28 + t24 * t29);
+    let t32 = 50.0 * t18 + t26 + t31;
+    let t33 = t15 + (t4 * 50.0 + t10);
     let t34 = t11 + t16;
     let t35 = t10 + t15;
-    let t36 = t30 + (50.0 * t18 + t25);
+    let t36 = t30 + (50.0 * t19 + t25);
     let t37 = t26 + t31;
     let t38 = t25 + t30;
-    let t39 = (t1 * t17 + t0 * t33) * phi[3] + phi[4] * (t0 * t17 - t1 * t33);
-    let t40 = (t1 * t34 + t0 * t35) * phi[3] + phi[4] * (t0 * t34 - t1 * t35);
-    let t41 = (t1 * t16 + t0 * t15) * phi[3] + phi[4] * (t0 * t16 - t1 * t15);
-    let t42 = (t1 * t32 + t0 * t36) * phi[5] + phi[6] * (t0 * t32 - t1 * t36);
-    let t43 = (t1 * t37 + t0 * t38) * phi[5] + phi[6] * (t0 * t37 - t1 * t38);
-    let t44 = (t1 * t31 + t0 * t30) * phi[5] + phi[6] * (t0 * t31 - t1 * t30);
+    let t39 = (t0 * t17 + t1 * t33) * phi[3] + phi[4] * (t1 * t17 - t0 * t33);
+    let t40 = (t0 * t34 + t1 * t35) * phi[3] + phi[4] * (t1 * t34 - t0 * t35);
+    let t41 = (t0 * t16 + t1 * t15) * phi[3] + phi[4] * (t1 * t16 - t0 * t15);
+    let t42 = (t0 * t32 + t1 * t36) * phi[5] + phi[6] * (t1 * t32 - t0 * t36);
+    let t43 = (t0 * t37 + t1 * t38) * phi[5] + phi[6] * (t1 * t37 - t0 * t38);
+    let t44 = (t0 * t31 + t1 * t30) * phi[5] + phi[6] * (t1 * t31 - t0 * t30);
     out[0][0] = 0.0;
     out[0][1] = 0.0;
     out[0][2] = t39;
@@ -1398,51 +1342,44 @@ pub fn block_u_j(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 3
 }
 /// Q_j = ∂(Jᵀ f)/∂q, n_q × n_q (eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
 pub fn block_q_j(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
-    let t0 = math::cos(phi[2]);
-    let t1 = math::sin(phi[2]);
+    let (t0, t1) = math::sin_cos(phi[2]);
     let t2 = 3.141592653589793 + phi[13];
-    let t3 = math::cos(t2);
-    let t4 = math::sin(t2);
+    let (t3, t4) = math::sin_cos(t2);
     let t5 = (-1.5707963267948966) + phi[14];
-    let t6 = math::cos(t5);
-    let t7 = math::sin(t5);
-    let t8 = t3 * t6 - t4 * t7;
-    let t9 = t3 * t7 + t4 * t6;
+    let (t6, t7) = math::sin_cos(t5);
+    let t8 = t4 * t7 - t3 * t6;
+    let t9 = t4 * t6 + t3 * t7;
     let t10 = 50.0 * t8;
     let t11 = 50.0 * t9;
     let t12 = (-1.5707963267948966) + phi[15];
-    let t13 = math::cos(t12);
-    let t14 = math::sin(t12);
-    let t15 = 50.0 * (t8 * t13 - t9 * t14);
-    let t16 = 50.0 * (t8 * t14 + t9 * t13);
-    let t17 = t4 * 50.0 + t11 + t16;
-    let t18 = math::cos(phi[16]);
-    let t19 = math::sin(phi[16]);
+    let (t13, t14) = math::sin_cos(t12);
+    let t15 = 50.0 * (t8 * t14 - t9 * t13);
+    let t16 = 50.0 * (t8 * t13 + t9 * t14);
+    let t17 = t3 * 50.0 + t11 + t16;
+    let (t18, t19) = math::sin_cos(phi[16]);
     let t20 = 1.5707963267948966 + phi[17];
-    let t21 = math::cos(t20);
-    let t22 = math::sin(t20);
-    let t23 = t18 * t21 - t19 * t22;
-    let t24 = t18 * t22 + t19 * t21;
+    let (t21, t22) = math::sin_cos(t20);
+    let t23 = t19 * t22 - t18 * t21;
+    let t24 = t19 * t21 + t18 * t22;
     let t25 = 50.0 * t23;
     let t26 = 50.0 * t24;
     let t27 = 1.5707963267948966 + phi[18];
-    let t28 = math::cos(t27);
-    let t29 = math::sin(t27);
-    let t30 = 50.0 * (t23 * t28 - t24 * t29);
-    let t31 = 50.0 * (t23 * t29 + t24 * t28);
-    let t32 = 50.0 * t19 + t26 + t31;
-    let t33 = t15 + (t3 * 50.0 + t10);
+    let (t28, t29) = math::sin_cos(t27);
+    let t30 = 50.0 * (t23 * t29 - t24 * t28);
+    let t31 = 50.0 * (t23 * t28 + t24 * t29);
+    let t32 = 50.0 * t18 + t26 + t31;
+    let t33 = t15 + (t4 * 50.0 + t10);
     let t34 = t11 + t16;
     let t35 = t10 + t15;
-    let t36 = t30 + (50.0 * t18 + t25);
+    let t36 = t30 + (50.0 * t19 + t25);
     let t37 = t26 + t31;
     let t38 = t25 + t30;
-    let t39 = (t1 * t33 - t0 * t17) * phi[4] - (t1 * t17 + t0 * t33) * phi[3];
-    let t40 = (t1 * t35 - t0 * t34) * phi[4] - (t1 * t34 + t0 * t35) * phi[3];
-    let t41 = (t1 * t15 - t0 * t16) * phi[4] - (t1 * t16 + t0 * t15) * phi[3];
-    let t42 = (t1 * t36 - t0 * t32) * phi[6] - (t1 * t32 + t0 * t36) * phi[5];
-    let t43 = (t1 * t38 - t0 * t37) * phi[6] - (t1 * t37 + t0 * t38) * phi[5];
-    let t44 = (t1 * t30 - t0 * t31) * phi[6] - (t1 * t31 + t0 * t30) * phi[5];
+    let t39 = (t0 * t33 - t1 * t17) * phi[4] - (t0 * t17 + t1 * t33) * phi[3];
+    let t40 = (t0 * t35 - t1 * t34) * phi[4] - (t0 * t34 + t1 * t35) * phi[3];
+    let t41 = (t0 * t15 - t1 * t16) * phi[4] - (t0 * t16 + t1 * t15) * phi[3];
+    let t42 = (t0 * t36 - t1 * t32) * phi[6] - (t0 * t32 + t1 * t36) * phi[5];
+    let t43 = (t0 * t38 - t1 * t37) * phi[6] - (t0 * t37 + t1 * t38) * phi[5];
+    let t44 = (t0 * t30 - t1 * t31) * phi[6] - (t0 * t31 + t1 * t30) * phi[5];
     out[0][0] = t39;
     out[0][1] = t40;
     out[0][2] = t41;
@@ -1531,45 +1468,38 @@ pub fn contact_frames(
     _chart: &[f64; N_CHART],
     out: &mut [[f64; 24]; N_CONTACTS],
 ) {
-    let t0 = math::cos(phi[2]);
-    let t1 = math::sin(phi[2]);
-    let t2 = -t1;
+    let (t0, t1) = math::sin_cos(phi[2]);
+    let t2 = -t0;
     let t3 = 3.141592653589793 + phi[13];
-    let t4 = math::cos(t3);
-    let t5 = math::sin(t3);
+    let (t4, t5) = math::sin_cos(t3);
     let t6 = (-1.5707963267948966) + phi[14];
-    let t7 = math::cos(t6);
-    let t8 = math::sin(t6);
-    let t9 = t4 * t7 - t5 * t8;
-    let t10 = t4 * t8 + t5 * t7;
+    let (t7, t8) = math::sin_cos(t6);
+    let t9 = t5 * t8 - t4 * t7;
+    let t10 = t5 * t7 + t4 * t8;
     let t11 = (-1.5707963267948966) + phi[15];
-    let t12 = math::cos(t11);
-    let t13 = math::sin(t11);
-    let t14 = t9 * t12 - t10 * t13;
-    let t15 = t9 * t13 + t10 * t12;
+    let (t12, t13) = math::sin_cos(t11);
+    let t14 = t9 * t13 - t10 * t12;
+    let t15 = t9 * t12 + t10 * t13;
     let t16 = -t15;
-    let t17 = (-25.0) + t4 * 50.0 + 50.0 * t9 + 50.0 * t14;
-    let t18 = t5 * 50.0 + 50.0 * t10 + 50.0 * t15;
-    let t19 = phi[0] + t0 * (-25.0);
-    let t20 = phi[1] + t1 * (-25.0);
-    let t21 = math::cos(phi[16]);
-    let t22 = math::sin(phi[16]);
+    let t17 = (-25.0) + t5 * 50.0 + 50.0 * t9 + 50.0 * t14;
+    let t18 = t4 * 50.0 + 50.0 * t10 + 50.0 * t15;
+    let t19 = phi[0] + t1 * (-25.0);
+    let t20 = phi[1] + t0 * (-25.0);
+    let (t21, t22) = math::sin_cos(phi[16]);
     let t23 = 1.5707963267948966 + phi[17];
-    let t24 = math::cos(t23);
-    let t25 = math::sin(t23);
-    let t26 = t21 * t24 - t22 * t25;
-    let t27 = t21 * t25 + t22 * t24;
+    let (t24, t25) = math::sin_cos(t23);
+    let t26 = t22 * t25 - t21 * t24;
+    let t27 = t22 * t24 + t21 * t25;
     let t28 = 1.5707963267948966 + phi[18];
-    let t29 = math::cos(t28);
-    let t30 = math::sin(t28);
-    let t31 = t26 * t29 - t27 * t30;
-    let t32 = t26 * t30 + t27 * t29;
+    let (t29, t30) = math::sin_cos(t28);
+    let t31 = t26 * t30 - t27 * t29;
+    let t32 = t26 * t29 + t27 * t30;
     let t33 = -t32;
     let t34 = -t31;
-    let t35 = 25.0 + 50.0 * t21 + 50.0 * t26 + 50.0 * t31;
-    let t36 = 50.0 * t22 + 50.0 * t27 + 50.0 * t32;
-    let t37 = phi[0] + t0 * 25.0;
-    let t38 = phi[1] + t1 * 25.0;
+    let t35 = 25.0 + 50.0 * t22 + 50.0 * t26 + 50.0 * t31;
+    let t36 = 50.0 * t21 + 50.0 * t27 + 50.0 * t32;
+    let t37 = phi[0] + t1 * 25.0;
+    let t38 = phi[1] + t0 * 25.0;
     out[0][0] = t17;
     out[0][1] = t18;
     out[0][2] = 0.0;
@@ -1585,11 +1515,11 @@ pub fn contact_frames(
     out[0][12] = t19;
     out[0][13] = t20;
     out[0][14] = 0.0;
-    out[0][15] = t0;
+    out[0][15] = t1;
     out[0][16] = t2;
     out[0][17] = 0.0;
-    out[0][18] = t1;
-    out[0][19] = t0;
+    out[0][18] = t0;
+    out[0][19] = t1;
     out[0][20] = 0.0;
     out[0][21] = 0.0;
     out[0][22] = 0.0;
@@ -1609,11 +1539,11 @@ pub fn contact_frames(
     out[1][12] = t37;
     out[1][13] = t38;
     out[1][14] = 0.0;
-    out[1][15] = t0;
+    out[1][15] = t1;
     out[1][16] = t2;
     out[1][17] = 0.0;
-    out[1][18] = t1;
-    out[1][19] = t0;
+    out[1][18] = t0;
+    out[1][19] = t1;
     out[1][20] = 0.0;
     out[1][21] = 0.0;
     out[1][22] = 0.0;
@@ -1770,27 +1700,103 @@ impl graspc_runtime::GraspModel for Rrr2d {
         })
     }
 }
-/// The math the generated functions use: `std` by default, `libm` with the
-/// `libm` feature of the crate that includes this file (for `no_std` targets).
+/// The math the generated functions use: sine and cosine together from one
+/// argument reduction (fdlibm's kernels, error below 1 ulp, as in musl and the
+/// `libm` crate) for |x| < 10⁵ rad; beyond (and for NaN, ±∞) `std`'s by default,
+/// `libm`'s with the `libm` feature of the crate that includes this file (for
+/// `no_std` targets).
 mod math {
     #[cfg(not(feature = "libm"))]
-    #[inline(always)]
-    pub fn sin(x: f64) -> f64 {
-        x.sin()
-    }
-    #[cfg(not(feature = "libm"))]
-    #[inline(always)]
-    pub fn cos(x: f64) -> f64 {
-        x.cos()
+    #[inline(never)]
+    fn far(x: f64) -> (f64, f64) {
+        (x.sin(), x.cos())
     }
     #[cfg(feature = "libm")]
+    #[inline(never)]
+    fn far(x: f64) -> (f64, f64) {
+        (libm::sin(x), libm::cos(x))
+    }
+    const S1: f64 = -1.66666666666666324348e-01;
+    const S2: f64 = 8.33333333332248946124e-03;
+    const S3: f64 = -1.98412698298579493134e-04;
+    const S4: f64 = 2.75573137070700676789e-06;
+    const S5: f64 = -2.50507602534068634195e-08;
+    const S6: f64 = 1.58969099521155010221e-10;
+    const C1: f64 = 4.16666666666666019037e-02;
+    const C2: f64 = -1.38888888888741095749e-03;
+    const C3: f64 = 2.48015872894767294178e-05;
+    const C4: f64 = -2.75573143513906633035e-07;
+    const C5: f64 = 2.08757232129817482790e-09;
+    const C6: f64 = -1.13596475577881948265e-11;
+    const TO_INT: f64 = 1.5 / f64::EPSILON;
+    const INV_PIO2: f64 = 6.36619772367581382433e-01;
+    const PIO2_1: f64 = 1.57079632673412561417e+00;
+    const PIO2_1T: f64 = 6.07710050650619224932e-11;
+    const PIO2_2: f64 = 6.07710050630396597660e-11;
+    const PIO2_2T: f64 = 2.02226624879595063154e-21;
+    const PIO2_3: f64 = 2.02226624871116645580e-21;
+    const PIO2_3T: f64 = 8.47842766036889956997e-32;
+    /// sin(x + y) on |x + y| ≤ π/4, y the tail of x.
+    #[inline(always)]
+    fn k_sin(x: f64, y: f64) -> f64 {
+        let z = x * x;
+        let w = z * z;
+        let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
+        let v = z * x;
+        x - ((z * (0.5 * y - v * r) - y) - v * S1)
+    }
+    /// cos(x + y) on |x + y| ≤ π/4, y the tail of x.
+    #[inline(always)]
+    fn k_cos(x: f64, y: f64) -> f64 {
+        let z = x * x;
+        let w = z * z;
+        let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
+        let hz = 0.5 * z;
+        let w = 1.0 - hz;
+        w + (((1.0 - w) - hz) + (z * r - x * y))
+    }
+    /// (sin x, cos x).
+    #[inline(always)]
+    pub fn sin_cos(x: f64) -> (f64, f64) {
+        if !(x.abs() < 1.0e5) {
+            return far(x);
+        }
+        let f_n = (x * INV_PIO2 + TO_INT) - TO_INT;
+        let mut r = x - f_n * PIO2_1;
+        let mut w = f_n * PIO2_1T;
+        let mut y0 = r - w;
+        let ex = ((x.to_bits() >> 52) & 0x7ff) as i32;
+        if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 16 {
+            let t = r;
+            w = f_n * PIO2_2;
+            r = t - w;
+            w = f_n * PIO2_2T - ((t - r) - w);
+            y0 = r - w;
+            if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 49 {
+                let t = r;
+                w = f_n * PIO2_3;
+                r = t - w;
+                w = f_n * PIO2_3T - ((t - r) - w);
+                y0 = r - w;
+            }
+        }
+        let y1 = (r - y0) - w;
+        let (s, c) = (k_sin(y0, y1), k_cos(y0, y1));
+        match (f_n as i64) & 3 {
+            0 => (s, c),
+            1 => (c, -s),
+            2 => (-s, -c),
+            _ => (-c, s),
+        }
+    }
+    /// sin x.
     #[inline(always)]
     pub fn sin(x: f64) -> f64 {
-        libm::sin(x)
+        sin_cos(x).0
     }
-    #[cfg(feature = "libm")]
+    /// cos x.
     #[inline(always)]
     pub fn cos(x: f64) -> f64 {
-        libm::cos(x)
+        sin_cos(x).1
     }
 }

@@ -66,6 +66,9 @@ struct Emitter<'g> {
     inline: std::collections::HashSet<Id>,
     /// Names of the nodes bound by `let`.
     names: HashMap<Id, Ident>,
+    /// Arguments whose sine and cosine are both live: computed together by one
+    /// `math::sin_cos` (one argument reduction).
+    paired: std::collections::HashSet<Id>,
     count: OpCount,
 }
 
@@ -114,6 +117,20 @@ impl<'g> Emitter<'g> {
             }
         }
         let live: Vec<Id> = order.into_iter().filter(|id| alive.contains(id)).collect();
+        let mut sines = std::collections::HashSet::new();
+        let mut cosines = std::collections::HashSet::new();
+        for &id in &live {
+            match g.node(id) {
+                Node::Sin(a) => {
+                    sines.insert(a);
+                }
+                Node::Cos(a) => {
+                    cosines.insert(a);
+                }
+                _ => {}
+            }
+        }
+        let paired: std::collections::HashSet<Id> = sines.intersection(&cosines).copied().collect();
         let mut inline = std::collections::HashSet::new();
         let mut depth: HashMap<Id, u32> = HashMap::new();
         for &id in &live {
@@ -124,7 +141,13 @@ impl<'g> Emitter<'g> {
                 .map(|op| depth[&op])
                 .max()
                 .unwrap_or(0);
-            if uses.get(&id) == Some(&1) && !is_output.contains(&id) && d <= MAX_INLINE_DEPTH {
+            let trig_pair =
+                matches!(g.node(id), Node::Sin(a) | Node::Cos(a) if paired.contains(&a));
+            if uses.get(&id) == Some(&1)
+                && !is_output.contains(&id)
+                && !trig_pair
+                && d <= MAX_INLINE_DEPTH
+            {
                 inline.insert(id);
                 depth.insert(id, d);
             }
@@ -135,6 +158,7 @@ impl<'g> Emitter<'g> {
             live,
             inline,
             names: HashMap::new(),
+            paired,
             count: OpCount::default(),
         }
     }
@@ -218,11 +242,50 @@ impl<'g> Emitter<'g> {
 
     /// `let` statements for the live nodes among `section` (topological order), counting
     /// their operations; inlined nodes are counted here too and printed at their use.
-    fn stmts(&mut self, section: &dyn Fn(Id) -> bool) -> Vec<TokenStream> {
+    ///
+    /// `top`: the statements are at the function's top level (visible to every later
+    /// section), so a sine/cosine pair may be bound here even when one of the two is
+    /// used only later.
+    fn stmts(&mut self, section: &dyn Fn(Id) -> bool, top: bool) -> Vec<TokenStream> {
         let mut out = Vec::new();
         let live = std::mem::take(&mut self.live);
         for &id in &live {
             if !section(id) {
+                continue;
+            }
+            let trig = match self.g.node(id) {
+                Node::Sin(a) => Some((a, Node::Cos(a), true)),
+                Node::Cos(a) => Some((a, Node::Sin(a), false)),
+                _ => None,
+            };
+            if let Some((a, partner, is_sin)) = trig
+                && self.paired.contains(&a)
+            {
+                self.count.trig += 1;
+                if self.names.contains_key(&id) {
+                    // bound with its partner
+                    continue;
+                }
+                let p = self.g.find(partner);
+                let x = self.operand(a).0;
+                match p {
+                    Some(p) if top || section(p) => {
+                        let (s, c) = (
+                            ident(&format!("t{}", self.names.len())),
+                            ident(&format!("t{}", self.names.len() + 1)),
+                        );
+                        out.push(quote!(let (#s, #c) = math::sin_cos(#x);));
+                        let (sid, cid) = if is_sin { (id, p) } else { (p, id) };
+                        self.names.insert(sid, s);
+                        self.names.insert(cid, c);
+                    }
+                    _ => {
+                        let n = ident(&format!("t{}", self.names.len()));
+                        let f = if is_sin { quote!(sin) } else { quote!(cos) };
+                        out.push(quote!(let #n = math::#f(#x);));
+                        self.names.insert(id, n);
+                    }
+                }
                 continue;
             }
             match self.g.node(id) {
@@ -258,7 +321,7 @@ fn body(
     assign: &dyn Fn(usize, TokenStream) -> TokenStream,
 ) -> (TokenStream, OpCount) {
     let mut em = Emitter::new(g, Args::Phi { n_phi }, outputs);
-    let mut stmts = em.stmts(&|_| true);
+    let mut stmts = em.stmts(&|_| true, true);
     for (k, &o) in outputs.iter().enumerate() {
         stmts.push(assign(k, em.value(o)));
     }
@@ -301,15 +364,15 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
         let m = mask.get(&id).copied().unwrap_or(0);
         if m & E != 0 { E } else { m }
     };
-    let e_stmts = em.stmts(&|id| group(id) == E);
+    let e_stmts = em.stmts(&|id| group(id) == E, true);
     let e_out = sys.residual.iter().enumerate().map(|(k, &o)| {
         let k = lit_usize(k);
         let v = em.value(o);
         quote!(e[#k] = #v;)
     });
     let e_out: Vec<TokenStream> = e_out.collect();
-    let shared = em.stmts(&|id| group(id) == D | I);
-    let d_stmts = em.stmts(&|id| group(id) == D);
+    let shared = em.stmts(&|id| group(id) == D | I, true);
+    let d_stmts = em.stmts(&|id| group(id) == D, false);
     let d_out: Vec<TokenStream> = sys
         .phi_d_star
         .iter()
@@ -319,7 +382,7 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
             quote!(jd[#k] = #v;)
         })
         .collect();
-    let i_stmts = em.stmts(&|id| group(id) == I);
+    let i_stmts = em.stmts(&|id| group(id) == I, false);
     let i_out: Vec<TokenStream> = sys
         .phi_i_star
         .iter()
@@ -858,21 +921,99 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
 
         #model_impl
 
-        /// The math the generated functions use: `std` by default, `libm` with the
-        /// `libm` feature of the crate that includes this file (for `no_std` targets).
+        /// The math the generated functions use: sine and cosine together from one
+        /// argument reduction (fdlibm's kernels, error below 1 ulp, as in musl and the
+        /// `libm` crate) for |x| < 10⁵ rad; beyond (and for NaN, ±∞) `std`'s by default,
+        /// `libm`'s with the `libm` feature of the crate that includes this file (for
+        /// `no_std` targets).
         mod math {
             #[cfg(not(feature = "libm"))]
-            #[inline(always)]
-            pub fn sin(x: f64) -> f64 { x.sin() }
-            #[cfg(not(feature = "libm"))]
-            #[inline(always)]
-            pub fn cos(x: f64) -> f64 { x.cos() }
+            #[inline(never)]
+            fn far(x: f64) -> (f64, f64) { (x.sin(), x.cos()) }
             #[cfg(feature = "libm")]
+            #[inline(never)]
+            fn far(x: f64) -> (f64, f64) { (libm::sin(x), libm::cos(x)) }
+            const S1: f64 = -1.66666666666666324348e-01;
+            const S2: f64 = 8.33333333332248946124e-03;
+            const S3: f64 = -1.98412698298579493134e-04;
+            const S4: f64 = 2.75573137070700676789e-06;
+            const S5: f64 = -2.50507602534068634195e-08;
+            const S6: f64 = 1.58969099521155010221e-10;
+            const C1: f64 = 4.16666666666666019037e-02;
+            const C2: f64 = -1.38888888888741095749e-03;
+            const C3: f64 = 2.48015872894767294178e-05;
+            const C4: f64 = -2.75573143513906633035e-07;
+            const C5: f64 = 2.08757232129817482790e-09;
+            const C6: f64 = -1.13596475577881948265e-11;
+            const TO_INT: f64 = 1.5 / f64::EPSILON;
+            const INV_PIO2: f64 = 6.36619772367581382433e-01;
+            const PIO2_1: f64 = 1.57079632673412561417e+00;
+            const PIO2_1T: f64 = 6.07710050650619224932e-11;
+            const PIO2_2: f64 = 6.07710050630396597660e-11;
+            const PIO2_2T: f64 = 2.02226624879595063154e-21;
+            const PIO2_3: f64 = 2.02226624871116645580e-21;
+            const PIO2_3T: f64 = 8.47842766036889956997e-32;
+            /// sin(x + y) on |x + y| ≤ π/4, y the tail of x.
             #[inline(always)]
-            pub fn sin(x: f64) -> f64 { libm::sin(x) }
-            #[cfg(feature = "libm")]
+            fn k_sin(x: f64, y: f64) -> f64 {
+                let z = x * x;
+                let w = z * z;
+                let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
+                let v = z * x;
+                x - ((z * (0.5 * y - v * r) - y) - v * S1)
+            }
+            /// cos(x + y) on |x + y| ≤ π/4, y the tail of x.
             #[inline(always)]
-            pub fn cos(x: f64) -> f64 { libm::cos(x) }
+            fn k_cos(x: f64, y: f64) -> f64 {
+                let z = x * x;
+                let w = z * z;
+                let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
+                let hz = 0.5 * z;
+                let w = 1.0 - hz;
+                w + (((1.0 - w) - hz) + (z * r - x * y))
+            }
+            /// (sin x, cos x).
+            #[inline(always)]
+            pub fn sin_cos(x: f64) -> (f64, f64) {
+                if !(x.abs() < 1.0e5) {
+                    return far(x);
+                }
+                // x = n π/2 + (y0 + y1), Cody–Waite with π/2 in three parts (musl's
+                // "medium" reduction: up to 118 bits of π/2 when cancellation needs them)
+                let f_n = (x * INV_PIO2 + TO_INT) - TO_INT;
+                let mut r = x - f_n * PIO2_1;
+                let mut w = f_n * PIO2_1T;
+                let mut y0 = r - w;
+                let ex = ((x.to_bits() >> 52) & 0x7ff) as i32;
+                if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 16 {
+                    let t = r;
+                    w = f_n * PIO2_2;
+                    r = t - w;
+                    w = f_n * PIO2_2T - ((t - r) - w);
+                    y0 = r - w;
+                    if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 49 {
+                        let t = r;
+                        w = f_n * PIO2_3;
+                        r = t - w;
+                        w = f_n * PIO2_3T - ((t - r) - w);
+                        y0 = r - w;
+                    }
+                }
+                let y1 = (r - y0) - w;
+                let (s, c) = (k_sin(y0, y1), k_cos(y0, y1));
+                match (f_n as i64) & 3 {
+                    0 => (s, c),
+                    1 => (c, -s),
+                    2 => (-s, -c),
+                    _ => (-c, s),
+                }
+            }
+            /// sin x.
+            #[inline(always)]
+            pub fn sin(x: f64) -> f64 { sin_cos(x).0 }
+            /// cos x.
+            #[inline(always)]
+            pub fn cos(x: f64) -> f64 { sin_cos(x).1 }
         }
     };
     let parsed: syn::File = syn::parse2(file).map_err(|e| CodegenError::Emit {

@@ -121,6 +121,11 @@ impl Graph {
         self.nodes[id.ix()]
     }
 
+    /// The handle of a node if the graph holds it.
+    pub fn find(&self, node: Node) -> Option<Id> {
+        self.lookup.get(&node).copied()
+    }
+
     /// The constant 0.
     pub fn zero(&self) -> Id {
         Id(0)
