@@ -197,6 +197,16 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Time the model's kernel (E + Φ_d* + Φ_i* in one evaluation) and its equilibrium
+    /// solve on this machine: min and median ns per kernel evaluation over repeated
+    /// batches (inputs varied), median µs per solve.
+    Bench {
+        /// A models/NAME directory or the name of a compiled-in model.
+        model: String,
+        /// Print JSON (keys kernel_ns_min, kernel_ns_median, solve_us_median, …).
+        #[arg(long)]
+        json: bool,
+    },
     /// Write the generated Rust for a model directory (or every model under models/ with --all).
     Codegen {
         /// Model directories.
@@ -250,7 +260,8 @@ impl Cli {
             | Command::Paper { json, .. }
             | Command::Fk { json, .. }
             | Command::Place { json, .. }
-            | Command::Example { json, .. } => *json,
+            | Command::Example { json, .. }
+            | Command::Bench { json, .. } => *json,
             Command::Codegen { .. } | Command::Draw { .. } | Command::Sweep(_) => false,
         }
     }
@@ -265,7 +276,8 @@ impl Cli {
             | Command::Eval { model, .. }
             | Command::Fk { model, .. }
             | Command::Place { model, .. }
-            | Command::Draw { model, .. } => Some(model),
+            | Command::Draw { model, .. }
+            | Command::Bench { model, .. } => Some(model),
             Command::Sweep(c) => Some(&c.model),
             Command::Example { model, .. } => Some(model.as_deref().unwrap_or("dlr_hit_ii")),
             Command::Paper { .. } | Command::Codegen { .. } => None,
@@ -457,6 +469,25 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                 );
             }
             Ok(physics_status(&out.physics, strict))
+        }
+        Command::Bench { model, json } => {
+            let out = api::with_model(&model, crate::bench::BenchJob)??;
+            if json {
+                print_json(&out)?;
+            } else {
+                sayln!(
+                    "{} ({}): kernel (E + Φ_d* + Φ_i*) {:.0} ns min, {:.0} ns median over {} batches of {}; equilibrium solve {:.1} µs median over {}",
+                    out.model,
+                    out.evaluation,
+                    out.kernel_ns_min,
+                    out.kernel_ns_median,
+                    out.batches,
+                    out.calls_per_batch,
+                    out.solve_us_median,
+                    out.solves
+                );
+            }
+            Ok(0)
         }
         Command::Eval { model, state, json } => {
             let st = api::read_state(&state)?;

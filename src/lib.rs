@@ -33,6 +33,7 @@ macro_rules! note {
 #[macro_use]
 pub mod compiled;
 pub mod api;
+pub mod bench;
 pub mod cli;
 pub mod draw;
 pub mod errors;

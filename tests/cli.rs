@@ -471,3 +471,27 @@ fn paper_json_has_absolute_differences_where_the_paper_prints_zero() {
     );
     assert!(v["planar"]["vi_b"]["verdict"].is_string());
 }
+
+/// `graspc bench MODEL --json`: the documented keys, every timing positive and finite, the
+/// median never below the minimum; an unknown model is a named error (exit ≠ 0).
+#[test]
+fn bench_json_has_positive_finite_timings() {
+    for model in ["rrr2d", "pinch3d"] {
+        let o = graspc(&["bench", model, "--json"]);
+        assert!(o.status.success(), "bench {model}: {}", stderr(&o));
+        let v = json(&o);
+        assert_eq!(v["model"], model);
+        assert_eq!(v["evaluation"], "compiled");
+        let num = |k: &str| {
+            v[k].as_f64()
+                .unwrap_or_else(|| panic!("bench {model}: `{k}` missing or not a number: {v}"))
+        };
+        for k in ["kernel_ns_min", "kernel_ns_median", "solve_us_median"] {
+            let x = num(k);
+            assert!(x.is_finite() && x > 0.0, "bench {model}: {k} = {x}");
+        }
+        assert!(num("kernel_ns_median") >= num("kernel_ns_min"));
+    }
+    let o = graspc(&["bench", "no_such_model", "--json"]);
+    assert!(!o.status.success());
+}
