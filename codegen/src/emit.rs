@@ -32,6 +32,287 @@ fn ident(s: &str) -> Ident {
     Ident::new(s, Span::call_site())
 }
 
+/// How the variables of the graph are named in a function's arguments.
+#[derive(Clone, Copy)]
+enum Args {
+    /// `phi[i]` for the n_phi entries of φ, `chart[i]` beyond.
+    Phi { n_phi: usize },
+    /// `phi_d[i]`, `phi_i[i]` and `chart[i]` (the fused kernel).
+    Split { n_d: usize, n_phi: usize },
+}
+
+/// Binding power of an emitted expression: a child is parenthesised when its power is
+/// below what its position needs (Rust's precedence; `a + b + c` is `(a + b) + c`, so
+/// the printed expression evaluates in exactly the graph's order).
+const P_SUM: u8 = 1;
+const P_PRODUCT: u8 = 2;
+const P_UNARY: u8 = 3;
+const P_ATOM: u8 = 4;
+
+/// Deepest expression printed inline (deeper single-use chains get a `let`): keeps the
+/// nesting far from the parser's and formatter's recursion limits.
+const MAX_INLINE_DEPTH: u32 = 24;
+
+/// Straight-line code for a set of output groups over one graph: every node the
+/// outputs need is computed once (common subexpressions across all groups), a node
+/// used exactly once is printed inline in its user (n-ary sums and products become one
+/// expression), and a negation consumed only by sums becomes a subtraction.
+struct Emitter<'g> {
+    g: &'g Graph,
+    args: Args,
+    /// Live nodes, topological order.
+    live: Vec<Id>,
+    /// Live nodes printed inline at their single use.
+    inline: std::collections::HashSet<Id>,
+    /// Names of the nodes bound by `let`.
+    names: HashMap<Id, Ident>,
+    /// Arguments whose sine and cosine are both live: computed together by one
+    /// `math::sin_cos` (one argument reduction).
+    paired: std::collections::HashSet<Id>,
+    count: OpCount,
+}
+
+impl<'g> Emitter<'g> {
+    /// The operands a node's printed expression reads.
+    fn operands(g: &Graph, id: Id) -> [Option<Id>; 2] {
+        match g.node(id) {
+            Node::Add(a, b) => match Self::sub_of(g, a, b) {
+                Some((x, y)) => [Some(x), Some(y)],
+                None => [Some(a), Some(b)],
+            },
+            Node::Mul(a, b) => [Some(a), Some(b)],
+            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) => [Some(a), None],
+            Node::Const(_) | Node::Var(_) => [None, None],
+        }
+    }
+
+    /// a + (−b) is printed a − b: the pair (minuend, subtrahend).
+    fn sub_of(g: &Graph, a: Id, b: Id) -> Option<(Id, Id)> {
+        match (g.node(a), g.node(b)) {
+            (_, Node::Neg(nb)) => Some((a, nb)),
+            (Node::Neg(na), _) => Some((b, na)),
+            _ => None,
+        }
+    }
+
+    fn is_leaf(g: &Graph, id: Id) -> bool {
+        matches!(g.node(id), Node::Const(_) | Node::Var(_))
+    }
+
+    fn new(g: &'g Graph, args: Args, outputs: &[Id]) -> Self {
+        let order = g.reachable(outputs);
+        let is_output: std::collections::HashSet<Id> = outputs.iter().copied().collect();
+        let mut uses: HashMap<Id, u32> = HashMap::with_capacity(order.len());
+        let mut alive = std::collections::HashSet::with_capacity(order.len());
+        // reverse topological order: a node's users are settled before its operands
+        for &id in order.iter().rev() {
+            if !(is_output.contains(&id) || uses.get(&id).copied().unwrap_or(0) > 0) {
+                continue;
+            }
+            alive.insert(id);
+            for op in Self::operands(g, id).into_iter().flatten() {
+                if !Self::is_leaf(g, op) {
+                    *uses.entry(op).or_default() += 1;
+                }
+            }
+        }
+        let live: Vec<Id> = order.into_iter().filter(|id| alive.contains(id)).collect();
+        let mut sines = std::collections::HashSet::new();
+        let mut cosines = std::collections::HashSet::new();
+        for &id in &live {
+            match g.node(id) {
+                Node::Sin(a) => {
+                    sines.insert(a);
+                }
+                Node::Cos(a) => {
+                    cosines.insert(a);
+                }
+                _ => {}
+            }
+        }
+        let paired: std::collections::HashSet<Id> = sines.intersection(&cosines).copied().collect();
+        let mut inline = std::collections::HashSet::new();
+        let mut depth: HashMap<Id, u32> = HashMap::new();
+        for &id in &live {
+            let d = 1 + Self::operands(g, id)
+                .into_iter()
+                .flatten()
+                .filter(|op| inline.contains(op))
+                .map(|op| depth[&op])
+                .max()
+                .unwrap_or(0);
+            let trig_pair =
+                matches!(g.node(id), Node::Sin(a) | Node::Cos(a) if paired.contains(&a));
+            if uses.get(&id) == Some(&1)
+                && !is_output.contains(&id)
+                && !trig_pair
+                && d <= MAX_INLINE_DEPTH
+            {
+                inline.insert(id);
+                depth.insert(id, d);
+            }
+        }
+        Emitter {
+            g,
+            args,
+            live,
+            inline,
+            names: HashMap::new(),
+            paired,
+            count: OpCount::default(),
+        }
+    }
+
+    /// An operand as printed, with its binding power.
+    fn operand(&self, id: Id) -> (TokenStream, u8) {
+        match self.g.node(id) {
+            Node::Const(b) => (lit_f64(f64::from_bits(b)), P_ATOM),
+            Node::Var(i) => {
+                let i = i as usize;
+                let t = match self.args {
+                    Args::Phi { n_phi } if i < n_phi => {
+                        let i = lit_usize(i);
+                        quote!(phi[#i])
+                    }
+                    Args::Phi { n_phi } => {
+                        let i = lit_usize(i - n_phi);
+                        quote!(chart[#i])
+                    }
+                    Args::Split { n_d, .. } if i < n_d => {
+                        let i = lit_usize(i);
+                        quote!(phi_d[#i])
+                    }
+                    Args::Split { n_d, n_phi } if i < n_phi => {
+                        let i = lit_usize(i - n_d);
+                        quote!(phi_i[#i])
+                    }
+                    Args::Split { n_phi, .. } => {
+                        let i = lit_usize(i - n_phi);
+                        quote!(chart[#i])
+                    }
+                };
+                (t, P_ATOM)
+            }
+            _ if self.inline.contains(&id) => self.expr(id),
+            _ => {
+                let n = &self.names[&id];
+                (quote!(#n), P_ATOM)
+            }
+        }
+    }
+
+    fn child(&self, id: Id, need: u8) -> TokenStream {
+        let (t, p) = self.operand(id);
+        if p < need { quote!((#t)) } else { t }
+    }
+
+    /// The expression of a node (its operands named or inlined).
+    fn expr(&self, id: Id) -> (TokenStream, u8) {
+        let g = self.g;
+        match g.node(id) {
+            Node::Add(a, b) => match Self::sub_of(g, a, b) {
+                Some((x, y)) => {
+                    let (x, y) = (self.child(x, P_SUM), self.child(y, P_PRODUCT));
+                    (quote!(#x - #y), P_SUM)
+                }
+                None => {
+                    let (x, y) = (self.child(a, P_SUM), self.child(b, P_PRODUCT));
+                    (quote!(#x + #y), P_SUM)
+                }
+            },
+            Node::Mul(a, b) => {
+                let (x, y) = (self.child(a, P_PRODUCT), self.child(b, P_UNARY));
+                (quote!(#x * #y), P_PRODUCT)
+            }
+            Node::Neg(a) => {
+                let x = self.child(a, P_ATOM);
+                (quote!(-#x), P_UNARY)
+            }
+            Node::Sin(a) => {
+                let (x, _) = self.operand(a);
+                (quote!(math::sin(#x)), P_ATOM)
+            }
+            Node::Cos(a) => {
+                let (x, _) = self.operand(a);
+                (quote!(math::cos(#x)), P_ATOM)
+            }
+            Node::Const(_) | Node::Var(_) => self.operand(id),
+        }
+    }
+
+    /// `let` statements for the live nodes among `section` (topological order), counting
+    /// their operations; inlined nodes are counted here too and printed at their use.
+    ///
+    /// `top`: the statements are at the function's top level (visible to every later
+    /// section), so a sine/cosine pair may be bound here even when one of the two is
+    /// used only later.
+    fn stmts(&mut self, section: &dyn Fn(Id) -> bool, top: bool) -> Vec<TokenStream> {
+        let mut out = Vec::new();
+        let live = std::mem::take(&mut self.live);
+        for &id in &live {
+            if !section(id) {
+                continue;
+            }
+            let trig = match self.g.node(id) {
+                Node::Sin(a) => Some((a, Node::Cos(a), true)),
+                Node::Cos(a) => Some((a, Node::Sin(a), false)),
+                _ => None,
+            };
+            if let Some((a, partner, is_sin)) = trig
+                && self.paired.contains(&a)
+            {
+                self.count.trig += 1;
+                if self.names.contains_key(&id) {
+                    // bound with its partner
+                    continue;
+                }
+                let p = self.g.find(partner);
+                let x = self.operand(a).0;
+                match p {
+                    Some(p) if top || section(p) => {
+                        let (s, c) = (
+                            ident(&format!("t{}", self.names.len())),
+                            ident(&format!("t{}", self.names.len() + 1)),
+                        );
+                        out.push(quote!(let (#s, #c) = math::sin_cos(#x);));
+                        let (sid, cid) = if is_sin { (id, p) } else { (p, id) };
+                        self.names.insert(sid, s);
+                        self.names.insert(cid, c);
+                    }
+                    _ => {
+                        let n = ident(&format!("t{}", self.names.len()));
+                        let f = if is_sin { quote!(sin) } else { quote!(cos) };
+                        out.push(quote!(let #n = math::#f(#x);));
+                        self.names.insert(id, n);
+                    }
+                }
+                continue;
+            }
+            match self.g.node(id) {
+                Node::Add(..) => self.count.add += 1,
+                Node::Mul(..) => self.count.mul += 1,
+                Node::Neg(_) => self.count.neg += 1,
+                Node::Sin(_) | Node::Cos(_) => self.count.trig += 1,
+                Node::Const(_) | Node::Var(_) => {}
+            }
+            if self.inline.contains(&id) {
+                continue;
+            }
+            let (e, _) = self.expr(id);
+            let n = ident(&format!("t{}", self.names.len()));
+            out.push(quote!(let #n = #e;));
+            self.names.insert(id, n);
+        }
+        self.live = live;
+        out
+    }
+
+    /// The value of an output, as an assignment's right-hand side.
+    fn value(&self, id: Id) -> TokenStream {
+        self.operand(id).0
+    }
+}
+
 /// Straight-line body computing `outputs`, assigning output `k` with `assign(k, value)`.
 fn body(
     g: &Graph,
@@ -39,107 +320,126 @@ fn body(
     outputs: &[Id],
     assign: &dyn Fn(usize, TokenStream) -> TokenStream,
 ) -> (TokenStream, OpCount) {
-    let order = g.reachable(outputs);
-    let mut names: HashMap<Id, Ident> = HashMap::with_capacity(order.len());
-    let operand = |id: Id, names: &HashMap<Id, Ident>| -> TokenStream {
-        match g.node(id) {
-            Node::Const(b) => lit_f64(f64::from_bits(b)),
-            Node::Var(i) if (i as usize) < n_phi => {
-                let i = lit_usize(i as usize);
-                quote!(phi[#i])
-            }
-            Node::Var(i) => {
-                let i = lit_usize(i as usize - n_phi);
-                quote!(chart[#i])
-            }
-            _ => {
-                let n = &names[&id];
-                quote!(#n)
-            }
-        }
-    };
-    // which negations are needed as values: a + (−b) is emitted as a − b, so a negation
-    // consumed only by sums never becomes a statement of its own
-    let sub_of = |a: Id, b: Id| -> Option<(Id, Id)> {
-        match (g.node(a), g.node(b)) {
-            (_, Node::Neg(nb)) => Some((a, nb)),
-            (Node::Neg(na), _) => Some((b, na)),
-            _ => None,
-        }
-    };
-    let mut needed: std::collections::HashSet<Id> = outputs.iter().copied().collect();
-    for &id in &order {
-        match g.node(id) {
-            Node::Add(a, b) => match sub_of(a, b) {
-                Some((x, y)) => {
-                    needed.insert(x);
-                    needed.insert(y);
-                }
-                None => {
-                    needed.insert(a);
-                    needed.insert(b);
-                }
-            },
-            Node::Mul(a, b) => {
-                needed.insert(a);
-                needed.insert(b);
-            }
-            Node::Neg(a) | Node::Sin(a) | Node::Cos(a) => {
-                needed.insert(a);
-            }
-            Node::Const(_) | Node::Var(_) => {}
-        }
-    }
-    let mut count = OpCount::default();
-    let mut stmts = Vec::with_capacity(order.len() + outputs.len());
-    for &id in &order {
-        let expr = match g.node(id) {
-            Node::Add(a, b) => {
-                count.add += 1;
-                match sub_of(a, b) {
-                    Some((x, y)) => {
-                        let (x, y) = (operand(x, &names), operand(y, &names));
-                        quote!(#x - #y)
-                    }
-                    None => {
-                        let (x, y) = (operand(a, &names), operand(b, &names));
-                        quote!(#x + #y)
-                    }
-                }
-            }
-            Node::Mul(a, b) => {
-                count.mul += 1;
-                let (x, y) = (operand(a, &names), operand(b, &names));
-                quote!(#x * #y)
-            }
-            Node::Neg(a) => {
-                if !needed.contains(&id) {
-                    continue;
-                }
-                count.neg += 1;
-                let x = operand(a, &names);
-                quote!(-#x)
-            }
-            Node::Sin(a) => {
-                count.trig += 1;
-                let x = operand(a, &names);
-                quote!(math::sin(#x))
-            }
-            Node::Cos(a) => {
-                count.trig += 1;
-                let x = operand(a, &names);
-                quote!(math::cos(#x))
-            }
-            Node::Const(_) | Node::Var(_) => continue,
-        };
-        let n = ident(&format!("t{}", names.len()));
-        stmts.push(quote!(let #n = #expr;));
-        names.insert(id, n);
-    }
+    let mut em = Emitter::new(g, Args::Phi { n_phi }, outputs);
+    let mut stmts = em.stmts(&|_| true, true);
     for (k, &o) in outputs.iter().enumerate() {
-        stmts.push(assign(k, operand(o, &names)));
+        stmts.push(assign(k, em.value(o)));
     }
-    (quote!(#(#stmts)*), count)
+    (quote!(#(#stmts)*), em.count)
+}
+
+/// The fused kernel: E (eq. 17) and, on request, the structural non-zeros of Φ_d* and
+/// Φ_i* (eqs. 29, 32) in one function, every subexpression shared across the three
+/// (the forward kinematics is computed once). The Jacobians are written in place into
+/// dense column-major storage (entry (r, c) at `c · N_D + r`); entries outside the
+/// pattern are not touched. Statements only E needs come first, then those both
+/// Jacobians share, then each Jacobian's own, each group behind its request.
+fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
+    let g = &sys.graph;
+    let sz = sys.sizes;
+    let (n_d, n_phi) = (sz.n_d(), sz.n_phi());
+    let jd: Vec<Id> = sys.phi_d_star.iter().map(|&(_, _, e)| e).collect();
+    let ji: Vec<Id> = sys.phi_i_star.iter().map(|&(_, _, e)| e).collect();
+    let mut outputs = sys.residual.clone();
+    outputs.extend(&jd);
+    outputs.extend(&ji);
+    let mut em = Emitter::new(g, Args::Split { n_d, n_phi }, &outputs);
+    // which output groups (1 E, 2 Φ_d*, 4 Φ_i*) need each node
+    const E: u8 = 1;
+    const D: u8 = 2;
+    const I: u8 = 4;
+    let mut mask: HashMap<Id, u8> = HashMap::new();
+    for (ids, bit) in [(&sys.residual, E), (&jd, D), (&ji, I)] {
+        for &o in ids {
+            *mask.entry(o).or_default() |= bit;
+        }
+    }
+    for &id in em.live.iter().rev() {
+        let m = mask.get(&id).copied().unwrap_or(0);
+        for op in Emitter::operands(g, id).into_iter().flatten() {
+            *mask.entry(op).or_default() |= m;
+        }
+    }
+    let group = |id: Id| -> u8 {
+        let m = mask.get(&id).copied().unwrap_or(0);
+        if m & E != 0 { E } else { m }
+    };
+    let e_stmts = em.stmts(&|id| group(id) == E, true);
+    let e_out = sys.residual.iter().enumerate().map(|(k, &o)| {
+        let k = lit_usize(k);
+        let v = em.value(o);
+        quote!(e[#k] = #v;)
+    });
+    let e_out: Vec<TokenStream> = e_out.collect();
+    let shared = em.stmts(&|id| group(id) == D | I, true);
+    let d_stmts = em.stmts(&|id| group(id) == D, false);
+    let d_out: Vec<TokenStream> = sys
+        .phi_d_star
+        .iter()
+        .map(|&(r, c, o)| {
+            let k = lit_usize(c * n_d + r);
+            let v = em.value(o);
+            quote!(jd[#k] = #v;)
+        })
+        .collect();
+    let i_stmts = em.stmts(&|id| group(id) == I, false);
+    let i_out: Vec<TokenStream> = sys
+        .phi_i_star
+        .iter()
+        .map(|&(r, c, o)| {
+            let k = lit_usize(c * n_d + r);
+            let v = em.value(o);
+            quote!(ji[#k] = #v;)
+        })
+        .collect();
+    let count = em.count;
+    let doc = format!(
+        " The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the \
+         structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in \
+         dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of \
+         `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the \
+         other entries are not written, so storage zeroed once stays a valid dense Jacobian. \
+         Every subexpression is computed once for all three outputs. {}",
+        count_doc(&count)
+    );
+    let phi_i_arg = if sys
+        .residual
+        .iter()
+        .chain(&jd)
+        .chain(&ji)
+        .any(|&o| (n_d..n_phi).any(|v| g.depends_on(o, v as u32)))
+    {
+        ident("phi_i")
+    } else {
+        ident("_phi_i")
+    };
+    let f = quote! {
+        #[doc = #doc]
+        pub fn kernel(
+            phi_d: &[f64; N_D],
+            #phi_i_arg: &[f64; N_I],
+            #chart_arg: &[f64; N_CHART],
+            e: &mut [f64; N_D],
+            jd: Option<&mut [f64; N_D * N_D]>,
+            ji: Option<&mut [f64; N_D * N_I]>,
+        ) {
+            #(#e_stmts)*
+            #(#e_out)*
+            if jd.is_none() && ji.is_none() {
+                return;
+            }
+            #(#shared)*
+            if let Some(jd) = jd {
+                #(#d_stmts)*
+                #(#d_out)*
+            }
+            if let Some(ji) = ji {
+                #(#i_stmts)*
+                #(#i_out)*
+            }
+        }
+    };
+    (f, count)
 }
 
 fn count_doc(c: &OpCount) -> String {
@@ -189,22 +489,6 @@ fn model_impl(model: &str) -> TokenStream {
         #[derive(Debug, Clone, Copy, Default)]
         pub struct #ty;
 
-        impl #ty {
-            #[inline]
-            fn phi(phi_d: &[f64], phi_i: &[f64]) -> [f64; N_PHI] {
-                let mut phi = [0.0; N_PHI];
-                phi[..N_D].copy_from_slice(phi_d);
-                phi[N_D..].copy_from_slice(phi_i);
-                phi
-            }
-            #[inline]
-            fn chart(chart: &[f64]) -> [f64; N_CHART] {
-                let mut c = [0.0; N_CHART];
-                c.copy_from_slice(chart);
-                c
-            }
-        }
-
         impl graspc_runtime::GraspModel for #ty {
             type D = graspc_runtime::nalgebra::Const<N_D>;
             type I = graspc_runtime::nalgebra::Const<N_I>;
@@ -231,11 +515,7 @@ fn model_impl(model: &str) -> TokenStream {
                 out.copy_from_slice(&CHART0);
             }
             fn residual(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
-                let phi = Self::phi(phi_d, phi_i);
-                let chart = Self::chart(chart);
-                let mut r = [0.0; N_D];
-                residual(&phi, &chart, &mut r);
-                out.copy_from_slice(&r);
+                self.evaluate(chart, phi_d, phi_i, out, None);
             }
             fn jacobians(
                 &self,
@@ -245,21 +525,56 @@ fn model_impl(model: &str) -> TokenStream {
                 jac_d: &mut [f64],
                 jac_i: &mut [f64],
             ) {
-                let phi = Self::phi(phi_d, phi_i);
-                let chart = Self::chart(chart);
-                let mut nz = [0.0; PHI_D_STAR_NNZ];
-                phi_d_star(&phi, &chart, &mut nz);
+                // the dense contract: every entry, structural zeros too
                 jac_d.fill(0.0);
-                for k in 0..PHI_D_STAR_NNZ {
-                    let (r, c) = (PHI_D_STAR_ROWS[k] as usize, PHI_D_STAR_COLS[k] as usize);
-                    jac_d[c * N_D + r] = nz[k];
-                }
-                let mut nz = [0.0; PHI_I_STAR_NNZ];
-                phi_i_star(&phi, &chart, &mut nz);
                 jac_i.fill(0.0);
-                for k in 0..PHI_I_STAR_NNZ {
-                    let (r, c) = (PHI_I_STAR_ROWS[k] as usize, PHI_I_STAR_COLS[k] as usize);
-                    jac_i[c * N_D + r] = nz[k];
+                let mut e = [0.0; N_D];
+                self.evaluate(chart, phi_d, phi_i, &mut e, Some((jac_d, jac_i)));
+            }
+            fn jacobian_pattern(&self) -> Option<graspc_runtime::JacobianPattern<'_>> {
+                Some(graspc_runtime::JacobianPattern {
+                    d_rows: &PHI_D_STAR_ROWS,
+                    d_cols: &PHI_D_STAR_COLS,
+                    i_rows: &PHI_I_STAR_ROWS,
+                    i_cols: &PHI_I_STAR_COLS,
+                })
+            }
+            fn evaluate(
+                &self,
+                chart: &[f64],
+                phi_d: &[f64],
+                phi_i: &[f64],
+                e: &mut [f64],
+                jac: Option<(&mut [f64], &mut [f64])>,
+            ) {
+                // lengths other than the model's are a caller's bug: NaN, which the
+                // solvers report as a non-finite model output, rather than a panic
+                let (Ok(pd), Ok(pi), Ok(ch), Ok(eo)) = (
+                    <&[f64; N_D]>::try_from(phi_d),
+                    <&[f64; N_I]>::try_from(phi_i),
+                    <&[f64; N_CHART]>::try_from(chart),
+                    <&mut [f64; N_D]>::try_from(&mut *e),
+                ) else {
+                    e.fill(f64::NAN);
+                    if let Some((d, i)) = jac {
+                        d.fill(f64::NAN);
+                        i.fill(f64::NAN);
+                    }
+                    return;
+                };
+                match jac {
+                    None => kernel(pd, pi, ch, eo, None, None),
+                    Some((d, i)) => match (
+                        <&mut [f64; N_D * N_D]>::try_from(&mut *d),
+                        <&mut [f64; N_D * N_I]>::try_from(&mut *i),
+                    ) {
+                        (Ok(jd), Ok(ji)) => kernel(pd, pi, ch, eo, Some(jd), Some(ji)),
+                        _ => {
+                            eo.fill(f64::NAN);
+                            d.fill(f64::NAN);
+                            i.fill(f64::NAN);
+                        }
+                    },
                 }
             }
             fn residual_scale(&self) -> &[f64] {
@@ -370,6 +685,11 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
             #b
         }
     });
+
+    // the fused kernel
+    let (kf, kc) = kernel_fn(sys, &chart_arg);
+    counts.push(("kernel".into(), kc));
+    fns.push(kf);
 
     // Φ_d*, Φ_i*
     for (fname, nz, what, cols) in [
@@ -606,21 +926,99 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
 
         #model_impl
 
-        /// The math the generated functions use: `std` by default, `libm` with the
-        /// `libm` feature of the crate that includes this file (for `no_std` targets).
+        /// The math the generated functions use: sine and cosine together from one
+        /// argument reduction (fdlibm's kernels, error below 1 ulp, as in musl and the
+        /// `libm` crate) for |x| < 10⁵ rad; beyond (and for NaN, ±∞) `std`'s by default,
+        /// `libm`'s with the `libm` feature of the crate that includes this file (for
+        /// `no_std` targets).
         mod math {
             #[cfg(not(feature = "libm"))]
-            #[inline(always)]
-            pub fn sin(x: f64) -> f64 { x.sin() }
-            #[cfg(not(feature = "libm"))]
-            #[inline(always)]
-            pub fn cos(x: f64) -> f64 { x.cos() }
+            #[inline(never)]
+            fn far(x: f64) -> (f64, f64) { (x.sin(), x.cos()) }
             #[cfg(feature = "libm")]
+            #[inline(never)]
+            fn far(x: f64) -> (f64, f64) { (libm::sin(x), libm::cos(x)) }
+            const S1: f64 = -1.66666666666666324348e-01;
+            const S2: f64 = 8.33333333332248946124e-03;
+            const S3: f64 = -1.98412698298579493134e-04;
+            const S4: f64 = 2.75573137070700676789e-06;
+            const S5: f64 = -2.50507602534068634195e-08;
+            const S6: f64 = 1.58969099521155010221e-10;
+            const C1: f64 = 4.16666666666666019037e-02;
+            const C2: f64 = -1.38888888888741095749e-03;
+            const C3: f64 = 2.48015872894767294178e-05;
+            const C4: f64 = -2.75573143513906633035e-07;
+            const C5: f64 = 2.08757232129817482790e-09;
+            const C6: f64 = -1.13596475577881948265e-11;
+            const TO_INT: f64 = 1.5 / f64::EPSILON;
+            const INV_PIO2: f64 = 6.36619772367581382433e-01;
+            const PIO2_1: f64 = 1.57079632673412561417e+00;
+            const PIO2_1T: f64 = 6.07710050650619224932e-11;
+            const PIO2_2: f64 = 6.07710050630396597660e-11;
+            const PIO2_2T: f64 = 2.02226624879595063154e-21;
+            const PIO2_3: f64 = 2.02226624871116645580e-21;
+            const PIO2_3T: f64 = 8.47842766036889956997e-32;
+            /// sin(x + y) on |x + y| ≤ π/4, y the tail of x.
             #[inline(always)]
-            pub fn sin(x: f64) -> f64 { libm::sin(x) }
-            #[cfg(feature = "libm")]
+            fn k_sin(x: f64, y: f64) -> f64 {
+                let z = x * x;
+                let w = z * z;
+                let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
+                let v = z * x;
+                x - ((z * (0.5 * y - v * r) - y) - v * S1)
+            }
+            /// cos(x + y) on |x + y| ≤ π/4, y the tail of x.
             #[inline(always)]
-            pub fn cos(x: f64) -> f64 { libm::cos(x) }
+            fn k_cos(x: f64, y: f64) -> f64 {
+                let z = x * x;
+                let w = z * z;
+                let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
+                let hz = 0.5 * z;
+                let w = 1.0 - hz;
+                w + (((1.0 - w) - hz) + (z * r - x * y))
+            }
+            /// (sin x, cos x).
+            #[inline(always)]
+            pub fn sin_cos(x: f64) -> (f64, f64) {
+                if !(x.abs() < 1.0e5) {
+                    return far(x);
+                }
+                // x = n π/2 + (y0 + y1), Cody–Waite with π/2 in three parts (musl's
+                // "medium" reduction: up to 118 bits of π/2 when cancellation needs them)
+                let f_n = (x * INV_PIO2 + TO_INT) - TO_INT;
+                let mut r = x - f_n * PIO2_1;
+                let mut w = f_n * PIO2_1T;
+                let mut y0 = r - w;
+                let ex = ((x.to_bits() >> 52) & 0x7ff) as i32;
+                if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 16 {
+                    let t = r;
+                    w = f_n * PIO2_2;
+                    r = t - w;
+                    w = f_n * PIO2_2T - ((t - r) - w);
+                    y0 = r - w;
+                    if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 49 {
+                        let t = r;
+                        w = f_n * PIO2_3;
+                        r = t - w;
+                        w = f_n * PIO2_3T - ((t - r) - w);
+                        y0 = r - w;
+                    }
+                }
+                let y1 = (r - y0) - w;
+                let (s, c) = (k_sin(y0, y1), k_cos(y0, y1));
+                match (f_n as i64) & 3 {
+                    0 => (s, c),
+                    1 => (c, -s),
+                    2 => (-s, -c),
+                    _ => (-c, s),
+                }
+            }
+            /// sin x.
+            #[inline(always)]
+            pub fn sin(x: f64) -> f64 { sin_cos(x).0 }
+            /// cos x.
+            #[inline(always)]
+            pub fn cos(x: f64) -> f64 { sin_cos(x).1 }
         }
     };
     let parsed: syn::File = syn::parse2(file).map_err(|e| CodegenError::Emit {
@@ -628,7 +1026,15 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         message: e.to_string(),
     })?;
     let code = prettyplease::unparse(&parsed);
-    let total: usize = counts.iter().map(|(_, c)| c.total()).sum();
+    let kernel_ops = counts
+        .iter()
+        .find(|(n, _)| n == "kernel")
+        .map_or(0, |(_, c)| c.total());
+    let separate: usize = counts
+        .iter()
+        .filter(|(n, _)| ["residual", "phi_d_star", "phi_i_star"].contains(&n.as_str()))
+        .map(|(_, c)| c.total())
+        .sum();
     let mut header = String::new();
     header.push_str(&format!(
         "// @generated by {GENERATOR} from models/{name}/model.toml. Do not edit.\n"
@@ -647,7 +1053,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         "// Units: mm, N, rad, N·mm, N·mm/rad, N/mm. Depends on `core`, a math shim and, for the\n// model type at the end (`GraspModel`), the `graspc-runtime` crate (no_std, no heap).\n",
     );
     header.push_str(&format!(
-        "// Operation count: {total} in all; Φ_d* has {} and Φ_i* {} structural non-zeros.\n",
+        "// Operation count: {kernel_ops} for E + Φ_d* + Φ_i* in the fused `kernel` ({separate} in the three\n// separate functions); Φ_d* has {} and Φ_i* {} structural non-zeros.\n",
         sys.phi_d_star.len(),
         sys.phi_i_star.len()
     ));
