@@ -21610,8 +21610,13 @@ impl graspc_runtime::GraspModel for DlrHitIi {
         phi_d: &[f64],
         phi_i: &[f64],
     ) -> Option<[f64; 3]> {
+        let mut phi = [0.0; N_PHI];
+        phi[..N_D].copy_from_slice(phi_d);
+        phi[N_D..].copy_from_slice(phi_i);
+        let mut params = [0.0; N_CHART];
+        params.copy_from_slice(chart);
         let mut frames = [[0.0; 24]; N_CONTACTS];
-        contact_frames(&Self::phi(phi_d, phi_i), &Self::chart(chart), &mut frames);
+        contact_frames(&phi, &params, &mut frames);
         graspc_runtime::model::contact_centre(frames.iter().map(|f| &f[..]))
     }
     fn n_contacts(&self) -> usize {

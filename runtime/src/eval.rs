@@ -230,17 +230,28 @@ pub(crate) fn scale_jd<M: GraspModel, D: Dim>(m: &M, jd: &mut OMatrix<f64, D, D>
 where
     DefaultAllocator: Allocator<D, D>,
 {
+    let Some(p) = m.jacobian_pattern() else {
+        return scale_jd_dense(m, jd);
+    };
     let rs = m.residual_scale();
     let vs = m.variable_scale();
     let n = jd.nrows();
-    if let Some(p) = m.jacobian_pattern() {
-        let a = jd.as_mut_slice();
-        for (&r, &c) in p.d_rows.iter().zip(p.d_cols) {
-            let (r, c) = (r as usize, c as usize);
-            a[c * n + r] *= vs[c] / rs[r];
-        }
-        return;
+    let a = jd.as_mut_slice();
+    for (&r, &c) in p.d_rows.iter().zip(p.d_cols) {
+        let (r, c) = (r as usize, c as usize);
+        a[c * n + r] *= vs[c] / rs[r];
     }
+}
+
+/// [`scale_jd`] over every entry, for a matrix whose non-zeros are no longer the model's
+/// pattern (after a change of coordinates, the `shift` module).
+pub(crate) fn scale_jd_dense<M: GraspModel, D: Dim>(m: &M, jd: &mut OMatrix<f64, D, D>)
+where
+    DefaultAllocator: Allocator<D, D>,
+{
+    let rs = m.residual_scale();
+    let vs = m.variable_scale();
+    let n = jd.nrows();
     for c in 0..n {
         for r in 0..n {
             jd[(r, c)] *= vs[c] / rs[r];

@@ -8,7 +8,7 @@ use nalgebra::{DefaultAllocator, Dim, Dyn, MatrixView, OMatrix, OVector, Owned, 
 
 use crate::chart::Chart;
 use crate::errors::{DominantVariables, RuntimeError};
-use crate::eval::{check_model, check_point, jacobians, scale_jd};
+use crate::eval::{check_model, check_point, jacobians, scale_jd, scale_jd_dense};
 use crate::linalg::Lu;
 use crate::model::{Dims, GraspModel};
 use crate::shift::Shift;
@@ -235,9 +235,14 @@ where
         &mut ji,
     )?;
     let shift = Shift::new(m, chart.as_slice(), phi_d.as_slice(), phi_i.as_slice());
-    shift.rows(&mut jd);
-    shift.columns(&mut jd);
-    scale_jd(m, &mut jd);
+    if shift == Shift::IDENTITY {
+        scale_jd(m, &mut jd);
+    } else {
+        // the shift fills entries outside the model's pattern: scale them all
+        shift.rows(&mut jd);
+        shift.columns(&mut jd);
+        scale_jd_dense(m, &mut jd);
+    }
     let lu = Lu::new(jd);
     let mut z = OVector::<f64, M::D>::zeros_generic(d, U1);
     let rcond = lu.rcond(z.as_mut_slice());
