@@ -4,12 +4,18 @@
 //! norms (independent of the two storage orders). Tolerance:
 //! 1e-9 relative, the CasADi cross-check's (both are IEEE double evaluations of the same
 //! formulas; only rounding differs). Skipped with a message for a model whose C was not
-//! found at build time.
+//! found at build time, except under `GRASPC_REQUIRE_CASADI_C` (set by `scripts/test`,
+//! which writes the C first), where that is a failure.
 
 use graspc::runtime::GraspModel;
 
 fn check<M: GraspModel>(m: &M, name: &str) {
     let Some((mut three, mut fused)) = graspc_bench::model(name) else {
+        // scripts/test writes the C first and requires it; elsewhere say so loudly
+        assert!(
+            std::env::var_os("GRASPC_REQUIRE_CASADI_C").is_none(),
+            "CasADi C for `{name}` not found at build time (GRASPC_REQUIRE_CASADI_C is set)"
+        );
         eprintln!("!!! CasADi C for `{name}` not found at build time: not checked");
         return;
     };
