@@ -5,8 +5,8 @@
 //! cargo run --release --example library
 //! ```
 
+use graspc::api::ComplianceJob;
 use graspc::api::Inputs;
-use graspc::cli::ComplianceJob;
 use graspc::errors::Error;
 use graspc::loaded::LoadedModel;
 use graspc::regulation::{RegulateRequest, TargetSpec};

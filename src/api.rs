@@ -884,3 +884,39 @@ pub fn with_model<J: Job>(arg: &str, job: J) -> Result<J::Output, Error> {
     }
     Ok(job.run(&m, Evaluation::Interpreted))
 }
+
+/// `compliance` as a [`Job`].
+pub struct ComplianceJob(pub Inputs);
+impl Job for ComplianceJob {
+    type Output = Result<(SolveOutput, Vec<String>), Error>;
+    fn run<M: GraspModel>(self, m: &M, ev: Evaluation) -> Self::Output
+    where
+        nalgebra::DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+    {
+        Ok((compliance(m, ev, &self.0)?, u_labels(m)))
+    }
+}
+
+/// `eval` as a [`Job`].
+pub struct EvalJob(pub State, pub PathBuf);
+impl Job for EvalJob {
+    type Output = Result<EvalOutput, Error>;
+    fn run<M: GraspModel>(self, m: &M, ev: Evaluation) -> Self::Output
+    where
+        nalgebra::DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+    {
+        eval(m, ev, &self.0, &self.1)
+    }
+}
+
+/// Labels of the object coordinates (planar or spatial).
+pub fn u_labels<M: GraspModel>(m: &M) -> Vec<String> {
+    let n = m.dims().n_u;
+    let names: &[&str] = if n == 3 {
+        &["x", "y", "θ"]
+    } else {
+        // rotations about the axes of {A} (the chart is re-centred at every answer)
+        &["x", "y", "z", "rx", "ry", "rz"]
+    };
+    names.iter().map(|s| s.to_string()).collect()
+}

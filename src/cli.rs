@@ -5,10 +5,13 @@ use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
 
-use graspc_runtime::ModelAllocator;
+use graspc::api::{self, ComplianceJob, EvalJob, Inputs};
+use graspc::errors::Error;
 
-use crate::api::{self, Evaluation, Inputs};
-use crate::errors::Error;
+mod example;
+mod figures;
+mod paper;
+mod report;
 
 /// The `graspc` command line.
 #[derive(Parser, Debug)]
@@ -118,7 +121,7 @@ pub enum Command {
     },
     /// Solve many cases on one model (a JSON-lines file or a grid), in parallel, streamed
     /// in input order.
-    Sweep(crate::sweep::SweepCommand),
+    Sweep(graspc::sweep::SweepCommand),
     /// Run the paper's Sec. VI experiments and compare with the printed values.
     Paper {
         /// Print JSON.
@@ -252,7 +255,7 @@ pub fn print_json_with_error<T: serde::Serialize>(
     if let Some(o) = v.as_object_mut() {
         o.insert(
             "error".into(),
-            crate::errors::error_object(kind, message, exit_status),
+            graspc::errors::error_object(kind, message, exit_status),
         );
     }
     print_json(&v)
@@ -319,37 +322,13 @@ pub fn execute(cli: Cli) -> i32 {
             e.exit_code()
         }
     };
-    match crate::output::finish_stdout() {
+    match graspc::output::finish_stdout() {
         Ok(()) => code,
         Err(kind) => {
             let e = Error::Stdout(kind);
             note!("graspc: error: {e}");
             e.exit_code()
         }
-    }
-}
-
-/// `compliance` as a [`api::Job`].
-pub struct ComplianceJob(pub Inputs);
-impl api::Job for ComplianceJob {
-    type Output = Result<(api::SolveOutput, Vec<String>), Error>;
-    fn run<M: crate::runtime::GraspModel>(self, m: &M, ev: Evaluation) -> Self::Output
-    where
-        nalgebra::DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
-    {
-        Ok((api::compliance(m, ev, &self.0)?, crate::report::u_labels(m)))
-    }
-}
-
-/// `eval` as a [`api::Job`].
-pub struct EvalJob(pub api::State, pub PathBuf);
-impl api::Job for EvalJob {
-    type Output = Result<api::EvalOutput, Error>;
-    fn run<M: crate::runtime::GraspModel>(self, m: &M, ev: Evaluation) -> Self::Output
-    where
-        nalgebra::DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
-    {
-        api::eval(m, ev, &self.0, &self.1)
     }
 }
 
@@ -361,7 +340,7 @@ fn physics_status(p: &api::Physics, strict: bool) -> i32 {
     }
     if strict && !p.valid {
         note!("graspc: {}", invalid_message(p));
-        crate::errors::EXIT_INVALID
+        graspc::errors::EXIT_INVALID
     } else {
         0
     }
@@ -386,7 +365,7 @@ fn print_json_checked<T: serde::Serialize>(
             out,
             "invalid_grasp",
             &invalid_message(p),
-            crate::errors::EXIT_INVALID,
+            graspc::errors::EXIT_INVALID,
         )
     } else {
         print_json(out)
@@ -411,7 +390,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             free_object,
             json,
         } => {
-            let p = crate::place::run(&crate::place::PlaceArgs {
+            let p = graspc::place::run(&graspc::place::PlaceArgs {
                 model,
                 object,
                 radius,
@@ -426,16 +405,16 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             if json {
                 print_json(&p)?;
             } else {
-                say!("{}", crate::place::table(&p));
+                say!("{}", graspc::place::table(&p));
             }
             Ok(if p.solves == Some(false) {
-                crate::errors::EXIT_NUMERICAL
+                graspc::errors::EXIT_NUMERICAL
             } else {
                 0
             })
         }
         Command::Draw { model, state, out } => {
-            let doc = crate::draw::draw_model(&model, state.as_deref())?;
+            let doc = graspc::draw::draw_model(&model, state.as_deref())?;
             let file = out.unwrap_or_else(|| {
                 PathBuf::from(format!(
                     "{}.svg",
@@ -445,18 +424,18 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                         .unwrap_or("grasp")
                 ))
             });
-            crate::draw::save(&doc, &file)?;
+            graspc::draw::save(&doc, &file)?;
             note!("graspc: wrote {}", file.display());
             Ok(0)
         }
         Command::Fk { model, state, json } => {
-            let m = crate::fk::load_model(&model)?;
-            let (u, chart, q) = crate::fk::state_uq(&m, state.as_deref())?;
-            let out = crate::fk::forward(&m, &q, &u, &chart);
+            let m = graspc::fk::load_model(&model)?;
+            let (u, chart, q) = graspc::fk::state_uq(&m, state.as_deref())?;
+            let out = graspc::fk::forward(&m, &q, &u, &chart);
             if json {
                 print_json(&out)?;
             } else {
-                say!("{}", crate::fk::table(&out));
+                say!("{}", graspc::fk::table(&out));
             }
             Ok(0)
         }
@@ -474,14 +453,14 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             } else {
                 say!(
                     "{}{}",
-                    crate::report::solve_table(&out, &labels),
+                    report::solve_table(&out, &labels),
                     out.physics.table()
                 );
             }
             Ok(physics_status(&out.physics, strict))
         }
         Command::Bench { model, json } => {
-            let out = api::with_model(&model, crate::bench::BenchJob)??;
+            let out = api::with_model(&model, graspc::bench::BenchJob)??;
             if json {
                 print_json(&out)?;
             } else {
@@ -505,7 +484,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             if json {
                 print_json_checked(&out, &out.physics, strict)?;
             } else {
-                say!("{}{}", crate::report::eval_table(&out), out.physics.table());
+                say!("{}{}", report::eval_table(&out), out.physics.table());
             }
             Ok(physics_status(&out.physics, strict))
         }
@@ -525,7 +504,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             no_contact_constraints,
             plot,
             json,
-        } => crate::regulation::run_cli(crate::regulation::RegulateArgs {
+        } => regulate(graspc::regulation::RegulateArgs {
             model,
             target,
             vary,
@@ -537,7 +516,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             config: config_target,
             force,
             weights,
-            constraints: crate::regulation::constraint_choice(
+            constraints: graspc::regulation::constraint_choice(
                 contact_constraints,
                 no_contact_constraints,
             ),
@@ -545,14 +524,14 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             json,
             plot,
         }),
-        Command::Sweep(c) => crate::sweep::run_cli(c.into_args(strict)),
+        Command::Sweep(c) => graspc::sweep::run_cli(c.into_args(strict)),
         Command::Paper { json, figures } => {
             if let Some(dir) = figures {
-                for f in crate::figures::write(&dir)? {
+                for f in figures::write(&dir)? {
                     note!("graspc: wrote {}", f.display());
                 }
             }
-            let code = crate::paper::run_cli(json)?;
+            let code = paper::run_cli(json)?;
             if code != 0 {
                 note!("graspc: error: a paper row or the round trip is outside its tolerance");
             }
@@ -579,12 +558,12 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                     });
                 }
             }
-            let r = crate::example::run(model.as_deref().unwrap_or("dlr_hit_ii"), dkq, dsigma)?;
-            if crate::example::passes(&r) {
+            let r = example::run(model.as_deref().unwrap_or("dlr_hit_ii"), dkq, dsigma)?;
+            if example::passes(&r) {
                 if json {
                     print_json(&r)?;
                 } else {
-                    say!("{}", crate::example::table(&r));
+                    say!("{}", example::table(&r));
                 }
                 return Ok(0);
             }
@@ -592,11 +571,11 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                 "the round trip did not recover the loaded state (regulation stopped: {})",
                 r.stop_reason
             );
-            let code = crate::errors::EXIT_NUMERICAL;
+            let code = graspc::errors::EXIT_NUMERICAL;
             if json {
                 print_json_with_error(&r, "not_recovered", &message, code)?;
             } else {
-                say!("{}", crate::example::table(&r));
+                say!("{}", example::table(&r));
             }
             note!("graspc: error: {message}");
             Ok(code)
@@ -604,7 +583,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
         Command::Codegen { models, out, all } => {
             let root = PathBuf::from(".");
             let dirs = if all {
-                crate::codegen::model_dirs(&root.join("models"))?
+                graspc::codegen::model_dirs(&root.join("models"))?
             } else {
                 models
             };
@@ -615,7 +594,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                 });
             }
             for dir in &dirs {
-                let code = crate::codegen::generate(dir)?;
+                let code = graspc::codegen::generate(dir)?;
                 let name = dir
                     .canonicalize()
                     .ok()
@@ -630,15 +609,15 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                     && !parent.as_os_str().is_empty()
                 {
                     std::fs::create_dir_all(parent).map_err(|source| {
-                        Error::from(crate::codegen::CodegenError::Write {
+                        Error::from(graspc::codegen::CodegenError::Write {
                             file: parent.to_path_buf(),
                             source,
                         })
                     })?;
                 }
                 // atomic: a failure or a concurrent run never leaves a partial or mixed file
-                crate::output::write_atomic(&file, code.as_bytes()).map_err(|e| {
-                    Error::from(crate::codegen::CodegenError::Write {
+                graspc::output::write_atomic(&file, code.as_bytes()).map_err(|e| {
+                    Error::from(graspc::codegen::CodegenError::Write {
                         file: e.file,
                         source: e.source,
                     })
@@ -647,5 +626,356 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             }
             Ok(0)
         }
+    }
+}
+
+/// The `regulate` command.
+fn regulate(a: graspc::regulation::RegulateArgs) -> Result<i32, Error> {
+    let json = a.json;
+    let strict = a.strict;
+    let verbose = a.verbose;
+    let plot = a.plot.clone();
+    let vary = a.vary.clone();
+    let out = graspc::regulation::regulate_args(a)?;
+    if verbose {
+        for h in &out.history {
+            note!("graspc: {}", h.line());
+        }
+    }
+    if let Some(file) = &plot {
+        // before the answer is printed: a plot that cannot be written fails the command
+        // (kind `output`, exit 2) and leaves the old file intact
+        let title = format!(
+            "{}: regulate --vary {}\n{}, {} outer iterations",
+            out.model, vary, out.stop_reason, out.outer_iterations
+        );
+        graspc::convergence::write(&out.convergence(title), file)?;
+        note!("graspc: wrote {}", file.display());
+    }
+    let failure = match out.stop_reason.as_str() {
+        "converged" if strict && !out.physics.valid => Some((
+            "invalid_grasp",
+            format!(
+                "the answer is not a valid grasp (--strict): {}",
+                out.physics.warnings.join("; ")
+            ),
+            graspc::errors::EXIT_INVALID,
+        )),
+        "converged" => None,
+        "stationary_on_constraints" => Some((
+            "unreachable",
+            format!(
+                "no valid grasp reaches the target: the state shown is the closest valid one; binding: {}",
+                out.binding_constraints.join("; ")
+            ),
+            graspc::errors::EXIT_UNREACHED,
+        )),
+        "no_valid_grasp" => Some((
+            "no_valid_grasp",
+            format!(
+                "no valid grasp found from the start (violated: {}); the state shown violates the least",
+                out.binding_constraints.join("; ")
+            ),
+            graspc::errors::EXIT_UNREACHED,
+        )),
+        r @ ("stationary" | "stationary_on_bounds") => Some((
+            "unreachable",
+            format!("the target is not reachable: {r} (the state shown is the closest reachable)"),
+            graspc::errors::EXIT_UNREACHED,
+        )),
+        other => Some((
+            "not_converged",
+            format!("regulation did not converge: {other}"),
+            graspc::errors::EXIT_NUMERICAL,
+        )),
+    };
+    if json {
+        match &failure {
+            None => {
+                let s = serde_json::to_string_pretty(&out).map_err(|e| Error::Usage {
+                    option: "--json".into(),
+                    message: e.to_string(),
+                })?;
+                sayln!("{s}");
+            }
+            Some((kind, message, code)) => {
+                print_json_with_error(&out, kind, message, *code)?;
+            }
+        }
+    } else {
+        sayln!(
+            "model {}: {} after {} outer / {} inner iterations; ‖C_des − C_g‖/‖C_des‖ = {:.3e} (tol {:.3e}){}",
+            out.model,
+            out.stop_reason,
+            out.outer_iterations,
+            out.inner_iterations,
+            out.compliance_residual,
+            out.tol,
+            if out.active_bounds.is_empty() {
+                String::new()
+            } else {
+                format!("; on bounds: {}", out.active_bounds.join(", "))
+            }
+        );
+        say!("{}", report::state_table(&out.state));
+        let n = out.compliance.len();
+        let labels: Vec<String> = (1..=n).map(|i| format!("u{i}")).collect();
+        say!(
+            "{}",
+            report::matrix_table("C_g reached", &out.compliance, &labels)
+        );
+        say!("{}", report::matrix_table("target", &out.target, &labels));
+        say!("{}", out.physics.table());
+    }
+    if !json && !out.binding_constraints.is_empty() {
+        sayln!(
+            "binding contact constraints: {}",
+            out.binding_constraints.join("; ")
+        );
+    }
+    for w in &out.physics.warnings {
+        note!("graspc: warning: {w}");
+    }
+    Ok(match failure {
+        None => 0,
+        Some((_, message, code)) => {
+            note!("graspc: {message}");
+            code
+        }
+    })
+}
+
+#[cfg(test)]
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    use graspc::api::Job;
+
+    use super::common::Rng;
+    use super::common::fuzz::*;
+    use super::*;
+
+    const ARGS: &[&str] = &[
+        "compliance",
+        "regulate",
+        "eval",
+        "paper",
+        "codegen",
+        "rrr2d",
+        "pinch3d",
+        "models/rrr2d",
+        "nope",
+        "--kq",
+        "--sigma",
+        "--w",
+        "--json",
+        "--target",
+        "--vary",
+        "kq",
+        "sigma",
+        "kq,sigma",
+        "--kq-start",
+        "--sigma-start",
+        "--tol",
+        "--max-iter",
+        "-v",
+        "--state",
+        "--force",
+        "300",
+        "350,350",
+        "-0.3,0.1,0.2",
+        "nan",
+        "inf",
+        "-1",
+        "1e308",
+        "0",
+        "1,2,3,4,5,6",
+        "8,6,0.01,0,0.16,0",
+        "8.4,6.1,0.0125,0,0.12,0",
+        "1e308,1e308,1e308,0,0,0",
+        "0,0,0,0,0,0",
+        "1000,1000,1,0,0,0",
+        "kq,kq",
+        "--weights",
+        "identity",
+        "250",
+        "--config-target",
+        "x",
+        "",
+        "--",
+        "-h",
+    ];
+
+    /// Regulations of the CLI fuzz that returned an answer (the outer loop ran).
+    static REGULATED: AtomicUsize = AtomicUsize::new(0);
+
+    struct Check;
+    impl Job for Check {
+        type Output = Result<bool, graspc::errors::Error>;
+        fn run<M: graspc::runtime::GraspModel>(self, _: &M, _: api::Evaluation) -> Self::Output
+        where
+            nalgebra::DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
+        {
+            Ok(true)
+        }
+    }
+
+    #[test]
+    fn cli_parsing_and_inputs_never_panic_nor_answer_nan() {
+        let n = cases();
+        let mut rng = Rng::new(seed() ^ 0xA5A5);
+        let mut panics = Vec::new();
+        let mut solved = 0usize;
+        let prev = std::panic::take_hook();
+        std::panic::set_hook(Box::new(|_| {}));
+        std::env::set_current_dir(env!("CARGO_MANIFEST_DIR")).expect("repo root");
+        for case in 0..n {
+            let k = (rng.next_u64() % 6) as usize;
+            let mut argv = vec!["graspc".to_string()];
+            if rng.unit() < 0.8 {
+                // mostly well-formed heads, so that the value checks and solves are reached
+                argv.push(
+                    ["compliance", "compliance", "regulate", "eval"][(rng.next_u64() % 4) as usize]
+                        .to_string(),
+                );
+                argv.push(
+                    ["rrr2d", "pinch3d", "models/rrr2d", "nope"][(rng.next_u64() % 4) as usize]
+                        .to_string(),
+                );
+            }
+            if argv.get(1).is_some_and(|c| c == "regulate") && rng.unit() < 0.7 {
+                // a target that parses, so that most regulations reach the outer loop
+                argv.push("--target".into());
+                let t = [
+                    "8.4,6.1,0.0125,0,0.12,0",
+                    "8,6,0.01,0,0.16,0",
+                    "5,4,0.02,0,0.1,0",
+                ];
+                argv.push(t[(rng.next_u64() % 3) as usize].into());
+            }
+            for _ in 0..k {
+                argv.push(ARGS[(rng.next_u64() as usize) % ARGS.len()].to_string());
+            }
+            let r = guarded(|| {
+                let Ok(cli) = Cli::try_parse_from(&argv) else {
+                    return Ok(false);
+                };
+                match cli.command {
+                    Command::Compliance {
+                        model,
+                        kq,
+                        sigma,
+                        w,
+                        ..
+                    } => {
+                        match api::with_model(
+                            &model,
+                            graspc::api::ComplianceJob(Inputs { kq, sigma, w }),
+                        ) {
+                            Ok(Ok((out, _))) => {
+                                assert!(out.compliance.iter().all(|r| all_finite(r)), "NaN in C_g");
+                                assert!(all_finite(&out.state.u) && all_finite(&out.state.f));
+                                Ok(true)
+                            }
+                            Ok(Err(e)) | Err(e) => {
+                                assert!(!e.to_string().is_empty());
+                                Ok(false)
+                            }
+                        }
+                    }
+                    Command::Regulate {
+                        model,
+                        target,
+                        vary,
+                        kq_start,
+                        sigma_start,
+                        tol,
+                        max_iter,
+                        verbose,
+                        config_target,
+                        force,
+                        weights,
+                        contact_constraints,
+                        no_contact_constraints,
+                        plot,
+                        json,
+                    } => {
+                        for n_u in [3, 6] {
+                            if let Ok(t) = graspc::regulation::parse_target(&target, n_u) {
+                                let _ = graspc::regulation::check_target(&t);
+                            }
+                        }
+                        api::with_model(&model, Check)??;
+                        // the whole command: target checks, start checks, the outer loop
+                        let a = graspc::regulation::RegulateArgs {
+                            model,
+                            target,
+                            vary,
+                            kq_start,
+                            sigma_start,
+                            tol,
+                            max_iter,
+                            verbose,
+                            config: config_target,
+                            force,
+                            weights,
+                            constraints: graspc::regulation::constraint_choice(
+                                contact_constraints,
+                                no_contact_constraints,
+                            ),
+                            strict: false,
+                            json,
+                            // the fuzzer writes no files: the plot is drawn below, in memory
+                            plot: None,
+                        };
+                        match graspc::regulation::regulate_args(a) {
+                            Ok(out) => {
+                                assert!(out.compliance.iter().all(|r| all_finite(r)), "NaN in C_g");
+                                assert!(all_finite(&out.state.kq) && all_finite(&out.state.q));
+                                assert!(out.compliance_residual.is_finite());
+                                // every answer has a convergence plot (and drawing it never panics)
+                                let svg =
+                                    graspc::convergence::plot(&out.convergence("fuzz".into()))
+                                        .expect("a convergence plot");
+                                assert!(svg.contains("<svg"));
+                                let _ = plot;
+                                REGULATED.fetch_add(1, Ordering::Relaxed);
+                                Ok(true)
+                            }
+                            Err(e) => {
+                                assert!(!e.to_string().is_empty());
+                                Ok(false)
+                            }
+                        }
+                    }
+                    Command::Eval { state, .. } => {
+                        api::read_state(Path::new(&state)).map(|_| false)
+                    }
+                    _ => Ok(false),
+                }
+            });
+            match r {
+                Ok(Ok(true)) => solved += 1,
+                Ok(_) => {}
+                Err(msg) => panics.push(format!("case {case}: {argv:?}: {msg}")),
+            }
+        }
+        std::panic::set_hook(prev);
+        eprintln!(
+            "cli fuzz: {n} argument vectors, {solved} answered ({} of them regulations that ran the outer loop), {} panics",
+            REGULATED.load(Ordering::Relaxed),
+            panics.len()
+        );
+        assert!(
+            panics.is_empty(),
+            "{} panics, first: {}",
+            panics.len(),
+            panics[0]
+        );
     }
 }

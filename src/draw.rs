@@ -666,7 +666,7 @@ pub fn draw_model(arg: &str, state: Option<&std::path::Path>) -> Result<Document
 /// Solve the equilibrium of `arg` at `inputs` from its start and draw it.
 pub fn draw_solved(arg: &str, inputs: crate::api::Inputs, what: &str) -> Result<Document, Error> {
     let model = crate::fk::load_model(arg)?;
-    let (out, _) = crate::api::with_model(arg, crate::cli::ComplianceJob(inputs))??;
+    let (out, _) = crate::api::with_model(arg, crate::api::ComplianceJob(inputs))??;
     draw_with(&model, &out.state, &out.physics, &out.compliance, what)
 }
 
@@ -675,7 +675,7 @@ pub fn draw_state(arg: &str, st: crate::api::State, what: &str) -> Result<Docume
     let model = crate::fk::load_model(arg)?;
     let out = crate::api::with_model(
         arg,
-        crate::cli::EvalJob(st.clone(), std::path::PathBuf::from(what)),
+        crate::api::EvalJob(st.clone(), std::path::PathBuf::from(what)),
     )??;
     draw_with(&model, &st, &out.physics, &out.compliance, what)
 }

@@ -6,12 +6,16 @@
 
 /// Print to stdout; a closed pipe (`graspc ... | head`) is ignored, any other write
 /// error is remembered and fails the command ([`output::finish_stdout`]).
+#[doc(hidden)]
+#[macro_export]
 macro_rules! say {
     ($($t:tt)*) => {{
         $crate::output::stdout_fmt(format_args!($($t)*));
     }};
 }
 /// [`say!`] with a newline.
+#[doc(hidden)]
+#[macro_export]
 macro_rules! sayln {
     () => {{
         $crate::output::stdout_fmt(format_args!("\n"));
@@ -23,6 +27,8 @@ macro_rules! sayln {
 
 /// Print a line to stderr; a failing stderr is ignored (`eprintln!` would panic, and the
 /// exit status already tells the story).
+#[doc(hidden)]
+#[macro_export]
 macro_rules! note {
     ($($t:tt)*) => {{
         use std::io::Write as _;
@@ -34,21 +40,16 @@ macro_rules! note {
 pub mod compiled;
 pub mod api;
 pub mod bench;
-pub mod cli;
 pub mod convergence;
 pub mod draw;
 pub mod errors;
-pub mod example;
-pub mod figures;
 pub mod fk;
 pub mod input;
 pub mod interpreted;
 pub mod loaded;
 pub mod output;
-pub mod paper;
 pub mod place;
 pub mod regulation;
-pub mod report;
 pub mod sweep;
 pub mod visuals;
 

@@ -3,7 +3,12 @@
 use std::process::ExitCode;
 
 use clap::Parser;
-use graspc::cli::{Cli, execute};
+use cli::{Cli, execute};
+
+#[macro_use]
+extern crate graspc;
+
+mod cli;
 
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {

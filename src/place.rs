@@ -830,7 +830,7 @@ pub fn run(a: &PlaceArgs) -> Result<Placement, Error> {
         }
         write_model(&model, shape, &p, out)?;
         p.out_dir = Some(out.display().to_string());
-        let job = crate::cli::ComplianceJob(crate::api::Inputs {
+        let job = crate::api::ComplianceJob(crate::api::Inputs {
             kq: None,
             sigma: None,
             w: None,

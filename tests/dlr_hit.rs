@@ -41,45 +41,6 @@ fn start_is_an_unloaded_equilibrium() {
     );
 }
 
-#[test]
-fn the_loaded_configuration_and_stiffness_are_recovered() {
-    let r = graspc::example::run("dlr_hit_ii", 100.0, 0.6).expect("round trip runs");
-    assert_eq!(r.evaluation, graspc::api::Evaluation::Compiled);
-    assert!(
-        r.start_residual <= 1e-9,
-        "start residual {}",
-        r.start_residual
-    );
-    assert!(
-        r.start_max_force <= 1e-6,
-        "start force {}",
-        r.start_max_force
-    );
-    assert!(
-        r.loaded_max_force > 0.1,
-        "the loaded state is preloaded ({} N)",
-        r.loaded_max_force
-    );
-    assert_eq!(r.stop_reason, "converged");
-    // the recovered parameters are within what the remaining C_g error allows through
-    // the tangent (first order, see `RoundTrip::kq_bound`); the bounds themselves must
-    // be tight enough to mean something: k_q to better than 1 N·mm/rad (1 % of δk_q),
-    // σ and q to better than 1e-4 rad
-    assert!(r.kq_bound < 1.0 && r.sigma_bound < 1e-4 && r.q_bound < 1e-4);
-    assert!(r.kq_error <= r.kq_bound, "‖Δk_q‖∞ = {}", r.kq_error);
-    assert!(r.sigma_error <= r.sigma_bound, "‖Δσ‖∞ = {}", r.sigma_error);
-    assert!(r.q_error <= r.q_bound, "‖Δq‖∞ = {}", r.q_error);
-    // the paper's (53)/(54) come from its unpublished ADAMS model: the table shows
-    // ratios and says they are not checked
-    let t = graspc::example::table(&r);
-    assert!(t.contains("ratio") && t.contains("Not checked"));
-    for (i, p) in graspc::example::PAPER_53.iter().enumerate() {
-        let g = graspc::example::translational(&r.start_compliance)[i];
-        assert!((r.start_ratio[i] - g / p).abs() <= 1e-12 * (g / p).abs());
-    }
-    assert!(graspc::example::passes(&r));
-}
-
 fn check_fd(sigma: f64, dkq: f64) {
     let m = DlrHitIi;
     let d = m.dims();

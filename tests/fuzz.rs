@@ -1,9 +1,9 @@
 //! Fuzzing on the stable toolchain (issue: bad input): the model loader on mutated model
-//! files, the CLI on random argument vectors (regulations run the outer loop), structural
-//! generators (deep XML nesting, long chains, many contacts, huge and tiny magnitudes,
+//! files, structural generators (deep XML nesting, long chains, many contacts, huge and tiny magnitudes,
 //! non-regular files), and (proptest) random valid models at random states, of which at
 //! most [`MAX_NUMERICAL_FRACTION`] may end in a numerical failure. Nothing may panic, abort
-//! or answer NaN.
+//! or answer NaN. The command line on random argument vectors is fuzzed beside its parser,
+//! in the binary's `cli` tests (same case count and seed).
 //!
 //! The number of cases comes from `GRASPC_FUZZ_CASES` (default 2000, a bounded smoke for
 //! CI; structural cases are a hundredth of it, random hands a fortieth, at least 25 and
@@ -11,29 +11,13 @@
 
 mod common;
 
-use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use clap::Parser;
 use common::Rng;
-use graspc::api::{self, Inputs, Job};
-use graspc::cli::{Cli, Command};
+use common::fuzz::*;
+use graspc::api::{self, Inputs};
 use proptest::prelude::*;
-
-fn cases() -> usize {
-    std::env::var("GRASPC_FUZZ_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(2000)
-}
-
-fn seed() -> u64 {
-    std::env::var("GRASPC_FUZZ_SEED")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(7)
-}
 
 const TOKENS: &[&str] = &[
     "=",
@@ -123,20 +107,6 @@ fn mutate(src: &str, rng: &mut Rng) -> String {
     s.into_iter().collect()
 }
 
-/// Run `f` with panics caught and the panic message silenced; Err(message) on a panic.
-fn guarded<R>(f: impl FnOnce() -> R) -> Result<R, String> {
-    catch_unwind(AssertUnwindSafe(f)).map_err(|e| {
-        e.downcast_ref::<String>()
-            .cloned()
-            .or_else(|| e.downcast_ref::<&str>().map(|s| s.to_string()))
-            .unwrap_or_default()
-    })
-}
-
-fn all_finite(v: &[f64]) -> bool {
-    v.iter().all(|x| x.is_finite())
-}
-
 #[test]
 fn model_loader_never_panics_on_mutated_files() {
     let n = cases();
@@ -184,222 +154,6 @@ fn model_loader_never_panics_on_mutated_files() {
     assert!(
         panics.is_empty(),
         "{} panics, first:\n{}",
-        panics.len(),
-        panics[0]
-    );
-}
-
-const ARGS: &[&str] = &[
-    "compliance",
-    "regulate",
-    "eval",
-    "paper",
-    "codegen",
-    "rrr2d",
-    "pinch3d",
-    "models/rrr2d",
-    "nope",
-    "--kq",
-    "--sigma",
-    "--w",
-    "--json",
-    "--target",
-    "--vary",
-    "kq",
-    "sigma",
-    "kq,sigma",
-    "--kq-start",
-    "--sigma-start",
-    "--tol",
-    "--max-iter",
-    "-v",
-    "--state",
-    "--force",
-    "300",
-    "350,350",
-    "-0.3,0.1,0.2",
-    "nan",
-    "inf",
-    "-1",
-    "1e308",
-    "0",
-    "1,2,3,4,5,6",
-    "8,6,0.01,0,0.16,0",
-    "8.4,6.1,0.0125,0,0.12,0",
-    "1e308,1e308,1e308,0,0,0",
-    "0,0,0,0,0,0",
-    "1000,1000,1,0,0,0",
-    "kq,kq",
-    "--weights",
-    "identity",
-    "250",
-    "--config-target",
-    "x",
-    "",
-    "--",
-    "-h",
-];
-
-/// Regulations of the CLI fuzz that returned an answer (the outer loop ran).
-static REGULATED: AtomicUsize = AtomicUsize::new(0);
-
-struct Check;
-impl Job for Check {
-    type Output = Result<bool, graspc::errors::Error>;
-    fn run<M: graspc::runtime::GraspModel>(self, _: &M, _: api::Evaluation) -> Self::Output
-    where
-        nalgebra::DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
-    {
-        Ok(true)
-    }
-}
-
-#[test]
-fn cli_parsing_and_inputs_never_panic_nor_answer_nan() {
-    let n = cases();
-    let mut rng = Rng::new(seed() ^ 0xA5A5);
-    let mut panics = Vec::new();
-    let mut solved = 0usize;
-    let prev = std::panic::take_hook();
-    std::panic::set_hook(Box::new(|_| {}));
-    std::env::set_current_dir(env!("CARGO_MANIFEST_DIR")).expect("repo root");
-    for case in 0..n {
-        let k = (rng.next_u64() % 6) as usize;
-        let mut argv = vec!["graspc".to_string()];
-        if rng.unit() < 0.8 {
-            // mostly well-formed heads, so that the value checks and solves are reached
-            argv.push(
-                ["compliance", "compliance", "regulate", "eval"][(rng.next_u64() % 4) as usize]
-                    .to_string(),
-            );
-            argv.push(
-                ["rrr2d", "pinch3d", "models/rrr2d", "nope"][(rng.next_u64() % 4) as usize]
-                    .to_string(),
-            );
-        }
-        if argv.get(1).is_some_and(|c| c == "regulate") && rng.unit() < 0.7 {
-            // a target that parses, so that most regulations reach the outer loop
-            argv.push("--target".into());
-            let t = [
-                "8.4,6.1,0.0125,0,0.12,0",
-                "8,6,0.01,0,0.16,0",
-                "5,4,0.02,0,0.1,0",
-            ];
-            argv.push(t[(rng.next_u64() % 3) as usize].into());
-        }
-        for _ in 0..k {
-            argv.push(ARGS[(rng.next_u64() as usize) % ARGS.len()].to_string());
-        }
-        let r = guarded(|| {
-            let Ok(cli) = Cli::try_parse_from(&argv) else {
-                return Ok(false);
-            };
-            match cli.command {
-                Command::Compliance {
-                    model,
-                    kq,
-                    sigma,
-                    w,
-                    ..
-                } => {
-                    match api::with_model(
-                        &model,
-                        graspc::cli::ComplianceJob(Inputs { kq, sigma, w }),
-                    ) {
-                        Ok(Ok((out, _))) => {
-                            assert!(out.compliance.iter().all(|r| all_finite(r)), "NaN in C_g");
-                            assert!(all_finite(&out.state.u) && all_finite(&out.state.f));
-                            Ok(true)
-                        }
-                        Ok(Err(e)) | Err(e) => {
-                            assert!(!e.to_string().is_empty());
-                            Ok(false)
-                        }
-                    }
-                }
-                Command::Regulate {
-                    model,
-                    target,
-                    vary,
-                    kq_start,
-                    sigma_start,
-                    tol,
-                    max_iter,
-                    verbose,
-                    config_target,
-                    force,
-                    weights,
-                    contact_constraints,
-                    no_contact_constraints,
-                    plot,
-                    json,
-                } => {
-                    for n_u in [3, 6] {
-                        if let Ok(t) = graspc::regulation::parse_target(&target, n_u) {
-                            let _ = graspc::regulation::check_target(&t);
-                        }
-                    }
-                    api::with_model(&model, Check)??;
-                    // the whole command: target checks, start checks, the outer loop
-                    let a = graspc::regulation::RegulateArgs {
-                        model,
-                        target,
-                        vary,
-                        kq_start,
-                        sigma_start,
-                        tol,
-                        max_iter,
-                        verbose,
-                        config: config_target,
-                        force,
-                        weights,
-                        constraints: graspc::regulation::constraint_choice(
-                            contact_constraints,
-                            no_contact_constraints,
-                        ),
-                        strict: false,
-                        json,
-                        // the fuzzer writes no files: the plot is drawn below, in memory
-                        plot: None,
-                    };
-                    match graspc::regulation::regulate_args(a) {
-                        Ok(out) => {
-                            assert!(out.compliance.iter().all(|r| all_finite(r)), "NaN in C_g");
-                            assert!(all_finite(&out.state.kq) && all_finite(&out.state.q));
-                            assert!(out.compliance_residual.is_finite());
-                            // every answer has a convergence plot (and drawing it never panics)
-                            let svg = graspc::convergence::plot(&out.convergence("fuzz".into()))
-                                .expect("a convergence plot");
-                            assert!(svg.contains("<svg"));
-                            let _ = plot;
-                            REGULATED.fetch_add(1, Ordering::Relaxed);
-                            Ok(true)
-                        }
-                        Err(e) => {
-                            assert!(!e.to_string().is_empty());
-                            Ok(false)
-                        }
-                    }
-                }
-                Command::Eval { state, .. } => api::read_state(Path::new(&state)).map(|_| false),
-                _ => Ok(false),
-            }
-        });
-        match r {
-            Ok(Ok(true)) => solved += 1,
-            Ok(_) => {}
-            Err(msg) => panics.push(format!("case {case}: {argv:?}: {msg}")),
-        }
-    }
-    std::panic::set_hook(prev);
-    eprintln!(
-        "cli fuzz: {n} argument vectors, {solved} answered ({} of them regulations that ran the outer loop), {} panics",
-        REGULATED.load(Ordering::Relaxed),
-        panics.len()
-    );
-    assert!(
-        panics.is_empty(),
-        "{} panics, first: {}",
         panics.len(),
         panics[0]
     );

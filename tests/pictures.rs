@@ -1,114 +1,12 @@
 //! The SVG pictures rendered to pixels (resvg) and checked where the geometry puts the
 //! object, the hand and the forces.
 
+#[path = "common/pixels.rs"]
+mod pixels;
+
 use std::path::{Path, PathBuf};
 
-use resvg::tiny_skia::Pixmap;
-
-fn render(doc: &svg::Document, png: Option<&Path>) -> Pixmap {
-    render_str(&doc.to_string(), png)
-}
-
-fn render_str(text: &str, png: Option<&Path>) -> Pixmap {
-    let mut opt = resvg::usvg::Options::default();
-    // labels need a font; the pixel checks do not (they sample shapes, not text)
-    opt.fontdb_mut().load_system_fonts();
-    opt.fontdb_mut().set_sans_serif_family("DejaVu Sans");
-    let tree = resvg::usvg::Tree::from_str(text, &opt).expect("valid SVG");
-    let size = tree.size().to_int_size();
-    let mut pixmap = Pixmap::new(size.width(), size.height()).expect("pixmap");
-    resvg::render(
-        &tree,
-        resvg::tiny_skia::Transform::default(),
-        &mut pixmap.as_mut(),
-    );
-    if let Some(p) = png {
-        pixmap.save_png(p).expect("png");
-    }
-    pixmap
-}
-
-fn rgb(p: &Pixmap, at: (f64, f64)) -> (u8, u8, u8) {
-    let c = p
-        .pixel(at.0.round() as u32, at.1.round() as u32)
-        .expect("inside the picture")
-        .demultiply();
-    (c.red(), c.green(), c.blue())
-}
-
-fn out_dir() -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join("pictures");
-    std::fs::create_dir_all(&d).expect("dir");
-    d
-}
-
-fn in_repo<T>(f: impl FnOnce() -> T) -> T {
-    // the drawing reads models/<name>
-    std::env::set_current_dir(env!("CARGO_MANIFEST_DIR")).expect("cd");
-    f()
-}
-
-#[test]
-fn fig3_shows_the_ball_the_fingers_the_pushing_forces_and_the_ellipse() {
-    in_repo(|| {
-        let files = graspc::figures::write(&out_dir()).expect("figures");
-        // Figs. 2–7 of the paper and the convergence plots of its six regulations
-        assert_eq!(files.len(), 12);
-        for stem in [
-            "convergence_vi_a_kq_to_46",
-            "convergence_vi_a_kq_to_45",
-            "convergence_vi_b_sigma_to_45",
-            "convergence_vi_c_kq_sigma_to_45",
-            "convergence_vi_c_eq52_to_fig3",
-            "convergence_vi_d_dlr_hit_ii_round_trip",
-        ] {
-            let f = out_dir().join(format!("{stem}.svg"));
-            assert!(files.contains(&f), "{stem}");
-            let text = std::fs::read_to_string(&f).expect("read");
-            let pix = render_str(&text, Some(&out_dir().join(format!("{stem}.png"))));
-            let ink = pix.pixels().iter().filter(|p| p.red() < 200).count();
-            assert!(ink > 5000, "{stem}: {ink}");
-        }
-        let (phi_d, phi_i, _) = graspc::paper::fig3_state().expect("fig 3");
-        let m = graspc::fk::load_model("rrr2d").expect("model");
-        let dims = graspc::runtime::Dims {
-            n_u: 3,
-            n_c: 4,
-            n_q: 6,
-            n_s: 3,
-        };
-        let st = graspc::api::State::from_phi(
-            &dims,
-            &graspc::runtime::Chart::NONE,
-            phi_d.as_slice(),
-            phi_i.as_slice(),
-        );
-        let doc = graspc::draw::draw_state("rrr2d", st.clone(), "Fig. 3").expect("draw");
-        let pix = render(&doc, Some(&out_dir().join("fig3.png")));
-        let (u, chart) = graspc::fk::state_pose(&m, &st);
-        let fk = graspc::fk::forward(&m, &st.q, &u, &chart);
-        let view = graspc::draw::views(&m, &fk, &st.q)[0];
-        // the ball (fill #9ec9f0 at opacity 0.6 over white ≈ (197, 223, 246)) 10 mm off
-        // its centre, which Fig. 3 puts at u ≈ (0, 100)
-        assert!((st.u[1] - 100.0).abs() < 1.0);
-        let (r, g, b) = rgb(&pix, view.px([st.u[0] - 10.0, st.u[1] + 3.0, 0.0]));
-        assert!(b > 230 && r < 215 && r > 170, "ball pixel ({r}, {g}, {b})");
-        // a hand link: the middle of finger 1's first link is dark grey
-        let segs = graspc::draw::link_segments(&m, &st.q);
-        let (a, c) = segs[1];
-        let mid = [0, 1, 2].map(|k| 0.5 * (a[k] + c[k]));
-        let (r, g, b) = rgb(&pix, view.px(mid));
-        assert!(r < 90 && g < 90 && b < 90, "link pixel ({r}, {g}, {b})");
-        // both contacts push (f_n ≈ 1 N, valid): green arrows along the force, which on
-        // the left tip points into the ball (+x)
-        let tip = fk.contacts[0].object_position;
-        let (r, g, b) = rgb(&pix, view.px([tip[0] + 0.45 * 0.8 * 25.0, tip[1], 0.0]));
-        assert!(g > 120 && r < 80 && b < 110, "force pixel ({r}, {g}, {b})");
-        // the picture is not blank: thousands of non-white pixels
-        let ink = pix.pixels().iter().filter(|p| p.red() < 200).count();
-        assert!(ink > 2000, "{ink}");
-    });
-}
+use pixels::*;
 
 #[test]
 fn the_dlr_hit_picture_has_three_views_with_the_ball_in_each() {
@@ -131,111 +29,6 @@ fn the_dlr_hit_picture_has_three_views_with_the_ball_in_each() {
             assert!(b > r + 20, "view {:?}: ({r}, _, {b})", v.axes);
         }
     });
-}
-
-/// Figs. 4 and 5: the states the regulation reaches towards (45) with σ alone (Sec. VI-B)
-/// and with k_q and σ (VI-C), each drawn with the ball where that state puts it (Fig. 4's
-/// ball sits lower than Fig. 3's: the σ-only compromise has less squeeze).
-#[test]
-fn figs_4_and_5_show_the_regulated_states_with_the_ball_in_place() {
-    in_repo(|| {
-        let m = graspc::fk::load_model("rrr2d").expect("model");
-        let dims = graspc::runtime::Dims {
-            n_u: 3,
-            n_c: 4,
-            n_q: 6,
-            n_s: 3,
-        };
-        for vary in [graspc::runtime::Vary::Sigma, graspc::runtime::Vary::Both] {
-            let (pd, pi) = graspc::paper::regulated_state(vary).expect("regulated");
-            let st = graspc::api::State::from_phi(&dims, &graspc::runtime::Chart::NONE, &pd, &pi);
-            let doc = graspc::draw::draw_state("rrr2d", st.clone(), "regulated").expect("draw");
-            let pix = render(&doc, None);
-            let (u, chart) = graspc::fk::state_pose(&m, &st);
-            let fk = graspc::fk::forward(&m, &st.q, &u, &chart);
-            let view = graspc::draw::views(&m, &fk, &st.q)[0];
-            // the ball's fill 15 mm above its centre: inside the 25 mm ball, clear of the
-            // compliance ellipse, which is long along x and thin along y here (C11 ≫ C22)
-            let (r, g, b) = rgb(&pix, view.px([st.u[0] - 5.0, st.u[1] + 15.0, 0.0]));
-            assert!(
-                b > 230 && r < 215 && r > 170,
-                "{vary:?}: ball pixel ({r}, {g}, {b}) at u = {:?}",
-                st.u
-            );
-        }
-    });
-}
-
-/// Connected regions (4-neighbours) of the pixels inside `region` (x0, y0, x1, y1) whose
-/// colour is within `tol` (sum of absolute channel differences) of `rgb`: each region's
-/// centroid and size, left to right.
-fn blobs(
-    p: &Pixmap,
-    region: (u32, u32, u32, u32),
-    rgb: (u8, u8, u8),
-    tol: i32,
-) -> Vec<(f64, f64, usize)> {
-    let (x0, y0, x1, y1) = region;
-    let near = |x: u32, y: u32| {
-        let c = p.pixel(x, y).expect("inside").demultiply();
-        (i32::from(c.red()) - i32::from(rgb.0)).abs()
-            + (i32::from(c.green()) - i32::from(rgb.1)).abs()
-            + (i32::from(c.blue()) - i32::from(rgb.2)).abs()
-            <= tol
-    };
-    let w = (x1 - x0) as usize;
-    let mut seen = vec![false; w * (y1 - y0) as usize];
-    let mut out = Vec::new();
-    for y in y0..y1 {
-        for x in x0..x1 {
-            let i = (y - y0) as usize * w + (x - x0) as usize;
-            if seen[i] || !near(x, y) {
-                continue;
-            }
-            seen[i] = true;
-            let (mut sx, mut sy, mut n) = (0.0, 0.0, 0usize);
-            let mut stack = vec![(x, y)];
-            while let Some((cx, cy)) = stack.pop() {
-                sx += f64::from(cx);
-                sy += f64::from(cy);
-                n += 1;
-                let mut visit = |nx: u32, ny: u32| {
-                    if nx >= x0 && nx < x1 && ny >= y0 && ny < y1 {
-                        let j = (ny - y0) as usize * w + (nx - x0) as usize;
-                        if !seen[j] && near(nx, ny) {
-                            seen[j] = true;
-                            stack.push((nx, ny));
-                        }
-                    }
-                };
-                visit(cx + 1, cy);
-                visit(cx.wrapping_sub(1), cy);
-                visit(cx, cy + 1);
-                visit(cx, cy.wrapping_sub(1));
-            }
-            out.push((sx / n as f64, sy / n as f64, n));
-        }
-    }
-    out.sort_by(|a, b| a.0.total_cmp(&b.0));
-    out
-}
-
-/// Residual markers of a rendered convergence plot (top panel, left of the legend).
-fn residual_markers(pix: &Pixmap) -> Vec<(f64, f64, usize)> {
-    use graspc::convergence as cv;
-    let panel = (
-        0,
-        cv::TITLE_HEIGHT,
-        cv::WIDTH - cv::LEGEND_WIDTH,
-        cv::TITLE_HEIGHT + cv::PANEL_HEIGHT,
-    );
-    let m = cv::RESIDUAL_MARKER;
-    // a marker's core: within 60 of its colour (anti-aliased rims excluded), and a blob of
-    // at least a quarter of the disc of radius 4 px (≈ 50 px)
-    blobs(pix, panel, (m.0, m.1, m.2), 60)
-        .into_iter()
-        .filter(|b| b.2 >= 12)
-        .collect()
 }
 
 fn regulate_rrr2d(target: &str, vary: &str) -> graspc::regulation::RegulateOutput {
@@ -329,33 +122,6 @@ fn the_convergence_plot_shows_every_iteration_and_the_residual_descending() {
                 kq_ink > 300 && sigma_ink > 300,
                 "{vary}: {kq_ink}, {sigma_ink}"
             );
-        }
-    });
-}
-
-/// The Sec. VI-D round trip's plot (15 joints, one synergy): as many residual markers as
-/// the regulation's history has records, the residual descending, and the k_q path of a
-/// hand whose every joint goes from its start stiffness to +100 N·mm/rad.
-#[test]
-fn the_dlr_hit_round_trip_convergence_plot_has_every_iteration() {
-    in_repo(|| {
-        let rt = graspc::example::run("dlr_hit_ii", 100.0, 0.6).expect("round trip");
-        let h = &rt.convergence.history;
-        assert_eq!(h.len(), rt.outer_iterations + 1);
-        assert!(h.iter().all(|r| r.kq.len() == 15 && r.sigma.len() == 1));
-        // the path ends at the recovered stiffness: start + 100 within the round trip's
-        // own bound on k_q
-        let m = graspc::fk::load_model("dlr_hit_ii").expect("model");
-        for (k, kq) in h[h.len() - 1].kq.iter().enumerate() {
-            assert!((kq - (m.kq0[k] + 100.0)).abs() <= rt.kq_error + 1e-9);
-        }
-        let svg = graspc::convergence::plot(&rt.convergence).expect("plot");
-        let pix = render_str(&svg, Some(&out_dir().join("conv_vi_d.png")));
-        let marks = residual_markers(&pix);
-        assert_eq!(marks.len(), h.len(), "{marks:?}");
-        assert!(marks[marks.len() - 1].1 - marks[0].1 > 40.0, "{marks:?}");
-        for w in marks.windows(2) {
-            assert!(w[1].1 >= w[0].1 - 1.0, "{marks:?}");
         }
     });
 }

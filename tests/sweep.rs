@@ -4,8 +4,8 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+use graspc::api::ComplianceJob;
 use graspc::api::Inputs;
-use graspc::cli::ComplianceJob;
 use graspc::loaded::LoadedModel;
 
 fn graspc(args: &[&str]) -> Output {

@@ -5,7 +5,7 @@
 #![deny(missing_docs)]
 
 use graspc::api::{Inputs, Job};
-use graspc::cli::{ComplianceJob, EvalJob};
+use graspc::api::{ComplianceJob, EvalJob};
 use graspc::errors::Error;
 use graspc::loaded::LoadedModel;
 use graspc::regulation::{ConfigSpec, RegulateRequest, TargetSpec, parse_vary};

@@ -11,8 +11,8 @@ use graspc_runtime::{Chart, GraspModel, InnerOptions, ModelAllocator, Stencil};
 use nalgebra::{DMatrix, DefaultAllocator, OVector};
 use serde::Serialize;
 
-use crate::api::{self, Evaluation, Inputs};
-use crate::errors::Error;
+use graspc::api::{self, Evaluation, Inputs};
+use graspc::errors::Error;
 
 /// Everything the round trip measured.
 #[derive(Debug, Clone, Serialize)]
@@ -80,9 +80,9 @@ pub struct RoundTrip {
     /// paper's unconstrained algorithm whatever the answer.
     pub loaded_physics: api::Physics,
     /// The regulation's convergence (its history, for the plot of
-    /// [`crate::convergence`]); not serialized.
+    /// [`graspc::convergence`]); not serialized.
     #[serde(skip)]
-    pub convergence: crate::convergence::Convergence,
+    pub convergence: graspc::convergence::Convergence,
 }
 
 fn inf_norm(v: impl Iterator<Item = f64>) -> f64 {
@@ -240,16 +240,16 @@ where
         }
         r
     };
-    let (kq_names, sigma_names) = crate::regulation::input_names(m);
+    let (kq_names, sigma_names) = graspc::regulation::input_names(m);
     let opts = RegulateOptions::default();
-    let convergence = crate::convergence::Convergence {
+    let convergence = graspc::convergence::Convergence {
         title: format!(
             "{}, Sec. VI-D round trip: k_q and σ towards the loaded C_g (δk_q = {dkq:+}, δσ = {dsigma:+})\n{}, {} outer iterations",
             m.name(),
-            crate::regulation::stop_name(rep.stop),
+            graspc::regulation::stop_name(rep.stop),
             rep.outer_iterations
         ),
-        history: crate::regulation::history_output(&d, &rep, opts.contact_constraints),
+        history: graspc::regulation::history_output(&d, &rep, opts.contact_constraints),
         tol: Some(opts.tol.max(opts.accept_tol)),
         kq_names,
         sigma_names,
@@ -274,7 +274,7 @@ where
         start_compliance: start.compliance,
         target_compliance: api::rows(&target),
         loaded_max_force: inf_norm(phi_d.as_slice()[f0..f0 + d.n_c].iter().copied()),
-        stop_reason: crate::regulation::stop_name(rep.stop),
+        stop_reason: graspc::regulation::stop_name(rep.stop),
         stop: rep.stop,
         outer_iterations: rep.outer_iterations,
         kq_error: inf_norm((0..d.n_q).map(|k| rep.phi_i[k0 + k] - phi_i[k0 + k])),
@@ -438,7 +438,46 @@ pub fn passes(r: &RoundTrip) -> bool {
         && r.q_error <= r.q_bound
 }
 
-/// Full compliance matrices as a [`DMatrix`] (for tests).
-pub fn matrix(rows: &[Vec<f64>]) -> DMatrix<f64> {
-    DMatrix::from_fn(rows.len(), rows.len(), |r, c| rows[r][c])
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_loaded_configuration_and_stiffness_are_recovered() {
+        let r = run("dlr_hit_ii", 100.0, 0.6).expect("round trip runs");
+        assert_eq!(r.evaluation, graspc::api::Evaluation::Compiled);
+        assert!(
+            r.start_residual <= 1e-9,
+            "start residual {}",
+            r.start_residual
+        );
+        assert!(
+            r.start_max_force <= 1e-6,
+            "start force {}",
+            r.start_max_force
+        );
+        assert!(
+            r.loaded_max_force > 0.1,
+            "the loaded state is preloaded ({} N)",
+            r.loaded_max_force
+        );
+        assert_eq!(r.stop_reason, "converged");
+        // the recovered parameters are within what the remaining C_g error allows through
+        // the tangent (first order, see `RoundTrip::kq_bound`); the bounds themselves must
+        // be tight enough to mean something: k_q to better than 1 N·mm/rad (1 % of δk_q),
+        // σ and q to better than 1e-4 rad
+        assert!(r.kq_bound < 1.0 && r.sigma_bound < 1e-4 && r.q_bound < 1e-4);
+        assert!(r.kq_error <= r.kq_bound, "‖Δk_q‖∞ = {}", r.kq_error);
+        assert!(r.sigma_error <= r.sigma_bound, "‖Δσ‖∞ = {}", r.sigma_error);
+        assert!(r.q_error <= r.q_bound, "‖Δq‖∞ = {}", r.q_error);
+        // the paper's (53)/(54) come from its unpublished ADAMS model: the table shows
+        // ratios and says they are not checked
+        let t = table(&r);
+        assert!(t.contains("ratio") && t.contains("Not checked"));
+        for (i, p) in PAPER_53.iter().enumerate() {
+            let g = translational(&r.start_compliance)[i];
+            assert!((r.start_ratio[i] - g / p).abs() <= 1e-12 * (g / p).abs());
+        }
+        assert!(passes(&r));
+    }
 }

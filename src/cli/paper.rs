@@ -42,9 +42,9 @@ use graspc_runtime::{Chart, GraspModel, InnerOptions};
 use nalgebra::{DMatrix, OVector};
 use serde::Serialize;
 
-use crate::api::{self, Inputs};
-use crate::compiled::Rrr2d;
-use crate::errors::{EXIT_NUMERICAL, Error};
+use graspc::api::{self, Inputs};
+use graspc::compiled::Rrr2d;
+use graspc::errors::{EXIT_NUMERICAL, Error};
 
 type M = Rrr2d;
 type VecD = OVector<f64, <M as GraspModel>::D>;
@@ -275,6 +275,7 @@ pub fn fig3_state() -> Result<(VecD, VecI, DMatrix<f64>), Error> {
 /// The regulated state of Sec. VI-B (`Vary::Sigma`, the paper's Fig. 4) or VI-C
 /// (`Vary::Both`, Fig. 5): Algorithm 1 from the start towards the Fig. 3 compliance (45),
 /// with the paper's W_c; φ_d and φ_i of the answer.
+#[cfg(test)]
 pub fn regulated_state(vary: Vary) -> Result<(Vec<f64>, Vec<f64>), Error> {
     let (_, _, target) = fig3_state()?;
     let r = regulate(&target, vary, None)?;
@@ -300,7 +301,7 @@ fn regulate(
     config: Option<&ConfigTarget>,
 ) -> Result<Rep, Error> {
     let m = Rrr2d;
-    let (_, rep) = crate::regulation::regulate(
+    let (_, rep) = graspc::regulation::regulate(
         &m,
         api::Evaluation::Compiled,
         target,
@@ -317,8 +318,8 @@ fn regulate(
 /// stem for its convergence plot, a title, the output. VI-A towards (46) and towards
 /// (45) (k_q only), VI-B (σ only), VI-C (k_q and σ), and VI-C with eq. (52) steering
 /// towards the Fig. 3 configuration.
-pub fn regulations() -> Result<Vec<(&'static str, String, crate::regulation::RegulateOutput)>, Error>
-{
+pub fn regulations()
+-> Result<Vec<(&'static str, String, graspc::regulation::RegulateOutput)>, Error> {
     let d = Rrr2d.dims();
     let [_, f0, _, q0, _] = d.d_offsets();
     let e46 = equilibrium(&[350.0; 6], &[0.0; 3])?;
@@ -373,7 +374,7 @@ pub fn regulations() -> Result<Vec<(&'static str, String, crate::regulation::Reg
     ];
     let mut out = Vec::new();
     for (stem, what, target, vary, config) in runs {
-        let (o, _) = crate::regulation::regulate(
+        let (o, _) = graspc::regulation::regulate(
             &Rrr2d,
             api::Evaluation::Compiled,
             target,
@@ -1022,11 +1023,11 @@ pub fn run() -> Result<Report, Error> {
         )
     };
     let vi_b = ViB {
-        stop_reason: crate::regulation::stop_name(rb.stop),
+        stop_reason: graspc::regulation::stop_name(rb.stop),
         residual: rb.compliance_residual_raw,
         sigma: sig_b,
         residual_at_paper_sigma: res49,
-        from_paper_sigma_stop: crate::regulation::stop_name(from49.stop),
+        from_paper_sigma_stop: graspc::regulation::stop_name(from49.stop),
         from_paper_sigma_iterations: from49.outer_iterations,
         from_paper_sigma_sigma: sig_f,
         from_paper_sigma_residual: from49.compliance_residual_raw,
@@ -1319,13 +1320,13 @@ pub fn notes(r: &Report) -> String {
 /// Hand II model.
 pub fn run_cli(json: bool) -> Result<i32, Error> {
     let r = run()?;
-    let dlr = crate::example::run("dlr_hit_ii", 100.0, 0.6)?;
-    let pass = r.pass && crate::example::passes(&dlr);
+    let dlr = super::example::run("dlr_hit_ii", 100.0, 0.6)?;
+    let pass = r.pass && super::example::passes(&dlr);
     if json {
         #[derive(Serialize)]
         struct Both<'a> {
             planar: &'a Report,
-            dlr_hit_ii: &'a crate::example::RoundTrip,
+            dlr_hit_ii: &'a super::example::RoundTrip,
             pass: bool,
         }
         let s = serde_json::to_string_pretty(&Both {
@@ -1356,10 +1357,10 @@ pub fn run_cli(json: bool) -> Result<i32, Error> {
         );
         say!("{}", notes(&r));
         sayln!();
-        say!("{}", crate::example::table(&dlr));
+        say!("{}", super::example::table(&dlr));
         sayln!(
             "\nSec. VI-D round trip: {}",
-            if crate::example::passes(&dlr) {
+            if super::example::passes(&dlr) {
                 "recovered — pass"
             } else {
                 "NOT recovered"
@@ -1430,5 +1431,124 @@ mod tests {
         );
         let json = serde_json::to_string(&rep).expect("serialises");
         assert!(!json.contains("NaN") && !json.contains("null"));
+    }
+
+    #[test]
+    fn every_paper_row_is_within_its_derived_tolerance() {
+        let r = run().expect("paper experiments run");
+        assert!(r.rows.len() >= 90, "paper table has {} rows", r.rows.len());
+        let failed: Vec<String> = r
+            .rows
+            .iter()
+            .filter(|x| x.status == Status::Fail)
+            .map(|x| {
+                format!(
+                    "{} {}: paper {:?}, graspc {:?}, tolerance {:?} ({})",
+                    x.experiment, x.quantity, x.paper, x.graspc, x.tolerance, x.tolerance_source
+                )
+            })
+            .collect();
+        assert!(
+            failed.is_empty(),
+            "rows outside tolerance:\n{}",
+            failed.join("\n")
+        );
+        assert!(r.pass);
+        for x in &r.rows {
+            // a row comparing with a printed figure allows at least the printing unit, and
+            // its difference is absolute (never divided by a printed 0)
+            if x.paper.is_some() {
+                assert_eq!(x.difference_kind, DiffKind::Absolute, "{}", x.quantity);
+                assert!(x.tolerance.expect("derived") >= PRINT);
+            }
+            if x.paper == Some(0.0) {
+                assert!(x.relative_difference.is_none());
+                assert!(x.difference.expect("a number") < 1.0);
+            }
+            assert!(!x.tolerance_source.is_empty());
+        }
+        // the one documented discrepancy: σ alone reaches (45) in this model, the paper's
+        // (48) stops 0.06 short in C22 (printed 3.70 against 3.64, ±0.02)
+        let differ: Vec<(&str, &str)> = r
+            .rows
+            .iter()
+            .filter(|x| x.status == Status::ExpectedToDiffer)
+            .map(|x| (x.experiment.as_str(), x.quantity.as_str()))
+            .collect();
+        assert_eq!(differ, vec![("(48) − (45): what σ alone misses", "C22")]);
+        // VI-B: the σ-only descent from the paper's σ (49) ends at graspc's optimum
+        assert!(r.vi_b.same_optimum_distance < 1e-6);
+        assert!(r.vi_b.residual_at_paper_sigma > 10.0 * r.vi_b.residual);
+        // VI-C: (50) agrees with the nearest solution found (eq. (52) towards it) within
+        // the derived tolerances, and the multi-start finds a family, not one point
+        let n = r.vi_c_nearest_to_50.expect("solutions found");
+        assert!(r.vi_c_solutions[n].distance_to_50 <= 1.0);
+        assert!(r.vi_c_solutions.len() >= 3);
+    }
+
+    #[test]
+    fn stiffness_bounds_are_never_violated() {
+        let m = Rrr2d;
+        let d = m.dims();
+        let [_, k0, s0] = d.i_offsets();
+        // very soft and very stiff targets, far outside what [200, 400] can reach
+        for scale in [0.05, 0.5, 2.0, 20.0] {
+            let (_, _, c) = fig3_state().expect("Fig. 3 state");
+            let target = c * scale;
+            for vary in [Vary::Kq, Vary::Both] {
+                let rep = regulate_rrr2d(&target, vary, &paper_options());
+                for k in 0..d.n_q {
+                    let v = rep.phi_i[k0 + k];
+                    assert!(
+                        v >= m.kq_min()[k] && v <= m.kq_max()[k],
+                        "k_q[{k}] = {v} outside [{}, {}] (target scale {scale}, {vary:?})",
+                        m.kq_min()[k],
+                        m.kq_max()[k]
+                    );
+                }
+                assert_eq!(rep.phi_i.len(), s0 + d.n_s);
+            }
+        }
+    }
+
+    #[test]
+    fn a_run_that_cannot_converge_says_so() {
+        let (_, _, c) = fig3_state().expect("Fig. 3 state");
+        let opts = RegulateOptions {
+            max_iter: 1,
+            ..paper_options()
+        };
+        let rep = regulate_rrr2d(&c, Vary::Both, &opts);
+        assert!(!rep.converged());
+        assert_eq!(
+            rep.stop,
+            graspc_runtime::regulate::OuterStop::IterationLimit
+        );
+        assert!(rep.compliance_residual > 1e-6);
+        // the best state found is still reported, and it is an equilibrium
+        let mut r = vec![0.0; Rrr2d.dims().n_d()];
+        Rrr2d.residual(&[], rep.phi_d.as_slice(), rep.phi_i.as_slice(), &mut r);
+        assert!(
+            r.iter().all(|x| x.abs() < 1e-8),
+            "best state is not an equilibrium: {r:?}"
+        );
+    }
+
+    fn regulate_rrr2d(
+        target: &DMatrix<f64>,
+        vary: Vary,
+        opts: &RegulateOptions,
+    ) -> graspc::runtime::regulate::RegulateReport {
+        let (_, rep) = graspc::regulation::regulate(
+            &Rrr2d,
+            graspc::api::Evaluation::Compiled,
+            target,
+            vary,
+            &graspc::api::Inputs::default(),
+            None,
+            opts,
+        )
+        .expect("regulation runs");
+        rep
     }
 }

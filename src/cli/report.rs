@@ -2,19 +2,7 @@
 
 use std::fmt::Write as _;
 
-use crate::api::{EvalOutput, SolveOutput, State};
-
-/// Labels of the object coordinates (planar or spatial).
-pub fn u_labels<M: graspc_runtime::GraspModel>(m: &M) -> Vec<String> {
-    let n = m.dims().n_u;
-    let names: &[&str] = if n == 3 {
-        &["x", "y", "θ"]
-    } else {
-        // rotations about the axes of {A} (the chart is re-centred at every answer)
-        &["x", "y", "z", "rx", "ry", "rz"]
-    };
-    names.iter().map(|s| s.to_string()).collect()
-}
+use graspc::api::{EvalOutput, SolveOutput, State};
 
 fn vec_line(out: &mut String, name: &str, unit: &str, v: &[f64]) {
     let vals: Vec<String> = v.iter().map(|x| format!("{x:.6}")).collect();
@@ -82,8 +70,8 @@ pub fn solve_table(o: &SolveOutput, labels: &[String]) -> String {
         "model {} ({} code): equilibrium {} after {} iterations, ‖E‖∞ = {:.3e}, rcond(Φ_d*) = {:.2e}",
         o.model,
         match o.evaluation {
-            crate::api::Evaluation::Compiled => "compiled",
-            crate::api::Evaluation::Interpreted => "interpreted",
+            graspc::api::Evaluation::Compiled => "compiled",
+            graspc::api::Evaluation::Interpreted => "interpreted",
         },
         o.stop_reason,
         o.inner_iterations,
