@@ -1,5 +1,6 @@
-//! The command line: argument parsing (clap) and the commands, usable as a library so
-//! that tests and fuzzers drive exactly what the `graspc` binary runs.
+//! The command line: argument parsing (clap) and the commands, over the `graspc` library.
+//! Private to the binary, with the paper runner, the round trip, the figures and the text
+//! tables (the submodules); its tests fuzz the parsed command line.
 
 use std::path::PathBuf;
 

@@ -1,6 +1,7 @@
 //! Sec. VI-D on the DLR/HIT Hand II model (`models/dlr_hit_ii`): the start is an
-//! unloaded equilibrium, the round trip δk_q = +100, δσ = +0.6 is recovered by the
-//! regulation, and C_g agrees with finite differences of re-solved equilibria.
+//! unloaded equilibrium and C_g agrees with finite differences of re-solved equilibria
+//! (that the round trip δk_q = +100, δσ = +0.6 is recovered is tested beside the round
+//! trip, in the binary's `cli::example` tests).
 
 mod common;
 
