@@ -516,6 +516,7 @@ fn stop_name(r: &InnerReport) -> String {
         graspc_runtime::InnerStop::Converged => "converged".into(),
         graspc_runtime::InnerStop::IterationLimit => "iteration_limit".into(),
         graspc_runtime::InnerStop::Stalled => "stalled".into(),
+        graspc_runtime::InnerStop::ActiveSetCycle => "active_set_cycle".into(),
         #[allow(unreachable_patterns)]
         _ => format!("{:?}", r.stop).to_lowercase(),
     }

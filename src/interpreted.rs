@@ -167,6 +167,29 @@ impl GraspModel for InterpretedModel {
         });
         graspc_runtime::model::contact_centre(frames.chunks_exact(24))
     }
+    fn n_unilateral(&self) -> usize {
+        self.interp.system.unilateral.len()
+    }
+    fn unilateral(&self, i: usize) -> Option<graspc_runtime::UnilateralSpec> {
+        let sys = &self.interp.system;
+        let j = sys.unilateral.iter().position(|u| u.contact == i)?;
+        let u = &sys.unilateral[j];
+        Some(graspc_runtime::UnilateralSpec {
+            index: j,
+            gap: u.gap,
+            normal_stiffness: u.normal_stiffness,
+        })
+    }
+    fn penetrations(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
+        let n = self.interp.system.unilateral.len();
+        if out.len() != n || chart.len() != self.interp.system.chart_len() {
+            out.fill(f64::NAN);
+            return;
+        }
+        self.with_phi(chart, phi_d, phi_i, |phi, work| {
+            self.interp.penetration(phi, work, out)
+        });
+    }
     fn contact(&self, i: usize) -> Option<graspc_runtime::ContactSpec<'_>> {
         let sys = &self.interp.system;
         let c = sys.model.contacts.get(i)?;

@@ -335,6 +335,7 @@ macro_rules! model_tests {
 model_tests!(rrr2d);
 model_tests!(pinch3d);
 model_tests!(dlr_hit_ii);
+model_tests!(rrr2d_palm);
 
 /// A model directory whose inputs are byte-identical to a compiled-in model's runs the
 /// compiled code (found by the content hash embedded at build time, without generating

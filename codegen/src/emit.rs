@@ -479,7 +479,7 @@ pub fn type_name(model: &str) -> String {
 /// The model type of a generated file: a zero-sized struct implementing
 /// `graspc_runtime::GraspModel` with fixed sizes over the file's functions and constants,
 /// so that the file and the `graspc-runtime` crate are a complete embedded model.
-fn model_impl(model: &str) -> TokenStream {
+fn model_impl(model: &str, unilateral: &TokenStream) -> TokenStream {
     let ty = ident(&type_name(model));
     let doc = format!(
         " The model `{model}` for the solvers of `graspc-runtime`: fixed sizes, no heap allocation."
@@ -642,6 +642,47 @@ fn model_impl(model: &str) -> TokenStream {
                     min_normal_force: CONTACT_MIN_NORMAL_FORCE[i],
                 })
             }
+            #unilateral
+        }
+    }
+}
+
+/// The [`GraspModel`] methods of a model with unilateral contacts (nothing for a model
+/// without: its file stays as it was before unilateral contacts existed).
+///
+/// [`GraspModel`]: https://docs.rs/graspc-runtime
+fn unilateral_impl(n_uni: usize) -> TokenStream {
+    if n_uni == 0 {
+        return TokenStream::new();
+    }
+    quote! {
+        fn n_unilateral(&self) -> usize {
+            N_UNILATERAL
+        }
+        fn unilateral(&self, i: usize) -> Option<graspc_runtime::UnilateralSpec> {
+            let j = UNILATERAL_CONTACTS.iter().position(|&c| c == i)?;
+            Some(graspc_runtime::UnilateralSpec {
+                index: j,
+                gap: UNILATERAL_GAP[j],
+                normal_stiffness: UNILATERAL_NORMAL_STIFFNESS[j],
+            })
+        }
+        fn penetrations(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
+            let (Ok(ch), Ok(o)) = (
+                <&[f64; N_CHART]>::try_from(chart),
+                <&mut [f64; N_UNILATERAL]>::try_from(&mut *out),
+            ) else {
+                out.fill(f64::NAN);
+                return;
+            };
+            if phi_d.len() != N_D || phi_i.len() != N_I {
+                o.fill(f64::NAN);
+                return;
+            }
+            let mut phi = [0.0; N_PHI];
+            phi[..N_D].copy_from_slice(phi_d);
+            phi[N_D..].copy_from_slice(phi_i);
+            penetration(&phi, ch, o);
         }
     }
 }
@@ -665,8 +706,8 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     let planar = m.kind == crate::model::Kind::Planar;
     let np = sz.n_phi();
     let n_chart = lit_usize(sys.chart_len());
-    // planar models read no chart parameter
-    let chart_arg = if planar {
+    // planar models without unilateral contacts read no chart parameter
+    let chart_arg = if sys.chart_len() == 0 {
         ident("_chart")
     } else {
         ident("chart")
@@ -817,7 +858,72 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     });
     let length_scale = lit_f64(sys.length_scale);
     let description = &m.description;
-    let model_impl = model_impl(&m.name);
+    let n_uni = sys.unilateral.len();
+    let model_impl = model_impl(&m.name, &unilateral_impl(n_uni));
+    let unilateral_items = if n_uni == 0 {
+        TokenStream::new()
+    } else {
+        let n = lit_usize(n_uni);
+        let contacts = sys.unilateral.iter().map(|u| lit_usize(u.contact));
+        let gaps = f64_array(&sys.unilateral.iter().map(|u| u.gap).collect::<Vec<_>>());
+        let kn = f64_array(
+            &sys.unilateral
+                .iter()
+                .map(|u| u.normal_stiffness)
+                .collect::<Vec<_>>(),
+        );
+        let (b, c) = body(g, np, &sys.penetration, &|k, v| {
+            let k = lit_usize(k);
+            quote!(out[#k] = #v;)
+        });
+        let doc = format!(
+            " Per unilateral contact: its penetration δ = nᵀ p_oh,lin − g, mm (DESIGN.md, \
+             \"Unilateral contacts\"; > 0 where the contact would overlap the object). {}",
+            count_doc(&c)
+        );
+        counts.push(("penetration".into(), c));
+        quote! {
+            /// Unilateral contacts (`unilateral = true`): their states a_j ∈ {0, 1} (1 closed)
+            /// are the last N_UNILATERAL chart parameters, after R_ref.
+            pub const N_UNILATERAL: usize = #n;
+            /// Index (file order) of each unilateral contact.
+            pub const UNILATERAL_CONTACTS: [usize; N_UNILATERAL] = [#(#contacts),*];
+            /// Initial gap g of each unilateral contact along its normal, mm.
+            pub const UNILATERAL_GAP: [f64; N_UNILATERAL] = #gaps;
+            /// Normal stiffness nᵀ K_c n of each unilateral contact, N/mm.
+            pub const UNILATERAL_NORMAL_STIFFNESS: [f64; N_UNILATERAL] = #kn;
+            #[doc = #doc]
+            pub fn penetration(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_UNILATERAL]) {
+                #b
+            }
+        }
+    };
+    let chart_doc = if n_uni == 0 {
+        quote! {
+            /// Chart parameters: the reference orientation R_ref of the object (rows of a
+            /// rotation matrix in {A}, row-major) that every function takes beside φ; the
+            /// object's rotation is R = R(ω) R_ref with ω = u[3..6] (see `docs/model-format.md`).
+            /// 9 for spatial models, 0 for planar ones.
+        }
+    } else {
+        quote! {
+            /// Chart parameters that every function takes beside φ: the reference orientation
+            /// R_ref of the object (rows of a rotation matrix in {A}, row-major; 9 for spatial
+            /// models, none for planar ones; R = R(ω) R_ref with ω = u[3..6]), then the state
+            /// a_j ∈ {0, 1} of each unilateral contact (1 closed: row f − a K_c (p_oh − g n̂)
+            /// of E; see `docs/model-format.md`).
+        }
+    };
+    let chart0_doc = if n_uni == 0 {
+        quote! {
+            /// The start orientation R_ref (row-major; the model file's `u0` angles).
+        }
+    } else {
+        quote! {
+            /// The start chart: R_ref (row-major; the model file's `u0` angles), then the
+            /// unilateral states (1 closed where the gap is 0, 0 open).
+        }
+    };
     // contact physics (DESIGN.md, "Physical validity")
     let contact_types = m.contacts.iter().map(|c| {
         Literal::u8_unsuffixed(match c.ctype {
@@ -889,12 +995,9 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         pub const VARIABLE_SCALE: [f64; N_D] = #variable_scale;
         /// Which virtual-chain coordinates are angles.
         pub const U_IS_ANGLE: [bool; N_U] = [#(#u_is_angle),*];
-        /// Chart parameters: the reference orientation R_ref of the object (rows of a
-        /// rotation matrix in {A}, row-major) that every function takes beside φ; the
-        /// object's rotation is R = R(ω) R_ref with ω = u[3..6] (see `docs/model-format.md`).
-        /// 9 for spatial models, 0 for planar ones.
+        #chart_doc
         pub const N_CHART: usize = #n_chart;
-        /// The start orientation R_ref (row-major; the model file's `u0` angles).
+        #chart0_doc
         pub const CHART0: [f64; N_CHART] = #chart0;
         /// Initial object pose u0 (spatial: x, y, z and ω = 0, the orientation is CHART0).
         pub const U0: [f64; N_U] = #u0;
@@ -926,6 +1029,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         pub const CONTACT_TORSIONAL_FRICTION: [Option<f64>; N_CONTACTS] = [#(#torsional),*];
         /// Smallest admissible normal force of each contact, N.
         pub const CONTACT_MIN_NORMAL_FORCE: [f64; N_CONTACTS] = [#(#min_fn),*];
+        #unilateral_items
 
         #(#fns)*
 

@@ -195,6 +195,24 @@ pub struct GraspSystem {
     pub residual_scale: Vec<f64>,
     /// Scale of each entry of φ_d.
     pub variable_scale: Vec<f64>,
+    /// The unilateral contacts, file order; their states a_j ∈ {0, 1} are the graph's
+    /// variables after the chart (`n_phi + rotation chart + j`), and [`GraspSystem::chart0`]
+    /// ends with their start values.
+    pub unilateral: Vec<Unilateral>,
+    /// Per unilateral contact: its penetration δ = nᵀ p_oh,lin − g, mm (> 0: the contact
+    /// would overlap the object; it is closed at an equilibrium iff it pushes).
+    pub penetration: Vec<Id>,
+}
+
+/// A unilateral contact of a [`GraspSystem`] (DESIGN.md, "Unilateral contacts").
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Unilateral {
+    /// Index of the contact (file order).
+    pub contact: usize,
+    /// Initial gap g ≥ 0 along the normal, mm.
+    pub gap: f64,
+    /// nᵀ K_c n over the translational components, N/mm: the normal stiffness.
+    pub normal_stiffness: f64,
 }
 
 /// {O_i} in {B} for every contact: given (`object_xyz`/`object_rpy`), or {H_i} at the
@@ -413,7 +431,8 @@ impl GraspSystem {
             n_s: model.n_s(),
         };
         let n_chart = chart_len(kind);
-        let mut g = Graph::new(sz.n_phi() + n_chart);
+        let n_uni = model.contacts.iter().filter(|c| c.unilateral).count();
+        let mut g = Graph::new(sz.n_phi() + n_chart + n_uni);
 
         let (u0, chart0) = start_pose(kind, &model.u0);
         let object_frames = start_object_frames(&model);
@@ -426,7 +445,12 @@ impl GraspSystem {
         let mut p: Vec<Id> = Vec::with_capacity(sz.n_c);
         let mut kc: Vec<f64> = Vec::with_capacity(sz.n_c);
         let mut frames = Vec::new();
-        for (c, t_bo) in model.contacts.iter().zip(&object_frames) {
+        // per force component: the unilateral state a_j it is multiplied by (a graph
+        // variable after the chart) and g n̂ (the gap along the normal's component)
+        let mut active_of: Vec<Option<(Id, f64)>> = Vec::with_capacity(sz.n_c);
+        let mut penetration = Vec::with_capacity(n_uni);
+        let mut unilateral = Vec::with_capacity(n_uni);
+        for (ci, (c, t_bo)) in model.contacts.iter().zip(&object_frames).enumerate() {
             let t_al = chain_pose(&mut g, &c.chain, &model.q0, &qv);
             let t_lh = SymPose::constant(&mut g, &Pose::from_xyz_rpy(c.xyz, c.rpy));
             let h = t_al.compose(&mut g, &t_lh);
@@ -458,9 +482,39 @@ impl GraspSystem {
                     full[slot] = g.mul(half, d);
                 }
             }
+            let normal = normals[ci].0;
+            let gap = c.gap.unwrap_or(0.0);
+            let a = c.unilateral.then(|| {
+                let j = unilateral.len();
+                // δ = nᵀ p_oh,lin − g (DESIGN.md, "Unilateral contacts")
+                let terms: Vec<Id> = (0..3)
+                    .filter(|&i| normal[i] != 0.0)
+                    .map(|i| {
+                        let n = g.constant(normal[i]);
+                        g.mul(n, full[i])
+                    })
+                    .collect();
+                let np = g.sum(terms);
+                let gc = g.constant(gap);
+                penetration.push(g.sub(np, gc));
+                let k_n = c
+                    .selection
+                    .iter()
+                    .zip(&c.stiffness)
+                    .filter(|(s, _)| **s < 3)
+                    .map(|(&s, &k)| k * normal[s] * normal[s])
+                    .sum::<f64>();
+                unilateral.push(Unilateral {
+                    contact: ci,
+                    gap,
+                    normal_stiffness: k_n,
+                });
+                g.var(sz.n_phi() + n_chart + j)
+            });
             for (&s, &k) in c.selection.iter().zip(&c.stiffness) {
                 p.push(full[s]);
                 kc.push(k);
+                active_of.push(a.map(|a| (a, if s < 3 { gap * normal[s] } else { 0.0 })));
             }
         }
 
@@ -502,7 +556,20 @@ impl GraspSystem {
         }
         for (j, &pj) in p.iter().enumerate() {
             let k = g.constant(kc[j]);
-            let kp = g.mul(k, pj);
+            let kp = match active_of[j] {
+                None => g.mul(k, pj),
+                // f − a K_c (p_oh − g n̂): a unilateral contact's spring, on while closed
+                Some((a, gn)) => {
+                    let shifted = if gn != 0.0 {
+                        let c = g.constant(gn);
+                        g.sub(pj, c)
+                    } else {
+                        pj
+                    };
+                    let kp = g.mul(k, shifted);
+                    g.mul(a, kp)
+                }
+            };
             residual.push(g.sub(fv[j], kp));
         }
         let mut ref_minus_q = Vec::with_capacity(sz.n_q);
@@ -688,7 +755,17 @@ impl GraspSystem {
         variable_scale.extend((0..sz.n_q).map(|k| if model.prismatic[k] { l } else { 1.0 }));
         variable_scale.extend((0..sz.n_s).map(|_| l));
 
+        let mut chart0 = chart0;
+        // unilateral states after R_ref: closed (1) when the contact touches at the start
+        // (gap 0), open (0) across a gap
+        chart0.extend(
+            unilateral
+                .iter()
+                .map(|u| if u.gap > 0.0 { 0.0 } else { 1.0 }),
+        );
         GraspSystem {
+            penetration,
+            unilateral,
             model,
             graph: g,
             sizes: sz,
@@ -717,9 +794,16 @@ impl GraspSystem {
         v
     }
 
-    /// Number of chart parameters (9 spatial, 0 planar): the graph's inputs after φ.
+    /// Number of chart parameters, the graph's inputs after φ: the rotation chart R_ref
+    /// (9 spatial, 0 planar), then one state a_j ∈ {0, 1} per unilateral contact.
     pub fn chart_len(&self) -> usize {
         self.chart0.len()
+    }
+
+    /// Number of rotation-chart parameters (9 spatial, 0 planar), before the unilateral
+    /// states.
+    pub fn rotation_chart_len(&self) -> usize {
+        self.chart0.len() - self.unilateral.len()
     }
 
     /// The initial state: φ_d0 = [u0, 0, 0, 0, 0], φ_i0 = [0, k_q0, 0] (u0 with ω = 0;

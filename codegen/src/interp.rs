@@ -5,7 +5,8 @@ use crate::expr::Tape;
 use crate::grasp::GraspSystem;
 
 /// Tapes for every output of a [`GraspSystem`]. Every method reads `vars` = φ followed by
-/// the chart parameters R_ref (row-major; `n_phi + system.chart_len()` values).
+/// the chart parameters: R_ref (row-major; none for planar models), then the state of
+/// every unilateral contact (`n_phi + system.chart_len()` values).
 #[derive(Debug, Clone)]
 pub struct Interpreted {
     /// The system the tapes come from.
@@ -15,6 +16,7 @@ pub struct Interpreted {
     phi_i_star: Tape,
     blocks: Vec<Tape>,
     frames: Tape,
+    penetration: Tape,
 }
 
 impl Interpreted {
@@ -29,7 +31,9 @@ impl Interpreted {
         let phi_i_star = g.tape(&ids(&system.phi_i_star));
         let blocks = system.blocks.iter().map(|b| g.tape(&b.entries)).collect();
         let frames = g.tape(&system.frames);
+        let penetration = g.tape(&system.penetration);
         Interpreted {
+            penetration,
             system,
             residual,
             phi_d_star,
@@ -80,6 +84,11 @@ impl Interpreted {
     /// Named block `k` (order of `system.blocks`), row-major.
     pub fn block(&self, k: usize, vars: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
         self.blocks[k].eval(vars, work, out);
+    }
+
+    /// The penetration δ = nᵀ p_oh,lin − g of every unilateral contact, mm.
+    pub fn penetration(&self, vars: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
+        self.penetration.eval(vars, work, out);
     }
 
     /// Contact frames, 24 values per contact ({H_i} then {O_i}: position, rotation row-major).

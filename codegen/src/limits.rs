@@ -18,6 +18,9 @@ pub const MAX_URDF_JOINTS: usize = 1000;
 pub const MAX_JOINTS: usize = 256;
 /// Most contacts.
 pub const MAX_CONTACTS: usize = 256;
+/// Most unilateral contacts (`unilateral = true`): their states travel with the solvers'
+/// fixed-size chart parameters (`graspc_runtime::chart::MAX_UNILATERAL`, the same value).
+pub const MAX_UNILATERAL: usize = 64;
 /// Most variables φ = [φ_d, φ_i] (n_d + n_i): Φ_d* is a dense n_d × n_d matrix.
 pub const MAX_VARIABLES: usize = 1024;
 /// Most nodes of the expression graph of E and Φ* (≈ 0.3 GB at [`MAX_VARIABLES`]).

@@ -11,12 +11,21 @@
 //! w's moment part is then the moment about {A}'s axes through the object origin, E's
 //! first rows are the wrench balance in {A}, and C_g's rotational block is in rotations
 //! about {A}'s axes. Planar models (one angle) have no chart ([`Chart::NONE`]).
+//!
+//! The chart also carries the state a_j ∈ {0, 1} (1 closed) of every unilateral contact
+//! (DESIGN.md, "Unilateral contacts"): the model reads them after R_ref, and
+//! [`crate::solve_equilibrium`] sets them (its active-set loop), so that a state's chart
+//! says which branch of E its φ_d solves and which branch its C_g is the tangent of.
 
 use crate::errors::RuntimeError;
 use crate::model::GraspModel;
 
 /// Number of chart parameters of a spatial model (R_ref, row-major).
 pub const CHART_LEN: usize = 9;
+
+/// Most unilateral contacts a model may have (their states live in the fixed-size
+/// [`Chart`]); the model loader refuses more.
+pub const MAX_UNILATERAL: usize = 64;
 
 /// The chart's factors in order: (axis, fraction of ω_axis).
 const FACTORS: [(usize, f64); 5] = [(2, 0.5), (1, 0.5), (0, 1.0), (1, 0.5), (2, 0.5)];
@@ -29,8 +38,10 @@ pub const ORTHONORMAL_TOLERANCE: f64 = 1e-6;
 /// (row-major, nine numbers) for spatial models, nothing for planar ones.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Chart {
-    r_ref: [f64; CHART_LEN],
+    /// R_ref (the first `len` entries), then the `n_active` unilateral states.
+    r_ref: [f64; CHART_LEN + MAX_UNILATERAL],
     len: usize,
+    n_active: usize,
 }
 
 impl Default for Chart {
@@ -116,14 +127,22 @@ fn det(r: &[[f64; 3]; 3]) -> f64 {
 impl Chart {
     /// No chart (planar models).
     pub const NONE: Chart = Chart {
-        r_ref: [0.0; CHART_LEN],
+        r_ref: [0.0; CHART_LEN + MAX_UNILATERAL],
         len: 0,
+        n_active: 0,
     };
 
     /// The identity orientation.
-    pub const IDENTITY: Chart = Chart {
-        r_ref: [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
-        len: CHART_LEN,
+    pub const IDENTITY: Chart = {
+        let mut r_ref = [0.0; CHART_LEN + MAX_UNILATERAL];
+        r_ref[0] = 1.0;
+        r_ref[4] = 1.0;
+        r_ref[8] = 1.0;
+        Chart {
+            r_ref,
+            len: CHART_LEN,
+            n_active: 0,
+        }
     };
 
     /// A chart at the rotation whose rows are `r` (in {A}). Fails with
@@ -150,28 +169,81 @@ impl Chart {
 
     fn from_rotation_unchecked(r: [[f64; 3]; 3]) -> Chart {
         let mut c = Chart::IDENTITY;
-        for (dst, row) in c.r_ref.chunks_exact_mut(3).zip(&r) {
-            dst.copy_from_slice(row);
-        }
+        c.set_rotation_unchecked(r);
         c
     }
 
-    /// The chart of a model's start orientation (its `initial_chart`; [`Chart::NONE`]
-    /// for models without one).
-    pub fn initial<M: GraspModel + ?Sized>(m: &M) -> Chart {
-        match m.chart_len() {
-            CHART_LEN => {
-                let mut c = Chart::IDENTITY;
-                m.initial_chart(&mut c.r_ref);
-                c
-            }
-            _ => Chart::NONE,
+    fn set_rotation_unchecked(&mut self, r: [[f64; 3]; 3]) {
+        for (dst, row) in self.r_ref[..CHART_LEN].chunks_exact_mut(3).zip(&r) {
+            dst.copy_from_slice(row);
         }
     }
 
-    /// The parameters passed to the model: R_ref row-major (9 values), or none.
+    /// The chart of a model's start (its `initial_chart`): R_ref for a model with a
+    /// rotation chart, then the start state of every unilateral contact
+    /// ([`GraspModel::n_unilateral`]; closed where its gap is 0). [`Chart::NONE`] for a
+    /// model with neither. A model claiming more than [`MAX_UNILATERAL`] unilateral
+    /// contacts gets a chart of the wrong length, which the solvers refuse.
+    pub fn initial<M: GraspModel + ?Sized>(m: &M) -> Chart {
+        let n = m.chart_len();
+        let n_active = m.n_unilateral();
+        let rot = n.saturating_sub(n_active);
+        if (rot != 0 && rot != CHART_LEN) || n_active > MAX_UNILATERAL || n == 0 {
+            return Chart::NONE;
+        }
+        let mut c = if rot == CHART_LEN {
+            Chart::IDENTITY
+        } else {
+            Chart::NONE
+        };
+        c.n_active = n_active;
+        m.initial_chart(&mut c.r_ref[..n]);
+        c
+    }
+
+    /// The parameters passed to the model: R_ref row-major (9 values, or none), then the
+    /// unilateral states (1.0 closed, 0.0 open).
     pub fn as_slice(&self) -> &[f64] {
-        &self.r_ref[..self.len]
+        &self.r_ref[..self.len + self.n_active]
+    }
+
+    /// Number of unilateral states the chart carries.
+    pub fn n_unilateral(&self) -> usize {
+        self.n_active
+    }
+
+    /// Whether unilateral contact `j` (the model's unilateral numbering,
+    /// [`crate::UnilateralSpec::index`]) is closed; `false` beyond `n_unilateral()`.
+    pub fn is_closed(&self, j: usize) -> bool {
+        j < self.n_active && self.r_ref[self.len + j] != 0.0
+    }
+
+    /// Opens (`false`) or closes (`true`) unilateral contact `j`; nothing beyond
+    /// `n_unilateral()`.
+    pub fn set_closed(&mut self, j: usize, closed: bool) {
+        if j < self.n_active {
+            self.r_ref[self.len + j] = if closed { 1.0 } else { 0.0 };
+        }
+    }
+
+    /// This chart's orientation with the unilateral states of `other` (for a chart
+    /// built from a rotation alone, [`Chart::from_rotation`], used with a model that
+    /// has unilateral contacts).
+    pub fn with_unilateral_of(mut self, other: &Chart) -> Chart {
+        let n = other.n_active.min(MAX_UNILATERAL);
+        for j in 0..n {
+            self.r_ref[self.len + j] = other.r_ref[other.len + j];
+        }
+        for x in &mut self.r_ref[self.len + n..] {
+            *x = 0.0;
+        }
+        self.n_active = n;
+        self
+    }
+
+    /// The unilateral states as a bit set (bit j set: contact j closed; the first 64).
+    pub fn closed_bits(&self) -> u64 {
+        (0..self.n_active.min(64)).fold(0, |b, j| if self.is_closed(j) { b | (1 << j) } else { b })
     }
 
     /// R_ref as rows, or `None` without a chart.
@@ -197,7 +269,7 @@ impl Chart {
         }
         let omega = [u[3], u[4], u[5]];
         if let Some(r) = self.orientation(omega) {
-            *self = Chart::from_rotation_unchecked(orthonormalise(r));
+            self.set_rotation_unchecked(orthonormalise(r));
             u[3..6].fill(0.0);
         }
     }

@@ -12,11 +12,12 @@
 use nalgebra::allocator::Allocator;
 use nalgebra::{DefaultAllocator, OMatrix, OVector, U1};
 
-use crate::chart::Chart;
+use crate::chart::{Chart, MAX_UNILATERAL};
 use crate::errors::RuntimeError;
 use crate::eval::{check_model, check_point, evaluate_scaled, scale_jd, scaled_residual};
 use crate::linalg::{Lu, dot, norm_inf, norm2, sqrt};
 use crate::model::GraspModel;
+use crate::validity::contact_force;
 
 /// Options of [`solve_equilibrium`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -77,6 +78,11 @@ pub enum InnerStop {
     /// The trust radius collapsed (or the model could not predict any decrease): a
     /// local minimum of l with E ≠ 0, a singular Φ_d*, or the limit of precision.
     Stalled,
+    /// Models with unilateral contacts: the active-set loop revisited an active set even
+    /// when switching one contact at a time, or took more than 2 c + 8 rounds (c
+    /// unilateral contacts), without finding a set whose equilibrium satisfies
+    /// f_n ≥ 0 (closed) and δ ≤ 0 (open). The returned φ_d solves the last set's branch.
+    ActiveSetCycle,
 }
 
 /// The outcome of [`solve_equilibrium`].
@@ -90,6 +96,9 @@ pub struct InnerReport {
     pub residual_norm: f64,
     /// ‖E‖_∞ at the returned φ_d, in the rows' own units.
     pub raw_residual_inf: f64,
+    /// Models with unilateral contacts: how many times the active-set loop changed the
+    /// set (0 without unilateral contacts).
+    pub active_set_changes: usize,
 }
 
 impl InnerReport {
@@ -149,8 +158,212 @@ where
 /// accepted point ([`RuntimeError::NonFinite`]; a trial point where the residual is not
 /// finite is merely rejected and the radius shrunk).
 ///
+/// With unilateral contacts ([`GraspModel::n_unilateral`] > 0) the solve is a
+/// primal-dual active-set loop (DESIGN.md, "Unilateral contacts"): the branch of E with
+/// the chart's states a (f = a K_c (p_oh − g n̂)) is solved as above; then every closed
+/// contact pulling (f_n < −[`SWITCH_FORCE`]) is opened and every open one overlapping the
+/// object (k_n δ > [`SWITCH_FORCE`], δ = nᵀ p_oh,lin − g, k_n its normal stiffness) is
+/// closed, and the branch of the new set is solved from the current φ_d, until no contact
+/// violates f_n ≥ 0, δ ≤ 0, f_n δ = 0 (the complementarity conditions). A set met twice
+/// makes the loop switch only the worst violator per round; a set met twice again, or
+/// more than 2 c + 8 rounds, stops it with [`InnerStop::ActiveSetCycle`]. `chart`
+/// receives the active set found (its states), and `iterations` counts the steps of
+/// every branch solved.
+///
 /// No heap allocation when `M::D` and `M::I` are `Const`.
 pub fn solve_equilibrium<M: GraspModel>(
+    m: &M,
+    chart: &mut Chart,
+    phi_d: &mut OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+    opts: &InnerOptions,
+) -> Result<InnerReport, RuntimeError>
+where
+    DefaultAllocator:
+        Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+{
+    let n_a = m.n_unilateral();
+    if n_a == 0 {
+        return solve_branch(m, chart, phi_d, phi_i, opts);
+    }
+    if n_a > MAX_UNILATERAL {
+        return Err(RuntimeError::InvalidModel {
+            what: "more unilateral contacts than graspc_runtime::chart::MAX_UNILATERAL",
+            index: n_a,
+        });
+    }
+    let limit = 2 * n_a + 8;
+    let mut seen = [0_u64; 2 * MAX_UNILATERAL + 8];
+    let mut n_seen = 0;
+    let mut single = false;
+    let mut iterations = 0;
+    let mut changes = 0;
+    loop {
+        let mut rep = solve_branch(m, chart, phi_d, phi_i, opts)?;
+        iterations += rep.iterations;
+        rep.iterations = iterations;
+        rep.active_set_changes = changes;
+        if !rep.converged() {
+            return Ok(rep);
+        }
+        let mut all = *chart;
+        let mut worst: Option<(f64, usize)> = None;
+        let mut states = [UnilateralState::default(); MAX_UNILATERAL];
+        unilateral_states(m, chart, phi_d.as_slice(), phi_i.as_slice(), &mut states)?;
+        for st in &states[..n_a] {
+            let v = st.violation();
+            if v > SWITCH_FORCE {
+                all.set_closed(st.index, !st.closed);
+                if worst.is_none_or(|(w, _)| v > w) {
+                    worst = Some((v, st.index));
+                }
+            }
+        }
+        let Some((_, j)) = worst else {
+            return Ok(rep);
+        };
+        let one = |c: &Chart| {
+            let mut c = *c;
+            c.set_closed(j, !c.is_closed(j));
+            c
+        };
+        seen[n_seen] = chart.closed_bits();
+        n_seen += 1;
+        let mut next = if single { one(chart) } else { all };
+        if seen[..n_seen].contains(&next.closed_bits()) {
+            if single {
+                rep.stop = InnerStop::ActiveSetCycle;
+                return Ok(rep);
+            }
+            single = true;
+            next = one(chart);
+            if seen[..n_seen].contains(&next.closed_bits()) {
+                rep.stop = InnerStop::ActiveSetCycle;
+                return Ok(rep);
+            }
+        }
+        if n_seen >= limit {
+            rep.stop = InnerStop::ActiveSetCycle;
+            return Ok(rep);
+        }
+        *chart = next;
+        changes += 1;
+    }
+}
+
+/// Slack of the active-set switch, N: a closed unilateral contact opens when its normal
+/// force f_n < −`SWITCH_FORCE`, an open one closes when k_n δ > `SWITCH_FORCE` (the
+/// normal force it would carry). Equal to [`crate::FORCE_TOLERANCE`], two orders of
+/// magnitude above the inner solve's 1e-11 N on the force rows: rounding never switches a
+/// contact, a physical violation always does.
+pub const SWITCH_FORCE: f64 = 1e-9;
+
+/// A unilateral contact is reported near its switch, where C_g is one-sided, when it is
+/// closed with f_n ≤ `NEAR_SWITCH_FORCE` or open with k_n δ ≥ −`NEAR_SWITCH_FORCE`, N:
+/// three orders of magnitude above [`SWITCH_FORCE`] and three below what a fingertip
+/// sensor resolves (≈ 1e-3 N). Within it, a load change of that size can switch the
+/// contact, so the tangent of the found branch holds on one side only.
+pub const NEAR_SWITCH_FORCE: f64 = 1e-6;
+
+/// The state of one unilateral contact at a solved state ([`unilateral_states`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct UnilateralState {
+    /// Index of the contact among all contacts (model order).
+    pub contact: usize,
+    /// Its number among the unilateral contacts ([`crate::UnilateralSpec::index`]).
+    pub index: usize,
+    /// Closed (the chart's state a = 1): it carries f = K_c (p_oh − g n̂).
+    pub closed: bool,
+    /// Initial gap g along the normal, mm.
+    pub gap: f64,
+    /// Penetration δ = nᵀ p_oh,lin − g, mm (≤ 0 at a valid open state).
+    pub penetration: f64,
+    /// Normal force f_n = nᵀ f, N (0 when open; ≥ 0 at a valid closed state).
+    pub normal_force: f64,
+    /// Normal stiffness k_n = nᵀ K_c n, N/mm.
+    pub normal_stiffness: f64,
+    /// Within [`NEAR_SWITCH_FORCE`] of switching: C_g (the tangent of this branch) is
+    /// one-sided here.
+    pub near_switch: bool,
+}
+
+impl UnilateralState {
+    /// How far, in N, the state violates its branch's condition: −f_n when closed, k_n δ
+    /// when open (≤ 0: satisfied).
+    pub fn violation(&self) -> f64 {
+        if self.closed {
+            -self.normal_force
+        } else {
+            self.normal_stiffness * self.penetration
+        }
+    }
+}
+
+/// The state of every unilateral contact at φ with the chart's active set, into
+/// `out[..m.n_unilateral()]` (in their [`crate::UnilateralSpec::index`] order); returns
+/// how many were written. Errors: more unilateral contacts than `out` holds
+/// ([`RuntimeError::DimensionMismatch`]), a non-finite penetration
+/// ([`RuntimeError::NonFinite`]).
+pub fn unilateral_states<M: GraspModel + ?Sized>(
+    m: &M,
+    chart: &Chart,
+    phi_d: &[f64],
+    phi_i: &[f64],
+    out: &mut [UnilateralState],
+) -> Result<usize, RuntimeError> {
+    let n_a = m.n_unilateral();
+    if n_a > out.len() || n_a > MAX_UNILATERAL {
+        return Err(RuntimeError::DimensionMismatch {
+            what: "unilateral states",
+            expected: n_a,
+            found: out.len().min(MAX_UNILATERAL),
+        });
+    }
+    if n_a == 0 {
+        return Ok(0);
+    }
+    let mut pen = [0.0; MAX_UNILATERAL];
+    m.penetrations(chart.as_slice(), phi_d, phi_i, &mut pen[..n_a]);
+    if let Some(index) = pen[..n_a].iter().position(|x| !x.is_finite()) {
+        return Err(RuntimeError::NonFinite {
+            what: "penetration",
+            index,
+        });
+    }
+    let [_, fo, to, _, _] = m.dims().d_offsets();
+    let f = phi_d.get(fo..to).unwrap_or(&[]);
+    for i in 0..m.n_contacts() {
+        let (Some(u), Some(c)) = (m.unilateral(i), m.contact(i)) else {
+            continue;
+        };
+        let Some(slot) = out.get_mut(u.index) else {
+            continue;
+        };
+        let closed = chart.is_closed(u.index);
+        let f_n = contact_force(&c, f).normal_force;
+        let mut st = UnilateralState {
+            contact: i,
+            index: u.index,
+            closed,
+            gap: u.gap,
+            penetration: pen[u.index],
+            normal_force: f_n,
+            normal_stiffness: u.normal_stiffness,
+            near_switch: false,
+        };
+        st.near_switch = if closed {
+            f_n <= NEAR_SWITCH_FORCE
+        } else {
+            u.normal_stiffness * st.penetration >= -NEAR_SWITCH_FORCE
+        };
+        *slot = st;
+    }
+    Ok(n_a)
+}
+
+/// One branch of E (the chart's active set fixed): the trust-region solve documented at
+/// [`solve_equilibrium`].
+fn solve_branch<M: GraspModel>(
     m: &M,
     chart: &mut Chart,
     phi_d: &mut OVector<f64, M::D>,
@@ -204,6 +417,7 @@ where
             iterations,
             residual_norm: norm_inf(r.as_slice()),
             raw_residual_inf: raw,
+            active_set_changes: 0,
         }
     };
     if norm_inf(r.as_slice()) <= opts.tolerance {

@@ -92,6 +92,13 @@ where
             return Err(RuntimeError::NonFinite { what, index });
         }
     }
+    if chart.n_unilateral() != m.n_unilateral() {
+        return Err(RuntimeError::DimensionMismatch {
+            what: "chart: unilateral contact states",
+            expected: m.n_unilateral(),
+            found: chart.n_unilateral(),
+        });
+    }
     Ok(())
 }
 

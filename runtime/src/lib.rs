@@ -33,9 +33,14 @@ extern crate self as graspc_runtime;
 mod test_models;
 
 pub use chart::Chart;
-pub use equilibrium::{InnerOptions, InnerReport, InnerStop, solve_equilibrium};
+pub use equilibrium::{
+    InnerOptions, InnerReport, InnerStop, NEAR_SWITCH_FORCE, SWITCH_FORCE, UnilateralState,
+    solve_equilibrium, unilateral_states,
+};
 pub use errors::{DominantVariables, RuntimeError};
-pub use model::{ContactKind, ContactSpec, Dims, GraspModel, JacobianPattern, ModelAllocator};
+pub use model::{
+    ContactKind, ContactSpec, Dims, GraspModel, JacobianPattern, ModelAllocator, UnilateralSpec,
+};
 /// The linear-algebra crate of the solvers (generated models name its `Const` sizes
 /// through this, so one dependency on `graspc-runtime` is enough to embed them).
 pub use nalgebra;

@@ -84,6 +84,21 @@ pub struct ContactSpec<'a> {
     pub min_normal_force: f64,
 }
 
+/// What the active-set solve needs to know of a unilateral contact (DESIGN.md,
+/// "Unilateral contacts"): it carries f = a K_c (p_oh − g n̂), a ∈ {0, 1} its state, the
+/// chart parameter [`crate::Chart::is_closed`]`(index)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct UnilateralSpec {
+    /// Its number among the model's unilateral contacts (file order): the index of its
+    /// state in the chart and of its penetration in [`GraspModel::penetrations`].
+    pub index: usize,
+    /// Initial gap g ≥ 0 along the normal, mm.
+    pub gap: f64,
+    /// Normal stiffness nᵀ K_c n, N/mm (> 0): converts a penetration into the normal force
+    /// the contact would carry closed, to compare the two kinds of violation.
+    pub normal_stiffness: f64,
+}
+
 /// The structural non-zeros of Φ_d* (n_d × n_d) and Φ_i* (n_d × n_i): entry k of each
 /// is at (`rows[k]`, `cols[k]`); every other entry is identically 0.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -125,7 +140,9 @@ pub trait GraspModel {
 
     /// Number of chart parameters the model reads beside φ: 9 for a spatial model with
     /// the local rotation chart of [`crate::chart`] (R = R(ω) R_ref, ω = u[3..6], R_ref
-    /// row-major), 0 for a model whose u needs no chart (planar models). The default is 0.
+    /// row-major), 0 for a model whose u needs no chart (planar models), plus one state
+    /// per unilateral contact ([`GraspModel::n_unilateral`]), after R_ref. The default
+    /// is 0.
     fn chart_len(&self) -> usize {
         0
     }
@@ -219,6 +236,26 @@ pub trait GraspModel {
     fn contact(&self, i: usize) -> Option<ContactSpec<'_>> {
         let _ = i;
         None
+    }
+
+    /// Number of unilateral contacts. Their states a_j ∈ {0, 1} are the last
+    /// `n_unilateral()` of the `chart_len()` chart parameters (after the rotation chart);
+    /// the default is 0 (every contact bilateral).
+    fn n_unilateral(&self) -> usize {
+        0
+    }
+
+    /// Contact `i`'s unilateral data, `None` for a bilateral contact (the default).
+    fn unilateral(&self, i: usize) -> Option<UnilateralSpec> {
+        let _ = i;
+        None
+    }
+
+    /// The penetration δ_j = nᵀ p_oh,lin − g of every unilateral contact at φ, mm
+    /// (`n_unilateral()` values; > 0 where the contact would overlap the object, so an
+    /// open contact with δ > 0 must close). The default writes nothing.
+    fn penetrations(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
+        let _ = (chart, phi_d, phi_i, out);
     }
 
     /// The grasp's centre in {A} at φ and `chart`, mm: the mean of the contacts'

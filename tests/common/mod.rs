@@ -145,19 +145,26 @@ pub fn pose_difference(
 /// Chart parameters for a random state of `sys`: a random rotation for spatial models,
 /// nothing for planar ones.
 pub fn random_chart(sys: &graspc::codegen::GraspSystem, rng: &mut Rng) -> Vec<f64> {
-    if sys.chart_len() == 0 {
-        return Vec::new();
+    let mut out = Vec::new();
+    if sys.rotation_chart_len() > 0 {
+        // made orthonormal to rounding as the solvers' charts are
+        let r = random_rotation(rng);
+        out = graspc::runtime::Chart::from_rotation([
+            [r[0], r[1], r[2]],
+            [r[3], r[4], r[5]],
+            [r[6], r[7], r[8]],
+        ])
+        .expect("a rotation")
+        .as_slice()
+        .to_vec();
     }
-    // made orthonormal to rounding as the solvers' charts are
-    let r = random_rotation(rng);
-    graspc::runtime::Chart::from_rotation([
-        [r[0], r[1], r[2]],
-        [r[3], r[4], r[5]],
-        [r[6], r[7], r[8]],
-    ])
-    .expect("a rotation")
-    .as_slice()
-    .to_vec()
+    // every unilateral contact open (0) or closed (1) at random: both branches of E
+    out.extend(
+        sys.unilateral
+            .iter()
+            .map(|_| if rng.range(0.0, 1.0) < 0.5 { 0.0 } else { 1.0 }),
+    );
+    out
 }
 
 /// The interpreter's input: φ followed by the chart parameters.

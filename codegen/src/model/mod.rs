@@ -143,8 +143,14 @@ pub struct Contact {
     /// Smallest admissible normal force, N (default 0).
     pub min_normal_force: f64,
     /// Declared distance of the contact point from the object's surface at the start, mm
-    /// (positive: outside), when the model gives `gap`; checked against the shape.
+    /// (positive: outside), when the model gives `gap`; checked against the shape when
+    /// the object declares one. For a unilateral contact it is the initial gap g ≥ 0
+    /// along the normal that the contact must close before it carries force.
     pub gap: Option<f64>,
+    /// Whether the contact is unilateral (`unilateral = true`): it carries force only
+    /// while closed, f = a K_c (p_oh − g n̂) with a ∈ {0, 1} its state (DESIGN.md,
+    /// "Unilateral contacts"; `docs/model-format.md`).
+    pub unilateral: bool,
     /// Joints from {A} to the link, root first.
     pub chain: Vec<ChainJoint>,
 }

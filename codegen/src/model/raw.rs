@@ -91,4 +91,5 @@ pub(super) struct RawContact {
     pub(super) torsional_friction: Option<Spanned<f64>>,
     pub(super) min_normal_force: Option<Spanned<f64>>,
     pub(super) gap: Option<Spanned<f64>>,
+    pub(super) unilateral: Option<Spanned<bool>>,
 }

@@ -671,20 +671,62 @@ pub(super) fn contacts(
         frames_seen.push((link.clone(), xyz, rpy, ci));
         let (normal, friction, torsional_friction, min_normal_force) =
             contact_physics(cx, kind, ctype, rc, &field)?;
+        let unilateral = rc.unilateral.as_ref().is_some_and(|u| *u.get_ref());
         let gap = match &rc.gap {
             None => None,
             Some(g) => {
                 cx.finite(&field("gap"), g.span(), &[*g.get_ref()])?;
-                if shape.is_none() {
+                if unilateral && *g.get_ref() < 0.0 {
                     return Err(cx.invalid(
                         field("gap"),
                         g.span(),
-                        "`gap` is the contact's distance from the object's surface: declare the object's `shape` in [object]",
+                        format!(
+                            "a unilateral contact's `gap` is the distance it must close along its normal before it carries force: it must be >= 0, found {}",
+                            g.get_ref()
+                        ),
+                    ));
+                }
+                if shape.is_none() && !unilateral {
+                    return Err(cx.invalid(
+                        field("gap"),
+                        g.span(),
+                        "`gap` is the contact's distance from the object's surface: declare the object's `shape` in [object] (or make the contact `unilateral = true`)",
                     ));
                 }
                 Some(*g.get_ref())
             }
         };
+        if unilateral {
+            let sp = rc.unilateral.as_ref().map_or(rc.name.span(), |u| u.span());
+            if normal.is_none() && ctype != ContactType::Soft {
+                return Err(cx.invalid(
+                    field("normal"),
+                    sp,
+                    format!(
+                        "contact `{cname}` is unilateral: declare its inward `normal` in {{O}} (the direction along which it opens and closes)"
+                    ),
+                ));
+            }
+            if ctype == ContactType::Complete {
+                return Err(cx.invalid(
+                    field("unilateral"),
+                    sp,
+                    "a complete contact is bonded (it transmits every force and moment): it cannot open; use a hard or soft contact",
+                ));
+            }
+            let n_uni = raw.contact[..ci]
+                .iter()
+                .filter(|c| c.unilateral.as_ref().is_some_and(|u| *u.get_ref()))
+                .count();
+            if n_uni >= crate::limits::MAX_UNILATERAL {
+                return Err(crate::limits::exceeded(
+                    file,
+                    "number of unilateral contacts",
+                    (n_uni + 1) as u64,
+                    crate::limits::MAX_UNILATERAL as u64,
+                ));
+            }
+        }
         let chain = tree.chain(root, &link, &index_of, kind, &cname)?;
         contacts.push(Contact {
             name: cname,
@@ -700,6 +742,7 @@ pub(super) fn contacts(
             torsional_friction,
             min_normal_force,
             gap,
+            unilateral,
             chain,
         });
     }

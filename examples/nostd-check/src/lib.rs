@@ -26,3 +26,8 @@ pub mod pinch3d {
 pub mod rrr2d {
     include!("../../../generated/rrr2d.rs");
 }
+
+/// `generated/rrr2d_palm.rs`.
+pub mod rrr2d_palm {
+    include!("../../../generated/rrr2d_palm.rs");
+}
