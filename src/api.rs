@@ -49,6 +49,11 @@ pub struct State {
     /// `eval`, optional (default: the model's start orientation).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rotation: Option<Vec<Vec<f64>>>,
+    /// Models with unilateral contacts: the active set, whether each unilateral contact
+    /// (file order) is closed. Absent for models without; in a state file read by
+    /// `eval`, optional (default: the model's start, closed where the gap is 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub closed: Option<Vec<bool>>,
 }
 
 impl State {
@@ -68,6 +73,11 @@ impl State {
             rotation: chart
                 .rotation()
                 .map(|r| r.iter().map(|row| row.to_vec()).collect()),
+            closed: (chart.n_unilateral() > 0).then(|| {
+                (0..chart.n_unilateral())
+                    .map(|j| chart.is_closed(j))
+                    .collect()
+            }),
         }
     }
 
@@ -95,8 +105,25 @@ impl State {
                     }
                     _ => "field `rotation` is not a rotation matrix (need RᵀR = I within 1e-6 and det = +1)".into(),
                 })?
+                .with_unilateral_of(start)
             }
         };
+        let mut chart = chart;
+        if let Some(closed) = &self.closed {
+            let n = start.n_unilateral();
+            if n == 0 {
+                return Err("field `closed` is for models with unilateral contacts only".into());
+            }
+            if closed.len() != n {
+                return Err(format!(
+                    "field `closed` has {} values, expected {n} (one per unilateral contact)",
+                    closed.len()
+                ));
+            }
+            for (j, &c) in closed.iter().enumerate() {
+                chart.set_closed(j, c);
+            }
+        }
         let parts: [(&str, &Vec<f64>, usize); 8] = [
             ("u", &self.u, d.n_u),
             ("f", &self.f, d.n_c),
@@ -170,6 +197,24 @@ pub struct ContactReport {
     pub pushing: bool,
     /// Inside the friction cone (within 1e-9 N); true when no μ is declared.
     pub in_cone: bool,
+    /// Declared `unilateral = true`: it carries force only while closed. An open one
+    /// carries none, so it is neither pulling nor slipping (`pushing` and `in_cone`
+    /// true).
+    pub unilateral: bool,
+    /// Unilateral contacts: closed (carrying f = K_c (p_oh − g n̂)) or open.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub closed: Option<bool>,
+    /// Unilateral contacts: the initial gap g along the normal, mm.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gap: Option<f64>,
+    /// Unilateral contacts: the penetration δ = nᵀ p_oh,lin − g, mm (≤ 0 open, the
+    /// spring's compression when closed).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub penetration: Option<f64>,
+    /// Unilateral contacts: within 1e-6 N of switching (closed with f_n ≤ 1e-6 N, or
+    /// open with k_n δ ≥ −1e-6 N): C_g, the tangent of this branch, is one-sided here.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub near_switch: Option<bool>,
 }
 
 /// Whether a state is a physical grasp: per-contact forces, stability, validity. The
@@ -187,6 +232,13 @@ pub struct Physics {
     pub valid: bool,
     /// One sentence per violated condition, naming the contact.
     pub warnings: Vec<String>,
+    /// Some unilateral contact is near its switch (`near_switch`): C_g is one-sided, the
+    /// tangent of the active set found, valid on its side of the switch only.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub compliance_one_sided: bool,
+    /// One sentence per unilateral contact near its switch.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
 }
 
 impl Physics {
@@ -208,6 +260,24 @@ impl Physics {
                 opt(c.friction_usage, 3),
                 if c.pushing { "yes" } else { "NO" },
                 if c.in_cone { "yes" } else { "NO" },
+            ));
+        }
+        for c in self.contacts.iter().filter(|c| c.unilateral) {
+            s.push_str(&format!(
+                "     {:<15} unilateral, {} (gap {:.4} mm, penetration {:.4e} mm){}\n",
+                c.name,
+                if c.closed == Some(true) {
+                    "closed"
+                } else {
+                    "open"
+                },
+                c.gap.unwrap_or(0.0),
+                c.penetration.unwrap_or(0.0),
+                if c.near_switch == Some(true) {
+                    ", near its switch: C_g one-sided"
+                } else {
+                    ""
+                }
             ));
         }
         s.push_str(&format!(
@@ -239,9 +309,37 @@ where
     let f = &phi_d.as_slice()[fo..to];
     let mut contacts = Vec::new();
     let mut warnings = Vec::new();
+    let mut notes = Vec::new();
+    let mut uni = vec![graspc_runtime::UnilateralState::default(); m.n_unilateral()];
+    graspc_runtime::unilateral_states(m, chart, phi_d.as_slice(), phi_i.as_slice(), &mut uni)?;
     for i in 0..m.n_contacts() {
         let Some(c) = m.contact(i) else { continue };
-        let r = graspc_runtime::contact_force(&c, f);
+        let mut r = graspc_runtime::contact_force(&c, f);
+        let u = m.unilateral(i).and_then(|s| uni.get(s.index)).copied();
+        if let Some(u) = &u {
+            if !u.closed {
+                // open: no force, no condition to meet
+                r.pushing = true;
+                r.in_cone = true;
+            }
+            if u.near_switch {
+                notes.push(if u.closed {
+                    format!(
+                        "unilateral contact `{}` is closed with f_n = {:.3e} N, within {:.0e} N of opening: C_g one-sided (the closed branch's tangent)",
+                        c.name,
+                        u.normal_force,
+                        graspc_runtime::NEAR_SWITCH_FORCE
+                    )
+                } else {
+                    format!(
+                        "unilateral contact `{}` is open {:.3e} mm from touching, within {:.0e} N (k_n |δ|) of closing: C_g one-sided (the open branch's tangent)",
+                        c.name,
+                        -u.penetration,
+                        graspc_runtime::NEAR_SWITCH_FORCE
+                    )
+                });
+            }
+        }
         if !r.pushing {
             warnings.push(if c.min_normal_force > 0.0 {
                 format!(
@@ -284,6 +382,11 @@ where
             min_normal_force: c.min_normal_force,
             pushing: r.pushing,
             in_cone: r.in_cone,
+            unilateral: u.is_some(),
+            closed: u.map(|u| u.closed),
+            gap: u.map(|u| u.gap),
+            penetration: u.map(|u| u.penetration),
+            near_switch: u.map(|u| u.near_switch),
         });
     }
     let st = graspc_runtime::stability(m, chart, phi_d, phi_i)?;
@@ -302,6 +405,8 @@ where
         min_stiffness_eigenvalue: st.min_eigenvalue,
         valid,
         warnings,
+        compliance_one_sided: !notes.is_empty(),
+        notes,
     })
 }
 

@@ -359,6 +359,9 @@ fn physics_status(p: &api::Physics, strict: bool) -> i32 {
     for w in &p.warnings {
         note!("graspc: warning: {w}");
     }
+    for n in &p.notes {
+        note!("graspc: note: {n}");
+    }
     if strict && !p.valid {
         note!("graspc: {}", invalid_message(p));
         crate::errors::EXIT_INVALID

@@ -369,7 +369,14 @@ where
                 .zip(&self.scale)
                 .map(|(&pk, &sc)| (fo..to).map(|row| -t.phi_i[(row, pk)] * sc).collect())
                 .collect();
-            let cons = contact_constraints(&self.specs, fv, &df);
+            let mut cons = contact_constraints(&self.specs, fv, &df);
+            // an open unilateral contact carries no force on its branch: nothing to bound
+            // (a trial step that closes it is re-equilibrated with the new active set)
+            cons.retain(|(ci, ..)| {
+                self.m
+                    .unilateral(*ci)
+                    .is_none_or(|u| chart.is_closed(u.index))
+            });
             let stable = match stability(self.m, &chart, &phi_d, &phi_i) {
                 Ok(s) => s.stable,
                 Err(e) if strict => return Err(e),
