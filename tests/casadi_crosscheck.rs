@@ -306,6 +306,8 @@ struct Ours {
     compliance: Result<(Vec<f64>, f64), String>,
     /// Per contact: (f_n, |f_t|) along its inward normal (DESIGN.md, "Physical validity").
     forces: Vec<(f64, f64)>,
+    /// Per unilateral contact: the penetration δ = nᵀ p_oh,lin − g, mm.
+    penetration: Vec<f64>,
 }
 
 /// E, Φ*, C_g from a [`GraspModel`] (the compiled model).
@@ -327,8 +329,11 @@ where
             m.jacobians(&p.chart, pd, pi, &mut jd, &mut ji);
             let phi_d = OVector::<f64, M::D>::from_column_slice_generic(m.dim_d(), U1, pd);
             let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), U1, pi);
-            let chart = match p.chart.len() {
-                0 => Chart::NONE,
+            // R_ref (spatial), then the unilateral contacts' states
+            let start = Chart::initial(m);
+            let rot = p.chart.len() - m.n_unilateral();
+            let mut chart = match rot {
+                0 => start,
                 _ => {
                     let c = &p.chart;
                     Chart::from_rotation([
@@ -337,8 +342,12 @@ where
                         [c[6], c[7], c[8]],
                     ])
                     .expect("the points' charts are rotations")
+                    .with_unilateral_of(&start)
                 }
             };
+            for j in 0..m.n_unilateral() {
+                chart.set_closed(j, p.chart[rot + j] != 0.0);
+            }
             assert_eq!(
                 chart.as_slice(),
                 &p.chart[..],
@@ -359,12 +368,15 @@ where
                     (r.normal_force, r.tangential_force)
                 })
                 .collect();
+            let mut penetration = vec![0.0; m.n_unilateral()];
+            m.penetrations(&p.chart, pd, pi, &mut penetration);
             Ours {
                 residual,
                 jd,
                 ji,
                 compliance,
                 forces,
+                penetration,
             }
         })
         .collect()
@@ -409,7 +421,7 @@ macro_rules! compiled_blocks {
         }
     };
 }
-compiled_blocks!(rrr2d, pinch3d, dlr_hit_ii);
+compiled_blocks!(rrr2d, pinch3d, dlr_hit_ii, rrr2d_palm);
 
 // ----------------------------------------------------------------------------------
 // comparison
@@ -728,6 +740,28 @@ fn check_model(py: &Path, name: &str) -> Tally {
                 "model {name}, point {k}, contact {i}: (f_n, |f_t|) = ({fn_o}, {ft_o}) vs CasADi's ({}, {})",
                 c[0],
                 c[1]
+            );
+        }
+    }
+
+    // the active-set parameter: every unilateral contact is open (a = 0) at some points
+    // and closed (a = 1) at others, and its penetration agrees (1e-12 of the length
+    // scale: the same strain, evaluated in another order)
+    let rot = sys.rotation_chart_len();
+    for j in 0..sys.unilateral.len() {
+        for a in [0.0, 1.0] {
+            assert!(
+                points.iter().filter(|p| p.chart[rot + j] == a).count() >= 10,
+                "model {name}: unilateral contact {j} has fewer than 10 points with a = {a}"
+            );
+        }
+    }
+    for (k, (o, res)) in ours.iter().zip(results).enumerate() {
+        let pen = vector(&res["penetration"], o.penetration.len(), "penetration");
+        for (j, (a, b)) in o.penetration.iter().zip(&pen).enumerate() {
+            assert!(
+                (a - b).abs() <= 1e-12 * sys.length_scale.max(a.abs()),
+                "model {name}, point {k}, unilateral contact {j}: penetration {a} vs CasADi's {b}"
             );
         }
     }

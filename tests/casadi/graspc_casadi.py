@@ -352,9 +352,24 @@ def load_model(model_dir):
         normal = c.get("normal")
         if normal is not None:
             normal = _floats(normal, 2 if M.kind == "planar" else 3, f"{w}: normal")
+        # unilateral contacts (docs/model-format.md): f = a K_c (p - g n_sel), a in {0, 1}
+        # a chart parameter after R_ref; g >= 0 the initial gap along the normal
+        unilateral = c.get("unilateral", False)
+        if not isinstance(unilateral, bool):
+            raise ModelError(f"{w}: `unilateral` must be true or false")
+        gap = _number(c.get("gap", 0.0), f"{w}: gap")
+        if unilateral:
+            if not (gap >= 0.0 and math.isfinite(gap)):
+                raise ModelError(f"{w}: a unilateral contact's gap must be finite and >= 0")
+            if normal is None and ctype != "soft":
+                raise ModelError(f"{w}: a unilateral contact needs its `normal`")
+            if ctype == "complete":
+                raise ModelError(f"{w}: a complete contact cannot be unilateral")
         M.contacts.append(dict(name=nm, link=c["link"], type=ctype, sel=sel, k=k,
-                               xyz=xyz, rpy=rpy, oxyz=oxyz, orpy=orpy, normal=normal))
+                               xyz=xyz, rpy=rpy, oxyz=oxyz, orpy=orpy, normal=normal,
+                               unilateral=unilateral, gap=gap))
     M.n_c = sum(len(c["sel"]) for c in M.contacts)
+    M.n_uni = sum(1 for c in M.contacts if c["unilateral"])
     M.kc = [k for c in M.contacts for k in c["k"]]
     return M
 
@@ -435,6 +450,13 @@ def start_chart(M):
     return [float(x) for x in R.ravel()]
 
 
+def start_params(M):
+    """All chart parameters at the start: R_ref (start_chart), then each unilateral
+    contact's state, closed (1) where its gap is 0, open (0) across a gap."""
+    return start_chart(M) + [0.0 if c["gap"] > 0.0 else 1.0
+                             for c in M.contacts if c["unilateral"]]
+
+
 def start_u(M):
     """phi's u at the start: u0 with the rotation coordinates 0 (spatial)."""
     return list(M.u0) if M.kind == "planar" else list(M.u0[0:3]) + [0.0, 0.0, 0.0]
@@ -476,11 +498,17 @@ def check_planar(M):
 
 def strain(M, q, u, chart):
     """p(q, u; R_ref): stacked selected contact strains."""
+    return strain_and_translations(M, q, u, chart)[0]
+
+
+def strain_and_translations(M, q, u, chart):
+    """p(q, u; R_ref) and, per contact, the full translational strain R_o^T (p_h - p_o)."""
     qabs = [M.q0[i] + q[i] for i in range(M.n_q)]
     q00 = [ca.DM(v) for v in M.q0]
     TAB = T_AB(M, u, chart)
     TAB0_inv = hom_inv(T_AB(M, ca.DM(start_u(M)), ca.DM(start_chart(M))))
     parts = []
+    lins = []
     for c in M.contacts:
         THl = xyz_rpy(c["xyz"], c["rpy"])
         TH = ca.mtimes(fk(M, c["link"], qabs), THl)
@@ -493,7 +521,8 @@ def strain(M, q, u, chart):
         Rh, ph = TH[0:3, 0:3], TH[0:3, 3]
         full = ca.vertcat(ca.mtimes(Ro.T, ph - po), vee_rho(ca.mtimes(Ro.T, Rh)))
         parts.append(full[c["sel"]])
-    return ca.vertcat(*parts)
+        lins.append(full[0:3])
+    return ca.vertcat(*parts), lins
 
 
 def contact_normals(M):
@@ -549,8 +578,10 @@ class Equations:
         self.n_i = n_u + n_q + n_s
         phi_d = ca.SX.sym("phi_d", self.n_d)
         phi_i = ca.SX.sym("phi_i", self.n_i)
-        self.n_chart = 0 if M.kind == "planar" else 9
+        self.n_rot = 0 if M.kind == "planar" else 9
+        self.n_chart = self.n_rot + M.n_uni
         chart = ca.SX.sym("chart", self.n_chart)
+        rot, act = chart[0:self.n_rot], chart[self.n_rot:]
         o = 0
         u = phi_d[o:o + n_u]; o += n_u
         f = phi_d[o:o + n_c]; o += n_c
@@ -562,14 +593,31 @@ class Equations:
         sigma = phi_i[n_u + n_q:]
         S = ca.DM(M.S)
         Kc = ca.diag(ca.DM(M.kc))
-        p = strain(M, q, u, chart)
+        p, lins = strain_and_translations(M, q, u, rot)
         Gv = -ca.jacobian(p, u).T
         J = ca.jacobian(p, q)
         Gf = ca.mtimes(Gv, f)
         Jf = ca.mtimes(J.T, f)
         ref = ca.mtimes(S, sigma) - q
-        E = ca.vertcat(w + Gf, tau - Jf, f - ca.mtimes(Kc, p), tau - kq * ref,
+        # the contact springs: bilateral K_c p; unilateral a K_c (p - g n_sel), with the
+        # penetration delta = n^T p_lin - g
+        normals = contact_normals(M)
+        spring, pen = [], []
+        off, j = 0, 0
+        for c, n, lin in zip(M.contacts, normals, lins):
+            for kk, d in enumerate(c["sel"]):
+                kp = M.kc[off + kk] * p[off + kk]
+                if c["unilateral"]:
+                    shift = c["gap"] * n[d] if d < 3 else 0.0
+                    kp = act[j] * M.kc[off + kk] * (p[off + kk] - shift)
+                spring.append(kp)
+            if c["unilateral"]:
+                pen.append(ca.dot(ca.DM(n), lin) - c["gap"])
+                j += 1
+            off += len(c["sel"])
+        E = ca.vertcat(w + Gf, tau - Jf, f - ca.vertcat(*spring), tau - kq * ref,
                        eta - ca.mtimes(S.T, tau))
+        self.pen = ca.vertcat(*pen) if pen else ca.SX.zeros(0, 1)
         Pd = ca.jacobian(E, phi_d)
         Pi = ca.jacobian(E, phi_i)
         self.phi_d, self.phi_i, self.chart = phi_d, phi_i, chart
@@ -579,7 +627,7 @@ class Equations:
                            D_kq=ca.diag(ref))
         self.bnames = list(self.blocks)
         self.F = ca.Function("all", [phi_d, phi_i, chart],
-                             [E, Pd, Pi] + [self.blocks[b] for b in self.bnames])
+                             [E, Pd, Pi] + [self.blocks[b] for b in self.bnames] + [self.pen])
 
     def initial(self):
         M = self.M
@@ -591,11 +639,12 @@ class Equations:
         """E, Phi_d*, Phi_i*, blocks, C_g at phi and the chart R_ref (row-major; default:
         the start orientation)."""
         if chart is None:
-            chart = start_chart(self.M)
+            chart = start_params(self.M)
         out = self.F(ca.DM(phi_d), ca.DM(phi_i), ca.DM(chart))
         dense = [np.array(ca.densify(x)) for x in out]
         E, Pd, Pi = dense[0].ravel(), dense[1], dense[2]
         blocks = {b: dense[3 + k] for k, b in enumerate(self.bnames)}
+        self.last_penetration = [float(x) for x in dense[3 + len(self.bnames)].ravel()]
         compliance = None
         if np.all(np.isfinite(Pd)) and np.linalg.cond(Pd) < 1e14:
             try:
@@ -624,7 +673,7 @@ def cmd_info(args):
     print(json.dumps(dict(model=M.name, kind=M.kind, n_u=M.n_u, n_c=M.n_c, n_q=M.n_q,
                           n_s=M.n_s, n_phi_d=eq.n_d, n_phi_i=eq.n_i, joints=M.qnames,
                           contacts=[c["name"] for c in M.contacts], phi_d=pd, phi_i=pi,
-                          chart=start_chart(M)),
+                          chart=start_params(M)),
                      indent=1))
 
 
@@ -653,6 +702,7 @@ def cmd_eval(args):
                             phi_i_star=_rows(Pi),
                             blocks={b: _rows(v) for b, v in blocks.items()},
                             compliance=None if C is None else _rows(C),
+                            penetration=eq.last_penetration,
                             contact_forces=normal_forces(M, normals, pd[M.n_u:M.n_u + M.n_c])))
     out = dict(model=M.name, n_u=M.n_u, n_c=M.n_c, n_q=M.n_q, n_s=M.n_s, results=results,
                normals=[[float(x) for x in n] for n in normals])
