@@ -42,6 +42,7 @@ fn check<
 >(
     m: &M,
     sigma0: f64,
+    w_y: f64,
 ) {
     let d = m.dims();
     let mut phi_d = nalgebra::SVector::<f64, ND>::zeros();
@@ -50,6 +51,7 @@ fn check<
     m.initial_phi_d(phi_d.as_mut_slice());
     phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
     phi_i[s0] = sigma0;
+    phi_i[1] = w_y;
     let opts = graspc::runtime::InnerOptions::default();
     let mut chart = graspc::runtime::Chart::initial(m);
     let before = allocations();
@@ -80,6 +82,8 @@ fn check<
     );
     let after = allocations();
     assert!(rep.converged(), "{}: {rep:?}", m.name());
+    // the unilateral model's load closes its palm pad: the active-set loop ran too
+    assert_eq!(rep.active_set_changes > 0, w_y != 0.0, "{}: {rep:?}", m.name());
     assert!(c[(0, 0)] > 0.0);
     assert!(dk.is_ok() && ds.is_ok());
     assert_eq!(
@@ -109,14 +113,15 @@ fn equilibrium_and_compliance_do_not_allocate() {
         .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
         .collect();
     names.sort();
-    assert_eq!(names, ["dlr_hit_ii", "pinch3d", "rrr2d"]);
+    assert_eq!(names, ["dlr_hit_ii", "pinch3d", "rrr2d", "rrr2d_palm"]);
     // the large model's fixed-size matrices need more than a test thread's default stack
     std::thread::Builder::new()
         .stack_size(64 << 20)
         .spawn(|| {
-            check(&graspc::compiled::Rrr2d, -0.3);
-            check(&graspc::compiled::Pinch3d, 0.1);
-            check(&graspc::compiled::DlrHitIi, 0.05);
+            check(&graspc::compiled::Rrr2d, -0.3, 0.0);
+            check(&graspc::compiled::Pinch3d, 0.1, 0.0);
+            check(&graspc::compiled::DlrHitIi, 0.05, 0.0);
+            check(&graspc::compiled::Rrr2dPalm, 0.0, -0.2);
         })
         .expect("thread")
         .join()
