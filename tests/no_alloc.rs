@@ -83,7 +83,12 @@ fn check<
     let after = allocations();
     assert!(rep.converged(), "{}: {rep:?}", m.name());
     // the unilateral model's load closes its palm pad: the active-set loop ran too
-    assert_eq!(rep.active_set_changes > 0, w_y != 0.0, "{}: {rep:?}", m.name());
+    assert_eq!(
+        rep.active_set_changes > 0,
+        w_y != 0.0,
+        "{}: {rep:?}",
+        m.name()
+    );
     assert!(c[(0, 0)] > 0.0);
     assert!(dk.is_ok() && ds.is_ok());
     assert_eq!(

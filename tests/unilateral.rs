@@ -483,3 +483,64 @@ fn a_touching_unilateral_contact_is_reported_one_sided() {
     );
     assert!(String::from_utf8_lossy(&o.stderr).contains("C_g one-sided"));
 }
+
+/// Regulation across the switch: from the start (pad open) towards the compliance of
+/// σ = (0.05, 0, 0), where the synergy has lowered the ball onto the pad (closed). The
+/// outer loop's trial steps that close the pad are re-equilibrated with the new active
+/// set, and their C_g is the closed branch's: the round trip recovers σ and ends closed.
+#[test]
+fn regulation_crosses_the_switch_to_a_closed_target() {
+    let m = compiled();
+    let mut pi = phi_i_at(&m, 0.0);
+    let s0 = m.dims().i_offsets()[2];
+    pi[s0] = 0.05;
+    let target = solve(&m, &pi, None);
+    assert!(
+        target.chart.is_closed(0),
+        "the target state's pad is closed"
+    );
+    let start = solve(&m, &phi_i_at(&m, 0.0), None);
+    assert!(!start.chart.is_closed(0), "the start's pad is open");
+    let rows: Vec<Vec<f64>> = (0..3)
+        .map(|i| target.c[3 * i..3 * i + 3].to_vec())
+        .collect();
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("unilateral");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let file = dir.join("closed-target.json");
+    std::fs::write(&file, serde_json::to_string(&rows).expect("json")).expect("write");
+    // no contact constraints: at the unloaded start every fingertip's cone is at its apex
+    // (f = 0), where the constrained loop cannot move
+    let o = Command::new(env!("CARGO_BIN_EXE_graspc"))
+        .args([
+            "regulate",
+            "rrr2d_palm",
+            "--target",
+            file.to_str().expect("utf-8"),
+            "--vary",
+            "sigma",
+            "--no-contact-constraints",
+            "--json",
+        ])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("graspc runs");
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    assert_eq!(
+        v["converged"],
+        true,
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert_eq!(v["state"]["closed"], serde_json::json!([true]));
+    assert_eq!(v["contacts"][2]["closed"], true);
+    // converged: relative compliance residual ≤ tol (1e-10 for a full-precision target);
+    // dC_g/dσ is O(1) relative per rad here, so σ is recovered to ≈ 1e-10 rad (1e-6 is
+    // a wide margin)
+    let tol = v["tol"].as_f64().expect("tol");
+    assert!(v["compliance_residual"].as_f64().expect("residual") <= tol);
+    let sigma = v["state"]["sigma"].as_array().expect("sigma");
+    for (k, want) in [0.05, 0.0, 0.0].iter().enumerate() {
+        let got = sigma[k].as_f64().expect("number");
+        assert!((got - want).abs() < 1e-6, "σ[{k}] = {got}, want {want}");
+    }
+}
