@@ -345,9 +345,12 @@ fn tmp_variant(name: &str, edit: impl Fn(String) -> String) -> PathBuf {
     d
 }
 
+/// An edit of a model file's text.
+type Edit = dyn Fn(String) -> String;
+
 #[test]
 fn bad_unilateral_fields_are_named_load_errors() {
-    let cases: [(&str, &dyn Fn(String) -> String, &[&str]); 5] = [
+    let cases: [(&str, &Edit, &[&str]); 5] = [
         (
             "negative_gap",
             &|t: String| t.replace("gap = 0.5", "gap = -0.5"),
