@@ -547,3 +547,144 @@ fn regulation_crosses_the_switch_to_a_closed_target() {
         assert!((got - want).abs() < 1e-6, "σ[{k}] = {got}, want {want}");
     }
 }
+
+/// The palm model with a lying penetration: the pad always claims to overlap the object
+/// when open, while closed at the start it pulls (f = K_c (0 − g n) = −5 N). No active
+/// set is consistent, so the loop must stop with a named outcome instead of cycling.
+struct Contradictory(graspc::compiled::Rrr2dPalm);
+
+impl GraspModel for Contradictory {
+    type D = <graspc::compiled::Rrr2dPalm as GraspModel>::D;
+    type I = <graspc::compiled::Rrr2dPalm as GraspModel>::I;
+    type U = <graspc::compiled::Rrr2dPalm as GraspModel>::U;
+    fn name(&self) -> &str {
+        "contradictory"
+    }
+    fn dims(&self) -> graspc::runtime::Dims {
+        self.0.dims()
+    }
+    fn dim_d(&self) -> Self::D {
+        self.0.dim_d()
+    }
+    fn dim_i(&self) -> Self::I {
+        self.0.dim_i()
+    }
+    fn dim_u(&self) -> Self::U {
+        self.0.dim_u()
+    }
+    fn chart_len(&self) -> usize {
+        self.0.chart_len()
+    }
+    fn initial_chart(&self, out: &mut [f64]) {
+        self.0.initial_chart(out);
+    }
+    fn residual(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
+        self.0.residual(chart, phi_d, phi_i, out);
+    }
+    fn jacobians(&self, c: &[f64], d: &[f64], i: &[f64], jd: &mut [f64], ji: &mut [f64]) {
+        self.0.jacobians(c, d, i, jd, ji);
+    }
+    fn residual_scale(&self) -> &[f64] {
+        self.0.residual_scale()
+    }
+    fn variable_scale(&self) -> &[f64] {
+        self.0.variable_scale()
+    }
+    fn initial_phi_d(&self, out: &mut [f64]) {
+        self.0.initial_phi_d(out);
+    }
+    fn kq0(&self) -> &[f64] {
+        self.0.kq0()
+    }
+    fn kq_min(&self) -> &[f64] {
+        self.0.kq_min()
+    }
+    fn kq_max(&self) -> &[f64] {
+        self.0.kq_max()
+    }
+    fn sigma_bounds(&self) -> Option<(&[f64], &[f64])> {
+        self.0.sigma_bounds()
+    }
+    fn u_is_angle(&self) -> &[bool] {
+        self.0.u_is_angle()
+    }
+    fn n_contacts(&self) -> usize {
+        self.0.n_contacts()
+    }
+    fn contact(&self, i: usize) -> Option<graspc::runtime::ContactSpec<'_>> {
+        self.0.contact(i)
+    }
+    fn n_unilateral(&self) -> usize {
+        self.0.n_unilateral()
+    }
+    fn unilateral(&self, i: usize) -> Option<graspc::runtime::UnilateralSpec> {
+        self.0.unilateral(i)
+    }
+    fn penetrations(&self, _: &[f64], _: &[f64], _: &[f64], out: &mut [f64]) {
+        out.fill(1.0);
+    }
+}
+
+#[test]
+fn an_inconsistent_active_set_ends_with_a_named_stop() {
+    let m = Contradictory(compiled());
+    let mut chart = Chart::initial(&m);
+    chart.set_closed(0, true);
+    let mut pd = OVector::<f64, <Contradictory as GraspModel>::D>::zeros();
+    m.initial_phi_d(pd.as_mut_slice());
+    let pi =
+        OVector::<f64, <Contradictory as GraspModel>::I>::from_column_slice(&phi_i_at(&m, 0.0));
+    let rep = solve_equilibrium(&m, &mut chart, &mut pd, &pi, &InnerOptions::default())
+        .expect("the solve runs");
+    assert_eq!(rep.stop, InnerStop::ActiveSetCycle, "{rep:?}");
+    assert!(!rep.converged());
+    // closed → open → closed is a revisit; the single-switch retry revisits too (the
+    // loop allows 2 c + 8 = 10 rounds for c = 1)
+    assert!(rep.active_set_changes >= 1 && rep.active_set_changes <= 10);
+}
+
+/// A state file carries the active set (`closed`): `eval` of a solved closed state is an
+/// equilibrium; the same state with the pad declared open is not (the pad's force rows
+/// then say f = 0).
+#[test]
+fn eval_reads_the_active_set_of_a_state_file() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("unilateral");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let o = Command::new(env!("CARGO_BIN_EXE_graspc"))
+        .args(["compliance", "rrr2d_palm", "--json", "--w=0,-0.2,0"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("graspc runs");
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    let mut state = v["state"].clone();
+    assert_eq!(state["closed"], serde_json::json!([true]));
+    let eval = |state: &serde_json::Value, name: &str| -> (bool, serde_json::Value) {
+        let file = dir.join(name);
+        std::fs::write(&file, state.to_string()).expect("write");
+        let o = Command::new(env!("CARGO_BIN_EXE_graspc"))
+            .args([
+                "eval",
+                "rrr2d_palm",
+                "--state",
+                file.to_str().expect("utf-8"),
+                "--json",
+            ])
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .expect("graspc runs");
+        let v = serde_json::from_slice(&o.stdout).unwrap_or(serde_json::Value::Null);
+        (o.status.success(), v)
+    };
+    let (ok, v) = eval(&state, "closed.json");
+    assert!(ok);
+    // the solve's accuracy (1e-11 N scaled) in the rows' own units
+    assert!(v["equilibrium_residual"].as_f64().expect("number") < 1e-9);
+    state["closed"] = serde_json::json!([false]);
+    let (ok, v) = eval(&state, "open.json");
+    assert!(ok);
+    // f_palm,y ≈ 0.119 N is then a residual of its own
+    assert!(v["equilibrium_residual"].as_f64().expect("number") > 0.1);
+    state["closed"] = serde_json::json!([true, false]);
+    let (ok, _) = eval(&state, "wrong.json");
+    assert!(!ok, "a wrong number of states is a named input error");
+}
