@@ -69,7 +69,7 @@ macro_rules! fk_matches_generated {
                 let u = &phi[..sz.n_u];
                 let q: Vec<f64> = (0..sz.n_q).map(|k| phi[sz.q(k)]).collect();
                 // a random reference orientation of the chart (spatial models)
-                let chart: Vec<f64> = if g::N_CHART == 0 {
+                let chart: Vec<f64> = if sys.rotation_chart_len() == 0 {
                     Vec::new()
                 } else {
                     graspc::codegen::kinematics::Rot3::from_rpy([
@@ -87,13 +87,20 @@ macro_rules! fk_matches_generated {
                 let mine = fk_layout(&fk);
                 let mut arr = [0.0; g::N_PHI];
                 arr.copy_from_slice(&phi);
+                // the generated code's chart parameters: R_ref, then the unilateral
+                // contacts' states (the frames do not depend on them)
+                let params: Vec<f64> = chart
+                    .iter()
+                    .copied()
+                    .chain(sys.unilateral.iter().map(|_| 1.0))
+                    .collect();
                 let mut carr = [0.0; g::N_CHART];
-                carr.copy_from_slice(&chart);
+                carr.copy_from_slice(&params);
                 let mut out = [[0.0; 24]; g::N_CONTACTS];
                 g::contact_frames(&arr, &carr, &mut out);
                 let generated: Vec<f64> = out.iter().flatten().copied().collect();
                 let mut interpreted = vec![0.0; generated.len()];
-                let with_chart: Vec<f64> = phi.iter().chain(&chart).copied().collect();
+                let with_chart: Vec<f64> = phi.iter().chain(&params).copied().collect();
                 interp.frames(&with_chart, &mut work, &mut interpreted);
                 // positions are O(100) mm, rotations O(1): 1e-12 relative to the larger
                 // is a few hundred ulps of accumulated rounding along a 4-joint chain
@@ -128,6 +135,7 @@ macro_rules! fk_matches_generated {
 fk_matches_generated!(fk_matches_generated_rrr2d, rrr2d);
 fk_matches_generated!(fk_matches_generated_pinch3d, pinch3d);
 fk_matches_generated!(fk_matches_generated_dlr_hit_ii, dlr_hit_ii);
+fk_matches_generated!(fk_matches_generated_rrr2d_palm, rrr2d_palm);
 
 #[test]
 fn fk_json_has_the_documented_keys_and_the_paper_geometry() {
@@ -281,7 +289,7 @@ fn a_metre_urdf_read_as_millimetres_is_warned() {
     let o = graspc(&["fk", d.to_str().unwrap()]);
     assert!(String::from_utf8_lossy(&o.stderr).contains("urdf_length_unit"));
     // the shipped models are consistent
-    for name in ["rrr2d", "pinch3d", "dlr_hit_ii"] {
+    for name in ["rrr2d", "pinch3d", "dlr_hit_ii", "rrr2d_palm"] {
         let m = graspc::codegen::model::load(&model_dir(name)).expect("loads");
         assert!(m.warnings.is_empty(), "{name}: {:?}", m.warnings);
     }
