@@ -688,3 +688,53 @@ fn eval_reads_the_active_set_of_a_state_file() {
     let (ok, _) = eval(&state, "wrong.json");
     assert!(!ok, "a wrong number of states is a named input error");
 }
+
+/// A spatial model (rotation chart and unilateral states together): pinch3d with both
+/// fingertips unilateral (gap 0). Where they push, both stay closed and the answer is
+/// the bilateral pinch3d's: the same equations (f = K_c p), so the same state and C_g to
+/// the solver's accuracy, 1e-9 relative.
+#[test]
+fn a_spatial_grasp_whose_unilateral_contacts_push_is_the_bilateral_one() {
+    let src = model_dir("pinch3d");
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("unilateral")
+        .join("pinch3d_uni");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("dir");
+    std::fs::copy(src.join("pinch3d.urdf"), dir.join("pinch3d.urdf")).expect("copy");
+    let text = std::fs::read_to_string(src.join("model.toml")).expect("read");
+    let text = text
+        .replace("type = \"hard\"", "type = \"hard\"\nunilateral = true")
+        .replace("type = \"soft\"", "type = \"soft\"\nunilateral = true");
+    std::fs::write(dir.join("model.toml"), text).expect("write");
+    let uni = graspc::InterpretedModel::load(&dir).expect("loads");
+    assert_eq!(uni.n_unilateral(), 2);
+    assert_eq!(uni.chart_len(), 9 + 2);
+    let bil = graspc::compiled::Pinch3d;
+    let mut pi = vec![0.0; bil.dims().n_i()];
+    let [_, k, s] = bil.dims().i_offsets();
+    pi[k..s].copy_from_slice(bil.kq0());
+    pi[s] = 0.1; // the "close" synergy squeezes the object
+    let a = solve(&bil, &pi, None);
+    let b = solve(&uni, &pi, None);
+    assert_eq!(a.stop, InnerStop::Converged);
+    assert_eq!(b.stop, InnerStop::Converged);
+    assert!(b.chart.is_closed(0) && b.chart.is_closed(1));
+    for (x, y) in a.c.iter().zip(&b.c) {
+        assert!((x - y).abs() <= 1e-9 * x.abs().max(1e-3), "C_g {x} vs {y}");
+    }
+    for (x, y) in a.phi_d.iter().zip(&b.phi_d) {
+        assert!((x - y).abs() <= 1e-9 * x.abs().max(1.0));
+    }
+    // the orientation is carried beside the states (compiled and interpreted round
+    // differently: 1e-12)
+    let (ra, rb) = (
+        a.chart.rotation().expect("R"),
+        b.chart.rotation().expect("R"),
+    );
+    for i in 0..3 {
+        for j in 0..3 {
+            assert!((ra[i][j] - rb[i][j]).abs() < 1e-12);
+        }
+    }
+}

@@ -326,6 +326,32 @@ mod tests {
     }
 
     #[test]
+    fn unilateral_states_follow_the_rotation_and_survive_recentring() {
+        let mut c = Chart::from_rotation(chart_rotation([0.1, 0.2, 0.3]))
+            .unwrap()
+            .with_unilateral_of(&Chart {
+                n_active: 3,
+                ..Chart::NONE
+            });
+        assert_eq!(c.n_unilateral(), 3);
+        assert_eq!(c.as_slice().len(), CHART_LEN + 3);
+        c.set_closed(1, true);
+        c.set_closed(7, true); // beyond: ignored
+        assert_eq!(c.closed_bits(), 0b010);
+        assert_eq!(&c.as_slice()[CHART_LEN..], &[0.0, 1.0, 0.0]);
+        let mut u = [0.0, 0.0, 0.0, 0.2, -0.1, 0.3];
+        c.recentre(&mut u);
+        assert!(c.is_closed(1) && !c.is_closed(0) && !c.is_closed(2));
+        assert_eq!(c.n_unilateral(), 3);
+        // a planar chart: the states alone
+        let mut p = Chart::NONE.with_unilateral_of(&c);
+        assert_eq!(p.as_slice(), &[0.0, 1.0, 0.0]);
+        assert!(p.rotation().is_none());
+        p.set_closed(0, true);
+        assert_eq!(p.closed_bits(), 0b011);
+    }
+
+    #[test]
     fn rejects_non_rotations() {
         let mirror = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
         assert!(Chart::from_rotation(mirror).is_err());
