@@ -198,7 +198,7 @@ pub const U_IS_ANGLE: [bool; N_U] = [false, false, true];
 /// of E; see `docs/model-format.md`).
 pub const N_CHART: usize = 1;
 /// The start chart: R_ref (row-major; the model file's `u0` angles), then the
-/// unilateral states (1 closed where the gap is 0, 0 open).
+/// unilateral states (1 closed where the contact touches at the start, 0 open across a gap).
 pub const CHART0: [f64; N_CHART] = [0.0];
 /// Initial object pose u0 (spatial: x, y, z and ω = 0, the orientation is CHART0).
 pub const U0: [f64; N_U] = [0.0, 50.0, 0.0];

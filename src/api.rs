@@ -51,7 +51,7 @@ pub struct State {
     pub rotation: Option<Vec<Vec<f64>>>,
     /// Models with unilateral contacts: the active set, whether each unilateral contact
     /// (file order) is closed. Absent for models without; in a state file read by
-    /// `eval`, optional (default: the model's start, closed where the gap is 0).
+    /// `eval`, optional (default: the model's start, closed where a contact touches).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub closed: Option<Vec<bool>>,
 }

@@ -738,3 +738,36 @@ fn a_spatial_grasp_whose_unilateral_contacts_push_is_the_bilateral_one() {
         }
     }
 }
+
+/// The gap declared the other way (docs/model-format.md): {O} on the ball's surface by
+/// `object_xyz` (its lowest point, (0, −25) in {B}) and `gap` = 0, so that the start
+/// strain holds the 0.5 mm. The pad starts open and the answers are the same equations,
+/// so the same numbers (1e-9 relative).
+#[test]
+fn a_gap_held_by_object_xyz_is_the_same_pad() {
+    let dir = tmp_variant("object_xyz", |t| {
+        t.replace("gap = 0.5\n", "object_xyz = [0.0, -25.0, 0.0]\n")
+    });
+    let other = graspc::InterpretedModel::load(&dir).expect("loads");
+    let m = compiled();
+    assert_eq!(
+        Chart::initial(&other).is_closed(0),
+        false,
+        "open at the start"
+    );
+    for w in [0.0, -0.03, -0.2] {
+        let (a, b) = (
+            solve(&m, &phi_i_at(&m, w), None),
+            solve(&other, &phi_i_at(&other, w), None),
+        );
+        assert_eq!(a.chart.is_closed(0), b.chart.is_closed(0), "w_y = {w}");
+        for (x, y) in a.c.iter().zip(&b.c) {
+            assert!(
+                (x - y).abs() <= 1e-9 * x.abs().max(1e-3),
+                "w_y = {w}: {x} vs {y}"
+            );
+        }
+        let (pa, pb) = (palm(&m, &a), palm(&other, &b));
+        assert!((pa.penetration - pb.penetration).abs() < 1e-9);
+    }
+}

@@ -921,7 +921,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     } else {
         quote! {
             /// The start chart: R_ref (row-major; the model file's `u0` angles), then the
-            /// unilateral states (1 closed where the gap is 0, 0 open).
+            /// unilateral states (1 closed where the contact touches at the start, 0 open across a gap).
         }
     };
     // contact physics (DESIGN.md, "Physical validity")

@@ -756,13 +756,23 @@ impl GraspSystem {
         variable_scale.extend((0..sz.n_s).map(|_| l));
 
         let mut chart0 = chart0;
-        // unilateral states after R_ref: closed (1) when the contact touches at the start
-        // (gap 0), open (0) across a gap
-        chart0.extend(
-            unilateral
-                .iter()
-                .map(|u| if u.gap > 0.0 { 0.0 } else { 1.0 }),
-        );
+        // unilateral states after R_ref: closed (1) where the contact touches at the start
+        // (its penetration δ0 ≥ −1e-9 of the length scale, the rounding of the frame
+        // constants), open (0) across a gap (`gap`, or {O} placed apart by `object_xyz`)
+        if !unilateral.is_empty() {
+            let mut vars0 = vec![0.0; sz.n_phi()];
+            vars0[..sz.n_u].copy_from_slice(&u0);
+            for (k, &kq) in model.kq0.iter().enumerate() {
+                vars0[sz.kq(k)] = kq;
+            }
+            vars0.extend_from_slice(&chart0);
+            vars0.extend(unilateral.iter().map(|_| 0.0));
+            let mut delta0 = vec![0.0; unilateral.len()];
+            g.tape(&penetration)
+                .eval(&vars0, &mut Vec::new(), &mut delta0);
+            let tol = 1e-9 * length_scale;
+            chart0.extend(delta0.iter().map(|&d| if d >= -tol { 1.0 } else { 0.0 }));
+        }
         GraspSystem {
             penetration,
             unilateral,

@@ -181,7 +181,7 @@ impl Chart {
 
     /// The chart of a model's start (its `initial_chart`): R_ref for a model with a
     /// rotation chart, then the start state of every unilateral contact
-    /// ([`GraspModel::n_unilateral`]; closed where its gap is 0). [`Chart::NONE`] for a
+    /// ([`GraspModel::n_unilateral`]; closed where it touches at the start). [`Chart::NONE`] for a
     /// model with neither. A model claiming more than [`MAX_UNILATERAL`] unilateral
     /// contacts gets a chart of the wrong length, which the solvers refuse.
     pub fn initial<M: GraspModel + ?Sized>(m: &M) -> Chart {

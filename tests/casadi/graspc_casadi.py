@@ -452,7 +452,8 @@ def start_chart(M):
 
 def start_params(M):
     """All chart parameters at the start: R_ref (start_chart), then each unilateral
-    contact's state, closed (1) where its gap is 0, open (0) across a gap."""
+    contact's state, closed (1) where its gap is 0, open (0) across a gap (the cross-check
+    passes graspc's chart with every point, so this default is for `info` only)."""
     return start_chart(M) + [0.0 if c["gap"] > 0.0 else 1.0
                              for c in M.contacts if c["unilateral"]]
 
