@@ -750,11 +750,7 @@ fn a_gap_held_by_object_xyz_is_the_same_pad() {
     });
     let other = graspc::InterpretedModel::load(&dir).expect("loads");
     let m = compiled();
-    assert_eq!(
-        Chart::initial(&other).is_closed(0),
-        false,
-        "open at the start"
-    );
+    assert!(!Chart::initial(&other).is_closed(0), "open at the start");
     for w in [0.0, -0.03, -0.2] {
         let (a, b) = (
             solve(&m, &phi_i_at(&m, w), None),
