@@ -1,6 +1,8 @@
 //! Sec. VI-D on the DLR/HIT Hand II model (`models/dlr_hit_ii`): the start is an
 //! unloaded equilibrium, the round trip δk_q = +100, δσ = +0.6 is recovered by the
-//! regulation, and C_g agrees with finite differences of re-solved equilibria.
+//! regulation, and C_g agrees with finite differences of re-solved equilibria; the ball is
+//! clear of the palm and of every inner phalanx at the start and the loaded state (why
+//! unilateral contacts there would not change this placement: NOTES.md).
 
 mod common;
 
@@ -138,4 +140,65 @@ fn check_fd(sigma: f64, dkq: f64) {
 fn compliance_matches_resolved_equilibria_at_start_and_loaded() {
     check_fd(0.0, 0.0);
     check_fd(0.6, 100.0);
+}
+
+/// Distance from the ball's surface to the palm plane and to every proximal and middle
+/// phalanx at the solved state for `inputs`, mm: the surfaces a unilateral palm or phalanx
+/// contact would use (models/dlr_hit_ii/NOTES.md, "Physical validity": the links are
+/// lines, the palm is the y–z plane of {A}, normal +x).
+fn surface_gaps(inputs: &graspc::api::Inputs) -> (graspc::api::SolveOutput, Vec<(String, f64)>) {
+    let out = graspc::api::compliance(&DlrHitIi, graspc::api::Evaluation::Compiled, inputs)
+        .expect("solve");
+    let m = graspc::fk::load_model("dlr_hit_ii").expect("model");
+    let (u, chart) = graspc::fk::state_pose(&m, &out.state);
+    let fk = graspc::fk::forward(&m, &out.state.q, &u, &chart);
+    let c = fk.object.position;
+    let r = 35.0;
+    let mut gaps = vec![("palm".to_string(), c[0] - r)];
+    for f in ["thumb", "index", "middle", "ring", "little"] {
+        for (a, b) in [("l2", "l3"), ("l3", "l4")] {
+            let pa = fk.links[&format!("{f}_{a}")].position;
+            let pb = fk.links[&format!("{f}_{b}")].position;
+            let ab: Vec<f64> = (0..3).map(|i| pb[i] - pa[i]).collect();
+            let ac: Vec<f64> = (0..3).map(|i| c[i] - pa[i]).collect();
+            let t = (ab.iter().zip(&ac).map(|(x, y)| x * y).sum::<f64>()
+                / ab.iter().map(|x| x * x).sum::<f64>())
+            .clamp(0.0, 1.0);
+            let d = (0..3)
+                .map(|i| (ac[i] - t * ab[i]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            gaps.push((format!("{f}_{a}"), d - r));
+        }
+    }
+    (out, gaps)
+}
+
+/// Why unilateral palm or phalanx contacts cannot make this placement's loaded state
+/// physical: at the start and at the loaded state (k_q + 100, σ + 0.6) the ball is clear of
+/// the palm and of every inner phalanx, so such a contact would be open at both and carry
+/// nothing; the loaded state stays invalid (NOTES.md). A re-placement that changes this
+/// must update NOTES.md and this test.
+#[test]
+fn no_palm_or_phalanx_surface_reaches_the_ball() {
+    let start = graspc::api::Inputs::default();
+    let loaded = graspc::api::Inputs {
+        kq: Some(vec![250.0]),
+        sigma: Some(vec![0.6]),
+        w: None,
+    };
+    for (name, inputs, valid) in [("start", &start, true), ("loaded", &loaded, false)] {
+        let (out, gaps) = surface_gaps(inputs);
+        assert!(out.converged, "{name}: {}", out.stop_reason);
+        assert_eq!(
+            out.physics.valid, valid,
+            "{name}: {:?}",
+            out.physics.warnings
+        );
+        for (s, g) in &gaps {
+            // open means a positive gap; the positions are exact to the solve's accuracy
+            // (far below a µm), so any positive value is open
+            assert!(*g > 0.0, "{name}: {s} gap {g} mm");
+        }
+    }
 }
