@@ -8,6 +8,7 @@
 // separate functions); Φ_d* has 114 and Φ_i* 15 structural non-zeros.
 //   residual               233 operations (113 add, 106 mul, 0 neg, 14 sin/cos).
 //   kernel                 359 operations (150 add, 146 mul, 49 neg, 14 sin/cos).
+//   kernel_directional     625 operations (268 add, 292 mul, 51 neg, 14 sin/cos).
 //   phi_d_star             283 operations (106 add, 120 mul, 43 neg, 14 sin/cos).
 //   phi_i_star             12 operations (6 add, 0 mul, 6 neg, 0 sin/cos).
 //   block_grasp_matrix     108 operations (43 add, 48 mul, 3 neg, 14 sin/cos).
@@ -707,6 +708,384 @@ pub fn kernel(
         ji[194] = t126;
         ji[260] = phi_i[8];
     }
+}
+/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `c * N_D + r`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). 625 operations (268 add, 292 mul, 51 neg, 14 sin/cos).
+pub fn kernel_directional(
+    phi_d: &[f64; N_D],
+    _phi_i: &[f64; N_I],
+    _chart: &[f64; N_CHART],
+    v_d: &[f64; N_D],
+    v_i: &[f64; N_I],
+    djd: &mut [f64; N_D * N_D],
+    dji: &mut [f64; N_D * N_I],
+) {
+    let (t0, t1) = math::sin_cos(phi_d[2]);
+    let t2 = 3.141592653589793 + phi_d[13];
+    let (t3, t4) = math::sin_cos(t2);
+    let t5 = t4 * 50.0;
+    let t6 = (-1.5707963267948966) + phi_d[14];
+    let (t7, t8) = math::sin_cos(t6);
+    let t9 = t4 * t8 - t3 * t7;
+    let t10 = t4 * t7 + t3 * t8;
+    let t11 = 50.0 * t9;
+    let t12 = 50.0 * t10;
+    let t13 = (-1.5707963267948966) + phi_d[15];
+    let (t14, t15) = math::sin_cos(t13);
+    let t16 = 50.0 * (t9 * t15 - t10 * t14);
+    let t17 = 50.0 * (t9 * t14 + t10 * t15);
+    let t18 = t3 * 50.0 + t12 + t17;
+    let t19 = t1 * (-25.0);
+    let t20 = t0 * (-25.0);
+    let t21 = (-25.0) + t5 + t11 + t16 - (phi_d[0] + t19);
+    let t22 = t18 - (phi_d[1] + t20);
+    let (t23, t24) = math::sin_cos(phi_d[16]);
+    let t25 = 50.0 * t24;
+    let t26 = 1.5707963267948966 + phi_d[17];
+    let (t27, t28) = math::sin_cos(t26);
+    let t29 = t24 * t28 - t23 * t27;
+    let t30 = t24 * t27 + t23 * t28;
+    let t31 = 50.0 * t29;
+    let t32 = 50.0 * t30;
+    let t33 = 1.5707963267948966 + phi_d[18];
+    let (t34, t35) = math::sin_cos(t33);
+    let t36 = 50.0 * (t29 * t35 - t30 * t34);
+    let t37 = 50.0 * (t29 * t34 + t30 * t35);
+    let t38 = 50.0 * t23 + t32 + t37;
+    let t39 = t1 * 25.0;
+    let t40 = t0 * 25.0;
+    let t41 = 25.0 + t25 + t31 + t36 - (phi_d[0] + t39);
+    let t42 = t38 - (phi_d[1] + t40);
+    let t43 = t1 * t18;
+    let t44 = t16 + (t5 + t11);
+    let t45 = t0 * t44;
+    let t46 = t12 + t17;
+    let t47 = t1 * t46;
+    let t48 = t11 + t16;
+    let t49 = t0 * t48;
+    let t50 = t1 * t17;
+    let t51 = t0 * t16;
+    let t52 = t1 * t20;
+    let t53 = t0 * t19;
+    let t54 = t0 * t20;
+    let t55 = t1 * t19;
+    let t56 = t1 * t38;
+    let t57 = t36 + (t25 + t31);
+    let t58 = t0 * t57;
+    let t59 = t32 + t37;
+    let t60 = t1 * t59;
+    let t61 = t31 + t36;
+    let t62 = t0 * t61;
+    let t63 = t1 * t37;
+    let t64 = t0 * t36;
+    let t65 = t1 * t40;
+    let t66 = t0 * t39;
+    let t67 = t0 * t40;
+    let t68 = t1 * t39;
+    let t69 = t65 + t66;
+    let t70 = t68 - t67;
+    let t71 = t55 - t54;
+    let t72 = t52 + t53;
+    let t73 = t0 * v_d[2];
+    let t74 = -t73;
+    let t75 = t1 * v_d[2];
+    let t76 = -t75;
+    let t77 = t3 * v_d[13];
+    let t78 = t4 * v_d[13];
+    let t79 = t7 * v_d[14];
+    let t80 = t8 * v_d[14];
+    let t81 = t8 * t77 + t4 * t79 + (t7 * t78 + t3 * t80);
+    let t82 = t4 * t80 - t7 * t77 + (t8 * t78 - t3 * t79);
+    let t83 = 50.0 * t81;
+    let t84 = 50.0 * t82;
+    let t85 = t14 * v_d[15];
+    let t86 = t15 * v_d[15];
+    let t87 = 50.0 * (t15 * t81 + t9 * t85 + (t14 * t82 + t10 * t86));
+    let t88 = 50.0 * t77 + t83 + t87;
+    let t89 = 50.0 * (t9 * t86 - t14 * t81 + (t15 * t82 - t10 * t85));
+    let t90 = 50.0 * t78 + t84 + t89;
+    let t91 = (-25.0) * t73;
+    let t92 = (-25.0) * t75;
+    let t93 = t88 + (v_d[0] - t91);
+    let t94 = t90 - (v_d[1] + t92);
+    let t95 = t23 * v_d[16];
+    let t96 = t24 * v_d[16];
+    let t97 = t27 * v_d[17];
+    let t98 = t28 * v_d[17];
+    let t99 = t28 * t95 + t24 * t97 + (t27 * t96 + t23 * t98);
+    let t100 = t24 * t98 - t27 * t95 + (t28 * t96 - t23 * t97);
+    let t101 = 50.0 * t99;
+    let t102 = 50.0 * t100;
+    let t103 = t34 * v_d[18];
+    let t104 = t35 * v_d[18];
+    let t105 = 50.0 * (t35 * t99 + t29 * t103 + (t34 * t100 + t30 * t104));
+    let t106 = 50.0 * t95 + t101 + t105;
+    let t107 = 50.0 * (t29 * t104 - t34 * t99 + (t35 * t100 - t30 * t103));
+    let t108 = 50.0 * t96 + t102 + t107;
+    let t109 = 25.0 * t73;
+    let t110 = 25.0 * t75;
+    let t111 = t106 + (v_d[0] - t109);
+    let t112 = t108 - (v_d[1] + t110);
+    let t113 = t1 * t90 - t18 * t73;
+    let t114 = t44 * t75 - t0 * t88;
+    let t115 = t114 - t113;
+    let t116 = t84 + t89;
+    let t117 = t1 * t116 - t46 * t73;
+    let t118 = t83 + t87;
+    let t119 = t48 * t75 - t0 * t118;
+    let t120 = t119 - t117;
+    let t121 = t1 * t89 - t17 * t73;
+    let t122 = t16 * t75 - t0 * t87;
+    let t123 = t122 - t121;
+    let t124 = t1 * t92 - t20 * t73;
+    let t125 = t124 - (t21 * t75 - t0 * t93);
+    let t126 = t19 * t75 - t0 * t91;
+    let t127 = t1 * t94 - t22 * t73 - t126;
+    let t128 = t125 + t127;
+    let t129 = -t128;
+    let t130 = t18 * t75 + t0 * t90 - (t44 * t73 + t1 * t88);
+    let t131 = t46 * t75 + t0 * t116 - (t48 * t73 + t1 * t118);
+    let t132 = t17 * t75 + t0 * t89 - (t16 * t73 + t1 * t87);
+    let t133 = t20 * t75 + t0 * t92;
+    let t134 = t133 - (t21 * t73 + t1 * t93);
+    let t135 = t19 * t73 + t1 * t91;
+    let t136 = t22 * t75 + t0 * t94 - t135;
+    let t137 = t134 + t136;
+    let t138 = t1 * t108 - t38 * t73;
+    let t139 = t57 * t75 - t0 * t106;
+    let t140 = t139 - t138;
+    let t141 = t102 + t107;
+    let t142 = t1 * t141 - t59 * t73;
+    let t143 = t101 + t105;
+    let t144 = t61 * t75 - t0 * t143;
+    let t145 = t144 - t142;
+    let t146 = t1 * t107 - t37 * t73;
+    let t147 = t36 * t75 - t0 * t105;
+    let t148 = t147 - t146;
+    let t149 = t1 * t110 - t40 * t73;
+    let t150 = t149 - (t41 * t75 - t0 * t111);
+    let t151 = t39 * t75 - t0 * t109;
+    let t152 = t1 * t112 - t42 * t73 - t151;
+    let t153 = t150 + t152;
+    let t154 = -t153;
+    let t155 = t38 * t75 + t0 * t108 - (t57 * t73 + t1 * t106);
+    let t156 = t59 * t75 + t0 * t141 - (t61 * t73 + t1 * t143);
+    let t157 = t37 * t75 + t0 * t107 - (t36 * t73 + t1 * t105);
+    let t158 = t40 * t75 + t0 * t110;
+    let t159 = t158 - (t41 * t73 + t1 * t111);
+    let t160 = t39 * t73 + t1 * t109;
+    let t161 = t42 * t75 + t0 * t112 - t160;
+    let t162 = t159 + t161;
+    let t163 = t1 * v_d[5] - phi_d[5] * t73
+        + (t1 * v_d[3] - phi_d[3] * t73 - (phi_d[4] * t75 + t0 * v_d[4]))
+        - (phi_d[6] * t75 + t0 * v_d[6]);
+    let t164 = -(t1 * v_d[6] - phi_d[6] * t73
+        + (phi_d[5] * t75 + t0 * v_d[5]
+            + (phi_d[3] * t75 + t0 * v_d[3] + (t1 * v_d[4] - phi_d[4] * t73))));
+    let t165 = t149 + t151;
+    let t166 = t158 + t160;
+    let t167 = t133 + t135;
+    let t168 = t124 + t126;
+    let t169 = (t65 - t0 * t41 + t69 + (t1 * t42 - t66 - t69)) * v_d[6]
+        + phi_d[6] * (t150 + t165 + (t152 - t165))
+        + ((t52 - t0 * t21 + t72 + (t1 * t22 - t53 - t72)) * v_d[4]
+            + phi_d[4] * (t125 + t168 + (t127 - t168))
+            - ((t71 - (t1 * t21 + t54) - (t0 * t22 + t55 + t71)) * v_d[3]
+                - phi_d[3] * (t134 + t167 + (t136 - t167)))
+            - ((t70 - (t1 * t41 + t67) - (t0 * t42 + t68 + t70)) * v_d[5]
+                - phi_d[5] * (t159 + t166 + (t161 - t166))));
+    let t170 = phi_d[3] * t130 + (t0 * t18 + t1 * t44) * v_d[3];
+    let t171 = phi_d[4] * t115 + (t45 - t43) * v_d[4] - t170;
+    let t172 = phi_d[3] * t131 + (t0 * t46 + t1 * t48) * v_d[3];
+    let t173 = phi_d[4] * t120 + (t49 - t47) * v_d[4] - t172;
+    let t174 = phi_d[3] * t132 + (t0 * t17 + t1 * t16) * v_d[3];
+    let t175 = phi_d[4] * t123 + (t51 - t50) * v_d[4] - t174;
+    let t176 = phi_d[5] * t155 + (t0 * t38 + t1 * t57) * v_d[5];
+    let t177 = phi_d[6] * t140 + (t58 - t56) * v_d[6] - t176;
+    let t178 = phi_d[5] * t156 + (t0 * t59 + t1 * t61) * v_d[5];
+    let t179 = phi_d[6] * t145 + (t62 - t60) * v_d[6] - t178;
+    let t180 = phi_d[5] * t157 + (t0 * t37 + t1 * t36) * v_d[5];
+    let t181 = phi_d[6] * t148 + (t64 - t63) * v_d[6] - t180;
+    let t182 = -(t170 + ((t43 - t45) * v_d[4] + phi_d[4] * (t113 - t114)));
+    let t183 = -t115;
+    let t184 = -t130;
+    let t185 = -t171;
+    let t186 = -t131;
+    let t187 = -t173;
+    let t188 = -t132;
+    let t189 = -t175;
+    let t190 = -(t172 + ((t47 - t49) * v_d[4] + phi_d[4] * (t117 - t119)));
+    let t191 = -t120;
+    let t192 = -(t174 + ((t50 - t51) * v_d[4] + phi_d[4] * (t121 - t122)));
+    let t193 = -t123;
+    let t194 = -(t176 + ((t56 - t58) * v_d[6] + phi_d[6] * (t138 - t139)));
+    let t195 = -t140;
+    let t196 = -t155;
+    let t197 = -t177;
+    let t198 = -t156;
+    let t199 = -t179;
+    let t200 = -t157;
+    let t201 = -t181;
+    let t202 = -(t178 + ((t60 - t62) * v_d[6] + phi_d[6] * (t142 - t144)));
+    let t203 = -t145;
+    let t204 = -(t180 + ((t63 - t64) * v_d[6] + phi_d[6] * (t146 - t147)));
+    let t205 = -t148;
+    let t206 = -(10.0 * t73);
+    let t207 = 10.0 * t75;
+    let t208 = -t207;
+    let t209 = -(10.0 * t128);
+    let t210 = -(10.0 * t115);
+    let t211 = -(10.0 * t120);
+    let t212 = -(10.0 * t123);
+    let t213 = 10.0 * t137;
+    let t214 = -(10.0 * t130);
+    let t215 = -(10.0 * t131);
+    let t216 = -(10.0 * t132);
+    let t217 = -(10.0 * t153);
+    let t218 = -(10.0 * t140);
+    let t219 = -(10.0 * t145);
+    let t220 = -(10.0 * t148);
+    let t221 = 10.0 * t162;
+    let t222 = -(10.0 * t155);
+    let t223 = -(10.0 * t156);
+    let t224 = -(10.0 * t157);
+    let t225 = v_d[16] + v_i[9];
+    let t226 = v_d[17] + v_i[10];
+    let t227 = v_d[18] + v_i[11];
+    let t228 = -v_i[3];
+    let t229 = -(v_i[9] - v_d[13]);
+    let t230 = -v_i[4];
+    let t231 = -(v_i[10] - v_d[14]);
+    let t232 = -v_i[5];
+    let t233 = -(v_i[11] - v_d[15]);
+    djd[44] = t164;
+    djd[66] = t74;
+    djd[88] = t76;
+    djd[110] = t74;
+    djd[132] = t76;
+    djd[45] = t163;
+    djd[67] = t75;
+    djd[89] = t74;
+    djd[111] = t75;
+    djd[133] = t74;
+    djd[2] = t164;
+    djd[24] = t163;
+    djd[46] = t169;
+    djd[68] = t129;
+    djd[90] = t137;
+    djd[112] = t154;
+    djd[134] = t162;
+    djd[288] = t171;
+    djd[310] = t173;
+    djd[332] = t175;
+    djd[354] = t177;
+    djd[376] = t179;
+    djd[398] = t181;
+    djd[47] = t182;
+    djd[69] = t183;
+    djd[91] = t184;
+    djd[157] = 0.0;
+    djd[289] = t185;
+    djd[311] = t187;
+    djd[333] = t189;
+    djd[48] = t190;
+    djd[70] = t191;
+    djd[92] = t186;
+    djd[180] = 0.0;
+    djd[290] = t187;
+    djd[312] = t187;
+    djd[334] = t189;
+    djd[49] = t192;
+    djd[71] = t193;
+    djd[93] = t188;
+    djd[203] = 0.0;
+    djd[291] = t189;
+    djd[313] = t189;
+    djd[335] = t189;
+    djd[50] = t194;
+    djd[116] = t195;
+    djd[138] = t196;
+    djd[226] = 0.0;
+    djd[358] = t197;
+    djd[380] = t199;
+    djd[402] = t201;
+    djd[51] = t202;
+    djd[117] = t203;
+    djd[139] = t198;
+    djd[249] = 0.0;
+    djd[359] = t199;
+    djd[381] = t199;
+    djd[403] = t201;
+    djd[52] = t204;
+    djd[118] = t205;
+    djd[140] = t200;
+    djd[272] = 0.0;
+    djd[360] = t201;
+    djd[382] = t201;
+    djd[404] = t201;
+    djd[9] = t206;
+    djd[31] = t207;
+    djd[53] = t209;
+    djd[75] = 0.0;
+    djd[295] = t210;
+    djd[317] = t211;
+    djd[339] = t212;
+    djd[10] = t208;
+    djd[32] = t206;
+    djd[54] = t213;
+    djd[98] = 0.0;
+    djd[296] = t214;
+    djd[318] = t215;
+    djd[340] = t216;
+    djd[11] = t206;
+    djd[33] = t207;
+    djd[55] = t217;
+    djd[121] = 0.0;
+    djd[363] = t218;
+    djd[385] = t219;
+    djd[407] = t220;
+    djd[12] = t208;
+    djd[34] = t206;
+    djd[56] = t221;
+    djd[144] = 0.0;
+    djd[364] = t222;
+    djd[386] = t223;
+    djd[408] = t224;
+    djd[167] = 0.0;
+    djd[299] = v_i[3];
+    djd[190] = 0.0;
+    djd[322] = v_i[4];
+    djd[213] = 0.0;
+    djd[345] = v_i[5];
+    djd[236] = 0.0;
+    djd[368] = v_i[6];
+    djd[259] = 0.0;
+    djd[391] = v_i[7];
+    djd[282] = 0.0;
+    djd[414] = v_i[8];
+    djd[173] = 0.0;
+    djd[239] = 0.0;
+    djd[437] = 0.0;
+    djd[196] = 0.0;
+    djd[262] = 0.0;
+    djd[460] = 0.0;
+    djd[219] = 0.0;
+    djd[285] = 0.0;
+    djd[483] = 0.0;
+    dji[0] = 0.0;
+    dji[23] = 0.0;
+    dji[46] = 0.0;
+    dji[79] = t229;
+    dji[211] = t228;
+    dji[102] = t231;
+    dji[234] = t230;
+    dji[125] = t233;
+    dji[257] = t232;
+    dji[148] = t225;
+    dji[214] = v_i[6];
+    dji[171] = t226;
+    dji[237] = v_i[7];
+    dji[194] = t227;
+    dji[260] = v_i[8];
 }
 /// Number of structural non-zeros of Φ_d* = ∂E/∂φ_d (eqs. 29, 32).
 pub const PHI_D_STAR_NNZ: usize = 114;
@@ -1643,6 +2022,35 @@ impl graspc_runtime::GraspModel for Rrr2d {
                 }
             }
         }
+    }
+    fn jacobians_directional(
+        &self,
+        chart: &[f64],
+        phi_d: &[f64],
+        phi_i: &[f64],
+        v_d: &[f64],
+        v_i: &[f64],
+        djac_d: &mut [f64],
+        djac_i: &mut [f64],
+    ) -> bool {
+        match (
+            <&[f64; N_D]>::try_from(phi_d),
+            <&[f64; N_I]>::try_from(phi_i),
+            <&[f64; N_CHART]>::try_from(chart),
+            <&[f64; N_D]>::try_from(v_d),
+            <&[f64; N_I]>::try_from(v_i),
+            <&mut [f64; N_D * N_D]>::try_from(&mut *djac_d),
+            <&mut [f64; N_D * N_I]>::try_from(&mut *djac_i),
+        ) {
+            (Ok(pd), Ok(pi), Ok(ch), Ok(vd), Ok(vi), Ok(dd), Ok(di)) => {
+                kernel_directional(pd, pi, ch, vd, vi, dd, di)
+            }
+            _ => {
+                djac_d.fill(f64::NAN);
+                djac_i.fill(f64::NAN);
+            }
+        }
+        true
     }
     fn residual_scale(&self) -> &[f64] {
         &RESIDUAL_SCALE

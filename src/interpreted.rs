@@ -14,6 +14,8 @@ pub struct InterpretedModel {
     interp: Interpreted,
     phi: RefCell<Vec<f64>>,
     work: RefCell<Vec<f64>>,
+    /// φ, the chart and a direction: the input of the directional derivative.
+    dir_vars: RefCell<Vec<f64>>,
     u_is_angle: Vec<bool>,
     /// Per contact: offset in f, and the directions of all components (f order).
     offsets: Vec<usize>,
@@ -42,6 +44,7 @@ impl InterpretedModel {
             directions,
             phi: RefCell::new(vec![0.0; sz.n_phi() + interp.system.chart_len()]),
             work: RefCell::new(Vec::new()),
+            dir_vars: RefCell::new(Vec::new()),
             u_is_angle: (0..sz.n_u).map(|i| kind.u_is_angle(i)).collect(),
             interp,
         }
@@ -118,6 +121,28 @@ impl GraspModel for InterpretedModel {
         self.with_phi(chart, phi_d, phi_i, |phi, work| {
             self.interp.jacobians_dense(phi, work, jac_d, jac_i)
         });
+    }
+    fn jacobians_directional(
+        &self,
+        chart: &[f64],
+        phi_d: &[f64],
+        phi_i: &[f64],
+        v_d: &[f64],
+        v_i: &[f64],
+        djac_d: &mut [f64],
+        djac_i: &mut [f64],
+    ) -> bool {
+        let mut vars = self.dir_vars.borrow_mut();
+        vars.clear();
+        vars.extend_from_slice(phi_d);
+        vars.extend_from_slice(phi_i);
+        vars.extend_from_slice(chart);
+        vars.extend_from_slice(v_d);
+        vars.extend_from_slice(v_i);
+        let mut work = self.work.borrow_mut();
+        self.interp
+            .directional_dense(&vars, &mut work, djac_d, djac_i);
+        true
     }
     fn residual_scale(&self) -> &[f64] {
         &self.interp.system.residual_scale

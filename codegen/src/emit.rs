@@ -39,6 +39,13 @@ enum Args {
     Phi { n_phi: usize },
     /// `phi_d[i]`, `phi_i[i]` and `chart[i]` (the fused kernel).
     Split { n_d: usize, n_phi: usize },
+    /// As `Split`, then `v_d[i]` and `v_i[i]` for the direction's n_phi variables after
+    /// the `n_chart` chart parameters (the directional kernel).
+    Dir {
+        n_d: usize,
+        n_phi: usize,
+        n_chart: usize,
+    },
 }
 
 /// Binding power of an emitted expression: a child is parenthesised when its power is
@@ -189,6 +196,34 @@ impl<'g> Emitter<'g> {
                     Args::Split { n_phi, .. } => {
                         let i = lit_usize(i - n_phi);
                         quote!(chart[#i])
+                    }
+                    Args::Dir { n_d, .. } if i < n_d => {
+                        let i = lit_usize(i);
+                        quote!(phi_d[#i])
+                    }
+                    Args::Dir { n_d, n_phi, .. } if i < n_phi => {
+                        let i = lit_usize(i - n_d);
+                        quote!(phi_i[#i])
+                    }
+                    Args::Dir { n_phi, n_chart, .. } if i < n_phi + n_chart => {
+                        let i = lit_usize(i - n_phi);
+                        quote!(chart[#i])
+                    }
+                    Args::Dir {
+                        n_d,
+                        n_phi,
+                        n_chart,
+                    } if i < n_phi + n_chart + n_d => {
+                        let i = lit_usize(i - n_phi - n_chart);
+                        quote!(v_d[#i])
+                    }
+                    Args::Dir {
+                        n_d,
+                        n_phi,
+                        n_chart,
+                    } => {
+                        let i = lit_usize(i - n_phi - n_chart - n_d);
+                        quote!(v_i[#i])
                     }
                 };
                 (t, P_ATOM)
@@ -442,6 +477,90 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
     (f, count)
 }
 
+/// The directional kernel: DΦ_d*[v] and DΦ_i*[v], the exact derivatives of Φ_d* and
+/// Φ_i* (eqs. 29, 32) along a direction v = (v_d, v_i) of φ, on their structural
+/// non-zeros ([`GraspSystem::directional`]), written in place like the fused kernel's
+/// Jacobians. One straight-line body, every subexpression shared by both outputs.
+fn kernel_directional_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
+    let dir = sys.directional();
+    let g = &dir.graph;
+    let sz = sys.sizes;
+    let (n_d, n_phi, n_chart) = (sz.n_d(), sz.n_phi(), sys.chart_len());
+    let jd: Vec<Id> = dir.phi_d_star.iter().map(|&(_, _, e)| e).collect();
+    let ji: Vec<Id> = dir.phi_i_star.iter().map(|&(_, _, e)| e).collect();
+    let mut outputs = jd.clone();
+    outputs.extend(&ji);
+    let mut em = Emitter::new(
+        g,
+        Args::Dir {
+            n_d,
+            n_phi,
+            n_chart,
+        },
+        &outputs,
+    );
+    let stmts = em.stmts(&|_| true, true);
+    let out = dir
+        .phi_d_star
+        .iter()
+        .map(|&(r, c, o)| {
+            let k = lit_usize(c * n_d + r);
+            let v = em.value(o);
+            quote!(djd[#k] = #v;)
+        })
+        .chain(dir.phi_i_star.iter().map(|&(r, c, o)| {
+            let k = lit_usize(c * n_d + r);
+            let v = em.value(o);
+            quote!(dji[#k] = #v;)
+        }));
+    let out: Vec<TokenStream> = out.collect();
+    let count = em.count;
+    // an argument no output reads is named `_x` (no unused-variable warning)
+    let uses = |range: std::ops::Range<usize>| {
+        outputs
+            .iter()
+            .any(|&o| range.clone().any(|v| g.depends_on(o, v as u32)))
+    };
+    let arg = |name: &str, range: std::ops::Range<usize>| {
+        if uses(range) {
+            ident(name)
+        } else {
+            ident(&format!("_{name}"))
+        }
+    };
+    let base = n_phi + n_chart;
+    let phi_d_arg = arg("phi_d", 0..n_d);
+    let phi_i_arg = arg("phi_i", n_d..n_phi);
+    let v_d_arg = arg("v_d", base..base + n_d);
+    let v_i_arg = arg("v_i", base + n_d..base + n_phi);
+    let doc = format!(
+        " The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and \
+         DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) \
+         along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s \
+         structural non-zeros, in place in dense column-major storage like `kernel`'s \
+         Jacobians (entry (r, c) at `c * N_D + r`; the other entries are not written). The \
+         outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact \
+         derivative of C_g (eqs. 33, 36). {}",
+        count_doc(&count)
+    );
+    let f = quote! {
+        #[doc = #doc]
+        pub fn kernel_directional(
+            #phi_d_arg: &[f64; N_D],
+            #phi_i_arg: &[f64; N_I],
+            #chart_arg: &[f64; N_CHART],
+            #v_d_arg: &[f64; N_D],
+            #v_i_arg: &[f64; N_I],
+            djd: &mut [f64; N_D * N_D],
+            dji: &mut [f64; N_D * N_I],
+        ) {
+            #(#stmts)*
+            #(#out)*
+        }
+    };
+    (f, count)
+}
+
 fn count_doc(c: &OpCount) -> String {
     format!(
         "{} operations ({} add, {} mul, {} neg, {} sin/cos).",
@@ -577,6 +696,37 @@ fn model_impl(model: &str) -> TokenStream {
                     },
                 }
             }
+            fn jacobians_directional(
+                &self,
+                chart: &[f64],
+                phi_d: &[f64],
+                phi_i: &[f64],
+                v_d: &[f64],
+                v_i: &[f64],
+                djac_d: &mut [f64],
+                djac_i: &mut [f64],
+            ) -> bool {
+                // lengths other than the model's are a caller's bug: NaN (reported by the
+                // solvers as a non-finite model output) rather than a panic
+                match (
+                    <&[f64; N_D]>::try_from(phi_d),
+                    <&[f64; N_I]>::try_from(phi_i),
+                    <&[f64; N_CHART]>::try_from(chart),
+                    <&[f64; N_D]>::try_from(v_d),
+                    <&[f64; N_I]>::try_from(v_i),
+                    <&mut [f64; N_D * N_D]>::try_from(&mut *djac_d),
+                    <&mut [f64; N_D * N_I]>::try_from(&mut *djac_i),
+                ) {
+                    (Ok(pd), Ok(pi), Ok(ch), Ok(vd), Ok(vi), Ok(dd), Ok(di)) => {
+                        kernel_directional(pd, pi, ch, vd, vi, dd, di)
+                    }
+                    _ => {
+                        djac_d.fill(f64::NAN);
+                        djac_i.fill(f64::NAN);
+                    }
+                }
+                true
+            }
             fn residual_scale(&self) -> &[f64] {
                 &RESIDUAL_SCALE
             }
@@ -694,6 +844,11 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     // the fused kernel
     let (kf, kc) = kernel_fn(sys, &chart_arg);
     counts.push(("kernel".into(), kc));
+    fns.push(kf);
+
+    // the directional kernel
+    let (kf, kc) = kernel_directional_fn(sys, &chart_arg);
+    counts.push(("kernel_directional".into(), kc));
     fns.push(kf);
 
     // Φ_d*, Φ_i*

@@ -379,6 +379,75 @@ impl Graph {
         d
     }
 
+    /// A copy of the graph with `extra` more input variables, numbered
+    /// `n_vars .. n_vars + extra` (every node keeps its handle).
+    pub fn with_extra_vars(&self, extra: usize) -> Graph {
+        let n_vars = self.n_vars + extra;
+        let words = n_vars.div_ceil(64).max(1);
+        let mut deps = vec![0u64; self.nodes.len() * words];
+        for (k, chunk) in self.deps.chunks_exact(self.words).enumerate() {
+            deps[k * words..k * words + self.words].copy_from_slice(chunk);
+        }
+        Graph {
+            nodes: self.nodes.clone(),
+            lookup: self.lookup.clone(),
+            deps,
+            words,
+            n_vars,
+            diff_memo: self.diff_memo.clone(),
+            overflowed: self.overflowed,
+        }
+    }
+
+    /// Forward-mode directional derivative (a Jacobian-vector product, exact): for
+    /// every output o, Σ_j ∂o/∂x_j · `dir[j]`, where `dir[j]` is the node of the
+    /// tangent of variable j (variables beyond `dir.len()` have tangent 0). One pass
+    /// over the nodes the outputs need, in topological order; the tangent nodes are
+    /// built with the same simplifications and hash-consing as every other node.
+    pub fn jvp(&mut self, outputs: &[Id], dir: &[Id]) -> Vec<Id> {
+        let order = self.reachable(outputs);
+        let mut dot: HashMap<Id, Id> = HashMap::with_capacity(order.len());
+        let tangent = |g: &Graph, dot: &HashMap<Id, Id>, id: Id| -> Id {
+            match g.node(id) {
+                Node::Const(_) => g.zero(),
+                Node::Var(i) => dir.get(i as usize).copied().unwrap_or(g.zero()),
+                _ => dot.get(&id).copied().unwrap_or(g.zero()),
+            }
+        };
+        for id in order {
+            let d = match self.node(id) {
+                Node::Add(a, b) => {
+                    let (da, db) = (tangent(self, &dot, a), tangent(self, &dot, b));
+                    self.add(da, db)
+                }
+                Node::Mul(a, b) => {
+                    let (da, db) = (tangent(self, &dot, a), tangent(self, &dot, b));
+                    let l = self.mul(da, b);
+                    let r = self.mul(a, db);
+                    self.add(l, r)
+                }
+                Node::Neg(a) => {
+                    let da = tangent(self, &dot, a);
+                    self.neg(da)
+                }
+                Node::Sin(a) => {
+                    let da = tangent(self, &dot, a);
+                    let c = self.cos(a);
+                    self.mul(c, da)
+                }
+                Node::Cos(a) => {
+                    let da = tangent(self, &dot, a);
+                    let s = self.sin(a);
+                    let ns = self.neg(s);
+                    self.mul(ns, da)
+                }
+                Node::Const(_) | Node::Var(_) => continue,
+            };
+            dot.insert(id, d);
+        }
+        outputs.iter().map(|&o| tangent(self, &dot, o)).collect()
+    }
+
     /// The nodes the given outputs need, in topological (handle) order, without
     /// constants and variables.
     pub fn reachable(&self, outputs: &[Id]) -> Vec<Id> {
@@ -592,6 +661,34 @@ mod tests {
         let u = g.mul(three, t);
         let six = g.constant(6.0);
         assert_eq!(u, g.mul(six, x));
+    }
+
+    #[test]
+    fn jvp_equals_the_sum_of_partial_derivatives() {
+        // f = sin(x·y) + x·cos(y) along (a, b): the directional derivative is
+        // a ∂f/∂x + b ∂f/∂y, exactly the same expression as the sum of the partials.
+        let g0 = Graph::new(2);
+        let mut g = g0.with_extra_vars(2);
+        let x = g.var(0);
+        let y = g.var(1);
+        let xy = g.mul(x, y);
+        let s = g.sin(xy);
+        let cy = g.cos(y);
+        let xc = g.mul(x, cy);
+        let f = g.add(s, xc);
+        let (a, b) = (g.var(2), g.var(3));
+        let d = g.jvp(&[f], &[a, b])[0];
+        let vars = [0.7, -1.3, 0.4, 2.1];
+        let mut work = Vec::new();
+        let mut out = [0.0];
+        g.tape(&[d]).eval(&vars, &mut work, &mut out);
+        let (xv, yv, av, bv) = (vars[0], vars[1], vars[2], vars[3]);
+        let dfx = (xv * yv).cos() * yv + yv.cos();
+        let dfy = (xv * yv).cos() * xv - xv * yv.sin();
+        // the same operations in a different order: a few ulps
+        assert!((out[0] - (av * dfx + bv * dfy)).abs() < 1e-14);
+        // the direction variables are real variables of the extended graph
+        assert!(g.depends_on(d, 2) && g.depends_on(d, 3) && !g.depends_on(f, 2));
     }
 
     #[test]

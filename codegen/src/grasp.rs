@@ -155,6 +155,19 @@ impl Sizes {
     }
 }
 
+/// The directional derivative DΦ*[v] of [`GraspSystem::directional`]: a graph over
+/// φ, the chart parameters and then the direction v (n_phi more variables, φ's layout),
+/// and the derivative of every structural non-zero of Φ_d* and Φ_i*, in their order.
+#[derive(Debug, Clone)]
+pub struct Directional {
+    /// The graph: [`GraspSystem::graph`] extended by the direction's variables.
+    pub graph: Graph,
+    /// DΦ_d*[v], on Φ_d*'s pattern.
+    pub phi_d_star: SparseExprs,
+    /// DΦ_i*[v], on Φ_i*'s pattern (column index relative to φ_i).
+    pub phi_i_star: SparseExprs,
+}
+
 /// E(φ), Φ* and everything emitted for one model.
 #[derive(Debug, Clone)]
 pub struct GraspSystem {
@@ -715,6 +728,39 @@ impl GraspSystem {
         let mut v = self.initial_phi();
         v.extend_from_slice(&self.chart0);
         v
+    }
+
+    /// The directional derivative of Φ* along a direction v = (v_d, v_i) of φ = (φ_d, φ_i):
+    /// DΦ*[v] = d/dt Φ*(φ + t v) at t = 0, entry by entry on Φ*'s structural non-zeros
+    /// (the derivative of a structural zero is 0), built exactly by forward-mode
+    /// differentiation of the entries of Φ_d* and Φ_i* ([`Graph::jvp`]). The outer loop
+    /// needs it along the manifold's tangent t_k = (−Φ_i e_k, e_k) (eq. 34) to
+    /// differentiate the canonical form Φ_i = Φ_d*⁻¹ Φ_i* (eq. 33) and C_g (eq. 36).
+    pub fn directional(&self) -> Directional {
+        let n_phi = self.sizes.n_phi();
+        let base = n_phi + self.chart_len();
+        let mut graph = self.graph.with_extra_vars(n_phi);
+        let dir: Vec<Id> = (0..base + n_phi)
+            .map(|j| {
+                if j < n_phi {
+                    graph.var(base + j)
+                } else {
+                    graph.zero()
+                }
+            })
+            .collect();
+        let d_ids: Vec<Id> = self.phi_d_star.iter().map(|x| x.2).collect();
+        let i_ids: Vec<Id> = self.phi_i_star.iter().map(|x| x.2).collect();
+        let dd = graph.jvp(&d_ids, &dir);
+        let di = graph.jvp(&i_ids, &dir);
+        let zip = |s: &SparseExprs, v: Vec<Id>| -> SparseExprs {
+            s.iter().zip(v).map(|(&(r, c, _), e)| (r, c, e)).collect()
+        };
+        Directional {
+            phi_d_star: zip(&self.phi_d_star, dd),
+            phi_i_star: zip(&self.phi_i_star, di),
+            graph,
+        }
     }
 
     /// Number of chart parameters (9 spatial, 0 planar): the graph's inputs after φ.

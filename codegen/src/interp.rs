@@ -15,6 +15,8 @@ pub struct Interpreted {
     phi_i_star: Tape,
     blocks: Vec<Tape>,
     frames: Tape,
+    dir_d: Tape,
+    dir_i: Tape,
 }
 
 impl Interpreted {
@@ -29,7 +31,12 @@ impl Interpreted {
         let phi_i_star = g.tape(&ids(&system.phi_i_star));
         let blocks = system.blocks.iter().map(|b| g.tape(&b.entries)).collect();
         let frames = g.tape(&system.frames);
+        let dir = system.directional();
+        let dir_d = dir.graph.tape(&ids(&dir.phi_d_star));
+        let dir_i = dir.graph.tape(&ids(&dir.phi_i_star));
         Interpreted {
+            dir_d,
+            dir_i,
             system,
             residual,
             phi_d_star,
@@ -74,6 +81,32 @@ impl Interpreted {
         ji.fill(0.0);
         for (&(r, c, _), v) in self.system.phi_i_star.iter().zip(&nz) {
             ji[c * n_d + r] = *v;
+        }
+    }
+
+    /// The directional derivatives DΦ_d*[v] and DΦ_i*[v] (see
+    /// [`GraspSystem::directional`]), dense column-major like
+    /// [`Interpreted::jacobians_dense`]; `vars` = φ, the chart parameters, then the
+    /// direction v (n_phi values, φ's layout).
+    pub fn directional_dense(
+        &self,
+        vars: &[f64],
+        work: &mut Vec<f64>,
+        djd: &mut [f64],
+        dji: &mut [f64],
+    ) {
+        let n_d = self.system.sizes.n_d();
+        let mut nz = vec![0.0; self.system.phi_d_star.len()];
+        self.dir_d.eval(vars, work, &mut nz);
+        djd.fill(0.0);
+        for (&(r, c, _), v) in self.system.phi_d_star.iter().zip(&nz) {
+            djd[c * n_d + r] = *v;
+        }
+        let mut nz = vec![0.0; self.system.phi_i_star.len()];
+        self.dir_i.eval(vars, work, &mut nz);
+        dji.fill(0.0);
+        for (&(r, c, _), v) in self.system.phi_i_star.iter().zip(&nz) {
+            dji[c * n_d + r] = *v;
         }
     }
 

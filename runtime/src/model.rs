@@ -180,6 +180,33 @@ pub trait GraspModel {
         }
     }
 
+    /// The directional derivatives of Φ* along v = (v_d, v_i), a direction of
+    /// φ = (φ_d, φ_i): DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at
+    /// t = 0 (the chart held fixed), exact, into `djac_d` (n_d × n_d) and `djac_i`
+    /// (n_d × n_i), dense column-major with the storage rules of
+    /// [`GraspModel::evaluate`]: only the entries of [`GraspModel::jacobian_pattern`] are
+    /// written (every entry for a model without a pattern). The outer loop uses them along
+    /// the tangent t_k = (−Φ_i e_k, e_k) (eq. 34) to differentiate Φ_i = Φ_d*⁻¹ Φ_i*
+    /// (eq. 33) and C_g (eq. 36) ([`crate::compliance_derivative`]).
+    ///
+    /// Returns whether the model computed them. The default writes nothing and returns
+    /// `false`: a model without generated (or interpreted) second derivatives, for which
+    /// the solvers fall back to finite differences of [`GraspModel::jacobians`].
+    #[allow(clippy::too_many_arguments)]
+    fn jacobians_directional(
+        &self,
+        chart: &[f64],
+        phi_d: &[f64],
+        phi_i: &[f64],
+        v_d: &[f64],
+        v_i: &[f64],
+        djac_d: &mut [f64],
+        djac_i: &mut [f64],
+    ) -> bool {
+        let _ = (chart, phi_d, phi_i, v_d, v_i, djac_d, djac_i);
+        false
+    }
+
     /// Characteristic magnitude of every row of E (n_d values, > 0): 1 N for force rows,
     /// the model's length scale (N·mm per N) for moment and torque rows. The inner loop
     /// weights row r by `1 / residual_scale[r]²` (W_e).

@@ -327,6 +327,55 @@ pub enum Stencil {
     Backward,
 }
 
+/// DΦ*[t] along t = (−Φ_i e_k, e_k) by a finite-difference stencil of the model's
+/// exact Jacobians (offsets in units of h, weights in units of 1/h), accumulated into
+/// `dd`, `di` (zero on entry): the fallback of [`compliance_derivative_factored`] for a
+/// model without [`GraspModel::jacobians_directional`].
+#[allow(clippy::too_many_arguments)]
+fn directional_fd<M: GraspModel>(
+    m: &M,
+    chart: &Chart,
+    phi_d: &OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+    t: &Tangent<M::D, M::I>,
+    k: usize,
+    h: f64,
+    stencil: Stencil,
+    dd: &mut OMatrix<f64, M::D, M::D>,
+    di: &mut OMatrix<f64, M::D, M::I>,
+) -> Result<(), RuntimeError>
+where
+    DefaultAllocator:
+        Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+{
+    let d = phi_d.shape_generic().0;
+    let i = phi_i.shape_generic().0;
+    let (pts, nps): ([(f64, f64); 3], usize) = match stencil {
+        Stencil::Central => ([(1.0, 0.5), (-1.0, -0.5), (0.0, 0.0)], 2),
+        Stencil::Forward => ([(0.0, -1.5), (1.0, 2.0), (2.0, -0.5)], 3),
+        Stencil::Backward => ([(0.0, 1.5), (-1.0, -2.0), (-2.0, 0.5)], 3),
+    };
+    let mut pd = phi_d.clone();
+    let mut pi = phi_i.clone();
+    let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
+    let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
+    for &(off, wt) in &pts[..nps] {
+        for r in 0..d.value() {
+            pd[r] = phi_d[r] - off * h * t.phi_i[(r, k)];
+        }
+        pi[k] = phi_i[k] + off * h;
+        jacobians(m, chart, pd.as_slice(), pi.as_slice(), &mut jd, &mut ji)?;
+        let c = wt / h;
+        for (a, b) in dd.as_mut_slice().iter_mut().zip(jd.as_slice()) {
+            *a += c * b;
+        }
+        for (a, b) in di.as_mut_slice().iter_mut().zip(ji.as_slice()) {
+            *a += c * b;
+        }
+    }
+    Ok(())
+}
+
 /// dΦ_i/dp · [w columns] rows of u, i.e. −dC_g/dφ_i\[k\], along the equilibrium manifold
 /// (helper of [`compliance_derivative`]).
 #[allow(clippy::too_many_arguments)]
@@ -365,32 +414,37 @@ where
             what: "finite-difference step must be finite and > 0",
         });
     }
-    // Tangent direction t_k = (−Φ_i e_k, e_k); DΦ*[t] by a finite-difference stencil
-    // (offsets in units of h, weights in units of 1/h).
-    let (pts, nps): ([(f64, f64); 3], usize) = match stencil {
-        Stencil::Central => ([(1.0, 0.5), (-1.0, -0.5), (0.0, 0.0)], 2),
-        Stencil::Forward => ([(0.0, -1.5), (1.0, 2.0), (2.0, -0.5)], 3),
-        Stencil::Backward => ([(0.0, 1.5), (-1.0, -2.0), (-2.0, 0.5)], 3),
-    };
-    let mut pd = phi_d.clone();
-    let mut pi = phi_i.clone();
-    let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
-    let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
+    // Tangent direction t_k = (−Φ_i e_k, e_k) (eq. 34); DΦ*[t] exactly from the model
+    // when it has the generated directional derivative, else by a finite-difference
+    // stencil of its exact Jacobians.
     let mut dd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
     let mut di = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
-    for &(off, wt) in &pts[..nps] {
-        for r in 0..d.value() {
-            pd[r] = phi_d[r] - off * h * t.phi_i[(r, k)];
+    let mut vd = OVector::<f64, M::D>::zeros_generic(d, U1);
+    for r in 0..d.value() {
+        vd[r] = -t.phi_i[(r, k)];
+    }
+    let mut vi = OVector::<f64, M::I>::zeros_generic(i, U1);
+    vi[k] = 1.0;
+    let exact = m.jacobians_directional(
+        chart.as_slice(),
+        phi_d.as_slice(),
+        phi_i.as_slice(),
+        vd.as_slice(),
+        vi.as_slice(),
+        dd.as_mut_slice(),
+        di.as_mut_slice(),
+    );
+    if exact {
+        if let Some(index) = crate::linalg::first_non_finite(dd.as_slice())
+            .or_else(|| crate::linalg::first_non_finite(di.as_slice()))
+        {
+            return Err(RuntimeError::NonFinite {
+                what: "directional derivative of phi*",
+                index,
+            });
         }
-        pi[k] = phi_i[k] + off * h;
-        jacobians(m, chart, pd.as_slice(), pi.as_slice(), &mut jd, &mut ji)?;
-        let c = wt / h;
-        for (a, b) in dd.as_mut_slice().iter_mut().zip(jd.as_slice()) {
-            *a += c * b;
-        }
-        for (a, b) in di.as_mut_slice().iter_mut().zip(ji.as_slice()) {
-            *a += c * b;
-        }
+    } else {
+        directional_fd(m, chart, phi_d, phi_i, t, k, h, stencil, &mut dd, &mut di)?;
     }
     // M = DΦ_i*[t] − DΦ_d*[t] Φ_i on the w columns.
     let mut rhs = OMatrix::<f64, M::D, M::U>::zeros_generic(d, u);
@@ -443,12 +497,17 @@ where
 /// dC_g/dφ_i\[k\]: the derivative of the grasp compliance along the equilibrium manifold
 /// when the independent variable φ_i\[k\] (a k_q or σ entry, or w) moves and φ_d follows
 /// (δφ_d = −Φ_i e_k, eq. 34). With Φ_i = Φ_d*⁻¹ Φ_i* (eq. 33),
-/// dΦ_i/dp = Φ_d*⁻¹ (DΦ_i*\[t\] − DΦ_d*\[t\] Φ_i), where the directional derivatives of Φ*
-/// along t = (−Φ_i e_k, e_k) are central differences of the model's exact Jacobians
-/// with step `h` (in φ_i\[k\]'s unit; ≈ 6·10⁻⁶ × its typical magnitude is a good choice).
-/// No re-solve is needed. `t` must be the tangent at (φ_d, φ_i). `stencil` chooses
-/// central differences (points φ ± h t) or one-sided second-order ones (φ, φ ± h t,
-/// φ ± 2h t), e.g. to stay inside the stiffness bounds.
+/// differentiating Φ_d* Φ_i = Φ_i* along the manifold's tangent t = (−Φ_i e_k, e_k):
+/// dΦ_i/dp_k = Φ_d*⁻¹ (DΦ_i*\[t\] − DΦ_d*\[t\] Φ_i), and dC_g/dp_k = −(dΦ_i/dp_k) on the
+/// rows of u and the columns of w (eq. 36). No re-solve is needed. `t` must be the
+/// tangent at (φ_d, φ_i).
+///
+/// The directional derivatives DΦ*\[t\] are exact when the model provides them
+/// ([`GraspModel::jacobians_directional`]: every generated model and the interpreter);
+/// `h` and `stencil` are then unused. Otherwise (the trait's default) they are finite
+/// differences of the model's exact Jacobians with step `h` (in φ_i\[k\]'s unit; ≈ 6·10⁻⁶
+/// × its typical magnitude is a good choice): central (points φ ± h t) or one-sided
+/// second-order ones (φ, φ ± h t, φ ± 2h t), e.g. to stay inside the stiffness bounds.
 ///
 /// For a model with a rotation chart the derivative is that of the chart-free C_g
 /// (rotations about {A}'s axes at every state, as reported after the chart is
