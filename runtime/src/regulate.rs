@@ -292,6 +292,10 @@ where
     }
 }
 
+/// A trial whose actual reduction is below this fraction of the predicted one gets a
+/// second-order correction ([`Problem::second_order_correction`]).
+const SOC_RATIO: f64 = 0.25;
+
 /// Constraint values at which a contact constraint counts as active, N (a micronewton:
 /// far below what a fingertip sensor resolves, far above the equilibrium's accuracy).
 const ACTIVE_TOLERANCE: f64 = 1e-6;
@@ -473,6 +477,67 @@ where
         Ok(jac)
     }
 
+    /// Equilibrium, tangent and residual at φ_i = `pi_t` near the state `base`: the inner
+    /// loop starts from the tangent predictor δφ_d = −Φ_i δφ_i (eq. 34), then from
+    /// `base`'s φ_d. `Ok(None)` when both fail.
+    fn evaluate_near(
+        &self,
+        base: &State<M>,
+        pi_t: OVector<f64, M::I>,
+        inner_total: &mut usize,
+    ) -> Result<Option<State<M>>, RuntimeError> {
+        let dpi = &pi_t - &base.phi_i;
+        let pd_pred = &base.phi_d - &base.t.phi_i * &dpi;
+        let trial = self.evaluate(pd_pred, base.chart, pi_t.clone(), inner_total, false)?;
+        if trial.is_some() {
+            return Ok(trial);
+        }
+        self.evaluate(base.phi_d.clone(), base.chart, pi_t, inner_total, false)
+    }
+
+    /// The second-order correction of a trial step `step` (scaled, full) from `st` that
+    /// reached `trial`: the model's miss d = r(p + s) − (r + J s) is, to leading order,
+    /// the residual's curvature along s (½ r''[s, s]); the corrected step s + c, with
+    /// c the trust-region least-squares solution of J c ≈ −d on the free parameters
+    /// (minimum norm: in the underdetermined case it moves along the directions that
+    /// leave the matched entries unchanged to first order), cancels it, so that the
+    /// corrected point follows a curved valley of l where the straight step leaves it.
+    /// Projected onto the box (bounds honoured exactly). Returns the state there and the
+    /// corrected step, `Ok(None)` when the inner loop fails there or c vanishes.
+    #[allow(clippy::too_many_arguments)]
+    fn second_order_correction(
+        &self,
+        st: &State<M>,
+        trial: &State<M>,
+        jac: &DMatrix<f64>,
+        free: &[usize],
+        step: &DVector<f64>,
+        radius: f64,
+        inner_total: &mut usize,
+    ) -> Result<Option<(State<M>, DVector<f64>)>, RuntimeError> {
+        let np = self.params.len();
+        let miss = &trial.r - &st.r - jac * step;
+        let jf = jac.select_columns(free.iter());
+        let cf = lm_step(&jf, &miss, radius);
+        if cf.iter().all(|&x| x == 0.0) {
+            return Ok(None);
+        }
+        let mut s2 = step.clone();
+        for (a, &k) in free.iter().enumerate() {
+            s2[k] += cf[a];
+        }
+        let mut pi_c = st.phi_i.clone();
+        for k in 0..np {
+            let pk = self.params[k];
+            let p = (st.phi_i[pk] + self.scale[k] * s2[k]).clamp(self.lo[k], self.hi[k]);
+            s2[k] = (p - st.phi_i[pk]) / self.scale[k];
+            pi_c[pk] = p;
+        }
+        Ok(self
+            .evaluate_near(trial, pi_c, inner_total)?
+            .map(|soc| (soc, s2)))
+    }
+
     /// (relative compliance residual, raw relative residual, config residual).
     fn measures(&self, st: &State<M>) -> (f64, f64, f64) {
         let n2 = self.dims.n_u * self.dims.n_u;
@@ -554,6 +619,52 @@ fn lm_step(j: &DMatrix<f64>, r: &DVector<f64>, radius: f64) -> DVector<f64> {
         }
     }
     s
+}
+
+/// The trust-region step of [`lm_step`] inside the box: the free parameters (`free`,
+/// columns of `j`) whose step leaves their room `room[k] = (lower, upper)` (scaled,
+/// relative to the current point) are held on the bound they cross, and the step is
+/// recomputed for the others on the residual the held ones leave, r + J s_held, within
+/// what remains of the radius; repeated until no free step leaves the box. In the
+/// underdetermined case the other parameters take over the blocked one's share, where
+/// truncating the whole step at the first bound would stall against it. Full (n_p)
+/// scaled step.
+fn box_lm_step(
+    j: &DMatrix<f64>,
+    r: &DVector<f64>,
+    free: &[usize],
+    room: &[(f64, f64)],
+    radius: f64,
+) -> DVector<f64> {
+    let np = j.ncols();
+    let mut held = DVector::zeros(np);
+    let mut open: Vec<usize> = free.to_vec();
+    let mut s = DVector::zeros(np);
+    while !open.is_empty() {
+        let rest = radius * radius - held.norm_squared();
+        if rest <= 0.0 {
+            break;
+        }
+        let r0 = r + j * &held;
+        let z = lm_step(&j.select_columns(open.iter()), &r0, rest.sqrt());
+        s.copy_from(&held);
+        for (a, &k) in open.iter().enumerate() {
+            s[k] = z[a];
+        }
+        let out: Vec<usize> = open
+            .iter()
+            .copied()
+            .filter(|&k| s[k] < room[k].0 || s[k] > room[k].1)
+            .collect();
+        if out.is_empty() {
+            return s;
+        }
+        for k in out {
+            held[k] = s[k].clamp(room[k].0, room[k].1);
+            open.retain(|&x| x != k);
+        }
+    }
+    held
 }
 
 /// Predicted reduction ½‖r‖² − ½‖r + J s‖² of the Gauss-Newton model.
@@ -1109,8 +1220,23 @@ where
             radius / gn
         };
         let s_c = to_full(&(-&gf * tau));
+        let s_box = {
+            let room = |k: usize| {
+                (
+                    (pb.lo[k] - cur(k)) / pb.scale[k],
+                    (pb.hi[k] - cur(k)) / pb.scale[k],
+                )
+            };
+            let room: Vec<(f64, f64)> = (0..np).map(room).collect();
+            box_lm_step(&jac, &st.r, &free, &room, radius)
+        };
         let mut best: Option<(DVector<f64>, f64)> = None;
-        for cand in [project(&s_full), truncate(&s_full), truncate(&s_c)] {
+        for cand in [
+            project(&s_box),
+            project(&s_full),
+            truncate(&s_full),
+            truncate(&s_c),
+        ] {
             let pr = predicted(&jac, &st.r, &cand);
             if pr > 0.0 && best.as_ref().is_none_or(|(_, b)| pr > *b) {
                 best = Some((cand, pr));
@@ -1179,11 +1305,36 @@ where
             }
         }
         let ared = st.obj - new.obj;
-        let ratio = ared / pred;
+        let mut ratio = ared / pred;
+        let (mut new, mut snorm) = (new, snorm);
+        if ratio < SOC_RATIO && outer < opts.max_iter {
+            // the Gauss-Newton model missed: one second-order correction from the trial
+            // point (one more trial point)
+            let soc = pb.second_order_correction(
+                &st,
+                &new,
+                &jac,
+                &free,
+                &step,
+                radius,
+                &mut inner_total,
+            )?;
+            if let Some((soc, s2)) = soc {
+                outer += 1;
+                let r2 = (st.obj - soc.obj) / pred;
+                if r2 > ratio && !(cons_on && soc.violation() > 0.0) {
+                    ratio = r2;
+                    new = soc;
+                    snorm = s2.norm();
+                }
+            }
+        }
         if ratio < 0.25 {
             radius = 0.25 * snorm.min(radius);
-        } else if ratio > 0.75 && snorm >= 0.99 * radius {
-            radius = (2.0 * radius).min(1e6);
+        } else if ratio > 0.75 {
+            // a good model: let the radius grow past any step that used at least half
+            // of it (the LM step lands anywhere in [0.9, 1] × radius, see `lm_step`)
+            radius = radius.max(2.0 * snorm).min(1e6);
         }
         if ratio > 1e-4 {
             st = new;
