@@ -7,7 +7,11 @@
 //! compiled model this test evaluates, at random states (near the initial state, at the
 //! size of `random_phi` and far from it) and at equilibria solved by graspc, the residual
 //! E, the dense Φ_d* and Φ_i*, the named blocks (G, J, U_g, Q_g, U_j, Q_j, D_kq) and the
-//! grasp compliance C_g on both sides and compares them entry by entry. At the solved
+//! grasp compliance C_g on both sides and compares them entry by entry, and the
+//! directional derivatives DΦ_d*[v], DΦ_i*[v] (the generated `kernel_directional` and
+//! the interpreter against CasADi's `jtimes` of its Φ*) along a random direction, or, at
+//! the solved equilibria, along the manifold's tangent (−Φ_i e_k, e_k) for the first
+//! k_q entry (eq. 34), the direction the outer loop uses. At the solved
 //! equilibria CasADi's E must also vanish. It then runs CasADi's C code generation for
 //! every model (target/casadi-gen/, an artefact for the benchmarks).
 //!
@@ -306,18 +310,31 @@ struct Ours {
     compliance: Result<(Vec<f64>, f64), String>,
     /// Per contact: (f_n, |f_t|) along its inward normal (DESIGN.md, "Physical validity").
     forces: Vec<(f64, f64)>,
+    /// The direction v = (v_d, v_i) of the directional derivative (n_phi).
+    dir: Vec<f64>,
+    /// DΦ_d*[v], column-major n_d × n_d, from the compiled model.
+    djd: Vec<f64>,
+    /// DΦ_i*[v], column-major n_d × n_i, from the compiled model.
+    dji: Vec<f64>,
 }
 
 /// E, Φ*, C_g from a [`GraspModel`] (the compiled model).
-fn evaluate<M: GraspModel>(m: &M, points: &[Point]) -> Vec<Ours>
+fn evaluate<M: GraspModel>(m: &M, points: &[Point], rng: &mut Rng) -> Vec<Ours>
 where
     DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
 {
     let dims = m.dims();
     let (n_d, n_i, n_u) = (dims.n_d(), dims.n_i(), dims.n_u);
+    // a random direction in the variables' typical units (φ_d's scales, w in its row's
+    // unit, k_q in its initial value, σ in rad)
+    let mut typical: Vec<f64> = m.variable_scale().to_vec();
+    typical.extend_from_slice(&m.residual_scale()[..n_u]);
+    typical.extend_from_slice(m.kq0());
+    typical.extend(std::iter::repeat_n(1.0, dims.n_s));
     points
         .iter()
         .map(|p| {
+            let random: Vec<f64> = typical.iter().map(|s| rng.sym(1.0) * s).collect();
             let (pd, pi) = p.phi.split_at(n_d);
             assert_eq!(pi.len(), n_i);
             let mut residual = vec![0.0; n_d];
@@ -344,7 +361,32 @@ where
                 &p.chart[..],
                 "the chart is already orthonormal"
             );
-            let compliance = graspc_runtime::tangent(m, &chart, &phi_d, &phi_i)
+            let tangent = graspc_runtime::tangent(m, &chart, &phi_d, &phi_i);
+            // at an equilibrium: the manifold's tangent along k_q[0], (−Φ_i e_k, e_k)
+            let dir = match (&tangent, p.kind) {
+                (Ok(t), "solved equilibrium") => {
+                    let k = dims.i_offsets()[1];
+                    let mut v: Vec<f64> = (0..n_d).map(|r| -t.phi_i[(r, k)]).collect();
+                    v.extend((0..n_i).map(|c| if c == k { 1.0 } else { 0.0 }));
+                    v
+                }
+                _ => random,
+            };
+            let mut djd = vec![0.0; n_d * n_d];
+            let mut dji = vec![0.0; n_d * n_i];
+            assert!(
+                m.jacobians_directional(
+                    &p.chart,
+                    pd,
+                    pi,
+                    &dir[..n_d],
+                    &dir[n_d..],
+                    &mut djd,
+                    &mut dji
+                ),
+                "a compiled model computes DΦ*[v] itself"
+            );
+            let compliance = tangent
                 .map(|t| {
                     let c = graspc_runtime::compliance(m, &t);
                     let v = (0..n_u * n_u).map(|k| c[(k / n_u, k % n_u)]).collect();
@@ -365,6 +407,9 @@ where
                 ji,
                 compliance,
                 forces,
+                dir,
+                djd,
+                dji,
             }
         })
         .collect()
@@ -624,7 +669,8 @@ fn check_model(py: &Path, name: &str) -> Tally {
             panic!("model {name} is in compiled::MODELS but with_compiled_model! does not know it")
         });
     points.extend(eq);
-    let ours = graspc::with_compiled_model!(name, |m| evaluate(&m, &points)).expect("compiled");
+    let ours =
+        graspc::with_compiled_model!(name, |m| evaluate(&m, &points, &mut rng)).expect("compiled");
 
     // the CasADi side
     let work = target_dir().join("casadi-check");
@@ -637,11 +683,13 @@ fn check_model(py: &Path, name: &str) -> Tally {
     let json = serde_json::json!({
         "model": name,
         "seed": seed,
-        "points": points.iter().map(|p| serde_json::json!({
+        "points": points.iter().zip(&ours).map(|(p, o)| serde_json::json!({
             "kind": p.kind,
             "phi_d": &p.phi[..n_d],
             "phi_i": &p.phi[n_d..],
             "chart": &p.chart,
+            "v_d": &o.dir[..n_d],
+            "v_i": &o.dir[n_d..],
         })).collect::<Vec<_>>(),
     });
     std::fs::write(&pts_file, serde_json::to_string(&json).expect("serialises"))
@@ -795,6 +843,69 @@ fn check_model(py: &Path, name: &str) -> Tally {
                     row_max[r] / col_scale[c],
                     RTOL,
                 );
+            }
+        }
+
+        // DΦ*[v] = [DΦ_d*[v] DΦ_i*[v]]: the compiled kernel and the interpreter against
+        // CasADi's jtimes, with Φ*'s floors (per row, in comparable column units)
+        let cas_dd = matrix(&res["phi_d_star_dir"], n_d, n_d, "phi_d_star_dir");
+        let cas_di = matrix(&res["phi_i_star_dir"], n_d, n_i, "phi_i_star_dir");
+        let row_major = |cm_d: &[f64], cm_i: &[f64]| -> Vec<f64> {
+            (0..n_d)
+                .flat_map(|r| {
+                    (0..n_d)
+                        .map(move |c| cm_d[c * n_d + r])
+                        .chain((0..n_i).map(move |c| cm_i[c * n_d + r]))
+                })
+                .collect()
+        };
+        let cas_dir: Vec<f64> = (0..n_d)
+            .flat_map(|r| {
+                cas_dd[r * n_d..(r + 1) * n_d]
+                    .iter()
+                    .chain(&cas_di[r * n_i..(r + 1) * n_i])
+                    .copied()
+            })
+            .collect();
+        let mut idd = vec![f64::NAN; n_d * n_d];
+        let mut idi = vec![f64::NAN; n_d * n_i];
+        let mut ivars = vars(&p.phi, &p.chart);
+        ivars.extend_from_slice(&o.dir);
+        interp.directional_dense(&ivars, &mut Vec::new(), &mut idd, &mut idi);
+        for (q, ours_dir) in [
+            ("DΦ*[v] (compiled)", row_major(&o.djd, &o.dji)),
+            ("DΦ*[v] (interpreter)", row_major(&idd, &idi)),
+        ] {
+            let row_max: Vec<f64> = (0..n_d)
+                .map(|r| {
+                    (0..n_phi)
+                        .map(|c| {
+                            ours_dir[r * n_phi + c]
+                                .abs()
+                                .max(cas_dir[r * n_phi + c].abs())
+                                * col_scale[c]
+                        })
+                        .fold(0.0, f64::max)
+                })
+                .collect();
+            for r in 0..n_d {
+                for c in 0..n_phi {
+                    t.check(
+                        k,
+                        kind,
+                        q,
+                        || {
+                            format!(
+                                "entry ({r}, {c}) = ({}, ∂/∂{})",
+                                labels.rows[r], labels.names[c]
+                            )
+                        },
+                        ours_dir[r * n_phi + c],
+                        cas_dir[r * n_phi + c],
+                        row_max[r] / col_scale[c],
+                        RTOL,
+                    );
+                }
             }
         }
 

@@ -301,9 +301,10 @@ fn pinch3d_compliance_derivative_matches_resolved_compliances() {
         let fd = (c_at(h) - c_at(-h)) / (2.0 * h);
         let dscale = fd.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
         let err = (an - fd).iter().fold(0.0_f64, |a, x| a.max(x.abs()));
-        // 1e-5 of the derivative's largest entry: the analytic one is a 6e-6 central
-        // difference of exact Jacobians (≈ 1e-10 relative), the reference is limited by
-        // the re-solves (1e-11 / 1e-4 ≈ 1e-7 of C_g); without the chart term the two
+        // 1e-5 of the derivative's largest entry: the analytic one is exact (the
+        // generated directional derivative of Φ*; the step 6e-6 is unused), the
+        // reference is limited by its O(h²) truncation (≈ 1e-8) and the re-solves
+        // (1e-11 / 1e-4 ≈ 1e-7 of C_g); without the chart term the two
         // differ by ≈ ½ |dω/dσ| |C_g|, 4e-2 of the largest entry here.
         assert!(
             err <= 1e-5 * dscale.max(1e-3 * scale),

@@ -144,3 +144,55 @@ fn inner_solve_that_cannot_converge_says_so() {
     assert!(!rep.converged());
     assert_eq!(rep.stop, graspc::runtime::InnerStop::IterationLimit);
 }
+
+/// The paper's VI-C target (45) as printed, with k_q and σ both free (9 parameters for
+/// the 4 independent entries of C_g that the symmetric gripper can move: an
+/// underdetermined problem), converges with either weighting of eq. (42) within 30
+/// outer iterations (trial points), with the command's defaults (`graspc regulate rrr2d
+/// --target 56.23,3.66,0.03,0,1.08,0 --vary kq,sigma [--weights identity]`), and the
+/// answer equals the target at the paper's printing precision.
+#[test]
+fn vi_c_printed_target_converges_within_30_outer_iterations_with_either_weighting() {
+    // the bound on the outer iterations
+    const MAX_OUTER: usize = 30;
+    // (45) as printed: [C11, C22, C33, C12, C13, C23], two decimals
+    let printed = [56.23, 3.66, 0.03, 0.0, 1.08, 0.0];
+    let at = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
+    for weights in ["scaled", "identity"] {
+        let out = graspc::regulation::regulate_args(graspc::regulation::RegulateArgs {
+            model: "rrr2d".into(),
+            target: "56.23,3.66,0.03,0,1.08,0".into(),
+            vary: "kq,sigma".into(),
+            kq_start: None,
+            sigma_start: None,
+            tol: None,
+            max_iter: None,
+            verbose: false,
+            config: None,
+            force: false,
+            weights: weights.into(),
+            constraints: None,
+            strict: false,
+            json: false,
+            plot: None,
+        })
+        .expect("regulation runs");
+        assert!(out.converged, "{weights}: stopped: {}", out.stop_reason);
+        assert!(
+            out.outer_iterations <= MAX_OUTER,
+            "{weights}: {} outer iterations (> {MAX_OUTER})",
+            out.outer_iterations
+        );
+        for (&p, &(i, j)) in printed.iter().zip(&at) {
+            let c = out.compliance[i][j];
+            // the paper prints two decimals: the answer rounds to the printed figure
+            // (half a unit in the last digit)
+            assert!(
+                (c - p).abs() <= 0.005,
+                "{weights}: C{}{} = {c}, printed {p}",
+                i + 1,
+                j + 1
+            );
+        }
+    }
+}

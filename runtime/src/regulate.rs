@@ -9,19 +9,29 @@
 //! iteration the variables on a bound whose gradient points outward are fixed (active
 //! set), the trust-region subproblem is solved on the others through an SVD of their
 //! Jacobian (rank-deficient problems, e.g. more parameters than independent entries of
-//! C_g, get minimum-norm steps), and the step is projected onto / truncated at the box,
-//! or replaced by the box-truncated Cauchy step, whichever the model predicts best. The
-//! bounds are honoured exactly: no point outside the box is ever evaluated (also not by
-//! the finite differences of the Jacobian, which go one-sided at a bound).
+//! C_g, get minimum-norm steps). Candidates: the box-aware step (parameters whose step
+//! would leave the box are held on the bound they cross and the step is recomputed for
+//! the others, which in the underdetermined case take over their share), the step
+//! projected onto / truncated at the box, and the box-truncated Cauchy step; the one the
+//! model predicts best is tried. A trial whose reduction falls short of a quarter of
+//! the prediction gets one second-order correction (the Gauss-Newton model's miss,
+//! ≈ ½ r''[s, s], cancelled by a least-squares step from the trial point: a curved
+//! valley of l is followed where the straight step leaves it); it counts as a trial
+//! point. The radius doubles past any step that used at least half of it after a good
+//! prediction (ratio > 3/4). The bounds are honoured exactly: no point outside the box
+//! is ever evaluated (also not by the finite differences of a model without exact
+//! directional derivatives, which go one-sided at a bound).
 //!
 //! Every trial point is re-equilibrated (inner loop, [`solve_equilibrium`]) from the
 //! tangent predictor δφ_d = −Φ_i δφ_i (eq. 34), then from the current φ_d; a trial
 //! whose inner solve fails (or whose Φ_d* is singular) is rejected and shrinks the
 //! radius.
 //!
-//! The Jacobian of C_g with respect to p_k is exact up to a small directional finite
-//! difference of Φ* along the manifold ([`crate::compliance_derivative`]); that of the
-//! configuration term is dφ_d/dp_k = −Φ_i e_k (eq. 34).
+//! The Jacobian of C_g with respect to p_k is exact ([`crate::compliance_derivative`]:
+//! dΦ_i/dp_k = Φ_d*⁻¹ (DΦ_i*[t_k] − DΦ_d*[t_k] Φ_i) along the tangent
+//! t_k = (−Φ_i e_k, e_k), eqs. 33, 34, 36, with DΦ*[t_k] from
+//! [`GraspModel::jacobians_directional`]; finite differences of Φ* only for a model
+//! without it); that of the configuration term is dφ_d/dp_k = −Φ_i e_k (eq. 34).
 
 use nalgebra::allocator::Allocator;
 use nalgebra::{DMatrix, DVector, DefaultAllocator, OMatrix, OVector, U1};

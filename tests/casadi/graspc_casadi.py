@@ -578,8 +578,21 @@ class Equations:
                            U_j=ca.jacobian(Jf, u), Q_j=ca.jacobian(Jf, q),
                            D_kq=ca.diag(ref))
         self.bnames = list(self.blocks)
+        # the directional derivative of Phi* along v = (v_d, v_i), by CasADi's forward
+        # mode (jtimes): what the outer loop differentiates C_g with
+        v_d = ca.SX.sym("v_d", self.n_d)
+        v_i = ca.SX.sym("v_i", self.n_i)
+        x = ca.vertcat(phi_d, phi_i)
+        v = ca.vertcat(v_d, v_i)
+        self.Fdir = ca.Function("dir", [phi_d, phi_i, chart, v_d, v_i],
+                                [ca.jtimes(Pd, x, v), ca.jtimes(Pi, x, v)])
         self.F = ca.Function("all", [phi_d, phi_i, chart],
                              [E, Pd, Pi] + [self.blocks[b] for b in self.bnames])
+
+    def directional(self, phi_d, phi_i, chart, v_d, v_i):
+        """d/dt Phi_d*(phi + t v) and d/dt Phi_i*(phi + t v) at t = 0, dense."""
+        out = self.Fdir(ca.DM(phi_d), ca.DM(phi_i), ca.DM(chart), ca.DM(v_d), ca.DM(v_i))
+        return [np.array(ca.densify(x)) for x in out]
 
     def initial(self):
         M = self.M
@@ -649,11 +662,18 @@ def cmd_eval(args):
         pi = _floats(pt.get("phi_i"), eq.n_i, f"{args.points}: point #{k} phi_i")
         ch = _floats(pt.get("chart", []), eq.n_chart, f"{args.points}: point #{k} chart")
         E, Pd, Pi, blocks, C = eq.evaluate(pd, pi, ch)
-        results.append(dict(residual=[float(x) for x in E], phi_d_star=_rows(Pd),
-                            phi_i_star=_rows(Pi),
-                            blocks={b: _rows(v) for b, v in blocks.items()},
-                            compliance=None if C is None else _rows(C),
-                            contact_forces=normal_forces(M, normals, pd[M.n_u:M.n_u + M.n_c])))
+        res = dict(residual=[float(x) for x in E], phi_d_star=_rows(Pd),
+                   phi_i_star=_rows(Pi),
+                   blocks={b: _rows(v) for b, v in blocks.items()},
+                   compliance=None if C is None else _rows(C),
+                   contact_forces=normal_forces(M, normals, pd[M.n_u:M.n_u + M.n_c]))
+        if "v_d" in pt or "v_i" in pt:
+            vd = _floats(pt.get("v_d"), eq.n_d, f"{args.points}: point #{k} v_d")
+            vi = _floats(pt.get("v_i"), eq.n_i, f"{args.points}: point #{k} v_i")
+            dPd, dPi = eq.directional(pd, pi, ch, vd, vi)
+            res["phi_d_star_dir"] = _rows(dPd)
+            res["phi_i_star_dir"] = _rows(dPi)
+        results.append(res)
     out = dict(model=M.name, n_u=M.n_u, n_c=M.n_c, n_q=M.n_q, n_s=M.n_s, results=results,
                normals=[[float(x) for x in n] for n in normals])
     with open(args.out, "w") as fh:
