@@ -17,10 +17,11 @@
 //! the prediction gets one second-order correction (the Gauss-Newton model's miss,
 //! ≈ ½ r''[s, s], cancelled by a least-squares step from the trial point: a curved
 //! valley of l is followed where the straight step leaves it); it counts as a trial
-//! point. The radius doubles past any step that used at least half of it after a good
-//! prediction (ratio > 3/4). The bounds are honoured exactly: no point outside the box
-//! is ever evaluated (also not by the finite differences of a model without exact
-//! directional derivatives, which go one-sided at a bound).
+//! point. The radius doubles after a good prediction (ratio > 3/4) by a step on the
+//! trust region's boundary (within the LM step's band, [0.9, 1] × radius). The bounds
+//! are honoured exactly: no point outside the box is ever evaluated (also not by the
+//! finite differences of a model without exact directional derivatives, which go
+//! one-sided at a bound).
 //!
 //! Every trial point is re-equilibrated (inner loop, [`solve_equilibrium`]) from the
 //! tangent predictor δφ_d = −Φ_i δφ_i (eq. 34), then from the current φ_d; a trial
@@ -1341,10 +1342,11 @@ where
         }
         if ratio < 0.25 {
             radius = 0.25 * snorm.min(radius);
-        } else if ratio > 0.75 {
-            // a good model: let the radius grow past any step that used at least half
-            // of it (the LM step lands anywhere in [0.9, 1] × radius, see `lm_step`)
-            radius = radius.max(2.0 * snorm).min(1e6);
+        } else if ratio > 0.75 && snorm >= 0.9 * radius {
+            // a good model and a step on the trust region's boundary: the LM step lands
+            // anywhere in [0.9, 1] × radius (`lm_step`), so a test at 0.99 × radius
+            // would almost never let the radius grow
+            radius = (2.0 * radius).min(1e6);
         }
         if ratio > 1e-4 {
             st = new;
