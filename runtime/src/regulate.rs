@@ -311,6 +311,9 @@ const SOC_RATIO: f64 = 0.25;
 /// far below what a fingertip sensor resolves, far above the equilibrium's accuracy).
 const ACTIVE_TOLERANCE: f64 = 1e-6;
 
+/// A corrected trial: the state there and the (scaled, full) step that reached it.
+type Corrected<M> = (State<M>, DVector<f64>);
+
 /// The problem data.
 struct Problem<'a, M: GraspModel> {
     m: &'a M,
@@ -525,7 +528,7 @@ where
         step: &DVector<f64>,
         radius: f64,
         inner_total: &mut usize,
-    ) -> Result<Option<(State<M>, DVector<f64>)>, RuntimeError> {
+    ) -> Result<Option<Corrected<M>>, RuntimeError> {
         let np = self.params.len();
         let miss = &trial.r - &st.r - jac * step;
         let jf = jac.select_columns(free.iter());
