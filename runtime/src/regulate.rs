@@ -13,8 +13,9 @@
 //! would leave the box are held on the bound they cross and the step is recomputed for
 //! the others, which in the underdetermined case take over their share), the step
 //! projected onto / truncated at the box, and the box-truncated Cauchy step; the one the
-//! model predicts best is tried. A trial whose reduction falls short of a quarter of
-//! the prediction gets one second-order correction (the Gauss-Newton model's miss,
+//! model predicts best is tried. In the underdetermined case (more free parameters than
+//! the rank of their Jacobian), a trial whose reduction falls short of a quarter of the
+//! prediction gets one second-order correction (the Gauss-Newton model's miss,
 //! ≈ ½ r''[s, s], cancelled by a least-squares step from the trial point: a curved
 //! valley of l is followed where the straight step leaves it); it counts as a trial
 //! point. The radius doubles after a good prediction (ratio > 3/4) by a step on the
@@ -681,6 +682,19 @@ fn box_lm_step(
     held
 }
 
+/// Whether `j` has fewer independent columns than columns (its numerical rank, with
+/// [`lm_step`]'s threshold 1e-12 σ_max, below its column count): more free parameters
+/// than the residual can pin down.
+fn rank_deficient(j: &DMatrix<f64>) -> bool {
+    let n = j.ncols();
+    if j.nrows() < n {
+        return true;
+    }
+    let sv = j.clone().svd(false, false).singular_values;
+    let smax = sv.iter().fold(0.0_f64, |a, &x| a.max(x));
+    sv.iter().filter(|&&s| s > 1e-12 * smax && s > 0.0).count() < n
+}
+
 /// Predicted reduction ½‖r‖² − ½‖r + J s‖² of the Gauss-Newton model.
 fn predicted(j: &DMatrix<f64>, r: &DVector<f64>, s: &DVector<f64>) -> f64 {
     let lin = j * s + r;
@@ -1321,9 +1335,12 @@ where
         let ared = st.obj - new.obj;
         let mut ratio = ared / pred;
         let (mut new, mut snorm) = (new, snorm);
-        if ratio < SOC_RATIO && outer < opts.max_iter {
+        if ratio < SOC_RATIO && outer < opts.max_iter && rank_deficient(&jf) {
             // the Gauss-Newton model missed: one second-order correction from the trial
-            // point (one more trial point)
+            // point (one more trial point); only with more free parameters than the rank
+            // of their Jacobian (the underdetermined case), where the correction moves
+            // along directions that keep the matched entries: a correction of a
+            // determined problem would follow its least-determined direction instead
             let soc = pb.second_order_correction(
                 &st,
                 &new,
