@@ -8,6 +8,7 @@
 // separate functions); Φ_d* has 128 and Φ_i* 15 structural non-zeros.
 //   residual               273 operations (133 add, 126 mul, 0 neg, 14 sin/cos).
 //   kernel                 422 operations (180 add, 174 mul, 54 neg, 14 sin/cos).
+//   kernel_directional     728 operations (319 add, 338 mul, 57 neg, 14 sin/cos).
 //   phi_d_star             333 operations (129 add, 142 mul, 48 neg, 14 sin/cos).
 //   phi_i_star             12 operations (6 add, 0 mul, 6 neg, 0 sin/cos).
 //   block_grasp_matrix     129 operations (52 add, 58 mul, 5 neg, 14 sin/cos).
@@ -814,6 +815,440 @@ pub fn kernel(
         ji[212] = t146;
         ji[284] = phi_i[8];
     }
+}
+/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `c * N_D + r`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). 728 operations (319 add, 338 mul, 57 neg, 14 sin/cos).
+pub fn kernel_directional(
+    phi_d: &[f64; N_D],
+    _phi_i: &[f64; N_I],
+    chart: &[f64; N_CHART],
+    v_d: &[f64; N_D],
+    v_i: &[f64; N_I],
+    djd: &mut [f64; N_D * N_D],
+    dji: &mut [f64; N_D * N_I],
+) {
+    let (t0, t1) = math::sin_cos(phi_d[2]);
+    let t2 = 3.141592653589793 + phi_d[15];
+    let (t3, t4) = math::sin_cos(t2);
+    let t5 = t4 * 50.0;
+    let t6 = (-1.5707963267948966) + phi_d[16];
+    let (t7, t8) = math::sin_cos(t6);
+    let t9 = t4 * t8 - t3 * t7;
+    let t10 = t4 * t7 + t3 * t8;
+    let t11 = 50.0 * t9;
+    let t12 = 50.0 * t10;
+    let t13 = (-1.5707963267948966) + phi_d[17];
+    let (t14, t15) = math::sin_cos(t13);
+    let t16 = 50.0 * (t9 * t15 - t10 * t14);
+    let t17 = 50.0 * (t9 * t14 + t10 * t15);
+    let t18 = t3 * 50.0 + t12 + t17;
+    let t19 = t1 * (-25.0);
+    let t20 = t0 * (-25.0);
+    let t21 = (-25.0) + t5 + t11 + t16 - (phi_d[0] + t19);
+    let t22 = t18 - (phi_d[1] + t20);
+    let (t23, t24) = math::sin_cos(phi_d[18]);
+    let t25 = 50.0 * t24;
+    let t26 = 1.5707963267948966 + phi_d[19];
+    let (t27, t28) = math::sin_cos(t26);
+    let t29 = t24 * t28 - t23 * t27;
+    let t30 = t24 * t27 + t23 * t28;
+    let t31 = 50.0 * t29;
+    let t32 = 50.0 * t30;
+    let t33 = 1.5707963267948966 + phi_d[20];
+    let (t34, t35) = math::sin_cos(t33);
+    let t36 = 50.0 * (t29 * t35 - t30 * t34);
+    let t37 = 50.0 * (t29 * t34 + t30 * t35);
+    let t38 = 50.0 * t23 + t32 + t37;
+    let t39 = t1 * 25.0;
+    let t40 = t0 * 25.0;
+    let t41 = 25.0 + t25 + t31 + t36 - (phi_d[0] + t39);
+    let t42 = t38 - (phi_d[1] + t40);
+    let t43 = t0 * (-25.5);
+    let t44 = phi_d[0] - t43;
+    let t45 = t1 * (-25.5);
+    let t46 = 24.5 - (phi_d[1] + t45);
+    let t47 = t1 * t18;
+    let t48 = t16 + (t5 + t11);
+    let t49 = t0 * t48;
+    let t50 = t12 + t17;
+    let t51 = t1 * t50;
+    let t52 = t11 + t16;
+    let t53 = t0 * t52;
+    let t54 = t1 * t17;
+    let t55 = t0 * t16;
+    let t56 = t1 * t20;
+    let t57 = t0 * t19;
+    let t58 = t0 * t20;
+    let t59 = t1 * t19;
+    let t60 = t1 * t38;
+    let t61 = t36 + (t25 + t31);
+    let t62 = t0 * t61;
+    let t63 = t32 + t37;
+    let t64 = t1 * t63;
+    let t65 = t31 + t36;
+    let t66 = t0 * t65;
+    let t67 = t1 * t37;
+    let t68 = t0 * t36;
+    let t69 = t1 * t40;
+    let t70 = t0 * t39;
+    let t71 = t0 * t40;
+    let t72 = t1 * t39;
+    let t73 = t1 * t45;
+    let t74 = t0 * t43;
+    let t75 = t0 * t45;
+    let t76 = t1 * t43;
+    let t77 = t73 - t74;
+    let t78 = t75 + t76;
+    let t79 = t69 + t70;
+    let t80 = t72 - t71;
+    let t81 = t59 - t58;
+    let t82 = t56 + t57;
+    let t83 = t0 * v_d[2];
+    let t84 = -t83;
+    let t85 = t1 * v_d[2];
+    let t86 = -t85;
+    let t87 = t3 * v_d[15];
+    let t88 = t4 * v_d[15];
+    let t89 = t7 * v_d[16];
+    let t90 = t8 * v_d[16];
+    let t91 = t8 * t87 + t4 * t89 + (t7 * t88 + t3 * t90);
+    let t92 = t4 * t90 - t7 * t87 + (t8 * t88 - t3 * t89);
+    let t93 = 50.0 * t91;
+    let t94 = 50.0 * t92;
+    let t95 = t14 * v_d[17];
+    let t96 = t15 * v_d[17];
+    let t97 = 50.0 * (t15 * t91 + t9 * t95 + (t14 * t92 + t10 * t96));
+    let t98 = 50.0 * t87 + t93 + t97;
+    let t99 = 50.0 * (t9 * t96 - t14 * t91 + (t15 * t92 - t10 * t95));
+    let t100 = 50.0 * t88 + t94 + t99;
+    let t101 = (-25.0) * t83;
+    let t102 = (-25.0) * t85;
+    let t103 = t98 + (v_d[0] - t101);
+    let t104 = t100 - (v_d[1] + t102);
+    let t105 = t23 * v_d[18];
+    let t106 = t24 * v_d[18];
+    let t107 = t27 * v_d[19];
+    let t108 = t28 * v_d[19];
+    let t109 = t28 * t105 + t24 * t107 + (t27 * t106 + t23 * t108);
+    let t110 = t24 * t108 - t27 * t105 + (t28 * t106 - t23 * t107);
+    let t111 = 50.0 * t109;
+    let t112 = 50.0 * t110;
+    let t113 = t34 * v_d[20];
+    let t114 = t35 * v_d[20];
+    let t115 = 50.0 * (t35 * t109 + t29 * t113 + (t34 * t110 + t30 * t114));
+    let t116 = 50.0 * t105 + t111 + t115;
+    let t117 = 50.0 * (t29 * t114 - t34 * t109 + (t35 * t110 - t30 * t113));
+    let t118 = 50.0 * t106 + t112 + t117;
+    let t119 = 25.0 * t83;
+    let t120 = 25.0 * t85;
+    let t121 = t116 + (v_d[0] - t119);
+    let t122 = t118 - (v_d[1] + t120);
+    let t123 = (-25.5) * t85;
+    let t124 = v_d[0] - t123;
+    let t125 = (-25.5) * t83;
+    let t126 = v_d[1] - t125;
+    let t127 = t1 * t100 - t18 * t83;
+    let t128 = t48 * t85 - t0 * t98;
+    let t129 = t128 - t127;
+    let t130 = t94 + t99;
+    let t131 = t1 * t130 - t50 * t83;
+    let t132 = t93 + t97;
+    let t133 = t52 * t85 - t0 * t132;
+    let t134 = t133 - t131;
+    let t135 = t1 * t99 - t17 * t83;
+    let t136 = t16 * t85 - t0 * t97;
+    let t137 = t136 - t135;
+    let t138 = t1 * t102 - t20 * t83;
+    let t139 = t138 - (t21 * t85 - t0 * t103);
+    let t140 = t19 * t85 - t0 * t101;
+    let t141 = t1 * t104 - t22 * t83 - t140;
+    let t142 = t139 + t141;
+    let t143 = -t142;
+    let t144 = t18 * t85 + t0 * t100 - (t48 * t83 + t1 * t98);
+    let t145 = t50 * t85 + t0 * t130 - (t52 * t83 + t1 * t132);
+    let t146 = t17 * t85 + t0 * t99 - (t16 * t83 + t1 * t97);
+    let t147 = t20 * t85 + t0 * t102;
+    let t148 = t147 - (t21 * t83 + t1 * t103);
+    let t149 = t19 * t83 + t1 * t101;
+    let t150 = t22 * t85 + t0 * t104 - t149;
+    let t151 = t148 + t150;
+    let t152 = t1 * t118 - t38 * t83;
+    let t153 = t61 * t85 - t0 * t116;
+    let t154 = t153 - t152;
+    let t155 = t112 + t117;
+    let t156 = t1 * t155 - t63 * t83;
+    let t157 = t111 + t115;
+    let t158 = t65 * t85 - t0 * t157;
+    let t159 = t158 - t156;
+    let t160 = t1 * t117 - t37 * t83;
+    let t161 = t36 * t85 - t0 * t115;
+    let t162 = t161 - t160;
+    let t163 = t1 * t120 - t40 * t83;
+    let t164 = t163 - (t41 * t85 - t0 * t121);
+    let t165 = t39 * t85 - t0 * t119;
+    let t166 = t1 * t122 - t42 * t83 - t165;
+    let t167 = t164 + t166;
+    let t168 = -t167;
+    let t169 = t38 * t85 + t0 * t118 - (t61 * t83 + t1 * t116);
+    let t170 = t63 * t85 + t0 * t155 - (t65 * t83 + t1 * t157);
+    let t171 = t37 * t85 + t0 * t117 - (t36 * t83 + t1 * t115);
+    let t172 = t40 * t85 + t0 * t120;
+    let t173 = t172 - (t41 * t83 + t1 * t121);
+    let t174 = t39 * t83 + t1 * t119;
+    let t175 = t42 * t85 + t0 * t122 - t174;
+    let t176 = t173 + t175;
+    let t177 = t45 * t83 + t1 * t125;
+    let t178 = t44 * t85 + t0 * t124 - t177;
+    let t179 = t43 * t85 + t0 * t123;
+    let t180 = t179 - (t46 * t83 + t1 * t126);
+    let t181 = t178 + t180;
+    let t182 = -t181;
+    let t183 = t45 * t85 - t0 * t125;
+    let t184 = t1 * t124 - t44 * t83 - t183;
+    let t185 = t1 * t123 - t43 * t83;
+    let t186 = t185 - (t46 * t85 - t0 * t126);
+    let t187 = t184 + t186;
+    let t188 = -t187;
+    let t189 = t1 * v_d[7] - phi_d[7] * t83
+        + (t1 * v_d[5] - phi_d[5] * t83
+            + (t1 * v_d[3] - phi_d[3] * t83 - (phi_d[4] * t85 + t0 * v_d[4]))
+            - (phi_d[6] * t85 + t0 * v_d[6])) - (phi_d[8] * t85 + t0 * v_d[8]);
+    let t190 = -(t1 * v_d[8] - phi_d[8] * t83
+        + (phi_d[7] * t85 + t0 * v_d[7]
+            + (t1 * v_d[6] - phi_d[6] * t83
+                + (phi_d[5] * t85 + t0 * v_d[5]
+                    + (phi_d[3] * t85 + t0 * v_d[3]
+                        + (t1 * v_d[4] - phi_d[4] * t83))))));
+    let t191 = t177 + t179;
+    let t192 = t183 + t185;
+    let t193 = t163 + t165;
+    let t194 = t172 + t174;
+    let t195 = t147 + t149;
+    let t196 = t138 + t140;
+    let t197 = (t69 - t0 * t41 + t79 + (t1 * t42 - t70 - t79)) * v_d[6]
+        + phi_d[6] * (t164 + t193 + (t166 - t193))
+        + ((t56 - t0 * t21 + t82 + (t1 * t22 - t57 - t82)) * v_d[4]
+            + phi_d[4] * (t139 + t196 + (t141 - t196))
+            - ((t81 - (t1 * t21 + t58) - (t0 * t22 + t59 + t81)) * v_d[3]
+                - phi_d[3] * (t148 + t195 + (t150 - t195)))
+            - ((t80 - (t1 * t41 + t71) - (t0 * t42 + t72 + t80)) * v_d[5]
+                - phi_d[5] * (t173 + t194 + (t175 - t194))))
+        - ((t1 * t44 - t75 - t78 + (t76 - t0 * t46 + t78)) * v_d[7]
+            + phi_d[7] * (t184 - t192 + (t186 + t192)))
+        - ((t77 - (t1 * t46 + t74) - (t0 * t44 + t73 + t77)) * v_d[8]
+            - phi_d[8] * (t178 - t191 + (t180 + t191)));
+    let t198 = phi_d[3] * t144 + (t0 * t18 + t1 * t48) * v_d[3];
+    let t199 = phi_d[4] * t129 + (t49 - t47) * v_d[4] - t198;
+    let t200 = phi_d[3] * t145 + (t0 * t50 + t1 * t52) * v_d[3];
+    let t201 = phi_d[4] * t134 + (t53 - t51) * v_d[4] - t200;
+    let t202 = phi_d[3] * t146 + (t0 * t17 + t1 * t16) * v_d[3];
+    let t203 = phi_d[4] * t137 + (t55 - t54) * v_d[4] - t202;
+    let t204 = phi_d[5] * t169 + (t0 * t38 + t1 * t61) * v_d[5];
+    let t205 = phi_d[6] * t154 + (t62 - t60) * v_d[6] - t204;
+    let t206 = phi_d[5] * t170 + (t0 * t63 + t1 * t65) * v_d[5];
+    let t207 = phi_d[6] * t159 + (t66 - t64) * v_d[6] - t206;
+    let t208 = phi_d[5] * t171 + (t0 * t37 + t1 * t36) * v_d[5];
+    let t209 = phi_d[6] * t162 + (t68 - t67) * v_d[6] - t208;
+    let t210 = -(t198 + ((t47 - t49) * v_d[4] + phi_d[4] * (t127 - t128)));
+    let t211 = -t129;
+    let t212 = -t144;
+    let t213 = -t199;
+    let t214 = -t145;
+    let t215 = -t201;
+    let t216 = -t146;
+    let t217 = -t203;
+    let t218 = -(t200 + ((t51 - t53) * v_d[4] + phi_d[4] * (t131 - t133)));
+    let t219 = -t134;
+    let t220 = -(t202 + ((t54 - t55) * v_d[4] + phi_d[4] * (t135 - t136)));
+    let t221 = -t137;
+    let t222 = -(t204 + ((t60 - t62) * v_d[6] + phi_d[6] * (t152 - t153)));
+    let t223 = -t154;
+    let t224 = -t169;
+    let t225 = -t205;
+    let t226 = -t170;
+    let t227 = -t207;
+    let t228 = -t171;
+    let t229 = -t209;
+    let t230 = -(t206 + ((t64 - t66) * v_d[6] + phi_d[6] * (t156 - t158)));
+    let t231 = -t159;
+    let t232 = -(t208 + ((t67 - t68) * v_d[6] + phi_d[6] * (t160 - t161)));
+    let t233 = -t162;
+    let t234 = 10.0 * t83;
+    let t235 = -t234;
+    let t236 = 10.0 * t85;
+    let t237 = -t236;
+    let t238 = -(10.0 * t142);
+    let t239 = -(10.0 * t129);
+    let t240 = -(10.0 * t134);
+    let t241 = -(10.0 * t137);
+    let t242 = 10.0 * t151;
+    let t243 = -(10.0 * t144);
+    let t244 = -(10.0 * t145);
+    let t245 = -(10.0 * t146);
+    let t246 = -(10.0 * t167);
+    let t247 = -(10.0 * t154);
+    let t248 = -(10.0 * t159);
+    let t249 = -(10.0 * t162);
+    let t250 = 10.0 * t176;
+    let t251 = -(10.0 * t169);
+    let t252 = -(10.0 * t170);
+    let t253 = -(10.0 * t171);
+    let t254 = -(chart[0] * t234);
+    let t255 = chart[0] * t236;
+    let t256 = -t255;
+    let t257 = -(chart[0] * (10.0 * t181));
+    let t258 = -(chart[0] * (10.0 * t187));
+    let t259 = v_d[18] + v_i[9];
+    let t260 = v_d[19] + v_i[10];
+    let t261 = v_d[20] + v_i[11];
+    let t262 = -v_i[3];
+    let t263 = -(v_i[9] - v_d[15]);
+    let t264 = -v_i[4];
+    let t265 = -(v_i[10] - v_d[16]);
+    let t266 = -v_i[5];
+    let t267 = -(v_i[11] - v_d[17]);
+    djd[48] = t190;
+    djd[72] = t84;
+    djd[96] = t86;
+    djd[120] = t84;
+    djd[144] = t86;
+    djd[168] = t84;
+    djd[192] = t86;
+    djd[49] = t189;
+    djd[73] = t85;
+    djd[97] = t84;
+    djd[121] = t85;
+    djd[145] = t84;
+    djd[169] = t85;
+    djd[193] = t84;
+    djd[2] = t190;
+    djd[26] = t189;
+    djd[50] = t197;
+    djd[74] = t143;
+    djd[98] = t151;
+    djd[122] = t168;
+    djd[146] = t176;
+    djd[170] = t182;
+    djd[194] = t188;
+    djd[362] = t199;
+    djd[386] = t201;
+    djd[410] = t203;
+    djd[434] = t205;
+    djd[458] = t207;
+    djd[482] = t209;
+    djd[51] = t210;
+    djd[75] = t211;
+    djd[99] = t212;
+    djd[219] = 0.0;
+    djd[363] = t213;
+    djd[387] = t215;
+    djd[411] = t217;
+    djd[52] = t218;
+    djd[76] = t219;
+    djd[100] = t214;
+    djd[244] = 0.0;
+    djd[364] = t215;
+    djd[388] = t215;
+    djd[412] = t217;
+    djd[53] = t220;
+    djd[77] = t221;
+    djd[101] = t216;
+    djd[269] = 0.0;
+    djd[365] = t217;
+    djd[389] = t217;
+    djd[413] = t217;
+    djd[54] = t222;
+    djd[126] = t223;
+    djd[150] = t224;
+    djd[294] = 0.0;
+    djd[438] = t225;
+    djd[462] = t227;
+    djd[486] = t229;
+    djd[55] = t230;
+    djd[127] = t231;
+    djd[151] = t226;
+    djd[319] = 0.0;
+    djd[439] = t227;
+    djd[463] = t227;
+    djd[487] = t229;
+    djd[56] = t232;
+    djd[128] = t233;
+    djd[152] = t228;
+    djd[344] = 0.0;
+    djd[440] = t229;
+    djd[464] = t229;
+    djd[488] = t229;
+    djd[9] = t235;
+    djd[33] = t236;
+    djd[57] = t238;
+    djd[81] = 0.0;
+    djd[369] = t239;
+    djd[393] = t240;
+    djd[417] = t241;
+    djd[10] = t237;
+    djd[34] = t235;
+    djd[58] = t242;
+    djd[106] = 0.0;
+    djd[370] = t243;
+    djd[394] = t244;
+    djd[418] = t245;
+    djd[11] = t235;
+    djd[35] = t236;
+    djd[59] = t246;
+    djd[131] = 0.0;
+    djd[443] = t247;
+    djd[467] = t248;
+    djd[491] = t249;
+    djd[12] = t237;
+    djd[36] = t235;
+    djd[60] = t250;
+    djd[156] = 0.0;
+    djd[444] = t251;
+    djd[468] = t252;
+    djd[492] = t253;
+    djd[13] = t254;
+    djd[37] = t255;
+    djd[61] = t257;
+    djd[181] = 0.0;
+    djd[14] = t256;
+    djd[38] = t254;
+    djd[62] = t258;
+    djd[206] = 0.0;
+    djd[231] = 0.0;
+    djd[375] = v_i[3];
+    djd[256] = 0.0;
+    djd[400] = v_i[4];
+    djd[281] = 0.0;
+    djd[425] = v_i[5];
+    djd[306] = 0.0;
+    djd[450] = v_i[6];
+    djd[331] = 0.0;
+    djd[475] = v_i[7];
+    djd[356] = 0.0;
+    djd[500] = v_i[8];
+    djd[237] = 0.0;
+    djd[309] = 0.0;
+    djd[525] = 0.0;
+    djd[262] = 0.0;
+    djd[334] = 0.0;
+    djd[550] = 0.0;
+    djd[287] = 0.0;
+    djd[359] = 0.0;
+    djd[575] = 0.0;
+    dji[0] = 0.0;
+    dji[25] = 0.0;
+    dji[50] = 0.0;
+    dji[87] = t263;
+    dji[231] = t262;
+    dji[112] = t265;
+    dji[256] = t264;
+    dji[137] = t267;
+    dji[281] = t266;
+    dji[162] = t259;
+    dji[234] = v_i[6];
+    dji[187] = t260;
+    dji[259] = v_i[7];
+    dji[212] = t261;
+    dji[284] = v_i[8];
 }
 /// Number of structural non-zeros of Φ_d* = ∂E/∂φ_d (eqs. 29, 32).
 pub const PHI_D_STAR_NNZ: usize = 128;
@@ -1857,6 +2292,35 @@ impl graspc_runtime::GraspModel for Rrr2dPalm {
                 }
             }
         }
+    }
+    fn jacobians_directional(
+        &self,
+        chart: &[f64],
+        phi_d: &[f64],
+        phi_i: &[f64],
+        v_d: &[f64],
+        v_i: &[f64],
+        djac_d: &mut [f64],
+        djac_i: &mut [f64],
+    ) -> bool {
+        match (
+            <&[f64; N_D]>::try_from(phi_d),
+            <&[f64; N_I]>::try_from(phi_i),
+            <&[f64; N_CHART]>::try_from(chart),
+            <&[f64; N_D]>::try_from(v_d),
+            <&[f64; N_I]>::try_from(v_i),
+            <&mut [f64; N_D * N_D]>::try_from(&mut *djac_d),
+            <&mut [f64; N_D * N_I]>::try_from(&mut *djac_i),
+        ) {
+            (Ok(pd), Ok(pi), Ok(ch), Ok(vd), Ok(vi), Ok(dd), Ok(di)) => {
+                kernel_directional(pd, pi, ch, vd, vi, dd, di)
+            }
+            _ => {
+                djac_d.fill(f64::NAN);
+                djac_i.fill(f64::NAN);
+            }
+        }
+        true
     }
     fn residual_scale(&self) -> &[f64] {
         &RESIDUAL_SCALE

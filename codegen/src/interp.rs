@@ -17,6 +17,8 @@ pub struct Interpreted {
     blocks: Vec<Tape>,
     frames: Tape,
     penetration: Tape,
+    dir_d: Tape,
+    dir_i: Tape,
 }
 
 impl Interpreted {
@@ -32,8 +34,13 @@ impl Interpreted {
         let blocks = system.blocks.iter().map(|b| g.tape(&b.entries)).collect();
         let frames = g.tape(&system.frames);
         let penetration = g.tape(&system.penetration);
+        let dir = system.directional();
+        let dir_d = dir.graph.tape(&ids(&dir.phi_d_star));
+        let dir_i = dir.graph.tape(&ids(&dir.phi_i_star));
         Interpreted {
             penetration,
+            dir_d,
+            dir_i,
             system,
             residual,
             phi_d_star,
@@ -78,6 +85,32 @@ impl Interpreted {
         ji.fill(0.0);
         for (&(r, c, _), v) in self.system.phi_i_star.iter().zip(&nz) {
             ji[c * n_d + r] = *v;
+        }
+    }
+
+    /// The directional derivatives DΦ_d*[v] and DΦ_i*[v] (see
+    /// [`GraspSystem::directional`]), dense column-major like
+    /// [`Interpreted::jacobians_dense`]; `vars` = φ, the chart parameters, then the
+    /// direction v (n_phi values, φ's layout).
+    pub fn directional_dense(
+        &self,
+        vars: &[f64],
+        work: &mut Vec<f64>,
+        djd: &mut [f64],
+        dji: &mut [f64],
+    ) {
+        let n_d = self.system.sizes.n_d();
+        let mut nz = vec![0.0; self.system.phi_d_star.len()];
+        self.dir_d.eval(vars, work, &mut nz);
+        djd.fill(0.0);
+        for (&(r, c, _), v) in self.system.phi_d_star.iter().zip(&nz) {
+            djd[c * n_d + r] = *v;
+        }
+        let mut nz = vec![0.0; self.system.phi_i_star.len()];
+        self.dir_i.eval(vars, work, &mut nz);
+        dji.fill(0.0);
+        for (&(r, c, _), v) in self.system.phi_i_star.iter().zip(&nz) {
+            dji[c * n_d + r] = *v;
         }
     }
 

@@ -9,19 +9,31 @@
 //! iteration the variables on a bound whose gradient points outward are fixed (active
 //! set), the trust-region subproblem is solved on the others through an SVD of their
 //! Jacobian (rank-deficient problems, e.g. more parameters than independent entries of
-//! C_g, get minimum-norm steps), and the step is projected onto / truncated at the box,
-//! or replaced by the box-truncated Cauchy step, whichever the model predicts best. The
-//! bounds are honoured exactly: no point outside the box is ever evaluated (also not by
-//! the finite differences of the Jacobian, which go one-sided at a bound).
+//! C_g, get minimum-norm steps). Candidates: the box-aware step (parameters whose step
+//! would leave the box are held on the bound they cross and the step is recomputed for
+//! the others, which in the underdetermined case take over their share), the step
+//! projected onto / truncated at the box, and the box-truncated Cauchy step; the one the
+//! model predicts best is tried. In the underdetermined case (more free parameters than
+//! the rank of their Jacobian), a trial whose reduction falls short of a quarter of the
+//! prediction gets one second-order correction (the Gauss-Newton model's miss,
+//! ≈ ½ r''[s, s], cancelled by a least-squares step from the trial point: a curved
+//! valley of l is followed where the straight step leaves it); it counts as a trial
+//! point. The radius doubles after a good prediction (ratio > 3/4) by a step on the
+//! trust region's boundary (within the LM step's band, [0.9, 1] × radius). The bounds
+//! are honoured exactly: no point outside the box is ever evaluated (also not by the
+//! finite differences of a model without exact directional derivatives, which go
+//! one-sided at a bound).
 //!
 //! Every trial point is re-equilibrated (inner loop, [`solve_equilibrium`]) from the
 //! tangent predictor δφ_d = −Φ_i δφ_i (eq. 34), then from the current φ_d; a trial
 //! whose inner solve fails (or whose Φ_d* is singular) is rejected and shrinks the
 //! radius.
 //!
-//! The Jacobian of C_g with respect to p_k is exact up to a small directional finite
-//! difference of Φ* along the manifold ([`crate::compliance_derivative`]); that of the
-//! configuration term is dφ_d/dp_k = −Φ_i e_k (eq. 34).
+//! The Jacobian of C_g with respect to p_k is exact ([`crate::compliance_derivative`]:
+//! dΦ_i/dp_k = Φ_d*⁻¹ (DΦ_i*[t_k] − DΦ_d*[t_k] Φ_i) along the tangent
+//! t_k = (−Φ_i e_k, e_k), eqs. 33, 34, 36, with DΦ*[t_k] from
+//! [`GraspModel::jacobians_directional`]; finite differences of Φ* only for a model
+//! without it); that of the configuration term is dφ_d/dp_k = −Φ_i e_k (eq. 34).
 
 use nalgebra::allocator::Allocator;
 use nalgebra::{DMatrix, DVector, DefaultAllocator, OMatrix, OVector, U1};
@@ -292,9 +304,16 @@ where
     }
 }
 
+/// A trial whose actual reduction is below this fraction of the predicted one gets a
+/// second-order correction ([`Problem::second_order_correction`]).
+const SOC_RATIO: f64 = 0.25;
+
 /// Constraint values at which a contact constraint counts as active, N (a micronewton:
 /// far below what a fingertip sensor resolves, far above the equilibrium's accuracy).
 const ACTIVE_TOLERANCE: f64 = 1e-6;
+
+/// A corrected trial: the state there and the (scaled, full) step that reached it.
+type Corrected<M> = (State<M>, DVector<f64>);
 
 /// The problem data.
 struct Problem<'a, M: GraspModel> {
@@ -480,6 +499,67 @@ where
         Ok(jac)
     }
 
+    /// Equilibrium, tangent and residual at φ_i = `pi_t` near the state `base`: the inner
+    /// loop starts from the tangent predictor δφ_d = −Φ_i δφ_i (eq. 34), then from
+    /// `base`'s φ_d. `Ok(None)` when both fail.
+    fn evaluate_near(
+        &self,
+        base: &State<M>,
+        pi_t: OVector<f64, M::I>,
+        inner_total: &mut usize,
+    ) -> Result<Option<State<M>>, RuntimeError> {
+        let dpi = &pi_t - &base.phi_i;
+        let pd_pred = &base.phi_d - &base.t.phi_i * &dpi;
+        let trial = self.evaluate(pd_pred, base.chart, pi_t.clone(), inner_total, false)?;
+        if trial.is_some() {
+            return Ok(trial);
+        }
+        self.evaluate(base.phi_d.clone(), base.chart, pi_t, inner_total, false)
+    }
+
+    /// The second-order correction of a trial step `step` (scaled, full) from `st` that
+    /// reached `trial`: the model's miss d = r(p + s) − (r + J s) is, to leading order,
+    /// the residual's curvature along s (½ r''[s, s]); the corrected step s + c, with
+    /// c the trust-region least-squares solution of J c ≈ −d on the free parameters
+    /// (minimum norm: in the underdetermined case it moves along the directions that
+    /// leave the matched entries unchanged to first order), cancels it, so that the
+    /// corrected point follows a curved valley of l where the straight step leaves it.
+    /// Projected onto the box (bounds honoured exactly). Returns the state there and the
+    /// corrected step, `Ok(None)` when the inner loop fails there or c vanishes.
+    #[allow(clippy::too_many_arguments)]
+    fn second_order_correction(
+        &self,
+        st: &State<M>,
+        trial: &State<M>,
+        jac: &DMatrix<f64>,
+        free: &[usize],
+        step: &DVector<f64>,
+        radius: f64,
+        inner_total: &mut usize,
+    ) -> Result<Option<Corrected<M>>, RuntimeError> {
+        let np = self.params.len();
+        let miss = &trial.r - &st.r - jac * step;
+        let jf = jac.select_columns(free.iter());
+        let cf = lm_step(&jf, &miss, radius);
+        if cf.iter().all(|&x| x == 0.0) {
+            return Ok(None);
+        }
+        let mut s2 = step.clone();
+        for (a, &k) in free.iter().enumerate() {
+            s2[k] += cf[a];
+        }
+        let mut pi_c = st.phi_i.clone();
+        for k in 0..np {
+            let pk = self.params[k];
+            let p = (st.phi_i[pk] + self.scale[k] * s2[k]).clamp(self.lo[k], self.hi[k]);
+            s2[k] = (p - st.phi_i[pk]) / self.scale[k];
+            pi_c[pk] = p;
+        }
+        Ok(self
+            .evaluate_near(trial, pi_c, inner_total)?
+            .map(|soc| (soc, s2)))
+    }
+
     /// (relative compliance residual, raw relative residual, config residual).
     fn measures(&self, st: &State<M>) -> (f64, f64, f64) {
         let n2 = self.dims.n_u * self.dims.n_u;
@@ -561,6 +641,65 @@ fn lm_step(j: &DMatrix<f64>, r: &DVector<f64>, radius: f64) -> DVector<f64> {
         }
     }
     s
+}
+
+/// The trust-region step of [`lm_step`] inside the box: the free parameters (`free`,
+/// columns of `j`) whose step leaves their room `room[k] = (lower, upper)` (scaled,
+/// relative to the current point) are held on the bound they cross, and the step is
+/// recomputed for the others on the residual the held ones leave, r + J s_held, within
+/// what remains of the radius; repeated until no free step leaves the box. In the
+/// underdetermined case the other parameters take over the blocked one's share, where
+/// truncating the whole step at the first bound would stall against it. Full (n_p)
+/// scaled step.
+fn box_lm_step(
+    j: &DMatrix<f64>,
+    r: &DVector<f64>,
+    free: &[usize],
+    room: &[(f64, f64)],
+    radius: f64,
+) -> DVector<f64> {
+    let np = j.ncols();
+    let mut held = DVector::zeros(np);
+    let mut open: Vec<usize> = free.to_vec();
+    let mut s = DVector::zeros(np);
+    while !open.is_empty() {
+        let rest = radius * radius - held.norm_squared();
+        if rest <= 0.0 {
+            break;
+        }
+        let r0 = r + j * &held;
+        let z = lm_step(&j.select_columns(open.iter()), &r0, rest.sqrt());
+        s.copy_from(&held);
+        for (a, &k) in open.iter().enumerate() {
+            s[k] = z[a];
+        }
+        let out: Vec<usize> = open
+            .iter()
+            .copied()
+            .filter(|&k| s[k] < room[k].0 || s[k] > room[k].1)
+            .collect();
+        if out.is_empty() {
+            return s;
+        }
+        for k in out {
+            held[k] = s[k].clamp(room[k].0, room[k].1);
+            open.retain(|&x| x != k);
+        }
+    }
+    held
+}
+
+/// Whether `j` has fewer independent columns than columns (its numerical rank, with
+/// [`lm_step`]'s threshold 1e-12 σ_max, below its column count): more free parameters
+/// than the residual can pin down.
+fn rank_deficient(j: &DMatrix<f64>) -> bool {
+    let n = j.ncols();
+    if j.nrows() < n {
+        return true;
+    }
+    let sv = j.clone().svd(false, false).singular_values;
+    let smax = sv.iter().fold(0.0_f64, |a, &x| a.max(x));
+    sv.iter().filter(|&&s| s > 1e-12 * smax && s > 0.0).count() < n
 }
 
 /// Predicted reduction ½‖r‖² − ½‖r + J s‖² of the Gauss-Newton model.
@@ -1116,8 +1255,23 @@ where
             radius / gn
         };
         let s_c = to_full(&(-&gf * tau));
+        let s_box = {
+            let room = |k: usize| {
+                (
+                    (pb.lo[k] - cur(k)) / pb.scale[k],
+                    (pb.hi[k] - cur(k)) / pb.scale[k],
+                )
+            };
+            let room: Vec<(f64, f64)> = (0..np).map(room).collect();
+            box_lm_step(&jac, &st.r, &free, &room, radius)
+        };
         let mut best: Option<(DVector<f64>, f64)> = None;
-        for cand in [project(&s_full), truncate(&s_full), truncate(&s_c)] {
+        for cand in [
+            project(&s_box),
+            project(&s_full),
+            truncate(&s_full),
+            truncate(&s_c),
+        ] {
             let pr = predicted(&jac, &st.r, &cand);
             if pr > 0.0 && best.as_ref().is_none_or(|(_, b)| pr > *b) {
                 best = Some((cand, pr));
@@ -1186,10 +1340,39 @@ where
             }
         }
         let ared = st.obj - new.obj;
-        let ratio = ared / pred;
+        let mut ratio = ared / pred;
+        let (mut new, mut snorm) = (new, snorm);
+        if ratio < SOC_RATIO && outer < opts.max_iter && rank_deficient(&jf) {
+            // the Gauss-Newton model missed: one second-order correction from the trial
+            // point (one more trial point); only with more free parameters than the rank
+            // of their Jacobian (the underdetermined case), where the correction moves
+            // along directions that keep the matched entries: a correction of a
+            // determined problem would follow its least-determined direction instead
+            let soc = pb.second_order_correction(
+                &st,
+                &new,
+                &jac,
+                &free,
+                &step,
+                radius,
+                &mut inner_total,
+            )?;
+            if let Some((soc, s2)) = soc {
+                outer += 1;
+                let r2 = (st.obj - soc.obj) / pred;
+                if r2 > ratio && !(cons_on && soc.violation() > 0.0) {
+                    ratio = r2;
+                    new = soc;
+                    snorm = s2.norm();
+                }
+            }
+        }
         if ratio < 0.25 {
             radius = 0.25 * snorm.min(radius);
-        } else if ratio > 0.75 && snorm >= 0.99 * radius {
+        } else if ratio > 0.75 && snorm >= 0.9 * radius {
+            // a good model and a step on the trust region's boundary: the LM step lands
+            // anywhere in [0.9, 1] × radius (`lm_step`), so a test at 0.99 × radius
+            // would almost never let the radius grow
             radius = (2.0 * radius).min(1e6);
         }
         if ratio > 1e-4 {
