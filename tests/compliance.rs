@@ -9,9 +9,10 @@ use graspc::runtime::{Chart, GraspModel, InnerOptions, solve_equilibrium};
 use nalgebra::{DMatrix, OVector};
 
 fn solved<
-    M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>>,
+    M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>, U = nalgebra::Const<NU>>,
     const ND: usize,
     const NI: usize,
+    const NU: usize,
 >(
     m: &M,
     chart: &Chart,
@@ -28,9 +29,10 @@ fn solved<
 /// C_g by central differences of re-solved equilibria, column j = (u(w + h e_j) − u(w − h e_j)) / 2h,
 /// rotations measured as rotation vectors about {A}'s axes (the solver re-centres its chart).
 fn fd_compliance<
-    M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>>,
+    M: GraspModel<D = nalgebra::Const<ND>, I = nalgebra::Const<NI>, U = nalgebra::Const<NU>>,
     const ND: usize,
     const NI: usize,
+    const NU: usize,
 >(
     m: &M,
     chart: &Chart,

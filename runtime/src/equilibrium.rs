@@ -16,7 +16,7 @@ use crate::chart::{Chart, MAX_UNILATERAL};
 use crate::errors::RuntimeError;
 use crate::eval::{check_model, check_point, evaluate_scaled, scale_jd, scaled_residual};
 use crate::linalg::{Lu, dot, norm_inf, norm2, sqrt};
-use crate::model::GraspModel;
+use crate::model::{GraspModel, ModelAllocator};
 use crate::validity::contact_force;
 
 /// Options of [`solve_equilibrium`].
@@ -179,8 +179,7 @@ pub fn solve_equilibrium<M: GraspModel>(
     opts: &InnerOptions,
 ) -> Result<InnerReport, RuntimeError>
 where
-    DefaultAllocator:
-        Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let n_a = m.n_unilateral();
     if n_a == 0 {
@@ -371,8 +370,7 @@ fn solve_branch<M: GraspModel>(
     opts: &InnerOptions,
 ) -> Result<InnerReport, RuntimeError>
 where
-    DefaultAllocator:
-        Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let dims = check_model(m)?;
     check_point(m, &dims, chart, phi_d, phi_i)?;

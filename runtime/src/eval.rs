@@ -6,7 +6,7 @@ use nalgebra::{DefaultAllocator, Dim, OMatrix, OVector, U1};
 use crate::chart::Chart;
 use crate::errors::RuntimeError;
 use crate::linalg::first_non_finite;
-use crate::model::{Dims, GraspModel};
+use crate::model::{Dims, GraspModel, ModelAllocator};
 
 /// Checks the model's sizes and scales; returns its [`Dims`].
 pub(crate) fn check_model<M: GraspModel>(m: &M) -> Result<Dims, RuntimeError> {
@@ -136,7 +136,7 @@ pub(crate) fn jacobians<M: GraspModel>(
     ji: &mut OMatrix<f64, M::D, M::I>,
 ) -> Result<(), RuntimeError>
 where
-    DefaultAllocator: Allocator<M::D> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     if m.jacobian_pattern().is_some() {
         let mut e = OVector::<f64, M::D>::zeros_generic(jd.shape_generic().0, U1);
@@ -172,7 +172,7 @@ pub(crate) fn evaluate_scaled<M: GraspModel>(
     ji: &mut OMatrix<f64, M::D, M::I>,
 ) -> Result<(), RuntimeError>
 where
-    DefaultAllocator: Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     m.evaluate(
         chart.as_slice(),
@@ -212,7 +212,7 @@ fn check_jacobians<M: GraspModel>(
     ji: &OMatrix<f64, M::D, M::I>,
 ) -> Result<(), RuntimeError>
 where
-    DefaultAllocator: Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let p = m.jacobian_pattern();
     let n = jd.nrows();

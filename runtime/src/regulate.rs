@@ -35,7 +35,6 @@
 //! [`GraspModel::jacobians_directional`]; finite differences of Φ* only for a model
 //! without it); that of the configuration term is dφ_d/dp_k = −Φ_i e_k (eq. 34).
 
-use nalgebra::allocator::Allocator;
 use nalgebra::{DMatrix, DVector, DefaultAllocator, OMatrix, OVector, U1};
 
 use crate::chart::Chart;
@@ -43,7 +42,7 @@ use crate::equilibrium::{InnerOptions, solve_equilibrium};
 use crate::errors::RuntimeError;
 use crate::eval::check_model;
 use crate::model::ContactSpec;
-use crate::model::{Dims, GraspModel};
+use crate::model::{Dims, GraspModel, ModelAllocator};
 use crate::tangent::{
     Factored, Stencil, Tangent, TangentOptions, compliance, compliance_derivative_factored,
     tangent_factored,
@@ -264,11 +263,7 @@ pub struct IterationRecord {
 /// The state at an equilibrium point.
 struct State<M: GraspModel>
 where
-    DefaultAllocator: Allocator<M::D>
-        + Allocator<M::I>
-        + Allocator<M::D, M::D>
-        + Allocator<M::D, M::I>
-        + Allocator<M::U, M::U>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     phi_d: OVector<f64, M::D>,
     chart: Chart,
@@ -286,11 +281,7 @@ where
 
 impl<M: GraspModel> State<M>
 where
-    DefaultAllocator: Allocator<M::D>
-        + Allocator<M::I>
-        + Allocator<M::D, M::D>
-        + Allocator<M::D, M::I>
-        + Allocator<M::U, M::U>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     /// Largest violation of the contact constraints, N; +∞ when unstable.
     fn violation(&self) -> f64 {
@@ -338,12 +329,7 @@ struct Problem<'a, M: GraspModel> {
 
 impl<M: GraspModel> Problem<'_, M>
 where
-    DefaultAllocator: Allocator<M::D>
-        + Allocator<M::I>
-        + Allocator<M::D, M::D>
-        + Allocator<M::D, M::I>
-        + Allocator<M::D, M::U>
-        + Allocator<M::U, M::U>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     fn n_res(&self) -> usize {
         self.dims.n_u * self.dims.n_u + self.cfg.len()
@@ -711,11 +697,7 @@ fn predicted(j: &DMatrix<f64>, r: &DVector<f64>, s: &DVector<f64>) -> f64 {
 /// The contact constraints' rows restricted to the free parameters: (values, gradients).
 fn constraint_rows<M: GraspModel>(st: &State<M>, free: &[usize]) -> (Vec<f64>, DMatrix<f64>)
 where
-    DefaultAllocator: Allocator<M::D>
-        + Allocator<M::I>
-        + Allocator<M::D, M::D>
-        + Allocator<M::D, M::I>
-        + Allocator<M::U, M::U>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let g: Vec<f64> = st.cons.iter().map(|c| c.2).collect();
     let gm = DMatrix::from_fn(st.cons.len(), free.len(), |k, a| st.cons[k].3[free[a]]);
@@ -838,12 +820,7 @@ pub fn regulate<M: GraspModel>(
     opts: &RegulateOptions,
 ) -> Result<RegulateReport, RuntimeError>
 where
-    DefaultAllocator: Allocator<M::D>
-        + Allocator<M::I>
-        + Allocator<M::D, M::D>
-        + Allocator<M::D, M::I>
-        + Allocator<M::D, M::U>
-        + Allocator<M::U, M::U>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let pb = setup(m, phi_i0, target, vary, config, opts)?;
     if phi_d0.len() != pb.dims.n_d() {
@@ -1051,12 +1028,7 @@ fn run<M: GraspModel>(
     phi_i0: &[f64],
 ) -> Result<RegulateReport, RuntimeError>
 where
-    DefaultAllocator: Allocator<M::D>
-        + Allocator<M::I>
-        + Allocator<M::D, M::D>
-        + Allocator<M::D, M::I>
-        + Allocator<M::D, M::U>
-        + Allocator<M::U, M::U>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let m = pb.m;
     let opts = pb.opts;

@@ -10,7 +10,7 @@ use crate::chart::Chart;
 use crate::errors::{DominantVariables, RuntimeError};
 use crate::eval::{check_model, check_point, jacobians, scale_jd, scale_jd_dense};
 use crate::linalg::Lu;
-use crate::model::{Dims, GraspModel};
+use crate::model::{Dims, GraspModel, ModelAllocator};
 use crate::shift::Shift;
 
 /// Options of [`tangent_with`].
@@ -217,8 +217,7 @@ pub(crate) fn tangent_factored<M: GraspModel>(
     opts: &TangentOptions,
 ) -> Result<TangentAndFactors<M>, RuntimeError>
 where
-    DefaultAllocator:
-        Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let dims = check_model(m)?;
     check_point(m, &dims, chart, phi_d, phi_i)?;
@@ -272,8 +271,7 @@ pub fn tangent<M: GraspModel>(
     phi_i: &OVector<f64, M::I>,
 ) -> Result<Tangent<M::D, M::I>, RuntimeError>
 where
-    DefaultAllocator:
-        Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     tangent_with(m, chart, phi_d, phi_i, &TangentOptions::default())
 }
@@ -299,8 +297,7 @@ pub fn tangent_with<M: GraspModel>(
     opts: &TangentOptions,
 ) -> Result<Tangent<M::D, M::I>, RuntimeError>
 where
-    DefaultAllocator:
-        Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     tangent_factored(m, chart, phi_d, phi_i, opts).map(|(t, _)| t)
 }
@@ -309,7 +306,7 @@ where
 /// (not symmetrised: its asymmetry measures the solution's accuracy).
 pub fn compliance<M: GraspModel>(m: &M, t: &Tangent<M::D, M::I>) -> OMatrix<f64, M::U, M::U>
 where
-    DefaultAllocator: Allocator<M::D, M::I> + Allocator<M::U, M::U>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let u = m.dim_u();
     // u and w are the first n_u entries of φ_d and φ_i.
@@ -345,8 +342,7 @@ fn directional_fd<M: GraspModel>(
     di: &mut OMatrix<f64, M::D, M::I>,
 ) -> Result<(), RuntimeError>
 where
-    DefaultAllocator:
-        Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let d = phi_d.shape_generic().0;
     let i = phi_i.shape_generic().0;
@@ -391,12 +387,7 @@ pub(crate) fn compliance_derivative_factored<M: GraspModel>(
     stencil: Stencil,
 ) -> Result<OMatrix<f64, M::U, M::U>, RuntimeError>
 where
-    DefaultAllocator: Allocator<M::D>
-        + Allocator<M::I>
-        + Allocator<M::D, M::D>
-        + Allocator<M::D, M::I>
-        + Allocator<M::D, M::U>
-        + Allocator<M::U, M::U>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let d = phi_d.shape_generic().0;
     let i = phi_i.shape_generic().0;
@@ -524,12 +515,7 @@ pub fn compliance_derivative<M: GraspModel>(
     stencil: Stencil,
 ) -> Result<OMatrix<f64, M::U, M::U>, RuntimeError>
 where
-    DefaultAllocator: Allocator<M::D>
-        + Allocator<M::I>
-        + Allocator<M::D, M::D>
-        + Allocator<M::D, M::I>
-        + Allocator<M::D, M::U>
-        + Allocator<M::U, M::U>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let opts = TangentOptions { rcond_min: 0.0 };
     let (_, f) = tangent_factored(m, chart, phi_d, phi_i, &opts)?;

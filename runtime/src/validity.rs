@@ -196,7 +196,7 @@ mod constraints_impl {
 
 #[cfg(feature = "std")]
 mod stability_impl {
-    use nalgebra::allocator::Allocator;
+    use crate::model::ModelAllocator;
     use nalgebra::{DMatrix, DefaultAllocator, OMatrix, OVector};
 
     use crate::chart::Chart;
@@ -247,8 +247,7 @@ mod stability_impl {
         phi_i: &OVector<f64, M::I>,
     ) -> Result<Stability, RuntimeError>
     where
-        DefaultAllocator:
-            Allocator<M::D> + Allocator<M::I> + Allocator<M::D, M::D> + Allocator<M::D, M::I>,
+        DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
     {
         let dims = check_model(m)?;
         check_point(m, &dims, chart, phi_d, phi_i)?;

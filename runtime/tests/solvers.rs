@@ -287,7 +287,7 @@ fn toy1_unloaded_compliance_is_series_springs() {
 }
 
 /// Re-solved equilibrium at φ_i (warm start from `d`).
-fn resolve<M: GraspModel<D = nalgebra::Dyn, I = nalgebra::Dyn>>(
+fn resolve<M: GraspModel<D = nalgebra::Dyn, I = nalgebra::Dyn, U = nalgebra::Dyn>>(
     m: &M,
     d: &DVector<f64>,
     i: &DVector<f64>,
