@@ -56,59 +56,7 @@ pub enum Command {
         json: bool,
     },
     /// Run Algorithm 1: change k_q and/or σ until C_g matches the target.
-    Regulate {
-        /// A models/NAME directory or the name of a compiled-in model.
-        model: String,
-        /// Target compliance: the flattening C11,C22,..,C12,C13,.. (diagonal, then the
-        /// upper triangle row by row), or a JSON file with the full matrix as nested rows.
-        #[arg(long, allow_hyphen_values = true)]
-        target: String,
-        /// What to vary: kq, sigma or kq,sigma.
-        #[arg(long, default_value = "kq,sigma")]
-        vary: String,
-        /// Start stiffness (one value or one per joint); default: the model's kq.
-        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
-        kq_start: Option<Vec<f64>>,
-        /// Start synergy references σ (one per synergy, rad); default: the model's σ.
-        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
-        sigma_start: Option<Vec<f64>>,
-        /// Relative compliance residual accepted as reached; default: what the target's
-        /// printed digits resolve (half a unit in the last digit of every entry), at
-        /// least 1e-10.
-        #[arg(long)]
-        tol: Option<f64>,
-        /// Maximum number of outer iterations (default 200).
-        #[arg(long)]
-        max_iter: Option<usize>,
-        /// Print one line per outer iteration to stderr.
-        #[arg(short, long)]
-        verbose: bool,
-        /// JSON file with desired values for parts of the state (eq. 52), e.g.
-        /// {"q": [...], "f": [...], "weight": 1.0}.
-        #[arg(long)]
-        config_target: Option<PathBuf>,
-        /// Accept a target that is not symmetric positive definite.
-        #[arg(long)]
-        force: bool,
-        /// W_c of eq. (42): `scaled` (rotational entries scaled by the model's length so
-        /// every entry counts alike) or `identity` (the paper's plain vec(C) distance).
-        #[arg(long, default_value = "scaled")]
-        weights: String,
-        /// Regulate among valid grasps only (contacts pushing, inside their friction cones,
-        /// stable equilibrium): the default when the model declares friction.
-        #[arg(long, conflicts_with = "no_contact_constraints")]
-        contact_constraints: bool,
-        /// The paper's unconstrained Algorithm 1, even when the model declares friction.
-        #[arg(long)]
-        no_contact_constraints: bool,
-        /// Write the convergence plot (SVG: compliance residual and trust radius per outer
-        /// iteration, the k_q and σ paths) to this file, for any outcome of the run.
-        #[arg(long)]
-        plot: Option<PathBuf>,
-        /// Print JSON.
-        #[arg(long)]
-        json: bool,
-    },
+    Regulate(RegulateCommand),
     /// Evaluate E, Φ_d*, Φ_i*, the named blocks and C_g at a given state (no solve).
     Eval {
         /// A models/NAME directory or the name of a compiled-in model.
@@ -262,12 +210,95 @@ pub fn print_json_with_error<T: serde::Serialize>(
     print_json(&v)
 }
 
+/// `graspc regulate`'s arguments.
+#[derive(Debug, clap::Args)]
+pub struct RegulateCommand {
+    /// A models/NAME directory or the name of a compiled-in model.
+    model: String,
+    /// Target compliance: the flattening C11,C22,..,C12,C13,.. (diagonal, then the
+    /// upper triangle row by row), or a JSON file with the full matrix as nested rows.
+    #[arg(long, allow_hyphen_values = true)]
+    target: String,
+    /// What to vary: kq, sigma or kq,sigma.
+    #[arg(long, default_value = "kq,sigma")]
+    vary: String,
+    /// Start stiffness (one value or one per joint); default: the model's kq.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    kq_start: Option<Vec<f64>>,
+    /// Start synergy references σ (one per synergy, rad); default: the model's σ.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    sigma_start: Option<Vec<f64>>,
+    /// Relative compliance residual accepted as reached; default: what the target's
+    /// printed digits resolve (half a unit in the last digit of every entry), at
+    /// least 1e-10.
+    #[arg(long)]
+    tol: Option<f64>,
+    /// Maximum number of outer iterations (default 200).
+    #[arg(long)]
+    max_iter: Option<usize>,
+    /// Print one line per outer iteration to stderr.
+    #[arg(short, long)]
+    verbose: bool,
+    /// JSON file with desired values for parts of the state (eq. 52), e.g.
+    /// {"q": [...], "f": [...], "weight": 1.0}.
+    #[arg(long)]
+    config_target: Option<PathBuf>,
+    /// Accept a target that is not symmetric positive definite.
+    #[arg(long)]
+    force: bool,
+    /// W_c of eq. (42): `scaled` (rotational entries scaled by the model's length so
+    /// every entry counts alike) or `identity` (the paper's plain vec(C) distance).
+    #[arg(long, default_value = "scaled")]
+    weights: String,
+    /// Regulate among valid grasps only (contacts pushing, inside their friction cones,
+    /// stable equilibrium): the default when the model declares friction.
+    #[arg(long, conflicts_with = "no_contact_constraints")]
+    contact_constraints: bool,
+    /// The paper's unconstrained Algorithm 1, even when the model declares friction.
+    #[arg(long)]
+    no_contact_constraints: bool,
+    /// Write the convergence plot (SVG: compliance residual and trust radius per outer
+    /// iteration, the k_q and σ paths) to this file, for any outcome of the run.
+    #[arg(long)]
+    plot: Option<PathBuf>,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+impl RegulateCommand {
+    /// The arguments of [`graspc::regulation::regulate_args`]; `strict` is the global
+    /// `--strict`.
+    pub fn into_args(self, strict: bool) -> graspc::regulation::RegulateArgs {
+        graspc::regulation::RegulateArgs {
+            model: self.model,
+            target: self.target,
+            vary: self.vary,
+            kq_start: self.kq_start,
+            sigma_start: self.sigma_start,
+            tol: self.tol,
+            max_iter: self.max_iter,
+            verbose: self.verbose,
+            config: self.config_target,
+            force: self.force,
+            weights: self.weights,
+            constraints: graspc::regulation::constraint_choice(
+                self.contact_constraints,
+                self.no_contact_constraints,
+            ),
+            strict,
+            json: self.json,
+            plot: self.plot,
+        }
+    }
+}
+
 impl Cli {
     /// Whether the command asked for JSON output (`--json`).
     pub fn json(&self) -> bool {
         match &self.command {
             Command::Compliance { json, .. }
-            | Command::Regulate { json, .. }
+            | Command::Regulate(RegulateCommand { json, .. })
             | Command::Eval { json, .. }
             | Command::Paper { json, .. }
             | Command::Fk { json, .. }
@@ -284,7 +315,7 @@ impl Cli {
     pub fn model(&self) -> Option<&str> {
         match &self.command {
             Command::Compliance { model, .. }
-            | Command::Regulate { model, .. }
+            | Command::Regulate(RegulateCommand { model, .. })
             | Command::Eval { model, .. }
             | Command::Fk { model, .. }
             | Command::Place { model, .. }
@@ -492,42 +523,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             }
             Ok(physics_status(&out.physics, strict))
         }
-        Command::Regulate {
-            model,
-            target,
-            vary,
-            kq_start,
-            sigma_start,
-            tol,
-            max_iter,
-            verbose,
-            config_target,
-            force,
-            weights,
-            contact_constraints,
-            no_contact_constraints,
-            plot,
-            json,
-        } => regulate(graspc::regulation::RegulateArgs {
-            model,
-            target,
-            vary,
-            kq_start,
-            sigma_start,
-            tol,
-            max_iter,
-            verbose,
-            config: config_target,
-            force,
-            weights,
-            constraints: graspc::regulation::constraint_choice(
-                contact_constraints,
-                no_contact_constraints,
-            ),
-            strict,
-            json,
-            plot,
-        }),
+        Command::Regulate(c) => regulate(c.into_args(strict)),
         Command::Sweep(c) => graspc::sweep::run_cli(c.into_args(strict)),
         Command::Paper { json, figures } => {
             if let Some(dir) = figures {
@@ -892,51 +888,17 @@ mod tests {
                             }
                         }
                     }
-                    Command::Regulate {
-                        model,
-                        target,
-                        vary,
-                        kq_start,
-                        sigma_start,
-                        tol,
-                        max_iter,
-                        verbose,
-                        config_target,
-                        force,
-                        weights,
-                        contact_constraints,
-                        no_contact_constraints,
-                        plot,
-                        json,
-                    } => {
+                    Command::Regulate(c) => {
                         for n_u in [3, 6] {
-                            if let Ok(t) = graspc::regulation::parse_target(&target, n_u) {
+                            if let Ok(t) = graspc::regulation::parse_target(&c.target, n_u) {
                                 let _ = graspc::regulation::check_target(&t);
                             }
                         }
-                        api::with_model(&model, Check)??;
+                        api::with_model(&c.model, Check)??;
                         // the whole command: target checks, start checks, the outer loop
-                        let a = graspc::regulation::RegulateArgs {
-                            model,
-                            target,
-                            vary,
-                            kq_start,
-                            sigma_start,
-                            tol,
-                            max_iter,
-                            verbose,
-                            config: config_target,
-                            force,
-                            weights,
-                            constraints: graspc::regulation::constraint_choice(
-                                contact_constraints,
-                                no_contact_constraints,
-                            ),
-                            strict: false,
-                            json,
-                            // the fuzzer writes no files: the plot is drawn below, in memory
-                            plot: None,
-                        };
+                        let mut a = c.into_args(false);
+                        // the fuzzer writes no files: the plot is drawn below, in memory
+                        a.plot = None;
                         match graspc::regulation::regulate_args(a) {
                             Ok(out) => {
                                 assert!(out.compliance.iter().all(|r| all_finite(r)), "NaN in C_g");
@@ -947,7 +909,6 @@ mod tests {
                                     graspc::convergence::plot(&out.convergence("fuzz".into()))
                                         .expect("a convergence plot");
                                 assert!(svg.contains("<svg"));
-                                let _ = plot;
                                 REGULATED.fetch_add(1, Ordering::Relaxed);
                                 Ok(true)
                             }
