@@ -13,6 +13,7 @@ mod example;
 mod figures;
 mod paper;
 mod report;
+mod sweep;
 
 /// The `graspc` command line.
 #[derive(Parser, Debug)]
@@ -70,7 +71,7 @@ pub enum Command {
     },
     /// Solve many cases on one model (a JSON-lines file or a grid), in parallel, streamed
     /// in input order.
-    Sweep(graspc::sweep::SweepCommand),
+    Sweep(sweep::SweepCommand),
     /// Run the paper's Sec. VI experiments and compare with the printed values.
     Paper {
         /// Print JSON.
@@ -524,7 +525,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             Ok(physics_status(&out.physics, strict))
         }
         Command::Regulate(c) => regulate(c.into_args(strict)),
-        Command::Sweep(c) => graspc::sweep::run_cli(c.into_args(strict)),
+        Command::Sweep(c) => sweep::run_cli(c.into_args(strict)),
         Command::Paper { json, figures } => {
             if let Some(dir) = figures {
                 for f in figures::write(&dir)? {
