@@ -15,7 +15,7 @@ use nalgebra::{DefaultAllocator, OMatrix, OVector, U1};
 use crate::chart::{Chart, MAX_UNILATERAL};
 use crate::errors::RuntimeError;
 use crate::eval::{check_model, check_point, evaluate_scaled, scale_jd, scaled_residual};
-use crate::linalg::{Lu, dot, norm_inf, norm2, sqrt};
+use crate::linalg::{Factorisation, Lu, dot, norm_inf, norm2, sqrt};
 use crate::model::{GraspModel, ModelAllocator};
 use crate::validity::contact_force;
 
@@ -49,6 +49,9 @@ pub struct InnerOptions {
     /// within `residual_floor_factor · ε · Σ_j |J̃_rj| (|x_j| + 1)`, the rounding error of
     /// E at this point (a grasp described from a far reference point); 0 disables it.
     pub residual_floor_factor: f64,
+    /// How the Newton steps factorise the scaled Φ_d* (block elimination by default,
+    /// with its fallback to the dense LU; see [`Factorisation`]).
+    pub factorisation: Factorisation,
 }
 
 impl Default for InnerOptions {
@@ -63,6 +66,7 @@ impl Default for InnerOptions {
             min_radius: 1e-15,
             max_rotation_step: 0.5,
             residual_floor_factor: 4.0,
+            factorisation: Factorisation::default(),
         }
     }
 }
@@ -441,7 +445,7 @@ where
     if charted {
         recentred_jacobian(&mut jd, r.as_slice(), rs, vs, pi);
     }
-    let mut lu = Lu::new(jd.clone());
+    let mut lu = Lu::phi_d(jd.clone(), &dims, opts.factorisation);
 
     let mut radius = opts.initial_radius;
     let mut s_n = OVector::<f64, M::D>::zeros_generic(d, U1);
@@ -593,7 +597,7 @@ where
             if charted {
                 recentred_jacobian(&mut jd, r.as_slice(), rs, vs, pi);
             }
-            lu = Lu::new(jd.clone());
+            lu = Lu::phi_d(jd.clone(), &dims, opts.factorisation);
         } else {
             let xnorm = phi_d
                 .iter()

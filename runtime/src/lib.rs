@@ -17,7 +17,7 @@ pub mod chart;
 pub mod equilibrium;
 pub mod errors;
 mod eval;
-mod linalg;
+pub mod linalg;
 pub mod model;
 #[cfg(feature = "std")]
 pub mod regulate;
@@ -38,6 +38,7 @@ pub use equilibrium::{
     solve_equilibrium, unilateral_states,
 };
 pub use errors::{DominantVariables, RuntimeError};
+pub use linalg::{Factorisation, Lu};
 pub use model::{
     ContactKind, ContactSpec, Dims, GraspModel, JacobianPattern, ModelAllocator, UnilateralSpec,
 };

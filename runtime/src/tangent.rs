@@ -9,7 +9,7 @@ use nalgebra::{DefaultAllocator, Dim, Dyn, MatrixView, OMatrix, OVector, Owned, 
 use crate::chart::Chart;
 use crate::errors::{DominantVariables, RuntimeError};
 use crate::eval::{check_model, check_point, jacobians, scale_jd, scale_jd_dense};
-use crate::linalg::Lu;
+use crate::linalg::{Factorisation, Lu};
 use crate::model::{Dims, GraspModel, ModelAllocator};
 use crate::shift::Shift;
 
@@ -19,11 +19,17 @@ pub struct TangentOptions {
     /// [`RuntimeError::Singular`] when the estimated reciprocal condition number of the
     /// scaled Φ_d* is below this.
     pub rcond_min: f64,
+    /// How the scaled Φ_d* is factorised (block elimination by default, with its
+    /// fallback to the dense LU; see [`Factorisation`]).
+    pub factorisation: Factorisation,
 }
 
 impl Default for TangentOptions {
     fn default() -> Self {
-        TangentOptions { rcond_min: 1e-13 }
+        TangentOptions {
+            rcond_min: 1e-13,
+            factorisation: Factorisation::default(),
+        }
     }
 }
 
@@ -97,6 +103,9 @@ where
     /// Estimated reciprocal 1-norm condition number of the scaled Φ_d*
     /// (W_e^{1/2} Φ_d* S_v).
     pub rcond: f64,
+    /// The factorisation that was used ([`TangentOptions::factorisation`], or
+    /// [`Factorisation::Dense`] where the block elimination fell back to it).
+    pub factorisation: Factorisation,
 }
 
 impl<D: Dim, I: Dim> Tangent<D, I>
@@ -165,8 +174,8 @@ where
     }
 }
 
-/// The factorisation behind a [`Tangent`]: LU of the scaled, grasp-centred Φ_d*
-/// (W_e^{1/2} L Φ_d* T S_v, the `shift` module).
+/// The factorisation behind a [`Tangent`]: LU ([`Lu::phi_d`]) of the scaled,
+/// grasp-centred Φ_d* (W_e^{1/2} L Φ_d* T S_v, the `shift` module).
 pub(crate) struct Factored<D: Dim>
 where
     DefaultAllocator: Allocator<D, D> + Allocator<D>,
@@ -242,7 +251,7 @@ where
         shift.columns(&mut jd);
         scale_jd_dense(m, &mut jd);
     }
-    let lu = Lu::new(jd);
+    let lu = Lu::phi_d(jd, &dims, opts.factorisation);
     let mut z = OVector::<f64, M::D>::zeros_generic(d, U1);
     let rcond = lu.rcond(z.as_mut_slice());
     if rcond.is_nan() || rcond < opts.rcond_min || lu.zero_pivot().is_some() {
@@ -259,7 +268,15 @@ where
             index,
         });
     }
-    Ok((Tangent { phi_i: ji, rcond }, f))
+    let factorisation = f.lu.factorisation();
+    Ok((
+        Tangent {
+            phi_i: ji,
+            rcond,
+            factorisation,
+        },
+        f,
+    ))
 }
 
 /// The canonical form Φ_i = Φ_d*⁻¹ Φ_i* (eq. 33) at φ, with default [`TangentOptions`].
@@ -282,7 +299,8 @@ where
 /// and moments about, the axes of {A} (see [`crate::chart`]).
 ///
 /// Evaluates Φ* (eq. 32), factorises the scaled Φ_d* = W_e^{1/2} L Φ_d* T S_v by LU
-/// with partial pivoting (T, L: u's reference point moved to the grasp centre, an exact
+/// (`opts.factorisation`: a block elimination of the rows of f, τ and η, then partial
+/// pivoting on the Schur complement in (u, q); see [`Factorisation`]) (T, L: u's reference point moved to the grasp centre, an exact
 /// change of coordinates that keeps the conditioning independent of where the object's
 /// reference point lies; see [`GraspModel::grasp_centre`]), estimates its reciprocal
 /// 1-norm condition number (Hager/Higham)
@@ -517,7 +535,10 @@ pub fn compliance_derivative<M: GraspModel>(
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    let opts = TangentOptions { rcond_min: 0.0 };
+    let opts = TangentOptions {
+        rcond_min: 0.0,
+        ..TangentOptions::default()
+    };
     let (_, f) = tangent_factored(m, chart, phi_d, phi_i, &opts)?;
     compliance_derivative_factored(m, chart, phi_d, phi_i, t, &f, k, h, stencil)
 }
