@@ -2,10 +2,12 @@
 //! graph (the baseline, in the same run), and the solver steps on compiled models.
 //!
 //! `cargo bench --bench eval`; criterion reports each time, and the ratio
-//! interpreted / generated is the speed-up the code generation buys.
+//! interpreted / generated is the speed-up the code generation buys. The solver steps
+//! run with the dense LU of Φ_d* and with its block elimination in the same run (the
+//! default factorisation is the faster one), and both factorise the same scaled Φ_d*.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use graspc::runtime::{GraspModel, InnerOptions};
+use graspc::runtime::{Factorisation, GraspModel, InnerOptions, Lu, TangentOptions};
 use std::hint::black_box;
 
 fn bench_model<
@@ -75,27 +77,81 @@ fn bench_model<
             );
         })
     });
-    g.bench_function("equilibrium solve from the start", |b| {
-        b.iter(|| {
-            let mut p = start;
-            let mut c = chart0;
-            graspc::runtime::solve_equilibrium(
-                m,
-                &mut c,
-                &mut p,
-                black_box(&phi_i),
-                &InnerOptions::default(),
-            )
-            .expect("solve")
-        })
-    });
-    g.bench_function("tangent + C_g", |b| {
-        b.iter(|| {
-            let t =
-                graspc::runtime::tangent(m, &chart, black_box(&phi_d), &phi_i).expect("tangent");
-            graspc::runtime::compliance(m, &t)
-        })
-    });
+    for (how, label) in [
+        (Factorisation::Dense, "dense LU"),
+        (Factorisation::Block, "block elimination"),
+    ] {
+        let inner = InnerOptions {
+            factorisation: how,
+            ..InnerOptions::default()
+        };
+        g.bench_function(format!("equilibrium solve from the start, {label}"), |b| {
+            b.iter(|| {
+                let mut p = start;
+                let mut c = chart0;
+                graspc::runtime::solve_equilibrium(m, &mut c, &mut p, black_box(&phi_i), &inner)
+                    .expect("solve")
+            })
+        });
+        let topts = TangentOptions {
+            factorisation: how,
+            ..TangentOptions::default()
+        };
+        let t = graspc::runtime::tangent_with(m, &chart, &phi_d, &phi_i, &topts).expect("tangent");
+        assert_eq!(
+            t.factorisation, how,
+            "{name}: the factorisation asked for ran"
+        );
+        g.bench_function(format!("tangent + C_g, {label}"), |b| {
+            b.iter(|| {
+                let t = graspc::runtime::tangent_with(m, &chart, black_box(&phi_d), &phi_i, &topts)
+                    .expect("tangent");
+                graspc::runtime::compliance(m, &t)
+            })
+        });
+    }
+    // the same scaled Φ_d* (W_e^{1/2} Φ_d* S_v at the equilibrium) factorised both ways:
+    // the factorisation alone, and with the condition estimate and the n_i solves of the
+    // canonical form (eq. 33) as the tangent does them
+    let mut a = nalgebra::SMatrix::<f64, ND, ND>::zeros();
+    let mut ai = nalgebra::SMatrix::<f64, ND, NI>::zeros();
+    m.jacobians(
+        chart.as_slice(),
+        phi_d.as_slice(),
+        phi_i.as_slice(),
+        a.as_mut_slice(),
+        ai.as_mut_slice(),
+    );
+    let (rs, vs) = (m.residual_scale(), m.variable_scale());
+    for c in 0..ND {
+        for r in 0..ND {
+            a[(r, c)] *= vs[c] / rs[r];
+        }
+    }
+    for (how, label) in [
+        (Factorisation::Dense, "dense LU"),
+        (Factorisation::Block, "block elimination"),
+    ] {
+        assert_eq!(Lu::phi_d(a, &d, how).factorisation(), how);
+        g.bench_function(format!("Φ_d* factorisation, {label}"), |b| {
+            b.iter(|| Lu::phi_d(black_box(a), &d, how))
+        });
+        g.bench_function(
+            format!("Φ_d* factorisation + rcond + n_i solves, {label}"),
+            |b| {
+                b.iter(|| {
+                    let lu = Lu::phi_d(black_box(a), &d, how);
+                    let mut z = [0.0; ND];
+                    let rcond = lu.rcond(&mut z);
+                    let mut x = ai;
+                    for col in x.as_mut_slice().chunks_exact_mut(ND) {
+                        lu.solve_in_place(col);
+                    }
+                    (rcond, x)
+                })
+            },
+        );
+    }
     g.finish();
 }
 
@@ -103,6 +159,7 @@ fn benches(c: &mut Criterion) {
     bench_model(c, &graspc::compiled::Rrr2d, "rrr2d", -0.3);
     bench_model(c, &graspc::compiled::Pinch3d, "pinch3d", 0.1);
     bench_model(c, &graspc::compiled::DlrHitIi, "dlr_hit_ii", 0.3);
+    bench_model(c, &graspc::compiled::Rrr2dPalm, "rrr2d_palm", 0.0);
 }
 
 criterion_group!(eval, benches);
