@@ -287,6 +287,22 @@ where
     norm1: f64,
 }
 
+/// The elimination order of a [`BlockLu`] (its fields of the same names).
+#[derive(Debug, Clone)]
+struct Plan<D: Dim>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    rows: OVector<usize, D>,
+    cols: OVector<usize, D>,
+    ycols: OVector<usize, D>,
+    l_lo: OVector<usize, D>,
+    l_hi: OVector<usize, D>,
+    u_static: OVector<bool, D>,
+    ns: usize,
+    ny: usize,
+}
+
 /// `(&mut column dst, &column src)` of a column-major n × n slice (dst ≠ src).
 fn two_cols(a: &mut [f64], n: usize, dst: usize, src: usize) -> (&mut [f64], &[f64]) {
     if dst > src {
@@ -302,9 +318,9 @@ impl<D: Dim> BlockLu<D>
 where
     DefaultAllocator: Allocator<D, D> + Allocator<D>,
 {
-    /// The block elimination of `a` for `dims`, or `Err(a)` untouched when a static
-    /// pivot fails the test of [`Factorisation::Block`].
-    fn new(a: OMatrix<f64, D, D>, dims: &Dims) -> Result<Self, OMatrix<f64, D, D>> {
+    /// The elimination order of `a` for `dims`, or `None` when a static pivot fails the
+    /// test of [`Factorisation::Block`] (`a` is only read: the fallback factorises it).
+    fn plan(a: &OMatrix<f64, D, D>, dims: &Dims) -> Option<Plan<D>> {
         let (d, _) = a.shape_generic();
         let n = d.value();
         let [u, f, t, q, e] = dims.d_offsets();
@@ -313,7 +329,7 @@ where
         let ns = n_s + n_q + n_c;
         let ny = n_u + n_q;
         if dims.n_d() != n || r1 != 0 || r2 != n_u || ns == 0 {
-            return Err(a);
+            return None;
         }
         let z = OVector::<usize, D>::from_element_generic(d, U1, 0);
         let (mut rows, mut cols, mut ycols) = (z.clone(), z.clone(), z.clone());
@@ -359,37 +375,52 @@ where
                     || piv < STATIC_PIVOT_THRESHOLD * colmax
                     || rows.as_slice()[k + 1..ns].iter().any(|&ri| col[ri] != 0.0)
                 {
-                    return Err(a);
+                    return None;
                 }
                 let right = cols.as_slice()[k + 1..ns]
                     .iter()
                     .any(|&cj| s[cj * n + r] != 0.0);
                 if right && lo < hi {
-                    return Err(a);
+                    return None;
                 }
                 u_static[k] = right;
                 l_lo[k] = lo.min(hi);
                 l_hi[k] = hi;
             }
         }
-        let mut b = BlockLu {
-            a,
+        Some(Plan {
             rows,
             cols,
             ycols,
-            ipiv: z.clone(),
             l_lo,
             l_hi,
-            u_lo: z.clone(),
-            u_hi: z,
             u_static,
             ns,
             ny,
+        })
+    }
+
+    /// The block elimination of `a` in the order `p` (from [`BlockLu::plan`] of `a`).
+    fn new(a: OMatrix<f64, D, D>, p: Plan<D>) -> Self {
+        let z = OVector::<usize, D>::from_element_generic(a.shape_generic().0, U1, 0);
+        let mut b = BlockLu {
+            a,
+            rows: p.rows,
+            cols: p.cols,
+            ycols: p.ycols,
+            ipiv: z.clone(),
+            l_lo: p.l_lo,
+            l_hi: p.l_hi,
+            u_lo: z.clone(),
+            u_hi: z,
+            u_static: p.u_static,
+            ns: p.ns,
+            ny: p.ny,
             zero_pivot: None,
             norm1: 0.0,
         };
         b.factor();
-        Ok(b)
+        b
     }
 
     fn factor(&mut self) {
@@ -673,9 +704,9 @@ where
     pub fn phi_d(a: OMatrix<f64, D, D>, dims: &Dims, how: Factorisation) -> Self {
         match how {
             Factorisation::Dense => Lu::new(a),
-            Factorisation::Block => match BlockLu::new(a, dims) {
-                Ok(b) => Lu(Inner::Block(b)),
-                Err(a) => Lu::new(a),
+            Factorisation::Block => match BlockLu::plan(&a, dims) {
+                Some(p) => Lu(Inner::Block(BlockLu::new(a, p))),
+                None => Lu::new(a),
             },
         }
     }
