@@ -243,104 +243,148 @@ pub const CONTACT_MIN_NORMAL_FORCE: [f64; N_CONTACTS] = [0.0, 0.0];
 /// E(φ), paper eq. (17), rows [w + ᵛG f; τ − Jᵀ f; f − K_c p_oh; τ − K_q (S σ − q); η − Sᵀ τ]. 233 operations (113 add, 106 mul, 0 neg, 14 sin/cos).
 pub fn residual(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [f64; N_D]) {
     let (t0, t1) = math::sin_cos(phi[2]);
-    let t2 = 3.141592653589793 + phi[13];
-    let (t3, t4) = math::sin_cos(t2);
-    let t5 = t4 * 50.0;
-    let t6 = (-1.5707963267948966) + phi[14];
-    let (t7, t8) = math::sin_cos(t6);
-    let t9 = t4 * t8 - t3 * t7;
-    let t10 = t4 * t7 + t3 * t8;
-    let t11 = 50.0 * t9;
-    let t12 = 50.0 * t10;
-    let t13 = (-1.5707963267948966) + phi[15];
-    let (t14, t15) = math::sin_cos(t13);
-    let t16 = 50.0 * (t9 * t15 - t10 * t14);
-    let t17 = 50.0 * (t9 * t14 + t10 * t15);
-    let t18 = t3 * 50.0 + t12 + t17;
-    let t19 = t1 * (-25.0);
-    let t20 = t0 * (-25.0);
-    let t21 = (-25.0) + t5 + t11 + t16 - (phi[0] + t19);
-    let t22 = t18 - (phi[1] + t20);
-    let t23 = t1 * t21;
-    let t24 = t0 * t22;
-    let t25 = t0 * t21;
-    let t26 = t1 * t22;
-    let (t27, t28) = math::sin_cos(phi[16]);
-    let t29 = 50.0 * t28;
-    let t30 = 1.5707963267948966 + phi[17];
+    let t2 = math::sub_mul(
+        math::mul_add(t1, phi[5], math::sub_mul(t1 * phi[3], t0, phi[4])),
+        t0,
+        phi[6],
+    ) + phi[22];
+    out[0] = t2;
+    let t3 = math::mul_add(
+        t1,
+        phi[6],
+        math::mul_add(t0, phi[5], math::mul_add(t0, phi[3], t1 * phi[4])),
+    ) + phi[23];
+    out[1] = t3;
+    let (t4, t5) = math::sin_cos(phi[16]);
+    let t6 = 50.0 * t5;
+    let t7 = 1.5707963267948966 + phi[17];
+    let (t8, t9) = math::sin_cos(t7);
+    let t10 = math::sub_mul(t5 * t9, t4, t8);
+    let t11 = 50.0 * t10;
+    let t12 = 1.5707963267948966 + phi[18];
+    let (t13, t14) = math::sin_cos(t12);
+    let t15 = math::mul_add(t5, t8, t4 * t9);
+    let t16 = 50.0 * math::sub_mul(t10 * t14, t15, t13);
+    let t17 = t1 * 25.0;
+    let t18 = 25.0 + t6 + t11 + t16 - (phi[0] + t17);
+    let t19 = t1 * t18;
+    let t20 = t0 * 25.0;
+    let t21 = 50.0 * t15;
+    let t22 = 50.0 * math::mul_add(t10, t13, t15 * t14);
+    let t23 = math::mul_add(50.0, t4, t21) + t22;
+    let t24 = t23 - (phi[1] + t20);
+    let t25 = t0 * t24;
+    let t26 = 3.141592653589793 + phi[13];
+    let (t27, t28) = math::sin_cos(t26);
+    let t29 = t28 * 50.0;
+    let t30 = (-1.5707963267948966) + phi[14];
     let (t31, t32) = math::sin_cos(t30);
-    let t33 = t28 * t32 - t27 * t31;
-    let t34 = t28 * t31 + t27 * t32;
-    let t35 = 50.0 * t33;
-    let t36 = 50.0 * t34;
-    let t37 = 1.5707963267948966 + phi[18];
-    let (t38, t39) = math::sin_cos(t37);
-    let t40 = 50.0 * (t33 * t39 - t34 * t38);
-    let t41 = 50.0 * (t33 * t38 + t34 * t39);
-    let t42 = 50.0 * t27 + t36 + t41;
-    let t43 = t1 * 25.0;
-    let t44 = t0 * 25.0;
-    let t45 = 25.0 + t29 + t35 + t40 - (phi[0] + t43);
-    let t46 = t42 - (phi[1] + t44);
-    let t47 = t1 * t45;
-    let t48 = t0 * t46;
-    let t49 = t0 * t45;
-    let t50 = t1 * t46;
-    let t51 = t16 + (t5 + t11);
-    let t52 = t12 + t17;
-    let t53 = t11 + t16;
-    let t54 = t40 + (t29 + t35);
-    let t55 = t36 + t41;
-    let t56 = t35 + t40;
-    let t57 = t1 * phi[5] + (t1 * phi[3] - t0 * phi[4]) - t0 * phi[6] + phi[22];
-    let t58 = t1 * phi[6] + (t0 * phi[5] + (t0 * phi[3] + t1 * phi[4])) + phi[23];
-    let t59 = (t47 + t0 * t44 + (t48 + t1 * t43)) * phi[6]
-        + ((t23 + t0 * t20 + (t24 + t1 * t19)) * phi[4]
-            - (t1 * t20 - t25 + (t26 - t0 * t19)) * phi[3]
-            - (t1 * t44 - t49 + (t50 - t0 * t43)) * phi[5]) + phi[24];
-    let t60 = phi[7] - ((t0 * t51 - t1 * t18) * phi[3] + (t0 * t18 + t1 * t51) * phi[4]);
-    let t61 = phi[8] - ((t0 * t53 - t1 * t52) * phi[3] + (t0 * t52 + t1 * t53) * phi[4]);
-    let t62 = phi[9] - ((t0 * t16 - t1 * t17) * phi[3] + (t0 * t17 + t1 * t16) * phi[4]);
-    let t63 = phi[10]
-        - ((t0 * t54 - t1 * t42) * phi[5] + (t0 * t42 + t1 * t54) * phi[6]);
+    let t33 = math::sub_mul(t28 * t32, t27, t31);
+    let t34 = 50.0 * t33;
+    let t35 = (-1.5707963267948966) + phi[15];
+    let (t36, t37) = math::sin_cos(t35);
+    let t38 = math::mul_add(t28, t31, t27 * t32);
+    let t39 = 50.0 * math::sub_mul(t33 * t37, t38, t36);
+    let t40 = t1 * (-25.0);
+    let t41 = (-25.0) + t29 + t34 + t39 - (phi[0] + t40);
+    let t42 = t1 * t41;
+    let t43 = t0 * (-25.0);
+    let t44 = 50.0 * t38;
+    let t45 = 50.0 * math::mul_add(t33, t36, t38 * t37);
+    let t46 = math::mul_add(t27, 50.0, t44) + t45;
+    let t47 = t46 - (phi[1] + t43);
+    let t48 = t0 * t47;
+    let t49 = t0 * t41;
+    let t50 = t1 * t47;
+    let t51 = t0 * t18;
+    let t52 = t1 * t24;
+    let t53 = math::mul_add(
+        math::add_mul(t19, t0, t20) + math::add_mul(t25, t1, t17),
+        phi[6],
+        math::sub_mul(
+            math::sub_mul(
+                (math::add_mul(t42, t0, t43) + math::add_mul(t48, t1, t40)) * phi[4],
+                math::mul_sub(t1, t43, t49) + math::sub_mul(t50, t0, t40),
+                phi[3],
+            ),
+            math::mul_sub(t1, t20, t51) + math::sub_mul(t52, t0, t17),
+            phi[5],
+        ),
+    ) + phi[24];
+    out[2] = t53;
+    let t54 = t39 + (t29 + t34);
+    let t55 = phi[7]
+        - math::mul_add(
+            math::sub_mul(t0 * t54, t1, t46),
+            phi[3],
+            math::mul_add(t0, t46, t1 * t54) * phi[4],
+        );
+    out[3] = t55;
+    let t56 = t34 + t39;
+    let t57 = t44 + t45;
+    let t58 = phi[8]
+        - math::mul_add(
+            math::sub_mul(t0 * t56, t1, t57),
+            phi[3],
+            math::mul_add(t0, t57, t1 * t56) * phi[4],
+        );
+    out[4] = t58;
+    let t59 = phi[9]
+        - math::mul_add(
+            math::sub_mul(t0 * t39, t1, t45),
+            phi[3],
+            math::mul_add(t0, t45, t1 * t39) * phi[4],
+        );
+    out[5] = t59;
+    let t60 = t16 + (t6 + t11);
+    let t61 = phi[10]
+        - math::mul_add(
+            math::sub_mul(t0 * t60, t1, t23),
+            phi[5],
+            math::mul_add(t0, t23, t1 * t60) * phi[6],
+        );
+    out[6] = t61;
+    let t62 = t11 + t16;
+    let t63 = t21 + t22;
     let t64 = phi[11]
-        - ((t0 * t56 - t1 * t55) * phi[5] + (t0 * t55 + t1 * t56) * phi[6]);
-    let t65 = phi[12]
-        - ((t0 * t40 - t1 * t41) * phi[5] + (t0 * t41 + t1 * t40) * phi[6]);
-    let t66 = phi[3] - (t23 + t24) * 10.0;
-    let t67 = phi[4] - (t26 - t25) * 10.0;
-    let t68 = phi[5] - (t47 + t48) * 10.0;
-    let t69 = phi[6] - (t50 - t49) * 10.0;
-    let t70 = phi[7] - (phi[31] - phi[13]) * phi[25];
-    let t71 = phi[8] - (phi[32] - phi[14]) * phi[26];
-    let t72 = phi[9] - (phi[33] - phi[15]) * phi[27];
-    let t73 = phi[10] + (phi[16] + phi[31]) * phi[28];
-    let t74 = phi[11] + (phi[17] + phi[32]) * phi[29];
-    let t75 = phi[12] + (phi[18] + phi[33]) * phi[30];
-    let t76 = phi[19] - (phi[7] - phi[10]);
-    let t77 = phi[20] - (phi[8] - phi[11]);
-    let t78 = phi[21] - (phi[9] - phi[12]);
-    out[0] = t57;
-    out[1] = t58;
-    out[2] = t59;
-    out[3] = t60;
-    out[4] = t61;
-    out[5] = t62;
-    out[6] = t63;
+        - math::mul_add(
+            math::sub_mul(t0 * t62, t1, t63),
+            phi[5],
+            math::mul_add(t0, t63, t1 * t62) * phi[6],
+        );
     out[7] = t64;
+    let t65 = phi[12]
+        - math::mul_add(
+            math::sub_mul(t0 * t16, t1, t22),
+            phi[5],
+            math::mul_add(t0, t22, t1 * t16) * phi[6],
+        );
     out[8] = t65;
+    let t66 = math::sub_mul(phi[3], t42 + t48, 10.0);
     out[9] = t66;
+    let t67 = math::sub_mul(phi[4], t50 - t49, 10.0);
     out[10] = t67;
+    let t68 = math::sub_mul(phi[5], t19 + t25, 10.0);
     out[11] = t68;
+    let t69 = math::sub_mul(phi[6], t52 - t51, 10.0);
     out[12] = t69;
+    let t70 = math::sub_mul(phi[7], phi[31] - phi[13], phi[25]);
     out[13] = t70;
+    let t71 = math::sub_mul(phi[8], phi[32] - phi[14], phi[26]);
     out[14] = t71;
+    let t72 = math::sub_mul(phi[9], phi[33] - phi[15], phi[27]);
     out[15] = t72;
+    let t73 = math::add_mul(phi[10], phi[16] + phi[31], phi[28]);
     out[16] = t73;
+    let t74 = math::add_mul(phi[11], phi[17] + phi[32], phi[29]);
     out[17] = t74;
+    let t75 = math::add_mul(phi[12], phi[18] + phi[33], phi[30]);
     out[18] = t75;
+    let t76 = phi[19] - (phi[7] - phi[10]);
     out[19] = t76;
+    let t77 = phi[20] - (phi[8] - phi[11]);
     out[20] = t77;
+    let t78 = phi[21] - (phi[9] - phi[12]);
     out[21] = t78;
 }
 /// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. 359 operations (150 add, 146 mul, 49 neg, 14 sin/cos).
@@ -353,315 +397,335 @@ pub fn kernel(
     ji: Option<&mut [f64; N_D * N_I]>,
 ) {
     let (t0, t1) = math::sin_cos(phi_d[2]);
-    let t2 = 3.141592653589793 + phi_d[13];
-    let (t3, t4) = math::sin_cos(t2);
-    let t5 = t4 * 50.0;
-    let t6 = (-1.5707963267948966) + phi_d[14];
-    let (t7, t8) = math::sin_cos(t6);
-    let t9 = t4 * t8 - t3 * t7;
-    let t10 = t4 * t7 + t3 * t8;
-    let t11 = 50.0 * t9;
-    let t12 = 50.0 * t10;
-    let t13 = (-1.5707963267948966) + phi_d[15];
-    let (t14, t15) = math::sin_cos(t13);
-    let t16 = 50.0 * (t9 * t15 - t10 * t14);
-    let t17 = 50.0 * (t9 * t14 + t10 * t15);
-    let t18 = t3 * 50.0 + t12 + t17;
-    let t19 = t1 * (-25.0);
-    let t20 = t0 * (-25.0);
-    let t21 = (-25.0) + t5 + t11 + t16 - (phi_d[0] + t19);
-    let t22 = t18 - (phi_d[1] + t20);
-    let t23 = t1 * t21;
-    let t24 = t0 * t22;
-    let t25 = t0 * t21;
-    let t26 = t1 * t22;
-    let (t27, t28) = math::sin_cos(phi_d[16]);
-    let t29 = 50.0 * t28;
-    let t30 = 1.5707963267948966 + phi_d[17];
-    let (t31, t32) = math::sin_cos(t30);
-    let t33 = t28 * t32 - t27 * t31;
-    let t34 = t28 * t31 + t27 * t32;
-    let t35 = 50.0 * t33;
-    let t36 = 50.0 * t34;
-    let t37 = 1.5707963267948966 + phi_d[18];
+    let t2 = math::sub_mul(
+        math::mul_add(t1, phi_d[5], math::sub_mul(t1 * phi_d[3], t0, phi_d[4])),
+        t0,
+        phi_d[6],
+    );
+    let t3 = t2 + phi_i[0];
+    e[0] = t3;
+    let t4 = math::mul_add(
+        t1,
+        phi_d[6],
+        math::mul_add(t0, phi_d[5], math::mul_add(t0, phi_d[3], t1 * phi_d[4])),
+    );
+    let t5 = t4 + phi_i[1];
+    e[1] = t5;
+    let (t6, t7) = math::sin_cos(phi_d[16]);
+    let t8 = 50.0 * t7;
+    let t9 = 1.5707963267948966 + phi_d[17];
+    let (t10, t11) = math::sin_cos(t9);
+    let t12 = math::sub_mul(t7 * t11, t6, t10);
+    let t13 = 50.0 * t12;
+    let t14 = 1.5707963267948966 + phi_d[18];
+    let (t15, t16) = math::sin_cos(t14);
+    let t17 = math::mul_add(t7, t10, t6 * t11);
+    let t18 = 50.0 * math::sub_mul(t12 * t16, t17, t15);
+    let t19 = t1 * 25.0;
+    let t20 = 25.0 + t8 + t13 + t18 - (phi_d[0] + t19);
+    let t21 = t1 * t20;
+    let t22 = t0 * 25.0;
+    let t23 = t0 * t22;
+    let t24 = t21 + t23;
+    let t25 = 50.0 * t17;
+    let t26 = 50.0 * math::mul_add(t12, t15, t17 * t16);
+    let t27 = math::mul_add(50.0, t6, t25) + t26;
+    let t28 = t27 - (phi_d[1] + t22);
+    let t29 = t0 * t28;
+    let t30 = t1 * t19;
+    let t31 = t29 + t30;
+    let t32 = t24 + t31;
+    let t33 = 3.141592653589793 + phi_d[13];
+    let (t34, t35) = math::sin_cos(t33);
+    let t36 = t35 * 50.0;
+    let t37 = (-1.5707963267948966) + phi_d[14];
     let (t38, t39) = math::sin_cos(t37);
-    let t40 = 50.0 * (t33 * t39 - t34 * t38);
-    let t41 = 50.0 * (t33 * t38 + t34 * t39);
-    let t42 = 50.0 * t27 + t36 + t41;
-    let t43 = t1 * 25.0;
-    let t44 = t0 * 25.0;
-    let t45 = 25.0 + t29 + t35 + t40 - (phi_d[0] + t43);
-    let t46 = t42 - (phi_d[1] + t44);
-    let t47 = t1 * t45;
-    let t48 = t0 * t46;
-    let t49 = t0 * t45;
-    let t50 = t1 * t46;
-    let t51 = t1 * t18;
-    let t52 = t16 + (t5 + t11);
-    let t53 = t0 * t52;
-    let t54 = t53 - t51;
-    let t55 = t12 + t17;
-    let t56 = t1 * t55;
-    let t57 = t11 + t16;
-    let t58 = t0 * t57;
-    let t59 = t58 - t56;
-    let t60 = t1 * t17;
-    let t61 = t0 * t16;
-    let t62 = t61 - t60;
-    let t63 = t1 * t20;
-    let t64 = t63 - t25;
-    let t65 = t0 * t19;
-    let t66 = t26 - t65;
-    let t67 = t64 + t66;
-    let t68 = t0 * t18 + t1 * t52;
-    let t69 = t0 * t55 + t1 * t57;
-    let t70 = t0 * t17 + t1 * t16;
-    let t71 = t0 * t20;
-    let t72 = t23 + t71;
-    let t73 = t1 * t19;
-    let t74 = t24 + t73;
-    let t75 = t72 + t74;
-    let t76 = t1 * t42;
-    let t77 = t40 + (t29 + t35);
-    let t78 = t0 * t77;
-    let t79 = t78 - t76;
-    let t80 = t36 + t41;
-    let t81 = t1 * t80;
-    let t82 = t35 + t40;
+    let t40 = math::sub_mul(t35 * t39, t34, t38);
+    let t41 = 50.0 * t40;
+    let t42 = (-1.5707963267948966) + phi_d[15];
+    let (t43, t44) = math::sin_cos(t42);
+    let t45 = math::mul_add(t35, t38, t34 * t39);
+    let t46 = 50.0 * math::sub_mul(t40 * t44, t45, t43);
+    let t47 = t1 * (-25.0);
+    let t48 = (-25.0) + t36 + t41 + t46 - (phi_d[0] + t47);
+    let t49 = t1 * t48;
+    let t50 = t0 * (-25.0);
+    let t51 = t0 * t50;
+    let t52 = t49 + t51;
+    let t53 = 50.0 * t45;
+    let t54 = 50.0 * math::mul_add(t40, t43, t45 * t44);
+    let t55 = math::mul_add(t34, 50.0, t53) + t54;
+    let t56 = t55 - (phi_d[1] + t50);
+    let t57 = t0 * t56;
+    let t58 = t1 * t47;
+    let t59 = t57 + t58;
+    let t60 = t52 + t59;
+    let t61 = t1 * t50;
+    let t62 = t0 * t48;
+    let t63 = t61 - t62;
+    let t64 = t1 * t56;
+    let t65 = t0 * t47;
+    let t66 = t64 - t65;
+    let t67 = t63 + t66;
+    let t68 = t1 * t22;
+    let t69 = t0 * t20;
+    let t70 = t68 - t69;
+    let t71 = t1 * t28;
+    let t72 = t0 * t19;
+    let t73 = t71 - t72;
+    let t74 = t70 + t73;
+    let t75 = math::mul_add(
+        t32,
+        phi_d[6],
+        math::sub_mul(math::sub_mul(t60 * phi_d[4], t67, phi_d[3]), t74, phi_d[5]),
+    ) + phi_i[2];
+    e[2] = t75;
+    let t76 = t46 + (t36 + t41);
+    let t77 = t0 * t76;
+    let t78 = t1 * t55;
+    let t79 = t77 - t78;
+    let t80 = math::mul_add(t0, t55, t1 * t76);
+    let t81 = phi_d[7] - math::mul_add(t79, phi_d[3], t80 * phi_d[4]);
+    e[3] = t81;
+    let t82 = t41 + t46;
     let t83 = t0 * t82;
-    let t84 = t83 - t81;
-    let t85 = t1 * t41;
-    let t86 = t0 * t40;
-    let t87 = t86 - t85;
-    let t88 = t1 * t44;
-    let t89 = t88 - t49;
-    let t90 = t0 * t43;
-    let t91 = t50 - t90;
-    let t92 = t89 + t91;
-    let t93 = t0 * t42 + t1 * t77;
-    let t94 = t0 * t80 + t1 * t82;
-    let t95 = t0 * t41 + t1 * t40;
-    let t96 = t0 * t44;
-    let t97 = t47 + t96;
-    let t98 = t1 * t43;
-    let t99 = t48 + t98;
-    let t100 = t97 + t99;
-    let t101 = t1 * phi_d[5] + (t1 * phi_d[3] - t0 * phi_d[4]) - t0 * phi_d[6];
-    let t102 = t1 * phi_d[6] + (t0 * phi_d[5] + (t0 * phi_d[3] + t1 * phi_d[4]));
-    let t103 = t101 + phi_i[0];
-    let t104 = t102 + phi_i[1];
-    let t105 = t100 * phi_d[6] + (t75 * phi_d[4] - t67 * phi_d[3] - t92 * phi_d[5])
-        + phi_i[2];
-    let t106 = phi_d[7] - (t54 * phi_d[3] + t68 * phi_d[4]);
-    let t107 = phi_d[8] - (t59 * phi_d[3] + t69 * phi_d[4]);
-    let t108 = phi_d[9] - (t62 * phi_d[3] + t70 * phi_d[4]);
-    let t109 = phi_d[10] - (t79 * phi_d[5] + t93 * phi_d[6]);
-    let t110 = phi_d[11] - (t84 * phi_d[5] + t94 * phi_d[6]);
-    let t111 = phi_d[12] - (t87 * phi_d[5] + t95 * phi_d[6]);
-    let t112 = phi_d[3] - (t23 + t24) * 10.0;
-    let t113 = phi_d[4] - (t26 - t25) * 10.0;
-    let t114 = phi_d[5] - (t47 + t48) * 10.0;
-    let t115 = phi_d[6] - (t50 - t49) * 10.0;
-    let t116 = phi_i[9] - phi_d[13];
-    let t117 = phi_d[7] - t116 * phi_i[3];
-    let t118 = phi_i[10] - phi_d[14];
-    let t119 = phi_d[8] - t118 * phi_i[4];
-    let t120 = phi_i[11] - phi_d[15];
-    let t121 = phi_d[9] - t120 * phi_i[5];
-    let t122 = phi_d[16] + phi_i[9];
-    let t123 = phi_d[10] + t122 * phi_i[6];
-    let t124 = phi_d[17] + phi_i[10];
-    let t125 = phi_d[11] + t124 * phi_i[7];
-    let t126 = phi_d[18] + phi_i[11];
-    let t127 = phi_d[12] + t126 * phi_i[8];
-    let t128 = phi_d[19] - (phi_d[7] - phi_d[10]);
-    let t129 = phi_d[20] - (phi_d[8] - phi_d[11]);
-    let t130 = phi_d[21] - (phi_d[9] - phi_d[12]);
-    e[0] = t103;
-    e[1] = t104;
-    e[2] = t105;
-    e[3] = t106;
-    e[4] = t107;
-    e[5] = t108;
-    e[6] = t109;
-    e[7] = t110;
+    let t84 = t53 + t54;
+    let t85 = t1 * t84;
+    let t86 = t83 - t85;
+    let t87 = math::mul_add(t0, t84, t1 * t82);
+    let t88 = phi_d[8] - math::mul_add(t86, phi_d[3], t87 * phi_d[4]);
+    e[4] = t88;
+    let t89 = t0 * t46;
+    let t90 = t1 * t54;
+    let t91 = t89 - t90;
+    let t92 = math::mul_add(t0, t54, t1 * t46);
+    let t93 = phi_d[9] - math::mul_add(t91, phi_d[3], t92 * phi_d[4]);
+    e[5] = t93;
+    let t94 = t18 + (t8 + t13);
+    let t95 = t0 * t94;
+    let t96 = t1 * t27;
+    let t97 = t95 - t96;
+    let t98 = math::mul_add(t0, t27, t1 * t94);
+    let t99 = phi_d[10] - math::mul_add(t97, phi_d[5], t98 * phi_d[6]);
+    e[6] = t99;
+    let t100 = t13 + t18;
+    let t101 = t0 * t100;
+    let t102 = t25 + t26;
+    let t103 = t1 * t102;
+    let t104 = t101 - t103;
+    let t105 = math::mul_add(t0, t102, t1 * t100);
+    let t106 = phi_d[11] - math::mul_add(t104, phi_d[5], t105 * phi_d[6]);
+    e[7] = t106;
+    let t107 = t0 * t18;
+    let t108 = t1 * t26;
+    let t109 = t107 - t108;
+    let t110 = math::mul_add(t0, t26, t1 * t18);
+    let t111 = phi_d[12] - math::mul_add(t109, phi_d[5], t110 * phi_d[6]);
     e[8] = t111;
+    let t112 = math::sub_mul(phi_d[3], t49 + t57, 10.0);
     e[9] = t112;
+    let t113 = math::sub_mul(phi_d[4], t64 - t62, 10.0);
     e[10] = t113;
+    let t114 = math::sub_mul(phi_d[5], t21 + t29, 10.0);
     e[11] = t114;
+    let t115 = math::sub_mul(phi_d[6], t71 - t69, 10.0);
     e[12] = t115;
+    let t116 = phi_i[9] - phi_d[13];
+    let t117 = math::sub_mul(phi_d[7], t116, phi_i[3]);
     e[13] = t117;
+    let t118 = phi_i[10] - phi_d[14];
+    let t119 = math::sub_mul(phi_d[8], t118, phi_i[4]);
     e[14] = t119;
+    let t120 = phi_i[11] - phi_d[15];
+    let t121 = math::sub_mul(phi_d[9], t120, phi_i[5]);
     e[15] = t121;
+    let t122 = phi_d[16] + phi_i[9];
+    let t123 = math::add_mul(phi_d[10], t122, phi_i[6]);
     e[16] = t123;
+    let t124 = phi_d[17] + phi_i[10];
+    let t125 = math::add_mul(phi_d[11], t124, phi_i[7]);
     e[17] = t125;
+    let t126 = phi_d[18] + phi_i[11];
+    let t127 = math::add_mul(phi_d[12], t126, phi_i[8]);
     e[18] = t127;
+    let t128 = phi_d[19] - (phi_d[7] - phi_d[10]);
     e[19] = t128;
+    let t129 = phi_d[20] - (phi_d[8] - phi_d[11]);
     e[20] = t129;
+    let t130 = phi_d[21] - (phi_d[9] - phi_d[12]);
     e[21] = t130;
     if jd.is_none() && ji.is_none() {
         return;
     }
     if let Some(jd) = jd {
-        let t131 = -t0;
-        let t132 = -t67;
-        let t133 = -t92;
-        let t134 = -t102;
-        let t135 = t88 + t90;
-        let t136 = t98 - t96;
-        let t137 = t73 - t71;
-        let t138 = t63 + t65;
-        let t139 = phi_d[6] * (t89 + t135 + (t91 - t135))
-            + (phi_d[4] * (t64 + t138 + (t66 - t138))
-                - phi_d[3] * (t137 - t72 - (t74 + t137))
-                - phi_d[5] * (t136 - t97 - (t99 + t136)));
-        let t140 = t68 * phi_d[3];
-        let t141 = t54 * phi_d[4] - t140;
-        let t142 = t69 * phi_d[3];
-        let t143 = t59 * phi_d[4] - t142;
-        let t144 = t70 * phi_d[3];
-        let t145 = t62 * phi_d[4] - t144;
-        let t146 = t93 * phi_d[5];
-        let t147 = t79 * phi_d[6] - t146;
-        let t148 = t94 * phi_d[5];
-        let t149 = t84 * phi_d[6] - t148;
-        let t150 = t95 * phi_d[5];
-        let t151 = t87 * phi_d[6] - t150;
-        let t152 = -(t140 + phi_d[4] * (t51 - t53));
-        let t153 = -t54;
-        let t154 = -t68;
-        let t155 = -t141;
-        let t156 = -t69;
-        let t157 = -t143;
-        let t158 = -t70;
-        let t159 = -t145;
-        let t160 = -(t142 + phi_d[4] * (t56 - t58));
-        let t161 = -t59;
-        let t162 = -(t144 + phi_d[4] * (t60 - t61));
-        let t163 = -t62;
-        let t164 = -(t146 + phi_d[6] * (t76 - t78));
-        let t165 = -t79;
-        let t166 = -t93;
-        let t167 = -t147;
-        let t168 = -t94;
-        let t169 = -t149;
-        let t170 = -t95;
-        let t171 = -t151;
-        let t172 = -(t148 + phi_d[6] * (t81 - t83));
-        let t173 = -t84;
-        let t174 = -(t150 + phi_d[6] * (t85 - t86));
-        let t175 = -t87;
-        let t176 = t1 * 10.0;
-        let t177 = t0 * 10.0;
-        let t178 = -t177;
-        let t179 = -(t67 * 10.0);
-        let t180 = -(t54 * 10.0);
-        let t181 = -(t59 * 10.0);
-        let t182 = -(t62 * 10.0);
-        let t183 = t75 * 10.0;
-        let t184 = -(t68 * 10.0);
-        let t185 = -(t69 * 10.0);
-        let t186 = -(t70 * 10.0);
-        let t187 = -(t92 * 10.0);
-        let t188 = -(t79 * 10.0);
-        let t189 = -(t84 * 10.0);
-        let t190 = -(t87 * 10.0);
-        let t191 = t100 * 10.0;
-        let t192 = -(t93 * 10.0);
-        let t193 = -(t94 * 10.0);
-        let t194 = -(t95 * 10.0);
-        jd[44] = t134;
+        let t131 = -t4;
+        jd[44] = t131;
         jd[66] = t1;
-        jd[88] = t131;
+        let t132 = -t0;
+        jd[88] = t132;
         jd[110] = t1;
-        jd[132] = t131;
-        jd[45] = t101;
+        jd[132] = t132;
+        jd[45] = t2;
         jd[67] = t0;
         jd[89] = t1;
         jd[111] = t0;
         jd[133] = t1;
-        jd[2] = t134;
-        jd[24] = t101;
-        jd[46] = t139;
-        jd[68] = t132;
-        jd[90] = t75;
-        jd[112] = t133;
-        jd[134] = t100;
+        jd[2] = t131;
+        jd[24] = t2;
+        let t133 = t68 + t72;
+        let t134 = t61 + t65;
+        let t135 = t58 - t51;
+        let t136 = t30 - t23;
+        let t137 = math::mul_add(
+            phi_d[6],
+            t70 + t133 + (t73 - t133),
+            math::sub_mul(
+                math::sub_mul(
+                    phi_d[4] * (t63 + t134 + (t66 - t134)),
+                    phi_d[3],
+                    t135 - t52 - (t59 + t135),
+                ),
+                phi_d[5],
+                t136 - t24 - (t31 + t136),
+            ),
+        );
+        jd[46] = t137;
+        let t138 = -t67;
+        jd[68] = t138;
+        jd[90] = t60;
+        let t139 = -t74;
+        jd[112] = t139;
+        jd[134] = t32;
+        let t140 = t80 * phi_d[3];
+        let t141 = math::mul_sub(t79, phi_d[4], t140);
         jd[288] = t141;
+        let t142 = t87 * phi_d[3];
+        let t143 = math::mul_sub(t86, phi_d[4], t142);
         jd[310] = t143;
+        let t144 = t92 * phi_d[3];
+        let t145 = math::mul_sub(t91, phi_d[4], t144);
         jd[332] = t145;
+        let t146 = t98 * phi_d[5];
+        let t147 = math::mul_sub(t97, phi_d[6], t146);
         jd[354] = t147;
+        let t148 = t105 * phi_d[5];
+        let t149 = math::mul_sub(t104, phi_d[6], t148);
         jd[376] = t149;
+        let t150 = t110 * phi_d[5];
+        let t151 = math::mul_sub(t109, phi_d[6], t150);
         jd[398] = t151;
+        let t152 = -math::add_mul(t140, phi_d[4], t78 - t77);
         jd[47] = t152;
+        let t153 = -t79;
         jd[69] = t153;
+        let t154 = -t80;
         jd[91] = t154;
         jd[157] = 1.0;
+        let t155 = -t141;
         jd[289] = t155;
-        jd[311] = t157;
-        jd[333] = t159;
-        jd[48] = t160;
-        jd[70] = t161;
-        jd[92] = t156;
+        let t156 = -t143;
+        jd[311] = t156;
+        let t157 = -t145;
+        jd[333] = t157;
+        let t158 = -math::add_mul(t142, phi_d[4], t85 - t83);
+        jd[48] = t158;
+        let t159 = -t86;
+        jd[70] = t159;
+        let t160 = -t87;
+        jd[92] = t160;
         jd[180] = 1.0;
-        jd[290] = t157;
-        jd[312] = t157;
-        jd[334] = t159;
-        jd[49] = t162;
-        jd[71] = t163;
-        jd[93] = t158;
+        jd[290] = t156;
+        jd[312] = t156;
+        jd[334] = t157;
+        let t161 = -math::add_mul(t144, phi_d[4], t90 - t89);
+        jd[49] = t161;
+        let t162 = -t91;
+        jd[71] = t162;
+        let t163 = -t92;
+        jd[93] = t163;
         jd[203] = 1.0;
-        jd[291] = t159;
-        jd[313] = t159;
-        jd[335] = t159;
+        jd[291] = t157;
+        jd[313] = t157;
+        jd[335] = t157;
+        let t164 = -math::add_mul(t146, phi_d[6], t96 - t95);
         jd[50] = t164;
+        let t165 = -t97;
         jd[116] = t165;
+        let t166 = -t98;
         jd[138] = t166;
         jd[226] = 1.0;
+        let t167 = -t147;
         jd[358] = t167;
-        jd[380] = t169;
-        jd[402] = t171;
-        jd[51] = t172;
-        jd[117] = t173;
-        jd[139] = t168;
+        let t168 = -t149;
+        jd[380] = t168;
+        let t169 = -t151;
+        jd[402] = t169;
+        let t170 = -math::add_mul(t148, phi_d[6], t103 - t101);
+        jd[51] = t170;
+        let t171 = -t104;
+        jd[117] = t171;
+        let t172 = -t105;
+        jd[139] = t172;
         jd[249] = 1.0;
-        jd[359] = t169;
-        jd[381] = t169;
-        jd[403] = t171;
-        jd[52] = t174;
-        jd[118] = t175;
-        jd[140] = t170;
+        jd[359] = t168;
+        jd[381] = t168;
+        jd[403] = t169;
+        let t173 = -math::add_mul(t150, phi_d[6], t108 - t107);
+        jd[52] = t173;
+        let t174 = -t109;
+        jd[118] = t174;
+        let t175 = -t110;
+        jd[140] = t175;
         jd[272] = 1.0;
-        jd[360] = t171;
-        jd[382] = t171;
-        jd[404] = t171;
+        jd[360] = t169;
+        jd[382] = t169;
+        jd[404] = t169;
+        let t176 = t1 * 10.0;
         jd[9] = t176;
+        let t177 = t0 * 10.0;
         jd[31] = t177;
-        jd[53] = t179;
+        let t178 = -(t67 * 10.0);
+        jd[53] = t178;
         jd[75] = 1.0;
-        jd[295] = t180;
-        jd[317] = t181;
-        jd[339] = t182;
-        jd[10] = t178;
+        let t179 = -(t79 * 10.0);
+        jd[295] = t179;
+        let t180 = -(t86 * 10.0);
+        jd[317] = t180;
+        let t181 = -(t91 * 10.0);
+        jd[339] = t181;
+        let t182 = -t177;
+        jd[10] = t182;
         jd[32] = t176;
+        let t183 = t60 * 10.0;
         jd[54] = t183;
         jd[98] = 1.0;
+        let t184 = -(t80 * 10.0);
         jd[296] = t184;
+        let t185 = -(t87 * 10.0);
         jd[318] = t185;
+        let t186 = -(t92 * 10.0);
         jd[340] = t186;
         jd[11] = t176;
         jd[33] = t177;
+        let t187 = -(t74 * 10.0);
         jd[55] = t187;
         jd[121] = 1.0;
+        let t188 = -(t97 * 10.0);
         jd[363] = t188;
+        let t189 = -(t104 * 10.0);
         jd[385] = t189;
+        let t190 = -(t109 * 10.0);
         jd[407] = t190;
-        jd[12] = t178;
+        jd[12] = t182;
         jd[34] = t176;
+        let t191 = t32 * 10.0;
         jd[56] = t191;
         jd[144] = 1.0;
+        let t192 = -(t98 * 10.0);
         jd[364] = t192;
+        let t193 = -(t105 * 10.0);
         jd[386] = t193;
+        let t194 = -(t110 * 10.0);
         jd[408] = t194;
         jd[167] = 1.0;
         jd[299] = phi_i[3];
@@ -686,21 +750,21 @@ pub fn kernel(
         jd[483] = 1.0;
     }
     if let Some(ji) = ji {
-        let t195 = -phi_i[3];
-        let t196 = -t116;
-        let t197 = -phi_i[4];
-        let t198 = -t118;
-        let t199 = -phi_i[5];
-        let t200 = -t120;
         ji[0] = 1.0;
         ji[23] = 1.0;
         ji[46] = 1.0;
-        ji[79] = t196;
-        ji[211] = t195;
-        ji[102] = t198;
-        ji[234] = t197;
-        ji[125] = t200;
-        ji[257] = t199;
+        let t195 = -t116;
+        ji[79] = t195;
+        let t196 = -phi_i[3];
+        ji[211] = t196;
+        let t197 = -t118;
+        ji[102] = t197;
+        let t198 = -phi_i[4];
+        ji[234] = t198;
+        let t199 = -t120;
+        ji[125] = t199;
+        let t200 = -phi_i[5];
+        ji[257] = t200;
         ji[148] = t122;
         ji[214] = phi_i[6];
         ji[171] = t124;
@@ -720,335 +784,354 @@ pub fn kernel_directional(
     dji: &mut [f64; N_D * N_I],
 ) {
     let (t0, t1) = math::sin_cos(phi_d[2]);
-    let t2 = 3.141592653589793 + phi_d[13];
-    let (t3, t4) = math::sin_cos(t2);
-    let t5 = t4 * 50.0;
-    let t6 = (-1.5707963267948966) + phi_d[14];
-    let (t7, t8) = math::sin_cos(t6);
-    let t9 = t4 * t8 - t3 * t7;
-    let t10 = t4 * t7 + t3 * t8;
-    let t11 = 50.0 * t9;
-    let t12 = 50.0 * t10;
-    let t13 = (-1.5707963267948966) + phi_d[15];
+    let t2 = t0 * v_d[2];
+    let t3 = t1 * v_d[2];
+    let t4 = -(math::sub_mul(t1 * v_d[6], phi_d[6], t2)
+        + (math::mul_add(phi_d[5], t3, t0 * v_d[5])
+            + (math::mul_add(phi_d[3], t3, t0 * v_d[3])
+                + math::sub_mul(t1 * v_d[4], phi_d[4], t2))));
+    djd[44] = t4;
+    let t5 = -t2;
+    djd[66] = t5;
+    let t6 = -t3;
+    djd[88] = t6;
+    djd[110] = t5;
+    djd[132] = t6;
+    let t7 = math::sub_mul(t1 * v_d[5], phi_d[5], t2)
+        + (math::sub_mul(t1 * v_d[3], phi_d[3], t2)
+            - math::mul_add(phi_d[4], t3, t0 * v_d[4]))
+        - math::mul_add(phi_d[6], t3, t0 * v_d[6]);
+    djd[45] = t7;
+    djd[67] = t3;
+    djd[89] = t5;
+    djd[111] = t3;
+    djd[133] = t5;
+    djd[2] = t4;
+    djd[24] = t7;
+    let t8 = t0 * 25.0;
+    let t9 = t1 * t8;
+    let (t10, t11) = math::sin_cos(phi_d[16]);
+    let t12 = 50.0 * t11;
+    let t13 = 1.5707963267948966 + phi_d[17];
     let (t14, t15) = math::sin_cos(t13);
-    let t16 = 50.0 * (t9 * t15 - t10 * t14);
-    let t17 = 50.0 * (t9 * t14 + t10 * t15);
-    let t18 = t3 * 50.0 + t12 + t17;
-    let t19 = t1 * (-25.0);
-    let t20 = t0 * (-25.0);
-    let t21 = (-25.0) + t5 + t11 + t16 - (phi_d[0] + t19);
-    let t22 = t18 - (phi_d[1] + t20);
-    let (t23, t24) = math::sin_cos(phi_d[16]);
-    let t25 = 50.0 * t24;
-    let t26 = 1.5707963267948966 + phi_d[17];
-    let (t27, t28) = math::sin_cos(t26);
-    let t29 = t24 * t28 - t23 * t27;
-    let t30 = t24 * t27 + t23 * t28;
-    let t31 = 50.0 * t29;
-    let t32 = 50.0 * t30;
-    let t33 = 1.5707963267948966 + phi_d[18];
-    let (t34, t35) = math::sin_cos(t33);
-    let t36 = 50.0 * (t29 * t35 - t30 * t34);
-    let t37 = 50.0 * (t29 * t34 + t30 * t35);
-    let t38 = 50.0 * t23 + t32 + t37;
-    let t39 = t1 * 25.0;
-    let t40 = t0 * 25.0;
-    let t41 = 25.0 + t25 + t31 + t36 - (phi_d[0] + t39);
-    let t42 = t38 - (phi_d[1] + t40);
-    let t43 = t1 * t18;
-    let t44 = t16 + (t5 + t11);
-    let t45 = t0 * t44;
-    let t46 = t12 + t17;
-    let t47 = t1 * t46;
-    let t48 = t11 + t16;
-    let t49 = t0 * t48;
-    let t50 = t1 * t17;
-    let t51 = t0 * t16;
-    let t52 = t1 * t20;
-    let t53 = t0 * t19;
-    let t54 = t0 * t20;
-    let t55 = t1 * t19;
-    let t56 = t1 * t38;
-    let t57 = t36 + (t25 + t31);
-    let t58 = t0 * t57;
-    let t59 = t32 + t37;
-    let t60 = t1 * t59;
-    let t61 = t31 + t36;
-    let t62 = t0 * t61;
-    let t63 = t1 * t37;
-    let t64 = t0 * t36;
-    let t65 = t1 * t40;
-    let t66 = t0 * t39;
-    let t67 = t0 * t40;
-    let t68 = t1 * t39;
-    let t69 = t65 + t66;
-    let t70 = t68 - t67;
-    let t71 = t55 - t54;
-    let t72 = t52 + t53;
-    let t73 = t0 * v_d[2];
-    let t74 = -t73;
-    let t75 = t1 * v_d[2];
-    let t76 = -t75;
-    let t77 = t3 * v_d[13];
-    let t78 = t4 * v_d[13];
-    let t79 = t7 * v_d[14];
-    let t80 = t8 * v_d[14];
-    let t81 = t8 * t77 + t4 * t79 + (t7 * t78 + t3 * t80);
-    let t82 = t4 * t80 - t7 * t77 + (t8 * t78 - t3 * t79);
-    let t83 = 50.0 * t81;
-    let t84 = 50.0 * t82;
-    let t85 = t14 * v_d[15];
-    let t86 = t15 * v_d[15];
-    let t87 = 50.0 * (t15 * t81 + t9 * t85 + (t14 * t82 + t10 * t86));
-    let t88 = 50.0 * t77 + t83 + t87;
-    let t89 = 50.0 * (t9 * t86 - t14 * t81 + (t15 * t82 - t10 * t85));
-    let t90 = 50.0 * t78 + t84 + t89;
-    let t91 = (-25.0) * t73;
-    let t92 = (-25.0) * t75;
-    let t93 = t88 + (v_d[0] - t91);
-    let t94 = t90 - (v_d[1] + t92);
-    let t95 = t23 * v_d[16];
-    let t96 = t24 * v_d[16];
-    let t97 = t27 * v_d[17];
-    let t98 = t28 * v_d[17];
-    let t99 = t28 * t95 + t24 * t97 + (t27 * t96 + t23 * t98);
-    let t100 = t24 * t98 - t27 * t95 + (t28 * t96 - t23 * t97);
-    let t101 = 50.0 * t99;
-    let t102 = 50.0 * t100;
-    let t103 = t34 * v_d[18];
-    let t104 = t35 * v_d[18];
-    let t105 = 50.0 * (t35 * t99 + t29 * t103 + (t34 * t100 + t30 * t104));
-    let t106 = 50.0 * t95 + t101 + t105;
-    let t107 = 50.0 * (t29 * t104 - t34 * t99 + (t35 * t100 - t30 * t103));
-    let t108 = 50.0 * t96 + t102 + t107;
-    let t109 = 25.0 * t73;
-    let t110 = 25.0 * t75;
-    let t111 = t106 + (v_d[0] - t109);
-    let t112 = t108 - (v_d[1] + t110);
-    let t113 = t1 * t90 - t18 * t73;
-    let t114 = t44 * t75 - t0 * t88;
-    let t115 = t114 - t113;
-    let t116 = t84 + t89;
-    let t117 = t1 * t116 - t46 * t73;
-    let t118 = t83 + t87;
-    let t119 = t48 * t75 - t0 * t118;
-    let t120 = t119 - t117;
-    let t121 = t1 * t89 - t17 * t73;
-    let t122 = t16 * t75 - t0 * t87;
-    let t123 = t122 - t121;
-    let t124 = t1 * t92 - t20 * t73;
-    let t125 = t124 - (t21 * t75 - t0 * t93);
-    let t126 = t19 * t75 - t0 * t91;
-    let t127 = t1 * t94 - t22 * t73 - t126;
-    let t128 = t125 + t127;
-    let t129 = -t128;
-    let t130 = t18 * t75 + t0 * t90 - (t44 * t73 + t1 * t88);
-    let t131 = t46 * t75 + t0 * t116 - (t48 * t73 + t1 * t118);
-    let t132 = t17 * t75 + t0 * t89 - (t16 * t73 + t1 * t87);
-    let t133 = t20 * t75 + t0 * t92;
-    let t134 = t133 - (t21 * t73 + t1 * t93);
-    let t135 = t19 * t73 + t1 * t91;
-    let t136 = t22 * t75 + t0 * t94 - t135;
-    let t137 = t134 + t136;
-    let t138 = t1 * t108 - t38 * t73;
-    let t139 = t57 * t75 - t0 * t106;
-    let t140 = t139 - t138;
-    let t141 = t102 + t107;
-    let t142 = t1 * t141 - t59 * t73;
-    let t143 = t101 + t105;
-    let t144 = t61 * t75 - t0 * t143;
-    let t145 = t144 - t142;
-    let t146 = t1 * t107 - t37 * t73;
-    let t147 = t36 * t75 - t0 * t105;
-    let t148 = t147 - t146;
-    let t149 = t1 * t110 - t40 * t73;
-    let t150 = t149 - (t41 * t75 - t0 * t111);
-    let t151 = t39 * t75 - t0 * t109;
-    let t152 = t1 * t112 - t42 * t73 - t151;
-    let t153 = t150 + t152;
-    let t154 = -t153;
-    let t155 = t38 * t75 + t0 * t108 - (t57 * t73 + t1 * t106);
-    let t156 = t59 * t75 + t0 * t141 - (t61 * t73 + t1 * t143);
-    let t157 = t37 * t75 + t0 * t107 - (t36 * t73 + t1 * t105);
-    let t158 = t40 * t75 + t0 * t110;
-    let t159 = t158 - (t41 * t73 + t1 * t111);
-    let t160 = t39 * t73 + t1 * t109;
-    let t161 = t42 * t75 + t0 * t112 - t160;
-    let t162 = t159 + t161;
-    let t163 = t1 * v_d[5] - phi_d[5] * t73
-        + (t1 * v_d[3] - phi_d[3] * t73 - (phi_d[4] * t75 + t0 * v_d[4]))
-        - (phi_d[6] * t75 + t0 * v_d[6]);
-    let t164 = -(t1 * v_d[6] - phi_d[6] * t73
-        + (phi_d[5] * t75 + t0 * v_d[5]
-            + (phi_d[3] * t75 + t0 * v_d[3] + (t1 * v_d[4] - phi_d[4] * t73))));
-    let t165 = t149 + t151;
-    let t166 = t158 + t160;
-    let t167 = t133 + t135;
-    let t168 = t124 + t126;
-    let t169 = (t65 - t0 * t41 + t69 + (t1 * t42 - t66 - t69)) * v_d[6]
-        + phi_d[6] * (t150 + t165 + (t152 - t165))
-        + ((t52 - t0 * t21 + t72 + (t1 * t22 - t53 - t72)) * v_d[4]
-            + phi_d[4] * (t125 + t168 + (t127 - t168))
-            - ((t71 - (t1 * t21 + t54) - (t0 * t22 + t55 + t71)) * v_d[3]
-                - phi_d[3] * (t134 + t167 + (t136 - t167)))
-            - ((t70 - (t1 * t41 + t67) - (t0 * t42 + t68 + t70)) * v_d[5]
-                - phi_d[5] * (t159 + t166 + (t161 - t166))));
-    let t170 = phi_d[3] * t130 + (t0 * t18 + t1 * t44) * v_d[3];
-    let t171 = phi_d[4] * t115 + (t45 - t43) * v_d[4] - t170;
-    let t172 = phi_d[3] * t131 + (t0 * t46 + t1 * t48) * v_d[3];
-    let t173 = phi_d[4] * t120 + (t49 - t47) * v_d[4] - t172;
-    let t174 = phi_d[3] * t132 + (t0 * t17 + t1 * t16) * v_d[3];
-    let t175 = phi_d[4] * t123 + (t51 - t50) * v_d[4] - t174;
-    let t176 = phi_d[5] * t155 + (t0 * t38 + t1 * t57) * v_d[5];
-    let t177 = phi_d[6] * t140 + (t58 - t56) * v_d[6] - t176;
-    let t178 = phi_d[5] * t156 + (t0 * t59 + t1 * t61) * v_d[5];
-    let t179 = phi_d[6] * t145 + (t62 - t60) * v_d[6] - t178;
-    let t180 = phi_d[5] * t157 + (t0 * t37 + t1 * t36) * v_d[5];
-    let t181 = phi_d[6] * t148 + (t64 - t63) * v_d[6] - t180;
-    let t182 = -(t170 + ((t43 - t45) * v_d[4] + phi_d[4] * (t113 - t114)));
-    let t183 = -t115;
-    let t184 = -t130;
-    let t185 = -t171;
-    let t186 = -t131;
-    let t187 = -t173;
-    let t188 = -t132;
-    let t189 = -t175;
-    let t190 = -(t172 + ((t47 - t49) * v_d[4] + phi_d[4] * (t117 - t119)));
-    let t191 = -t120;
-    let t192 = -(t174 + ((t50 - t51) * v_d[4] + phi_d[4] * (t121 - t122)));
-    let t193 = -t123;
-    let t194 = -(t176 + ((t56 - t58) * v_d[6] + phi_d[6] * (t138 - t139)));
-    let t195 = -t140;
-    let t196 = -t155;
-    let t197 = -t177;
-    let t198 = -t156;
-    let t199 = -t179;
-    let t200 = -t157;
-    let t201 = -t181;
-    let t202 = -(t178 + ((t60 - t62) * v_d[6] + phi_d[6] * (t142 - t144)));
-    let t203 = -t145;
-    let t204 = -(t180 + ((t63 - t64) * v_d[6] + phi_d[6] * (t146 - t147)));
-    let t205 = -t148;
-    let t206 = -(10.0 * t73);
-    let t207 = 10.0 * t75;
-    let t208 = -t207;
-    let t209 = -(10.0 * t128);
-    let t210 = -(10.0 * t115);
-    let t211 = -(10.0 * t120);
-    let t212 = -(10.0 * t123);
-    let t213 = 10.0 * t137;
-    let t214 = -(10.0 * t130);
-    let t215 = -(10.0 * t131);
-    let t216 = -(10.0 * t132);
-    let t217 = -(10.0 * t153);
-    let t218 = -(10.0 * t140);
-    let t219 = -(10.0 * t145);
-    let t220 = -(10.0 * t148);
-    let t221 = 10.0 * t162;
-    let t222 = -(10.0 * t155);
-    let t223 = -(10.0 * t156);
-    let t224 = -(10.0 * t157);
-    let t225 = v_d[16] + v_i[9];
-    let t226 = v_d[17] + v_i[10];
-    let t227 = v_d[18] + v_i[11];
-    let t228 = -v_i[3];
-    let t229 = -(v_i[9] - v_d[13]);
-    let t230 = -v_i[4];
-    let t231 = -(v_i[10] - v_d[14]);
-    let t232 = -v_i[5];
-    let t233 = -(v_i[11] - v_d[15]);
-    djd[44] = t164;
-    djd[66] = t74;
-    djd[88] = t76;
-    djd[110] = t74;
-    djd[132] = t76;
-    djd[45] = t163;
-    djd[67] = t75;
-    djd[89] = t74;
-    djd[111] = t75;
-    djd[133] = t74;
-    djd[2] = t164;
-    djd[24] = t163;
-    djd[46] = t169;
-    djd[68] = t129;
-    djd[90] = t137;
-    djd[112] = t154;
-    djd[134] = t162;
-    djd[288] = t171;
-    djd[310] = t173;
-    djd[332] = t175;
-    djd[354] = t177;
-    djd[376] = t179;
+    let t16 = math::sub_mul(t11 * t15, t10, t14);
+    let t17 = 50.0 * t16;
+    let t18 = 1.5707963267948966 + phi_d[18];
+    let (t19, t20) = math::sin_cos(t18);
+    let t21 = math::mul_add(t11, t14, t10 * t15);
+    let t22 = 50.0 * math::sub_mul(t16 * t20, t21, t19);
+    let t23 = t1 * 25.0;
+    let t24 = 25.0 + t12 + t17 + t22 - (phi_d[0] + t23);
+    let t25 = t0 * t23;
+    let t26 = t9 + t25;
+    let t27 = 50.0 * t21;
+    let t28 = 50.0 * math::mul_add(t16, t19, t21 * t20);
+    let t29 = math::mul_add(50.0, t10, t27) + t28;
+    let t30 = t29 - (phi_d[1] + t8);
+    let t31 = 25.0 * t3;
+    let t32 = math::sub_mul(t1 * t31, t8, t2);
+    let t33 = t10 * v_d[16];
+    let t34 = t14 * v_d[17];
+    let t35 = t11 * v_d[16];
+    let t36 = t15 * v_d[17];
+    let t37 = math::mul_add(t15, t33, t11 * t34) + math::mul_add(t14, t35, t10 * t36);
+    let t38 = 50.0 * t37;
+    let t39 = t19 * v_d[18];
+    let t40 = math::sub_mul(t11 * t36, t14, t33) + math::sub_mul(t15 * t35, t10, t34);
+    let t41 = t20 * v_d[18];
+    let t42 = 50.0
+        * (math::mul_add(t20, t37, t16 * t39) + math::mul_add(t19, t40, t21 * t41));
+    let t43 = math::mul_add(50.0, t33, t38) + t42;
+    let t44 = 25.0 * t2;
+    let t45 = t43 + (v_d[0] - t44);
+    let t46 = t32 - math::sub_mul(t24 * t3, t0, t45);
+    let t47 = math::sub_mul(t23 * t3, t0, t44);
+    let t48 = t32 + t47;
+    let t49 = 50.0 * t40;
+    let t50 = 50.0
+        * (math::sub_mul(t16 * t41, t19, t37) + math::sub_mul(t20 * t40, t21, t39));
+    let t51 = math::mul_add(50.0, t35, t49) + t50;
+    let t52 = t51 - (v_d[1] + t31);
+    let t53 = math::sub_mul(t1 * t52, t30, t2) - t47;
+    let t54 = t0 * (-25.0);
+    let t55 = t1 * t54;
+    let t56 = 3.141592653589793 + phi_d[13];
+    let (t57, t58) = math::sin_cos(t56);
+    let t59 = t58 * 50.0;
+    let t60 = (-1.5707963267948966) + phi_d[14];
+    let (t61, t62) = math::sin_cos(t60);
+    let t63 = math::sub_mul(t58 * t62, t57, t61);
+    let t64 = 50.0 * t63;
+    let t65 = (-1.5707963267948966) + phi_d[15];
+    let (t66, t67) = math::sin_cos(t65);
+    let t68 = math::mul_add(t58, t61, t57 * t62);
+    let t69 = 50.0 * math::sub_mul(t63 * t67, t68, t66);
+    let t70 = t1 * (-25.0);
+    let t71 = (-25.0) + t59 + t64 + t69 - (phi_d[0] + t70);
+    let t72 = t0 * t70;
+    let t73 = t55 + t72;
+    let t74 = 50.0 * t68;
+    let t75 = 50.0 * math::mul_add(t63, t66, t68 * t67);
+    let t76 = math::mul_add(t57, 50.0, t74) + t75;
+    let t77 = t76 - (phi_d[1] + t54);
+    let t78 = (-25.0) * t3;
+    let t79 = math::sub_mul(t1 * t78, t54, t2);
+    let t80 = t57 * v_d[13];
+    let t81 = t61 * v_d[14];
+    let t82 = t58 * v_d[13];
+    let t83 = t62 * v_d[14];
+    let t84 = math::mul_add(t62, t80, t58 * t81) + math::mul_add(t61, t82, t57 * t83);
+    let t85 = 50.0 * t84;
+    let t86 = t66 * v_d[15];
+    let t87 = math::sub_mul(t58 * t83, t61, t80) + math::sub_mul(t62 * t82, t57, t81);
+    let t88 = t67 * v_d[15];
+    let t89 = 50.0
+        * (math::mul_add(t67, t84, t63 * t86) + math::mul_add(t66, t87, t68 * t88));
+    let t90 = math::mul_add(50.0, t80, t85) + t89;
+    let t91 = (-25.0) * t2;
+    let t92 = t90 + (v_d[0] - t91);
+    let t93 = t79 - math::sub_mul(t71 * t3, t0, t92);
+    let t94 = math::sub_mul(t70 * t3, t0, t91);
+    let t95 = t79 + t94;
+    let t96 = 50.0 * t87;
+    let t97 = 50.0
+        * (math::sub_mul(t63 * t88, t66, t84) + math::sub_mul(t67 * t87, t68, t86));
+    let t98 = math::mul_add(50.0, t82, t96) + t97;
+    let t99 = t98 - (v_d[1] + t78);
+    let t100 = math::sub_mul(t1 * t99, t77, t2) - t94;
+    let t101 = t1 * t70;
+    let t102 = t0 * t54;
+    let t103 = t101 - t102;
+    let t104 = math::mul_add(t54, t3, t0 * t78);
+    let t105 = t104 - math::mul_add(t71, t2, t1 * t92);
+    let t106 = math::mul_add(t70, t2, t1 * t91);
+    let t107 = t104 + t106;
+    let t108 = math::mul_add(t77, t3, t0 * t99) - t106;
+    let t109 = t1 * t23;
+    let t110 = t0 * t8;
+    let t111 = t109 - t110;
+    let t112 = math::mul_add(t8, t3, t0 * t31);
+    let t113 = t112 - math::mul_add(t24, t2, t1 * t45);
+    let t114 = math::mul_add(t23, t2, t1 * t44);
+    let t115 = t112 + t114;
+    let t116 = math::mul_add(t30, t3, t0 * t52) - t114;
+    let t117 = math::mul_add(
+        math::sub_mul(t9, t0, t24) + t26 + (math::mul_sub(t1, t30, t25) - t26),
+        v_d[6],
+        phi_d[6] * (t46 + t48 + (t53 - t48)),
+    )
+        + (math::mul_add(
+            math::sub_mul(t55, t0, t71) + t73 + (math::mul_sub(t1, t77, t72) - t73),
+            v_d[4],
+            phi_d[4] * (t93 + t95 + (t100 - t95)),
+        )
+            - math::sub_mul(
+                (t103 - math::mul_add(t1, t71, t102)
+                    - (math::mul_add(t0, t77, t101) + t103)) * v_d[3],
+                phi_d[3],
+                t105 + t107 + (t108 - t107),
+            )
+            - math::sub_mul(
+                (t111 - math::mul_add(t1, t24, t110)
+                    - (math::mul_add(t0, t30, t109) + t111)) * v_d[5],
+                phi_d[5],
+                t113 + t115 + (t116 - t115),
+            ));
+    djd[46] = t117;
+    let t118 = t93 + t100;
+    let t119 = -t118;
+    djd[68] = t119;
+    let t120 = t105 + t108;
+    djd[90] = t120;
+    let t121 = t46 + t53;
+    let t122 = -t121;
+    djd[112] = t122;
+    let t123 = t113 + t116;
+    djd[134] = t123;
+    let t124 = t69 + (t59 + t64);
+    let t125 = math::sub_mul(t124 * t3, t0, t90);
+    let t126 = math::sub_mul(t1 * t98, t76, t2);
+    let t127 = t125 - t126;
+    let t128 = t0 * t124;
+    let t129 = t1 * t76;
+    let t130 = math::mul_add(t76, t3, t0 * t98) - math::mul_add(t124, t2, t1 * t90);
+    let t131 = math::mul_add(phi_d[3], t130, math::mul_add(t0, t76, t1 * t124) * v_d[3]);
+    let t132 = math::mul_add(phi_d[4], t127, (t128 - t129) * v_d[4]) - t131;
+    djd[288] = t132;
+    let t133 = t64 + t69;
+    let t134 = t85 + t89;
+    let t135 = math::sub_mul(t133 * t3, t0, t134);
+    let t136 = t96 + t97;
+    let t137 = t74 + t75;
+    let t138 = math::sub_mul(t1 * t136, t137, t2);
+    let t139 = t135 - t138;
+    let t140 = t0 * t133;
+    let t141 = t1 * t137;
+    let t142 = math::mul_add(t137, t3, t0 * t136) - math::mul_add(t133, t2, t1 * t134);
+    let t143 = math::mul_add(
+        phi_d[3],
+        t142,
+        math::mul_add(t0, t137, t1 * t133) * v_d[3],
+    );
+    let t144 = math::mul_add(phi_d[4], t139, (t140 - t141) * v_d[4]) - t143;
+    djd[310] = t144;
+    let t145 = math::sub_mul(t69 * t3, t0, t89);
+    let t146 = math::sub_mul(t1 * t97, t75, t2);
+    let t147 = t145 - t146;
+    let t148 = t0 * t69;
+    let t149 = t1 * t75;
+    let t150 = math::mul_add(t75, t3, t0 * t97) - math::mul_add(t69, t2, t1 * t89);
+    let t151 = math::mul_add(phi_d[3], t150, math::mul_add(t0, t75, t1 * t69) * v_d[3]);
+    let t152 = math::mul_add(phi_d[4], t147, (t148 - t149) * v_d[4]) - t151;
+    djd[332] = t152;
+    let t153 = t22 + (t12 + t17);
+    let t154 = math::sub_mul(t153 * t3, t0, t43);
+    let t155 = math::sub_mul(t1 * t51, t29, t2);
+    let t156 = t154 - t155;
+    let t157 = t0 * t153;
+    let t158 = t1 * t29;
+    let t159 = math::mul_add(t29, t3, t0 * t51) - math::mul_add(t153, t2, t1 * t43);
+    let t160 = math::mul_add(phi_d[5], t159, math::mul_add(t0, t29, t1 * t153) * v_d[5]);
+    let t161 = math::mul_add(phi_d[6], t156, (t157 - t158) * v_d[6]) - t160;
+    djd[354] = t161;
+    let t162 = t17 + t22;
+    let t163 = t38 + t42;
+    let t164 = math::sub_mul(t162 * t3, t0, t163);
+    let t165 = t49 + t50;
+    let t166 = t27 + t28;
+    let t167 = math::sub_mul(t1 * t165, t166, t2);
+    let t168 = t164 - t167;
+    let t169 = t0 * t162;
+    let t170 = t1 * t166;
+    let t171 = math::mul_add(t166, t3, t0 * t165) - math::mul_add(t162, t2, t1 * t163);
+    let t172 = math::mul_add(
+        phi_d[5],
+        t171,
+        math::mul_add(t0, t166, t1 * t162) * v_d[5],
+    );
+    let t173 = math::mul_add(phi_d[6], t168, (t169 - t170) * v_d[6]) - t172;
+    djd[376] = t173;
+    let t174 = math::sub_mul(t22 * t3, t0, t42);
+    let t175 = math::sub_mul(t1 * t50, t28, t2);
+    let t176 = t174 - t175;
+    let t177 = t0 * t22;
+    let t178 = t1 * t28;
+    let t179 = math::mul_add(t28, t3, t0 * t50) - math::mul_add(t22, t2, t1 * t42);
+    let t180 = math::mul_add(phi_d[5], t179, math::mul_add(t0, t28, t1 * t22) * v_d[5]);
+    let t181 = math::mul_add(phi_d[6], t176, (t177 - t178) * v_d[6]) - t180;
     djd[398] = t181;
+    let t182 = -(t131 + math::mul_add(t129 - t128, v_d[4], phi_d[4] * (t126 - t125)));
     djd[47] = t182;
+    let t183 = -t127;
     djd[69] = t183;
+    let t184 = -t130;
     djd[91] = t184;
     djd[157] = 0.0;
+    let t185 = -t132;
     djd[289] = t185;
-    djd[311] = t187;
-    djd[333] = t189;
-    djd[48] = t190;
-    djd[70] = t191;
-    djd[92] = t186;
+    let t186 = -t144;
+    djd[311] = t186;
+    let t187 = -t152;
+    djd[333] = t187;
+    let t188 = -(t143 + math::mul_add(t141 - t140, v_d[4], phi_d[4] * (t138 - t135)));
+    djd[48] = t188;
+    let t189 = -t139;
+    djd[70] = t189;
+    let t190 = -t142;
+    djd[92] = t190;
     djd[180] = 0.0;
-    djd[290] = t187;
-    djd[312] = t187;
-    djd[334] = t189;
-    djd[49] = t192;
-    djd[71] = t193;
-    djd[93] = t188;
+    djd[290] = t186;
+    djd[312] = t186;
+    djd[334] = t187;
+    let t191 = -(t151 + math::mul_add(t149 - t148, v_d[4], phi_d[4] * (t146 - t145)));
+    djd[49] = t191;
+    let t192 = -t147;
+    djd[71] = t192;
+    let t193 = -t150;
+    djd[93] = t193;
     djd[203] = 0.0;
-    djd[291] = t189;
-    djd[313] = t189;
-    djd[335] = t189;
+    djd[291] = t187;
+    djd[313] = t187;
+    djd[335] = t187;
+    let t194 = -(t160 + math::mul_add(t158 - t157, v_d[6], phi_d[6] * (t155 - t154)));
     djd[50] = t194;
+    let t195 = -t156;
     djd[116] = t195;
+    let t196 = -t159;
     djd[138] = t196;
     djd[226] = 0.0;
+    let t197 = -t161;
     djd[358] = t197;
-    djd[380] = t199;
-    djd[402] = t201;
-    djd[51] = t202;
-    djd[117] = t203;
-    djd[139] = t198;
+    let t198 = -t173;
+    djd[380] = t198;
+    let t199 = -t181;
+    djd[402] = t199;
+    let t200 = -(t172 + math::mul_add(t170 - t169, v_d[6], phi_d[6] * (t167 - t164)));
+    djd[51] = t200;
+    let t201 = -t168;
+    djd[117] = t201;
+    let t202 = -t171;
+    djd[139] = t202;
     djd[249] = 0.0;
-    djd[359] = t199;
-    djd[381] = t199;
-    djd[403] = t201;
-    djd[52] = t204;
-    djd[118] = t205;
-    djd[140] = t200;
+    djd[359] = t198;
+    djd[381] = t198;
+    djd[403] = t199;
+    let t203 = -(t180 + math::mul_add(t178 - t177, v_d[6], phi_d[6] * (t175 - t174)));
+    djd[52] = t203;
+    let t204 = -t176;
+    djd[118] = t204;
+    let t205 = -t179;
+    djd[140] = t205;
     djd[272] = 0.0;
-    djd[360] = t201;
-    djd[382] = t201;
-    djd[404] = t201;
+    djd[360] = t199;
+    djd[382] = t199;
+    djd[404] = t199;
+    let t206 = -(10.0 * t2);
     djd[9] = t206;
+    let t207 = 10.0 * t3;
     djd[31] = t207;
-    djd[53] = t209;
+    let t208 = -(10.0 * t118);
+    djd[53] = t208;
     djd[75] = 0.0;
-    djd[295] = t210;
-    djd[317] = t211;
-    djd[339] = t212;
-    djd[10] = t208;
+    let t209 = -(10.0 * t127);
+    djd[295] = t209;
+    let t210 = -(10.0 * t139);
+    djd[317] = t210;
+    let t211 = -(10.0 * t147);
+    djd[339] = t211;
+    let t212 = -t207;
+    djd[10] = t212;
     djd[32] = t206;
+    let t213 = 10.0 * t120;
     djd[54] = t213;
     djd[98] = 0.0;
+    let t214 = -(10.0 * t130);
     djd[296] = t214;
+    let t215 = -(10.0 * t142);
     djd[318] = t215;
+    let t216 = -(10.0 * t150);
     djd[340] = t216;
     djd[11] = t206;
     djd[33] = t207;
+    let t217 = -(10.0 * t121);
     djd[55] = t217;
     djd[121] = 0.0;
+    let t218 = -(10.0 * t156);
     djd[363] = t218;
+    let t219 = -(10.0 * t168);
     djd[385] = t219;
+    let t220 = -(10.0 * t176);
     djd[407] = t220;
-    djd[12] = t208;
+    djd[12] = t212;
     djd[34] = t206;
+    let t221 = 10.0 * t123;
     djd[56] = t221;
     djd[144] = 0.0;
+    let t222 = -(10.0 * t159);
     djd[364] = t222;
+    let t223 = -(10.0 * t171);
     djd[386] = t223;
+    let t224 = -(10.0 * t179);
     djd[408] = t224;
     djd[167] = 0.0;
     djd[299] = v_i[3];
@@ -1074,17 +1157,26 @@ pub fn kernel_directional(
     dji[0] = 0.0;
     dji[23] = 0.0;
     dji[46] = 0.0;
-    dji[79] = t229;
-    dji[211] = t228;
-    dji[102] = t231;
-    dji[234] = t230;
-    dji[125] = t233;
-    dji[257] = t232;
-    dji[148] = t225;
+    let t225 = -(v_i[9] - v_d[13]);
+    dji[79] = t225;
+    let t226 = -v_i[3];
+    dji[211] = t226;
+    let t227 = -(v_i[10] - v_d[14]);
+    dji[102] = t227;
+    let t228 = -v_i[4];
+    dji[234] = t228;
+    let t229 = -(v_i[11] - v_d[15]);
+    dji[125] = t229;
+    let t230 = -v_i[5];
+    dji[257] = t230;
+    let t231 = v_d[16] + v_i[9];
+    dji[148] = t231;
     dji[214] = v_i[6];
-    dji[171] = t226;
+    let t232 = v_d[17] + v_i[10];
+    dji[171] = t232;
     dji[237] = v_i[7];
-    dji[194] = t227;
+    let t233 = v_d[18] + v_i[11];
+    dji[194] = t233;
     dji[260] = v_i[8];
 }
 /// Number of structural non-zeros of Φ_d* = ∂E/∂φ_d (eqs. 29, 32).
@@ -1112,250 +1204,268 @@ pub fn phi_d_star(
     out: &mut [f64; PHI_D_STAR_NNZ],
 ) {
     let (t0, t1) = math::sin_cos(phi[2]);
-    let t2 = -t0;
-    let t3 = 3.141592653589793 + phi[13];
-    let (t4, t5) = math::sin_cos(t3);
-    let t6 = t5 * 50.0;
-    let t7 = (-1.5707963267948966) + phi[14];
-    let (t8, t9) = math::sin_cos(t7);
-    let t10 = t5 * t9 - t4 * t8;
-    let t11 = t5 * t8 + t4 * t9;
-    let t12 = 50.0 * t10;
-    let t13 = 50.0 * t11;
-    let t14 = (-1.5707963267948966) + phi[15];
-    let (t15, t16) = math::sin_cos(t14);
-    let t17 = 50.0 * (t10 * t16 - t11 * t15);
-    let t18 = 50.0 * (t10 * t15 + t11 * t16);
-    let t19 = t4 * 50.0 + t13 + t18;
-    let t20 = t1 * (-25.0);
-    let t21 = t0 * (-25.0);
-    let t22 = (-25.0) + t6 + t12 + t17 - (phi[0] + t20);
-    let t23 = t19 - (phi[1] + t21);
-    let (t24, t25) = math::sin_cos(phi[16]);
-    let t26 = 50.0 * t25;
-    let t27 = 1.5707963267948966 + phi[17];
-    let (t28, t29) = math::sin_cos(t27);
-    let t30 = t25 * t29 - t24 * t28;
-    let t31 = t25 * t28 + t24 * t29;
-    let t32 = 50.0 * t30;
-    let t33 = 50.0 * t31;
-    let t34 = 1.5707963267948966 + phi[18];
-    let (t35, t36) = math::sin_cos(t34);
-    let t37 = 50.0 * (t30 * t36 - t31 * t35);
-    let t38 = 50.0 * (t30 * t35 + t31 * t36);
-    let t39 = 50.0 * t24 + t33 + t38;
-    let t40 = t1 * 25.0;
-    let t41 = t0 * 25.0;
-    let t42 = 25.0 + t26 + t32 + t37 - (phi[0] + t40);
-    let t43 = t39 - (phi[1] + t41);
-    let t44 = t1 * t19;
-    let t45 = t17 + (t6 + t12);
-    let t46 = t0 * t45;
-    let t47 = t46 - t44;
-    let t48 = t13 + t18;
-    let t49 = t1 * t48;
-    let t50 = t12 + t17;
-    let t51 = t0 * t50;
-    let t52 = t51 - t49;
-    let t53 = t1 * t18;
-    let t54 = t0 * t17;
-    let t55 = t54 - t53;
-    let t56 = t1 * t21;
-    let t57 = t56 - t0 * t22;
-    let t58 = t0 * t20;
-    let t59 = t1 * t23 - t58;
-    let t60 = t57 + t59;
-    let t61 = -t60;
-    let t62 = t0 * t19 + t1 * t45;
-    let t63 = t0 * t48 + t1 * t50;
-    let t64 = t0 * t18 + t1 * t17;
-    let t65 = t0 * t21;
-    let t66 = t1 * t22 + t65;
-    let t67 = t1 * t20;
-    let t68 = t0 * t23 + t67;
-    let t69 = t66 + t68;
-    let t70 = t1 * t39;
-    let t71 = t37 + (t26 + t32);
-    let t72 = t0 * t71;
-    let t73 = t72 - t70;
-    let t74 = t33 + t38;
-    let t75 = t1 * t74;
-    let t76 = t32 + t37;
-    let t77 = t0 * t76;
-    let t78 = t77 - t75;
-    let t79 = t1 * t38;
-    let t80 = t0 * t37;
-    let t81 = t80 - t79;
-    let t82 = t1 * t41;
-    let t83 = t82 - t0 * t42;
-    let t84 = t0 * t40;
-    let t85 = t1 * t43 - t84;
-    let t86 = t83 + t85;
-    let t87 = -t86;
-    let t88 = t0 * t39 + t1 * t71;
-    let t89 = t0 * t74 + t1 * t76;
-    let t90 = t0 * t38 + t1 * t37;
-    let t91 = t0 * t41;
-    let t92 = t1 * t42 + t91;
-    let t93 = t1 * t40;
-    let t94 = t0 * t43 + t93;
-    let t95 = t92 + t94;
-    let t96 = t1 * phi[5] + (t1 * phi[3] - t0 * phi[4]) - t0 * phi[6];
-    let t97 = -(t1 * phi[6] + (t0 * phi[5] + (t0 * phi[3] + t1 * phi[4])));
-    let t98 = t82 + t84;
-    let t99 = t93 - t91;
-    let t100 = t67 - t65;
-    let t101 = t56 + t58;
-    let t102 = phi[6] * (t83 + t98 + (t85 - t98))
-        + (phi[4] * (t57 + t101 + (t59 - t101)) - phi[3] * (t100 - t66 - (t68 + t100))
-            - phi[5] * (t99 - t92 - (t94 + t99)));
-    let t103 = t62 * phi[3];
-    let t104 = t47 * phi[4] - t103;
-    let t105 = t63 * phi[3];
-    let t106 = t52 * phi[4] - t105;
-    let t107 = t64 * phi[3];
-    let t108 = t55 * phi[4] - t107;
-    let t109 = t88 * phi[5];
-    let t110 = t73 * phi[6] - t109;
-    let t111 = t89 * phi[5];
-    let t112 = t78 * phi[6] - t111;
-    let t113 = t90 * phi[5];
-    let t114 = t81 * phi[6] - t113;
-    let t115 = -(t103 + phi[4] * (t44 - t46));
-    let t116 = -t47;
-    let t117 = -t62;
-    let t118 = -t104;
-    let t119 = -t63;
-    let t120 = -t106;
-    let t121 = -t64;
-    let t122 = -t108;
-    let t123 = -(t105 + phi[4] * (t49 - t51));
-    let t124 = -t52;
-    let t125 = -(t107 + phi[4] * (t53 - t54));
-    let t126 = -t55;
-    let t127 = -(t109 + phi[6] * (t70 - t72));
-    let t128 = -t73;
-    let t129 = -t88;
-    let t130 = -t110;
-    let t131 = -t89;
-    let t132 = -t112;
-    let t133 = -t90;
-    let t134 = -t114;
-    let t135 = -(t111 + phi[6] * (t75 - t77));
-    let t136 = -t78;
-    let t137 = -(t113 + phi[6] * (t79 - t80));
-    let t138 = -t81;
-    let t139 = t1 * 10.0;
-    let t140 = t0 * 10.0;
-    let t141 = -t140;
-    let t142 = -(t60 * 10.0);
-    let t143 = -(t47 * 10.0);
-    let t144 = -(t52 * 10.0);
-    let t145 = -(t55 * 10.0);
-    let t146 = t69 * 10.0;
-    let t147 = -(t62 * 10.0);
-    let t148 = -(t63 * 10.0);
-    let t149 = -(t64 * 10.0);
-    let t150 = -(t86 * 10.0);
-    let t151 = -(t73 * 10.0);
-    let t152 = -(t78 * 10.0);
-    let t153 = -(t81 * 10.0);
-    let t154 = t95 * 10.0;
-    let t155 = -(t88 * 10.0);
-    let t156 = -(t89 * 10.0);
-    let t157 = -(t90 * 10.0);
-    out[0] = t97;
+    let t2 = -math::mul_add(
+        t1,
+        phi[6],
+        math::mul_add(t0, phi[5], math::mul_add(t0, phi[3], t1 * phi[4])),
+    );
+    out[0] = t2;
     out[1] = t1;
-    out[2] = t2;
+    let t3 = -t0;
+    out[2] = t3;
     out[3] = t1;
-    out[4] = t2;
-    out[5] = t96;
+    out[4] = t3;
+    let t4 = math::sub_mul(
+        math::mul_add(t1, phi[5], math::sub_mul(t1 * phi[3], t0, phi[4])),
+        t0,
+        phi[6],
+    );
+    out[5] = t4;
     out[6] = t0;
     out[7] = t1;
     out[8] = t0;
     out[9] = t1;
-    out[10] = t97;
-    out[11] = t96;
-    out[12] = t102;
-    out[13] = t61;
+    out[10] = t2;
+    out[11] = t4;
+    let t5 = t0 * 25.0;
+    let t6 = t1 * t5;
+    let (t7, t8) = math::sin_cos(phi[16]);
+    let t9 = 50.0 * t8;
+    let t10 = 1.5707963267948966 + phi[17];
+    let (t11, t12) = math::sin_cos(t10);
+    let t13 = math::sub_mul(t8 * t12, t7, t11);
+    let t14 = 50.0 * t13;
+    let t15 = 1.5707963267948966 + phi[18];
+    let (t16, t17) = math::sin_cos(t15);
+    let t18 = math::mul_add(t8, t11, t7 * t12);
+    let t19 = 50.0 * math::sub_mul(t13 * t17, t18, t16);
+    let t20 = t1 * 25.0;
+    let t21 = 25.0 + t9 + t14 + t19 - (phi[0] + t20);
+    let t22 = math::sub_mul(t6, t0, t21);
+    let t23 = t0 * t20;
+    let t24 = t6 + t23;
+    let t25 = 50.0 * t18;
+    let t26 = 50.0 * math::mul_add(t13, t16, t18 * t17);
+    let t27 = math::mul_add(50.0, t7, t25) + t26;
+    let t28 = t27 - (phi[1] + t5);
+    let t29 = math::mul_sub(t1, t28, t23);
+    let t30 = t0 * (-25.0);
+    let t31 = t1 * t30;
+    let t32 = 3.141592653589793 + phi[13];
+    let (t33, t34) = math::sin_cos(t32);
+    let t35 = t34 * 50.0;
+    let t36 = (-1.5707963267948966) + phi[14];
+    let (t37, t38) = math::sin_cos(t36);
+    let t39 = math::sub_mul(t34 * t38, t33, t37);
+    let t40 = 50.0 * t39;
+    let t41 = (-1.5707963267948966) + phi[15];
+    let (t42, t43) = math::sin_cos(t41);
+    let t44 = math::mul_add(t34, t37, t33 * t38);
+    let t45 = 50.0 * math::sub_mul(t39 * t43, t44, t42);
+    let t46 = t1 * (-25.0);
+    let t47 = (-25.0) + t35 + t40 + t45 - (phi[0] + t46);
+    let t48 = math::sub_mul(t31, t0, t47);
+    let t49 = t0 * t46;
+    let t50 = t31 + t49;
+    let t51 = 50.0 * t44;
+    let t52 = 50.0 * math::mul_add(t39, t42, t44 * t43);
+    let t53 = math::mul_add(t33, 50.0, t51) + t52;
+    let t54 = t53 - (phi[1] + t30);
+    let t55 = math::mul_sub(t1, t54, t49);
+    let t56 = t1 * t46;
+    let t57 = t0 * t30;
+    let t58 = t56 - t57;
+    let t59 = math::mul_add(t1, t47, t57);
+    let t60 = math::mul_add(t0, t54, t56);
+    let t61 = t1 * t20;
+    let t62 = t0 * t5;
+    let t63 = t61 - t62;
+    let t64 = math::mul_add(t1, t21, t62);
+    let t65 = math::mul_add(t0, t28, t61);
+    let t66 = math::mul_add(
+        phi[6],
+        t22 + t24 + (t29 - t24),
+        math::sub_mul(
+            math::sub_mul(
+                phi[4] * (t48 + t50 + (t55 - t50)),
+                phi[3],
+                t58 - t59 - (t60 + t58),
+            ),
+            phi[5],
+            t63 - t64 - (t65 + t63),
+        ),
+    );
+    out[12] = t66;
+    let t67 = t48 + t55;
+    let t68 = -t67;
+    out[13] = t68;
+    let t69 = t59 + t60;
     out[14] = t69;
-    out[15] = t87;
-    out[16] = t95;
-    out[17] = t104;
-    out[18] = t106;
-    out[19] = t108;
-    out[20] = t110;
-    out[21] = t112;
+    let t70 = t22 + t29;
+    let t71 = -t70;
+    out[15] = t71;
+    let t72 = t64 + t65;
+    out[16] = t72;
+    let t73 = t45 + (t35 + t40);
+    let t74 = t0 * t73;
+    let t75 = t1 * t53;
+    let t76 = t74 - t75;
+    let t77 = math::mul_add(t0, t53, t1 * t73);
+    let t78 = t77 * phi[3];
+    let t79 = math::mul_sub(t76, phi[4], t78);
+    out[17] = t79;
+    let t80 = t40 + t45;
+    let t81 = t0 * t80;
+    let t82 = t51 + t52;
+    let t83 = t1 * t82;
+    let t84 = t81 - t83;
+    let t85 = math::mul_add(t0, t82, t1 * t80);
+    let t86 = t85 * phi[3];
+    let t87 = math::mul_sub(t84, phi[4], t86);
+    out[18] = t87;
+    let t88 = t0 * t45;
+    let t89 = t1 * t52;
+    let t90 = t88 - t89;
+    let t91 = math::mul_add(t0, t52, t1 * t45);
+    let t92 = t91 * phi[3];
+    let t93 = math::mul_sub(t90, phi[4], t92);
+    out[19] = t93;
+    let t94 = t19 + (t9 + t14);
+    let t95 = t0 * t94;
+    let t96 = t1 * t27;
+    let t97 = t95 - t96;
+    let t98 = math::mul_add(t0, t27, t1 * t94);
+    let t99 = t98 * phi[5];
+    let t100 = math::mul_sub(t97, phi[6], t99);
+    out[20] = t100;
+    let t101 = t14 + t19;
+    let t102 = t0 * t101;
+    let t103 = t25 + t26;
+    let t104 = t1 * t103;
+    let t105 = t102 - t104;
+    let t106 = math::mul_add(t0, t103, t1 * t101);
+    let t107 = t106 * phi[5];
+    let t108 = math::mul_sub(t105, phi[6], t107);
+    out[21] = t108;
+    let t109 = t0 * t19;
+    let t110 = t1 * t26;
+    let t111 = t109 - t110;
+    let t112 = math::mul_add(t0, t26, t1 * t19);
+    let t113 = t112 * phi[5];
+    let t114 = math::mul_sub(t111, phi[6], t113);
     out[22] = t114;
+    let t115 = -math::add_mul(t78, phi[4], t75 - t74);
     out[23] = t115;
+    let t116 = -t76;
     out[24] = t116;
+    let t117 = -t77;
     out[25] = t117;
     out[26] = 1.0;
+    let t118 = -t79;
     out[27] = t118;
-    out[28] = t120;
-    out[29] = t122;
-    out[30] = t123;
-    out[31] = t124;
-    out[32] = t119;
+    let t119 = -t87;
+    out[28] = t119;
+    let t120 = -t93;
+    out[29] = t120;
+    let t121 = -math::add_mul(t86, phi[4], t83 - t81);
+    out[30] = t121;
+    let t122 = -t84;
+    out[31] = t122;
+    let t123 = -t85;
+    out[32] = t123;
     out[33] = 1.0;
-    out[34] = t120;
-    out[35] = t120;
-    out[36] = t122;
-    out[37] = t125;
-    out[38] = t126;
-    out[39] = t121;
+    out[34] = t119;
+    out[35] = t119;
+    out[36] = t120;
+    let t124 = -math::add_mul(t92, phi[4], t89 - t88);
+    out[37] = t124;
+    let t125 = -t90;
+    out[38] = t125;
+    let t126 = -t91;
+    out[39] = t126;
     out[40] = 1.0;
-    out[41] = t122;
-    out[42] = t122;
-    out[43] = t122;
+    out[41] = t120;
+    out[42] = t120;
+    out[43] = t120;
+    let t127 = -math::add_mul(t99, phi[6], t96 - t95);
     out[44] = t127;
+    let t128 = -t97;
     out[45] = t128;
+    let t129 = -t98;
     out[46] = t129;
     out[47] = 1.0;
+    let t130 = -t100;
     out[48] = t130;
-    out[49] = t132;
-    out[50] = t134;
-    out[51] = t135;
-    out[52] = t136;
-    out[53] = t131;
+    let t131 = -t108;
+    out[49] = t131;
+    let t132 = -t114;
+    out[50] = t132;
+    let t133 = -math::add_mul(t107, phi[6], t104 - t102);
+    out[51] = t133;
+    let t134 = -t105;
+    out[52] = t134;
+    let t135 = -t106;
+    out[53] = t135;
     out[54] = 1.0;
-    out[55] = t132;
-    out[56] = t132;
-    out[57] = t134;
-    out[58] = t137;
-    out[59] = t138;
-    out[60] = t133;
+    out[55] = t131;
+    out[56] = t131;
+    out[57] = t132;
+    let t136 = -math::add_mul(t113, phi[6], t110 - t109);
+    out[58] = t136;
+    let t137 = -t111;
+    out[59] = t137;
+    let t138 = -t112;
+    out[60] = t138;
     out[61] = 1.0;
-    out[62] = t134;
-    out[63] = t134;
-    out[64] = t134;
+    out[62] = t132;
+    out[63] = t132;
+    out[64] = t132;
+    let t139 = t1 * 10.0;
     out[65] = t139;
+    let t140 = t0 * 10.0;
     out[66] = t140;
-    out[67] = t142;
+    let t141 = -(t67 * 10.0);
+    out[67] = t141;
     out[68] = 1.0;
-    out[69] = t143;
-    out[70] = t144;
-    out[71] = t145;
-    out[72] = t141;
+    let t142 = -(t76 * 10.0);
+    out[69] = t142;
+    let t143 = -(t84 * 10.0);
+    out[70] = t143;
+    let t144 = -(t90 * 10.0);
+    out[71] = t144;
+    let t145 = -t140;
+    out[72] = t145;
     out[73] = t139;
+    let t146 = t69 * 10.0;
     out[74] = t146;
     out[75] = 1.0;
+    let t147 = -(t77 * 10.0);
     out[76] = t147;
+    let t148 = -(t85 * 10.0);
     out[77] = t148;
+    let t149 = -(t91 * 10.0);
     out[78] = t149;
     out[79] = t139;
     out[80] = t140;
+    let t150 = -(t70 * 10.0);
     out[81] = t150;
     out[82] = 1.0;
+    let t151 = -(t97 * 10.0);
     out[83] = t151;
+    let t152 = -(t105 * 10.0);
     out[84] = t152;
+    let t153 = -(t111 * 10.0);
     out[85] = t153;
-    out[86] = t141;
+    out[86] = t145;
     out[87] = t139;
+    let t154 = t72 * 10.0;
     out[88] = t154;
     out[89] = 1.0;
+    let t155 = -(t98 * 10.0);
     out[90] = t155;
+    let t156 = -(t106 * 10.0);
     out[91] = t156;
+    let t157 = -(t112 * 10.0);
     out[92] = t157;
     out[93] = 1.0;
     out[94] = phi[25];
@@ -1395,29 +1505,29 @@ pub fn phi_i_star(
     _chart: &[f64; N_CHART],
     out: &mut [f64; PHI_I_STAR_NNZ],
 ) {
-    let t0 = phi[16] + phi[31];
-    let t1 = phi[17] + phi[32];
-    let t2 = phi[18] + phi[33];
-    let t3 = -phi[25];
-    let t4 = -(phi[31] - phi[13]);
-    let t5 = -phi[26];
-    let t6 = -(phi[32] - phi[14]);
-    let t7 = -phi[27];
-    let t8 = -(phi[33] - phi[15]);
     out[0] = 1.0;
     out[1] = 1.0;
     out[2] = 1.0;
-    out[3] = t4;
-    out[4] = t3;
-    out[5] = t6;
-    out[6] = t5;
-    out[7] = t8;
-    out[8] = t7;
-    out[9] = t0;
+    let t0 = -(phi[31] - phi[13]);
+    out[3] = t0;
+    let t1 = -phi[25];
+    out[4] = t1;
+    let t2 = -(phi[32] - phi[14]);
+    out[5] = t2;
+    let t3 = -phi[26];
+    out[6] = t3;
+    let t4 = -(phi[33] - phi[15]);
+    out[7] = t4;
+    let t5 = -phi[27];
+    out[8] = t5;
+    let t6 = phi[16] + phi[31];
+    out[9] = t6;
     out[10] = phi[28];
-    out[11] = t1;
+    let t7 = phi[17] + phi[32];
+    out[11] = t7;
     out[12] = phi[29];
-    out[13] = t2;
+    let t8 = phi[18] + phi[33];
+    out[13] = t8;
     out[14] = phi[30];
 }
 /// ᵛG = −(∂p_oh/∂u)ᵀ, n_u × n_c (energy-consistent grasp matrix). 108 operations (43 add, 48 mul, 3 neg, 14 sin/cos).
@@ -1427,37 +1537,8 @@ pub fn block_grasp_matrix(
     out: &mut [[f64; 4]; 3],
 ) {
     let (t0, t1) = math::sin_cos(phi[2]);
-    let t2 = -t0;
-    let t3 = 3.141592653589793 + phi[13];
-    let (t4, t5) = math::sin_cos(t3);
-    let t6 = (-1.5707963267948966) + phi[14];
-    let (t7, t8) = math::sin_cos(t6);
-    let t9 = t5 * t8 - t4 * t7;
-    let t10 = t5 * t7 + t4 * t8;
-    let t11 = (-1.5707963267948966) + phi[15];
-    let (t12, t13) = math::sin_cos(t11);
-    let t14 = t1 * (-25.0);
-    let t15 = t0 * (-25.0);
-    let t16 = (-25.0) + t5 * 50.0 + 50.0 * t9 + 50.0 * (t9 * t13 - t10 * t12)
-        - (phi[0] + t14);
-    let t17 = t4 * 50.0 + 50.0 * t10 + 50.0 * (t9 * t12 + t10 * t13) - (phi[1] + t15);
-    let (t18, t19) = math::sin_cos(phi[16]);
-    let t20 = 1.5707963267948966 + phi[17];
-    let (t21, t22) = math::sin_cos(t20);
-    let t23 = t19 * t22 - t18 * t21;
-    let t24 = t19 * t21 + t18 * t22;
-    let t25 = 1.5707963267948966 + phi[18];
-    let (t26, t27) = math::sin_cos(t25);
-    let t28 = t1 * 25.0;
-    let t29 = t0 * 25.0;
-    let t30 = 25.0 + 50.0 * t19 + 50.0 * t23 + 50.0 * (t23 * t27 - t24 * t26)
-        - (phi[0] + t28);
-    let t31 = 50.0 * t18 + 50.0 * t24 + 50.0 * (t23 * t26 + t24 * t27) - (phi[1] + t29);
-    let t32 = -(t1 * t15 - t0 * t16 + (t1 * t17 - t0 * t14));
-    let t33 = t1 * t16 + t0 * t15 + (t0 * t17 + t1 * t14);
-    let t34 = -(t1 * t29 - t0 * t30 + (t1 * t31 - t0 * t28));
-    let t35 = t1 * t30 + t0 * t29 + (t0 * t31 + t1 * t28);
     out[0][0] = t1;
+    let t2 = -t0;
     out[0][1] = t2;
     out[0][2] = t1;
     out[0][3] = t2;
@@ -1465,9 +1546,52 @@ pub fn block_grasp_matrix(
     out[1][1] = t1;
     out[1][2] = t0;
     out[1][3] = t1;
-    out[2][0] = t32;
-    out[2][1] = t33;
+    let t3 = t0 * (-25.0);
+    let t4 = 3.141592653589793 + phi[13];
+    let (t5, t6) = math::sin_cos(t4);
+    let t7 = (-1.5707963267948966) + phi[14];
+    let (t8, t9) = math::sin_cos(t7);
+    let t10 = math::sub_mul(t6 * t9, t5, t8);
+    let t11 = (-1.5707963267948966) + phi[15];
+    let (t12, t13) = math::sin_cos(t11);
+    let t14 = math::mul_add(t6, t8, t5 * t9);
+    let t15 = t1 * (-25.0);
+    let t16 = math::add_mul(
+        math::add_mul(math::add_mul((-25.0), t6, 50.0), 50.0, t10),
+        50.0,
+        math::sub_mul(t10 * t13, t14, t12),
+    ) - (phi[0] + t15);
+    let t17 = math::add_mul(
+        math::mul_add(t5, 50.0, 50.0 * t14),
+        50.0,
+        math::mul_add(t10, t12, t14 * t13),
+    ) - (phi[1] + t3);
+    let t18 = -(math::sub_mul(t1 * t3, t0, t16) + math::sub_mul(t1 * t17, t0, t15));
+    out[2][0] = t18;
+    let t19 = math::mul_add(t1, t16, t0 * t3) + math::mul_add(t0, t17, t1 * t15);
+    out[2][1] = t19;
+    let t20 = t0 * 25.0;
+    let (t21, t22) = math::sin_cos(phi[16]);
+    let t23 = 1.5707963267948966 + phi[17];
+    let (t24, t25) = math::sin_cos(t23);
+    let t26 = math::sub_mul(t22 * t25, t21, t24);
+    let t27 = 1.5707963267948966 + phi[18];
+    let (t28, t29) = math::sin_cos(t27);
+    let t30 = math::mul_add(t22, t24, t21 * t25);
+    let t31 = t1 * 25.0;
+    let t32 = math::add_mul(
+        math::add_mul(math::add_mul(25.0, 50.0, t22), 50.0, t26),
+        50.0,
+        math::sub_mul(t26 * t29, t30, t28),
+    ) - (phi[0] + t31);
+    let t33 = math::add_mul(
+        math::mul_add(50.0, t21, 50.0 * t30),
+        50.0,
+        math::mul_add(t26, t28, t30 * t29),
+    ) - (phi[1] + t20);
+    let t34 = -(math::sub_mul(t1 * t20, t0, t32) + math::sub_mul(t1 * t33, t0, t31));
     out[2][2] = t34;
+    let t35 = math::mul_add(t1, t32, t0 * t20) + math::mul_add(t0, t33, t1 * t31);
     out[2][3] = t35;
 }
 /// J = ∂p_oh/∂q, n_c × n_q (energy-consistent hand Jacobian). 103 operations (37 add, 52 mul, 0 neg, 14 sin/cos).
@@ -1481,166 +1605,161 @@ pub fn block_hand_jacobian(
     let (t3, t4) = math::sin_cos(t2);
     let t5 = (-1.5707963267948966) + phi[14];
     let (t6, t7) = math::sin_cos(t5);
-    let t8 = t4 * t7 - t3 * t6;
-    let t9 = t4 * t6 + t3 * t7;
-    let t10 = 50.0 * t8;
-    let t11 = 50.0 * t9;
-    let t12 = (-1.5707963267948966) + phi[15];
-    let (t13, t14) = math::sin_cos(t12);
-    let t15 = 50.0 * (t8 * t14 - t9 * t13);
-    let t16 = 50.0 * (t8 * t13 + t9 * t14);
-    let t17 = t3 * 50.0 + t11 + t16;
-    let (t18, t19) = math::sin_cos(phi[16]);
-    let t20 = 1.5707963267948966 + phi[17];
-    let (t21, t22) = math::sin_cos(t20);
-    let t23 = t19 * t22 - t18 * t21;
-    let t24 = t19 * t21 + t18 * t22;
-    let t25 = 50.0 * t23;
-    let t26 = 50.0 * t24;
-    let t27 = 1.5707963267948966 + phi[18];
-    let (t28, t29) = math::sin_cos(t27);
-    let t30 = 50.0 * (t23 * t29 - t24 * t28);
-    let t31 = 50.0 * (t23 * t28 + t24 * t29);
-    let t32 = 50.0 * t18 + t26 + t31;
-    let t33 = t15 + (t4 * 50.0 + t10);
-    let t34 = t0 * t33 - t1 * t17;
-    let t35 = t11 + t16;
-    let t36 = t10 + t15;
-    let t37 = t0 * t36 - t1 * t35;
-    let t38 = t0 * t15 - t1 * t16;
-    let t39 = t0 * t17 + t1 * t33;
-    let t40 = t0 * t35 + t1 * t36;
-    let t41 = t0 * t16 + t1 * t15;
-    let t42 = t30 + (50.0 * t19 + t25);
-    let t43 = t0 * t42 - t1 * t32;
-    let t44 = t26 + t31;
-    let t45 = t25 + t30;
-    let t46 = t0 * t45 - t1 * t44;
-    let t47 = t0 * t30 - t1 * t31;
-    let t48 = t0 * t32 + t1 * t42;
-    let t49 = t0 * t44 + t1 * t45;
-    let t50 = t0 * t31 + t1 * t30;
-    out[0][0] = t34;
-    out[0][1] = t37;
-    out[0][2] = t38;
+    let t8 = math::sub_mul(t4 * t7, t3, t6);
+    let t9 = (-1.5707963267948966) + phi[15];
+    let (t10, t11) = math::sin_cos(t9);
+    let t12 = math::mul_add(t4, t6, t3 * t7);
+    let t13 = 50.0 * math::sub_mul(t8 * t11, t12, t10);
+    let t14 = 50.0 * t8;
+    let t15 = t13 + math::mul_add(t4, 50.0, t14);
+    let t16 = 50.0 * t12;
+    let t17 = 50.0 * math::mul_add(t8, t10, t12 * t11);
+    let t18 = math::mul_add(t3, 50.0, t16) + t17;
+    let t19 = math::sub_mul(t0 * t15, t1, t18);
+    out[0][0] = t19;
+    let t20 = t14 + t13;
+    let t21 = t16 + t17;
+    let t22 = math::sub_mul(t0 * t20, t1, t21);
+    out[0][1] = t22;
+    let t23 = math::sub_mul(t0 * t13, t1, t17);
+    out[0][2] = t23;
     out[0][3] = 0.0;
     out[0][4] = 0.0;
     out[0][5] = 0.0;
-    out[1][0] = t39;
-    out[1][1] = t40;
-    out[1][2] = t41;
+    let t24 = math::mul_add(t0, t18, t1 * t15);
+    out[1][0] = t24;
+    let t25 = math::mul_add(t0, t21, t1 * t20);
+    out[1][1] = t25;
+    let t26 = math::mul_add(t0, t17, t1 * t13);
+    out[1][2] = t26;
     out[1][3] = 0.0;
     out[1][4] = 0.0;
     out[1][5] = 0.0;
     out[2][0] = 0.0;
     out[2][1] = 0.0;
     out[2][2] = 0.0;
+    let (t27, t28) = math::sin_cos(phi[16]);
+    let t29 = 1.5707963267948966 + phi[17];
+    let (t30, t31) = math::sin_cos(t29);
+    let t32 = math::sub_mul(t28 * t31, t27, t30);
+    let t33 = 1.5707963267948966 + phi[18];
+    let (t34, t35) = math::sin_cos(t33);
+    let t36 = math::mul_add(t28, t30, t27 * t31);
+    let t37 = 50.0 * math::sub_mul(t32 * t35, t36, t34);
+    let t38 = 50.0 * t32;
+    let t39 = t37 + math::mul_add(50.0, t28, t38);
+    let t40 = 50.0 * t36;
+    let t41 = 50.0 * math::mul_add(t32, t34, t36 * t35);
+    let t42 = math::mul_add(50.0, t27, t40) + t41;
+    let t43 = math::sub_mul(t0 * t39, t1, t42);
     out[2][3] = t43;
+    let t44 = t38 + t37;
+    let t45 = t40 + t41;
+    let t46 = math::sub_mul(t0 * t44, t1, t45);
     out[2][4] = t46;
+    let t47 = math::sub_mul(t0 * t37, t1, t41);
     out[2][5] = t47;
     out[3][0] = 0.0;
     out[3][1] = 0.0;
     out[3][2] = 0.0;
+    let t48 = math::mul_add(t0, t42, t1 * t39);
     out[3][3] = t48;
+    let t49 = math::mul_add(t0, t45, t1 * t44);
     out[3][4] = t49;
+    let t50 = math::mul_add(t0, t41, t1 * t37);
     out[3][5] = t50;
 }
 /// U_g = ∂(ᵛG f)/∂u, n_u × n_u (eq. 29). 139 operations (64 add, 60 mul, 1 neg, 14 sin/cos).
 pub fn block_u_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 3]; 3]) {
-    let (t0, t1) = math::sin_cos(phi[2]);
-    let t2 = 3.141592653589793 + phi[13];
-    let (t3, t4) = math::sin_cos(t2);
-    let t5 = (-1.5707963267948966) + phi[14];
-    let (t6, t7) = math::sin_cos(t5);
-    let t8 = t4 * t7 - t3 * t6;
-    let t9 = t4 * t6 + t3 * t7;
-    let t10 = (-1.5707963267948966) + phi[15];
-    let (t11, t12) = math::sin_cos(t10);
-    let t13 = t1 * (-25.0);
-    let t14 = t0 * (-25.0);
-    let t15 = (-25.0) + t4 * 50.0 + 50.0 * t8 + 50.0 * (t8 * t12 - t9 * t11)
-        - (phi[0] + t13);
-    let t16 = t3 * 50.0 + 50.0 * t9 + 50.0 * (t8 * t11 + t9 * t12) - (phi[1] + t14);
-    let (t17, t18) = math::sin_cos(phi[16]);
-    let t19 = 1.5707963267948966 + phi[17];
-    let (t20, t21) = math::sin_cos(t19);
-    let t22 = t18 * t21 - t17 * t20;
-    let t23 = t18 * t20 + t17 * t21;
-    let t24 = 1.5707963267948966 + phi[18];
-    let (t25, t26) = math::sin_cos(t24);
-    let t27 = t1 * 25.0;
-    let t28 = t0 * 25.0;
-    let t29 = 25.0 + 50.0 * t18 + 50.0 * t22 + 50.0 * (t22 * t26 - t23 * t25)
-        - (phi[0] + t27);
-    let t30 = 50.0 * t17 + 50.0 * t23 + 50.0 * (t22 * t25 + t23 * t26) - (phi[1] + t28);
-    let t31 = t1 * t14;
-    let t32 = t0 * t13;
-    let t33 = t0 * t14;
-    let t34 = t1 * t13;
-    let t35 = t1 * t28;
-    let t36 = t0 * t27;
-    let t37 = t0 * t28;
-    let t38 = t1 * t27;
-    let t39 = t1 * phi[5] + (t1 * phi[3] - t0 * phi[4]) - t0 * phi[6];
-    let t40 = -(t1 * phi[6] + (t0 * phi[5] + (t0 * phi[3] + t1 * phi[4])));
-    let t41 = t35 + t36;
-    let t42 = t38 - t37;
-    let t43 = t34 - t33;
-    let t44 = t31 + t32;
-    let t45 = phi[6] * (t35 - t0 * t29 + t41 + (t1 * t30 - t36 - t41))
-        + (phi[4] * (t31 - t0 * t15 + t44 + (t1 * t16 - t32 - t44))
-            - phi[3] * (t43 - (t1 * t15 + t33) - (t0 * t16 + t34 + t43))
-            - phi[5] * (t42 - (t1 * t29 + t37) - (t0 * t30 + t38 + t42)));
     out[0][0] = 0.0;
     out[0][1] = 0.0;
-    out[0][2] = t40;
+    let (t0, t1) = math::sin_cos(phi[2]);
+    let t2 = -math::mul_add(
+        t1,
+        phi[6],
+        math::mul_add(t0, phi[5], math::mul_add(t0, phi[3], t1 * phi[4])),
+    );
+    out[0][2] = t2;
     out[1][0] = 0.0;
     out[1][1] = 0.0;
-    out[1][2] = t39;
-    out[2][0] = t40;
-    out[2][1] = t39;
+    let t3 = math::sub_mul(
+        math::mul_add(t1, phi[5], math::sub_mul(t1 * phi[3], t0, phi[4])),
+        t0,
+        phi[6],
+    );
+    out[1][2] = t3;
+    out[2][0] = t2;
+    out[2][1] = t3;
+    let t4 = t0 * 25.0;
+    let t5 = t1 * t4;
+    let (t6, t7) = math::sin_cos(phi[16]);
+    let t8 = 1.5707963267948966 + phi[17];
+    let (t9, t10) = math::sin_cos(t8);
+    let t11 = math::sub_mul(t7 * t10, t6, t9);
+    let t12 = 1.5707963267948966 + phi[18];
+    let (t13, t14) = math::sin_cos(t12);
+    let t15 = math::mul_add(t7, t9, t6 * t10);
+    let t16 = t1 * 25.0;
+    let t17 = math::add_mul(
+        math::add_mul(math::add_mul(25.0, 50.0, t7), 50.0, t11),
+        50.0,
+        math::sub_mul(t11 * t14, t15, t13),
+    ) - (phi[0] + t16);
+    let t18 = t0 * t16;
+    let t19 = t5 + t18;
+    let t20 = math::add_mul(
+        math::mul_add(50.0, t6, 50.0 * t15),
+        50.0,
+        math::mul_add(t11, t13, t15 * t14),
+    ) - (phi[1] + t4);
+    let t21 = t0 * (-25.0);
+    let t22 = t1 * t21;
+    let t23 = 3.141592653589793 + phi[13];
+    let (t24, t25) = math::sin_cos(t23);
+    let t26 = (-1.5707963267948966) + phi[14];
+    let (t27, t28) = math::sin_cos(t26);
+    let t29 = math::sub_mul(t25 * t28, t24, t27);
+    let t30 = (-1.5707963267948966) + phi[15];
+    let (t31, t32) = math::sin_cos(t30);
+    let t33 = math::mul_add(t25, t27, t24 * t28);
+    let t34 = t1 * (-25.0);
+    let t35 = math::add_mul(
+        math::add_mul(math::add_mul((-25.0), t25, 50.0), 50.0, t29),
+        50.0,
+        math::sub_mul(t29 * t32, t33, t31),
+    ) - (phi[0] + t34);
+    let t36 = t0 * t34;
+    let t37 = t22 + t36;
+    let t38 = math::add_mul(
+        math::mul_add(t24, 50.0, 50.0 * t33),
+        50.0,
+        math::mul_add(t29, t31, t33 * t32),
+    ) - (phi[1] + t21);
+    let t39 = t1 * t34;
+    let t40 = t0 * t21;
+    let t41 = t39 - t40;
+    let t42 = t1 * t16;
+    let t43 = t0 * t4;
+    let t44 = t42 - t43;
+    let t45 = math::mul_add(
+        phi[6],
+        math::sub_mul(t5, t0, t17) + t19 + (math::mul_sub(t1, t20, t18) - t19),
+        math::sub_mul(
+            math::sub_mul(
+                phi[4]
+                    * (math::sub_mul(t22, t0, t35) + t37
+                        + (math::mul_sub(t1, t38, t36) - t37)),
+                phi[3],
+                t41 - math::mul_add(t1, t35, t40) - (math::mul_add(t0, t38, t39) + t41),
+            ),
+            phi[5],
+            t44 - math::mul_add(t1, t17, t43) - (math::mul_add(t0, t20, t42) + t44),
+        ),
+    );
     out[2][2] = t45;
 }
 /// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (DESIGN.md; absent from eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
 pub fn block_q_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6]; 3]) {
-    let (t0, t1) = math::sin_cos(phi[2]);
-    let t2 = 3.141592653589793 + phi[13];
-    let (t3, t4) = math::sin_cos(t2);
-    let t5 = (-1.5707963267948966) + phi[14];
-    let (t6, t7) = math::sin_cos(t5);
-    let t8 = t4 * t7 - t3 * t6;
-    let t9 = t4 * t6 + t3 * t7;
-    let t10 = 50.0 * t8;
-    let t11 = 50.0 * t9;
-    let t12 = (-1.5707963267948966) + phi[15];
-    let (t13, t14) = math::sin_cos(t12);
-    let t15 = 50.0 * (t8 * t14 - t9 * t13);
-    let t16 = 50.0 * (t8 * t13 + t9 * t14);
-    let t17 = t3 * 50.0 + t11 + t16;
-    let (t18, t19) = math::sin_cos(phi[16]);
-    let t20 = 1.5707963267948966 + phi[17];
-    let (t21, t22) = math::sin_cos(t20);
-    let t23 = t19 * t22 - t18 * t21;
-    let t24 = t19 * t21 + t18 * t22;
-    let t25 = 50.0 * t23;
-    let t26 = 50.0 * t24;
-    let t27 = 1.5707963267948966 + phi[18];
-    let (t28, t29) = math::sin_cos(t27);
-    let t30 = 50.0 * (t23 * t29 - t24 * t28);
-    let t31 = 50.0 * (t23 * t28 + t24 * t29);
-    let t32 = 50.0 * t18 + t26 + t31;
-    let t33 = t15 + (t4 * 50.0 + t10);
-    let t34 = t11 + t16;
-    let t35 = t10 + t15;
-    let t36 = t30 + (50.0 * t19 + t25);
-    let t37 = t26 + t31;
-    let t38 = t25 + t30;
-    let t39 = (t0 * t33 - t1 * t17) * phi[4] - (t0 * t17 + t1 * t33) * phi[3];
-    let t40 = (t0 * t35 - t1 * t34) * phi[4] - (t0 * t34 + t1 * t35) * phi[3];
-    let t41 = (t0 * t15 - t1 * t16) * phi[4] - (t0 * t16 + t1 * t15) * phi[3];
-    let t42 = (t0 * t36 - t1 * t32) * phi[6] - (t0 * t32 + t1 * t36) * phi[5];
-    let t43 = (t0 * t38 - t1 * t37) * phi[6] - (t0 * t37 + t1 * t38) * phi[5];
-    let t44 = (t0 * t30 - t1 * t31) * phi[6] - (t0 * t31 + t1 * t30) * phi[5];
     out[0][0] = 0.0;
     out[0][1] = 0.0;
     out[0][2] = 0.0;
@@ -1653,70 +1772,156 @@ pub fn block_q_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6
     out[1][3] = 0.0;
     out[1][4] = 0.0;
     out[1][5] = 0.0;
-    out[2][0] = t39;
-    out[2][1] = t40;
-    out[2][2] = t41;
-    out[2][3] = t42;
-    out[2][4] = t43;
-    out[2][5] = t44;
-}
-/// U_j = ∂(Jᵀ f)/∂u, n_q × n_u (eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
-pub fn block_u_j(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 3]; 6]) {
     let (t0, t1) = math::sin_cos(phi[2]);
     let t2 = 3.141592653589793 + phi[13];
     let (t3, t4) = math::sin_cos(t2);
     let t5 = (-1.5707963267948966) + phi[14];
     let (t6, t7) = math::sin_cos(t5);
-    let t8 = t4 * t7 - t3 * t6;
-    let t9 = t4 * t6 + t3 * t7;
-    let t10 = 50.0 * t8;
-    let t11 = 50.0 * t9;
-    let t12 = (-1.5707963267948966) + phi[15];
-    let (t13, t14) = math::sin_cos(t12);
-    let t15 = 50.0 * (t8 * t14 - t9 * t13);
-    let t16 = 50.0 * (t8 * t13 + t9 * t14);
-    let t17 = t3 * 50.0 + t11 + t16;
-    let (t18, t19) = math::sin_cos(phi[16]);
-    let t20 = 1.5707963267948966 + phi[17];
-    let (t21, t22) = math::sin_cos(t20);
-    let t23 = t19 * t22 - t18 * t21;
-    let t24 = t19 * t21 + t18 * t22;
-    let t25 = 50.0 * t23;
-    let t26 = 50.0 * t24;
-    let t27 = 1.5707963267948966 + phi[18];
-    let (t28, t29) = math::sin_cos(t27);
-    let t30 = 50.0 * (t23 * t29 - t24 * t28);
-    let t31 = 50.0 * (t23 * t28 + t24 * t29);
-    let t32 = 50.0 * t18 + t26 + t31;
-    let t33 = t15 + (t4 * 50.0 + t10);
-    let t34 = t11 + t16;
-    let t35 = t10 + t15;
-    let t36 = t30 + (50.0 * t19 + t25);
-    let t37 = t26 + t31;
-    let t38 = t25 + t30;
-    let t39 = (t0 * t17 + t1 * t33) * phi[3] + phi[4] * (t1 * t17 - t0 * t33);
-    let t40 = (t0 * t34 + t1 * t35) * phi[3] + phi[4] * (t1 * t34 - t0 * t35);
-    let t41 = (t0 * t16 + t1 * t15) * phi[3] + phi[4] * (t1 * t16 - t0 * t15);
-    let t42 = (t0 * t32 + t1 * t36) * phi[5] + phi[6] * (t1 * t32 - t0 * t36);
-    let t43 = (t0 * t37 + t1 * t38) * phi[5] + phi[6] * (t1 * t37 - t0 * t38);
-    let t44 = (t0 * t31 + t1 * t30) * phi[5] + phi[6] * (t1 * t31 - t0 * t30);
+    let t8 = math::sub_mul(t4 * t7, t3, t6);
+    let t9 = (-1.5707963267948966) + phi[15];
+    let (t10, t11) = math::sin_cos(t9);
+    let t12 = math::mul_add(t4, t6, t3 * t7);
+    let t13 = 50.0 * math::sub_mul(t8 * t11, t12, t10);
+    let t14 = 50.0 * t8;
+    let t15 = t13 + math::mul_add(t4, 50.0, t14);
+    let t16 = 50.0 * t12;
+    let t17 = 50.0 * math::mul_add(t8, t10, t12 * t11);
+    let t18 = math::mul_add(t3, 50.0, t16) + t17;
+    let t19 = math::sub_mul(
+        math::sub_mul(t0 * t15, t1, t18) * phi[4],
+        math::mul_add(t0, t18, t1 * t15),
+        phi[3],
+    );
+    out[2][0] = t19;
+    let t20 = t14 + t13;
+    let t21 = t16 + t17;
+    let t22 = math::sub_mul(
+        math::sub_mul(t0 * t20, t1, t21) * phi[4],
+        math::mul_add(t0, t21, t1 * t20),
+        phi[3],
+    );
+    out[2][1] = t22;
+    let t23 = math::sub_mul(
+        math::sub_mul(t0 * t13, t1, t17) * phi[4],
+        math::mul_add(t0, t17, t1 * t13),
+        phi[3],
+    );
+    out[2][2] = t23;
+    let (t24, t25) = math::sin_cos(phi[16]);
+    let t26 = 1.5707963267948966 + phi[17];
+    let (t27, t28) = math::sin_cos(t26);
+    let t29 = math::sub_mul(t25 * t28, t24, t27);
+    let t30 = 1.5707963267948966 + phi[18];
+    let (t31, t32) = math::sin_cos(t30);
+    let t33 = math::mul_add(t25, t27, t24 * t28);
+    let t34 = 50.0 * math::sub_mul(t29 * t32, t33, t31);
+    let t35 = 50.0 * t29;
+    let t36 = t34 + math::mul_add(50.0, t25, t35);
+    let t37 = 50.0 * t33;
+    let t38 = 50.0 * math::mul_add(t29, t31, t33 * t32);
+    let t39 = math::mul_add(50.0, t24, t37) + t38;
+    let t40 = math::sub_mul(
+        math::sub_mul(t0 * t36, t1, t39) * phi[6],
+        math::mul_add(t0, t39, t1 * t36),
+        phi[5],
+    );
+    out[2][3] = t40;
+    let t41 = t35 + t34;
+    let t42 = t37 + t38;
+    let t43 = math::sub_mul(
+        math::sub_mul(t0 * t41, t1, t42) * phi[6],
+        math::mul_add(t0, t42, t1 * t41),
+        phi[5],
+    );
+    out[2][4] = t43;
+    let t44 = math::sub_mul(
+        math::sub_mul(t0 * t34, t1, t38) * phi[6],
+        math::mul_add(t0, t38, t1 * t34),
+        phi[5],
+    );
+    out[2][5] = t44;
+}
+/// U_j = ∂(Jᵀ f)/∂u, n_q × n_u (eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
+pub fn block_u_j(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 3]; 6]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;
-    out[0][2] = t39;
+    let (t0, t1) = math::sin_cos(phi[2]);
+    let t2 = 3.141592653589793 + phi[13];
+    let (t3, t4) = math::sin_cos(t2);
+    let t5 = (-1.5707963267948966) + phi[14];
+    let (t6, t7) = math::sin_cos(t5);
+    let t8 = math::mul_add(t4, t6, t3 * t7);
+    let t9 = 50.0 * t8;
+    let t10 = math::sub_mul(t4 * t7, t3, t6);
+    let t11 = (-1.5707963267948966) + phi[15];
+    let (t12, t13) = math::sin_cos(t11);
+    let t14 = 50.0 * math::mul_add(t10, t12, t8 * t13);
+    let t15 = math::mul_add(t3, 50.0, t9) + t14;
+    let t16 = 50.0 * math::sub_mul(t10 * t13, t8, t12);
+    let t17 = 50.0 * t10;
+    let t18 = t16 + math::mul_add(t4, 50.0, t17);
+    let t19 = math::mul_add(
+        math::mul_add(t0, t15, t1 * t18),
+        phi[3],
+        phi[4] * math::sub_mul(t1 * t15, t0, t18),
+    );
+    out[0][2] = t19;
     out[1][0] = 0.0;
     out[1][1] = 0.0;
-    out[1][2] = t40;
+    let t20 = t9 + t14;
+    let t21 = t17 + t16;
+    let t22 = math::mul_add(
+        math::mul_add(t0, t20, t1 * t21),
+        phi[3],
+        phi[4] * math::sub_mul(t1 * t20, t0, t21),
+    );
+    out[1][2] = t22;
     out[2][0] = 0.0;
     out[2][1] = 0.0;
-    out[2][2] = t41;
+    let t23 = math::mul_add(
+        math::mul_add(t0, t14, t1 * t16),
+        phi[3],
+        phi[4] * math::sub_mul(t1 * t14, t0, t16),
+    );
+    out[2][2] = t23;
     out[3][0] = 0.0;
     out[3][1] = 0.0;
-    out[3][2] = t42;
+    let (t24, t25) = math::sin_cos(phi[16]);
+    let t26 = 1.5707963267948966 + phi[17];
+    let (t27, t28) = math::sin_cos(t26);
+    let t29 = math::mul_add(t25, t27, t24 * t28);
+    let t30 = 50.0 * t29;
+    let t31 = math::sub_mul(t25 * t28, t24, t27);
+    let t32 = 1.5707963267948966 + phi[18];
+    let (t33, t34) = math::sin_cos(t32);
+    let t35 = 50.0 * math::mul_add(t31, t33, t29 * t34);
+    let t36 = math::mul_add(50.0, t24, t30) + t35;
+    let t37 = 50.0 * math::sub_mul(t31 * t34, t29, t33);
+    let t38 = 50.0 * t31;
+    let t39 = t37 + math::mul_add(50.0, t25, t38);
+    let t40 = math::mul_add(
+        math::mul_add(t0, t36, t1 * t39),
+        phi[5],
+        phi[6] * math::sub_mul(t1 * t36, t0, t39),
+    );
+    out[3][2] = t40;
     out[4][0] = 0.0;
     out[4][1] = 0.0;
+    let t41 = t30 + t35;
+    let t42 = t38 + t37;
+    let t43 = math::mul_add(
+        math::mul_add(t0, t41, t1 * t42),
+        phi[5],
+        phi[6] * math::sub_mul(t1 * t41, t0, t42),
+    );
     out[4][2] = t43;
     out[5][0] = 0.0;
     out[5][1] = 0.0;
+    let t44 = math::mul_add(
+        math::mul_add(t0, t35, t1 * t37),
+        phi[5],
+        phi[6] * math::sub_mul(t1 * t35, t0, t37),
+    );
     out[5][2] = t44;
 }
 /// Q_j = ∂(Jᵀ f)/∂q, n_q × n_q (eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
@@ -1726,62 +1931,86 @@ pub fn block_q_j(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6
     let (t3, t4) = math::sin_cos(t2);
     let t5 = (-1.5707963267948966) + phi[14];
     let (t6, t7) = math::sin_cos(t5);
-    let t8 = t4 * t7 - t3 * t6;
-    let t9 = t4 * t6 + t3 * t7;
-    let t10 = 50.0 * t8;
-    let t11 = 50.0 * t9;
-    let t12 = (-1.5707963267948966) + phi[15];
-    let (t13, t14) = math::sin_cos(t12);
-    let t15 = 50.0 * (t8 * t14 - t9 * t13);
-    let t16 = 50.0 * (t8 * t13 + t9 * t14);
-    let t17 = t3 * 50.0 + t11 + t16;
-    let (t18, t19) = math::sin_cos(phi[16]);
-    let t20 = 1.5707963267948966 + phi[17];
-    let (t21, t22) = math::sin_cos(t20);
-    let t23 = t19 * t22 - t18 * t21;
-    let t24 = t19 * t21 + t18 * t22;
-    let t25 = 50.0 * t23;
-    let t26 = 50.0 * t24;
-    let t27 = 1.5707963267948966 + phi[18];
-    let (t28, t29) = math::sin_cos(t27);
-    let t30 = 50.0 * (t23 * t29 - t24 * t28);
-    let t31 = 50.0 * (t23 * t28 + t24 * t29);
-    let t32 = 50.0 * t18 + t26 + t31;
-    let t33 = t15 + (t4 * 50.0 + t10);
-    let t34 = t11 + t16;
-    let t35 = t10 + t15;
-    let t36 = t30 + (50.0 * t19 + t25);
-    let t37 = t26 + t31;
-    let t38 = t25 + t30;
-    let t39 = (t0 * t33 - t1 * t17) * phi[4] - (t0 * t17 + t1 * t33) * phi[3];
-    let t40 = (t0 * t35 - t1 * t34) * phi[4] - (t0 * t34 + t1 * t35) * phi[3];
-    let t41 = (t0 * t15 - t1 * t16) * phi[4] - (t0 * t16 + t1 * t15) * phi[3];
-    let t42 = (t0 * t36 - t1 * t32) * phi[6] - (t0 * t32 + t1 * t36) * phi[5];
-    let t43 = (t0 * t38 - t1 * t37) * phi[6] - (t0 * t37 + t1 * t38) * phi[5];
-    let t44 = (t0 * t30 - t1 * t31) * phi[6] - (t0 * t31 + t1 * t30) * phi[5];
-    out[0][0] = t39;
-    out[0][1] = t40;
-    out[0][2] = t41;
+    let t8 = math::sub_mul(t4 * t7, t3, t6);
+    let t9 = (-1.5707963267948966) + phi[15];
+    let (t10, t11) = math::sin_cos(t9);
+    let t12 = math::mul_add(t4, t6, t3 * t7);
+    let t13 = 50.0 * math::sub_mul(t8 * t11, t12, t10);
+    let t14 = 50.0 * t8;
+    let t15 = t13 + math::mul_add(t4, 50.0, t14);
+    let t16 = 50.0 * t12;
+    let t17 = 50.0 * math::mul_add(t8, t10, t12 * t11);
+    let t18 = math::mul_add(t3, 50.0, t16) + t17;
+    let t19 = math::sub_mul(
+        math::sub_mul(t0 * t15, t1, t18) * phi[4],
+        math::mul_add(t0, t18, t1 * t15),
+        phi[3],
+    );
+    out[0][0] = t19;
+    let t20 = t14 + t13;
+    let t21 = t16 + t17;
+    let t22 = math::sub_mul(
+        math::sub_mul(t0 * t20, t1, t21) * phi[4],
+        math::mul_add(t0, t21, t1 * t20),
+        phi[3],
+    );
+    out[0][1] = t22;
+    let t23 = math::sub_mul(
+        math::sub_mul(t0 * t13, t1, t17) * phi[4],
+        math::mul_add(t0, t17, t1 * t13),
+        phi[3],
+    );
+    out[0][2] = t23;
     out[0][3] = 0.0;
     out[0][4] = 0.0;
     out[0][5] = 0.0;
-    out[1][0] = t40;
-    out[1][1] = t40;
-    out[1][2] = t41;
+    out[1][0] = t22;
+    out[1][1] = t22;
+    out[1][2] = t23;
     out[1][3] = 0.0;
     out[1][4] = 0.0;
     out[1][5] = 0.0;
-    out[2][0] = t41;
-    out[2][1] = t41;
-    out[2][2] = t41;
+    out[2][0] = t23;
+    out[2][1] = t23;
+    out[2][2] = t23;
     out[2][3] = 0.0;
     out[2][4] = 0.0;
     out[2][5] = 0.0;
     out[3][0] = 0.0;
     out[3][1] = 0.0;
     out[3][2] = 0.0;
-    out[3][3] = t42;
+    let (t24, t25) = math::sin_cos(phi[16]);
+    let t26 = 1.5707963267948966 + phi[17];
+    let (t27, t28) = math::sin_cos(t26);
+    let t29 = math::sub_mul(t25 * t28, t24, t27);
+    let t30 = 1.5707963267948966 + phi[18];
+    let (t31, t32) = math::sin_cos(t30);
+    let t33 = math::mul_add(t25, t27, t24 * t28);
+    let t34 = 50.0 * math::sub_mul(t29 * t32, t33, t31);
+    let t35 = 50.0 * t29;
+    let t36 = t34 + math::mul_add(50.0, t25, t35);
+    let t37 = 50.0 * t33;
+    let t38 = 50.0 * math::mul_add(t29, t31, t33 * t32);
+    let t39 = math::mul_add(50.0, t24, t37) + t38;
+    let t40 = math::sub_mul(
+        math::sub_mul(t0 * t36, t1, t39) * phi[6],
+        math::mul_add(t0, t39, t1 * t36),
+        phi[5],
+    );
+    out[3][3] = t40;
+    let t41 = t35 + t34;
+    let t42 = t37 + t38;
+    let t43 = math::sub_mul(
+        math::sub_mul(t0 * t41, t1, t42) * phi[6],
+        math::mul_add(t0, t42, t1 * t41),
+        phi[5],
+    );
     out[3][4] = t43;
+    let t44 = math::sub_mul(
+        math::sub_mul(t0 * t34, t1, t38) * phi[6],
+        math::mul_add(t0, t38, t1 * t34),
+        phi[5],
+    );
     out[3][5] = t44;
     out[4][0] = 0.0;
     out[4][1] = 0.0;
@@ -1799,11 +2028,6 @@ pub fn block_q_j(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6
 /// D_kq = diag(S σ − q), n_q × n_q (eq. 29; Φ_i*'s k_q block is −D_kq). 9 operations (6 add, 0 mul, 3 neg, 0 sin/cos).
 pub fn block_d_kq(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
     let t0 = phi[31] - phi[13];
-    let t1 = phi[32] - phi[14];
-    let t2 = phi[33] - phi[15];
-    let t3 = -(phi[16] + phi[31]);
-    let t4 = -(phi[17] + phi[32]);
-    let t5 = -(phi[18] + phi[33]);
     out[0][0] = t0;
     out[0][1] = 0.0;
     out[0][2] = 0.0;
@@ -1811,6 +2035,7 @@ pub fn block_d_kq(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 
     out[0][4] = 0.0;
     out[0][5] = 0.0;
     out[1][0] = 0.0;
+    let t1 = phi[32] - phi[14];
     out[1][1] = t1;
     out[1][2] = 0.0;
     out[1][3] = 0.0;
@@ -1818,6 +2043,7 @@ pub fn block_d_kq(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 
     out[1][5] = 0.0;
     out[2][0] = 0.0;
     out[2][1] = 0.0;
+    let t2 = phi[33] - phi[15];
     out[2][2] = t2;
     out[2][3] = 0.0;
     out[2][4] = 0.0;
@@ -1825,6 +2051,7 @@ pub fn block_d_kq(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 
     out[3][0] = 0.0;
     out[3][1] = 0.0;
     out[3][2] = 0.0;
+    let t3 = -(phi[16] + phi[31]);
     out[3][3] = t3;
     out[3][4] = 0.0;
     out[3][5] = 0.0;
@@ -1832,6 +2059,7 @@ pub fn block_d_kq(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 
     out[4][1] = 0.0;
     out[4][2] = 0.0;
     out[4][3] = 0.0;
+    let t4 = -(phi[17] + phi[32]);
     out[4][4] = t4;
     out[4][5] = 0.0;
     out[5][0] = 0.0;
@@ -1839,6 +2067,7 @@ pub fn block_d_kq(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 
     out[5][2] = 0.0;
     out[5][3] = 0.0;
     out[5][4] = 0.0;
+    let t5 = -(phi[18] + phi[33]);
     out[5][5] = t5;
 }
 /// Contact frames in {A}: per contact, {H_i} then {O_i}, each position (mm, 3) then rotation (row-major, 9). 77 operations (27 add, 32 mul, 4 neg, 14 sin/cos).
@@ -1847,82 +2076,90 @@ pub fn contact_frames(
     _chart: &[f64; N_CHART],
     out: &mut [[f64; 24]; N_CONTACTS],
 ) {
-    let (t0, t1) = math::sin_cos(phi[2]);
-    let t2 = -t0;
-    let t3 = 3.141592653589793 + phi[13];
+    let t0 = 3.141592653589793 + phi[13];
+    let (t1, t2) = math::sin_cos(t0);
+    let t3 = (-1.5707963267948966) + phi[14];
     let (t4, t5) = math::sin_cos(t3);
-    let t6 = (-1.5707963267948966) + phi[14];
-    let (t7, t8) = math::sin_cos(t6);
-    let t9 = t5 * t8 - t4 * t7;
-    let t10 = t5 * t7 + t4 * t8;
-    let t11 = (-1.5707963267948966) + phi[15];
-    let (t12, t13) = math::sin_cos(t11);
-    let t14 = t9 * t13 - t10 * t12;
-    let t15 = t9 * t12 + t10 * t13;
-    let t16 = -t15;
-    let t17 = (-25.0) + t5 * 50.0 + 50.0 * t9 + 50.0 * t14;
-    let t18 = t4 * 50.0 + 50.0 * t10 + 50.0 * t15;
-    let t19 = phi[0] + t1 * (-25.0);
-    let t20 = phi[1] + t0 * (-25.0);
-    let (t21, t22) = math::sin_cos(phi[16]);
-    let t23 = 1.5707963267948966 + phi[17];
-    let (t24, t25) = math::sin_cos(t23);
-    let t26 = t22 * t25 - t21 * t24;
-    let t27 = t22 * t24 + t21 * t25;
-    let t28 = 1.5707963267948966 + phi[18];
-    let (t29, t30) = math::sin_cos(t28);
-    let t31 = t26 * t30 - t27 * t29;
-    let t32 = t26 * t29 + t27 * t30;
-    let t33 = -t32;
-    let t34 = -t31;
-    let t35 = 25.0 + 50.0 * t22 + 50.0 * t26 + 50.0 * t31;
-    let t36 = 50.0 * t21 + 50.0 * t27 + 50.0 * t32;
-    let t37 = phi[0] + t1 * 25.0;
-    let t38 = phi[1] + t0 * 25.0;
-    out[0][0] = t17;
-    out[0][1] = t18;
+    let t6 = math::sub_mul(t2 * t5, t1, t4);
+    let t7 = (-1.5707963267948966) + phi[15];
+    let (t8, t9) = math::sin_cos(t7);
+    let t10 = math::mul_add(t2, t4, t1 * t5);
+    let t11 = math::sub_mul(t6 * t9, t10, t8);
+    let t12 = math::add_mul(
+        math::add_mul(math::add_mul((-25.0), t2, 50.0), 50.0, t6),
+        50.0,
+        t11,
+    );
+    out[0][0] = t12;
+    let t13 = math::mul_add(t6, t8, t10 * t9);
+    let t14 = math::add_mul(math::mul_add(t1, 50.0, 50.0 * t10), 50.0, t13);
+    out[0][1] = t14;
     out[0][2] = 0.0;
-    out[0][3] = t14;
-    out[0][4] = t16;
+    out[0][3] = t11;
+    let t15 = -t13;
+    out[0][4] = t15;
     out[0][5] = 0.0;
-    out[0][6] = t15;
-    out[0][7] = t14;
+    out[0][6] = t13;
+    out[0][7] = t11;
     out[0][8] = 0.0;
     out[0][9] = 0.0;
     out[0][10] = 0.0;
     out[0][11] = 1.0;
-    out[0][12] = t19;
-    out[0][13] = t20;
+    let (t16, t17) = math::sin_cos(phi[2]);
+    let t18 = math::add_mul(phi[0], t17, (-25.0));
+    out[0][12] = t18;
+    let t19 = math::add_mul(phi[1], t16, (-25.0));
+    out[0][13] = t19;
     out[0][14] = 0.0;
-    out[0][15] = t1;
-    out[0][16] = t2;
+    out[0][15] = t17;
+    let t20 = -t16;
+    out[0][16] = t20;
     out[0][17] = 0.0;
-    out[0][18] = t0;
-    out[0][19] = t1;
+    out[0][18] = t16;
+    out[0][19] = t17;
     out[0][20] = 0.0;
     out[0][21] = 0.0;
     out[0][22] = 0.0;
     out[0][23] = 1.0;
-    out[1][0] = t35;
-    out[1][1] = t36;
+    let (t21, t22) = math::sin_cos(phi[16]);
+    let t23 = 1.5707963267948966 + phi[17];
+    let (t24, t25) = math::sin_cos(t23);
+    let t26 = math::sub_mul(t22 * t25, t21, t24);
+    let t27 = 1.5707963267948966 + phi[18];
+    let (t28, t29) = math::sin_cos(t27);
+    let t30 = math::mul_add(t22, t24, t21 * t25);
+    let t31 = math::sub_mul(t26 * t29, t30, t28);
+    let t32 = math::add_mul(
+        math::add_mul(math::add_mul(25.0, 50.0, t22), 50.0, t26),
+        50.0,
+        t31,
+    );
+    out[1][0] = t32;
+    let t33 = math::mul_add(t26, t28, t30 * t29);
+    let t34 = math::add_mul(math::mul_add(50.0, t21, 50.0 * t30), 50.0, t33);
+    out[1][1] = t34;
     out[1][2] = 0.0;
-    out[1][3] = t34;
-    out[1][4] = t32;
+    let t35 = -t31;
+    out[1][3] = t35;
+    out[1][4] = t33;
     out[1][5] = 0.0;
-    out[1][6] = t33;
-    out[1][7] = t34;
+    let t36 = -t33;
+    out[1][6] = t36;
+    out[1][7] = t35;
     out[1][8] = 0.0;
     out[1][9] = 0.0;
     out[1][10] = 0.0;
     out[1][11] = 1.0;
+    let t37 = math::add_mul(phi[0], t17, 25.0);
     out[1][12] = t37;
+    let t38 = math::add_mul(phi[1], t16, 25.0);
     out[1][13] = t38;
     out[1][14] = 0.0;
-    out[1][15] = t1;
-    out[1][16] = t2;
+    out[1][15] = t17;
+    out[1][16] = t20;
     out[1][17] = 0.0;
-    out[1][18] = t0;
-    out[1][19] = t1;
+    out[1][18] = t16;
+    out[1][19] = t17;
     out[1][20] = 0.0;
     out[1][21] = 0.0;
     out[1][22] = 0.0;
@@ -2211,6 +2448,40 @@ mod math {
             2 => (-s, -c),
             _ => (-c, s),
         }
+    }
+    /// a·b + c: one fused multiply-add (a single rounding) where the build enables
+    /// the instruction (std builds for x86-64 with `fma`, e.g. `-C
+    /// target-cpu=native`), else the product rounded, then the sum, exactly as
+    /// `a * b + c` (a software `fma` would cost far more than it saves).
+    #[inline(always)]
+    pub fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+        #[cfg(
+            all(not(feature = "libm"), target_arch = "x86_64", target_feature = "fma")
+        )] { a.mul_add(b, c) }
+        #[cfg(
+            not(
+                all(
+                    not(feature = "libm"),
+                    target_arch = "x86_64",
+                    target_feature = "fma"
+                )
+            )
+        )] { a * b + c }
+    }
+    /// a + b·c (as `mul_add`).
+    #[inline(always)]
+    pub fn add_mul(a: f64, b: f64, c: f64) -> f64 {
+        mul_add(b, c, a)
+    }
+    /// a·b − c (as `mul_add`).
+    #[inline(always)]
+    pub fn mul_sub(a: f64, b: f64, c: f64) -> f64 {
+        mul_add(a, b, -c)
+    }
+    /// a − b·c (as `mul_add`).
+    #[inline(always)]
+    pub fn sub_mul(a: f64, b: f64, c: f64) -> f64 {
+        mul_add(-b, c, a)
     }
     /// sin x.
     #[inline(always)]

@@ -273,130 +273,195 @@ pub fn penetration(
     out: &mut [f64; N_UNILATERAL],
 ) {
     let (t0, t1) = math::sin_cos(phi[2]);
-    let t2 = t0 * (phi[0] - t0 * (-25.5)) + t1 * (24.5 - (phi[1] + t1 * (-25.5)))
-        + (-0.5);
+    let t2 = math::mul_add(
+        t0,
+        math::sub_mul(phi[0], t0, (-25.5)),
+        t1 * (24.5 - math::add_mul(phi[1], t1, (-25.5))),
+    ) + (-0.5);
     out[0] = t2;
 }
 /// E(φ), paper eq. (17), rows [w + ᵛG f; τ − Jᵀ f; f − K_c p_oh; τ − K_q (S σ − q); η − Sᵀ τ]. 273 operations (133 add, 126 mul, 0 neg, 14 sin/cos).
 pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]) {
     let (t0, t1) = math::sin_cos(phi[2]);
-    let t2 = 3.141592653589793 + phi[15];
-    let (t3, t4) = math::sin_cos(t2);
-    let t5 = t4 * 50.0;
-    let t6 = (-1.5707963267948966) + phi[16];
-    let (t7, t8) = math::sin_cos(t6);
-    let t9 = t4 * t8 - t3 * t7;
-    let t10 = t4 * t7 + t3 * t8;
-    let t11 = 50.0 * t9;
-    let t12 = 50.0 * t10;
-    let t13 = (-1.5707963267948966) + phi[17];
-    let (t14, t15) = math::sin_cos(t13);
-    let t16 = 50.0 * (t9 * t15 - t10 * t14);
-    let t17 = 50.0 * (t9 * t14 + t10 * t15);
-    let t18 = t3 * 50.0 + t12 + t17;
-    let t19 = t1 * (-25.0);
-    let t20 = t0 * (-25.0);
-    let t21 = (-25.0) + t5 + t11 + t16 - (phi[0] + t19);
-    let t22 = t18 - (phi[1] + t20);
-    let t23 = t1 * t21;
-    let t24 = t0 * t22;
-    let t25 = t0 * t21;
-    let t26 = t1 * t22;
-    let (t27, t28) = math::sin_cos(phi[18]);
-    let t29 = 50.0 * t28;
-    let t30 = 1.5707963267948966 + phi[19];
+    let t2 = math::sub_mul(
+        math::mul_add(
+            t1,
+            phi[7],
+            math::sub_mul(
+                math::mul_add(t1, phi[5], math::sub_mul(t1 * phi[3], t0, phi[4])),
+                t0,
+                phi[6],
+            ),
+        ),
+        t0,
+        phi[8],
+    ) + phi[24];
+    out[0] = t2;
+    let t3 = math::mul_add(
+        t1,
+        phi[8],
+        math::mul_add(
+            t0,
+            phi[7],
+            math::mul_add(
+                t1,
+                phi[6],
+                math::mul_add(t0, phi[5], math::mul_add(t0, phi[3], t1 * phi[4])),
+            ),
+        ),
+    ) + phi[25];
+    out[1] = t3;
+    let (t4, t5) = math::sin_cos(phi[18]);
+    let t6 = 50.0 * t5;
+    let t7 = 1.5707963267948966 + phi[19];
+    let (t8, t9) = math::sin_cos(t7);
+    let t10 = math::sub_mul(t5 * t9, t4, t8);
+    let t11 = 50.0 * t10;
+    let t12 = 1.5707963267948966 + phi[20];
+    let (t13, t14) = math::sin_cos(t12);
+    let t15 = math::mul_add(t5, t8, t4 * t9);
+    let t16 = 50.0 * math::sub_mul(t10 * t14, t15, t13);
+    let t17 = t1 * 25.0;
+    let t18 = 25.0 + t6 + t11 + t16 - (phi[0] + t17);
+    let t19 = t1 * t18;
+    let t20 = t0 * 25.0;
+    let t21 = 50.0 * t15;
+    let t22 = 50.0 * math::mul_add(t10, t13, t15 * t14);
+    let t23 = math::mul_add(50.0, t4, t21) + t22;
+    let t24 = t23 - (phi[1] + t20);
+    let t25 = t0 * t24;
+    let t26 = 3.141592653589793 + phi[15];
+    let (t27, t28) = math::sin_cos(t26);
+    let t29 = t28 * 50.0;
+    let t30 = (-1.5707963267948966) + phi[16];
     let (t31, t32) = math::sin_cos(t30);
-    let t33 = t28 * t32 - t27 * t31;
-    let t34 = t28 * t31 + t27 * t32;
-    let t35 = 50.0 * t33;
-    let t36 = 50.0 * t34;
-    let t37 = 1.5707963267948966 + phi[20];
-    let (t38, t39) = math::sin_cos(t37);
-    let t40 = 50.0 * (t33 * t39 - t34 * t38);
-    let t41 = 50.0 * (t33 * t38 + t34 * t39);
-    let t42 = 50.0 * t27 + t36 + t41;
-    let t43 = t1 * 25.0;
-    let t44 = t0 * 25.0;
-    let t45 = 25.0 + t29 + t35 + t40 - (phi[0] + t43);
-    let t46 = t42 - (phi[1] + t44);
-    let t47 = t1 * t45;
-    let t48 = t0 * t46;
-    let t49 = t0 * t45;
-    let t50 = t1 * t46;
-    let t51 = t0 * (-25.5);
-    let t52 = phi[0] - t51;
-    let t53 = t1 * (-25.5);
-    let t54 = 24.5 - (phi[1] + t53);
-    let t55 = t1 * t52;
-    let t56 = t0 * t54;
-    let t57 = t0 * t52;
-    let t58 = t1 * t54;
-    let t59 = t16 + (t5 + t11);
-    let t60 = t12 + t17;
-    let t61 = t11 + t16;
-    let t62 = t40 + (t29 + t35);
-    let t63 = t36 + t41;
-    let t64 = t35 + t40;
-    let t65 = t1 * phi[7] + (t1 * phi[5] + (t1 * phi[3] - t0 * phi[4]) - t0 * phi[6])
-        - t0 * phi[8] + phi[24];
-    let t66 = t1 * phi[8]
-        + (t0 * phi[7] + (t1 * phi[6] + (t0 * phi[5] + (t0 * phi[3] + t1 * phi[4]))))
-        + phi[25];
-    let t67 = (t47 + t0 * t44 + (t48 + t1 * t43)) * phi[6]
-        + ((t23 + t0 * t20 + (t24 + t1 * t19)) * phi[4]
-            - (t1 * t20 - t25 + (t26 - t0 * t19)) * phi[3]
-            - (t1 * t44 - t49 + (t50 - t0 * t43)) * phi[5])
-        - (t57 + t1 * t53 + (t58 + t0 * t51)) * phi[7]
-        - (t55 - t0 * t53 + (t1 * t51 - t56)) * phi[8] + phi[26];
-    let t68 = phi[9] - ((t0 * t59 - t1 * t18) * phi[3] + (t0 * t18 + t1 * t59) * phi[4]);
-    let t69 = phi[10]
-        - ((t0 * t61 - t1 * t60) * phi[3] + (t0 * t60 + t1 * t61) * phi[4]);
-    let t70 = phi[11]
-        - ((t0 * t16 - t1 * t17) * phi[3] + (t0 * t17 + t1 * t16) * phi[4]);
-    let t71 = phi[12]
-        - ((t0 * t62 - t1 * t42) * phi[5] + (t0 * t42 + t1 * t62) * phi[6]);
+    let t33 = math::sub_mul(t28 * t32, t27, t31);
+    let t34 = 50.0 * t33;
+    let t35 = (-1.5707963267948966) + phi[17];
+    let (t36, t37) = math::sin_cos(t35);
+    let t38 = math::mul_add(t28, t31, t27 * t32);
+    let t39 = 50.0 * math::sub_mul(t33 * t37, t38, t36);
+    let t40 = t1 * (-25.0);
+    let t41 = (-25.0) + t29 + t34 + t39 - (phi[0] + t40);
+    let t42 = t1 * t41;
+    let t43 = t0 * (-25.0);
+    let t44 = 50.0 * t38;
+    let t45 = 50.0 * math::mul_add(t33, t36, t38 * t37);
+    let t46 = math::mul_add(t27, 50.0, t44) + t45;
+    let t47 = t46 - (phi[1] + t43);
+    let t48 = t0 * t47;
+    let t49 = t0 * t41;
+    let t50 = t1 * t47;
+    let t51 = t0 * t18;
+    let t52 = t1 * t24;
+    let t53 = t0 * (-25.5);
+    let t54 = phi[0] - t53;
+    let t55 = t0 * t54;
+    let t56 = t1 * (-25.5);
+    let t57 = 24.5 - (phi[1] + t56);
+    let t58 = t1 * t57;
+    let t59 = t1 * t54;
+    let t60 = t0 * t57;
+    let t61 = math::sub_mul(
+        math::sub_mul(
+            math::mul_add(
+                math::add_mul(t19, t0, t20) + math::add_mul(t25, t1, t17),
+                phi[6],
+                math::sub_mul(
+                    math::sub_mul(
+                        (math::add_mul(t42, t0, t43) + math::add_mul(t48, t1, t40))
+                            * phi[4],
+                        math::mul_sub(t1, t43, t49) + math::sub_mul(t50, t0, t40),
+                        phi[3],
+                    ),
+                    math::mul_sub(t1, t20, t51) + math::sub_mul(t52, t0, t17),
+                    phi[5],
+                ),
+            ),
+            math::add_mul(t55, t1, t56) + math::add_mul(t58, t0, t53),
+            phi[7],
+        ),
+        math::sub_mul(t59, t0, t56) + math::mul_sub(t1, t53, t60),
+        phi[8],
+    ) + phi[26];
+    out[2] = t61;
+    let t62 = t39 + (t29 + t34);
+    let t63 = phi[9]
+        - math::mul_add(
+            math::sub_mul(t0 * t62, t1, t46),
+            phi[3],
+            math::mul_add(t0, t46, t1 * t62) * phi[4],
+        );
+    out[3] = t63;
+    let t64 = t34 + t39;
+    let t65 = t44 + t45;
+    let t66 = phi[10]
+        - math::mul_add(
+            math::sub_mul(t0 * t64, t1, t65),
+            phi[3],
+            math::mul_add(t0, t65, t1 * t64) * phi[4],
+        );
+    out[4] = t66;
+    let t67 = phi[11]
+        - math::mul_add(
+            math::sub_mul(t0 * t39, t1, t45),
+            phi[3],
+            math::mul_add(t0, t45, t1 * t39) * phi[4],
+        );
+    out[5] = t67;
+    let t68 = t16 + (t6 + t11);
+    let t69 = phi[12]
+        - math::mul_add(
+            math::sub_mul(t0 * t68, t1, t23),
+            phi[5],
+            math::mul_add(t0, t23, t1 * t68) * phi[6],
+        );
+    out[6] = t69;
+    let t70 = t11 + t16;
+    let t71 = t21 + t22;
     let t72 = phi[13]
-        - ((t0 * t64 - t1 * t63) * phi[5] + (t0 * t63 + t1 * t64) * phi[6]);
-    let t73 = phi[14]
-        - ((t0 * t40 - t1 * t41) * phi[5] + (t0 * t41 + t1 * t40) * phi[6]);
-    let t74 = phi[3] - (t23 + t24) * 10.0;
-    let t75 = phi[4] - (t26 - t25) * 10.0;
-    let t76 = phi[5] - (t47 + t48) * 10.0;
-    let t77 = phi[6] - (t50 - t49) * 10.0;
-    let t78 = phi[7] - chart[0] * ((t56 - t55) * 10.0);
-    let t79 = phi[8] - chart[0] * ((t57 + t58 + (-0.5)) * 10.0);
-    let t80 = phi[9] - (phi[33] - phi[15]) * phi[27];
-    let t81 = phi[10] - (phi[34] - phi[16]) * phi[28];
-    let t82 = phi[11] - (phi[35] - phi[17]) * phi[29];
-    let t83 = phi[12] + (phi[18] + phi[33]) * phi[30];
-    let t84 = phi[13] + (phi[19] + phi[34]) * phi[31];
-    let t85 = phi[14] + (phi[20] + phi[35]) * phi[32];
-    let t86 = phi[21] - (phi[9] - phi[12]);
-    let t87 = phi[22] - (phi[10] - phi[13]);
-    let t88 = phi[23] - (phi[11] - phi[14]);
-    out[0] = t65;
-    out[1] = t66;
-    out[2] = t67;
-    out[3] = t68;
-    out[4] = t69;
-    out[5] = t70;
-    out[6] = t71;
+        - math::mul_add(
+            math::sub_mul(t0 * t70, t1, t71),
+            phi[5],
+            math::mul_add(t0, t71, t1 * t70) * phi[6],
+        );
     out[7] = t72;
+    let t73 = phi[14]
+        - math::mul_add(
+            math::sub_mul(t0 * t16, t1, t22),
+            phi[5],
+            math::mul_add(t0, t22, t1 * t16) * phi[6],
+        );
     out[8] = t73;
+    let t74 = math::sub_mul(phi[3], t42 + t48, 10.0);
     out[9] = t74;
+    let t75 = math::sub_mul(phi[4], t50 - t49, 10.0);
     out[10] = t75;
+    let t76 = math::sub_mul(phi[5], t19 + t25, 10.0);
     out[11] = t76;
+    let t77 = math::sub_mul(phi[6], t52 - t51, 10.0);
     out[12] = t77;
+    let t78 = math::sub_mul(phi[7], chart[0], (t60 - t59) * 10.0);
     out[13] = t78;
+    let t79 = math::sub_mul(phi[8], chart[0], (t55 + t58 + (-0.5)) * 10.0);
     out[14] = t79;
+    let t80 = math::sub_mul(phi[9], phi[33] - phi[15], phi[27]);
     out[15] = t80;
+    let t81 = math::sub_mul(phi[10], phi[34] - phi[16], phi[28]);
     out[16] = t81;
+    let t82 = math::sub_mul(phi[11], phi[35] - phi[17], phi[29]);
     out[17] = t82;
+    let t83 = math::add_mul(phi[12], phi[18] + phi[33], phi[30]);
     out[18] = t83;
+    let t84 = math::add_mul(phi[13], phi[19] + phi[34], phi[31]);
     out[19] = t84;
+    let t85 = math::add_mul(phi[14], phi[20] + phi[35], phi[32]);
     out[20] = t85;
+    let t86 = phi[21] - (phi[9] - phi[12]);
     out[21] = t86;
+    let t87 = phi[22] - (phi[10] - phi[13]);
     out[22] = t87;
+    let t88 = phi[23] - (phi[11] - phi[14]);
     out[23] = t88;
 }
 /// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. 422 operations (180 add, 174 mul, 54 neg, 14 sin/cos).
@@ -409,365 +474,415 @@ pub fn kernel(
     ji: Option<&mut [f64; N_D * N_I]>,
 ) {
     let (t0, t1) = math::sin_cos(phi_d[2]);
-    let t2 = 3.141592653589793 + phi_d[15];
-    let (t3, t4) = math::sin_cos(t2);
-    let t5 = t4 * 50.0;
-    let t6 = (-1.5707963267948966) + phi_d[16];
-    let (t7, t8) = math::sin_cos(t6);
-    let t9 = t4 * t8 - t3 * t7;
-    let t10 = t4 * t7 + t3 * t8;
-    let t11 = 50.0 * t9;
-    let t12 = 50.0 * t10;
-    let t13 = (-1.5707963267948966) + phi_d[17];
-    let (t14, t15) = math::sin_cos(t13);
-    let t16 = 50.0 * (t9 * t15 - t10 * t14);
-    let t17 = 50.0 * (t9 * t14 + t10 * t15);
-    let t18 = t3 * 50.0 + t12 + t17;
-    let t19 = t1 * (-25.0);
-    let t20 = t0 * (-25.0);
-    let t21 = (-25.0) + t5 + t11 + t16 - (phi_d[0] + t19);
-    let t22 = t18 - (phi_d[1] + t20);
-    let t23 = t1 * t21;
-    let t24 = t0 * t22;
-    let t25 = t0 * t21;
-    let t26 = t1 * t22;
-    let (t27, t28) = math::sin_cos(phi_d[18]);
-    let t29 = 50.0 * t28;
-    let t30 = 1.5707963267948966 + phi_d[19];
-    let (t31, t32) = math::sin_cos(t30);
-    let t33 = t28 * t32 - t27 * t31;
-    let t34 = t28 * t31 + t27 * t32;
-    let t35 = 50.0 * t33;
-    let t36 = 50.0 * t34;
-    let t37 = 1.5707963267948966 + phi_d[20];
+    let t2 = math::sub_mul(
+        math::mul_add(
+            t1,
+            phi_d[7],
+            math::sub_mul(
+                math::mul_add(t1, phi_d[5], math::sub_mul(t1 * phi_d[3], t0, phi_d[4])),
+                t0,
+                phi_d[6],
+            ),
+        ),
+        t0,
+        phi_d[8],
+    );
+    let t3 = t2 + phi_i[0];
+    e[0] = t3;
+    let t4 = math::mul_add(
+        t1,
+        phi_d[8],
+        math::mul_add(
+            t0,
+            phi_d[7],
+            math::mul_add(
+                t1,
+                phi_d[6],
+                math::mul_add(t0, phi_d[5], math::mul_add(t0, phi_d[3], t1 * phi_d[4])),
+            ),
+        ),
+    );
+    let t5 = t4 + phi_i[1];
+    e[1] = t5;
+    let (t6, t7) = math::sin_cos(phi_d[18]);
+    let t8 = 50.0 * t7;
+    let t9 = 1.5707963267948966 + phi_d[19];
+    let (t10, t11) = math::sin_cos(t9);
+    let t12 = math::sub_mul(t7 * t11, t6, t10);
+    let t13 = 50.0 * t12;
+    let t14 = 1.5707963267948966 + phi_d[20];
+    let (t15, t16) = math::sin_cos(t14);
+    let t17 = math::mul_add(t7, t10, t6 * t11);
+    let t18 = 50.0 * math::sub_mul(t12 * t16, t17, t15);
+    let t19 = t1 * 25.0;
+    let t20 = 25.0 + t8 + t13 + t18 - (phi_d[0] + t19);
+    let t21 = t1 * t20;
+    let t22 = t0 * 25.0;
+    let t23 = t0 * t22;
+    let t24 = t21 + t23;
+    let t25 = 50.0 * t17;
+    let t26 = 50.0 * math::mul_add(t12, t15, t17 * t16);
+    let t27 = math::mul_add(50.0, t6, t25) + t26;
+    let t28 = t27 - (phi_d[1] + t22);
+    let t29 = t0 * t28;
+    let t30 = t1 * t19;
+    let t31 = t29 + t30;
+    let t32 = t24 + t31;
+    let t33 = 3.141592653589793 + phi_d[15];
+    let (t34, t35) = math::sin_cos(t33);
+    let t36 = t35 * 50.0;
+    let t37 = (-1.5707963267948966) + phi_d[16];
     let (t38, t39) = math::sin_cos(t37);
-    let t40 = 50.0 * (t33 * t39 - t34 * t38);
-    let t41 = 50.0 * (t33 * t38 + t34 * t39);
-    let t42 = 50.0 * t27 + t36 + t41;
-    let t43 = t1 * 25.0;
-    let t44 = t0 * 25.0;
-    let t45 = 25.0 + t29 + t35 + t40 - (phi_d[0] + t43);
-    let t46 = t42 - (phi_d[1] + t44);
-    let t47 = t1 * t45;
-    let t48 = t0 * t46;
-    let t49 = t0 * t45;
-    let t50 = t1 * t46;
-    let t51 = t0 * (-25.5);
-    let t52 = phi_d[0] - t51;
-    let t53 = t1 * (-25.5);
-    let t54 = 24.5 - (phi_d[1] + t53);
-    let t55 = t1 * t52;
-    let t56 = t0 * t54;
-    let t57 = t0 * t52;
-    let t58 = t1 * t54;
-    let t59 = t1 * t18;
-    let t60 = t16 + (t5 + t11);
-    let t61 = t0 * t60;
-    let t62 = t61 - t59;
-    let t63 = t12 + t17;
-    let t64 = t1 * t63;
-    let t65 = t11 + t16;
-    let t66 = t0 * t65;
-    let t67 = t66 - t64;
-    let t68 = t1 * t17;
-    let t69 = t0 * t16;
-    let t70 = t69 - t68;
-    let t71 = t1 * t20;
-    let t72 = t71 - t25;
-    let t73 = t0 * t19;
-    let t74 = t26 - t73;
-    let t75 = t72 + t74;
-    let t76 = t0 * t18 + t1 * t60;
-    let t77 = t0 * t63 + t1 * t65;
-    let t78 = t0 * t17 + t1 * t16;
-    let t79 = t0 * t20;
-    let t80 = t23 + t79;
-    let t81 = t1 * t19;
-    let t82 = t24 + t81;
-    let t83 = t80 + t82;
-    let t84 = t1 * t42;
-    let t85 = t40 + (t29 + t35);
-    let t86 = t0 * t85;
-    let t87 = t86 - t84;
-    let t88 = t36 + t41;
-    let t89 = t1 * t88;
-    let t90 = t35 + t40;
-    let t91 = t0 * t90;
-    let t92 = t91 - t89;
-    let t93 = t1 * t41;
-    let t94 = t0 * t40;
-    let t95 = t94 - t93;
-    let t96 = t1 * t44;
-    let t97 = t96 - t49;
-    let t98 = t0 * t43;
-    let t99 = t50 - t98;
-    let t100 = t97 + t99;
-    let t101 = t0 * t42 + t1 * t85;
-    let t102 = t0 * t88 + t1 * t90;
-    let t103 = t0 * t41 + t1 * t40;
-    let t104 = t0 * t44;
-    let t105 = t47 + t104;
-    let t106 = t1 * t43;
-    let t107 = t48 + t106;
-    let t108 = t105 + t107;
-    let t109 = t1 * t53;
-    let t110 = t57 + t109;
-    let t111 = t0 * t51;
-    let t112 = t58 + t111;
-    let t113 = t110 + t112;
-    let t114 = t0 * t53;
-    let t115 = t55 - t114;
-    let t116 = t1 * t51;
-    let t117 = t116 - t56;
-    let t118 = t115 + t117;
-    let t119 = t1 * phi_d[7]
-        + (t1 * phi_d[5] + (t1 * phi_d[3] - t0 * phi_d[4]) - t0 * phi_d[6])
-        - t0 * phi_d[8];
-    let t120 = t1 * phi_d[8]
-        + (t0 * phi_d[7]
-            + (t1 * phi_d[6] + (t0 * phi_d[5] + (t0 * phi_d[3] + t1 * phi_d[4]))));
-    let t121 = t119 + phi_i[0];
-    let t122 = t120 + phi_i[1];
-    let t123 = t108 * phi_d[6] + (t83 * phi_d[4] - t75 * phi_d[3] - t100 * phi_d[5])
-        - t113 * phi_d[7] - t118 * phi_d[8] + phi_i[2];
-    let t124 = phi_d[9] - (t62 * phi_d[3] + t76 * phi_d[4]);
-    let t125 = phi_d[10] - (t67 * phi_d[3] + t77 * phi_d[4]);
-    let t126 = phi_d[11] - (t70 * phi_d[3] + t78 * phi_d[4]);
-    let t127 = phi_d[12] - (t87 * phi_d[5] + t101 * phi_d[6]);
-    let t128 = phi_d[13] - (t92 * phi_d[5] + t102 * phi_d[6]);
-    let t129 = phi_d[14] - (t95 * phi_d[5] + t103 * phi_d[6]);
-    let t130 = phi_d[3] - (t23 + t24) * 10.0;
-    let t131 = phi_d[4] - (t26 - t25) * 10.0;
-    let t132 = phi_d[5] - (t47 + t48) * 10.0;
-    let t133 = phi_d[6] - (t50 - t49) * 10.0;
-    let t134 = phi_d[7] - chart[0] * ((t56 - t55) * 10.0);
-    let t135 = phi_d[8] - chart[0] * ((t57 + t58 + (-0.5)) * 10.0);
-    let t136 = phi_i[9] - phi_d[15];
-    let t137 = phi_d[9] - t136 * phi_i[3];
-    let t138 = phi_i[10] - phi_d[16];
-    let t139 = phi_d[10] - t138 * phi_i[4];
-    let t140 = phi_i[11] - phi_d[17];
-    let t141 = phi_d[11] - t140 * phi_i[5];
-    let t142 = phi_d[18] + phi_i[9];
-    let t143 = phi_d[12] + t142 * phi_i[6];
-    let t144 = phi_d[19] + phi_i[10];
-    let t145 = phi_d[13] + t144 * phi_i[7];
-    let t146 = phi_d[20] + phi_i[11];
-    let t147 = phi_d[14] + t146 * phi_i[8];
-    let t148 = phi_d[21] - (phi_d[9] - phi_d[12]);
-    let t149 = phi_d[22] - (phi_d[10] - phi_d[13]);
-    let t150 = phi_d[23] - (phi_d[11] - phi_d[14]);
-    e[0] = t121;
-    e[1] = t122;
-    e[2] = t123;
-    e[3] = t124;
-    e[4] = t125;
-    e[5] = t126;
-    e[6] = t127;
-    e[7] = t128;
+    let t40 = math::sub_mul(t35 * t39, t34, t38);
+    let t41 = 50.0 * t40;
+    let t42 = (-1.5707963267948966) + phi_d[17];
+    let (t43, t44) = math::sin_cos(t42);
+    let t45 = math::mul_add(t35, t38, t34 * t39);
+    let t46 = 50.0 * math::sub_mul(t40 * t44, t45, t43);
+    let t47 = t1 * (-25.0);
+    let t48 = (-25.0) + t36 + t41 + t46 - (phi_d[0] + t47);
+    let t49 = t1 * t48;
+    let t50 = t0 * (-25.0);
+    let t51 = t0 * t50;
+    let t52 = t49 + t51;
+    let t53 = 50.0 * t45;
+    let t54 = 50.0 * math::mul_add(t40, t43, t45 * t44);
+    let t55 = math::mul_add(t34, 50.0, t53) + t54;
+    let t56 = t55 - (phi_d[1] + t50);
+    let t57 = t0 * t56;
+    let t58 = t1 * t47;
+    let t59 = t57 + t58;
+    let t60 = t52 + t59;
+    let t61 = t1 * t50;
+    let t62 = t0 * t48;
+    let t63 = t61 - t62;
+    let t64 = t1 * t56;
+    let t65 = t0 * t47;
+    let t66 = t64 - t65;
+    let t67 = t63 + t66;
+    let t68 = t1 * t22;
+    let t69 = t0 * t20;
+    let t70 = t68 - t69;
+    let t71 = t1 * t28;
+    let t72 = t0 * t19;
+    let t73 = t71 - t72;
+    let t74 = t70 + t73;
+    let t75 = t0 * (-25.5);
+    let t76 = phi_d[0] - t75;
+    let t77 = t0 * t76;
+    let t78 = t1 * (-25.5);
+    let t79 = t1 * t78;
+    let t80 = t77 + t79;
+    let t81 = 24.5 - (phi_d[1] + t78);
+    let t82 = t1 * t81;
+    let t83 = t0 * t75;
+    let t84 = t82 + t83;
+    let t85 = t80 + t84;
+    let t86 = t1 * t76;
+    let t87 = t0 * t78;
+    let t88 = t86 - t87;
+    let t89 = t1 * t75;
+    let t90 = t0 * t81;
+    let t91 = t89 - t90;
+    let t92 = t88 + t91;
+    let t93 = math::sub_mul(
+        math::sub_mul(
+            math::mul_add(
+                t32,
+                phi_d[6],
+                math::sub_mul(
+                    math::sub_mul(t60 * phi_d[4], t67, phi_d[3]),
+                    t74,
+                    phi_d[5],
+                ),
+            ),
+            t85,
+            phi_d[7],
+        ),
+        t92,
+        phi_d[8],
+    ) + phi_i[2];
+    e[2] = t93;
+    let t94 = t46 + (t36 + t41);
+    let t95 = t0 * t94;
+    let t96 = t1 * t55;
+    let t97 = t95 - t96;
+    let t98 = math::mul_add(t0, t55, t1 * t94);
+    let t99 = phi_d[9] - math::mul_add(t97, phi_d[3], t98 * phi_d[4]);
+    e[3] = t99;
+    let t100 = t41 + t46;
+    let t101 = t0 * t100;
+    let t102 = t53 + t54;
+    let t103 = t1 * t102;
+    let t104 = t101 - t103;
+    let t105 = math::mul_add(t0, t102, t1 * t100);
+    let t106 = phi_d[10] - math::mul_add(t104, phi_d[3], t105 * phi_d[4]);
+    e[4] = t106;
+    let t107 = t0 * t46;
+    let t108 = t1 * t54;
+    let t109 = t107 - t108;
+    let t110 = math::mul_add(t0, t54, t1 * t46);
+    let t111 = phi_d[11] - math::mul_add(t109, phi_d[3], t110 * phi_d[4]);
+    e[5] = t111;
+    let t112 = t18 + (t8 + t13);
+    let t113 = t0 * t112;
+    let t114 = t1 * t27;
+    let t115 = t113 - t114;
+    let t116 = math::mul_add(t0, t27, t1 * t112);
+    let t117 = phi_d[12] - math::mul_add(t115, phi_d[5], t116 * phi_d[6]);
+    e[6] = t117;
+    let t118 = t13 + t18;
+    let t119 = t0 * t118;
+    let t120 = t25 + t26;
+    let t121 = t1 * t120;
+    let t122 = t119 - t121;
+    let t123 = math::mul_add(t0, t120, t1 * t118);
+    let t124 = phi_d[13] - math::mul_add(t122, phi_d[5], t123 * phi_d[6]);
+    e[7] = t124;
+    let t125 = t0 * t18;
+    let t126 = t1 * t26;
+    let t127 = t125 - t126;
+    let t128 = math::mul_add(t0, t26, t1 * t18);
+    let t129 = phi_d[14] - math::mul_add(t127, phi_d[5], t128 * phi_d[6]);
     e[8] = t129;
+    let t130 = math::sub_mul(phi_d[3], t49 + t57, 10.0);
     e[9] = t130;
+    let t131 = math::sub_mul(phi_d[4], t64 - t62, 10.0);
     e[10] = t131;
+    let t132 = math::sub_mul(phi_d[5], t21 + t29, 10.0);
     e[11] = t132;
+    let t133 = math::sub_mul(phi_d[6], t71 - t69, 10.0);
     e[12] = t133;
+    let t134 = math::sub_mul(phi_d[7], chart[0], (t90 - t86) * 10.0);
     e[13] = t134;
+    let t135 = math::sub_mul(phi_d[8], chart[0], (t77 + t82 + (-0.5)) * 10.0);
     e[14] = t135;
+    let t136 = phi_i[9] - phi_d[15];
+    let t137 = math::sub_mul(phi_d[9], t136, phi_i[3]);
     e[15] = t137;
+    let t138 = phi_i[10] - phi_d[16];
+    let t139 = math::sub_mul(phi_d[10], t138, phi_i[4]);
     e[16] = t139;
+    let t140 = phi_i[11] - phi_d[17];
+    let t141 = math::sub_mul(phi_d[11], t140, phi_i[5]);
     e[17] = t141;
+    let t142 = phi_d[18] + phi_i[9];
+    let t143 = math::add_mul(phi_d[12], t142, phi_i[6]);
     e[18] = t143;
+    let t144 = phi_d[19] + phi_i[10];
+    let t145 = math::add_mul(phi_d[13], t144, phi_i[7]);
     e[19] = t145;
+    let t146 = phi_d[20] + phi_i[11];
+    let t147 = math::add_mul(phi_d[14], t146, phi_i[8]);
     e[20] = t147;
+    let t148 = phi_d[21] - (phi_d[9] - phi_d[12]);
     e[21] = t148;
+    let t149 = phi_d[22] - (phi_d[10] - phi_d[13]);
     e[22] = t149;
+    let t150 = phi_d[23] - (phi_d[11] - phi_d[14]);
     e[23] = t150;
     if jd.is_none() && ji.is_none() {
         return;
     }
     if let Some(jd) = jd {
-        let t151 = -t0;
-        let t152 = -t75;
-        let t153 = -t100;
-        let t154 = -t113;
-        let t155 = -t118;
-        let t156 = -t120;
-        let t157 = t109 - t111;
-        let t158 = t114 + t116;
-        let t159 = t96 + t98;
-        let t160 = t106 - t104;
-        let t161 = t81 - t79;
-        let t162 = t71 + t73;
-        let t163 = phi_d[6] * (t97 + t159 + (t99 - t159))
-            + (phi_d[4] * (t72 + t162 + (t74 - t162))
-                - phi_d[3] * (t161 - t80 - (t82 + t161))
-                - phi_d[5] * (t160 - t105 - (t107 + t160)))
-            - phi_d[7] * (t115 - t158 + (t117 + t158))
-            - phi_d[8] * (t157 - t112 - (t110 + t157));
-        let t164 = t76 * phi_d[3];
-        let t165 = t62 * phi_d[4] - t164;
-        let t166 = t77 * phi_d[3];
-        let t167 = t67 * phi_d[4] - t166;
-        let t168 = t78 * phi_d[3];
-        let t169 = t70 * phi_d[4] - t168;
-        let t170 = t101 * phi_d[5];
-        let t171 = t87 * phi_d[6] - t170;
-        let t172 = t102 * phi_d[5];
-        let t173 = t92 * phi_d[6] - t172;
-        let t174 = t103 * phi_d[5];
-        let t175 = t95 * phi_d[6] - t174;
-        let t176 = -(t164 + phi_d[4] * (t59 - t61));
-        let t177 = -t62;
-        let t178 = -t76;
-        let t179 = -t165;
-        let t180 = -t77;
-        let t181 = -t167;
-        let t182 = -t78;
-        let t183 = -t169;
-        let t184 = -(t166 + phi_d[4] * (t64 - t66));
-        let t185 = -t67;
-        let t186 = -(t168 + phi_d[4] * (t68 - t69));
-        let t187 = -t70;
-        let t188 = -(t170 + phi_d[6] * (t84 - t86));
-        let t189 = -t87;
-        let t190 = -t101;
-        let t191 = -t171;
-        let t192 = -t102;
-        let t193 = -t173;
-        let t194 = -t103;
-        let t195 = -t175;
-        let t196 = -(t172 + phi_d[6] * (t89 - t91));
-        let t197 = -t92;
-        let t198 = -(t174 + phi_d[6] * (t93 - t94));
-        let t199 = -t95;
-        let t200 = t1 * 10.0;
-        let t201 = t0 * 10.0;
-        let t202 = -t201;
-        let t203 = -(t75 * 10.0);
-        let t204 = -(t62 * 10.0);
-        let t205 = -(t67 * 10.0);
-        let t206 = -(t70 * 10.0);
-        let t207 = t83 * 10.0;
-        let t208 = -(t76 * 10.0);
-        let t209 = -(t77 * 10.0);
-        let t210 = -(t78 * 10.0);
-        let t211 = -(t100 * 10.0);
-        let t212 = -(t87 * 10.0);
-        let t213 = -(t92 * 10.0);
-        let t214 = -(t95 * 10.0);
-        let t215 = t108 * 10.0;
-        let t216 = -(t101 * 10.0);
-        let t217 = -(t102 * 10.0);
-        let t218 = -(t103 * 10.0);
-        let t219 = chart[0] * t200;
-        let t220 = chart[0] * t201;
-        let t221 = -t220;
-        let t222 = -(chart[0] * (t113 * 10.0));
-        let t223 = -(chart[0] * (t118 * 10.0));
-        jd[48] = t156;
+        let t151 = -t4;
+        jd[48] = t151;
         jd[72] = t1;
-        jd[96] = t151;
+        let t152 = -t0;
+        jd[96] = t152;
         jd[120] = t1;
-        jd[144] = t151;
+        jd[144] = t152;
         jd[168] = t1;
-        jd[192] = t151;
-        jd[49] = t119;
+        jd[192] = t152;
+        jd[49] = t2;
         jd[73] = t0;
         jd[97] = t1;
         jd[121] = t0;
         jd[145] = t1;
         jd[169] = t0;
         jd[193] = t1;
-        jd[2] = t156;
-        jd[26] = t119;
-        jd[50] = t163;
-        jd[74] = t152;
-        jd[98] = t83;
-        jd[122] = t153;
-        jd[146] = t108;
-        jd[170] = t154;
-        jd[194] = t155;
+        jd[2] = t151;
+        jd[26] = t2;
+        let t153 = t68 + t72;
+        let t154 = t61 + t65;
+        let t155 = t58 - t51;
+        let t156 = t30 - t23;
+        let t157 = t87 + t89;
+        let t158 = t79 - t83;
+        let t159 = math::sub_mul(
+            math::sub_mul(
+                math::mul_add(
+                    phi_d[6],
+                    t70 + t153 + (t73 - t153),
+                    math::sub_mul(
+                        math::sub_mul(
+                            phi_d[4] * (t63 + t154 + (t66 - t154)),
+                            phi_d[3],
+                            t155 - t52 - (t59 + t155),
+                        ),
+                        phi_d[5],
+                        t156 - t24 - (t31 + t156),
+                    ),
+                ),
+                phi_d[7],
+                t88 - t157 + (t91 + t157),
+            ),
+            phi_d[8],
+            t158 - t84 - (t80 + t158),
+        );
+        jd[50] = t159;
+        let t160 = -t67;
+        jd[74] = t160;
+        jd[98] = t60;
+        let t161 = -t74;
+        jd[122] = t161;
+        jd[146] = t32;
+        let t162 = -t85;
+        jd[170] = t162;
+        let t163 = -t92;
+        jd[194] = t163;
+        let t164 = t98 * phi_d[3];
+        let t165 = math::mul_sub(t97, phi_d[4], t164);
         jd[362] = t165;
+        let t166 = t105 * phi_d[3];
+        let t167 = math::mul_sub(t104, phi_d[4], t166);
         jd[386] = t167;
+        let t168 = t110 * phi_d[3];
+        let t169 = math::mul_sub(t109, phi_d[4], t168);
         jd[410] = t169;
+        let t170 = t116 * phi_d[5];
+        let t171 = math::mul_sub(t115, phi_d[6], t170);
         jd[434] = t171;
+        let t172 = t123 * phi_d[5];
+        let t173 = math::mul_sub(t122, phi_d[6], t172);
         jd[458] = t173;
+        let t174 = t128 * phi_d[5];
+        let t175 = math::mul_sub(t127, phi_d[6], t174);
         jd[482] = t175;
+        let t176 = -math::add_mul(t164, phi_d[4], t96 - t95);
         jd[51] = t176;
+        let t177 = -t97;
         jd[75] = t177;
+        let t178 = -t98;
         jd[99] = t178;
         jd[219] = 1.0;
+        let t179 = -t165;
         jd[363] = t179;
-        jd[387] = t181;
-        jd[411] = t183;
-        jd[52] = t184;
-        jd[76] = t185;
-        jd[100] = t180;
+        let t180 = -t167;
+        jd[387] = t180;
+        let t181 = -t169;
+        jd[411] = t181;
+        let t182 = -math::add_mul(t166, phi_d[4], t103 - t101);
+        jd[52] = t182;
+        let t183 = -t104;
+        jd[76] = t183;
+        let t184 = -t105;
+        jd[100] = t184;
         jd[244] = 1.0;
-        jd[364] = t181;
-        jd[388] = t181;
-        jd[412] = t183;
-        jd[53] = t186;
-        jd[77] = t187;
-        jd[101] = t182;
+        jd[364] = t180;
+        jd[388] = t180;
+        jd[412] = t181;
+        let t185 = -math::add_mul(t168, phi_d[4], t108 - t107);
+        jd[53] = t185;
+        let t186 = -t109;
+        jd[77] = t186;
+        let t187 = -t110;
+        jd[101] = t187;
         jd[269] = 1.0;
-        jd[365] = t183;
-        jd[389] = t183;
-        jd[413] = t183;
+        jd[365] = t181;
+        jd[389] = t181;
+        jd[413] = t181;
+        let t188 = -math::add_mul(t170, phi_d[6], t114 - t113);
         jd[54] = t188;
+        let t189 = -t115;
         jd[126] = t189;
+        let t190 = -t116;
         jd[150] = t190;
         jd[294] = 1.0;
+        let t191 = -t171;
         jd[438] = t191;
-        jd[462] = t193;
-        jd[486] = t195;
-        jd[55] = t196;
-        jd[127] = t197;
-        jd[151] = t192;
+        let t192 = -t173;
+        jd[462] = t192;
+        let t193 = -t175;
+        jd[486] = t193;
+        let t194 = -math::add_mul(t172, phi_d[6], t121 - t119);
+        jd[55] = t194;
+        let t195 = -t122;
+        jd[127] = t195;
+        let t196 = -t123;
+        jd[151] = t196;
         jd[319] = 1.0;
-        jd[439] = t193;
-        jd[463] = t193;
-        jd[487] = t195;
-        jd[56] = t198;
-        jd[128] = t199;
-        jd[152] = t194;
+        jd[439] = t192;
+        jd[463] = t192;
+        jd[487] = t193;
+        let t197 = -math::add_mul(t174, phi_d[6], t126 - t125);
+        jd[56] = t197;
+        let t198 = -t127;
+        jd[128] = t198;
+        let t199 = -t128;
+        jd[152] = t199;
         jd[344] = 1.0;
-        jd[440] = t195;
-        jd[464] = t195;
-        jd[488] = t195;
+        jd[440] = t193;
+        jd[464] = t193;
+        jd[488] = t193;
+        let t200 = t1 * 10.0;
         jd[9] = t200;
+        let t201 = t0 * 10.0;
         jd[33] = t201;
-        jd[57] = t203;
+        let t202 = -(t67 * 10.0);
+        jd[57] = t202;
         jd[81] = 1.0;
-        jd[369] = t204;
-        jd[393] = t205;
-        jd[417] = t206;
-        jd[10] = t202;
+        let t203 = -(t97 * 10.0);
+        jd[369] = t203;
+        let t204 = -(t104 * 10.0);
+        jd[393] = t204;
+        let t205 = -(t109 * 10.0);
+        jd[417] = t205;
+        let t206 = -t201;
+        jd[10] = t206;
         jd[34] = t200;
+        let t207 = t60 * 10.0;
         jd[58] = t207;
         jd[106] = 1.0;
+        let t208 = -(t98 * 10.0);
         jd[370] = t208;
+        let t209 = -(t105 * 10.0);
         jd[394] = t209;
+        let t210 = -(t110 * 10.0);
         jd[418] = t210;
         jd[11] = t200;
         jd[35] = t201;
+        let t211 = -(t74 * 10.0);
         jd[59] = t211;
         jd[131] = 1.0;
+        let t212 = -(t115 * 10.0);
         jd[443] = t212;
+        let t213 = -(t122 * 10.0);
         jd[467] = t213;
+        let t214 = -(t127 * 10.0);
         jd[491] = t214;
-        jd[12] = t202;
+        jd[12] = t206;
         jd[36] = t200;
+        let t215 = t32 * 10.0;
         jd[60] = t215;
         jd[156] = 1.0;
+        let t216 = -(t116 * 10.0);
         jd[444] = t216;
+        let t217 = -(t123 * 10.0);
         jd[468] = t217;
+        let t218 = -(t128 * 10.0);
         jd[492] = t218;
+        let t219 = chart[0] * t200;
         jd[13] = t219;
+        let t220 = chart[0] * t201;
         jd[37] = t220;
-        jd[61] = t222;
+        let t221 = -(chart[0] * (t85 * 10.0));
+        jd[61] = t221;
         jd[181] = 1.0;
-        jd[14] = t221;
+        let t222 = -t220;
+        jd[14] = t222;
         jd[38] = t219;
+        let t223 = -(chart[0] * (t92 * 10.0));
         jd[62] = t223;
         jd[206] = 1.0;
         jd[231] = 1.0;
@@ -793,21 +908,21 @@ pub fn kernel(
         jd[575] = 1.0;
     }
     if let Some(ji) = ji {
-        let t224 = -phi_i[3];
-        let t225 = -t136;
-        let t226 = -phi_i[4];
-        let t227 = -t138;
-        let t228 = -phi_i[5];
-        let t229 = -t140;
         ji[0] = 1.0;
         ji[25] = 1.0;
         ji[50] = 1.0;
-        ji[87] = t225;
-        ji[231] = t224;
-        ji[112] = t227;
-        ji[256] = t226;
-        ji[137] = t229;
-        ji[281] = t228;
+        let t224 = -t136;
+        ji[87] = t224;
+        let t225 = -phi_i[3];
+        ji[231] = t225;
+        let t226 = -t138;
+        ji[112] = t226;
+        let t227 = -phi_i[4];
+        ji[256] = t227;
+        let t228 = -t140;
+        ji[137] = t228;
+        let t229 = -phi_i[5];
+        ji[281] = t229;
         ji[162] = t142;
         ji[234] = phi_i[6];
         ji[187] = t144;
@@ -827,390 +942,417 @@ pub fn kernel_directional(
     dji: &mut [f64; N_D * N_I],
 ) {
     let (t0, t1) = math::sin_cos(phi_d[2]);
-    let t2 = 3.141592653589793 + phi_d[15];
-    let (t3, t4) = math::sin_cos(t2);
-    let t5 = t4 * 50.0;
-    let t6 = (-1.5707963267948966) + phi_d[16];
-    let (t7, t8) = math::sin_cos(t6);
-    let t9 = t4 * t8 - t3 * t7;
-    let t10 = t4 * t7 + t3 * t8;
-    let t11 = 50.0 * t9;
-    let t12 = 50.0 * t10;
-    let t13 = (-1.5707963267948966) + phi_d[17];
+    let t2 = t0 * v_d[2];
+    let t3 = t1 * v_d[2];
+    let t4 = -(math::sub_mul(t1 * v_d[8], phi_d[8], t2)
+        + (math::mul_add(phi_d[7], t3, t0 * v_d[7])
+            + (math::sub_mul(t1 * v_d[6], phi_d[6], t2)
+                + (math::mul_add(phi_d[5], t3, t0 * v_d[5])
+                    + (math::mul_add(phi_d[3], t3, t0 * v_d[3])
+                        + math::sub_mul(t1 * v_d[4], phi_d[4], t2))))));
+    djd[48] = t4;
+    let t5 = -t2;
+    djd[72] = t5;
+    let t6 = -t3;
+    djd[96] = t6;
+    djd[120] = t5;
+    djd[144] = t6;
+    djd[168] = t5;
+    djd[192] = t6;
+    let t7 = math::sub_mul(t1 * v_d[7], phi_d[7], t2)
+        + (math::sub_mul(t1 * v_d[5], phi_d[5], t2)
+            + (math::sub_mul(t1 * v_d[3], phi_d[3], t2)
+                - math::mul_add(phi_d[4], t3, t0 * v_d[4]))
+            - math::mul_add(phi_d[6], t3, t0 * v_d[6]))
+        - math::mul_add(phi_d[8], t3, t0 * v_d[8]);
+    djd[49] = t7;
+    djd[73] = t3;
+    djd[97] = t5;
+    djd[121] = t3;
+    djd[145] = t5;
+    djd[169] = t3;
+    djd[193] = t5;
+    djd[2] = t4;
+    djd[26] = t7;
+    let t8 = t0 * 25.0;
+    let t9 = t1 * t8;
+    let (t10, t11) = math::sin_cos(phi_d[18]);
+    let t12 = 50.0 * t11;
+    let t13 = 1.5707963267948966 + phi_d[19];
     let (t14, t15) = math::sin_cos(t13);
-    let t16 = 50.0 * (t9 * t15 - t10 * t14);
-    let t17 = 50.0 * (t9 * t14 + t10 * t15);
-    let t18 = t3 * 50.0 + t12 + t17;
-    let t19 = t1 * (-25.0);
-    let t20 = t0 * (-25.0);
-    let t21 = (-25.0) + t5 + t11 + t16 - (phi_d[0] + t19);
-    let t22 = t18 - (phi_d[1] + t20);
-    let (t23, t24) = math::sin_cos(phi_d[18]);
-    let t25 = 50.0 * t24;
-    let t26 = 1.5707963267948966 + phi_d[19];
-    let (t27, t28) = math::sin_cos(t26);
-    let t29 = t24 * t28 - t23 * t27;
-    let t30 = t24 * t27 + t23 * t28;
-    let t31 = 50.0 * t29;
-    let t32 = 50.0 * t30;
-    let t33 = 1.5707963267948966 + phi_d[20];
-    let (t34, t35) = math::sin_cos(t33);
-    let t36 = 50.0 * (t29 * t35 - t30 * t34);
-    let t37 = 50.0 * (t29 * t34 + t30 * t35);
-    let t38 = 50.0 * t23 + t32 + t37;
-    let t39 = t1 * 25.0;
-    let t40 = t0 * 25.0;
-    let t41 = 25.0 + t25 + t31 + t36 - (phi_d[0] + t39);
-    let t42 = t38 - (phi_d[1] + t40);
-    let t43 = t0 * (-25.5);
-    let t44 = phi_d[0] - t43;
-    let t45 = t1 * (-25.5);
-    let t46 = 24.5 - (phi_d[1] + t45);
-    let t47 = t1 * t18;
-    let t48 = t16 + (t5 + t11);
-    let t49 = t0 * t48;
-    let t50 = t12 + t17;
-    let t51 = t1 * t50;
-    let t52 = t11 + t16;
-    let t53 = t0 * t52;
-    let t54 = t1 * t17;
-    let t55 = t0 * t16;
-    let t56 = t1 * t20;
-    let t57 = t0 * t19;
-    let t58 = t0 * t20;
-    let t59 = t1 * t19;
-    let t60 = t1 * t38;
-    let t61 = t36 + (t25 + t31);
-    let t62 = t0 * t61;
-    let t63 = t32 + t37;
-    let t64 = t1 * t63;
-    let t65 = t31 + t36;
-    let t66 = t0 * t65;
-    let t67 = t1 * t37;
-    let t68 = t0 * t36;
-    let t69 = t1 * t40;
-    let t70 = t0 * t39;
-    let t71 = t0 * t40;
-    let t72 = t1 * t39;
-    let t73 = t1 * t45;
-    let t74 = t0 * t43;
-    let t75 = t0 * t45;
-    let t76 = t1 * t43;
-    let t77 = t73 - t74;
-    let t78 = t75 + t76;
-    let t79 = t69 + t70;
-    let t80 = t72 - t71;
-    let t81 = t59 - t58;
-    let t82 = t56 + t57;
-    let t83 = t0 * v_d[2];
-    let t84 = -t83;
-    let t85 = t1 * v_d[2];
-    let t86 = -t85;
-    let t87 = t3 * v_d[15];
-    let t88 = t4 * v_d[15];
-    let t89 = t7 * v_d[16];
-    let t90 = t8 * v_d[16];
-    let t91 = t8 * t87 + t4 * t89 + (t7 * t88 + t3 * t90);
-    let t92 = t4 * t90 - t7 * t87 + (t8 * t88 - t3 * t89);
-    let t93 = 50.0 * t91;
-    let t94 = 50.0 * t92;
-    let t95 = t14 * v_d[17];
-    let t96 = t15 * v_d[17];
-    let t97 = 50.0 * (t15 * t91 + t9 * t95 + (t14 * t92 + t10 * t96));
-    let t98 = 50.0 * t87 + t93 + t97;
-    let t99 = 50.0 * (t9 * t96 - t14 * t91 + (t15 * t92 - t10 * t95));
-    let t100 = 50.0 * t88 + t94 + t99;
-    let t101 = (-25.0) * t83;
-    let t102 = (-25.0) * t85;
-    let t103 = t98 + (v_d[0] - t101);
-    let t104 = t100 - (v_d[1] + t102);
-    let t105 = t23 * v_d[18];
-    let t106 = t24 * v_d[18];
-    let t107 = t27 * v_d[19];
-    let t108 = t28 * v_d[19];
-    let t109 = t28 * t105 + t24 * t107 + (t27 * t106 + t23 * t108);
-    let t110 = t24 * t108 - t27 * t105 + (t28 * t106 - t23 * t107);
-    let t111 = 50.0 * t109;
-    let t112 = 50.0 * t110;
-    let t113 = t34 * v_d[20];
-    let t114 = t35 * v_d[20];
-    let t115 = 50.0 * (t35 * t109 + t29 * t113 + (t34 * t110 + t30 * t114));
-    let t116 = 50.0 * t105 + t111 + t115;
-    let t117 = 50.0 * (t29 * t114 - t34 * t109 + (t35 * t110 - t30 * t113));
-    let t118 = 50.0 * t106 + t112 + t117;
-    let t119 = 25.0 * t83;
-    let t120 = 25.0 * t85;
-    let t121 = t116 + (v_d[0] - t119);
-    let t122 = t118 - (v_d[1] + t120);
-    let t123 = (-25.5) * t85;
-    let t124 = v_d[0] - t123;
-    let t125 = (-25.5) * t83;
-    let t126 = v_d[1] - t125;
-    let t127 = t1 * t100 - t18 * t83;
-    let t128 = t48 * t85 - t0 * t98;
-    let t129 = t128 - t127;
-    let t130 = t94 + t99;
-    let t131 = t1 * t130 - t50 * t83;
-    let t132 = t93 + t97;
-    let t133 = t52 * t85 - t0 * t132;
-    let t134 = t133 - t131;
-    let t135 = t1 * t99 - t17 * t83;
-    let t136 = t16 * t85 - t0 * t97;
-    let t137 = t136 - t135;
-    let t138 = t1 * t102 - t20 * t83;
-    let t139 = t138 - (t21 * t85 - t0 * t103);
-    let t140 = t19 * t85 - t0 * t101;
-    let t141 = t1 * t104 - t22 * t83 - t140;
-    let t142 = t139 + t141;
+    let t16 = math::sub_mul(t11 * t15, t10, t14);
+    let t17 = 50.0 * t16;
+    let t18 = 1.5707963267948966 + phi_d[20];
+    let (t19, t20) = math::sin_cos(t18);
+    let t21 = math::mul_add(t11, t14, t10 * t15);
+    let t22 = 50.0 * math::sub_mul(t16 * t20, t21, t19);
+    let t23 = t1 * 25.0;
+    let t24 = 25.0 + t12 + t17 + t22 - (phi_d[0] + t23);
+    let t25 = t0 * t23;
+    let t26 = t9 + t25;
+    let t27 = 50.0 * t21;
+    let t28 = 50.0 * math::mul_add(t16, t19, t21 * t20);
+    let t29 = math::mul_add(50.0, t10, t27) + t28;
+    let t30 = t29 - (phi_d[1] + t8);
+    let t31 = 25.0 * t3;
+    let t32 = math::sub_mul(t1 * t31, t8, t2);
+    let t33 = t10 * v_d[18];
+    let t34 = t14 * v_d[19];
+    let t35 = t11 * v_d[18];
+    let t36 = t15 * v_d[19];
+    let t37 = math::mul_add(t15, t33, t11 * t34) + math::mul_add(t14, t35, t10 * t36);
+    let t38 = 50.0 * t37;
+    let t39 = t19 * v_d[20];
+    let t40 = math::sub_mul(t11 * t36, t14, t33) + math::sub_mul(t15 * t35, t10, t34);
+    let t41 = t20 * v_d[20];
+    let t42 = 50.0
+        * (math::mul_add(t20, t37, t16 * t39) + math::mul_add(t19, t40, t21 * t41));
+    let t43 = math::mul_add(50.0, t33, t38) + t42;
+    let t44 = 25.0 * t2;
+    let t45 = t43 + (v_d[0] - t44);
+    let t46 = t32 - math::sub_mul(t24 * t3, t0, t45);
+    let t47 = math::sub_mul(t23 * t3, t0, t44);
+    let t48 = t32 + t47;
+    let t49 = 50.0 * t40;
+    let t50 = 50.0
+        * (math::sub_mul(t16 * t41, t19, t37) + math::sub_mul(t20 * t40, t21, t39));
+    let t51 = math::mul_add(50.0, t35, t49) + t50;
+    let t52 = t51 - (v_d[1] + t31);
+    let t53 = math::sub_mul(t1 * t52, t30, t2) - t47;
+    let t54 = t0 * (-25.0);
+    let t55 = t1 * t54;
+    let t56 = 3.141592653589793 + phi_d[15];
+    let (t57, t58) = math::sin_cos(t56);
+    let t59 = t58 * 50.0;
+    let t60 = (-1.5707963267948966) + phi_d[16];
+    let (t61, t62) = math::sin_cos(t60);
+    let t63 = math::sub_mul(t58 * t62, t57, t61);
+    let t64 = 50.0 * t63;
+    let t65 = (-1.5707963267948966) + phi_d[17];
+    let (t66, t67) = math::sin_cos(t65);
+    let t68 = math::mul_add(t58, t61, t57 * t62);
+    let t69 = 50.0 * math::sub_mul(t63 * t67, t68, t66);
+    let t70 = t1 * (-25.0);
+    let t71 = (-25.0) + t59 + t64 + t69 - (phi_d[0] + t70);
+    let t72 = t0 * t70;
+    let t73 = t55 + t72;
+    let t74 = 50.0 * t68;
+    let t75 = 50.0 * math::mul_add(t63, t66, t68 * t67);
+    let t76 = math::mul_add(t57, 50.0, t74) + t75;
+    let t77 = t76 - (phi_d[1] + t54);
+    let t78 = (-25.0) * t3;
+    let t79 = math::sub_mul(t1 * t78, t54, t2);
+    let t80 = t57 * v_d[15];
+    let t81 = t61 * v_d[16];
+    let t82 = t58 * v_d[15];
+    let t83 = t62 * v_d[16];
+    let t84 = math::mul_add(t62, t80, t58 * t81) + math::mul_add(t61, t82, t57 * t83);
+    let t85 = 50.0 * t84;
+    let t86 = t66 * v_d[17];
+    let t87 = math::sub_mul(t58 * t83, t61, t80) + math::sub_mul(t62 * t82, t57, t81);
+    let t88 = t67 * v_d[17];
+    let t89 = 50.0
+        * (math::mul_add(t67, t84, t63 * t86) + math::mul_add(t66, t87, t68 * t88));
+    let t90 = math::mul_add(50.0, t80, t85) + t89;
+    let t91 = (-25.0) * t2;
+    let t92 = t90 + (v_d[0] - t91);
+    let t93 = t79 - math::sub_mul(t71 * t3, t0, t92);
+    let t94 = math::sub_mul(t70 * t3, t0, t91);
+    let t95 = t79 + t94;
+    let t96 = 50.0 * t87;
+    let t97 = 50.0
+        * (math::sub_mul(t63 * t88, t66, t84) + math::sub_mul(t67 * t87, t68, t86));
+    let t98 = math::mul_add(50.0, t82, t96) + t97;
+    let t99 = t98 - (v_d[1] + t78);
+    let t100 = math::sub_mul(t1 * t99, t77, t2) - t94;
+    let t101 = t1 * t70;
+    let t102 = t0 * t54;
+    let t103 = t101 - t102;
+    let t104 = math::mul_add(t54, t3, t0 * t78);
+    let t105 = t104 - math::mul_add(t71, t2, t1 * t92);
+    let t106 = math::mul_add(t70, t2, t1 * t91);
+    let t107 = t104 + t106;
+    let t108 = math::mul_add(t77, t3, t0 * t99) - t106;
+    let t109 = t1 * t23;
+    let t110 = t0 * t8;
+    let t111 = t109 - t110;
+    let t112 = math::mul_add(t8, t3, t0 * t31);
+    let t113 = t112 - math::mul_add(t24, t2, t1 * t45);
+    let t114 = math::mul_add(t23, t2, t1 * t44);
+    let t115 = t112 + t114;
+    let t116 = math::mul_add(t30, t3, t0 * t52) - t114;
+    let t117 = t0 * (-25.5);
+    let t118 = phi_d[0] - t117;
+    let t119 = t1 * (-25.5);
+    let t120 = t0 * t119;
+    let t121 = t1 * t117;
+    let t122 = t120 + t121;
+    let t123 = 24.5 - (phi_d[1] + t119);
+    let t124 = (-25.5) * t3;
+    let t125 = v_d[0] - t124;
+    let t126 = (-25.5) * t2;
+    let t127 = math::sub_mul(t119 * t3, t0, t126);
+    let t128 = math::sub_mul(t1 * t125, t118, t2) - t127;
+    let t129 = math::sub_mul(t1 * t124, t117, t2);
+    let t130 = t127 + t129;
+    let t131 = v_d[1] - t126;
+    let t132 = t129 - math::sub_mul(t123 * t3, t0, t131);
+    let t133 = t1 * t119;
+    let t134 = t0 * t117;
+    let t135 = t133 - t134;
+    let t136 = math::mul_add(t119, t2, t1 * t126);
+    let t137 = math::mul_add(t118, t3, t0 * t125) - t136;
+    let t138 = math::mul_add(t117, t3, t0 * t124);
+    let t139 = t136 + t138;
+    let t140 = t138 - math::mul_add(t123, t2, t1 * t131);
+    let t141 = math::mul_add(
+        math::sub_mul(t9, t0, t24) + t26 + (math::mul_sub(t1, t30, t25) - t26),
+        v_d[6],
+        phi_d[6] * (t46 + t48 + (t53 - t48)),
+    )
+        + (math::mul_add(
+            math::sub_mul(t55, t0, t71) + t73 + (math::mul_sub(t1, t77, t72) - t73),
+            v_d[4],
+            phi_d[4] * (t93 + t95 + (t100 - t95)),
+        )
+            - math::sub_mul(
+                (t103 - math::mul_add(t1, t71, t102)
+                    - (math::mul_add(t0, t77, t101) + t103)) * v_d[3],
+                phi_d[3],
+                t105 + t107 + (t108 - t107),
+            )
+            - math::sub_mul(
+                (t111 - math::mul_add(t1, t24, t110)
+                    - (math::mul_add(t0, t30, t109) + t111)) * v_d[5],
+                phi_d[5],
+                t113 + t115 + (t116 - t115),
+            ))
+        - math::mul_add(
+            math::mul_sub(t1, t118, t120) - t122
+                + (math::sub_mul(t121, t0, t123) + t122),
+            v_d[7],
+            phi_d[7] * (t128 - t130 + (t132 + t130)),
+        )
+        - math::sub_mul(
+            (t135 - math::mul_add(t1, t123, t134)
+                - (math::mul_add(t0, t118, t133) + t135)) * v_d[8],
+            phi_d[8],
+            t137 - t139 + (t140 + t139),
+        );
+    djd[50] = t141;
+    let t142 = t93 + t100;
     let t143 = -t142;
-    let t144 = t18 * t85 + t0 * t100 - (t48 * t83 + t1 * t98);
-    let t145 = t50 * t85 + t0 * t130 - (t52 * t83 + t1 * t132);
-    let t146 = t17 * t85 + t0 * t99 - (t16 * t83 + t1 * t97);
-    let t147 = t20 * t85 + t0 * t102;
-    let t148 = t147 - (t21 * t83 + t1 * t103);
-    let t149 = t19 * t83 + t1 * t101;
-    let t150 = t22 * t85 + t0 * t104 - t149;
-    let t151 = t148 + t150;
-    let t152 = t1 * t118 - t38 * t83;
-    let t153 = t61 * t85 - t0 * t116;
-    let t154 = t153 - t152;
-    let t155 = t112 + t117;
-    let t156 = t1 * t155 - t63 * t83;
-    let t157 = t111 + t115;
-    let t158 = t65 * t85 - t0 * t157;
-    let t159 = t158 - t156;
-    let t160 = t1 * t117 - t37 * t83;
-    let t161 = t36 * t85 - t0 * t115;
-    let t162 = t161 - t160;
-    let t163 = t1 * t120 - t40 * t83;
-    let t164 = t163 - (t41 * t85 - t0 * t121);
-    let t165 = t39 * t85 - t0 * t119;
-    let t166 = t1 * t122 - t42 * t83 - t165;
-    let t167 = t164 + t166;
-    let t168 = -t167;
-    let t169 = t38 * t85 + t0 * t118 - (t61 * t83 + t1 * t116);
-    let t170 = t63 * t85 + t0 * t155 - (t65 * t83 + t1 * t157);
-    let t171 = t37 * t85 + t0 * t117 - (t36 * t83 + t1 * t115);
-    let t172 = t40 * t85 + t0 * t120;
-    let t173 = t172 - (t41 * t83 + t1 * t121);
-    let t174 = t39 * t83 + t1 * t119;
-    let t175 = t42 * t85 + t0 * t122 - t174;
-    let t176 = t173 + t175;
-    let t177 = t45 * t83 + t1 * t125;
-    let t178 = t44 * t85 + t0 * t124 - t177;
-    let t179 = t43 * t85 + t0 * t123;
-    let t180 = t179 - (t46 * t83 + t1 * t126);
-    let t181 = t178 + t180;
-    let t182 = -t181;
-    let t183 = t45 * t85 - t0 * t125;
-    let t184 = t1 * t124 - t44 * t83 - t183;
-    let t185 = t1 * t123 - t43 * t83;
-    let t186 = t185 - (t46 * t85 - t0 * t126);
-    let t187 = t184 + t186;
-    let t188 = -t187;
-    let t189 = t1 * v_d[7] - phi_d[7] * t83
-        + (t1 * v_d[5] - phi_d[5] * t83
-            + (t1 * v_d[3] - phi_d[3] * t83 - (phi_d[4] * t85 + t0 * v_d[4]))
-            - (phi_d[6] * t85 + t0 * v_d[6])) - (phi_d[8] * t85 + t0 * v_d[8]);
-    let t190 = -(t1 * v_d[8] - phi_d[8] * t83
-        + (phi_d[7] * t85 + t0 * v_d[7]
-            + (t1 * v_d[6] - phi_d[6] * t83
-                + (phi_d[5] * t85 + t0 * v_d[5]
-                    + (phi_d[3] * t85 + t0 * v_d[3]
-                        + (t1 * v_d[4] - phi_d[4] * t83))))));
-    let t191 = t177 + t179;
-    let t192 = t183 + t185;
-    let t193 = t163 + t165;
-    let t194 = t172 + t174;
-    let t195 = t147 + t149;
-    let t196 = t138 + t140;
-    let t197 = (t69 - t0 * t41 + t79 + (t1 * t42 - t70 - t79)) * v_d[6]
-        + phi_d[6] * (t164 + t193 + (t166 - t193))
-        + ((t56 - t0 * t21 + t82 + (t1 * t22 - t57 - t82)) * v_d[4]
-            + phi_d[4] * (t139 + t196 + (t141 - t196))
-            - ((t81 - (t1 * t21 + t58) - (t0 * t22 + t59 + t81)) * v_d[3]
-                - phi_d[3] * (t148 + t195 + (t150 - t195)))
-            - ((t80 - (t1 * t41 + t71) - (t0 * t42 + t72 + t80)) * v_d[5]
-                - phi_d[5] * (t173 + t194 + (t175 - t194))))
-        - ((t1 * t44 - t75 - t78 + (t76 - t0 * t46 + t78)) * v_d[7]
-            + phi_d[7] * (t184 - t192 + (t186 + t192)))
-        - ((t77 - (t1 * t46 + t74) - (t0 * t44 + t73 + t77)) * v_d[8]
-            - phi_d[8] * (t178 - t191 + (t180 + t191)));
-    let t198 = phi_d[3] * t144 + (t0 * t18 + t1 * t48) * v_d[3];
-    let t199 = phi_d[4] * t129 + (t49 - t47) * v_d[4] - t198;
-    let t200 = phi_d[3] * t145 + (t0 * t50 + t1 * t52) * v_d[3];
-    let t201 = phi_d[4] * t134 + (t53 - t51) * v_d[4] - t200;
-    let t202 = phi_d[3] * t146 + (t0 * t17 + t1 * t16) * v_d[3];
-    let t203 = phi_d[4] * t137 + (t55 - t54) * v_d[4] - t202;
-    let t204 = phi_d[5] * t169 + (t0 * t38 + t1 * t61) * v_d[5];
-    let t205 = phi_d[6] * t154 + (t62 - t60) * v_d[6] - t204;
-    let t206 = phi_d[5] * t170 + (t0 * t63 + t1 * t65) * v_d[5];
-    let t207 = phi_d[6] * t159 + (t66 - t64) * v_d[6] - t206;
-    let t208 = phi_d[5] * t171 + (t0 * t37 + t1 * t36) * v_d[5];
-    let t209 = phi_d[6] * t162 + (t68 - t67) * v_d[6] - t208;
-    let t210 = -(t198 + ((t47 - t49) * v_d[4] + phi_d[4] * (t127 - t128)));
-    let t211 = -t129;
-    let t212 = -t144;
-    let t213 = -t199;
-    let t214 = -t145;
-    let t215 = -t201;
-    let t216 = -t146;
-    let t217 = -t203;
-    let t218 = -(t200 + ((t51 - t53) * v_d[4] + phi_d[4] * (t131 - t133)));
-    let t219 = -t134;
-    let t220 = -(t202 + ((t54 - t55) * v_d[4] + phi_d[4] * (t135 - t136)));
-    let t221 = -t137;
-    let t222 = -(t204 + ((t60 - t62) * v_d[6] + phi_d[6] * (t152 - t153)));
-    let t223 = -t154;
-    let t224 = -t169;
-    let t225 = -t205;
-    let t226 = -t170;
-    let t227 = -t207;
-    let t228 = -t171;
-    let t229 = -t209;
-    let t230 = -(t206 + ((t64 - t66) * v_d[6] + phi_d[6] * (t156 - t158)));
-    let t231 = -t159;
-    let t232 = -(t208 + ((t67 - t68) * v_d[6] + phi_d[6] * (t160 - t161)));
-    let t233 = -t162;
-    let t234 = 10.0 * t83;
-    let t235 = -t234;
-    let t236 = 10.0 * t85;
-    let t237 = -t236;
-    let t238 = -(10.0 * t142);
-    let t239 = -(10.0 * t129);
-    let t240 = -(10.0 * t134);
-    let t241 = -(10.0 * t137);
-    let t242 = 10.0 * t151;
-    let t243 = -(10.0 * t144);
-    let t244 = -(10.0 * t145);
-    let t245 = -(10.0 * t146);
-    let t246 = -(10.0 * t167);
-    let t247 = -(10.0 * t154);
-    let t248 = -(10.0 * t159);
-    let t249 = -(10.0 * t162);
-    let t250 = 10.0 * t176;
-    let t251 = -(10.0 * t169);
-    let t252 = -(10.0 * t170);
-    let t253 = -(10.0 * t171);
-    let t254 = -(chart[0] * t234);
-    let t255 = chart[0] * t236;
-    let t256 = -t255;
-    let t257 = -(chart[0] * (10.0 * t181));
-    let t258 = -(chart[0] * (10.0 * t187));
-    let t259 = v_d[18] + v_i[9];
-    let t260 = v_d[19] + v_i[10];
-    let t261 = v_d[20] + v_i[11];
-    let t262 = -v_i[3];
-    let t263 = -(v_i[9] - v_d[15]);
-    let t264 = -v_i[4];
-    let t265 = -(v_i[10] - v_d[16]);
-    let t266 = -v_i[5];
-    let t267 = -(v_i[11] - v_d[17]);
-    djd[48] = t190;
-    djd[72] = t84;
-    djd[96] = t86;
-    djd[120] = t84;
-    djd[144] = t86;
-    djd[168] = t84;
-    djd[192] = t86;
-    djd[49] = t189;
-    djd[73] = t85;
-    djd[97] = t84;
-    djd[121] = t85;
-    djd[145] = t84;
-    djd[169] = t85;
-    djd[193] = t84;
-    djd[2] = t190;
-    djd[26] = t189;
-    djd[50] = t197;
     djd[74] = t143;
-    djd[98] = t151;
-    djd[122] = t168;
-    djd[146] = t176;
-    djd[170] = t182;
-    djd[194] = t188;
-    djd[362] = t199;
-    djd[386] = t201;
-    djd[410] = t203;
-    djd[434] = t205;
-    djd[458] = t207;
+    let t144 = t105 + t108;
+    djd[98] = t144;
+    let t145 = t46 + t53;
+    let t146 = -t145;
+    djd[122] = t146;
+    let t147 = t113 + t116;
+    djd[146] = t147;
+    let t148 = t137 + t140;
+    let t149 = -t148;
+    djd[170] = t149;
+    let t150 = t128 + t132;
+    let t151 = -t150;
+    djd[194] = t151;
+    let t152 = t69 + (t59 + t64);
+    let t153 = math::sub_mul(t152 * t3, t0, t90);
+    let t154 = math::sub_mul(t1 * t98, t76, t2);
+    let t155 = t153 - t154;
+    let t156 = t0 * t152;
+    let t157 = t1 * t76;
+    let t158 = math::mul_add(t76, t3, t0 * t98) - math::mul_add(t152, t2, t1 * t90);
+    let t159 = math::mul_add(phi_d[3], t158, math::mul_add(t0, t76, t1 * t152) * v_d[3]);
+    let t160 = math::mul_add(phi_d[4], t155, (t156 - t157) * v_d[4]) - t159;
+    djd[362] = t160;
+    let t161 = t64 + t69;
+    let t162 = t85 + t89;
+    let t163 = math::sub_mul(t161 * t3, t0, t162);
+    let t164 = t96 + t97;
+    let t165 = t74 + t75;
+    let t166 = math::sub_mul(t1 * t164, t165, t2);
+    let t167 = t163 - t166;
+    let t168 = t0 * t161;
+    let t169 = t1 * t165;
+    let t170 = math::mul_add(t165, t3, t0 * t164) - math::mul_add(t161, t2, t1 * t162);
+    let t171 = math::mul_add(
+        phi_d[3],
+        t170,
+        math::mul_add(t0, t165, t1 * t161) * v_d[3],
+    );
+    let t172 = math::mul_add(phi_d[4], t167, (t168 - t169) * v_d[4]) - t171;
+    djd[386] = t172;
+    let t173 = math::sub_mul(t69 * t3, t0, t89);
+    let t174 = math::sub_mul(t1 * t97, t75, t2);
+    let t175 = t173 - t174;
+    let t176 = t0 * t69;
+    let t177 = t1 * t75;
+    let t178 = math::mul_add(t75, t3, t0 * t97) - math::mul_add(t69, t2, t1 * t89);
+    let t179 = math::mul_add(phi_d[3], t178, math::mul_add(t0, t75, t1 * t69) * v_d[3]);
+    let t180 = math::mul_add(phi_d[4], t175, (t176 - t177) * v_d[4]) - t179;
+    djd[410] = t180;
+    let t181 = t22 + (t12 + t17);
+    let t182 = math::sub_mul(t181 * t3, t0, t43);
+    let t183 = math::sub_mul(t1 * t51, t29, t2);
+    let t184 = t182 - t183;
+    let t185 = t0 * t181;
+    let t186 = t1 * t29;
+    let t187 = math::mul_add(t29, t3, t0 * t51) - math::mul_add(t181, t2, t1 * t43);
+    let t188 = math::mul_add(phi_d[5], t187, math::mul_add(t0, t29, t1 * t181) * v_d[5]);
+    let t189 = math::mul_add(phi_d[6], t184, (t185 - t186) * v_d[6]) - t188;
+    djd[434] = t189;
+    let t190 = t17 + t22;
+    let t191 = t38 + t42;
+    let t192 = math::sub_mul(t190 * t3, t0, t191);
+    let t193 = t49 + t50;
+    let t194 = t27 + t28;
+    let t195 = math::sub_mul(t1 * t193, t194, t2);
+    let t196 = t192 - t195;
+    let t197 = t0 * t190;
+    let t198 = t1 * t194;
+    let t199 = math::mul_add(t194, t3, t0 * t193) - math::mul_add(t190, t2, t1 * t191);
+    let t200 = math::mul_add(
+        phi_d[5],
+        t199,
+        math::mul_add(t0, t194, t1 * t190) * v_d[5],
+    );
+    let t201 = math::mul_add(phi_d[6], t196, (t197 - t198) * v_d[6]) - t200;
+    djd[458] = t201;
+    let t202 = math::sub_mul(t22 * t3, t0, t42);
+    let t203 = math::sub_mul(t1 * t50, t28, t2);
+    let t204 = t202 - t203;
+    let t205 = t0 * t22;
+    let t206 = t1 * t28;
+    let t207 = math::mul_add(t28, t3, t0 * t50) - math::mul_add(t22, t2, t1 * t42);
+    let t208 = math::mul_add(phi_d[5], t207, math::mul_add(t0, t28, t1 * t22) * v_d[5]);
+    let t209 = math::mul_add(phi_d[6], t204, (t205 - t206) * v_d[6]) - t208;
     djd[482] = t209;
+    let t210 = -(t159 + math::mul_add(t157 - t156, v_d[4], phi_d[4] * (t154 - t153)));
     djd[51] = t210;
+    let t211 = -t155;
     djd[75] = t211;
+    let t212 = -t158;
     djd[99] = t212;
     djd[219] = 0.0;
+    let t213 = -t160;
     djd[363] = t213;
-    djd[387] = t215;
-    djd[411] = t217;
-    djd[52] = t218;
-    djd[76] = t219;
-    djd[100] = t214;
+    let t214 = -t172;
+    djd[387] = t214;
+    let t215 = -t180;
+    djd[411] = t215;
+    let t216 = -(t171 + math::mul_add(t169 - t168, v_d[4], phi_d[4] * (t166 - t163)));
+    djd[52] = t216;
+    let t217 = -t167;
+    djd[76] = t217;
+    let t218 = -t170;
+    djd[100] = t218;
     djd[244] = 0.0;
-    djd[364] = t215;
-    djd[388] = t215;
-    djd[412] = t217;
-    djd[53] = t220;
-    djd[77] = t221;
-    djd[101] = t216;
+    djd[364] = t214;
+    djd[388] = t214;
+    djd[412] = t215;
+    let t219 = -(t179 + math::mul_add(t177 - t176, v_d[4], phi_d[4] * (t174 - t173)));
+    djd[53] = t219;
+    let t220 = -t175;
+    djd[77] = t220;
+    let t221 = -t178;
+    djd[101] = t221;
     djd[269] = 0.0;
-    djd[365] = t217;
-    djd[389] = t217;
-    djd[413] = t217;
+    djd[365] = t215;
+    djd[389] = t215;
+    djd[413] = t215;
+    let t222 = -(t188 + math::mul_add(t186 - t185, v_d[6], phi_d[6] * (t183 - t182)));
     djd[54] = t222;
+    let t223 = -t184;
     djd[126] = t223;
+    let t224 = -t187;
     djd[150] = t224;
     djd[294] = 0.0;
+    let t225 = -t189;
     djd[438] = t225;
-    djd[462] = t227;
-    djd[486] = t229;
-    djd[55] = t230;
-    djd[127] = t231;
-    djd[151] = t226;
+    let t226 = -t201;
+    djd[462] = t226;
+    let t227 = -t209;
+    djd[486] = t227;
+    let t228 = -(t200 + math::mul_add(t198 - t197, v_d[6], phi_d[6] * (t195 - t192)));
+    djd[55] = t228;
+    let t229 = -t196;
+    djd[127] = t229;
+    let t230 = -t199;
+    djd[151] = t230;
     djd[319] = 0.0;
-    djd[439] = t227;
-    djd[463] = t227;
-    djd[487] = t229;
-    djd[56] = t232;
-    djd[128] = t233;
-    djd[152] = t228;
+    djd[439] = t226;
+    djd[463] = t226;
+    djd[487] = t227;
+    let t231 = -(t208 + math::mul_add(t206 - t205, v_d[6], phi_d[6] * (t203 - t202)));
+    djd[56] = t231;
+    let t232 = -t204;
+    djd[128] = t232;
+    let t233 = -t207;
+    djd[152] = t233;
     djd[344] = 0.0;
-    djd[440] = t229;
-    djd[464] = t229;
-    djd[488] = t229;
+    djd[440] = t227;
+    djd[464] = t227;
+    djd[488] = t227;
+    let t234 = 10.0 * t2;
+    let t235 = -t234;
     djd[9] = t235;
+    let t236 = 10.0 * t3;
     djd[33] = t236;
-    djd[57] = t238;
+    let t237 = -(10.0 * t142);
+    djd[57] = t237;
     djd[81] = 0.0;
-    djd[369] = t239;
-    djd[393] = t240;
-    djd[417] = t241;
-    djd[10] = t237;
+    let t238 = -(10.0 * t155);
+    djd[369] = t238;
+    let t239 = -(10.0 * t167);
+    djd[393] = t239;
+    let t240 = -(10.0 * t175);
+    djd[417] = t240;
+    let t241 = -t236;
+    djd[10] = t241;
     djd[34] = t235;
+    let t242 = 10.0 * t144;
     djd[58] = t242;
     djd[106] = 0.0;
+    let t243 = -(10.0 * t158);
     djd[370] = t243;
+    let t244 = -(10.0 * t170);
     djd[394] = t244;
+    let t245 = -(10.0 * t178);
     djd[418] = t245;
     djd[11] = t235;
     djd[35] = t236;
+    let t246 = -(10.0 * t145);
     djd[59] = t246;
     djd[131] = 0.0;
+    let t247 = -(10.0 * t184);
     djd[443] = t247;
+    let t248 = -(10.0 * t196);
     djd[467] = t248;
+    let t249 = -(10.0 * t204);
     djd[491] = t249;
-    djd[12] = t237;
+    djd[12] = t241;
     djd[36] = t235;
+    let t250 = 10.0 * t147;
     djd[60] = t250;
     djd[156] = 0.0;
+    let t251 = -(10.0 * t187);
     djd[444] = t251;
+    let t252 = -(10.0 * t199);
     djd[468] = t252;
+    let t253 = -(10.0 * t207);
     djd[492] = t253;
+    let t254 = -(chart[0] * t234);
     djd[13] = t254;
+    let t255 = chart[0] * t236;
     djd[37] = t255;
-    djd[61] = t257;
+    let t256 = -(chart[0] * (10.0 * t148));
+    djd[61] = t256;
     djd[181] = 0.0;
-    djd[14] = t256;
+    let t257 = -t255;
+    djd[14] = t257;
     djd[38] = t254;
+    let t258 = -(chart[0] * (10.0 * t150));
     djd[62] = t258;
     djd[206] = 0.0;
     djd[231] = 0.0;
@@ -1237,17 +1379,26 @@ pub fn kernel_directional(
     dji[0] = 0.0;
     dji[25] = 0.0;
     dji[50] = 0.0;
-    dji[87] = t263;
-    dji[231] = t262;
-    dji[112] = t265;
-    dji[256] = t264;
-    dji[137] = t267;
-    dji[281] = t266;
-    dji[162] = t259;
+    let t259 = -(v_i[9] - v_d[15]);
+    dji[87] = t259;
+    let t260 = -v_i[3];
+    dji[231] = t260;
+    let t261 = -(v_i[10] - v_d[16]);
+    dji[112] = t261;
+    let t262 = -v_i[4];
+    dji[256] = t262;
+    let t263 = -(v_i[11] - v_d[17]);
+    dji[137] = t263;
+    let t264 = -v_i[5];
+    dji[281] = t264;
+    let t265 = v_d[18] + v_i[9];
+    dji[162] = t265;
     dji[234] = v_i[6];
-    dji[187] = t260;
+    let t266 = v_d[19] + v_i[10];
+    dji[187] = t266;
     dji[259] = v_i[7];
-    dji[212] = t261;
+    let t267 = v_d[20] + v_i[11];
+    dji[212] = t267;
     dji[284] = v_i[8];
 }
 /// Number of structural non-zeros of Φ_d* = ∂E/∂φ_d (eqs. 29, 32).
@@ -1277,290 +1428,328 @@ pub fn phi_d_star(
     out: &mut [f64; PHI_D_STAR_NNZ],
 ) {
     let (t0, t1) = math::sin_cos(phi[2]);
-    let t2 = -t0;
-    let t3 = 3.141592653589793 + phi[15];
-    let (t4, t5) = math::sin_cos(t3);
-    let t6 = t5 * 50.0;
-    let t7 = (-1.5707963267948966) + phi[16];
-    let (t8, t9) = math::sin_cos(t7);
-    let t10 = t5 * t9 - t4 * t8;
-    let t11 = t5 * t8 + t4 * t9;
-    let t12 = 50.0 * t10;
-    let t13 = 50.0 * t11;
-    let t14 = (-1.5707963267948966) + phi[17];
-    let (t15, t16) = math::sin_cos(t14);
-    let t17 = 50.0 * (t10 * t16 - t11 * t15);
-    let t18 = 50.0 * (t10 * t15 + t11 * t16);
-    let t19 = t4 * 50.0 + t13 + t18;
-    let t20 = t1 * (-25.0);
-    let t21 = t0 * (-25.0);
-    let t22 = (-25.0) + t6 + t12 + t17 - (phi[0] + t20);
-    let t23 = t19 - (phi[1] + t21);
-    let (t24, t25) = math::sin_cos(phi[18]);
-    let t26 = 50.0 * t25;
-    let t27 = 1.5707963267948966 + phi[19];
-    let (t28, t29) = math::sin_cos(t27);
-    let t30 = t25 * t29 - t24 * t28;
-    let t31 = t25 * t28 + t24 * t29;
-    let t32 = 50.0 * t30;
-    let t33 = 50.0 * t31;
-    let t34 = 1.5707963267948966 + phi[20];
-    let (t35, t36) = math::sin_cos(t34);
-    let t37 = 50.0 * (t30 * t36 - t31 * t35);
-    let t38 = 50.0 * (t30 * t35 + t31 * t36);
-    let t39 = 50.0 * t24 + t33 + t38;
-    let t40 = t1 * 25.0;
-    let t41 = t0 * 25.0;
-    let t42 = 25.0 + t26 + t32 + t37 - (phi[0] + t40);
-    let t43 = t39 - (phi[1] + t41);
-    let t44 = t0 * (-25.5);
-    let t45 = phi[0] - t44;
-    let t46 = t1 * (-25.5);
-    let t47 = 24.5 - (phi[1] + t46);
-    let t48 = t1 * t19;
-    let t49 = t17 + (t6 + t12);
-    let t50 = t0 * t49;
-    let t51 = t50 - t48;
-    let t52 = t13 + t18;
-    let t53 = t1 * t52;
-    let t54 = t12 + t17;
-    let t55 = t0 * t54;
-    let t56 = t55 - t53;
-    let t57 = t1 * t18;
-    let t58 = t0 * t17;
-    let t59 = t58 - t57;
-    let t60 = t1 * t21;
-    let t61 = t60 - t0 * t22;
-    let t62 = t0 * t20;
-    let t63 = t1 * t23 - t62;
-    let t64 = t61 + t63;
-    let t65 = -t64;
-    let t66 = t0 * t19 + t1 * t49;
-    let t67 = t0 * t52 + t1 * t54;
-    let t68 = t0 * t18 + t1 * t17;
-    let t69 = t0 * t21;
-    let t70 = t1 * t22 + t69;
-    let t71 = t1 * t20;
-    let t72 = t0 * t23 + t71;
-    let t73 = t70 + t72;
-    let t74 = t1 * t39;
-    let t75 = t37 + (t26 + t32);
-    let t76 = t0 * t75;
-    let t77 = t76 - t74;
-    let t78 = t33 + t38;
-    let t79 = t1 * t78;
-    let t80 = t32 + t37;
-    let t81 = t0 * t80;
-    let t82 = t81 - t79;
-    let t83 = t1 * t38;
-    let t84 = t0 * t37;
-    let t85 = t84 - t83;
-    let t86 = t1 * t41;
-    let t87 = t86 - t0 * t42;
-    let t88 = t0 * t40;
-    let t89 = t1 * t43 - t88;
-    let t90 = t87 + t89;
-    let t91 = -t90;
-    let t92 = t0 * t39 + t1 * t75;
-    let t93 = t0 * t78 + t1 * t80;
-    let t94 = t0 * t38 + t1 * t37;
-    let t95 = t0 * t41;
-    let t96 = t1 * t42 + t95;
-    let t97 = t1 * t40;
-    let t98 = t0 * t43 + t97;
-    let t99 = t96 + t98;
-    let t100 = t1 * t46;
-    let t101 = t0 * t45 + t100;
-    let t102 = t0 * t44;
-    let t103 = t1 * t47 + t102;
-    let t104 = t101 + t103;
-    let t105 = -t104;
-    let t106 = t0 * t46;
-    let t107 = t1 * t45 - t106;
-    let t108 = t1 * t44;
-    let t109 = t108 - t0 * t47;
-    let t110 = t107 + t109;
-    let t111 = -t110;
-    let t112 = t1 * phi[7] + (t1 * phi[5] + (t1 * phi[3] - t0 * phi[4]) - t0 * phi[6])
-        - t0 * phi[8];
-    let t113 = -(t1 * phi[8]
-        + (t0 * phi[7] + (t1 * phi[6] + (t0 * phi[5] + (t0 * phi[3] + t1 * phi[4])))));
-    let t114 = t100 - t102;
-    let t115 = t106 + t108;
-    let t116 = t86 + t88;
-    let t117 = t97 - t95;
-    let t118 = t71 - t69;
-    let t119 = t60 + t62;
-    let t120 = phi[6] * (t87 + t116 + (t89 - t116))
-        + (phi[4] * (t61 + t119 + (t63 - t119)) - phi[3] * (t118 - t70 - (t72 + t118))
-            - phi[5] * (t117 - t96 - (t98 + t117)))
-        - phi[7] * (t107 - t115 + (t109 + t115))
-        - phi[8] * (t114 - t103 - (t101 + t114));
-    let t121 = t66 * phi[3];
-    let t122 = t51 * phi[4] - t121;
-    let t123 = t67 * phi[3];
-    let t124 = t56 * phi[4] - t123;
-    let t125 = t68 * phi[3];
-    let t126 = t59 * phi[4] - t125;
-    let t127 = t92 * phi[5];
-    let t128 = t77 * phi[6] - t127;
-    let t129 = t93 * phi[5];
-    let t130 = t82 * phi[6] - t129;
-    let t131 = t94 * phi[5];
-    let t132 = t85 * phi[6] - t131;
-    let t133 = -(t121 + phi[4] * (t48 - t50));
-    let t134 = -t51;
-    let t135 = -t66;
-    let t136 = -t122;
-    let t137 = -t67;
-    let t138 = -t124;
-    let t139 = -t68;
-    let t140 = -t126;
-    let t141 = -(t123 + phi[4] * (t53 - t55));
-    let t142 = -t56;
-    let t143 = -(t125 + phi[4] * (t57 - t58));
-    let t144 = -t59;
-    let t145 = -(t127 + phi[6] * (t74 - t76));
-    let t146 = -t77;
-    let t147 = -t92;
-    let t148 = -t128;
-    let t149 = -t93;
-    let t150 = -t130;
-    let t151 = -t94;
-    let t152 = -t132;
-    let t153 = -(t129 + phi[6] * (t79 - t81));
-    let t154 = -t82;
-    let t155 = -(t131 + phi[6] * (t83 - t84));
-    let t156 = -t85;
-    let t157 = t1 * 10.0;
-    let t158 = t0 * 10.0;
-    let t159 = -t158;
-    let t160 = -(t64 * 10.0);
-    let t161 = -(t51 * 10.0);
-    let t162 = -(t56 * 10.0);
-    let t163 = -(t59 * 10.0);
-    let t164 = t73 * 10.0;
-    let t165 = -(t66 * 10.0);
-    let t166 = -(t67 * 10.0);
-    let t167 = -(t68 * 10.0);
-    let t168 = -(t90 * 10.0);
-    let t169 = -(t77 * 10.0);
-    let t170 = -(t82 * 10.0);
-    let t171 = -(t85 * 10.0);
-    let t172 = t99 * 10.0;
-    let t173 = -(t92 * 10.0);
-    let t174 = -(t93 * 10.0);
-    let t175 = -(t94 * 10.0);
-    let t176 = chart[0] * t157;
-    let t177 = chart[0] * t158;
-    let t178 = -t177;
-    let t179 = -(chart[0] * (t104 * 10.0));
-    let t180 = -(chart[0] * (t110 * 10.0));
-    out[0] = t113;
+    let t2 = -math::mul_add(
+        t1,
+        phi[8],
+        math::mul_add(
+            t0,
+            phi[7],
+            math::mul_add(
+                t1,
+                phi[6],
+                math::mul_add(t0, phi[5], math::mul_add(t0, phi[3], t1 * phi[4])),
+            ),
+        ),
+    );
+    out[0] = t2;
     out[1] = t1;
-    out[2] = t2;
+    let t3 = -t0;
+    out[2] = t3;
     out[3] = t1;
-    out[4] = t2;
+    out[4] = t3;
     out[5] = t1;
-    out[6] = t2;
-    out[7] = t112;
+    out[6] = t3;
+    let t4 = math::sub_mul(
+        math::mul_add(
+            t1,
+            phi[7],
+            math::sub_mul(
+                math::mul_add(t1, phi[5], math::sub_mul(t1 * phi[3], t0, phi[4])),
+                t0,
+                phi[6],
+            ),
+        ),
+        t0,
+        phi[8],
+    );
+    out[7] = t4;
     out[8] = t0;
     out[9] = t1;
     out[10] = t0;
     out[11] = t1;
     out[12] = t0;
     out[13] = t1;
-    out[14] = t113;
-    out[15] = t112;
-    out[16] = t120;
-    out[17] = t65;
-    out[18] = t73;
-    out[19] = t91;
-    out[20] = t99;
-    out[21] = t105;
-    out[22] = t111;
-    out[23] = t122;
-    out[24] = t124;
-    out[25] = t126;
-    out[26] = t128;
-    out[27] = t130;
+    out[14] = t2;
+    out[15] = t4;
+    let t5 = t0 * 25.0;
+    let t6 = t1 * t5;
+    let (t7, t8) = math::sin_cos(phi[18]);
+    let t9 = 50.0 * t8;
+    let t10 = 1.5707963267948966 + phi[19];
+    let (t11, t12) = math::sin_cos(t10);
+    let t13 = math::sub_mul(t8 * t12, t7, t11);
+    let t14 = 50.0 * t13;
+    let t15 = 1.5707963267948966 + phi[20];
+    let (t16, t17) = math::sin_cos(t15);
+    let t18 = math::mul_add(t8, t11, t7 * t12);
+    let t19 = 50.0 * math::sub_mul(t13 * t17, t18, t16);
+    let t20 = t1 * 25.0;
+    let t21 = 25.0 + t9 + t14 + t19 - (phi[0] + t20);
+    let t22 = math::sub_mul(t6, t0, t21);
+    let t23 = t0 * t20;
+    let t24 = t6 + t23;
+    let t25 = 50.0 * t18;
+    let t26 = 50.0 * math::mul_add(t13, t16, t18 * t17);
+    let t27 = math::mul_add(50.0, t7, t25) + t26;
+    let t28 = t27 - (phi[1] + t5);
+    let t29 = math::mul_sub(t1, t28, t23);
+    let t30 = t0 * (-25.0);
+    let t31 = t1 * t30;
+    let t32 = 3.141592653589793 + phi[15];
+    let (t33, t34) = math::sin_cos(t32);
+    let t35 = t34 * 50.0;
+    let t36 = (-1.5707963267948966) + phi[16];
+    let (t37, t38) = math::sin_cos(t36);
+    let t39 = math::sub_mul(t34 * t38, t33, t37);
+    let t40 = 50.0 * t39;
+    let t41 = (-1.5707963267948966) + phi[17];
+    let (t42, t43) = math::sin_cos(t41);
+    let t44 = math::mul_add(t34, t37, t33 * t38);
+    let t45 = 50.0 * math::sub_mul(t39 * t43, t44, t42);
+    let t46 = t1 * (-25.0);
+    let t47 = (-25.0) + t35 + t40 + t45 - (phi[0] + t46);
+    let t48 = math::sub_mul(t31, t0, t47);
+    let t49 = t0 * t46;
+    let t50 = t31 + t49;
+    let t51 = 50.0 * t44;
+    let t52 = 50.0 * math::mul_add(t39, t42, t44 * t43);
+    let t53 = math::mul_add(t33, 50.0, t51) + t52;
+    let t54 = t53 - (phi[1] + t30);
+    let t55 = math::mul_sub(t1, t54, t49);
+    let t56 = t1 * t46;
+    let t57 = t0 * t30;
+    let t58 = t56 - t57;
+    let t59 = math::mul_add(t1, t47, t57);
+    let t60 = math::mul_add(t0, t54, t56);
+    let t61 = t1 * t20;
+    let t62 = t0 * t5;
+    let t63 = t61 - t62;
+    let t64 = math::mul_add(t1, t21, t62);
+    let t65 = math::mul_add(t0, t28, t61);
+    let t66 = t0 * (-25.5);
+    let t67 = phi[0] - t66;
+    let t68 = t1 * (-25.5);
+    let t69 = t0 * t68;
+    let t70 = math::mul_sub(t1, t67, t69);
+    let t71 = t1 * t66;
+    let t72 = t69 + t71;
+    let t73 = 24.5 - (phi[1] + t68);
+    let t74 = math::sub_mul(t71, t0, t73);
+    let t75 = t1 * t68;
+    let t76 = t0 * t66;
+    let t77 = t75 - t76;
+    let t78 = math::mul_add(t1, t73, t76);
+    let t79 = math::mul_add(t0, t67, t75);
+    let t80 = math::sub_mul(
+        math::sub_mul(
+            math::mul_add(
+                phi[6],
+                t22 + t24 + (t29 - t24),
+                math::sub_mul(
+                    math::sub_mul(
+                        phi[4] * (t48 + t50 + (t55 - t50)),
+                        phi[3],
+                        t58 - t59 - (t60 + t58),
+                    ),
+                    phi[5],
+                    t63 - t64 - (t65 + t63),
+                ),
+            ),
+            phi[7],
+            t70 - t72 + (t74 + t72),
+        ),
+        phi[8],
+        t77 - t78 - (t79 + t77),
+    );
+    out[16] = t80;
+    let t81 = t48 + t55;
+    let t82 = -t81;
+    out[17] = t82;
+    let t83 = t59 + t60;
+    out[18] = t83;
+    let t84 = t22 + t29;
+    let t85 = -t84;
+    out[19] = t85;
+    let t86 = t64 + t65;
+    out[20] = t86;
+    let t87 = t79 + t78;
+    let t88 = -t87;
+    out[21] = t88;
+    let t89 = t70 + t74;
+    let t90 = -t89;
+    out[22] = t90;
+    let t91 = t45 + (t35 + t40);
+    let t92 = t0 * t91;
+    let t93 = t1 * t53;
+    let t94 = t92 - t93;
+    let t95 = math::mul_add(t0, t53, t1 * t91);
+    let t96 = t95 * phi[3];
+    let t97 = math::mul_sub(t94, phi[4], t96);
+    out[23] = t97;
+    let t98 = t40 + t45;
+    let t99 = t0 * t98;
+    let t100 = t51 + t52;
+    let t101 = t1 * t100;
+    let t102 = t99 - t101;
+    let t103 = math::mul_add(t0, t100, t1 * t98);
+    let t104 = t103 * phi[3];
+    let t105 = math::mul_sub(t102, phi[4], t104);
+    out[24] = t105;
+    let t106 = t0 * t45;
+    let t107 = t1 * t52;
+    let t108 = t106 - t107;
+    let t109 = math::mul_add(t0, t52, t1 * t45);
+    let t110 = t109 * phi[3];
+    let t111 = math::mul_sub(t108, phi[4], t110);
+    out[25] = t111;
+    let t112 = t19 + (t9 + t14);
+    let t113 = t0 * t112;
+    let t114 = t1 * t27;
+    let t115 = t113 - t114;
+    let t116 = math::mul_add(t0, t27, t1 * t112);
+    let t117 = t116 * phi[5];
+    let t118 = math::mul_sub(t115, phi[6], t117);
+    out[26] = t118;
+    let t119 = t14 + t19;
+    let t120 = t0 * t119;
+    let t121 = t25 + t26;
+    let t122 = t1 * t121;
+    let t123 = t120 - t122;
+    let t124 = math::mul_add(t0, t121, t1 * t119);
+    let t125 = t124 * phi[5];
+    let t126 = math::mul_sub(t123, phi[6], t125);
+    out[27] = t126;
+    let t127 = t0 * t19;
+    let t128 = t1 * t26;
+    let t129 = t127 - t128;
+    let t130 = math::mul_add(t0, t26, t1 * t19);
+    let t131 = t130 * phi[5];
+    let t132 = math::mul_sub(t129, phi[6], t131);
     out[28] = t132;
+    let t133 = -math::add_mul(t96, phi[4], t93 - t92);
     out[29] = t133;
+    let t134 = -t94;
     out[30] = t134;
+    let t135 = -t95;
     out[31] = t135;
     out[32] = 1.0;
+    let t136 = -t97;
     out[33] = t136;
-    out[34] = t138;
-    out[35] = t140;
-    out[36] = t141;
-    out[37] = t142;
-    out[38] = t137;
+    let t137 = -t105;
+    out[34] = t137;
+    let t138 = -t111;
+    out[35] = t138;
+    let t139 = -math::add_mul(t104, phi[4], t101 - t99);
+    out[36] = t139;
+    let t140 = -t102;
+    out[37] = t140;
+    let t141 = -t103;
+    out[38] = t141;
     out[39] = 1.0;
-    out[40] = t138;
-    out[41] = t138;
-    out[42] = t140;
-    out[43] = t143;
-    out[44] = t144;
-    out[45] = t139;
+    out[40] = t137;
+    out[41] = t137;
+    out[42] = t138;
+    let t142 = -math::add_mul(t110, phi[4], t107 - t106);
+    out[43] = t142;
+    let t143 = -t108;
+    out[44] = t143;
+    let t144 = -t109;
+    out[45] = t144;
     out[46] = 1.0;
-    out[47] = t140;
-    out[48] = t140;
-    out[49] = t140;
+    out[47] = t138;
+    out[48] = t138;
+    out[49] = t138;
+    let t145 = -math::add_mul(t117, phi[6], t114 - t113);
     out[50] = t145;
+    let t146 = -t115;
     out[51] = t146;
+    let t147 = -t116;
     out[52] = t147;
     out[53] = 1.0;
+    let t148 = -t118;
     out[54] = t148;
-    out[55] = t150;
-    out[56] = t152;
-    out[57] = t153;
-    out[58] = t154;
-    out[59] = t149;
+    let t149 = -t126;
+    out[55] = t149;
+    let t150 = -t132;
+    out[56] = t150;
+    let t151 = -math::add_mul(t125, phi[6], t122 - t120);
+    out[57] = t151;
+    let t152 = -t123;
+    out[58] = t152;
+    let t153 = -t124;
+    out[59] = t153;
     out[60] = 1.0;
-    out[61] = t150;
-    out[62] = t150;
-    out[63] = t152;
-    out[64] = t155;
-    out[65] = t156;
-    out[66] = t151;
+    out[61] = t149;
+    out[62] = t149;
+    out[63] = t150;
+    let t154 = -math::add_mul(t131, phi[6], t128 - t127);
+    out[64] = t154;
+    let t155 = -t129;
+    out[65] = t155;
+    let t156 = -t130;
+    out[66] = t156;
     out[67] = 1.0;
-    out[68] = t152;
-    out[69] = t152;
-    out[70] = t152;
+    out[68] = t150;
+    out[69] = t150;
+    out[70] = t150;
+    let t157 = t1 * 10.0;
     out[71] = t157;
+    let t158 = t0 * 10.0;
     out[72] = t158;
-    out[73] = t160;
+    let t159 = -(t81 * 10.0);
+    out[73] = t159;
     out[74] = 1.0;
-    out[75] = t161;
-    out[76] = t162;
-    out[77] = t163;
-    out[78] = t159;
+    let t160 = -(t94 * 10.0);
+    out[75] = t160;
+    let t161 = -(t102 * 10.0);
+    out[76] = t161;
+    let t162 = -(t108 * 10.0);
+    out[77] = t162;
+    let t163 = -t158;
+    out[78] = t163;
     out[79] = t157;
+    let t164 = t83 * 10.0;
     out[80] = t164;
     out[81] = 1.0;
+    let t165 = -(t95 * 10.0);
     out[82] = t165;
+    let t166 = -(t103 * 10.0);
     out[83] = t166;
+    let t167 = -(t109 * 10.0);
     out[84] = t167;
     out[85] = t157;
     out[86] = t158;
+    let t168 = -(t84 * 10.0);
     out[87] = t168;
     out[88] = 1.0;
+    let t169 = -(t115 * 10.0);
     out[89] = t169;
+    let t170 = -(t123 * 10.0);
     out[90] = t170;
+    let t171 = -(t129 * 10.0);
     out[91] = t171;
-    out[92] = t159;
+    out[92] = t163;
     out[93] = t157;
+    let t172 = t86 * 10.0;
     out[94] = t172;
     out[95] = 1.0;
+    let t173 = -(t116 * 10.0);
     out[96] = t173;
+    let t174 = -(t124 * 10.0);
     out[97] = t174;
+    let t175 = -(t130 * 10.0);
     out[98] = t175;
+    let t176 = chart[0] * t157;
     out[99] = t176;
+    let t177 = chart[0] * t158;
     out[100] = t177;
-    out[101] = t179;
+    let t178 = -(chart[0] * (t87 * 10.0));
+    out[101] = t178;
     out[102] = 1.0;
-    out[103] = t178;
+    let t179 = -t177;
+    out[103] = t179;
     out[104] = t176;
+    let t180 = -(chart[0] * (t89 * 10.0));
     out[105] = t180;
     out[106] = 1.0;
     out[107] = 1.0;
@@ -1601,29 +1790,29 @@ pub fn phi_i_star(
     chart: &[f64; N_CHART],
     out: &mut [f64; PHI_I_STAR_NNZ],
 ) {
-    let t0 = phi[18] + phi[33];
-    let t1 = phi[19] + phi[34];
-    let t2 = phi[20] + phi[35];
-    let t3 = -phi[27];
-    let t4 = -(phi[33] - phi[15]);
-    let t5 = -phi[28];
-    let t6 = -(phi[34] - phi[16]);
-    let t7 = -phi[29];
-    let t8 = -(phi[35] - phi[17]);
     out[0] = 1.0;
     out[1] = 1.0;
     out[2] = 1.0;
-    out[3] = t4;
-    out[4] = t3;
-    out[5] = t6;
-    out[6] = t5;
-    out[7] = t8;
-    out[8] = t7;
-    out[9] = t0;
+    let t0 = -(phi[33] - phi[15]);
+    out[3] = t0;
+    let t1 = -phi[27];
+    out[4] = t1;
+    let t2 = -(phi[34] - phi[16]);
+    out[5] = t2;
+    let t3 = -phi[28];
+    out[6] = t3;
+    let t4 = -(phi[35] - phi[17]);
+    out[7] = t4;
+    let t5 = -phi[29];
+    out[8] = t5;
+    let t6 = phi[18] + phi[33];
+    out[9] = t6;
     out[10] = phi[30];
-    out[11] = t1;
+    let t7 = phi[19] + phi[34];
+    out[11] = t7;
     out[12] = phi[31];
-    out[13] = t2;
+    let t8 = phi[20] + phi[35];
+    out[13] = t8;
     out[14] = phi[32];
 }
 /// ᵛG = −(∂p_oh/∂u)ᵀ, n_u × n_c (energy-consistent grasp matrix). 129 operations (52 add, 58 mul, 5 neg, 14 sin/cos).
@@ -1633,43 +1822,8 @@ pub fn block_grasp_matrix(
     out: &mut [[f64; 6]; 3],
 ) {
     let (t0, t1) = math::sin_cos(phi[2]);
-    let t2 = -t0;
-    let t3 = 3.141592653589793 + phi[15];
-    let (t4, t5) = math::sin_cos(t3);
-    let t6 = (-1.5707963267948966) + phi[16];
-    let (t7, t8) = math::sin_cos(t6);
-    let t9 = t5 * t8 - t4 * t7;
-    let t10 = t5 * t7 + t4 * t8;
-    let t11 = (-1.5707963267948966) + phi[17];
-    let (t12, t13) = math::sin_cos(t11);
-    let t14 = t1 * (-25.0);
-    let t15 = t0 * (-25.0);
-    let t16 = (-25.0) + t5 * 50.0 + 50.0 * t9 + 50.0 * (t9 * t13 - t10 * t12)
-        - (phi[0] + t14);
-    let t17 = t4 * 50.0 + 50.0 * t10 + 50.0 * (t9 * t12 + t10 * t13) - (phi[1] + t15);
-    let (t18, t19) = math::sin_cos(phi[18]);
-    let t20 = 1.5707963267948966 + phi[19];
-    let (t21, t22) = math::sin_cos(t20);
-    let t23 = t19 * t22 - t18 * t21;
-    let t24 = t19 * t21 + t18 * t22;
-    let t25 = 1.5707963267948966 + phi[20];
-    let (t26, t27) = math::sin_cos(t25);
-    let t28 = t1 * 25.0;
-    let t29 = t0 * 25.0;
-    let t30 = 25.0 + 50.0 * t19 + 50.0 * t23 + 50.0 * (t23 * t27 - t24 * t26)
-        - (phi[0] + t28);
-    let t31 = 50.0 * t18 + 50.0 * t24 + 50.0 * (t23 * t26 + t24 * t27) - (phi[1] + t29);
-    let t32 = t0 * (-25.5);
-    let t33 = phi[0] - t32;
-    let t34 = t1 * (-25.5);
-    let t35 = 24.5 - (phi[1] + t34);
-    let t36 = -(t1 * t15 - t0 * t16 + (t1 * t17 - t0 * t14));
-    let t37 = t1 * t16 + t0 * t15 + (t0 * t17 + t1 * t14);
-    let t38 = -(t1 * t29 - t0 * t30 + (t1 * t31 - t0 * t28));
-    let t39 = t1 * t30 + t0 * t29 + (t0 * t31 + t1 * t28);
-    let t40 = -(t0 * t33 + t1 * t34 + (t1 * t35 + t0 * t32));
-    let t41 = -(t1 * t33 - t0 * t34 + (t1 * t32 - t0 * t35));
     out[0][0] = t1;
+    let t2 = -t0;
     out[0][1] = t2;
     out[0][2] = t1;
     out[0][3] = t2;
@@ -1681,11 +1835,60 @@ pub fn block_grasp_matrix(
     out[1][3] = t1;
     out[1][4] = t0;
     out[1][5] = t1;
-    out[2][0] = t36;
-    out[2][1] = t37;
-    out[2][2] = t38;
-    out[2][3] = t39;
+    let t3 = t0 * (-25.0);
+    let t4 = 3.141592653589793 + phi[15];
+    let (t5, t6) = math::sin_cos(t4);
+    let t7 = (-1.5707963267948966) + phi[16];
+    let (t8, t9) = math::sin_cos(t7);
+    let t10 = math::sub_mul(t6 * t9, t5, t8);
+    let t11 = (-1.5707963267948966) + phi[17];
+    let (t12, t13) = math::sin_cos(t11);
+    let t14 = math::mul_add(t6, t8, t5 * t9);
+    let t15 = t1 * (-25.0);
+    let t16 = math::add_mul(
+        math::add_mul(math::add_mul((-25.0), t6, 50.0), 50.0, t10),
+        50.0,
+        math::sub_mul(t10 * t13, t14, t12),
+    ) - (phi[0] + t15);
+    let t17 = math::add_mul(
+        math::mul_add(t5, 50.0, 50.0 * t14),
+        50.0,
+        math::mul_add(t10, t12, t14 * t13),
+    ) - (phi[1] + t3);
+    let t18 = -(math::sub_mul(t1 * t3, t0, t16) + math::sub_mul(t1 * t17, t0, t15));
+    out[2][0] = t18;
+    let t19 = math::mul_add(t1, t16, t0 * t3) + math::mul_add(t0, t17, t1 * t15);
+    out[2][1] = t19;
+    let t20 = t0 * 25.0;
+    let (t21, t22) = math::sin_cos(phi[18]);
+    let t23 = 1.5707963267948966 + phi[19];
+    let (t24, t25) = math::sin_cos(t23);
+    let t26 = math::sub_mul(t22 * t25, t21, t24);
+    let t27 = 1.5707963267948966 + phi[20];
+    let (t28, t29) = math::sin_cos(t27);
+    let t30 = math::mul_add(t22, t24, t21 * t25);
+    let t31 = t1 * 25.0;
+    let t32 = math::add_mul(
+        math::add_mul(math::add_mul(25.0, 50.0, t22), 50.0, t26),
+        50.0,
+        math::sub_mul(t26 * t29, t30, t28),
+    ) - (phi[0] + t31);
+    let t33 = math::add_mul(
+        math::mul_add(50.0, t21, 50.0 * t30),
+        50.0,
+        math::mul_add(t26, t28, t30 * t29),
+    ) - (phi[1] + t20);
+    let t34 = -(math::sub_mul(t1 * t20, t0, t32) + math::sub_mul(t1 * t33, t0, t31));
+    out[2][2] = t34;
+    let t35 = math::mul_add(t1, t32, t0 * t20) + math::mul_add(t0, t33, t1 * t31);
+    out[2][3] = t35;
+    let t36 = t0 * (-25.5);
+    let t37 = phi[0] - t36;
+    let t38 = t1 * (-25.5);
+    let t39 = 24.5 - (phi[1] + t38);
+    let t40 = -(math::mul_add(t0, t37, t1 * t38) + math::mul_add(t1, t39, t0 * t36));
     out[2][4] = t40;
+    let t41 = -(math::sub_mul(t1 * t37, t0, t38) + math::sub_mul(t1 * t36, t0, t39));
     out[2][5] = t41;
 }
 /// J = ∂p_oh/∂q, n_c × n_q (energy-consistent hand Jacobian). 103 operations (37 add, 52 mul, 0 neg, 14 sin/cos).
@@ -1699,68 +1902,68 @@ pub fn block_hand_jacobian(
     let (t3, t4) = math::sin_cos(t2);
     let t5 = (-1.5707963267948966) + phi[16];
     let (t6, t7) = math::sin_cos(t5);
-    let t8 = t4 * t7 - t3 * t6;
-    let t9 = t4 * t6 + t3 * t7;
-    let t10 = 50.0 * t8;
-    let t11 = 50.0 * t9;
-    let t12 = (-1.5707963267948966) + phi[17];
-    let (t13, t14) = math::sin_cos(t12);
-    let t15 = 50.0 * (t8 * t14 - t9 * t13);
-    let t16 = 50.0 * (t8 * t13 + t9 * t14);
-    let t17 = t3 * 50.0 + t11 + t16;
-    let (t18, t19) = math::sin_cos(phi[18]);
-    let t20 = 1.5707963267948966 + phi[19];
-    let (t21, t22) = math::sin_cos(t20);
-    let t23 = t19 * t22 - t18 * t21;
-    let t24 = t19 * t21 + t18 * t22;
-    let t25 = 50.0 * t23;
-    let t26 = 50.0 * t24;
-    let t27 = 1.5707963267948966 + phi[20];
-    let (t28, t29) = math::sin_cos(t27);
-    let t30 = 50.0 * (t23 * t29 - t24 * t28);
-    let t31 = 50.0 * (t23 * t28 + t24 * t29);
-    let t32 = 50.0 * t18 + t26 + t31;
-    let t33 = t15 + (t4 * 50.0 + t10);
-    let t34 = t0 * t33 - t1 * t17;
-    let t35 = t11 + t16;
-    let t36 = t10 + t15;
-    let t37 = t0 * t36 - t1 * t35;
-    let t38 = t0 * t15 - t1 * t16;
-    let t39 = t0 * t17 + t1 * t33;
-    let t40 = t0 * t35 + t1 * t36;
-    let t41 = t0 * t16 + t1 * t15;
-    let t42 = t30 + (50.0 * t19 + t25);
-    let t43 = t0 * t42 - t1 * t32;
-    let t44 = t26 + t31;
-    let t45 = t25 + t30;
-    let t46 = t0 * t45 - t1 * t44;
-    let t47 = t0 * t30 - t1 * t31;
-    let t48 = t0 * t32 + t1 * t42;
-    let t49 = t0 * t44 + t1 * t45;
-    let t50 = t0 * t31 + t1 * t30;
-    out[0][0] = t34;
-    out[0][1] = t37;
-    out[0][2] = t38;
+    let t8 = math::sub_mul(t4 * t7, t3, t6);
+    let t9 = (-1.5707963267948966) + phi[17];
+    let (t10, t11) = math::sin_cos(t9);
+    let t12 = math::mul_add(t4, t6, t3 * t7);
+    let t13 = 50.0 * math::sub_mul(t8 * t11, t12, t10);
+    let t14 = 50.0 * t8;
+    let t15 = t13 + math::mul_add(t4, 50.0, t14);
+    let t16 = 50.0 * t12;
+    let t17 = 50.0 * math::mul_add(t8, t10, t12 * t11);
+    let t18 = math::mul_add(t3, 50.0, t16) + t17;
+    let t19 = math::sub_mul(t0 * t15, t1, t18);
+    out[0][0] = t19;
+    let t20 = t14 + t13;
+    let t21 = t16 + t17;
+    let t22 = math::sub_mul(t0 * t20, t1, t21);
+    out[0][1] = t22;
+    let t23 = math::sub_mul(t0 * t13, t1, t17);
+    out[0][2] = t23;
     out[0][3] = 0.0;
     out[0][4] = 0.0;
     out[0][5] = 0.0;
-    out[1][0] = t39;
-    out[1][1] = t40;
-    out[1][2] = t41;
+    let t24 = math::mul_add(t0, t18, t1 * t15);
+    out[1][0] = t24;
+    let t25 = math::mul_add(t0, t21, t1 * t20);
+    out[1][1] = t25;
+    let t26 = math::mul_add(t0, t17, t1 * t13);
+    out[1][2] = t26;
     out[1][3] = 0.0;
     out[1][4] = 0.0;
     out[1][5] = 0.0;
     out[2][0] = 0.0;
     out[2][1] = 0.0;
     out[2][2] = 0.0;
+    let (t27, t28) = math::sin_cos(phi[18]);
+    let t29 = 1.5707963267948966 + phi[19];
+    let (t30, t31) = math::sin_cos(t29);
+    let t32 = math::sub_mul(t28 * t31, t27, t30);
+    let t33 = 1.5707963267948966 + phi[20];
+    let (t34, t35) = math::sin_cos(t33);
+    let t36 = math::mul_add(t28, t30, t27 * t31);
+    let t37 = 50.0 * math::sub_mul(t32 * t35, t36, t34);
+    let t38 = 50.0 * t32;
+    let t39 = t37 + math::mul_add(50.0, t28, t38);
+    let t40 = 50.0 * t36;
+    let t41 = 50.0 * math::mul_add(t32, t34, t36 * t35);
+    let t42 = math::mul_add(50.0, t27, t40) + t41;
+    let t43 = math::sub_mul(t0 * t39, t1, t42);
     out[2][3] = t43;
+    let t44 = t38 + t37;
+    let t45 = t40 + t41;
+    let t46 = math::sub_mul(t0 * t44, t1, t45);
     out[2][4] = t46;
+    let t47 = math::sub_mul(t0 * t37, t1, t41);
     out[2][5] = t47;
     out[3][0] = 0.0;
     out[3][1] = 0.0;
     out[3][2] = 0.0;
+    let t48 = math::mul_add(t0, t42, t1 * t39);
     out[3][3] = t48;
+    let t49 = math::mul_add(t0, t45, t1 * t44);
     out[3][4] = t49;
+    let t50 = math::mul_add(t0, t41, t1 * t37);
     out[3][5] = t50;
     out[4][0] = 0.0;
     out[4][1] = 0.0;
@@ -1777,114 +1980,131 @@ pub fn block_hand_jacobian(
 }
 /// U_g = ∂(ᵛG f)/∂u, n_u × n_u (eq. 29). 176 operations (85 add, 76 mul, 1 neg, 14 sin/cos).
 pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 3]; 3]) {
-    let (t0, t1) = math::sin_cos(phi[2]);
-    let t2 = 3.141592653589793 + phi[15];
-    let (t3, t4) = math::sin_cos(t2);
-    let t5 = (-1.5707963267948966) + phi[16];
-    let (t6, t7) = math::sin_cos(t5);
-    let t8 = t4 * t7 - t3 * t6;
-    let t9 = t4 * t6 + t3 * t7;
-    let t10 = (-1.5707963267948966) + phi[17];
-    let (t11, t12) = math::sin_cos(t10);
-    let t13 = t1 * (-25.0);
-    let t14 = t0 * (-25.0);
-    let t15 = (-25.0) + t4 * 50.0 + 50.0 * t8 + 50.0 * (t8 * t12 - t9 * t11)
-        - (phi[0] + t13);
-    let t16 = t3 * 50.0 + 50.0 * t9 + 50.0 * (t8 * t11 + t9 * t12) - (phi[1] + t14);
-    let (t17, t18) = math::sin_cos(phi[18]);
-    let t19 = 1.5707963267948966 + phi[19];
-    let (t20, t21) = math::sin_cos(t19);
-    let t22 = t18 * t21 - t17 * t20;
-    let t23 = t18 * t20 + t17 * t21;
-    let t24 = 1.5707963267948966 + phi[20];
-    let (t25, t26) = math::sin_cos(t24);
-    let t27 = t1 * 25.0;
-    let t28 = t0 * 25.0;
-    let t29 = 25.0 + 50.0 * t18 + 50.0 * t22 + 50.0 * (t22 * t26 - t23 * t25)
-        - (phi[0] + t27);
-    let t30 = 50.0 * t17 + 50.0 * t23 + 50.0 * (t22 * t25 + t23 * t26) - (phi[1] + t28);
-    let t31 = t0 * (-25.5);
-    let t32 = phi[0] - t31;
-    let t33 = t1 * (-25.5);
-    let t34 = 24.5 - (phi[1] + t33);
-    let t35 = t1 * t14;
-    let t36 = t0 * t13;
-    let t37 = t0 * t14;
-    let t38 = t1 * t13;
-    let t39 = t1 * t28;
-    let t40 = t0 * t27;
-    let t41 = t0 * t28;
-    let t42 = t1 * t27;
-    let t43 = t1 * t33;
-    let t44 = t0 * t31;
-    let t45 = t0 * t33;
-    let t46 = t1 * t31;
-    let t47 = t1 * phi[7] + (t1 * phi[5] + (t1 * phi[3] - t0 * phi[4]) - t0 * phi[6])
-        - t0 * phi[8];
-    let t48 = -(t1 * phi[8]
-        + (t0 * phi[7] + (t1 * phi[6] + (t0 * phi[5] + (t0 * phi[3] + t1 * phi[4])))));
-    let t49 = t43 - t44;
-    let t50 = t45 + t46;
-    let t51 = t39 + t40;
-    let t52 = t42 - t41;
-    let t53 = t38 - t37;
-    let t54 = t35 + t36;
-    let t55 = phi[6] * (t39 - t0 * t29 + t51 + (t1 * t30 - t40 - t51))
-        + (phi[4] * (t35 - t0 * t15 + t54 + (t1 * t16 - t36 - t54))
-            - phi[3] * (t53 - (t1 * t15 + t37) - (t0 * t16 + t38 + t53))
-            - phi[5] * (t52 - (t1 * t29 + t41) - (t0 * t30 + t42 + t52)))
-        - phi[7] * (t1 * t32 - t45 - t50 + (t46 - t0 * t34 + t50))
-        - phi[8] * (t49 - (t1 * t34 + t44) - (t0 * t32 + t43 + t49));
     out[0][0] = 0.0;
     out[0][1] = 0.0;
-    out[0][2] = t48;
+    let (t0, t1) = math::sin_cos(phi[2]);
+    let t2 = -math::mul_add(
+        t1,
+        phi[8],
+        math::mul_add(
+            t0,
+            phi[7],
+            math::mul_add(
+                t1,
+                phi[6],
+                math::mul_add(t0, phi[5], math::mul_add(t0, phi[3], t1 * phi[4])),
+            ),
+        ),
+    );
+    out[0][2] = t2;
     out[1][0] = 0.0;
     out[1][1] = 0.0;
-    out[1][2] = t47;
-    out[2][0] = t48;
-    out[2][1] = t47;
+    let t3 = math::sub_mul(
+        math::mul_add(
+            t1,
+            phi[7],
+            math::sub_mul(
+                math::mul_add(t1, phi[5], math::sub_mul(t1 * phi[3], t0, phi[4])),
+                t0,
+                phi[6],
+            ),
+        ),
+        t0,
+        phi[8],
+    );
+    out[1][2] = t3;
+    out[2][0] = t2;
+    out[2][1] = t3;
+    let t4 = t0 * 25.0;
+    let t5 = t1 * t4;
+    let (t6, t7) = math::sin_cos(phi[18]);
+    let t8 = 1.5707963267948966 + phi[19];
+    let (t9, t10) = math::sin_cos(t8);
+    let t11 = math::sub_mul(t7 * t10, t6, t9);
+    let t12 = 1.5707963267948966 + phi[20];
+    let (t13, t14) = math::sin_cos(t12);
+    let t15 = math::mul_add(t7, t9, t6 * t10);
+    let t16 = t1 * 25.0;
+    let t17 = math::add_mul(
+        math::add_mul(math::add_mul(25.0, 50.0, t7), 50.0, t11),
+        50.0,
+        math::sub_mul(t11 * t14, t15, t13),
+    ) - (phi[0] + t16);
+    let t18 = t0 * t16;
+    let t19 = t5 + t18;
+    let t20 = math::add_mul(
+        math::mul_add(50.0, t6, 50.0 * t15),
+        50.0,
+        math::mul_add(t11, t13, t15 * t14),
+    ) - (phi[1] + t4);
+    let t21 = t0 * (-25.0);
+    let t22 = t1 * t21;
+    let t23 = 3.141592653589793 + phi[15];
+    let (t24, t25) = math::sin_cos(t23);
+    let t26 = (-1.5707963267948966) + phi[16];
+    let (t27, t28) = math::sin_cos(t26);
+    let t29 = math::sub_mul(t25 * t28, t24, t27);
+    let t30 = (-1.5707963267948966) + phi[17];
+    let (t31, t32) = math::sin_cos(t30);
+    let t33 = math::mul_add(t25, t27, t24 * t28);
+    let t34 = t1 * (-25.0);
+    let t35 = math::add_mul(
+        math::add_mul(math::add_mul((-25.0), t25, 50.0), 50.0, t29),
+        50.0,
+        math::sub_mul(t29 * t32, t33, t31),
+    ) - (phi[0] + t34);
+    let t36 = t0 * t34;
+    let t37 = t22 + t36;
+    let t38 = math::add_mul(
+        math::mul_add(t24, 50.0, 50.0 * t33),
+        50.0,
+        math::mul_add(t29, t31, t33 * t32),
+    ) - (phi[1] + t21);
+    let t39 = t1 * t34;
+    let t40 = t0 * t21;
+    let t41 = t39 - t40;
+    let t42 = t1 * t16;
+    let t43 = t0 * t4;
+    let t44 = t42 - t43;
+    let t45 = t0 * (-25.5);
+    let t46 = phi[0] - t45;
+    let t47 = t1 * (-25.5);
+    let t48 = t0 * t47;
+    let t49 = t1 * t45;
+    let t50 = t48 + t49;
+    let t51 = 24.5 - (phi[1] + t47);
+    let t52 = t1 * t47;
+    let t53 = t0 * t45;
+    let t54 = t52 - t53;
+    let t55 = math::sub_mul(
+        math::sub_mul(
+            math::mul_add(
+                phi[6],
+                math::sub_mul(t5, t0, t17) + t19 + (math::mul_sub(t1, t20, t18) - t19),
+                math::sub_mul(
+                    math::sub_mul(
+                        phi[4]
+                            * (math::sub_mul(t22, t0, t35) + t37
+                                + (math::mul_sub(t1, t38, t36) - t37)),
+                        phi[3],
+                        t41 - math::mul_add(t1, t35, t40)
+                            - (math::mul_add(t0, t38, t39) + t41),
+                    ),
+                    phi[5],
+                    t44 - math::mul_add(t1, t17, t43)
+                        - (math::mul_add(t0, t20, t42) + t44),
+                ),
+            ),
+            phi[7],
+            math::mul_sub(t1, t46, t48) - t50 + (math::sub_mul(t49, t0, t51) + t50),
+        ),
+        phi[8],
+        t54 - math::mul_add(t1, t51, t53) - (math::mul_add(t0, t46, t52) + t54),
+    );
     out[2][2] = t55;
 }
 /// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (DESIGN.md; absent from eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
 pub fn block_q_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 3]) {
-    let (t0, t1) = math::sin_cos(phi[2]);
-    let t2 = 3.141592653589793 + phi[15];
-    let (t3, t4) = math::sin_cos(t2);
-    let t5 = (-1.5707963267948966) + phi[16];
-    let (t6, t7) = math::sin_cos(t5);
-    let t8 = t4 * t7 - t3 * t6;
-    let t9 = t4 * t6 + t3 * t7;
-    let t10 = 50.0 * t8;
-    let t11 = 50.0 * t9;
-    let t12 = (-1.5707963267948966) + phi[17];
-    let (t13, t14) = math::sin_cos(t12);
-    let t15 = 50.0 * (t8 * t14 - t9 * t13);
-    let t16 = 50.0 * (t8 * t13 + t9 * t14);
-    let t17 = t3 * 50.0 + t11 + t16;
-    let (t18, t19) = math::sin_cos(phi[18]);
-    let t20 = 1.5707963267948966 + phi[19];
-    let (t21, t22) = math::sin_cos(t20);
-    let t23 = t19 * t22 - t18 * t21;
-    let t24 = t19 * t21 + t18 * t22;
-    let t25 = 50.0 * t23;
-    let t26 = 50.0 * t24;
-    let t27 = 1.5707963267948966 + phi[20];
-    let (t28, t29) = math::sin_cos(t27);
-    let t30 = 50.0 * (t23 * t29 - t24 * t28);
-    let t31 = 50.0 * (t23 * t28 + t24 * t29);
-    let t32 = 50.0 * t18 + t26 + t31;
-    let t33 = t15 + (t4 * 50.0 + t10);
-    let t34 = t11 + t16;
-    let t35 = t10 + t15;
-    let t36 = t30 + (50.0 * t19 + t25);
-    let t37 = t26 + t31;
-    let t38 = t25 + t30;
-    let t39 = (t0 * t33 - t1 * t17) * phi[4] - (t0 * t17 + t1 * t33) * phi[3];
-    let t40 = (t0 * t35 - t1 * t34) * phi[4] - (t0 * t34 + t1 * t35) * phi[3];
-    let t41 = (t0 * t15 - t1 * t16) * phi[4] - (t0 * t16 + t1 * t15) * phi[3];
-    let t42 = (t0 * t36 - t1 * t32) * phi[6] - (t0 * t32 + t1 * t36) * phi[5];
-    let t43 = (t0 * t38 - t1 * t37) * phi[6] - (t0 * t37 + t1 * t38) * phi[5];
-    let t44 = (t0 * t30 - t1 * t31) * phi[6] - (t0 * t31 + t1 * t30) * phi[5];
     out[0][0] = 0.0;
     out[0][1] = 0.0;
     out[0][2] = 0.0;
@@ -1897,70 +2117,156 @@ pub fn block_q_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     out[1][3] = 0.0;
     out[1][4] = 0.0;
     out[1][5] = 0.0;
-    out[2][0] = t39;
-    out[2][1] = t40;
-    out[2][2] = t41;
-    out[2][3] = t42;
-    out[2][4] = t43;
-    out[2][5] = t44;
-}
-/// U_j = ∂(Jᵀ f)/∂u, n_q × n_u (eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
-pub fn block_u_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 3]; 6]) {
     let (t0, t1) = math::sin_cos(phi[2]);
     let t2 = 3.141592653589793 + phi[15];
     let (t3, t4) = math::sin_cos(t2);
     let t5 = (-1.5707963267948966) + phi[16];
     let (t6, t7) = math::sin_cos(t5);
-    let t8 = t4 * t7 - t3 * t6;
-    let t9 = t4 * t6 + t3 * t7;
-    let t10 = 50.0 * t8;
-    let t11 = 50.0 * t9;
-    let t12 = (-1.5707963267948966) + phi[17];
-    let (t13, t14) = math::sin_cos(t12);
-    let t15 = 50.0 * (t8 * t14 - t9 * t13);
-    let t16 = 50.0 * (t8 * t13 + t9 * t14);
-    let t17 = t3 * 50.0 + t11 + t16;
-    let (t18, t19) = math::sin_cos(phi[18]);
-    let t20 = 1.5707963267948966 + phi[19];
-    let (t21, t22) = math::sin_cos(t20);
-    let t23 = t19 * t22 - t18 * t21;
-    let t24 = t19 * t21 + t18 * t22;
-    let t25 = 50.0 * t23;
-    let t26 = 50.0 * t24;
-    let t27 = 1.5707963267948966 + phi[20];
-    let (t28, t29) = math::sin_cos(t27);
-    let t30 = 50.0 * (t23 * t29 - t24 * t28);
-    let t31 = 50.0 * (t23 * t28 + t24 * t29);
-    let t32 = 50.0 * t18 + t26 + t31;
-    let t33 = t15 + (t4 * 50.0 + t10);
-    let t34 = t11 + t16;
-    let t35 = t10 + t15;
-    let t36 = t30 + (50.0 * t19 + t25);
-    let t37 = t26 + t31;
-    let t38 = t25 + t30;
-    let t39 = (t0 * t17 + t1 * t33) * phi[3] + phi[4] * (t1 * t17 - t0 * t33);
-    let t40 = (t0 * t34 + t1 * t35) * phi[3] + phi[4] * (t1 * t34 - t0 * t35);
-    let t41 = (t0 * t16 + t1 * t15) * phi[3] + phi[4] * (t1 * t16 - t0 * t15);
-    let t42 = (t0 * t32 + t1 * t36) * phi[5] + phi[6] * (t1 * t32 - t0 * t36);
-    let t43 = (t0 * t37 + t1 * t38) * phi[5] + phi[6] * (t1 * t37 - t0 * t38);
-    let t44 = (t0 * t31 + t1 * t30) * phi[5] + phi[6] * (t1 * t31 - t0 * t30);
+    let t8 = math::sub_mul(t4 * t7, t3, t6);
+    let t9 = (-1.5707963267948966) + phi[17];
+    let (t10, t11) = math::sin_cos(t9);
+    let t12 = math::mul_add(t4, t6, t3 * t7);
+    let t13 = 50.0 * math::sub_mul(t8 * t11, t12, t10);
+    let t14 = 50.0 * t8;
+    let t15 = t13 + math::mul_add(t4, 50.0, t14);
+    let t16 = 50.0 * t12;
+    let t17 = 50.0 * math::mul_add(t8, t10, t12 * t11);
+    let t18 = math::mul_add(t3, 50.0, t16) + t17;
+    let t19 = math::sub_mul(
+        math::sub_mul(t0 * t15, t1, t18) * phi[4],
+        math::mul_add(t0, t18, t1 * t15),
+        phi[3],
+    );
+    out[2][0] = t19;
+    let t20 = t14 + t13;
+    let t21 = t16 + t17;
+    let t22 = math::sub_mul(
+        math::sub_mul(t0 * t20, t1, t21) * phi[4],
+        math::mul_add(t0, t21, t1 * t20),
+        phi[3],
+    );
+    out[2][1] = t22;
+    let t23 = math::sub_mul(
+        math::sub_mul(t0 * t13, t1, t17) * phi[4],
+        math::mul_add(t0, t17, t1 * t13),
+        phi[3],
+    );
+    out[2][2] = t23;
+    let (t24, t25) = math::sin_cos(phi[18]);
+    let t26 = 1.5707963267948966 + phi[19];
+    let (t27, t28) = math::sin_cos(t26);
+    let t29 = math::sub_mul(t25 * t28, t24, t27);
+    let t30 = 1.5707963267948966 + phi[20];
+    let (t31, t32) = math::sin_cos(t30);
+    let t33 = math::mul_add(t25, t27, t24 * t28);
+    let t34 = 50.0 * math::sub_mul(t29 * t32, t33, t31);
+    let t35 = 50.0 * t29;
+    let t36 = t34 + math::mul_add(50.0, t25, t35);
+    let t37 = 50.0 * t33;
+    let t38 = 50.0 * math::mul_add(t29, t31, t33 * t32);
+    let t39 = math::mul_add(50.0, t24, t37) + t38;
+    let t40 = math::sub_mul(
+        math::sub_mul(t0 * t36, t1, t39) * phi[6],
+        math::mul_add(t0, t39, t1 * t36),
+        phi[5],
+    );
+    out[2][3] = t40;
+    let t41 = t35 + t34;
+    let t42 = t37 + t38;
+    let t43 = math::sub_mul(
+        math::sub_mul(t0 * t41, t1, t42) * phi[6],
+        math::mul_add(t0, t42, t1 * t41),
+        phi[5],
+    );
+    out[2][4] = t43;
+    let t44 = math::sub_mul(
+        math::sub_mul(t0 * t34, t1, t38) * phi[6],
+        math::mul_add(t0, t38, t1 * t34),
+        phi[5],
+    );
+    out[2][5] = t44;
+}
+/// U_j = ∂(Jᵀ f)/∂u, n_q × n_u (eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
+pub fn block_u_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 3]; 6]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;
-    out[0][2] = t39;
+    let (t0, t1) = math::sin_cos(phi[2]);
+    let t2 = 3.141592653589793 + phi[15];
+    let (t3, t4) = math::sin_cos(t2);
+    let t5 = (-1.5707963267948966) + phi[16];
+    let (t6, t7) = math::sin_cos(t5);
+    let t8 = math::mul_add(t4, t6, t3 * t7);
+    let t9 = 50.0 * t8;
+    let t10 = math::sub_mul(t4 * t7, t3, t6);
+    let t11 = (-1.5707963267948966) + phi[17];
+    let (t12, t13) = math::sin_cos(t11);
+    let t14 = 50.0 * math::mul_add(t10, t12, t8 * t13);
+    let t15 = math::mul_add(t3, 50.0, t9) + t14;
+    let t16 = 50.0 * math::sub_mul(t10 * t13, t8, t12);
+    let t17 = 50.0 * t10;
+    let t18 = t16 + math::mul_add(t4, 50.0, t17);
+    let t19 = math::mul_add(
+        math::mul_add(t0, t15, t1 * t18),
+        phi[3],
+        phi[4] * math::sub_mul(t1 * t15, t0, t18),
+    );
+    out[0][2] = t19;
     out[1][0] = 0.0;
     out[1][1] = 0.0;
-    out[1][2] = t40;
+    let t20 = t9 + t14;
+    let t21 = t17 + t16;
+    let t22 = math::mul_add(
+        math::mul_add(t0, t20, t1 * t21),
+        phi[3],
+        phi[4] * math::sub_mul(t1 * t20, t0, t21),
+    );
+    out[1][2] = t22;
     out[2][0] = 0.0;
     out[2][1] = 0.0;
-    out[2][2] = t41;
+    let t23 = math::mul_add(
+        math::mul_add(t0, t14, t1 * t16),
+        phi[3],
+        phi[4] * math::sub_mul(t1 * t14, t0, t16),
+    );
+    out[2][2] = t23;
     out[3][0] = 0.0;
     out[3][1] = 0.0;
-    out[3][2] = t42;
+    let (t24, t25) = math::sin_cos(phi[18]);
+    let t26 = 1.5707963267948966 + phi[19];
+    let (t27, t28) = math::sin_cos(t26);
+    let t29 = math::mul_add(t25, t27, t24 * t28);
+    let t30 = 50.0 * t29;
+    let t31 = math::sub_mul(t25 * t28, t24, t27);
+    let t32 = 1.5707963267948966 + phi[20];
+    let (t33, t34) = math::sin_cos(t32);
+    let t35 = 50.0 * math::mul_add(t31, t33, t29 * t34);
+    let t36 = math::mul_add(50.0, t24, t30) + t35;
+    let t37 = 50.0 * math::sub_mul(t31 * t34, t29, t33);
+    let t38 = 50.0 * t31;
+    let t39 = t37 + math::mul_add(50.0, t25, t38);
+    let t40 = math::mul_add(
+        math::mul_add(t0, t36, t1 * t39),
+        phi[5],
+        phi[6] * math::sub_mul(t1 * t36, t0, t39),
+    );
+    out[3][2] = t40;
     out[4][0] = 0.0;
     out[4][1] = 0.0;
+    let t41 = t30 + t35;
+    let t42 = t38 + t37;
+    let t43 = math::mul_add(
+        math::mul_add(t0, t41, t1 * t42),
+        phi[5],
+        phi[6] * math::sub_mul(t1 * t41, t0, t42),
+    );
     out[4][2] = t43;
     out[5][0] = 0.0;
     out[5][1] = 0.0;
+    let t44 = math::mul_add(
+        math::mul_add(t0, t35, t1 * t37),
+        phi[5],
+        phi[6] * math::sub_mul(t1 * t35, t0, t37),
+    );
     out[5][2] = t44;
 }
 /// Q_j = ∂(Jᵀ f)/∂q, n_q × n_q (eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
@@ -1970,62 +2276,86 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     let (t3, t4) = math::sin_cos(t2);
     let t5 = (-1.5707963267948966) + phi[16];
     let (t6, t7) = math::sin_cos(t5);
-    let t8 = t4 * t7 - t3 * t6;
-    let t9 = t4 * t6 + t3 * t7;
-    let t10 = 50.0 * t8;
-    let t11 = 50.0 * t9;
-    let t12 = (-1.5707963267948966) + phi[17];
-    let (t13, t14) = math::sin_cos(t12);
-    let t15 = 50.0 * (t8 * t14 - t9 * t13);
-    let t16 = 50.0 * (t8 * t13 + t9 * t14);
-    let t17 = t3 * 50.0 + t11 + t16;
-    let (t18, t19) = math::sin_cos(phi[18]);
-    let t20 = 1.5707963267948966 + phi[19];
-    let (t21, t22) = math::sin_cos(t20);
-    let t23 = t19 * t22 - t18 * t21;
-    let t24 = t19 * t21 + t18 * t22;
-    let t25 = 50.0 * t23;
-    let t26 = 50.0 * t24;
-    let t27 = 1.5707963267948966 + phi[20];
-    let (t28, t29) = math::sin_cos(t27);
-    let t30 = 50.0 * (t23 * t29 - t24 * t28);
-    let t31 = 50.0 * (t23 * t28 + t24 * t29);
-    let t32 = 50.0 * t18 + t26 + t31;
-    let t33 = t15 + (t4 * 50.0 + t10);
-    let t34 = t11 + t16;
-    let t35 = t10 + t15;
-    let t36 = t30 + (50.0 * t19 + t25);
-    let t37 = t26 + t31;
-    let t38 = t25 + t30;
-    let t39 = (t0 * t33 - t1 * t17) * phi[4] - (t0 * t17 + t1 * t33) * phi[3];
-    let t40 = (t0 * t35 - t1 * t34) * phi[4] - (t0 * t34 + t1 * t35) * phi[3];
-    let t41 = (t0 * t15 - t1 * t16) * phi[4] - (t0 * t16 + t1 * t15) * phi[3];
-    let t42 = (t0 * t36 - t1 * t32) * phi[6] - (t0 * t32 + t1 * t36) * phi[5];
-    let t43 = (t0 * t38 - t1 * t37) * phi[6] - (t0 * t37 + t1 * t38) * phi[5];
-    let t44 = (t0 * t30 - t1 * t31) * phi[6] - (t0 * t31 + t1 * t30) * phi[5];
-    out[0][0] = t39;
-    out[0][1] = t40;
-    out[0][2] = t41;
+    let t8 = math::sub_mul(t4 * t7, t3, t6);
+    let t9 = (-1.5707963267948966) + phi[17];
+    let (t10, t11) = math::sin_cos(t9);
+    let t12 = math::mul_add(t4, t6, t3 * t7);
+    let t13 = 50.0 * math::sub_mul(t8 * t11, t12, t10);
+    let t14 = 50.0 * t8;
+    let t15 = t13 + math::mul_add(t4, 50.0, t14);
+    let t16 = 50.0 * t12;
+    let t17 = 50.0 * math::mul_add(t8, t10, t12 * t11);
+    let t18 = math::mul_add(t3, 50.0, t16) + t17;
+    let t19 = math::sub_mul(
+        math::sub_mul(t0 * t15, t1, t18) * phi[4],
+        math::mul_add(t0, t18, t1 * t15),
+        phi[3],
+    );
+    out[0][0] = t19;
+    let t20 = t14 + t13;
+    let t21 = t16 + t17;
+    let t22 = math::sub_mul(
+        math::sub_mul(t0 * t20, t1, t21) * phi[4],
+        math::mul_add(t0, t21, t1 * t20),
+        phi[3],
+    );
+    out[0][1] = t22;
+    let t23 = math::sub_mul(
+        math::sub_mul(t0 * t13, t1, t17) * phi[4],
+        math::mul_add(t0, t17, t1 * t13),
+        phi[3],
+    );
+    out[0][2] = t23;
     out[0][3] = 0.0;
     out[0][4] = 0.0;
     out[0][5] = 0.0;
-    out[1][0] = t40;
-    out[1][1] = t40;
-    out[1][2] = t41;
+    out[1][0] = t22;
+    out[1][1] = t22;
+    out[1][2] = t23;
     out[1][3] = 0.0;
     out[1][4] = 0.0;
     out[1][5] = 0.0;
-    out[2][0] = t41;
-    out[2][1] = t41;
-    out[2][2] = t41;
+    out[2][0] = t23;
+    out[2][1] = t23;
+    out[2][2] = t23;
     out[2][3] = 0.0;
     out[2][4] = 0.0;
     out[2][5] = 0.0;
     out[3][0] = 0.0;
     out[3][1] = 0.0;
     out[3][2] = 0.0;
-    out[3][3] = t42;
+    let (t24, t25) = math::sin_cos(phi[18]);
+    let t26 = 1.5707963267948966 + phi[19];
+    let (t27, t28) = math::sin_cos(t26);
+    let t29 = math::sub_mul(t25 * t28, t24, t27);
+    let t30 = 1.5707963267948966 + phi[20];
+    let (t31, t32) = math::sin_cos(t30);
+    let t33 = math::mul_add(t25, t27, t24 * t28);
+    let t34 = 50.0 * math::sub_mul(t29 * t32, t33, t31);
+    let t35 = 50.0 * t29;
+    let t36 = t34 + math::mul_add(50.0, t25, t35);
+    let t37 = 50.0 * t33;
+    let t38 = 50.0 * math::mul_add(t29, t31, t33 * t32);
+    let t39 = math::mul_add(50.0, t24, t37) + t38;
+    let t40 = math::sub_mul(
+        math::sub_mul(t0 * t36, t1, t39) * phi[6],
+        math::mul_add(t0, t39, t1 * t36),
+        phi[5],
+    );
+    out[3][3] = t40;
+    let t41 = t35 + t34;
+    let t42 = t37 + t38;
+    let t43 = math::sub_mul(
+        math::sub_mul(t0 * t41, t1, t42) * phi[6],
+        math::mul_add(t0, t42, t1 * t41),
+        phi[5],
+    );
     out[3][4] = t43;
+    let t44 = math::sub_mul(
+        math::sub_mul(t0 * t34, t1, t38) * phi[6],
+        math::mul_add(t0, t38, t1 * t34),
+        phi[5],
+    );
     out[3][5] = t44;
     out[4][0] = 0.0;
     out[4][1] = 0.0;
@@ -2043,11 +2373,6 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
 /// D_kq = diag(S σ − q), n_q × n_q (eq. 29; Φ_i*'s k_q block is −D_kq). 9 operations (6 add, 0 mul, 3 neg, 0 sin/cos).
 pub fn block_d_kq(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
     let t0 = phi[33] - phi[15];
-    let t1 = phi[34] - phi[16];
-    let t2 = phi[35] - phi[17];
-    let t3 = -(phi[18] + phi[33]);
-    let t4 = -(phi[19] + phi[34]);
-    let t5 = -(phi[20] + phi[35]);
     out[0][0] = t0;
     out[0][1] = 0.0;
     out[0][2] = 0.0;
@@ -2055,6 +2380,7 @@ pub fn block_d_kq(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6
     out[0][4] = 0.0;
     out[0][5] = 0.0;
     out[1][0] = 0.0;
+    let t1 = phi[34] - phi[16];
     out[1][1] = t1;
     out[1][2] = 0.0;
     out[1][3] = 0.0;
@@ -2062,6 +2388,7 @@ pub fn block_d_kq(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6
     out[1][5] = 0.0;
     out[2][0] = 0.0;
     out[2][1] = 0.0;
+    let t2 = phi[35] - phi[17];
     out[2][2] = t2;
     out[2][3] = 0.0;
     out[2][4] = 0.0;
@@ -2069,6 +2396,7 @@ pub fn block_d_kq(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6
     out[3][0] = 0.0;
     out[3][1] = 0.0;
     out[3][2] = 0.0;
+    let t3 = -(phi[18] + phi[33]);
     out[3][3] = t3;
     out[3][4] = 0.0;
     out[3][5] = 0.0;
@@ -2076,6 +2404,7 @@ pub fn block_d_kq(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6
     out[4][1] = 0.0;
     out[4][2] = 0.0;
     out[4][3] = 0.0;
+    let t4 = -(phi[19] + phi[34]);
     out[4][4] = t4;
     out[4][5] = 0.0;
     out[5][0] = 0.0;
@@ -2083,6 +2412,7 @@ pub fn block_d_kq(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6
     out[5][2] = 0.0;
     out[5][3] = 0.0;
     out[5][4] = 0.0;
+    let t5 = -(phi[20] + phi[35]);
     out[5][5] = t5;
 }
 /// Contact frames in {A}: per contact, {H_i} then {O_i}, each position (mm, 3) then rotation (row-major, 9). 81 operations (29 add, 34 mul, 4 neg, 14 sin/cos).
@@ -2091,84 +2421,90 @@ pub fn contact_frames(
     chart: &[f64; N_CHART],
     out: &mut [[f64; 24]; N_CONTACTS],
 ) {
-    let (t0, t1) = math::sin_cos(phi[2]);
-    let t2 = -t0;
-    let t3 = 3.141592653589793 + phi[15];
+    let t0 = 3.141592653589793 + phi[15];
+    let (t1, t2) = math::sin_cos(t0);
+    let t3 = (-1.5707963267948966) + phi[16];
     let (t4, t5) = math::sin_cos(t3);
-    let t6 = (-1.5707963267948966) + phi[16];
-    let (t7, t8) = math::sin_cos(t6);
-    let t9 = t5 * t8 - t4 * t7;
-    let t10 = t5 * t7 + t4 * t8;
-    let t11 = (-1.5707963267948966) + phi[17];
-    let (t12, t13) = math::sin_cos(t11);
-    let t14 = t9 * t13 - t10 * t12;
-    let t15 = t9 * t12 + t10 * t13;
-    let t16 = -t15;
-    let t17 = (-25.0) + t5 * 50.0 + 50.0 * t9 + 50.0 * t14;
-    let t18 = t4 * 50.0 + 50.0 * t10 + 50.0 * t15;
-    let t19 = phi[0] + t1 * (-25.0);
-    let t20 = phi[1] + t0 * (-25.0);
-    let (t21, t22) = math::sin_cos(phi[18]);
-    let t23 = 1.5707963267948966 + phi[19];
-    let (t24, t25) = math::sin_cos(t23);
-    let t26 = t22 * t25 - t21 * t24;
-    let t27 = t22 * t24 + t21 * t25;
-    let t28 = 1.5707963267948966 + phi[20];
-    let (t29, t30) = math::sin_cos(t28);
-    let t31 = t26 * t30 - t27 * t29;
-    let t32 = t26 * t29 + t27 * t30;
-    let t33 = -t32;
-    let t34 = -t31;
-    let t35 = 25.0 + 50.0 * t22 + 50.0 * t26 + 50.0 * t31;
-    let t36 = 50.0 * t21 + 50.0 * t27 + 50.0 * t32;
-    let t37 = phi[0] + t1 * 25.0;
-    let t38 = phi[1] + t0 * 25.0;
-    let t39 = phi[0] - t0 * (-25.5);
-    let t40 = phi[1] + t1 * (-25.5);
-    out[0][0] = t17;
-    out[0][1] = t18;
+    let t6 = math::sub_mul(t2 * t5, t1, t4);
+    let t7 = (-1.5707963267948966) + phi[17];
+    let (t8, t9) = math::sin_cos(t7);
+    let t10 = math::mul_add(t2, t4, t1 * t5);
+    let t11 = math::sub_mul(t6 * t9, t10, t8);
+    let t12 = math::add_mul(
+        math::add_mul(math::add_mul((-25.0), t2, 50.0), 50.0, t6),
+        50.0,
+        t11,
+    );
+    out[0][0] = t12;
+    let t13 = math::mul_add(t6, t8, t10 * t9);
+    let t14 = math::add_mul(math::mul_add(t1, 50.0, 50.0 * t10), 50.0, t13);
+    out[0][1] = t14;
     out[0][2] = 0.0;
-    out[0][3] = t14;
-    out[0][4] = t16;
+    out[0][3] = t11;
+    let t15 = -t13;
+    out[0][4] = t15;
     out[0][5] = 0.0;
-    out[0][6] = t15;
-    out[0][7] = t14;
+    out[0][6] = t13;
+    out[0][7] = t11;
     out[0][8] = 0.0;
     out[0][9] = 0.0;
     out[0][10] = 0.0;
     out[0][11] = 1.0;
-    out[0][12] = t19;
-    out[0][13] = t20;
+    let (t16, t17) = math::sin_cos(phi[2]);
+    let t18 = math::add_mul(phi[0], t17, (-25.0));
+    out[0][12] = t18;
+    let t19 = math::add_mul(phi[1], t16, (-25.0));
+    out[0][13] = t19;
     out[0][14] = 0.0;
-    out[0][15] = t1;
-    out[0][16] = t2;
+    out[0][15] = t17;
+    let t20 = -t16;
+    out[0][16] = t20;
     out[0][17] = 0.0;
-    out[0][18] = t0;
-    out[0][19] = t1;
+    out[0][18] = t16;
+    out[0][19] = t17;
     out[0][20] = 0.0;
     out[0][21] = 0.0;
     out[0][22] = 0.0;
     out[0][23] = 1.0;
-    out[1][0] = t35;
-    out[1][1] = t36;
+    let (t21, t22) = math::sin_cos(phi[18]);
+    let t23 = 1.5707963267948966 + phi[19];
+    let (t24, t25) = math::sin_cos(t23);
+    let t26 = math::sub_mul(t22 * t25, t21, t24);
+    let t27 = 1.5707963267948966 + phi[20];
+    let (t28, t29) = math::sin_cos(t27);
+    let t30 = math::mul_add(t22, t24, t21 * t25);
+    let t31 = math::sub_mul(t26 * t29, t30, t28);
+    let t32 = math::add_mul(
+        math::add_mul(math::add_mul(25.0, 50.0, t22), 50.0, t26),
+        50.0,
+        t31,
+    );
+    out[1][0] = t32;
+    let t33 = math::mul_add(t26, t28, t30 * t29);
+    let t34 = math::add_mul(math::mul_add(50.0, t21, 50.0 * t30), 50.0, t33);
+    out[1][1] = t34;
     out[1][2] = 0.0;
-    out[1][3] = t34;
-    out[1][4] = t32;
+    let t35 = -t31;
+    out[1][3] = t35;
+    out[1][4] = t33;
     out[1][5] = 0.0;
-    out[1][6] = t33;
-    out[1][7] = t34;
+    let t36 = -t33;
+    out[1][6] = t36;
+    out[1][7] = t35;
     out[1][8] = 0.0;
     out[1][9] = 0.0;
     out[1][10] = 0.0;
     out[1][11] = 1.0;
+    let t37 = math::add_mul(phi[0], t17, 25.0);
     out[1][12] = t37;
+    let t38 = math::add_mul(phi[1], t16, 25.0);
     out[1][13] = t38;
     out[1][14] = 0.0;
-    out[1][15] = t1;
-    out[1][16] = t2;
+    out[1][15] = t17;
+    out[1][16] = t20;
     out[1][17] = 0.0;
-    out[1][18] = t0;
-    out[1][19] = t1;
+    out[1][18] = t16;
+    out[1][19] = t17;
     out[1][20] = 0.0;
     out[1][21] = 0.0;
     out[1][22] = 0.0;
@@ -2185,14 +2521,16 @@ pub fn contact_frames(
     out[2][9] = 0.0;
     out[2][10] = 0.0;
     out[2][11] = 1.0;
+    let t39 = math::sub_mul(phi[0], t16, (-25.5));
     out[2][12] = t39;
+    let t40 = math::add_mul(phi[1], t17, (-25.5));
     out[2][13] = t40;
     out[2][14] = 0.0;
-    out[2][15] = t1;
-    out[2][16] = t2;
+    out[2][15] = t17;
+    out[2][16] = t20;
     out[2][17] = 0.0;
-    out[2][18] = t0;
-    out[2][19] = t1;
+    out[2][18] = t16;
+    out[2][19] = t17;
     out[2][20] = 0.0;
     out[2][21] = 0.0;
     out[2][22] = 0.0;
@@ -2515,6 +2853,40 @@ mod math {
             2 => (-s, -c),
             _ => (-c, s),
         }
+    }
+    /// a·b + c: one fused multiply-add (a single rounding) where the build enables
+    /// the instruction (std builds for x86-64 with `fma`, e.g. `-C
+    /// target-cpu=native`), else the product rounded, then the sum, exactly as
+    /// `a * b + c` (a software `fma` would cost far more than it saves).
+    #[inline(always)]
+    pub fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+        #[cfg(
+            all(not(feature = "libm"), target_arch = "x86_64", target_feature = "fma")
+        )] { a.mul_add(b, c) }
+        #[cfg(
+            not(
+                all(
+                    not(feature = "libm"),
+                    target_arch = "x86_64",
+                    target_feature = "fma"
+                )
+            )
+        )] { a * b + c }
+    }
+    /// a + b·c (as `mul_add`).
+    #[inline(always)]
+    pub fn add_mul(a: f64, b: f64, c: f64) -> f64 {
+        mul_add(b, c, a)
+    }
+    /// a·b − c (as `mul_add`).
+    #[inline(always)]
+    pub fn mul_sub(a: f64, b: f64, c: f64) -> f64 {
+        mul_add(a, b, -c)
+    }
+    /// a − b·c (as `mul_add`).
+    #[inline(always)]
+    pub fn sub_mul(a: f64, b: f64, c: f64) -> f64 {
+        mul_add(-b, c, a)
     }
     /// sin x.
     #[inline(always)]

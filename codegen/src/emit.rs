@@ -76,6 +76,8 @@ struct Emitter<'g> {
     /// Arguments whose sine and cosine are both live: computed together by one
     /// `math::sin_cos` (one argument reduction).
     paired: std::collections::HashSet<Id>,
+    /// Live nodes already placed in a statement list (or inlined) by [`Self::stmts`].
+    placed: std::collections::HashSet<Id>,
     count: OpCount,
 }
 
@@ -166,6 +168,7 @@ impl<'g> Emitter<'g> {
             inline,
             names: HashMap::new(),
             paired,
+            placed: std::collections::HashSet::new(),
             count: OpCount::default(),
         }
     }
@@ -241,16 +244,41 @@ impl<'g> Emitter<'g> {
         if p < need { quote!((#t)) } else { t }
     }
 
+    /// The factors of a product printed inline at its single use (a sum then becomes one
+    /// multiply-add, [`math`'s `mul_add` family](self)).
+    fn inline_product(&self, id: Id) -> Option<(Id, Id)> {
+        match self.g.node(id) {
+            Node::Mul(p, q) if self.inline.contains(&id) => Some((p, q)),
+            _ => None,
+        }
+    }
+
     /// The expression of a node (its operands named or inlined).
     fn expr(&self, id: Id) -> (TokenStream, u8) {
         let g = self.g;
         match g.node(id) {
             Node::Add(a, b) => match Self::sub_of(g, a, b) {
                 Some((x, y)) => {
+                    if let Some((p, q)) = self.inline_product(y) {
+                        let (p, q, x) = (self.operand(p).0, self.operand(q).0, self.operand(x).0);
+                        return (quote!(math::sub_mul(#x, #p, #q)), P_ATOM);
+                    }
+                    if let Some((p, q)) = self.inline_product(x) {
+                        let (p, q, y) = (self.operand(p).0, self.operand(q).0, self.operand(y).0);
+                        return (quote!(math::mul_sub(#p, #q, #y)), P_ATOM);
+                    }
                     let (x, y) = (self.child(x, P_SUM), self.child(y, P_PRODUCT));
                     (quote!(#x - #y), P_SUM)
                 }
                 None => {
+                    if let Some((p, q)) = self.inline_product(a) {
+                        let (p, q, b) = (self.operand(p).0, self.operand(q).0, self.operand(b).0);
+                        return (quote!(math::mul_add(#p, #q, #b)), P_ATOM);
+                    }
+                    if let Some((p, q)) = self.inline_product(b) {
+                        let (p, q, a) = (self.operand(p).0, self.operand(q).0, self.operand(a).0);
+                        return (quote!(math::add_mul(#a, #p, #q)), P_ATOM);
+                    }
                     let (x, y) = (self.child(a, P_SUM), self.child(b, P_PRODUCT));
                     (quote!(#x + #y), P_SUM)
                 }
@@ -275,19 +303,51 @@ impl<'g> Emitter<'g> {
         }
     }
 
-    /// `let` statements for the live nodes among `section` (topological order), counting
-    /// their operations; inlined nodes are counted here too and printed at their use.
+    /// The live nodes among `section` that `roots` need and that are not placed yet, in
+    /// depth-first post-order (each node right after its operands, the first operand's
+    /// subtree first), marked placed.
+    ///
+    /// Emitting each output's dependencies just before the output is stored keeps the
+    /// values' live ranges short: the compiler's register allocator follows the
+    /// statement order, and a topological order over the whole graph (all of E's
+    /// kinematics, then all Jacobian entries, then all stores) keeps thousands of values
+    /// alive at once, which spill to a stack frame of many kilobytes.
+    fn post_order(&mut self, roots: &[Id], section: &dyn Fn(Id) -> bool) -> Vec<Id> {
+        let mut order = Vec::new();
+        // (node, whether its operands are pushed)
+        let mut stack: Vec<(Id, bool)> = roots.iter().rev().map(|&r| (r, false)).collect();
+        while let Some((id, expanded)) = stack.pop() {
+            if expanded {
+                order.push(id);
+                continue;
+            }
+            if Self::is_leaf(self.g, id) || !section(id) || !self.placed.insert(id) {
+                continue;
+            }
+            stack.push((id, true));
+            for op in Self::operands(self.g, id).into_iter().flatten().rev() {
+                stack.push((op, false));
+            }
+        }
+        order
+    }
+
+    /// `let` statements for the live nodes among `section` that `roots` need and that no
+    /// earlier call placed (depth-first order, [`Self::post_order`]), counting their
+    /// operations; inlined nodes are counted here too and printed at their use.
     ///
     /// `top`: the statements are at the function's top level (visible to every later
     /// section), so a sine/cosine pair may be bound here even when one of the two is
     /// used only later.
-    fn stmts(&mut self, section: &dyn Fn(Id) -> bool, top: bool) -> Vec<TokenStream> {
+    fn stmts(
+        &mut self,
+        roots: &[Id],
+        section: &dyn Fn(Id) -> bool,
+        top: bool,
+    ) -> Vec<TokenStream> {
         let mut out = Vec::new();
-        let live = std::mem::take(&mut self.live);
+        let live = self.post_order(roots, section);
         for &id in &live {
-            if !section(id) {
-                continue;
-            }
             let trig = match self.g.node(id) {
                 Node::Sin(a) => Some((a, Node::Cos(a), true)),
                 Node::Cos(a) => Some((a, Node::Sin(a), false)),
@@ -338,7 +398,6 @@ impl<'g> Emitter<'g> {
             out.push(quote!(let #n = #e;));
             self.names.insert(id, n);
         }
-        self.live = live;
         out
     }
 
@@ -356,8 +415,9 @@ fn body(
     assign: &dyn Fn(usize, TokenStream) -> TokenStream,
 ) -> (TokenStream, OpCount) {
     let mut em = Emitter::new(g, Args::Phi { n_phi }, outputs);
-    let mut stmts = em.stmts(&|_| true, true);
+    let mut stmts = Vec::new();
     for (k, &o) in outputs.iter().enumerate() {
+        stmts.extend(em.stmts(&[o], &|_| true, true));
         stmts.push(assign(k, em.value(o)));
     }
     (quote!(#(#stmts)*), em.count)
@@ -399,34 +459,31 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
         let m = mask.get(&id).copied().unwrap_or(0);
         if m & E != 0 { E } else { m }
     };
-    let e_stmts = em.stmts(&|id| group(id) == E, true);
-    let e_out = sys.residual.iter().enumerate().map(|(k, &o)| {
+    // each output's statements just before its store (see `Emitter::post_order`)
+    let mut e_stmts = Vec::new();
+    for (k, &o) in sys.residual.iter().enumerate() {
+        e_stmts.extend(em.stmts(&[o], &|id| group(id) == E, true));
         let k = lit_usize(k);
         let v = em.value(o);
-        quote!(e[#k] = #v;)
-    });
-    let e_out: Vec<TokenStream> = e_out.collect();
-    let shared = em.stmts(&|id| group(id) == D | I, true);
-    let d_stmts = em.stmts(&|id| group(id) == D, false);
-    let d_out: Vec<TokenStream> = sys
-        .phi_d_star
-        .iter()
-        .map(|&(r, c, o)| {
-            let k = lit_usize(c * n_d + r);
-            let v = em.value(o);
-            quote!(jd[#k] = #v;)
-        })
-        .collect();
-    let i_stmts = em.stmts(&|id| group(id) == I, false);
-    let i_out: Vec<TokenStream> = sys
-        .phi_i_star
-        .iter()
-        .map(|&(r, c, o)| {
-            let k = lit_usize(c * n_d + r);
-            let v = em.value(o);
-            quote!(ji[#k] = #v;)
-        })
-        .collect();
+        e_stmts.push(quote!(e[#k] = #v;));
+    }
+    let both: Vec<Id> = jd.iter().chain(&ji).copied().collect();
+    let shared = em.stmts(&both, &|id| group(id) == D | I, true);
+    let mut d_stmts = Vec::new();
+    for &(r, c, o) in &sys.phi_d_star {
+        d_stmts.extend(em.stmts(&[o], &|id| group(id) == D, false));
+        let k = lit_usize(c * n_d + r);
+        let v = em.value(o);
+        d_stmts.push(quote!(jd[#k] = #v;));
+    }
+    let mut i_stmts = Vec::new();
+    for &(r, c, o) in &sys.phi_i_star {
+        i_stmts.extend(em.stmts(&[o], &|id| group(id) == I, false));
+        let k = lit_usize(c * n_d + r);
+        let v = em.value(o);
+        i_stmts.push(quote!(ji[#k] = #v;));
+    }
+    debug_assert_eq!(em.placed.len(), em.live.len(), "every live node is emitted");
     let count = em.count;
     let doc = format!(
         " The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the \
@@ -459,18 +516,15 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
             ji: Option<&mut [f64; N_D * N_I]>,
         ) {
             #(#e_stmts)*
-            #(#e_out)*
             if jd.is_none() && ji.is_none() {
                 return;
             }
             #(#shared)*
             if let Some(jd) = jd {
                 #(#d_stmts)*
-                #(#d_out)*
             }
             if let Some(ji) = ji {
                 #(#i_stmts)*
-                #(#i_out)*
             }
         }
     };
@@ -499,21 +553,18 @@ fn kernel_directional_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, 
         },
         &outputs,
     );
-    let stmts = em.stmts(&|_| true, true);
-    let out = dir
+    let mut stmts = Vec::new();
+    for (&(r, c, o), dst) in dir
         .phi_d_star
         .iter()
-        .map(|&(r, c, o)| {
-            let k = lit_usize(c * n_d + r);
-            let v = em.value(o);
-            quote!(djd[#k] = #v;)
-        })
-        .chain(dir.phi_i_star.iter().map(|&(r, c, o)| {
-            let k = lit_usize(c * n_d + r);
-            let v = em.value(o);
-            quote!(dji[#k] = #v;)
-        }));
-    let out: Vec<TokenStream> = out.collect();
+        .map(|t| (t, quote!(djd)))
+        .chain(dir.phi_i_star.iter().map(|t| (t, quote!(dji))))
+    {
+        stmts.extend(em.stmts(&[o], &|_| true, true));
+        let k = lit_usize(c * n_d + r);
+        let v = em.value(o);
+        stmts.push(quote!(#dst[#k] = #v;));
+    }
     let count = em.count;
     // an argument no output reads is named `_x` (no unused-variable warning)
     let uses = |range: std::ops::Range<usize>| {
@@ -555,7 +606,6 @@ fn kernel_directional_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, 
             dji: &mut [f64; N_D * N_I],
         ) {
             #(#stmts)*
-            #(#out)*
         }
     };
     (f, count)
@@ -1277,6 +1327,30 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
                     _ => (-c, s),
                 }
             }
+            /// a·b + c: one fused multiply-add (a single rounding) where the build enables
+            /// the instruction (std builds for x86-64 with `fma`, e.g. `-C
+            /// target-cpu=native`), else the product rounded, then the sum, exactly as
+            /// `a * b + c` (a software `fma` would cost far more than it saves).
+            #[inline(always)]
+            pub fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+                #[cfg(all(not(feature = "libm"), target_arch = "x86_64", target_feature = "fma"))]
+                {
+                    a.mul_add(b, c)
+                }
+                #[cfg(not(all(not(feature = "libm"), target_arch = "x86_64", target_feature = "fma")))]
+                {
+                    a * b + c
+                }
+            }
+            /// a + b·c (as `mul_add`).
+            #[inline(always)]
+            pub fn add_mul(a: f64, b: f64, c: f64) -> f64 { mul_add(b, c, a) }
+            /// a·b − c (as `mul_add`).
+            #[inline(always)]
+            pub fn mul_sub(a: f64, b: f64, c: f64) -> f64 { mul_add(a, b, -c) }
+            /// a − b·c (as `mul_add`).
+            #[inline(always)]
+            pub fn sub_mul(a: f64, b: f64, c: f64) -> f64 { mul_add(-b, c, a) }
             /// sin x.
             #[inline(always)]
             pub fn sin(x: f64) -> f64 { sin_cos(x).0 }
