@@ -339,12 +339,7 @@ impl<'g> Emitter<'g> {
     /// `top`: the statements are at the function's top level (visible to every later
     /// section), so a sine/cosine pair may be bound here even when one of the two is
     /// used only later.
-    fn stmts(
-        &mut self,
-        roots: &[Id],
-        section: &dyn Fn(Id) -> bool,
-        top: bool,
-    ) -> Vec<TokenStream> {
+    fn stmts(&mut self, roots: &[Id], section: &dyn Fn(Id) -> bool, top: bool) -> Vec<TokenStream> {
         let mut out = Vec::new();
         let live = self.post_order(roots, section);
         for &id in &live {
