@@ -4168,8 +4168,58 @@ pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]
         );
     out[51] = t532;
 }
-/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. 12278 operations (5332 add, 6631 mul, 279 neg, 36 sin/cos).
+/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both (each sum of a single-use product then one fused multiply-add, so the results differ from the portable copy's by rounding). 12278 operations (5332 add, 6631 mul, 279 neg, 36 sin/cos).
 pub fn kernel(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &[f64; N_CHART],
+    e: &mut [f64; N_D],
+    jd: Option<&mut [f64; N_D * N_D]>,
+    ji: Option<&mut [f64; N_D * N_I]>,
+) {
+    #[cfg(
+        all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma"))
+    )]
+    if std::is_x86_feature_detected!("fma") && std::is_x86_feature_detected!("avx2") {
+        unsafe { kernel_fma(phi_d, phi_i, chart, e, jd, ji) };
+        return;
+    }
+    kernel_portable(phi_d, phi_i, chart, e, jd, ji);
+}
+/// `kernel` without the run-time choice: the code every target runs (a multiply-add
+/// fused only where the build enables FMA), bit for bit the separate functions'
+/// arithmetic in such builds.
+pub fn kernel_portable(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &[f64; N_CHART],
+    e: &mut [f64; N_D],
+    jd: Option<&mut [f64; N_D * N_D]>,
+    ji: Option<&mut [f64; N_D * N_I]>,
+) {
+    kernel_body::<math::Plain>(phi_d, phi_i, chart, e, jd, ji);
+}
+/// `kernel` compiled for AVX2 + FMA, every sum of a single-use product one fused
+/// multiply-add.
+///
+/// # Safety
+///
+/// The CPU must have AVX2 and FMA.
+#[cfg(all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma")))]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn kernel_fma(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &[f64; N_CHART],
+    e: &mut [f64; N_D],
+    jd: Option<&mut [f64; N_D * N_D]>,
+    ji: Option<&mut [f64; N_D * N_I]>,
+) {
+    kernel_body::<math::Fused>(phi_d, phi_i, chart, e, jd, ji);
+}
+/// The body of `kernel`, its multiply-adds by `F`.
+#[inline(always)]
+fn kernel_body<F: math::MulAdd>(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
     chart: &[f64; N_CHART],
@@ -4184,134 +4234,134 @@ pub fn kernel(
     let t6 = t5 * t2;
     let (t7, t8) = math::sin_cos(phi_d[3]);
     let t9 = t5 * t1;
-    let t10 = math::mul_add(t4, t7, t9 * t8);
+    let t10 = F::mul_add(t4, t7, t9 * t8);
     let t11 = t2 * t10;
-    let t12 = math::mul_add(t1, t6, t11);
+    let t12 = F::mul_add(t1, t6, t11);
     let t13 = t1 * t10;
-    let t14 = math::mul_sub(t2, t6, t13);
+    let t14 = F::mul_sub(t2, t6, t13);
     let t15 = t9 * t7;
     let t16 = t4 * t8;
     let t17 = t15 - t16;
-    let t18 = math::mul_add(t5, t14, t4 * t17);
-    let t19 = math::sub_mul(t5 * t17, t4, t14);
-    let t20 = math::mul_add(t12, chart[8], math::mul_add(t18, chart[2], t19 * chart[5]));
-    let t21 = math::mul_add(t12, chart[6], math::mul_add(t18, chart[0], t19 * chart[3]));
-    let t22 = math::mul_add(t12, chart[7], math::mul_add(t18, chart[1], t19 * chart[4]));
-    let t23 = math::mul_add(
+    let t18 = F::mul_add(t5, t14, t4 * t17);
+    let t19 = F::sub_mul(t5 * t17, t4, t14);
+    let t20 = F::mul_add(t12, chart[8], F::mul_add(t18, chart[2], t19 * chart[5]));
+    let t21 = F::mul_add(t12, chart[6], F::mul_add(t18, chart[0], t19 * chart[3]));
+    let t22 = F::mul_add(t12, chart[7], F::mul_add(t18, chart[1], t19 * chart[4]));
+    let t23 = F::mul_add(
         t20,
         (-0.08343136566249877),
-        math::mul_add(t21, 0.3931875751677145, t22 * (-0.9156651887875958)),
+        F::mul_add(t21, 0.3931875751677145, t22 * (-0.9156651887875958)),
     );
-    let t24 = math::mul_add(
+    let t24 = F::mul_add(
         t20,
         0.5587015443235339,
-        math::mul_add(t21, 0.7793242806800862, t22 * 0.28373623299283635),
+        F::mul_add(t21, 0.7793242806800862, t22 * 0.28373623299283635),
     );
-    let t25 = math::mul_add(
+    let t25 = F::mul_add(
         t20,
         (-0.8251616760333631),
-        math::mul_add(t21, 0.48791105365240456, t22 * 0.2846945944861117),
+        F::mul_add(t21, 0.48791105365240456, t22 * 0.2846945944861117),
     );
-    let t26 = math::mul_add(
+    let t26 = F::mul_add(
         t20,
         0.5339018305723495,
-        math::mul_add(t21, 0.6700888485341229, t22 * (-0.5156837891399225)),
+        F::mul_add(t21, 0.6700888485341229, t22 * (-0.5156837891399225)),
     );
-    let t27 = math::mul_add(
+    let t27 = F::mul_add(
         t20,
         0.347030182288091,
-        math::mul_add(t21, 0.38249471803223783, t22 * 0.8563105997583664),
+        F::mul_add(t21, 0.38249471803223783, t22 * 0.8563105997583664),
     );
-    let t28 = math::mul_add(
+    let t28 = F::mul_add(
         t20,
         (-0.7710505093005183),
-        math::mul_add(t21, 0.6361436360977393, t22 * 0.028326425114347215),
+        F::mul_add(t21, 0.6361436360977393, t22 * 0.028326425114347215),
     );
-    let t29 = math::mul_add(
+    let t29 = F::mul_add(
         t20,
         0.6969738191191065,
-        math::mul_add(t21, 0.7076989476887955, t22 * (-0.11571384922600325)),
+        F::mul_add(t21, 0.7076989476887955, t22 * (-0.11571384922600325)),
     );
-    let t30 = math::mul_add(
+    let t30 = F::mul_add(
         t20,
         0.11333465803478206,
-        math::mul_add(t21, 0.05062556292419449, t22 * 0.9922662483762851),
+        F::mul_add(t21, 0.05062556292419449, t22 * 0.9922662483762851),
     );
-    let t31 = math::mul_add(
+    let t31 = F::mul_add(
         t20,
         (-0.7080838585581977),
-        math::mul_add(t21, 0.7046979862457248, t22 * 0.04492212629155428),
+        F::mul_add(t21, 0.7046979862457248, t22 * 0.04492212629155428),
     );
-    let t32 = math::mul_add(
+    let t32 = F::mul_add(
         t20,
         0.03779857600992187,
-        math::mul_add(t21, 0.2072829525810523, t22 * 0.9775505333336498),
+        F::mul_add(t21, 0.2072829525810523, t22 * 0.9775505333336498),
     );
-    let t33 = math::mul_add(
+    let t33 = F::mul_add(
         t20,
         (-0.8912514138595288),
-        math::mul_add(t21, (-0.4354251423748736), t22 * 0.12679062536801342),
+        F::mul_add(t21, (-0.4354251423748736), t22 * 0.12679062536801342),
     );
-    let t34 = math::mul_add(
+    let t34 = F::mul_add(
         t20,
         (-0.4519316153413179),
-        math::mul_add(t21, 0.8760358000430704, t22 * (-0.1682827742161528)),
+        F::mul_add(t21, 0.8760358000430704, t22 * (-0.1682827742161528)),
     );
-    let t35 = math::mul_add(
+    let t35 = F::mul_add(
         t20,
         (-0.22211900462375367),
-        math::mul_add(t21, (-0.7091868097068389), t22 * 0.6691167437172596),
+        F::mul_add(t21, (-0.7091868097068389), t22 * 0.6691167437172596),
     );
-    let t36 = math::mul_add(
+    let t36 = F::mul_add(
         t20,
         (-0.9433368173481008),
-        math::mul_add(t21, 0.3298306019258682, t22 * 0.03643381765304362),
+        F::mul_add(t21, 0.3298306019258682, t22 * 0.03643381765304362),
     );
-    let t37 = math::mul_add(
+    let t37 = F::mul_add(
         t20,
         (-0.24653356124574333),
-        math::mul_add(t21, (-0.623109816140827), t22 * (-0.74226367296833)),
+        F::mul_add(t21, (-0.623109816140827), t22 * (-0.74226367296833)),
     );
-    let t38 = math::mul_add(
+    let t38 = F::mul_add(
         t23,
         phi_d[20],
-        math::mul_add(
+        F::mul_add(
             t24,
             phi_d[19],
-            math::mul_add(
+            F::mul_add(
                 t25,
                 phi_d[18],
-                math::mul_add(
+                F::mul_add(
                     t26,
                     phi_d[17],
-                    math::mul_add(
+                    F::mul_add(
                         t27,
                         phi_d[16],
-                        math::mul_add(
+                        F::mul_add(
                             t28,
                             phi_d[15],
-                            math::mul_add(
+                            F::mul_add(
                                 t29,
                                 phi_d[14],
-                                math::mul_add(
+                                F::mul_add(
                                     t30,
                                     phi_d[13],
-                                    math::mul_add(
+                                    F::mul_add(
                                         t31,
                                         phi_d[12],
-                                        math::mul_add(
+                                        F::mul_add(
                                             t32,
                                             phi_d[11],
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t33,
                                                 phi_d[10],
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t34,
                                                     phi_d[9],
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t35,
                                                         phi_d[8],
-                                                        math::mul_add(t36, phi_d[6], t37 * phi_d[7]),
+                                                        F::mul_add(t36, phi_d[6], t37 * phi_d[7]),
                                                     ),
                                                 ),
                                             ),
@@ -4328,134 +4378,134 @@ pub fn kernel(
     e[0] = t38;
     let t39 = t4 * t2;
     let t40 = t4 * t1;
-    let t41 = math::sub_mul(t40 * t8, t5, t7);
+    let t41 = F::sub_mul(t40 * t8, t5, t7);
     let t42 = t2 * t41;
-    let t43 = math::mul_add(t1, t39, t42);
+    let t43 = F::mul_add(t1, t39, t42);
     let t44 = t1 * t41;
-    let t45 = math::mul_sub(t2, t39, t44);
-    let t46 = math::mul_add(t5, t8, t40 * t7);
+    let t45 = F::mul_sub(t2, t39, t44);
+    let t46 = F::mul_add(t5, t8, t40 * t7);
     let t47 = t4 * t46;
-    let t48 = math::mul_add(t5, t45, t47);
+    let t48 = F::mul_add(t5, t45, t47);
     let t49 = t5 * t46;
-    let t50 = math::sub_mul(t49, t4, t45);
-    let t51 = math::mul_add(t43, chart[8], math::mul_add(t48, chart[2], t50 * chart[5]));
-    let t52 = math::mul_add(t43, chart[6], math::mul_add(t48, chart[0], t50 * chart[3]));
-    let t53 = math::mul_add(t43, chart[7], math::mul_add(t48, chart[1], t50 * chart[4]));
-    let t54 = math::mul_add(
+    let t50 = F::sub_mul(t49, t4, t45);
+    let t51 = F::mul_add(t43, chart[8], F::mul_add(t48, chart[2], t50 * chart[5]));
+    let t52 = F::mul_add(t43, chart[6], F::mul_add(t48, chart[0], t50 * chart[3]));
+    let t53 = F::mul_add(t43, chart[7], F::mul_add(t48, chart[1], t50 * chart[4]));
+    let t54 = F::mul_add(
         t51,
         (-0.08343136566249877),
-        math::mul_add(t52, 0.3931875751677145, t53 * (-0.9156651887875958)),
+        F::mul_add(t52, 0.3931875751677145, t53 * (-0.9156651887875958)),
     );
-    let t55 = math::mul_add(
+    let t55 = F::mul_add(
         t51,
         0.5587015443235339,
-        math::mul_add(t52, 0.7793242806800862, t53 * 0.28373623299283635),
+        F::mul_add(t52, 0.7793242806800862, t53 * 0.28373623299283635),
     );
-    let t56 = math::mul_add(
+    let t56 = F::mul_add(
         t51,
         (-0.8251616760333631),
-        math::mul_add(t52, 0.48791105365240456, t53 * 0.2846945944861117),
+        F::mul_add(t52, 0.48791105365240456, t53 * 0.2846945944861117),
     );
-    let t57 = math::mul_add(
+    let t57 = F::mul_add(
         t51,
         0.5339018305723495,
-        math::mul_add(t52, 0.6700888485341229, t53 * (-0.5156837891399225)),
+        F::mul_add(t52, 0.6700888485341229, t53 * (-0.5156837891399225)),
     );
-    let t58 = math::mul_add(
+    let t58 = F::mul_add(
         t51,
         0.347030182288091,
-        math::mul_add(t52, 0.38249471803223783, t53 * 0.8563105997583664),
+        F::mul_add(t52, 0.38249471803223783, t53 * 0.8563105997583664),
     );
-    let t59 = math::mul_add(
+    let t59 = F::mul_add(
         t51,
         (-0.7710505093005183),
-        math::mul_add(t52, 0.6361436360977393, t53 * 0.028326425114347215),
+        F::mul_add(t52, 0.6361436360977393, t53 * 0.028326425114347215),
     );
-    let t60 = math::mul_add(
+    let t60 = F::mul_add(
         t51,
         0.6969738191191065,
-        math::mul_add(t52, 0.7076989476887955, t53 * (-0.11571384922600325)),
+        F::mul_add(t52, 0.7076989476887955, t53 * (-0.11571384922600325)),
     );
-    let t61 = math::mul_add(
+    let t61 = F::mul_add(
         t51,
         0.11333465803478206,
-        math::mul_add(t52, 0.05062556292419449, t53 * 0.9922662483762851),
+        F::mul_add(t52, 0.05062556292419449, t53 * 0.9922662483762851),
     );
-    let t62 = math::mul_add(
+    let t62 = F::mul_add(
         t51,
         (-0.7080838585581977),
-        math::mul_add(t52, 0.7046979862457248, t53 * 0.04492212629155428),
+        F::mul_add(t52, 0.7046979862457248, t53 * 0.04492212629155428),
     );
-    let t63 = math::mul_add(
+    let t63 = F::mul_add(
         t51,
         0.03779857600992187,
-        math::mul_add(t52, 0.2072829525810523, t53 * 0.9775505333336498),
+        F::mul_add(t52, 0.2072829525810523, t53 * 0.9775505333336498),
     );
-    let t64 = math::mul_add(
+    let t64 = F::mul_add(
         t51,
         (-0.8912514138595288),
-        math::mul_add(t52, (-0.4354251423748736), t53 * 0.12679062536801342),
+        F::mul_add(t52, (-0.4354251423748736), t53 * 0.12679062536801342),
     );
-    let t65 = math::mul_add(
+    let t65 = F::mul_add(
         t51,
         (-0.4519316153413179),
-        math::mul_add(t52, 0.8760358000430704, t53 * (-0.1682827742161528)),
+        F::mul_add(t52, 0.8760358000430704, t53 * (-0.1682827742161528)),
     );
-    let t66 = math::mul_add(
+    let t66 = F::mul_add(
         t51,
         (-0.22211900462375367),
-        math::mul_add(t52, (-0.7091868097068389), t53 * 0.6691167437172596),
+        F::mul_add(t52, (-0.7091868097068389), t53 * 0.6691167437172596),
     );
-    let t67 = math::mul_add(
+    let t67 = F::mul_add(
         t51,
         (-0.9433368173481008),
-        math::mul_add(t52, 0.3298306019258682, t53 * 0.03643381765304362),
+        F::mul_add(t52, 0.3298306019258682, t53 * 0.03643381765304362),
     );
-    let t68 = math::mul_add(
+    let t68 = F::mul_add(
         t51,
         (-0.24653356124574333),
-        math::mul_add(t52, (-0.623109816140827), t53 * (-0.74226367296833)),
+        F::mul_add(t52, (-0.623109816140827), t53 * (-0.74226367296833)),
     );
-    let t69 = math::mul_add(
+    let t69 = F::mul_add(
         t54,
         phi_d[20],
-        math::mul_add(
+        F::mul_add(
             t55,
             phi_d[19],
-            math::mul_add(
+            F::mul_add(
                 t56,
                 phi_d[18],
-                math::mul_add(
+                F::mul_add(
                     t57,
                     phi_d[17],
-                    math::mul_add(
+                    F::mul_add(
                         t58,
                         phi_d[16],
-                        math::mul_add(
+                        F::mul_add(
                             t59,
                             phi_d[15],
-                            math::mul_add(
+                            F::mul_add(
                                 t60,
                                 phi_d[14],
-                                math::mul_add(
+                                F::mul_add(
                                     t61,
                                     phi_d[13],
-                                    math::mul_add(
+                                    F::mul_add(
                                         t62,
                                         phi_d[12],
-                                        math::mul_add(
+                                        F::mul_add(
                                             t63,
                                             phi_d[11],
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t64,
                                                 phi_d[10],
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t65,
                                                     phi_d[9],
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t66,
                                                         phi_d[8],
-                                                        math::mul_add(t67, phi_d[6], t68 * phi_d[7]),
+                                                        F::mul_add(t67, phi_d[6], t68 * phi_d[7]),
                                                     ),
                                                 ),
                                             ),
@@ -4472,132 +4522,132 @@ pub fn kernel(
     e[1] = t69;
     let t70 = t2 * t8;
     let t71 = t2 * t70;
-    let t72 = math::sub_mul(t71, t1, t1);
+    let t72 = F::sub_mul(t71, t1, t1);
     let t73 = t2 * t7;
     let t74 = t4 * t73;
     let t75 = t1 * t70;
-    let t76 = math::mul_add(t2, t1, t75);
-    let t77 = math::sub_mul(t74, t5, t76);
+    let t76 = F::mul_add(t2, t1, t75);
+    let t77 = F::sub_mul(t74, t5, t76);
     let t78 = t5 * t73;
-    let t79 = math::mul_add(t4, t76, t78);
-    let t80 = math::mul_add(t72, chart[8], math::mul_add(t77, chart[2], t79 * chart[5]));
-    let t81 = math::mul_add(t72, chart[6], math::mul_add(t77, chart[0], t79 * chart[3]));
-    let t82 = math::mul_add(t72, chart[7], math::mul_add(t77, chart[1], t79 * chart[4]));
-    let t83 = math::mul_add(
+    let t79 = F::mul_add(t4, t76, t78);
+    let t80 = F::mul_add(t72, chart[8], F::mul_add(t77, chart[2], t79 * chart[5]));
+    let t81 = F::mul_add(t72, chart[6], F::mul_add(t77, chart[0], t79 * chart[3]));
+    let t82 = F::mul_add(t72, chart[7], F::mul_add(t77, chart[1], t79 * chart[4]));
+    let t83 = F::mul_add(
         t80,
         (-0.08343136566249877),
-        math::mul_add(t81, 0.3931875751677145, t82 * (-0.9156651887875958)),
+        F::mul_add(t81, 0.3931875751677145, t82 * (-0.9156651887875958)),
     );
-    let t84 = math::mul_add(
+    let t84 = F::mul_add(
         t80,
         0.5587015443235339,
-        math::mul_add(t81, 0.7793242806800862, t82 * 0.28373623299283635),
+        F::mul_add(t81, 0.7793242806800862, t82 * 0.28373623299283635),
     );
-    let t85 = math::mul_add(
+    let t85 = F::mul_add(
         t80,
         (-0.8251616760333631),
-        math::mul_add(t81, 0.48791105365240456, t82 * 0.2846945944861117),
+        F::mul_add(t81, 0.48791105365240456, t82 * 0.2846945944861117),
     );
-    let t86 = math::mul_add(
+    let t86 = F::mul_add(
         t80,
         0.5339018305723495,
-        math::mul_add(t81, 0.6700888485341229, t82 * (-0.5156837891399225)),
+        F::mul_add(t81, 0.6700888485341229, t82 * (-0.5156837891399225)),
     );
-    let t87 = math::mul_add(
+    let t87 = F::mul_add(
         t80,
         0.347030182288091,
-        math::mul_add(t81, 0.38249471803223783, t82 * 0.8563105997583664),
+        F::mul_add(t81, 0.38249471803223783, t82 * 0.8563105997583664),
     );
-    let t88 = math::mul_add(
+    let t88 = F::mul_add(
         t80,
         (-0.7710505093005183),
-        math::mul_add(t81, 0.6361436360977393, t82 * 0.028326425114347215),
+        F::mul_add(t81, 0.6361436360977393, t82 * 0.028326425114347215),
     );
-    let t89 = math::mul_add(
+    let t89 = F::mul_add(
         t80,
         0.6969738191191065,
-        math::mul_add(t81, 0.7076989476887955, t82 * (-0.11571384922600325)),
+        F::mul_add(t81, 0.7076989476887955, t82 * (-0.11571384922600325)),
     );
-    let t90 = math::mul_add(
+    let t90 = F::mul_add(
         t80,
         0.11333465803478206,
-        math::mul_add(t81, 0.05062556292419449, t82 * 0.9922662483762851),
+        F::mul_add(t81, 0.05062556292419449, t82 * 0.9922662483762851),
     );
-    let t91 = math::mul_add(
+    let t91 = F::mul_add(
         t80,
         (-0.7080838585581977),
-        math::mul_add(t81, 0.7046979862457248, t82 * 0.04492212629155428),
+        F::mul_add(t81, 0.7046979862457248, t82 * 0.04492212629155428),
     );
-    let t92 = math::mul_add(
+    let t92 = F::mul_add(
         t80,
         0.03779857600992187,
-        math::mul_add(t81, 0.2072829525810523, t82 * 0.9775505333336498),
+        F::mul_add(t81, 0.2072829525810523, t82 * 0.9775505333336498),
     );
-    let t93 = math::mul_add(
+    let t93 = F::mul_add(
         t80,
         (-0.8912514138595288),
-        math::mul_add(t81, (-0.4354251423748736), t82 * 0.12679062536801342),
+        F::mul_add(t81, (-0.4354251423748736), t82 * 0.12679062536801342),
     );
-    let t94 = math::mul_add(
+    let t94 = F::mul_add(
         t80,
         (-0.4519316153413179),
-        math::mul_add(t81, 0.8760358000430704, t82 * (-0.1682827742161528)),
+        F::mul_add(t81, 0.8760358000430704, t82 * (-0.1682827742161528)),
     );
-    let t95 = math::mul_add(
+    let t95 = F::mul_add(
         t80,
         (-0.22211900462375367),
-        math::mul_add(t81, (-0.7091868097068389), t82 * 0.6691167437172596),
+        F::mul_add(t81, (-0.7091868097068389), t82 * 0.6691167437172596),
     );
-    let t96 = math::mul_add(
+    let t96 = F::mul_add(
         t80,
         (-0.9433368173481008),
-        math::mul_add(t81, 0.3298306019258682, t82 * 0.03643381765304362),
+        F::mul_add(t81, 0.3298306019258682, t82 * 0.03643381765304362),
     );
-    let t97 = math::mul_add(
+    let t97 = F::mul_add(
         t80,
         (-0.24653356124574333),
-        math::mul_add(t81, (-0.623109816140827), t82 * (-0.74226367296833)),
+        F::mul_add(t81, (-0.623109816140827), t82 * (-0.74226367296833)),
     );
-    let t98 = math::mul_add(
+    let t98 = F::mul_add(
         t83,
         phi_d[20],
-        math::mul_add(
+        F::mul_add(
             t84,
             phi_d[19],
-            math::mul_add(
+            F::mul_add(
                 t85,
                 phi_d[18],
-                math::mul_add(
+                F::mul_add(
                     t86,
                     phi_d[17],
-                    math::mul_add(
+                    F::mul_add(
                         t87,
                         phi_d[16],
-                        math::mul_add(
+                        F::mul_add(
                             t88,
                             phi_d[15],
-                            math::mul_add(
+                            F::mul_add(
                                 t89,
                                 phi_d[14],
-                                math::mul_add(
+                                F::mul_add(
                                     t90,
                                     phi_d[13],
-                                    math::mul_add(
+                                    F::mul_add(
                                         t91,
                                         phi_d[12],
-                                        math::mul_add(
+                                        F::mul_add(
                                             t92,
                                             phi_d[11],
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t93,
                                                 phi_d[10],
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t94,
                                                     phi_d[9],
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t95,
                                                         phi_d[8],
-                                                        math::mul_add(t96, phi_d[6], t97 * phi_d[7]),
+                                                        F::mul_add(t96, phi_d[6], t97 * phi_d[7]),
                                                     ),
                                                 ),
                                             ),
@@ -4624,179 +4674,140 @@ pub fn kernel(
     let t111 = t107 * t109;
     let t112 = t105 * t110;
     let t113 = t111 - t112;
-    let t114 = math::mul_add(t105, t109, t107 * t110);
+    let t114 = F::mul_add(t105, t109, t107 * t110);
     let t115 = t109 * t114;
-    let t116 = math::mul_add(t110, t113, t115);
-    let t117 = math::add_mul(math::add_mul((-95.043545) - t106, 25.0, t113), 25.0, t116)
+    let t116 = F::mul_add(t110, t113, t115);
+    let t117 = F::add_mul(F::add_mul((-95.043545) - t106, 25.0, t113), 25.0, t116)
         - (phi_d[2]
-            + math::mul_add(
+            + F::mul_add(
                 t80,
                 2.919654910151138,
-                math::mul_add(t81, (-13.759438499687377), t82 * 32.04329713379071),
+                F::mul_add(t81, (-13.759438499687377), t82 * 32.04329713379071),
             ));
     let t118 = t1 * t73;
-    let t119 = math::mul_add(t5, t118, t4 * t70);
-    let t120 = math::sub_mul(t5 * t70, t4, t118);
+    let t119 = F::mul_add(t5, t118, t4 * t70);
+    let t120 = F::sub_mul(t5 * t70, t4, t118);
     let t121 = t2 * t73;
-    let t122 = math::sub_mul(
-        math::mul_add(chart[2], t119, chart[5] * t120),
-        chart[8],
-        t121,
-    );
-    let t123 = math::sub_mul(
-        math::mul_add(chart[0], t119, chart[3] * t120),
-        chart[6],
-        t121,
-    );
-    let t124 = math::sub_mul(
-        math::mul_add(chart[1], t119, chart[4] * t120),
-        chart[7],
-        t121,
-    );
-    let t125 = math::mul_add(
+    let t122 = F::sub_mul(F::mul_add(chart[2], t119, chart[5] * t120), chart[8], t121);
+    let t123 = F::sub_mul(F::mul_add(chart[0], t119, chart[3] * t120), chart[6], t121);
+    let t124 = F::sub_mul(F::mul_add(chart[1], t119, chart[4] * t120), chart[7], t121);
+    let t125 = F::mul_add(
         (-0.08343136566249877),
         t122,
-        math::mul_add(0.3931875751677145, t123, (-0.9156651887875958) * t124),
+        F::mul_add(0.3931875751677145, t123, (-0.9156651887875958) * t124),
     );
-    let t126 = math::mul_add(
+    let t126 = F::mul_add(
         2.919654910151138,
         t122,
-        math::mul_add((-13.759438499687377), t123, 32.04329713379071 * t124),
+        F::mul_add((-13.759438499687377), t123, 32.04329713379071 * t124),
     );
     let t127 = 0.1736479631199549 * t100;
     let t128 = t127 * t104;
-    let t129 = math::add_mul(t128, 0.9848077908426044, t103);
+    let t129 = F::add_mul(t128, 0.9848077908426044, t103);
     let t130 = 55.0 * t129;
     let t131 = t127 * t103;
-    let t132 = math::mul_sub(0.9848077908426044, t104, t131);
-    let t133 = math::mul_add(t129, t110, t132 * t109);
+    let t132 = F::mul_sub(0.9848077908426044, t104, t131);
+    let t133 = F::mul_add(t129, t110, t132 * t109);
     let t134 = 25.0 * t133;
-    let t135 = math::sub_mul(t132 * t110, t129, t109);
-    let t136 = math::mul_add(t110, t133, t109 * t135);
+    let t135 = F::sub_mul(t132 * t110, t129, t109);
+    let t136 = F::mul_add(t110, t133, t109 * t135);
     let t137 = 25.0 * t136;
     let t138 = 0.971571 + t130 + t134 + t137
         - (phi_d[0]
-            + math::mul_add(
+            + F::mul_add(
                 t20,
                 2.919654910151138,
-                math::mul_add(t21, (-13.759438499687377), t22 * 32.04329713379071),
+                F::mul_add(t21, (-13.759438499687377), t22 * 32.04329713379071),
             ));
     let t139 = t16 - t15;
     let t140 = t2 * t139;
     let t141 = t1 * t139;
-    let t142 = math::sub_mul(t4 * t10, t5, t141);
-    let t143 = math::mul_add(t4, t141, t5 * t10);
-    let t144 = math::mul_add(
-        chart[8],
-        t140,
-        math::mul_add(chart[2], t142, chart[5] * t143),
-    );
-    let t145 = math::mul_add(
-        chart[6],
-        t140,
-        math::mul_add(chart[0], t142, chart[3] * t143),
-    );
-    let t146 = math::mul_add(
-        chart[7],
-        t140,
-        math::mul_add(chart[1], t142, chart[4] * t143),
-    );
-    let t147 = math::mul_add(
+    let t142 = F::sub_mul(t4 * t10, t5, t141);
+    let t143 = F::mul_add(t4, t141, t5 * t10);
+    let t144 = F::mul_add(chart[8], t140, F::mul_add(chart[2], t142, chart[5] * t143));
+    let t145 = F::mul_add(chart[6], t140, F::mul_add(chart[0], t142, chart[3] * t143));
+    let t146 = F::mul_add(chart[7], t140, F::mul_add(chart[1], t142, chart[4] * t143));
+    let t147 = F::mul_add(
         (-0.08343136566249877),
         t144,
-        math::mul_add(0.3931875751677145, t145, (-0.9156651887875958) * t146),
+        F::mul_add(0.3931875751677145, t145, (-0.9156651887875958) * t146),
     );
-    let t148 = math::mul_add(
+    let t148 = F::mul_add(
         2.919654910151138,
         t144,
-        math::mul_add((-13.759438499687377), t145, 32.04329713379071 * t146),
+        F::mul_add((-13.759438499687377), t145, 32.04329713379071 * t146),
     );
     let t149 = 0.9848077908426044 * t100;
     let t150 = t149 * t104;
-    let t151 = math::add_mul(t150, (-0.1736479631199549), t103);
+    let t151 = F::add_mul(t150, (-0.1736479631199549), t103);
     let t152 = 55.0 * t151;
     let t153 = t149 * t103;
-    let t154 = math::mul_sub((-0.1736479631199549), t104, t153);
-    let t155 = math::mul_add(t151, t110, t154 * t109);
+    let t154 = F::mul_sub((-0.1736479631199549), t104, t153);
+    let t155 = F::mul_add(t151, t110, t154 * t109);
     let t156 = 25.0 * t155;
-    let t157 = math::sub_mul(t154 * t110, t151, t109);
-    let t158 = math::mul_add(t110, t155, t109 * t157);
+    let t157 = F::sub_mul(t154 * t110, t151, t109);
+    let t158 = F::mul_add(t110, t155, t109 * t157);
     let t159 = 25.0 * t158;
     let t160 = 43.396309 + t152 + t156 + t159
         - (phi_d[1]
-            + math::mul_add(
+            + F::mul_add(
                 t51,
                 2.919654910151138,
-                math::mul_add(t52, (-13.759438499687377), t53 * 32.04329713379071),
+                F::mul_add(t52, (-13.759438499687377), t53 * 32.04329713379071),
             ));
     let t161 = t1 * t46;
-    let t162 = math::mul_add(t5, t161, t4 * t41);
-    let t163 = math::sub_mul(t5 * t41, t4, t161);
+    let t162 = F::mul_add(t5, t161, t4 * t41);
+    let t163 = F::sub_mul(t5 * t41, t4, t161);
     let t164 = t2 * t46;
-    let t165 = math::sub_mul(
-        math::mul_add(chart[2], t162, chart[5] * t163),
-        chart[8],
-        t164,
-    );
-    let t166 = math::sub_mul(
-        math::mul_add(chart[0], t162, chart[3] * t163),
-        chart[6],
-        t164,
-    );
-    let t167 = math::sub_mul(
-        math::mul_add(chart[1], t162, chart[4] * t163),
-        chart[7],
-        t164,
-    );
-    let t168 = math::mul_add(
+    let t165 = F::sub_mul(F::mul_add(chart[2], t162, chart[5] * t163), chart[8], t164);
+    let t166 = F::sub_mul(F::mul_add(chart[0], t162, chart[3] * t163), chart[6], t164);
+    let t167 = F::sub_mul(F::mul_add(chart[1], t162, chart[4] * t163), chart[7], t164);
+    let t168 = F::mul_add(
         (-0.08343136566249877),
         t165,
-        math::mul_add(0.3931875751677145, t166, (-0.9156651887875958) * t167),
+        F::mul_add(0.3931875751677145, t166, (-0.9156651887875958) * t167),
     );
-    let t169 = math::mul_add(
+    let t169 = F::mul_add(
         2.919654910151138,
         t165,
-        math::mul_add((-13.759438499687377), t166, 32.04329713379071 * t167),
+        F::mul_add((-13.759438499687377), t166, 32.04329713379071 * t167),
     );
-    let t170 = math::sub_mul(t117 * t125, t83, t126)
-        + (math::sub_mul(t138 * t147, t23, t148)
-            + math::sub_mul(t160 * t168, t54, t169));
-    let t171 = math::mul_add(
+    let t170 = F::sub_mul(t117 * t125, t83, t126)
+        + (F::sub_mul(t138 * t147, t23, t148) + F::sub_mul(t160 * t168, t54, t169));
+    let t171 = F::mul_add(
         0.5587015443235339,
         t122,
-        math::mul_add(0.7793242806800862, t123, 0.28373623299283635 * t124),
+        F::mul_add(0.7793242806800862, t123, 0.28373623299283635 * t124),
     );
-    let t172 = math::mul_add(
+    let t172 = F::mul_add(
         0.5587015443235339,
         t144,
-        math::mul_add(0.7793242806800862, t145, 0.28373623299283635 * t146),
+        F::mul_add(0.7793242806800862, t145, 0.28373623299283635 * t146),
     );
-    let t173 = math::mul_add(
+    let t173 = F::mul_add(
         0.5587015443235339,
         t165,
-        math::mul_add(0.7793242806800862, t166, 0.28373623299283635 * t167),
+        F::mul_add(0.7793242806800862, t166, 0.28373623299283635 * t167),
     );
-    let t174 = math::sub_mul(t117 * t171, t84, t126)
-        + (math::sub_mul(t138 * t172, t24, t148)
-            + math::sub_mul(t160 * t173, t55, t169));
-    let t175 = math::mul_add(
+    let t174 = F::sub_mul(t117 * t171, t84, t126)
+        + (F::sub_mul(t138 * t172, t24, t148) + F::sub_mul(t160 * t173, t55, t169));
+    let t175 = F::mul_add(
         (-0.8251616760333631),
         t122,
-        math::mul_add(0.48791105365240456, t123, 0.2846945944861117 * t124),
+        F::mul_add(0.48791105365240456, t123, 0.2846945944861117 * t124),
     );
-    let t176 = math::mul_add(
+    let t176 = F::mul_add(
         (-0.8251616760333631),
         t144,
-        math::mul_add(0.48791105365240456, t145, 0.2846945944861117 * t146),
+        F::mul_add(0.48791105365240456, t145, 0.2846945944861117 * t146),
     );
-    let t177 = math::mul_add(
+    let t177 = F::mul_add(
         (-0.8251616760333631),
         t165,
-        math::mul_add(0.48791105365240456, t166, 0.2846945944861117 * t167),
+        F::mul_add(0.48791105365240456, t166, 0.2846945944861117 * t167),
     );
-    let t178 = math::sub_mul(t117 * t175, t85, t126)
-        + (math::sub_mul(t138 * t176, t25, t148)
-            + math::sub_mul(t160 * t177, t56, t169));
+    let t178 = F::sub_mul(t117 * t175, t85, t126)
+        + (F::sub_mul(t138 * t176, t25, t148) + F::sub_mul(t160 * t177, t56, t169));
     let t179 = (-0.0398) + phi_d[45];
     let (t180, t181) = math::sin_cos(t179);
     let t182 = 0.3174 + phi_d[46];
@@ -4809,121 +4820,118 @@ pub fn kernel(
     let t191 = t187 * t189;
     let t192 = t185 * t190;
     let t193 = t191 - t192;
-    let t194 = math::mul_add(t185, t189, t187 * t190);
+    let t194 = F::mul_add(t185, t189, t187 * t190);
     let t195 = t189 * t194;
-    let t196 = math::mul_add(t190, t193, t195);
-    let t197 = math::add_mul(math::add_mul((-114.043545) - t186, 25.0, t193), 25.0, t196)
+    let t196 = F::mul_add(t190, t193, t195);
+    let t197 = F::add_mul(F::add_mul((-114.043545) - t186, 25.0, t193), 25.0, t196)
         - (phi_d[2]
-            + math::mul_add(
+            + F::mul_add(
                 t80,
                 (-18.685031477804216),
-                math::mul_add(t81, (-23.451189259590578), t82 * 18.04744854348565),
+                F::mul_add(t81, (-23.451189259590578), t82 * 18.04744854348565),
             ));
-    let t198 = math::mul_add(
+    let t198 = F::mul_add(
         0.5339018305723495,
         t122,
-        math::mul_add(0.6700888485341229, t123, (-0.5156837891399225) * t124),
+        F::mul_add(0.6700888485341229, t123, (-0.5156837891399225) * t124),
     );
-    let t199 = math::mul_add(
+    let t199 = F::mul_add(
         (-18.685031477804216),
         t122,
-        math::mul_add((-23.451189259590578), t123, 18.04744854348565 * t124),
+        F::mul_add((-23.451189259590578), t123, 18.04744854348565 * t124),
     );
     let t200 = 0.08715597183289397 * t180;
     let t201 = t200 * t184;
-    let t202 = math::add_mul(t201, 0.9961946780493579, t183);
+    let t202 = F::add_mul(t201, 0.9961946780493579, t183);
     let t203 = 55.0 * t202;
     let t204 = t200 * t183;
-    let t205 = math::mul_sub(0.9961946780493579, t184, t204);
-    let t206 = math::mul_add(t202, t190, t205 * t189);
+    let t205 = F::mul_sub(0.9961946780493579, t184, t204);
+    let t206 = F::mul_add(t202, t190, t205 * t189);
     let t207 = 25.0 * t206;
-    let t208 = math::sub_mul(t205 * t190, t202, t189);
-    let t209 = math::mul_add(t190, t206, t189 * t208);
+    let t208 = F::sub_mul(t205 * t190, t202, t189);
+    let t209 = F::mul_add(t190, t206, t189 * t208);
     let t210 = 25.0 * t209;
     let t211 = (-2.529881) + t203 + t207 + t210
         - (phi_d[0]
-            + math::mul_add(
+            + F::mul_add(
                 t20,
                 (-18.685031477804216),
-                math::mul_add(t21, (-23.451189259590578), t22 * 18.04744854348565),
+                F::mul_add(t21, (-23.451189259590578), t22 * 18.04744854348565),
             ));
-    let t212 = math::mul_add(
+    let t212 = F::mul_add(
         0.5339018305723495,
         t144,
-        math::mul_add(0.6700888485341229, t145, (-0.5156837891399225) * t146),
+        F::mul_add(0.6700888485341229, t145, (-0.5156837891399225) * t146),
     );
-    let t213 = math::mul_add(
+    let t213 = F::mul_add(
         (-18.685031477804216),
         t144,
-        math::mul_add((-23.451189259590578), t145, 18.04744854348565 * t146),
+        F::mul_add((-23.451189259590578), t145, 18.04744854348565 * t146),
     );
     let t214 = 0.9961946780493579 * t180;
     let t215 = t214 * t184;
-    let t216 = math::add_mul(t215, (-0.08715597183289397), t183);
+    let t216 = F::add_mul(t215, (-0.08715597183289397), t183);
     let t217 = 55.0 * t216;
     let t218 = t214 * t183;
-    let t219 = math::mul_sub((-0.08715597183289397), t184, t218);
-    let t220 = math::mul_add(t216, t190, t219 * t189);
+    let t219 = F::mul_sub((-0.08715597183289397), t184, t218);
+    let t220 = F::mul_add(t216, t190, t219 * t189);
     let t221 = 25.0 * t220;
-    let t222 = math::sub_mul(t219 * t190, t216, t189);
-    let t223 = math::mul_add(t190, t220, t189 * t222);
+    let t222 = F::sub_mul(t219 * t190, t216, t189);
+    let t223 = F::mul_add(t190, t220, t189 * t222);
     let t224 = 25.0 * t223;
     let t225 = 16.800135 + t217 + t221 + t224
         - (phi_d[1]
-            + math::mul_add(
+            + F::mul_add(
                 t51,
                 (-18.685031477804216),
-                math::mul_add(t52, (-23.451189259590578), t53 * 18.04744854348565),
+                F::mul_add(t52, (-23.451189259590578), t53 * 18.04744854348565),
             ));
-    let t226 = math::mul_add(
+    let t226 = F::mul_add(
         0.5339018305723495,
         t165,
-        math::mul_add(0.6700888485341229, t166, (-0.5156837891399225) * t167),
+        F::mul_add(0.6700888485341229, t166, (-0.5156837891399225) * t167),
     );
-    let t227 = math::mul_add(
+    let t227 = F::mul_add(
         (-18.685031477804216),
         t165,
-        math::mul_add((-23.451189259590578), t166, 18.04744854348565 * t167),
+        F::mul_add((-23.451189259590578), t166, 18.04744854348565 * t167),
     );
-    let t228 = math::sub_mul(t197 * t198, t86, t199)
-        + (math::sub_mul(t211 * t212, t26, t213)
-            + math::sub_mul(t225 * t226, t57, t227));
-    let t229 = math::mul_add(
+    let t228 = F::sub_mul(t197 * t198, t86, t199)
+        + (F::sub_mul(t211 * t212, t26, t213) + F::sub_mul(t225 * t226, t57, t227));
+    let t229 = F::mul_add(
         0.347030182288091,
         t122,
-        math::mul_add(0.38249471803223783, t123, 0.8563105997583664 * t124),
+        F::mul_add(0.38249471803223783, t123, 0.8563105997583664 * t124),
     );
-    let t230 = math::mul_add(
+    let t230 = F::mul_add(
         0.347030182288091,
         t144,
-        math::mul_add(0.38249471803223783, t145, 0.8563105997583664 * t146),
+        F::mul_add(0.38249471803223783, t145, 0.8563105997583664 * t146),
     );
-    let t231 = math::mul_add(
+    let t231 = F::mul_add(
         0.347030182288091,
         t165,
-        math::mul_add(0.38249471803223783, t166, 0.8563105997583664 * t167),
+        F::mul_add(0.38249471803223783, t166, 0.8563105997583664 * t167),
     );
-    let t232 = math::sub_mul(t197 * t229, t87, t199)
-        + (math::sub_mul(t211 * t230, t27, t213)
-            + math::sub_mul(t225 * t231, t58, t227));
-    let t233 = math::mul_add(
+    let t232 = F::sub_mul(t197 * t229, t87, t199)
+        + (F::sub_mul(t211 * t230, t27, t213) + F::sub_mul(t225 * t231, t58, t227));
+    let t233 = F::mul_add(
         (-0.7710505093005183),
         t122,
-        math::mul_add(0.6361436360977393, t123, 0.028326425114347215 * t124),
+        F::mul_add(0.6361436360977393, t123, 0.028326425114347215 * t124),
     );
-    let t234 = math::mul_add(
+    let t234 = F::mul_add(
         (-0.7710505093005183),
         t144,
-        math::mul_add(0.6361436360977393, t145, 0.028326425114347215 * t146),
+        F::mul_add(0.6361436360977393, t145, 0.028326425114347215 * t146),
     );
-    let t235 = math::mul_add(
+    let t235 = F::mul_add(
         (-0.7710505093005183),
         t165,
-        math::mul_add(0.6361436360977393, t166, 0.028326425114347215 * t167),
+        F::mul_add(0.6361436360977393, t166, 0.028326425114347215 * t167),
     );
-    let t236 = math::sub_mul(t197 * t233, t88, t199)
-        + (math::sub_mul(t211 * t234, t28, t213)
-            + math::sub_mul(t225 * t235, t59, t227));
+    let t236 = F::sub_mul(t197 * t233, t88, t199)
+        + (F::sub_mul(t211 * t234, t28, t213) + F::sub_mul(t225 * t235, t59, t227));
     let t237 = 0.0545 + phi_d[42];
     let (t238, t239) = math::sin_cos(t237);
     let t240 = 0.3206 + phi_d[43];
@@ -4936,48 +4944,48 @@ pub fn kernel(
     let t249 = t245 * t247;
     let t250 = t243 * t248;
     let t251 = t249 - t250;
-    let t252 = math::mul_add(t243, t247, t245 * t248);
+    let t252 = F::mul_add(t243, t247, t245 * t248);
     let t253 = t247 * t252;
-    let t254 = math::mul_add(t248, t251, t253);
-    let t255 = math::add_mul(math::add_mul((-119.043545) - t244, 25.0, t251), 25.0, t254)
+    let t254 = F::mul_add(t248, t251, t253);
+    let t255 = F::add_mul(F::add_mul((-119.043545) - t244, 25.0, t251), 25.0, t254)
         - (phi_d[2]
-            + math::mul_add(
+            + F::mul_add(
                 t80,
                 (-24.39150489109207),
-                math::mul_add(t81, (-24.766863708779915), t82 * 4.049561137555262),
+                F::mul_add(t81, (-24.766863708779915), t82 * 4.049561137555262),
             ));
-    let t256 = math::mul_add(
+    let t256 = F::mul_add(
         0.6969738191191065,
         t122,
-        math::mul_add(0.7076989476887955, t123, (-0.11571384922600325) * t124),
+        F::mul_add(0.7076989476887955, t123, (-0.11571384922600325) * t124),
     );
-    let t257 = math::mul_add(
+    let t257 = F::mul_add(
         (-24.39150489109207),
         t122,
-        math::mul_add((-24.766863708779915), t123, 4.049561137555262 * t124),
+        F::mul_add((-24.766863708779915), t123, 4.049561137555262 * t124),
     );
     let t258 = 55.0 * t241;
-    let t259 = math::mul_add(t241, t248, t242 * t247);
+    let t259 = F::mul_add(t241, t248, t242 * t247);
     let t260 = 25.0 * t259;
-    let t261 = math::sub_mul(t242 * t248, t241, t247);
-    let t262 = math::mul_add(t248, t259, t247 * t261);
+    let t261 = F::sub_mul(t242 * t248, t241, t247);
+    let t262 = F::mul_add(t248, t259, t247 * t261);
     let t263 = 25.0 * t262;
     let t264 = (-3.7) + t258 + t260 + t263
         - (phi_d[0]
-            + math::mul_add(
+            + F::mul_add(
                 t20,
                 (-24.39150489109207),
-                math::mul_add(t21, (-24.766863708779915), t22 * 4.049561137555262),
+                F::mul_add(t21, (-24.766863708779915), t22 * 4.049561137555262),
             ));
-    let t265 = math::mul_add(
+    let t265 = F::mul_add(
         0.6969738191191065,
         t144,
-        math::mul_add(0.7076989476887955, t145, (-0.11571384922600325) * t146),
+        F::mul_add(0.7076989476887955, t145, (-0.11571384922600325) * t146),
     );
-    let t266 = math::mul_add(
+    let t266 = F::mul_add(
         (-24.39150489109207),
         t144,
-        math::mul_add((-24.766863708779915), t145, 4.049561137555262 * t146),
+        F::mul_add((-24.766863708779915), t145, 4.049561137555262 * t146),
     );
     let t267 = t238 * t242;
     let t268 = 55.0 * t267;
@@ -4986,66 +4994,63 @@ pub fn kernel(
     let t271 = t270 * t247;
     let t272 = t269 - t271;
     let t273 = 25.0 * t272;
-    let t274 = math::mul_add(t267, t247, t270 * t248);
+    let t274 = F::mul_add(t267, t247, t270 * t248);
     let t275 = t247 * t274;
-    let t276 = math::mul_sub(t248, t272, t275);
+    let t276 = F::mul_sub(t248, t272, t275);
     let t277 = 25.0 * t276;
     let t278 = (-10.0) + t268 + t273 + t277
         - (phi_d[1]
-            + math::mul_add(
+            + F::mul_add(
                 t51,
                 (-24.39150489109207),
-                math::mul_add(t52, (-24.766863708779915), t53 * 4.049561137555262),
+                F::mul_add(t52, (-24.766863708779915), t53 * 4.049561137555262),
             ));
-    let t279 = math::mul_add(
+    let t279 = F::mul_add(
         0.6969738191191065,
         t165,
-        math::mul_add(0.7076989476887955, t166, (-0.11571384922600325) * t167),
+        F::mul_add(0.7076989476887955, t166, (-0.11571384922600325) * t167),
     );
-    let t280 = math::mul_add(
+    let t280 = F::mul_add(
         (-24.39150489109207),
         t165,
-        math::mul_add((-24.766863708779915), t166, 4.049561137555262 * t167),
+        F::mul_add((-24.766863708779915), t166, 4.049561137555262 * t167),
     );
-    let t281 = math::sub_mul(t255 * t256, t89, t257)
-        + (math::sub_mul(t264 * t265, t29, t266)
-            + math::sub_mul(t278 * t279, t60, t280));
-    let t282 = math::mul_add(
+    let t281 = F::sub_mul(t255 * t256, t89, t257)
+        + (F::sub_mul(t264 * t265, t29, t266) + F::sub_mul(t278 * t279, t60, t280));
+    let t282 = F::mul_add(
         0.11333465803478206,
         t122,
-        math::mul_add(0.05062556292419449, t123, 0.9922662483762851 * t124),
+        F::mul_add(0.05062556292419449, t123, 0.9922662483762851 * t124),
     );
-    let t283 = math::mul_add(
+    let t283 = F::mul_add(
         0.11333465803478206,
         t144,
-        math::mul_add(0.05062556292419449, t145, 0.9922662483762851 * t146),
+        F::mul_add(0.05062556292419449, t145, 0.9922662483762851 * t146),
     );
-    let t284 = math::mul_add(
+    let t284 = F::mul_add(
         0.11333465803478206,
         t165,
-        math::mul_add(0.05062556292419449, t166, 0.9922662483762851 * t167),
+        F::mul_add(0.05062556292419449, t166, 0.9922662483762851 * t167),
     );
-    let t285 = math::sub_mul(t255 * t282, t90, t257)
-        + (math::sub_mul(t264 * t283, t30, t266)
-            + math::sub_mul(t278 * t284, t61, t280));
-    let t286 = math::mul_add(
+    let t285 = F::sub_mul(t255 * t282, t90, t257)
+        + (F::sub_mul(t264 * t283, t30, t266) + F::sub_mul(t278 * t284, t61, t280));
+    let t286 = F::mul_add(
         (-0.7080838585581977),
         t122,
-        math::mul_add(0.7046979862457248, t123, 0.04492212629155428 * t124),
+        F::mul_add(0.7046979862457248, t123, 0.04492212629155428 * t124),
     );
-    let t287 = math::mul_add(
+    let t287 = F::mul_add(
         (-0.7080838585581977),
         t144,
-        math::mul_add(0.7046979862457248, t145, 0.04492212629155428 * t146),
+        F::mul_add(0.7046979862457248, t145, 0.04492212629155428 * t146),
     );
-    let t288 = math::mul_add(
+    let t288 = F::mul_add(
         (-0.7080838585581977),
         t165,
-        math::mul_add(0.7046979862457248, t166, 0.04492212629155428 * t167),
+        F::mul_add(0.7046979862457248, t166, 0.04492212629155428 * t167),
     );
-    let t289 = math::sub_mul(t255 * t286, t91, t257)
-        + (math::sub_mul(t264 * t287, t31, t266)
-            + math::sub_mul(t278 * t288, t62, t280));
+    let t289 = F::sub_mul(t255 * t286, t91, t257)
+        + (F::sub_mul(t264 * t287, t31, t266) + F::sub_mul(t278 * t288, t62, t280));
     let t290 = (-0.1609) + phi_d[39];
     let (t291, t292) = math::sin_cos(t290);
     let t293 = 0.4821 + phi_d[40];
@@ -5058,291 +5063,285 @@ pub fn kernel(
     let t302 = t298 * t300;
     let t303 = t296 * t301;
     let t304 = t302 - t303;
-    let t305 = math::mul_add(t296, t300, t298 * t301);
+    let t305 = F::mul_add(t296, t300, t298 * t301);
     let t306 = t300 * t305;
-    let t307 = math::mul_add(t301, t304, t306);
-    let t308 = math::add_mul(math::add_mul((-108.743545) - t297, 25.0, t304), 25.0, t307)
+    let t307 = F::mul_add(t301, t304, t306);
+    let t308 = F::add_mul(F::add_mul((-108.743545) - t297, 25.0, t304), 25.0, t307)
         - (phi_d[2]
-            + math::mul_add(
+            + F::mul_add(
                 t80,
                 (-1.3229836675548654),
-                math::mul_add(t81, (-7.255189146392468), t82 * (-34.21552742563195)),
+                F::mul_add(t81, (-7.255189146392468), t82 * (-34.21552742563195)),
             ));
-    let t309 = math::mul_add(
+    let t309 = F::mul_add(
         0.03779857600992187,
         t122,
-        math::mul_add(0.2072829525810523, t123, 0.9775505333336498 * t124),
+        F::mul_add(0.2072829525810523, t123, 0.9775505333336498 * t124),
     );
-    let t310 = math::mul_add(
+    let t310 = F::mul_add(
         (-1.3229836675548654),
         t122,
-        math::mul_add((-7.255189146392468), t123, (-34.21552742563195) * t124),
+        F::mul_add((-7.255189146392468), t123, (-34.21552742563195) * t124),
     );
     let t311 = (-0.08715597183289397) * t291;
     let t312 = t311 * t295;
-    let t313 = math::add_mul(t312, 0.9961946780493579, t294);
+    let t313 = F::add_mul(t312, 0.9961946780493579, t294);
     let t314 = 55.0 * t313;
     let t315 = t311 * t294;
-    let t316 = math::mul_sub(0.9961946780493579, t295, t315);
-    let t317 = math::mul_add(t313, t301, t316 * t300);
+    let t316 = F::mul_sub(0.9961946780493579, t295, t315);
+    let t317 = F::mul_add(t313, t301, t316 * t300);
     let t318 = 25.0 * t317;
-    let t319 = math::sub_mul(t316 * t301, t313, t300);
-    let t320 = math::mul_add(t301, t317, t300 * t319);
+    let t319 = F::sub_mul(t316 * t301, t313, t300);
+    let t320 = F::mul_add(t301, t317, t300 * t319);
     let t321 = 25.0 * t320;
     let t322 = (-2.529881) + t314 + t318 + t321
         - (phi_d[0]
-            + math::mul_add(
+            + F::mul_add(
                 t20,
                 (-1.3229836675548654),
-                math::mul_add(t21, (-7.255189146392468), t22 * (-34.21552742563195)),
+                F::mul_add(t21, (-7.255189146392468), t22 * (-34.21552742563195)),
             ));
-    let t323 = math::mul_add(
+    let t323 = F::mul_add(
         0.03779857600992187,
         t144,
-        math::mul_add(0.2072829525810523, t145, 0.9775505333336498 * t146),
+        F::mul_add(0.2072829525810523, t145, 0.9775505333336498 * t146),
     );
-    let t324 = math::mul_add(
+    let t324 = F::mul_add(
         (-1.3229836675548654),
         t144,
-        math::mul_add((-7.255189146392468), t145, (-34.21552742563195) * t146),
+        F::mul_add((-7.255189146392468), t145, (-34.21552742563195) * t146),
     );
     let t325 = 0.9961946780493579 * t291;
     let t326 = t325 * t295;
-    let t327 = math::add_mul(t326, 0.08715597183289397, t294);
+    let t327 = F::add_mul(t326, 0.08715597183289397, t294);
     let t328 = 55.0 * t327;
     let t329 = t325 * t294;
-    let t330 = math::mul_sub(0.08715597183289397, t295, t329);
-    let t331 = math::mul_add(t327, t301, t330 * t300);
+    let t330 = F::mul_sub(0.08715597183289397, t295, t329);
+    let t331 = F::mul_add(t327, t301, t330 * t300);
     let t332 = 25.0 * t331;
-    let t333 = math::sub_mul(t330 * t301, t327, t300);
-    let t334 = math::mul_add(t301, t331, t300 * t333);
+    let t333 = F::sub_mul(t330 * t301, t327, t300);
+    let t334 = F::mul_add(t301, t331, t300 * t333);
     let t335 = 25.0 * t334;
     let t336 = (-36.800135) + t328 + t332 + t335
         - (phi_d[1]
-            + math::mul_add(
+            + F::mul_add(
                 t51,
                 (-1.3229836675548654),
-                math::mul_add(t52, (-7.255189146392468), t53 * (-34.21552742563195)),
+                F::mul_add(t52, (-7.255189146392468), t53 * (-34.21552742563195)),
             ));
-    let t337 = math::mul_add(
+    let t337 = F::mul_add(
         0.03779857600992187,
         t165,
-        math::mul_add(0.2072829525810523, t166, 0.9775505333336498 * t167),
+        F::mul_add(0.2072829525810523, t166, 0.9775505333336498 * t167),
     );
-    let t338 = math::mul_add(
+    let t338 = F::mul_add(
         (-1.3229836675548654),
         t165,
-        math::mul_add((-7.255189146392468), t166, (-34.21552742563195) * t167),
+        F::mul_add((-7.255189146392468), t166, (-34.21552742563195) * t167),
     );
-    let t339 = math::sub_mul(t308 * t309, t92, t310)
-        + (math::sub_mul(t322 * t323, t32, t324)
-            + math::sub_mul(t336 * t337, t63, t338));
-    let t340 = math::mul_add(
+    let t339 = F::sub_mul(t308 * t309, t92, t310)
+        + (F::sub_mul(t322 * t323, t32, t324) + F::sub_mul(t336 * t337, t63, t338));
+    let t340 = F::mul_add(
         (-0.8912514138595288),
         t122,
-        math::mul_add((-0.4354251423748736), t123, 0.12679062536801342 * t124),
+        F::mul_add((-0.4354251423748736), t123, 0.12679062536801342 * t124),
     );
-    let t341 = math::mul_add(
+    let t341 = F::mul_add(
         (-0.8912514138595288),
         t144,
-        math::mul_add((-0.4354251423748736), t145, 0.12679062536801342 * t146),
+        F::mul_add((-0.4354251423748736), t145, 0.12679062536801342 * t146),
     );
-    let t342 = math::mul_add(
+    let t342 = F::mul_add(
         (-0.8912514138595288),
         t165,
-        math::mul_add((-0.4354251423748736), t166, 0.12679062536801342 * t167),
+        F::mul_add((-0.4354251423748736), t166, 0.12679062536801342 * t167),
     );
-    let t343 = math::sub_mul(t308 * t340, t93, t310)
-        + (math::sub_mul(t322 * t341, t33, t324)
-            + math::sub_mul(t336 * t342, t64, t338));
-    let t344 = math::mul_add(
+    let t343 = F::sub_mul(t308 * t340, t93, t310)
+        + (F::sub_mul(t322 * t341, t33, t324) + F::sub_mul(t336 * t342, t64, t338));
+    let t344 = F::mul_add(
         (-0.4519316153413179),
         t122,
-        math::mul_add(0.8760358000430704, t123, (-0.1682827742161528) * t124),
+        F::mul_add(0.8760358000430704, t123, (-0.1682827742161528) * t124),
     );
-    let t345 = math::mul_add(
+    let t345 = F::mul_add(
         (-0.4519316153413179),
         t144,
-        math::mul_add(0.8760358000430704, t145, (-0.1682827742161528) * t146),
+        F::mul_add(0.8760358000430704, t145, (-0.1682827742161528) * t146),
     );
-    let t346 = math::mul_add(
+    let t346 = F::mul_add(
         (-0.4519316153413179),
         t165,
-        math::mul_add(0.8760358000430704, t166, (-0.1682827742161528) * t167),
+        F::mul_add(0.8760358000430704, t166, (-0.1682827742161528) * t167),
     );
-    let t347 = math::sub_mul(t308 * t344, t94, t310)
-        + (math::sub_mul(t322 * t345, t34, t324)
-            + math::sub_mul(t336 * t346, t65, t338));
+    let t347 = F::sub_mul(t308 * t344, t94, t310)
+        + (F::sub_mul(t322 * t345, t34, t324) + F::sub_mul(t336 * t346, t65, t338));
     let t348 = (-0.192) + phi_d[36];
     let (t349, t350) = math::sin_cos(t348);
-    let t351 = math::mul_add((-0.8836750134869005), t350, (-0.10480312913135312) * t349);
+    let t351 = F::mul_add((-0.8836750134869005), t350, (-0.10480312913135312) * t349);
     let t352 = 0.0698 + phi_d[37];
     let (t353, t354) = math::sin_cos(t352);
     let t355 = t351 * t354;
-    let t356 = math::add_mul(t355, (-0.4562179026114639), t353);
+    let t356 = F::add_mul(t355, (-0.4562179026114639), t353);
     let t357 = t356 * 55.0;
     let t358 = 0.275 + phi_d[38];
     let (t359, t360) = math::sin_cos(t358);
     let t361 = t351 * t353;
-    let t362 = math::mul_sub((-0.4562179026114639), t354, t361);
-    let t363 = math::mul_add(t356, t360, t362 * t359);
+    let t362 = F::mul_sub((-0.4562179026114639), t354, t361);
+    let t363 = F::mul_add(t356, t360, t362 * t359);
     let t364 = t363 * 25.0;
-    let t365 = math::sub_mul(t362 * t360, t356, t359);
-    let t366 = math::mul_add(t360, t363, t359 * t365);
+    let t365 = F::sub_mul(t362 * t360, t356, t359);
+    let t366 = F::mul_add(t360, t363, t359 * t365);
     let t367 = 25.0 * t366;
     let t368 = (-80.044647) + t357 + t364 + t367
         - (phi_d[2]
-            + math::mul_add(
+            + F::mul_add(
                 t80,
                 7.775222848617631,
-                math::mul_add(t81, 24.824938144826547, t82 * (-23.422291371554977)),
+                F::mul_add(t81, 24.824938144826547, t82 * (-23.422291371554977)),
             ));
-    let t369 = math::mul_add(
+    let t369 = F::mul_add(
         (-0.22211900462375367),
         t122,
-        math::mul_add((-0.7091868097068389), t123, 0.6691167437172596 * t124),
+        F::mul_add((-0.7091868097068389), t123, 0.6691167437172596 * t124),
     );
-    let t370 = math::mul_add(
+    let t370 = F::mul_add(
         7.775222848617631,
         t122,
-        math::mul_add(24.824938144826547, t123, (-23.422291371554977) * t124),
+        F::mul_add(24.824938144826547, t123, (-23.422291371554977) * t124),
     );
-    let t371 = math::mul_add(0.4290509319758294, t350, (-0.5710469881053224) * t349);
+    let t371 = F::mul_add(0.4290509319758294, t350, (-0.5710469881053224) * t349);
     let t372 = t371 * t354;
-    let t373 = math::add_mul(t372, (-0.6998718705209632), t353);
+    let t373 = F::add_mul(t372, (-0.6998718705209632), t353);
     let t374 = t373 * 55.0;
     let t375 = t371 * t353;
-    let t376 = math::mul_sub((-0.6998718705209632), t354, t375);
-    let t377 = math::mul_add(t373, t360, t376 * t359);
+    let t376 = F::mul_sub((-0.6998718705209632), t354, t375);
+    let t377 = F::mul_add(t373, t360, t376 * t359);
     let t378 = t377 * 25.0;
-    let t379 = math::sub_mul(t376 * t360, t373, t359);
-    let t380 = math::mul_add(t360, t377, t359 * t379);
+    let t379 = F::sub_mul(t376 * t360, t373, t359);
+    let t380 = F::mul_add(t360, t377, t359 * t379);
     let t381 = 25.0 * t380;
     let t382 = 62.569057 + t374 + t378 + t381
         - (phi_d[0]
-            + math::mul_add(
+            + F::mul_add(
                 t20,
                 7.775222848617631,
-                math::mul_add(t21, 24.824938144826547, t22 * (-23.422291371554977)),
+                F::mul_add(t21, 24.824938144826547, t22 * (-23.422291371554977)),
             ));
-    let t383 = math::mul_add(
+    let t383 = F::mul_add(
         (-0.22211900462375367),
         t144,
-        math::mul_add((-0.7091868097068389), t145, 0.6691167437172596 * t146),
+        F::mul_add((-0.7091868097068389), t145, 0.6691167437172596 * t146),
     );
-    let t384 = math::mul_add(
+    let t384 = F::mul_add(
         7.775222848617631,
         t144,
-        math::mul_add(24.824938144826547, t145, (-23.422291371554977) * t146),
+        F::mul_add(24.824938144826547, t145, (-23.422291371554977) * t146),
     );
-    let t385 = math::mul_add((-0.18717309718439357), t350, (-0.8142000009212212) * t349);
+    let t385 = F::mul_add((-0.18717309718439357), t350, (-0.8142000009212212) * t349);
     let t386 = t385 * t354;
-    let t387 = math::add_mul(t386, 0.5495858351434149, t353);
+    let t387 = F::add_mul(t386, 0.5495858351434149, t353);
     let t388 = t387 * 55.0;
     let t389 = t385 * t353;
-    let t390 = math::mul_sub(0.5495858351434149, t354, t389);
-    let t391 = math::mul_add(t387, t360, t390 * t359);
+    let t390 = F::mul_sub(0.5495858351434149, t354, t389);
+    let t391 = F::mul_add(t387, t360, t390 * t359);
     let t392 = t391 * 25.0;
-    let t393 = math::sub_mul(t390 * t360, t387, t359);
-    let t394 = math::mul_add(t360, t391, t359 * t393);
+    let t393 = F::sub_mul(t390 * t360, t387, t359);
+    let t394 = F::mul_add(t360, t391, t359 * t393);
     let t395 = 25.0 * t394;
     let t396 = (-44.544548) + t388 + t392 + t395
         - (phi_d[1]
-            + math::mul_add(
+            + F::mul_add(
                 t51,
                 7.775222848617631,
-                math::mul_add(t52, 24.824938144826547, t53 * (-23.422291371554977)),
+                F::mul_add(t52, 24.824938144826547, t53 * (-23.422291371554977)),
             ));
-    let t397 = math::mul_add(
+    let t397 = F::mul_add(
         (-0.22211900462375367),
         t165,
-        math::mul_add((-0.7091868097068389), t166, 0.6691167437172596 * t167),
+        F::mul_add((-0.7091868097068389), t166, 0.6691167437172596 * t167),
     );
-    let t398 = math::mul_add(
+    let t398 = F::mul_add(
         7.775222848617631,
         t165,
-        math::mul_add(24.824938144826547, t166, (-23.422291371554977) * t167),
+        F::mul_add(24.824938144826547, t166, (-23.422291371554977) * t167),
     );
-    let t399 = math::sub_mul(t368 * t369, t95, t370)
-        + (math::sub_mul(t382 * t383, t35, t384)
-            + math::sub_mul(t396 * t397, t66, t398));
-    let t400 = math::mul_add(
+    let t399 = F::sub_mul(t368 * t369, t95, t370)
+        + (F::sub_mul(t382 * t383, t35, t384) + F::sub_mul(t396 * t397, t66, t398));
+    let t400 = F::mul_add(
         (-0.9433368173481008),
         t122,
-        math::mul_add(0.3298306019258682, t123, 0.03643381765304362 * t124),
+        F::mul_add(0.3298306019258682, t123, 0.03643381765304362 * t124),
     );
-    let t401 = math::mul_add(
+    let t401 = F::mul_add(
         (-0.9433368173481008),
         t144,
-        math::mul_add(0.3298306019258682, t145, 0.03643381765304362 * t146),
+        F::mul_add(0.3298306019258682, t145, 0.03643381765304362 * t146),
     );
-    let t402 = math::mul_add(
+    let t402 = F::mul_add(
         (-0.9433368173481008),
         t165,
-        math::mul_add(0.3298306019258682, t166, 0.03643381765304362 * t167),
+        F::mul_add(0.3298306019258682, t166, 0.03643381765304362 * t167),
     );
-    let t403 = math::sub_mul(t368 * t400, t96, t370)
-        + (math::sub_mul(t382 * t401, t36, t384)
-            + math::sub_mul(t396 * t402, t67, t398));
-    let t404 = math::mul_add(
+    let t403 = F::sub_mul(t368 * t400, t96, t370)
+        + (F::sub_mul(t382 * t401, t36, t384) + F::sub_mul(t396 * t402, t67, t398));
+    let t404 = F::mul_add(
         (-0.24653356124574333),
         t122,
-        math::mul_add((-0.623109816140827), t123, (-0.74226367296833) * t124),
+        F::mul_add((-0.623109816140827), t123, (-0.74226367296833) * t124),
     );
-    let t405 = math::mul_add(
+    let t405 = F::mul_add(
         (-0.24653356124574333),
         t144,
-        math::mul_add((-0.623109816140827), t145, (-0.74226367296833) * t146),
+        F::mul_add((-0.623109816140827), t145, (-0.74226367296833) * t146),
     );
-    let t406 = math::mul_add(
+    let t406 = F::mul_add(
         (-0.24653356124574333),
         t165,
-        math::mul_add((-0.623109816140827), t166, (-0.74226367296833) * t167),
+        F::mul_add((-0.623109816140827), t166, (-0.74226367296833) * t167),
     );
-    let t407 = math::sub_mul(t368 * t404, t97, t370)
-        + (math::sub_mul(t382 * t405, t37, t384)
-            + math::sub_mul(t396 * t406, t68, t398));
+    let t407 = F::sub_mul(t368 * t404, t97, t370)
+        + (F::sub_mul(t382 * t405, t37, t384) + F::sub_mul(t396 * t406, t68, t398));
     let t408 = phi_i[3]
-        - math::mul_add(
+        - F::mul_add(
             t170,
             phi_d[20],
-            math::mul_add(
+            F::mul_add(
                 t174,
                 phi_d[19],
-                math::mul_add(
+                F::mul_add(
                     t178,
                     phi_d[18],
-                    math::mul_add(
+                    F::mul_add(
                         t228,
                         phi_d[17],
-                        math::mul_add(
+                        F::mul_add(
                             t232,
                             phi_d[16],
-                            math::mul_add(
+                            F::mul_add(
                                 t236,
                                 phi_d[15],
-                                math::mul_add(
+                                F::mul_add(
                                     t281,
                                     phi_d[14],
-                                    math::mul_add(
+                                    F::mul_add(
                                         t285,
                                         phi_d[13],
-                                        math::mul_add(
+                                        F::mul_add(
                                             t289,
                                             phi_d[12],
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t339,
                                                 phi_d[11],
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t343,
                                                     phi_d[10],
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t347,
                                                         phi_d[9],
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             t399,
                                                             phi_d[8],
-                                                            math::mul_add(t403, phi_d[6], t407 * phi_d[7]),
+                                                            F::mul_add(t403, phi_d[6], t407 * phi_d[7]),
                                                         ),
                                                     ),
                                                 ),
@@ -5360,459 +5359,408 @@ pub fn kernel(
     let t409 = 0.5 * t2;
     let t410 = 0.5 * t1;
     let t411 = t8 * t410;
-    let t412 = math::sub_mul(t2 * t409, t1, t410) + math::sub_mul(t70 * t409, t1, t411);
+    let t412 = F::sub_mul(t2 * t409, t1, t410) + F::sub_mul(t70 * t409, t1, t411);
     let t413 = t7 * t410;
-    let t414 = math::sub_mul(t4 * t412, t5, t413);
-    let t415 = math::mul_add(t5, t412, t4 * t413);
+    let t414 = F::sub_mul(t4 * t412, t5, t413);
+    let t415 = F::mul_add(t5, t412, t4 * t413);
     let t416 = t1 * t409;
-    let t417 = t416 + t416 + math::mul_add(t70, t410, t2 * t411);
-    let t418 = math::sub_mul(
-        math::sub_mul(chart[5] * t414, chart[2], t415),
-        chart[8],
-        t417,
-    );
-    let t419 = math::sub_mul(
-        math::sub_mul(chart[3] * t414, chart[0], t415),
-        chart[6],
-        t417,
-    );
-    let t420 = math::sub_mul(
-        math::sub_mul(chart[4] * t414, chart[1], t415),
-        chart[7],
-        t417,
-    );
-    let t421 = math::mul_add(
+    let t417 = t416 + t416 + F::mul_add(t70, t410, t2 * t411);
+    let t418 = F::sub_mul(F::sub_mul(chart[5] * t414, chart[2], t415), chart[8], t417);
+    let t419 = F::sub_mul(F::sub_mul(chart[3] * t414, chart[0], t415), chart[6], t417);
+    let t420 = F::sub_mul(F::sub_mul(chart[4] * t414, chart[1], t415), chart[7], t417);
+    let t421 = F::mul_add(
         (-0.08343136566249877),
         t418,
-        math::mul_add(0.3931875751677145, t419, (-0.9156651887875958) * t420),
+        F::mul_add(0.3931875751677145, t419, (-0.9156651887875958) * t420),
     );
-    let t422 = math::mul_add(
+    let t422 = F::mul_add(
         2.919654910151138,
         t418,
-        math::mul_add((-13.759438499687377), t419, 32.04329713379071 * t420),
+        F::mul_add((-13.759438499687377), t419, 32.04329713379071 * t420),
     );
     let t423 = t5 * t410;
     let t424 = t5 * t409;
     let t425 = t8 * t424;
-    let t426 = math::sub_mul(t6 * t409, t1, t423) + math::sub_mul(t2 * t425, t10, t410);
+    let t426 = F::sub_mul(t6 * t409, t1, t423) + F::sub_mul(t2 * t425, t10, t410);
     let t427 = t7 * t424;
-    let t428 = math::mul_add(t6, t410, t2 * t423) + math::mul_add(t10, t409, t1 * t425);
-    let t429 = math::sub_mul(t4 * t427, t5, t428);
-    let t430 = math::mul_add(t4, t428, t5 * t427);
-    let t431 = math::mul_add(
-        chart[8],
-        t426,
-        math::mul_add(chart[2], t429, chart[5] * t430),
-    );
-    let t432 = math::mul_add(
-        chart[6],
-        t426,
-        math::mul_add(chart[0], t429, chart[3] * t430),
-    );
-    let t433 = math::mul_add(
-        chart[7],
-        t426,
-        math::mul_add(chart[1], t429, chart[4] * t430),
-    );
-    let t434 = math::mul_add(
+    let t428 = F::mul_add(t6, t410, t2 * t423) + F::mul_add(t10, t409, t1 * t425);
+    let t429 = F::sub_mul(t4 * t427, t5, t428);
+    let t430 = F::mul_add(t4, t428, t5 * t427);
+    let t431 = F::mul_add(chart[8], t426, F::mul_add(chart[2], t429, chart[5] * t430));
+    let t432 = F::mul_add(chart[6], t426, F::mul_add(chart[0], t429, chart[3] * t430));
+    let t433 = F::mul_add(chart[7], t426, F::mul_add(chart[1], t429, chart[4] * t430));
+    let t434 = F::mul_add(
         (-0.08343136566249877),
         t431,
-        math::mul_add(0.3931875751677145, t432, (-0.9156651887875958) * t433),
+        F::mul_add(0.3931875751677145, t432, (-0.9156651887875958) * t433),
     );
-    let t435 = math::mul_add(
+    let t435 = F::mul_add(
         2.919654910151138,
         t431,
-        math::mul_add((-13.759438499687377), t432, 32.04329713379071 * t433),
+        F::mul_add((-13.759438499687377), t432, 32.04329713379071 * t433),
     );
     let t436 = t4 * t410;
     let t437 = t4 * t409;
     let t438 = t8 * t437;
-    let t439 = math::sub_mul(t39 * t409, t1, t436) + math::sub_mul(t2 * t438, t41, t410);
+    let t439 = F::sub_mul(t39 * t409, t1, t436) + F::sub_mul(t2 * t438, t41, t410);
     let t440 = t7 * t437;
-    let t441 = math::mul_add(t39, t410, t2 * t436) + math::mul_add(t41, t409, t1 * t438);
-    let t442 = math::sub_mul(t4 * t440, t5, t441);
-    let t443 = math::mul_add(t4, t441, t5 * t440);
-    let t444 = math::mul_add(
-        chart[8],
-        t439,
-        math::mul_add(chart[2], t442, chart[5] * t443),
-    );
-    let t445 = math::mul_add(
-        chart[6],
-        t439,
-        math::mul_add(chart[0], t442, chart[3] * t443),
-    );
-    let t446 = math::mul_add(
-        chart[7],
-        t439,
-        math::mul_add(chart[1], t442, chart[4] * t443),
-    );
-    let t447 = math::mul_add(
+    let t441 = F::mul_add(t39, t410, t2 * t436) + F::mul_add(t41, t409, t1 * t438);
+    let t442 = F::sub_mul(t4 * t440, t5, t441);
+    let t443 = F::mul_add(t4, t441, t5 * t440);
+    let t444 = F::mul_add(chart[8], t439, F::mul_add(chart[2], t442, chart[5] * t443));
+    let t445 = F::mul_add(chart[6], t439, F::mul_add(chart[0], t442, chart[3] * t443));
+    let t446 = F::mul_add(chart[7], t439, F::mul_add(chart[1], t442, chart[4] * t443));
+    let t447 = F::mul_add(
         (-0.08343136566249877),
         t444,
-        math::mul_add(0.3931875751677145, t445, (-0.9156651887875958) * t446),
+        F::mul_add(0.3931875751677145, t445, (-0.9156651887875958) * t446),
     );
-    let t448 = math::mul_add(
+    let t448 = F::mul_add(
         2.919654910151138,
         t444,
-        math::mul_add((-13.759438499687377), t445, 32.04329713379071 * t446),
+        F::mul_add((-13.759438499687377), t445, 32.04329713379071 * t446),
     );
-    let t449 = math::sub_mul(t117 * t421, t83, t422)
-        + (math::sub_mul(t138 * t434, t23, t435)
-            + math::sub_mul(t160 * t447, t54, t448));
-    let t450 = math::mul_add(
+    let t449 = F::sub_mul(t117 * t421, t83, t422)
+        + (F::sub_mul(t138 * t434, t23, t435) + F::sub_mul(t160 * t447, t54, t448));
+    let t450 = F::mul_add(
         0.5587015443235339,
         t418,
-        math::mul_add(0.7793242806800862, t419, 0.28373623299283635 * t420),
+        F::mul_add(0.7793242806800862, t419, 0.28373623299283635 * t420),
     );
-    let t451 = math::mul_add(
+    let t451 = F::mul_add(
         0.5587015443235339,
         t431,
-        math::mul_add(0.7793242806800862, t432, 0.28373623299283635 * t433),
+        F::mul_add(0.7793242806800862, t432, 0.28373623299283635 * t433),
     );
-    let t452 = math::mul_add(
+    let t452 = F::mul_add(
         0.5587015443235339,
         t444,
-        math::mul_add(0.7793242806800862, t445, 0.28373623299283635 * t446),
+        F::mul_add(0.7793242806800862, t445, 0.28373623299283635 * t446),
     );
-    let t453 = math::sub_mul(t117 * t450, t84, t422)
-        + (math::sub_mul(t138 * t451, t24, t435)
-            + math::sub_mul(t160 * t452, t55, t448));
-    let t454 = math::mul_add(
+    let t453 = F::sub_mul(t117 * t450, t84, t422)
+        + (F::sub_mul(t138 * t451, t24, t435) + F::sub_mul(t160 * t452, t55, t448));
+    let t454 = F::mul_add(
         (-0.8251616760333631),
         t418,
-        math::mul_add(0.48791105365240456, t419, 0.2846945944861117 * t420),
+        F::mul_add(0.48791105365240456, t419, 0.2846945944861117 * t420),
     );
-    let t455 = math::mul_add(
+    let t455 = F::mul_add(
         (-0.8251616760333631),
         t431,
-        math::mul_add(0.48791105365240456, t432, 0.2846945944861117 * t433),
+        F::mul_add(0.48791105365240456, t432, 0.2846945944861117 * t433),
     );
-    let t456 = math::mul_add(
+    let t456 = F::mul_add(
         (-0.8251616760333631),
         t444,
-        math::mul_add(0.48791105365240456, t445, 0.2846945944861117 * t446),
+        F::mul_add(0.48791105365240456, t445, 0.2846945944861117 * t446),
     );
-    let t457 = math::sub_mul(t117 * t454, t85, t422)
-        + (math::sub_mul(t138 * t455, t25, t435)
-            + math::sub_mul(t160 * t456, t56, t448));
-    let t458 = math::mul_add(
+    let t457 = F::sub_mul(t117 * t454, t85, t422)
+        + (F::sub_mul(t138 * t455, t25, t435) + F::sub_mul(t160 * t456, t56, t448));
+    let t458 = F::mul_add(
         0.5339018305723495,
         t418,
-        math::mul_add(0.6700888485341229, t419, (-0.5156837891399225) * t420),
+        F::mul_add(0.6700888485341229, t419, (-0.5156837891399225) * t420),
     );
-    let t459 = math::mul_add(
+    let t459 = F::mul_add(
         (-18.685031477804216),
         t418,
-        math::mul_add((-23.451189259590578), t419, 18.04744854348565 * t420),
+        F::mul_add((-23.451189259590578), t419, 18.04744854348565 * t420),
     );
-    let t460 = math::mul_add(
+    let t460 = F::mul_add(
         0.5339018305723495,
         t431,
-        math::mul_add(0.6700888485341229, t432, (-0.5156837891399225) * t433),
+        F::mul_add(0.6700888485341229, t432, (-0.5156837891399225) * t433),
     );
-    let t461 = math::mul_add(
+    let t461 = F::mul_add(
         (-18.685031477804216),
         t431,
-        math::mul_add((-23.451189259590578), t432, 18.04744854348565 * t433),
+        F::mul_add((-23.451189259590578), t432, 18.04744854348565 * t433),
     );
-    let t462 = math::mul_add(
+    let t462 = F::mul_add(
         0.5339018305723495,
         t444,
-        math::mul_add(0.6700888485341229, t445, (-0.5156837891399225) * t446),
+        F::mul_add(0.6700888485341229, t445, (-0.5156837891399225) * t446),
     );
-    let t463 = math::mul_add(
+    let t463 = F::mul_add(
         (-18.685031477804216),
         t444,
-        math::mul_add((-23.451189259590578), t445, 18.04744854348565 * t446),
+        F::mul_add((-23.451189259590578), t445, 18.04744854348565 * t446),
     );
-    let t464 = math::sub_mul(t197 * t458, t86, t459)
-        + (math::sub_mul(t211 * t460, t26, t461)
-            + math::sub_mul(t225 * t462, t57, t463));
-    let t465 = math::mul_add(
+    let t464 = F::sub_mul(t197 * t458, t86, t459)
+        + (F::sub_mul(t211 * t460, t26, t461) + F::sub_mul(t225 * t462, t57, t463));
+    let t465 = F::mul_add(
         0.347030182288091,
         t418,
-        math::mul_add(0.38249471803223783, t419, 0.8563105997583664 * t420),
+        F::mul_add(0.38249471803223783, t419, 0.8563105997583664 * t420),
     );
-    let t466 = math::mul_add(
+    let t466 = F::mul_add(
         0.347030182288091,
         t431,
-        math::mul_add(0.38249471803223783, t432, 0.8563105997583664 * t433),
+        F::mul_add(0.38249471803223783, t432, 0.8563105997583664 * t433),
     );
-    let t467 = math::mul_add(
+    let t467 = F::mul_add(
         0.347030182288091,
         t444,
-        math::mul_add(0.38249471803223783, t445, 0.8563105997583664 * t446),
+        F::mul_add(0.38249471803223783, t445, 0.8563105997583664 * t446),
     );
-    let t468 = math::sub_mul(t197 * t465, t87, t459)
-        + (math::sub_mul(t211 * t466, t27, t461)
-            + math::sub_mul(t225 * t467, t58, t463));
-    let t469 = math::mul_add(
+    let t468 = F::sub_mul(t197 * t465, t87, t459)
+        + (F::sub_mul(t211 * t466, t27, t461) + F::sub_mul(t225 * t467, t58, t463));
+    let t469 = F::mul_add(
         (-0.7710505093005183),
         t418,
-        math::mul_add(0.6361436360977393, t419, 0.028326425114347215 * t420),
+        F::mul_add(0.6361436360977393, t419, 0.028326425114347215 * t420),
     );
-    let t470 = math::mul_add(
+    let t470 = F::mul_add(
         (-0.7710505093005183),
         t431,
-        math::mul_add(0.6361436360977393, t432, 0.028326425114347215 * t433),
+        F::mul_add(0.6361436360977393, t432, 0.028326425114347215 * t433),
     );
-    let t471 = math::mul_add(
+    let t471 = F::mul_add(
         (-0.7710505093005183),
         t444,
-        math::mul_add(0.6361436360977393, t445, 0.028326425114347215 * t446),
+        F::mul_add(0.6361436360977393, t445, 0.028326425114347215 * t446),
     );
-    let t472 = math::sub_mul(t197 * t469, t88, t459)
-        + (math::sub_mul(t211 * t470, t28, t461)
-            + math::sub_mul(t225 * t471, t59, t463));
-    let t473 = math::mul_add(
+    let t472 = F::sub_mul(t197 * t469, t88, t459)
+        + (F::sub_mul(t211 * t470, t28, t461) + F::sub_mul(t225 * t471, t59, t463));
+    let t473 = F::mul_add(
         0.6969738191191065,
         t418,
-        math::mul_add(0.7076989476887955, t419, (-0.11571384922600325) * t420),
+        F::mul_add(0.7076989476887955, t419, (-0.11571384922600325) * t420),
     );
-    let t474 = math::mul_add(
+    let t474 = F::mul_add(
         (-24.39150489109207),
         t418,
-        math::mul_add((-24.766863708779915), t419, 4.049561137555262 * t420),
+        F::mul_add((-24.766863708779915), t419, 4.049561137555262 * t420),
     );
-    let t475 = math::mul_add(
+    let t475 = F::mul_add(
         0.6969738191191065,
         t431,
-        math::mul_add(0.7076989476887955, t432, (-0.11571384922600325) * t433),
+        F::mul_add(0.7076989476887955, t432, (-0.11571384922600325) * t433),
     );
-    let t476 = math::mul_add(
+    let t476 = F::mul_add(
         (-24.39150489109207),
         t431,
-        math::mul_add((-24.766863708779915), t432, 4.049561137555262 * t433),
+        F::mul_add((-24.766863708779915), t432, 4.049561137555262 * t433),
     );
-    let t477 = math::mul_add(
+    let t477 = F::mul_add(
         0.6969738191191065,
         t444,
-        math::mul_add(0.7076989476887955, t445, (-0.11571384922600325) * t446),
+        F::mul_add(0.7076989476887955, t445, (-0.11571384922600325) * t446),
     );
-    let t478 = math::mul_add(
+    let t478 = F::mul_add(
         (-24.39150489109207),
         t444,
-        math::mul_add((-24.766863708779915), t445, 4.049561137555262 * t446),
+        F::mul_add((-24.766863708779915), t445, 4.049561137555262 * t446),
     );
-    let t479 = math::sub_mul(t255 * t473, t89, t474)
-        + (math::sub_mul(t264 * t475, t29, t476)
-            + math::sub_mul(t278 * t477, t60, t478));
-    let t480 = math::mul_add(
+    let t479 = F::sub_mul(t255 * t473, t89, t474)
+        + (F::sub_mul(t264 * t475, t29, t476) + F::sub_mul(t278 * t477, t60, t478));
+    let t480 = F::mul_add(
         0.11333465803478206,
         t418,
-        math::mul_add(0.05062556292419449, t419, 0.9922662483762851 * t420),
+        F::mul_add(0.05062556292419449, t419, 0.9922662483762851 * t420),
     );
-    let t481 = math::mul_add(
+    let t481 = F::mul_add(
         0.11333465803478206,
         t431,
-        math::mul_add(0.05062556292419449, t432, 0.9922662483762851 * t433),
+        F::mul_add(0.05062556292419449, t432, 0.9922662483762851 * t433),
     );
-    let t482 = math::mul_add(
+    let t482 = F::mul_add(
         0.11333465803478206,
         t444,
-        math::mul_add(0.05062556292419449, t445, 0.9922662483762851 * t446),
+        F::mul_add(0.05062556292419449, t445, 0.9922662483762851 * t446),
     );
-    let t483 = math::sub_mul(t255 * t480, t90, t474)
-        + (math::sub_mul(t264 * t481, t30, t476)
-            + math::sub_mul(t278 * t482, t61, t478));
-    let t484 = math::mul_add(
+    let t483 = F::sub_mul(t255 * t480, t90, t474)
+        + (F::sub_mul(t264 * t481, t30, t476) + F::sub_mul(t278 * t482, t61, t478));
+    let t484 = F::mul_add(
         (-0.7080838585581977),
         t418,
-        math::mul_add(0.7046979862457248, t419, 0.04492212629155428 * t420),
+        F::mul_add(0.7046979862457248, t419, 0.04492212629155428 * t420),
     );
-    let t485 = math::mul_add(
+    let t485 = F::mul_add(
         (-0.7080838585581977),
         t431,
-        math::mul_add(0.7046979862457248, t432, 0.04492212629155428 * t433),
+        F::mul_add(0.7046979862457248, t432, 0.04492212629155428 * t433),
     );
-    let t486 = math::mul_add(
+    let t486 = F::mul_add(
         (-0.7080838585581977),
         t444,
-        math::mul_add(0.7046979862457248, t445, 0.04492212629155428 * t446),
+        F::mul_add(0.7046979862457248, t445, 0.04492212629155428 * t446),
     );
-    let t487 = math::sub_mul(t255 * t484, t91, t474)
-        + (math::sub_mul(t264 * t485, t31, t476)
-            + math::sub_mul(t278 * t486, t62, t478));
-    let t488 = math::mul_add(
+    let t487 = F::sub_mul(t255 * t484, t91, t474)
+        + (F::sub_mul(t264 * t485, t31, t476) + F::sub_mul(t278 * t486, t62, t478));
+    let t488 = F::mul_add(
         0.03779857600992187,
         t418,
-        math::mul_add(0.2072829525810523, t419, 0.9775505333336498 * t420),
+        F::mul_add(0.2072829525810523, t419, 0.9775505333336498 * t420),
     );
-    let t489 = math::mul_add(
+    let t489 = F::mul_add(
         (-1.3229836675548654),
         t418,
-        math::mul_add((-7.255189146392468), t419, (-34.21552742563195) * t420),
+        F::mul_add((-7.255189146392468), t419, (-34.21552742563195) * t420),
     );
-    let t490 = math::mul_add(
+    let t490 = F::mul_add(
         0.03779857600992187,
         t431,
-        math::mul_add(0.2072829525810523, t432, 0.9775505333336498 * t433),
+        F::mul_add(0.2072829525810523, t432, 0.9775505333336498 * t433),
     );
-    let t491 = math::mul_add(
+    let t491 = F::mul_add(
         (-1.3229836675548654),
         t431,
-        math::mul_add((-7.255189146392468), t432, (-34.21552742563195) * t433),
+        F::mul_add((-7.255189146392468), t432, (-34.21552742563195) * t433),
     );
-    let t492 = math::mul_add(
+    let t492 = F::mul_add(
         0.03779857600992187,
         t444,
-        math::mul_add(0.2072829525810523, t445, 0.9775505333336498 * t446),
+        F::mul_add(0.2072829525810523, t445, 0.9775505333336498 * t446),
     );
-    let t493 = math::mul_add(
+    let t493 = F::mul_add(
         (-1.3229836675548654),
         t444,
-        math::mul_add((-7.255189146392468), t445, (-34.21552742563195) * t446),
+        F::mul_add((-7.255189146392468), t445, (-34.21552742563195) * t446),
     );
-    let t494 = math::sub_mul(t308 * t488, t92, t489)
-        + (math::sub_mul(t322 * t490, t32, t491)
-            + math::sub_mul(t336 * t492, t63, t493));
-    let t495 = math::mul_add(
+    let t494 = F::sub_mul(t308 * t488, t92, t489)
+        + (F::sub_mul(t322 * t490, t32, t491) + F::sub_mul(t336 * t492, t63, t493));
+    let t495 = F::mul_add(
         (-0.8912514138595288),
         t418,
-        math::mul_add((-0.4354251423748736), t419, 0.12679062536801342 * t420),
+        F::mul_add((-0.4354251423748736), t419, 0.12679062536801342 * t420),
     );
-    let t496 = math::mul_add(
+    let t496 = F::mul_add(
         (-0.8912514138595288),
         t431,
-        math::mul_add((-0.4354251423748736), t432, 0.12679062536801342 * t433),
+        F::mul_add((-0.4354251423748736), t432, 0.12679062536801342 * t433),
     );
-    let t497 = math::mul_add(
+    let t497 = F::mul_add(
         (-0.8912514138595288),
         t444,
-        math::mul_add((-0.4354251423748736), t445, 0.12679062536801342 * t446),
+        F::mul_add((-0.4354251423748736), t445, 0.12679062536801342 * t446),
     );
-    let t498 = math::sub_mul(t308 * t495, t93, t489)
-        + (math::sub_mul(t322 * t496, t33, t491)
-            + math::sub_mul(t336 * t497, t64, t493));
-    let t499 = math::mul_add(
+    let t498 = F::sub_mul(t308 * t495, t93, t489)
+        + (F::sub_mul(t322 * t496, t33, t491) + F::sub_mul(t336 * t497, t64, t493));
+    let t499 = F::mul_add(
         (-0.4519316153413179),
         t418,
-        math::mul_add(0.8760358000430704, t419, (-0.1682827742161528) * t420),
+        F::mul_add(0.8760358000430704, t419, (-0.1682827742161528) * t420),
     );
-    let t500 = math::mul_add(
+    let t500 = F::mul_add(
         (-0.4519316153413179),
         t431,
-        math::mul_add(0.8760358000430704, t432, (-0.1682827742161528) * t433),
+        F::mul_add(0.8760358000430704, t432, (-0.1682827742161528) * t433),
     );
-    let t501 = math::mul_add(
+    let t501 = F::mul_add(
         (-0.4519316153413179),
         t444,
-        math::mul_add(0.8760358000430704, t445, (-0.1682827742161528) * t446),
+        F::mul_add(0.8760358000430704, t445, (-0.1682827742161528) * t446),
     );
-    let t502 = math::sub_mul(t308 * t499, t94, t489)
-        + (math::sub_mul(t322 * t500, t34, t491)
-            + math::sub_mul(t336 * t501, t65, t493));
-    let t503 = math::mul_add(
+    let t502 = F::sub_mul(t308 * t499, t94, t489)
+        + (F::sub_mul(t322 * t500, t34, t491) + F::sub_mul(t336 * t501, t65, t493));
+    let t503 = F::mul_add(
         (-0.22211900462375367),
         t418,
-        math::mul_add((-0.7091868097068389), t419, 0.6691167437172596 * t420),
+        F::mul_add((-0.7091868097068389), t419, 0.6691167437172596 * t420),
     );
-    let t504 = math::mul_add(
+    let t504 = F::mul_add(
         7.775222848617631,
         t418,
-        math::mul_add(24.824938144826547, t419, (-23.422291371554977) * t420),
+        F::mul_add(24.824938144826547, t419, (-23.422291371554977) * t420),
     );
-    let t505 = math::mul_add(
+    let t505 = F::mul_add(
         (-0.22211900462375367),
         t431,
-        math::mul_add((-0.7091868097068389), t432, 0.6691167437172596 * t433),
+        F::mul_add((-0.7091868097068389), t432, 0.6691167437172596 * t433),
     );
-    let t506 = math::mul_add(
+    let t506 = F::mul_add(
         7.775222848617631,
         t431,
-        math::mul_add(24.824938144826547, t432, (-23.422291371554977) * t433),
+        F::mul_add(24.824938144826547, t432, (-23.422291371554977) * t433),
     );
-    let t507 = math::mul_add(
+    let t507 = F::mul_add(
         (-0.22211900462375367),
         t444,
-        math::mul_add((-0.7091868097068389), t445, 0.6691167437172596 * t446),
+        F::mul_add((-0.7091868097068389), t445, 0.6691167437172596 * t446),
     );
-    let t508 = math::mul_add(
+    let t508 = F::mul_add(
         7.775222848617631,
         t444,
-        math::mul_add(24.824938144826547, t445, (-23.422291371554977) * t446),
+        F::mul_add(24.824938144826547, t445, (-23.422291371554977) * t446),
     );
-    let t509 = math::sub_mul(t368 * t503, t95, t504)
-        + (math::sub_mul(t382 * t505, t35, t506)
-            + math::sub_mul(t396 * t507, t66, t508));
-    let t510 = math::mul_add(
+    let t509 = F::sub_mul(t368 * t503, t95, t504)
+        + (F::sub_mul(t382 * t505, t35, t506) + F::sub_mul(t396 * t507, t66, t508));
+    let t510 = F::mul_add(
         (-0.9433368173481008),
         t418,
-        math::mul_add(0.3298306019258682, t419, 0.03643381765304362 * t420),
+        F::mul_add(0.3298306019258682, t419, 0.03643381765304362 * t420),
     );
-    let t511 = math::mul_add(
+    let t511 = F::mul_add(
         (-0.9433368173481008),
         t431,
-        math::mul_add(0.3298306019258682, t432, 0.03643381765304362 * t433),
+        F::mul_add(0.3298306019258682, t432, 0.03643381765304362 * t433),
     );
-    let t512 = math::mul_add(
+    let t512 = F::mul_add(
         (-0.9433368173481008),
         t444,
-        math::mul_add(0.3298306019258682, t445, 0.03643381765304362 * t446),
+        F::mul_add(0.3298306019258682, t445, 0.03643381765304362 * t446),
     );
-    let t513 = math::sub_mul(t368 * t510, t96, t504)
-        + (math::sub_mul(t382 * t511, t36, t506)
-            + math::sub_mul(t396 * t512, t67, t508));
-    let t514 = math::mul_add(
+    let t513 = F::sub_mul(t368 * t510, t96, t504)
+        + (F::sub_mul(t382 * t511, t36, t506) + F::sub_mul(t396 * t512, t67, t508));
+    let t514 = F::mul_add(
         (-0.24653356124574333),
         t418,
-        math::mul_add((-0.623109816140827), t419, (-0.74226367296833) * t420),
+        F::mul_add((-0.623109816140827), t419, (-0.74226367296833) * t420),
     );
-    let t515 = math::mul_add(
+    let t515 = F::mul_add(
         (-0.24653356124574333),
         t431,
-        math::mul_add((-0.623109816140827), t432, (-0.74226367296833) * t433),
+        F::mul_add((-0.623109816140827), t432, (-0.74226367296833) * t433),
     );
-    let t516 = math::mul_add(
+    let t516 = F::mul_add(
         (-0.24653356124574333),
         t444,
-        math::mul_add((-0.623109816140827), t445, (-0.74226367296833) * t446),
+        F::mul_add((-0.623109816140827), t445, (-0.74226367296833) * t446),
     );
-    let t517 = math::sub_mul(t368 * t514, t97, t504)
-        + (math::sub_mul(t382 * t515, t37, t506)
-            + math::sub_mul(t396 * t516, t68, t508));
+    let t517 = F::sub_mul(t368 * t514, t97, t504)
+        + (F::sub_mul(t382 * t515, t37, t506) + F::sub_mul(t396 * t516, t68, t508));
     let t518 = phi_i[4]
-        - math::mul_add(
+        - F::mul_add(
             t449,
             phi_d[20],
-            math::mul_add(
+            F::mul_add(
                 t453,
                 phi_d[19],
-                math::mul_add(
+                F::mul_add(
                     t457,
                     phi_d[18],
-                    math::mul_add(
+                    F::mul_add(
                         t464,
                         phi_d[17],
-                        math::mul_add(
+                        F::mul_add(
                             t468,
                             phi_d[16],
-                            math::mul_add(
+                            F::mul_add(
                                 t472,
                                 phi_d[15],
-                                math::mul_add(
+                                F::mul_add(
                                     t479,
                                     phi_d[14],
-                                    math::mul_add(
+                                    F::mul_add(
                                         t483,
                                         phi_d[13],
-                                        math::mul_add(
+                                        F::mul_add(
                                             t487,
                                             phi_d[12],
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t494,
                                                 phi_d[11],
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t498,
                                                     phi_d[10],
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t502,
                                                         phi_d[9],
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             t509,
                                                             phi_d[8],
-                                                            math::mul_add(t513, phi_d[6], t517 * phi_d[7]),
+                                                            F::mul_add(t513, phi_d[6], t517 * phi_d[7]),
                                                         ),
                                                     ),
                                                 ),
@@ -5829,447 +5777,408 @@ pub fn kernel(
     e[4] = t518;
     let t519 = 0.5 * t4;
     let t520 = 0.5 * t5;
-    let t521 = math::mul_add(t76, t519, t73 * t520);
-    let t522 = math::sub_mul(t76 * t520, t73, t519);
-    let t523 = math::mul_add(chart[2], t521, chart[5] * t522);
-    let t524 = math::mul_add(chart[0], t521, chart[3] * t522);
-    let t525 = math::mul_add(chart[1], t521, chart[4] * t522);
-    let t526 = math::mul_add(
+    let t521 = F::mul_add(t76, t519, t73 * t520);
+    let t522 = F::sub_mul(t76 * t520, t73, t519);
+    let t523 = F::mul_add(chart[2], t521, chart[5] * t522);
+    let t524 = F::mul_add(chart[0], t521, chart[3] * t522);
+    let t525 = F::mul_add(chart[1], t521, chart[4] * t522);
+    let t526 = F::mul_add(
         (-0.08343136566249877),
         t523,
-        math::mul_add(0.3931875751677145, t524, (-0.9156651887875958) * t525),
+        F::mul_add(0.3931875751677145, t524, (-0.9156651887875958) * t525),
     );
-    let t527 = math::mul_add(
+    let t527 = F::mul_add(
         2.919654910151138,
         t523,
-        math::mul_add((-13.759438499687377), t524, 32.04329713379071 * t525),
+        F::mul_add((-13.759438499687377), t524, 32.04329713379071 * t525),
     );
     let t528 = t7 * t520;
     let t529 = t1 * t519;
     let t530 = t8 * t529;
     let t531 = t528 - t530;
     let t532 = t2 * t519;
-    let t533 = math::sub_mul(t2 * t531, t1, t532);
-    let t534 = math::mul_add(t8, t520, t7 * t529);
-    let t535 = math::mul_add(t2, t532, t1 * t531);
-    let t536 = math::sub_mul(t17 * t520, t4, t534) - math::mul_add(t14, t519, t5 * t535);
-    let t537 = math::sub_mul(t14 * t520, t4, t535) + math::mul_add(t17, t519, t5 * t534);
-    let t538 = math::mul_add(
-        chart[8],
-        t533,
-        math::sub_mul(chart[2] * t536, chart[5], t537),
-    );
-    let t539 = math::mul_add(
-        chart[6],
-        t533,
-        math::sub_mul(chart[0] * t536, chart[3], t537),
-    );
-    let t540 = math::mul_add(
-        chart[7],
-        t533,
-        math::sub_mul(chart[1] * t536, chart[4], t537),
-    );
-    let t541 = math::mul_add(
+    let t533 = F::sub_mul(t2 * t531, t1, t532);
+    let t534 = F::mul_add(t8, t520, t7 * t529);
+    let t535 = F::mul_add(t2, t532, t1 * t531);
+    let t536 = F::sub_mul(t17 * t520, t4, t534) - F::mul_add(t14, t519, t5 * t535);
+    let t537 = F::sub_mul(t14 * t520, t4, t535) + F::mul_add(t17, t519, t5 * t534);
+    let t538 = F::mul_add(chart[8], t533, F::sub_mul(chart[2] * t536, chart[5], t537));
+    let t539 = F::mul_add(chart[6], t533, F::sub_mul(chart[0] * t536, chart[3], t537));
+    let t540 = F::mul_add(chart[7], t533, F::sub_mul(chart[1] * t536, chart[4], t537));
+    let t541 = F::mul_add(
         (-0.08343136566249877),
         t538,
-        math::mul_add(0.3931875751677145, t539, (-0.9156651887875958) * t540),
+        F::mul_add(0.3931875751677145, t539, (-0.9156651887875958) * t540),
     );
-    let t542 = math::mul_add(
+    let t542 = F::mul_add(
         2.919654910151138,
         t538,
-        math::mul_add((-13.759438499687377), t539, 32.04329713379071 * t540),
+        F::mul_add((-13.759438499687377), t539, 32.04329713379071 * t540),
     );
     let t543 = t2 * t520;
     let t544 = t1 * t520;
-    let t545 = math::mul_add(t7, t519, t8 * t544);
-    let t546 = math::mul_add(t1, t543, t2 * t545);
-    let t547 = math::sub_mul(t2 * t543, t1, t545);
+    let t545 = F::mul_add(t7, t519, t8 * t544);
+    let t546 = F::mul_add(t1, t543, t2 * t545);
+    let t547 = F::sub_mul(t2 * t543, t1, t545);
     let t548 = t7 * t544;
     let t549 = t8 * t519;
     let t550 = t548 - t549;
-    let t551 = math::sub_mul(t5 * t547, t45, t519) + math::mul_add(t46, t520, t4 * t550);
-    let t552 = math::sub_mul(t5 * t550, t46, t519) - math::mul_add(t45, t520, t4 * t547);
-    let t553 = math::mul_add(
-        chart[8],
-        t546,
-        math::mul_add(chart[2], t551, chart[5] * t552),
-    );
-    let t554 = math::mul_add(
-        chart[6],
-        t546,
-        math::mul_add(chart[0], t551, chart[3] * t552),
-    );
-    let t555 = math::mul_add(
-        chart[7],
-        t546,
-        math::mul_add(chart[1], t551, chart[4] * t552),
-    );
-    let t556 = math::mul_add(
+    let t551 = F::sub_mul(t5 * t547, t45, t519) + F::mul_add(t46, t520, t4 * t550);
+    let t552 = F::sub_mul(t5 * t550, t46, t519) - F::mul_add(t45, t520, t4 * t547);
+    let t553 = F::mul_add(chart[8], t546, F::mul_add(chart[2], t551, chart[5] * t552));
+    let t554 = F::mul_add(chart[6], t546, F::mul_add(chart[0], t551, chart[3] * t552));
+    let t555 = F::mul_add(chart[7], t546, F::mul_add(chart[1], t551, chart[4] * t552));
+    let t556 = F::mul_add(
         (-0.08343136566249877),
         t553,
-        math::mul_add(0.3931875751677145, t554, (-0.9156651887875958) * t555),
+        F::mul_add(0.3931875751677145, t554, (-0.9156651887875958) * t555),
     );
-    let t557 = math::mul_add(
+    let t557 = F::mul_add(
         2.919654910151138,
         t553,
-        math::mul_add((-13.759438499687377), t554, 32.04329713379071 * t555),
+        F::mul_add((-13.759438499687377), t554, 32.04329713379071 * t555),
     );
-    let t558 = math::sub_mul(t117 * t526, t83, t527)
-        + (math::sub_mul(t138 * t541, t23, t542)
-            + math::sub_mul(t160 * t556, t54, t557));
-    let t559 = math::mul_add(
+    let t558 = F::sub_mul(t117 * t526, t83, t527)
+        + (F::sub_mul(t138 * t541, t23, t542) + F::sub_mul(t160 * t556, t54, t557));
+    let t559 = F::mul_add(
         0.5587015443235339,
         t523,
-        math::mul_add(0.7793242806800862, t524, 0.28373623299283635 * t525),
+        F::mul_add(0.7793242806800862, t524, 0.28373623299283635 * t525),
     );
-    let t560 = math::mul_add(
+    let t560 = F::mul_add(
         0.5587015443235339,
         t538,
-        math::mul_add(0.7793242806800862, t539, 0.28373623299283635 * t540),
+        F::mul_add(0.7793242806800862, t539, 0.28373623299283635 * t540),
     );
-    let t561 = math::mul_add(
+    let t561 = F::mul_add(
         0.5587015443235339,
         t553,
-        math::mul_add(0.7793242806800862, t554, 0.28373623299283635 * t555),
+        F::mul_add(0.7793242806800862, t554, 0.28373623299283635 * t555),
     );
-    let t562 = math::sub_mul(t117 * t559, t84, t527)
-        + (math::sub_mul(t138 * t560, t24, t542)
-            + math::sub_mul(t160 * t561, t55, t557));
-    let t563 = math::mul_add(
+    let t562 = F::sub_mul(t117 * t559, t84, t527)
+        + (F::sub_mul(t138 * t560, t24, t542) + F::sub_mul(t160 * t561, t55, t557));
+    let t563 = F::mul_add(
         (-0.8251616760333631),
         t523,
-        math::mul_add(0.48791105365240456, t524, 0.2846945944861117 * t525),
+        F::mul_add(0.48791105365240456, t524, 0.2846945944861117 * t525),
     );
-    let t564 = math::mul_add(
+    let t564 = F::mul_add(
         (-0.8251616760333631),
         t538,
-        math::mul_add(0.48791105365240456, t539, 0.2846945944861117 * t540),
+        F::mul_add(0.48791105365240456, t539, 0.2846945944861117 * t540),
     );
-    let t565 = math::mul_add(
+    let t565 = F::mul_add(
         (-0.8251616760333631),
         t553,
-        math::mul_add(0.48791105365240456, t554, 0.2846945944861117 * t555),
+        F::mul_add(0.48791105365240456, t554, 0.2846945944861117 * t555),
     );
-    let t566 = math::sub_mul(t117 * t563, t85, t527)
-        + (math::sub_mul(t138 * t564, t25, t542)
-            + math::sub_mul(t160 * t565, t56, t557));
-    let t567 = math::mul_add(
+    let t566 = F::sub_mul(t117 * t563, t85, t527)
+        + (F::sub_mul(t138 * t564, t25, t542) + F::sub_mul(t160 * t565, t56, t557));
+    let t567 = F::mul_add(
         0.5339018305723495,
         t523,
-        math::mul_add(0.6700888485341229, t524, (-0.5156837891399225) * t525),
+        F::mul_add(0.6700888485341229, t524, (-0.5156837891399225) * t525),
     );
-    let t568 = math::mul_add(
+    let t568 = F::mul_add(
         (-18.685031477804216),
         t523,
-        math::mul_add((-23.451189259590578), t524, 18.04744854348565 * t525),
+        F::mul_add((-23.451189259590578), t524, 18.04744854348565 * t525),
     );
-    let t569 = math::mul_add(
+    let t569 = F::mul_add(
         0.5339018305723495,
         t538,
-        math::mul_add(0.6700888485341229, t539, (-0.5156837891399225) * t540),
+        F::mul_add(0.6700888485341229, t539, (-0.5156837891399225) * t540),
     );
-    let t570 = math::mul_add(
+    let t570 = F::mul_add(
         (-18.685031477804216),
         t538,
-        math::mul_add((-23.451189259590578), t539, 18.04744854348565 * t540),
+        F::mul_add((-23.451189259590578), t539, 18.04744854348565 * t540),
     );
-    let t571 = math::mul_add(
+    let t571 = F::mul_add(
         0.5339018305723495,
         t553,
-        math::mul_add(0.6700888485341229, t554, (-0.5156837891399225) * t555),
+        F::mul_add(0.6700888485341229, t554, (-0.5156837891399225) * t555),
     );
-    let t572 = math::mul_add(
+    let t572 = F::mul_add(
         (-18.685031477804216),
         t553,
-        math::mul_add((-23.451189259590578), t554, 18.04744854348565 * t555),
+        F::mul_add((-23.451189259590578), t554, 18.04744854348565 * t555),
     );
-    let t573 = math::sub_mul(t197 * t567, t86, t568)
-        + (math::sub_mul(t211 * t569, t26, t570)
-            + math::sub_mul(t225 * t571, t57, t572));
-    let t574 = math::mul_add(
+    let t573 = F::sub_mul(t197 * t567, t86, t568)
+        + (F::sub_mul(t211 * t569, t26, t570) + F::sub_mul(t225 * t571, t57, t572));
+    let t574 = F::mul_add(
         0.347030182288091,
         t523,
-        math::mul_add(0.38249471803223783, t524, 0.8563105997583664 * t525),
+        F::mul_add(0.38249471803223783, t524, 0.8563105997583664 * t525),
     );
-    let t575 = math::mul_add(
+    let t575 = F::mul_add(
         0.347030182288091,
         t538,
-        math::mul_add(0.38249471803223783, t539, 0.8563105997583664 * t540),
+        F::mul_add(0.38249471803223783, t539, 0.8563105997583664 * t540),
     );
-    let t576 = math::mul_add(
+    let t576 = F::mul_add(
         0.347030182288091,
         t553,
-        math::mul_add(0.38249471803223783, t554, 0.8563105997583664 * t555),
+        F::mul_add(0.38249471803223783, t554, 0.8563105997583664 * t555),
     );
-    let t577 = math::sub_mul(t197 * t574, t87, t568)
-        + (math::sub_mul(t211 * t575, t27, t570)
-            + math::sub_mul(t225 * t576, t58, t572));
-    let t578 = math::mul_add(
+    let t577 = F::sub_mul(t197 * t574, t87, t568)
+        + (F::sub_mul(t211 * t575, t27, t570) + F::sub_mul(t225 * t576, t58, t572));
+    let t578 = F::mul_add(
         (-0.7710505093005183),
         t523,
-        math::mul_add(0.6361436360977393, t524, 0.028326425114347215 * t525),
+        F::mul_add(0.6361436360977393, t524, 0.028326425114347215 * t525),
     );
-    let t579 = math::mul_add(
+    let t579 = F::mul_add(
         (-0.7710505093005183),
         t538,
-        math::mul_add(0.6361436360977393, t539, 0.028326425114347215 * t540),
+        F::mul_add(0.6361436360977393, t539, 0.028326425114347215 * t540),
     );
-    let t580 = math::mul_add(
+    let t580 = F::mul_add(
         (-0.7710505093005183),
         t553,
-        math::mul_add(0.6361436360977393, t554, 0.028326425114347215 * t555),
+        F::mul_add(0.6361436360977393, t554, 0.028326425114347215 * t555),
     );
-    let t581 = math::sub_mul(t197 * t578, t88, t568)
-        + (math::sub_mul(t211 * t579, t28, t570)
-            + math::sub_mul(t225 * t580, t59, t572));
-    let t582 = math::mul_add(
+    let t581 = F::sub_mul(t197 * t578, t88, t568)
+        + (F::sub_mul(t211 * t579, t28, t570) + F::sub_mul(t225 * t580, t59, t572));
+    let t582 = F::mul_add(
         0.6969738191191065,
         t523,
-        math::mul_add(0.7076989476887955, t524, (-0.11571384922600325) * t525),
+        F::mul_add(0.7076989476887955, t524, (-0.11571384922600325) * t525),
     );
-    let t583 = math::mul_add(
+    let t583 = F::mul_add(
         (-24.39150489109207),
         t523,
-        math::mul_add((-24.766863708779915), t524, 4.049561137555262 * t525),
+        F::mul_add((-24.766863708779915), t524, 4.049561137555262 * t525),
     );
-    let t584 = math::mul_add(
+    let t584 = F::mul_add(
         0.6969738191191065,
         t538,
-        math::mul_add(0.7076989476887955, t539, (-0.11571384922600325) * t540),
+        F::mul_add(0.7076989476887955, t539, (-0.11571384922600325) * t540),
     );
-    let t585 = math::mul_add(
+    let t585 = F::mul_add(
         (-24.39150489109207),
         t538,
-        math::mul_add((-24.766863708779915), t539, 4.049561137555262 * t540),
+        F::mul_add((-24.766863708779915), t539, 4.049561137555262 * t540),
     );
-    let t586 = math::mul_add(
+    let t586 = F::mul_add(
         0.6969738191191065,
         t553,
-        math::mul_add(0.7076989476887955, t554, (-0.11571384922600325) * t555),
+        F::mul_add(0.7076989476887955, t554, (-0.11571384922600325) * t555),
     );
-    let t587 = math::mul_add(
+    let t587 = F::mul_add(
         (-24.39150489109207),
         t553,
-        math::mul_add((-24.766863708779915), t554, 4.049561137555262 * t555),
+        F::mul_add((-24.766863708779915), t554, 4.049561137555262 * t555),
     );
-    let t588 = math::sub_mul(t255 * t582, t89, t583)
-        + (math::sub_mul(t264 * t584, t29, t585)
-            + math::sub_mul(t278 * t586, t60, t587));
-    let t589 = math::mul_add(
+    let t588 = F::sub_mul(t255 * t582, t89, t583)
+        + (F::sub_mul(t264 * t584, t29, t585) + F::sub_mul(t278 * t586, t60, t587));
+    let t589 = F::mul_add(
         0.11333465803478206,
         t523,
-        math::mul_add(0.05062556292419449, t524, 0.9922662483762851 * t525),
+        F::mul_add(0.05062556292419449, t524, 0.9922662483762851 * t525),
     );
-    let t590 = math::mul_add(
+    let t590 = F::mul_add(
         0.11333465803478206,
         t538,
-        math::mul_add(0.05062556292419449, t539, 0.9922662483762851 * t540),
+        F::mul_add(0.05062556292419449, t539, 0.9922662483762851 * t540),
     );
-    let t591 = math::mul_add(
+    let t591 = F::mul_add(
         0.11333465803478206,
         t553,
-        math::mul_add(0.05062556292419449, t554, 0.9922662483762851 * t555),
+        F::mul_add(0.05062556292419449, t554, 0.9922662483762851 * t555),
     );
-    let t592 = math::sub_mul(t255 * t589, t90, t583)
-        + (math::sub_mul(t264 * t590, t30, t585)
-            + math::sub_mul(t278 * t591, t61, t587));
-    let t593 = math::mul_add(
+    let t592 = F::sub_mul(t255 * t589, t90, t583)
+        + (F::sub_mul(t264 * t590, t30, t585) + F::sub_mul(t278 * t591, t61, t587));
+    let t593 = F::mul_add(
         (-0.7080838585581977),
         t523,
-        math::mul_add(0.7046979862457248, t524, 0.04492212629155428 * t525),
+        F::mul_add(0.7046979862457248, t524, 0.04492212629155428 * t525),
     );
-    let t594 = math::mul_add(
+    let t594 = F::mul_add(
         (-0.7080838585581977),
         t538,
-        math::mul_add(0.7046979862457248, t539, 0.04492212629155428 * t540),
+        F::mul_add(0.7046979862457248, t539, 0.04492212629155428 * t540),
     );
-    let t595 = math::mul_add(
+    let t595 = F::mul_add(
         (-0.7080838585581977),
         t553,
-        math::mul_add(0.7046979862457248, t554, 0.04492212629155428 * t555),
+        F::mul_add(0.7046979862457248, t554, 0.04492212629155428 * t555),
     );
-    let t596 = math::sub_mul(t255 * t593, t91, t583)
-        + (math::sub_mul(t264 * t594, t31, t585)
-            + math::sub_mul(t278 * t595, t62, t587));
-    let t597 = math::mul_add(
+    let t596 = F::sub_mul(t255 * t593, t91, t583)
+        + (F::sub_mul(t264 * t594, t31, t585) + F::sub_mul(t278 * t595, t62, t587));
+    let t597 = F::mul_add(
         0.03779857600992187,
         t523,
-        math::mul_add(0.2072829525810523, t524, 0.9775505333336498 * t525),
+        F::mul_add(0.2072829525810523, t524, 0.9775505333336498 * t525),
     );
-    let t598 = math::mul_add(
+    let t598 = F::mul_add(
         (-1.3229836675548654),
         t523,
-        math::mul_add((-7.255189146392468), t524, (-34.21552742563195) * t525),
+        F::mul_add((-7.255189146392468), t524, (-34.21552742563195) * t525),
     );
-    let t599 = math::mul_add(
+    let t599 = F::mul_add(
         0.03779857600992187,
         t538,
-        math::mul_add(0.2072829525810523, t539, 0.9775505333336498 * t540),
+        F::mul_add(0.2072829525810523, t539, 0.9775505333336498 * t540),
     );
-    let t600 = math::mul_add(
+    let t600 = F::mul_add(
         (-1.3229836675548654),
         t538,
-        math::mul_add((-7.255189146392468), t539, (-34.21552742563195) * t540),
+        F::mul_add((-7.255189146392468), t539, (-34.21552742563195) * t540),
     );
-    let t601 = math::mul_add(
+    let t601 = F::mul_add(
         0.03779857600992187,
         t553,
-        math::mul_add(0.2072829525810523, t554, 0.9775505333336498 * t555),
+        F::mul_add(0.2072829525810523, t554, 0.9775505333336498 * t555),
     );
-    let t602 = math::mul_add(
+    let t602 = F::mul_add(
         (-1.3229836675548654),
         t553,
-        math::mul_add((-7.255189146392468), t554, (-34.21552742563195) * t555),
+        F::mul_add((-7.255189146392468), t554, (-34.21552742563195) * t555),
     );
-    let t603 = math::sub_mul(t308 * t597, t92, t598)
-        + (math::sub_mul(t322 * t599, t32, t600)
-            + math::sub_mul(t336 * t601, t63, t602));
-    let t604 = math::mul_add(
+    let t603 = F::sub_mul(t308 * t597, t92, t598)
+        + (F::sub_mul(t322 * t599, t32, t600) + F::sub_mul(t336 * t601, t63, t602));
+    let t604 = F::mul_add(
         (-0.8912514138595288),
         t523,
-        math::mul_add((-0.4354251423748736), t524, 0.12679062536801342 * t525),
+        F::mul_add((-0.4354251423748736), t524, 0.12679062536801342 * t525),
     );
-    let t605 = math::mul_add(
+    let t605 = F::mul_add(
         (-0.8912514138595288),
         t538,
-        math::mul_add((-0.4354251423748736), t539, 0.12679062536801342 * t540),
+        F::mul_add((-0.4354251423748736), t539, 0.12679062536801342 * t540),
     );
-    let t606 = math::mul_add(
+    let t606 = F::mul_add(
         (-0.8912514138595288),
         t553,
-        math::mul_add((-0.4354251423748736), t554, 0.12679062536801342 * t555),
+        F::mul_add((-0.4354251423748736), t554, 0.12679062536801342 * t555),
     );
-    let t607 = math::sub_mul(t308 * t604, t93, t598)
-        + (math::sub_mul(t322 * t605, t33, t600)
-            + math::sub_mul(t336 * t606, t64, t602));
-    let t608 = math::mul_add(
+    let t607 = F::sub_mul(t308 * t604, t93, t598)
+        + (F::sub_mul(t322 * t605, t33, t600) + F::sub_mul(t336 * t606, t64, t602));
+    let t608 = F::mul_add(
         (-0.4519316153413179),
         t523,
-        math::mul_add(0.8760358000430704, t524, (-0.1682827742161528) * t525),
+        F::mul_add(0.8760358000430704, t524, (-0.1682827742161528) * t525),
     );
-    let t609 = math::mul_add(
+    let t609 = F::mul_add(
         (-0.4519316153413179),
         t538,
-        math::mul_add(0.8760358000430704, t539, (-0.1682827742161528) * t540),
+        F::mul_add(0.8760358000430704, t539, (-0.1682827742161528) * t540),
     );
-    let t610 = math::mul_add(
+    let t610 = F::mul_add(
         (-0.4519316153413179),
         t553,
-        math::mul_add(0.8760358000430704, t554, (-0.1682827742161528) * t555),
+        F::mul_add(0.8760358000430704, t554, (-0.1682827742161528) * t555),
     );
-    let t611 = math::sub_mul(t308 * t608, t94, t598)
-        + (math::sub_mul(t322 * t609, t34, t600)
-            + math::sub_mul(t336 * t610, t65, t602));
-    let t612 = math::mul_add(
+    let t611 = F::sub_mul(t308 * t608, t94, t598)
+        + (F::sub_mul(t322 * t609, t34, t600) + F::sub_mul(t336 * t610, t65, t602));
+    let t612 = F::mul_add(
         (-0.22211900462375367),
         t523,
-        math::mul_add((-0.7091868097068389), t524, 0.6691167437172596 * t525),
+        F::mul_add((-0.7091868097068389), t524, 0.6691167437172596 * t525),
     );
-    let t613 = math::mul_add(
+    let t613 = F::mul_add(
         7.775222848617631,
         t523,
-        math::mul_add(24.824938144826547, t524, (-23.422291371554977) * t525),
+        F::mul_add(24.824938144826547, t524, (-23.422291371554977) * t525),
     );
-    let t614 = math::mul_add(
+    let t614 = F::mul_add(
         (-0.22211900462375367),
         t538,
-        math::mul_add((-0.7091868097068389), t539, 0.6691167437172596 * t540),
+        F::mul_add((-0.7091868097068389), t539, 0.6691167437172596 * t540),
     );
-    let t615 = math::mul_add(
+    let t615 = F::mul_add(
         7.775222848617631,
         t538,
-        math::mul_add(24.824938144826547, t539, (-23.422291371554977) * t540),
+        F::mul_add(24.824938144826547, t539, (-23.422291371554977) * t540),
     );
-    let t616 = math::mul_add(
+    let t616 = F::mul_add(
         (-0.22211900462375367),
         t553,
-        math::mul_add((-0.7091868097068389), t554, 0.6691167437172596 * t555),
+        F::mul_add((-0.7091868097068389), t554, 0.6691167437172596 * t555),
     );
-    let t617 = math::mul_add(
+    let t617 = F::mul_add(
         7.775222848617631,
         t553,
-        math::mul_add(24.824938144826547, t554, (-23.422291371554977) * t555),
+        F::mul_add(24.824938144826547, t554, (-23.422291371554977) * t555),
     );
-    let t618 = math::sub_mul(t368 * t612, t95, t613)
-        + (math::sub_mul(t382 * t614, t35, t615)
-            + math::sub_mul(t396 * t616, t66, t617));
-    let t619 = math::mul_add(
+    let t618 = F::sub_mul(t368 * t612, t95, t613)
+        + (F::sub_mul(t382 * t614, t35, t615) + F::sub_mul(t396 * t616, t66, t617));
+    let t619 = F::mul_add(
         (-0.9433368173481008),
         t523,
-        math::mul_add(0.3298306019258682, t524, 0.03643381765304362 * t525),
+        F::mul_add(0.3298306019258682, t524, 0.03643381765304362 * t525),
     );
-    let t620 = math::mul_add(
+    let t620 = F::mul_add(
         (-0.9433368173481008),
         t538,
-        math::mul_add(0.3298306019258682, t539, 0.03643381765304362 * t540),
+        F::mul_add(0.3298306019258682, t539, 0.03643381765304362 * t540),
     );
-    let t621 = math::mul_add(
+    let t621 = F::mul_add(
         (-0.9433368173481008),
         t553,
-        math::mul_add(0.3298306019258682, t554, 0.03643381765304362 * t555),
+        F::mul_add(0.3298306019258682, t554, 0.03643381765304362 * t555),
     );
-    let t622 = math::sub_mul(t368 * t619, t96, t613)
-        + (math::sub_mul(t382 * t620, t36, t615)
-            + math::sub_mul(t396 * t621, t67, t617));
-    let t623 = math::mul_add(
+    let t622 = F::sub_mul(t368 * t619, t96, t613)
+        + (F::sub_mul(t382 * t620, t36, t615) + F::sub_mul(t396 * t621, t67, t617));
+    let t623 = F::mul_add(
         (-0.24653356124574333),
         t523,
-        math::mul_add((-0.623109816140827), t524, (-0.74226367296833) * t525),
+        F::mul_add((-0.623109816140827), t524, (-0.74226367296833) * t525),
     );
-    let t624 = math::mul_add(
+    let t624 = F::mul_add(
         (-0.24653356124574333),
         t538,
-        math::mul_add((-0.623109816140827), t539, (-0.74226367296833) * t540),
+        F::mul_add((-0.623109816140827), t539, (-0.74226367296833) * t540),
     );
-    let t625 = math::mul_add(
+    let t625 = F::mul_add(
         (-0.24653356124574333),
         t553,
-        math::mul_add((-0.623109816140827), t554, (-0.74226367296833) * t555),
+        F::mul_add((-0.623109816140827), t554, (-0.74226367296833) * t555),
     );
-    let t626 = math::sub_mul(t368 * t623, t97, t613)
-        + (math::sub_mul(t382 * t624, t37, t615)
-            + math::sub_mul(t396 * t625, t68, t617));
+    let t626 = F::sub_mul(t368 * t623, t97, t613)
+        + (F::sub_mul(t382 * t624, t37, t615) + F::sub_mul(t396 * t625, t68, t617));
     let t627 = phi_i[5]
-        - math::mul_add(
+        - F::mul_add(
             t558,
             phi_d[20],
-            math::mul_add(
+            F::mul_add(
                 t562,
                 phi_d[19],
-                math::mul_add(
+                F::mul_add(
                     t566,
                     phi_d[18],
-                    math::mul_add(
+                    F::mul_add(
                         t573,
                         phi_d[17],
-                        math::mul_add(
+                        F::mul_add(
                             t577,
                             phi_d[16],
-                            math::mul_add(
+                            F::mul_add(
                                 t581,
                                 phi_d[15],
-                                math::mul_add(
+                                F::mul_add(
                                     t588,
                                     phi_d[14],
-                                    math::mul_add(
+                                    F::mul_add(
                                         t592,
                                         phi_d[13],
-                                        math::mul_add(
+                                        F::mul_add(
                                             t596,
                                             phi_d[12],
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t603,
                                                 phi_d[11],
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t607,
                                                     phi_d[10],
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t611,
                                                         phi_d[9],
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             t618,
                                                             phi_d[8],
-                                                            math::mul_add(t622, phi_d[6], t626 * phi_d[7]),
+                                                            F::mul_add(t622, phi_d[6], t626 * phi_d[7]),
                                                         ),
                                                     ),
                                                 ),
@@ -6284,498 +6193,450 @@ pub fn kernel(
             ),
         );
     e[5] = t627;
-    let t628 = math::sub_mul((-0.10480312913135312) * t350, (-0.8836750134869005), t349);
+    let t628 = F::sub_mul((-0.10480312913135312) * t350, (-0.8836750134869005), t349);
     let t629 = t628 * t354;
     let t630 = t628 * t353;
-    let t631 = math::sub_mul(t360 * t629, t359, t630);
-    let t632 = math::mul_add(t359, t629, t360 * t630);
-    let t633 = math::add_mul(
-        math::mul_add(55.0, t629, 25.0 * t631),
+    let t631 = F::sub_mul(t360 * t629, t359, t630);
+    let t632 = F::mul_add(t359, t629, t360 * t630);
+    let t633 = F::add_mul(
+        F::mul_add(55.0, t629, 25.0 * t631),
         25.0,
-        math::sub_mul(t360 * t631, t359, t632),
+        F::sub_mul(t360 * t631, t359, t632),
     );
-    let t634 = math::sub_mul((-0.5710469881053224) * t350, 0.4290509319758294, t349);
+    let t634 = F::sub_mul((-0.5710469881053224) * t350, 0.4290509319758294, t349);
     let t635 = t634 * t354;
     let t636 = t634 * t353;
-    let t637 = math::sub_mul(t360 * t635, t359, t636);
-    let t638 = math::mul_add(t359, t635, t360 * t636);
-    let t639 = math::add_mul(
-        math::mul_add(55.0, t635, 25.0 * t637),
+    let t637 = F::sub_mul(t360 * t635, t359, t636);
+    let t638 = F::mul_add(t359, t635, t360 * t636);
+    let t639 = F::add_mul(
+        F::mul_add(55.0, t635, 25.0 * t637),
         25.0,
-        math::sub_mul(t360 * t637, t359, t638),
+        F::sub_mul(t360 * t637, t359, t638),
     );
-    let t640 = math::sub_mul((-0.8142000009212212) * t350, (-0.18717309718439357), t349);
+    let t640 = F::sub_mul((-0.8142000009212212) * t350, (-0.18717309718439357), t349);
     let t641 = t640 * t354;
     let t642 = t640 * t353;
-    let t643 = math::sub_mul(t360 * t641, t359, t642);
-    let t644 = math::mul_add(t359, t641, t360 * t642);
-    let t645 = math::add_mul(
-        math::mul_add(55.0, t641, 25.0 * t643),
+    let t643 = F::sub_mul(t360 * t641, t359, t642);
+    let t644 = F::mul_add(t359, t641, t360 * t642);
+    let t645 = F::add_mul(
+        F::mul_add(55.0, t641, 25.0 * t643),
         25.0,
-        math::sub_mul(t360 * t643, t359, t644),
+        F::sub_mul(t360 * t643, t359, t644),
     );
-    let t646 = math::mul_add(t95, t633, math::mul_add(t35, t639, t66 * t645));
-    let t647 = math::mul_add(t96, t633, math::mul_add(t36, t639, t67 * t645));
-    let t648 = math::mul_add(t97, t633, math::mul_add(t37, t639, t68 * t645));
+    let t646 = F::mul_add(t95, t633, F::mul_add(t35, t639, t66 * t645));
+    let t647 = F::mul_add(t96, t633, F::mul_add(t36, t639, t67 * t645));
+    let t648 = F::mul_add(t97, t633, F::mul_add(t37, t639, t68 * t645));
     let t649 = phi_d[21]
-        - math::mul_add(t646, phi_d[8], math::mul_add(t647, phi_d[6], t648 * phi_d[7]));
+        - F::mul_add(t646, phi_d[8], F::mul_add(t647, phi_d[6], t648 * phi_d[7]));
     e[6] = t649;
     let t650 = t365 * 25.0;
-    let t651 = math::sub_mul(t360 * t365, t359, t363);
-    let t652 = math::add_mul(math::mul_add(t362, 55.0, t650), 25.0, t651);
+    let t651 = F::sub_mul(t360 * t365, t359, t363);
+    let t652 = F::add_mul(F::mul_add(t362, 55.0, t650), 25.0, t651);
     let t653 = t379 * 25.0;
-    let t654 = math::sub_mul(t360 * t379, t359, t377);
-    let t655 = math::add_mul(math::mul_add(t376, 55.0, t653), 25.0, t654);
+    let t654 = F::sub_mul(t360 * t379, t359, t377);
+    let t655 = F::add_mul(F::mul_add(t376, 55.0, t653), 25.0, t654);
     let t656 = t393 * 25.0;
-    let t657 = math::sub_mul(t360 * t393, t359, t391);
-    let t658 = math::add_mul(math::mul_add(t390, 55.0, t656), 25.0, t657);
-    let t659 = math::mul_add(t95, t652, math::mul_add(t35, t655, t66 * t658));
-    let t660 = math::mul_add(t96, t652, math::mul_add(t36, t655, t67 * t658));
-    let t661 = math::mul_add(t97, t652, math::mul_add(t37, t655, t68 * t658));
+    let t657 = F::sub_mul(t360 * t393, t359, t391);
+    let t658 = F::add_mul(F::mul_add(t390, 55.0, t656), 25.0, t657);
+    let t659 = F::mul_add(t95, t652, F::mul_add(t35, t655, t66 * t658));
+    let t660 = F::mul_add(t96, t652, F::mul_add(t36, t655, t67 * t658));
+    let t661 = F::mul_add(t97, t652, F::mul_add(t37, t655, t68 * t658));
     let t662 = phi_d[22]
-        - math::mul_add(t659, phi_d[8], math::mul_add(t660, phi_d[6], t661 * phi_d[7]));
+        - F::mul_add(t659, phi_d[8], F::mul_add(t660, phi_d[6], t661 * phi_d[7]));
     e[7] = t662;
-    let t663 = math::add_mul(t650, 25.0, t651 + t651);
-    let t664 = math::add_mul(t653, 25.0, t654 + t654);
-    let t665 = math::add_mul(t656, 25.0, t657 + t657);
-    let t666 = math::mul_add(t95, t663, math::mul_add(t35, t664, t66 * t665));
-    let t667 = math::mul_add(t96, t663, math::mul_add(t36, t664, t67 * t665));
-    let t668 = math::mul_add(t97, t663, math::mul_add(t37, t664, t68 * t665));
+    let t663 = F::add_mul(t650, 25.0, t651 + t651);
+    let t664 = F::add_mul(t653, 25.0, t654 + t654);
+    let t665 = F::add_mul(t656, 25.0, t657 + t657);
+    let t666 = F::mul_add(t95, t663, F::mul_add(t35, t664, t66 * t665));
+    let t667 = F::mul_add(t96, t663, F::mul_add(t36, t664, t67 * t665));
+    let t668 = F::mul_add(t97, t663, F::mul_add(t37, t664, t68 * t665));
     let t669 = phi_d[23]
-        - math::mul_add(t666, phi_d[8], math::mul_add(t667, phi_d[6], t668 * phi_d[7]));
+        - F::mul_add(t666, phi_d[8], F::mul_add(t667, phi_d[6], t668 * phi_d[7]));
     e[8] = t669;
     let t670 = t291 * t295;
     let t671 = t301 * t670;
     let t672 = t291 * t294;
     let t673 = t300 * t672;
     let t674 = t671 - t673;
-    let t675 = math::mul_add(t300, t670, t301 * t672);
-    let t676 = math::add_mul(
-        math::mul_add(55.0, t670, 25.0 * t674),
+    let t675 = F::mul_add(t300, t670, t301 * t672);
+    let t676 = F::add_mul(
+        F::mul_add(55.0, t670, 25.0 * t674),
         25.0,
-        math::sub_mul(t301 * t674, t300, t675),
+        F::sub_mul(t301 * t674, t300, t675),
     );
     let t677 = (-0.08715597183289397) * t292;
     let t678 = t677 * t295;
     let t679 = t677 * t294;
-    let t680 = math::sub_mul(t301 * t678, t300, t679);
-    let t681 = math::mul_add(t300, t678, t301 * t679);
-    let t682 = math::add_mul(
-        math::mul_add(55.0, t678, 25.0 * t680),
+    let t680 = F::sub_mul(t301 * t678, t300, t679);
+    let t681 = F::mul_add(t300, t678, t301 * t679);
+    let t682 = F::add_mul(
+        F::mul_add(55.0, t678, 25.0 * t680),
         25.0,
-        math::sub_mul(t301 * t680, t300, t681),
+        F::sub_mul(t301 * t680, t300, t681),
     );
     let t683 = 0.9961946780493579 * t292;
     let t684 = t683 * t295;
     let t685 = t683 * t294;
-    let t686 = math::sub_mul(t301 * t684, t300, t685);
-    let t687 = math::mul_add(t300, t684, t301 * t685);
-    let t688 = math::add_mul(
-        math::mul_add(55.0, t684, 25.0 * t686),
+    let t686 = F::sub_mul(t301 * t684, t300, t685);
+    let t687 = F::mul_add(t300, t684, t301 * t685);
+    let t688 = F::add_mul(
+        F::mul_add(55.0, t684, 25.0 * t686),
         25.0,
-        math::sub_mul(t301 * t686, t300, t687),
+        F::sub_mul(t301 * t686, t300, t687),
     );
-    let t689 = math::mul_add(t92, t676, math::mul_add(t32, t682, t63 * t688));
-    let t690 = math::mul_add(t94, t676, math::mul_add(t34, t682, t65 * t688));
-    let t691 = math::mul_add(t93, t676, math::mul_add(t33, t682, t64 * t688));
+    let t689 = F::mul_add(t92, t676, F::mul_add(t32, t682, t63 * t688));
+    let t690 = F::mul_add(t94, t676, F::mul_add(t34, t682, t65 * t688));
+    let t691 = F::mul_add(t93, t676, F::mul_add(t33, t682, t64 * t688));
     let t692 = phi_d[24]
-        - math::mul_add(
-            t689,
-            phi_d[11],
-            math::mul_add(t690, phi_d[9], t691 * phi_d[10]),
-        );
+        - F::mul_add(t689, phi_d[11], F::mul_add(t690, phi_d[9], t691 * phi_d[10]));
     e[9] = t692;
     let t693 = 25.0 * t305;
     let t694 = t301 * t305;
     let t695 = t303 - t302;
-    let t696 = math::add_mul(t694, t300, t695);
-    let t697 = math::add_mul(math::mul_add(55.0, t298, t693), 25.0, t696);
+    let t696 = F::add_mul(t694, t300, t695);
+    let t697 = F::add_mul(F::mul_add(55.0, t298, t693), 25.0, t696);
     let t698 = 25.0 * t319;
-    let t699 = math::sub_mul(t301 * t319, t300, t317);
-    let t700 = math::add_mul(math::mul_add(55.0, t316, t698), 25.0, t699);
+    let t699 = F::sub_mul(t301 * t319, t300, t317);
+    let t700 = F::add_mul(F::mul_add(55.0, t316, t698), 25.0, t699);
     let t701 = 25.0 * t333;
-    let t702 = math::sub_mul(t301 * t333, t300, t331);
-    let t703 = math::add_mul(math::mul_add(55.0, t330, t701), 25.0, t702);
-    let t704 = math::mul_add(t92, t697, math::mul_add(t32, t700, t63 * t703));
-    let t705 = math::mul_add(t94, t697, math::mul_add(t34, t700, t65 * t703));
-    let t706 = math::mul_add(t93, t697, math::mul_add(t33, t700, t64 * t703));
+    let t702 = F::sub_mul(t301 * t333, t300, t331);
+    let t703 = F::add_mul(F::mul_add(55.0, t330, t701), 25.0, t702);
+    let t704 = F::mul_add(t92, t697, F::mul_add(t32, t700, t63 * t703));
+    let t705 = F::mul_add(t94, t697, F::mul_add(t34, t700, t65 * t703));
+    let t706 = F::mul_add(t93, t697, F::mul_add(t33, t700, t64 * t703));
     let t707 = phi_d[25]
-        - math::mul_add(
-            t704,
-            phi_d[11],
-            math::mul_add(t705, phi_d[9], t706 * phi_d[10]),
-        );
+        - F::mul_add(t704, phi_d[11], F::mul_add(t705, phi_d[9], t706 * phi_d[10]));
     e[10] = t707;
-    let t708 = math::add_mul(t693, 25.0, math::sub_mul(t694, t300, t304) + t696);
-    let t709 = math::add_mul(t698, 25.0, t699 + t699);
-    let t710 = math::add_mul(t701, 25.0, t702 + t702);
-    let t711 = math::mul_add(t92, t708, math::mul_add(t32, t709, t63 * t710));
-    let t712 = math::mul_add(t94, t708, math::mul_add(t34, t709, t65 * t710));
-    let t713 = math::mul_add(t93, t708, math::mul_add(t33, t709, t64 * t710));
+    let t708 = F::add_mul(t693, 25.0, F::sub_mul(t694, t300, t304) + t696);
+    let t709 = F::add_mul(t698, 25.0, t699 + t699);
+    let t710 = F::add_mul(t701, 25.0, t702 + t702);
+    let t711 = F::mul_add(t92, t708, F::mul_add(t32, t709, t63 * t710));
+    let t712 = F::mul_add(t94, t708, F::mul_add(t34, t709, t65 * t710));
+    let t713 = F::mul_add(t93, t708, F::mul_add(t33, t709, t64 * t710));
     let t714 = phi_d[26]
-        - math::mul_add(
-            t711,
-            phi_d[11],
-            math::mul_add(t712, phi_d[9], t713 * phi_d[10]),
-        );
+        - F::mul_add(t711, phi_d[11], F::mul_add(t712, phi_d[9], t713 * phi_d[10]));
     e[11] = t714;
     let t715 = t277 + (t268 + t273);
     let t716 = t250 - t249;
     let t717 = 25.0 * t716;
-    let t718 = math::mul_sub(t248, t716, t253);
-    let t719 = math::add_mul(t244 + t717, 25.0, t718);
-    let t720 = math::mul_add(t89, t715, t60 * t719);
-    let t721 = math::mul_add(t91, t715, t62 * t719);
-    let t722 = math::mul_add(t90, t715, t61 * t719);
+    let t718 = F::mul_sub(t248, t716, t253);
+    let t719 = F::add_mul(t244 + t717, 25.0, t718);
+    let t720 = F::mul_add(t89, t715, t60 * t719);
+    let t721 = F::mul_add(t91, t715, t62 * t719);
+    let t722 = F::mul_add(t90, t715, t61 * t719);
     let t723 = phi_d[27]
-        - math::mul_add(
-            t720,
-            phi_d[14],
-            math::mul_add(t721, phi_d[12], t722 * phi_d[13]),
-        );
+        - F::mul_add(t720, phi_d[14], F::mul_add(t721, phi_d[12], t722 * phi_d[13]));
     e[12] = t723;
     let t724 = 25.0 * t252;
     let t725 = t248 * t252;
-    let t726 = math::add_mul(t725, t247, t716);
-    let t727 = math::add_mul(math::mul_add(55.0, t245, t724), 25.0, t726);
+    let t726 = F::add_mul(t725, t247, t716);
+    let t727 = F::add_mul(F::mul_add(55.0, t245, t724), 25.0, t726);
     let t728 = 25.0 * t261;
-    let t729 = math::sub_mul(t248 * t261, t247, t259);
-    let t730 = math::add_mul(math::mul_add(55.0, t242, t728), 25.0, t729);
+    let t729 = F::sub_mul(t248 * t261, t247, t259);
+    let t730 = F::add_mul(F::mul_add(55.0, t242, t728), 25.0, t729);
     let t731 = 25.0 * t274;
-    let t732 = math::mul_add(55.0, t270, t731);
+    let t732 = F::mul_add(55.0, t270, t731);
     let t733 = t248 * t274;
-    let t734 = math::mul_add(t247, t272, t733);
-    let t735 = math::add_mul(t732, 25.0, t734);
-    let t736 = math::mul_add(t89, t727, math::sub_mul(t29 * t730, t60, t735));
-    let t737 = math::mul_add(t91, t727, math::sub_mul(t31 * t730, t62, t735));
-    let t738 = math::mul_add(t90, t727, math::sub_mul(t30 * t730, t61, t735));
+    let t734 = F::mul_add(t247, t272, t733);
+    let t735 = F::add_mul(t732, 25.0, t734);
+    let t736 = F::mul_add(t89, t727, F::sub_mul(t29 * t730, t60, t735));
+    let t737 = F::mul_add(t91, t727, F::sub_mul(t31 * t730, t62, t735));
+    let t738 = F::mul_add(t90, t727, F::sub_mul(t30 * t730, t61, t735));
     let t739 = phi_d[28]
-        - math::mul_add(
-            t736,
-            phi_d[14],
-            math::mul_add(t737, phi_d[12], t738 * phi_d[13]),
-        );
+        - F::mul_add(t736, phi_d[14], F::mul_add(t737, phi_d[12], t738 * phi_d[13]));
     e[13] = t739;
-    let t740 = math::add_mul(t724, 25.0, math::sub_mul(t725, t247, t251) + t726);
-    let t741 = math::add_mul(t728, 25.0, t729 + t729);
-    let t742 = math::add_mul(t731, 25.0, t734 + t734);
-    let t743 = math::mul_add(t89, t740, math::sub_mul(t29 * t741, t60, t742));
-    let t744 = math::mul_add(t91, t740, math::sub_mul(t31 * t741, t62, t742));
-    let t745 = math::mul_add(t90, t740, math::sub_mul(t30 * t741, t61, t742));
+    let t740 = F::add_mul(t724, 25.0, F::sub_mul(t725, t247, t251) + t726);
+    let t741 = F::add_mul(t728, 25.0, t729 + t729);
+    let t742 = F::add_mul(t731, 25.0, t734 + t734);
+    let t743 = F::mul_add(t89, t740, F::sub_mul(t29 * t741, t60, t742));
+    let t744 = F::mul_add(t91, t740, F::sub_mul(t31 * t741, t62, t742));
+    let t745 = F::mul_add(t90, t740, F::sub_mul(t30 * t741, t61, t742));
     let t746 = phi_d[29]
-        - math::mul_add(
-            t743,
-            phi_d[14],
-            math::mul_add(t744, phi_d[12], t745 * phi_d[13]),
-        );
+        - F::mul_add(t743, phi_d[14], F::mul_add(t744, phi_d[12], t745 * phi_d[13]));
     e[14] = t746;
     let t747 = t180 * t184;
     let t748 = t190 * t747;
     let t749 = t180 * t183;
     let t750 = t189 * t749;
     let t751 = t748 - t750;
-    let t752 = math::mul_add(t189, t747, t190 * t749);
-    let t753 = math::add_mul(
-        math::mul_add(55.0, t747, 25.0 * t751),
+    let t752 = F::mul_add(t189, t747, t190 * t749);
+    let t753 = F::add_mul(
+        F::mul_add(55.0, t747, 25.0 * t751),
         25.0,
-        math::sub_mul(t190 * t751, t189, t752),
+        F::sub_mul(t190 * t751, t189, t752),
     );
     let t754 = 0.08715597183289397 * t181;
     let t755 = t754 * t184;
     let t756 = t754 * t183;
-    let t757 = math::sub_mul(t190 * t755, t189, t756);
-    let t758 = math::mul_add(t189, t755, t190 * t756);
-    let t759 = math::add_mul(
-        math::mul_add(55.0, t755, 25.0 * t757),
+    let t757 = F::sub_mul(t190 * t755, t189, t756);
+    let t758 = F::mul_add(t189, t755, t190 * t756);
+    let t759 = F::add_mul(
+        F::mul_add(55.0, t755, 25.0 * t757),
         25.0,
-        math::sub_mul(t190 * t757, t189, t758),
+        F::sub_mul(t190 * t757, t189, t758),
     );
     let t760 = 0.9961946780493579 * t181;
     let t761 = t760 * t184;
     let t762 = t760 * t183;
-    let t763 = math::sub_mul(t190 * t761, t189, t762);
-    let t764 = math::mul_add(t189, t761, t190 * t762);
-    let t765 = math::add_mul(
-        math::mul_add(55.0, t761, 25.0 * t763),
+    let t763 = F::sub_mul(t190 * t761, t189, t762);
+    let t764 = F::mul_add(t189, t761, t190 * t762);
+    let t765 = F::add_mul(
+        F::mul_add(55.0, t761, 25.0 * t763),
         25.0,
-        math::sub_mul(t190 * t763, t189, t764),
+        F::sub_mul(t190 * t763, t189, t764),
     );
-    let t766 = math::mul_add(t86, t753, math::mul_add(t26, t759, t57 * t765));
-    let t767 = math::mul_add(t88, t753, math::mul_add(t28, t759, t59 * t765));
-    let t768 = math::mul_add(t87, t753, math::mul_add(t27, t759, t58 * t765));
+    let t766 = F::mul_add(t86, t753, F::mul_add(t26, t759, t57 * t765));
+    let t767 = F::mul_add(t88, t753, F::mul_add(t28, t759, t59 * t765));
+    let t768 = F::mul_add(t87, t753, F::mul_add(t27, t759, t58 * t765));
     let t769 = phi_d[30]
-        - math::mul_add(
-            t766,
-            phi_d[17],
-            math::mul_add(t767, phi_d[15], t768 * phi_d[16]),
-        );
+        - F::mul_add(t766, phi_d[17], F::mul_add(t767, phi_d[15], t768 * phi_d[16]));
     e[15] = t769;
     let t770 = 25.0 * t194;
     let t771 = t190 * t194;
     let t772 = t192 - t191;
-    let t773 = math::add_mul(t771, t189, t772);
-    let t774 = math::add_mul(math::mul_add(55.0, t187, t770), 25.0, t773);
+    let t773 = F::add_mul(t771, t189, t772);
+    let t774 = F::add_mul(F::mul_add(55.0, t187, t770), 25.0, t773);
     let t775 = 25.0 * t208;
-    let t776 = math::sub_mul(t190 * t208, t189, t206);
-    let t777 = math::add_mul(math::mul_add(55.0, t205, t775), 25.0, t776);
+    let t776 = F::sub_mul(t190 * t208, t189, t206);
+    let t777 = F::add_mul(F::mul_add(55.0, t205, t775), 25.0, t776);
     let t778 = 25.0 * t222;
-    let t779 = math::sub_mul(t190 * t222, t189, t220);
-    let t780 = math::add_mul(math::mul_add(55.0, t219, t778), 25.0, t779);
-    let t781 = math::mul_add(t86, t774, math::mul_add(t26, t777, t57 * t780));
-    let t782 = math::mul_add(t88, t774, math::mul_add(t28, t777, t59 * t780));
-    let t783 = math::mul_add(t87, t774, math::mul_add(t27, t777, t58 * t780));
+    let t779 = F::sub_mul(t190 * t222, t189, t220);
+    let t780 = F::add_mul(F::mul_add(55.0, t219, t778), 25.0, t779);
+    let t781 = F::mul_add(t86, t774, F::mul_add(t26, t777, t57 * t780));
+    let t782 = F::mul_add(t88, t774, F::mul_add(t28, t777, t59 * t780));
+    let t783 = F::mul_add(t87, t774, F::mul_add(t27, t777, t58 * t780));
     let t784 = phi_d[31]
-        - math::mul_add(
-            t781,
-            phi_d[17],
-            math::mul_add(t782, phi_d[15], t783 * phi_d[16]),
-        );
+        - F::mul_add(t781, phi_d[17], F::mul_add(t782, phi_d[15], t783 * phi_d[16]));
     e[16] = t784;
-    let t785 = math::add_mul(t770, 25.0, math::sub_mul(t771, t189, t193) + t773);
-    let t786 = math::add_mul(t775, 25.0, t776 + t776);
-    let t787 = math::add_mul(t778, 25.0, t779 + t779);
-    let t788 = math::mul_add(t86, t785, math::mul_add(t26, t786, t57 * t787));
-    let t789 = math::mul_add(t88, t785, math::mul_add(t28, t786, t59 * t787));
-    let t790 = math::mul_add(t87, t785, math::mul_add(t27, t786, t58 * t787));
+    let t785 = F::add_mul(t770, 25.0, F::sub_mul(t771, t189, t193) + t773);
+    let t786 = F::add_mul(t775, 25.0, t776 + t776);
+    let t787 = F::add_mul(t778, 25.0, t779 + t779);
+    let t788 = F::mul_add(t86, t785, F::mul_add(t26, t786, t57 * t787));
+    let t789 = F::mul_add(t88, t785, F::mul_add(t28, t786, t59 * t787));
+    let t790 = F::mul_add(t87, t785, F::mul_add(t27, t786, t58 * t787));
     let t791 = phi_d[32]
-        - math::mul_add(
-            t788,
-            phi_d[17],
-            math::mul_add(t789, phi_d[15], t790 * phi_d[16]),
-        );
+        - F::mul_add(t788, phi_d[17], F::mul_add(t789, phi_d[15], t790 * phi_d[16]));
     e[17] = t791;
     let t792 = t100 * t104;
     let t793 = t110 * t792;
     let t794 = t100 * t103;
     let t795 = t109 * t794;
     let t796 = t793 - t795;
-    let t797 = math::mul_add(t109, t792, t110 * t794);
-    let t798 = math::add_mul(
-        math::mul_add(55.0, t792, 25.0 * t796),
+    let t797 = F::mul_add(t109, t792, t110 * t794);
+    let t798 = F::add_mul(
+        F::mul_add(55.0, t792, 25.0 * t796),
         25.0,
-        math::sub_mul(t110 * t796, t109, t797),
+        F::sub_mul(t110 * t796, t109, t797),
     );
     let t799 = 0.1736479631199549 * t101;
     let t800 = t799 * t104;
     let t801 = t799 * t103;
-    let t802 = math::sub_mul(t110 * t800, t109, t801);
-    let t803 = math::mul_add(t109, t800, t110 * t801);
-    let t804 = math::add_mul(
-        math::mul_add(55.0, t800, 25.0 * t802),
+    let t802 = F::sub_mul(t110 * t800, t109, t801);
+    let t803 = F::mul_add(t109, t800, t110 * t801);
+    let t804 = F::add_mul(
+        F::mul_add(55.0, t800, 25.0 * t802),
         25.0,
-        math::sub_mul(t110 * t802, t109, t803),
+        F::sub_mul(t110 * t802, t109, t803),
     );
     let t805 = 0.9848077908426044 * t101;
     let t806 = t805 * t104;
     let t807 = t805 * t103;
-    let t808 = math::sub_mul(t110 * t806, t109, t807);
-    let t809 = math::mul_add(t109, t806, t110 * t807);
-    let t810 = math::add_mul(
-        math::mul_add(55.0, t806, 25.0 * t808),
+    let t808 = F::sub_mul(t110 * t806, t109, t807);
+    let t809 = F::mul_add(t109, t806, t110 * t807);
+    let t810 = F::add_mul(
+        F::mul_add(55.0, t806, 25.0 * t808),
         25.0,
-        math::sub_mul(t110 * t808, t109, t809),
+        F::sub_mul(t110 * t808, t109, t809),
     );
-    let t811 = math::mul_add(t83, t798, math::mul_add(t23, t804, t54 * t810));
-    let t812 = math::mul_add(t85, t798, math::mul_add(t25, t804, t56 * t810));
-    let t813 = math::mul_add(t84, t798, math::mul_add(t24, t804, t55 * t810));
+    let t811 = F::mul_add(t83, t798, F::mul_add(t23, t804, t54 * t810));
+    let t812 = F::mul_add(t85, t798, F::mul_add(t25, t804, t56 * t810));
+    let t813 = F::mul_add(t84, t798, F::mul_add(t24, t804, t55 * t810));
     let t814 = phi_d[33]
-        - math::mul_add(
-            t811,
-            phi_d[20],
-            math::mul_add(t812, phi_d[18], t813 * phi_d[19]),
-        );
+        - F::mul_add(t811, phi_d[20], F::mul_add(t812, phi_d[18], t813 * phi_d[19]));
     e[18] = t814;
     let t815 = 25.0 * t114;
     let t816 = t110 * t114;
     let t817 = t112 - t111;
-    let t818 = math::add_mul(t816, t109, t817);
-    let t819 = math::add_mul(math::mul_add(55.0, t107, t815), 25.0, t818);
+    let t818 = F::add_mul(t816, t109, t817);
+    let t819 = F::add_mul(F::mul_add(55.0, t107, t815), 25.0, t818);
     let t820 = 25.0 * t135;
-    let t821 = math::sub_mul(t110 * t135, t109, t133);
-    let t822 = math::add_mul(math::mul_add(55.0, t132, t820), 25.0, t821);
+    let t821 = F::sub_mul(t110 * t135, t109, t133);
+    let t822 = F::add_mul(F::mul_add(55.0, t132, t820), 25.0, t821);
     let t823 = 25.0 * t157;
-    let t824 = math::sub_mul(t110 * t157, t109, t155);
-    let t825 = math::add_mul(math::mul_add(55.0, t154, t823), 25.0, t824);
-    let t826 = math::mul_add(t83, t819, math::mul_add(t23, t822, t54 * t825));
-    let t827 = math::mul_add(t85, t819, math::mul_add(t25, t822, t56 * t825));
-    let t828 = math::mul_add(t84, t819, math::mul_add(t24, t822, t55 * t825));
+    let t824 = F::sub_mul(t110 * t157, t109, t155);
+    let t825 = F::add_mul(F::mul_add(55.0, t154, t823), 25.0, t824);
+    let t826 = F::mul_add(t83, t819, F::mul_add(t23, t822, t54 * t825));
+    let t827 = F::mul_add(t85, t819, F::mul_add(t25, t822, t56 * t825));
+    let t828 = F::mul_add(t84, t819, F::mul_add(t24, t822, t55 * t825));
     let t829 = phi_d[34]
-        - math::mul_add(
-            t826,
-            phi_d[20],
-            math::mul_add(t827, phi_d[18], t828 * phi_d[19]),
-        );
+        - F::mul_add(t826, phi_d[20], F::mul_add(t827, phi_d[18], t828 * phi_d[19]));
     e[19] = t829;
-    let t830 = math::add_mul(t815, 25.0, math::sub_mul(t816, t109, t113) + t818);
-    let t831 = math::add_mul(t820, 25.0, t821 + t821);
-    let t832 = math::add_mul(t823, 25.0, t824 + t824);
-    let t833 = math::mul_add(t83, t830, math::mul_add(t23, t831, t54 * t832));
-    let t834 = math::mul_add(t85, t830, math::mul_add(t25, t831, t56 * t832));
-    let t835 = math::mul_add(t84, t830, math::mul_add(t24, t831, t55 * t832));
+    let t830 = F::add_mul(t815, 25.0, F::sub_mul(t816, t109, t113) + t818);
+    let t831 = F::add_mul(t820, 25.0, t821 + t821);
+    let t832 = F::add_mul(t823, 25.0, t824 + t824);
+    let t833 = F::mul_add(t83, t830, F::mul_add(t23, t831, t54 * t832));
+    let t834 = F::mul_add(t85, t830, F::mul_add(t25, t831, t56 * t832));
+    let t835 = F::mul_add(t84, t830, F::mul_add(t24, t831, t55 * t832));
     let t836 = phi_d[35]
-        - math::mul_add(
-            t833,
-            phi_d[20],
-            math::mul_add(t834, phi_d[18], t835 * phi_d[19]),
-        );
+        - F::mul_add(t833, phi_d[20], F::mul_add(t834, phi_d[18], t835 * phi_d[19]));
     e[20] = t836;
-    let t837 = math::sub_mul(
+    let t837 = F::sub_mul(
         phi_d[6],
-        math::mul_add(t96, t368, math::mul_add(t36, t382, t67 * t396)),
+        F::mul_add(t96, t368, F::mul_add(t36, t382, t67 * t396)),
         30.0,
     );
     e[21] = t837;
-    let t838 = math::sub_mul(
+    let t838 = F::sub_mul(
         phi_d[7],
-        math::mul_add(t97, t368, math::mul_add(t37, t382, t68 * t396)),
+        F::mul_add(t97, t368, F::mul_add(t37, t382, t68 * t396)),
         30.0,
     );
     e[22] = t838;
-    let t839 = math::sub_mul(
+    let t839 = F::sub_mul(
         phi_d[8],
-        math::mul_add(t95, t368, math::mul_add(t35, t382, t66 * t396)),
+        F::mul_add(t95, t368, F::mul_add(t35, t382, t66 * t396)),
         30.0,
     );
     e[23] = t839;
-    let t840 = math::sub_mul(
+    let t840 = F::sub_mul(
         phi_d[9],
-        math::mul_add(t94, t308, math::mul_add(t34, t322, t65 * t336)),
+        F::mul_add(t94, t308, F::mul_add(t34, t322, t65 * t336)),
         30.0,
     );
     e[24] = t840;
-    let t841 = math::sub_mul(
+    let t841 = F::sub_mul(
         phi_d[10],
-        math::mul_add(t93, t308, math::mul_add(t33, t322, t64 * t336)),
+        F::mul_add(t93, t308, F::mul_add(t33, t322, t64 * t336)),
         30.0,
     );
     e[25] = t841;
-    let t842 = math::sub_mul(
+    let t842 = F::sub_mul(
         phi_d[11],
-        math::mul_add(t92, t308, math::mul_add(t32, t322, t63 * t336)),
+        F::mul_add(t92, t308, F::mul_add(t32, t322, t63 * t336)),
         30.0,
     );
     e[26] = t842;
-    let t843 = math::sub_mul(
+    let t843 = F::sub_mul(
         phi_d[12],
-        math::mul_add(t91, t255, math::mul_add(t31, t264, t62 * t278)),
+        F::mul_add(t91, t255, F::mul_add(t31, t264, t62 * t278)),
         30.0,
     );
     e[27] = t843;
-    let t844 = math::sub_mul(
+    let t844 = F::sub_mul(
         phi_d[13],
-        math::mul_add(t90, t255, math::mul_add(t30, t264, t61 * t278)),
+        F::mul_add(t90, t255, F::mul_add(t30, t264, t61 * t278)),
         30.0,
     );
     e[28] = t844;
-    let t845 = math::sub_mul(
+    let t845 = F::sub_mul(
         phi_d[14],
-        math::mul_add(t89, t255, math::mul_add(t29, t264, t60 * t278)),
+        F::mul_add(t89, t255, F::mul_add(t29, t264, t60 * t278)),
         30.0,
     );
     e[29] = t845;
-    let t846 = math::sub_mul(
+    let t846 = F::sub_mul(
         phi_d[15],
-        math::mul_add(t88, t197, math::mul_add(t28, t211, t59 * t225)),
+        F::mul_add(t88, t197, F::mul_add(t28, t211, t59 * t225)),
         30.0,
     );
     e[30] = t846;
-    let t847 = math::sub_mul(
+    let t847 = F::sub_mul(
         phi_d[16],
-        math::mul_add(t87, t197, math::mul_add(t27, t211, t58 * t225)),
+        F::mul_add(t87, t197, F::mul_add(t27, t211, t58 * t225)),
         30.0,
     );
     e[31] = t847;
-    let t848 = math::sub_mul(
+    let t848 = F::sub_mul(
         phi_d[17],
-        math::mul_add(t86, t197, math::mul_add(t26, t211, t57 * t225)),
+        F::mul_add(t86, t197, F::mul_add(t26, t211, t57 * t225)),
         30.0,
     );
     e[32] = t848;
-    let t849 = math::sub_mul(
+    let t849 = F::sub_mul(
         phi_d[18],
-        math::mul_add(t85, t117, math::mul_add(t25, t138, t56 * t160)),
+        F::mul_add(t85, t117, F::mul_add(t25, t138, t56 * t160)),
         30.0,
     );
     e[33] = t849;
-    let t850 = math::sub_mul(
+    let t850 = F::sub_mul(
         phi_d[19],
-        math::mul_add(t84, t117, math::mul_add(t24, t138, t55 * t160)),
+        F::mul_add(t84, t117, F::mul_add(t24, t138, t55 * t160)),
         30.0,
     );
     e[34] = t850;
-    let t851 = math::sub_mul(
+    let t851 = F::sub_mul(
         phi_d[20],
-        math::mul_add(t83, t117, math::mul_add(t23, t138, t54 * t160)),
+        F::mul_add(t83, t117, F::mul_add(t23, t138, t54 * t160)),
         30.0,
     );
     e[35] = t851;
-    let t852 = math::add_mul(phi_d[21], phi_d[36], phi_i[6]);
+    let t852 = F::add_mul(phi_d[21], phi_d[36], phi_i[6]);
     e[36] = t852;
     let t853 = 0.5 * phi_i[21];
     let t854 = t853 - phi_d[37];
-    let t855 = math::sub_mul(phi_d[22], t854, phi_i[7]);
+    let t855 = F::sub_mul(phi_d[22], t854, phi_i[7]);
     e[37] = t855;
     let t856 = t853 - phi_d[38];
-    let t857 = math::sub_mul(phi_d[23], t856, phi_i[8]);
+    let t857 = F::sub_mul(phi_d[23], t856, phi_i[8]);
     e[38] = t857;
-    let t858 = math::add_mul(phi_d[24], phi_d[39], phi_i[9]);
+    let t858 = F::add_mul(phi_d[24], phi_d[39], phi_i[9]);
     e[39] = t858;
     let t859 = t853 - phi_d[40];
-    let t860 = math::sub_mul(phi_d[25], t859, phi_i[10]);
+    let t860 = F::sub_mul(phi_d[25], t859, phi_i[10]);
     e[40] = t860;
     let t861 = t853 - phi_d[41];
-    let t862 = math::sub_mul(phi_d[26], t861, phi_i[11]);
+    let t862 = F::sub_mul(phi_d[26], t861, phi_i[11]);
     e[41] = t862;
-    let t863 = math::add_mul(phi_d[27], phi_d[42], phi_i[12]);
+    let t863 = F::add_mul(phi_d[27], phi_d[42], phi_i[12]);
     e[42] = t863;
     let t864 = t853 - phi_d[43];
-    let t865 = math::sub_mul(phi_d[28], t864, phi_i[13]);
+    let t865 = F::sub_mul(phi_d[28], t864, phi_i[13]);
     e[43] = t865;
     let t866 = t853 - phi_d[44];
-    let t867 = math::sub_mul(phi_d[29], t866, phi_i[14]);
+    let t867 = F::sub_mul(phi_d[29], t866, phi_i[14]);
     e[44] = t867;
-    let t868 = math::add_mul(phi_d[30], phi_d[45], phi_i[15]);
+    let t868 = F::add_mul(phi_d[30], phi_d[45], phi_i[15]);
     e[45] = t868;
     let t869 = t853 - phi_d[46];
-    let t870 = math::sub_mul(phi_d[31], t869, phi_i[16]);
+    let t870 = F::sub_mul(phi_d[31], t869, phi_i[16]);
     e[46] = t870;
     let t871 = t853 - phi_d[47];
-    let t872 = math::sub_mul(phi_d[32], t871, phi_i[17]);
+    let t872 = F::sub_mul(phi_d[32], t871, phi_i[17]);
     e[47] = t872;
-    let t873 = math::add_mul(phi_d[33], phi_d[48], phi_i[18]);
+    let t873 = F::add_mul(phi_d[33], phi_d[48], phi_i[18]);
     e[48] = t873;
     let t874 = t853 - phi_d[49];
-    let t875 = math::sub_mul(phi_d[34], t874, phi_i[19]);
+    let t875 = F::sub_mul(phi_d[34], t874, phi_i[19]);
     e[49] = t875;
     let t876 = t853 - phi_d[50];
-    let t877 = math::sub_mul(phi_d[35], t876, phi_i[20]);
+    let t877 = F::sub_mul(phi_d[35], t876, phi_i[20]);
     e[50] = t877;
     let t878 = phi_d[51]
-        - math::mul_add(
+        - F::mul_add(
             0.5,
             phi_d[35],
-            math::mul_add(
+            F::mul_add(
                 0.5,
                 phi_d[34],
-                math::mul_add(
+                F::mul_add(
                     0.5,
                     phi_d[32],
-                    math::mul_add(
+                    F::mul_add(
                         0.5,
                         phi_d[31],
-                        math::mul_add(
+                        F::mul_add(
                             0.5,
                             phi_d[29],
-                            math::mul_add(
+                            F::mul_add(
                                 0.5,
                                 phi_d[28],
-                                math::mul_add(
+                                F::mul_add(
                                     0.5,
                                     phi_d[26],
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.5,
                                         phi_d[25],
-                                        math::mul_add(0.5, phi_d[22], 0.5 * phi_d[23]),
+                                        F::mul_add(0.5, phi_d[22], 0.5 * phi_d[23]),
                                     ),
                                 ),
                             ),
@@ -6789,46 +6650,46 @@ pub fn kernel(
         return;
     }
     if let Some(jd) = jd {
-        let t879 = math::mul_add(
+        let t879 = F::mul_add(
             t147,
             phi_d[20],
-            math::mul_add(
+            F::mul_add(
                 t172,
                 phi_d[19],
-                math::mul_add(
+                F::mul_add(
                     t176,
                     phi_d[18],
-                    math::mul_add(
+                    F::mul_add(
                         t212,
                         phi_d[17],
-                        math::mul_add(
+                        F::mul_add(
                             t230,
                             phi_d[16],
-                            math::mul_add(
+                            F::mul_add(
                                 t234,
                                 phi_d[15],
-                                math::mul_add(
+                                F::mul_add(
                                     t265,
                                     phi_d[14],
-                                    math::mul_add(
+                                    F::mul_add(
                                         t283,
                                         phi_d[13],
-                                        math::mul_add(
+                                        F::mul_add(
                                             t287,
                                             phi_d[12],
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t323,
                                                 phi_d[11],
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t341,
                                                     phi_d[10],
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t345,
                                                         phi_d[9],
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             t383,
                                                             phi_d[8],
-                                                            math::mul_add(t401, phi_d[6], t405 * phi_d[7]),
+                                                            F::mul_add(t401, phi_d[6], t405 * phi_d[7]),
                                                         ),
                                                     ),
                                                 ),
@@ -6843,46 +6704,46 @@ pub fn kernel(
             ),
         );
         jd[156] = t879;
-        let t880 = math::mul_add(
+        let t880 = F::mul_add(
             t434,
             phi_d[20],
-            math::mul_add(
+            F::mul_add(
                 t451,
                 phi_d[19],
-                math::mul_add(
+                F::mul_add(
                     t455,
                     phi_d[18],
-                    math::mul_add(
+                    F::mul_add(
                         t460,
                         phi_d[17],
-                        math::mul_add(
+                        F::mul_add(
                             t466,
                             phi_d[16],
-                            math::mul_add(
+                            F::mul_add(
                                 t470,
                                 phi_d[15],
-                                math::mul_add(
+                                F::mul_add(
                                     t475,
                                     phi_d[14],
-                                    math::mul_add(
+                                    F::mul_add(
                                         t481,
                                         phi_d[13],
-                                        math::mul_add(
+                                        F::mul_add(
                                             t485,
                                             phi_d[12],
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t490,
                                                 phi_d[11],
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t496,
                                                     phi_d[10],
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t500,
                                                         phi_d[9],
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             t505,
                                                             phi_d[8],
-                                                            math::mul_add(t511, phi_d[6], t515 * phi_d[7]),
+                                                            F::mul_add(t511, phi_d[6], t515 * phi_d[7]),
                                                         ),
                                                     ),
                                                 ),
@@ -6897,46 +6758,46 @@ pub fn kernel(
             ),
         );
         jd[208] = t880;
-        let t881 = math::mul_add(
+        let t881 = F::mul_add(
             t541,
             phi_d[20],
-            math::mul_add(
+            F::mul_add(
                 t560,
                 phi_d[19],
-                math::mul_add(
+                F::mul_add(
                     t564,
                     phi_d[18],
-                    math::mul_add(
+                    F::mul_add(
                         t569,
                         phi_d[17],
-                        math::mul_add(
+                        F::mul_add(
                             t575,
                             phi_d[16],
-                            math::mul_add(
+                            F::mul_add(
                                 t579,
                                 phi_d[15],
-                                math::mul_add(
+                                F::mul_add(
                                     t584,
                                     phi_d[14],
-                                    math::mul_add(
+                                    F::mul_add(
                                         t590,
                                         phi_d[13],
-                                        math::mul_add(
+                                        F::mul_add(
                                             t594,
                                             phi_d[12],
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t599,
                                                 phi_d[11],
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t605,
                                                     phi_d[10],
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t609,
                                                         phi_d[9],
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             t614,
                                                             phi_d[8],
-                                                            math::mul_add(t620, phi_d[6], t624 * phi_d[7]),
+                                                            F::mul_add(t620, phi_d[6], t624 * phi_d[7]),
                                                         ),
                                                     ),
                                                 ),
@@ -6966,46 +6827,46 @@ pub fn kernel(
         jd[936] = t25;
         jd[988] = t24;
         jd[1040] = t23;
-        let t882 = math::mul_add(
+        let t882 = F::mul_add(
             t168,
             phi_d[20],
-            math::mul_add(
+            F::mul_add(
                 t173,
                 phi_d[19],
-                math::mul_add(
+                F::mul_add(
                     t177,
                     phi_d[18],
-                    math::mul_add(
+                    F::mul_add(
                         t226,
                         phi_d[17],
-                        math::mul_add(
+                        F::mul_add(
                             t231,
                             phi_d[16],
-                            math::mul_add(
+                            F::mul_add(
                                 t235,
                                 phi_d[15],
-                                math::mul_add(
+                                F::mul_add(
                                     t279,
                                     phi_d[14],
-                                    math::mul_add(
+                                    F::mul_add(
                                         t284,
                                         phi_d[13],
-                                        math::mul_add(
+                                        F::mul_add(
                                             t288,
                                             phi_d[12],
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t337,
                                                 phi_d[11],
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t342,
                                                     phi_d[10],
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t346,
                                                         phi_d[9],
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             t397,
                                                             phi_d[8],
-                                                            math::mul_add(t402, phi_d[6], t406 * phi_d[7]),
+                                                            F::mul_add(t402, phi_d[6], t406 * phi_d[7]),
                                                         ),
                                                     ),
                                                 ),
@@ -7020,46 +6881,46 @@ pub fn kernel(
             ),
         );
         jd[157] = t882;
-        let t883 = math::mul_add(
+        let t883 = F::mul_add(
             t447,
             phi_d[20],
-            math::mul_add(
+            F::mul_add(
                 t452,
                 phi_d[19],
-                math::mul_add(
+                F::mul_add(
                     t456,
                     phi_d[18],
-                    math::mul_add(
+                    F::mul_add(
                         t462,
                         phi_d[17],
-                        math::mul_add(
+                        F::mul_add(
                             t467,
                             phi_d[16],
-                            math::mul_add(
+                            F::mul_add(
                                 t471,
                                 phi_d[15],
-                                math::mul_add(
+                                F::mul_add(
                                     t477,
                                     phi_d[14],
-                                    math::mul_add(
+                                    F::mul_add(
                                         t482,
                                         phi_d[13],
-                                        math::mul_add(
+                                        F::mul_add(
                                             t486,
                                             phi_d[12],
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t492,
                                                 phi_d[11],
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t497,
                                                     phi_d[10],
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t501,
                                                         phi_d[9],
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             t507,
                                                             phi_d[8],
-                                                            math::mul_add(t512, phi_d[6], t516 * phi_d[7]),
+                                                            F::mul_add(t512, phi_d[6], t516 * phi_d[7]),
                                                         ),
                                                     ),
                                                 ),
@@ -7074,46 +6935,46 @@ pub fn kernel(
             ),
         );
         jd[209] = t883;
-        let t884 = math::mul_add(
+        let t884 = F::mul_add(
             t556,
             phi_d[20],
-            math::mul_add(
+            F::mul_add(
                 t561,
                 phi_d[19],
-                math::mul_add(
+                F::mul_add(
                     t565,
                     phi_d[18],
-                    math::mul_add(
+                    F::mul_add(
                         t571,
                         phi_d[17],
-                        math::mul_add(
+                        F::mul_add(
                             t576,
                             phi_d[16],
-                            math::mul_add(
+                            F::mul_add(
                                 t580,
                                 phi_d[15],
-                                math::mul_add(
+                                F::mul_add(
                                     t586,
                                     phi_d[14],
-                                    math::mul_add(
+                                    F::mul_add(
                                         t591,
                                         phi_d[13],
-                                        math::mul_add(
+                                        F::mul_add(
                                             t595,
                                             phi_d[12],
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t601,
                                                 phi_d[11],
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t606,
                                                     phi_d[10],
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t610,
                                                         phi_d[9],
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             t616,
                                                             phi_d[8],
-                                                            math::mul_add(t621, phi_d[6], t625 * phi_d[7]),
+                                                            F::mul_add(t621, phi_d[6], t625 * phi_d[7]),
                                                         ),
                                                     ),
                                                 ),
@@ -7143,46 +7004,46 @@ pub fn kernel(
         jd[937] = t56;
         jd[989] = t55;
         jd[1041] = t54;
-        let t885 = math::mul_add(
+        let t885 = F::mul_add(
             t125,
             phi_d[20],
-            math::mul_add(
+            F::mul_add(
                 t171,
                 phi_d[19],
-                math::mul_add(
+                F::mul_add(
                     t175,
                     phi_d[18],
-                    math::mul_add(
+                    F::mul_add(
                         t198,
                         phi_d[17],
-                        math::mul_add(
+                        F::mul_add(
                             t229,
                             phi_d[16],
-                            math::mul_add(
+                            F::mul_add(
                                 t233,
                                 phi_d[15],
-                                math::mul_add(
+                                F::mul_add(
                                     t256,
                                     phi_d[14],
-                                    math::mul_add(
+                                    F::mul_add(
                                         t282,
                                         phi_d[13],
-                                        math::mul_add(
+                                        F::mul_add(
                                             t286,
                                             phi_d[12],
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t309,
                                                 phi_d[11],
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t340,
                                                     phi_d[10],
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t344,
                                                         phi_d[9],
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             t369,
                                                             phi_d[8],
-                                                            math::mul_add(t400, phi_d[6], t404 * phi_d[7]),
+                                                            F::mul_add(t400, phi_d[6], t404 * phi_d[7]),
                                                         ),
                                                     ),
                                                 ),
@@ -7197,46 +7058,46 @@ pub fn kernel(
             ),
         );
         jd[158] = t885;
-        let t886 = math::mul_add(
+        let t886 = F::mul_add(
             t421,
             phi_d[20],
-            math::mul_add(
+            F::mul_add(
                 t450,
                 phi_d[19],
-                math::mul_add(
+                F::mul_add(
                     t454,
                     phi_d[18],
-                    math::mul_add(
+                    F::mul_add(
                         t458,
                         phi_d[17],
-                        math::mul_add(
+                        F::mul_add(
                             t465,
                             phi_d[16],
-                            math::mul_add(
+                            F::mul_add(
                                 t469,
                                 phi_d[15],
-                                math::mul_add(
+                                F::mul_add(
                                     t473,
                                     phi_d[14],
-                                    math::mul_add(
+                                    F::mul_add(
                                         t480,
                                         phi_d[13],
-                                        math::mul_add(
+                                        F::mul_add(
                                             t484,
                                             phi_d[12],
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t488,
                                                 phi_d[11],
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t495,
                                                     phi_d[10],
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t499,
                                                         phi_d[9],
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             t503,
                                                             phi_d[8],
-                                                            math::mul_add(t510, phi_d[6], t514 * phi_d[7]),
+                                                            F::mul_add(t510, phi_d[6], t514 * phi_d[7]),
                                                         ),
                                                     ),
                                                 ),
@@ -7251,46 +7112,46 @@ pub fn kernel(
             ),
         );
         jd[210] = t886;
-        let t887 = math::mul_add(
+        let t887 = F::mul_add(
             t526,
             phi_d[20],
-            math::mul_add(
+            F::mul_add(
                 t559,
                 phi_d[19],
-                math::mul_add(
+                F::mul_add(
                     t563,
                     phi_d[18],
-                    math::mul_add(
+                    F::mul_add(
                         t567,
                         phi_d[17],
-                        math::mul_add(
+                        F::mul_add(
                             t574,
                             phi_d[16],
-                            math::mul_add(
+                            F::mul_add(
                                 t578,
                                 phi_d[15],
-                                math::mul_add(
+                                F::mul_add(
                                     t582,
                                     phi_d[14],
-                                    math::mul_add(
+                                    F::mul_add(
                                         t589,
                                         phi_d[13],
-                                        math::mul_add(
+                                        F::mul_add(
                                             t593,
                                             phi_d[12],
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t597,
                                                 phi_d[11],
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t604,
                                                     phi_d[10],
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t608,
                                                         phi_d[9],
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             t612,
                                                             phi_d[8],
-                                                            math::mul_add(t619, phi_d[6], t623 * phi_d[7]),
+                                                            F::mul_add(t619, phi_d[6], t623 * phi_d[7]),
                                                         ),
                                                     ),
                                                 ),
@@ -7323,74 +7184,74 @@ pub fn kernel(
         jd[3] = t879;
         jd[55] = t882;
         jd[107] = t885;
-        let t888 = math::mul_sub(t5, t75, t74);
-        let t889 = math::add_mul(t78, t4, t75);
-        let t890 = math::sub_mul(
-            math::sub_mul(chart[2] * t888, chart[5], t889),
+        let t888 = F::mul_sub(t5, t75, t74);
+        let t889 = F::add_mul(t78, t4, t75);
+        let t890 = F::sub_mul(
+            F::sub_mul(chart[2] * t888, chart[5], t889),
             t71,
             chart[8],
         );
-        let t891 = math::sub_mul(
-            math::sub_mul(chart[0] * t888, chart[3], t889),
+        let t891 = F::sub_mul(
+            F::sub_mul(chart[0] * t888, chart[3], t889),
             t71,
             chart[6],
         );
-        let t892 = math::sub_mul(
-            math::sub_mul(chart[1] * t888, chart[4], t889),
+        let t892 = F::sub_mul(
+            F::sub_mul(chart[1] * t888, chart[4], t889),
             t71,
             chart[7],
         );
         let t893 = t126 * t125;
-        let t894 = math::mul_add(
+        let t894 = F::mul_add(
             2.919654910151138,
             t890,
-            math::mul_add((-13.759438499687377), t891, 32.04329713379071 * t892),
+            F::mul_add((-13.759438499687377), t891, 32.04329713379071 * t892),
         );
-        let t895 = math::mul_add(t5, t13, t4 * t139);
-        let t896 = math::sub_mul(t5 * t139, t4, t13);
-        let t897 = math::sub_mul(
-            math::mul_add(chart[2], t895, chart[5] * t896),
+        let t895 = F::mul_add(t5, t13, t4 * t139);
+        let t896 = F::sub_mul(t5 * t139, t4, t13);
+        let t897 = F::sub_mul(
+            F::mul_add(chart[2], t895, chart[5] * t896),
             t11,
             chart[8],
         );
-        let t898 = math::sub_mul(
-            math::mul_add(chart[0], t895, chart[3] * t896),
+        let t898 = F::sub_mul(
+            F::mul_add(chart[0], t895, chart[3] * t896),
             t11,
             chart[6],
         );
-        let t899 = math::sub_mul(
-            math::mul_add(chart[1], t895, chart[4] * t896),
+        let t899 = F::sub_mul(
+            F::mul_add(chart[1], t895, chart[4] * t896),
             t11,
             chart[7],
         );
         let t900 = t148 * t147;
-        let t901 = math::mul_add(
+        let t901 = F::mul_add(
             2.919654910151138,
             t897,
-            math::mul_add((-13.759438499687377), t898, 32.04329713379071 * t899),
+            F::mul_add((-13.759438499687377), t898, 32.04329713379071 * t899),
         );
-        let t902 = math::mul_sub(t5, t44, t47);
-        let t903 = math::add_mul(t49, t4, t44);
-        let t904 = math::sub_mul(
-            math::sub_mul(chart[2] * t902, chart[5], t903),
+        let t902 = F::mul_sub(t5, t44, t47);
+        let t903 = F::add_mul(t49, t4, t44);
+        let t904 = F::sub_mul(
+            F::sub_mul(chart[2] * t902, chart[5], t903),
             t42,
             chart[8],
         );
-        let t905 = math::sub_mul(
-            math::sub_mul(chart[0] * t902, chart[3], t903),
+        let t905 = F::sub_mul(
+            F::sub_mul(chart[0] * t902, chart[3], t903),
             t42,
             chart[6],
         );
-        let t906 = math::sub_mul(
-            math::sub_mul(chart[1] * t902, chart[4], t903),
+        let t906 = F::sub_mul(
+            F::sub_mul(chart[1] * t902, chart[4], t903),
             t42,
             chart[7],
         );
         let t907 = t169 * t168;
-        let t908 = math::mul_add(
+        let t908 = F::mul_add(
             2.919654910151138,
             t904,
-            math::mul_add((-13.759438499687377), t905, 32.04329713379071 * t906),
+            F::mul_add((-13.759438499687377), t905, 32.04329713379071 * t906),
         );
         let t909 = t126 * t171;
         let t910 = t148 * t172;
@@ -7399,22 +7260,22 @@ pub fn kernel(
         let t913 = t176 * t148;
         let t914 = t177 * t169;
         let t915 = t199 * t198;
-        let t916 = math::mul_add(
+        let t916 = F::mul_add(
             (-18.685031477804216),
             t890,
-            math::mul_add((-23.451189259590578), t891, 18.04744854348565 * t892),
+            F::mul_add((-23.451189259590578), t891, 18.04744854348565 * t892),
         );
         let t917 = t213 * t212;
-        let t918 = math::mul_add(
+        let t918 = F::mul_add(
             (-18.685031477804216),
             t897,
-            math::mul_add((-23.451189259590578), t898, 18.04744854348565 * t899),
+            F::mul_add((-23.451189259590578), t898, 18.04744854348565 * t899),
         );
         let t919 = t227 * t226;
-        let t920 = math::mul_add(
+        let t920 = F::mul_add(
             (-18.685031477804216),
             t904,
-            math::mul_add((-23.451189259590578), t905, 18.04744854348565 * t906),
+            F::mul_add((-23.451189259590578), t905, 18.04744854348565 * t906),
         );
         let t921 = t199 * t229;
         let t922 = t213 * t230;
@@ -7423,22 +7284,22 @@ pub fn kernel(
         let t925 = t234 * t213;
         let t926 = t235 * t227;
         let t927 = t257 * t256;
-        let t928 = math::mul_add(
+        let t928 = F::mul_add(
             (-24.39150489109207),
             t890,
-            math::mul_add((-24.766863708779915), t891, 4.049561137555262 * t892),
+            F::mul_add((-24.766863708779915), t891, 4.049561137555262 * t892),
         );
         let t929 = t266 * t265;
-        let t930 = math::mul_add(
+        let t930 = F::mul_add(
             (-24.39150489109207),
             t897,
-            math::mul_add((-24.766863708779915), t898, 4.049561137555262 * t899),
+            F::mul_add((-24.766863708779915), t898, 4.049561137555262 * t899),
         );
         let t931 = t280 * t279;
-        let t932 = math::mul_add(
+        let t932 = F::mul_add(
             (-24.39150489109207),
             t904,
-            math::mul_add((-24.766863708779915), t905, 4.049561137555262 * t906),
+            F::mul_add((-24.766863708779915), t905, 4.049561137555262 * t906),
         );
         let t933 = t257 * t282;
         let t934 = t266 * t283;
@@ -7447,22 +7308,22 @@ pub fn kernel(
         let t937 = t287 * t266;
         let t938 = t288 * t280;
         let t939 = t310 * t309;
-        let t940 = math::mul_add(
+        let t940 = F::mul_add(
             (-1.3229836675548654),
             t890,
-            math::mul_add((-7.255189146392468), t891, (-34.21552742563195) * t892),
+            F::mul_add((-7.255189146392468), t891, (-34.21552742563195) * t892),
         );
         let t941 = t324 * t323;
-        let t942 = math::mul_add(
+        let t942 = F::mul_add(
             (-1.3229836675548654),
             t897,
-            math::mul_add((-7.255189146392468), t898, (-34.21552742563195) * t899),
+            F::mul_add((-7.255189146392468), t898, (-34.21552742563195) * t899),
         );
         let t943 = t338 * t337;
-        let t944 = math::mul_add(
+        let t944 = F::mul_add(
             (-1.3229836675548654),
             t904,
-            math::mul_add((-7.255189146392468), t905, (-34.21552742563195) * t906),
+            F::mul_add((-7.255189146392468), t905, (-34.21552742563195) * t906),
         );
         let t945 = t310 * t340;
         let t946 = t324 * t341;
@@ -7471,22 +7332,22 @@ pub fn kernel(
         let t949 = t345 * t324;
         let t950 = t346 * t338;
         let t951 = t370 * t369;
-        let t952 = math::mul_add(
+        let t952 = F::mul_add(
             7.775222848617631,
             t890,
-            math::mul_add(24.824938144826547, t891, (-23.422291371554977) * t892),
+            F::mul_add(24.824938144826547, t891, (-23.422291371554977) * t892),
         );
         let t953 = t384 * t383;
-        let t954 = math::mul_add(
+        let t954 = F::mul_add(
             7.775222848617631,
             t897,
-            math::mul_add(24.824938144826547, t898, (-23.422291371554977) * t899),
+            F::mul_add(24.824938144826547, t898, (-23.422291371554977) * t899),
         );
         let t955 = t398 * t397;
-        let t956 = math::mul_add(
+        let t956 = F::mul_add(
             7.775222848617631,
             t904,
-            math::mul_add(24.824938144826547, t905, (-23.422291371554977) * t906),
+            F::mul_add(24.824938144826547, t905, (-23.422291371554977) * t906),
         );
         let t957 = t400 * t370;
         let t958 = t401 * t384;
@@ -7494,616 +7355,612 @@ pub fn kernel(
         let t960 = t370 * t404;
         let t961 = t384 * t405;
         let t962 = t398 * t406;
-        let t963 = -math::mul_add(
+        let t963 = -F::mul_add(
             phi_d[20],
-            math::mul_sub(
+            F::mul_sub(
                 t117,
-                math::mul_add(
+                F::mul_add(
                     (-0.08343136566249877),
                     t890,
-                    math::mul_add(0.3931875751677145, t891, (-0.9156651887875958) * t892),
+                    F::mul_add(0.3931875751677145, t891, (-0.9156651887875958) * t892),
                 ),
                 t893,
-            ) - math::add_mul(t893, t83, t894)
-                + (math::mul_sub(
+            ) - F::add_mul(t893, t83, t894)
+                + (F::mul_sub(
                     t138,
-                    math::mul_add(
+                    F::mul_add(
                         (-0.08343136566249877),
                         t897,
-                        math::mul_add(
+                        F::mul_add(
                             0.3931875751677145,
                             t898,
                             (-0.9156651887875958) * t899,
                         ),
                     ),
                     t900,
-                ) - math::add_mul(t900, t23, t901)
-                    + (math::mul_sub(
+                ) - F::add_mul(t900, t23, t901)
+                    + (F::mul_sub(
                         t160,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.08343136566249877),
                             t904,
-                            math::mul_add(
+                            F::mul_add(
                                 0.3931875751677145,
                                 t905,
                                 (-0.9156651887875958) * t906,
                             ),
                         ),
                         t907,
-                    ) - math::add_mul(t907, t54, t908))),
-            math::mul_add(
+                    ) - F::add_mul(t907, t54, t908))),
+            F::mul_add(
                 phi_d[19],
-                math::mul_sub(
+                F::mul_sub(
                     t117,
-                    math::mul_add(
+                    F::mul_add(
                         0.5587015443235339,
                         t890,
-                        math::mul_add(
-                            0.7793242806800862,
-                            t891,
-                            0.28373623299283635 * t892,
-                        ),
+                        F::mul_add(0.7793242806800862, t891, 0.28373623299283635 * t892),
                     ),
                     t909,
-                ) - math::add_mul(t909, t84, t894)
-                    + (math::mul_sub(
+                ) - F::add_mul(t909, t84, t894)
+                    + (F::mul_sub(
                         t138,
-                        math::mul_add(
+                        F::mul_add(
                             0.5587015443235339,
                             t897,
-                            math::mul_add(
+                            F::mul_add(
                                 0.7793242806800862,
                                 t898,
                                 0.28373623299283635 * t899,
                             ),
                         ),
                         t910,
-                    ) - math::add_mul(t910, t24, t901)
-                        + (math::mul_sub(
+                    ) - F::add_mul(t910, t24, t901)
+                        + (F::mul_sub(
                             t160,
-                            math::mul_add(
+                            F::mul_add(
                                 0.5587015443235339,
                                 t904,
-                                math::mul_add(
+                                F::mul_add(
                                     0.7793242806800862,
                                     t905,
                                     0.28373623299283635 * t906,
                                 ),
                             ),
                             t911,
-                        ) - math::add_mul(t911, t55, t908))),
-                math::mul_add(
+                        ) - F::add_mul(t911, t55, t908))),
+                F::mul_add(
                     phi_d[18],
-                    math::mul_sub(
+                    F::mul_sub(
                         t117,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.8251616760333631),
                             t890,
-                            math::mul_add(
+                            F::mul_add(
                                 0.48791105365240456,
                                 t891,
                                 0.2846945944861117 * t892,
                             ),
                         ),
                         t912,
-                    ) - math::add_mul(t912, t85, t894)
-                        + (math::mul_sub(
+                    ) - F::add_mul(t912, t85, t894)
+                        + (F::mul_sub(
                             t138,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8251616760333631),
                                 t897,
-                                math::mul_add(
+                                F::mul_add(
                                     0.48791105365240456,
                                     t898,
                                     0.2846945944861117 * t899,
                                 ),
                             ),
                             t913,
-                        ) - math::add_mul(t913, t25, t901)
-                            + (math::mul_sub(
+                        ) - F::add_mul(t913, t25, t901)
+                            + (F::mul_sub(
                                 t160,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8251616760333631),
                                     t904,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.48791105365240456,
                                         t905,
                                         0.2846945944861117 * t906,
                                     ),
                                 ),
                                 t914,
-                            ) - math::add_mul(t914, t56, t908))),
-                    math::mul_add(
+                            ) - F::add_mul(t914, t56, t908))),
+                    F::mul_add(
                         phi_d[17],
-                        math::mul_sub(
+                        F::mul_sub(
                             t197,
-                            math::mul_add(
+                            F::mul_add(
                                 0.5339018305723495,
                                 t890,
-                                math::mul_add(
+                                F::mul_add(
                                     0.6700888485341229,
                                     t891,
                                     (-0.5156837891399225) * t892,
                                 ),
                             ),
                             t915,
-                        ) - math::add_mul(t915, t86, t916)
-                            + (math::mul_sub(
+                        ) - F::add_mul(t915, t86, t916)
+                            + (F::mul_sub(
                                 t211,
-                                math::mul_add(
+                                F::mul_add(
                                     0.5339018305723495,
                                     t897,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.6700888485341229,
                                         t898,
                                         (-0.5156837891399225) * t899,
                                     ),
                                 ),
                                 t917,
-                            ) - math::add_mul(t917, t26, t918)
-                                + (math::mul_sub(
+                            ) - F::add_mul(t917, t26, t918)
+                                + (F::mul_sub(
                                     t225,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.5339018305723495,
                                         t904,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6700888485341229,
                                             t905,
                                             (-0.5156837891399225) * t906,
                                         ),
                                     ),
                                     t919,
-                                ) - math::add_mul(t919, t57, t920))),
-                        math::mul_add(
+                                ) - F::add_mul(t919, t57, t920))),
+                        F::mul_add(
                             phi_d[16],
-                            math::mul_sub(
+                            F::mul_sub(
                                 t197,
-                                math::mul_add(
+                                F::mul_add(
                                     0.347030182288091,
                                     t890,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.38249471803223783,
                                         t891,
                                         0.8563105997583664 * t892,
                                     ),
                                 ),
                                 t921,
-                            ) - math::add_mul(t921, t87, t916)
-                                + (math::mul_sub(
+                            ) - F::add_mul(t921, t87, t916)
+                                + (F::mul_sub(
                                     t211,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.347030182288091,
                                         t897,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.38249471803223783,
                                             t898,
                                             0.8563105997583664 * t899,
                                         ),
                                     ),
                                     t922,
-                                ) - math::add_mul(t922, t27, t918)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t922, t27, t918)
+                                    + (F::mul_sub(
                                         t225,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.347030182288091,
                                             t904,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.38249471803223783,
                                                 t905,
                                                 0.8563105997583664 * t906,
                                             ),
                                         ),
                                         t923,
-                                    ) - math::add_mul(t923, t58, t920))),
-                            math::mul_add(
+                                    ) - F::add_mul(t923, t58, t920))),
+                            F::mul_add(
                                 phi_d[15],
-                                math::mul_sub(
+                                F::mul_sub(
                                     t197,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.7710505093005183),
                                         t890,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6361436360977393,
                                             t891,
                                             0.028326425114347215 * t892,
                                         ),
                                     ),
                                     t924,
-                                ) - math::add_mul(t924, t88, t916)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t924, t88, t916)
+                                    + (F::mul_sub(
                                         t211,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7710505093005183),
                                             t897,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.6361436360977393,
                                                 t898,
                                                 0.028326425114347215 * t899,
                                             ),
                                         ),
                                         t925,
-                                    ) - math::add_mul(t925, t28, t918)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t925, t28, t918)
+                                        + (F::mul_sub(
                                             t225,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7710505093005183),
                                                 t904,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.6361436360977393,
                                                     t905,
                                                     0.028326425114347215 * t906,
                                                 ),
                                             ),
                                             t926,
-                                        ) - math::add_mul(t926, t59, t920))),
-                                math::mul_add(
+                                        ) - F::add_mul(t926, t59, t920))),
+                                F::mul_add(
                                     phi_d[14],
-                                    math::mul_sub(
+                                    F::mul_sub(
                                         t255,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6969738191191065,
                                             t890,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7076989476887955,
                                                 t891,
                                                 (-0.11571384922600325) * t892,
                                             ),
                                         ),
                                         t927,
-                                    ) - math::add_mul(t927, t89, t928)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t927, t89, t928)
+                                        + (F::mul_sub(
                                             t264,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.6969738191191065,
                                                 t897,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.7076989476887955,
                                                     t898,
                                                     (-0.11571384922600325) * t899,
                                                 ),
                                             ),
                                             t929,
-                                        ) - math::add_mul(t929, t29, t930)
-                                            + (math::mul_sub(
+                                        ) - F::add_mul(t929, t29, t930)
+                                            + (F::mul_sub(
                                                 t278,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.6969738191191065,
                                                     t904,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.7076989476887955,
                                                         t905,
                                                         (-0.11571384922600325) * t906,
                                                     ),
                                                 ),
                                                 t931,
-                                            ) - math::add_mul(t931, t60, t932))),
-                                    math::mul_add(
+                                            ) - F::add_mul(t931, t60, t932))),
+                                    F::mul_add(
                                         phi_d[13],
-                                        math::mul_sub(
+                                        F::mul_sub(
                                             t255,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.11333465803478206,
                                                 t890,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.05062556292419449,
                                                     t891,
                                                     0.9922662483762851 * t892,
                                                 ),
                                             ),
                                             t933,
-                                        ) - math::add_mul(t933, t90, t928)
-                                            + (math::mul_sub(
+                                        ) - F::add_mul(t933, t90, t928)
+                                            + (F::mul_sub(
                                                 t264,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.11333465803478206,
                                                     t897,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.05062556292419449,
                                                         t898,
                                                         0.9922662483762851 * t899,
                                                     ),
                                                 ),
                                                 t934,
-                                            ) - math::add_mul(t934, t30, t930)
-                                                + (math::mul_sub(
+                                            ) - F::add_mul(t934, t30, t930)
+                                                + (F::mul_sub(
                                                     t278,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.11333465803478206,
                                                         t904,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.05062556292419449,
                                                             t905,
                                                             0.9922662483762851 * t906,
                                                         ),
                                                     ),
                                                     t935,
-                                                ) - math::add_mul(t935, t61, t932))),
-                                        math::mul_add(
+                                                ) - F::add_mul(t935, t61, t932))),
+                                        F::mul_add(
                                             phi_d[12],
-                                            math::mul_sub(
+                                            F::mul_sub(
                                                 t255,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.7080838585581977),
                                                     t890,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.7046979862457248,
                                                         t891,
                                                         0.04492212629155428 * t892,
                                                     ),
                                                 ),
                                                 t936,
-                                            ) - math::add_mul(t936, t91, t928)
-                                                + (math::mul_sub(
+                                            ) - F::add_mul(t936, t91, t928)
+                                                + (F::mul_sub(
                                                     t264,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.7080838585581977),
                                                         t897,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.7046979862457248,
                                                             t898,
                                                             0.04492212629155428 * t899,
                                                         ),
                                                     ),
                                                     t937,
-                                                ) - math::add_mul(t937, t31, t930)
-                                                    + (math::mul_sub(
+                                                ) - F::add_mul(t937, t31, t930)
+                                                    + (F::mul_sub(
                                                         t278,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.7080838585581977),
                                                             t904,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.7046979862457248,
                                                                 t905,
                                                                 0.04492212629155428 * t906,
                                                             ),
                                                         ),
                                                         t938,
-                                                    ) - math::add_mul(t938, t62, t932))),
-                                            math::mul_add(
+                                                    ) - F::add_mul(t938, t62, t932))),
+                                            F::mul_add(
                                                 phi_d[11],
-                                                math::mul_sub(
+                                                F::mul_sub(
                                                     t308,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.03779857600992187,
                                                         t890,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.2072829525810523,
                                                             t891,
                                                             0.9775505333336498 * t892,
                                                         ),
                                                     ),
                                                     t939,
-                                                ) - math::add_mul(t939, t92, t940)
-                                                    + (math::mul_sub(
+                                                ) - F::add_mul(t939, t92, t940)
+                                                    + (F::mul_sub(
                                                         t322,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.03779857600992187,
                                                             t897,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.2072829525810523,
                                                                 t898,
                                                                 0.9775505333336498 * t899,
                                                             ),
                                                         ),
                                                         t941,
-                                                    ) - math::add_mul(t941, t32, t942)
-                                                        + (math::mul_sub(
+                                                    ) - F::add_mul(t941, t32, t942)
+                                                        + (F::mul_sub(
                                                             t336,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.03779857600992187,
                                                                 t904,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.2072829525810523,
                                                                     t905,
                                                                     0.9775505333336498 * t906,
                                                                 ),
                                                             ),
                                                             t943,
-                                                        ) - math::add_mul(t943, t63, t944))),
-                                                math::mul_add(
+                                                        ) - F::add_mul(t943, t63, t944))),
+                                                F::mul_add(
                                                     phi_d[10],
-                                                    math::mul_sub(
+                                                    F::mul_sub(
                                                         t308,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.8912514138595288),
                                                             t890,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.4354251423748736),
                                                                 t891,
                                                                 0.12679062536801342 * t892,
                                                             ),
                                                         ),
                                                         t945,
-                                                    ) - math::add_mul(t945, t93, t940)
-                                                        + (math::mul_sub(
+                                                    ) - F::add_mul(t945, t93, t940)
+                                                        + (F::mul_sub(
                                                             t322,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.8912514138595288),
                                                                 t897,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.4354251423748736),
                                                                     t898,
                                                                     0.12679062536801342 * t899,
                                                                 ),
                                                             ),
                                                             t946,
-                                                        ) - math::add_mul(t946, t33, t942)
-                                                            + (math::mul_sub(
+                                                        ) - F::add_mul(t946, t33, t942)
+                                                            + (F::mul_sub(
                                                                 t336,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.8912514138595288),
                                                                     t904,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.4354251423748736),
                                                                         t905,
                                                                         0.12679062536801342 * t906,
                                                                     ),
                                                                 ),
                                                                 t947,
-                                                            ) - math::add_mul(t947, t64, t944))),
-                                                    math::mul_add(
+                                                            ) - F::add_mul(t947, t64, t944))),
+                                                    F::mul_add(
                                                         phi_d[9],
-                                                        math::mul_sub(
+                                                        F::mul_sub(
                                                             t308,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.4519316153413179),
                                                                 t890,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.8760358000430704,
                                                                     t891,
                                                                     (-0.1682827742161528) * t892,
                                                                 ),
                                                             ),
                                                             t948,
-                                                        ) - math::add_mul(t948, t94, t940)
-                                                            + (math::mul_sub(
+                                                        ) - F::add_mul(t948, t94, t940)
+                                                            + (F::mul_sub(
                                                                 t322,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.4519316153413179),
                                                                     t897,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.8760358000430704,
                                                                         t898,
                                                                         (-0.1682827742161528) * t899,
                                                                     ),
                                                                 ),
                                                                 t949,
-                                                            ) - math::add_mul(t949, t34, t942)
-                                                                + (math::mul_sub(
+                                                            ) - F::add_mul(t949, t34, t942)
+                                                                + (F::mul_sub(
                                                                     t336,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.4519316153413179),
                                                                         t904,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.8760358000430704,
                                                                             t905,
                                                                             (-0.1682827742161528) * t906,
                                                                         ),
                                                                     ),
                                                                     t950,
-                                                                ) - math::add_mul(t950, t65, t944))),
-                                                        math::mul_add(
+                                                                ) - F::add_mul(t950, t65, t944))),
+                                                        F::mul_add(
                                                             phi_d[8],
-                                                            math::mul_sub(
+                                                            F::mul_sub(
                                                                 t368,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.22211900462375367),
                                                                     t890,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.7091868097068389),
                                                                         t891,
                                                                         0.6691167437172596 * t892,
                                                                     ),
                                                                 ),
                                                                 t951,
-                                                            ) - math::add_mul(t951, t95, t952)
-                                                                + (math::mul_sub(
+                                                            ) - F::add_mul(t951, t95, t952)
+                                                                + (F::mul_sub(
                                                                     t382,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.22211900462375367),
                                                                         t897,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.7091868097068389),
                                                                             t898,
                                                                             0.6691167437172596 * t899,
                                                                         ),
                                                                     ),
                                                                     t953,
-                                                                ) - math::add_mul(t953, t35, t954)
-                                                                    + (math::mul_sub(
+                                                                ) - F::add_mul(t953, t35, t954)
+                                                                    + (F::mul_sub(
                                                                         t396,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.22211900462375367),
                                                                             t904,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.7091868097068389),
                                                                                 t905,
                                                                                 0.6691167437172596 * t906,
                                                                             ),
                                                                         ),
                                                                         t955,
-                                                                    ) - math::add_mul(t955, t66, t956))),
-                                                            math::mul_add(
+                                                                    ) - F::add_mul(t955, t66, t956))),
+                                                            F::mul_add(
                                                                 phi_d[6],
-                                                                math::mul_sub(
+                                                                F::mul_sub(
                                                                     t368,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.9433368173481008),
                                                                         t890,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.3298306019258682,
                                                                             t891,
                                                                             0.03643381765304362 * t892,
                                                                         ),
                                                                     ),
                                                                     t957,
-                                                                ) - math::add_mul(t957, t96, t952)
-                                                                    + (math::mul_sub(
+                                                                ) - F::add_mul(t957, t96, t952)
+                                                                    + (F::mul_sub(
                                                                         t382,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.9433368173481008),
                                                                             t897,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 0.3298306019258682,
                                                                                 t898,
                                                                                 0.03643381765304362 * t899,
                                                                             ),
                                                                         ),
                                                                         t958,
-                                                                    ) - math::add_mul(t958, t36, t954)
-                                                                        + (math::mul_sub(
+                                                                    ) - F::add_mul(t958, t36, t954)
+                                                                        + (F::mul_sub(
                                                                             t396,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.9433368173481008),
                                                                                 t904,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     0.3298306019258682,
                                                                                     t905,
                                                                                     0.03643381765304362 * t906,
                                                                                 ),
                                                                             ),
                                                                             t959,
-                                                                        ) - math::add_mul(t959, t67, t956))),
+                                                                        ) - F::add_mul(t959, t67, t956))),
                                                                 phi_d[7]
-                                                                    * (math::mul_sub(
+                                                                    * (F::mul_sub(
                                                                         t368,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.24653356124574333),
                                                                             t890,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.623109816140827),
                                                                                 t891,
                                                                                 (-0.74226367296833) * t892,
                                                                             ),
                                                                         ),
                                                                         t960,
-                                                                    ) - math::add_mul(t960, t97, t952)
-                                                                        + (math::mul_sub(
+                                                                    ) - F::add_mul(t960, t97, t952)
+                                                                        + (F::mul_sub(
                                                                             t382,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.24653356124574333),
                                                                                 t897,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     (-0.623109816140827),
                                                                                     t898,
                                                                                     (-0.74226367296833) * t899,
                                                                                 ),
                                                                             ),
                                                                             t961,
-                                                                        ) - math::add_mul(t961, t37, t954)
-                                                                            + (math::mul_sub(
+                                                                        ) - F::add_mul(t961, t37, t954)
+                                                                            + (F::mul_sub(
                                                                                 t396,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     (-0.24653356124574333),
                                                                                     t904,
-                                                                                    math::mul_add(
+                                                                                    F::mul_add(
                                                                                         (-0.623109816140827),
                                                                                         t905,
                                                                                         (-0.74226367296833) * t906,
                                                                                     ),
                                                                                 ),
                                                                                 t962,
-                                                                            ) - math::add_mul(t962, t68, t956)))),
+                                                                            ) - F::add_mul(t962, t68, t956)))),
                                                             ),
                                                         ),
                                                     ),
@@ -8119,86 +7976,86 @@ pub fn kernel(
             ),
         );
         jd[159] = t963;
-        let t964 = math::mul_add(t73, t410, t2 * t413);
+        let t964 = F::mul_add(t73, t410, t2 * t413);
         let t965 = chart[8] * t964;
         let t966 = t73 * t409;
         let t967 = t1 * t413;
         let t968 = t966 - t967;
         let t969 = t4 * t411;
-        let t970 = math::mul_sub(t5, t968, t969);
+        let t970 = F::mul_sub(t5, t968, t969);
         let t971 = t5 * t411;
-        let t972 = math::mul_add(t4, t968, t971);
-        let t973 = t965 + math::sub_mul(chart[2] * t970, chart[5], t972);
+        let t972 = F::mul_add(t4, t968, t971);
+        let t973 = t965 + F::sub_mul(chart[2] * t970, chart[5], t972);
         let t974 = chart[6] * t964;
-        let t975 = t974 + math::sub_mul(chart[0] * t970, chart[3], t972);
+        let t975 = t974 + F::sub_mul(chart[0] * t970, chart[3], t972);
         let t976 = chart[7] * t964;
-        let t977 = t976 + math::sub_mul(chart[1] * t970, chart[4], t972);
+        let t977 = t976 + F::sub_mul(chart[1] * t970, chart[4], t972);
         let t978 = t422 * t125;
         let t979 = t126 * t421;
-        let t980 = math::mul_add(
+        let t980 = F::mul_add(
             2.919654910151138,
             t973,
-            math::mul_add((-13.759438499687377), t975, 32.04329713379071 * t977),
+            F::mul_add((-13.759438499687377), t975, 32.04329713379071 * t977),
         );
-        let t981 = math::sub_mul(t139 * t409, t1, t427);
-        let t982 = math::sub_mul(t4 * t425, t5, t981);
-        let t983 = math::mul_add(t4, t981, t5 * t425);
-        let t984 = math::mul_add(t139, t410, t2 * t427);
-        let t985 = math::sub_mul(
-            math::mul_add(chart[2], t982, chart[5] * t983),
+        let t981 = F::sub_mul(t139 * t409, t1, t427);
+        let t982 = F::sub_mul(t4 * t425, t5, t981);
+        let t983 = F::mul_add(t4, t981, t5 * t425);
+        let t984 = F::mul_add(t139, t410, t2 * t427);
+        let t985 = F::sub_mul(
+            F::mul_add(chart[2], t982, chart[5] * t983),
             chart[8],
             t984,
         );
-        let t986 = math::sub_mul(
-            math::mul_add(chart[0], t982, chart[3] * t983),
+        let t986 = F::sub_mul(
+            F::mul_add(chart[0], t982, chart[3] * t983),
             chart[6],
             t984,
         );
-        let t987 = math::sub_mul(
-            math::mul_add(chart[1], t982, chart[4] * t983),
+        let t987 = F::sub_mul(
+            F::mul_add(chart[1], t982, chart[4] * t983),
             chart[7],
             t984,
         );
         let t988 = t138
-            * math::mul_add(
+            * F::mul_add(
                 (-0.08343136566249877),
                 t985,
-                math::mul_add(0.3931875751677145, t986, (-0.9156651887875958) * t987),
+                F::mul_add(0.3931875751677145, t986, (-0.9156651887875958) * t987),
             );
         let t989 = t435 * t147;
         let t990 = t148 * t434;
-        let t991 = math::mul_add(
+        let t991 = F::mul_add(
             2.919654910151138,
             t985,
-            math::mul_add((-13.759438499687377), t986, 32.04329713379071 * t987),
+            F::mul_add((-13.759438499687377), t986, 32.04329713379071 * t987),
         );
         let t992 = t23 * t991;
-        let t993 = math::mul_add(t46, t409, t1 * t440);
-        let t994 = math::mul_add(t5, t993, t4 * t438);
-        let t995 = math::sub_mul(t5 * t438, t4, t993);
-        let t996 = math::mul_add(chart[2], t994, chart[5] * t995);
+        let t993 = F::mul_add(t46, t409, t1 * t440);
+        let t994 = F::mul_add(t5, t993, t4 * t438);
+        let t995 = F::sub_mul(t5 * t438, t4, t993);
+        let t996 = F::mul_add(chart[2], t994, chart[5] * t995);
         let t997 = t2 * t440;
         let t998 = t46 * t410;
         let t999 = t997 - t998;
-        let t1000 = math::sub_mul(t996, chart[8], t999);
-        let t1001 = math::mul_add(chart[0], t994, chart[3] * t995);
-        let t1002 = math::sub_mul(t1001, chart[6], t999);
-        let t1003 = math::mul_add(chart[1], t994, chart[4] * t995);
-        let t1004 = math::sub_mul(t1003, chart[7], t999);
+        let t1000 = F::sub_mul(t996, chart[8], t999);
+        let t1001 = F::mul_add(chart[0], t994, chart[3] * t995);
+        let t1002 = F::sub_mul(t1001, chart[6], t999);
+        let t1003 = F::mul_add(chart[1], t994, chart[4] * t995);
+        let t1004 = F::sub_mul(t1003, chart[7], t999);
         let t1005 = t448 * t168;
         let t1006 = t169 * t447;
-        let t1007 = math::mul_add(
+        let t1007 = F::mul_add(
             2.919654910151138,
             t1000,
-            math::mul_add((-13.759438499687377), t1002, 32.04329713379071 * t1004),
+            F::mul_add((-13.759438499687377), t1002, 32.04329713379071 * t1004),
         );
         let t1008 = t422 * t171;
         let t1009 = t126 * t450;
         let t1010 = t138
-            * math::mul_add(
+            * F::mul_add(
                 0.5587015443235339,
                 t985,
-                math::mul_add(0.7793242806800862, t986, 0.28373623299283635 * t987),
+                F::mul_add(0.7793242806800862, t986, 0.28373623299283635 * t987),
             );
         let t1011 = t435 * t172;
         let t1012 = t148 * t451;
@@ -8208,10 +8065,10 @@ pub fn kernel(
         let t1016 = t175 * t422;
         let t1017 = t126 * t454;
         let t1018 = t138
-            * math::mul_add(
+            * F::mul_add(
                 (-0.8251616760333631),
                 t985,
-                math::mul_add(0.48791105365240456, t986, 0.2846945944861117 * t987),
+                F::mul_add(0.48791105365240456, t986, 0.2846945944861117 * t987),
             );
         let t1019 = t176 * t435;
         let t1020 = t148 * t455;
@@ -8220,39 +8077,39 @@ pub fn kernel(
         let t1023 = t169 * t456;
         let t1024 = t459 * t198;
         let t1025 = t199 * t458;
-        let t1026 = math::mul_add(
+        let t1026 = F::mul_add(
             (-18.685031477804216),
             t973,
-            math::mul_add((-23.451189259590578), t975, 18.04744854348565 * t977),
+            F::mul_add((-23.451189259590578), t975, 18.04744854348565 * t977),
         );
         let t1027 = t211
-            * math::mul_add(
+            * F::mul_add(
                 0.5339018305723495,
                 t985,
-                math::mul_add(0.6700888485341229, t986, (-0.5156837891399225) * t987),
+                F::mul_add(0.6700888485341229, t986, (-0.5156837891399225) * t987),
             );
         let t1028 = t461 * t212;
         let t1029 = t213 * t460;
-        let t1030 = math::mul_add(
+        let t1030 = F::mul_add(
             (-18.685031477804216),
             t985,
-            math::mul_add((-23.451189259590578), t986, 18.04744854348565 * t987),
+            F::mul_add((-23.451189259590578), t986, 18.04744854348565 * t987),
         );
         let t1031 = t26 * t1030;
         let t1032 = t463 * t226;
         let t1033 = t227 * t462;
-        let t1034 = math::mul_add(
+        let t1034 = F::mul_add(
             (-18.685031477804216),
             t1000,
-            math::mul_add((-23.451189259590578), t1002, 18.04744854348565 * t1004),
+            F::mul_add((-23.451189259590578), t1002, 18.04744854348565 * t1004),
         );
         let t1035 = t459 * t229;
         let t1036 = t199 * t465;
         let t1037 = t211
-            * math::mul_add(
+            * F::mul_add(
                 0.347030182288091,
                 t985,
-                math::mul_add(0.38249471803223783, t986, 0.8563105997583664 * t987),
+                F::mul_add(0.38249471803223783, t986, 0.8563105997583664 * t987),
             );
         let t1038 = t461 * t230;
         let t1039 = t213 * t466;
@@ -8262,10 +8119,10 @@ pub fn kernel(
         let t1043 = t233 * t459;
         let t1044 = t199 * t469;
         let t1045 = t211
-            * math::mul_add(
+            * F::mul_add(
                 (-0.7710505093005183),
                 t985,
-                math::mul_add(0.6361436360977393, t986, 0.028326425114347215 * t987),
+                F::mul_add(0.6361436360977393, t986, 0.028326425114347215 * t987),
             );
         let t1046 = t234 * t461;
         let t1047 = t213 * t470;
@@ -8274,39 +8131,39 @@ pub fn kernel(
         let t1050 = t227 * t471;
         let t1051 = t474 * t256;
         let t1052 = t257 * t473;
-        let t1053 = math::mul_add(
+        let t1053 = F::mul_add(
             (-24.39150489109207),
             t973,
-            math::mul_add((-24.766863708779915), t975, 4.049561137555262 * t977),
+            F::mul_add((-24.766863708779915), t975, 4.049561137555262 * t977),
         );
         let t1054 = t264
-            * math::mul_add(
+            * F::mul_add(
                 0.6969738191191065,
                 t985,
-                math::mul_add(0.7076989476887955, t986, (-0.11571384922600325) * t987),
+                F::mul_add(0.7076989476887955, t986, (-0.11571384922600325) * t987),
             );
         let t1055 = t476 * t265;
         let t1056 = t266 * t475;
-        let t1057 = math::mul_add(
+        let t1057 = F::mul_add(
             (-24.39150489109207),
             t985,
-            math::mul_add((-24.766863708779915), t986, 4.049561137555262 * t987),
+            F::mul_add((-24.766863708779915), t986, 4.049561137555262 * t987),
         );
         let t1058 = t29 * t1057;
         let t1059 = t478 * t279;
         let t1060 = t280 * t477;
-        let t1061 = math::mul_add(
+        let t1061 = F::mul_add(
             (-24.39150489109207),
             t1000,
-            math::mul_add((-24.766863708779915), t1002, 4.049561137555262 * t1004),
+            F::mul_add((-24.766863708779915), t1002, 4.049561137555262 * t1004),
         );
         let t1062 = t474 * t282;
         let t1063 = t257 * t480;
         let t1064 = t264
-            * math::mul_add(
+            * F::mul_add(
                 0.11333465803478206,
                 t985,
-                math::mul_add(0.05062556292419449, t986, 0.9922662483762851 * t987),
+                F::mul_add(0.05062556292419449, t986, 0.9922662483762851 * t987),
             );
         let t1065 = t476 * t283;
         let t1066 = t266 * t481;
@@ -8316,10 +8173,10 @@ pub fn kernel(
         let t1070 = t286 * t474;
         let t1071 = t257 * t484;
         let t1072 = t264
-            * math::mul_add(
+            * F::mul_add(
                 (-0.7080838585581977),
                 t985,
-                math::mul_add(0.7046979862457248, t986, 0.04492212629155428 * t987),
+                F::mul_add(0.7046979862457248, t986, 0.04492212629155428 * t987),
             );
         let t1073 = t287 * t476;
         let t1074 = t266 * t485;
@@ -8328,39 +8185,39 @@ pub fn kernel(
         let t1077 = t280 * t486;
         let t1078 = t489 * t309;
         let t1079 = t310 * t488;
-        let t1080 = math::mul_add(
+        let t1080 = F::mul_add(
             (-1.3229836675548654),
             t973,
-            math::mul_add((-7.255189146392468), t975, (-34.21552742563195) * t977),
+            F::mul_add((-7.255189146392468), t975, (-34.21552742563195) * t977),
         );
         let t1081 = t322
-            * math::mul_add(
+            * F::mul_add(
                 0.03779857600992187,
                 t985,
-                math::mul_add(0.2072829525810523, t986, 0.9775505333336498 * t987),
+                F::mul_add(0.2072829525810523, t986, 0.9775505333336498 * t987),
             );
         let t1082 = t491 * t323;
         let t1083 = t324 * t490;
-        let t1084 = math::mul_add(
+        let t1084 = F::mul_add(
             (-1.3229836675548654),
             t985,
-            math::mul_add((-7.255189146392468), t986, (-34.21552742563195) * t987),
+            F::mul_add((-7.255189146392468), t986, (-34.21552742563195) * t987),
         );
         let t1085 = t32 * t1084;
         let t1086 = t493 * t337;
         let t1087 = t338 * t492;
-        let t1088 = math::mul_add(
+        let t1088 = F::mul_add(
             (-1.3229836675548654),
             t1000,
-            math::mul_add((-7.255189146392468), t1002, (-34.21552742563195) * t1004),
+            F::mul_add((-7.255189146392468), t1002, (-34.21552742563195) * t1004),
         );
         let t1089 = t489 * t340;
         let t1090 = t310 * t495;
         let t1091 = t322
-            * math::mul_add(
+            * F::mul_add(
                 (-0.8912514138595288),
                 t985,
-                math::mul_add((-0.4354251423748736), t986, 0.12679062536801342 * t987),
+                F::mul_add((-0.4354251423748736), t986, 0.12679062536801342 * t987),
             );
         let t1092 = t491 * t341;
         let t1093 = t324 * t496;
@@ -8370,10 +8227,10 @@ pub fn kernel(
         let t1097 = t344 * t489;
         let t1098 = t310 * t499;
         let t1099 = t322
-            * math::mul_add(
+            * F::mul_add(
                 (-0.4519316153413179),
                 t985,
-                math::mul_add(0.8760358000430704, t986, (-0.1682827742161528) * t987),
+                F::mul_add(0.8760358000430704, t986, (-0.1682827742161528) * t987),
             );
         let t1100 = t345 * t491;
         let t1101 = t324 * t500;
@@ -8382,39 +8239,39 @@ pub fn kernel(
         let t1104 = t338 * t501;
         let t1105 = t504 * t369;
         let t1106 = t370 * t503;
-        let t1107 = math::mul_add(
+        let t1107 = F::mul_add(
             7.775222848617631,
             t973,
-            math::mul_add(24.824938144826547, t975, (-23.422291371554977) * t977),
+            F::mul_add(24.824938144826547, t975, (-23.422291371554977) * t977),
         );
         let t1108 = t382
-            * math::mul_add(
+            * F::mul_add(
                 (-0.22211900462375367),
                 t985,
-                math::mul_add((-0.7091868097068389), t986, 0.6691167437172596 * t987),
+                F::mul_add((-0.7091868097068389), t986, 0.6691167437172596 * t987),
             );
         let t1109 = t506 * t383;
         let t1110 = t384 * t505;
-        let t1111 = math::mul_add(
+        let t1111 = F::mul_add(
             7.775222848617631,
             t985,
-            math::mul_add(24.824938144826547, t986, (-23.422291371554977) * t987),
+            F::mul_add(24.824938144826547, t986, (-23.422291371554977) * t987),
         );
         let t1112 = t35 * t1111;
         let t1113 = t508 * t397;
         let t1114 = t398 * t507;
-        let t1115 = math::mul_add(
+        let t1115 = F::mul_add(
             7.775222848617631,
             t1000,
-            math::mul_add(24.824938144826547, t1002, (-23.422291371554977) * t1004),
+            F::mul_add(24.824938144826547, t1002, (-23.422291371554977) * t1004),
         );
         let t1116 = t400 * t504;
         let t1117 = t370 * t510;
         let t1118 = t382
-            * math::mul_add(
+            * F::mul_add(
                 (-0.9433368173481008),
                 t985,
-                math::mul_add(0.3298306019258682, t986, 0.03643381765304362 * t987),
+                F::mul_add(0.3298306019258682, t986, 0.03643381765304362 * t987),
             );
         let t1119 = t401 * t506;
         let t1120 = t384 * t511;
@@ -8424,446 +8281,442 @@ pub fn kernel(
         let t1124 = t504 * t404;
         let t1125 = t370 * t514;
         let t1126 = t382
-            * math::mul_add(
+            * F::mul_add(
                 (-0.24653356124574333),
                 t985,
-                math::mul_add((-0.623109816140827), t986, (-0.74226367296833) * t987),
+                F::mul_add((-0.623109816140827), t986, (-0.74226367296833) * t987),
             );
         let t1127 = t506 * t405;
         let t1128 = t384 * t515;
         let t1129 = t37 * t1111;
         let t1130 = t508 * t406;
         let t1131 = t398 * t516;
-        let t1132 = -math::mul_add(
+        let t1132 = -F::mul_add(
             phi_d[20],
-            math::mul_sub(
+            F::mul_sub(
                 t117,
-                math::mul_add(
+                F::mul_add(
                     (-0.08343136566249877),
                     t973,
-                    math::mul_add(0.3931875751677145, t975, (-0.9156651887875958) * t977),
+                    F::mul_add(0.3931875751677145, t975, (-0.9156651887875958) * t977),
                 ),
                 t978,
-            ) - math::add_mul(t979, t83, t980)
+            ) - F::add_mul(t979, t83, t980)
                 + (t988 - t989 - (t990 + t992)
-                    + (math::mul_sub(
+                    + (F::mul_sub(
                         t160,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.08343136566249877),
                             t1000,
-                            math::mul_add(
+                            F::mul_add(
                                 0.3931875751677145,
                                 t1002,
                                 (-0.9156651887875958) * t1004,
                             ),
                         ),
                         t1005,
-                    ) - math::add_mul(t1006, t54, t1007))),
-            math::mul_add(
+                    ) - F::add_mul(t1006, t54, t1007))),
+            F::mul_add(
                 phi_d[19],
-                math::mul_sub(
+                F::mul_sub(
                     t117,
-                    math::mul_add(
+                    F::mul_add(
                         0.5587015443235339,
                         t973,
-                        math::mul_add(
-                            0.7793242806800862,
-                            t975,
-                            0.28373623299283635 * t977,
-                        ),
+                        F::mul_add(0.7793242806800862, t975, 0.28373623299283635 * t977),
                     ),
                     t1008,
-                ) - math::add_mul(t1009, t84, t980)
+                ) - F::add_mul(t1009, t84, t980)
                     + (t1010 - t1011 - (t1012 + t1013)
-                        + (math::mul_sub(
+                        + (F::mul_sub(
                             t160,
-                            math::mul_add(
+                            F::mul_add(
                                 0.5587015443235339,
                                 t1000,
-                                math::mul_add(
+                                F::mul_add(
                                     0.7793242806800862,
                                     t1002,
                                     0.28373623299283635 * t1004,
                                 ),
                             ),
                             t1014,
-                        ) - math::add_mul(t1015, t55, t1007))),
-                math::mul_add(
+                        ) - F::add_mul(t1015, t55, t1007))),
+                F::mul_add(
                     phi_d[18],
-                    math::mul_sub(
+                    F::mul_sub(
                         t117,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.8251616760333631),
                             t973,
-                            math::mul_add(
+                            F::mul_add(
                                 0.48791105365240456,
                                 t975,
                                 0.2846945944861117 * t977,
                             ),
                         ),
                         t1016,
-                    ) - math::add_mul(t1017, t85, t980)
+                    ) - F::add_mul(t1017, t85, t980)
                         + (t1018 - t1019 - (t1020 + t1021)
-                            + (math::mul_sub(
+                            + (F::mul_sub(
                                 t160,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8251616760333631),
                                     t1000,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.48791105365240456,
                                         t1002,
                                         0.2846945944861117 * t1004,
                                     ),
                                 ),
                                 t1022,
-                            ) - math::add_mul(t1023, t56, t1007))),
-                    math::mul_add(
+                            ) - F::add_mul(t1023, t56, t1007))),
+                    F::mul_add(
                         phi_d[17],
-                        math::mul_sub(
+                        F::mul_sub(
                             t197,
-                            math::mul_add(
+                            F::mul_add(
                                 0.5339018305723495,
                                 t973,
-                                math::mul_add(
+                                F::mul_add(
                                     0.6700888485341229,
                                     t975,
                                     (-0.5156837891399225) * t977,
                                 ),
                             ),
                             t1024,
-                        ) - math::add_mul(t1025, t86, t1026)
+                        ) - F::add_mul(t1025, t86, t1026)
                             + (t1027 - t1028 - (t1029 + t1031)
-                                + (math::mul_sub(
+                                + (F::mul_sub(
                                     t225,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.5339018305723495,
                                         t1000,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6700888485341229,
                                             t1002,
                                             (-0.5156837891399225) * t1004,
                                         ),
                                     ),
                                     t1032,
-                                ) - math::add_mul(t1033, t57, t1034))),
-                        math::mul_add(
+                                ) - F::add_mul(t1033, t57, t1034))),
+                        F::mul_add(
                             phi_d[16],
-                            math::mul_sub(
+                            F::mul_sub(
                                 t197,
-                                math::mul_add(
+                                F::mul_add(
                                     0.347030182288091,
                                     t973,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.38249471803223783,
                                         t975,
                                         0.8563105997583664 * t977,
                                     ),
                                 ),
                                 t1035,
-                            ) - math::add_mul(t1036, t87, t1026)
+                            ) - F::add_mul(t1036, t87, t1026)
                                 + (t1037 - t1038 - (t1039 + t1040)
-                                    + (math::mul_sub(
+                                    + (F::mul_sub(
                                         t225,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.347030182288091,
                                             t1000,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.38249471803223783,
                                                 t1002,
                                                 0.8563105997583664 * t1004,
                                             ),
                                         ),
                                         t1041,
-                                    ) - math::add_mul(t1042, t58, t1034))),
-                            math::mul_add(
+                                    ) - F::add_mul(t1042, t58, t1034))),
+                            F::mul_add(
                                 phi_d[15],
-                                math::mul_sub(
+                                F::mul_sub(
                                     t197,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.7710505093005183),
                                         t973,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6361436360977393,
                                             t975,
                                             0.028326425114347215 * t977,
                                         ),
                                     ),
                                     t1043,
-                                ) - math::add_mul(t1044, t88, t1026)
+                                ) - F::add_mul(t1044, t88, t1026)
                                     + (t1045 - t1046 - (t1047 + t1048)
-                                        + (math::mul_sub(
+                                        + (F::mul_sub(
                                             t225,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7710505093005183),
                                                 t1000,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.6361436360977393,
                                                     t1002,
                                                     0.028326425114347215 * t1004,
                                                 ),
                                             ),
                                             t1049,
-                                        ) - math::add_mul(t1050, t59, t1034))),
-                                math::mul_add(
+                                        ) - F::add_mul(t1050, t59, t1034))),
+                                F::mul_add(
                                     phi_d[14],
-                                    math::mul_sub(
+                                    F::mul_sub(
                                         t255,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6969738191191065,
                                             t973,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7076989476887955,
                                                 t975,
                                                 (-0.11571384922600325) * t977,
                                             ),
                                         ),
                                         t1051,
-                                    ) - math::add_mul(t1052, t89, t1053)
+                                    ) - F::add_mul(t1052, t89, t1053)
                                         + (t1054 - t1055 - (t1056 + t1058)
-                                            + (math::mul_sub(
+                                            + (F::mul_sub(
                                                 t278,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.6969738191191065,
                                                     t1000,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.7076989476887955,
                                                         t1002,
                                                         (-0.11571384922600325) * t1004,
                                                     ),
                                                 ),
                                                 t1059,
-                                            ) - math::add_mul(t1060, t60, t1061))),
-                                    math::mul_add(
+                                            ) - F::add_mul(t1060, t60, t1061))),
+                                    F::mul_add(
                                         phi_d[13],
-                                        math::mul_sub(
+                                        F::mul_sub(
                                             t255,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.11333465803478206,
                                                 t973,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.05062556292419449,
                                                     t975,
                                                     0.9922662483762851 * t977,
                                                 ),
                                             ),
                                             t1062,
-                                        ) - math::add_mul(t1063, t90, t1053)
+                                        ) - F::add_mul(t1063, t90, t1053)
                                             + (t1064 - t1065 - (t1066 + t1067)
-                                                + (math::mul_sub(
+                                                + (F::mul_sub(
                                                     t278,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.11333465803478206,
                                                         t1000,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.05062556292419449,
                                                             t1002,
                                                             0.9922662483762851 * t1004,
                                                         ),
                                                     ),
                                                     t1068,
-                                                ) - math::add_mul(t1069, t61, t1061))),
-                                        math::mul_add(
+                                                ) - F::add_mul(t1069, t61, t1061))),
+                                        F::mul_add(
                                             phi_d[12],
-                                            math::mul_sub(
+                                            F::mul_sub(
                                                 t255,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.7080838585581977),
                                                     t973,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.7046979862457248,
                                                         t975,
                                                         0.04492212629155428 * t977,
                                                     ),
                                                 ),
                                                 t1070,
-                                            ) - math::add_mul(t1071, t91, t1053)
+                                            ) - F::add_mul(t1071, t91, t1053)
                                                 + (t1072 - t1073 - (t1074 + t1075)
-                                                    + (math::mul_sub(
+                                                    + (F::mul_sub(
                                                         t278,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.7080838585581977),
                                                             t1000,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.7046979862457248,
                                                                 t1002,
                                                                 0.04492212629155428 * t1004,
                                                             ),
                                                         ),
                                                         t1076,
-                                                    ) - math::add_mul(t1077, t62, t1061))),
-                                            math::mul_add(
+                                                    ) - F::add_mul(t1077, t62, t1061))),
+                                            F::mul_add(
                                                 phi_d[11],
-                                                math::mul_sub(
+                                                F::mul_sub(
                                                     t308,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.03779857600992187,
                                                         t973,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.2072829525810523,
                                                             t975,
                                                             0.9775505333336498 * t977,
                                                         ),
                                                     ),
                                                     t1078,
-                                                ) - math::add_mul(t1079, t92, t1080)
+                                                ) - F::add_mul(t1079, t92, t1080)
                                                     + (t1081 - t1082 - (t1083 + t1085)
-                                                        + (math::mul_sub(
+                                                        + (F::mul_sub(
                                                             t336,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.03779857600992187,
                                                                 t1000,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.2072829525810523,
                                                                     t1002,
                                                                     0.9775505333336498 * t1004,
                                                                 ),
                                                             ),
                                                             t1086,
-                                                        ) - math::add_mul(t1087, t63, t1088))),
-                                                math::mul_add(
+                                                        ) - F::add_mul(t1087, t63, t1088))),
+                                                F::mul_add(
                                                     phi_d[10],
-                                                    math::mul_sub(
+                                                    F::mul_sub(
                                                         t308,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.8912514138595288),
                                                             t973,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.4354251423748736),
                                                                 t975,
                                                                 0.12679062536801342 * t977,
                                                             ),
                                                         ),
                                                         t1089,
-                                                    ) - math::add_mul(t1090, t93, t1080)
+                                                    ) - F::add_mul(t1090, t93, t1080)
                                                         + (t1091 - t1092 - (t1093 + t1094)
-                                                            + (math::mul_sub(
+                                                            + (F::mul_sub(
                                                                 t336,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.8912514138595288),
                                                                     t1000,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.4354251423748736),
                                                                         t1002,
                                                                         0.12679062536801342 * t1004,
                                                                     ),
                                                                 ),
                                                                 t1095,
-                                                            ) - math::add_mul(t1096, t64, t1088))),
-                                                    math::mul_add(
+                                                            ) - F::add_mul(t1096, t64, t1088))),
+                                                    F::mul_add(
                                                         phi_d[9],
-                                                        math::mul_sub(
+                                                        F::mul_sub(
                                                             t308,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.4519316153413179),
                                                                 t973,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.8760358000430704,
                                                                     t975,
                                                                     (-0.1682827742161528) * t977,
                                                                 ),
                                                             ),
                                                             t1097,
-                                                        ) - math::add_mul(t1098, t94, t1080)
+                                                        ) - F::add_mul(t1098, t94, t1080)
                                                             + (t1099 - t1100 - (t1101 + t1102)
-                                                                + (math::mul_sub(
+                                                                + (F::mul_sub(
                                                                     t336,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.4519316153413179),
                                                                         t1000,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.8760358000430704,
                                                                             t1002,
                                                                             (-0.1682827742161528) * t1004,
                                                                         ),
                                                                     ),
                                                                     t1103,
-                                                                ) - math::add_mul(t1104, t65, t1088))),
-                                                        math::mul_add(
+                                                                ) - F::add_mul(t1104, t65, t1088))),
+                                                        F::mul_add(
                                                             phi_d[8],
-                                                            math::mul_sub(
+                                                            F::mul_sub(
                                                                 t368,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.22211900462375367),
                                                                     t973,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.7091868097068389),
                                                                         t975,
                                                                         0.6691167437172596 * t977,
                                                                     ),
                                                                 ),
                                                                 t1105,
-                                                            ) - math::add_mul(t1106, t95, t1107)
+                                                            ) - F::add_mul(t1106, t95, t1107)
                                                                 + (t1108 - t1109 - (t1110 + t1112)
-                                                                    + (math::mul_sub(
+                                                                    + (F::mul_sub(
                                                                         t396,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.22211900462375367),
                                                                             t1000,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.7091868097068389),
                                                                                 t1002,
                                                                                 0.6691167437172596 * t1004,
                                                                             ),
                                                                         ),
                                                                         t1113,
-                                                                    ) - math::add_mul(t1114, t66, t1115))),
-                                                            math::mul_add(
+                                                                    ) - F::add_mul(t1114, t66, t1115))),
+                                                            F::mul_add(
                                                                 phi_d[6],
-                                                                math::mul_sub(
+                                                                F::mul_sub(
                                                                     t368,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.9433368173481008),
                                                                         t973,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.3298306019258682,
                                                                             t975,
                                                                             0.03643381765304362 * t977,
                                                                         ),
                                                                     ),
                                                                     t1116,
-                                                                ) - math::add_mul(t1117, t96, t1107)
+                                                                ) - F::add_mul(t1117, t96, t1107)
                                                                     + (t1118 - t1119 - (t1120 + t1121)
-                                                                        + (math::mul_sub(
+                                                                        + (F::mul_sub(
                                                                             t396,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.9433368173481008),
                                                                                 t1000,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     0.3298306019258682,
                                                                                     t1002,
                                                                                     0.03643381765304362 * t1004,
                                                                                 ),
                                                                             ),
                                                                             t1122,
-                                                                        ) - math::add_mul(t1123, t67, t1115))),
+                                                                        ) - F::add_mul(t1123, t67, t1115))),
                                                                 phi_d[7]
-                                                                    * (math::mul_sub(
+                                                                    * (F::mul_sub(
                                                                         t368,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.24653356124574333),
                                                                             t973,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.623109816140827),
                                                                                 t975,
                                                                                 (-0.74226367296833) * t977,
                                                                             ),
                                                                         ),
                                                                         t1124,
-                                                                    ) - math::add_mul(t1125, t97, t1107)
+                                                                    ) - F::add_mul(t1125, t97, t1107)
                                                                         + (t1126 - t1127 - (t1128 + t1129)
-                                                                            + (math::mul_sub(
+                                                                            + (F::mul_sub(
                                                                                 t396,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     (-0.24653356124574333),
                                                                                     t1000,
-                                                                                    math::mul_add(
+                                                                                    F::mul_add(
                                                                                         (-0.623109816140827),
                                                                                         t1002,
                                                                                         (-0.74226367296833) * t1004,
                                                                                     ),
                                                                                 ),
                                                                                 t1130,
-                                                                            ) - math::add_mul(t1131, t68, t1115)))),
+                                                                            ) - F::add_mul(t1131, t68, t1115)))),
                                                             ),
                                                         ),
                                                     ),
@@ -8879,81 +8732,81 @@ pub fn kernel(
             ),
         );
         jd[211] = t1132;
-        let t1133 = math::sub_mul(t70 * t520, t118, t519);
-        let t1134 = math::mul_add(t118, t520, t70 * t519);
-        let t1135 = math::sub_mul(chart[2] * t1133, chart[5], t1134);
-        let t1136 = math::sub_mul(chart[0] * t1133, chart[3], t1134);
-        let t1137 = math::sub_mul(chart[1] * t1133, chart[4], t1134);
+        let t1133 = F::sub_mul(t70 * t520, t118, t519);
+        let t1134 = F::mul_add(t118, t520, t70 * t519);
+        let t1135 = F::sub_mul(chart[2] * t1133, chart[5], t1134);
+        let t1136 = F::sub_mul(chart[0] * t1133, chart[3], t1134);
+        let t1137 = F::sub_mul(chart[1] * t1133, chart[4], t1134);
         let t1138 = t117
-            * math::mul_add(
+            * F::mul_add(
                 (-0.08343136566249877),
                 t1135,
-                math::mul_add(0.3931875751677145, t1136, (-0.9156651887875958) * t1137),
+                F::mul_add(0.3931875751677145, t1136, (-0.9156651887875958) * t1137),
             );
         let t1139 = t527 * t125;
         let t1140 = t126 * t526;
-        let t1141 = math::mul_add(
+        let t1141 = F::mul_add(
             2.919654910151138,
             t1135,
-            math::mul_add((-13.759438499687377), t1136, 32.04329713379071 * t1137),
+            F::mul_add((-13.759438499687377), t1136, 32.04329713379071 * t1137),
         );
         let t1142 = t83 * t1141;
         let t1143 = t2 * t534;
         let t1144 = chart[8] * t1143;
         let t1145 = t10 * t520;
         let t1146 = t1 * t534;
-        let t1147 = math::sub_mul(t5 * t1146, t141, t519);
-        let t1148 = math::add_mul(t1145, t4, t531) - t1147;
-        let t1149 = math::mul_add(t141, t520, t4 * t1146);
+        let t1147 = F::sub_mul(t5 * t1146, t141, t519);
+        let t1148 = F::add_mul(t1145, t4, t531) - t1147;
+        let t1149 = F::mul_add(t141, t520, t4 * t1146);
         let t1150 = t10 * t519;
-        let t1151 = t1149 + math::mul_sub(t5, t531, t1150);
-        let t1152 = t1144 + math::mul_add(chart[2], t1148, chart[5] * t1151);
+        let t1151 = t1149 + F::mul_sub(t5, t531, t1150);
+        let t1152 = t1144 + F::mul_add(chart[2], t1148, chart[5] * t1151);
         let t1153 = chart[6] * t1143;
-        let t1154 = t1153 + math::mul_add(chart[0], t1148, chart[3] * t1151);
+        let t1154 = t1153 + F::mul_add(chart[0], t1148, chart[3] * t1151);
         let t1155 = chart[7] * t1143;
-        let t1156 = t1155 + math::mul_add(chart[1], t1148, chart[4] * t1151);
+        let t1156 = t1155 + F::mul_add(chart[1], t1148, chart[4] * t1151);
         let t1157 = t542 * t147;
         let t1158 = t148 * t541;
-        let t1159 = math::mul_add(
+        let t1159 = F::mul_add(
             2.919654910151138,
             t1152,
-            math::mul_add((-13.759438499687377), t1154, 32.04329713379071 * t1156),
+            F::mul_add((-13.759438499687377), t1154, 32.04329713379071 * t1156),
         );
         let t1160 = t1 * t550;
         let t1161 = t161 * t519;
-        let t1162 = math::mul_add(t41, t520, t4 * t545);
-        let t1163 = math::mul_sub(t5, t1160, t1161) + t1162;
-        let t1164 = math::sub_mul(t5 * t545, t41, t519);
+        let t1162 = F::mul_add(t41, t520, t4 * t545);
+        let t1163 = F::mul_sub(t5, t1160, t1161) + t1162;
+        let t1164 = F::sub_mul(t5 * t545, t41, t519);
         let t1165 = t161 * t520;
-        let t1166 = t1164 - math::add_mul(t1165, t4, t1160);
+        let t1166 = t1164 - F::add_mul(t1165, t4, t1160);
         let t1167 = t2 * t550;
-        let t1168 = math::sub_mul(
-            math::mul_add(chart[2], t1163, chart[5] * t1166),
+        let t1168 = F::sub_mul(
+            F::mul_add(chart[2], t1163, chart[5] * t1166),
             chart[8],
             t1167,
         );
-        let t1169 = math::sub_mul(
-            math::mul_add(chart[0], t1163, chart[3] * t1166),
+        let t1169 = F::sub_mul(
+            F::mul_add(chart[0], t1163, chart[3] * t1166),
             chart[6],
             t1167,
         );
-        let t1170 = math::sub_mul(
-            math::mul_add(chart[1], t1163, chart[4] * t1166),
+        let t1170 = F::sub_mul(
+            F::mul_add(chart[1], t1163, chart[4] * t1166),
             chart[7],
             t1167,
         );
         let t1171 = t557 * t168;
         let t1172 = t169 * t556;
-        let t1173 = math::mul_add(
+        let t1173 = F::mul_add(
             2.919654910151138,
             t1168,
-            math::mul_add((-13.759438499687377), t1169, 32.04329713379071 * t1170),
+            F::mul_add((-13.759438499687377), t1169, 32.04329713379071 * t1170),
         );
         let t1174 = t117
-            * math::mul_add(
+            * F::mul_add(
                 0.5587015443235339,
                 t1135,
-                math::mul_add(0.7793242806800862, t1136, 0.28373623299283635 * t1137),
+                F::mul_add(0.7793242806800862, t1136, 0.28373623299283635 * t1137),
             );
         let t1175 = t527 * t171;
         let t1176 = t126 * t559;
@@ -8963,10 +8816,10 @@ pub fn kernel(
         let t1180 = t557 * t173;
         let t1181 = t169 * t561;
         let t1182 = t117
-            * math::mul_add(
+            * F::mul_add(
                 (-0.8251616760333631),
                 t1135,
-                math::mul_add(0.48791105365240456, t1136, 0.2846945944861117 * t1137),
+                F::mul_add(0.48791105365240456, t1136, 0.2846945944861117 * t1137),
             );
         let t1183 = t175 * t527;
         let t1184 = t126 * t563;
@@ -8976,38 +8829,38 @@ pub fn kernel(
         let t1188 = t177 * t557;
         let t1189 = t169 * t565;
         let t1190 = t197
-            * math::mul_add(
+            * F::mul_add(
                 0.5339018305723495,
                 t1135,
-                math::mul_add(0.6700888485341229, t1136, (-0.5156837891399225) * t1137),
+                F::mul_add(0.6700888485341229, t1136, (-0.5156837891399225) * t1137),
             );
         let t1191 = t568 * t198;
         let t1192 = t199 * t567;
-        let t1193 = math::mul_add(
+        let t1193 = F::mul_add(
             (-18.685031477804216),
             t1135,
-            math::mul_add((-23.451189259590578), t1136, 18.04744854348565 * t1137),
+            F::mul_add((-23.451189259590578), t1136, 18.04744854348565 * t1137),
         );
         let t1194 = t86 * t1193;
         let t1195 = t570 * t212;
         let t1196 = t213 * t569;
-        let t1197 = math::mul_add(
+        let t1197 = F::mul_add(
             (-18.685031477804216),
             t1152,
-            math::mul_add((-23.451189259590578), t1154, 18.04744854348565 * t1156),
+            F::mul_add((-23.451189259590578), t1154, 18.04744854348565 * t1156),
         );
         let t1198 = t572 * t226;
         let t1199 = t227 * t571;
-        let t1200 = math::mul_add(
+        let t1200 = F::mul_add(
             (-18.685031477804216),
             t1168,
-            math::mul_add((-23.451189259590578), t1169, 18.04744854348565 * t1170),
+            F::mul_add((-23.451189259590578), t1169, 18.04744854348565 * t1170),
         );
         let t1201 = t197
-            * math::mul_add(
+            * F::mul_add(
                 0.347030182288091,
                 t1135,
-                math::mul_add(0.38249471803223783, t1136, 0.8563105997583664 * t1137),
+                F::mul_add(0.38249471803223783, t1136, 0.8563105997583664 * t1137),
             );
         let t1202 = t568 * t229;
         let t1203 = t199 * t574;
@@ -9017,10 +8870,10 @@ pub fn kernel(
         let t1207 = t572 * t231;
         let t1208 = t227 * t576;
         let t1209 = t197
-            * math::mul_add(
+            * F::mul_add(
                 (-0.7710505093005183),
                 t1135,
-                math::mul_add(0.6361436360977393, t1136, 0.028326425114347215 * t1137),
+                F::mul_add(0.6361436360977393, t1136, 0.028326425114347215 * t1137),
             );
         let t1210 = t233 * t568;
         let t1211 = t199 * t578;
@@ -9030,38 +8883,38 @@ pub fn kernel(
         let t1215 = t235 * t572;
         let t1216 = t227 * t580;
         let t1217 = t255
-            * math::mul_add(
+            * F::mul_add(
                 0.6969738191191065,
                 t1135,
-                math::mul_add(0.7076989476887955, t1136, (-0.11571384922600325) * t1137),
+                F::mul_add(0.7076989476887955, t1136, (-0.11571384922600325) * t1137),
             );
         let t1218 = t583 * t256;
         let t1219 = t257 * t582;
-        let t1220 = math::mul_add(
+        let t1220 = F::mul_add(
             (-24.39150489109207),
             t1135,
-            math::mul_add((-24.766863708779915), t1136, 4.049561137555262 * t1137),
+            F::mul_add((-24.766863708779915), t1136, 4.049561137555262 * t1137),
         );
         let t1221 = t89 * t1220;
         let t1222 = t585 * t265;
         let t1223 = t266 * t584;
-        let t1224 = math::mul_add(
+        let t1224 = F::mul_add(
             (-24.39150489109207),
             t1152,
-            math::mul_add((-24.766863708779915), t1154, 4.049561137555262 * t1156),
+            F::mul_add((-24.766863708779915), t1154, 4.049561137555262 * t1156),
         );
         let t1225 = t587 * t279;
         let t1226 = t280 * t586;
-        let t1227 = math::mul_add(
+        let t1227 = F::mul_add(
             (-24.39150489109207),
             t1168,
-            math::mul_add((-24.766863708779915), t1169, 4.049561137555262 * t1170),
+            F::mul_add((-24.766863708779915), t1169, 4.049561137555262 * t1170),
         );
         let t1228 = t255
-            * math::mul_add(
+            * F::mul_add(
                 0.11333465803478206,
                 t1135,
-                math::mul_add(0.05062556292419449, t1136, 0.9922662483762851 * t1137),
+                F::mul_add(0.05062556292419449, t1136, 0.9922662483762851 * t1137),
             );
         let t1229 = t583 * t282;
         let t1230 = t257 * t589;
@@ -9071,10 +8924,10 @@ pub fn kernel(
         let t1234 = t587 * t284;
         let t1235 = t280 * t591;
         let t1236 = t255
-            * math::mul_add(
+            * F::mul_add(
                 (-0.7080838585581977),
                 t1135,
-                math::mul_add(0.7046979862457248, t1136, 0.04492212629155428 * t1137),
+                F::mul_add(0.7046979862457248, t1136, 0.04492212629155428 * t1137),
             );
         let t1237 = t286 * t583;
         let t1238 = t257 * t593;
@@ -9084,38 +8937,38 @@ pub fn kernel(
         let t1242 = t288 * t587;
         let t1243 = t280 * t595;
         let t1244 = t308
-            * math::mul_add(
+            * F::mul_add(
                 0.03779857600992187,
                 t1135,
-                math::mul_add(0.2072829525810523, t1136, 0.9775505333336498 * t1137),
+                F::mul_add(0.2072829525810523, t1136, 0.9775505333336498 * t1137),
             );
         let t1245 = t598 * t309;
         let t1246 = t310 * t597;
-        let t1247 = math::mul_add(
+        let t1247 = F::mul_add(
             (-1.3229836675548654),
             t1135,
-            math::mul_add((-7.255189146392468), t1136, (-34.21552742563195) * t1137),
+            F::mul_add((-7.255189146392468), t1136, (-34.21552742563195) * t1137),
         );
         let t1248 = t92 * t1247;
         let t1249 = t600 * t323;
         let t1250 = t324 * t599;
-        let t1251 = math::mul_add(
+        let t1251 = F::mul_add(
             (-1.3229836675548654),
             t1152,
-            math::mul_add((-7.255189146392468), t1154, (-34.21552742563195) * t1156),
+            F::mul_add((-7.255189146392468), t1154, (-34.21552742563195) * t1156),
         );
         let t1252 = t602 * t337;
         let t1253 = t338 * t601;
-        let t1254 = math::mul_add(
+        let t1254 = F::mul_add(
             (-1.3229836675548654),
             t1168,
-            math::mul_add((-7.255189146392468), t1169, (-34.21552742563195) * t1170),
+            F::mul_add((-7.255189146392468), t1169, (-34.21552742563195) * t1170),
         );
         let t1255 = t308
-            * math::mul_add(
+            * F::mul_add(
                 (-0.8912514138595288),
                 t1135,
-                math::mul_add((-0.4354251423748736), t1136, 0.12679062536801342 * t1137),
+                F::mul_add((-0.4354251423748736), t1136, 0.12679062536801342 * t1137),
             );
         let t1256 = t598 * t340;
         let t1257 = t310 * t604;
@@ -9125,10 +8978,10 @@ pub fn kernel(
         let t1261 = t602 * t342;
         let t1262 = t338 * t606;
         let t1263 = t308
-            * math::mul_add(
+            * F::mul_add(
                 (-0.4519316153413179),
                 t1135,
-                math::mul_add(0.8760358000430704, t1136, (-0.1682827742161528) * t1137),
+                F::mul_add(0.8760358000430704, t1136, (-0.1682827742161528) * t1137),
             );
         let t1264 = t344 * t598;
         let t1265 = t310 * t608;
@@ -9138,38 +8991,38 @@ pub fn kernel(
         let t1269 = t346 * t602;
         let t1270 = t338 * t610;
         let t1271 = t368
-            * math::mul_add(
+            * F::mul_add(
                 (-0.22211900462375367),
                 t1135,
-                math::mul_add((-0.7091868097068389), t1136, 0.6691167437172596 * t1137),
+                F::mul_add((-0.7091868097068389), t1136, 0.6691167437172596 * t1137),
             );
         let t1272 = t613 * t369;
         let t1273 = t370 * t612;
-        let t1274 = math::mul_add(
+        let t1274 = F::mul_add(
             7.775222848617631,
             t1135,
-            math::mul_add(24.824938144826547, t1136, (-23.422291371554977) * t1137),
+            F::mul_add(24.824938144826547, t1136, (-23.422291371554977) * t1137),
         );
         let t1275 = t95 * t1274;
         let t1276 = t615 * t383;
         let t1277 = t384 * t614;
-        let t1278 = math::mul_add(
+        let t1278 = F::mul_add(
             7.775222848617631,
             t1152,
-            math::mul_add(24.824938144826547, t1154, (-23.422291371554977) * t1156),
+            F::mul_add(24.824938144826547, t1154, (-23.422291371554977) * t1156),
         );
         let t1279 = t617 * t397;
         let t1280 = t398 * t616;
-        let t1281 = math::mul_add(
+        let t1281 = F::mul_add(
             7.775222848617631,
             t1168,
-            math::mul_add(24.824938144826547, t1169, (-23.422291371554977) * t1170),
+            F::mul_add(24.824938144826547, t1169, (-23.422291371554977) * t1170),
         );
         let t1282 = t368
-            * math::mul_add(
+            * F::mul_add(
                 (-0.9433368173481008),
                 t1135,
-                math::mul_add(0.3298306019258682, t1136, 0.03643381765304362 * t1137),
+                F::mul_add(0.3298306019258682, t1136, 0.03643381765304362 * t1137),
             );
         let t1283 = t400 * t613;
         let t1284 = t370 * t619;
@@ -9179,10 +9032,10 @@ pub fn kernel(
         let t1288 = t402 * t617;
         let t1289 = t398 * t621;
         let t1290 = t368
-            * math::mul_add(
+            * F::mul_add(
                 (-0.24653356124574333),
                 t1135,
-                math::mul_add((-0.623109816140827), t1136, (-0.74226367296833) * t1137),
+                F::mul_add((-0.623109816140827), t1136, (-0.74226367296833) * t1137),
             );
         let t1291 = t613 * t404;
         let t1292 = t370 * t623;
@@ -9191,440 +9044,440 @@ pub fn kernel(
         let t1295 = t384 * t624;
         let t1296 = t617 * t406;
         let t1297 = t398 * t625;
-        let t1298 = -math::mul_add(
+        let t1298 = -F::mul_add(
             phi_d[20],
             t1138 - t1139 - (t1140 + t1142)
-                + (math::mul_sub(
+                + (F::mul_sub(
                     t138,
-                    math::mul_add(
+                    F::mul_add(
                         (-0.08343136566249877),
                         t1152,
-                        math::mul_add(
+                        F::mul_add(
                             0.3931875751677145,
                             t1154,
                             (-0.9156651887875958) * t1156,
                         ),
                     ),
                     t1157,
-                ) - math::add_mul(t1158, t23, t1159)
-                    + (math::mul_sub(
+                ) - F::add_mul(t1158, t23, t1159)
+                    + (F::mul_sub(
                         t160,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.08343136566249877),
                             t1168,
-                            math::mul_add(
+                            F::mul_add(
                                 0.3931875751677145,
                                 t1169,
                                 (-0.9156651887875958) * t1170,
                             ),
                         ),
                         t1171,
-                    ) - math::add_mul(t1172, t54, t1173))),
-            math::mul_add(
+                    ) - F::add_mul(t1172, t54, t1173))),
+            F::mul_add(
                 phi_d[19],
                 t1174 - t1175 - (t1176 + t1177)
-                    + (math::mul_sub(
+                    + (F::mul_sub(
                         t138,
-                        math::mul_add(
+                        F::mul_add(
                             0.5587015443235339,
                             t1152,
-                            math::mul_add(
+                            F::mul_add(
                                 0.7793242806800862,
                                 t1154,
                                 0.28373623299283635 * t1156,
                             ),
                         ),
                         t1178,
-                    ) - math::add_mul(t1179, t24, t1159)
-                        + (math::mul_sub(
+                    ) - F::add_mul(t1179, t24, t1159)
+                        + (F::mul_sub(
                             t160,
-                            math::mul_add(
+                            F::mul_add(
                                 0.5587015443235339,
                                 t1168,
-                                math::mul_add(
+                                F::mul_add(
                                     0.7793242806800862,
                                     t1169,
                                     0.28373623299283635 * t1170,
                                 ),
                             ),
                             t1180,
-                        ) - math::add_mul(t1181, t55, t1173))),
-                math::mul_add(
+                        ) - F::add_mul(t1181, t55, t1173))),
+                F::mul_add(
                     phi_d[18],
                     t1182 - t1183 - (t1184 + t1185)
-                        + (math::mul_sub(
+                        + (F::mul_sub(
                             t138,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8251616760333631),
                                 t1152,
-                                math::mul_add(
+                                F::mul_add(
                                     0.48791105365240456,
                                     t1154,
                                     0.2846945944861117 * t1156,
                                 ),
                             ),
                             t1186,
-                        ) - math::add_mul(t1187, t25, t1159)
-                            + (math::mul_sub(
+                        ) - F::add_mul(t1187, t25, t1159)
+                            + (F::mul_sub(
                                 t160,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8251616760333631),
                                     t1168,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.48791105365240456,
                                         t1169,
                                         0.2846945944861117 * t1170,
                                     ),
                                 ),
                                 t1188,
-                            ) - math::add_mul(t1189, t56, t1173))),
-                    math::mul_add(
+                            ) - F::add_mul(t1189, t56, t1173))),
+                    F::mul_add(
                         phi_d[17],
                         t1190 - t1191 - (t1192 + t1194)
-                            + (math::mul_sub(
+                            + (F::mul_sub(
                                 t211,
-                                math::mul_add(
+                                F::mul_add(
                                     0.5339018305723495,
                                     t1152,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.6700888485341229,
                                         t1154,
                                         (-0.5156837891399225) * t1156,
                                     ),
                                 ),
                                 t1195,
-                            ) - math::add_mul(t1196, t26, t1197)
-                                + (math::mul_sub(
+                            ) - F::add_mul(t1196, t26, t1197)
+                                + (F::mul_sub(
                                     t225,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.5339018305723495,
                                         t1168,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6700888485341229,
                                             t1169,
                                             (-0.5156837891399225) * t1170,
                                         ),
                                     ),
                                     t1198,
-                                ) - math::add_mul(t1199, t57, t1200))),
-                        math::mul_add(
+                                ) - F::add_mul(t1199, t57, t1200))),
+                        F::mul_add(
                             phi_d[16],
                             t1201 - t1202 - (t1203 + t1204)
-                                + (math::mul_sub(
+                                + (F::mul_sub(
                                     t211,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.347030182288091,
                                         t1152,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.38249471803223783,
                                             t1154,
                                             0.8563105997583664 * t1156,
                                         ),
                                     ),
                                     t1205,
-                                ) - math::add_mul(t1206, t27, t1197)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t1206, t27, t1197)
+                                    + (F::mul_sub(
                                         t225,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.347030182288091,
                                             t1168,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.38249471803223783,
                                                 t1169,
                                                 0.8563105997583664 * t1170,
                                             ),
                                         ),
                                         t1207,
-                                    ) - math::add_mul(t1208, t58, t1200))),
-                            math::mul_add(
+                                    ) - F::add_mul(t1208, t58, t1200))),
+                            F::mul_add(
                                 phi_d[15],
                                 t1209 - t1210 - (t1211 + t1212)
-                                    + (math::mul_sub(
+                                    + (F::mul_sub(
                                         t211,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7710505093005183),
                                             t1152,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.6361436360977393,
                                                 t1154,
                                                 0.028326425114347215 * t1156,
                                             ),
                                         ),
                                         t1213,
-                                    ) - math::add_mul(t1214, t28, t1197)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t1214, t28, t1197)
+                                        + (F::mul_sub(
                                             t225,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7710505093005183),
                                                 t1168,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.6361436360977393,
                                                     t1169,
                                                     0.028326425114347215 * t1170,
                                                 ),
                                             ),
                                             t1215,
-                                        ) - math::add_mul(t1216, t59, t1200))),
-                                math::mul_add(
+                                        ) - F::add_mul(t1216, t59, t1200))),
+                                F::mul_add(
                                     phi_d[14],
                                     t1217 - t1218 - (t1219 + t1221)
-                                        + (math::mul_sub(
+                                        + (F::mul_sub(
                                             t264,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.6969738191191065,
                                                 t1152,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.7076989476887955,
                                                     t1154,
                                                     (-0.11571384922600325) * t1156,
                                                 ),
                                             ),
                                             t1222,
-                                        ) - math::add_mul(t1223, t29, t1224)
-                                            + (math::mul_sub(
+                                        ) - F::add_mul(t1223, t29, t1224)
+                                            + (F::mul_sub(
                                                 t278,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.6969738191191065,
                                                     t1168,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.7076989476887955,
                                                         t1169,
                                                         (-0.11571384922600325) * t1170,
                                                     ),
                                                 ),
                                                 t1225,
-                                            ) - math::add_mul(t1226, t60, t1227))),
-                                    math::mul_add(
+                                            ) - F::add_mul(t1226, t60, t1227))),
+                                    F::mul_add(
                                         phi_d[13],
                                         t1228 - t1229 - (t1230 + t1231)
-                                            + (math::mul_sub(
+                                            + (F::mul_sub(
                                                 t264,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.11333465803478206,
                                                     t1152,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.05062556292419449,
                                                         t1154,
                                                         0.9922662483762851 * t1156,
                                                     ),
                                                 ),
                                                 t1232,
-                                            ) - math::add_mul(t1233, t30, t1224)
-                                                + (math::mul_sub(
+                                            ) - F::add_mul(t1233, t30, t1224)
+                                                + (F::mul_sub(
                                                     t278,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.11333465803478206,
                                                         t1168,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.05062556292419449,
                                                             t1169,
                                                             0.9922662483762851 * t1170,
                                                         ),
                                                     ),
                                                     t1234,
-                                                ) - math::add_mul(t1235, t61, t1227))),
-                                        math::mul_add(
+                                                ) - F::add_mul(t1235, t61, t1227))),
+                                        F::mul_add(
                                             phi_d[12],
                                             t1236 - t1237 - (t1238 + t1239)
-                                                + (math::mul_sub(
+                                                + (F::mul_sub(
                                                     t264,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.7080838585581977),
                                                         t1152,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.7046979862457248,
                                                             t1154,
                                                             0.04492212629155428 * t1156,
                                                         ),
                                                     ),
                                                     t1240,
-                                                ) - math::add_mul(t1241, t31, t1224)
-                                                    + (math::mul_sub(
+                                                ) - F::add_mul(t1241, t31, t1224)
+                                                    + (F::mul_sub(
                                                         t278,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.7080838585581977),
                                                             t1168,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.7046979862457248,
                                                                 t1169,
                                                                 0.04492212629155428 * t1170,
                                                             ),
                                                         ),
                                                         t1242,
-                                                    ) - math::add_mul(t1243, t62, t1227))),
-                                            math::mul_add(
+                                                    ) - F::add_mul(t1243, t62, t1227))),
+                                            F::mul_add(
                                                 phi_d[11],
                                                 t1244 - t1245 - (t1246 + t1248)
-                                                    + (math::mul_sub(
+                                                    + (F::mul_sub(
                                                         t322,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.03779857600992187,
                                                             t1152,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.2072829525810523,
                                                                 t1154,
                                                                 0.9775505333336498 * t1156,
                                                             ),
                                                         ),
                                                         t1249,
-                                                    ) - math::add_mul(t1250, t32, t1251)
-                                                        + (math::mul_sub(
+                                                    ) - F::add_mul(t1250, t32, t1251)
+                                                        + (F::mul_sub(
                                                             t336,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.03779857600992187,
                                                                 t1168,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.2072829525810523,
                                                                     t1169,
                                                                     0.9775505333336498 * t1170,
                                                                 ),
                                                             ),
                                                             t1252,
-                                                        ) - math::add_mul(t1253, t63, t1254))),
-                                                math::mul_add(
+                                                        ) - F::add_mul(t1253, t63, t1254))),
+                                                F::mul_add(
                                                     phi_d[10],
                                                     t1255 - t1256 - (t1257 + t1258)
-                                                        + (math::mul_sub(
+                                                        + (F::mul_sub(
                                                             t322,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.8912514138595288),
                                                                 t1152,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.4354251423748736),
                                                                     t1154,
                                                                     0.12679062536801342 * t1156,
                                                                 ),
                                                             ),
                                                             t1259,
-                                                        ) - math::add_mul(t1260, t33, t1251)
-                                                            + (math::mul_sub(
+                                                        ) - F::add_mul(t1260, t33, t1251)
+                                                            + (F::mul_sub(
                                                                 t336,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.8912514138595288),
                                                                     t1168,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.4354251423748736),
                                                                         t1169,
                                                                         0.12679062536801342 * t1170,
                                                                     ),
                                                                 ),
                                                                 t1261,
-                                                            ) - math::add_mul(t1262, t64, t1254))),
-                                                    math::mul_add(
+                                                            ) - F::add_mul(t1262, t64, t1254))),
+                                                    F::mul_add(
                                                         phi_d[9],
                                                         t1263 - t1264 - (t1265 + t1266)
-                                                            + (math::mul_sub(
+                                                            + (F::mul_sub(
                                                                 t322,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.4519316153413179),
                                                                     t1152,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.8760358000430704,
                                                                         t1154,
                                                                         (-0.1682827742161528) * t1156,
                                                                     ),
                                                                 ),
                                                                 t1267,
-                                                            ) - math::add_mul(t1268, t34, t1251)
-                                                                + (math::mul_sub(
+                                                            ) - F::add_mul(t1268, t34, t1251)
+                                                                + (F::mul_sub(
                                                                     t336,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.4519316153413179),
                                                                         t1168,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.8760358000430704,
                                                                             t1169,
                                                                             (-0.1682827742161528) * t1170,
                                                                         ),
                                                                     ),
                                                                     t1269,
-                                                                ) - math::add_mul(t1270, t65, t1254))),
-                                                        math::mul_add(
+                                                                ) - F::add_mul(t1270, t65, t1254))),
+                                                        F::mul_add(
                                                             phi_d[8],
                                                             t1271 - t1272 - (t1273 + t1275)
-                                                                + (math::mul_sub(
+                                                                + (F::mul_sub(
                                                                     t382,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.22211900462375367),
                                                                         t1152,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.7091868097068389),
                                                                             t1154,
                                                                             0.6691167437172596 * t1156,
                                                                         ),
                                                                     ),
                                                                     t1276,
-                                                                ) - math::add_mul(t1277, t35, t1278)
-                                                                    + (math::mul_sub(
+                                                                ) - F::add_mul(t1277, t35, t1278)
+                                                                    + (F::mul_sub(
                                                                         t396,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.22211900462375367),
                                                                             t1168,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.7091868097068389),
                                                                                 t1169,
                                                                                 0.6691167437172596 * t1170,
                                                                             ),
                                                                         ),
                                                                         t1279,
-                                                                    ) - math::add_mul(t1280, t66, t1281))),
-                                                            math::mul_add(
+                                                                    ) - F::add_mul(t1280, t66, t1281))),
+                                                            F::mul_add(
                                                                 phi_d[6],
                                                                 t1282 - t1283 - (t1284 + t1285)
-                                                                    + (math::mul_sub(
+                                                                    + (F::mul_sub(
                                                                         t382,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.9433368173481008),
                                                                             t1152,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 0.3298306019258682,
                                                                                 t1154,
                                                                                 0.03643381765304362 * t1156,
                                                                             ),
                                                                         ),
                                                                         t1286,
-                                                                    ) - math::add_mul(t1287, t36, t1278)
-                                                                        + (math::mul_sub(
+                                                                    ) - F::add_mul(t1287, t36, t1278)
+                                                                        + (F::mul_sub(
                                                                             t396,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.9433368173481008),
                                                                                 t1168,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     0.3298306019258682,
                                                                                     t1169,
                                                                                     0.03643381765304362 * t1170,
                                                                                 ),
                                                                             ),
                                                                             t1288,
-                                                                        ) - math::add_mul(t1289, t67, t1281))),
+                                                                        ) - F::add_mul(t1289, t67, t1281))),
                                                                 phi_d[7]
                                                                     * (t1290 - t1291 - (t1292 + t1293)
-                                                                        + (math::mul_sub(
+                                                                        + (F::mul_sub(
                                                                             t382,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.24653356124574333),
                                                                                 t1152,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     (-0.623109816140827),
                                                                                     t1154,
                                                                                     (-0.74226367296833) * t1156,
                                                                                 ),
                                                                             ),
                                                                             t1294,
-                                                                        ) - math::add_mul(t1295, t37, t1278)
-                                                                            + (math::mul_sub(
+                                                                        ) - F::add_mul(t1295, t37, t1278)
+                                                                            + (F::mul_sub(
                                                                                 t396,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     (-0.24653356124574333),
                                                                                     t1168,
-                                                                                    math::mul_add(
+                                                                                    F::mul_add(
                                                                                         (-0.623109816140827),
                                                                                         t1169,
                                                                                         (-0.74226367296833) * t1170,
                                                                                     ),
                                                                                 ),
                                                                                 t1296,
-                                                                            ) - math::add_mul(t1297, t68, t1281)))),
+                                                                            ) - F::add_mul(t1297, t68, t1281)))),
                                                             ),
                                                         ),
                                                     ),
@@ -9670,167 +9523,153 @@ pub fn kernel(
         jd[991] = t1312;
         let t1313 = -t170;
         jd[1043] = t1313;
-        let t1314 = -math::mul_add(
+        let t1314 = -F::mul_add(
             phi_d[8],
-            math::mul_add(t633, t369, math::mul_add(t639, t383, t645 * t397)),
-            math::mul_add(
+            F::mul_add(t633, t369, F::mul_add(t639, t383, t645 * t397)),
+            F::mul_add(
                 phi_d[6],
-                math::mul_add(t633, t400, math::mul_add(t639, t401, t645 * t402)),
-                phi_d[7]
-                    * math::mul_add(t633, t404, math::mul_add(t639, t405, t645 * t406)),
+                F::mul_add(t633, t400, F::mul_add(t639, t401, t645 * t402)),
+                phi_d[7] * F::mul_add(t633, t404, F::mul_add(t639, t405, t645 * t406)),
             ),
         );
         jd[1875] = t1314;
-        let t1315 = -math::mul_add(
+        let t1315 = -F::mul_add(
             phi_d[8],
-            math::mul_add(t652, t369, math::mul_add(t655, t383, t658 * t397)),
-            math::mul_add(
+            F::mul_add(t652, t369, F::mul_add(t655, t383, t658 * t397)),
+            F::mul_add(
                 phi_d[6],
-                math::mul_add(t652, t400, math::mul_add(t655, t401, t658 * t402)),
-                phi_d[7]
-                    * math::mul_add(t652, t404, math::mul_add(t655, t405, t658 * t406)),
+                F::mul_add(t652, t400, F::mul_add(t655, t401, t658 * t402)),
+                phi_d[7] * F::mul_add(t652, t404, F::mul_add(t655, t405, t658 * t406)),
             ),
         );
         jd[1927] = t1315;
-        let t1316 = -math::mul_add(
+        let t1316 = -F::mul_add(
             phi_d[8],
-            math::mul_add(t663, t369, math::mul_add(t664, t383, t665 * t397)),
-            math::mul_add(
+            F::mul_add(t663, t369, F::mul_add(t664, t383, t665 * t397)),
+            F::mul_add(
                 phi_d[6],
-                math::mul_add(t663, t400, math::mul_add(t664, t401, t665 * t402)),
-                phi_d[7]
-                    * math::mul_add(t663, t404, math::mul_add(t664, t405, t665 * t406)),
+                F::mul_add(t663, t400, F::mul_add(t664, t401, t665 * t402)),
+                phi_d[7] * F::mul_add(t663, t404, F::mul_add(t664, t405, t665 * t406)),
             ),
         );
         jd[1979] = t1316;
-        let t1317 = -math::mul_add(
+        let t1317 = -F::mul_add(
             phi_d[11],
-            math::mul_add(t676, t309, math::mul_add(t682, t323, t688 * t337)),
-            math::mul_add(
+            F::mul_add(t676, t309, F::mul_add(t682, t323, t688 * t337)),
+            F::mul_add(
                 phi_d[10],
-                math::mul_add(t676, t340, math::mul_add(t682, t341, t688 * t342)),
-                phi_d[9]
-                    * math::mul_add(t676, t344, math::mul_add(t682, t345, t688 * t346)),
+                F::mul_add(t676, t340, F::mul_add(t682, t341, t688 * t342)),
+                phi_d[9] * F::mul_add(t676, t344, F::mul_add(t682, t345, t688 * t346)),
             ),
         );
         jd[2031] = t1317;
-        let t1318 = -math::mul_add(
+        let t1318 = -F::mul_add(
             phi_d[11],
-            math::mul_add(t697, t309, math::mul_add(t700, t323, t703 * t337)),
-            math::mul_add(
+            F::mul_add(t697, t309, F::mul_add(t700, t323, t703 * t337)),
+            F::mul_add(
                 phi_d[10],
-                math::mul_add(t697, t340, math::mul_add(t700, t341, t703 * t342)),
-                phi_d[9]
-                    * math::mul_add(t697, t344, math::mul_add(t700, t345, t703 * t346)),
+                F::mul_add(t697, t340, F::mul_add(t700, t341, t703 * t342)),
+                phi_d[9] * F::mul_add(t697, t344, F::mul_add(t700, t345, t703 * t346)),
             ),
         );
         jd[2083] = t1318;
-        let t1319 = -math::mul_add(
+        let t1319 = -F::mul_add(
             phi_d[11],
-            math::mul_add(t708, t309, math::mul_add(t709, t323, t710 * t337)),
-            math::mul_add(
+            F::mul_add(t708, t309, F::mul_add(t709, t323, t710 * t337)),
+            F::mul_add(
                 phi_d[10],
-                math::mul_add(t708, t340, math::mul_add(t709, t341, t710 * t342)),
-                phi_d[9]
-                    * math::mul_add(t708, t344, math::mul_add(t709, t345, t710 * t346)),
+                F::mul_add(t708, t340, F::mul_add(t709, t341, t710 * t342)),
+                phi_d[9] * F::mul_add(t708, t344, F::mul_add(t709, t345, t710 * t346)),
             ),
         );
         jd[2135] = t1319;
-        let t1320 = -math::mul_add(
+        let t1320 = -F::mul_add(
             phi_d[14],
-            math::mul_add(t715, t256, t719 * t279),
-            math::mul_add(
+            F::mul_add(t715, t256, t719 * t279),
+            F::mul_add(
                 phi_d[13],
-                math::mul_add(t715, t282, t719 * t284),
-                phi_d[12] * math::mul_add(t715, t286, t719 * t288),
+                F::mul_add(t715, t282, t719 * t284),
+                phi_d[12] * F::mul_add(t715, t286, t719 * t288),
             ),
         );
         jd[2187] = t1320;
-        let t1321 = -math::mul_add(
+        let t1321 = -F::mul_add(
             phi_d[14],
-            math::mul_add(t727, t256, math::sub_mul(t730 * t265, t735, t279)),
-            math::mul_add(
+            F::mul_add(t727, t256, F::sub_mul(t730 * t265, t735, t279)),
+            F::mul_add(
                 phi_d[13],
-                math::mul_add(t727, t282, math::sub_mul(t730 * t283, t735, t284)),
-                phi_d[12]
-                    * math::mul_add(t727, t286, math::sub_mul(t730 * t287, t735, t288)),
+                F::mul_add(t727, t282, F::sub_mul(t730 * t283, t735, t284)),
+                phi_d[12] * F::mul_add(t727, t286, F::sub_mul(t730 * t287, t735, t288)),
             ),
         );
         jd[2239] = t1321;
-        let t1322 = -math::mul_add(
+        let t1322 = -F::mul_add(
             phi_d[14],
-            math::mul_add(t740, t256, math::sub_mul(t741 * t265, t742, t279)),
-            math::mul_add(
+            F::mul_add(t740, t256, F::sub_mul(t741 * t265, t742, t279)),
+            F::mul_add(
                 phi_d[13],
-                math::mul_add(t740, t282, math::sub_mul(t741 * t283, t742, t284)),
-                phi_d[12]
-                    * math::mul_add(t740, t286, math::sub_mul(t741 * t287, t742, t288)),
+                F::mul_add(t740, t282, F::sub_mul(t741 * t283, t742, t284)),
+                phi_d[12] * F::mul_add(t740, t286, F::sub_mul(t741 * t287, t742, t288)),
             ),
         );
         jd[2291] = t1322;
-        let t1323 = -math::mul_add(
+        let t1323 = -F::mul_add(
             phi_d[17],
-            math::mul_add(t753, t198, math::mul_add(t759, t212, t765 * t226)),
-            math::mul_add(
+            F::mul_add(t753, t198, F::mul_add(t759, t212, t765 * t226)),
+            F::mul_add(
                 phi_d[16],
-                math::mul_add(t753, t229, math::mul_add(t759, t230, t765 * t231)),
-                phi_d[15]
-                    * math::mul_add(t753, t233, math::mul_add(t759, t234, t765 * t235)),
+                F::mul_add(t753, t229, F::mul_add(t759, t230, t765 * t231)),
+                phi_d[15] * F::mul_add(t753, t233, F::mul_add(t759, t234, t765 * t235)),
             ),
         );
         jd[2343] = t1323;
-        let t1324 = -math::mul_add(
+        let t1324 = -F::mul_add(
             phi_d[17],
-            math::mul_add(t774, t198, math::mul_add(t777, t212, t780 * t226)),
-            math::mul_add(
+            F::mul_add(t774, t198, F::mul_add(t777, t212, t780 * t226)),
+            F::mul_add(
                 phi_d[16],
-                math::mul_add(t774, t229, math::mul_add(t777, t230, t780 * t231)),
-                phi_d[15]
-                    * math::mul_add(t774, t233, math::mul_add(t777, t234, t780 * t235)),
+                F::mul_add(t774, t229, F::mul_add(t777, t230, t780 * t231)),
+                phi_d[15] * F::mul_add(t774, t233, F::mul_add(t777, t234, t780 * t235)),
             ),
         );
         jd[2395] = t1324;
-        let t1325 = -math::mul_add(
+        let t1325 = -F::mul_add(
             phi_d[17],
-            math::mul_add(t785, t198, math::mul_add(t786, t212, t787 * t226)),
-            math::mul_add(
+            F::mul_add(t785, t198, F::mul_add(t786, t212, t787 * t226)),
+            F::mul_add(
                 phi_d[16],
-                math::mul_add(t785, t229, math::mul_add(t786, t230, t787 * t231)),
-                phi_d[15]
-                    * math::mul_add(t785, t233, math::mul_add(t786, t234, t787 * t235)),
+                F::mul_add(t785, t229, F::mul_add(t786, t230, t787 * t231)),
+                phi_d[15] * F::mul_add(t785, t233, F::mul_add(t786, t234, t787 * t235)),
             ),
         );
         jd[2447] = t1325;
-        let t1326 = -math::mul_add(
+        let t1326 = -F::mul_add(
             phi_d[20],
-            math::mul_add(t798, t125, math::mul_add(t804, t147, t810 * t168)),
-            math::mul_add(
+            F::mul_add(t798, t125, F::mul_add(t804, t147, t810 * t168)),
+            F::mul_add(
                 phi_d[19],
-                math::mul_add(t798, t171, math::mul_add(t804, t172, t810 * t173)),
-                phi_d[18]
-                    * math::mul_add(t798, t175, math::mul_add(t804, t176, t810 * t177)),
+                F::mul_add(t798, t171, F::mul_add(t804, t172, t810 * t173)),
+                phi_d[18] * F::mul_add(t798, t175, F::mul_add(t804, t176, t810 * t177)),
             ),
         );
         jd[2499] = t1326;
-        let t1327 = -math::mul_add(
+        let t1327 = -F::mul_add(
             phi_d[20],
-            math::mul_add(t819, t125, math::mul_add(t822, t147, t825 * t168)),
-            math::mul_add(
+            F::mul_add(t819, t125, F::mul_add(t822, t147, t825 * t168)),
+            F::mul_add(
                 phi_d[19],
-                math::mul_add(t819, t171, math::mul_add(t822, t172, t825 * t173)),
-                phi_d[18]
-                    * math::mul_add(t819, t175, math::mul_add(t822, t176, t825 * t177)),
+                F::mul_add(t819, t171, F::mul_add(t822, t172, t825 * t173)),
+                phi_d[18] * F::mul_add(t819, t175, F::mul_add(t822, t176, t825 * t177)),
             ),
         );
         jd[2551] = t1327;
-        let t1328 = -math::mul_add(
+        let t1328 = -F::mul_add(
             phi_d[20],
-            math::mul_add(t830, t125, math::mul_add(t831, t147, t832 * t168)),
-            math::mul_add(
+            F::mul_add(t830, t125, F::mul_add(t831, t147, t832 * t168)),
+            F::mul_add(
                 phi_d[19],
-                math::mul_add(t830, t171, math::mul_add(t831, t172, t832 * t173)),
-                phi_d[18]
-                    * math::mul_add(t830, t175, math::mul_add(t831, t176, t832 * t177)),
+                F::mul_add(t830, t171, F::mul_add(t831, t172, t832 * t173)),
+                phi_d[18] * F::mul_add(t830, t175, F::mul_add(t831, t176, t832 * t177)),
             ),
         );
         jd[2603] = t1328;
@@ -9838,499 +9677,495 @@ pub fn kernel(
         jd[56] = t883;
         jd[108] = t886;
         let t1329 = t967 - t966;
-        let t1330 = math::mul_sub(t4, t1329, t971);
-        let t1331 = math::add_mul(t969, t5, t1329);
-        let t1332 = t965 + math::sub_mul(chart[5] * t1330, chart[2], t1331);
-        let t1333 = t974 + math::sub_mul(chart[3] * t1330, chart[0], t1331);
-        let t1334 = t976 + math::sub_mul(chart[4] * t1330, chart[1], t1331);
-        let t1335 = math::mul_add(
+        let t1330 = F::mul_sub(t4, t1329, t971);
+        let t1331 = F::add_mul(t969, t5, t1329);
+        let t1332 = t965 + F::sub_mul(chart[5] * t1330, chart[2], t1331);
+        let t1333 = t974 + F::sub_mul(chart[3] * t1330, chart[0], t1331);
+        let t1334 = t976 + F::sub_mul(chart[4] * t1330, chart[1], t1331);
+        let t1335 = F::mul_add(
             2.919654910151138,
             t1332,
-            math::mul_add((-13.759438499687377), t1333, 32.04329713379071 * t1334),
+            F::mul_add((-13.759438499687377), t1333, 32.04329713379071 * t1334),
         );
         let t1336 = t998 - t997;
-        let t1337 = math::add_mul(t996, chart[8], t1336);
-        let t1338 = math::add_mul(t1001, chart[6], t1336);
-        let t1339 = math::add_mul(t1003, chart[7], t1336);
-        let t1340 = math::mul_add(
+        let t1337 = F::add_mul(t996, chart[8], t1336);
+        let t1338 = F::add_mul(t1001, chart[6], t1336);
+        let t1339 = F::add_mul(t1003, chart[7], t1336);
+        let t1340 = F::mul_add(
             2.919654910151138,
             t1337,
-            math::mul_add((-13.759438499687377), t1338, 32.04329713379071 * t1339),
+            F::mul_add((-13.759438499687377), t1338, 32.04329713379071 * t1339),
         );
-        let t1341 = math::mul_add(
+        let t1341 = F::mul_add(
             (-18.685031477804216),
             t1332,
-            math::mul_add((-23.451189259590578), t1333, 18.04744854348565 * t1334),
+            F::mul_add((-23.451189259590578), t1333, 18.04744854348565 * t1334),
         );
-        let t1342 = math::mul_add(
+        let t1342 = F::mul_add(
             (-18.685031477804216),
             t1337,
-            math::mul_add((-23.451189259590578), t1338, 18.04744854348565 * t1339),
+            F::mul_add((-23.451189259590578), t1338, 18.04744854348565 * t1339),
         );
-        let t1343 = math::mul_add(
+        let t1343 = F::mul_add(
             (-24.39150489109207),
             t1332,
-            math::mul_add((-24.766863708779915), t1333, 4.049561137555262 * t1334),
+            F::mul_add((-24.766863708779915), t1333, 4.049561137555262 * t1334),
         );
-        let t1344 = math::mul_add(
+        let t1344 = F::mul_add(
             (-24.39150489109207),
             t1337,
-            math::mul_add((-24.766863708779915), t1338, 4.049561137555262 * t1339),
+            F::mul_add((-24.766863708779915), t1338, 4.049561137555262 * t1339),
         );
-        let t1345 = math::mul_add(
+        let t1345 = F::mul_add(
             (-1.3229836675548654),
             t1332,
-            math::mul_add((-7.255189146392468), t1333, (-34.21552742563195) * t1334),
+            F::mul_add((-7.255189146392468), t1333, (-34.21552742563195) * t1334),
         );
-        let t1346 = math::mul_add(
+        let t1346 = F::mul_add(
             (-1.3229836675548654),
             t1337,
-            math::mul_add((-7.255189146392468), t1338, (-34.21552742563195) * t1339),
+            F::mul_add((-7.255189146392468), t1338, (-34.21552742563195) * t1339),
         );
-        let t1347 = math::mul_add(
+        let t1347 = F::mul_add(
             7.775222848617631,
             t1332,
-            math::mul_add(24.824938144826547, t1333, (-23.422291371554977) * t1334),
+            F::mul_add(24.824938144826547, t1333, (-23.422291371554977) * t1334),
         );
-        let t1348 = math::mul_add(
+        let t1348 = F::mul_add(
             7.775222848617631,
             t1337,
-            math::mul_add(24.824938144826547, t1338, (-23.422291371554977) * t1339),
+            F::mul_add(24.824938144826547, t1338, (-23.422291371554977) * t1339),
         );
-        let t1349 = -math::mul_add(
+        let t1349 = -F::mul_add(
             phi_d[20],
-            math::mul_sub(
+            F::mul_sub(
                 t117,
-                math::mul_add(
+                F::mul_add(
                     (-0.08343136566249877),
                     t1332,
-                    math::mul_add(
-                        0.3931875751677145,
-                        t1333,
-                        (-0.9156651887875958) * t1334,
-                    ),
+                    F::mul_add(0.3931875751677145, t1333, (-0.9156651887875958) * t1334),
                 ),
                 t979,
-            ) - math::add_mul(t978, t83, t1335)
+            ) - F::add_mul(t978, t83, t1335)
                 + (t988 - t990 - (t989 + t992)
-                    + (math::mul_sub(
+                    + (F::mul_sub(
                         t160,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.08343136566249877),
                             t1337,
-                            math::mul_add(
+                            F::mul_add(
                                 0.3931875751677145,
                                 t1338,
                                 (-0.9156651887875958) * t1339,
                             ),
                         ),
                         t1006,
-                    ) - math::add_mul(t1005, t54, t1340))),
-            math::mul_add(
+                    ) - F::add_mul(t1005, t54, t1340))),
+            F::mul_add(
                 phi_d[19],
-                math::mul_sub(
+                F::mul_sub(
                     t117,
-                    math::mul_add(
+                    F::mul_add(
                         0.5587015443235339,
                         t1332,
-                        math::mul_add(
+                        F::mul_add(
                             0.7793242806800862,
                             t1333,
                             0.28373623299283635 * t1334,
                         ),
                     ),
                     t1009,
-                ) - math::add_mul(t1008, t84, t1335)
+                ) - F::add_mul(t1008, t84, t1335)
                     + (t1010 - t1012 - (t1011 + t1013)
-                        + (math::mul_sub(
+                        + (F::mul_sub(
                             t160,
-                            math::mul_add(
+                            F::mul_add(
                                 0.5587015443235339,
                                 t1337,
-                                math::mul_add(
+                                F::mul_add(
                                     0.7793242806800862,
                                     t1338,
                                     0.28373623299283635 * t1339,
                                 ),
                             ),
                             t1015,
-                        ) - math::add_mul(t1014, t55, t1340))),
-                math::mul_add(
+                        ) - F::add_mul(t1014, t55, t1340))),
+                F::mul_add(
                     phi_d[18],
-                    math::mul_sub(
+                    F::mul_sub(
                         t117,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.8251616760333631),
                             t1332,
-                            math::mul_add(
+                            F::mul_add(
                                 0.48791105365240456,
                                 t1333,
                                 0.2846945944861117 * t1334,
                             ),
                         ),
                         t1017,
-                    ) - math::add_mul(t1016, t85, t1335)
+                    ) - F::add_mul(t1016, t85, t1335)
                         + (t1018 - t1020 - (t1019 + t1021)
-                            + (math::mul_sub(
+                            + (F::mul_sub(
                                 t160,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8251616760333631),
                                     t1337,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.48791105365240456,
                                         t1338,
                                         0.2846945944861117 * t1339,
                                     ),
                                 ),
                                 t1023,
-                            ) - math::add_mul(t1022, t56, t1340))),
-                    math::mul_add(
+                            ) - F::add_mul(t1022, t56, t1340))),
+                    F::mul_add(
                         phi_d[17],
-                        math::mul_sub(
+                        F::mul_sub(
                             t197,
-                            math::mul_add(
+                            F::mul_add(
                                 0.5339018305723495,
                                 t1332,
-                                math::mul_add(
+                                F::mul_add(
                                     0.6700888485341229,
                                     t1333,
                                     (-0.5156837891399225) * t1334,
                                 ),
                             ),
                             t1025,
-                        ) - math::add_mul(t1024, t86, t1341)
+                        ) - F::add_mul(t1024, t86, t1341)
                             + (t1027 - t1029 - (t1028 + t1031)
-                                + (math::mul_sub(
+                                + (F::mul_sub(
                                     t225,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.5339018305723495,
                                         t1337,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6700888485341229,
                                             t1338,
                                             (-0.5156837891399225) * t1339,
                                         ),
                                     ),
                                     t1033,
-                                ) - math::add_mul(t1032, t57, t1342))),
-                        math::mul_add(
+                                ) - F::add_mul(t1032, t57, t1342))),
+                        F::mul_add(
                             phi_d[16],
-                            math::mul_sub(
+                            F::mul_sub(
                                 t197,
-                                math::mul_add(
+                                F::mul_add(
                                     0.347030182288091,
                                     t1332,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.38249471803223783,
                                         t1333,
                                         0.8563105997583664 * t1334,
                                     ),
                                 ),
                                 t1036,
-                            ) - math::add_mul(t1035, t87, t1341)
+                            ) - F::add_mul(t1035, t87, t1341)
                                 + (t1037 - t1039 - (t1038 + t1040)
-                                    + (math::mul_sub(
+                                    + (F::mul_sub(
                                         t225,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.347030182288091,
                                             t1337,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.38249471803223783,
                                                 t1338,
                                                 0.8563105997583664 * t1339,
                                             ),
                                         ),
                                         t1042,
-                                    ) - math::add_mul(t1041, t58, t1342))),
-                            math::mul_add(
+                                    ) - F::add_mul(t1041, t58, t1342))),
+                            F::mul_add(
                                 phi_d[15],
-                                math::mul_sub(
+                                F::mul_sub(
                                     t197,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.7710505093005183),
                                         t1332,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6361436360977393,
                                             t1333,
                                             0.028326425114347215 * t1334,
                                         ),
                                     ),
                                     t1044,
-                                ) - math::add_mul(t1043, t88, t1341)
+                                ) - F::add_mul(t1043, t88, t1341)
                                     + (t1045 - t1047 - (t1046 + t1048)
-                                        + (math::mul_sub(
+                                        + (F::mul_sub(
                                             t225,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7710505093005183),
                                                 t1337,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.6361436360977393,
                                                     t1338,
                                                     0.028326425114347215 * t1339,
                                                 ),
                                             ),
                                             t1050,
-                                        ) - math::add_mul(t1049, t59, t1342))),
-                                math::mul_add(
+                                        ) - F::add_mul(t1049, t59, t1342))),
+                                F::mul_add(
                                     phi_d[14],
-                                    math::mul_sub(
+                                    F::mul_sub(
                                         t255,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6969738191191065,
                                             t1332,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7076989476887955,
                                                 t1333,
                                                 (-0.11571384922600325) * t1334,
                                             ),
                                         ),
                                         t1052,
-                                    ) - math::add_mul(t1051, t89, t1343)
+                                    ) - F::add_mul(t1051, t89, t1343)
                                         + (t1054 - t1056 - (t1055 + t1058)
-                                            + (math::mul_sub(
+                                            + (F::mul_sub(
                                                 t278,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.6969738191191065,
                                                     t1337,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.7076989476887955,
                                                         t1338,
                                                         (-0.11571384922600325) * t1339,
                                                     ),
                                                 ),
                                                 t1060,
-                                            ) - math::add_mul(t1059, t60, t1344))),
-                                    math::mul_add(
+                                            ) - F::add_mul(t1059, t60, t1344))),
+                                    F::mul_add(
                                         phi_d[13],
-                                        math::mul_sub(
+                                        F::mul_sub(
                                             t255,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.11333465803478206,
                                                 t1332,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.05062556292419449,
                                                     t1333,
                                                     0.9922662483762851 * t1334,
                                                 ),
                                             ),
                                             t1063,
-                                        ) - math::add_mul(t1062, t90, t1343)
+                                        ) - F::add_mul(t1062, t90, t1343)
                                             + (t1064 - t1066 - (t1065 + t1067)
-                                                + (math::mul_sub(
+                                                + (F::mul_sub(
                                                     t278,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.11333465803478206,
                                                         t1337,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.05062556292419449,
                                                             t1338,
                                                             0.9922662483762851 * t1339,
                                                         ),
                                                     ),
                                                     t1069,
-                                                ) - math::add_mul(t1068, t61, t1344))),
-                                        math::mul_add(
+                                                ) - F::add_mul(t1068, t61, t1344))),
+                                        F::mul_add(
                                             phi_d[12],
-                                            math::mul_sub(
+                                            F::mul_sub(
                                                 t255,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.7080838585581977),
                                                     t1332,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.7046979862457248,
                                                         t1333,
                                                         0.04492212629155428 * t1334,
                                                     ),
                                                 ),
                                                 t1071,
-                                            ) - math::add_mul(t1070, t91, t1343)
+                                            ) - F::add_mul(t1070, t91, t1343)
                                                 + (t1072 - t1074 - (t1073 + t1075)
-                                                    + (math::mul_sub(
+                                                    + (F::mul_sub(
                                                         t278,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.7080838585581977),
                                                             t1337,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.7046979862457248,
                                                                 t1338,
                                                                 0.04492212629155428 * t1339,
                                                             ),
                                                         ),
                                                         t1077,
-                                                    ) - math::add_mul(t1076, t62, t1344))),
-                                            math::mul_add(
+                                                    ) - F::add_mul(t1076, t62, t1344))),
+                                            F::mul_add(
                                                 phi_d[11],
-                                                math::mul_sub(
+                                                F::mul_sub(
                                                     t308,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.03779857600992187,
                                                         t1332,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.2072829525810523,
                                                             t1333,
                                                             0.9775505333336498 * t1334,
                                                         ),
                                                     ),
                                                     t1079,
-                                                ) - math::add_mul(t1078, t92, t1345)
+                                                ) - F::add_mul(t1078, t92, t1345)
                                                     + (t1081 - t1083 - (t1082 + t1085)
-                                                        + (math::mul_sub(
+                                                        + (F::mul_sub(
                                                             t336,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.03779857600992187,
                                                                 t1337,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.2072829525810523,
                                                                     t1338,
                                                                     0.9775505333336498 * t1339,
                                                                 ),
                                                             ),
                                                             t1087,
-                                                        ) - math::add_mul(t1086, t63, t1346))),
-                                                math::mul_add(
+                                                        ) - F::add_mul(t1086, t63, t1346))),
+                                                F::mul_add(
                                                     phi_d[10],
-                                                    math::mul_sub(
+                                                    F::mul_sub(
                                                         t308,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.8912514138595288),
                                                             t1332,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.4354251423748736),
                                                                 t1333,
                                                                 0.12679062536801342 * t1334,
                                                             ),
                                                         ),
                                                         t1090,
-                                                    ) - math::add_mul(t1089, t93, t1345)
+                                                    ) - F::add_mul(t1089, t93, t1345)
                                                         + (t1091 - t1093 - (t1092 + t1094)
-                                                            + (math::mul_sub(
+                                                            + (F::mul_sub(
                                                                 t336,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.8912514138595288),
                                                                     t1337,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.4354251423748736),
                                                                         t1338,
                                                                         0.12679062536801342 * t1339,
                                                                     ),
                                                                 ),
                                                                 t1096,
-                                                            ) - math::add_mul(t1095, t64, t1346))),
-                                                    math::mul_add(
+                                                            ) - F::add_mul(t1095, t64, t1346))),
+                                                    F::mul_add(
                                                         phi_d[9],
-                                                        math::mul_sub(
+                                                        F::mul_sub(
                                                             t308,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.4519316153413179),
                                                                 t1332,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.8760358000430704,
                                                                     t1333,
                                                                     (-0.1682827742161528) * t1334,
                                                                 ),
                                                             ),
                                                             t1098,
-                                                        ) - math::add_mul(t1097, t94, t1345)
+                                                        ) - F::add_mul(t1097, t94, t1345)
                                                             + (t1099 - t1101 - (t1100 + t1102)
-                                                                + (math::mul_sub(
+                                                                + (F::mul_sub(
                                                                     t336,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.4519316153413179),
                                                                         t1337,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.8760358000430704,
                                                                             t1338,
                                                                             (-0.1682827742161528) * t1339,
                                                                         ),
                                                                     ),
                                                                     t1104,
-                                                                ) - math::add_mul(t1103, t65, t1346))),
-                                                        math::mul_add(
+                                                                ) - F::add_mul(t1103, t65, t1346))),
+                                                        F::mul_add(
                                                             phi_d[8],
-                                                            math::mul_sub(
+                                                            F::mul_sub(
                                                                 t368,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.22211900462375367),
                                                                     t1332,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.7091868097068389),
                                                                         t1333,
                                                                         0.6691167437172596 * t1334,
                                                                     ),
                                                                 ),
                                                                 t1106,
-                                                            ) - math::add_mul(t1105, t95, t1347)
+                                                            ) - F::add_mul(t1105, t95, t1347)
                                                                 + (t1108 - t1110 - (t1109 + t1112)
-                                                                    + (math::mul_sub(
+                                                                    + (F::mul_sub(
                                                                         t396,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.22211900462375367),
                                                                             t1337,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.7091868097068389),
                                                                                 t1338,
                                                                                 0.6691167437172596 * t1339,
                                                                             ),
                                                                         ),
                                                                         t1114,
-                                                                    ) - math::add_mul(t1113, t66, t1348))),
-                                                            math::mul_add(
+                                                                    ) - F::add_mul(t1113, t66, t1348))),
+                                                            F::mul_add(
                                                                 phi_d[6],
-                                                                math::mul_sub(
+                                                                F::mul_sub(
                                                                     t368,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.9433368173481008),
                                                                         t1332,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.3298306019258682,
                                                                             t1333,
                                                                             0.03643381765304362 * t1334,
                                                                         ),
                                                                     ),
                                                                     t1117,
-                                                                ) - math::add_mul(t1116, t96, t1347)
+                                                                ) - F::add_mul(t1116, t96, t1347)
                                                                     + (t1118 - t1120 - (t1119 + t1121)
-                                                                        + (math::mul_sub(
+                                                                        + (F::mul_sub(
                                                                             t396,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.9433368173481008),
                                                                                 t1337,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     0.3298306019258682,
                                                                                     t1338,
                                                                                     0.03643381765304362 * t1339,
                                                                                 ),
                                                                             ),
                                                                             t1123,
-                                                                        ) - math::add_mul(t1122, t67, t1348))),
+                                                                        ) - F::add_mul(t1122, t67, t1348))),
                                                                 phi_d[7]
-                                                                    * (math::mul_sub(
+                                                                    * (F::mul_sub(
                                                                         t368,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.24653356124574333),
                                                                             t1332,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.623109816140827),
                                                                                 t1333,
                                                                                 (-0.74226367296833) * t1334,
                                                                             ),
                                                                         ),
                                                                         t1125,
-                                                                    ) - math::add_mul(t1124, t97, t1347)
+                                                                    ) - F::add_mul(t1124, t97, t1347)
                                                                         + (t1126 - t1128 - (t1127 + t1129)
-                                                                            + (math::mul_sub(
+                                                                            + (F::mul_sub(
                                                                                 t396,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     (-0.24653356124574333),
                                                                                     t1337,
-                                                                                    math::mul_add(
+                                                                                    F::mul_add(
                                                                                         (-0.623109816140827),
                                                                                         t1338,
                                                                                         (-0.74226367296833) * t1339,
                                                                                     ),
                                                                                 ),
                                                                                 t1131,
-                                                                            ) - math::add_mul(t1130, t68, t1348)))),
+                                                                            ) - F::add_mul(t1130, t68, t1348)))),
                                                             ),
                                                         ),
                                                     ),
@@ -10353,103 +10188,103 @@ pub fn kernel(
         let t1354 = t1 * 0.25;
         let t1355 = t5 * t1354;
         let t1356 = t8 * t1355;
-        let t1357 = math::mul_sub(t6, t1350, t1351) + math::mul_sub(t2, t1352, t1351)
-            + (math::sub_mul(t1353, t10, t1354) + math::sub_mul(t1353, t1, t1356));
+        let t1357 = F::mul_sub(t6, t1350, t1351) + F::mul_sub(t2, t1352, t1351)
+            + (F::sub_mul(t1353, t10, t1354) + F::sub_mul(t1353, t1, t1356));
         let t1358 = t7 * t1355;
-        let t1359 = math::sub_mul(t4 * t1357, t5, t1358);
-        let t1360 = math::mul_add(t5, t1357, t4 * t1358);
+        let t1359 = F::sub_mul(t4 * t1357, t5, t1358);
+        let t1360 = F::mul_add(t5, t1357, t4 * t1358);
         let t1361 = t409 * t423;
         let t1362 = t410 * t425;
-        let t1363 = math::add_mul(t1361, t6, t1354) + math::add_mul(t1361, t1, t1352)
-            + (math::add_mul(t1362, t10, t1350) + math::add_mul(t1362, t2, t1356));
-        let t1364 = math::sub_mul(
-            math::sub_mul(chart[5] * t1359, chart[2], t1360),
+        let t1363 = F::add_mul(t1361, t6, t1354) + F::add_mul(t1361, t1, t1352)
+            + (F::add_mul(t1362, t10, t1350) + F::add_mul(t1362, t2, t1356));
+        let t1364 = F::sub_mul(
+            F::sub_mul(chart[5] * t1359, chart[2], t1360),
             chart[8],
             t1363,
         );
-        let t1365 = math::sub_mul(
-            math::sub_mul(chart[3] * t1359, chart[0], t1360),
+        let t1365 = F::sub_mul(
+            F::sub_mul(chart[3] * t1359, chart[0], t1360),
             chart[6],
             t1363,
         );
-        let t1366 = math::sub_mul(
-            math::sub_mul(chart[4] * t1359, chart[1], t1360),
+        let t1366 = F::sub_mul(
+            F::sub_mul(chart[4] * t1359, chart[1], t1360),
             chart[7],
             t1363,
         );
         let t1367 = t435 * t434;
-        let t1368 = math::mul_add(
+        let t1368 = F::mul_add(
             2.919654910151138,
             t1364,
-            math::mul_add((-13.759438499687377), t1365, 32.04329713379071 * t1366),
+            F::mul_add((-13.759438499687377), t1365, 32.04329713379071 * t1366),
         );
         let t1369 = t410 * t436;
         let t1370 = t4 * t1350;
         let t1371 = t409 * t438;
         let t1372 = t4 * t1354;
         let t1373 = t8 * t1372;
-        let t1374 = math::mul_sub(t39, t1350, t1369) + math::mul_sub(t2, t1370, t1369)
-            + (math::sub_mul(t1371, t41, t1354) + math::sub_mul(t1371, t1, t1373));
+        let t1374 = F::mul_sub(t39, t1350, t1369) + F::mul_sub(t2, t1370, t1369)
+            + (F::sub_mul(t1371, t41, t1354) + F::sub_mul(t1371, t1, t1373));
         let t1375 = t7 * t1372;
-        let t1376 = math::sub_mul(t4 * t1374, t5, t1375);
-        let t1377 = math::mul_add(t5, t1374, t4 * t1375);
+        let t1376 = F::sub_mul(t4 * t1374, t5, t1375);
+        let t1377 = F::mul_add(t5, t1374, t4 * t1375);
         let t1378 = t409 * t436;
         let t1379 = t410 * t438;
-        let t1380 = math::add_mul(t1378, t39, t1354) + math::add_mul(t1378, t1, t1370)
-            + (math::add_mul(t1379, t41, t1350) + math::add_mul(t1379, t2, t1373));
-        let t1381 = math::sub_mul(
-            math::sub_mul(chart[5] * t1376, chart[2], t1377),
+        let t1380 = F::add_mul(t1378, t39, t1354) + F::add_mul(t1378, t1, t1370)
+            + (F::add_mul(t1379, t41, t1350) + F::add_mul(t1379, t2, t1373));
+        let t1381 = F::sub_mul(
+            F::sub_mul(chart[5] * t1376, chart[2], t1377),
             chart[8],
             t1380,
         );
-        let t1382 = math::sub_mul(
-            math::sub_mul(chart[3] * t1376, chart[0], t1377),
+        let t1382 = F::sub_mul(
+            F::sub_mul(chart[3] * t1376, chart[0], t1377),
             chart[6],
             t1380,
         );
-        let t1383 = math::sub_mul(
-            math::sub_mul(chart[4] * t1376, chart[1], t1377),
+        let t1383 = F::sub_mul(
+            F::sub_mul(chart[4] * t1376, chart[1], t1377),
             chart[7],
             t1380,
         );
         let t1384 = t448 * t447;
-        let t1385 = math::mul_add(
+        let t1385 = F::mul_add(
             2.919654910151138,
             t1381,
-            math::mul_add((-13.759438499687377), t1382, 32.04329713379071 * t1383),
+            F::mul_add((-13.759438499687377), t1382, 32.04329713379071 * t1383),
         );
         let t1386 = t422 * t421;
-        let t1387 = math::sub_mul(t409 * t409, t1, t1354);
+        let t1387 = F::sub_mul(t409 * t409, t1, t1354);
         let t1388 = t410 * t411;
         let t1389 = t8 * t1350;
         let t1390 = t1387 + t1387
-            + (math::mul_sub(t70, t1350, t1388) + math::mul_sub(t2, t1389, t1388));
+            + (F::mul_sub(t70, t1350, t1388) + F::mul_sub(t2, t1389, t1388));
         let t1391 = t7 * t1350;
         let t1392 = t409 * t410;
         let t1393 = t409 * t411;
-        let t1394 = math::add_mul(t1392, t1, t1350) + math::add_mul(t1392, t2, t1354)
-            + (math::add_mul(t1393, t70, t1354) + math::add_mul(t1393, t1, t1389));
-        let t1395 = math::sub_mul(t4 * t1391, t5, t1394);
-        let t1396 = math::mul_add(t4, t1394, t5 * t1391);
-        let t1397 = math::mul_add(
+        let t1394 = F::add_mul(t1392, t1, t1350) + F::add_mul(t1392, t2, t1354)
+            + (F::add_mul(t1393, t70, t1354) + F::add_mul(t1393, t1, t1389));
+        let t1395 = F::sub_mul(t4 * t1391, t5, t1394);
+        let t1396 = F::mul_add(t4, t1394, t5 * t1391);
+        let t1397 = F::mul_add(
             chart[8],
             t1390,
-            math::mul_add(chart[2], t1395, chart[5] * t1396),
+            F::mul_add(chart[2], t1395, chart[5] * t1396),
         );
-        let t1398 = math::mul_add(
+        let t1398 = F::mul_add(
             chart[6],
             t1390,
-            math::mul_add(chart[0], t1395, chart[3] * t1396),
+            F::mul_add(chart[0], t1395, chart[3] * t1396),
         );
-        let t1399 = math::mul_add(
+        let t1399 = F::mul_add(
             chart[7],
             t1390,
-            math::mul_add(chart[1], t1395, chart[4] * t1396),
+            F::mul_add(chart[1], t1395, chart[4] * t1396),
         );
-        let t1400 = math::mul_add(
+        let t1400 = F::mul_add(
             2.919654910151138,
             t1397,
-            math::mul_add((-13.759438499687377), t1398, 32.04329713379071 * t1399),
+            F::mul_add((-13.759438499687377), t1398, 32.04329713379071 * t1399),
         );
         let t1401 = t435 * t451;
         let t1402 = t448 * t452;
@@ -10458,22 +10293,22 @@ pub fn kernel(
         let t1405 = t456 * t448;
         let t1406 = t454 * t422;
         let t1407 = t461 * t460;
-        let t1408 = math::mul_add(
+        let t1408 = F::mul_add(
             (-18.685031477804216),
             t1364,
-            math::mul_add((-23.451189259590578), t1365, 18.04744854348565 * t1366),
+            F::mul_add((-23.451189259590578), t1365, 18.04744854348565 * t1366),
         );
         let t1409 = t463 * t462;
-        let t1410 = math::mul_add(
+        let t1410 = F::mul_add(
             (-18.685031477804216),
             t1381,
-            math::mul_add((-23.451189259590578), t1382, 18.04744854348565 * t1383),
+            F::mul_add((-23.451189259590578), t1382, 18.04744854348565 * t1383),
         );
         let t1411 = t459 * t458;
-        let t1412 = math::mul_add(
+        let t1412 = F::mul_add(
             (-18.685031477804216),
             t1397,
-            math::mul_add((-23.451189259590578), t1398, 18.04744854348565 * t1399),
+            F::mul_add((-23.451189259590578), t1398, 18.04744854348565 * t1399),
         );
         let t1413 = t461 * t466;
         let t1414 = t463 * t467;
@@ -10482,22 +10317,22 @@ pub fn kernel(
         let t1417 = t471 * t463;
         let t1418 = t469 * t459;
         let t1419 = t476 * t475;
-        let t1420 = math::mul_add(
+        let t1420 = F::mul_add(
             (-24.39150489109207),
             t1364,
-            math::mul_add((-24.766863708779915), t1365, 4.049561137555262 * t1366),
+            F::mul_add((-24.766863708779915), t1365, 4.049561137555262 * t1366),
         );
         let t1421 = t478 * t477;
-        let t1422 = math::mul_add(
+        let t1422 = F::mul_add(
             (-24.39150489109207),
             t1381,
-            math::mul_add((-24.766863708779915), t1382, 4.049561137555262 * t1383),
+            F::mul_add((-24.766863708779915), t1382, 4.049561137555262 * t1383),
         );
         let t1423 = t474 * t473;
-        let t1424 = math::mul_add(
+        let t1424 = F::mul_add(
             (-24.39150489109207),
             t1397,
-            math::mul_add((-24.766863708779915), t1398, 4.049561137555262 * t1399),
+            F::mul_add((-24.766863708779915), t1398, 4.049561137555262 * t1399),
         );
         let t1425 = t476 * t481;
         let t1426 = t478 * t482;
@@ -10506,22 +10341,22 @@ pub fn kernel(
         let t1429 = t486 * t478;
         let t1430 = t484 * t474;
         let t1431 = t491 * t490;
-        let t1432 = math::mul_add(
+        let t1432 = F::mul_add(
             (-1.3229836675548654),
             t1364,
-            math::mul_add((-7.255189146392468), t1365, (-34.21552742563195) * t1366),
+            F::mul_add((-7.255189146392468), t1365, (-34.21552742563195) * t1366),
         );
         let t1433 = t493 * t492;
-        let t1434 = math::mul_add(
+        let t1434 = F::mul_add(
             (-1.3229836675548654),
             t1381,
-            math::mul_add((-7.255189146392468), t1382, (-34.21552742563195) * t1383),
+            F::mul_add((-7.255189146392468), t1382, (-34.21552742563195) * t1383),
         );
         let t1435 = t489 * t488;
-        let t1436 = math::mul_add(
+        let t1436 = F::mul_add(
             (-1.3229836675548654),
             t1397,
-            math::mul_add((-7.255189146392468), t1398, (-34.21552742563195) * t1399),
+            F::mul_add((-7.255189146392468), t1398, (-34.21552742563195) * t1399),
         );
         let t1437 = t491 * t496;
         let t1438 = t493 * t497;
@@ -10530,22 +10365,22 @@ pub fn kernel(
         let t1441 = t501 * t493;
         let t1442 = t499 * t489;
         let t1443 = t506 * t505;
-        let t1444 = math::mul_add(
+        let t1444 = F::mul_add(
             7.775222848617631,
             t1364,
-            math::mul_add(24.824938144826547, t1365, (-23.422291371554977) * t1366),
+            F::mul_add(24.824938144826547, t1365, (-23.422291371554977) * t1366),
         );
         let t1445 = t508 * t507;
-        let t1446 = math::mul_add(
+        let t1446 = F::mul_add(
             7.775222848617631,
             t1381,
-            math::mul_add(24.824938144826547, t1382, (-23.422291371554977) * t1383),
+            F::mul_add(24.824938144826547, t1382, (-23.422291371554977) * t1383),
         );
         let t1447 = t504 * t503;
-        let t1448 = math::mul_add(
+        let t1448 = F::mul_add(
             7.775222848617631,
             t1397,
-            math::mul_add(24.824938144826547, t1398, (-23.422291371554977) * t1399),
+            F::mul_add(24.824938144826547, t1398, (-23.422291371554977) * t1399),
         );
         let t1449 = t511 * t506;
         let t1450 = t512 * t508;
@@ -10553,620 +10388,616 @@ pub fn kernel(
         let t1452 = t506 * t515;
         let t1453 = t508 * t516;
         let t1454 = t504 * t514;
-        let t1455 = -math::mul_add(
+        let t1455 = -F::mul_add(
             phi_d[20],
-            math::mul_sub(
+            F::mul_sub(
                 t138,
-                math::mul_add(
+                F::mul_add(
                     (-0.08343136566249877),
                     t1364,
-                    math::mul_add(
-                        0.3931875751677145,
-                        t1365,
-                        (-0.9156651887875958) * t1366,
-                    ),
+                    F::mul_add(0.3931875751677145, t1365, (-0.9156651887875958) * t1366),
                 ),
                 t1367,
-            ) - math::add_mul(t1367, t23, t1368)
-                + (math::mul_sub(
+            ) - F::add_mul(t1367, t23, t1368)
+                + (F::mul_sub(
                     t160,
-                    math::mul_add(
+                    F::mul_add(
                         (-0.08343136566249877),
                         t1381,
-                        math::mul_add(
+                        F::mul_add(
                             0.3931875751677145,
                             t1382,
                             (-0.9156651887875958) * t1383,
                         ),
                     ),
                     t1384,
-                ) - math::add_mul(t1384, t54, t1385))
-                - (math::add_mul(
+                ) - F::add_mul(t1384, t54, t1385))
+                - (F::add_mul(
                     t1386,
                     t117,
-                    math::mul_add(
+                    F::mul_add(
                         (-0.08343136566249877),
                         t1397,
-                        math::mul_add(
+                        F::mul_add(
                             0.3931875751677145,
                             t1398,
                             (-0.9156651887875958) * t1399,
                         ),
                     ),
-                ) + math::sub_mul(t1386, t83, t1400)),
-            math::mul_add(
+                ) + F::sub_mul(t1386, t83, t1400)),
+            F::mul_add(
                 phi_d[19],
-                math::mul_sub(
+                F::mul_sub(
                     t138,
-                    math::mul_add(
+                    F::mul_add(
                         0.5587015443235339,
                         t1364,
-                        math::mul_add(
+                        F::mul_add(
                             0.7793242806800862,
                             t1365,
                             0.28373623299283635 * t1366,
                         ),
                     ),
                     t1401,
-                ) - math::add_mul(t1401, t24, t1368)
-                    + (math::mul_sub(
+                ) - F::add_mul(t1401, t24, t1368)
+                    + (F::mul_sub(
                         t160,
-                        math::mul_add(
+                        F::mul_add(
                             0.5587015443235339,
                             t1381,
-                            math::mul_add(
+                            F::mul_add(
                                 0.7793242806800862,
                                 t1382,
                                 0.28373623299283635 * t1383,
                             ),
                         ),
                         t1402,
-                    ) - math::add_mul(t1402, t55, t1385))
-                    - (math::add_mul(
+                    ) - F::add_mul(t1402, t55, t1385))
+                    - (F::add_mul(
                         t1403,
                         t117,
-                        math::mul_add(
+                        F::mul_add(
                             0.5587015443235339,
                             t1397,
-                            math::mul_add(
+                            F::mul_add(
                                 0.7793242806800862,
                                 t1398,
                                 0.28373623299283635 * t1399,
                             ),
                         ),
-                    ) + math::sub_mul(t1403, t84, t1400)),
-                math::mul_add(
+                    ) + F::sub_mul(t1403, t84, t1400)),
+                F::mul_add(
                     phi_d[18],
-                    math::mul_sub(
+                    F::mul_sub(
                         t138,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.8251616760333631),
                             t1364,
-                            math::mul_add(
+                            F::mul_add(
                                 0.48791105365240456,
                                 t1365,
                                 0.2846945944861117 * t1366,
                             ),
                         ),
                         t1404,
-                    ) - math::add_mul(t1404, t25, t1368)
-                        + (math::mul_sub(
+                    ) - F::add_mul(t1404, t25, t1368)
+                        + (F::mul_sub(
                             t160,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8251616760333631),
                                 t1381,
-                                math::mul_add(
+                                F::mul_add(
                                     0.48791105365240456,
                                     t1382,
                                     0.2846945944861117 * t1383,
                                 ),
                             ),
                             t1405,
-                        ) - math::add_mul(t1405, t56, t1385))
-                        - (math::add_mul(
+                        ) - F::add_mul(t1405, t56, t1385))
+                        - (F::add_mul(
                             t1406,
                             t117,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8251616760333631),
                                 t1397,
-                                math::mul_add(
+                                F::mul_add(
                                     0.48791105365240456,
                                     t1398,
                                     0.2846945944861117 * t1399,
                                 ),
                             ),
-                        ) + math::sub_mul(t1406, t85, t1400)),
-                    math::mul_add(
+                        ) + F::sub_mul(t1406, t85, t1400)),
+                    F::mul_add(
                         phi_d[17],
-                        math::mul_sub(
+                        F::mul_sub(
                             t211,
-                            math::mul_add(
+                            F::mul_add(
                                 0.5339018305723495,
                                 t1364,
-                                math::mul_add(
+                                F::mul_add(
                                     0.6700888485341229,
                                     t1365,
                                     (-0.5156837891399225) * t1366,
                                 ),
                             ),
                             t1407,
-                        ) - math::add_mul(t1407, t26, t1408)
-                            + (math::mul_sub(
+                        ) - F::add_mul(t1407, t26, t1408)
+                            + (F::mul_sub(
                                 t225,
-                                math::mul_add(
+                                F::mul_add(
                                     0.5339018305723495,
                                     t1381,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.6700888485341229,
                                         t1382,
                                         (-0.5156837891399225) * t1383,
                                     ),
                                 ),
                                 t1409,
-                            ) - math::add_mul(t1409, t57, t1410))
-                            - (math::add_mul(
+                            ) - F::add_mul(t1409, t57, t1410))
+                            - (F::add_mul(
                                 t1411,
                                 t197,
-                                math::mul_add(
+                                F::mul_add(
                                     0.5339018305723495,
                                     t1397,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.6700888485341229,
                                         t1398,
                                         (-0.5156837891399225) * t1399,
                                     ),
                                 ),
-                            ) + math::sub_mul(t1411, t86, t1412)),
-                        math::mul_add(
+                            ) + F::sub_mul(t1411, t86, t1412)),
+                        F::mul_add(
                             phi_d[16],
-                            math::mul_sub(
+                            F::mul_sub(
                                 t211,
-                                math::mul_add(
+                                F::mul_add(
                                     0.347030182288091,
                                     t1364,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.38249471803223783,
                                         t1365,
                                         0.8563105997583664 * t1366,
                                     ),
                                 ),
                                 t1413,
-                            ) - math::add_mul(t1413, t27, t1408)
-                                + (math::mul_sub(
+                            ) - F::add_mul(t1413, t27, t1408)
+                                + (F::mul_sub(
                                     t225,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.347030182288091,
                                         t1381,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.38249471803223783,
                                             t1382,
                                             0.8563105997583664 * t1383,
                                         ),
                                     ),
                                     t1414,
-                                ) - math::add_mul(t1414, t58, t1410))
-                                - (math::add_mul(
+                                ) - F::add_mul(t1414, t58, t1410))
+                                - (F::add_mul(
                                     t1415,
                                     t197,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.347030182288091,
                                         t1397,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.38249471803223783,
                                             t1398,
                                             0.8563105997583664 * t1399,
                                         ),
                                     ),
-                                ) + math::sub_mul(t1415, t87, t1412)),
-                            math::mul_add(
+                                ) + F::sub_mul(t1415, t87, t1412)),
+                            F::mul_add(
                                 phi_d[15],
-                                math::mul_sub(
+                                F::mul_sub(
                                     t211,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.7710505093005183),
                                         t1364,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6361436360977393,
                                             t1365,
                                             0.028326425114347215 * t1366,
                                         ),
                                     ),
                                     t1416,
-                                ) - math::add_mul(t1416, t28, t1408)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t1416, t28, t1408)
+                                    + (F::mul_sub(
                                         t225,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7710505093005183),
                                             t1381,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.6361436360977393,
                                                 t1382,
                                                 0.028326425114347215 * t1383,
                                             ),
                                         ),
                                         t1417,
-                                    ) - math::add_mul(t1417, t59, t1410))
-                                    - (math::add_mul(
+                                    ) - F::add_mul(t1417, t59, t1410))
+                                    - (F::add_mul(
                                         t1418,
                                         t197,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7710505093005183),
                                             t1397,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.6361436360977393,
                                                 t1398,
                                                 0.028326425114347215 * t1399,
                                             ),
                                         ),
-                                    ) + math::sub_mul(t1418, t88, t1412)),
-                                math::mul_add(
+                                    ) + F::sub_mul(t1418, t88, t1412)),
+                                F::mul_add(
                                     phi_d[14],
-                                    math::mul_sub(
+                                    F::mul_sub(
                                         t264,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6969738191191065,
                                             t1364,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7076989476887955,
                                                 t1365,
                                                 (-0.11571384922600325) * t1366,
                                             ),
                                         ),
                                         t1419,
-                                    ) - math::add_mul(t1419, t29, t1420)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t1419, t29, t1420)
+                                        + (F::mul_sub(
                                             t278,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.6969738191191065,
                                                 t1381,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.7076989476887955,
                                                     t1382,
                                                     (-0.11571384922600325) * t1383,
                                                 ),
                                             ),
                                             t1421,
-                                        ) - math::add_mul(t1421, t60, t1422))
-                                        - (math::add_mul(
+                                        ) - F::add_mul(t1421, t60, t1422))
+                                        - (F::add_mul(
                                             t1423,
                                             t255,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.6969738191191065,
                                                 t1397,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.7076989476887955,
                                                     t1398,
                                                     (-0.11571384922600325) * t1399,
                                                 ),
                                             ),
-                                        ) + math::sub_mul(t1423, t89, t1424)),
-                                    math::mul_add(
+                                        ) + F::sub_mul(t1423, t89, t1424)),
+                                    F::mul_add(
                                         phi_d[13],
-                                        math::mul_sub(
+                                        F::mul_sub(
                                             t264,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.11333465803478206,
                                                 t1364,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.05062556292419449,
                                                     t1365,
                                                     0.9922662483762851 * t1366,
                                                 ),
                                             ),
                                             t1425,
-                                        ) - math::add_mul(t1425, t30, t1420)
-                                            + (math::mul_sub(
+                                        ) - F::add_mul(t1425, t30, t1420)
+                                            + (F::mul_sub(
                                                 t278,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.11333465803478206,
                                                     t1381,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.05062556292419449,
                                                         t1382,
                                                         0.9922662483762851 * t1383,
                                                     ),
                                                 ),
                                                 t1426,
-                                            ) - math::add_mul(t1426, t61, t1422))
-                                            - (math::add_mul(
+                                            ) - F::add_mul(t1426, t61, t1422))
+                                            - (F::add_mul(
                                                 t1427,
                                                 t255,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.11333465803478206,
                                                     t1397,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.05062556292419449,
                                                         t1398,
                                                         0.9922662483762851 * t1399,
                                                     ),
                                                 ),
-                                            ) + math::sub_mul(t1427, t90, t1424)),
-                                        math::mul_add(
+                                            ) + F::sub_mul(t1427, t90, t1424)),
+                                        F::mul_add(
                                             phi_d[12],
-                                            math::mul_sub(
+                                            F::mul_sub(
                                                 t264,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.7080838585581977),
                                                     t1364,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.7046979862457248,
                                                         t1365,
                                                         0.04492212629155428 * t1366,
                                                     ),
                                                 ),
                                                 t1428,
-                                            ) - math::add_mul(t1428, t31, t1420)
-                                                + (math::mul_sub(
+                                            ) - F::add_mul(t1428, t31, t1420)
+                                                + (F::mul_sub(
                                                     t278,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.7080838585581977),
                                                         t1381,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.7046979862457248,
                                                             t1382,
                                                             0.04492212629155428 * t1383,
                                                         ),
                                                     ),
                                                     t1429,
-                                                ) - math::add_mul(t1429, t62, t1422))
-                                                - (math::add_mul(
+                                                ) - F::add_mul(t1429, t62, t1422))
+                                                - (F::add_mul(
                                                     t1430,
                                                     t255,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.7080838585581977),
                                                         t1397,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.7046979862457248,
                                                             t1398,
                                                             0.04492212629155428 * t1399,
                                                         ),
                                                     ),
-                                                ) + math::sub_mul(t1430, t91, t1424)),
-                                            math::mul_add(
+                                                ) + F::sub_mul(t1430, t91, t1424)),
+                                            F::mul_add(
                                                 phi_d[11],
-                                                math::mul_sub(
+                                                F::mul_sub(
                                                     t322,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.03779857600992187,
                                                         t1364,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.2072829525810523,
                                                             t1365,
                                                             0.9775505333336498 * t1366,
                                                         ),
                                                     ),
                                                     t1431,
-                                                ) - math::add_mul(t1431, t32, t1432)
-                                                    + (math::mul_sub(
+                                                ) - F::add_mul(t1431, t32, t1432)
+                                                    + (F::mul_sub(
                                                         t336,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.03779857600992187,
                                                             t1381,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.2072829525810523,
                                                                 t1382,
                                                                 0.9775505333336498 * t1383,
                                                             ),
                                                         ),
                                                         t1433,
-                                                    ) - math::add_mul(t1433, t63, t1434))
-                                                    - (math::add_mul(
+                                                    ) - F::add_mul(t1433, t63, t1434))
+                                                    - (F::add_mul(
                                                         t1435,
                                                         t308,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.03779857600992187,
                                                             t1397,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.2072829525810523,
                                                                 t1398,
                                                                 0.9775505333336498 * t1399,
                                                             ),
                                                         ),
-                                                    ) + math::sub_mul(t1435, t92, t1436)),
-                                                math::mul_add(
+                                                    ) + F::sub_mul(t1435, t92, t1436)),
+                                                F::mul_add(
                                                     phi_d[10],
-                                                    math::mul_sub(
+                                                    F::mul_sub(
                                                         t322,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.8912514138595288),
                                                             t1364,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.4354251423748736),
                                                                 t1365,
                                                                 0.12679062536801342 * t1366,
                                                             ),
                                                         ),
                                                         t1437,
-                                                    ) - math::add_mul(t1437, t33, t1432)
-                                                        + (math::mul_sub(
+                                                    ) - F::add_mul(t1437, t33, t1432)
+                                                        + (F::mul_sub(
                                                             t336,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.8912514138595288),
                                                                 t1381,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.4354251423748736),
                                                                     t1382,
                                                                     0.12679062536801342 * t1383,
                                                                 ),
                                                             ),
                                                             t1438,
-                                                        ) - math::add_mul(t1438, t64, t1434))
-                                                        - (math::add_mul(
+                                                        ) - F::add_mul(t1438, t64, t1434))
+                                                        - (F::add_mul(
                                                             t1439,
                                                             t308,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.8912514138595288),
                                                                 t1397,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.4354251423748736),
                                                                     t1398,
                                                                     0.12679062536801342 * t1399,
                                                                 ),
                                                             ),
-                                                        ) + math::sub_mul(t1439, t93, t1436)),
-                                                    math::mul_add(
+                                                        ) + F::sub_mul(t1439, t93, t1436)),
+                                                    F::mul_add(
                                                         phi_d[9],
-                                                        math::mul_sub(
+                                                        F::mul_sub(
                                                             t322,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.4519316153413179),
                                                                 t1364,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.8760358000430704,
                                                                     t1365,
                                                                     (-0.1682827742161528) * t1366,
                                                                 ),
                                                             ),
                                                             t1440,
-                                                        ) - math::add_mul(t1440, t34, t1432)
-                                                            + (math::mul_sub(
+                                                        ) - F::add_mul(t1440, t34, t1432)
+                                                            + (F::mul_sub(
                                                                 t336,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.4519316153413179),
                                                                     t1381,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.8760358000430704,
                                                                         t1382,
                                                                         (-0.1682827742161528) * t1383,
                                                                     ),
                                                                 ),
                                                                 t1441,
-                                                            ) - math::add_mul(t1441, t65, t1434))
-                                                            - (math::add_mul(
+                                                            ) - F::add_mul(t1441, t65, t1434))
+                                                            - (F::add_mul(
                                                                 t1442,
                                                                 t308,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.4519316153413179),
                                                                     t1397,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.8760358000430704,
                                                                         t1398,
                                                                         (-0.1682827742161528) * t1399,
                                                                     ),
                                                                 ),
-                                                            ) + math::sub_mul(t1442, t94, t1436)),
-                                                        math::mul_add(
+                                                            ) + F::sub_mul(t1442, t94, t1436)),
+                                                        F::mul_add(
                                                             phi_d[8],
-                                                            math::mul_sub(
+                                                            F::mul_sub(
                                                                 t382,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.22211900462375367),
                                                                     t1364,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.7091868097068389),
                                                                         t1365,
                                                                         0.6691167437172596 * t1366,
                                                                     ),
                                                                 ),
                                                                 t1443,
-                                                            ) - math::add_mul(t1443, t35, t1444)
-                                                                + (math::mul_sub(
+                                                            ) - F::add_mul(t1443, t35, t1444)
+                                                                + (F::mul_sub(
                                                                     t396,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.22211900462375367),
                                                                         t1381,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.7091868097068389),
                                                                             t1382,
                                                                             0.6691167437172596 * t1383,
                                                                         ),
                                                                     ),
                                                                     t1445,
-                                                                ) - math::add_mul(t1445, t66, t1446))
-                                                                - (math::add_mul(
+                                                                ) - F::add_mul(t1445, t66, t1446))
+                                                                - (F::add_mul(
                                                                     t1447,
                                                                     t368,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.22211900462375367),
                                                                         t1397,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.7091868097068389),
                                                                             t1398,
                                                                             0.6691167437172596 * t1399,
                                                                         ),
                                                                     ),
-                                                                ) + math::sub_mul(t1447, t95, t1448)),
-                                                            math::mul_add(
+                                                                ) + F::sub_mul(t1447, t95, t1448)),
+                                                            F::mul_add(
                                                                 phi_d[6],
-                                                                math::mul_sub(
+                                                                F::mul_sub(
                                                                     t382,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.9433368173481008),
                                                                         t1364,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.3298306019258682,
                                                                             t1365,
                                                                             0.03643381765304362 * t1366,
                                                                         ),
                                                                     ),
                                                                     t1449,
-                                                                ) - math::add_mul(t1449, t36, t1444)
-                                                                    + (math::mul_sub(
+                                                                ) - F::add_mul(t1449, t36, t1444)
+                                                                    + (F::mul_sub(
                                                                         t396,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.9433368173481008),
                                                                             t1381,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 0.3298306019258682,
                                                                                 t1382,
                                                                                 0.03643381765304362 * t1383,
                                                                             ),
                                                                         ),
                                                                         t1450,
-                                                                    ) - math::add_mul(t1450, t67, t1446))
-                                                                    - (math::add_mul(
+                                                                    ) - F::add_mul(t1450, t67, t1446))
+                                                                    - (F::add_mul(
                                                                         t1451,
                                                                         t368,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.9433368173481008),
                                                                             t1397,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 0.3298306019258682,
                                                                                 t1398,
                                                                                 0.03643381765304362 * t1399,
                                                                             ),
                                                                         ),
-                                                                    ) + math::sub_mul(t1451, t96, t1448)),
+                                                                    ) + F::sub_mul(t1451, t96, t1448)),
                                                                 phi_d[7]
-                                                                    * (math::mul_sub(
+                                                                    * (F::mul_sub(
                                                                         t382,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.24653356124574333),
                                                                             t1364,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.623109816140827),
                                                                                 t1365,
                                                                                 (-0.74226367296833) * t1366,
                                                                             ),
                                                                         ),
                                                                         t1452,
-                                                                    ) - math::add_mul(t1452, t37, t1444)
-                                                                        + (math::mul_sub(
+                                                                    ) - F::add_mul(t1452, t37, t1444)
+                                                                        + (F::mul_sub(
                                                                             t396,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.24653356124574333),
                                                                                 t1381,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     (-0.623109816140827),
                                                                                     t1382,
                                                                                     (-0.74226367296833) * t1383,
                                                                                 ),
                                                                             ),
                                                                             t1453,
-                                                                        ) - math::add_mul(t1453, t68, t1446))
-                                                                        - (math::add_mul(
+                                                                        ) - F::add_mul(t1453, t68, t1446))
+                                                                        - (F::add_mul(
                                                                             t1454,
                                                                             t368,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.24653356124574333),
                                                                                 t1397,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     (-0.623109816140827),
                                                                                     t1398,
                                                                                     (-0.74226367296833) * t1399,
                                                                                 ),
                                                                             ),
-                                                                        ) + math::sub_mul(t1454, t97, t1448))),
+                                                                        ) + F::sub_mul(t1454, t97, t1448))),
                                                             ),
                                                         ),
                                                     ),
@@ -11182,92 +11013,80 @@ pub fn kernel(
             ),
         );
         jd[212] = t1455;
-        let t1456 = math::mul_add(t412, t520, t413 * t519);
+        let t1456 = F::mul_add(t412, t520, t413 * t519);
         let t1457 = chart[5] * t1456;
         let t1458 = t413 * t520;
         let t1459 = t412 * t519;
         let t1460 = t1458 - t1459;
-        let t1461 = math::sub_mul(t1457, chart[2], t1460);
+        let t1461 = F::sub_mul(t1457, chart[2], t1460);
         let t1462 = chart[3] * t1456;
-        let t1463 = math::sub_mul(t1462, chart[0], t1460);
+        let t1463 = F::sub_mul(t1462, chart[0], t1460);
         let t1464 = chart[4] * t1456;
-        let t1465 = math::sub_mul(t1464, chart[1], t1460);
+        let t1465 = F::sub_mul(t1464, chart[1], t1460);
         let t1466 = t527 * t421;
         let t1467 = t422 * t526;
-        let t1468 = math::mul_add(
+        let t1468 = F::mul_add(
             2.919654910151138,
             t1461,
-            math::mul_add((-13.759438499687377), t1463, 32.04329713379071 * t1465),
+            F::mul_add((-13.759438499687377), t1463, 32.04329713379071 * t1465),
         );
         let t1469 = t410 * t519;
         let t1470 = t1 * t1469;
         let t1471 = t409 * t532;
         let t1472 = t409 * t519;
         let t1473 = t8 * t1472;
-        let t1474 = math::mul_add(t410, t531, t2 * t1473);
+        let t1474 = F::mul_add(t410, t531, t2 * t1473);
         let t1475 = t1470 - t1471 - t1474;
         let t1476 = t7 * t1472;
-        let t1477 = math::sub_mul(t409 * t531, t1, t1473)
-            - math::mul_add(t410, t532, t2 * t1469);
-        let t1478 = math::sub_mul(t427 * t520, t4, t1476)
-            - math::sub_mul(t5 * t1477, t428, t519);
+        let t1477 = F::sub_mul(t409 * t531, t1, t1473)
+            - F::mul_add(t410, t532, t2 * t1469);
+        let t1478 = F::sub_mul(t427 * t520, t4, t1476)
+            - F::sub_mul(t5 * t1477, t428, t519);
         let t1479 = chart[2] * t1478;
-        let t1480 = math::mul_add(t428, t520, t4 * t1477);
-        let t1481 = math::mul_add(t427, t519, t5 * t1476);
+        let t1480 = F::mul_add(t428, t520, t4 * t1477);
+        let t1481 = F::mul_add(t427, t519, t5 * t1476);
         let t1482 = t1480 - t1481;
-        let t1483 = math::mul_add(
-            chart[8],
-            t1475,
-            math::add_mul(t1479, chart[5], t1482),
-        );
+        let t1483 = F::mul_add(chart[8], t1475, F::add_mul(t1479, chart[5], t1482));
         let t1484 = chart[0] * t1478;
-        let t1485 = math::mul_add(
-            chart[6],
-            t1475,
-            math::add_mul(t1484, chart[3], t1482),
-        );
+        let t1485 = F::mul_add(chart[6], t1475, F::add_mul(t1484, chart[3], t1482));
         let t1486 = chart[1] * t1478;
-        let t1487 = math::mul_add(
-            chart[7],
-            t1475,
-            math::add_mul(t1486, chart[4], t1482),
-        );
+        let t1487 = F::mul_add(chart[7], t1475, F::add_mul(t1486, chart[4], t1482));
         let t1488 = t542 * t434;
         let t1489 = t435 * t541;
-        let t1490 = math::mul_add(
+        let t1490 = F::mul_add(
             2.919654910151138,
             t1483,
-            math::mul_add((-13.759438499687377), t1485, 32.04329713379071 * t1487),
+            F::mul_add((-13.759438499687377), t1485, 32.04329713379071 * t1487),
         );
         let t1491 = t410 * t520;
         let t1492 = t409 * t520;
         let t1493 = t8 * t1492;
-        let t1494 = math::sub_mul(t409 * t543, t1, t1491)
-            + math::sub_mul(t2 * t1493, t410, t545);
+        let t1494 = F::sub_mul(t409 * t543, t1, t1491)
+            + F::sub_mul(t2 * t1493, t410, t545);
         let t1495 = chart[8] * t1494;
         let t1496 = t7 * t1492;
-        let t1497 = math::mul_add(t440, t520, t4 * t1496);
-        let t1498 = math::mul_add(t410, t543, t2 * t1491)
-            + math::mul_add(t409, t545, t1 * t1493);
+        let t1497 = F::mul_add(t440, t520, t4 * t1496);
+        let t1498 = F::mul_add(t410, t543, t2 * t1491)
+            + F::mul_add(t409, t545, t1 * t1493);
         let t1499 = t5 * t1498;
         let t1500 = t441 * t519;
         let t1501 = t1497 - (t1499 - t1500);
-        let t1502 = math::mul_add(t441, t520, t4 * t1498)
-            + math::sub_mul(t5 * t1496, t440, t519);
+        let t1502 = F::mul_add(t441, t520, t4 * t1498)
+            + F::sub_mul(t5 * t1496, t440, t519);
         let t1503 = chart[5] * t1502;
-        let t1504 = t1495 + math::mul_add(chart[2], t1501, t1503);
+        let t1504 = t1495 + F::mul_add(chart[2], t1501, t1503);
         let t1505 = chart[6] * t1494;
         let t1506 = chart[3] * t1502;
-        let t1507 = t1505 + math::mul_add(chart[0], t1501, t1506);
+        let t1507 = t1505 + F::mul_add(chart[0], t1501, t1506);
         let t1508 = chart[7] * t1494;
         let t1509 = chart[4] * t1502;
-        let t1510 = t1508 + math::mul_add(chart[1], t1501, t1509);
+        let t1510 = t1508 + F::mul_add(chart[1], t1501, t1509);
         let t1511 = t557 * t447;
         let t1512 = t448 * t556;
-        let t1513 = math::mul_add(
+        let t1513 = F::mul_add(
             2.919654910151138,
             t1504,
-            math::mul_add((-13.759438499687377), t1507, 32.04329713379071 * t1510),
+            F::mul_add((-13.759438499687377), t1507, 32.04329713379071 * t1510),
         );
         let t1514 = t527 * t450;
         let t1515 = t422 * t559;
@@ -11283,24 +11102,24 @@ pub fn kernel(
         let t1525 = t448 * t565;
         let t1526 = t568 * t458;
         let t1527 = t459 * t567;
-        let t1528 = math::mul_add(
+        let t1528 = F::mul_add(
             (-18.685031477804216),
             t1461,
-            math::mul_add((-23.451189259590578), t1463, 18.04744854348565 * t1465),
+            F::mul_add((-23.451189259590578), t1463, 18.04744854348565 * t1465),
         );
         let t1529 = t570 * t460;
         let t1530 = t461 * t569;
-        let t1531 = math::mul_add(
+        let t1531 = F::mul_add(
             (-18.685031477804216),
             t1483,
-            math::mul_add((-23.451189259590578), t1485, 18.04744854348565 * t1487),
+            F::mul_add((-23.451189259590578), t1485, 18.04744854348565 * t1487),
         );
         let t1532 = t572 * t462;
         let t1533 = t463 * t571;
-        let t1534 = math::mul_add(
+        let t1534 = F::mul_add(
             (-18.685031477804216),
             t1504,
-            math::mul_add((-23.451189259590578), t1507, 18.04744854348565 * t1510),
+            F::mul_add((-23.451189259590578), t1507, 18.04744854348565 * t1510),
         );
         let t1535 = t568 * t465;
         let t1536 = t459 * t574;
@@ -11316,24 +11135,24 @@ pub fn kernel(
         let t1546 = t463 * t580;
         let t1547 = t583 * t473;
         let t1548 = t474 * t582;
-        let t1549 = math::mul_add(
+        let t1549 = F::mul_add(
             (-24.39150489109207),
             t1461,
-            math::mul_add((-24.766863708779915), t1463, 4.049561137555262 * t1465),
+            F::mul_add((-24.766863708779915), t1463, 4.049561137555262 * t1465),
         );
         let t1550 = t585 * t475;
         let t1551 = t476 * t584;
-        let t1552 = math::mul_add(
+        let t1552 = F::mul_add(
             (-24.39150489109207),
             t1483,
-            math::mul_add((-24.766863708779915), t1485, 4.049561137555262 * t1487),
+            F::mul_add((-24.766863708779915), t1485, 4.049561137555262 * t1487),
         );
         let t1553 = t587 * t477;
         let t1554 = t478 * t586;
-        let t1555 = math::mul_add(
+        let t1555 = F::mul_add(
             (-24.39150489109207),
             t1504,
-            math::mul_add((-24.766863708779915), t1507, 4.049561137555262 * t1510),
+            F::mul_add((-24.766863708779915), t1507, 4.049561137555262 * t1510),
         );
         let t1556 = t583 * t480;
         let t1557 = t474 * t589;
@@ -11349,24 +11168,24 @@ pub fn kernel(
         let t1567 = t478 * t595;
         let t1568 = t598 * t488;
         let t1569 = t489 * t597;
-        let t1570 = math::mul_add(
+        let t1570 = F::mul_add(
             (-1.3229836675548654),
             t1461,
-            math::mul_add((-7.255189146392468), t1463, (-34.21552742563195) * t1465),
+            F::mul_add((-7.255189146392468), t1463, (-34.21552742563195) * t1465),
         );
         let t1571 = t600 * t490;
         let t1572 = t491 * t599;
-        let t1573 = math::mul_add(
+        let t1573 = F::mul_add(
             (-1.3229836675548654),
             t1483,
-            math::mul_add((-7.255189146392468), t1485, (-34.21552742563195) * t1487),
+            F::mul_add((-7.255189146392468), t1485, (-34.21552742563195) * t1487),
         );
         let t1574 = t602 * t492;
         let t1575 = t493 * t601;
-        let t1576 = math::mul_add(
+        let t1576 = F::mul_add(
             (-1.3229836675548654),
             t1504,
-            math::mul_add((-7.255189146392468), t1507, (-34.21552742563195) * t1510),
+            F::mul_add((-7.255189146392468), t1507, (-34.21552742563195) * t1510),
         );
         let t1577 = t598 * t495;
         let t1578 = t489 * t604;
@@ -11382,24 +11201,24 @@ pub fn kernel(
         let t1588 = t493 * t610;
         let t1589 = t613 * t503;
         let t1590 = t504 * t612;
-        let t1591 = math::mul_add(
+        let t1591 = F::mul_add(
             7.775222848617631,
             t1461,
-            math::mul_add(24.824938144826547, t1463, (-23.422291371554977) * t1465),
+            F::mul_add(24.824938144826547, t1463, (-23.422291371554977) * t1465),
         );
         let t1592 = t615 * t505;
         let t1593 = t506 * t614;
-        let t1594 = math::mul_add(
+        let t1594 = F::mul_add(
             7.775222848617631,
             t1483,
-            math::mul_add(24.824938144826547, t1485, (-23.422291371554977) * t1487),
+            F::mul_add(24.824938144826547, t1485, (-23.422291371554977) * t1487),
         );
         let t1595 = t617 * t507;
         let t1596 = t508 * t616;
-        let t1597 = math::mul_add(
+        let t1597 = F::mul_add(
             7.775222848617631,
             t1504,
-            math::mul_add(24.824938144826547, t1507, (-23.422291371554977) * t1510),
+            F::mul_add(24.824938144826547, t1507, (-23.422291371554977) * t1510),
         );
         let t1598 = t510 * t613;
         let t1599 = t504 * t619;
@@ -11413,620 +11232,616 @@ pub fn kernel(
         let t1607 = t506 * t624;
         let t1608 = t617 * t516;
         let t1609 = t508 * t625;
-        let t1610 = -math::mul_add(
+        let t1610 = -F::mul_add(
             phi_d[20],
-            math::mul_sub(
+            F::mul_sub(
                 t117,
-                math::mul_add(
+                F::mul_add(
                     (-0.08343136566249877),
                     t1461,
-                    math::mul_add(
-                        0.3931875751677145,
-                        t1463,
-                        (-0.9156651887875958) * t1465,
-                    ),
+                    F::mul_add(0.3931875751677145, t1463, (-0.9156651887875958) * t1465),
                 ),
                 t1466,
-            ) - math::add_mul(t1467, t83, t1468)
-                + (math::mul_sub(
+            ) - F::add_mul(t1467, t83, t1468)
+                + (F::mul_sub(
                     t138,
-                    math::mul_add(
+                    F::mul_add(
                         (-0.08343136566249877),
                         t1483,
-                        math::mul_add(
+                        F::mul_add(
                             0.3931875751677145,
                             t1485,
                             (-0.9156651887875958) * t1487,
                         ),
                     ),
                     t1488,
-                ) - math::add_mul(t1489, t23, t1490)
-                    + (math::mul_sub(
+                ) - F::add_mul(t1489, t23, t1490)
+                    + (F::mul_sub(
                         t160,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.08343136566249877),
                             t1504,
-                            math::mul_add(
+                            F::mul_add(
                                 0.3931875751677145,
                                 t1507,
                                 (-0.9156651887875958) * t1510,
                             ),
                         ),
                         t1511,
-                    ) - math::add_mul(t1512, t54, t1513))),
-            math::mul_add(
+                    ) - F::add_mul(t1512, t54, t1513))),
+            F::mul_add(
                 phi_d[19],
-                math::mul_sub(
+                F::mul_sub(
                     t117,
-                    math::mul_add(
+                    F::mul_add(
                         0.5587015443235339,
                         t1461,
-                        math::mul_add(
+                        F::mul_add(
                             0.7793242806800862,
                             t1463,
                             0.28373623299283635 * t1465,
                         ),
                     ),
                     t1514,
-                ) - math::add_mul(t1515, t84, t1468)
-                    + (math::mul_sub(
+                ) - F::add_mul(t1515, t84, t1468)
+                    + (F::mul_sub(
                         t138,
-                        math::mul_add(
+                        F::mul_add(
                             0.5587015443235339,
                             t1483,
-                            math::mul_add(
+                            F::mul_add(
                                 0.7793242806800862,
                                 t1485,
                                 0.28373623299283635 * t1487,
                             ),
                         ),
                         t1516,
-                    ) - math::add_mul(t1517, t24, t1490)
-                        + (math::mul_sub(
+                    ) - F::add_mul(t1517, t24, t1490)
+                        + (F::mul_sub(
                             t160,
-                            math::mul_add(
+                            F::mul_add(
                                 0.5587015443235339,
                                 t1504,
-                                math::mul_add(
+                                F::mul_add(
                                     0.7793242806800862,
                                     t1507,
                                     0.28373623299283635 * t1510,
                                 ),
                             ),
                             t1518,
-                        ) - math::add_mul(t1519, t55, t1513))),
-                math::mul_add(
+                        ) - F::add_mul(t1519, t55, t1513))),
+                F::mul_add(
                     phi_d[18],
-                    math::mul_sub(
+                    F::mul_sub(
                         t117,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.8251616760333631),
                             t1461,
-                            math::mul_add(
+                            F::mul_add(
                                 0.48791105365240456,
                                 t1463,
                                 0.2846945944861117 * t1465,
                             ),
                         ),
                         t1520,
-                    ) - math::add_mul(t1521, t85, t1468)
-                        + (math::mul_sub(
+                    ) - F::add_mul(t1521, t85, t1468)
+                        + (F::mul_sub(
                             t138,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8251616760333631),
                                 t1483,
-                                math::mul_add(
+                                F::mul_add(
                                     0.48791105365240456,
                                     t1485,
                                     0.2846945944861117 * t1487,
                                 ),
                             ),
                             t1522,
-                        ) - math::add_mul(t1523, t25, t1490)
-                            + (math::mul_sub(
+                        ) - F::add_mul(t1523, t25, t1490)
+                            + (F::mul_sub(
                                 t160,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8251616760333631),
                                     t1504,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.48791105365240456,
                                         t1507,
                                         0.2846945944861117 * t1510,
                                     ),
                                 ),
                                 t1524,
-                            ) - math::add_mul(t1525, t56, t1513))),
-                    math::mul_add(
+                            ) - F::add_mul(t1525, t56, t1513))),
+                    F::mul_add(
                         phi_d[17],
-                        math::mul_sub(
+                        F::mul_sub(
                             t197,
-                            math::mul_add(
+                            F::mul_add(
                                 0.5339018305723495,
                                 t1461,
-                                math::mul_add(
+                                F::mul_add(
                                     0.6700888485341229,
                                     t1463,
                                     (-0.5156837891399225) * t1465,
                                 ),
                             ),
                             t1526,
-                        ) - math::add_mul(t1527, t86, t1528)
-                            + (math::mul_sub(
+                        ) - F::add_mul(t1527, t86, t1528)
+                            + (F::mul_sub(
                                 t211,
-                                math::mul_add(
+                                F::mul_add(
                                     0.5339018305723495,
                                     t1483,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.6700888485341229,
                                         t1485,
                                         (-0.5156837891399225) * t1487,
                                     ),
                                 ),
                                 t1529,
-                            ) - math::add_mul(t1530, t26, t1531)
-                                + (math::mul_sub(
+                            ) - F::add_mul(t1530, t26, t1531)
+                                + (F::mul_sub(
                                     t225,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.5339018305723495,
                                         t1504,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6700888485341229,
                                             t1507,
                                             (-0.5156837891399225) * t1510,
                                         ),
                                     ),
                                     t1532,
-                                ) - math::add_mul(t1533, t57, t1534))),
-                        math::mul_add(
+                                ) - F::add_mul(t1533, t57, t1534))),
+                        F::mul_add(
                             phi_d[16],
-                            math::mul_sub(
+                            F::mul_sub(
                                 t197,
-                                math::mul_add(
+                                F::mul_add(
                                     0.347030182288091,
                                     t1461,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.38249471803223783,
                                         t1463,
                                         0.8563105997583664 * t1465,
                                     ),
                                 ),
                                 t1535,
-                            ) - math::add_mul(t1536, t87, t1528)
-                                + (math::mul_sub(
+                            ) - F::add_mul(t1536, t87, t1528)
+                                + (F::mul_sub(
                                     t211,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.347030182288091,
                                         t1483,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.38249471803223783,
                                             t1485,
                                             0.8563105997583664 * t1487,
                                         ),
                                     ),
                                     t1537,
-                                ) - math::add_mul(t1538, t27, t1531)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t1538, t27, t1531)
+                                    + (F::mul_sub(
                                         t225,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.347030182288091,
                                             t1504,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.38249471803223783,
                                                 t1507,
                                                 0.8563105997583664 * t1510,
                                             ),
                                         ),
                                         t1539,
-                                    ) - math::add_mul(t1540, t58, t1534))),
-                            math::mul_add(
+                                    ) - F::add_mul(t1540, t58, t1534))),
+                            F::mul_add(
                                 phi_d[15],
-                                math::mul_sub(
+                                F::mul_sub(
                                     t197,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.7710505093005183),
                                         t1461,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6361436360977393,
                                             t1463,
                                             0.028326425114347215 * t1465,
                                         ),
                                     ),
                                     t1541,
-                                ) - math::add_mul(t1542, t88, t1528)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t1542, t88, t1528)
+                                    + (F::mul_sub(
                                         t211,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7710505093005183),
                                             t1483,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.6361436360977393,
                                                 t1485,
                                                 0.028326425114347215 * t1487,
                                             ),
                                         ),
                                         t1543,
-                                    ) - math::add_mul(t1544, t28, t1531)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t1544, t28, t1531)
+                                        + (F::mul_sub(
                                             t225,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7710505093005183),
                                                 t1504,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.6361436360977393,
                                                     t1507,
                                                     0.028326425114347215 * t1510,
                                                 ),
                                             ),
                                             t1545,
-                                        ) - math::add_mul(t1546, t59, t1534))),
-                                math::mul_add(
+                                        ) - F::add_mul(t1546, t59, t1534))),
+                                F::mul_add(
                                     phi_d[14],
-                                    math::mul_sub(
+                                    F::mul_sub(
                                         t255,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6969738191191065,
                                             t1461,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7076989476887955,
                                                 t1463,
                                                 (-0.11571384922600325) * t1465,
                                             ),
                                         ),
                                         t1547,
-                                    ) - math::add_mul(t1548, t89, t1549)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t1548, t89, t1549)
+                                        + (F::mul_sub(
                                             t264,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.6969738191191065,
                                                 t1483,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.7076989476887955,
                                                     t1485,
                                                     (-0.11571384922600325) * t1487,
                                                 ),
                                             ),
                                             t1550,
-                                        ) - math::add_mul(t1551, t29, t1552)
-                                            + (math::mul_sub(
+                                        ) - F::add_mul(t1551, t29, t1552)
+                                            + (F::mul_sub(
                                                 t278,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.6969738191191065,
                                                     t1504,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.7076989476887955,
                                                         t1507,
                                                         (-0.11571384922600325) * t1510,
                                                     ),
                                                 ),
                                                 t1553,
-                                            ) - math::add_mul(t1554, t60, t1555))),
-                                    math::mul_add(
+                                            ) - F::add_mul(t1554, t60, t1555))),
+                                    F::mul_add(
                                         phi_d[13],
-                                        math::mul_sub(
+                                        F::mul_sub(
                                             t255,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.11333465803478206,
                                                 t1461,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.05062556292419449,
                                                     t1463,
                                                     0.9922662483762851 * t1465,
                                                 ),
                                             ),
                                             t1556,
-                                        ) - math::add_mul(t1557, t90, t1549)
-                                            + (math::mul_sub(
+                                        ) - F::add_mul(t1557, t90, t1549)
+                                            + (F::mul_sub(
                                                 t264,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.11333465803478206,
                                                     t1483,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.05062556292419449,
                                                         t1485,
                                                         0.9922662483762851 * t1487,
                                                     ),
                                                 ),
                                                 t1558,
-                                            ) - math::add_mul(t1559, t30, t1552)
-                                                + (math::mul_sub(
+                                            ) - F::add_mul(t1559, t30, t1552)
+                                                + (F::mul_sub(
                                                     t278,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.11333465803478206,
                                                         t1504,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.05062556292419449,
                                                             t1507,
                                                             0.9922662483762851 * t1510,
                                                         ),
                                                     ),
                                                     t1560,
-                                                ) - math::add_mul(t1561, t61, t1555))),
-                                        math::mul_add(
+                                                ) - F::add_mul(t1561, t61, t1555))),
+                                        F::mul_add(
                                             phi_d[12],
-                                            math::mul_sub(
+                                            F::mul_sub(
                                                 t255,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.7080838585581977),
                                                     t1461,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.7046979862457248,
                                                         t1463,
                                                         0.04492212629155428 * t1465,
                                                     ),
                                                 ),
                                                 t1562,
-                                            ) - math::add_mul(t1563, t91, t1549)
-                                                + (math::mul_sub(
+                                            ) - F::add_mul(t1563, t91, t1549)
+                                                + (F::mul_sub(
                                                     t264,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.7080838585581977),
                                                         t1483,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.7046979862457248,
                                                             t1485,
                                                             0.04492212629155428 * t1487,
                                                         ),
                                                     ),
                                                     t1564,
-                                                ) - math::add_mul(t1565, t31, t1552)
-                                                    + (math::mul_sub(
+                                                ) - F::add_mul(t1565, t31, t1552)
+                                                    + (F::mul_sub(
                                                         t278,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.7080838585581977),
                                                             t1504,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.7046979862457248,
                                                                 t1507,
                                                                 0.04492212629155428 * t1510,
                                                             ),
                                                         ),
                                                         t1566,
-                                                    ) - math::add_mul(t1567, t62, t1555))),
-                                            math::mul_add(
+                                                    ) - F::add_mul(t1567, t62, t1555))),
+                                            F::mul_add(
                                                 phi_d[11],
-                                                math::mul_sub(
+                                                F::mul_sub(
                                                     t308,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.03779857600992187,
                                                         t1461,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.2072829525810523,
                                                             t1463,
                                                             0.9775505333336498 * t1465,
                                                         ),
                                                     ),
                                                     t1568,
-                                                ) - math::add_mul(t1569, t92, t1570)
-                                                    + (math::mul_sub(
+                                                ) - F::add_mul(t1569, t92, t1570)
+                                                    + (F::mul_sub(
                                                         t322,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.03779857600992187,
                                                             t1483,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.2072829525810523,
                                                                 t1485,
                                                                 0.9775505333336498 * t1487,
                                                             ),
                                                         ),
                                                         t1571,
-                                                    ) - math::add_mul(t1572, t32, t1573)
-                                                        + (math::mul_sub(
+                                                    ) - F::add_mul(t1572, t32, t1573)
+                                                        + (F::mul_sub(
                                                             t336,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.03779857600992187,
                                                                 t1504,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.2072829525810523,
                                                                     t1507,
                                                                     0.9775505333336498 * t1510,
                                                                 ),
                                                             ),
                                                             t1574,
-                                                        ) - math::add_mul(t1575, t63, t1576))),
-                                                math::mul_add(
+                                                        ) - F::add_mul(t1575, t63, t1576))),
+                                                F::mul_add(
                                                     phi_d[10],
-                                                    math::mul_sub(
+                                                    F::mul_sub(
                                                         t308,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.8912514138595288),
                                                             t1461,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.4354251423748736),
                                                                 t1463,
                                                                 0.12679062536801342 * t1465,
                                                             ),
                                                         ),
                                                         t1577,
-                                                    ) - math::add_mul(t1578, t93, t1570)
-                                                        + (math::mul_sub(
+                                                    ) - F::add_mul(t1578, t93, t1570)
+                                                        + (F::mul_sub(
                                                             t322,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.8912514138595288),
                                                                 t1483,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.4354251423748736),
                                                                     t1485,
                                                                     0.12679062536801342 * t1487,
                                                                 ),
                                                             ),
                                                             t1579,
-                                                        ) - math::add_mul(t1580, t33, t1573)
-                                                            + (math::mul_sub(
+                                                        ) - F::add_mul(t1580, t33, t1573)
+                                                            + (F::mul_sub(
                                                                 t336,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.8912514138595288),
                                                                     t1504,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.4354251423748736),
                                                                         t1507,
                                                                         0.12679062536801342 * t1510,
                                                                     ),
                                                                 ),
                                                                 t1581,
-                                                            ) - math::add_mul(t1582, t64, t1576))),
-                                                    math::mul_add(
+                                                            ) - F::add_mul(t1582, t64, t1576))),
+                                                    F::mul_add(
                                                         phi_d[9],
-                                                        math::mul_sub(
+                                                        F::mul_sub(
                                                             t308,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.4519316153413179),
                                                                 t1461,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.8760358000430704,
                                                                     t1463,
                                                                     (-0.1682827742161528) * t1465,
                                                                 ),
                                                             ),
                                                             t1583,
-                                                        ) - math::add_mul(t1584, t94, t1570)
-                                                            + (math::mul_sub(
+                                                        ) - F::add_mul(t1584, t94, t1570)
+                                                            + (F::mul_sub(
                                                                 t322,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.4519316153413179),
                                                                     t1483,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.8760358000430704,
                                                                         t1485,
                                                                         (-0.1682827742161528) * t1487,
                                                                     ),
                                                                 ),
                                                                 t1585,
-                                                            ) - math::add_mul(t1586, t34, t1573)
-                                                                + (math::mul_sub(
+                                                            ) - F::add_mul(t1586, t34, t1573)
+                                                                + (F::mul_sub(
                                                                     t336,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.4519316153413179),
                                                                         t1504,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.8760358000430704,
                                                                             t1507,
                                                                             (-0.1682827742161528) * t1510,
                                                                         ),
                                                                     ),
                                                                     t1587,
-                                                                ) - math::add_mul(t1588, t65, t1576))),
-                                                        math::mul_add(
+                                                                ) - F::add_mul(t1588, t65, t1576))),
+                                                        F::mul_add(
                                                             phi_d[8],
-                                                            math::mul_sub(
+                                                            F::mul_sub(
                                                                 t368,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.22211900462375367),
                                                                     t1461,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.7091868097068389),
                                                                         t1463,
                                                                         0.6691167437172596 * t1465,
                                                                     ),
                                                                 ),
                                                                 t1589,
-                                                            ) - math::add_mul(t1590, t95, t1591)
-                                                                + (math::mul_sub(
+                                                            ) - F::add_mul(t1590, t95, t1591)
+                                                                + (F::mul_sub(
                                                                     t382,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.22211900462375367),
                                                                         t1483,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.7091868097068389),
                                                                             t1485,
                                                                             0.6691167437172596 * t1487,
                                                                         ),
                                                                     ),
                                                                     t1592,
-                                                                ) - math::add_mul(t1593, t35, t1594)
-                                                                    + (math::mul_sub(
+                                                                ) - F::add_mul(t1593, t35, t1594)
+                                                                    + (F::mul_sub(
                                                                         t396,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.22211900462375367),
                                                                             t1504,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.7091868097068389),
                                                                                 t1507,
                                                                                 0.6691167437172596 * t1510,
                                                                             ),
                                                                         ),
                                                                         t1595,
-                                                                    ) - math::add_mul(t1596, t66, t1597))),
-                                                            math::mul_add(
+                                                                    ) - F::add_mul(t1596, t66, t1597))),
+                                                            F::mul_add(
                                                                 phi_d[6],
-                                                                math::mul_sub(
+                                                                F::mul_sub(
                                                                     t368,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.9433368173481008),
                                                                         t1461,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.3298306019258682,
                                                                             t1463,
                                                                             0.03643381765304362 * t1465,
                                                                         ),
                                                                     ),
                                                                     t1598,
-                                                                ) - math::add_mul(t1599, t96, t1591)
-                                                                    + (math::mul_sub(
+                                                                ) - F::add_mul(t1599, t96, t1591)
+                                                                    + (F::mul_sub(
                                                                         t382,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.9433368173481008),
                                                                             t1483,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 0.3298306019258682,
                                                                                 t1485,
                                                                                 0.03643381765304362 * t1487,
                                                                             ),
                                                                         ),
                                                                         t1600,
-                                                                    ) - math::add_mul(t1601, t36, t1594)
-                                                                        + (math::mul_sub(
+                                                                    ) - F::add_mul(t1601, t36, t1594)
+                                                                        + (F::mul_sub(
                                                                             t396,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.9433368173481008),
                                                                                 t1504,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     0.3298306019258682,
                                                                                     t1507,
                                                                                     0.03643381765304362 * t1510,
                                                                                 ),
                                                                             ),
                                                                             t1602,
-                                                                        ) - math::add_mul(t1603, t67, t1597))),
+                                                                        ) - F::add_mul(t1603, t67, t1597))),
                                                                 phi_d[7]
-                                                                    * (math::mul_sub(
+                                                                    * (F::mul_sub(
                                                                         t368,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.24653356124574333),
                                                                             t1461,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.623109816140827),
                                                                                 t1463,
                                                                                 (-0.74226367296833) * t1465,
                                                                             ),
                                                                         ),
                                                                         t1604,
-                                                                    ) - math::add_mul(t1605, t97, t1591)
-                                                                        + (math::mul_sub(
+                                                                    ) - F::add_mul(t1605, t97, t1591)
+                                                                        + (F::mul_sub(
                                                                             t382,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.24653356124574333),
                                                                                 t1483,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     (-0.623109816140827),
                                                                                     t1485,
                                                                                     (-0.74226367296833) * t1487,
                                                                                 ),
                                                                             ),
                                                                             t1606,
-                                                                        ) - math::add_mul(t1607, t37, t1594)
-                                                                            + (math::mul_sub(
+                                                                        ) - F::add_mul(t1607, t37, t1594)
+                                                                            + (F::mul_sub(
                                                                                 t396,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     (-0.24653356124574333),
                                                                                     t1504,
-                                                                                    math::mul_add(
+                                                                                    F::mul_add(
                                                                                         (-0.623109816140827),
                                                                                         t1507,
                                                                                         (-0.74226367296833) * t1510,
                                                                                     ),
                                                                                 ),
                                                                                 t1608,
-                                                                            ) - math::add_mul(t1609, t68, t1597)))),
+                                                                            ) - F::add_mul(t1609, t68, t1597)))),
                                                             ),
                                                         ),
                                                     ),
@@ -12072,167 +11887,153 @@ pub fn kernel(
         jd[992] = t1624;
         let t1625 = -t449;
         jd[1044] = t1625;
-        let t1626 = -math::mul_add(
+        let t1626 = -F::mul_add(
             phi_d[8],
-            math::mul_add(t633, t503, math::mul_add(t639, t505, t645 * t507)),
-            math::mul_add(
+            F::mul_add(t633, t503, F::mul_add(t639, t505, t645 * t507)),
+            F::mul_add(
                 phi_d[6],
-                math::mul_add(t633, t510, math::mul_add(t639, t511, t645 * t512)),
-                phi_d[7]
-                    * math::mul_add(t633, t514, math::mul_add(t639, t515, t645 * t516)),
+                F::mul_add(t633, t510, F::mul_add(t639, t511, t645 * t512)),
+                phi_d[7] * F::mul_add(t633, t514, F::mul_add(t639, t515, t645 * t516)),
             ),
         );
         jd[1876] = t1626;
-        let t1627 = -math::mul_add(
+        let t1627 = -F::mul_add(
             phi_d[8],
-            math::mul_add(t652, t503, math::mul_add(t655, t505, t658 * t507)),
-            math::mul_add(
+            F::mul_add(t652, t503, F::mul_add(t655, t505, t658 * t507)),
+            F::mul_add(
                 phi_d[6],
-                math::mul_add(t652, t510, math::mul_add(t655, t511, t658 * t512)),
-                phi_d[7]
-                    * math::mul_add(t652, t514, math::mul_add(t655, t515, t658 * t516)),
+                F::mul_add(t652, t510, F::mul_add(t655, t511, t658 * t512)),
+                phi_d[7] * F::mul_add(t652, t514, F::mul_add(t655, t515, t658 * t516)),
             ),
         );
         jd[1928] = t1627;
-        let t1628 = -math::mul_add(
+        let t1628 = -F::mul_add(
             phi_d[8],
-            math::mul_add(t663, t503, math::mul_add(t664, t505, t665 * t507)),
-            math::mul_add(
+            F::mul_add(t663, t503, F::mul_add(t664, t505, t665 * t507)),
+            F::mul_add(
                 phi_d[6],
-                math::mul_add(t663, t510, math::mul_add(t664, t511, t665 * t512)),
-                phi_d[7]
-                    * math::mul_add(t663, t514, math::mul_add(t664, t515, t665 * t516)),
+                F::mul_add(t663, t510, F::mul_add(t664, t511, t665 * t512)),
+                phi_d[7] * F::mul_add(t663, t514, F::mul_add(t664, t515, t665 * t516)),
             ),
         );
         jd[1980] = t1628;
-        let t1629 = -math::mul_add(
+        let t1629 = -F::mul_add(
             phi_d[11],
-            math::mul_add(t676, t488, math::mul_add(t682, t490, t688 * t492)),
-            math::mul_add(
+            F::mul_add(t676, t488, F::mul_add(t682, t490, t688 * t492)),
+            F::mul_add(
                 phi_d[10],
-                math::mul_add(t676, t495, math::mul_add(t682, t496, t688 * t497)),
-                phi_d[9]
-                    * math::mul_add(t676, t499, math::mul_add(t682, t500, t688 * t501)),
+                F::mul_add(t676, t495, F::mul_add(t682, t496, t688 * t497)),
+                phi_d[9] * F::mul_add(t676, t499, F::mul_add(t682, t500, t688 * t501)),
             ),
         );
         jd[2032] = t1629;
-        let t1630 = -math::mul_add(
+        let t1630 = -F::mul_add(
             phi_d[11],
-            math::mul_add(t697, t488, math::mul_add(t700, t490, t703 * t492)),
-            math::mul_add(
+            F::mul_add(t697, t488, F::mul_add(t700, t490, t703 * t492)),
+            F::mul_add(
                 phi_d[10],
-                math::mul_add(t697, t495, math::mul_add(t700, t496, t703 * t497)),
-                phi_d[9]
-                    * math::mul_add(t697, t499, math::mul_add(t700, t500, t703 * t501)),
+                F::mul_add(t697, t495, F::mul_add(t700, t496, t703 * t497)),
+                phi_d[9] * F::mul_add(t697, t499, F::mul_add(t700, t500, t703 * t501)),
             ),
         );
         jd[2084] = t1630;
-        let t1631 = -math::mul_add(
+        let t1631 = -F::mul_add(
             phi_d[11],
-            math::mul_add(t708, t488, math::mul_add(t709, t490, t710 * t492)),
-            math::mul_add(
+            F::mul_add(t708, t488, F::mul_add(t709, t490, t710 * t492)),
+            F::mul_add(
                 phi_d[10],
-                math::mul_add(t708, t495, math::mul_add(t709, t496, t710 * t497)),
-                phi_d[9]
-                    * math::mul_add(t708, t499, math::mul_add(t709, t500, t710 * t501)),
+                F::mul_add(t708, t495, F::mul_add(t709, t496, t710 * t497)),
+                phi_d[9] * F::mul_add(t708, t499, F::mul_add(t709, t500, t710 * t501)),
             ),
         );
         jd[2136] = t1631;
-        let t1632 = -math::mul_add(
+        let t1632 = -F::mul_add(
             phi_d[14],
-            math::mul_add(t715, t473, t719 * t477),
-            math::mul_add(
+            F::mul_add(t715, t473, t719 * t477),
+            F::mul_add(
                 phi_d[13],
-                math::mul_add(t715, t480, t719 * t482),
-                phi_d[12] * math::mul_add(t715, t484, t719 * t486),
+                F::mul_add(t715, t480, t719 * t482),
+                phi_d[12] * F::mul_add(t715, t484, t719 * t486),
             ),
         );
         jd[2188] = t1632;
-        let t1633 = -math::mul_add(
+        let t1633 = -F::mul_add(
             phi_d[14],
-            math::mul_add(t727, t473, math::sub_mul(t730 * t475, t735, t477)),
-            math::mul_add(
+            F::mul_add(t727, t473, F::sub_mul(t730 * t475, t735, t477)),
+            F::mul_add(
                 phi_d[13],
-                math::mul_add(t727, t480, math::sub_mul(t730 * t481, t735, t482)),
-                phi_d[12]
-                    * math::mul_add(t727, t484, math::sub_mul(t730 * t485, t735, t486)),
+                F::mul_add(t727, t480, F::sub_mul(t730 * t481, t735, t482)),
+                phi_d[12] * F::mul_add(t727, t484, F::sub_mul(t730 * t485, t735, t486)),
             ),
         );
         jd[2240] = t1633;
-        let t1634 = -math::mul_add(
+        let t1634 = -F::mul_add(
             phi_d[14],
-            math::mul_add(t740, t473, math::sub_mul(t741 * t475, t742, t477)),
-            math::mul_add(
+            F::mul_add(t740, t473, F::sub_mul(t741 * t475, t742, t477)),
+            F::mul_add(
                 phi_d[13],
-                math::mul_add(t740, t480, math::sub_mul(t741 * t481, t742, t482)),
-                phi_d[12]
-                    * math::mul_add(t740, t484, math::sub_mul(t741 * t485, t742, t486)),
+                F::mul_add(t740, t480, F::sub_mul(t741 * t481, t742, t482)),
+                phi_d[12] * F::mul_add(t740, t484, F::sub_mul(t741 * t485, t742, t486)),
             ),
         );
         jd[2292] = t1634;
-        let t1635 = -math::mul_add(
+        let t1635 = -F::mul_add(
             phi_d[17],
-            math::mul_add(t753, t458, math::mul_add(t759, t460, t765 * t462)),
-            math::mul_add(
+            F::mul_add(t753, t458, F::mul_add(t759, t460, t765 * t462)),
+            F::mul_add(
                 phi_d[16],
-                math::mul_add(t753, t465, math::mul_add(t759, t466, t765 * t467)),
-                phi_d[15]
-                    * math::mul_add(t753, t469, math::mul_add(t759, t470, t765 * t471)),
+                F::mul_add(t753, t465, F::mul_add(t759, t466, t765 * t467)),
+                phi_d[15] * F::mul_add(t753, t469, F::mul_add(t759, t470, t765 * t471)),
             ),
         );
         jd[2344] = t1635;
-        let t1636 = -math::mul_add(
+        let t1636 = -F::mul_add(
             phi_d[17],
-            math::mul_add(t774, t458, math::mul_add(t777, t460, t780 * t462)),
-            math::mul_add(
+            F::mul_add(t774, t458, F::mul_add(t777, t460, t780 * t462)),
+            F::mul_add(
                 phi_d[16],
-                math::mul_add(t774, t465, math::mul_add(t777, t466, t780 * t467)),
-                phi_d[15]
-                    * math::mul_add(t774, t469, math::mul_add(t777, t470, t780 * t471)),
+                F::mul_add(t774, t465, F::mul_add(t777, t466, t780 * t467)),
+                phi_d[15] * F::mul_add(t774, t469, F::mul_add(t777, t470, t780 * t471)),
             ),
         );
         jd[2396] = t1636;
-        let t1637 = -math::mul_add(
+        let t1637 = -F::mul_add(
             phi_d[17],
-            math::mul_add(t785, t458, math::mul_add(t786, t460, t787 * t462)),
-            math::mul_add(
+            F::mul_add(t785, t458, F::mul_add(t786, t460, t787 * t462)),
+            F::mul_add(
                 phi_d[16],
-                math::mul_add(t785, t465, math::mul_add(t786, t466, t787 * t467)),
-                phi_d[15]
-                    * math::mul_add(t785, t469, math::mul_add(t786, t470, t787 * t471)),
+                F::mul_add(t785, t465, F::mul_add(t786, t466, t787 * t467)),
+                phi_d[15] * F::mul_add(t785, t469, F::mul_add(t786, t470, t787 * t471)),
             ),
         );
         jd[2448] = t1637;
-        let t1638 = -math::mul_add(
+        let t1638 = -F::mul_add(
             phi_d[20],
-            math::mul_add(t798, t421, math::mul_add(t804, t434, t810 * t447)),
-            math::mul_add(
+            F::mul_add(t798, t421, F::mul_add(t804, t434, t810 * t447)),
+            F::mul_add(
                 phi_d[19],
-                math::mul_add(t798, t450, math::mul_add(t804, t451, t810 * t452)),
-                phi_d[18]
-                    * math::mul_add(t798, t454, math::mul_add(t804, t455, t810 * t456)),
+                F::mul_add(t798, t450, F::mul_add(t804, t451, t810 * t452)),
+                phi_d[18] * F::mul_add(t798, t454, F::mul_add(t804, t455, t810 * t456)),
             ),
         );
         jd[2500] = t1638;
-        let t1639 = -math::mul_add(
+        let t1639 = -F::mul_add(
             phi_d[20],
-            math::mul_add(t819, t421, math::mul_add(t822, t434, t825 * t447)),
-            math::mul_add(
+            F::mul_add(t819, t421, F::mul_add(t822, t434, t825 * t447)),
+            F::mul_add(
                 phi_d[19],
-                math::mul_add(t819, t450, math::mul_add(t822, t451, t825 * t452)),
-                phi_d[18]
-                    * math::mul_add(t819, t454, math::mul_add(t822, t455, t825 * t456)),
+                F::mul_add(t819, t450, F::mul_add(t822, t451, t825 * t452)),
+                phi_d[18] * F::mul_add(t819, t454, F::mul_add(t822, t455, t825 * t456)),
             ),
         );
         jd[2552] = t1639;
-        let t1640 = -math::mul_add(
+        let t1640 = -F::mul_add(
             phi_d[20],
-            math::mul_add(t830, t421, math::mul_add(t831, t434, t832 * t447)),
-            math::mul_add(
+            F::mul_add(t830, t421, F::mul_add(t831, t434, t832 * t447)),
+            F::mul_add(
                 phi_d[19],
-                math::mul_add(t830, t450, math::mul_add(t831, t451, t832 * t452)),
-                phi_d[18]
-                    * math::mul_add(t830, t454, math::mul_add(t831, t455, t832 * t456)),
+                F::mul_add(t830, t450, F::mul_add(t831, t451, t832 * t452)),
+                phi_d[18] * F::mul_add(t830, t454, F::mul_add(t831, t455, t832 * t456)),
             ),
         );
         jd[2604] = t1640;
@@ -12240,515 +12041,515 @@ pub fn kernel(
         jd[57] = t884;
         jd[109] = t887;
         let t1641 = t530 - t528;
-        let t1642 = math::sub_mul(t1145, t4, t1641) - t1147;
-        let t1643 = math::add_mul(t1150, t5, t1641) - t1149;
-        let t1644 = t1144 + math::sub_mul(chart[2] * t1642, chart[5], t1643);
-        let t1645 = t1153 + math::sub_mul(chart[0] * t1642, chart[3], t1643);
-        let t1646 = t1155 + math::sub_mul(chart[1] * t1642, chart[4], t1643);
-        let t1647 = math::mul_add(
+        let t1642 = F::sub_mul(t1145, t4, t1641) - t1147;
+        let t1643 = F::add_mul(t1150, t5, t1641) - t1149;
+        let t1644 = t1144 + F::sub_mul(chart[2] * t1642, chart[5], t1643);
+        let t1645 = t1153 + F::sub_mul(chart[0] * t1642, chart[3], t1643);
+        let t1646 = t1155 + F::sub_mul(chart[1] * t1642, chart[4], t1643);
+        let t1647 = F::mul_add(
             2.919654910151138,
             t1644,
-            math::mul_add((-13.759438499687377), t1645, 32.04329713379071 * t1646),
+            F::mul_add((-13.759438499687377), t1645, 32.04329713379071 * t1646),
         );
         let t1648 = t549 - t548;
         let t1649 = t2 * t1648;
         let t1650 = t1 * t1648;
-        let t1651 = t1162 - math::add_mul(t1161, t5, t1650);
-        let t1652 = t1164 - math::sub_mul(t1165, t4, t1650);
-        let t1653 = math::mul_add(
+        let t1651 = t1162 - F::add_mul(t1161, t5, t1650);
+        let t1652 = t1164 - F::sub_mul(t1165, t4, t1650);
+        let t1653 = F::mul_add(
             chart[8],
             t1649,
-            math::mul_add(chart[2], t1651, chart[5] * t1652),
+            F::mul_add(chart[2], t1651, chart[5] * t1652),
         );
-        let t1654 = math::mul_add(
+        let t1654 = F::mul_add(
             chart[6],
             t1649,
-            math::mul_add(chart[0], t1651, chart[3] * t1652),
+            F::mul_add(chart[0], t1651, chart[3] * t1652),
         );
-        let t1655 = math::mul_add(
+        let t1655 = F::mul_add(
             chart[7],
             t1649,
-            math::mul_add(chart[1], t1651, chart[4] * t1652),
+            F::mul_add(chart[1], t1651, chart[4] * t1652),
         );
-        let t1656 = math::mul_add(
+        let t1656 = F::mul_add(
             2.919654910151138,
             t1653,
-            math::mul_add((-13.759438499687377), t1654, 32.04329713379071 * t1655),
+            F::mul_add((-13.759438499687377), t1654, 32.04329713379071 * t1655),
         );
-        let t1657 = math::mul_add(
+        let t1657 = F::mul_add(
             (-18.685031477804216),
             t1644,
-            math::mul_add((-23.451189259590578), t1645, 18.04744854348565 * t1646),
+            F::mul_add((-23.451189259590578), t1645, 18.04744854348565 * t1646),
         );
-        let t1658 = math::mul_add(
+        let t1658 = F::mul_add(
             (-18.685031477804216),
             t1653,
-            math::mul_add((-23.451189259590578), t1654, 18.04744854348565 * t1655),
+            F::mul_add((-23.451189259590578), t1654, 18.04744854348565 * t1655),
         );
-        let t1659 = math::mul_add(
+        let t1659 = F::mul_add(
             (-24.39150489109207),
             t1644,
-            math::mul_add((-24.766863708779915), t1645, 4.049561137555262 * t1646),
+            F::mul_add((-24.766863708779915), t1645, 4.049561137555262 * t1646),
         );
-        let t1660 = math::mul_add(
+        let t1660 = F::mul_add(
             (-24.39150489109207),
             t1653,
-            math::mul_add((-24.766863708779915), t1654, 4.049561137555262 * t1655),
+            F::mul_add((-24.766863708779915), t1654, 4.049561137555262 * t1655),
         );
-        let t1661 = math::mul_add(
+        let t1661 = F::mul_add(
             (-1.3229836675548654),
             t1644,
-            math::mul_add((-7.255189146392468), t1645, (-34.21552742563195) * t1646),
+            F::mul_add((-7.255189146392468), t1645, (-34.21552742563195) * t1646),
         );
-        let t1662 = math::mul_add(
+        let t1662 = F::mul_add(
             (-1.3229836675548654),
             t1653,
-            math::mul_add((-7.255189146392468), t1654, (-34.21552742563195) * t1655),
+            F::mul_add((-7.255189146392468), t1654, (-34.21552742563195) * t1655),
         );
-        let t1663 = math::mul_add(
+        let t1663 = F::mul_add(
             7.775222848617631,
             t1644,
-            math::mul_add(24.824938144826547, t1645, (-23.422291371554977) * t1646),
+            F::mul_add(24.824938144826547, t1645, (-23.422291371554977) * t1646),
         );
-        let t1664 = math::mul_add(
+        let t1664 = F::mul_add(
             7.775222848617631,
             t1653,
-            math::mul_add(24.824938144826547, t1654, (-23.422291371554977) * t1655),
+            F::mul_add(24.824938144826547, t1654, (-23.422291371554977) * t1655),
         );
-        let t1665 = -math::mul_add(
+        let t1665 = -F::mul_add(
             phi_d[20],
             t1138 - t1140 - (t1139 + t1142)
-                + (math::mul_sub(
+                + (F::mul_sub(
                     t138,
-                    math::mul_add(
+                    F::mul_add(
                         (-0.08343136566249877),
                         t1644,
-                        math::mul_add(
+                        F::mul_add(
                             0.3931875751677145,
                             t1645,
                             (-0.9156651887875958) * t1646,
                         ),
                     ),
                     t1158,
-                ) - math::add_mul(t1157, t23, t1647)
-                    + (math::mul_sub(
+                ) - F::add_mul(t1157, t23, t1647)
+                    + (F::mul_sub(
                         t160,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.08343136566249877),
                             t1653,
-                            math::mul_add(
+                            F::mul_add(
                                 0.3931875751677145,
                                 t1654,
                                 (-0.9156651887875958) * t1655,
                             ),
                         ),
                         t1172,
-                    ) - math::add_mul(t1171, t54, t1656))),
-            math::mul_add(
+                    ) - F::add_mul(t1171, t54, t1656))),
+            F::mul_add(
                 phi_d[19],
                 t1174 - t1176 - (t1175 + t1177)
-                    + (math::mul_sub(
+                    + (F::mul_sub(
                         t138,
-                        math::mul_add(
+                        F::mul_add(
                             0.5587015443235339,
                             t1644,
-                            math::mul_add(
+                            F::mul_add(
                                 0.7793242806800862,
                                 t1645,
                                 0.28373623299283635 * t1646,
                             ),
                         ),
                         t1179,
-                    ) - math::add_mul(t1178, t24, t1647)
-                        + (math::mul_sub(
+                    ) - F::add_mul(t1178, t24, t1647)
+                        + (F::mul_sub(
                             t160,
-                            math::mul_add(
+                            F::mul_add(
                                 0.5587015443235339,
                                 t1653,
-                                math::mul_add(
+                                F::mul_add(
                                     0.7793242806800862,
                                     t1654,
                                     0.28373623299283635 * t1655,
                                 ),
                             ),
                             t1181,
-                        ) - math::add_mul(t1180, t55, t1656))),
-                math::mul_add(
+                        ) - F::add_mul(t1180, t55, t1656))),
+                F::mul_add(
                     phi_d[18],
                     t1182 - t1184 - (t1183 + t1185)
-                        + (math::mul_sub(
+                        + (F::mul_sub(
                             t138,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8251616760333631),
                                 t1644,
-                                math::mul_add(
+                                F::mul_add(
                                     0.48791105365240456,
                                     t1645,
                                     0.2846945944861117 * t1646,
                                 ),
                             ),
                             t1187,
-                        ) - math::add_mul(t1186, t25, t1647)
-                            + (math::mul_sub(
+                        ) - F::add_mul(t1186, t25, t1647)
+                            + (F::mul_sub(
                                 t160,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8251616760333631),
                                     t1653,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.48791105365240456,
                                         t1654,
                                         0.2846945944861117 * t1655,
                                     ),
                                 ),
                                 t1189,
-                            ) - math::add_mul(t1188, t56, t1656))),
-                    math::mul_add(
+                            ) - F::add_mul(t1188, t56, t1656))),
+                    F::mul_add(
                         phi_d[17],
                         t1190 - t1192 - (t1191 + t1194)
-                            + (math::mul_sub(
+                            + (F::mul_sub(
                                 t211,
-                                math::mul_add(
+                                F::mul_add(
                                     0.5339018305723495,
                                     t1644,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.6700888485341229,
                                         t1645,
                                         (-0.5156837891399225) * t1646,
                                     ),
                                 ),
                                 t1196,
-                            ) - math::add_mul(t1195, t26, t1657)
-                                + (math::mul_sub(
+                            ) - F::add_mul(t1195, t26, t1657)
+                                + (F::mul_sub(
                                     t225,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.5339018305723495,
                                         t1653,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6700888485341229,
                                             t1654,
                                             (-0.5156837891399225) * t1655,
                                         ),
                                     ),
                                     t1199,
-                                ) - math::add_mul(t1198, t57, t1658))),
-                        math::mul_add(
+                                ) - F::add_mul(t1198, t57, t1658))),
+                        F::mul_add(
                             phi_d[16],
                             t1201 - t1203 - (t1202 + t1204)
-                                + (math::mul_sub(
+                                + (F::mul_sub(
                                     t211,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.347030182288091,
                                         t1644,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.38249471803223783,
                                             t1645,
                                             0.8563105997583664 * t1646,
                                         ),
                                     ),
                                     t1206,
-                                ) - math::add_mul(t1205, t27, t1657)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t1205, t27, t1657)
+                                    + (F::mul_sub(
                                         t225,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.347030182288091,
                                             t1653,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.38249471803223783,
                                                 t1654,
                                                 0.8563105997583664 * t1655,
                                             ),
                                         ),
                                         t1208,
-                                    ) - math::add_mul(t1207, t58, t1658))),
-                            math::mul_add(
+                                    ) - F::add_mul(t1207, t58, t1658))),
+                            F::mul_add(
                                 phi_d[15],
                                 t1209 - t1211 - (t1210 + t1212)
-                                    + (math::mul_sub(
+                                    + (F::mul_sub(
                                         t211,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7710505093005183),
                                             t1644,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.6361436360977393,
                                                 t1645,
                                                 0.028326425114347215 * t1646,
                                             ),
                                         ),
                                         t1214,
-                                    ) - math::add_mul(t1213, t28, t1657)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t1213, t28, t1657)
+                                        + (F::mul_sub(
                                             t225,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7710505093005183),
                                                 t1653,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.6361436360977393,
                                                     t1654,
                                                     0.028326425114347215 * t1655,
                                                 ),
                                             ),
                                             t1216,
-                                        ) - math::add_mul(t1215, t59, t1658))),
-                                math::mul_add(
+                                        ) - F::add_mul(t1215, t59, t1658))),
+                                F::mul_add(
                                     phi_d[14],
                                     t1217 - t1219 - (t1218 + t1221)
-                                        + (math::mul_sub(
+                                        + (F::mul_sub(
                                             t264,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.6969738191191065,
                                                 t1644,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.7076989476887955,
                                                     t1645,
                                                     (-0.11571384922600325) * t1646,
                                                 ),
                                             ),
                                             t1223,
-                                        ) - math::add_mul(t1222, t29, t1659)
-                                            + (math::mul_sub(
+                                        ) - F::add_mul(t1222, t29, t1659)
+                                            + (F::mul_sub(
                                                 t278,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.6969738191191065,
                                                     t1653,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.7076989476887955,
                                                         t1654,
                                                         (-0.11571384922600325) * t1655,
                                                     ),
                                                 ),
                                                 t1226,
-                                            ) - math::add_mul(t1225, t60, t1660))),
-                                    math::mul_add(
+                                            ) - F::add_mul(t1225, t60, t1660))),
+                                    F::mul_add(
                                         phi_d[13],
                                         t1228 - t1230 - (t1229 + t1231)
-                                            + (math::mul_sub(
+                                            + (F::mul_sub(
                                                 t264,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.11333465803478206,
                                                     t1644,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.05062556292419449,
                                                         t1645,
                                                         0.9922662483762851 * t1646,
                                                     ),
                                                 ),
                                                 t1233,
-                                            ) - math::add_mul(t1232, t30, t1659)
-                                                + (math::mul_sub(
+                                            ) - F::add_mul(t1232, t30, t1659)
+                                                + (F::mul_sub(
                                                     t278,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.11333465803478206,
                                                         t1653,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.05062556292419449,
                                                             t1654,
                                                             0.9922662483762851 * t1655,
                                                         ),
                                                     ),
                                                     t1235,
-                                                ) - math::add_mul(t1234, t61, t1660))),
-                                        math::mul_add(
+                                                ) - F::add_mul(t1234, t61, t1660))),
+                                        F::mul_add(
                                             phi_d[12],
                                             t1236 - t1238 - (t1237 + t1239)
-                                                + (math::mul_sub(
+                                                + (F::mul_sub(
                                                     t264,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.7080838585581977),
                                                         t1644,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.7046979862457248,
                                                             t1645,
                                                             0.04492212629155428 * t1646,
                                                         ),
                                                     ),
                                                     t1241,
-                                                ) - math::add_mul(t1240, t31, t1659)
-                                                    + (math::mul_sub(
+                                                ) - F::add_mul(t1240, t31, t1659)
+                                                    + (F::mul_sub(
                                                         t278,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.7080838585581977),
                                                             t1653,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.7046979862457248,
                                                                 t1654,
                                                                 0.04492212629155428 * t1655,
                                                             ),
                                                         ),
                                                         t1243,
-                                                    ) - math::add_mul(t1242, t62, t1660))),
-                                            math::mul_add(
+                                                    ) - F::add_mul(t1242, t62, t1660))),
+                                            F::mul_add(
                                                 phi_d[11],
                                                 t1244 - t1246 - (t1245 + t1248)
-                                                    + (math::mul_sub(
+                                                    + (F::mul_sub(
                                                         t322,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.03779857600992187,
                                                             t1644,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.2072829525810523,
                                                                 t1645,
                                                                 0.9775505333336498 * t1646,
                                                             ),
                                                         ),
                                                         t1250,
-                                                    ) - math::add_mul(t1249, t32, t1661)
-                                                        + (math::mul_sub(
+                                                    ) - F::add_mul(t1249, t32, t1661)
+                                                        + (F::mul_sub(
                                                             t336,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.03779857600992187,
                                                                 t1653,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.2072829525810523,
                                                                     t1654,
                                                                     0.9775505333336498 * t1655,
                                                                 ),
                                                             ),
                                                             t1253,
-                                                        ) - math::add_mul(t1252, t63, t1662))),
-                                                math::mul_add(
+                                                        ) - F::add_mul(t1252, t63, t1662))),
+                                                F::mul_add(
                                                     phi_d[10],
                                                     t1255 - t1257 - (t1256 + t1258)
-                                                        + (math::mul_sub(
+                                                        + (F::mul_sub(
                                                             t322,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.8912514138595288),
                                                                 t1644,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.4354251423748736),
                                                                     t1645,
                                                                     0.12679062536801342 * t1646,
                                                                 ),
                                                             ),
                                                             t1260,
-                                                        ) - math::add_mul(t1259, t33, t1661)
-                                                            + (math::mul_sub(
+                                                        ) - F::add_mul(t1259, t33, t1661)
+                                                            + (F::mul_sub(
                                                                 t336,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.8912514138595288),
                                                                     t1653,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.4354251423748736),
                                                                         t1654,
                                                                         0.12679062536801342 * t1655,
                                                                     ),
                                                                 ),
                                                                 t1262,
-                                                            ) - math::add_mul(t1261, t64, t1662))),
-                                                    math::mul_add(
+                                                            ) - F::add_mul(t1261, t64, t1662))),
+                                                    F::mul_add(
                                                         phi_d[9],
                                                         t1263 - t1265 - (t1264 + t1266)
-                                                            + (math::mul_sub(
+                                                            + (F::mul_sub(
                                                                 t322,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.4519316153413179),
                                                                     t1644,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.8760358000430704,
                                                                         t1645,
                                                                         (-0.1682827742161528) * t1646,
                                                                     ),
                                                                 ),
                                                                 t1268,
-                                                            ) - math::add_mul(t1267, t34, t1661)
-                                                                + (math::mul_sub(
+                                                            ) - F::add_mul(t1267, t34, t1661)
+                                                                + (F::mul_sub(
                                                                     t336,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.4519316153413179),
                                                                         t1653,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.8760358000430704,
                                                                             t1654,
                                                                             (-0.1682827742161528) * t1655,
                                                                         ),
                                                                     ),
                                                                     t1270,
-                                                                ) - math::add_mul(t1269, t65, t1662))),
-                                                        math::mul_add(
+                                                                ) - F::add_mul(t1269, t65, t1662))),
+                                                        F::mul_add(
                                                             phi_d[8],
                                                             t1271 - t1273 - (t1272 + t1275)
-                                                                + (math::mul_sub(
+                                                                + (F::mul_sub(
                                                                     t382,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.22211900462375367),
                                                                         t1644,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.7091868097068389),
                                                                             t1645,
                                                                             0.6691167437172596 * t1646,
                                                                         ),
                                                                     ),
                                                                     t1277,
-                                                                ) - math::add_mul(t1276, t35, t1663)
-                                                                    + (math::mul_sub(
+                                                                ) - F::add_mul(t1276, t35, t1663)
+                                                                    + (F::mul_sub(
                                                                         t396,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.22211900462375367),
                                                                             t1653,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.7091868097068389),
                                                                                 t1654,
                                                                                 0.6691167437172596 * t1655,
                                                                             ),
                                                                         ),
                                                                         t1280,
-                                                                    ) - math::add_mul(t1279, t66, t1664))),
-                                                            math::mul_add(
+                                                                    ) - F::add_mul(t1279, t66, t1664))),
+                                                            F::mul_add(
                                                                 phi_d[6],
                                                                 t1282 - t1284 - (t1283 + t1285)
-                                                                    + (math::mul_sub(
+                                                                    + (F::mul_sub(
                                                                         t382,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.9433368173481008),
                                                                             t1644,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 0.3298306019258682,
                                                                                 t1645,
                                                                                 0.03643381765304362 * t1646,
                                                                             ),
                                                                         ),
                                                                         t1287,
-                                                                    ) - math::add_mul(t1286, t36, t1663)
-                                                                        + (math::mul_sub(
+                                                                    ) - F::add_mul(t1286, t36, t1663)
+                                                                        + (F::mul_sub(
                                                                             t396,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.9433368173481008),
                                                                                 t1653,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     0.3298306019258682,
                                                                                     t1654,
                                                                                     0.03643381765304362 * t1655,
                                                                                 ),
                                                                             ),
                                                                             t1289,
-                                                                        ) - math::add_mul(t1288, t67, t1664))),
+                                                                        ) - F::add_mul(t1288, t67, t1664))),
                                                                 phi_d[7]
                                                                     * (t1290 - t1292 - (t1291 + t1293)
-                                                                        + (math::mul_sub(
+                                                                        + (F::mul_sub(
                                                                             t382,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.24653356124574333),
                                                                                 t1644,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     (-0.623109816140827),
                                                                                     t1645,
                                                                                     (-0.74226367296833) * t1646,
                                                                                 ),
                                                                             ),
                                                                             t1295,
-                                                                        ) - math::add_mul(t1294, t37, t1663)
-                                                                            + (math::mul_sub(
+                                                                        ) - F::add_mul(t1294, t37, t1663)
+                                                                            + (F::mul_sub(
                                                                                 t396,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     (-0.24653356124574333),
                                                                                     t1653,
-                                                                                    math::mul_add(
+                                                                                    F::mul_add(
                                                                                         (-0.623109816140827),
                                                                                         t1654,
                                                                                         (-0.74226367296833) * t1655,
                                                                                     ),
                                                                                 ),
                                                                                 t1297,
-                                                                            ) - math::add_mul(t1296, t68, t1664)))),
+                                                                            ) - F::add_mul(t1296, t68, t1664)))),
                                                             ),
                                                         ),
                                                     ),
@@ -12765,719 +12566,703 @@ pub fn kernel(
         );
         jd[161] = t1665;
         let t1666 = t1459 - t1458;
-        let t1667 = math::add_mul(t1457, chart[2], t1666);
-        let t1668 = math::add_mul(t1462, chart[0], t1666);
-        let t1669 = math::add_mul(t1464, chart[1], t1666);
-        let t1670 = math::mul_add(
+        let t1667 = F::add_mul(t1457, chart[2], t1666);
+        let t1668 = F::add_mul(t1462, chart[0], t1666);
+        let t1669 = F::add_mul(t1464, chart[1], t1666);
+        let t1670 = F::mul_add(
             2.919654910151138,
             t1667,
-            math::mul_add((-13.759438499687377), t1668, 32.04329713379071 * t1669),
+            F::mul_add((-13.759438499687377), t1668, 32.04329713379071 * t1669),
         );
         let t1671 = t1481 - t1480;
         let t1672 = t1474 + (t1471 - t1470);
-        let t1673 = math::sub_mul(
-            math::sub_mul(t1479, chart[5], t1671),
-            chart[8],
-            t1672,
-        );
-        let t1674 = math::sub_mul(
-            math::sub_mul(t1484, chart[3], t1671),
-            chart[6],
-            t1672,
-        );
-        let t1675 = math::sub_mul(
-            math::sub_mul(t1486, chart[4], t1671),
-            chart[7],
-            t1672,
-        );
-        let t1676 = math::mul_add(
+        let t1673 = F::sub_mul(F::sub_mul(t1479, chart[5], t1671), chart[8], t1672);
+        let t1674 = F::sub_mul(F::sub_mul(t1484, chart[3], t1671), chart[6], t1672);
+        let t1675 = F::sub_mul(F::sub_mul(t1486, chart[4], t1671), chart[7], t1672);
+        let t1676 = F::mul_add(
             2.919654910151138,
             t1673,
-            math::mul_add((-13.759438499687377), t1674, 32.04329713379071 * t1675),
+            F::mul_add((-13.759438499687377), t1674, 32.04329713379071 * t1675),
         );
         let t1677 = t1497 + (t1500 - t1499);
-        let t1678 = t1495 + math::add_mul(t1503, chart[2], t1677);
-        let t1679 = t1505 + math::add_mul(t1506, chart[0], t1677);
-        let t1680 = t1508 + math::add_mul(t1509, chart[1], t1677);
-        let t1681 = math::mul_add(
+        let t1678 = t1495 + F::add_mul(t1503, chart[2], t1677);
+        let t1679 = t1505 + F::add_mul(t1506, chart[0], t1677);
+        let t1680 = t1508 + F::add_mul(t1509, chart[1], t1677);
+        let t1681 = F::mul_add(
             2.919654910151138,
             t1678,
-            math::mul_add((-13.759438499687377), t1679, 32.04329713379071 * t1680),
+            F::mul_add((-13.759438499687377), t1679, 32.04329713379071 * t1680),
         );
-        let t1682 = math::mul_add(
+        let t1682 = F::mul_add(
             (-18.685031477804216),
             t1667,
-            math::mul_add((-23.451189259590578), t1668, 18.04744854348565 * t1669),
+            F::mul_add((-23.451189259590578), t1668, 18.04744854348565 * t1669),
         );
-        let t1683 = math::mul_add(
+        let t1683 = F::mul_add(
             (-18.685031477804216),
             t1673,
-            math::mul_add((-23.451189259590578), t1674, 18.04744854348565 * t1675),
+            F::mul_add((-23.451189259590578), t1674, 18.04744854348565 * t1675),
         );
-        let t1684 = math::mul_add(
+        let t1684 = F::mul_add(
             (-18.685031477804216),
             t1678,
-            math::mul_add((-23.451189259590578), t1679, 18.04744854348565 * t1680),
+            F::mul_add((-23.451189259590578), t1679, 18.04744854348565 * t1680),
         );
-        let t1685 = math::mul_add(
+        let t1685 = F::mul_add(
             (-24.39150489109207),
             t1667,
-            math::mul_add((-24.766863708779915), t1668, 4.049561137555262 * t1669),
+            F::mul_add((-24.766863708779915), t1668, 4.049561137555262 * t1669),
         );
-        let t1686 = math::mul_add(
+        let t1686 = F::mul_add(
             (-24.39150489109207),
             t1673,
-            math::mul_add((-24.766863708779915), t1674, 4.049561137555262 * t1675),
+            F::mul_add((-24.766863708779915), t1674, 4.049561137555262 * t1675),
         );
-        let t1687 = math::mul_add(
+        let t1687 = F::mul_add(
             (-24.39150489109207),
             t1678,
-            math::mul_add((-24.766863708779915), t1679, 4.049561137555262 * t1680),
+            F::mul_add((-24.766863708779915), t1679, 4.049561137555262 * t1680),
         );
-        let t1688 = math::mul_add(
+        let t1688 = F::mul_add(
             (-1.3229836675548654),
             t1667,
-            math::mul_add((-7.255189146392468), t1668, (-34.21552742563195) * t1669),
+            F::mul_add((-7.255189146392468), t1668, (-34.21552742563195) * t1669),
         );
-        let t1689 = math::mul_add(
+        let t1689 = F::mul_add(
             (-1.3229836675548654),
             t1673,
-            math::mul_add((-7.255189146392468), t1674, (-34.21552742563195) * t1675),
+            F::mul_add((-7.255189146392468), t1674, (-34.21552742563195) * t1675),
         );
-        let t1690 = math::mul_add(
+        let t1690 = F::mul_add(
             (-1.3229836675548654),
             t1678,
-            math::mul_add((-7.255189146392468), t1679, (-34.21552742563195) * t1680),
+            F::mul_add((-7.255189146392468), t1679, (-34.21552742563195) * t1680),
         );
-        let t1691 = math::mul_add(
+        let t1691 = F::mul_add(
             7.775222848617631,
             t1667,
-            math::mul_add(24.824938144826547, t1668, (-23.422291371554977) * t1669),
+            F::mul_add(24.824938144826547, t1668, (-23.422291371554977) * t1669),
         );
-        let t1692 = math::mul_add(
+        let t1692 = F::mul_add(
             7.775222848617631,
             t1673,
-            math::mul_add(24.824938144826547, t1674, (-23.422291371554977) * t1675),
+            F::mul_add(24.824938144826547, t1674, (-23.422291371554977) * t1675),
         );
-        let t1693 = math::mul_add(
+        let t1693 = F::mul_add(
             7.775222848617631,
             t1678,
-            math::mul_add(24.824938144826547, t1679, (-23.422291371554977) * t1680),
+            F::mul_add(24.824938144826547, t1679, (-23.422291371554977) * t1680),
         );
-        let t1694 = -math::mul_add(
+        let t1694 = -F::mul_add(
             phi_d[20],
-            math::mul_sub(
+            F::mul_sub(
                 t117,
-                math::mul_add(
+                F::mul_add(
                     (-0.08343136566249877),
                     t1667,
-                    math::mul_add(
-                        0.3931875751677145,
-                        t1668,
-                        (-0.9156651887875958) * t1669,
-                    ),
+                    F::mul_add(0.3931875751677145, t1668, (-0.9156651887875958) * t1669),
                 ),
                 t1467,
-            ) - math::add_mul(t1466, t83, t1670)
-                + (math::mul_sub(
+            ) - F::add_mul(t1466, t83, t1670)
+                + (F::mul_sub(
                     t138,
-                    math::mul_add(
+                    F::mul_add(
                         (-0.08343136566249877),
                         t1673,
-                        math::mul_add(
+                        F::mul_add(
                             0.3931875751677145,
                             t1674,
                             (-0.9156651887875958) * t1675,
                         ),
                     ),
                     t1489,
-                ) - math::add_mul(t1488, t23, t1676)
-                    + (math::mul_sub(
+                ) - F::add_mul(t1488, t23, t1676)
+                    + (F::mul_sub(
                         t160,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.08343136566249877),
                             t1678,
-                            math::mul_add(
+                            F::mul_add(
                                 0.3931875751677145,
                                 t1679,
                                 (-0.9156651887875958) * t1680,
                             ),
                         ),
                         t1512,
-                    ) - math::add_mul(t1511, t54, t1681))),
-            math::mul_add(
+                    ) - F::add_mul(t1511, t54, t1681))),
+            F::mul_add(
                 phi_d[19],
-                math::mul_sub(
+                F::mul_sub(
                     t117,
-                    math::mul_add(
+                    F::mul_add(
                         0.5587015443235339,
                         t1667,
-                        math::mul_add(
+                        F::mul_add(
                             0.7793242806800862,
                             t1668,
                             0.28373623299283635 * t1669,
                         ),
                     ),
                     t1515,
-                ) - math::add_mul(t1514, t84, t1670)
-                    + (math::mul_sub(
+                ) - F::add_mul(t1514, t84, t1670)
+                    + (F::mul_sub(
                         t138,
-                        math::mul_add(
+                        F::mul_add(
                             0.5587015443235339,
                             t1673,
-                            math::mul_add(
+                            F::mul_add(
                                 0.7793242806800862,
                                 t1674,
                                 0.28373623299283635 * t1675,
                             ),
                         ),
                         t1517,
-                    ) - math::add_mul(t1516, t24, t1676)
-                        + (math::mul_sub(
+                    ) - F::add_mul(t1516, t24, t1676)
+                        + (F::mul_sub(
                             t160,
-                            math::mul_add(
+                            F::mul_add(
                                 0.5587015443235339,
                                 t1678,
-                                math::mul_add(
+                                F::mul_add(
                                     0.7793242806800862,
                                     t1679,
                                     0.28373623299283635 * t1680,
                                 ),
                             ),
                             t1519,
-                        ) - math::add_mul(t1518, t55, t1681))),
-                math::mul_add(
+                        ) - F::add_mul(t1518, t55, t1681))),
+                F::mul_add(
                     phi_d[18],
-                    math::mul_sub(
+                    F::mul_sub(
                         t117,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.8251616760333631),
                             t1667,
-                            math::mul_add(
+                            F::mul_add(
                                 0.48791105365240456,
                                 t1668,
                                 0.2846945944861117 * t1669,
                             ),
                         ),
                         t1521,
-                    ) - math::add_mul(t1520, t85, t1670)
-                        + (math::mul_sub(
+                    ) - F::add_mul(t1520, t85, t1670)
+                        + (F::mul_sub(
                             t138,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8251616760333631),
                                 t1673,
-                                math::mul_add(
+                                F::mul_add(
                                     0.48791105365240456,
                                     t1674,
                                     0.2846945944861117 * t1675,
                                 ),
                             ),
                             t1523,
-                        ) - math::add_mul(t1522, t25, t1676)
-                            + (math::mul_sub(
+                        ) - F::add_mul(t1522, t25, t1676)
+                            + (F::mul_sub(
                                 t160,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8251616760333631),
                                     t1678,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.48791105365240456,
                                         t1679,
                                         0.2846945944861117 * t1680,
                                     ),
                                 ),
                                 t1525,
-                            ) - math::add_mul(t1524, t56, t1681))),
-                    math::mul_add(
+                            ) - F::add_mul(t1524, t56, t1681))),
+                    F::mul_add(
                         phi_d[17],
-                        math::mul_sub(
+                        F::mul_sub(
                             t197,
-                            math::mul_add(
+                            F::mul_add(
                                 0.5339018305723495,
                                 t1667,
-                                math::mul_add(
+                                F::mul_add(
                                     0.6700888485341229,
                                     t1668,
                                     (-0.5156837891399225) * t1669,
                                 ),
                             ),
                             t1527,
-                        ) - math::add_mul(t1526, t86, t1682)
-                            + (math::mul_sub(
+                        ) - F::add_mul(t1526, t86, t1682)
+                            + (F::mul_sub(
                                 t211,
-                                math::mul_add(
+                                F::mul_add(
                                     0.5339018305723495,
                                     t1673,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.6700888485341229,
                                         t1674,
                                         (-0.5156837891399225) * t1675,
                                     ),
                                 ),
                                 t1530,
-                            ) - math::add_mul(t1529, t26, t1683)
-                                + (math::mul_sub(
+                            ) - F::add_mul(t1529, t26, t1683)
+                                + (F::mul_sub(
                                     t225,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.5339018305723495,
                                         t1678,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6700888485341229,
                                             t1679,
                                             (-0.5156837891399225) * t1680,
                                         ),
                                     ),
                                     t1533,
-                                ) - math::add_mul(t1532, t57, t1684))),
-                        math::mul_add(
+                                ) - F::add_mul(t1532, t57, t1684))),
+                        F::mul_add(
                             phi_d[16],
-                            math::mul_sub(
+                            F::mul_sub(
                                 t197,
-                                math::mul_add(
+                                F::mul_add(
                                     0.347030182288091,
                                     t1667,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.38249471803223783,
                                         t1668,
                                         0.8563105997583664 * t1669,
                                     ),
                                 ),
                                 t1536,
-                            ) - math::add_mul(t1535, t87, t1682)
-                                + (math::mul_sub(
+                            ) - F::add_mul(t1535, t87, t1682)
+                                + (F::mul_sub(
                                     t211,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.347030182288091,
                                         t1673,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.38249471803223783,
                                             t1674,
                                             0.8563105997583664 * t1675,
                                         ),
                                     ),
                                     t1538,
-                                ) - math::add_mul(t1537, t27, t1683)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t1537, t27, t1683)
+                                    + (F::mul_sub(
                                         t225,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.347030182288091,
                                             t1678,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.38249471803223783,
                                                 t1679,
                                                 0.8563105997583664 * t1680,
                                             ),
                                         ),
                                         t1540,
-                                    ) - math::add_mul(t1539, t58, t1684))),
-                            math::mul_add(
+                                    ) - F::add_mul(t1539, t58, t1684))),
+                            F::mul_add(
                                 phi_d[15],
-                                math::mul_sub(
+                                F::mul_sub(
                                     t197,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.7710505093005183),
                                         t1667,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6361436360977393,
                                             t1668,
                                             0.028326425114347215 * t1669,
                                         ),
                                     ),
                                     t1542,
-                                ) - math::add_mul(t1541, t88, t1682)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t1541, t88, t1682)
+                                    + (F::mul_sub(
                                         t211,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7710505093005183),
                                             t1673,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.6361436360977393,
                                                 t1674,
                                                 0.028326425114347215 * t1675,
                                             ),
                                         ),
                                         t1544,
-                                    ) - math::add_mul(t1543, t28, t1683)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t1543, t28, t1683)
+                                        + (F::mul_sub(
                                             t225,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7710505093005183),
                                                 t1678,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.6361436360977393,
                                                     t1679,
                                                     0.028326425114347215 * t1680,
                                                 ),
                                             ),
                                             t1546,
-                                        ) - math::add_mul(t1545, t59, t1684))),
-                                math::mul_add(
+                                        ) - F::add_mul(t1545, t59, t1684))),
+                                F::mul_add(
                                     phi_d[14],
-                                    math::mul_sub(
+                                    F::mul_sub(
                                         t255,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6969738191191065,
                                             t1667,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7076989476887955,
                                                 t1668,
                                                 (-0.11571384922600325) * t1669,
                                             ),
                                         ),
                                         t1548,
-                                    ) - math::add_mul(t1547, t89, t1685)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t1547, t89, t1685)
+                                        + (F::mul_sub(
                                             t264,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.6969738191191065,
                                                 t1673,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.7076989476887955,
                                                     t1674,
                                                     (-0.11571384922600325) * t1675,
                                                 ),
                                             ),
                                             t1551,
-                                        ) - math::add_mul(t1550, t29, t1686)
-                                            + (math::mul_sub(
+                                        ) - F::add_mul(t1550, t29, t1686)
+                                            + (F::mul_sub(
                                                 t278,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.6969738191191065,
                                                     t1678,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.7076989476887955,
                                                         t1679,
                                                         (-0.11571384922600325) * t1680,
                                                     ),
                                                 ),
                                                 t1554,
-                                            ) - math::add_mul(t1553, t60, t1687))),
-                                    math::mul_add(
+                                            ) - F::add_mul(t1553, t60, t1687))),
+                                    F::mul_add(
                                         phi_d[13],
-                                        math::mul_sub(
+                                        F::mul_sub(
                                             t255,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.11333465803478206,
                                                 t1667,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.05062556292419449,
                                                     t1668,
                                                     0.9922662483762851 * t1669,
                                                 ),
                                             ),
                                             t1557,
-                                        ) - math::add_mul(t1556, t90, t1685)
-                                            + (math::mul_sub(
+                                        ) - F::add_mul(t1556, t90, t1685)
+                                            + (F::mul_sub(
                                                 t264,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.11333465803478206,
                                                     t1673,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.05062556292419449,
                                                         t1674,
                                                         0.9922662483762851 * t1675,
                                                     ),
                                                 ),
                                                 t1559,
-                                            ) - math::add_mul(t1558, t30, t1686)
-                                                + (math::mul_sub(
+                                            ) - F::add_mul(t1558, t30, t1686)
+                                                + (F::mul_sub(
                                                     t278,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.11333465803478206,
                                                         t1678,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.05062556292419449,
                                                             t1679,
                                                             0.9922662483762851 * t1680,
                                                         ),
                                                     ),
                                                     t1561,
-                                                ) - math::add_mul(t1560, t61, t1687))),
-                                        math::mul_add(
+                                                ) - F::add_mul(t1560, t61, t1687))),
+                                        F::mul_add(
                                             phi_d[12],
-                                            math::mul_sub(
+                                            F::mul_sub(
                                                 t255,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.7080838585581977),
                                                     t1667,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.7046979862457248,
                                                         t1668,
                                                         0.04492212629155428 * t1669,
                                                     ),
                                                 ),
                                                 t1563,
-                                            ) - math::add_mul(t1562, t91, t1685)
-                                                + (math::mul_sub(
+                                            ) - F::add_mul(t1562, t91, t1685)
+                                                + (F::mul_sub(
                                                     t264,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.7080838585581977),
                                                         t1673,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.7046979862457248,
                                                             t1674,
                                                             0.04492212629155428 * t1675,
                                                         ),
                                                     ),
                                                     t1565,
-                                                ) - math::add_mul(t1564, t31, t1686)
-                                                    + (math::mul_sub(
+                                                ) - F::add_mul(t1564, t31, t1686)
+                                                    + (F::mul_sub(
                                                         t278,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.7080838585581977),
                                                             t1678,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.7046979862457248,
                                                                 t1679,
                                                                 0.04492212629155428 * t1680,
                                                             ),
                                                         ),
                                                         t1567,
-                                                    ) - math::add_mul(t1566, t62, t1687))),
-                                            math::mul_add(
+                                                    ) - F::add_mul(t1566, t62, t1687))),
+                                            F::mul_add(
                                                 phi_d[11],
-                                                math::mul_sub(
+                                                F::mul_sub(
                                                     t308,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.03779857600992187,
                                                         t1667,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.2072829525810523,
                                                             t1668,
                                                             0.9775505333336498 * t1669,
                                                         ),
                                                     ),
                                                     t1569,
-                                                ) - math::add_mul(t1568, t92, t1688)
-                                                    + (math::mul_sub(
+                                                ) - F::add_mul(t1568, t92, t1688)
+                                                    + (F::mul_sub(
                                                         t322,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.03779857600992187,
                                                             t1673,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.2072829525810523,
                                                                 t1674,
                                                                 0.9775505333336498 * t1675,
                                                             ),
                                                         ),
                                                         t1572,
-                                                    ) - math::add_mul(t1571, t32, t1689)
-                                                        + (math::mul_sub(
+                                                    ) - F::add_mul(t1571, t32, t1689)
+                                                        + (F::mul_sub(
                                                             t336,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.03779857600992187,
                                                                 t1678,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.2072829525810523,
                                                                     t1679,
                                                                     0.9775505333336498 * t1680,
                                                                 ),
                                                             ),
                                                             t1575,
-                                                        ) - math::add_mul(t1574, t63, t1690))),
-                                                math::mul_add(
+                                                        ) - F::add_mul(t1574, t63, t1690))),
+                                                F::mul_add(
                                                     phi_d[10],
-                                                    math::mul_sub(
+                                                    F::mul_sub(
                                                         t308,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.8912514138595288),
                                                             t1667,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.4354251423748736),
                                                                 t1668,
                                                                 0.12679062536801342 * t1669,
                                                             ),
                                                         ),
                                                         t1578,
-                                                    ) - math::add_mul(t1577, t93, t1688)
-                                                        + (math::mul_sub(
+                                                    ) - F::add_mul(t1577, t93, t1688)
+                                                        + (F::mul_sub(
                                                             t322,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.8912514138595288),
                                                                 t1673,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.4354251423748736),
                                                                     t1674,
                                                                     0.12679062536801342 * t1675,
                                                                 ),
                                                             ),
                                                             t1580,
-                                                        ) - math::add_mul(t1579, t33, t1689)
-                                                            + (math::mul_sub(
+                                                        ) - F::add_mul(t1579, t33, t1689)
+                                                            + (F::mul_sub(
                                                                 t336,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.8912514138595288),
                                                                     t1678,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.4354251423748736),
                                                                         t1679,
                                                                         0.12679062536801342 * t1680,
                                                                     ),
                                                                 ),
                                                                 t1582,
-                                                            ) - math::add_mul(t1581, t64, t1690))),
-                                                    math::mul_add(
+                                                            ) - F::add_mul(t1581, t64, t1690))),
+                                                    F::mul_add(
                                                         phi_d[9],
-                                                        math::mul_sub(
+                                                        F::mul_sub(
                                                             t308,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.4519316153413179),
                                                                 t1667,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.8760358000430704,
                                                                     t1668,
                                                                     (-0.1682827742161528) * t1669,
                                                                 ),
                                                             ),
                                                             t1584,
-                                                        ) - math::add_mul(t1583, t94, t1688)
-                                                            + (math::mul_sub(
+                                                        ) - F::add_mul(t1583, t94, t1688)
+                                                            + (F::mul_sub(
                                                                 t322,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.4519316153413179),
                                                                     t1673,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.8760358000430704,
                                                                         t1674,
                                                                         (-0.1682827742161528) * t1675,
                                                                     ),
                                                                 ),
                                                                 t1586,
-                                                            ) - math::add_mul(t1585, t34, t1689)
-                                                                + (math::mul_sub(
+                                                            ) - F::add_mul(t1585, t34, t1689)
+                                                                + (F::mul_sub(
                                                                     t336,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.4519316153413179),
                                                                         t1678,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.8760358000430704,
                                                                             t1679,
                                                                             (-0.1682827742161528) * t1680,
                                                                         ),
                                                                     ),
                                                                     t1588,
-                                                                ) - math::add_mul(t1587, t65, t1690))),
-                                                        math::mul_add(
+                                                                ) - F::add_mul(t1587, t65, t1690))),
+                                                        F::mul_add(
                                                             phi_d[8],
-                                                            math::mul_sub(
+                                                            F::mul_sub(
                                                                 t368,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.22211900462375367),
                                                                     t1667,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.7091868097068389),
                                                                         t1668,
                                                                         0.6691167437172596 * t1669,
                                                                     ),
                                                                 ),
                                                                 t1590,
-                                                            ) - math::add_mul(t1589, t95, t1691)
-                                                                + (math::mul_sub(
+                                                            ) - F::add_mul(t1589, t95, t1691)
+                                                                + (F::mul_sub(
                                                                     t382,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.22211900462375367),
                                                                         t1673,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.7091868097068389),
                                                                             t1674,
                                                                             0.6691167437172596 * t1675,
                                                                         ),
                                                                     ),
                                                                     t1593,
-                                                                ) - math::add_mul(t1592, t35, t1692)
-                                                                    + (math::mul_sub(
+                                                                ) - F::add_mul(t1592, t35, t1692)
+                                                                    + (F::mul_sub(
                                                                         t396,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.22211900462375367),
                                                                             t1678,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.7091868097068389),
                                                                                 t1679,
                                                                                 0.6691167437172596 * t1680,
                                                                             ),
                                                                         ),
                                                                         t1596,
-                                                                    ) - math::add_mul(t1595, t66, t1693))),
-                                                            math::mul_add(
+                                                                    ) - F::add_mul(t1595, t66, t1693))),
+                                                            F::mul_add(
                                                                 phi_d[6],
-                                                                math::mul_sub(
+                                                                F::mul_sub(
                                                                     t368,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.9433368173481008),
                                                                         t1667,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.3298306019258682,
                                                                             t1668,
                                                                             0.03643381765304362 * t1669,
                                                                         ),
                                                                     ),
                                                                     t1599,
-                                                                ) - math::add_mul(t1598, t96, t1691)
-                                                                    + (math::mul_sub(
+                                                                ) - F::add_mul(t1598, t96, t1691)
+                                                                    + (F::mul_sub(
                                                                         t382,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.9433368173481008),
                                                                             t1673,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 0.3298306019258682,
                                                                                 t1674,
                                                                                 0.03643381765304362 * t1675,
                                                                             ),
                                                                         ),
                                                                         t1601,
-                                                                    ) - math::add_mul(t1600, t36, t1692)
-                                                                        + (math::mul_sub(
+                                                                    ) - F::add_mul(t1600, t36, t1692)
+                                                                        + (F::mul_sub(
                                                                             t396,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.9433368173481008),
                                                                                 t1678,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     0.3298306019258682,
                                                                                     t1679,
                                                                                     0.03643381765304362 * t1680,
                                                                                 ),
                                                                             ),
                                                                             t1603,
-                                                                        ) - math::add_mul(t1602, t67, t1693))),
+                                                                        ) - F::add_mul(t1602, t67, t1693))),
                                                                 phi_d[7]
-                                                                    * (math::mul_sub(
+                                                                    * (F::mul_sub(
                                                                         t368,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.24653356124574333),
                                                                             t1667,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.623109816140827),
                                                                                 t1668,
                                                                                 (-0.74226367296833) * t1669,
                                                                             ),
                                                                         ),
                                                                         t1605,
-                                                                    ) - math::add_mul(t1604, t97, t1691)
-                                                                        + (math::mul_sub(
+                                                                    ) - F::add_mul(t1604, t97, t1691)
+                                                                        + (F::mul_sub(
                                                                             t382,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.24653356124574333),
                                                                                 t1673,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     (-0.623109816140827),
                                                                                     t1674,
                                                                                     (-0.74226367296833) * t1675,
                                                                                 ),
                                                                             ),
                                                                             t1607,
-                                                                        ) - math::add_mul(t1606, t37, t1692)
-                                                                            + (math::mul_sub(
+                                                                        ) - F::add_mul(t1606, t37, t1692)
+                                                                            + (F::mul_sub(
                                                                                 t396,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     (-0.24653356124574333),
                                                                                     t1678,
-                                                                                    math::mul_add(
+                                                                                    F::mul_add(
                                                                                         (-0.623109816140827),
                                                                                         t1679,
                                                                                         (-0.74226367296833) * t1680,
                                                                                     ),
                                                                                 ),
                                                                                 t1609,
-                                                                            ) - math::add_mul(t1608, t68, t1693)))),
+                                                                            ) - F::add_mul(t1608, t68, t1693)))),
                                                             ),
                                                         ),
                                                     ),
@@ -13495,86 +13280,86 @@ pub fn kernel(
         jd[213] = t1694;
         let t1695 = t5 * 0.25;
         let t1696 = t4 * 0.25;
-        let t1697 = math::sub_mul(t76 * t1695, t73, t1696);
-        let t1698 = math::mul_add(t76, t1696, t73 * t1695);
-        let t1699 = math::sub_mul(chart[2] * t1697, chart[5], t1698);
-        let t1700 = math::sub_mul(chart[0] * t1697, chart[3], t1698);
-        let t1701 = math::sub_mul(chart[1] * t1697, chart[4], t1698);
+        let t1697 = F::sub_mul(t76 * t1695, t73, t1696);
+        let t1698 = F::mul_add(t76, t1696, t73 * t1695);
+        let t1699 = F::sub_mul(chart[2] * t1697, chart[5], t1698);
+        let t1700 = F::sub_mul(chart[0] * t1697, chart[3], t1698);
+        let t1701 = F::sub_mul(chart[1] * t1697, chart[4], t1698);
         let t1702 = t527 * t526;
-        let t1703 = math::mul_add(
+        let t1703 = F::mul_add(
             2.919654910151138,
             t1699,
-            math::mul_add((-13.759438499687377), t1700, 32.04329713379071 * t1701),
+            F::mul_add((-13.759438499687377), t1700, 32.04329713379071 * t1701),
         );
         let t1704 = t1 * t1696;
-        let t1705 = math::sub_mul(t7 * t1695, t8, t1704);
+        let t1705 = F::sub_mul(t7 * t1695, t8, t1704);
         let t1706 = t2 * t1696;
-        let t1707 = math::sub_mul(t2 * t1705, t1, t1706);
+        let t1707 = F::sub_mul(t2 * t1705, t1, t1706);
         let t1708 = t520 * t550;
-        let t1709 = math::mul_add(t8, t1695, t7 * t1704);
+        let t1709 = F::mul_add(t8, t1695, t7 * t1704);
         let t1710 = t519 * t547;
-        let t1711 = math::mul_add(t2, t1706, t1 * t1705);
-        let t1712 = math::sub_mul(t1708, t46, t1696) + math::sub_mul(t1708, t4, t1709)
-            - (math::add_mul(t1710, t45, t1695) + math::add_mul(t1710, t5, t1711));
+        let t1711 = F::mul_add(t2, t1706, t1 * t1705);
+        let t1712 = F::sub_mul(t1708, t46, t1696) + F::sub_mul(t1708, t4, t1709)
+            - (F::add_mul(t1710, t45, t1695) + F::add_mul(t1710, t5, t1711));
         let t1713 = t520 * t547;
         let t1714 = t519 * t550;
-        let t1715 = math::sub_mul(t1713, t45, t1696) + math::sub_mul(t1713, t4, t1711)
-            + (math::add_mul(t1714, t46, t1695) + math::add_mul(t1714, t5, t1709));
-        let t1716 = math::mul_add(
+        let t1715 = F::sub_mul(t1713, t45, t1696) + F::sub_mul(t1713, t4, t1711)
+            + (F::add_mul(t1714, t46, t1695) + F::add_mul(t1714, t5, t1709));
+        let t1716 = F::mul_add(
             chart[8],
             t1707,
-            math::sub_mul(chart[2] * t1712, chart[5], t1715),
+            F::sub_mul(chart[2] * t1712, chart[5], t1715),
         );
-        let t1717 = math::mul_add(
+        let t1717 = F::mul_add(
             chart[6],
             t1707,
-            math::sub_mul(chart[0] * t1712, chart[3], t1715),
+            F::sub_mul(chart[0] * t1712, chart[3], t1715),
         );
-        let t1718 = math::mul_add(
+        let t1718 = F::mul_add(
             chart[7],
             t1707,
-            math::sub_mul(chart[1] * t1712, chart[4], t1715),
+            F::sub_mul(chart[1] * t1712, chart[4], t1715),
         );
         let t1719 = t557 * t556;
-        let t1720 = math::mul_add(
+        let t1720 = F::mul_add(
             2.919654910151138,
             t1716,
-            math::mul_add((-13.759438499687377), t1717, 32.04329713379071 * t1718),
+            F::mul_add((-13.759438499687377), t1717, 32.04329713379071 * t1718),
         );
         let t1721 = t542 * t541;
         let t1722 = t2 * t1695;
         let t1723 = t1 * t1695;
-        let t1724 = math::mul_add(t7, t1696, t8 * t1723);
-        let t1725 = math::mul_add(t1, t1722, t2 * t1724);
+        let t1724 = F::mul_add(t7, t1696, t8 * t1723);
+        let t1725 = F::mul_add(t1, t1722, t2 * t1724);
         let t1726 = t519 * t535;
-        let t1727 = math::sub_mul(t2 * t1722, t1, t1724);
+        let t1727 = F::sub_mul(t2 * t1722, t1, t1724);
         let t1728 = t520 * t534;
-        let t1729 = math::sub_mul(t7 * t1723, t8, t1696);
-        let t1730 = math::mul_sub(t14, t1695, t1726) + math::mul_sub(t5, t1727, t1726)
-            + (math::add_mul(t1728, t17, t1696) + math::add_mul(t1728, t4, t1729));
+        let t1729 = F::sub_mul(t7 * t1723, t8, t1696);
+        let t1730 = F::mul_sub(t14, t1695, t1726) + F::mul_sub(t5, t1727, t1726)
+            + (F::add_mul(t1728, t17, t1696) + F::add_mul(t1728, t4, t1729));
         let t1731 = t519 * t534;
         let t1732 = t520 * t535;
-        let t1733 = math::mul_sub(t17, t1695, t1731) + math::mul_sub(t5, t1729, t1731)
-            - (math::add_mul(t1732, t14, t1696) + math::add_mul(t1732, t4, t1727));
-        let t1734 = math::mul_add(
+        let t1733 = F::mul_sub(t17, t1695, t1731) + F::mul_sub(t5, t1729, t1731)
+            - (F::add_mul(t1732, t14, t1696) + F::add_mul(t1732, t4, t1727));
+        let t1734 = F::mul_add(
             chart[8],
             t1725,
-            math::mul_add(chart[2], t1730, chart[5] * t1733),
+            F::mul_add(chart[2], t1730, chart[5] * t1733),
         );
-        let t1735 = math::mul_add(
+        let t1735 = F::mul_add(
             chart[6],
             t1725,
-            math::mul_add(chart[0], t1730, chart[3] * t1733),
+            F::mul_add(chart[0], t1730, chart[3] * t1733),
         );
-        let t1736 = math::mul_add(
+        let t1736 = F::mul_add(
             chart[7],
             t1725,
-            math::mul_add(chart[1], t1730, chart[4] * t1733),
+            F::mul_add(chart[1], t1730, chart[4] * t1733),
         );
-        let t1737 = math::mul_add(
+        let t1737 = F::mul_add(
             2.919654910151138,
             t1734,
-            math::mul_add((-13.759438499687377), t1735, 32.04329713379071 * t1736),
+            F::mul_add((-13.759438499687377), t1735, 32.04329713379071 * t1736),
         );
         let t1738 = t527 * t559;
         let t1739 = t557 * t561;
@@ -13583,22 +13368,22 @@ pub fn kernel(
         let t1742 = t565 * t557;
         let t1743 = t564 * t542;
         let t1744 = t568 * t567;
-        let t1745 = math::mul_add(
+        let t1745 = F::mul_add(
             (-18.685031477804216),
             t1699,
-            math::mul_add((-23.451189259590578), t1700, 18.04744854348565 * t1701),
+            F::mul_add((-23.451189259590578), t1700, 18.04744854348565 * t1701),
         );
         let t1746 = t572 * t571;
-        let t1747 = math::mul_add(
+        let t1747 = F::mul_add(
             (-18.685031477804216),
             t1716,
-            math::mul_add((-23.451189259590578), t1717, 18.04744854348565 * t1718),
+            F::mul_add((-23.451189259590578), t1717, 18.04744854348565 * t1718),
         );
         let t1748 = t570 * t569;
-        let t1749 = math::mul_add(
+        let t1749 = F::mul_add(
             (-18.685031477804216),
             t1734,
-            math::mul_add((-23.451189259590578), t1735, 18.04744854348565 * t1736),
+            F::mul_add((-23.451189259590578), t1735, 18.04744854348565 * t1736),
         );
         let t1750 = t568 * t574;
         let t1751 = t572 * t576;
@@ -13607,22 +13392,22 @@ pub fn kernel(
         let t1754 = t580 * t572;
         let t1755 = t579 * t570;
         let t1756 = t583 * t582;
-        let t1757 = math::mul_add(
+        let t1757 = F::mul_add(
             (-24.39150489109207),
             t1699,
-            math::mul_add((-24.766863708779915), t1700, 4.049561137555262 * t1701),
+            F::mul_add((-24.766863708779915), t1700, 4.049561137555262 * t1701),
         );
         let t1758 = t587 * t586;
-        let t1759 = math::mul_add(
+        let t1759 = F::mul_add(
             (-24.39150489109207),
             t1716,
-            math::mul_add((-24.766863708779915), t1717, 4.049561137555262 * t1718),
+            F::mul_add((-24.766863708779915), t1717, 4.049561137555262 * t1718),
         );
         let t1760 = t585 * t584;
-        let t1761 = math::mul_add(
+        let t1761 = F::mul_add(
             (-24.39150489109207),
             t1734,
-            math::mul_add((-24.766863708779915), t1735, 4.049561137555262 * t1736),
+            F::mul_add((-24.766863708779915), t1735, 4.049561137555262 * t1736),
         );
         let t1762 = t583 * t589;
         let t1763 = t587 * t591;
@@ -13631,22 +13416,22 @@ pub fn kernel(
         let t1766 = t595 * t587;
         let t1767 = t594 * t585;
         let t1768 = t598 * t597;
-        let t1769 = math::mul_add(
+        let t1769 = F::mul_add(
             (-1.3229836675548654),
             t1699,
-            math::mul_add((-7.255189146392468), t1700, (-34.21552742563195) * t1701),
+            F::mul_add((-7.255189146392468), t1700, (-34.21552742563195) * t1701),
         );
         let t1770 = t602 * t601;
-        let t1771 = math::mul_add(
+        let t1771 = F::mul_add(
             (-1.3229836675548654),
             t1716,
-            math::mul_add((-7.255189146392468), t1717, (-34.21552742563195) * t1718),
+            F::mul_add((-7.255189146392468), t1717, (-34.21552742563195) * t1718),
         );
         let t1772 = t600 * t599;
-        let t1773 = math::mul_add(
+        let t1773 = F::mul_add(
             (-1.3229836675548654),
             t1734,
-            math::mul_add((-7.255189146392468), t1735, (-34.21552742563195) * t1736),
+            F::mul_add((-7.255189146392468), t1735, (-34.21552742563195) * t1736),
         );
         let t1774 = t598 * t604;
         let t1775 = t602 * t606;
@@ -13655,22 +13440,22 @@ pub fn kernel(
         let t1778 = t610 * t602;
         let t1779 = t609 * t600;
         let t1780 = t613 * t612;
-        let t1781 = math::mul_add(
+        let t1781 = F::mul_add(
             7.775222848617631,
             t1699,
-            math::mul_add(24.824938144826547, t1700, (-23.422291371554977) * t1701),
+            F::mul_add(24.824938144826547, t1700, (-23.422291371554977) * t1701),
         );
         let t1782 = t617 * t616;
-        let t1783 = math::mul_add(
+        let t1783 = F::mul_add(
             7.775222848617631,
             t1716,
-            math::mul_add(24.824938144826547, t1717, (-23.422291371554977) * t1718),
+            F::mul_add(24.824938144826547, t1717, (-23.422291371554977) * t1718),
         );
         let t1784 = t615 * t614;
-        let t1785 = math::mul_add(
+        let t1785 = F::mul_add(
             7.775222848617631,
             t1734,
-            math::mul_add(24.824938144826547, t1735, (-23.422291371554977) * t1736),
+            F::mul_add(24.824938144826547, t1735, (-23.422291371554977) * t1736),
         );
         let t1786 = t619 * t613;
         let t1787 = t621 * t617;
@@ -13678,620 +13463,616 @@ pub fn kernel(
         let t1789 = t613 * t623;
         let t1790 = t617 * t625;
         let t1791 = t615 * t624;
-        let t1792 = -math::mul_add(
+        let t1792 = -F::mul_add(
             phi_d[20],
-            math::mul_sub(
+            F::mul_sub(
                 t117,
-                math::mul_add(
+                F::mul_add(
                     (-0.08343136566249877),
                     t1699,
-                    math::mul_add(
-                        0.3931875751677145,
-                        t1700,
-                        (-0.9156651887875958) * t1701,
-                    ),
+                    F::mul_add(0.3931875751677145, t1700, (-0.9156651887875958) * t1701),
                 ),
                 t1702,
-            ) - math::add_mul(t1702, t83, t1703)
-                + (math::mul_sub(
+            ) - F::add_mul(t1702, t83, t1703)
+                + (F::mul_sub(
                     t160,
-                    math::mul_add(
+                    F::mul_add(
                         (-0.08343136566249877),
                         t1716,
-                        math::mul_add(
+                        F::mul_add(
                             0.3931875751677145,
                             t1717,
                             (-0.9156651887875958) * t1718,
                         ),
                     ),
                     t1719,
-                ) - math::add_mul(t1719, t54, t1720)
-                    - (math::add_mul(
+                ) - F::add_mul(t1719, t54, t1720)
+                    - (F::add_mul(
                         t1721,
                         t138,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.08343136566249877),
                             t1734,
-                            math::mul_add(
+                            F::mul_add(
                                 0.3931875751677145,
                                 t1735,
                                 (-0.9156651887875958) * t1736,
                             ),
                         ),
-                    ) + math::sub_mul(t1721, t23, t1737))),
-            math::mul_add(
+                    ) + F::sub_mul(t1721, t23, t1737))),
+            F::mul_add(
                 phi_d[19],
-                math::mul_sub(
+                F::mul_sub(
                     t117,
-                    math::mul_add(
+                    F::mul_add(
                         0.5587015443235339,
                         t1699,
-                        math::mul_add(
+                        F::mul_add(
                             0.7793242806800862,
                             t1700,
                             0.28373623299283635 * t1701,
                         ),
                     ),
                     t1738,
-                ) - math::add_mul(t1738, t84, t1703)
-                    + (math::mul_sub(
+                ) - F::add_mul(t1738, t84, t1703)
+                    + (F::mul_sub(
                         t160,
-                        math::mul_add(
+                        F::mul_add(
                             0.5587015443235339,
                             t1716,
-                            math::mul_add(
+                            F::mul_add(
                                 0.7793242806800862,
                                 t1717,
                                 0.28373623299283635 * t1718,
                             ),
                         ),
                         t1739,
-                    ) - math::add_mul(t1739, t55, t1720)
-                        - (math::add_mul(
+                    ) - F::add_mul(t1739, t55, t1720)
+                        - (F::add_mul(
                             t1740,
                             t138,
-                            math::mul_add(
+                            F::mul_add(
                                 0.5587015443235339,
                                 t1734,
-                                math::mul_add(
+                                F::mul_add(
                                     0.7793242806800862,
                                     t1735,
                                     0.28373623299283635 * t1736,
                                 ),
                             ),
-                        ) + math::sub_mul(t1740, t24, t1737))),
-                math::mul_add(
+                        ) + F::sub_mul(t1740, t24, t1737))),
+                F::mul_add(
                     phi_d[18],
-                    math::mul_sub(
+                    F::mul_sub(
                         t117,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.8251616760333631),
                             t1699,
-                            math::mul_add(
+                            F::mul_add(
                                 0.48791105365240456,
                                 t1700,
                                 0.2846945944861117 * t1701,
                             ),
                         ),
                         t1741,
-                    ) - math::add_mul(t1741, t85, t1703)
-                        + (math::mul_sub(
+                    ) - F::add_mul(t1741, t85, t1703)
+                        + (F::mul_sub(
                             t160,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8251616760333631),
                                 t1716,
-                                math::mul_add(
+                                F::mul_add(
                                     0.48791105365240456,
                                     t1717,
                                     0.2846945944861117 * t1718,
                                 ),
                             ),
                             t1742,
-                        ) - math::add_mul(t1742, t56, t1720)
-                            - (math::add_mul(
+                        ) - F::add_mul(t1742, t56, t1720)
+                            - (F::add_mul(
                                 t1743,
                                 t138,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8251616760333631),
                                     t1734,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.48791105365240456,
                                         t1735,
                                         0.2846945944861117 * t1736,
                                     ),
                                 ),
-                            ) + math::sub_mul(t1743, t25, t1737))),
-                    math::mul_add(
+                            ) + F::sub_mul(t1743, t25, t1737))),
+                    F::mul_add(
                         phi_d[17],
-                        math::mul_sub(
+                        F::mul_sub(
                             t197,
-                            math::mul_add(
+                            F::mul_add(
                                 0.5339018305723495,
                                 t1699,
-                                math::mul_add(
+                                F::mul_add(
                                     0.6700888485341229,
                                     t1700,
                                     (-0.5156837891399225) * t1701,
                                 ),
                             ),
                             t1744,
-                        ) - math::add_mul(t1744, t86, t1745)
-                            + (math::mul_sub(
+                        ) - F::add_mul(t1744, t86, t1745)
+                            + (F::mul_sub(
                                 t225,
-                                math::mul_add(
+                                F::mul_add(
                                     0.5339018305723495,
                                     t1716,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.6700888485341229,
                                         t1717,
                                         (-0.5156837891399225) * t1718,
                                     ),
                                 ),
                                 t1746,
-                            ) - math::add_mul(t1746, t57, t1747)
-                                - (math::add_mul(
+                            ) - F::add_mul(t1746, t57, t1747)
+                                - (F::add_mul(
                                     t1748,
                                     t211,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.5339018305723495,
                                         t1734,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6700888485341229,
                                             t1735,
                                             (-0.5156837891399225) * t1736,
                                         ),
                                     ),
-                                ) + math::sub_mul(t1748, t26, t1749))),
-                        math::mul_add(
+                                ) + F::sub_mul(t1748, t26, t1749))),
+                        F::mul_add(
                             phi_d[16],
-                            math::mul_sub(
+                            F::mul_sub(
                                 t197,
-                                math::mul_add(
+                                F::mul_add(
                                     0.347030182288091,
                                     t1699,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.38249471803223783,
                                         t1700,
                                         0.8563105997583664 * t1701,
                                     ),
                                 ),
                                 t1750,
-                            ) - math::add_mul(t1750, t87, t1745)
-                                + (math::mul_sub(
+                            ) - F::add_mul(t1750, t87, t1745)
+                                + (F::mul_sub(
                                     t225,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.347030182288091,
                                         t1716,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.38249471803223783,
                                             t1717,
                                             0.8563105997583664 * t1718,
                                         ),
                                     ),
                                     t1751,
-                                ) - math::add_mul(t1751, t58, t1747)
-                                    - (math::add_mul(
+                                ) - F::add_mul(t1751, t58, t1747)
+                                    - (F::add_mul(
                                         t1752,
                                         t211,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.347030182288091,
                                             t1734,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.38249471803223783,
                                                 t1735,
                                                 0.8563105997583664 * t1736,
                                             ),
                                         ),
-                                    ) + math::sub_mul(t1752, t27, t1749))),
-                            math::mul_add(
+                                    ) + F::sub_mul(t1752, t27, t1749))),
+                            F::mul_add(
                                 phi_d[15],
-                                math::mul_sub(
+                                F::mul_sub(
                                     t197,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.7710505093005183),
                                         t1699,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6361436360977393,
                                             t1700,
                                             0.028326425114347215 * t1701,
                                         ),
                                     ),
                                     t1753,
-                                ) - math::add_mul(t1753, t88, t1745)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t1753, t88, t1745)
+                                    + (F::mul_sub(
                                         t225,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7710505093005183),
                                             t1716,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.6361436360977393,
                                                 t1717,
                                                 0.028326425114347215 * t1718,
                                             ),
                                         ),
                                         t1754,
-                                    ) - math::add_mul(t1754, t59, t1747)
-                                        - (math::add_mul(
+                                    ) - F::add_mul(t1754, t59, t1747)
+                                        - (F::add_mul(
                                             t1755,
                                             t211,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7710505093005183),
                                                 t1734,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.6361436360977393,
                                                     t1735,
                                                     0.028326425114347215 * t1736,
                                                 ),
                                             ),
-                                        ) + math::sub_mul(t1755, t28, t1749))),
-                                math::mul_add(
+                                        ) + F::sub_mul(t1755, t28, t1749))),
+                                F::mul_add(
                                     phi_d[14],
-                                    math::mul_sub(
+                                    F::mul_sub(
                                         t255,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.6969738191191065,
                                             t1699,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7076989476887955,
                                                 t1700,
                                                 (-0.11571384922600325) * t1701,
                                             ),
                                         ),
                                         t1756,
-                                    ) - math::add_mul(t1756, t89, t1757)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t1756, t89, t1757)
+                                        + (F::mul_sub(
                                             t278,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.6969738191191065,
                                                 t1716,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.7076989476887955,
                                                     t1717,
                                                     (-0.11571384922600325) * t1718,
                                                 ),
                                             ),
                                             t1758,
-                                        ) - math::add_mul(t1758, t60, t1759)
-                                            - (math::add_mul(
+                                        ) - F::add_mul(t1758, t60, t1759)
+                                            - (F::add_mul(
                                                 t1760,
                                                 t264,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.6969738191191065,
                                                     t1734,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.7076989476887955,
                                                         t1735,
                                                         (-0.11571384922600325) * t1736,
                                                     ),
                                                 ),
-                                            ) + math::sub_mul(t1760, t29, t1761))),
-                                    math::mul_add(
+                                            ) + F::sub_mul(t1760, t29, t1761))),
+                                    F::mul_add(
                                         phi_d[13],
-                                        math::mul_sub(
+                                        F::mul_sub(
                                             t255,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.11333465803478206,
                                                 t1699,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.05062556292419449,
                                                     t1700,
                                                     0.9922662483762851 * t1701,
                                                 ),
                                             ),
                                             t1762,
-                                        ) - math::add_mul(t1762, t90, t1757)
-                                            + (math::mul_sub(
+                                        ) - F::add_mul(t1762, t90, t1757)
+                                            + (F::mul_sub(
                                                 t278,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.11333465803478206,
                                                     t1716,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.05062556292419449,
                                                         t1717,
                                                         0.9922662483762851 * t1718,
                                                     ),
                                                 ),
                                                 t1763,
-                                            ) - math::add_mul(t1763, t61, t1759)
-                                                - (math::add_mul(
+                                            ) - F::add_mul(t1763, t61, t1759)
+                                                - (F::add_mul(
                                                     t1764,
                                                     t264,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.11333465803478206,
                                                         t1734,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.05062556292419449,
                                                             t1735,
                                                             0.9922662483762851 * t1736,
                                                         ),
                                                     ),
-                                                ) + math::sub_mul(t1764, t30, t1761))),
-                                        math::mul_add(
+                                                ) + F::sub_mul(t1764, t30, t1761))),
+                                        F::mul_add(
                                             phi_d[12],
-                                            math::mul_sub(
+                                            F::mul_sub(
                                                 t255,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.7080838585581977),
                                                     t1699,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.7046979862457248,
                                                         t1700,
                                                         0.04492212629155428 * t1701,
                                                     ),
                                                 ),
                                                 t1765,
-                                            ) - math::add_mul(t1765, t91, t1757)
-                                                + (math::mul_sub(
+                                            ) - F::add_mul(t1765, t91, t1757)
+                                                + (F::mul_sub(
                                                     t278,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.7080838585581977),
                                                         t1716,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.7046979862457248,
                                                             t1717,
                                                             0.04492212629155428 * t1718,
                                                         ),
                                                     ),
                                                     t1766,
-                                                ) - math::add_mul(t1766, t62, t1759)
-                                                    - (math::add_mul(
+                                                ) - F::add_mul(t1766, t62, t1759)
+                                                    - (F::add_mul(
                                                         t1767,
                                                         t264,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.7080838585581977),
                                                             t1734,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.7046979862457248,
                                                                 t1735,
                                                                 0.04492212629155428 * t1736,
                                                             ),
                                                         ),
-                                                    ) + math::sub_mul(t1767, t31, t1761))),
-                                            math::mul_add(
+                                                    ) + F::sub_mul(t1767, t31, t1761))),
+                                            F::mul_add(
                                                 phi_d[11],
-                                                math::mul_sub(
+                                                F::mul_sub(
                                                     t308,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.03779857600992187,
                                                         t1699,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.2072829525810523,
                                                             t1700,
                                                             0.9775505333336498 * t1701,
                                                         ),
                                                     ),
                                                     t1768,
-                                                ) - math::add_mul(t1768, t92, t1769)
-                                                    + (math::mul_sub(
+                                                ) - F::add_mul(t1768, t92, t1769)
+                                                    + (F::mul_sub(
                                                         t336,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.03779857600992187,
                                                             t1716,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.2072829525810523,
                                                                 t1717,
                                                                 0.9775505333336498 * t1718,
                                                             ),
                                                         ),
                                                         t1770,
-                                                    ) - math::add_mul(t1770, t63, t1771)
-                                                        - (math::add_mul(
+                                                    ) - F::add_mul(t1770, t63, t1771)
+                                                        - (F::add_mul(
                                                             t1772,
                                                             t322,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.03779857600992187,
                                                                 t1734,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.2072829525810523,
                                                                     t1735,
                                                                     0.9775505333336498 * t1736,
                                                                 ),
                                                             ),
-                                                        ) + math::sub_mul(t1772, t32, t1773))),
-                                                math::mul_add(
+                                                        ) + F::sub_mul(t1772, t32, t1773))),
+                                                F::mul_add(
                                                     phi_d[10],
-                                                    math::mul_sub(
+                                                    F::mul_sub(
                                                         t308,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.8912514138595288),
                                                             t1699,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.4354251423748736),
                                                                 t1700,
                                                                 0.12679062536801342 * t1701,
                                                             ),
                                                         ),
                                                         t1774,
-                                                    ) - math::add_mul(t1774, t93, t1769)
-                                                        + (math::mul_sub(
+                                                    ) - F::add_mul(t1774, t93, t1769)
+                                                        + (F::mul_sub(
                                                             t336,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.8912514138595288),
                                                                 t1716,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.4354251423748736),
                                                                     t1717,
                                                                     0.12679062536801342 * t1718,
                                                                 ),
                                                             ),
                                                             t1775,
-                                                        ) - math::add_mul(t1775, t64, t1771)
-                                                            - (math::add_mul(
+                                                        ) - F::add_mul(t1775, t64, t1771)
+                                                            - (F::add_mul(
                                                                 t1776,
                                                                 t322,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.8912514138595288),
                                                                     t1734,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.4354251423748736),
                                                                         t1735,
                                                                         0.12679062536801342 * t1736,
                                                                     ),
                                                                 ),
-                                                            ) + math::sub_mul(t1776, t33, t1773))),
-                                                    math::mul_add(
+                                                            ) + F::sub_mul(t1776, t33, t1773))),
+                                                    F::mul_add(
                                                         phi_d[9],
-                                                        math::mul_sub(
+                                                        F::mul_sub(
                                                             t308,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.4519316153413179),
                                                                 t1699,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.8760358000430704,
                                                                     t1700,
                                                                     (-0.1682827742161528) * t1701,
                                                                 ),
                                                             ),
                                                             t1777,
-                                                        ) - math::add_mul(t1777, t94, t1769)
-                                                            + (math::mul_sub(
+                                                        ) - F::add_mul(t1777, t94, t1769)
+                                                            + (F::mul_sub(
                                                                 t336,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.4519316153413179),
                                                                     t1716,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.8760358000430704,
                                                                         t1717,
                                                                         (-0.1682827742161528) * t1718,
                                                                     ),
                                                                 ),
                                                                 t1778,
-                                                            ) - math::add_mul(t1778, t65, t1771)
-                                                                - (math::add_mul(
+                                                            ) - F::add_mul(t1778, t65, t1771)
+                                                                - (F::add_mul(
                                                                     t1779,
                                                                     t322,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.4519316153413179),
                                                                         t1734,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.8760358000430704,
                                                                             t1735,
                                                                             (-0.1682827742161528) * t1736,
                                                                         ),
                                                                     ),
-                                                                ) + math::sub_mul(t1779, t34, t1773))),
-                                                        math::mul_add(
+                                                                ) + F::sub_mul(t1779, t34, t1773))),
+                                                        F::mul_add(
                                                             phi_d[8],
-                                                            math::mul_sub(
+                                                            F::mul_sub(
                                                                 t368,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.22211900462375367),
                                                                     t1699,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.7091868097068389),
                                                                         t1700,
                                                                         0.6691167437172596 * t1701,
                                                                     ),
                                                                 ),
                                                                 t1780,
-                                                            ) - math::add_mul(t1780, t95, t1781)
-                                                                + (math::mul_sub(
+                                                            ) - F::add_mul(t1780, t95, t1781)
+                                                                + (F::mul_sub(
                                                                     t396,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.22211900462375367),
                                                                         t1716,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.7091868097068389),
                                                                             t1717,
                                                                             0.6691167437172596 * t1718,
                                                                         ),
                                                                     ),
                                                                     t1782,
-                                                                ) - math::add_mul(t1782, t66, t1783)
-                                                                    - (math::add_mul(
+                                                                ) - F::add_mul(t1782, t66, t1783)
+                                                                    - (F::add_mul(
                                                                         t1784,
                                                                         t382,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.22211900462375367),
                                                                             t1734,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.7091868097068389),
                                                                                 t1735,
                                                                                 0.6691167437172596 * t1736,
                                                                             ),
                                                                         ),
-                                                                    ) + math::sub_mul(t1784, t35, t1785))),
-                                                            math::mul_add(
+                                                                    ) + F::sub_mul(t1784, t35, t1785))),
+                                                            F::mul_add(
                                                                 phi_d[6],
-                                                                math::mul_sub(
+                                                                F::mul_sub(
                                                                     t368,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.9433368173481008),
                                                                         t1699,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.3298306019258682,
                                                                             t1700,
                                                                             0.03643381765304362 * t1701,
                                                                         ),
                                                                     ),
                                                                     t1786,
-                                                                ) - math::add_mul(t1786, t96, t1781)
-                                                                    + (math::mul_sub(
+                                                                ) - F::add_mul(t1786, t96, t1781)
+                                                                    + (F::mul_sub(
                                                                         t396,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.9433368173481008),
                                                                             t1716,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 0.3298306019258682,
                                                                                 t1717,
                                                                                 0.03643381765304362 * t1718,
                                                                             ),
                                                                         ),
                                                                         t1787,
-                                                                    ) - math::add_mul(t1787, t67, t1783)
-                                                                        - (math::add_mul(
+                                                                    ) - F::add_mul(t1787, t67, t1783)
+                                                                        - (F::add_mul(
                                                                             t1788,
                                                                             t382,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.9433368173481008),
                                                                                 t1734,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     0.3298306019258682,
                                                                                     t1735,
                                                                                     0.03643381765304362 * t1736,
                                                                                 ),
                                                                             ),
-                                                                        ) + math::sub_mul(t1788, t36, t1785))),
+                                                                        ) + F::sub_mul(t1788, t36, t1785))),
                                                                 phi_d[7]
-                                                                    * (math::mul_sub(
+                                                                    * (F::mul_sub(
                                                                         t368,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.24653356124574333),
                                                                             t1699,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.623109816140827),
                                                                                 t1700,
                                                                                 (-0.74226367296833) * t1701,
                                                                             ),
                                                                         ),
                                                                         t1789,
-                                                                    ) - math::add_mul(t1789, t97, t1781)
-                                                                        + (math::mul_sub(
+                                                                    ) - F::add_mul(t1789, t97, t1781)
+                                                                        + (F::mul_sub(
                                                                             t396,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.24653356124574333),
                                                                                 t1716,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     (-0.623109816140827),
                                                                                     t1717,
                                                                                     (-0.74226367296833) * t1718,
                                                                                 ),
                                                                             ),
                                                                             t1790,
-                                                                        ) - math::add_mul(t1790, t68, t1783)
-                                                                            - (math::add_mul(
+                                                                        ) - F::add_mul(t1790, t68, t1783)
+                                                                            - (F::add_mul(
                                                                                 t1791,
                                                                                 t382,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     (-0.24653356124574333),
                                                                                     t1734,
-                                                                                    math::mul_add(
+                                                                                    F::mul_add(
                                                                                         (-0.623109816140827),
                                                                                         t1735,
                                                                                         (-0.74226367296833) * t1736,
                                                                                     ),
                                                                                 ),
-                                                                            ) + math::sub_mul(t1791, t37, t1785)))),
+                                                                            ) + F::sub_mul(t1791, t37, t1785)))),
                                                             ),
                                                         ),
                                                     ),
@@ -14337,167 +14118,153 @@ pub fn kernel(
         jd[993] = t1806;
         let t1807 = -t558;
         jd[1045] = t1807;
-        let t1808 = -math::mul_add(
+        let t1808 = -F::mul_add(
             phi_d[8],
-            math::mul_add(t633, t612, math::mul_add(t639, t614, t645 * t616)),
-            math::mul_add(
+            F::mul_add(t633, t612, F::mul_add(t639, t614, t645 * t616)),
+            F::mul_add(
                 phi_d[6],
-                math::mul_add(t633, t619, math::mul_add(t639, t620, t645 * t621)),
-                phi_d[7]
-                    * math::mul_add(t633, t623, math::mul_add(t639, t624, t645 * t625)),
+                F::mul_add(t633, t619, F::mul_add(t639, t620, t645 * t621)),
+                phi_d[7] * F::mul_add(t633, t623, F::mul_add(t639, t624, t645 * t625)),
             ),
         );
         jd[1877] = t1808;
-        let t1809 = -math::mul_add(
+        let t1809 = -F::mul_add(
             phi_d[8],
-            math::mul_add(t652, t612, math::mul_add(t655, t614, t658 * t616)),
-            math::mul_add(
+            F::mul_add(t652, t612, F::mul_add(t655, t614, t658 * t616)),
+            F::mul_add(
                 phi_d[6],
-                math::mul_add(t652, t619, math::mul_add(t655, t620, t658 * t621)),
-                phi_d[7]
-                    * math::mul_add(t652, t623, math::mul_add(t655, t624, t658 * t625)),
+                F::mul_add(t652, t619, F::mul_add(t655, t620, t658 * t621)),
+                phi_d[7] * F::mul_add(t652, t623, F::mul_add(t655, t624, t658 * t625)),
             ),
         );
         jd[1929] = t1809;
-        let t1810 = -math::mul_add(
+        let t1810 = -F::mul_add(
             phi_d[8],
-            math::mul_add(t663, t612, math::mul_add(t664, t614, t665 * t616)),
-            math::mul_add(
+            F::mul_add(t663, t612, F::mul_add(t664, t614, t665 * t616)),
+            F::mul_add(
                 phi_d[6],
-                math::mul_add(t663, t619, math::mul_add(t664, t620, t665 * t621)),
-                phi_d[7]
-                    * math::mul_add(t663, t623, math::mul_add(t664, t624, t665 * t625)),
+                F::mul_add(t663, t619, F::mul_add(t664, t620, t665 * t621)),
+                phi_d[7] * F::mul_add(t663, t623, F::mul_add(t664, t624, t665 * t625)),
             ),
         );
         jd[1981] = t1810;
-        let t1811 = -math::mul_add(
+        let t1811 = -F::mul_add(
             phi_d[11],
-            math::mul_add(t676, t597, math::mul_add(t682, t599, t688 * t601)),
-            math::mul_add(
+            F::mul_add(t676, t597, F::mul_add(t682, t599, t688 * t601)),
+            F::mul_add(
                 phi_d[10],
-                math::mul_add(t676, t604, math::mul_add(t682, t605, t688 * t606)),
-                phi_d[9]
-                    * math::mul_add(t676, t608, math::mul_add(t682, t609, t688 * t610)),
+                F::mul_add(t676, t604, F::mul_add(t682, t605, t688 * t606)),
+                phi_d[9] * F::mul_add(t676, t608, F::mul_add(t682, t609, t688 * t610)),
             ),
         );
         jd[2033] = t1811;
-        let t1812 = -math::mul_add(
+        let t1812 = -F::mul_add(
             phi_d[11],
-            math::mul_add(t697, t597, math::mul_add(t700, t599, t703 * t601)),
-            math::mul_add(
+            F::mul_add(t697, t597, F::mul_add(t700, t599, t703 * t601)),
+            F::mul_add(
                 phi_d[10],
-                math::mul_add(t697, t604, math::mul_add(t700, t605, t703 * t606)),
-                phi_d[9]
-                    * math::mul_add(t697, t608, math::mul_add(t700, t609, t703 * t610)),
+                F::mul_add(t697, t604, F::mul_add(t700, t605, t703 * t606)),
+                phi_d[9] * F::mul_add(t697, t608, F::mul_add(t700, t609, t703 * t610)),
             ),
         );
         jd[2085] = t1812;
-        let t1813 = -math::mul_add(
+        let t1813 = -F::mul_add(
             phi_d[11],
-            math::mul_add(t708, t597, math::mul_add(t709, t599, t710 * t601)),
-            math::mul_add(
+            F::mul_add(t708, t597, F::mul_add(t709, t599, t710 * t601)),
+            F::mul_add(
                 phi_d[10],
-                math::mul_add(t708, t604, math::mul_add(t709, t605, t710 * t606)),
-                phi_d[9]
-                    * math::mul_add(t708, t608, math::mul_add(t709, t609, t710 * t610)),
+                F::mul_add(t708, t604, F::mul_add(t709, t605, t710 * t606)),
+                phi_d[9] * F::mul_add(t708, t608, F::mul_add(t709, t609, t710 * t610)),
             ),
         );
         jd[2137] = t1813;
-        let t1814 = -math::mul_add(
+        let t1814 = -F::mul_add(
             phi_d[14],
-            math::mul_add(t715, t582, t719 * t586),
-            math::mul_add(
+            F::mul_add(t715, t582, t719 * t586),
+            F::mul_add(
                 phi_d[13],
-                math::mul_add(t715, t589, t719 * t591),
-                phi_d[12] * math::mul_add(t715, t593, t719 * t595),
+                F::mul_add(t715, t589, t719 * t591),
+                phi_d[12] * F::mul_add(t715, t593, t719 * t595),
             ),
         );
         jd[2189] = t1814;
-        let t1815 = -math::mul_add(
+        let t1815 = -F::mul_add(
             phi_d[14],
-            math::mul_add(t727, t582, math::sub_mul(t730 * t584, t735, t586)),
-            math::mul_add(
+            F::mul_add(t727, t582, F::sub_mul(t730 * t584, t735, t586)),
+            F::mul_add(
                 phi_d[13],
-                math::mul_add(t727, t589, math::sub_mul(t730 * t590, t735, t591)),
-                phi_d[12]
-                    * math::mul_add(t727, t593, math::sub_mul(t730 * t594, t735, t595)),
+                F::mul_add(t727, t589, F::sub_mul(t730 * t590, t735, t591)),
+                phi_d[12] * F::mul_add(t727, t593, F::sub_mul(t730 * t594, t735, t595)),
             ),
         );
         jd[2241] = t1815;
-        let t1816 = -math::mul_add(
+        let t1816 = -F::mul_add(
             phi_d[14],
-            math::mul_add(t740, t582, math::sub_mul(t741 * t584, t742, t586)),
-            math::mul_add(
+            F::mul_add(t740, t582, F::sub_mul(t741 * t584, t742, t586)),
+            F::mul_add(
                 phi_d[13],
-                math::mul_add(t740, t589, math::sub_mul(t741 * t590, t742, t591)),
-                phi_d[12]
-                    * math::mul_add(t740, t593, math::sub_mul(t741 * t594, t742, t595)),
+                F::mul_add(t740, t589, F::sub_mul(t741 * t590, t742, t591)),
+                phi_d[12] * F::mul_add(t740, t593, F::sub_mul(t741 * t594, t742, t595)),
             ),
         );
         jd[2293] = t1816;
-        let t1817 = -math::mul_add(
+        let t1817 = -F::mul_add(
             phi_d[17],
-            math::mul_add(t753, t567, math::mul_add(t759, t569, t765 * t571)),
-            math::mul_add(
+            F::mul_add(t753, t567, F::mul_add(t759, t569, t765 * t571)),
+            F::mul_add(
                 phi_d[16],
-                math::mul_add(t753, t574, math::mul_add(t759, t575, t765 * t576)),
-                phi_d[15]
-                    * math::mul_add(t753, t578, math::mul_add(t759, t579, t765 * t580)),
+                F::mul_add(t753, t574, F::mul_add(t759, t575, t765 * t576)),
+                phi_d[15] * F::mul_add(t753, t578, F::mul_add(t759, t579, t765 * t580)),
             ),
         );
         jd[2345] = t1817;
-        let t1818 = -math::mul_add(
+        let t1818 = -F::mul_add(
             phi_d[17],
-            math::mul_add(t774, t567, math::mul_add(t777, t569, t780 * t571)),
-            math::mul_add(
+            F::mul_add(t774, t567, F::mul_add(t777, t569, t780 * t571)),
+            F::mul_add(
                 phi_d[16],
-                math::mul_add(t774, t574, math::mul_add(t777, t575, t780 * t576)),
-                phi_d[15]
-                    * math::mul_add(t774, t578, math::mul_add(t777, t579, t780 * t580)),
+                F::mul_add(t774, t574, F::mul_add(t777, t575, t780 * t576)),
+                phi_d[15] * F::mul_add(t774, t578, F::mul_add(t777, t579, t780 * t580)),
             ),
         );
         jd[2397] = t1818;
-        let t1819 = -math::mul_add(
+        let t1819 = -F::mul_add(
             phi_d[17],
-            math::mul_add(t785, t567, math::mul_add(t786, t569, t787 * t571)),
-            math::mul_add(
+            F::mul_add(t785, t567, F::mul_add(t786, t569, t787 * t571)),
+            F::mul_add(
                 phi_d[16],
-                math::mul_add(t785, t574, math::mul_add(t786, t575, t787 * t576)),
-                phi_d[15]
-                    * math::mul_add(t785, t578, math::mul_add(t786, t579, t787 * t580)),
+                F::mul_add(t785, t574, F::mul_add(t786, t575, t787 * t576)),
+                phi_d[15] * F::mul_add(t785, t578, F::mul_add(t786, t579, t787 * t580)),
             ),
         );
         jd[2449] = t1819;
-        let t1820 = -math::mul_add(
+        let t1820 = -F::mul_add(
             phi_d[20],
-            math::mul_add(t798, t526, math::mul_add(t804, t541, t810 * t556)),
-            math::mul_add(
+            F::mul_add(t798, t526, F::mul_add(t804, t541, t810 * t556)),
+            F::mul_add(
                 phi_d[19],
-                math::mul_add(t798, t559, math::mul_add(t804, t560, t810 * t561)),
-                phi_d[18]
-                    * math::mul_add(t798, t563, math::mul_add(t804, t564, t810 * t565)),
+                F::mul_add(t798, t559, F::mul_add(t804, t560, t810 * t561)),
+                phi_d[18] * F::mul_add(t798, t563, F::mul_add(t804, t564, t810 * t565)),
             ),
         );
         jd[2501] = t1820;
-        let t1821 = -math::mul_add(
+        let t1821 = -F::mul_add(
             phi_d[20],
-            math::mul_add(t819, t526, math::mul_add(t822, t541, t825 * t556)),
-            math::mul_add(
+            F::mul_add(t819, t526, F::mul_add(t822, t541, t825 * t556)),
+            F::mul_add(
                 phi_d[19],
-                math::mul_add(t819, t559, math::mul_add(t822, t560, t825 * t561)),
-                phi_d[18]
-                    * math::mul_add(t819, t563, math::mul_add(t822, t564, t825 * t565)),
+                F::mul_add(t819, t559, F::mul_add(t822, t560, t825 * t561)),
+                phi_d[18] * F::mul_add(t819, t563, F::mul_add(t822, t564, t825 * t565)),
             ),
         );
         jd[2553] = t1821;
-        let t1822 = -math::mul_add(
+        let t1822 = -F::mul_add(
             phi_d[20],
-            math::mul_add(t830, t526, math::mul_add(t831, t541, t832 * t556)),
-            math::mul_add(
+            F::mul_add(t830, t526, F::mul_add(t831, t541, t832 * t556)),
+            F::mul_add(
                 phi_d[19],
-                math::mul_add(t830, t559, math::mul_add(t831, t560, t832 * t561)),
-                phi_d[18]
-                    * math::mul_add(t830, t563, math::mul_add(t831, t564, t832 * t565)),
+                F::mul_add(t830, t559, F::mul_add(t831, t560, t832 * t561)),
+                phi_d[18] * F::mul_add(t830, t563, F::mul_add(t831, t564, t832 * t565)),
             ),
         );
         jd[2605] = t1822;
@@ -14511,66 +14278,63 @@ pub fn kernel(
         let t1825 = -t646;
         jd[422] = t1825;
         jd[1098] = 1.0;
-        let t1826 = math::sub_mul(t361 * t359, t355, t360);
-        let t1827 = math::add_mul(
-            math::sub_mul(25.0 * t1826, t355, 55.0),
+        let t1826 = F::sub_mul(t361 * t359, t355, t360);
+        let t1827 = F::add_mul(
+            F::sub_mul(25.0 * t1826, t355, 55.0),
             25.0,
-            math::mul_add(t360, t1826, t359 * math::mul_add(t355, t359, t361 * t360)),
+            F::mul_add(t360, t1826, t359 * F::mul_add(t355, t359, t361 * t360)),
         );
-        let t1828 = math::sub_mul(t375 * t359, t372, t360);
-        let t1829 = math::add_mul(
-            math::sub_mul(25.0 * t1828, t372, 55.0),
+        let t1828 = F::sub_mul(t375 * t359, t372, t360);
+        let t1829 = F::add_mul(
+            F::sub_mul(25.0 * t1828, t372, 55.0),
             25.0,
-            math::mul_add(t360, t1828, t359 * math::mul_add(t372, t359, t375 * t360)),
+            F::mul_add(t360, t1828, t359 * F::mul_add(t372, t359, t375 * t360)),
         );
-        let t1830 = math::sub_mul(t389 * t359, t386, t360);
-        let t1831 = math::add_mul(
-            math::sub_mul(25.0 * t1830, t386, 55.0),
+        let t1830 = F::sub_mul(t389 * t359, t386, t360);
+        let t1831 = F::add_mul(
+            F::sub_mul(25.0 * t1830, t386, 55.0),
             25.0,
-            math::mul_add(t360, t1830, t359 * math::mul_add(t386, t359, t389 * t360)),
+            F::mul_add(t360, t1830, t359 * F::mul_add(t386, t359, t389 * t360)),
         );
-        let t1832 = -math::mul_add(
+        let t1832 = -F::mul_add(
             phi_d[8],
-            math::mul_add(t95, t1827, math::mul_add(t35, t1829, t66 * t1831)),
-            math::mul_add(
+            F::mul_add(t95, t1827, F::mul_add(t35, t1829, t66 * t1831)),
+            F::mul_add(
                 phi_d[6],
-                math::mul_add(t96, t1827, math::mul_add(t36, t1829, t67 * t1831)),
-                phi_d[7]
-                    * math::mul_add(t97, t1827, math::mul_add(t37, t1829, t68 * t1831)),
+                F::mul_add(t96, t1827, F::mul_add(t36, t1829, t67 * t1831)),
+                phi_d[7] * F::mul_add(t97, t1827, F::mul_add(t37, t1829, t68 * t1831)),
             ),
         );
         jd[1878] = t1832;
         let t1833 = 25.0 * t632;
-        let t1834 = math::mul_add(t360, t632, t359 * t631);
-        let t1835 = math::add_mul(math::mul_add(55.0, t630, t1833), 25.0, t1834);
+        let t1834 = F::mul_add(t360, t632, t359 * t631);
+        let t1835 = F::add_mul(F::mul_add(55.0, t630, t1833), 25.0, t1834);
         let t1836 = 25.0 * t638;
-        let t1837 = math::mul_add(t360, t638, t359 * t637);
-        let t1838 = math::add_mul(math::mul_add(55.0, t636, t1836), 25.0, t1837);
+        let t1837 = F::mul_add(t360, t638, t359 * t637);
+        let t1838 = F::add_mul(F::mul_add(55.0, t636, t1836), 25.0, t1837);
         let t1839 = 25.0 * t644;
-        let t1840 = math::mul_add(t360, t644, t359 * t643);
-        let t1841 = math::add_mul(math::mul_add(55.0, t642, t1839), 25.0, t1840);
-        let t1842 = math::mul_add(
+        let t1840 = F::mul_add(t360, t644, t359 * t643);
+        let t1841 = F::add_mul(F::mul_add(55.0, t642, t1839), 25.0, t1840);
+        let t1842 = F::mul_add(
             phi_d[8],
-            math::mul_add(t95, t1835, math::mul_add(t35, t1838, t66 * t1841)),
-            math::mul_add(
+            F::mul_add(t95, t1835, F::mul_add(t35, t1838, t66 * t1841)),
+            F::mul_add(
                 phi_d[6],
-                math::mul_add(t96, t1835, math::mul_add(t36, t1838, t67 * t1841)),
-                phi_d[7]
-                    * math::mul_add(t97, t1835, math::mul_add(t37, t1838, t68 * t1841)),
+                F::mul_add(t96, t1835, F::mul_add(t36, t1838, t67 * t1841)),
+                phi_d[7] * F::mul_add(t97, t1835, F::mul_add(t37, t1838, t68 * t1841)),
             ),
         );
         jd[1930] = t1842;
-        let t1843 = math::add_mul(t1833, 25.0, t1834 + t1834);
-        let t1844 = math::add_mul(t1836, 25.0, t1837 + t1837);
-        let t1845 = math::add_mul(t1839, 25.0, t1840 + t1840);
-        let t1846 = math::mul_add(
+        let t1843 = F::add_mul(t1833, 25.0, t1834 + t1834);
+        let t1844 = F::add_mul(t1836, 25.0, t1837 + t1837);
+        let t1845 = F::add_mul(t1839, 25.0, t1840 + t1840);
+        let t1846 = F::mul_add(
             phi_d[8],
-            math::mul_add(t95, t1843, math::mul_add(t35, t1844, t66 * t1845)),
-            math::mul_add(
+            F::mul_add(t95, t1843, F::mul_add(t35, t1844, t66 * t1845)),
+            F::mul_add(
                 phi_d[6],
-                math::mul_add(t96, t1843, math::mul_add(t36, t1844, t67 * t1845)),
-                phi_d[7]
-                    * math::mul_add(t97, t1843, math::mul_add(t37, t1844, t68 * t1845)),
+                F::mul_add(t96, t1843, F::mul_add(t36, t1844, t67 * t1845)),
+                phi_d[7] * F::mul_add(t97, t1843, F::mul_add(t37, t1844, t68 * t1845)),
             ),
         );
         jd[1982] = t1846;
@@ -14588,31 +14352,29 @@ pub fn kernel(
         let t1850 = t367 + (t357 + t364);
         let t1851 = t381 + (t374 + t378);
         let t1852 = t395 + (t388 + t392);
-        let t1853 = math::mul_add(
+        let t1853 = F::mul_add(
             phi_d[8],
-            math::mul_add(t95, t1850, math::mul_add(t35, t1851, t66 * t1852)),
-            math::mul_add(
+            F::mul_add(t95, t1850, F::mul_add(t35, t1851, t66 * t1852)),
+            F::mul_add(
                 phi_d[6],
-                math::mul_add(t96, t1850, math::mul_add(t36, t1851, t67 * t1852)),
-                phi_d[7]
-                    * math::mul_add(t97, t1850, math::mul_add(t37, t1851, t68 * t1852)),
+                F::mul_add(t96, t1850, F::mul_add(t36, t1851, t67 * t1852)),
+                phi_d[7] * F::mul_add(t97, t1850, F::mul_add(t37, t1851, t68 * t1852)),
             ),
         );
         jd[1931] = t1853;
         let t1854 = t366 + t366;
-        let t1855 = math::add_mul(t364, 25.0, t1854);
+        let t1855 = F::add_mul(t364, 25.0, t1854);
         let t1856 = t380 + t380;
-        let t1857 = math::add_mul(t378, 25.0, t1856);
+        let t1857 = F::add_mul(t378, 25.0, t1856);
         let t1858 = t394 + t394;
-        let t1859 = math::add_mul(t392, 25.0, t1858);
-        let t1860 = math::mul_add(
+        let t1859 = F::add_mul(t392, 25.0, t1858);
+        let t1860 = F::mul_add(
             phi_d[8],
-            math::mul_add(t95, t1855, math::mul_add(t35, t1857, t66 * t1859)),
-            math::mul_add(
+            F::mul_add(t95, t1855, F::mul_add(t35, t1857, t66 * t1859)),
+            F::mul_add(
                 phi_d[6],
-                math::mul_add(t96, t1855, math::mul_add(t36, t1857, t67 * t1859)),
-                phi_d[7]
-                    * math::mul_add(t97, t1855, math::mul_add(t37, t1857, t68 * t1859)),
+                F::mul_add(t96, t1855, F::mul_add(t36, t1857, t67 * t1859)),
+                phi_d[7] * F::mul_add(t97, t1855, F::mul_add(t37, t1857, t68 * t1859)),
             ),
         );
         jd[1983] = t1860;
@@ -14628,17 +14390,16 @@ pub fn kernel(
         jd[1204] = 1.0;
         jd[1880] = t1846;
         jd[1932] = t1860;
-        let t1864 = math::add_mul(t364, 25.0, t1854 + t1854);
-        let t1865 = math::add_mul(t378, 25.0, t1856 + t1856);
-        let t1866 = math::add_mul(t392, 25.0, t1858 + t1858);
-        let t1867 = math::mul_add(
+        let t1864 = F::add_mul(t364, 25.0, t1854 + t1854);
+        let t1865 = F::add_mul(t378, 25.0, t1856 + t1856);
+        let t1866 = F::add_mul(t392, 25.0, t1858 + t1858);
+        let t1867 = F::mul_add(
             phi_d[8],
-            math::mul_add(t95, t1864, math::mul_add(t35, t1865, t66 * t1866)),
-            math::mul_add(
+            F::mul_add(t95, t1864, F::mul_add(t35, t1865, t66 * t1866)),
+            F::mul_add(
                 phi_d[6],
-                math::mul_add(t96, t1864, math::mul_add(t36, t1865, t67 * t1866)),
-                phi_d[7]
-                    * math::mul_add(t97, t1864, math::mul_add(t37, t1865, t68 * t1866)),
+                F::mul_add(t96, t1864, F::mul_add(t36, t1865, t67 * t1866)),
+                phi_d[7] * F::mul_add(t97, t1864, F::mul_add(t37, t1865, t68 * t1866)),
             ),
         );
         jd[1984] = t1867;
@@ -14653,70 +14414,70 @@ pub fn kernel(
         jd[581] = t1870;
         jd[1257] = 1.0;
         let t1871 = 25.0 * t695;
-        let t1872 = math::mul_sub(t301, t695, t306);
-        let t1873 = math::add_mul(t297 + t1871, 25.0, t1872);
+        let t1872 = F::mul_sub(t301, t695, t306);
+        let t1873 = F::add_mul(t297 + t1871, 25.0, t1872);
         let t1874 = t92 * t1873;
-        let t1875 = math::sub_mul(t315 * t300, t312, t301);
-        let t1876 = math::add_mul(
-            math::sub_mul(25.0 * t1875, 55.0, t312),
+        let t1875 = F::sub_mul(t315 * t300, t312, t301);
+        let t1876 = F::add_mul(
+            F::sub_mul(25.0 * t1875, 55.0, t312),
             25.0,
-            math::mul_add(t301, t1875, t300 * math::mul_add(t312, t300, t315 * t301)),
+            F::mul_add(t301, t1875, t300 * F::mul_add(t312, t300, t315 * t301)),
         );
-        let t1877 = math::sub_mul(t329 * t300, t326, t301);
-        let t1878 = math::add_mul(
-            math::sub_mul(25.0 * t1877, 55.0, t326),
+        let t1877 = F::sub_mul(t329 * t300, t326, t301);
+        let t1878 = F::add_mul(
+            F::sub_mul(25.0 * t1877, 55.0, t326),
             25.0,
-            math::mul_add(t301, t1877, t300 * math::mul_add(t326, t300, t329 * t301)),
+            F::mul_add(t301, t1877, t300 * F::mul_add(t326, t300, t329 * t301)),
         );
         let t1879 = t94 * t1873;
         let t1880 = t93 * t1873;
-        let t1881 = -math::mul_add(
+        let t1881 = -F::mul_add(
             phi_d[11],
-            t1874 + math::mul_add(t32, t1876, t63 * t1878),
-            math::mul_add(
+            t1874 + F::mul_add(t32, t1876, t63 * t1878),
+            F::mul_add(
                 phi_d[9],
-                t1879 + math::mul_add(t34, t1876, t65 * t1878),
-                phi_d[10] * (t1880 + math::mul_add(t33, t1876, t64 * t1878)),
+                t1879 + F::mul_add(t34, t1876, t65 * t1878),
+                phi_d[10] * (t1880 + F::mul_add(t33, t1876, t64 * t1878)),
             ),
         );
         jd[2037] = t1881;
         let t1882 = 25.0 * t675;
-        let t1883 = math::mul_add(55.0, t672, t1882);
+        let t1883 = F::mul_add(55.0, t672, t1882);
         let t1884 = t301 * t675;
-        let t1885 = math::add_mul(t1884, t300, t674);
-        let t1886 = math::add_mul(t1883, 25.0, t1885);
+        let t1885 = F::add_mul(t1884, t300, t674);
+        let t1886 = F::add_mul(t1883, 25.0, t1885);
         let t1887 = 25.0 * t681;
-        let t1888 = math::mul_add(t301, t681, t300 * t680);
-        let t1889 = math::add_mul(math::mul_add(55.0, t679, t1887), 25.0, t1888);
+        let t1888 = F::mul_add(t301, t681, t300 * t680);
+        let t1889 = F::add_mul(F::mul_add(55.0, t679, t1887), 25.0, t1888);
         let t1890 = 25.0 * t687;
-        let t1891 = math::mul_add(t301, t687, t300 * t686);
-        let t1892 = math::add_mul(math::mul_add(55.0, t685, t1890), 25.0, t1891);
-        let t1893 = math::mul_add(t32, t1889, t63 * t1892);
-        let t1894 = math::mul_add(t34, t1889, t65 * t1892);
-        let t1895 = math::mul_add(t33, t1889, t64 * t1892);
-        let t1896 = math::mul_add(
+        let t1891 = F::mul_add(t301, t687, t300 * t686);
+        let t1892 = F::add_mul(F::mul_add(55.0, t685, t1890), 25.0, t1891);
+        let t1893 = F::mul_add(t32, t1889, t63 * t1892);
+        let t1894 = F::mul_add(t34, t1889, t65 * t1892);
+        let t1895 = F::mul_add(t33, t1889, t64 * t1892);
+        let t1896 = F::mul_add(
             phi_d[11],
-            math::mul_add(t92, t1886, t1893),
-            math::mul_add(
+            F::mul_add(t92, t1886, t1893),
+            F::mul_add(
                 phi_d[9],
-                math::mul_add(t94, t1886, t1894),
-                phi_d[10] * math::mul_add(t93, t1886, t1895),
+                F::mul_add(t94, t1886, t1894),
+                phi_d[10] * F::mul_add(t93, t1886, t1895),
             ),
         );
         jd[2089] = t1896;
-        let t1897 = math::add_mul(t1882, 25.0, t1885 + t1885);
-        let t1898 = math::add_mul(t1887, 25.0, t1888 + t1888);
-        let t1899 = math::add_mul(t1890, 25.0, t1891 + t1891);
-        let t1900 = math::mul_add(t32, t1898, t63 * t1899);
-        let t1901 = math::mul_add(t34, t1898, t65 * t1899);
-        let t1902 = math::mul_add(t33, t1898, t64 * t1899);
-        let t1903 = math::mul_add(
+        let t1897 = F::add_mul(t1882, 25.0, t1885 + t1885);
+        let t1898 = F::add_mul(t1887, 25.0, t1888 + t1888);
+        let t1899 = F::add_mul(t1890, 25.0, t1891 + t1891);
+        let t1900 = F::mul_add(t32, t1898, t63 * t1899);
+        let t1901 = F::mul_add(t34, t1898, t65 * t1899);
+        let t1902 = F::mul_add(t33, t1898, t64 * t1899);
+        let t1903 = F::mul_add(
             phi_d[11],
-            math::mul_add(t92, t1897, t1900),
-            math::mul_add(
+            F::mul_add(t92, t1897, t1900),
+            F::mul_add(
                 phi_d[9],
-                math::mul_add(t94, t1897, t1901),
-                phi_d[10] * math::mul_add(t93, t1897, t1902),
+                F::mul_add(t94, t1897, t1901),
+                phi_d[10] * F::mul_add(t93, t1897, t1902),
             ),
         );
         jd[2141] = t1903;
@@ -14730,44 +14491,43 @@ pub fn kernel(
         let t1906 = -t704;
         jd[582] = t1906;
         jd[1310] = 1.0;
-        let t1907 = math::mul_sub(t300, t673 - t671, t1884);
-        let t1908 = math::mul_sub(25.0, t1907, t1883);
-        let t1909 = -math::mul_add(
+        let t1907 = F::mul_sub(t300, t673 - t671, t1884);
+        let t1908 = F::mul_sub(25.0, t1907, t1883);
+        let t1909 = -F::mul_add(
             phi_d[11],
-            math::mul_sub(t92, t1908, t1893),
-            math::mul_add(
+            F::mul_sub(t92, t1908, t1893),
+            F::mul_add(
                 phi_d[9],
-                math::mul_sub(t94, t1908, t1894),
-                phi_d[10] * math::mul_sub(t93, t1908, t1895),
+                F::mul_sub(t94, t1908, t1894),
+                phi_d[10] * F::mul_sub(t93, t1908, t1895),
             ),
         );
         jd[2038] = t1909;
         let t1910 = t321 + (t314 + t318);
         let t1911 = t335 + (t328 + t332);
-        let t1912 = -math::mul_add(
+        let t1912 = -F::mul_add(
             phi_d[11],
-            t1874 - math::mul_add(t32, t1910, t63 * t1911),
-            math::mul_add(
+            t1874 - F::mul_add(t32, t1910, t63 * t1911),
+            F::mul_add(
                 phi_d[9],
-                t1879 - math::mul_add(t34, t1910, t65 * t1911),
-                phi_d[10] * (t1880 - math::mul_add(t33, t1910, t64 * t1911)),
+                t1879 - F::mul_add(t34, t1910, t65 * t1911),
+                phi_d[10] * (t1880 - F::mul_add(t33, t1910, t64 * t1911)),
             ),
         );
         jd[2090] = t1912;
         let t1913 = t1872 + t1872;
-        let t1914 = math::add_mul(t1871, 25.0, t1913);
+        let t1914 = F::add_mul(t1871, 25.0, t1913);
         let t1915 = t320 + t320;
-        let t1916 = math::add_mul(t318, 25.0, t1915);
+        let t1916 = F::add_mul(t318, 25.0, t1915);
         let t1917 = t334 + t334;
-        let t1918 = math::add_mul(t332, 25.0, t1917);
-        let t1919 = -math::mul_add(
+        let t1918 = F::add_mul(t332, 25.0, t1917);
+        let t1919 = -F::mul_add(
             phi_d[11],
-            math::mul_sub(t92, t1914, math::mul_add(t32, t1916, t63 * t1918)),
-            math::mul_add(
+            F::mul_sub(t92, t1914, F::mul_add(t32, t1916, t63 * t1918)),
+            F::mul_add(
                 phi_d[9],
-                math::mul_sub(t94, t1914, math::mul_add(t34, t1916, t65 * t1918)),
-                phi_d[10]
-                    * math::mul_sub(t93, t1914, math::mul_add(t33, t1916, t64 * t1918)),
+                F::mul_sub(t94, t1914, F::mul_add(t34, t1916, t65 * t1918)),
+                phi_d[10] * F::mul_sub(t93, t1914, F::mul_add(t33, t1916, t64 * t1918)),
             ),
         );
         jd[2142] = t1919;
@@ -14781,29 +14541,28 @@ pub fn kernel(
         let t1922 = -t711;
         jd[583] = t1922;
         jd[1363] = 1.0;
-        let t1923 = math::mul_sub(25.0, t1907 - t1885, t1882);
-        let t1924 = -math::mul_add(
+        let t1923 = F::mul_sub(25.0, t1907 - t1885, t1882);
+        let t1924 = -F::mul_add(
             phi_d[11],
-            math::mul_sub(t92, t1923, t1900),
-            math::mul_add(
+            F::mul_sub(t92, t1923, t1900),
+            F::mul_add(
                 phi_d[9],
-                math::mul_sub(t94, t1923, t1901),
-                phi_d[10] * math::mul_sub(t93, t1923, t1902),
+                F::mul_sub(t94, t1923, t1901),
+                phi_d[10] * F::mul_sub(t93, t1923, t1902),
             ),
         );
         jd[2039] = t1924;
         jd[2091] = t1919;
-        let t1925 = math::add_mul(t1871, 25.0, t1913 + (t1872 - t307));
-        let t1926 = math::add_mul(t318, 25.0, t1915 + t1915);
-        let t1927 = math::add_mul(t332, 25.0, t1917 + t1917);
-        let t1928 = -math::mul_add(
+        let t1925 = F::add_mul(t1871, 25.0, t1913 + (t1872 - t307));
+        let t1926 = F::add_mul(t318, 25.0, t1915 + t1915);
+        let t1927 = F::add_mul(t332, 25.0, t1917 + t1917);
+        let t1928 = -F::mul_add(
             phi_d[11],
-            math::mul_sub(t92, t1925, math::mul_add(t32, t1926, t63 * t1927)),
-            math::mul_add(
+            F::mul_sub(t92, t1925, F::mul_add(t32, t1926, t63 * t1927)),
+            F::mul_add(
                 phi_d[9],
-                math::mul_sub(t94, t1925, math::mul_add(t34, t1926, t65 * t1927)),
-                phi_d[10]
-                    * math::mul_sub(t93, t1925, math::mul_add(t33, t1926, t64 * t1927)),
+                F::mul_sub(t94, t1925, F::mul_add(t34, t1926, t65 * t1927)),
+                phi_d[10] * F::mul_sub(t93, t1925, F::mul_add(t33, t1926, t64 * t1927)),
             ),
         );
         jd[2143] = t1928;
@@ -14819,47 +14578,47 @@ pub fn kernel(
         jd[1416] = 1.0;
         let t1932 = t89 * t719;
         let t1933 = t271 - t269;
-        let t1934 = math::add_mul(
-            math::mul_sub(25.0, t1933, t268),
+        let t1934 = F::add_mul(
+            F::mul_sub(25.0, t1933, t268),
             25.0,
-            math::add_mul(t275, t248, t1933),
+            F::add_mul(t275, t248, t1933),
         );
         let t1935 = t91 * t719;
         let t1936 = t90 * t719;
-        let t1937 = -math::mul_add(
+        let t1937 = -F::mul_add(
             phi_d[14],
-            math::add_mul(t1932, t60, t1934),
-            math::mul_add(
+            F::add_mul(t1932, t60, t1934),
+            F::mul_add(
                 phi_d[12],
-                math::add_mul(t1935, t62, t1934),
-                phi_d[13] * math::add_mul(t1936, t61, t1934),
+                F::add_mul(t1935, t62, t1934),
+                phi_d[13] * F::add_mul(t1936, t61, t1934),
             ),
         );
         jd[2196] = t1937;
         let t1938 = t60 * t727;
         let t1939 = t62 * t727;
         let t1940 = t61 * t727;
-        let t1941 = math::mul_add(
+        let t1941 = F::mul_add(
             phi_d[14],
-            math::mul_add(t89, t735, t1938),
-            math::mul_add(
+            F::mul_add(t89, t735, t1938),
+            F::mul_add(
                 phi_d[12],
-                math::mul_add(t91, t735, t1939),
-                phi_d[13] * math::mul_add(t90, t735, t1940),
+                F::mul_add(t91, t735, t1939),
+                phi_d[13] * F::mul_add(t90, t735, t1940),
             ),
         );
         jd[2248] = t1941;
-        let t1942 = math::add_mul(t724, 25.0, t726 + t726);
+        let t1942 = F::add_mul(t724, 25.0, t726 + t726);
         let t1943 = t60 * t1942;
         let t1944 = t62 * t1942;
         let t1945 = t61 * t1942;
-        let t1946 = math::mul_add(
+        let t1946 = F::mul_add(
             phi_d[14],
-            math::mul_add(t89, t742, t1943),
-            math::mul_add(
+            F::mul_add(t89, t742, t1943),
+            F::mul_add(
                 phi_d[12],
-                math::mul_add(t91, t742, t1944),
-                phi_d[13] * math::mul_add(t90, t742, t1945),
+                F::mul_add(t91, t742, t1944),
+                phi_d[13] * F::mul_add(t90, t742, t1945),
             ),
         );
         jd[2300] = t1946;
@@ -14873,43 +14632,42 @@ pub fn kernel(
         let t1949 = -t736;
         jd[741] = t1949;
         jd[1469] = 1.0;
-        let t1950 = math::mul_sub(t247, t1933, t733);
-        let t1951 = math::mul_sub(25.0, t1950, t732);
-        let t1952 = -math::mul_add(
+        let t1950 = F::mul_sub(t247, t1933, t733);
+        let t1951 = F::mul_sub(25.0, t1950, t732);
+        let t1952 = -F::mul_add(
             phi_d[14],
-            math::mul_sub(t89, t1951, t1938),
-            math::mul_add(
+            F::mul_sub(t89, t1951, t1938),
+            F::mul_add(
                 phi_d[12],
-                math::mul_sub(t91, t1951, t1939),
-                phi_d[13] * math::mul_sub(t90, t1951, t1940),
+                F::mul_sub(t91, t1951, t1939),
+                phi_d[13] * F::mul_sub(t90, t1951, t1940),
             ),
         );
         jd[2197] = t1952;
         let t1953 = t263 + (t258 + t260);
-        let t1954 = -math::mul_add(
+        let t1954 = -F::mul_add(
             phi_d[14],
-            t1932 - math::mul_add(t29, t1953, t60 * t715),
-            math::mul_add(
+            t1932 - F::mul_add(t29, t1953, t60 * t715),
+            F::mul_add(
                 phi_d[12],
-                t1935 - math::mul_add(t31, t1953, t62 * t715),
-                phi_d[13] * (t1936 - math::mul_add(t30, t1953, t61 * t715)),
+                t1935 - F::mul_add(t31, t1953, t62 * t715),
+                phi_d[13] * (t1936 - F::mul_add(t30, t1953, t61 * t715)),
             ),
         );
         jd[2249] = t1954;
         let t1955 = t718 + t718;
-        let t1956 = math::add_mul(t717, 25.0, t1955);
+        let t1956 = F::add_mul(t717, 25.0, t1955);
         let t1957 = t262 + t262;
-        let t1958 = math::add_mul(t260, 25.0, t1957);
+        let t1958 = F::add_mul(t260, 25.0, t1957);
         let t1959 = t276 + t276;
-        let t1960 = math::add_mul(t273, 25.0, t1959);
-        let t1961 = -math::mul_add(
+        let t1960 = F::add_mul(t273, 25.0, t1959);
+        let t1961 = -F::mul_add(
             phi_d[14],
-            math::mul_sub(t89, t1956, math::mul_add(t29, t1958, t60 * t1960)),
-            math::mul_add(
+            F::mul_sub(t89, t1956, F::mul_add(t29, t1958, t60 * t1960)),
+            F::mul_add(
                 phi_d[12],
-                math::mul_sub(t91, t1956, math::mul_add(t31, t1958, t62 * t1960)),
-                phi_d[13]
-                    * math::mul_sub(t90, t1956, math::mul_add(t30, t1958, t61 * t1960)),
+                F::mul_sub(t91, t1956, F::mul_add(t31, t1958, t62 * t1960)),
+                phi_d[13] * F::mul_sub(t90, t1956, F::mul_add(t30, t1958, t61 * t1960)),
             ),
         );
         jd[2301] = t1961;
@@ -14923,29 +14681,28 @@ pub fn kernel(
         let t1964 = -t743;
         jd[742] = t1964;
         jd[1522] = 1.0;
-        let t1965 = math::mul_sub(25.0, t1950 - t734, t731);
-        let t1966 = -math::mul_add(
+        let t1965 = F::mul_sub(25.0, t1950 - t734, t731);
+        let t1966 = -F::mul_add(
             phi_d[14],
-            math::mul_sub(t89, t1965, t1943),
-            math::mul_add(
+            F::mul_sub(t89, t1965, t1943),
+            F::mul_add(
                 phi_d[12],
-                math::mul_sub(t91, t1965, t1944),
-                phi_d[13] * math::mul_sub(t90, t1965, t1945),
+                F::mul_sub(t91, t1965, t1944),
+                phi_d[13] * F::mul_sub(t90, t1965, t1945),
             ),
         );
         jd[2198] = t1966;
         jd[2250] = t1961;
-        let t1967 = math::add_mul(t717, 25.0, t1955 + (t718 - t254));
-        let t1968 = math::add_mul(t260, 25.0, t1957 + t1957);
-        let t1969 = math::add_mul(t273, 25.0, t1959 + t1959);
-        let t1970 = -math::mul_add(
+        let t1967 = F::add_mul(t717, 25.0, t1955 + (t718 - t254));
+        let t1968 = F::add_mul(t260, 25.0, t1957 + t1957);
+        let t1969 = F::add_mul(t273, 25.0, t1959 + t1959);
+        let t1970 = -F::mul_add(
             phi_d[14],
-            math::mul_sub(t89, t1967, math::mul_add(t29, t1968, t60 * t1969)),
-            math::mul_add(
+            F::mul_sub(t89, t1967, F::mul_add(t29, t1968, t60 * t1969)),
+            F::mul_add(
                 phi_d[12],
-                math::mul_sub(t91, t1967, math::mul_add(t31, t1968, t62 * t1969)),
-                phi_d[13]
-                    * math::mul_sub(t90, t1967, math::mul_add(t30, t1968, t61 * t1969)),
+                F::mul_sub(t91, t1967, F::mul_add(t31, t1968, t62 * t1969)),
+                phi_d[13] * F::mul_sub(t90, t1967, F::mul_add(t30, t1968, t61 * t1969)),
             ),
         );
         jd[2302] = t1970;
@@ -14960,70 +14717,70 @@ pub fn kernel(
         jd[899] = t1973;
         jd[1575] = 1.0;
         let t1974 = 25.0 * t772;
-        let t1975 = math::mul_sub(t190, t772, t195);
-        let t1976 = math::add_mul(t186 + t1974, 25.0, t1975);
+        let t1975 = F::mul_sub(t190, t772, t195);
+        let t1976 = F::add_mul(t186 + t1974, 25.0, t1975);
         let t1977 = t86 * t1976;
-        let t1978 = math::sub_mul(t204 * t189, t201, t190);
-        let t1979 = math::add_mul(
-            math::sub_mul(25.0 * t1978, 55.0, t201),
+        let t1978 = F::sub_mul(t204 * t189, t201, t190);
+        let t1979 = F::add_mul(
+            F::sub_mul(25.0 * t1978, 55.0, t201),
             25.0,
-            math::mul_add(t190, t1978, t189 * math::mul_add(t201, t189, t204 * t190)),
+            F::mul_add(t190, t1978, t189 * F::mul_add(t201, t189, t204 * t190)),
         );
-        let t1980 = math::sub_mul(t218 * t189, t215, t190);
-        let t1981 = math::add_mul(
-            math::sub_mul(25.0 * t1980, 55.0, t215),
+        let t1980 = F::sub_mul(t218 * t189, t215, t190);
+        let t1981 = F::add_mul(
+            F::sub_mul(25.0 * t1980, 55.0, t215),
             25.0,
-            math::mul_add(t190, t1980, t189 * math::mul_add(t215, t189, t218 * t190)),
+            F::mul_add(t190, t1980, t189 * F::mul_add(t215, t189, t218 * t190)),
         );
         let t1982 = t88 * t1976;
         let t1983 = t87 * t1976;
-        let t1984 = -math::mul_add(
+        let t1984 = -F::mul_add(
             phi_d[17],
-            t1977 + math::mul_add(t26, t1979, t57 * t1981),
-            math::mul_add(
+            t1977 + F::mul_add(t26, t1979, t57 * t1981),
+            F::mul_add(
                 phi_d[15],
-                t1982 + math::mul_add(t28, t1979, t59 * t1981),
-                phi_d[16] * (t1983 + math::mul_add(t27, t1979, t58 * t1981)),
+                t1982 + F::mul_add(t28, t1979, t59 * t1981),
+                phi_d[16] * (t1983 + F::mul_add(t27, t1979, t58 * t1981)),
             ),
         );
         jd[2355] = t1984;
         let t1985 = 25.0 * t752;
-        let t1986 = math::mul_add(55.0, t749, t1985);
+        let t1986 = F::mul_add(55.0, t749, t1985);
         let t1987 = t190 * t752;
-        let t1988 = math::add_mul(t1987, t189, t751);
-        let t1989 = math::add_mul(t1986, 25.0, t1988);
+        let t1988 = F::add_mul(t1987, t189, t751);
+        let t1989 = F::add_mul(t1986, 25.0, t1988);
         let t1990 = 25.0 * t758;
-        let t1991 = math::mul_add(t190, t758, t189 * t757);
-        let t1992 = math::add_mul(math::mul_add(55.0, t756, t1990), 25.0, t1991);
+        let t1991 = F::mul_add(t190, t758, t189 * t757);
+        let t1992 = F::add_mul(F::mul_add(55.0, t756, t1990), 25.0, t1991);
         let t1993 = 25.0 * t764;
-        let t1994 = math::mul_add(t190, t764, t189 * t763);
-        let t1995 = math::add_mul(math::mul_add(55.0, t762, t1993), 25.0, t1994);
-        let t1996 = math::mul_add(t26, t1992, t57 * t1995);
-        let t1997 = math::mul_add(t28, t1992, t59 * t1995);
-        let t1998 = math::mul_add(t27, t1992, t58 * t1995);
-        let t1999 = math::mul_add(
+        let t1994 = F::mul_add(t190, t764, t189 * t763);
+        let t1995 = F::add_mul(F::mul_add(55.0, t762, t1993), 25.0, t1994);
+        let t1996 = F::mul_add(t26, t1992, t57 * t1995);
+        let t1997 = F::mul_add(t28, t1992, t59 * t1995);
+        let t1998 = F::mul_add(t27, t1992, t58 * t1995);
+        let t1999 = F::mul_add(
             phi_d[17],
-            math::mul_add(t86, t1989, t1996),
-            math::mul_add(
+            F::mul_add(t86, t1989, t1996),
+            F::mul_add(
                 phi_d[15],
-                math::mul_add(t88, t1989, t1997),
-                phi_d[16] * math::mul_add(t87, t1989, t1998),
+                F::mul_add(t88, t1989, t1997),
+                phi_d[16] * F::mul_add(t87, t1989, t1998),
             ),
         );
         jd[2407] = t1999;
-        let t2000 = math::add_mul(t1985, 25.0, t1988 + t1988);
-        let t2001 = math::add_mul(t1990, 25.0, t1991 + t1991);
-        let t2002 = math::add_mul(t1993, 25.0, t1994 + t1994);
-        let t2003 = math::mul_add(t26, t2001, t57 * t2002);
-        let t2004 = math::mul_add(t28, t2001, t59 * t2002);
-        let t2005 = math::mul_add(t27, t2001, t58 * t2002);
-        let t2006 = math::mul_add(
+        let t2000 = F::add_mul(t1985, 25.0, t1988 + t1988);
+        let t2001 = F::add_mul(t1990, 25.0, t1991 + t1991);
+        let t2002 = F::add_mul(t1993, 25.0, t1994 + t1994);
+        let t2003 = F::mul_add(t26, t2001, t57 * t2002);
+        let t2004 = F::mul_add(t28, t2001, t59 * t2002);
+        let t2005 = F::mul_add(t27, t2001, t58 * t2002);
+        let t2006 = F::mul_add(
             phi_d[17],
-            math::mul_add(t86, t2000, t2003),
-            math::mul_add(
+            F::mul_add(t86, t2000, t2003),
+            F::mul_add(
                 phi_d[15],
-                math::mul_add(t88, t2000, t2004),
-                phi_d[16] * math::mul_add(t87, t2000, t2005),
+                F::mul_add(t88, t2000, t2004),
+                phi_d[16] * F::mul_add(t87, t2000, t2005),
             ),
         );
         jd[2459] = t2006;
@@ -15037,44 +14794,43 @@ pub fn kernel(
         let t2009 = -t781;
         jd[900] = t2009;
         jd[1628] = 1.0;
-        let t2010 = math::mul_sub(t189, t750 - t748, t1987);
-        let t2011 = math::mul_sub(25.0, t2010, t1986);
-        let t2012 = -math::mul_add(
+        let t2010 = F::mul_sub(t189, t750 - t748, t1987);
+        let t2011 = F::mul_sub(25.0, t2010, t1986);
+        let t2012 = -F::mul_add(
             phi_d[17],
-            math::mul_sub(t86, t2011, t1996),
-            math::mul_add(
+            F::mul_sub(t86, t2011, t1996),
+            F::mul_add(
                 phi_d[15],
-                math::mul_sub(t88, t2011, t1997),
-                phi_d[16] * math::mul_sub(t87, t2011, t1998),
+                F::mul_sub(t88, t2011, t1997),
+                phi_d[16] * F::mul_sub(t87, t2011, t1998),
             ),
         );
         jd[2356] = t2012;
         let t2013 = t210 + (t203 + t207);
         let t2014 = t224 + (t217 + t221);
-        let t2015 = -math::mul_add(
+        let t2015 = -F::mul_add(
             phi_d[17],
-            t1977 - math::mul_add(t26, t2013, t57 * t2014),
-            math::mul_add(
+            t1977 - F::mul_add(t26, t2013, t57 * t2014),
+            F::mul_add(
                 phi_d[15],
-                t1982 - math::mul_add(t28, t2013, t59 * t2014),
-                phi_d[16] * (t1983 - math::mul_add(t27, t2013, t58 * t2014)),
+                t1982 - F::mul_add(t28, t2013, t59 * t2014),
+                phi_d[16] * (t1983 - F::mul_add(t27, t2013, t58 * t2014)),
             ),
         );
         jd[2408] = t2015;
         let t2016 = t1975 + t1975;
-        let t2017 = math::add_mul(t1974, 25.0, t2016);
+        let t2017 = F::add_mul(t1974, 25.0, t2016);
         let t2018 = t209 + t209;
-        let t2019 = math::add_mul(t207, 25.0, t2018);
+        let t2019 = F::add_mul(t207, 25.0, t2018);
         let t2020 = t223 + t223;
-        let t2021 = math::add_mul(t221, 25.0, t2020);
-        let t2022 = -math::mul_add(
+        let t2021 = F::add_mul(t221, 25.0, t2020);
+        let t2022 = -F::mul_add(
             phi_d[17],
-            math::mul_sub(t86, t2017, math::mul_add(t26, t2019, t57 * t2021)),
-            math::mul_add(
+            F::mul_sub(t86, t2017, F::mul_add(t26, t2019, t57 * t2021)),
+            F::mul_add(
                 phi_d[15],
-                math::mul_sub(t88, t2017, math::mul_add(t28, t2019, t59 * t2021)),
-                phi_d[16]
-                    * math::mul_sub(t87, t2017, math::mul_add(t27, t2019, t58 * t2021)),
+                F::mul_sub(t88, t2017, F::mul_add(t28, t2019, t59 * t2021)),
+                phi_d[16] * F::mul_sub(t87, t2017, F::mul_add(t27, t2019, t58 * t2021)),
             ),
         );
         jd[2460] = t2022;
@@ -15088,29 +14844,28 @@ pub fn kernel(
         let t2025 = -t788;
         jd[901] = t2025;
         jd[1681] = 1.0;
-        let t2026 = math::mul_sub(25.0, t2010 - t1988, t1985);
-        let t2027 = -math::mul_add(
+        let t2026 = F::mul_sub(25.0, t2010 - t1988, t1985);
+        let t2027 = -F::mul_add(
             phi_d[17],
-            math::mul_sub(t86, t2026, t2003),
-            math::mul_add(
+            F::mul_sub(t86, t2026, t2003),
+            F::mul_add(
                 phi_d[15],
-                math::mul_sub(t88, t2026, t2004),
-                phi_d[16] * math::mul_sub(t87, t2026, t2005),
+                F::mul_sub(t88, t2026, t2004),
+                phi_d[16] * F::mul_sub(t87, t2026, t2005),
             ),
         );
         jd[2357] = t2027;
         jd[2409] = t2022;
-        let t2028 = math::add_mul(t1974, 25.0, t2016 + (t1975 - t196));
-        let t2029 = math::add_mul(t207, 25.0, t2018 + t2018);
-        let t2030 = math::add_mul(t221, 25.0, t2020 + t2020);
-        let t2031 = -math::mul_add(
+        let t2028 = F::add_mul(t1974, 25.0, t2016 + (t1975 - t196));
+        let t2029 = F::add_mul(t207, 25.0, t2018 + t2018);
+        let t2030 = F::add_mul(t221, 25.0, t2020 + t2020);
+        let t2031 = -F::mul_add(
             phi_d[17],
-            math::mul_sub(t86, t2028, math::mul_add(t26, t2029, t57 * t2030)),
-            math::mul_add(
+            F::mul_sub(t86, t2028, F::mul_add(t26, t2029, t57 * t2030)),
+            F::mul_add(
                 phi_d[15],
-                math::mul_sub(t88, t2028, math::mul_add(t28, t2029, t59 * t2030)),
-                phi_d[16]
-                    * math::mul_sub(t87, t2028, math::mul_add(t27, t2029, t58 * t2030)),
+                F::mul_sub(t88, t2028, F::mul_add(t28, t2029, t59 * t2030)),
+                phi_d[16] * F::mul_sub(t87, t2028, F::mul_add(t27, t2029, t58 * t2030)),
             ),
         );
         jd[2461] = t2031;
@@ -15125,70 +14880,70 @@ pub fn kernel(
         jd[1058] = t2034;
         jd[1734] = 1.0;
         let t2035 = 25.0 * t817;
-        let t2036 = math::mul_sub(t110, t817, t115);
-        let t2037 = math::add_mul(t106 + t2035, 25.0, t2036);
+        let t2036 = F::mul_sub(t110, t817, t115);
+        let t2037 = F::add_mul(t106 + t2035, 25.0, t2036);
         let t2038 = t83 * t2037;
-        let t2039 = math::sub_mul(t131 * t109, t128, t110);
-        let t2040 = math::add_mul(
-            math::sub_mul(25.0 * t2039, 55.0, t128),
+        let t2039 = F::sub_mul(t131 * t109, t128, t110);
+        let t2040 = F::add_mul(
+            F::sub_mul(25.0 * t2039, 55.0, t128),
             25.0,
-            math::mul_add(t110, t2039, t109 * math::mul_add(t128, t109, t131 * t110)),
+            F::mul_add(t110, t2039, t109 * F::mul_add(t128, t109, t131 * t110)),
         );
-        let t2041 = math::sub_mul(t153 * t109, t150, t110);
-        let t2042 = math::add_mul(
-            math::sub_mul(25.0 * t2041, 55.0, t150),
+        let t2041 = F::sub_mul(t153 * t109, t150, t110);
+        let t2042 = F::add_mul(
+            F::sub_mul(25.0 * t2041, 55.0, t150),
             25.0,
-            math::mul_add(t110, t2041, t109 * math::mul_add(t150, t109, t153 * t110)),
+            F::mul_add(t110, t2041, t109 * F::mul_add(t150, t109, t153 * t110)),
         );
         let t2043 = t85 * t2037;
         let t2044 = t84 * t2037;
-        let t2045 = -math::mul_add(
+        let t2045 = -F::mul_add(
             phi_d[20],
-            t2038 + math::mul_add(t23, t2040, t54 * t2042),
-            math::mul_add(
+            t2038 + F::mul_add(t23, t2040, t54 * t2042),
+            F::mul_add(
                 phi_d[18],
-                t2043 + math::mul_add(t25, t2040, t56 * t2042),
-                phi_d[19] * (t2044 + math::mul_add(t24, t2040, t55 * t2042)),
+                t2043 + F::mul_add(t25, t2040, t56 * t2042),
+                phi_d[19] * (t2044 + F::mul_add(t24, t2040, t55 * t2042)),
             ),
         );
         jd[2514] = t2045;
         let t2046 = 25.0 * t797;
-        let t2047 = math::mul_add(55.0, t794, t2046);
+        let t2047 = F::mul_add(55.0, t794, t2046);
         let t2048 = t110 * t797;
-        let t2049 = math::add_mul(t2048, t109, t796);
-        let t2050 = math::add_mul(t2047, 25.0, t2049);
+        let t2049 = F::add_mul(t2048, t109, t796);
+        let t2050 = F::add_mul(t2047, 25.0, t2049);
         let t2051 = 25.0 * t803;
-        let t2052 = math::mul_add(t110, t803, t109 * t802);
-        let t2053 = math::add_mul(math::mul_add(55.0, t801, t2051), 25.0, t2052);
+        let t2052 = F::mul_add(t110, t803, t109 * t802);
+        let t2053 = F::add_mul(F::mul_add(55.0, t801, t2051), 25.0, t2052);
         let t2054 = 25.0 * t809;
-        let t2055 = math::mul_add(t110, t809, t109 * t808);
-        let t2056 = math::add_mul(math::mul_add(55.0, t807, t2054), 25.0, t2055);
-        let t2057 = math::mul_add(t23, t2053, t54 * t2056);
-        let t2058 = math::mul_add(t25, t2053, t56 * t2056);
-        let t2059 = math::mul_add(t24, t2053, t55 * t2056);
-        let t2060 = math::mul_add(
+        let t2055 = F::mul_add(t110, t809, t109 * t808);
+        let t2056 = F::add_mul(F::mul_add(55.0, t807, t2054), 25.0, t2055);
+        let t2057 = F::mul_add(t23, t2053, t54 * t2056);
+        let t2058 = F::mul_add(t25, t2053, t56 * t2056);
+        let t2059 = F::mul_add(t24, t2053, t55 * t2056);
+        let t2060 = F::mul_add(
             phi_d[20],
-            math::mul_add(t83, t2050, t2057),
-            math::mul_add(
+            F::mul_add(t83, t2050, t2057),
+            F::mul_add(
                 phi_d[18],
-                math::mul_add(t85, t2050, t2058),
-                phi_d[19] * math::mul_add(t84, t2050, t2059),
+                F::mul_add(t85, t2050, t2058),
+                phi_d[19] * F::mul_add(t84, t2050, t2059),
             ),
         );
         jd[2566] = t2060;
-        let t2061 = math::add_mul(t2046, 25.0, t2049 + t2049);
-        let t2062 = math::add_mul(t2051, 25.0, t2052 + t2052);
-        let t2063 = math::add_mul(t2054, 25.0, t2055 + t2055);
-        let t2064 = math::mul_add(t23, t2062, t54 * t2063);
-        let t2065 = math::mul_add(t25, t2062, t56 * t2063);
-        let t2066 = math::mul_add(t24, t2062, t55 * t2063);
-        let t2067 = math::mul_add(
+        let t2061 = F::add_mul(t2046, 25.0, t2049 + t2049);
+        let t2062 = F::add_mul(t2051, 25.0, t2052 + t2052);
+        let t2063 = F::add_mul(t2054, 25.0, t2055 + t2055);
+        let t2064 = F::mul_add(t23, t2062, t54 * t2063);
+        let t2065 = F::mul_add(t25, t2062, t56 * t2063);
+        let t2066 = F::mul_add(t24, t2062, t55 * t2063);
+        let t2067 = F::mul_add(
             phi_d[20],
-            math::mul_add(t83, t2061, t2064),
-            math::mul_add(
+            F::mul_add(t83, t2061, t2064),
+            F::mul_add(
                 phi_d[18],
-                math::mul_add(t85, t2061, t2065),
-                phi_d[19] * math::mul_add(t84, t2061, t2066),
+                F::mul_add(t85, t2061, t2065),
+                phi_d[19] * F::mul_add(t84, t2061, t2066),
             ),
         );
         jd[2618] = t2067;
@@ -15202,44 +14957,43 @@ pub fn kernel(
         let t2070 = -t826;
         jd[1059] = t2070;
         jd[1787] = 1.0;
-        let t2071 = math::mul_sub(t109, t795 - t793, t2048);
-        let t2072 = math::mul_sub(25.0, t2071, t2047);
-        let t2073 = -math::mul_add(
+        let t2071 = F::mul_sub(t109, t795 - t793, t2048);
+        let t2072 = F::mul_sub(25.0, t2071, t2047);
+        let t2073 = -F::mul_add(
             phi_d[20],
-            math::mul_sub(t83, t2072, t2057),
-            math::mul_add(
+            F::mul_sub(t83, t2072, t2057),
+            F::mul_add(
                 phi_d[18],
-                math::mul_sub(t85, t2072, t2058),
-                phi_d[19] * math::mul_sub(t84, t2072, t2059),
+                F::mul_sub(t85, t2072, t2058),
+                phi_d[19] * F::mul_sub(t84, t2072, t2059),
             ),
         );
         jd[2515] = t2073;
         let t2074 = t137 + (t130 + t134);
         let t2075 = t159 + (t152 + t156);
-        let t2076 = -math::mul_add(
+        let t2076 = -F::mul_add(
             phi_d[20],
-            t2038 - math::mul_add(t23, t2074, t54 * t2075),
-            math::mul_add(
+            t2038 - F::mul_add(t23, t2074, t54 * t2075),
+            F::mul_add(
                 phi_d[18],
-                t2043 - math::mul_add(t25, t2074, t56 * t2075),
-                phi_d[19] * (t2044 - math::mul_add(t24, t2074, t55 * t2075)),
+                t2043 - F::mul_add(t25, t2074, t56 * t2075),
+                phi_d[19] * (t2044 - F::mul_add(t24, t2074, t55 * t2075)),
             ),
         );
         jd[2567] = t2076;
         let t2077 = t2036 + t2036;
-        let t2078 = math::add_mul(t2035, 25.0, t2077);
+        let t2078 = F::add_mul(t2035, 25.0, t2077);
         let t2079 = t136 + t136;
-        let t2080 = math::add_mul(t134, 25.0, t2079);
+        let t2080 = F::add_mul(t134, 25.0, t2079);
         let t2081 = t158 + t158;
-        let t2082 = math::add_mul(t156, 25.0, t2081);
-        let t2083 = -math::mul_add(
+        let t2082 = F::add_mul(t156, 25.0, t2081);
+        let t2083 = -F::mul_add(
             phi_d[20],
-            math::mul_sub(t83, t2078, math::mul_add(t23, t2080, t54 * t2082)),
-            math::mul_add(
+            F::mul_sub(t83, t2078, F::mul_add(t23, t2080, t54 * t2082)),
+            F::mul_add(
                 phi_d[18],
-                math::mul_sub(t85, t2078, math::mul_add(t25, t2080, t56 * t2082)),
-                phi_d[19]
-                    * math::mul_sub(t84, t2078, math::mul_add(t24, t2080, t55 * t2082)),
+                F::mul_sub(t85, t2078, F::mul_add(t25, t2080, t56 * t2082)),
+                phi_d[19] * F::mul_sub(t84, t2078, F::mul_add(t24, t2080, t55 * t2082)),
             ),
         );
         jd[2619] = t2083;
@@ -15253,29 +15007,28 @@ pub fn kernel(
         let t2086 = -t833;
         jd[1060] = t2086;
         jd[1840] = 1.0;
-        let t2087 = math::mul_sub(25.0, t2071 - t2049, t2046);
-        let t2088 = -math::mul_add(
+        let t2087 = F::mul_sub(25.0, t2071 - t2049, t2046);
+        let t2088 = -F::mul_add(
             phi_d[20],
-            math::mul_sub(t83, t2087, t2064),
-            math::mul_add(
+            F::mul_sub(t83, t2087, t2064),
+            F::mul_add(
                 phi_d[18],
-                math::mul_sub(t85, t2087, t2065),
-                phi_d[19] * math::mul_sub(t84, t2087, t2066),
+                F::mul_sub(t85, t2087, t2065),
+                phi_d[19] * F::mul_sub(t84, t2087, t2066),
             ),
         );
         jd[2516] = t2088;
         jd[2568] = t2083;
-        let t2089 = math::add_mul(t2035, 25.0, t2077 + (t2036 - t116));
-        let t2090 = math::add_mul(t134, 25.0, t2079 + t2079);
-        let t2091 = math::add_mul(t156, 25.0, t2081 + t2081);
-        let t2092 = -math::mul_add(
+        let t2089 = F::add_mul(t2035, 25.0, t2077 + (t2036 - t116));
+        let t2090 = F::add_mul(t134, 25.0, t2079 + t2079);
+        let t2091 = F::add_mul(t156, 25.0, t2081 + t2081);
+        let t2092 = -F::mul_add(
             phi_d[20],
-            math::mul_sub(t83, t2089, math::mul_add(t23, t2090, t54 * t2091)),
-            math::mul_add(
+            F::mul_sub(t83, t2089, F::mul_add(t23, t2090, t54 * t2091)),
+            F::mul_add(
                 phi_d[18],
-                math::mul_sub(t85, t2089, math::mul_add(t25, t2090, t56 * t2091)),
-                phi_d[19]
-                    * math::mul_sub(t84, t2089, math::mul_add(t24, t2090, t55 * t2091)),
+                F::mul_sub(t85, t2089, F::mul_add(t25, t2090, t56 * t2091)),
+                phi_d[19] * F::mul_sub(t84, t2089, F::mul_add(t24, t2090, t55 * t2091)),
             ),
         );
         jd[2620] = t2092;
@@ -63556,6 +63309,49 @@ mod math {
                 )
             )
         )] { a * b + c }
+    }
+    /// A multiply-add a·b + c, chosen per compiled copy of the kernel.
+    pub trait MulAdd {
+        /// a·b + c.
+        fn mul_add(a: f64, b: f64, c: f64) -> f64;
+        /// a + b·c.
+        #[inline(always)]
+        fn add_mul(a: f64, b: f64, c: f64) -> f64 {
+            Self::mul_add(b, c, a)
+        }
+        /// a·b − c.
+        #[inline(always)]
+        fn mul_sub(a: f64, b: f64, c: f64) -> f64 {
+            Self::mul_add(a, b, -c)
+        }
+        /// a − b·c.
+        #[inline(always)]
+        fn sub_mul(a: f64, b: f64, c: f64) -> f64 {
+            Self::mul_add(-b, c, a)
+        }
+    }
+    /// [`mul_add`]: fused only where the build enables FMA.
+    pub struct Plain;
+    impl MulAdd for Plain {
+        #[inline(always)]
+        fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+            mul_add(a, b, c)
+        }
+    }
+    /// Always one fused multiply-add: only for code compiled with the `fma` target
+    /// feature (elsewhere `f64::mul_add` is a slow software routine).
+    #[cfg(
+        all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma"))
+    )]
+    pub struct Fused;
+    #[cfg(
+        all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma"))
+    )]
+    impl MulAdd for Fused {
+        #[inline(always)]
+        fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+            a.mul_add(b, c)
+        }
     }
     /// a + b·c (as `mul_add`).
     #[inline(always)]

@@ -1740,8 +1740,58 @@ pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]
     let t313 = phi[26] - (phi[13] - phi[16]);
     out[26] = t313;
 }
-/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. 6078 operations (2592 add, 3341 mul, 125 neg, 20 sin/cos).
+/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both (each sum of a single-use product then one fused multiply-add, so the results differ from the portable copy's by rounding). 6078 operations (2592 add, 3341 mul, 125 neg, 20 sin/cos).
 pub fn kernel(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &[f64; N_CHART],
+    e: &mut [f64; N_D],
+    jd: Option<&mut [f64; N_D * N_D]>,
+    ji: Option<&mut [f64; N_D * N_I]>,
+) {
+    #[cfg(
+        all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma"))
+    )]
+    if std::is_x86_feature_detected!("fma") && std::is_x86_feature_detected!("avx2") {
+        unsafe { kernel_fma(phi_d, phi_i, chart, e, jd, ji) };
+        return;
+    }
+    kernel_portable(phi_d, phi_i, chart, e, jd, ji);
+}
+/// `kernel` without the run-time choice: the code every target runs (a multiply-add
+/// fused only where the build enables FMA), bit for bit the separate functions'
+/// arithmetic in such builds.
+pub fn kernel_portable(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &[f64; N_CHART],
+    e: &mut [f64; N_D],
+    jd: Option<&mut [f64; N_D * N_D]>,
+    ji: Option<&mut [f64; N_D * N_I]>,
+) {
+    kernel_body::<math::Plain>(phi_d, phi_i, chart, e, jd, ji);
+}
+/// `kernel` compiled for AVX2 + FMA, every sum of a single-use product one fused
+/// multiply-add.
+///
+/// # Safety
+///
+/// The CPU must have AVX2 and FMA.
+#[cfg(all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma")))]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn kernel_fma(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &[f64; N_CHART],
+    e: &mut [f64; N_D],
+    jd: Option<&mut [f64; N_D * N_D]>,
+    ji: Option<&mut [f64; N_D * N_I]>,
+) {
+    kernel_body::<math::Fused>(phi_d, phi_i, chart, e, jd, ji);
+}
+/// The body of `kernel`, its multiply-adds by `F`.
+#[inline(always)]
+fn kernel_body<F: math::MulAdd>(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
     chart: &[f64; N_CHART],
@@ -1756,187 +1806,175 @@ pub fn kernel(
     let t6 = t5 * t2;
     let (t7, t8) = math::sin_cos(phi_d[3]);
     let t9 = t5 * t1;
-    let t10 = math::mul_add(t4, t7, t9 * t8);
+    let t10 = F::mul_add(t4, t7, t9 * t8);
     let t11 = t2 * t10;
-    let t12 = math::mul_add(t1, t6, t11);
+    let t12 = F::mul_add(t1, t6, t11);
     let t13 = t1 * t10;
-    let t14 = math::mul_sub(t2, t6, t13);
+    let t14 = F::mul_sub(t2, t6, t13);
     let t15 = t9 * t7;
     let t16 = t4 * t8;
     let t17 = t15 - t16;
-    let t18 = math::mul_add(t5, t14, t4 * t17);
-    let t19 = math::sub_mul(t5 * t17, t4, t14);
-    let t20 = math::mul_add(t12, chart[8], math::mul_add(t18, chart[2], t19 * chart[5]));
-    let t21 = math::mul_add(t12, chart[6], math::mul_add(t18, chart[0], t19 * chart[3]));
-    let t22 = math::mul_add(t12, chart[7], math::mul_add(t18, chart[1], t19 * chart[4]));
-    let t23 = math::mul_add(
+    let t18 = F::mul_add(t5, t14, t4 * t17);
+    let t19 = F::sub_mul(t5 * t17, t4, t14);
+    let t20 = F::mul_add(t12, chart[8], F::mul_add(t18, chart[2], t19 * chart[5]));
+    let t21 = F::mul_add(t12, chart[6], F::mul_add(t18, chart[0], t19 * chart[3]));
+    let t22 = F::mul_add(t12, chart[7], F::mul_add(t18, chart[1], t19 * chart[4]));
+    let t23 = F::mul_add(
         t20,
         (-0.5153308899715733),
-        math::mul_add(t21, (-0.8488290238567471), t22 * (-0.11799729700085579)),
+        F::mul_add(t21, (-0.8488290238567471), t22 * (-0.11799729700085579)),
     );
-    let t24 = math::mul_add(
+    let t24 = F::mul_add(
         t20,
         0.16444281195994676,
-        math::mul_add(t21, 0.03718740572838938, t22 * (-0.9856853749802206)),
+        F::mul_add(t21, 0.03718740572838938, t22 * (-0.9856853749802206)),
     );
-    let t25 = math::mul_add(
+    let t25 = F::mul_add(
         t20,
         (-0.8410663680327563),
-        math::mul_add(t21, 0.5273579288430147, t22 * (-0.1204200126664752)),
+        F::mul_add(t21, 0.5273579288430147, t22 * (-0.1204200126664752)),
     );
-    let t26 = math::mul_add(
+    let t26 = F::mul_add(
         t20,
         (-0.6103785958842798),
-        math::mul_add(t21, 0.7810031365398049, t22 * (-0.13218195943971464)),
+        F::mul_add(t21, 0.7810031365398049, t22 * (-0.13218195943971464)),
     );
-    let t27 = math::mul_add(
+    let t27 = F::mul_add(
         t20,
         (-0.7864861001412772),
-        math::mul_add(t21, (-0.6173968195084524), t22 * (-0.016148732006341593)),
+        F::mul_add(t21, (-0.6173968195084524), t22 * (-0.016148732006341593)),
     );
-    let t28 = math::mul_add(
+    let t28 = F::mul_add(
         t20,
         (-0.09422093170256858),
-        math::mul_add(t21, 0.0941024334214313, t22 * 0.9910939148502856),
+        F::mul_add(t21, 0.0941024334214313, t22 * 0.9910939148502856),
     );
-    let t29 = math::mul_add(
+    let t29 = F::mul_add(
         t23,
         phi_d[11],
-        math::mul_add(
+        F::mul_add(
             t24,
             phi_d[10],
-            math::mul_add(
+            F::mul_add(
                 t25,
                 phi_d[9],
-                math::mul_add(
-                    t26,
-                    phi_d[8],
-                    math::mul_add(t27, phi_d[6], t28 * phi_d[7]),
-                ),
+                F::mul_add(t26, phi_d[8], F::mul_add(t27, phi_d[6], t28 * phi_d[7])),
             ),
         ),
     ) + phi_i[0];
     e[0] = t29;
     let t30 = t4 * t2;
     let t31 = t4 * t1;
-    let t32 = math::sub_mul(t31 * t8, t5, t7);
+    let t32 = F::sub_mul(t31 * t8, t5, t7);
     let t33 = t2 * t32;
-    let t34 = math::mul_add(t1, t30, t33);
+    let t34 = F::mul_add(t1, t30, t33);
     let t35 = t1 * t32;
-    let t36 = math::mul_sub(t2, t30, t35);
-    let t37 = math::mul_add(t5, t8, t31 * t7);
+    let t36 = F::mul_sub(t2, t30, t35);
+    let t37 = F::mul_add(t5, t8, t31 * t7);
     let t38 = t4 * t37;
-    let t39 = math::mul_add(t5, t36, t38);
+    let t39 = F::mul_add(t5, t36, t38);
     let t40 = t5 * t37;
-    let t41 = math::sub_mul(t40, t4, t36);
-    let t42 = math::mul_add(t34, chart[8], math::mul_add(t39, chart[2], t41 * chart[5]));
-    let t43 = math::mul_add(t34, chart[6], math::mul_add(t39, chart[0], t41 * chart[3]));
-    let t44 = math::mul_add(t34, chart[7], math::mul_add(t39, chart[1], t41 * chart[4]));
-    let t45 = math::mul_add(
+    let t41 = F::sub_mul(t40, t4, t36);
+    let t42 = F::mul_add(t34, chart[8], F::mul_add(t39, chart[2], t41 * chart[5]));
+    let t43 = F::mul_add(t34, chart[6], F::mul_add(t39, chart[0], t41 * chart[3]));
+    let t44 = F::mul_add(t34, chart[7], F::mul_add(t39, chart[1], t41 * chart[4]));
+    let t45 = F::mul_add(
         t42,
         (-0.5153308899715733),
-        math::mul_add(t43, (-0.8488290238567471), t44 * (-0.11799729700085579)),
+        F::mul_add(t43, (-0.8488290238567471), t44 * (-0.11799729700085579)),
     );
-    let t46 = math::mul_add(
+    let t46 = F::mul_add(
         t42,
         0.16444281195994676,
-        math::mul_add(t43, 0.03718740572838938, t44 * (-0.9856853749802206)),
+        F::mul_add(t43, 0.03718740572838938, t44 * (-0.9856853749802206)),
     );
-    let t47 = math::mul_add(
+    let t47 = F::mul_add(
         t42,
         (-0.8410663680327563),
-        math::mul_add(t43, 0.5273579288430147, t44 * (-0.1204200126664752)),
+        F::mul_add(t43, 0.5273579288430147, t44 * (-0.1204200126664752)),
     );
-    let t48 = math::mul_add(
+    let t48 = F::mul_add(
         t42,
         (-0.6103785958842798),
-        math::mul_add(t43, 0.7810031365398049, t44 * (-0.13218195943971464)),
+        F::mul_add(t43, 0.7810031365398049, t44 * (-0.13218195943971464)),
     );
-    let t49 = math::mul_add(
+    let t49 = F::mul_add(
         t42,
         (-0.7864861001412772),
-        math::mul_add(t43, (-0.6173968195084524), t44 * (-0.016148732006341593)),
+        F::mul_add(t43, (-0.6173968195084524), t44 * (-0.016148732006341593)),
     );
-    let t50 = math::mul_add(
+    let t50 = F::mul_add(
         t42,
         (-0.09422093170256858),
-        math::mul_add(t43, 0.0941024334214313, t44 * 0.9910939148502856),
+        F::mul_add(t43, 0.0941024334214313, t44 * 0.9910939148502856),
     );
-    let t51 = math::mul_add(
+    let t51 = F::mul_add(
         t45,
         phi_d[11],
-        math::mul_add(
+        F::mul_add(
             t46,
             phi_d[10],
-            math::mul_add(
+            F::mul_add(
                 t47,
                 phi_d[9],
-                math::mul_add(
-                    t48,
-                    phi_d[8],
-                    math::mul_add(t49, phi_d[6], t50 * phi_d[7]),
-                ),
+                F::mul_add(t48, phi_d[8], F::mul_add(t49, phi_d[6], t50 * phi_d[7])),
             ),
         ),
     ) + phi_i[1];
     e[1] = t51;
     let t52 = t2 * t8;
     let t53 = t2 * t52;
-    let t54 = math::sub_mul(t53, t1, t1);
+    let t54 = F::sub_mul(t53, t1, t1);
     let t55 = t2 * t7;
     let t56 = t4 * t55;
     let t57 = t1 * t52;
-    let t58 = math::mul_add(t2, t1, t57);
-    let t59 = math::sub_mul(t56, t5, t58);
+    let t58 = F::mul_add(t2, t1, t57);
+    let t59 = F::sub_mul(t56, t5, t58);
     let t60 = t5 * t55;
-    let t61 = math::mul_add(t4, t58, t60);
-    let t62 = math::mul_add(t54, chart[8], math::mul_add(t59, chart[2], t61 * chart[5]));
-    let t63 = math::mul_add(t54, chart[6], math::mul_add(t59, chart[0], t61 * chart[3]));
-    let t64 = math::mul_add(t54, chart[7], math::mul_add(t59, chart[1], t61 * chart[4]));
-    let t65 = math::mul_add(
+    let t61 = F::mul_add(t4, t58, t60);
+    let t62 = F::mul_add(t54, chart[8], F::mul_add(t59, chart[2], t61 * chart[5]));
+    let t63 = F::mul_add(t54, chart[6], F::mul_add(t59, chart[0], t61 * chart[3]));
+    let t64 = F::mul_add(t54, chart[7], F::mul_add(t59, chart[1], t61 * chart[4]));
+    let t65 = F::mul_add(
         t62,
         (-0.5153308899715733),
-        math::mul_add(t63, (-0.8488290238567471), t64 * (-0.11799729700085579)),
+        F::mul_add(t63, (-0.8488290238567471), t64 * (-0.11799729700085579)),
     );
-    let t66 = math::mul_add(
+    let t66 = F::mul_add(
         t62,
         0.16444281195994676,
-        math::mul_add(t63, 0.03718740572838938, t64 * (-0.9856853749802206)),
+        F::mul_add(t63, 0.03718740572838938, t64 * (-0.9856853749802206)),
     );
-    let t67 = math::mul_add(
+    let t67 = F::mul_add(
         t62,
         (-0.8410663680327563),
-        math::mul_add(t63, 0.5273579288430147, t64 * (-0.1204200126664752)),
+        F::mul_add(t63, 0.5273579288430147, t64 * (-0.1204200126664752)),
     );
-    let t68 = math::mul_add(
+    let t68 = F::mul_add(
         t62,
         (-0.6103785958842798),
-        math::mul_add(t63, 0.7810031365398049, t64 * (-0.13218195943971464)),
+        F::mul_add(t63, 0.7810031365398049, t64 * (-0.13218195943971464)),
     );
-    let t69 = math::mul_add(
+    let t69 = F::mul_add(
         t62,
         (-0.7864861001412772),
-        math::mul_add(t63, (-0.6173968195084524), t64 * (-0.016148732006341593)),
+        F::mul_add(t63, (-0.6173968195084524), t64 * (-0.016148732006341593)),
     );
-    let t70 = math::mul_add(
+    let t70 = F::mul_add(
         t62,
         (-0.09422093170256858),
-        math::mul_add(t63, 0.0941024334214313, t64 * 0.9910939148502856),
+        F::mul_add(t63, 0.0941024334214313, t64 * 0.9910939148502856),
     );
-    let t71 = math::mul_add(
+    let t71 = F::mul_add(
         t65,
         phi_d[11],
-        math::mul_add(
+        F::mul_add(
             t66,
             phi_d[10],
-            math::mul_add(
+            F::mul_add(
                 t67,
                 phi_d[9],
-                math::mul_add(
-                    t68,
-                    phi_d[8],
-                    math::mul_add(t69, phi_d[6], t70 * phi_d[7]),
-                ),
+                F::mul_add(t68, phi_d[8], F::mul_add(t69, phi_d[6], t70 * phi_d[7])),
             ),
         ),
     ) + phi_i[2];
@@ -1946,37 +1984,37 @@ pub fn kernel(
     let t75 = 0.3 + phi_d[24];
     let (t76, t77) = math::sin_cos(t75);
     let t78 = t76 * (-0.6);
-    let t79 = math::mul_add(t74, t77, t73 * t78);
-    let t80 = math::mul_add(0.5, t75, 0.05);
+    let t79 = F::mul_add(t74, t77, t73 * t78);
+    let t80 = F::mul_add(0.5, t75, 0.05);
     let (t81, t82) = math::sin_cos(t80);
     let t83 = t79 * t81;
     let t84 = t76 * 0.6;
     let t85 = t74 * t84;
     let t86 = t77 * 0.3599999999999999;
     let t87 = 0.6400000000000001 + t86;
-    let t88 = math::add_mul(t85, t73, t87);
-    let t89 = math::add_mul(t83, t88, t82);
+    let t88 = F::add_mul(t85, t73, t87);
+    let t89 = F::add_mul(t83, t88, t82);
     let t90 = t16 - t15;
     let t91 = t2 * t90;
     let t92 = t1 * t90;
-    let t93 = math::sub_mul(t4 * t10, t5, t92);
-    let t94 = math::mul_add(t4, t92, t5 * t10);
-    let t95 = math::mul_add(chart[8], t91, math::mul_add(chart[2], t93, chart[5] * t94));
-    let t96 = math::mul_add(chart[6], t91, math::mul_add(chart[0], t93, chart[3] * t94));
-    let t97 = math::mul_add(chart[7], t91, math::mul_add(chart[1], t93, chart[4] * t94));
-    let t98 = math::mul_add(
+    let t93 = F::sub_mul(t4 * t10, t5, t92);
+    let t94 = F::mul_add(t4, t92, t5 * t10);
+    let t95 = F::mul_add(chart[8], t91, F::mul_add(chart[2], t93, chart[5] * t94));
+    let t96 = F::mul_add(chart[6], t91, F::mul_add(chart[0], t93, chart[3] * t94));
+    let t97 = F::mul_add(chart[7], t91, F::mul_add(chart[1], t93, chart[4] * t94));
+    let t98 = F::mul_add(
         0.16444281195994676,
         t95,
-        math::mul_add(0.03718740572838938, t96, (-0.9856853749802206) * t97),
+        F::mul_add(0.03718740572838938, t96, (-0.9856853749802206) * t97),
     );
     let t99 = (-0.1) + phi_d[22];
     let (t100, t101) = math::sin_cos(t99);
     let t102 = 0.09983341664682815 * t101;
-    let t103 = math::sub_mul(t102, (-0.9950041652780258), t100);
+    let t103 = F::sub_mul(t102, (-0.9950041652780258), t100);
     let t104 = t103 * t74;
     let t105 = t104 * t78;
     let t106 = 0.09983341664682815 * t100;
-    let t107 = math::mul_add((-0.9950041652780258), t101, t106);
+    let t107 = F::mul_add((-0.9950041652780258), t101, t106);
     let t108 = t76 * 0.8;
     let t109 = t107 * t108;
     let t110 = t103 * t73;
@@ -1988,35 +2026,23 @@ pub fn kernel(
     let t116 = t107 * t115;
     let t117 = t110 * t84;
     let t118 = t113 + (t116 - t117);
-    let t119 = math::mul_add(t112, t81, t118 * t82);
+    let t119 = F::mul_add(t112, t81, t118 * t82);
     let t120 = t1 * t37;
-    let t121 = math::mul_add(t5, t120, t4 * t32);
-    let t122 = math::sub_mul(t5 * t32, t4, t120);
+    let t121 = F::mul_add(t5, t120, t4 * t32);
+    let t122 = F::sub_mul(t5 * t32, t4, t120);
     let t123 = t2 * t37;
-    let t124 = math::sub_mul(
-        math::mul_add(chart[2], t121, chart[5] * t122),
-        chart[8],
-        t123,
-    );
-    let t125 = math::sub_mul(
-        math::mul_add(chart[0], t121, chart[3] * t122),
-        chart[6],
-        t123,
-    );
-    let t126 = math::sub_mul(
-        math::mul_add(chart[1], t121, chart[4] * t122),
-        chart[7],
-        t123,
-    );
-    let t127 = math::mul_add(
+    let t124 = F::sub_mul(F::mul_add(chart[2], t121, chart[5] * t122), chart[8], t123);
+    let t125 = F::sub_mul(F::mul_add(chart[0], t121, chart[3] * t122), chart[6], t123);
+    let t126 = F::sub_mul(F::mul_add(chart[1], t121, chart[4] * t122), chart[7], t123);
+    let t127 = F::mul_add(
         0.16444281195994676,
         t124,
-        math::mul_add(0.03718740572838938, t125, (-0.9856853749802206) * t126),
+        F::mul_add(0.03718740572838938, t125, (-0.9856853749802206) * t126),
     );
-    let t128 = math::mul_sub(0.9950041652780258, t101, t106);
+    let t128 = F::mul_sub(0.9950041652780258, t101, t106);
     let t129 = t128 * t74;
     let t130 = t129 * t78;
-    let t131 = math::add_mul(t102, 0.9950041652780258, t100);
+    let t131 = F::add_mul(t102, 0.9950041652780258, t100);
     let t132 = t131 * t108;
     let t133 = t128 * t73;
     let t134 = t133 * t77;
@@ -2025,30 +2051,18 @@ pub fn kernel(
     let t137 = t131 * t115;
     let t138 = t133 * t84;
     let t139 = t136 + (t137 - t138);
-    let t140 = math::mul_add(t135, t81, t139 * t82);
+    let t140 = F::mul_add(t135, t81, t139 * t82);
     let t141 = t1 * t55;
-    let t142 = math::mul_add(t5, t141, t4 * t52);
-    let t143 = math::sub_mul(t5 * t52, t4, t141);
+    let t142 = F::mul_add(t5, t141, t4 * t52);
+    let t143 = F::sub_mul(t5 * t52, t4, t141);
     let t144 = t2 * t55;
-    let t145 = math::sub_mul(
-        math::mul_add(chart[2], t142, chart[5] * t143),
-        chart[8],
-        t144,
-    );
-    let t146 = math::sub_mul(
-        math::mul_add(chart[0], t142, chart[3] * t143),
-        chart[6],
-        t144,
-    );
-    let t147 = math::sub_mul(
-        math::mul_add(chart[1], t142, chart[4] * t143),
-        chart[7],
-        t144,
-    );
-    let t148 = math::mul_add(
+    let t145 = F::sub_mul(F::mul_add(chart[2], t142, chart[5] * t143), chart[8], t144);
+    let t146 = F::sub_mul(F::mul_add(chart[0], t142, chart[3] * t143), chart[6], t144);
+    let t147 = F::sub_mul(F::mul_add(chart[1], t142, chart[4] * t143), chart[7], t144);
+    let t148 = F::mul_add(
         0.16444281195994676,
         t145,
-        math::mul_add(0.03718740572838938, t146, (-0.9856853749802206) * t147),
+        F::mul_add(0.03718740572838938, t146, (-0.9856853749802206) * t147),
     );
     let t149 = t129 * t115;
     let t150 = t77 * 0.64;
@@ -2057,217 +2071,212 @@ pub fn kernel(
     let t153 = t76 * (-0.8);
     let t154 = t133 * t153;
     let t155 = t149 + (t152 - t154);
-    let t156 = math::mul_add(
+    let t156 = F::mul_add(
         (-0.8410663680327563),
         t145,
-        math::mul_add(0.5273579288430147, t146, (-0.1204200126664752) * t147),
+        F::mul_add(0.5273579288430147, t146, (-0.1204200126664752) * t147),
     );
     let t157 = t104 * t115;
     let t158 = t107 * t151;
     let t159 = t110 * t153;
     let t160 = t157 + (t158 - t159);
-    let t161 = math::mul_add(
+    let t161 = F::mul_add(
         (-0.8410663680327563),
         t124,
-        math::mul_add(0.5273579288430147, t125, (-0.1204200126664752) * t126),
+        F::mul_add(0.5273579288430147, t125, (-0.1204200126664752) * t126),
     );
     let t162 = t74 * t153;
-    let t163 = math::add_mul(t162, t73, t115);
-    let t164 = math::mul_add(
+    let t163 = F::add_mul(t162, t73, t115);
+    let t164 = F::mul_add(
         (-0.8410663680327563),
         t95,
-        math::mul_add(0.5273579288430147, t96, (-0.1204200126664752) * t97),
+        F::mul_add(0.5273579288430147, t96, (-0.1204200126664752) * t97),
     );
-    let t165 = math::sub_mul(math::sub_mul(t89 * t98, t119, t127), t140, t148)
-        - math::mul_add(t155, t156, math::sub_mul(t160 * t161, t163, t164));
+    let t165 = F::sub_mul(F::sub_mul(t89 * t98, t119, t127), t140, t148)
+        - F::mul_add(t155, t156, F::sub_mul(t160 * t161, t163, t164));
     let t166 = 0.5 * t165;
     let t167 = t129 * 45.0;
-    let t168 = math::add_mul(math::add_mul(5.0 + t167, t139, 20.0), t140, 15.0)
+    let t168 = F::add_mul(F::add_mul(5.0 + t167, t139, 20.0), t140, 15.0)
         - (phi_d[2]
-            + math::mul_add(
+            + F::mul_add(
                 t62,
                 (-1.496147294281485),
-                math::mul_add(t63, 11.228400264050178, t64 * (-3.854209468863141)),
+                F::mul_add(t63, 11.228400264050178, t64 * (-3.854209468863141)),
             ));
-    let t169 = math::mul_add(
+    let t169 = F::mul_add(
         (-0.5153308899715733),
         t145,
-        math::mul_add((-0.8488290238567471), t146, (-0.11799729700085579) * t147),
+        F::mul_add((-0.8488290238567471), t146, (-0.11799729700085579) * t147),
     );
-    let t170 = math::mul_add(
+    let t170 = F::mul_add(
         (-1.496147294281485),
         t145,
-        math::mul_add(11.228400264050178, t146, (-3.854209468863141) * t147),
+        F::mul_add(11.228400264050178, t146, (-3.854209468863141) * t147),
     );
     let t171 = t73 * 45.0;
     let t172 = t88 * 20.0;
     let t173 = t89 * 15.0;
     let t174 = 40.0 - t171 - t172 - t173
         - (phi_d[0]
-            + math::mul_add(
+            + F::mul_add(
                 t20,
                 (-1.496147294281485),
-                math::mul_add(t21, 11.228400264050178, t22 * (-3.854209468863141)),
+                F::mul_add(t21, 11.228400264050178, t22 * (-3.854209468863141)),
             ));
-    let t175 = math::mul_add(
+    let t175 = F::mul_add(
         (-0.5153308899715733),
         t95,
-        math::mul_add((-0.8488290238567471), t96, (-0.11799729700085579) * t97),
+        F::mul_add((-0.8488290238567471), t96, (-0.11799729700085579) * t97),
     );
-    let t176 = math::mul_add(
+    let t176 = F::mul_add(
         (-1.496147294281485),
         t95,
-        math::mul_add(11.228400264050178, t96, (-3.854209468863141) * t97),
+        F::mul_add(11.228400264050178, t96, (-3.854209468863141) * t97),
     );
     let t177 = t104 * 45.0;
-    let t178 = math::add_mul(math::add_mul(t177, t118, 20.0), t119, 15.0)
+    let t178 = F::add_mul(F::add_mul(t177, t118, 20.0), t119, 15.0)
         - (phi_d[1]
-            + math::mul_add(
+            + F::mul_add(
                 t42,
                 (-1.496147294281485),
-                math::mul_add(t43, 11.228400264050178, t44 * (-3.854209468863141)),
+                F::mul_add(t43, 11.228400264050178, t44 * (-3.854209468863141)),
             ));
-    let t179 = math::mul_add(
+    let t179 = F::mul_add(
         (-0.5153308899715733),
         t124,
-        math::mul_add((-0.8488290238567471), t125, (-0.11799729700085579) * t126),
+        F::mul_add((-0.8488290238567471), t125, (-0.11799729700085579) * t126),
     );
-    let t180 = math::mul_add(
+    let t180 = F::mul_add(
         (-1.496147294281485),
         t124,
-        math::mul_add(11.228400264050178, t125, (-3.854209468863141) * t126),
+        F::mul_add(11.228400264050178, t125, (-3.854209468863141) * t126),
     );
-    let t181 = math::sub_mul(t168 * t169, t65, t170)
-        + (math::sub_mul(t174 * t175, t23, t176)
-            + math::sub_mul(t178 * t179, t45, t180));
-    let t182 = math::sub_mul(t168 * t148, t66, t170)
-        + (math::sub_mul(t174 * t98, t24, t176) + math::sub_mul(t178 * t127, t46, t180));
-    let t183 = math::sub_mul(t168 * t156, t67, t170)
-        + (math::sub_mul(t174 * t164, t25, t176)
-            + math::sub_mul(t178 * t161, t47, t180));
+    let t181 = F::sub_mul(t168 * t169, t65, t170)
+        + (F::sub_mul(t174 * t175, t23, t176) + F::sub_mul(t178 * t179, t45, t180));
+    let t182 = F::sub_mul(t168 * t148, t66, t170)
+        + (F::sub_mul(t174 * t98, t24, t176) + F::sub_mul(t178 * t127, t46, t180));
+    let t183 = F::sub_mul(t168 * t156, t67, t170)
+        + (F::sub_mul(t174 * t164, t25, t176) + F::sub_mul(t178 * t161, t47, t180));
     let t184 = 0.2 + phi_d[20];
     let (t185, t186) = math::sin_cos(t184);
     let t187 = t186 * 50.0;
     let t188 = 0.4 + phi_d[21];
     let (t189, t190) = math::sin_cos(t188);
-    let t191 = math::sub_mul(t186 * t190, t185, t189) * 30.0;
+    let t191 = F::sub_mul(t186 * t190, t185, t189) * 30.0;
     let t192 = 5.0 + t187 + t191
         - (phi_d[2]
-            + math::mul_add(
+            + F::mul_add(
                 t62,
                 (-0.8335859045716063),
-                math::mul_add(t63, (-12.548509402143718), t64 * 5.14143071558808),
+                F::mul_add(t63, (-12.548509402143718), t64 * 5.14143071558808),
             ));
-    let t193 = math::mul_add(
+    let t193 = F::mul_add(
         (-0.6103785958842798),
         t145,
-        math::mul_add(0.7810031365398049, t146, (-0.13218195943971464) * t147),
+        F::mul_add(0.7810031365398049, t146, (-0.13218195943971464) * t147),
     );
-    let t194 = math::mul_add(
+    let t194 = F::mul_add(
         (-0.8335859045716063),
         t145,
-        math::mul_add((-12.548509402143718), t146, 5.14143071558808 * t147),
+        F::mul_add((-12.548509402143718), t146, 5.14143071558808 * t147),
     );
     let t195 = 0.1 + phi_d[19];
     let (t196, t197) = math::sin_cos(t195);
     let t198 = t197 * t185;
     let t199 = t198 * 50.0;
     let t200 = t197 * t186;
-    let t201 = math::mul_add(t200, t189, t198 * t190) * 30.0;
+    let t201 = F::mul_add(t200, t189, t198 * t190) * 30.0;
     let t202 = (-40.0) + t199 + t201
         - (phi_d[0]
-            + math::mul_add(
+            + F::mul_add(
                 t20,
                 (-0.8335859045716063),
-                math::mul_add(t21, (-12.548509402143718), t22 * 5.14143071558808),
+                F::mul_add(t21, (-12.548509402143718), t22 * 5.14143071558808),
             ));
-    let t203 = math::mul_add(
+    let t203 = F::mul_add(
         (-0.6103785958842798),
         t95,
-        math::mul_add(0.7810031365398049, t96, (-0.13218195943971464) * t97),
+        F::mul_add(0.7810031365398049, t96, (-0.13218195943971464) * t97),
     );
-    let t204 = math::mul_add(
+    let t204 = F::mul_add(
         (-0.8335859045716063),
         t95,
-        math::mul_add((-12.548509402143718), t96, 5.14143071558808 * t97),
+        F::mul_add((-12.548509402143718), t96, 5.14143071558808 * t97),
     );
     let t205 = t196 * t185;
     let t206 = t196 * t186;
-    let t207 = math::mul_add(t206, t189, t205 * t190) * 30.0;
-    let t208 = math::mul_add(t205, 50.0, t207);
+    let t207 = F::mul_add(t206, t189, t205 * t190) * 30.0;
+    let t208 = F::mul_add(t205, 50.0, t207);
     let t209 = t208
         - (phi_d[1]
-            + math::mul_add(
+            + F::mul_add(
                 t42,
                 (-0.8335859045716063),
-                math::mul_add(t43, (-12.548509402143718), t44 * 5.14143071558808),
+                F::mul_add(t43, (-12.548509402143718), t44 * 5.14143071558808),
             ));
-    let t210 = math::mul_add(
+    let t210 = F::mul_add(
         (-0.6103785958842798),
         t124,
-        math::mul_add(0.7810031365398049, t125, (-0.13218195943971464) * t126),
+        F::mul_add(0.7810031365398049, t125, (-0.13218195943971464) * t126),
     );
-    let t211 = math::mul_add(
+    let t211 = F::mul_add(
         (-0.8335859045716063),
         t124,
-        math::mul_add((-12.548509402143718), t125, 5.14143071558808 * t126),
+        F::mul_add((-12.548509402143718), t125, 5.14143071558808 * t126),
     );
-    let t212 = math::sub_mul(t192 * t193, t68, t194)
-        + (math::sub_mul(t202 * t203, t26, t204)
-            + math::sub_mul(t209 * t210, t48, t211));
-    let t213 = math::mul_add(
+    let t212 = F::sub_mul(t192 * t193, t68, t194)
+        + (F::sub_mul(t202 * t203, t26, t204) + F::sub_mul(t209 * t210, t48, t211));
+    let t213 = F::mul_add(
         (-0.7864861001412772),
         t145,
-        math::mul_add((-0.6173968195084524), t146, (-0.016148732006341593) * t147),
+        F::mul_add((-0.6173968195084524), t146, (-0.016148732006341593) * t147),
     );
-    let t214 = math::mul_add(
+    let t214 = F::mul_add(
         (-0.7864861001412772),
         t95,
-        math::mul_add((-0.6173968195084524), t96, (-0.016148732006341593) * t97),
+        F::mul_add((-0.6173968195084524), t96, (-0.016148732006341593) * t97),
     );
-    let t215 = math::mul_add(
+    let t215 = F::mul_add(
         (-0.7864861001412772),
         t124,
-        math::mul_add((-0.6173968195084524), t125, (-0.016148732006341593) * t126),
+        F::mul_add((-0.6173968195084524), t125, (-0.016148732006341593) * t126),
     );
-    let t216 = math::sub_mul(t192 * t213, t69, t194)
-        + (math::sub_mul(t202 * t214, t27, t204)
-            + math::sub_mul(t209 * t215, t49, t211));
-    let t217 = math::mul_add(
+    let t216 = F::sub_mul(t192 * t213, t69, t194)
+        + (F::sub_mul(t202 * t214, t27, t204) + F::sub_mul(t209 * t215, t49, t211));
+    let t217 = F::mul_add(
         (-0.09422093170256858),
         t145,
-        math::mul_add(0.0941024334214313, t146, 0.9910939148502856 * t147),
+        F::mul_add(0.0941024334214313, t146, 0.9910939148502856 * t147),
     );
-    let t218 = math::mul_add(
+    let t218 = F::mul_add(
         (-0.09422093170256858),
         t95,
-        math::mul_add(0.0941024334214313, t96, 0.9910939148502856 * t97),
+        F::mul_add(0.0941024334214313, t96, 0.9910939148502856 * t97),
     );
-    let t219 = math::mul_add(
+    let t219 = F::mul_add(
         (-0.09422093170256858),
         t124,
-        math::mul_add(0.0941024334214313, t125, 0.9910939148502856 * t126),
+        F::mul_add(0.0941024334214313, t125, 0.9910939148502856 * t126),
     );
-    let t220 = math::sub_mul(t192 * t217, t70, t194)
-        + (math::sub_mul(t202 * t218, t28, t204)
-            + math::sub_mul(t209 * t219, t50, t211));
+    let t220 = F::sub_mul(t192 * t217, t70, t194)
+        + (F::sub_mul(t202 * t218, t28, t204) + F::sub_mul(t209 * t219, t50, t211));
     let t221 = phi_i[3]
-        - math::mul_add(
+        - F::mul_add(
             t166,
             phi_d[12],
-            math::mul_add(
+            F::mul_add(
                 t181,
                 phi_d[11],
-                math::mul_add(
+                F::mul_add(
                     t182,
                     phi_d[10],
-                    math::mul_add(
+                    F::mul_add(
                         t183,
                         phi_d[9],
-                        math::mul_add(
+                        F::mul_add(
                             t212,
                             phi_d[8],
-                            math::mul_add(t216, phi_d[6], t220 * phi_d[7]),
+                            F::mul_add(t216, phi_d[6], t220 * phi_d[7]),
                         ),
                     ),
                 ),
@@ -2279,229 +2288,187 @@ pub fn kernel(
     let t224 = t5 * t223;
     let t225 = t5 * t222;
     let t226 = t8 * t225;
-    let t227 = math::sub_mul(t6 * t222, t1, t224) + math::sub_mul(t2 * t226, t10, t223);
+    let t227 = F::sub_mul(t6 * t222, t1, t224) + F::sub_mul(t2 * t226, t10, t223);
     let t228 = t7 * t225;
-    let t229 = math::mul_add(t6, t223, t2 * t224) + math::mul_add(t10, t222, t1 * t226);
-    let t230 = math::sub_mul(t4 * t228, t5, t229);
-    let t231 = math::mul_add(t4, t229, t5 * t228);
-    let t232 = math::mul_add(
-        chart[8],
-        t227,
-        math::mul_add(chart[2], t230, chart[5] * t231),
-    );
-    let t233 = math::mul_add(
-        chart[6],
-        t227,
-        math::mul_add(chart[0], t230, chart[3] * t231),
-    );
-    let t234 = math::mul_add(
-        chart[7],
-        t227,
-        math::mul_add(chart[1], t230, chart[4] * t231),
-    );
-    let t235 = math::mul_add(
+    let t229 = F::mul_add(t6, t223, t2 * t224) + F::mul_add(t10, t222, t1 * t226);
+    let t230 = F::sub_mul(t4 * t228, t5, t229);
+    let t231 = F::mul_add(t4, t229, t5 * t228);
+    let t232 = F::mul_add(chart[8], t227, F::mul_add(chart[2], t230, chart[5] * t231));
+    let t233 = F::mul_add(chart[6], t227, F::mul_add(chart[0], t230, chart[3] * t231));
+    let t234 = F::mul_add(chart[7], t227, F::mul_add(chart[1], t230, chart[4] * t231));
+    let t235 = F::mul_add(
         0.16444281195994676,
         t232,
-        math::mul_add(0.03718740572838938, t233, (-0.9856853749802206) * t234),
+        F::mul_add(0.03718740572838938, t233, (-0.9856853749802206) * t234),
     );
     let t236 = t4 * t223;
     let t237 = t4 * t222;
     let t238 = t8 * t237;
-    let t239 = math::sub_mul(t30 * t222, t1, t236) + math::sub_mul(t2 * t238, t32, t223);
+    let t239 = F::sub_mul(t30 * t222, t1, t236) + F::sub_mul(t2 * t238, t32, t223);
     let t240 = t7 * t237;
-    let t241 = math::mul_add(t30, t223, t2 * t236) + math::mul_add(t32, t222, t1 * t238);
-    let t242 = math::sub_mul(t4 * t240, t5, t241);
-    let t243 = math::mul_add(t4, t241, t5 * t240);
-    let t244 = math::mul_add(
-        chart[8],
-        t239,
-        math::mul_add(chart[2], t242, chart[5] * t243),
-    );
-    let t245 = math::mul_add(
-        chart[6],
-        t239,
-        math::mul_add(chart[0], t242, chart[3] * t243),
-    );
-    let t246 = math::mul_add(
-        chart[7],
-        t239,
-        math::mul_add(chart[1], t242, chart[4] * t243),
-    );
-    let t247 = math::mul_add(
+    let t241 = F::mul_add(t30, t223, t2 * t236) + F::mul_add(t32, t222, t1 * t238);
+    let t242 = F::sub_mul(t4 * t240, t5, t241);
+    let t243 = F::mul_add(t4, t241, t5 * t240);
+    let t244 = F::mul_add(chart[8], t239, F::mul_add(chart[2], t242, chart[5] * t243));
+    let t245 = F::mul_add(chart[6], t239, F::mul_add(chart[0], t242, chart[3] * t243));
+    let t246 = F::mul_add(chart[7], t239, F::mul_add(chart[1], t242, chart[4] * t243));
+    let t247 = F::mul_add(
         0.16444281195994676,
         t244,
-        math::mul_add(0.03718740572838938, t245, (-0.9856853749802206) * t246),
+        F::mul_add(0.03718740572838938, t245, (-0.9856853749802206) * t246),
     );
     let t248 = t8 * t223;
-    let t249 = math::sub_mul(t2 * t222, t1, t223) + math::sub_mul(t52 * t222, t1, t248);
+    let t249 = F::sub_mul(t2 * t222, t1, t223) + F::sub_mul(t52 * t222, t1, t248);
     let t250 = t7 * t223;
-    let t251 = math::sub_mul(t4 * t249, t5, t250);
-    let t252 = math::mul_add(t5, t249, t4 * t250);
+    let t251 = F::sub_mul(t4 * t249, t5, t250);
+    let t252 = F::mul_add(t5, t249, t4 * t250);
     let t253 = t1 * t222;
-    let t254 = t253 + t253 + math::mul_add(t52, t223, t2 * t248);
-    let t255 = math::sub_mul(
-        math::sub_mul(chart[5] * t251, chart[2], t252),
-        chart[8],
-        t254,
-    );
-    let t256 = math::sub_mul(
-        math::sub_mul(chart[3] * t251, chart[0], t252),
-        chart[6],
-        t254,
-    );
-    let t257 = math::sub_mul(
-        math::sub_mul(chart[4] * t251, chart[1], t252),
-        chart[7],
-        t254,
-    );
-    let t258 = math::mul_add(
+    let t254 = t253 + t253 + F::mul_add(t52, t223, t2 * t248);
+    let t255 = F::sub_mul(F::sub_mul(chart[5] * t251, chart[2], t252), chart[8], t254);
+    let t256 = F::sub_mul(F::sub_mul(chart[3] * t251, chart[0], t252), chart[6], t254);
+    let t257 = F::sub_mul(F::sub_mul(chart[4] * t251, chart[1], t252), chart[7], t254);
+    let t258 = F::mul_add(
         0.16444281195994676,
         t255,
-        math::mul_add(0.03718740572838938, t256, (-0.9856853749802206) * t257),
+        F::mul_add(0.03718740572838938, t256, (-0.9856853749802206) * t257),
     );
-    let t259 = math::mul_add(
+    let t259 = F::mul_add(
         (-0.8410663680327563),
         t255,
-        math::mul_add(0.5273579288430147, t256, (-0.1204200126664752) * t257),
+        F::mul_add(0.5273579288430147, t256, (-0.1204200126664752) * t257),
     );
-    let t260 = math::mul_add(
+    let t260 = F::mul_add(
         (-0.8410663680327563),
         t244,
-        math::mul_add(0.5273579288430147, t245, (-0.1204200126664752) * t246),
+        F::mul_add(0.5273579288430147, t245, (-0.1204200126664752) * t246),
     );
-    let t261 = math::mul_add(
+    let t261 = F::mul_add(
         (-0.8410663680327563),
         t232,
-        math::mul_add(0.5273579288430147, t233, (-0.1204200126664752) * t234),
+        F::mul_add(0.5273579288430147, t233, (-0.1204200126664752) * t234),
     );
-    let t262 = math::sub_mul(math::sub_mul(t89 * t235, t119, t247), t140, t258)
-        - math::mul_add(t155, t259, math::sub_mul(t160 * t260, t163, t261));
+    let t262 = F::sub_mul(F::sub_mul(t89 * t235, t119, t247), t140, t258)
+        - F::mul_add(t155, t259, F::sub_mul(t160 * t260, t163, t261));
     let t263 = 0.5 * t262;
-    let t264 = math::mul_add(
+    let t264 = F::mul_add(
         (-0.5153308899715733),
         t255,
-        math::mul_add((-0.8488290238567471), t256, (-0.11799729700085579) * t257),
+        F::mul_add((-0.8488290238567471), t256, (-0.11799729700085579) * t257),
     );
-    let t265 = math::mul_add(
+    let t265 = F::mul_add(
         (-1.496147294281485),
         t255,
-        math::mul_add(11.228400264050178, t256, (-3.854209468863141) * t257),
+        F::mul_add(11.228400264050178, t256, (-3.854209468863141) * t257),
     );
-    let t266 = math::mul_add(
+    let t266 = F::mul_add(
         (-0.5153308899715733),
         t232,
-        math::mul_add((-0.8488290238567471), t233, (-0.11799729700085579) * t234),
+        F::mul_add((-0.8488290238567471), t233, (-0.11799729700085579) * t234),
     );
-    let t267 = math::mul_add(
+    let t267 = F::mul_add(
         (-1.496147294281485),
         t232,
-        math::mul_add(11.228400264050178, t233, (-3.854209468863141) * t234),
+        F::mul_add(11.228400264050178, t233, (-3.854209468863141) * t234),
     );
-    let t268 = math::mul_add(
+    let t268 = F::mul_add(
         (-0.5153308899715733),
         t244,
-        math::mul_add((-0.8488290238567471), t245, (-0.11799729700085579) * t246),
+        F::mul_add((-0.8488290238567471), t245, (-0.11799729700085579) * t246),
     );
-    let t269 = math::mul_add(
+    let t269 = F::mul_add(
         (-1.496147294281485),
         t244,
-        math::mul_add(11.228400264050178, t245, (-3.854209468863141) * t246),
+        F::mul_add(11.228400264050178, t245, (-3.854209468863141) * t246),
     );
-    let t270 = math::sub_mul(t168 * t264, t65, t265)
-        + (math::sub_mul(t174 * t266, t23, t267)
-            + math::sub_mul(t178 * t268, t45, t269));
-    let t271 = math::sub_mul(t168 * t258, t66, t265)
-        + (math::sub_mul(t174 * t235, t24, t267)
-            + math::sub_mul(t178 * t247, t46, t269));
-    let t272 = math::sub_mul(t168 * t259, t67, t265)
-        + (math::sub_mul(t174 * t261, t25, t267)
-            + math::sub_mul(t178 * t260, t47, t269));
-    let t273 = math::mul_add(
+    let t270 = F::sub_mul(t168 * t264, t65, t265)
+        + (F::sub_mul(t174 * t266, t23, t267) + F::sub_mul(t178 * t268, t45, t269));
+    let t271 = F::sub_mul(t168 * t258, t66, t265)
+        + (F::sub_mul(t174 * t235, t24, t267) + F::sub_mul(t178 * t247, t46, t269));
+    let t272 = F::sub_mul(t168 * t259, t67, t265)
+        + (F::sub_mul(t174 * t261, t25, t267) + F::sub_mul(t178 * t260, t47, t269));
+    let t273 = F::mul_add(
         (-0.6103785958842798),
         t255,
-        math::mul_add(0.7810031365398049, t256, (-0.13218195943971464) * t257),
+        F::mul_add(0.7810031365398049, t256, (-0.13218195943971464) * t257),
     );
-    let t274 = math::mul_add(
+    let t274 = F::mul_add(
         (-0.8335859045716063),
         t255,
-        math::mul_add((-12.548509402143718), t256, 5.14143071558808 * t257),
+        F::mul_add((-12.548509402143718), t256, 5.14143071558808 * t257),
     );
-    let t275 = math::mul_add(
+    let t275 = F::mul_add(
         (-0.6103785958842798),
         t232,
-        math::mul_add(0.7810031365398049, t233, (-0.13218195943971464) * t234),
+        F::mul_add(0.7810031365398049, t233, (-0.13218195943971464) * t234),
     );
-    let t276 = math::mul_add(
+    let t276 = F::mul_add(
         (-0.8335859045716063),
         t232,
-        math::mul_add((-12.548509402143718), t233, 5.14143071558808 * t234),
+        F::mul_add((-12.548509402143718), t233, 5.14143071558808 * t234),
     );
-    let t277 = math::mul_add(
+    let t277 = F::mul_add(
         (-0.6103785958842798),
         t244,
-        math::mul_add(0.7810031365398049, t245, (-0.13218195943971464) * t246),
+        F::mul_add(0.7810031365398049, t245, (-0.13218195943971464) * t246),
     );
-    let t278 = math::mul_add(
+    let t278 = F::mul_add(
         (-0.8335859045716063),
         t244,
-        math::mul_add((-12.548509402143718), t245, 5.14143071558808 * t246),
+        F::mul_add((-12.548509402143718), t245, 5.14143071558808 * t246),
     );
-    let t279 = math::sub_mul(t192 * t273, t68, t274)
-        + (math::sub_mul(t202 * t275, t26, t276)
-            + math::sub_mul(t209 * t277, t48, t278));
-    let t280 = math::mul_add(
+    let t279 = F::sub_mul(t192 * t273, t68, t274)
+        + (F::sub_mul(t202 * t275, t26, t276) + F::sub_mul(t209 * t277, t48, t278));
+    let t280 = F::mul_add(
         (-0.7864861001412772),
         t255,
-        math::mul_add((-0.6173968195084524), t256, (-0.016148732006341593) * t257),
+        F::mul_add((-0.6173968195084524), t256, (-0.016148732006341593) * t257),
     );
-    let t281 = math::mul_add(
+    let t281 = F::mul_add(
         (-0.7864861001412772),
         t232,
-        math::mul_add((-0.6173968195084524), t233, (-0.016148732006341593) * t234),
+        F::mul_add((-0.6173968195084524), t233, (-0.016148732006341593) * t234),
     );
-    let t282 = math::mul_add(
+    let t282 = F::mul_add(
         (-0.7864861001412772),
         t244,
-        math::mul_add((-0.6173968195084524), t245, (-0.016148732006341593) * t246),
+        F::mul_add((-0.6173968195084524), t245, (-0.016148732006341593) * t246),
     );
-    let t283 = math::sub_mul(t192 * t280, t69, t274)
-        + (math::sub_mul(t202 * t281, t27, t276)
-            + math::sub_mul(t209 * t282, t49, t278));
-    let t284 = math::mul_add(
+    let t283 = F::sub_mul(t192 * t280, t69, t274)
+        + (F::sub_mul(t202 * t281, t27, t276) + F::sub_mul(t209 * t282, t49, t278));
+    let t284 = F::mul_add(
         (-0.09422093170256858),
         t255,
-        math::mul_add(0.0941024334214313, t256, 0.9910939148502856 * t257),
+        F::mul_add(0.0941024334214313, t256, 0.9910939148502856 * t257),
     );
-    let t285 = math::mul_add(
+    let t285 = F::mul_add(
         (-0.09422093170256858),
         t232,
-        math::mul_add(0.0941024334214313, t233, 0.9910939148502856 * t234),
+        F::mul_add(0.0941024334214313, t233, 0.9910939148502856 * t234),
     );
-    let t286 = math::mul_add(
+    let t286 = F::mul_add(
         (-0.09422093170256858),
         t244,
-        math::mul_add(0.0941024334214313, t245, 0.9910939148502856 * t246),
+        F::mul_add(0.0941024334214313, t245, 0.9910939148502856 * t246),
     );
-    let t287 = math::sub_mul(t192 * t284, t70, t274)
-        + (math::sub_mul(t202 * t285, t28, t276)
-            + math::sub_mul(t209 * t286, t50, t278));
+    let t287 = F::sub_mul(t192 * t284, t70, t274)
+        + (F::sub_mul(t202 * t285, t28, t276) + F::sub_mul(t209 * t286, t50, t278));
     let t288 = phi_i[4]
-        - math::mul_add(
+        - F::mul_add(
             t263,
             phi_d[12],
-            math::mul_add(
+            F::mul_add(
                 t270,
                 phi_d[11],
-                math::mul_add(
+                F::mul_add(
                     t271,
                     phi_d[10],
-                    math::mul_add(
+                    F::mul_add(
                         t272,
                         phi_d[9],
-                        math::mul_add(
+                        F::mul_add(
                             t279,
                             phi_d[8],
-                            math::mul_add(t283, phi_d[6], t287 * phi_d[7]),
+                            F::mul_add(t283, phi_d[6], t287 * phi_d[7]),
                         ),
                     ),
                 ),
@@ -2515,214 +2482,184 @@ pub fn kernel(
     let t293 = t8 * t292;
     let t294 = t290 - t293;
     let t295 = t2 * t291;
-    let t296 = math::sub_mul(t2 * t294, t1, t295);
-    let t297 = math::mul_add(t8, t289, t7 * t292);
-    let t298 = math::mul_add(t2, t295, t1 * t294);
-    let t299 = math::sub_mul(t17 * t289, t4, t297) - math::mul_add(t14, t291, t5 * t298);
-    let t300 = math::sub_mul(t14 * t289, t4, t298) + math::mul_add(t17, t291, t5 * t297);
-    let t301 = math::mul_add(
-        chart[8],
-        t296,
-        math::sub_mul(chart[2] * t299, chart[5], t300),
-    );
-    let t302 = math::mul_add(
-        chart[6],
-        t296,
-        math::sub_mul(chart[0] * t299, chart[3], t300),
-    );
-    let t303 = math::mul_add(
-        chart[7],
-        t296,
-        math::sub_mul(chart[1] * t299, chart[4], t300),
-    );
-    let t304 = math::mul_add(
+    let t296 = F::sub_mul(t2 * t294, t1, t295);
+    let t297 = F::mul_add(t8, t289, t7 * t292);
+    let t298 = F::mul_add(t2, t295, t1 * t294);
+    let t299 = F::sub_mul(t17 * t289, t4, t297) - F::mul_add(t14, t291, t5 * t298);
+    let t300 = F::sub_mul(t14 * t289, t4, t298) + F::mul_add(t17, t291, t5 * t297);
+    let t301 = F::mul_add(chart[8], t296, F::sub_mul(chart[2] * t299, chart[5], t300));
+    let t302 = F::mul_add(chart[6], t296, F::sub_mul(chart[0] * t299, chart[3], t300));
+    let t303 = F::mul_add(chart[7], t296, F::sub_mul(chart[1] * t299, chart[4], t300));
+    let t304 = F::mul_add(
         0.16444281195994676,
         t301,
-        math::mul_add(0.03718740572838938, t302, (-0.9856853749802206) * t303),
+        F::mul_add(0.03718740572838938, t302, (-0.9856853749802206) * t303),
     );
     let t305 = t2 * t289;
     let t306 = t1 * t289;
-    let t307 = math::mul_add(t7, t291, t8 * t306);
-    let t308 = math::mul_add(t1, t305, t2 * t307);
-    let t309 = math::sub_mul(t2 * t305, t1, t307);
+    let t307 = F::mul_add(t7, t291, t8 * t306);
+    let t308 = F::mul_add(t1, t305, t2 * t307);
+    let t309 = F::sub_mul(t2 * t305, t1, t307);
     let t310 = t7 * t306;
     let t311 = t8 * t291;
     let t312 = t310 - t311;
-    let t313 = math::sub_mul(t5 * t309, t36, t291) + math::mul_add(t37, t289, t4 * t312);
-    let t314 = math::sub_mul(t5 * t312, t37, t291) - math::mul_add(t36, t289, t4 * t309);
-    let t315 = math::mul_add(
-        chart[8],
-        t308,
-        math::mul_add(chart[2], t313, chart[5] * t314),
-    );
-    let t316 = math::mul_add(
-        chart[6],
-        t308,
-        math::mul_add(chart[0], t313, chart[3] * t314),
-    );
-    let t317 = math::mul_add(
-        chart[7],
-        t308,
-        math::mul_add(chart[1], t313, chart[4] * t314),
-    );
-    let t318 = math::mul_add(
+    let t313 = F::sub_mul(t5 * t309, t36, t291) + F::mul_add(t37, t289, t4 * t312);
+    let t314 = F::sub_mul(t5 * t312, t37, t291) - F::mul_add(t36, t289, t4 * t309);
+    let t315 = F::mul_add(chart[8], t308, F::mul_add(chart[2], t313, chart[5] * t314));
+    let t316 = F::mul_add(chart[6], t308, F::mul_add(chart[0], t313, chart[3] * t314));
+    let t317 = F::mul_add(chart[7], t308, F::mul_add(chart[1], t313, chart[4] * t314));
+    let t318 = F::mul_add(
         0.16444281195994676,
         t315,
-        math::mul_add(0.03718740572838938, t316, (-0.9856853749802206) * t317),
+        F::mul_add(0.03718740572838938, t316, (-0.9856853749802206) * t317),
     );
-    let t319 = math::mul_add(t58, t291, t55 * t289);
-    let t320 = math::sub_mul(t58 * t289, t55, t291);
-    let t321 = math::mul_add(chart[2], t319, chart[5] * t320);
-    let t322 = math::mul_add(chart[0], t319, chart[3] * t320);
-    let t323 = math::mul_add(chart[1], t319, chart[4] * t320);
-    let t324 = math::mul_add(
+    let t319 = F::mul_add(t58, t291, t55 * t289);
+    let t320 = F::sub_mul(t58 * t289, t55, t291);
+    let t321 = F::mul_add(chart[2], t319, chart[5] * t320);
+    let t322 = F::mul_add(chart[0], t319, chart[3] * t320);
+    let t323 = F::mul_add(chart[1], t319, chart[4] * t320);
+    let t324 = F::mul_add(
         0.16444281195994676,
         t321,
-        math::mul_add(0.03718740572838938, t322, (-0.9856853749802206) * t323),
+        F::mul_add(0.03718740572838938, t322, (-0.9856853749802206) * t323),
     );
-    let t325 = math::mul_add(
+    let t325 = F::mul_add(
         (-0.8410663680327563),
         t321,
-        math::mul_add(0.5273579288430147, t322, (-0.1204200126664752) * t323),
+        F::mul_add(0.5273579288430147, t322, (-0.1204200126664752) * t323),
     );
-    let t326 = math::mul_add(
+    let t326 = F::mul_add(
         (-0.8410663680327563),
         t315,
-        math::mul_add(0.5273579288430147, t316, (-0.1204200126664752) * t317),
+        F::mul_add(0.5273579288430147, t316, (-0.1204200126664752) * t317),
     );
-    let t327 = math::mul_add(
+    let t327 = F::mul_add(
         (-0.8410663680327563),
         t301,
-        math::mul_add(0.5273579288430147, t302, (-0.1204200126664752) * t303),
+        F::mul_add(0.5273579288430147, t302, (-0.1204200126664752) * t303),
     );
-    let t328 = math::sub_mul(math::sub_mul(t89 * t304, t119, t318), t140, t324)
-        - math::mul_add(t155, t325, math::sub_mul(t160 * t326, t163, t327));
+    let t328 = F::sub_mul(F::sub_mul(t89 * t304, t119, t318), t140, t324)
+        - F::mul_add(t155, t325, F::sub_mul(t160 * t326, t163, t327));
     let t329 = 0.5 * t328;
-    let t330 = math::mul_add(
+    let t330 = F::mul_add(
         (-0.5153308899715733),
         t321,
-        math::mul_add((-0.8488290238567471), t322, (-0.11799729700085579) * t323),
+        F::mul_add((-0.8488290238567471), t322, (-0.11799729700085579) * t323),
     );
-    let t331 = math::mul_add(
+    let t331 = F::mul_add(
         (-1.496147294281485),
         t321,
-        math::mul_add(11.228400264050178, t322, (-3.854209468863141) * t323),
+        F::mul_add(11.228400264050178, t322, (-3.854209468863141) * t323),
     );
-    let t332 = math::mul_add(
+    let t332 = F::mul_add(
         (-0.5153308899715733),
         t301,
-        math::mul_add((-0.8488290238567471), t302, (-0.11799729700085579) * t303),
+        F::mul_add((-0.8488290238567471), t302, (-0.11799729700085579) * t303),
     );
-    let t333 = math::mul_add(
+    let t333 = F::mul_add(
         (-1.496147294281485),
         t301,
-        math::mul_add(11.228400264050178, t302, (-3.854209468863141) * t303),
+        F::mul_add(11.228400264050178, t302, (-3.854209468863141) * t303),
     );
-    let t334 = math::mul_add(
+    let t334 = F::mul_add(
         (-0.5153308899715733),
         t315,
-        math::mul_add((-0.8488290238567471), t316, (-0.11799729700085579) * t317),
+        F::mul_add((-0.8488290238567471), t316, (-0.11799729700085579) * t317),
     );
-    let t335 = math::mul_add(
+    let t335 = F::mul_add(
         (-1.496147294281485),
         t315,
-        math::mul_add(11.228400264050178, t316, (-3.854209468863141) * t317),
+        F::mul_add(11.228400264050178, t316, (-3.854209468863141) * t317),
     );
-    let t336 = math::sub_mul(t168 * t330, t65, t331)
-        + (math::sub_mul(t174 * t332, t23, t333)
-            + math::sub_mul(t178 * t334, t45, t335));
-    let t337 = math::sub_mul(t168 * t324, t66, t331)
-        + (math::sub_mul(t174 * t304, t24, t333)
-            + math::sub_mul(t178 * t318, t46, t335));
-    let t338 = math::sub_mul(t168 * t325, t67, t331)
-        + (math::sub_mul(t174 * t327, t25, t333)
-            + math::sub_mul(t178 * t326, t47, t335));
-    let t339 = math::mul_add(
+    let t336 = F::sub_mul(t168 * t330, t65, t331)
+        + (F::sub_mul(t174 * t332, t23, t333) + F::sub_mul(t178 * t334, t45, t335));
+    let t337 = F::sub_mul(t168 * t324, t66, t331)
+        + (F::sub_mul(t174 * t304, t24, t333) + F::sub_mul(t178 * t318, t46, t335));
+    let t338 = F::sub_mul(t168 * t325, t67, t331)
+        + (F::sub_mul(t174 * t327, t25, t333) + F::sub_mul(t178 * t326, t47, t335));
+    let t339 = F::mul_add(
         (-0.6103785958842798),
         t321,
-        math::mul_add(0.7810031365398049, t322, (-0.13218195943971464) * t323),
+        F::mul_add(0.7810031365398049, t322, (-0.13218195943971464) * t323),
     );
-    let t340 = math::mul_add(
+    let t340 = F::mul_add(
         (-0.8335859045716063),
         t321,
-        math::mul_add((-12.548509402143718), t322, 5.14143071558808 * t323),
+        F::mul_add((-12.548509402143718), t322, 5.14143071558808 * t323),
     );
-    let t341 = math::mul_add(
+    let t341 = F::mul_add(
         (-0.6103785958842798),
         t301,
-        math::mul_add(0.7810031365398049, t302, (-0.13218195943971464) * t303),
+        F::mul_add(0.7810031365398049, t302, (-0.13218195943971464) * t303),
     );
-    let t342 = math::mul_add(
+    let t342 = F::mul_add(
         (-0.8335859045716063),
         t301,
-        math::mul_add((-12.548509402143718), t302, 5.14143071558808 * t303),
+        F::mul_add((-12.548509402143718), t302, 5.14143071558808 * t303),
     );
-    let t343 = math::mul_add(
+    let t343 = F::mul_add(
         (-0.6103785958842798),
         t315,
-        math::mul_add(0.7810031365398049, t316, (-0.13218195943971464) * t317),
+        F::mul_add(0.7810031365398049, t316, (-0.13218195943971464) * t317),
     );
-    let t344 = math::mul_add(
+    let t344 = F::mul_add(
         (-0.8335859045716063),
         t315,
-        math::mul_add((-12.548509402143718), t316, 5.14143071558808 * t317),
+        F::mul_add((-12.548509402143718), t316, 5.14143071558808 * t317),
     );
-    let t345 = math::sub_mul(t192 * t339, t68, t340)
-        + (math::sub_mul(t202 * t341, t26, t342)
-            + math::sub_mul(t209 * t343, t48, t344));
-    let t346 = math::mul_add(
+    let t345 = F::sub_mul(t192 * t339, t68, t340)
+        + (F::sub_mul(t202 * t341, t26, t342) + F::sub_mul(t209 * t343, t48, t344));
+    let t346 = F::mul_add(
         (-0.7864861001412772),
         t321,
-        math::mul_add((-0.6173968195084524), t322, (-0.016148732006341593) * t323),
+        F::mul_add((-0.6173968195084524), t322, (-0.016148732006341593) * t323),
     );
-    let t347 = math::mul_add(
+    let t347 = F::mul_add(
         (-0.7864861001412772),
         t301,
-        math::mul_add((-0.6173968195084524), t302, (-0.016148732006341593) * t303),
+        F::mul_add((-0.6173968195084524), t302, (-0.016148732006341593) * t303),
     );
-    let t348 = math::mul_add(
+    let t348 = F::mul_add(
         (-0.7864861001412772),
         t315,
-        math::mul_add((-0.6173968195084524), t316, (-0.016148732006341593) * t317),
+        F::mul_add((-0.6173968195084524), t316, (-0.016148732006341593) * t317),
     );
-    let t349 = math::sub_mul(t192 * t346, t69, t340)
-        + (math::sub_mul(t202 * t347, t27, t342)
-            + math::sub_mul(t209 * t348, t49, t344));
-    let t350 = math::mul_add(
+    let t349 = F::sub_mul(t192 * t346, t69, t340)
+        + (F::sub_mul(t202 * t347, t27, t342) + F::sub_mul(t209 * t348, t49, t344));
+    let t350 = F::mul_add(
         (-0.09422093170256858),
         t321,
-        math::mul_add(0.0941024334214313, t322, 0.9910939148502856 * t323),
+        F::mul_add(0.0941024334214313, t322, 0.9910939148502856 * t323),
     );
-    let t351 = math::mul_add(
+    let t351 = F::mul_add(
         (-0.09422093170256858),
         t301,
-        math::mul_add(0.0941024334214313, t302, 0.9910939148502856 * t303),
+        F::mul_add(0.0941024334214313, t302, 0.9910939148502856 * t303),
     );
-    let t352 = math::mul_add(
+    let t352 = F::mul_add(
         (-0.09422093170256858),
         t315,
-        math::mul_add(0.0941024334214313, t316, 0.9910939148502856 * t317),
+        F::mul_add(0.0941024334214313, t316, 0.9910939148502856 * t317),
     );
-    let t353 = math::sub_mul(t192 * t350, t70, t340)
-        + (math::sub_mul(t202 * t351, t28, t342)
-            + math::sub_mul(t209 * t352, t50, t344));
+    let t353 = F::sub_mul(t192 * t350, t70, t340)
+        + (F::sub_mul(t202 * t351, t28, t342) + F::sub_mul(t209 * t352, t50, t344));
     let t354 = phi_i[5]
-        - math::mul_add(
+        - F::mul_add(
             t329,
             phi_d[12],
-            math::mul_add(
+            F::mul_add(
                 t336,
                 phi_d[11],
-                math::mul_add(
+                F::mul_add(
                     t337,
                     phi_d[10],
-                    math::mul_add(
+                    F::mul_add(
                         t338,
                         phi_d[9],
-                        math::mul_add(
+                        F::mul_add(
                             t345,
                             phi_d[8],
-                            math::mul_add(t349, phi_d[6], t353 * phi_d[7]),
+                            F::mul_add(t349, phi_d[6], t353 * phi_d[7]),
                         ),
                     ),
                 ),
@@ -2730,205 +2667,189 @@ pub fn kernel(
         );
     e[5] = t354;
     let t355 = t199 + t201;
-    let t356 = math::sub_mul(t48 * t355, t208, t26);
-    let t357 = math::sub_mul(t49 * t355, t208, t27);
-    let t358 = math::sub_mul(t50 * t355, t208, t28);
+    let t356 = F::sub_mul(t48 * t355, t208, t26);
+    let t357 = F::sub_mul(t49 * t355, t208, t27);
+    let t358 = F::sub_mul(t50 * t355, t208, t28);
     let t359 = phi_d[13]
-        - math::mul_add(t356, phi_d[8], math::mul_add(t357, phi_d[6], t358 * phi_d[7]));
+        - F::mul_add(t356, phi_d[8], F::mul_add(t357, phi_d[6], t358 * phi_d[7]));
     e[6] = t359;
-    let t360 = math::sub_mul(t200 * t190, t198, t189) * 30.0;
-    let t361 = math::mul_add(t200, 50.0, t360);
+    let t360 = F::sub_mul(t200 * t190, t198, t189) * 30.0;
+    let t361 = F::mul_add(t200, 50.0, t360);
     let t362 = t206 * 50.0;
     let t363 = t206 * t190;
     let t364 = t205 * t189;
     let t365 = (t363 - t364) * 30.0;
     let t366 = t362 + t365;
-    let t367 = math::mul_add(t185, t190, t186 * t189) * 30.0;
-    let t368 = math::mul_add(t185, 50.0, t367);
-    let t369 = math::sub_mul(math::mul_add(t26, t361, t48 * t366), t68, t368);
-    let t370 = math::sub_mul(math::mul_add(t27, t361, t49 * t366), t69, t368);
-    let t371 = math::sub_mul(math::mul_add(t28, t361, t50 * t366), t70, t368);
+    let t367 = F::mul_add(t185, t190, t186 * t189) * 30.0;
+    let t368 = F::mul_add(t185, 50.0, t367);
+    let t369 = F::sub_mul(F::mul_add(t26, t361, t48 * t366), t68, t368);
+    let t370 = F::sub_mul(F::mul_add(t27, t361, t49 * t366), t69, t368);
+    let t371 = F::sub_mul(F::mul_add(t28, t361, t50 * t366), t70, t368);
     let t372 = phi_d[14]
-        - math::mul_add(t369, phi_d[8], math::mul_add(t370, phi_d[6], t371 * phi_d[7]));
+        - F::mul_add(t369, phi_d[8], F::mul_add(t370, phi_d[6], t371 * phi_d[7]));
     e[7] = t372;
-    let t373 = math::sub_mul(math::mul_add(t26, t360, t48 * t365), t68, t367);
-    let t374 = math::sub_mul(math::mul_add(t27, t360, t49 * t365), t69, t367);
-    let t375 = math::sub_mul(math::mul_add(t28, t360, t50 * t365), t70, t367);
+    let t373 = F::sub_mul(F::mul_add(t26, t360, t48 * t365), t68, t367);
+    let t374 = F::sub_mul(F::mul_add(t27, t360, t49 * t365), t69, t367);
+    let t375 = F::sub_mul(F::mul_add(t28, t360, t50 * t365), t70, t367);
     let t376 = phi_d[15]
-        - math::mul_add(t373, phi_d[8], math::mul_add(t374, phi_d[6], t375 * phi_d[7]));
+        - F::mul_add(t373, phi_d[8], F::mul_add(t374, phi_d[6], t375 * phi_d[7]));
     e[8] = t376;
     let t377 = t131 * t73;
     let t378 = t131 * t74;
-    let t379 = math::sub_mul(math::mul_add(t84, t377, t128 * t115), t87, t378);
-    let t380 = math::sub_mul(math::mul_add(t77, t377, t128 * t108), t78, t378);
-    let t381 = math::mul_add(t81, t380, t82 * t379);
-    let t382 = math::add_mul(math::sub_mul(20.0 * t379, 45.0, t378), 15.0, t381);
+    let t379 = F::sub_mul(F::mul_add(t84, t377, t128 * t115), t87, t378);
+    let t380 = F::sub_mul(F::mul_add(t77, t377, t128 * t108), t78, t378);
+    let t381 = F::mul_add(t81, t380, t82 * t379);
+    let t382 = F::add_mul(F::sub_mul(20.0 * t379, 45.0, t378), 15.0, t381);
     let t383 = t107 * t73;
     let t384 = t107 * t74;
-    let t385 = math::sub_mul(math::mul_add(t84, t383, t103 * t115), t87, t384);
-    let t386 = math::sub_mul(math::mul_add(t77, t383, t103 * t108), t78, t384);
-    let t387 = math::mul_add(t81, t386, t82 * t385);
-    let t388 = math::add_mul(math::sub_mul(20.0 * t385, 45.0, t384), 15.0, t387);
-    let t389 = math::mul_add(t65, t382, t45 * t388);
-    let t390 = math::mul_add(t67, t382, t47 * t388);
-    let t391 = math::mul_add(t66, t382, t46 * t388);
-    let t392 = math::sub_mul(math::mul_add(t153, t377, t128 * t151), t115, t378);
-    let t393 = math::sub_mul(math::mul_add(t153, t383, t103 * t151), t115, t384);
-    let t394 = math::mul_add(t66, t381, t46 * t387)
-        + math::mul_add(t67, t392, t47 * t393);
+    let t385 = F::sub_mul(F::mul_add(t84, t383, t103 * t115), t87, t384);
+    let t386 = F::sub_mul(F::mul_add(t77, t383, t103 * t108), t78, t384);
+    let t387 = F::mul_add(t81, t386, t82 * t385);
+    let t388 = F::add_mul(F::sub_mul(20.0 * t385, 45.0, t384), 15.0, t387);
+    let t389 = F::mul_add(t65, t382, t45 * t388);
+    let t390 = F::mul_add(t67, t382, t47 * t388);
+    let t391 = F::mul_add(t66, t382, t46 * t388);
+    let t392 = F::sub_mul(F::mul_add(t153, t377, t128 * t151), t115, t378);
+    let t393 = F::sub_mul(F::mul_add(t153, t383, t103 * t151), t115, t384);
+    let t394 = F::mul_add(t66, t381, t46 * t387) + F::mul_add(t67, t392, t47 * t393);
     let t395 = 0.5 * t394;
     let t396 = phi_d[16]
-        - math::sub_mul(
-            math::mul_add(
-                t389,
-                phi_d[11],
-                math::mul_add(t390, phi_d[9], t391 * phi_d[10]),
-            ),
+        - F::sub_mul(
+            F::mul_add(t389, phi_d[11], F::mul_add(t390, phi_d[9], t391 * phi_d[10])),
             t395,
             phi_d[12],
         );
     e[9] = t396;
-    let t397 = math::mul_add(t133, t78, t129 * t77);
-    let t398 = math::mul_add(t133, t87, t129 * t84);
-    let t399 = math::mul_add(t81, t397, t82 * t398);
-    let t400 = math::sub_mul(t74 * t78, t73, t77);
-    let t401 = math::sub_mul(t74 * t87, t73, t84);
-    let t402 = math::mul_add(t81, t400, t82 * t401);
-    let t403 = math::mul_add(t110, t78, t104 * t77);
-    let t404 = math::mul_add(t110, t87, t104 * t84);
-    let t405 = math::mul_add(t81, t403, t82 * t404);
-    let t406 = math::mul_add(t133, t115, t129 * t153);
-    let t407 = math::sub_mul(t74 * t115, t73, t153);
-    let t408 = math::mul_add(t110, t115, t104 * t153);
-    let t409 = math::mul_add(t66, t399, math::mul_add(t24, t402, t46 * t405))
-        + math::mul_add(t67, t406, math::mul_add(t25, t407, t47 * t408));
+    let t397 = F::mul_add(t133, t78, t129 * t77);
+    let t398 = F::mul_add(t133, t87, t129 * t84);
+    let t399 = F::mul_add(t81, t397, t82 * t398);
+    let t400 = F::sub_mul(t74 * t78, t73, t77);
+    let t401 = F::sub_mul(t74 * t87, t73, t84);
+    let t402 = F::mul_add(t81, t400, t82 * t401);
+    let t403 = F::mul_add(t110, t78, t104 * t77);
+    let t404 = F::mul_add(t110, t87, t104 * t84);
+    let t405 = F::mul_add(t81, t403, t82 * t404);
+    let t406 = F::mul_add(t133, t115, t129 * t153);
+    let t407 = F::sub_mul(t74 * t115, t73, t153);
+    let t408 = F::mul_add(t110, t115, t104 * t153);
+    let t409 = F::mul_add(t66, t399, F::mul_add(t24, t402, t46 * t405))
+        + F::mul_add(t67, t406, F::mul_add(t25, t407, t47 * t408));
     let t410 = 0.5 * t409;
-    let t411 = math::add_mul(math::mul_add(t133, 45.0, 20.0 * t398), 15.0, t399);
-    let t412 = math::add_mul(math::mul_add(t74, 45.0, 20.0 * t401), 15.0, t402);
-    let t413 = math::add_mul(math::mul_add(t110, 45.0, 20.0 * t404), 15.0, t405);
-    let t414 = math::mul_add(t65, t411, math::mul_add(t23, t412, t45 * t413));
-    let t415 = math::mul_add(t67, t411, math::mul_add(t25, t412, t47 * t413));
-    let t416 = math::mul_add(t66, t411, math::mul_add(t24, t412, t46 * t413));
+    let t411 = F::add_mul(F::mul_add(t133, 45.0, 20.0 * t398), 15.0, t399);
+    let t412 = F::add_mul(F::mul_add(t74, 45.0, 20.0 * t401), 15.0, t402);
+    let t413 = F::add_mul(F::mul_add(t110, 45.0, 20.0 * t404), 15.0, t405);
+    let t414 = F::mul_add(t65, t411, F::mul_add(t23, t412, t45 * t413));
+    let t415 = F::mul_add(t67, t411, F::mul_add(t25, t412, t47 * t413));
+    let t416 = F::mul_add(t66, t411, F::mul_add(t24, t412, t46 * t413));
     let t417 = phi_d[17]
-        - math::mul_sub(
+        - F::mul_sub(
             t410,
             phi_d[12],
-            math::mul_add(
-                t414,
-                phi_d[11],
-                math::mul_add(t415, phi_d[9], t416 * phi_d[10]),
-            ),
+            F::mul_add(t414, phi_d[11], F::mul_add(t415, phi_d[9], t416 * phi_d[10])),
         );
     e[10] = t417;
     let t418 = t77 * (-0.6);
-    let t419 = math::sub_mul(t73 * t418, t74, t76);
+    let t419 = F::sub_mul(t73 * t418, t74, t76);
     let t420 = 0.5 * t82;
     let t421 = t77 * 0.6;
     let t422 = t76 * 0.3599999999999999;
-    let t423 = math::sub_mul(t74 * t421, t73, t422);
+    let t423 = F::sub_mul(t74 * t421, t73, t422);
     let t424 = 0.5 * t81;
-    let t425 = math::mul_add(t81, t419, t79 * t420)
-        + math::sub_mul(t82 * t423, t88, t424);
+    let t425 = F::mul_add(t81, t419, t79 * t420) + F::sub_mul(t82 * t423, t88, t424);
     let t426 = t77 * 0.8;
-    let t427 = math::mul_add(t104, t418, math::mul_add(t110, t76, t107 * t426));
+    let t427 = F::mul_add(t104, t418, F::mul_add(t110, t76, t107 * t426));
     let t428 = t76 * (-0.48);
-    let t429 = math::mul_add(t104, t422, math::mul_add(t110, t421, t107 * t428));
-    let t430 = math::mul_add(t81, t427, t112 * t420)
-        - math::mul_add(t82, t429, t118 * t424);
-    let t431 = math::mul_add(t129, t418, math::mul_add(t133, t76, t131 * t426));
-    let t432 = math::mul_add(t129, t422, math::mul_add(t133, t421, t131 * t428));
-    let t433 = math::mul_add(t81, t431, t135 * t420)
-        - math::mul_add(t82, t432, t139 * t424);
+    let t429 = F::mul_add(t104, t422, F::mul_add(t110, t421, t107 * t428));
+    let t430 = F::mul_add(t81, t427, t112 * t420) - F::mul_add(t82, t429, t118 * t424);
+    let t431 = F::mul_add(t129, t418, F::mul_add(t133, t76, t131 * t426));
+    let t432 = F::mul_add(t129, t422, F::mul_add(t133, t421, t131 * t428));
+    let t433 = F::mul_add(t81, t431, t135 * t420) - F::mul_add(t82, t432, t139 * t424);
     let t434 = t77 * (-0.8);
     let t435 = t76 * 0.64;
-    let t436 = math::mul_add(t129, t428, math::mul_add(t133, t434, t131 * t435));
-    let t437 = math::sub_mul(t74 * t434, t73, t428);
-    let t438 = math::mul_add(t104, t428, math::mul_add(t110, t434, t107 * t435));
-    let t439 = math::sub_mul(math::sub_mul(t24 * t425, t46, t430), t66, t433)
-        + math::mul_add(t67, t436, math::mul_add(t25, t437, t47 * t438));
+    let t436 = F::mul_add(t129, t428, F::mul_add(t133, t434, t131 * t435));
+    let t437 = F::sub_mul(t74 * t434, t73, t428);
+    let t438 = F::mul_add(t104, t428, F::mul_add(t110, t434, t107 * t435));
+    let t439 = F::sub_mul(F::sub_mul(t24 * t425, t46, t430), t66, t433)
+        + F::mul_add(t67, t436, F::mul_add(t25, t437, t47 * t438));
     let t440 = 0.5 * t439;
-    let t441 = math::sub_mul(15.0 * t433, 20.0, t432);
-    let t442 = math::sub_mul(15.0 * t430, 20.0, t429);
-    let t443 = math::mul_add(20.0, t423, 15.0 * t425);
-    let t444 = math::mul_add(t65, t441, math::sub_mul(t45 * t442, t23, t443));
-    let t445 = math::mul_add(t67, t441, math::sub_mul(t47 * t442, t25, t443));
-    let t446 = math::mul_add(t66, t441, math::sub_mul(t46 * t442, t24, t443));
+    let t441 = F::sub_mul(15.0 * t433, 20.0, t432);
+    let t442 = F::sub_mul(15.0 * t430, 20.0, t429);
+    let t443 = F::mul_add(20.0, t423, 15.0 * t425);
+    let t444 = F::mul_add(t65, t441, F::sub_mul(t45 * t442, t23, t443));
+    let t445 = F::mul_add(t67, t441, F::sub_mul(t47 * t442, t25, t443));
+    let t446 = F::mul_add(t66, t441, F::sub_mul(t46 * t442, t24, t443));
     let t447 = phi_d[18]
-        - math::mul_add(
+        - F::mul_add(
             t440,
             phi_d[12],
-            math::mul_add(
-                t444,
-                phi_d[11],
-                math::mul_add(t445, phi_d[9], t446 * phi_d[10]),
-            ),
+            F::mul_add(t444, phi_d[11], F::mul_add(t445, phi_d[9], t446 * phi_d[10])),
         );
     e[11] = t447;
-    let t448 = math::sub_mul(
+    let t448 = F::sub_mul(
         phi_d[6],
         5.0,
-        math::mul_add(t69, t192, math::mul_add(t27, t202, t49 * t209)),
+        F::mul_add(t69, t192, F::mul_add(t27, t202, t49 * t209)),
     );
     e[12] = t448;
-    let t449 = math::sub_mul(
+    let t449 = F::sub_mul(
         phi_d[7],
         5.0,
-        math::mul_add(t70, t192, math::mul_add(t28, t202, t50 * t209)),
+        F::mul_add(t70, t192, F::mul_add(t28, t202, t50 * t209)),
     );
     e[13] = t449;
-    let t450 = math::sub_mul(
+    let t450 = F::sub_mul(
         phi_d[8],
-        math::mul_add(t68, t192, math::mul_add(t26, t202, t48 * t209)),
+        F::mul_add(t68, t192, F::mul_add(t26, t202, t48 * t209)),
         8.0,
     );
     e[14] = t450;
-    let t451 = math::sub_mul(
+    let t451 = F::sub_mul(
         phi_d[9],
-        math::mul_add(t67, t168, math::mul_add(t25, t174, t47 * t178)),
+        F::mul_add(t67, t168, F::mul_add(t25, t174, t47 * t178)),
         6.0,
     );
     e[15] = t451;
-    let t452 = math::sub_mul(
+    let t452 = F::sub_mul(
         phi_d[10],
-        math::mul_add(t66, t168, math::mul_add(t24, t174, t46 * t178)),
+        F::mul_add(t66, t168, F::mul_add(t24, t174, t46 * t178)),
         6.0,
     );
     e[16] = t452;
-    let t453 = math::sub_mul(
+    let t453 = F::sub_mul(
         phi_d[11],
-        math::mul_add(t65, t168, math::mul_add(t23, t174, t45 * t178)),
+        F::mul_add(t65, t168, F::mul_add(t23, t174, t45 * t178)),
         6.0,
     );
     e[17] = t453;
     let t454 = t89 * t24;
     let t455 = t163 * t25;
-    let t456 = math::sub_mul(
+    let t456 = F::sub_mul(
         phi_d[12],
-        math::sub_mul(math::sub_mul(t454, t119, t46), t140, t66)
-            - math::mul_add(t155, t67, math::mul_sub(t160, t47, t455)),
+        F::sub_mul(F::sub_mul(t454, t119, t46), t140, t66)
+            - F::mul_add(t155, t67, F::mul_sub(t160, t47, t455)),
         100.0,
     );
     e[18] = t456;
     let t457 = phi_i[13] - phi_d[19];
-    let t458 = math::sub_mul(phi_d[13], t457, phi_i[6]);
+    let t458 = F::sub_mul(phi_d[13], t457, phi_i[6]);
     e[19] = t458;
     let t459 = phi_i[12] - phi_d[20];
-    let t460 = math::sub_mul(phi_d[14], t459, phi_i[7]);
+    let t460 = F::sub_mul(phi_d[14], t459, phi_i[7]);
     e[20] = t460;
     let t461 = phi_i[12] - phi_d[21];
-    let t462 = math::sub_mul(phi_d[15], t461, phi_i[8]);
+    let t462 = F::sub_mul(phi_d[15], t461, phi_i[8]);
     e[21] = t462;
     let t463 = phi_d[22] + phi_i[13];
-    let t464 = math::add_mul(phi_d[16], t463, phi_i[9]);
+    let t464 = F::add_mul(phi_d[16], t463, phi_i[9]);
     e[22] = t464;
     let t465 = phi_i[12] - phi_d[23];
-    let t466 = math::sub_mul(phi_d[17], t465, phi_i[10]);
+    let t466 = F::sub_mul(phi_d[17], t465, phi_i[10]);
     e[23] = t466;
-    let t467 = math::mul_sub(0.5, phi_i[12], phi_d[24]);
-    let t468 = math::sub_mul(phi_d[18], t467, phi_i[11]);
+    let t467 = F::mul_sub(0.5, phi_i[12], phi_d[24]);
+    let t468 = F::sub_mul(phi_d[18], t467, phi_i[11]);
     e[24] = t468;
     let t469 = phi_d[25]
-        - math::mul_add(0.5, phi_d[18], phi_d[17] + (phi_d[14] + phi_d[15]));
+        - F::mul_add(0.5, phi_d[18], phi_d[17] + (phi_d[14] + phi_d[15]));
     e[25] = t469;
     let t470 = phi_d[26] - (phi_d[13] - phi_d[16]);
     e[26] = t470;
@@ -2936,55 +2857,55 @@ pub fn kernel(
         return;
     }
     if let Some(jd) = jd {
-        let t471 = math::mul_add(
+        let t471 = F::mul_add(
             t175,
             phi_d[11],
-            math::mul_add(
+            F::mul_add(
                 t98,
                 phi_d[10],
-                math::mul_add(
+                F::mul_add(
                     t164,
                     phi_d[9],
-                    math::mul_add(
+                    F::mul_add(
                         t203,
                         phi_d[8],
-                        math::mul_add(t214, phi_d[6], t218 * phi_d[7]),
+                        F::mul_add(t214, phi_d[6], t218 * phi_d[7]),
                     ),
                 ),
             ),
         );
         jd[81] = t471;
-        let t472 = math::mul_add(
+        let t472 = F::mul_add(
             t266,
             phi_d[11],
-            math::mul_add(
+            F::mul_add(
                 t235,
                 phi_d[10],
-                math::mul_add(
+                F::mul_add(
                     t261,
                     phi_d[9],
-                    math::mul_add(
+                    F::mul_add(
                         t275,
                         phi_d[8],
-                        math::mul_add(t281, phi_d[6], t285 * phi_d[7]),
+                        F::mul_add(t281, phi_d[6], t285 * phi_d[7]),
                     ),
                 ),
             ),
         );
         jd[108] = t472;
-        let t473 = math::mul_add(
+        let t473 = F::mul_add(
             t332,
             phi_d[11],
-            math::mul_add(
+            F::mul_add(
                 t304,
                 phi_d[10],
-                math::mul_add(
+                F::mul_add(
                     t327,
                     phi_d[9],
-                    math::mul_add(
+                    F::mul_add(
                         t341,
                         phi_d[8],
-                        math::mul_add(t347, phi_d[6], t351 * phi_d[7]),
+                        F::mul_add(t347, phi_d[6], t351 * phi_d[7]),
                     ),
                 ),
             ),
@@ -2996,55 +2917,55 @@ pub fn kernel(
         jd[243] = t25;
         jd[270] = t24;
         jd[297] = t23;
-        let t474 = math::mul_add(
+        let t474 = F::mul_add(
             t179,
             phi_d[11],
-            math::mul_add(
+            F::mul_add(
                 t127,
                 phi_d[10],
-                math::mul_add(
+                F::mul_add(
                     t161,
                     phi_d[9],
-                    math::mul_add(
+                    F::mul_add(
                         t210,
                         phi_d[8],
-                        math::mul_add(t215, phi_d[6], t219 * phi_d[7]),
+                        F::mul_add(t215, phi_d[6], t219 * phi_d[7]),
                     ),
                 ),
             ),
         );
         jd[82] = t474;
-        let t475 = math::mul_add(
+        let t475 = F::mul_add(
             t268,
             phi_d[11],
-            math::mul_add(
+            F::mul_add(
                 t247,
                 phi_d[10],
-                math::mul_add(
+                F::mul_add(
                     t260,
                     phi_d[9],
-                    math::mul_add(
+                    F::mul_add(
                         t277,
                         phi_d[8],
-                        math::mul_add(t282, phi_d[6], t286 * phi_d[7]),
+                        F::mul_add(t282, phi_d[6], t286 * phi_d[7]),
                     ),
                 ),
             ),
         );
         jd[109] = t475;
-        let t476 = math::mul_add(
+        let t476 = F::mul_add(
             t334,
             phi_d[11],
-            math::mul_add(
+            F::mul_add(
                 t318,
                 phi_d[10],
-                math::mul_add(
+                F::mul_add(
                     t326,
                     phi_d[9],
-                    math::mul_add(
+                    F::mul_add(
                         t343,
                         phi_d[8],
-                        math::mul_add(t348, phi_d[6], t352 * phi_d[7]),
+                        F::mul_add(t348, phi_d[6], t352 * phi_d[7]),
                     ),
                 ),
             ),
@@ -3056,55 +2977,55 @@ pub fn kernel(
         jd[244] = t47;
         jd[271] = t46;
         jd[298] = t45;
-        let t477 = math::mul_add(
+        let t477 = F::mul_add(
             t169,
             phi_d[11],
-            math::mul_add(
+            F::mul_add(
                 t148,
                 phi_d[10],
-                math::mul_add(
+                F::mul_add(
                     t156,
                     phi_d[9],
-                    math::mul_add(
+                    F::mul_add(
                         t193,
                         phi_d[8],
-                        math::mul_add(t213, phi_d[6], t217 * phi_d[7]),
+                        F::mul_add(t213, phi_d[6], t217 * phi_d[7]),
                     ),
                 ),
             ),
         );
         jd[83] = t477;
-        let t478 = math::mul_add(
+        let t478 = F::mul_add(
             t264,
             phi_d[11],
-            math::mul_add(
+            F::mul_add(
                 t258,
                 phi_d[10],
-                math::mul_add(
+                F::mul_add(
                     t259,
                     phi_d[9],
-                    math::mul_add(
+                    F::mul_add(
                         t273,
                         phi_d[8],
-                        math::mul_add(t280, phi_d[6], t284 * phi_d[7]),
+                        F::mul_add(t280, phi_d[6], t284 * phi_d[7]),
                     ),
                 ),
             ),
         );
         jd[110] = t478;
-        let t479 = math::mul_add(
+        let t479 = F::mul_add(
             t330,
             phi_d[11],
-            math::mul_add(
+            F::mul_add(
                 t324,
                 phi_d[10],
-                math::mul_add(
+                F::mul_add(
                     t325,
                     phi_d[9],
-                    math::mul_add(
+                    F::mul_add(
                         t339,
                         phi_d[8],
-                        math::mul_add(t346, phi_d[6], t350 * phi_d[7]),
+                        F::mul_add(t346, phi_d[6], t350 * phi_d[7]),
                     ),
                 ),
             ),
@@ -3119,104 +3040,104 @@ pub fn kernel(
         jd[3] = t471;
         jd[30] = t474;
         jd[57] = t477;
-        let t480 = math::mul_add(t5, t13, t4 * t90);
-        let t481 = math::sub_mul(t5 * t90, t4, t13);
-        let t482 = math::sub_mul(
-            math::mul_add(chart[2], t480, chart[5] * t481),
+        let t480 = F::mul_add(t5, t13, t4 * t90);
+        let t481 = F::sub_mul(t5 * t90, t4, t13);
+        let t482 = F::sub_mul(
+            F::mul_add(chart[2], t480, chart[5] * t481),
             t11,
             chart[8],
         );
-        let t483 = math::sub_mul(
-            math::mul_add(chart[0], t480, chart[3] * t481),
+        let t483 = F::sub_mul(
+            F::mul_add(chart[0], t480, chart[3] * t481),
             t11,
             chart[6],
         );
-        let t484 = math::sub_mul(
-            math::mul_add(chart[1], t480, chart[4] * t481),
+        let t484 = F::sub_mul(
+            F::mul_add(chart[1], t480, chart[4] * t481),
             t11,
             chart[7],
         );
-        let t485 = math::mul_add(
+        let t485 = F::mul_add(
             0.16444281195994676,
             t482,
-            math::mul_add(0.03718740572838938, t483, (-0.9856853749802206) * t484),
+            F::mul_add(0.03718740572838938, t483, (-0.9856853749802206) * t484),
         );
-        let t486 = math::mul_sub(t5, t35, t38);
-        let t487 = math::add_mul(t40, t4, t35);
-        let t488 = math::sub_mul(
-            math::sub_mul(chart[2] * t486, chart[5], t487),
+        let t486 = F::mul_sub(t5, t35, t38);
+        let t487 = F::add_mul(t40, t4, t35);
+        let t488 = F::sub_mul(
+            F::sub_mul(chart[2] * t486, chart[5], t487),
             t33,
             chart[8],
         );
-        let t489 = math::sub_mul(
-            math::sub_mul(chart[0] * t486, chart[3], t487),
+        let t489 = F::sub_mul(
+            F::sub_mul(chart[0] * t486, chart[3], t487),
             t33,
             chart[6],
         );
-        let t490 = math::sub_mul(
-            math::sub_mul(chart[1] * t486, chart[4], t487),
+        let t490 = F::sub_mul(
+            F::sub_mul(chart[1] * t486, chart[4], t487),
             t33,
             chart[7],
         );
-        let t491 = math::mul_add(
+        let t491 = F::mul_add(
             0.16444281195994676,
             t488,
-            math::mul_add(0.03718740572838938, t489, (-0.9856853749802206) * t490),
+            F::mul_add(0.03718740572838938, t489, (-0.9856853749802206) * t490),
         );
-        let t492 = math::mul_sub(t5, t57, t56);
-        let t493 = math::add_mul(t60, t4, t57);
-        let t494 = math::sub_mul(
-            math::sub_mul(chart[2] * t492, chart[5], t493),
+        let t492 = F::mul_sub(t5, t57, t56);
+        let t493 = F::add_mul(t60, t4, t57);
+        let t494 = F::sub_mul(
+            F::sub_mul(chart[2] * t492, chart[5], t493),
             t53,
             chart[8],
         );
-        let t495 = math::sub_mul(
-            math::sub_mul(chart[0] * t492, chart[3], t493),
+        let t495 = F::sub_mul(
+            F::sub_mul(chart[0] * t492, chart[3], t493),
             t53,
             chart[6],
         );
-        let t496 = math::sub_mul(
-            math::sub_mul(chart[1] * t492, chart[4], t493),
+        let t496 = F::sub_mul(
+            F::sub_mul(chart[1] * t492, chart[4], t493),
             t53,
             chart[7],
         );
-        let t497 = math::mul_add(
+        let t497 = F::mul_add(
             0.16444281195994676,
             t494,
-            math::mul_add(0.03718740572838938, t495, (-0.9856853749802206) * t496),
+            F::mul_add(0.03718740572838938, t495, (-0.9856853749802206) * t496),
         );
-        let t498 = math::mul_add(
+        let t498 = F::mul_add(
             (-0.8410663680327563),
             t494,
-            math::mul_add(0.5273579288430147, t495, (-0.1204200126664752) * t496),
+            F::mul_add(0.5273579288430147, t495, (-0.1204200126664752) * t496),
         );
-        let t499 = math::mul_add(
+        let t499 = F::mul_add(
             (-0.8410663680327563),
             t488,
-            math::mul_add(0.5273579288430147, t489, (-0.1204200126664752) * t490),
+            F::mul_add(0.5273579288430147, t489, (-0.1204200126664752) * t490),
         );
-        let t500 = math::mul_add(
+        let t500 = F::mul_add(
             (-0.8410663680327563),
             t482,
-            math::mul_add(0.5273579288430147, t483, (-0.1204200126664752) * t484),
+            F::mul_add(0.5273579288430147, t483, (-0.1204200126664752) * t484),
         );
         let t501 = t170 * t169;
-        let t502 = math::mul_add(
+        let t502 = F::mul_add(
             (-1.496147294281485),
             t494,
-            math::mul_add(11.228400264050178, t495, (-3.854209468863141) * t496),
+            F::mul_add(11.228400264050178, t495, (-3.854209468863141) * t496),
         );
         let t503 = t176 * t175;
-        let t504 = math::mul_add(
+        let t504 = F::mul_add(
             (-1.496147294281485),
             t482,
-            math::mul_add(11.228400264050178, t483, (-3.854209468863141) * t484),
+            F::mul_add(11.228400264050178, t483, (-3.854209468863141) * t484),
         );
         let t505 = t180 * t179;
-        let t506 = math::mul_add(
+        let t506 = F::mul_add(
             (-1.496147294281485),
             t488,
-            math::mul_add(11.228400264050178, t489, (-3.854209468863141) * t490),
+            F::mul_add(11.228400264050178, t489, (-3.854209468863141) * t490),
         );
         let t507 = t170 * t148;
         let t508 = t176 * t98;
@@ -3225,22 +3146,22 @@ pub fn kernel(
         let t511 = t164 * t176;
         let t512 = t161 * t180;
         let t513 = t194 * t193;
-        let t514 = math::mul_add(
+        let t514 = F::mul_add(
             (-0.8335859045716063),
             t494,
-            math::mul_add((-12.548509402143718), t495, 5.14143071558808 * t496),
+            F::mul_add((-12.548509402143718), t495, 5.14143071558808 * t496),
         );
         let t515 = t204 * t203;
-        let t516 = math::mul_add(
+        let t516 = F::mul_add(
             (-0.8335859045716063),
             t482,
-            math::mul_add((-12.548509402143718), t483, 5.14143071558808 * t484),
+            F::mul_add((-12.548509402143718), t483, 5.14143071558808 * t484),
         );
         let t517 = t211 * t210;
-        let t518 = math::mul_add(
+        let t518 = F::mul_add(
             (-0.8335859045716063),
             t488,
-            math::mul_add((-12.548509402143718), t489, 5.14143071558808 * t490),
+            F::mul_add((-12.548509402143718), t489, 5.14143071558808 * t490),
         );
         let t519 = t213 * t194;
         let t520 = t214 * t204;
@@ -3248,188 +3169,186 @@ pub fn kernel(
         let t522 = t194 * t217;
         let t523 = t204 * t218;
         let t524 = t211 * t219;
-        let t525 = -math::mul_add(
+        let t525 = -F::mul_add(
             phi_d[12],
             0.5
-                * (math::sub_mul(math::sub_mul(t89 * t485, t119, t491), t140, t497)
-                    - math::mul_add(t155, t498, math::sub_mul(t160 * t499, t163, t500))),
-            math::mul_add(
+                * (F::sub_mul(F::sub_mul(t89 * t485, t119, t491), t140, t497)
+                    - F::mul_add(t155, t498, F::sub_mul(t160 * t499, t163, t500))),
+            F::mul_add(
                 phi_d[11],
-                math::mul_sub(
+                F::mul_sub(
                     t168,
-                    math::mul_add(
+                    F::mul_add(
                         (-0.5153308899715733),
                         t494,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.8488290238567471),
                             t495,
                             (-0.11799729700085579) * t496,
                         ),
                     ),
                     t501,
-                ) - math::add_mul(t501, t65, t502)
-                    + (math::mul_sub(
+                ) - F::add_mul(t501, t65, t502)
+                    + (F::mul_sub(
                         t174,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.5153308899715733),
                             t482,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8488290238567471),
                                 t483,
                                 (-0.11799729700085579) * t484,
                             ),
                         ),
                         t503,
-                    ) - math::add_mul(t503, t23, t504)
-                        + (math::mul_sub(
+                    ) - F::add_mul(t503, t23, t504)
+                        + (F::mul_sub(
                             t178,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.5153308899715733),
                                 t488,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8488290238567471),
                                     t489,
                                     (-0.11799729700085579) * t490,
                                 ),
                             ),
                             t505,
-                        ) - math::add_mul(t505, t45, t506))),
-                math::mul_add(
+                        ) - F::add_mul(t505, t45, t506))),
+                F::mul_add(
                     phi_d[10],
-                    math::mul_sub(t168, t497, t507) - math::add_mul(t507, t66, t502)
-                        + (math::mul_sub(t174, t485, t508)
-                            - math::add_mul(t508, t24, t504)
-                            + (math::mul_sub(t178, t491, t509)
-                                - math::add_mul(t509, t46, t506))),
-                    math::mul_add(
+                    F::mul_sub(t168, t497, t507) - F::add_mul(t507, t66, t502)
+                        + (F::mul_sub(t174, t485, t508) - F::add_mul(t508, t24, t504)
+                            + (F::mul_sub(t178, t491, t509)
+                                - F::add_mul(t509, t46, t506))),
+                    F::mul_add(
                         phi_d[9],
-                        math::mul_sub(t168, t498, t510) - math::add_mul(t510, t67, t502)
-                            + (math::mul_sub(t174, t500, t511)
-                                - math::add_mul(t511, t25, t504)
-                                + (math::mul_sub(t178, t499, t512)
-                                    - math::add_mul(t512, t47, t506))),
-                        math::mul_add(
+                        F::mul_sub(t168, t498, t510) - F::add_mul(t510, t67, t502)
+                            + (F::mul_sub(t174, t500, t511) - F::add_mul(t511, t25, t504)
+                                + (F::mul_sub(t178, t499, t512)
+                                    - F::add_mul(t512, t47, t506))),
+                        F::mul_add(
                             phi_d[8],
-                            math::mul_sub(
+                            F::mul_sub(
                                 t192,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.6103785958842798),
                                     t494,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.7810031365398049,
                                         t495,
                                         (-0.13218195943971464) * t496,
                                     ),
                                 ),
                                 t513,
-                            ) - math::add_mul(t513, t68, t514)
-                                + (math::mul_sub(
+                            ) - F::add_mul(t513, t68, t514)
+                                + (F::mul_sub(
                                     t202,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.6103785958842798),
                                         t482,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.7810031365398049,
                                             t483,
                                             (-0.13218195943971464) * t484,
                                         ),
                                     ),
                                     t515,
-                                ) - math::add_mul(t515, t26, t516)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t515, t26, t516)
+                                    + (F::mul_sub(
                                         t209,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6103785958842798),
                                             t488,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7810031365398049,
                                                 t489,
                                                 (-0.13218195943971464) * t490,
                                             ),
                                         ),
                                         t517,
-                                    ) - math::add_mul(t517, t48, t518))),
-                            math::mul_add(
+                                    ) - F::add_mul(t517, t48, t518))),
+                            F::mul_add(
                                 phi_d[6],
-                                math::mul_sub(
+                                F::mul_sub(
                                     t192,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.7864861001412772),
                                         t494,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6173968195084524),
                                             t495,
                                             (-0.016148732006341593) * t496,
                                         ),
                                     ),
                                     t519,
-                                ) - math::add_mul(t519, t69, t514)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t519, t69, t514)
+                                    + (F::mul_sub(
                                         t202,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7864861001412772),
                                             t482,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.6173968195084524),
                                                 t483,
                                                 (-0.016148732006341593) * t484,
                                             ),
                                         ),
                                         t520,
-                                    ) - math::add_mul(t520, t27, t516)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t520, t27, t516)
+                                        + (F::mul_sub(
                                             t209,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7864861001412772),
                                                 t488,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.6173968195084524),
                                                     t489,
                                                     (-0.016148732006341593) * t490,
                                                 ),
                                             ),
                                             t521,
-                                        ) - math::add_mul(t521, t49, t518))),
+                                        ) - F::add_mul(t521, t49, t518))),
                                 phi_d[7]
-                                    * (math::mul_sub(
+                                    * (F::mul_sub(
                                         t192,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.09422093170256858),
                                             t494,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.0941024334214313,
                                                 t495,
                                                 0.9910939148502856 * t496,
                                             ),
                                         ),
                                         t522,
-                                    ) - math::add_mul(t522, t70, t514)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t522, t70, t514)
+                                        + (F::mul_sub(
                                             t202,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.09422093170256858),
                                                 t482,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.0941024334214313,
                                                     t483,
                                                     0.9910939148502856 * t484,
                                                 ),
                                             ),
                                             t523,
-                                        ) - math::add_mul(t523, t28, t516)
-                                            + (math::mul_sub(
+                                        ) - F::add_mul(t523, t28, t516)
+                                            + (F::mul_sub(
                                                 t209,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.09422093170256858),
                                                     t488,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.0941024334214313,
                                                         t489,
                                                         0.9910939148502856 * t490,
                                                     ),
                                                 ),
                                                 t524,
-                                            ) - math::add_mul(t524, t50, t518)))),
+                                            ) - F::add_mul(t524, t50, t518)))),
                             ),
                         ),
                     ),
@@ -3437,110 +3356,110 @@ pub fn kernel(
             ),
         );
         jd[84] = t525;
-        let t526 = math::sub_mul(t90 * t222, t1, t228);
-        let t527 = math::sub_mul(t4 * t226, t5, t526);
-        let t528 = math::mul_add(t4, t526, t5 * t226);
-        let t529 = math::mul_add(t90, t223, t2 * t228);
-        let t530 = math::sub_mul(
-            math::mul_add(chart[2], t527, chart[5] * t528),
+        let t526 = F::sub_mul(t90 * t222, t1, t228);
+        let t527 = F::sub_mul(t4 * t226, t5, t526);
+        let t528 = F::mul_add(t4, t526, t5 * t226);
+        let t529 = F::mul_add(t90, t223, t2 * t228);
+        let t530 = F::sub_mul(
+            F::mul_add(chart[2], t527, chart[5] * t528),
             chart[8],
             t529,
         );
-        let t531 = math::sub_mul(
-            math::mul_add(chart[0], t527, chart[3] * t528),
+        let t531 = F::sub_mul(
+            F::mul_add(chart[0], t527, chart[3] * t528),
             chart[6],
             t529,
         );
-        let t532 = math::sub_mul(
-            math::mul_add(chart[1], t527, chart[4] * t528),
+        let t532 = F::sub_mul(
+            F::mul_add(chart[1], t527, chart[4] * t528),
             chart[7],
             t529,
         );
-        let t533 = math::mul_add(
+        let t533 = F::mul_add(
             0.16444281195994676,
             t530,
-            math::mul_add(0.03718740572838938, t531, (-0.9856853749802206) * t532),
+            F::mul_add(0.03718740572838938, t531, (-0.9856853749802206) * t532),
         );
         let t534 = t89 * t533;
-        let t535 = math::mul_add(t37, t222, t1 * t240);
-        let t536 = math::mul_add(t5, t535, t4 * t238);
-        let t537 = math::sub_mul(t5 * t238, t4, t535);
-        let t538 = math::mul_add(chart[2], t536, chart[5] * t537);
+        let t535 = F::mul_add(t37, t222, t1 * t240);
+        let t536 = F::mul_add(t5, t535, t4 * t238);
+        let t537 = F::sub_mul(t5 * t238, t4, t535);
+        let t538 = F::mul_add(chart[2], t536, chart[5] * t537);
         let t539 = t2 * t240;
         let t540 = t37 * t223;
         let t541 = t539 - t540;
-        let t542 = math::sub_mul(t538, chart[8], t541);
-        let t543 = math::mul_add(chart[0], t536, chart[3] * t537);
-        let t544 = math::sub_mul(t543, chart[6], t541);
-        let t545 = math::mul_add(chart[1], t536, chart[4] * t537);
-        let t546 = math::sub_mul(t545, chart[7], t541);
-        let t547 = math::mul_add(
+        let t542 = F::sub_mul(t538, chart[8], t541);
+        let t543 = F::mul_add(chart[0], t536, chart[3] * t537);
+        let t544 = F::sub_mul(t543, chart[6], t541);
+        let t545 = F::mul_add(chart[1], t536, chart[4] * t537);
+        let t546 = F::sub_mul(t545, chart[7], t541);
+        let t547 = F::mul_add(
             0.16444281195994676,
             t542,
-            math::mul_add(0.03718740572838938, t544, (-0.9856853749802206) * t546),
+            F::mul_add(0.03718740572838938, t544, (-0.9856853749802206) * t546),
         );
-        let t548 = math::mul_add(t55, t223, t2 * t250);
+        let t548 = F::mul_add(t55, t223, t2 * t250);
         let t549 = chart[8] * t548;
         let t550 = t55 * t222;
         let t551 = t1 * t250;
         let t552 = t550 - t551;
         let t553 = t4 * t248;
-        let t554 = math::mul_sub(t5, t552, t553);
+        let t554 = F::mul_sub(t5, t552, t553);
         let t555 = t5 * t248;
-        let t556 = math::mul_add(t4, t552, t555);
-        let t557 = t549 + math::sub_mul(chart[2] * t554, chart[5], t556);
+        let t556 = F::mul_add(t4, t552, t555);
+        let t557 = t549 + F::sub_mul(chart[2] * t554, chart[5], t556);
         let t558 = chart[6] * t548;
-        let t559 = t558 + math::sub_mul(chart[0] * t554, chart[3], t556);
+        let t559 = t558 + F::sub_mul(chart[0] * t554, chart[3], t556);
         let t560 = chart[7] * t548;
-        let t561 = t560 + math::sub_mul(chart[1] * t554, chart[4], t556);
-        let t562 = math::mul_add(
+        let t561 = t560 + F::sub_mul(chart[1] * t554, chart[4], t556);
+        let t562 = F::mul_add(
             0.16444281195994676,
             t557,
-            math::mul_add(0.03718740572838938, t559, (-0.9856853749802206) * t561),
+            F::mul_add(0.03718740572838938, t559, (-0.9856853749802206) * t561),
         );
-        let t563 = math::mul_add(
+        let t563 = F::mul_add(
             (-0.8410663680327563),
             t557,
-            math::mul_add(0.5273579288430147, t559, (-0.1204200126664752) * t561),
+            F::mul_add(0.5273579288430147, t559, (-0.1204200126664752) * t561),
         );
-        let t564 = math::mul_add(
+        let t564 = F::mul_add(
             (-0.8410663680327563),
             t542,
-            math::mul_add(0.5273579288430147, t544, (-0.1204200126664752) * t546),
+            F::mul_add(0.5273579288430147, t544, (-0.1204200126664752) * t546),
         );
-        let t565 = math::mul_add(
+        let t565 = F::mul_add(
             (-0.8410663680327563),
             t530,
-            math::mul_add(0.5273579288430147, t531, (-0.1204200126664752) * t532),
+            F::mul_add(0.5273579288430147, t531, (-0.1204200126664752) * t532),
         );
         let t566 = t163 * t565;
         let t567 = t265 * t169;
         let t568 = t170 * t264;
-        let t569 = math::mul_add(
+        let t569 = F::mul_add(
             (-1.496147294281485),
             t557,
-            math::mul_add(11.228400264050178, t559, (-3.854209468863141) * t561),
+            F::mul_add(11.228400264050178, t559, (-3.854209468863141) * t561),
         );
         let t570 = t174
-            * math::mul_add(
+            * F::mul_add(
                 (-0.5153308899715733),
                 t530,
-                math::mul_add((-0.8488290238567471), t531, (-0.11799729700085579) * t532),
+                F::mul_add((-0.8488290238567471), t531, (-0.11799729700085579) * t532),
             );
         let t571 = t267 * t175;
         let t572 = t176 * t266;
-        let t573 = math::mul_add(
+        let t573 = F::mul_add(
             (-1.496147294281485),
             t530,
-            math::mul_add(11.228400264050178, t531, (-3.854209468863141) * t532),
+            F::mul_add(11.228400264050178, t531, (-3.854209468863141) * t532),
         );
         let t574 = t23 * t573;
         let t575 = t269 * t179;
         let t576 = t180 * t268;
-        let t577 = math::mul_add(
+        let t577 = F::mul_add(
             (-1.496147294281485),
             t542,
-            math::mul_add(11.228400264050178, t544, (-3.854209468863141) * t546),
+            F::mul_add(11.228400264050178, t544, (-3.854209468863141) * t546),
         );
         let t578 = t265 * t148;
         let t579 = t170 * t258;
@@ -3560,43 +3479,39 @@ pub fn kernel(
         let t593 = t180 * t260;
         let t594 = t274 * t193;
         let t595 = t194 * t273;
-        let t596 = math::mul_add(
+        let t596 = F::mul_add(
             (-0.8335859045716063),
             t557,
-            math::mul_add((-12.548509402143718), t559, 5.14143071558808 * t561),
+            F::mul_add((-12.548509402143718), t559, 5.14143071558808 * t561),
         );
         let t597 = t202
-            * math::mul_add(
+            * F::mul_add(
                 (-0.6103785958842798),
                 t530,
-                math::mul_add(0.7810031365398049, t531, (-0.13218195943971464) * t532),
+                F::mul_add(0.7810031365398049, t531, (-0.13218195943971464) * t532),
             );
         let t598 = t276 * t203;
         let t599 = t204 * t275;
-        let t600 = math::mul_add(
+        let t600 = F::mul_add(
             (-0.8335859045716063),
             t530,
-            math::mul_add((-12.548509402143718), t531, 5.14143071558808 * t532),
+            F::mul_add((-12.548509402143718), t531, 5.14143071558808 * t532),
         );
         let t601 = t26 * t600;
         let t602 = t278 * t210;
         let t603 = t211 * t277;
-        let t604 = math::mul_add(
+        let t604 = F::mul_add(
             (-0.8335859045716063),
             t542,
-            math::mul_add((-12.548509402143718), t544, 5.14143071558808 * t546),
+            F::mul_add((-12.548509402143718), t544, 5.14143071558808 * t546),
         );
         let t605 = t213 * t274;
         let t606 = t194 * t280;
         let t607 = t202
-            * math::mul_add(
+            * F::mul_add(
                 (-0.7864861001412772),
                 t530,
-                math::mul_add(
-                    (-0.6173968195084524),
-                    t531,
-                    (-0.016148732006341593) * t532,
-                ),
+                F::mul_add((-0.6173968195084524), t531, (-0.016148732006341593) * t532),
             );
         let t608 = t214 * t276;
         let t609 = t204 * t281;
@@ -3606,148 +3521,148 @@ pub fn kernel(
         let t613 = t274 * t217;
         let t614 = t194 * t284;
         let t615 = t202
-            * math::mul_add(
+            * F::mul_add(
                 (-0.09422093170256858),
                 t530,
-                math::mul_add(0.0941024334214313, t531, 0.9910939148502856 * t532),
+                F::mul_add(0.0941024334214313, t531, 0.9910939148502856 * t532),
             );
         let t616 = t276 * t218;
         let t617 = t204 * t285;
         let t618 = t28 * t600;
         let t619 = t278 * t219;
         let t620 = t211 * t286;
-        let t621 = -math::mul_add(
+        let t621 = -F::mul_add(
             phi_d[12],
             0.5
-                * (math::sub_mul(math::sub_mul(t534, t119, t547), t140, t562)
-                    - math::mul_add(t155, t563, math::mul_sub(t160, t564, t566))),
-            math::mul_add(
+                * (F::sub_mul(F::sub_mul(t534, t119, t547), t140, t562)
+                    - F::mul_add(t155, t563, F::mul_sub(t160, t564, t566))),
+            F::mul_add(
                 phi_d[11],
-                math::mul_sub(
+                F::mul_sub(
                     t168,
-                    math::mul_add(
+                    F::mul_add(
                         (-0.5153308899715733),
                         t557,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.8488290238567471),
                             t559,
                             (-0.11799729700085579) * t561,
                         ),
                     ),
                     t567,
-                ) - math::add_mul(t568, t65, t569)
+                ) - F::add_mul(t568, t65, t569)
                     + (t570 - t571 - (t572 + t574)
-                        + (math::mul_sub(
+                        + (F::mul_sub(
                             t178,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.5153308899715733),
                                 t542,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8488290238567471),
                                     t544,
                                     (-0.11799729700085579) * t546,
                                 ),
                             ),
                             t575,
-                        ) - math::add_mul(t576, t45, t577))),
-                math::mul_add(
+                        ) - F::add_mul(t576, t45, t577))),
+                F::mul_add(
                     phi_d[10],
-                    math::mul_sub(t168, t562, t578) - math::add_mul(t579, t66, t569)
+                    F::mul_sub(t168, t562, t578) - F::add_mul(t579, t66, t569)
                         + (t580 - t581 - (t582 + t583)
-                            + (math::mul_sub(t178, t547, t584)
-                                - math::add_mul(t585, t46, t577))),
-                    math::mul_add(
+                            + (F::mul_sub(t178, t547, t584)
+                                - F::add_mul(t585, t46, t577))),
+                    F::mul_add(
                         phi_d[9],
-                        math::mul_sub(t168, t563, t586) - math::add_mul(t587, t67, t569)
+                        F::mul_sub(t168, t563, t586) - F::add_mul(t587, t67, t569)
                             + (t588 - t589 - (t590 + t591)
-                                + (math::mul_sub(t178, t564, t592)
-                                    - math::add_mul(t593, t47, t577))),
-                        math::mul_add(
+                                + (F::mul_sub(t178, t564, t592)
+                                    - F::add_mul(t593, t47, t577))),
+                        F::mul_add(
                             phi_d[8],
-                            math::mul_sub(
+                            F::mul_sub(
                                 t192,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.6103785958842798),
                                     t557,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.7810031365398049,
                                         t559,
                                         (-0.13218195943971464) * t561,
                                     ),
                                 ),
                                 t594,
-                            ) - math::add_mul(t595, t68, t596)
+                            ) - F::add_mul(t595, t68, t596)
                                 + (t597 - t598 - (t599 + t601)
-                                    + (math::mul_sub(
+                                    + (F::mul_sub(
                                         t209,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6103785958842798),
                                             t542,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7810031365398049,
                                                 t544,
                                                 (-0.13218195943971464) * t546,
                                             ),
                                         ),
                                         t602,
-                                    ) - math::add_mul(t603, t48, t604))),
-                            math::mul_add(
+                                    ) - F::add_mul(t603, t48, t604))),
+                            F::mul_add(
                                 phi_d[6],
-                                math::mul_sub(
+                                F::mul_sub(
                                     t192,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.7864861001412772),
                                         t557,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6173968195084524),
                                             t559,
                                             (-0.016148732006341593) * t561,
                                         ),
                                     ),
                                     t605,
-                                ) - math::add_mul(t606, t69, t596)
+                                ) - F::add_mul(t606, t69, t596)
                                     + (t607 - t608 - (t609 + t610)
-                                        + (math::mul_sub(
+                                        + (F::mul_sub(
                                             t209,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7864861001412772),
                                                 t542,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.6173968195084524),
                                                     t544,
                                                     (-0.016148732006341593) * t546,
                                                 ),
                                             ),
                                             t611,
-                                        ) - math::add_mul(t612, t49, t604))),
+                                        ) - F::add_mul(t612, t49, t604))),
                                 phi_d[7]
-                                    * (math::mul_sub(
+                                    * (F::mul_sub(
                                         t192,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.09422093170256858),
                                             t557,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.0941024334214313,
                                                 t559,
                                                 0.9910939148502856 * t561,
                                             ),
                                         ),
                                         t613,
-                                    ) - math::add_mul(t614, t70, t596)
+                                    ) - F::add_mul(t614, t70, t596)
                                         + (t615 - t616 - (t617 + t618)
-                                            + (math::mul_sub(
+                                            + (F::mul_sub(
                                                 t209,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.09422093170256858),
                                                     t542,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.0941024334214313,
                                                         t544,
                                                         0.9910939148502856 * t546,
                                                     ),
                                                 ),
                                                 t619,
-                                            ) - math::add_mul(t620, t50, t604)))),
+                                            ) - F::add_mul(t620, t50, t604)))),
                             ),
                         ),
                     ),
@@ -3759,103 +3674,103 @@ pub fn kernel(
         let t623 = chart[8] * t622;
         let t624 = t10 * t289;
         let t625 = t1 * t297;
-        let t626 = math::sub_mul(t5 * t625, t92, t291);
-        let t627 = math::add_mul(t624, t4, t294) - t626;
-        let t628 = math::mul_add(t92, t289, t4 * t625);
+        let t626 = F::sub_mul(t5 * t625, t92, t291);
+        let t627 = F::add_mul(t624, t4, t294) - t626;
+        let t628 = F::mul_add(t92, t289, t4 * t625);
         let t629 = t10 * t291;
-        let t630 = t628 + math::mul_sub(t5, t294, t629);
-        let t631 = t623 + math::mul_add(chart[2], t627, chart[5] * t630);
+        let t630 = t628 + F::mul_sub(t5, t294, t629);
+        let t631 = t623 + F::mul_add(chart[2], t627, chart[5] * t630);
         let t632 = chart[6] * t622;
-        let t633 = t632 + math::mul_add(chart[0], t627, chart[3] * t630);
+        let t633 = t632 + F::mul_add(chart[0], t627, chart[3] * t630);
         let t634 = chart[7] * t622;
-        let t635 = t634 + math::mul_add(chart[1], t627, chart[4] * t630);
-        let t636 = math::mul_add(
+        let t635 = t634 + F::mul_add(chart[1], t627, chart[4] * t630);
+        let t636 = F::mul_add(
             0.16444281195994676,
             t631,
-            math::mul_add(0.03718740572838938, t633, (-0.9856853749802206) * t635),
+            F::mul_add(0.03718740572838938, t633, (-0.9856853749802206) * t635),
         );
         let t637 = t1 * t312;
         let t638 = t120 * t291;
-        let t639 = math::mul_add(t32, t289, t4 * t307);
-        let t640 = math::mul_sub(t5, t637, t638) + t639;
-        let t641 = math::sub_mul(t5 * t307, t32, t291);
+        let t639 = F::mul_add(t32, t289, t4 * t307);
+        let t640 = F::mul_sub(t5, t637, t638) + t639;
+        let t641 = F::sub_mul(t5 * t307, t32, t291);
         let t642 = t120 * t289;
-        let t643 = t641 - math::add_mul(t642, t4, t637);
+        let t643 = t641 - F::add_mul(t642, t4, t637);
         let t644 = t2 * t312;
-        let t645 = math::sub_mul(
-            math::mul_add(chart[2], t640, chart[5] * t643),
+        let t645 = F::sub_mul(
+            F::mul_add(chart[2], t640, chart[5] * t643),
             chart[8],
             t644,
         );
-        let t646 = math::sub_mul(
-            math::mul_add(chart[0], t640, chart[3] * t643),
+        let t646 = F::sub_mul(
+            F::mul_add(chart[0], t640, chart[3] * t643),
             chart[6],
             t644,
         );
-        let t647 = math::sub_mul(
-            math::mul_add(chart[1], t640, chart[4] * t643),
+        let t647 = F::sub_mul(
+            F::mul_add(chart[1], t640, chart[4] * t643),
             chart[7],
             t644,
         );
-        let t648 = math::mul_add(
+        let t648 = F::mul_add(
             0.16444281195994676,
             t645,
-            math::mul_add(0.03718740572838938, t646, (-0.9856853749802206) * t647),
+            F::mul_add(0.03718740572838938, t646, (-0.9856853749802206) * t647),
         );
-        let t649 = math::sub_mul(t52 * t289, t141, t291);
-        let t650 = math::mul_add(t141, t289, t52 * t291);
-        let t651 = math::sub_mul(chart[2] * t649, chart[5], t650);
-        let t652 = math::sub_mul(chart[0] * t649, chart[3], t650);
-        let t653 = math::sub_mul(chart[1] * t649, chart[4], t650);
-        let t654 = math::mul_add(
+        let t649 = F::sub_mul(t52 * t289, t141, t291);
+        let t650 = F::mul_add(t141, t289, t52 * t291);
+        let t651 = F::sub_mul(chart[2] * t649, chart[5], t650);
+        let t652 = F::sub_mul(chart[0] * t649, chart[3], t650);
+        let t653 = F::sub_mul(chart[1] * t649, chart[4], t650);
+        let t654 = F::mul_add(
             0.16444281195994676,
             t651,
-            math::mul_add(0.03718740572838938, t652, (-0.9856853749802206) * t653),
+            F::mul_add(0.03718740572838938, t652, (-0.9856853749802206) * t653),
         );
         let t655 = t140 * t654;
-        let t656 = math::mul_add(
+        let t656 = F::mul_add(
             (-0.8410663680327563),
             t651,
-            math::mul_add(0.5273579288430147, t652, (-0.1204200126664752) * t653),
+            F::mul_add(0.5273579288430147, t652, (-0.1204200126664752) * t653),
         );
         let t657 = t155 * t656;
-        let t658 = math::mul_add(
+        let t658 = F::mul_add(
             (-0.8410663680327563),
             t645,
-            math::mul_add(0.5273579288430147, t646, (-0.1204200126664752) * t647),
+            F::mul_add(0.5273579288430147, t646, (-0.1204200126664752) * t647),
         );
-        let t659 = math::mul_add(
+        let t659 = F::mul_add(
             (-0.8410663680327563),
             t631,
-            math::mul_add(0.5273579288430147, t633, (-0.1204200126664752) * t635),
+            F::mul_add(0.5273579288430147, t633, (-0.1204200126664752) * t635),
         );
         let t660 = t168
-            * math::mul_add(
+            * F::mul_add(
                 (-0.5153308899715733),
                 t651,
-                math::mul_add((-0.8488290238567471), t652, (-0.11799729700085579) * t653),
+                F::mul_add((-0.8488290238567471), t652, (-0.11799729700085579) * t653),
             );
         let t661 = t331 * t169;
         let t662 = t170 * t330;
-        let t663 = math::mul_add(
+        let t663 = F::mul_add(
             (-1.496147294281485),
             t651,
-            math::mul_add(11.228400264050178, t652, (-3.854209468863141) * t653),
+            F::mul_add(11.228400264050178, t652, (-3.854209468863141) * t653),
         );
         let t664 = t65 * t663;
         let t665 = t333 * t175;
         let t666 = t176 * t332;
-        let t667 = math::mul_add(
+        let t667 = F::mul_add(
             (-1.496147294281485),
             t631,
-            math::mul_add(11.228400264050178, t633, (-3.854209468863141) * t635),
+            F::mul_add(11.228400264050178, t633, (-3.854209468863141) * t635),
         );
         let t668 = t335 * t179;
         let t669 = t180 * t334;
-        let t670 = math::mul_add(
+        let t670 = F::mul_add(
             (-1.496147294281485),
             t645,
-            math::mul_add(11.228400264050178, t646, (-3.854209468863141) * t647),
+            F::mul_add(11.228400264050178, t646, (-3.854209468863141) * t647),
         );
         let t671 = t168 * t654;
         let t672 = t331 * t148;
@@ -3874,42 +3789,38 @@ pub fn kernel(
         let t685 = t161 * t335;
         let t686 = t180 * t326;
         let t687 = t192
-            * math::mul_add(
+            * F::mul_add(
                 (-0.6103785958842798),
                 t651,
-                math::mul_add(0.7810031365398049, t652, (-0.13218195943971464) * t653),
+                F::mul_add(0.7810031365398049, t652, (-0.13218195943971464) * t653),
             );
         let t688 = t340 * t193;
         let t689 = t194 * t339;
-        let t690 = math::mul_add(
+        let t690 = F::mul_add(
             (-0.8335859045716063),
             t651,
-            math::mul_add((-12.548509402143718), t652, 5.14143071558808 * t653),
+            F::mul_add((-12.548509402143718), t652, 5.14143071558808 * t653),
         );
         let t691 = t68 * t690;
         let t692 = t342 * t203;
         let t693 = t204 * t341;
-        let t694 = math::mul_add(
+        let t694 = F::mul_add(
             (-0.8335859045716063),
             t631,
-            math::mul_add((-12.548509402143718), t633, 5.14143071558808 * t635),
+            F::mul_add((-12.548509402143718), t633, 5.14143071558808 * t635),
         );
         let t695 = t344 * t210;
         let t696 = t211 * t343;
-        let t697 = math::mul_add(
+        let t697 = F::mul_add(
             (-0.8335859045716063),
             t645,
-            math::mul_add((-12.548509402143718), t646, 5.14143071558808 * t647),
+            F::mul_add((-12.548509402143718), t646, 5.14143071558808 * t647),
         );
         let t698 = t192
-            * math::mul_add(
+            * F::mul_add(
                 (-0.7864861001412772),
                 t651,
-                math::mul_add(
-                    (-0.6173968195084524),
-                    t652,
-                    (-0.016148732006341593) * t653,
-                ),
+                F::mul_add((-0.6173968195084524), t652, (-0.016148732006341593) * t653),
             );
         let t699 = t213 * t340;
         let t700 = t194 * t346;
@@ -3919,10 +3830,10 @@ pub fn kernel(
         let t704 = t215 * t344;
         let t705 = t211 * t348;
         let t706 = t192
-            * math::mul_add(
+            * F::mul_add(
                 (-0.09422093170256858),
                 t651,
-                math::mul_add(0.0941024334214313, t652, 0.9910939148502856 * t653),
+                F::mul_add(0.0941024334214313, t652, 0.9910939148502856 * t653),
             );
         let t707 = t340 * t217;
         let t708 = t194 * t350;
@@ -3931,140 +3842,138 @@ pub fn kernel(
         let t711 = t204 * t351;
         let t712 = t344 * t219;
         let t713 = t211 * t352;
-        let t714 = -math::mul_add(
+        let t714 = -F::mul_add(
             phi_d[12],
             0.5
-                * (math::sub_mul(t89 * t636, t119, t648) - t655
-                    - (t657 + math::sub_mul(t160 * t658, t163, t659))),
-            math::mul_add(
+                * (F::sub_mul(t89 * t636, t119, t648) - t655
+                    - (t657 + F::sub_mul(t160 * t658, t163, t659))),
+            F::mul_add(
                 phi_d[11],
                 t660 - t661 - (t662 + t664)
-                    + (math::mul_sub(
+                    + (F::mul_sub(
                         t174,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.5153308899715733),
                             t631,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8488290238567471),
                                 t633,
                                 (-0.11799729700085579) * t635,
                             ),
                         ),
                         t665,
-                    ) - math::add_mul(t666, t23, t667)
-                        + (math::mul_sub(
+                    ) - F::add_mul(t666, t23, t667)
+                        + (F::mul_sub(
                             t178,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.5153308899715733),
                                 t645,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8488290238567471),
                                     t646,
                                     (-0.11799729700085579) * t647,
                                 ),
                             ),
                             t668,
-                        ) - math::add_mul(t669, t45, t670))),
-                math::mul_add(
+                        ) - F::add_mul(t669, t45, t670))),
+                F::mul_add(
                     phi_d[10],
                     t671 - t672 - (t673 + t674)
-                        + (math::mul_sub(t174, t636, t675)
-                            - math::add_mul(t676, t24, t667)
-                            + (math::mul_sub(t178, t648, t677)
-                                - math::add_mul(t678, t46, t670))),
-                    math::mul_add(
+                        + (F::mul_sub(t174, t636, t675) - F::add_mul(t676, t24, t667)
+                            + (F::mul_sub(t178, t648, t677)
+                                - F::add_mul(t678, t46, t670))),
+                    F::mul_add(
                         phi_d[9],
                         t679 - t680 - (t681 + t682)
-                            + (math::mul_sub(t174, t659, t683)
-                                - math::add_mul(t684, t25, t667)
-                                + (math::mul_sub(t178, t658, t685)
-                                    - math::add_mul(t686, t47, t670))),
-                        math::mul_add(
+                            + (F::mul_sub(t174, t659, t683) - F::add_mul(t684, t25, t667)
+                                + (F::mul_sub(t178, t658, t685)
+                                    - F::add_mul(t686, t47, t670))),
+                        F::mul_add(
                             phi_d[8],
                             t687 - t688 - (t689 + t691)
-                                + (math::mul_sub(
+                                + (F::mul_sub(
                                     t202,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.6103785958842798),
                                         t631,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.7810031365398049,
                                             t633,
                                             (-0.13218195943971464) * t635,
                                         ),
                                     ),
                                     t692,
-                                ) - math::add_mul(t693, t26, t694)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t693, t26, t694)
+                                    + (F::mul_sub(
                                         t209,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6103785958842798),
                                             t645,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7810031365398049,
                                                 t646,
                                                 (-0.13218195943971464) * t647,
                                             ),
                                         ),
                                         t695,
-                                    ) - math::add_mul(t696, t48, t697))),
-                            math::mul_add(
+                                    ) - F::add_mul(t696, t48, t697))),
+                            F::mul_add(
                                 phi_d[6],
                                 t698 - t699 - (t700 + t701)
-                                    + (math::mul_sub(
+                                    + (F::mul_sub(
                                         t202,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7864861001412772),
                                             t631,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.6173968195084524),
                                                 t633,
                                                 (-0.016148732006341593) * t635,
                                             ),
                                         ),
                                         t702,
-                                    ) - math::add_mul(t703, t27, t694)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t703, t27, t694)
+                                        + (F::mul_sub(
                                             t209,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7864861001412772),
                                                 t645,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.6173968195084524),
                                                     t646,
                                                     (-0.016148732006341593) * t647,
                                                 ),
                                             ),
                                             t704,
-                                        ) - math::add_mul(t705, t49, t697))),
+                                        ) - F::add_mul(t705, t49, t697))),
                                 phi_d[7]
                                     * (t706 - t707 - (t708 + t709)
-                                        + (math::mul_sub(
+                                        + (F::mul_sub(
                                             t202,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.09422093170256858),
                                                 t631,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.0941024334214313,
                                                     t633,
                                                     0.9910939148502856 * t635,
                                                 ),
                                             ),
                                             t710,
-                                        ) - math::add_mul(t711, t28, t694)
-                                            + (math::mul_sub(
+                                        ) - F::add_mul(t711, t28, t694)
+                                            + (F::mul_sub(
                                                 t209,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.09422093170256858),
                                                     t645,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.0941024334214313,
                                                         t646,
                                                         0.9910939148502856 * t647,
                                                     ),
                                                 ),
                                                 t712,
-                                            ) - math::add_mul(t713, t50, t697)))),
+                                            ) - F::add_mul(t713, t50, t697)))),
                             ),
                         ),
                     ),
@@ -4086,92 +3995,82 @@ pub fn kernel(
         jd[300] = t720;
         let t721 = -t166;
         jd[327] = t721;
-        let t722 = -math::mul_add(
+        let t722 = -F::mul_add(
             phi_d[8],
-            math::sub_mul(t355 * t210, t208, t203),
-            math::mul_add(
+            F::sub_mul(t355 * t210, t208, t203),
+            F::mul_add(
                 phi_d[6],
-                math::sub_mul(t355 * t215, t208, t214),
-                phi_d[7] * math::sub_mul(t355 * t219, t208, t218),
+                F::sub_mul(t355 * t215, t208, t214),
+                phi_d[7] * F::sub_mul(t355 * t219, t208, t218),
             ),
         );
         jd[516] = t722;
-        let t723 = -math::mul_add(
+        let t723 = -F::mul_add(
             phi_d[8],
-            math::sub_mul(math::mul_add(t361, t203, t366 * t210), t368, t193),
-            math::mul_add(
+            F::sub_mul(F::mul_add(t361, t203, t366 * t210), t368, t193),
+            F::mul_add(
                 phi_d[6],
-                math::sub_mul(math::mul_add(t361, t214, t366 * t215), t368, t213),
-                phi_d[7]
-                    * math::sub_mul(math::mul_add(t361, t218, t366 * t219), t368, t217),
+                F::sub_mul(F::mul_add(t361, t214, t366 * t215), t368, t213),
+                phi_d[7] * F::sub_mul(F::mul_add(t361, t218, t366 * t219), t368, t217),
             ),
         );
         jd[543] = t723;
-        let t724 = -math::mul_add(
+        let t724 = -F::mul_add(
             phi_d[8],
-            math::sub_mul(math::mul_add(t360, t203, t365 * t210), t367, t193),
-            math::mul_add(
+            F::sub_mul(F::mul_add(t360, t203, t365 * t210), t367, t193),
+            F::mul_add(
                 phi_d[6],
-                math::sub_mul(math::mul_add(t360, t214, t365 * t215), t367, t213),
-                phi_d[7]
-                    * math::sub_mul(math::mul_add(t360, t218, t365 * t219), t367, t217),
+                F::sub_mul(F::mul_add(t360, t214, t365 * t215), t367, t213),
+                phi_d[7] * F::sub_mul(F::mul_add(t360, t218, t365 * t219), t367, t217),
             ),
         );
         jd[570] = t724;
-        let t725 = -math::sub_mul(
-            math::mul_add(
+        let t725 = -F::sub_mul(
+            F::mul_add(
                 phi_d[11],
-                math::mul_add(t382, t169, t388 * t179),
-                math::mul_add(
+                F::mul_add(t382, t169, t388 * t179),
+                F::mul_add(
                     phi_d[10],
-                    math::mul_add(t382, t148, t388 * t127),
-                    phi_d[9] * math::mul_add(t382, t156, t388 * t161),
+                    F::mul_add(t382, t148, t388 * t127),
+                    phi_d[9] * F::mul_add(t382, t156, t388 * t161),
                 ),
             ),
             phi_d[12],
             0.5
-                * (math::mul_add(t381, t148, t387 * t127)
-                    + math::mul_add(t156, t392, t161 * t393)),
+                * (F::mul_add(t381, t148, t387 * t127)
+                    + F::mul_add(t156, t392, t161 * t393)),
         );
         jd[597] = t725;
-        let t726 = -math::mul_sub(
+        let t726 = -F::mul_sub(
             phi_d[12],
             0.5
-                * (math::mul_add(t399, t148, math::mul_add(t402, t98, t405 * t127))
-                    + math::mul_add(t156, t406, math::mul_add(t164, t407, t161 * t408))),
-            math::mul_add(
+                * (F::mul_add(t399, t148, F::mul_add(t402, t98, t405 * t127))
+                    + F::mul_add(t156, t406, F::mul_add(t164, t407, t161 * t408))),
+            F::mul_add(
                 phi_d[11],
-                math::mul_add(t411, t169, math::mul_add(t412, t175, t413 * t179)),
-                math::mul_add(
+                F::mul_add(t411, t169, F::mul_add(t412, t175, t413 * t179)),
+                F::mul_add(
                     phi_d[10],
-                    math::mul_add(t411, t148, math::mul_add(t412, t98, t413 * t127)),
+                    F::mul_add(t411, t148, F::mul_add(t412, t98, t413 * t127)),
                     phi_d[9]
-                        * math::mul_add(
-                            t411,
-                            t156,
-                            math::mul_add(t412, t164, t413 * t161),
-                        ),
+                        * F::mul_add(t411, t156, F::mul_add(t412, t164, t413 * t161)),
                 ),
             ),
         );
         jd[624] = t726;
-        let t727 = -math::mul_add(
+        let t727 = -F::mul_add(
             phi_d[12],
             0.5
-                * (math::sub_mul(math::sub_mul(t425 * t98, t430, t127), t433, t148)
-                    + math::mul_add(t156, t436, math::mul_add(t164, t437, t161 * t438))),
-            math::mul_add(
+                * (F::sub_mul(F::sub_mul(t425 * t98, t430, t127), t433, t148)
+                    + F::mul_add(t156, t436, F::mul_add(t164, t437, t161 * t438))),
+            F::mul_add(
                 phi_d[11],
-                math::mul_add(t441, t169, math::sub_mul(t442 * t179, t443, t175)),
-                math::mul_add(
+                F::mul_add(t441, t169, F::sub_mul(t442 * t179, t443, t175)),
+                F::mul_add(
                     phi_d[10],
-                    math::mul_add(t441, t148, math::sub_mul(t442 * t127, t443, t98)),
+                    F::mul_add(t441, t148, F::sub_mul(t442 * t127, t443, t98)),
                     phi_d[9]
-                        * math::mul_add(
-                            t441,
-                            t156,
-                            math::sub_mul(t442 * t161, t443, t164),
-                        ),
+                        * F::mul_add(t441, t156, F::sub_mul(t442 * t161, t443, t164)),
                 ),
             ),
         );
@@ -4180,187 +4079,187 @@ pub fn kernel(
         jd[31] = t475;
         jd[58] = t478;
         let t728 = t540 - t539;
-        let t729 = math::add_mul(t538, chart[8], t728);
-        let t730 = math::add_mul(t543, chart[6], t728);
-        let t731 = math::add_mul(t545, chart[7], t728);
-        let t732 = math::mul_add(
+        let t729 = F::add_mul(t538, chart[8], t728);
+        let t730 = F::add_mul(t543, chart[6], t728);
+        let t731 = F::add_mul(t545, chart[7], t728);
+        let t732 = F::mul_add(
             0.16444281195994676,
             t729,
-            math::mul_add(0.03718740572838938, t730, (-0.9856853749802206) * t731),
+            F::mul_add(0.03718740572838938, t730, (-0.9856853749802206) * t731),
         );
         let t733 = t551 - t550;
-        let t734 = math::mul_sub(t4, t733, t555);
-        let t735 = math::add_mul(t553, t5, t733);
-        let t736 = t549 + math::sub_mul(chart[5] * t734, chart[2], t735);
-        let t737 = t558 + math::sub_mul(chart[3] * t734, chart[0], t735);
-        let t738 = t560 + math::sub_mul(chart[4] * t734, chart[1], t735);
-        let t739 = math::mul_add(
+        let t734 = F::mul_sub(t4, t733, t555);
+        let t735 = F::add_mul(t553, t5, t733);
+        let t736 = t549 + F::sub_mul(chart[5] * t734, chart[2], t735);
+        let t737 = t558 + F::sub_mul(chart[3] * t734, chart[0], t735);
+        let t738 = t560 + F::sub_mul(chart[4] * t734, chart[1], t735);
+        let t739 = F::mul_add(
             0.16444281195994676,
             t736,
-            math::mul_add(0.03718740572838938, t737, (-0.9856853749802206) * t738),
+            F::mul_add(0.03718740572838938, t737, (-0.9856853749802206) * t738),
         );
-        let t740 = math::mul_add(
+        let t740 = F::mul_add(
             (-0.8410663680327563),
             t736,
-            math::mul_add(0.5273579288430147, t737, (-0.1204200126664752) * t738),
+            F::mul_add(0.5273579288430147, t737, (-0.1204200126664752) * t738),
         );
-        let t741 = math::mul_add(
+        let t741 = F::mul_add(
             (-0.8410663680327563),
             t729,
-            math::mul_add(0.5273579288430147, t730, (-0.1204200126664752) * t731),
+            F::mul_add(0.5273579288430147, t730, (-0.1204200126664752) * t731),
         );
-        let t742 = math::mul_add(
+        let t742 = F::mul_add(
             (-1.496147294281485),
             t736,
-            math::mul_add(11.228400264050178, t737, (-3.854209468863141) * t738),
+            F::mul_add(11.228400264050178, t737, (-3.854209468863141) * t738),
         );
-        let t743 = math::mul_add(
+        let t743 = F::mul_add(
             (-1.496147294281485),
             t729,
-            math::mul_add(11.228400264050178, t730, (-3.854209468863141) * t731),
+            F::mul_add(11.228400264050178, t730, (-3.854209468863141) * t731),
         );
-        let t744 = math::mul_add(
+        let t744 = F::mul_add(
             (-0.8335859045716063),
             t736,
-            math::mul_add((-12.548509402143718), t737, 5.14143071558808 * t738),
+            F::mul_add((-12.548509402143718), t737, 5.14143071558808 * t738),
         );
-        let t745 = math::mul_add(
+        let t745 = F::mul_add(
             (-0.8335859045716063),
             t729,
-            math::mul_add((-12.548509402143718), t730, 5.14143071558808 * t731),
+            F::mul_add((-12.548509402143718), t730, 5.14143071558808 * t731),
         );
-        let t746 = -math::mul_add(
+        let t746 = -F::mul_add(
             phi_d[12],
             0.5
-                * (math::sub_mul(math::sub_mul(t534, t119, t732), t140, t739)
-                    - math::mul_add(t155, t740, math::mul_sub(t160, t741, t566))),
-            math::mul_add(
+                * (F::sub_mul(F::sub_mul(t534, t119, t732), t140, t739)
+                    - F::mul_add(t155, t740, F::mul_sub(t160, t741, t566))),
+            F::mul_add(
                 phi_d[11],
-                math::mul_sub(
+                F::mul_sub(
                     t168,
-                    math::mul_add(
+                    F::mul_add(
                         (-0.5153308899715733),
                         t736,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.8488290238567471),
                             t737,
                             (-0.11799729700085579) * t738,
                         ),
                     ),
                     t568,
-                ) - math::add_mul(t567, t65, t742)
+                ) - F::add_mul(t567, t65, t742)
                     + (t570 - t572 - (t571 + t574)
-                        + (math::mul_sub(
+                        + (F::mul_sub(
                             t178,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.5153308899715733),
                                 t729,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8488290238567471),
                                     t730,
                                     (-0.11799729700085579) * t731,
                                 ),
                             ),
                             t576,
-                        ) - math::add_mul(t575, t45, t743))),
-                math::mul_add(
+                        ) - F::add_mul(t575, t45, t743))),
+                F::mul_add(
                     phi_d[10],
-                    math::mul_sub(t168, t739, t579) - math::add_mul(t578, t66, t742)
+                    F::mul_sub(t168, t739, t579) - F::add_mul(t578, t66, t742)
                         + (t580 - t582 - (t581 + t583)
-                            + (math::mul_sub(t178, t732, t585)
-                                - math::add_mul(t584, t46, t743))),
-                    math::mul_add(
+                            + (F::mul_sub(t178, t732, t585)
+                                - F::add_mul(t584, t46, t743))),
+                    F::mul_add(
                         phi_d[9],
-                        math::mul_sub(t168, t740, t587) - math::add_mul(t586, t67, t742)
+                        F::mul_sub(t168, t740, t587) - F::add_mul(t586, t67, t742)
                             + (t588 - t590 - (t589 + t591)
-                                + (math::mul_sub(t178, t741, t593)
-                                    - math::add_mul(t592, t47, t743))),
-                        math::mul_add(
+                                + (F::mul_sub(t178, t741, t593)
+                                    - F::add_mul(t592, t47, t743))),
+                        F::mul_add(
                             phi_d[8],
-                            math::mul_sub(
+                            F::mul_sub(
                                 t192,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.6103785958842798),
                                     t736,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.7810031365398049,
                                         t737,
                                         (-0.13218195943971464) * t738,
                                     ),
                                 ),
                                 t595,
-                            ) - math::add_mul(t594, t68, t744)
+                            ) - F::add_mul(t594, t68, t744)
                                 + (t597 - t599 - (t598 + t601)
-                                    + (math::mul_sub(
+                                    + (F::mul_sub(
                                         t209,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6103785958842798),
                                             t729,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7810031365398049,
                                                 t730,
                                                 (-0.13218195943971464) * t731,
                                             ),
                                         ),
                                         t603,
-                                    ) - math::add_mul(t602, t48, t745))),
-                            math::mul_add(
+                                    ) - F::add_mul(t602, t48, t745))),
+                            F::mul_add(
                                 phi_d[6],
-                                math::mul_sub(
+                                F::mul_sub(
                                     t192,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.7864861001412772),
                                         t736,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6173968195084524),
                                             t737,
                                             (-0.016148732006341593) * t738,
                                         ),
                                     ),
                                     t606,
-                                ) - math::add_mul(t605, t69, t744)
+                                ) - F::add_mul(t605, t69, t744)
                                     + (t607 - t609 - (t608 + t610)
-                                        + (math::mul_sub(
+                                        + (F::mul_sub(
                                             t209,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7864861001412772),
                                                 t729,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.6173968195084524),
                                                     t730,
                                                     (-0.016148732006341593) * t731,
                                                 ),
                                             ),
                                             t612,
-                                        ) - math::add_mul(t611, t49, t745))),
+                                        ) - F::add_mul(t611, t49, t745))),
                                 phi_d[7]
-                                    * (math::mul_sub(
+                                    * (F::mul_sub(
                                         t192,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.09422093170256858),
                                             t736,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.0941024334214313,
                                                 t737,
                                                 0.9910939148502856 * t738,
                                             ),
                                         ),
                                         t614,
-                                    ) - math::add_mul(t613, t70, t744)
+                                    ) - F::add_mul(t613, t70, t744)
                                         + (t615 - t617 - (t616 + t618)
-                                            + (math::mul_sub(
+                                            + (F::mul_sub(
                                                 t209,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.09422093170256858),
                                                     t729,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.0941024334214313,
                                                         t730,
                                                         0.9910939148502856 * t731,
                                                     ),
                                                 ),
                                                 t620,
-                                            ) - math::add_mul(t619, t50, t745)))),
+                                            ) - F::add_mul(t619, t50, t745)))),
                             ),
                         ),
                     ),
@@ -4369,139 +4268,139 @@ pub fn kernel(
         );
         jd[85] = t746;
         let t747 = t1 * 0.25;
-        let t748 = math::sub_mul(t222 * t222, t1, t747);
+        let t748 = F::sub_mul(t222 * t222, t1, t747);
         let t749 = t2 * 0.25;
         let t750 = t223 * t248;
         let t751 = t8 * t749;
         let t752 = t748 + t748
-            + (math::mul_sub(t52, t749, t750) + math::mul_sub(t2, t751, t750));
+            + (F::mul_sub(t52, t749, t750) + F::mul_sub(t2, t751, t750));
         let t753 = t7 * t749;
         let t754 = t222 * t223;
         let t755 = t222 * t248;
-        let t756 = math::add_mul(t754, t1, t749) + math::add_mul(t754, t2, t747)
-            + (math::add_mul(t755, t52, t747) + math::add_mul(t755, t1, t751));
-        let t757 = math::sub_mul(t4 * t753, t5, t756);
-        let t758 = math::mul_add(t4, t756, t5 * t753);
-        let t759 = math::mul_add(
+        let t756 = F::add_mul(t754, t1, t749) + F::add_mul(t754, t2, t747)
+            + (F::add_mul(t755, t52, t747) + F::add_mul(t755, t1, t751));
+        let t757 = F::sub_mul(t4 * t753, t5, t756);
+        let t758 = F::mul_add(t4, t756, t5 * t753);
+        let t759 = F::mul_add(
             chart[8],
             t752,
-            math::mul_add(chart[2], t757, chart[5] * t758),
+            F::mul_add(chart[2], t757, chart[5] * t758),
         );
-        let t760 = math::mul_add(
+        let t760 = F::mul_add(
             chart[6],
             t752,
-            math::mul_add(chart[0], t757, chart[3] * t758),
+            F::mul_add(chart[0], t757, chart[3] * t758),
         );
-        let t761 = math::mul_add(
+        let t761 = F::mul_add(
             chart[7],
             t752,
-            math::mul_add(chart[1], t757, chart[4] * t758),
+            F::mul_add(chart[1], t757, chart[4] * t758),
         );
-        let t762 = math::mul_add(
+        let t762 = F::mul_add(
             0.16444281195994676,
             t759,
-            math::mul_add(0.03718740572838938, t760, (-0.9856853749802206) * t761),
+            F::mul_add(0.03718740572838938, t760, (-0.9856853749802206) * t761),
         );
         let t763 = t223 * t224;
         let t764 = t5 * t749;
         let t765 = t222 * t226;
         let t766 = t5 * t747;
         let t767 = t8 * t766;
-        let t768 = math::mul_sub(t6, t749, t763) + math::mul_sub(t2, t764, t763)
-            + (math::sub_mul(t765, t10, t747) + math::sub_mul(t765, t1, t767));
+        let t768 = F::mul_sub(t6, t749, t763) + F::mul_sub(t2, t764, t763)
+            + (F::sub_mul(t765, t10, t747) + F::sub_mul(t765, t1, t767));
         let t769 = t7 * t766;
-        let t770 = math::sub_mul(t4 * t768, t5, t769);
-        let t771 = math::mul_add(t5, t768, t4 * t769);
+        let t770 = F::sub_mul(t4 * t768, t5, t769);
+        let t771 = F::mul_add(t5, t768, t4 * t769);
         let t772 = t222 * t224;
         let t773 = t223 * t226;
-        let t774 = math::add_mul(t772, t6, t747) + math::add_mul(t772, t1, t764)
-            + (math::add_mul(t773, t10, t749) + math::add_mul(t773, t2, t767));
-        let t775 = math::sub_mul(
-            math::sub_mul(chart[5] * t770, chart[2], t771),
+        let t774 = F::add_mul(t772, t6, t747) + F::add_mul(t772, t1, t764)
+            + (F::add_mul(t773, t10, t749) + F::add_mul(t773, t2, t767));
+        let t775 = F::sub_mul(
+            F::sub_mul(chart[5] * t770, chart[2], t771),
             chart[8],
             t774,
         );
-        let t776 = math::sub_mul(
-            math::sub_mul(chart[3] * t770, chart[0], t771),
+        let t776 = F::sub_mul(
+            F::sub_mul(chart[3] * t770, chart[0], t771),
             chart[6],
             t774,
         );
-        let t777 = math::sub_mul(
-            math::sub_mul(chart[4] * t770, chart[1], t771),
+        let t777 = F::sub_mul(
+            F::sub_mul(chart[4] * t770, chart[1], t771),
             chart[7],
             t774,
         );
-        let t778 = math::mul_add(
+        let t778 = F::mul_add(
             0.16444281195994676,
             t775,
-            math::mul_add(0.03718740572838938, t776, (-0.9856853749802206) * t777),
+            F::mul_add(0.03718740572838938, t776, (-0.9856853749802206) * t777),
         );
         let t779 = t223 * t236;
         let t780 = t4 * t749;
         let t781 = t222 * t238;
         let t782 = t4 * t747;
         let t783 = t8 * t782;
-        let t784 = math::mul_sub(t30, t749, t779) + math::mul_sub(t2, t780, t779)
-            + (math::sub_mul(t781, t32, t747) + math::sub_mul(t781, t1, t783));
+        let t784 = F::mul_sub(t30, t749, t779) + F::mul_sub(t2, t780, t779)
+            + (F::sub_mul(t781, t32, t747) + F::sub_mul(t781, t1, t783));
         let t785 = t7 * t782;
-        let t786 = math::sub_mul(t4 * t784, t5, t785);
-        let t787 = math::mul_add(t5, t784, t4 * t785);
+        let t786 = F::sub_mul(t4 * t784, t5, t785);
+        let t787 = F::mul_add(t5, t784, t4 * t785);
         let t788 = t222 * t236;
         let t789 = t223 * t238;
-        let t790 = math::add_mul(t788, t30, t747) + math::add_mul(t788, t1, t780)
-            + (math::add_mul(t789, t32, t749) + math::add_mul(t789, t2, t783));
-        let t791 = math::sub_mul(
-            math::sub_mul(chart[5] * t786, chart[2], t787),
+        let t790 = F::add_mul(t788, t30, t747) + F::add_mul(t788, t1, t780)
+            + (F::add_mul(t789, t32, t749) + F::add_mul(t789, t2, t783));
+        let t791 = F::sub_mul(
+            F::sub_mul(chart[5] * t786, chart[2], t787),
             chart[8],
             t790,
         );
-        let t792 = math::sub_mul(
-            math::sub_mul(chart[3] * t786, chart[0], t787),
+        let t792 = F::sub_mul(
+            F::sub_mul(chart[3] * t786, chart[0], t787),
             chart[6],
             t790,
         );
-        let t793 = math::sub_mul(
-            math::sub_mul(chart[4] * t786, chart[1], t787),
+        let t793 = F::sub_mul(
+            F::sub_mul(chart[4] * t786, chart[1], t787),
             chart[7],
             t790,
         );
-        let t794 = math::mul_add(
+        let t794 = F::mul_add(
             0.16444281195994676,
             t791,
-            math::mul_add(0.03718740572838938, t792, (-0.9856853749802206) * t793),
+            F::mul_add(0.03718740572838938, t792, (-0.9856853749802206) * t793),
         );
-        let t795 = math::mul_add(
+        let t795 = F::mul_add(
             (-0.8410663680327563),
             t791,
-            math::mul_add(0.5273579288430147, t792, (-0.1204200126664752) * t793),
+            F::mul_add(0.5273579288430147, t792, (-0.1204200126664752) * t793),
         );
-        let t796 = math::mul_add(
+        let t796 = F::mul_add(
             (-0.8410663680327563),
             t775,
-            math::mul_add(0.5273579288430147, t776, (-0.1204200126664752) * t777),
+            F::mul_add(0.5273579288430147, t776, (-0.1204200126664752) * t777),
         );
-        let t797 = math::mul_add(
+        let t797 = F::mul_add(
             (-0.8410663680327563),
             t759,
-            math::mul_add(0.5273579288430147, t760, (-0.1204200126664752) * t761),
+            F::mul_add(0.5273579288430147, t760, (-0.1204200126664752) * t761),
         );
         let t798 = t267 * t266;
-        let t799 = math::mul_add(
+        let t799 = F::mul_add(
             (-1.496147294281485),
             t775,
-            math::mul_add(11.228400264050178, t776, (-3.854209468863141) * t777),
+            F::mul_add(11.228400264050178, t776, (-3.854209468863141) * t777),
         );
         let t800 = t269 * t268;
-        let t801 = math::mul_add(
+        let t801 = F::mul_add(
             (-1.496147294281485),
             t791,
-            math::mul_add(11.228400264050178, t792, (-3.854209468863141) * t793),
+            F::mul_add(11.228400264050178, t792, (-3.854209468863141) * t793),
         );
         let t802 = t265 * t264;
-        let t803 = math::mul_add(
+        let t803 = F::mul_add(
             (-1.496147294281485),
             t759,
-            math::mul_add(11.228400264050178, t760, (-3.854209468863141) * t761),
+            F::mul_add(11.228400264050178, t760, (-3.854209468863141) * t761),
         );
         let t804 = t267 * t235;
         let t805 = t269 * t247;
@@ -4510,22 +4409,22 @@ pub fn kernel(
         let t808 = t260 * t269;
         let t809 = t259 * t265;
         let t810 = t276 * t275;
-        let t811 = math::mul_add(
+        let t811 = F::mul_add(
             (-0.8335859045716063),
             t775,
-            math::mul_add((-12.548509402143718), t776, 5.14143071558808 * t777),
+            F::mul_add((-12.548509402143718), t776, 5.14143071558808 * t777),
         );
         let t812 = t278 * t277;
-        let t813 = math::mul_add(
+        let t813 = F::mul_add(
             (-0.8335859045716063),
             t791,
-            math::mul_add((-12.548509402143718), t792, 5.14143071558808 * t793),
+            F::mul_add((-12.548509402143718), t792, 5.14143071558808 * t793),
         );
         let t814 = t274 * t273;
-        let t815 = math::mul_add(
+        let t815 = F::mul_add(
             (-0.8335859045716063),
             t759,
-            math::mul_add((-12.548509402143718), t760, 5.14143071558808 * t761),
+            F::mul_add((-12.548509402143718), t760, 5.14143071558808 * t761),
         );
         let t816 = t281 * t276;
         let t817 = t282 * t278;
@@ -4533,188 +4432,186 @@ pub fn kernel(
         let t819 = t276 * t285;
         let t820 = t278 * t286;
         let t821 = t274 * t284;
-        let t822 = -math::mul_add(
+        let t822 = -F::mul_add(
             phi_d[12],
             0.5
-                * (math::mul_add(t140, t762, math::sub_mul(t89 * t778, t119, t794))
-                    - math::sub_mul(math::sub_mul(t160 * t795, t163, t796), t155, t797)),
-            math::mul_add(
+                * (F::mul_add(t140, t762, F::sub_mul(t89 * t778, t119, t794))
+                    - F::sub_mul(F::sub_mul(t160 * t795, t163, t796), t155, t797)),
+            F::mul_add(
                 phi_d[11],
-                math::mul_sub(
+                F::mul_sub(
                     t174,
-                    math::mul_add(
+                    F::mul_add(
                         (-0.5153308899715733),
                         t775,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.8488290238567471),
                             t776,
                             (-0.11799729700085579) * t777,
                         ),
                     ),
                     t798,
-                ) - math::add_mul(t798, t23, t799)
-                    + (math::mul_sub(
+                ) - F::add_mul(t798, t23, t799)
+                    + (F::mul_sub(
                         t178,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.5153308899715733),
                             t791,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8488290238567471),
                                 t792,
                                 (-0.11799729700085579) * t793,
                             ),
                         ),
                         t800,
-                    ) - math::add_mul(t800, t45, t801))
-                    - (math::add_mul(
+                    ) - F::add_mul(t800, t45, t801))
+                    - (F::add_mul(
                         t802,
                         t168,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.5153308899715733),
                             t759,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8488290238567471),
                                 t760,
                                 (-0.11799729700085579) * t761,
                             ),
                         ),
-                    ) + math::sub_mul(t802, t65, t803)),
-                math::mul_add(
+                    ) + F::sub_mul(t802, t65, t803)),
+                F::mul_add(
                     phi_d[10],
-                    math::mul_sub(t174, t778, t804) - math::add_mul(t804, t24, t799)
-                        + (math::mul_sub(t178, t794, t805)
-                            - math::add_mul(t805, t46, t801))
-                        - (math::add_mul(t806, t168, t762)
-                            + math::sub_mul(t806, t66, t803)),
-                    math::mul_add(
+                    F::mul_sub(t174, t778, t804) - F::add_mul(t804, t24, t799)
+                        + (F::mul_sub(t178, t794, t805) - F::add_mul(t805, t46, t801))
+                        - (F::add_mul(t806, t168, t762) + F::sub_mul(t806, t66, t803)),
+                    F::mul_add(
                         phi_d[9],
-                        math::mul_sub(t174, t796, t807) - math::add_mul(t807, t25, t799)
-                            + (math::mul_sub(t178, t795, t808)
-                                - math::add_mul(t808, t47, t801))
-                            - (math::add_mul(t809, t168, t797)
-                                + math::sub_mul(t809, t67, t803)),
-                        math::mul_add(
+                        F::mul_sub(t174, t796, t807) - F::add_mul(t807, t25, t799)
+                            + (F::mul_sub(t178, t795, t808)
+                                - F::add_mul(t808, t47, t801))
+                            - (F::add_mul(t809, t168, t797)
+                                + F::sub_mul(t809, t67, t803)),
+                        F::mul_add(
                             phi_d[8],
-                            math::mul_sub(
+                            F::mul_sub(
                                 t202,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.6103785958842798),
                                     t775,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.7810031365398049,
                                         t776,
                                         (-0.13218195943971464) * t777,
                                     ),
                                 ),
                                 t810,
-                            ) - math::add_mul(t810, t26, t811)
-                                + (math::mul_sub(
+                            ) - F::add_mul(t810, t26, t811)
+                                + (F::mul_sub(
                                     t209,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.6103785958842798),
                                         t791,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.7810031365398049,
                                             t792,
                                             (-0.13218195943971464) * t793,
                                         ),
                                     ),
                                     t812,
-                                ) - math::add_mul(t812, t48, t813))
-                                - (math::add_mul(
+                                ) - F::add_mul(t812, t48, t813))
+                                - (F::add_mul(
                                     t814,
                                     t192,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.6103785958842798),
                                         t759,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.7810031365398049,
                                             t760,
                                             (-0.13218195943971464) * t761,
                                         ),
                                     ),
-                                ) + math::sub_mul(t814, t68, t815)),
-                            math::mul_add(
+                                ) + F::sub_mul(t814, t68, t815)),
+                            F::mul_add(
                                 phi_d[6],
-                                math::mul_sub(
+                                F::mul_sub(
                                     t202,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.7864861001412772),
                                         t775,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6173968195084524),
                                             t776,
                                             (-0.016148732006341593) * t777,
                                         ),
                                     ),
                                     t816,
-                                ) - math::add_mul(t816, t27, t811)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t816, t27, t811)
+                                    + (F::mul_sub(
                                         t209,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7864861001412772),
                                             t791,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.6173968195084524),
                                                 t792,
                                                 (-0.016148732006341593) * t793,
                                             ),
                                         ),
                                         t817,
-                                    ) - math::add_mul(t817, t49, t813))
-                                    - (math::add_mul(
+                                    ) - F::add_mul(t817, t49, t813))
+                                    - (F::add_mul(
                                         t818,
                                         t192,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7864861001412772),
                                             t759,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.6173968195084524),
                                                 t760,
                                                 (-0.016148732006341593) * t761,
                                             ),
                                         ),
-                                    ) + math::sub_mul(t818, t69, t815)),
+                                    ) + F::sub_mul(t818, t69, t815)),
                                 phi_d[7]
-                                    * (math::mul_sub(
+                                    * (F::mul_sub(
                                         t202,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.09422093170256858),
                                             t775,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.0941024334214313,
                                                 t776,
                                                 0.9910939148502856 * t777,
                                             ),
                                         ),
                                         t819,
-                                    ) - math::add_mul(t819, t28, t811)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t819, t28, t811)
+                                        + (F::mul_sub(
                                             t209,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.09422093170256858),
                                                 t791,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.0941024334214313,
                                                     t792,
                                                     0.9910939148502856 * t793,
                                                 ),
                                             ),
                                             t820,
-                                        ) - math::add_mul(t820, t50, t813))
-                                        - (math::add_mul(
+                                        ) - F::add_mul(t820, t50, t813))
+                                        - (F::add_mul(
                                             t821,
                                             t192,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.09422093170256858),
                                                 t759,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.0941024334214313,
                                                     t760,
                                                     0.9910939148502856 * t761,
                                                 ),
                                             ),
-                                        ) + math::sub_mul(t821, t70, t815))),
+                                        ) + F::sub_mul(t821, t70, t815))),
                             ),
                         ),
                     ),
@@ -4727,105 +4624,100 @@ pub fn kernel(
         let t825 = t222 * t295;
         let t826 = t222 * t291;
         let t827 = t8 * t826;
-        let t828 = math::mul_add(t223, t294, t2 * t827);
+        let t828 = F::mul_add(t223, t294, t2 * t827);
         let t829 = t824 - t825 - t828;
         let t830 = t7 * t826;
-        let t831 = math::sub_mul(t222 * t294, t1, t827)
-            - math::mul_add(t223, t295, t2 * t823);
-        let t832 = math::sub_mul(t228 * t289, t4, t830)
-            - math::sub_mul(t5 * t831, t229, t291);
+        let t831 = F::sub_mul(t222 * t294, t1, t827) - F::mul_add(t223, t295, t2 * t823);
+        let t832 = F::sub_mul(t228 * t289, t4, t830) - F::sub_mul(t5 * t831, t229, t291);
         let t833 = chart[2] * t832;
-        let t834 = math::mul_add(t229, t289, t4 * t831);
-        let t835 = math::mul_add(t228, t291, t5 * t830);
+        let t834 = F::mul_add(t229, t289, t4 * t831);
+        let t835 = F::mul_add(t228, t291, t5 * t830);
         let t836 = t834 - t835;
-        let t837 = math::mul_add(chart[8], t829, math::add_mul(t833, chart[5], t836));
+        let t837 = F::mul_add(chart[8], t829, F::add_mul(t833, chart[5], t836));
         let t838 = chart[0] * t832;
-        let t839 = math::mul_add(chart[6], t829, math::add_mul(t838, chart[3], t836));
+        let t839 = F::mul_add(chart[6], t829, F::add_mul(t838, chart[3], t836));
         let t840 = chart[1] * t832;
-        let t841 = math::mul_add(chart[7], t829, math::add_mul(t840, chart[4], t836));
-        let t842 = math::mul_add(
+        let t841 = F::mul_add(chart[7], t829, F::add_mul(t840, chart[4], t836));
+        let t842 = F::mul_add(
             0.16444281195994676,
             t837,
-            math::mul_add(0.03718740572838938, t839, (-0.9856853749802206) * t841),
+            F::mul_add(0.03718740572838938, t839, (-0.9856853749802206) * t841),
         );
         let t843 = t223 * t289;
         let t844 = t222 * t289;
         let t845 = t8 * t844;
-        let t846 = math::sub_mul(t222 * t305, t1, t843)
-            + math::sub_mul(t2 * t845, t223, t307);
+        let t846 = F::sub_mul(t222 * t305, t1, t843) + F::sub_mul(t2 * t845, t223, t307);
         let t847 = chart[8] * t846;
         let t848 = t7 * t844;
-        let t849 = math::mul_add(t240, t289, t4 * t848);
-        let t850 = math::mul_add(t223, t305, t2 * t843)
-            + math::mul_add(t222, t307, t1 * t845);
+        let t849 = F::mul_add(t240, t289, t4 * t848);
+        let t850 = F::mul_add(t223, t305, t2 * t843) + F::mul_add(t222, t307, t1 * t845);
         let t851 = t5 * t850;
         let t852 = t241 * t291;
         let t853 = t849 - (t851 - t852);
-        let t854 = math::mul_add(t241, t289, t4 * t850)
-            + math::sub_mul(t5 * t848, t240, t291);
+        let t854 = F::mul_add(t241, t289, t4 * t850) + F::sub_mul(t5 * t848, t240, t291);
         let t855 = chart[5] * t854;
-        let t856 = t847 + math::mul_add(chart[2], t853, t855);
+        let t856 = t847 + F::mul_add(chart[2], t853, t855);
         let t857 = chart[6] * t846;
         let t858 = chart[3] * t854;
-        let t859 = t857 + math::mul_add(chart[0], t853, t858);
+        let t859 = t857 + F::mul_add(chart[0], t853, t858);
         let t860 = chart[7] * t846;
         let t861 = chart[4] * t854;
-        let t862 = t860 + math::mul_add(chart[1], t853, t861);
-        let t863 = math::mul_add(
+        let t862 = t860 + F::mul_add(chart[1], t853, t861);
+        let t863 = F::mul_add(
             0.16444281195994676,
             t856,
-            math::mul_add(0.03718740572838938, t859, (-0.9856853749802206) * t862),
+            F::mul_add(0.03718740572838938, t859, (-0.9856853749802206) * t862),
         );
-        let t864 = math::mul_add(t249, t289, t250 * t291);
+        let t864 = F::mul_add(t249, t289, t250 * t291);
         let t865 = chart[5] * t864;
         let t866 = t250 * t289;
         let t867 = t249 * t291;
         let t868 = t866 - t867;
-        let t869 = math::sub_mul(t865, chart[2], t868);
+        let t869 = F::sub_mul(t865, chart[2], t868);
         let t870 = chart[3] * t864;
-        let t871 = math::sub_mul(t870, chart[0], t868);
+        let t871 = F::sub_mul(t870, chart[0], t868);
         let t872 = chart[4] * t864;
-        let t873 = math::sub_mul(t872, chart[1], t868);
-        let t874 = math::mul_add(
+        let t873 = F::sub_mul(t872, chart[1], t868);
+        let t874 = F::mul_add(
             0.16444281195994676,
             t869,
-            math::mul_add(0.03718740572838938, t871, (-0.9856853749802206) * t873),
+            F::mul_add(0.03718740572838938, t871, (-0.9856853749802206) * t873),
         );
-        let t875 = math::mul_add(
+        let t875 = F::mul_add(
             (-0.8410663680327563),
             t869,
-            math::mul_add(0.5273579288430147, t871, (-0.1204200126664752) * t873),
+            F::mul_add(0.5273579288430147, t871, (-0.1204200126664752) * t873),
         );
-        let t876 = math::mul_add(
+        let t876 = F::mul_add(
             (-0.8410663680327563),
             t856,
-            math::mul_add(0.5273579288430147, t859, (-0.1204200126664752) * t862),
+            F::mul_add(0.5273579288430147, t859, (-0.1204200126664752) * t862),
         );
-        let t877 = math::mul_add(
+        let t877 = F::mul_add(
             (-0.8410663680327563),
             t837,
-            math::mul_add(0.5273579288430147, t839, (-0.1204200126664752) * t841),
+            F::mul_add(0.5273579288430147, t839, (-0.1204200126664752) * t841),
         );
         let t878 = t331 * t264;
         let t879 = t265 * t330;
-        let t880 = math::mul_add(
+        let t880 = F::mul_add(
             (-1.496147294281485),
             t869,
-            math::mul_add(11.228400264050178, t871, (-3.854209468863141) * t873),
+            F::mul_add(11.228400264050178, t871, (-3.854209468863141) * t873),
         );
         let t881 = t333 * t266;
         let t882 = t267 * t332;
-        let t883 = math::mul_add(
+        let t883 = F::mul_add(
             (-1.496147294281485),
             t837,
-            math::mul_add(11.228400264050178, t839, (-3.854209468863141) * t841),
+            F::mul_add(11.228400264050178, t839, (-3.854209468863141) * t841),
         );
         let t884 = t335 * t268;
         let t885 = t269 * t334;
-        let t886 = math::mul_add(
+        let t886 = F::mul_add(
             (-1.496147294281485),
             t856,
-            math::mul_add(11.228400264050178, t859, (-3.854209468863141) * t862),
+            F::mul_add(11.228400264050178, t859, (-3.854209468863141) * t862),
         );
         let t887 = t331 * t258;
         let t888 = t265 * t324;
@@ -4841,24 +4733,24 @@ pub fn kernel(
         let t898 = t269 * t326;
         let t899 = t340 * t273;
         let t900 = t274 * t339;
-        let t901 = math::mul_add(
+        let t901 = F::mul_add(
             (-0.8335859045716063),
             t869,
-            math::mul_add((-12.548509402143718), t871, 5.14143071558808 * t873),
+            F::mul_add((-12.548509402143718), t871, 5.14143071558808 * t873),
         );
         let t902 = t342 * t275;
         let t903 = t276 * t341;
-        let t904 = math::mul_add(
+        let t904 = F::mul_add(
             (-0.8335859045716063),
             t837,
-            math::mul_add((-12.548509402143718), t839, 5.14143071558808 * t841),
+            F::mul_add((-12.548509402143718), t839, 5.14143071558808 * t841),
         );
         let t905 = t344 * t277;
         let t906 = t278 * t343;
-        let t907 = math::mul_add(
+        let t907 = F::mul_add(
             (-0.8335859045716063),
             t856,
-            math::mul_add((-12.548509402143718), t859, 5.14143071558808 * t862),
+            F::mul_add((-12.548509402143718), t859, 5.14143071558808 * t862),
         );
         let t908 = t280 * t340;
         let t909 = t274 * t346;
@@ -4872,188 +4764,186 @@ pub fn kernel(
         let t917 = t276 * t351;
         let t918 = t344 * t286;
         let t919 = t278 * t352;
-        let t920 = -math::mul_add(
+        let t920 = -F::mul_add(
             phi_d[12],
             0.5
-                * (math::sub_mul(math::sub_mul(t89 * t842, t119, t863), t140, t874)
-                    - math::mul_add(t155, t875, math::sub_mul(t160 * t876, t163, t877))),
-            math::mul_add(
+                * (F::sub_mul(F::sub_mul(t89 * t842, t119, t863), t140, t874)
+                    - F::mul_add(t155, t875, F::sub_mul(t160 * t876, t163, t877))),
+            F::mul_add(
                 phi_d[11],
-                math::mul_sub(
+                F::mul_sub(
                     t168,
-                    math::mul_add(
+                    F::mul_add(
                         (-0.5153308899715733),
                         t869,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.8488290238567471),
                             t871,
                             (-0.11799729700085579) * t873,
                         ),
                     ),
                     t878,
-                ) - math::add_mul(t879, t65, t880)
-                    + (math::mul_sub(
+                ) - F::add_mul(t879, t65, t880)
+                    + (F::mul_sub(
                         t174,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.5153308899715733),
                             t837,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8488290238567471),
                                 t839,
                                 (-0.11799729700085579) * t841,
                             ),
                         ),
                         t881,
-                    ) - math::add_mul(t882, t23, t883)
-                        + (math::mul_sub(
+                    ) - F::add_mul(t882, t23, t883)
+                        + (F::mul_sub(
                             t178,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.5153308899715733),
                                 t856,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8488290238567471),
                                     t859,
                                     (-0.11799729700085579) * t862,
                                 ),
                             ),
                             t884,
-                        ) - math::add_mul(t885, t45, t886))),
-                math::mul_add(
+                        ) - F::add_mul(t885, t45, t886))),
+                F::mul_add(
                     phi_d[10],
-                    math::mul_sub(t168, t874, t887) - math::add_mul(t888, t66, t880)
-                        + (math::mul_sub(t174, t842, t889)
-                            - math::add_mul(t890, t24, t883)
-                            + (math::mul_sub(t178, t863, t891)
-                                - math::add_mul(t892, t46, t886))),
-                    math::mul_add(
+                    F::mul_sub(t168, t874, t887) - F::add_mul(t888, t66, t880)
+                        + (F::mul_sub(t174, t842, t889) - F::add_mul(t890, t24, t883)
+                            + (F::mul_sub(t178, t863, t891)
+                                - F::add_mul(t892, t46, t886))),
+                    F::mul_add(
                         phi_d[9],
-                        math::mul_sub(t168, t875, t893) - math::add_mul(t894, t67, t880)
-                            + (math::mul_sub(t174, t877, t895)
-                                - math::add_mul(t896, t25, t883)
-                                + (math::mul_sub(t178, t876, t897)
-                                    - math::add_mul(t898, t47, t886))),
-                        math::mul_add(
+                        F::mul_sub(t168, t875, t893) - F::add_mul(t894, t67, t880)
+                            + (F::mul_sub(t174, t877, t895) - F::add_mul(t896, t25, t883)
+                                + (F::mul_sub(t178, t876, t897)
+                                    - F::add_mul(t898, t47, t886))),
+                        F::mul_add(
                             phi_d[8],
-                            math::mul_sub(
+                            F::mul_sub(
                                 t192,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.6103785958842798),
                                     t869,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.7810031365398049,
                                         t871,
                                         (-0.13218195943971464) * t873,
                                     ),
                                 ),
                                 t899,
-                            ) - math::add_mul(t900, t68, t901)
-                                + (math::mul_sub(
+                            ) - F::add_mul(t900, t68, t901)
+                                + (F::mul_sub(
                                     t202,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.6103785958842798),
                                         t837,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.7810031365398049,
                                             t839,
                                             (-0.13218195943971464) * t841,
                                         ),
                                     ),
                                     t902,
-                                ) - math::add_mul(t903, t26, t904)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t903, t26, t904)
+                                    + (F::mul_sub(
                                         t209,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6103785958842798),
                                             t856,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7810031365398049,
                                                 t859,
                                                 (-0.13218195943971464) * t862,
                                             ),
                                         ),
                                         t905,
-                                    ) - math::add_mul(t906, t48, t907))),
-                            math::mul_add(
+                                    ) - F::add_mul(t906, t48, t907))),
+                            F::mul_add(
                                 phi_d[6],
-                                math::mul_sub(
+                                F::mul_sub(
                                     t192,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.7864861001412772),
                                         t869,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6173968195084524),
                                             t871,
                                             (-0.016148732006341593) * t873,
                                         ),
                                     ),
                                     t908,
-                                ) - math::add_mul(t909, t69, t901)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t909, t69, t901)
+                                    + (F::mul_sub(
                                         t202,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7864861001412772),
                                             t837,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.6173968195084524),
                                                 t839,
                                                 (-0.016148732006341593) * t841,
                                             ),
                                         ),
                                         t910,
-                                    ) - math::add_mul(t911, t27, t904)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t911, t27, t904)
+                                        + (F::mul_sub(
                                             t209,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7864861001412772),
                                                 t856,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.6173968195084524),
                                                     t859,
                                                     (-0.016148732006341593) * t862,
                                                 ),
                                             ),
                                             t912,
-                                        ) - math::add_mul(t913, t49, t907))),
+                                        ) - F::add_mul(t913, t49, t907))),
                                 phi_d[7]
-                                    * (math::mul_sub(
+                                    * (F::mul_sub(
                                         t192,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.09422093170256858),
                                             t869,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.0941024334214313,
                                                 t871,
                                                 0.9910939148502856 * t873,
                                             ),
                                         ),
                                         t914,
-                                    ) - math::add_mul(t915, t70, t901)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t915, t70, t901)
+                                        + (F::mul_sub(
                                             t202,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.09422093170256858),
                                                 t837,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.0941024334214313,
                                                     t839,
                                                     0.9910939148502856 * t841,
                                                 ),
                                             ),
                                             t916,
-                                        ) - math::add_mul(t917, t28, t904)
-                                            + (math::mul_sub(
+                                        ) - F::add_mul(t917, t28, t904)
+                                            + (F::mul_sub(
                                                 t209,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.09422093170256858),
                                                     t856,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.0941024334214313,
                                                         t859,
                                                         0.9910939148502856 * t862,
                                                     ),
                                                 ),
                                                 t918,
-                                            ) - math::add_mul(t919, t50, t907)))),
+                                            ) - F::add_mul(t919, t50, t907)))),
                             ),
                         ),
                     ),
@@ -5075,92 +4965,82 @@ pub fn kernel(
         jd[301] = t926;
         let t927 = -t263;
         jd[328] = t927;
-        let t928 = -math::mul_add(
+        let t928 = -F::mul_add(
             phi_d[8],
-            math::sub_mul(t355 * t277, t208, t275),
-            math::mul_add(
+            F::sub_mul(t355 * t277, t208, t275),
+            F::mul_add(
                 phi_d[6],
-                math::sub_mul(t355 * t282, t208, t281),
-                phi_d[7] * math::sub_mul(t355 * t286, t208, t285),
+                F::sub_mul(t355 * t282, t208, t281),
+                phi_d[7] * F::sub_mul(t355 * t286, t208, t285),
             ),
         );
         jd[517] = t928;
-        let t929 = -math::mul_add(
+        let t929 = -F::mul_add(
             phi_d[8],
-            math::sub_mul(math::mul_add(t361, t275, t366 * t277), t368, t273),
-            math::mul_add(
+            F::sub_mul(F::mul_add(t361, t275, t366 * t277), t368, t273),
+            F::mul_add(
                 phi_d[6],
-                math::sub_mul(math::mul_add(t361, t281, t366 * t282), t368, t280),
-                phi_d[7]
-                    * math::sub_mul(math::mul_add(t361, t285, t366 * t286), t368, t284),
+                F::sub_mul(F::mul_add(t361, t281, t366 * t282), t368, t280),
+                phi_d[7] * F::sub_mul(F::mul_add(t361, t285, t366 * t286), t368, t284),
             ),
         );
         jd[544] = t929;
-        let t930 = -math::mul_add(
+        let t930 = -F::mul_add(
             phi_d[8],
-            math::sub_mul(math::mul_add(t360, t275, t365 * t277), t367, t273),
-            math::mul_add(
+            F::sub_mul(F::mul_add(t360, t275, t365 * t277), t367, t273),
+            F::mul_add(
                 phi_d[6],
-                math::sub_mul(math::mul_add(t360, t281, t365 * t282), t367, t280),
-                phi_d[7]
-                    * math::sub_mul(math::mul_add(t360, t285, t365 * t286), t367, t284),
+                F::sub_mul(F::mul_add(t360, t281, t365 * t282), t367, t280),
+                phi_d[7] * F::sub_mul(F::mul_add(t360, t285, t365 * t286), t367, t284),
             ),
         );
         jd[571] = t930;
-        let t931 = -math::sub_mul(
-            math::mul_add(
+        let t931 = -F::sub_mul(
+            F::mul_add(
                 phi_d[11],
-                math::mul_add(t382, t264, t388 * t268),
-                math::mul_add(
+                F::mul_add(t382, t264, t388 * t268),
+                F::mul_add(
                     phi_d[10],
-                    math::mul_add(t382, t258, t388 * t247),
-                    phi_d[9] * math::mul_add(t382, t259, t388 * t260),
+                    F::mul_add(t382, t258, t388 * t247),
+                    phi_d[9] * F::mul_add(t382, t259, t388 * t260),
                 ),
             ),
             phi_d[12],
             0.5
-                * (math::mul_add(t381, t258, t387 * t247)
-                    + math::mul_add(t259, t392, t260 * t393)),
+                * (F::mul_add(t381, t258, t387 * t247)
+                    + F::mul_add(t259, t392, t260 * t393)),
         );
         jd[598] = t931;
-        let t932 = -math::mul_sub(
+        let t932 = -F::mul_sub(
             phi_d[12],
             0.5
-                * (math::mul_add(t399, t258, math::mul_add(t402, t235, t405 * t247))
-                    + math::mul_add(t259, t406, math::mul_add(t261, t407, t260 * t408))),
-            math::mul_add(
+                * (F::mul_add(t399, t258, F::mul_add(t402, t235, t405 * t247))
+                    + F::mul_add(t259, t406, F::mul_add(t261, t407, t260 * t408))),
+            F::mul_add(
                 phi_d[11],
-                math::mul_add(t411, t264, math::mul_add(t412, t266, t413 * t268)),
-                math::mul_add(
+                F::mul_add(t411, t264, F::mul_add(t412, t266, t413 * t268)),
+                F::mul_add(
                     phi_d[10],
-                    math::mul_add(t411, t258, math::mul_add(t412, t235, t413 * t247)),
+                    F::mul_add(t411, t258, F::mul_add(t412, t235, t413 * t247)),
                     phi_d[9]
-                        * math::mul_add(
-                            t411,
-                            t259,
-                            math::mul_add(t412, t261, t413 * t260),
-                        ),
+                        * F::mul_add(t411, t259, F::mul_add(t412, t261, t413 * t260)),
                 ),
             ),
         );
         jd[625] = t932;
-        let t933 = -math::mul_add(
+        let t933 = -F::mul_add(
             phi_d[12],
             0.5
-                * (math::sub_mul(math::sub_mul(t425 * t235, t430, t247), t433, t258)
-                    + math::mul_add(t259, t436, math::mul_add(t261, t437, t260 * t438))),
-            math::mul_add(
+                * (F::sub_mul(F::sub_mul(t425 * t235, t430, t247), t433, t258)
+                    + F::mul_add(t259, t436, F::mul_add(t261, t437, t260 * t438))),
+            F::mul_add(
                 phi_d[11],
-                math::mul_add(t441, t264, math::sub_mul(t442 * t268, t443, t266)),
-                math::mul_add(
+                F::mul_add(t441, t264, F::sub_mul(t442 * t268, t443, t266)),
+                F::mul_add(
                     phi_d[10],
-                    math::mul_add(t441, t258, math::sub_mul(t442 * t247, t443, t235)),
+                    F::mul_add(t441, t258, F::sub_mul(t442 * t247, t443, t235)),
                     phi_d[9]
-                        * math::mul_add(
-                            t441,
-                            t259,
-                            math::sub_mul(t442 * t260, t443, t261),
-                        ),
+                        * F::mul_add(t441, t259, F::sub_mul(t442 * t260, t443, t261)),
                 ),
             ),
         );
@@ -5169,205 +5049,203 @@ pub fn kernel(
         jd[32] = t476;
         jd[59] = t479;
         let t934 = t293 - t290;
-        let t935 = math::sub_mul(t624, t4, t934) - t626;
-        let t936 = math::add_mul(t629, t5, t934) - t628;
-        let t937 = t623 + math::sub_mul(chart[2] * t935, chart[5], t936);
-        let t938 = t632 + math::sub_mul(chart[0] * t935, chart[3], t936);
-        let t939 = t634 + math::sub_mul(chart[1] * t935, chart[4], t936);
-        let t940 = math::mul_add(
+        let t935 = F::sub_mul(t624, t4, t934) - t626;
+        let t936 = F::add_mul(t629, t5, t934) - t628;
+        let t937 = t623 + F::sub_mul(chart[2] * t935, chart[5], t936);
+        let t938 = t632 + F::sub_mul(chart[0] * t935, chart[3], t936);
+        let t939 = t634 + F::sub_mul(chart[1] * t935, chart[4], t936);
+        let t940 = F::mul_add(
             0.16444281195994676,
             t937,
-            math::mul_add(0.03718740572838938, t938, (-0.9856853749802206) * t939),
+            F::mul_add(0.03718740572838938, t938, (-0.9856853749802206) * t939),
         );
         let t941 = t311 - t310;
         let t942 = t2 * t941;
         let t943 = t1 * t941;
-        let t944 = t639 - math::add_mul(t638, t5, t943);
-        let t945 = t641 - math::sub_mul(t642, t4, t943);
-        let t946 = math::mul_add(
+        let t944 = t639 - F::add_mul(t638, t5, t943);
+        let t945 = t641 - F::sub_mul(t642, t4, t943);
+        let t946 = F::mul_add(
             chart[8],
             t942,
-            math::mul_add(chart[2], t944, chart[5] * t945),
+            F::mul_add(chart[2], t944, chart[5] * t945),
         );
-        let t947 = math::mul_add(
+        let t947 = F::mul_add(
             chart[6],
             t942,
-            math::mul_add(chart[0], t944, chart[3] * t945),
+            F::mul_add(chart[0], t944, chart[3] * t945),
         );
-        let t948 = math::mul_add(
+        let t948 = F::mul_add(
             chart[7],
             t942,
-            math::mul_add(chart[1], t944, chart[4] * t945),
+            F::mul_add(chart[1], t944, chart[4] * t945),
         );
-        let t949 = math::mul_add(
+        let t949 = F::mul_add(
             0.16444281195994676,
             t946,
-            math::mul_add(0.03718740572838938, t947, (-0.9856853749802206) * t948),
+            F::mul_add(0.03718740572838938, t947, (-0.9856853749802206) * t948),
         );
-        let t950 = math::mul_add(
+        let t950 = F::mul_add(
             (-0.8410663680327563),
             t946,
-            math::mul_add(0.5273579288430147, t947, (-0.1204200126664752) * t948),
+            F::mul_add(0.5273579288430147, t947, (-0.1204200126664752) * t948),
         );
-        let t951 = math::mul_add(
+        let t951 = F::mul_add(
             (-0.8410663680327563),
             t937,
-            math::mul_add(0.5273579288430147, t938, (-0.1204200126664752) * t939),
+            F::mul_add(0.5273579288430147, t938, (-0.1204200126664752) * t939),
         );
-        let t952 = math::mul_add(
+        let t952 = F::mul_add(
             (-1.496147294281485),
             t937,
-            math::mul_add(11.228400264050178, t938, (-3.854209468863141) * t939),
+            F::mul_add(11.228400264050178, t938, (-3.854209468863141) * t939),
         );
-        let t953 = math::mul_add(
+        let t953 = F::mul_add(
             (-1.496147294281485),
             t946,
-            math::mul_add(11.228400264050178, t947, (-3.854209468863141) * t948),
+            F::mul_add(11.228400264050178, t947, (-3.854209468863141) * t948),
         );
-        let t954 = math::mul_add(
+        let t954 = F::mul_add(
             (-0.8335859045716063),
             t937,
-            math::mul_add((-12.548509402143718), t938, 5.14143071558808 * t939),
+            F::mul_add((-12.548509402143718), t938, 5.14143071558808 * t939),
         );
-        let t955 = math::mul_add(
+        let t955 = F::mul_add(
             (-0.8335859045716063),
             t946,
-            math::mul_add((-12.548509402143718), t947, 5.14143071558808 * t948),
+            F::mul_add((-12.548509402143718), t947, 5.14143071558808 * t948),
         );
-        let t956 = -math::mul_add(
+        let t956 = -F::mul_add(
             phi_d[12],
             0.5
-                * (math::sub_mul(t89 * t940, t119, t949) - t655
-                    - (t657 + math::sub_mul(t160 * t950, t163, t951))),
-            math::mul_add(
+                * (F::sub_mul(t89 * t940, t119, t949) - t655
+                    - (t657 + F::sub_mul(t160 * t950, t163, t951))),
+            F::mul_add(
                 phi_d[11],
                 t660 - t662 - (t661 + t664)
-                    + (math::mul_sub(
+                    + (F::mul_sub(
                         t174,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.5153308899715733),
                             t937,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8488290238567471),
                                 t938,
                                 (-0.11799729700085579) * t939,
                             ),
                         ),
                         t666,
-                    ) - math::add_mul(t665, t23, t952)
-                        + (math::mul_sub(
+                    ) - F::add_mul(t665, t23, t952)
+                        + (F::mul_sub(
                             t178,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.5153308899715733),
                                 t946,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8488290238567471),
                                     t947,
                                     (-0.11799729700085579) * t948,
                                 ),
                             ),
                             t669,
-                        ) - math::add_mul(t668, t45, t953))),
-                math::mul_add(
+                        ) - F::add_mul(t668, t45, t953))),
+                F::mul_add(
                     phi_d[10],
                     t671 - t673 - (t672 + t674)
-                        + (math::mul_sub(t174, t940, t676)
-                            - math::add_mul(t675, t24, t952)
-                            + (math::mul_sub(t178, t949, t678)
-                                - math::add_mul(t677, t46, t953))),
-                    math::mul_add(
+                        + (F::mul_sub(t174, t940, t676) - F::add_mul(t675, t24, t952)
+                            + (F::mul_sub(t178, t949, t678)
+                                - F::add_mul(t677, t46, t953))),
+                    F::mul_add(
                         phi_d[9],
                         t679 - t681 - (t680 + t682)
-                            + (math::mul_sub(t174, t951, t684)
-                                - math::add_mul(t683, t25, t952)
-                                + (math::mul_sub(t178, t950, t686)
-                                    - math::add_mul(t685, t47, t953))),
-                        math::mul_add(
+                            + (F::mul_sub(t174, t951, t684) - F::add_mul(t683, t25, t952)
+                                + (F::mul_sub(t178, t950, t686)
+                                    - F::add_mul(t685, t47, t953))),
+                        F::mul_add(
                             phi_d[8],
                             t687 - t689 - (t688 + t691)
-                                + (math::mul_sub(
+                                + (F::mul_sub(
                                     t202,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.6103785958842798),
                                         t937,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.7810031365398049,
                                             t938,
                                             (-0.13218195943971464) * t939,
                                         ),
                                     ),
                                     t693,
-                                ) - math::add_mul(t692, t26, t954)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t692, t26, t954)
+                                    + (F::mul_sub(
                                         t209,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6103785958842798),
                                             t946,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7810031365398049,
                                                 t947,
                                                 (-0.13218195943971464) * t948,
                                             ),
                                         ),
                                         t696,
-                                    ) - math::add_mul(t695, t48, t955))),
-                            math::mul_add(
+                                    ) - F::add_mul(t695, t48, t955))),
+                            F::mul_add(
                                 phi_d[6],
                                 t698 - t700 - (t699 + t701)
-                                    + (math::mul_sub(
+                                    + (F::mul_sub(
                                         t202,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7864861001412772),
                                             t937,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.6173968195084524),
                                                 t938,
                                                 (-0.016148732006341593) * t939,
                                             ),
                                         ),
                                         t703,
-                                    ) - math::add_mul(t702, t27, t954)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t702, t27, t954)
+                                        + (F::mul_sub(
                                             t209,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7864861001412772),
                                                 t946,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.6173968195084524),
                                                     t947,
                                                     (-0.016148732006341593) * t948,
                                                 ),
                                             ),
                                             t705,
-                                        ) - math::add_mul(t704, t49, t955))),
+                                        ) - F::add_mul(t704, t49, t955))),
                                 phi_d[7]
                                     * (t706 - t708 - (t707 + t709)
-                                        + (math::mul_sub(
+                                        + (F::mul_sub(
                                             t202,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.09422093170256858),
                                                 t937,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.0941024334214313,
                                                     t938,
                                                     0.9910939148502856 * t939,
                                                 ),
                                             ),
                                             t711,
-                                        ) - math::add_mul(t710, t28, t954)
-                                            + (math::mul_sub(
+                                        ) - F::add_mul(t710, t28, t954)
+                                            + (F::mul_sub(
                                                 t209,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.09422093170256858),
                                                     t946,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.0941024334214313,
                                                         t947,
                                                         0.9910939148502856 * t948,
                                                     ),
                                                 ),
                                                 t713,
-                                            ) - math::add_mul(t712, t50, t955)))),
+                                            ) - F::add_mul(t712, t50, t955)))),
                             ),
                         ),
                     ),
@@ -5377,259 +5255,257 @@ pub fn kernel(
         jd[86] = t956;
         let t957 = t835 - t834;
         let t958 = t828 + (t825 - t824);
-        let t959 = math::sub_mul(math::sub_mul(t833, chart[5], t957), chart[8], t958);
-        let t960 = math::sub_mul(math::sub_mul(t838, chart[3], t957), chart[6], t958);
-        let t961 = math::sub_mul(math::sub_mul(t840, chart[4], t957), chart[7], t958);
-        let t962 = math::mul_add(
+        let t959 = F::sub_mul(F::sub_mul(t833, chart[5], t957), chart[8], t958);
+        let t960 = F::sub_mul(F::sub_mul(t838, chart[3], t957), chart[6], t958);
+        let t961 = F::sub_mul(F::sub_mul(t840, chart[4], t957), chart[7], t958);
+        let t962 = F::mul_add(
             0.16444281195994676,
             t959,
-            math::mul_add(0.03718740572838938, t960, (-0.9856853749802206) * t961),
+            F::mul_add(0.03718740572838938, t960, (-0.9856853749802206) * t961),
         );
         let t963 = t849 + (t852 - t851);
-        let t964 = t847 + math::add_mul(t855, chart[2], t963);
-        let t965 = t857 + math::add_mul(t858, chart[0], t963);
-        let t966 = t860 + math::add_mul(t861, chart[1], t963);
-        let t967 = math::mul_add(
+        let t964 = t847 + F::add_mul(t855, chart[2], t963);
+        let t965 = t857 + F::add_mul(t858, chart[0], t963);
+        let t966 = t860 + F::add_mul(t861, chart[1], t963);
+        let t967 = F::mul_add(
             0.16444281195994676,
             t964,
-            math::mul_add(0.03718740572838938, t965, (-0.9856853749802206) * t966),
+            F::mul_add(0.03718740572838938, t965, (-0.9856853749802206) * t966),
         );
         let t968 = t867 - t866;
-        let t969 = math::add_mul(t865, chart[2], t968);
-        let t970 = math::add_mul(t870, chart[0], t968);
-        let t971 = math::add_mul(t872, chart[1], t968);
-        let t972 = math::mul_add(
+        let t969 = F::add_mul(t865, chart[2], t968);
+        let t970 = F::add_mul(t870, chart[0], t968);
+        let t971 = F::add_mul(t872, chart[1], t968);
+        let t972 = F::mul_add(
             0.16444281195994676,
             t969,
-            math::mul_add(0.03718740572838938, t970, (-0.9856853749802206) * t971),
+            F::mul_add(0.03718740572838938, t970, (-0.9856853749802206) * t971),
         );
-        let t973 = math::mul_add(
+        let t973 = F::mul_add(
             (-0.8410663680327563),
             t969,
-            math::mul_add(0.5273579288430147, t970, (-0.1204200126664752) * t971),
+            F::mul_add(0.5273579288430147, t970, (-0.1204200126664752) * t971),
         );
-        let t974 = math::mul_add(
+        let t974 = F::mul_add(
             (-0.8410663680327563),
             t964,
-            math::mul_add(0.5273579288430147, t965, (-0.1204200126664752) * t966),
+            F::mul_add(0.5273579288430147, t965, (-0.1204200126664752) * t966),
         );
-        let t975 = math::mul_add(
+        let t975 = F::mul_add(
             (-0.8410663680327563),
             t959,
-            math::mul_add(0.5273579288430147, t960, (-0.1204200126664752) * t961),
+            F::mul_add(0.5273579288430147, t960, (-0.1204200126664752) * t961),
         );
-        let t976 = math::mul_add(
+        let t976 = F::mul_add(
             (-1.496147294281485),
             t969,
-            math::mul_add(11.228400264050178, t970, (-3.854209468863141) * t971),
+            F::mul_add(11.228400264050178, t970, (-3.854209468863141) * t971),
         );
-        let t977 = math::mul_add(
+        let t977 = F::mul_add(
             (-1.496147294281485),
             t959,
-            math::mul_add(11.228400264050178, t960, (-3.854209468863141) * t961),
+            F::mul_add(11.228400264050178, t960, (-3.854209468863141) * t961),
         );
-        let t978 = math::mul_add(
+        let t978 = F::mul_add(
             (-1.496147294281485),
             t964,
-            math::mul_add(11.228400264050178, t965, (-3.854209468863141) * t966),
+            F::mul_add(11.228400264050178, t965, (-3.854209468863141) * t966),
         );
-        let t979 = math::mul_add(
+        let t979 = F::mul_add(
             (-0.8335859045716063),
             t969,
-            math::mul_add((-12.548509402143718), t970, 5.14143071558808 * t971),
+            F::mul_add((-12.548509402143718), t970, 5.14143071558808 * t971),
         );
-        let t980 = math::mul_add(
+        let t980 = F::mul_add(
             (-0.8335859045716063),
             t959,
-            math::mul_add((-12.548509402143718), t960, 5.14143071558808 * t961),
+            F::mul_add((-12.548509402143718), t960, 5.14143071558808 * t961),
         );
-        let t981 = math::mul_add(
+        let t981 = F::mul_add(
             (-0.8335859045716063),
             t964,
-            math::mul_add((-12.548509402143718), t965, 5.14143071558808 * t966),
+            F::mul_add((-12.548509402143718), t965, 5.14143071558808 * t966),
         );
-        let t982 = -math::mul_add(
+        let t982 = -F::mul_add(
             phi_d[12],
             0.5
-                * (math::sub_mul(math::sub_mul(t89 * t962, t119, t967), t140, t972)
-                    - math::mul_add(t155, t973, math::sub_mul(t160 * t974, t163, t975))),
-            math::mul_add(
+                * (F::sub_mul(F::sub_mul(t89 * t962, t119, t967), t140, t972)
+                    - F::mul_add(t155, t973, F::sub_mul(t160 * t974, t163, t975))),
+            F::mul_add(
                 phi_d[11],
-                math::mul_sub(
+                F::mul_sub(
                     t168,
-                    math::mul_add(
+                    F::mul_add(
                         (-0.5153308899715733),
                         t969,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.8488290238567471),
                             t970,
                             (-0.11799729700085579) * t971,
                         ),
                     ),
                     t879,
-                ) - math::add_mul(t878, t65, t976)
-                    + (math::mul_sub(
+                ) - F::add_mul(t878, t65, t976)
+                    + (F::mul_sub(
                         t174,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.5153308899715733),
                             t959,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8488290238567471),
                                 t960,
                                 (-0.11799729700085579) * t961,
                             ),
                         ),
                         t882,
-                    ) - math::add_mul(t881, t23, t977)
-                        + (math::mul_sub(
+                    ) - F::add_mul(t881, t23, t977)
+                        + (F::mul_sub(
                             t178,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.5153308899715733),
                                 t964,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8488290238567471),
                                     t965,
                                     (-0.11799729700085579) * t966,
                                 ),
                             ),
                             t885,
-                        ) - math::add_mul(t884, t45, t978))),
-                math::mul_add(
+                        ) - F::add_mul(t884, t45, t978))),
+                F::mul_add(
                     phi_d[10],
-                    math::mul_sub(t168, t972, t888) - math::add_mul(t887, t66, t976)
-                        + (math::mul_sub(t174, t962, t890)
-                            - math::add_mul(t889, t24, t977)
-                            + (math::mul_sub(t178, t967, t892)
-                                - math::add_mul(t891, t46, t978))),
-                    math::mul_add(
+                    F::mul_sub(t168, t972, t888) - F::add_mul(t887, t66, t976)
+                        + (F::mul_sub(t174, t962, t890) - F::add_mul(t889, t24, t977)
+                            + (F::mul_sub(t178, t967, t892)
+                                - F::add_mul(t891, t46, t978))),
+                    F::mul_add(
                         phi_d[9],
-                        math::mul_sub(t168, t973, t894) - math::add_mul(t893, t67, t976)
-                            + (math::mul_sub(t174, t975, t896)
-                                - math::add_mul(t895, t25, t977)
-                                + (math::mul_sub(t178, t974, t898)
-                                    - math::add_mul(t897, t47, t978))),
-                        math::mul_add(
+                        F::mul_sub(t168, t973, t894) - F::add_mul(t893, t67, t976)
+                            + (F::mul_sub(t174, t975, t896) - F::add_mul(t895, t25, t977)
+                                + (F::mul_sub(t178, t974, t898)
+                                    - F::add_mul(t897, t47, t978))),
+                        F::mul_add(
                             phi_d[8],
-                            math::mul_sub(
+                            F::mul_sub(
                                 t192,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.6103785958842798),
                                     t969,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.7810031365398049,
                                         t970,
                                         (-0.13218195943971464) * t971,
                                     ),
                                 ),
                                 t900,
-                            ) - math::add_mul(t899, t68, t979)
-                                + (math::mul_sub(
+                            ) - F::add_mul(t899, t68, t979)
+                                + (F::mul_sub(
                                     t202,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.6103785958842798),
                                         t959,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.7810031365398049,
                                             t960,
                                             (-0.13218195943971464) * t961,
                                         ),
                                     ),
                                     t903,
-                                ) - math::add_mul(t902, t26, t980)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t902, t26, t980)
+                                    + (F::mul_sub(
                                         t209,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6103785958842798),
                                             t964,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7810031365398049,
                                                 t965,
                                                 (-0.13218195943971464) * t966,
                                             ),
                                         ),
                                         t906,
-                                    ) - math::add_mul(t905, t48, t981))),
-                            math::mul_add(
+                                    ) - F::add_mul(t905, t48, t981))),
+                            F::mul_add(
                                 phi_d[6],
-                                math::mul_sub(
+                                F::mul_sub(
                                     t192,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.7864861001412772),
                                         t969,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6173968195084524),
                                             t970,
                                             (-0.016148732006341593) * t971,
                                         ),
                                     ),
                                     t909,
-                                ) - math::add_mul(t908, t69, t979)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t908, t69, t979)
+                                    + (F::mul_sub(
                                         t202,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7864861001412772),
                                             t959,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.6173968195084524),
                                                 t960,
                                                 (-0.016148732006341593) * t961,
                                             ),
                                         ),
                                         t911,
-                                    ) - math::add_mul(t910, t27, t980)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t910, t27, t980)
+                                        + (F::mul_sub(
                                             t209,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7864861001412772),
                                                 t964,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.6173968195084524),
                                                     t965,
                                                     (-0.016148732006341593) * t966,
                                                 ),
                                             ),
                                             t913,
-                                        ) - math::add_mul(t912, t49, t981))),
+                                        ) - F::add_mul(t912, t49, t981))),
                                 phi_d[7]
-                                    * (math::mul_sub(
+                                    * (F::mul_sub(
                                         t192,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.09422093170256858),
                                             t969,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.0941024334214313,
                                                 t970,
                                                 0.9910939148502856 * t971,
                                             ),
                                         ),
                                         t915,
-                                    ) - math::add_mul(t914, t70, t979)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t914, t70, t979)
+                                        + (F::mul_sub(
                                             t202,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.09422093170256858),
                                                 t959,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.0941024334214313,
                                                     t960,
                                                     0.9910939148502856 * t961,
                                                 ),
                                             ),
                                             t917,
-                                        ) - math::add_mul(t916, t28, t980)
-                                            + (math::mul_sub(
+                                        ) - F::add_mul(t916, t28, t980)
+                                            + (F::mul_sub(
                                                 t209,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.09422093170256858),
                                                     t964,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.0941024334214313,
                                                         t965,
                                                         0.9910939148502856 * t966,
                                                     ),
                                                 ),
                                                 t919,
-                                            ) - math::add_mul(t918, t50, t981)))),
+                                            ) - F::add_mul(t918, t50, t981)))),
                             ),
                         ),
                     ),
@@ -5639,140 +5515,140 @@ pub fn kernel(
         jd[113] = t982;
         let t983 = t5 * 0.25;
         let t984 = t4 * 0.25;
-        let t985 = math::sub_mul(t58 * t983, t55, t984);
-        let t986 = math::mul_add(t58, t984, t55 * t983);
-        let t987 = math::sub_mul(chart[2] * t985, chart[5], t986);
-        let t988 = math::sub_mul(chart[0] * t985, chart[3], t986);
-        let t989 = math::sub_mul(chart[1] * t985, chart[4], t986);
+        let t985 = F::sub_mul(t58 * t983, t55, t984);
+        let t986 = F::mul_add(t58, t984, t55 * t983);
+        let t987 = F::sub_mul(chart[2] * t985, chart[5], t986);
+        let t988 = F::sub_mul(chart[0] * t985, chart[3], t986);
+        let t989 = F::sub_mul(chart[1] * t985, chart[4], t986);
         let t990 = t331 * t330;
-        let t991 = math::mul_add(
+        let t991 = F::mul_add(
             (-1.496147294281485),
             t987,
-            math::mul_add(11.228400264050178, t988, (-3.854209468863141) * t989),
+            F::mul_add(11.228400264050178, t988, (-3.854209468863141) * t989),
         );
         let t992 = t1 * t984;
-        let t993 = math::sub_mul(t7 * t983, t8, t992);
+        let t993 = F::sub_mul(t7 * t983, t8, t992);
         let t994 = t2 * t984;
-        let t995 = math::sub_mul(t2 * t993, t1, t994);
+        let t995 = F::sub_mul(t2 * t993, t1, t994);
         let t996 = t289 * t312;
-        let t997 = math::mul_add(t8, t983, t7 * t992);
+        let t997 = F::mul_add(t8, t983, t7 * t992);
         let t998 = t291 * t309;
-        let t999 = math::mul_add(t2, t994, t1 * t993);
-        let t1000 = math::sub_mul(t996, t37, t984) + math::sub_mul(t996, t4, t997)
-            - (math::add_mul(t998, t36, t983) + math::add_mul(t998, t5, t999));
+        let t999 = F::mul_add(t2, t994, t1 * t993);
+        let t1000 = F::sub_mul(t996, t37, t984) + F::sub_mul(t996, t4, t997)
+            - (F::add_mul(t998, t36, t983) + F::add_mul(t998, t5, t999));
         let t1001 = t289 * t309;
         let t1002 = t291 * t312;
-        let t1003 = math::sub_mul(t1001, t36, t984) + math::sub_mul(t1001, t4, t999)
-            + (math::add_mul(t1002, t37, t983) + math::add_mul(t1002, t5, t997));
-        let t1004 = math::mul_add(
+        let t1003 = F::sub_mul(t1001, t36, t984) + F::sub_mul(t1001, t4, t999)
+            + (F::add_mul(t1002, t37, t983) + F::add_mul(t1002, t5, t997));
+        let t1004 = F::mul_add(
             chart[8],
             t995,
-            math::sub_mul(chart[2] * t1000, chart[5], t1003),
+            F::sub_mul(chart[2] * t1000, chart[5], t1003),
         );
-        let t1005 = math::mul_add(
+        let t1005 = F::mul_add(
             chart[6],
             t995,
-            math::sub_mul(chart[0] * t1000, chart[3], t1003),
+            F::sub_mul(chart[0] * t1000, chart[3], t1003),
         );
-        let t1006 = math::mul_add(
+        let t1006 = F::mul_add(
             chart[7],
             t995,
-            math::sub_mul(chart[1] * t1000, chart[4], t1003),
+            F::sub_mul(chart[1] * t1000, chart[4], t1003),
         );
         let t1007 = t335 * t334;
-        let t1008 = math::mul_add(
+        let t1008 = F::mul_add(
             (-1.496147294281485),
             t1004,
-            math::mul_add(11.228400264050178, t1005, (-3.854209468863141) * t1006),
+            F::mul_add(11.228400264050178, t1005, (-3.854209468863141) * t1006),
         );
         let t1009 = t333 * t332;
         let t1010 = t2 * t983;
         let t1011 = t1 * t983;
-        let t1012 = math::mul_add(t7, t984, t8 * t1011);
-        let t1013 = math::mul_add(t1, t1010, t2 * t1012);
+        let t1012 = F::mul_add(t7, t984, t8 * t1011);
+        let t1013 = F::mul_add(t1, t1010, t2 * t1012);
         let t1014 = t291 * t298;
-        let t1015 = math::sub_mul(t2 * t1010, t1, t1012);
+        let t1015 = F::sub_mul(t2 * t1010, t1, t1012);
         let t1016 = t289 * t297;
-        let t1017 = math::sub_mul(t7 * t1011, t8, t984);
-        let t1018 = math::mul_sub(t14, t983, t1014) + math::mul_sub(t5, t1015, t1014)
-            + (math::add_mul(t1016, t17, t984) + math::add_mul(t1016, t4, t1017));
+        let t1017 = F::sub_mul(t7 * t1011, t8, t984);
+        let t1018 = F::mul_sub(t14, t983, t1014) + F::mul_sub(t5, t1015, t1014)
+            + (F::add_mul(t1016, t17, t984) + F::add_mul(t1016, t4, t1017));
         let t1019 = t291 * t297;
         let t1020 = t289 * t298;
-        let t1021 = math::mul_sub(t17, t983, t1019) + math::mul_sub(t5, t1017, t1019)
-            - (math::add_mul(t1020, t14, t984) + math::add_mul(t1020, t4, t1015));
-        let t1022 = math::mul_add(
+        let t1021 = F::mul_sub(t17, t983, t1019) + F::mul_sub(t5, t1017, t1019)
+            - (F::add_mul(t1020, t14, t984) + F::add_mul(t1020, t4, t1015));
+        let t1022 = F::mul_add(
             chart[8],
             t1013,
-            math::mul_add(chart[2], t1018, chart[5] * t1021),
+            F::mul_add(chart[2], t1018, chart[5] * t1021),
         );
-        let t1023 = math::mul_add(
+        let t1023 = F::mul_add(
             chart[6],
             t1013,
-            math::mul_add(chart[0], t1018, chart[3] * t1021),
+            F::mul_add(chart[0], t1018, chart[3] * t1021),
         );
-        let t1024 = math::mul_add(
+        let t1024 = F::mul_add(
             chart[7],
             t1013,
-            math::mul_add(chart[1], t1018, chart[4] * t1021),
+            F::mul_add(chart[1], t1018, chart[4] * t1021),
         );
-        let t1025 = math::mul_add(
+        let t1025 = F::mul_add(
             (-1.496147294281485),
             t1022,
-            math::mul_add(11.228400264050178, t1023, (-3.854209468863141) * t1024),
+            F::mul_add(11.228400264050178, t1023, (-3.854209468863141) * t1024),
         );
-        let t1026 = math::mul_add(
+        let t1026 = F::mul_add(
             0.16444281195994676,
             t987,
-            math::mul_add(0.03718740572838938, t988, (-0.9856853749802206) * t989),
+            F::mul_add(0.03718740572838938, t988, (-0.9856853749802206) * t989),
         );
         let t1027 = t331 * t324;
-        let t1028 = math::mul_add(
+        let t1028 = F::mul_add(
             0.16444281195994676,
             t1004,
-            math::mul_add(0.03718740572838938, t1005, (-0.9856853749802206) * t1006),
+            F::mul_add(0.03718740572838938, t1005, (-0.9856853749802206) * t1006),
         );
         let t1029 = t335 * t318;
         let t1030 = t333 * t304;
-        let t1031 = math::mul_add(
+        let t1031 = F::mul_add(
             0.16444281195994676,
             t1022,
-            math::mul_add(0.03718740572838938, t1023, (-0.9856853749802206) * t1024),
+            F::mul_add(0.03718740572838938, t1023, (-0.9856853749802206) * t1024),
         );
-        let t1032 = math::mul_add(
+        let t1032 = F::mul_add(
             (-0.8410663680327563),
             t987,
-            math::mul_add(0.5273579288430147, t988, (-0.1204200126664752) * t989),
+            F::mul_add(0.5273579288430147, t988, (-0.1204200126664752) * t989),
         );
         let t1033 = t325 * t331;
-        let t1034 = math::mul_add(
+        let t1034 = F::mul_add(
             (-0.8410663680327563),
             t1004,
-            math::mul_add(0.5273579288430147, t1005, (-0.1204200126664752) * t1006),
+            F::mul_add(0.5273579288430147, t1005, (-0.1204200126664752) * t1006),
         );
         let t1035 = t326 * t335;
         let t1036 = t327 * t333;
-        let t1037 = math::mul_add(
+        let t1037 = F::mul_add(
             (-0.8410663680327563),
             t1022,
-            math::mul_add(0.5273579288430147, t1023, (-0.1204200126664752) * t1024),
+            F::mul_add(0.5273579288430147, t1023, (-0.1204200126664752) * t1024),
         );
         let t1038 = t340 * t339;
-        let t1039 = math::mul_add(
+        let t1039 = F::mul_add(
             (-0.8335859045716063),
             t987,
-            math::mul_add((-12.548509402143718), t988, 5.14143071558808 * t989),
+            F::mul_add((-12.548509402143718), t988, 5.14143071558808 * t989),
         );
         let t1040 = t344 * t343;
-        let t1041 = math::mul_add(
+        let t1041 = F::mul_add(
             (-0.8335859045716063),
             t1004,
-            math::mul_add((-12.548509402143718), t1005, 5.14143071558808 * t1006),
+            F::mul_add((-12.548509402143718), t1005, 5.14143071558808 * t1006),
         );
         let t1042 = t342 * t341;
-        let t1043 = math::mul_add(
+        let t1043 = F::mul_add(
             (-0.8335859045716063),
             t1022,
-            math::mul_add((-12.548509402143718), t1023, 5.14143071558808 * t1024),
+            F::mul_add((-12.548509402143718), t1023, 5.14143071558808 * t1024),
         );
         let t1044 = t346 * t340;
         let t1045 = t348 * t344;
@@ -5780,185 +5656,183 @@ pub fn kernel(
         let t1047 = t340 * t350;
         let t1048 = t344 * t352;
         let t1049 = t342 * t351;
-        let t1050 = -math::sub_mul(
-            math::mul_add(
+        let t1050 = -F::sub_mul(
+            F::mul_add(
                 phi_d[11],
-                math::mul_sub(
+                F::mul_sub(
                     t168,
-                    math::mul_add(
+                    F::mul_add(
                         (-0.5153308899715733),
                         t987,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.8488290238567471),
                             t988,
                             (-0.11799729700085579) * t989,
                         ),
                     ),
                     t990,
-                ) - math::add_mul(t990, t65, t991)
-                    + (math::mul_sub(
+                ) - F::add_mul(t990, t65, t991)
+                    + (F::mul_sub(
                         t178,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.5153308899715733),
                             t1004,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8488290238567471),
                                 t1005,
                                 (-0.11799729700085579) * t1006,
                             ),
                         ),
                         t1007,
-                    ) - math::add_mul(t1007, t45, t1008)
-                        - (math::add_mul(
+                    ) - F::add_mul(t1007, t45, t1008)
+                        - (F::add_mul(
                             t1009,
                             t174,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.5153308899715733),
                                 t1022,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8488290238567471),
                                     t1023,
                                     (-0.11799729700085579) * t1024,
                                 ),
                             ),
-                        ) + math::sub_mul(t1009, t23, t1025))),
-                math::mul_add(
+                        ) + F::sub_mul(t1009, t23, t1025))),
+                F::mul_add(
                     phi_d[10],
-                    math::mul_sub(t168, t1026, t1027) - math::add_mul(t1027, t66, t991)
-                        + (math::mul_sub(t178, t1028, t1029)
-                            - math::add_mul(t1029, t46, t1008)
-                            - (math::add_mul(t1030, t174, t1031)
-                                + math::sub_mul(t1030, t24, t1025))),
-                    math::mul_add(
+                    F::mul_sub(t168, t1026, t1027) - F::add_mul(t1027, t66, t991)
+                        + (F::mul_sub(t178, t1028, t1029) - F::add_mul(t1029, t46, t1008)
+                            - (F::add_mul(t1030, t174, t1031)
+                                + F::sub_mul(t1030, t24, t1025))),
+                    F::mul_add(
                         phi_d[9],
-                        math::mul_sub(t168, t1032, t1033)
-                            - math::add_mul(t1033, t67, t991)
-                            + (math::mul_sub(t178, t1034, t1035)
-                                - math::add_mul(t1035, t47, t1008)
-                                - (math::add_mul(t1036, t174, t1037)
-                                    + math::sub_mul(t1036, t25, t1025))),
-                        math::mul_add(
+                        F::mul_sub(t168, t1032, t1033) - F::add_mul(t1033, t67, t991)
+                            + (F::mul_sub(t178, t1034, t1035)
+                                - F::add_mul(t1035, t47, t1008)
+                                - (F::add_mul(t1036, t174, t1037)
+                                    + F::sub_mul(t1036, t25, t1025))),
+                        F::mul_add(
                             phi_d[8],
-                            math::mul_sub(
+                            F::mul_sub(
                                 t192,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.6103785958842798),
                                     t987,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.7810031365398049,
                                         t988,
                                         (-0.13218195943971464) * t989,
                                     ),
                                 ),
                                 t1038,
-                            ) - math::add_mul(t1038, t68, t1039)
-                                + (math::mul_sub(
+                            ) - F::add_mul(t1038, t68, t1039)
+                                + (F::mul_sub(
                                     t209,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.6103785958842798),
                                         t1004,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.7810031365398049,
                                             t1005,
                                             (-0.13218195943971464) * t1006,
                                         ),
                                     ),
                                     t1040,
-                                ) - math::add_mul(t1040, t48, t1041)
-                                    - (math::add_mul(
+                                ) - F::add_mul(t1040, t48, t1041)
+                                    - (F::add_mul(
                                         t1042,
                                         t202,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6103785958842798),
                                             t1022,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7810031365398049,
                                                 t1023,
                                                 (-0.13218195943971464) * t1024,
                                             ),
                                         ),
-                                    ) + math::sub_mul(t1042, t26, t1043))),
-                            math::mul_add(
+                                    ) + F::sub_mul(t1042, t26, t1043))),
+                            F::mul_add(
                                 phi_d[6],
-                                math::mul_sub(
+                                F::mul_sub(
                                     t192,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.7864861001412772),
                                         t987,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6173968195084524),
                                             t988,
                                             (-0.016148732006341593) * t989,
                                         ),
                                     ),
                                     t1044,
-                                ) - math::add_mul(t1044, t69, t1039)
-                                    + (math::mul_sub(
+                                ) - F::add_mul(t1044, t69, t1039)
+                                    + (F::mul_sub(
                                         t209,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7864861001412772),
                                             t1004,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.6173968195084524),
                                                 t1005,
                                                 (-0.016148732006341593) * t1006,
                                             ),
                                         ),
                                         t1045,
-                                    ) - math::add_mul(t1045, t49, t1041)
-                                        - (math::add_mul(
+                                    ) - F::add_mul(t1045, t49, t1041)
+                                        - (F::add_mul(
                                             t1046,
                                             t202,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7864861001412772),
                                                 t1022,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.6173968195084524),
                                                     t1023,
                                                     (-0.016148732006341593) * t1024,
                                                 ),
                                             ),
-                                        ) + math::sub_mul(t1046, t27, t1043))),
+                                        ) + F::sub_mul(t1046, t27, t1043))),
                                 phi_d[7]
-                                    * (math::mul_sub(
+                                    * (F::mul_sub(
                                         t192,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.09422093170256858),
                                             t987,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.0941024334214313,
                                                 t988,
                                                 0.9910939148502856 * t989,
                                             ),
                                         ),
                                         t1047,
-                                    ) - math::add_mul(t1047, t70, t1039)
-                                        + (math::mul_sub(
+                                    ) - F::add_mul(t1047, t70, t1039)
+                                        + (F::mul_sub(
                                             t209,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.09422093170256858),
                                                 t1004,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.0941024334214313,
                                                     t1005,
                                                     0.9910939148502856 * t1006,
                                                 ),
                                             ),
                                             t1048,
-                                        ) - math::add_mul(t1048, t50, t1041)
-                                            - (math::add_mul(
+                                        ) - F::add_mul(t1048, t50, t1041)
+                                            - (F::add_mul(
                                                 t1049,
                                                 t202,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.09422093170256858),
                                                     t1022,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.0941024334214313,
                                                         t1023,
                                                         0.9910939148502856 * t1024,
                                                     ),
                                                 ),
-                                            ) + math::sub_mul(t1049, t28, t1043)))),
+                                            ) + F::sub_mul(t1049, t28, t1043)))),
                             ),
                         ),
                     ),
@@ -5966,12 +5840,8 @@ pub fn kernel(
             ),
             phi_d[12],
             0.5
-                * (math::mul_add(t140, t1026, math::mul_add(t89, t1031, t119 * t1028))
-                    + math::mul_add(
-                        t155,
-                        t1032,
-                        math::mul_add(t163, t1037, t160 * t1034),
-                    )),
+                * (F::mul_add(t140, t1026, F::mul_add(t89, t1031, t119 * t1028))
+                    + F::mul_add(t155, t1032, F::mul_add(t163, t1037, t160 * t1034))),
         );
         jd[140] = t1050;
         let t1051 = -t349;
@@ -5988,92 +5858,82 @@ pub fn kernel(
         jd[302] = t1056;
         let t1057 = -t329;
         jd[329] = t1057;
-        let t1058 = -math::mul_add(
+        let t1058 = -F::mul_add(
             phi_d[8],
-            math::sub_mul(t355 * t343, t208, t341),
-            math::mul_add(
+            F::sub_mul(t355 * t343, t208, t341),
+            F::mul_add(
                 phi_d[6],
-                math::sub_mul(t355 * t348, t208, t347),
-                phi_d[7] * math::sub_mul(t355 * t352, t208, t351),
+                F::sub_mul(t355 * t348, t208, t347),
+                phi_d[7] * F::sub_mul(t355 * t352, t208, t351),
             ),
         );
         jd[518] = t1058;
-        let t1059 = -math::mul_add(
+        let t1059 = -F::mul_add(
             phi_d[8],
-            math::sub_mul(math::mul_add(t361, t341, t366 * t343), t368, t339),
-            math::mul_add(
+            F::sub_mul(F::mul_add(t361, t341, t366 * t343), t368, t339),
+            F::mul_add(
                 phi_d[6],
-                math::sub_mul(math::mul_add(t361, t347, t366 * t348), t368, t346),
-                phi_d[7]
-                    * math::sub_mul(math::mul_add(t361, t351, t366 * t352), t368, t350),
+                F::sub_mul(F::mul_add(t361, t347, t366 * t348), t368, t346),
+                phi_d[7] * F::sub_mul(F::mul_add(t361, t351, t366 * t352), t368, t350),
             ),
         );
         jd[545] = t1059;
-        let t1060 = -math::mul_add(
+        let t1060 = -F::mul_add(
             phi_d[8],
-            math::sub_mul(math::mul_add(t360, t341, t365 * t343), t367, t339),
-            math::mul_add(
+            F::sub_mul(F::mul_add(t360, t341, t365 * t343), t367, t339),
+            F::mul_add(
                 phi_d[6],
-                math::sub_mul(math::mul_add(t360, t347, t365 * t348), t367, t346),
-                phi_d[7]
-                    * math::sub_mul(math::mul_add(t360, t351, t365 * t352), t367, t350),
+                F::sub_mul(F::mul_add(t360, t347, t365 * t348), t367, t346),
+                phi_d[7] * F::sub_mul(F::mul_add(t360, t351, t365 * t352), t367, t350),
             ),
         );
         jd[572] = t1060;
-        let t1061 = -math::sub_mul(
-            math::mul_add(
+        let t1061 = -F::sub_mul(
+            F::mul_add(
                 phi_d[11],
-                math::mul_add(t382, t330, t388 * t334),
-                math::mul_add(
+                F::mul_add(t382, t330, t388 * t334),
+                F::mul_add(
                     phi_d[10],
-                    math::mul_add(t382, t324, t388 * t318),
-                    phi_d[9] * math::mul_add(t382, t325, t388 * t326),
+                    F::mul_add(t382, t324, t388 * t318),
+                    phi_d[9] * F::mul_add(t382, t325, t388 * t326),
                 ),
             ),
             phi_d[12],
             0.5
-                * (math::mul_add(t381, t324, t387 * t318)
-                    + math::mul_add(t325, t392, t326 * t393)),
+                * (F::mul_add(t381, t324, t387 * t318)
+                    + F::mul_add(t325, t392, t326 * t393)),
         );
         jd[599] = t1061;
-        let t1062 = -math::mul_sub(
+        let t1062 = -F::mul_sub(
             phi_d[12],
             0.5
-                * (math::mul_add(t399, t324, math::mul_add(t402, t304, t405 * t318))
-                    + math::mul_add(t325, t406, math::mul_add(t327, t407, t326 * t408))),
-            math::mul_add(
+                * (F::mul_add(t399, t324, F::mul_add(t402, t304, t405 * t318))
+                    + F::mul_add(t325, t406, F::mul_add(t327, t407, t326 * t408))),
+            F::mul_add(
                 phi_d[11],
-                math::mul_add(t411, t330, math::mul_add(t412, t332, t413 * t334)),
-                math::mul_add(
+                F::mul_add(t411, t330, F::mul_add(t412, t332, t413 * t334)),
+                F::mul_add(
                     phi_d[10],
-                    math::mul_add(t411, t324, math::mul_add(t412, t304, t413 * t318)),
+                    F::mul_add(t411, t324, F::mul_add(t412, t304, t413 * t318)),
                     phi_d[9]
-                        * math::mul_add(
-                            t411,
-                            t325,
-                            math::mul_add(t412, t327, t413 * t326),
-                        ),
+                        * F::mul_add(t411, t325, F::mul_add(t412, t327, t413 * t326)),
                 ),
             ),
         );
         jd[626] = t1062;
-        let t1063 = -math::mul_add(
+        let t1063 = -F::mul_add(
             phi_d[12],
             0.5
-                * (math::sub_mul(math::sub_mul(t425 * t304, t430, t318), t433, t324)
-                    + math::mul_add(t325, t436, math::mul_add(t327, t437, t326 * t438))),
-            math::mul_add(
+                * (F::sub_mul(F::sub_mul(t425 * t304, t430, t318), t433, t324)
+                    + F::mul_add(t325, t436, F::mul_add(t327, t437, t326 * t438))),
+            F::mul_add(
                 phi_d[11],
-                math::mul_add(t441, t330, math::sub_mul(t442 * t334, t443, t332)),
-                math::mul_add(
+                F::mul_add(t441, t330, F::sub_mul(t442 * t334, t443, t332)),
+                F::mul_add(
                     phi_d[10],
-                    math::mul_add(t441, t324, math::sub_mul(t442 * t318, t443, t304)),
+                    F::mul_add(t441, t324, F::sub_mul(t442 * t318, t443, t304)),
                     phi_d[9]
-                        * math::mul_add(
-                            t441,
-                            t325,
-                            math::sub_mul(t442 * t326, t443, t327),
-                        ),
+                        * F::mul_add(t441, t325, F::sub_mul(t442 * t326, t443, t327)),
                 ),
             ),
         );
@@ -6088,38 +5948,38 @@ pub fn kernel(
         let t1066 = -t356;
         jd[222] = t1066;
         jd[357] = 1.0;
-        let t1067 = math::mul_add(t26, t355, t208 * t48);
-        let t1068 = math::mul_add(t27, t355, t208 * t49);
-        let t1069 = math::mul_add(t28, t355, t208 * t50);
-        let t1070 = math::mul_add(
+        let t1067 = F::mul_add(t26, t355, t208 * t48);
+        let t1068 = F::mul_add(t27, t355, t208 * t49);
+        let t1069 = F::mul_add(t28, t355, t208 * t50);
+        let t1070 = F::mul_add(
             phi_d[8],
             t1067,
-            math::mul_add(phi_d[6], t1068, phi_d[7] * t1069),
+            F::mul_add(phi_d[6], t1068, phi_d[7] * t1069),
         );
         jd[519] = t1070;
         let t1071 = t48 * t361;
         let t1072 = t49 * t361;
         let t1073 = t50 * t361;
-        let t1074 = -math::mul_add(
+        let t1074 = -F::mul_add(
             phi_d[8],
-            math::sub_mul(t1071, t26, t366),
-            math::mul_add(
+            F::sub_mul(t1071, t26, t366),
+            F::mul_add(
                 phi_d[6],
-                math::sub_mul(t1072, t27, t366),
-                phi_d[7] * math::sub_mul(t1073, t28, t366),
+                F::sub_mul(t1072, t27, t366),
+                phi_d[7] * F::sub_mul(t1073, t28, t366),
             ),
         );
         jd[546] = t1074;
         let t1075 = t48 * t360;
         let t1076 = t49 * t360;
         let t1077 = t50 * t360;
-        let t1078 = -math::mul_add(
+        let t1078 = -F::mul_add(
             phi_d[8],
-            math::sub_mul(t1075, t26, t365),
-            math::mul_add(
+            F::sub_mul(t1075, t26, t365),
+            F::mul_add(
                 phi_d[6],
-                math::sub_mul(t1076, t27, t365),
-                phi_d[7] * math::sub_mul(t1077, t28, t365),
+                F::sub_mul(t1076, t27, t365),
+                phi_d[7] * F::sub_mul(t1077, t28, t365),
             ),
         );
         jd[573] = t1078;
@@ -6135,34 +5995,34 @@ pub fn kernel(
         jd[385] = 1.0;
         let t1082 = 30.0 * (t364 - t363);
         let t1083 = t1082 - t362;
-        let t1084 = -math::mul_add(
+        let t1084 = -F::mul_add(
             phi_d[8],
-            math::add_mul(t1071, t26, t1083),
-            math::mul_add(
+            F::add_mul(t1071, t26, t1083),
+            F::mul_add(
                 phi_d[6],
-                math::add_mul(t1072, t27, t1083),
-                phi_d[7] * math::add_mul(t1073, t28, t1083),
+                F::add_mul(t1072, t27, t1083),
+                phi_d[7] * F::add_mul(t1073, t28, t1083),
             ),
         );
         jd[520] = t1084;
         let t1085 = t187 + t191;
-        let t1086 = math::mul_add(
+        let t1086 = F::mul_add(
             phi_d[8],
-            math::add_mul(t1067, t68, t1085),
-            math::mul_add(
+            F::add_mul(t1067, t68, t1085),
+            F::mul_add(
                 phi_d[6],
-                math::add_mul(t1068, t69, t1085),
-                phi_d[7] * math::add_mul(t1069, t70, t1085),
+                F::add_mul(t1068, t69, t1085),
+                phi_d[7] * F::add_mul(t1069, t70, t1085),
             ),
         );
         jd[547] = t1086;
-        let t1087 = math::mul_add(
+        let t1087 = F::mul_add(
             phi_d[8],
-            math::mul_add(t191, t68, math::mul_add(t201, t26, t207 * t48)),
-            math::mul_add(
+            F::mul_add(t191, t68, F::mul_add(t201, t26, t207 * t48)),
+            F::mul_add(
                 phi_d[6],
-                math::mul_add(t191, t69, math::mul_add(t201, t27, t207 * t49)),
-                phi_d[7] * math::mul_add(t191, t70, math::mul_add(t201, t28, t207 * t50)),
+                F::mul_add(t191, t69, F::mul_add(t201, t27, t207 * t49)),
+                phi_d[7] * F::mul_add(t191, t70, F::mul_add(t201, t28, t207 * t50)),
             ),
         );
         jd[574] = t1087;
@@ -6176,13 +6036,13 @@ pub fn kernel(
         let t1090 = -t373;
         jd[224] = t1090;
         jd[413] = 1.0;
-        let t1091 = -math::mul_add(
+        let t1091 = -F::mul_add(
             phi_d[8],
-            math::add_mul(t1075, t26, t1082),
-            math::mul_add(
+            F::add_mul(t1075, t26, t1082),
+            F::mul_add(
                 phi_d[6],
-                math::add_mul(t1076, t27, t1082),
-                phi_d[7] * math::add_mul(t1077, t28, t1082),
+                F::add_mul(t1076, t27, t1082),
+                phi_d[7] * F::add_mul(t1077, t28, t1082),
             ),
         );
         jd[521] = t1091;
@@ -6201,59 +6061,51 @@ pub fn kernel(
         jd[441] = 1.0;
         let t1095 = t138 - t137 - t136;
         let t1096 = t81 * (t134 - t132 - t130);
-        let t1097 = math::add_mul(t1096, t82, t1095);
-        let t1098 = math::add_mul(math::mul_sub(20.0, t1095, t167), 15.0, t1097);
+        let t1097 = F::add_mul(t1096, t82, t1095);
+        let t1098 = F::add_mul(F::mul_sub(20.0, t1095, t167), 15.0, t1097);
         let t1099 = t117 - t116 - t113;
         let t1100 = t81 * (t111 - t109 - t105);
-        let t1101 = math::add_mul(t1100, t82, t1099);
-        let t1102 = math::add_mul(math::mul_sub(20.0, t1099, t177), 15.0, t1101);
-        let t1103 = -math::sub_mul(
-            math::mul_add(
+        let t1101 = F::add_mul(t1100, t82, t1099);
+        let t1102 = F::add_mul(F::mul_sub(20.0, t1099, t177), 15.0, t1101);
+        let t1103 = -F::sub_mul(
+            F::mul_add(
                 phi_d[11],
-                math::mul_add(t65, t1098, t45 * t1102),
-                math::mul_add(
+                F::mul_add(t65, t1098, t45 * t1102),
+                F::mul_add(
                     phi_d[9],
-                    math::mul_add(t67, t1098, t47 * t1102),
-                    phi_d[10] * math::mul_add(t66, t1098, t46 * t1102),
+                    F::mul_add(t67, t1098, t47 * t1102),
+                    phi_d[10] * F::mul_add(t66, t1098, t46 * t1102),
                 ),
             ),
             phi_d[12],
             0.5
-                * (math::mul_add(t66, t1097, t46 * t1101)
-                    + math::mul_add(t67, t154 - t152 - t149, t47 * (t159 - t158 - t157))),
+                * (F::mul_add(t66, t1097, t46 * t1101)
+                    + F::mul_add(t67, t154 - t152 - t149, t47 * (t159 - t158 - t157))),
         );
         jd[603] = t1103;
-        let t1104 = math::mul_add(t87, t377, t84 * t378);
-        let t1105 = math::mul_add(
-            t81,
-            math::mul_add(t78, t377, t77 * t378),
-            t82 * t1104,
-        );
-        let t1106 = math::add_mul(math::mul_add(45.0, t377, 20.0 * t1104), 15.0, t1105);
-        let t1107 = math::mul_add(t87, t383, t84 * t384);
-        let t1108 = math::mul_add(
-            t81,
-            math::mul_add(t78, t383, t77 * t384),
-            t82 * t1107,
-        );
-        let t1109 = math::add_mul(math::mul_add(45.0, t383, 20.0 * t1107), 15.0, t1108);
-        let t1110 = -math::sub_mul(
-            math::mul_add(
+        let t1104 = F::mul_add(t87, t377, t84 * t378);
+        let t1105 = F::mul_add(t81, F::mul_add(t78, t377, t77 * t378), t82 * t1104);
+        let t1106 = F::add_mul(F::mul_add(45.0, t377, 20.0 * t1104), 15.0, t1105);
+        let t1107 = F::mul_add(t87, t383, t84 * t384);
+        let t1108 = F::mul_add(t81, F::mul_add(t78, t383, t77 * t384), t82 * t1107);
+        let t1109 = F::add_mul(F::mul_add(45.0, t383, 20.0 * t1107), 15.0, t1108);
+        let t1110 = -F::sub_mul(
+            F::mul_add(
                 phi_d[11],
-                math::mul_add(t65, t1106, t45 * t1109),
-                math::mul_add(
+                F::mul_add(t65, t1106, t45 * t1109),
+                F::mul_add(
                     phi_d[9],
-                    math::mul_add(t67, t1106, t47 * t1109),
-                    phi_d[10] * math::mul_add(t66, t1106, t46 * t1109),
+                    F::mul_add(t67, t1106, t47 * t1109),
+                    phi_d[10] * F::mul_add(t66, t1106, t46 * t1109),
                 ),
             ),
             phi_d[12],
             0.5
-                * (math::mul_add(t66, t1105, t46 * t1108)
-                    + math::mul_add(
+                * (F::mul_add(t66, t1105, t46 * t1108)
+                    + F::mul_add(
                         t67,
-                        math::mul_add(t115, t377, t153 * t378),
-                        t47 * math::mul_add(t115, t383, t153 * t384),
+                        F::mul_add(t115, t377, t153 * t378),
+                        t47 * F::mul_add(t115, t383, t153 * t384),
                     )),
         );
         jd[630] = t1110;
@@ -6261,46 +6113,46 @@ pub fn kernel(
         let t1112 = t377 * t421;
         let t1113 = t128 * t428;
         let t1114 = t1111 + (t1112 - t1113);
-        let t1115 = math::mul_add(
+        let t1115 = F::mul_add(
             t380,
             t420,
-            t81 * math::sub_mul(math::sub_mul(t128 * t426, t76, t377), t378, t418),
+            t81 * F::sub_mul(F::sub_mul(t128 * t426, t76, t377), t378, t418),
         );
         let t1116 = t379 * t424;
-        let t1117 = t1115 + math::mul_sub(t82, t1114, t1116);
-        let t1118 = math::mul_add(20.0, t1114, 15.0 * t1117);
+        let t1117 = t1115 + F::mul_sub(t82, t1114, t1116);
+        let t1118 = F::mul_add(20.0, t1114, 15.0 * t1117);
         let t1119 = t384 * t422;
         let t1120 = t383 * t421;
         let t1121 = t103 * t428;
         let t1122 = t1119 + (t1120 - t1121);
-        let t1123 = math::mul_add(
+        let t1123 = F::mul_add(
             t386,
             t420,
-            t81 * math::sub_mul(math::sub_mul(t103 * t426, t76, t383), t384, t418),
+            t81 * F::sub_mul(F::sub_mul(t103 * t426, t76, t383), t384, t418),
         );
         let t1124 = t385 * t424;
-        let t1125 = t1123 + math::mul_sub(t82, t1122, t1124);
-        let t1126 = math::mul_add(20.0, t1122, 15.0 * t1125);
+        let t1125 = t1123 + F::mul_sub(t82, t1122, t1124);
+        let t1126 = F::mul_add(20.0, t1122, 15.0 * t1125);
         let t1127 = t378 * t428;
         let t1128 = t377 * t434;
         let t1129 = t128 * t435;
         let t1130 = t384 * t428;
         let t1131 = t383 * t434;
         let t1132 = t103 * t435;
-        let t1133 = -math::sub_mul(
-            math::mul_add(
+        let t1133 = -F::sub_mul(
+            F::mul_add(
                 phi_d[11],
-                math::mul_add(t65, t1118, t45 * t1126),
-                math::mul_add(
+                F::mul_add(t65, t1118, t45 * t1126),
+                F::mul_add(
                     phi_d[9],
-                    math::mul_add(t67, t1118, t47 * t1126),
-                    phi_d[10] * math::mul_add(t66, t1118, t46 * t1126),
+                    F::mul_add(t67, t1118, t47 * t1126),
+                    phi_d[10] * F::mul_add(t66, t1118, t46 * t1126),
                 ),
             ),
             phi_d[12],
             0.5
-                * (math::mul_add(t66, t1117, t46 * t1125)
-                    + math::mul_add(
+                * (F::mul_add(t66, t1117, t46 * t1125)
+                    + F::mul_add(
                         t67,
                         t1127 + (t1128 - t1129),
                         t47 * (t1130 + (t1131 - t1132)),
@@ -6318,33 +6170,25 @@ pub fn kernel(
         jd[469] = 1.0;
         jd[604] = t1110;
         let t1135 = t136 - t138;
-        let t1136 = math::mul_add(t81, t130 - t134, t82 * t1135);
+        let t1136 = F::mul_add(t81, t130 - t134, t82 * t1135);
         let t1137 = t113 - t117;
-        let t1138 = math::mul_add(t81, t105 - t111, t82 * t1137);
-        let t1139 = math::add_mul(math::add_mul(t167, 20.0, t1135), 15.0, t1136);
-        let t1140 = math::add_mul(math::add_mul(t177, 20.0, t1137), 15.0, t1138);
+        let t1138 = F::mul_add(t81, t105 - t111, t82 * t1137);
+        let t1139 = F::add_mul(F::add_mul(t167, 20.0, t1135), 15.0, t1136);
+        let t1140 = F::add_mul(F::add_mul(t177, 20.0, t1137), 15.0, t1138);
         let t1141 = t173 + (t171 + t172);
-        let t1142 = -math::mul_sub(
+        let t1142 = -F::mul_sub(
             phi_d[12],
             0.5
-                * (math::mul_add(t66, t1136, math::mul_sub(t46, t1138, t454))
-                    + math::mul_add(
-                        t67,
-                        t149 - t154,
-                        math::mul_sub(t47, t157 - t159, t455),
-                    )),
-            math::mul_add(
+                * (F::mul_add(t66, t1136, F::mul_sub(t46, t1138, t454))
+                    + F::mul_add(t67, t149 - t154, F::mul_sub(t47, t157 - t159, t455))),
+            F::mul_add(
                 phi_d[11],
-                math::mul_add(t65, t1139, math::sub_mul(t45 * t1140, t23, t1141)),
-                math::mul_add(
+                F::mul_add(t65, t1139, F::sub_mul(t45 * t1140, t23, t1141)),
+                F::mul_add(
                     phi_d[9],
-                    math::mul_add(t67, t1139, math::sub_mul(t47 * t1140, t25, t1141)),
+                    F::mul_add(t67, t1139, F::sub_mul(t47 * t1140, t25, t1141)),
                     phi_d[10]
-                        * math::mul_add(
-                            t66,
-                            t1139,
-                            math::sub_mul(t46 * t1140, t24, t1141),
-                        ),
+                        * F::mul_add(t66, t1139, F::sub_mul(t46 * t1140, t24, t1141)),
                 ),
             ),
         );
@@ -6352,47 +6196,46 @@ pub fn kernel(
         let t1143 = t397 * t420;
         let t1144 = t133 * t418;
         let t1145 = t129 * t76;
-        let t1146 = math::sub_mul(t129 * t421, t133, t422);
-        let t1147 = math::sub_mul(t82 * t1146, t398, t424);
-        let t1148 = math::add_mul(t1143, t81, t1144 - t1145) + t1147;
-        let t1149 = math::mul_add(t73, t421, t74 * t422);
-        let t1150 = math::mul_add(t400, t420, t81 * math::mul_add(t73, t76, t74 * t418))
-            - math::mul_add(t401, t424, t82 * t1149);
+        let t1146 = F::sub_mul(t129 * t421, t133, t422);
+        let t1147 = F::sub_mul(t82 * t1146, t398, t424);
+        let t1148 = F::add_mul(t1143, t81, t1144 - t1145) + t1147;
+        let t1149 = F::mul_add(t73, t421, t74 * t422);
+        let t1150 = F::mul_add(t400, t420, t81 * F::mul_add(t73, t76, t74 * t418))
+            - F::mul_add(t401, t424, t82 * t1149);
         let t1151 = t24 * t1150;
         let t1152 = t403 * t420;
         let t1153 = t110 * t418;
         let t1154 = t104 * t76;
-        let t1155 = math::sub_mul(t104 * t421, t110, t422);
-        let t1156 = math::sub_mul(t82 * t1155, t404, t424);
-        let t1157 = math::add_mul(t1152, t81, t1153 - t1154) + t1156;
-        let t1158 = math::mul_add(
+        let t1155 = F::sub_mul(t104 * t421, t110, t422);
+        let t1156 = F::sub_mul(t82 * t1155, t404, t424);
+        let t1157 = F::add_mul(t1152, t81, t1153 - t1154) + t1156;
+        let t1158 = F::mul_add(
             t67,
-            math::sub_mul(t129 * t434, t133, t428),
-            math::sub_mul(
-                t47 * math::sub_mul(t104 * t434, t110, t428),
+            F::sub_mul(t129 * t434, t133, t428),
+            F::sub_mul(
+                t47 * F::sub_mul(t104 * t434, t110, t428),
                 t25,
-                math::mul_add(t73, t434, t74 * t428),
+                F::mul_add(t73, t434, t74 * t428),
             ),
         );
         let t1159 = 20.0 * t1146;
-        let t1160 = math::add_mul(t1159, 15.0, t1148);
-        let t1161 = math::sub_mul(15.0 * t1150, 20.0, t1149);
+        let t1160 = F::add_mul(t1159, 15.0, t1148);
+        let t1161 = F::sub_mul(15.0 * t1150, 20.0, t1149);
         let t1162 = t23 * t1161;
         let t1163 = 20.0 * t1155;
-        let t1164 = math::add_mul(t1163, 15.0, t1157);
+        let t1164 = F::add_mul(t1163, 15.0, t1157);
         let t1165 = t25 * t1161;
         let t1166 = t24 * t1161;
-        let t1167 = -math::mul_sub(
+        let t1167 = -F::mul_sub(
             phi_d[12],
-            0.5 * (math::mul_add(t66, t1148, math::add_mul(t1151, t46, t1157)) + t1158),
-            math::mul_add(
+            0.5 * (F::mul_add(t66, t1148, F::add_mul(t1151, t46, t1157)) + t1158),
+            F::mul_add(
                 phi_d[11],
-                math::mul_add(t65, t1160, math::add_mul(t1162, t45, t1164)),
-                math::mul_add(
+                F::mul_add(t65, t1160, F::add_mul(t1162, t45, t1164)),
+                F::mul_add(
                     phi_d[9],
-                    math::mul_add(t67, t1160, math::add_mul(t1165, t47, t1164)),
-                    phi_d[10]
-                        * math::mul_add(t66, t1160, math::add_mul(t1166, t46, t1164)),
+                    F::mul_add(t67, t1160, F::add_mul(t1165, t47, t1164)),
+                    phi_d[10] * F::mul_add(t66, t1160, F::add_mul(t1166, t46, t1164)),
                 ),
             ),
         );
@@ -6410,45 +6253,41 @@ pub fn kernel(
         jd[335] = t1171;
         jd[497] = 1.0;
         let t1172 = t1113 - t1112 - t1111;
-        let t1173 = t1115 - math::add_mul(t1116, t82, t1172);
+        let t1173 = t1115 - F::add_mul(t1116, t82, t1172);
         let t1174 = t1121 - t1120 - t1119;
-        let t1175 = t1123 - math::add_mul(t1124, t82, t1174);
-        let t1176 = math::sub_mul(15.0 * t1173, 20.0, t1172);
-        let t1177 = math::sub_mul(15.0 * t1175, 20.0, t1174);
-        let t1178 = -math::mul_add(
+        let t1175 = t1123 - F::add_mul(t1124, t82, t1174);
+        let t1176 = F::sub_mul(15.0 * t1173, 20.0, t1172);
+        let t1177 = F::sub_mul(15.0 * t1175, 20.0, t1174);
+        let t1178 = -F::mul_add(
             phi_d[12],
             0.5
-                * (math::mul_add(
-                    t67,
-                    t1129 - t1128 - t1127,
-                    t47 * (t1132 - t1131 - t1130),
-                ) - math::mul_add(t66, t1173, t46 * t1175)),
-            math::mul_add(
+                * (F::mul_add(t67, t1129 - t1128 - t1127, t47 * (t1132 - t1131 - t1130))
+                    - F::mul_add(t66, t1173, t46 * t1175)),
+            F::mul_add(
                 phi_d[11],
-                math::mul_add(t65, t1176, t45 * t1177),
-                math::mul_add(
+                F::mul_add(t65, t1176, t45 * t1177),
+                F::mul_add(
                     phi_d[9],
-                    math::mul_add(t67, t1176, t47 * t1177),
-                    phi_d[10] * math::mul_add(t66, t1176, t46 * t1177),
+                    F::mul_add(t67, t1176, t47 * t1177),
+                    phi_d[10] * F::mul_add(t66, t1176, t46 * t1177),
                 ),
             ),
         );
         jd[605] = t1178;
-        let t1179 = math::mul_sub(t81, t1154 - t1153, t1152) - t1156;
-        let t1180 = math::mul_sub(t81, t1145 - t1144, t1143) - t1147;
-        let t1181 = math::mul_sub(15.0, t1180, t1159);
-        let t1182 = math::mul_sub(15.0, t1179, t1163);
-        let t1183 = -math::mul_add(
+        let t1179 = F::mul_sub(t81, t1154 - t1153, t1152) - t1156;
+        let t1180 = F::mul_sub(t81, t1145 - t1144, t1143) - t1147;
+        let t1181 = F::mul_sub(15.0, t1180, t1159);
+        let t1182 = F::mul_sub(15.0, t1179, t1163);
+        let t1183 = -F::mul_add(
             phi_d[12],
-            0.5 * (t1158 + math::sub_mul(math::sub_mul(t1151, t46, t1179), t66, t1180)),
-            math::mul_add(
+            0.5 * (t1158 + F::sub_mul(F::sub_mul(t1151, t46, t1179), t66, t1180)),
+            F::mul_add(
                 phi_d[11],
-                math::mul_add(t65, t1181, math::mul_sub(t45, t1182, t1162)),
-                math::mul_add(
+                F::mul_add(t65, t1181, F::mul_sub(t45, t1182, t1162)),
+                F::mul_add(
                     phi_d[9],
-                    math::mul_add(t67, t1181, math::mul_sub(t47, t1182, t1165)),
-                    phi_d[10]
-                        * math::mul_add(t66, t1181, math::mul_sub(t46, t1182, t1166)),
+                    F::mul_add(t67, t1181, F::mul_sub(t47, t1182, t1165)),
+                    phi_d[10] * F::mul_add(t66, t1181, F::mul_sub(t46, t1182, t1166)),
                 ),
             ),
         );
@@ -6456,53 +6295,44 @@ pub fn kernel(
         let t1184 = t420 * t419;
         let t1185 = 0.25 * t81;
         let t1186 = t424 * t423;
-        let t1187 = math::add_mul(t85, t73, t86);
+        let t1187 = F::add_mul(t85, t73, t86);
         let t1188 = 0.25 * t82;
-        let t1189 = t1184 - t83 + math::sub_mul(t1184, t79, t1185)
-            - (math::add_mul(t1186, t82, t1187) + math::add_mul(t1186, t88, t1188));
+        let t1189 = t1184 - t83 + F::sub_mul(t1184, t79, t1185)
+            - (F::add_mul(t1186, t82, t1187) + F::add_mul(t1186, t88, t1188));
         let t1190 = t420 * t427;
-        let t1191 = math::mul_add(t104, t86, math::mul_sub(t107, t114, t117));
+        let t1191 = F::mul_add(t104, t86, F::mul_sub(t107, t114, t117));
         let t1192 = t424 * t429;
-        let t1193 = t1100 + t1190 + math::sub_mul(t1190, t112, t1185)
-            - (math::mul_sub(t82, t1191, t1192) + math::mul_sub(t118, t1188, t1192));
+        let t1193 = t1100 + t1190 + F::sub_mul(t1190, t112, t1185)
+            - (F::mul_sub(t82, t1191, t1192) + F::mul_sub(t118, t1188, t1192));
         let t1194 = t431 * t420;
-        let t1195 = math::mul_add(t129, t86, math::mul_sub(t131, t114, t138));
+        let t1195 = F::mul_add(t129, t86, F::mul_sub(t131, t114, t138));
         let t1196 = t432 * t424;
-        let t1197 = t1096 + t1194 + math::sub_mul(t1194, t135, t1185)
-            - (math::mul_sub(t82, t1195, t1196) + math::mul_sub(t139, t1188, t1196));
-        let t1198 = math::sub_mul(15.0 * t1197, 20.0, t1195);
-        let t1199 = math::sub_mul(15.0 * t1193, 20.0, t1191);
-        let t1200 = math::sub_mul(15.0 * t1189, 20.0, t1187);
-        let t1201 = -math::mul_add(
+        let t1197 = t1096 + t1194 + F::sub_mul(t1194, t135, t1185)
+            - (F::mul_sub(t82, t1195, t1196) + F::mul_sub(t139, t1188, t1196));
+        let t1198 = F::sub_mul(15.0 * t1197, 20.0, t1195);
+        let t1199 = F::sub_mul(15.0 * t1193, 20.0, t1191);
+        let t1200 = F::sub_mul(15.0 * t1189, 20.0, t1187);
+        let t1201 = -F::mul_add(
             phi_d[12],
             0.5
-                * (math::sub_mul(math::sub_mul(t24 * t1189, t46, t1193), t66, t1197)
-                    + math::mul_add(
+                * (F::sub_mul(F::sub_mul(t24 * t1189, t46, t1193), t66, t1197)
+                    + F::mul_add(
                         t67,
-                        math::mul_add(t129, t114, math::mul_sub(t131, t150, t154)),
-                        math::sub_mul(
-                            t47
-                                * math::mul_add(
-                                    t104,
-                                    t114,
-                                    math::mul_sub(t107, t150, t159),
-                                ),
+                        F::mul_add(t129, t114, F::mul_sub(t131, t150, t154)),
+                        F::sub_mul(
+                            t47 * F::mul_add(t104, t114, F::mul_sub(t107, t150, t159)),
                             t25,
-                            math::add_mul(t162, t73, t114),
+                            F::add_mul(t162, t73, t114),
                         ),
                     )),
-            math::mul_add(
+            F::mul_add(
                 phi_d[11],
-                math::mul_add(t65, t1198, math::sub_mul(t45 * t1199, t23, t1200)),
-                math::mul_add(
+                F::mul_add(t65, t1198, F::sub_mul(t45 * t1199, t23, t1200)),
+                F::mul_add(
                     phi_d[9],
-                    math::mul_add(t67, t1198, math::sub_mul(t47 * t1199, t25, t1200)),
+                    F::mul_add(t67, t1198, F::sub_mul(t47 * t1199, t25, t1200)),
                     phi_d[10]
-                        * math::mul_add(
-                            t66,
-                            t1198,
-                            math::sub_mul(t46 * t1199, t24, t1200),
-                        ),
+                        * F::mul_add(t66, t1198, F::sub_mul(t46 * t1199, t24, t1200)),
                 ),
             ),
         );
@@ -27672,6 +27502,49 @@ mod math {
                 )
             )
         )] { a * b + c }
+    }
+    /// A multiply-add a·b + c, chosen per compiled copy of the kernel.
+    pub trait MulAdd {
+        /// a·b + c.
+        fn mul_add(a: f64, b: f64, c: f64) -> f64;
+        /// a + b·c.
+        #[inline(always)]
+        fn add_mul(a: f64, b: f64, c: f64) -> f64 {
+            Self::mul_add(b, c, a)
+        }
+        /// a·b − c.
+        #[inline(always)]
+        fn mul_sub(a: f64, b: f64, c: f64) -> f64 {
+            Self::mul_add(a, b, -c)
+        }
+        /// a − b·c.
+        #[inline(always)]
+        fn sub_mul(a: f64, b: f64, c: f64) -> f64 {
+            Self::mul_add(-b, c, a)
+        }
+    }
+    /// [`mul_add`]: fused only where the build enables FMA.
+    pub struct Plain;
+    impl MulAdd for Plain {
+        #[inline(always)]
+        fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+            mul_add(a, b, c)
+        }
+    }
+    /// Always one fused multiply-add: only for code compiled with the `fma` target
+    /// feature (elsewhere `f64::mul_add` is a slow software routine).
+    #[cfg(
+        all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma"))
+    )]
+    pub struct Fused;
+    #[cfg(
+        all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma"))
+    )]
+    impl MulAdd for Fused {
+        #[inline(always)]
+        fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+            a.mul_add(b, c)
+        }
     }
     /// a + b·c (as `mul_add`).
     #[inline(always)]

@@ -387,8 +387,58 @@ pub fn residual(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [f64; N_D
     let t78 = phi[21] - (phi[9] - phi[12]);
     out[21] = t78;
 }
-/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. 359 operations (150 add, 146 mul, 49 neg, 14 sin/cos).
+/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both (each sum of a single-use product then one fused multiply-add, so the results differ from the portable copy's by rounding). 359 operations (150 add, 146 mul, 49 neg, 14 sin/cos).
 pub fn kernel(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &[f64; N_CHART],
+    e: &mut [f64; N_D],
+    jd: Option<&mut [f64; N_D * N_D]>,
+    ji: Option<&mut [f64; N_D * N_I]>,
+) {
+    #[cfg(
+        all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma"))
+    )]
+    if std::is_x86_feature_detected!("fma") && std::is_x86_feature_detected!("avx2") {
+        unsafe { kernel_fma(phi_d, phi_i, chart, e, jd, ji) };
+        return;
+    }
+    kernel_portable(phi_d, phi_i, chart, e, jd, ji);
+}
+/// `kernel` without the run-time choice: the code every target runs (a multiply-add
+/// fused only where the build enables FMA), bit for bit the separate functions'
+/// arithmetic in such builds.
+pub fn kernel_portable(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &[f64; N_CHART],
+    e: &mut [f64; N_D],
+    jd: Option<&mut [f64; N_D * N_D]>,
+    ji: Option<&mut [f64; N_D * N_I]>,
+) {
+    kernel_body::<math::Plain>(phi_d, phi_i, chart, e, jd, ji);
+}
+/// `kernel` compiled for AVX2 + FMA, every sum of a single-use product one fused
+/// multiply-add.
+///
+/// # Safety
+///
+/// The CPU must have AVX2 and FMA.
+#[cfg(all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma")))]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn kernel_fma(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &[f64; N_CHART],
+    e: &mut [f64; N_D],
+    jd: Option<&mut [f64; N_D * N_D]>,
+    ji: Option<&mut [f64; N_D * N_I]>,
+) {
+    kernel_body::<math::Fused>(phi_d, phi_i, chart, e, jd, ji);
+}
+/// The body of `kernel`, its multiply-adds by `F`.
+#[inline(always)]
+fn kernel_body<F: math::MulAdd>(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
     _chart: &[f64; N_CHART],
@@ -397,17 +447,17 @@ pub fn kernel(
     ji: Option<&mut [f64; N_D * N_I]>,
 ) {
     let (t0, t1) = math::sin_cos(phi_d[2]);
-    let t2 = math::sub_mul(
-        math::mul_add(t1, phi_d[5], math::sub_mul(t1 * phi_d[3], t0, phi_d[4])),
+    let t2 = F::sub_mul(
+        F::mul_add(t1, phi_d[5], F::sub_mul(t1 * phi_d[3], t0, phi_d[4])),
         t0,
         phi_d[6],
     );
     let t3 = t2 + phi_i[0];
     e[0] = t3;
-    let t4 = math::mul_add(
+    let t4 = F::mul_add(
         t1,
         phi_d[6],
-        math::mul_add(t0, phi_d[5], math::mul_add(t0, phi_d[3], t1 * phi_d[4])),
+        F::mul_add(t0, phi_d[5], F::mul_add(t0, phi_d[3], t1 * phi_d[4])),
     );
     let t5 = t4 + phi_i[1];
     e[1] = t5;
@@ -415,12 +465,12 @@ pub fn kernel(
     let t8 = 50.0 * t7;
     let t9 = 1.5707963267948966 + phi_d[17];
     let (t10, t11) = math::sin_cos(t9);
-    let t12 = math::sub_mul(t7 * t11, t6, t10);
+    let t12 = F::sub_mul(t7 * t11, t6, t10);
     let t13 = 50.0 * t12;
     let t14 = 1.5707963267948966 + phi_d[18];
     let (t15, t16) = math::sin_cos(t14);
-    let t17 = math::mul_add(t7, t10, t6 * t11);
-    let t18 = 50.0 * math::sub_mul(t12 * t16, t17, t15);
+    let t17 = F::mul_add(t7, t10, t6 * t11);
+    let t18 = 50.0 * F::sub_mul(t12 * t16, t17, t15);
     let t19 = t1 * 25.0;
     let t20 = 25.0 + t8 + t13 + t18 - (phi_d[0] + t19);
     let t21 = t1 * t20;
@@ -428,8 +478,8 @@ pub fn kernel(
     let t23 = t0 * t22;
     let t24 = t21 + t23;
     let t25 = 50.0 * t17;
-    let t26 = 50.0 * math::mul_add(t12, t15, t17 * t16);
-    let t27 = math::mul_add(50.0, t6, t25) + t26;
+    let t26 = 50.0 * F::mul_add(t12, t15, t17 * t16);
+    let t27 = F::mul_add(50.0, t6, t25) + t26;
     let t28 = t27 - (phi_d[1] + t22);
     let t29 = t0 * t28;
     let t30 = t1 * t19;
@@ -440,12 +490,12 @@ pub fn kernel(
     let t36 = t35 * 50.0;
     let t37 = (-1.5707963267948966) + phi_d[14];
     let (t38, t39) = math::sin_cos(t37);
-    let t40 = math::sub_mul(t35 * t39, t34, t38);
+    let t40 = F::sub_mul(t35 * t39, t34, t38);
     let t41 = 50.0 * t40;
     let t42 = (-1.5707963267948966) + phi_d[15];
     let (t43, t44) = math::sin_cos(t42);
-    let t45 = math::mul_add(t35, t38, t34 * t39);
-    let t46 = 50.0 * math::sub_mul(t40 * t44, t45, t43);
+    let t45 = F::mul_add(t35, t38, t34 * t39);
+    let t46 = 50.0 * F::sub_mul(t40 * t44, t45, t43);
     let t47 = t1 * (-25.0);
     let t48 = (-25.0) + t36 + t41 + t46 - (phi_d[0] + t47);
     let t49 = t1 * t48;
@@ -453,8 +503,8 @@ pub fn kernel(
     let t51 = t0 * t50;
     let t52 = t49 + t51;
     let t53 = 50.0 * t45;
-    let t54 = 50.0 * math::mul_add(t40, t43, t45 * t44);
-    let t55 = math::mul_add(t34, 50.0, t53) + t54;
+    let t54 = 50.0 * F::mul_add(t40, t43, t45 * t44);
+    let t55 = F::mul_add(t34, 50.0, t53) + t54;
     let t56 = t55 - (phi_d[1] + t50);
     let t57 = t0 * t56;
     let t58 = t1 * t47;
@@ -474,79 +524,79 @@ pub fn kernel(
     let t72 = t0 * t19;
     let t73 = t71 - t72;
     let t74 = t70 + t73;
-    let t75 = math::mul_add(
+    let t75 = F::mul_add(
         t32,
         phi_d[6],
-        math::sub_mul(math::sub_mul(t60 * phi_d[4], t67, phi_d[3]), t74, phi_d[5]),
+        F::sub_mul(F::sub_mul(t60 * phi_d[4], t67, phi_d[3]), t74, phi_d[5]),
     ) + phi_i[2];
     e[2] = t75;
     let t76 = t46 + (t36 + t41);
     let t77 = t0 * t76;
     let t78 = t1 * t55;
     let t79 = t77 - t78;
-    let t80 = math::mul_add(t0, t55, t1 * t76);
-    let t81 = phi_d[7] - math::mul_add(t79, phi_d[3], t80 * phi_d[4]);
+    let t80 = F::mul_add(t0, t55, t1 * t76);
+    let t81 = phi_d[7] - F::mul_add(t79, phi_d[3], t80 * phi_d[4]);
     e[3] = t81;
     let t82 = t41 + t46;
     let t83 = t0 * t82;
     let t84 = t53 + t54;
     let t85 = t1 * t84;
     let t86 = t83 - t85;
-    let t87 = math::mul_add(t0, t84, t1 * t82);
-    let t88 = phi_d[8] - math::mul_add(t86, phi_d[3], t87 * phi_d[4]);
+    let t87 = F::mul_add(t0, t84, t1 * t82);
+    let t88 = phi_d[8] - F::mul_add(t86, phi_d[3], t87 * phi_d[4]);
     e[4] = t88;
     let t89 = t0 * t46;
     let t90 = t1 * t54;
     let t91 = t89 - t90;
-    let t92 = math::mul_add(t0, t54, t1 * t46);
-    let t93 = phi_d[9] - math::mul_add(t91, phi_d[3], t92 * phi_d[4]);
+    let t92 = F::mul_add(t0, t54, t1 * t46);
+    let t93 = phi_d[9] - F::mul_add(t91, phi_d[3], t92 * phi_d[4]);
     e[5] = t93;
     let t94 = t18 + (t8 + t13);
     let t95 = t0 * t94;
     let t96 = t1 * t27;
     let t97 = t95 - t96;
-    let t98 = math::mul_add(t0, t27, t1 * t94);
-    let t99 = phi_d[10] - math::mul_add(t97, phi_d[5], t98 * phi_d[6]);
+    let t98 = F::mul_add(t0, t27, t1 * t94);
+    let t99 = phi_d[10] - F::mul_add(t97, phi_d[5], t98 * phi_d[6]);
     e[6] = t99;
     let t100 = t13 + t18;
     let t101 = t0 * t100;
     let t102 = t25 + t26;
     let t103 = t1 * t102;
     let t104 = t101 - t103;
-    let t105 = math::mul_add(t0, t102, t1 * t100);
-    let t106 = phi_d[11] - math::mul_add(t104, phi_d[5], t105 * phi_d[6]);
+    let t105 = F::mul_add(t0, t102, t1 * t100);
+    let t106 = phi_d[11] - F::mul_add(t104, phi_d[5], t105 * phi_d[6]);
     e[7] = t106;
     let t107 = t0 * t18;
     let t108 = t1 * t26;
     let t109 = t107 - t108;
-    let t110 = math::mul_add(t0, t26, t1 * t18);
-    let t111 = phi_d[12] - math::mul_add(t109, phi_d[5], t110 * phi_d[6]);
+    let t110 = F::mul_add(t0, t26, t1 * t18);
+    let t111 = phi_d[12] - F::mul_add(t109, phi_d[5], t110 * phi_d[6]);
     e[8] = t111;
-    let t112 = math::sub_mul(phi_d[3], t49 + t57, 10.0);
+    let t112 = F::sub_mul(phi_d[3], t49 + t57, 10.0);
     e[9] = t112;
-    let t113 = math::sub_mul(phi_d[4], t64 - t62, 10.0);
+    let t113 = F::sub_mul(phi_d[4], t64 - t62, 10.0);
     e[10] = t113;
-    let t114 = math::sub_mul(phi_d[5], t21 + t29, 10.0);
+    let t114 = F::sub_mul(phi_d[5], t21 + t29, 10.0);
     e[11] = t114;
-    let t115 = math::sub_mul(phi_d[6], t71 - t69, 10.0);
+    let t115 = F::sub_mul(phi_d[6], t71 - t69, 10.0);
     e[12] = t115;
     let t116 = phi_i[9] - phi_d[13];
-    let t117 = math::sub_mul(phi_d[7], t116, phi_i[3]);
+    let t117 = F::sub_mul(phi_d[7], t116, phi_i[3]);
     e[13] = t117;
     let t118 = phi_i[10] - phi_d[14];
-    let t119 = math::sub_mul(phi_d[8], t118, phi_i[4]);
+    let t119 = F::sub_mul(phi_d[8], t118, phi_i[4]);
     e[14] = t119;
     let t120 = phi_i[11] - phi_d[15];
-    let t121 = math::sub_mul(phi_d[9], t120, phi_i[5]);
+    let t121 = F::sub_mul(phi_d[9], t120, phi_i[5]);
     e[15] = t121;
     let t122 = phi_d[16] + phi_i[9];
-    let t123 = math::add_mul(phi_d[10], t122, phi_i[6]);
+    let t123 = F::add_mul(phi_d[10], t122, phi_i[6]);
     e[16] = t123;
     let t124 = phi_d[17] + phi_i[10];
-    let t125 = math::add_mul(phi_d[11], t124, phi_i[7]);
+    let t125 = F::add_mul(phi_d[11], t124, phi_i[7]);
     e[17] = t125;
     let t126 = phi_d[18] + phi_i[11];
-    let t127 = math::add_mul(phi_d[12], t126, phi_i[8]);
+    let t127 = F::add_mul(phi_d[12], t126, phi_i[8]);
     e[18] = t127;
     let t128 = phi_d[19] - (phi_d[7] - phi_d[10]);
     e[19] = t128;
@@ -576,11 +626,11 @@ pub fn kernel(
         let t134 = t61 + t65;
         let t135 = t58 - t51;
         let t136 = t30 - t23;
-        let t137 = math::mul_add(
+        let t137 = F::mul_add(
             phi_d[6],
             t70 + t133 + (t73 - t133),
-            math::sub_mul(
-                math::sub_mul(
+            F::sub_mul(
+                F::sub_mul(
                     phi_d[4] * (t63 + t134 + (t66 - t134)),
                     phi_d[3],
                     t135 - t52 - (t59 + t135),
@@ -597,24 +647,24 @@ pub fn kernel(
         jd[112] = t139;
         jd[134] = t32;
         let t140 = t80 * phi_d[3];
-        let t141 = math::mul_sub(t79, phi_d[4], t140);
+        let t141 = F::mul_sub(t79, phi_d[4], t140);
         jd[288] = t141;
         let t142 = t87 * phi_d[3];
-        let t143 = math::mul_sub(t86, phi_d[4], t142);
+        let t143 = F::mul_sub(t86, phi_d[4], t142);
         jd[310] = t143;
         let t144 = t92 * phi_d[3];
-        let t145 = math::mul_sub(t91, phi_d[4], t144);
+        let t145 = F::mul_sub(t91, phi_d[4], t144);
         jd[332] = t145;
         let t146 = t98 * phi_d[5];
-        let t147 = math::mul_sub(t97, phi_d[6], t146);
+        let t147 = F::mul_sub(t97, phi_d[6], t146);
         jd[354] = t147;
         let t148 = t105 * phi_d[5];
-        let t149 = math::mul_sub(t104, phi_d[6], t148);
+        let t149 = F::mul_sub(t104, phi_d[6], t148);
         jd[376] = t149;
         let t150 = t110 * phi_d[5];
-        let t151 = math::mul_sub(t109, phi_d[6], t150);
+        let t151 = F::mul_sub(t109, phi_d[6], t150);
         jd[398] = t151;
-        let t152 = -math::add_mul(t140, phi_d[4], t78 - t77);
+        let t152 = -F::add_mul(t140, phi_d[4], t78 - t77);
         jd[47] = t152;
         let t153 = -t79;
         jd[69] = t153;
@@ -627,7 +677,7 @@ pub fn kernel(
         jd[311] = t156;
         let t157 = -t145;
         jd[333] = t157;
-        let t158 = -math::add_mul(t142, phi_d[4], t85 - t83);
+        let t158 = -F::add_mul(t142, phi_d[4], t85 - t83);
         jd[48] = t158;
         let t159 = -t86;
         jd[70] = t159;
@@ -637,7 +687,7 @@ pub fn kernel(
         jd[290] = t156;
         jd[312] = t156;
         jd[334] = t157;
-        let t161 = -math::add_mul(t144, phi_d[4], t90 - t89);
+        let t161 = -F::add_mul(t144, phi_d[4], t90 - t89);
         jd[49] = t161;
         let t162 = -t91;
         jd[71] = t162;
@@ -647,7 +697,7 @@ pub fn kernel(
         jd[291] = t157;
         jd[313] = t157;
         jd[335] = t157;
-        let t164 = -math::add_mul(t146, phi_d[6], t96 - t95);
+        let t164 = -F::add_mul(t146, phi_d[6], t96 - t95);
         jd[50] = t164;
         let t165 = -t97;
         jd[116] = t165;
@@ -660,7 +710,7 @@ pub fn kernel(
         jd[380] = t168;
         let t169 = -t151;
         jd[402] = t169;
-        let t170 = -math::add_mul(t148, phi_d[6], t103 - t101);
+        let t170 = -F::add_mul(t148, phi_d[6], t103 - t101);
         jd[51] = t170;
         let t171 = -t104;
         jd[117] = t171;
@@ -670,7 +720,7 @@ pub fn kernel(
         jd[359] = t168;
         jd[381] = t168;
         jd[403] = t169;
-        let t173 = -math::add_mul(t150, phi_d[6], t108 - t107);
+        let t173 = -F::add_mul(t150, phi_d[6], t108 - t107);
         jd[52] = t173;
         let t174 = -t109;
         jd[118] = t174;
@@ -2467,6 +2517,49 @@ mod math {
                 )
             )
         )] { a * b + c }
+    }
+    /// A multiply-add a·b + c, chosen per compiled copy of the kernel.
+    pub trait MulAdd {
+        /// a·b + c.
+        fn mul_add(a: f64, b: f64, c: f64) -> f64;
+        /// a + b·c.
+        #[inline(always)]
+        fn add_mul(a: f64, b: f64, c: f64) -> f64 {
+            Self::mul_add(b, c, a)
+        }
+        /// a·b − c.
+        #[inline(always)]
+        fn mul_sub(a: f64, b: f64, c: f64) -> f64 {
+            Self::mul_add(a, b, -c)
+        }
+        /// a − b·c.
+        #[inline(always)]
+        fn sub_mul(a: f64, b: f64, c: f64) -> f64 {
+            Self::mul_add(-b, c, a)
+        }
+    }
+    /// [`mul_add`]: fused only where the build enables FMA.
+    pub struct Plain;
+    impl MulAdd for Plain {
+        #[inline(always)]
+        fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+            mul_add(a, b, c)
+        }
+    }
+    /// Always one fused multiply-add: only for code compiled with the `fma` target
+    /// feature (elsewhere `f64::mul_add` is a slow software routine).
+    #[cfg(
+        all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma"))
+    )]
+    pub struct Fused;
+    #[cfg(
+        all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma"))
+    )]
+    impl MulAdd for Fused {
+        #[inline(always)]
+        fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+            a.mul_add(b, c)
+        }
     }
     /// a + b·c (as `mul_add`).
     #[inline(always)]

@@ -464,7 +464,7 @@ pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]
     let t88 = phi[23] - (phi[11] - phi[14]);
     out[23] = t88;
 }
-/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. 422 operations (180 add, 174 mul, 54 neg, 14 sin/cos).
+/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both (each sum of a single-use product then one fused multiply-add, so the results differ from the portable copy's by rounding). 422 operations (180 add, 174 mul, 54 neg, 14 sin/cos).
 pub fn kernel(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
@@ -473,13 +473,63 @@ pub fn kernel(
     jd: Option<&mut [f64; N_D * N_D]>,
     ji: Option<&mut [f64; N_D * N_I]>,
 ) {
+    #[cfg(
+        all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma"))
+    )]
+    if std::is_x86_feature_detected!("fma") && std::is_x86_feature_detected!("avx2") {
+        unsafe { kernel_fma(phi_d, phi_i, chart, e, jd, ji) };
+        return;
+    }
+    kernel_portable(phi_d, phi_i, chart, e, jd, ji);
+}
+/// `kernel` without the run-time choice: the code every target runs (a multiply-add
+/// fused only where the build enables FMA), bit for bit the separate functions'
+/// arithmetic in such builds.
+pub fn kernel_portable(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &[f64; N_CHART],
+    e: &mut [f64; N_D],
+    jd: Option<&mut [f64; N_D * N_D]>,
+    ji: Option<&mut [f64; N_D * N_I]>,
+) {
+    kernel_body::<math::Plain>(phi_d, phi_i, chart, e, jd, ji);
+}
+/// `kernel` compiled for AVX2 + FMA, every sum of a single-use product one fused
+/// multiply-add.
+///
+/// # Safety
+///
+/// The CPU must have AVX2 and FMA.
+#[cfg(all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma")))]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn kernel_fma(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &[f64; N_CHART],
+    e: &mut [f64; N_D],
+    jd: Option<&mut [f64; N_D * N_D]>,
+    ji: Option<&mut [f64; N_D * N_I]>,
+) {
+    kernel_body::<math::Fused>(phi_d, phi_i, chart, e, jd, ji);
+}
+/// The body of `kernel`, its multiply-adds by `F`.
+#[inline(always)]
+fn kernel_body<F: math::MulAdd>(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &[f64; N_CHART],
+    e: &mut [f64; N_D],
+    jd: Option<&mut [f64; N_D * N_D]>,
+    ji: Option<&mut [f64; N_D * N_I]>,
+) {
     let (t0, t1) = math::sin_cos(phi_d[2]);
-    let t2 = math::sub_mul(
-        math::mul_add(
+    let t2 = F::sub_mul(
+        F::mul_add(
             t1,
             phi_d[7],
-            math::sub_mul(
-                math::mul_add(t1, phi_d[5], math::sub_mul(t1 * phi_d[3], t0, phi_d[4])),
+            F::sub_mul(
+                F::mul_add(t1, phi_d[5], F::sub_mul(t1 * phi_d[3], t0, phi_d[4])),
                 t0,
                 phi_d[6],
             ),
@@ -489,16 +539,16 @@ pub fn kernel(
     );
     let t3 = t2 + phi_i[0];
     e[0] = t3;
-    let t4 = math::mul_add(
+    let t4 = F::mul_add(
         t1,
         phi_d[8],
-        math::mul_add(
+        F::mul_add(
             t0,
             phi_d[7],
-            math::mul_add(
+            F::mul_add(
                 t1,
                 phi_d[6],
-                math::mul_add(t0, phi_d[5], math::mul_add(t0, phi_d[3], t1 * phi_d[4])),
+                F::mul_add(t0, phi_d[5], F::mul_add(t0, phi_d[3], t1 * phi_d[4])),
             ),
         ),
     );
@@ -508,12 +558,12 @@ pub fn kernel(
     let t8 = 50.0 * t7;
     let t9 = 1.5707963267948966 + phi_d[19];
     let (t10, t11) = math::sin_cos(t9);
-    let t12 = math::sub_mul(t7 * t11, t6, t10);
+    let t12 = F::sub_mul(t7 * t11, t6, t10);
     let t13 = 50.0 * t12;
     let t14 = 1.5707963267948966 + phi_d[20];
     let (t15, t16) = math::sin_cos(t14);
-    let t17 = math::mul_add(t7, t10, t6 * t11);
-    let t18 = 50.0 * math::sub_mul(t12 * t16, t17, t15);
+    let t17 = F::mul_add(t7, t10, t6 * t11);
+    let t18 = 50.0 * F::sub_mul(t12 * t16, t17, t15);
     let t19 = t1 * 25.0;
     let t20 = 25.0 + t8 + t13 + t18 - (phi_d[0] + t19);
     let t21 = t1 * t20;
@@ -521,8 +571,8 @@ pub fn kernel(
     let t23 = t0 * t22;
     let t24 = t21 + t23;
     let t25 = 50.0 * t17;
-    let t26 = 50.0 * math::mul_add(t12, t15, t17 * t16);
-    let t27 = math::mul_add(50.0, t6, t25) + t26;
+    let t26 = 50.0 * F::mul_add(t12, t15, t17 * t16);
+    let t27 = F::mul_add(50.0, t6, t25) + t26;
     let t28 = t27 - (phi_d[1] + t22);
     let t29 = t0 * t28;
     let t30 = t1 * t19;
@@ -533,12 +583,12 @@ pub fn kernel(
     let t36 = t35 * 50.0;
     let t37 = (-1.5707963267948966) + phi_d[16];
     let (t38, t39) = math::sin_cos(t37);
-    let t40 = math::sub_mul(t35 * t39, t34, t38);
+    let t40 = F::sub_mul(t35 * t39, t34, t38);
     let t41 = 50.0 * t40;
     let t42 = (-1.5707963267948966) + phi_d[17];
     let (t43, t44) = math::sin_cos(t42);
-    let t45 = math::mul_add(t35, t38, t34 * t39);
-    let t46 = 50.0 * math::sub_mul(t40 * t44, t45, t43);
+    let t45 = F::mul_add(t35, t38, t34 * t39);
+    let t46 = 50.0 * F::sub_mul(t40 * t44, t45, t43);
     let t47 = t1 * (-25.0);
     let t48 = (-25.0) + t36 + t41 + t46 - (phi_d[0] + t47);
     let t49 = t1 * t48;
@@ -546,8 +596,8 @@ pub fn kernel(
     let t51 = t0 * t50;
     let t52 = t49 + t51;
     let t53 = 50.0 * t45;
-    let t54 = 50.0 * math::mul_add(t40, t43, t45 * t44);
-    let t55 = math::mul_add(t34, 50.0, t53) + t54;
+    let t54 = 50.0 * F::mul_add(t40, t43, t45 * t44);
+    let t55 = F::mul_add(t34, 50.0, t53) + t54;
     let t56 = t55 - (phi_d[1] + t50);
     let t57 = t0 * t56;
     let t58 = t1 * t47;
@@ -585,16 +635,12 @@ pub fn kernel(
     let t90 = t0 * t81;
     let t91 = t89 - t90;
     let t92 = t88 + t91;
-    let t93 = math::sub_mul(
-        math::sub_mul(
-            math::mul_add(
+    let t93 = F::sub_mul(
+        F::sub_mul(
+            F::mul_add(
                 t32,
                 phi_d[6],
-                math::sub_mul(
-                    math::sub_mul(t60 * phi_d[4], t67, phi_d[3]),
-                    t74,
-                    phi_d[5],
-                ),
+                F::sub_mul(F::sub_mul(t60 * phi_d[4], t67, phi_d[3]), t74, phi_d[5]),
             ),
             t85,
             phi_d[7],
@@ -607,73 +653,73 @@ pub fn kernel(
     let t95 = t0 * t94;
     let t96 = t1 * t55;
     let t97 = t95 - t96;
-    let t98 = math::mul_add(t0, t55, t1 * t94);
-    let t99 = phi_d[9] - math::mul_add(t97, phi_d[3], t98 * phi_d[4]);
+    let t98 = F::mul_add(t0, t55, t1 * t94);
+    let t99 = phi_d[9] - F::mul_add(t97, phi_d[3], t98 * phi_d[4]);
     e[3] = t99;
     let t100 = t41 + t46;
     let t101 = t0 * t100;
     let t102 = t53 + t54;
     let t103 = t1 * t102;
     let t104 = t101 - t103;
-    let t105 = math::mul_add(t0, t102, t1 * t100);
-    let t106 = phi_d[10] - math::mul_add(t104, phi_d[3], t105 * phi_d[4]);
+    let t105 = F::mul_add(t0, t102, t1 * t100);
+    let t106 = phi_d[10] - F::mul_add(t104, phi_d[3], t105 * phi_d[4]);
     e[4] = t106;
     let t107 = t0 * t46;
     let t108 = t1 * t54;
     let t109 = t107 - t108;
-    let t110 = math::mul_add(t0, t54, t1 * t46);
-    let t111 = phi_d[11] - math::mul_add(t109, phi_d[3], t110 * phi_d[4]);
+    let t110 = F::mul_add(t0, t54, t1 * t46);
+    let t111 = phi_d[11] - F::mul_add(t109, phi_d[3], t110 * phi_d[4]);
     e[5] = t111;
     let t112 = t18 + (t8 + t13);
     let t113 = t0 * t112;
     let t114 = t1 * t27;
     let t115 = t113 - t114;
-    let t116 = math::mul_add(t0, t27, t1 * t112);
-    let t117 = phi_d[12] - math::mul_add(t115, phi_d[5], t116 * phi_d[6]);
+    let t116 = F::mul_add(t0, t27, t1 * t112);
+    let t117 = phi_d[12] - F::mul_add(t115, phi_d[5], t116 * phi_d[6]);
     e[6] = t117;
     let t118 = t13 + t18;
     let t119 = t0 * t118;
     let t120 = t25 + t26;
     let t121 = t1 * t120;
     let t122 = t119 - t121;
-    let t123 = math::mul_add(t0, t120, t1 * t118);
-    let t124 = phi_d[13] - math::mul_add(t122, phi_d[5], t123 * phi_d[6]);
+    let t123 = F::mul_add(t0, t120, t1 * t118);
+    let t124 = phi_d[13] - F::mul_add(t122, phi_d[5], t123 * phi_d[6]);
     e[7] = t124;
     let t125 = t0 * t18;
     let t126 = t1 * t26;
     let t127 = t125 - t126;
-    let t128 = math::mul_add(t0, t26, t1 * t18);
-    let t129 = phi_d[14] - math::mul_add(t127, phi_d[5], t128 * phi_d[6]);
+    let t128 = F::mul_add(t0, t26, t1 * t18);
+    let t129 = phi_d[14] - F::mul_add(t127, phi_d[5], t128 * phi_d[6]);
     e[8] = t129;
-    let t130 = math::sub_mul(phi_d[3], t49 + t57, 10.0);
+    let t130 = F::sub_mul(phi_d[3], t49 + t57, 10.0);
     e[9] = t130;
-    let t131 = math::sub_mul(phi_d[4], t64 - t62, 10.0);
+    let t131 = F::sub_mul(phi_d[4], t64 - t62, 10.0);
     e[10] = t131;
-    let t132 = math::sub_mul(phi_d[5], t21 + t29, 10.0);
+    let t132 = F::sub_mul(phi_d[5], t21 + t29, 10.0);
     e[11] = t132;
-    let t133 = math::sub_mul(phi_d[6], t71 - t69, 10.0);
+    let t133 = F::sub_mul(phi_d[6], t71 - t69, 10.0);
     e[12] = t133;
-    let t134 = math::sub_mul(phi_d[7], chart[0], (t90 - t86) * 10.0);
+    let t134 = F::sub_mul(phi_d[7], chart[0], (t90 - t86) * 10.0);
     e[13] = t134;
-    let t135 = math::sub_mul(phi_d[8], chart[0], (t77 + t82 + (-0.5)) * 10.0);
+    let t135 = F::sub_mul(phi_d[8], chart[0], (t77 + t82 + (-0.5)) * 10.0);
     e[14] = t135;
     let t136 = phi_i[9] - phi_d[15];
-    let t137 = math::sub_mul(phi_d[9], t136, phi_i[3]);
+    let t137 = F::sub_mul(phi_d[9], t136, phi_i[3]);
     e[15] = t137;
     let t138 = phi_i[10] - phi_d[16];
-    let t139 = math::sub_mul(phi_d[10], t138, phi_i[4]);
+    let t139 = F::sub_mul(phi_d[10], t138, phi_i[4]);
     e[16] = t139;
     let t140 = phi_i[11] - phi_d[17];
-    let t141 = math::sub_mul(phi_d[11], t140, phi_i[5]);
+    let t141 = F::sub_mul(phi_d[11], t140, phi_i[5]);
     e[17] = t141;
     let t142 = phi_d[18] + phi_i[9];
-    let t143 = math::add_mul(phi_d[12], t142, phi_i[6]);
+    let t143 = F::add_mul(phi_d[12], t142, phi_i[6]);
     e[18] = t143;
     let t144 = phi_d[19] + phi_i[10];
-    let t145 = math::add_mul(phi_d[13], t144, phi_i[7]);
+    let t145 = F::add_mul(phi_d[13], t144, phi_i[7]);
     e[19] = t145;
     let t146 = phi_d[20] + phi_i[11];
-    let t147 = math::add_mul(phi_d[14], t146, phi_i[8]);
+    let t147 = F::add_mul(phi_d[14], t146, phi_i[8]);
     e[20] = t147;
     let t148 = phi_d[21] - (phi_d[9] - phi_d[12]);
     e[21] = t148;
@@ -709,13 +755,13 @@ pub fn kernel(
         let t156 = t30 - t23;
         let t157 = t87 + t89;
         let t158 = t79 - t83;
-        let t159 = math::sub_mul(
-            math::sub_mul(
-                math::mul_add(
+        let t159 = F::sub_mul(
+            F::sub_mul(
+                F::mul_add(
                     phi_d[6],
                     t70 + t153 + (t73 - t153),
-                    math::sub_mul(
-                        math::sub_mul(
+                    F::sub_mul(
+                        F::sub_mul(
                             phi_d[4] * (t63 + t154 + (t66 - t154)),
                             phi_d[3],
                             t155 - t52 - (t59 + t155),
@@ -742,24 +788,24 @@ pub fn kernel(
         let t163 = -t92;
         jd[194] = t163;
         let t164 = t98 * phi_d[3];
-        let t165 = math::mul_sub(t97, phi_d[4], t164);
+        let t165 = F::mul_sub(t97, phi_d[4], t164);
         jd[362] = t165;
         let t166 = t105 * phi_d[3];
-        let t167 = math::mul_sub(t104, phi_d[4], t166);
+        let t167 = F::mul_sub(t104, phi_d[4], t166);
         jd[386] = t167;
         let t168 = t110 * phi_d[3];
-        let t169 = math::mul_sub(t109, phi_d[4], t168);
+        let t169 = F::mul_sub(t109, phi_d[4], t168);
         jd[410] = t169;
         let t170 = t116 * phi_d[5];
-        let t171 = math::mul_sub(t115, phi_d[6], t170);
+        let t171 = F::mul_sub(t115, phi_d[6], t170);
         jd[434] = t171;
         let t172 = t123 * phi_d[5];
-        let t173 = math::mul_sub(t122, phi_d[6], t172);
+        let t173 = F::mul_sub(t122, phi_d[6], t172);
         jd[458] = t173;
         let t174 = t128 * phi_d[5];
-        let t175 = math::mul_sub(t127, phi_d[6], t174);
+        let t175 = F::mul_sub(t127, phi_d[6], t174);
         jd[482] = t175;
-        let t176 = -math::add_mul(t164, phi_d[4], t96 - t95);
+        let t176 = -F::add_mul(t164, phi_d[4], t96 - t95);
         jd[51] = t176;
         let t177 = -t97;
         jd[75] = t177;
@@ -772,7 +818,7 @@ pub fn kernel(
         jd[387] = t180;
         let t181 = -t169;
         jd[411] = t181;
-        let t182 = -math::add_mul(t166, phi_d[4], t103 - t101);
+        let t182 = -F::add_mul(t166, phi_d[4], t103 - t101);
         jd[52] = t182;
         let t183 = -t104;
         jd[76] = t183;
@@ -782,7 +828,7 @@ pub fn kernel(
         jd[364] = t180;
         jd[388] = t180;
         jd[412] = t181;
-        let t185 = -math::add_mul(t168, phi_d[4], t108 - t107);
+        let t185 = -F::add_mul(t168, phi_d[4], t108 - t107);
         jd[53] = t185;
         let t186 = -t109;
         jd[77] = t186;
@@ -792,7 +838,7 @@ pub fn kernel(
         jd[365] = t181;
         jd[389] = t181;
         jd[413] = t181;
-        let t188 = -math::add_mul(t170, phi_d[6], t114 - t113);
+        let t188 = -F::add_mul(t170, phi_d[6], t114 - t113);
         jd[54] = t188;
         let t189 = -t115;
         jd[126] = t189;
@@ -805,7 +851,7 @@ pub fn kernel(
         jd[462] = t192;
         let t193 = -t175;
         jd[486] = t193;
-        let t194 = -math::add_mul(t172, phi_d[6], t121 - t119);
+        let t194 = -F::add_mul(t172, phi_d[6], t121 - t119);
         jd[55] = t194;
         let t195 = -t122;
         jd[127] = t195;
@@ -815,7 +861,7 @@ pub fn kernel(
         jd[439] = t192;
         jd[463] = t192;
         jd[487] = t193;
-        let t197 = -math::add_mul(t174, phi_d[6], t126 - t125);
+        let t197 = -F::add_mul(t174, phi_d[6], t126 - t125);
         jd[56] = t197;
         let t198 = -t127;
         jd[128] = t198;
@@ -2872,6 +2918,49 @@ mod math {
                 )
             )
         )] { a * b + c }
+    }
+    /// A multiply-add a·b + c, chosen per compiled copy of the kernel.
+    pub trait MulAdd {
+        /// a·b + c.
+        fn mul_add(a: f64, b: f64, c: f64) -> f64;
+        /// a + b·c.
+        #[inline(always)]
+        fn add_mul(a: f64, b: f64, c: f64) -> f64 {
+            Self::mul_add(b, c, a)
+        }
+        /// a·b − c.
+        #[inline(always)]
+        fn mul_sub(a: f64, b: f64, c: f64) -> f64 {
+            Self::mul_add(a, b, -c)
+        }
+        /// a − b·c.
+        #[inline(always)]
+        fn sub_mul(a: f64, b: f64, c: f64) -> f64 {
+            Self::mul_add(-b, c, a)
+        }
+    }
+    /// [`mul_add`]: fused only where the build enables FMA.
+    pub struct Plain;
+    impl MulAdd for Plain {
+        #[inline(always)]
+        fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+            mul_add(a, b, c)
+        }
+    }
+    /// Always one fused multiply-add: only for code compiled with the `fma` target
+    /// feature (elsewhere `f64::mul_add` is a slow software routine).
+    #[cfg(
+        all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma"))
+    )]
+    pub struct Fused;
+    #[cfg(
+        all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma"))
+    )]
+    impl MulAdd for Fused {
+        #[inline(always)]
+        fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+            a.mul_add(b, c)
+        }
     }
     /// a + b·c (as `mul_add`).
     #[inline(always)]

@@ -1,7 +1,10 @@
 //! The kernel benchmark: per shipped model, in the same run, E + Φ_d* + Φ_i* per
 //! evaluation by
 //!
-//! - graspc's fused `kernel` (the generated function, called directly),
+//! - graspc's fused `kernel` (the generated function, called directly; in std builds
+//!   for x86-64 it runs its AVX2 + FMA copy when the CPU has both),
+//! - the portable copy `kernel_portable` (no run-time choice, no FMA unless the build
+//!   enables it),
 //! - the same through `GraspModel::evaluate` (what the solvers call),
 //! - graspc's three separate functions (`residual`, `phi_d_star`, `phi_i_star`) as the
 //!   previous trait path used them: φ copied into one array, dense Jacobians zero-filled
@@ -89,6 +92,14 @@ macro_rules! bench_model {
             b.iter(|| {
                 let (pd, pi) = next();
                 g::kernel(black_box(pd), pi, &ch, &mut e, Some(&mut *jd), Some(&mut *ji));
+            })
+        });
+        grp.bench_function("graspc fused kernel, portable copy", |b| {
+            let jd: &mut [f64; g::N_D * g::N_D] = (&mut jd[..]).try_into().expect("n_d²");
+            let ji: &mut [f64; g::N_D * g::N_I] = (&mut ji[..]).try_into().expect("n_d n_i");
+            b.iter(|| {
+                let (pd, pi) = next();
+                g::kernel_portable(black_box(pd), pi, &ch, &mut e, Some(&mut *jd), Some(&mut *ji));
             })
         });
         grp.bench_function("graspc fused, through GraspModel::evaluate", |b| {

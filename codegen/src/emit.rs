@@ -78,6 +78,9 @@ struct Emitter<'g> {
     paired: std::collections::HashSet<Id>,
     /// Live nodes already placed in a statement list (or inlined) by [`Self::stmts`].
     placed: std::collections::HashSet<Id>,
+    /// The path of the `mul_add` family the sums of products are printed with: the
+    /// shim `math`, or the kernel's type parameter `F` ([`kernel_fn`]).
+    madd: TokenStream,
     count: OpCount,
 }
 
@@ -169,6 +172,7 @@ impl<'g> Emitter<'g> {
             names: HashMap::new(),
             paired,
             placed: std::collections::HashSet::new(),
+            madd: quote!(math),
             count: OpCount::default(),
         }
     }
@@ -259,25 +263,27 @@ impl<'g> Emitter<'g> {
         match g.node(id) {
             Node::Add(a, b) => match Self::sub_of(g, a, b) {
                 Some((x, y)) => {
+                    let m = &self.madd;
                     if let Some((p, q)) = self.inline_product(y) {
                         let (p, q, x) = (self.operand(p).0, self.operand(q).0, self.operand(x).0);
-                        return (quote!(math::sub_mul(#x, #p, #q)), P_ATOM);
+                        return (quote!(#m::sub_mul(#x, #p, #q)), P_ATOM);
                     }
                     if let Some((p, q)) = self.inline_product(x) {
                         let (p, q, y) = (self.operand(p).0, self.operand(q).0, self.operand(y).0);
-                        return (quote!(math::mul_sub(#p, #q, #y)), P_ATOM);
+                        return (quote!(#m::mul_sub(#p, #q, #y)), P_ATOM);
                     }
                     let (x, y) = (self.child(x, P_SUM), self.child(y, P_PRODUCT));
                     (quote!(#x - #y), P_SUM)
                 }
                 None => {
+                    let m = &self.madd;
                     if let Some((p, q)) = self.inline_product(a) {
                         let (p, q, b) = (self.operand(p).0, self.operand(q).0, self.operand(b).0);
-                        return (quote!(math::mul_add(#p, #q, #b)), P_ATOM);
+                        return (quote!(#m::mul_add(#p, #q, #b)), P_ATOM);
                     }
                     if let Some((p, q)) = self.inline_product(b) {
                         let (p, q, a) = (self.operand(p).0, self.operand(q).0, self.operand(a).0);
-                        return (quote!(math::add_mul(#a, #p, #q)), P_ATOM);
+                        return (quote!(#m::add_mul(#a, #p, #q)), P_ATOM);
                     }
                     let (x, y) = (self.child(a, P_SUM), self.child(b, P_PRODUCT));
                     (quote!(#x + #y), P_SUM)
@@ -434,6 +440,7 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
     outputs.extend(&jd);
     outputs.extend(&ji);
     let mut em = Emitter::new(g, Args::Split { n_d, n_phi }, &outputs);
+    em.madd = quote!(F);
     // which output groups (1 E, 2 Φ_d*, 4 Φ_i*) need each node
     const E: u8 = 1;
     const D: u8 = 2;
@@ -486,7 +493,10 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
          dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of \
          `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the \
          other entries are not written, so storage zeroed once stays a valid dense Jacobian. \
-         Every subexpression is computed once for all three outputs. {}",
+         Every subexpression is computed once for all three outputs. In std builds for \
+         x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs \
+         when the CPU has both (each sum of a single-use product then one fused \
+         multiply-add, so the results differ from the portable copy's by rounding). {}",
         count_doc(&count)
     );
     let phi_i_arg = if sys
@@ -500,9 +510,61 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
     } else {
         ident("_phi_i")
     };
+    // The body is generic over the multiply-add (`math::MulAdd`): std builds for x86-64
+    // without `fma` enabled at compile time also compile it for AVX2 + FMA and choose
+    // that copy at run time when the CPU has both (the detection is cached by std).
     let f = quote! {
         #[doc = #doc]
         pub fn kernel(
+            phi_d: &[f64; N_D],
+            phi_i: &[f64; N_I],
+            chart: &[f64; N_CHART],
+            e: &mut [f64; N_D],
+            jd: Option<&mut [f64; N_D * N_D]>,
+            ji: Option<&mut [f64; N_D * N_I]>,
+        ) {
+            #[cfg(all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma")))]
+            if std::is_x86_feature_detected!("fma") && std::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU has the two features `kernel_fma` is compiled for
+                unsafe { kernel_fma(phi_d, phi_i, chart, e, jd, ji) };
+                return;
+            }
+            kernel_portable(phi_d, phi_i, chart, e, jd, ji);
+        }
+        /// `kernel` without the run-time choice: the code every target runs (a multiply-add
+        /// fused only where the build enables FMA), bit for bit the separate functions'
+        /// arithmetic in such builds.
+        pub fn kernel_portable(
+            phi_d: &[f64; N_D],
+            phi_i: &[f64; N_I],
+            chart: &[f64; N_CHART],
+            e: &mut [f64; N_D],
+            jd: Option<&mut [f64; N_D * N_D]>,
+            ji: Option<&mut [f64; N_D * N_I]>,
+        ) {
+            kernel_body::<math::Plain>(phi_d, phi_i, chart, e, jd, ji);
+        }
+        /// `kernel` compiled for AVX2 + FMA, every sum of a single-use product one fused
+        /// multiply-add.
+        ///
+        /// # Safety
+        ///
+        /// The CPU must have AVX2 and FMA.
+        #[cfg(all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma")))]
+        #[target_feature(enable = "avx2,fma")]
+        unsafe fn kernel_fma(
+            phi_d: &[f64; N_D],
+            phi_i: &[f64; N_I],
+            chart: &[f64; N_CHART],
+            e: &mut [f64; N_D],
+            jd: Option<&mut [f64; N_D * N_D]>,
+            ji: Option<&mut [f64; N_D * N_I]>,
+        ) {
+            kernel_body::<math::Fused>(phi_d, phi_i, chart, e, jd, ji);
+        }
+        /// The body of `kernel`, its multiply-adds by `F`.
+        #[inline(always)]
+        fn kernel_body<F: math::MulAdd>(
             phi_d: &[f64; N_D],
             #phi_i_arg: &[f64; N_I],
             #chart_arg: &[f64; N_CHART],
@@ -1336,6 +1398,35 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
                 {
                     a * b + c
                 }
+            }
+            /// A multiply-add a·b + c, chosen per compiled copy of the kernel.
+            pub trait MulAdd {
+                /// a·b + c.
+                fn mul_add(a: f64, b: f64, c: f64) -> f64;
+                /// a + b·c.
+                #[inline(always)]
+                fn add_mul(a: f64, b: f64, c: f64) -> f64 { Self::mul_add(b, c, a) }
+                /// a·b − c.
+                #[inline(always)]
+                fn mul_sub(a: f64, b: f64, c: f64) -> f64 { Self::mul_add(a, b, -c) }
+                /// a − b·c.
+                #[inline(always)]
+                fn sub_mul(a: f64, b: f64, c: f64) -> f64 { Self::mul_add(-b, c, a) }
+            }
+            /// [`mul_add`]: fused only where the build enables FMA.
+            pub struct Plain;
+            impl MulAdd for Plain {
+                #[inline(always)]
+                fn mul_add(a: f64, b: f64, c: f64) -> f64 { mul_add(a, b, c) }
+            }
+            /// Always one fused multiply-add: only for code compiled with the `fma` target
+            /// feature (elsewhere `f64::mul_add` is a slow software routine).
+            #[cfg(all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma")))]
+            pub struct Fused;
+            #[cfg(all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma")))]
+            impl MulAdd for Fused {
+                #[inline(always)]
+                fn mul_add(a: f64, b: f64, c: f64) -> f64 { a.mul_add(b, c) }
             }
             /// a + b·c (as `mul_add`).
             #[inline(always)]
