@@ -1,6 +1,7 @@
 //! The hot path on every compiled model allocates nothing: the equilibrium solve, the
-//! canonical form, C_g and its derivative dC_g/dφ_i run on fixed-size stack matrices
-//! (counting global allocator, which the test first shows to count).
+//! canonical form, C_g and its derivative dC_g/dφ_i run on fixed-size stack matrices,
+//! and a whole regulation (Algorithm 1) runs on its preallocated workspace (counting
+//! global allocator, which the test first shows to count).
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -127,6 +128,133 @@ fn equilibrium_and_compliance_do_not_allocate() {
             check(&graspc::compiled::Pinch3d, 0.1, 0.0);
             check(&graspc::compiled::DlrHitIi, 0.05, 0.0);
             check(&graspc::compiled::Rrr2dPalm, 0.0, -0.2);
+        })
+        .expect("thread")
+        .join()
+        .expect("the checks ran");
+}
+
+/// The start of a regulation: the model's initial φ_d, chart and φ_i (w = 0, k_q0, σ = 0).
+fn start<M: graspc::runtime::GraspModel>(m: &M) -> (graspc::runtime::Chart, Vec<f64>, Vec<f64>)
+where
+    nalgebra::DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
+{
+    let d = m.dims();
+    let mut phi_d = vec![0.0; d.n_d()];
+    m.initial_phi_d(&mut phi_d);
+    let mut phi_i = vec![0.0; d.n_i()];
+    let [_, k0, s0] = d.i_offsets();
+    phi_i[k0..s0].copy_from_slice(m.kq0());
+    (graspc::runtime::Chart::initial(m), phi_d, phi_i)
+}
+
+/// Runs one regulation on a workspace built beforehand, counting the allocations of the
+/// run alone, and compares its answer with the `regulate` convenience. Returns the
+/// convenience's report and the number of allocations the convenience made.
+fn regulation<M: graspc::runtime::GraspModel>(
+    m: &M,
+    target: &nalgebra::DMatrix<f64>,
+    vary: graspc::runtime::Vary,
+) -> (graspc::runtime::RegulateReport, usize)
+where
+    nalgebra::DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
+{
+    use graspc::runtime::regulate::{RegulateOptions, RegulateWorkspace, regulate};
+    let (chart0, phi_d0, phi_i0) = start(m);
+    let opts = RegulateOptions::default();
+    let before = allocations();
+    let rep = regulate(m, &chart0, &phi_d0, &phi_i0, target, vary, None, &opts).expect("regulate");
+    let convenience = allocations() - before;
+    let mut ws = RegulateWorkspace::new(m, vary, 0, &opts).expect("workspace");
+    // twice on the same workspace: the second run reuses it as the first left it
+    for run in 0..2 {
+        let before = allocations();
+        let out = ws
+            .run(m, &chart0, &phi_d0, &phi_i0, target.as_slice(), &[])
+            .expect("run");
+        let during = allocations() - before;
+        assert_eq!(
+            during,
+            0,
+            "{} {vary:?}, run {run}: {during} allocations in the workspace's regulation",
+            m.name()
+        );
+        // The workspace run and the convenience execute the same arithmetic on the same
+        // inputs (the convenience builds a workspace and runs it), so the answers agree
+        // exactly: tolerance 0.
+        assert_eq!(out.stop, rep.stop, "{} {vary:?}", m.name());
+        assert_eq!(out.outer_iterations, rep.outer_iterations);
+        assert_eq!(out.inner_iterations, rep.inner_iterations);
+        assert_eq!(ws.phi_i(), rep.phi_i.as_slice(), "{} {vary:?}", m.name());
+        assert_eq!(ws.phi_d(), rep.phi_d.as_slice(), "{} {vary:?}", m.name());
+        assert_eq!(ws.compliance().as_slice(), rep.compliance.as_slice());
+        assert_eq!(ws.active_bounds(), &rep.active_bounds[..]);
+        assert_eq!(ws.history().len(), rep.history.len());
+        assert_eq!(out.compliance_residual, rep.compliance_residual);
+    }
+    (rep, convenience)
+}
+
+/// C_g of a compiled model at its initial state with k_q = `kq` on every joint (a target
+/// that k_q reaches exactly).
+fn compliance_at_kq<
+    M: graspc::runtime::GraspModel<
+            D = nalgebra::Const<ND>,
+            I = nalgebra::Const<NI>,
+            U = nalgebra::Const<NU>,
+        >,
+    const ND: usize,
+    const NI: usize,
+    const NU: usize,
+>(
+    m: &M,
+    kq: f64,
+) -> nalgebra::DMatrix<f64> {
+    let (mut chart, phi_d0, phi_i0) = start(m);
+    let mut phi_d = nalgebra::SVector::<f64, ND>::from_column_slice(&phi_d0);
+    let mut phi_i = nalgebra::SVector::<f64, NI>::from_column_slice(&phi_i0);
+    let [_, k0, s0] = m.dims().i_offsets();
+    phi_i.as_mut_slice()[k0..s0].fill(kq);
+    let opts = graspc::runtime::InnerOptions::default();
+    let rep = graspc::runtime::solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &opts)
+        .expect("solve");
+    assert!(rep.converged());
+    let t = graspc::runtime::tangent(m, &chart, &phi_d, &phi_i).expect("tangent");
+    let c = graspc::runtime::compliance(m, &t);
+    nalgebra::DMatrix::from_column_slice(NU, NU, c.as_slice())
+}
+
+#[test]
+fn regulation_on_a_workspace_does_not_allocate() {
+    use graspc::runtime::{OuterStop, Vary};
+    std::thread::Builder::new()
+        .stack_size(64 << 20)
+        .spawn(|| {
+            let rrr = graspc::compiled::Rrr2d;
+            // the paper's Fig. 3 compliance (45), [C11, C22, C33, C12, C13, C23]
+            let c45 = nalgebra::DMatrix::from_row_slice(
+                3,
+                3,
+                &[56.15, 0.0, 1.07, 0.0, 3.64, 0.0, 1.07, 0.0, 0.03],
+            );
+            // VI-A: k_q alone cannot reach (45); the loop stops on bounds (Sec. VI-A)
+            let (rep, n) = regulation(&rrr, &c45, Vary::Kq);
+            println!("rrr2d VI-A (k_q towards (45)): {n} allocations in `regulate`, 0 on the workspace");
+            assert_eq!(rep.stop, OuterStop::StationaryOnBounds, "{rep:?}");
+            assert!(n > 0, "the convenience allocates its workspace and report");
+            // VI-C: k_q and σ reach it (the underdetermined case: box step, corrections)
+            let (rep, n) = regulation(&rrr, &c45, Vary::Both);
+            println!("rrr2d VI-C (k_q, σ towards (45)): {n} allocations in `regulate`, 0 on the workspace");
+            assert!(rep.converged(), "{rep:?}");
+            // pinch3d: its compliance at k_q = 1.2 k_q0 from k_q0 (a reachable target)
+            let pinch = graspc::compiled::Pinch3d;
+            let kq = 1.2 * graspc::runtime::GraspModel::kq0(&pinch)[0];
+            let target = compliance_at_kq(&pinch, kq);
+            let (rep, n) = regulation(&pinch, &target, Vary::Kq);
+            println!("pinch3d (k_q, reachable): {n} allocations in `regulate`, 0 on the workspace");
+            assert!(rep.converged(), "{rep:?}");
+            let (rep, _) = regulation(&pinch, &target, Vary::Both);
+            assert!(rep.converged(), "{rep:?}");
         })
         .expect("thread")
         .join()

@@ -6,7 +6,8 @@
 //! - [`tangent()`] / [`compliance`]: Φ_i = Φ_d*⁻¹ Φ_i* (eq. 33), its blocks (eq. 35) and
 //!   C_g = Ω_u (eq. 36).
 //! - `regulate` (feature `std`): the outer loop, moving k_q and/or σ until C_g reaches a
-//!   target (eqs. 42, 52).
+//!   target (eqs. 42, 52); on a preallocated `RegulateWorkspace` it makes no heap
+//!   allocation for models with `Const` dimensions.
 //!
 //! The core (errors, equilibrium, tangent) is `no_std` and allocation-free for models
 //! with `Const` dimensions.
@@ -46,7 +47,8 @@ pub use model::{
 pub use nalgebra;
 #[cfg(feature = "std")]
 pub use regulate::{
-    ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, RegulateReport, Vary, regulate,
+    ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, RegulateReport, RegulateSummary,
+    RegulateWorkspace, Vary, regulate,
 };
 pub use tangent::{
     Dependent, Independent, Stencil, Tangent, TangentOptions, compliance, compliance_derivative,

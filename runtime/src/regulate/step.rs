@@ -1,0 +1,497 @@
+//! The outer loop's steps, pure linear algebra on preallocated buffers (no heap): an
+//! in-place one-sided Jacobi SVD, the trust-region Levenberg-Marquardt step with
+//! singular-value truncation, its box-aware variant, the null space of the active
+//! contact constraints and the constrained step.
+//!
+//! Matrices are column-major slices `a[i + j * rows]`; every routine takes the sizes it
+//! works on and writes into the caller's buffers (the [`Scratch`] of the workspace).
+
+// Index loops over rows and columns read best in these dense kernels.
+#![allow(clippy::needless_range_loop)]
+
+use crate::linalg::sqrt;
+use crate::validity::FORCE_TOLERANCE;
+
+/// Singular values below this fraction of the largest are dropped by the trust-region
+/// steps (minimum-norm steps for rank-deficient Jacobians).
+pub(crate) const RANK_TOL: f64 = 1e-12;
+
+/// Singular values below this fraction of the largest span the null space of the
+/// active contact constraints.
+const NULL_TOL: f64 = 1e-10;
+
+/// Sum of squares (the squared Euclidean norm).
+pub(crate) fn norm_sq(v: &[f64]) -> f64 {
+    v.iter().map(|x| x * x).sum()
+}
+
+/// `y = a x` for the `rows × cols` column-major `a`.
+pub(crate) fn mat_vec(a: &[f64], rows: usize, cols: usize, x: &[f64], y: &mut [f64]) {
+    y[..rows].fill(0.0);
+    for j in 0..cols {
+        let xj = x[j];
+        if xj != 0.0 {
+            for i in 0..rows {
+                y[i] += a[i + j * rows] * xj;
+            }
+        }
+    }
+}
+
+/// `y = aᵀ x` for the `rows × cols` column-major `a`.
+pub(crate) fn mat_t_vec(a: &[f64], rows: usize, cols: usize, x: &[f64], y: &mut [f64]) {
+    for j in 0..cols {
+        y[j] = (0..rows).map(|i| a[i + j * rows] * x[i]).sum();
+    }
+}
+
+/// Copies the columns `cols` of the `rows`-row column-major `a` into `out`
+/// (`rows × cols.len()`).
+pub(crate) fn select_columns(a: &[f64], rows: usize, cols: &[usize], out: &mut [f64]) {
+    for (b, &c) in cols.iter().enumerate() {
+        out[b * rows..(b + 1) * rows].copy_from_slice(&a[c * rows..(c + 1) * rows]);
+    }
+}
+
+/// Predicted reduction ½‖r‖² − ½‖r + J s‖² of the Gauss-Newton model (`j` is
+/// `r.len() × s.len()`); `lin` is scratch of `r.len()`.
+pub(crate) fn predicted(j: &[f64], r: &[f64], s: &[f64], lin: &mut [f64]) -> f64 {
+    let m = r.len();
+    mat_vec(j, m, s.len(), s, lin);
+    for (l, x) in lin[..m].iter_mut().zip(r) {
+        *l += x;
+    }
+    0.5 * (norm_sq(r) - norm_sq(&lin[..m]))
+}
+
+/// The buffers of the steps, sized once for `rows × cols` Jacobians (rows: residual
+/// entries or contact constraints, whichever is more; cols: parameters).
+#[derive(Debug, Clone)]
+pub(crate) struct Scratch {
+    /// The SVD's working matrix: A, overwritten by A V = U Σ (rows × cols).
+    svd_a: Vec<f64>,
+    /// V (cols × cols).
+    svd_v: Vec<f64>,
+    /// Singular values (cols).
+    svd_s: Vec<f64>,
+    /// Projections (A V)ᵢ · r = σᵢ uᵢ · r (cols).
+    beta: Vec<f64>,
+    /// Step coefficients in the V basis (cols).
+    coef: Vec<f64>,
+    /// The box step's held part, its open parameters and the residual it leaves.
+    held: Vec<f64>,
+    open: Vec<usize>,
+    r0: Vec<f64>,
+    /// A selection of columns or rows (rows × cols), and its step.
+    sub: Vec<f64>,
+    z: Vec<f64>,
+    /// The constrained step: the active set, the constraint rows' right-hand side, the
+    /// minimum-norm point and the null-space basis (cols × cols), J times it.
+    active: Vec<usize>,
+    rhs: Vec<f64>,
+    s0: Vec<f64>,
+    pub(crate) null: Vec<f64>,
+    j_null: Vec<f64>,
+}
+
+impl Scratch {
+    /// Buffers for `rows × cols` matrices and vectors of `rows` residual entries.
+    pub(crate) fn new(rows: usize, cols: usize) -> Scratch {
+        Scratch {
+            svd_a: vec![0.0; rows * cols],
+            svd_v: vec![0.0; cols * cols],
+            svd_s: vec![0.0; cols],
+            beta: vec![0.0; cols],
+            coef: vec![0.0; cols],
+            held: vec![0.0; cols],
+            open: Vec::with_capacity(cols),
+            r0: vec![0.0; rows],
+            sub: vec![0.0; rows * cols],
+            z: vec![0.0; cols],
+            active: Vec::with_capacity(rows),
+            rhs: vec![0.0; rows],
+            s0: vec![0.0; cols],
+            null: vec![0.0; cols * cols],
+            j_null: vec![0.0; rows * cols],
+        }
+    }
+}
+
+/// One-sided (Hestenes) Jacobi SVD in place: on return the columns of the `m × n`
+/// column-major `a` are uᵢ σᵢ (A V = U Σ), `v` (`n × n`) is orthogonal and `s[i]` =
+/// ‖aᵢ‖ = σᵢ (unsorted; n − rank of them are zero to rounding). Plane rotations
+/// orthogonalise every pair of columns until none is off by more than the unit roundoff
+/// relative to their norms (at most 60 sweeps; a few suffice at these sizes).
+pub(crate) fn jacobi_svd(a: &mut [f64], m: usize, n: usize, v: &mut [f64], s: &mut [f64]) {
+    v[..n * n].fill(0.0);
+    for k in 0..n {
+        v[k + k * n] = 1.0;
+    }
+    for _sweep in 0..60 {
+        let mut rotated = false;
+        for p in 0..n {
+            for q in p + 1..n {
+                let (mut alpha, mut beta, mut gamma) = (0.0, 0.0, 0.0);
+                for i in 0..m {
+                    let (x, y) = (a[i + p * m], a[i + q * m]);
+                    alpha += x * x;
+                    beta += y * y;
+                    gamma += x * y;
+                }
+                if gamma == 0.0 || alpha == 0.0 || beta == 0.0 {
+                    continue;
+                }
+                if gamma.abs() <= f64::EPSILON * sqrt(alpha) * sqrt(beta) {
+                    continue;
+                }
+                rotated = true;
+                // the rotation that zeroes the (p, q) entry of AᵀA
+                let zeta = (beta - alpha) / (2.0 * gamma);
+                let t = if zeta.abs() > 1e150 {
+                    0.5 / zeta
+                } else {
+                    zeta.signum() / (zeta.abs() + sqrt(1.0 + zeta * zeta))
+                };
+                let c = 1.0 / sqrt(1.0 + t * t);
+                let sn = c * t;
+                for i in 0..m {
+                    let (x, y) = (a[i + p * m], a[i + q * m]);
+                    a[i + p * m] = c * x - sn * y;
+                    a[i + q * m] = sn * x + c * y;
+                }
+                for i in 0..n {
+                    let (x, y) = (v[i + p * n], v[i + q * n]);
+                    v[i + p * n] = c * x - sn * y;
+                    v[i + q * n] = sn * x + c * y;
+                }
+            }
+        }
+        if !rotated {
+            break;
+        }
+    }
+    for k in 0..n {
+        s[k] = sqrt(norm_sq(&a[k * m..(k + 1) * m]));
+    }
+}
+
+/// Largest of the first `n` singular values.
+fn s_max(s: &[f64]) -> f64 {
+    s.iter().fold(0.0_f64, |a, &x| a.max(x))
+}
+
+/// Minimiser of ½‖r + J s‖² subject to ‖s‖ ≤ radius for the `r.len() × n`
+/// column-major `j` (Levenberg-Marquardt: s(λ) = −(JᵀJ + λI)⁻¹ Jᵀ r, λ ≥ 0 found by
+/// bisection on ‖s(λ)‖ until ‖s‖ ∈ [0.9, 1] × radius), through the SVD of J; singular
+/// values below [`RANK_TOL`] σ_max are dropped (minimum-norm steps). Writes s into
+/// `out[..n]` and returns the numerical rank of J (the singular values kept).
+pub(crate) fn lm_step(
+    j: &[f64],
+    n: usize,
+    r: &[f64],
+    radius: f64,
+    w: &mut Scratch,
+    out: &mut [f64],
+) -> usize {
+    let m = r.len();
+    w.svd_a[..m * n].copy_from_slice(&j[..m * n]);
+    jacobi_svd(&mut w.svd_a, m, n, &mut w.svd_v, &mut w.svd_s);
+    let sv = &w.svd_s[..n];
+    let smax = s_max(sv);
+    let keep = |i: usize| sv[i] > RANK_TOL * smax && sv[i] > 0.0;
+    // (A V)ᵢ · r = σᵢ βᵢ with βᵢ = uᵢ · r
+    for i in 0..n {
+        w.beta[i] = crate::linalg::dot(&w.svd_a[i * m..(i + 1) * m], r);
+    }
+    let beta = &w.beta[..n];
+    let coef = |lambda: f64, c: &mut [f64]| {
+        for i in 0..n {
+            c[i] = if keep(i) {
+                -beta[i] / (sv[i] * sv[i] + lambda)
+            } else {
+                0.0
+            };
+        }
+    };
+    let c = &mut w.coef[..n];
+    coef(0.0, c);
+    if sqrt(norm_sq(c)) > radius {
+        let g = sqrt((0..n).filter(|&i| keep(i)).map(|i| beta[i] * beta[i]).sum());
+        let mut hi = g / radius;
+        let mut lo = hi * 1e-20;
+        for _ in 0..200 {
+            let mid = sqrt(lo * hi);
+            coef(mid, c);
+            let nm = sqrt(norm_sq(c));
+            if nm > radius {
+                lo = mid;
+            } else {
+                hi = mid;
+                if nm >= 0.9 * radius {
+                    break;
+                }
+            }
+        }
+        coef(hi, c);
+    }
+    let s = &mut out[..n];
+    s.fill(0.0);
+    for i in 0..n {
+        let ci = c[i];
+        if ci != 0.0 {
+            for k in 0..n {
+                s[k] += ci * w.svd_v[k + i * n];
+            }
+        }
+    }
+    (0..n).filter(|&i| keep(i)).count()
+}
+
+/// The trust-region step of [`lm_step`] inside the box: the free parameters (`free`,
+/// columns of the `r.len() × np` `j`) whose step leaves their room `room[k] = (lower,
+/// upper)` (scaled, relative to the current point) are held on the bound they cross,
+/// and the step is recomputed for the others on the residual the held ones leave,
+/// r + J s_held, within what remains of the radius; repeated until no free step leaves
+/// the box. In the underdetermined case the other parameters take over the blocked
+/// one's share, where truncating the whole step at the first bound would stall against
+/// it. Writes the full (n_p) scaled step into `out`.
+pub(crate) fn box_lm_step(
+    j: &[f64],
+    r: &[f64],
+    free: &[usize],
+    room: &[(f64, f64)],
+    radius: f64,
+    w: &mut Scratch,
+    out: &mut [f64],
+) {
+    let (m, np) = (r.len(), out.len());
+    w.held[..np].fill(0.0);
+    w.open.clear();
+    w.open.extend_from_slice(free);
+    while !w.open.is_empty() {
+        let rest = radius * radius - norm_sq(&w.held[..np]);
+        if rest <= 0.0 {
+            break;
+        }
+        mat_vec(j, m, np, &w.held, &mut w.r0);
+        for (x, y) in w.r0[..m].iter_mut().zip(r) {
+            *x += y;
+        }
+        let no = w.open.len();
+        select_columns(j, m, &w.open, &mut w.sub);
+        let (sub, r0, mut z) = (
+            core::mem::take(&mut w.sub),
+            core::mem::take(&mut w.r0),
+            core::mem::take(&mut w.z),
+        );
+        lm_step(&sub, no, &r0[..m], sqrt(rest), w, &mut z);
+        (w.sub, w.r0) = (sub, r0);
+        out.copy_from_slice(&w.held[..np]);
+        for (a, &k) in w.open.iter().enumerate() {
+            out[k] = z[a];
+        }
+        w.z = z;
+        let mut any_out = false;
+        let mut a = 0;
+        while a < w.open.len() {
+            let k = w.open[a];
+            if out[k] < room[k].0 || out[k] > room[k].1 {
+                w.held[k] = out[k].clamp(room[k].0, room[k].1);
+                w.open.remove(a);
+                any_out = true;
+            } else {
+                a += 1;
+            }
+        }
+        if !any_out {
+            return;
+        }
+    }
+    out.copy_from_slice(&w.held[..np]);
+}
+
+/// Orthonormal basis of the null space of the `rows × n` column-major `a` and the
+/// minimum-norm solution of `a s = c`, through the SVD (singular values below
+/// 1e-10 σ_max count as zero). Writes the solution into `w.s0[..n]` and the basis into
+/// the columns of `w.null` (`n × k`); returns k.
+pub(crate) fn null_space(a: &[f64], rows: usize, n: usize, c: &[f64], w: &mut Scratch) -> usize {
+    w.svd_a[..rows * n].copy_from_slice(&a[..rows * n]);
+    jacobi_svd(&mut w.svd_a, rows, n, &mut w.svd_v, &mut w.svd_s);
+    let smax = s_max(&w.svd_s[..n]);
+    w.s0[..n].fill(0.0);
+    let mut k = 0;
+    for i in 0..n {
+        let si = w.svd_s[i];
+        let vi = &w.svd_v[i * n..(i + 1) * n];
+        if si > NULL_TOL * smax && si > 0.0 {
+            // (uᵢ · c) / σᵢ = ((A V)ᵢ · c) / σᵢ²
+            let coef =
+                crate::linalg::dot(&w.svd_a[i * rows..(i + 1) * rows], &c[..rows]) / (si * si);
+            for (x, y) in w.s0[..n].iter_mut().zip(vi) {
+                *x += coef * y;
+            }
+        } else {
+            w.null[k * n..(k + 1) * n].copy_from_slice(vi);
+            k += 1;
+        }
+    }
+    k
+}
+
+/// The Levenberg-Marquardt step of [`lm_step`] (on the `r.len() × n` `j`) subject to the
+/// linearised contact constraints g + G s ≥ 0 (`g.len() × n` column-major `gm`; an
+/// active-set method: the most violated constraint joins the active set, held as an
+/// equality with a tenth of its slack kept, until the step violates none). Writes the
+/// step into `out[..n]`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn constrained_step(
+    j: &[f64],
+    n: usize,
+    r: &[f64],
+    g: &[f64],
+    gm: &[f64],
+    radius: f64,
+    w: &mut Scratch,
+    out: &mut [f64],
+) {
+    let (m, nc) = (r.len(), g.len());
+    w.active.clear();
+    lm_step(j, n, r, radius, w, out);
+    let row_dot = |k: usize, s: &[f64]| (0..n).map(|b| gm[k + b * nc] * s[b]).sum::<f64>();
+    for _ in 0..=nc {
+        let mut worst: Option<(usize, f64)> = None;
+        for k in 0..nc {
+            if w.active.contains(&k) {
+                continue;
+            }
+            let v = g[k] + row_dot(k, &out[..n]);
+            if v < -FORCE_TOLERANCE && worst.is_none_or(|(_, b)| v < b) {
+                worst = Some((k, v));
+            }
+        }
+        let Some((k, _)) = worst else {
+            return;
+        };
+        w.active.push(k);
+        let na = w.active.len();
+        // the active rows of G, and the right-hand side: keep a tenth of the slack of
+        // satisfied constraints; restore violated ones
+        for (a, &kk) in w.active.iter().enumerate() {
+            for b in 0..n {
+                w.sub[a + b * na] = gm[kk + b * nc];
+            }
+            w.rhs[a] = if g[kk] > 0.0 {
+                -0.9 * g[kk]
+            } else {
+                -g[kk] + FORCE_TOLERANCE
+            };
+        }
+        let (sub, rhs) = (core::mem::take(&mut w.sub), core::mem::take(&mut w.rhs));
+        let nn = null_space(&sub, na, n, &rhs, w);
+        (w.sub, w.rhs) = (sub, rhs);
+        let n0 = sqrt(norm_sq(&w.s0[..n]));
+        if n0 > radius {
+            for x in &mut w.s0[..n] {
+                *x *= radius / n0;
+            }
+        }
+        out[..n].copy_from_slice(&w.s0[..n]);
+        if nn == 0 {
+            continue;
+        }
+        let rest = sqrt((radius * radius - norm_sq(&w.s0[..n])).max(0.0));
+        if rest > 0.0 {
+            // r0 = r + J s0, J N, and the step z in N's coordinates
+            mat_vec(j, m, n, &w.s0, &mut w.r0);
+            for (x, y) in w.r0[..m].iter_mut().zip(r) {
+                *x += y;
+            }
+            for c in 0..nn {
+                let (null, jn) = (
+                    &w.null[c * n..(c + 1) * n],
+                    &mut w.j_null[c * m..(c + 1) * m],
+                );
+                mat_vec(j, m, n, null, jn);
+            }
+            let (jn, r0, mut z) = (
+                core::mem::take(&mut w.j_null),
+                core::mem::take(&mut w.r0),
+                core::mem::take(&mut w.z),
+            );
+            lm_step(&jn, nn, &r0[..m], rest, w, &mut z);
+            (w.j_null, w.r0) = (jn, r0);
+            for c in 0..nn {
+                for b in 0..n {
+                    out[b] += w.null[b + c * n] * z[c];
+                }
+            }
+            w.z = z;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The Jacobi SVD reproduces A = U Σ Vᵀ with orthogonal V, for tall, wide and
+    /// rank-deficient matrices, to rounding (1e-13 relative: a few ulps per rotation
+    /// over a handful of sweeps).
+    #[test]
+    fn jacobi_svd_factorises() {
+        let cases: [(usize, usize, Vec<f64>); 3] = [
+            (
+                4,
+                3,
+                vec![1.0, 2.0, 0.5, -1.0, 0.3, 4.0, 2.0, 1.0, -2.0, 0.1, 0.7, 3.0],
+            ),
+            (2, 4, vec![1.0, 2.0, 0.5, -1.0, 0.3, 4.0, 2.0, 1.0]),
+            // third column = first + second: rank 2
+            (3, 3, vec![1.0, 2.0, 3.0, -1.0, 0.5, 2.0, 0.0, 2.5, 5.0]),
+        ];
+        for (m, n, a0) in cases {
+            let mut a = a0.clone();
+            let (mut v, mut s) = (vec![0.0; n * n], vec![0.0; n]);
+            jacobi_svd(&mut a, m, n, &mut v, &mut s);
+            let scale = a0.iter().fold(0.0_f64, |x, y| x.max(y.abs()));
+            // (A V) Vᵀ = A
+            for i in 0..m {
+                for j in 0..n {
+                    let x: f64 = (0..n).map(|k| a[i + k * m] * v[j + k * n]).sum();
+                    assert!((x - a0[i + j * m]).abs() <= 1e-13 * scale, "{m}x{n}");
+                }
+            }
+            // VᵀV = I and the columns of A V orthogonal
+            for p in 0..n {
+                for q in 0..n {
+                    let vv: f64 = (0..n).map(|k| v[k + p * n] * v[k + q * n]).sum();
+                    assert!((vv - f64::from(u8::from(p == q))).abs() <= 1e-13);
+                    if p != q {
+                        let aa: f64 = (0..m).map(|k| a[k + p * m] * a[k + q * m]).sum();
+                        assert!(aa.abs() <= 1e-13 * scale * scale, "{m}x{n}: {aa}");
+                    }
+                }
+            }
+            let rank = s.iter().filter(|&&x| x > RANK_TOL * s_max(&s)).count();
+            assert_eq!(rank, m.min(n).min(if m == 3 && n == 3 { 2 } else { 3 }));
+        }
+    }
+
+    /// The unconstrained LM step inside a large radius is the least-squares solution
+    /// (here of a square non-singular system: J s = −r exactly).
+    #[test]
+    fn lm_step_solves_least_squares() {
+        let j = [2.0, 0.0, 1.0, 3.0];
+        let r = [1.0, -2.0];
+        let mut w = Scratch::new(2, 2);
+        let mut s = [0.0; 2];
+        let rank = lm_step(&j, 2, &r, 1e3, &mut w, &mut s);
+        assert_eq!(rank, 2);
+        // J = [[2, 1], [0, 3]]: s = −J⁻¹ r = (−5/6, 2/3)
+        assert!((s[0] + 5.0 / 6.0).abs() < 1e-14 && (s[1] - 2.0 / 3.0).abs() < 1e-14);
+        // a small radius: the step lies within [0.9, 1] of it
+        lm_step(&j, 2, &r, 0.1, &mut w, &mut s);
+        let n = sqrt(norm_sq(&s));
+        assert!((0.09..=0.1 + 1e-15).contains(&n), "{n}");
+    }
+}

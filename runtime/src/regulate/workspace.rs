@@ -1,0 +1,671 @@
+//! The regulation's workspace (cache): every buffer the outer loop needs, allocated once
+//! from the model's dimensions, the options and the number of configuration terms, so
+//! that [`RegulateWorkspace::run`] makes no heap allocation for a model with `Const`
+//! dimensions (a compiled model) — unless contact constraints are on, whose evaluation
+//! ([`crate::validity`]) still allocates.
+
+use nalgebra::{DefaultAllocator, OMatrix, OVector};
+
+use super::driver::RegulateSummary;
+use super::step::Scratch;
+use super::{ConfigEntry, RegulateOptions, Vary};
+use crate::chart::Chart;
+use crate::errors::RuntimeError;
+use crate::eval::check_model;
+use crate::linalg::Lu;
+use crate::model::{Dims, GraspModel, ModelAllocator};
+use crate::shift::Shift;
+use crate::tangent::{Factored, Tangent};
+use crate::validity::{ConstraintKind, FORCE_TOLERANCE};
+
+/// What a contact constraint of the regulation bounds (see
+/// [`RegulateOptions::contact_constraints`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ContactConstraint {
+    /// The contact pushes: f_n ≥ f_min.
+    Pushing,
+    /// Inside the friction cone: |f_t| ≤ μ f_n.
+    Cone,
+    /// Inside the torsional limit (soft contacts): |m_n| ≤ μ_t f_n.
+    Torsion,
+}
+
+impl From<ConstraintKind> for ContactConstraint {
+    fn from(k: ConstraintKind) -> Self {
+        match k {
+            ConstraintKind::Pushing => ContactConstraint::Pushing,
+            ConstraintKind::Cone => ContactConstraint::Cone,
+            ConstraintKind::Torsion => ContactConstraint::Torsion,
+        }
+    }
+}
+
+/// One contact constraint: the contact (index of [`GraspModel::contact`]) and what it
+/// bounds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ConstraintId {
+    /// Index of the contact.
+    pub contact: usize,
+    /// The constraint.
+    pub kind: ContactConstraint,
+}
+
+/// One contact constraint at a state: (contact, kind, value g ≥ 0 in N, ∂g/∂p̃ over all
+/// parameters).
+pub(crate) type Constraint = (usize, ConstraintKind, f64, Vec<f64>);
+
+/// The state at an equilibrium point (one slot of the workspace).
+pub(crate) struct State<M: GraspModel>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    pub(crate) phi_d: OVector<f64, M::D>,
+    pub(crate) chart: Chart,
+    pub(crate) phi_i: OVector<f64, M::I>,
+    pub(crate) t: Tangent<M::D, M::I>,
+    pub(crate) f: Factored<M::D>,
+    pub(crate) c: OMatrix<f64, M::U, M::U>,
+    /// The residual r of eq. (52) (capacity for every configuration term).
+    pub(crate) r: Vec<f64>,
+    pub(crate) obj: f64,
+    /// Contact constraints (empty without them).
+    pub(crate) cons: Vec<Constraint>,
+    /// Stable equilibrium (true without contact constraints).
+    pub(crate) stable: bool,
+}
+
+impl<M: GraspModel> State<M>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    /// An empty slot (zeros) with room for `n_res` residual entries.
+    pub(crate) fn empty(m: &M, n_res: usize) -> Self {
+        let (d, i, u) = (m.dim_d(), m.dim_i(), m.dim_u());
+        State {
+            phi_d: OVector::zeros_generic(d, nalgebra::U1),
+            chart: Chart::NONE,
+            phi_i: OVector::zeros_generic(i, nalgebra::U1),
+            t: Tangent {
+                phi_i: OMatrix::zeros_generic(d, i),
+                rcond: 0.0,
+            },
+            f: Factored {
+                lu: Lu::new(OMatrix::zeros_generic(d, d)),
+                shift: Shift::IDENTITY,
+            },
+            c: OMatrix::zeros_generic(u, u),
+            r: Vec::with_capacity(n_res),
+            obj: f64::NAN,
+            cons: Vec::new(),
+            stable: true,
+        }
+    }
+
+    /// Largest violation of the contact constraints, N; +∞ when unstable.
+    pub(crate) fn violation(&self) -> f64 {
+        if !self.stable {
+            return f64::INFINITY;
+        }
+        self.cons
+            .iter()
+            .fold(0.0_f64, |a, c| a.max(-c.2 - FORCE_TOLERANCE))
+            .max(0.0)
+    }
+}
+
+/// The problem data of one run: parameters, bounds, scales, weights and targets.
+#[derive(Debug, Clone)]
+pub(crate) struct ProblemData {
+    pub(crate) dims: Dims,
+    pub(crate) vary: Vary,
+    pub(crate) opts: RegulateOptions,
+    /// Regulated entries of φ_i.
+    pub(crate) params: Vec<usize>,
+    pub(crate) lo: Vec<f64>,
+    pub(crate) hi: Vec<f64>,
+    pub(crate) scale: Vec<f64>,
+    /// vec(C_des), column-major.
+    pub(crate) target: Vec<f64>,
+    /// √W_c over vec(C), column-major.
+    pub(crate) sqrt_wc: Vec<f64>,
+    /// ‖W_c^{1/2} vec(C_des)‖.
+    pub(crate) target_norm: f64,
+    /// ‖vec(C_des)‖ (unweighted).
+    pub(crate) target_norm_raw: f64,
+    /// (index, desired, √weight) of the configuration terms.
+    pub(crate) cfg: Vec<(usize, f64, f64)>,
+    /// Room for configuration terms.
+    pub(crate) cfg_capacity: usize,
+}
+
+impl ProblemData {
+    /// Residual entries: n_u² compliance entries and the configuration terms.
+    pub(crate) fn n_res(&self) -> usize {
+        self.dims.n_u * self.dims.n_u + self.cfg.len()
+    }
+
+    /// Validates the inputs of one run and fills the problem data (within the
+    /// capacities reserved by [`RegulateWorkspace::new`]: no allocation).
+    pub(crate) fn set<M: GraspModel>(
+        &mut self,
+        m: &M,
+        phi_d0: &[f64],
+        phi_i0: &[f64],
+        target: &[f64],
+        config: &[ConfigEntry],
+    ) -> Result<(), RuntimeError> {
+        let dims = check_model(m)?;
+        let (n_u, n_q, n_s) = (dims.n_u, dims.n_q, dims.n_s);
+        let mismatch = |what, expected: usize, found: usize| {
+            if expected == found {
+                Ok(())
+            } else {
+                Err(RuntimeError::DimensionMismatch {
+                    what,
+                    expected,
+                    found,
+                })
+            }
+        };
+        mismatch("n_u (of the workspace's model)", self.dims.n_u, n_u)?;
+        mismatch("n_c (of the workspace's model)", self.dims.n_c, dims.n_c)?;
+        mismatch("n_q (of the workspace's model)", self.dims.n_q, n_q)?;
+        mismatch("n_s (of the workspace's model)", self.dims.n_s, n_s)?;
+        mismatch("phi_i0", dims.n_i(), phi_i0.len())?;
+        mismatch(
+            "target entries (n_u², column-major)",
+            n_u * n_u,
+            target.len(),
+        )?;
+        mismatch("kq_min", n_q, m.kq_min().len())?;
+        mismatch("kq_max", n_q, m.kq_max().len())?;
+        mismatch("u_is_angle", n_u, m.u_is_angle().len())?;
+        if let Some(index) = target.iter().position(|x| !x.is_finite()) {
+            return Err(RuntimeError::InvalidTarget {
+                what: "non-finite compliance entry",
+                index,
+            });
+        }
+        let opts = &self.opts;
+        if opts.tol.is_nan()
+            || opts.tol < 0.0
+            || opts.accept_tol.is_nan()
+            || opts.accept_tol < 0.0
+            || opts.initial_radius.is_nan()
+            || opts.initial_radius <= 0.0
+        {
+            return Err(RuntimeError::InvalidOption {
+                what: "RegulateOptions: need tol >= 0, accept_tol >= 0 and initial_radius > 0",
+            });
+        }
+
+        // Parameters, bounds, scales.
+        let io = dims.i_offsets();
+        self.params.clear();
+        self.lo.clear();
+        self.hi.clear();
+        self.scale.clear();
+        if matches!(self.vary, Vary::Kq | Vary::Both) {
+            for k in 0..n_q {
+                let (a, b) = (m.kq_min()[k], m.kq_max()[k]);
+                if !(a.is_finite() && b.is_finite() && a > 0.0 && a <= b) {
+                    return Err(RuntimeError::InvalidModel {
+                        what: "stiffness bounds need 0 < kq_min <= kq_max, finite",
+                        index: k,
+                    });
+                }
+                self.params.push(io[1] + k);
+                self.lo.push(a);
+                self.hi.push(b);
+                self.scale.push(if b > a { b - a } else { b.max(1.0) });
+            }
+        }
+        if matches!(self.vary, Vary::Sigma | Vary::Both) {
+            let bounds = m.sigma_bounds();
+            if let Some((a, b)) = bounds {
+                mismatch("sigma_min", n_s, a.len())?;
+                mismatch("sigma_max", n_s, b.len())?;
+            }
+            for k in 0..n_s {
+                let (a, b) =
+                    bounds.map_or((f64::NEG_INFINITY, f64::INFINITY), |(a, b)| (a[k], b[k]));
+                if a.is_nan() || b.is_nan() || a > b {
+                    return Err(RuntimeError::InvalidModel {
+                        what: "synergy bounds need sigma_min <= sigma_max",
+                        index: k,
+                    });
+                }
+                self.params.push(io[2] + k);
+                self.lo.push(a);
+                self.hi.push(b);
+                self.scale.push(1.0);
+            }
+        }
+        for (c, &pk) in self.params.iter().enumerate() {
+            let v = phi_i0[pk];
+            if !(v >= self.lo[c] && v <= self.hi[c]) {
+                return Err(RuntimeError::OutOfBounds {
+                    index: pk,
+                    value: v,
+                    lower: self.lo[c],
+                    upper: self.hi[c],
+                });
+            }
+        }
+
+        // Weights.
+        let n2 = n_u * n_u;
+        self.target.clear();
+        self.target.extend_from_slice(target);
+        self.sqrt_wc.clear();
+        match &opts.compliance_weights {
+            Some(w) => {
+                mismatch("compliance_weights", n2, w.len())?;
+                if let Some(index) = w.iter().position(|x| !(x.is_finite() && *x >= 0.0)) {
+                    return Err(RuntimeError::InvalidTarget {
+                        what: "compliance weights must be finite and >= 0",
+                        index,
+                    });
+                }
+                self.sqrt_wc.extend(w.iter().map(|x| x.sqrt()));
+            }
+            None => {
+                let s = |i: usize| {
+                    if m.u_is_angle()[i] {
+                        m.residual_scale()[i]
+                    } else {
+                        1.0
+                    }
+                };
+                let mut nrm = 0.0;
+                for j in 0..n_u {
+                    for i in 0..n_u {
+                        nrm += (s(i) * s(j) * target[i + j * n_u]).powi(2);
+                    }
+                }
+                let nrm = nrm.sqrt();
+                self.sqrt_wc
+                    .extend((0..n2).map(|k| s(k % n_u) * s(k / n_u) / nrm));
+            }
+        }
+        self.target_norm = (0..n2)
+            .map(|k| (self.sqrt_wc[k] * target[k]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        self.target_norm_raw = target.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if !(self.target_norm > 0.0 && self.target_norm.is_finite()) {
+            return Err(RuntimeError::InvalidTarget {
+                what: "the (weighted) target compliance is zero",
+                index: 0,
+            });
+        }
+        if config.len() > self.cfg_capacity {
+            return Err(RuntimeError::InvalidOption {
+                what: "more configuration entries than the regulation workspace was built for",
+            });
+        }
+        self.cfg.clear();
+        for (e, en) in config.iter().enumerate() {
+            if m.chart_len() > 0 && (3..6).contains(&en.index) && n_u >= 6 {
+                return Err(RuntimeError::InvalidTarget {
+                    what: "configuration entry on a rotation coordinate: with a rotation chart they are local and 0 at every answer",
+                    index: e,
+                });
+            }
+            if en.index >= dims.n_d() {
+                return Err(RuntimeError::InvalidTarget {
+                    what: "configuration index out of range (>= n_d)",
+                    index: e,
+                });
+            }
+            if !(en.desired.is_finite() && en.weight.is_finite() && en.weight >= 0.0) {
+                return Err(RuntimeError::InvalidTarget {
+                    what: "configuration entry needs a finite value and a weight >= 0",
+                    index: e,
+                });
+            }
+            self.cfg.push((en.index, en.desired, en.weight.sqrt()));
+        }
+        mismatch("phi_d0", dims.n_d(), phi_d0.len())?;
+        Ok(())
+    }
+}
+
+/// The scalars of one history record (see [`super::IterationRecord`]).
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct RecordScalars {
+    pub(crate) iteration: usize,
+    pub(crate) compliance_residual: f64,
+    pub(crate) config_residual: f64,
+    pub(crate) objective: f64,
+    pub(crate) trust_radius: f64,
+    pub(crate) stationarity: f64,
+    pub(crate) constraint_violation: f64,
+    /// Parameters held on a bound, and active constraints, in this record.
+    pub(crate) n_bounds: usize,
+    pub(crate) n_constraints: usize,
+}
+
+/// The history: one record per outer iteration, in fixed-stride flat buffers
+/// (capacity: `max_iter + 1` records, the most the loop makes).
+#[derive(Debug, Clone)]
+pub(crate) struct History {
+    pub(crate) scalars: Vec<RecordScalars>,
+    /// φ_i indices of the parameters on a bound, stride n_p.
+    pub(crate) bounds: Vec<usize>,
+    /// Active constraints, stride `n_cons`.
+    pub(crate) constraints: Vec<ConstraintId>,
+    /// k_q (stride n_q) and σ (stride n_s).
+    pub(crate) kq: Vec<f64>,
+    pub(crate) sigma: Vec<f64>,
+    pub(crate) np: usize,
+    pub(crate) n_cons: usize,
+    pub(crate) n_q: usize,
+    pub(crate) n_s: usize,
+    pub(crate) len: usize,
+    pub(crate) capacity: usize,
+}
+
+/// Reserves exactly `n` entries, or reports the options as unusable (a `max_iter` too
+/// large for its history to fit in memory).
+fn reserved<T: Clone>(fill: T, n: usize) -> Result<Vec<T>, RuntimeError> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n)
+        .map_err(|_| RuntimeError::InvalidOption {
+            what: "RegulateOptions: max_iter too large to preallocate the regulation's history",
+        })?;
+    v.resize(n, fill);
+    Ok(v)
+}
+
+impl History {
+    fn new(
+        capacity: usize,
+        np: usize,
+        n_cons: usize,
+        n_q: usize,
+        n_s: usize,
+    ) -> Result<Self, RuntimeError> {
+        let times = |s: usize| {
+            capacity.checked_mul(s).ok_or(RuntimeError::InvalidOption {
+                what: "RegulateOptions: max_iter too large to preallocate the regulation's history",
+            })
+        };
+        let id = ConstraintId {
+            contact: 0,
+            kind: ContactConstraint::Pushing,
+        };
+        Ok(History {
+            scalars: reserved(RecordScalars::default(), capacity)?,
+            bounds: reserved(0, times(np)?)?,
+            constraints: reserved(id, times(n_cons)?)?,
+            kq: reserved(0.0, times(n_q)?)?,
+            sigma: reserved(0.0, times(n_s)?)?,
+            np,
+            n_cons,
+            n_q,
+            n_s,
+            len: 0,
+            capacity,
+        })
+    }
+}
+
+/// One record of the history, borrowed from the workspace (see
+/// [`super::IterationRecord`] for the fields' meaning).
+#[derive(Debug, Clone, Copy)]
+pub struct IterationView<'a> {
+    /// Trial points evaluated before this record (0: the start).
+    pub iteration: usize,
+    /// Relative compliance residual in the W_c metric.
+    pub compliance_residual: f64,
+    /// max √w |φ_m − φ_des| over the configuration terms.
+    pub config_residual: f64,
+    /// Objective l = ½ ‖r‖² (eq. 52).
+    pub objective: f64,
+    /// Trust radius for the next step, in scaled parameters.
+    pub trust_radius: f64,
+    /// Stationarity measure.
+    pub stationarity: f64,
+    /// Indices into φ_i of the parameters held on a bound.
+    pub active_bounds: &'a [usize],
+    /// With contact constraints: the active constraints that block steepest descent.
+    pub active_constraints: &'a [ConstraintId],
+    /// With contact constraints: the largest violation, N.
+    pub constraint_violation: f64,
+    /// Joint stiffness k_q of the state, N·mm/rad.
+    pub kq: &'a [f64],
+    /// Synergy references σ of the state, rad.
+    pub sigma: &'a [f64],
+}
+
+/// The preallocated workspace of the regulation (OpEn-style cache): the problem data,
+/// three state slots (current, trial, second-order correction), the outer Jacobian, the
+/// step buffers and the history, all sized once by [`RegulateWorkspace::new`].
+/// [`RegulateWorkspace::run`] then runs Algorithm 1 without a heap allocation for a
+/// model with `Const` dimensions (without contact constraints); the answer stays in the
+/// workspace (accessors below) until the next run, and
+/// [`RegulateWorkspace::report`] turns it into an owned [`super::RegulateReport`].
+///
+/// ```no_run
+/// # fn demo<M: graspc_runtime::GraspModel>(m: &M, phi_d0: &[f64], phi_i0: &[f64], target: &[f64])
+/// # where nalgebra::DefaultAllocator: graspc_runtime::ModelAllocator<M::D, M::I, M::U>,
+/// # {
+/// use graspc_runtime::regulate::{RegulateOptions, RegulateWorkspace, Vary};
+/// let mut ws = RegulateWorkspace::new(m, Vary::Kq, 0, &RegulateOptions::default()).unwrap();
+/// // no allocation from here on (compiled models)
+/// let out = ws
+///     .run(m, &graspc_runtime::Chart::initial(m), phi_d0, phi_i0, target, &[])
+///     .unwrap();
+/// let kq = ws.phi_i(); // the regulated φ_i
+/// # let _ = (out, kq);
+/// # }
+/// ```
+pub struct RegulateWorkspace<M: GraspModel>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    pub(crate) data: ProblemData,
+    pub(crate) states: [State<M>; 3],
+    /// Slot of the returned state after a run.
+    pub(crate) best: usize,
+    pub(crate) buf: Buffers,
+    pub(crate) hist: History,
+    /// The returned state's parameters on a bound and binding constraints.
+    pub(crate) active_bounds: Vec<usize>,
+    pub(crate) binding: Vec<ConstraintId>,
+    /// The last run's outcome (`None` before the first run).
+    pub(crate) summary: Option<RegulateSummary>,
+}
+
+/// The outer loop's vectors and matrices (column-major, n_res rows).
+pub(crate) struct Buffers {
+    /// ∂r/∂p̃ (n_res × n_p).
+    pub(crate) jac: Vec<f64>,
+    /// Its free columns.
+    pub(crate) jf: Vec<f64>,
+    /// Gradient Jᵀr, its projection for stationarity, the free-part gradient.
+    pub(crate) g: Vec<f64>,
+    pub(crate) gp: Vec<f64>,
+    pub(crate) gf: Vec<f64>,
+    pub(crate) fixed: Vec<bool>,
+    pub(crate) free: Vec<usize>,
+    pub(crate) free_now: Vec<usize>,
+    pub(crate) room: Vec<(f64, f64)>,
+    /// Active contact constraints (indices into the state's constraints).
+    pub(crate) act: Vec<usize>,
+    /// LM step on the free parameters, and steps in full coordinates: LM, Cauchy,
+    /// box-aware, the candidate, the best, the correction.
+    pub(crate) s_lm: Vec<f64>,
+    pub(crate) s_full: Vec<f64>,
+    pub(crate) s_c: Vec<f64>,
+    pub(crate) s_box: Vec<f64>,
+    pub(crate) cand: Vec<f64>,
+    pub(crate) best: Vec<f64>,
+    pub(crate) s2: Vec<f64>,
+    /// n_res vectors: J g, the model's linearisation, the second-order miss.
+    pub(crate) jg: Vec<f64>,
+    pub(crate) lin: Vec<f64>,
+    pub(crate) miss: Vec<f64>,
+    /// The constraints' values and rows (n_cons × n_free).
+    pub(crate) gv: Vec<f64>,
+    pub(crate) gm: Vec<f64>,
+    pub(crate) scratch: Scratch,
+}
+
+impl<M: GraspModel> RegulateWorkspace<M>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    /// Allocates the workspace for regulating `m` by `vary` with `opts`, for up to
+    /// `config_entries` configuration terms (eq. 52). The history holds
+    /// `opts.max_iter + 1` records. Errors: an unusable model
+    /// ([`RuntimeError::DimensionMismatch`]) or a `max_iter` whose history does not fit
+    /// in memory ([`RuntimeError::InvalidOption`]).
+    pub fn new(
+        m: &M,
+        vary: Vary,
+        config_entries: usize,
+        opts: &RegulateOptions,
+    ) -> Result<Self, RuntimeError> {
+        let dims = check_model(m)?;
+        let np = match vary {
+            Vary::Kq => dims.n_q,
+            Vary::Sigma => dims.n_s,
+            Vary::Both => dims.n_q + dims.n_s,
+        };
+        let n2 = dims.n_u * dims.n_u;
+        let n_res = n2 + config_entries;
+        let n_cons = if opts.contact_constraints {
+            3 * m.n_contacts()
+        } else {
+            0
+        };
+        let rows = n_res.max(n_cons);
+        let hist = History::new(
+            opts.max_iter.saturating_add(1),
+            np,
+            n_cons,
+            dims.n_q,
+            dims.n_s,
+        )?;
+        let data = ProblemData {
+            dims,
+            vary,
+            opts: opts.clone(),
+            params: Vec::with_capacity(np),
+            lo: Vec::with_capacity(np),
+            hi: Vec::with_capacity(np),
+            scale: Vec::with_capacity(np),
+            target: Vec::with_capacity(n2),
+            sqrt_wc: Vec::with_capacity(n2),
+            target_norm: f64::NAN,
+            target_norm_raw: f64::NAN,
+            cfg: Vec::with_capacity(config_entries),
+            cfg_capacity: config_entries,
+        };
+        let v = |n: usize| vec![0.0; n];
+        let buf = Buffers {
+            jac: v(n_res * np),
+            jf: v(n_res * np),
+            g: v(np),
+            gp: v(np),
+            gf: v(np),
+            fixed: vec![false; np],
+            free: Vec::with_capacity(np),
+            free_now: Vec::with_capacity(np),
+            room: vec![(0.0, 0.0); np],
+            act: Vec::with_capacity(n_cons),
+            s_lm: v(np),
+            s_full: v(np),
+            s_c: v(np),
+            s_box: v(np),
+            cand: v(np),
+            best: v(np),
+            s2: v(np),
+            jg: v(n_res),
+            lin: v(n_res),
+            miss: v(n_res),
+            gv: v(n_cons),
+            gm: v(n_cons * np),
+            scratch: Scratch::new(rows, np),
+        };
+        Ok(RegulateWorkspace {
+            data,
+            states: [
+                State::empty(m, n_res),
+                State::empty(m, n_res),
+                State::empty(m, n_res),
+            ],
+            best: 0,
+            buf,
+            hist,
+            active_bounds: Vec::with_capacity(np),
+            binding: Vec::with_capacity(n_cons),
+            summary: None,
+        })
+    }
+
+    /// The options the workspace was built with.
+    pub fn options(&self) -> &RegulateOptions {
+        &self.data.opts
+    }
+
+    /// The last run's outcome (`None` before the first run).
+    pub fn summary(&self) -> Option<&RegulateSummary> {
+        self.summary.as_ref()
+    }
+
+    /// Dependent variables at the last run's returned (best) state.
+    pub fn phi_d(&self) -> &[f64] {
+        self.states[self.best].phi_d.as_slice()
+    }
+
+    /// Independent variables at the returned state (the regulated k_q / σ inside).
+    pub fn phi_i(&self) -> &[f64] {
+        self.states[self.best].phi_i.as_slice()
+    }
+
+    /// The chart of the returned state.
+    pub fn chart(&self) -> Chart {
+        self.states[self.best].chart
+    }
+
+    /// C_g at the returned state (NaN if even the start could not be equilibrated).
+    pub fn compliance(&self) -> &OMatrix<f64, M::U, M::U> {
+        &self.states[self.best].c
+    }
+
+    /// Indices into φ_i of the parameters held on a bound at the returned state.
+    pub fn active_bounds(&self) -> &[usize] {
+        &self.active_bounds
+    }
+
+    /// With contact constraints: the constraints that bind at the returned state
+    /// (see also [`RegulateSummary::unstable`]).
+    pub fn binding_constraints(&self) -> &[ConstraintId] {
+        &self.binding
+    }
+
+    /// The last run's history: one record per outer iteration (see
+    /// [`super::RegulateReport::history`]).
+    pub fn history(&self) -> impl ExactSizeIterator<Item = IterationView<'_>> + '_ {
+        let h = &self.hist;
+        (0..h.len).map(move |k| {
+            let s = &h.scalars[k];
+            IterationView {
+                iteration: s.iteration,
+                compliance_residual: s.compliance_residual,
+                config_residual: s.config_residual,
+                objective: s.objective,
+                trust_radius: s.trust_radius,
+                stationarity: s.stationarity,
+                active_bounds: &h.bounds[k * h.np..k * h.np + s.n_bounds],
+                active_constraints: &h.constraints[k * h.n_cons..k * h.n_cons + s.n_constraints],
+                constraint_violation: s.constraint_violation,
+                kq: &h.kq[k * h.n_q..(k + 1) * h.n_q],
+                sigma: &h.sigma[k * h.n_s..(k + 1) * h.n_s],
+            }
+        })
+    }
+}
