@@ -30,7 +30,7 @@ fn main() -> Result<(), Error> {
     let r = model.run(req)??;
     println!(
         "regulate: {} after {} iterations, k_q = {:?}",
-        r.stop_reason, r.outer_iterations, r.state.kq
+        r.stop, r.outer_iterations, r.state.kq
     );
     for h in &r.history {
         println!("  {}", h.line());

@@ -4,12 +4,13 @@
 use std::path::{Path, PathBuf};
 
 use graspc_runtime::{
-    Chart, Dims, GraspModel, InnerOptions, InnerReport, ModelAllocator, RuntimeError,
+    Chart, Dims, GraspModel, InnerOptions, InnerStop, ModelAllocator, RuntimeError,
 };
 use nalgebra::{DMatrix, DefaultAllocator, OVector};
 use serde::{Deserialize, Serialize};
 
 use crate::errors::Error;
+use crate::stop::{Stop, StopReason};
 
 /// Which implementation evaluated the model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -417,10 +418,11 @@ pub struct SolveOutput {
     pub model: String,
     /// Which implementation ran.
     pub evaluation: Evaluation,
-    /// Whether the equilibrium solve converged.
-    pub converged: bool,
-    /// Why the solve stopped.
-    pub stop_reason: String,
+    /// Why the solve stopped, serialized as `converged` (whether the equilibrium solve
+    /// converged) and `stop_reason` (converged, iteration_limit, stalled,
+    /// active_set_cycle).
+    #[serde(flatten)]
+    pub stop: Stop<InnerStop>,
     /// The state.
     pub state: State,
     /// C_g (eq. 36), nested rows, n_u × n_u.
@@ -616,17 +618,6 @@ pub fn named<M: GraspModel>(
     }
 }
 
-fn stop_name(r: &InnerReport) -> String {
-    match r.stop {
-        graspc_runtime::InnerStop::Converged => "converged".into(),
-        graspc_runtime::InnerStop::IterationLimit => "iteration_limit".into(),
-        graspc_runtime::InnerStop::Stalled => "stalled".into(),
-        graspc_runtime::InnerStop::ActiveSetCycle => "active_set_cycle".into(),
-        #[allow(unreachable_patterns)]
-        _ => format!("{:?}", r.stop).to_lowercase(),
-    }
-}
-
 /// ‖E‖_∞ per row group, for messages.
 pub fn residual_groups<M: GraspModel>(
     m: &M,
@@ -727,7 +718,7 @@ where
     .map_err(|e| named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
     if !rep.converged() {
         return Err(Error::NoEquilibrium {
-            reason: stop_name(&rep),
+            reason: rep.stop.name().to_string(),
             groups: residual_groups(m, &chart, phi_d.as_slice(), phi_i.as_slice()),
             best: Some(Box::new(State::from_phi(
                 &d,
@@ -745,8 +736,7 @@ where
         physics,
         model: m.name().to_string(),
         evaluation,
-        converged: rep.converged(),
-        stop_reason: stop_name(&rep),
+        stop: Stop(rep.stop),
         state: State::from_phi(&d, &chart, phi_d.as_slice(), phi_i.as_slice()),
         asymmetry: asymmetry(&c),
         compliance: rows(&c),

@@ -8,6 +8,7 @@ use clap::{Parser, Subcommand};
 
 use graspc::api::{self, ComplianceJob, EvalJob, Inputs};
 use graspc::errors::Error;
+use graspc_runtime::regulate::OuterStop;
 
 mod example;
 mod figures;
@@ -569,7 +570,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             }
             let message = format!(
                 "the round trip did not recover the loaded state (regulation stopped: {})",
-                r.stop_reason
+                r.stop.name()
             );
             let code = graspc::errors::EXIT_NUMERICAL;
             if json {
@@ -647,13 +648,13 @@ fn regulate(a: graspc::regulation::RegulateArgs) -> Result<i32, Error> {
         // (kind `output`, exit 2) and leaves the old file intact
         let title = format!(
             "{}: regulate --vary {}\n{}, {} outer iterations",
-            out.model, vary, out.stop_reason, out.outer_iterations
+            out.model, vary, out.stop, out.outer_iterations
         );
         graspc::convergence::write(&out.convergence(title), file)?;
         note!("graspc: wrote {}", file.display());
     }
-    let failure = match out.stop_reason.as_str() {
-        "converged" if strict && !out.physics.valid => Some((
+    let failure = match out.stop.0 {
+        OuterStop::Converged if strict && !out.physics.valid => Some((
             "invalid_grasp",
             format!(
                 "the answer is not a valid grasp (--strict): {}",
@@ -661,8 +662,8 @@ fn regulate(a: graspc::regulation::RegulateArgs) -> Result<i32, Error> {
             ),
             graspc::errors::EXIT_INVALID,
         )),
-        "converged" => None,
-        "stationary_on_constraints" => Some((
+        OuterStop::Converged => None,
+        OuterStop::StationaryOnConstraints => Some((
             "unreachable",
             format!(
                 "no valid grasp reaches the target: the state shown is the closest valid one; binding: {}",
@@ -670,7 +671,7 @@ fn regulate(a: graspc::regulation::RegulateArgs) -> Result<i32, Error> {
             ),
             graspc::errors::EXIT_UNREACHED,
         )),
-        "no_valid_grasp" => Some((
+        OuterStop::NoValidGrasp => Some((
             "no_valid_grasp",
             format!(
                 "no valid grasp found from the start (violated: {}); the state shown violates the least",
@@ -678,14 +679,17 @@ fn regulate(a: graspc::regulation::RegulateArgs) -> Result<i32, Error> {
             ),
             graspc::errors::EXIT_UNREACHED,
         )),
-        r @ ("stationary" | "stationary_on_bounds") => Some((
+        r @ (OuterStop::Stationary | OuterStop::StationaryOnBounds) => Some((
             "unreachable",
-            format!("the target is not reachable: {r} (the state shown is the closest reachable)"),
+            format!(
+                "the target is not reachable: {} (the state shown is the closest reachable)",
+                r.name()
+            ),
             graspc::errors::EXIT_UNREACHED,
         )),
         other => Some((
             "not_converged",
-            format!("regulation did not converge: {other}"),
+            format!("regulation did not converge: {}", other.name()),
             graspc::errors::EXIT_NUMERICAL,
         )),
     };
@@ -706,7 +710,7 @@ fn regulate(a: graspc::regulation::RegulateArgs) -> Result<i32, Error> {
         sayln!(
             "model {}: {} after {} outer / {} inner iterations; ‖C_des − C_g‖/‖C_des‖ = {:.3e} (tol {:.3e}){}",
             out.model,
-            out.stop_reason,
+            out.stop,
             out.outer_iterations,
             out.inner_iterations,
             out.compliance_residual,

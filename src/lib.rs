@@ -50,6 +50,7 @@ pub mod loaded;
 pub mod output;
 pub mod place;
 pub mod regulation;
+pub mod stop;
 pub mod sweep;
 pub mod visuals;
 

@@ -11,6 +11,7 @@ use serde::Serialize;
 
 use crate::api::{self, Evaluation, Inputs, State};
 use crate::errors::Error;
+use crate::stop::Stop;
 
 /// Result of `regulate`.
 #[derive(Debug, Clone, Serialize)]
@@ -19,10 +20,11 @@ pub struct RegulateOutput {
     pub model: String,
     /// Which implementation ran.
     pub evaluation: Evaluation,
-    /// Whether the target was reached.
-    pub converged: bool,
-    /// converged, stationary_on_bounds, stationary, iteration_limit, inner_failure, stalled.
-    pub stop_reason: String,
+    /// Why the loop stopped, serialized as `converged` (whether the target was reached)
+    /// and `stop_reason` (converged, stationary_on_bounds, stationary, iteration_limit,
+    /// inner_failure, stalled, stationary_on_constraints, no_valid_grasp).
+    #[serde(flatten)]
+    pub stop: Stop<OuterStop>,
     /// The final (best) state.
     pub state: State,
     /// C_g at the final state.
@@ -183,23 +185,6 @@ pub fn history_output(
             sigma: h.sigma.clone(),
         })
         .collect()
-}
-
-/// Stop reason as a snake-case word.
-pub fn stop_name(s: OuterStop) -> String {
-    match s {
-        OuterStop::Converged => "converged",
-        OuterStop::StationaryOnBounds => "stationary_on_bounds",
-        OuterStop::Stationary => "stationary",
-        OuterStop::IterationLimit => "iteration_limit",
-        OuterStop::InnerFailure => "inner_failure",
-        OuterStop::Stalled => "stalled",
-        OuterStop::StationaryOnConstraints => "stationary_on_constraints",
-        OuterStop::NoValidGrasp => "no_valid_grasp",
-        #[allow(unreachable_patterns)]
-        _ => "other",
-    }
-    .to_string()
 }
 
 /// Parse `--vary`.
@@ -457,8 +442,7 @@ where
         physics,
         model: m.name().to_string(),
         evaluation,
-        converged: rep.converged(),
-        stop_reason: stop_name(rep.stop),
+        stop: Stop(rep.stop),
         state: State::from_phi(&d, &rep.chart, rep.phi_d.as_slice(), rep.phi_i.as_slice()),
         compliance: api::rows(&rep.compliance),
         target: api::rows(target),

@@ -398,8 +398,8 @@ impl Job for ChunkJob<'_> {
             };
             out.push(match res {
                 Ok((v, rows)) => {
-                    let exit_code = match v.get("stop_reason").and_then(Value::as_str) {
-                        Some("converged") | None => 0,
+                    let exit_code = match v.get("converged").and_then(Value::as_bool) {
+                        Some(true) | None => 0,
                         Some(_) if c.regulate.is_some() => crate::errors::EXIT_UNREACHED,
                         Some(_) => EXIT_NUMERICAL,
                     };

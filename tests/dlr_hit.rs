@@ -151,7 +151,7 @@ fn no_palm_or_phalanx_surface_reaches_the_ball() {
     };
     for (name, inputs, valid) in [("start", &start, true), ("loaded", &loaded, false)] {
         let (out, gaps) = surface_gaps(inputs);
-        assert!(out.converged, "{name}: {}", out.stop_reason);
+        assert!(out.stop.converged(), "{name}: {}", out.stop);
         assert_eq!(
             out.physics.valid, valid,
             "{name}: {:?}",

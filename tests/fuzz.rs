@@ -440,7 +440,7 @@ fn random_valid_models_at_random_states_give_finite_answers_or_named_errors() {
                         && all_finite(&out.state.q)
                         && all_finite(&out.state.f)
                 );
-                prop_assert!(out.converged);
+                prop_assert!(out.stop.converged());
             }
             Err(e) => {
                 // a singular grasp or no equilibrium is a named numerical failure

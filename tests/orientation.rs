@@ -147,7 +147,7 @@ fn wrench_imbalance(sys: &GraspSystem, out: &SolveOutput) -> [f64; 6] {
 const BALANCE_TOL: f64 = 1e-9;
 
 fn assert_balanced(sys: &GraspSystem, out: &SolveOutput, label: &str) {
-    assert!(out.converged, "{label}: not converged");
+    assert!(out.stop.converged(), "{label}: not converged");
     let e = wrench_imbalance(sys, out);
     let worst = e.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
     assert!(
@@ -274,8 +274,7 @@ fn the_issues_pinch3d_case_reaches_a_true_equilibrium_or_reports_failure() {
     let out = SolveOutput {
         model: "pinch3d".into(),
         evaluation: Evaluation::Compiled,
-        converged: true,
-        stop_reason: "converged".into(),
+        stop: graspc::stop::Stop(graspc::runtime::InnerStop::Converged),
         state,
         compliance: Vec::new(),
         equilibrium_residual: 0.0,

@@ -58,7 +58,7 @@ fn vi_c_printed_target_converges_within_30_outer_iterations_with_either_weightin
             plot: None,
         })
         .expect("regulation runs");
-        assert!(out.converged, "{weights}: stopped: {}", out.stop_reason);
+        assert!(out.stop.converged(), "{weights}: stopped: {}", out.stop);
         assert!(
             out.outer_iterations <= MAX_OUTER,
             "{weights}: {} outer iterations (> {MAX_OUTER})",

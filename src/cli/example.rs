@@ -43,10 +43,8 @@ pub struct RoundTrip {
     pub target_compliance: Vec<Vec<f64>>,
     /// Largest contact force in the loaded equilibrium.
     pub loaded_max_force: f64,
-    /// Stop reason of the regulation.
-    pub stop_reason: String,
-    /// The regulation's stop (what `stop_reason` names).
-    #[serde(skip)]
+    /// The regulation's stop, serialized as its name under `stop_reason`.
+    #[serde(rename = "stop_reason", serialize_with = "graspc::stop::as_name")]
     pub stop: graspc_runtime::regulate::OuterStop,
     /// Outer iterations.
     pub outer_iterations: usize,
@@ -246,7 +244,7 @@ where
         title: format!(
             "{}, Sec. VI-D round trip: k_q and σ towards the loaded C_g (δk_q = {dkq:+}, δσ = {dsigma:+})\n{}, {} outer iterations",
             m.name(),
-            graspc::regulation::stop_name(rep.stop),
+            rep.stop.name(),
             rep.outer_iterations
         ),
         history: graspc::regulation::history_output(&d, &rep, opts.contact_constraints),
@@ -274,7 +272,6 @@ where
         start_compliance: start.compliance,
         target_compliance: api::rows(&target),
         loaded_max_force: inf_norm(phi_d.as_slice()[f0..f0 + d.n_c].iter().copied()),
-        stop_reason: graspc::regulation::stop_name(rep.stop),
         stop: rep.stop,
         outer_iterations: rep.outer_iterations,
         kq_error: inf_norm((0..d.n_q).map(|k| rep.phi_i[k0 + k] - phi_i[k0 + k])),
@@ -388,7 +385,8 @@ pub fn table(r: &RoundTrip) -> String {
     ));
     s.push_str(&format!(
         "| regulation stop reason | {} ({} outer iterations) | converged |\n",
-        r.stop_reason, r.outer_iterations
+        r.stop.name(),
+        r.outer_iterations
     ));
     s.push_str(&format!(
         "| ‖C_g − C_target‖_F / ‖C_target‖_F | {:.2e} | implied by \"converged\" (W_c metric ≤ 1e-10); sets the bounds below |\n",
@@ -461,7 +459,7 @@ mod tests {
             "the loaded state is preloaded ({} N)",
             r.loaded_max_force
         );
-        assert_eq!(r.stop_reason, "converged");
+        assert_eq!(r.stop, graspc_runtime::regulate::OuterStop::Converged);
         // the recovered parameters are within what the remaining C_g error allows through
         // the tangent (first order, see `RoundTrip::kq_bound`); the bounds themselves must
         // be tight enough to mean something: k_q to better than 1 N·mm/rad (1 % of δk_q),

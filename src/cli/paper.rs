@@ -37,7 +37,7 @@
 //! [`Status::ExpectedToDiffer`] with that reason; every other failure is a
 //! [`Status::Fail`] and makes `graspc paper` exit non-zero.
 
-use graspc_runtime::regulate::{ConfigEntry, ConfigTarget, RegulateOptions, Vary};
+use graspc_runtime::regulate::{ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, Vary};
 use graspc_runtime::{Chart, GraspModel, InnerOptions};
 use nalgebra::{DMatrix, OVector};
 use serde::Serialize;
@@ -157,7 +157,8 @@ pub struct Solution {
 #[derive(Debug, Clone, Serialize)]
 pub struct ViB {
     /// graspc's σ-only result from σ = 0: stop reason.
-    pub stop_reason: String,
+    #[serde(serialize_with = "graspc::stop::as_name")]
+    pub stop_reason: OuterStop,
     /// Its relative compliance residual.
     pub residual: f64,
     /// Its σ.
@@ -165,7 +166,8 @@ pub struct ViB {
     /// Relative compliance residual at the paper's σ of (49) (k_q = 300).
     pub residual_at_paper_sigma: f64,
     /// The σ-only regulation started from the paper's σ of (49): stop reason.
-    pub from_paper_sigma_stop: String,
+    #[serde(serialize_with = "graspc::stop::as_name")]
+    pub from_paper_sigma_stop: OuterStop,
     /// Its outer iterations.
     pub from_paper_sigma_iterations: usize,
     /// Its σ.
@@ -385,7 +387,7 @@ pub fn regulations()
         )?;
         let title = format!(
             "rrr2d, {what}\n{}, {} outer iterations (the paper's W_c = I)",
-            o.stop_reason, o.outer_iterations
+            o.stop, o.outer_iterations
         );
         out.push((stem, title, o));
     }
@@ -1023,11 +1025,11 @@ pub fn run() -> Result<Report, Error> {
         )
     };
     let vi_b = ViB {
-        stop_reason: graspc::regulation::stop_name(rb.stop),
+        stop_reason: rb.stop,
         residual: rb.compliance_residual_raw,
         sigma: sig_b,
         residual_at_paper_sigma: res49,
-        from_paper_sigma_stop: graspc::regulation::stop_name(from49.stop),
+        from_paper_sigma_stop: from49.stop,
         from_paper_sigma_iterations: from49.outer_iterations,
         from_paper_sigma_sigma: sig_f,
         from_paper_sigma_residual: from49.compliance_residual_raw,
@@ -1253,12 +1255,12 @@ pub fn notes(r: &Report) -> String {
         "VI-B (σ only, target (45)): graspc from σ = 0 stops {} at σ = {} with relative residual {:.2e}.\n\
          At the paper's σ (49) = {} the residual is {:.2e}; the σ-only regulation started there stops {} after \
          {} iterations at σ = {} (residual {:.2e}).\nVerdict: {}\n\n",
-        b.stop_reason,
+        b.stop_reason.name(),
         v3(&b.sigma),
         b.residual,
         v3(&SIGMA_49),
         b.residual_at_paper_sigma,
-        b.from_paper_sigma_stop,
+        b.from_paper_sigma_stop.name(),
         b.from_paper_sigma_iterations,
         v3(&b.from_paper_sigma_sigma),
         b.from_paper_sigma_residual,
@@ -1407,11 +1409,11 @@ mod tests {
         let rep = Report {
             rows: t.0,
             vi_b: ViB {
-                stop_reason: String::new(),
+                stop_reason: OuterStop::Converged,
                 residual: 0.0,
                 sigma: [0.0; 3],
                 residual_at_paper_sigma: 0.0,
-                from_paper_sigma_stop: String::new(),
+                from_paper_sigma_stop: OuterStop::Converged,
                 from_paper_sigma_iterations: 0,
                 from_paper_sigma_sigma: [0.0; 3],
                 from_paper_sigma_residual: 0.0,

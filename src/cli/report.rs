@@ -73,7 +73,7 @@ pub fn solve_table(o: &SolveOutput, labels: &[String]) -> String {
             graspc::api::Evaluation::Compiled => "compiled",
             graspc::api::Evaluation::Interpreted => "interpreted",
         },
-        o.stop_reason,
+        o.stop,
         o.inner_iterations,
         o.equilibrium_residual,
         o.rcond
