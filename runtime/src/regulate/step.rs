@@ -16,6 +16,9 @@ use crate::validity::FORCE_TOLERANCE;
 /// steps (minimum-norm steps for rank-deficient Jacobians).
 pub(crate) const RANK_TOL: f64 = 1e-12;
 
+/// Columns shorter than this fraction of ‖A‖_F count as zero in the Jacobi SVD.
+const NEGLIGIBLE: f64 = 1e-14;
+
 /// Singular values below this fraction of the largest span the null space of the
 /// active contact constraints.
 const NULL_TOL: f64 = 1e-10;
@@ -121,12 +124,17 @@ impl Scratch {
 /// column-major `a` are uᵢ σᵢ (A V = U Σ), `v` (`n × n`) is orthogonal and `s[i]` =
 /// ‖aᵢ‖ = σᵢ (unsorted; n − rank of them are zero to rounding). Plane rotations
 /// orthogonalise every pair of columns until none is off by more than the unit roundoff
-/// relative to their norms (at most 60 sweeps; a few suffice at these sizes).
+/// relative to their norms (at most 60 sweeps; a few suffice at these sizes). A column
+/// whose norm falls below [`NEGLIGIBLE`] ‖A‖_F is left alone: it is rounding noise in a
+/// null direction (rank-deficient or wide A), whose rotations against another such
+/// column would never settle, and leaving it is a perturbation of A below
+/// 1e-14 ‖A‖_F ≤ 1e-14 √n σ_max, far below the steps' truncation at [`RANK_TOL`] σ_max.
 pub(crate) fn jacobi_svd(a: &mut [f64], m: usize, n: usize, v: &mut [f64], s: &mut [f64]) {
     v[..n * n].fill(0.0);
     for k in 0..n {
         v[k + k * n] = 1.0;
     }
+    let zero = NEGLIGIBLE * NEGLIGIBLE * norm_sq(&a[..m * n]);
     for _sweep in 0..60 {
         let mut rotated = false;
         for p in 0..n {
@@ -138,7 +146,7 @@ pub(crate) fn jacobi_svd(a: &mut [f64], m: usize, n: usize, v: &mut [f64], s: &m
                     beta += y * y;
                     gamma += x * y;
                 }
-                if gamma == 0.0 || alpha == 0.0 || beta == 0.0 {
+                if gamma == 0.0 || alpha <= zero || beta <= zero {
                     continue;
                 }
                 if gamma.abs() <= f64::EPSILON * sqrt(alpha) * sqrt(beta) {
