@@ -431,7 +431,7 @@ where
         config: &[super::ConfigEntry],
     ) -> Result<RegulateSummary, RuntimeError> {
         self.summary = None;
-        self.hist.len = 0;
+        self.hist.clear();
         self.active_bounds.clear();
         self.binding.clear();
         self.best = 0;
@@ -566,32 +566,9 @@ where
             let violated = cons_on && st.violation() > 0.0;
             {
                 let (rc, _, cfg) = pb.measures(st);
-                let h = &mut *hist;
-                if h.len < h.capacity {
-                    let k = h.len;
-                    let mut n_bounds = 0;
-                    for kk in 0..np {
-                        if b.fixed[kk] {
-                            h.bounds[k * h.np + n_bounds] = data.params[kk];
-                            n_bounds += 1;
-                        }
-                    }
-                    let n_constraints = if cons_on {
-                        b.act.len().min(h.n_cons)
-                    } else {
-                        0
-                    };
-                    for (a, &kk) in b.act.iter().take(n_constraints).enumerate() {
-                        h.constraints[k * h.n_cons + a] = ConstraintId {
-                            contact: st.cons[kk].0,
-                            kind: ContactConstraint::from(st.cons[kk].1),
-                        };
-                    }
-                    h.kq[k * n_q..(k + 1) * n_q]
-                        .copy_from_slice(&st.phi_i.as_slice()[k_off..k_off + n_q]);
-                    h.sigma[k * n_s..(k + 1) * n_s]
-                        .copy_from_slice(&st.phi_i.as_slice()[s_off..s_off + n_s]);
-                    h.scalars[k] = RecordScalars {
+                let cons = &st.cons;
+                hist.push(
+                    RecordScalars {
                         iteration: outer,
                         compliance_residual: rc,
                         config_residual: cfg,
@@ -599,11 +576,17 @@ where
                         trust_radius: radius,
                         stationarity: cos_max,
                         constraint_violation: if cons_on { st.violation() } else { 0.0 },
-                        n_bounds,
-                        n_constraints,
-                    };
-                    h.len += 1;
-                }
+                        n_bounds: 0,
+                        n_constraints: 0,
+                    },
+                    (0..np).filter(|&k| b.fixed[k]).map(|k| data.params[k]),
+                    b.act.iter().filter(|_| cons_on).map(|&k| ConstraintId {
+                        contact: cons[k].0,
+                        kind: ContactConstraint::from(cons[k].1),
+                    }),
+                    &st.phi_i.as_slice()[k_off..k_off + n_q],
+                    &st.phi_i.as_slice()[s_off..s_off + n_s],
+                );
             }
             if pb.converged(st) && !violated {
                 break OuterStop::Converged;
@@ -1093,6 +1076,21 @@ mod tests {
     use super::*;
     use crate::regulate::ConfigEntry;
     use crate::test_models::Toy2Dyn;
+
+    /// An iteration limit whose history cannot be reserved is a named error, not an
+    /// abort.
+    #[test]
+    fn an_unreservable_history_is_an_error() {
+        let m = Toy2Dyn::default();
+        let opts = RegulateOptions {
+            max_iter: usize::MAX,
+            ..RegulateOptions::default()
+        };
+        assert!(matches!(
+            RegulateWorkspace::new(&m, Vary::Kq, 0, &opts),
+            Err(RuntimeError::InvalidOption { .. })
+        ));
+    }
 
     /// The outer loop's Jacobian (scaled, weighted, with the configuration term) against
     /// central / one-sided differences of re-solved residuals.

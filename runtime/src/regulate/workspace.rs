@@ -347,7 +347,8 @@ pub(crate) struct RecordScalars {
 }
 
 /// The history: one record per outer iteration, in fixed-stride flat buffers
-/// (capacity: `max_iter + 1` records, the most the loop makes).
+/// (capacity: `max_iter + 1` records, the most the loop makes; reserved, not filled, so
+/// a large `max_iter` costs memory only for the records a run writes).
 #[derive(Debug, Clone)]
 pub(crate) struct History {
     pub(crate) scalars: Vec<RecordScalars>,
@@ -362,19 +363,63 @@ pub(crate) struct History {
     pub(crate) n_cons: usize,
     pub(crate) n_q: usize,
     pub(crate) n_s: usize,
-    pub(crate) len: usize,
     pub(crate) capacity: usize,
 }
 
-/// Reserves exactly `n` entries, or reports the options as unusable (a `max_iter` too
-/// large for its history to fit in memory).
-fn reserved<T: Clone>(fill: T, n: usize) -> Result<Vec<T>, RuntimeError> {
+impl History {
+    /// Forgets the records (keeps the room).
+    pub(crate) fn clear(&mut self) {
+        self.scalars.clear();
+        self.bounds.clear();
+        self.constraints.clear();
+        self.kq.clear();
+        self.sigma.clear();
+    }
+
+    /// Appends one record (within the reserved room: no allocation; ignored when full,
+    /// which the loop's iteration limit rules out): its scalars, the φ_i indices of the
+    /// parameters on a bound (at most n_p), the active constraints (at most `n_cons`),
+    /// k_q and σ.
+    pub(crate) fn push(
+        &mut self,
+        scalars: RecordScalars,
+        bounds: impl Iterator<Item = usize>,
+        constraints: impl Iterator<Item = ConstraintId>,
+        kq: &[f64],
+        sigma: &[f64],
+    ) {
+        if self.scalars.len() >= self.capacity {
+            return;
+        }
+        let (b0, c0) = (self.bounds.len(), self.constraints.len());
+        self.bounds.extend(bounds.take(self.np));
+        let n_bounds = self.bounds.len() - b0;
+        self.bounds.resize(b0 + self.np, 0);
+        self.constraints.extend(constraints.take(self.n_cons));
+        let n_constraints = self.constraints.len() - c0;
+        let pad = ConstraintId {
+            contact: 0,
+            kind: ContactConstraint::Pushing,
+        };
+        self.constraints.resize(c0 + self.n_cons, pad);
+        self.kq.extend_from_slice(&kq[..self.n_q]);
+        self.sigma.extend_from_slice(&sigma[..self.n_s]);
+        self.scalars.push(RecordScalars {
+            n_bounds,
+            n_constraints,
+            ..scalars
+        });
+    }
+}
+
+/// An empty vector with room for `n` entries, or the options reported as unusable (a
+/// `max_iter` too large for its history to fit in memory).
+fn reserved<T>(n: usize) -> Result<Vec<T>, RuntimeError> {
     let mut v = Vec::new();
     v.try_reserve_exact(n)
         .map_err(|_| RuntimeError::InvalidOption {
             what: "RegulateOptions: max_iter too large to preallocate the regulation's history",
         })?;
-    v.resize(n, fill);
     Ok(v)
 }
 
@@ -391,21 +436,16 @@ impl History {
                 what: "RegulateOptions: max_iter too large to preallocate the regulation's history",
             })
         };
-        let id = ConstraintId {
-            contact: 0,
-            kind: ContactConstraint::Pushing,
-        };
         Ok(History {
-            scalars: reserved(RecordScalars::default(), capacity)?,
-            bounds: reserved(0, times(np)?)?,
-            constraints: reserved(id, times(n_cons)?)?,
-            kq: reserved(0.0, times(n_q)?)?,
-            sigma: reserved(0.0, times(n_s)?)?,
+            scalars: reserved(capacity)?,
+            bounds: reserved(times(np)?)?,
+            constraints: reserved(times(n_cons)?)?,
+            kq: reserved(times(n_q)?)?,
+            sigma: reserved(times(n_s)?)?,
             np,
             n_cons,
             n_q,
             n_s,
-            len: 0,
             capacity,
         })
     }
@@ -651,7 +691,7 @@ where
     /// [`super::RegulateReport::history`]).
     pub fn history(&self) -> impl ExactSizeIterator<Item = IterationView<'_>> + '_ {
         let h = &self.hist;
-        (0..h.len).map(move |k| {
+        (0..h.scalars.len()).map(move |k| {
             let s = &h.scalars[k];
             IterationView {
                 iteration: s.iteration,
