@@ -169,11 +169,12 @@ macro_rules! model_tests {
                 }
             }
 
-            /// The portable fused kernel computes the same graph nodes with the same
-            /// operations as the three separate functions, so its outputs are
-            /// bit-identical to theirs (and so within 1e-12 of the interpreter, checked
-            /// above); it writes exactly the pattern's entries of the dense column-major
-            /// Jacobians and nothing else.
+            /// Away from the chart origin the portable fused kernel computes the same
+            /// graph nodes with the same operations as the three separate functions
+            /// (planar models: its own body; spatial models: `kernel_general`, which
+            /// calls them), so its outputs are bit-identical to theirs (and so within
+            /// 1e-12 of the interpreter, checked above); it writes exactly the pattern's
+            /// entries of the dense column-major Jacobians and nothing else.
             #[test]
             fn fused_kernel_equals_the_separate_functions_and_writes_only_the_pattern() {
                 let s = system();
@@ -225,77 +226,112 @@ macro_rules! model_tests {
             }
 
             /// The kernel as called (on a CPU with AVX2 + FMA the copy compiled for them,
-            /// whose fused multiply-adds round once instead of twice) equals the
-            /// interpreter to the same 1e-12 as the separate functions, and writes the
-            /// same entries as the portable kernel.
+            /// whose fused multiply-adds round once instead of twice) and its portable
+            /// copy equal the interpreter to the same 1e-12 as the separate functions
+            /// and write exactly the pattern's entries: at random points and, for
+            /// spatial models, at the chart origin ω = 0 (the rotation coordinates
+            /// u[3..6] zero), where the kernel is E and Φ* with ω substituted after the
+            /// differentiation (other arithmetic, the same values to rounding).
             #[test]
             fn dispatched_kernel_equals_the_interpreter() {
+                type Kernel = fn(
+                    &[f64; g::N_D],
+                    &[f64; g::N_I],
+                    &[f64; g::N_CHART],
+                    &mut [f64; g::N_D],
+                    Option<&mut [f64; g::N_D * g::N_D]>,
+                    Option<&mut [f64; g::N_D * g::N_I]>,
+                );
                 let s = system();
                 let it = graspc::codegen::Interpreted::new(s.clone());
                 let mut rng = Rng::new(6);
                 let mut work = Vec::new();
                 for _ in 0..60 {
-                    let phi = random_phi(&s, &mut rng);
+                    let mut phi = random_phi(&s, &mut rng);
                     let ch = chart(&random_chart(&s, &mut rng));
-                    let pd: [f64; g::N_D] = phi[..g::N_D].try_into().expect("φ_d");
-                    let pi: [f64; g::N_I] = phi[g::N_D..].try_into().expect("φ_i");
-                    let mut e = [0.0; g::N_D];
-                    let mut jd = vec![f64::NAN; g::N_D * g::N_D];
-                    let mut ji = vec![f64::NAN; g::N_D * g::N_I];
-                    g::kernel(
-                        &pd,
-                        &pi,
-                        &ch,
-                        &mut e,
-                        Some((&mut jd[..]).try_into().expect("n_d²")),
-                        Some((&mut ji[..]).try_into().expect("n_d n_i")),
-                    );
-                    let mut b = vec![0.0; g::N_D];
-                    it.residual(&vars(&phi, &ch), &mut work, &mut b);
-                    for i in 0..g::N_D {
-                        assert!(
-                            rel(e[i], b[i], 1.0) <= 1e-12,
-                            "E row {i}: {} vs {}",
-                            e[i],
-                            b[i]
-                        );
+                    for at_origin in [false, true] {
+                        if at_origin {
+                            if g::PLANAR {
+                                continue;
+                            }
+                            phi[3..6].fill(0.0);
+                        }
+                        let pd: [f64; g::N_D] = phi[..g::N_D].try_into().expect("φ_d");
+                        let pi: [f64; g::N_I] = phi[g::N_D..].try_into().expect("φ_i");
+                        let mut re = vec![0.0; g::N_D];
+                        it.residual(&vars(&phi, &ch), &mut work, &mut re);
+                        let mut rd = vec![0.0; g::PHI_D_STAR_NNZ];
+                        it.phi_d_star_nz(&vars(&phi, &ch), &mut work, &mut rd);
+                        let mut ri = vec![0.0; g::PHI_I_STAR_NNZ];
+                        it.phi_i_star_nz(&vars(&phi, &ch), &mut work, &mut ri);
+                        let kernels: [(&str, Kernel); 2] = [
+                            ("kernel", g::kernel),
+                            ("kernel_portable", g::kernel_portable),
+                        ];
+                        for (name, kernel) in kernels {
+                            let mut e = [0.0; g::N_D];
+                            // sentinels: NaN where nothing may be written
+                            let mut jd = vec![f64::NAN; g::N_D * g::N_D];
+                            let mut ji = vec![f64::NAN; g::N_D * g::N_I];
+                            kernel(
+                                &pd,
+                                &pi,
+                                &ch,
+                                &mut e,
+                                Some((&mut jd[..]).try_into().expect("n_d²")),
+                                Some((&mut ji[..]).try_into().expect("n_d n_i")),
+                            );
+                            for i in 0..g::N_D {
+                                assert!(
+                                    rel(e[i], re[i], 1.0) <= 1e-12,
+                                    "{name} (origin {at_origin}) E row {i}: {} vs {}",
+                                    e[i],
+                                    re[i]
+                                );
+                            }
+                            let mut e_only = [f64::NAN; g::N_D];
+                            kernel(&pd, &pi, &ch, &mut e_only, None, None);
+                            assert_eq!(
+                                e_only.map(f64::to_bits),
+                                e.map(f64::to_bits),
+                                "{name} (origin {at_origin}): E alone"
+                            );
+                            for (store, n, rows, cols, reference, what) in [
+                                (
+                                    &jd,
+                                    g::N_D,
+                                    &g::PHI_D_STAR_ROWS[..],
+                                    &g::PHI_D_STAR_COLS[..],
+                                    &rd,
+                                    "Φ_d*",
+                                ),
+                                (
+                                    &ji,
+                                    g::N_D,
+                                    &g::PHI_I_STAR_ROWS[..],
+                                    &g::PHI_I_STAR_COLS[..],
+                                    &ri,
+                                    "Φ_i*",
+                                ),
+                            ] {
+                                let mut written = vec![false; store.len()];
+                                for k in 0..reference.len() {
+                                    let at = cols[k] as usize * n + rows[k] as usize;
+                                    assert!(
+                                        rel(store[at], reference[k], 1.0) <= 1e-12,
+                                        "{name} (origin {at_origin}) {what} nz {k}: {} vs {}",
+                                        store[at],
+                                        reference[k]
+                                    );
+                                    written[at] = true;
+                                }
+                                assert!(
+                                    store.iter().zip(&written).all(|(v, &w)| w || v.is_nan()),
+                                    "{name} (origin {at_origin}) wrote {what} outside its pattern"
+                                );
+                            }
+                        }
                     }
-                    let mut b = vec![0.0; g::PHI_D_STAR_NNZ];
-                    it.phi_d_star_nz(&vars(&phi, &ch), &mut work, &mut b);
-                    for k in 0..b.len() {
-                        let at = g::PHI_D_STAR_COLS[k] as usize * g::N_D
-                            + g::PHI_D_STAR_ROWS[k] as usize;
-                        assert!(
-                            rel(jd[at], b[k], 1.0) <= 1e-12,
-                            "Φ_d* nz {k}: {} vs {}",
-                            jd[at],
-                            b[k]
-                        );
-                    }
-                    let mut b = vec![0.0; g::PHI_I_STAR_NNZ];
-                    it.phi_i_star_nz(&vars(&phi, &ch), &mut work, &mut b);
-                    for k in 0..b.len() {
-                        let at = g::PHI_I_STAR_COLS[k] as usize * g::N_D
-                            + g::PHI_I_STAR_ROWS[k] as usize;
-                        assert!(
-                            rel(ji[at], b[k], 1.0) <= 1e-12,
-                            "Φ_i* nz {k}: {} vs {}",
-                            ji[at],
-                            b[k]
-                        );
-                    }
-                    let mut jd_p = vec![f64::NAN; g::N_D * g::N_D];
-                    let mut ji_p = vec![f64::NAN; g::N_D * g::N_I];
-                    g::kernel_portable(
-                        &pd,
-                        &pi,
-                        &ch,
-                        &mut e,
-                        Some((&mut jd_p[..]).try_into().expect("n_d²")),
-                        Some((&mut ji_p[..]).try_into().expect("n_d n_i")),
-                    );
-                    assert!(jd.iter().zip(&jd_p).all(|(a, b)| a.is_nan() == b.is_nan()));
-                    assert!(ji.iter().zip(&ji_p).all(|(a, b)| a.is_nan() == b.is_nan()));
                 }
             }
 

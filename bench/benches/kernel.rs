@@ -16,7 +16,10 @@
 //!
 //! and the tangent + C_g (kernel, dense LU, condition estimate, solves) for scale.
 //! Inputs cycle through 16 states near the model's equilibrium, so no call sees the
-//! previous one's arguments.
+//! previous one's arguments. For spatial models the states are at the chart origin
+//! ω = 0, where the runtime evaluates Jacobians (it re-centres the chart first) and
+//! where the generated kernel is specialised; one more row times the kernel away from
+//! it (`kernel_general`, the separate functions), at states with ω perturbed as well.
 //!
 //! `cargo bench -p graspc-bench --bench kernel -- kernel`
 
@@ -77,6 +80,16 @@ macro_rules! bench_model {
                 (pd, pi)
             })
             .collect();
+        // the runtime asks for Jacobians at the chart origin ω = 0 of a spatial model (it
+        // re-centres first), where the kernel is specialised: every row but the last
+        // evaluates there; the general path keeps the perturbed ω
+        let general = points.clone();
+        let mut points = points;
+        if !g::PLANAR {
+            for (pd, _) in points.iter_mut() {
+                pd[3..6].fill(0.0);
+            }
+        }
         let mut e = [0.0; g::N_D];
         let mut jd = vec![0.0; g::N_D * g::N_D];
         let mut ji = vec![0.0; g::N_D * g::N_I];
@@ -94,6 +107,18 @@ macro_rules! bench_model {
                 g::kernel(black_box(pd), pi, &ch, &mut e, Some(&mut *jd), Some(&mut *ji));
             })
         });
+        if !g::PLANAR {
+            let mut at_g = 0usize;
+            grp.bench_function("graspc fused kernel away from the chart origin (kernel_general)", |b| {
+                let jd: &mut [f64; g::N_D * g::N_D] = (&mut jd[..]).try_into().expect("n_d²");
+                let ji: &mut [f64; g::N_D * g::N_I] = (&mut ji[..]).try_into().expect("n_d n_i");
+                b.iter(|| {
+                    at_g = (at_g + 1) % N_POINTS;
+                    let (pd, pi) = &general[at_g];
+                    g::kernel(black_box(pd), pi, &ch, &mut e, Some(&mut *jd), Some(&mut *ji));
+                })
+            });
+        }
         grp.bench_function("graspc fused kernel, portable copy", |b| {
             let jd: &mut [f64; g::N_D * g::N_D] = (&mut jd[..]).try_into().expect("n_d²");
             let ji: &mut [f64; g::N_D * g::N_I] = (&mut ji[..]).try_into().expect("n_d n_i");

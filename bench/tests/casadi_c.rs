@@ -26,6 +26,23 @@ fn check<M: GraspModel>(m: &M, name: &str) {
     for (k, x) in pd.iter_mut().enumerate() {
         *x += 0.01 * m.variable_scale()[k] * ((k % 7) as f64 - 3.0);
     }
+    check_at(m, name, &mut three, &mut fused, &pd);
+    if m.chart_len() > 0 {
+        // the chart origin ω = 0 of a spatial model, where the kernel is specialised
+        // (and where the benchmark evaluates both sides)
+        pd[3..6].fill(0.0);
+        check_at(m, name, &mut three, &mut fused, &pd);
+    }
+}
+
+fn check_at<M: GraspModel>(
+    m: &M,
+    name: &str,
+    three: &mut [graspc_bench::Function],
+    fused: &mut graspc_bench::Function,
+    pd: &[f64],
+) {
+    let d = m.dims();
     let mut pi = vec![0.0; d.n_i()];
     let [_, k0, s0] = d.i_offsets();
     for (k, kq) in m.kq0().iter().enumerate() {
@@ -37,10 +54,10 @@ fn check<M: GraspModel>(m: &M, name: &str) {
     let mut e = vec![0.0; d.n_d()];
     let mut jd = vec![0.0; d.n_d() * d.n_d()];
     let mut ji = vec![0.0; d.n_d() * d.n_i()];
-    m.evaluate(&ch, &pd, &pi, &mut e, Some((&mut jd, &mut ji)));
-    fused.call(&pd, &pi, &ch);
+    m.evaluate(&ch, pd, &pi, &mut e, Some((&mut jd, &mut ji)));
+    fused.call(pd, &pi, &ch);
     for f in three.iter_mut() {
-        f.call(&pd, &pi, &ch);
+        f.call(pd, &pi, &ch);
     }
     let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1.0);
     let out = fused.outputs();

@@ -434,9 +434,20 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
     let g = &sys.graph;
     let sz = sys.sizes;
     let (n_d, n_phi) = (sz.n_d(), sz.n_phi());
-    let jd: Vec<Id> = sys.phi_d_star.iter().map(|&(_, _, e)| e).collect();
-    let ji: Vec<Id> = sys.phi_i_star.iter().map(|&(_, _, e)| e).collect();
-    let mut outputs = sys.residual.clone();
+    // at the chart origin for spatial models (`GraspSystem::at_origin`)
+    let (res, jd, ji): (Vec<Id>, Vec<Id>, Vec<Id>) = match &sys.at_origin {
+        Some(o) => (
+            o.residual.clone(),
+            o.phi_d_star.clone(),
+            o.phi_i_star.clone(),
+        ),
+        None => (
+            sys.residual.clone(),
+            sys.phi_d_star.iter().map(|&(_, _, e)| e).collect(),
+            sys.phi_i_star.iter().map(|&(_, _, e)| e).collect(),
+        ),
+    };
+    let mut outputs = res.clone();
     outputs.extend(&jd);
     outputs.extend(&ji);
     let mut em = Emitter::new(g, Args::Split { n_d, n_phi }, &outputs);
@@ -446,7 +457,7 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
     const D: u8 = 2;
     const I: u8 = 4;
     let mut mask: HashMap<Id, u8> = HashMap::new();
-    for (ids, bit) in [(&sys.residual, E), (&jd, D), (&ji, I)] {
+    for (ids, bit) in [(&res, E), (&jd, D), (&ji, I)] {
         for &o in ids {
             *mask.entry(o).or_default() |= bit;
         }
@@ -463,7 +474,7 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
     };
     // each output's statements just before its store (see `Emitter::post_order`)
     let mut e_stmts = Vec::new();
-    for (k, &o) in sys.residual.iter().enumerate() {
+    for (k, &o) in res.iter().enumerate() {
         e_stmts.extend(em.stmts(&[o], &|id| group(id) == E, true));
         let k = lit_usize(k);
         let v = em.value(o);
@@ -472,14 +483,14 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
     let both: Vec<Id> = jd.iter().chain(&ji).copied().collect();
     let shared = em.stmts(&both, &|id| group(id) == D | I, true);
     let mut d_stmts = Vec::new();
-    for &(r, c, o) in &sys.phi_d_star {
+    for (&(r, c, _), &o) in sys.phi_d_star.iter().zip(&jd) {
         d_stmts.extend(em.stmts(&[o], &|id| group(id) == D, false));
         let k = lit_usize(c * n_d + r);
         let v = em.value(o);
         d_stmts.push(quote!(jd[#k] = #v;));
     }
     let mut i_stmts = Vec::new();
-    for &(r, c, o) in &sys.phi_i_star {
+    for (&(r, c, _), &o) in sys.phi_i_star.iter().zip(&ji) {
         i_stmts.extend(em.stmts(&[o], &|id| group(id) == I, false));
         let k = lit_usize(c * n_d + r);
         let v = em.value(o);
@@ -499,8 +510,7 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
          multiply-add, so the results differ from the portable copy's by rounding). {}",
         count_doc(&count)
     );
-    let phi_i_arg = if sys
-        .residual
+    let phi_i_arg = if res
         .iter()
         .chain(&jd)
         .chain(&ji)
@@ -510,6 +520,59 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
     } else {
         ident("_phi_i")
     };
+    // Spatial models: the body is E and Φ* at the chart origin ω = 0, where the runtime
+    // evaluates Jacobians (it re-centres first); any other φ takes the general functions.
+    let (guard, general, origin_doc) = match &sys.at_origin {
+        Some(o) => {
+            let [a, b, c] = o.omega.map(lit_usize);
+            (
+                quote! {
+                    if phi_d[#a] != 0.0 || phi_d[#b] != 0.0 || phi_d[#c] != 0.0 {
+                        kernel_general(phi_d, phi_i, chart, e, jd, ji);
+                        return;
+                    }
+                },
+                quote! {
+                    /// E, Φ_d* and Φ_i* at any φ (the rotation coordinates ω ≠ 0 included),
+                    /// written like `kernel`'s: the separate functions `residual`,
+                    /// `phi_d_star` and `phi_i_star`, their non-zeros scattered into the
+                    /// pattern's entries.
+                    pub fn kernel_general(
+                        phi_d: &[f64; N_D],
+                        phi_i: &[f64; N_I],
+                        chart: &[f64; N_CHART],
+                        e: &mut [f64; N_D],
+                        jd: Option<&mut [f64; N_D * N_D]>,
+                        ji: Option<&mut [f64; N_D * N_I]>,
+                    ) {
+                        let mut phi = [0.0; N_PHI];
+                        phi[..N_D].copy_from_slice(phi_d);
+                        phi[N_D..].copy_from_slice(phi_i);
+                        residual(&phi, chart, e);
+                        if let Some(jd) = jd {
+                            let mut nz = [0.0; PHI_D_STAR_NNZ];
+                            phi_d_star(&phi, chart, &mut nz);
+                            for (k, v) in nz.iter().enumerate() {
+                                let (r, c) = (PHI_D_STAR_ROWS[k] as usize, PHI_D_STAR_COLS[k] as usize);
+                                jd[c * N_D + r] = *v;
+                            }
+                        }
+                        if let Some(ji) = ji {
+                            let mut nz = [0.0; PHI_I_STAR_NNZ];
+                            phi_i_star(&phi, chart, &mut nz);
+                            for (k, v) in nz.iter().enumerate() {
+                                let (r, c) = (PHI_I_STAR_ROWS[k] as usize, PHI_I_STAR_COLS[k] as usize);
+                                ji[c * N_D + r] = *v;
+                            }
+                        }
+                    }
+                },
+                " At the chart origin (the rotation coordinates ω = u[3..6] all 0, where the                  runtime evaluates Jacobians: it re-centres the chart first) the code is E and                  Φ* with ω replaced by 0 after the differentiation, R(ω) = I and its                  derivatives constants; any other φ is passed to `kernel_general`.",
+            )
+        }
+        None => (quote!(), quote!(), ""),
+    };
+    let doc = format!("{doc}{origin_doc}");
     // The body is generic over the multiply-add (`math::MulAdd`): std builds for x86-64
     // without `fma` enabled at compile time also compile it for AVX2 + FMA and choose
     // that copy at run time when the CPU has both (the detection is cached by std).
@@ -523,6 +586,7 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
             jd: Option<&mut [f64; N_D * N_D]>,
             ji: Option<&mut [f64; N_D * N_I]>,
         ) {
+            #guard
             #[cfg(all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma")))]
             if std::is_x86_feature_detected!("fma") && std::is_x86_feature_detected!("avx2") {
                 // SAFETY: the CPU has the two features `kernel_fma` is compiled for
@@ -542,8 +606,10 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
             jd: Option<&mut [f64; N_D * N_D]>,
             ji: Option<&mut [f64; N_D * N_I]>,
         ) {
+            #guard
             kernel_body::<math::Plain>(phi_d, phi_i, chart, e, jd, ji);
         }
+        #general
         /// `kernel` compiled for AVX2 + FMA, every sum of a single-use product one fused
         /// multiply-add.
         ///
@@ -1476,8 +1542,13 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     header.push_str(
         "// Units: mm, N, rad, N·mm, N·mm/rad, N/mm. Depends on `core`, a math shim and, for the\n// model type at the end (`GraspModel`), the `graspc-runtime` crate (no_std, no heap).\n",
     );
+    let at = if sys.at_origin.is_some() {
+        " at the chart origin ω = 0"
+    } else {
+        ""
+    };
     header.push_str(&format!(
-        "// Operation count: {kernel_ops} for E + Φ_d* + Φ_i* in the fused `kernel` ({separate} in the three\n// separate functions); Φ_d* has {} and Φ_i* {} structural non-zeros.\n",
+        "// Operation count: {kernel_ops} for E + Φ_d* + Φ_i* in the fused `kernel`{at} ({separate} in the three\n// separate functions); Φ_d* has {} and Φ_i* {} structural non-zeros.\n",
         sys.phi_d_star.len(),
         sys.phi_i_star.len()
     ));

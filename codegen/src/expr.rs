@@ -448,6 +448,55 @@ impl Graph {
         outputs.iter().map(|&o| tangent(self, &dot, o)).collect()
     }
 
+    /// The outputs with some variables replaced by constants (`values[k] = (variable,
+    /// value)`), rebuilt through the simplifying constructors so that everything the
+    /// constants decide folds away (sin 0 = 0, x·0 = 0, ...). Nodes that depend on no
+    /// replaced variable are kept as they are.
+    pub fn substitute(&mut self, outputs: &[Id], values: &[(usize, f64)]) -> Vec<Id> {
+        let order = self.reachable(outputs);
+        let mut map: HashMap<Id, Id> = HashMap::with_capacity(order.len());
+        for &(v, x) in values {
+            let var = self.var(v);
+            let c = self.constant(x);
+            map.insert(var, c);
+        }
+        let vars: Vec<u32> = values
+            .iter()
+            .map(|&(v, _)| u32::try_from(v).unwrap_or(u32::MAX))
+            .collect();
+        let get = |map: &HashMap<Id, Id>, id: Id| map.get(&id).copied().unwrap_or(id);
+        for id in order {
+            if !vars.iter().any(|&v| self.depends_on(id, v)) {
+                continue;
+            }
+            let n = match self.node(id) {
+                Node::Add(a, b) => {
+                    let (a, b) = (get(&map, a), get(&map, b));
+                    self.add(a, b)
+                }
+                Node::Mul(a, b) => {
+                    let (a, b) = (get(&map, a), get(&map, b));
+                    self.mul(a, b)
+                }
+                Node::Neg(a) => {
+                    let a = get(&map, a);
+                    self.neg(a)
+                }
+                Node::Sin(a) => {
+                    let a = get(&map, a);
+                    self.sin(a)
+                }
+                Node::Cos(a) => {
+                    let a = get(&map, a);
+                    self.cos(a)
+                }
+                Node::Const(_) | Node::Var(_) => continue,
+            };
+            map.insert(id, n);
+        }
+        outputs.iter().map(|&o| get(&map, o)).collect()
+    }
+
     /// The nodes the given outputs need, in topological (handle) order, without
     /// constants and variables.
     pub fn reachable(&self, outputs: &[Id]) -> Vec<Id> {

@@ -212,9 +212,28 @@ pub struct GraspSystem {
     /// variables after the chart (`n_phi + rotation chart + j`), and [`GraspSystem::chart0`]
     /// ends with their start values.
     pub unilateral: Vec<Unilateral>,
+    /// E, Φ_d* and Φ_i* at the chart origin ω = 0 of a spatial model (`None` for planar
+    /// ones), the outputs of the fused kernel there.
+    pub at_origin: Option<AtOrigin>,
     /// Per unilateral contact: its penetration δ = nᵀ p_oh,lin − g, mm (> 0: the contact
     /// would overlap the object; it is closed at an equilibrium iff it pushes).
     pub penetration: Vec<Id>,
+}
+
+/// E and Φ* of a spatial [`GraspSystem`] at the chart origin: ω = (u_4, u_5, u_6)
+/// replaced by 0 after the differentiation ([`Graph::substitute`]), so R(ω) = I and
+/// its derivatives are constants. Same order and pattern as the general outputs (an
+/// entry that folds to the constant 0 there is still an entry).
+#[derive(Debug, Clone)]
+pub struct AtOrigin {
+    /// φ's indices of ω.
+    pub omega: [usize; 3],
+    /// E at ω = 0, n_d rows.
+    pub residual: Vec<Id>,
+    /// Φ_d*'s non-zeros at ω = 0, in [`GraspSystem::phi_d_star`]'s order.
+    pub phi_d_star: Vec<Id>,
+    /// Φ_i*'s non-zeros at ω = 0, in [`GraspSystem::phi_i_star`]'s order.
+    pub phi_i_star: Vec<Id>,
 }
 
 /// A unilateral contact of a [`GraspSystem`] (DESIGN.md, "Unilateral contacts").
@@ -616,12 +635,38 @@ impl GraspSystem {
             residual.push(g.sub(e, st));
         }
 
-        // Φ* (exact)
+        // Φ* (exact). The first n_u + n_q rows of E are w + ᵛG f and τ − Jᵀf, that is
+        // −∂V/∂x_r (plus a variable) for the contact potential V = fᵀ p_oh(u, q) and
+        // x = (u, q), because ᵛG = −(∂p_oh/∂u)ᵀ and J = ∂p_oh/∂q exactly (above). Their
+        // (u, q) columns are therefore the Hessian −∂²V/∂x_r∂x_c, symmetric as a function
+        // of φ: an entry below the diagonal is the one above it, computed once.
+        let n_h = sz.n_u + sz.n_q;
+        let hess_index = |v: usize| -> Option<usize> {
+            if v < sz.n_u {
+                Some(v)
+            } else if (sz.q(0)..sz.q(0) + sz.n_q).contains(&v) {
+                Some(sz.n_u + v - sz.q(0))
+            } else {
+                None
+            }
+        };
+        let mut hess: Vec<Vec<Option<Id>>> = vec![vec![None; n_h]; n_h];
         let mut phi_d_star = Vec::new();
         let mut phi_i_star = Vec::new();
         for (r, &e) in residual.iter().enumerate() {
             for v in 0..sz.n_phi() {
-                let d = g.diff(e, v);
+                let h = hess_index(v).filter(|_| r < n_h);
+                let d = match h {
+                    // the mirrored entry (c, x_r); none: it was a structural zero
+                    Some(c) if c < r => match hess[c][r] {
+                        Some(m) => m,
+                        None => continue,
+                    },
+                    _ => g.diff(e, v),
+                };
+                if let Some(c) = h {
+                    hess[r][c] = (!g.is_zero(d)).then_some(d);
+                }
                 if g.is_zero(d) {
                     continue;
                 }
@@ -632,6 +677,31 @@ impl GraspSystem {
                 }
             }
         }
+
+        // the fused kernel's outputs at the chart origin ω = 0 (spatial models): the
+        // runtime re-centres the chart before it asks for Jacobians, so E and Φ* are
+        // needed there with ω substituted after the differentiation (R(ω) = I, its
+        // derivatives constants) and everything that decides folded away
+        let at_origin = match kind {
+            Kind::Planar => None,
+            Kind::Spatial => {
+                let omega = [sz.u(3), sz.u(4), sz.u(5)];
+                let vals: Vec<(usize, f64)> = omega.iter().map(|&v| (v, 0.0)).collect();
+                let ids: Vec<Id> = residual
+                    .iter()
+                    .copied()
+                    .chain(phi_d_star.iter().map(|e| e.2))
+                    .chain(phi_i_star.iter().map(|e| e.2))
+                    .collect();
+                let mut at = g.substitute(&ids, &vals).into_iter();
+                Some(AtOrigin {
+                    omega,
+                    residual: at.by_ref().take(residual.len()).collect(),
+                    phi_d_star: at.by_ref().take(phi_d_star.len()).collect(),
+                    phi_i_star: at.collect(),
+                })
+            }
+        };
 
         // named blocks (eq. 29 and DESIGN.md's Q_g)
         let dense = |g: &mut Graph, outs: &[Id], vars: &[usize]| -> Vec<Id> {
@@ -787,6 +857,7 @@ impl GraspSystem {
             chart0.extend(delta0.iter().map(|&d| if d >= -tol { 1.0 } else { 0.0 }));
         }
         GraspSystem {
+            at_origin,
             penetration,
             unilateral,
             model,
