@@ -1,5 +1,7 @@
 //! `graspc bench MODEL`: the speed of a model's kernel (E + Φ_d* + Φ_i* in one
-//! evaluation, [`GraspModel::evaluate`]) and of the equilibrium solve on this machine.
+//! evaluation, [`GraspModel::evaluate`], at states near the start; for spatial models
+//! at the chart origin ω = 0, where the solvers evaluate it) and of the equilibrium
+//! solve on this machine.
 
 use std::time::Instant;
 
@@ -80,6 +82,19 @@ where
                 .collect()
         })
         .collect();
+    // the kernel at the chart origin ω = 0 of a spatial model, where the solvers ask
+    // for Jacobians (they re-centre the chart first) and the generated kernel is
+    // specialised; the solves start from the perturbed states themselves
+    let kernel_points: Vec<Vec<f64>> = points
+        .iter()
+        .map(|p| {
+            let mut p = p.clone();
+            if m.chart_len() > 0 {
+                p[3..6].fill(0.0);
+            }
+            p
+        })
+        .collect();
     let mut e = vec![0.0; nd];
     let mut jd = vec![0.0; nd * nd];
     let mut ji = vec![0.0; nd * ni];
@@ -91,7 +106,7 @@ where
             at = (at + 1) % N_POINTS;
             m.evaluate(
                 chart.as_slice(),
-                std::hint::black_box(&points[at]),
+                std::hint::black_box(&kernel_points[at]),
                 phi_i.as_slice(),
                 &mut e,
                 Some((&mut jd, &mut ji)),
