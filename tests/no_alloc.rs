@@ -159,9 +159,29 @@ fn regulation<M: graspc::runtime::GraspModel>(
 where
     nalgebra::DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
 {
-    use graspc::runtime::regulate::{RegulateOptions, RegulateWorkspace, regulate};
     let (chart0, phi_d0, phi_i0) = start(m);
-    let opts = RegulateOptions::default();
+    let opts = graspc::runtime::regulate::RegulateOptions::default();
+    regulation_from(m, (chart0, phi_d0, phi_i0), target, vary, &opts)
+}
+
+/// [`regulation`] from the state `(chart0, phi_d0, phi_i0)` with `opts`.
+fn regulation_from<M: graspc::runtime::GraspModel>(
+    m: &M,
+    (chart0, phi_d0, phi_i0): (graspc::runtime::Chart, Vec<f64>, Vec<f64>),
+    target: &nalgebra::DMatrix<f64>,
+    vary: graspc::runtime::Vary,
+    opts: &graspc::runtime::regulate::RegulateOptions,
+) -> (graspc::runtime::RegulateReport, usize)
+where
+    nalgebra::DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
+{
+    use graspc::runtime::regulate::{RegulateWorkspace, regulate};
+    let opts = opts.clone();
+    let on = if opts.contact_constraints {
+        " with contact constraints"
+    } else {
+        ""
+    };
     let before = allocations();
     let rep = regulate(m, &chart0, &phi_d0, &phi_i0, target, vary, None, &opts).expect("regulate");
     let convenience = allocations() - before;
@@ -173,10 +193,14 @@ where
             .run(m, &chart0, &phi_d0, &phi_i0, target.as_slice(), &[])
             .expect("run");
         let during = allocations() - before;
+        println!(
+            "{} {vary:?}{on}, run {run}: {during} allocations on the workspace",
+            m.name()
+        );
         assert_eq!(
             during,
             0,
-            "{} {vary:?}, run {run}: {during} allocations in the workspace's regulation",
+            "{} {vary:?}{on}, run {run}: {during} allocations in the workspace's regulation",
             m.name()
         );
         // The workspace run and the convenience execute the same arithmetic on the same
@@ -191,6 +215,20 @@ where
         assert_eq!(ws.active_bounds(), &rep.active_bounds[..]);
         assert_eq!(ws.history().len(), rep.history.len());
         assert_eq!(out.compliance_residual, rep.compliance_residual);
+        assert_eq!(out.constraint_violation, rep.constraint_violation);
+        assert_eq!(out.unstable, rep.binding_constraints.iter().any(|b| b == "stability"));
+        let binding: Vec<String> = ws
+            .binding_constraints()
+            .iter()
+            .map(|c| graspc::runtime::regulate::constraint_name(m, c))
+            .chain(out.unstable.then(|| "stability".to_string()))
+            .collect();
+        assert_eq!(binding, rep.binding_constraints, "{} {vary:?}{on}", m.name());
+        for (h, r) in ws.history().zip(&rep.history) {
+            assert_eq!(h.objective, r.objective);
+            assert_eq!(h.constraint_violation, r.constraint_violation);
+            assert_eq!(h.active_constraints.len(), r.active_constraints.len());
+        }
     }
     (rep, convenience)
 }
@@ -255,6 +293,92 @@ fn regulation_on_a_workspace_does_not_allocate() {
             assert!(rep.converged(), "{rep:?}");
             let (rep, _) = regulation(&pinch, &target, Vary::Both);
             assert!(rep.converged(), "{rep:?}");
+        })
+        .expect("thread")
+        .join()
+        .expect("the checks ran");
+}
+
+/// The state of a compiled model at k_q = `kq` on every joint and σ = `sigma` (the
+/// model's initial φ_d as the start of the solve): its chart, φ_d, φ_i and C_g.
+fn state_at<
+    M: graspc::runtime::GraspModel<
+            D = nalgebra::Const<ND>,
+            I = nalgebra::Const<NI>,
+            U = nalgebra::Const<NU>,
+        >,
+    const ND: usize,
+    const NI: usize,
+    const NU: usize,
+>(
+    m: &M,
+    kq: f64,
+    sigma: &[f64],
+) -> ((graspc::runtime::Chart, Vec<f64>, Vec<f64>), nalgebra::DMatrix<f64>) {
+    let (mut chart, phi_d0, phi_i0) = start(m);
+    let mut phi_d = nalgebra::SVector::<f64, ND>::from_column_slice(&phi_d0);
+    let mut phi_i = nalgebra::SVector::<f64, NI>::from_column_slice(&phi_i0);
+    let [_, k0, s0] = m.dims().i_offsets();
+    phi_i.as_mut_slice()[k0..s0].fill(kq);
+    phi_i.as_mut_slice()[s0..s0 + sigma.len()].copy_from_slice(sigma);
+    let opts = graspc::runtime::InnerOptions::default();
+    let rep = graspc::runtime::solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &opts)
+        .expect("solve");
+    assert!(rep.converged());
+    let t = graspc::runtime::tangent(m, &chart, &phi_d, &phi_i).expect("tangent");
+    let c = graspc::runtime::compliance(m, &t);
+    (
+        (chart, phi_d.as_slice().to_vec(), phi_i.as_slice().to_vec()),
+        nalgebra::DMatrix::from_column_slice(NU, NU, c.as_slice()),
+    )
+}
+
+/// With contact constraints on (every shipped model declares friction, so the CLI's
+/// default): the contact constraints, their derivatives, the stability test (Schur
+/// complement and eigenvalues of D H D) and the constrained step all run on the
+/// workspace's buffers, and the answer equals the `regulate` convenience's exactly.
+#[test]
+fn constrained_regulation_on_a_workspace_does_not_allocate() {
+    use graspc::runtime::Vary;
+    use graspc::runtime::regulate::RegulateOptions;
+    std::thread::Builder::new()
+        .stack_size(64 << 20)
+        .spawn(|| {
+            let opts = RegulateOptions {
+                contact_constraints: true,
+                ..RegulateOptions::default()
+            };
+            let rrr = graspc::compiled::Rrr2d;
+            // from the squeezed state σ = (−0.3, 0.1, 0.2) (fingertips loaded, every
+            // constraint has a value and a gradient) towards the compliance at
+            // k_q = 350, σ = (−0.2, 0.1, 0.2)
+            let (s0, _) = state_at(&rrr, 300.0, &[-0.3, 0.1, 0.2]);
+            let (_, target) = state_at(&rrr, 350.0, &[-0.2, 0.1, 0.2]);
+            for vary in [Vary::Kq, Vary::Sigma, Vary::Both] {
+                let (rep, n) = regulation_from(&rrr, s0.clone(), &target, vary, &opts);
+                println!("rrr2d {vary:?} constrained: {:?}, {n} allocations in `regulate`", rep.stop);
+            }
+            // pinch3d: hard and soft contacts (torsion rows)
+            let pinch = graspc::compiled::Pinch3d;
+            let kq0 = graspc::runtime::GraspModel::kq0(&pinch)[0];
+            let (s0, _) = state_at(&pinch, kq0, &[0.1, 0.0]);
+            let (_, target) = state_at(&pinch, 1.2 * kq0, &[0.12, 0.0]);
+            for vary in [Vary::Kq, Vary::Both] {
+                let (rep, n) = regulation_from(&pinch, s0.clone(), &target, vary, &opts);
+                println!("pinch3d {vary:?} constrained: {:?}, {n} allocations in `regulate`", rep.stop);
+            }
+            // the unilateral palm: its open pad carries no constraint rows
+            let palm = graspc::compiled::Rrr2dPalm;
+            let (s0, _) = state_at(&palm, 300.0, &[-0.3, 0.1, 0.2]);
+            let (_, target) = state_at(&palm, 300.0, &[-0.2, 0.1, 0.25]);
+            let (rep, n) = regulation_from(&palm, s0, &target, Vary::Sigma, &opts);
+            println!("rrr2d_palm Sigma constrained: {:?}, {n} allocations in `regulate`", rep.stop);
+            // dlr_hit_ii towards its loaded (invalid) state: constraints bind
+            let hit = graspc::compiled::DlrHitIi;
+            let (s0, _) = state_at(&hit, graspc::runtime::GraspModel::kq0(&hit)[0], &[0.0]);
+            let (_, target) = state_at(&hit, 250.0, &[0.6]);
+            let (rep, n) = regulation_from(&hit, s0, &target, Vary::Both, &opts);
+            println!("dlr_hit_ii Both constrained: {:?} {:?}, {n} allocations in `regulate`", rep.stop, rep.binding_constraints);
         })
         .expect("thread")
         .join()

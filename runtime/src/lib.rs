@@ -15,6 +15,9 @@
 #![deny(missing_docs)]
 
 pub mod chart;
+// heap-free kernels, used by the std-only stability test and regulation so far
+#[cfg(feature = "std")]
+mod dense;
 pub mod equilibrium;
 pub mod errors;
 mod eval;

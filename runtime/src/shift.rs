@@ -19,8 +19,7 @@
 //! r: the shift changes the conditioning of what is factorised, never the answer.
 //! Rotations are about the axes of {A} (planar: z), the chart's convention at ω = 0.
 
-use nalgebra::allocator::Allocator;
-use nalgebra::{DefaultAllocator, Dim, OMatrix};
+use nalgebra::{Dim, Matrix, StorageMut};
 
 use crate::model::GraspModel;
 
@@ -92,10 +91,10 @@ impl Shift {
     }
 
     /// A ← A T on the u columns (the columns of φ_d's u), for a matrix with φ_d columns.
-    pub(crate) fn columns<R: Dim, C: Dim>(&self, a: &mut OMatrix<f64, R, C>)
-    where
-        DefaultAllocator: Allocator<R, C>,
-    {
+    pub(crate) fn columns<R: Dim, C: Dim, S: StorageMut<f64, R, C>>(
+        &self,
+        a: &mut Matrix<f64, R, C, S>,
+    ) {
         for (col, k) in self.rotations() {
             for j in 0..self.n_t {
                 let t = self.t(j, k);
@@ -110,10 +109,10 @@ impl Shift {
     }
 
     /// A ← L A: Tᵀ on the rows of E's first row group (the generalised forces on u).
-    pub(crate) fn rows<R: Dim, C: Dim>(&self, a: &mut OMatrix<f64, R, C>)
-    where
-        DefaultAllocator: Allocator<R, C>,
-    {
+    pub(crate) fn rows<R: Dim, C: Dim, S: StorageMut<f64, R, C>>(
+        &self,
+        a: &mut Matrix<f64, R, C, S>,
+    ) {
         for c in 0..a.ncols() {
             for (row, k) in self.rotations() {
                 let mut x = 0.0;

@@ -92,7 +92,9 @@ pub fn contact_force(c: &ContactSpec<'_>, f: &[f64]) -> ContactForce {
 }
 
 #[cfg(feature = "std")]
-pub(crate) use constraints_impl::{ConstraintKind, contact_constraints};
+pub(crate) use constraints_impl::{ConstraintKind, Constraints, contact_constraints};
+#[cfg(feature = "std")]
+pub(crate) use stability_impl::{StabilityScratch, stability_in};
 #[cfg(feature = "std")]
 pub use stability_impl::{STABILITY_MARGIN, Stability, stability};
 
@@ -111,95 +113,170 @@ mod constraints_impl {
         Torsion,
     }
 
-    /// The contact constraints g ≥ 0 (all in N) at contact forces `f`, and their
-    /// derivatives along `df` (one column per parameter, each the change of f): rows
-    /// (contact index, kind, value, gradient).
+    /// Contact constraints g ≥ 0 (all in N) with their gradients over `n_p` parameters,
+    /// in storage reserved once (at most 3 per contact: pushing, cone, torsion); rows
+    /// appended within the reserved room make no allocation.
+    #[derive(Debug, Clone)]
+    pub(crate) struct Constraints {
+        contact: Vec<usize>,
+        kind: Vec<ConstraintKind>,
+        value: Vec<f64>,
+        /// ∂g/∂p, row k at `k * n_p..(k + 1) * n_p`.
+        grad: Vec<f64>,
+        n_p: usize,
+    }
+
+    impl Constraints {
+        /// Room for `rows` constraints with `n_p` gradient entries each.
+        pub(crate) fn with_capacity(rows: usize, n_p: usize) -> Self {
+            Constraints {
+                contact: Vec::with_capacity(rows),
+                kind: Vec::with_capacity(rows),
+                value: Vec::with_capacity(rows),
+                grad: Vec::with_capacity(rows * n_p),
+                n_p,
+            }
+        }
+
+        /// Forgets the rows (keeps the room); gradients of `n_p` entries from now on.
+        pub(crate) fn clear(&mut self, n_p: usize) {
+            self.contact.clear();
+            self.kind.clear();
+            self.value.clear();
+            self.grad.clear();
+            self.n_p = n_p;
+        }
+
+        /// Number of constraints.
+        pub(crate) fn len(&self) -> usize {
+            self.value.len()
+        }
+
+        /// Whether there are none.
+        pub(crate) fn is_empty(&self) -> bool {
+            self.value.is_empty()
+        }
+
+        /// The contact of constraint k (index of [`crate::GraspModel::contact`]).
+        pub(crate) fn contact(&self, k: usize) -> usize {
+            self.contact[k]
+        }
+
+        /// What constraint k bounds.
+        pub(crate) fn kind(&self, k: usize) -> ConstraintKind {
+            self.kind[k]
+        }
+
+        /// The values g, N.
+        pub(crate) fn values(&self) -> &[f64] {
+            &self.value
+        }
+
+        /// ∂g_k/∂p.
+        pub(crate) fn grad(&self, k: usize) -> &[f64] {
+            &self.grad[k * self.n_p..(k + 1) * self.n_p]
+        }
+
+        /// Appends one row; returns its gradient to fill (zeros).
+        fn push(&mut self, contact: usize, kind: ConstraintKind, value: f64) -> &mut [f64] {
+            self.contact.push(contact);
+            self.kind.push(kind);
+            self.value.push(value);
+            let g0 = self.grad.len();
+            self.grad.resize(g0 + self.n_p, 0.0);
+            &mut self.grad[g0..]
+        }
+    }
+
+    /// The linear force and the moment of contact `c` in the contact-force vector `f`.
+    fn parts(c: &ContactSpec<'_>, f: &[f64]) -> ([f64; 3], [f64; 3]) {
+        let mut lin = [0.0; 3];
+        let mut mom = [0.0; 3];
+        for (k, &d) in c.directions.iter().enumerate() {
+            let v = f.get(c.offset + k).copied().unwrap_or(0.0);
+            let d = d as usize;
+            if d < 3 {
+                lin[d] = v;
+            } else if d < 6 {
+                mom[d - 3] = v;
+            }
+        }
+        (lin, mom)
+    }
+
+    fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+        a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+    }
+
+    /// Appends to `out` the contact constraints g ≥ 0 (all in N) of contact `ci` (spec
+    /// `c`) at the contact forces `f`, and their derivatives along the columns of `df`
+    /// (`out`'s n_p columns of `n_f` entries, column p the change of f per unit of
+    /// parameter p): pushing, then the cone and the torsional limit where declared.
+    /// Nothing for a complete (bonded) contact. No allocation within `out`'s room.
     pub(crate) fn contact_constraints(
-        specs: &[ContactSpec<'_>],
+        ci: usize,
+        c: &ContactSpec<'_>,
         f: &[f64],
-        df: &[Vec<f64>],
-    ) -> Vec<(usize, ConstraintKind, f64, Vec<f64>)> {
-        let parts = |c: &ContactSpec<'_>, f: &[f64]| {
-            let mut lin = [0.0; 3];
-            let mut mom = [0.0; 3];
-            for (k, &d) in c.directions.iter().enumerate() {
-                let v = f.get(c.offset + k).copied().unwrap_or(0.0);
-                let d = d as usize;
-                if d < 3 {
-                    lin[d] = v;
-                } else if d < 6 {
-                    mom[d - 3] = v;
-                }
+        df: &[f64],
+        n_f: usize,
+        out: &mut Constraints,
+    ) {
+        if c.kind == ContactKind::Complete {
+            return;
+        }
+        let n_p = out.n_p;
+        let col = |p: usize| parts(c, &df[p * n_f..(p + 1) * n_f]);
+        let n = c.normal;
+        let (lin, mom) = parts(c, f);
+        let f_n = dot(&n, &lin);
+        let t = [
+            lin[0] - f_n * n[0],
+            lin[1] - f_n * n[1],
+            lin[2] - f_n * n[2],
+        ];
+        let tn = dot(&t, &t).sqrt();
+        let m_n = dot(&n, &mom);
+        let grad = out.push(ci, ConstraintKind::Pushing, f_n - c.min_normal_force);
+        for (p, g) in grad.iter_mut().enumerate().take(n_p) {
+            *g = dot(&n, &col(p).0);
+        }
+        if let Some(mu) = c.friction {
+            // d|f_t| = (t/|t|)ᵀ (d lin − d f_n n); at f_t = 0 the cone's edge is not
+            // differentiable and 0 is the subgradient taken (trial points are checked
+            // exactly before they are accepted)
+            let grad = out.push(ci, ConstraintKind::Cone, mu * f_n - tn);
+            for (p, g) in grad.iter_mut().enumerate().take(n_p) {
+                let (l, _) = col(p);
+                let dn = dot(&n, &l);
+                let dt = if tn > 1e-12 * (1.0 + f_n.abs()) {
+                    let dl = [l[0] - dn * n[0], l[1] - dn * n[1], l[2] - dn * n[2]];
+                    dot(&t, &dl) / tn
+                } else {
+                    0.0
+                };
+                *g = mu * dn - dt;
             }
-            (lin, mom)
-        };
-        let dot = |a: &[f64; 3], b: &[f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-        let mut out = Vec::new();
-        for (ci, c) in specs.iter().enumerate() {
-            if c.kind == ContactKind::Complete {
-                continue;
-            }
-            let n = c.normal;
-            let (lin, mom) = parts(c, f);
-            let f_n = dot(&n, &lin);
-            let t = [
-                lin[0] - f_n * n[0],
-                lin[1] - f_n * n[1],
-                lin[2] - f_n * n[2],
-            ];
-            let tn = dot(&t, &t).sqrt();
-            let m_n = dot(&n, &mom);
-            let dparts: Vec<([f64; 3], [f64; 3])> = df.iter().map(|d| parts(c, d)).collect();
-            let d_fn: Vec<f64> = dparts.iter().map(|(l, _)| dot(&n, l)).collect();
-            out.push((
-                ci,
-                ConstraintKind::Pushing,
-                f_n - c.min_normal_force,
-                d_fn.clone(),
-            ));
-            if let Some(mu) = c.friction {
-                // d|f_t| = (t/|t|)ᵀ (d lin − d f_n n); at f_t = 0 the cone's edge is not
-                // differentiable and 0 is the subgradient taken (trial points are checked
-                // exactly before they are accepted)
-                let grad = dparts
-                    .iter()
-                    .zip(&d_fn)
-                    .map(|((l, _), &dn)| {
-                        let dt = if tn > 1e-12 * (1.0 + f_n.abs()) {
-                            let dl = [l[0] - dn * n[0], l[1] - dn * n[1], l[2] - dn * n[2]];
-                            dot(&t, &dl) / tn
-                        } else {
-                            0.0
-                        };
-                        mu * dn - dt
-                    })
-                    .collect();
-                out.push((ci, ConstraintKind::Cone, mu * f_n - tn, grad));
-                if let (Some(mt), ContactKind::Soft) = (c.torsional_friction, c.kind)
-                    && mt > 0.0
-                {
-                    {
-                        let sg = if m_n >= 0.0 { 1.0 } else { -1.0 };
-                        let grad = dparts
-                            .iter()
-                            .zip(&d_fn)
-                            .map(|((_, m), &dn)| dn - sg * dot(&n, m) / mt)
-                            .collect();
-                        out.push((ci, ConstraintKind::Torsion, f_n - m_n.abs() / mt, grad));
-                    }
+            if let (Some(mt), ContactKind::Soft) = (c.torsional_friction, c.kind)
+                && mt > 0.0
+            {
+                let sg = if m_n >= 0.0 { 1.0 } else { -1.0 };
+                let grad = out.push(ci, ConstraintKind::Torsion, f_n - m_n.abs() / mt);
+                for (p, g) in grad.iter_mut().enumerate().take(n_p) {
+                    let (l, m) = col(p);
+                    *g = dot(&n, &l) - sg * dot(&n, &m) / mt;
                 }
             }
         }
-        out
     }
 }
 
 #[cfg(feature = "std")]
 mod stability_impl {
-    use crate::model::ModelAllocator;
-    use nalgebra::{DMatrix, DefaultAllocator, OMatrix, OVector};
+    use crate::model::{Dims, ModelAllocator};
+    use nalgebra::{DMatrix, DMatrixViewMut, DefaultAllocator, OMatrix, OVector};
 
     use crate::chart::Chart;
+    use crate::dense::{jacobi_eigenvalues, lu_in_place, lu_solve_in_place};
     use crate::errors::RuntimeError;
     use crate::eval::{check_model, check_point, jacobians};
     use crate::model::GraspModel;
@@ -231,6 +308,67 @@ mod stability_impl {
         pub scaled_hessian: DMatrix<f64>,
     }
 
+    /// The buffers of the stability test for a model of dimensions `dims`, allocated
+    /// once ([`StabilityScratch::new`]), so that [`stability_in`] makes no heap
+    /// allocation for a model with `Const` dimensions. With x = (u, q) (n_x = n_u + n_q)
+    /// and y = (f, τ, η) (n_y = n_d − n_x), all column-major.
+    #[derive(Debug, Clone)]
+    pub(crate) struct StabilityScratch {
+        dims: Dims,
+        /// The columns of x and y in φ_d.
+        x: Vec<usize>,
+        y: Vec<usize>,
+        /// A_by (n_y × n_y), factorised in place, and its pivots.
+        a_by: Vec<f64>,
+        ipiv: Vec<usize>,
+        /// A_bx (n_y × n_x), overwritten by A_by⁻¹ A_bx.
+        elim: Vec<f64>,
+        /// H_c and H (n_x × n_x).
+        h_c: Vec<f64>,
+        h: Vec<f64>,
+        /// D H_c D, overwritten by the Jacobi rotations (its eigenvalues on the diagonal).
+        work: Vec<f64>,
+        /// D H D (the reported `scaled_hessian`).
+        pub(crate) dhd: Vec<f64>,
+    }
+
+    impl StabilityScratch {
+        /// Buffers for a model of dimensions `dims`.
+        pub(crate) fn new(dims: &Dims) -> Self {
+            let [u, _f, _t, q, _e] = dims.d_offsets();
+            let (n_u, n_q, n_d) = (dims.n_u, dims.n_q, dims.n_d());
+            let x: Vec<usize> = (u..u + n_u).chain(q..q + n_q).collect();
+            let y: Vec<usize> = (0..n_d).filter(|c| !x.contains(c)).collect();
+            let (nx, ny) = (x.len(), y.len());
+            StabilityScratch {
+                dims: *dims,
+                x,
+                y,
+                a_by: vec![0.0; ny * ny],
+                ipiv: vec![0; ny],
+                elim: vec![0.0; ny * nx],
+                h_c: vec![0.0; nx * nx],
+                h: vec![0.0; nx * nx],
+                work: vec![0.0; nx * nx],
+                dhd: vec![0.0; nx * nx],
+            }
+        }
+
+        /// n_x = n_u + n_q.
+        pub(crate) fn n_x(&self) -> usize {
+            self.x.len()
+        }
+    }
+
+    /// The verdict of [`stability_in`]: the fields of [`Stability`] but the matrix
+    /// (which stays in the scratch).
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub(crate) struct StabilityValues {
+        pub(crate) min_eigenvalue: f64,
+        pub(crate) max_eigenvalue: f64,
+        pub(crate) stable: bool,
+    }
+
     /// The Hessian H of the grasp's potential energy V(u, q) = ½ Σ pᵀK_c p + ½ (Sσ −
     /// q)ᵀK_q(Sσ − q) − wᵀu at (φ_d, φ_i), and whether the state is a strict local
     /// minimum (stable).
@@ -240,6 +378,9 @@ mod stability_impl {
     /// Schur complement of Φ_d* with x = (u, q), y = (f, τ, η), a = (E₁, E₂), b = (E₃,
     /// E₄, E₅). C_g = (H⁻¹)_uu (eq. 36) is positive definite when H is, but not
     /// conversely: a negative joint stiffness can hide inside H_qq.
+    ///
+    /// The convenience over [`stability_in`] (the same computation on buffers
+    /// allocated here, with the matrix returned owned).
     pub fn stability<M: GraspModel>(
         m: &M,
         chart: &Chart,
@@ -250,7 +391,40 @@ mod stability_impl {
         DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
     {
         let dims = check_model(m)?;
+        let mut w = StabilityScratch::new(&dims);
+        let v = stability_in(m, chart, phi_d, phi_i, &mut w)?;
+        let nx = w.n_x();
+        Ok(Stability {
+            min_eigenvalue: v.min_eigenvalue,
+            max_eigenvalue: v.max_eigenvalue,
+            stable: v.stable,
+            scaled_hessian: DMatrix::from_column_slice(nx, nx, &w.dhd),
+        })
+    }
+
+    /// [`stability`] on the buffers `w` (built for `m`'s dimensions): the Schur
+    /// complement by an in-place LU with partial pivoting, the eigenvalues of D H_c D by
+    /// the cyclic Jacobi method ([`crate::dense`]); D H D is left in `w.dhd`. No heap
+    /// allocation for a model with `Const` dimensions.
+    pub(crate) fn stability_in<M: GraspModel>(
+        m: &M,
+        chart: &Chart,
+        phi_d: &OVector<f64, M::D>,
+        phi_i: &OVector<f64, M::I>,
+        w: &mut StabilityScratch,
+    ) -> Result<StabilityValues, RuntimeError>
+    where
+        DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+    {
+        let dims = check_model(m)?;
         check_point(m, &dims, chart, phi_d, phi_i)?;
+        if dims != w.dims {
+            return Err(RuntimeError::DimensionMismatch {
+                what: "n_d (of the stability buffers' model)",
+                expected: w.dims.n_d(),
+                found: dims.n_d(),
+            });
+        }
         let (d, i) = (m.dim_d(), m.dim_i());
         let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
         let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
@@ -269,54 +443,80 @@ mod stability_impl {
             crate::shift::Shift::new(m, chart.as_slice(), phi_d.as_slice(), phi_i.as_slice());
         shift.rows(&mut jd);
         shift.columns(&mut jd);
-        let [u, _f, _t, q, _e] = dims.d_offsets();
-        let (n_u, n_q, n_d) = (dims.n_u, dims.n_q, dims.n_d());
-        let x: Vec<usize> = (u..u + n_u).chain(q..q + n_q).collect();
-        let y: Vec<usize> = (0..n_d).filter(|c| !x.contains(c)).collect();
-        let a: Vec<usize> = (0..n_u + n_q).collect();
-        let b: Vec<usize> = (n_u + n_q..n_d).collect();
-        let sub = |rows: &[usize], cols: &[usize]| {
-            DMatrix::from_fn(rows.len(), cols.len(), |r, c| jd[(rows[r], cols[c])])
-        };
-        let (a_ax, a_ay, a_by, a_bx) = (sub(&a, &x), sub(&a, &y), sub(&b, &y), sub(&b, &x));
-        let Some(elim) = a_by.lu().solve(&a_bx) else {
+        let StabilityScratch {
+            x,
+            y,
+            a_by,
+            ipiv,
+            elim,
+            h_c,
+            h,
+            work,
+            dhd,
+            ..
+        } = w;
+        let (nx, ny) = (x.len(), y.len());
+        // rows a = 0..n_x (E₁, E₂), b = n_x..n_d (E₃, E₄, E₅)
+        for (c, &yc) in y.iter().enumerate() {
+            for r in 0..ny {
+                a_by[r + c * ny] = jd[(nx + r, yc)];
+            }
+        }
+        for (c, &xc) in x.iter().enumerate() {
+            for r in 0..ny {
+                elim[r + c * ny] = jd[(nx + r, xc)];
+            }
+        }
+        if lu_in_place(a_by, ny, ipiv).is_err() {
             return Err(RuntimeError::InvalidModel {
                 what: "∂(E₃, E₄, E₅)/∂(f, τ, η) is singular",
                 index: 0,
             });
-        };
-        let h_centred = -(a_ax - a_ay * elim);
+        }
+        lu_solve_in_place(a_by, ny, ipiv, elim, nx);
+        // H_c = −(A_ax − A_ay A_by⁻¹ A_bx)
+        for (c, &xc) in x.iter().enumerate() {
+            for r in 0..nx {
+                let mut s = jd[(r, xc)];
+                for (k, &yk) in y.iter().enumerate() {
+                    s -= jd[(r, yk)] * elim[k + c * ny];
+                }
+                h_c[r + c * nx] = -s;
+            }
+        }
         // back to the model's own u: H = T⁻ᵀ H_c T⁻¹
-        let mut h = h_centred.clone();
+        h.copy_from_slice(h_c);
         let back = shift.inverse();
-        back.rows(&mut h);
-        back.columns(&mut h);
-        let vs = m.variable_scale();
-        let nx = x.len();
-        let scaled = |h: &DMatrix<f64>| {
-            DMatrix::from_fn(nx, nx, |r, c| {
-                0.5 * (h[(r, c)] + h[(c, r)]) * vs[x[r]] * vs[x[c]]
-            })
-        };
-        let (dhd_centred, dhd) = (scaled(&h_centred), scaled(&h));
-        if let Some(index) = dhd_centred
-            .iter()
-            .chain(dhd.iter())
-            .position(|v| !v.is_finite())
         {
+            let mut hv = DMatrixViewMut::from_slice(h, nx, nx);
+            back.rows(&mut hv);
+            back.columns(&mut hv);
+        }
+        let vs = m.variable_scale();
+        let scaled = |h: &[f64], out: &mut [f64]| {
+            for c in 0..nx {
+                for r in 0..nx {
+                    out[r + c * nx] =
+                        0.5 * (h[r + c * nx] + h[c + r * nx]) * vs[x[r]] * vs[x[c]];
+                }
+            }
+        };
+        scaled(h_c, work);
+        scaled(h, dhd);
+        if let Some(index) = work.iter().chain(dhd.iter()).position(|v| !v.is_finite()) {
             return Err(RuntimeError::NonFinite {
                 what: "jacobian_d",
                 index,
             });
         }
-        let eig = dhd_centred.symmetric_eigenvalues();
-        let min = eig.iter().fold(f64::INFINITY, |a, &v| a.min(v));
-        let max = eig.iter().fold(0.0_f64, |a, &v| a.max(v.abs()));
-        Ok(Stability {
+        jacobi_eigenvalues(work, nx);
+        let eig = (0..nx).map(|k| work[k + k * nx]);
+        let min = eig.clone().fold(f64::INFINITY, |a, v| a.min(v));
+        let max = eig.fold(0.0_f64, |a, v| a.max(v.abs()));
+        Ok(StabilityValues {
             min_eigenvalue: min,
             max_eigenvalue: max,
             stable: min > STABILITY_MARGIN * max,
-            scaled_hessian: dhd,
         })
     }
 }

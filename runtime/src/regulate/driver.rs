@@ -12,16 +12,17 @@ use super::step::{
     select_columns,
 };
 use super::workspace::{
-    ConstraintId, ContactConstraint, ProblemData, RecordScalars, RegulateWorkspace, State,
+    ConstraintId, ContactConstraint, EvalScratch, ProblemData, RecordScalars,
+    RegulateWorkspace, State,
 };
 use super::{ConfigTarget, RegulateOptions, Vary};
 use crate::chart::Chart;
 use crate::equilibrium::solve_equilibrium;
 use crate::errors::RuntimeError;
 use crate::eval::check_model;
-use crate::model::{ContactSpec, GraspModel, ModelAllocator};
+use crate::model::{GraspModel, ModelAllocator};
 use crate::tangent::{Stencil, compliance, compliance_derivative_factored, tangent_factored};
-use crate::validity::{FORCE_TOLERANCE, contact_constraints, stability};
+use crate::validity::{FORCE_TOLERANCE, contact_constraints, stability_in};
 
 /// Why [`regulate`] stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -198,12 +199,11 @@ const SOC_RATIO: f64 = 0.25;
 /// far below what a fingertip sensor resolves, far above the equilibrium's accuracy).
 const ACTIVE_TOLERANCE: f64 = 1e-6;
 
-/// One run's problem: the model, the problem data and the contacts.
+/// One run's problem: the model, the problem data and the evaluation's buffers.
 struct Problem<'a, M: GraspModel> {
     m: &'a M,
     d: &'a ProblemData,
-    /// The contacts, when constraints are on (empty otherwise: no allocation).
-    specs: Vec<ContactSpec<'a>>,
+    ev: &'a mut EvalScratch,
 }
 
 impl<M: GraspModel> Problem<'_, M>
@@ -214,7 +214,7 @@ where
     /// `Ok(false)` when the inner loop does not converge or Φ_d* is singular (at a trial
     /// point, also when the model produces NaN).
     fn evaluate(
-        &self,
+        &mut self,
         mut phi_d: OVector<f64, M::D>,
         mut chart: Chart,
         phi_i: OVector<f64, M::I>,
@@ -238,35 +238,37 @@ where
             Err(_) => return Ok(false),
         };
         let c = compliance(self.m, &t);
+        let np = self.d.params.len();
+        out.cons.clear(np);
+        out.stable = true;
         if opts.contact_constraints {
             let [_, fo, to, _, _] = self.d.dims.d_offsets();
+            let n_f = to - fo;
             let fv = &phi_d.as_slice()[fo..to];
             // δf = −Φ_i δφ_i (eq. 34), per scaled parameter
-            let df: Vec<Vec<f64>> = self
-                .d
-                .params
-                .iter()
-                .zip(&self.d.scale)
-                .map(|(&pk, &sc)| (fo..to).map(|row| -t.phi_i[(row, pk)] * sc).collect())
-                .collect();
-            let mut cons = contact_constraints(&self.specs, fv, &df);
-            // an open unilateral contact carries no force on its branch: nothing to bound
-            // (a trial step that closes it is re-equilibrated with the new active set)
-            cons.retain(|(ci, ..)| {
-                self.m
-                    .unilateral(*ci)
-                    .is_none_or(|u| chart.is_closed(u.index))
-            });
-            let stable = match stability(self.m, &chart, &phi_d, &phi_i) {
+            let df = &mut self.ev.df[..np * n_f];
+            for (p, (&pk, &sc)) in self.d.params.iter().zip(&self.d.scale).enumerate() {
+                for (k, row) in (fo..to).enumerate() {
+                    df[k + p * n_f] = -t.phi_i[(row, pk)] * sc;
+                }
+            }
+            for ci in 0..self.m.n_contacts() {
+                // an open unilateral contact carries no force on its branch: nothing to
+                // bound (a trial step that closes it is re-equilibrated with the new
+                // active set)
+                let open = self
+                    .m
+                    .unilateral(ci)
+                    .is_some_and(|u| !chart.is_closed(u.index));
+                if let (Some(spec), false) = (self.m.contact(ci), open) {
+                    contact_constraints(ci, &spec, fv, df, n_f, &mut out.cons);
+                }
+            }
+            out.stable = match stability_in(self.m, &chart, &phi_d, &phi_i, &mut self.ev.stab) {
                 Ok(s) => s.stable,
                 Err(e) if strict => return Err(e),
                 Err(_) => return Ok(false),
             };
-            out.cons = cons;
-            out.stable = stable;
-        } else {
-            out.cons.clear();
-            out.stable = true;
         }
         self.residual(&phi_d, &c, &mut out.r);
         out.obj = 0.5 * norm_sq(&out.r);
@@ -345,7 +347,7 @@ where
     /// `out`: the inner loop starts from the tangent predictor δφ_d = −Φ_i δφ_i
     /// (eq. 34), then from `base`'s φ_d. `Ok(false)` when both fail.
     fn evaluate_near(
-        &self,
+        &mut self,
         base: &State<M>,
         pi_t: OVector<f64, M::I>,
         inner_total: &mut usize,
@@ -445,16 +447,12 @@ where
             active_bounds,
             binding,
             summary,
+            eval,
         } = self;
-        let specs = if data.opts.contact_constraints {
-            (0..m.n_contacts()).filter_map(|i| m.contact(i)).collect()
-        } else {
-            Vec::new()
-        };
-        let pb = Problem {
+        let mut pb = Problem {
             m,
             d: &*data,
-            specs,
+            ev: eval,
         };
         let opts = &data.opts;
         let np = data.params.len();
@@ -527,9 +525,10 @@ where
             if cons_on {
                 b.free_now.clear();
                 b.free_now.extend((0..np).filter(|&k| !b.fixed[k]));
-                for (k, c) in st.cons.iter().enumerate() {
-                    let along: f64 = b.free_now.iter().map(|&p| -c.3[p] * b.g[p]).sum();
-                    if c.2 <= ACTIVE_TOLERANCE && along < 0.0 {
+                for k in 0..st.cons.len() {
+                    let gk = st.cons.grad(k);
+                    let along: f64 = b.free_now.iter().map(|&p| -gk[p] * b.g[p]).sum();
+                    if st.cons.values()[k] <= ACTIVE_TOLERANCE && along < 0.0 {
                         b.act.push(k);
                     }
                 }
@@ -538,7 +537,7 @@ where
                     // G_a (na × nf) and its null space N: the projected gradient N Nᵀ g_f
                     for (a, &k) in b.act.iter().enumerate() {
                         for (c, &p) in b.free_now.iter().enumerate() {
-                            b.gm[a + c * na] = st.cons[k].3[p];
+                            b.gm[a + c * na] = st.cons.grad(k)[p];
                         }
                     }
                     b.gv[..na].fill(0.0);
@@ -581,8 +580,8 @@ where
                     },
                     (0..np).filter(|&k| b.fixed[k]).map(|k| data.params[k]),
                     b.act.iter().filter(|_| cons_on).map(|&k| ConstraintId {
-                        contact: cons[k].0,
-                        kind: ContactConstraint::from(cons[k].1),
+                        contact: cons.contact(k),
+                        kind: ContactConstraint::from(cons.kind(k)),
                     }),
                     &st.phi_i.as_slice()[k_off..k_off + n_q],
                     &st.phi_i.as_slice()[s_off..s_off + n_s],
@@ -718,17 +717,19 @@ where
                 // the step must keep (or, from an invalid state, restore) the linearised
                 // contact constraints g + G s ≥ 0
                 let lin_ok = |cand: &[f64]| {
-                    st.cons.iter().all(|c| {
-                        let v = c.2 + (0..np).map(|p| c.3[p] * cand[p]).sum::<f64>();
+                    (0..st.cons.len()).all(|k| {
+                        let gk = st.cons.grad(k);
+                        let v = st.cons.values()[k] + (0..np).map(|p| gk[p] * cand[p]).sum::<f64>();
                         v >= -FORCE_TOLERANCE
                     })
                 };
                 if violated || (best_pred.is_some() && !lin_ok(&b.best)) {
                     let nc = st.cons.len();
-                    for (k, c) in st.cons.iter().enumerate() {
-                        b.gv[k] = c.2;
+                    for k in 0..nc {
+                        b.gv[k] = st.cons.values()[k];
+                        let gk = st.cons.grad(k);
                         for (a, &p) in b.free.iter().enumerate() {
-                            b.gm[k + a * nc] = c.3[p];
+                            b.gm[k + a * nc] = gk[p];
                         }
                     }
                     constrained_step(
@@ -804,7 +805,7 @@ where
                 // correction of a determined problem would follow its least-determined
                 // direction instead
                 let corrected = second_order_correction(
-                    &pb,
+                    &mut pb,
                     states,
                     (cur, tri, soc),
                     b,
@@ -855,13 +856,13 @@ where
         active_bounds.extend((0..np).filter(|&k| b.fixed[k]).map(|k| data.params[k]));
         if cons_on {
             let id = |k: usize| ConstraintId {
-                contact: st.cons[k].0,
-                kind: ContactConstraint::from(st.cons[k].1),
+                contact: st.cons.contact(k),
+                kind: ContactConstraint::from(st.cons.kind(k)),
             };
             if stop == OuterStop::NoValidGrasp {
                 binding.extend(
                     (0..st.cons.len())
-                        .filter(|&k| st.cons[k].2 < -FORCE_TOLERANCE)
+                        .filter(|&k| st.cons.values()[k] < -FORCE_TOLERANCE)
                         .map(id),
                 );
             } else {
@@ -870,8 +871,9 @@ where
         }
         let constraint_violation = st
             .cons
+            .values()
             .iter()
-            .fold(0.0_f64, |a, c| a.max(-c.2 - FORCE_TOLERANCE))
+            .fold(0.0_f64, |a, g| a.max(-g - FORCE_TOLERANCE))
             .max(0.0);
         *best = cur;
         let out = RegulateSummary {
@@ -971,7 +973,7 @@ pub fn constraint_name<M: GraspModel>(m: &M, id: &ConstraintId) -> String {
 /// state goes into slot `soc` and the corrected step into `b.s2`; `Ok(false)` when the
 /// inner loop fails there or c vanishes.
 fn second_order_correction<M: GraspModel>(
-    pb: &Problem<'_, M>,
+    pb: &mut Problem<'_, M>,
     states: &mut [State<M>; 3],
     (cur, tri, soc): (usize, usize, usize),
     b: &mut super::workspace::Buffers,
@@ -1125,27 +1127,30 @@ mod tests {
                 .collect();
             let mut ws = RegulateWorkspace::new(&m, Vary::Both, 2, &opts).unwrap();
             ws.data.set(&m, &d0, &pi0, &target, &config).unwrap();
-            let pb = Problem {
+            let RegulateWorkspace { data, eval, .. } = &mut ws;
+            let mut pb = Problem {
                 m: &m,
-                d: &ws.data,
-                specs: Vec::new(),
+                d: &*data,
+                ev: eval,
             };
+            let d = pb.d;
             let mut n = 0;
             let pd = DVector::from_column_slice(&d0);
             let pi = DVector::from_column_slice(&pi0);
-            let mut st = State::<Toy2Dyn>::empty(&m, pb.d.n_res());
+            let np = d.params.len();
+            let mut st = State::<Toy2Dyn>::empty(&m, d.n_res(), 0, np);
             assert!(
                 pb.evaluate(pd, Chart::NONE, pi, &mut n, true, &mut st)
                     .unwrap()
             );
-            let n_res = pb.d.n_res();
-            let mut jac = vec![0.0; n_res * pb.d.params.len()];
+            let n_res = d.n_res();
+            let mut jac = vec![0.0; n_res * np];
             pb.jacobian(&st, &mut jac).unwrap();
-            let r_at = |k: usize, delta: f64| {
+            let mut r_at = |k: usize, delta: f64| {
                 let mut pi = st.phi_i.clone();
                 pi[k] += delta;
                 let mut count = 0;
-                let mut out = State::<Toy2Dyn>::empty(&m, n_res);
+                let mut out = State::<Toy2Dyn>::empty(&m, n_res, 0, np);
                 assert!(
                     pb.evaluate(st.phi_d.clone(), st.chart, pi, &mut count, true, &mut out)
                         .unwrap()
@@ -1153,13 +1158,13 @@ mod tests {
                 DVector::from_vec(out.r)
             };
             let r0 = DVector::from_column_slice(&st.r);
-            for (col, &pk) in pb.d.params.iter().enumerate() {
-                let sc = pb.d.scale[col];
+            for (col, &pk) in d.params.iter().enumerate() {
+                let sc = d.scale[col];
                 let dl = 1e-4 * sc;
                 let p = st.phi_i[pk];
-                let fd = if p + dl > pb.d.hi[col] {
+                let fd = if p + dl > d.hi[col] {
                     (&r0 * 3.0 - r_at(pk, -dl) * 4.0 + r_at(pk, -2.0 * dl)) / (2.0 * dl)
-                } else if p - dl < pb.d.lo[col] {
+                } else if p - dl < d.lo[col] {
                     (&r0 * -3.0 + r_at(pk, dl) * 4.0 - r_at(pk, 2.0 * dl)) / (2.0 * dl)
                 } else {
                     (r_at(pk, dl) - r_at(pk, -dl)) / (2.0 * dl)

@@ -1,8 +1,8 @@
 //! The regulation's workspace (cache): every buffer the outer loop needs, allocated once
 //! from the model's dimensions, the options and the number of configuration terms, so
 //! that [`RegulateWorkspace::run`] makes no heap allocation for a model with `Const`
-//! dimensions (a compiled model) — unless contact constraints are on, whose evaluation
-//! ([`crate::validity`]) still allocates.
+//! dimensions (a compiled model), with or without contact constraints (their values,
+//! gradients and the stability test run on buffers reserved here too).
 
 use nalgebra::{DefaultAllocator, OMatrix, OVector};
 
@@ -16,7 +16,7 @@ use crate::linalg::Lu;
 use crate::model::{Dims, GraspModel, ModelAllocator};
 use crate::shift::Shift;
 use crate::tangent::{Factored, Tangent};
-use crate::validity::{ConstraintKind, FORCE_TOLERANCE};
+use crate::validity::{ConstraintKind, Constraints, FORCE_TOLERANCE, StabilityScratch};
 
 /// What a contact constraint of the regulation bounds (see
 /// [`RegulateOptions::contact_constraints`]).
@@ -50,10 +50,6 @@ pub struct ConstraintId {
     pub kind: ContactConstraint,
 }
 
-/// One contact constraint at a state: (contact, kind, value g ≥ 0 in N, ∂g/∂p̃ over all
-/// parameters).
-pub(crate) type Constraint = (usize, ConstraintKind, f64, Vec<f64>);
-
 /// The state at an equilibrium point (one slot of the workspace).
 pub(crate) struct State<M: GraspModel>
 where
@@ -68,8 +64,9 @@ where
     /// The residual r of eq. (52) (capacity for every configuration term).
     pub(crate) r: Vec<f64>,
     pub(crate) obj: f64,
-    /// Contact constraints (empty without them).
-    pub(crate) cons: Vec<Constraint>,
+    /// Contact constraints g ≥ 0 (N) with ∂g/∂p̃ over all parameters (empty without
+    /// them).
+    pub(crate) cons: Constraints,
     /// Stable equilibrium (true without contact constraints).
     pub(crate) stable: bool,
 }
@@ -78,8 +75,9 @@ impl<M: GraspModel> State<M>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    /// An empty slot (zeros) with room for `n_res` residual entries.
-    pub(crate) fn empty(m: &M, n_res: usize) -> Self {
+    /// An empty slot (zeros) with room for `n_res` residual entries and `n_cons`
+    /// contact constraints over `n_p` parameters.
+    pub(crate) fn empty(m: &M, n_res: usize, n_cons: usize, n_p: usize) -> Self {
         let (d, i, u) = (m.dim_d(), m.dim_i(), m.dim_u());
         State {
             phi_d: OVector::zeros_generic(d, nalgebra::U1),
@@ -97,7 +95,7 @@ where
             c: OMatrix::zeros_generic(u, u),
             r: Vec::with_capacity(n_res),
             obj: f64::NAN,
-            cons: Vec::new(),
+            cons: Constraints::with_capacity(n_cons, n_p),
             stable: true,
         }
     }
@@ -108,8 +106,9 @@ where
             return f64::INFINITY;
         }
         self.cons
+            .values()
             .iter()
-            .fold(0.0_f64, |a, c| a.max(-c.2 - FORCE_TOLERANCE))
+            .fold(0.0_f64, |a, g| a.max(-g - FORCE_TOLERANCE))
             .max(0.0)
     }
 }
@@ -484,7 +483,7 @@ pub struct IterationView<'a> {
 /// three state slots (current, trial, second-order correction), the outer Jacobian, the
 /// step buffers and the history, all sized once by [`RegulateWorkspace::new`].
 /// [`RegulateWorkspace::run`] then runs Algorithm 1 without a heap allocation for a
-/// model with `Const` dimensions (without contact constraints); the answer stays in the
+/// model with `Const` dimensions (contact constraints on or off); the answer stays in the
 /// workspace (accessors below) until the next run, and
 /// [`RegulateWorkspace::report`] turns it into an owned [`super::RegulateReport`].
 ///
@@ -511,12 +510,21 @@ where
     /// Slot of the returned state after a run.
     pub(crate) best: usize,
     pub(crate) buf: Buffers,
+    pub(crate) eval: EvalScratch,
     pub(crate) hist: History,
     /// The returned state's parameters on a bound and binding constraints.
     pub(crate) active_bounds: Vec<usize>,
     pub(crate) binding: Vec<ConstraintId>,
     /// The last run's outcome (`None` before the first run).
     pub(crate) summary: Option<RegulateSummary>,
+}
+
+/// The buffers of the evaluation of a trial point's contact constraints and stability.
+pub(crate) struct EvalScratch {
+    /// δf per scaled parameter (eq. 34), column p at `p * n_c..(p + 1) * n_c`.
+    pub(crate) df: Vec<f64>,
+    /// The stability test's buffers.
+    pub(crate) stab: StabilityScratch,
 }
 
 /// The outer loop's vectors and matrices (column-major, n_res rows).
@@ -634,12 +642,16 @@ where
         Ok(RegulateWorkspace {
             data,
             states: [
-                State::empty(m, n_res),
-                State::empty(m, n_res),
-                State::empty(m, n_res),
+                State::empty(m, n_res, n_cons, np),
+                State::empty(m, n_res, n_cons, np),
+                State::empty(m, n_res, n_cons, np),
             ],
             best: 0,
             buf,
+            eval: EvalScratch {
+                df: vec![0.0; np * dims.n_c],
+                stab: StabilityScratch::new(&dims),
+            },
             hist,
             active_bounds: Vec::with_capacity(np),
             binding: Vec::with_capacity(n_cons),
