@@ -420,8 +420,8 @@ where
     /// (vec(C_des), n_u² entries column-major; eq. 42), optionally steering φ_d towards
     /// the terms of `config` (eq. 52, at most as many as the workspace was built for).
     /// Algorithm 1 with the bounded trust-region method of the module documentation;
-    /// makes no heap allocation for a model with `Const` dimensions (unless contact
-    /// constraints are on). Inputs and errors as for [`regulate`]; the returned state,
+    /// makes no heap allocation for a model with `Const` dimensions, with or without
+    /// contact constraints. Inputs and errors as for [`regulate`]; the returned state,
     /// its bounds, constraints and the history stay in the workspace.
     pub fn run(
         &mut self,
