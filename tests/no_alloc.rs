@@ -216,14 +216,22 @@ where
         assert_eq!(ws.history().len(), rep.history.len());
         assert_eq!(out.compliance_residual, rep.compliance_residual);
         assert_eq!(out.constraint_violation, rep.constraint_violation);
-        assert_eq!(out.unstable, rep.binding_constraints.iter().any(|b| b == "stability"));
+        assert_eq!(
+            out.unstable,
+            rep.binding_constraints.iter().any(|b| b == "stability")
+        );
         let binding: Vec<String> = ws
             .binding_constraints()
             .iter()
             .map(|c| graspc::runtime::regulate::constraint_name(m, c))
             .chain(out.unstable.then(|| "stability".to_string()))
             .collect();
-        assert_eq!(binding, rep.binding_constraints, "{} {vary:?}{on}", m.name());
+        assert_eq!(
+            binding,
+            rep.binding_constraints,
+            "{} {vary:?}{on}",
+            m.name()
+        );
         for (h, r) in ws.history().zip(&rep.history) {
             assert_eq!(h.objective, r.objective);
             assert_eq!(h.constraint_violation, r.constraint_violation);
@@ -314,7 +322,10 @@ fn state_at<
     m: &M,
     kq: f64,
     sigma: &[f64],
-) -> ((graspc::runtime::Chart, Vec<f64>, Vec<f64>), nalgebra::DMatrix<f64>) {
+) -> (
+    (graspc::runtime::Chart, Vec<f64>, Vec<f64>),
+    nalgebra::DMatrix<f64>,
+) {
     let (mut chart, phi_d0, phi_i0) = start(m);
     let mut phi_d = nalgebra::SVector::<f64, ND>::from_column_slice(&phi_d0);
     let mut phi_i = nalgebra::SVector::<f64, NI>::from_column_slice(&phi_i0);
@@ -356,7 +367,10 @@ fn constrained_regulation_on_a_workspace_does_not_allocate() {
             let (_, target) = state_at(&rrr, 350.0, &[-0.2, 0.1, 0.2]);
             for vary in [Vary::Kq, Vary::Sigma, Vary::Both] {
                 let (rep, n) = regulation_from(&rrr, s0.clone(), &target, vary, &opts);
-                println!("rrr2d {vary:?} constrained: {:?}, {n} allocations in `regulate`", rep.stop);
+                println!(
+                    "rrr2d {vary:?} constrained: {:?}, {n} allocations in `regulate`",
+                    rep.stop
+                );
             }
             // pinch3d: hard and soft contacts (torsion rows)
             let pinch = graspc::compiled::Pinch3d;
@@ -365,20 +379,29 @@ fn constrained_regulation_on_a_workspace_does_not_allocate() {
             let (_, target) = state_at(&pinch, 1.2 * kq0, &[0.12, 0.0]);
             for vary in [Vary::Kq, Vary::Both] {
                 let (rep, n) = regulation_from(&pinch, s0.clone(), &target, vary, &opts);
-                println!("pinch3d {vary:?} constrained: {:?}, {n} allocations in `regulate`", rep.stop);
+                println!(
+                    "pinch3d {vary:?} constrained: {:?}, {n} allocations in `regulate`",
+                    rep.stop
+                );
             }
             // the unilateral palm: its open pad carries no constraint rows
             let palm = graspc::compiled::Rrr2dPalm;
             let (s0, _) = state_at(&palm, 300.0, &[-0.3, 0.1, 0.2]);
             let (_, target) = state_at(&palm, 300.0, &[-0.2, 0.1, 0.25]);
             let (rep, n) = regulation_from(&palm, s0, &target, Vary::Sigma, &opts);
-            println!("rrr2d_palm Sigma constrained: {:?}, {n} allocations in `regulate`", rep.stop);
+            println!(
+                "rrr2d_palm Sigma constrained: {:?}, {n} allocations in `regulate`",
+                rep.stop
+            );
             // dlr_hit_ii towards its loaded (invalid) state: constraints bind
             let hit = graspc::compiled::DlrHitIi;
             let (s0, _) = state_at(&hit, graspc::runtime::GraspModel::kq0(&hit)[0], &[0.0]);
             let (_, target) = state_at(&hit, 250.0, &[0.6]);
             let (rep, n) = regulation_from(&hit, s0, &target, Vary::Both, &opts);
-            println!("dlr_hit_ii Both constrained: {:?} {:?}, {n} allocations in `regulate`", rep.stop, rep.binding_constraints);
+            println!(
+                "dlr_hit_ii Both constrained: {:?} {:?}, {n} allocations in `regulate`",
+                rep.stop, rep.binding_constraints
+            );
         })
         .expect("thread")
         .join()

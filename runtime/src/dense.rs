@@ -84,10 +84,10 @@ pub(crate) fn lu_solve_in_place(lu: &[f64], n: usize, ipiv: &[usize], b: &mut [f
 const JACOBI_SWEEPS: usize = 60;
 
 /// The eigenvalues of the symmetric `n × n` column-major `a` by the cyclic Jacobi
-/// method (Golub & Van Loan, *Matrix Computations*, 4th ed., Alg. 8.5.3), in place: on
+/// method (Golub & Van Loan, *Matrix Computations*, §8.5), in place: on
 /// return the diagonal of `a` holds them (unsorted) and its off-diagonal part is below
-/// ε ‖A‖_F in Frobenius norm. Only the symmetric part is read (both triangles are kept
-/// equal by the rotations). Every sweep applies one plane rotation per off-diagonal
+/// ε ‖A‖_F in Frobenius norm. `a` must be symmetric: both triangles are read, and the
+/// rotations keep them equal. Every sweep applies one plane rotation per off-diagonal
 /// pair (p, q) with a_pq ≠ 0, the one that zeroes it; the sweeps stop when
 /// off(A) = (Σ_{p≠q} a_pq²)^{1/2} ≤ ε ‖A‖_F (‖A‖_F is invariant under the rotations).
 ///
@@ -168,20 +168,19 @@ mod tests {
         };
         let mut a = DMatrix::from_fn(n, n, |_, _| next());
         a = &a + a.transpose();
-        let d = DMatrix::from_fn(n, n, |i, j| {
-            if i == j { grade.powi(i as i32) } else { 0.0 }
-        });
+        let d = DMatrix::from_fn(n, n, |i, j| if i == j { grade.powi(i as i32) } else { 0.0 });
         &d * a * &d
     }
 
     /// The Jacobi eigenvalues against nalgebra's (Householder tridiagonalisation and
     /// implicit symmetric QR). Both are backward stable: each computed spectrum is the
-    /// exact spectrum of A + E with ‖E‖₂ ≤ c n ε ‖A‖₂ (Golub & Van Loan, 4th ed.,
-    /// §8.3.6 and §8.5.2: ‖E‖₂ ≈ ε ‖A‖₂ for both; c n is a conservative form with c = 4,
-    /// counting one ε‖A‖ per rotation per entry over a few sweeps), so by Weyl's
-    /// inequality the sorted spectra differ by at most 2 · 4 · n ε ‖A‖₂ (c = 8 for the
-    /// difference). Cases: random (indefinite), graded over six orders of magnitude, a
-    /// repeated eigenvalue, diagonal, 1 × 1 and a rank-one matrix.
+    /// exact spectrum of A + E with ‖E‖₂ ≈ ε ‖A‖₂ in Golub & Van Loan's error analyses
+    /// of the two methods (*Matrix Computations*, §8.3 and §8.5); bounded here as
+    /// ‖E‖₂ ≤ 4 n ε ‖A‖₂, the factor n for the O(n) rotations or reflections that touch
+    /// each entry. By Weyl's inequality the sorted spectra then differ by at most
+    /// c n ε ‖A‖₂ with c = 2 · 4 = 8. Cases: random (indefinite), the same under a
+    /// diagonal scaling spanning six orders of magnitude (graded, as D H D is when
+    /// lengths and angles mix), a triple eigenvalue, diagonal, 1 × 1 and rank one.
     #[test]
     fn jacobi_matches_symmetric_qr() {
         let mut cases: Vec<DMatrix<f64>> = Vec::new();
@@ -191,9 +190,8 @@ mod tests {
         }
         // repeated eigenvalue: Q diag(1, 1, 1, −2, 5) Qᵀ with an orthogonal Q
         let q = symmetric(5, 3, 1.0).qr().q();
-        let d = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![
-            1.0, 1.0, 1.0, -2.0, 5.0,
-        ]));
+        let d =
+            DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![1.0, 1.0, 1.0, -2.0, 5.0]));
         cases.push(&q * d * q.transpose());
         cases.push(DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![
             3.0, -1.0, 0.0, 2.0,

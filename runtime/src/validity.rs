@@ -94,9 +94,9 @@ pub fn contact_force(c: &ContactSpec<'_>, f: &[f64]) -> ContactForce {
 #[cfg(feature = "std")]
 pub(crate) use constraints_impl::{ConstraintKind, Constraints, contact_constraints};
 #[cfg(feature = "std")]
-pub(crate) use stability_impl::{StabilityScratch, stability_in};
-#[cfg(feature = "std")]
 pub use stability_impl::{STABILITY_MARGIN, Stability, stability};
+#[cfg(feature = "std")]
+pub(crate) use stability_impl::{StabilityScratch, stability_in};
 
 #[cfg(feature = "std")]
 mod constraints_impl {
@@ -496,8 +496,7 @@ mod stability_impl {
         let scaled = |h: &[f64], out: &mut [f64]| {
             for c in 0..nx {
                 for r in 0..nx {
-                    out[r + c * nx] =
-                        0.5 * (h[r + c * nx] + h[c + r * nx]) * vs[x[r]] * vs[x[c]];
+                    out[r + c * nx] = 0.5 * (h[r + c * nx] + h[c + r * nx]) * vs[x[r]] * vs[x[c]];
                 }
             }
         };

@@ -12,8 +12,8 @@ use super::step::{
     select_columns,
 };
 use super::workspace::{
-    ConstraintId, ContactConstraint, EvalScratch, ProblemData, RecordScalars,
-    RegulateWorkspace, State,
+    ConstraintId, ContactConstraint, EvalScratch, ProblemData, RecordScalars, RegulateWorkspace,
+    State,
 };
 use super::{ConfigTarget, RegulateOptions, Vary};
 use crate::chart::Chart;
