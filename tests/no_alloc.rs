@@ -307,8 +307,9 @@ fn regulation_on_a_workspace_does_not_allocate() {
         .expect("the checks ran");
 }
 
-/// The state of a compiled model at k_q = `kq` on every joint and σ = `sigma` (the
-/// model's initial φ_d as the start of the solve): its chart, φ_d, φ_i and C_g.
+/// The state of a compiled model at k_q = `kq` on every joint, σ = `sigma` and the load
+/// w_y = `w_y` (the model's initial φ_d as the start of the solve): its chart, φ_d, φ_i
+/// and C_g.
 fn state_at<
     M: graspc::runtime::GraspModel<
             D = nalgebra::Const<ND>,
@@ -322,6 +323,7 @@ fn state_at<
     m: &M,
     kq: f64,
     sigma: &[f64],
+    w_y: f64,
 ) -> (
     (graspc::runtime::Chart, Vec<f64>, Vec<f64>),
     nalgebra::DMatrix<f64>,
@@ -332,6 +334,7 @@ fn state_at<
     let [_, k0, s0] = m.dims().i_offsets();
     phi_i.as_mut_slice()[k0..s0].fill(kq);
     phi_i.as_mut_slice()[s0..s0 + sigma.len()].copy_from_slice(sigma);
+    phi_i[1] = w_y;
     let opts = graspc::runtime::InnerOptions::default();
     let rep = graspc::runtime::solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &opts)
         .expect("solve");
@@ -363,8 +366,8 @@ fn constrained_regulation_on_a_workspace_does_not_allocate() {
             // from the squeezed state σ = (−0.3, 0.1, 0.2) (fingertips loaded, every
             // constraint has a value and a gradient) towards the compliance at
             // k_q = 350, σ = (−0.2, 0.1, 0.2)
-            let (s0, _) = state_at(&rrr, 300.0, &[-0.3, 0.1, 0.2]);
-            let (_, target) = state_at(&rrr, 350.0, &[-0.2, 0.1, 0.2]);
+            let (s0, _) = state_at(&rrr, 300.0, &[-0.3, 0.1, 0.2], 0.0);
+            let (_, target) = state_at(&rrr, 350.0, &[-0.2, 0.1, 0.2], 0.0);
             for vary in [Vary::Kq, Vary::Sigma, Vary::Both] {
                 let (rep, n) = regulation_from(&rrr, s0.clone(), &target, vary, &opts);
                 println!(
@@ -375,8 +378,8 @@ fn constrained_regulation_on_a_workspace_does_not_allocate() {
             // pinch3d: hard and soft contacts (torsion rows)
             let pinch = graspc::compiled::Pinch3d;
             let kq0 = graspc::runtime::GraspModel::kq0(&pinch)[0];
-            let (s0, _) = state_at(&pinch, kq0, &[0.1, 0.0]);
-            let (_, target) = state_at(&pinch, 1.2 * kq0, &[0.12, 0.0]);
+            let (s0, _) = state_at(&pinch, kq0, &[0.1, 0.0], 0.0);
+            let (_, target) = state_at(&pinch, 1.2 * kq0, &[0.12, 0.0], 0.0);
             for vary in [Vary::Kq, Vary::Both] {
                 let (rep, n) = regulation_from(&pinch, s0.clone(), &target, vary, &opts);
                 println!(
@@ -384,19 +387,30 @@ fn constrained_regulation_on_a_workspace_does_not_allocate() {
                     rep.stop
                 );
             }
-            // the unilateral palm: its open pad carries no constraint rows
+            // the unilateral palm: its open pad carries no constraint rows; pressed onto
+            // it (w_y = −1.5 N) the closed pad has its own; towards the compliance at
+            // σ₁ = −0.7, where the pad is open, the loop stops on the constraints
             let palm = graspc::compiled::Rrr2dPalm;
-            let (s0, _) = state_at(&palm, 300.0, &[-0.3, 0.1, 0.2]);
-            let (_, target) = state_at(&palm, 300.0, &[-0.2, 0.1, 0.25]);
+            let (s0, _) = state_at(&palm, 300.0, &[-0.3, 0.1, 0.2], 0.0);
+            let (_, target) = state_at(&palm, 300.0, &[-0.2, 0.1, 0.25], 0.0);
             let (rep, n) = regulation_from(&palm, s0, &target, Vary::Sigma, &opts);
-            println!(
-                "rrr2d_palm Sigma constrained: {:?}, {n} allocations in `regulate`",
-                rep.stop
-            );
+            println!("rrr2d_palm Sigma constrained: {:?}, {n} allocations in `regulate`", rep.stop);
+            let (s0, _) = state_at(&palm, 300.0, &[-0.3, 0.0, 0.0], -1.5);
+            assert!(s0.0.is_closed(0), "the pressed pad is closed");
+            for sigma in [-0.5, -0.7] {
+                let (end, target) = state_at(&palm, 300.0, &[sigma, 0.0, 0.0], -1.5);
+                assert_eq!(end.0.is_closed(0), sigma > -0.6);
+                let (rep, n) = regulation_from(&palm, s0.clone(), &target, Vary::Sigma, &opts);
+                println!(
+                    "rrr2d_palm pressed, towards σ₁ = {sigma}: {:?}, pad closed {}, {n} allocations in `regulate`",
+                    rep.stop,
+                    rep.chart.is_closed(0)
+                );
+            }
             // dlr_hit_ii towards its loaded (invalid) state: constraints bind
             let hit = graspc::compiled::DlrHitIi;
-            let (s0, _) = state_at(&hit, graspc::runtime::GraspModel::kq0(&hit)[0], &[0.0]);
-            let (_, target) = state_at(&hit, 250.0, &[0.6]);
+            let (s0, _) = state_at(&hit, graspc::runtime::GraspModel::kq0(&hit)[0], &[0.0], 0.0);
+            let (_, target) = state_at(&hit, 250.0, &[0.6], 0.0);
             let (rep, n) = regulation_from(&hit, s0, &target, Vary::Both, &opts);
             println!(
                 "dlr_hit_ii Both constrained: {:?} {:?}, {n} allocations in `regulate`",
