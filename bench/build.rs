@@ -9,8 +9,9 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-/// The four functions `gen-c` writes per model.
-const FUNCTIONS: [&str; 4] = ["E", "phi_d_star", "phi_i_star", "fused"];
+/// The five functions `gen-c` writes per model (the last: the fused one at the chart
+/// origin ω = 0).
+const FUNCTIONS: [&str; 5] = ["E", "phi_d_star", "phi_i_star", "fused", "fused_origin"];
 
 fn main() {
     let root =
@@ -65,9 +66,9 @@ fn main() {
     }
     let _ = writeln!(
         code,
-        "/// The models whose CasADi C was compiled: name and its functions (E, Φ_d*, Φ_i*, fused)."
+        "/// The models whose CasADi C was compiled: name and its functions (E, Φ_d*, Φ_i*, fused, fused at the chart origin)."
     );
-    let _ = writeln!(code, "pub static AVAILABLE: &[(&str, [Raw; 4])] = &[");
+    let _ = writeln!(code, "pub static AVAILABLE: &[(&str, [Raw; 5])] = &[");
     for m in &found {
         let _ = write!(code, "    (\"{m}\", [");
         for f in FUNCTIONS {

@@ -11,7 +11,8 @@
 //!   and the non-zeros scattered,
 //! - the three functions alone (sparse outputs, no copy or scatter),
 //! - the interpreter (the graph evaluated as a tape),
-//! - CasADi's generated C (SX with cse; three functions, and one fused function),
+//! - CasADi's generated C (SX with cse; three functions, one fused function, and one
+//!   fused function at the chart origin ω = 0, the same specialisation as graspc's),
 //!   compiled by this crate's build script with `-O3 -march=native`,
 //!
 //! and the tangent + C_g (kernel, dense LU, condition estimate, solves) for scale.
@@ -193,6 +194,14 @@ macro_rules! bench_model {
                         fused.call(black_box(pd), pi, &ch);
                     })
                 });
+                if let Some(mut origin) = graspc_bench::fused_at_origin(name) {
+                    grp.bench_function("CasADi C, fused at the chart origin", |b| {
+                        b.iter(|| {
+                            let (pd, pi) = next();
+                            origin.call(black_box(pd), pi, &ch);
+                        })
+                    });
+                }
             }
             None => {
                 let at = graspc_bench::MISSING

@@ -1,6 +1,8 @@
 //! CasADi's generated C for the shipped models, callable from Rust for the benchmarks
-//! (`benches/kernel.rs`): each model's E, Φ_d*, Φ_i* as three functions and as one fused
-//! function, compiled by this crate's build script with `-O3 -march=native`.
+//! (`benches/kernel.rs`): each model's E, Φ_d*, Φ_i* as three functions, as one fused
+//! function, and as one fused function at the chart origin ω = 0 (spatial models: the
+//! rotation coordinates replaced by 0 after the differentiation, graspc's kernel's
+//! specialisation), compiled by this crate's build script with `-O3 -march=native`.
 #![deny(missing_docs)]
 
 /// A CasADi-generated C function: its entry points.
@@ -115,4 +117,11 @@ pub fn model(name: &str) -> Option<([Function; 3], Function)> {
         ],
         Function::new(raw[3]),
     ))
+}
+
+/// CasADi's fused function of model `name` at the chart origin ω = 0 (for planar models
+/// the fused function itself), or `None` when its C was not found at build time.
+pub fn fused_at_origin(name: &str) -> Option<Function> {
+    let (_, raw) = AVAILABLE.iter().find(|(n, _)| *n == name)?;
+    Some(Function::new(raw[4]))
 }

@@ -1,7 +1,8 @@
 //! The compiled CasADi C computes what graspc computes (so the benchmark compares equal
 //! work): at the model's initial state with perturbed stiffness, CasADi's fused function
 //! (and its three functions) give graspc's E, and Φ_d* and Φ_i* of the same Frobenius
-//! norms (independent of the two storage orders). Tolerance:
+//! norms (independent of the two storage orders); for spatial models also at the chart
+//! origin ω = 0, where its fused function specialised there must agree as well. Tolerance:
 //! 1e-9 relative, the CasADi cross-check's (both are IEEE double evaluations of the same
 //! formulas; only rounding differs). Skipped with a message for a model whose C was not
 //! found at build time, except under `GRASPC_REQUIRE_CASADI_C` (set by `scripts/test`,
@@ -27,12 +28,15 @@ fn check<M: GraspModel>(m: &M, name: &str) {
         *x += 0.01 * m.variable_scale()[k] * ((k % 7) as f64 - 3.0);
     }
     check_at(m, name, &mut three, &mut fused, &pd);
+    // the chart origin ω = 0 of a spatial model, where the kernel is specialised (and
+    // where the benchmark evaluates both sides): CasADi's general fused function and its
+    // fused function specialised there must both give graspc's values
     if m.chart_len() > 0 {
-        // the chart origin ω = 0 of a spatial model, where the kernel is specialised
-        // (and where the benchmark evaluates both sides)
         pd[3..6].fill(0.0);
-        check_at(m, name, &mut three, &mut fused, &pd);
     }
+    check_at(m, name, &mut three, &mut fused, &pd);
+    let mut origin = graspc_bench::fused_at_origin(name).expect("found with the others");
+    check_at(m, name, &mut three, &mut origin, &pd);
 }
 
 fn check_at<M: GraspModel>(

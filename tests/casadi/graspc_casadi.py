@@ -752,6 +752,16 @@ def cmd_gen_c(args):
                     ["phi_d", "phi_i", "chart"],
                     ["E", "phi_d_star", "phi_i_star"], fopts),
     ]
+    # the same three outputs at the chart origin of a spatial model (the rotation
+    # coordinates phi_d[3:6] replaced by 0 after the differentiation), the point where
+    # graspc's solvers evaluate Jacobians and where its kernel is specialised: the
+    # benchmark's baseline for that specialisation (planar models: the fused function)
+    at = [eq.E, eq.Pd, eq.Pi]
+    if M.kind == "spatial":
+        at = ca.substitute(at, [eq.phi_d[3:6]], [ca.SX.zeros(3)])
+    funcs.append(ca.Function(f"{n}_fused_origin", [eq.phi_d, eq.phi_i, eq.chart], at,
+                             ["phi_d", "phi_i", "chart"],
+                             ["E", "phi_d_star", "phi_i_star"], fopts))
     os.makedirs(args.out_dir, exist_ok=True)
     try:
         cg = ca.CodeGenerator(f"{n}.c", {"with_header": True, "cse": True})
