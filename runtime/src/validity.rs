@@ -36,9 +36,8 @@ pub struct ContactForce {
     pub in_cone: bool,
 }
 
-/// Splits contact `c`'s force (its components in `f`, the whole contact-force vector)
-/// into normal and tangential parts and checks the unilateral and cone conditions.
-pub fn contact_force(c: &ContactSpec<'_>, f: &[f64]) -> ContactForce {
+/// The linear force and the moment of contact `c` in the contact-force vector `f`.
+fn force_parts(c: &ContactSpec<'_>, f: &[f64]) -> ([f64; 3], [f64; 3]) {
     let mut lin = [0.0; 3];
     let mut mom = [0.0; 3];
     for (k, &d) in c.directions.iter().enumerate() {
@@ -50,6 +49,13 @@ pub fn contact_force(c: &ContactSpec<'_>, f: &[f64]) -> ContactForce {
             mom[d - 3] = v;
         }
     }
+    (lin, mom)
+}
+
+/// Splits contact `c`'s force (its components in `f`, the whole contact-force vector)
+/// into normal and tangential parts and checks the unilateral and cone conditions.
+pub fn contact_force(c: &ContactSpec<'_>, f: &[f64]) -> ContactForce {
+    let (lin, mom) = force_parts(c, f);
     let n = c.normal;
     let f_n = n[0] * lin[0] + n[1] * lin[1] + n[2] * lin[2];
     let t = [
@@ -188,22 +194,6 @@ mod constraints_impl {
         }
     }
 
-    /// The linear force and the moment of contact `c` in the contact-force vector `f`.
-    fn parts(c: &ContactSpec<'_>, f: &[f64]) -> ([f64; 3], [f64; 3]) {
-        let mut lin = [0.0; 3];
-        let mut mom = [0.0; 3];
-        for (k, &d) in c.directions.iter().enumerate() {
-            let v = f.get(c.offset + k).copied().unwrap_or(0.0);
-            let d = d as usize;
-            if d < 3 {
-                lin[d] = v;
-            } else if d < 6 {
-                mom[d - 3] = v;
-            }
-        }
-        (lin, mom)
-    }
-
     fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {
         a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
     }
@@ -225,9 +215,9 @@ mod constraints_impl {
             return;
         }
         let n_p = out.n_p;
-        let col = |p: usize| parts(c, &df[p * n_f..(p + 1) * n_f]);
+        let col = |p: usize| force_parts(c, &df[p * n_f..(p + 1) * n_f]);
         let n = c.normal;
-        let (lin, mom) = parts(c, f);
+        let (lin, mom) = force_parts(c, f);
         let f_n = dot(&n, &lin);
         let t = [
             lin[0] - f_n * n[0],
