@@ -74,13 +74,23 @@ pub struct RoundTrip {
     pub regulation_seconds: f64,
     /// Whether the start is a physical grasp.
     pub start_physics: api::Physics,
-    /// Whether the loaded state (the target) is a physical grasp. The round trip runs the
-    /// paper's unconstrained algorithm whatever the answer.
+    /// Whether the loaded state (the target) is a physical grasp. The round trip regulates
+    /// among valid grasps only (`RegulateOptions::contact_constraints`), so both this and
+    /// the start must be valid for it to pass.
     pub loaded_physics: api::Physics,
     /// The regulation's convergence (its history, for the plot of
     /// [`graspc::convergence`]); not serialized.
     #[serde(skip)]
     pub convergence: graspc::convergence::Convergence,
+}
+
+/// The round trip's regulation options: the defaults with the contact constraints on (every
+/// accepted state pushes on every closed contact, inside its friction cone, and is stable).
+fn constrained() -> RegulateOptions {
+    RegulateOptions {
+        contact_constraints: true,
+        ..RegulateOptions::default()
+    }
 }
 
 fn inf_norm(v: impl Iterator<Item = f64>) -> f64 {
@@ -188,7 +198,7 @@ where
         &target,
         Vary::Both,
         None,
-        &RegulateOptions::default(),
+        &constrained(),
     )
     .map_err(|e| api::named(m, e, &chart0, &pd0, &pi0))?;
     let regulation_seconds = t.elapsed().as_secs_f64();
@@ -239,7 +249,7 @@ where
         r
     };
     let (kq_names, sigma_names) = graspc::regulation::input_names(m);
-    let opts = RegulateOptions::default();
+    let opts = constrained();
     let convergence = graspc::convergence::Convergence {
         title: format!(
             "{}, Sec. VI-D round trip: k_q and σ towards the loaded C_g (δk_q = {dkq:+}, δσ = {dsigma:+})\n{}, {} outer iterations",
@@ -416,11 +426,11 @@ pub fn table(r: &RoundTrip) -> String {
         }
     };
     s.push_str(&format!(
-        "| start: physical validity | {} | reported |\n",
+        "| start: physical validity | {} | valid (every contact pushing and in its cone, stable) |\n",
         verdict(&r.start_physics)
     ));
     s.push_str(&format!(
-        "| loaded: physical validity | {} | reported (the round trip keeps the paper's unconstrained algorithm) |\n",
+        "| loaded: physical validity | {} | valid (the regulation runs with the contact constraints on) |\n",
         verdict(&r.loaded_physics)
     ));
     s
@@ -434,6 +444,8 @@ pub fn passes(r: &RoundTrip) -> bool {
         && r.kq_error <= r.kq_bound
         && r.sigma_error <= r.sigma_bound
         && r.q_error <= r.q_bound
+        && r.start_physics.valid
+        && r.loaded_physics.valid
 }
 
 #[cfg(test)]
@@ -468,6 +480,9 @@ mod tests {
         assert!(r.kq_error <= r.kq_bound, "‖Δk_q‖∞ = {}", r.kq_error);
         assert!(r.sigma_error <= r.sigma_bound, "‖Δσ‖∞ = {}", r.sigma_error);
         assert!(r.q_error <= r.q_bound, "‖Δq‖∞ = {}", r.q_error);
+        // the redone experiment is a physical grasp at both ends (models/dlr_hit_ii/NOTES.md)
+        assert!(r.start_physics.valid, "start: {:?}", r.start_physics.warnings);
+        assert!(r.loaded_physics.valid, "loaded: {:?}", r.loaded_physics.warnings);
         // the paper's (53)/(54) come from its unpublished ADAMS model: the table shows
         // ratios and says they are not checked
         let t = table(&r);
