@@ -235,7 +235,11 @@ fn non_positive_stiffness_is_an_input_error() {
     assert!(!o.stderr.is_empty());
 }
 
-/// A regulation on the five-fingertip DLR/HIT model (ball free) towards the compliance of
+/// The earlier five-fingertip DLR/HIT Hand II grasp, kept as test data.
+const FINGERTIPS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/dlr_fingertips");
+
+/// A regulation on the earlier five-fingertip DLR/HIT grasp (`tests/data/dlr_fingertips`,
+/// ball free; models/dlr_hit_ii/NOTES.md) towards the compliance of
 /// the loaded state (k_q + 100, σ + 0.6): the paper's unconstrained algorithm reaches it
 /// with a fingertip pulling; with the contact constraints the answer is a valid grasp
 /// (every contact pushing and inside μ = 0.5, stable), the target is not reachable among
@@ -244,7 +248,7 @@ fn non_positive_stiffness_is_an_input_error() {
 fn regulation_keeps_to_valid_grasps_with_constraints() {
     let loaded = graspc(&[
         "compliance",
-        "dlr_hit_ii",
+        FINGERTIPS,
         "--kq",
         "250",
         "--sigma",
@@ -263,7 +267,7 @@ fn regulation_keeps_to_valid_grasps_with_constraints() {
 
     let free = graspc(&[
         "regulate",
-        "dlr_hit_ii",
+        FINGERTIPS,
         "--target",
         t,
         "--no-contact-constraints",
@@ -282,7 +286,7 @@ fn regulation_keeps_to_valid_grasps_with_constraints() {
     assert!(pulling >= 1, "{}", fv["contacts"]);
     assert_eq!(fv["valid"], false);
 
-    let cons = graspc(&["regulate", "dlr_hit_ii", "--target", t, "--json"]);
+    let cons = graspc(&["regulate", FINGERTIPS, "--target", t, "--json"]);
     assert_eq!(
         cons.status.code(),
         Some(4),

@@ -390,7 +390,7 @@ fn place_rederives_rrr2d_q0_from_the_ball_alone() {
 fn place_grasps_a_70_mm_ball_with_the_dlr_hit_hand_from_zero_posture() {
     let out = tmp("dlr").join("dlr_placed");
     let (code, v, err) = place_json(&[
-        "models/dlr_hit_ii",
+        "tests/data/dlr_fingertips",
         "--object",
         "sphere",
         "--radius",
@@ -472,7 +472,7 @@ fn place_puts_an_unshipped_four_finger_metre_hand_on_a_ball_and_it_solves() {
 #[test]
 fn place_fails_with_a_named_error_when_the_ball_is_out_of_reach() {
     let (code, _, err) = place_json(&[
-        "models/dlr_hit_ii",
+        "tests/data/dlr_fingertips",
         "--object",
         "sphere",
         "--radius",
@@ -496,10 +496,10 @@ fn place_fails_with_a_named_error_when_the_ball_is_out_of_reach() {
 /// fingertip sits on it.
 #[test]
 fn place_with_a_free_object_moves_the_ball_into_reach() {
-    let m0 = graspc::codegen::model::load(&model_dir("dlr_hit_ii")).expect("model");
+    let m0 = graspc::codegen::model::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/dlr_fingertips")).expect("model");
     let far = format!("{},{},{}", m0.u0[0], m0.u0[1], m0.u0[2] - 40.0);
     let base = [
-        "models/dlr_hit_ii",
+        "tests/data/dlr_fingertips",
         "--object",
         "sphere",
         "--radius",

@@ -211,7 +211,7 @@ mod tests {
         });
     }
 
-    /// The Sec. VI-D round trip's plot (15 joints, one synergy): as many residual markers as
+    /// The Sec. VI-D round trip's plot (9 joints, one synergy): as many residual markers as
     /// the regulation's history has records, the residual descending, and the k_q path of a
     /// hand whose every joint goes from its start stiffness to +100 N·mm/rad.
     #[test]
@@ -220,7 +220,7 @@ mod tests {
             let rt = crate::cli::example::run("dlr_hit_ii", 100.0, 0.6).expect("round trip");
             let h = &rt.convergence.history;
             assert_eq!(h.len(), rt.outer_iterations + 1);
-            assert!(h.iter().all(|r| r.kq.len() == 15 && r.sigma.len() == 1));
+            assert!(h.iter().all(|r| r.kq.len() == 9 && r.sigma.len() == 1));
             // the path ends at the recovered stiffness: start + 100 within the round trip's
             // own bound on k_q
             let m = graspc::fk::load_model("dlr_hit_ii").expect("model");

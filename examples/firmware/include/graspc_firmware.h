@@ -65,7 +65,7 @@
 /*
  dlr_hit_ii: joints (length of `kq`).
  */
-#define GRASPC_DLR_HIT_II_NQ 15
+#define GRASPC_DLR_HIT_II_NQ 9
 #endif
 
 #if defined(GRASPC_DLR_HIT_II)
@@ -113,11 +113,11 @@ int32_t graspc_pinch3d_compliance(const double *kq, const double *sigma, double 
 
 #if defined(GRASPC_DLR_HIT_II)
 /*
- [`graspc_rrr2d_compliance`] for dlr_hit_ii: `kq` 15 values (or NULL), `sigma` 1,
+ [`graspc_rrr2d_compliance`] for dlr_hit_ii: `kq` 9 values (or NULL), `sigma` 1,
  `c_out` 36 (rows and columns x, y, z, rotations about x, y, z of {A}).
 
  # Safety
- `kq` must be NULL or point to 15 readable doubles, `sigma` to 1, `c_out` to 36
+ `kq` must be NULL or point to 9 readable doubles, `sigma` to 1, `c_out` to 36
  writable ones.
  */
 int32_t graspc_dlr_hit_ii_compliance(const double *kq, const double *sigma, double *c_out);

@@ -71,7 +71,7 @@ const _: () = assert!(
 
 /// dlr_hit_ii: joints (length of `kq`).
 #[cfg(feature = "dlr_hit_ii")]
-pub const GRASPC_DLR_HIT_II_NQ: usize = 15;
+pub const GRASPC_DLR_HIT_II_NQ: usize = 9;
 /// dlr_hit_ii: synergies (length of `sigma`).
 #[cfg(feature = "dlr_hit_ii")]
 pub const GRASPC_DLR_HIT_II_NS: usize = 1;
@@ -158,11 +158,11 @@ pub unsafe extern "C" fn graspc_pinch3d_compliance(
     unsafe { call(&pinch3d::Pinch3d, kq, sigma, c_out) }
 }
 
-/// [`graspc_rrr2d_compliance`] for dlr_hit_ii: `kq` 15 values (or NULL), `sigma` 1,
+/// [`graspc_rrr2d_compliance`] for dlr_hit_ii: `kq` 9 values (or NULL), `sigma` 1,
 /// `c_out` 36 (rows and columns x, y, z, rotations about x, y, z of {A}).
 ///
 /// # Safety
-/// `kq` must be NULL or point to 15 readable doubles, `sigma` to 1, `c_out` to 36
+/// `kq` must be NULL or point to 9 readable doubles, `sigma` to 1, `c_out` to 36
 /// writable ones.
 #[cfg(feature = "dlr_hit_ii")]
 #[unsafe(no_mangle)]
