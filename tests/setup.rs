@@ -496,7 +496,10 @@ fn place_fails_with_a_named_error_when_the_ball_is_out_of_reach() {
 /// fingertip sits on it.
 #[test]
 fn place_with_a_free_object_moves_the_ball_into_reach() {
-    let m0 = graspc::codegen::model::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/dlr_fingertips")).expect("model");
+    let m0 = graspc::codegen::model::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/dlr_fingertips"),
+    )
+    .expect("model");
     let far = format!("{},{},{}", m0.u0[0], m0.u0[1], m0.u0[2] - 40.0);
     let base = [
         "tests/data/dlr_fingertips",

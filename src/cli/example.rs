@@ -481,8 +481,16 @@ mod tests {
         assert!(r.sigma_error <= r.sigma_bound, "‖Δσ‖∞ = {}", r.sigma_error);
         assert!(r.q_error <= r.q_bound, "‖Δq‖∞ = {}", r.q_error);
         // the redone experiment is a physical grasp at both ends (models/dlr_hit_ii/NOTES.md)
-        assert!(r.start_physics.valid, "start: {:?}", r.start_physics.warnings);
-        assert!(r.loaded_physics.valid, "loaded: {:?}", r.loaded_physics.warnings);
+        assert!(
+            r.start_physics.valid,
+            "start: {:?}",
+            r.start_physics.warnings
+        );
+        assert!(
+            r.loaded_physics.valid,
+            "loaded: {:?}",
+            r.loaded_physics.warnings
+        );
         // the paper's (53)/(54) come from its unpublished ADAMS model: the table shows
         // ratios and says they are not checked
         let t = table(&r);
