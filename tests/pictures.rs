@@ -21,10 +21,16 @@ fn the_dlr_hit_picture_has_three_views_with_the_ball_in_each() {
         assert_eq!(views.len(), 3);
         let c = [m.u0[0], m.u0[1], m.u0[2]];
         for v in &views {
-            // 15 mm from the centre along the view's horizontal axis: inside the 35 mm
-            // ball's disc, off the contact frames
+            // inside the 44 mm ball's disc and off every drawn link, contact frame and the
+            // compliance ellipse: 30 mm along +y where the view shows y (beyond the ring
+            // finger, y < 17 mm; the disc reaches y = 39.6 mm), else 20 mm along −x
+            // (between the palm-side lines at x ≈ 0 and the ellipse at the centre)
             let mut p = c;
-            p[v.axes.0] += 15.0;
+            if v.axes.0 == 1 || v.axes.1 == 1 {
+                p[1] += 30.0;
+            } else {
+                p[0] -= 20.0;
+            }
             let (r, _, b) = rgb(&pix, v.px(p));
             assert!(b > r + 20, "view {:?}: ({r}, _, {b})", v.axes);
         }

@@ -514,7 +514,7 @@ fn every_subcommands_failures_print_the_json_error_with_the_right_status() {
             vec!["example", "--dkq", "-1000"],
             2,
             "usage",
-            "kq[thumb_j1] = 150 + -1000 = -850",
+            "kq[index_j1] = 150 + -1000 = -850",
         ),
         (vec!["example", "nosuch"], 2, "usage", "unknown example"),
     ];
