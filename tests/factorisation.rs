@@ -138,6 +138,12 @@ where
     m.initial_phi_d(pd.as_mut_slice());
     let mut pi0 = pi;
     pi0.as_mut_slice()[..dims.n_u].fill(0.0);
+    // a closing synergy: with σ < 0 the fingers open, and a grasp held by unilateral
+    // contacts only (dlr_hit_ii) lets the ball go, where Φ_d* is singular, as it must be
+    let [_, _, s0] = dims.i_offsets();
+    for k in 0..dims.n_s {
+        pi0[s0 + k] = pi0[s0 + k].abs();
+    }
     let mut c = chart;
     solve_equilibrium(m, &mut c, &mut pd, &pi0, &InnerOptions::default()).expect("solve");
     let t = tangent_with(m, &c, &pd, &pi0, &TangentOptions::default()).expect("tangent");
