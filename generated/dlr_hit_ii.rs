@@ -3179,52 +3179,83 @@ fn kernel_body<F: math::MulAdd>(
     jd: Option<&mut [f64; N_D * N_D]>,
     ji: Option<&mut [f64; N_D * N_I]>,
 ) {
-    let t0 = F::mul_add(
+    let t0 = (-0.187921831567) + phi_d[27];
+    let t1 = 1.40949677559 + phi_d[28];
+    let t2 = 0.666962037633 + phi_d[29];
+    let t3 = 0.166116005337 + phi_d[30];
+    let t4 = 1.408545034963 + phi_d[31];
+    let t5 = 0.656830632004 + phi_d[32];
+    let t6 = 0.089449309011 + phi_d[33];
+    let t7 = 1.39413692273 + phi_d[34];
+    let t8 = 0.652820854871 + phi_d[35];
+    let (
+        [t9,
+        t11,
+        t13,
+        t15,
+        t17,
+        t19,
+        t21,
+        t23,
+        t25,
+        ],
+        [t10,
+        t12,
+        t14,
+        t16,
+        t18,
+        t20,
+        t22,
+        t24,
+        t26,
+        ],
+    ) = math::sin_cos_n([t0, t1, t2, t3, t4, t5, t6, t7, t8]);
+    let t27 = F::mul_add(
         chart[2],
         (-0.0893300734018831),
         F::mul_add(chart[0], (-0.08680752899466702), chart[1] * (-0.9922119687324148)),
     );
-    let t1 = F::mul_add(
+    let t28 = F::mul_add(
         chart[2],
         0.425870570179891,
         F::mul_add(chart[0], (-0.9038665743394196), chart[1] * 0.04073663273488348),
     );
-    let t2 = F::mul_add(
+    let t29 = F::mul_add(
         chart[2],
         0.9003634796240176,
         F::mul_add(chart[0], 0.41891487047103276, chart[1] * (-0.11771123930011526)),
     );
-    let t3 = F::mul_add(
+    let t30 = F::mul_add(
         chart[1],
         (-0.986234434630257),
         chart[2] * (-0.16535307662555715),
     );
-    let t4 = F::mul_add(
+    let t31 = F::mul_add(
         chart[2],
         0.4015947244177938,
         F::mul_add(chart[0], (-0.9133389886985845), chart[1] * (-0.06733178330360207)),
     );
-    let t5 = F::mul_add(
+    let t32 = F::mul_add(
         chart[2],
         0.900766361144919,
         F::mul_add(chart[0], 0.4072000635106128, chart[1] * (-0.1510234117833859)),
     );
-    let t6 = F::mul_add(
+    let t33 = F::mul_add(
         chart[2],
         0.18681771842270464,
         F::mul_add(chart[0], 0.08562155564165215, chart[1] * (-0.9786562671810969)),
     );
-    let t7 = F::mul_add(
+    let t34 = F::mul_add(
         chart[2],
         0.9055432292255644,
         F::mul_add(chart[0], 0.37124981964090104, chart[1] * 0.20534125601139),
     );
-    let t8 = F::mul_add(
+    let t35 = F::mul_add(
         chart[2],
         0.3809076004585256,
         F::mul_add(chart[0], (-0.9245769414311076), chart[1] * (-0.008177975716904276)),
     );
-    let t9 = F::mul_add(
+    let t36 = F::mul_add(
         chart[2],
         phi_d[17],
         F::mul_add(
@@ -3235,26 +3266,26 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[15],
                 F::mul_add(
                     phi_d[14],
-                    t0,
+                    t27,
                     F::mul_add(
                         phi_d[13],
-                        t1,
+                        t28,
                         F::mul_add(
                             phi_d[12],
-                            t2,
+                            t29,
                             F::mul_add(
                                 phi_d[11],
-                                t3,
+                                t30,
                                 F::mul_add(
                                     phi_d[10],
-                                    t4,
+                                    t31,
                                     F::mul_add(
                                         phi_d[9],
-                                        t5,
+                                        t32,
                                         F::mul_add(
                                             phi_d[8],
-                                            t6,
-                                            F::mul_add(phi_d[6], t7, phi_d[7] * t8),
+                                            t33,
+                                            F::mul_add(phi_d[6], t34, phi_d[7] * t35),
                                         ),
                                     ),
                                 ),
@@ -3265,54 +3296,54 @@ fn kernel_body<F: math::MulAdd>(
             ),
         ),
     );
-    let t10 = phi_i[0] + t9;
-    e[0] = t10;
-    let t11 = F::mul_add(
+    let t37 = phi_i[0] + t36;
+    e[0] = t37;
+    let t38 = F::mul_add(
         chart[5],
         (-0.0893300734018831),
         F::mul_add(chart[3], (-0.08680752899466702), chart[4] * (-0.9922119687324148)),
     );
-    let t12 = F::mul_add(
+    let t39 = F::mul_add(
         chart[5],
         0.425870570179891,
         F::mul_add(chart[3], (-0.9038665743394196), chart[4] * 0.04073663273488348),
     );
-    let t13 = F::mul_add(
+    let t40 = F::mul_add(
         chart[5],
         0.9003634796240176,
         F::mul_add(chart[3], 0.41891487047103276, chart[4] * (-0.11771123930011526)),
     );
-    let t14 = F::mul_add(
+    let t41 = F::mul_add(
         chart[4],
         (-0.986234434630257),
         chart[5] * (-0.16535307662555715),
     );
-    let t15 = F::mul_add(
+    let t42 = F::mul_add(
         chart[5],
         0.4015947244177938,
         F::mul_add(chart[3], (-0.9133389886985845), chart[4] * (-0.06733178330360207)),
     );
-    let t16 = F::mul_add(
+    let t43 = F::mul_add(
         chart[5],
         0.900766361144919,
         F::mul_add(chart[3], 0.4072000635106128, chart[4] * (-0.1510234117833859)),
     );
-    let t17 = F::mul_add(
+    let t44 = F::mul_add(
         chart[5],
         0.18681771842270464,
         F::mul_add(chart[3], 0.08562155564165215, chart[4] * (-0.9786562671810969)),
     );
-    let t18 = F::mul_add(
+    let t45 = F::mul_add(
         chart[5],
         0.9055432292255644,
         F::mul_add(chart[3], 0.37124981964090104, chart[4] * 0.20534125601139),
     );
-    let t19 = F::mul_add(
+    let t46 = F::mul_add(
         chart[5],
         0.3809076004585256,
         F::mul_add(chart[3], (-0.9245769414311076), chart[4] * (-0.008177975716904276)),
     );
-    let t20 = F::mul_add(
+    let t47 = F::mul_add(
         chart[5],
         phi_d[17],
         F::mul_add(
@@ -3323,26 +3354,26 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[15],
                 F::mul_add(
                     phi_d[14],
-                    t11,
+                    t38,
                     F::mul_add(
                         phi_d[13],
-                        t12,
+                        t39,
                         F::mul_add(
                             phi_d[12],
-                            t13,
+                            t40,
                             F::mul_add(
                                 phi_d[11],
-                                t14,
+                                t41,
                                 F::mul_add(
                                     phi_d[10],
-                                    t15,
+                                    t42,
                                     F::mul_add(
                                         phi_d[9],
-                                        t16,
+                                        t43,
                                         F::mul_add(
                                             phi_d[8],
-                                            t17,
-                                            F::mul_add(phi_d[6], t18, phi_d[7] * t19),
+                                            t44,
+                                            F::mul_add(phi_d[6], t45, phi_d[7] * t46),
                                         ),
                                     ),
                                 ),
@@ -3353,54 +3384,54 @@ fn kernel_body<F: math::MulAdd>(
             ),
         ),
     );
-    let t21 = phi_i[1] + t20;
-    e[1] = t21;
-    let t22 = F::mul_add(
+    let t48 = phi_i[1] + t47;
+    e[1] = t48;
+    let t49 = F::mul_add(
         chart[8],
         (-0.0893300734018831),
         F::mul_add(chart[6], (-0.08680752899466702), chart[7] * (-0.9922119687324148)),
     );
-    let t23 = F::mul_add(
+    let t50 = F::mul_add(
         chart[8],
         0.425870570179891,
         F::mul_add(chart[6], (-0.9038665743394196), chart[7] * 0.04073663273488348),
     );
-    let t24 = F::mul_add(
+    let t51 = F::mul_add(
         chart[8],
         0.9003634796240176,
         F::mul_add(chart[6], 0.41891487047103276, chart[7] * (-0.11771123930011526)),
     );
-    let t25 = F::mul_add(
+    let t52 = F::mul_add(
         chart[7],
         (-0.986234434630257),
         chart[8] * (-0.16535307662555715),
     );
-    let t26 = F::mul_add(
+    let t53 = F::mul_add(
         chart[8],
         0.4015947244177938,
         F::mul_add(chart[6], (-0.9133389886985845), chart[7] * (-0.06733178330360207)),
     );
-    let t27 = F::mul_add(
+    let t54 = F::mul_add(
         chart[8],
         0.900766361144919,
         F::mul_add(chart[6], 0.4072000635106128, chart[7] * (-0.1510234117833859)),
     );
-    let t28 = F::mul_add(
+    let t55 = F::mul_add(
         chart[8],
         0.18681771842270464,
         F::mul_add(chart[6], 0.08562155564165215, chart[7] * (-0.9786562671810969)),
     );
-    let t29 = F::mul_add(
+    let t56 = F::mul_add(
         chart[8],
         0.9055432292255644,
         F::mul_add(chart[6], 0.37124981964090104, chart[7] * 0.20534125601139),
     );
-    let t30 = F::mul_add(
+    let t57 = F::mul_add(
         chart[8],
         0.3809076004585256,
         F::mul_add(chart[6], (-0.9245769414311076), chart[7] * (-0.008177975716904276)),
     );
-    let t31 = F::mul_add(
+    let t58 = F::mul_add(
         chart[8],
         phi_d[17],
         F::mul_add(
@@ -3411,26 +3442,26 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[15],
                 F::mul_add(
                     phi_d[14],
-                    t22,
+                    t49,
                     F::mul_add(
                         phi_d[13],
-                        t23,
+                        t50,
                         F::mul_add(
                             phi_d[12],
-                            t24,
+                            t51,
                             F::mul_add(
                                 phi_d[11],
-                                t25,
+                                t52,
                                 F::mul_add(
                                     phi_d[10],
-                                    t26,
+                                    t53,
                                     F::mul_add(
                                         phi_d[9],
-                                        t27,
+                                        t54,
                                         F::mul_add(
                                             phi_d[8],
-                                            t28,
-                                            F::mul_add(phi_d[6], t29, phi_d[7] * t30),
+                                            t55,
+                                            F::mul_add(phi_d[6], t56, phi_d[7] * t57),
                                         ),
                                     ),
                                 ),
@@ -3441,145 +3472,127 @@ fn kernel_body<F: math::MulAdd>(
             ),
         ),
     );
-    let t32 = phi_i[2] + t31;
-    e[2] = t32;
-    let t33 = chart[6] * (-44.0);
-    let t34 = (-75.237138562397) - (phi_d[2] + t33);
-    let t35 = chart[3] * (-44.0);
-    let t36 = chart[8] * t35;
-    let t37 = chart[5] * t33;
-    let t38 = (-4.395150855019) - (phi_d[1] + t35);
-    let t39 = F::mul_sub(chart[5], t34, t36) + F::sub_mul(t37, chart[8], t38);
-    let t40 = chart[7] * t35;
-    let t41 = chart[4] * t33;
-    let t42 = F::mul_sub(chart[4], t34, t40) + F::sub_mul(t41, chart[7], t38);
-    let t43 = chart[6] * t35;
-    let t44 = chart[3] * t33;
-    let t45 = F::mul_sub(chart[3], t34, t43) + F::sub_mul(t44, chart[6], t38);
-    let t46 = 0.089449309011 + phi_d[33];
-    let (t47, t48) = math::sin_cos(t46);
-    let t49 = 1.39413692273 + phi_d[34];
-    let (t50, t51) = math::sin_cos(t49);
-    let t52 = t48 * t51;
-    let t53 = 55.0 * t52;
-    let t54 = t48 * t50;
-    let t55 = 0.652820854871 + phi_d[35];
-    let (t56, t57) = math::sin_cos(t55);
-    let t58 = t54 * t56;
-    let t59 = t52 * t57;
-    let t60 = t58 - t59;
-    let t61 = F::mul_add(t52, t56, t54 * t57);
-    let t62 = t56 * t61;
-    let t63 = F::mul_add(t57, t60, t62);
-    let t64 = F::mul_add(
+    let t59 = phi_i[2] + t58;
+    e[2] = t59;
+    let t60 = chart[6] * (-44.0);
+    let t61 = (-75.237138562397) - (phi_d[2] + t60);
+    let t62 = chart[3] * (-44.0);
+    let t63 = chart[8] * t62;
+    let t64 = chart[5] * t60;
+    let t65 = (-4.395150855019) - (phi_d[1] + t62);
+    let t66 = F::mul_sub(chart[5], t61, t63) + F::sub_mul(t64, chart[8], t65);
+    let t67 = chart[7] * t62;
+    let t68 = chart[4] * t60;
+    let t69 = F::mul_sub(chart[4], t61, t67) + F::sub_mul(t68, chart[7], t65);
+    let t70 = chart[6] * t62;
+    let t71 = chart[3] * t60;
+    let t72 = F::mul_sub(chart[3], t61, t70) + F::sub_mul(t71, chart[6], t65);
+    let t73 = t22 * t24;
+    let t74 = 55.0 * t73;
+    let t75 = t22 * t23;
+    let t76 = t75 * t25;
+    let t77 = t73 * t26;
+    let t78 = t76 - t77;
+    let t79 = F::mul_add(t73, t25, t75 * t26);
+    let t80 = t25 * t79;
+    let t81 = F::mul_add(t26, t78, t80);
+    let t82 = F::mul_add(
         chart[8],
         (-16.6230049197588),
         F::mul_add(chart[6], 39.01881117952567, chart[7] * 11.713526151251845),
     );
-    let t65 = F::add_mul(
-        F::add_mul((-114.043545) - t53, 25.0, t60),
-        t63,
+    let t83 = F::add_mul(
+        F::add_mul((-114.043545) - t74, 25.0, t78),
+        t81,
         22.654299644451,
-    ) - (phi_d[2] + t64);
-    let t66 = F::mul_add(
+    ) - (phi_d[2] + t82);
+    let t84 = F::mul_add(
         chart[5],
         (-16.6230049197588),
         F::mul_add(chart[3], 39.01881117952567, chart[4] * 11.713526151251845),
     );
-    let t67 = t22 * t66;
-    let t68 = t11 * t64;
-    let t69 = 0.9961946780493579 * t47;
-    let t70 = t69 * t51;
-    let t71 = F::add_mul(t70, (-0.08715597183289397), t50);
-    let t72 = 55.0 * t71;
-    let t73 = t69 * t50;
-    let t74 = F::mul_sub((-0.08715597183289397), t51, t73);
-    let t75 = F::mul_add(t71, t57, t74 * t56);
-    let t76 = 25.0 * t75;
-    let t77 = F::sub_mul(t74 * t57, t71, t56);
-    let t78 = F::mul_add(t57, t75, t56 * t77);
-    let t79 = t78 * 22.654299644451;
-    let t80 = 16.800135 + t72 + t76 + t79 - (phi_d[1] + t66);
-    let t81 = F::mul_sub(t11, t65, t67) + F::sub_mul(t68, t22, t80);
-    let t82 = t23 * t66;
-    let t83 = t12 * t64;
-    let t84 = F::mul_sub(t12, t65, t82) + F::sub_mul(t83, t23, t80);
-    let t85 = t24 * t66;
-    let t86 = t13 * t64;
-    let t87 = F::mul_sub(t13, t65, t85) + F::sub_mul(t86, t24, t80);
-    let t88 = 0.166116005337 + phi_d[30];
-    let (t89, t90) = math::sin_cos(t88);
-    let t91 = 1.408545034963 + phi_d[31];
-    let (t92, t93) = math::sin_cos(t91);
-    let t94 = t90 * t93;
-    let t95 = 55.0 * t94;
-    let t96 = t90 * t92;
-    let t97 = 0.656830632004 + phi_d[32];
-    let (t98, t99) = math::sin_cos(t97);
-    let t100 = t96 * t98;
-    let t101 = t94 * t99;
-    let t102 = t100 - t101;
-    let t103 = F::mul_add(t94, t98, t96 * t99);
-    let t104 = t98 * t103;
-    let t105 = F::mul_add(t99, t102, t104);
-    let t106 = F::mul_add(
+    let t85 = t49 * t84;
+    let t86 = t38 * t82;
+    let t87 = 0.9961946780493579 * t21;
+    let t88 = t87 * t24;
+    let t89 = F::add_mul(t88, (-0.08715597183289397), t23);
+    let t90 = 55.0 * t89;
+    let t91 = t87 * t23;
+    let t92 = F::mul_sub((-0.08715597183289397), t24, t91);
+    let t93 = F::mul_add(t89, t26, t92 * t25);
+    let t94 = 25.0 * t93;
+    let t95 = F::sub_mul(t92 * t26, t89, t25);
+    let t96 = F::mul_add(t26, t93, t25 * t95);
+    let t97 = t96 * 22.654299644451;
+    let t98 = 16.800135 + t90 + t94 + t97 - (phi_d[1] + t84);
+    let t99 = F::mul_sub(t38, t83, t85) + F::sub_mul(t86, t49, t98);
+    let t100 = t50 * t84;
+    let t101 = t39 * t82;
+    let t102 = F::mul_sub(t39, t83, t100) + F::sub_mul(t101, t50, t98);
+    let t103 = t51 * t84;
+    let t104 = t40 * t82;
+    let t105 = F::mul_sub(t40, t83, t103) + F::sub_mul(t104, t51, t98);
+    let t106 = t16 * t18;
+    let t107 = 55.0 * t106;
+    let t108 = t16 * t17;
+    let t109 = t108 * t19;
+    let t110 = t106 * t20;
+    let t111 = t109 - t110;
+    let t112 = F::mul_add(t106, t19, t108 * t20);
+    let t113 = t19 * t112;
+    let t114 = F::mul_add(t20, t111, t113);
+    let t115 = F::mul_add(
         chart[8],
         (-19.021210156183656),
         F::mul_add(chart[6], 38.456829226812346, chart[7] * (-9.760360569034525)),
     );
-    let t107 = F::add_mul(
-        F::add_mul((-119.043545) - t95, 25.0, t102),
-        t105,
+    let t116 = F::add_mul(
+        F::add_mul((-119.043545) - t107, 25.0, t111),
+        t114,
         24.250933602064,
-    ) - (phi_d[2] + t106);
-    let t108 = F::mul_add(
+    ) - (phi_d[2] + t115);
+    let t117 = F::mul_add(
         chart[5],
         (-19.021210156183656),
         F::mul_add(chart[3], 38.456829226812346, chart[4] * (-9.760360569034525)),
     );
-    let t109 = t25 * t108;
-    let t110 = t14 * t106;
-    let t111 = t89 * t93;
-    let t112 = 55.0 * t111;
-    let t113 = t111 * t99;
-    let t114 = t89 * t92;
-    let t115 = t114 * t98;
-    let t116 = t113 - t115;
-    let t117 = 25.0 * t116;
-    let t118 = F::mul_add(t111, t98, t114 * t99);
-    let t119 = t98 * t118;
-    let t120 = F::mul_sub(t99, t116, t119);
-    let t121 = t120 * 24.250933602064;
-    let t122 = (-10.0) + t112 + t117 + t121 - (phi_d[1] + t108);
-    let t123 = F::mul_sub(t14, t107, t109) + F::sub_mul(t110, t25, t122);
-    let t124 = t26 * t108;
-    let t125 = t15 * t106;
-    let t126 = F::mul_sub(t15, t107, t124) + F::sub_mul(t125, t26, t122);
-    let t127 = t27 * t108;
-    let t128 = t16 * t106;
-    let t129 = F::mul_sub(t16, t107, t127) + F::sub_mul(t128, t27, t122);
-    let t130 = (-0.187921831567) + phi_d[27];
-    let (t131, t132) = math::sin_cos(t130);
-    let t133 = 1.40949677559 + phi_d[28];
-    let (t134, t135) = math::sin_cos(t133);
-    let t136 = t132 * t135;
-    let t137 = t136 * 55.0;
-    let t138 = t132 * t134;
-    let t139 = 0.666962037633 + phi_d[29];
-    let (t140, t141) = math::sin_cos(t139);
-    let t142 = t138 * t140;
-    let t143 = t136 * t141;
+    let t118 = t52 * t117;
+    let t119 = t41 * t115;
+    let t120 = t15 * t18;
+    let t121 = 55.0 * t120;
+    let t122 = t120 * t20;
+    let t123 = t15 * t17;
+    let t124 = t123 * t19;
+    let t125 = t122 - t124;
+    let t126 = 25.0 * t125;
+    let t127 = F::mul_add(t120, t19, t123 * t20);
+    let t128 = t19 * t127;
+    let t129 = F::mul_sub(t20, t125, t128);
+    let t130 = t129 * 24.250933602064;
+    let t131 = (-10.0) + t121 + t126 + t130 - (phi_d[1] + t117);
+    let t132 = F::mul_sub(t41, t116, t118) + F::sub_mul(t119, t52, t131);
+    let t133 = t53 * t117;
+    let t134 = t42 * t115;
+    let t135 = F::mul_sub(t42, t116, t133) + F::sub_mul(t134, t53, t131);
+    let t136 = t54 * t117;
+    let t137 = t43 * t115;
+    let t138 = F::mul_sub(t43, t116, t136) + F::sub_mul(t137, t54, t131);
+    let t139 = t10 * t12;
+    let t140 = t139 * 55.0;
+    let t141 = t10 * t11;
+    let t142 = t141 * t13;
+    let t143 = t139 * t14;
     let t144 = t142 - t143;
-    let t145 = F::mul_add(t136, t140, t138 * t141);
-    let t146 = t140 * t145;
-    let t147 = F::mul_add(t141, t144, t146);
+    let t145 = F::mul_add(t139, t13, t141 * t14);
+    let t146 = t13 * t145;
+    let t147 = F::mul_add(t14, t144, t146);
     let t148 = F::mul_add(
         chart[8],
         (-10.6184472312207),
         F::mul_add(chart[6], 37.34817844052871, chart[7] * (-20.697455530473984)),
     );
     let t149 = F::add_mul(
-        F::add_mul((-108.743545) - t137, t144, 25.0),
+        F::add_mul((-108.743545) - t140, t144, 25.0),
         t147,
         21.720689879586,
     ) - (phi_d[2] + t148);
@@ -3588,55 +3601,55 @@ fn kernel_body<F: math::MulAdd>(
         (-10.6184472312207),
         F::mul_add(chart[3], 37.34817844052871, chart[4] * (-20.697455530473984)),
     );
-    let t151 = t28 * t150;
-    let t152 = t17 * t148;
-    let t153 = 0.9961946780493579 * t131;
-    let t154 = t153 * t135;
-    let t155 = F::add_mul(t154, 0.08715597183289397, t134);
+    let t151 = t55 * t150;
+    let t152 = t44 * t148;
+    let t153 = 0.9961946780493579 * t9;
+    let t154 = t153 * t12;
+    let t155 = F::add_mul(t154, 0.08715597183289397, t11);
     let t156 = t155 * 55.0;
-    let t157 = t153 * t134;
-    let t158 = F::mul_sub(0.08715597183289397, t135, t157);
-    let t159 = F::mul_add(t155, t141, t158 * t140);
+    let t157 = t153 * t11;
+    let t158 = F::mul_sub(0.08715597183289397, t12, t157);
+    let t159 = F::mul_add(t155, t14, t158 * t13);
     let t160 = t159 * 25.0;
-    let t161 = F::sub_mul(t158 * t141, t155, t140);
-    let t162 = F::mul_add(t141, t159, t140 * t161);
+    let t161 = F::sub_mul(t158 * t14, t155, t13);
+    let t162 = F::mul_add(t14, t159, t13 * t161);
     let t163 = t162 * 21.720689879586;
     let t164 = (-36.800135) + t156 + t160 + t163 - (phi_d[1] + t150);
-    let t165 = F::mul_sub(t17, t149, t151) + F::sub_mul(t152, t28, t164);
-    let t166 = t29 * t150;
-    let t167 = t18 * t148;
-    let t168 = F::mul_sub(t18, t149, t166) + F::sub_mul(t167, t29, t164);
-    let t169 = t30 * t150;
-    let t170 = t19 * t148;
-    let t171 = F::mul_sub(t19, t149, t169) + F::sub_mul(t170, t30, t164);
+    let t165 = F::mul_sub(t44, t149, t151) + F::sub_mul(t152, t55, t164);
+    let t166 = t56 * t150;
+    let t167 = t45 * t148;
+    let t168 = F::mul_sub(t45, t149, t166) + F::sub_mul(t167, t56, t164);
+    let t169 = t57 * t150;
+    let t170 = t46 * t148;
+    let t171 = F::mul_sub(t46, t149, t169) + F::sub_mul(t170, t57, t164);
     let t172 = phi_i[3]
         - F::mul_add(
             phi_d[17],
-            t39,
+            t66,
             F::mul_add(
                 phi_d[16],
-                t42,
+                t69,
                 F::mul_add(
                     phi_d[15],
-                    t45,
+                    t72,
                     F::mul_add(
                         phi_d[14],
-                        t81,
+                        t99,
                         F::mul_add(
                             phi_d[13],
-                            t84,
+                            t102,
                             F::mul_add(
                                 phi_d[12],
-                                t87,
+                                t105,
                                 F::mul_add(
                                     phi_d[11],
-                                    t123,
+                                    t132,
                                     F::mul_add(
                                         phi_d[10],
-                                        t126,
+                                        t135,
                                         F::mul_add(
                                             phi_d[9],
-                                            t129,
+                                            t138,
                                             F::mul_add(
                                                 phi_d[8],
                                                 t165,
@@ -3655,87 +3668,87 @@ fn kernel_body<F: math::MulAdd>(
     let t173 = chart[0] * (-44.0);
     let t174 = chart[8] * t173;
     let t175 = phi_d[0] + t173;
-    let t176 = chart[2] * t33;
-    let t177 = F::sub_mul(t174, chart[2], t34) - F::mul_add(chart[8], t175, t176);
+    let t176 = chart[2] * t60;
+    let t177 = F::sub_mul(t174, chart[2], t61) - F::mul_add(chart[8], t175, t176);
     let t178 = chart[7] * t173;
-    let t179 = chart[1] * t33;
-    let t180 = F::sub_mul(t178, chart[1], t34) - F::mul_add(chart[7], t175, t179);
+    let t179 = chart[1] * t60;
+    let t180 = F::sub_mul(t178, chart[1], t61) - F::mul_add(chart[7], t175, t179);
     let t181 = chart[6] * t173;
-    let t182 = chart[0] * t33;
-    let t183 = F::sub_mul(t181, chart[0], t34) - F::mul_add(chart[6], t175, t182);
+    let t182 = chart[0] * t60;
+    let t183 = F::sub_mul(t181, chart[0], t61) - F::mul_add(chart[6], t175, t182);
     let t184 = F::mul_add(
         chart[2],
         (-16.6230049197588),
         F::mul_add(chart[0], 39.01881117952567, chart[1] * 11.713526151251845),
     );
-    let t185 = t22 * t184;
-    let t186 = 0.08715597183289397 * t47;
-    let t187 = t186 * t51;
-    let t188 = F::add_mul(t187, 0.9961946780493579, t50);
+    let t185 = t49 * t184;
+    let t186 = 0.08715597183289397 * t21;
+    let t187 = t186 * t24;
+    let t188 = F::add_mul(t187, 0.9961946780493579, t23);
     let t189 = 55.0 * t188;
-    let t190 = t186 * t50;
-    let t191 = F::mul_sub(0.9961946780493579, t51, t190);
-    let t192 = F::mul_add(t188, t57, t191 * t56);
+    let t190 = t186 * t23;
+    let t191 = F::mul_sub(0.9961946780493579, t24, t190);
+    let t192 = F::mul_add(t188, t26, t191 * t25);
     let t193 = 25.0 * t192;
-    let t194 = F::sub_mul(t191 * t57, t188, t56);
-    let t195 = F::mul_add(t57, t192, t56 * t194);
+    let t194 = F::sub_mul(t191 * t26, t188, t25);
+    let t195 = F::mul_add(t26, t192, t25 * t194);
     let t196 = t195 * 22.654299644451;
     let t197 = (-2.529881) + t189 + t193 + t196 - (phi_d[0] + t184);
-    let t198 = t0 * t64;
-    let t199 = F::sub_mul(t185, t0, t65) + F::mul_sub(t22, t197, t198);
-    let t200 = t23 * t184;
-    let t201 = t1 * t64;
-    let t202 = F::sub_mul(t200, t1, t65) + F::mul_sub(t23, t197, t201);
-    let t203 = t24 * t184;
-    let t204 = t2 * t64;
-    let t205 = F::sub_mul(t203, t2, t65) + F::mul_sub(t24, t197, t204);
+    let t198 = t27 * t82;
+    let t199 = F::sub_mul(t185, t27, t83) + F::mul_sub(t49, t197, t198);
+    let t200 = t50 * t184;
+    let t201 = t28 * t82;
+    let t202 = F::sub_mul(t200, t28, t83) + F::mul_sub(t50, t197, t201);
+    let t203 = t51 * t184;
+    let t204 = t29 * t82;
+    let t205 = F::sub_mul(t203, t29, t83) + F::mul_sub(t51, t197, t204);
     let t206 = F::mul_add(
         chart[2],
         (-19.021210156183656),
         F::mul_add(chart[0], 38.456829226812346, chart[1] * (-9.760360569034525)),
     );
-    let t207 = t25 * t206;
-    let t208 = 55.0 * t92;
-    let t209 = F::mul_add(t92, t99, t93 * t98);
+    let t207 = t52 * t206;
+    let t208 = 55.0 * t17;
+    let t209 = F::mul_add(t17, t20, t18 * t19);
     let t210 = 25.0 * t209;
-    let t211 = F::sub_mul(t93 * t99, t92, t98);
-    let t212 = F::mul_add(t99, t209, t98 * t211);
+    let t211 = F::sub_mul(t18 * t20, t17, t19);
+    let t212 = F::mul_add(t20, t209, t19 * t211);
     let t213 = t212 * 24.250933602064;
     let t214 = (-3.7) + t208 + t210 + t213 - (phi_d[0] + t206);
-    let t215 = t3 * t106;
-    let t216 = F::sub_mul(t207, t3, t107) + F::mul_sub(t25, t214, t215);
-    let t217 = t26 * t206;
-    let t218 = t4 * t106;
-    let t219 = F::sub_mul(t217, t4, t107) + F::mul_sub(t26, t214, t218);
-    let t220 = t27 * t206;
-    let t221 = t5 * t106;
-    let t222 = F::sub_mul(t220, t5, t107) + F::mul_sub(t27, t214, t221);
+    let t215 = t30 * t115;
+    let t216 = F::sub_mul(t207, t30, t116) + F::mul_sub(t52, t214, t215);
+    let t217 = t53 * t206;
+    let t218 = t31 * t115;
+    let t219 = F::sub_mul(t217, t31, t116) + F::mul_sub(t53, t214, t218);
+    let t220 = t54 * t206;
+    let t221 = t32 * t115;
+    let t222 = F::sub_mul(t220, t32, t116) + F::mul_sub(t54, t214, t221);
     let t223 = F::mul_add(
         chart[2],
         (-10.6184472312207),
         F::mul_add(chart[0], 37.34817844052871, chart[1] * (-20.697455530473984)),
     );
-    let t224 = t28 * t223;
-    let t225 = (-0.08715597183289397) * t131;
-    let t226 = t225 * t135;
-    let t227 = F::add_mul(t226, 0.9961946780493579, t134);
+    let t224 = t55 * t223;
+    let t225 = (-0.08715597183289397) * t9;
+    let t226 = t225 * t12;
+    let t227 = F::add_mul(t226, 0.9961946780493579, t11);
     let t228 = t227 * 55.0;
-    let t229 = t225 * t134;
-    let t230 = F::mul_sub(0.9961946780493579, t135, t229);
-    let t231 = F::mul_add(t227, t141, t230 * t140);
+    let t229 = t225 * t11;
+    let t230 = F::mul_sub(0.9961946780493579, t12, t229);
+    let t231 = F::mul_add(t227, t14, t230 * t13);
     let t232 = t231 * 25.0;
-    let t233 = F::sub_mul(t230 * t141, t227, t140);
-    let t234 = F::mul_add(t141, t231, t140 * t233);
+    let t233 = F::sub_mul(t230 * t14, t227, t13);
+    let t234 = F::mul_add(t14, t231, t13 * t233);
     let t235 = t234 * 21.720689879586;
     let t236 = (-2.529881) + t228 + t232 + t235 - (phi_d[0] + t223);
-    let t237 = t6 * t148;
-    let t238 = F::sub_mul(t224, t6, t149) + F::mul_sub(t28, t236, t237);
-    let t239 = t29 * t223;
-    let t240 = t7 * t148;
-    let t241 = F::sub_mul(t239, t7, t149) + F::mul_sub(t29, t236, t240);
-    let t242 = t30 * t223;
-    let t243 = t8 * t148;
-    let t244 = F::sub_mul(t242, t8, t149) + F::mul_sub(t30, t236, t243);
+    let t237 = t33 * t148;
+    let t238 = F::sub_mul(t224, t33, t149) + F::mul_sub(t55, t236, t237);
+    let t239 = t56 * t223;
+    let t240 = t34 * t148;
+    let t241 = F::sub_mul(t239, t34, t149) + F::mul_sub(t56, t236, t240);
+    let t242 = t57 * t223;
+    let t243 = t35 * t148;
+    let t244 = F::sub_mul(t242, t35, t149) + F::mul_sub(t57, t236, t243);
     let t245 = phi_i[4]
         - F::mul_add(
             phi_d[17],
@@ -3779,42 +3792,42 @@ fn kernel_body<F: math::MulAdd>(
             ),
         );
     e[4] = t245;
-    let t246 = chart[2] * t35;
+    let t246 = chart[2] * t62;
     let t247 = chart[5] * t173;
-    let t248 = F::mul_add(chart[5], t175, t246) + F::mul_sub(chart[2], t38, t247);
-    let t249 = chart[1] * t35;
+    let t248 = F::mul_add(chart[5], t175, t246) + F::mul_sub(chart[2], t65, t247);
+    let t249 = chart[1] * t62;
     let t250 = chart[4] * t173;
-    let t251 = F::mul_add(chart[4], t175, t249) + F::mul_sub(chart[1], t38, t250);
-    let t252 = chart[0] * t35;
+    let t251 = F::mul_add(chart[4], t175, t249) + F::mul_sub(chart[1], t65, t250);
+    let t252 = chart[0] * t62;
     let t253 = chart[3] * t173;
-    let t254 = F::mul_add(chart[3], t175, t252) + F::mul_sub(chart[0], t38, t253);
-    let t255 = t0 * t66;
-    let t256 = t11 * t184;
-    let t257 = F::sub_mul(t255, t11, t197) + F::mul_sub(t0, t80, t256);
-    let t258 = t1 * t66;
-    let t259 = t12 * t184;
-    let t260 = F::sub_mul(t258, t12, t197) + F::mul_sub(t1, t80, t259);
-    let t261 = t2 * t66;
-    let t262 = t13 * t184;
-    let t263 = F::sub_mul(t261, t13, t197) + F::mul_sub(t2, t80, t262);
-    let t264 = t3 * t108;
-    let t265 = t14 * t206;
-    let t266 = F::sub_mul(t264, t14, t214) + F::mul_sub(t3, t122, t265);
-    let t267 = t4 * t108;
-    let t268 = t15 * t206;
-    let t269 = F::sub_mul(t267, t15, t214) + F::mul_sub(t4, t122, t268);
-    let t270 = t5 * t108;
-    let t271 = t16 * t206;
-    let t272 = F::sub_mul(t270, t16, t214) + F::mul_sub(t5, t122, t271);
-    let t273 = t6 * t150;
-    let t274 = t17 * t223;
-    let t275 = F::sub_mul(t273, t17, t236) + F::mul_sub(t6, t164, t274);
-    let t276 = t7 * t150;
-    let t277 = t18 * t223;
-    let t278 = F::sub_mul(t276, t18, t236) + F::mul_sub(t7, t164, t277);
-    let t279 = t8 * t150;
-    let t280 = t19 * t223;
-    let t281 = F::sub_mul(t279, t19, t236) + F::mul_sub(t8, t164, t280);
+    let t254 = F::mul_add(chart[3], t175, t252) + F::mul_sub(chart[0], t65, t253);
+    let t255 = t27 * t84;
+    let t256 = t38 * t184;
+    let t257 = F::sub_mul(t255, t38, t197) + F::mul_sub(t27, t98, t256);
+    let t258 = t28 * t84;
+    let t259 = t39 * t184;
+    let t260 = F::sub_mul(t258, t39, t197) + F::mul_sub(t28, t98, t259);
+    let t261 = t29 * t84;
+    let t262 = t40 * t184;
+    let t263 = F::sub_mul(t261, t40, t197) + F::mul_sub(t29, t98, t262);
+    let t264 = t30 * t117;
+    let t265 = t41 * t206;
+    let t266 = F::sub_mul(t264, t41, t214) + F::mul_sub(t30, t131, t265);
+    let t267 = t31 * t117;
+    let t268 = t42 * t206;
+    let t269 = F::sub_mul(t267, t42, t214) + F::mul_sub(t31, t131, t268);
+    let t270 = t32 * t117;
+    let t271 = t43 * t206;
+    let t272 = F::sub_mul(t270, t43, t214) + F::mul_sub(t32, t131, t271);
+    let t273 = t33 * t150;
+    let t274 = t44 * t223;
+    let t275 = F::sub_mul(t273, t44, t236) + F::mul_sub(t33, t164, t274);
+    let t276 = t34 * t150;
+    let t277 = t45 * t223;
+    let t278 = F::sub_mul(t276, t45, t236) + F::mul_sub(t34, t164, t277);
+    let t279 = t35 * t150;
+    let t280 = t46 * t223;
+    let t281 = F::sub_mul(t279, t46, t236) + F::mul_sub(t35, t164, t280);
     let t282 = phi_i[5]
         - F::mul_add(
             phi_d[17],
@@ -3858,221 +3871,221 @@ fn kernel_body<F: math::MulAdd>(
             ),
         );
     e[5] = t282;
-    let t283 = t131 * t135;
-    let t284 = t131 * t134;
-    let t285 = F::sub_mul(t141 * t283, t140, t284);
-    let t286 = F::mul_add(t140, t283, t141 * t284);
+    let t283 = t9 * t12;
+    let t284 = t9 * t11;
+    let t285 = F::sub_mul(t14 * t283, t13, t284);
+    let t286 = F::mul_add(t13, t283, t14 * t284);
     let t287 = F::add_mul(
         F::mul_add(55.0, t283, 25.0 * t285),
         21.720689879586,
-        F::sub_mul(t141 * t285, t140, t286),
+        F::sub_mul(t14 * t285, t13, t286),
     );
-    let t288 = (-0.08715597183289397) * t132;
-    let t289 = t288 * t135;
-    let t290 = t288 * t134;
-    let t291 = F::sub_mul(t141 * t289, t140, t290);
-    let t292 = F::mul_add(t140, t289, t141 * t290);
+    let t288 = (-0.08715597183289397) * t10;
+    let t289 = t288 * t12;
+    let t290 = t288 * t11;
+    let t291 = F::sub_mul(t14 * t289, t13, t290);
+    let t292 = F::mul_add(t13, t289, t14 * t290);
     let t293 = F::add_mul(
         F::mul_add(55.0, t289, 25.0 * t291),
         21.720689879586,
-        F::sub_mul(t141 * t291, t140, t292),
+        F::sub_mul(t14 * t291, t13, t292),
     );
-    let t294 = 0.9961946780493579 * t132;
-    let t295 = t294 * t135;
-    let t296 = t294 * t134;
-    let t297 = F::sub_mul(t141 * t295, t140, t296);
-    let t298 = F::mul_add(t140, t295, t141 * t296);
+    let t294 = 0.9961946780493579 * t10;
+    let t295 = t294 * t12;
+    let t296 = t294 * t11;
+    let t297 = F::sub_mul(t14 * t295, t13, t296);
+    let t298 = F::mul_add(t13, t295, t14 * t296);
     let t299 = F::add_mul(
         F::mul_add(55.0, t295, 25.0 * t297),
         21.720689879586,
-        F::sub_mul(t141 * t297, t140, t298),
+        F::sub_mul(t14 * t297, t13, t298),
     );
-    let t300 = F::mul_add(t287, t28, F::mul_add(t293, t6, t299 * t17));
-    let t301 = F::mul_add(t287, t29, F::mul_add(t293, t7, t299 * t18));
-    let t302 = F::mul_add(t287, t30, F::mul_add(t293, t8, t299 * t19));
+    let t300 = F::mul_add(t287, t55, F::mul_add(t293, t33, t299 * t44));
+    let t301 = F::mul_add(t287, t56, F::mul_add(t293, t34, t299 * t45));
+    let t302 = F::mul_add(t287, t57, F::mul_add(t293, t35, t299 * t46));
     let t303 = phi_d[18]
         - F::mul_add(phi_d[8], t300, F::mul_add(phi_d[6], t301, phi_d[7] * t302));
     e[6] = t303;
     let t304 = t145 * 25.0;
-    let t305 = t141 * t145;
+    let t305 = t14 * t145;
     let t306 = t143 - t142;
-    let t307 = F::add_mul(t305, t140, t306);
-    let t308 = F::add_mul(F::mul_add(t138, 55.0, t304), 21.720689879586, t307);
+    let t307 = F::add_mul(t305, t13, t306);
+    let t308 = F::add_mul(F::mul_add(t141, 55.0, t304), 21.720689879586, t307);
     let t309 = t233 * 25.0;
-    let t310 = F::sub_mul(t141 * t233, t140, t231);
+    let t310 = F::sub_mul(t14 * t233, t13, t231);
     let t311 = F::add_mul(F::mul_add(t230, 55.0, t309), t310, 21.720689879586);
     let t312 = t161 * 25.0;
-    let t313 = F::sub_mul(t141 * t161, t140, t159);
+    let t313 = F::sub_mul(t14 * t161, t13, t159);
     let t314 = F::add_mul(F::mul_add(t158, 55.0, t312), t313, 21.720689879586);
-    let t315 = F::mul_add(t308, t28, F::mul_add(t311, t6, t314 * t17));
-    let t316 = F::mul_add(t308, t29, F::mul_add(t311, t7, t314 * t18));
-    let t317 = F::mul_add(t308, t30, F::mul_add(t311, t8, t314 * t19));
+    let t315 = F::mul_add(t308, t55, F::mul_add(t311, t33, t314 * t44));
+    let t316 = F::mul_add(t308, t56, F::mul_add(t311, t34, t314 * t45));
+    let t317 = F::mul_add(t308, t57, F::mul_add(t311, t35, t314 * t46));
     let t318 = phi_d[19]
         - F::mul_add(phi_d[8], t315, F::mul_add(phi_d[6], t316, phi_d[7] * t317));
     e[7] = t318;
-    let t319 = F::add_mul(t304, 21.720689879586, F::sub_mul(t305, t140, t144) + t307);
+    let t319 = F::add_mul(t304, 21.720689879586, F::sub_mul(t305, t13, t144) + t307);
     let t320 = F::add_mul(t309, 21.720689879586, t310 + t310);
     let t321 = F::add_mul(t312, 21.720689879586, t313 + t313);
-    let t322 = F::mul_add(t319, t28, F::mul_add(t320, t6, t321 * t17));
-    let t323 = F::mul_add(t319, t29, F::mul_add(t320, t7, t321 * t18));
-    let t324 = F::mul_add(t319, t30, F::mul_add(t320, t8, t321 * t19));
+    let t322 = F::mul_add(t319, t55, F::mul_add(t320, t33, t321 * t44));
+    let t323 = F::mul_add(t319, t56, F::mul_add(t320, t34, t321 * t45));
+    let t324 = F::mul_add(t319, t57, F::mul_add(t320, t35, t321 * t46));
     let t325 = phi_d[20]
         - F::mul_add(phi_d[8], t322, F::mul_add(phi_d[6], t323, phi_d[7] * t324));
     e[8] = t325;
-    let t326 = t121 + (t112 + t117);
-    let t327 = t101 - t100;
+    let t326 = t130 + (t121 + t126);
+    let t327 = t110 - t109;
     let t328 = 25.0 * t327;
-    let t329 = F::mul_sub(t99, t327, t104);
-    let t330 = F::add_mul(t95 + t328, 24.250933602064, t329);
-    let t331 = F::mul_add(t326, t25, t330 * t14);
-    let t332 = F::mul_add(t326, t27, t330 * t16);
-    let t333 = F::mul_add(t326, t26, t330 * t15);
+    let t329 = F::mul_sub(t20, t327, t113);
+    let t330 = F::add_mul(t107 + t328, 24.250933602064, t329);
+    let t331 = F::mul_add(t326, t52, t330 * t41);
+    let t332 = F::mul_add(t326, t54, t330 * t43);
+    let t333 = F::mul_add(t326, t53, t330 * t42);
     let t334 = phi_d[21]
         - F::mul_add(phi_d[11], t331, F::mul_add(phi_d[9], t332, phi_d[10] * t333));
     e[9] = t334;
-    let t335 = 25.0 * t103;
-    let t336 = t99 * t103;
-    let t337 = F::add_mul(t336, t98, t327);
-    let t338 = F::add_mul(F::mul_add(55.0, t96, t335), 24.250933602064, t337);
+    let t335 = 25.0 * t112;
+    let t336 = t20 * t112;
+    let t337 = F::add_mul(t336, t19, t327);
+    let t338 = F::add_mul(F::mul_add(55.0, t108, t335), 24.250933602064, t337);
     let t339 = 25.0 * t211;
-    let t340 = F::sub_mul(t99 * t211, t98, t209);
-    let t341 = F::add_mul(F::mul_add(55.0, t93, t339), t340, 24.250933602064);
-    let t342 = 25.0 * t118;
-    let t343 = F::mul_add(t98, t116, t99 * t118);
-    let t344 = F::add_mul(F::mul_add(55.0, t114, t342), t343, 24.250933602064);
-    let t345 = F::mul_add(t338, t25, F::sub_mul(t341 * t3, t344, t14));
-    let t346 = F::mul_add(t338, t27, F::sub_mul(t341 * t5, t344, t16));
-    let t347 = F::mul_add(t338, t26, F::sub_mul(t341 * t4, t344, t15));
+    let t340 = F::sub_mul(t20 * t211, t19, t209);
+    let t341 = F::add_mul(F::mul_add(55.0, t18, t339), t340, 24.250933602064);
+    let t342 = 25.0 * t127;
+    let t343 = F::mul_add(t19, t125, t20 * t127);
+    let t344 = F::add_mul(F::mul_add(55.0, t123, t342), t343, 24.250933602064);
+    let t345 = F::mul_add(t338, t52, F::sub_mul(t341 * t30, t344, t41));
+    let t346 = F::mul_add(t338, t54, F::sub_mul(t341 * t32, t344, t43));
+    let t347 = F::mul_add(t338, t53, F::sub_mul(t341 * t31, t344, t42));
     let t348 = phi_d[22]
         - F::mul_add(phi_d[11], t345, F::mul_add(phi_d[9], t346, phi_d[10] * t347));
     e[10] = t348;
-    let t349 = F::add_mul(t335, 24.250933602064, F::sub_mul(t336, t98, t102) + t337);
+    let t349 = F::add_mul(t335, 24.250933602064, F::sub_mul(t336, t19, t111) + t337);
     let t350 = F::add_mul(t339, 24.250933602064, t340 + t340);
     let t351 = F::add_mul(t342, 24.250933602064, t343 + t343);
-    let t352 = F::mul_add(t349, t25, F::sub_mul(t350 * t3, t351, t14));
-    let t353 = F::mul_add(t349, t27, F::sub_mul(t350 * t5, t351, t16));
-    let t354 = F::mul_add(t349, t26, F::sub_mul(t350 * t4, t351, t15));
+    let t352 = F::mul_add(t349, t52, F::sub_mul(t350 * t30, t351, t41));
+    let t353 = F::mul_add(t349, t54, F::sub_mul(t350 * t32, t351, t43));
+    let t354 = F::mul_add(t349, t53, F::sub_mul(t350 * t31, t351, t42));
     let t355 = phi_d[23]
         - F::mul_add(phi_d[11], t352, F::mul_add(phi_d[9], t353, phi_d[10] * t354));
     e[11] = t355;
-    let t356 = t47 * t51;
-    let t357 = t47 * t50;
-    let t358 = F::sub_mul(t57 * t356, t56, t357);
-    let t359 = F::mul_add(t56, t356, t57 * t357);
+    let t356 = t21 * t24;
+    let t357 = t21 * t23;
+    let t358 = F::sub_mul(t26 * t356, t25, t357);
+    let t359 = F::mul_add(t25, t356, t26 * t357);
     let t360 = F::add_mul(
         F::mul_add(55.0, t356, 25.0 * t358),
         22.654299644451,
-        F::sub_mul(t57 * t358, t56, t359),
+        F::sub_mul(t26 * t358, t25, t359),
     );
-    let t361 = 0.08715597183289397 * t48;
-    let t362 = t361 * t51;
-    let t363 = t361 * t50;
-    let t364 = F::sub_mul(t57 * t362, t56, t363);
-    let t365 = F::mul_add(t56, t362, t57 * t363);
+    let t361 = 0.08715597183289397 * t22;
+    let t362 = t361 * t24;
+    let t363 = t361 * t23;
+    let t364 = F::sub_mul(t26 * t362, t25, t363);
+    let t365 = F::mul_add(t25, t362, t26 * t363);
     let t366 = F::add_mul(
         F::mul_add(55.0, t362, 25.0 * t364),
         22.654299644451,
-        F::sub_mul(t57 * t364, t56, t365),
+        F::sub_mul(t26 * t364, t25, t365),
     );
-    let t367 = 0.9961946780493579 * t48;
-    let t368 = t367 * t51;
-    let t369 = t367 * t50;
-    let t370 = F::sub_mul(t57 * t368, t56, t369);
-    let t371 = F::mul_add(t56, t368, t57 * t369);
+    let t367 = 0.9961946780493579 * t22;
+    let t368 = t367 * t24;
+    let t369 = t367 * t23;
+    let t370 = F::sub_mul(t26 * t368, t25, t369);
+    let t371 = F::mul_add(t25, t368, t26 * t369);
     let t372 = F::add_mul(
         F::mul_add(55.0, t368, 25.0 * t370),
         22.654299644451,
-        F::sub_mul(t57 * t370, t56, t371),
+        F::sub_mul(t26 * t370, t25, t371),
     );
-    let t373 = F::mul_add(t360, t22, F::mul_add(t366, t0, t372 * t11));
-    let t374 = F::mul_add(t360, t24, F::mul_add(t366, t2, t372 * t13));
-    let t375 = F::mul_add(t360, t23, F::mul_add(t366, t1, t372 * t12));
+    let t373 = F::mul_add(t360, t49, F::mul_add(t366, t27, t372 * t38));
+    let t374 = F::mul_add(t360, t51, F::mul_add(t366, t29, t372 * t40));
+    let t375 = F::mul_add(t360, t50, F::mul_add(t366, t28, t372 * t39));
     let t376 = phi_d[24]
         - F::mul_add(phi_d[14], t373, F::mul_add(phi_d[12], t374, phi_d[13] * t375));
     e[12] = t376;
-    let t377 = 25.0 * t61;
-    let t378 = t57 * t61;
-    let t379 = t59 - t58;
-    let t380 = F::add_mul(t378, t56, t379);
-    let t381 = F::add_mul(F::mul_add(55.0, t54, t377), 22.654299644451, t380);
+    let t377 = 25.0 * t79;
+    let t378 = t26 * t79;
+    let t379 = t77 - t76;
+    let t380 = F::add_mul(t378, t25, t379);
+    let t381 = F::add_mul(F::mul_add(55.0, t75, t377), 22.654299644451, t380);
     let t382 = 25.0 * t194;
-    let t383 = F::sub_mul(t57 * t194, t56, t192);
+    let t383 = F::sub_mul(t26 * t194, t25, t192);
     let t384 = F::add_mul(F::mul_add(55.0, t191, t382), t383, 22.654299644451);
-    let t385 = 25.0 * t77;
-    let t386 = F::sub_mul(t57 * t77, t56, t75);
-    let t387 = F::add_mul(F::mul_add(55.0, t74, t385), t386, 22.654299644451);
-    let t388 = F::mul_add(t381, t22, F::mul_add(t384, t0, t387 * t11));
-    let t389 = F::mul_add(t381, t24, F::mul_add(t384, t2, t387 * t13));
-    let t390 = F::mul_add(t381, t23, F::mul_add(t384, t1, t387 * t12));
+    let t385 = 25.0 * t95;
+    let t386 = F::sub_mul(t26 * t95, t25, t93);
+    let t387 = F::add_mul(F::mul_add(55.0, t92, t385), t386, 22.654299644451);
+    let t388 = F::mul_add(t381, t49, F::mul_add(t384, t27, t387 * t38));
+    let t389 = F::mul_add(t381, t51, F::mul_add(t384, t29, t387 * t40));
+    let t390 = F::mul_add(t381, t50, F::mul_add(t384, t28, t387 * t39));
     let t391 = phi_d[25]
         - F::mul_add(phi_d[14], t388, F::mul_add(phi_d[12], t389, phi_d[13] * t390));
     e[13] = t391;
-    let t392 = F::add_mul(t377, 22.654299644451, F::sub_mul(t378, t56, t60) + t380);
+    let t392 = F::add_mul(t377, 22.654299644451, F::sub_mul(t378, t25, t78) + t380);
     let t393 = F::add_mul(t382, 22.654299644451, t383 + t383);
     let t394 = F::add_mul(t385, 22.654299644451, t386 + t386);
-    let t395 = F::mul_add(t392, t22, F::mul_add(t393, t0, t394 * t11));
-    let t396 = F::mul_add(t392, t24, F::mul_add(t393, t2, t394 * t13));
-    let t397 = F::mul_add(t392, t23, F::mul_add(t393, t1, t394 * t12));
+    let t395 = F::mul_add(t392, t49, F::mul_add(t393, t27, t394 * t38));
+    let t396 = F::mul_add(t392, t51, F::mul_add(t393, t29, t394 * t40));
+    let t397 = F::mul_add(t392, t50, F::mul_add(t393, t28, t394 * t39));
     let t398 = phi_d[26]
         - F::mul_add(phi_d[14], t395, F::mul_add(phi_d[12], t396, phi_d[13] * t397));
     e[14] = t398;
-    let t399 = t29 * t149;
-    let t400 = t7 * t236;
-    let t401 = t18 * t164;
+    let t399 = t56 * t149;
+    let t400 = t34 * t236;
+    let t401 = t45 * t164;
     let t402 = F::sub_mul(phi_d[6], chart[9], 30.0 * (t399 + (t400 + t401)));
     e[15] = t402;
-    let t403 = t30 * t149;
-    let t404 = t8 * t236;
-    let t405 = t19 * t164;
+    let t403 = t57 * t149;
+    let t404 = t35 * t236;
+    let t405 = t46 * t164;
     let t406 = F::sub_mul(phi_d[7], chart[9], 30.0 * (t403 + (t404 + t405)));
     e[16] = t406;
-    let t407 = t28 * t149;
-    let t408 = t6 * t236;
-    let t409 = t17 * t164;
+    let t407 = t55 * t149;
+    let t408 = t33 * t236;
+    let t409 = t44 * t164;
     let t410 = F::sub_mul(phi_d[8], chart[9], 30.0 * (t407 + (t408 + t409)));
     e[17] = t410;
-    let t411 = t27 * t107;
-    let t412 = t5 * t214;
-    let t413 = t16 * t122;
+    let t411 = t54 * t116;
+    let t412 = t32 * t214;
+    let t413 = t43 * t131;
     let t414 = F::sub_mul(phi_d[9], chart[10], 30.0 * (t411 + (t412 + t413)));
     e[18] = t414;
-    let t415 = t26 * t107;
-    let t416 = t4 * t214;
-    let t417 = t15 * t122;
+    let t415 = t53 * t116;
+    let t416 = t31 * t214;
+    let t417 = t42 * t131;
     let t418 = F::sub_mul(phi_d[10], chart[10], 30.0 * (t415 + (t416 + t417)));
     e[19] = t418;
-    let t419 = t25 * t107;
-    let t420 = t3 * t214;
-    let t421 = t14 * t122;
+    let t419 = t52 * t116;
+    let t420 = t30 * t214;
+    let t421 = t41 * t131;
     let t422 = F::sub_mul(phi_d[11], chart[10], 30.0 * (t419 + (t420 + t421)));
     e[20] = t422;
-    let t423 = t24 * t65;
-    let t424 = t2 * t197;
-    let t425 = t13 * t80;
+    let t423 = t51 * t83;
+    let t424 = t29 * t197;
+    let t425 = t40 * t98;
     let t426 = F::sub_mul(phi_d[12], chart[11], 30.0 * (t423 + (t424 + t425)));
     e[21] = t426;
-    let t427 = t23 * t65;
-    let t428 = t1 * t197;
-    let t429 = t12 * t80;
+    let t427 = t50 * t83;
+    let t428 = t28 * t197;
+    let t429 = t39 * t98;
     let t430 = F::sub_mul(phi_d[13], chart[11], 30.0 * (t427 + (t428 + t429)));
     e[22] = t430;
-    let t431 = t22 * t65;
-    let t432 = t0 * t197;
-    let t433 = t11 * t80;
+    let t431 = t49 * t83;
+    let t432 = t27 * t197;
+    let t433 = t38 * t98;
     let t434 = F::sub_mul(phi_d[14], chart[11], 30.0 * (t431 + (t432 + t433)));
     e[23] = t434;
-    let t435 = chart[6] * t34;
-    let t436 = chart[3] * t38;
+    let t435 = chart[6] * t61;
+    let t436 = chart[3] * t65;
     let t437 = chart[0] * t175;
     let t438 = F::sub_mul(phi_d[15], chart[12], 30.0 * (t435 + (t436 - t437)));
     e[24] = t438;
-    let t439 = chart[7] * t34;
-    let t440 = chart[4] * t38;
+    let t439 = chart[7] * t61;
+    let t440 = chart[4] * t65;
     let t441 = chart[1] * t175;
     let t442 = F::sub_mul(phi_d[16], chart[12], 30.0 * (t439 + (t440 - t441)));
     e[25] = t442;
-    let t443 = chart[8] * t34;
-    let t444 = chart[5] * t38;
+    let t443 = chart[8] * t61;
+    let t444 = chart[5] * t65;
     let t445 = chart[2] * t175;
     let t446 = F::sub_mul(phi_d[17], chart[12], 30.0 * (t443 + (t444 - t445)));
     e[26] = t446;
@@ -4125,80 +4138,80 @@ fn kernel_body<F: math::MulAdd>(
     }
     if let Some(jd) = jd {
         jd[111] = 0.0;
-        jd[148] = t31;
-        let t464 = -t20;
+        jd[148] = t58;
+        let t464 = -t47;
         jd[185] = t464;
-        jd[222] = t7;
-        jd[259] = t8;
-        jd[296] = t6;
-        jd[333] = t5;
-        jd[370] = t4;
-        jd[407] = t3;
-        jd[444] = t2;
-        jd[481] = t1;
-        jd[518] = t0;
+        jd[222] = t34;
+        jd[259] = t35;
+        jd[296] = t33;
+        jd[333] = t32;
+        jd[370] = t31;
+        jd[407] = t30;
+        jd[444] = t29;
+        jd[481] = t28;
+        jd[518] = t27;
         jd[555] = chart[0];
         jd[592] = chart[1];
         jd[629] = chart[2];
-        let t465 = -t31;
+        let t465 = -t58;
         jd[112] = t465;
         jd[149] = 0.0;
-        jd[186] = t9;
-        jd[223] = t18;
-        jd[260] = t19;
-        jd[297] = t17;
-        jd[334] = t16;
-        jd[371] = t15;
-        jd[408] = t14;
-        jd[445] = t13;
-        jd[482] = t12;
-        jd[519] = t11;
+        jd[186] = t36;
+        jd[223] = t45;
+        jd[260] = t46;
+        jd[297] = t44;
+        jd[334] = t43;
+        jd[371] = t42;
+        jd[408] = t41;
+        jd[445] = t40;
+        jd[482] = t39;
+        jd[519] = t38;
         jd[556] = chart[3];
         jd[593] = chart[4];
         jd[630] = chart[5];
-        jd[113] = t20;
-        let t466 = -t9;
+        jd[113] = t47;
+        let t466 = -t36;
         jd[150] = t466;
         jd[187] = 0.0;
-        jd[224] = t29;
-        jd[261] = t30;
-        jd[298] = t28;
-        jd[335] = t27;
-        jd[372] = t26;
-        jd[409] = t25;
-        jd[446] = t24;
-        jd[483] = t23;
-        jd[520] = t22;
+        jd[224] = t56;
+        jd[261] = t57;
+        jd[298] = t55;
+        jd[335] = t54;
+        jd[372] = t53;
+        jd[409] = t52;
+        jd[446] = t51;
+        jd[483] = t50;
+        jd[520] = t49;
         jd[557] = chart[6];
         jd[594] = chart[7];
         jd[631] = chart[8];
         jd[3] = 0.0;
         jd[40] = t465;
-        jd[77] = t20;
-        let t467 = chart[5] * t35;
-        let t468 = chart[8] * t33;
-        let t469 = chart[4] * t35;
-        let t470 = chart[7] * t33;
-        let t471 = chart[3] * t35;
-        let t472 = chart[6] * t33;
-        let t473 = t11 * t66;
-        let t474 = t22 * t64;
-        let t475 = t12 * t66;
-        let t476 = t23 * t64;
-        let t477 = t13 * t66;
-        let t478 = t24 * t64;
-        let t479 = t14 * t108;
-        let t480 = t25 * t106;
-        let t481 = t15 * t108;
-        let t482 = t26 * t106;
-        let t483 = t16 * t108;
-        let t484 = t27 * t106;
-        let t485 = t17 * t150;
-        let t486 = t28 * t148;
-        let t487 = t18 * t150;
-        let t488 = t29 * t148;
-        let t489 = t19 * t150;
-        let t490 = t30 * t148;
+        jd[77] = t47;
+        let t467 = chart[5] * t62;
+        let t468 = chart[8] * t60;
+        let t469 = chart[4] * t62;
+        let t470 = chart[7] * t60;
+        let t471 = chart[3] * t62;
+        let t472 = chart[6] * t60;
+        let t473 = t38 * t84;
+        let t474 = t49 * t82;
+        let t475 = t39 * t84;
+        let t476 = t50 * t82;
+        let t477 = t40 * t84;
+        let t478 = t51 * t82;
+        let t479 = t41 * t117;
+        let t480 = t52 * t115;
+        let t481 = t42 * t117;
+        let t482 = t53 * t115;
+        let t483 = t43 * t117;
+        let t484 = t54 * t115;
+        let t485 = t44 * t150;
+        let t486 = t55 * t148;
+        let t487 = t45 * t150;
+        let t488 = t56 * t148;
+        let t489 = t46 * t150;
+        let t490 = t57 * t148;
         let t491 = F::mul_add(
             phi_d[17],
             t443 + t467 + (t467 - t468) + (t444 + t468 + (t468 - t467)),
@@ -4402,62 +4415,62 @@ fn kernel_body<F: math::MulAdd>(
         let t524 = -F::mul_add(
             phi_d[17],
             t246 + t247
-                + (F::sub_mul(t38 * t492, chart[5], t493)
+                + (F::sub_mul(t65 * t492, chart[5], t493)
                     - F::mul_add(t175, t494, chart[2] * t495)),
             F::mul_add(
                 phi_d[16],
                 t249 + t250
-                    + (F::sub_mul(t38 * t496, chart[4], t493)
+                    + (F::sub_mul(t65 * t496, chart[4], t493)
                         - F::mul_add(t175, t497, chart[1] * t495)),
                 F::mul_add(
                     phi_d[15],
                     t252 + t253
-                        + (F::sub_mul(t38 * t498, chart[3], t493)
+                        + (F::sub_mul(t65 * t498, chart[3], t493)
                             - F::mul_add(t175, t499, chart[0] * t495)),
                     F::mul_add(
                         phi_d[14],
                         t255 + t256
-                            + (F::sub_mul(t197 * t500, t0, t501)
-                                + F::sub_mul(t80 * t502, t11, t503)),
+                            + (F::sub_mul(t197 * t500, t27, t501)
+                                + F::sub_mul(t98 * t502, t38, t503)),
                         F::mul_add(
                             phi_d[13],
                             t258 + t259
-                                + (F::sub_mul(t197 * t504, t1, t501)
-                                    + F::sub_mul(t80 * t505, t12, t503)),
+                                + (F::sub_mul(t197 * t504, t28, t501)
+                                    + F::sub_mul(t98 * t505, t39, t503)),
                             F::mul_add(
                                 phi_d[12],
                                 t261 + t262
-                                    + (F::sub_mul(t197 * t506, t2, t501)
-                                        + F::sub_mul(t80 * t507, t13, t503)),
+                                    + (F::sub_mul(t197 * t506, t29, t501)
+                                        + F::sub_mul(t98 * t507, t40, t503)),
                                 F::mul_add(
                                     phi_d[11],
                                     t264 + t265
-                                        + (F::sub_mul(t214 * t508, t3, t509)
-                                            + F::sub_mul(t122 * t510, t14, t511)),
+                                        + (F::sub_mul(t214 * t508, t30, t509)
+                                            + F::sub_mul(t131 * t510, t41, t511)),
                                     F::mul_add(
                                         phi_d[10],
                                         t267 + t268
-                                            + (F::sub_mul(t214 * t512, t4, t509)
-                                                + F::sub_mul(t122 * t513, t15, t511)),
+                                            + (F::sub_mul(t214 * t512, t31, t509)
+                                                + F::sub_mul(t131 * t513, t42, t511)),
                                         F::mul_add(
                                             phi_d[9],
                                             t270 + t271
-                                                + (F::sub_mul(t214 * t514, t5, t509)
-                                                    + F::sub_mul(t122 * t515, t16, t511)),
+                                                + (F::sub_mul(t214 * t514, t32, t509)
+                                                    + F::sub_mul(t131 * t515, t43, t511)),
                                             F::mul_add(
                                                 phi_d[8],
                                                 t273 + t274
-                                                    + (F::sub_mul(t236 * t516, t6, t517)
-                                                        + F::sub_mul(t164 * t518, t17, t519)),
+                                                    + (F::sub_mul(t236 * t516, t33, t517)
+                                                        + F::sub_mul(t164 * t518, t44, t519)),
                                                 F::mul_add(
                                                     phi_d[6],
                                                     t276 + t277
-                                                        + (F::sub_mul(t236 * t520, t7, t517)
-                                                            + F::sub_mul(t164 * t521, t18, t519)),
+                                                        + (F::sub_mul(t236 * t520, t34, t517)
+                                                            + F::sub_mul(t164 * t521, t45, t519)),
                                                     phi_d[7]
                                                         * (t279 + t280
-                                                            + (F::sub_mul(t236 * t522, t8, t517)
-                                                                + F::sub_mul(t164 * t523, t19, t519))),
+                                                            + (F::sub_mul(t236 * t522, t35, t517)
+                                                                + F::sub_mul(t164 * t523, t46, t519))),
                                                 ),
                                             ),
                                         ),
@@ -4548,51 +4561,51 @@ fn kernel_body<F: math::MulAdd>(
         );
         let t541 = -F::mul_add(
             phi_d[17],
-            F::sub_mul(t34 * t492, chart[8], t493)
+            F::sub_mul(t61 * t492, chart[8], t493)
                 + (t174 + t176 - F::mul_add(t175, t525, chart[2] * t526)),
             F::mul_add(
                 phi_d[16],
-                F::sub_mul(t34 * t496, chart[7], t493)
+                F::sub_mul(t61 * t496, chart[7], t493)
                     + (t178 + t179 - F::mul_add(t175, t527, chart[1] * t526)),
                 F::mul_add(
                     phi_d[15],
-                    F::sub_mul(t34 * t498, chart[6], t493)
+                    F::sub_mul(t61 * t498, chart[6], t493)
                         + (t181 + t182 - F::mul_add(t175, t528, chart[0] * t526)),
                     F::mul_add(
                         phi_d[14],
-                        F::sub_mul(t65 * t502, t22, t503)
-                            + (F::sub_mul(t197 * t529, t0, t530) + (t185 + t198)),
+                        F::sub_mul(t83 * t502, t49, t503)
+                            + (F::sub_mul(t197 * t529, t27, t530) + (t185 + t198)),
                         F::mul_add(
                             phi_d[13],
-                            F::sub_mul(t65 * t505, t23, t503)
-                                + (F::sub_mul(t197 * t531, t1, t530) + (t200 + t201)),
+                            F::sub_mul(t83 * t505, t50, t503)
+                                + (F::sub_mul(t197 * t531, t28, t530) + (t200 + t201)),
                             F::mul_add(
                                 phi_d[12],
-                                F::sub_mul(t65 * t507, t24, t503)
-                                    + (F::sub_mul(t197 * t532, t2, t530) + (t203 + t204)),
+                                F::sub_mul(t83 * t507, t51, t503)
+                                    + (F::sub_mul(t197 * t532, t29, t530) + (t203 + t204)),
                                 F::mul_add(
                                     phi_d[11],
-                                    F::sub_mul(t107 * t510, t25, t511)
-                                        + (F::sub_mul(t214 * t533, t3, t534) + (t207 + t215)),
+                                    F::sub_mul(t116 * t510, t52, t511)
+                                        + (F::sub_mul(t214 * t533, t30, t534) + (t207 + t215)),
                                     F::mul_add(
                                         phi_d[10],
-                                        F::sub_mul(t107 * t513, t26, t511)
-                                            + (F::sub_mul(t214 * t535, t4, t534) + (t217 + t218)),
+                                        F::sub_mul(t116 * t513, t53, t511)
+                                            + (F::sub_mul(t214 * t535, t31, t534) + (t217 + t218)),
                                         F::mul_add(
                                             phi_d[9],
-                                            F::sub_mul(t107 * t515, t27, t511)
-                                                + (F::sub_mul(t214 * t536, t5, t534) + (t220 + t221)),
+                                            F::sub_mul(t116 * t515, t54, t511)
+                                                + (F::sub_mul(t214 * t536, t32, t534) + (t220 + t221)),
                                             F::mul_add(
                                                 phi_d[8],
-                                                F::sub_mul(t149 * t518, t28, t519)
-                                                    + (F::sub_mul(t236 * t537, t6, t538) + (t224 + t237)),
+                                                F::sub_mul(t149 * t518, t55, t519)
+                                                    + (F::sub_mul(t236 * t537, t33, t538) + (t224 + t237)),
                                                 F::mul_add(
                                                     phi_d[6],
-                                                    F::sub_mul(t149 * t521, t29, t519)
-                                                        + (F::sub_mul(t236 * t539, t7, t538) + (t239 + t240)),
+                                                    F::sub_mul(t149 * t521, t56, t519)
+                                                        + (F::sub_mul(t236 * t539, t34, t538) + (t239 + t240)),
                                                     phi_d[7]
-                                                        * (F::sub_mul(t149 * t523, t30, t519)
-                                                            + (F::sub_mul(t236 * t540, t8, t538) + (t242 + t243))),
+                                                        * (F::sub_mul(t149 * t523, t57, t519)
+                                                            + (F::sub_mul(t236 * t540, t35, t538) + (t242 + t243))),
                                                 ),
                                             ),
                                         ),
@@ -4611,60 +4624,60 @@ fn kernel_body<F: math::MulAdd>(
         jd[262] = t543;
         let t544 = -t165;
         jd[299] = t544;
-        let t545 = -t129;
+        let t545 = -t138;
         jd[336] = t545;
-        let t546 = -t126;
+        let t546 = -t135;
         jd[373] = t546;
-        let t547 = -t123;
+        let t547 = -t132;
         jd[410] = t547;
-        let t548 = -t87;
+        let t548 = -t105;
         jd[447] = t548;
-        let t549 = -t84;
+        let t549 = -t102;
         jd[484] = t549;
-        let t550 = -t81;
+        let t550 = -t99;
         jd[521] = t550;
-        let t551 = -t45;
+        let t551 = -t72;
         jd[558] = t551;
-        let t552 = -t42;
+        let t552 = -t69;
         jd[595] = t552;
-        let t553 = -t39;
+        let t553 = -t66;
         jd[632] = t553;
         let t554 = -F::mul_add(
             phi_d[8],
-            F::sub_mul(t287 * t17, t299, t28),
+            F::sub_mul(t287 * t44, t299, t55),
             F::mul_add(
                 phi_d[6],
-                F::sub_mul(t287 * t18, t299, t29),
-                phi_d[7] * F::sub_mul(t287 * t19, t299, t30),
+                F::sub_mul(t287 * t45, t299, t56),
+                phi_d[7] * F::sub_mul(t287 * t46, t299, t57),
             ),
         );
         jd[1002] = t554;
         let t555 = -F::mul_add(
             phi_d[8],
-            F::sub_mul(t308 * t17, t314, t28),
+            F::sub_mul(t308 * t44, t314, t55),
             F::mul_add(
                 phi_d[6],
-                F::sub_mul(t308 * t18, t314, t29),
-                phi_d[7] * F::sub_mul(t308 * t19, t314, t30),
+                F::sub_mul(t308 * t45, t314, t56),
+                phi_d[7] * F::sub_mul(t308 * t46, t314, t57),
             ),
         );
         jd[1039] = t555;
         let t556 = -F::mul_add(
             phi_d[8],
-            F::sub_mul(t319 * t17, t321, t28),
+            F::sub_mul(t319 * t44, t321, t55),
             F::mul_add(
                 phi_d[6],
-                F::sub_mul(t319 * t18, t321, t29),
-                phi_d[7] * F::sub_mul(t319 * t19, t321, t30),
+                F::sub_mul(t319 * t45, t321, t56),
+                phi_d[7] * F::sub_mul(t319 * t46, t321, t57),
             ),
         );
         jd[1076] = t556;
-        let t557 = t326 * t14;
-        let t558 = t330 * t25;
-        let t559 = t326 * t15;
-        let t560 = t330 * t26;
-        let t561 = t326 * t16;
-        let t562 = t330 * t27;
+        let t557 = t326 * t41;
+        let t558 = t330 * t52;
+        let t559 = t326 * t42;
+        let t560 = t330 * t53;
+        let t561 = t326 * t43;
+        let t562 = t330 * t54;
         let t563 = -F::mul_add(
             phi_d[11],
             t557 - t558,
@@ -4673,74 +4686,74 @@ fn kernel_body<F: math::MulAdd>(
         jd[1113] = t563;
         let t564 = F::mul_add(
             phi_d[11],
-            F::mul_add(t338, t14, t344 * t25),
+            F::mul_add(t338, t41, t344 * t52),
             F::mul_add(
                 phi_d[10],
-                F::mul_add(t338, t15, t344 * t26),
-                phi_d[9] * F::mul_add(t338, t16, t344 * t27),
+                F::mul_add(t338, t42, t344 * t53),
+                phi_d[9] * F::mul_add(t338, t43, t344 * t54),
             ),
         );
         let t565 = -t564;
         jd[1150] = t565;
-        let t566 = t351 * t25;
-        let t567 = t351 * t26;
-        let t568 = t351 * t27;
+        let t566 = t351 * t52;
+        let t567 = t351 * t53;
+        let t568 = t351 * t54;
         let t569 = -F::mul_add(
             phi_d[11],
-            F::mul_add(t349, t14, t566),
+            F::mul_add(t349, t41, t566),
             F::mul_add(
                 phi_d[10],
-                F::mul_add(t349, t15, t567),
-                phi_d[9] * F::mul_add(t349, t16, t568),
+                F::mul_add(t349, t42, t567),
+                phi_d[9] * F::mul_add(t349, t43, t568),
             ),
         );
         jd[1187] = t569;
         let t570 = -F::mul_add(
             phi_d[14],
-            F::sub_mul(t360 * t11, t372, t22),
+            F::sub_mul(t360 * t38, t372, t49),
             F::mul_add(
                 phi_d[13],
-                F::sub_mul(t360 * t12, t372, t23),
-                phi_d[12] * F::sub_mul(t360 * t13, t372, t24),
+                F::sub_mul(t360 * t39, t372, t50),
+                phi_d[12] * F::sub_mul(t360 * t40, t372, t51),
             ),
         );
         jd[1224] = t570;
         let t571 = -F::mul_add(
             phi_d[14],
-            F::sub_mul(t381 * t11, t387, t22),
+            F::sub_mul(t381 * t38, t387, t49),
             F::mul_add(
                 phi_d[13],
-                F::sub_mul(t381 * t12, t387, t23),
-                phi_d[12] * F::sub_mul(t381 * t13, t387, t24),
+                F::sub_mul(t381 * t39, t387, t50),
+                phi_d[12] * F::sub_mul(t381 * t40, t387, t51),
             ),
         );
         jd[1261] = t571;
         let t572 = -F::mul_add(
             phi_d[14],
-            F::sub_mul(t392 * t11, t394, t22),
+            F::sub_mul(t392 * t38, t394, t49),
             F::mul_add(
                 phi_d[13],
-                F::sub_mul(t392 * t12, t394, t23),
-                phi_d[12] * F::sub_mul(t392 * t13, t394, t24),
+                F::sub_mul(t392 * t39, t394, t50),
+                phi_d[12] * F::sub_mul(t392 * t40, t394, t51),
             ),
         );
         jd[1298] = t572;
-        jd[4] = t31;
+        jd[4] = t58;
         jd[41] = 0.0;
         jd[78] = t466;
         jd[115] = t524;
         let t573 = chart[2] * t173;
         let t574 = chart[1] * t173;
         let t575 = chart[0] * t173;
-        let t576 = t0 * t184;
-        let t577 = t1 * t184;
-        let t578 = t2 * t184;
-        let t579 = t3 * t206;
-        let t580 = t4 * t206;
-        let t581 = t5 * t206;
-        let t582 = t6 * t223;
-        let t583 = t7 * t223;
-        let t584 = t8 * t223;
+        let t576 = t27 * t184;
+        let t577 = t28 * t184;
+        let t578 = t29 * t184;
+        let t579 = t30 * t206;
+        let t580 = t31 * t206;
+        let t581 = t32 * t206;
+        let t582 = t33 * t223;
+        let t583 = t34 * t223;
+        let t584 = t35 * t223;
         let t585 = F::mul_add(
             phi_d[17],
             t443 + t573 + (t573 - t468) + (t468 - t445 + (t468 - t573)),
@@ -4791,51 +4804,51 @@ fn kernel_body<F: math::MulAdd>(
         jd[152] = t585;
         let t586 = -F::mul_add(
             phi_d[17],
-            F::sub_mul(t34 * t494, chart[8], t495)
-                + (t36 + t37 + F::sub_mul(t38 * t525, chart[5], t526)),
+            F::sub_mul(t61 * t494, chart[8], t495)
+                + (t63 + t64 + F::sub_mul(t65 * t525, chart[5], t526)),
             F::mul_add(
                 phi_d[16],
-                F::sub_mul(t34 * t497, chart[7], t495)
-                    + (t40 + t41 + F::sub_mul(t38 * t527, chart[4], t526)),
+                F::sub_mul(t61 * t497, chart[7], t495)
+                    + (t67 + t68 + F::sub_mul(t65 * t527, chart[4], t526)),
                 F::mul_add(
                     phi_d[15],
-                    F::sub_mul(t34 * t499, chart[6], t495)
-                        + (t43 + t44 + F::sub_mul(t38 * t528, chart[3], t526)),
+                    F::sub_mul(t61 * t499, chart[6], t495)
+                        + (t70 + t71 + F::sub_mul(t65 * t528, chart[3], t526)),
                     F::mul_add(
                         phi_d[14],
-                        F::sub_mul(t65 * t500, t22, t501)
-                            + (t67 + t68 + F::sub_mul(t80 * t529, t11, t530)),
+                        F::sub_mul(t83 * t500, t49, t501)
+                            + (t85 + t86 + F::sub_mul(t98 * t529, t38, t530)),
                         F::mul_add(
                             phi_d[13],
-                            F::sub_mul(t65 * t504, t23, t501)
-                                + (t82 + t83 + F::sub_mul(t80 * t531, t12, t530)),
+                            F::sub_mul(t83 * t504, t50, t501)
+                                + (t100 + t101 + F::sub_mul(t98 * t531, t39, t530)),
                             F::mul_add(
                                 phi_d[12],
-                                F::sub_mul(t65 * t506, t24, t501)
-                                    + (t85 + t86 + F::sub_mul(t80 * t532, t13, t530)),
+                                F::sub_mul(t83 * t506, t51, t501)
+                                    + (t103 + t104 + F::sub_mul(t98 * t532, t40, t530)),
                                 F::mul_add(
                                     phi_d[11],
-                                    F::sub_mul(t107 * t508, t25, t509)
-                                        + (t109 + t110 + F::sub_mul(t122 * t533, t14, t534)),
+                                    F::sub_mul(t116 * t508, t52, t509)
+                                        + (t118 + t119 + F::sub_mul(t131 * t533, t41, t534)),
                                     F::mul_add(
                                         phi_d[10],
-                                        F::sub_mul(t107 * t512, t26, t509)
-                                            + (t124 + t125 + F::sub_mul(t122 * t535, t15, t534)),
+                                        F::sub_mul(t116 * t512, t53, t509)
+                                            + (t133 + t134 + F::sub_mul(t131 * t535, t42, t534)),
                                         F::mul_add(
                                             phi_d[9],
-                                            F::sub_mul(t107 * t514, t27, t509)
-                                                + (t127 + t128 + F::sub_mul(t122 * t536, t16, t534)),
+                                            F::sub_mul(t116 * t514, t54, t509)
+                                                + (t136 + t137 + F::sub_mul(t131 * t536, t43, t534)),
                                             F::mul_add(
                                                 phi_d[8],
-                                                F::sub_mul(t149 * t516, t28, t517)
-                                                    + (t151 + t152 + F::sub_mul(t164 * t537, t17, t538)),
+                                                F::sub_mul(t149 * t516, t55, t517)
+                                                    + (t151 + t152 + F::sub_mul(t164 * t537, t44, t538)),
                                                 F::mul_add(
                                                     phi_d[6],
-                                                    F::sub_mul(t149 * t520, t29, t517)
-                                                        + (t166 + t167 + F::sub_mul(t164 * t539, t18, t538)),
+                                                    F::sub_mul(t149 * t520, t56, t517)
+                                                        + (t166 + t167 + F::sub_mul(t164 * t539, t45, t538)),
                                                     phi_d[7]
-                                                        * (F::sub_mul(t149 * t522, t30, t517)
-                                                            + (t169 + t170 + F::sub_mul(t164 * t540, t19, t538))),
+                                                        * (F::sub_mul(t149 * t522, t57, t517)
+                                                            + (t169 + t170 + F::sub_mul(t164 * t540, t46, t538))),
                                                 ),
                                             ),
                                         ),
@@ -4874,92 +4887,92 @@ fn kernel_body<F: math::MulAdd>(
         jd[633] = t598;
         let t599 = -F::mul_add(
             phi_d[8],
-            F::sub_mul(t293 * t28, t287, t6),
+            F::sub_mul(t293 * t55, t287, t33),
             F::mul_add(
                 phi_d[6],
-                F::sub_mul(t293 * t29, t287, t7),
-                phi_d[7] * F::sub_mul(t293 * t30, t287, t8),
+                F::sub_mul(t293 * t56, t287, t34),
+                phi_d[7] * F::sub_mul(t293 * t57, t287, t35),
             ),
         );
         jd[1003] = t599;
         let t600 = -F::mul_add(
             phi_d[8],
-            F::sub_mul(t311 * t28, t308, t6),
+            F::sub_mul(t311 * t55, t308, t33),
             F::mul_add(
                 phi_d[6],
-                F::sub_mul(t311 * t29, t308, t7),
-                phi_d[7] * F::sub_mul(t311 * t30, t308, t8),
+                F::sub_mul(t311 * t56, t308, t34),
+                phi_d[7] * F::sub_mul(t311 * t57, t308, t35),
             ),
         );
         jd[1040] = t600;
         let t601 = -F::mul_add(
             phi_d[8],
-            F::sub_mul(t320 * t28, t319, t6),
+            F::sub_mul(t320 * t55, t319, t33),
             F::mul_add(
                 phi_d[6],
-                F::sub_mul(t320 * t29, t319, t7),
-                phi_d[7] * F::sub_mul(t320 * t30, t319, t8),
+                F::sub_mul(t320 * t56, t319, t34),
+                phi_d[7] * F::sub_mul(t320 * t57, t319, t35),
             ),
         );
         jd[1077] = t601;
         let t602 = F::mul_add(
             phi_d[11],
-            t326 * t3,
-            F::mul_add(phi_d[10], t326 * t4, phi_d[9] * (t326 * t5)),
+            t326 * t30,
+            F::mul_add(phi_d[10], t326 * t31, phi_d[9] * (t326 * t32)),
         );
         jd[1114] = t602;
         let t603 = -F::mul_add(
             phi_d[11],
-            F::sub_mul(t341 * t25, t338, t3),
+            F::sub_mul(t341 * t52, t338, t30),
             F::mul_add(
                 phi_d[10],
-                F::sub_mul(t341 * t26, t338, t4),
-                phi_d[9] * F::sub_mul(t341 * t27, t338, t5),
+                F::sub_mul(t341 * t53, t338, t31),
+                phi_d[9] * F::sub_mul(t341 * t54, t338, t32),
             ),
         );
         jd[1151] = t603;
         let t604 = -F::mul_add(
             phi_d[11],
-            F::sub_mul(t350 * t25, t349, t3),
+            F::sub_mul(t350 * t52, t349, t30),
             F::mul_add(
                 phi_d[10],
-                F::sub_mul(t350 * t26, t349, t4),
-                phi_d[9] * F::sub_mul(t350 * t27, t349, t5),
+                F::sub_mul(t350 * t53, t349, t31),
+                phi_d[9] * F::sub_mul(t350 * t54, t349, t32),
             ),
         );
         jd[1188] = t604;
         let t605 = -F::mul_add(
             phi_d[14],
-            F::sub_mul(t366 * t22, t360, t0),
+            F::sub_mul(t366 * t49, t360, t27),
             F::mul_add(
                 phi_d[13],
-                F::sub_mul(t366 * t23, t360, t1),
-                phi_d[12] * F::sub_mul(t366 * t24, t360, t2),
+                F::sub_mul(t366 * t50, t360, t28),
+                phi_d[12] * F::sub_mul(t366 * t51, t360, t29),
             ),
         );
         jd[1225] = t605;
         let t606 = -F::mul_add(
             phi_d[14],
-            F::sub_mul(t384 * t22, t381, t0),
+            F::sub_mul(t384 * t49, t381, t27),
             F::mul_add(
                 phi_d[13],
-                F::sub_mul(t384 * t23, t381, t1),
-                phi_d[12] * F::sub_mul(t384 * t24, t381, t2),
+                F::sub_mul(t384 * t50, t381, t28),
+                phi_d[12] * F::sub_mul(t384 * t51, t381, t29),
             ),
         );
         jd[1262] = t606;
         let t607 = -F::mul_add(
             phi_d[14],
-            F::sub_mul(t393 * t22, t392, t0),
+            F::sub_mul(t393 * t49, t392, t27),
             F::mul_add(
                 phi_d[13],
-                F::sub_mul(t393 * t23, t392, t1),
-                phi_d[12] * F::sub_mul(t393 * t24, t392, t2),
+                F::sub_mul(t393 * t50, t392, t28),
+                phi_d[12] * F::sub_mul(t393 * t51, t392, t29),
             ),
         );
         jd[1299] = t607;
         jd[5] = t464;
-        jd[42] = t9;
+        jd[42] = t36;
         jd[79] = 0.0;
         jd[116] = t541;
         jd[153] = t586;
@@ -5037,87 +5050,87 @@ fn kernel_body<F: math::MulAdd>(
         jd[634] = t620;
         let t621 = -F::mul_add(
             phi_d[8],
-            F::sub_mul(t299 * t6, t293, t17),
+            F::sub_mul(t299 * t33, t293, t44),
             F::mul_add(
                 phi_d[6],
-                F::sub_mul(t299 * t7, t293, t18),
-                phi_d[7] * F::sub_mul(t299 * t8, t293, t19),
+                F::sub_mul(t299 * t34, t293, t45),
+                phi_d[7] * F::sub_mul(t299 * t35, t293, t46),
             ),
         );
         jd[1004] = t621;
         let t622 = -F::mul_add(
             phi_d[8],
-            F::sub_mul(t314 * t6, t311, t17),
+            F::sub_mul(t314 * t33, t311, t44),
             F::mul_add(
                 phi_d[6],
-                F::sub_mul(t314 * t7, t311, t18),
-                phi_d[7] * F::sub_mul(t314 * t8, t311, t19),
+                F::sub_mul(t314 * t34, t311, t45),
+                phi_d[7] * F::sub_mul(t314 * t35, t311, t46),
             ),
         );
         jd[1041] = t622;
         let t623 = -F::mul_add(
             phi_d[8],
-            F::sub_mul(t321 * t6, t320, t17),
+            F::sub_mul(t321 * t33, t320, t44),
             F::mul_add(
                 phi_d[6],
-                F::sub_mul(t321 * t7, t320, t18),
-                phi_d[7] * F::sub_mul(t321 * t8, t320, t19),
+                F::sub_mul(t321 * t34, t320, t45),
+                phi_d[7] * F::sub_mul(t321 * t35, t320, t46),
             ),
         );
         jd[1078] = t623;
         let t624 = -F::mul_add(
             phi_d[11],
-            t330 * t3,
-            F::mul_add(phi_d[10], t330 * t4, phi_d[9] * (t330 * t5)),
+            t330 * t30,
+            F::mul_add(phi_d[10], t330 * t31, phi_d[9] * (t330 * t32)),
         );
         jd[1115] = t624;
         let t625 = F::mul_add(
             phi_d[11],
-            F::mul_add(t341, t14, t344 * t3),
+            F::mul_add(t341, t41, t344 * t30),
             F::mul_add(
                 phi_d[10],
-                F::mul_add(t341, t15, t344 * t4),
-                phi_d[9] * F::mul_add(t341, t16, t344 * t5),
+                F::mul_add(t341, t42, t344 * t31),
+                phi_d[9] * F::mul_add(t341, t43, t344 * t32),
             ),
         );
         jd[1152] = t625;
         let t626 = F::mul_add(
             phi_d[11],
-            F::mul_add(t350, t14, t351 * t3),
+            F::mul_add(t350, t41, t351 * t30),
             F::mul_add(
                 phi_d[10],
-                F::mul_add(t350, t15, t351 * t4),
-                phi_d[9] * F::mul_add(t350, t16, t351 * t5),
+                F::mul_add(t350, t42, t351 * t31),
+                phi_d[9] * F::mul_add(t350, t43, t351 * t32),
             ),
         );
         jd[1189] = t626;
         let t627 = -F::mul_add(
             phi_d[14],
-            F::sub_mul(t372 * t0, t366, t11),
+            F::sub_mul(t372 * t27, t366, t38),
             F::mul_add(
                 phi_d[13],
-                F::sub_mul(t372 * t1, t366, t12),
-                phi_d[12] * F::sub_mul(t372 * t2, t366, t13),
+                F::sub_mul(t372 * t28, t366, t39),
+                phi_d[12] * F::sub_mul(t372 * t29, t366, t40),
             ),
         );
         jd[1226] = t627;
         let t628 = -F::mul_add(
             phi_d[14],
-            F::sub_mul(t387 * t0, t384, t11),
+            F::sub_mul(t387 * t27, t384, t38),
             F::mul_add(
                 phi_d[13],
-                F::sub_mul(t387 * t1, t384, t12),
-                phi_d[12] * F::sub_mul(t387 * t2, t384, t13),
+                F::sub_mul(t387 * t28, t384, t39),
+                phi_d[12] * F::sub_mul(t387 * t29, t384, t40),
             ),
         );
         jd[1263] = t628;
         let t629 = -F::mul_add(
             phi_d[14],
-            F::sub_mul(t394 * t0, t393, t11),
+            F::sub_mul(t394 * t27, t393, t38),
             F::mul_add(
                 phi_d[13],
-                F::sub_mul(t394 * t1, t393, t12),
-                phi_d[12] * F::sub_mul(t394 * t2, t393, t13),
+                F::sub_mul(t394 * t28, t393, t39),
+                phi_d[12] * F::sub_mul(t394 * t29, t393, t40),
             ),
         );
         jd[1300] = t629;
@@ -5132,49 +5145,49 @@ fn kernel_body<F: math::MulAdd>(
         jd[302] = t632;
         jd[672] = 1.0;
         let t633 = 25.0 * t306;
-        let t634 = F::mul_sub(t141, t306, t146);
-        let t635 = F::add_mul(t137 + t633, 21.720689879586, t634);
-        let t636 = t635 * t28;
-        let t637 = F::sub_mul(t229 * t140, t226, t141);
+        let t634 = F::mul_sub(t14, t306, t146);
+        let t635 = F::add_mul(t140 + t633, 21.720689879586, t634);
+        let t636 = t635 * t55;
+        let t637 = F::sub_mul(t229 * t13, t226, t14);
         let t638 = F::add_mul(
             F::sub_mul(25.0 * t637, t226, 55.0),
             21.720689879586,
-            F::mul_add(t141, t637, t140 * F::mul_add(t226, t140, t229 * t141)),
+            F::mul_add(t14, t637, t13 * F::mul_add(t226, t13, t229 * t14)),
         );
-        let t639 = F::sub_mul(t157 * t140, t154, t141);
+        let t639 = F::sub_mul(t157 * t13, t154, t14);
         let t640 = F::add_mul(
             F::sub_mul(25.0 * t639, t154, 55.0),
             21.720689879586,
-            F::mul_add(t141, t639, t140 * F::mul_add(t154, t140, t157 * t141)),
+            F::mul_add(t14, t639, t13 * F::mul_add(t154, t13, t157 * t14)),
         );
-        let t641 = t635 * t29;
-        let t642 = t635 * t30;
+        let t641 = t635 * t56;
+        let t642 = t635 * t57;
         let t643 = -F::mul_add(
             phi_d[8],
-            t636 + F::mul_add(t638, t6, t640 * t17),
+            t636 + F::mul_add(t638, t33, t640 * t44),
             F::mul_add(
                 phi_d[6],
-                t641 + F::mul_add(t638, t7, t640 * t18),
-                phi_d[7] * (t642 + F::mul_add(t638, t8, t640 * t19)),
+                t641 + F::mul_add(t638, t34, t640 * t45),
+                phi_d[7] * (t642 + F::mul_add(t638, t35, t640 * t46)),
             ),
         );
         jd[1005] = t643;
         let t644 = 25.0 * t286;
-        let t645 = F::mul_add(t141, t286, t140 * t285);
+        let t645 = F::mul_add(t14, t286, t13 * t285);
         let t646 = F::add_mul(F::mul_add(55.0, t284, t644), 21.720689879586, t645);
         let t647 = 25.0 * t292;
-        let t648 = F::mul_add(t141, t292, t140 * t291);
+        let t648 = F::mul_add(t14, t292, t13 * t291);
         let t649 = F::add_mul(F::mul_add(55.0, t290, t647), 21.720689879586, t648);
         let t650 = 25.0 * t298;
-        let t651 = F::mul_add(t141, t298, t140 * t297);
+        let t651 = F::mul_add(t14, t298, t13 * t297);
         let t652 = F::add_mul(F::mul_add(55.0, t296, t650), 21.720689879586, t651);
         let t653 = F::mul_add(
             phi_d[8],
-            F::mul_add(t646, t28, F::mul_add(t649, t6, t652 * t17)),
+            F::mul_add(t646, t55, F::mul_add(t649, t33, t652 * t44)),
             F::mul_add(
                 phi_d[6],
-                F::mul_add(t646, t29, F::mul_add(t649, t7, t652 * t18)),
-                phi_d[7] * F::mul_add(t646, t30, F::mul_add(t649, t8, t652 * t19)),
+                F::mul_add(t646, t56, F::mul_add(t649, t34, t652 * t45)),
+                phi_d[7] * F::mul_add(t646, t57, F::mul_add(t649, t35, t652 * t46)),
             ),
         );
         jd[1042] = t653;
@@ -5183,11 +5196,11 @@ fn kernel_body<F: math::MulAdd>(
         let t656 = F::add_mul(t650, 21.720689879586, t651 + t651);
         let t657 = F::mul_add(
             phi_d[8],
-            F::mul_add(t654, t28, F::mul_add(t655, t6, t656 * t17)),
+            F::mul_add(t654, t55, F::mul_add(t655, t33, t656 * t44)),
             F::mul_add(
                 phi_d[6],
-                F::mul_add(t654, t29, F::mul_add(t655, t7, t656 * t18)),
-                phi_d[7] * F::mul_add(t654, t30, F::mul_add(t655, t8, t656 * t19)),
+                F::mul_add(t654, t56, F::mul_add(t655, t34, t656 * t45)),
+                phi_d[7] * F::mul_add(t654, t57, F::mul_add(t655, t35, t656 * t46)),
             ),
         );
         jd[1079] = t657;
@@ -5206,11 +5219,11 @@ fn kernel_body<F: math::MulAdd>(
         let t662 = t163 + (t156 + t160);
         let t663 = -F::mul_add(
             phi_d[8],
-            t636 - F::mul_add(t661, t6, t662 * t17),
+            t636 - F::mul_add(t661, t33, t662 * t44),
             F::mul_add(
                 phi_d[6],
-                t641 - F::mul_add(t661, t7, t662 * t18),
-                phi_d[7] * (t642 - F::mul_add(t661, t8, t662 * t19)),
+                t641 - F::mul_add(t661, t34, t662 * t45),
+                phi_d[7] * (t642 - F::mul_add(t661, t35, t662 * t46)),
             ),
         );
         jd[1043] = t663;
@@ -5222,11 +5235,11 @@ fn kernel_body<F: math::MulAdd>(
         let t669 = F::add_mul(t160, 21.720689879586, t668);
         let t670 = -F::mul_add(
             phi_d[8],
-            F::mul_sub(t665, t28, F::mul_add(t667, t6, t669 * t17)),
+            F::mul_sub(t665, t55, F::mul_add(t667, t33, t669 * t44)),
             F::mul_add(
                 phi_d[6],
-                F::mul_sub(t665, t29, F::mul_add(t667, t7, t669 * t18)),
-                phi_d[7] * F::mul_sub(t665, t30, F::mul_add(t667, t8, t669 * t19)),
+                F::mul_sub(t665, t56, F::mul_add(t667, t34, t669 * t45)),
+                phi_d[7] * F::mul_sub(t665, t57, F::mul_add(t667, t35, t669 * t46)),
             ),
         );
         jd[1080] = t670;
@@ -5247,11 +5260,11 @@ fn kernel_body<F: math::MulAdd>(
         let t676 = F::add_mul(t160, 21.720689879586, t668 + t668);
         let t677 = -F::mul_add(
             phi_d[8],
-            F::mul_sub(t674, t28, F::mul_add(t675, t6, t676 * t17)),
+            F::mul_sub(t674, t55, F::mul_add(t675, t33, t676 * t44)),
             F::mul_add(
                 phi_d[6],
-                F::mul_sub(t674, t29, F::mul_add(t675, t7, t676 * t18)),
-                phi_d[7] * F::mul_sub(t674, t30, F::mul_add(t675, t8, t676 * t19)),
+                F::mul_sub(t674, t56, F::mul_add(t675, t34, t676 * t45)),
+                phi_d[7] * F::mul_sub(t674, t57, F::mul_add(t675, t35, t676 * t46)),
             ),
         );
         jd[1081] = t677;
@@ -5265,19 +5278,19 @@ fn kernel_body<F: math::MulAdd>(
         let t680 = -t331;
         jd[416] = t680;
         jd[786] = 1.0;
-        let t681 = t115 - t113;
+        let t681 = t124 - t122;
         let t682 = F::add_mul(
-            F::mul_sub(25.0, t681, t112),
+            F::mul_sub(25.0, t681, t121),
             24.250933602064,
-            F::add_mul(t119, t99, t681),
+            F::add_mul(t128, t20, t681),
         );
         let t683 = -F::mul_add(
             phi_d[11],
-            F::add_mul(t558, t682, t14),
+            F::add_mul(t558, t682, t41),
             F::mul_add(
                 phi_d[9],
-                F::add_mul(t562, t682, t16),
-                phi_d[10] * F::add_mul(t560, t682, t15),
+                F::add_mul(t562, t682, t43),
+                phi_d[10] * F::add_mul(t560, t682, t42),
             ),
         );
         jd[1119] = t683;
@@ -5285,11 +5298,11 @@ fn kernel_body<F: math::MulAdd>(
         let t684 = F::add_mul(t335, 24.250933602064, t337 + t337);
         let t685 = F::mul_add(
             phi_d[11],
-            F::add_mul(t566, t684, t14),
+            F::add_mul(t566, t684, t41),
             F::mul_add(
                 phi_d[9],
-                F::add_mul(t568, t684, t16),
-                phi_d[10] * F::add_mul(t567, t684, t15),
+                F::add_mul(t568, t684, t43),
+                phi_d[10] * F::add_mul(t567, t684, t42),
             ),
         );
         jd[1193] = t685;
@@ -5307,11 +5320,11 @@ fn kernel_body<F: math::MulAdd>(
         let t689 = t213 + (t208 + t210);
         let t690 = -F::mul_add(
             phi_d[11],
-            t558 - F::add_mul(t557, t689, t3),
+            t558 - F::add_mul(t557, t689, t30),
             F::mul_add(
                 phi_d[9],
-                t562 - F::add_mul(t561, t689, t5),
-                phi_d[10] * (t560 - F::add_mul(t559, t689, t4)),
+                t562 - F::add_mul(t561, t689, t32),
+                phi_d[10] * (t560 - F::add_mul(t559, t689, t31)),
             ),
         );
         jd[1157] = t690;
@@ -5319,15 +5332,15 @@ fn kernel_body<F: math::MulAdd>(
         let t692 = F::add_mul(t328, 24.250933602064, t691);
         let t693 = t212 + t212;
         let t694 = F::add_mul(t210, 24.250933602064, t693);
-        let t695 = t120 + t120;
-        let t696 = F::add_mul(t117, 24.250933602064, t695);
+        let t695 = t129 + t129;
+        let t696 = F::add_mul(t126, 24.250933602064, t695);
         let t697 = -F::mul_add(
             phi_d[11],
-            F::mul_sub(t692, t25, F::mul_add(t694, t3, t696 * t14)),
+            F::mul_sub(t692, t52, F::mul_add(t694, t30, t696 * t41)),
             F::mul_add(
                 phi_d[9],
-                F::mul_sub(t692, t27, F::mul_add(t694, t5, t696 * t16)),
-                phi_d[10] * F::mul_sub(t692, t26, F::mul_add(t694, t4, t696 * t15)),
+                F::mul_sub(t692, t54, F::mul_add(t694, t32, t696 * t43)),
+                phi_d[10] * F::mul_sub(t692, t53, F::mul_add(t694, t31, t696 * t42)),
             ),
         );
         jd[1194] = t697;
@@ -5343,16 +5356,16 @@ fn kernel_body<F: math::MulAdd>(
         jd[862] = 1.0;
         jd[1121] = t685;
         jd[1158] = t697;
-        let t701 = F::add_mul(t328, 24.250933602064, t691 + (t329 - t105));
+        let t701 = F::add_mul(t328, 24.250933602064, t691 + (t329 - t114));
         let t702 = F::add_mul(t210, 24.250933602064, t693 + t693);
-        let t703 = F::add_mul(t117, 24.250933602064, t695 + t695);
+        let t703 = F::add_mul(t126, 24.250933602064, t695 + t695);
         let t704 = -F::mul_add(
             phi_d[11],
-            F::mul_sub(t701, t25, F::mul_add(t702, t3, t703 * t14)),
+            F::mul_sub(t701, t52, F::mul_add(t702, t30, t703 * t41)),
             F::mul_add(
                 phi_d[9],
-                F::mul_sub(t701, t27, F::mul_add(t702, t5, t703 * t16)),
-                phi_d[10] * F::mul_sub(t701, t26, F::mul_add(t702, t4, t703 * t15)),
+                F::mul_sub(t701, t54, F::mul_add(t702, t32, t703 * t43)),
+                phi_d[10] * F::mul_sub(t701, t53, F::mul_add(t702, t31, t703 * t42)),
             ),
         );
         jd[1195] = t704;
@@ -5367,49 +5380,49 @@ fn kernel_body<F: math::MulAdd>(
         jd[530] = t707;
         jd[900] = 1.0;
         let t708 = 25.0 * t379;
-        let t709 = F::mul_sub(t57, t379, t62);
-        let t710 = F::add_mul(t53 + t708, 22.654299644451, t709);
-        let t711 = t710 * t22;
-        let t712 = F::sub_mul(t190 * t56, t187, t57);
+        let t709 = F::mul_sub(t26, t379, t80);
+        let t710 = F::add_mul(t74 + t708, 22.654299644451, t709);
+        let t711 = t710 * t49;
+        let t712 = F::sub_mul(t190 * t25, t187, t26);
         let t713 = F::add_mul(
             F::sub_mul(25.0 * t712, 55.0, t187),
             22.654299644451,
-            F::mul_add(t57, t712, t56 * F::mul_add(t187, t56, t190 * t57)),
+            F::mul_add(t26, t712, t25 * F::mul_add(t187, t25, t190 * t26)),
         );
-        let t714 = F::sub_mul(t73 * t56, t70, t57);
+        let t714 = F::sub_mul(t91 * t25, t88, t26);
         let t715 = F::add_mul(
-            F::sub_mul(25.0 * t714, 55.0, t70),
+            F::sub_mul(25.0 * t714, 55.0, t88),
             22.654299644451,
-            F::mul_add(t57, t714, t56 * F::mul_add(t70, t56, t73 * t57)),
+            F::mul_add(t26, t714, t25 * F::mul_add(t88, t25, t91 * t26)),
         );
-        let t716 = t710 * t24;
-        let t717 = t710 * t23;
+        let t716 = t710 * t51;
+        let t717 = t710 * t50;
         let t718 = -F::mul_add(
             phi_d[14],
-            t711 + F::mul_add(t713, t0, t715 * t11),
+            t711 + F::mul_add(t713, t27, t715 * t38),
             F::mul_add(
                 phi_d[12],
-                t716 + F::mul_add(t713, t2, t715 * t13),
-                phi_d[13] * (t717 + F::mul_add(t713, t1, t715 * t12)),
+                t716 + F::mul_add(t713, t29, t715 * t40),
+                phi_d[13] * (t717 + F::mul_add(t713, t28, t715 * t39)),
             ),
         );
         jd[1233] = t718;
         let t719 = 25.0 * t359;
-        let t720 = F::mul_add(t57, t359, t56 * t358);
+        let t720 = F::mul_add(t26, t359, t25 * t358);
         let t721 = F::add_mul(F::mul_add(55.0, t357, t719), 22.654299644451, t720);
         let t722 = 25.0 * t365;
-        let t723 = F::mul_add(t57, t365, t56 * t364);
+        let t723 = F::mul_add(t26, t365, t25 * t364);
         let t724 = F::add_mul(F::mul_add(55.0, t363, t722), 22.654299644451, t723);
         let t725 = 25.0 * t371;
-        let t726 = F::mul_add(t57, t371, t56 * t370);
+        let t726 = F::mul_add(t26, t371, t25 * t370);
         let t727 = F::add_mul(F::mul_add(55.0, t369, t725), 22.654299644451, t726);
         let t728 = F::mul_add(
             phi_d[14],
-            F::mul_add(t721, t22, F::mul_add(t724, t0, t727 * t11)),
+            F::mul_add(t721, t49, F::mul_add(t724, t27, t727 * t38)),
             F::mul_add(
                 phi_d[12],
-                F::mul_add(t721, t24, F::mul_add(t724, t2, t727 * t13)),
-                phi_d[13] * F::mul_add(t721, t23, F::mul_add(t724, t1, t727 * t12)),
+                F::mul_add(t721, t51, F::mul_add(t724, t29, t727 * t40)),
+                phi_d[13] * F::mul_add(t721, t50, F::mul_add(t724, t28, t727 * t39)),
             ),
         );
         jd[1270] = t728;
@@ -5418,11 +5431,11 @@ fn kernel_body<F: math::MulAdd>(
         let t731 = F::add_mul(t725, 22.654299644451, t726 + t726);
         let t732 = F::mul_add(
             phi_d[14],
-            F::mul_add(t729, t22, F::mul_add(t730, t0, t731 * t11)),
+            F::mul_add(t729, t49, F::mul_add(t730, t27, t731 * t38)),
             F::mul_add(
                 phi_d[12],
-                F::mul_add(t729, t24, F::mul_add(t730, t2, t731 * t13)),
-                phi_d[13] * F::mul_add(t729, t23, F::mul_add(t730, t1, t731 * t12)),
+                F::mul_add(t729, t51, F::mul_add(t730, t29, t731 * t40)),
+                phi_d[13] * F::mul_add(t729, t50, F::mul_add(t730, t28, t731 * t39)),
             ),
         );
         jd[1307] = t732;
@@ -5438,14 +5451,14 @@ fn kernel_body<F: math::MulAdd>(
         jd[938] = 1.0;
         jd[1234] = t728;
         let t736 = t196 + (t189 + t193);
-        let t737 = t79 + (t72 + t76);
+        let t737 = t97 + (t90 + t94);
         let t738 = -F::mul_add(
             phi_d[14],
-            t711 - F::mul_add(t736, t0, t737 * t11),
+            t711 - F::mul_add(t736, t27, t737 * t38),
             F::mul_add(
                 phi_d[12],
-                t716 - F::mul_add(t736, t2, t737 * t13),
-                phi_d[13] * (t717 - F::mul_add(t736, t1, t737 * t12)),
+                t716 - F::mul_add(t736, t29, t737 * t40),
+                phi_d[13] * (t717 - F::mul_add(t736, t28, t737 * t39)),
             ),
         );
         jd[1271] = t738;
@@ -5453,15 +5466,15 @@ fn kernel_body<F: math::MulAdd>(
         let t740 = F::add_mul(t708, 22.654299644451, t739);
         let t741 = t195 + t195;
         let t742 = F::add_mul(t193, 22.654299644451, t741);
-        let t743 = t78 + t78;
-        let t744 = F::add_mul(t76, 22.654299644451, t743);
+        let t743 = t96 + t96;
+        let t744 = F::add_mul(t94, 22.654299644451, t743);
         let t745 = -F::mul_add(
             phi_d[14],
-            F::mul_sub(t740, t22, F::mul_add(t742, t0, t744 * t11)),
+            F::mul_sub(t740, t49, F::mul_add(t742, t27, t744 * t38)),
             F::mul_add(
                 phi_d[12],
-                F::mul_sub(t740, t24, F::mul_add(t742, t2, t744 * t13)),
-                phi_d[13] * F::mul_sub(t740, t23, F::mul_add(t742, t1, t744 * t12)),
+                F::mul_sub(t740, t51, F::mul_add(t742, t29, t744 * t40)),
+                phi_d[13] * F::mul_sub(t740, t50, F::mul_add(t742, t28, t744 * t39)),
             ),
         );
         jd[1308] = t745;
@@ -5477,24 +5490,24 @@ fn kernel_body<F: math::MulAdd>(
         jd[976] = 1.0;
         jd[1235] = t732;
         jd[1272] = t745;
-        let t749 = F::add_mul(t708, 22.654299644451, t739 + (t709 - t63));
+        let t749 = F::add_mul(t708, 22.654299644451, t739 + (t709 - t81));
         let t750 = F::add_mul(t193, 22.654299644451, t741 + t741);
-        let t751 = F::add_mul(t76, 22.654299644451, t743 + t743);
+        let t751 = F::add_mul(t94, 22.654299644451, t743 + t743);
         let t752 = -F::mul_add(
             phi_d[14],
-            F::mul_sub(t749, t22, F::mul_add(t750, t0, t751 * t11)),
+            F::mul_sub(t749, t49, F::mul_add(t750, t27, t751 * t38)),
             F::mul_add(
                 phi_d[12],
-                F::mul_sub(t749, t24, F::mul_add(t750, t2, t751 * t13)),
-                phi_d[13] * F::mul_sub(t749, t23, F::mul_add(t750, t1, t751 * t12)),
+                F::mul_sub(t749, t51, F::mul_add(t750, t29, t751 * t40)),
+                phi_d[13] * F::mul_sub(t749, t50, F::mul_add(t750, t28, t751 * t39)),
             ),
         );
         jd[1309] = t752;
-        let t753 = chart[9] * (30.0 * t7);
+        let t753 = chart[9] * (30.0 * t34);
         jd[15] = t753;
-        let t754 = chart[9] * (30.0 * t18);
+        let t754 = chart[9] * (30.0 * t45);
         jd[52] = t754;
-        let t755 = chart[9] * (30.0 * t29);
+        let t755 = chart[9] * (30.0 * t56);
         jd[89] = t755;
         let t756 = -(chart[9] * (30.0 * t168));
         jd[126] = t756;
@@ -5509,11 +5522,11 @@ fn kernel_body<F: math::MulAdd>(
         jd[1051] = t760;
         let t761 = -(chart[9] * (30.0 * t323));
         jd[1088] = t761;
-        let t762 = chart[9] * (30.0 * t8);
+        let t762 = chart[9] * (30.0 * t35);
         jd[16] = t762;
-        let t763 = chart[9] * (30.0 * t19);
+        let t763 = chart[9] * (30.0 * t46);
         jd[53] = t763;
-        let t764 = chart[9] * (30.0 * t30);
+        let t764 = chart[9] * (30.0 * t57);
         jd[90] = t764;
         let t765 = -(chart[9] * (30.0 * t171));
         jd[127] = t765;
@@ -5528,11 +5541,11 @@ fn kernel_body<F: math::MulAdd>(
         jd[1052] = t769;
         let t770 = -(chart[9] * (30.0 * t324));
         jd[1089] = t770;
-        let t771 = chart[9] * (30.0 * t6);
+        let t771 = chart[9] * (30.0 * t33);
         jd[17] = t771;
-        let t772 = chart[9] * (30.0 * t17);
+        let t772 = chart[9] * (30.0 * t44);
         jd[54] = t772;
-        let t773 = chart[9] * (30.0 * t28);
+        let t773 = chart[9] * (30.0 * t55);
         jd[91] = t773;
         let t774 = -(chart[9] * (30.0 * t165));
         jd[128] = t774;
@@ -5547,13 +5560,13 @@ fn kernel_body<F: math::MulAdd>(
         jd[1053] = t778;
         let t779 = -(chart[9] * (30.0 * t322));
         jd[1090] = t779;
-        let t780 = chart[10] * (30.0 * t5);
+        let t780 = chart[10] * (30.0 * t32);
         jd[18] = t780;
-        let t781 = chart[10] * (30.0 * t16);
+        let t781 = chart[10] * (30.0 * t43);
         jd[55] = t781;
-        let t782 = chart[10] * (30.0 * t27);
+        let t782 = chart[10] * (30.0 * t54);
         jd[92] = t782;
-        let t783 = -(chart[10] * (30.0 * t129));
+        let t783 = -(chart[10] * (30.0 * t138));
         jd[129] = t783;
         let t784 = -(chart[10] * (30.0 * t222));
         jd[166] = t784;
@@ -5566,13 +5579,13 @@ fn kernel_body<F: math::MulAdd>(
         jd[1165] = t787;
         let t788 = -(chart[10] * (30.0 * t353));
         jd[1202] = t788;
-        let t789 = chart[10] * (30.0 * t4);
+        let t789 = chart[10] * (30.0 * t31);
         jd[19] = t789;
-        let t790 = chart[10] * (30.0 * t15);
+        let t790 = chart[10] * (30.0 * t42);
         jd[56] = t790;
-        let t791 = chart[10] * (30.0 * t26);
+        let t791 = chart[10] * (30.0 * t53);
         jd[93] = t791;
-        let t792 = -(chart[10] * (30.0 * t126));
+        let t792 = -(chart[10] * (30.0 * t135));
         jd[130] = t792;
         let t793 = -(chart[10] * (30.0 * t219));
         jd[167] = t793;
@@ -5585,13 +5598,13 @@ fn kernel_body<F: math::MulAdd>(
         jd[1166] = t796;
         let t797 = -(chart[10] * (30.0 * t354));
         jd[1203] = t797;
-        let t798 = chart[10] * (30.0 * t3);
+        let t798 = chart[10] * (30.0 * t30);
         jd[20] = t798;
-        let t799 = chart[10] * (30.0 * t14);
+        let t799 = chart[10] * (30.0 * t41);
         jd[57] = t799;
-        let t800 = chart[10] * (30.0 * t25);
+        let t800 = chart[10] * (30.0 * t52);
         jd[94] = t800;
-        let t801 = -(chart[10] * (30.0 * t123));
+        let t801 = -(chart[10] * (30.0 * t132));
         jd[131] = t801;
         let t802 = -(chart[10] * (30.0 * t216));
         jd[168] = t802;
@@ -5604,13 +5617,13 @@ fn kernel_body<F: math::MulAdd>(
         jd[1167] = t805;
         let t806 = -(chart[10] * (30.0 * t352));
         jd[1204] = t806;
-        let t807 = chart[11] * (30.0 * t2);
+        let t807 = chart[11] * (30.0 * t29);
         jd[21] = t807;
-        let t808 = chart[11] * (30.0 * t13);
+        let t808 = chart[11] * (30.0 * t40);
         jd[58] = t808;
-        let t809 = chart[11] * (30.0 * t24);
+        let t809 = chart[11] * (30.0 * t51);
         jd[95] = t809;
-        let t810 = -(chart[11] * (30.0 * t87));
+        let t810 = -(chart[11] * (30.0 * t105));
         jd[132] = t810;
         let t811 = -(chart[11] * (30.0 * t205));
         jd[169] = t811;
@@ -5623,13 +5636,13 @@ fn kernel_body<F: math::MulAdd>(
         jd[1279] = t814;
         let t815 = -(chart[11] * (30.0 * t396));
         jd[1316] = t815;
-        let t816 = chart[11] * (30.0 * t1);
+        let t816 = chart[11] * (30.0 * t28);
         jd[22] = t816;
-        let t817 = chart[11] * (30.0 * t12);
+        let t817 = chart[11] * (30.0 * t39);
         jd[59] = t817;
-        let t818 = chart[11] * (30.0 * t23);
+        let t818 = chart[11] * (30.0 * t50);
         jd[96] = t818;
-        let t819 = -(chart[11] * (30.0 * t84));
+        let t819 = -(chart[11] * (30.0 * t102));
         jd[133] = t819;
         let t820 = -(chart[11] * (30.0 * t202));
         jd[170] = t820;
@@ -5642,13 +5655,13 @@ fn kernel_body<F: math::MulAdd>(
         jd[1280] = t823;
         let t824 = -(chart[11] * (30.0 * t397));
         jd[1317] = t824;
-        let t825 = chart[11] * (30.0 * t0);
+        let t825 = chart[11] * (30.0 * t27);
         jd[23] = t825;
-        let t826 = chart[11] * (30.0 * t11);
+        let t826 = chart[11] * (30.0 * t38);
         jd[60] = t826;
-        let t827 = chart[11] * (30.0 * t22);
+        let t827 = chart[11] * (30.0 * t49);
         jd[97] = t827;
-        let t828 = -(chart[11] * (30.0 * t81));
+        let t828 = -(chart[11] * (30.0 * t99));
         jd[134] = t828;
         let t829 = -(chart[11] * (30.0 * t199));
         jd[171] = t829;
@@ -5667,7 +5680,7 @@ fn kernel_body<F: math::MulAdd>(
         jd[61] = t835;
         let t836 = chart[12] * (chart[6] * 30.0);
         jd[98] = t836;
-        let t837 = -(chart[12] * (30.0 * t45));
+        let t837 = -(chart[12] * (30.0 * t72));
         jd[135] = t837;
         let t838 = -(chart[12] * (30.0 * t183));
         jd[172] = t838;
@@ -5680,7 +5693,7 @@ fn kernel_body<F: math::MulAdd>(
         jd[62] = t841;
         let t842 = chart[12] * (chart[7] * 30.0);
         jd[99] = t842;
-        let t843 = -(chart[12] * (30.0 * t42));
+        let t843 = -(chart[12] * (30.0 * t69));
         jd[136] = t843;
         let t844 = -(chart[12] * (30.0 * t180));
         jd[173] = t844;
@@ -5693,7 +5706,7 @@ fn kernel_body<F: math::MulAdd>(
         jd[63] = t847;
         let t848 = chart[12] * (chart[8] * 30.0);
         jd[100] = t848;
-        let t849 = -(chart[12] * (30.0 * t39));
+        let t849 = -(chart[12] * (30.0 * t66));
         jd[137] = t849;
         let t850 = -(chart[12] * (30.0 * t177));
         jd[174] = t850;
@@ -5772,2858 +5785,2924 @@ pub fn kernel_directional(
     djd: &mut [f64; N_D * N_D],
     dji: &mut [f64; N_D * N_I],
 ) {
-    let t0 = 0.5 * phi_d[4];
-    let (t1, t2) = math::sin_cos(t0);
-    let (t3, t4) = math::sin_cos(phi_d[3]);
-    let t5 = phi_d[5] * 0.5;
-    let (t6, t7) = math::sin_cos(t5);
-    let t8 = 0.5 * v_d[5];
-    let t9 = t7 * t8;
-    let t10 = t3 * v_d[3];
-    let t11 = math::sub_mul(t4 * t9, t6, t10);
-    let t12 = 0.5 * v_d[4];
-    let t13 = t2 * t12;
-    let t14 = t6 * t8;
-    let t15 = math::sub_mul(t7 * t13, t1, t14);
-    let t16 = t7 * t1;
-    let t17 = t4 * v_d[3];
-    let t18 = math::mul_add(t3, t15, t16 * t17);
-    let t19 = t11 - t18;
-    let t20 = t6 * t4;
-    let t21 = t16 * t3;
-    let t22 = t20 - t21;
-    let t23 = t1 * t12;
-    let t24 = math::sub_mul(t2 * t19, t22, t23);
-    let t25 = math::mul_add(t6, t3, t16 * t4);
-    let t26 = math::mul_add(t3, t9, t6 * t17) + math::sub_mul(t4 * t15, t16, t10);
-    let t27 = math::mul_add(t22, t13, t1 * t19);
-    let t28 = t1 * t22;
-    let t29 = math::mul_add(t25, t9, t6 * t26) - math::sub_mul(t7 * t27, t28, t14);
-    let t30 = math::mul_add(t28, t9, t6 * t27) + math::sub_mul(t7 * t26, t25, t14);
-    let t31 = math::mul_add(chart[8], t24, math::mul_add(chart[2], t29, chart[5] * t30));
-    let t32 = t2 * t22;
-    let t33 = math::sub_mul(t6 * t25, t7, t28);
-    let t34 = math::mul_add(t6, t28, t7 * t25);
-    let t35 = math::mul_add(chart[8], t32, math::mul_add(chart[2], t33, chart[5] * t34));
-    let t36 = math::mul_add(chart[7], t24, math::mul_add(chart[1], t29, chart[4] * t30));
-    let t37 = math::mul_add(chart[7], t32, math::mul_add(chart[1], t33, chart[4] * t34));
-    let t38 = math::mul_add(chart[6], t24, math::mul_add(chart[0], t29, chart[3] * t30));
-    let t39 = math::mul_add(chart[6], t32, math::mul_add(chart[0], t33, chart[3] * t34));
-    let t40 = math::mul_add(
+    let t0 = phi_d[5] * 0.5;
+    let t1 = 0.5 * phi_d[4];
+    let t2 = (-0.187921831567) + phi_d[27];
+    let t3 = 1.40949677559 + phi_d[28];
+    let t4 = 0.666962037633 + phi_d[29];
+    let t5 = 0.166116005337 + phi_d[30];
+    let t6 = 1.408545034963 + phi_d[31];
+    let t7 = 0.656830632004 + phi_d[32];
+    let t8 = 0.089449309011 + phi_d[33];
+    let t9 = 1.39413692273 + phi_d[34];
+    let t10 = 0.652820854871 + phi_d[35];
+    let (
+        [t11,
+        t13,
+        t15,
+        t17,
+        t19,
+        t21,
+        t23,
+        t25,
+        t27,
+        t29,
+        t31,
+        t33,
+        ],
+        [t12,
+        t14,
+        t16,
+        t18,
+        t20,
+        t22,
+        t24,
+        t26,
+        t28,
+        t30,
+        t32,
+        t34,
+        ],
+    ) = math::sin_cos_n([t0, t1, phi_d[3], t2, t3, t4, t5, t6, t7, t8, t9, t10]);
+    let t35 = 0.5 * v_d[5];
+    let t36 = t12 * t35;
+    let t37 = t15 * v_d[3];
+    let t38 = math::sub_mul(t16 * t36, t11, t37);
+    let t39 = 0.5 * v_d[4];
+    let t40 = t14 * t39;
+    let t41 = t11 * t35;
+    let t42 = math::sub_mul(t12 * t40, t13, t41);
+    let t43 = t12 * t13;
+    let t44 = t16 * v_d[3];
+    let t45 = math::mul_add(t15, t42, t43 * t44);
+    let t46 = t38 - t45;
+    let t47 = t11 * t16;
+    let t48 = t43 * t15;
+    let t49 = t47 - t48;
+    let t50 = t13 * t39;
+    let t51 = math::sub_mul(t14 * t46, t49, t50);
+    let t52 = math::mul_add(t11, t15, t43 * t16);
+    let t53 = math::mul_add(t15, t36, t11 * t44) + math::sub_mul(t16 * t42, t43, t37);
+    let t54 = math::mul_add(t49, t40, t13 * t46);
+    let t55 = t13 * t49;
+    let t56 = math::mul_add(t52, t36, t11 * t53) - math::sub_mul(t12 * t54, t55, t41);
+    let t57 = math::mul_add(t55, t36, t11 * t54) + math::sub_mul(t12 * t53, t52, t41);
+    let t58 = math::mul_add(chart[8], t51, math::mul_add(chart[2], t56, chart[5] * t57));
+    let t59 = t14 * t49;
+    let t60 = math::sub_mul(t11 * t52, t12, t55);
+    let t61 = math::mul_add(t11, t55, t12 * t52);
+    let t62 = math::mul_add(chart[8], t59, math::mul_add(chart[2], t60, chart[5] * t61));
+    let t63 = math::mul_add(chart[7], t51, math::mul_add(chart[1], t56, chart[4] * t57));
+    let t64 = math::mul_add(chart[7], t59, math::mul_add(chart[1], t60, chart[4] * t61));
+    let t65 = math::mul_add(chart[6], t51, math::mul_add(chart[0], t56, chart[3] * t57));
+    let t66 = math::mul_add(chart[6], t59, math::mul_add(chart[0], t60, chart[3] * t61));
+    let t67 = math::mul_add(
         (-0.0893300734018831),
-        t31,
-        math::mul_add((-0.08680752899466702), t38, (-0.9922119687324148) * t36),
+        t58,
+        math::mul_add((-0.08680752899466702), t65, (-0.9922119687324148) * t63),
     );
-    let t41 = math::mul_add(
+    let t68 = math::mul_add(
         (-0.0893300734018831),
-        t35,
-        math::mul_add((-0.08680752899466702), t39, (-0.9922119687324148) * t37),
+        t62,
+        math::mul_add((-0.08680752899466702), t66, (-0.9922119687324148) * t64),
     );
-    let t42 = math::mul_add(
+    let t69 = math::mul_add(
         0.425870570179891,
-        t31,
-        math::mul_add((-0.9038665743394196), t38, 0.04073663273488348 * t36),
+        t58,
+        math::mul_add((-0.9038665743394196), t65, 0.04073663273488348 * t63),
     );
-    let t43 = math::mul_add(
+    let t70 = math::mul_add(
         0.425870570179891,
-        t35,
-        math::mul_add((-0.9038665743394196), t39, 0.04073663273488348 * t37),
+        t62,
+        math::mul_add((-0.9038665743394196), t66, 0.04073663273488348 * t64),
     );
-    let t44 = math::mul_add(
+    let t71 = math::mul_add(
         0.9003634796240176,
-        t31,
-        math::mul_add(0.41891487047103276, t38, (-0.11771123930011526) * t36),
+        t58,
+        math::mul_add(0.41891487047103276, t65, (-0.11771123930011526) * t63),
     );
-    let t45 = math::mul_add(
+    let t72 = math::mul_add(
         0.9003634796240176,
-        t35,
-        math::mul_add(0.41891487047103276, t39, (-0.11771123930011526) * t37),
+        t62,
+        math::mul_add(0.41891487047103276, t66, (-0.11771123930011526) * t64),
     );
-    let t46 = math::mul_add((-0.986234434630257), t36, (-0.16535307662555715) * t31);
-    let t47 = math::mul_add((-0.986234434630257), t37, (-0.16535307662555715) * t35);
-    let t48 = math::mul_add(
+    let t73 = math::mul_add((-0.986234434630257), t63, (-0.16535307662555715) * t58);
+    let t74 = math::mul_add((-0.986234434630257), t64, (-0.16535307662555715) * t62);
+    let t75 = math::mul_add(
         0.4015947244177938,
-        t31,
-        math::mul_add((-0.9133389886985845), t38, (-0.06733178330360207) * t36),
+        t58,
+        math::mul_add((-0.9133389886985845), t65, (-0.06733178330360207) * t63),
     );
-    let t49 = math::mul_add(
+    let t76 = math::mul_add(
         0.4015947244177938,
-        t35,
-        math::mul_add((-0.9133389886985845), t39, (-0.06733178330360207) * t37),
+        t62,
+        math::mul_add((-0.9133389886985845), t66, (-0.06733178330360207) * t64),
     );
-    let t50 = math::mul_add(
+    let t77 = math::mul_add(
         0.900766361144919,
-        t31,
-        math::mul_add(0.4072000635106128, t38, (-0.1510234117833859) * t36),
+        t58,
+        math::mul_add(0.4072000635106128, t65, (-0.1510234117833859) * t63),
     );
-    let t51 = math::mul_add(
+    let t78 = math::mul_add(
         0.900766361144919,
-        t35,
-        math::mul_add(0.4072000635106128, t39, (-0.1510234117833859) * t37),
+        t62,
+        math::mul_add(0.4072000635106128, t66, (-0.1510234117833859) * t64),
     );
-    let t52 = math::mul_add(
+    let t79 = math::mul_add(
         0.18681771842270464,
-        t31,
-        math::mul_add(0.08562155564165215, t38, (-0.9786562671810969) * t36),
+        t58,
+        math::mul_add(0.08562155564165215, t65, (-0.9786562671810969) * t63),
     );
-    let t53 = math::mul_add(
+    let t80 = math::mul_add(
         0.18681771842270464,
-        t35,
-        math::mul_add(0.08562155564165215, t39, (-0.9786562671810969) * t37),
+        t62,
+        math::mul_add(0.08562155564165215, t66, (-0.9786562671810969) * t64),
     );
-    let t54 = math::mul_add(
+    let t81 = math::mul_add(
         0.9055432292255644,
-        t31,
-        math::mul_add(0.37124981964090104, t38, 0.20534125601139 * t36),
+        t58,
+        math::mul_add(0.37124981964090104, t65, 0.20534125601139 * t63),
     );
-    let t55 = math::mul_add(
+    let t82 = math::mul_add(
         0.9055432292255644,
-        t35,
-        math::mul_add(0.37124981964090104, t39, 0.20534125601139 * t37),
+        t62,
+        math::mul_add(0.37124981964090104, t66, 0.20534125601139 * t64),
     );
-    let t56 = math::mul_add(
+    let t83 = math::mul_add(
         0.3809076004585256,
-        t31,
-        math::mul_add((-0.9245769414311076), t38, (-0.008177975716904276) * t36),
+        t58,
+        math::mul_add((-0.9245769414311076), t65, (-0.008177975716904276) * t63),
     );
-    let t57 = math::mul_add(
+    let t84 = math::mul_add(
         0.3809076004585256,
-        t35,
-        math::mul_add((-0.9245769414311076), t39, (-0.008177975716904276) * t37),
+        t62,
+        math::mul_add((-0.9245769414311076), t66, (-0.008177975716904276) * t64),
     );
-    let t58 = math::mul_add(phi_d[17], t31, t35 * v_d[17])
-        + (math::mul_add(phi_d[16], t36, t37 * v_d[16])
-            + (math::mul_add(phi_d[15], t38, t39 * v_d[15])
-                + (math::mul_add(phi_d[14], t40, t41 * v_d[14])
-                    + (math::mul_add(phi_d[13], t42, t43 * v_d[13])
-                        + (math::mul_add(phi_d[12], t44, t45 * v_d[12])
-                            + (math::mul_add(phi_d[11], t46, t47 * v_d[11])
-                                + (math::mul_add(phi_d[10], t48, t49 * v_d[10])
-                                    + (math::mul_add(phi_d[9], t50, t51 * v_d[9])
-                                        + (math::mul_add(phi_d[8], t52, t53 * v_d[8])
-                                            + (math::mul_add(phi_d[6], t54, t55 * v_d[6])
-                                                + math::mul_add(phi_d[7], t56, t57 * v_d[7])))))))))));
-    djd[111] = t58;
-    let t59 = 0.5 * t2;
-    let t60 = t7 * t59;
-    let t61 = t3 * t60;
-    let t62 = 0.5 * t23;
-    let t63 = math::mul_add(t59, t14, t7 * t62);
-    let t64 = math::sub_mul(t60 * t17, t3, t63);
-    let t65 = t7 * t2;
-    let t66 = 0.5 * t13;
-    let t67 = 0.5 * t1;
-    let t68 = math::mul_add(t2, t14, t7 * t23);
-    let t69 = math::sub_mul(t7 * t66, t67, t14);
-    let t70 = t7 * t67;
-    let t71 = t4 * t60;
-    let t72 = math::mul_add(t60, t10, t4 * t63);
-    let t73 = math::sub_mul(t65 * t66, t67, t68) + math::sub_mul(t2 * t69, t70, t23)
-        + (math::sub_mul(t59 * t26, t25, t62) + math::sub_mul(t71 * t13, t1, t72));
-    let t74 = math::mul_add(t65, t67, t2 * t70) + math::mul_add(t25, t59, t1 * t71);
-    let t75 = math::mul_add(t61, t9, t6 * t64) - math::sub_mul(t7 * t73, t74, t14);
-    let t76 = math::mul_add(t74, t9, t6 * t73) + math::sub_mul(t7 * t64, t61, t14);
-    let t77 = math::mul_add(t59, t68, t65 * t62) + math::mul_add(t70, t13, t1 * t69)
-        + (math::mul_add(t67, t26, t25 * t66) + math::mul_add(t71, t23, t2 * t72));
-    let t78 = math::sub_mul(math::mul_add(chart[2], t75, chart[5] * t76), chart[8], t77);
-    let t79 = math::sub_mul(t65 * t59, t1, t70) + math::sub_mul(t2 * t71, t25, t67);
-    let t80 = math::sub_mul(t6 * t61, t7, t74);
-    let t81 = math::mul_add(t6, t74, t7 * t61);
-    let t82 = math::mul_add(chart[8], t79, math::mul_add(chart[2], t80, chart[5] * t81));
-    let t83 = math::sub_mul(math::mul_add(chart[1], t75, chart[4] * t76), chart[7], t77);
-    let t84 = math::mul_add(chart[7], t79, math::mul_add(chart[1], t80, chart[4] * t81));
-    let t85 = math::sub_mul(math::mul_add(chart[0], t75, chart[3] * t76), chart[6], t77);
-    let t86 = math::mul_add(chart[6], t79, math::mul_add(chart[0], t80, chart[3] * t81));
-    let t87 = math::mul_add(
+    let t85 = math::mul_add(phi_d[17], t58, t62 * v_d[17])
+        + (math::mul_add(phi_d[16], t63, t64 * v_d[16])
+            + (math::mul_add(phi_d[15], t65, t66 * v_d[15])
+                + (math::mul_add(phi_d[14], t67, t68 * v_d[14])
+                    + (math::mul_add(phi_d[13], t69, t70 * v_d[13])
+                        + (math::mul_add(phi_d[12], t71, t72 * v_d[12])
+                            + (math::mul_add(phi_d[11], t73, t74 * v_d[11])
+                                + (math::mul_add(phi_d[10], t75, t76 * v_d[10])
+                                    + (math::mul_add(phi_d[9], t77, t78 * v_d[9])
+                                        + (math::mul_add(phi_d[8], t79, t80 * v_d[8])
+                                            + (math::mul_add(phi_d[6], t81, t82 * v_d[6])
+                                                + math::mul_add(phi_d[7], t83, t84 * v_d[7])))))))))));
+    djd[111] = t85;
+    let t86 = 0.5 * t14;
+    let t87 = t12 * t86;
+    let t88 = t15 * t87;
+    let t89 = 0.5 * t50;
+    let t90 = math::mul_add(t86, t41, t12 * t89);
+    let t91 = math::sub_mul(t87 * t44, t15, t90);
+    let t92 = t12 * t14;
+    let t93 = 0.5 * t40;
+    let t94 = 0.5 * t13;
+    let t95 = math::mul_add(t14, t41, t12 * t50);
+    let t96 = math::sub_mul(t12 * t93, t94, t41);
+    let t97 = t12 * t94;
+    let t98 = t16 * t87;
+    let t99 = math::mul_add(t87, t37, t16 * t90);
+    let t100 = math::sub_mul(t92 * t93, t94, t95) + math::sub_mul(t14 * t96, t97, t50)
+        + (math::sub_mul(t86 * t53, t52, t89) + math::sub_mul(t98 * t40, t13, t99));
+    let t101 = math::mul_add(t92, t94, t14 * t97) + math::mul_add(t52, t86, t13 * t98);
+    let t102 = math::mul_add(t88, t36, t11 * t91) - math::sub_mul(t12 * t100, t101, t41);
+    let t103 = math::mul_add(t101, t36, t11 * t100) + math::sub_mul(t12 * t91, t88, t41);
+    let t104 = math::mul_add(t86, t95, t92 * t89) + math::mul_add(t97, t40, t13 * t96)
+        + (math::mul_add(t94, t53, t52 * t93) + math::mul_add(t98, t50, t14 * t99));
+    let t105 = math::sub_mul(
+        math::mul_add(chart[2], t102, chart[5] * t103),
+        chart[8],
+        t104,
+    );
+    let t106 = math::sub_mul(t92 * t86, t13, t97) + math::sub_mul(t14 * t98, t52, t94);
+    let t107 = math::sub_mul(t11 * t88, t12, t101);
+    let t108 = math::mul_add(t11, t101, t12 * t88);
+    let t109 = math::mul_add(
+        chart[8],
+        t106,
+        math::mul_add(chart[2], t107, chart[5] * t108),
+    );
+    let t110 = math::sub_mul(
+        math::mul_add(chart[1], t102, chart[4] * t103),
+        chart[7],
+        t104,
+    );
+    let t111 = math::mul_add(
+        chart[7],
+        t106,
+        math::mul_add(chart[1], t107, chart[4] * t108),
+    );
+    let t112 = math::sub_mul(
+        math::mul_add(chart[0], t102, chart[3] * t103),
+        chart[6],
+        t104,
+    );
+    let t113 = math::mul_add(
+        chart[6],
+        t106,
+        math::mul_add(chart[0], t107, chart[3] * t108),
+    );
+    let t114 = math::mul_add(
         (-0.0893300734018831),
-        t78,
-        math::mul_add((-0.08680752899466702), t85, (-0.9922119687324148) * t83),
+        t105,
+        math::mul_add((-0.08680752899466702), t112, (-0.9922119687324148) * t110),
     );
-    let t88 = math::mul_add(
+    let t115 = math::mul_add(
         (-0.0893300734018831),
-        t82,
-        math::mul_add((-0.08680752899466702), t86, (-0.9922119687324148) * t84),
+        t109,
+        math::mul_add((-0.08680752899466702), t113, (-0.9922119687324148) * t111),
     );
-    let t89 = math::mul_add(
+    let t116 = math::mul_add(
         0.425870570179891,
-        t78,
-        math::mul_add((-0.9038665743394196), t85, 0.04073663273488348 * t83),
+        t105,
+        math::mul_add((-0.9038665743394196), t112, 0.04073663273488348 * t110),
     );
-    let t90 = math::mul_add(
+    let t117 = math::mul_add(
         0.425870570179891,
-        t82,
-        math::mul_add((-0.9038665743394196), t86, 0.04073663273488348 * t84),
+        t109,
+        math::mul_add((-0.9038665743394196), t113, 0.04073663273488348 * t111),
     );
-    let t91 = math::mul_add(
+    let t118 = math::mul_add(
         0.9003634796240176,
-        t78,
-        math::mul_add(0.41891487047103276, t85, (-0.11771123930011526) * t83),
+        t105,
+        math::mul_add(0.41891487047103276, t112, (-0.11771123930011526) * t110),
     );
-    let t92 = math::mul_add(
+    let t119 = math::mul_add(
         0.9003634796240176,
-        t82,
-        math::mul_add(0.41891487047103276, t86, (-0.11771123930011526) * t84),
+        t109,
+        math::mul_add(0.41891487047103276, t113, (-0.11771123930011526) * t111),
     );
-    let t93 = math::mul_add((-0.986234434630257), t83, (-0.16535307662555715) * t78);
-    let t94 = math::mul_add((-0.986234434630257), t84, (-0.16535307662555715) * t82);
-    let t95 = math::mul_add(
+    let t120 = math::mul_add((-0.986234434630257), t110, (-0.16535307662555715) * t105);
+    let t121 = math::mul_add((-0.986234434630257), t111, (-0.16535307662555715) * t109);
+    let t122 = math::mul_add(
         0.4015947244177938,
-        t78,
-        math::mul_add((-0.9133389886985845), t85, (-0.06733178330360207) * t83),
+        t105,
+        math::mul_add((-0.9133389886985845), t112, (-0.06733178330360207) * t110),
     );
-    let t96 = math::mul_add(
+    let t123 = math::mul_add(
         0.4015947244177938,
-        t82,
-        math::mul_add((-0.9133389886985845), t86, (-0.06733178330360207) * t84),
+        t109,
+        math::mul_add((-0.9133389886985845), t113, (-0.06733178330360207) * t111),
     );
-    let t97 = math::mul_add(
+    let t124 = math::mul_add(
         0.900766361144919,
-        t78,
-        math::mul_add(0.4072000635106128, t85, (-0.1510234117833859) * t83),
+        t105,
+        math::mul_add(0.4072000635106128, t112, (-0.1510234117833859) * t110),
     );
-    let t98 = math::mul_add(
+    let t125 = math::mul_add(
         0.900766361144919,
-        t82,
-        math::mul_add(0.4072000635106128, t86, (-0.1510234117833859) * t84),
+        t109,
+        math::mul_add(0.4072000635106128, t113, (-0.1510234117833859) * t111),
     );
-    let t99 = math::mul_add(
+    let t126 = math::mul_add(
         0.18681771842270464,
-        t78,
-        math::mul_add(0.08562155564165215, t85, (-0.9786562671810969) * t83),
+        t105,
+        math::mul_add(0.08562155564165215, t112, (-0.9786562671810969) * t110),
     );
-    let t100 = math::mul_add(
+    let t127 = math::mul_add(
         0.18681771842270464,
-        t82,
-        math::mul_add(0.08562155564165215, t86, (-0.9786562671810969) * t84),
+        t109,
+        math::mul_add(0.08562155564165215, t113, (-0.9786562671810969) * t111),
     );
-    let t101 = math::mul_add(
+    let t128 = math::mul_add(
         0.9055432292255644,
-        t78,
-        math::mul_add(0.37124981964090104, t85, 0.20534125601139 * t83),
+        t105,
+        math::mul_add(0.37124981964090104, t112, 0.20534125601139 * t110),
     );
-    let t102 = math::mul_add(
-        0.9055432292255644,
-        t82,
-        math::mul_add(0.37124981964090104, t86, 0.20534125601139 * t84),
-    );
-    let t103 = math::mul_add(
-        0.3809076004585256,
-        t78,
-        math::mul_add((-0.9245769414311076), t85, (-0.008177975716904276) * t83),
-    );
-    let t104 = math::mul_add(
-        0.3809076004585256,
-        t82,
-        math::mul_add((-0.9245769414311076), t86, (-0.008177975716904276) * t84),
-    );
-    let t105 = math::mul_add(phi_d[17], t78, t82 * v_d[17])
-        + (math::mul_add(phi_d[16], t83, t84 * v_d[16])
-            + (math::mul_add(phi_d[15], t85, t86 * v_d[15])
-                + (math::mul_add(phi_d[14], t87, t88 * v_d[14])
-                    + (math::mul_add(phi_d[13], t89, t90 * v_d[13])
-                        + (math::mul_add(phi_d[12], t91, t92 * v_d[12])
-                            + (math::mul_add(phi_d[11], t93, t94 * v_d[11])
-                                + (math::mul_add(phi_d[10], t95, t96 * v_d[10])
-                                    + (math::mul_add(phi_d[9], t97, t98 * v_d[9])
-                                        + (math::mul_add(phi_d[8], t99, t100 * v_d[8])
-                                            + (math::mul_add(phi_d[6], t101, t102 * v_d[6])
-                                                + math::mul_add(phi_d[7], t103, t104 * v_d[7])))))))))));
-    djd[148] = t105;
-    let t106 = 0.5 * t7;
-    let t107 = 0.5 * t14;
-    let t108 = 0.5 * t6;
-    let t109 = 0.5 * t9;
-    let t110 = math::mul_add(t108, t13, t1 * t109);
-    let t111 = t1 * t108;
-    let t112 = math::sub_mul(t106 * t17, t3, t107) - math::sub_mul(t4 * t110, t111, t10);
-    let t113 = math::sub_mul(t3 * t106, t4, t111);
-    let t114 = t2 * t108;
-    let t115 = math::sub_mul(t2 * t109, t108, t23);
-    let t116 = math::sub_mul(t2 * t112, t113, t23) - math::mul_add(t114, t13, t1 * t115);
-    let t117 = t18 - t11;
-    let t118 = t21 - t20;
-    let t119 = math::mul_add(t4, t106, t3 * t111);
-    let t120 = math::mul_add(t111, t17, t3 * t110) - math::mul_add(t106, t10, t4 * t107);
-    let t121 = t1 * t25;
-    let t122 = math::mul_sub(t2, t65, t121);
-    let t123 = math::mul_add(t25, t13, t1 * t26);
-    let t124 = math::mul_add(t65, t23, t2 * t68) + t123;
-    let t125 = math::sub_mul(t2 * t115, t114, t23) + math::mul_add(t113, t13, t1 * t112);
-    let t126 = math::mul_add(t2, t114, t1 * t113);
-    let t127 = math::sub_mul(t106 * t117, t118, t107)
-        - math::mul_add(t119, t9, t6 * t120)
-        - (math::sub_mul(t122 * t109, t108, t124) + math::sub_mul(t7 * t125, t126, t14));
-    let t128 = math::mul_add(t108, t117, t118 * t109)
-        + math::sub_mul(t7 * t120, t119, t14)
-        - (math::mul_add(t106, t124, t122 * t107) + math::mul_add(t126, t9, t6 * t125));
     let t129 = math::mul_add(
-        chart[8],
-        t116,
-        math::sub_mul(chart[2] * t127, chart[5], t128),
-    );
-    let t130 = math::sub_mul(t2 * t113, t1, t114);
-    let t131 = math::sub_mul(t118 * t106, t6, t119)
-        - math::mul_add(t122, t108, t7 * t126);
-    let t132 = math::sub_mul(t122 * t106, t6, t126)
-        + math::mul_add(t118, t108, t7 * t119);
-    let t133 = math::mul_add(
-        chart[8],
-        t130,
-        math::sub_mul(chart[2] * t131, chart[5], t132),
-    );
-    let t134 = math::mul_add(
-        chart[7],
-        t116,
-        math::sub_mul(chart[1] * t127, chart[4], t128),
-    );
-    let t135 = math::mul_add(
-        chart[7],
-        t130,
-        math::sub_mul(chart[1] * t131, chart[4], t132),
-    );
-    let t136 = math::mul_add(
-        chart[6],
-        t116,
-        math::sub_mul(chart[0] * t127, chart[3], t128),
-    );
-    let t137 = math::mul_add(
-        chart[6],
-        t130,
-        math::sub_mul(chart[0] * t131, chart[3], t132),
-    );
-    let t138 = math::mul_add(
-        (-0.0893300734018831),
-        t129,
-        math::mul_add((-0.08680752899466702), t136, (-0.9922119687324148) * t134),
-    );
-    let t139 = math::mul_add(
-        (-0.0893300734018831),
-        t133,
-        math::mul_add((-0.08680752899466702), t137, (-0.9922119687324148) * t135),
-    );
-    let t140 = math::mul_add(
-        0.425870570179891,
-        t129,
-        math::mul_add((-0.9038665743394196), t136, 0.04073663273488348 * t134),
-    );
-    let t141 = math::mul_add(
-        0.425870570179891,
-        t133,
-        math::mul_add((-0.9038665743394196), t137, 0.04073663273488348 * t135),
-    );
-    let t142 = math::mul_add(
-        0.9003634796240176,
-        t129,
-        math::mul_add(0.41891487047103276, t136, (-0.11771123930011526) * t134),
-    );
-    let t143 = math::mul_add(
-        0.9003634796240176,
-        t133,
-        math::mul_add(0.41891487047103276, t137, (-0.11771123930011526) * t135),
-    );
-    let t144 = math::mul_add((-0.986234434630257), t134, (-0.16535307662555715) * t129);
-    let t145 = math::mul_add((-0.986234434630257), t135, (-0.16535307662555715) * t133);
-    let t146 = math::mul_add(
-        0.4015947244177938,
-        t129,
-        math::mul_add((-0.9133389886985845), t136, (-0.06733178330360207) * t134),
-    );
-    let t147 = math::mul_add(
-        0.4015947244177938,
-        t133,
-        math::mul_add((-0.9133389886985845), t137, (-0.06733178330360207) * t135),
-    );
-    let t148 = math::mul_add(
-        0.900766361144919,
-        t129,
-        math::mul_add(0.4072000635106128, t136, (-0.1510234117833859) * t134),
-    );
-    let t149 = math::mul_add(
-        0.900766361144919,
-        t133,
-        math::mul_add(0.4072000635106128, t137, (-0.1510234117833859) * t135),
-    );
-    let t150 = math::mul_add(
-        0.18681771842270464,
-        t129,
-        math::mul_add(0.08562155564165215, t136, (-0.9786562671810969) * t134),
-    );
-    let t151 = math::mul_add(
-        0.18681771842270464,
-        t133,
-        math::mul_add(0.08562155564165215, t137, (-0.9786562671810969) * t135),
-    );
-    let t152 = math::mul_add(
         0.9055432292255644,
-        t129,
-        math::mul_add(0.37124981964090104, t136, 0.20534125601139 * t134),
+        t109,
+        math::mul_add(0.37124981964090104, t113, 0.20534125601139 * t111),
     );
-    let t153 = math::mul_add(
-        0.9055432292255644,
-        t133,
-        math::mul_add(0.37124981964090104, t137, 0.20534125601139 * t135),
-    );
-    let t154 = math::mul_add(
+    let t130 = math::mul_add(
         0.3809076004585256,
-        t129,
-        math::mul_add((-0.9245769414311076), t136, (-0.008177975716904276) * t134),
+        t105,
+        math::mul_add((-0.9245769414311076), t112, (-0.008177975716904276) * t110),
     );
-    let t155 = math::mul_add(
+    let t131 = math::mul_add(
         0.3809076004585256,
-        t133,
-        math::mul_add((-0.9245769414311076), t137, (-0.008177975716904276) * t135),
+        t109,
+        math::mul_add((-0.9245769414311076), t113, (-0.008177975716904276) * t111),
     );
-    let t156 = math::mul_add(phi_d[17], t129, t133 * v_d[17])
-        + (math::mul_add(phi_d[16], t134, t135 * v_d[16])
-            + (math::mul_add(phi_d[15], t136, t137 * v_d[15])
-                + (math::mul_add(phi_d[14], t138, t139 * v_d[14])
-                    + (math::mul_add(phi_d[13], t140, t141 * v_d[13])
-                        + (math::mul_add(phi_d[12], t142, t143 * v_d[12])
-                            + (math::mul_add(phi_d[11], t144, t145 * v_d[11])
-                                + (math::mul_add(phi_d[10], t146, t147 * v_d[10])
-                                    + (math::mul_add(phi_d[9], t148, t149 * v_d[9])
-                                        + (math::mul_add(phi_d[8], t150, t151 * v_d[8])
-                                            + (math::mul_add(phi_d[6], t152, t153 * v_d[6])
-                                                + math::mul_add(phi_d[7], t154, t155 * v_d[7])))))))))));
-    djd[185] = t156;
-    let t157 = math::sub_mul(t2 * t26, t25, t23);
-    let t158 = math::sub_mul(t65 * t13, t1, t68) + t157;
-    let t159 = math::mul_add(t118, t9, t6 * t117) - math::mul_add(t122, t14, t7 * t124);
-    let t160 = math::sub_mul(t7 * t117, t118, t14) - math::sub_mul(t122 * t9, t6, t124);
+    let t132 = math::mul_add(phi_d[17], t105, t109 * v_d[17])
+        + (math::mul_add(phi_d[16], t110, t111 * v_d[16])
+            + (math::mul_add(phi_d[15], t112, t113 * v_d[15])
+                + (math::mul_add(phi_d[14], t114, t115 * v_d[14])
+                    + (math::mul_add(phi_d[13], t116, t117 * v_d[13])
+                        + (math::mul_add(phi_d[12], t118, t119 * v_d[12])
+                            + (math::mul_add(phi_d[11], t120, t121 * v_d[11])
+                                + (math::mul_add(phi_d[10], t122, t123 * v_d[10])
+                                    + (math::mul_add(phi_d[9], t124, t125 * v_d[9])
+                                        + (math::mul_add(phi_d[8], t126, t127 * v_d[8])
+                                            + (math::mul_add(phi_d[6], t128, t129 * v_d[6])
+                                                + math::mul_add(phi_d[7], t130, t131 * v_d[7])))))))))));
+    djd[148] = t132;
+    let t133 = 0.5 * t12;
+    let t134 = 0.5 * t41;
+    let t135 = 0.5 * t11;
+    let t136 = 0.5 * t36;
+    let t137 = math::mul_add(t135, t40, t13 * t136);
+    let t138 = t13 * t135;
+    let t139 = math::sub_mul(t133 * t44, t15, t134)
+        - math::sub_mul(t16 * t137, t138, t37);
+    let t140 = math::sub_mul(t15 * t133, t16, t138);
+    let t141 = t14 * t135;
+    let t142 = math::sub_mul(t14 * t136, t135, t50);
+    let t143 = math::sub_mul(t14 * t139, t140, t50)
+        - math::mul_add(t141, t40, t13 * t142);
+    let t144 = t45 - t38;
+    let t145 = t48 - t47;
+    let t146 = math::mul_add(t16, t133, t15 * t138);
+    let t147 = math::mul_add(t138, t44, t15 * t137)
+        - math::mul_add(t133, t37, t16 * t134);
+    let t148 = t13 * t52;
+    let t149 = math::mul_sub(t14, t92, t148);
+    let t150 = math::mul_add(t52, t40, t13 * t53);
+    let t151 = math::mul_add(t92, t50, t14 * t95) + t150;
+    let t152 = math::sub_mul(t14 * t142, t141, t50)
+        + math::mul_add(t140, t40, t13 * t139);
+    let t153 = math::mul_add(t14, t141, t13 * t140);
+    let t154 = math::sub_mul(t133 * t144, t145, t134)
+        - math::mul_add(t146, t36, t11 * t147)
+        - (math::sub_mul(t149 * t136, t135, t151)
+            + math::sub_mul(t12 * t152, t153, t41));
+    let t155 = math::mul_add(t135, t144, t145 * t136)
+        + math::sub_mul(t12 * t147, t146, t41)
+        - (math::mul_add(t133, t151, t149 * t134)
+            + math::mul_add(t153, t36, t11 * t152));
+    let t156 = math::mul_add(
+        chart[8],
+        t143,
+        math::sub_mul(chart[2] * t154, chart[5], t155),
+    );
+    let t157 = math::sub_mul(t14 * t140, t13, t141);
+    let t158 = math::sub_mul(t145 * t133, t11, t146)
+        - math::mul_add(t149, t135, t12 * t153);
+    let t159 = math::sub_mul(t149 * t133, t11, t153)
+        + math::mul_add(t145, t135, t12 * t146);
+    let t160 = math::mul_add(
+        chart[8],
+        t157,
+        math::sub_mul(chart[2] * t158, chart[5], t159),
+    );
     let t161 = math::mul_add(
-        chart[8],
-        t158,
-        math::mul_add(chart[2], t159, chart[5] * t160),
+        chart[7],
+        t143,
+        math::sub_mul(chart[1] * t154, chart[4], t155),
     );
     let t162 = math::mul_add(
-        chart[6],
-        t158,
-        math::mul_add(chart[0], t159, chart[3] * t160),
+        chart[7],
+        t157,
+        math::sub_mul(chart[1] * t158, chart[4], t159),
     );
     let t163 = math::mul_add(
-        chart[7],
-        t158,
-        math::mul_add(chart[1], t159, chart[4] * t160),
+        chart[6],
+        t143,
+        math::sub_mul(chart[0] * t154, chart[3], t155),
     );
     let t164 = math::mul_add(
-        0.9055432292255644,
-        t161,
-        math::mul_add(0.37124981964090104, t162, 0.20534125601139 * t163),
+        chart[6],
+        t157,
+        math::sub_mul(chart[0] * t158, chart[3], t159),
     );
-    djd[222] = t164;
     let t165 = math::mul_add(
-        0.3809076004585256,
-        t161,
-        math::mul_add((-0.9245769414311076), t162, (-0.008177975716904276) * t163),
+        (-0.0893300734018831),
+        t156,
+        math::mul_add((-0.08680752899466702), t163, (-0.9922119687324148) * t161),
     );
-    djd[259] = t165;
     let t166 = math::mul_add(
-        0.18681771842270464,
-        t161,
-        math::mul_add(0.08562155564165215, t162, (-0.9786562671810969) * t163),
+        (-0.0893300734018831),
+        t160,
+        math::mul_add((-0.08680752899466702), t164, (-0.9922119687324148) * t162),
     );
-    djd[296] = t166;
     let t167 = math::mul_add(
-        0.900766361144919,
-        t161,
-        math::mul_add(0.4072000635106128, t162, (-0.1510234117833859) * t163),
+        0.425870570179891,
+        t156,
+        math::mul_add((-0.9038665743394196), t163, 0.04073663273488348 * t161),
     );
-    djd[333] = t167;
     let t168 = math::mul_add(
-        0.4015947244177938,
-        t161,
-        math::mul_add((-0.9133389886985845), t162, (-0.06733178330360207) * t163),
+        0.425870570179891,
+        t160,
+        math::mul_add((-0.9038665743394196), t164, 0.04073663273488348 * t162),
     );
-    djd[370] = t168;
-    let t169 = math::mul_add((-0.986234434630257), t163, (-0.16535307662555715) * t161);
-    djd[407] = t169;
+    let t169 = math::mul_add(
+        0.9003634796240176,
+        t156,
+        math::mul_add(0.41891487047103276, t163, (-0.11771123930011526) * t161),
+    );
     let t170 = math::mul_add(
         0.9003634796240176,
-        t161,
-        math::mul_add(0.41891487047103276, t162, (-0.11771123930011526) * t163),
+        t160,
+        math::mul_add(0.41891487047103276, t164, (-0.11771123930011526) * t162),
     );
-    djd[444] = t170;
-    let t171 = math::mul_add(
-        0.425870570179891,
-        t161,
-        math::mul_add((-0.9038665743394196), t162, 0.04073663273488348 * t163),
+    let t171 = math::mul_add((-0.986234434630257), t161, (-0.16535307662555715) * t156);
+    let t172 = math::mul_add((-0.986234434630257), t162, (-0.16535307662555715) * t160);
+    let t173 = math::mul_add(
+        0.4015947244177938,
+        t156,
+        math::mul_add((-0.9133389886985845), t163, (-0.06733178330360207) * t161),
     );
-    djd[481] = t171;
-    let t172 = math::mul_add(
-        (-0.0893300734018831),
-        t161,
-        math::mul_add((-0.08680752899466702), t162, (-0.9922119687324148) * t163),
+    let t174 = math::mul_add(
+        0.4015947244177938,
+        t160,
+        math::mul_add((-0.9133389886985845), t164, (-0.06733178330360207) * t162),
     );
-    djd[518] = t172;
-    djd[555] = t162;
-    djd[592] = t163;
-    djd[629] = t161;
-    let t173 = t6 * t1;
-    let t174 = math::mul_add(t7, t4, t173 * t3);
-    let t175 = math::mul_add(t1, t9, t6 * t13);
-    let t176 = math::mul_add(t3, t175, t173 * t17) - math::mul_add(t4, t14, t7 * t10);
-    let t177 = math::mul_add(t174, t13, t1 * t176);
-    let t178 = t1 * t174;
-    let t179 = math::sub_mul(t173 * t4, t7, t3);
-    let t180 = math::sub_mul(t4 * t175, t173, t10) - math::sub_mul(t7 * t17, t3, t14);
-    let t181 = math::sub_mul(t7 * t177, t178, t14) + math::mul_add(t179, t9, t6 * t180);
-    let t182 = math::sub_mul(t7 * t180, t179, t14) - math::mul_add(t178, t9, t6 * t177);
-    let t183 = math::sub_mul(t2 * t176, t174, t23);
-    let t184 = math::sub_mul(
-        math::mul_add(chart[2], t181, chart[5] * t182),
+    let t175 = math::mul_add(
+        0.900766361144919,
+        t156,
+        math::mul_add(0.4072000635106128, t163, (-0.1510234117833859) * t161),
+    );
+    let t176 = math::mul_add(
+        0.900766361144919,
+        t160,
+        math::mul_add(0.4072000635106128, t164, (-0.1510234117833859) * t162),
+    );
+    let t177 = math::mul_add(
+        0.18681771842270464,
+        t156,
+        math::mul_add(0.08562155564165215, t163, (-0.9786562671810969) * t161),
+    );
+    let t178 = math::mul_add(
+        0.18681771842270464,
+        t160,
+        math::mul_add(0.08562155564165215, t164, (-0.9786562671810969) * t162),
+    );
+    let t179 = math::mul_add(
+        0.9055432292255644,
+        t156,
+        math::mul_add(0.37124981964090104, t163, 0.20534125601139 * t161),
+    );
+    let t180 = math::mul_add(
+        0.9055432292255644,
+        t160,
+        math::mul_add(0.37124981964090104, t164, 0.20534125601139 * t162),
+    );
+    let t181 = math::mul_add(
+        0.3809076004585256,
+        t156,
+        math::mul_add((-0.9245769414311076), t163, (-0.008177975716904276) * t161),
+    );
+    let t182 = math::mul_add(
+        0.3809076004585256,
+        t160,
+        math::mul_add((-0.9245769414311076), t164, (-0.008177975716904276) * t162),
+    );
+    let t183 = math::mul_add(phi_d[17], t156, t160 * v_d[17])
+        + (math::mul_add(phi_d[16], t161, t162 * v_d[16])
+            + (math::mul_add(phi_d[15], t163, t164 * v_d[15])
+                + (math::mul_add(phi_d[14], t165, t166 * v_d[14])
+                    + (math::mul_add(phi_d[13], t167, t168 * v_d[13])
+                        + (math::mul_add(phi_d[12], t169, t170 * v_d[12])
+                            + (math::mul_add(phi_d[11], t171, t172 * v_d[11])
+                                + (math::mul_add(phi_d[10], t173, t174 * v_d[10])
+                                    + (math::mul_add(phi_d[9], t175, t176 * v_d[9])
+                                        + (math::mul_add(phi_d[8], t177, t178 * v_d[8])
+                                            + (math::mul_add(phi_d[6], t179, t180 * v_d[6])
+                                                + math::mul_add(phi_d[7], t181, t182 * v_d[7])))))))))));
+    djd[185] = t183;
+    let t184 = math::sub_mul(t14 * t53, t52, t50);
+    let t185 = math::sub_mul(t92 * t40, t13, t95) + t184;
+    let t186 = math::mul_add(t145, t36, t11 * t144)
+        - math::mul_add(t149, t41, t12 * t151);
+    let t187 = math::sub_mul(t12 * t144, t145, t41)
+        - math::sub_mul(t149 * t36, t11, t151);
+    let t188 = math::mul_add(
         chart[8],
-        t183,
+        t185,
+        math::mul_add(chart[2], t186, chart[5] * t187),
     );
-    let t185 = math::mul_add(t7, t178, t6 * t179);
-    let t186 = math::sub_mul(t7 * t179, t6, t178);
-    let t187 = t2 * t174;
-    let t188 = math::sub_mul(
-        math::mul_add(chart[2], t185, chart[5] * t186),
-        chart[8],
-        t187,
-    );
-    let t189 = math::sub_mul(
-        math::mul_add(chart[1], t181, chart[4] * t182),
-        chart[7],
-        t183,
-    );
-    let t190 = math::sub_mul(
-        math::mul_add(chart[1], t185, chart[4] * t186),
-        chart[7],
-        t187,
-    );
-    let t191 = math::sub_mul(
-        math::mul_add(chart[0], t181, chart[3] * t182),
+    let t189 = math::mul_add(
         chart[6],
-        t183,
+        t185,
+        math::mul_add(chart[0], t186, chart[3] * t187),
     );
-    let t192 = math::sub_mul(
-        math::mul_add(chart[0], t185, chart[3] * t186),
-        chart[6],
-        t187,
+    let t190 = math::mul_add(
+        chart[7],
+        t185,
+        math::mul_add(chart[1], t186, chart[4] * t187),
     );
+    let t191 = math::mul_add(
+        0.9055432292255644,
+        t188,
+        math::mul_add(0.37124981964090104, t189, 0.20534125601139 * t190),
+    );
+    djd[222] = t191;
+    let t192 = math::mul_add(
+        0.3809076004585256,
+        t188,
+        math::mul_add((-0.9245769414311076), t189, (-0.008177975716904276) * t190),
+    );
+    djd[259] = t192;
     let t193 = math::mul_add(
-        (-0.0893300734018831),
-        t184,
-        math::mul_add((-0.08680752899466702), t191, (-0.9922119687324148) * t189),
+        0.18681771842270464,
+        t188,
+        math::mul_add(0.08562155564165215, t189, (-0.9786562671810969) * t190),
     );
+    djd[296] = t193;
     let t194 = math::mul_add(
-        (-0.0893300734018831),
+        0.900766361144919,
         t188,
-        math::mul_add((-0.08680752899466702), t192, (-0.9922119687324148) * t190),
+        math::mul_add(0.4072000635106128, t189, (-0.1510234117833859) * t190),
     );
+    djd[333] = t194;
     let t195 = math::mul_add(
-        0.425870570179891,
-        t184,
-        math::mul_add((-0.9038665743394196), t191, 0.04073663273488348 * t189),
-    );
-    let t196 = math::mul_add(
-        0.425870570179891,
+        0.4015947244177938,
         t188,
-        math::mul_add((-0.9038665743394196), t192, 0.04073663273488348 * t190),
+        math::mul_add((-0.9133389886985845), t189, (-0.06733178330360207) * t190),
     );
+    djd[370] = t195;
+    let t196 = math::mul_add((-0.986234434630257), t190, (-0.16535307662555715) * t188);
+    djd[407] = t196;
     let t197 = math::mul_add(
         0.9003634796240176,
-        t184,
-        math::mul_add(0.41891487047103276, t191, (-0.11771123930011526) * t189),
+        t188,
+        math::mul_add(0.41891487047103276, t189, (-0.11771123930011526) * t190),
     );
+    djd[444] = t197;
     let t198 = math::mul_add(
+        0.425870570179891,
+        t188,
+        math::mul_add((-0.9038665743394196), t189, 0.04073663273488348 * t190),
+    );
+    djd[481] = t198;
+    let t199 = math::mul_add(
+        (-0.0893300734018831),
+        t188,
+        math::mul_add((-0.08680752899466702), t189, (-0.9922119687324148) * t190),
+    );
+    djd[518] = t199;
+    djd[555] = t189;
+    djd[592] = t190;
+    djd[629] = t188;
+    let t200 = t11 * t13;
+    let t201 = math::mul_add(t12, t16, t200 * t15);
+    let t202 = math::mul_add(t13, t36, t11 * t40);
+    let t203 = math::mul_add(t15, t202, t200 * t44) - math::mul_add(t16, t41, t12 * t37);
+    let t204 = math::mul_add(t201, t40, t13 * t203);
+    let t205 = t13 * t201;
+    let t206 = math::sub_mul(t200 * t16, t12, t15);
+    let t207 = math::sub_mul(t16 * t202, t200, t37) - math::sub_mul(t12 * t44, t15, t41);
+    let t208 = math::sub_mul(t12 * t204, t205, t41)
+        + math::mul_add(t206, t36, t11 * t207);
+    let t209 = math::sub_mul(t12 * t207, t206, t41)
+        - math::mul_add(t205, t36, t11 * t204);
+    let t210 = math::sub_mul(t14 * t203, t201, t50);
+    let t211 = math::sub_mul(
+        math::mul_add(chart[2], t208, chart[5] * t209),
+        chart[8],
+        t210,
+    );
+    let t212 = math::mul_add(t12, t205, t11 * t206);
+    let t213 = math::sub_mul(t12 * t206, t11, t205);
+    let t214 = t14 * t201;
+    let t215 = math::sub_mul(
+        math::mul_add(chart[2], t212, chart[5] * t213),
+        chart[8],
+        t214,
+    );
+    let t216 = math::sub_mul(
+        math::mul_add(chart[1], t208, chart[4] * t209),
+        chart[7],
+        t210,
+    );
+    let t217 = math::sub_mul(
+        math::mul_add(chart[1], t212, chart[4] * t213),
+        chart[7],
+        t214,
+    );
+    let t218 = math::sub_mul(
+        math::mul_add(chart[0], t208, chart[3] * t209),
+        chart[6],
+        t210,
+    );
+    let t219 = math::sub_mul(
+        math::mul_add(chart[0], t212, chart[3] * t213),
+        chart[6],
+        t214,
+    );
+    let t220 = math::mul_add(
+        (-0.0893300734018831),
+        t211,
+        math::mul_add((-0.08680752899466702), t218, (-0.9922119687324148) * t216),
+    );
+    let t221 = math::mul_add(
+        (-0.0893300734018831),
+        t215,
+        math::mul_add((-0.08680752899466702), t219, (-0.9922119687324148) * t217),
+    );
+    let t222 = math::mul_add(
+        0.425870570179891,
+        t211,
+        math::mul_add((-0.9038665743394196), t218, 0.04073663273488348 * t216),
+    );
+    let t223 = math::mul_add(
+        0.425870570179891,
+        t215,
+        math::mul_add((-0.9038665743394196), t219, 0.04073663273488348 * t217),
+    );
+    let t224 = math::mul_add(
         0.9003634796240176,
-        t188,
-        math::mul_add(0.41891487047103276, t192, (-0.11771123930011526) * t190),
+        t211,
+        math::mul_add(0.41891487047103276, t218, (-0.11771123930011526) * t216),
     );
-    let t199 = math::mul_add((-0.986234434630257), t189, (-0.16535307662555715) * t184);
-    let t200 = math::mul_add((-0.986234434630257), t190, (-0.16535307662555715) * t188);
-    let t201 = math::mul_add(
+    let t225 = math::mul_add(
+        0.9003634796240176,
+        t215,
+        math::mul_add(0.41891487047103276, t219, (-0.11771123930011526) * t217),
+    );
+    let t226 = math::mul_add((-0.986234434630257), t216, (-0.16535307662555715) * t211);
+    let t227 = math::mul_add((-0.986234434630257), t217, (-0.16535307662555715) * t215);
+    let t228 = math::mul_add(
         0.4015947244177938,
-        t184,
-        math::mul_add((-0.9133389886985845), t191, (-0.06733178330360207) * t189),
+        t211,
+        math::mul_add((-0.9133389886985845), t218, (-0.06733178330360207) * t216),
     );
-    let t202 = math::mul_add(
+    let t229 = math::mul_add(
         0.4015947244177938,
-        t188,
-        math::mul_add((-0.9133389886985845), t192, (-0.06733178330360207) * t190),
+        t215,
+        math::mul_add((-0.9133389886985845), t219, (-0.06733178330360207) * t217),
     );
-    let t203 = math::mul_add(
+    let t230 = math::mul_add(
         0.900766361144919,
-        t184,
-        math::mul_add(0.4072000635106128, t191, (-0.1510234117833859) * t189),
+        t211,
+        math::mul_add(0.4072000635106128, t218, (-0.1510234117833859) * t216),
     );
-    let t204 = math::mul_add(
-        0.900766361144919,
-        t188,
-        math::mul_add(0.4072000635106128, t192, (-0.1510234117833859) * t190),
-    );
-    let t205 = math::mul_add(
-        0.18681771842270464,
-        t184,
-        math::mul_add(0.08562155564165215, t191, (-0.9786562671810969) * t189),
-    );
-    let t206 = math::mul_add(
-        0.18681771842270464,
-        t188,
-        math::mul_add(0.08562155564165215, t192, (-0.9786562671810969) * t190),
-    );
-    let t207 = math::mul_add(
-        0.9055432292255644,
-        t184,
-        math::mul_add(0.37124981964090104, t191, 0.20534125601139 * t189),
-    );
-    let t208 = math::mul_add(
-        0.9055432292255644,
-        t188,
-        math::mul_add(0.37124981964090104, t192, 0.20534125601139 * t190),
-    );
-    let t209 = math::mul_add(
-        0.3809076004585256,
-        t184,
-        math::mul_add((-0.9245769414311076), t191, (-0.008177975716904276) * t189),
-    );
-    let t210 = math::mul_add(
-        0.3809076004585256,
-        t188,
-        math::mul_add((-0.9245769414311076), t192, (-0.008177975716904276) * t190),
-    );
-    let t211 = math::mul_add(phi_d[17], t184, t188 * v_d[17])
-        + (math::mul_add(phi_d[16], t189, t190 * v_d[16])
-            + (math::mul_add(phi_d[15], t191, t192 * v_d[15])
-                + (math::mul_add(phi_d[14], t193, t194 * v_d[14])
-                    + (math::mul_add(phi_d[13], t195, t196 * v_d[13])
-                        + (math::mul_add(phi_d[12], t197, t198 * v_d[12])
-                            + (math::mul_add(phi_d[11], t199, t200 * v_d[11])
-                                + (math::mul_add(phi_d[10], t201, t202 * v_d[10])
-                                    + (math::mul_add(phi_d[9], t203, t204 * v_d[9])
-                                        + (math::mul_add(phi_d[8], t205, t206 * v_d[8])
-                                            + (math::mul_add(phi_d[6], t207, t208 * v_d[6])
-                                                + math::mul_add(phi_d[7], t209, t210 * v_d[7])))))))))));
-    djd[112] = t211;
-    let t212 = math::sub_mul(t2 * t9, t6, t23);
-    let t213 = t6 * t2;
-    let t214 = t6 * t67;
-    let t215 = math::mul_add(t67, t9, t6 * t66);
-    let t216 = math::sub_mul(t59 * t9, t6, t62);
-    let t217 = t6 * t59;
-    let t218 = math::sub_mul(t4 * t216, t217, t10);
-    let t219 = t4 * t217;
-    let t220 = math::sub_mul(t59 * t212, t213, t62) - math::mul_add(t214, t13, t1 * t215)
-        + (math::sub_mul(t2 * t218, t219, t23) - math::mul_add(t67, t180, t179 * t66));
-    let t221 = t3 * t217;
-    let t222 = math::mul_add(t217, t17, t3 * t216);
-    let t223 = math::mul_add(t67, t212, t213 * t66) + math::sub_mul(t2 * t215, t214, t23)
-        + (math::sub_mul(t59 * t180, t179, t62) + math::mul_add(t219, t13, t1 * t218));
-    let t224 = math::mul_add(t213, t67, t2 * t214) + math::mul_add(t179, t59, t1 * t219);
-    let t225 = math::mul_add(t221, t9, t6 * t222) - math::sub_mul(t7 * t223, t224, t14);
-    let t226 = math::mul_add(t224, t9, t6 * t223) + math::sub_mul(t7 * t222, t221, t14);
-    let t227 = math::mul_add(
-        chart[8],
-        t220,
-        math::mul_add(chart[2], t225, chart[5] * t226),
-    );
-    let t228 = math::sub_mul(t213 * t59, t1, t214) + math::sub_mul(t2 * t219, t179, t67);
-    let t229 = math::sub_mul(t6 * t221, t7, t224);
-    let t230 = math::mul_add(t6, t224, t7 * t221);
     let t231 = math::mul_add(
-        chart[8],
-        t228,
-        math::mul_add(chart[2], t229, chart[5] * t230),
+        0.900766361144919,
+        t215,
+        math::mul_add(0.4072000635106128, t219, (-0.1510234117833859) * t217),
     );
     let t232 = math::mul_add(
-        chart[7],
-        t220,
-        math::mul_add(chart[1], t225, chart[4] * t226),
+        0.18681771842270464,
+        t211,
+        math::mul_add(0.08562155564165215, t218, (-0.9786562671810969) * t216),
     );
     let t233 = math::mul_add(
-        chart[7],
-        t228,
-        math::mul_add(chart[1], t229, chart[4] * t230),
+        0.18681771842270464,
+        t215,
+        math::mul_add(0.08562155564165215, t219, (-0.9786562671810969) * t217),
     );
     let t234 = math::mul_add(
-        chart[6],
-        t220,
-        math::mul_add(chart[0], t225, chart[3] * t226),
+        0.9055432292255644,
+        t211,
+        math::mul_add(0.37124981964090104, t218, 0.20534125601139 * t216),
     );
     let t235 = math::mul_add(
-        chart[6],
-        t228,
-        math::mul_add(chart[0], t229, chart[3] * t230),
+        0.9055432292255644,
+        t215,
+        math::mul_add(0.37124981964090104, t219, 0.20534125601139 * t217),
     );
     let t236 = math::mul_add(
-        (-0.0893300734018831),
-        t227,
-        math::mul_add((-0.08680752899466702), t234, (-0.9922119687324148) * t232),
+        0.3809076004585256,
+        t211,
+        math::mul_add((-0.9245769414311076), t218, (-0.008177975716904276) * t216),
     );
     let t237 = math::mul_add(
+        0.3809076004585256,
+        t215,
+        math::mul_add((-0.9245769414311076), t219, (-0.008177975716904276) * t217),
+    );
+    let t238 = math::mul_add(phi_d[17], t211, t215 * v_d[17])
+        + (math::mul_add(phi_d[16], t216, t217 * v_d[16])
+            + (math::mul_add(phi_d[15], t218, t219 * v_d[15])
+                + (math::mul_add(phi_d[14], t220, t221 * v_d[14])
+                    + (math::mul_add(phi_d[13], t222, t223 * v_d[13])
+                        + (math::mul_add(phi_d[12], t224, t225 * v_d[12])
+                            + (math::mul_add(phi_d[11], t226, t227 * v_d[11])
+                                + (math::mul_add(phi_d[10], t228, t229 * v_d[10])
+                                    + (math::mul_add(phi_d[9], t230, t231 * v_d[9])
+                                        + (math::mul_add(phi_d[8], t232, t233 * v_d[8])
+                                            + (math::mul_add(phi_d[6], t234, t235 * v_d[6])
+                                                + math::mul_add(phi_d[7], t236, t237 * v_d[7])))))))))));
+    djd[112] = t238;
+    let t239 = math::sub_mul(t14 * t36, t11, t50);
+    let t240 = t11 * t14;
+    let t241 = t11 * t94;
+    let t242 = math::mul_add(t94, t36, t11 * t93);
+    let t243 = math::sub_mul(t86 * t36, t11, t89);
+    let t244 = t11 * t86;
+    let t245 = math::sub_mul(t16 * t243, t244, t37);
+    let t246 = t16 * t244;
+    let t247 = math::sub_mul(t86 * t239, t240, t89)
+        - math::mul_add(t241, t40, t13 * t242)
+        + (math::sub_mul(t14 * t245, t246, t50) - math::mul_add(t94, t207, t206 * t93));
+    let t248 = t15 * t244;
+    let t249 = math::mul_add(t244, t44, t15 * t243);
+    let t250 = math::mul_add(t94, t239, t240 * t93)
+        + math::sub_mul(t14 * t242, t241, t50)
+        + (math::sub_mul(t86 * t207, t206, t89) + math::mul_add(t246, t40, t13 * t245));
+    let t251 = math::mul_add(t240, t94, t14 * t241)
+        + math::mul_add(t206, t86, t13 * t246);
+    let t252 = math::mul_add(t248, t36, t11 * t249)
+        - math::sub_mul(t12 * t250, t251, t41);
+    let t253 = math::mul_add(t251, t36, t11 * t250)
+        + math::sub_mul(t12 * t249, t248, t41);
+    let t254 = math::mul_add(
+        chart[8],
+        t247,
+        math::mul_add(chart[2], t252, chart[5] * t253),
+    );
+    let t255 = math::sub_mul(t240 * t86, t13, t241)
+        + math::sub_mul(t14 * t246, t206, t94);
+    let t256 = math::sub_mul(t11 * t248, t12, t251);
+    let t257 = math::mul_add(t11, t251, t12 * t248);
+    let t258 = math::mul_add(
+        chart[8],
+        t255,
+        math::mul_add(chart[2], t256, chart[5] * t257),
+    );
+    let t259 = math::mul_add(
+        chart[7],
+        t247,
+        math::mul_add(chart[1], t252, chart[4] * t253),
+    );
+    let t260 = math::mul_add(
+        chart[7],
+        t255,
+        math::mul_add(chart[1], t256, chart[4] * t257),
+    );
+    let t261 = math::mul_add(
+        chart[6],
+        t247,
+        math::mul_add(chart[0], t252, chart[3] * t253),
+    );
+    let t262 = math::mul_add(
+        chart[6],
+        t255,
+        math::mul_add(chart[0], t256, chart[3] * t257),
+    );
+    let t263 = math::mul_add(
         (-0.0893300734018831),
-        t231,
-        math::mul_add((-0.08680752899466702), t235, (-0.9922119687324148) * t233),
+        t254,
+        math::mul_add((-0.08680752899466702), t261, (-0.9922119687324148) * t259),
     );
-    let t238 = math::mul_add(
+    let t264 = math::mul_add(
+        (-0.0893300734018831),
+        t258,
+        math::mul_add((-0.08680752899466702), t262, (-0.9922119687324148) * t260),
+    );
+    let t265 = math::mul_add(
         0.425870570179891,
-        t227,
-        math::mul_add((-0.9038665743394196), t234, 0.04073663273488348 * t232),
+        t254,
+        math::mul_add((-0.9038665743394196), t261, 0.04073663273488348 * t259),
     );
-    let t239 = math::mul_add(
+    let t266 = math::mul_add(
         0.425870570179891,
-        t231,
-        math::mul_add((-0.9038665743394196), t235, 0.04073663273488348 * t233),
+        t258,
+        math::mul_add((-0.9038665743394196), t262, 0.04073663273488348 * t260),
     );
-    let t240 = math::mul_add(
+    let t267 = math::mul_add(
         0.9003634796240176,
-        t227,
-        math::mul_add(0.41891487047103276, t234, (-0.11771123930011526) * t232),
+        t254,
+        math::mul_add(0.41891487047103276, t261, (-0.11771123930011526) * t259),
     );
-    let t241 = math::mul_add(
+    let t268 = math::mul_add(
         0.9003634796240176,
-        t231,
-        math::mul_add(0.41891487047103276, t235, (-0.11771123930011526) * t233),
+        t258,
+        math::mul_add(0.41891487047103276, t262, (-0.11771123930011526) * t260),
     );
-    let t242 = math::mul_add((-0.986234434630257), t232, (-0.16535307662555715) * t227);
-    let t243 = math::mul_add((-0.986234434630257), t233, (-0.16535307662555715) * t231);
-    let t244 = math::mul_add(
+    let t269 = math::mul_add((-0.986234434630257), t259, (-0.16535307662555715) * t254);
+    let t270 = math::mul_add((-0.986234434630257), t260, (-0.16535307662555715) * t258);
+    let t271 = math::mul_add(
         0.4015947244177938,
-        t227,
-        math::mul_add((-0.9133389886985845), t234, (-0.06733178330360207) * t232),
+        t254,
+        math::mul_add((-0.9133389886985845), t261, (-0.06733178330360207) * t259),
     );
-    let t245 = math::mul_add(
-        0.4015947244177938,
-        t231,
-        math::mul_add((-0.9133389886985845), t235, (-0.06733178330360207) * t233),
-    );
-    let t246 = math::mul_add(
-        0.900766361144919,
-        t227,
-        math::mul_add(0.4072000635106128, t234, (-0.1510234117833859) * t232),
-    );
-    let t247 = math::mul_add(
-        0.900766361144919,
-        t231,
-        math::mul_add(0.4072000635106128, t235, (-0.1510234117833859) * t233),
-    );
-    let t248 = math::mul_add(
-        0.18681771842270464,
-        t227,
-        math::mul_add(0.08562155564165215, t234, (-0.9786562671810969) * t232),
-    );
-    let t249 = math::mul_add(
-        0.18681771842270464,
-        t231,
-        math::mul_add(0.08562155564165215, t235, (-0.9786562671810969) * t233),
-    );
-    let t250 = math::mul_add(
-        0.9055432292255644,
-        t227,
-        math::mul_add(0.37124981964090104, t234, 0.20534125601139 * t232),
-    );
-    let t251 = math::mul_add(
-        0.9055432292255644,
-        t231,
-        math::mul_add(0.37124981964090104, t235, 0.20534125601139 * t233),
-    );
-    let t252 = math::mul_add(
-        0.3809076004585256,
-        t227,
-        math::mul_add((-0.9245769414311076), t234, (-0.008177975716904276) * t232),
-    );
-    let t253 = math::mul_add(
-        0.3809076004585256,
-        t231,
-        math::mul_add((-0.9245769414311076), t235, (-0.008177975716904276) * t233),
-    );
-    let t254 = math::mul_add(phi_d[17], t227, t231 * v_d[17])
-        + (math::mul_add(phi_d[16], t232, t233 * v_d[16])
-            + (math::mul_add(phi_d[15], t234, t235 * v_d[15])
-                + (math::mul_add(phi_d[14], t236, t237 * v_d[14])
-                    + (math::mul_add(phi_d[13], t238, t239 * v_d[13])
-                        + (math::mul_add(phi_d[12], t240, t241 * v_d[12])
-                            + (math::mul_add(phi_d[11], t242, t243 * v_d[11])
-                                + (math::mul_add(phi_d[10], t244, t245 * v_d[10])
-                                    + (math::mul_add(phi_d[9], t246, t247 * v_d[9])
-                                        + (math::mul_add(phi_d[8], t248, t249 * v_d[8])
-                                            + (math::mul_add(phi_d[6], t250, t251 * v_d[6])
-                                                + math::mul_add(phi_d[7], t252, t253 * v_d[7])))))))))));
-    djd[149] = t254;
-    let t255 = t2 * t106;
-    let t256 = math::mul_add(t106, t23, t2 * t107);
-    let t257 = math::sub_mul(t106 * t13, t1, t107);
-    let t258 = t1 * t106;
-    let t259 = math::mul_add(t108, t17, t3 * t109) + math::sub_mul(t4 * t257, t258, t10);
-    let t260 = math::mul_add(t3, t108, t4 * t258);
-    let t261 = math::sub_mul(t255 * t13, t1, t256) + math::sub_mul(t2 * t259, t260, t23);
-    let t262 = math::sub_mul(t3 * t258, t4, t108);
-    let t263 = math::mul_add(t258, t17, t3 * t257) - math::sub_mul(t4 * t109, t108, t10);
-    let t264 = math::mul_add(t179, t13, t1 * t180);
-    let t265 = math::sub_mul(t2 * t212, t213, t23) - t264;
-    let t266 = t1 * t179;
-    let t267 = math::mul_sub(t2, t213, t266);
-    let t268 = math::sub_mul(t2 * t255, t1, t260);
-    let t269 = math::mul_add(t255, t23, t2 * t256) + math::mul_add(t260, t13, t1 * t259);
-    let t270 = math::sub_mul(t106 * t176, t174, t107)
-        + math::mul_add(t262, t9, t6 * t263)
-        - (math::mul_add(t108, t265, t267 * t109) + math::mul_add(t268, t14, t7 * t269));
-    let t271 = math::sub_mul(t7 * t263, t262, t14)
-        - math::mul_add(t108, t176, t174 * t109)
-        - (math::sub_mul(t106 * t265, t267, t107) + math::sub_mul(t268 * t9, t6, t269));
     let t272 = math::mul_add(
-        chart[8],
-        t261,
-        math::mul_add(chart[2], t270, chart[5] * t271),
+        0.4015947244177938,
+        t258,
+        math::mul_add((-0.9133389886985845), t262, (-0.06733178330360207) * t260),
     );
-    let t273 = math::mul_add(t1, t255, t2 * t260);
-    let t274 = math::sub_mul(t7 * t268, t267, t108)
-        + math::mul_add(t174, t106, t6 * t262);
-    let t275 = math::sub_mul(t7 * t262, t174, t108)
-        - math::mul_add(t267, t106, t6 * t268);
+    let t273 = math::mul_add(
+        0.900766361144919,
+        t254,
+        math::mul_add(0.4072000635106128, t261, (-0.1510234117833859) * t259),
+    );
+    let t274 = math::mul_add(
+        0.900766361144919,
+        t258,
+        math::mul_add(0.4072000635106128, t262, (-0.1510234117833859) * t260),
+    );
+    let t275 = math::mul_add(
+        0.18681771842270464,
+        t254,
+        math::mul_add(0.08562155564165215, t261, (-0.9786562671810969) * t259),
+    );
     let t276 = math::mul_add(
-        chart[8],
-        t273,
-        math::mul_add(chart[2], t274, chart[5] * t275),
+        0.18681771842270464,
+        t258,
+        math::mul_add(0.08562155564165215, t262, (-0.9786562671810969) * t260),
     );
     let t277 = math::mul_add(
-        chart[7],
-        t261,
-        math::mul_add(chart[1], t270, chart[4] * t271),
+        0.9055432292255644,
+        t254,
+        math::mul_add(0.37124981964090104, t261, 0.20534125601139 * t259),
     );
     let t278 = math::mul_add(
-        chart[7],
-        t273,
-        math::mul_add(chart[1], t274, chart[4] * t275),
+        0.9055432292255644,
+        t258,
+        math::mul_add(0.37124981964090104, t262, 0.20534125601139 * t260),
     );
     let t279 = math::mul_add(
-        chart[6],
-        t261,
-        math::mul_add(chart[0], t270, chart[3] * t271),
+        0.3809076004585256,
+        t254,
+        math::mul_add((-0.9245769414311076), t261, (-0.008177975716904276) * t259),
     );
     let t280 = math::mul_add(
-        chart[6],
-        t273,
-        math::mul_add(chart[0], t274, chart[3] * t275),
-    );
-    let t281 = math::mul_add(
-        (-0.0893300734018831),
-        t272,
-        math::mul_add((-0.08680752899466702), t279, (-0.9922119687324148) * t277),
-    );
-    let t282 = math::mul_add(
-        (-0.0893300734018831),
-        t276,
-        math::mul_add((-0.08680752899466702), t280, (-0.9922119687324148) * t278),
-    );
-    let t283 = math::mul_add(
-        0.425870570179891,
-        t272,
-        math::mul_add((-0.9038665743394196), t279, 0.04073663273488348 * t277),
-    );
-    let t284 = math::mul_add(
-        0.425870570179891,
-        t276,
-        math::mul_add((-0.9038665743394196), t280, 0.04073663273488348 * t278),
-    );
-    let t285 = math::mul_add(
-        0.9003634796240176,
-        t272,
-        math::mul_add(0.41891487047103276, t279, (-0.11771123930011526) * t277),
-    );
-    let t286 = math::mul_add(
-        0.9003634796240176,
-        t276,
-        math::mul_add(0.41891487047103276, t280, (-0.11771123930011526) * t278),
-    );
-    let t287 = math::mul_add((-0.986234434630257), t277, (-0.16535307662555715) * t272);
-    let t288 = math::mul_add((-0.986234434630257), t278, (-0.16535307662555715) * t276);
-    let t289 = math::mul_add(
-        0.4015947244177938,
-        t272,
-        math::mul_add((-0.9133389886985845), t279, (-0.06733178330360207) * t277),
-    );
-    let t290 = math::mul_add(
-        0.4015947244177938,
-        t276,
-        math::mul_add((-0.9133389886985845), t280, (-0.06733178330360207) * t278),
-    );
-    let t291 = math::mul_add(
-        0.900766361144919,
-        t272,
-        math::mul_add(0.4072000635106128, t279, (-0.1510234117833859) * t277),
-    );
-    let t292 = math::mul_add(
-        0.900766361144919,
-        t276,
-        math::mul_add(0.4072000635106128, t280, (-0.1510234117833859) * t278),
-    );
-    let t293 = math::mul_add(
-        0.18681771842270464,
-        t272,
-        math::mul_add(0.08562155564165215, t279, (-0.9786562671810969) * t277),
-    );
-    let t294 = math::mul_add(
-        0.18681771842270464,
-        t276,
-        math::mul_add(0.08562155564165215, t280, (-0.9786562671810969) * t278),
-    );
-    let t295 = math::mul_add(
-        0.9055432292255644,
-        t272,
-        math::mul_add(0.37124981964090104, t279, 0.20534125601139 * t277),
-    );
-    let t296 = math::mul_add(
-        0.9055432292255644,
-        t276,
-        math::mul_add(0.37124981964090104, t280, 0.20534125601139 * t278),
-    );
-    let t297 = math::mul_add(
         0.3809076004585256,
-        t272,
-        math::mul_add((-0.9245769414311076), t279, (-0.008177975716904276) * t277),
+        t258,
+        math::mul_add((-0.9245769414311076), t262, (-0.008177975716904276) * t260),
     );
-    let t298 = math::mul_add(
-        0.3809076004585256,
-        t276,
-        math::mul_add((-0.9245769414311076), t280, (-0.008177975716904276) * t278),
-    );
-    let t299 = math::mul_add(phi_d[17], t272, t276 * v_d[17])
-        + (math::mul_add(phi_d[16], t277, t278 * v_d[16])
-            + (math::mul_add(phi_d[15], t279, t280 * v_d[15])
-                + (math::mul_add(phi_d[14], t281, t282 * v_d[14])
-                    + (math::mul_add(phi_d[13], t283, t284 * v_d[13])
-                        + (math::mul_add(phi_d[12], t285, t286 * v_d[12])
-                            + (math::mul_add(phi_d[11], t287, t288 * v_d[11])
-                                + (math::mul_add(phi_d[10], t289, t290 * v_d[10])
-                                    + (math::mul_add(phi_d[9], t291, t292 * v_d[9])
-                                        + (math::mul_add(phi_d[8], t293, t294 * v_d[8])
-                                            + (math::mul_add(phi_d[6], t295, t296 * v_d[6])
-                                                + math::mul_add(phi_d[7], t297, t298 * v_d[7])))))))))));
-    djd[186] = t299;
-    let t300 = math::sub_mul(t2 * t180, t179, t23);
-    let t301 = math::mul_add(t213, t13, t1 * t212) + t300;
-    let t302 = math::mul_add(t174, t9, t6 * t176);
-    let t303 = math::sub_mul(t7 * t265, t267, t14) + t302;
-    let t304 = math::sub_mul(t7 * t176, t174, t14);
-    let t305 = t304 - math::mul_add(t267, t9, t6 * t265);
-    let t306 = math::mul_add(
+    let t281 = math::mul_add(phi_d[17], t254, t258 * v_d[17])
+        + (math::mul_add(phi_d[16], t259, t260 * v_d[16])
+            + (math::mul_add(phi_d[15], t261, t262 * v_d[15])
+                + (math::mul_add(phi_d[14], t263, t264 * v_d[14])
+                    + (math::mul_add(phi_d[13], t265, t266 * v_d[13])
+                        + (math::mul_add(phi_d[12], t267, t268 * v_d[12])
+                            + (math::mul_add(phi_d[11], t269, t270 * v_d[11])
+                                + (math::mul_add(phi_d[10], t271, t272 * v_d[10])
+                                    + (math::mul_add(phi_d[9], t273, t274 * v_d[9])
+                                        + (math::mul_add(phi_d[8], t275, t276 * v_d[8])
+                                            + (math::mul_add(phi_d[6], t277, t278 * v_d[6])
+                                                + math::mul_add(phi_d[7], t279, t280 * v_d[7])))))))))));
+    djd[149] = t281;
+    let t282 = t14 * t133;
+    let t283 = math::mul_add(t133, t50, t14 * t134);
+    let t284 = math::sub_mul(t133 * t40, t13, t134);
+    let t285 = t13 * t133;
+    let t286 = math::mul_add(t135, t44, t15 * t136)
+        + math::sub_mul(t16 * t284, t285, t37);
+    let t287 = math::mul_add(t15, t135, t16 * t285);
+    let t288 = math::sub_mul(t282 * t40, t13, t283)
+        + math::sub_mul(t14 * t286, t287, t50);
+    let t289 = math::sub_mul(t15 * t285, t16, t135);
+    let t290 = math::mul_add(t285, t44, t15 * t284)
+        - math::sub_mul(t16 * t136, t135, t37);
+    let t291 = math::mul_add(t206, t40, t13 * t207);
+    let t292 = math::sub_mul(t14 * t239, t240, t50) - t291;
+    let t293 = t13 * t206;
+    let t294 = math::mul_sub(t14, t240, t293);
+    let t295 = math::sub_mul(t14 * t282, t13, t287);
+    let t296 = math::mul_add(t282, t50, t14 * t283)
+        + math::mul_add(t287, t40, t13 * t286);
+    let t297 = math::sub_mul(t133 * t203, t201, t134)
+        + math::mul_add(t289, t36, t11 * t290)
+        - (math::mul_add(t135, t292, t294 * t136)
+            + math::mul_add(t295, t41, t12 * t296));
+    let t298 = math::sub_mul(t12 * t290, t289, t41)
+        - math::mul_add(t135, t203, t201 * t136)
+        - (math::sub_mul(t133 * t292, t294, t134)
+            + math::sub_mul(t295 * t36, t11, t296));
+    let t299 = math::mul_add(
         chart[8],
-        t301,
-        math::mul_add(chart[2], t303, chart[5] * t305),
+        t288,
+        math::mul_add(chart[2], t297, chart[5] * t298),
+    );
+    let t300 = math::mul_add(t13, t282, t14 * t287);
+    let t301 = math::sub_mul(t12 * t295, t294, t135)
+        + math::mul_add(t201, t133, t11 * t289);
+    let t302 = math::sub_mul(t12 * t289, t201, t135)
+        - math::mul_add(t294, t133, t11 * t295);
+    let t303 = math::mul_add(
+        chart[8],
+        t300,
+        math::mul_add(chart[2], t301, chart[5] * t302),
+    );
+    let t304 = math::mul_add(
+        chart[7],
+        t288,
+        math::mul_add(chart[1], t297, chart[4] * t298),
+    );
+    let t305 = math::mul_add(
+        chart[7],
+        t300,
+        math::mul_add(chart[1], t301, chart[4] * t302),
+    );
+    let t306 = math::mul_add(
+        chart[6],
+        t288,
+        math::mul_add(chart[0], t297, chart[3] * t298),
     );
     let t307 = math::mul_add(
         chart[6],
-        t301,
-        math::mul_add(chart[0], t303, chart[3] * t305),
+        t300,
+        math::mul_add(chart[0], t301, chart[3] * t302),
     );
     let t308 = math::mul_add(
-        chart[7],
-        t301,
-        math::mul_add(chart[1], t303, chart[4] * t305),
+        (-0.0893300734018831),
+        t299,
+        math::mul_add((-0.08680752899466702), t306, (-0.9922119687324148) * t304),
     );
     let t309 = math::mul_add(
-        0.9055432292255644,
-        t306,
-        math::mul_add(0.37124981964090104, t307, 0.20534125601139 * t308),
-    );
-    djd[223] = t309;
-    let t310 = math::mul_add(
-        0.3809076004585256,
-        t306,
-        math::mul_add((-0.9245769414311076), t307, (-0.008177975716904276) * t308),
-    );
-    djd[260] = t310;
-    let t311 = math::mul_add(
-        0.18681771842270464,
-        t306,
-        math::mul_add(0.08562155564165215, t307, (-0.9786562671810969) * t308),
-    );
-    djd[297] = t311;
-    let t312 = math::mul_add(
-        0.900766361144919,
-        t306,
-        math::mul_add(0.4072000635106128, t307, (-0.1510234117833859) * t308),
-    );
-    djd[334] = t312;
-    let t313 = math::mul_add(
-        0.4015947244177938,
-        t306,
-        math::mul_add((-0.9133389886985845), t307, (-0.06733178330360207) * t308),
-    );
-    djd[371] = t313;
-    let t314 = math::mul_add((-0.986234434630257), t308, (-0.16535307662555715) * t306);
-    djd[408] = t314;
-    let t315 = math::mul_add(
-        0.9003634796240176,
-        t306,
-        math::mul_add(0.41891487047103276, t307, (-0.11771123930011526) * t308),
-    );
-    djd[445] = t315;
-    let t316 = math::mul_add(
-        0.425870570179891,
-        t306,
-        math::mul_add((-0.9038665743394196), t307, 0.04073663273488348 * t308),
-    );
-    djd[482] = t316;
-    let t317 = math::mul_add(
         (-0.0893300734018831),
-        t306,
-        math::mul_add((-0.08680752899466702), t307, (-0.9922119687324148) * t308),
+        t303,
+        math::mul_add((-0.08680752899466702), t307, (-0.9922119687324148) * t305),
     );
-    djd[519] = t317;
-    djd[556] = t307;
-    djd[593] = t308;
-    djd[630] = t306;
-    let t318 = t2 * t3;
-    let t319 = math::sub_mul(t2 * t17, t3, t23);
-    let t320 = math::mul_add(t318, t13, t1 * t319);
-    let t321 = t1 * t318;
-    let t322 = t2 * t4;
-    let t323 = math::mul_add(t4, t23, t2 * t10);
-    let t324 = math::sub_mul(t7 * t320, t321, t14) + math::sub_mul(t322 * t9, t6, t323);
-    let t325 = math::mul_add(t321, t9, t6 * t320) + math::mul_add(t322, t14, t7 * t323);
-    let t326 = math::sub_mul(t2 * t319, t318, t23);
-    let t327 = math::sub_mul(
-        math::sub_mul(chart[2] * t324, chart[5], t325),
+    let t310 = math::mul_add(
+        0.425870570179891,
+        t299,
+        math::mul_add((-0.9038665743394196), t306, 0.04073663273488348 * t304),
+    );
+    let t311 = math::mul_add(
+        0.425870570179891,
+        t303,
+        math::mul_add((-0.9038665743394196), t307, 0.04073663273488348 * t305),
+    );
+    let t312 = math::mul_add(
+        0.9003634796240176,
+        t299,
+        math::mul_add(0.41891487047103276, t306, (-0.11771123930011526) * t304),
+    );
+    let t313 = math::mul_add(
+        0.9003634796240176,
+        t303,
+        math::mul_add(0.41891487047103276, t307, (-0.11771123930011526) * t305),
+    );
+    let t314 = math::mul_add((-0.986234434630257), t304, (-0.16535307662555715) * t299);
+    let t315 = math::mul_add((-0.986234434630257), t305, (-0.16535307662555715) * t303);
+    let t316 = math::mul_add(
+        0.4015947244177938,
+        t299,
+        math::mul_add((-0.9133389886985845), t306, (-0.06733178330360207) * t304),
+    );
+    let t317 = math::mul_add(
+        0.4015947244177938,
+        t303,
+        math::mul_add((-0.9133389886985845), t307, (-0.06733178330360207) * t305),
+    );
+    let t318 = math::mul_add(
+        0.900766361144919,
+        t299,
+        math::mul_add(0.4072000635106128, t306, (-0.1510234117833859) * t304),
+    );
+    let t319 = math::mul_add(
+        0.900766361144919,
+        t303,
+        math::mul_add(0.4072000635106128, t307, (-0.1510234117833859) * t305),
+    );
+    let t320 = math::mul_add(
+        0.18681771842270464,
+        t299,
+        math::mul_add(0.08562155564165215, t306, (-0.9786562671810969) * t304),
+    );
+    let t321 = math::mul_add(
+        0.18681771842270464,
+        t303,
+        math::mul_add(0.08562155564165215, t307, (-0.9786562671810969) * t305),
+    );
+    let t322 = math::mul_add(
+        0.9055432292255644,
+        t299,
+        math::mul_add(0.37124981964090104, t306, 0.20534125601139 * t304),
+    );
+    let t323 = math::mul_add(
+        0.9055432292255644,
+        t303,
+        math::mul_add(0.37124981964090104, t307, 0.20534125601139 * t305),
+    );
+    let t324 = math::mul_add(
+        0.3809076004585256,
+        t299,
+        math::mul_add((-0.9245769414311076), t306, (-0.008177975716904276) * t304),
+    );
+    let t325 = math::mul_add(
+        0.3809076004585256,
+        t303,
+        math::mul_add((-0.9245769414311076), t307, (-0.008177975716904276) * t305),
+    );
+    let t326 = math::mul_add(phi_d[17], t299, t303 * v_d[17])
+        + (math::mul_add(phi_d[16], t304, t305 * v_d[16])
+            + (math::mul_add(phi_d[15], t306, t307 * v_d[15])
+                + (math::mul_add(phi_d[14], t308, t309 * v_d[14])
+                    + (math::mul_add(phi_d[13], t310, t311 * v_d[13])
+                        + (math::mul_add(phi_d[12], t312, t313 * v_d[12])
+                            + (math::mul_add(phi_d[11], t314, t315 * v_d[11])
+                                + (math::mul_add(phi_d[10], t316, t317 * v_d[10])
+                                    + (math::mul_add(phi_d[9], t318, t319 * v_d[9])
+                                        + (math::mul_add(phi_d[8], t320, t321 * v_d[8])
+                                            + (math::mul_add(phi_d[6], t322, t323 * v_d[6])
+                                                + math::mul_add(phi_d[7], t324, t325 * v_d[7])))))))))));
+    djd[186] = t326;
+    let t327 = math::sub_mul(t14 * t207, t206, t50);
+    let t328 = math::mul_add(t240, t40, t13 * t239) + t327;
+    let t329 = math::mul_add(t201, t36, t11 * t203);
+    let t330 = math::sub_mul(t12 * t292, t294, t41) + t329;
+    let t331 = math::sub_mul(t12 * t203, t201, t41);
+    let t332 = t331 - math::mul_add(t294, t36, t11 * t292);
+    let t333 = math::mul_add(
         chart[8],
-        t326,
+        t328,
+        math::mul_add(chart[2], t330, chart[5] * t332),
     );
-    let t328 = math::mul_add(t7, t321, t6 * t322);
-    let t329 = math::sub_mul(t7 * t322, t6, t321);
-    let t330 = t2 * t318;
-    let t331 = math::sub_mul(
-        math::mul_add(chart[2], t328, chart[5] * t329),
-        chart[8],
-        t330,
-    );
-    let t332 = math::sub_mul(
-        math::sub_mul(chart[1] * t324, chart[4], t325),
-        chart[7],
-        t326,
-    );
-    let t333 = math::sub_mul(
-        math::mul_add(chart[1], t328, chart[4] * t329),
-        chart[7],
-        t330,
-    );
-    let t334 = math::sub_mul(
-        math::sub_mul(chart[0] * t324, chart[3], t325),
+    let t334 = math::mul_add(
         chart[6],
-        t326,
+        t328,
+        math::mul_add(chart[0], t330, chart[3] * t332),
     );
-    let t335 = math::sub_mul(
-        math::mul_add(chart[0], t328, chart[3] * t329),
-        chart[6],
-        t330,
+    let t335 = math::mul_add(
+        chart[7],
+        t328,
+        math::mul_add(chart[1], t330, chart[4] * t332),
     );
     let t336 = math::mul_add(
-        (-0.0893300734018831),
-        t327,
-        math::mul_add((-0.08680752899466702), t334, (-0.9922119687324148) * t332),
+        0.9055432292255644,
+        t333,
+        math::mul_add(0.37124981964090104, t334, 0.20534125601139 * t335),
     );
+    djd[223] = t336;
     let t337 = math::mul_add(
-        (-0.0893300734018831),
-        t331,
-        math::mul_add((-0.08680752899466702), t335, (-0.9922119687324148) * t333),
+        0.3809076004585256,
+        t333,
+        math::mul_add((-0.9245769414311076), t334, (-0.008177975716904276) * t335),
     );
+    djd[260] = t337;
     let t338 = math::mul_add(
-        0.425870570179891,
-        t327,
-        math::mul_add((-0.9038665743394196), t334, 0.04073663273488348 * t332),
+        0.18681771842270464,
+        t333,
+        math::mul_add(0.08562155564165215, t334, (-0.9786562671810969) * t335),
     );
+    djd[297] = t338;
     let t339 = math::mul_add(
-        0.425870570179891,
-        t331,
-        math::mul_add((-0.9038665743394196), t335, 0.04073663273488348 * t333),
+        0.900766361144919,
+        t333,
+        math::mul_add(0.4072000635106128, t334, (-0.1510234117833859) * t335),
     );
+    djd[334] = t339;
     let t340 = math::mul_add(
-        0.9003634796240176,
-        t327,
-        math::mul_add(0.41891487047103276, t334, (-0.11771123930011526) * t332),
+        0.4015947244177938,
+        t333,
+        math::mul_add((-0.9133389886985845), t334, (-0.06733178330360207) * t335),
     );
-    let t341 = math::mul_add(
+    djd[371] = t340;
+    let t341 = math::mul_add((-0.986234434630257), t335, (-0.16535307662555715) * t333);
+    djd[408] = t341;
+    let t342 = math::mul_add(
         0.9003634796240176,
-        t331,
-        math::mul_add(0.41891487047103276, t335, (-0.11771123930011526) * t333),
+        t333,
+        math::mul_add(0.41891487047103276, t334, (-0.11771123930011526) * t335),
     );
-    let t342 = math::mul_add((-0.986234434630257), t332, (-0.16535307662555715) * t327);
-    let t343 = math::mul_add((-0.986234434630257), t333, (-0.16535307662555715) * t331);
+    djd[445] = t342;
+    let t343 = math::mul_add(
+        0.425870570179891,
+        t333,
+        math::mul_add((-0.9038665743394196), t334, 0.04073663273488348 * t335),
+    );
+    djd[482] = t343;
     let t344 = math::mul_add(
-        0.4015947244177938,
-        t327,
-        math::mul_add((-0.9133389886985845), t334, (-0.06733178330360207) * t332),
+        (-0.0893300734018831),
+        t333,
+        math::mul_add((-0.08680752899466702), t334, (-0.9922119687324148) * t335),
     );
-    let t345 = math::mul_add(
-        0.4015947244177938,
-        t331,
-        math::mul_add((-0.9133389886985845), t335, (-0.06733178330360207) * t333),
-    );
-    let t346 = math::mul_add(
-        0.900766361144919,
-        t327,
-        math::mul_add(0.4072000635106128, t334, (-0.1510234117833859) * t332),
-    );
-    let t347 = math::mul_add(
-        0.900766361144919,
-        t331,
-        math::mul_add(0.4072000635106128, t335, (-0.1510234117833859) * t333),
-    );
-    let t348 = math::mul_add(
-        0.18681771842270464,
-        t327,
-        math::mul_add(0.08562155564165215, t334, (-0.9786562671810969) * t332),
-    );
-    let t349 = math::mul_add(
-        0.18681771842270464,
-        t331,
-        math::mul_add(0.08562155564165215, t335, (-0.9786562671810969) * t333),
-    );
-    let t350 = math::mul_add(
-        0.9055432292255644,
-        t327,
-        math::mul_add(0.37124981964090104, t334, 0.20534125601139 * t332),
-    );
-    let t351 = math::mul_add(
-        0.9055432292255644,
-        t331,
-        math::mul_add(0.37124981964090104, t335, 0.20534125601139 * t333),
-    );
-    let t352 = math::mul_add(
-        0.3809076004585256,
-        t327,
-        math::mul_add((-0.9245769414311076), t334, (-0.008177975716904276) * t332),
-    );
-    let t353 = math::mul_add(
-        0.3809076004585256,
-        t331,
-        math::mul_add((-0.9245769414311076), t335, (-0.008177975716904276) * t333),
-    );
-    let t354 = math::mul_add(phi_d[17], t327, t331 * v_d[17])
-        + (math::mul_add(phi_d[16], t332, t333 * v_d[16])
-            + (math::mul_add(phi_d[15], t334, t335 * v_d[15])
-                + (math::mul_add(phi_d[14], t336, t337 * v_d[14])
-                    + (math::mul_add(phi_d[13], t338, t339 * v_d[13])
-                        + (math::mul_add(phi_d[12], t340, t341 * v_d[12])
-                            + (math::mul_add(phi_d[11], t342, t343 * v_d[11])
-                                + (math::mul_add(phi_d[10], t344, t345 * v_d[10])
-                                    + (math::mul_add(phi_d[9], t346, t347 * v_d[9])
-                                        + (math::mul_add(phi_d[8], t348, t349 * v_d[8])
-                                            + (math::mul_add(phi_d[6], t350, t351 * v_d[6])
-                                                + math::mul_add(phi_d[7], t352, t353 * v_d[7])))))))))));
-    djd[113] = t354;
-    let t355 = t4 * t67;
-    let t356 = math::sub_mul(t2 * t59, t1, t67) + math::sub_mul(t322 * t59, t1, t355);
-    let t357 = math::sub_mul(t4 * t66, t67, t10);
-    let t358 = math::mul_add(t67, t13, t1 * t66) + math::mul_add(t59, t23, t2 * t62)
-        + (math::mul_add(t59, t323, t322 * t62) + math::mul_add(t355, t13, t1 * t357));
-    let t359 = math::mul_add(t67, t17, t3 * t66);
-    let t360 = t3 * t67;
-    let t361 = math::sub_mul(t356 * t9, t6, t358) - math::sub_mul(t7 * t359, t360, t14);
-    let t362 = math::mul_add(t360, t9, t6 * t359) - math::mul_add(t356, t14, t7 * t358);
-    let t363 = math::sub_mul(t59 * t13, t1, t62);
-    let t364 = t363 + t363
-        + (math::sub_mul(t322 * t66, t67, t323) + math::sub_mul(t2 * t357, t355, t23));
-    let t365 = math::sub_mul(
-        math::sub_mul(chart[5] * t361, chart[2], t362),
+    djd[519] = t344;
+    djd[556] = t334;
+    djd[593] = t335;
+    djd[630] = t333;
+    let t345 = t14 * t15;
+    let t346 = math::sub_mul(t14 * t44, t15, t50);
+    let t347 = math::mul_add(t345, t40, t13 * t346);
+    let t348 = t13 * t345;
+    let t349 = t14 * t16;
+    let t350 = math::mul_add(t16, t50, t14 * t37);
+    let t351 = math::sub_mul(t12 * t347, t348, t41)
+        + math::sub_mul(t349 * t36, t11, t350);
+    let t352 = math::mul_add(t348, t36, t11 * t347)
+        + math::mul_add(t349, t41, t12 * t350);
+    let t353 = math::sub_mul(t14 * t346, t345, t50);
+    let t354 = math::sub_mul(
+        math::sub_mul(chart[2] * t351, chart[5], t352),
         chart[8],
-        t364,
+        t353,
     );
-    let t366 = math::sub_mul(t6 * t356, t7, t360);
-    let t367 = math::mul_add(t7, t356, t6 * t360);
-    let t368 = t1 * t59;
-    let t369 = t368 + t368 + math::mul_add(t322, t67, t2 * t355);
-    let t370 = math::sub_mul(
-        math::sub_mul(chart[5] * t366, chart[2], t367),
+    let t355 = math::mul_add(t12, t348, t11 * t349);
+    let t356 = math::sub_mul(t12 * t349, t11, t348);
+    let t357 = t14 * t345;
+    let t358 = math::sub_mul(
+        math::mul_add(chart[2], t355, chart[5] * t356),
         chart[8],
-        t369,
+        t357,
     );
-    let t371 = math::sub_mul(
-        math::sub_mul(chart[4] * t361, chart[1], t362),
+    let t359 = math::sub_mul(
+        math::sub_mul(chart[1] * t351, chart[4], t352),
         chart[7],
-        t364,
+        t353,
     );
-    let t372 = math::sub_mul(
-        math::sub_mul(chart[4] * t366, chart[1], t367),
+    let t360 = math::sub_mul(
+        math::mul_add(chart[1], t355, chart[4] * t356),
         chart[7],
-        t369,
+        t357,
     );
-    let t373 = math::sub_mul(
-        math::sub_mul(chart[3] * t361, chart[0], t362),
+    let t361 = math::sub_mul(
+        math::sub_mul(chart[0] * t351, chart[3], t352),
         chart[6],
-        t364,
+        t353,
     );
-    let t374 = math::sub_mul(
-        math::sub_mul(chart[3] * t366, chart[0], t367),
+    let t362 = math::sub_mul(
+        math::mul_add(chart[0], t355, chart[3] * t356),
         chart[6],
-        t369,
+        t357,
+    );
+    let t363 = math::mul_add(
+        (-0.0893300734018831),
+        t354,
+        math::mul_add((-0.08680752899466702), t361, (-0.9922119687324148) * t359),
+    );
+    let t364 = math::mul_add(
+        (-0.0893300734018831),
+        t358,
+        math::mul_add((-0.08680752899466702), t362, (-0.9922119687324148) * t360),
+    );
+    let t365 = math::mul_add(
+        0.425870570179891,
+        t354,
+        math::mul_add((-0.9038665743394196), t361, 0.04073663273488348 * t359),
+    );
+    let t366 = math::mul_add(
+        0.425870570179891,
+        t358,
+        math::mul_add((-0.9038665743394196), t362, 0.04073663273488348 * t360),
+    );
+    let t367 = math::mul_add(
+        0.9003634796240176,
+        t354,
+        math::mul_add(0.41891487047103276, t361, (-0.11771123930011526) * t359),
+    );
+    let t368 = math::mul_add(
+        0.9003634796240176,
+        t358,
+        math::mul_add(0.41891487047103276, t362, (-0.11771123930011526) * t360),
+    );
+    let t369 = math::mul_add((-0.986234434630257), t359, (-0.16535307662555715) * t354);
+    let t370 = math::mul_add((-0.986234434630257), t360, (-0.16535307662555715) * t358);
+    let t371 = math::mul_add(
+        0.4015947244177938,
+        t354,
+        math::mul_add((-0.9133389886985845), t361, (-0.06733178330360207) * t359),
+    );
+    let t372 = math::mul_add(
+        0.4015947244177938,
+        t358,
+        math::mul_add((-0.9133389886985845), t362, (-0.06733178330360207) * t360),
+    );
+    let t373 = math::mul_add(
+        0.900766361144919,
+        t354,
+        math::mul_add(0.4072000635106128, t361, (-0.1510234117833859) * t359),
+    );
+    let t374 = math::mul_add(
+        0.900766361144919,
+        t358,
+        math::mul_add(0.4072000635106128, t362, (-0.1510234117833859) * t360),
     );
     let t375 = math::mul_add(
-        (-0.0893300734018831),
-        t365,
-        math::mul_add((-0.08680752899466702), t373, (-0.9922119687324148) * t371),
+        0.18681771842270464,
+        t354,
+        math::mul_add(0.08562155564165215, t361, (-0.9786562671810969) * t359),
     );
     let t376 = math::mul_add(
-        (-0.0893300734018831),
-        t370,
-        math::mul_add((-0.08680752899466702), t374, (-0.9922119687324148) * t372),
+        0.18681771842270464,
+        t358,
+        math::mul_add(0.08562155564165215, t362, (-0.9786562671810969) * t360),
     );
     let t377 = math::mul_add(
-        0.425870570179891,
-        t365,
-        math::mul_add((-0.9038665743394196), t373, 0.04073663273488348 * t371),
+        0.9055432292255644,
+        t354,
+        math::mul_add(0.37124981964090104, t361, 0.20534125601139 * t359),
     );
     let t378 = math::mul_add(
-        0.425870570179891,
-        t370,
-        math::mul_add((-0.9038665743394196), t374, 0.04073663273488348 * t372),
+        0.9055432292255644,
+        t358,
+        math::mul_add(0.37124981964090104, t362, 0.20534125601139 * t360),
     );
     let t379 = math::mul_add(
-        0.9003634796240176,
-        t365,
-        math::mul_add(0.41891487047103276, t373, (-0.11771123930011526) * t371),
+        0.3809076004585256,
+        t354,
+        math::mul_add((-0.9245769414311076), t361, (-0.008177975716904276) * t359),
     );
     let t380 = math::mul_add(
-        0.9003634796240176,
-        t370,
-        math::mul_add(0.41891487047103276, t374, (-0.11771123930011526) * t372),
-    );
-    let t381 = math::mul_add((-0.986234434630257), t371, (-0.16535307662555715) * t365);
-    let t382 = math::mul_add((-0.986234434630257), t372, (-0.16535307662555715) * t370);
-    let t383 = math::mul_add(
-        0.4015947244177938,
-        t365,
-        math::mul_add((-0.9133389886985845), t373, (-0.06733178330360207) * t371),
-    );
-    let t384 = math::mul_add(
-        0.4015947244177938,
-        t370,
-        math::mul_add((-0.9133389886985845), t374, (-0.06733178330360207) * t372),
-    );
-    let t385 = math::mul_add(
-        0.900766361144919,
-        t365,
-        math::mul_add(0.4072000635106128, t373, (-0.1510234117833859) * t371),
-    );
-    let t386 = math::mul_add(
-        0.900766361144919,
-        t370,
-        math::mul_add(0.4072000635106128, t374, (-0.1510234117833859) * t372),
-    );
-    let t387 = math::mul_add(
-        0.18681771842270464,
-        t365,
-        math::mul_add(0.08562155564165215, t373, (-0.9786562671810969) * t371),
-    );
-    let t388 = math::mul_add(
-        0.18681771842270464,
-        t370,
-        math::mul_add(0.08562155564165215, t374, (-0.9786562671810969) * t372),
-    );
-    let t389 = math::mul_add(
-        0.9055432292255644,
-        t365,
-        math::mul_add(0.37124981964090104, t373, 0.20534125601139 * t371),
-    );
-    let t390 = math::mul_add(
-        0.9055432292255644,
-        t370,
-        math::mul_add(0.37124981964090104, t374, 0.20534125601139 * t372),
-    );
-    let t391 = math::mul_add(
         0.3809076004585256,
-        t365,
-        math::mul_add((-0.9245769414311076), t373, (-0.008177975716904276) * t371),
+        t358,
+        math::mul_add((-0.9245769414311076), t362, (-0.008177975716904276) * t360),
     );
-    let t392 = math::mul_add(
-        0.3809076004585256,
-        t370,
-        math::mul_add((-0.9245769414311076), t374, (-0.008177975716904276) * t372),
+    let t381 = math::mul_add(phi_d[17], t354, t358 * v_d[17])
+        + (math::mul_add(phi_d[16], t359, t360 * v_d[16])
+            + (math::mul_add(phi_d[15], t361, t362 * v_d[15])
+                + (math::mul_add(phi_d[14], t363, t364 * v_d[14])
+                    + (math::mul_add(phi_d[13], t365, t366 * v_d[13])
+                        + (math::mul_add(phi_d[12], t367, t368 * v_d[12])
+                            + (math::mul_add(phi_d[11], t369, t370 * v_d[11])
+                                + (math::mul_add(phi_d[10], t371, t372 * v_d[10])
+                                    + (math::mul_add(phi_d[9], t373, t374 * v_d[9])
+                                        + (math::mul_add(phi_d[8], t375, t376 * v_d[8])
+                                            + (math::mul_add(phi_d[6], t377, t378 * v_d[6])
+                                                + math::mul_add(phi_d[7], t379, t380 * v_d[7])))))))))));
+    djd[113] = t381;
+    let t382 = t16 * t94;
+    let t383 = math::sub_mul(t14 * t86, t13, t94) + math::sub_mul(t349 * t86, t13, t382);
+    let t384 = math::sub_mul(t16 * t93, t94, t37);
+    let t385 = math::mul_add(t94, t40, t13 * t93) + math::mul_add(t86, t50, t14 * t89)
+        + (math::mul_add(t86, t350, t349 * t89) + math::mul_add(t382, t40, t13 * t384));
+    let t386 = math::mul_add(t94, t44, t15 * t93);
+    let t387 = t15 * t94;
+    let t388 = math::sub_mul(t383 * t36, t11, t385)
+        - math::sub_mul(t12 * t386, t387, t41);
+    let t389 = math::mul_add(t387, t36, t11 * t386)
+        - math::mul_add(t383, t41, t12 * t385);
+    let t390 = math::sub_mul(t86 * t40, t13, t89);
+    let t391 = t390 + t390
+        + (math::sub_mul(t349 * t93, t94, t350) + math::sub_mul(t14 * t384, t382, t50));
+    let t392 = math::sub_mul(
+        math::sub_mul(chart[5] * t388, chart[2], t389),
+        chart[8],
+        t391,
     );
-    let t393 = math::mul_add(phi_d[17], t365, t370 * v_d[17])
-        + (math::mul_add(phi_d[16], t371, t372 * v_d[16])
-            + (math::mul_add(phi_d[15], t373, t374 * v_d[15])
-                + (math::mul_add(phi_d[14], t375, t376 * v_d[14])
-                    + (math::mul_add(phi_d[13], t377, t378 * v_d[13])
-                        + (math::mul_add(phi_d[12], t379, t380 * v_d[12])
-                            + (math::mul_add(phi_d[11], t381, t382 * v_d[11])
-                                + (math::mul_add(phi_d[10], t383, t384 * v_d[10])
-                                    + (math::mul_add(phi_d[9], t385, t386 * v_d[9])
-                                        + (math::mul_add(phi_d[8], t387, t388 * v_d[8])
-                                            + (math::mul_add(phi_d[6], t389, t390 * v_d[6])
-                                                + math::mul_add(phi_d[7], t391, t392 * v_d[7])))))))))));
-    djd[150] = t393;
-    let t394 = math::sub_mul(t322 * t13, t1, t323);
-    let t395 = math::sub_mul(t2 * t13, t1, t23) + t394;
-    let t396 = t1 * t322;
-    let t397 = math::mul_add(t2, t1, t396);
-    let t398 = math::mul_add(t108, t395, t397 * t109)
-        + math::sub_mul(t106 * t319, t318, t107);
-    let t399 = math::sub_mul(t106 * t395, t397, t107)
-        - math::mul_add(t108, t319, t318 * t109);
-    let t400 = math::mul_add(chart[2], t398, chart[5] * t399);
-    let t401 = math::mul_add(t397, t108, t318 * t106);
-    let t402 = math::sub_mul(t397 * t106, t318, t108);
-    let t403 = math::mul_add(chart[2], t401, chart[5] * t402);
-    let t404 = math::mul_add(chart[1], t398, chart[4] * t399);
-    let t405 = math::mul_add(chart[1], t401, chart[4] * t402);
-    let t406 = math::mul_add(chart[0], t398, chart[3] * t399);
-    let t407 = math::mul_add(chart[0], t401, chart[3] * t402);
-    let t408 = math::mul_add(
+    let t393 = math::sub_mul(t11 * t383, t12, t387);
+    let t394 = math::mul_add(t12, t383, t11 * t387);
+    let t395 = t13 * t86;
+    let t396 = t395 + t395 + math::mul_add(t349, t94, t14 * t382);
+    let t397 = math::sub_mul(
+        math::sub_mul(chart[5] * t393, chart[2], t394),
+        chart[8],
+        t396,
+    );
+    let t398 = math::sub_mul(
+        math::sub_mul(chart[4] * t388, chart[1], t389),
+        chart[7],
+        t391,
+    );
+    let t399 = math::sub_mul(
+        math::sub_mul(chart[4] * t393, chart[1], t394),
+        chart[7],
+        t396,
+    );
+    let t400 = math::sub_mul(
+        math::sub_mul(chart[3] * t388, chart[0], t389),
+        chart[6],
+        t391,
+    );
+    let t401 = math::sub_mul(
+        math::sub_mul(chart[3] * t393, chart[0], t394),
+        chart[6],
+        t396,
+    );
+    let t402 = math::mul_add(
         (-0.0893300734018831),
-        t400,
-        math::mul_add((-0.08680752899466702), t406, (-0.9922119687324148) * t404),
+        t392,
+        math::mul_add((-0.08680752899466702), t400, (-0.9922119687324148) * t398),
     );
-    let t409 = math::mul_add(
+    let t403 = math::mul_add(
         (-0.0893300734018831),
-        t403,
-        math::mul_add((-0.08680752899466702), t407, (-0.9922119687324148) * t405),
+        t397,
+        math::mul_add((-0.08680752899466702), t401, (-0.9922119687324148) * t399),
     );
-    let t410 = math::mul_add(
+    let t404 = math::mul_add(
         0.425870570179891,
-        t400,
-        math::mul_add((-0.9038665743394196), t406, 0.04073663273488348 * t404),
+        t392,
+        math::mul_add((-0.9038665743394196), t400, 0.04073663273488348 * t398),
+    );
+    let t405 = math::mul_add(
+        0.425870570179891,
+        t397,
+        math::mul_add((-0.9038665743394196), t401, 0.04073663273488348 * t399),
+    );
+    let t406 = math::mul_add(
+        0.9003634796240176,
+        t392,
+        math::mul_add(0.41891487047103276, t400, (-0.11771123930011526) * t398),
+    );
+    let t407 = math::mul_add(
+        0.9003634796240176,
+        t397,
+        math::mul_add(0.41891487047103276, t401, (-0.11771123930011526) * t399),
+    );
+    let t408 = math::mul_add((-0.986234434630257), t398, (-0.16535307662555715) * t392);
+    let t409 = math::mul_add((-0.986234434630257), t399, (-0.16535307662555715) * t397);
+    let t410 = math::mul_add(
+        0.4015947244177938,
+        t392,
+        math::mul_add((-0.9133389886985845), t400, (-0.06733178330360207) * t398),
     );
     let t411 = math::mul_add(
-        0.425870570179891,
-        t403,
-        math::mul_add((-0.9038665743394196), t407, 0.04073663273488348 * t405),
+        0.4015947244177938,
+        t397,
+        math::mul_add((-0.9133389886985845), t401, (-0.06733178330360207) * t399),
     );
     let t412 = math::mul_add(
-        0.9003634796240176,
-        t400,
-        math::mul_add(0.41891487047103276, t406, (-0.11771123930011526) * t404),
+        0.900766361144919,
+        t392,
+        math::mul_add(0.4072000635106128, t400, (-0.1510234117833859) * t398),
     );
     let t413 = math::mul_add(
-        0.9003634796240176,
-        t403,
-        math::mul_add(0.41891487047103276, t407, (-0.11771123930011526) * t405),
+        0.900766361144919,
+        t397,
+        math::mul_add(0.4072000635106128, t401, (-0.1510234117833859) * t399),
     );
-    let t414 = math::mul_add((-0.986234434630257), t404, (-0.16535307662555715) * t400);
-    let t415 = math::mul_add((-0.986234434630257), t405, (-0.16535307662555715) * t403);
+    let t414 = math::mul_add(
+        0.18681771842270464,
+        t392,
+        math::mul_add(0.08562155564165215, t400, (-0.9786562671810969) * t398),
+    );
+    let t415 = math::mul_add(
+        0.18681771842270464,
+        t397,
+        math::mul_add(0.08562155564165215, t401, (-0.9786562671810969) * t399),
+    );
     let t416 = math::mul_add(
-        0.4015947244177938,
-        t400,
-        math::mul_add((-0.9133389886985845), t406, (-0.06733178330360207) * t404),
+        0.9055432292255644,
+        t392,
+        math::mul_add(0.37124981964090104, t400, 0.20534125601139 * t398),
     );
     let t417 = math::mul_add(
-        0.4015947244177938,
-        t403,
-        math::mul_add((-0.9133389886985845), t407, (-0.06733178330360207) * t405),
+        0.9055432292255644,
+        t397,
+        math::mul_add(0.37124981964090104, t401, 0.20534125601139 * t399),
     );
     let t418 = math::mul_add(
-        0.900766361144919,
-        t400,
-        math::mul_add(0.4072000635106128, t406, (-0.1510234117833859) * t404),
+        0.3809076004585256,
+        t392,
+        math::mul_add((-0.9245769414311076), t400, (-0.008177975716904276) * t398),
     );
     let t419 = math::mul_add(
-        0.900766361144919,
-        t403,
-        math::mul_add(0.4072000635106128, t407, (-0.1510234117833859) * t405),
-    );
-    let t420 = math::mul_add(
-        0.18681771842270464,
-        t400,
-        math::mul_add(0.08562155564165215, t406, (-0.9786562671810969) * t404),
-    );
-    let t421 = math::mul_add(
-        0.18681771842270464,
-        t403,
-        math::mul_add(0.08562155564165215, t407, (-0.9786562671810969) * t405),
-    );
-    let t422 = math::mul_add(
-        0.9055432292255644,
-        t400,
-        math::mul_add(0.37124981964090104, t406, 0.20534125601139 * t404),
-    );
-    let t423 = math::mul_add(
-        0.9055432292255644,
-        t403,
-        math::mul_add(0.37124981964090104, t407, 0.20534125601139 * t405),
-    );
-    let t424 = math::mul_add(
         0.3809076004585256,
-        t400,
-        math::mul_add((-0.9245769414311076), t406, (-0.008177975716904276) * t404),
+        t397,
+        math::mul_add((-0.9245769414311076), t401, (-0.008177975716904276) * t399),
     );
-    let t425 = math::mul_add(
-        0.3809076004585256,
-        t403,
-        math::mul_add((-0.9245769414311076), t407, (-0.008177975716904276) * t405),
+    let t420 = math::mul_add(phi_d[17], t392, t397 * v_d[17])
+        + (math::mul_add(phi_d[16], t398, t399 * v_d[16])
+            + (math::mul_add(phi_d[15], t400, t401 * v_d[15])
+                + (math::mul_add(phi_d[14], t402, t403 * v_d[14])
+                    + (math::mul_add(phi_d[13], t404, t405 * v_d[13])
+                        + (math::mul_add(phi_d[12], t406, t407 * v_d[12])
+                            + (math::mul_add(phi_d[11], t408, t409 * v_d[11])
+                                + (math::mul_add(phi_d[10], t410, t411 * v_d[10])
+                                    + (math::mul_add(phi_d[9], t412, t413 * v_d[9])
+                                        + (math::mul_add(phi_d[8], t414, t415 * v_d[8])
+                                            + (math::mul_add(phi_d[6], t416, t417 * v_d[6])
+                                                + math::mul_add(phi_d[7], t418, t419 * v_d[7])))))))))));
+    djd[150] = t420;
+    let t421 = math::sub_mul(t349 * t40, t13, t350);
+    let t422 = math::sub_mul(t14 * t40, t13, t50) + t421;
+    let t423 = t13 * t349;
+    let t424 = math::mul_add(t14, t13, t423);
+    let t425 = math::mul_add(t135, t422, t424 * t136)
+        + math::sub_mul(t133 * t346, t345, t134);
+    let t426 = math::sub_mul(t133 * t422, t424, t134)
+        - math::mul_add(t135, t346, t345 * t136);
+    let t427 = math::mul_add(chart[2], t425, chart[5] * t426);
+    let t428 = math::mul_add(t424, t135, t345 * t133);
+    let t429 = math::sub_mul(t424 * t133, t345, t135);
+    let t430 = math::mul_add(chart[2], t428, chart[5] * t429);
+    let t431 = math::mul_add(chart[1], t425, chart[4] * t426);
+    let t432 = math::mul_add(chart[1], t428, chart[4] * t429);
+    let t433 = math::mul_add(chart[0], t425, chart[3] * t426);
+    let t434 = math::mul_add(chart[0], t428, chart[3] * t429);
+    let t435 = math::mul_add(
+        (-0.0893300734018831),
+        t427,
+        math::mul_add((-0.08680752899466702), t433, (-0.9922119687324148) * t431),
     );
-    let t426 = math::mul_add(phi_d[17], t400, t403 * v_d[17])
-        + (math::mul_add(phi_d[16], t404, t405 * v_d[16])
-            + (math::mul_add(phi_d[15], t406, t407 * v_d[15])
-                + (math::mul_add(phi_d[14], t408, t409 * v_d[14])
-                    + (math::mul_add(phi_d[13], t410, t411 * v_d[13])
-                        + (math::mul_add(phi_d[12], t412, t413 * v_d[12])
-                            + (math::mul_add(phi_d[11], t414, t415 * v_d[11])
-                                + (math::mul_add(phi_d[10], t416, t417 * v_d[10])
-                                    + (math::mul_add(phi_d[9], t418, t419 * v_d[9])
-                                        + (math::mul_add(phi_d[8], t420, t421 * v_d[8])
-                                            + (math::mul_add(phi_d[6], t422, t423 * v_d[6])
-                                                + math::mul_add(phi_d[7], t424, t425 * v_d[7])))))))))));
-    djd[187] = t426;
-    let t427 = math::mul_add(t318, t9, t6 * t319);
-    let t428 = t427 - math::sub_mul(t7 * t395, t397, t14);
-    let t429 = math::sub_mul(t7 * t319, t318, t14);
-    let t430 = math::mul_add(t397, t9, t6 * t395) + t429;
-    let t431 = t1 * t13;
-    let t432 = math::mul_add(t322, t23, t2 * t323);
-    let t433 = t431 + t431 + t432;
-    let t434 = math::sub_mul(
-        math::mul_add(chart[2], t428, chart[5] * t430),
-        chart[8],
-        t433,
-    );
-    let t435 = math::sub_mul(
-        math::mul_add(chart[0], t428, chart[3] * t430),
-        chart[6],
-        t433,
-    );
-    let t436 = math::sub_mul(
-        math::mul_add(chart[1], t428, chart[4] * t430),
-        chart[7],
-        t433,
+    let t436 = math::mul_add(
+        (-0.0893300734018831),
+        t430,
+        math::mul_add((-0.08680752899466702), t434, (-0.9922119687324148) * t432),
     );
     let t437 = math::mul_add(
-        0.9055432292255644,
-        t434,
-        math::mul_add(0.37124981964090104, t435, 0.20534125601139 * t436),
-    );
-    djd[224] = t437;
-    let t438 = math::mul_add(
-        0.3809076004585256,
-        t434,
-        math::mul_add((-0.9245769414311076), t435, (-0.008177975716904276) * t436),
-    );
-    djd[261] = t438;
-    let t439 = math::mul_add(
-        0.18681771842270464,
-        t434,
-        math::mul_add(0.08562155564165215, t435, (-0.9786562671810969) * t436),
-    );
-    djd[298] = t439;
-    let t440 = math::mul_add(
-        0.900766361144919,
-        t434,
-        math::mul_add(0.4072000635106128, t435, (-0.1510234117833859) * t436),
-    );
-    djd[335] = t440;
-    let t441 = math::mul_add(
-        0.4015947244177938,
-        t434,
-        math::mul_add((-0.9133389886985845), t435, (-0.06733178330360207) * t436),
-    );
-    djd[372] = t441;
-    let t442 = math::mul_add((-0.986234434630257), t436, (-0.16535307662555715) * t434);
-    djd[409] = t442;
-    let t443 = math::mul_add(
-        0.9003634796240176,
-        t434,
-        math::mul_add(0.41891487047103276, t435, (-0.11771123930011526) * t436),
-    );
-    djd[446] = t443;
-    let t444 = math::mul_add(
         0.425870570179891,
-        t434,
-        math::mul_add((-0.9038665743394196), t435, 0.04073663273488348 * t436),
+        t427,
+        math::mul_add((-0.9038665743394196), t433, 0.04073663273488348 * t431),
     );
-    djd[483] = t444;
+    let t438 = math::mul_add(
+        0.425870570179891,
+        t430,
+        math::mul_add((-0.9038665743394196), t434, 0.04073663273488348 * t432),
+    );
+    let t439 = math::mul_add(
+        0.9003634796240176,
+        t427,
+        math::mul_add(0.41891487047103276, t433, (-0.11771123930011526) * t431),
+    );
+    let t440 = math::mul_add(
+        0.9003634796240176,
+        t430,
+        math::mul_add(0.41891487047103276, t434, (-0.11771123930011526) * t432),
+    );
+    let t441 = math::mul_add((-0.986234434630257), t431, (-0.16535307662555715) * t427);
+    let t442 = math::mul_add((-0.986234434630257), t432, (-0.16535307662555715) * t430);
+    let t443 = math::mul_add(
+        0.4015947244177938,
+        t427,
+        math::mul_add((-0.9133389886985845), t433, (-0.06733178330360207) * t431),
+    );
+    let t444 = math::mul_add(
+        0.4015947244177938,
+        t430,
+        math::mul_add((-0.9133389886985845), t434, (-0.06733178330360207) * t432),
+    );
     let t445 = math::mul_add(
-        (-0.0893300734018831),
-        t434,
-        math::mul_add((-0.08680752899466702), t435, (-0.9922119687324148) * t436),
+        0.900766361144919,
+        t427,
+        math::mul_add(0.4072000635106128, t433, (-0.1510234117833859) * t431),
     );
-    djd[520] = t445;
-    djd[557] = t435;
-    djd[594] = t436;
-    djd[631] = t434;
-    djd[3] = t58;
-    djd[40] = t211;
-    djd[77] = t354;
-    let t446 = t2 * t322;
-    let t447 = math::sub_mul(t446, t1, t1);
-    let t448 = t6 * t318;
-    let t449 = math::sub_mul(t448, t7, t397);
-    let t450 = t7 * t318;
-    let t451 = math::mul_add(t6, t397, t450);
+    let t446 = math::mul_add(
+        0.900766361144919,
+        t430,
+        math::mul_add(0.4072000635106128, t434, (-0.1510234117833859) * t432),
+    );
+    let t447 = math::mul_add(
+        0.18681771842270464,
+        t427,
+        math::mul_add(0.08562155564165215, t433, (-0.9786562671810969) * t431),
+    );
+    let t448 = math::mul_add(
+        0.18681771842270464,
+        t430,
+        math::mul_add(0.08562155564165215, t434, (-0.9786562671810969) * t432),
+    );
+    let t449 = math::mul_add(
+        0.9055432292255644,
+        t427,
+        math::mul_add(0.37124981964090104, t433, 0.20534125601139 * t431),
+    );
+    let t450 = math::mul_add(
+        0.9055432292255644,
+        t430,
+        math::mul_add(0.37124981964090104, t434, 0.20534125601139 * t432),
+    );
+    let t451 = math::mul_add(
+        0.3809076004585256,
+        t427,
+        math::mul_add((-0.9245769414311076), t433, (-0.008177975716904276) * t431),
+    );
     let t452 = math::mul_add(
-        t447,
-        chart[6],
-        math::mul_add(t449, chart[0], t451 * chart[3]),
+        0.3809076004585256,
+        t430,
+        math::mul_add((-0.9245769414311076), t434, (-0.008177975716904276) * t432),
     );
-    let t453 = (-75.237138562397) - math::add_mul(phi_d[2], t452, (-44.0));
-    let t454 = math::mul_sub(t7, t396, t448);
-    let t455 = math::add_mul(t450, t6, t396);
-    let t456 = math::sub_mul(
-        math::sub_mul(chart[2] * t454, chart[5], t455),
-        t446,
+    let t453 = math::mul_add(phi_d[17], t427, t430 * v_d[17])
+        + (math::mul_add(phi_d[16], t431, t432 * v_d[16])
+            + (math::mul_add(phi_d[15], t433, t434 * v_d[15])
+                + (math::mul_add(phi_d[14], t435, t436 * v_d[14])
+                    + (math::mul_add(phi_d[13], t437, t438 * v_d[13])
+                        + (math::mul_add(phi_d[12], t439, t440 * v_d[12])
+                            + (math::mul_add(phi_d[11], t441, t442 * v_d[11])
+                                + (math::mul_add(phi_d[10], t443, t444 * v_d[10])
+                                    + (math::mul_add(phi_d[9], t445, t446 * v_d[9])
+                                        + (math::mul_add(phi_d[8], t447, t448 * v_d[8])
+                                            + (math::mul_add(phi_d[6], t449, t450 * v_d[6])
+                                                + math::mul_add(phi_d[7], t451, t452 * v_d[7])))))))))));
+    djd[187] = t453;
+    let t454 = math::mul_add(t345, t36, t11 * t346);
+    let t455 = t454 - math::sub_mul(t12 * t422, t424, t41);
+    let t456 = math::sub_mul(t12 * t346, t345, t41);
+    let t457 = math::mul_add(t424, t36, t11 * t422) + t456;
+    let t458 = t13 * t40;
+    let t459 = math::mul_add(t349, t50, t14 * t350);
+    let t460 = t458 + t458 + t459;
+    let t461 = math::sub_mul(
+        math::mul_add(chart[2], t455, chart[5] * t457),
         chart[8],
+        t460,
     );
-    let t457 = (-44.0) * t335;
-    let t458 = t331 * t457;
-    let t459 = math::mul_add(
-        t447,
-        chart[8],
-        math::mul_add(t449, chart[2], t451 * chart[5]),
-    );
-    let t460 = math::sub_mul(
-        math::sub_mul(chart[0] * t454, chart[3], t455),
-        t446,
+    let t462 = math::sub_mul(
+        math::mul_add(chart[0], t455, chart[3] * t457),
         chart[6],
+        t460,
     );
-    let t461 = (-44.0) * t460;
-    let t462 = t2 * t179;
-    let t463 = math::mul_add(t1, t213, t462);
-    let t464 = t6 * t174;
-    let t465 = math::mul_add(t7, t267, t464);
-    let t466 = t7 * t174;
-    let t467 = math::sub_mul(t466, t6, t267);
+    let t463 = math::sub_mul(
+        math::mul_add(chart[1], t455, chart[4] * t457),
+        chart[7],
+        t460,
+    );
+    let t464 = math::mul_add(
+        0.9055432292255644,
+        t461,
+        math::mul_add(0.37124981964090104, t462, 0.20534125601139 * t463),
+    );
+    djd[224] = t464;
+    let t465 = math::mul_add(
+        0.3809076004585256,
+        t461,
+        math::mul_add((-0.9245769414311076), t462, (-0.008177975716904276) * t463),
+    );
+    djd[261] = t465;
+    let t466 = math::mul_add(
+        0.18681771842270464,
+        t461,
+        math::mul_add(0.08562155564165215, t462, (-0.9786562671810969) * t463),
+    );
+    djd[298] = t466;
+    let t467 = math::mul_add(
+        0.900766361144919,
+        t461,
+        math::mul_add(0.4072000635106128, t462, (-0.1510234117833859) * t463),
+    );
+    djd[335] = t467;
     let t468 = math::mul_add(
-        t463,
-        chart[6],
-        math::mul_add(t465, chart[0], t467 * chart[3]),
+        0.4015947244177938,
+        t461,
+        math::mul_add((-0.9133389886985845), t462, (-0.06733178330360207) * t463),
     );
-    let t469 = (-4.395150855019) - math::add_mul(phi_d[1], t468, (-44.0));
-    let t470 = math::mul_sub(t7, t266, t464);
-    let t471 = math::add_mul(t466, t6, t266);
-    let t472 = math::sub_mul(
-        math::sub_mul(chart[2] * t470, chart[5], t471),
-        t462,
+    djd[372] = t468;
+    let t469 = math::mul_add((-0.986234434630257), t463, (-0.16535307662555715) * t461);
+    djd[409] = t469;
+    let t470 = math::mul_add(
+        0.9003634796240176,
+        t461,
+        math::mul_add(0.41891487047103276, t462, (-0.11771123930011526) * t463),
+    );
+    djd[446] = t470;
+    let t471 = math::mul_add(
+        0.425870570179891,
+        t461,
+        math::mul_add((-0.9038665743394196), t462, 0.04073663273488348 * t463),
+    );
+    djd[483] = t471;
+    let t472 = math::mul_add(
+        (-0.0893300734018831),
+        t461,
+        math::mul_add((-0.08680752899466702), t462, (-0.9922119687324148) * t463),
+    );
+    djd[520] = t472;
+    djd[557] = t462;
+    djd[594] = t463;
+    djd[631] = t461;
+    djd[3] = t85;
+    djd[40] = t238;
+    djd[77] = t381;
+    let t473 = t14 * t349;
+    let t474 = math::sub_mul(t473, t13, t13);
+    let t475 = t11 * t345;
+    let t476 = math::sub_mul(t475, t12, t424);
+    let t477 = t12 * t345;
+    let t478 = math::mul_add(t11, t424, t477);
+    let t479 = math::mul_add(
+        t474,
+        chart[6],
+        math::mul_add(t476, chart[0], t478 * chart[3]),
+    );
+    let t480 = (-75.237138562397) - math::add_mul(phi_d[2], t479, (-44.0));
+    let t481 = math::mul_sub(t12, t423, t475);
+    let t482 = math::add_mul(t477, t11, t423);
+    let t483 = math::sub_mul(
+        math::sub_mul(chart[2] * t481, chart[5], t482),
+        t473,
         chart[8],
     );
-    let t473 = (-44.0) * t192;
-    let t474 = t188 * t473;
-    let t475 = math::mul_add(
-        t463,
+    let t484 = (-44.0) * t362;
+    let t485 = t358 * t484;
+    let t486 = math::mul_add(
+        t474,
         chart[8],
-        math::mul_add(t465, chart[2], t467 * chart[5]),
+        math::mul_add(t476, chart[2], t478 * chart[5]),
     );
-    let t476 = math::sub_mul(
-        math::sub_mul(chart[0] * t470, chart[3], t471),
-        t462,
+    let t487 = math::sub_mul(
+        math::sub_mul(chart[0] * t481, chart[3], t482),
+        t473,
         chart[6],
     );
-    let t477 = (-44.0) * t476;
-    let t478 = (-44.0) * t39;
-    let t479 = t35 * t478;
-    let t480 = t2 * t25;
-    let t481 = math::mul_add(t1, t65, t480);
-    let t482 = math::mul_add(t7, t122, t6 * t118);
-    let t483 = math::sub_mul(t7 * t118, t6, t122);
-    let t484 = math::mul_add(
-        t481,
+    let t488 = (-44.0) * t487;
+    let t489 = t14 * t206;
+    let t490 = math::mul_add(t13, t240, t489);
+    let t491 = t11 * t201;
+    let t492 = math::mul_add(t12, t294, t491);
+    let t493 = t12 * t201;
+    let t494 = math::sub_mul(t493, t11, t294);
+    let t495 = math::mul_add(
+        t490,
         chart[6],
-        math::mul_add(t482, chart[0], t483 * chart[3]),
+        math::mul_add(t492, chart[0], t494 * chart[3]),
     );
-    let t485 = math::add_mul(phi_d[0], t484, (-44.0));
-    let t486 = math::mul_add(t7, t121, t6 * t22);
-    let t487 = math::sub_mul(t7 * t22, t6, t121);
-    let t488 = math::sub_mul(
-        math::mul_add(chart[2], t486, chart[5] * t487),
-        t480,
+    let t496 = (-4.395150855019) - math::add_mul(phi_d[1], t495, (-44.0));
+    let t497 = math::mul_sub(t12, t293, t491);
+    let t498 = math::add_mul(t493, t11, t293);
+    let t499 = math::sub_mul(
+        math::sub_mul(chart[2] * t497, chart[5], t498),
+        t489,
         chart[8],
     );
-    let t489 = math::mul_add(
-        t481,
+    let t500 = (-44.0) * t219;
+    let t501 = t215 * t500;
+    let t502 = math::mul_add(
+        t490,
         chart[8],
-        math::mul_add(t482, chart[2], t483 * chart[5]),
+        math::mul_add(t492, chart[2], t494 * chart[5]),
     );
-    let t490 = math::sub_mul(
-        math::mul_add(chart[0], t486, chart[3] * t487),
-        t480,
+    let t503 = math::sub_mul(
+        math::sub_mul(chart[0] * t497, chart[3], t498),
+        t489,
         chart[6],
     );
-    let t491 = (-44.0) * t490;
-    let t492 = math::sub_mul(t7 * t394, t396, t14) - t427;
-    let t493 = t429 + math::mul_add(t396, t9, t6 * t394);
-    let t494 = math::mul_add(
-        chart[8],
-        t432,
-        math::sub_mul(chart[2] * t492, chart[5], t493),
-    );
-    let t495 = math::add_mul(v_d[2], (-44.0), t435);
-    let t496 = (-44.0) * t334;
-    let t497 = math::mul_add(t457, t327, t331 * t496);
-    let t498 = math::mul_add(
+    let t504 = (-44.0) * t503;
+    let t505 = (-44.0) * t66;
+    let t506 = t62 * t505;
+    let t507 = t14 * t52;
+    let t508 = math::mul_add(t13, t92, t507);
+    let t509 = math::mul_add(t12, t149, t11 * t145);
+    let t510 = math::sub_mul(t12 * t145, t11, t149);
+    let t511 = math::mul_add(
+        t508,
         chart[6],
-        t432,
-        math::sub_mul(chart[0] * t492, chart[3], t493),
+        math::mul_add(t509, chart[0], t510 * chart[3]),
     );
-    let t499 = (-44.0) * t498;
-    let t500 = math::sub_mul(t7 * t264, t266, t14) - t302;
-    let t501 = t304 + math::mul_add(t266, t9, t6 * t264);
-    let t502 = math::sub_mul(
-        math::sub_mul(chart[2] * t500, chart[5], t501),
+    let t512 = math::add_mul(phi_d[0], t511, (-44.0));
+    let t513 = math::mul_add(t12, t148, t11 * t49);
+    let t514 = math::sub_mul(t12 * t49, t11, t148);
+    let t515 = math::sub_mul(
+        math::mul_add(chart[2], t513, chart[5] * t514),
+        t507,
         chart[8],
-        t300,
     );
-    let t503 = math::add_mul(v_d[1], (-44.0), t307);
-    let t504 = (-44.0) * t191;
-    let t505 = math::mul_add(t473, t184, t188 * t504);
-    let t506 = math::sub_mul(
-        math::sub_mul(chart[0] * t500, chart[3], t501),
-        chart[6],
-        t300,
-    );
-    let t507 = (-44.0) * t506;
-    let t508 = (-44.0) * t38;
-    let t509 = math::mul_add(t478, t31, t35 * t508);
-    let t510 = math::add_mul(v_d[0], (-44.0), t162);
-    let t511 = math::sub_mul(t7 * t123, t121, t14) + math::mul_add(t22, t9, t6 * t19);
-    let t512 = math::sub_mul(t7 * t19, t22, t14) - math::mul_add(t121, t9, t6 * t123);
-    let t513 = math::sub_mul(
-        math::mul_add(chart[2], t511, chart[5] * t512),
+    let t516 = math::mul_add(
+        t508,
         chart[8],
-        t157,
+        math::mul_add(t509, chart[2], t510 * chart[5]),
     );
-    let t514 = math::sub_mul(
-        math::mul_add(chart[0], t511, chart[3] * t512),
+    let t517 = math::sub_mul(
+        math::mul_add(chart[0], t513, chart[3] * t514),
+        t507,
         chart[6],
-        t157,
     );
-    let t515 = (-44.0) * t514;
-    let t516 = math::sub_mul(
-        math::sub_mul(chart[1] * t454, chart[4], t455),
-        t446,
-        chart[7],
-    );
-    let t517 = t333 * t457;
-    let t518 = math::mul_add(
-        t447,
-        chart[7],
-        math::mul_add(t449, chart[1], t451 * chart[4]),
-    );
-    let t519 = math::sub_mul(
-        math::sub_mul(chart[1] * t470, chart[4], t471),
-        t462,
-        chart[7],
-    );
-    let t520 = t190 * t473;
+    let t518 = (-44.0) * t517;
+    let t519 = math::sub_mul(t12 * t421, t423, t41) - t454;
+    let t520 = t456 + math::mul_add(t423, t36, t11 * t421);
     let t521 = math::mul_add(
-        t463,
-        chart[7],
-        math::mul_add(t465, chart[1], t467 * chart[4]),
+        chart[8],
+        t459,
+        math::sub_mul(chart[2] * t519, chart[5], t520),
     );
-    let t522 = t37 * t478;
-    let t523 = math::sub_mul(
-        math::mul_add(chart[1], t486, chart[4] * t487),
-        t480,
-        chart[7],
-    );
-    let t524 = math::mul_add(
-        t481,
-        chart[7],
-        math::mul_add(t482, chart[1], t483 * chart[4]),
-    );
+    let t522 = math::add_mul(v_d[2], (-44.0), t462);
+    let t523 = (-44.0) * t361;
+    let t524 = math::mul_add(t484, t354, t358 * t523);
     let t525 = math::mul_add(
-        chart[7],
-        t432,
-        math::sub_mul(chart[1] * t492, chart[4], t493),
+        chart[6],
+        t459,
+        math::sub_mul(chart[0] * t519, chart[3], t520),
     );
-    let t526 = math::mul_add(t457, t332, t333 * t496);
-    let t527 = math::sub_mul(
-        math::sub_mul(chart[1] * t500, chart[4], t501),
-        chart[7],
-        t300,
+    let t526 = (-44.0) * t525;
+    let t527 = math::sub_mul(t12 * t291, t293, t41) - t329;
+    let t528 = t331 + math::mul_add(t293, t36, t11 * t291);
+    let t529 = math::sub_mul(
+        math::sub_mul(chart[2] * t527, chart[5], t528),
+        chart[8],
+        t327,
     );
-    let t528 = math::mul_add(t473, t189, t190 * t504);
-    let t529 = math::mul_add(t478, t36, t37 * t508);
-    let t530 = math::sub_mul(
-        math::mul_add(chart[1], t511, chart[4] * t512),
-        chart[7],
-        t157,
+    let t530 = math::add_mul(v_d[1], (-44.0), t334);
+    let t531 = (-44.0) * t218;
+    let t532 = math::mul_add(t500, t211, t215 * t531);
+    let t533 = math::sub_mul(
+        math::sub_mul(chart[0] * t527, chart[3], t528),
+        chart[6],
+        t327,
     );
-    let t531 = t335 * t457;
-    let t532 = t192 * t473;
-    let t533 = t39 * t478;
-    let t534 = math::mul_add(t457, t334, t335 * t496);
-    let t535 = math::mul_add(t473, t191, t192 * t504);
-    let t536 = math::mul_add(t478, t38, t39 * t508);
-    let t537 = 0.089449309011 + phi_d[33];
-    let (t538, t539) = math::sin_cos(t537);
-    let t540 = 1.39413692273 + phi_d[34];
-    let (t541, t542) = math::sin_cos(t540);
-    let t543 = t539 * t542;
-    let t544 = 55.0 * t543;
-    let t545 = t539 * t541;
-    let t546 = 0.652820854871 + phi_d[35];
-    let (t547, t548) = math::sin_cos(t546);
-    let t549 = t545 * t547;
-    let t550 = t543 * t548;
-    let t551 = t549 - t550;
-    let t552 = math::mul_add(t543, t547, t545 * t548);
-    let t553 = t547 * t552;
-    let t554 = math::mul_add(t548, t551, t553);
-    let t555 = math::add_mul(
-        math::add_mul((-114.043545) - t544, 25.0, t551),
-        t554,
+    let t534 = (-44.0) * t533;
+    let t535 = (-44.0) * t65;
+    let t536 = math::mul_add(t505, t58, t62 * t535);
+    let t537 = math::add_mul(v_d[0], (-44.0), t189);
+    let t538 = math::sub_mul(t12 * t150, t148, t41) + math::mul_add(t49, t36, t11 * t46);
+    let t539 = math::sub_mul(t12 * t46, t49, t41) - math::mul_add(t148, t36, t11 * t150);
+    let t540 = math::sub_mul(
+        math::mul_add(chart[2], t538, chart[5] * t539),
+        chart[8],
+        t184,
+    );
+    let t541 = math::sub_mul(
+        math::mul_add(chart[0], t538, chart[3] * t539),
+        chart[6],
+        t184,
+    );
+    let t542 = (-44.0) * t541;
+    let t543 = math::sub_mul(
+        math::sub_mul(chart[1] * t481, chart[4], t482),
+        t473,
+        chart[7],
+    );
+    let t544 = t360 * t484;
+    let t545 = math::mul_add(
+        t474,
+        chart[7],
+        math::mul_add(t476, chart[1], t478 * chart[4]),
+    );
+    let t546 = math::sub_mul(
+        math::sub_mul(chart[1] * t497, chart[4], t498),
+        t489,
+        chart[7],
+    );
+    let t547 = t217 * t500;
+    let t548 = math::mul_add(
+        t490,
+        chart[7],
+        math::mul_add(t492, chart[1], t494 * chart[4]),
+    );
+    let t549 = t64 * t505;
+    let t550 = math::sub_mul(
+        math::mul_add(chart[1], t513, chart[4] * t514),
+        t507,
+        chart[7],
+    );
+    let t551 = math::mul_add(
+        t508,
+        chart[7],
+        math::mul_add(t509, chart[1], t510 * chart[4]),
+    );
+    let t552 = math::mul_add(
+        chart[7],
+        t459,
+        math::sub_mul(chart[1] * t519, chart[4], t520),
+    );
+    let t553 = math::mul_add(t484, t359, t360 * t523);
+    let t554 = math::sub_mul(
+        math::sub_mul(chart[1] * t527, chart[4], t528),
+        chart[7],
+        t327,
+    );
+    let t555 = math::mul_add(t500, t216, t217 * t531);
+    let t556 = math::mul_add(t505, t63, t64 * t535);
+    let t557 = math::sub_mul(
+        math::mul_add(chart[1], t538, chart[4] * t539),
+        chart[7],
+        t184,
+    );
+    let t558 = t362 * t484;
+    let t559 = t219 * t500;
+    let t560 = t66 * t505;
+    let t561 = math::mul_add(t484, t361, t362 * t523);
+    let t562 = math::mul_add(t500, t218, t219 * t531);
+    let t563 = math::mul_add(t505, t65, t66 * t535);
+    let t564 = t30 * t32;
+    let t565 = 55.0 * t564;
+    let t566 = t30 * t31;
+    let t567 = t566 * t33;
+    let t568 = t564 * t34;
+    let t569 = t567 - t568;
+    let t570 = math::mul_add(t564, t33, t566 * t34);
+    let t571 = t33 * t570;
+    let t572 = math::mul_add(t34, t569, t571);
+    let t573 = math::add_mul(
+        math::add_mul((-114.043545) - t565, 25.0, t569),
+        t572,
         22.654299644451,
     )
         - (phi_d[2]
             + math::mul_add(
-                t459,
+                t486,
                 (-16.6230049197588),
-                math::mul_add(t452, 39.01881117952567, t518 * 11.713526151251845),
+                math::mul_add(t479, 39.01881117952567, t545 * 11.713526151251845),
             ));
-    let t556 = math::mul_add(
+    let t574 = math::mul_add(
         (-0.0893300734018831),
-        t456,
-        math::mul_add((-0.08680752899466702), t460, (-0.9922119687324148) * t516),
+        t483,
+        math::mul_add((-0.08680752899466702), t487, (-0.9922119687324148) * t543),
     );
-    let t557 = math::mul_add(
+    let t575 = math::mul_add(
         (-16.6230049197588),
-        t331,
-        math::mul_add(39.01881117952567, t335, 11.713526151251845 * t333),
+        t358,
+        math::mul_add(39.01881117952567, t362, 11.713526151251845 * t360),
     );
-    let t558 = t557 * t337;
-    let t559 = math::mul_add(
-        t459,
+    let t576 = t575 * t364;
+    let t577 = math::mul_add(
+        t486,
         (-0.0893300734018831),
-        math::mul_add(t452, (-0.08680752899466702), t518 * (-0.9922119687324148)),
+        math::mul_add(t479, (-0.08680752899466702), t545 * (-0.9922119687324148)),
     );
-    let t560 = math::mul_add(
+    let t578 = math::mul_add(
         (-16.6230049197588),
-        t456,
-        math::mul_add(39.01881117952567, t460, 11.713526151251845 * t516),
+        t483,
+        math::mul_add(39.01881117952567, t487, 11.713526151251845 * t543),
     );
-    let t561 = 0.08715597183289397 * t538;
-    let t562 = t561 * t542;
-    let t563 = math::add_mul(t562, 0.9961946780493579, t541);
-    let t564 = 55.0 * t563;
-    let t565 = t561 * t541;
-    let t566 = math::mul_sub(0.9961946780493579, t542, t565);
-    let t567 = math::mul_add(t563, t548, t566 * t547);
-    let t568 = 25.0 * t567;
-    let t569 = math::sub_mul(t566 * t548, t563, t547);
-    let t570 = math::mul_add(t548, t567, t547 * t569);
-    let t571 = t570 * 22.654299644451;
-    let t572 = (-2.529881) + t564 + t568 + t571
+    let t579 = 0.08715597183289397 * t29;
+    let t580 = t579 * t32;
+    let t581 = math::add_mul(t580, 0.9961946780493579, t31);
+    let t582 = 55.0 * t581;
+    let t583 = t579 * t31;
+    let t584 = math::mul_sub(0.9961946780493579, t32, t583);
+    let t585 = math::mul_add(t581, t34, t584 * t33);
+    let t586 = 25.0 * t585;
+    let t587 = math::sub_mul(t584 * t34, t581, t33);
+    let t588 = math::mul_add(t34, t585, t33 * t587);
+    let t589 = t588 * 22.654299644451;
+    let t590 = (-2.529881) + t582 + t586 + t589
         - (phi_d[0]
             + math::mul_add(
-                t489,
+                t516,
                 (-16.6230049197588),
-                math::mul_add(t484, 39.01881117952567, t524 * 11.713526151251845),
+                math::mul_add(t511, 39.01881117952567, t551 * 11.713526151251845),
             ));
-    let t573 = math::mul_add(
+    let t591 = math::mul_add(
         (-0.0893300734018831),
-        t488,
-        math::mul_add((-0.08680752899466702), t490, (-0.9922119687324148) * t523),
+        t515,
+        math::mul_add((-0.08680752899466702), t517, (-0.9922119687324148) * t550),
     );
-    let t574 = math::mul_add(
+    let t592 = math::mul_add(
         (-16.6230049197588),
-        t35,
-        math::mul_add(39.01881117952567, t39, 11.713526151251845 * t37),
+        t62,
+        math::mul_add(39.01881117952567, t66, 11.713526151251845 * t64),
     );
-    let t575 = t574 * t41;
-    let t576 = math::mul_add(
-        t489,
+    let t593 = t592 * t68;
+    let t594 = math::mul_add(
+        t516,
         (-0.0893300734018831),
-        math::mul_add(t484, (-0.08680752899466702), t524 * (-0.9922119687324148)),
+        math::mul_add(t511, (-0.08680752899466702), t551 * (-0.9922119687324148)),
     );
-    let t577 = math::mul_add(
+    let t595 = math::mul_add(
         (-16.6230049197588),
-        t488,
-        math::mul_add(39.01881117952567, t490, 11.713526151251845 * t523),
+        t515,
+        math::mul_add(39.01881117952567, t517, 11.713526151251845 * t550),
     );
-    let t578 = 0.9961946780493579 * t538;
-    let t579 = t578 * t542;
-    let t580 = math::add_mul(t579, (-0.08715597183289397), t541);
-    let t581 = 55.0 * t580;
-    let t582 = t578 * t541;
-    let t583 = math::mul_sub((-0.08715597183289397), t542, t582);
-    let t584 = math::mul_add(t580, t548, t583 * t547);
-    let t585 = 25.0 * t584;
-    let t586 = math::sub_mul(t583 * t548, t580, t547);
-    let t587 = math::mul_add(t548, t584, t547 * t586);
-    let t588 = t587 * 22.654299644451;
-    let t589 = 16.800135 + t581 + t585 + t588
+    let t596 = 0.9961946780493579 * t29;
+    let t597 = t596 * t32;
+    let t598 = math::add_mul(t597, (-0.08715597183289397), t31);
+    let t599 = 55.0 * t598;
+    let t600 = t596 * t31;
+    let t601 = math::mul_sub((-0.08715597183289397), t32, t600);
+    let t602 = math::mul_add(t598, t34, t601 * t33);
+    let t603 = 25.0 * t602;
+    let t604 = math::sub_mul(t601 * t34, t598, t33);
+    let t605 = math::mul_add(t34, t602, t33 * t604);
+    let t606 = t605 * 22.654299644451;
+    let t607 = 16.800135 + t599 + t603 + t606
         - (phi_d[1]
             + math::mul_add(
-                t475,
+                t502,
                 (-16.6230049197588),
-                math::mul_add(t468, 39.01881117952567, t521 * 11.713526151251845),
+                math::mul_add(t495, 39.01881117952567, t548 * 11.713526151251845),
             ));
-    let t590 = math::mul_add(
+    let t608 = math::mul_add(
         (-0.0893300734018831),
-        t472,
-        math::mul_add((-0.08680752899466702), t476, (-0.9922119687324148) * t519),
+        t499,
+        math::mul_add((-0.08680752899466702), t503, (-0.9922119687324148) * t546),
     );
-    let t591 = math::mul_add(
+    let t609 = math::mul_add(
         (-16.6230049197588),
-        t188,
-        math::mul_add(39.01881117952567, t192, 11.713526151251845 * t190),
+        t215,
+        math::mul_add(39.01881117952567, t219, 11.713526151251845 * t217),
     );
-    let t592 = t591 * t194;
-    let t593 = math::mul_add(
-        t475,
+    let t610 = t609 * t221;
+    let t611 = math::mul_add(
+        t502,
         (-0.0893300734018831),
-        math::mul_add(t468, (-0.08680752899466702), t521 * (-0.9922119687324148)),
+        math::mul_add(t495, (-0.08680752899466702), t548 * (-0.9922119687324148)),
     );
-    let t594 = math::mul_add(
+    let t612 = math::mul_add(
         (-16.6230049197588),
-        t472,
-        math::mul_add(39.01881117952567, t476, 11.713526151251845 * t519),
+        t499,
+        math::mul_add(39.01881117952567, t503, 11.713526151251845 * t546),
     );
-    let t595 = t538 * v_d[33];
-    let t596 = t541 * v_d[34];
-    let t597 = math::mul_add(t542, t595, t539 * t596);
-    let t598 = t547 * v_d[35];
-    let t599 = t542 * v_d[34];
-    let t600 = math::sub_mul(t539 * t599, t541, t595);
-    let t601 = t548 * v_d[35];
-    let t602 = math::mul_add(t548, t597, t543 * t598)
-        + math::mul_add(t547, t600, t545 * t601);
-    let t603 = 25.0 * t602;
-    let t604 = math::mul_add(55.0, t597, t603);
-    let t605 = t548 * t602;
-    let t606 = math::sub_mul(t543 * t601, t547, t597)
-        + math::sub_mul(t548 * t600, t545, t598);
-    let t607 = math::mul_add(t552, t601, t547 * t606);
-    let t608 = math::sub_mul(t605, t551, t598) + t607;
-    let t609 = math::add_mul(t604, 22.654299644451, t608)
+    let t613 = t29 * v_d[33];
+    let t614 = t31 * v_d[34];
+    let t615 = math::mul_add(t32, t613, t30 * t614);
+    let t616 = t33 * v_d[35];
+    let t617 = t32 * v_d[34];
+    let t618 = math::sub_mul(t30 * t617, t31, t613);
+    let t619 = t34 * v_d[35];
+    let t620 = math::mul_add(t34, t615, t564 * t616)
+        + math::mul_add(t33, t618, t566 * t619);
+    let t621 = 25.0 * t620;
+    let t622 = math::mul_add(55.0, t615, t621);
+    let t623 = t34 * t620;
+    let t624 = math::sub_mul(t564 * t619, t33, t615)
+        + math::sub_mul(t34 * t618, t566, t616);
+    let t625 = math::mul_add(t570, t619, t33 * t624);
+    let t626 = math::sub_mul(t623, t569, t616) + t625;
+    let t627 = math::add_mul(t622, 22.654299644451, t626)
         - (v_d[2]
             + math::mul_add(
                 (-16.6230049197588),
-                t434,
-                math::mul_add(39.01881117952567, t435, 11.713526151251845 * t436),
+                t461,
+                math::mul_add(39.01881117952567, t462, 11.713526151251845 * t463),
             ));
-    let t610 = math::mul_add(
+    let t628 = math::mul_add(
         (-16.6230049197588),
-        t327,
-        math::mul_add(39.01881117952567, t334, 11.713526151251845 * t332),
+        t354,
+        math::mul_add(39.01881117952567, t361, 11.713526151251845 * t359),
     );
-    let t611 = math::mul_add(t337, t610, t557 * t336);
-    let t612 = math::mul_add(
+    let t629 = math::mul_add(t364, t628, t575 * t363);
+    let t630 = math::mul_add(
         (-16.6230049197588),
-        t494,
-        math::mul_add(39.01881117952567, t498, 11.713526151251845 * t525),
+        t521,
+        math::mul_add(39.01881117952567, t525, 11.713526151251845 * t552),
     );
-    let t613 = t539 * v_d[33];
-    let t614 = 0.08715597183289397 * t613;
-    let t615 = math::sub_mul(t542 * t614, t561, t596);
-    let t616 = math::add_mul(t615, 0.9961946780493579, t599);
-    let t617 = math::mul_add(t541, t614, t561 * t599);
-    let t618 = math::add_mul(t617, 0.9961946780493579, t596);
-    let t619 = math::sub_mul(t548 * t616, t563, t598)
-        + math::sub_mul(t566 * t601, t547, t618);
-    let t620 = 25.0 * t619;
-    let t621 = math::mul_add(t547, t616, t563 * t601)
-        + math::mul_add(t548, t618, t566 * t598);
-    let t622 = math::sub_mul(t548 * t619, t567, t598)
-        + math::sub_mul(t569 * t601, t547, t621);
-    let t623 = math::add_mul(math::mul_add(55.0, t616, t620), 22.654299644451, t622);
-    let t624 = t623
+    let t631 = t30 * v_d[33];
+    let t632 = 0.08715597183289397 * t631;
+    let t633 = math::sub_mul(t32 * t632, t579, t614);
+    let t634 = math::add_mul(t633, 0.9961946780493579, t617);
+    let t635 = math::mul_add(t31, t632, t579 * t617);
+    let t636 = math::add_mul(t635, 0.9961946780493579, t614);
+    let t637 = math::sub_mul(t34 * t634, t581, t616)
+        + math::sub_mul(t584 * t619, t33, t636);
+    let t638 = 25.0 * t637;
+    let t639 = math::mul_add(t33, t634, t581 * t619)
+        + math::mul_add(t34, t636, t584 * t616);
+    let t640 = math::sub_mul(t34 * t637, t585, t616)
+        + math::sub_mul(t587 * t619, t33, t639);
+    let t641 = math::add_mul(math::mul_add(55.0, t634, t638), 22.654299644451, t640);
+    let t642 = t641
         - (v_d[0]
             + math::mul_add(
                 (-16.6230049197588),
-                t161,
-                math::mul_add(39.01881117952567, t162, 11.713526151251845 * t163),
+                t188,
+                math::mul_add(39.01881117952567, t189, 11.713526151251845 * t190),
             ));
-    let t625 = math::mul_add(
+    let t643 = math::mul_add(
         (-16.6230049197588),
-        t31,
-        math::mul_add(39.01881117952567, t38, 11.713526151251845 * t36),
+        t58,
+        math::mul_add(39.01881117952567, t65, 11.713526151251845 * t63),
     );
-    let t626 = math::mul_add(t41, t625, t574 * t40);
-    let t627 = math::mul_add(
+    let t644 = math::mul_add(t68, t643, t592 * t67);
+    let t645 = math::mul_add(
         (-16.6230049197588),
-        t513,
-        math::mul_add(39.01881117952567, t514, 11.713526151251845 * t530),
+        t540,
+        math::mul_add(39.01881117952567, t541, 11.713526151251845 * t557),
     );
-    let t628 = 0.9961946780493579 * t613;
-    let t629 = math::sub_mul(t542 * t628, t578, t596);
-    let t630 = math::add_mul(t629, (-0.08715597183289397), t599);
-    let t631 = math::mul_add(t541, t628, t578 * t599);
-    let t632 = math::add_mul(t631, (-0.08715597183289397), t596);
-    let t633 = math::sub_mul(t548 * t630, t580, t598)
-        + math::sub_mul(t583 * t601, t547, t632);
-    let t634 = 25.0 * t633;
-    let t635 = math::mul_add(t547, t630, t580 * t601)
-        + math::mul_add(t548, t632, t583 * t598);
-    let t636 = math::sub_mul(t548 * t633, t584, t598)
-        + math::sub_mul(t586 * t601, t547, t635);
-    let t637 = math::add_mul(math::mul_add(55.0, t630, t634), 22.654299644451, t636);
-    let t638 = t637
+    let t646 = 0.9961946780493579 * t631;
+    let t647 = math::sub_mul(t32 * t646, t596, t614);
+    let t648 = math::add_mul(t647, (-0.08715597183289397), t617);
+    let t649 = math::mul_add(t31, t646, t596 * t617);
+    let t650 = math::add_mul(t649, (-0.08715597183289397), t614);
+    let t651 = math::sub_mul(t34 * t648, t598, t616)
+        + math::sub_mul(t601 * t619, t33, t650);
+    let t652 = 25.0 * t651;
+    let t653 = math::mul_add(t33, t648, t598 * t619)
+        + math::mul_add(t34, t650, t601 * t616);
+    let t654 = math::sub_mul(t34 * t651, t602, t616)
+        + math::sub_mul(t604 * t619, t33, t653);
+    let t655 = math::add_mul(math::mul_add(55.0, t648, t652), 22.654299644451, t654);
+    let t656 = t655
         - (v_d[1]
             + math::mul_add(
                 (-16.6230049197588),
-                t306,
-                math::mul_add(39.01881117952567, t307, 11.713526151251845 * t308),
+                t333,
+                math::mul_add(39.01881117952567, t334, 11.713526151251845 * t335),
             ));
-    let t639 = math::mul_add(
-        (-16.6230049197588),
-        t184,
-        math::mul_add(39.01881117952567, t191, 11.713526151251845 * t189),
-    );
-    let t640 = math::mul_add(t194, t639, t591 * t193);
-    let t641 = math::mul_add(
-        (-16.6230049197588),
-        t502,
-        math::mul_add(39.01881117952567, t506, 11.713526151251845 * t527),
-    );
-    let t642 = math::mul_add(
-        0.425870570179891,
-        t456,
-        math::mul_add((-0.9038665743394196), t460, 0.04073663273488348 * t516),
-    );
-    let t643 = t557 * t339;
-    let t644 = math::mul_add(
-        t459,
-        0.425870570179891,
-        math::mul_add(t452, (-0.9038665743394196), t518 * 0.04073663273488348),
-    );
-    let t645 = math::mul_add(
-        0.425870570179891,
-        t488,
-        math::mul_add((-0.9038665743394196), t490, 0.04073663273488348 * t523),
-    );
-    let t646 = t574 * t43;
-    let t647 = math::mul_add(
-        t489,
-        0.425870570179891,
-        math::mul_add(t484, (-0.9038665743394196), t524 * 0.04073663273488348),
-    );
-    let t648 = math::mul_add(
-        0.425870570179891,
-        t472,
-        math::mul_add((-0.9038665743394196), t476, 0.04073663273488348 * t519),
-    );
-    let t649 = t591 * t196;
-    let t650 = math::mul_add(
-        t475,
-        0.425870570179891,
-        math::mul_add(t468, (-0.9038665743394196), t521 * 0.04073663273488348),
-    );
-    let t651 = math::mul_add(t339, t610, t557 * t338);
-    let t652 = math::mul_add(t43, t625, t574 * t42);
-    let t653 = math::mul_add(t196, t639, t591 * t195);
-    let t654 = math::mul_add(
-        0.9003634796240176,
-        t456,
-        math::mul_add(0.41891487047103276, t460, (-0.11771123930011526) * t516),
-    );
-    let t655 = t341 * t557;
-    let t656 = math::mul_add(
-        t459,
-        0.9003634796240176,
-        math::mul_add(t452, 0.41891487047103276, t518 * (-0.11771123930011526)),
-    );
     let t657 = math::mul_add(
-        0.9003634796240176,
-        t488,
-        math::mul_add(0.41891487047103276, t490, (-0.11771123930011526) * t523),
+        (-16.6230049197588),
+        t211,
+        math::mul_add(39.01881117952567, t218, 11.713526151251845 * t216),
     );
-    let t658 = t45 * t574;
+    let t658 = math::mul_add(t221, t657, t609 * t220);
     let t659 = math::mul_add(
-        t489,
-        0.9003634796240176,
-        math::mul_add(t484, 0.41891487047103276, t524 * (-0.11771123930011526)),
+        (-16.6230049197588),
+        t529,
+        math::mul_add(39.01881117952567, t533, 11.713526151251845 * t554),
     );
     let t660 = math::mul_add(
-        0.9003634796240176,
-        t472,
-        math::mul_add(0.41891487047103276, t476, (-0.11771123930011526) * t519),
+        0.425870570179891,
+        t483,
+        math::mul_add((-0.9038665743394196), t487, 0.04073663273488348 * t543),
     );
-    let t661 = t198 * t591;
+    let t661 = t575 * t366;
     let t662 = math::mul_add(
-        t475,
-        0.9003634796240176,
-        math::mul_add(t468, 0.41891487047103276, t521 * (-0.11771123930011526)),
+        t486,
+        0.425870570179891,
+        math::mul_add(t479, (-0.9038665743394196), t545 * 0.04073663273488348),
     );
-    let t663 = math::mul_add(t557, t340, t341 * t610);
-    let t664 = math::mul_add(t574, t44, t45 * t625);
-    let t665 = math::mul_add(t591, t197, t198 * t639);
-    let t666 = 0.166116005337 + phi_d[30];
-    let (t667, t668) = math::sin_cos(t666);
-    let t669 = 1.408545034963 + phi_d[31];
-    let (t670, t671) = math::sin_cos(t669);
-    let t672 = t668 * t671;
-    let t673 = 55.0 * t672;
-    let t674 = t668 * t670;
-    let t675 = 0.656830632004 + phi_d[32];
-    let (t676, t677) = math::sin_cos(t675);
-    let t678 = t674 * t676;
-    let t679 = t672 * t677;
-    let t680 = t678 - t679;
-    let t681 = math::mul_add(t672, t676, t674 * t677);
-    let t682 = t676 * t681;
-    let t683 = math::mul_add(t677, t680, t682);
-    let t684 = math::add_mul(
-        math::add_mul((-119.043545) - t673, 25.0, t680),
-        t683,
+    let t663 = math::mul_add(
+        0.425870570179891,
+        t515,
+        math::mul_add((-0.9038665743394196), t517, 0.04073663273488348 * t550),
+    );
+    let t664 = t592 * t70;
+    let t665 = math::mul_add(
+        t516,
+        0.425870570179891,
+        math::mul_add(t511, (-0.9038665743394196), t551 * 0.04073663273488348),
+    );
+    let t666 = math::mul_add(
+        0.425870570179891,
+        t499,
+        math::mul_add((-0.9038665743394196), t503, 0.04073663273488348 * t546),
+    );
+    let t667 = t609 * t223;
+    let t668 = math::mul_add(
+        t502,
+        0.425870570179891,
+        math::mul_add(t495, (-0.9038665743394196), t548 * 0.04073663273488348),
+    );
+    let t669 = math::mul_add(t366, t628, t575 * t365);
+    let t670 = math::mul_add(t70, t643, t592 * t69);
+    let t671 = math::mul_add(t223, t657, t609 * t222);
+    let t672 = math::mul_add(
+        0.9003634796240176,
+        t483,
+        math::mul_add(0.41891487047103276, t487, (-0.11771123930011526) * t543),
+    );
+    let t673 = t368 * t575;
+    let t674 = math::mul_add(
+        t486,
+        0.9003634796240176,
+        math::mul_add(t479, 0.41891487047103276, t545 * (-0.11771123930011526)),
+    );
+    let t675 = math::mul_add(
+        0.9003634796240176,
+        t515,
+        math::mul_add(0.41891487047103276, t517, (-0.11771123930011526) * t550),
+    );
+    let t676 = t72 * t592;
+    let t677 = math::mul_add(
+        t516,
+        0.9003634796240176,
+        math::mul_add(t511, 0.41891487047103276, t551 * (-0.11771123930011526)),
+    );
+    let t678 = math::mul_add(
+        0.9003634796240176,
+        t499,
+        math::mul_add(0.41891487047103276, t503, (-0.11771123930011526) * t546),
+    );
+    let t679 = t225 * t609;
+    let t680 = math::mul_add(
+        t502,
+        0.9003634796240176,
+        math::mul_add(t495, 0.41891487047103276, t548 * (-0.11771123930011526)),
+    );
+    let t681 = math::mul_add(t575, t367, t368 * t628);
+    let t682 = math::mul_add(t592, t71, t72 * t643);
+    let t683 = math::mul_add(t609, t224, t225 * t657);
+    let t684 = t24 * t26;
+    let t685 = 55.0 * t684;
+    let t686 = t24 * t25;
+    let t687 = t686 * t27;
+    let t688 = t684 * t28;
+    let t689 = t687 - t688;
+    let t690 = math::mul_add(t684, t27, t686 * t28);
+    let t691 = t27 * t690;
+    let t692 = math::mul_add(t28, t689, t691);
+    let t693 = math::add_mul(
+        math::add_mul((-119.043545) - t685, 25.0, t689),
+        t692,
         24.250933602064,
     )
         - (phi_d[2]
             + math::mul_add(
-                t459,
+                t486,
                 (-19.021210156183656),
-                math::mul_add(t452, 38.456829226812346, t518 * (-9.760360569034525)),
+                math::mul_add(t479, 38.456829226812346, t545 * (-9.760360569034525)),
             ));
-    let t685 = math::mul_add((-0.986234434630257), t516, (-0.16535307662555715) * t456);
-    let t686 = math::mul_add(
+    let t694 = math::mul_add((-0.986234434630257), t543, (-0.16535307662555715) * t483);
+    let t695 = math::mul_add(
         (-19.021210156183656),
-        t331,
-        math::mul_add(38.456829226812346, t335, (-9.760360569034525) * t333),
+        t358,
+        math::mul_add(38.456829226812346, t362, (-9.760360569034525) * t360),
     );
-    let t687 = t686 * t343;
-    let t688 = math::mul_add(t518, (-0.986234434630257), t459 * (-0.16535307662555715));
-    let t689 = math::mul_add(
-        (-19.021210156183656),
-        t456,
-        math::mul_add(38.456829226812346, t460, (-9.760360569034525) * t516),
-    );
-    let t690 = 55.0 * t670;
-    let t691 = math::mul_add(t670, t677, t671 * t676);
-    let t692 = 25.0 * t691;
-    let t693 = math::sub_mul(t671 * t677, t670, t676);
-    let t694 = math::mul_add(t677, t691, t676 * t693);
-    let t695 = t694 * 24.250933602064;
-    let t696 = (-3.7) + t690 + t692 + t695
-        - (phi_d[0]
-            + math::mul_add(
-                t489,
-                (-19.021210156183656),
-                math::mul_add(t484, 38.456829226812346, t524 * (-9.760360569034525)),
-            ));
-    let t697 = math::mul_add((-0.986234434630257), t523, (-0.16535307662555715) * t488);
+    let t696 = t695 * t370;
+    let t697 = math::mul_add(t545, (-0.986234434630257), t486 * (-0.16535307662555715));
     let t698 = math::mul_add(
         (-19.021210156183656),
-        t35,
-        math::mul_add(38.456829226812346, t39, (-9.760360569034525) * t37),
+        t483,
+        math::mul_add(38.456829226812346, t487, (-9.760360569034525) * t543),
     );
-    let t699 = t698 * t47;
-    let t700 = math::mul_add(t524, (-0.986234434630257), t489 * (-0.16535307662555715));
-    let t701 = math::mul_add(
+    let t699 = 55.0 * t25;
+    let t700 = math::mul_add(t25, t28, t26 * t27);
+    let t701 = 25.0 * t700;
+    let t702 = math::sub_mul(t26 * t28, t25, t27);
+    let t703 = math::mul_add(t28, t700, t27 * t702);
+    let t704 = t703 * 24.250933602064;
+    let t705 = (-3.7) + t699 + t701 + t704
+        - (phi_d[0]
+            + math::mul_add(
+                t516,
+                (-19.021210156183656),
+                math::mul_add(t511, 38.456829226812346, t551 * (-9.760360569034525)),
+            ));
+    let t706 = math::mul_add((-0.986234434630257), t550, (-0.16535307662555715) * t515);
+    let t707 = math::mul_add(
         (-19.021210156183656),
-        t488,
-        math::mul_add(38.456829226812346, t490, (-9.760360569034525) * t523),
+        t62,
+        math::mul_add(38.456829226812346, t66, (-9.760360569034525) * t64),
     );
-    let t702 = t667 * t671;
-    let t703 = 55.0 * t702;
-    let t704 = t702 * t677;
-    let t705 = t667 * t670;
-    let t706 = t705 * t676;
-    let t707 = t704 - t706;
-    let t708 = 25.0 * t707;
-    let t709 = math::mul_add(t702, t676, t705 * t677);
-    let t710 = t676 * t709;
-    let t711 = math::mul_sub(t677, t707, t710);
-    let t712 = t711 * 24.250933602064;
-    let t713 = (-10.0) + t703 + t708 + t712
+    let t708 = t707 * t74;
+    let t709 = math::mul_add(t551, (-0.986234434630257), t516 * (-0.16535307662555715));
+    let t710 = math::mul_add(
+        (-19.021210156183656),
+        t515,
+        math::mul_add(38.456829226812346, t517, (-9.760360569034525) * t550),
+    );
+    let t711 = t23 * t26;
+    let t712 = 55.0 * t711;
+    let t713 = t711 * t28;
+    let t714 = t23 * t25;
+    let t715 = t714 * t27;
+    let t716 = t713 - t715;
+    let t717 = 25.0 * t716;
+    let t718 = math::mul_add(t711, t27, t714 * t28);
+    let t719 = t27 * t718;
+    let t720 = math::mul_sub(t28, t716, t719);
+    let t721 = t720 * 24.250933602064;
+    let t722 = (-10.0) + t712 + t717 + t721
         - (phi_d[1]
             + math::mul_add(
-                t475,
+                t502,
                 (-19.021210156183656),
-                math::mul_add(t468, 38.456829226812346, t521 * (-9.760360569034525)),
+                math::mul_add(t495, 38.456829226812346, t548 * (-9.760360569034525)),
             ));
-    let t714 = math::mul_add((-0.986234434630257), t519, (-0.16535307662555715) * t472);
-    let t715 = math::mul_add(
+    let t723 = math::mul_add((-0.986234434630257), t546, (-0.16535307662555715) * t499);
+    let t724 = math::mul_add(
         (-19.021210156183656),
-        t188,
-        math::mul_add(38.456829226812346, t192, (-9.760360569034525) * t190),
+        t215,
+        math::mul_add(38.456829226812346, t219, (-9.760360569034525) * t217),
     );
-    let t716 = t715 * t200;
-    let t717 = math::mul_add(t521, (-0.986234434630257), t475 * (-0.16535307662555715));
-    let t718 = math::mul_add(
+    let t725 = t724 * t227;
+    let t726 = math::mul_add(t548, (-0.986234434630257), t502 * (-0.16535307662555715));
+    let t727 = math::mul_add(
         (-19.021210156183656),
-        t472,
-        math::mul_add(38.456829226812346, t476, (-9.760360569034525) * t519),
+        t499,
+        math::mul_add(38.456829226812346, t503, (-9.760360569034525) * t546),
     );
-    let t719 = t667 * v_d[30];
-    let t720 = t670 * v_d[31];
-    let t721 = math::mul_add(t671, t719, t668 * t720);
-    let t722 = t676 * v_d[32];
-    let t723 = t671 * v_d[31];
-    let t724 = math::sub_mul(t668 * t723, t670, t719);
-    let t725 = t677 * v_d[32];
-    let t726 = math::mul_add(t677, t721, t672 * t722)
-        + math::mul_add(t676, t724, t674 * t725);
-    let t727 = 25.0 * t726;
-    let t728 = math::mul_add(55.0, t721, t727);
-    let t729 = t677 * t726;
-    let t730 = math::sub_mul(t672 * t725, t676, t721)
-        + math::sub_mul(t677 * t724, t674, t722);
-    let t731 = math::mul_add(t681, t725, t676 * t730);
-    let t732 = math::sub_mul(t729, t680, t722) + t731;
-    let t733 = math::add_mul(t728, 24.250933602064, t732)
+    let t728 = t23 * v_d[30];
+    let t729 = t25 * v_d[31];
+    let t730 = math::mul_add(t26, t728, t24 * t729);
+    let t731 = t27 * v_d[32];
+    let t732 = t26 * v_d[31];
+    let t733 = math::sub_mul(t24 * t732, t25, t728);
+    let t734 = t28 * v_d[32];
+    let t735 = math::mul_add(t28, t730, t684 * t731)
+        + math::mul_add(t27, t733, t686 * t734);
+    let t736 = 25.0 * t735;
+    let t737 = math::mul_add(55.0, t730, t736);
+    let t738 = t28 * t735;
+    let t739 = math::sub_mul(t684 * t734, t27, t730)
+        + math::sub_mul(t28 * t733, t686, t731);
+    let t740 = math::mul_add(t690, t734, t27 * t739);
+    let t741 = math::sub_mul(t738, t689, t731) + t740;
+    let t742 = math::add_mul(t737, 24.250933602064, t741)
         - (v_d[2]
             + math::mul_add(
                 (-19.021210156183656),
-                t434,
-                math::mul_add(38.456829226812346, t435, (-9.760360569034525) * t436),
-            ));
-    let t734 = math::mul_add(
-        (-19.021210156183656),
-        t327,
-        math::mul_add(38.456829226812346, t334, (-9.760360569034525) * t332),
-    );
-    let t735 = math::mul_add(t343, t734, t686 * t342);
-    let t736 = math::mul_add(
-        (-19.021210156183656),
-        t494,
-        math::mul_add(38.456829226812346, t498, (-9.760360569034525) * t525),
-    );
-    let t737 = math::sub_mul(t677 * t723, t670, t722)
-        + math::sub_mul(t671 * t725, t676, t720);
-    let t738 = 25.0 * t737;
-    let t739 = math::mul_add(t676, t723, t670 * t725)
-        + math::mul_add(t677, t720, t671 * t722);
-    let t740 = math::sub_mul(t677 * t737, t691, t722)
-        + math::sub_mul(t693 * t725, t676, t739);
-    let t741 = math::add_mul(math::mul_add(55.0, t723, t738), 24.250933602064, t740);
-    let t742 = t741
-        - (v_d[0]
-            + math::mul_add(
-                (-19.021210156183656),
-                t161,
-                math::mul_add(38.456829226812346, t162, (-9.760360569034525) * t163),
+                t461,
+                math::mul_add(38.456829226812346, t462, (-9.760360569034525) * t463),
             ));
     let t743 = math::mul_add(
         (-19.021210156183656),
-        t31,
-        math::mul_add(38.456829226812346, t38, (-9.760360569034525) * t36),
+        t354,
+        math::mul_add(38.456829226812346, t361, (-9.760360569034525) * t359),
     );
-    let t744 = math::mul_add(t47, t743, t698 * t46);
+    let t744 = math::mul_add(t370, t743, t695 * t369);
     let t745 = math::mul_add(
         (-19.021210156183656),
-        t513,
-        math::mul_add(38.456829226812346, t514, (-9.760360569034525) * t530),
+        t521,
+        math::mul_add(38.456829226812346, t525, (-9.760360569034525) * t552),
     );
-    let t746 = t668 * v_d[30];
-    let t747 = math::sub_mul(t671 * t746, t667, t720);
-    let t748 = 55.0 * t747;
-    let t749 = math::sub_mul(t677 * t747, t702, t722);
-    let t750 = math::mul_add(t670, t746, t667 * t723);
-    let t751 = math::mul_add(t676, t750, t705 * t725);
-    let t752 = t749 - t751;
-    let t753 = 25.0 * t752;
-    let t754 = math::mul_add(t676, t747, t702 * t725)
-        + math::sub_mul(t677 * t750, t705, t722);
-    let t755 = math::mul_add(t709, t725, t676 * t754);
-    let t756 = math::sub_mul(t677 * t752, t707, t722) - t755;
-    let t757 = math::add_mul(t748 + t753, 24.250933602064, t756);
-    let t758 = t757
+    let t746 = math::sub_mul(t28 * t732, t25, t731)
+        + math::sub_mul(t26 * t734, t27, t729);
+    let t747 = 25.0 * t746;
+    let t748 = math::mul_add(t27, t732, t25 * t734)
+        + math::mul_add(t28, t729, t26 * t731);
+    let t749 = math::sub_mul(t28 * t746, t700, t731)
+        + math::sub_mul(t702 * t734, t27, t748);
+    let t750 = math::add_mul(math::mul_add(55.0, t732, t747), 24.250933602064, t749);
+    let t751 = t750
+        - (v_d[0]
+            + math::mul_add(
+                (-19.021210156183656),
+                t188,
+                math::mul_add(38.456829226812346, t189, (-9.760360569034525) * t190),
+            ));
+    let t752 = math::mul_add(
+        (-19.021210156183656),
+        t58,
+        math::mul_add(38.456829226812346, t65, (-9.760360569034525) * t63),
+    );
+    let t753 = math::mul_add(t74, t752, t707 * t73);
+    let t754 = math::mul_add(
+        (-19.021210156183656),
+        t540,
+        math::mul_add(38.456829226812346, t541, (-9.760360569034525) * t557),
+    );
+    let t755 = t24 * v_d[30];
+    let t756 = math::sub_mul(t26 * t755, t23, t729);
+    let t757 = 55.0 * t756;
+    let t758 = math::sub_mul(t28 * t756, t711, t731);
+    let t759 = math::mul_add(t25, t755, t23 * t732);
+    let t760 = math::mul_add(t27, t759, t714 * t734);
+    let t761 = t758 - t760;
+    let t762 = 25.0 * t761;
+    let t763 = math::mul_add(t27, t756, t711 * t734)
+        + math::sub_mul(t28 * t759, t714, t731);
+    let t764 = math::mul_add(t718, t734, t27 * t763);
+    let t765 = math::sub_mul(t28 * t761, t716, t731) - t764;
+    let t766 = math::add_mul(t757 + t762, 24.250933602064, t765);
+    let t767 = t766
         - (v_d[1]
             + math::mul_add(
                 (-19.021210156183656),
-                t306,
-                math::mul_add(38.456829226812346, t307, (-9.760360569034525) * t308),
+                t333,
+                math::mul_add(38.456829226812346, t334, (-9.760360569034525) * t335),
             ));
-    let t759 = math::mul_add(
-        (-19.021210156183656),
-        t184,
-        math::mul_add(38.456829226812346, t191, (-9.760360569034525) * t189),
-    );
-    let t760 = math::mul_add(t200, t759, t715 * t199);
-    let t761 = math::mul_add(
-        (-19.021210156183656),
-        t502,
-        math::mul_add(38.456829226812346, t506, (-9.760360569034525) * t527),
-    );
-    let t762 = math::mul_add(
-        0.4015947244177938,
-        t456,
-        math::mul_add((-0.9133389886985845), t460, (-0.06733178330360207) * t516),
-    );
-    let t763 = t686 * t345;
-    let t764 = math::mul_add(
-        t459,
-        0.4015947244177938,
-        math::mul_add(t452, (-0.9133389886985845), t518 * (-0.06733178330360207)),
-    );
-    let t765 = math::mul_add(
-        0.4015947244177938,
-        t488,
-        math::mul_add((-0.9133389886985845), t490, (-0.06733178330360207) * t523),
-    );
-    let t766 = t698 * t49;
-    let t767 = math::mul_add(
-        t489,
-        0.4015947244177938,
-        math::mul_add(t484, (-0.9133389886985845), t524 * (-0.06733178330360207)),
-    );
     let t768 = math::mul_add(
-        0.4015947244177938,
-        t472,
-        math::mul_add((-0.9133389886985845), t476, (-0.06733178330360207) * t519),
+        (-19.021210156183656),
+        t211,
+        math::mul_add(38.456829226812346, t218, (-9.760360569034525) * t216),
     );
-    let t769 = t715 * t202;
+    let t769 = math::mul_add(t227, t768, t724 * t226);
     let t770 = math::mul_add(
-        t475,
+        (-19.021210156183656),
+        t529,
+        math::mul_add(38.456829226812346, t533, (-9.760360569034525) * t554),
+    );
+    let t771 = math::mul_add(
         0.4015947244177938,
-        math::mul_add(t468, (-0.9133389886985845), t521 * (-0.06733178330360207)),
+        t483,
+        math::mul_add((-0.9133389886985845), t487, (-0.06733178330360207) * t543),
     );
-    let t771 = math::mul_add(t345, t734, t686 * t344);
-    let t772 = math::mul_add(t49, t743, t698 * t48);
-    let t773 = math::mul_add(t202, t759, t715 * t201);
+    let t772 = t695 * t372;
+    let t773 = math::mul_add(
+        t486,
+        0.4015947244177938,
+        math::mul_add(t479, (-0.9133389886985845), t545 * (-0.06733178330360207)),
+    );
     let t774 = math::mul_add(
-        0.900766361144919,
-        t456,
-        math::mul_add(0.4072000635106128, t460, (-0.1510234117833859) * t516),
+        0.4015947244177938,
+        t515,
+        math::mul_add((-0.9133389886985845), t517, (-0.06733178330360207) * t550),
     );
-    let t775 = t347 * t686;
+    let t775 = t707 * t76;
     let t776 = math::mul_add(
-        t459,
-        0.900766361144919,
-        math::mul_add(t452, 0.4072000635106128, t518 * (-0.1510234117833859)),
+        t516,
+        0.4015947244177938,
+        math::mul_add(t511, (-0.9133389886985845), t551 * (-0.06733178330360207)),
     );
     let t777 = math::mul_add(
-        0.900766361144919,
-        t488,
-        math::mul_add(0.4072000635106128, t490, (-0.1510234117833859) * t523),
+        0.4015947244177938,
+        t499,
+        math::mul_add((-0.9133389886985845), t503, (-0.06733178330360207) * t546),
     );
-    let t778 = t51 * t698;
+    let t778 = t724 * t229;
     let t779 = math::mul_add(
-        t489,
-        0.900766361144919,
-        math::mul_add(t484, 0.4072000635106128, t524 * (-0.1510234117833859)),
+        t502,
+        0.4015947244177938,
+        math::mul_add(t495, (-0.9133389886985845), t548 * (-0.06733178330360207)),
     );
-    let t780 = math::mul_add(
+    let t780 = math::mul_add(t372, t743, t695 * t371);
+    let t781 = math::mul_add(t76, t752, t707 * t75);
+    let t782 = math::mul_add(t229, t768, t724 * t228);
+    let t783 = math::mul_add(
         0.900766361144919,
-        t472,
-        math::mul_add(0.4072000635106128, t476, (-0.1510234117833859) * t519),
+        t483,
+        math::mul_add(0.4072000635106128, t487, (-0.1510234117833859) * t543),
     );
-    let t781 = t204 * t715;
-    let t782 = math::mul_add(
-        t475,
+    let t784 = t374 * t695;
+    let t785 = math::mul_add(
+        t486,
         0.900766361144919,
-        math::mul_add(t468, 0.4072000635106128, t521 * (-0.1510234117833859)),
+        math::mul_add(t479, 0.4072000635106128, t545 * (-0.1510234117833859)),
     );
-    let t783 = math::mul_add(t686, t346, t347 * t734);
-    let t784 = math::mul_add(t698, t50, t51 * t743);
-    let t785 = math::mul_add(t715, t203, t204 * t759);
-    let t786 = (-0.187921831567) + phi_d[27];
-    let (t787, t788) = math::sin_cos(t786);
-    let t789 = 1.40949677559 + phi_d[28];
-    let (t790, t791) = math::sin_cos(t789);
-    let t792 = t788 * t791;
-    let t793 = t792 * 55.0;
-    let t794 = t788 * t790;
-    let t795 = 0.666962037633 + phi_d[29];
-    let (t796, t797) = math::sin_cos(t795);
-    let t798 = t794 * t796;
-    let t799 = t792 * t797;
+    let t786 = math::mul_add(
+        0.900766361144919,
+        t515,
+        math::mul_add(0.4072000635106128, t517, (-0.1510234117833859) * t550),
+    );
+    let t787 = t78 * t707;
+    let t788 = math::mul_add(
+        t516,
+        0.900766361144919,
+        math::mul_add(t511, 0.4072000635106128, t551 * (-0.1510234117833859)),
+    );
+    let t789 = math::mul_add(
+        0.900766361144919,
+        t499,
+        math::mul_add(0.4072000635106128, t503, (-0.1510234117833859) * t546),
+    );
+    let t790 = t231 * t724;
+    let t791 = math::mul_add(
+        t502,
+        0.900766361144919,
+        math::mul_add(t495, 0.4072000635106128, t548 * (-0.1510234117833859)),
+    );
+    let t792 = math::mul_add(t695, t373, t374 * t743);
+    let t793 = math::mul_add(t707, t77, t78 * t752);
+    let t794 = math::mul_add(t724, t230, t231 * t768);
+    let t795 = t18 * t20;
+    let t796 = t795 * 55.0;
+    let t797 = t18 * t19;
+    let t798 = t797 * t21;
+    let t799 = t795 * t22;
     let t800 = t798 - t799;
-    let t801 = math::mul_add(t792, t796, t794 * t797);
-    let t802 = t796 * t801;
-    let t803 = math::mul_add(t797, t800, t802);
+    let t801 = math::mul_add(t795, t21, t797 * t22);
+    let t802 = t21 * t801;
+    let t803 = math::mul_add(t22, t800, t802);
     let t804 = math::add_mul(
-        math::add_mul((-108.743545) - t793, t800, 25.0),
+        math::add_mul((-108.743545) - t796, t800, 25.0),
         t803,
         21.720689879586,
     )
         - (phi_d[2]
             + math::mul_add(
-                t459,
+                t486,
                 (-10.6184472312207),
-                math::mul_add(t452, 37.34817844052871, t518 * (-20.697455530473984)),
+                math::mul_add(t479, 37.34817844052871, t545 * (-20.697455530473984)),
             ));
     let t805 = math::mul_add(
         0.18681771842270464,
-        t456,
-        math::mul_add(0.08562155564165215, t460, (-0.9786562671810969) * t516),
+        t483,
+        math::mul_add(0.08562155564165215, t487, (-0.9786562671810969) * t543),
     );
     let t806 = math::mul_add(
         (-10.6184472312207),
-        t331,
-        math::mul_add(37.34817844052871, t335, (-20.697455530473984) * t333),
+        t358,
+        math::mul_add(37.34817844052871, t362, (-20.697455530473984) * t360),
     );
-    let t807 = t806 * t349;
+    let t807 = t806 * t376;
     let t808 = math::mul_add(
-        t459,
+        t486,
         0.18681771842270464,
-        math::mul_add(t452, 0.08562155564165215, t518 * (-0.9786562671810969)),
+        math::mul_add(t479, 0.08562155564165215, t545 * (-0.9786562671810969)),
     );
     let t809 = math::mul_add(
         (-10.6184472312207),
-        t456,
-        math::mul_add(37.34817844052871, t460, (-20.697455530473984) * t516),
+        t483,
+        math::mul_add(37.34817844052871, t487, (-20.697455530473984) * t543),
     );
-    let t810 = (-0.08715597183289397) * t787;
-    let t811 = t810 * t791;
-    let t812 = math::add_mul(t811, 0.9961946780493579, t790);
+    let t810 = (-0.08715597183289397) * t17;
+    let t811 = t810 * t20;
+    let t812 = math::add_mul(t811, 0.9961946780493579, t19);
     let t813 = t812 * 55.0;
-    let t814 = t810 * t790;
-    let t815 = math::mul_sub(0.9961946780493579, t791, t814);
-    let t816 = math::mul_add(t812, t797, t815 * t796);
+    let t814 = t810 * t19;
+    let t815 = math::mul_sub(0.9961946780493579, t20, t814);
+    let t816 = math::mul_add(t812, t22, t815 * t21);
     let t817 = t816 * 25.0;
-    let t818 = math::sub_mul(t815 * t797, t812, t796);
-    let t819 = math::mul_add(t797, t816, t796 * t818);
+    let t818 = math::sub_mul(t815 * t22, t812, t21);
+    let t819 = math::mul_add(t22, t816, t21 * t818);
     let t820 = t819 * 21.720689879586;
     let t821 = (-2.529881) + t813 + t817 + t820
         - (phi_d[0]
             + math::mul_add(
-                t489,
+                t516,
                 (-10.6184472312207),
-                math::mul_add(t484, 37.34817844052871, t524 * (-20.697455530473984)),
+                math::mul_add(t511, 37.34817844052871, t551 * (-20.697455530473984)),
             ));
     let t822 = math::mul_add(
         0.18681771842270464,
-        t488,
-        math::mul_add(0.08562155564165215, t490, (-0.9786562671810969) * t523),
+        t515,
+        math::mul_add(0.08562155564165215, t517, (-0.9786562671810969) * t550),
     );
     let t823 = math::mul_add(
         (-10.6184472312207),
-        t35,
-        math::mul_add(37.34817844052871, t39, (-20.697455530473984) * t37),
+        t62,
+        math::mul_add(37.34817844052871, t66, (-20.697455530473984) * t64),
     );
-    let t824 = t823 * t53;
+    let t824 = t823 * t80;
     let t825 = math::mul_add(
-        t489,
+        t516,
         0.18681771842270464,
-        math::mul_add(t484, 0.08562155564165215, t524 * (-0.9786562671810969)),
+        math::mul_add(t511, 0.08562155564165215, t551 * (-0.9786562671810969)),
     );
     let t826 = math::mul_add(
         (-10.6184472312207),
-        t488,
-        math::mul_add(37.34817844052871, t490, (-20.697455530473984) * t523),
+        t515,
+        math::mul_add(37.34817844052871, t517, (-20.697455530473984) * t550),
     );
-    let t827 = 0.9961946780493579 * t787;
-    let t828 = t827 * t791;
-    let t829 = math::add_mul(t828, 0.08715597183289397, t790);
+    let t827 = 0.9961946780493579 * t17;
+    let t828 = t827 * t20;
+    let t829 = math::add_mul(t828, 0.08715597183289397, t19);
     let t830 = t829 * 55.0;
-    let t831 = t827 * t790;
-    let t832 = math::mul_sub(0.08715597183289397, t791, t831);
-    let t833 = math::mul_add(t829, t797, t832 * t796);
+    let t831 = t827 * t19;
+    let t832 = math::mul_sub(0.08715597183289397, t20, t831);
+    let t833 = math::mul_add(t829, t22, t832 * t21);
     let t834 = t833 * 25.0;
-    let t835 = math::sub_mul(t832 * t797, t829, t796);
-    let t836 = math::mul_add(t797, t833, t796 * t835);
+    let t835 = math::sub_mul(t832 * t22, t829, t21);
+    let t836 = math::mul_add(t22, t833, t21 * t835);
     let t837 = t836 * 21.720689879586;
     let t838 = (-36.800135) + t830 + t834 + t837
         - (phi_d[1]
             + math::mul_add(
-                t475,
+                t502,
                 (-10.6184472312207),
-                math::mul_add(t468, 37.34817844052871, t521 * (-20.697455530473984)),
+                math::mul_add(t495, 37.34817844052871, t548 * (-20.697455530473984)),
             ));
     let t839 = math::mul_add(
         0.18681771842270464,
-        t472,
-        math::mul_add(0.08562155564165215, t476, (-0.9786562671810969) * t519),
+        t499,
+        math::mul_add(0.08562155564165215, t503, (-0.9786562671810969) * t546),
     );
     let t840 = math::mul_add(
         (-10.6184472312207),
-        t188,
-        math::mul_add(37.34817844052871, t192, (-20.697455530473984) * t190),
+        t215,
+        math::mul_add(37.34817844052871, t219, (-20.697455530473984) * t217),
     );
-    let t841 = t840 * t206;
+    let t841 = t840 * t233;
     let t842 = math::mul_add(
-        t475,
+        t502,
         0.18681771842270464,
-        math::mul_add(t468, 0.08562155564165215, t521 * (-0.9786562671810969)),
+        math::mul_add(t495, 0.08562155564165215, t548 * (-0.9786562671810969)),
     );
     let t843 = math::mul_add(
         (-10.6184472312207),
-        t472,
-        math::mul_add(37.34817844052871, t476, (-20.697455530473984) * t519),
+        t499,
+        math::mul_add(37.34817844052871, t503, (-20.697455530473984) * t546),
     );
-    let t844 = t787 * v_d[27];
-    let t845 = t790 * v_d[28];
-    let t846 = math::mul_add(t791, t844, t788 * t845);
-    let t847 = t796 * v_d[29];
-    let t848 = t791 * v_d[28];
-    let t849 = math::sub_mul(t788 * t848, t790, t844);
-    let t850 = t797 * v_d[29];
-    let t851 = math::mul_add(t797, t846, t792 * t847)
-        + math::mul_add(t796, t849, t794 * t850);
+    let t844 = t17 * v_d[27];
+    let t845 = t19 * v_d[28];
+    let t846 = math::mul_add(t20, t844, t18 * t845);
+    let t847 = t21 * v_d[29];
+    let t848 = t20 * v_d[28];
+    let t849 = math::sub_mul(t18 * t848, t19, t844);
+    let t850 = t22 * v_d[29];
+    let t851 = math::mul_add(t22, t846, t795 * t847)
+        + math::mul_add(t21, t849, t797 * t850);
     let t852 = 25.0 * t851;
     let t853 = math::mul_add(55.0, t846, t852);
-    let t854 = t797 * t851;
-    let t855 = math::sub_mul(t792 * t850, t796, t846)
-        + math::sub_mul(t797 * t849, t794, t847);
-    let t856 = math::mul_add(t801, t850, t796 * t855);
+    let t854 = t22 * t851;
+    let t855 = math::sub_mul(t795 * t850, t21, t846)
+        + math::sub_mul(t22 * t849, t797, t847);
+    let t856 = math::mul_add(t801, t850, t21 * t855);
     let t857 = math::sub_mul(t854, t800, t847) + t856;
     let t858 = math::add_mul(t853, 21.720689879586, t857)
         - (v_d[2]
             + math::mul_add(
                 (-10.6184472312207),
-                t434,
-                math::mul_add(37.34817844052871, t435, (-20.697455530473984) * t436),
+                t461,
+                math::mul_add(37.34817844052871, t462, (-20.697455530473984) * t463),
             ));
     let t859 = math::mul_add(
         (-10.6184472312207),
-        t327,
-        math::mul_add(37.34817844052871, t334, (-20.697455530473984) * t332),
+        t354,
+        math::mul_add(37.34817844052871, t361, (-20.697455530473984) * t359),
     );
-    let t860 = math::mul_add(t349, t859, t806 * t348);
+    let t860 = math::mul_add(t376, t859, t806 * t375);
     let t861 = math::mul_add(
         (-10.6184472312207),
-        t494,
-        math::mul_add(37.34817844052871, t498, (-20.697455530473984) * t525),
+        t521,
+        math::mul_add(37.34817844052871, t525, (-20.697455530473984) * t552),
     );
-    let t862 = t788 * v_d[27];
+    let t862 = t18 * v_d[27];
     let t863 = (-0.08715597183289397) * t862;
-    let t864 = math::sub_mul(t791 * t863, t810, t845);
+    let t864 = math::sub_mul(t20 * t863, t810, t845);
     let t865 = math::add_mul(t864, 0.9961946780493579, t848);
-    let t866 = math::mul_add(t790, t863, t810 * t848);
+    let t866 = math::mul_add(t19, t863, t810 * t848);
     let t867 = math::add_mul(t866, 0.9961946780493579, t845);
-    let t868 = math::sub_mul(t797 * t865, t812, t847)
-        + math::sub_mul(t815 * t850, t796, t867);
+    let t868 = math::sub_mul(t22 * t865, t812, t847)
+        + math::sub_mul(t815 * t850, t21, t867);
     let t869 = 25.0 * t868;
-    let t870 = math::mul_add(t796, t865, t812 * t850)
-        + math::mul_add(t797, t867, t815 * t847);
-    let t871 = math::sub_mul(t797 * t868, t816, t847)
-        + math::sub_mul(t818 * t850, t796, t870);
+    let t870 = math::mul_add(t21, t865, t812 * t850)
+        + math::mul_add(t22, t867, t815 * t847);
+    let t871 = math::sub_mul(t22 * t868, t816, t847)
+        + math::sub_mul(t818 * t850, t21, t870);
     let t872 = math::add_mul(math::mul_add(55.0, t865, t869), 21.720689879586, t871);
     let t873 = t872
         - (v_d[0]
             + math::mul_add(
                 (-10.6184472312207),
-                t161,
-                math::mul_add(37.34817844052871, t162, (-20.697455530473984) * t163),
+                t188,
+                math::mul_add(37.34817844052871, t189, (-20.697455530473984) * t190),
             ));
     let t874 = math::mul_add(
         (-10.6184472312207),
-        t31,
-        math::mul_add(37.34817844052871, t38, (-20.697455530473984) * t36),
+        t58,
+        math::mul_add(37.34817844052871, t65, (-20.697455530473984) * t63),
     );
-    let t875 = math::mul_add(t53, t874, t823 * t52);
+    let t875 = math::mul_add(t80, t874, t823 * t79);
     let t876 = math::mul_add(
         (-10.6184472312207),
-        t513,
-        math::mul_add(37.34817844052871, t514, (-20.697455530473984) * t530),
+        t540,
+        math::mul_add(37.34817844052871, t541, (-20.697455530473984) * t557),
     );
     let t877 = 0.9961946780493579 * t862;
-    let t878 = math::sub_mul(t791 * t877, t827, t845);
+    let t878 = math::sub_mul(t20 * t877, t827, t845);
     let t879 = math::add_mul(t878, 0.08715597183289397, t848);
-    let t880 = math::mul_add(t790, t877, t827 * t848);
+    let t880 = math::mul_add(t19, t877, t827 * t848);
     let t881 = math::add_mul(t880, 0.08715597183289397, t845);
-    let t882 = math::sub_mul(t797 * t879, t829, t847)
-        + math::sub_mul(t832 * t850, t796, t881);
+    let t882 = math::sub_mul(t22 * t879, t829, t847)
+        + math::sub_mul(t832 * t850, t21, t881);
     let t883 = 25.0 * t882;
-    let t884 = math::mul_add(t796, t879, t829 * t850)
-        + math::mul_add(t797, t881, t832 * t847);
-    let t885 = math::sub_mul(t797 * t882, t833, t847)
-        + math::sub_mul(t835 * t850, t796, t884);
+    let t884 = math::mul_add(t21, t879, t829 * t850)
+        + math::mul_add(t22, t881, t832 * t847);
+    let t885 = math::sub_mul(t22 * t882, t833, t847)
+        + math::sub_mul(t835 * t850, t21, t884);
     let t886 = math::add_mul(math::mul_add(55.0, t879, t883), 21.720689879586, t885);
     let t887 = t886
         - (v_d[1]
             + math::mul_add(
                 (-10.6184472312207),
-                t306,
-                math::mul_add(37.34817844052871, t307, (-20.697455530473984) * t308),
+                t333,
+                math::mul_add(37.34817844052871, t334, (-20.697455530473984) * t335),
             ));
     let t888 = math::mul_add(
         (-10.6184472312207),
-        t184,
-        math::mul_add(37.34817844052871, t191, (-20.697455530473984) * t189),
+        t211,
+        math::mul_add(37.34817844052871, t218, (-20.697455530473984) * t216),
     );
-    let t889 = math::mul_add(t206, t888, t840 * t205);
+    let t889 = math::mul_add(t233, t888, t840 * t232);
     let t890 = math::mul_add(
         (-10.6184472312207),
-        t502,
-        math::mul_add(37.34817844052871, t506, (-20.697455530473984) * t527),
+        t529,
+        math::mul_add(37.34817844052871, t533, (-20.697455530473984) * t554),
     );
     let t891 = math::mul_add(
         0.9055432292255644,
-        t456,
-        math::mul_add(0.37124981964090104, t460, 0.20534125601139 * t516),
+        t483,
+        math::mul_add(0.37124981964090104, t487, 0.20534125601139 * t543),
     );
-    let t892 = t351 * t806;
+    let t892 = t378 * t806;
     let t893 = math::mul_add(
-        t459,
+        t486,
         0.9055432292255644,
-        math::mul_add(t452, 0.37124981964090104, t518 * 0.20534125601139),
+        math::mul_add(t479, 0.37124981964090104, t545 * 0.20534125601139),
     );
     let t894 = math::mul_add(
         0.9055432292255644,
-        t488,
-        math::mul_add(0.37124981964090104, t490, 0.20534125601139 * t523),
+        t515,
+        math::mul_add(0.37124981964090104, t517, 0.20534125601139 * t550),
     );
-    let t895 = t55 * t823;
+    let t895 = t82 * t823;
     let t896 = math::mul_add(
-        t489,
+        t516,
         0.9055432292255644,
-        math::mul_add(t484, 0.37124981964090104, t524 * 0.20534125601139),
+        math::mul_add(t511, 0.37124981964090104, t551 * 0.20534125601139),
     );
     let t897 = math::mul_add(
         0.9055432292255644,
-        t472,
-        math::mul_add(0.37124981964090104, t476, 0.20534125601139 * t519),
+        t499,
+        math::mul_add(0.37124981964090104, t503, 0.20534125601139 * t546),
     );
-    let t898 = t208 * t840;
+    let t898 = t235 * t840;
     let t899 = math::mul_add(
-        t475,
+        t502,
         0.9055432292255644,
-        math::mul_add(t468, 0.37124981964090104, t521 * 0.20534125601139),
+        math::mul_add(t495, 0.37124981964090104, t548 * 0.20534125601139),
     );
-    let t900 = math::mul_add(t806, t350, t351 * t859);
-    let t901 = math::mul_add(t823, t54, t55 * t874);
-    let t902 = math::mul_add(t840, t207, t208 * t888);
+    let t900 = math::mul_add(t806, t377, t378 * t859);
+    let t901 = math::mul_add(t823, t81, t82 * t874);
+    let t902 = math::mul_add(t840, t234, t235 * t888);
     let t903 = math::mul_add(
         0.3809076004585256,
-        t456,
-        math::mul_add((-0.9245769414311076), t460, (-0.008177975716904276) * t516),
+        t483,
+        math::mul_add((-0.9245769414311076), t487, (-0.008177975716904276) * t543),
     );
-    let t904 = t806 * t353;
+    let t904 = t806 * t380;
     let t905 = math::mul_add(
-        t459,
+        t486,
         0.3809076004585256,
-        math::mul_add(t452, (-0.9245769414311076), t518 * (-0.008177975716904276)),
+        math::mul_add(t479, (-0.9245769414311076), t545 * (-0.008177975716904276)),
     );
     let t906 = math::mul_add(
         0.3809076004585256,
-        t488,
-        math::mul_add((-0.9245769414311076), t490, (-0.008177975716904276) * t523),
+        t515,
+        math::mul_add((-0.9245769414311076), t517, (-0.008177975716904276) * t550),
     );
-    let t907 = t823 * t57;
+    let t907 = t823 * t84;
     let t908 = math::mul_add(
-        t489,
+        t516,
         0.3809076004585256,
-        math::mul_add(t484, (-0.9245769414311076), t524 * (-0.008177975716904276)),
+        math::mul_add(t511, (-0.9245769414311076), t551 * (-0.008177975716904276)),
     );
     let t909 = math::mul_add(
         0.3809076004585256,
-        t472,
-        math::mul_add((-0.9245769414311076), t476, (-0.008177975716904276) * t519),
+        t499,
+        math::mul_add((-0.9245769414311076), t503, (-0.008177975716904276) * t546),
     );
-    let t910 = t840 * t210;
+    let t910 = t840 * t237;
     let t911 = math::mul_add(
-        t475,
+        t502,
         0.3809076004585256,
-        math::mul_add(t468, (-0.9245769414311076), t521 * (-0.008177975716904276)),
+        math::mul_add(t495, (-0.9245769414311076), t548 * (-0.008177975716904276)),
     );
-    let t912 = math::mul_add(t353, t859, t806 * t352);
-    let t913 = math::mul_add(t57, t874, t823 * t56);
-    let t914 = math::mul_add(t210, t888, t840 * t209);
+    let t912 = math::mul_add(t380, t859, t806 * t379);
+    let t913 = math::mul_add(t84, t874, t823 * t83);
+    let t914 = math::mul_add(t237, t888, t840 * t236);
     let t915 = -(math::mul_add(
-        math::mul_sub(t453, t456, t458) - math::add_mul(t458, t459, t461)
-            + (math::mul_sub(t469, t472, t474) - math::add_mul(t474, t475, t477)
-                - (math::add_mul(t479, t485, t488) + math::add_mul(t479, t489, t491))),
+        math::mul_sub(t480, t483, t485) - math::add_mul(t485, t486, t488)
+            + (math::mul_sub(t496, t499, t501) - math::add_mul(t501, t502, t504)
+                - (math::add_mul(t506, t512, t515) + math::add_mul(t506, t516, t518))),
         v_d[17],
         phi_d[17]
-            * (math::sub_mul(t453 * t494, t456, t495) - t497
-                - (t497 + math::mul_add(t461, t434, t459 * t499))
-                + (math::sub_mul(t469 * t502, t472, t503) - t505
-                    - (t505 + math::mul_add(t477, t306, t475 * t507))
-                    - (t509 + math::mul_add(t488, t510, t485 * t513)
-                        + (t509 + math::mul_add(t491, t161, t489 * t515))))),
+            * (math::sub_mul(t480 * t521, t483, t522) - t524
+                - (t524 + math::mul_add(t488, t461, t486 * t526))
+                + (math::sub_mul(t496 * t529, t499, t530) - t532
+                    - (t532 + math::mul_add(t504, t333, t502 * t534))
+                    - (t536 + math::mul_add(t515, t537, t512 * t540)
+                        + (t536 + math::mul_add(t518, t188, t516 * t542))))),
     )
         + (math::mul_add(
-            math::mul_sub(t453, t516, t517) - math::add_mul(t517, t518, t461)
-                + (math::mul_sub(t469, t519, t520) - math::add_mul(t520, t521, t477)
-                    - (math::add_mul(t522, t485, t523)
-                        + math::add_mul(t522, t524, t491))),
+            math::mul_sub(t480, t543, t544) - math::add_mul(t544, t545, t488)
+                + (math::mul_sub(t496, t546, t547) - math::add_mul(t547, t548, t504)
+                    - (math::add_mul(t549, t512, t550)
+                        + math::add_mul(t549, t551, t518))),
             v_d[16],
             phi_d[16]
-                * (math::sub_mul(t453 * t525, t516, t495) - t526
-                    - (t526 + math::mul_add(t461, t436, t518 * t499))
-                    + (math::sub_mul(t469 * t527, t519, t503) - t528
-                        - (t528 + math::mul_add(t477, t308, t521 * t507))
-                        - (t529 + math::mul_add(t523, t510, t485 * t530)
-                            + (t529 + math::mul_add(t491, t163, t524 * t515))))),
+                * (math::sub_mul(t480 * t552, t543, t522) - t553
+                    - (t553 + math::mul_add(t488, t463, t545 * t526))
+                    + (math::sub_mul(t496 * t554, t546, t530) - t555
+                        - (t555 + math::mul_add(t504, t335, t548 * t534))
+                        - (t556 + math::mul_add(t550, t537, t512 * t557)
+                            + (t556 + math::mul_add(t518, t190, t551 * t542))))),
         )
             + (math::mul_add(
-                math::mul_sub(t453, t460, t531) - math::add_mul(t531, t452, t461)
-                    + (math::mul_sub(t469, t476, t532) - math::add_mul(t532, t468, t477)
-                        - (math::add_mul(t533, t485, t490)
-                            + math::add_mul(t533, t484, t491))),
+                math::mul_sub(t480, t487, t558) - math::add_mul(t558, t479, t488)
+                    + (math::mul_sub(t496, t503, t559) - math::add_mul(t559, t495, t504)
+                        - (math::add_mul(t560, t512, t517)
+                            + math::add_mul(t560, t511, t518))),
                 v_d[15],
                 phi_d[15]
-                    * (math::sub_mul(t453 * t498, t460, t495) - t534
-                        - (t534 + math::mul_add(t461, t435, t452 * t499))
-                        + (math::sub_mul(t469 * t506, t476, t503) - t535
-                            - (t535 + math::mul_add(t477, t307, t468 * t507))
-                            - (t536 + math::mul_add(t490, t510, t485 * t514)
-                                + (t536 + math::mul_add(t491, t162, t484 * t515))))),
+                    * (math::sub_mul(t480 * t525, t487, t522) - t561
+                        - (t561 + math::mul_add(t488, t462, t479 * t526))
+                        + (math::sub_mul(t496 * t533, t503, t530) - t562
+                            - (t562 + math::mul_add(t504, t334, t495 * t534))
+                            - (t563 + math::mul_add(t517, t537, t512 * t541)
+                                + (t563 + math::mul_add(t518, t189, t511 * t542))))),
             )
                 + (math::mul_add(
-                    math::mul_sub(t555, t556, t558) - math::add_mul(t558, t559, t560)
-                        + (math::mul_sub(t572, t573, t575)
-                            - math::add_mul(t575, t576, t577)
-                            + (math::mul_sub(t589, t590, t592)
-                                - math::add_mul(t592, t593, t594))),
+                    math::mul_sub(t573, t574, t576) - math::add_mul(t576, t577, t578)
+                        + (math::mul_sub(t590, t591, t593)
+                            - math::add_mul(t593, t594, t595)
+                            + (math::mul_sub(t607, t608, t610)
+                                - math::add_mul(t610, t611, t612))),
                     v_d[14],
                     phi_d[14]
                         * (math::mul_add(
-                            t556,
-                            t609,
-                            t555
+                            t574,
+                            t627,
+                            t573
                                 * math::mul_add(
                                     (-0.0893300734018831),
-                                    t494,
+                                    t521,
                                     math::mul_add(
                                         (-0.08680752899466702),
-                                        t498,
-                                        (-0.9922119687324148) * t525,
+                                        t525,
+                                        (-0.9922119687324148) * t552,
                                     ),
                                 ),
-                        ) - t611 - (t611 + math::mul_add(t560, t445, t559 * t612))
+                        ) - t629 - (t629 + math::mul_add(t578, t472, t577 * t630))
                             + (math::mul_add(
-                                t573,
-                                t624,
-                                t572
+                                t591,
+                                t642,
+                                t590
                                     * math::mul_add(
                                         (-0.0893300734018831),
-                                        t513,
+                                        t540,
                                         math::mul_add(
                                             (-0.08680752899466702),
-                                            t514,
-                                            (-0.9922119687324148) * t530,
+                                            t541,
+                                            (-0.9922119687324148) * t557,
                                         ),
                                     ),
-                            ) - t626 - (t626 + math::mul_add(t577, t172, t576 * t627))
+                            ) - t644 - (t644 + math::mul_add(t595, t199, t594 * t645))
                                 + (math::mul_add(
-                                    t590,
-                                    t638,
-                                    t589
+                                    t608,
+                                    t656,
+                                    t607
                                         * math::mul_add(
                                             (-0.0893300734018831),
-                                            t502,
+                                            t529,
                                             math::mul_add(
                                                 (-0.08680752899466702),
-                                                t506,
-                                                (-0.9922119687324148) * t527,
+                                                t533,
+                                                (-0.9922119687324148) * t554,
                                             ),
                                         ),
-                                ) - t640
-                                    - (t640 + math::mul_add(t594, t317, t593 * t641))))),
+                                ) - t658
+                                    - (t658 + math::mul_add(t612, t344, t611 * t659))))),
                 )
                     + (math::mul_add(
-                        math::mul_sub(t555, t642, t643) - math::add_mul(t643, t644, t560)
-                            + (math::mul_sub(t572, t645, t646)
-                                - math::add_mul(t646, t647, t577)
-                                + (math::mul_sub(t589, t648, t649)
-                                    - math::add_mul(t649, t650, t594))),
+                        math::mul_sub(t573, t660, t661) - math::add_mul(t661, t662, t578)
+                            + (math::mul_sub(t590, t663, t664)
+                                - math::add_mul(t664, t665, t595)
+                                + (math::mul_sub(t607, t666, t667)
+                                    - math::add_mul(t667, t668, t612))),
                         v_d[13],
                         phi_d[13]
                             * (math::mul_add(
-                                t642,
-                                t609,
-                                t555
+                                t660,
+                                t627,
+                                t573
                                     * math::mul_add(
                                         0.425870570179891,
-                                        t494,
+                                        t521,
                                         math::mul_add(
                                             (-0.9038665743394196),
-                                            t498,
-                                            0.04073663273488348 * t525,
+                                            t525,
+                                            0.04073663273488348 * t552,
                                         ),
                                     ),
-                            ) - t651 - (t651 + math::mul_add(t560, t444, t644 * t612))
+                            ) - t669 - (t669 + math::mul_add(t578, t471, t662 * t630))
                                 + (math::mul_add(
-                                    t645,
-                                    t624,
-                                    t572
+                                    t663,
+                                    t642,
+                                    t590
                                         * math::mul_add(
                                             0.425870570179891,
-                                            t513,
+                                            t540,
                                             math::mul_add(
                                                 (-0.9038665743394196),
-                                                t514,
-                                                0.04073663273488348 * t530,
+                                                t541,
+                                                0.04073663273488348 * t557,
                                             ),
                                         ),
-                                ) - t652 - (t652 + math::mul_add(t577, t171, t647 * t627))
+                                ) - t670 - (t670 + math::mul_add(t595, t198, t665 * t645))
                                     + (math::mul_add(
-                                        t648,
-                                        t638,
-                                        t589
+                                        t666,
+                                        t656,
+                                        t607
                                             * math::mul_add(
                                                 0.425870570179891,
-                                                t502,
+                                                t529,
                                                 math::mul_add(
                                                     (-0.9038665743394196),
-                                                    t506,
-                                                    0.04073663273488348 * t527,
+                                                    t533,
+                                                    0.04073663273488348 * t554,
                                                 ),
                                             ),
-                                    ) - t653
-                                        - (t653 + math::mul_add(t594, t316, t650 * t641))))),
+                                    ) - t671
+                                        - (t671 + math::mul_add(t612, t343, t668 * t659))))),
                     )
                         + (math::mul_add(
-                            math::mul_sub(t555, t654, t655)
-                                - math::add_mul(t655, t656, t560)
-                                + (math::mul_sub(t572, t657, t658)
-                                    - math::add_mul(t658, t659, t577)
-                                    + (math::mul_sub(t589, t660, t661)
-                                        - math::add_mul(t661, t662, t594))),
+                            math::mul_sub(t573, t672, t673)
+                                - math::add_mul(t673, t674, t578)
+                                + (math::mul_sub(t590, t675, t676)
+                                    - math::add_mul(t676, t677, t595)
+                                    + (math::mul_sub(t607, t678, t679)
+                                        - math::add_mul(t679, t680, t612))),
                             v_d[12],
                             phi_d[12]
                                 * (math::mul_add(
-                                    t654,
-                                    t609,
-                                    t555
+                                    t672,
+                                    t627,
+                                    t573
                                         * math::mul_add(
                                             0.9003634796240176,
-                                            t494,
+                                            t521,
                                             math::mul_add(
                                                 0.41891487047103276,
-                                                t498,
-                                                (-0.11771123930011526) * t525,
+                                                t525,
+                                                (-0.11771123930011526) * t552,
                                             ),
                                         ),
-                                ) - t663 - (t663 + math::mul_add(t560, t443, t656 * t612))
+                                ) - t681 - (t681 + math::mul_add(t578, t470, t674 * t630))
                                     + (math::mul_add(
-                                        t657,
-                                        t624,
-                                        t572
+                                        t675,
+                                        t642,
+                                        t590
                                             * math::mul_add(
                                                 0.9003634796240176,
-                                                t513,
+                                                t540,
                                                 math::mul_add(
                                                     0.41891487047103276,
-                                                    t514,
-                                                    (-0.11771123930011526) * t530,
+                                                    t541,
+                                                    (-0.11771123930011526) * t557,
                                                 ),
                                             ),
-                                    ) - t664 - (t664 + math::mul_add(t577, t170, t659 * t627))
+                                    ) - t682 - (t682 + math::mul_add(t595, t197, t677 * t645))
                                         + (math::mul_add(
-                                            t660,
-                                            t638,
-                                            t589
+                                            t678,
+                                            t656,
+                                            t607
                                                 * math::mul_add(
                                                     0.9003634796240176,
-                                                    t502,
+                                                    t529,
                                                     math::mul_add(
                                                         0.41891487047103276,
-                                                        t506,
-                                                        (-0.11771123930011526) * t527,
+                                                        t533,
+                                                        (-0.11771123930011526) * t554,
                                                     ),
                                                 ),
-                                        ) - t665
-                                            - (t665 + math::mul_add(t594, t315, t662 * t641))))),
+                                        ) - t683
+                                            - (t683 + math::mul_add(t612, t342, t680 * t659))))),
                         )
                             + (math::mul_add(
-                                math::mul_sub(t684, t685, t687)
-                                    - math::add_mul(t687, t688, t689)
-                                    + (math::mul_sub(t696, t697, t699)
-                                        - math::add_mul(t699, t700, t701)
-                                        + (math::mul_sub(t713, t714, t716)
-                                            - math::add_mul(t716, t717, t718))),
+                                math::mul_sub(t693, t694, t696)
+                                    - math::add_mul(t696, t697, t698)
+                                    + (math::mul_sub(t705, t706, t708)
+                                        - math::add_mul(t708, t709, t710)
+                                        + (math::mul_sub(t722, t723, t725)
+                                            - math::add_mul(t725, t726, t727))),
                                 v_d[11],
                                 phi_d[11]
                                     * (math::mul_add(
-                                        t685,
-                                        t733,
-                                        t684
+                                        t694,
+                                        t742,
+                                        t693
                                             * math::mul_add(
                                                 (-0.986234434630257),
-                                                t525,
-                                                (-0.16535307662555715) * t494,
+                                                t552,
+                                                (-0.16535307662555715) * t521,
                                             ),
-                                    ) - t735 - (t735 + math::mul_add(t689, t442, t688 * t736))
+                                    ) - t744 - (t744 + math::mul_add(t698, t469, t697 * t745))
                                         + (math::mul_add(
-                                            t697,
-                                            t742,
-                                            t696
+                                            t706,
+                                            t751,
+                                            t705
                                                 * math::mul_add(
                                                     (-0.986234434630257),
-                                                    t530,
-                                                    (-0.16535307662555715) * t513,
+                                                    t557,
+                                                    (-0.16535307662555715) * t540,
                                                 ),
-                                        ) - t744 - (t744 + math::mul_add(t701, t169, t700 * t745))
+                                        ) - t753 - (t753 + math::mul_add(t710, t196, t709 * t754))
                                             + (math::mul_add(
-                                                t714,
-                                                t758,
-                                                t713
+                                                t723,
+                                                t767,
+                                                t722
                                                     * math::mul_add(
                                                         (-0.986234434630257),
-                                                        t527,
-                                                        (-0.16535307662555715) * t502,
+                                                        t554,
+                                                        (-0.16535307662555715) * t529,
                                                     ),
-                                            ) - t760
-                                                - (t760 + math::mul_add(t718, t314, t717 * t761))))),
+                                            ) - t769
+                                                - (t769 + math::mul_add(t727, t341, t726 * t770))))),
                             )
                                 + (math::mul_add(
-                                    math::mul_sub(t684, t762, t763)
-                                        - math::add_mul(t763, t764, t689)
-                                        + (math::mul_sub(t696, t765, t766)
-                                            - math::add_mul(t766, t767, t701)
-                                            + (math::mul_sub(t713, t768, t769)
-                                                - math::add_mul(t769, t770, t718))),
+                                    math::mul_sub(t693, t771, t772)
+                                        - math::add_mul(t772, t773, t698)
+                                        + (math::mul_sub(t705, t774, t775)
+                                            - math::add_mul(t775, t776, t710)
+                                            + (math::mul_sub(t722, t777, t778)
+                                                - math::add_mul(t778, t779, t727))),
                                     v_d[10],
                                     phi_d[10]
                                         * (math::mul_add(
-                                            t762,
-                                            t733,
-                                            t684
+                                            t771,
+                                            t742,
+                                            t693
                                                 * math::mul_add(
                                                     0.4015947244177938,
-                                                    t494,
+                                                    t521,
                                                     math::mul_add(
                                                         (-0.9133389886985845),
-                                                        t498,
-                                                        (-0.06733178330360207) * t525,
+                                                        t525,
+                                                        (-0.06733178330360207) * t552,
                                                     ),
                                                 ),
-                                        ) - t771 - (t771 + math::mul_add(t689, t441, t764 * t736))
+                                        ) - t780 - (t780 + math::mul_add(t698, t468, t773 * t745))
                                             + (math::mul_add(
-                                                t765,
-                                                t742,
-                                                t696
+                                                t774,
+                                                t751,
+                                                t705
                                                     * math::mul_add(
                                                         0.4015947244177938,
-                                                        t513,
+                                                        t540,
                                                         math::mul_add(
                                                             (-0.9133389886985845),
-                                                            t514,
-                                                            (-0.06733178330360207) * t530,
+                                                            t541,
+                                                            (-0.06733178330360207) * t557,
                                                         ),
                                                     ),
-                                            ) - t772 - (t772 + math::mul_add(t701, t168, t767 * t745))
+                                            ) - t781 - (t781 + math::mul_add(t710, t195, t776 * t754))
                                                 + (math::mul_add(
-                                                    t768,
-                                                    t758,
-                                                    t713
+                                                    t777,
+                                                    t767,
+                                                    t722
                                                         * math::mul_add(
                                                             0.4015947244177938,
-                                                            t502,
+                                                            t529,
                                                             math::mul_add(
                                                                 (-0.9133389886985845),
-                                                                t506,
-                                                                (-0.06733178330360207) * t527,
+                                                                t533,
+                                                                (-0.06733178330360207) * t554,
                                                             ),
                                                         ),
-                                                ) - t773
-                                                    - (t773 + math::mul_add(t718, t313, t770 * t761))))),
+                                                ) - t782
+                                                    - (t782 + math::mul_add(t727, t340, t779 * t770))))),
                                 )
                                     + (math::mul_add(
-                                        math::mul_sub(t684, t774, t775)
-                                            - math::add_mul(t775, t776, t689)
-                                            + (math::mul_sub(t696, t777, t778)
-                                                - math::add_mul(t778, t779, t701)
-                                                + (math::mul_sub(t713, t780, t781)
-                                                    - math::add_mul(t781, t782, t718))),
+                                        math::mul_sub(t693, t783, t784)
+                                            - math::add_mul(t784, t785, t698)
+                                            + (math::mul_sub(t705, t786, t787)
+                                                - math::add_mul(t787, t788, t710)
+                                                + (math::mul_sub(t722, t789, t790)
+                                                    - math::add_mul(t790, t791, t727))),
                                         v_d[9],
                                         phi_d[9]
                                             * (math::mul_add(
-                                                t774,
-                                                t733,
-                                                t684
+                                                t783,
+                                                t742,
+                                                t693
                                                     * math::mul_add(
                                                         0.900766361144919,
-                                                        t494,
+                                                        t521,
                                                         math::mul_add(
                                                             0.4072000635106128,
-                                                            t498,
-                                                            (-0.1510234117833859) * t525,
+                                                            t525,
+                                                            (-0.1510234117833859) * t552,
                                                         ),
                                                     ),
-                                            ) - t783 - (t783 + math::mul_add(t689, t440, t776 * t736))
+                                            ) - t792 - (t792 + math::mul_add(t698, t467, t785 * t745))
                                                 + (math::mul_add(
-                                                    t777,
-                                                    t742,
-                                                    t696
+                                                    t786,
+                                                    t751,
+                                                    t705
                                                         * math::mul_add(
                                                             0.900766361144919,
-                                                            t513,
+                                                            t540,
                                                             math::mul_add(
                                                                 0.4072000635106128,
-                                                                t514,
-                                                                (-0.1510234117833859) * t530,
+                                                                t541,
+                                                                (-0.1510234117833859) * t557,
                                                             ),
                                                         ),
-                                                ) - t784 - (t784 + math::mul_add(t701, t167, t779 * t745))
+                                                ) - t793 - (t793 + math::mul_add(t710, t194, t788 * t754))
                                                     + (math::mul_add(
-                                                        t780,
-                                                        t758,
-                                                        t713
+                                                        t789,
+                                                        t767,
+                                                        t722
                                                             * math::mul_add(
                                                                 0.900766361144919,
-                                                                t502,
+                                                                t529,
                                                                 math::mul_add(
                                                                     0.4072000635106128,
-                                                                    t506,
-                                                                    (-0.1510234117833859) * t527,
+                                                                    t533,
+                                                                    (-0.1510234117833859) * t554,
                                                                 ),
                                                             ),
-                                                    ) - t785
-                                                        - (t785 + math::mul_add(t718, t312, t782 * t761))))),
+                                                    ) - t794
+                                                        - (t794 + math::mul_add(t727, t339, t791 * t770))))),
                                     )
                                         + (math::mul_add(
                                             math::mul_sub(t804, t805, t807)
@@ -8640,43 +8719,43 @@ pub fn kernel_directional(
                                                     t804
                                                         * math::mul_add(
                                                             0.18681771842270464,
-                                                            t494,
+                                                            t521,
                                                             math::mul_add(
                                                                 0.08562155564165215,
-                                                                t498,
-                                                                (-0.9786562671810969) * t525,
+                                                                t525,
+                                                                (-0.9786562671810969) * t552,
                                                             ),
                                                         ),
-                                                ) - t860 - (t860 + math::mul_add(t809, t439, t808 * t861))
+                                                ) - t860 - (t860 + math::mul_add(t809, t466, t808 * t861))
                                                     + (math::mul_add(
                                                         t822,
                                                         t873,
                                                         t821
                                                             * math::mul_add(
                                                                 0.18681771842270464,
-                                                                t513,
+                                                                t540,
                                                                 math::mul_add(
                                                                     0.08562155564165215,
-                                                                    t514,
-                                                                    (-0.9786562671810969) * t530,
+                                                                    t541,
+                                                                    (-0.9786562671810969) * t557,
                                                                 ),
                                                             ),
-                                                    ) - t875 - (t875 + math::mul_add(t826, t166, t825 * t876))
+                                                    ) - t875 - (t875 + math::mul_add(t826, t193, t825 * t876))
                                                         + (math::mul_add(
                                                             t839,
                                                             t887,
                                                             t838
                                                                 * math::mul_add(
                                                                     0.18681771842270464,
-                                                                    t502,
+                                                                    t529,
                                                                     math::mul_add(
                                                                         0.08562155564165215,
-                                                                        t506,
-                                                                        (-0.9786562671810969) * t527,
+                                                                        t533,
+                                                                        (-0.9786562671810969) * t554,
                                                                     ),
                                                                 ),
                                                         ) - t889
-                                                            - (t889 + math::mul_add(t843, t311, t842 * t890))))),
+                                                            - (t889 + math::mul_add(t843, t338, t842 * t890))))),
                                         )
                                             + (math::mul_add(
                                                 math::mul_sub(t804, t891, t892)
@@ -8693,43 +8772,43 @@ pub fn kernel_directional(
                                                         t804
                                                             * math::mul_add(
                                                                 0.9055432292255644,
-                                                                t494,
+                                                                t521,
                                                                 math::mul_add(
                                                                     0.37124981964090104,
-                                                                    t498,
-                                                                    0.20534125601139 * t525,
+                                                                    t525,
+                                                                    0.20534125601139 * t552,
                                                                 ),
                                                             ),
-                                                    ) - t900 - (t900 + math::mul_add(t809, t437, t893 * t861))
+                                                    ) - t900 - (t900 + math::mul_add(t809, t464, t893 * t861))
                                                         + (math::mul_add(
                                                             t894,
                                                             t873,
                                                             t821
                                                                 * math::mul_add(
                                                                     0.9055432292255644,
-                                                                    t513,
+                                                                    t540,
                                                                     math::mul_add(
                                                                         0.37124981964090104,
-                                                                        t514,
-                                                                        0.20534125601139 * t530,
+                                                                        t541,
+                                                                        0.20534125601139 * t557,
                                                                     ),
                                                                 ),
-                                                        ) - t901 - (t901 + math::mul_add(t826, t164, t896 * t876))
+                                                        ) - t901 - (t901 + math::mul_add(t826, t191, t896 * t876))
                                                             + (math::mul_add(
                                                                 t897,
                                                                 t887,
                                                                 t838
                                                                     * math::mul_add(
                                                                         0.9055432292255644,
-                                                                        t502,
+                                                                        t529,
                                                                         math::mul_add(
                                                                             0.37124981964090104,
-                                                                            t506,
-                                                                            0.20534125601139 * t527,
+                                                                            t533,
+                                                                            0.20534125601139 * t554,
                                                                         ),
                                                                     ),
                                                             ) - t902
-                                                                - (t902 + math::mul_add(t843, t309, t899 * t890))))),
+                                                                - (t902 + math::mul_add(t843, t336, t899 * t890))))),
                                             )
                                                 + math::mul_add(
                                                     math::mul_sub(t804, t903, t904)
@@ -8746,82 +8825,82 @@ pub fn kernel_directional(
                                                             t804
                                                                 * math::mul_add(
                                                                     0.3809076004585256,
-                                                                    t494,
+                                                                    t521,
                                                                     math::mul_add(
                                                                         (-0.9245769414311076),
-                                                                        t498,
-                                                                        (-0.008177975716904276) * t525,
+                                                                        t525,
+                                                                        (-0.008177975716904276) * t552,
                                                                     ),
                                                                 ),
-                                                        ) - t912 - (t912 + math::mul_add(t809, t438, t905 * t861))
+                                                        ) - t912 - (t912 + math::mul_add(t809, t465, t905 * t861))
                                                             + (math::mul_add(
                                                                 t906,
                                                                 t873,
                                                                 t821
                                                                     * math::mul_add(
                                                                         0.3809076004585256,
-                                                                        t513,
+                                                                        t540,
                                                                         math::mul_add(
                                                                             (-0.9245769414311076),
-                                                                            t514,
-                                                                            (-0.008177975716904276) * t530,
+                                                                            t541,
+                                                                            (-0.008177975716904276) * t557,
                                                                         ),
                                                                     ),
-                                                            ) - t913 - (t913 + math::mul_add(t826, t165, t908 * t876))
+                                                            ) - t913 - (t913 + math::mul_add(t826, t192, t908 * t876))
                                                                 + (math::mul_add(
                                                                     t909,
                                                                     t887,
                                                                     t838
                                                                         * math::mul_add(
                                                                             0.3809076004585256,
-                                                                            t502,
+                                                                            t529,
                                                                             math::mul_add(
                                                                                 (-0.9245769414311076),
-                                                                                t506,
-                                                                                (-0.008177975716904276) * t527,
+                                                                                t533,
+                                                                                (-0.008177975716904276) * t554,
                                                                             ),
                                                                         ),
                                                                 ) - t914
-                                                                    - (t914 + math::mul_add(t843, t310, t911 * t890))))),
+                                                                    - (t914 + math::mul_add(t843, t337, t911 * t890))))),
                                                 ))))))))))));
     djd[114] = t915;
-    let t916 = math::mul_add(t318, t67, t2 * t360);
-    let t917 = math::sub_mul(t318 * t59, t1, t360);
-    let t918 = math::sub_mul(t7 * t917, t6, t355);
-    let t919 = math::mul_add(t6, t917, t7 * t355);
+    let t916 = math::mul_add(t345, t94, t14 * t387);
+    let t917 = math::sub_mul(t345 * t86, t13, t387);
+    let t918 = math::sub_mul(t12 * t917, t11, t382);
+    let t919 = math::mul_add(t11, t917, t12 * t382);
     let t920 = math::mul_add(
         chart[8],
         t916,
         math::sub_mul(chart[2] * t918, chart[5], t919),
     );
-    let t921 = (-44.0) * t374;
+    let t921 = (-44.0) * t401;
     let t922 = math::mul_add(
         chart[6],
         t916,
         math::sub_mul(chart[0] * t918, chart[3], t919),
     );
     let t923 = (-44.0) * t922;
-    let t924 = math::mul_add(t174, t59, t1 * t221);
-    let t925 = math::mul_add(t7, t924, t6 * t219);
-    let t926 = math::sub_mul(t7 * t219, t6, t924);
-    let t927 = math::sub_mul(t2 * t221, t174, t67);
+    let t924 = math::mul_add(t201, t86, t13 * t248);
+    let t925 = math::mul_add(t12, t924, t11 * t246);
+    let t926 = math::sub_mul(t12 * t246, t11, t924);
+    let t927 = math::sub_mul(t14 * t248, t201, t94);
     let t928 = math::sub_mul(
         math::mul_add(chart[2], t925, chart[5] * t926),
         chart[8],
         t927,
     );
-    let t929 = (-44.0) * t235;
+    let t929 = (-44.0) * t262;
     let t930 = math::sub_mul(
         math::mul_add(chart[0], t925, chart[3] * t926),
         chart[6],
         t927,
     );
     let t931 = (-44.0) * t930;
-    let t932 = (-44.0) * t86;
-    let t933 = math::sub_mul(t22 * t59, t1, t61);
-    let t934 = math::sub_mul(t6 * t71, t7, t933);
-    let t935 = math::mul_add(t6, t933, t7 * t71);
-    let t936 = math::mul_add(t22, t67, t2 * t61);
+    let t932 = (-44.0) * t113;
+    let t933 = math::sub_mul(t49 * t86, t13, t88);
+    let t934 = math::sub_mul(t11 * t98, t12, t933);
+    let t935 = math::mul_add(t11, t933, t12 * t98);
+    let t936 = math::mul_add(t49, t94, t14 * t88);
     let t937 = math::sub_mul(
         math::mul_add(chart[2], t934, chart[5] * t935),
         chart[8],
@@ -8833,47 +8912,51 @@ pub fn kernel_directional(
         t936,
     );
     let t939 = (-44.0) * t938;
-    let t940 = math::mul_add(t67, t319, t318 * t66)
-        + math::sub_mul(t2 * t359, t360, t23);
-    let t941 = math::sub_mul(t59 * t319, t318, t62)
-        - math::mul_add(t360, t13, t1 * t359);
-    let t942 = math::sub_mul(t7 * t941, t917, t14) - math::mul_add(t355, t9, t6 * t357);
-    let t943 = math::mul_add(t917, t9, t6 * t941) + math::sub_mul(t7 * t357, t355, t14);
+    let t940 = math::mul_add(t94, t346, t345 * t93)
+        + math::sub_mul(t14 * t386, t387, t50);
+    let t941 = math::sub_mul(t86 * t346, t345, t89)
+        - math::mul_add(t387, t40, t13 * t386);
+    let t942 = math::sub_mul(t12 * t941, t917, t41)
+        - math::mul_add(t382, t36, t11 * t384);
+    let t943 = math::mul_add(t917, t36, t11 * t941)
+        + math::sub_mul(t12 * t384, t382, t41);
     let t944 = math::mul_add(
         chart[8],
         t940,
         math::sub_mul(chart[2] * t942, chart[5], t943),
     );
-    let t945 = (-44.0) * t373;
+    let t945 = (-44.0) * t400;
     let t946 = math::mul_add(
         chart[6],
         t940,
         math::sub_mul(chart[0] * t942, chart[3], t943),
     );
     let t947 = (-44.0) * t946;
-    let t948 = math::sub_mul(t59 * t176, t174, t62)
-        + math::mul_add(t221, t13, t1 * t222);
-    let t949 = math::sub_mul(t7 * t948, t924, t14) + math::mul_add(t219, t9, t6 * t218);
-    let t950 = math::sub_mul(t7 * t218, t219, t14) - math::mul_add(t924, t9, t6 * t948);
-    let t951 = math::sub_mul(t2 * t222, t221, t23)
-        - math::mul_add(t67, t176, t174 * t66);
+    let t948 = math::sub_mul(t86 * t203, t201, t89)
+        + math::mul_add(t248, t40, t13 * t249);
+    let t949 = math::sub_mul(t12 * t948, t924, t41)
+        + math::mul_add(t246, t36, t11 * t245);
+    let t950 = math::sub_mul(t12 * t245, t246, t41)
+        - math::mul_add(t924, t36, t11 * t948);
+    let t951 = math::sub_mul(t14 * t249, t248, t50)
+        - math::mul_add(t94, t203, t201 * t93);
     let t952 = math::sub_mul(
         math::mul_add(chart[2], t949, chart[5] * t950),
         chart[8],
         t951,
     );
-    let t953 = (-44.0) * t234;
+    let t953 = (-44.0) * t261;
     let t954 = math::sub_mul(
         math::mul_add(chart[0], t949, chart[3] * t950),
         chart[6],
         t951,
     );
     let t955 = (-44.0) * t954;
-    let t956 = (-44.0) * t85;
-    let t957 = math::sub_mul(t59 * t19, t22, t62) - math::mul_add(t61, t13, t1 * t64);
-    let t958 = math::sub_mul(t71 * t9, t6, t72) - math::sub_mul(t7 * t957, t933, t14);
-    let t959 = math::mul_add(t933, t9, t6 * t957) - math::mul_add(t71, t14, t7 * t72);
-    let t960 = math::mul_add(t67, t19, t22 * t66) + math::sub_mul(t2 * t64, t61, t23);
+    let t956 = (-44.0) * t112;
+    let t957 = math::sub_mul(t86 * t46, t49, t89) - math::mul_add(t88, t40, t13 * t91);
+    let t958 = math::sub_mul(t98 * t36, t11, t99) - math::sub_mul(t12 * t957, t933, t41);
+    let t959 = math::mul_add(t933, t36, t11 * t957) - math::mul_add(t98, t41, t12 * t99);
+    let t960 = math::mul_add(t94, t46, t49 * t93) + math::sub_mul(t14 * t91, t88, t50);
     let t961 = math::sub_mul(
         math::mul_add(chart[2], t958, chart[5] * t959),
         chart[8],
@@ -8922,8 +9005,8 @@ pub fn kernel_directional(
     );
     let t971 = math::mul_add(
         (-16.6230049197588),
-        t370,
-        math::mul_add(39.01881117952567, t374, 11.713526151251845 * t372),
+        t397,
+        math::mul_add(39.01881117952567, t401, 11.713526151251845 * t399),
     );
     let t972 = math::mul_add(
         (-16.6230049197588),
@@ -8937,8 +9020,8 @@ pub fn kernel_directional(
     );
     let t974 = math::mul_add(
         (-16.6230049197588),
-        t82,
-        math::mul_add(39.01881117952567, t86, 11.713526151251845 * t84),
+        t109,
+        math::mul_add(39.01881117952567, t113, 11.713526151251845 * t111),
     );
     let t975 = math::mul_add(
         (-16.6230049197588),
@@ -8952,8 +9035,8 @@ pub fn kernel_directional(
     );
     let t977 = math::mul_add(
         (-16.6230049197588),
-        t231,
-        math::mul_add(39.01881117952567, t235, 11.713526151251845 * t233),
+        t258,
+        math::mul_add(39.01881117952567, t262, 11.713526151251845 * t260),
     );
     let t978 = math::mul_add(
         (-16.6230049197588),
@@ -8962,8 +9045,8 @@ pub fn kernel_directional(
     );
     let t979 = math::mul_add(
         (-16.6230049197588),
-        t365,
-        math::mul_add(39.01881117952567, t373, 11.713526151251845 * t371),
+        t392,
+        math::mul_add(39.01881117952567, t400, 11.713526151251845 * t398),
     );
     let t980 = math::mul_add(
         (-16.6230049197588),
@@ -8972,8 +9055,8 @@ pub fn kernel_directional(
     );
     let t981 = math::mul_add(
         (-16.6230049197588),
-        t78,
-        math::mul_add(39.01881117952567, t85, 11.713526151251845 * t83),
+        t105,
+        math::mul_add(39.01881117952567, t112, 11.713526151251845 * t110),
     );
     let t982 = math::mul_add(
         (-16.6230049197588),
@@ -8982,8 +9065,8 @@ pub fn kernel_directional(
     );
     let t983 = math::mul_add(
         (-16.6230049197588),
-        t227,
-        math::mul_add(39.01881117952567, t234, 11.713526151251845 * t232),
+        t254,
+        math::mul_add(39.01881117952567, t261, 11.713526151251845 * t259),
     );
     let t984 = math::mul_add(
         (-16.6230049197588),
@@ -9023,8 +9106,8 @@ pub fn kernel_directional(
     let t991 = math::mul_add((-0.986234434630257), t964, (-0.16535307662555715) * t920);
     let t992 = math::mul_add(
         (-19.021210156183656),
-        t370,
-        math::mul_add(38.456829226812346, t374, (-9.760360569034525) * t372),
+        t397,
+        math::mul_add(38.456829226812346, t401, (-9.760360569034525) * t399),
     );
     let t993 = math::mul_add(
         (-19.021210156183656),
@@ -9034,8 +9117,8 @@ pub fn kernel_directional(
     let t994 = math::mul_add((-0.986234434630257), t966, (-0.16535307662555715) * t937);
     let t995 = math::mul_add(
         (-19.021210156183656),
-        t82,
-        math::mul_add(38.456829226812346, t86, (-9.760360569034525) * t84),
+        t109,
+        math::mul_add(38.456829226812346, t113, (-9.760360569034525) * t111),
     );
     let t996 = math::mul_add(
         (-19.021210156183656),
@@ -9045,8 +9128,8 @@ pub fn kernel_directional(
     let t997 = math::mul_add((-0.986234434630257), t965, (-0.16535307662555715) * t928);
     let t998 = math::mul_add(
         (-19.021210156183656),
-        t231,
-        math::mul_add(38.456829226812346, t235, (-9.760360569034525) * t233),
+        t258,
+        math::mul_add(38.456829226812346, t262, (-9.760360569034525) * t260),
     );
     let t999 = math::mul_add(
         (-19.021210156183656),
@@ -9055,8 +9138,8 @@ pub fn kernel_directional(
     );
     let t1000 = math::mul_add(
         (-19.021210156183656),
-        t365,
-        math::mul_add(38.456829226812346, t373, (-9.760360569034525) * t371),
+        t392,
+        math::mul_add(38.456829226812346, t400, (-9.760360569034525) * t398),
     );
     let t1001 = math::mul_add(
         (-19.021210156183656),
@@ -9065,8 +9148,8 @@ pub fn kernel_directional(
     );
     let t1002 = math::mul_add(
         (-19.021210156183656),
-        t78,
-        math::mul_add(38.456829226812346, t85, (-9.760360569034525) * t83),
+        t105,
+        math::mul_add(38.456829226812346, t112, (-9.760360569034525) * t110),
     );
     let t1003 = math::mul_add(
         (-19.021210156183656),
@@ -9075,8 +9158,8 @@ pub fn kernel_directional(
     );
     let t1004 = math::mul_add(
         (-19.021210156183656),
-        t227,
-        math::mul_add(38.456829226812346, t234, (-9.760360569034525) * t232),
+        t254,
+        math::mul_add(38.456829226812346, t261, (-9.760360569034525) * t259),
     );
     let t1005 = math::mul_add(
         (-19.021210156183656),
@@ -9120,8 +9203,8 @@ pub fn kernel_directional(
     );
     let t1013 = math::mul_add(
         (-10.6184472312207),
-        t370,
-        math::mul_add(37.34817844052871, t374, (-20.697455530473984) * t372),
+        t397,
+        math::mul_add(37.34817844052871, t401, (-20.697455530473984) * t399),
     );
     let t1014 = math::mul_add(
         (-10.6184472312207),
@@ -9135,8 +9218,8 @@ pub fn kernel_directional(
     );
     let t1016 = math::mul_add(
         (-10.6184472312207),
-        t82,
-        math::mul_add(37.34817844052871, t86, (-20.697455530473984) * t84),
+        t109,
+        math::mul_add(37.34817844052871, t113, (-20.697455530473984) * t111),
     );
     let t1017 = math::mul_add(
         (-10.6184472312207),
@@ -9150,8 +9233,8 @@ pub fn kernel_directional(
     );
     let t1019 = math::mul_add(
         (-10.6184472312207),
-        t231,
-        math::mul_add(37.34817844052871, t235, (-20.697455530473984) * t233),
+        t258,
+        math::mul_add(37.34817844052871, t262, (-20.697455530473984) * t260),
     );
     let t1020 = math::mul_add(
         (-10.6184472312207),
@@ -9160,8 +9243,8 @@ pub fn kernel_directional(
     );
     let t1021 = math::mul_add(
         (-10.6184472312207),
-        t365,
-        math::mul_add(37.34817844052871, t373, (-20.697455530473984) * t371),
+        t392,
+        math::mul_add(37.34817844052871, t400, (-20.697455530473984) * t398),
     );
     let t1022 = math::mul_add(
         (-10.6184472312207),
@@ -9170,8 +9253,8 @@ pub fn kernel_directional(
     );
     let t1023 = math::mul_add(
         (-10.6184472312207),
-        t78,
-        math::mul_add(37.34817844052871, t85, (-20.697455530473984) * t83),
+        t105,
+        math::mul_add(37.34817844052871, t112, (-20.697455530473984) * t110),
     );
     let t1024 = math::mul_add(
         (-10.6184472312207),
@@ -9180,8 +9263,8 @@ pub fn kernel_directional(
     );
     let t1025 = math::mul_add(
         (-10.6184472312207),
-        t227,
-        math::mul_add(37.34817844052871, t234, (-20.697455530473984) * t232),
+        t254,
+        math::mul_add(37.34817844052871, t261, (-20.697455530473984) * t259),
     );
     let t1026 = math::mul_add(
         (-10.6184472312207),
@@ -9219,83 +9302,83 @@ pub fn kernel_directional(
         math::mul_add((-0.9245769414311076), t930, (-0.008177975716904276) * t965),
     );
     let t1033 = -(math::mul_add(
-        math::sub_mul(t453 * t920, t331, t921) - math::mul_add(t370, t457, t459 * t923)
-            + (math::sub_mul(t469 * t928, t188, t929)
-                - math::mul_add(t231, t473, t475 * t931)
-                - (math::mul_add(t35, t932, t485 * t937)
-                    + math::mul_add(t82, t478, t489 * t939))),
+        math::sub_mul(t480 * t920, t358, t921) - math::mul_add(t397, t484, t486 * t923)
+            + (math::sub_mul(t496 * t928, t215, t929)
+                - math::mul_add(t258, t500, t502 * t931)
+                - (math::mul_add(t62, t932, t512 * t937)
+                    + math::mul_add(t109, t505, t516 * t939))),
         v_d[17],
         phi_d[17]
-            * (math::sub_mul(t453 * t944, t920, t495)
-                - math::mul_add(t921, t327, t331 * t945)
-                - (math::mul_add(t457, t365, t370 * t496)
-                    + math::mul_add(t923, t434, t459 * t947))
-                + (math::sub_mul(t469 * t952, t928, t503)
-                    - math::mul_add(t929, t184, t188 * t953)
-                    - (math::mul_add(t473, t227, t231 * t504)
-                        + math::mul_add(t931, t306, t475 * t955))
-                    - (math::mul_add(t932, t31, t35 * t956)
-                        + math::mul_add(t937, t510, t485 * t961)
-                        + (math::mul_add(t478, t78, t82 * t508)
-                            + math::mul_add(t939, t161, t489 * t963))))),
+            * (math::sub_mul(t480 * t944, t920, t522)
+                - math::mul_add(t921, t354, t358 * t945)
+                - (math::mul_add(t484, t392, t397 * t523)
+                    + math::mul_add(t923, t461, t486 * t947))
+                + (math::sub_mul(t496 * t952, t928, t530)
+                    - math::mul_add(t929, t211, t215 * t953)
+                    - (math::mul_add(t500, t254, t258 * t531)
+                        + math::mul_add(t931, t333, t502 * t955))
+                    - (math::mul_add(t932, t58, t62 * t956)
+                        + math::mul_add(t937, t537, t512 * t961)
+                        + (math::mul_add(t505, t105, t109 * t535)
+                            + math::mul_add(t939, t188, t516 * t963))))),
     )
         + (math::mul_add(
-            math::sub_mul(t453 * t964, t333, t921)
-                - math::mul_add(t372, t457, t518 * t923)
-                + (math::sub_mul(t469 * t965, t190, t929)
-                    - math::mul_add(t233, t473, t521 * t931)
-                    - (math::mul_add(t37, t932, t485 * t966)
-                        + math::mul_add(t84, t478, t524 * t939))),
+            math::sub_mul(t480 * t964, t360, t921)
+                - math::mul_add(t399, t484, t545 * t923)
+                + (math::sub_mul(t496 * t965, t217, t929)
+                    - math::mul_add(t260, t500, t548 * t931)
+                    - (math::mul_add(t64, t932, t512 * t966)
+                        + math::mul_add(t111, t505, t551 * t939))),
             v_d[16],
             phi_d[16]
-                * (math::sub_mul(t453 * t967, t964, t495)
-                    - math::mul_add(t921, t332, t333 * t945)
-                    - (math::mul_add(t457, t371, t372 * t496)
-                        + math::mul_add(t923, t436, t518 * t947))
-                    + (math::sub_mul(t469 * t968, t965, t503)
-                        - math::mul_add(t929, t189, t190 * t953)
-                        - (math::mul_add(t473, t232, t233 * t504)
-                            + math::mul_add(t931, t308, t521 * t955))
-                        - (math::mul_add(t932, t36, t37 * t956)
-                            + math::mul_add(t966, t510, t485 * t969)
-                            + (math::mul_add(t478, t83, t84 * t508)
-                                + math::mul_add(t939, t163, t524 * t963))))),
+                * (math::sub_mul(t480 * t967, t964, t522)
+                    - math::mul_add(t921, t359, t360 * t945)
+                    - (math::mul_add(t484, t398, t399 * t523)
+                        + math::mul_add(t923, t463, t545 * t947))
+                    + (math::sub_mul(t496 * t968, t965, t530)
+                        - math::mul_add(t929, t216, t217 * t953)
+                        - (math::mul_add(t500, t259, t260 * t531)
+                            + math::mul_add(t931, t335, t548 * t955))
+                        - (math::mul_add(t932, t63, t64 * t956)
+                            + math::mul_add(t966, t537, t512 * t969)
+                            + (math::mul_add(t505, t110, t111 * t535)
+                                + math::mul_add(t939, t190, t551 * t963))))),
         )
             + (math::mul_add(
-                math::sub_mul(t453 * t922, t335, t921)
-                    - math::mul_add(t374, t457, t452 * t923)
-                    + (math::sub_mul(t469 * t930, t192, t929)
-                        - math::mul_add(t235, t473, t468 * t931)
-                        - (math::mul_add(t39, t932, t485 * t938)
-                            + math::mul_add(t86, t478, t484 * t939))),
+                math::sub_mul(t480 * t922, t362, t921)
+                    - math::mul_add(t401, t484, t479 * t923)
+                    + (math::sub_mul(t496 * t930, t219, t929)
+                        - math::mul_add(t262, t500, t495 * t931)
+                        - (math::mul_add(t66, t932, t512 * t938)
+                            + math::mul_add(t113, t505, t511 * t939))),
                 v_d[15],
                 phi_d[15]
-                    * (math::sub_mul(t453 * t946, t922, t495)
-                        - math::mul_add(t921, t334, t335 * t945)
-                        - (math::mul_add(t457, t373, t374 * t496)
-                            + math::mul_add(t923, t435, t452 * t947))
-                        + (math::sub_mul(t469 * t954, t930, t503)
-                            - math::mul_add(t929, t191, t192 * t953)
-                            - (math::mul_add(t473, t234, t235 * t504)
-                                + math::mul_add(t931, t307, t468 * t955))
-                            - (math::mul_add(t932, t38, t39 * t956)
-                                + math::mul_add(t938, t510, t485 * t962)
-                                + (math::mul_add(t478, t85, t86 * t508)
-                                    + math::mul_add(t939, t162, t484 * t963))))),
+                    * (math::sub_mul(t480 * t946, t922, t522)
+                        - math::mul_add(t921, t361, t362 * t945)
+                        - (math::mul_add(t484, t400, t401 * t523)
+                            + math::mul_add(t923, t462, t479 * t947))
+                        + (math::sub_mul(t496 * t954, t930, t530)
+                            - math::mul_add(t929, t218, t219 * t953)
+                            - (math::mul_add(t500, t261, t262 * t531)
+                                + math::mul_add(t931, t334, t495 * t955))
+                            - (math::mul_add(t932, t65, t66 * t956)
+                                + math::mul_add(t938, t537, t512 * t962)
+                                + (math::mul_add(t505, t112, t113 * t535)
+                                    + math::mul_add(t939, t189, t511 * t963))))),
             )
                 + (math::mul_add(
-                    math::sub_mul(t555 * t970, t971, t337)
-                        - math::mul_add(t557, t376, t559 * t972)
-                        + (math::sub_mul(t572 * t973, t974, t41)
-                            - math::mul_add(t574, t88, t576 * t975)
-                            + (math::sub_mul(t589 * t976, t977, t194)
-                                - math::mul_add(t591, t237, t593 * t978))),
+                    math::sub_mul(t573 * t970, t971, t364)
+                        - math::mul_add(t575, t403, t577 * t972)
+                        + (math::sub_mul(t590 * t973, t974, t68)
+                            - math::mul_add(t592, t115, t594 * t975)
+                            + (math::sub_mul(t607 * t976, t977, t221)
+                                - math::mul_add(t609, t264, t611 * t978))),
                     v_d[14],
                     phi_d[14]
                         * (math::mul_add(
                             t970,
-                            t609,
-                            t555
+                            t627,
+                            t573
                                 * math::mul_add(
                                     (-0.0893300734018831),
                                     t944,
@@ -9305,13 +9388,13 @@ pub fn kernel_directional(
                                         (-0.9922119687324148) * t967,
                                     ),
                                 ),
-                        ) - math::mul_add(t337, t979, t971 * t336)
-                            - (math::mul_add(t376, t610, t557 * t375)
-                                + math::mul_add(t972, t445, t559 * t980))
+                        ) - math::mul_add(t364, t979, t971 * t363)
+                            - (math::mul_add(t403, t628, t575 * t402)
+                                + math::mul_add(t972, t472, t577 * t980))
                             + (math::mul_add(
                                 t973,
-                                t624,
-                                t572
+                                t642,
+                                t590
                                     * math::mul_add(
                                         (-0.0893300734018831),
                                         t961,
@@ -9321,13 +9404,13 @@ pub fn kernel_directional(
                                             (-0.9922119687324148) * t969,
                                         ),
                                     ),
-                            ) - math::mul_add(t41, t981, t974 * t40)
-                                - (math::mul_add(t88, t625, t574 * t87)
-                                    + math::mul_add(t975, t172, t576 * t982))
+                            ) - math::mul_add(t68, t981, t974 * t67)
+                                - (math::mul_add(t115, t643, t592 * t114)
+                                    + math::mul_add(t975, t199, t594 * t982))
                                 + (math::mul_add(
                                     t976,
-                                    t638,
-                                    t589
+                                    t656,
+                                    t607
                                         * math::mul_add(
                                             (-0.0893300734018831),
                                             t952,
@@ -9337,23 +9420,23 @@ pub fn kernel_directional(
                                                 (-0.9922119687324148) * t968,
                                             ),
                                         ),
-                                ) - math::mul_add(t194, t983, t977 * t193)
-                                    - (math::mul_add(t237, t639, t591 * t236)
-                                        + math::mul_add(t978, t317, t593 * t984))))),
+                                ) - math::mul_add(t221, t983, t977 * t220)
+                                    - (math::mul_add(t264, t657, t609 * t263)
+                                        + math::mul_add(t978, t344, t611 * t984))))),
                 )
                     + (math::mul_add(
-                        math::sub_mul(t555 * t985, t971, t339)
-                            - math::mul_add(t557, t378, t644 * t972)
-                            + (math::sub_mul(t572 * t986, t974, t43)
-                                - math::mul_add(t574, t90, t647 * t975)
-                                + (math::sub_mul(t589 * t987, t977, t196)
-                                    - math::mul_add(t591, t239, t650 * t978))),
+                        math::sub_mul(t573 * t985, t971, t366)
+                            - math::mul_add(t575, t405, t662 * t972)
+                            + (math::sub_mul(t590 * t986, t974, t70)
+                                - math::mul_add(t592, t117, t665 * t975)
+                                + (math::sub_mul(t607 * t987, t977, t223)
+                                    - math::mul_add(t609, t266, t668 * t978))),
                         v_d[13],
                         phi_d[13]
                             * (math::mul_add(
                                 t985,
-                                t609,
-                                t555
+                                t627,
+                                t573
                                     * math::mul_add(
                                         0.425870570179891,
                                         t944,
@@ -9363,13 +9446,13 @@ pub fn kernel_directional(
                                             0.04073663273488348 * t967,
                                         ),
                                     ),
-                            ) - math::mul_add(t339, t979, t971 * t338)
-                                - (math::mul_add(t378, t610, t557 * t377)
-                                    + math::mul_add(t972, t444, t644 * t980))
+                            ) - math::mul_add(t366, t979, t971 * t365)
+                                - (math::mul_add(t405, t628, t575 * t404)
+                                    + math::mul_add(t972, t471, t662 * t980))
                                 + (math::mul_add(
                                     t986,
-                                    t624,
-                                    t572
+                                    t642,
+                                    t590
                                         * math::mul_add(
                                             0.425870570179891,
                                             t961,
@@ -9379,13 +9462,13 @@ pub fn kernel_directional(
                                                 0.04073663273488348 * t969,
                                             ),
                                         ),
-                                ) - math::mul_add(t43, t981, t974 * t42)
-                                    - (math::mul_add(t90, t625, t574 * t89)
-                                        + math::mul_add(t975, t171, t647 * t982))
+                                ) - math::mul_add(t70, t981, t974 * t69)
+                                    - (math::mul_add(t117, t643, t592 * t116)
+                                        + math::mul_add(t975, t198, t665 * t982))
                                     + (math::mul_add(
                                         t987,
-                                        t638,
-                                        t589
+                                        t656,
+                                        t607
                                             * math::mul_add(
                                                 0.425870570179891,
                                                 t952,
@@ -9395,23 +9478,23 @@ pub fn kernel_directional(
                                                     0.04073663273488348 * t968,
                                                 ),
                                             ),
-                                    ) - math::mul_add(t196, t983, t977 * t195)
-                                        - (math::mul_add(t239, t639, t591 * t238)
-                                            + math::mul_add(t978, t316, t650 * t984))))),
+                                    ) - math::mul_add(t223, t983, t977 * t222)
+                                        - (math::mul_add(t266, t657, t609 * t265)
+                                            + math::mul_add(t978, t343, t668 * t984))))),
                     )
                         + (math::mul_add(
-                            math::sub_mul(t555 * t988, t341, t971)
-                                - math::mul_add(t557, t380, t656 * t972)
-                                + (math::sub_mul(t572 * t989, t45, t974)
-                                    - math::mul_add(t574, t92, t659 * t975)
-                                    + (math::sub_mul(t589 * t990, t198, t977)
-                                        - math::mul_add(t591, t241, t662 * t978))),
+                            math::sub_mul(t573 * t988, t368, t971)
+                                - math::mul_add(t575, t407, t674 * t972)
+                                + (math::sub_mul(t590 * t989, t72, t974)
+                                    - math::mul_add(t592, t119, t677 * t975)
+                                    + (math::sub_mul(t607 * t990, t225, t977)
+                                        - math::mul_add(t609, t268, t680 * t978))),
                             v_d[12],
                             phi_d[12]
                                 * (math::mul_add(
                                     t988,
-                                    t609,
-                                    t555
+                                    t627,
+                                    t573
                                         * math::mul_add(
                                             0.9003634796240176,
                                             t944,
@@ -9421,13 +9504,13 @@ pub fn kernel_directional(
                                                 (-0.11771123930011526) * t967,
                                             ),
                                         ),
-                                ) - math::mul_add(t971, t340, t341 * t979)
-                                    - (math::mul_add(t380, t610, t557 * t379)
-                                        + math::mul_add(t972, t443, t656 * t980))
+                                ) - math::mul_add(t971, t367, t368 * t979)
+                                    - (math::mul_add(t407, t628, t575 * t406)
+                                        + math::mul_add(t972, t470, t674 * t980))
                                     + (math::mul_add(
                                         t989,
-                                        t624,
-                                        t572
+                                        t642,
+                                        t590
                                             * math::mul_add(
                                                 0.9003634796240176,
                                                 t961,
@@ -9437,13 +9520,13 @@ pub fn kernel_directional(
                                                     (-0.11771123930011526) * t969,
                                                 ),
                                             ),
-                                    ) - math::mul_add(t974, t44, t45 * t981)
-                                        - (math::mul_add(t92, t625, t574 * t91)
-                                            + math::mul_add(t975, t170, t659 * t982))
+                                    ) - math::mul_add(t974, t71, t72 * t981)
+                                        - (math::mul_add(t119, t643, t592 * t118)
+                                            + math::mul_add(t975, t197, t677 * t982))
                                         + (math::mul_add(
                                             t990,
-                                            t638,
-                                            t589
+                                            t656,
+                                            t607
                                                 * math::mul_add(
                                                     0.9003634796240176,
                                                     t952,
@@ -9453,69 +9536,69 @@ pub fn kernel_directional(
                                                         (-0.11771123930011526) * t968,
                                                     ),
                                                 ),
-                                        ) - math::mul_add(t977, t197, t198 * t983)
-                                            - (math::mul_add(t241, t639, t591 * t240)
-                                                + math::mul_add(t978, t315, t662 * t984))))),
+                                        ) - math::mul_add(t977, t224, t225 * t983)
+                                            - (math::mul_add(t268, t657, t609 * t267)
+                                                + math::mul_add(t978, t342, t680 * t984))))),
                         )
                             + (math::mul_add(
-                                math::sub_mul(t684 * t991, t992, t343)
-                                    - math::mul_add(t686, t382, t688 * t993)
-                                    + (math::sub_mul(t696 * t994, t995, t47)
-                                        - math::mul_add(t698, t94, t700 * t996)
-                                        + (math::sub_mul(t713 * t997, t998, t200)
-                                            - math::mul_add(t715, t243, t717 * t999))),
+                                math::sub_mul(t693 * t991, t992, t370)
+                                    - math::mul_add(t695, t409, t697 * t993)
+                                    + (math::sub_mul(t705 * t994, t995, t74)
+                                        - math::mul_add(t707, t121, t709 * t996)
+                                        + (math::sub_mul(t722 * t997, t998, t227)
+                                            - math::mul_add(t724, t270, t726 * t999))),
                                 v_d[11],
                                 phi_d[11]
                                     * (math::mul_add(
                                         t991,
-                                        t733,
-                                        t684
+                                        t742,
+                                        t693
                                             * math::mul_add(
                                                 (-0.986234434630257),
                                                 t967,
                                                 (-0.16535307662555715) * t944,
                                             ),
-                                    ) - math::mul_add(t343, t1000, t992 * t342)
-                                        - (math::mul_add(t382, t734, t686 * t381)
-                                            + math::mul_add(t993, t442, t688 * t1001))
+                                    ) - math::mul_add(t370, t1000, t992 * t369)
+                                        - (math::mul_add(t409, t743, t695 * t408)
+                                            + math::mul_add(t993, t469, t697 * t1001))
                                         + (math::mul_add(
                                             t994,
-                                            t742,
-                                            t696
+                                            t751,
+                                            t705
                                                 * math::mul_add(
                                                     (-0.986234434630257),
                                                     t969,
                                                     (-0.16535307662555715) * t961,
                                                 ),
-                                        ) - math::mul_add(t47, t1002, t995 * t46)
-                                            - (math::mul_add(t94, t743, t698 * t93)
-                                                + math::mul_add(t996, t169, t700 * t1003))
+                                        ) - math::mul_add(t74, t1002, t995 * t73)
+                                            - (math::mul_add(t121, t752, t707 * t120)
+                                                + math::mul_add(t996, t196, t709 * t1003))
                                             + (math::mul_add(
                                                 t997,
-                                                t758,
-                                                t713
+                                                t767,
+                                                t722
                                                     * math::mul_add(
                                                         (-0.986234434630257),
                                                         t968,
                                                         (-0.16535307662555715) * t952,
                                                     ),
-                                            ) - math::mul_add(t200, t1004, t998 * t199)
-                                                - (math::mul_add(t243, t759, t715 * t242)
-                                                    + math::mul_add(t999, t314, t717 * t1005))))),
+                                            ) - math::mul_add(t227, t1004, t998 * t226)
+                                                - (math::mul_add(t270, t768, t724 * t269)
+                                                    + math::mul_add(t999, t341, t726 * t1005))))),
                             )
                                 + (math::mul_add(
-                                    math::sub_mul(t684 * t1006, t992, t345)
-                                        - math::mul_add(t686, t384, t764 * t993)
-                                        + (math::sub_mul(t696 * t1007, t995, t49)
-                                            - math::mul_add(t698, t96, t767 * t996)
-                                            + (math::sub_mul(t713 * t1008, t998, t202)
-                                                - math::mul_add(t715, t245, t770 * t999))),
+                                    math::sub_mul(t693 * t1006, t992, t372)
+                                        - math::mul_add(t695, t411, t773 * t993)
+                                        + (math::sub_mul(t705 * t1007, t995, t76)
+                                            - math::mul_add(t707, t123, t776 * t996)
+                                            + (math::sub_mul(t722 * t1008, t998, t229)
+                                                - math::mul_add(t724, t272, t779 * t999))),
                                     v_d[10],
                                     phi_d[10]
                                         * (math::mul_add(
                                             t1006,
-                                            t733,
-                                            t684
+                                            t742,
+                                            t693
                                                 * math::mul_add(
                                                     0.4015947244177938,
                                                     t944,
@@ -9525,13 +9608,13 @@ pub fn kernel_directional(
                                                         (-0.06733178330360207) * t967,
                                                     ),
                                                 ),
-                                        ) - math::mul_add(t345, t1000, t992 * t344)
-                                            - (math::mul_add(t384, t734, t686 * t383)
-                                                + math::mul_add(t993, t441, t764 * t1001))
+                                        ) - math::mul_add(t372, t1000, t992 * t371)
+                                            - (math::mul_add(t411, t743, t695 * t410)
+                                                + math::mul_add(t993, t468, t773 * t1001))
                                             + (math::mul_add(
                                                 t1007,
-                                                t742,
-                                                t696
+                                                t751,
+                                                t705
                                                     * math::mul_add(
                                                         0.4015947244177938,
                                                         t961,
@@ -9541,13 +9624,13 @@ pub fn kernel_directional(
                                                             (-0.06733178330360207) * t969,
                                                         ),
                                                     ),
-                                            ) - math::mul_add(t49, t1002, t995 * t48)
-                                                - (math::mul_add(t96, t743, t698 * t95)
-                                                    + math::mul_add(t996, t168, t767 * t1003))
+                                            ) - math::mul_add(t76, t1002, t995 * t75)
+                                                - (math::mul_add(t123, t752, t707 * t122)
+                                                    + math::mul_add(t996, t195, t776 * t1003))
                                                 + (math::mul_add(
                                                     t1008,
-                                                    t758,
-                                                    t713
+                                                    t767,
+                                                    t722
                                                         * math::mul_add(
                                                             0.4015947244177938,
                                                             t952,
@@ -9557,23 +9640,23 @@ pub fn kernel_directional(
                                                                 (-0.06733178330360207) * t968,
                                                             ),
                                                         ),
-                                                ) - math::mul_add(t202, t1004, t998 * t201)
-                                                    - (math::mul_add(t245, t759, t715 * t244)
-                                                        + math::mul_add(t999, t313, t770 * t1005))))),
+                                                ) - math::mul_add(t229, t1004, t998 * t228)
+                                                    - (math::mul_add(t272, t768, t724 * t271)
+                                                        + math::mul_add(t999, t340, t779 * t1005))))),
                                 )
                                     + (math::mul_add(
-                                        math::sub_mul(t684 * t1009, t347, t992)
-                                            - math::mul_add(t686, t386, t776 * t993)
-                                            + (math::sub_mul(t696 * t1010, t51, t995)
-                                                - math::mul_add(t698, t98, t779 * t996)
-                                                + (math::sub_mul(t713 * t1011, t204, t998)
-                                                    - math::mul_add(t715, t247, t782 * t999))),
+                                        math::sub_mul(t693 * t1009, t374, t992)
+                                            - math::mul_add(t695, t413, t785 * t993)
+                                            + (math::sub_mul(t705 * t1010, t78, t995)
+                                                - math::mul_add(t707, t125, t788 * t996)
+                                                + (math::sub_mul(t722 * t1011, t231, t998)
+                                                    - math::mul_add(t724, t274, t791 * t999))),
                                         v_d[9],
                                         phi_d[9]
                                             * (math::mul_add(
                                                 t1009,
-                                                t733,
-                                                t684
+                                                t742,
+                                                t693
                                                     * math::mul_add(
                                                         0.900766361144919,
                                                         t944,
@@ -9583,13 +9666,13 @@ pub fn kernel_directional(
                                                             (-0.1510234117833859) * t967,
                                                         ),
                                                     ),
-                                            ) - math::mul_add(t992, t346, t347 * t1000)
-                                                - (math::mul_add(t386, t734, t686 * t385)
-                                                    + math::mul_add(t993, t440, t776 * t1001))
+                                            ) - math::mul_add(t992, t373, t374 * t1000)
+                                                - (math::mul_add(t413, t743, t695 * t412)
+                                                    + math::mul_add(t993, t467, t785 * t1001))
                                                 + (math::mul_add(
                                                     t1010,
-                                                    t742,
-                                                    t696
+                                                    t751,
+                                                    t705
                                                         * math::mul_add(
                                                             0.900766361144919,
                                                             t961,
@@ -9599,13 +9682,13 @@ pub fn kernel_directional(
                                                                 (-0.1510234117833859) * t969,
                                                             ),
                                                         ),
-                                                ) - math::mul_add(t995, t50, t51 * t1002)
-                                                    - (math::mul_add(t98, t743, t698 * t97)
-                                                        + math::mul_add(t996, t167, t779 * t1003))
+                                                ) - math::mul_add(t995, t77, t78 * t1002)
+                                                    - (math::mul_add(t125, t752, t707 * t124)
+                                                        + math::mul_add(t996, t194, t788 * t1003))
                                                     + (math::mul_add(
                                                         t1011,
-                                                        t758,
-                                                        t713
+                                                        t767,
+                                                        t722
                                                             * math::mul_add(
                                                                 0.900766361144919,
                                                                 t952,
@@ -9615,17 +9698,17 @@ pub fn kernel_directional(
                                                                     (-0.1510234117833859) * t968,
                                                                 ),
                                                             ),
-                                                    ) - math::mul_add(t998, t203, t204 * t1004)
-                                                        - (math::mul_add(t247, t759, t715 * t246)
-                                                            + math::mul_add(t999, t312, t782 * t1005))))),
+                                                    ) - math::mul_add(t998, t230, t231 * t1004)
+                                                        - (math::mul_add(t274, t768, t724 * t273)
+                                                            + math::mul_add(t999, t339, t791 * t1005))))),
                                     )
                                         + (math::mul_add(
-                                            math::sub_mul(t804 * t1012, t1013, t349)
-                                                - math::mul_add(t806, t388, t808 * t1014)
-                                                + (math::sub_mul(t821 * t1015, t1016, t53)
-                                                    - math::mul_add(t823, t100, t825 * t1017)
-                                                    + (math::sub_mul(t838 * t1018, t1019, t206)
-                                                        - math::mul_add(t840, t249, t842 * t1020))),
+                                            math::sub_mul(t804 * t1012, t1013, t376)
+                                                - math::mul_add(t806, t415, t808 * t1014)
+                                                + (math::sub_mul(t821 * t1015, t1016, t80)
+                                                    - math::mul_add(t823, t127, t825 * t1017)
+                                                    + (math::sub_mul(t838 * t1018, t1019, t233)
+                                                        - math::mul_add(t840, t276, t842 * t1020))),
                                             v_d[8],
                                             phi_d[8]
                                                 * (math::mul_add(
@@ -9641,9 +9724,9 @@ pub fn kernel_directional(
                                                                 (-0.9786562671810969) * t967,
                                                             ),
                                                         ),
-                                                ) - math::mul_add(t349, t1021, t1013 * t348)
-                                                    - (math::mul_add(t388, t859, t806 * t387)
-                                                        + math::mul_add(t1014, t439, t808 * t1022))
+                                                ) - math::mul_add(t376, t1021, t1013 * t375)
+                                                    - (math::mul_add(t415, t859, t806 * t414)
+                                                        + math::mul_add(t1014, t466, t808 * t1022))
                                                     + (math::mul_add(
                                                         t1015,
                                                         t873,
@@ -9657,9 +9740,9 @@ pub fn kernel_directional(
                                                                     (-0.9786562671810969) * t969,
                                                                 ),
                                                             ),
-                                                    ) - math::mul_add(t53, t1023, t1016 * t52)
-                                                        - (math::mul_add(t100, t874, t823 * t99)
-                                                            + math::mul_add(t1017, t166, t825 * t1024))
+                                                    ) - math::mul_add(t80, t1023, t1016 * t79)
+                                                        - (math::mul_add(t127, t874, t823 * t126)
+                                                            + math::mul_add(t1017, t193, t825 * t1024))
                                                         + (math::mul_add(
                                                             t1018,
                                                             t887,
@@ -9673,17 +9756,17 @@ pub fn kernel_directional(
                                                                         (-0.9786562671810969) * t968,
                                                                     ),
                                                                 ),
-                                                        ) - math::mul_add(t206, t1025, t1019 * t205)
-                                                            - (math::mul_add(t249, t888, t840 * t248)
-                                                                + math::mul_add(t1020, t311, t842 * t1026))))),
+                                                        ) - math::mul_add(t233, t1025, t1019 * t232)
+                                                            - (math::mul_add(t276, t888, t840 * t275)
+                                                                + math::mul_add(t1020, t338, t842 * t1026))))),
                                         )
                                             + (math::mul_add(
-                                                math::sub_mul(t804 * t1027, t351, t1013)
-                                                    - math::mul_add(t806, t390, t893 * t1014)
-                                                    + (math::sub_mul(t821 * t1028, t55, t1016)
-                                                        - math::mul_add(t823, t102, t896 * t1017)
-                                                        + (math::sub_mul(t838 * t1029, t208, t1019)
-                                                            - math::mul_add(t840, t251, t899 * t1020))),
+                                                math::sub_mul(t804 * t1027, t378, t1013)
+                                                    - math::mul_add(t806, t417, t893 * t1014)
+                                                    + (math::sub_mul(t821 * t1028, t82, t1016)
+                                                        - math::mul_add(t823, t129, t896 * t1017)
+                                                        + (math::sub_mul(t838 * t1029, t235, t1019)
+                                                            - math::mul_add(t840, t278, t899 * t1020))),
                                                 v_d[6],
                                                 phi_d[6]
                                                     * (math::mul_add(
@@ -9699,9 +9782,9 @@ pub fn kernel_directional(
                                                                     0.20534125601139 * t967,
                                                                 ),
                                                             ),
-                                                    ) - math::mul_add(t1013, t350, t351 * t1021)
-                                                        - (math::mul_add(t390, t859, t806 * t389)
-                                                            + math::mul_add(t1014, t437, t893 * t1022))
+                                                    ) - math::mul_add(t1013, t377, t378 * t1021)
+                                                        - (math::mul_add(t417, t859, t806 * t416)
+                                                            + math::mul_add(t1014, t464, t893 * t1022))
                                                         + (math::mul_add(
                                                             t1028,
                                                             t873,
@@ -9715,9 +9798,9 @@ pub fn kernel_directional(
                                                                         0.20534125601139 * t969,
                                                                     ),
                                                                 ),
-                                                        ) - math::mul_add(t1016, t54, t55 * t1023)
-                                                            - (math::mul_add(t102, t874, t823 * t101)
-                                                                + math::mul_add(t1017, t164, t896 * t1024))
+                                                        ) - math::mul_add(t1016, t81, t82 * t1023)
+                                                            - (math::mul_add(t129, t874, t823 * t128)
+                                                                + math::mul_add(t1017, t191, t896 * t1024))
                                                             + (math::mul_add(
                                                                 t1029,
                                                                 t887,
@@ -9731,17 +9814,17 @@ pub fn kernel_directional(
                                                                             0.20534125601139 * t968,
                                                                         ),
                                                                     ),
-                                                            ) - math::mul_add(t1019, t207, t208 * t1025)
-                                                                - (math::mul_add(t251, t888, t840 * t250)
-                                                                    + math::mul_add(t1020, t309, t899 * t1026))))),
+                                                            ) - math::mul_add(t1019, t234, t235 * t1025)
+                                                                - (math::mul_add(t278, t888, t840 * t277)
+                                                                    + math::mul_add(t1020, t336, t899 * t1026))))),
                                             )
                                                 + math::mul_add(
-                                                    math::sub_mul(t804 * t1030, t1013, t353)
-                                                        - math::mul_add(t806, t392, t905 * t1014)
-                                                        + (math::sub_mul(t821 * t1031, t1016, t57)
-                                                            - math::mul_add(t823, t104, t908 * t1017)
-                                                            + (math::sub_mul(t838 * t1032, t1019, t210)
-                                                                - math::mul_add(t840, t253, t911 * t1020))),
+                                                    math::sub_mul(t804 * t1030, t1013, t380)
+                                                        - math::mul_add(t806, t419, t905 * t1014)
+                                                        + (math::sub_mul(t821 * t1031, t1016, t84)
+                                                            - math::mul_add(t823, t131, t908 * t1017)
+                                                            + (math::sub_mul(t838 * t1032, t1019, t237)
+                                                                - math::mul_add(t840, t280, t911 * t1020))),
                                                     v_d[7],
                                                     phi_d[7]
                                                         * (math::mul_add(
@@ -9757,9 +9840,9 @@ pub fn kernel_directional(
                                                                         (-0.008177975716904276) * t967,
                                                                     ),
                                                                 ),
-                                                        ) - math::mul_add(t353, t1021, t1013 * t352)
-                                                            - (math::mul_add(t392, t859, t806 * t391)
-                                                                + math::mul_add(t1014, t438, t905 * t1022))
+                                                        ) - math::mul_add(t380, t1021, t1013 * t379)
+                                                            - (math::mul_add(t419, t859, t806 * t418)
+                                                                + math::mul_add(t1014, t465, t905 * t1022))
                                                             + (math::mul_add(
                                                                 t1031,
                                                                 t873,
@@ -9773,9 +9856,9 @@ pub fn kernel_directional(
                                                                             (-0.008177975716904276) * t969,
                                                                         ),
                                                                     ),
-                                                            ) - math::mul_add(t57, t1023, t1016 * t56)
-                                                                - (math::mul_add(t104, t874, t823 * t103)
-                                                                    + math::mul_add(t1017, t165, t908 * t1024))
+                                                            ) - math::mul_add(t84, t1023, t1016 * t83)
+                                                                - (math::mul_add(t131, t874, t823 * t130)
+                                                                    + math::mul_add(t1017, t192, t908 * t1024))
                                                                 + (math::mul_add(
                                                                     t1032,
                                                                     t887,
@@ -9789,42 +9872,42 @@ pub fn kernel_directional(
                                                                                 (-0.008177975716904276) * t968,
                                                                             ),
                                                                         ),
-                                                                ) - math::mul_add(t210, t1025, t1019 * t209)
-                                                                    - (math::mul_add(t253, t888, t840 * t252)
-                                                                        + math::mul_add(t1020, t310, t911 * t1026))))),
+                                                                ) - math::mul_add(t237, t1025, t1019 * t236)
+                                                                    - (math::mul_add(t280, t888, t840 * t279)
+                                                                        + math::mul_add(t1020, t337, t911 * t1026))))),
                                                 ))))))))))));
     djd[151] = t1033;
-    let t1034 = math::sub_mul(t322 * t106, t321, t108);
-    let t1035 = math::mul_add(t321, t106, t322 * t108);
+    let t1034 = math::sub_mul(t349 * t133, t348, t135);
+    let t1035 = math::mul_add(t348, t133, t349 * t135);
     let t1036 = math::sub_mul(chart[2] * t1034, chart[5], t1035);
-    let t1037 = (-44.0) * t407;
+    let t1037 = (-44.0) * t434;
     let t1038 = math::sub_mul(chart[0] * t1034, chart[3], t1035);
     let t1039 = (-44.0) * t1038;
-    let t1040 = t1 * t262;
-    let t1041 = math::sub_mul(t7 * t1040, t178, t108)
-        + math::mul_add(t179, t106, t6 * t260);
-    let t1042 = math::sub_mul(t7 * t260, t179, t108)
-        - math::mul_add(t178, t106, t6 * t1040);
-    let t1043 = t2 * t262;
+    let t1040 = t13 * t289;
+    let t1041 = math::sub_mul(t12 * t1040, t205, t135)
+        + math::mul_add(t206, t133, t11 * t287);
+    let t1042 = math::sub_mul(t12 * t287, t206, t135)
+        - math::mul_add(t205, t133, t11 * t1040);
+    let t1043 = t14 * t289;
     let t1044 = math::sub_mul(
         math::mul_add(chart[2], t1041, chart[5] * t1042),
         chart[8],
         t1043,
     );
-    let t1045 = (-44.0) * t280;
+    let t1045 = (-44.0) * t307;
     let t1046 = math::sub_mul(
         math::mul_add(chart[0], t1041, chart[3] * t1042),
         chart[6],
         t1043,
     );
     let t1047 = (-44.0) * t1046;
-    let t1048 = (-44.0) * t137;
-    let t1049 = t2 * t119;
-    let t1050 = t1 * t119;
-    let t1051 = math::mul_add(t25, t106, t6 * t113)
-        - math::sub_mul(t7 * t1050, t28, t108);
-    let t1052 = math::mul_add(t28, t106, t6 * t1050)
-        + math::sub_mul(t7 * t113, t25, t108);
+    let t1048 = (-44.0) * t164;
+    let t1049 = t14 * t146;
+    let t1050 = t13 * t146;
+    let t1051 = math::mul_add(t52, t133, t11 * t140)
+        - math::sub_mul(t12 * t1050, t55, t135);
+    let t1052 = math::mul_add(t55, t133, t11 * t1050)
+        + math::sub_mul(t12 * t140, t52, t135);
     let t1053 = math::mul_add(
         chart[8],
         t1049,
@@ -9836,35 +9919,38 @@ pub fn kernel_directional(
         math::mul_add(chart[0], t1051, chart[3] * t1052),
     );
     let t1055 = (-44.0) * t1054;
-    let t1056 = math::mul_add(t262, t13, t1 * t263);
-    let t1057 = math::sub_mul(t7 * t1056, t1040, t14)
-        - math::mul_add(t108, t177, t178 * t109)
-        + (math::sub_mul(t106 * t180, t179, t107) + math::mul_add(t260, t9, t6 * t259));
-    let t1058 = math::sub_mul(t7 * t259, t260, t14)
-        - math::mul_add(t108, t180, t179 * t109)
-        - (math::sub_mul(t106 * t177, t178, t107)
-            + math::mul_add(t1040, t9, t6 * t1056));
-    let t1059 = math::sub_mul(t2 * t263, t262, t23);
+    let t1056 = math::mul_add(t289, t40, t13 * t290);
+    let t1057 = math::sub_mul(t12 * t1056, t1040, t41)
+        - math::mul_add(t135, t204, t205 * t136)
+        + (math::sub_mul(t133 * t207, t206, t134)
+            + math::mul_add(t287, t36, t11 * t286));
+    let t1058 = math::sub_mul(t12 * t286, t287, t41)
+        - math::mul_add(t135, t207, t206 * t136)
+        - (math::sub_mul(t133 * t204, t205, t134)
+            + math::mul_add(t1040, t36, t11 * t1056));
+    let t1059 = math::sub_mul(t14 * t290, t289, t50);
     let t1060 = math::sub_mul(
         math::mul_add(chart[2], t1057, chart[5] * t1058),
         chart[8],
         t1059,
     );
-    let t1061 = (-44.0) * t279;
+    let t1061 = (-44.0) * t306;
     let t1062 = math::sub_mul(
         math::mul_add(chart[0], t1057, chart[3] * t1058),
         chart[6],
         t1059,
     );
     let t1063 = (-44.0) * t1062;
-    let t1064 = (-44.0) * t136;
-    let t1065 = math::sub_mul(t2 * t120, t119, t23);
-    let t1066 = math::mul_add(t119, t13, t1 * t120);
-    let t1067 = math::sub_mul(t106 * t26, t25, t107) + math::mul_add(t113, t9, t6 * t112)
-        - (math::sub_mul(t7 * t1066, t1050, t14) - math::mul_add(t108, t27, t28 * t109));
-    let t1068 = math::sub_mul(t106 * t27, t28, t107)
-        + math::mul_add(t1050, t9, t6 * t1066)
-        + (math::sub_mul(t7 * t112, t113, t14) - math::mul_add(t108, t26, t25 * t109));
+    let t1064 = (-44.0) * t163;
+    let t1065 = math::sub_mul(t14 * t147, t146, t50);
+    let t1066 = math::mul_add(t146, t40, t13 * t147);
+    let t1067 = math::sub_mul(t133 * t53, t52, t134)
+        + math::mul_add(t140, t36, t11 * t139)
+        - (math::sub_mul(t12 * t1066, t1050, t41)
+            - math::mul_add(t135, t54, t55 * t136));
+    let t1068 = math::sub_mul(t133 * t54, t55, t134)
+        + math::mul_add(t1050, t36, t11 * t1066)
+        + (math::sub_mul(t12 * t139, t140, t41) - math::mul_add(t135, t53, t52 * t136));
     let t1069 = math::mul_add(
         chart[8],
         t1065,
@@ -9876,11 +9962,11 @@ pub fn kernel_directional(
         math::mul_add(chart[0], t1067, chart[3] * t1068),
     );
     let t1071 = (-44.0) * t1070;
-    let t1072 = (-44.0) * t406;
-    let t1073 = math::mul_add(t108, t320, t321 * t109)
-        + math::mul_add(t106, t323, t322 * t107);
-    let t1074 = math::sub_mul(t106 * t320, t321, t107)
-        + math::sub_mul(t322 * t109, t108, t323);
+    let t1072 = (-44.0) * t433;
+    let t1073 = math::mul_add(t135, t347, t348 * t136)
+        + math::mul_add(t133, t350, t349 * t134);
+    let t1074 = math::sub_mul(t133 * t347, t348, t134)
+        + math::sub_mul(t349 * t136, t135, t350);
     let t1075 = math::mul_add(chart[2], t1073, chart[5] * t1074);
     let t1076 = math::mul_add(chart[0], t1073, chart[3] * t1074);
     let t1077 = (-44.0) * t1076;
@@ -9913,8 +9999,8 @@ pub fn kernel_directional(
     );
     let t1085 = math::mul_add(
         (-16.6230049197588),
-        t403,
-        math::mul_add(39.01881117952567, t407, 11.713526151251845 * t405),
+        t430,
+        math::mul_add(39.01881117952567, t434, 11.713526151251845 * t432),
     );
     let t1086 = math::mul_add(
         (-16.6230049197588),
@@ -9928,8 +10014,8 @@ pub fn kernel_directional(
     );
     let t1088 = math::mul_add(
         (-16.6230049197588),
-        t133,
-        math::mul_add(39.01881117952567, t137, 11.713526151251845 * t135),
+        t160,
+        math::mul_add(39.01881117952567, t164, 11.713526151251845 * t162),
     );
     let t1089 = math::mul_add(
         (-16.6230049197588),
@@ -9943,8 +10029,8 @@ pub fn kernel_directional(
     );
     let t1091 = math::mul_add(
         (-16.6230049197588),
-        t276,
-        math::mul_add(39.01881117952567, t280, 11.713526151251845 * t278),
+        t303,
+        math::mul_add(39.01881117952567, t307, 11.713526151251845 * t305),
     );
     let t1092 = math::mul_add(
         (-16.6230049197588),
@@ -9953,8 +10039,8 @@ pub fn kernel_directional(
     );
     let t1093 = math::mul_add(
         (-16.6230049197588),
-        t400,
-        math::mul_add(39.01881117952567, t406, 11.713526151251845 * t404),
+        t427,
+        math::mul_add(39.01881117952567, t433, 11.713526151251845 * t431),
     );
     let t1094 = math::mul_add(
         (-16.6230049197588),
@@ -9963,8 +10049,8 @@ pub fn kernel_directional(
     );
     let t1095 = math::mul_add(
         (-16.6230049197588),
-        t129,
-        math::mul_add(39.01881117952567, t136, 11.713526151251845 * t134),
+        t156,
+        math::mul_add(39.01881117952567, t163, 11.713526151251845 * t161),
     );
     let t1096 = math::mul_add(
         (-16.6230049197588),
@@ -9973,8 +10059,8 @@ pub fn kernel_directional(
     );
     let t1097 = math::mul_add(
         (-16.6230049197588),
-        t272,
-        math::mul_add(39.01881117952567, t279, 11.713526151251845 * t277),
+        t299,
+        math::mul_add(39.01881117952567, t306, 11.713526151251845 * t304),
     );
     let t1098 = math::mul_add(
         (-16.6230049197588),
@@ -10018,8 +10104,8 @@ pub fn kernel_directional(
     );
     let t1106 = math::mul_add(
         (-19.021210156183656),
-        t403,
-        math::mul_add(38.456829226812346, t407, (-9.760360569034525) * t405),
+        t430,
+        math::mul_add(38.456829226812346, t434, (-9.760360569034525) * t432),
     );
     let t1107 = math::mul_add(
         (-19.021210156183656),
@@ -10033,8 +10119,8 @@ pub fn kernel_directional(
     );
     let t1109 = math::mul_add(
         (-19.021210156183656),
-        t133,
-        math::mul_add(38.456829226812346, t137, (-9.760360569034525) * t135),
+        t160,
+        math::mul_add(38.456829226812346, t164, (-9.760360569034525) * t162),
     );
     let t1110 = math::mul_add(
         (-19.021210156183656),
@@ -10048,8 +10134,8 @@ pub fn kernel_directional(
     );
     let t1112 = math::mul_add(
         (-19.021210156183656),
-        t276,
-        math::mul_add(38.456829226812346, t280, (-9.760360569034525) * t278),
+        t303,
+        math::mul_add(38.456829226812346, t307, (-9.760360569034525) * t305),
     );
     let t1113 = math::mul_add(
         (-19.021210156183656),
@@ -10058,8 +10144,8 @@ pub fn kernel_directional(
     );
     let t1114 = math::mul_add(
         (-19.021210156183656),
-        t400,
-        math::mul_add(38.456829226812346, t406, (-9.760360569034525) * t404),
+        t427,
+        math::mul_add(38.456829226812346, t433, (-9.760360569034525) * t431),
     );
     let t1115 = math::mul_add(
         (-19.021210156183656),
@@ -10068,8 +10154,8 @@ pub fn kernel_directional(
     );
     let t1116 = math::mul_add(
         (-19.021210156183656),
-        t129,
-        math::mul_add(38.456829226812346, t136, (-9.760360569034525) * t134),
+        t156,
+        math::mul_add(38.456829226812346, t163, (-9.760360569034525) * t161),
     );
     let t1117 = math::mul_add(
         (-19.021210156183656),
@@ -10078,8 +10164,8 @@ pub fn kernel_directional(
     );
     let t1118 = math::mul_add(
         (-19.021210156183656),
-        t272,
-        math::mul_add(38.456829226812346, t279, (-9.760360569034525) * t277),
+        t299,
+        math::mul_add(38.456829226812346, t306, (-9.760360569034525) * t304),
     );
     let t1119 = math::mul_add(
         (-19.021210156183656),
@@ -10123,8 +10209,8 @@ pub fn kernel_directional(
     );
     let t1127 = math::mul_add(
         (-10.6184472312207),
-        t403,
-        math::mul_add(37.34817844052871, t407, (-20.697455530473984) * t405),
+        t430,
+        math::mul_add(37.34817844052871, t434, (-20.697455530473984) * t432),
     );
     let t1128 = math::mul_add(
         (-10.6184472312207),
@@ -10138,8 +10224,8 @@ pub fn kernel_directional(
     );
     let t1130 = math::mul_add(
         (-10.6184472312207),
-        t133,
-        math::mul_add(37.34817844052871, t137, (-20.697455530473984) * t135),
+        t160,
+        math::mul_add(37.34817844052871, t164, (-20.697455530473984) * t162),
     );
     let t1131 = math::mul_add(
         (-10.6184472312207),
@@ -10153,8 +10239,8 @@ pub fn kernel_directional(
     );
     let t1133 = math::mul_add(
         (-10.6184472312207),
-        t276,
-        math::mul_add(37.34817844052871, t280, (-20.697455530473984) * t278),
+        t303,
+        math::mul_add(37.34817844052871, t307, (-20.697455530473984) * t305),
     );
     let t1134 = math::mul_add(
         (-10.6184472312207),
@@ -10163,8 +10249,8 @@ pub fn kernel_directional(
     );
     let t1135 = math::mul_add(
         (-10.6184472312207),
-        t400,
-        math::mul_add(37.34817844052871, t406, (-20.697455530473984) * t404),
+        t427,
+        math::mul_add(37.34817844052871, t433, (-20.697455530473984) * t431),
     );
     let t1136 = math::mul_add(
         (-10.6184472312207),
@@ -10173,8 +10259,8 @@ pub fn kernel_directional(
     );
     let t1137 = math::mul_add(
         (-10.6184472312207),
-        t129,
-        math::mul_add(37.34817844052871, t136, (-20.697455530473984) * t134),
+        t156,
+        math::mul_add(37.34817844052871, t163, (-20.697455530473984) * t161),
     );
     let t1138 = math::mul_add(
         (-10.6184472312207),
@@ -10183,8 +10269,8 @@ pub fn kernel_directional(
     );
     let t1139 = math::mul_add(
         (-10.6184472312207),
-        t272,
-        math::mul_add(37.34817844052871, t279, (-20.697455530473984) * t277),
+        t299,
+        math::mul_add(37.34817844052871, t306, (-20.697455530473984) * t304),
     );
     let t1140 = math::mul_add(
         (-10.6184472312207),
@@ -10222,83 +10308,83 @@ pub fn kernel_directional(
         math::mul_add((-0.9245769414311076), t1046, (-0.008177975716904276) * t1079),
     );
     let t1147 = -(math::mul_add(
-        math::sub_mul(t453 * t1036, t331, t1037)
-            - math::mul_add(t403, t457, t459 * t1039)
-            + (math::sub_mul(t469 * t1044, t188, t1045)
-                - math::mul_add(t276, t473, t475 * t1047)
-                - (math::mul_add(t35, t1048, t485 * t1053)
-                    + math::mul_add(t133, t478, t489 * t1055))),
+        math::sub_mul(t480 * t1036, t358, t1037)
+            - math::mul_add(t430, t484, t486 * t1039)
+            + (math::sub_mul(t496 * t1044, t215, t1045)
+                - math::mul_add(t303, t500, t502 * t1047)
+                - (math::mul_add(t62, t1048, t512 * t1053)
+                    + math::mul_add(t160, t505, t516 * t1055))),
         v_d[17],
         phi_d[17]
-            * (math::sub_mul(t469 * t1060, t1044, t503)
-                - math::mul_add(t1045, t184, t188 * t1061)
-                - (math::mul_add(t473, t272, t276 * t504)
-                    + math::mul_add(t1047, t306, t475 * t1063))
-                - (math::mul_add(t1048, t31, t35 * t1064)
-                    + math::mul_add(t1053, t510, t485 * t1069)
-                    + (math::mul_add(t478, t129, t133 * t508)
-                        + math::mul_add(t1055, t161, t489 * t1071)))
-                - (math::mul_add(t1037, t327, t331 * t1072)
-                    + math::mul_add(t1036, t495, t453 * t1075)
-                    + (math::mul_add(t457, t400, t403 * t496)
-                        + math::sub_mul(t1039 * t434, t459, t1077)))),
+            * (math::sub_mul(t496 * t1060, t1044, t530)
+                - math::mul_add(t1045, t211, t215 * t1061)
+                - (math::mul_add(t500, t299, t303 * t531)
+                    + math::mul_add(t1047, t333, t502 * t1063))
+                - (math::mul_add(t1048, t58, t62 * t1064)
+                    + math::mul_add(t1053, t537, t512 * t1069)
+                    + (math::mul_add(t505, t156, t160 * t535)
+                        + math::mul_add(t1055, t188, t516 * t1071)))
+                - (math::mul_add(t1037, t354, t358 * t1072)
+                    + math::mul_add(t1036, t522, t480 * t1075)
+                    + (math::mul_add(t484, t427, t430 * t523)
+                        + math::sub_mul(t1039 * t461, t486, t1077)))),
     )
         + (math::mul_add(
-            math::sub_mul(t453 * t1078, t333, t1037)
-                - math::mul_add(t405, t457, t518 * t1039)
-                + (math::sub_mul(t469 * t1079, t190, t1045)
-                    - math::mul_add(t278, t473, t521 * t1047)
-                    - (math::mul_add(t37, t1048, t485 * t1080)
-                        + math::mul_add(t135, t478, t524 * t1055))),
+            math::sub_mul(t480 * t1078, t360, t1037)
+                - math::mul_add(t432, t484, t545 * t1039)
+                + (math::sub_mul(t496 * t1079, t217, t1045)
+                    - math::mul_add(t305, t500, t548 * t1047)
+                    - (math::mul_add(t64, t1048, t512 * t1080)
+                        + math::mul_add(t162, t505, t551 * t1055))),
             v_d[16],
             phi_d[16]
-                * (math::sub_mul(t469 * t1081, t1079, t503)
-                    - math::mul_add(t1045, t189, t190 * t1061)
-                    - (math::mul_add(t473, t277, t278 * t504)
-                        + math::mul_add(t1047, t308, t521 * t1063))
-                    - (math::mul_add(t1048, t36, t37 * t1064)
-                        + math::mul_add(t1080, t510, t485 * t1082)
-                        + (math::mul_add(t478, t134, t135 * t508)
-                            + math::mul_add(t1055, t163, t524 * t1071)))
-                    - (math::mul_add(t1037, t332, t333 * t1072)
-                        + math::mul_add(t1078, t495, t453 * t1083)
-                        + (math::mul_add(t457, t404, t405 * t496)
-                            + math::sub_mul(t1039 * t436, t518, t1077)))),
+                * (math::sub_mul(t496 * t1081, t1079, t530)
+                    - math::mul_add(t1045, t216, t217 * t1061)
+                    - (math::mul_add(t500, t304, t305 * t531)
+                        + math::mul_add(t1047, t335, t548 * t1063))
+                    - (math::mul_add(t1048, t63, t64 * t1064)
+                        + math::mul_add(t1080, t537, t512 * t1082)
+                        + (math::mul_add(t505, t161, t162 * t535)
+                            + math::mul_add(t1055, t190, t551 * t1071)))
+                    - (math::mul_add(t1037, t359, t360 * t1072)
+                        + math::mul_add(t1078, t522, t480 * t1083)
+                        + (math::mul_add(t484, t431, t432 * t523)
+                            + math::sub_mul(t1039 * t463, t545, t1077)))),
         )
             + (math::mul_add(
-                math::sub_mul(t453 * t1038, t335, t1037)
-                    - math::mul_add(t407, t457, t452 * t1039)
-                    + (math::sub_mul(t469 * t1046, t192, t1045)
-                        - math::mul_add(t280, t473, t468 * t1047)
-                        - (math::mul_add(t39, t1048, t485 * t1054)
-                            + math::mul_add(t137, t478, t484 * t1055))),
+                math::sub_mul(t480 * t1038, t362, t1037)
+                    - math::mul_add(t434, t484, t479 * t1039)
+                    + (math::sub_mul(t496 * t1046, t219, t1045)
+                        - math::mul_add(t307, t500, t495 * t1047)
+                        - (math::mul_add(t66, t1048, t512 * t1054)
+                            + math::mul_add(t164, t505, t511 * t1055))),
                 v_d[15],
                 phi_d[15]
-                    * (math::sub_mul(t469 * t1062, t1046, t503)
-                        - math::mul_add(t1045, t191, t192 * t1061)
-                        - (math::mul_add(t473, t279, t280 * t504)
-                            + math::mul_add(t1047, t307, t468 * t1063))
-                        - (math::mul_add(t1048, t38, t39 * t1064)
-                            + math::mul_add(t1054, t510, t485 * t1070)
-                            + (math::mul_add(t478, t136, t137 * t508)
-                                + math::mul_add(t1055, t162, t484 * t1071)))
-                        - (math::mul_add(t1037, t334, t335 * t1072)
-                            + math::mul_add(t1038, t495, t453 * t1076)
-                            + (math::mul_add(t457, t406, t407 * t496)
-                                + math::sub_mul(t1039 * t435, t452, t1077)))),
+                    * (math::sub_mul(t496 * t1062, t1046, t530)
+                        - math::mul_add(t1045, t218, t219 * t1061)
+                        - (math::mul_add(t500, t306, t307 * t531)
+                            + math::mul_add(t1047, t334, t495 * t1063))
+                        - (math::mul_add(t1048, t65, t66 * t1064)
+                            + math::mul_add(t1054, t537, t512 * t1070)
+                            + (math::mul_add(t505, t163, t164 * t535)
+                                + math::mul_add(t1055, t189, t511 * t1071)))
+                        - (math::mul_add(t1037, t361, t362 * t1072)
+                            + math::mul_add(t1038, t522, t480 * t1076)
+                            + (math::mul_add(t484, t433, t434 * t523)
+                                + math::sub_mul(t1039 * t462, t479, t1077)))),
             )
                 + (math::mul_add(
-                    math::sub_mul(t555 * t1084, t1085, t337)
-                        - math::mul_add(t557, t409, t559 * t1086)
-                        + (math::sub_mul(t572 * t1087, t1088, t41)
-                            - math::mul_add(t574, t139, t576 * t1089)
-                            + (math::sub_mul(t589 * t1090, t1091, t194)
-                                - math::mul_add(t591, t282, t593 * t1092))),
+                    math::sub_mul(t573 * t1084, t1085, t364)
+                        - math::mul_add(t575, t436, t577 * t1086)
+                        + (math::sub_mul(t590 * t1087, t1088, t68)
+                            - math::mul_add(t592, t166, t594 * t1089)
+                            + (math::sub_mul(t607 * t1090, t1091, t221)
+                                - math::mul_add(t609, t309, t611 * t1092))),
                     v_d[14],
                     phi_d[14]
                         * (math::sub_mul(
-                            t1084 * t609,
-                            t555,
+                            t1084 * t627,
+                            t573,
                             math::mul_add(
                                 (-0.0893300734018831),
                                 t1075,
@@ -10308,13 +10394,13 @@ pub fn kernel_directional(
                                     (-0.9922119687324148) * t1083,
                                 ),
                             ),
-                        ) - math::mul_add(t337, t1093, t1085 * t336)
-                            - (math::mul_add(t409, t610, t557 * t408)
-                                + math::sub_mul(t1086 * t445, t559, t1094))
+                        ) - math::mul_add(t364, t1093, t1085 * t363)
+                            - (math::mul_add(t436, t628, t575 * t435)
+                                + math::sub_mul(t1086 * t472, t577, t1094))
                             + (math::mul_add(
                                 t1087,
-                                t624,
-                                t572
+                                t642,
+                                t590
                                     * math::mul_add(
                                         (-0.0893300734018831),
                                         t1069,
@@ -10324,13 +10410,13 @@ pub fn kernel_directional(
                                             (-0.9922119687324148) * t1082,
                                         ),
                                     ),
-                            ) - math::mul_add(t41, t1095, t1088 * t40)
-                                - (math::mul_add(t139, t625, t574 * t138)
-                                    + math::mul_add(t1089, t172, t576 * t1096))
+                            ) - math::mul_add(t68, t1095, t1088 * t67)
+                                - (math::mul_add(t166, t643, t592 * t165)
+                                    + math::mul_add(t1089, t199, t594 * t1096))
                                 + (math::mul_add(
                                     t1090,
-                                    t638,
-                                    t589
+                                    t656,
+                                    t607
                                         * math::mul_add(
                                             (-0.0893300734018831),
                                             t1060,
@@ -10340,22 +10426,22 @@ pub fn kernel_directional(
                                                 (-0.9922119687324148) * t1081,
                                             ),
                                         ),
-                                ) - math::mul_add(t194, t1097, t1091 * t193)
-                                    - (math::mul_add(t282, t639, t591 * t281)
-                                        + math::mul_add(t1092, t317, t593 * t1098))))),
+                                ) - math::mul_add(t221, t1097, t1091 * t220)
+                                    - (math::mul_add(t309, t657, t609 * t308)
+                                        + math::mul_add(t1092, t344, t611 * t1098))))),
                 )
                     + (math::mul_add(
-                        math::sub_mul(t555 * t1099, t1085, t339)
-                            - math::mul_add(t557, t411, t644 * t1086)
-                            + (math::sub_mul(t572 * t1100, t1088, t43)
-                                - math::mul_add(t574, t141, t647 * t1089)
-                                + (math::sub_mul(t589 * t1101, t1091, t196)
-                                    - math::mul_add(t591, t284, t650 * t1092))),
+                        math::sub_mul(t573 * t1099, t1085, t366)
+                            - math::mul_add(t575, t438, t662 * t1086)
+                            + (math::sub_mul(t590 * t1100, t1088, t70)
+                                - math::mul_add(t592, t168, t665 * t1089)
+                                + (math::sub_mul(t607 * t1101, t1091, t223)
+                                    - math::mul_add(t609, t311, t668 * t1092))),
                         v_d[13],
                         phi_d[13]
                             * (math::sub_mul(
-                                t1099 * t609,
-                                t555,
+                                t1099 * t627,
+                                t573,
                                 math::mul_add(
                                     0.425870570179891,
                                     t1075,
@@ -10365,13 +10451,13 @@ pub fn kernel_directional(
                                         0.04073663273488348 * t1083,
                                     ),
                                 ),
-                            ) - math::mul_add(t339, t1093, t1085 * t338)
-                                - (math::mul_add(t411, t610, t557 * t410)
-                                    + math::sub_mul(t1086 * t444, t644, t1094))
+                            ) - math::mul_add(t366, t1093, t1085 * t365)
+                                - (math::mul_add(t438, t628, t575 * t437)
+                                    + math::sub_mul(t1086 * t471, t662, t1094))
                                 + (math::mul_add(
                                     t1100,
-                                    t624,
-                                    t572
+                                    t642,
+                                    t590
                                         * math::mul_add(
                                             0.425870570179891,
                                             t1069,
@@ -10381,13 +10467,13 @@ pub fn kernel_directional(
                                                 0.04073663273488348 * t1082,
                                             ),
                                         ),
-                                ) - math::mul_add(t43, t1095, t1088 * t42)
-                                    - (math::mul_add(t141, t625, t574 * t140)
-                                        + math::mul_add(t1089, t171, t647 * t1096))
+                                ) - math::mul_add(t70, t1095, t1088 * t69)
+                                    - (math::mul_add(t168, t643, t592 * t167)
+                                        + math::mul_add(t1089, t198, t665 * t1096))
                                     + (math::mul_add(
                                         t1101,
-                                        t638,
-                                        t589
+                                        t656,
+                                        t607
                                             * math::mul_add(
                                                 0.425870570179891,
                                                 t1060,
@@ -10397,22 +10483,22 @@ pub fn kernel_directional(
                                                     0.04073663273488348 * t1081,
                                                 ),
                                             ),
-                                    ) - math::mul_add(t196, t1097, t1091 * t195)
-                                        - (math::mul_add(t284, t639, t591 * t283)
-                                            + math::mul_add(t1092, t316, t650 * t1098))))),
+                                    ) - math::mul_add(t223, t1097, t1091 * t222)
+                                        - (math::mul_add(t311, t657, t609 * t310)
+                                            + math::mul_add(t1092, t343, t668 * t1098))))),
                     )
                         + (math::mul_add(
-                            math::sub_mul(t555 * t1102, t341, t1085)
-                                - math::mul_add(t557, t413, t656 * t1086)
-                                + (math::sub_mul(t572 * t1103, t45, t1088)
-                                    - math::mul_add(t574, t143, t659 * t1089)
-                                    + (math::sub_mul(t589 * t1104, t198, t1091)
-                                        - math::mul_add(t591, t286, t662 * t1092))),
+                            math::sub_mul(t573 * t1102, t368, t1085)
+                                - math::mul_add(t575, t440, t674 * t1086)
+                                + (math::sub_mul(t590 * t1103, t72, t1088)
+                                    - math::mul_add(t592, t170, t677 * t1089)
+                                    + (math::sub_mul(t607 * t1104, t225, t1091)
+                                        - math::mul_add(t609, t313, t680 * t1092))),
                             v_d[12],
                             phi_d[12]
                                 * (math::sub_mul(
-                                    t1102 * t609,
-                                    t555,
+                                    t1102 * t627,
+                                    t573,
                                     math::mul_add(
                                         0.9003634796240176,
                                         t1075,
@@ -10422,13 +10508,13 @@ pub fn kernel_directional(
                                             (-0.11771123930011526) * t1083,
                                         ),
                                     ),
-                                ) - math::mul_add(t1085, t340, t341 * t1093)
-                                    - (math::mul_add(t413, t610, t557 * t412)
-                                        + math::sub_mul(t1086 * t443, t656, t1094))
+                                ) - math::mul_add(t1085, t367, t368 * t1093)
+                                    - (math::mul_add(t440, t628, t575 * t439)
+                                        + math::sub_mul(t1086 * t470, t674, t1094))
                                     + (math::mul_add(
                                         t1103,
-                                        t624,
-                                        t572
+                                        t642,
+                                        t590
                                             * math::mul_add(
                                                 0.9003634796240176,
                                                 t1069,
@@ -10438,13 +10524,13 @@ pub fn kernel_directional(
                                                     (-0.11771123930011526) * t1082,
                                                 ),
                                             ),
-                                    ) - math::mul_add(t1088, t44, t45 * t1095)
-                                        - (math::mul_add(t143, t625, t574 * t142)
-                                            + math::mul_add(t1089, t170, t659 * t1096))
+                                    ) - math::mul_add(t1088, t71, t72 * t1095)
+                                        - (math::mul_add(t170, t643, t592 * t169)
+                                            + math::mul_add(t1089, t197, t677 * t1096))
                                         + (math::mul_add(
                                             t1104,
-                                            t638,
-                                            t589
+                                            t656,
+                                            t607
                                                 * math::mul_add(
                                                     0.9003634796240176,
                                                     t1060,
@@ -10454,67 +10540,67 @@ pub fn kernel_directional(
                                                         (-0.11771123930011526) * t1081,
                                                     ),
                                                 ),
-                                        ) - math::mul_add(t1091, t197, t198 * t1097)
-                                            - (math::mul_add(t286, t639, t591 * t285)
-                                                + math::mul_add(t1092, t315, t662 * t1098))))),
+                                        ) - math::mul_add(t1091, t224, t225 * t1097)
+                                            - (math::mul_add(t313, t657, t609 * t312)
+                                                + math::mul_add(t1092, t342, t680 * t1098))))),
                         )
                             + (math::mul_add(
-                                math::sub_mul(t684 * t1105, t1106, t343)
-                                    - math::mul_add(t686, t415, t688 * t1107)
-                                    + (math::sub_mul(t696 * t1108, t1109, t47)
-                                        - math::mul_add(t698, t145, t700 * t1110)
-                                        + (math::sub_mul(t713 * t1111, t1112, t200)
-                                            - math::mul_add(t715, t288, t717 * t1113))),
+                                math::sub_mul(t693 * t1105, t1106, t370)
+                                    - math::mul_add(t695, t442, t697 * t1107)
+                                    + (math::sub_mul(t705 * t1108, t1109, t74)
+                                        - math::mul_add(t707, t172, t709 * t1110)
+                                        + (math::sub_mul(t722 * t1111, t1112, t227)
+                                            - math::mul_add(t724, t315, t726 * t1113))),
                                 v_d[11],
                                 phi_d[11]
                                     * (math::sub_mul(
-                                        t1105 * t733,
-                                        t684,
+                                        t1105 * t742,
+                                        t693,
                                         math::mul_add(
                                             (-0.986234434630257),
                                             t1083,
                                             (-0.16535307662555715) * t1075,
                                         ),
-                                    ) - math::mul_add(t343, t1114, t1106 * t342)
-                                        - (math::mul_add(t415, t734, t686 * t414)
-                                            + math::sub_mul(t1107 * t442, t688, t1115))
+                                    ) - math::mul_add(t370, t1114, t1106 * t369)
+                                        - (math::mul_add(t442, t743, t695 * t441)
+                                            + math::sub_mul(t1107 * t469, t697, t1115))
                                         + (math::mul_add(
                                             t1108,
-                                            t742,
-                                            t696
+                                            t751,
+                                            t705
                                                 * math::mul_add(
                                                     (-0.986234434630257),
                                                     t1082,
                                                     (-0.16535307662555715) * t1069,
                                                 ),
-                                        ) - math::mul_add(t47, t1116, t1109 * t46)
-                                            - (math::mul_add(t145, t743, t698 * t144)
-                                                + math::mul_add(t1110, t169, t700 * t1117))
+                                        ) - math::mul_add(t74, t1116, t1109 * t73)
+                                            - (math::mul_add(t172, t752, t707 * t171)
+                                                + math::mul_add(t1110, t196, t709 * t1117))
                                             + (math::mul_add(
                                                 t1111,
-                                                t758,
-                                                t713
+                                                t767,
+                                                t722
                                                     * math::mul_add(
                                                         (-0.986234434630257),
                                                         t1081,
                                                         (-0.16535307662555715) * t1060,
                                                     ),
-                                            ) - math::mul_add(t200, t1118, t1112 * t199)
-                                                - (math::mul_add(t288, t759, t715 * t287)
-                                                    + math::mul_add(t1113, t314, t717 * t1119))))),
+                                            ) - math::mul_add(t227, t1118, t1112 * t226)
+                                                - (math::mul_add(t315, t768, t724 * t314)
+                                                    + math::mul_add(t1113, t341, t726 * t1119))))),
                             )
                                 + (math::mul_add(
-                                    math::sub_mul(t684 * t1120, t1106, t345)
-                                        - math::mul_add(t686, t417, t764 * t1107)
-                                        + (math::sub_mul(t696 * t1121, t1109, t49)
-                                            - math::mul_add(t698, t147, t767 * t1110)
-                                            + (math::sub_mul(t713 * t1122, t1112, t202)
-                                                - math::mul_add(t715, t290, t770 * t1113))),
+                                    math::sub_mul(t693 * t1120, t1106, t372)
+                                        - math::mul_add(t695, t444, t773 * t1107)
+                                        + (math::sub_mul(t705 * t1121, t1109, t76)
+                                            - math::mul_add(t707, t174, t776 * t1110)
+                                            + (math::sub_mul(t722 * t1122, t1112, t229)
+                                                - math::mul_add(t724, t317, t779 * t1113))),
                                     v_d[10],
                                     phi_d[10]
                                         * (math::sub_mul(
-                                            t1120 * t733,
-                                            t684,
+                                            t1120 * t742,
+                                            t693,
                                             math::mul_add(
                                                 0.4015947244177938,
                                                 t1075,
@@ -10524,13 +10610,13 @@ pub fn kernel_directional(
                                                     (-0.06733178330360207) * t1083,
                                                 ),
                                             ),
-                                        ) - math::mul_add(t345, t1114, t1106 * t344)
-                                            - (math::mul_add(t417, t734, t686 * t416)
-                                                + math::sub_mul(t1107 * t441, t764, t1115))
+                                        ) - math::mul_add(t372, t1114, t1106 * t371)
+                                            - (math::mul_add(t444, t743, t695 * t443)
+                                                + math::sub_mul(t1107 * t468, t773, t1115))
                                             + (math::mul_add(
                                                 t1121,
-                                                t742,
-                                                t696
+                                                t751,
+                                                t705
                                                     * math::mul_add(
                                                         0.4015947244177938,
                                                         t1069,
@@ -10540,13 +10626,13 @@ pub fn kernel_directional(
                                                             (-0.06733178330360207) * t1082,
                                                         ),
                                                     ),
-                                            ) - math::mul_add(t49, t1116, t1109 * t48)
-                                                - (math::mul_add(t147, t743, t698 * t146)
-                                                    + math::mul_add(t1110, t168, t767 * t1117))
+                                            ) - math::mul_add(t76, t1116, t1109 * t75)
+                                                - (math::mul_add(t174, t752, t707 * t173)
+                                                    + math::mul_add(t1110, t195, t776 * t1117))
                                                 + (math::mul_add(
                                                     t1122,
-                                                    t758,
-                                                    t713
+                                                    t767,
+                                                    t722
                                                         * math::mul_add(
                                                             0.4015947244177938,
                                                             t1060,
@@ -10556,22 +10642,22 @@ pub fn kernel_directional(
                                                                 (-0.06733178330360207) * t1081,
                                                             ),
                                                         ),
-                                                ) - math::mul_add(t202, t1118, t1112 * t201)
-                                                    - (math::mul_add(t290, t759, t715 * t289)
-                                                        + math::mul_add(t1113, t313, t770 * t1119))))),
+                                                ) - math::mul_add(t229, t1118, t1112 * t228)
+                                                    - (math::mul_add(t317, t768, t724 * t316)
+                                                        + math::mul_add(t1113, t340, t779 * t1119))))),
                                 )
                                     + (math::mul_add(
-                                        math::sub_mul(t684 * t1123, t347, t1106)
-                                            - math::mul_add(t686, t419, t776 * t1107)
-                                            + (math::sub_mul(t696 * t1124, t51, t1109)
-                                                - math::mul_add(t698, t149, t779 * t1110)
-                                                + (math::sub_mul(t713 * t1125, t204, t1112)
-                                                    - math::mul_add(t715, t292, t782 * t1113))),
+                                        math::sub_mul(t693 * t1123, t374, t1106)
+                                            - math::mul_add(t695, t446, t785 * t1107)
+                                            + (math::sub_mul(t705 * t1124, t78, t1109)
+                                                - math::mul_add(t707, t176, t788 * t1110)
+                                                + (math::sub_mul(t722 * t1125, t231, t1112)
+                                                    - math::mul_add(t724, t319, t791 * t1113))),
                                         v_d[9],
                                         phi_d[9]
                                             * (math::sub_mul(
-                                                t1123 * t733,
-                                                t684,
+                                                t1123 * t742,
+                                                t693,
                                                 math::mul_add(
                                                     0.900766361144919,
                                                     t1075,
@@ -10581,13 +10667,13 @@ pub fn kernel_directional(
                                                         (-0.1510234117833859) * t1083,
                                                     ),
                                                 ),
-                                            ) - math::mul_add(t1106, t346, t347 * t1114)
-                                                - (math::mul_add(t419, t734, t686 * t418)
-                                                    + math::sub_mul(t1107 * t440, t776, t1115))
+                                            ) - math::mul_add(t1106, t373, t374 * t1114)
+                                                - (math::mul_add(t446, t743, t695 * t445)
+                                                    + math::sub_mul(t1107 * t467, t785, t1115))
                                                 + (math::mul_add(
                                                     t1124,
-                                                    t742,
-                                                    t696
+                                                    t751,
+                                                    t705
                                                         * math::mul_add(
                                                             0.900766361144919,
                                                             t1069,
@@ -10597,13 +10683,13 @@ pub fn kernel_directional(
                                                                 (-0.1510234117833859) * t1082,
                                                             ),
                                                         ),
-                                                ) - math::mul_add(t1109, t50, t51 * t1116)
-                                                    - (math::mul_add(t149, t743, t698 * t148)
-                                                        + math::mul_add(t1110, t167, t779 * t1117))
+                                                ) - math::mul_add(t1109, t77, t78 * t1116)
+                                                    - (math::mul_add(t176, t752, t707 * t175)
+                                                        + math::mul_add(t1110, t194, t788 * t1117))
                                                     + (math::mul_add(
                                                         t1125,
-                                                        t758,
-                                                        t713
+                                                        t767,
+                                                        t722
                                                             * math::mul_add(
                                                                 0.900766361144919,
                                                                 t1060,
@@ -10613,17 +10699,17 @@ pub fn kernel_directional(
                                                                     (-0.1510234117833859) * t1081,
                                                                 ),
                                                             ),
-                                                    ) - math::mul_add(t1112, t203, t204 * t1118)
-                                                        - (math::mul_add(t292, t759, t715 * t291)
-                                                            + math::mul_add(t1113, t312, t782 * t1119))))),
+                                                    ) - math::mul_add(t1112, t230, t231 * t1118)
+                                                        - (math::mul_add(t319, t768, t724 * t318)
+                                                            + math::mul_add(t1113, t339, t791 * t1119))))),
                                     )
                                         + (math::mul_add(
-                                            math::sub_mul(t804 * t1126, t1127, t349)
-                                                - math::mul_add(t806, t421, t808 * t1128)
-                                                + (math::sub_mul(t821 * t1129, t1130, t53)
-                                                    - math::mul_add(t823, t151, t825 * t1131)
-                                                    + (math::sub_mul(t838 * t1132, t1133, t206)
-                                                        - math::mul_add(t840, t294, t842 * t1134))),
+                                            math::sub_mul(t804 * t1126, t1127, t376)
+                                                - math::mul_add(t806, t448, t808 * t1128)
+                                                + (math::sub_mul(t821 * t1129, t1130, t80)
+                                                    - math::mul_add(t823, t178, t825 * t1131)
+                                                    + (math::sub_mul(t838 * t1132, t1133, t233)
+                                                        - math::mul_add(t840, t321, t842 * t1134))),
                                             v_d[8],
                                             phi_d[8]
                                                 * (math::sub_mul(
@@ -10638,9 +10724,9 @@ pub fn kernel_directional(
                                                             (-0.9786562671810969) * t1083,
                                                         ),
                                                     ),
-                                                ) - math::mul_add(t349, t1135, t1127 * t348)
-                                                    - (math::mul_add(t421, t859, t806 * t420)
-                                                        + math::sub_mul(t1128 * t439, t808, t1136))
+                                                ) - math::mul_add(t376, t1135, t1127 * t375)
+                                                    - (math::mul_add(t448, t859, t806 * t447)
+                                                        + math::sub_mul(t1128 * t466, t808, t1136))
                                                     + (math::mul_add(
                                                         t1129,
                                                         t873,
@@ -10654,9 +10740,9 @@ pub fn kernel_directional(
                                                                     (-0.9786562671810969) * t1082,
                                                                 ),
                                                             ),
-                                                    ) - math::mul_add(t53, t1137, t1130 * t52)
-                                                        - (math::mul_add(t151, t874, t823 * t150)
-                                                            + math::mul_add(t1131, t166, t825 * t1138))
+                                                    ) - math::mul_add(t80, t1137, t1130 * t79)
+                                                        - (math::mul_add(t178, t874, t823 * t177)
+                                                            + math::mul_add(t1131, t193, t825 * t1138))
                                                         + (math::mul_add(
                                                             t1132,
                                                             t887,
@@ -10670,17 +10756,17 @@ pub fn kernel_directional(
                                                                         (-0.9786562671810969) * t1081,
                                                                     ),
                                                                 ),
-                                                        ) - math::mul_add(t206, t1139, t1133 * t205)
-                                                            - (math::mul_add(t294, t888, t840 * t293)
-                                                                + math::mul_add(t1134, t311, t842 * t1140))))),
+                                                        ) - math::mul_add(t233, t1139, t1133 * t232)
+                                                            - (math::mul_add(t321, t888, t840 * t320)
+                                                                + math::mul_add(t1134, t338, t842 * t1140))))),
                                         )
                                             + (math::mul_add(
-                                                math::sub_mul(t804 * t1141, t351, t1127)
-                                                    - math::mul_add(t806, t423, t893 * t1128)
-                                                    + (math::sub_mul(t821 * t1142, t55, t1130)
-                                                        - math::mul_add(t823, t153, t896 * t1131)
-                                                        + (math::sub_mul(t838 * t1143, t208, t1133)
-                                                            - math::mul_add(t840, t296, t899 * t1134))),
+                                                math::sub_mul(t804 * t1141, t378, t1127)
+                                                    - math::mul_add(t806, t450, t893 * t1128)
+                                                    + (math::sub_mul(t821 * t1142, t82, t1130)
+                                                        - math::mul_add(t823, t180, t896 * t1131)
+                                                        + (math::sub_mul(t838 * t1143, t235, t1133)
+                                                            - math::mul_add(t840, t323, t899 * t1134))),
                                                 v_d[6],
                                                 phi_d[6]
                                                     * (math::sub_mul(
@@ -10695,9 +10781,9 @@ pub fn kernel_directional(
                                                                 0.20534125601139 * t1083,
                                                             ),
                                                         ),
-                                                    ) - math::mul_add(t1127, t350, t351 * t1135)
-                                                        - (math::mul_add(t423, t859, t806 * t422)
-                                                            + math::sub_mul(t1128 * t437, t893, t1136))
+                                                    ) - math::mul_add(t1127, t377, t378 * t1135)
+                                                        - (math::mul_add(t450, t859, t806 * t449)
+                                                            + math::sub_mul(t1128 * t464, t893, t1136))
                                                         + (math::mul_add(
                                                             t1142,
                                                             t873,
@@ -10711,9 +10797,9 @@ pub fn kernel_directional(
                                                                         0.20534125601139 * t1082,
                                                                     ),
                                                                 ),
-                                                        ) - math::mul_add(t1130, t54, t55 * t1137)
-                                                            - (math::mul_add(t153, t874, t823 * t152)
-                                                                + math::mul_add(t1131, t164, t896 * t1138))
+                                                        ) - math::mul_add(t1130, t81, t82 * t1137)
+                                                            - (math::mul_add(t180, t874, t823 * t179)
+                                                                + math::mul_add(t1131, t191, t896 * t1138))
                                                             + (math::mul_add(
                                                                 t1143,
                                                                 t887,
@@ -10727,17 +10813,17 @@ pub fn kernel_directional(
                                                                             0.20534125601139 * t1081,
                                                                         ),
                                                                     ),
-                                                            ) - math::mul_add(t1133, t207, t208 * t1139)
-                                                                - (math::mul_add(t296, t888, t840 * t295)
-                                                                    + math::mul_add(t1134, t309, t899 * t1140))))),
+                                                            ) - math::mul_add(t1133, t234, t235 * t1139)
+                                                                - (math::mul_add(t323, t888, t840 * t322)
+                                                                    + math::mul_add(t1134, t336, t899 * t1140))))),
                                             )
                                                 + math::mul_add(
-                                                    math::sub_mul(t804 * t1144, t1127, t353)
-                                                        - math::mul_add(t806, t425, t905 * t1128)
-                                                        + (math::sub_mul(t821 * t1145, t1130, t57)
-                                                            - math::mul_add(t823, t155, t908 * t1131)
-                                                            + (math::sub_mul(t838 * t1146, t1133, t210)
-                                                                - math::mul_add(t840, t298, t911 * t1134))),
+                                                    math::sub_mul(t804 * t1144, t1127, t380)
+                                                        - math::mul_add(t806, t452, t905 * t1128)
+                                                        + (math::sub_mul(t821 * t1145, t1130, t84)
+                                                            - math::mul_add(t823, t182, t908 * t1131)
+                                                            + (math::sub_mul(t838 * t1146, t1133, t237)
+                                                                - math::mul_add(t840, t325, t911 * t1134))),
                                                     v_d[7],
                                                     phi_d[7]
                                                         * (math::sub_mul(
@@ -10752,9 +10838,9 @@ pub fn kernel_directional(
                                                                     (-0.008177975716904276) * t1083,
                                                                 ),
                                                             ),
-                                                        ) - math::mul_add(t353, t1135, t1127 * t352)
-                                                            - (math::mul_add(t425, t859, t806 * t424)
-                                                                + math::sub_mul(t1128 * t438, t905, t1136))
+                                                        ) - math::mul_add(t380, t1135, t1127 * t379)
+                                                            - (math::mul_add(t452, t859, t806 * t451)
+                                                                + math::sub_mul(t1128 * t465, t905, t1136))
                                                             + (math::mul_add(
                                                                 t1145,
                                                                 t873,
@@ -10768,9 +10854,9 @@ pub fn kernel_directional(
                                                                             (-0.008177975716904276) * t1082,
                                                                         ),
                                                                     ),
-                                                            ) - math::mul_add(t57, t1137, t1130 * t56)
-                                                                - (math::mul_add(t155, t874, t823 * t154)
-                                                                    + math::mul_add(t1131, t165, t908 * t1138))
+                                                            ) - math::mul_add(t84, t1137, t1130 * t83)
+                                                                - (math::mul_add(t182, t874, t823 * t181)
+                                                                    + math::mul_add(t1131, t192, t908 * t1138))
                                                                 + (math::mul_add(
                                                                     t1146,
                                                                     t887,
@@ -10784,243 +10870,240 @@ pub fn kernel_directional(
                                                                                 (-0.008177975716904276) * t1081,
                                                                             ),
                                                                         ),
-                                                                ) - math::mul_add(t210, t1139, t1133 * t209)
-                                                                    - (math::mul_add(t298, t888, t840 * t297)
-                                                                        + math::mul_add(t1134, t310, t911 * t1140))))),
+                                                                ) - math::mul_add(t237, t1139, t1133 * t236)
+                                                                    - (math::mul_add(t325, t888, t840 * t324)
+                                                                        + math::mul_add(t1134, t337, t911 * t1140))))),
                                                 ))))))))))));
     djd[188] = t1147;
-    let t1148 = math::mul_add(t351, t858, t804 * t350)
-        - math::mul_add(t806, t437, t893 * t859)
-        + (math::mul_add(t55, t873, t821 * t54) - math::mul_add(t823, t164, t896 * t874)
-            + (math::mul_add(t208, t887, t838 * t207)
-                - math::mul_add(t840, t309, t899 * t888)));
+    let t1148 = math::mul_add(t378, t858, t804 * t377)
+        - math::mul_add(t806, t464, t893 * t859)
+        + (math::mul_add(t82, t873, t821 * t81) - math::mul_add(t823, t191, t896 * t874)
+            + (math::mul_add(t235, t887, t838 * t234)
+                - math::mul_add(t840, t336, t899 * t888)));
     let t1149 = -t1148;
     djd[225] = t1149;
-    let t1150 = math::mul_add(t353, t858, t804 * t352)
-        - math::mul_add(t806, t438, t905 * t859)
-        + (math::mul_add(t57, t873, t821 * t56) - math::mul_add(t823, t165, t908 * t874)
-            + (math::mul_add(t210, t887, t838 * t209)
-                - math::mul_add(t840, t310, t911 * t888)));
+    let t1150 = math::mul_add(t380, t858, t804 * t379)
+        - math::mul_add(t806, t465, t905 * t859)
+        + (math::mul_add(t84, t873, t821 * t83) - math::mul_add(t823, t192, t908 * t874)
+            + (math::mul_add(t237, t887, t838 * t236)
+                - math::mul_add(t840, t337, t911 * t888)));
     let t1151 = -t1150;
     djd[262] = t1151;
-    let t1152 = math::mul_add(t349, t858, t804 * t348)
-        - math::mul_add(t806, t439, t808 * t859)
-        + (math::mul_add(t53, t873, t821 * t52) - math::mul_add(t823, t166, t825 * t874)
-            + (math::mul_add(t206, t887, t838 * t205)
-                - math::mul_add(t840, t311, t842 * t888)));
+    let t1152 = math::mul_add(t376, t858, t804 * t375)
+        - math::mul_add(t806, t466, t808 * t859)
+        + (math::mul_add(t80, t873, t821 * t79) - math::mul_add(t823, t193, t825 * t874)
+            + (math::mul_add(t233, t887, t838 * t232)
+                - math::mul_add(t840, t338, t842 * t888)));
     let t1153 = -t1152;
     djd[299] = t1153;
-    let t1154 = math::mul_add(t347, t733, t684 * t346)
-        - math::mul_add(t686, t440, t776 * t734)
-        + (math::mul_add(t51, t742, t696 * t50) - math::mul_add(t698, t167, t779 * t743)
-            + (math::mul_add(t204, t758, t713 * t203)
-                - math::mul_add(t715, t312, t782 * t759)));
+    let t1154 = math::mul_add(t374, t742, t693 * t373)
+        - math::mul_add(t695, t467, t785 * t743)
+        + (math::mul_add(t78, t751, t705 * t77) - math::mul_add(t707, t194, t788 * t752)
+            + (math::mul_add(t231, t767, t722 * t230)
+                - math::mul_add(t724, t339, t791 * t768)));
     let t1155 = -t1154;
     djd[336] = t1155;
-    let t1156 = math::mul_add(t345, t733, t684 * t344)
-        - math::mul_add(t686, t441, t764 * t734)
-        + (math::mul_add(t49, t742, t696 * t48) - math::mul_add(t698, t168, t767 * t743)
-            + (math::mul_add(t202, t758, t713 * t201)
-                - math::mul_add(t715, t313, t770 * t759)));
+    let t1156 = math::mul_add(t372, t742, t693 * t371)
+        - math::mul_add(t695, t468, t773 * t743)
+        + (math::mul_add(t76, t751, t705 * t75) - math::mul_add(t707, t195, t776 * t752)
+            + (math::mul_add(t229, t767, t722 * t228)
+                - math::mul_add(t724, t340, t779 * t768)));
     let t1157 = -t1156;
     djd[373] = t1157;
-    let t1158 = math::mul_add(t343, t733, t684 * t342)
-        - math::mul_add(t686, t442, t688 * t734)
-        + (math::mul_add(t47, t742, t696 * t46) - math::mul_add(t698, t169, t700 * t743)
-            + (math::mul_add(t200, t758, t713 * t199)
-                - math::mul_add(t715, t314, t717 * t759)));
+    let t1158 = math::mul_add(t370, t742, t693 * t369)
+        - math::mul_add(t695, t469, t697 * t743)
+        + (math::mul_add(t74, t751, t705 * t73) - math::mul_add(t707, t196, t709 * t752)
+            + (math::mul_add(t227, t767, t722 * t226)
+                - math::mul_add(t724, t341, t726 * t768)));
     let t1159 = -t1158;
     djd[410] = t1159;
-    let t1160 = math::mul_add(t341, t609, t555 * t340)
-        - math::mul_add(t557, t443, t656 * t610)
-        + (math::mul_add(t45, t624, t572 * t44) - math::mul_add(t574, t170, t659 * t625)
-            + (math::mul_add(t198, t638, t589 * t197)
-                - math::mul_add(t591, t315, t662 * t639)));
+    let t1160 = math::mul_add(t368, t627, t573 * t367)
+        - math::mul_add(t575, t470, t674 * t628)
+        + (math::mul_add(t72, t642, t590 * t71) - math::mul_add(t592, t197, t677 * t643)
+            + (math::mul_add(t225, t656, t607 * t224)
+                - math::mul_add(t609, t342, t680 * t657)));
     let t1161 = -t1160;
     djd[447] = t1161;
-    let t1162 = math::mul_add(t339, t609, t555 * t338)
-        - math::mul_add(t557, t444, t644 * t610)
-        + (math::mul_add(t43, t624, t572 * t42) - math::mul_add(t574, t171, t647 * t625)
-            + (math::mul_add(t196, t638, t589 * t195)
-                - math::mul_add(t591, t316, t650 * t639)));
+    let t1162 = math::mul_add(t366, t627, t573 * t365)
+        - math::mul_add(t575, t471, t662 * t628)
+        + (math::mul_add(t70, t642, t590 * t69) - math::mul_add(t592, t198, t665 * t643)
+            + (math::mul_add(t223, t656, t607 * t222)
+                - math::mul_add(t609, t343, t668 * t657)));
     let t1163 = -t1162;
     djd[484] = t1163;
-    let t1164 = math::mul_add(t337, t609, t555 * t336)
-        - math::mul_add(t557, t445, t559 * t610)
-        + (math::mul_add(t41, t624, t572 * t40) - math::mul_add(t574, t172, t576 * t625)
-            + (math::mul_add(t194, t638, t589 * t193)
-                - math::mul_add(t591, t317, t593 * t639)));
+    let t1164 = math::mul_add(t364, t627, t573 * t363)
+        - math::mul_add(t575, t472, t577 * t628)
+        + (math::mul_add(t68, t642, t590 * t67) - math::mul_add(t592, t199, t594 * t643)
+            + (math::mul_add(t221, t656, t607 * t220)
+                - math::mul_add(t609, t344, t611 * t657)));
     let t1165 = -t1164;
     djd[521] = t1165;
-    let t1166 = math::sub_mul(t453 * t334, t335, t495)
-        - math::mul_add(t457, t435, t452 * t496)
-        + (math::sub_mul(t469 * t191, t192, t503)
-            - math::mul_add(t473, t307, t468 * t504)
-            - (math::mul_add(t39, t510, t485 * t38)
-                + math::mul_add(t478, t162, t484 * t508)));
+    let t1166 = math::sub_mul(t480 * t361, t362, t522)
+        - math::mul_add(t484, t462, t479 * t523)
+        + (math::sub_mul(t496 * t218, t219, t530)
+            - math::mul_add(t500, t334, t495 * t531)
+            - (math::mul_add(t66, t537, t512 * t65)
+                + math::mul_add(t505, t189, t511 * t535)));
     let t1167 = -t1166;
     djd[558] = t1167;
-    let t1168 = math::sub_mul(t453 * t332, t333, t495)
-        - math::mul_add(t457, t436, t518 * t496)
-        + (math::sub_mul(t469 * t189, t190, t503)
-            - math::mul_add(t473, t308, t521 * t504)
-            - (math::mul_add(t37, t510, t485 * t36)
-                + math::mul_add(t478, t163, t524 * t508)));
+    let t1168 = math::sub_mul(t480 * t359, t360, t522)
+        - math::mul_add(t484, t463, t545 * t523)
+        + (math::sub_mul(t496 * t216, t217, t530)
+            - math::mul_add(t500, t335, t548 * t531)
+            - (math::mul_add(t64, t537, t512 * t63)
+                + math::mul_add(t505, t190, t551 * t535)));
     let t1169 = -t1168;
     djd[595] = t1169;
-    let t1170 = math::sub_mul(t453 * t327, t331, t495)
-        - math::mul_add(t457, t434, t459 * t496)
-        + (math::sub_mul(t469 * t184, t188, t503)
-            - math::mul_add(t473, t306, t475 * t504)
-            - (math::mul_add(t35, t510, t485 * t31)
-                + math::mul_add(t478, t161, t489 * t508)));
+    let t1170 = math::sub_mul(t480 * t354, t358, t522)
+        - math::mul_add(t484, t461, t486 * t523)
+        + (math::sub_mul(t496 * t211, t215, t530)
+            - math::mul_add(t500, t333, t502 * t531)
+            - (math::mul_add(t62, t537, t512 * t58)
+                + math::mul_add(t505, t188, t516 * t535)));
     let t1171 = -t1170;
     djd[632] = t1171;
-    let t1172 = t787 * t791;
-    let t1173 = t787 * t790;
-    let t1174 = math::sub_mul(t797 * t1172, t796, t1173);
-    let t1175 = math::mul_add(t796, t1172, t797 * t1173);
+    let t1172 = t17 * t20;
+    let t1173 = t17 * t19;
+    let t1174 = math::sub_mul(t22 * t1172, t21, t1173);
+    let t1175 = math::mul_add(t21, t1172, t22 * t1173);
     let t1176 = math::add_mul(
         math::mul_add(55.0, t1172, 25.0 * t1174),
         21.720689879586,
-        math::sub_mul(t797 * t1174, t796, t1175),
+        math::sub_mul(t22 * t1174, t21, t1175),
     );
-    let t1177 = (-0.08715597183289397) * t788;
-    let t1178 = t1177 * t791;
-    let t1179 = t1177 * t790;
-    let t1180 = math::sub_mul(t797 * t1178, t796, t1179);
-    let t1181 = math::mul_add(t796, t1178, t797 * t1179);
+    let t1177 = (-0.08715597183289397) * t18;
+    let t1178 = t1177 * t20;
+    let t1179 = t1177 * t19;
+    let t1180 = math::sub_mul(t22 * t1178, t21, t1179);
+    let t1181 = math::mul_add(t21, t1178, t22 * t1179);
     let t1182 = math::add_mul(
         math::mul_add(55.0, t1178, 25.0 * t1180),
         21.720689879586,
-        math::sub_mul(t797 * t1180, t796, t1181),
+        math::sub_mul(t22 * t1180, t21, t1181),
     );
-    let t1183 = 0.9961946780493579 * t788;
-    let t1184 = t1183 * t791;
-    let t1185 = t1183 * t790;
-    let t1186 = math::sub_mul(t797 * t1184, t796, t1185);
-    let t1187 = math::mul_add(t796, t1184, t797 * t1185);
+    let t1183 = 0.9961946780493579 * t18;
+    let t1184 = t1183 * t20;
+    let t1185 = t1183 * t19;
+    let t1186 = math::sub_mul(t22 * t1184, t21, t1185);
+    let t1187 = math::mul_add(t21, t1184, t22 * t1185);
     let t1188 = math::add_mul(
         math::mul_add(55.0, t1184, 25.0 * t1186),
         21.720689879586,
-        math::sub_mul(t797 * t1186, t796, t1187),
+        math::sub_mul(t22 * t1186, t21, t1187),
     );
-    let t1189 = math::sub_mul(t791 * t862, t787, t845);
-    let t1190 = math::mul_add(t790, t862, t787 * t848);
-    let t1191 = math::sub_mul(t797 * t1189, t1172, t847)
-        - math::mul_add(t1173, t850, t796 * t1190);
-    let t1192 = math::mul_add(t1172, t850, t796 * t1189)
-        + math::sub_mul(t797 * t1190, t1173, t847);
+    let t1189 = math::sub_mul(t20 * t862, t17, t845);
+    let t1190 = math::mul_add(t19, t862, t17 * t848);
+    let t1191 = math::sub_mul(t22 * t1189, t1172, t847)
+        - math::mul_add(t1173, t850, t21 * t1190);
+    let t1192 = math::mul_add(t1172, t850, t21 * t1189)
+        + math::sub_mul(t22 * t1190, t1173, t847);
     let t1193 = math::add_mul(
         math::mul_add(55.0, t1189, 25.0 * t1191),
         21.720689879586,
-        math::sub_mul(t797 * t1191, t1174, t847)
-            - math::mul_add(t1175, t850, t796 * t1192),
+        math::sub_mul(t22 * t1191, t1174, t847) - math::mul_add(t1175, t850, t21 * t1192),
     );
     let t1194 = (-0.08715597183289397) * t844;
-    let t1195 = math::mul_add(t791, t1194, t1177 * t845);
-    let t1196 = math::sub_mul(t1177 * t848, t790, t1194);
-    let t1197 = math::mul_add(t1178, t847, t797 * t1195)
-        + math::mul_add(t1179, t850, t796 * t1196);
-    let t1198 = math::sub_mul(t1178 * t850, t796, t1195)
-        + math::sub_mul(t797 * t1196, t1179, t847);
+    let t1195 = math::mul_add(t20, t1194, t1177 * t845);
+    let t1196 = math::sub_mul(t1177 * t848, t19, t1194);
+    let t1197 = math::mul_add(t1178, t847, t22 * t1195)
+        + math::mul_add(t1179, t850, t21 * t1196);
+    let t1198 = math::sub_mul(t1178 * t850, t21, t1195)
+        + math::sub_mul(t22 * t1196, t1179, t847);
     let t1199 = math::add_mul(
         math::mul_add(55.0, t1195, 25.0 * t1197),
         21.720689879586,
-        math::mul_add(t1180, t847, t797 * t1197)
-            + math::mul_add(t1181, t850, t796 * t1198),
+        math::mul_add(t1180, t847, t22 * t1197) + math::mul_add(t1181, t850, t21 * t1198),
     );
     let t1200 = 0.9961946780493579 * t844;
-    let t1201 = math::mul_add(t791, t1200, t1183 * t845);
-    let t1202 = math::sub_mul(t1183 * t848, t790, t1200);
-    let t1203 = math::mul_add(t1184, t847, t797 * t1201)
-        + math::mul_add(t1185, t850, t796 * t1202);
-    let t1204 = math::sub_mul(t1184 * t850, t796, t1201)
-        + math::sub_mul(t797 * t1202, t1185, t847);
+    let t1201 = math::mul_add(t20, t1200, t1183 * t845);
+    let t1202 = math::sub_mul(t1183 * t848, t19, t1200);
+    let t1203 = math::mul_add(t1184, t847, t22 * t1201)
+        + math::mul_add(t1185, t850, t21 * t1202);
+    let t1204 = math::sub_mul(t1184 * t850, t21, t1201)
+        + math::sub_mul(t22 * t1202, t1185, t847);
     let t1205 = math::add_mul(
         math::mul_add(55.0, t1201, 25.0 * t1203),
         21.720689879586,
-        math::mul_add(t1186, t847, t797 * t1203)
-            + math::mul_add(t1187, t850, t796 * t1204),
+        math::mul_add(t1186, t847, t22 * t1203) + math::mul_add(t1187, t850, t21 * t1204),
     );
     let t1206 = -(math::mul_add(
-        math::mul_add(t1176, t349, math::mul_add(t1182, t53, t1188 * t206)),
+        math::mul_add(t1176, t376, math::mul_add(t1182, t80, t1188 * t233)),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t349, t1193, t1176 * t348)
-                + (math::sub_mul(t1182 * t52, t53, t1199)
-                    + math::sub_mul(t1188 * t205, t206, t1205))),
+            * (math::mul_add(t376, t1193, t1176 * t375)
+                + (math::sub_mul(t1182 * t79, t80, t1199)
+                    + math::sub_mul(t1188 * t232, t233, t1205))),
     )
         + (math::mul_add(
-            math::mul_add(t1176, t351, math::mul_add(t1182, t55, t1188 * t208)),
+            math::mul_add(t1176, t378, math::mul_add(t1182, t82, t1188 * t235)),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t351, t1193, t1176 * t350)
-                    + (math::sub_mul(t1182 * t54, t55, t1199)
-                        + math::sub_mul(t1188 * t207, t208, t1205))),
+                * (math::mul_add(t378, t1193, t1176 * t377)
+                    + (math::sub_mul(t1182 * t81, t82, t1199)
+                        + math::sub_mul(t1188 * t234, t235, t1205))),
         )
             + math::mul_add(
-                math::mul_add(t1176, t353, math::mul_add(t1182, t57, t1188 * t210)),
+                math::mul_add(t1176, t380, math::mul_add(t1182, t84, t1188 * t237)),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t353, t1193, t1176 * t352)
-                        + (math::sub_mul(t1182 * t56, t57, t1199)
-                            + math::sub_mul(t1188 * t209, t210, t1205))),
+                    * (math::mul_add(t380, t1193, t1176 * t379)
+                        + (math::sub_mul(t1182 * t83, t84, t1199)
+                            + math::sub_mul(t1188 * t236, t237, t1205))),
             )));
     djd[1002] = t1206;
     let t1207 = t801 * 25.0;
-    let t1208 = t797 * t801;
+    let t1208 = t22 * t801;
     let t1209 = t799 - t798;
-    let t1210 = math::add_mul(t1208, t796, t1209);
-    let t1211 = math::add_mul(math::mul_add(t794, 55.0, t1207), 21.720689879586, t1210);
+    let t1210 = math::add_mul(t1208, t21, t1209);
+    let t1211 = math::add_mul(math::mul_add(t797, 55.0, t1207), 21.720689879586, t1210);
     let t1212 = t818 * 25.0;
-    let t1213 = math::sub_mul(t797 * t818, t796, t816);
+    let t1213 = math::sub_mul(t22 * t818, t21, t816);
     let t1214 = math::add_mul(math::mul_add(t815, 55.0, t1212), t1213, 21.720689879586);
     let t1215 = t835 * 25.0;
-    let t1216 = math::sub_mul(t797 * t835, t796, t833);
+    let t1216 = math::sub_mul(t22 * t835, t21, t833);
     let t1217 = math::add_mul(math::mul_add(t832, 55.0, t1215), t1216, 21.720689879586);
     let t1218 = 25.0 * t855;
-    let t1219 = math::sub_mul(t797 * t855, t801, t847);
-    let t1220 = t796 * t851;
+    let t1219 = math::sub_mul(t22 * t855, t801, t847);
+    let t1220 = t21 * t851;
     let t1221 = t1219 + math::mul_sub(t1209, t850, t1220);
     let t1222 = math::add_mul(math::mul_add(55.0, t849, t1218), 21.720689879586, t1221);
     let t1223 = 25.0 * t870;
-    let t1224 = math::mul_add(t816, t850, t796 * t868)
-        + math::mul_add(t818, t847, t797 * t870);
+    let t1224 = math::mul_add(t816, t850, t21 * t868)
+        + math::mul_add(t818, t847, t22 * t870);
     let t1225 = math::add_mul(math::mul_add(55.0, t867, t1223), 21.720689879586, t1224);
     let t1226 = 25.0 * t884;
-    let t1227 = math::mul_add(t833, t850, t796 * t882)
-        + math::mul_add(t835, t847, t797 * t884);
+    let t1227 = math::mul_add(t833, t850, t21 * t882)
+        + math::mul_add(t835, t847, t22 * t884);
     let t1228 = math::add_mul(math::mul_add(55.0, t881, t1226), 21.720689879586, t1227);
     let t1229 = -(math::mul_add(
-        math::mul_add(t1211, t349, math::mul_add(t1214, t53, t1217 * t206)),
+        math::mul_add(t1211, t376, math::mul_add(t1214, t80, t1217 * t233)),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t349, t1222, t1211 * t348)
-                + (math::sub_mul(t1214 * t52, t53, t1225)
-                    + math::sub_mul(t1217 * t205, t206, t1228))),
+            * (math::mul_add(t376, t1222, t1211 * t375)
+                + (math::sub_mul(t1214 * t79, t80, t1225)
+                    + math::sub_mul(t1217 * t232, t233, t1228))),
     )
         + (math::mul_add(
-            math::mul_add(t1211, t351, math::mul_add(t1214, t55, t1217 * t208)),
+            math::mul_add(t1211, t378, math::mul_add(t1214, t82, t1217 * t235)),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t351, t1222, t1211 * t350)
-                    + (math::sub_mul(t1214 * t54, t55, t1225)
-                        + math::sub_mul(t1217 * t207, t208, t1228))),
+                * (math::mul_add(t378, t1222, t1211 * t377)
+                    + (math::sub_mul(t1214 * t81, t82, t1225)
+                        + math::sub_mul(t1217 * t234, t235, t1228))),
         )
             + math::mul_add(
-                math::mul_add(t1211, t353, math::mul_add(t1214, t57, t1217 * t210)),
+                math::mul_add(t1211, t380, math::mul_add(t1214, t84, t1217 * t237)),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t353, t1222, t1211 * t352)
-                        + (math::sub_mul(t1214 * t56, t57, t1225)
-                            + math::sub_mul(t1217 * t209, t210, t1228))),
+                    * (math::mul_add(t380, t1222, t1211 * t379)
+                        + (math::sub_mul(t1214 * t83, t84, t1225)
+                            + math::sub_mul(t1217 * t236, t237, t1228))),
             )));
     djd[1039] = t1229;
     let t1230 = math::add_mul(
         t1207,
         21.720689879586,
-        math::sub_mul(t1208, t796, t800) + t1210,
+        math::sub_mul(t1208, t21, t800) + t1210,
     );
     let t1231 = math::add_mul(t1212, 21.720689879586, t1213 + t1213);
     let t1232 = math::add_mul(t1215, 21.720689879586, t1216 + t1216);
@@ -11032,373 +11115,370 @@ pub fn kernel_directional(
     let t1234 = math::add_mul(t1223, 21.720689879586, t1224 + t1224);
     let t1235 = math::add_mul(t1226, 21.720689879586, t1227 + t1227);
     let t1236 = -(math::mul_add(
-        math::mul_add(t1230, t349, math::mul_add(t1231, t53, t1232 * t206)),
+        math::mul_add(t1230, t376, math::mul_add(t1231, t80, t1232 * t233)),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t349, t1233, t1230 * t348)
-                + (math::sub_mul(t1231 * t52, t53, t1234)
-                    + math::sub_mul(t1232 * t205, t206, t1235))),
+            * (math::mul_add(t376, t1233, t1230 * t375)
+                + (math::sub_mul(t1231 * t79, t80, t1234)
+                    + math::sub_mul(t1232 * t232, t233, t1235))),
     )
         + (math::mul_add(
-            math::mul_add(t1230, t351, math::mul_add(t1231, t55, t1232 * t208)),
+            math::mul_add(t1230, t378, math::mul_add(t1231, t82, t1232 * t235)),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t351, t1233, t1230 * t350)
-                    + (math::sub_mul(t1231 * t54, t55, t1234)
-                        + math::sub_mul(t1232 * t207, t208, t1235))),
+                * (math::mul_add(t378, t1233, t1230 * t377)
+                    + (math::sub_mul(t1231 * t81, t82, t1234)
+                        + math::sub_mul(t1232 * t234, t235, t1235))),
         )
             + math::mul_add(
-                math::mul_add(t1230, t353, math::mul_add(t1231, t57, t1232 * t210)),
+                math::mul_add(t1230, t380, math::mul_add(t1231, t84, t1232 * t237)),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t353, t1233, t1230 * t352)
-                        + (math::sub_mul(t1231 * t56, t57, t1234)
-                            + math::sub_mul(t1232 * t209, t210, t1235))),
+                    * (math::mul_add(t380, t1233, t1230 * t379)
+                        + (math::sub_mul(t1231 * t83, t84, t1234)
+                            + math::sub_mul(t1232 * t236, t237, t1235))),
             )));
     djd[1076] = t1236;
-    let t1237 = t712 + (t703 + t708);
-    let t1238 = t679 - t678;
+    let t1237 = t721 + (t712 + t717);
+    let t1238 = t688 - t687;
     let t1239 = 25.0 * t1238;
-    let t1240 = math::mul_sub(t677, t1238, t682);
-    let t1241 = math::add_mul(t673 + t1239, 24.250933602064, t1240);
-    let t1242 = t731 + math::add_mul(t729, t1238, t722);
-    let t1243 = math::add_mul(t728, 24.250933602064, t1242);
+    let t1240 = math::mul_sub(t28, t1238, t691);
+    let t1241 = math::add_mul(t685 + t1239, 24.250933602064, t1240);
+    let t1242 = t740 + math::add_mul(t738, t1238, t731);
+    let t1243 = math::add_mul(t737, 24.250933602064, t1242);
     let t1244 = -(math::mul_add(
-        math::mul_add(t1237, t343, t1241 * t200),
+        math::mul_add(t1237, t370, t1241 * t227),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t343, t757, t1237 * t342)
-                + math::sub_mul(t1241 * t199, t200, t1243)),
+            * (math::mul_add(t370, t766, t1237 * t369)
+                + math::sub_mul(t1241 * t226, t227, t1243)),
     )
         + (math::mul_add(
-            math::mul_add(t1237, t345, t1241 * t202),
+            math::mul_add(t1237, t372, t1241 * t229),
             v_d[10],
             phi_d[10]
-                * (math::mul_add(t345, t757, t1237 * t344)
-                    + math::sub_mul(t1241 * t201, t202, t1243)),
+                * (math::mul_add(t372, t766, t1237 * t371)
+                    + math::sub_mul(t1241 * t228, t229, t1243)),
         )
             + math::mul_add(
-                math::mul_add(t1237, t347, t1241 * t204),
+                math::mul_add(t1237, t374, t1241 * t231),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t347, t757, t1237 * t346)
-                        + math::sub_mul(t1241 * t203, t204, t1243)),
+                    * (math::mul_add(t374, t766, t1237 * t373)
+                        + math::sub_mul(t1241 * t230, t231, t1243)),
             )));
     djd[1113] = t1244;
-    let t1245 = 25.0 * t681;
-    let t1246 = t677 * t681;
-    let t1247 = math::add_mul(t1246, t676, t1238);
-    let t1248 = math::add_mul(math::mul_add(55.0, t674, t1245), 24.250933602064, t1247);
-    let t1249 = 25.0 * t693;
-    let t1250 = math::sub_mul(t677 * t693, t676, t691);
-    let t1251 = math::add_mul(math::mul_add(55.0, t671, t1249), t1250, 24.250933602064);
-    let t1252 = 25.0 * t709;
-    let t1253 = math::mul_add(t676, t707, t677 * t709);
-    let t1254 = math::add_mul(math::mul_add(55.0, t705, t1252), t1253, 24.250933602064);
-    let t1255 = 25.0 * t730;
-    let t1256 = math::sub_mul(t677 * t730, t681, t722);
-    let t1257 = t676 * t726;
-    let t1258 = t1256 + math::mul_sub(t1238, t725, t1257);
-    let t1259 = math::add_mul(math::mul_add(55.0, t724, t1255), 24.250933602064, t1258);
-    let t1260 = 25.0 * t739;
-    let t1261 = math::mul_add(t691, t725, t676 * t737)
-        + math::mul_add(t693, t722, t677 * t739);
-    let t1262 = math::add_mul(math::mul_add(55.0, t720, t1260), 24.250933602064, t1261);
-    let t1263 = 25.0 * t754;
-    let t1264 = math::mul_add(t707, t725, t676 * t752)
-        + math::sub_mul(t677 * t754, t709, t722);
-    let t1265 = math::add_mul(math::mul_add(55.0, t750, t1263), 24.250933602064, t1264);
+    let t1245 = 25.0 * t690;
+    let t1246 = t28 * t690;
+    let t1247 = math::add_mul(t1246, t27, t1238);
+    let t1248 = math::add_mul(math::mul_add(55.0, t686, t1245), 24.250933602064, t1247);
+    let t1249 = 25.0 * t702;
+    let t1250 = math::sub_mul(t28 * t702, t27, t700);
+    let t1251 = math::add_mul(math::mul_add(55.0, t26, t1249), t1250, 24.250933602064);
+    let t1252 = 25.0 * t718;
+    let t1253 = math::mul_add(t27, t716, t28 * t718);
+    let t1254 = math::add_mul(math::mul_add(55.0, t714, t1252), t1253, 24.250933602064);
+    let t1255 = 25.0 * t739;
+    let t1256 = math::sub_mul(t28 * t739, t690, t731);
+    let t1257 = t27 * t735;
+    let t1258 = t1256 + math::mul_sub(t1238, t734, t1257);
+    let t1259 = math::add_mul(math::mul_add(55.0, t733, t1255), 24.250933602064, t1258);
+    let t1260 = 25.0 * t748;
+    let t1261 = math::mul_add(t700, t734, t27 * t746)
+        + math::mul_add(t702, t731, t28 * t748);
+    let t1262 = math::add_mul(math::mul_add(55.0, t729, t1260), 24.250933602064, t1261);
+    let t1263 = 25.0 * t763;
+    let t1264 = math::mul_add(t716, t734, t27 * t761)
+        + math::sub_mul(t28 * t763, t718, t731);
+    let t1265 = math::add_mul(math::mul_add(55.0, t759, t1263), 24.250933602064, t1264);
     let t1266 = -(math::mul_add(
-        math::mul_add(t1248, t343, math::sub_mul(t1251 * t47, t1254, t200)),
+        math::mul_add(t1248, t370, math::sub_mul(t1251 * t74, t1254, t227)),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t343, t1259, t1248 * t342)
-                + (math::sub_mul(t1251 * t46, t47, t1262)
-                    - math::mul_add(t200, t1265, t1254 * t199))),
+            * (math::mul_add(t370, t1259, t1248 * t369)
+                + (math::sub_mul(t1251 * t73, t74, t1262)
+                    - math::mul_add(t227, t1265, t1254 * t226))),
     )
         + (math::mul_add(
-            math::mul_add(t1248, t345, math::sub_mul(t1251 * t49, t1254, t202)),
+            math::mul_add(t1248, t372, math::sub_mul(t1251 * t76, t1254, t229)),
             v_d[10],
             phi_d[10]
-                * (math::mul_add(t345, t1259, t1248 * t344)
-                    + (math::sub_mul(t1251 * t48, t49, t1262)
-                        - math::mul_add(t202, t1265, t1254 * t201))),
+                * (math::mul_add(t372, t1259, t1248 * t371)
+                    + (math::sub_mul(t1251 * t75, t76, t1262)
+                        - math::mul_add(t229, t1265, t1254 * t228))),
         )
             + math::mul_add(
-                math::mul_add(t1248, t347, math::sub_mul(t1251 * t51, t1254, t204)),
+                math::mul_add(t1248, t374, math::sub_mul(t1251 * t78, t1254, t231)),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t347, t1259, t1248 * t346)
-                        + (math::sub_mul(t1251 * t50, t51, t1262)
-                            - math::mul_add(t204, t1265, t1254 * t203))),
+                    * (math::mul_add(t374, t1259, t1248 * t373)
+                        + (math::sub_mul(t1251 * t77, t78, t1262)
+                            - math::mul_add(t231, t1265, t1254 * t230))),
             )));
     djd[1150] = t1266;
     let t1267 = math::add_mul(
         t1245,
         24.250933602064,
-        math::sub_mul(t1246, t676, t680) + t1247,
+        math::sub_mul(t1246, t27, t689) + t1247,
     );
     let t1268 = math::add_mul(t1249, 24.250933602064, t1250 + t1250);
     let t1269 = math::add_mul(t1252, 24.250933602064, t1253 + t1253);
     let t1270 = math::add_mul(
         t1255,
         24.250933602064,
-        t1256 - math::mul_add(t680, t725, t1257) + t1258,
+        t1256 - math::mul_add(t689, t734, t1257) + t1258,
     );
     let t1271 = math::add_mul(t1260, 24.250933602064, t1261 + t1261);
     let t1272 = math::add_mul(t1263, 24.250933602064, t1264 + t1264);
     let t1273 = -(math::mul_add(
-        math::mul_add(t1267, t343, math::sub_mul(t1268 * t47, t1269, t200)),
+        math::mul_add(t1267, t370, math::sub_mul(t1268 * t74, t1269, t227)),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t343, t1270, t1267 * t342)
-                + (math::sub_mul(t1268 * t46, t47, t1271)
-                    - math::mul_add(t200, t1272, t1269 * t199))),
+            * (math::mul_add(t370, t1270, t1267 * t369)
+                + (math::sub_mul(t1268 * t73, t74, t1271)
+                    - math::mul_add(t227, t1272, t1269 * t226))),
     )
         + (math::mul_add(
-            math::mul_add(t1267, t345, math::sub_mul(t1268 * t49, t1269, t202)),
+            math::mul_add(t1267, t372, math::sub_mul(t1268 * t76, t1269, t229)),
             v_d[10],
             phi_d[10]
-                * (math::mul_add(t345, t1270, t1267 * t344)
-                    + (math::sub_mul(t1268 * t48, t49, t1271)
-                        - math::mul_add(t202, t1272, t1269 * t201))),
+                * (math::mul_add(t372, t1270, t1267 * t371)
+                    + (math::sub_mul(t1268 * t75, t76, t1271)
+                        - math::mul_add(t229, t1272, t1269 * t228))),
         )
             + math::mul_add(
-                math::mul_add(t1267, t347, math::sub_mul(t1268 * t51, t1269, t204)),
+                math::mul_add(t1267, t374, math::sub_mul(t1268 * t78, t1269, t231)),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t347, t1270, t1267 * t346)
-                        + (math::sub_mul(t1268 * t50, t51, t1271)
-                            - math::mul_add(t204, t1272, t1269 * t203))),
+                    * (math::mul_add(t374, t1270, t1267 * t373)
+                        + (math::sub_mul(t1268 * t77, t78, t1271)
+                            - math::mul_add(t231, t1272, t1269 * t230))),
             )));
     djd[1187] = t1273;
-    let t1274 = t538 * t542;
-    let t1275 = t538 * t541;
-    let t1276 = math::sub_mul(t548 * t1274, t547, t1275);
-    let t1277 = math::mul_add(t547, t1274, t548 * t1275);
+    let t1274 = t29 * t32;
+    let t1275 = t29 * t31;
+    let t1276 = math::sub_mul(t34 * t1274, t33, t1275);
+    let t1277 = math::mul_add(t33, t1274, t34 * t1275);
     let t1278 = math::add_mul(
         math::mul_add(55.0, t1274, 25.0 * t1276),
         22.654299644451,
-        math::sub_mul(t548 * t1276, t547, t1277),
+        math::sub_mul(t34 * t1276, t33, t1277),
     );
-    let t1279 = 0.08715597183289397 * t539;
-    let t1280 = t1279 * t542;
-    let t1281 = t1279 * t541;
-    let t1282 = math::sub_mul(t548 * t1280, t547, t1281);
-    let t1283 = math::mul_add(t547, t1280, t548 * t1281);
+    let t1279 = 0.08715597183289397 * t30;
+    let t1280 = t1279 * t32;
+    let t1281 = t1279 * t31;
+    let t1282 = math::sub_mul(t34 * t1280, t33, t1281);
+    let t1283 = math::mul_add(t33, t1280, t34 * t1281);
     let t1284 = math::add_mul(
         math::mul_add(55.0, t1280, 25.0 * t1282),
         22.654299644451,
-        math::sub_mul(t548 * t1282, t547, t1283),
+        math::sub_mul(t34 * t1282, t33, t1283),
     );
-    let t1285 = 0.9961946780493579 * t539;
-    let t1286 = t1285 * t542;
-    let t1287 = t1285 * t541;
-    let t1288 = math::sub_mul(t548 * t1286, t547, t1287);
-    let t1289 = math::mul_add(t547, t1286, t548 * t1287);
+    let t1285 = 0.9961946780493579 * t30;
+    let t1286 = t1285 * t32;
+    let t1287 = t1285 * t31;
+    let t1288 = math::sub_mul(t34 * t1286, t33, t1287);
+    let t1289 = math::mul_add(t33, t1286, t34 * t1287);
     let t1290 = math::add_mul(
         math::mul_add(55.0, t1286, 25.0 * t1288),
         22.654299644451,
-        math::sub_mul(t548 * t1288, t547, t1289),
+        math::sub_mul(t34 * t1288, t33, t1289),
     );
-    let t1291 = math::sub_mul(t542 * t613, t538, t596);
-    let t1292 = math::mul_add(t541, t613, t538 * t599);
-    let t1293 = math::sub_mul(t548 * t1291, t1274, t598)
-        - math::mul_add(t1275, t601, t547 * t1292);
-    let t1294 = math::mul_add(t1274, t601, t547 * t1291)
-        + math::sub_mul(t548 * t1292, t1275, t598);
+    let t1291 = math::sub_mul(t32 * t631, t29, t614);
+    let t1292 = math::mul_add(t31, t631, t29 * t617);
+    let t1293 = math::sub_mul(t34 * t1291, t1274, t616)
+        - math::mul_add(t1275, t619, t33 * t1292);
+    let t1294 = math::mul_add(t1274, t619, t33 * t1291)
+        + math::sub_mul(t34 * t1292, t1275, t616);
     let t1295 = math::add_mul(
         math::mul_add(55.0, t1291, 25.0 * t1293),
         22.654299644451,
-        math::sub_mul(t548 * t1293, t1276, t598)
-            - math::mul_add(t1277, t601, t547 * t1294),
+        math::sub_mul(t34 * t1293, t1276, t616) - math::mul_add(t1277, t619, t33 * t1294),
     );
-    let t1296 = 0.08715597183289397 * t595;
-    let t1297 = math::mul_add(t542, t1296, t1279 * t596);
-    let t1298 = math::sub_mul(t1279 * t599, t541, t1296);
-    let t1299 = math::mul_add(t1280, t598, t548 * t1297)
-        + math::mul_add(t1281, t601, t547 * t1298);
-    let t1300 = math::sub_mul(t1280 * t601, t547, t1297)
-        + math::sub_mul(t548 * t1298, t1281, t598);
+    let t1296 = 0.08715597183289397 * t613;
+    let t1297 = math::mul_add(t32, t1296, t1279 * t614);
+    let t1298 = math::sub_mul(t1279 * t617, t31, t1296);
+    let t1299 = math::mul_add(t1280, t616, t34 * t1297)
+        + math::mul_add(t1281, t619, t33 * t1298);
+    let t1300 = math::sub_mul(t1280 * t619, t33, t1297)
+        + math::sub_mul(t34 * t1298, t1281, t616);
     let t1301 = math::add_mul(
         math::mul_add(55.0, t1297, 25.0 * t1299),
         22.654299644451,
-        math::mul_add(t1282, t598, t548 * t1299)
-            + math::mul_add(t1283, t601, t547 * t1300),
+        math::mul_add(t1282, t616, t34 * t1299) + math::mul_add(t1283, t619, t33 * t1300),
     );
-    let t1302 = 0.9961946780493579 * t595;
-    let t1303 = math::mul_add(t542, t1302, t1285 * t596);
-    let t1304 = math::sub_mul(t1285 * t599, t541, t1302);
-    let t1305 = math::mul_add(t1286, t598, t548 * t1303)
-        + math::mul_add(t1287, t601, t547 * t1304);
-    let t1306 = math::sub_mul(t1286 * t601, t547, t1303)
-        + math::sub_mul(t548 * t1304, t1287, t598);
+    let t1302 = 0.9961946780493579 * t613;
+    let t1303 = math::mul_add(t32, t1302, t1285 * t614);
+    let t1304 = math::sub_mul(t1285 * t617, t31, t1302);
+    let t1305 = math::mul_add(t1286, t616, t34 * t1303)
+        + math::mul_add(t1287, t619, t33 * t1304);
+    let t1306 = math::sub_mul(t1286 * t619, t33, t1303)
+        + math::sub_mul(t34 * t1304, t1287, t616);
     let t1307 = math::add_mul(
         math::mul_add(55.0, t1303, 25.0 * t1305),
         22.654299644451,
-        math::mul_add(t1288, t598, t548 * t1305)
-            + math::mul_add(t1289, t601, t547 * t1306),
+        math::mul_add(t1288, t616, t34 * t1305) + math::mul_add(t1289, t619, t33 * t1306),
     );
     let t1308 = -(math::mul_add(
-        math::mul_add(t1278, t337, math::mul_add(t1284, t41, t1290 * t194)),
+        math::mul_add(t1278, t364, math::mul_add(t1284, t68, t1290 * t221)),
         v_d[14],
         phi_d[14]
-            * (math::mul_add(t337, t1295, t1278 * t336)
-                + (math::sub_mul(t1284 * t40, t41, t1301)
-                    + math::sub_mul(t1290 * t193, t194, t1307))),
+            * (math::mul_add(t364, t1295, t1278 * t363)
+                + (math::sub_mul(t1284 * t67, t68, t1301)
+                    + math::sub_mul(t1290 * t220, t221, t1307))),
     )
         + (math::mul_add(
-            math::mul_add(t1278, t339, math::mul_add(t1284, t43, t1290 * t196)),
+            math::mul_add(t1278, t366, math::mul_add(t1284, t70, t1290 * t223)),
             v_d[13],
             phi_d[13]
-                * (math::mul_add(t339, t1295, t1278 * t338)
-                    + (math::sub_mul(t1284 * t42, t43, t1301)
-                        + math::sub_mul(t1290 * t195, t196, t1307))),
+                * (math::mul_add(t366, t1295, t1278 * t365)
+                    + (math::sub_mul(t1284 * t69, t70, t1301)
+                        + math::sub_mul(t1290 * t222, t223, t1307))),
         )
             + math::mul_add(
-                math::mul_add(t1278, t341, math::mul_add(t1284, t45, t1290 * t198)),
+                math::mul_add(t1278, t368, math::mul_add(t1284, t72, t1290 * t225)),
                 v_d[12],
                 phi_d[12]
-                    * (math::mul_add(t341, t1295, t1278 * t340)
-                        + (math::sub_mul(t1284 * t44, t45, t1301)
-                            + math::sub_mul(t1290 * t197, t198, t1307))),
+                    * (math::mul_add(t368, t1295, t1278 * t367)
+                        + (math::sub_mul(t1284 * t71, t72, t1301)
+                            + math::sub_mul(t1290 * t224, t225, t1307))),
             )));
     djd[1224] = t1308;
-    let t1309 = 25.0 * t552;
-    let t1310 = t548 * t552;
-    let t1311 = t550 - t549;
-    let t1312 = math::add_mul(t1310, t547, t1311);
-    let t1313 = math::add_mul(math::mul_add(55.0, t545, t1309), 22.654299644451, t1312);
-    let t1314 = 25.0 * t569;
-    let t1315 = math::sub_mul(t548 * t569, t547, t567);
-    let t1316 = math::add_mul(math::mul_add(55.0, t566, t1314), t1315, 22.654299644451);
-    let t1317 = 25.0 * t586;
-    let t1318 = math::sub_mul(t548 * t586, t547, t584);
-    let t1319 = math::add_mul(math::mul_add(55.0, t583, t1317), t1318, 22.654299644451);
-    let t1320 = 25.0 * t606;
-    let t1321 = math::sub_mul(t548 * t606, t552, t598);
-    let t1322 = t547 * t602;
-    let t1323 = t1321 + math::mul_sub(t1311, t601, t1322);
-    let t1324 = math::add_mul(math::mul_add(55.0, t600, t1320), 22.654299644451, t1323);
-    let t1325 = 25.0 * t621;
-    let t1326 = math::mul_add(t567, t601, t547 * t619)
-        + math::mul_add(t569, t598, t548 * t621);
-    let t1327 = math::add_mul(math::mul_add(55.0, t618, t1325), 22.654299644451, t1326);
-    let t1328 = 25.0 * t635;
-    let t1329 = math::mul_add(t584, t601, t547 * t633)
-        + math::mul_add(t586, t598, t548 * t635);
-    let t1330 = math::add_mul(math::mul_add(55.0, t632, t1328), 22.654299644451, t1329);
+    let t1309 = 25.0 * t570;
+    let t1310 = t34 * t570;
+    let t1311 = t568 - t567;
+    let t1312 = math::add_mul(t1310, t33, t1311);
+    let t1313 = math::add_mul(math::mul_add(55.0, t566, t1309), 22.654299644451, t1312);
+    let t1314 = 25.0 * t587;
+    let t1315 = math::sub_mul(t34 * t587, t33, t585);
+    let t1316 = math::add_mul(math::mul_add(55.0, t584, t1314), t1315, 22.654299644451);
+    let t1317 = 25.0 * t604;
+    let t1318 = math::sub_mul(t34 * t604, t33, t602);
+    let t1319 = math::add_mul(math::mul_add(55.0, t601, t1317), t1318, 22.654299644451);
+    let t1320 = 25.0 * t624;
+    let t1321 = math::sub_mul(t34 * t624, t570, t616);
+    let t1322 = t33 * t620;
+    let t1323 = t1321 + math::mul_sub(t1311, t619, t1322);
+    let t1324 = math::add_mul(math::mul_add(55.0, t618, t1320), 22.654299644451, t1323);
+    let t1325 = 25.0 * t639;
+    let t1326 = math::mul_add(t585, t619, t33 * t637)
+        + math::mul_add(t587, t616, t34 * t639);
+    let t1327 = math::add_mul(math::mul_add(55.0, t636, t1325), 22.654299644451, t1326);
+    let t1328 = 25.0 * t653;
+    let t1329 = math::mul_add(t602, t619, t33 * t651)
+        + math::mul_add(t604, t616, t34 * t653);
+    let t1330 = math::add_mul(math::mul_add(55.0, t650, t1328), 22.654299644451, t1329);
     let t1331 = -(math::mul_add(
-        math::mul_add(t1313, t337, math::mul_add(t1316, t41, t1319 * t194)),
+        math::mul_add(t1313, t364, math::mul_add(t1316, t68, t1319 * t221)),
         v_d[14],
         phi_d[14]
-            * (math::mul_add(t337, t1324, t1313 * t336)
-                + (math::sub_mul(t1316 * t40, t41, t1327)
-                    + math::sub_mul(t1319 * t193, t194, t1330))),
+            * (math::mul_add(t364, t1324, t1313 * t363)
+                + (math::sub_mul(t1316 * t67, t68, t1327)
+                    + math::sub_mul(t1319 * t220, t221, t1330))),
     )
         + (math::mul_add(
-            math::mul_add(t1313, t339, math::mul_add(t1316, t43, t1319 * t196)),
+            math::mul_add(t1313, t366, math::mul_add(t1316, t70, t1319 * t223)),
             v_d[13],
             phi_d[13]
-                * (math::mul_add(t339, t1324, t1313 * t338)
-                    + (math::sub_mul(t1316 * t42, t43, t1327)
-                        + math::sub_mul(t1319 * t195, t196, t1330))),
+                * (math::mul_add(t366, t1324, t1313 * t365)
+                    + (math::sub_mul(t1316 * t69, t70, t1327)
+                        + math::sub_mul(t1319 * t222, t223, t1330))),
         )
             + math::mul_add(
-                math::mul_add(t1313, t341, math::mul_add(t1316, t45, t1319 * t198)),
+                math::mul_add(t1313, t368, math::mul_add(t1316, t72, t1319 * t225)),
                 v_d[12],
                 phi_d[12]
-                    * (math::mul_add(t341, t1324, t1313 * t340)
-                        + (math::sub_mul(t1316 * t44, t45, t1327)
-                            + math::sub_mul(t1319 * t197, t198, t1330))),
+                    * (math::mul_add(t368, t1324, t1313 * t367)
+                        + (math::sub_mul(t1316 * t71, t72, t1327)
+                            + math::sub_mul(t1319 * t224, t225, t1330))),
             )));
     djd[1261] = t1331;
     let t1332 = math::add_mul(
         t1309,
         22.654299644451,
-        math::sub_mul(t1310, t547, t551) + t1312,
+        math::sub_mul(t1310, t33, t569) + t1312,
     );
     let t1333 = math::add_mul(t1314, 22.654299644451, t1315 + t1315);
     let t1334 = math::add_mul(t1317, 22.654299644451, t1318 + t1318);
     let t1335 = math::add_mul(
         t1320,
         22.654299644451,
-        t1321 - math::mul_add(t551, t601, t1322) + t1323,
+        t1321 - math::mul_add(t569, t619, t1322) + t1323,
     );
     let t1336 = math::add_mul(t1325, 22.654299644451, t1326 + t1326);
     let t1337 = math::add_mul(t1328, 22.654299644451, t1329 + t1329);
     let t1338 = -(math::mul_add(
-        math::mul_add(t1332, t337, math::mul_add(t1333, t41, t1334 * t194)),
+        math::mul_add(t1332, t364, math::mul_add(t1333, t68, t1334 * t221)),
         v_d[14],
         phi_d[14]
-            * (math::mul_add(t337, t1335, t1332 * t336)
-                + (math::sub_mul(t1333 * t40, t41, t1336)
-                    + math::sub_mul(t1334 * t193, t194, t1337))),
+            * (math::mul_add(t364, t1335, t1332 * t363)
+                + (math::sub_mul(t1333 * t67, t68, t1336)
+                    + math::sub_mul(t1334 * t220, t221, t1337))),
     )
         + (math::mul_add(
-            math::mul_add(t1332, t339, math::mul_add(t1333, t43, t1334 * t196)),
+            math::mul_add(t1332, t366, math::mul_add(t1333, t70, t1334 * t223)),
             v_d[13],
             phi_d[13]
-                * (math::mul_add(t339, t1335, t1332 * t338)
-                    + (math::sub_mul(t1333 * t42, t43, t1336)
-                        + math::sub_mul(t1334 * t195, t196, t1337))),
+                * (math::mul_add(t366, t1335, t1332 * t365)
+                    + (math::sub_mul(t1333 * t69, t70, t1336)
+                        + math::sub_mul(t1334 * t222, t223, t1337))),
         )
             + math::mul_add(
-                math::mul_add(t1332, t341, math::mul_add(t1333, t45, t1334 * t198)),
+                math::mul_add(t1332, t368, math::mul_add(t1333, t72, t1334 * t225)),
                 v_d[12],
                 phi_d[12]
-                    * (math::mul_add(t341, t1335, t1332 * t340)
-                        + (math::sub_mul(t1333 * t44, t45, t1336)
-                            + math::sub_mul(t1334 * t197, t198, t1337))),
+                    * (math::mul_add(t368, t1335, t1332 * t367)
+                        + (math::sub_mul(t1333 * t71, t72, t1336)
+                            + math::sub_mul(t1334 * t224, t225, t1337))),
             )));
     djd[1298] = t1338;
-    djd[4] = t105;
-    djd[41] = t254;
-    djd[78] = t393;
+    djd[4] = t132;
+    djd[41] = t281;
+    djd[78] = t420;
     djd[115] = t1033;
-    let t1339 = t2 * 0.25;
-    let t1340 = t67 * t214;
-    let t1341 = t6 * t1339;
-    let t1342 = t59 * t219;
-    let t1343 = t1 * 0.25;
-    let t1344 = t6 * t1343;
-    let t1345 = t4 * t1344;
-    let t1346 = math::mul_sub(t213, t1339, t1340) + math::mul_sub(t2, t1341, t1340)
-        + (math::sub_mul(t1342, t179, t1343) + math::sub_mul(t1342, t1, t1345));
-    let t1347 = t3 * t1344;
-    let t1348 = math::sub_mul(t6 * t1346, t7, t1347);
-    let t1349 = math::mul_add(t7, t1346, t6 * t1347);
-    let t1350 = t59 * t214;
-    let t1351 = t67 * t219;
-    let t1352 = math::add_mul(t1350, t213, t1343) + math::add_mul(t1350, t1, t1341)
-        + (math::add_mul(t1351, t179, t1339) + math::add_mul(t1351, t2, t1345));
+    let t1339 = t14 * 0.25;
+    let t1340 = t94 * t241;
+    let t1341 = t11 * t1339;
+    let t1342 = t86 * t246;
+    let t1343 = t13 * 0.25;
+    let t1344 = t11 * t1343;
+    let t1345 = t16 * t1344;
+    let t1346 = math::mul_sub(t240, t1339, t1340) + math::mul_sub(t14, t1341, t1340)
+        + (math::sub_mul(t1342, t206, t1343) + math::sub_mul(t1342, t13, t1345));
+    let t1347 = t15 * t1344;
+    let t1348 = math::sub_mul(t11 * t1346, t12, t1347);
+    let t1349 = math::mul_add(t12, t1346, t11 * t1347);
+    let t1350 = t86 * t241;
+    let t1351 = t94 * t246;
+    let t1352 = math::add_mul(t1350, t240, t1343) + math::add_mul(t1350, t13, t1341)
+        + (math::add_mul(t1351, t206, t1339) + math::add_mul(t1351, t14, t1345));
     let t1353 = math::sub_mul(
         math::sub_mul(chart[5] * t1348, chart[2], t1349),
         chart[8],
         t1352,
     );
-    let t1354 = t231 * t929;
+    let t1354 = t258 * t929;
     let t1355 = math::sub_mul(
         math::sub_mul(chart[3] * t1348, chart[0], t1349),
         chart[6],
         t1352,
     );
     let t1356 = (-44.0) * t1355;
-    let t1357 = t82 * t932;
-    let t1358 = t67 * t70;
-    let t1359 = t7 * t1339;
-    let t1360 = t59 * t71;
-    let t1361 = t7 * t1343;
-    let t1362 = t4 * t1361;
-    let t1363 = math::mul_sub(t65, t1339, t1358) + math::mul_sub(t2, t1359, t1358)
-        + (math::sub_mul(t1360, t25, t1343) + math::sub_mul(t1360, t1, t1362));
-    let t1364 = t3 * t1361;
-    let t1365 = math::sub_mul(t6 * t1363, t7, t1364);
-    let t1366 = math::mul_add(t7, t1363, t6 * t1364);
-    let t1367 = t59 * t70;
-    let t1368 = t67 * t71;
-    let t1369 = math::add_mul(t1367, t65, t1343) + math::add_mul(t1367, t1, t1359)
-        + (math::add_mul(t1368, t25, t1339) + math::add_mul(t1368, t2, t1362));
+    let t1357 = t109 * t932;
+    let t1358 = t94 * t97;
+    let t1359 = t12 * t1339;
+    let t1360 = t86 * t98;
+    let t1361 = t12 * t1343;
+    let t1362 = t16 * t1361;
+    let t1363 = math::mul_sub(t92, t1339, t1358) + math::mul_sub(t14, t1359, t1358)
+        + (math::sub_mul(t1360, t52, t1343) + math::sub_mul(t1360, t13, t1362));
+    let t1364 = t15 * t1361;
+    let t1365 = math::sub_mul(t11 * t1363, t12, t1364);
+    let t1366 = math::mul_add(t12, t1363, t11 * t1364);
+    let t1367 = t86 * t97;
+    let t1368 = t94 * t98;
+    let t1369 = math::add_mul(t1367, t92, t1343) + math::add_mul(t1367, t13, t1359)
+        + (math::add_mul(t1368, t52, t1339) + math::add_mul(t1368, t14, t1362));
     let t1370 = math::sub_mul(
         math::sub_mul(chart[5] * t1365, chart[2], t1366),
         chart[8],
@@ -11410,19 +11490,19 @@ pub fn kernel_directional(
         t1369,
     );
     let t1372 = (-44.0) * t1371;
-    let t1373 = t370 * t921;
-    let t1374 = math::sub_mul(t59 * t59, t1, t1343);
-    let t1375 = t67 * t355;
-    let t1376 = t4 * t1339;
+    let t1373 = t397 * t921;
+    let t1374 = math::sub_mul(t86 * t86, t13, t1343);
+    let t1375 = t94 * t382;
+    let t1376 = t16 * t1339;
     let t1377 = t1374 + t1374
-        + (math::mul_sub(t322, t1339, t1375) + math::mul_sub(t2, t1376, t1375));
-    let t1378 = t3 * t1339;
-    let t1379 = t59 * t67;
-    let t1380 = t59 * t355;
-    let t1381 = math::add_mul(t1379, t1, t1339) + math::add_mul(t1379, t2, t1343)
-        + (math::add_mul(t1380, t322, t1343) + math::add_mul(t1380, t1, t1376));
-    let t1382 = math::sub_mul(t6 * t1378, t7, t1381);
-    let t1383 = math::mul_add(t6, t1381, t7 * t1378);
+        + (math::mul_sub(t349, t1339, t1375) + math::mul_sub(t14, t1376, t1375));
+    let t1378 = t15 * t1339;
+    let t1379 = t86 * t94;
+    let t1380 = t86 * t382;
+    let t1381 = math::add_mul(t1379, t13, t1339) + math::add_mul(t1379, t14, t1343)
+        + (math::add_mul(t1380, t349, t1343) + math::add_mul(t1380, t13, t1376));
+    let t1382 = math::sub_mul(t11 * t1378, t12, t1381);
+    let t1383 = math::mul_add(t11, t1381, t12 * t1378);
     let t1384 = math::mul_add(
         chart[8],
         t1377,
@@ -11434,61 +11514,61 @@ pub fn kernel_directional(
         math::mul_add(chart[0], t1382, chart[3] * t1383),
     );
     let t1386 = (-44.0) * t1385;
-    let t1387 = 0.25 * t23;
-    let t1388 = math::mul_add(t214, t66, t67 * t215);
-    let t1389 = math::sub_mul(t1339 * t9, t6, t1387);
-    let t1390 = math::sub_mul(t59 * t218, t219, t62);
-    let t1391 = 0.25 * t13;
-    let t1392 = math::mul_add(t1343, t9, t6 * t1391);
-    let t1393 = math::sub_mul(t4 * t1392, t1344, t10);
-    let t1394 = math::sub_mul(t1339 * t212, t213, t1387) - t1388
-        + (math::sub_mul(t2 * t1389, t1341, t23) - t1388)
-        + (t1390 - math::mul_add(t1343, t180, t179 * t1391)
-            + (t1390 - math::mul_add(t1345, t13, t1 * t1393)));
-    let t1395 = math::mul_add(t1344, t17, t3 * t1392);
-    let t1396 = math::mul_add(t1346, t9, t6 * t1394)
-        - math::sub_mul(t7 * t1395, t1347, t14);
-    let t1397 = math::sub_mul(t7 * t1394, t1346, t14)
-        + math::mul_add(t1347, t9, t6 * t1395);
-    let t1398 = math::sub_mul(t59 * t215, t214, t62);
-    let t1399 = math::mul_add(t219, t66, t67 * t218);
-    let t1400 = t1398 + math::mul_add(t1343, t212, t213 * t1391)
-        + (t1398 + math::mul_add(t1341, t13, t1 * t1389))
-        + (t1399 + math::sub_mul(t1339 * t180, t179, t1387)
-            + (t1399 + math::sub_mul(t2 * t1393, t1345, t23)));
+    let t1387 = 0.25 * t50;
+    let t1388 = math::mul_add(t241, t93, t94 * t242);
+    let t1389 = math::sub_mul(t1339 * t36, t11, t1387);
+    let t1390 = math::sub_mul(t86 * t245, t246, t89);
+    let t1391 = 0.25 * t40;
+    let t1392 = math::mul_add(t1343, t36, t11 * t1391);
+    let t1393 = math::sub_mul(t16 * t1392, t1344, t37);
+    let t1394 = math::sub_mul(t1339 * t239, t240, t1387) - t1388
+        + (math::sub_mul(t14 * t1389, t1341, t50) - t1388)
+        + (t1390 - math::mul_add(t1343, t207, t206 * t1391)
+            + (t1390 - math::mul_add(t1345, t40, t13 * t1393)));
+    let t1395 = math::mul_add(t1344, t44, t15 * t1392);
+    let t1396 = math::mul_add(t1346, t36, t11 * t1394)
+        - math::sub_mul(t12 * t1395, t1347, t41);
+    let t1397 = math::sub_mul(t12 * t1394, t1346, t41)
+        + math::mul_add(t1347, t36, t11 * t1395);
+    let t1398 = math::sub_mul(t86 * t242, t241, t89);
+    let t1399 = math::mul_add(t246, t93, t94 * t245);
+    let t1400 = t1398 + math::mul_add(t1343, t239, t240 * t1391)
+        + (t1398 + math::mul_add(t1341, t40, t13 * t1389))
+        + (t1399 + math::sub_mul(t1339 * t207, t206, t1387)
+            + (t1399 + math::sub_mul(t14 * t1393, t1345, t50)));
     let t1401 = math::sub_mul(
         math::sub_mul(chart[5] * t1396, chart[2], t1397),
         chart[8],
         t1400,
     );
-    let t1402 = math::mul_add(t929, t227, t231 * t953);
+    let t1402 = math::mul_add(t929, t254, t258 * t953);
     let t1403 = math::sub_mul(
         math::sub_mul(chart[3] * t1396, chart[0], t1397),
         chart[6],
         t1400,
     );
     let t1404 = (-44.0) * t1403;
-    let t1405 = math::mul_add(t932, t78, t82 * t956);
-    let t1406 = math::mul_add(t70, t66, t67 * t69);
-    let t1407 = math::mul_add(t1339, t14, t7 * t1387);
-    let t1408 = math::mul_add(t71, t62, t59 * t72);
-    let t1409 = math::sub_mul(t7 * t1391, t1343, t14);
-    let t1410 = math::sub_mul(t4 * t1409, t1361, t10);
-    let t1411 = t1406 + math::mul_add(t1339, t68, t65 * t1387)
-        + (t1406 + math::mul_add(t1359, t23, t2 * t1407))
-        + (t1408 + math::mul_add(t1343, t26, t25 * t1391)
-            + (t1408 + math::mul_add(t1362, t13, t1 * t1410)));
-    let t1412 = math::mul_add(t1361, t17, t3 * t1409);
-    let t1413 = math::sub_mul(t1363 * t9, t6, t1411)
-        - math::sub_mul(t7 * t1412, t1364, t14);
-    let t1414 = math::mul_add(t1364, t9, t6 * t1412)
-        - math::mul_add(t1363, t14, t7 * t1411);
-    let t1415 = math::sub_mul(t59 * t69, t70, t62);
-    let t1416 = math::sub_mul(t71 * t66, t67, t72);
-    let t1417 = t1415 + math::sub_mul(t65 * t1391, t1343, t68)
-        + (t1415 + math::sub_mul(t1359 * t13, t1, t1407))
-        + (t1416 + math::sub_mul(t1339 * t26, t25, t1387)
-            + (t1416 + math::sub_mul(t2 * t1410, t1362, t23)));
+    let t1405 = math::mul_add(t932, t105, t109 * t956);
+    let t1406 = math::mul_add(t97, t93, t94 * t96);
+    let t1407 = math::mul_add(t1339, t41, t12 * t1387);
+    let t1408 = math::mul_add(t98, t89, t86 * t99);
+    let t1409 = math::sub_mul(t12 * t1391, t1343, t41);
+    let t1410 = math::sub_mul(t16 * t1409, t1361, t37);
+    let t1411 = t1406 + math::mul_add(t1339, t95, t92 * t1387)
+        + (t1406 + math::mul_add(t1359, t50, t14 * t1407))
+        + (t1408 + math::mul_add(t1343, t53, t52 * t1391)
+            + (t1408 + math::mul_add(t1362, t40, t13 * t1410)));
+    let t1412 = math::mul_add(t1361, t44, t15 * t1409);
+    let t1413 = math::sub_mul(t1363 * t36, t11, t1411)
+        - math::sub_mul(t12 * t1412, t1364, t41);
+    let t1414 = math::mul_add(t1364, t36, t11 * t1412)
+        - math::mul_add(t1363, t41, t12 * t1411);
+    let t1415 = math::sub_mul(t86 * t96, t97, t89);
+    let t1416 = math::sub_mul(t98 * t93, t94, t99);
+    let t1417 = t1415 + math::sub_mul(t92 * t1391, t1343, t95)
+        + (t1415 + math::sub_mul(t1359 * t40, t13, t1407))
+        + (t1416 + math::sub_mul(t1339 * t53, t52, t1387)
+            + (t1416 + math::sub_mul(t14 * t1410, t1362, t50)));
     let t1418 = math::sub_mul(
         math::sub_mul(chart[5] * t1413, chart[2], t1414),
         chart[8],
@@ -11500,25 +11580,25 @@ pub fn kernel_directional(
         t1417,
     );
     let t1420 = (-44.0) * t1419;
-    let t1421 = math::mul_add(t921, t365, t370 * t945);
-    let t1422 = math::sub_mul(t1339 * t17, t3, t1387);
-    let t1423 = math::sub_mul(t59 * t66, t67, t62);
-    let t1424 = math::sub_mul(t59 * t357, t355, t62);
-    let t1425 = math::mul_add(t1339, t10, t4 * t1387);
-    let t1426 = t1423 + math::sub_mul(t1339 * t13, t1, t1387)
-        + (t1423 + math::sub_mul(t2 * t1391, t1343, t23))
-        + (t1424 + math::sub_mul(t322 * t1391, t1343, t323)
-            + (t1424 + math::sub_mul(t1376 * t13, t1, t1425)));
-    let t1427 = math::mul_add(t1378, t9, t6 * t1422)
-        - math::sub_mul(t7 * t1426, t1381, t14);
-    let t1428 = math::mul_add(t1381, t9, t6 * t1426)
-        + math::sub_mul(t7 * t1422, t1378, t14);
-    let t1429 = t59 * t62;
-    let t1430 = t1429 + t1429 + math::mul_add(t1343, t13, t1 * t1391);
-    let t1431 = math::mul_add(t355, t66, t67 * t357);
+    let t1421 = math::mul_add(t921, t392, t397 * t945);
+    let t1422 = math::sub_mul(t1339 * t44, t15, t1387);
+    let t1423 = math::sub_mul(t86 * t93, t94, t89);
+    let t1424 = math::sub_mul(t86 * t384, t382, t89);
+    let t1425 = math::mul_add(t1339, t37, t16 * t1387);
+    let t1426 = t1423 + math::sub_mul(t1339 * t40, t13, t1387)
+        + (t1423 + math::sub_mul(t14 * t1391, t1343, t50))
+        + (t1424 + math::sub_mul(t349 * t1391, t1343, t350)
+            + (t1424 + math::sub_mul(t1376 * t40, t13, t1425)));
+    let t1427 = math::mul_add(t1378, t36, t11 * t1422)
+        - math::sub_mul(t12 * t1426, t1381, t41);
+    let t1428 = math::mul_add(t1381, t36, t11 * t1426)
+        + math::sub_mul(t12 * t1422, t1378, t41);
+    let t1429 = t86 * t89;
+    let t1430 = t1429 + t1429 + math::mul_add(t1343, t40, t13 * t1391);
+    let t1431 = math::mul_add(t382, t93, t94 * t384);
     let t1432 = t1430 + t1430
-        + (t1431 + math::mul_add(t1339, t323, t322 * t1387)
-            + (t1431 + math::mul_add(t1376, t23, t2 * t1425)));
+        + (t1431 + math::mul_add(t1339, t350, t349 * t1387)
+            + (t1431 + math::mul_add(t1376, t50, t14 * t1425)));
     let t1433 = math::sub_mul(
         math::mul_add(chart[2], t1427, chart[5] * t1428),
         chart[8],
@@ -11535,14 +11615,14 @@ pub fn kernel_directional(
         chart[7],
         t1352,
     );
-    let t1437 = t233 * t929;
-    let t1438 = t84 * t932;
+    let t1437 = t260 * t929;
+    let t1438 = t111 * t932;
     let t1439 = math::sub_mul(
         math::sub_mul(chart[4] * t1365, chart[1], t1366),
         chart[7],
         t1369,
     );
-    let t1440 = t372 * t921;
+    let t1440 = t399 * t921;
     let t1441 = math::mul_add(
         chart[7],
         t1377,
@@ -11553,31 +11633,31 @@ pub fn kernel_directional(
         chart[7],
         t1400,
     );
-    let t1443 = math::mul_add(t929, t232, t233 * t953);
-    let t1444 = math::mul_add(t932, t83, t84 * t956);
+    let t1443 = math::mul_add(t929, t259, t260 * t953);
+    let t1444 = math::mul_add(t932, t110, t111 * t956);
     let t1445 = math::sub_mul(
         math::sub_mul(chart[4] * t1413, chart[1], t1414),
         chart[7],
         t1417,
     );
-    let t1446 = math::mul_add(t921, t371, t372 * t945);
+    let t1446 = math::mul_add(t921, t398, t399 * t945);
     let t1447 = math::sub_mul(
         math::mul_add(chart[1], t1427, chart[4] * t1428),
         chart[7],
         t1432,
     );
-    let t1448 = t235 * t929;
-    let t1449 = t86 * t932;
-    let t1450 = t374 * t921;
-    let t1451 = math::mul_add(t929, t234, t235 * t953);
-    let t1452 = math::mul_add(t932, t85, t86 * t956);
-    let t1453 = math::mul_add(t921, t373, t374 * t945);
+    let t1448 = t262 * t929;
+    let t1449 = t113 * t932;
+    let t1450 = t401 * t921;
+    let t1451 = math::mul_add(t929, t261, t262 * t953);
+    let t1452 = math::mul_add(t932, t112, t113 * t956);
+    let t1453 = math::mul_add(t921, t400, t401 * t945);
     let t1454 = math::mul_add(
         (-0.0893300734018831),
         t1370,
         math::mul_add((-0.08680752899466702), t1371, (-0.9922119687324148) * t1439),
     );
-    let t1455 = t974 * t88;
+    let t1455 = t974 * t115;
     let t1456 = math::mul_add(
         (-16.6230049197588),
         t1370,
@@ -11588,13 +11668,13 @@ pub fn kernel_directional(
         t1353,
         math::mul_add((-0.08680752899466702), t1355, (-0.9922119687324148) * t1436),
     );
-    let t1458 = t977 * t237;
+    let t1458 = t977 * t264;
     let t1459 = math::mul_add(
         (-16.6230049197588),
         t1353,
         math::mul_add(39.01881117952567, t1355, 11.713526151251845 * t1436),
     );
-    let t1460 = t971 * t376;
+    let t1460 = t971 * t403;
     let t1461 = math::mul_add(
         (-0.0893300734018831),
         t1384,
@@ -11605,19 +11685,19 @@ pub fn kernel_directional(
         t1384,
         math::mul_add(39.01881117952567, t1385, 11.713526151251845 * t1441),
     );
-    let t1463 = math::mul_add(t88, t981, t974 * t87);
+    let t1463 = math::mul_add(t115, t981, t974 * t114);
     let t1464 = math::mul_add(
         (-16.6230049197588),
         t1418,
         math::mul_add(39.01881117952567, t1419, 11.713526151251845 * t1445),
     );
-    let t1465 = math::mul_add(t237, t983, t977 * t236);
+    let t1465 = math::mul_add(t264, t983, t977 * t263);
     let t1466 = math::mul_add(
         (-16.6230049197588),
         t1401,
         math::mul_add(39.01881117952567, t1403, 11.713526151251845 * t1442),
     );
-    let t1467 = math::mul_add(t376, t979, t971 * t375);
+    let t1467 = math::mul_add(t403, t979, t971 * t402);
     let t1468 = math::mul_add(
         (-16.6230049197588),
         t1433,
@@ -11628,49 +11708,49 @@ pub fn kernel_directional(
         t1370,
         math::mul_add((-0.9038665743394196), t1371, 0.04073663273488348 * t1439),
     );
-    let t1470 = t974 * t90;
+    let t1470 = t974 * t117;
     let t1471 = math::mul_add(
         0.425870570179891,
         t1353,
         math::mul_add((-0.9038665743394196), t1355, 0.04073663273488348 * t1436),
     );
-    let t1472 = t977 * t239;
-    let t1473 = t971 * t378;
+    let t1472 = t977 * t266;
+    let t1473 = t971 * t405;
     let t1474 = math::mul_add(
         0.425870570179891,
         t1384,
         math::mul_add((-0.9038665743394196), t1385, 0.04073663273488348 * t1441),
     );
-    let t1475 = math::mul_add(t90, t981, t974 * t89);
-    let t1476 = math::mul_add(t239, t983, t977 * t238);
-    let t1477 = math::mul_add(t378, t979, t971 * t377);
+    let t1475 = math::mul_add(t117, t981, t974 * t116);
+    let t1476 = math::mul_add(t266, t983, t977 * t265);
+    let t1477 = math::mul_add(t405, t979, t971 * t404);
     let t1478 = math::mul_add(
         0.9003634796240176,
         t1370,
         math::mul_add(0.41891487047103276, t1371, (-0.11771123930011526) * t1439),
     );
-    let t1479 = t92 * t974;
+    let t1479 = t119 * t974;
     let t1480 = math::mul_add(
         0.9003634796240176,
         t1353,
         math::mul_add(0.41891487047103276, t1355, (-0.11771123930011526) * t1436),
     );
-    let t1481 = t241 * t977;
-    let t1482 = t380 * t971;
+    let t1481 = t268 * t977;
+    let t1482 = t407 * t971;
     let t1483 = math::mul_add(
         0.9003634796240176,
         t1384,
         math::mul_add(0.41891487047103276, t1385, (-0.11771123930011526) * t1441),
     );
-    let t1484 = math::mul_add(t974, t91, t92 * t981);
-    let t1485 = math::mul_add(t977, t240, t241 * t983);
-    let t1486 = math::mul_add(t971, t379, t380 * t979);
+    let t1484 = math::mul_add(t974, t118, t119 * t981);
+    let t1485 = math::mul_add(t977, t267, t268 * t983);
+    let t1486 = math::mul_add(t971, t406, t407 * t979);
     let t1487 = math::mul_add(
         (-0.986234434630257),
         t1439,
         (-0.16535307662555715) * t1370,
     );
-    let t1488 = t995 * t94;
+    let t1488 = t995 * t121;
     let t1489 = math::mul_add(
         (-19.021210156183656),
         t1370,
@@ -11681,13 +11761,13 @@ pub fn kernel_directional(
         t1436,
         (-0.16535307662555715) * t1353,
     );
-    let t1491 = t998 * t243;
+    let t1491 = t998 * t270;
     let t1492 = math::mul_add(
         (-19.021210156183656),
         t1353,
         math::mul_add(38.456829226812346, t1355, (-9.760360569034525) * t1436),
     );
-    let t1493 = t992 * t382;
+    let t1493 = t992 * t409;
     let t1494 = math::mul_add(
         (-0.986234434630257),
         t1441,
@@ -11698,19 +11778,19 @@ pub fn kernel_directional(
         t1384,
         math::mul_add(38.456829226812346, t1385, (-9.760360569034525) * t1441),
     );
-    let t1496 = math::mul_add(t94, t1002, t995 * t93);
+    let t1496 = math::mul_add(t121, t1002, t995 * t120);
     let t1497 = math::mul_add(
         (-19.021210156183656),
         t1418,
         math::mul_add(38.456829226812346, t1419, (-9.760360569034525) * t1445),
     );
-    let t1498 = math::mul_add(t243, t1004, t998 * t242);
+    let t1498 = math::mul_add(t270, t1004, t998 * t269);
     let t1499 = math::mul_add(
         (-19.021210156183656),
         t1401,
         math::mul_add(38.456829226812346, t1403, (-9.760360569034525) * t1442),
     );
-    let t1500 = math::mul_add(t382, t1000, t992 * t381);
+    let t1500 = math::mul_add(t409, t1000, t992 * t408);
     let t1501 = math::mul_add(
         (-19.021210156183656),
         t1433,
@@ -11721,49 +11801,49 @@ pub fn kernel_directional(
         t1370,
         math::mul_add((-0.9133389886985845), t1371, (-0.06733178330360207) * t1439),
     );
-    let t1503 = t995 * t96;
+    let t1503 = t995 * t123;
     let t1504 = math::mul_add(
         0.4015947244177938,
         t1353,
         math::mul_add((-0.9133389886985845), t1355, (-0.06733178330360207) * t1436),
     );
-    let t1505 = t998 * t245;
-    let t1506 = t992 * t384;
+    let t1505 = t998 * t272;
+    let t1506 = t992 * t411;
     let t1507 = math::mul_add(
         0.4015947244177938,
         t1384,
         math::mul_add((-0.9133389886985845), t1385, (-0.06733178330360207) * t1441),
     );
-    let t1508 = math::mul_add(t96, t1002, t995 * t95);
-    let t1509 = math::mul_add(t245, t1004, t998 * t244);
-    let t1510 = math::mul_add(t384, t1000, t992 * t383);
+    let t1508 = math::mul_add(t123, t1002, t995 * t122);
+    let t1509 = math::mul_add(t272, t1004, t998 * t271);
+    let t1510 = math::mul_add(t411, t1000, t992 * t410);
     let t1511 = math::mul_add(
         0.900766361144919,
         t1370,
         math::mul_add(0.4072000635106128, t1371, (-0.1510234117833859) * t1439),
     );
-    let t1512 = t98 * t995;
+    let t1512 = t125 * t995;
     let t1513 = math::mul_add(
         0.900766361144919,
         t1353,
         math::mul_add(0.4072000635106128, t1355, (-0.1510234117833859) * t1436),
     );
-    let t1514 = t247 * t998;
-    let t1515 = t386 * t992;
+    let t1514 = t274 * t998;
+    let t1515 = t413 * t992;
     let t1516 = math::mul_add(
         0.900766361144919,
         t1384,
         math::mul_add(0.4072000635106128, t1385, (-0.1510234117833859) * t1441),
     );
-    let t1517 = math::mul_add(t995, t97, t98 * t1002);
-    let t1518 = math::mul_add(t998, t246, t247 * t1004);
-    let t1519 = math::mul_add(t992, t385, t386 * t1000);
+    let t1517 = math::mul_add(t995, t124, t125 * t1002);
+    let t1518 = math::mul_add(t998, t273, t274 * t1004);
+    let t1519 = math::mul_add(t992, t412, t413 * t1000);
     let t1520 = math::mul_add(
         0.18681771842270464,
         t1370,
         math::mul_add(0.08562155564165215, t1371, (-0.9786562671810969) * t1439),
     );
-    let t1521 = t1016 * t100;
+    let t1521 = t1016 * t127;
     let t1522 = math::mul_add(
         (-10.6184472312207),
         t1370,
@@ -11774,13 +11854,13 @@ pub fn kernel_directional(
         t1353,
         math::mul_add(0.08562155564165215, t1355, (-0.9786562671810969) * t1436),
     );
-    let t1524 = t1019 * t249;
+    let t1524 = t1019 * t276;
     let t1525 = math::mul_add(
         (-10.6184472312207),
         t1353,
         math::mul_add(37.34817844052871, t1355, (-20.697455530473984) * t1436),
     );
-    let t1526 = t1013 * t388;
+    let t1526 = t1013 * t415;
     let t1527 = math::mul_add(
         0.18681771842270464,
         t1384,
@@ -11791,19 +11871,19 @@ pub fn kernel_directional(
         t1384,
         math::mul_add(37.34817844052871, t1385, (-20.697455530473984) * t1441),
     );
-    let t1529 = math::mul_add(t100, t1023, t1016 * t99);
+    let t1529 = math::mul_add(t127, t1023, t1016 * t126);
     let t1530 = math::mul_add(
         (-10.6184472312207),
         t1418,
         math::mul_add(37.34817844052871, t1419, (-20.697455530473984) * t1445),
     );
-    let t1531 = math::mul_add(t249, t1025, t1019 * t248);
+    let t1531 = math::mul_add(t276, t1025, t1019 * t275);
     let t1532 = math::mul_add(
         (-10.6184472312207),
         t1401,
         math::mul_add(37.34817844052871, t1403, (-20.697455530473984) * t1442),
     );
-    let t1533 = math::mul_add(t388, t1021, t1013 * t387);
+    let t1533 = math::mul_add(t415, t1021, t1013 * t414);
     let t1534 = math::mul_add(
         (-10.6184472312207),
         t1433,
@@ -11814,97 +11894,97 @@ pub fn kernel_directional(
         t1370,
         math::mul_add(0.37124981964090104, t1371, 0.20534125601139 * t1439),
     );
-    let t1536 = t102 * t1016;
+    let t1536 = t129 * t1016;
     let t1537 = math::mul_add(
         0.9055432292255644,
         t1353,
         math::mul_add(0.37124981964090104, t1355, 0.20534125601139 * t1436),
     );
-    let t1538 = t251 * t1019;
-    let t1539 = t390 * t1013;
+    let t1538 = t278 * t1019;
+    let t1539 = t417 * t1013;
     let t1540 = math::mul_add(
         0.9055432292255644,
         t1384,
         math::mul_add(0.37124981964090104, t1385, 0.20534125601139 * t1441),
     );
-    let t1541 = math::mul_add(t1016, t101, t102 * t1023);
-    let t1542 = math::mul_add(t1019, t250, t251 * t1025);
-    let t1543 = math::mul_add(t1013, t389, t390 * t1021);
+    let t1541 = math::mul_add(t1016, t128, t129 * t1023);
+    let t1542 = math::mul_add(t1019, t277, t278 * t1025);
+    let t1543 = math::mul_add(t1013, t416, t417 * t1021);
     let t1544 = math::mul_add(
         0.3809076004585256,
         t1370,
         math::mul_add((-0.9245769414311076), t1371, (-0.008177975716904276) * t1439),
     );
-    let t1545 = t1016 * t104;
+    let t1545 = t1016 * t131;
     let t1546 = math::mul_add(
         0.3809076004585256,
         t1353,
         math::mul_add((-0.9245769414311076), t1355, (-0.008177975716904276) * t1436),
     );
-    let t1547 = t1019 * t253;
-    let t1548 = t1013 * t392;
+    let t1547 = t1019 * t280;
+    let t1548 = t1013 * t419;
     let t1549 = math::mul_add(
         0.3809076004585256,
         t1384,
         math::mul_add((-0.9245769414311076), t1385, (-0.008177975716904276) * t1441),
     );
-    let t1550 = math::mul_add(t104, t1023, t1016 * t103);
-    let t1551 = math::mul_add(t253, t1025, t1019 * t252);
-    let t1552 = math::mul_add(t392, t1021, t1013 * t391);
+    let t1550 = math::mul_add(t131, t1023, t1016 * t130);
+    let t1551 = math::mul_add(t280, t1025, t1019 * t279);
+    let t1552 = math::mul_add(t419, t1021, t1013 * t418);
     let t1553 = -(math::mul_add(
-        math::mul_sub(t469, t1353, t1354) - math::add_mul(t1354, t475, t1356)
-            - (math::add_mul(t1357, t485, t1370) + math::add_mul(t1357, t489, t1372))
-            - (math::add_mul(t1373, t453, t1384) + math::sub_mul(t1373, t459, t1386)),
+        math::mul_sub(t496, t1353, t1354) - math::add_mul(t1354, t502, t1356)
+            - (math::add_mul(t1357, t512, t1370) + math::add_mul(t1357, t516, t1372))
+            - (math::add_mul(t1373, t480, t1384) + math::sub_mul(t1373, t486, t1386)),
         v_d[17],
         phi_d[17]
-            * (math::sub_mul(t469 * t1401, t1353, t503) - t1402
-                - (t1402 + math::mul_add(t1356, t306, t475 * t1404))
-                - (t1405 + math::mul_add(t1370, t510, t485 * t1418)
-                    + (t1405 + math::mul_add(t1372, t161, t489 * t1420)))
-                - (t1421 + math::sub_mul(t453 * t1433, t1384, t495)
-                    + (t1421 - math::mul_add(t1386, t434, t459 * t1435)))),
+            * (math::sub_mul(t496 * t1401, t1353, t530) - t1402
+                - (t1402 + math::mul_add(t1356, t333, t502 * t1404))
+                - (t1405 + math::mul_add(t1370, t537, t512 * t1418)
+                    + (t1405 + math::mul_add(t1372, t188, t516 * t1420)))
+                - (t1421 + math::sub_mul(t480 * t1433, t1384, t522)
+                    + (t1421 - math::mul_add(t1386, t461, t486 * t1435)))),
     )
         + (math::mul_add(
-            math::mul_sub(t469, t1436, t1437) - math::add_mul(t1437, t521, t1356)
-                - (math::add_mul(t1438, t485, t1439) + math::add_mul(t1438, t524, t1372))
-                - (math::add_mul(t1440, t453, t1441)
-                    + math::sub_mul(t1440, t518, t1386)),
+            math::mul_sub(t496, t1436, t1437) - math::add_mul(t1437, t548, t1356)
+                - (math::add_mul(t1438, t512, t1439) + math::add_mul(t1438, t551, t1372))
+                - (math::add_mul(t1440, t480, t1441)
+                    + math::sub_mul(t1440, t545, t1386)),
             v_d[16],
             phi_d[16]
-                * (math::sub_mul(t469 * t1442, t1436, t503) - t1443
-                    - (t1443 + math::mul_add(t1356, t308, t521 * t1404))
-                    - (t1444 + math::mul_add(t1439, t510, t485 * t1445)
-                        + (t1444 + math::mul_add(t1372, t163, t524 * t1420)))
-                    - (t1446 + math::sub_mul(t453 * t1447, t1441, t495)
-                        + (t1446 - math::mul_add(t1386, t436, t518 * t1435)))),
+                * (math::sub_mul(t496 * t1442, t1436, t530) - t1443
+                    - (t1443 + math::mul_add(t1356, t335, t548 * t1404))
+                    - (t1444 + math::mul_add(t1439, t537, t512 * t1445)
+                        + (t1444 + math::mul_add(t1372, t190, t551 * t1420)))
+                    - (t1446 + math::sub_mul(t480 * t1447, t1441, t522)
+                        + (t1446 - math::mul_add(t1386, t463, t545 * t1435)))),
         )
             + (math::mul_add(
-                math::mul_sub(t469, t1355, t1448) - math::add_mul(t1448, t468, t1356)
-                    - (math::add_mul(t1449, t485, t1371)
-                        + math::add_mul(t1449, t484, t1372))
-                    - (math::add_mul(t1450, t453, t1385)
-                        + math::sub_mul(t1450, t452, t1386)),
+                math::mul_sub(t496, t1355, t1448) - math::add_mul(t1448, t495, t1356)
+                    - (math::add_mul(t1449, t512, t1371)
+                        + math::add_mul(t1449, t511, t1372))
+                    - (math::add_mul(t1450, t480, t1385)
+                        + math::sub_mul(t1450, t479, t1386)),
                 v_d[15],
                 phi_d[15]
-                    * (math::sub_mul(t469 * t1403, t1355, t503) - t1451
-                        - (t1451 + math::mul_add(t1356, t307, t468 * t1404))
-                        - (t1452 + math::mul_add(t1371, t510, t485 * t1419)
-                            + (t1452 + math::mul_add(t1372, t162, t484 * t1420)))
-                        - (t1453 + math::sub_mul(t453 * t1434, t1385, t495)
-                            + (t1453 - math::mul_add(t1386, t435, t452 * t1435)))),
+                    * (math::sub_mul(t496 * t1403, t1355, t530) - t1451
+                        - (t1451 + math::mul_add(t1356, t334, t495 * t1404))
+                        - (t1452 + math::mul_add(t1371, t537, t512 * t1419)
+                            + (t1452 + math::mul_add(t1372, t189, t511 * t1420)))
+                        - (t1453 + math::sub_mul(t480 * t1434, t1385, t522)
+                            + (t1453 - math::mul_add(t1386, t462, t479 * t1435)))),
             )
                 + (math::mul_add(
-                    math::mul_sub(t572, t1454, t1455) - math::add_mul(t1455, t576, t1456)
-                        + (math::mul_sub(t589, t1457, t1458)
-                            - math::add_mul(t1458, t593, t1459))
-                        - (math::add_mul(t1460, t555, t1461)
-                            + math::sub_mul(t1460, t559, t1462)),
+                    math::mul_sub(t590, t1454, t1455) - math::add_mul(t1455, t594, t1456)
+                        + (math::mul_sub(t607, t1457, t1458)
+                            - math::add_mul(t1458, t611, t1459))
+                        - (math::add_mul(t1460, t573, t1461)
+                            + math::sub_mul(t1460, t577, t1462)),
                     v_d[14],
                     phi_d[14]
                         * (math::mul_add(
                             t1454,
-                            t624,
-                            t572
+                            t642,
+                            t590
                                 * math::mul_add(
                                     (-0.0893300734018831),
                                     t1418,
@@ -11914,11 +11994,11 @@ pub fn kernel_directional(
                                         (-0.9922119687324148) * t1445,
                                     ),
                                 ),
-                        ) - t1463 - (t1463 + math::mul_add(t1456, t172, t576 * t1464))
+                        ) - t1463 - (t1463 + math::mul_add(t1456, t199, t594 * t1464))
                             + (math::mul_add(
                                 t1457,
-                                t638,
-                                t589
+                                t656,
+                                t607
                                     * math::mul_add(
                                         (-0.0893300734018831),
                                         t1401,
@@ -11929,12 +12009,12 @@ pub fn kernel_directional(
                                         ),
                                     ),
                             ) - t1465
-                                - (t1465 + math::mul_add(t1459, t317, t593 * t1466)))
+                                - (t1465 + math::mul_add(t1459, t344, t611 * t1466)))
                             - (t1467
                                 + math::mul_add(
                                     t1461,
-                                    t609,
-                                    t555
+                                    t627,
+                                    t573
                                         * math::mul_add(
                                             (-0.0893300734018831),
                                             t1433,
@@ -11944,21 +12024,21 @@ pub fn kernel_directional(
                                                 (-0.9922119687324148) * t1447,
                                             ),
                                         ),
-                                ) + (t1467 - math::mul_add(t1462, t445, t559 * t1468)))),
+                                ) + (t1467 - math::mul_add(t1462, t472, t577 * t1468)))),
                 )
                     + (math::mul_add(
-                        math::mul_sub(t572, t1469, t1470)
-                            - math::add_mul(t1470, t647, t1456)
-                            + (math::mul_sub(t589, t1471, t1472)
-                                - math::add_mul(t1472, t650, t1459))
-                            - (math::add_mul(t1473, t555, t1474)
-                                + math::sub_mul(t1473, t644, t1462)),
+                        math::mul_sub(t590, t1469, t1470)
+                            - math::add_mul(t1470, t665, t1456)
+                            + (math::mul_sub(t607, t1471, t1472)
+                                - math::add_mul(t1472, t668, t1459))
+                            - (math::add_mul(t1473, t573, t1474)
+                                + math::sub_mul(t1473, t662, t1462)),
                         v_d[13],
                         phi_d[13]
                             * (math::mul_add(
                                 t1469,
-                                t624,
-                                t572
+                                t642,
+                                t590
                                     * math::mul_add(
                                         0.425870570179891,
                                         t1418,
@@ -11969,11 +12049,11 @@ pub fn kernel_directional(
                                         ),
                                     ),
                             ) - t1475
-                                - (t1475 + math::mul_add(t1456, t171, t647 * t1464))
+                                - (t1475 + math::mul_add(t1456, t198, t665 * t1464))
                                 + (math::mul_add(
                                     t1471,
-                                    t638,
-                                    t589
+                                    t656,
+                                    t607
                                         * math::mul_add(
                                             0.425870570179891,
                                             t1401,
@@ -11984,12 +12064,12 @@ pub fn kernel_directional(
                                             ),
                                         ),
                                 ) - t1476
-                                    - (t1476 + math::mul_add(t1459, t316, t650 * t1466)))
+                                    - (t1476 + math::mul_add(t1459, t343, t668 * t1466)))
                                 - (t1477
                                     + math::mul_add(
                                         t1474,
-                                        t609,
-                                        t555
+                                        t627,
+                                        t573
                                             * math::mul_add(
                                                 0.425870570179891,
                                                 t1433,
@@ -11999,21 +12079,21 @@ pub fn kernel_directional(
                                                     0.04073663273488348 * t1447,
                                                 ),
                                             ),
-                                    ) + (t1477 - math::mul_add(t1462, t444, t644 * t1468)))),
+                                    ) + (t1477 - math::mul_add(t1462, t471, t662 * t1468)))),
                     )
                         + (math::mul_add(
-                            math::mul_sub(t572, t1478, t1479)
-                                - math::add_mul(t1479, t659, t1456)
-                                + (math::mul_sub(t589, t1480, t1481)
-                                    - math::add_mul(t1481, t662, t1459))
-                                - (math::add_mul(t1482, t555, t1483)
-                                    + math::sub_mul(t1482, t656, t1462)),
+                            math::mul_sub(t590, t1478, t1479)
+                                - math::add_mul(t1479, t677, t1456)
+                                + (math::mul_sub(t607, t1480, t1481)
+                                    - math::add_mul(t1481, t680, t1459))
+                                - (math::add_mul(t1482, t573, t1483)
+                                    + math::sub_mul(t1482, t674, t1462)),
                             v_d[12],
                             phi_d[12]
                                 * (math::mul_add(
                                     t1478,
-                                    t624,
-                                    t572
+                                    t642,
+                                    t590
                                         * math::mul_add(
                                             0.9003634796240176,
                                             t1418,
@@ -12024,11 +12104,11 @@ pub fn kernel_directional(
                                             ),
                                         ),
                                 ) - t1484
-                                    - (t1484 + math::mul_add(t1456, t170, t659 * t1464))
+                                    - (t1484 + math::mul_add(t1456, t197, t677 * t1464))
                                     + (math::mul_add(
                                         t1480,
-                                        t638,
-                                        t589
+                                        t656,
+                                        t607
                                             * math::mul_add(
                                                 0.9003634796240176,
                                                 t1401,
@@ -12039,12 +12119,12 @@ pub fn kernel_directional(
                                                 ),
                                             ),
                                     ) - t1485
-                                        - (t1485 + math::mul_add(t1459, t315, t662 * t1466)))
+                                        - (t1485 + math::mul_add(t1459, t342, t680 * t1466)))
                                     - (t1486
                                         + math::mul_add(
                                             t1483,
-                                            t609,
-                                            t555
+                                            t627,
+                                            t573
                                                 * math::mul_add(
                                                     0.9003634796240176,
                                                     t1433,
@@ -12054,64 +12134,64 @@ pub fn kernel_directional(
                                                         (-0.11771123930011526) * t1447,
                                                     ),
                                                 ),
-                                        ) + (t1486 - math::mul_add(t1462, t443, t656 * t1468)))),
+                                        ) + (t1486 - math::mul_add(t1462, t470, t674 * t1468)))),
                         )
                             + (math::mul_add(
-                                math::mul_sub(t696, t1487, t1488)
-                                    - math::add_mul(t1488, t700, t1489)
-                                    + (math::mul_sub(t713, t1490, t1491)
-                                        - math::add_mul(t1491, t717, t1492))
-                                    - (math::add_mul(t1493, t684, t1494)
-                                        + math::sub_mul(t1493, t688, t1495)),
+                                math::mul_sub(t705, t1487, t1488)
+                                    - math::add_mul(t1488, t709, t1489)
+                                    + (math::mul_sub(t722, t1490, t1491)
+                                        - math::add_mul(t1491, t726, t1492))
+                                    - (math::add_mul(t1493, t693, t1494)
+                                        + math::sub_mul(t1493, t697, t1495)),
                                 v_d[11],
                                 phi_d[11]
                                     * (math::mul_add(
                                         t1487,
-                                        t742,
-                                        t696
+                                        t751,
+                                        t705
                                             * math::mul_add(
                                                 (-0.986234434630257),
                                                 t1445,
                                                 (-0.16535307662555715) * t1418,
                                             ),
                                     ) - t1496
-                                        - (t1496 + math::mul_add(t1489, t169, t700 * t1497))
+                                        - (t1496 + math::mul_add(t1489, t196, t709 * t1497))
                                         + (math::mul_add(
                                             t1490,
-                                            t758,
-                                            t713
+                                            t767,
+                                            t722
                                                 * math::mul_add(
                                                     (-0.986234434630257),
                                                     t1442,
                                                     (-0.16535307662555715) * t1401,
                                                 ),
                                         ) - t1498
-                                            - (t1498 + math::mul_add(t1492, t314, t717 * t1499)))
+                                            - (t1498 + math::mul_add(t1492, t341, t726 * t1499)))
                                         - (t1500
                                             + math::mul_add(
                                                 t1494,
-                                                t733,
-                                                t684
+                                                t742,
+                                                t693
                                                     * math::mul_add(
                                                         (-0.986234434630257),
                                                         t1447,
                                                         (-0.16535307662555715) * t1433,
                                                     ),
-                                            ) + (t1500 - math::mul_add(t1495, t442, t688 * t1501)))),
+                                            ) + (t1500 - math::mul_add(t1495, t469, t697 * t1501)))),
                             )
                                 + (math::mul_add(
-                                    math::mul_sub(t696, t1502, t1503)
-                                        - math::add_mul(t1503, t767, t1489)
-                                        + (math::mul_sub(t713, t1504, t1505)
-                                            - math::add_mul(t1505, t770, t1492))
-                                        - (math::add_mul(t1506, t684, t1507)
-                                            + math::sub_mul(t1506, t764, t1495)),
+                                    math::mul_sub(t705, t1502, t1503)
+                                        - math::add_mul(t1503, t776, t1489)
+                                        + (math::mul_sub(t722, t1504, t1505)
+                                            - math::add_mul(t1505, t779, t1492))
+                                        - (math::add_mul(t1506, t693, t1507)
+                                            + math::sub_mul(t1506, t773, t1495)),
                                     v_d[10],
                                     phi_d[10]
                                         * (math::mul_add(
                                             t1502,
-                                            t742,
-                                            t696
+                                            t751,
+                                            t705
                                                 * math::mul_add(
                                                     0.4015947244177938,
                                                     t1418,
@@ -12122,11 +12202,11 @@ pub fn kernel_directional(
                                                     ),
                                                 ),
                                         ) - t1508
-                                            - (t1508 + math::mul_add(t1489, t168, t767 * t1497))
+                                            - (t1508 + math::mul_add(t1489, t195, t776 * t1497))
                                             + (math::mul_add(
                                                 t1504,
-                                                t758,
-                                                t713
+                                                t767,
+                                                t722
                                                     * math::mul_add(
                                                         0.4015947244177938,
                                                         t1401,
@@ -12137,12 +12217,12 @@ pub fn kernel_directional(
                                                         ),
                                                     ),
                                             ) - t1509
-                                                - (t1509 + math::mul_add(t1492, t313, t770 * t1499)))
+                                                - (t1509 + math::mul_add(t1492, t340, t779 * t1499)))
                                             - (t1510
                                                 + math::mul_add(
                                                     t1507,
-                                                    t733,
-                                                    t684
+                                                    t742,
+                                                    t693
                                                         * math::mul_add(
                                                             0.4015947244177938,
                                                             t1433,
@@ -12152,21 +12232,21 @@ pub fn kernel_directional(
                                                                 (-0.06733178330360207) * t1447,
                                                             ),
                                                         ),
-                                                ) + (t1510 - math::mul_add(t1495, t441, t764 * t1501)))),
+                                                ) + (t1510 - math::mul_add(t1495, t468, t773 * t1501)))),
                                 )
                                     + (math::mul_add(
-                                        math::mul_sub(t696, t1511, t1512)
-                                            - math::add_mul(t1512, t779, t1489)
-                                            + (math::mul_sub(t713, t1513, t1514)
-                                                - math::add_mul(t1514, t782, t1492))
-                                            - (math::add_mul(t1515, t684, t1516)
-                                                + math::sub_mul(t1515, t776, t1495)),
+                                        math::mul_sub(t705, t1511, t1512)
+                                            - math::add_mul(t1512, t788, t1489)
+                                            + (math::mul_sub(t722, t1513, t1514)
+                                                - math::add_mul(t1514, t791, t1492))
+                                            - (math::add_mul(t1515, t693, t1516)
+                                                + math::sub_mul(t1515, t785, t1495)),
                                         v_d[9],
                                         phi_d[9]
                                             * (math::mul_add(
                                                 t1511,
-                                                t742,
-                                                t696
+                                                t751,
+                                                t705
                                                     * math::mul_add(
                                                         0.900766361144919,
                                                         t1418,
@@ -12177,11 +12257,11 @@ pub fn kernel_directional(
                                                         ),
                                                     ),
                                             ) - t1517
-                                                - (t1517 + math::mul_add(t1489, t167, t779 * t1497))
+                                                - (t1517 + math::mul_add(t1489, t194, t788 * t1497))
                                                 + (math::mul_add(
                                                     t1513,
-                                                    t758,
-                                                    t713
+                                                    t767,
+                                                    t722
                                                         * math::mul_add(
                                                             0.900766361144919,
                                                             t1401,
@@ -12192,12 +12272,12 @@ pub fn kernel_directional(
                                                             ),
                                                         ),
                                                 ) - t1518
-                                                    - (t1518 + math::mul_add(t1492, t312, t782 * t1499)))
+                                                    - (t1518 + math::mul_add(t1492, t339, t791 * t1499)))
                                                 - (t1519
                                                     + math::mul_add(
                                                         t1516,
-                                                        t733,
-                                                        t684
+                                                        t742,
+                                                        t693
                                                             * math::mul_add(
                                                                 0.900766361144919,
                                                                 t1433,
@@ -12207,7 +12287,7 @@ pub fn kernel_directional(
                                                                     (-0.1510234117833859) * t1447,
                                                                 ),
                                                             ),
-                                                    ) + (t1519 - math::mul_add(t1495, t440, t776 * t1501)))),
+                                                    ) + (t1519 - math::mul_add(t1495, t467, t785 * t1501)))),
                                     )
                                         + (math::mul_add(
                                             math::mul_sub(t821, t1520, t1521)
@@ -12232,7 +12312,7 @@ pub fn kernel_directional(
                                                             ),
                                                         ),
                                                 ) - t1529
-                                                    - (t1529 + math::mul_add(t1522, t166, t825 * t1530))
+                                                    - (t1529 + math::mul_add(t1522, t193, t825 * t1530))
                                                     + (math::mul_add(
                                                         t1523,
                                                         t887,
@@ -12247,7 +12327,7 @@ pub fn kernel_directional(
                                                                 ),
                                                             ),
                                                     ) - t1531
-                                                        - (t1531 + math::mul_add(t1525, t311, t842 * t1532)))
+                                                        - (t1531 + math::mul_add(t1525, t338, t842 * t1532)))
                                                     - (t1533
                                                         + math::mul_add(
                                                             t1527,
@@ -12262,7 +12342,7 @@ pub fn kernel_directional(
                                                                         (-0.9786562671810969) * t1447,
                                                                     ),
                                                                 ),
-                                                        ) + (t1533 - math::mul_add(t1528, t439, t808 * t1534)))),
+                                                        ) + (t1533 - math::mul_add(t1528, t466, t808 * t1534)))),
                                         )
                                             + (math::mul_add(
                                                 math::mul_sub(t821, t1535, t1536)
@@ -12287,7 +12367,7 @@ pub fn kernel_directional(
                                                                 ),
                                                             ),
                                                     ) - t1541
-                                                        - (t1541 + math::mul_add(t1522, t164, t896 * t1530))
+                                                        - (t1541 + math::mul_add(t1522, t191, t896 * t1530))
                                                         + (math::mul_add(
                                                             t1537,
                                                             t887,
@@ -12302,7 +12382,7 @@ pub fn kernel_directional(
                                                                     ),
                                                                 ),
                                                         ) - t1542
-                                                            - (t1542 + math::mul_add(t1525, t309, t899 * t1532)))
+                                                            - (t1542 + math::mul_add(t1525, t336, t899 * t1532)))
                                                         - (t1543
                                                             + math::mul_add(
                                                                 t1540,
@@ -12317,7 +12397,7 @@ pub fn kernel_directional(
                                                                             0.20534125601139 * t1447,
                                                                         ),
                                                                     ),
-                                                            ) + (t1543 - math::mul_add(t1528, t437, t893 * t1534)))),
+                                                            ) + (t1543 - math::mul_add(t1528, t464, t893 * t1534)))),
                                             )
                                                 + math::mul_add(
                                                     math::mul_sub(t821, t1544, t1545)
@@ -12342,7 +12422,7 @@ pub fn kernel_directional(
                                                                     ),
                                                                 ),
                                                         ) - t1550
-                                                            - (t1550 + math::mul_add(t1522, t165, t908 * t1530))
+                                                            - (t1550 + math::mul_add(t1522, t192, t908 * t1530))
                                                             + (math::mul_add(
                                                                 t1546,
                                                                 t887,
@@ -12357,7 +12437,7 @@ pub fn kernel_directional(
                                                                         ),
                                                                     ),
                                                             ) - t1551
-                                                                - (t1551 + math::mul_add(t1525, t310, t911 * t1532)))
+                                                                - (t1551 + math::mul_add(t1525, t337, t911 * t1532)))
                                                             - (t1552
                                                                 + math::mul_add(
                                                                     t1549,
@@ -12372,26 +12452,26 @@ pub fn kernel_directional(
                                                                                 (-0.008177975716904276) * t1447,
                                                                             ),
                                                                         ),
-                                                                ) + (t1552 - math::mul_add(t1528, t438, t905 * t1534)))),
+                                                                ) + (t1552 - math::mul_add(t1528, t465, t905 * t1534)))),
                                                 ))))))))))));
     djd[152] = t1553;
-    let t1554 = math::mul_add(t356, t106, t360 * t108);
-    let t1555 = math::sub_mul(t360 * t106, t356, t108);
+    let t1554 = math::mul_add(t383, t133, t387 * t135);
+    let t1555 = math::sub_mul(t387 * t133, t383, t135);
     let t1556 = math::sub_mul(chart[5] * t1554, chart[2], t1555);
     let t1557 = math::sub_mul(chart[3] * t1554, chart[0], t1555);
     let t1558 = (-44.0) * t1557;
-    let t1559 = t67 * t106;
-    let t1560 = t59 * t106;
-    let t1561 = t4 * t1560;
-    let t1562 = math::sub_mul(t59 * t255, t1, t1559)
-        + math::sub_mul(t2 * t1561, t67, t260);
-    let t1563 = t3 * t1560;
-    let t1564 = math::mul_add(t67, t255, t2 * t1559)
-        + math::mul_add(t59, t260, t1 * t1561);
-    let t1565 = math::mul_add(t221, t106, t6 * t1563)
-        - math::sub_mul(t7 * t1564, t224, t108);
-    let t1566 = math::mul_add(t224, t106, t6 * t1564)
-        + math::sub_mul(t7 * t1563, t221, t108);
+    let t1559 = t94 * t133;
+    let t1560 = t86 * t133;
+    let t1561 = t16 * t1560;
+    let t1562 = math::sub_mul(t86 * t282, t13, t1559)
+        + math::sub_mul(t14 * t1561, t94, t287);
+    let t1563 = t15 * t1560;
+    let t1564 = math::mul_add(t94, t282, t14 * t1559)
+        + math::mul_add(t86, t287, t13 * t1561);
+    let t1565 = math::mul_add(t248, t133, t11 * t1563)
+        - math::sub_mul(t12 * t1564, t251, t135);
+    let t1566 = math::mul_add(t251, t133, t11 * t1564)
+        + math::sub_mul(t12 * t1563, t248, t135);
     let t1567 = math::mul_add(
         chart[8],
         t1562,
@@ -12403,18 +12483,18 @@ pub fn kernel_directional(
         math::mul_add(chart[0], t1565, chart[3] * t1566),
     );
     let t1569 = (-44.0) * t1568;
-    let t1570 = t67 * t108;
-    let t1571 = t59 * t108;
-    let t1572 = t4 * t1571;
-    let t1573 = math::sub_mul(t1 * t1570, t59, t114)
-        - math::mul_add(t67, t113, t2 * t1572);
-    let t1574 = t3 * t1571;
-    let t1575 = math::sub_mul(t59 * t113, t1, t1572)
-        - math::mul_add(t67, t114, t2 * t1570);
-    let t1576 = math::sub_mul(t61 * t106, t6, t1574)
-        - math::sub_mul(t7 * t1575, t74, t108);
-    let t1577 = math::mul_add(t74, t106, t6 * t1575)
-        - math::mul_add(t61, t108, t7 * t1574);
+    let t1570 = t94 * t135;
+    let t1571 = t86 * t135;
+    let t1572 = t16 * t1571;
+    let t1573 = math::sub_mul(t13 * t1570, t86, t141)
+        - math::mul_add(t94, t140, t14 * t1572);
+    let t1574 = t15 * t1571;
+    let t1575 = math::sub_mul(t86 * t140, t13, t1572)
+        - math::mul_add(t94, t141, t14 * t1570);
+    let t1576 = math::sub_mul(t88 * t133, t11, t1574)
+        - math::sub_mul(t12 * t1575, t101, t135);
+    let t1577 = math::mul_add(t101, t133, t11 * t1575)
+        - math::mul_add(t88, t135, t12 * t1574);
     let t1578 = math::mul_add(
         chart[8],
         t1573,
@@ -12426,31 +12506,33 @@ pub fn kernel_directional(
         math::mul_add(chart[0], t1576, chart[3] * t1577),
     );
     let t1580 = (-44.0) * t1579;
-    let t1581 = math::mul_add(t108, t359, t360 * t109)
-        - math::mul_add(t106, t358, t356 * t107);
-    let t1582 = math::sub_mul(t106 * t359, t360, t107)
-        - math::sub_mul(t356 * t109, t108, t358);
+    let t1581 = math::mul_add(t135, t386, t387 * t136)
+        - math::mul_add(t133, t385, t383 * t134);
+    let t1582 = math::sub_mul(t133 * t386, t387, t134)
+        - math::sub_mul(t383 * t136, t135, t385);
     let t1583 = math::sub_mul(chart[5] * t1581, chart[2], t1582);
     let t1584 = math::sub_mul(chart[3] * t1581, chart[0], t1582);
     let t1585 = (-44.0) * t1584;
-    let t1586 = math::mul_add(t106, t62, t59 * t107);
-    let t1587 = math::sub_mul(t1560 * t17, t3, t1586);
-    let t1588 = math::sub_mul(t106 * t66, t67, t107);
-    let t1589 = math::mul_add(t1560, t10, t4 * t1586);
-    let t1590 = math::sub_mul(t255 * t66, t67, t256)
-        + math::sub_mul(t2 * t1588, t1559, t23)
-        + (math::sub_mul(t59 * t259, t260, t62) + math::sub_mul(t1561 * t13, t1, t1589));
-    let t1591 = math::sub_mul(t106 * t222, t221, t107)
-        + math::mul_add(t1563, t9, t6 * t1587)
-        - (math::sub_mul(t7 * t1590, t1564, t14)
-            - math::mul_add(t108, t223, t224 * t109));
-    let t1592 = math::sub_mul(t106 * t223, t224, t107)
-        + math::mul_add(t1564, t9, t6 * t1590)
-        + (math::sub_mul(t7 * t1587, t1563, t14)
-            - math::mul_add(t108, t222, t221 * t109));
-    let t1593 = math::mul_add(t255, t62, t59 * t256)
-        + math::mul_add(t1559, t13, t1 * t1588)
-        + (math::mul_add(t260, t66, t67 * t259) + math::mul_add(t1561, t23, t2 * t1589));
+    let t1586 = math::mul_add(t133, t89, t86 * t134);
+    let t1587 = math::sub_mul(t1560 * t44, t15, t1586);
+    let t1588 = math::sub_mul(t133 * t93, t94, t134);
+    let t1589 = math::mul_add(t1560, t37, t16 * t1586);
+    let t1590 = math::sub_mul(t282 * t93, t94, t283)
+        + math::sub_mul(t14 * t1588, t1559, t50)
+        + (math::sub_mul(t86 * t286, t287, t89)
+            + math::sub_mul(t1561 * t40, t13, t1589));
+    let t1591 = math::sub_mul(t133 * t249, t248, t134)
+        + math::mul_add(t1563, t36, t11 * t1587)
+        - (math::sub_mul(t12 * t1590, t1564, t41)
+            - math::mul_add(t135, t250, t251 * t136));
+    let t1592 = math::sub_mul(t133 * t250, t251, t134)
+        + math::mul_add(t1564, t36, t11 * t1590)
+        + (math::sub_mul(t12 * t1587, t1563, t41)
+            - math::mul_add(t135, t249, t248 * t136));
+    let t1593 = math::mul_add(t282, t89, t86 * t283)
+        + math::mul_add(t1559, t40, t13 * t1588)
+        + (math::mul_add(t287, t93, t94 * t286)
+            + math::mul_add(t1561, t50, t14 * t1589));
     let t1594 = math::sub_mul(
         math::mul_add(chart[2], t1591, chart[5] * t1592),
         chart[8],
@@ -12462,22 +12544,26 @@ pub fn kernel_directional(
         t1593,
     );
     let t1596 = (-44.0) * t1595;
-    let t1597 = math::mul_add(t108, t66, t67 * t109);
-    let t1598 = math::sub_mul(t59 * t109, t108, t62);
-    let t1599 = math::sub_mul(t4 * t1598, t1571, t10);
-    let t1600 = math::mul_add(t1570, t13, t1 * t1597)
-        - math::sub_mul(t59 * t115, t114, t62)
-        - (math::mul_add(t113, t66, t67 * t112) + math::sub_mul(t2 * t1599, t1572, t23));
-    let t1601 = math::mul_add(t1571, t17, t3 * t1598);
-    let t1602 = math::sub_mul(t59 * t112, t113, t62)
-        - math::mul_add(t1572, t13, t1 * t1599)
-        - (math::mul_add(t114, t66, t67 * t115) + math::sub_mul(t2 * t1597, t1570, t23));
-    let t1603 = math::sub_mul(t106 * t64, t61, t107)
-        - math::mul_add(t1574, t9, t6 * t1601)
-        - (math::sub_mul(t7 * t1602, t1575, t14) - math::mul_add(t108, t73, t74 * t109));
-    let t1604 = math::sub_mul(t106 * t73, t74, t107)
-        + math::mul_add(t1575, t9, t6 * t1602)
-        - (math::mul_add(t108, t64, t61 * t109) + math::sub_mul(t7 * t1601, t1574, t14));
+    let t1597 = math::mul_add(t135, t93, t94 * t136);
+    let t1598 = math::sub_mul(t86 * t136, t135, t89);
+    let t1599 = math::sub_mul(t16 * t1598, t1571, t37);
+    let t1600 = math::mul_add(t1570, t40, t13 * t1597)
+        - math::sub_mul(t86 * t142, t141, t89)
+        - (math::mul_add(t140, t93, t94 * t139)
+            + math::sub_mul(t14 * t1599, t1572, t50));
+    let t1601 = math::mul_add(t1571, t44, t15 * t1598);
+    let t1602 = math::sub_mul(t86 * t139, t140, t89)
+        - math::mul_add(t1572, t40, t13 * t1599)
+        - (math::mul_add(t141, t93, t94 * t142)
+            + math::sub_mul(t14 * t1597, t1570, t50));
+    let t1603 = math::sub_mul(t133 * t91, t88, t134)
+        - math::mul_add(t1574, t36, t11 * t1601)
+        - (math::sub_mul(t12 * t1602, t1575, t41)
+            - math::mul_add(t135, t100, t101 * t136));
+    let t1604 = math::sub_mul(t133 * t100, t101, t134)
+        + math::mul_add(t1575, t36, t11 * t1602)
+        - (math::mul_add(t135, t91, t88 * t136)
+            + math::sub_mul(t12 * t1601, t1574, t41));
     let t1605 = math::mul_add(
         chart[8],
         t1600,
@@ -12737,84 +12823,84 @@ pub fn kernel_directional(
         math::mul_add((-0.9245769414311076), t1568, (-0.008177975716904276) * t1609),
     );
     let t1659 = -(math::mul_add(
-        math::sub_mul(t453 * t1556, t370, t1037)
-            - math::mul_add(t403, t921, t459 * t1558)
-            + (math::sub_mul(t469 * t1567, t231, t1045)
-                - math::mul_add(t276, t929, t475 * t1569)
-                - (math::mul_add(t82, t1048, t485 * t1578)
-                    + math::mul_add(t133, t932, t489 * t1580))),
+        math::sub_mul(t480 * t1556, t397, t1037)
+            - math::mul_add(t430, t921, t486 * t1558)
+            + (math::sub_mul(t496 * t1567, t258, t1045)
+                - math::mul_add(t303, t929, t502 * t1569)
+                - (math::mul_add(t109, t1048, t512 * t1578)
+                    + math::mul_add(t160, t932, t516 * t1580))),
         v_d[17],
         phi_d[17]
-            * (math::sub_mul(t453 * t1583, t1556, t495)
-                - math::mul_add(t1037, t365, t370 * t1072)
-                - (math::mul_add(t921, t400, t403 * t945)
-                    + math::mul_add(t1558, t434, t459 * t1585))
-                + (math::sub_mul(t469 * t1594, t1567, t503)
-                    - math::mul_add(t1045, t227, t231 * t1061)
-                    - (math::mul_add(t929, t272, t276 * t953)
-                        + math::mul_add(t1569, t306, t475 * t1596))
-                    - (math::mul_add(t1048, t78, t82 * t1064)
-                        + math::mul_add(t1578, t510, t485 * t1605)
-                        + (math::mul_add(t932, t129, t133 * t956)
-                            + math::mul_add(t1580, t161, t489 * t1607))))),
+            * (math::sub_mul(t480 * t1583, t1556, t522)
+                - math::mul_add(t1037, t392, t397 * t1072)
+                - (math::mul_add(t921, t427, t430 * t945)
+                    + math::mul_add(t1558, t461, t486 * t1585))
+                + (math::sub_mul(t496 * t1594, t1567, t530)
+                    - math::mul_add(t1045, t254, t258 * t1061)
+                    - (math::mul_add(t929, t299, t303 * t953)
+                        + math::mul_add(t1569, t333, t502 * t1596))
+                    - (math::mul_add(t1048, t105, t109 * t1064)
+                        + math::mul_add(t1578, t537, t512 * t1605)
+                        + (math::mul_add(t932, t156, t160 * t956)
+                            + math::mul_add(t1580, t188, t516 * t1607))))),
     )
         + (math::mul_add(
-            math::sub_mul(t453 * t1608, t372, t1037)
-                - math::mul_add(t405, t921, t518 * t1558)
-                + (math::sub_mul(t469 * t1609, t233, t1045)
-                    - math::mul_add(t278, t929, t521 * t1569)
-                    - (math::mul_add(t84, t1048, t485 * t1610)
-                        + math::mul_add(t135, t932, t524 * t1580))),
+            math::sub_mul(t480 * t1608, t399, t1037)
+                - math::mul_add(t432, t921, t545 * t1558)
+                + (math::sub_mul(t496 * t1609, t260, t1045)
+                    - math::mul_add(t305, t929, t548 * t1569)
+                    - (math::mul_add(t111, t1048, t512 * t1610)
+                        + math::mul_add(t162, t932, t551 * t1580))),
             v_d[16],
             phi_d[16]
-                * (math::sub_mul(t453 * t1611, t1608, t495)
-                    - math::mul_add(t1037, t371, t372 * t1072)
-                    - (math::mul_add(t921, t404, t405 * t945)
-                        + math::mul_add(t1558, t436, t518 * t1585))
-                    + (math::sub_mul(t469 * t1612, t1609, t503)
-                        - math::mul_add(t1045, t232, t233 * t1061)
-                        - (math::mul_add(t929, t277, t278 * t953)
-                            + math::mul_add(t1569, t308, t521 * t1596))
-                        - (math::mul_add(t1048, t83, t84 * t1064)
-                            + math::mul_add(t1610, t510, t485 * t1613)
-                            + (math::mul_add(t932, t134, t135 * t956)
-                                + math::mul_add(t1580, t163, t524 * t1607))))),
+                * (math::sub_mul(t480 * t1611, t1608, t522)
+                    - math::mul_add(t1037, t398, t399 * t1072)
+                    - (math::mul_add(t921, t431, t432 * t945)
+                        + math::mul_add(t1558, t463, t545 * t1585))
+                    + (math::sub_mul(t496 * t1612, t1609, t530)
+                        - math::mul_add(t1045, t259, t260 * t1061)
+                        - (math::mul_add(t929, t304, t305 * t953)
+                            + math::mul_add(t1569, t335, t548 * t1596))
+                        - (math::mul_add(t1048, t110, t111 * t1064)
+                            + math::mul_add(t1610, t537, t512 * t1613)
+                            + (math::mul_add(t932, t161, t162 * t956)
+                                + math::mul_add(t1580, t190, t551 * t1607))))),
         )
             + (math::mul_add(
-                math::sub_mul(t453 * t1557, t374, t1037)
-                    - math::mul_add(t407, t921, t452 * t1558)
-                    + (math::sub_mul(t469 * t1568, t235, t1045)
-                        - math::mul_add(t280, t929, t468 * t1569)
-                        - (math::mul_add(t86, t1048, t485 * t1579)
-                            + math::mul_add(t137, t932, t484 * t1580))),
+                math::sub_mul(t480 * t1557, t401, t1037)
+                    - math::mul_add(t434, t921, t479 * t1558)
+                    + (math::sub_mul(t496 * t1568, t262, t1045)
+                        - math::mul_add(t307, t929, t495 * t1569)
+                        - (math::mul_add(t113, t1048, t512 * t1579)
+                            + math::mul_add(t164, t932, t511 * t1580))),
                 v_d[15],
                 phi_d[15]
-                    * (math::sub_mul(t453 * t1584, t1557, t495)
-                        - math::mul_add(t1037, t373, t374 * t1072)
-                        - (math::mul_add(t921, t406, t407 * t945)
-                            + math::mul_add(t1558, t435, t452 * t1585))
-                        + (math::sub_mul(t469 * t1595, t1568, t503)
-                            - math::mul_add(t1045, t234, t235 * t1061)
-                            - (math::mul_add(t929, t279, t280 * t953)
-                                + math::mul_add(t1569, t307, t468 * t1596))
-                            - (math::mul_add(t1048, t85, t86 * t1064)
-                                + math::mul_add(t1579, t510, t485 * t1606)
-                                + (math::mul_add(t932, t136, t137 * t956)
-                                    + math::mul_add(t1580, t162, t484 * t1607))))),
+                    * (math::sub_mul(t480 * t1584, t1557, t522)
+                        - math::mul_add(t1037, t400, t401 * t1072)
+                        - (math::mul_add(t921, t433, t434 * t945)
+                            + math::mul_add(t1558, t462, t479 * t1585))
+                        + (math::sub_mul(t496 * t1595, t1568, t530)
+                            - math::mul_add(t1045, t261, t262 * t1061)
+                            - (math::mul_add(t929, t306, t307 * t953)
+                                + math::mul_add(t1569, t334, t495 * t1596))
+                            - (math::mul_add(t1048, t112, t113 * t1064)
+                                + math::mul_add(t1579, t537, t512 * t1606)
+                                + (math::mul_add(t932, t163, t164 * t956)
+                                    + math::mul_add(t1580, t189, t511 * t1607))))),
             )
                 + (math::mul_add(
-                    math::sub_mul(t555 * t1614, t1085, t376)
-                        - math::mul_add(t971, t409, t559 * t1615)
-                        + (math::sub_mul(t572 * t1616, t1088, t88)
-                            - math::mul_add(t974, t139, t576 * t1617)
-                            + (math::sub_mul(t589 * t1618, t1091, t237)
-                                - math::mul_add(t977, t282, t593 * t1619))),
+                    math::sub_mul(t573 * t1614, t1085, t403)
+                        - math::mul_add(t971, t436, t577 * t1615)
+                        + (math::sub_mul(t590 * t1616, t1088, t115)
+                            - math::mul_add(t974, t166, t594 * t1617)
+                            + (math::sub_mul(t607 * t1618, t1091, t264)
+                                - math::mul_add(t977, t309, t611 * t1619))),
                     v_d[14],
                     phi_d[14]
                         * (math::mul_add(
                             t1614,
-                            t609,
-                            t555
+                            t627,
+                            t573
                                 * math::mul_add(
                                     (-0.0893300734018831),
                                     t1583,
@@ -12824,13 +12910,13 @@ pub fn kernel_directional(
                                         (-0.9922119687324148) * t1611,
                                     ),
                                 ),
-                        ) - math::mul_add(t376, t1093, t1085 * t375)
-                            - (math::mul_add(t409, t979, t971 * t408)
-                                + math::mul_add(t1615, t445, t559 * t1620))
+                        ) - math::mul_add(t403, t1093, t1085 * t402)
+                            - (math::mul_add(t436, t979, t971 * t435)
+                                + math::mul_add(t1615, t472, t577 * t1620))
                             + (math::mul_add(
                                 t1616,
-                                t624,
-                                t572
+                                t642,
+                                t590
                                     * math::mul_add(
                                         (-0.0893300734018831),
                                         t1605,
@@ -12840,13 +12926,13 @@ pub fn kernel_directional(
                                             (-0.9922119687324148) * t1613,
                                         ),
                                     ),
-                            ) - math::mul_add(t88, t1095, t1088 * t87)
-                                - (math::mul_add(t139, t981, t974 * t138)
-                                    + math::mul_add(t1617, t172, t576 * t1621))
+                            ) - math::mul_add(t115, t1095, t1088 * t114)
+                                - (math::mul_add(t166, t981, t974 * t165)
+                                    + math::mul_add(t1617, t199, t594 * t1621))
                                 + (math::mul_add(
                                     t1618,
-                                    t638,
-                                    t589
+                                    t656,
+                                    t607
                                         * math::mul_add(
                                             (-0.0893300734018831),
                                             t1594,
@@ -12856,23 +12942,23 @@ pub fn kernel_directional(
                                                 (-0.9922119687324148) * t1612,
                                             ),
                                         ),
-                                ) - math::mul_add(t237, t1097, t1091 * t236)
-                                    - (math::mul_add(t282, t983, t977 * t281)
-                                        + math::mul_add(t1619, t317, t593 * t1622))))),
+                                ) - math::mul_add(t264, t1097, t1091 * t263)
+                                    - (math::mul_add(t309, t983, t977 * t308)
+                                        + math::mul_add(t1619, t344, t611 * t1622))))),
                 )
                     + (math::mul_add(
-                        math::sub_mul(t555 * t1623, t1085, t378)
-                            - math::mul_add(t971, t411, t644 * t1615)
-                            + (math::sub_mul(t572 * t1624, t1088, t90)
-                                - math::mul_add(t974, t141, t647 * t1617)
-                                + (math::sub_mul(t589 * t1625, t1091, t239)
-                                    - math::mul_add(t977, t284, t650 * t1619))),
+                        math::sub_mul(t573 * t1623, t1085, t405)
+                            - math::mul_add(t971, t438, t662 * t1615)
+                            + (math::sub_mul(t590 * t1624, t1088, t117)
+                                - math::mul_add(t974, t168, t665 * t1617)
+                                + (math::sub_mul(t607 * t1625, t1091, t266)
+                                    - math::mul_add(t977, t311, t668 * t1619))),
                         v_d[13],
                         phi_d[13]
                             * (math::mul_add(
                                 t1623,
-                                t609,
-                                t555
+                                t627,
+                                t573
                                     * math::mul_add(
                                         0.425870570179891,
                                         t1583,
@@ -12882,13 +12968,13 @@ pub fn kernel_directional(
                                             0.04073663273488348 * t1611,
                                         ),
                                     ),
-                            ) - math::mul_add(t378, t1093, t1085 * t377)
-                                - (math::mul_add(t411, t979, t971 * t410)
-                                    + math::mul_add(t1615, t444, t644 * t1620))
+                            ) - math::mul_add(t405, t1093, t1085 * t404)
+                                - (math::mul_add(t438, t979, t971 * t437)
+                                    + math::mul_add(t1615, t471, t662 * t1620))
                                 + (math::mul_add(
                                     t1624,
-                                    t624,
-                                    t572
+                                    t642,
+                                    t590
                                         * math::mul_add(
                                             0.425870570179891,
                                             t1605,
@@ -12898,13 +12984,13 @@ pub fn kernel_directional(
                                                 0.04073663273488348 * t1613,
                                             ),
                                         ),
-                                ) - math::mul_add(t90, t1095, t1088 * t89)
-                                    - (math::mul_add(t141, t981, t974 * t140)
-                                        + math::mul_add(t1617, t171, t647 * t1621))
+                                ) - math::mul_add(t117, t1095, t1088 * t116)
+                                    - (math::mul_add(t168, t981, t974 * t167)
+                                        + math::mul_add(t1617, t198, t665 * t1621))
                                     + (math::mul_add(
                                         t1625,
-                                        t638,
-                                        t589
+                                        t656,
+                                        t607
                                             * math::mul_add(
                                                 0.425870570179891,
                                                 t1594,
@@ -12914,23 +13000,23 @@ pub fn kernel_directional(
                                                     0.04073663273488348 * t1612,
                                                 ),
                                             ),
-                                    ) - math::mul_add(t239, t1097, t1091 * t238)
-                                        - (math::mul_add(t284, t983, t977 * t283)
-                                            + math::mul_add(t1619, t316, t650 * t1622))))),
+                                    ) - math::mul_add(t266, t1097, t1091 * t265)
+                                        - (math::mul_add(t311, t983, t977 * t310)
+                                            + math::mul_add(t1619, t343, t668 * t1622))))),
                     )
                         + (math::mul_add(
-                            math::sub_mul(t555 * t1626, t380, t1085)
-                                - math::mul_add(t971, t413, t656 * t1615)
-                                + (math::sub_mul(t572 * t1627, t92, t1088)
-                                    - math::mul_add(t974, t143, t659 * t1617)
-                                    + (math::sub_mul(t589 * t1628, t241, t1091)
-                                        - math::mul_add(t977, t286, t662 * t1619))),
+                            math::sub_mul(t573 * t1626, t407, t1085)
+                                - math::mul_add(t971, t440, t674 * t1615)
+                                + (math::sub_mul(t590 * t1627, t119, t1088)
+                                    - math::mul_add(t974, t170, t677 * t1617)
+                                    + (math::sub_mul(t607 * t1628, t268, t1091)
+                                        - math::mul_add(t977, t313, t680 * t1619))),
                             v_d[12],
                             phi_d[12]
                                 * (math::mul_add(
                                     t1626,
-                                    t609,
-                                    t555
+                                    t627,
+                                    t573
                                         * math::mul_add(
                                             0.9003634796240176,
                                             t1583,
@@ -12940,13 +13026,13 @@ pub fn kernel_directional(
                                                 (-0.11771123930011526) * t1611,
                                             ),
                                         ),
-                                ) - math::mul_add(t1085, t379, t380 * t1093)
-                                    - (math::mul_add(t413, t979, t971 * t412)
-                                        + math::mul_add(t1615, t443, t656 * t1620))
+                                ) - math::mul_add(t1085, t406, t407 * t1093)
+                                    - (math::mul_add(t440, t979, t971 * t439)
+                                        + math::mul_add(t1615, t470, t674 * t1620))
                                     + (math::mul_add(
                                         t1627,
-                                        t624,
-                                        t572
+                                        t642,
+                                        t590
                                             * math::mul_add(
                                                 0.9003634796240176,
                                                 t1605,
@@ -12956,13 +13042,13 @@ pub fn kernel_directional(
                                                     (-0.11771123930011526) * t1613,
                                                 ),
                                             ),
-                                    ) - math::mul_add(t1088, t91, t92 * t1095)
-                                        - (math::mul_add(t143, t981, t974 * t142)
-                                            + math::mul_add(t1617, t170, t659 * t1621))
+                                    ) - math::mul_add(t1088, t118, t119 * t1095)
+                                        - (math::mul_add(t170, t981, t974 * t169)
+                                            + math::mul_add(t1617, t197, t677 * t1621))
                                         + (math::mul_add(
                                             t1628,
-                                            t638,
-                                            t589
+                                            t656,
+                                            t607
                                                 * math::mul_add(
                                                     0.9003634796240176,
                                                     t1594,
@@ -12972,69 +13058,69 @@ pub fn kernel_directional(
                                                         (-0.11771123930011526) * t1612,
                                                     ),
                                                 ),
-                                        ) - math::mul_add(t1091, t240, t241 * t1097)
-                                            - (math::mul_add(t286, t983, t977 * t285)
-                                                + math::mul_add(t1619, t315, t662 * t1622))))),
+                                        ) - math::mul_add(t1091, t267, t268 * t1097)
+                                            - (math::mul_add(t313, t983, t977 * t312)
+                                                + math::mul_add(t1619, t342, t680 * t1622))))),
                         )
                             + (math::mul_add(
-                                math::sub_mul(t684 * t1629, t1106, t382)
-                                    - math::mul_add(t992, t415, t688 * t1630)
-                                    + (math::sub_mul(t696 * t1631, t1109, t94)
-                                        - math::mul_add(t995, t145, t700 * t1632)
-                                        + (math::sub_mul(t713 * t1633, t1112, t243)
-                                            - math::mul_add(t998, t288, t717 * t1634))),
+                                math::sub_mul(t693 * t1629, t1106, t409)
+                                    - math::mul_add(t992, t442, t697 * t1630)
+                                    + (math::sub_mul(t705 * t1631, t1109, t121)
+                                        - math::mul_add(t995, t172, t709 * t1632)
+                                        + (math::sub_mul(t722 * t1633, t1112, t270)
+                                            - math::mul_add(t998, t315, t726 * t1634))),
                                 v_d[11],
                                 phi_d[11]
                                     * (math::mul_add(
                                         t1629,
-                                        t733,
-                                        t684
+                                        t742,
+                                        t693
                                             * math::mul_add(
                                                 (-0.986234434630257),
                                                 t1611,
                                                 (-0.16535307662555715) * t1583,
                                             ),
-                                    ) - math::mul_add(t382, t1114, t1106 * t381)
-                                        - (math::mul_add(t415, t1000, t992 * t414)
-                                            + math::mul_add(t1630, t442, t688 * t1635))
+                                    ) - math::mul_add(t409, t1114, t1106 * t408)
+                                        - (math::mul_add(t442, t1000, t992 * t441)
+                                            + math::mul_add(t1630, t469, t697 * t1635))
                                         + (math::mul_add(
                                             t1631,
-                                            t742,
-                                            t696
+                                            t751,
+                                            t705
                                                 * math::mul_add(
                                                     (-0.986234434630257),
                                                     t1613,
                                                     (-0.16535307662555715) * t1605,
                                                 ),
-                                        ) - math::mul_add(t94, t1116, t1109 * t93)
-                                            - (math::mul_add(t145, t1002, t995 * t144)
-                                                + math::mul_add(t1632, t169, t700 * t1636))
+                                        ) - math::mul_add(t121, t1116, t1109 * t120)
+                                            - (math::mul_add(t172, t1002, t995 * t171)
+                                                + math::mul_add(t1632, t196, t709 * t1636))
                                             + (math::mul_add(
                                                 t1633,
-                                                t758,
-                                                t713
+                                                t767,
+                                                t722
                                                     * math::mul_add(
                                                         (-0.986234434630257),
                                                         t1612,
                                                         (-0.16535307662555715) * t1594,
                                                     ),
-                                            ) - math::mul_add(t243, t1118, t1112 * t242)
-                                                - (math::mul_add(t288, t1004, t998 * t287)
-                                                    + math::mul_add(t1634, t314, t717 * t1637))))),
+                                            ) - math::mul_add(t270, t1118, t1112 * t269)
+                                                - (math::mul_add(t315, t1004, t998 * t314)
+                                                    + math::mul_add(t1634, t341, t726 * t1637))))),
                             )
                                 + (math::mul_add(
-                                    math::sub_mul(t684 * t1638, t1106, t384)
-                                        - math::mul_add(t992, t417, t764 * t1630)
-                                        + (math::sub_mul(t696 * t1639, t1109, t96)
-                                            - math::mul_add(t995, t147, t767 * t1632)
-                                            + (math::sub_mul(t713 * t1640, t1112, t245)
-                                                - math::mul_add(t998, t290, t770 * t1634))),
+                                    math::sub_mul(t693 * t1638, t1106, t411)
+                                        - math::mul_add(t992, t444, t773 * t1630)
+                                        + (math::sub_mul(t705 * t1639, t1109, t123)
+                                            - math::mul_add(t995, t174, t776 * t1632)
+                                            + (math::sub_mul(t722 * t1640, t1112, t272)
+                                                - math::mul_add(t998, t317, t779 * t1634))),
                                     v_d[10],
                                     phi_d[10]
                                         * (math::mul_add(
                                             t1638,
-                                            t733,
-                                            t684
+                                            t742,
+                                            t693
                                                 * math::mul_add(
                                                     0.4015947244177938,
                                                     t1583,
@@ -13044,13 +13130,13 @@ pub fn kernel_directional(
                                                         (-0.06733178330360207) * t1611,
                                                     ),
                                                 ),
-                                        ) - math::mul_add(t384, t1114, t1106 * t383)
-                                            - (math::mul_add(t417, t1000, t992 * t416)
-                                                + math::mul_add(t1630, t441, t764 * t1635))
+                                        ) - math::mul_add(t411, t1114, t1106 * t410)
+                                            - (math::mul_add(t444, t1000, t992 * t443)
+                                                + math::mul_add(t1630, t468, t773 * t1635))
                                             + (math::mul_add(
                                                 t1639,
-                                                t742,
-                                                t696
+                                                t751,
+                                                t705
                                                     * math::mul_add(
                                                         0.4015947244177938,
                                                         t1605,
@@ -13060,13 +13146,13 @@ pub fn kernel_directional(
                                                             (-0.06733178330360207) * t1613,
                                                         ),
                                                     ),
-                                            ) - math::mul_add(t96, t1116, t1109 * t95)
-                                                - (math::mul_add(t147, t1002, t995 * t146)
-                                                    + math::mul_add(t1632, t168, t767 * t1636))
+                                            ) - math::mul_add(t123, t1116, t1109 * t122)
+                                                - (math::mul_add(t174, t1002, t995 * t173)
+                                                    + math::mul_add(t1632, t195, t776 * t1636))
                                                 + (math::mul_add(
                                                     t1640,
-                                                    t758,
-                                                    t713
+                                                    t767,
+                                                    t722
                                                         * math::mul_add(
                                                             0.4015947244177938,
                                                             t1594,
@@ -13076,23 +13162,23 @@ pub fn kernel_directional(
                                                                 (-0.06733178330360207) * t1612,
                                                             ),
                                                         ),
-                                                ) - math::mul_add(t245, t1118, t1112 * t244)
-                                                    - (math::mul_add(t290, t1004, t998 * t289)
-                                                        + math::mul_add(t1634, t313, t770 * t1637))))),
+                                                ) - math::mul_add(t272, t1118, t1112 * t271)
+                                                    - (math::mul_add(t317, t1004, t998 * t316)
+                                                        + math::mul_add(t1634, t340, t779 * t1637))))),
                                 )
                                     + (math::mul_add(
-                                        math::sub_mul(t684 * t1641, t386, t1106)
-                                            - math::mul_add(t992, t419, t776 * t1630)
-                                            + (math::sub_mul(t696 * t1642, t98, t1109)
-                                                - math::mul_add(t995, t149, t779 * t1632)
-                                                + (math::sub_mul(t713 * t1643, t247, t1112)
-                                                    - math::mul_add(t998, t292, t782 * t1634))),
+                                        math::sub_mul(t693 * t1641, t413, t1106)
+                                            - math::mul_add(t992, t446, t785 * t1630)
+                                            + (math::sub_mul(t705 * t1642, t125, t1109)
+                                                - math::mul_add(t995, t176, t788 * t1632)
+                                                + (math::sub_mul(t722 * t1643, t274, t1112)
+                                                    - math::mul_add(t998, t319, t791 * t1634))),
                                         v_d[9],
                                         phi_d[9]
                                             * (math::mul_add(
                                                 t1641,
-                                                t733,
-                                                t684
+                                                t742,
+                                                t693
                                                     * math::mul_add(
                                                         0.900766361144919,
                                                         t1583,
@@ -13102,13 +13188,13 @@ pub fn kernel_directional(
                                                             (-0.1510234117833859) * t1611,
                                                         ),
                                                     ),
-                                            ) - math::mul_add(t1106, t385, t386 * t1114)
-                                                - (math::mul_add(t419, t1000, t992 * t418)
-                                                    + math::mul_add(t1630, t440, t776 * t1635))
+                                            ) - math::mul_add(t1106, t412, t413 * t1114)
+                                                - (math::mul_add(t446, t1000, t992 * t445)
+                                                    + math::mul_add(t1630, t467, t785 * t1635))
                                                 + (math::mul_add(
                                                     t1642,
-                                                    t742,
-                                                    t696
+                                                    t751,
+                                                    t705
                                                         * math::mul_add(
                                                             0.900766361144919,
                                                             t1605,
@@ -13118,13 +13204,13 @@ pub fn kernel_directional(
                                                                 (-0.1510234117833859) * t1613,
                                                             ),
                                                         ),
-                                                ) - math::mul_add(t1109, t97, t98 * t1116)
-                                                    - (math::mul_add(t149, t1002, t995 * t148)
-                                                        + math::mul_add(t1632, t167, t779 * t1636))
+                                                ) - math::mul_add(t1109, t124, t125 * t1116)
+                                                    - (math::mul_add(t176, t1002, t995 * t175)
+                                                        + math::mul_add(t1632, t194, t788 * t1636))
                                                     + (math::mul_add(
                                                         t1643,
-                                                        t758,
-                                                        t713
+                                                        t767,
+                                                        t722
                                                             * math::mul_add(
                                                                 0.900766361144919,
                                                                 t1594,
@@ -13134,17 +13220,17 @@ pub fn kernel_directional(
                                                                     (-0.1510234117833859) * t1612,
                                                                 ),
                                                             ),
-                                                    ) - math::mul_add(t1112, t246, t247 * t1118)
-                                                        - (math::mul_add(t292, t1004, t998 * t291)
-                                                            + math::mul_add(t1634, t312, t782 * t1637))))),
+                                                    ) - math::mul_add(t1112, t273, t274 * t1118)
+                                                        - (math::mul_add(t319, t1004, t998 * t318)
+                                                            + math::mul_add(t1634, t339, t791 * t1637))))),
                                     )
                                         + (math::mul_add(
-                                            math::sub_mul(t804 * t1644, t1127, t388)
-                                                - math::mul_add(t1013, t421, t808 * t1645)
-                                                + (math::sub_mul(t821 * t1646, t1130, t100)
-                                                    - math::mul_add(t1016, t151, t825 * t1647)
-                                                    + (math::sub_mul(t838 * t1648, t1133, t249)
-                                                        - math::mul_add(t1019, t294, t842 * t1649))),
+                                            math::sub_mul(t804 * t1644, t1127, t415)
+                                                - math::mul_add(t1013, t448, t808 * t1645)
+                                                + (math::sub_mul(t821 * t1646, t1130, t127)
+                                                    - math::mul_add(t1016, t178, t825 * t1647)
+                                                    + (math::sub_mul(t838 * t1648, t1133, t276)
+                                                        - math::mul_add(t1019, t321, t842 * t1649))),
                                             v_d[8],
                                             phi_d[8]
                                                 * (math::mul_add(
@@ -13160,9 +13246,9 @@ pub fn kernel_directional(
                                                                 (-0.9786562671810969) * t1611,
                                                             ),
                                                         ),
-                                                ) - math::mul_add(t388, t1135, t1127 * t387)
-                                                    - (math::mul_add(t421, t1021, t1013 * t420)
-                                                        + math::mul_add(t1645, t439, t808 * t1650))
+                                                ) - math::mul_add(t415, t1135, t1127 * t414)
+                                                    - (math::mul_add(t448, t1021, t1013 * t447)
+                                                        + math::mul_add(t1645, t466, t808 * t1650))
                                                     + (math::mul_add(
                                                         t1646,
                                                         t873,
@@ -13176,9 +13262,9 @@ pub fn kernel_directional(
                                                                     (-0.9786562671810969) * t1613,
                                                                 ),
                                                             ),
-                                                    ) - math::mul_add(t100, t1137, t1130 * t99)
-                                                        - (math::mul_add(t151, t1023, t1016 * t150)
-                                                            + math::mul_add(t1647, t166, t825 * t1651))
+                                                    ) - math::mul_add(t127, t1137, t1130 * t126)
+                                                        - (math::mul_add(t178, t1023, t1016 * t177)
+                                                            + math::mul_add(t1647, t193, t825 * t1651))
                                                         + (math::mul_add(
                                                             t1648,
                                                             t887,
@@ -13192,17 +13278,17 @@ pub fn kernel_directional(
                                                                         (-0.9786562671810969) * t1612,
                                                                     ),
                                                                 ),
-                                                        ) - math::mul_add(t249, t1139, t1133 * t248)
-                                                            - (math::mul_add(t294, t1025, t1019 * t293)
-                                                                + math::mul_add(t1649, t311, t842 * t1652))))),
+                                                        ) - math::mul_add(t276, t1139, t1133 * t275)
+                                                            - (math::mul_add(t321, t1025, t1019 * t320)
+                                                                + math::mul_add(t1649, t338, t842 * t1652))))),
                                         )
                                             + (math::mul_add(
-                                                math::sub_mul(t804 * t1653, t390, t1127)
-                                                    - math::mul_add(t1013, t423, t893 * t1645)
-                                                    + (math::sub_mul(t821 * t1654, t102, t1130)
-                                                        - math::mul_add(t1016, t153, t896 * t1647)
-                                                        + (math::sub_mul(t838 * t1655, t251, t1133)
-                                                            - math::mul_add(t1019, t296, t899 * t1649))),
+                                                math::sub_mul(t804 * t1653, t417, t1127)
+                                                    - math::mul_add(t1013, t450, t893 * t1645)
+                                                    + (math::sub_mul(t821 * t1654, t129, t1130)
+                                                        - math::mul_add(t1016, t180, t896 * t1647)
+                                                        + (math::sub_mul(t838 * t1655, t278, t1133)
+                                                            - math::mul_add(t1019, t323, t899 * t1649))),
                                                 v_d[6],
                                                 phi_d[6]
                                                     * (math::mul_add(
@@ -13218,9 +13304,9 @@ pub fn kernel_directional(
                                                                     0.20534125601139 * t1611,
                                                                 ),
                                                             ),
-                                                    ) - math::mul_add(t1127, t389, t390 * t1135)
-                                                        - (math::mul_add(t423, t1021, t1013 * t422)
-                                                            + math::mul_add(t1645, t437, t893 * t1650))
+                                                    ) - math::mul_add(t1127, t416, t417 * t1135)
+                                                        - (math::mul_add(t450, t1021, t1013 * t449)
+                                                            + math::mul_add(t1645, t464, t893 * t1650))
                                                         + (math::mul_add(
                                                             t1654,
                                                             t873,
@@ -13234,9 +13320,9 @@ pub fn kernel_directional(
                                                                         0.20534125601139 * t1613,
                                                                     ),
                                                                 ),
-                                                        ) - math::mul_add(t1130, t101, t102 * t1137)
-                                                            - (math::mul_add(t153, t1023, t1016 * t152)
-                                                                + math::mul_add(t1647, t164, t896 * t1651))
+                                                        ) - math::mul_add(t1130, t128, t129 * t1137)
+                                                            - (math::mul_add(t180, t1023, t1016 * t179)
+                                                                + math::mul_add(t1647, t191, t896 * t1651))
                                                             + (math::mul_add(
                                                                 t1655,
                                                                 t887,
@@ -13250,17 +13336,17 @@ pub fn kernel_directional(
                                                                             0.20534125601139 * t1612,
                                                                         ),
                                                                     ),
-                                                            ) - math::mul_add(t1133, t250, t251 * t1139)
-                                                                - (math::mul_add(t296, t1025, t1019 * t295)
-                                                                    + math::mul_add(t1649, t309, t899 * t1652))))),
+                                                            ) - math::mul_add(t1133, t277, t278 * t1139)
+                                                                - (math::mul_add(t323, t1025, t1019 * t322)
+                                                                    + math::mul_add(t1649, t336, t899 * t1652))))),
                                             )
                                                 + math::mul_add(
-                                                    math::sub_mul(t804 * t1656, t1127, t392)
-                                                        - math::mul_add(t1013, t425, t905 * t1645)
-                                                        + (math::sub_mul(t821 * t1657, t1130, t104)
-                                                            - math::mul_add(t1016, t155, t908 * t1647)
-                                                            + (math::sub_mul(t838 * t1658, t1133, t253)
-                                                                - math::mul_add(t1019, t298, t911 * t1649))),
+                                                    math::sub_mul(t804 * t1656, t1127, t419)
+                                                        - math::mul_add(t1013, t452, t905 * t1645)
+                                                        + (math::sub_mul(t821 * t1657, t1130, t131)
+                                                            - math::mul_add(t1016, t182, t908 * t1647)
+                                                            + (math::sub_mul(t838 * t1658, t1133, t280)
+                                                                - math::mul_add(t1019, t325, t911 * t1649))),
                                                     v_d[7],
                                                     phi_d[7]
                                                         * (math::mul_add(
@@ -13276,9 +13362,9 @@ pub fn kernel_directional(
                                                                         (-0.008177975716904276) * t1611,
                                                                     ),
                                                                 ),
-                                                        ) - math::mul_add(t392, t1135, t1127 * t391)
-                                                            - (math::mul_add(t425, t1021, t1013 * t424)
-                                                                + math::mul_add(t1645, t438, t905 * t1650))
+                                                        ) - math::mul_add(t419, t1135, t1127 * t418)
+                                                            - (math::mul_add(t452, t1021, t1013 * t451)
+                                                                + math::mul_add(t1645, t465, t905 * t1650))
                                                             + (math::mul_add(
                                                                 t1657,
                                                                 t873,
@@ -13292,9 +13378,9 @@ pub fn kernel_directional(
                                                                             (-0.008177975716904276) * t1613,
                                                                         ),
                                                                     ),
-                                                            ) - math::mul_add(t104, t1137, t1130 * t103)
-                                                                - (math::mul_add(t155, t1023, t1016 * t154)
-                                                                    + math::mul_add(t1647, t165, t908 * t1651))
+                                                            ) - math::mul_add(t131, t1137, t1130 * t130)
+                                                                - (math::mul_add(t182, t1023, t1016 * t181)
+                                                                    + math::mul_add(t1647, t192, t908 * t1651))
                                                                 + (math::mul_add(
                                                                     t1658,
                                                                     t887,
@@ -13308,377 +13394,383 @@ pub fn kernel_directional(
                                                                                 (-0.008177975716904276) * t1612,
                                                                             ),
                                                                         ),
-                                                                ) - math::mul_add(t253, t1139, t1133 * t252)
-                                                                    - (math::mul_add(t298, t1025, t1019 * t297)
-                                                                        + math::mul_add(t1649, t310, t911 * t1652))))),
+                                                                ) - math::mul_add(t280, t1139, t1133 * t279)
+                                                                    - (math::mul_add(t325, t1025, t1019 * t324)
+                                                                        + math::mul_add(t1649, t337, t911 * t1652))))),
                                                 ))))))))))));
     djd[189] = t1659;
-    let t1660 = math::mul_add(t390, t858, t804 * t389)
-        - math::mul_add(t1013, t437, t893 * t1021)
-        + (math::mul_add(t102, t873, t821 * t101)
-            - math::mul_add(t1016, t164, t896 * t1023)
-            + (math::mul_add(t251, t887, t838 * t250)
-                - math::mul_add(t1019, t309, t899 * t1025)));
+    let t1660 = math::mul_add(t417, t858, t804 * t416)
+        - math::mul_add(t1013, t464, t893 * t1021)
+        + (math::mul_add(t129, t873, t821 * t128)
+            - math::mul_add(t1016, t191, t896 * t1023)
+            + (math::mul_add(t278, t887, t838 * t277)
+                - math::mul_add(t1019, t336, t899 * t1025)));
     let t1661 = -t1660;
     djd[226] = t1661;
-    let t1662 = math::mul_add(t392, t858, t804 * t391)
-        - math::mul_add(t1013, t438, t905 * t1021)
-        + (math::mul_add(t104, t873, t821 * t103)
-            - math::mul_add(t1016, t165, t908 * t1023)
-            + (math::mul_add(t253, t887, t838 * t252)
-                - math::mul_add(t1019, t310, t911 * t1025)));
+    let t1662 = math::mul_add(t419, t858, t804 * t418)
+        - math::mul_add(t1013, t465, t905 * t1021)
+        + (math::mul_add(t131, t873, t821 * t130)
+            - math::mul_add(t1016, t192, t908 * t1023)
+            + (math::mul_add(t280, t887, t838 * t279)
+                - math::mul_add(t1019, t337, t911 * t1025)));
     let t1663 = -t1662;
     djd[263] = t1663;
-    let t1664 = math::mul_add(t388, t858, t804 * t387)
-        - math::mul_add(t1013, t439, t808 * t1021)
-        + (math::mul_add(t100, t873, t821 * t99)
-            - math::mul_add(t1016, t166, t825 * t1023)
-            + (math::mul_add(t249, t887, t838 * t248)
-                - math::mul_add(t1019, t311, t842 * t1025)));
+    let t1664 = math::mul_add(t415, t858, t804 * t414)
+        - math::mul_add(t1013, t466, t808 * t1021)
+        + (math::mul_add(t127, t873, t821 * t126)
+            - math::mul_add(t1016, t193, t825 * t1023)
+            + (math::mul_add(t276, t887, t838 * t275)
+                - math::mul_add(t1019, t338, t842 * t1025)));
     let t1665 = -t1664;
     djd[300] = t1665;
-    let t1666 = math::mul_add(t386, t733, t684 * t385)
-        - math::mul_add(t992, t440, t776 * t1000)
-        + (math::mul_add(t98, t742, t696 * t97) - math::mul_add(t995, t167, t779 * t1002)
-            + (math::mul_add(t247, t758, t713 * t246)
-                - math::mul_add(t998, t312, t782 * t1004)));
+    let t1666 = math::mul_add(t413, t742, t693 * t412)
+        - math::mul_add(t992, t467, t785 * t1000)
+        + (math::mul_add(t125, t751, t705 * t124)
+            - math::mul_add(t995, t194, t788 * t1002)
+            + (math::mul_add(t274, t767, t722 * t273)
+                - math::mul_add(t998, t339, t791 * t1004)));
     let t1667 = -t1666;
     djd[337] = t1667;
-    let t1668 = math::mul_add(t384, t733, t684 * t383)
-        - math::mul_add(t992, t441, t764 * t1000)
-        + (math::mul_add(t96, t742, t696 * t95) - math::mul_add(t995, t168, t767 * t1002)
-            + (math::mul_add(t245, t758, t713 * t244)
-                - math::mul_add(t998, t313, t770 * t1004)));
+    let t1668 = math::mul_add(t411, t742, t693 * t410)
+        - math::mul_add(t992, t468, t773 * t1000)
+        + (math::mul_add(t123, t751, t705 * t122)
+            - math::mul_add(t995, t195, t776 * t1002)
+            + (math::mul_add(t272, t767, t722 * t271)
+                - math::mul_add(t998, t340, t779 * t1004)));
     let t1669 = -t1668;
     djd[374] = t1669;
-    let t1670 = math::mul_add(t382, t733, t684 * t381)
-        - math::mul_add(t992, t442, t688 * t1000)
-        + (math::mul_add(t94, t742, t696 * t93) - math::mul_add(t995, t169, t700 * t1002)
-            + (math::mul_add(t243, t758, t713 * t242)
-                - math::mul_add(t998, t314, t717 * t1004)));
+    let t1670 = math::mul_add(t409, t742, t693 * t408)
+        - math::mul_add(t992, t469, t697 * t1000)
+        + (math::mul_add(t121, t751, t705 * t120)
+            - math::mul_add(t995, t196, t709 * t1002)
+            + (math::mul_add(t270, t767, t722 * t269)
+                - math::mul_add(t998, t341, t726 * t1004)));
     let t1671 = -t1670;
     djd[411] = t1671;
-    let t1672 = math::mul_add(t380, t609, t555 * t379)
-        - math::mul_add(t971, t443, t656 * t979)
-        + (math::mul_add(t92, t624, t572 * t91) - math::mul_add(t974, t170, t659 * t981)
-            + (math::mul_add(t241, t638, t589 * t240)
-                - math::mul_add(t977, t315, t662 * t983)));
+    let t1672 = math::mul_add(t407, t627, t573 * t406)
+        - math::mul_add(t971, t470, t674 * t979)
+        + (math::mul_add(t119, t642, t590 * t118)
+            - math::mul_add(t974, t197, t677 * t981)
+            + (math::mul_add(t268, t656, t607 * t267)
+                - math::mul_add(t977, t342, t680 * t983)));
     let t1673 = -t1672;
     djd[448] = t1673;
-    let t1674 = math::mul_add(t378, t609, t555 * t377)
-        - math::mul_add(t971, t444, t644 * t979)
-        + (math::mul_add(t90, t624, t572 * t89) - math::mul_add(t974, t171, t647 * t981)
-            + (math::mul_add(t239, t638, t589 * t238)
-                - math::mul_add(t977, t316, t650 * t983)));
+    let t1674 = math::mul_add(t405, t627, t573 * t404)
+        - math::mul_add(t971, t471, t662 * t979)
+        + (math::mul_add(t117, t642, t590 * t116)
+            - math::mul_add(t974, t198, t665 * t981)
+            + (math::mul_add(t266, t656, t607 * t265)
+                - math::mul_add(t977, t343, t668 * t983)));
     let t1675 = -t1674;
     djd[485] = t1675;
-    let t1676 = math::mul_add(t376, t609, t555 * t375)
-        - math::mul_add(t971, t445, t559 * t979)
-        + (math::mul_add(t88, t624, t572 * t87) - math::mul_add(t974, t172, t576 * t981)
-            + (math::mul_add(t237, t638, t589 * t236)
-                - math::mul_add(t977, t317, t593 * t983)));
+    let t1676 = math::mul_add(t403, t627, t573 * t402)
+        - math::mul_add(t971, t472, t577 * t979)
+        + (math::mul_add(t115, t642, t590 * t114)
+            - math::mul_add(t974, t199, t594 * t981)
+            + (math::mul_add(t264, t656, t607 * t263)
+                - math::mul_add(t977, t344, t611 * t983)));
     let t1677 = -t1676;
     djd[522] = t1677;
-    let t1678 = math::sub_mul(t453 * t373, t374, t495)
-        - math::mul_add(t921, t435, t452 * t945)
-        + (math::sub_mul(t469 * t234, t235, t503)
-            - math::mul_add(t929, t307, t468 * t953)
-            - (math::mul_add(t86, t510, t485 * t85)
-                + math::mul_add(t932, t162, t484 * t956)));
+    let t1678 = math::sub_mul(t480 * t400, t401, t522)
+        - math::mul_add(t921, t462, t479 * t945)
+        + (math::sub_mul(t496 * t261, t262, t530)
+            - math::mul_add(t929, t334, t495 * t953)
+            - (math::mul_add(t113, t537, t512 * t112)
+                + math::mul_add(t932, t189, t511 * t956)));
     let t1679 = -t1678;
     djd[559] = t1679;
-    let t1680 = math::sub_mul(t453 * t371, t372, t495)
-        - math::mul_add(t921, t436, t518 * t945)
-        + (math::sub_mul(t469 * t232, t233, t503)
-            - math::mul_add(t929, t308, t521 * t953)
-            - (math::mul_add(t84, t510, t485 * t83)
-                + math::mul_add(t932, t163, t524 * t956)));
+    let t1680 = math::sub_mul(t480 * t398, t399, t522)
+        - math::mul_add(t921, t463, t545 * t945)
+        + (math::sub_mul(t496 * t259, t260, t530)
+            - math::mul_add(t929, t335, t548 * t953)
+            - (math::mul_add(t111, t537, t512 * t110)
+                + math::mul_add(t932, t190, t551 * t956)));
     let t1681 = -t1680;
     djd[596] = t1681;
-    let t1682 = math::sub_mul(t453 * t365, t370, t495)
-        - math::mul_add(t921, t434, t459 * t945)
-        + (math::sub_mul(t469 * t227, t231, t503)
-            - math::mul_add(t929, t306, t475 * t953)
-            - (math::mul_add(t82, t510, t485 * t78)
-                + math::mul_add(t932, t161, t489 * t956)));
+    let t1682 = math::sub_mul(t480 * t392, t397, t522)
+        - math::mul_add(t921, t461, t486 * t945)
+        + (math::sub_mul(t496 * t254, t258, t530)
+            - math::mul_add(t929, t333, t502 * t953)
+            - (math::mul_add(t109, t537, t512 * t105)
+                + math::mul_add(t932, t188, t516 * t956)));
     let t1683 = -t1682;
     djd[633] = t1683;
     let t1684 = -(math::mul_add(
-        math::mul_add(t1176, t388, math::mul_add(t1182, t100, t1188 * t249)),
+        math::mul_add(t1176, t415, math::mul_add(t1182, t127, t1188 * t276)),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t388, t1193, t1176 * t387)
-                + (math::sub_mul(t1182 * t99, t100, t1199)
-                    + math::sub_mul(t1188 * t248, t249, t1205))),
+            * (math::mul_add(t415, t1193, t1176 * t414)
+                + (math::sub_mul(t1182 * t126, t127, t1199)
+                    + math::sub_mul(t1188 * t275, t276, t1205))),
     )
         + (math::mul_add(
-            math::mul_add(t1176, t390, math::mul_add(t1182, t102, t1188 * t251)),
+            math::mul_add(t1176, t417, math::mul_add(t1182, t129, t1188 * t278)),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t390, t1193, t1176 * t389)
-                    + (math::sub_mul(t1182 * t101, t102, t1199)
-                        + math::sub_mul(t1188 * t250, t251, t1205))),
+                * (math::mul_add(t417, t1193, t1176 * t416)
+                    + (math::sub_mul(t1182 * t128, t129, t1199)
+                        + math::sub_mul(t1188 * t277, t278, t1205))),
         )
             + math::mul_add(
-                math::mul_add(t1176, t392, math::mul_add(t1182, t104, t1188 * t253)),
+                math::mul_add(t1176, t419, math::mul_add(t1182, t131, t1188 * t280)),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t392, t1193, t1176 * t391)
-                        + (math::sub_mul(t1182 * t103, t104, t1199)
-                            + math::sub_mul(t1188 * t252, t253, t1205))),
+                    * (math::mul_add(t419, t1193, t1176 * t418)
+                        + (math::sub_mul(t1182 * t130, t131, t1199)
+                            + math::sub_mul(t1188 * t279, t280, t1205))),
             )));
     djd[1003] = t1684;
     let t1685 = -(math::mul_add(
-        math::mul_add(t1211, t388, math::mul_add(t1214, t100, t1217 * t249)),
+        math::mul_add(t1211, t415, math::mul_add(t1214, t127, t1217 * t276)),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t388, t1222, t1211 * t387)
-                + (math::sub_mul(t1214 * t99, t100, t1225)
-                    + math::sub_mul(t1217 * t248, t249, t1228))),
+            * (math::mul_add(t415, t1222, t1211 * t414)
+                + (math::sub_mul(t1214 * t126, t127, t1225)
+                    + math::sub_mul(t1217 * t275, t276, t1228))),
     )
         + (math::mul_add(
-            math::mul_add(t1211, t390, math::mul_add(t1214, t102, t1217 * t251)),
+            math::mul_add(t1211, t417, math::mul_add(t1214, t129, t1217 * t278)),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t390, t1222, t1211 * t389)
-                    + (math::sub_mul(t1214 * t101, t102, t1225)
-                        + math::sub_mul(t1217 * t250, t251, t1228))),
+                * (math::mul_add(t417, t1222, t1211 * t416)
+                    + (math::sub_mul(t1214 * t128, t129, t1225)
+                        + math::sub_mul(t1217 * t277, t278, t1228))),
         )
             + math::mul_add(
-                math::mul_add(t1211, t392, math::mul_add(t1214, t104, t1217 * t253)),
+                math::mul_add(t1211, t419, math::mul_add(t1214, t131, t1217 * t280)),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t392, t1222, t1211 * t391)
-                        + (math::sub_mul(t1214 * t103, t104, t1225)
-                            + math::sub_mul(t1217 * t252, t253, t1228))),
+                    * (math::mul_add(t419, t1222, t1211 * t418)
+                        + (math::sub_mul(t1214 * t130, t131, t1225)
+                            + math::sub_mul(t1217 * t279, t280, t1228))),
             )));
     djd[1040] = t1685;
     let t1686 = -(math::mul_add(
-        math::mul_add(t1230, t388, math::mul_add(t1231, t100, t1232 * t249)),
+        math::mul_add(t1230, t415, math::mul_add(t1231, t127, t1232 * t276)),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t388, t1233, t1230 * t387)
-                + (math::sub_mul(t1231 * t99, t100, t1234)
-                    + math::sub_mul(t1232 * t248, t249, t1235))),
+            * (math::mul_add(t415, t1233, t1230 * t414)
+                + (math::sub_mul(t1231 * t126, t127, t1234)
+                    + math::sub_mul(t1232 * t275, t276, t1235))),
     )
         + (math::mul_add(
-            math::mul_add(t1230, t390, math::mul_add(t1231, t102, t1232 * t251)),
+            math::mul_add(t1230, t417, math::mul_add(t1231, t129, t1232 * t278)),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t390, t1233, t1230 * t389)
-                    + (math::sub_mul(t1231 * t101, t102, t1234)
-                        + math::sub_mul(t1232 * t250, t251, t1235))),
+                * (math::mul_add(t417, t1233, t1230 * t416)
+                    + (math::sub_mul(t1231 * t128, t129, t1234)
+                        + math::sub_mul(t1232 * t277, t278, t1235))),
         )
             + math::mul_add(
-                math::mul_add(t1230, t392, math::mul_add(t1231, t104, t1232 * t253)),
+                math::mul_add(t1230, t419, math::mul_add(t1231, t131, t1232 * t280)),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t392, t1233, t1230 * t391)
-                        + (math::sub_mul(t1231 * t103, t104, t1234)
-                            + math::sub_mul(t1232 * t252, t253, t1235))),
+                    * (math::mul_add(t419, t1233, t1230 * t418)
+                        + (math::sub_mul(t1231 * t130, t131, t1234)
+                            + math::sub_mul(t1232 * t279, t280, t1235))),
             )));
     djd[1077] = t1686;
     let t1687 = -(math::mul_add(
-        math::mul_add(t1237, t382, t1241 * t243),
+        math::mul_add(t1237, t409, t1241 * t270),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t382, t757, t1237 * t381)
-                + math::sub_mul(t1241 * t242, t243, t1243)),
+            * (math::mul_add(t409, t766, t1237 * t408)
+                + math::sub_mul(t1241 * t269, t270, t1243)),
     )
         + (math::mul_add(
-            math::mul_add(t1237, t384, t1241 * t245),
+            math::mul_add(t1237, t411, t1241 * t272),
             v_d[10],
             phi_d[10]
-                * (math::mul_add(t384, t757, t1237 * t383)
-                    + math::sub_mul(t1241 * t244, t245, t1243)),
+                * (math::mul_add(t411, t766, t1237 * t410)
+                    + math::sub_mul(t1241 * t271, t272, t1243)),
         )
             + math::mul_add(
-                math::mul_add(t1237, t386, t1241 * t247),
+                math::mul_add(t1237, t413, t1241 * t274),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t386, t757, t1237 * t385)
-                        + math::sub_mul(t1241 * t246, t247, t1243)),
+                    * (math::mul_add(t413, t766, t1237 * t412)
+                        + math::sub_mul(t1241 * t273, t274, t1243)),
             )));
     djd[1114] = t1687;
     let t1688 = -(math::mul_add(
-        math::mul_add(t1248, t382, math::sub_mul(t1251 * t94, t1254, t243)),
+        math::mul_add(t1248, t409, math::sub_mul(t1251 * t121, t1254, t270)),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t382, t1259, t1248 * t381)
-                + (math::sub_mul(t1251 * t93, t94, t1262)
-                    - math::mul_add(t243, t1265, t1254 * t242))),
+            * (math::mul_add(t409, t1259, t1248 * t408)
+                + (math::sub_mul(t1251 * t120, t121, t1262)
+                    - math::mul_add(t270, t1265, t1254 * t269))),
     )
         + (math::mul_add(
-            math::mul_add(t1248, t384, math::sub_mul(t1251 * t96, t1254, t245)),
+            math::mul_add(t1248, t411, math::sub_mul(t1251 * t123, t1254, t272)),
             v_d[10],
             phi_d[10]
-                * (math::mul_add(t384, t1259, t1248 * t383)
-                    + (math::sub_mul(t1251 * t95, t96, t1262)
-                        - math::mul_add(t245, t1265, t1254 * t244))),
+                * (math::mul_add(t411, t1259, t1248 * t410)
+                    + (math::sub_mul(t1251 * t122, t123, t1262)
+                        - math::mul_add(t272, t1265, t1254 * t271))),
         )
             + math::mul_add(
-                math::mul_add(t1248, t386, math::sub_mul(t1251 * t98, t1254, t247)),
+                math::mul_add(t1248, t413, math::sub_mul(t1251 * t125, t1254, t274)),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t386, t1259, t1248 * t385)
-                        + (math::sub_mul(t1251 * t97, t98, t1262)
-                            - math::mul_add(t247, t1265, t1254 * t246))),
+                    * (math::mul_add(t413, t1259, t1248 * t412)
+                        + (math::sub_mul(t1251 * t124, t125, t1262)
+                            - math::mul_add(t274, t1265, t1254 * t273))),
             )));
     djd[1151] = t1688;
     let t1689 = -(math::mul_add(
-        math::mul_add(t1267, t382, math::sub_mul(t1268 * t94, t1269, t243)),
+        math::mul_add(t1267, t409, math::sub_mul(t1268 * t121, t1269, t270)),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t382, t1270, t1267 * t381)
-                + (math::sub_mul(t1268 * t93, t94, t1271)
-                    - math::mul_add(t243, t1272, t1269 * t242))),
+            * (math::mul_add(t409, t1270, t1267 * t408)
+                + (math::sub_mul(t1268 * t120, t121, t1271)
+                    - math::mul_add(t270, t1272, t1269 * t269))),
     )
         + (math::mul_add(
-            math::mul_add(t1267, t384, math::sub_mul(t1268 * t96, t1269, t245)),
+            math::mul_add(t1267, t411, math::sub_mul(t1268 * t123, t1269, t272)),
             v_d[10],
             phi_d[10]
-                * (math::mul_add(t384, t1270, t1267 * t383)
-                    + (math::sub_mul(t1268 * t95, t96, t1271)
-                        - math::mul_add(t245, t1272, t1269 * t244))),
+                * (math::mul_add(t411, t1270, t1267 * t410)
+                    + (math::sub_mul(t1268 * t122, t123, t1271)
+                        - math::mul_add(t272, t1272, t1269 * t271))),
         )
             + math::mul_add(
-                math::mul_add(t1267, t386, math::sub_mul(t1268 * t98, t1269, t247)),
+                math::mul_add(t1267, t413, math::sub_mul(t1268 * t125, t1269, t274)),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t386, t1270, t1267 * t385)
-                        + (math::sub_mul(t1268 * t97, t98, t1271)
-                            - math::mul_add(t247, t1272, t1269 * t246))),
+                    * (math::mul_add(t413, t1270, t1267 * t412)
+                        + (math::sub_mul(t1268 * t124, t125, t1271)
+                            - math::mul_add(t274, t1272, t1269 * t273))),
             )));
     djd[1188] = t1689;
     let t1690 = -(math::mul_add(
-        math::mul_add(t1278, t376, math::mul_add(t1284, t88, t1290 * t237)),
+        math::mul_add(t1278, t403, math::mul_add(t1284, t115, t1290 * t264)),
         v_d[14],
         phi_d[14]
-            * (math::mul_add(t376, t1295, t1278 * t375)
-                + (math::sub_mul(t1284 * t87, t88, t1301)
-                    + math::sub_mul(t1290 * t236, t237, t1307))),
+            * (math::mul_add(t403, t1295, t1278 * t402)
+                + (math::sub_mul(t1284 * t114, t115, t1301)
+                    + math::sub_mul(t1290 * t263, t264, t1307))),
     )
         + (math::mul_add(
-            math::mul_add(t1278, t378, math::mul_add(t1284, t90, t1290 * t239)),
+            math::mul_add(t1278, t405, math::mul_add(t1284, t117, t1290 * t266)),
             v_d[13],
             phi_d[13]
-                * (math::mul_add(t378, t1295, t1278 * t377)
-                    + (math::sub_mul(t1284 * t89, t90, t1301)
-                        + math::sub_mul(t1290 * t238, t239, t1307))),
+                * (math::mul_add(t405, t1295, t1278 * t404)
+                    + (math::sub_mul(t1284 * t116, t117, t1301)
+                        + math::sub_mul(t1290 * t265, t266, t1307))),
         )
             + math::mul_add(
-                math::mul_add(t1278, t380, math::mul_add(t1284, t92, t1290 * t241)),
+                math::mul_add(t1278, t407, math::mul_add(t1284, t119, t1290 * t268)),
                 v_d[12],
                 phi_d[12]
-                    * (math::mul_add(t380, t1295, t1278 * t379)
-                        + (math::sub_mul(t1284 * t91, t92, t1301)
-                            + math::sub_mul(t1290 * t240, t241, t1307))),
+                    * (math::mul_add(t407, t1295, t1278 * t406)
+                        + (math::sub_mul(t1284 * t118, t119, t1301)
+                            + math::sub_mul(t1290 * t267, t268, t1307))),
             )));
     djd[1225] = t1690;
     let t1691 = -(math::mul_add(
-        math::mul_add(t1313, t376, math::mul_add(t1316, t88, t1319 * t237)),
+        math::mul_add(t1313, t403, math::mul_add(t1316, t115, t1319 * t264)),
         v_d[14],
         phi_d[14]
-            * (math::mul_add(t376, t1324, t1313 * t375)
-                + (math::sub_mul(t1316 * t87, t88, t1327)
-                    + math::sub_mul(t1319 * t236, t237, t1330))),
+            * (math::mul_add(t403, t1324, t1313 * t402)
+                + (math::sub_mul(t1316 * t114, t115, t1327)
+                    + math::sub_mul(t1319 * t263, t264, t1330))),
     )
         + (math::mul_add(
-            math::mul_add(t1313, t378, math::mul_add(t1316, t90, t1319 * t239)),
+            math::mul_add(t1313, t405, math::mul_add(t1316, t117, t1319 * t266)),
             v_d[13],
             phi_d[13]
-                * (math::mul_add(t378, t1324, t1313 * t377)
-                    + (math::sub_mul(t1316 * t89, t90, t1327)
-                        + math::sub_mul(t1319 * t238, t239, t1330))),
+                * (math::mul_add(t405, t1324, t1313 * t404)
+                    + (math::sub_mul(t1316 * t116, t117, t1327)
+                        + math::sub_mul(t1319 * t265, t266, t1330))),
         )
             + math::mul_add(
-                math::mul_add(t1313, t380, math::mul_add(t1316, t92, t1319 * t241)),
+                math::mul_add(t1313, t407, math::mul_add(t1316, t119, t1319 * t268)),
                 v_d[12],
                 phi_d[12]
-                    * (math::mul_add(t380, t1324, t1313 * t379)
-                        + (math::sub_mul(t1316 * t91, t92, t1327)
-                            + math::sub_mul(t1319 * t240, t241, t1330))),
+                    * (math::mul_add(t407, t1324, t1313 * t406)
+                        + (math::sub_mul(t1316 * t118, t119, t1327)
+                            + math::sub_mul(t1319 * t267, t268, t1330))),
             )));
     djd[1262] = t1691;
     let t1692 = -(math::mul_add(
-        math::mul_add(t1332, t376, math::mul_add(t1333, t88, t1334 * t237)),
+        math::mul_add(t1332, t403, math::mul_add(t1333, t115, t1334 * t264)),
         v_d[14],
         phi_d[14]
-            * (math::mul_add(t376, t1335, t1332 * t375)
-                + (math::sub_mul(t1333 * t87, t88, t1336)
-                    + math::sub_mul(t1334 * t236, t237, t1337))),
+            * (math::mul_add(t403, t1335, t1332 * t402)
+                + (math::sub_mul(t1333 * t114, t115, t1336)
+                    + math::sub_mul(t1334 * t263, t264, t1337))),
     )
         + (math::mul_add(
-            math::mul_add(t1332, t378, math::mul_add(t1333, t90, t1334 * t239)),
+            math::mul_add(t1332, t405, math::mul_add(t1333, t117, t1334 * t266)),
             v_d[13],
             phi_d[13]
-                * (math::mul_add(t378, t1335, t1332 * t377)
-                    + (math::sub_mul(t1333 * t89, t90, t1336)
-                        + math::sub_mul(t1334 * t238, t239, t1337))),
+                * (math::mul_add(t405, t1335, t1332 * t404)
+                    + (math::sub_mul(t1333 * t116, t117, t1336)
+                        + math::sub_mul(t1334 * t265, t266, t1337))),
         )
             + math::mul_add(
-                math::mul_add(t1332, t380, math::mul_add(t1333, t92, t1334 * t241)),
+                math::mul_add(t1332, t407, math::mul_add(t1333, t119, t1334 * t268)),
                 v_d[12],
                 phi_d[12]
-                    * (math::mul_add(t380, t1335, t1332 * t379)
-                        + (math::sub_mul(t1333 * t91, t92, t1336)
-                            + math::sub_mul(t1334 * t240, t241, t1337))),
+                    * (math::mul_add(t407, t1335, t1332 * t406)
+                        + (math::sub_mul(t1333 * t118, t119, t1336)
+                            + math::sub_mul(t1334 * t267, t268, t1337))),
             )));
     djd[1299] = t1692;
-    djd[5] = t156;
-    djd[42] = t299;
-    djd[79] = t426;
+    djd[5] = t183;
+    djd[42] = t326;
+    djd[79] = t453;
     djd[116] = t1147;
     djd[153] = t1659;
-    let t1693 = t7 * 0.25;
-    let t1694 = t6 * 0.25;
-    let t1695 = math::sub_mul(t397 * t1693, t318, t1694);
-    let t1696 = math::mul_add(t397, t1694, t318 * t1693);
+    let t1693 = t12 * 0.25;
+    let t1694 = t11 * 0.25;
+    let t1695 = math::sub_mul(t424 * t1693, t345, t1694);
+    let t1696 = math::mul_add(t424, t1694, t345 * t1693);
     let t1697 = math::sub_mul(chart[2] * t1695, chart[5], t1696);
-    let t1698 = t403 * t1037;
+    let t1698 = t430 * t1037;
     let t1699 = math::sub_mul(chart[0] * t1695, chart[3], t1696);
     let t1700 = (-44.0) * t1699;
-    let t1701 = t1 * t1694;
-    let t1702 = math::sub_mul(t3 * t1693, t4, t1701);
-    let t1703 = t2 * t1694;
-    let t1704 = math::sub_mul(t2 * t1702, t1, t1703);
-    let t1705 = t106 * t262;
-    let t1706 = math::mul_add(t4, t1693, t3 * t1701);
-    let t1707 = t108 * t268;
-    let t1708 = math::mul_add(t2, t1703, t1 * t1702);
-    let t1709 = math::sub_mul(t1705, t174, t1694) + math::sub_mul(t1705, t6, t1706)
-        - (math::add_mul(t1707, t267, t1693) + math::add_mul(t1707, t7, t1708));
-    let t1710 = t106 * t268;
-    let t1711 = t108 * t262;
-    let t1712 = math::sub_mul(t1710, t267, t1694) + math::sub_mul(t1710, t6, t1708)
-        + (math::add_mul(t1711, t174, t1693) + math::add_mul(t1711, t7, t1706));
+    let t1701 = t13 * t1694;
+    let t1702 = math::sub_mul(t15 * t1693, t16, t1701);
+    let t1703 = t14 * t1694;
+    let t1704 = math::sub_mul(t14 * t1702, t13, t1703);
+    let t1705 = t133 * t289;
+    let t1706 = math::mul_add(t16, t1693, t15 * t1701);
+    let t1707 = t135 * t295;
+    let t1708 = math::mul_add(t14, t1703, t13 * t1702);
+    let t1709 = math::sub_mul(t1705, t201, t1694) + math::sub_mul(t1705, t11, t1706)
+        - (math::add_mul(t1707, t294, t1693) + math::add_mul(t1707, t12, t1708));
+    let t1710 = t133 * t295;
+    let t1711 = t135 * t289;
+    let t1712 = math::sub_mul(t1710, t294, t1694) + math::sub_mul(t1710, t11, t1708)
+        + (math::add_mul(t1711, t201, t1693) + math::add_mul(t1711, t12, t1706));
     let t1713 = math::mul_add(
         chart[8],
         t1704,
         math::sub_mul(chart[2] * t1709, chart[5], t1712),
     );
-    let t1714 = t276 * t1045;
+    let t1714 = t303 * t1045;
     let t1715 = math::mul_add(
         chart[6],
         t1704,
         math::sub_mul(chart[0] * t1709, chart[3], t1712),
     );
     let t1716 = (-44.0) * t1715;
-    let t1717 = t133 * t1048;
-    let t1718 = t2 * t1693;
-    let t1719 = t1 * t1693;
-    let t1720 = math::mul_add(t3, t1694, t4 * t1719);
-    let t1721 = math::mul_add(t1, t1718, t2 * t1720);
-    let t1722 = t108 * t126;
-    let t1723 = math::sub_mul(t2 * t1718, t1, t1720);
-    let t1724 = t106 * t119;
-    let t1725 = math::sub_mul(t3 * t1719, t4, t1694);
-    let t1726 = math::mul_sub(t122, t1693, t1722) + math::mul_sub(t7, t1723, t1722)
-        + (math::add_mul(t1724, t118, t1694) + math::add_mul(t1724, t6, t1725));
-    let t1727 = t108 * t119;
-    let t1728 = t106 * t126;
-    let t1729 = math::mul_sub(t118, t1693, t1727) + math::mul_sub(t7, t1725, t1727)
-        - (math::add_mul(t1728, t122, t1694) + math::add_mul(t1728, t6, t1723));
+    let t1717 = t160 * t1048;
+    let t1718 = t14 * t1693;
+    let t1719 = t13 * t1693;
+    let t1720 = math::mul_add(t15, t1694, t16 * t1719);
+    let t1721 = math::mul_add(t13, t1718, t14 * t1720);
+    let t1722 = t135 * t153;
+    let t1723 = math::sub_mul(t14 * t1718, t13, t1720);
+    let t1724 = t133 * t146;
+    let t1725 = math::sub_mul(t15 * t1719, t16, t1694);
+    let t1726 = math::mul_sub(t149, t1693, t1722) + math::mul_sub(t12, t1723, t1722)
+        + (math::add_mul(t1724, t145, t1694) + math::add_mul(t1724, t11, t1725));
+    let t1727 = t135 * t146;
+    let t1728 = t133 * t153;
+    let t1729 = math::mul_sub(t145, t1693, t1727) + math::mul_sub(t12, t1725, t1727)
+        - (math::add_mul(t1728, t149, t1694) + math::add_mul(t1728, t11, t1723));
     let t1730 = math::mul_add(
         chart[8],
         t1721,
@@ -13690,73 +13782,73 @@ pub fn kernel_directional(
         math::mul_add(chart[0], t1726, chart[3] * t1729),
     );
     let t1732 = (-44.0) * t1731;
-    let t1733 = 0.25 * t14;
-    let t1734 = 0.25 * t9;
-    let t1735 = math::sub_mul(t1693 * t395, t397, t1733)
-        - math::mul_add(t1694, t319, t318 * t1734);
-    let t1736 = math::mul_add(t1694, t395, t397 * t1734)
-        + math::sub_mul(t1693 * t319, t318, t1733);
+    let t1733 = 0.25 * t41;
+    let t1734 = 0.25 * t36;
+    let t1735 = math::sub_mul(t1693 * t422, t424, t1733)
+        - math::mul_add(t1694, t346, t345 * t1734);
+    let t1736 = math::mul_add(t1694, t422, t424 * t1734)
+        + math::sub_mul(t1693 * t346, t345, t1733);
     let t1737 = math::sub_mul(chart[2] * t1735, chart[5], t1736);
-    let t1738 = math::mul_add(t1037, t400, t403 * t1072);
+    let t1738 = math::mul_add(t1037, t427, t430 * t1072);
     let t1739 = math::sub_mul(chart[0] * t1735, chart[3], t1736);
     let t1740 = (-44.0) * t1739;
-    let t1741 = math::mul_add(t1694, t13, t1 * t1734);
-    let t1742 = math::sub_mul(t1693 * t17, t3, t1733)
-        - math::sub_mul(t4 * t1741, t1701, t10);
-    let t1743 = math::sub_mul(t2 * t1734, t1694, t23);
-    let t1744 = math::sub_mul(t2 * t1742, t1702, t23)
-        - math::mul_add(t1703, t13, t1 * t1743);
-    let t1745 = math::sub_mul(t106 * t263, t262, t107);
-    let t1746 = math::mul_add(t1701, t17, t3 * t1741)
-        - math::mul_add(t1693, t10, t4 * t1733);
-    let t1747 = math::sub_mul(t268 * t109, t108, t269);
-    let t1748 = math::sub_mul(t2 * t1743, t1703, t23)
-        + math::mul_add(t1702, t13, t1 * t1742);
-    let t1749 = t1745 - math::mul_add(t1694, t176, t174 * t1734)
-        + (t1745 - math::mul_add(t1706, t9, t6 * t1746))
-        - (t1747 + math::sub_mul(t1693 * t265, t267, t1733)
-            + (t1747 + math::sub_mul(t7 * t1748, t1708, t14)));
-    let t1750 = math::mul_add(t262, t109, t108 * t263);
-    let t1751 = math::mul_add(t268, t107, t106 * t269);
-    let t1752 = t1750 + math::sub_mul(t1693 * t176, t174, t1733)
-        + (t1750 + math::sub_mul(t7 * t1746, t1706, t14))
-        - (t1751 + math::mul_add(t1694, t265, t267 * t1734)
-            + (t1751 + math::mul_add(t1708, t9, t6 * t1748)));
+    let t1741 = math::mul_add(t1694, t40, t13 * t1734);
+    let t1742 = math::sub_mul(t1693 * t44, t15, t1733)
+        - math::sub_mul(t16 * t1741, t1701, t37);
+    let t1743 = math::sub_mul(t14 * t1734, t1694, t50);
+    let t1744 = math::sub_mul(t14 * t1742, t1702, t50)
+        - math::mul_add(t1703, t40, t13 * t1743);
+    let t1745 = math::sub_mul(t133 * t290, t289, t134);
+    let t1746 = math::mul_add(t1701, t44, t15 * t1741)
+        - math::mul_add(t1693, t37, t16 * t1733);
+    let t1747 = math::sub_mul(t295 * t136, t135, t296);
+    let t1748 = math::sub_mul(t14 * t1743, t1703, t50)
+        + math::mul_add(t1702, t40, t13 * t1742);
+    let t1749 = t1745 - math::mul_add(t1694, t203, t201 * t1734)
+        + (t1745 - math::mul_add(t1706, t36, t11 * t1746))
+        - (t1747 + math::sub_mul(t1693 * t292, t294, t1733)
+            + (t1747 + math::sub_mul(t12 * t1748, t1708, t41)));
+    let t1750 = math::mul_add(t289, t136, t135 * t290);
+    let t1751 = math::mul_add(t295, t134, t133 * t296);
+    let t1752 = t1750 + math::sub_mul(t1693 * t203, t201, t1733)
+        + (t1750 + math::sub_mul(t12 * t1746, t1706, t41))
+        - (t1751 + math::mul_add(t1694, t292, t294 * t1734)
+            + (t1751 + math::mul_add(t1708, t36, t11 * t1748)));
     let t1753 = math::mul_add(
         chart[8],
         t1744,
         math::sub_mul(chart[2] * t1749, chart[5], t1752),
     );
-    let t1754 = math::mul_add(t1045, t272, t276 * t1061);
+    let t1754 = math::mul_add(t1045, t299, t303 * t1061);
     let t1755 = math::mul_add(
         chart[6],
         t1744,
         math::sub_mul(chart[0] * t1749, chart[3], t1752),
     );
     let t1756 = (-44.0) * t1755;
-    let t1757 = math::mul_add(t1048, t129, t133 * t1064);
-    let t1758 = math::mul_add(t1693, t23, t2 * t1733);
-    let t1759 = math::sub_mul(t1693 * t13, t1, t1733);
-    let t1760 = math::mul_add(t1694, t17, t3 * t1734)
-        + math::sub_mul(t4 * t1759, t1719, t10);
-    let t1761 = math::sub_mul(t1718 * t13, t1, t1758)
-        + math::sub_mul(t2 * t1760, t1720, t23);
-    let t1762 = math::sub_mul(t106 * t120, t119, t107);
-    let t1763 = math::mul_add(t1719, t17, t3 * t1759)
-        - math::sub_mul(t4 * t1734, t1694, t10);
-    let t1764 = math::mul_add(t126, t109, t108 * t125);
-    let t1765 = math::mul_add(t1718, t23, t2 * t1758)
-        + math::mul_add(t1720, t13, t1 * t1760);
-    let t1766 = t1762 + math::mul_add(t1694, t117, t118 * t1734)
-        + (t1762 + math::mul_add(t1725, t9, t6 * t1763))
-        - (t1764 + math::mul_add(t1693, t124, t122 * t1733)
-            + (t1764 + math::mul_add(t1723, t14, t7 * t1765)));
-    let t1767 = math::mul_add(t119, t109, t108 * t120);
-    let t1768 = math::sub_mul(t106 * t125, t126, t107);
-    let t1769 = math::sub_mul(t1693 * t117, t118, t1733) - t1767
-        + (math::sub_mul(t7 * t1763, t1725, t14) - t1767)
-        - (t1768 + math::sub_mul(t122 * t1734, t1694, t124)
-            + (t1768 + math::sub_mul(t1723 * t9, t6, t1765)));
+    let t1757 = math::mul_add(t1048, t156, t160 * t1064);
+    let t1758 = math::mul_add(t1693, t50, t14 * t1733);
+    let t1759 = math::sub_mul(t1693 * t40, t13, t1733);
+    let t1760 = math::mul_add(t1694, t44, t15 * t1734)
+        + math::sub_mul(t16 * t1759, t1719, t37);
+    let t1761 = math::sub_mul(t1718 * t40, t13, t1758)
+        + math::sub_mul(t14 * t1760, t1720, t50);
+    let t1762 = math::sub_mul(t133 * t147, t146, t134);
+    let t1763 = math::mul_add(t1719, t44, t15 * t1759)
+        - math::sub_mul(t16 * t1734, t1694, t37);
+    let t1764 = math::mul_add(t153, t136, t135 * t152);
+    let t1765 = math::mul_add(t1718, t50, t14 * t1758)
+        + math::mul_add(t1720, t40, t13 * t1760);
+    let t1766 = t1762 + math::mul_add(t1694, t144, t145 * t1734)
+        + (t1762 + math::mul_add(t1725, t36, t11 * t1763))
+        - (t1764 + math::mul_add(t1693, t151, t149 * t1733)
+            + (t1764 + math::mul_add(t1723, t41, t12 * t1765)));
+    let t1767 = math::mul_add(t146, t136, t135 * t147);
+    let t1768 = math::sub_mul(t133 * t152, t153, t134);
+    let t1769 = math::sub_mul(t1693 * t144, t145, t1733) - t1767
+        + (math::sub_mul(t12 * t1763, t1725, t41) - t1767)
+        - (t1768 + math::sub_mul(t149 * t1734, t1694, t151)
+            + (t1768 + math::sub_mul(t1723 * t36, t11, t1765)));
     let t1770 = math::mul_add(
         chart[8],
         t1761,
@@ -13769,45 +13861,45 @@ pub fn kernel_directional(
     );
     let t1772 = (-44.0) * t1771;
     let t1773 = math::sub_mul(chart[1] * t1695, chart[4], t1696);
-    let t1774 = t405 * t1037;
+    let t1774 = t432 * t1037;
     let t1775 = math::mul_add(
         chart[7],
         t1704,
         math::sub_mul(chart[1] * t1709, chart[4], t1712),
     );
-    let t1776 = t278 * t1045;
-    let t1777 = t135 * t1048;
+    let t1776 = t305 * t1045;
+    let t1777 = t162 * t1048;
     let t1778 = math::mul_add(
         chart[7],
         t1721,
         math::mul_add(chart[1], t1726, chart[4] * t1729),
     );
     let t1779 = math::sub_mul(chart[1] * t1735, chart[4], t1736);
-    let t1780 = math::mul_add(t1037, t404, t405 * t1072);
+    let t1780 = math::mul_add(t1037, t431, t432 * t1072);
     let t1781 = math::mul_add(
         chart[7],
         t1744,
         math::sub_mul(chart[1] * t1749, chart[4], t1752),
     );
-    let t1782 = math::mul_add(t1045, t277, t278 * t1061);
-    let t1783 = math::mul_add(t1048, t134, t135 * t1064);
+    let t1782 = math::mul_add(t1045, t304, t305 * t1061);
+    let t1783 = math::mul_add(t1048, t161, t162 * t1064);
     let t1784 = math::mul_add(
         chart[7],
         t1761,
         math::mul_add(chart[1], t1766, chart[4] * t1769),
     );
-    let t1785 = t407 * t1037;
-    let t1786 = t280 * t1045;
-    let t1787 = t137 * t1048;
-    let t1788 = math::mul_add(t1037, t406, t407 * t1072);
-    let t1789 = math::mul_add(t1045, t279, t280 * t1061);
-    let t1790 = math::mul_add(t1048, t136, t137 * t1064);
+    let t1785 = t434 * t1037;
+    let t1786 = t307 * t1045;
+    let t1787 = t164 * t1048;
+    let t1788 = math::mul_add(t1037, t433, t434 * t1072);
+    let t1789 = math::mul_add(t1045, t306, t307 * t1061);
+    let t1790 = math::mul_add(t1048, t163, t164 * t1064);
     let t1791 = math::mul_add(
         (-0.0893300734018831),
         t1697,
         math::mul_add((-0.08680752899466702), t1699, (-0.9922119687324148) * t1773),
     );
-    let t1792 = t1085 * t409;
+    let t1792 = t1085 * t436;
     let t1793 = math::mul_add(
         (-16.6230049197588),
         t1697,
@@ -13818,13 +13910,13 @@ pub fn kernel_directional(
         t1713,
         math::mul_add((-0.08680752899466702), t1715, (-0.9922119687324148) * t1775),
     );
-    let t1795 = t1091 * t282;
+    let t1795 = t1091 * t309;
     let t1796 = math::mul_add(
         (-16.6230049197588),
         t1713,
         math::mul_add(39.01881117952567, t1715, 11.713526151251845 * t1775),
     );
-    let t1797 = t1088 * t139;
+    let t1797 = t1088 * t166;
     let t1798 = math::mul_add(
         (-0.0893300734018831),
         t1730,
@@ -13835,19 +13927,19 @@ pub fn kernel_directional(
         t1730,
         math::mul_add(39.01881117952567, t1731, 11.713526151251845 * t1778),
     );
-    let t1800 = math::mul_add(t409, t1093, t1085 * t408);
+    let t1800 = math::mul_add(t436, t1093, t1085 * t435);
     let t1801 = math::mul_add(
         (-16.6230049197588),
         t1737,
         math::mul_add(39.01881117952567, t1739, 11.713526151251845 * t1779),
     );
-    let t1802 = math::mul_add(t282, t1097, t1091 * t281);
+    let t1802 = math::mul_add(t309, t1097, t1091 * t308);
     let t1803 = math::mul_add(
         (-16.6230049197588),
         t1753,
         math::mul_add(39.01881117952567, t1755, 11.713526151251845 * t1781),
     );
-    let t1804 = math::mul_add(t139, t1095, t1088 * t138);
+    let t1804 = math::mul_add(t166, t1095, t1088 * t165);
     let t1805 = math::mul_add(
         (-16.6230049197588),
         t1770,
@@ -13858,49 +13950,49 @@ pub fn kernel_directional(
         t1697,
         math::mul_add((-0.9038665743394196), t1699, 0.04073663273488348 * t1773),
     );
-    let t1807 = t1085 * t411;
+    let t1807 = t1085 * t438;
     let t1808 = math::mul_add(
         0.425870570179891,
         t1713,
         math::mul_add((-0.9038665743394196), t1715, 0.04073663273488348 * t1775),
     );
-    let t1809 = t1091 * t284;
-    let t1810 = t1088 * t141;
+    let t1809 = t1091 * t311;
+    let t1810 = t1088 * t168;
     let t1811 = math::mul_add(
         0.425870570179891,
         t1730,
         math::mul_add((-0.9038665743394196), t1731, 0.04073663273488348 * t1778),
     );
-    let t1812 = math::mul_add(t411, t1093, t1085 * t410);
-    let t1813 = math::mul_add(t284, t1097, t1091 * t283);
-    let t1814 = math::mul_add(t141, t1095, t1088 * t140);
+    let t1812 = math::mul_add(t438, t1093, t1085 * t437);
+    let t1813 = math::mul_add(t311, t1097, t1091 * t310);
+    let t1814 = math::mul_add(t168, t1095, t1088 * t167);
     let t1815 = math::mul_add(
         0.9003634796240176,
         t1697,
         math::mul_add(0.41891487047103276, t1699, (-0.11771123930011526) * t1773),
     );
-    let t1816 = t413 * t1085;
+    let t1816 = t440 * t1085;
     let t1817 = math::mul_add(
         0.9003634796240176,
         t1713,
         math::mul_add(0.41891487047103276, t1715, (-0.11771123930011526) * t1775),
     );
-    let t1818 = t286 * t1091;
-    let t1819 = t143 * t1088;
+    let t1818 = t313 * t1091;
+    let t1819 = t170 * t1088;
     let t1820 = math::mul_add(
         0.9003634796240176,
         t1730,
         math::mul_add(0.41891487047103276, t1731, (-0.11771123930011526) * t1778),
     );
-    let t1821 = math::mul_add(t1085, t412, t413 * t1093);
-    let t1822 = math::mul_add(t1091, t285, t286 * t1097);
-    let t1823 = math::mul_add(t1088, t142, t143 * t1095);
+    let t1821 = math::mul_add(t1085, t439, t440 * t1093);
+    let t1822 = math::mul_add(t1091, t312, t313 * t1097);
+    let t1823 = math::mul_add(t1088, t169, t170 * t1095);
     let t1824 = math::mul_add(
         (-0.986234434630257),
         t1773,
         (-0.16535307662555715) * t1697,
     );
-    let t1825 = t1106 * t415;
+    let t1825 = t1106 * t442;
     let t1826 = math::mul_add(
         (-19.021210156183656),
         t1697,
@@ -13911,13 +14003,13 @@ pub fn kernel_directional(
         t1775,
         (-0.16535307662555715) * t1713,
     );
-    let t1828 = t1112 * t288;
+    let t1828 = t1112 * t315;
     let t1829 = math::mul_add(
         (-19.021210156183656),
         t1713,
         math::mul_add(38.456829226812346, t1715, (-9.760360569034525) * t1775),
     );
-    let t1830 = t1109 * t145;
+    let t1830 = t1109 * t172;
     let t1831 = math::mul_add(
         (-0.986234434630257),
         t1778,
@@ -13928,19 +14020,19 @@ pub fn kernel_directional(
         t1730,
         math::mul_add(38.456829226812346, t1731, (-9.760360569034525) * t1778),
     );
-    let t1833 = math::mul_add(t415, t1114, t1106 * t414);
+    let t1833 = math::mul_add(t442, t1114, t1106 * t441);
     let t1834 = math::mul_add(
         (-19.021210156183656),
         t1737,
         math::mul_add(38.456829226812346, t1739, (-9.760360569034525) * t1779),
     );
-    let t1835 = math::mul_add(t288, t1118, t1112 * t287);
+    let t1835 = math::mul_add(t315, t1118, t1112 * t314);
     let t1836 = math::mul_add(
         (-19.021210156183656),
         t1753,
         math::mul_add(38.456829226812346, t1755, (-9.760360569034525) * t1781),
     );
-    let t1837 = math::mul_add(t145, t1116, t1109 * t144);
+    let t1837 = math::mul_add(t172, t1116, t1109 * t171);
     let t1838 = math::mul_add(
         (-19.021210156183656),
         t1770,
@@ -13951,49 +14043,49 @@ pub fn kernel_directional(
         t1697,
         math::mul_add((-0.9133389886985845), t1699, (-0.06733178330360207) * t1773),
     );
-    let t1840 = t1106 * t417;
+    let t1840 = t1106 * t444;
     let t1841 = math::mul_add(
         0.4015947244177938,
         t1713,
         math::mul_add((-0.9133389886985845), t1715, (-0.06733178330360207) * t1775),
     );
-    let t1842 = t1112 * t290;
-    let t1843 = t1109 * t147;
+    let t1842 = t1112 * t317;
+    let t1843 = t1109 * t174;
     let t1844 = math::mul_add(
         0.4015947244177938,
         t1730,
         math::mul_add((-0.9133389886985845), t1731, (-0.06733178330360207) * t1778),
     );
-    let t1845 = math::mul_add(t417, t1114, t1106 * t416);
-    let t1846 = math::mul_add(t290, t1118, t1112 * t289);
-    let t1847 = math::mul_add(t147, t1116, t1109 * t146);
+    let t1845 = math::mul_add(t444, t1114, t1106 * t443);
+    let t1846 = math::mul_add(t317, t1118, t1112 * t316);
+    let t1847 = math::mul_add(t174, t1116, t1109 * t173);
     let t1848 = math::mul_add(
         0.900766361144919,
         t1697,
         math::mul_add(0.4072000635106128, t1699, (-0.1510234117833859) * t1773),
     );
-    let t1849 = t419 * t1106;
+    let t1849 = t446 * t1106;
     let t1850 = math::mul_add(
         0.900766361144919,
         t1713,
         math::mul_add(0.4072000635106128, t1715, (-0.1510234117833859) * t1775),
     );
-    let t1851 = t292 * t1112;
-    let t1852 = t149 * t1109;
+    let t1851 = t319 * t1112;
+    let t1852 = t176 * t1109;
     let t1853 = math::mul_add(
         0.900766361144919,
         t1730,
         math::mul_add(0.4072000635106128, t1731, (-0.1510234117833859) * t1778),
     );
-    let t1854 = math::mul_add(t1106, t418, t419 * t1114);
-    let t1855 = math::mul_add(t1112, t291, t292 * t1118);
-    let t1856 = math::mul_add(t1109, t148, t149 * t1116);
+    let t1854 = math::mul_add(t1106, t445, t446 * t1114);
+    let t1855 = math::mul_add(t1112, t318, t319 * t1118);
+    let t1856 = math::mul_add(t1109, t175, t176 * t1116);
     let t1857 = math::mul_add(
         0.18681771842270464,
         t1697,
         math::mul_add(0.08562155564165215, t1699, (-0.9786562671810969) * t1773),
     );
-    let t1858 = t1127 * t421;
+    let t1858 = t1127 * t448;
     let t1859 = math::mul_add(
         (-10.6184472312207),
         t1697,
@@ -14004,13 +14096,13 @@ pub fn kernel_directional(
         t1713,
         math::mul_add(0.08562155564165215, t1715, (-0.9786562671810969) * t1775),
     );
-    let t1861 = t1133 * t294;
+    let t1861 = t1133 * t321;
     let t1862 = math::mul_add(
         (-10.6184472312207),
         t1713,
         math::mul_add(37.34817844052871, t1715, (-20.697455530473984) * t1775),
     );
-    let t1863 = t1130 * t151;
+    let t1863 = t1130 * t178;
     let t1864 = math::mul_add(
         0.18681771842270464,
         t1730,
@@ -14021,19 +14113,19 @@ pub fn kernel_directional(
         t1730,
         math::mul_add(37.34817844052871, t1731, (-20.697455530473984) * t1778),
     );
-    let t1866 = math::mul_add(t421, t1135, t1127 * t420);
+    let t1866 = math::mul_add(t448, t1135, t1127 * t447);
     let t1867 = math::mul_add(
         (-10.6184472312207),
         t1737,
         math::mul_add(37.34817844052871, t1739, (-20.697455530473984) * t1779),
     );
-    let t1868 = math::mul_add(t294, t1139, t1133 * t293);
+    let t1868 = math::mul_add(t321, t1139, t1133 * t320);
     let t1869 = math::mul_add(
         (-10.6184472312207),
         t1753,
         math::mul_add(37.34817844052871, t1755, (-20.697455530473984) * t1781),
     );
-    let t1870 = math::mul_add(t151, t1137, t1130 * t150);
+    let t1870 = math::mul_add(t178, t1137, t1130 * t177);
     let t1871 = math::mul_add(
         (-10.6184472312207),
         t1770,
@@ -14044,98 +14136,98 @@ pub fn kernel_directional(
         t1697,
         math::mul_add(0.37124981964090104, t1699, 0.20534125601139 * t1773),
     );
-    let t1873 = t423 * t1127;
+    let t1873 = t450 * t1127;
     let t1874 = math::mul_add(
         0.9055432292255644,
         t1713,
         math::mul_add(0.37124981964090104, t1715, 0.20534125601139 * t1775),
     );
-    let t1875 = t296 * t1133;
-    let t1876 = t153 * t1130;
+    let t1875 = t323 * t1133;
+    let t1876 = t180 * t1130;
     let t1877 = math::mul_add(
         0.9055432292255644,
         t1730,
         math::mul_add(0.37124981964090104, t1731, 0.20534125601139 * t1778),
     );
-    let t1878 = math::mul_add(t1127, t422, t423 * t1135);
-    let t1879 = math::mul_add(t1133, t295, t296 * t1139);
-    let t1880 = math::mul_add(t1130, t152, t153 * t1137);
+    let t1878 = math::mul_add(t1127, t449, t450 * t1135);
+    let t1879 = math::mul_add(t1133, t322, t323 * t1139);
+    let t1880 = math::mul_add(t1130, t179, t180 * t1137);
     let t1881 = math::mul_add(
         0.3809076004585256,
         t1697,
         math::mul_add((-0.9245769414311076), t1699, (-0.008177975716904276) * t1773),
     );
-    let t1882 = t1127 * t425;
+    let t1882 = t1127 * t452;
     let t1883 = math::mul_add(
         0.3809076004585256,
         t1713,
         math::mul_add((-0.9245769414311076), t1715, (-0.008177975716904276) * t1775),
     );
-    let t1884 = t1133 * t298;
-    let t1885 = t1130 * t155;
+    let t1884 = t1133 * t325;
+    let t1885 = t1130 * t182;
     let t1886 = math::mul_add(
         0.3809076004585256,
         t1730,
         math::mul_add((-0.9245769414311076), t1731, (-0.008177975716904276) * t1778),
     );
-    let t1887 = math::mul_add(t425, t1135, t1127 * t424);
-    let t1888 = math::mul_add(t298, t1139, t1133 * t297);
-    let t1889 = math::mul_add(t155, t1137, t1130 * t154);
+    let t1887 = math::mul_add(t452, t1135, t1127 * t451);
+    let t1888 = math::mul_add(t325, t1139, t1133 * t324);
+    let t1889 = math::mul_add(t182, t1137, t1130 * t181);
     let t1890 = -(math::mul_add(
-        math::mul_sub(t453, t1697, t1698) - math::add_mul(t1698, t459, t1700)
-            + (math::mul_sub(t469, t1713, t1714) - math::add_mul(t1714, t475, t1716)
-                - (math::sub_mul(t1717, t485, t1730)
-                    + math::sub_mul(t1717, t489, t1732))),
+        math::mul_sub(t480, t1697, t1698) - math::add_mul(t1698, t486, t1700)
+            + (math::mul_sub(t496, t1713, t1714) - math::add_mul(t1714, t502, t1716)
+                - (math::sub_mul(t1717, t512, t1730)
+                    + math::sub_mul(t1717, t516, t1732))),
         v_d[17],
         phi_d[17]
-            * (math::sub_mul(t453 * t1737, t1697, t495) - t1738
-                - (t1738 + math::mul_add(t1700, t434, t459 * t1740))
-                + (math::sub_mul(t469 * t1753, t1713, t503) - t1754
-                    - (t1754 + math::mul_add(t1716, t306, t475 * t1756))
-                    - (t1757 - math::mul_add(t1730, t510, t485 * t1770)
-                        + (t1757 - math::mul_add(t1732, t161, t489 * t1772))))),
+            * (math::sub_mul(t480 * t1737, t1697, t522) - t1738
+                - (t1738 + math::mul_add(t1700, t461, t486 * t1740))
+                + (math::sub_mul(t496 * t1753, t1713, t530) - t1754
+                    - (t1754 + math::mul_add(t1716, t333, t502 * t1756))
+                    - (t1757 - math::mul_add(t1730, t537, t512 * t1770)
+                        + (t1757 - math::mul_add(t1732, t188, t516 * t1772))))),
     )
         + (math::mul_add(
-            math::mul_sub(t453, t1773, t1774) - math::add_mul(t1774, t518, t1700)
-                + (math::mul_sub(t469, t1775, t1776) - math::add_mul(t1776, t521, t1716)
-                    - (math::sub_mul(t1777, t485, t1778)
-                        + math::sub_mul(t1777, t524, t1732))),
+            math::mul_sub(t480, t1773, t1774) - math::add_mul(t1774, t545, t1700)
+                + (math::mul_sub(t496, t1775, t1776) - math::add_mul(t1776, t548, t1716)
+                    - (math::sub_mul(t1777, t512, t1778)
+                        + math::sub_mul(t1777, t551, t1732))),
             v_d[16],
             phi_d[16]
-                * (math::sub_mul(t453 * t1779, t1773, t495) - t1780
-                    - (t1780 + math::mul_add(t1700, t436, t518 * t1740))
-                    + (math::sub_mul(t469 * t1781, t1775, t503) - t1782
-                        - (t1782 + math::mul_add(t1716, t308, t521 * t1756))
-                        - (t1783 - math::mul_add(t1778, t510, t485 * t1784)
-                            + (t1783 - math::mul_add(t1732, t163, t524 * t1772))))),
+                * (math::sub_mul(t480 * t1779, t1773, t522) - t1780
+                    - (t1780 + math::mul_add(t1700, t463, t545 * t1740))
+                    + (math::sub_mul(t496 * t1781, t1775, t530) - t1782
+                        - (t1782 + math::mul_add(t1716, t335, t548 * t1756))
+                        - (t1783 - math::mul_add(t1778, t537, t512 * t1784)
+                            + (t1783 - math::mul_add(t1732, t190, t551 * t1772))))),
         )
             + (math::mul_add(
-                math::mul_sub(t453, t1699, t1785) - math::add_mul(t1785, t452, t1700)
-                    + (math::mul_sub(t469, t1715, t1786)
-                        - math::add_mul(t1786, t468, t1716)
-                        - (math::sub_mul(t1787, t485, t1731)
-                            + math::sub_mul(t1787, t484, t1732))),
+                math::mul_sub(t480, t1699, t1785) - math::add_mul(t1785, t479, t1700)
+                    + (math::mul_sub(t496, t1715, t1786)
+                        - math::add_mul(t1786, t495, t1716)
+                        - (math::sub_mul(t1787, t512, t1731)
+                            + math::sub_mul(t1787, t511, t1732))),
                 v_d[15],
                 phi_d[15]
-                    * (math::sub_mul(t453 * t1739, t1699, t495) - t1788
-                        - (t1788 + math::mul_add(t1700, t435, t452 * t1740))
-                        + (math::sub_mul(t469 * t1755, t1715, t503) - t1789
-                            - (t1789 + math::mul_add(t1716, t307, t468 * t1756))
-                            - (t1790 - math::mul_add(t1731, t510, t485 * t1771)
-                                + (t1790 - math::mul_add(t1732, t162, t484 * t1772))))),
+                    * (math::sub_mul(t480 * t1739, t1699, t522) - t1788
+                        - (t1788 + math::mul_add(t1700, t462, t479 * t1740))
+                        + (math::sub_mul(t496 * t1755, t1715, t530) - t1789
+                            - (t1789 + math::mul_add(t1716, t334, t495 * t1756))
+                            - (t1790 - math::mul_add(t1731, t537, t512 * t1771)
+                                + (t1790 - math::mul_add(t1732, t189, t511 * t1772))))),
             )
                 + (math::mul_add(
-                    math::mul_sub(t555, t1791, t1792) - math::add_mul(t1792, t559, t1793)
-                        + (math::mul_sub(t589, t1794, t1795)
-                            - math::add_mul(t1795, t593, t1796)
-                            - (math::add_mul(t1797, t572, t1798)
-                                + math::sub_mul(t1797, t576, t1799))),
+                    math::mul_sub(t573, t1791, t1792) - math::add_mul(t1792, t577, t1793)
+                        + (math::mul_sub(t607, t1794, t1795)
+                            - math::add_mul(t1795, t611, t1796)
+                            - (math::add_mul(t1797, t590, t1798)
+                                + math::sub_mul(t1797, t594, t1799))),
                     v_d[14],
                     phi_d[14]
                         * (math::mul_add(
                             t1791,
-                            t609,
-                            t555
+                            t627,
+                            t573
                                 * math::mul_add(
                                     (-0.0893300734018831),
                                     t1737,
@@ -14145,11 +14237,11 @@ pub fn kernel_directional(
                                         (-0.9922119687324148) * t1779,
                                     ),
                                 ),
-                        ) - t1800 - (t1800 + math::mul_add(t1793, t445, t559 * t1801))
+                        ) - t1800 - (t1800 + math::mul_add(t1793, t472, t577 * t1801))
                             + (math::mul_add(
                                 t1794,
-                                t638,
-                                t589
+                                t656,
+                                t607
                                     * math::mul_add(
                                         (-0.0893300734018831),
                                         t1753,
@@ -14160,12 +14252,12 @@ pub fn kernel_directional(
                                         ),
                                     ),
                             ) - t1802
-                                - (t1802 + math::mul_add(t1796, t317, t593 * t1803))
+                                - (t1802 + math::mul_add(t1796, t344, t611 * t1803))
                                 - (t1804
                                     + math::mul_add(
                                         t1798,
-                                        t624,
-                                        t572
+                                        t642,
+                                        t590
                                             * math::mul_add(
                                                 (-0.0893300734018831),
                                                 t1770,
@@ -14175,21 +14267,21 @@ pub fn kernel_directional(
                                                     (-0.9922119687324148) * t1784,
                                                 ),
                                             ),
-                                    ) + (t1804 - math::mul_add(t1799, t172, t576 * t1805))))),
+                                    ) + (t1804 - math::mul_add(t1799, t199, t594 * t1805))))),
                 )
                     + (math::mul_add(
-                        math::mul_sub(t555, t1806, t1807)
-                            - math::add_mul(t1807, t644, t1793)
-                            + (math::mul_sub(t589, t1808, t1809)
-                                - math::add_mul(t1809, t650, t1796)
-                                - (math::add_mul(t1810, t572, t1811)
-                                    + math::sub_mul(t1810, t647, t1799))),
+                        math::mul_sub(t573, t1806, t1807)
+                            - math::add_mul(t1807, t662, t1793)
+                            + (math::mul_sub(t607, t1808, t1809)
+                                - math::add_mul(t1809, t668, t1796)
+                                - (math::add_mul(t1810, t590, t1811)
+                                    + math::sub_mul(t1810, t665, t1799))),
                         v_d[13],
                         phi_d[13]
                             * (math::mul_add(
                                 t1806,
-                                t609,
-                                t555
+                                t627,
+                                t573
                                     * math::mul_add(
                                         0.425870570179891,
                                         t1737,
@@ -14200,11 +14292,11 @@ pub fn kernel_directional(
                                         ),
                                     ),
                             ) - t1812
-                                - (t1812 + math::mul_add(t1793, t444, t644 * t1801))
+                                - (t1812 + math::mul_add(t1793, t471, t662 * t1801))
                                 + (math::mul_add(
                                     t1808,
-                                    t638,
-                                    t589
+                                    t656,
+                                    t607
                                         * math::mul_add(
                                             0.425870570179891,
                                             t1753,
@@ -14215,12 +14307,12 @@ pub fn kernel_directional(
                                             ),
                                         ),
                                 ) - t1813
-                                    - (t1813 + math::mul_add(t1796, t316, t650 * t1803))
+                                    - (t1813 + math::mul_add(t1796, t343, t668 * t1803))
                                     - (t1814
                                         + math::mul_add(
                                             t1811,
-                                            t624,
-                                            t572
+                                            t642,
+                                            t590
                                                 * math::mul_add(
                                                     0.425870570179891,
                                                     t1770,
@@ -14230,21 +14322,21 @@ pub fn kernel_directional(
                                                         0.04073663273488348 * t1784,
                                                     ),
                                                 ),
-                                        ) + (t1814 - math::mul_add(t1799, t171, t647 * t1805))))),
+                                        ) + (t1814 - math::mul_add(t1799, t198, t665 * t1805))))),
                     )
                         + (math::mul_add(
-                            math::mul_sub(t555, t1815, t1816)
-                                - math::add_mul(t1816, t656, t1793)
-                                + (math::mul_sub(t589, t1817, t1818)
-                                    - math::add_mul(t1818, t662, t1796)
-                                    - (math::add_mul(t1819, t572, t1820)
-                                        + math::sub_mul(t1819, t659, t1799))),
+                            math::mul_sub(t573, t1815, t1816)
+                                - math::add_mul(t1816, t674, t1793)
+                                + (math::mul_sub(t607, t1817, t1818)
+                                    - math::add_mul(t1818, t680, t1796)
+                                    - (math::add_mul(t1819, t590, t1820)
+                                        + math::sub_mul(t1819, t677, t1799))),
                             v_d[12],
                             phi_d[12]
                                 * (math::mul_add(
                                     t1815,
-                                    t609,
-                                    t555
+                                    t627,
+                                    t573
                                         * math::mul_add(
                                             0.9003634796240176,
                                             t1737,
@@ -14255,11 +14347,11 @@ pub fn kernel_directional(
                                             ),
                                         ),
                                 ) - t1821
-                                    - (t1821 + math::mul_add(t1793, t443, t656 * t1801))
+                                    - (t1821 + math::mul_add(t1793, t470, t674 * t1801))
                                     + (math::mul_add(
                                         t1817,
-                                        t638,
-                                        t589
+                                        t656,
+                                        t607
                                             * math::mul_add(
                                                 0.9003634796240176,
                                                 t1753,
@@ -14270,12 +14362,12 @@ pub fn kernel_directional(
                                                 ),
                                             ),
                                     ) - t1822
-                                        - (t1822 + math::mul_add(t1796, t315, t662 * t1803))
+                                        - (t1822 + math::mul_add(t1796, t342, t680 * t1803))
                                         - (t1823
                                             + math::mul_add(
                                                 t1820,
-                                                t624,
-                                                t572
+                                                t642,
+                                                t590
                                                     * math::mul_add(
                                                         0.9003634796240176,
                                                         t1770,
@@ -14285,64 +14377,64 @@ pub fn kernel_directional(
                                                             (-0.11771123930011526) * t1784,
                                                         ),
                                                     ),
-                                            ) + (t1823 - math::mul_add(t1799, t170, t659 * t1805))))),
+                                            ) + (t1823 - math::mul_add(t1799, t197, t677 * t1805))))),
                         )
                             + (math::mul_add(
-                                math::mul_sub(t684, t1824, t1825)
-                                    - math::add_mul(t1825, t688, t1826)
-                                    + (math::mul_sub(t713, t1827, t1828)
-                                        - math::add_mul(t1828, t717, t1829)
-                                        - (math::add_mul(t1830, t696, t1831)
-                                            + math::sub_mul(t1830, t700, t1832))),
+                                math::mul_sub(t693, t1824, t1825)
+                                    - math::add_mul(t1825, t697, t1826)
+                                    + (math::mul_sub(t722, t1827, t1828)
+                                        - math::add_mul(t1828, t726, t1829)
+                                        - (math::add_mul(t1830, t705, t1831)
+                                            + math::sub_mul(t1830, t709, t1832))),
                                 v_d[11],
                                 phi_d[11]
                                     * (math::mul_add(
                                         t1824,
-                                        t733,
-                                        t684
+                                        t742,
+                                        t693
                                             * math::mul_add(
                                                 (-0.986234434630257),
                                                 t1779,
                                                 (-0.16535307662555715) * t1737,
                                             ),
                                     ) - t1833
-                                        - (t1833 + math::mul_add(t1826, t442, t688 * t1834))
+                                        - (t1833 + math::mul_add(t1826, t469, t697 * t1834))
                                         + (math::mul_add(
                                             t1827,
-                                            t758,
-                                            t713
+                                            t767,
+                                            t722
                                                 * math::mul_add(
                                                     (-0.986234434630257),
                                                     t1781,
                                                     (-0.16535307662555715) * t1753,
                                                 ),
                                         ) - t1835
-                                            - (t1835 + math::mul_add(t1829, t314, t717 * t1836))
+                                            - (t1835 + math::mul_add(t1829, t341, t726 * t1836))
                                             - (t1837
                                                 + math::mul_add(
                                                     t1831,
-                                                    t742,
-                                                    t696
+                                                    t751,
+                                                    t705
                                                         * math::mul_add(
                                                             (-0.986234434630257),
                                                             t1784,
                                                             (-0.16535307662555715) * t1770,
                                                         ),
-                                                ) + (t1837 - math::mul_add(t1832, t169, t700 * t1838))))),
+                                                ) + (t1837 - math::mul_add(t1832, t196, t709 * t1838))))),
                             )
                                 + (math::mul_add(
-                                    math::mul_sub(t684, t1839, t1840)
-                                        - math::add_mul(t1840, t764, t1826)
-                                        + (math::mul_sub(t713, t1841, t1842)
-                                            - math::add_mul(t1842, t770, t1829)
-                                            - (math::add_mul(t1843, t696, t1844)
-                                                + math::sub_mul(t1843, t767, t1832))),
+                                    math::mul_sub(t693, t1839, t1840)
+                                        - math::add_mul(t1840, t773, t1826)
+                                        + (math::mul_sub(t722, t1841, t1842)
+                                            - math::add_mul(t1842, t779, t1829)
+                                            - (math::add_mul(t1843, t705, t1844)
+                                                + math::sub_mul(t1843, t776, t1832))),
                                     v_d[10],
                                     phi_d[10]
                                         * (math::mul_add(
                                             t1839,
-                                            t733,
-                                            t684
+                                            t742,
+                                            t693
                                                 * math::mul_add(
                                                     0.4015947244177938,
                                                     t1737,
@@ -14353,11 +14445,11 @@ pub fn kernel_directional(
                                                     ),
                                                 ),
                                         ) - t1845
-                                            - (t1845 + math::mul_add(t1826, t441, t764 * t1834))
+                                            - (t1845 + math::mul_add(t1826, t468, t773 * t1834))
                                             + (math::mul_add(
                                                 t1841,
-                                                t758,
-                                                t713
+                                                t767,
+                                                t722
                                                     * math::mul_add(
                                                         0.4015947244177938,
                                                         t1753,
@@ -14368,12 +14460,12 @@ pub fn kernel_directional(
                                                         ),
                                                     ),
                                             ) - t1846
-                                                - (t1846 + math::mul_add(t1829, t313, t770 * t1836))
+                                                - (t1846 + math::mul_add(t1829, t340, t779 * t1836))
                                                 - (t1847
                                                     + math::mul_add(
                                                         t1844,
-                                                        t742,
-                                                        t696
+                                                        t751,
+                                                        t705
                                                             * math::mul_add(
                                                                 0.4015947244177938,
                                                                 t1770,
@@ -14383,21 +14475,21 @@ pub fn kernel_directional(
                                                                     (-0.06733178330360207) * t1784,
                                                                 ),
                                                             ),
-                                                    ) + (t1847 - math::mul_add(t1832, t168, t767 * t1838))))),
+                                                    ) + (t1847 - math::mul_add(t1832, t195, t776 * t1838))))),
                                 )
                                     + (math::mul_add(
-                                        math::mul_sub(t684, t1848, t1849)
-                                            - math::add_mul(t1849, t776, t1826)
-                                            + (math::mul_sub(t713, t1850, t1851)
-                                                - math::add_mul(t1851, t782, t1829)
-                                                - (math::add_mul(t1852, t696, t1853)
-                                                    + math::sub_mul(t1852, t779, t1832))),
+                                        math::mul_sub(t693, t1848, t1849)
+                                            - math::add_mul(t1849, t785, t1826)
+                                            + (math::mul_sub(t722, t1850, t1851)
+                                                - math::add_mul(t1851, t791, t1829)
+                                                - (math::add_mul(t1852, t705, t1853)
+                                                    + math::sub_mul(t1852, t788, t1832))),
                                         v_d[9],
                                         phi_d[9]
                                             * (math::mul_add(
                                                 t1848,
-                                                t733,
-                                                t684
+                                                t742,
+                                                t693
                                                     * math::mul_add(
                                                         0.900766361144919,
                                                         t1737,
@@ -14408,11 +14500,11 @@ pub fn kernel_directional(
                                                         ),
                                                     ),
                                             ) - t1854
-                                                - (t1854 + math::mul_add(t1826, t440, t776 * t1834))
+                                                - (t1854 + math::mul_add(t1826, t467, t785 * t1834))
                                                 + (math::mul_add(
                                                     t1850,
-                                                    t758,
-                                                    t713
+                                                    t767,
+                                                    t722
                                                         * math::mul_add(
                                                             0.900766361144919,
                                                             t1753,
@@ -14423,12 +14515,12 @@ pub fn kernel_directional(
                                                             ),
                                                         ),
                                                 ) - t1855
-                                                    - (t1855 + math::mul_add(t1829, t312, t782 * t1836))
+                                                    - (t1855 + math::mul_add(t1829, t339, t791 * t1836))
                                                     - (t1856
                                                         + math::mul_add(
                                                             t1853,
-                                                            t742,
-                                                            t696
+                                                            t751,
+                                                            t705
                                                                 * math::mul_add(
                                                                     0.900766361144919,
                                                                     t1770,
@@ -14438,7 +14530,7 @@ pub fn kernel_directional(
                                                                         (-0.1510234117833859) * t1784,
                                                                     ),
                                                                 ),
-                                                        ) + (t1856 - math::mul_add(t1832, t167, t779 * t1838))))),
+                                                        ) + (t1856 - math::mul_add(t1832, t194, t788 * t1838))))),
                                     )
                                         + (math::mul_add(
                                             math::mul_sub(t804, t1857, t1858)
@@ -14463,7 +14555,7 @@ pub fn kernel_directional(
                                                             ),
                                                         ),
                                                 ) - t1866
-                                                    - (t1866 + math::mul_add(t1859, t439, t808 * t1867))
+                                                    - (t1866 + math::mul_add(t1859, t466, t808 * t1867))
                                                     + (math::mul_add(
                                                         t1860,
                                                         t887,
@@ -14478,7 +14570,7 @@ pub fn kernel_directional(
                                                                 ),
                                                             ),
                                                     ) - t1868
-                                                        - (t1868 + math::mul_add(t1862, t311, t842 * t1869))
+                                                        - (t1868 + math::mul_add(t1862, t338, t842 * t1869))
                                                         - (t1870
                                                             + math::mul_add(
                                                                 t1864,
@@ -14493,7 +14585,7 @@ pub fn kernel_directional(
                                                                             (-0.9786562671810969) * t1784,
                                                                         ),
                                                                     ),
-                                                            ) + (t1870 - math::mul_add(t1865, t166, t825 * t1871))))),
+                                                            ) + (t1870 - math::mul_add(t1865, t193, t825 * t1871))))),
                                         )
                                             + (math::mul_add(
                                                 math::mul_sub(t804, t1872, t1873)
@@ -14518,7 +14610,7 @@ pub fn kernel_directional(
                                                                 ),
                                                             ),
                                                     ) - t1878
-                                                        - (t1878 + math::mul_add(t1859, t437, t893 * t1867))
+                                                        - (t1878 + math::mul_add(t1859, t464, t893 * t1867))
                                                         + (math::mul_add(
                                                             t1874,
                                                             t887,
@@ -14533,7 +14625,7 @@ pub fn kernel_directional(
                                                                     ),
                                                                 ),
                                                         ) - t1879
-                                                            - (t1879 + math::mul_add(t1862, t309, t899 * t1869))
+                                                            - (t1879 + math::mul_add(t1862, t336, t899 * t1869))
                                                             - (t1880
                                                                 + math::mul_add(
                                                                     t1877,
@@ -14548,7 +14640,7 @@ pub fn kernel_directional(
                                                                                 0.20534125601139 * t1784,
                                                                             ),
                                                                         ),
-                                                                ) + (t1880 - math::mul_add(t1865, t164, t896 * t1871))))),
+                                                                ) + (t1880 - math::mul_add(t1865, t191, t896 * t1871))))),
                                             )
                                                 + math::mul_add(
                                                     math::mul_sub(t804, t1881, t1882)
@@ -14573,7 +14665,7 @@ pub fn kernel_directional(
                                                                     ),
                                                                 ),
                                                         ) - t1887
-                                                            - (t1887 + math::mul_add(t1859, t438, t905 * t1867))
+                                                            - (t1887 + math::mul_add(t1859, t465, t905 * t1867))
                                                             + (math::mul_add(
                                                                 t1883,
                                                                 t887,
@@ -14588,7 +14680,7 @@ pub fn kernel_directional(
                                                                         ),
                                                                     ),
                                                             ) - t1888
-                                                                - (t1888 + math::mul_add(t1862, t310, t911 * t1869))
+                                                                - (t1888 + math::mul_add(t1862, t337, t911 * t1869))
                                                                 - (t1889
                                                                     + math::mul_add(
                                                                         t1886,
@@ -14603,468 +14695,468 @@ pub fn kernel_directional(
                                                                                     (-0.008177975716904276) * t1784,
                                                                                 ),
                                                                             ),
-                                                                    ) + (t1889 - math::mul_add(t1865, t165, t908 * t1871))))),
+                                                                    ) + (t1889 - math::mul_add(t1865, t192, t908 * t1871))))),
                                                 ))))))))))));
     djd[190] = t1890;
-    let t1891 = math::mul_add(t423, t858, t804 * t422)
-        - math::mul_add(t1127, t437, t893 * t1135)
-        + (math::mul_add(t153, t873, t821 * t152)
-            - math::mul_add(t1130, t164, t896 * t1137)
-            + (math::mul_add(t296, t887, t838 * t295)
-                - math::mul_add(t1133, t309, t899 * t1139)));
+    let t1891 = math::mul_add(t450, t858, t804 * t449)
+        - math::mul_add(t1127, t464, t893 * t1135)
+        + (math::mul_add(t180, t873, t821 * t179)
+            - math::mul_add(t1130, t191, t896 * t1137)
+            + (math::mul_add(t323, t887, t838 * t322)
+                - math::mul_add(t1133, t336, t899 * t1139)));
     let t1892 = -t1891;
     djd[227] = t1892;
-    let t1893 = math::mul_add(t425, t858, t804 * t424)
-        - math::mul_add(t1127, t438, t905 * t1135)
-        + (math::mul_add(t155, t873, t821 * t154)
-            - math::mul_add(t1130, t165, t908 * t1137)
-            + (math::mul_add(t298, t887, t838 * t297)
-                - math::mul_add(t1133, t310, t911 * t1139)));
+    let t1893 = math::mul_add(t452, t858, t804 * t451)
+        - math::mul_add(t1127, t465, t905 * t1135)
+        + (math::mul_add(t182, t873, t821 * t181)
+            - math::mul_add(t1130, t192, t908 * t1137)
+            + (math::mul_add(t325, t887, t838 * t324)
+                - math::mul_add(t1133, t337, t911 * t1139)));
     let t1894 = -t1893;
     djd[264] = t1894;
-    let t1895 = math::mul_add(t421, t858, t804 * t420)
-        - math::mul_add(t1127, t439, t808 * t1135)
-        + (math::mul_add(t151, t873, t821 * t150)
-            - math::mul_add(t1130, t166, t825 * t1137)
-            + (math::mul_add(t294, t887, t838 * t293)
-                - math::mul_add(t1133, t311, t842 * t1139)));
+    let t1895 = math::mul_add(t448, t858, t804 * t447)
+        - math::mul_add(t1127, t466, t808 * t1135)
+        + (math::mul_add(t178, t873, t821 * t177)
+            - math::mul_add(t1130, t193, t825 * t1137)
+            + (math::mul_add(t321, t887, t838 * t320)
+                - math::mul_add(t1133, t338, t842 * t1139)));
     let t1896 = -t1895;
     djd[301] = t1896;
-    let t1897 = math::mul_add(t419, t733, t684 * t418)
-        - math::mul_add(t1106, t440, t776 * t1114)
-        + (math::mul_add(t149, t742, t696 * t148)
-            - math::mul_add(t1109, t167, t779 * t1116)
-            + (math::mul_add(t292, t758, t713 * t291)
-                - math::mul_add(t1112, t312, t782 * t1118)));
+    let t1897 = math::mul_add(t446, t742, t693 * t445)
+        - math::mul_add(t1106, t467, t785 * t1114)
+        + (math::mul_add(t176, t751, t705 * t175)
+            - math::mul_add(t1109, t194, t788 * t1116)
+            + (math::mul_add(t319, t767, t722 * t318)
+                - math::mul_add(t1112, t339, t791 * t1118)));
     let t1898 = -t1897;
     djd[338] = t1898;
-    let t1899 = math::mul_add(t417, t733, t684 * t416)
-        - math::mul_add(t1106, t441, t764 * t1114)
-        + (math::mul_add(t147, t742, t696 * t146)
-            - math::mul_add(t1109, t168, t767 * t1116)
-            + (math::mul_add(t290, t758, t713 * t289)
-                - math::mul_add(t1112, t313, t770 * t1118)));
+    let t1899 = math::mul_add(t444, t742, t693 * t443)
+        - math::mul_add(t1106, t468, t773 * t1114)
+        + (math::mul_add(t174, t751, t705 * t173)
+            - math::mul_add(t1109, t195, t776 * t1116)
+            + (math::mul_add(t317, t767, t722 * t316)
+                - math::mul_add(t1112, t340, t779 * t1118)));
     let t1900 = -t1899;
     djd[375] = t1900;
-    let t1901 = math::mul_add(t415, t733, t684 * t414)
-        - math::mul_add(t1106, t442, t688 * t1114)
-        + (math::mul_add(t145, t742, t696 * t144)
-            - math::mul_add(t1109, t169, t700 * t1116)
-            + (math::mul_add(t288, t758, t713 * t287)
-                - math::mul_add(t1112, t314, t717 * t1118)));
+    let t1901 = math::mul_add(t442, t742, t693 * t441)
+        - math::mul_add(t1106, t469, t697 * t1114)
+        + (math::mul_add(t172, t751, t705 * t171)
+            - math::mul_add(t1109, t196, t709 * t1116)
+            + (math::mul_add(t315, t767, t722 * t314)
+                - math::mul_add(t1112, t341, t726 * t1118)));
     let t1902 = -t1901;
     djd[412] = t1902;
-    let t1903 = math::mul_add(t413, t609, t555 * t412)
-        - math::mul_add(t1085, t443, t656 * t1093)
-        + (math::mul_add(t143, t624, t572 * t142)
-            - math::mul_add(t1088, t170, t659 * t1095)
-            + (math::mul_add(t286, t638, t589 * t285)
-                - math::mul_add(t1091, t315, t662 * t1097)));
+    let t1903 = math::mul_add(t440, t627, t573 * t439)
+        - math::mul_add(t1085, t470, t674 * t1093)
+        + (math::mul_add(t170, t642, t590 * t169)
+            - math::mul_add(t1088, t197, t677 * t1095)
+            + (math::mul_add(t313, t656, t607 * t312)
+                - math::mul_add(t1091, t342, t680 * t1097)));
     let t1904 = -t1903;
     djd[449] = t1904;
-    let t1905 = math::mul_add(t411, t609, t555 * t410)
-        - math::mul_add(t1085, t444, t644 * t1093)
-        + (math::mul_add(t141, t624, t572 * t140)
-            - math::mul_add(t1088, t171, t647 * t1095)
-            + (math::mul_add(t284, t638, t589 * t283)
-                - math::mul_add(t1091, t316, t650 * t1097)));
+    let t1905 = math::mul_add(t438, t627, t573 * t437)
+        - math::mul_add(t1085, t471, t662 * t1093)
+        + (math::mul_add(t168, t642, t590 * t167)
+            - math::mul_add(t1088, t198, t665 * t1095)
+            + (math::mul_add(t311, t656, t607 * t310)
+                - math::mul_add(t1091, t343, t668 * t1097)));
     let t1906 = -t1905;
     djd[486] = t1906;
-    let t1907 = math::mul_add(t409, t609, t555 * t408)
-        - math::mul_add(t1085, t445, t559 * t1093)
-        + (math::mul_add(t139, t624, t572 * t138)
-            - math::mul_add(t1088, t172, t576 * t1095)
-            + (math::mul_add(t282, t638, t589 * t281)
-                - math::mul_add(t1091, t317, t593 * t1097)));
+    let t1907 = math::mul_add(t436, t627, t573 * t435)
+        - math::mul_add(t1085, t472, t577 * t1093)
+        + (math::mul_add(t166, t642, t590 * t165)
+            - math::mul_add(t1088, t199, t594 * t1095)
+            + (math::mul_add(t309, t656, t607 * t308)
+                - math::mul_add(t1091, t344, t611 * t1097)));
     let t1908 = -t1907;
     djd[523] = t1908;
-    let t1909 = math::sub_mul(t453 * t406, t407, t495)
-        - math::mul_add(t1037, t435, t452 * t1072)
-        + (math::sub_mul(t469 * t279, t280, t503)
-            - math::mul_add(t1045, t307, t468 * t1061)
-            - (math::mul_add(t137, t510, t485 * t136)
-                + math::mul_add(t1048, t162, t484 * t1064)));
+    let t1909 = math::sub_mul(t480 * t433, t434, t522)
+        - math::mul_add(t1037, t462, t479 * t1072)
+        + (math::sub_mul(t496 * t306, t307, t530)
+            - math::mul_add(t1045, t334, t495 * t1061)
+            - (math::mul_add(t164, t537, t512 * t163)
+                + math::mul_add(t1048, t189, t511 * t1064)));
     let t1910 = -t1909;
     djd[560] = t1910;
-    let t1911 = math::sub_mul(t453 * t404, t405, t495)
-        - math::mul_add(t1037, t436, t518 * t1072)
-        + (math::sub_mul(t469 * t277, t278, t503)
-            - math::mul_add(t1045, t308, t521 * t1061)
-            - (math::mul_add(t135, t510, t485 * t134)
-                + math::mul_add(t1048, t163, t524 * t1064)));
+    let t1911 = math::sub_mul(t480 * t431, t432, t522)
+        - math::mul_add(t1037, t463, t545 * t1072)
+        + (math::sub_mul(t496 * t304, t305, t530)
+            - math::mul_add(t1045, t335, t548 * t1061)
+            - (math::mul_add(t162, t537, t512 * t161)
+                + math::mul_add(t1048, t190, t551 * t1064)));
     let t1912 = -t1911;
     djd[597] = t1912;
-    let t1913 = math::sub_mul(t453 * t400, t403, t495)
-        - math::mul_add(t1037, t434, t459 * t1072)
-        + (math::sub_mul(t469 * t272, t276, t503)
-            - math::mul_add(t1045, t306, t475 * t1061)
-            - (math::mul_add(t133, t510, t485 * t129)
-                + math::mul_add(t1048, t161, t489 * t1064)));
+    let t1913 = math::sub_mul(t480 * t427, t430, t522)
+        - math::mul_add(t1037, t461, t486 * t1072)
+        + (math::sub_mul(t496 * t299, t303, t530)
+            - math::mul_add(t1045, t333, t502 * t1061)
+            - (math::mul_add(t160, t537, t512 * t156)
+                + math::mul_add(t1048, t188, t516 * t1064)));
     let t1914 = -t1913;
     djd[634] = t1914;
     let t1915 = -(math::mul_add(
-        math::mul_add(t1176, t421, math::mul_add(t1182, t151, t1188 * t294)),
+        math::mul_add(t1176, t448, math::mul_add(t1182, t178, t1188 * t321)),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t421, t1193, t1176 * t420)
-                + (math::sub_mul(t1182 * t150, t151, t1199)
-                    + math::sub_mul(t1188 * t293, t294, t1205))),
+            * (math::mul_add(t448, t1193, t1176 * t447)
+                + (math::sub_mul(t1182 * t177, t178, t1199)
+                    + math::sub_mul(t1188 * t320, t321, t1205))),
     )
         + (math::mul_add(
-            math::mul_add(t1176, t423, math::mul_add(t1182, t153, t1188 * t296)),
+            math::mul_add(t1176, t450, math::mul_add(t1182, t180, t1188 * t323)),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t423, t1193, t1176 * t422)
-                    + (math::sub_mul(t1182 * t152, t153, t1199)
-                        + math::sub_mul(t1188 * t295, t296, t1205))),
+                * (math::mul_add(t450, t1193, t1176 * t449)
+                    + (math::sub_mul(t1182 * t179, t180, t1199)
+                        + math::sub_mul(t1188 * t322, t323, t1205))),
         )
             + math::mul_add(
-                math::mul_add(t1176, t425, math::mul_add(t1182, t155, t1188 * t298)),
+                math::mul_add(t1176, t452, math::mul_add(t1182, t182, t1188 * t325)),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t425, t1193, t1176 * t424)
-                        + (math::sub_mul(t1182 * t154, t155, t1199)
-                            + math::sub_mul(t1188 * t297, t298, t1205))),
+                    * (math::mul_add(t452, t1193, t1176 * t451)
+                        + (math::sub_mul(t1182 * t181, t182, t1199)
+                            + math::sub_mul(t1188 * t324, t325, t1205))),
             )));
     djd[1004] = t1915;
     let t1916 = -(math::mul_add(
-        math::mul_add(t1211, t421, math::mul_add(t1214, t151, t1217 * t294)),
+        math::mul_add(t1211, t448, math::mul_add(t1214, t178, t1217 * t321)),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t421, t1222, t1211 * t420)
-                + (math::sub_mul(t1214 * t150, t151, t1225)
-                    + math::sub_mul(t1217 * t293, t294, t1228))),
+            * (math::mul_add(t448, t1222, t1211 * t447)
+                + (math::sub_mul(t1214 * t177, t178, t1225)
+                    + math::sub_mul(t1217 * t320, t321, t1228))),
     )
         + (math::mul_add(
-            math::mul_add(t1211, t423, math::mul_add(t1214, t153, t1217 * t296)),
+            math::mul_add(t1211, t450, math::mul_add(t1214, t180, t1217 * t323)),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t423, t1222, t1211 * t422)
-                    + (math::sub_mul(t1214 * t152, t153, t1225)
-                        + math::sub_mul(t1217 * t295, t296, t1228))),
+                * (math::mul_add(t450, t1222, t1211 * t449)
+                    + (math::sub_mul(t1214 * t179, t180, t1225)
+                        + math::sub_mul(t1217 * t322, t323, t1228))),
         )
             + math::mul_add(
-                math::mul_add(t1211, t425, math::mul_add(t1214, t155, t1217 * t298)),
+                math::mul_add(t1211, t452, math::mul_add(t1214, t182, t1217 * t325)),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t425, t1222, t1211 * t424)
-                        + (math::sub_mul(t1214 * t154, t155, t1225)
-                            + math::sub_mul(t1217 * t297, t298, t1228))),
+                    * (math::mul_add(t452, t1222, t1211 * t451)
+                        + (math::sub_mul(t1214 * t181, t182, t1225)
+                            + math::sub_mul(t1217 * t324, t325, t1228))),
             )));
     djd[1041] = t1916;
     let t1917 = -(math::mul_add(
-        math::mul_add(t1230, t421, math::mul_add(t1231, t151, t1232 * t294)),
+        math::mul_add(t1230, t448, math::mul_add(t1231, t178, t1232 * t321)),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t421, t1233, t1230 * t420)
-                + (math::sub_mul(t1231 * t150, t151, t1234)
-                    + math::sub_mul(t1232 * t293, t294, t1235))),
+            * (math::mul_add(t448, t1233, t1230 * t447)
+                + (math::sub_mul(t1231 * t177, t178, t1234)
+                    + math::sub_mul(t1232 * t320, t321, t1235))),
     )
         + (math::mul_add(
-            math::mul_add(t1230, t423, math::mul_add(t1231, t153, t1232 * t296)),
+            math::mul_add(t1230, t450, math::mul_add(t1231, t180, t1232 * t323)),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t423, t1233, t1230 * t422)
-                    + (math::sub_mul(t1231 * t152, t153, t1234)
-                        + math::sub_mul(t1232 * t295, t296, t1235))),
+                * (math::mul_add(t450, t1233, t1230 * t449)
+                    + (math::sub_mul(t1231 * t179, t180, t1234)
+                        + math::sub_mul(t1232 * t322, t323, t1235))),
         )
             + math::mul_add(
-                math::mul_add(t1230, t425, math::mul_add(t1231, t155, t1232 * t298)),
+                math::mul_add(t1230, t452, math::mul_add(t1231, t182, t1232 * t325)),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t425, t1233, t1230 * t424)
-                        + (math::sub_mul(t1231 * t154, t155, t1234)
-                            + math::sub_mul(t1232 * t297, t298, t1235))),
+                    * (math::mul_add(t452, t1233, t1230 * t451)
+                        + (math::sub_mul(t1231 * t181, t182, t1234)
+                            + math::sub_mul(t1232 * t324, t325, t1235))),
             )));
     djd[1078] = t1917;
     let t1918 = -(math::mul_add(
-        math::mul_add(t1237, t415, t1241 * t288),
+        math::mul_add(t1237, t442, t1241 * t315),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t415, t757, t1237 * t414)
-                + math::sub_mul(t1241 * t287, t288, t1243)),
+            * (math::mul_add(t442, t766, t1237 * t441)
+                + math::sub_mul(t1241 * t314, t315, t1243)),
     )
         + (math::mul_add(
-            math::mul_add(t1237, t417, t1241 * t290),
+            math::mul_add(t1237, t444, t1241 * t317),
             v_d[10],
             phi_d[10]
-                * (math::mul_add(t417, t757, t1237 * t416)
-                    + math::sub_mul(t1241 * t289, t290, t1243)),
+                * (math::mul_add(t444, t766, t1237 * t443)
+                    + math::sub_mul(t1241 * t316, t317, t1243)),
         )
             + math::mul_add(
-                math::mul_add(t1237, t419, t1241 * t292),
+                math::mul_add(t1237, t446, t1241 * t319),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t419, t757, t1237 * t418)
-                        + math::sub_mul(t1241 * t291, t292, t1243)),
+                    * (math::mul_add(t446, t766, t1237 * t445)
+                        + math::sub_mul(t1241 * t318, t319, t1243)),
             )));
     djd[1115] = t1918;
     let t1919 = -(math::mul_add(
-        math::mul_add(t1248, t415, math::sub_mul(t1251 * t145, t1254, t288)),
+        math::mul_add(t1248, t442, math::sub_mul(t1251 * t172, t1254, t315)),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t415, t1259, t1248 * t414)
-                + (math::sub_mul(t1251 * t144, t145, t1262)
-                    - math::mul_add(t288, t1265, t1254 * t287))),
+            * (math::mul_add(t442, t1259, t1248 * t441)
+                + (math::sub_mul(t1251 * t171, t172, t1262)
+                    - math::mul_add(t315, t1265, t1254 * t314))),
     )
         + (math::mul_add(
-            math::mul_add(t1248, t417, math::sub_mul(t1251 * t147, t1254, t290)),
+            math::mul_add(t1248, t444, math::sub_mul(t1251 * t174, t1254, t317)),
             v_d[10],
             phi_d[10]
-                * (math::mul_add(t417, t1259, t1248 * t416)
-                    + (math::sub_mul(t1251 * t146, t147, t1262)
-                        - math::mul_add(t290, t1265, t1254 * t289))),
+                * (math::mul_add(t444, t1259, t1248 * t443)
+                    + (math::sub_mul(t1251 * t173, t174, t1262)
+                        - math::mul_add(t317, t1265, t1254 * t316))),
         )
             + math::mul_add(
-                math::mul_add(t1248, t419, math::sub_mul(t1251 * t149, t1254, t292)),
+                math::mul_add(t1248, t446, math::sub_mul(t1251 * t176, t1254, t319)),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t419, t1259, t1248 * t418)
-                        + (math::sub_mul(t1251 * t148, t149, t1262)
-                            - math::mul_add(t292, t1265, t1254 * t291))),
+                    * (math::mul_add(t446, t1259, t1248 * t445)
+                        + (math::sub_mul(t1251 * t175, t176, t1262)
+                            - math::mul_add(t319, t1265, t1254 * t318))),
             )));
     djd[1152] = t1919;
     let t1920 = -(math::mul_add(
-        math::mul_add(t1267, t415, math::sub_mul(t1268 * t145, t1269, t288)),
+        math::mul_add(t1267, t442, math::sub_mul(t1268 * t172, t1269, t315)),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t415, t1270, t1267 * t414)
-                + (math::sub_mul(t1268 * t144, t145, t1271)
-                    - math::mul_add(t288, t1272, t1269 * t287))),
+            * (math::mul_add(t442, t1270, t1267 * t441)
+                + (math::sub_mul(t1268 * t171, t172, t1271)
+                    - math::mul_add(t315, t1272, t1269 * t314))),
     )
         + (math::mul_add(
-            math::mul_add(t1267, t417, math::sub_mul(t1268 * t147, t1269, t290)),
+            math::mul_add(t1267, t444, math::sub_mul(t1268 * t174, t1269, t317)),
             v_d[10],
             phi_d[10]
-                * (math::mul_add(t417, t1270, t1267 * t416)
-                    + (math::sub_mul(t1268 * t146, t147, t1271)
-                        - math::mul_add(t290, t1272, t1269 * t289))),
+                * (math::mul_add(t444, t1270, t1267 * t443)
+                    + (math::sub_mul(t1268 * t173, t174, t1271)
+                        - math::mul_add(t317, t1272, t1269 * t316))),
         )
             + math::mul_add(
-                math::mul_add(t1267, t419, math::sub_mul(t1268 * t149, t1269, t292)),
+                math::mul_add(t1267, t446, math::sub_mul(t1268 * t176, t1269, t319)),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t419, t1270, t1267 * t418)
-                        + (math::sub_mul(t1268 * t148, t149, t1271)
-                            - math::mul_add(t292, t1272, t1269 * t291))),
+                    * (math::mul_add(t446, t1270, t1267 * t445)
+                        + (math::sub_mul(t1268 * t175, t176, t1271)
+                            - math::mul_add(t319, t1272, t1269 * t318))),
             )));
     djd[1189] = t1920;
     let t1921 = -(math::mul_add(
-        math::mul_add(t1278, t409, math::mul_add(t1284, t139, t1290 * t282)),
+        math::mul_add(t1278, t436, math::mul_add(t1284, t166, t1290 * t309)),
         v_d[14],
         phi_d[14]
-            * (math::mul_add(t409, t1295, t1278 * t408)
-                + (math::sub_mul(t1284 * t138, t139, t1301)
-                    + math::sub_mul(t1290 * t281, t282, t1307))),
+            * (math::mul_add(t436, t1295, t1278 * t435)
+                + (math::sub_mul(t1284 * t165, t166, t1301)
+                    + math::sub_mul(t1290 * t308, t309, t1307))),
     )
         + (math::mul_add(
-            math::mul_add(t1278, t411, math::mul_add(t1284, t141, t1290 * t284)),
+            math::mul_add(t1278, t438, math::mul_add(t1284, t168, t1290 * t311)),
             v_d[13],
             phi_d[13]
-                * (math::mul_add(t411, t1295, t1278 * t410)
-                    + (math::sub_mul(t1284 * t140, t141, t1301)
-                        + math::sub_mul(t1290 * t283, t284, t1307))),
+                * (math::mul_add(t438, t1295, t1278 * t437)
+                    + (math::sub_mul(t1284 * t167, t168, t1301)
+                        + math::sub_mul(t1290 * t310, t311, t1307))),
         )
             + math::mul_add(
-                math::mul_add(t1278, t413, math::mul_add(t1284, t143, t1290 * t286)),
+                math::mul_add(t1278, t440, math::mul_add(t1284, t170, t1290 * t313)),
                 v_d[12],
                 phi_d[12]
-                    * (math::mul_add(t413, t1295, t1278 * t412)
-                        + (math::sub_mul(t1284 * t142, t143, t1301)
-                            + math::sub_mul(t1290 * t285, t286, t1307))),
+                    * (math::mul_add(t440, t1295, t1278 * t439)
+                        + (math::sub_mul(t1284 * t169, t170, t1301)
+                            + math::sub_mul(t1290 * t312, t313, t1307))),
             )));
     djd[1226] = t1921;
     let t1922 = -(math::mul_add(
-        math::mul_add(t1313, t409, math::mul_add(t1316, t139, t1319 * t282)),
+        math::mul_add(t1313, t436, math::mul_add(t1316, t166, t1319 * t309)),
         v_d[14],
         phi_d[14]
-            * (math::mul_add(t409, t1324, t1313 * t408)
-                + (math::sub_mul(t1316 * t138, t139, t1327)
-                    + math::sub_mul(t1319 * t281, t282, t1330))),
+            * (math::mul_add(t436, t1324, t1313 * t435)
+                + (math::sub_mul(t1316 * t165, t166, t1327)
+                    + math::sub_mul(t1319 * t308, t309, t1330))),
     )
         + (math::mul_add(
-            math::mul_add(t1313, t411, math::mul_add(t1316, t141, t1319 * t284)),
+            math::mul_add(t1313, t438, math::mul_add(t1316, t168, t1319 * t311)),
             v_d[13],
             phi_d[13]
-                * (math::mul_add(t411, t1324, t1313 * t410)
-                    + (math::sub_mul(t1316 * t140, t141, t1327)
-                        + math::sub_mul(t1319 * t283, t284, t1330))),
+                * (math::mul_add(t438, t1324, t1313 * t437)
+                    + (math::sub_mul(t1316 * t167, t168, t1327)
+                        + math::sub_mul(t1319 * t310, t311, t1330))),
         )
             + math::mul_add(
-                math::mul_add(t1313, t413, math::mul_add(t1316, t143, t1319 * t286)),
+                math::mul_add(t1313, t440, math::mul_add(t1316, t170, t1319 * t313)),
                 v_d[12],
                 phi_d[12]
-                    * (math::mul_add(t413, t1324, t1313 * t412)
-                        + (math::sub_mul(t1316 * t142, t143, t1327)
-                            + math::sub_mul(t1319 * t285, t286, t1330))),
+                    * (math::mul_add(t440, t1324, t1313 * t439)
+                        + (math::sub_mul(t1316 * t169, t170, t1327)
+                            + math::sub_mul(t1319 * t312, t313, t1330))),
             )));
     djd[1263] = t1922;
     let t1923 = -(math::mul_add(
-        math::mul_add(t1332, t409, math::mul_add(t1333, t139, t1334 * t282)),
+        math::mul_add(t1332, t436, math::mul_add(t1333, t166, t1334 * t309)),
         v_d[14],
         phi_d[14]
-            * (math::mul_add(t409, t1335, t1332 * t408)
-                + (math::sub_mul(t1333 * t138, t139, t1336)
-                    + math::sub_mul(t1334 * t281, t282, t1337))),
+            * (math::mul_add(t436, t1335, t1332 * t435)
+                + (math::sub_mul(t1333 * t165, t166, t1336)
+                    + math::sub_mul(t1334 * t308, t309, t1337))),
     )
         + (math::mul_add(
-            math::mul_add(t1332, t411, math::mul_add(t1333, t141, t1334 * t284)),
+            math::mul_add(t1332, t438, math::mul_add(t1333, t168, t1334 * t311)),
             v_d[13],
             phi_d[13]
-                * (math::mul_add(t411, t1335, t1332 * t410)
-                    + (math::sub_mul(t1333 * t140, t141, t1336)
-                        + math::sub_mul(t1334 * t283, t284, t1337))),
+                * (math::mul_add(t438, t1335, t1332 * t437)
+                    + (math::sub_mul(t1333 * t167, t168, t1336)
+                        + math::sub_mul(t1334 * t310, t311, t1337))),
         )
             + math::mul_add(
-                math::mul_add(t1332, t413, math::mul_add(t1333, t143, t1334 * t286)),
+                math::mul_add(t1332, t440, math::mul_add(t1333, t170, t1334 * t313)),
                 v_d[12],
                 phi_d[12]
-                    * (math::mul_add(t413, t1335, t1332 * t412)
-                        + (math::sub_mul(t1333 * t142, t143, t1336)
-                            + math::sub_mul(t1334 * t285, t286, t1337))),
+                    * (math::mul_add(t440, t1335, t1332 * t439)
+                        + (math::sub_mul(t1333 * t169, t170, t1336)
+                            + math::sub_mul(t1334 * t312, t313, t1337))),
             )));
     djd[1300] = t1923;
     djd[117] = t1206;
     djd[154] = t1684;
     djd[191] = t1915;
-    let t1924 = math::mul_add(t1176, t437, t893 * t1193)
-        + (math::sub_mul(t1182 * t164, t896, t1199)
-            + math::sub_mul(t1188 * t309, t899, t1205));
+    let t1924 = math::mul_add(t1176, t464, t893 * t1193)
+        + (math::sub_mul(t1182 * t191, t896, t1199)
+            + math::sub_mul(t1188 * t336, t899, t1205));
     let t1925 = -t1924;
     djd[228] = t1925;
-    let t1926 = math::mul_add(t1176, t438, t905 * t1193)
-        + (math::sub_mul(t1182 * t165, t908, t1199)
-            + math::sub_mul(t1188 * t310, t911, t1205));
+    let t1926 = math::mul_add(t1176, t465, t905 * t1193)
+        + (math::sub_mul(t1182 * t192, t908, t1199)
+            + math::sub_mul(t1188 * t337, t911, t1205));
     let t1927 = -t1926;
     djd[265] = t1927;
-    let t1928 = math::mul_add(t1176, t439, t808 * t1193)
-        + (math::sub_mul(t1182 * t166, t825, t1199)
-            + math::sub_mul(t1188 * t311, t842, t1205));
+    let t1928 = math::mul_add(t1176, t466, t808 * t1193)
+        + (math::sub_mul(t1182 * t193, t825, t1199)
+            + math::sub_mul(t1188 * t338, t842, t1205));
     let t1929 = -t1928;
     djd[302] = t1929;
     djd[672] = 0.0;
     let t1930 = 25.0 * t1209;
-    let t1931 = math::mul_sub(t797, t1209, t802);
-    let t1932 = math::add_mul(t793 + t1930, 21.720689879586, t1931);
+    let t1931 = math::mul_sub(t22, t1209, t802);
+    let t1932 = math::add_mul(t796 + t1930, 21.720689879586, t1931);
     let t1933 = t808 * t1932;
-    let t1934 = math::sub_mul(t814 * t796, t811, t797);
-    let t1935 = math::mul_add(t811, t796, t814 * t797);
+    let t1934 = math::sub_mul(t814 * t21, t811, t22);
+    let t1935 = math::mul_add(t811, t21, t814 * t22);
     let t1936 = math::add_mul(
         math::sub_mul(25.0 * t1934, t811, 55.0),
         21.720689879586,
-        math::mul_add(t797, t1934, t796 * t1935),
+        math::mul_add(t22, t1934, t21 * t1935),
     );
-    let t1937 = math::sub_mul(t831 * t796, t828, t797);
-    let t1938 = math::mul_add(t828, t796, t831 * t797);
+    let t1937 = math::sub_mul(t831 * t21, t828, t22);
+    let t1938 = math::mul_add(t828, t21, t831 * t22);
     let t1939 = math::add_mul(
         math::sub_mul(25.0 * t1937, t828, 55.0),
         21.720689879586,
-        math::mul_add(t797, t1937, t796 * t1938),
+        math::mul_add(t22, t1937, t21 * t1938),
     );
     let t1940 = t856 + math::add_mul(t854, t1209, t847);
     let t1941 = math::add_mul(t853, 21.720689879586, t1940);
-    let t1942 = math::sub_mul(t1932 * t439, t808, t1941);
-    let t1943 = math::mul_add(t796, t866, t814 * t850)
-        - math::sub_mul(t797 * t864, t811, t847);
+    let t1942 = math::sub_mul(t1932 * t466, t808, t1941);
+    let t1943 = math::mul_add(t21, t866, t814 * t850)
+        - math::sub_mul(t22 * t864, t811, t847);
     let t1944 = math::add_mul(
         math::sub_mul(25.0 * t1943, 55.0, t864),
         21.720689879586,
-        math::sub_mul(t797 * t1943, t1934, t847)
+        math::sub_mul(t22 * t1943, t1934, t847)
             + math::mul_add(
                 t1935,
                 t850,
-                t796
-                    * (math::mul_add(t796, t864, t811 * t850)
-                        + math::sub_mul(t797 * t866, t814, t847)),
+                t21
+                    * (math::mul_add(t21, t864, t811 * t850)
+                        + math::sub_mul(t22 * t866, t814, t847)),
             ),
     );
-    let t1945 = math::mul_add(t796, t880, t831 * t850)
-        - math::sub_mul(t797 * t878, t828, t847);
+    let t1945 = math::mul_add(t21, t880, t831 * t850)
+        - math::sub_mul(t22 * t878, t828, t847);
     let t1946 = math::add_mul(
         math::sub_mul(25.0 * t1945, 55.0, t878),
         21.720689879586,
-        math::sub_mul(t797 * t1945, t1937, t847)
+        math::sub_mul(t22 * t1945, t1937, t847)
             + math::mul_add(
                 t1938,
                 t850,
-                t796
-                    * (math::mul_add(t796, t878, t828 * t850)
-                        + math::sub_mul(t797 * t880, t831, t847)),
+                t21
+                    * (math::mul_add(t21, t878, t828 * t850)
+                        + math::sub_mul(t22 * t880, t831, t847)),
             ),
     );
     let t1947 = t893 * t1932;
-    let t1948 = math::sub_mul(t1932 * t437, t893, t1941);
+    let t1948 = math::sub_mul(t1932 * t464, t893, t1941);
     let t1949 = t905 * t1932;
-    let t1950 = math::sub_mul(t1932 * t438, t905, t1941);
+    let t1950 = math::sub_mul(t1932 * t465, t905, t1941);
     let t1951 = -(math::mul_add(
         t1933 + math::mul_add(t825, t1936, t842 * t1939),
         v_d[8],
         phi_d[8]
             * (t1942
-                + (math::mul_add(t1936, t166, t825 * t1944)
-                    + math::mul_add(t1939, t311, t842 * t1946))),
+                + (math::mul_add(t1936, t193, t825 * t1944)
+                    + math::mul_add(t1939, t338, t842 * t1946))),
     )
         + (math::mul_add(
             t1947 + math::mul_add(t896, t1936, t899 * t1939),
             v_d[6],
             phi_d[6]
                 * (t1948
-                    + (math::mul_add(t1936, t164, t896 * t1944)
-                        + math::mul_add(t1939, t309, t899 * t1946))),
+                    + (math::mul_add(t1936, t191, t896 * t1944)
+                        + math::mul_add(t1939, t336, t899 * t1946))),
         )
             + math::mul_add(
                 t1949 + math::mul_add(t908, t1936, t911 * t1939),
                 v_d[7],
                 phi_d[7]
                     * (t1950
-                        + (math::mul_add(t1936, t165, t908 * t1944)
-                            + math::mul_add(t1939, t310, t911 * t1946))),
+                        + (math::mul_add(t1936, t192, t908 * t1944)
+                            + math::mul_add(t1939, t337, t911 * t1946))),
             )));
     djd[1005] = t1951;
     let t1952 = 25.0 * t1175;
-    let t1953 = math::mul_add(t797, t1175, t796 * t1174);
+    let t1953 = math::mul_add(t22, t1175, t21 * t1174);
     let t1954 = math::add_mul(math::mul_add(55.0, t1173, t1952), 21.720689879586, t1953);
     let t1955 = 25.0 * t1181;
-    let t1956 = math::mul_add(t797, t1181, t796 * t1180);
+    let t1956 = math::mul_add(t22, t1181, t21 * t1180);
     let t1957 = math::add_mul(math::mul_add(55.0, t1179, t1955), 21.720689879586, t1956);
     let t1958 = 25.0 * t1187;
-    let t1959 = math::mul_add(t797, t1187, t796 * t1186);
+    let t1959 = math::mul_add(t22, t1187, t21 * t1186);
     let t1960 = math::add_mul(math::mul_add(55.0, t1185, t1958), 21.720689879586, t1959);
     let t1961 = 25.0 * t1192;
-    let t1962 = math::sub_mul(t797 * t1192, t1175, t847)
-        + math::mul_add(t1174, t850, t796 * t1191);
+    let t1962 = math::sub_mul(t22 * t1192, t1175, t847)
+        + math::mul_add(t1174, t850, t21 * t1191);
     let t1963 = math::add_mul(math::mul_add(55.0, t1190, t1961), 21.720689879586, t1962);
     let t1964 = 25.0 * t1198;
-    let t1965 = math::sub_mul(t797 * t1198, t1181, t847)
-        + math::sub_mul(t1180 * t850, t796, t1197);
+    let t1965 = math::sub_mul(t22 * t1198, t1181, t847)
+        + math::sub_mul(t1180 * t850, t21, t1197);
     let t1966 = math::add_mul(math::mul_add(55.0, t1196, t1964), 21.720689879586, t1965);
     let t1967 = 25.0 * t1204;
-    let t1968 = math::sub_mul(t797 * t1204, t1187, t847)
-        + math::sub_mul(t1186 * t850, t796, t1203);
+    let t1968 = math::sub_mul(t22 * t1204, t1187, t847)
+        + math::sub_mul(t1186 * t850, t21, t1203);
     let t1969 = math::add_mul(math::mul_add(55.0, t1202, t1967), 21.720689879586, t1968);
     let t1970 = math::mul_add(
         math::mul_add(t808, t1954, math::mul_add(t825, t1957, t842 * t1960)),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t1954, t439, t808 * t1963)
-                + (math::mul_add(t1957, t166, t825 * t1966)
-                    + math::mul_add(t1960, t311, t842 * t1969))),
+            * (math::mul_add(t1954, t466, t808 * t1963)
+                + (math::mul_add(t1957, t193, t825 * t1966)
+                    + math::mul_add(t1960, t338, t842 * t1969))),
     )
         + (math::mul_add(
             math::mul_add(t893, t1954, math::mul_add(t896, t1957, t899 * t1960)),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t1954, t437, t893 * t1963)
-                    + (math::mul_add(t1957, t164, t896 * t1966)
-                        + math::mul_add(t1960, t309, t899 * t1969))),
+                * (math::mul_add(t1954, t464, t893 * t1963)
+                    + (math::mul_add(t1957, t191, t896 * t1966)
+                        + math::mul_add(t1960, t336, t899 * t1969))),
         )
             + math::mul_add(
                 math::mul_add(t905, t1954, math::mul_add(t908, t1957, t911 * t1960)),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t1954, t438, t905 * t1963)
-                        + (math::mul_add(t1957, t165, t908 * t1966)
-                            + math::mul_add(t1960, t310, t911 * t1969))),
+                    * (math::mul_add(t1954, t465, t905 * t1963)
+                        + (math::mul_add(t1957, t192, t908 * t1966)
+                            + math::mul_add(t1960, t337, t911 * t1969))),
             ));
     djd[1042] = t1970;
     let t1971 = math::add_mul(t1952, 21.720689879586, t1953 + t1953);
@@ -15077,43 +15169,43 @@ pub fn kernel_directional(
         math::mul_add(t808, t1971, math::mul_add(t825, t1972, t842 * t1973)),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t1971, t439, t808 * t1974)
-                + (math::mul_add(t1972, t166, t825 * t1975)
-                    + math::mul_add(t1973, t311, t842 * t1976))),
+            * (math::mul_add(t1971, t466, t808 * t1974)
+                + (math::mul_add(t1972, t193, t825 * t1975)
+                    + math::mul_add(t1973, t338, t842 * t1976))),
     )
         + (math::mul_add(
             math::mul_add(t893, t1971, math::mul_add(t896, t1972, t899 * t1973)),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t1971, t437, t893 * t1974)
-                    + (math::mul_add(t1972, t164, t896 * t1975)
-                        + math::mul_add(t1973, t309, t899 * t1976))),
+                * (math::mul_add(t1971, t464, t893 * t1974)
+                    + (math::mul_add(t1972, t191, t896 * t1975)
+                        + math::mul_add(t1973, t336, t899 * t1976))),
         )
             + math::mul_add(
                 math::mul_add(t905, t1971, math::mul_add(t908, t1972, t911 * t1973)),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t1971, t438, t905 * t1974)
-                        + (math::mul_add(t1972, t165, t908 * t1975)
-                            + math::mul_add(t1973, t310, t911 * t1976))),
+                    * (math::mul_add(t1971, t465, t905 * t1974)
+                        + (math::mul_add(t1972, t192, t908 * t1975)
+                            + math::mul_add(t1973, t337, t911 * t1976))),
             ));
     djd[1079] = t1977;
     djd[118] = t1229;
     djd[155] = t1685;
     djd[192] = t1916;
-    let t1978 = math::mul_add(t1211, t437, t893 * t1222)
-        + (math::sub_mul(t1214 * t164, t896, t1225)
-            + math::sub_mul(t1217 * t309, t899, t1228));
+    let t1978 = math::mul_add(t1211, t464, t893 * t1222)
+        + (math::sub_mul(t1214 * t191, t896, t1225)
+            + math::sub_mul(t1217 * t336, t899, t1228));
     let t1979 = -t1978;
     djd[229] = t1979;
-    let t1980 = math::mul_add(t1211, t438, t905 * t1222)
-        + (math::sub_mul(t1214 * t165, t908, t1225)
-            + math::sub_mul(t1217 * t310, t911, t1228));
+    let t1980 = math::mul_add(t1211, t465, t905 * t1222)
+        + (math::sub_mul(t1214 * t192, t908, t1225)
+            + math::sub_mul(t1217 * t337, t911, t1228));
     let t1981 = -t1980;
     djd[266] = t1981;
-    let t1982 = math::mul_add(t1211, t439, t808 * t1222)
-        + (math::sub_mul(t1214 * t166, t825, t1225)
-            + math::sub_mul(t1217 * t311, t842, t1228));
+    let t1982 = math::mul_add(t1211, t466, t808 * t1222)
+        + (math::sub_mul(t1214 * t193, t825, t1225)
+            + math::sub_mul(t1217 * t338, t842, t1228));
     let t1983 = -t1982;
     djd[303] = t1983;
     djd[710] = 0.0;
@@ -15125,24 +15217,24 @@ pub fn kernel_directional(
         v_d[8],
         phi_d[8]
             * (t1942
-                - (math::mul_add(t1984, t166, t825 * t872)
-                    + math::mul_add(t1985, t311, t842 * t886))),
+                - (math::mul_add(t1984, t193, t825 * t872)
+                    + math::mul_add(t1985, t338, t842 * t886))),
     )
         + (math::mul_add(
             t1947 - math::mul_add(t896, t1984, t899 * t1985),
             v_d[6],
             phi_d[6]
                 * (t1948
-                    - (math::mul_add(t1984, t164, t896 * t872)
-                        + math::mul_add(t1985, t309, t899 * t886))),
+                    - (math::mul_add(t1984, t191, t896 * t872)
+                        + math::mul_add(t1985, t336, t899 * t886))),
         )
             + math::mul_add(
                 t1949 - math::mul_add(t908, t1984, t911 * t1985),
                 v_d[7],
                 phi_d[7]
                     * (t1950
-                        - (math::mul_add(t1984, t165, t908 * t872)
-                            + math::mul_add(t1985, t310, t911 * t886))),
+                        - (math::mul_add(t1984, t192, t908 * t872)
+                            + math::mul_add(t1985, t337, t911 * t886))),
             )));
     djd[1043] = t1986;
     let t1987 = t1931 + t1931;
@@ -15161,43 +15253,43 @@ pub fn kernel_directional(
         math::mul_sub(t808, t1988, math::mul_add(t825, t1990, t842 * t1992)),
         v_d[8],
         phi_d[8]
-            * (math::sub_mul(t1988 * t439, t808, t1994)
-                - (math::mul_add(t1990, t166, t825 * t1996)
-                    + math::mul_add(t1992, t311, t842 * t1998))),
+            * (math::sub_mul(t1988 * t466, t808, t1994)
+                - (math::mul_add(t1990, t193, t825 * t1996)
+                    + math::mul_add(t1992, t338, t842 * t1998))),
     )
         + (math::mul_add(
             math::mul_sub(t893, t1988, math::mul_add(t896, t1990, t899 * t1992)),
             v_d[6],
             phi_d[6]
-                * (math::sub_mul(t1988 * t437, t893, t1994)
-                    - (math::mul_add(t1990, t164, t896 * t1996)
-                        + math::mul_add(t1992, t309, t899 * t1998))),
+                * (math::sub_mul(t1988 * t464, t893, t1994)
+                    - (math::mul_add(t1990, t191, t896 * t1996)
+                        + math::mul_add(t1992, t336, t899 * t1998))),
         )
             + math::mul_add(
                 math::mul_sub(t905, t1988, math::mul_add(t908, t1990, t911 * t1992)),
                 v_d[7],
                 phi_d[7]
-                    * (math::sub_mul(t1988 * t438, t905, t1994)
-                        - (math::mul_add(t1990, t165, t908 * t1996)
-                            + math::mul_add(t1992, t310, t911 * t1998))),
+                    * (math::sub_mul(t1988 * t465, t905, t1994)
+                        - (math::mul_add(t1990, t192, t908 * t1996)
+                            + math::mul_add(t1992, t337, t911 * t1998))),
             )));
     djd[1080] = t1999;
     djd[119] = t1236;
     djd[156] = t1686;
     djd[193] = t1917;
-    let t2000 = math::mul_add(t1230, t437, t893 * t1233)
-        + (math::sub_mul(t1231 * t164, t896, t1234)
-            + math::sub_mul(t1232 * t309, t899, t1235));
+    let t2000 = math::mul_add(t1230, t464, t893 * t1233)
+        + (math::sub_mul(t1231 * t191, t896, t1234)
+            + math::sub_mul(t1232 * t336, t899, t1235));
     let t2001 = -t2000;
     djd[230] = t2001;
-    let t2002 = math::mul_add(t1230, t438, t905 * t1233)
-        + (math::sub_mul(t1231 * t165, t908, t1234)
-            + math::sub_mul(t1232 * t310, t911, t1235));
+    let t2002 = math::mul_add(t1230, t465, t905 * t1233)
+        + (math::sub_mul(t1231 * t192, t908, t1234)
+            + math::sub_mul(t1232 * t337, t911, t1235));
     let t2003 = -t2002;
     djd[267] = t2003;
-    let t2004 = math::mul_add(t1230, t439, t808 * t1233)
-        + (math::sub_mul(t1231 * t166, t825, t1234)
-            + math::sub_mul(t1232 * t311, t842, t1235));
+    let t2004 = math::mul_add(t1230, t466, t808 * t1233)
+        + (math::sub_mul(t1231 * t193, t825, t1234)
+            + math::sub_mul(t1232 * t338, t842, t1235));
     let t2005 = -t2004;
     djd[304] = t2005;
     djd[748] = 0.0;
@@ -15213,399 +15305,399 @@ pub fn kernel_directional(
         math::mul_sub(t808, t2006, math::mul_add(t825, t2007, t842 * t2008)),
         v_d[8],
         phi_d[8]
-            * (math::sub_mul(t2006 * t439, t808, t2009)
-                - (math::mul_add(t2007, t166, t825 * t2010)
-                    + math::mul_add(t2008, t311, t842 * t2011))),
+            * (math::sub_mul(t2006 * t466, t808, t2009)
+                - (math::mul_add(t2007, t193, t825 * t2010)
+                    + math::mul_add(t2008, t338, t842 * t2011))),
     )
         + (math::mul_add(
             math::mul_sub(t893, t2006, math::mul_add(t896, t2007, t899 * t2008)),
             v_d[6],
             phi_d[6]
-                * (math::sub_mul(t2006 * t437, t893, t2009)
-                    - (math::mul_add(t2007, t164, t896 * t2010)
-                        + math::mul_add(t2008, t309, t899 * t2011))),
+                * (math::sub_mul(t2006 * t464, t893, t2009)
+                    - (math::mul_add(t2007, t191, t896 * t2010)
+                        + math::mul_add(t2008, t336, t899 * t2011))),
         )
             + math::mul_add(
                 math::mul_sub(t905, t2006, math::mul_add(t908, t2007, t911 * t2008)),
                 v_d[7],
                 phi_d[7]
-                    * (math::sub_mul(t2006 * t438, t905, t2009)
-                        - (math::mul_add(t2007, t165, t908 * t2010)
-                            + math::mul_add(t2008, t310, t911 * t2011))),
+                    * (math::sub_mul(t2006 * t465, t905, t2009)
+                        - (math::mul_add(t2007, t192, t908 * t2010)
+                            + math::mul_add(t2008, t337, t911 * t2011))),
             )));
     djd[1081] = t2012;
     djd[120] = t1244;
     djd[157] = t1687;
     djd[194] = t1918;
-    let t2013 = math::mul_add(t1237, t440, t776 * t757)
-        + math::sub_mul(t1241 * t312, t782, t1243);
+    let t2013 = math::mul_add(t1237, t467, t785 * t766)
+        + math::sub_mul(t1241 * t339, t791, t1243);
     let t2014 = -t2013;
     djd[342] = t2014;
-    let t2015 = math::mul_add(t1237, t441, t764 * t757)
-        + math::sub_mul(t1241 * t313, t770, t1243);
+    let t2015 = math::mul_add(t1237, t468, t773 * t766)
+        + math::sub_mul(t1241 * t340, t779, t1243);
     let t2016 = -t2015;
     djd[379] = t2016;
-    let t2017 = math::mul_add(t1237, t442, t688 * t757)
-        + math::sub_mul(t1241 * t314, t717, t1243);
+    let t2017 = math::mul_add(t1237, t469, t697 * t766)
+        + math::sub_mul(t1241 * t341, t726, t1243);
     let t2018 = -t2017;
     djd[416] = t2018;
     djd[786] = 0.0;
-    let t2019 = t688 * t1241;
-    let t2020 = t706 - t704;
+    let t2019 = t697 * t1241;
+    let t2020 = t715 - t713;
     let t2021 = math::add_mul(
-        math::mul_sub(25.0, t2020, t703),
+        math::mul_sub(25.0, t2020, t712),
         24.250933602064,
-        math::add_mul(t710, t677, t2020),
+        math::add_mul(t719, t28, t2020),
     );
-    let t2022 = math::sub_mul(t1241 * t442, t688, t1243);
-    let t2023 = t751 - t749;
+    let t2022 = math::sub_mul(t1241 * t469, t697, t1243);
+    let t2023 = t760 - t758;
     let t2024 = math::add_mul(
-        math::mul_sub(25.0, t2023, t748),
+        math::mul_sub(25.0, t2023, t757),
         24.250933602064,
-        t755 + math::sub_mul(t677 * t2023, t2020, t722),
+        t764 + math::sub_mul(t28 * t2023, t2020, t731),
     );
-    let t2025 = t776 * t1241;
-    let t2026 = math::sub_mul(t1241 * t440, t776, t1243);
-    let t2027 = t764 * t1241;
-    let t2028 = math::sub_mul(t1241 * t441, t764, t1243);
+    let t2025 = t785 * t1241;
+    let t2026 = math::sub_mul(t1241 * t467, t785, t1243);
+    let t2027 = t773 * t1241;
+    let t2028 = math::sub_mul(t1241 * t468, t773, t1243);
     let t2029 = -(math::mul_add(
-        math::add_mul(t2019, t717, t2021),
+        math::add_mul(t2019, t726, t2021),
         v_d[11],
-        phi_d[11] * (t2022 + math::mul_add(t2021, t314, t717 * t2024)),
+        phi_d[11] * (t2022 + math::mul_add(t2021, t341, t726 * t2024)),
     )
         + (math::mul_add(
-            math::add_mul(t2025, t782, t2021),
+            math::add_mul(t2025, t791, t2021),
             v_d[9],
-            phi_d[9] * (t2026 + math::mul_add(t2021, t312, t782 * t2024)),
+            phi_d[9] * (t2026 + math::mul_add(t2021, t339, t791 * t2024)),
         )
             + math::mul_add(
-                math::add_mul(t2027, t770, t2021),
+                math::add_mul(t2027, t779, t2021),
                 v_d[10],
-                phi_d[10] * (t2028 + math::mul_add(t2021, t313, t770 * t2024)),
+                phi_d[10] * (t2028 + math::mul_add(t2021, t340, t779 * t2024)),
             )));
     djd[1119] = t2029;
     let t2030 = math::mul_add(
-        math::mul_add(t688, t1254, t717 * t1248),
+        math::mul_add(t697, t1254, t726 * t1248),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t1254, t442, t688 * t1265)
-                + math::mul_add(t1248, t314, t717 * t1259)),
+            * (math::mul_add(t1254, t469, t697 * t1265)
+                + math::mul_add(t1248, t341, t726 * t1259)),
     )
         + (math::mul_add(
-            math::mul_add(t776, t1254, t782 * t1248),
+            math::mul_add(t785, t1254, t791 * t1248),
             v_d[9],
             phi_d[9]
-                * (math::mul_add(t1254, t440, t776 * t1265)
-                    + math::mul_add(t1248, t312, t782 * t1259)),
+                * (math::mul_add(t1254, t467, t785 * t1265)
+                    + math::mul_add(t1248, t339, t791 * t1259)),
         )
             + math::mul_add(
-                math::mul_add(t764, t1254, t770 * t1248),
+                math::mul_add(t773, t1254, t779 * t1248),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t1254, t441, t764 * t1265)
-                        + math::mul_add(t1248, t313, t770 * t1259)),
+                    * (math::mul_add(t1254, t468, t773 * t1265)
+                        + math::mul_add(t1248, t340, t779 * t1259)),
             ));
     djd[1156] = t2030;
     let t2031 = math::add_mul(t1245, 24.250933602064, t1247 + t1247);
     let t2032 = math::add_mul(t1255, 24.250933602064, t1258 + t1258);
     let t2033 = math::mul_add(
-        math::mul_add(t688, t1269, t717 * t2031),
+        math::mul_add(t697, t1269, t726 * t2031),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t1269, t442, t688 * t1272)
-                + math::mul_add(t2031, t314, t717 * t2032)),
+            * (math::mul_add(t1269, t469, t697 * t1272)
+                + math::mul_add(t2031, t341, t726 * t2032)),
     )
         + (math::mul_add(
-            math::mul_add(t776, t1269, t782 * t2031),
+            math::mul_add(t785, t1269, t791 * t2031),
             v_d[9],
             phi_d[9]
-                * (math::mul_add(t1269, t440, t776 * t1272)
-                    + math::mul_add(t2031, t312, t782 * t2032)),
+                * (math::mul_add(t1269, t467, t785 * t1272)
+                    + math::mul_add(t2031, t339, t791 * t2032)),
         )
             + math::mul_add(
-                math::mul_add(t764, t1269, t770 * t2031),
+                math::mul_add(t773, t1269, t779 * t2031),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t1269, t441, t764 * t1272)
-                        + math::mul_add(t2031, t313, t770 * t2032)),
+                    * (math::mul_add(t1269, t468, t773 * t1272)
+                        + math::mul_add(t2031, t340, t779 * t2032)),
             ));
     djd[1193] = t2033;
     djd[121] = t1266;
     djd[158] = t1688;
     djd[195] = t1919;
-    let t2034 = math::mul_add(t1248, t440, t776 * t1259)
-        + (math::sub_mul(t1251 * t167, t779, t1262)
-            - math::mul_add(t1254, t312, t782 * t1265));
+    let t2034 = math::mul_add(t1248, t467, t785 * t1259)
+        + (math::sub_mul(t1251 * t194, t788, t1262)
+            - math::mul_add(t1254, t339, t791 * t1265));
     let t2035 = -t2034;
     djd[343] = t2035;
-    let t2036 = math::mul_add(t1248, t441, t764 * t1259)
-        + (math::sub_mul(t1251 * t168, t767, t1262)
-            - math::mul_add(t1254, t313, t770 * t1265));
+    let t2036 = math::mul_add(t1248, t468, t773 * t1259)
+        + (math::sub_mul(t1251 * t195, t776, t1262)
+            - math::mul_add(t1254, t340, t779 * t1265));
     let t2037 = -t2036;
     djd[380] = t2037;
-    let t2038 = math::mul_add(t1248, t442, t688 * t1259)
-        + (math::sub_mul(t1251 * t169, t700, t1262)
-            - math::mul_add(t1254, t314, t717 * t1265));
+    let t2038 = math::mul_add(t1248, t469, t697 * t1259)
+        + (math::sub_mul(t1251 * t196, t709, t1262)
+            - math::mul_add(t1254, t341, t726 * t1265));
     let t2039 = -t2038;
     djd[417] = t2039;
     djd[824] = 0.0;
     djd[1120] = t2030;
-    let t2040 = t695 + (t690 + t692);
+    let t2040 = t704 + (t699 + t701);
     let t2041 = -(math::mul_add(
-        t2019 - math::mul_add(t700, t2040, t717 * t1237),
+        t2019 - math::mul_add(t709, t2040, t726 * t1237),
         v_d[11],
         phi_d[11]
             * (t2022
-                - (math::mul_add(t2040, t169, t700 * t741)
-                    + math::mul_add(t1237, t314, t717 * t757))),
+                - (math::mul_add(t2040, t196, t709 * t750)
+                    + math::mul_add(t1237, t341, t726 * t766))),
     )
         + (math::mul_add(
-            t2025 - math::mul_add(t779, t2040, t782 * t1237),
+            t2025 - math::mul_add(t788, t2040, t791 * t1237),
             v_d[9],
             phi_d[9]
                 * (t2026
-                    - (math::mul_add(t2040, t167, t779 * t741)
-                        + math::mul_add(t1237, t312, t782 * t757))),
+                    - (math::mul_add(t2040, t194, t788 * t750)
+                        + math::mul_add(t1237, t339, t791 * t766))),
         )
             + math::mul_add(
-                t2027 - math::mul_add(t767, t2040, t770 * t1237),
+                t2027 - math::mul_add(t776, t2040, t779 * t1237),
                 v_d[10],
                 phi_d[10]
                     * (t2028
-                        - (math::mul_add(t2040, t168, t767 * t741)
-                            + math::mul_add(t1237, t313, t770 * t757))),
+                        - (math::mul_add(t2040, t195, t776 * t750)
+                            + math::mul_add(t1237, t340, t779 * t766))),
             )));
     djd[1157] = t2041;
     let t2042 = t1240 + t1240;
     let t2043 = math::add_mul(t1239, 24.250933602064, t2042);
-    let t2044 = t694 + t694;
-    let t2045 = math::add_mul(t692, 24.250933602064, t2044);
-    let t2046 = t711 + t711;
-    let t2047 = math::add_mul(t708, 24.250933602064, t2046);
+    let t2044 = t703 + t703;
+    let t2045 = math::add_mul(t701, 24.250933602064, t2044);
+    let t2046 = t720 + t720;
+    let t2047 = math::add_mul(t717, 24.250933602064, t2046);
     let t2048 = t1242 + t1242;
-    let t2049 = math::add_mul(t727, 24.250933602064, t2048);
-    let t2050 = t740 + t740;
-    let t2051 = math::add_mul(t738, 24.250933602064, t2050);
-    let t2052 = t756 + t756;
-    let t2053 = math::add_mul(t753, 24.250933602064, t2052);
+    let t2049 = math::add_mul(t736, 24.250933602064, t2048);
+    let t2050 = t749 + t749;
+    let t2051 = math::add_mul(t747, 24.250933602064, t2050);
+    let t2052 = t765 + t765;
+    let t2053 = math::add_mul(t762, 24.250933602064, t2052);
     let t2054 = -(math::mul_add(
-        math::mul_sub(t688, t2043, math::mul_add(t700, t2045, t717 * t2047)),
+        math::mul_sub(t697, t2043, math::mul_add(t709, t2045, t726 * t2047)),
         v_d[11],
         phi_d[11]
-            * (math::sub_mul(t2043 * t442, t688, t2049)
-                - (math::mul_add(t2045, t169, t700 * t2051)
-                    + math::mul_add(t2047, t314, t717 * t2053))),
+            * (math::sub_mul(t2043 * t469, t697, t2049)
+                - (math::mul_add(t2045, t196, t709 * t2051)
+                    + math::mul_add(t2047, t341, t726 * t2053))),
     )
         + (math::mul_add(
-            math::mul_sub(t776, t2043, math::mul_add(t779, t2045, t782 * t2047)),
+            math::mul_sub(t785, t2043, math::mul_add(t788, t2045, t791 * t2047)),
             v_d[9],
             phi_d[9]
-                * (math::sub_mul(t2043 * t440, t776, t2049)
-                    - (math::mul_add(t2045, t167, t779 * t2051)
-                        + math::mul_add(t2047, t312, t782 * t2053))),
+                * (math::sub_mul(t2043 * t467, t785, t2049)
+                    - (math::mul_add(t2045, t194, t788 * t2051)
+                        + math::mul_add(t2047, t339, t791 * t2053))),
         )
             + math::mul_add(
-                math::mul_sub(t764, t2043, math::mul_add(t767, t2045, t770 * t2047)),
+                math::mul_sub(t773, t2043, math::mul_add(t776, t2045, t779 * t2047)),
                 v_d[10],
                 phi_d[10]
-                    * (math::sub_mul(t2043 * t441, t764, t2049)
-                        - (math::mul_add(t2045, t168, t767 * t2051)
-                            + math::mul_add(t2047, t313, t770 * t2053))),
+                    * (math::sub_mul(t2043 * t468, t773, t2049)
+                        - (math::mul_add(t2045, t195, t776 * t2051)
+                            + math::mul_add(t2047, t340, t779 * t2053))),
             )));
     djd[1194] = t2054;
     djd[122] = t1273;
     djd[159] = t1689;
     djd[196] = t1920;
-    let t2055 = math::mul_add(t1267, t440, t776 * t1270)
-        + (math::sub_mul(t1268 * t167, t779, t1271)
-            - math::mul_add(t1269, t312, t782 * t1272));
+    let t2055 = math::mul_add(t1267, t467, t785 * t1270)
+        + (math::sub_mul(t1268 * t194, t788, t1271)
+            - math::mul_add(t1269, t339, t791 * t1272));
     let t2056 = -t2055;
     djd[344] = t2056;
-    let t2057 = math::mul_add(t1267, t441, t764 * t1270)
-        + (math::sub_mul(t1268 * t168, t767, t1271)
-            - math::mul_add(t1269, t313, t770 * t1272));
+    let t2057 = math::mul_add(t1267, t468, t773 * t1270)
+        + (math::sub_mul(t1268 * t195, t776, t1271)
+            - math::mul_add(t1269, t340, t779 * t1272));
     let t2058 = -t2057;
     djd[381] = t2058;
-    let t2059 = math::mul_add(t1267, t442, t688 * t1270)
-        + (math::sub_mul(t1268 * t169, t700, t1271)
-            - math::mul_add(t1269, t314, t717 * t1272));
+    let t2059 = math::mul_add(t1267, t469, t697 * t1270)
+        + (math::sub_mul(t1268 * t196, t709, t1271)
+            - math::mul_add(t1269, t341, t726 * t1272));
     let t2060 = -t2059;
     djd[418] = t2060;
     djd[862] = 0.0;
     djd[1121] = t2033;
     djd[1158] = t2054;
-    let t2061 = math::add_mul(t1239, 24.250933602064, t2042 + (t1240 - t683));
-    let t2062 = math::add_mul(t692, 24.250933602064, t2044 + t2044);
-    let t2063 = math::add_mul(t708, 24.250933602064, t2046 + t2046);
-    let t2064 = math::add_mul(t727, 24.250933602064, t2048 + (t732 + t1242));
-    let t2065 = math::add_mul(t738, 24.250933602064, t2050 + t2050);
-    let t2066 = math::add_mul(t753, 24.250933602064, t2052 + t2052);
+    let t2061 = math::add_mul(t1239, 24.250933602064, t2042 + (t1240 - t692));
+    let t2062 = math::add_mul(t701, 24.250933602064, t2044 + t2044);
+    let t2063 = math::add_mul(t717, 24.250933602064, t2046 + t2046);
+    let t2064 = math::add_mul(t736, 24.250933602064, t2048 + (t741 + t1242));
+    let t2065 = math::add_mul(t747, 24.250933602064, t2050 + t2050);
+    let t2066 = math::add_mul(t762, 24.250933602064, t2052 + t2052);
     let t2067 = -(math::mul_add(
-        math::mul_sub(t688, t2061, math::mul_add(t700, t2062, t717 * t2063)),
+        math::mul_sub(t697, t2061, math::mul_add(t709, t2062, t726 * t2063)),
         v_d[11],
         phi_d[11]
-            * (math::sub_mul(t2061 * t442, t688, t2064)
-                - (math::mul_add(t2062, t169, t700 * t2065)
-                    + math::mul_add(t2063, t314, t717 * t2066))),
+            * (math::sub_mul(t2061 * t469, t697, t2064)
+                - (math::mul_add(t2062, t196, t709 * t2065)
+                    + math::mul_add(t2063, t341, t726 * t2066))),
     )
         + (math::mul_add(
-            math::mul_sub(t776, t2061, math::mul_add(t779, t2062, t782 * t2063)),
+            math::mul_sub(t785, t2061, math::mul_add(t788, t2062, t791 * t2063)),
             v_d[9],
             phi_d[9]
-                * (math::sub_mul(t2061 * t440, t776, t2064)
-                    - (math::mul_add(t2062, t167, t779 * t2065)
-                        + math::mul_add(t2063, t312, t782 * t2066))),
+                * (math::sub_mul(t2061 * t467, t785, t2064)
+                    - (math::mul_add(t2062, t194, t788 * t2065)
+                        + math::mul_add(t2063, t339, t791 * t2066))),
         )
             + math::mul_add(
-                math::mul_sub(t764, t2061, math::mul_add(t767, t2062, t770 * t2063)),
+                math::mul_sub(t773, t2061, math::mul_add(t776, t2062, t779 * t2063)),
                 v_d[10],
                 phi_d[10]
-                    * (math::sub_mul(t2061 * t441, t764, t2064)
-                        - (math::mul_add(t2062, t168, t767 * t2065)
-                            + math::mul_add(t2063, t313, t770 * t2066))),
+                    * (math::sub_mul(t2061 * t468, t773, t2064)
+                        - (math::mul_add(t2062, t195, t776 * t2065)
+                            + math::mul_add(t2063, t340, t779 * t2066))),
             )));
     djd[1195] = t2067;
     djd[123] = t1308;
     djd[160] = t1690;
     djd[197] = t1921;
-    let t2068 = math::mul_add(t1278, t443, t656 * t1295)
-        + (math::sub_mul(t1284 * t170, t659, t1301)
-            + math::sub_mul(t1290 * t315, t662, t1307));
+    let t2068 = math::mul_add(t1278, t470, t674 * t1295)
+        + (math::sub_mul(t1284 * t197, t677, t1301)
+            + math::sub_mul(t1290 * t342, t680, t1307));
     let t2069 = -t2068;
     djd[456] = t2069;
-    let t2070 = math::mul_add(t1278, t444, t644 * t1295)
-        + (math::sub_mul(t1284 * t171, t647, t1301)
-            + math::sub_mul(t1290 * t316, t650, t1307));
+    let t2070 = math::mul_add(t1278, t471, t662 * t1295)
+        + (math::sub_mul(t1284 * t198, t665, t1301)
+            + math::sub_mul(t1290 * t343, t668, t1307));
     let t2071 = -t2070;
     djd[493] = t2071;
-    let t2072 = math::mul_add(t1278, t445, t559 * t1295)
-        + (math::sub_mul(t1284 * t172, t576, t1301)
-            + math::sub_mul(t1290 * t317, t593, t1307));
+    let t2072 = math::mul_add(t1278, t472, t577 * t1295)
+        + (math::sub_mul(t1284 * t199, t594, t1301)
+            + math::sub_mul(t1290 * t344, t611, t1307));
     let t2073 = -t2072;
     djd[530] = t2073;
     djd[900] = 0.0;
     let t2074 = 25.0 * t1311;
-    let t2075 = math::mul_sub(t548, t1311, t553);
-    let t2076 = math::add_mul(t544 + t2074, 22.654299644451, t2075);
-    let t2077 = t559 * t2076;
-    let t2078 = math::sub_mul(t565 * t547, t562, t548);
-    let t2079 = math::mul_add(t562, t547, t565 * t548);
+    let t2075 = math::mul_sub(t34, t1311, t571);
+    let t2076 = math::add_mul(t565 + t2074, 22.654299644451, t2075);
+    let t2077 = t577 * t2076;
+    let t2078 = math::sub_mul(t583 * t33, t580, t34);
+    let t2079 = math::mul_add(t580, t33, t583 * t34);
     let t2080 = math::add_mul(
-        math::sub_mul(25.0 * t2078, 55.0, t562),
+        math::sub_mul(25.0 * t2078, 55.0, t580),
         22.654299644451,
-        math::mul_add(t548, t2078, t547 * t2079),
+        math::mul_add(t34, t2078, t33 * t2079),
     );
-    let t2081 = math::sub_mul(t582 * t547, t579, t548);
-    let t2082 = math::mul_add(t579, t547, t582 * t548);
+    let t2081 = math::sub_mul(t600 * t33, t597, t34);
+    let t2082 = math::mul_add(t597, t33, t600 * t34);
     let t2083 = math::add_mul(
-        math::sub_mul(25.0 * t2081, 55.0, t579),
+        math::sub_mul(25.0 * t2081, 55.0, t597),
         22.654299644451,
-        math::mul_add(t548, t2081, t547 * t2082),
+        math::mul_add(t34, t2081, t33 * t2082),
     );
-    let t2084 = t607 + math::add_mul(t605, t1311, t598);
-    let t2085 = math::add_mul(t604, 22.654299644451, t2084);
-    let t2086 = math::sub_mul(t2076 * t445, t559, t2085);
-    let t2087 = math::mul_add(t547, t617, t565 * t601)
-        - math::sub_mul(t548 * t615, t562, t598);
+    let t2084 = t625 + math::add_mul(t623, t1311, t616);
+    let t2085 = math::add_mul(t622, 22.654299644451, t2084);
+    let t2086 = math::sub_mul(t2076 * t472, t577, t2085);
+    let t2087 = math::mul_add(t33, t635, t583 * t619)
+        - math::sub_mul(t34 * t633, t580, t616);
     let t2088 = math::add_mul(
-        math::sub_mul(25.0 * t2087, 55.0, t615),
+        math::sub_mul(25.0 * t2087, 55.0, t633),
         22.654299644451,
-        math::sub_mul(t548 * t2087, t2078, t598)
+        math::sub_mul(t34 * t2087, t2078, t616)
             + math::mul_add(
                 t2079,
-                t601,
-                t547
-                    * (math::mul_add(t547, t615, t562 * t601)
-                        + math::sub_mul(t548 * t617, t565, t598)),
+                t619,
+                t33
+                    * (math::mul_add(t33, t633, t580 * t619)
+                        + math::sub_mul(t34 * t635, t583, t616)),
             ),
     );
-    let t2089 = math::mul_add(t547, t631, t582 * t601)
-        - math::sub_mul(t548 * t629, t579, t598);
+    let t2089 = math::mul_add(t33, t649, t600 * t619)
+        - math::sub_mul(t34 * t647, t597, t616);
     let t2090 = math::add_mul(
-        math::sub_mul(25.0 * t2089, 55.0, t629),
+        math::sub_mul(25.0 * t2089, 55.0, t647),
         22.654299644451,
-        math::sub_mul(t548 * t2089, t2081, t598)
+        math::sub_mul(t34 * t2089, t2081, t616)
             + math::mul_add(
                 t2082,
-                t601,
-                t547
-                    * (math::mul_add(t547, t629, t579 * t601)
-                        + math::sub_mul(t548 * t631, t582, t598)),
+                t619,
+                t33
+                    * (math::mul_add(t33, t647, t597 * t619)
+                        + math::sub_mul(t34 * t649, t600, t616)),
             ),
     );
-    let t2091 = t656 * t2076;
-    let t2092 = math::sub_mul(t2076 * t443, t656, t2085);
-    let t2093 = t644 * t2076;
-    let t2094 = math::sub_mul(t2076 * t444, t644, t2085);
+    let t2091 = t674 * t2076;
+    let t2092 = math::sub_mul(t2076 * t470, t674, t2085);
+    let t2093 = t662 * t2076;
+    let t2094 = math::sub_mul(t2076 * t471, t662, t2085);
     let t2095 = -(math::mul_add(
-        t2077 + math::mul_add(t576, t2080, t593 * t2083),
+        t2077 + math::mul_add(t594, t2080, t611 * t2083),
         v_d[14],
         phi_d[14]
             * (t2086
-                + (math::mul_add(t2080, t172, t576 * t2088)
-                    + math::mul_add(t2083, t317, t593 * t2090))),
+                + (math::mul_add(t2080, t199, t594 * t2088)
+                    + math::mul_add(t2083, t344, t611 * t2090))),
     )
         + (math::mul_add(
-            t2091 + math::mul_add(t659, t2080, t662 * t2083),
+            t2091 + math::mul_add(t677, t2080, t680 * t2083),
             v_d[12],
             phi_d[12]
                 * (t2092
-                    + (math::mul_add(t2080, t170, t659 * t2088)
-                        + math::mul_add(t2083, t315, t662 * t2090))),
+                    + (math::mul_add(t2080, t197, t677 * t2088)
+                        + math::mul_add(t2083, t342, t680 * t2090))),
         )
             + math::mul_add(
-                t2093 + math::mul_add(t647, t2080, t650 * t2083),
+                t2093 + math::mul_add(t665, t2080, t668 * t2083),
                 v_d[13],
                 phi_d[13]
                     * (t2094
-                        + (math::mul_add(t2080, t171, t647 * t2088)
-                            + math::mul_add(t2083, t316, t650 * t2090))),
+                        + (math::mul_add(t2080, t198, t665 * t2088)
+                            + math::mul_add(t2083, t343, t668 * t2090))),
             )));
     djd[1233] = t2095;
     let t2096 = 25.0 * t1277;
-    let t2097 = math::mul_add(t548, t1277, t547 * t1276);
+    let t2097 = math::mul_add(t34, t1277, t33 * t1276);
     let t2098 = math::add_mul(math::mul_add(55.0, t1275, t2096), 22.654299644451, t2097);
     let t2099 = 25.0 * t1283;
-    let t2100 = math::mul_add(t548, t1283, t547 * t1282);
+    let t2100 = math::mul_add(t34, t1283, t33 * t1282);
     let t2101 = math::add_mul(math::mul_add(55.0, t1281, t2099), 22.654299644451, t2100);
     let t2102 = 25.0 * t1289;
-    let t2103 = math::mul_add(t548, t1289, t547 * t1288);
+    let t2103 = math::mul_add(t34, t1289, t33 * t1288);
     let t2104 = math::add_mul(math::mul_add(55.0, t1287, t2102), 22.654299644451, t2103);
     let t2105 = 25.0 * t1294;
-    let t2106 = math::sub_mul(t548 * t1294, t1277, t598)
-        + math::mul_add(t1276, t601, t547 * t1293);
+    let t2106 = math::sub_mul(t34 * t1294, t1277, t616)
+        + math::mul_add(t1276, t619, t33 * t1293);
     let t2107 = math::add_mul(math::mul_add(55.0, t1292, t2105), 22.654299644451, t2106);
     let t2108 = 25.0 * t1300;
-    let t2109 = math::sub_mul(t548 * t1300, t1283, t598)
-        + math::sub_mul(t1282 * t601, t547, t1299);
+    let t2109 = math::sub_mul(t34 * t1300, t1283, t616)
+        + math::sub_mul(t1282 * t619, t33, t1299);
     let t2110 = math::add_mul(math::mul_add(55.0, t1298, t2108), 22.654299644451, t2109);
     let t2111 = 25.0 * t1306;
-    let t2112 = math::sub_mul(t548 * t1306, t1289, t598)
-        + math::sub_mul(t1288 * t601, t547, t1305);
+    let t2112 = math::sub_mul(t34 * t1306, t1289, t616)
+        + math::sub_mul(t1288 * t619, t33, t1305);
     let t2113 = math::add_mul(math::mul_add(55.0, t1304, t2111), 22.654299644451, t2112);
     let t2114 = math::mul_add(
-        math::mul_add(t559, t2098, math::mul_add(t576, t2101, t593 * t2104)),
+        math::mul_add(t577, t2098, math::mul_add(t594, t2101, t611 * t2104)),
         v_d[14],
         phi_d[14]
-            * (math::mul_add(t2098, t445, t559 * t2107)
-                + (math::mul_add(t2101, t172, t576 * t2110)
-                    + math::mul_add(t2104, t317, t593 * t2113))),
+            * (math::mul_add(t2098, t472, t577 * t2107)
+                + (math::mul_add(t2101, t199, t594 * t2110)
+                    + math::mul_add(t2104, t344, t611 * t2113))),
     )
         + (math::mul_add(
-            math::mul_add(t656, t2098, math::mul_add(t659, t2101, t662 * t2104)),
+            math::mul_add(t674, t2098, math::mul_add(t677, t2101, t680 * t2104)),
             v_d[12],
             phi_d[12]
-                * (math::mul_add(t2098, t443, t656 * t2107)
-                    + (math::mul_add(t2101, t170, t659 * t2110)
-                        + math::mul_add(t2104, t315, t662 * t2113))),
+                * (math::mul_add(t2098, t470, t674 * t2107)
+                    + (math::mul_add(t2101, t197, t677 * t2110)
+                        + math::mul_add(t2104, t342, t680 * t2113))),
         )
             + math::mul_add(
-                math::mul_add(t644, t2098, math::mul_add(t647, t2101, t650 * t2104)),
+                math::mul_add(t662, t2098, math::mul_add(t665, t2101, t668 * t2104)),
                 v_d[13],
                 phi_d[13]
-                    * (math::mul_add(t2098, t444, t644 * t2107)
-                        + (math::mul_add(t2101, t171, t647 * t2110)
-                            + math::mul_add(t2104, t316, t650 * t2113))),
+                    * (math::mul_add(t2098, t471, t662 * t2107)
+                        + (math::mul_add(t2101, t198, t665 * t2110)
+                            + math::mul_add(t2104, t343, t668 * t2113))),
             ));
     djd[1270] = t2114;
     let t2115 = math::add_mul(t2096, 22.654299644451, t2097 + t2097);
@@ -15615,171 +15707,171 @@ pub fn kernel_directional(
     let t2119 = math::add_mul(t2108, 22.654299644451, t2109 + t2109);
     let t2120 = math::add_mul(t2111, 22.654299644451, t2112 + t2112);
     let t2121 = math::mul_add(
-        math::mul_add(t559, t2115, math::mul_add(t576, t2116, t593 * t2117)),
+        math::mul_add(t577, t2115, math::mul_add(t594, t2116, t611 * t2117)),
         v_d[14],
         phi_d[14]
-            * (math::mul_add(t2115, t445, t559 * t2118)
-                + (math::mul_add(t2116, t172, t576 * t2119)
-                    + math::mul_add(t2117, t317, t593 * t2120))),
+            * (math::mul_add(t2115, t472, t577 * t2118)
+                + (math::mul_add(t2116, t199, t594 * t2119)
+                    + math::mul_add(t2117, t344, t611 * t2120))),
     )
         + (math::mul_add(
-            math::mul_add(t656, t2115, math::mul_add(t659, t2116, t662 * t2117)),
+            math::mul_add(t674, t2115, math::mul_add(t677, t2116, t680 * t2117)),
             v_d[12],
             phi_d[12]
-                * (math::mul_add(t2115, t443, t656 * t2118)
-                    + (math::mul_add(t2116, t170, t659 * t2119)
-                        + math::mul_add(t2117, t315, t662 * t2120))),
+                * (math::mul_add(t2115, t470, t674 * t2118)
+                    + (math::mul_add(t2116, t197, t677 * t2119)
+                        + math::mul_add(t2117, t342, t680 * t2120))),
         )
             + math::mul_add(
-                math::mul_add(t644, t2115, math::mul_add(t647, t2116, t650 * t2117)),
+                math::mul_add(t662, t2115, math::mul_add(t665, t2116, t668 * t2117)),
                 v_d[13],
                 phi_d[13]
-                    * (math::mul_add(t2115, t444, t644 * t2118)
-                        + (math::mul_add(t2116, t171, t647 * t2119)
-                            + math::mul_add(t2117, t316, t650 * t2120))),
+                    * (math::mul_add(t2115, t471, t662 * t2118)
+                        + (math::mul_add(t2116, t198, t665 * t2119)
+                            + math::mul_add(t2117, t343, t668 * t2120))),
             ));
     djd[1307] = t2121;
     djd[124] = t1331;
     djd[161] = t1691;
     djd[198] = t1922;
-    let t2122 = math::mul_add(t1313, t443, t656 * t1324)
-        + (math::sub_mul(t1316 * t170, t659, t1327)
-            + math::sub_mul(t1319 * t315, t662, t1330));
+    let t2122 = math::mul_add(t1313, t470, t674 * t1324)
+        + (math::sub_mul(t1316 * t197, t677, t1327)
+            + math::sub_mul(t1319 * t342, t680, t1330));
     let t2123 = -t2122;
     djd[457] = t2123;
-    let t2124 = math::mul_add(t1313, t444, t644 * t1324)
-        + (math::sub_mul(t1316 * t171, t647, t1327)
-            + math::sub_mul(t1319 * t316, t650, t1330));
+    let t2124 = math::mul_add(t1313, t471, t662 * t1324)
+        + (math::sub_mul(t1316 * t198, t665, t1327)
+            + math::sub_mul(t1319 * t343, t668, t1330));
     let t2125 = -t2124;
     djd[494] = t2125;
-    let t2126 = math::mul_add(t1313, t445, t559 * t1324)
-        + (math::sub_mul(t1316 * t172, t576, t1327)
-            + math::sub_mul(t1319 * t317, t593, t1330));
+    let t2126 = math::mul_add(t1313, t472, t577 * t1324)
+        + (math::sub_mul(t1316 * t199, t594, t1327)
+            + math::sub_mul(t1319 * t344, t611, t1330));
     let t2127 = -t2126;
     djd[531] = t2127;
     djd[938] = 0.0;
     djd[1234] = t2114;
-    let t2128 = t571 + (t564 + t568);
-    let t2129 = t588 + (t581 + t585);
+    let t2128 = t589 + (t582 + t586);
+    let t2129 = t606 + (t599 + t603);
     let t2130 = -(math::mul_add(
-        t2077 - math::mul_add(t576, t2128, t593 * t2129),
+        t2077 - math::mul_add(t594, t2128, t611 * t2129),
         v_d[14],
         phi_d[14]
             * (t2086
-                - (math::mul_add(t2128, t172, t576 * t623)
-                    + math::mul_add(t2129, t317, t593 * t637))),
+                - (math::mul_add(t2128, t199, t594 * t641)
+                    + math::mul_add(t2129, t344, t611 * t655))),
     )
         + (math::mul_add(
-            t2091 - math::mul_add(t659, t2128, t662 * t2129),
+            t2091 - math::mul_add(t677, t2128, t680 * t2129),
             v_d[12],
             phi_d[12]
                 * (t2092
-                    - (math::mul_add(t2128, t170, t659 * t623)
-                        + math::mul_add(t2129, t315, t662 * t637))),
+                    - (math::mul_add(t2128, t197, t677 * t641)
+                        + math::mul_add(t2129, t342, t680 * t655))),
         )
             + math::mul_add(
-                t2093 - math::mul_add(t647, t2128, t650 * t2129),
+                t2093 - math::mul_add(t665, t2128, t668 * t2129),
                 v_d[13],
                 phi_d[13]
                     * (t2094
-                        - (math::mul_add(t2128, t171, t647 * t623)
-                            + math::mul_add(t2129, t316, t650 * t637))),
+                        - (math::mul_add(t2128, t198, t665 * t641)
+                            + math::mul_add(t2129, t343, t668 * t655))),
             )));
     djd[1271] = t2130;
     let t2131 = t2075 + t2075;
     let t2132 = math::add_mul(t2074, 22.654299644451, t2131);
-    let t2133 = t570 + t570;
-    let t2134 = math::add_mul(t568, 22.654299644451, t2133);
-    let t2135 = t587 + t587;
-    let t2136 = math::add_mul(t585, 22.654299644451, t2135);
+    let t2133 = t588 + t588;
+    let t2134 = math::add_mul(t586, 22.654299644451, t2133);
+    let t2135 = t605 + t605;
+    let t2136 = math::add_mul(t603, 22.654299644451, t2135);
     let t2137 = t2084 + t2084;
-    let t2138 = math::add_mul(t603, 22.654299644451, t2137);
-    let t2139 = t622 + t622;
-    let t2140 = math::add_mul(t620, 22.654299644451, t2139);
-    let t2141 = t636 + t636;
-    let t2142 = math::add_mul(t634, 22.654299644451, t2141);
+    let t2138 = math::add_mul(t621, 22.654299644451, t2137);
+    let t2139 = t640 + t640;
+    let t2140 = math::add_mul(t638, 22.654299644451, t2139);
+    let t2141 = t654 + t654;
+    let t2142 = math::add_mul(t652, 22.654299644451, t2141);
     let t2143 = -(math::mul_add(
-        math::mul_sub(t559, t2132, math::mul_add(t576, t2134, t593 * t2136)),
+        math::mul_sub(t577, t2132, math::mul_add(t594, t2134, t611 * t2136)),
         v_d[14],
         phi_d[14]
-            * (math::sub_mul(t2132 * t445, t559, t2138)
-                - (math::mul_add(t2134, t172, t576 * t2140)
-                    + math::mul_add(t2136, t317, t593 * t2142))),
+            * (math::sub_mul(t2132 * t472, t577, t2138)
+                - (math::mul_add(t2134, t199, t594 * t2140)
+                    + math::mul_add(t2136, t344, t611 * t2142))),
     )
         + (math::mul_add(
-            math::mul_sub(t656, t2132, math::mul_add(t659, t2134, t662 * t2136)),
+            math::mul_sub(t674, t2132, math::mul_add(t677, t2134, t680 * t2136)),
             v_d[12],
             phi_d[12]
-                * (math::sub_mul(t2132 * t443, t656, t2138)
-                    - (math::mul_add(t2134, t170, t659 * t2140)
-                        + math::mul_add(t2136, t315, t662 * t2142))),
+                * (math::sub_mul(t2132 * t470, t674, t2138)
+                    - (math::mul_add(t2134, t197, t677 * t2140)
+                        + math::mul_add(t2136, t342, t680 * t2142))),
         )
             + math::mul_add(
-                math::mul_sub(t644, t2132, math::mul_add(t647, t2134, t650 * t2136)),
+                math::mul_sub(t662, t2132, math::mul_add(t665, t2134, t668 * t2136)),
                 v_d[13],
                 phi_d[13]
-                    * (math::sub_mul(t2132 * t444, t644, t2138)
-                        - (math::mul_add(t2134, t171, t647 * t2140)
-                            + math::mul_add(t2136, t316, t650 * t2142))),
+                    * (math::sub_mul(t2132 * t471, t662, t2138)
+                        - (math::mul_add(t2134, t198, t665 * t2140)
+                            + math::mul_add(t2136, t343, t668 * t2142))),
             )));
     djd[1308] = t2143;
     djd[125] = t1338;
     djd[162] = t1692;
     djd[199] = t1923;
-    let t2144 = math::mul_add(t1332, t443, t656 * t1335)
-        + (math::sub_mul(t1333 * t170, t659, t1336)
-            + math::sub_mul(t1334 * t315, t662, t1337));
+    let t2144 = math::mul_add(t1332, t470, t674 * t1335)
+        + (math::sub_mul(t1333 * t197, t677, t1336)
+            + math::sub_mul(t1334 * t342, t680, t1337));
     let t2145 = -t2144;
     djd[458] = t2145;
-    let t2146 = math::mul_add(t1332, t444, t644 * t1335)
-        + (math::sub_mul(t1333 * t171, t647, t1336)
-            + math::sub_mul(t1334 * t316, t650, t1337));
+    let t2146 = math::mul_add(t1332, t471, t662 * t1335)
+        + (math::sub_mul(t1333 * t198, t665, t1336)
+            + math::sub_mul(t1334 * t343, t668, t1337));
     let t2147 = -t2146;
     djd[495] = t2147;
-    let t2148 = math::mul_add(t1332, t445, t559 * t1335)
-        + (math::sub_mul(t1333 * t172, t576, t1336)
-            + math::sub_mul(t1334 * t317, t593, t1337));
+    let t2148 = math::mul_add(t1332, t472, t577 * t1335)
+        + (math::sub_mul(t1333 * t199, t594, t1336)
+            + math::sub_mul(t1334 * t344, t611, t1337));
     let t2149 = -t2148;
     djd[532] = t2149;
     djd[976] = 0.0;
     djd[1235] = t2121;
     djd[1272] = t2143;
-    let t2150 = math::add_mul(t2074, 22.654299644451, t2131 + (t2075 - t554));
-    let t2151 = math::add_mul(t568, 22.654299644451, t2133 + t2133);
-    let t2152 = math::add_mul(t585, 22.654299644451, t2135 + t2135);
-    let t2153 = math::add_mul(t603, 22.654299644451, t2137 + (t608 + t2084));
-    let t2154 = math::add_mul(t620, 22.654299644451, t2139 + t2139);
-    let t2155 = math::add_mul(t634, 22.654299644451, t2141 + t2141);
+    let t2150 = math::add_mul(t2074, 22.654299644451, t2131 + (t2075 - t572));
+    let t2151 = math::add_mul(t586, 22.654299644451, t2133 + t2133);
+    let t2152 = math::add_mul(t603, 22.654299644451, t2135 + t2135);
+    let t2153 = math::add_mul(t621, 22.654299644451, t2137 + (t626 + t2084));
+    let t2154 = math::add_mul(t638, 22.654299644451, t2139 + t2139);
+    let t2155 = math::add_mul(t652, 22.654299644451, t2141 + t2141);
     let t2156 = -(math::mul_add(
-        math::mul_sub(t559, t2150, math::mul_add(t576, t2151, t593 * t2152)),
+        math::mul_sub(t577, t2150, math::mul_add(t594, t2151, t611 * t2152)),
         v_d[14],
         phi_d[14]
-            * (math::sub_mul(t2150 * t445, t559, t2153)
-                - (math::mul_add(t2151, t172, t576 * t2154)
-                    + math::mul_add(t2152, t317, t593 * t2155))),
+            * (math::sub_mul(t2150 * t472, t577, t2153)
+                - (math::mul_add(t2151, t199, t594 * t2154)
+                    + math::mul_add(t2152, t344, t611 * t2155))),
     )
         + (math::mul_add(
-            math::mul_sub(t656, t2150, math::mul_add(t659, t2151, t662 * t2152)),
+            math::mul_sub(t674, t2150, math::mul_add(t677, t2151, t680 * t2152)),
             v_d[12],
             phi_d[12]
-                * (math::sub_mul(t2150 * t443, t656, t2153)
-                    - (math::mul_add(t2151, t170, t659 * t2154)
-                        + math::mul_add(t2152, t315, t662 * t2155))),
+                * (math::sub_mul(t2150 * t470, t674, t2153)
+                    - (math::mul_add(t2151, t197, t677 * t2154)
+                        + math::mul_add(t2152, t342, t680 * t2155))),
         )
             + math::mul_add(
-                math::mul_sub(t644, t2150, math::mul_add(t647, t2151, t650 * t2152)),
+                math::mul_sub(t662, t2150, math::mul_add(t665, t2151, t668 * t2152)),
                 v_d[13],
                 phi_d[13]
-                    * (math::sub_mul(t2150 * t444, t644, t2153)
-                        - (math::mul_add(t2151, t171, t647 * t2154)
-                            + math::mul_add(t2152, t316, t650 * t2155))),
+                    * (math::sub_mul(t2150 * t471, t662, t2153)
+                        - (math::mul_add(t2151, t198, t665 * t2154)
+                            + math::mul_add(t2152, t343, t668 * t2155))),
             )));
     djd[1309] = t2156;
-    let t2157 = chart[9] * (30.0 * t164);
+    let t2157 = chart[9] * (30.0 * t191);
     djd[15] = t2157;
-    let t2158 = chart[9] * (30.0 * t309);
+    let t2158 = chart[9] * (30.0 * t336);
     djd[52] = t2158;
-    let t2159 = chart[9] * (30.0 * t437);
+    let t2159 = chart[9] * (30.0 * t464);
     djd[89] = t2159;
     let t2160 = -(chart[9] * (30.0 * t1148));
     djd[126] = t2160;
@@ -15794,11 +15886,11 @@ pub fn kernel_directional(
     djd[1051] = t2164;
     let t2165 = -(chart[9] * (30.0 * t2000));
     djd[1088] = t2165;
-    let t2166 = chart[9] * (30.0 * t165);
+    let t2166 = chart[9] * (30.0 * t192);
     djd[16] = t2166;
-    let t2167 = chart[9] * (30.0 * t310);
+    let t2167 = chart[9] * (30.0 * t337);
     djd[53] = t2167;
-    let t2168 = chart[9] * (30.0 * t438);
+    let t2168 = chart[9] * (30.0 * t465);
     djd[90] = t2168;
     let t2169 = -(chart[9] * (30.0 * t1150));
     djd[127] = t2169;
@@ -15813,11 +15905,11 @@ pub fn kernel_directional(
     djd[1052] = t2173;
     let t2174 = -(chart[9] * (30.0 * t2002));
     djd[1089] = t2174;
-    let t2175 = chart[9] * (30.0 * t166);
+    let t2175 = chart[9] * (30.0 * t193);
     djd[17] = t2175;
-    let t2176 = chart[9] * (30.0 * t311);
+    let t2176 = chart[9] * (30.0 * t338);
     djd[54] = t2176;
-    let t2177 = chart[9] * (30.0 * t439);
+    let t2177 = chart[9] * (30.0 * t466);
     djd[91] = t2177;
     let t2178 = -(chart[9] * (30.0 * t1152));
     djd[128] = t2178;
@@ -15832,11 +15924,11 @@ pub fn kernel_directional(
     djd[1053] = t2182;
     let t2183 = -(chart[9] * (30.0 * t2004));
     djd[1090] = t2183;
-    let t2184 = chart[10] * (30.0 * t167);
+    let t2184 = chart[10] * (30.0 * t194);
     djd[18] = t2184;
-    let t2185 = chart[10] * (30.0 * t312);
+    let t2185 = chart[10] * (30.0 * t339);
     djd[55] = t2185;
-    let t2186 = chart[10] * (30.0 * t440);
+    let t2186 = chart[10] * (30.0 * t467);
     djd[92] = t2186;
     let t2187 = -(chart[10] * (30.0 * t1154));
     djd[129] = t2187;
@@ -15851,11 +15943,11 @@ pub fn kernel_directional(
     djd[1165] = t2191;
     let t2192 = -(chart[10] * (30.0 * t2055));
     djd[1202] = t2192;
-    let t2193 = chart[10] * (30.0 * t168);
+    let t2193 = chart[10] * (30.0 * t195);
     djd[19] = t2193;
-    let t2194 = chart[10] * (30.0 * t313);
+    let t2194 = chart[10] * (30.0 * t340);
     djd[56] = t2194;
-    let t2195 = chart[10] * (30.0 * t441);
+    let t2195 = chart[10] * (30.0 * t468);
     djd[93] = t2195;
     let t2196 = -(chart[10] * (30.0 * t1156));
     djd[130] = t2196;
@@ -15870,11 +15962,11 @@ pub fn kernel_directional(
     djd[1166] = t2200;
     let t2201 = -(chart[10] * (30.0 * t2057));
     djd[1203] = t2201;
-    let t2202 = chart[10] * (30.0 * t169);
+    let t2202 = chart[10] * (30.0 * t196);
     djd[20] = t2202;
-    let t2203 = chart[10] * (30.0 * t314);
+    let t2203 = chart[10] * (30.0 * t341);
     djd[57] = t2203;
-    let t2204 = chart[10] * (30.0 * t442);
+    let t2204 = chart[10] * (30.0 * t469);
     djd[94] = t2204;
     let t2205 = -(chart[10] * (30.0 * t1158));
     djd[131] = t2205;
@@ -15889,11 +15981,11 @@ pub fn kernel_directional(
     djd[1167] = t2209;
     let t2210 = -(chart[10] * (30.0 * t2059));
     djd[1204] = t2210;
-    let t2211 = chart[11] * (30.0 * t170);
+    let t2211 = chart[11] * (30.0 * t197);
     djd[21] = t2211;
-    let t2212 = chart[11] * (30.0 * t315);
+    let t2212 = chart[11] * (30.0 * t342);
     djd[58] = t2212;
-    let t2213 = chart[11] * (30.0 * t443);
+    let t2213 = chart[11] * (30.0 * t470);
     djd[95] = t2213;
     let t2214 = -(chart[11] * (30.0 * t1160));
     djd[132] = t2214;
@@ -15908,11 +16000,11 @@ pub fn kernel_directional(
     djd[1279] = t2218;
     let t2219 = -(chart[11] * (30.0 * t2144));
     djd[1316] = t2219;
-    let t2220 = chart[11] * (30.0 * t171);
+    let t2220 = chart[11] * (30.0 * t198);
     djd[22] = t2220;
-    let t2221 = chart[11] * (30.0 * t316);
+    let t2221 = chart[11] * (30.0 * t343);
     djd[59] = t2221;
-    let t2222 = chart[11] * (30.0 * t444);
+    let t2222 = chart[11] * (30.0 * t471);
     djd[96] = t2222;
     let t2223 = -(chart[11] * (30.0 * t1162));
     djd[133] = t2223;
@@ -15927,11 +16019,11 @@ pub fn kernel_directional(
     djd[1280] = t2227;
     let t2228 = -(chart[11] * (30.0 * t2146));
     djd[1317] = t2228;
-    let t2229 = chart[11] * (30.0 * t172);
+    let t2229 = chart[11] * (30.0 * t199);
     djd[23] = t2229;
-    let t2230 = chart[11] * (30.0 * t317);
+    let t2230 = chart[11] * (30.0 * t344);
     djd[60] = t2230;
-    let t2231 = chart[11] * (30.0 * t445);
+    let t2231 = chart[11] * (30.0 * t472);
     djd[97] = t2231;
     let t2232 = -(chart[11] * (30.0 * t1164));
     djd[134] = t2232;
@@ -15946,11 +16038,11 @@ pub fn kernel_directional(
     djd[1281] = t2236;
     let t2237 = -(chart[11] * (30.0 * t2148));
     djd[1318] = t2237;
-    let t2238 = chart[12] * (30.0 * t162);
+    let t2238 = chart[12] * (30.0 * t189);
     djd[24] = t2238;
-    let t2239 = chart[12] * (30.0 * t307);
+    let t2239 = chart[12] * (30.0 * t334);
     djd[61] = t2239;
-    let t2240 = chart[12] * (30.0 * t435);
+    let t2240 = chart[12] * (30.0 * t462);
     djd[98] = t2240;
     let t2241 = -(chart[12] * (30.0 * t1166));
     djd[135] = t2241;
@@ -15959,11 +16051,11 @@ pub fn kernel_directional(
     let t2243 = -(chart[12] * (30.0 * t1909));
     djd[209] = t2243;
     djd[579] = 0.0;
-    let t2244 = chart[12] * (30.0 * t163);
+    let t2244 = chart[12] * (30.0 * t190);
     djd[25] = t2244;
-    let t2245 = chart[12] * (30.0 * t308);
+    let t2245 = chart[12] * (30.0 * t335);
     djd[62] = t2245;
-    let t2246 = chart[12] * (30.0 * t436);
+    let t2246 = chart[12] * (30.0 * t463);
     djd[99] = t2246;
     let t2247 = -(chart[12] * (30.0 * t1168));
     djd[136] = t2247;
@@ -15972,11 +16064,11 @@ pub fn kernel_directional(
     let t2249 = -(chart[12] * (30.0 * t1911));
     djd[210] = t2249;
     djd[617] = 0.0;
-    let t2250 = chart[12] * (30.0 * t161);
+    let t2250 = chart[12] * (30.0 * t188);
     djd[26] = t2250;
-    let t2251 = chart[12] * (30.0 * t306);
+    let t2251 = chart[12] * (30.0 * t333);
     djd[63] = t2251;
-    let t2252 = chart[12] * (30.0 * t434);
+    let t2252 = chart[12] * (30.0 * t461);
     djd[100] = t2252;
     let t2253 = -(chart[12] * (30.0 * t1170));
     djd[137] = t2253;
@@ -33308,8 +33400,9 @@ impl graspc_runtime::GraspModel for DlrHitIi {
 /// argument reduction (fdlibm's kernels, error below 1 ulp, as in musl and the
 /// `libm` crate) for |x| < 10⁵ rad; beyond (and for NaN, ±∞) `std`'s by default,
 /// `libm`'s with the `libm` feature of the crate that includes this file (for
-/// `no_std` targets).
-mod math {
+/// `no_std` targets). The fused kernels take every sine and cosine they need from one
+/// call of `sin_cos_n`, whose lanes the compiler runs as vectors.
+pub mod math {
     #[cfg(not(feature = "libm"))]
     #[inline(never)]
     fn far(x: f64) -> (f64, f64) {
@@ -33335,9 +33428,7 @@ mod math {
     const TO_INT: f64 = 1.5 / f64::EPSILON;
     const INV_PIO2: f64 = 6.36619772367581382433e-01;
     const PIO2_1: f64 = 1.57079632673412561417e+00;
-    const PIO2_1T: f64 = 6.07710050650619224932e-11;
     const PIO2_2: f64 = 6.07710050630396597660e-11;
-    const PIO2_2T: f64 = 2.02226624879595063154e-21;
     const PIO2_3: f64 = 2.02226624871116645580e-21;
     const PIO2_3T: f64 = 8.47842766036889956997e-32;
     /// sin(x + y) on |x + y| ≤ π/4, y the tail of x.
@@ -33359,39 +33450,74 @@ mod math {
         let w = 1.0 - hz;
         w + (((1.0 - w) - hz) + (z * r - x * y))
     }
-    /// (sin x, cos x).
+    /// (sin x, cos x) of every lane, lane by lane the same IEEE operations (so a
+    /// lane's result does not depend on the number of lanes or on the other lanes,
+    /// and the compiler may run the lanes as one vector): x = n π/2 + (y0 + y1) by
+    /// Cody–Waite with π/2 in three parts (up to 118 bits of π/2, musl's "medium"
+    /// reduction with every step taken), then the kernels on |y0 + y1| ≤ π/4 and
+    /// the quadrant n mod 4 chosen by bit operations, without branches.
+    #[inline(always)]
+    fn lanes<const L: usize>(x: [f64; L]) -> ([f64; L], [f64; L]) {
+        let mut s = [0.0; L];
+        let mut c = [0.0; L];
+        for k in 0..L {
+            let x = x[k];
+            let big = x * INV_PIO2 + TO_INT;
+            let f_n = big - TO_INT;
+            let n = big.to_bits();
+            let t = x - f_n * PIO2_1;
+            let w = f_n * PIO2_2;
+            let r2 = t - w;
+            let c2 = (t - r2) - w;
+            let w = f_n * PIO2_3;
+            let r = r2 - w;
+            let c3 = (r2 - r) - w;
+            let w = f_n * PIO2_3T - (c3 + c2);
+            let y0 = r - w;
+            let y1 = (r - y0) - w;
+            let (sk, ck) = (k_sin(y0, y1), k_cos(y0, y1));
+            let swap = 0u64.wrapping_sub(n & 1);
+            let (sb, cb) = (sk.to_bits(), ck.to_bits());
+            let so = (sb & !swap) | (cb & swap);
+            let co = (cb & !swap) | (sb & swap);
+            s[k] = f64::from_bits(so ^ ((n & 2) << 62));
+            c[k] = f64::from_bits(co ^ ((n.wrapping_add(1) & 2) << 62));
+        }
+        (s, c)
+    }
+    /// (sin, cos) of every argument, four lanes at a time ([`lanes`]); arguments
+    /// with |x| ≥ 10⁵ (and NaN, ±∞) by [`far`].
+    #[inline(always)]
+    pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+        let mut s = [0.0; N];
+        let mut c = [0.0; N];
+        let mut k = 0;
+        while k < N {
+            let mut v = [0.0; 4];
+            let m = if N - k < 4 { N - k } else { 4 };
+            v[..m].copy_from_slice(&x[k..k + m]);
+            let (sv, cv) = lanes(v);
+            s[k..k + m].copy_from_slice(&sv[..m]);
+            c[k..k + m].copy_from_slice(&cv[..m]);
+            k += 4;
+        }
+        if !x.iter().all(|v| v.abs() < 1.0e5) {
+            for k in 0..N {
+                if !(x[k].abs() < 1.0e5) {
+                    (s[k], c[k]) = far(x[k]);
+                }
+            }
+        }
+        (s, c)
+    }
+    /// (sin x, cos x): one lane of [`sin_cos_n`], bit for bit.
     #[inline(always)]
     pub fn sin_cos(x: f64) -> (f64, f64) {
         if !(x.abs() < 1.0e5) {
             return far(x);
         }
-        let f_n = (x * INV_PIO2 + TO_INT) - TO_INT;
-        let mut r = x - f_n * PIO2_1;
-        let mut w = f_n * PIO2_1T;
-        let mut y0 = r - w;
-        let ex = ((x.to_bits() >> 52) & 0x7ff) as i32;
-        if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 16 {
-            let t = r;
-            w = f_n * PIO2_2;
-            r = t - w;
-            w = f_n * PIO2_2T - ((t - r) - w);
-            y0 = r - w;
-            if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 49 {
-                let t = r;
-                w = f_n * PIO2_3;
-                r = t - w;
-                w = f_n * PIO2_3T - ((t - r) - w);
-                y0 = r - w;
-            }
-        }
-        let y1 = (r - y0) - w;
-        let (s, c) = (k_sin(y0, y1), k_cos(y0, y1));
-        match (f_n as i64) & 3 {
-            0 => (s, c),
-            1 => (c, -s),
-            2 => (-s, -c),
-            _ => (-c, s),
-        }
+        let (s, c) = lanes([x]);
+        (s[0], c[0])
     }
     /// a·b + c: one fused multiply-add (a single rounding) where the build enables
     /// the instruction (std builds for x86-64 with `fma`, e.g. `-C

@@ -1840,266 +1840,268 @@ fn kernel_body<F: math::MulAdd>(
     jd: Option<&mut [f64; N_D * N_D]>,
     ji: Option<&mut [f64; N_D * N_I]>,
 ) {
-    let t0 = F::mul_add(
+    let t0 = 0.1 + phi_d[19];
+    let t1 = 0.2 + phi_d[20];
+    let t2 = 0.4 + phi_d[21];
+    let t3 = (-0.1) + phi_d[22];
+    let t4 = 0.25 + phi_d[23];
+    let t5 = 0.3 + phi_d[24];
+    let t6 = F::mul_add(0.5, t5, 0.05);
+    let ([t7, t9, t11, t13, t15, t17, t19], [t8, t10, t12, t14, t16, t18, t20]) = math::sin_cos_n([
+        t0,
+        t1,
+        t2,
+        t3,
+        t4,
+        t5,
+        t6,
+    ]);
+    let t21 = F::mul_add(
         chart[2],
         (-0.5153308899715733),
         F::mul_add(chart[0], (-0.8488290238567471), chart[1] * (-0.11799729700085579)),
     );
-    let t1 = F::mul_add(
+    let t22 = F::mul_add(
         chart[2],
         0.16444281195994676,
         F::mul_add(chart[0], 0.03718740572838938, chart[1] * (-0.9856853749802206)),
     );
-    let t2 = F::mul_add(
+    let t23 = F::mul_add(
         chart[2],
         (-0.8410663680327563),
         F::mul_add(chart[0], 0.5273579288430147, chart[1] * (-0.1204200126664752)),
     );
-    let t3 = F::mul_add(
+    let t24 = F::mul_add(
         chart[2],
         (-0.6103785958842798),
         F::mul_add(chart[0], 0.7810031365398049, chart[1] * (-0.13218195943971464)),
     );
-    let t4 = F::mul_add(
+    let t25 = F::mul_add(
         chart[2],
         (-0.7864861001412772),
         F::mul_add(chart[0], (-0.6173968195084524), chart[1] * (-0.016148732006341593)),
     );
-    let t5 = F::mul_add(
+    let t26 = F::mul_add(
         chart[2],
         (-0.09422093170256858),
         F::mul_add(chart[0], 0.0941024334214313, chart[1] * 0.9910939148502856),
     );
-    let t6 = F::mul_add(
+    let t27 = F::mul_add(
         phi_d[11],
-        t0,
+        t21,
         F::mul_add(
             phi_d[10],
-            t1,
+            t22,
             F::mul_add(
                 phi_d[9],
-                t2,
-                F::mul_add(phi_d[8], t3, F::mul_add(phi_d[6], t4, phi_d[7] * t5)),
+                t23,
+                F::mul_add(phi_d[8], t24, F::mul_add(phi_d[6], t25, phi_d[7] * t26)),
             ),
         ),
     );
-    let t7 = phi_i[0] + t6;
-    e[0] = t7;
-    let t8 = F::mul_add(
+    let t28 = phi_i[0] + t27;
+    e[0] = t28;
+    let t29 = F::mul_add(
         chart[5],
         (-0.5153308899715733),
         F::mul_add(chart[3], (-0.8488290238567471), chart[4] * (-0.11799729700085579)),
     );
-    let t9 = F::mul_add(
+    let t30 = F::mul_add(
         chart[5],
         0.16444281195994676,
         F::mul_add(chart[3], 0.03718740572838938, chart[4] * (-0.9856853749802206)),
     );
-    let t10 = F::mul_add(
+    let t31 = F::mul_add(
         chart[5],
         (-0.8410663680327563),
         F::mul_add(chart[3], 0.5273579288430147, chart[4] * (-0.1204200126664752)),
     );
-    let t11 = F::mul_add(
+    let t32 = F::mul_add(
         chart[5],
         (-0.6103785958842798),
         F::mul_add(chart[3], 0.7810031365398049, chart[4] * (-0.13218195943971464)),
     );
-    let t12 = F::mul_add(
+    let t33 = F::mul_add(
         chart[5],
         (-0.7864861001412772),
         F::mul_add(chart[3], (-0.6173968195084524), chart[4] * (-0.016148732006341593)),
     );
-    let t13 = F::mul_add(
+    let t34 = F::mul_add(
         chart[5],
         (-0.09422093170256858),
         F::mul_add(chart[3], 0.0941024334214313, chart[4] * 0.9910939148502856),
     );
-    let t14 = F::mul_add(
+    let t35 = F::mul_add(
         phi_d[11],
-        t8,
+        t29,
         F::mul_add(
             phi_d[10],
-            t9,
+            t30,
             F::mul_add(
                 phi_d[9],
-                t10,
-                F::mul_add(phi_d[8], t11, F::mul_add(phi_d[6], t12, phi_d[7] * t13)),
+                t31,
+                F::mul_add(phi_d[8], t32, F::mul_add(phi_d[6], t33, phi_d[7] * t34)),
             ),
         ),
     );
-    let t15 = phi_i[1] + t14;
-    e[1] = t15;
-    let t16 = F::mul_add(
+    let t36 = phi_i[1] + t35;
+    e[1] = t36;
+    let t37 = F::mul_add(
         chart[8],
         (-0.5153308899715733),
         F::mul_add(chart[6], (-0.8488290238567471), chart[7] * (-0.11799729700085579)),
     );
-    let t17 = F::mul_add(
+    let t38 = F::mul_add(
         chart[8],
         0.16444281195994676,
         F::mul_add(chart[6], 0.03718740572838938, chart[7] * (-0.9856853749802206)),
     );
-    let t18 = F::mul_add(
+    let t39 = F::mul_add(
         chart[8],
         (-0.8410663680327563),
         F::mul_add(chart[6], 0.5273579288430147, chart[7] * (-0.1204200126664752)),
     );
-    let t19 = F::mul_add(
+    let t40 = F::mul_add(
         chart[8],
         (-0.6103785958842798),
         F::mul_add(chart[6], 0.7810031365398049, chart[7] * (-0.13218195943971464)),
     );
-    let t20 = F::mul_add(
+    let t41 = F::mul_add(
         chart[8],
         (-0.7864861001412772),
         F::mul_add(chart[6], (-0.6173968195084524), chart[7] * (-0.016148732006341593)),
     );
-    let t21 = F::mul_add(
+    let t42 = F::mul_add(
         chart[8],
         (-0.09422093170256858),
         F::mul_add(chart[6], 0.0941024334214313, chart[7] * 0.9910939148502856),
     );
-    let t22 = F::mul_add(
+    let t43 = F::mul_add(
         phi_d[11],
-        t16,
+        t37,
         F::mul_add(
             phi_d[10],
-            t17,
+            t38,
             F::mul_add(
                 phi_d[9],
-                t18,
-                F::mul_add(phi_d[8], t19, F::mul_add(phi_d[6], t20, phi_d[7] * t21)),
+                t39,
+                F::mul_add(phi_d[8], t40, F::mul_add(phi_d[6], t41, phi_d[7] * t42)),
             ),
         ),
     );
-    let t23 = phi_i[2] + t22;
-    e[2] = t23;
-    let t24 = (-0.1) + phi_d[22];
-    let (t25, t26) = math::sin_cos(t24);
-    let t27 = 0.09983341664682815 * t26;
-    let t28 = F::sub_mul(t27, (-0.9950041652780258), t25);
-    let t29 = 0.25 + phi_d[23];
-    let (t30, t31) = math::sin_cos(t29);
-    let t32 = t28 * t31;
-    let t33 = 0.3 + phi_d[24];
-    let (t34, t35) = math::sin_cos(t33);
-    let t36 = t34 * (-0.6);
-    let t37 = t32 * t36;
-    let t38 = 0.09983341664682815 * t25;
-    let t39 = F::mul_add((-0.9950041652780258), t26, t38);
-    let t40 = t34 * 0.8;
-    let t41 = t39 * t40;
-    let t42 = t28 * t30;
-    let t43 = t42 * t35;
-    let t44 = t37 + (t41 - t43);
-    let t45 = F::mul_add(0.5, t33, 0.05);
-    let (t46, t47) = math::sin_cos(t45);
-    let t48 = t35 * 0.3599999999999999;
-    let t49 = 0.6400000000000001 + t48;
-    let t50 = t32 * t49;
-    let t51 = t35 * (-0.48);
-    let t52 = 0.48 + t51;
-    let t53 = t39 * t52;
-    let t54 = t34 * 0.6;
-    let t55 = t42 * t54;
-    let t56 = t50 + (t53 - t55);
-    let t57 = F::mul_add(t44, t46, t56 * t47);
-    let t58 = F::mul_sub(0.9950041652780258, t26, t38);
-    let t59 = t58 * t31;
-    let t60 = t59 * t36;
-    let t61 = F::add_mul(t27, 0.9950041652780258, t25);
-    let t62 = t61 * t40;
-    let t63 = t58 * t30;
-    let t64 = t63 * t35;
-    let t65 = t60 + (t62 - t64);
-    let t66 = t59 * t49;
-    let t67 = t61 * t52;
-    let t68 = t63 * t54;
-    let t69 = t66 + (t67 - t68);
-    let t70 = F::mul_add(t65, t46, t69 * t47);
-    let t71 = t59 * t52;
-    let t72 = t35 * 0.64;
-    let t73 = 0.36 + t72;
-    let t74 = t61 * t73;
-    let t75 = t34 * (-0.8);
-    let t76 = t63 * t75;
-    let t77 = t71 + (t74 - t76);
-    let t78 = t32 * t52;
-    let t79 = t39 * t73;
-    let t80 = t42 * t75;
-    let t81 = t78 + (t79 - t80);
-    let t82 = F::sub_mul(t57 * t17, t70, t9) - F::sub_mul(t77 * t10, t81, t18);
-    let t83 = 0.5 * t82;
-    let t84 = t59 * 45.0;
-    let t85 = F::mul_add(
+    let t44 = phi_i[2] + t43;
+    e[2] = t44;
+    let t45 = 0.09983341664682815 * t14;
+    let t46 = F::sub_mul(t45, (-0.9950041652780258), t13);
+    let t47 = t46 * t16;
+    let t48 = t17 * (-0.6);
+    let t49 = t47 * t48;
+    let t50 = 0.09983341664682815 * t13;
+    let t51 = F::mul_add((-0.9950041652780258), t14, t50);
+    let t52 = t17 * 0.8;
+    let t53 = t51 * t52;
+    let t54 = t46 * t15;
+    let t55 = t54 * t18;
+    let t56 = t49 + (t53 - t55);
+    let t57 = t18 * 0.3599999999999999;
+    let t58 = 0.6400000000000001 + t57;
+    let t59 = t47 * t58;
+    let t60 = t18 * (-0.48);
+    let t61 = 0.48 + t60;
+    let t62 = t51 * t61;
+    let t63 = t17 * 0.6;
+    let t64 = t54 * t63;
+    let t65 = t59 + (t62 - t64);
+    let t66 = F::mul_add(t56, t19, t65 * t20);
+    let t67 = F::mul_sub(0.9950041652780258, t14, t50);
+    let t68 = t67 * t16;
+    let t69 = t68 * t48;
+    let t70 = F::add_mul(t45, 0.9950041652780258, t13);
+    let t71 = t70 * t52;
+    let t72 = t67 * t15;
+    let t73 = t72 * t18;
+    let t74 = t69 + (t71 - t73);
+    let t75 = t68 * t58;
+    let t76 = t70 * t61;
+    let t77 = t72 * t63;
+    let t78 = t75 + (t76 - t77);
+    let t79 = F::mul_add(t74, t19, t78 * t20);
+    let t80 = t68 * t61;
+    let t81 = t18 * 0.64;
+    let t82 = 0.36 + t81;
+    let t83 = t70 * t82;
+    let t84 = t17 * (-0.8);
+    let t85 = t72 * t84;
+    let t86 = t80 + (t83 - t85);
+    let t87 = t47 * t61;
+    let t88 = t51 * t82;
+    let t89 = t54 * t84;
+    let t90 = t87 + (t88 - t89);
+    let t91 = F::sub_mul(t66 * t38, t79, t30) - F::sub_mul(t86 * t31, t90, t39);
+    let t92 = 0.5 * t91;
+    let t93 = t68 * 45.0;
+    let t94 = F::mul_add(
         chart[8],
         (-1.496147294281485),
         F::mul_add(chart[6], 11.228400264050178, chart[7] * (-3.854209468863141)),
     );
-    let t86 = F::add_mul(F::add_mul(5.0 + t84, t69, 20.0), t70, 15.0) - (phi_d[2] + t85);
-    let t87 = F::mul_add(
+    let t95 = F::add_mul(F::add_mul(5.0 + t93, t78, 20.0), t79, 15.0) - (phi_d[2] + t94);
+    let t96 = F::mul_add(
         chart[5],
         (-1.496147294281485),
         F::mul_add(chart[3], 11.228400264050178, chart[4] * (-3.854209468863141)),
     );
-    let t88 = t16 * t87;
-    let t89 = t8 * t85;
-    let t90 = t32 * 45.0;
-    let t91 = F::add_mul(F::add_mul(t90, t56, 20.0), t57, 15.0) - (phi_d[1] + t87);
-    let t92 = F::mul_sub(t8, t86, t88) + F::sub_mul(t89, t16, t91);
-    let t93 = t17 * t87;
-    let t94 = t9 * t85;
-    let t95 = F::mul_sub(t9, t86, t93) + F::sub_mul(t94, t17, t91);
-    let t96 = t18 * t87;
-    let t97 = t10 * t85;
-    let t98 = F::mul_sub(t10, t86, t96) + F::sub_mul(t97, t18, t91);
-    let t99 = 0.2 + phi_d[20];
-    let (t100, t101) = math::sin_cos(t99);
-    let t102 = t101 * 50.0;
-    let t103 = 0.4 + phi_d[21];
-    let (t104, t105) = math::sin_cos(t103);
-    let t106 = F::sub_mul(t101 * t105, t100, t104) * 30.0;
-    let t107 = F::mul_add(
+    let t97 = t37 * t96;
+    let t98 = t29 * t94;
+    let t99 = t47 * 45.0;
+    let t100 = F::add_mul(F::add_mul(t99, t65, 20.0), t66, 15.0) - (phi_d[1] + t96);
+    let t101 = F::mul_sub(t29, t95, t97) + F::sub_mul(t98, t37, t100);
+    let t102 = t38 * t96;
+    let t103 = t30 * t94;
+    let t104 = F::mul_sub(t30, t95, t102) + F::sub_mul(t103, t38, t100);
+    let t105 = t39 * t96;
+    let t106 = t31 * t94;
+    let t107 = F::mul_sub(t31, t95, t105) + F::sub_mul(t106, t39, t100);
+    let t108 = t10 * 50.0;
+    let t109 = F::sub_mul(t10 * t12, t9, t11) * 30.0;
+    let t110 = F::mul_add(
         chart[8],
         (-0.8335859045716063),
         F::mul_add(chart[6], (-12.548509402143718), chart[7] * 5.14143071558808),
     );
-    let t108 = 5.0 + t102 + t106 - (phi_d[2] + t107);
-    let t109 = F::mul_add(
+    let t111 = 5.0 + t108 + t109 - (phi_d[2] + t110);
+    let t112 = F::mul_add(
         chart[5],
         (-0.8335859045716063),
         F::mul_add(chart[3], (-12.548509402143718), chart[4] * 5.14143071558808),
     );
-    let t110 = t19 * t109;
-    let t111 = t11 * t107;
-    let t112 = 0.1 + phi_d[19];
-    let (t113, t114) = math::sin_cos(t112);
-    let t115 = t113 * t100;
-    let t116 = t113 * t101;
-    let t117 = F::mul_add(t116, t104, t115 * t105) * 30.0;
+    let t113 = t40 * t112;
+    let t114 = t32 * t110;
+    let t115 = t7 * t9;
+    let t116 = t7 * t10;
+    let t117 = F::mul_add(t116, t11, t115 * t12) * 30.0;
     let t118 = F::mul_add(t115, 50.0, t117);
-    let t119 = t118 - (phi_d[1] + t109);
-    let t120 = F::mul_sub(t11, t108, t110) + F::sub_mul(t111, t19, t119);
-    let t121 = t20 * t109;
-    let t122 = t12 * t107;
-    let t123 = F::mul_sub(t12, t108, t121) + F::sub_mul(t122, t20, t119);
-    let t124 = t21 * t109;
-    let t125 = t13 * t107;
-    let t126 = F::mul_sub(t13, t108, t124) + F::sub_mul(t125, t21, t119);
+    let t119 = t118 - (phi_d[1] + t112);
+    let t120 = F::mul_sub(t32, t111, t113) + F::sub_mul(t114, t40, t119);
+    let t121 = t41 * t112;
+    let t122 = t33 * t110;
+    let t123 = F::mul_sub(t33, t111, t121) + F::sub_mul(t122, t41, t119);
+    let t124 = t42 * t112;
+    let t125 = t34 * t110;
+    let t126 = F::mul_sub(t34, t111, t124) + F::sub_mul(t125, t42, t119);
     let t127 = phi_i[3]
         - F::mul_add(
             phi_d[12],
-            t83,
+            t92,
             F::mul_add(
                 phi_d[11],
-                t92,
+                t101,
                 F::mul_add(
                     phi_d[10],
-                    t95,
+                    t104,
                     F::mul_add(
                         phi_d[9],
-                        t98,
+                        t107,
                         F::mul_add(
                             phi_d[8],
                             t120,
@@ -2110,52 +2112,52 @@ fn kernel_body<F: math::MulAdd>(
             ),
         );
     e[3] = t127;
-    let t128 = F::mul_add(t31, t35, t30 * t36);
-    let t129 = t128 * t46;
-    let t130 = t31 * t54;
-    let t131 = F::add_mul(t130, t30, t49);
-    let t132 = F::add_mul(t129, t131, t47);
-    let t133 = t31 * t75;
-    let t134 = F::add_mul(t133, t30, t52);
-    let t135 = F::mul_add(t70, t1, t132 * t17) + F::mul_add(t77, t2, t134 * t18);
+    let t128 = F::mul_add(t16, t18, t15 * t48);
+    let t129 = t128 * t19;
+    let t130 = t16 * t63;
+    let t131 = F::add_mul(t130, t15, t58);
+    let t132 = F::add_mul(t129, t131, t20);
+    let t133 = t16 * t84;
+    let t134 = F::add_mul(t133, t15, t61);
+    let t135 = F::mul_add(t79, t22, t132 * t38) + F::mul_add(t86, t23, t134 * t39);
     let t136 = 0.5 * t135;
     let t137 = F::mul_add(
         chart[2],
         (-1.496147294281485),
         F::mul_add(chart[0], 11.228400264050178, chart[1] * (-3.854209468863141)),
     );
-    let t138 = t16 * t137;
-    let t139 = t30 * 45.0;
+    let t138 = t37 * t137;
+    let t139 = t15 * 45.0;
     let t140 = t131 * 20.0;
     let t141 = t132 * 15.0;
     let t142 = 40.0 - t139 - t140 - t141 - (phi_d[0] + t137);
-    let t143 = t0 * t85;
-    let t144 = F::sub_mul(t138, t0, t86) + F::mul_sub(t16, t142, t143);
-    let t145 = t17 * t137;
-    let t146 = t1 * t85;
-    let t147 = F::sub_mul(t145, t1, t86) + F::mul_sub(t17, t142, t146);
-    let t148 = t18 * t137;
-    let t149 = t2 * t85;
-    let t150 = F::sub_mul(t148, t2, t86) + F::mul_sub(t18, t142, t149);
+    let t143 = t21 * t94;
+    let t144 = F::sub_mul(t138, t21, t95) + F::mul_sub(t37, t142, t143);
+    let t145 = t38 * t137;
+    let t146 = t22 * t94;
+    let t147 = F::sub_mul(t145, t22, t95) + F::mul_sub(t38, t142, t146);
+    let t148 = t39 * t137;
+    let t149 = t23 * t94;
+    let t150 = F::sub_mul(t148, t23, t95) + F::mul_sub(t39, t142, t149);
     let t151 = F::mul_add(
         chart[2],
         (-0.8335859045716063),
         F::mul_add(chart[0], (-12.548509402143718), chart[1] * 5.14143071558808),
     );
-    let t152 = t19 * t151;
-    let t153 = t114 * t100;
+    let t152 = t40 * t151;
+    let t153 = t8 * t9;
     let t154 = t153 * 50.0;
-    let t155 = t114 * t101;
-    let t156 = F::mul_add(t155, t104, t153 * t105) * 30.0;
+    let t155 = t8 * t10;
+    let t156 = F::mul_add(t155, t11, t153 * t12) * 30.0;
     let t157 = (-40.0) + t154 + t156 - (phi_d[0] + t151);
-    let t158 = t3 * t107;
-    let t159 = F::sub_mul(t152, t3, t108) + F::mul_sub(t19, t157, t158);
-    let t160 = t20 * t151;
-    let t161 = t4 * t107;
-    let t162 = F::sub_mul(t160, t4, t108) + F::mul_sub(t20, t157, t161);
-    let t163 = t21 * t151;
-    let t164 = t5 * t107;
-    let t165 = F::sub_mul(t163, t5, t108) + F::mul_sub(t21, t157, t164);
+    let t158 = t24 * t110;
+    let t159 = F::sub_mul(t152, t24, t111) + F::mul_sub(t40, t157, t158);
+    let t160 = t41 * t151;
+    let t161 = t25 * t110;
+    let t162 = F::sub_mul(t160, t25, t111) + F::mul_sub(t41, t157, t161);
+    let t163 = t42 * t151;
+    let t164 = t26 * t110;
+    let t165 = F::sub_mul(t163, t26, t111) + F::mul_sub(t42, t157, t164);
     let t166 = phi_i[4]
         - F::mul_add(
             phi_d[12],
@@ -2179,25 +2181,25 @@ fn kernel_body<F: math::MulAdd>(
             ),
         );
     e[4] = t166;
-    let t167 = t0 * t87;
-    let t168 = t8 * t137;
-    let t169 = F::sub_mul(t167, t8, t142) + F::mul_sub(t0, t91, t168);
-    let t170 = t1 * t87;
-    let t171 = t9 * t137;
-    let t172 = F::sub_mul(t170, t9, t142) + F::mul_sub(t1, t91, t171);
-    let t173 = t2 * t87;
-    let t174 = t10 * t137;
-    let t175 = F::sub_mul(t173, t10, t142) + F::mul_sub(t2, t91, t174);
-    let t176 = t3 * t109;
-    let t177 = t11 * t151;
-    let t178 = F::sub_mul(t176, t11, t157) + F::mul_sub(t3, t119, t177);
-    let t179 = t4 * t109;
-    let t180 = t12 * t151;
-    let t181 = F::sub_mul(t179, t12, t157) + F::mul_sub(t4, t119, t180);
-    let t182 = t5 * t109;
-    let t183 = t13 * t151;
-    let t184 = F::sub_mul(t182, t13, t157) + F::mul_sub(t5, t119, t183);
-    let t185 = F::mul_add(t132, t9, t57 * t1) + F::mul_add(t134, t10, t81 * t2);
+    let t167 = t21 * t96;
+    let t168 = t29 * t137;
+    let t169 = F::sub_mul(t167, t29, t142) + F::mul_sub(t21, t100, t168);
+    let t170 = t22 * t96;
+    let t171 = t30 * t137;
+    let t172 = F::sub_mul(t170, t30, t142) + F::mul_sub(t22, t100, t171);
+    let t173 = t23 * t96;
+    let t174 = t31 * t137;
+    let t175 = F::sub_mul(t173, t31, t142) + F::mul_sub(t23, t100, t174);
+    let t176 = t24 * t112;
+    let t177 = t32 * t151;
+    let t178 = F::sub_mul(t176, t32, t157) + F::mul_sub(t24, t119, t177);
+    let t179 = t25 * t112;
+    let t180 = t33 * t151;
+    let t181 = F::sub_mul(t179, t33, t157) + F::mul_sub(t25, t119, t180);
+    let t182 = t26 * t112;
+    let t183 = t34 * t151;
+    let t184 = F::sub_mul(t182, t34, t157) + F::mul_sub(t26, t119, t183);
+    let t185 = F::mul_add(t132, t30, t66 * t22) + F::mul_add(t134, t31, t90 * t23);
     let t186 = 0.5 * t185;
     let t187 = phi_i[5]
         - F::sub_mul(
@@ -2223,48 +2225,48 @@ fn kernel_body<F: math::MulAdd>(
         );
     e[5] = t187;
     let t188 = t154 + t156;
-    let t189 = F::sub_mul(t188 * t11, t118, t3);
-    let t190 = F::sub_mul(t188 * t12, t118, t4);
-    let t191 = F::sub_mul(t188 * t13, t118, t5);
+    let t189 = F::sub_mul(t188 * t32, t118, t24);
+    let t190 = F::sub_mul(t188 * t33, t118, t25);
+    let t191 = F::sub_mul(t188 * t34, t118, t26);
     let t192 = phi_d[13]
         - F::mul_add(phi_d[8], t189, F::mul_add(phi_d[6], t190, phi_d[7] * t191));
     e[6] = t192;
-    let t193 = F::sub_mul(t155 * t105, t153, t104) * 30.0;
+    let t193 = F::sub_mul(t155 * t12, t153, t11) * 30.0;
     let t194 = F::mul_add(t155, 50.0, t193);
-    let t195 = F::sub_mul(t116 * t105, t115, t104) * 30.0;
+    let t195 = F::sub_mul(t116 * t12, t115, t11) * 30.0;
     let t196 = F::mul_add(t116, 50.0, t195);
-    let t197 = F::mul_add(t100, t105, t101 * t104) * 30.0;
-    let t198 = F::mul_add(t100, 50.0, t197);
-    let t199 = F::sub_mul(F::mul_add(t194, t3, t196 * t11), t198, t19);
-    let t200 = F::sub_mul(F::mul_add(t194, t4, t196 * t12), t198, t20);
-    let t201 = F::sub_mul(F::mul_add(t194, t5, t196 * t13), t198, t21);
+    let t197 = F::mul_add(t9, t12, t10 * t11) * 30.0;
+    let t198 = F::mul_add(t9, 50.0, t197);
+    let t199 = F::sub_mul(F::mul_add(t194, t24, t196 * t32), t198, t40);
+    let t200 = F::sub_mul(F::mul_add(t194, t25, t196 * t33), t198, t41);
+    let t201 = F::sub_mul(F::mul_add(t194, t26, t196 * t34), t198, t42);
     let t202 = phi_d[14]
         - F::mul_add(phi_d[8], t199, F::mul_add(phi_d[6], t200, phi_d[7] * t201));
     e[7] = t202;
-    let t203 = F::sub_mul(F::mul_add(t193, t3, t195 * t11), t197, t19);
-    let t204 = F::sub_mul(F::mul_add(t193, t4, t195 * t12), t197, t20);
-    let t205 = F::sub_mul(F::mul_add(t193, t5, t195 * t13), t197, t21);
+    let t203 = F::sub_mul(F::mul_add(t193, t24, t195 * t32), t197, t40);
+    let t204 = F::sub_mul(F::mul_add(t193, t25, t195 * t33), t197, t41);
+    let t205 = F::sub_mul(F::mul_add(t193, t26, t195 * t34), t197, t42);
     let t206 = phi_d[15]
         - F::mul_add(phi_d[8], t203, F::mul_add(phi_d[6], t204, phi_d[7] * t205));
     e[8] = t206;
-    let t207 = t61 * t30;
-    let t208 = t61 * t31;
-    let t209 = F::sub_mul(F::mul_add(t54, t207, t58 * t52), t49, t208);
-    let t210 = F::sub_mul(F::mul_add(t35, t207, t58 * t40), t36, t208);
-    let t211 = F::mul_add(t46, t210, t47 * t209);
+    let t207 = t70 * t15;
+    let t208 = t70 * t16;
+    let t209 = F::sub_mul(F::mul_add(t63, t207, t67 * t61), t58, t208);
+    let t210 = F::sub_mul(F::mul_add(t18, t207, t67 * t52), t48, t208);
+    let t211 = F::mul_add(t19, t210, t20 * t209);
     let t212 = F::add_mul(F::sub_mul(20.0 * t209, 45.0, t208), 15.0, t211);
-    let t213 = t39 * t30;
-    let t214 = t39 * t31;
-    let t215 = F::sub_mul(F::mul_add(t54, t213, t28 * t52), t49, t214);
-    let t216 = F::sub_mul(F::mul_add(t35, t213, t28 * t40), t36, t214);
-    let t217 = F::mul_add(t46, t216, t47 * t215);
+    let t213 = t51 * t15;
+    let t214 = t51 * t16;
+    let t215 = F::sub_mul(F::mul_add(t63, t213, t46 * t61), t58, t214);
+    let t216 = F::sub_mul(F::mul_add(t18, t213, t46 * t52), t48, t214);
+    let t217 = F::mul_add(t19, t216, t20 * t215);
     let t218 = F::add_mul(F::sub_mul(20.0 * t215, 45.0, t214), 15.0, t217);
-    let t219 = F::mul_add(t212, t16, t218 * t8);
-    let t220 = F::mul_add(t212, t18, t218 * t10);
-    let t221 = F::mul_add(t212, t17, t218 * t9);
-    let t222 = F::sub_mul(F::mul_add(t75, t207, t58 * t73), t52, t208);
-    let t223 = F::sub_mul(F::mul_add(t75, t213, t28 * t73), t52, t214);
-    let t224 = F::mul_add(t211, t17, t217 * t9) + F::mul_add(t222, t18, t223 * t10);
+    let t219 = F::mul_add(t212, t37, t218 * t29);
+    let t220 = F::mul_add(t212, t39, t218 * t31);
+    let t221 = F::mul_add(t212, t38, t218 * t30);
+    let t222 = F::sub_mul(F::mul_add(t84, t207, t67 * t82), t61, t208);
+    let t223 = F::sub_mul(F::mul_add(t84, t213, t46 * t82), t61, t214);
+    let t224 = F::mul_add(t211, t38, t217 * t30) + F::mul_add(t222, t39, t223 * t31);
     let t225 = 0.5 * t224;
     let t226 = phi_d[16]
         - F::sub_mul(
@@ -2273,27 +2275,27 @@ fn kernel_body<F: math::MulAdd>(
             t225,
         );
     e[9] = t226;
-    let t227 = F::mul_add(t63, t36, t59 * t35);
-    let t228 = F::mul_add(t63, t49, t59 * t54);
-    let t229 = F::mul_add(t46, t227, t47 * t228);
-    let t230 = F::sub_mul(t31 * t36, t30, t35);
-    let t231 = F::sub_mul(t31 * t49, t30, t54);
-    let t232 = F::mul_add(t46, t230, t47 * t231);
-    let t233 = F::mul_add(t42, t36, t32 * t35);
-    let t234 = F::mul_add(t42, t49, t32 * t54);
-    let t235 = F::mul_add(t46, t233, t47 * t234);
-    let t236 = F::mul_add(t63, t52, t59 * t75);
-    let t237 = F::sub_mul(t31 * t52, t30, t75);
-    let t238 = F::mul_add(t42, t52, t32 * t75);
-    let t239 = F::mul_add(t229, t17, F::mul_add(t232, t1, t235 * t9))
-        + F::mul_add(t236, t18, F::mul_add(t237, t2, t238 * t10));
+    let t227 = F::mul_add(t72, t48, t68 * t18);
+    let t228 = F::mul_add(t72, t58, t68 * t63);
+    let t229 = F::mul_add(t19, t227, t20 * t228);
+    let t230 = F::sub_mul(t16 * t48, t15, t18);
+    let t231 = F::sub_mul(t16 * t58, t15, t63);
+    let t232 = F::mul_add(t19, t230, t20 * t231);
+    let t233 = F::mul_add(t54, t48, t47 * t18);
+    let t234 = F::mul_add(t54, t58, t47 * t63);
+    let t235 = F::mul_add(t19, t233, t20 * t234);
+    let t236 = F::mul_add(t72, t61, t68 * t84);
+    let t237 = F::sub_mul(t16 * t61, t15, t84);
+    let t238 = F::mul_add(t54, t61, t47 * t84);
+    let t239 = F::mul_add(t229, t38, F::mul_add(t232, t22, t235 * t30))
+        + F::mul_add(t236, t39, F::mul_add(t237, t23, t238 * t31));
     let t240 = 0.5 * t239;
-    let t241 = F::add_mul(F::mul_add(t63, 45.0, 20.0 * t228), 15.0, t229);
-    let t242 = F::add_mul(F::mul_add(t31, 45.0, 20.0 * t231), 15.0, t232);
-    let t243 = F::add_mul(F::mul_add(t42, 45.0, 20.0 * t234), 15.0, t235);
-    let t244 = F::mul_add(t241, t16, F::mul_add(t242, t0, t243 * t8));
-    let t245 = F::mul_add(t241, t18, F::mul_add(t242, t2, t243 * t10));
-    let t246 = F::mul_add(t241, t17, F::mul_add(t242, t1, t243 * t9));
+    let t241 = F::add_mul(F::mul_add(t72, 45.0, 20.0 * t228), 15.0, t229);
+    let t242 = F::add_mul(F::mul_add(t16, 45.0, 20.0 * t231), 15.0, t232);
+    let t243 = F::add_mul(F::mul_add(t54, 45.0, 20.0 * t234), 15.0, t235);
+    let t244 = F::mul_add(t241, t37, F::mul_add(t242, t21, t243 * t29));
+    let t245 = F::mul_add(t241, t39, F::mul_add(t242, t23, t243 * t31));
+    let t246 = F::mul_add(t241, t38, F::mul_add(t242, t22, t243 * t30));
     let t247 = phi_d[17]
         - F::mul_sub(
             phi_d[12],
@@ -2301,36 +2303,36 @@ fn kernel_body<F: math::MulAdd>(
             F::mul_add(phi_d[11], t244, F::mul_add(phi_d[9], t245, phi_d[10] * t246)),
         );
     e[10] = t247;
-    let t248 = t35 * (-0.6);
-    let t249 = F::sub_mul(t30 * t248, t31, t34);
-    let t250 = 0.5 * t47;
-    let t251 = t35 * 0.6;
-    let t252 = t34 * 0.3599999999999999;
-    let t253 = F::sub_mul(t31 * t251, t30, t252);
-    let t254 = 0.5 * t46;
-    let t255 = F::mul_add(t46, t249, t128 * t250) + F::sub_mul(t47 * t253, t131, t254);
-    let t256 = t35 * 0.8;
-    let t257 = F::mul_add(t32, t248, F::mul_add(t42, t34, t39 * t256));
-    let t258 = t34 * (-0.48);
-    let t259 = F::mul_add(t32, t252, F::mul_add(t42, t251, t39 * t258));
-    let t260 = F::mul_add(t46, t257, t44 * t250) - F::mul_add(t47, t259, t56 * t254);
-    let t261 = F::mul_add(t59, t248, F::mul_add(t63, t34, t61 * t256));
-    let t262 = F::mul_add(t59, t252, F::mul_add(t63, t251, t61 * t258));
-    let t263 = F::mul_add(t46, t261, t65 * t250) - F::mul_add(t47, t262, t69 * t254);
-    let t264 = t35 * (-0.8);
-    let t265 = t34 * 0.64;
-    let t266 = F::mul_add(t59, t258, F::mul_add(t63, t264, t61 * t265));
-    let t267 = F::sub_mul(t31 * t264, t30, t258);
-    let t268 = F::mul_add(t32, t258, F::mul_add(t42, t264, t39 * t265));
-    let t269 = F::sub_mul(F::sub_mul(t255 * t1, t260, t9), t263, t17)
-        + F::mul_add(t266, t18, F::mul_add(t267, t2, t268 * t10));
+    let t248 = t18 * (-0.6);
+    let t249 = F::sub_mul(t15 * t248, t16, t17);
+    let t250 = 0.5 * t20;
+    let t251 = t18 * 0.6;
+    let t252 = t17 * 0.3599999999999999;
+    let t253 = F::sub_mul(t16 * t251, t15, t252);
+    let t254 = 0.5 * t19;
+    let t255 = F::mul_add(t19, t249, t128 * t250) + F::sub_mul(t20 * t253, t131, t254);
+    let t256 = t18 * 0.8;
+    let t257 = F::mul_add(t47, t248, F::mul_add(t54, t17, t51 * t256));
+    let t258 = t17 * (-0.48);
+    let t259 = F::mul_add(t47, t252, F::mul_add(t54, t251, t51 * t258));
+    let t260 = F::mul_add(t19, t257, t56 * t250) - F::mul_add(t20, t259, t65 * t254);
+    let t261 = F::mul_add(t68, t248, F::mul_add(t72, t17, t70 * t256));
+    let t262 = F::mul_add(t68, t252, F::mul_add(t72, t251, t70 * t258));
+    let t263 = F::mul_add(t19, t261, t74 * t250) - F::mul_add(t20, t262, t78 * t254);
+    let t264 = t18 * (-0.8);
+    let t265 = t17 * 0.64;
+    let t266 = F::mul_add(t68, t258, F::mul_add(t72, t264, t70 * t265));
+    let t267 = F::sub_mul(t16 * t264, t15, t258);
+    let t268 = F::mul_add(t47, t258, F::mul_add(t54, t264, t51 * t265));
+    let t269 = F::sub_mul(F::sub_mul(t255 * t22, t260, t30), t263, t38)
+        + F::mul_add(t266, t39, F::mul_add(t267, t23, t268 * t31));
     let t270 = 0.5 * t269;
     let t271 = F::sub_mul(15.0 * t263, 20.0, t262);
     let t272 = F::sub_mul(15.0 * t260, 20.0, t259);
     let t273 = F::mul_add(20.0, t253, 15.0 * t255);
-    let t274 = F::mul_add(t271, t16, F::sub_mul(t272 * t8, t273, t0));
-    let t275 = F::mul_add(t271, t18, F::sub_mul(t272 * t10, t273, t2));
-    let t276 = F::mul_add(t271, t17, F::sub_mul(t272 * t9, t273, t1));
+    let t274 = F::mul_add(t271, t37, F::sub_mul(t272 * t29, t273, t21));
+    let t275 = F::mul_add(t271, t39, F::sub_mul(t272 * t31, t273, t23));
+    let t276 = F::mul_add(t271, t38, F::sub_mul(t272 * t30, t273, t22));
     let t277 = phi_d[18]
         - F::mul_add(
             phi_d[12],
@@ -2338,43 +2340,43 @@ fn kernel_body<F: math::MulAdd>(
             F::mul_add(phi_d[11], t274, F::mul_add(phi_d[9], t275, phi_d[10] * t276)),
         );
     e[11] = t277;
-    let t278 = t20 * t108;
-    let t279 = t4 * t157;
-    let t280 = t12 * t119;
+    let t278 = t41 * t111;
+    let t279 = t25 * t157;
+    let t280 = t33 * t119;
     let t281 = F::sub_mul(phi_d[6], 5.0, t278 + (t279 + t280));
     e[12] = t281;
-    let t282 = t21 * t108;
-    let t283 = t5 * t157;
-    let t284 = t13 * t119;
+    let t282 = t42 * t111;
+    let t283 = t26 * t157;
+    let t284 = t34 * t119;
     let t285 = F::sub_mul(phi_d[7], 5.0, t282 + (t283 + t284));
     e[13] = t285;
-    let t286 = t19 * t108;
-    let t287 = t3 * t157;
-    let t288 = t11 * t119;
+    let t286 = t40 * t111;
+    let t287 = t24 * t157;
+    let t288 = t32 * t119;
     let t289 = F::sub_mul(phi_d[8], 8.0, t286 + (t287 + t288));
     e[14] = t289;
-    let t290 = t18 * t86;
-    let t291 = t2 * t142;
-    let t292 = t10 * t91;
+    let t290 = t39 * t95;
+    let t291 = t23 * t142;
+    let t292 = t31 * t100;
     let t293 = F::sub_mul(phi_d[9], 6.0, t290 + (t291 + t292));
     e[15] = t293;
-    let t294 = t17 * t86;
-    let t295 = t1 * t142;
-    let t296 = t9 * t91;
+    let t294 = t38 * t95;
+    let t295 = t22 * t142;
+    let t296 = t30 * t100;
     let t297 = F::sub_mul(phi_d[10], 6.0, t294 + (t295 + t296));
     e[16] = t297;
-    let t298 = t16 * t86;
-    let t299 = t0 * t142;
-    let t300 = t8 * t91;
+    let t298 = t37 * t95;
+    let t299 = t21 * t142;
+    let t300 = t29 * t100;
     let t301 = F::sub_mul(phi_d[11], 6.0, t298 + (t299 + t300));
     e[17] = t301;
-    let t302 = t132 * t1;
-    let t303 = t57 * t9;
+    let t302 = t132 * t22;
+    let t303 = t66 * t30;
     let t304 = t302 - t303;
-    let t305 = t70 * t17;
-    let t306 = t77 * t18;
-    let t307 = t81 * t10;
-    let t308 = t134 * t2;
+    let t305 = t79 * t38;
+    let t306 = t86 * t39;
+    let t307 = t90 * t31;
+    let t308 = t134 * t23;
     let t309 = F::sub_mul(phi_d[12], 100.0, t304 - t305 - (t306 + (t307 - t308)));
     e[18] = t309;
     let t310 = phi_i[13] - phi_d[19];
@@ -2405,50 +2407,50 @@ fn kernel_body<F: math::MulAdd>(
     }
     if let Some(jd) = jd {
         jd[81] = 0.0;
-        jd[108] = t22;
-        let t324 = -t14;
+        jd[108] = t43;
+        let t324 = -t35;
         jd[135] = t324;
-        jd[162] = t4;
-        jd[189] = t5;
-        jd[216] = t3;
-        jd[243] = t2;
-        jd[270] = t1;
-        jd[297] = t0;
-        let t325 = -t22;
+        jd[162] = t25;
+        jd[189] = t26;
+        jd[216] = t24;
+        jd[243] = t23;
+        jd[270] = t22;
+        jd[297] = t21;
+        let t325 = -t43;
         jd[82] = t325;
         jd[109] = 0.0;
-        jd[136] = t6;
-        jd[163] = t12;
-        jd[190] = t13;
-        jd[217] = t11;
-        jd[244] = t10;
-        jd[271] = t9;
-        jd[298] = t8;
-        jd[83] = t14;
-        let t326 = -t6;
+        jd[136] = t27;
+        jd[163] = t33;
+        jd[190] = t34;
+        jd[217] = t32;
+        jd[244] = t31;
+        jd[271] = t30;
+        jd[298] = t29;
+        jd[83] = t35;
+        let t326 = -t27;
         jd[110] = t326;
         jd[137] = 0.0;
-        jd[164] = t20;
-        jd[191] = t21;
-        jd[218] = t19;
-        jd[245] = t18;
-        jd[272] = t17;
-        jd[299] = t16;
+        jd[164] = t41;
+        jd[191] = t42;
+        jd[218] = t40;
+        jd[245] = t39;
+        jd[272] = t38;
+        jd[299] = t37;
         jd[3] = 0.0;
         jd[30] = t325;
-        jd[57] = t14;
-        let t327 = t8 * t87;
-        let t328 = t16 * t85;
-        let t329 = t9 * t87;
-        let t330 = t17 * t85;
-        let t331 = t10 * t87;
-        let t332 = t18 * t85;
-        let t333 = t11 * t109;
-        let t334 = t19 * t107;
-        let t335 = t12 * t109;
-        let t336 = t20 * t107;
-        let t337 = t13 * t109;
-        let t338 = t21 * t107;
+        jd[57] = t35;
+        let t327 = t29 * t96;
+        let t328 = t37 * t94;
+        let t329 = t30 * t96;
+        let t330 = t38 * t94;
+        let t331 = t31 * t96;
+        let t332 = t39 * t94;
+        let t333 = t32 * t112;
+        let t334 = t40 * t110;
+        let t335 = t33 * t112;
+        let t336 = t41 * t110;
+        let t337 = t34 * t112;
+        let t338 = t42 * t110;
         let t339 = -F::mul_sub(
             phi_d[12],
             0.5 * (t303 + t305 + (t307 + t306)),
@@ -2576,37 +2578,37 @@ fn kernel_body<F: math::MulAdd>(
         let t356 = -F::mul_add(
             phi_d[12],
             0.5
-                * (F::sub_mul(t132 * t340, t57, t341)
-                    - F::sub_mul(t81 * t342, t134, t343)),
+                * (F::sub_mul(t132 * t340, t66, t341)
+                    - F::sub_mul(t90 * t342, t134, t343)),
             F::mul_add(
                 phi_d[11],
                 t167 + t168
-                    + (F::sub_mul(t142 * t344, t0, t345)
-                        + F::sub_mul(t91 * t346, t8, t347)),
+                    + (F::sub_mul(t142 * t344, t21, t345)
+                        + F::sub_mul(t100 * t346, t29, t347)),
                 F::mul_add(
                     phi_d[10],
                     t170 + t171
-                        + (F::sub_mul(t142 * t340, t1, t345)
-                            + F::sub_mul(t91 * t341, t9, t347)),
+                        + (F::sub_mul(t142 * t340, t22, t345)
+                            + F::sub_mul(t100 * t341, t30, t347)),
                     F::mul_add(
                         phi_d[9],
                         t173 + t174
-                            + (F::sub_mul(t142 * t343, t2, t345)
-                                + F::sub_mul(t91 * t342, t10, t347)),
+                            + (F::sub_mul(t142 * t343, t23, t345)
+                                + F::sub_mul(t100 * t342, t31, t347)),
                         F::mul_add(
                             phi_d[8],
                             t176 + t177
-                                + (F::sub_mul(t157 * t348, t3, t349)
-                                    + F::sub_mul(t119 * t350, t11, t351)),
+                                + (F::sub_mul(t157 * t348, t24, t349)
+                                    + F::sub_mul(t119 * t350, t32, t351)),
                             F::mul_add(
                                 phi_d[6],
                                 t179 + t180
-                                    + (F::sub_mul(t157 * t352, t4, t349)
-                                        + F::sub_mul(t119 * t353, t12, t351)),
+                                    + (F::sub_mul(t157 * t352, t25, t349)
+                                        + F::sub_mul(t119 * t353, t33, t351)),
                                 phi_d[7]
                                     * (t182 + t183
-                                        + (F::sub_mul(t157 * t354, t5, t349)
-                                            + F::sub_mul(t119 * t355, t13, t351))),
+                                        + (F::sub_mul(t157 * t354, t26, t349)
+                                            + F::sub_mul(t119 * t355, t34, t351))),
                             ),
                         ),
                     ),
@@ -2665,31 +2667,31 @@ fn kernel_body<F: math::MulAdd>(
         let t365 = -F::mul_add(
             phi_d[12],
             0.5
-                * (F::sub_mul(t132 * t357, t70, t341)
-                    - F::sub_mul(t77 * t342, t134, t358)),
+                * (F::sub_mul(t132 * t357, t79, t341)
+                    - F::sub_mul(t86 * t342, t134, t358)),
             F::mul_add(
                 phi_d[11],
-                F::sub_mul(t86 * t346, t16, t347)
-                    + (F::sub_mul(t142 * t359, t0, t360) + (t138 + t143)),
+                F::sub_mul(t95 * t346, t37, t347)
+                    + (F::sub_mul(t142 * t359, t21, t360) + (t138 + t143)),
                 F::mul_add(
                     phi_d[10],
-                    F::sub_mul(t86 * t341, t17, t347)
-                        + (F::sub_mul(t142 * t357, t1, t360) + (t145 + t146)),
+                    F::sub_mul(t95 * t341, t38, t347)
+                        + (F::sub_mul(t142 * t357, t22, t360) + (t145 + t146)),
                     F::mul_add(
                         phi_d[9],
-                        F::sub_mul(t86 * t342, t18, t347)
-                            + (F::sub_mul(t142 * t358, t2, t360) + (t148 + t149)),
+                        F::sub_mul(t95 * t342, t39, t347)
+                            + (F::sub_mul(t142 * t358, t23, t360) + (t148 + t149)),
                         F::mul_add(
                             phi_d[8],
-                            F::sub_mul(t108 * t350, t19, t351)
-                                + (F::sub_mul(t157 * t361, t3, t362) + (t152 + t158)),
+                            F::sub_mul(t111 * t350, t40, t351)
+                                + (F::sub_mul(t157 * t361, t24, t362) + (t152 + t158)),
                             F::mul_add(
                                 phi_d[6],
-                                F::sub_mul(t108 * t353, t20, t351)
-                                    + (F::sub_mul(t157 * t363, t4, t362) + (t160 + t161)),
+                                F::sub_mul(t111 * t353, t41, t351)
+                                    + (F::sub_mul(t157 * t363, t25, t362) + (t160 + t161)),
                                 phi_d[7]
-                                    * (F::sub_mul(t108 * t355, t21, t351)
-                                        + (F::sub_mul(t157 * t364, t5, t362) + (t163 + t164))),
+                                    * (F::sub_mul(t111 * t355, t42, t351)
+                                        + (F::sub_mul(t157 * t364, t26, t362) + (t163 + t164))),
                             ),
                         ),
                     ),
@@ -2703,92 +2705,96 @@ fn kernel_body<F: math::MulAdd>(
         jd[192] = t367;
         let t368 = -t120;
         jd[219] = t368;
-        let t369 = -t98;
+        let t369 = -t107;
         jd[246] = t369;
-        let t370 = -t95;
+        let t370 = -t104;
         jd[273] = t370;
-        let t371 = -t92;
+        let t371 = -t101;
         jd[300] = t371;
-        let t372 = -t83;
+        let t372 = -t92;
         jd[327] = t372;
         let t373 = F::mul_add(
             phi_d[8],
-            t188 * t19,
-            F::mul_add(phi_d[6], t188 * t20, phi_d[7] * (t188 * t21)),
+            t188 * t40,
+            F::mul_add(phi_d[6], t188 * t41, phi_d[7] * (t188 * t42)),
         );
         jd[516] = t373;
         let t374 = F::mul_add(
             phi_d[8],
-            F::mul_add(t198, t11, t196 * t19),
+            F::mul_add(t198, t32, t196 * t40),
             F::mul_add(
                 phi_d[6],
-                F::mul_add(t198, t12, t196 * t20),
-                phi_d[7] * F::mul_add(t198, t13, t196 * t21),
+                F::mul_add(t198, t33, t196 * t41),
+                phi_d[7] * F::mul_add(t198, t34, t196 * t42),
             ),
         );
         jd[543] = t374;
         let t375 = F::mul_add(
             phi_d[8],
-            F::mul_add(t197, t11, t195 * t19),
+            F::mul_add(t197, t32, t195 * t40),
             F::mul_add(
                 phi_d[6],
-                F::mul_add(t197, t12, t195 * t20),
-                phi_d[7] * F::mul_add(t197, t13, t195 * t21),
+                F::mul_add(t197, t33, t195 * t41),
+                phi_d[7] * F::mul_add(t197, t34, t195 * t42),
             ),
         );
         jd[570] = t375;
         let t376 = -F::sub_mul(
             F::mul_add(
                 phi_d[11],
-                F::sub_mul(t212 * t8, t218, t16),
+                F::sub_mul(t212 * t29, t218, t37),
                 F::mul_add(
                     phi_d[10],
-                    F::sub_mul(t212 * t9, t218, t17),
-                    phi_d[9] * F::sub_mul(t212 * t10, t218, t18),
+                    F::sub_mul(t212 * t30, t218, t38),
+                    phi_d[9] * F::sub_mul(t212 * t31, t218, t39),
                 ),
             ),
             phi_d[12],
-            0.5 * (F::sub_mul(t211 * t9, t217, t17) + F::sub_mul(t222 * t10, t223, t18)),
+            0.5 * (F::sub_mul(t211 * t30, t217, t38) + F::sub_mul(t222 * t31, t223, t39)),
         );
         jd[597] = t376;
         let t377 = -F::mul_sub(
             phi_d[12],
-            0.5 * (F::sub_mul(t229 * t9, t235, t17) + F::sub_mul(t236 * t10, t238, t18)),
+            0.5
+                * (F::sub_mul(t229 * t30, t235, t38)
+                    + F::sub_mul(t236 * t31, t238, t39)),
             F::mul_add(
                 phi_d[11],
-                F::sub_mul(t241 * t8, t243, t16),
+                F::sub_mul(t241 * t29, t243, t37),
                 F::mul_add(
                     phi_d[10],
-                    F::sub_mul(t241 * t9, t243, t17),
-                    phi_d[9] * F::sub_mul(t241 * t10, t243, t18),
+                    F::sub_mul(t241 * t30, t243, t38),
+                    phi_d[9] * F::sub_mul(t241 * t31, t243, t39),
                 ),
             ),
         );
         jd[624] = t377;
         let t378 = -F::mul_add(
             phi_d[12],
-            0.5 * (F::sub_mul(t260 * t17, t263, t9) + F::sub_mul(t266 * t10, t268, t18)),
+            0.5
+                * (F::sub_mul(t260 * t38, t263, t30)
+                    + F::sub_mul(t266 * t31, t268, t39)),
             F::mul_add(
                 phi_d[11],
-                F::sub_mul(t271 * t8, t272, t16),
+                F::sub_mul(t271 * t29, t272, t37),
                 F::mul_add(
                     phi_d[10],
-                    F::sub_mul(t271 * t9, t272, t17),
-                    phi_d[9] * F::sub_mul(t271 * t10, t272, t18),
+                    F::sub_mul(t271 * t30, t272, t38),
+                    phi_d[9] * F::sub_mul(t271 * t31, t272, t39),
                 ),
             ),
         );
         jd[651] = t378;
-        jd[4] = t22;
+        jd[4] = t43;
         jd[31] = 0.0;
         jd[58] = t326;
         jd[85] = t356;
-        let t379 = t0 * t137;
-        let t380 = t1 * t137;
-        let t381 = t2 * t137;
-        let t382 = t3 * t151;
-        let t383 = t4 * t151;
-        let t384 = t5 * t151;
+        let t379 = t21 * t137;
+        let t380 = t22 * t137;
+        let t381 = t23 * t137;
+        let t382 = t24 * t151;
+        let t383 = t25 * t151;
+        let t384 = t26 * t151;
         let t385 = -F::mul_sub(
             phi_d[12],
             0.5 * (t305 - t302 - (t308 - t306)),
@@ -2820,34 +2826,34 @@ fn kernel_body<F: math::MulAdd>(
         let t386 = -F::sub_mul(
             F::mul_add(
                 phi_d[11],
-                F::sub_mul(t86 * t344, t16, t345)
-                    + (t88 + t89 + F::sub_mul(t91 * t359, t8, t360)),
+                F::sub_mul(t95 * t344, t37, t345)
+                    + (t97 + t98 + F::sub_mul(t100 * t359, t29, t360)),
                 F::mul_add(
                     phi_d[10],
-                    F::sub_mul(t86 * t340, t17, t345)
-                        + (t93 + t94 + F::sub_mul(t91 * t357, t9, t360)),
+                    F::sub_mul(t95 * t340, t38, t345)
+                        + (t102 + t103 + F::sub_mul(t100 * t357, t30, t360)),
                     F::mul_add(
                         phi_d[9],
-                        F::sub_mul(t86 * t343, t18, t345)
-                            + (t96 + t97 + F::sub_mul(t91 * t358, t10, t360)),
+                        F::sub_mul(t95 * t343, t39, t345)
+                            + (t105 + t106 + F::sub_mul(t100 * t358, t31, t360)),
                         F::mul_add(
                             phi_d[8],
-                            F::sub_mul(t108 * t348, t19, t349)
-                                + (t110 + t111 + F::sub_mul(t119 * t361, t11, t362)),
+                            F::sub_mul(t111 * t348, t40, t349)
+                                + (t113 + t114 + F::sub_mul(t119 * t361, t32, t362)),
                             F::mul_add(
                                 phi_d[6],
-                                F::sub_mul(t108 * t352, t20, t349)
-                                    + (t121 + t122 + F::sub_mul(t119 * t363, t12, t362)),
+                                F::sub_mul(t111 * t352, t41, t349)
+                                    + (t121 + t122 + F::sub_mul(t119 * t363, t33, t362)),
                                 phi_d[7]
-                                    * (F::sub_mul(t108 * t354, t21, t349)
-                                        + (t124 + t125 + F::sub_mul(t119 * t364, t13, t362))),
+                                    * (F::sub_mul(t111 * t354, t42, t349)
+                                        + (t124 + t125 + F::sub_mul(t119 * t364, t34, t362))),
                             ),
                         ),
                     ),
                 ),
             ),
             phi_d[12],
-            0.5 * (F::mul_add(t70, t340, t57 * t357) + F::mul_add(t77, t343, t81 * t358)),
+            0.5 * (F::mul_add(t79, t340, t66 * t357) + F::mul_add(t86, t343, t90 * t358)),
         );
         jd[139] = t386;
         let t387 = -t162;
@@ -2866,70 +2872,74 @@ fn kernel_body<F: math::MulAdd>(
         jd[328] = t393;
         let t394 = F::mul_add(
             phi_d[8],
-            t118 * t19,
-            F::mul_add(phi_d[6], t118 * t20, phi_d[7] * (t118 * t21)),
+            t118 * t40,
+            F::mul_add(phi_d[6], t118 * t41, phi_d[7] * (t118 * t42)),
         );
         jd[517] = t394;
         let t395 = -F::mul_add(
             phi_d[8],
-            F::mul_add(t198, t3, t194 * t19),
+            F::mul_add(t198, t24, t194 * t40),
             F::mul_add(
                 phi_d[6],
-                F::mul_add(t198, t4, t194 * t20),
-                phi_d[7] * F::mul_add(t198, t5, t194 * t21),
+                F::mul_add(t198, t25, t194 * t41),
+                phi_d[7] * F::mul_add(t198, t26, t194 * t42),
             ),
         );
         jd[544] = t395;
         let t396 = -F::mul_add(
             phi_d[8],
-            F::mul_add(t197, t3, t193 * t19),
+            F::mul_add(t197, t24, t193 * t40),
             F::mul_add(
                 phi_d[6],
-                F::mul_add(t197, t4, t193 * t20),
-                phi_d[7] * F::mul_add(t197, t5, t193 * t21),
+                F::mul_add(t197, t25, t193 * t41),
+                phi_d[7] * F::mul_add(t197, t26, t193 * t42),
             ),
         );
         jd[571] = t396;
         let t397 = -F::mul_sub(
             phi_d[12],
-            0.5 * F::mul_add(t211, t1, t222 * t2),
+            0.5 * F::mul_add(t211, t22, t222 * t23),
             F::mul_add(
                 phi_d[11],
-                t212 * t0,
-                F::mul_add(phi_d[10], t212 * t1, phi_d[9] * (t212 * t2)),
+                t212 * t21,
+                F::mul_add(phi_d[10], t212 * t22, phi_d[9] * (t212 * t23)),
             ),
         );
         jd[598] = t397;
         let t398 = -F::mul_sub(
             phi_d[12],
-            0.5 * (F::sub_mul(t232 * t17, t229, t1) + F::sub_mul(t237 * t18, t236, t2)),
+            0.5
+                * (F::sub_mul(t232 * t38, t229, t22)
+                    + F::sub_mul(t237 * t39, t236, t23)),
             F::mul_add(
                 phi_d[11],
-                F::sub_mul(t242 * t16, t241, t0),
+                F::sub_mul(t242 * t37, t241, t21),
                 F::mul_add(
                     phi_d[10],
-                    F::sub_mul(t242 * t17, t241, t1),
-                    phi_d[9] * F::sub_mul(t242 * t18, t241, t2),
+                    F::sub_mul(t242 * t38, t241, t22),
+                    phi_d[9] * F::sub_mul(t242 * t39, t241, t23),
                 ),
             ),
         );
         jd[625] = t398;
         let t399 = -F::mul_sub(
             phi_d[12],
-            0.5 * (F::mul_add(t263, t1, t255 * t17) + F::sub_mul(t267 * t18, t266, t2)),
+            0.5
+                * (F::mul_add(t263, t22, t255 * t38)
+                    + F::sub_mul(t267 * t39, t266, t23)),
             F::mul_add(
                 phi_d[11],
-                F::mul_add(t271, t0, t273 * t16),
+                F::mul_add(t271, t21, t273 * t37),
                 F::mul_add(
                     phi_d[10],
-                    F::mul_add(t271, t1, t273 * t17),
-                    phi_d[9] * F::mul_add(t271, t2, t273 * t18),
+                    F::mul_add(t271, t22, t273 * t38),
+                    phi_d[9] * F::mul_add(t271, t23, t273 * t39),
                 ),
             ),
         );
         jd[652] = t399;
         jd[5] = t324;
-        jd[32] = t6;
+        jd[32] = t27;
         jd[59] = 0.0;
         jd[86] = t365;
         jd[113] = t386;
@@ -2974,9 +2984,9 @@ fn kernel_body<F: math::MulAdd>(
         let t406 = -t169;
         jd[302] = t406;
         jd[329] = t186;
-        let t407 = F::mul_add(t118, t11, t188 * t3);
-        let t408 = F::mul_add(t118, t12, t188 * t4);
-        let t409 = F::mul_add(t118, t13, t188 * t5);
+        let t407 = F::mul_add(t118, t32, t188 * t24);
+        let t408 = F::mul_add(t118, t33, t188 * t25);
+        let t409 = F::mul_add(t118, t34, t188 * t26);
         let t410 = F::mul_add(
             phi_d[8],
             t407,
@@ -2984,24 +2994,24 @@ fn kernel_body<F: math::MulAdd>(
         );
         let t411 = -t410;
         jd[518] = t411;
-        let t412 = t196 * t3;
-        let t413 = t194 * t11;
-        let t414 = t196 * t4;
-        let t415 = t194 * t12;
-        let t416 = t196 * t5;
-        let t417 = t194 * t13;
+        let t412 = t196 * t24;
+        let t413 = t194 * t32;
+        let t414 = t196 * t25;
+        let t415 = t194 * t33;
+        let t416 = t196 * t26;
+        let t417 = t194 * t34;
         let t418 = -F::mul_add(
             phi_d[8],
             t412 - t413,
             F::mul_add(phi_d[6], t414 - t415, phi_d[7] * (t416 - t417)),
         );
         jd[545] = t418;
-        let t419 = t195 * t3;
-        let t420 = t193 * t11;
-        let t421 = t195 * t4;
-        let t422 = t193 * t12;
-        let t423 = t195 * t5;
-        let t424 = t193 * t13;
+        let t419 = t195 * t24;
+        let t420 = t193 * t32;
+        let t421 = t195 * t25;
+        let t422 = t193 * t33;
+        let t423 = t195 * t26;
+        let t424 = t193 * t34;
         let t425 = -F::mul_add(
             phi_d[8],
             t419 - t420,
@@ -3011,37 +3021,41 @@ fn kernel_body<F: math::MulAdd>(
         let t426 = -F::sub_mul(
             F::mul_add(
                 phi_d[11],
-                t218 * t0,
-                F::mul_add(phi_d[10], t218 * t1, phi_d[9] * (t218 * t2)),
+                t218 * t21,
+                F::mul_add(phi_d[10], t218 * t22, phi_d[9] * (t218 * t23)),
             ),
             phi_d[12],
-            0.5 * F::mul_add(t217, t1, t223 * t2),
+            0.5 * F::mul_add(t217, t22, t223 * t23),
         );
         jd[599] = t426;
         let t427 = -F::mul_sub(
             phi_d[12],
-            0.5 * (F::sub_mul(t235 * t1, t232, t9) + F::sub_mul(t238 * t2, t237, t10)),
+            0.5
+                * (F::sub_mul(t235 * t22, t232, t30)
+                    + F::sub_mul(t238 * t23, t237, t31)),
             F::mul_add(
                 phi_d[11],
-                F::sub_mul(t243 * t0, t242, t8),
+                F::sub_mul(t243 * t21, t242, t29),
                 F::mul_add(
                     phi_d[10],
-                    F::sub_mul(t243 * t1, t242, t9),
-                    phi_d[9] * F::sub_mul(t243 * t2, t242, t10),
+                    F::sub_mul(t243 * t22, t242, t30),
+                    phi_d[9] * F::sub_mul(t243 * t23, t242, t31),
                 ),
             ),
         );
         jd[626] = t427;
         let t428 = -F::mul_add(
             phi_d[12],
-            0.5 * (F::sub_mul(t268 * t2, t267, t10) - F::mul_add(t255, t9, t260 * t1)),
+            0.5
+                * (F::sub_mul(t268 * t23, t267, t31)
+                    - F::mul_add(t255, t30, t260 * t22)),
             F::mul_add(
                 phi_d[11],
-                F::mul_add(t273, t8, t272 * t0),
+                F::mul_add(t273, t29, t272 * t21),
                 F::mul_add(
                     phi_d[10],
-                    F::mul_add(t273, t9, t272 * t1),
-                    phi_d[9] * F::mul_add(t273, t10, t272 * t2),
+                    F::mul_add(t273, t30, t272 * t22),
+                    phi_d[9] * F::mul_add(t273, t31, t272 * t23),
                 ),
             ),
         );
@@ -3080,24 +3094,24 @@ fn kernel_body<F: math::MulAdd>(
         jd[223] = t436;
         jd[385] = 1.0;
         jd[520] = t432;
-        let t437 = t102 + t106;
+        let t437 = t108 + t109;
         let t438 = F::mul_add(
             phi_d[8],
-            F::add_mul(t407, t437, t19),
+            F::add_mul(t407, t437, t40),
             F::mul_add(
                 phi_d[6],
-                F::add_mul(t408, t437, t20),
-                phi_d[7] * F::add_mul(t409, t437, t21),
+                F::add_mul(t408, t437, t41),
+                phi_d[7] * F::add_mul(t409, t437, t42),
             ),
         );
         jd[547] = t438;
         let t439 = F::mul_add(
             phi_d[8],
-            F::mul_add(t106, t19, F::mul_add(t156, t3, t117 * t11)),
+            F::mul_add(t109, t40, F::mul_add(t156, t24, t117 * t32)),
             F::mul_add(
                 phi_d[6],
-                F::mul_add(t106, t20, F::mul_add(t156, t4, t117 * t12)),
-                phi_d[7] * F::mul_add(t106, t21, F::mul_add(t156, t5, t117 * t13)),
+                F::mul_add(t109, t41, F::mul_add(t156, t25, t117 * t33)),
+                phi_d[7] * F::mul_add(t109, t42, F::mul_add(t156, t26, t117 * t34)),
             ),
         );
         jd[574] = t439;
@@ -3125,87 +3139,87 @@ fn kernel_body<F: math::MulAdd>(
         jd[306] = t445;
         jd[333] = t225;
         jd[441] = 1.0;
-        let t446 = t68 - t67 - t66;
-        let t447 = t46 * (t64 - t62 - t60);
-        let t448 = F::add_mul(t447, t47, t446);
-        let t449 = F::add_mul(F::mul_sub(20.0, t446, t84), 15.0, t448);
-        let t450 = t55 - t53 - t50;
-        let t451 = t46 * (t43 - t41 - t37);
-        let t452 = F::add_mul(t451, t47, t450);
-        let t453 = F::add_mul(F::mul_sub(20.0, t450, t90), 15.0, t452);
+        let t446 = t77 - t76 - t75;
+        let t447 = t19 * (t73 - t71 - t69);
+        let t448 = F::add_mul(t447, t20, t446);
+        let t449 = F::add_mul(F::mul_sub(20.0, t446, t93), 15.0, t448);
+        let t450 = t64 - t62 - t59;
+        let t451 = t19 * (t55 - t53 - t49);
+        let t452 = F::add_mul(t451, t20, t450);
+        let t453 = F::add_mul(F::mul_sub(20.0, t450, t99), 15.0, t452);
         let t454 = -F::sub_mul(
             F::mul_add(
                 phi_d[11],
-                F::mul_add(t449, t16, t453 * t8),
+                F::mul_add(t449, t37, t453 * t29),
                 F::mul_add(
                     phi_d[9],
-                    F::mul_add(t449, t18, t453 * t10),
-                    phi_d[10] * F::mul_add(t449, t17, t453 * t9),
+                    F::mul_add(t449, t39, t453 * t31),
+                    phi_d[10] * F::mul_add(t449, t38, t453 * t30),
                 ),
             ),
             phi_d[12],
             0.5
-                * (F::mul_add(t448, t17, t452 * t9)
-                    + F::mul_add(t76 - t74 - t71, t18, (t80 - t79 - t78) * t10)),
+                * (F::mul_add(t448, t38, t452 * t30)
+                    + F::mul_add(t85 - t83 - t80, t39, (t89 - t88 - t87) * t31)),
         );
         jd[603] = t454;
-        let t455 = F::mul_add(t49, t207, t54 * t208);
-        let t456 = F::mul_add(t46, F::mul_add(t36, t207, t35 * t208), t47 * t455);
+        let t455 = F::mul_add(t58, t207, t63 * t208);
+        let t456 = F::mul_add(t19, F::mul_add(t48, t207, t18 * t208), t20 * t455);
         let t457 = F::add_mul(F::mul_add(45.0, t207, 20.0 * t455), 15.0, t456);
-        let t458 = F::mul_add(t49, t213, t54 * t214);
-        let t459 = F::mul_add(t46, F::mul_add(t36, t213, t35 * t214), t47 * t458);
+        let t458 = F::mul_add(t58, t213, t63 * t214);
+        let t459 = F::mul_add(t19, F::mul_add(t48, t213, t18 * t214), t20 * t458);
         let t460 = F::add_mul(F::mul_add(45.0, t213, 20.0 * t458), 15.0, t459);
         let t461 = -F::sub_mul(
             F::mul_add(
                 phi_d[11],
-                F::mul_add(t457, t16, t460 * t8),
+                F::mul_add(t457, t37, t460 * t29),
                 F::mul_add(
                     phi_d[9],
-                    F::mul_add(t457, t18, t460 * t10),
-                    phi_d[10] * F::mul_add(t457, t17, t460 * t9),
+                    F::mul_add(t457, t39, t460 * t31),
+                    phi_d[10] * F::mul_add(t457, t38, t460 * t30),
                 ),
             ),
             phi_d[12],
             0.5
-                * (F::mul_add(t456, t17, t459 * t9)
+                * (F::mul_add(t456, t38, t459 * t30)
                     + F::mul_add(
-                        F::mul_add(t52, t207, t75 * t208),
-                        t18,
-                        F::mul_add(t52, t213, t75 * t214) * t10,
+                        F::mul_add(t61, t207, t84 * t208),
+                        t39,
+                        F::mul_add(t61, t213, t84 * t214) * t31,
                     )),
         );
         jd[630] = t461;
-        let t462 = F::mul_add(t208, t252, F::sub_mul(t207 * t251, t58, t258));
+        let t462 = F::mul_add(t208, t252, F::sub_mul(t207 * t251, t67, t258));
         let t463 = F::mul_add(
             t210,
             t250,
-            t46 * F::sub_mul(F::sub_mul(t58 * t256, t34, t207), t208, t248),
-        ) + F::sub_mul(t47 * t462, t209, t254);
+            t19 * F::sub_mul(F::sub_mul(t67 * t256, t17, t207), t208, t248),
+        ) + F::sub_mul(t20 * t462, t209, t254);
         let t464 = F::mul_add(20.0, t462, 15.0 * t463);
-        let t465 = F::mul_add(t214, t252, F::sub_mul(t213 * t251, t28, t258));
+        let t465 = F::mul_add(t214, t252, F::sub_mul(t213 * t251, t46, t258));
         let t466 = F::mul_add(
             t216,
             t250,
-            t46 * F::sub_mul(F::sub_mul(t28 * t256, t34, t213), t214, t248),
-        ) + F::sub_mul(t47 * t465, t215, t254);
+            t19 * F::sub_mul(F::sub_mul(t46 * t256, t17, t213), t214, t248),
+        ) + F::sub_mul(t20 * t465, t215, t254);
         let t467 = F::mul_add(20.0, t465, 15.0 * t466);
         let t468 = -F::sub_mul(
             F::mul_add(
                 phi_d[11],
-                F::mul_add(t464, t16, t467 * t8),
+                F::mul_add(t464, t37, t467 * t29),
                 F::mul_add(
                     phi_d[9],
-                    F::mul_add(t464, t18, t467 * t10),
-                    phi_d[10] * F::mul_add(t464, t17, t467 * t9),
+                    F::mul_add(t464, t39, t467 * t31),
+                    phi_d[10] * F::mul_add(t464, t38, t467 * t30),
                 ),
             ),
             phi_d[12],
             0.5
-                * (F::mul_add(t463, t17, t466 * t9)
+                * (F::mul_add(t463, t38, t466 * t30)
                     + F::mul_add(
-                        F::mul_add(t208, t258, F::sub_mul(t207 * t264, t58, t265)),
-                        t18,
-                        F::mul_add(t214, t258, F::sub_mul(t213 * t264, t28, t265)) * t10,
+                        F::mul_add(t208, t258, F::sub_mul(t207 * t264, t67, t265)),
+                        t39,
+                        F::mul_add(t214, t258, F::sub_mul(t213 * t264, t46, t265)) * t31,
                     )),
         );
         jd[657] = t468;
@@ -3219,61 +3233,61 @@ fn kernel_body<F: math::MulAdd>(
         jd[334] = t469;
         jd[469] = 1.0;
         jd[604] = t461;
-        let t470 = t66 - t68;
-        let t471 = F::mul_add(t46, t60 - t64, t47 * t470);
-        let t472 = t50 - t55;
-        let t473 = F::mul_add(t46, t37 - t43, t47 * t472);
-        let t474 = F::add_mul(F::add_mul(t84, 20.0, t470), 15.0, t471);
-        let t475 = F::add_mul(F::add_mul(t90, 20.0, t472), 15.0, t473);
+        let t470 = t75 - t77;
+        let t471 = F::mul_add(t19, t69 - t73, t20 * t470);
+        let t472 = t59 - t64;
+        let t473 = F::mul_add(t19, t49 - t55, t20 * t472);
+        let t474 = F::add_mul(F::add_mul(t93, 20.0, t470), 15.0, t471);
+        let t475 = F::add_mul(F::add_mul(t99, 20.0, t472), 15.0, t473);
         let t476 = t141 + (t139 + t140);
         let t477 = -F::mul_sub(
             phi_d[12],
             0.5
-                * (F::mul_add(t471, t17, F::mul_sub(t473, t9, t302))
-                    + F::mul_add(t71 - t76, t18, F::mul_sub(t78 - t80, t10, t308))),
+                * (F::mul_add(t471, t38, F::mul_sub(t473, t30, t302))
+                    + F::mul_add(t80 - t85, t39, F::mul_sub(t87 - t89, t31, t308))),
             F::mul_add(
                 phi_d[11],
-                F::mul_add(t474, t16, F::sub_mul(t475 * t8, t476, t0)),
+                F::mul_add(t474, t37, F::sub_mul(t475 * t29, t476, t21)),
                 F::mul_add(
                     phi_d[9],
-                    F::mul_add(t474, t18, F::sub_mul(t475 * t10, t476, t2)),
-                    phi_d[10] * F::mul_add(t474, t17, F::sub_mul(t475 * t9, t476, t1)),
+                    F::mul_add(t474, t39, F::sub_mul(t475 * t31, t476, t23)),
+                    phi_d[10] * F::mul_add(t474, t38, F::sub_mul(t475 * t30, t476, t22)),
                 ),
             ),
         );
         jd[631] = t477;
-        let t478 = F::sub_mul(t59 * t251, t63, t252);
-        let t479 = F::mul_add(t227, t250, t46 * F::sub_mul(t63 * t248, t59, t34))
-            + F::sub_mul(t47 * t478, t228, t254);
-        let t480 = F::mul_add(t30, t251, t31 * t252);
-        let t481 = F::mul_add(t230, t250, t46 * F::mul_add(t30, t34, t31 * t248))
-            - F::mul_add(t231, t254, t47 * t480);
-        let t482 = F::sub_mul(t32 * t251, t42, t252);
-        let t483 = F::mul_add(t233, t250, t46 * F::sub_mul(t42 * t248, t32, t34))
-            + F::sub_mul(t47 * t482, t234, t254);
+        let t478 = F::sub_mul(t68 * t251, t72, t252);
+        let t479 = F::mul_add(t227, t250, t19 * F::sub_mul(t72 * t248, t68, t17))
+            + F::sub_mul(t20 * t478, t228, t254);
+        let t480 = F::mul_add(t15, t251, t16 * t252);
+        let t481 = F::mul_add(t230, t250, t19 * F::mul_add(t15, t17, t16 * t248))
+            - F::mul_add(t231, t254, t20 * t480);
+        let t482 = F::sub_mul(t47 * t251, t54, t252);
+        let t483 = F::mul_add(t233, t250, t19 * F::sub_mul(t54 * t248, t47, t17))
+            + F::sub_mul(t20 * t482, t234, t254);
         let t484 = F::mul_add(20.0, t478, 15.0 * t479);
         let t485 = F::sub_mul(15.0 * t481, 20.0, t480);
         let t486 = F::mul_add(20.0, t482, 15.0 * t483);
         let t487 = -F::mul_sub(
             phi_d[12],
             0.5
-                * (F::mul_add(t479, t17, F::mul_add(t481, t1, t483 * t9))
+                * (F::mul_add(t479, t38, F::mul_add(t481, t22, t483 * t30))
                     + F::mul_add(
-                        F::sub_mul(t59 * t264, t63, t258),
-                        t18,
+                        F::sub_mul(t68 * t264, t72, t258),
+                        t39,
                         F::sub_mul(
-                            F::sub_mul(t32 * t264, t42, t258) * t10,
-                            F::mul_add(t30, t264, t31 * t258),
-                            t2,
+                            F::sub_mul(t47 * t264, t54, t258) * t31,
+                            F::mul_add(t15, t264, t16 * t258),
+                            t23,
                         ),
                     )),
             F::mul_add(
                 phi_d[11],
-                F::mul_add(t484, t16, F::mul_add(t485, t0, t486 * t8)),
+                F::mul_add(t484, t37, F::mul_add(t485, t21, t486 * t29)),
                 F::mul_add(
                     phi_d[9],
-                    F::mul_add(t484, t18, F::mul_add(t485, t2, t486 * t10)),
-                    phi_d[10] * F::mul_add(t484, t17, F::mul_add(t485, t1, t486 * t9)),
+                    F::mul_add(t484, t39, F::mul_add(t485, t23, t486 * t31)),
+                    phi_d[10] * F::mul_add(t484, t38, F::mul_add(t485, t22, t486 * t30)),
                 ),
             ),
         );
@@ -3293,54 +3307,54 @@ fn kernel_body<F: math::MulAdd>(
         jd[605] = t468;
         jd[632] = t487;
         let t492 = t250 * t249;
-        let t493 = 0.25 * t46;
+        let t493 = 0.25 * t19;
         let t494 = t254 * t253;
-        let t495 = F::add_mul(t130, t30, t48);
-        let t496 = 0.25 * t47;
+        let t495 = F::add_mul(t130, t15, t57);
+        let t496 = 0.25 * t20;
         let t497 = t492 - t129 + F::sub_mul(t492, t128, t493)
-            - (F::add_mul(t494, t47, t495) + F::add_mul(t494, t131, t496));
+            - (F::add_mul(t494, t20, t495) + F::add_mul(t494, t131, t496));
         let t498 = t250 * t257;
-        let t499 = F::mul_add(t32, t48, F::mul_sub(t39, t51, t55));
+        let t499 = F::mul_add(t47, t57, F::mul_sub(t51, t60, t64));
         let t500 = t254 * t259;
-        let t501 = t451 + t498 + F::sub_mul(t498, t44, t493)
-            - (F::mul_sub(t47, t499, t500) + F::mul_sub(t56, t496, t500));
+        let t501 = t451 + t498 + F::sub_mul(t498, t56, t493)
+            - (F::mul_sub(t20, t499, t500) + F::mul_sub(t65, t496, t500));
         let t502 = t261 * t250;
-        let t503 = F::mul_add(t59, t48, F::mul_sub(t61, t51, t68));
+        let t503 = F::mul_add(t68, t57, F::mul_sub(t70, t60, t77));
         let t504 = t262 * t254;
-        let t505 = t447 + t502 + F::sub_mul(t502, t65, t493)
-            - (F::mul_sub(t47, t503, t504) + F::mul_sub(t69, t496, t504));
+        let t505 = t447 + t502 + F::sub_mul(t502, t74, t493)
+            - (F::mul_sub(t20, t503, t504) + F::mul_sub(t78, t496, t504));
         let t506 = F::sub_mul(15.0 * t505, 20.0, t503);
         let t507 = F::sub_mul(15.0 * t501, 20.0, t499);
         let t508 = F::sub_mul(15.0 * t497, 20.0, t495);
         let t509 = -F::mul_add(
             phi_d[12],
             0.5
-                * (F::sub_mul(F::sub_mul(t497 * t1, t501, t9), t505, t17)
+                * (F::sub_mul(F::sub_mul(t497 * t22, t501, t30), t505, t38)
                     + F::mul_add(
-                        F::mul_add(t59, t51, F::mul_sub(t61, t72, t76)),
-                        t18,
+                        F::mul_add(t68, t60, F::mul_sub(t70, t81, t85)),
+                        t39,
                         F::sub_mul(
-                            F::mul_add(t32, t51, F::mul_sub(t39, t72, t80)) * t10,
-                            F::add_mul(t133, t30, t51),
-                            t2,
+                            F::mul_add(t47, t60, F::mul_sub(t51, t81, t89)) * t31,
+                            F::add_mul(t133, t15, t60),
+                            t23,
                         ),
                     )),
             F::mul_add(
                 phi_d[11],
-                F::mul_add(t506, t16, F::sub_mul(t507 * t8, t508, t0)),
+                F::mul_add(t506, t37, F::sub_mul(t507 * t29, t508, t21)),
                 F::mul_add(
                     phi_d[9],
-                    F::mul_add(t506, t18, F::sub_mul(t507 * t10, t508, t2)),
-                    phi_d[10] * F::mul_add(t506, t17, F::sub_mul(t507 * t9, t508, t1)),
+                    F::mul_add(t506, t39, F::sub_mul(t507 * t31, t508, t23)),
+                    phi_d[10] * F::mul_add(t506, t38, F::sub_mul(t507 * t30, t508, t22)),
                 ),
             ),
         );
         jd[659] = t509;
-        let t510 = 5.0 * t4;
+        let t510 = 5.0 * t25;
         jd[12] = t510;
-        let t511 = 5.0 * t12;
+        let t511 = 5.0 * t33;
         jd[39] = t511;
-        let t512 = 5.0 * t20;
+        let t512 = 5.0 * t41;
         jd[66] = t512;
         let t513 = -(5.0 * t123);
         jd[93] = t513;
@@ -3355,11 +3369,11 @@ fn kernel_body<F: math::MulAdd>(
         jd[552] = t517;
         let t518 = -(5.0 * t204);
         jd[579] = t518;
-        let t519 = 5.0 * t5;
+        let t519 = 5.0 * t26;
         jd[13] = t519;
-        let t520 = 5.0 * t13;
+        let t520 = 5.0 * t34;
         jd[40] = t520;
-        let t521 = 5.0 * t21;
+        let t521 = 5.0 * t42;
         jd[67] = t521;
         let t522 = -(5.0 * t126);
         jd[94] = t522;
@@ -3374,11 +3388,11 @@ fn kernel_body<F: math::MulAdd>(
         jd[553] = t526;
         let t527 = -(5.0 * t205);
         jd[580] = t527;
-        let t528 = 8.0 * t3;
+        let t528 = 8.0 * t24;
         jd[14] = t528;
-        let t529 = 8.0 * t11;
+        let t529 = 8.0 * t32;
         jd[41] = t529;
-        let t530 = 8.0 * t19;
+        let t530 = 8.0 * t40;
         jd[68] = t530;
         let t531 = -(8.0 * t120);
         jd[95] = t531;
@@ -3393,13 +3407,13 @@ fn kernel_body<F: math::MulAdd>(
         jd[554] = t535;
         let t536 = -(8.0 * t203);
         jd[581] = t536;
-        let t537 = 6.0 * t2;
+        let t537 = 6.0 * t23;
         jd[15] = t537;
-        let t538 = 6.0 * t10;
+        let t538 = 6.0 * t31;
         jd[42] = t538;
-        let t539 = 6.0 * t18;
+        let t539 = 6.0 * t39;
         jd[69] = t539;
-        let t540 = -(6.0 * t98);
+        let t540 = -(6.0 * t107);
         jd[96] = t540;
         let t541 = -(6.0 * t150);
         jd[123] = t541;
@@ -3412,13 +3426,13 @@ fn kernel_body<F: math::MulAdd>(
         jd[636] = t544;
         let t545 = -(6.0 * t275);
         jd[663] = t545;
-        let t546 = 6.0 * t1;
+        let t546 = 6.0 * t22;
         jd[16] = t546;
-        let t547 = 6.0 * t9;
+        let t547 = 6.0 * t30;
         jd[43] = t547;
-        let t548 = 6.0 * t17;
+        let t548 = 6.0 * t38;
         jd[70] = t548;
-        let t549 = -(6.0 * t95);
+        let t549 = -(6.0 * t104);
         jd[97] = t549;
         let t550 = -(6.0 * t147);
         jd[124] = t550;
@@ -3431,13 +3445,13 @@ fn kernel_body<F: math::MulAdd>(
         jd[637] = t553;
         let t554 = -(6.0 * t276);
         jd[664] = t554;
-        let t555 = 6.0 * t0;
+        let t555 = 6.0 * t21;
         jd[17] = t555;
-        let t556 = 6.0 * t8;
+        let t556 = 6.0 * t29;
         jd[44] = t556;
-        let t557 = 6.0 * t16;
+        let t557 = 6.0 * t37;
         jd[71] = t557;
-        let t558 = -(6.0 * t92);
+        let t558 = -(6.0 * t101);
         jd[98] = t558;
         let t559 = -(6.0 * t144);
         jd[125] = t559;
@@ -3450,7 +3464,7 @@ fn kernel_body<F: math::MulAdd>(
         jd[638] = t562;
         let t563 = -(6.0 * t274);
         jd[665] = t563;
-        let t564 = -(100.0 * t82);
+        let t564 = -(100.0 * t91);
         jd[99] = t564;
         let t565 = -(100.0 * t135);
         jd[126] = t565;
@@ -3525,2044 +3539,2101 @@ pub fn kernel_directional(
     djd: &mut [f64; N_D * N_D],
     dji: &mut [f64; N_D * N_I],
 ) {
-    let t0 = 0.5 * phi_d[4];
-    let (t1, t2) = math::sin_cos(t0);
-    let (t3, t4) = math::sin_cos(phi_d[3]);
-    let t5 = phi_d[5] * 0.5;
-    let (t6, t7) = math::sin_cos(t5);
-    let t8 = 0.5 * v_d[5];
-    let t9 = t7 * t8;
-    let t10 = t3 * v_d[3];
-    let t11 = math::sub_mul(t4 * t9, t6, t10);
-    let t12 = 0.5 * v_d[4];
-    let t13 = t2 * t12;
-    let t14 = t6 * t8;
-    let t15 = math::sub_mul(t7 * t13, t1, t14);
-    let t16 = t7 * t1;
-    let t17 = t4 * v_d[3];
-    let t18 = math::mul_add(t3, t15, t16 * t17);
-    let t19 = t11 - t18;
-    let t20 = t6 * t4;
-    let t21 = t16 * t3;
-    let t22 = t20 - t21;
-    let t23 = t1 * t12;
-    let t24 = math::sub_mul(t2 * t19, t22, t23);
-    let t25 = math::mul_add(t6, t3, t16 * t4);
-    let t26 = math::mul_add(t3, t9, t6 * t17) + math::sub_mul(t4 * t15, t16, t10);
-    let t27 = math::mul_add(t22, t13, t1 * t19);
-    let t28 = t1 * t22;
-    let t29 = math::mul_add(t25, t9, t6 * t26) - math::sub_mul(t7 * t27, t28, t14);
-    let t30 = math::mul_add(t28, t9, t6 * t27) + math::sub_mul(t7 * t26, t25, t14);
-    let t31 = math::mul_add(chart[8], t24, math::mul_add(chart[2], t29, chart[5] * t30));
-    let t32 = math::mul_add(chart[6], t24, math::mul_add(chart[0], t29, chart[3] * t30));
-    let t33 = math::mul_add(chart[7], t24, math::mul_add(chart[1], t29, chart[4] * t30));
-    let t34 = math::mul_add(
+    let t0 = phi_d[5] * 0.5;
+    let t1 = 0.5 * phi_d[4];
+    let t2 = 0.1 + phi_d[19];
+    let t3 = 0.2 + phi_d[20];
+    let t4 = 0.4 + phi_d[21];
+    let t5 = (-0.1) + phi_d[22];
+    let t6 = 0.25 + phi_d[23];
+    let t7 = 0.3 + phi_d[24];
+    let t8 = math::mul_add(0.5, t7, 0.05);
+    let (
+        [t9,
+        t11,
+        t13,
+        t15,
+        t17,
+        t19,
+        t21,
+        t23,
+        t25,
+        t27,
+        ],
+        [t10,
+        t12,
+        t14,
+        t16,
+        t18,
+        t20,
+        t22,
+        t24,
+        t26,
+        t28,
+        ],
+    ) = math::sin_cos_n([t0, t1, phi_d[3], t2, t3, t4, t5, t6, t7, t8]);
+    let t29 = 0.5 * v_d[5];
+    let t30 = t10 * t29;
+    let t31 = t13 * v_d[3];
+    let t32 = math::sub_mul(t14 * t30, t9, t31);
+    let t33 = 0.5 * v_d[4];
+    let t34 = t12 * t33;
+    let t35 = t9 * t29;
+    let t36 = math::sub_mul(t10 * t34, t11, t35);
+    let t37 = t10 * t11;
+    let t38 = t14 * v_d[3];
+    let t39 = math::mul_add(t13, t36, t37 * t38);
+    let t40 = t32 - t39;
+    let t41 = t9 * t14;
+    let t42 = t37 * t13;
+    let t43 = t41 - t42;
+    let t44 = t11 * t33;
+    let t45 = math::sub_mul(t12 * t40, t43, t44);
+    let t46 = math::mul_add(t9, t13, t37 * t14);
+    let t47 = math::mul_add(t13, t30, t9 * t38) + math::sub_mul(t14 * t36, t37, t31);
+    let t48 = math::mul_add(t43, t34, t11 * t40);
+    let t49 = t11 * t43;
+    let t50 = math::mul_add(t46, t30, t9 * t47) - math::sub_mul(t10 * t48, t49, t35);
+    let t51 = math::mul_add(t49, t30, t9 * t48) + math::sub_mul(t10 * t47, t46, t35);
+    let t52 = math::mul_add(chart[8], t45, math::mul_add(chart[2], t50, chart[5] * t51));
+    let t53 = math::mul_add(chart[6], t45, math::mul_add(chart[0], t50, chart[3] * t51));
+    let t54 = math::mul_add(chart[7], t45, math::mul_add(chart[1], t50, chart[4] * t51));
+    let t55 = math::mul_add(
         (-0.5153308899715733),
-        t31,
-        math::mul_add((-0.8488290238567471), t32, (-0.11799729700085579) * t33),
+        t52,
+        math::mul_add((-0.8488290238567471), t53, (-0.11799729700085579) * t54),
     );
-    let t35 = t2 * t22;
-    let t36 = math::sub_mul(t6 * t25, t7, t28);
-    let t37 = math::mul_add(t6, t28, t7 * t25);
-    let t38 = math::mul_add(chart[8], t35, math::mul_add(chart[2], t36, chart[5] * t37));
-    let t39 = math::mul_add(chart[6], t35, math::mul_add(chart[0], t36, chart[3] * t37));
-    let t40 = math::mul_add(chart[7], t35, math::mul_add(chart[1], t36, chart[4] * t37));
-    let t41 = math::mul_add(
+    let t56 = t12 * t43;
+    let t57 = math::sub_mul(t9 * t46, t10, t49);
+    let t58 = math::mul_add(t9, t49, t10 * t46);
+    let t59 = math::mul_add(chart[8], t56, math::mul_add(chart[2], t57, chart[5] * t58));
+    let t60 = math::mul_add(chart[6], t56, math::mul_add(chart[0], t57, chart[3] * t58));
+    let t61 = math::mul_add(chart[7], t56, math::mul_add(chart[1], t57, chart[4] * t58));
+    let t62 = math::mul_add(
         (-0.5153308899715733),
-        t38,
-        math::mul_add((-0.8488290238567471), t39, (-0.11799729700085579) * t40),
+        t59,
+        math::mul_add((-0.8488290238567471), t60, (-0.11799729700085579) * t61),
     );
-    let t42 = math::mul_add(
+    let t63 = math::mul_add(
         0.16444281195994676,
-        t31,
-        math::mul_add(0.03718740572838938, t32, (-0.9856853749802206) * t33),
+        t52,
+        math::mul_add(0.03718740572838938, t53, (-0.9856853749802206) * t54),
     );
-    let t43 = math::mul_add(
+    let t64 = math::mul_add(
         0.16444281195994676,
-        t38,
-        math::mul_add(0.03718740572838938, t39, (-0.9856853749802206) * t40),
+        t59,
+        math::mul_add(0.03718740572838938, t60, (-0.9856853749802206) * t61),
     );
-    let t44 = math::mul_add(
+    let t65 = math::mul_add(
         (-0.8410663680327563),
-        t31,
-        math::mul_add(0.5273579288430147, t32, (-0.1204200126664752) * t33),
+        t52,
+        math::mul_add(0.5273579288430147, t53, (-0.1204200126664752) * t54),
     );
-    let t45 = math::mul_add(
+    let t66 = math::mul_add(
         (-0.8410663680327563),
-        t38,
-        math::mul_add(0.5273579288430147, t39, (-0.1204200126664752) * t40),
+        t59,
+        math::mul_add(0.5273579288430147, t60, (-0.1204200126664752) * t61),
     );
-    let t46 = math::mul_add(
+    let t67 = math::mul_add(
         (-0.6103785958842798),
-        t31,
-        math::mul_add(0.7810031365398049, t32, (-0.13218195943971464) * t33),
+        t52,
+        math::mul_add(0.7810031365398049, t53, (-0.13218195943971464) * t54),
     );
-    let t47 = math::mul_add(
+    let t68 = math::mul_add(
         (-0.6103785958842798),
-        t38,
-        math::mul_add(0.7810031365398049, t39, (-0.13218195943971464) * t40),
+        t59,
+        math::mul_add(0.7810031365398049, t60, (-0.13218195943971464) * t61),
     );
-    let t48 = math::mul_add(
+    let t69 = math::mul_add(
         (-0.7864861001412772),
-        t31,
-        math::mul_add((-0.6173968195084524), t32, (-0.016148732006341593) * t33),
+        t52,
+        math::mul_add((-0.6173968195084524), t53, (-0.016148732006341593) * t54),
     );
-    let t49 = math::mul_add(
+    let t70 = math::mul_add(
         (-0.7864861001412772),
-        t38,
-        math::mul_add((-0.6173968195084524), t39, (-0.016148732006341593) * t40),
+        t59,
+        math::mul_add((-0.6173968195084524), t60, (-0.016148732006341593) * t61),
     );
-    let t50 = math::mul_add(
+    let t71 = math::mul_add(
         (-0.09422093170256858),
-        t31,
-        math::mul_add(0.0941024334214313, t32, 0.9910939148502856 * t33),
+        t52,
+        math::mul_add(0.0941024334214313, t53, 0.9910939148502856 * t54),
     );
-    let t51 = math::mul_add(
+    let t72 = math::mul_add(
         (-0.09422093170256858),
-        t38,
-        math::mul_add(0.0941024334214313, t39, 0.9910939148502856 * t40),
+        t59,
+        math::mul_add(0.0941024334214313, t60, 0.9910939148502856 * t61),
     );
-    let t52 = math::mul_add(phi_d[11], t34, t41 * v_d[11])
-        + (math::mul_add(phi_d[10], t42, t43 * v_d[10])
-            + (math::mul_add(phi_d[9], t44, t45 * v_d[9])
-                + (math::mul_add(phi_d[8], t46, t47 * v_d[8])
-                    + (math::mul_add(phi_d[6], t48, t49 * v_d[6])
-                        + math::mul_add(phi_d[7], t50, t51 * v_d[7])))));
-    djd[81] = t52;
-    let t53 = 0.5 * t2;
-    let t54 = t7 * t53;
-    let t55 = t3 * t54;
-    let t56 = 0.5 * t23;
-    let t57 = math::mul_add(t53, t14, t7 * t56);
-    let t58 = math::sub_mul(t54 * t17, t3, t57);
-    let t59 = t7 * t2;
-    let t60 = 0.5 * t13;
-    let t61 = 0.5 * t1;
-    let t62 = math::mul_add(t2, t14, t7 * t23);
-    let t63 = math::sub_mul(t7 * t60, t61, t14);
-    let t64 = t7 * t61;
-    let t65 = t4 * t54;
-    let t66 = math::mul_add(t54, t10, t4 * t57);
-    let t67 = math::sub_mul(t59 * t60, t61, t62) + math::sub_mul(t2 * t63, t64, t23)
-        + (math::sub_mul(t53 * t26, t25, t56) + math::sub_mul(t65 * t13, t1, t66));
-    let t68 = math::mul_add(t59, t61, t2 * t64) + math::mul_add(t25, t53, t1 * t65);
-    let t69 = math::mul_add(t55, t9, t6 * t58) - math::sub_mul(t7 * t67, t68, t14);
-    let t70 = math::mul_add(t68, t9, t6 * t67) + math::sub_mul(t7 * t58, t55, t14);
-    let t71 = math::mul_add(t53, t62, t59 * t56) + math::mul_add(t64, t13, t1 * t63)
-        + (math::mul_add(t61, t26, t25 * t60) + math::mul_add(t65, t23, t2 * t66));
-    let t72 = math::sub_mul(math::mul_add(chart[2], t69, chart[5] * t70), chart[8], t71);
-    let t73 = math::sub_mul(math::mul_add(chart[0], t69, chart[3] * t70), chart[6], t71);
-    let t74 = math::sub_mul(math::mul_add(chart[1], t69, chart[4] * t70), chart[7], t71);
-    let t75 = math::mul_add(
+    let t73 = math::mul_add(phi_d[11], t55, t62 * v_d[11])
+        + (math::mul_add(phi_d[10], t63, t64 * v_d[10])
+            + (math::mul_add(phi_d[9], t65, t66 * v_d[9])
+                + (math::mul_add(phi_d[8], t67, t68 * v_d[8])
+                    + (math::mul_add(phi_d[6], t69, t70 * v_d[6])
+                        + math::mul_add(phi_d[7], t71, t72 * v_d[7])))));
+    djd[81] = t73;
+    let t74 = 0.5 * t12;
+    let t75 = t10 * t74;
+    let t76 = t13 * t75;
+    let t77 = 0.5 * t44;
+    let t78 = math::mul_add(t74, t35, t10 * t77);
+    let t79 = math::sub_mul(t75 * t38, t13, t78);
+    let t80 = t10 * t12;
+    let t81 = 0.5 * t34;
+    let t82 = 0.5 * t11;
+    let t83 = math::mul_add(t12, t35, t10 * t44);
+    let t84 = math::sub_mul(t10 * t81, t82, t35);
+    let t85 = t10 * t82;
+    let t86 = t14 * t75;
+    let t87 = math::mul_add(t75, t31, t14 * t78);
+    let t88 = math::sub_mul(t80 * t81, t82, t83) + math::sub_mul(t12 * t84, t85, t44)
+        + (math::sub_mul(t74 * t47, t46, t77) + math::sub_mul(t86 * t34, t11, t87));
+    let t89 = math::mul_add(t80, t82, t12 * t85) + math::mul_add(t46, t74, t11 * t86);
+    let t90 = math::mul_add(t76, t30, t9 * t79) - math::sub_mul(t10 * t88, t89, t35);
+    let t91 = math::mul_add(t89, t30, t9 * t88) + math::sub_mul(t10 * t79, t76, t35);
+    let t92 = math::mul_add(t74, t83, t80 * t77) + math::mul_add(t85, t34, t11 * t84)
+        + (math::mul_add(t82, t47, t46 * t81) + math::mul_add(t86, t44, t12 * t87));
+    let t93 = math::sub_mul(math::mul_add(chart[2], t90, chart[5] * t91), chart[8], t92);
+    let t94 = math::sub_mul(math::mul_add(chart[0], t90, chart[3] * t91), chart[6], t92);
+    let t95 = math::sub_mul(math::mul_add(chart[1], t90, chart[4] * t91), chart[7], t92);
+    let t96 = math::mul_add(
         (-0.5153308899715733),
-        t72,
-        math::mul_add((-0.8488290238567471), t73, (-0.11799729700085579) * t74),
+        t93,
+        math::mul_add((-0.8488290238567471), t94, (-0.11799729700085579) * t95),
     );
-    let t76 = math::sub_mul(t59 * t53, t1, t64) + math::sub_mul(t2 * t65, t25, t61);
-    let t77 = math::sub_mul(t6 * t55, t7, t68);
-    let t78 = math::mul_add(t6, t68, t7 * t55);
-    let t79 = math::mul_add(chart[8], t76, math::mul_add(chart[2], t77, chart[5] * t78));
-    let t80 = math::mul_add(chart[6], t76, math::mul_add(chart[0], t77, chart[3] * t78));
-    let t81 = math::mul_add(chart[7], t76, math::mul_add(chart[1], t77, chart[4] * t78));
-    let t82 = math::mul_add(
-        (-0.5153308899715733),
-        t79,
-        math::mul_add((-0.8488290238567471), t80, (-0.11799729700085579) * t81),
-    );
-    let t83 = math::mul_add(
-        0.16444281195994676,
-        t72,
-        math::mul_add(0.03718740572838938, t73, (-0.9856853749802206) * t74),
-    );
-    let t84 = math::mul_add(
-        0.16444281195994676,
-        t79,
-        math::mul_add(0.03718740572838938, t80, (-0.9856853749802206) * t81),
-    );
-    let t85 = math::mul_add(
-        (-0.8410663680327563),
-        t72,
-        math::mul_add(0.5273579288430147, t73, (-0.1204200126664752) * t74),
-    );
-    let t86 = math::mul_add(
-        (-0.8410663680327563),
-        t79,
-        math::mul_add(0.5273579288430147, t80, (-0.1204200126664752) * t81),
-    );
-    let t87 = math::mul_add(
-        (-0.6103785958842798),
-        t72,
-        math::mul_add(0.7810031365398049, t73, (-0.13218195943971464) * t74),
-    );
-    let t88 = math::mul_add(
-        (-0.6103785958842798),
-        t79,
-        math::mul_add(0.7810031365398049, t80, (-0.13218195943971464) * t81),
-    );
-    let t89 = math::mul_add(
-        (-0.7864861001412772),
-        t72,
-        math::mul_add((-0.6173968195084524), t73, (-0.016148732006341593) * t74),
-    );
-    let t90 = math::mul_add(
-        (-0.7864861001412772),
-        t79,
-        math::mul_add((-0.6173968195084524), t80, (-0.016148732006341593) * t81),
-    );
-    let t91 = math::mul_add(
-        (-0.09422093170256858),
-        t72,
-        math::mul_add(0.0941024334214313, t73, 0.9910939148502856 * t74),
-    );
-    let t92 = math::mul_add(
-        (-0.09422093170256858),
-        t79,
-        math::mul_add(0.0941024334214313, t80, 0.9910939148502856 * t81),
-    );
-    let t93 = math::mul_add(phi_d[11], t75, t82 * v_d[11])
-        + (math::mul_add(phi_d[10], t83, t84 * v_d[10])
-            + (math::mul_add(phi_d[9], t85, t86 * v_d[9])
-                + (math::mul_add(phi_d[8], t87, t88 * v_d[8])
-                    + (math::mul_add(phi_d[6], t89, t90 * v_d[6])
-                        + math::mul_add(phi_d[7], t91, t92 * v_d[7])))));
-    djd[108] = t93;
-    let t94 = 0.5 * t7;
-    let t95 = 0.5 * t14;
-    let t96 = 0.5 * t6;
-    let t97 = 0.5 * t9;
-    let t98 = math::mul_add(t96, t13, t1 * t97);
-    let t99 = t1 * t96;
-    let t100 = math::sub_mul(t94 * t17, t3, t95) - math::sub_mul(t4 * t98, t99, t10);
-    let t101 = math::sub_mul(t3 * t94, t4, t99);
-    let t102 = t2 * t96;
-    let t103 = math::sub_mul(t2 * t97, t96, t23);
-    let t104 = math::sub_mul(t2 * t100, t101, t23) - math::mul_add(t102, t13, t1 * t103);
-    let t105 = t18 - t11;
-    let t106 = t21 - t20;
-    let t107 = math::mul_add(t4, t94, t3 * t99);
-    let t108 = math::mul_add(t99, t17, t3 * t98) - math::mul_add(t94, t10, t4 * t95);
-    let t109 = t1 * t25;
-    let t110 = math::mul_sub(t2, t59, t109);
-    let t111 = math::mul_add(t25, t13, t1 * t26);
-    let t112 = math::mul_add(t59, t23, t2 * t62) + t111;
-    let t113 = math::sub_mul(t2 * t103, t102, t23) + math::mul_add(t101, t13, t1 * t100);
-    let t114 = math::mul_add(t2, t102, t1 * t101);
-    let t115 = math::sub_mul(t94 * t105, t106, t95) - math::mul_add(t107, t9, t6 * t108)
-        - (math::sub_mul(t110 * t97, t96, t112) + math::sub_mul(t7 * t113, t114, t14));
-    let t116 = math::mul_add(t96, t105, t106 * t97) + math::sub_mul(t7 * t108, t107, t14)
-        - (math::mul_add(t94, t112, t110 * t95) + math::mul_add(t114, t9, t6 * t113));
-    let t117 = math::mul_add(
+    let t97 = math::sub_mul(t80 * t74, t11, t85) + math::sub_mul(t12 * t86, t46, t82);
+    let t98 = math::sub_mul(t9 * t76, t10, t89);
+    let t99 = math::mul_add(t9, t89, t10 * t76);
+    let t100 = math::mul_add(
         chart[8],
-        t104,
-        math::sub_mul(chart[2] * t115, chart[5], t116),
+        t97,
+        math::mul_add(chart[2], t98, chart[5] * t99),
     );
-    let t118 = math::mul_add(
+    let t101 = math::mul_add(
         chart[6],
-        t104,
-        math::sub_mul(chart[0] * t115, chart[3], t116),
+        t97,
+        math::mul_add(chart[0], t98, chart[3] * t99),
     );
-    let t119 = math::mul_add(
+    let t102 = math::mul_add(
         chart[7],
-        t104,
-        math::sub_mul(chart[1] * t115, chart[4], t116),
+        t97,
+        math::mul_add(chart[1], t98, chart[4] * t99),
     );
-    let t120 = math::mul_add(
+    let t103 = math::mul_add(
         (-0.5153308899715733),
-        t117,
-        math::mul_add((-0.8488290238567471), t118, (-0.11799729700085579) * t119),
+        t100,
+        math::mul_add((-0.8488290238567471), t101, (-0.11799729700085579) * t102),
     );
-    let t121 = math::sub_mul(t2 * t101, t1, t102);
-    let t122 = math::sub_mul(t106 * t94, t6, t107) - math::mul_add(t110, t96, t7 * t114);
-    let t123 = math::sub_mul(t110 * t94, t6, t114) + math::mul_add(t106, t96, t7 * t107);
-    let t124 = math::mul_add(
+    let t104 = math::mul_add(
+        0.16444281195994676,
+        t93,
+        math::mul_add(0.03718740572838938, t94, (-0.9856853749802206) * t95),
+    );
+    let t105 = math::mul_add(
+        0.16444281195994676,
+        t100,
+        math::mul_add(0.03718740572838938, t101, (-0.9856853749802206) * t102),
+    );
+    let t106 = math::mul_add(
+        (-0.8410663680327563),
+        t93,
+        math::mul_add(0.5273579288430147, t94, (-0.1204200126664752) * t95),
+    );
+    let t107 = math::mul_add(
+        (-0.8410663680327563),
+        t100,
+        math::mul_add(0.5273579288430147, t101, (-0.1204200126664752) * t102),
+    );
+    let t108 = math::mul_add(
+        (-0.6103785958842798),
+        t93,
+        math::mul_add(0.7810031365398049, t94, (-0.13218195943971464) * t95),
+    );
+    let t109 = math::mul_add(
+        (-0.6103785958842798),
+        t100,
+        math::mul_add(0.7810031365398049, t101, (-0.13218195943971464) * t102),
+    );
+    let t110 = math::mul_add(
+        (-0.7864861001412772),
+        t93,
+        math::mul_add((-0.6173968195084524), t94, (-0.016148732006341593) * t95),
+    );
+    let t111 = math::mul_add(
+        (-0.7864861001412772),
+        t100,
+        math::mul_add((-0.6173968195084524), t101, (-0.016148732006341593) * t102),
+    );
+    let t112 = math::mul_add(
+        (-0.09422093170256858),
+        t93,
+        math::mul_add(0.0941024334214313, t94, 0.9910939148502856 * t95),
+    );
+    let t113 = math::mul_add(
+        (-0.09422093170256858),
+        t100,
+        math::mul_add(0.0941024334214313, t101, 0.9910939148502856 * t102),
+    );
+    let t114 = math::mul_add(phi_d[11], t96, t103 * v_d[11])
+        + (math::mul_add(phi_d[10], t104, t105 * v_d[10])
+            + (math::mul_add(phi_d[9], t106, t107 * v_d[9])
+                + (math::mul_add(phi_d[8], t108, t109 * v_d[8])
+                    + (math::mul_add(phi_d[6], t110, t111 * v_d[6])
+                        + math::mul_add(phi_d[7], t112, t113 * v_d[7])))));
+    djd[108] = t114;
+    let t115 = 0.5 * t10;
+    let t116 = 0.5 * t35;
+    let t117 = 0.5 * t9;
+    let t118 = 0.5 * t30;
+    let t119 = math::mul_add(t117, t34, t11 * t118);
+    let t120 = t11 * t117;
+    let t121 = math::sub_mul(t115 * t38, t13, t116)
+        - math::sub_mul(t14 * t119, t120, t31);
+    let t122 = math::sub_mul(t13 * t115, t14, t120);
+    let t123 = t12 * t117;
+    let t124 = math::sub_mul(t12 * t118, t117, t44);
+    let t125 = math::sub_mul(t12 * t121, t122, t44)
+        - math::mul_add(t123, t34, t11 * t124);
+    let t126 = t39 - t32;
+    let t127 = t42 - t41;
+    let t128 = math::mul_add(t14, t115, t13 * t120);
+    let t129 = math::mul_add(t120, t38, t13 * t119)
+        - math::mul_add(t115, t31, t14 * t116);
+    let t130 = t11 * t46;
+    let t131 = math::mul_sub(t12, t80, t130);
+    let t132 = math::mul_add(t46, t34, t11 * t47);
+    let t133 = math::mul_add(t80, t44, t12 * t83) + t132;
+    let t134 = math::sub_mul(t12 * t124, t123, t44)
+        + math::mul_add(t122, t34, t11 * t121);
+    let t135 = math::mul_add(t12, t123, t11 * t122);
+    let t136 = math::sub_mul(t115 * t126, t127, t116)
+        - math::mul_add(t128, t30, t9 * t129)
+        - (math::sub_mul(t131 * t118, t117, t133)
+            + math::sub_mul(t10 * t134, t135, t35));
+    let t137 = math::mul_add(t117, t126, t127 * t118)
+        + math::sub_mul(t10 * t129, t128, t35)
+        - (math::mul_add(t115, t133, t131 * t116) + math::mul_add(t135, t30, t9 * t134));
+    let t138 = math::mul_add(
         chart[8],
-        t121,
-        math::sub_mul(chart[2] * t122, chart[5], t123),
+        t125,
+        math::sub_mul(chart[2] * t136, chart[5], t137),
     );
-    let t125 = math::mul_add(
+    let t139 = math::mul_add(
         chart[6],
-        t121,
-        math::sub_mul(chart[0] * t122, chart[3], t123),
+        t125,
+        math::sub_mul(chart[0] * t136, chart[3], t137),
     );
-    let t126 = math::mul_add(
+    let t140 = math::mul_add(
         chart[7],
-        t121,
-        math::sub_mul(chart[1] * t122, chart[4], t123),
+        t125,
+        math::sub_mul(chart[1] * t136, chart[4], t137),
     );
-    let t127 = math::mul_add(
+    let t141 = math::mul_add(
         (-0.5153308899715733),
-        t124,
-        math::mul_add((-0.8488290238567471), t125, (-0.11799729700085579) * t126),
+        t138,
+        math::mul_add((-0.8488290238567471), t139, (-0.11799729700085579) * t140),
     );
-    let t128 = math::mul_add(
-        0.16444281195994676,
-        t117,
-        math::mul_add(0.03718740572838938, t118, (-0.9856853749802206) * t119),
-    );
-    let t129 = math::mul_add(
-        0.16444281195994676,
-        t124,
-        math::mul_add(0.03718740572838938, t125, (-0.9856853749802206) * t126),
-    );
-    let t130 = math::mul_add(
-        (-0.8410663680327563),
-        t117,
-        math::mul_add(0.5273579288430147, t118, (-0.1204200126664752) * t119),
-    );
-    let t131 = math::mul_add(
-        (-0.8410663680327563),
-        t124,
-        math::mul_add(0.5273579288430147, t125, (-0.1204200126664752) * t126),
-    );
-    let t132 = math::mul_add(
-        (-0.6103785958842798),
-        t117,
-        math::mul_add(0.7810031365398049, t118, (-0.13218195943971464) * t119),
-    );
-    let t133 = math::mul_add(
-        (-0.6103785958842798),
-        t124,
-        math::mul_add(0.7810031365398049, t125, (-0.13218195943971464) * t126),
-    );
-    let t134 = math::mul_add(
-        (-0.7864861001412772),
-        t117,
-        math::mul_add((-0.6173968195084524), t118, (-0.016148732006341593) * t119),
-    );
-    let t135 = math::mul_add(
-        (-0.7864861001412772),
-        t124,
-        math::mul_add((-0.6173968195084524), t125, (-0.016148732006341593) * t126),
-    );
-    let t136 = math::mul_add(
-        (-0.09422093170256858),
-        t117,
-        math::mul_add(0.0941024334214313, t118, 0.9910939148502856 * t119),
-    );
-    let t137 = math::mul_add(
-        (-0.09422093170256858),
-        t124,
-        math::mul_add(0.0941024334214313, t125, 0.9910939148502856 * t126),
-    );
-    let t138 = math::mul_add(phi_d[11], t120, t127 * v_d[11])
-        + (math::mul_add(phi_d[10], t128, t129 * v_d[10])
-            + (math::mul_add(phi_d[9], t130, t131 * v_d[9])
-                + (math::mul_add(phi_d[8], t132, t133 * v_d[8])
-                    + (math::mul_add(phi_d[6], t134, t135 * v_d[6])
-                        + math::mul_add(phi_d[7], t136, t137 * v_d[7])))));
-    djd[135] = t138;
-    let t139 = math::sub_mul(t2 * t26, t25, t23);
-    let t140 = math::sub_mul(t59 * t13, t1, t62) + t139;
-    let t141 = math::mul_add(t106, t9, t6 * t105) - math::mul_add(t110, t14, t7 * t112);
-    let t142 = math::sub_mul(t7 * t105, t106, t14) - math::sub_mul(t110 * t9, t6, t112);
-    let t143 = math::mul_add(
-        chart[8],
-        t140,
-        math::mul_add(chart[2], t141, chart[5] * t142),
-    );
-    let t144 = math::mul_add(
-        chart[6],
-        t140,
-        math::mul_add(chart[0], t141, chart[3] * t142),
-    );
+    let t142 = math::sub_mul(t12 * t122, t11, t123);
+    let t143 = math::sub_mul(t127 * t115, t9, t128)
+        - math::mul_add(t131, t117, t10 * t135);
+    let t144 = math::sub_mul(t131 * t115, t9, t135)
+        + math::mul_add(t127, t117, t10 * t128);
     let t145 = math::mul_add(
-        chart[7],
-        t140,
-        math::mul_add(chart[1], t141, chart[4] * t142),
+        chart[8],
+        t142,
+        math::sub_mul(chart[2] * t143, chart[5], t144),
     );
     let t146 = math::mul_add(
-        (-0.7864861001412772),
-        t143,
-        math::mul_add((-0.6173968195084524), t144, (-0.016148732006341593) * t145),
+        chart[6],
+        t142,
+        math::sub_mul(chart[0] * t143, chart[3], t144),
     );
-    djd[162] = t146;
     let t147 = math::mul_add(
-        (-0.09422093170256858),
-        t143,
-        math::mul_add(0.0941024334214313, t144, 0.9910939148502856 * t145),
+        chart[7],
+        t142,
+        math::sub_mul(chart[1] * t143, chart[4], t144),
     );
-    djd[189] = t147;
     let t148 = math::mul_add(
-        (-0.6103785958842798),
-        t143,
-        math::mul_add(0.7810031365398049, t144, (-0.13218195943971464) * t145),
+        (-0.5153308899715733),
+        t145,
+        math::mul_add((-0.8488290238567471), t146, (-0.11799729700085579) * t147),
     );
-    djd[216] = t148;
     let t149 = math::mul_add(
-        (-0.8410663680327563),
-        t143,
-        math::mul_add(0.5273579288430147, t144, (-0.1204200126664752) * t145),
+        0.16444281195994676,
+        t138,
+        math::mul_add(0.03718740572838938, t139, (-0.9856853749802206) * t140),
     );
-    djd[243] = t149;
     let t150 = math::mul_add(
         0.16444281195994676,
-        t143,
-        math::mul_add(0.03718740572838938, t144, (-0.9856853749802206) * t145),
+        t145,
+        math::mul_add(0.03718740572838938, t146, (-0.9856853749802206) * t147),
     );
-    djd[270] = t150;
     let t151 = math::mul_add(
-        (-0.5153308899715733),
-        t143,
-        math::mul_add((-0.8488290238567471), t144, (-0.11799729700085579) * t145),
+        (-0.8410663680327563),
+        t138,
+        math::mul_add(0.5273579288430147, t139, (-0.1204200126664752) * t140),
     );
-    djd[297] = t151;
-    let t152 = t6 * t1;
-    let t153 = math::mul_add(t7, t4, t152 * t3);
-    let t154 = math::mul_add(t1, t9, t6 * t13);
-    let t155 = math::mul_add(t3, t154, t152 * t17) - math::mul_add(t4, t14, t7 * t10);
-    let t156 = math::mul_add(t153, t13, t1 * t155);
-    let t157 = t1 * t153;
-    let t158 = math::sub_mul(t152 * t4, t7, t3);
-    let t159 = math::sub_mul(t4 * t154, t152, t10) - math::sub_mul(t7 * t17, t3, t14);
-    let t160 = math::sub_mul(t7 * t156, t157, t14) + math::mul_add(t158, t9, t6 * t159);
-    let t161 = math::sub_mul(t7 * t159, t158, t14) - math::mul_add(t157, t9, t6 * t156);
-    let t162 = math::sub_mul(t2 * t155, t153, t23);
-    let t163 = math::sub_mul(
-        math::mul_add(chart[2], t160, chart[5] * t161),
+    let t152 = math::mul_add(
+        (-0.8410663680327563),
+        t145,
+        math::mul_add(0.5273579288430147, t146, (-0.1204200126664752) * t147),
+    );
+    let t153 = math::mul_add(
+        (-0.6103785958842798),
+        t138,
+        math::mul_add(0.7810031365398049, t139, (-0.13218195943971464) * t140),
+    );
+    let t154 = math::mul_add(
+        (-0.6103785958842798),
+        t145,
+        math::mul_add(0.7810031365398049, t146, (-0.13218195943971464) * t147),
+    );
+    let t155 = math::mul_add(
+        (-0.7864861001412772),
+        t138,
+        math::mul_add((-0.6173968195084524), t139, (-0.016148732006341593) * t140),
+    );
+    let t156 = math::mul_add(
+        (-0.7864861001412772),
+        t145,
+        math::mul_add((-0.6173968195084524), t146, (-0.016148732006341593) * t147),
+    );
+    let t157 = math::mul_add(
+        (-0.09422093170256858),
+        t138,
+        math::mul_add(0.0941024334214313, t139, 0.9910939148502856 * t140),
+    );
+    let t158 = math::mul_add(
+        (-0.09422093170256858),
+        t145,
+        math::mul_add(0.0941024334214313, t146, 0.9910939148502856 * t147),
+    );
+    let t159 = math::mul_add(phi_d[11], t141, t148 * v_d[11])
+        + (math::mul_add(phi_d[10], t149, t150 * v_d[10])
+            + (math::mul_add(phi_d[9], t151, t152 * v_d[9])
+                + (math::mul_add(phi_d[8], t153, t154 * v_d[8])
+                    + (math::mul_add(phi_d[6], t155, t156 * v_d[6])
+                        + math::mul_add(phi_d[7], t157, t158 * v_d[7])))));
+    djd[135] = t159;
+    let t160 = math::sub_mul(t12 * t47, t46, t44);
+    let t161 = math::sub_mul(t80 * t34, t11, t83) + t160;
+    let t162 = math::mul_add(t127, t30, t9 * t126)
+        - math::mul_add(t131, t35, t10 * t133);
+    let t163 = math::sub_mul(t10 * t126, t127, t35)
+        - math::sub_mul(t131 * t30, t9, t133);
+    let t164 = math::mul_add(
         chart[8],
-        t162,
+        t161,
+        math::mul_add(chart[2], t162, chart[5] * t163),
     );
-    let t164 = math::sub_mul(
-        math::mul_add(chart[0], t160, chart[3] * t161),
+    let t165 = math::mul_add(
         chart[6],
-        t162,
-    );
-    let t165 = math::sub_mul(
-        math::mul_add(chart[1], t160, chart[4] * t161),
-        chart[7],
-        t162,
+        t161,
+        math::mul_add(chart[0], t162, chart[3] * t163),
     );
     let t166 = math::mul_add(
-        (-0.5153308899715733),
-        t163,
-        math::mul_add((-0.8488290238567471), t164, (-0.11799729700085579) * t165),
-    );
-    let t167 = math::mul_add(t7, t157, t6 * t158);
-    let t168 = math::sub_mul(t7 * t158, t6, t157);
-    let t169 = t2 * t153;
-    let t170 = math::sub_mul(
-        math::mul_add(chart[2], t167, chart[5] * t168),
-        chart[8],
-        t169,
-    );
-    let t171 = math::sub_mul(
-        math::mul_add(chart[0], t167, chart[3] * t168),
-        chart[6],
-        t169,
-    );
-    let t172 = math::sub_mul(
-        math::mul_add(chart[1], t167, chart[4] * t168),
         chart[7],
-        t169,
+        t161,
+        math::mul_add(chart[1], t162, chart[4] * t163),
     );
-    let t173 = math::mul_add(
+    let t167 = math::mul_add(
+        (-0.7864861001412772),
+        t164,
+        math::mul_add((-0.6173968195084524), t165, (-0.016148732006341593) * t166),
+    );
+    djd[162] = t167;
+    let t168 = math::mul_add(
+        (-0.09422093170256858),
+        t164,
+        math::mul_add(0.0941024334214313, t165, 0.9910939148502856 * t166),
+    );
+    djd[189] = t168;
+    let t169 = math::mul_add(
+        (-0.6103785958842798),
+        t164,
+        math::mul_add(0.7810031365398049, t165, (-0.13218195943971464) * t166),
+    );
+    djd[216] = t169;
+    let t170 = math::mul_add(
+        (-0.8410663680327563),
+        t164,
+        math::mul_add(0.5273579288430147, t165, (-0.1204200126664752) * t166),
+    );
+    djd[243] = t170;
+    let t171 = math::mul_add(
+        0.16444281195994676,
+        t164,
+        math::mul_add(0.03718740572838938, t165, (-0.9856853749802206) * t166),
+    );
+    djd[270] = t171;
+    let t172 = math::mul_add(
         (-0.5153308899715733),
-        t170,
-        math::mul_add((-0.8488290238567471), t171, (-0.11799729700085579) * t172),
+        t164,
+        math::mul_add((-0.8488290238567471), t165, (-0.11799729700085579) * t166),
     );
-    let t174 = math::mul_add(
-        0.16444281195994676,
-        t163,
-        math::mul_add(0.03718740572838938, t164, (-0.9856853749802206) * t165),
-    );
-    let t175 = math::mul_add(
-        0.16444281195994676,
-        t170,
-        math::mul_add(0.03718740572838938, t171, (-0.9856853749802206) * t172),
-    );
-    let t176 = math::mul_add(
-        (-0.8410663680327563),
-        t163,
-        math::mul_add(0.5273579288430147, t164, (-0.1204200126664752) * t165),
-    );
-    let t177 = math::mul_add(
-        (-0.8410663680327563),
-        t170,
-        math::mul_add(0.5273579288430147, t171, (-0.1204200126664752) * t172),
-    );
-    let t178 = math::mul_add(
-        (-0.6103785958842798),
-        t163,
-        math::mul_add(0.7810031365398049, t164, (-0.13218195943971464) * t165),
-    );
-    let t179 = math::mul_add(
-        (-0.6103785958842798),
-        t170,
-        math::mul_add(0.7810031365398049, t171, (-0.13218195943971464) * t172),
-    );
-    let t180 = math::mul_add(
-        (-0.7864861001412772),
-        t163,
-        math::mul_add((-0.6173968195084524), t164, (-0.016148732006341593) * t165),
-    );
-    let t181 = math::mul_add(
-        (-0.7864861001412772),
-        t170,
-        math::mul_add((-0.6173968195084524), t171, (-0.016148732006341593) * t172),
-    );
-    let t182 = math::mul_add(
-        (-0.09422093170256858),
-        t163,
-        math::mul_add(0.0941024334214313, t164, 0.9910939148502856 * t165),
-    );
-    let t183 = math::mul_add(
-        (-0.09422093170256858),
-        t170,
-        math::mul_add(0.0941024334214313, t171, 0.9910939148502856 * t172),
-    );
-    let t184 = math::mul_add(phi_d[11], t166, t173 * v_d[11])
-        + (math::mul_add(phi_d[10], t174, t175 * v_d[10])
-            + (math::mul_add(phi_d[9], t176, t177 * v_d[9])
-                + (math::mul_add(phi_d[8], t178, t179 * v_d[8])
-                    + (math::mul_add(phi_d[6], t180, t181 * v_d[6])
-                        + math::mul_add(phi_d[7], t182, t183 * v_d[7])))));
-    djd[82] = t184;
-    let t185 = math::sub_mul(t2 * t9, t6, t23);
-    let t186 = t6 * t2;
-    let t187 = t6 * t61;
-    let t188 = math::mul_add(t61, t9, t6 * t60);
-    let t189 = math::sub_mul(t53 * t9, t6, t56);
-    let t190 = t6 * t53;
-    let t191 = math::sub_mul(t4 * t189, t190, t10);
-    let t192 = t4 * t190;
-    let t193 = math::sub_mul(t53 * t185, t186, t56) - math::mul_add(t187, t13, t1 * t188)
-        + (math::sub_mul(t2 * t191, t192, t23) - math::mul_add(t61, t159, t158 * t60));
-    let t194 = t3 * t190;
-    let t195 = math::mul_add(t190, t17, t3 * t189);
-    let t196 = math::mul_add(t61, t185, t186 * t60) + math::sub_mul(t2 * t188, t187, t23)
-        + (math::sub_mul(t53 * t159, t158, t56) + math::mul_add(t192, t13, t1 * t191));
-    let t197 = math::mul_add(t186, t61, t2 * t187) + math::mul_add(t158, t53, t1 * t192);
-    let t198 = math::mul_add(t194, t9, t6 * t195) - math::sub_mul(t7 * t196, t197, t14);
-    let t199 = math::mul_add(t197, t9, t6 * t196) + math::sub_mul(t7 * t195, t194, t14);
-    let t200 = math::mul_add(
+    djd[297] = t172;
+    let t173 = t9 * t11;
+    let t174 = math::mul_add(t10, t14, t173 * t13);
+    let t175 = math::mul_add(t11, t30, t9 * t34);
+    let t176 = math::mul_add(t13, t175, t173 * t38) - math::mul_add(t14, t35, t10 * t31);
+    let t177 = math::mul_add(t174, t34, t11 * t176);
+    let t178 = t11 * t174;
+    let t179 = math::sub_mul(t173 * t14, t10, t13);
+    let t180 = math::sub_mul(t14 * t175, t173, t31) - math::sub_mul(t10 * t38, t13, t35);
+    let t181 = math::sub_mul(t10 * t177, t178, t35)
+        + math::mul_add(t179, t30, t9 * t180);
+    let t182 = math::sub_mul(t10 * t180, t179, t35)
+        - math::mul_add(t178, t30, t9 * t177);
+    let t183 = math::sub_mul(t12 * t176, t174, t44);
+    let t184 = math::sub_mul(
+        math::mul_add(chart[2], t181, chart[5] * t182),
         chart[8],
-        t193,
-        math::mul_add(chart[2], t198, chart[5] * t199),
+        t183,
+    );
+    let t185 = math::sub_mul(
+        math::mul_add(chart[0], t181, chart[3] * t182),
+        chart[6],
+        t183,
+    );
+    let t186 = math::sub_mul(
+        math::mul_add(chart[1], t181, chart[4] * t182),
+        chart[7],
+        t183,
+    );
+    let t187 = math::mul_add(
+        (-0.5153308899715733),
+        t184,
+        math::mul_add((-0.8488290238567471), t185, (-0.11799729700085579) * t186),
+    );
+    let t188 = math::mul_add(t10, t178, t9 * t179);
+    let t189 = math::sub_mul(t10 * t179, t9, t178);
+    let t190 = t12 * t174;
+    let t191 = math::sub_mul(
+        math::mul_add(chart[2], t188, chart[5] * t189),
+        chart[8],
+        t190,
+    );
+    let t192 = math::sub_mul(
+        math::mul_add(chart[0], t188, chart[3] * t189),
+        chart[6],
+        t190,
+    );
+    let t193 = math::sub_mul(
+        math::mul_add(chart[1], t188, chart[4] * t189),
+        chart[7],
+        t190,
+    );
+    let t194 = math::mul_add(
+        (-0.5153308899715733),
+        t191,
+        math::mul_add((-0.8488290238567471), t192, (-0.11799729700085579) * t193),
+    );
+    let t195 = math::mul_add(
+        0.16444281195994676,
+        t184,
+        math::mul_add(0.03718740572838938, t185, (-0.9856853749802206) * t186),
+    );
+    let t196 = math::mul_add(
+        0.16444281195994676,
+        t191,
+        math::mul_add(0.03718740572838938, t192, (-0.9856853749802206) * t193),
+    );
+    let t197 = math::mul_add(
+        (-0.8410663680327563),
+        t184,
+        math::mul_add(0.5273579288430147, t185, (-0.1204200126664752) * t186),
+    );
+    let t198 = math::mul_add(
+        (-0.8410663680327563),
+        t191,
+        math::mul_add(0.5273579288430147, t192, (-0.1204200126664752) * t193),
+    );
+    let t199 = math::mul_add(
+        (-0.6103785958842798),
+        t184,
+        math::mul_add(0.7810031365398049, t185, (-0.13218195943971464) * t186),
+    );
+    let t200 = math::mul_add(
+        (-0.6103785958842798),
+        t191,
+        math::mul_add(0.7810031365398049, t192, (-0.13218195943971464) * t193),
     );
     let t201 = math::mul_add(
-        chart[6],
-        t193,
-        math::mul_add(chart[0], t198, chart[3] * t199),
+        (-0.7864861001412772),
+        t184,
+        math::mul_add((-0.6173968195084524), t185, (-0.016148732006341593) * t186),
     );
     let t202 = math::mul_add(
-        chart[7],
-        t193,
-        math::mul_add(chart[1], t198, chart[4] * t199),
+        (-0.7864861001412772),
+        t191,
+        math::mul_add((-0.6173968195084524), t192, (-0.016148732006341593) * t193),
     );
     let t203 = math::mul_add(
-        (-0.5153308899715733),
-        t200,
-        math::mul_add((-0.8488290238567471), t201, (-0.11799729700085579) * t202),
+        (-0.09422093170256858),
+        t184,
+        math::mul_add(0.0941024334214313, t185, 0.9910939148502856 * t186),
     );
-    let t204 = math::sub_mul(t186 * t53, t1, t187) + math::sub_mul(t2 * t192, t158, t61);
-    let t205 = math::sub_mul(t6 * t194, t7, t197);
-    let t206 = math::mul_add(t6, t197, t7 * t194);
-    let t207 = math::mul_add(
+    let t204 = math::mul_add(
+        (-0.09422093170256858),
+        t191,
+        math::mul_add(0.0941024334214313, t192, 0.9910939148502856 * t193),
+    );
+    let t205 = math::mul_add(phi_d[11], t187, t194 * v_d[11])
+        + (math::mul_add(phi_d[10], t195, t196 * v_d[10])
+            + (math::mul_add(phi_d[9], t197, t198 * v_d[9])
+                + (math::mul_add(phi_d[8], t199, t200 * v_d[8])
+                    + (math::mul_add(phi_d[6], t201, t202 * v_d[6])
+                        + math::mul_add(phi_d[7], t203, t204 * v_d[7])))));
+    djd[82] = t205;
+    let t206 = math::sub_mul(t12 * t30, t9, t44);
+    let t207 = t9 * t12;
+    let t208 = t9 * t82;
+    let t209 = math::mul_add(t82, t30, t9 * t81);
+    let t210 = math::sub_mul(t74 * t30, t9, t77);
+    let t211 = t9 * t74;
+    let t212 = math::sub_mul(t14 * t210, t211, t31);
+    let t213 = t14 * t211;
+    let t214 = math::sub_mul(t74 * t206, t207, t77)
+        - math::mul_add(t208, t34, t11 * t209)
+        + (math::sub_mul(t12 * t212, t213, t44) - math::mul_add(t82, t180, t179 * t81));
+    let t215 = t13 * t211;
+    let t216 = math::mul_add(t211, t38, t13 * t210);
+    let t217 = math::mul_add(t82, t206, t207 * t81)
+        + math::sub_mul(t12 * t209, t208, t44)
+        + (math::sub_mul(t74 * t180, t179, t77) + math::mul_add(t213, t34, t11 * t212));
+    let t218 = math::mul_add(t207, t82, t12 * t208)
+        + math::mul_add(t179, t74, t11 * t213);
+    let t219 = math::mul_add(t215, t30, t9 * t216)
+        - math::sub_mul(t10 * t217, t218, t35);
+    let t220 = math::mul_add(t218, t30, t9 * t217)
+        + math::sub_mul(t10 * t216, t215, t35);
+    let t221 = math::mul_add(
         chart[8],
-        t204,
-        math::mul_add(chart[2], t205, chart[5] * t206),
+        t214,
+        math::mul_add(chart[2], t219, chart[5] * t220),
     );
-    let t208 = math::mul_add(
+    let t222 = math::mul_add(
         chart[6],
-        t204,
-        math::mul_add(chart[0], t205, chart[3] * t206),
+        t214,
+        math::mul_add(chart[0], t219, chart[3] * t220),
     );
-    let t209 = math::mul_add(
+    let t223 = math::mul_add(
         chart[7],
-        t204,
-        math::mul_add(chart[1], t205, chart[4] * t206),
+        t214,
+        math::mul_add(chart[1], t219, chart[4] * t220),
     );
-    let t210 = math::mul_add(
+    let t224 = math::mul_add(
         (-0.5153308899715733),
-        t207,
-        math::mul_add((-0.8488290238567471), t208, (-0.11799729700085579) * t209),
+        t221,
+        math::mul_add((-0.8488290238567471), t222, (-0.11799729700085579) * t223),
     );
-    let t211 = math::mul_add(
-        0.16444281195994676,
-        t200,
-        math::mul_add(0.03718740572838938, t201, (-0.9856853749802206) * t202),
-    );
-    let t212 = math::mul_add(
-        0.16444281195994676,
-        t207,
-        math::mul_add(0.03718740572838938, t208, (-0.9856853749802206) * t209),
-    );
-    let t213 = math::mul_add(
-        (-0.8410663680327563),
-        t200,
-        math::mul_add(0.5273579288430147, t201, (-0.1204200126664752) * t202),
-    );
-    let t214 = math::mul_add(
-        (-0.8410663680327563),
-        t207,
-        math::mul_add(0.5273579288430147, t208, (-0.1204200126664752) * t209),
-    );
-    let t215 = math::mul_add(
-        (-0.6103785958842798),
-        t200,
-        math::mul_add(0.7810031365398049, t201, (-0.13218195943971464) * t202),
-    );
-    let t216 = math::mul_add(
-        (-0.6103785958842798),
-        t207,
-        math::mul_add(0.7810031365398049, t208, (-0.13218195943971464) * t209),
-    );
-    let t217 = math::mul_add(
-        (-0.7864861001412772),
-        t200,
-        math::mul_add((-0.6173968195084524), t201, (-0.016148732006341593) * t202),
-    );
-    let t218 = math::mul_add(
-        (-0.7864861001412772),
-        t207,
-        math::mul_add((-0.6173968195084524), t208, (-0.016148732006341593) * t209),
-    );
-    let t219 = math::mul_add(
-        (-0.09422093170256858),
-        t200,
-        math::mul_add(0.0941024334214313, t201, 0.9910939148502856 * t202),
-    );
-    let t220 = math::mul_add(
-        (-0.09422093170256858),
-        t207,
-        math::mul_add(0.0941024334214313, t208, 0.9910939148502856 * t209),
-    );
-    let t221 = math::mul_add(phi_d[11], t203, t210 * v_d[11])
-        + (math::mul_add(phi_d[10], t211, t212 * v_d[10])
-            + (math::mul_add(phi_d[9], t213, t214 * v_d[9])
-                + (math::mul_add(phi_d[8], t215, t216 * v_d[8])
-                    + (math::mul_add(phi_d[6], t217, t218 * v_d[6])
-                        + math::mul_add(phi_d[7], t219, t220 * v_d[7])))));
-    djd[109] = t221;
-    let t222 = t2 * t94;
-    let t223 = math::mul_add(t94, t23, t2 * t95);
-    let t224 = math::sub_mul(t94 * t13, t1, t95);
-    let t225 = t1 * t94;
-    let t226 = math::mul_add(t96, t17, t3 * t97) + math::sub_mul(t4 * t224, t225, t10);
-    let t227 = math::mul_add(t3, t96, t4 * t225);
-    let t228 = math::sub_mul(t222 * t13, t1, t223) + math::sub_mul(t2 * t226, t227, t23);
-    let t229 = math::sub_mul(t3 * t225, t4, t96);
-    let t230 = math::mul_add(t225, t17, t3 * t224) - math::sub_mul(t4 * t97, t96, t10);
-    let t231 = math::mul_add(t158, t13, t1 * t159);
-    let t232 = math::sub_mul(t2 * t185, t186, t23) - t231;
-    let t233 = t1 * t158;
-    let t234 = math::mul_sub(t2, t186, t233);
-    let t235 = math::sub_mul(t2 * t222, t1, t227);
-    let t236 = math::mul_add(t222, t23, t2 * t223) + math::mul_add(t227, t13, t1 * t226);
-    let t237 = math::sub_mul(t94 * t155, t153, t95) + math::mul_add(t229, t9, t6 * t230)
-        - (math::mul_add(t96, t232, t234 * t97) + math::mul_add(t235, t14, t7 * t236));
-    let t238 = math::sub_mul(t7 * t230, t229, t14) - math::mul_add(t96, t155, t153 * t97)
-        - (math::sub_mul(t94 * t232, t234, t95) + math::sub_mul(t235 * t9, t6, t236));
-    let t239 = math::mul_add(
+    let t225 = math::sub_mul(t207 * t74, t11, t208)
+        + math::sub_mul(t12 * t213, t179, t82);
+    let t226 = math::sub_mul(t9 * t215, t10, t218);
+    let t227 = math::mul_add(t9, t218, t10 * t215);
+    let t228 = math::mul_add(
         chart[8],
+        t225,
+        math::mul_add(chart[2], t226, chart[5] * t227),
+    );
+    let t229 = math::mul_add(
+        chart[6],
+        t225,
+        math::mul_add(chart[0], t226, chart[3] * t227),
+    );
+    let t230 = math::mul_add(
+        chart[7],
+        t225,
+        math::mul_add(chart[1], t226, chart[4] * t227),
+    );
+    let t231 = math::mul_add(
+        (-0.5153308899715733),
         t228,
-        math::mul_add(chart[2], t237, chart[5] * t238),
+        math::mul_add((-0.8488290238567471), t229, (-0.11799729700085579) * t230),
+    );
+    let t232 = math::mul_add(
+        0.16444281195994676,
+        t221,
+        math::mul_add(0.03718740572838938, t222, (-0.9856853749802206) * t223),
+    );
+    let t233 = math::mul_add(
+        0.16444281195994676,
+        t228,
+        math::mul_add(0.03718740572838938, t229, (-0.9856853749802206) * t230),
+    );
+    let t234 = math::mul_add(
+        (-0.8410663680327563),
+        t221,
+        math::mul_add(0.5273579288430147, t222, (-0.1204200126664752) * t223),
+    );
+    let t235 = math::mul_add(
+        (-0.8410663680327563),
+        t228,
+        math::mul_add(0.5273579288430147, t229, (-0.1204200126664752) * t230),
+    );
+    let t236 = math::mul_add(
+        (-0.6103785958842798),
+        t221,
+        math::mul_add(0.7810031365398049, t222, (-0.13218195943971464) * t223),
+    );
+    let t237 = math::mul_add(
+        (-0.6103785958842798),
+        t228,
+        math::mul_add(0.7810031365398049, t229, (-0.13218195943971464) * t230),
+    );
+    let t238 = math::mul_add(
+        (-0.7864861001412772),
+        t221,
+        math::mul_add((-0.6173968195084524), t222, (-0.016148732006341593) * t223),
+    );
+    let t239 = math::mul_add(
+        (-0.7864861001412772),
+        t228,
+        math::mul_add((-0.6173968195084524), t229, (-0.016148732006341593) * t230),
     );
     let t240 = math::mul_add(
-        chart[6],
-        t228,
-        math::mul_add(chart[0], t237, chart[3] * t238),
+        (-0.09422093170256858),
+        t221,
+        math::mul_add(0.0941024334214313, t222, 0.9910939148502856 * t223),
     );
     let t241 = math::mul_add(
-        chart[7],
+        (-0.09422093170256858),
         t228,
-        math::mul_add(chart[1], t237, chart[4] * t238),
+        math::mul_add(0.0941024334214313, t229, 0.9910939148502856 * t230),
     );
-    let t242 = math::mul_add(
-        (-0.5153308899715733),
-        t239,
-        math::mul_add((-0.8488290238567471), t240, (-0.11799729700085579) * t241),
-    );
-    let t243 = math::mul_add(t1, t222, t2 * t227);
-    let t244 = math::sub_mul(t7 * t235, t234, t96) + math::mul_add(t153, t94, t6 * t229);
-    let t245 = math::sub_mul(t7 * t229, t153, t96) - math::mul_add(t234, t94, t6 * t235);
-    let t246 = math::mul_add(
+    let t242 = math::mul_add(phi_d[11], t224, t231 * v_d[11])
+        + (math::mul_add(phi_d[10], t232, t233 * v_d[10])
+            + (math::mul_add(phi_d[9], t234, t235 * v_d[9])
+                + (math::mul_add(phi_d[8], t236, t237 * v_d[8])
+                    + (math::mul_add(phi_d[6], t238, t239 * v_d[6])
+                        + math::mul_add(phi_d[7], t240, t241 * v_d[7])))));
+    djd[109] = t242;
+    let t243 = t12 * t115;
+    let t244 = math::mul_add(t115, t44, t12 * t116);
+    let t245 = math::sub_mul(t115 * t34, t11, t116);
+    let t246 = t11 * t115;
+    let t247 = math::mul_add(t117, t38, t13 * t118)
+        + math::sub_mul(t14 * t245, t246, t31);
+    let t248 = math::mul_add(t13, t117, t14 * t246);
+    let t249 = math::sub_mul(t243 * t34, t11, t244)
+        + math::sub_mul(t12 * t247, t248, t44);
+    let t250 = math::sub_mul(t13 * t246, t14, t117);
+    let t251 = math::mul_add(t246, t38, t13 * t245)
+        - math::sub_mul(t14 * t118, t117, t31);
+    let t252 = math::mul_add(t179, t34, t11 * t180);
+    let t253 = math::sub_mul(t12 * t206, t207, t44) - t252;
+    let t254 = t11 * t179;
+    let t255 = math::mul_sub(t12, t207, t254);
+    let t256 = math::sub_mul(t12 * t243, t11, t248);
+    let t257 = math::mul_add(t243, t44, t12 * t244)
+        + math::mul_add(t248, t34, t11 * t247);
+    let t258 = math::sub_mul(t115 * t176, t174, t116)
+        + math::mul_add(t250, t30, t9 * t251)
+        - (math::mul_add(t117, t253, t255 * t118)
+            + math::mul_add(t256, t35, t10 * t257));
+    let t259 = math::sub_mul(t10 * t251, t250, t35)
+        - math::mul_add(t117, t176, t174 * t118)
+        - (math::sub_mul(t115 * t253, t255, t116) + math::sub_mul(t256 * t30, t9, t257));
+    let t260 = math::mul_add(
         chart[8],
-        t243,
-        math::mul_add(chart[2], t244, chart[5] * t245),
+        t249,
+        math::mul_add(chart[2], t258, chart[5] * t259),
     );
-    let t247 = math::mul_add(
+    let t261 = math::mul_add(
         chart[6],
-        t243,
-        math::mul_add(chart[0], t244, chart[3] * t245),
+        t249,
+        math::mul_add(chart[0], t258, chart[3] * t259),
     );
-    let t248 = math::mul_add(
+    let t262 = math::mul_add(
         chart[7],
-        t243,
-        math::mul_add(chart[1], t244, chart[4] * t245),
+        t249,
+        math::mul_add(chart[1], t258, chart[4] * t259),
     );
-    let t249 = math::mul_add(
+    let t263 = math::mul_add(
         (-0.5153308899715733),
-        t246,
-        math::mul_add((-0.8488290238567471), t247, (-0.11799729700085579) * t248),
+        t260,
+        math::mul_add((-0.8488290238567471), t261, (-0.11799729700085579) * t262),
     );
-    let t250 = math::mul_add(
-        0.16444281195994676,
-        t239,
-        math::mul_add(0.03718740572838938, t240, (-0.9856853749802206) * t241),
-    );
-    let t251 = math::mul_add(
-        0.16444281195994676,
-        t246,
-        math::mul_add(0.03718740572838938, t247, (-0.9856853749802206) * t248),
-    );
-    let t252 = math::mul_add(
-        (-0.8410663680327563),
-        t239,
-        math::mul_add(0.5273579288430147, t240, (-0.1204200126664752) * t241),
-    );
-    let t253 = math::mul_add(
-        (-0.8410663680327563),
-        t246,
-        math::mul_add(0.5273579288430147, t247, (-0.1204200126664752) * t248),
-    );
-    let t254 = math::mul_add(
-        (-0.6103785958842798),
-        t239,
-        math::mul_add(0.7810031365398049, t240, (-0.13218195943971464) * t241),
-    );
-    let t255 = math::mul_add(
-        (-0.6103785958842798),
-        t246,
-        math::mul_add(0.7810031365398049, t247, (-0.13218195943971464) * t248),
-    );
-    let t256 = math::mul_add(
-        (-0.7864861001412772),
-        t239,
-        math::mul_add((-0.6173968195084524), t240, (-0.016148732006341593) * t241),
-    );
-    let t257 = math::mul_add(
-        (-0.7864861001412772),
-        t246,
-        math::mul_add((-0.6173968195084524), t247, (-0.016148732006341593) * t248),
-    );
-    let t258 = math::mul_add(
-        (-0.09422093170256858),
-        t239,
-        math::mul_add(0.0941024334214313, t240, 0.9910939148502856 * t241),
-    );
-    let t259 = math::mul_add(
-        (-0.09422093170256858),
-        t246,
-        math::mul_add(0.0941024334214313, t247, 0.9910939148502856 * t248),
-    );
-    let t260 = math::mul_add(phi_d[11], t242, t249 * v_d[11])
-        + (math::mul_add(phi_d[10], t250, t251 * v_d[10])
-            + (math::mul_add(phi_d[9], t252, t253 * v_d[9])
-                + (math::mul_add(phi_d[8], t254, t255 * v_d[8])
-                    + (math::mul_add(phi_d[6], t256, t257 * v_d[6])
-                        + math::mul_add(phi_d[7], t258, t259 * v_d[7])))));
-    djd[136] = t260;
-    let t261 = math::sub_mul(t2 * t159, t158, t23);
-    let t262 = math::mul_add(t186, t13, t1 * t185) + t261;
-    let t263 = math::mul_add(t153, t9, t6 * t155);
-    let t264 = math::sub_mul(t7 * t232, t234, t14) + t263;
-    let t265 = math::sub_mul(t7 * t155, t153, t14);
-    let t266 = t265 - math::mul_add(t234, t9, t6 * t232);
+    let t264 = math::mul_add(t11, t243, t12 * t248);
+    let t265 = math::sub_mul(t10 * t256, t255, t117)
+        + math::mul_add(t174, t115, t9 * t250);
+    let t266 = math::sub_mul(t10 * t250, t174, t117)
+        - math::mul_add(t255, t115, t9 * t256);
     let t267 = math::mul_add(
         chart[8],
-        t262,
-        math::mul_add(chart[2], t264, chart[5] * t266),
+        t264,
+        math::mul_add(chart[2], t265, chart[5] * t266),
     );
     let t268 = math::mul_add(
         chart[6],
-        t262,
-        math::mul_add(chart[0], t264, chart[3] * t266),
+        t264,
+        math::mul_add(chart[0], t265, chart[3] * t266),
     );
     let t269 = math::mul_add(
         chart[7],
-        t262,
-        math::mul_add(chart[1], t264, chart[4] * t266),
+        t264,
+        math::mul_add(chart[1], t265, chart[4] * t266),
     );
     let t270 = math::mul_add(
-        (-0.7864861001412772),
-        t267,
-        math::mul_add((-0.6173968195084524), t268, (-0.016148732006341593) * t269),
-    );
-    djd[163] = t270;
-    let t271 = math::mul_add(
-        (-0.09422093170256858),
-        t267,
-        math::mul_add(0.0941024334214313, t268, 0.9910939148502856 * t269),
-    );
-    djd[190] = t271;
-    let t272 = math::mul_add(
-        (-0.6103785958842798),
-        t267,
-        math::mul_add(0.7810031365398049, t268, (-0.13218195943971464) * t269),
-    );
-    djd[217] = t272;
-    let t273 = math::mul_add(
-        (-0.8410663680327563),
-        t267,
-        math::mul_add(0.5273579288430147, t268, (-0.1204200126664752) * t269),
-    );
-    djd[244] = t273;
-    let t274 = math::mul_add(
-        0.16444281195994676,
-        t267,
-        math::mul_add(0.03718740572838938, t268, (-0.9856853749802206) * t269),
-    );
-    djd[271] = t274;
-    let t275 = math::mul_add(
         (-0.5153308899715733),
         t267,
         math::mul_add((-0.8488290238567471), t268, (-0.11799729700085579) * t269),
     );
-    djd[298] = t275;
-    let t276 = t2 * t3;
-    let t277 = math::sub_mul(t2 * t17, t3, t23);
-    let t278 = math::mul_add(t276, t13, t1 * t277);
-    let t279 = t1 * t276;
-    let t280 = t2 * t4;
-    let t281 = math::mul_add(t4, t23, t2 * t10);
-    let t282 = math::sub_mul(t7 * t278, t279, t14) + math::sub_mul(t280 * t9, t6, t281);
-    let t283 = math::mul_add(t279, t9, t6 * t278) + math::mul_add(t280, t14, t7 * t281);
-    let t284 = math::sub_mul(t2 * t277, t276, t23);
-    let t285 = math::sub_mul(
-        math::sub_mul(chart[2] * t282, chart[5], t283),
-        chart[8],
-        t284,
+    let t271 = math::mul_add(
+        0.16444281195994676,
+        t260,
+        math::mul_add(0.03718740572838938, t261, (-0.9856853749802206) * t262),
     );
-    let t286 = math::sub_mul(
-        math::sub_mul(chart[0] * t282, chart[3], t283),
-        chart[6],
-        t284,
+    let t272 = math::mul_add(
+        0.16444281195994676,
+        t267,
+        math::mul_add(0.03718740572838938, t268, (-0.9856853749802206) * t269),
     );
-    let t287 = math::sub_mul(
-        math::sub_mul(chart[1] * t282, chart[4], t283),
-        chart[7],
-        t284,
+    let t273 = math::mul_add(
+        (-0.8410663680327563),
+        t260,
+        math::mul_add(0.5273579288430147, t261, (-0.1204200126664752) * t262),
     );
+    let t274 = math::mul_add(
+        (-0.8410663680327563),
+        t267,
+        math::mul_add(0.5273579288430147, t268, (-0.1204200126664752) * t269),
+    );
+    let t275 = math::mul_add(
+        (-0.6103785958842798),
+        t260,
+        math::mul_add(0.7810031365398049, t261, (-0.13218195943971464) * t262),
+    );
+    let t276 = math::mul_add(
+        (-0.6103785958842798),
+        t267,
+        math::mul_add(0.7810031365398049, t268, (-0.13218195943971464) * t269),
+    );
+    let t277 = math::mul_add(
+        (-0.7864861001412772),
+        t260,
+        math::mul_add((-0.6173968195084524), t261, (-0.016148732006341593) * t262),
+    );
+    let t278 = math::mul_add(
+        (-0.7864861001412772),
+        t267,
+        math::mul_add((-0.6173968195084524), t268, (-0.016148732006341593) * t269),
+    );
+    let t279 = math::mul_add(
+        (-0.09422093170256858),
+        t260,
+        math::mul_add(0.0941024334214313, t261, 0.9910939148502856 * t262),
+    );
+    let t280 = math::mul_add(
+        (-0.09422093170256858),
+        t267,
+        math::mul_add(0.0941024334214313, t268, 0.9910939148502856 * t269),
+    );
+    let t281 = math::mul_add(phi_d[11], t263, t270 * v_d[11])
+        + (math::mul_add(phi_d[10], t271, t272 * v_d[10])
+            + (math::mul_add(phi_d[9], t273, t274 * v_d[9])
+                + (math::mul_add(phi_d[8], t275, t276 * v_d[8])
+                    + (math::mul_add(phi_d[6], t277, t278 * v_d[6])
+                        + math::mul_add(phi_d[7], t279, t280 * v_d[7])))));
+    djd[136] = t281;
+    let t282 = math::sub_mul(t12 * t180, t179, t44);
+    let t283 = math::mul_add(t207, t34, t11 * t206) + t282;
+    let t284 = math::mul_add(t174, t30, t9 * t176);
+    let t285 = math::sub_mul(t10 * t253, t255, t35) + t284;
+    let t286 = math::sub_mul(t10 * t176, t174, t35);
+    let t287 = t286 - math::mul_add(t255, t30, t9 * t253);
     let t288 = math::mul_add(
-        (-0.5153308899715733),
-        t285,
-        math::mul_add((-0.8488290238567471), t286, (-0.11799729700085579) * t287),
-    );
-    let t289 = math::mul_add(t7, t279, t6 * t280);
-    let t290 = math::sub_mul(t7 * t280, t6, t279);
-    let t291 = t2 * t276;
-    let t292 = math::sub_mul(
-        math::mul_add(chart[2], t289, chart[5] * t290),
         chart[8],
-        t291,
+        t283,
+        math::mul_add(chart[2], t285, chart[5] * t287),
     );
-    let t293 = math::sub_mul(
-        math::mul_add(chart[0], t289, chart[3] * t290),
+    let t289 = math::mul_add(
         chart[6],
-        t291,
+        t283,
+        math::mul_add(chart[0], t285, chart[3] * t287),
     );
-    let t294 = math::sub_mul(
-        math::mul_add(chart[1], t289, chart[4] * t290),
+    let t290 = math::mul_add(
         chart[7],
-        t291,
+        t283,
+        math::mul_add(chart[1], t285, chart[4] * t287),
     );
+    let t291 = math::mul_add(
+        (-0.7864861001412772),
+        t288,
+        math::mul_add((-0.6173968195084524), t289, (-0.016148732006341593) * t290),
+    );
+    djd[163] = t291;
+    let t292 = math::mul_add(
+        (-0.09422093170256858),
+        t288,
+        math::mul_add(0.0941024334214313, t289, 0.9910939148502856 * t290),
+    );
+    djd[190] = t292;
+    let t293 = math::mul_add(
+        (-0.6103785958842798),
+        t288,
+        math::mul_add(0.7810031365398049, t289, (-0.13218195943971464) * t290),
+    );
+    djd[217] = t293;
+    let t294 = math::mul_add(
+        (-0.8410663680327563),
+        t288,
+        math::mul_add(0.5273579288430147, t289, (-0.1204200126664752) * t290),
+    );
+    djd[244] = t294;
     let t295 = math::mul_add(
-        (-0.5153308899715733),
-        t292,
-        math::mul_add((-0.8488290238567471), t293, (-0.11799729700085579) * t294),
+        0.16444281195994676,
+        t288,
+        math::mul_add(0.03718740572838938, t289, (-0.9856853749802206) * t290),
     );
+    djd[271] = t295;
     let t296 = math::mul_add(
-        0.16444281195994676,
-        t285,
-        math::mul_add(0.03718740572838938, t286, (-0.9856853749802206) * t287),
+        (-0.5153308899715733),
+        t288,
+        math::mul_add((-0.8488290238567471), t289, (-0.11799729700085579) * t290),
     );
-    let t297 = math::mul_add(
-        0.16444281195994676,
-        t292,
-        math::mul_add(0.03718740572838938, t293, (-0.9856853749802206) * t294),
-    );
-    let t298 = math::mul_add(
-        (-0.8410663680327563),
-        t285,
-        math::mul_add(0.5273579288430147, t286, (-0.1204200126664752) * t287),
-    );
-    let t299 = math::mul_add(
-        (-0.8410663680327563),
-        t292,
-        math::mul_add(0.5273579288430147, t293, (-0.1204200126664752) * t294),
-    );
-    let t300 = math::mul_add(
-        (-0.6103785958842798),
-        t285,
-        math::mul_add(0.7810031365398049, t286, (-0.13218195943971464) * t287),
-    );
-    let t301 = math::mul_add(
-        (-0.6103785958842798),
-        t292,
-        math::mul_add(0.7810031365398049, t293, (-0.13218195943971464) * t294),
-    );
-    let t302 = math::mul_add(
-        (-0.7864861001412772),
-        t285,
-        math::mul_add((-0.6173968195084524), t286, (-0.016148732006341593) * t287),
-    );
-    let t303 = math::mul_add(
-        (-0.7864861001412772),
-        t292,
-        math::mul_add((-0.6173968195084524), t293, (-0.016148732006341593) * t294),
-    );
-    let t304 = math::mul_add(
-        (-0.09422093170256858),
-        t285,
-        math::mul_add(0.0941024334214313, t286, 0.9910939148502856 * t287),
-    );
-    let t305 = math::mul_add(
-        (-0.09422093170256858),
-        t292,
-        math::mul_add(0.0941024334214313, t293, 0.9910939148502856 * t294),
-    );
-    let t306 = math::mul_add(phi_d[11], t288, t295 * v_d[11])
-        + (math::mul_add(phi_d[10], t296, t297 * v_d[10])
-            + (math::mul_add(phi_d[9], t298, t299 * v_d[9])
-                + (math::mul_add(phi_d[8], t300, t301 * v_d[8])
-                    + (math::mul_add(phi_d[6], t302, t303 * v_d[6])
-                        + math::mul_add(phi_d[7], t304, t305 * v_d[7])))));
-    djd[83] = t306;
-    let t307 = t4 * t61;
-    let t308 = math::sub_mul(t2 * t53, t1, t61) + math::sub_mul(t280 * t53, t1, t307);
-    let t309 = math::sub_mul(t4 * t60, t61, t10);
-    let t310 = math::mul_add(t61, t13, t1 * t60) + math::mul_add(t53, t23, t2 * t56)
-        + (math::mul_add(t53, t281, t280 * t56) + math::mul_add(t307, t13, t1 * t309));
-    let t311 = math::mul_add(t61, t17, t3 * t60);
-    let t312 = t3 * t61;
-    let t313 = math::sub_mul(t308 * t9, t6, t310) - math::sub_mul(t7 * t311, t312, t14);
-    let t314 = math::mul_add(t312, t9, t6 * t311) - math::mul_add(t308, t14, t7 * t310);
-    let t315 = math::sub_mul(t53 * t13, t1, t56);
-    let t316 = t315 + t315
-        + (math::sub_mul(t280 * t60, t61, t281) + math::sub_mul(t2 * t309, t307, t23));
-    let t317 = math::sub_mul(
-        math::sub_mul(chart[5] * t313, chart[2], t314),
+    djd[298] = t296;
+    let t297 = t12 * t13;
+    let t298 = math::sub_mul(t12 * t38, t13, t44);
+    let t299 = math::mul_add(t297, t34, t11 * t298);
+    let t300 = t11 * t297;
+    let t301 = t12 * t14;
+    let t302 = math::mul_add(t14, t44, t12 * t31);
+    let t303 = math::sub_mul(t10 * t299, t300, t35)
+        + math::sub_mul(t301 * t30, t9, t302);
+    let t304 = math::mul_add(t300, t30, t9 * t299)
+        + math::mul_add(t301, t35, t10 * t302);
+    let t305 = math::sub_mul(t12 * t298, t297, t44);
+    let t306 = math::sub_mul(
+        math::sub_mul(chart[2] * t303, chart[5], t304),
         chart[8],
-        t316,
+        t305,
     );
-    let t318 = math::sub_mul(
-        math::sub_mul(chart[3] * t313, chart[0], t314),
+    let t307 = math::sub_mul(
+        math::sub_mul(chart[0] * t303, chart[3], t304),
         chart[6],
-        t316,
+        t305,
     );
-    let t319 = math::sub_mul(
-        math::sub_mul(chart[4] * t313, chart[1], t314),
+    let t308 = math::sub_mul(
+        math::sub_mul(chart[1] * t303, chart[4], t304),
         chart[7],
-        t316,
+        t305,
+    );
+    let t309 = math::mul_add(
+        (-0.5153308899715733),
+        t306,
+        math::mul_add((-0.8488290238567471), t307, (-0.11799729700085579) * t308),
+    );
+    let t310 = math::mul_add(t10, t300, t9 * t301);
+    let t311 = math::sub_mul(t10 * t301, t9, t300);
+    let t312 = t12 * t297;
+    let t313 = math::sub_mul(
+        math::mul_add(chart[2], t310, chart[5] * t311),
+        chart[8],
+        t312,
+    );
+    let t314 = math::sub_mul(
+        math::mul_add(chart[0], t310, chart[3] * t311),
+        chart[6],
+        t312,
+    );
+    let t315 = math::sub_mul(
+        math::mul_add(chart[1], t310, chart[4] * t311),
+        chart[7],
+        t312,
+    );
+    let t316 = math::mul_add(
+        (-0.5153308899715733),
+        t313,
+        math::mul_add((-0.8488290238567471), t314, (-0.11799729700085579) * t315),
+    );
+    let t317 = math::mul_add(
+        0.16444281195994676,
+        t306,
+        math::mul_add(0.03718740572838938, t307, (-0.9856853749802206) * t308),
+    );
+    let t318 = math::mul_add(
+        0.16444281195994676,
+        t313,
+        math::mul_add(0.03718740572838938, t314, (-0.9856853749802206) * t315),
+    );
+    let t319 = math::mul_add(
+        (-0.8410663680327563),
+        t306,
+        math::mul_add(0.5273579288430147, t307, (-0.1204200126664752) * t308),
     );
     let t320 = math::mul_add(
-        (-0.5153308899715733),
-        t317,
-        math::mul_add((-0.8488290238567471), t318, (-0.11799729700085579) * t319),
+        (-0.8410663680327563),
+        t313,
+        math::mul_add(0.5273579288430147, t314, (-0.1204200126664752) * t315),
     );
-    let t321 = math::sub_mul(t6 * t308, t7, t312);
-    let t322 = math::mul_add(t7, t308, t6 * t312);
-    let t323 = t1 * t53;
-    let t324 = t323 + t323 + math::mul_add(t280, t61, t2 * t307);
-    let t325 = math::sub_mul(
-        math::sub_mul(chart[5] * t321, chart[2], t322),
+    let t321 = math::mul_add(
+        (-0.6103785958842798),
+        t306,
+        math::mul_add(0.7810031365398049, t307, (-0.13218195943971464) * t308),
+    );
+    let t322 = math::mul_add(
+        (-0.6103785958842798),
+        t313,
+        math::mul_add(0.7810031365398049, t314, (-0.13218195943971464) * t315),
+    );
+    let t323 = math::mul_add(
+        (-0.7864861001412772),
+        t306,
+        math::mul_add((-0.6173968195084524), t307, (-0.016148732006341593) * t308),
+    );
+    let t324 = math::mul_add(
+        (-0.7864861001412772),
+        t313,
+        math::mul_add((-0.6173968195084524), t314, (-0.016148732006341593) * t315),
+    );
+    let t325 = math::mul_add(
+        (-0.09422093170256858),
+        t306,
+        math::mul_add(0.0941024334214313, t307, 0.9910939148502856 * t308),
+    );
+    let t326 = math::mul_add(
+        (-0.09422093170256858),
+        t313,
+        math::mul_add(0.0941024334214313, t314, 0.9910939148502856 * t315),
+    );
+    let t327 = math::mul_add(phi_d[11], t309, t316 * v_d[11])
+        + (math::mul_add(phi_d[10], t317, t318 * v_d[10])
+            + (math::mul_add(phi_d[9], t319, t320 * v_d[9])
+                + (math::mul_add(phi_d[8], t321, t322 * v_d[8])
+                    + (math::mul_add(phi_d[6], t323, t324 * v_d[6])
+                        + math::mul_add(phi_d[7], t325, t326 * v_d[7])))));
+    djd[83] = t327;
+    let t328 = t14 * t82;
+    let t329 = math::sub_mul(t12 * t74, t11, t82) + math::sub_mul(t301 * t74, t11, t328);
+    let t330 = math::sub_mul(t14 * t81, t82, t31);
+    let t331 = math::mul_add(t82, t34, t11 * t81) + math::mul_add(t74, t44, t12 * t77)
+        + (math::mul_add(t74, t302, t301 * t77) + math::mul_add(t328, t34, t11 * t330));
+    let t332 = math::mul_add(t82, t38, t13 * t81);
+    let t333 = t13 * t82;
+    let t334 = math::sub_mul(t329 * t30, t9, t331)
+        - math::sub_mul(t10 * t332, t333, t35);
+    let t335 = math::mul_add(t333, t30, t9 * t332)
+        - math::mul_add(t329, t35, t10 * t331);
+    let t336 = math::sub_mul(t74 * t34, t11, t77);
+    let t337 = t336 + t336
+        + (math::sub_mul(t301 * t81, t82, t302) + math::sub_mul(t12 * t330, t328, t44));
+    let t338 = math::sub_mul(
+        math::sub_mul(chart[5] * t334, chart[2], t335),
         chart[8],
-        t324,
+        t337,
     );
-    let t326 = math::sub_mul(
-        math::sub_mul(chart[3] * t321, chart[0], t322),
+    let t339 = math::sub_mul(
+        math::sub_mul(chart[3] * t334, chart[0], t335),
         chart[6],
-        t324,
+        t337,
     );
-    let t327 = math::sub_mul(
-        math::sub_mul(chart[4] * t321, chart[1], t322),
+    let t340 = math::sub_mul(
+        math::sub_mul(chart[4] * t334, chart[1], t335),
         chart[7],
-        t324,
+        t337,
     );
-    let t328 = math::mul_add(
+    let t341 = math::mul_add(
         (-0.5153308899715733),
-        t325,
-        math::mul_add((-0.8488290238567471), t326, (-0.11799729700085579) * t327),
+        t338,
+        math::mul_add((-0.8488290238567471), t339, (-0.11799729700085579) * t340),
     );
-    let t329 = math::mul_add(
-        0.16444281195994676,
-        t317,
-        math::mul_add(0.03718740572838938, t318, (-0.9856853749802206) * t319),
+    let t342 = math::sub_mul(t9 * t329, t10, t333);
+    let t343 = math::mul_add(t10, t329, t9 * t333);
+    let t344 = t11 * t74;
+    let t345 = t344 + t344 + math::mul_add(t301, t82, t12 * t328);
+    let t346 = math::sub_mul(
+        math::sub_mul(chart[5] * t342, chart[2], t343),
+        chart[8],
+        t345,
     );
-    let t330 = math::mul_add(
-        0.16444281195994676,
-        t325,
-        math::mul_add(0.03718740572838938, t326, (-0.9856853749802206) * t327),
+    let t347 = math::sub_mul(
+        math::sub_mul(chart[3] * t342, chart[0], t343),
+        chart[6],
+        t345,
     );
-    let t331 = math::mul_add(
-        (-0.8410663680327563),
-        t317,
-        math::mul_add(0.5273579288430147, t318, (-0.1204200126664752) * t319),
+    let t348 = math::sub_mul(
+        math::sub_mul(chart[4] * t342, chart[1], t343),
+        chart[7],
+        t345,
     );
-    let t332 = math::mul_add(
-        (-0.8410663680327563),
-        t325,
-        math::mul_add(0.5273579288430147, t326, (-0.1204200126664752) * t327),
-    );
-    let t333 = math::mul_add(
-        (-0.6103785958842798),
-        t317,
-        math::mul_add(0.7810031365398049, t318, (-0.13218195943971464) * t319),
-    );
-    let t334 = math::mul_add(
-        (-0.6103785958842798),
-        t325,
-        math::mul_add(0.7810031365398049, t326, (-0.13218195943971464) * t327),
-    );
-    let t335 = math::mul_add(
-        (-0.7864861001412772),
-        t317,
-        math::mul_add((-0.6173968195084524), t318, (-0.016148732006341593) * t319),
-    );
-    let t336 = math::mul_add(
-        (-0.7864861001412772),
-        t325,
-        math::mul_add((-0.6173968195084524), t326, (-0.016148732006341593) * t327),
-    );
-    let t337 = math::mul_add(
-        (-0.09422093170256858),
-        t317,
-        math::mul_add(0.0941024334214313, t318, 0.9910939148502856 * t319),
-    );
-    let t338 = math::mul_add(
-        (-0.09422093170256858),
-        t325,
-        math::mul_add(0.0941024334214313, t326, 0.9910939148502856 * t327),
-    );
-    let t339 = math::mul_add(phi_d[11], t320, t328 * v_d[11])
-        + (math::mul_add(phi_d[10], t329, t330 * v_d[10])
-            + (math::mul_add(phi_d[9], t331, t332 * v_d[9])
-                + (math::mul_add(phi_d[8], t333, t334 * v_d[8])
-                    + (math::mul_add(phi_d[6], t335, t336 * v_d[6])
-                        + math::mul_add(phi_d[7], t337, t338 * v_d[7])))));
-    djd[110] = t339;
-    let t340 = math::sub_mul(t280 * t13, t1, t281);
-    let t341 = math::sub_mul(t2 * t13, t1, t23) + t340;
-    let t342 = t1 * t280;
-    let t343 = math::mul_add(t2, t1, t342);
-    let t344 = math::mul_add(t96, t341, t343 * t97)
-        + math::sub_mul(t94 * t277, t276, t95);
-    let t345 = math::sub_mul(t94 * t341, t343, t95)
-        - math::mul_add(t96, t277, t276 * t97);
-    let t346 = math::mul_add(chart[2], t344, chart[5] * t345);
-    let t347 = math::mul_add(chart[0], t344, chart[3] * t345);
-    let t348 = math::mul_add(chart[1], t344, chart[4] * t345);
     let t349 = math::mul_add(
         (-0.5153308899715733),
         t346,
         math::mul_add((-0.8488290238567471), t347, (-0.11799729700085579) * t348),
     );
-    let t350 = math::mul_add(t343, t96, t276 * t94);
-    let t351 = math::sub_mul(t343 * t94, t276, t96);
-    let t352 = math::mul_add(chart[2], t350, chart[5] * t351);
-    let t353 = math::mul_add(chart[0], t350, chart[3] * t351);
-    let t354 = math::mul_add(chart[1], t350, chart[4] * t351);
-    let t355 = math::mul_add(
-        (-0.5153308899715733),
-        t352,
-        math::mul_add((-0.8488290238567471), t353, (-0.11799729700085579) * t354),
+    let t350 = math::mul_add(
+        0.16444281195994676,
+        t338,
+        math::mul_add(0.03718740572838938, t339, (-0.9856853749802206) * t340),
     );
-    let t356 = math::mul_add(
+    let t351 = math::mul_add(
         0.16444281195994676,
         t346,
         math::mul_add(0.03718740572838938, t347, (-0.9856853749802206) * t348),
     );
-    let t357 = math::mul_add(
-        0.16444281195994676,
-        t352,
-        math::mul_add(0.03718740572838938, t353, (-0.9856853749802206) * t354),
+    let t352 = math::mul_add(
+        (-0.8410663680327563),
+        t338,
+        math::mul_add(0.5273579288430147, t339, (-0.1204200126664752) * t340),
     );
-    let t358 = math::mul_add(
+    let t353 = math::mul_add(
         (-0.8410663680327563),
         t346,
         math::mul_add(0.5273579288430147, t347, (-0.1204200126664752) * t348),
     );
-    let t359 = math::mul_add(
-        (-0.8410663680327563),
-        t352,
-        math::mul_add(0.5273579288430147, t353, (-0.1204200126664752) * t354),
+    let t354 = math::mul_add(
+        (-0.6103785958842798),
+        t338,
+        math::mul_add(0.7810031365398049, t339, (-0.13218195943971464) * t340),
     );
-    let t360 = math::mul_add(
+    let t355 = math::mul_add(
         (-0.6103785958842798),
         t346,
         math::mul_add(0.7810031365398049, t347, (-0.13218195943971464) * t348),
     );
-    let t361 = math::mul_add(
-        (-0.6103785958842798),
-        t352,
-        math::mul_add(0.7810031365398049, t353, (-0.13218195943971464) * t354),
+    let t356 = math::mul_add(
+        (-0.7864861001412772),
+        t338,
+        math::mul_add((-0.6173968195084524), t339, (-0.016148732006341593) * t340),
     );
-    let t362 = math::mul_add(
+    let t357 = math::mul_add(
         (-0.7864861001412772),
         t346,
         math::mul_add((-0.6173968195084524), t347, (-0.016148732006341593) * t348),
     );
-    let t363 = math::mul_add(
-        (-0.7864861001412772),
-        t352,
-        math::mul_add((-0.6173968195084524), t353, (-0.016148732006341593) * t354),
+    let t358 = math::mul_add(
+        (-0.09422093170256858),
+        t338,
+        math::mul_add(0.0941024334214313, t339, 0.9910939148502856 * t340),
     );
-    let t364 = math::mul_add(
+    let t359 = math::mul_add(
         (-0.09422093170256858),
         t346,
         math::mul_add(0.0941024334214313, t347, 0.9910939148502856 * t348),
     );
-    let t365 = math::mul_add(
-        (-0.09422093170256858),
-        t352,
-        math::mul_add(0.0941024334214313, t353, 0.9910939148502856 * t354),
+    let t360 = math::mul_add(phi_d[11], t341, t349 * v_d[11])
+        + (math::mul_add(phi_d[10], t350, t351 * v_d[10])
+            + (math::mul_add(phi_d[9], t352, t353 * v_d[9])
+                + (math::mul_add(phi_d[8], t354, t355 * v_d[8])
+                    + (math::mul_add(phi_d[6], t356, t357 * v_d[6])
+                        + math::mul_add(phi_d[7], t358, t359 * v_d[7])))));
+    djd[110] = t360;
+    let t361 = math::sub_mul(t301 * t34, t11, t302);
+    let t362 = math::sub_mul(t12 * t34, t11, t44) + t361;
+    let t363 = t11 * t301;
+    let t364 = math::mul_add(t12, t11, t363);
+    let t365 = math::mul_add(t117, t362, t364 * t118)
+        + math::sub_mul(t115 * t298, t297, t116);
+    let t366 = math::sub_mul(t115 * t362, t364, t116)
+        - math::mul_add(t117, t298, t297 * t118);
+    let t367 = math::mul_add(chart[2], t365, chart[5] * t366);
+    let t368 = math::mul_add(chart[0], t365, chart[3] * t366);
+    let t369 = math::mul_add(chart[1], t365, chart[4] * t366);
+    let t370 = math::mul_add(
+        (-0.5153308899715733),
+        t367,
+        math::mul_add((-0.8488290238567471), t368, (-0.11799729700085579) * t369),
     );
-    let t366 = math::mul_add(phi_d[11], t349, t355 * v_d[11])
-        + (math::mul_add(phi_d[10], t356, t357 * v_d[10])
-            + (math::mul_add(phi_d[9], t358, t359 * v_d[9])
-                + (math::mul_add(phi_d[8], t360, t361 * v_d[8])
-                    + (math::mul_add(phi_d[6], t362, t363 * v_d[6])
-                        + math::mul_add(phi_d[7], t364, t365 * v_d[7])))));
-    djd[137] = t366;
-    let t367 = math::mul_add(t276, t9, t6 * t277);
-    let t368 = t367 - math::sub_mul(t7 * t341, t343, t14);
-    let t369 = math::sub_mul(t7 * t277, t276, t14);
-    let t370 = math::mul_add(t343, t9, t6 * t341) + t369;
-    let t371 = t1 * t13;
-    let t372 = math::mul_add(t280, t23, t2 * t281);
-    let t373 = t371 + t371 + t372;
-    let t374 = math::sub_mul(
-        math::mul_add(chart[2], t368, chart[5] * t370),
-        chart[8],
+    let t371 = math::mul_add(t364, t117, t297 * t115);
+    let t372 = math::sub_mul(t364 * t115, t297, t117);
+    let t373 = math::mul_add(chart[2], t371, chart[5] * t372);
+    let t374 = math::mul_add(chart[0], t371, chart[3] * t372);
+    let t375 = math::mul_add(chart[1], t371, chart[4] * t372);
+    let t376 = math::mul_add(
+        (-0.5153308899715733),
         t373,
-    );
-    let t375 = math::sub_mul(
-        math::mul_add(chart[0], t368, chart[3] * t370),
-        chart[6],
-        t373,
-    );
-    let t376 = math::sub_mul(
-        math::mul_add(chart[1], t368, chart[4] * t370),
-        chart[7],
-        t373,
+        math::mul_add((-0.8488290238567471), t374, (-0.11799729700085579) * t375),
     );
     let t377 = math::mul_add(
-        (-0.7864861001412772),
-        t374,
-        math::mul_add((-0.6173968195084524), t375, (-0.016148732006341593) * t376),
+        0.16444281195994676,
+        t367,
+        math::mul_add(0.03718740572838938, t368, (-0.9856853749802206) * t369),
     );
-    djd[164] = t377;
     let t378 = math::mul_add(
-        (-0.09422093170256858),
-        t374,
-        math::mul_add(0.0941024334214313, t375, 0.9910939148502856 * t376),
+        0.16444281195994676,
+        t373,
+        math::mul_add(0.03718740572838938, t374, (-0.9856853749802206) * t375),
     );
-    djd[191] = t378;
     let t379 = math::mul_add(
-        (-0.6103785958842798),
-        t374,
-        math::mul_add(0.7810031365398049, t375, (-0.13218195943971464) * t376),
+        (-0.8410663680327563),
+        t367,
+        math::mul_add(0.5273579288430147, t368, (-0.1204200126664752) * t369),
     );
-    djd[218] = t379;
     let t380 = math::mul_add(
         (-0.8410663680327563),
-        t374,
-        math::mul_add(0.5273579288430147, t375, (-0.1204200126664752) * t376),
+        t373,
+        math::mul_add(0.5273579288430147, t374, (-0.1204200126664752) * t375),
     );
-    djd[245] = t380;
     let t381 = math::mul_add(
-        0.16444281195994676,
-        t374,
-        math::mul_add(0.03718740572838938, t375, (-0.9856853749802206) * t376),
+        (-0.6103785958842798),
+        t367,
+        math::mul_add(0.7810031365398049, t368, (-0.13218195943971464) * t369),
     );
-    djd[272] = t381;
     let t382 = math::mul_add(
+        (-0.6103785958842798),
+        t373,
+        math::mul_add(0.7810031365398049, t374, (-0.13218195943971464) * t375),
+    );
+    let t383 = math::mul_add(
+        (-0.7864861001412772),
+        t367,
+        math::mul_add((-0.6173968195084524), t368, (-0.016148732006341593) * t369),
+    );
+    let t384 = math::mul_add(
+        (-0.7864861001412772),
+        t373,
+        math::mul_add((-0.6173968195084524), t374, (-0.016148732006341593) * t375),
+    );
+    let t385 = math::mul_add(
+        (-0.09422093170256858),
+        t367,
+        math::mul_add(0.0941024334214313, t368, 0.9910939148502856 * t369),
+    );
+    let t386 = math::mul_add(
+        (-0.09422093170256858),
+        t373,
+        math::mul_add(0.0941024334214313, t374, 0.9910939148502856 * t375),
+    );
+    let t387 = math::mul_add(phi_d[11], t370, t376 * v_d[11])
+        + (math::mul_add(phi_d[10], t377, t378 * v_d[10])
+            + (math::mul_add(phi_d[9], t379, t380 * v_d[9])
+                + (math::mul_add(phi_d[8], t381, t382 * v_d[8])
+                    + (math::mul_add(phi_d[6], t383, t384 * v_d[6])
+                        + math::mul_add(phi_d[7], t385, t386 * v_d[7])))));
+    djd[137] = t387;
+    let t388 = math::mul_add(t297, t30, t9 * t298);
+    let t389 = t388 - math::sub_mul(t10 * t362, t364, t35);
+    let t390 = math::sub_mul(t10 * t298, t297, t35);
+    let t391 = math::mul_add(t364, t30, t9 * t362) + t390;
+    let t392 = t11 * t34;
+    let t393 = math::mul_add(t301, t44, t12 * t302);
+    let t394 = t392 + t392 + t393;
+    let t395 = math::sub_mul(
+        math::mul_add(chart[2], t389, chart[5] * t391),
+        chart[8],
+        t394,
+    );
+    let t396 = math::sub_mul(
+        math::mul_add(chart[0], t389, chart[3] * t391),
+        chart[6],
+        t394,
+    );
+    let t397 = math::sub_mul(
+        math::mul_add(chart[1], t389, chart[4] * t391),
+        chart[7],
+        t394,
+    );
+    let t398 = math::mul_add(
+        (-0.7864861001412772),
+        t395,
+        math::mul_add((-0.6173968195084524), t396, (-0.016148732006341593) * t397),
+    );
+    djd[164] = t398;
+    let t399 = math::mul_add(
+        (-0.09422093170256858),
+        t395,
+        math::mul_add(0.0941024334214313, t396, 0.9910939148502856 * t397),
+    );
+    djd[191] = t399;
+    let t400 = math::mul_add(
+        (-0.6103785958842798),
+        t395,
+        math::mul_add(0.7810031365398049, t396, (-0.13218195943971464) * t397),
+    );
+    djd[218] = t400;
+    let t401 = math::mul_add(
+        (-0.8410663680327563),
+        t395,
+        math::mul_add(0.5273579288430147, t396, (-0.1204200126664752) * t397),
+    );
+    djd[245] = t401;
+    let t402 = math::mul_add(
+        0.16444281195994676,
+        t395,
+        math::mul_add(0.03718740572838938, t396, (-0.9856853749802206) * t397),
+    );
+    djd[272] = t402;
+    let t403 = math::mul_add(
         (-0.5153308899715733),
-        t374,
-        math::mul_add((-0.8488290238567471), t375, (-0.11799729700085579) * t376),
+        t395,
+        math::mul_add((-0.8488290238567471), t396, (-0.11799729700085579) * t397),
     );
-    djd[299] = t382;
-    djd[3] = t52;
-    djd[30] = t184;
-    djd[57] = t306;
-    let t383 = 0.25 + phi_d[23];
-    let (t384, t385) = math::sin_cos(t383);
-    let t386 = 0.3 + phi_d[24];
-    let (t387, t388) = math::sin_cos(t386);
-    let t389 = t387 * (-0.6);
-    let t390 = math::mul_add(t385, t388, t384 * t389);
-    let t391 = math::mul_add(0.5, t386, 0.05);
-    let (t392, t393) = math::sin_cos(t391);
-    let t394 = t390 * t392;
-    let t395 = t387 * 0.6;
-    let t396 = t385 * t395;
-    let t397 = t388 * 0.3599999999999999;
-    let t398 = 0.6400000000000001 + t397;
-    let t399 = math::add_mul(t396, t384, t398);
-    let t400 = math::add_mul(t394, t399, t393);
-    let t401 = math::mul_add(t7, t109, t6 * t22);
-    let t402 = math::sub_mul(t7 * t22, t6, t109);
-    let t403 = t2 * t25;
-    let t404 = math::sub_mul(
-        math::mul_add(chart[2], t401, chart[5] * t402),
-        t403,
+    djd[299] = t403;
+    djd[3] = t73;
+    djd[30] = t205;
+    djd[57] = t327;
+    let t404 = t25 * (-0.6);
+    let t405 = math::mul_add(t24, t26, t23 * t404);
+    let t406 = t405 * t27;
+    let t407 = t25 * 0.6;
+    let t408 = t24 * t407;
+    let t409 = t26 * 0.3599999999999999;
+    let t410 = 0.6400000000000001 + t409;
+    let t411 = math::add_mul(t408, t23, t410);
+    let t412 = math::add_mul(t406, t411, t28);
+    let t413 = math::mul_add(t10, t130, t9 * t43);
+    let t414 = math::sub_mul(t10 * t43, t9, t130);
+    let t415 = t12 * t46;
+    let t416 = math::sub_mul(
+        math::mul_add(chart[2], t413, chart[5] * t414),
+        t415,
         chart[8],
     );
-    let t405 = math::sub_mul(
-        math::mul_add(chart[0], t401, chart[3] * t402),
-        t403,
+    let t417 = math::sub_mul(
+        math::mul_add(chart[0], t413, chart[3] * t414),
+        t415,
         chart[6],
     );
-    let t406 = math::sub_mul(
-        math::mul_add(chart[1], t401, chart[4] * t402),
-        t403,
+    let t418 = math::sub_mul(
+        math::mul_add(chart[1], t413, chart[4] * t414),
+        t415,
         chart[7],
     );
-    let t407 = math::mul_add(
+    let t419 = math::mul_add(
         0.16444281195994676,
-        t404,
-        math::mul_add(0.03718740572838938, t405, (-0.9856853749802206) * t406),
+        t416,
+        math::mul_add(0.03718740572838938, t417, (-0.9856853749802206) * t418),
     );
-    let t408 = (-0.1) + phi_d[22];
-    let (t409, t410) = math::sin_cos(t408);
-    let t411 = 0.09983341664682815 * t410;
-    let t412 = math::sub_mul(t411, (-0.9950041652780258), t409);
-    let t413 = t412 * t385;
-    let t414 = t413 * t389;
-    let t415 = 0.09983341664682815 * t409;
-    let t416 = math::mul_add((-0.9950041652780258), t410, t415);
-    let t417 = t387 * 0.8;
-    let t418 = t416 * t417;
-    let t419 = t412 * t384;
-    let t420 = t419 * t388;
-    let t421 = t414 + (t418 - t420);
-    let t422 = t413 * t398;
-    let t423 = t388 * (-0.48);
-    let t424 = 0.48 + t423;
-    let t425 = t416 * t424;
-    let t426 = t419 * t395;
-    let t427 = t422 + (t425 - t426);
-    let t428 = math::mul_add(t421, t392, t427 * t393);
-    let t429 = t6 * t153;
-    let t430 = math::mul_sub(t7, t233, t429);
-    let t431 = t7 * t153;
-    let t432 = math::add_mul(t431, t6, t233);
-    let t433 = t2 * t158;
-    let t434 = math::sub_mul(
-        math::sub_mul(chart[2] * t430, chart[5], t432),
-        t433,
+    let t420 = 0.09983341664682815 * t22;
+    let t421 = math::sub_mul(t420, (-0.9950041652780258), t21);
+    let t422 = t421 * t24;
+    let t423 = t422 * t404;
+    let t424 = 0.09983341664682815 * t21;
+    let t425 = math::mul_add((-0.9950041652780258), t22, t424);
+    let t426 = t25 * 0.8;
+    let t427 = t425 * t426;
+    let t428 = t421 * t23;
+    let t429 = t428 * t26;
+    let t430 = t423 + (t427 - t429);
+    let t431 = t422 * t410;
+    let t432 = t26 * (-0.48);
+    let t433 = 0.48 + t432;
+    let t434 = t425 * t433;
+    let t435 = t428 * t407;
+    let t436 = t431 + (t434 - t435);
+    let t437 = math::mul_add(t430, t27, t436 * t28);
+    let t438 = t9 * t174;
+    let t439 = math::mul_sub(t10, t254, t438);
+    let t440 = t10 * t174;
+    let t441 = math::add_mul(t440, t9, t254);
+    let t442 = t12 * t179;
+    let t443 = math::sub_mul(
+        math::sub_mul(chart[2] * t439, chart[5], t441),
+        t442,
         chart[8],
     );
-    let t435 = math::sub_mul(
-        math::sub_mul(chart[0] * t430, chart[3], t432),
-        t433,
+    let t444 = math::sub_mul(
+        math::sub_mul(chart[0] * t439, chart[3], t441),
+        t442,
         chart[6],
     );
-    let t436 = math::sub_mul(
-        math::sub_mul(chart[1] * t430, chart[4], t432),
-        t433,
+    let t445 = math::sub_mul(
+        math::sub_mul(chart[1] * t439, chart[4], t441),
+        t442,
         chart[7],
     );
-    let t437 = math::mul_add(
+    let t446 = math::mul_add(
         0.16444281195994676,
-        t434,
-        math::mul_add(0.03718740572838938, t435, (-0.9856853749802206) * t436),
+        t443,
+        math::mul_add(0.03718740572838938, t444, (-0.9856853749802206) * t445),
     );
-    let t438 = math::mul_sub(0.9950041652780258, t410, t415);
-    let t439 = t438 * t385;
-    let t440 = t439 * t389;
-    let t441 = math::add_mul(t411, 0.9950041652780258, t409);
-    let t442 = t441 * t417;
-    let t443 = t438 * t384;
-    let t444 = t443 * t388;
-    let t445 = t440 + (t442 - t444);
-    let t446 = t439 * t398;
-    let t447 = t441 * t424;
-    let t448 = t443 * t395;
-    let t449 = t446 + (t447 - t448);
-    let t450 = math::mul_add(t445, t392, t449 * t393);
-    let t451 = t6 * t276;
-    let t452 = math::mul_sub(t7, t342, t451);
-    let t453 = t7 * t276;
-    let t454 = math::add_mul(t453, t6, t342);
-    let t455 = t2 * t280;
-    let t456 = math::sub_mul(
-        math::sub_mul(chart[2] * t452, chart[5], t454),
-        t455,
+    let t447 = math::mul_sub(0.9950041652780258, t22, t424);
+    let t448 = t447 * t24;
+    let t449 = t448 * t404;
+    let t450 = math::add_mul(t420, 0.9950041652780258, t21);
+    let t451 = t450 * t426;
+    let t452 = t447 * t23;
+    let t453 = t452 * t26;
+    let t454 = t449 + (t451 - t453);
+    let t455 = t448 * t410;
+    let t456 = t450 * t433;
+    let t457 = t452 * t407;
+    let t458 = t455 + (t456 - t457);
+    let t459 = math::mul_add(t454, t27, t458 * t28);
+    let t460 = t9 * t297;
+    let t461 = math::mul_sub(t10, t363, t460);
+    let t462 = t10 * t297;
+    let t463 = math::add_mul(t462, t9, t363);
+    let t464 = t12 * t301;
+    let t465 = math::sub_mul(
+        math::sub_mul(chart[2] * t461, chart[5], t463),
+        t464,
         chart[8],
     );
-    let t457 = math::sub_mul(
-        math::sub_mul(chart[0] * t452, chart[3], t454),
-        t455,
+    let t466 = math::sub_mul(
+        math::sub_mul(chart[0] * t461, chart[3], t463),
+        t464,
         chart[6],
     );
-    let t458 = math::sub_mul(
-        math::sub_mul(chart[1] * t452, chart[4], t454),
-        t455,
+    let t467 = math::sub_mul(
+        math::sub_mul(chart[1] * t461, chart[4], t463),
+        t464,
         chart[7],
     );
-    let t459 = math::mul_add(
+    let t468 = math::mul_add(
         0.16444281195994676,
-        t456,
-        math::mul_add(0.03718740572838938, t457, (-0.9856853749802206) * t458),
+        t465,
+        math::mul_add(0.03718740572838938, t466, (-0.9856853749802206) * t467),
     );
-    let t460 = t439 * t424;
-    let t461 = t388 * 0.64;
-    let t462 = 0.36 + t461;
-    let t463 = t441 * t462;
-    let t464 = t387 * (-0.8);
-    let t465 = t443 * t464;
-    let t466 = t460 + (t463 - t465);
-    let t467 = math::mul_add(
+    let t469 = t448 * t433;
+    let t470 = t26 * 0.64;
+    let t471 = 0.36 + t470;
+    let t472 = t450 * t471;
+    let t473 = t25 * (-0.8);
+    let t474 = t452 * t473;
+    let t475 = t469 + (t472 - t474);
+    let t476 = math::mul_add(
         (-0.8410663680327563),
-        t456,
-        math::mul_add(0.5273579288430147, t457, (-0.1204200126664752) * t458),
+        t465,
+        math::mul_add(0.5273579288430147, t466, (-0.1204200126664752) * t467),
     );
-    let t468 = t413 * t424;
-    let t469 = t416 * t462;
-    let t470 = t419 * t464;
-    let t471 = t468 + (t469 - t470);
-    let t472 = math::mul_add(
+    let t477 = t422 * t433;
+    let t478 = t425 * t471;
+    let t479 = t428 * t473;
+    let t480 = t477 + (t478 - t479);
+    let t481 = math::mul_add(
         (-0.8410663680327563),
-        t434,
-        math::mul_add(0.5273579288430147, t435, (-0.1204200126664752) * t436),
+        t443,
+        math::mul_add(0.5273579288430147, t444, (-0.1204200126664752) * t445),
     );
-    let t473 = t385 * t464;
-    let t474 = math::add_mul(t473, t384, t424);
-    let t475 = math::mul_add(
+    let t482 = t24 * t473;
+    let t483 = math::add_mul(t482, t23, t433);
+    let t484 = math::mul_add(
         (-0.8410663680327563),
-        t404,
-        math::mul_add(0.5273579288430147, t405, (-0.1204200126664752) * t406),
+        t416,
+        math::mul_add(0.5273579288430147, t417, (-0.1204200126664752) * t418),
     );
-    let t476 = t385 * v_d[23];
-    let t477 = t388 * v_d[24];
-    let t478 = (-0.6) * t477;
-    let t479 = t384 * v_d[23];
-    let t480 = t387 * v_d[24];
-    let t481 = math::mul_add(t389, t476, t384 * t478)
-        - math::mul_add(t388, t479, t385 * t480);
-    let t482 = 0.5 * v_d[24];
-    let t483 = t393 * t482;
-    let t484 = math::mul_add(t392, t481, t390 * t483);
-    let t485 = 0.6 * t477;
-    let t486 = math::sub_mul(t385 * t485, t395, t479);
-    let t487 = 0.3599999999999999 * t480;
-    let t488 = t384 * t487;
-    let t489 = t486 + math::mul_sub(t398, t476, t488);
-    let t490 = t392 * t482;
-    let t491 = t484 + math::sub_mul(t393 * t489, t399, t490);
-    let t492 = math::sub_mul(t7 * t111, t109, t14) + math::mul_add(t22, t9, t6 * t19);
-    let t493 = math::sub_mul(t7 * t19, t22, t14) - math::mul_add(t109, t9, t6 * t111);
-    let t494 = math::sub_mul(
-        math::mul_add(chart[2], t492, chart[5] * t493),
+    let t485 = t24 * v_d[23];
+    let t486 = t26 * v_d[24];
+    let t487 = (-0.6) * t486;
+    let t488 = t23 * v_d[23];
+    let t489 = t25 * v_d[24];
+    let t490 = math::mul_add(t404, t485, t23 * t487)
+        - math::mul_add(t26, t488, t24 * t489);
+    let t491 = 0.5 * v_d[24];
+    let t492 = t28 * t491;
+    let t493 = math::mul_add(t27, t490, t405 * t492);
+    let t494 = 0.6 * t486;
+    let t495 = math::sub_mul(t24 * t494, t407, t488);
+    let t496 = 0.3599999999999999 * t489;
+    let t497 = t23 * t496;
+    let t498 = t495 + math::mul_sub(t410, t485, t497);
+    let t499 = t27 * t491;
+    let t500 = t493 + math::sub_mul(t28 * t498, t411, t499);
+    let t501 = math::sub_mul(t10 * t132, t130, t35) + math::mul_add(t43, t30, t9 * t40);
+    let t502 = math::sub_mul(t10 * t40, t43, t35) - math::mul_add(t130, t30, t9 * t132);
+    let t503 = math::sub_mul(
+        math::mul_add(chart[2], t501, chart[5] * t502),
         chart[8],
-        t139,
+        t160,
     );
-    let t495 = math::sub_mul(
-        math::mul_add(chart[0], t492, chart[3] * t493),
+    let t504 = math::sub_mul(
+        math::mul_add(chart[0], t501, chart[3] * t502),
         chart[6],
-        t139,
+        t160,
     );
-    let t496 = math::sub_mul(
-        math::mul_add(chart[1], t492, chart[4] * t493),
+    let t505 = math::sub_mul(
+        math::mul_add(chart[1], t501, chart[4] * t502),
         chart[7],
-        t139,
+        t160,
     );
-    let t497 = math::mul_add(
+    let t506 = math::mul_add(
         0.16444281195994676,
-        t494,
-        math::mul_add(0.03718740572838938, t495, (-0.9856853749802206) * t496),
+        t503,
+        math::mul_add(0.03718740572838938, t504, (-0.9856853749802206) * t505),
     );
-    let t498 = t410 * v_d[22];
-    let t499 = t409 * v_d[22];
-    let t500 = 0.09983341664682815 * t499;
-    let t501 = math::mul_add((-0.9950041652780258), t498, t500);
-    let t502 = math::mul_add(t385, t501, t412 * t479);
-    let t503 = math::sub_mul(t413 * t478, t389, t502);
-    let t504 = 0.09983341664682815 * t498;
-    let t505 = math::sub_mul(t504, (-0.9950041652780258), t499);
-    let t506 = 0.8 * t477;
-    let t507 = math::mul_add(t417, t505, t416 * t506);
-    let t508 = math::sub_mul(t412 * t476, t384, t501);
-    let t509 = math::sub_mul(t388 * t508, t419, t480);
-    let t510 = t503 + (t507 - t509);
-    let t511 = (-0.48) * t480;
-    let t512 = t416 * t511;
-    let t513 = math::mul_sub(t424, t505, t512);
-    let t514 = math::mul_add(t395, t508, t419 * t485);
-    let t515 = t413 * t487;
-    let t516 = math::mul_add(t398, t502, t515);
-    let t517 = t513 - t514 - t516;
-    let t518 = math::mul_add(t392, t510, t421 * t483)
-        + math::sub_mul(t393 * t517, t427, t490);
-    let t519 = math::sub_mul(t7 * t231, t233, t14) - t263;
-    let t520 = t265 + math::mul_add(t233, t9, t6 * t231);
-    let t521 = math::sub_mul(
-        math::sub_mul(chart[2] * t519, chart[5], t520),
+    let t507 = t22 * v_d[22];
+    let t508 = t21 * v_d[22];
+    let t509 = 0.09983341664682815 * t508;
+    let t510 = math::mul_add((-0.9950041652780258), t507, t509);
+    let t511 = math::mul_add(t24, t510, t421 * t488);
+    let t512 = math::sub_mul(t422 * t487, t404, t511);
+    let t513 = 0.09983341664682815 * t507;
+    let t514 = math::sub_mul(t513, (-0.9950041652780258), t508);
+    let t515 = 0.8 * t486;
+    let t516 = math::mul_add(t426, t514, t425 * t515);
+    let t517 = math::sub_mul(t421 * t485, t23, t510);
+    let t518 = math::sub_mul(t26 * t517, t428, t489);
+    let t519 = t512 + (t516 - t518);
+    let t520 = (-0.48) * t489;
+    let t521 = t425 * t520;
+    let t522 = math::mul_sub(t433, t514, t521);
+    let t523 = math::mul_add(t407, t517, t428 * t494);
+    let t524 = t422 * t496;
+    let t525 = math::mul_add(t410, t511, t524);
+    let t526 = t522 - t523 - t525;
+    let t527 = math::mul_add(t27, t519, t430 * t492)
+        + math::sub_mul(t28 * t526, t436, t499);
+    let t528 = math::sub_mul(t10 * t252, t254, t35) - t284;
+    let t529 = t286 + math::mul_add(t254, t30, t9 * t252);
+    let t530 = math::sub_mul(
+        math::sub_mul(chart[2] * t528, chart[5], t529),
         chart[8],
-        t261,
+        t282,
     );
-    let t522 = math::sub_mul(
-        math::sub_mul(chart[0] * t519, chart[3], t520),
+    let t531 = math::sub_mul(
+        math::sub_mul(chart[0] * t528, chart[3], t529),
         chart[6],
-        t261,
+        t282,
     );
-    let t523 = math::sub_mul(
-        math::sub_mul(chart[1] * t519, chart[4], t520),
+    let t532 = math::sub_mul(
+        math::sub_mul(chart[1] * t528, chart[4], t529),
         chart[7],
-        t261,
+        t282,
     );
-    let t524 = math::mul_add(
+    let t533 = math::mul_add(
         0.16444281195994676,
-        t521,
-        math::mul_add(0.03718740572838938, t522, (-0.9856853749802206) * t523),
+        t530,
+        math::mul_add(0.03718740572838938, t531, (-0.9856853749802206) * t532),
     );
-    let t525 = math::add_mul(t504, 0.9950041652780258, t499);
-    let t526 = math::mul_add(t385, t525, t438 * t479);
-    let t527 = math::sub_mul(t439 * t478, t389, t526);
-    let t528 = math::mul_sub(0.9950041652780258, t498, t500);
-    let t529 = math::mul_add(t417, t528, t441 * t506);
-    let t530 = math::sub_mul(t438 * t476, t384, t525);
-    let t531 = math::sub_mul(t388 * t530, t443, t480);
-    let t532 = t527 + (t529 - t531);
-    let t533 = t441 * t511;
-    let t534 = math::mul_sub(t424, t528, t533);
-    let t535 = math::mul_add(t395, t530, t443 * t485);
-    let t536 = t439 * t487;
-    let t537 = math::mul_add(t398, t526, t536);
-    let t538 = t534 - t535 - t537;
-    let t539 = math::mul_add(t392, t532, t445 * t483)
-        + math::sub_mul(t393 * t538, t449, t490);
-    let t540 = math::sub_mul(t7 * t340, t342, t14) - t367;
-    let t541 = t369 + math::mul_add(t342, t9, t6 * t340);
-    let t542 = math::mul_add(
+    let t534 = math::add_mul(t513, 0.9950041652780258, t508);
+    let t535 = math::mul_add(t24, t534, t447 * t488);
+    let t536 = math::sub_mul(t448 * t487, t404, t535);
+    let t537 = math::mul_sub(0.9950041652780258, t507, t509);
+    let t538 = math::mul_add(t426, t537, t450 * t515);
+    let t539 = math::sub_mul(t447 * t485, t23, t534);
+    let t540 = math::sub_mul(t26 * t539, t452, t489);
+    let t541 = t536 + (t538 - t540);
+    let t542 = t450 * t520;
+    let t543 = math::mul_sub(t433, t537, t542);
+    let t544 = math::mul_add(t407, t539, t452 * t494);
+    let t545 = t448 * t496;
+    let t546 = math::mul_add(t410, t535, t545);
+    let t547 = t543 - t544 - t546;
+    let t548 = math::mul_add(t27, t541, t454 * t492)
+        + math::sub_mul(t28 * t547, t458, t499);
+    let t549 = math::sub_mul(t10 * t361, t363, t35) - t388;
+    let t550 = t390 + math::mul_add(t363, t30, t9 * t361);
+    let t551 = math::mul_add(
         chart[8],
-        t372,
-        math::sub_mul(chart[2] * t540, chart[5], t541),
+        t393,
+        math::sub_mul(chart[2] * t549, chart[5], t550),
     );
-    let t543 = math::mul_add(
+    let t552 = math::mul_add(
         chart[6],
-        t372,
-        math::sub_mul(chart[0] * t540, chart[3], t541),
+        t393,
+        math::sub_mul(chart[0] * t549, chart[3], t550),
     );
-    let t544 = math::mul_add(
+    let t553 = math::mul_add(
         chart[7],
-        t372,
-        math::sub_mul(chart[1] * t540, chart[4], t541),
+        t393,
+        math::sub_mul(chart[1] * t549, chart[4], t550),
     );
-    let t545 = math::mul_add(
-        0.16444281195994676,
-        t542,
-        math::mul_add(0.03718740572838938, t543, (-0.9856853749802206) * t544),
-    );
-    let t546 = 0.64 * t480;
-    let t547 = t441 * t546;
-    let t548 = math::mul_sub(t462, t528, t547);
-    let t549 = (-0.8) * t477;
-    let t550 = math::mul_add(t464, t530, t443 * t549);
-    let t551 = t439 * t511;
-    let t552 = math::mul_add(t424, t526, t551);
-    let t553 = t548 - t550 - t552;
     let t554 = math::mul_add(
-        (-0.8410663680327563),
-        t542,
-        math::mul_add(0.5273579288430147, t543, (-0.1204200126664752) * t544),
+        0.16444281195994676,
+        t551,
+        math::mul_add(0.03718740572838938, t552, (-0.9856853749802206) * t553),
     );
-    let t555 = t416 * t546;
-    let t556 = math::mul_sub(t462, t505, t555);
-    let t557 = math::mul_add(t464, t508, t419 * t549);
-    let t558 = t413 * t511;
-    let t559 = math::mul_add(t424, t502, t558);
-    let t560 = t556 - t557 - t559;
-    let t561 = math::mul_add(
+    let t555 = 0.64 * t489;
+    let t556 = t450 * t555;
+    let t557 = math::mul_sub(t471, t537, t556);
+    let t558 = (-0.8) * t486;
+    let t559 = math::mul_add(t473, t539, t452 * t558);
+    let t560 = t448 * t520;
+    let t561 = math::mul_add(t433, t535, t560);
+    let t562 = t557 - t559 - t561;
+    let t563 = math::mul_add(
         (-0.8410663680327563),
-        t521,
-        math::mul_add(0.5273579288430147, t522, (-0.1204200126664752) * t523),
+        t551,
+        math::mul_add(0.5273579288430147, t552, (-0.1204200126664752) * t553),
     );
-    let t562 = math::sub_mul(t385 * t549, t464, t479);
-    let t563 = t384 * t511;
-    let t564 = t562 + math::mul_sub(t424, t476, t563);
-    let t565 = math::mul_add(
-        (-0.8410663680327563),
-        t494,
-        math::mul_add(0.5273579288430147, t495, (-0.1204200126664752) * t496),
-    );
-    let t566 = t439 * 45.0;
-    let t567 = math::sub_mul(t455, t1, t1);
-    let t568 = math::sub_mul(t451, t7, t343);
-    let t569 = math::mul_add(t6, t343, t453);
+    let t564 = t425 * t555;
+    let t565 = math::mul_sub(t471, t514, t564);
+    let t566 = math::mul_add(t473, t517, t428 * t558);
+    let t567 = t422 * t520;
+    let t568 = math::mul_add(t433, t511, t567);
+    let t569 = t565 - t566 - t568;
     let t570 = math::mul_add(
-        t567,
+        (-0.8410663680327563),
+        t530,
+        math::mul_add(0.5273579288430147, t531, (-0.1204200126664752) * t532),
+    );
+    let t571 = math::sub_mul(t24 * t558, t473, t488);
+    let t572 = t23 * t520;
+    let t573 = t571 + math::mul_sub(t433, t485, t572);
+    let t574 = math::mul_add(
+        (-0.8410663680327563),
+        t503,
+        math::mul_add(0.5273579288430147, t504, (-0.1204200126664752) * t505),
+    );
+    let t575 = t448 * 45.0;
+    let t576 = math::sub_mul(t464, t11, t11);
+    let t577 = math::sub_mul(t460, t10, t364);
+    let t578 = math::mul_add(t9, t364, t462);
+    let t579 = math::mul_add(
+        t576,
         chart[8],
-        math::mul_add(t568, chart[2], t569 * chart[5]),
+        math::mul_add(t577, chart[2], t578 * chart[5]),
     );
-    let t571 = math::mul_add(
-        t567,
+    let t580 = math::mul_add(
+        t576,
         chart[6],
-        math::mul_add(t568, chart[0], t569 * chart[3]),
+        math::mul_add(t577, chart[0], t578 * chart[3]),
     );
-    let t572 = math::mul_add(
-        t567,
+    let t581 = math::mul_add(
+        t576,
         chart[7],
-        math::mul_add(t568, chart[1], t569 * chart[4]),
+        math::mul_add(t577, chart[1], t578 * chart[4]),
     );
-    let t573 = math::add_mul(math::add_mul(5.0 + t566, t449, 20.0), t450, 15.0)
+    let t582 = math::add_mul(math::add_mul(5.0 + t575, t458, 20.0), t459, 15.0)
         - (phi_d[2]
             + math::mul_add(
-                t570,
+                t579,
                 (-1.496147294281485),
-                math::mul_add(t571, 11.228400264050178, t572 * (-3.854209468863141)),
+                math::mul_add(t580, 11.228400264050178, t581 * (-3.854209468863141)),
             ));
-    let t574 = math::mul_add(
+    let t583 = math::mul_add(
         (-0.5153308899715733),
-        t456,
-        math::mul_add((-0.8488290238567471), t457, (-0.11799729700085579) * t458),
+        t465,
+        math::mul_add((-0.8488290238567471), t466, (-0.11799729700085579) * t467),
     );
-    let t575 = math::mul_add(
+    let t584 = math::mul_add(
         (-1.496147294281485),
-        t292,
-        math::mul_add(11.228400264050178, t293, (-3.854209468863141) * t294),
+        t313,
+        math::mul_add(11.228400264050178, t314, (-3.854209468863141) * t315),
     );
-    let t576 = t575 * t295;
-    let t577 = math::mul_add(
-        t570,
-        (-0.5153308899715733),
-        math::mul_add(t571, (-0.8488290238567471), t572 * (-0.11799729700085579)),
-    );
-    let t578 = math::mul_add(
-        (-1.496147294281485),
-        t456,
-        math::mul_add(11.228400264050178, t457, (-3.854209468863141) * t458),
-    );
-    let t579 = t384 * 45.0;
-    let t580 = t399 * 20.0;
-    let t581 = t400 * 15.0;
-    let t582 = math::mul_add(t1, t59, t403);
-    let t583 = math::mul_add(t7, t110, t6 * t106);
-    let t584 = math::sub_mul(t7 * t106, t6, t110);
-    let t585 = math::mul_add(
-        t582,
-        chart[8],
-        math::mul_add(t583, chart[2], t584 * chart[5]),
-    );
+    let t585 = t584 * t316;
     let t586 = math::mul_add(
-        t582,
-        chart[6],
-        math::mul_add(t583, chart[0], t584 * chart[3]),
+        t579,
+        (-0.5153308899715733),
+        math::mul_add(t580, (-0.8488290238567471), t581 * (-0.11799729700085579)),
     );
     let t587 = math::mul_add(
-        t582,
-        chart[7],
-        math::mul_add(t583, chart[1], t584 * chart[4]),
+        (-1.496147294281485),
+        t465,
+        math::mul_add(11.228400264050178, t466, (-3.854209468863141) * t467),
     );
-    let t588 = 40.0 - t579 - t580 - t581
+    let t588 = t23 * 45.0;
+    let t589 = t411 * 20.0;
+    let t590 = t412 * 15.0;
+    let t591 = math::mul_add(t11, t80, t415);
+    let t592 = math::mul_add(t10, t131, t9 * t127);
+    let t593 = math::sub_mul(t10 * t127, t9, t131);
+    let t594 = math::mul_add(
+        t591,
+        chart[8],
+        math::mul_add(t592, chart[2], t593 * chart[5]),
+    );
+    let t595 = math::mul_add(
+        t591,
+        chart[6],
+        math::mul_add(t592, chart[0], t593 * chart[3]),
+    );
+    let t596 = math::mul_add(
+        t591,
+        chart[7],
+        math::mul_add(t592, chart[1], t593 * chart[4]),
+    );
+    let t597 = 40.0 - t588 - t589 - t590
         - (phi_d[0]
             + math::mul_add(
-                t585,
+                t594,
                 (-1.496147294281485),
-                math::mul_add(t586, 11.228400264050178, t587 * (-3.854209468863141)),
+                math::mul_add(t595, 11.228400264050178, t596 * (-3.854209468863141)),
             ));
-    let t589 = math::mul_add(
-        (-0.5153308899715733),
-        t404,
-        math::mul_add((-0.8488290238567471), t405, (-0.11799729700085579) * t406),
-    );
-    let t590 = math::mul_add(
-        (-1.496147294281485),
-        t38,
-        math::mul_add(11.228400264050178, t39, (-3.854209468863141) * t40),
-    );
-    let t591 = t590 * t41;
-    let t592 = math::mul_add(
-        t585,
-        (-0.5153308899715733),
-        math::mul_add(t586, (-0.8488290238567471), t587 * (-0.11799729700085579)),
-    );
-    let t593 = math::mul_add(
-        (-1.496147294281485),
-        t404,
-        math::mul_add(11.228400264050178, t405, (-3.854209468863141) * t406),
-    );
-    let t594 = t413 * 45.0;
-    let t595 = math::mul_add(t1, t186, t433);
-    let t596 = math::mul_add(t7, t234, t429);
-    let t597 = math::sub_mul(t431, t6, t234);
     let t598 = math::mul_add(
-        t595,
-        chart[8],
-        math::mul_add(t596, chart[2], t597 * chart[5]),
+        (-0.5153308899715733),
+        t416,
+        math::mul_add((-0.8488290238567471), t417, (-0.11799729700085579) * t418),
     );
     let t599 = math::mul_add(
-        t595,
+        (-1.496147294281485),
+        t59,
+        math::mul_add(11.228400264050178, t60, (-3.854209468863141) * t61),
+    );
+    let t600 = t599 * t62;
+    let t601 = math::mul_add(
+        t594,
+        (-0.5153308899715733),
+        math::mul_add(t595, (-0.8488290238567471), t596 * (-0.11799729700085579)),
+    );
+    let t602 = math::mul_add(
+        (-1.496147294281485),
+        t416,
+        math::mul_add(11.228400264050178, t417, (-3.854209468863141) * t418),
+    );
+    let t603 = t422 * 45.0;
+    let t604 = math::mul_add(t11, t207, t442);
+    let t605 = math::mul_add(t10, t255, t438);
+    let t606 = math::sub_mul(t440, t9, t255);
+    let t607 = math::mul_add(
+        t604,
+        chart[8],
+        math::mul_add(t605, chart[2], t606 * chart[5]),
+    );
+    let t608 = math::mul_add(
+        t604,
         chart[6],
-        math::mul_add(t596, chart[0], t597 * chart[3]),
+        math::mul_add(t605, chart[0], t606 * chart[3]),
     );
-    let t600 = math::mul_add(
-        t595,
+    let t609 = math::mul_add(
+        t604,
         chart[7],
-        math::mul_add(t596, chart[1], t597 * chart[4]),
+        math::mul_add(t605, chart[1], t606 * chart[4]),
     );
-    let t601 = math::add_mul(math::add_mul(t594, t427, 20.0), t428, 15.0)
+    let t610 = math::add_mul(math::add_mul(t603, t436, 20.0), t437, 15.0)
         - (phi_d[1]
             + math::mul_add(
-                t598,
+                t607,
                 (-1.496147294281485),
-                math::mul_add(t599, 11.228400264050178, t600 * (-3.854209468863141)),
+                math::mul_add(t608, 11.228400264050178, t609 * (-3.854209468863141)),
             ));
-    let t602 = math::mul_add(
+    let t611 = math::mul_add(
         (-0.5153308899715733),
-        t434,
-        math::mul_add((-0.8488290238567471), t435, (-0.11799729700085579) * t436),
+        t443,
+        math::mul_add((-0.8488290238567471), t444, (-0.11799729700085579) * t445),
     );
-    let t603 = math::mul_add(
+    let t612 = math::mul_add(
         (-1.496147294281485),
-        t170,
-        math::mul_add(11.228400264050178, t171, (-3.854209468863141) * t172),
+        t191,
+        math::mul_add(11.228400264050178, t192, (-3.854209468863141) * t193),
     );
-    let t604 = t603 * t173;
-    let t605 = math::mul_add(
-        t598,
+    let t613 = t612 * t194;
+    let t614 = math::mul_add(
+        t607,
         (-0.5153308899715733),
-        math::mul_add(t599, (-0.8488290238567471), t600 * (-0.11799729700085579)),
+        math::mul_add(t608, (-0.8488290238567471), t609 * (-0.11799729700085579)),
     );
-    let t606 = math::mul_add(
+    let t615 = math::mul_add(
         (-1.496147294281485),
-        t434,
-        math::mul_add(11.228400264050178, t435, (-3.854209468863141) * t436),
+        t443,
+        math::mul_add(11.228400264050178, t444, (-3.854209468863141) * t445),
     );
-    let t607 = 45.0 * t526;
-    let t608 = math::add_mul(math::mul_sub(20.0, t538, t607), 15.0, t539)
+    let t616 = 45.0 * t535;
+    let t617 = math::add_mul(math::mul_sub(20.0, t547, t616), 15.0, t548)
         - (v_d[2]
             + math::mul_add(
                 (-1.496147294281485),
-                t374,
-                math::mul_add(11.228400264050178, t375, (-3.854209468863141) * t376),
+                t395,
+                math::mul_add(11.228400264050178, t396, (-3.854209468863141) * t397),
             ));
-    let t609 = math::mul_add(
+    let t618 = math::mul_add(
         (-1.496147294281485),
-        t285,
-        math::mul_add(11.228400264050178, t286, (-3.854209468863141) * t287),
+        t306,
+        math::mul_add(11.228400264050178, t307, (-3.854209468863141) * t308),
     );
-    let t610 = math::mul_add(t295, t609, t575 * t288);
-    let t611 = math::mul_add(
+    let t619 = math::mul_add(t316, t618, t584 * t309);
+    let t620 = math::mul_add(
         (-1.496147294281485),
-        t542,
-        math::mul_add(11.228400264050178, t543, (-3.854209468863141) * t544),
+        t551,
+        math::mul_add(11.228400264050178, t552, (-3.854209468863141) * t553),
     );
-    let t612 = math::add_mul(math::mul_add(45.0, t476, 20.0 * t489), 15.0, t491);
-    let t613 = t612
+    let t621 = math::add_mul(math::mul_add(45.0, t485, 20.0 * t498), 15.0, t500);
+    let t622 = t621
         + (v_d[0]
             + math::mul_add(
                 (-1.496147294281485),
-                t143,
-                math::mul_add(11.228400264050178, t144, (-3.854209468863141) * t145),
+                t164,
+                math::mul_add(11.228400264050178, t165, (-3.854209468863141) * t166),
             ));
-    let t614 = math::mul_add(
+    let t623 = math::mul_add(
         (-1.496147294281485),
-        t31,
-        math::mul_add(11.228400264050178, t32, (-3.854209468863141) * t33),
+        t52,
+        math::mul_add(11.228400264050178, t53, (-3.854209468863141) * t54),
     );
-    let t615 = math::mul_add(t41, t614, t590 * t34);
-    let t616 = math::mul_add(
+    let t624 = math::mul_add(t62, t623, t599 * t55);
+    let t625 = math::mul_add(
         (-1.496147294281485),
-        t494,
-        math::mul_add(11.228400264050178, t495, (-3.854209468863141) * t496),
+        t503,
+        math::mul_add(11.228400264050178, t504, (-3.854209468863141) * t505),
     );
-    let t617 = 45.0 * t502;
-    let t618 = math::add_mul(math::mul_sub(20.0, t517, t617), 15.0, t518)
+    let t626 = 45.0 * t511;
+    let t627 = math::add_mul(math::mul_sub(20.0, t526, t626), 15.0, t527)
         - (v_d[1]
             + math::mul_add(
                 (-1.496147294281485),
-                t267,
-                math::mul_add(11.228400264050178, t268, (-3.854209468863141) * t269),
+                t288,
+                math::mul_add(11.228400264050178, t289, (-3.854209468863141) * t290),
             ));
-    let t619 = math::mul_add(
+    let t628 = math::mul_add(
         (-1.496147294281485),
-        t163,
-        math::mul_add(11.228400264050178, t164, (-3.854209468863141) * t165),
+        t184,
+        math::mul_add(11.228400264050178, t185, (-3.854209468863141) * t186),
     );
-    let t620 = math::mul_add(t173, t619, t603 * t166);
-    let t621 = math::mul_add(
+    let t629 = math::mul_add(t194, t628, t612 * t187);
+    let t630 = math::mul_add(
         (-1.496147294281485),
-        t521,
-        math::mul_add(11.228400264050178, t522, (-3.854209468863141) * t523),
+        t530,
+        math::mul_add(11.228400264050178, t531, (-3.854209468863141) * t532),
     );
-    let t622 = t575 * t297;
-    let t623 = math::mul_add(
-        t570,
-        0.16444281195994676,
-        math::mul_add(t571, 0.03718740572838938, t572 * (-0.9856853749802206)),
-    );
-    let t624 = t590 * t43;
-    let t625 = math::mul_add(
-        t585,
-        0.16444281195994676,
-        math::mul_add(t586, 0.03718740572838938, t587 * (-0.9856853749802206)),
-    );
-    let t626 = t603 * t175;
-    let t627 = math::mul_add(
-        t598,
-        0.16444281195994676,
-        math::mul_add(t599, 0.03718740572838938, t600 * (-0.9856853749802206)),
-    );
-    let t628 = math::mul_add(t297, t609, t575 * t296);
-    let t629 = math::mul_add(t43, t614, t590 * t42);
-    let t630 = math::mul_add(t175, t619, t603 * t174);
-    let t631 = t299 * t575;
+    let t631 = t584 * t318;
     let t632 = math::mul_add(
-        t570,
-        (-0.8410663680327563),
-        math::mul_add(t571, 0.5273579288430147, t572 * (-0.1204200126664752)),
+        t579,
+        0.16444281195994676,
+        math::mul_add(t580, 0.03718740572838938, t581 * (-0.9856853749802206)),
     );
-    let t633 = t45 * t590;
+    let t633 = t599 * t64;
     let t634 = math::mul_add(
-        t585,
-        (-0.8410663680327563),
-        math::mul_add(t586, 0.5273579288430147, t587 * (-0.1204200126664752)),
+        t594,
+        0.16444281195994676,
+        math::mul_add(t595, 0.03718740572838938, t596 * (-0.9856853749802206)),
     );
-    let t635 = t177 * t603;
+    let t635 = t612 * t196;
     let t636 = math::mul_add(
-        t598,
-        (-0.8410663680327563),
-        math::mul_add(t599, 0.5273579288430147, t600 * (-0.1204200126664752)),
+        t607,
+        0.16444281195994676,
+        math::mul_add(t608, 0.03718740572838938, t609 * (-0.9856853749802206)),
     );
-    let t637 = math::mul_add(t575, t298, t299 * t609);
-    let t638 = math::mul_add(t590, t44, t45 * t614);
-    let t639 = math::mul_add(t603, t176, t177 * t619);
-    let t640 = 0.2 + phi_d[20];
-    let (t641, t642) = math::sin_cos(t640);
-    let t643 = t642 * 50.0;
-    let t644 = 0.4 + phi_d[21];
-    let (t645, t646) = math::sin_cos(t644);
-    let t647 = math::sub_mul(t642 * t646, t641, t645) * 30.0;
-    let t648 = 5.0 + t643 + t647
+    let t637 = math::mul_add(t318, t618, t584 * t317);
+    let t638 = math::mul_add(t64, t623, t599 * t63);
+    let t639 = math::mul_add(t196, t628, t612 * t195);
+    let t640 = t320 * t584;
+    let t641 = math::mul_add(
+        t579,
+        (-0.8410663680327563),
+        math::mul_add(t580, 0.5273579288430147, t581 * (-0.1204200126664752)),
+    );
+    let t642 = t66 * t599;
+    let t643 = math::mul_add(
+        t594,
+        (-0.8410663680327563),
+        math::mul_add(t595, 0.5273579288430147, t596 * (-0.1204200126664752)),
+    );
+    let t644 = t198 * t612;
+    let t645 = math::mul_add(
+        t607,
+        (-0.8410663680327563),
+        math::mul_add(t608, 0.5273579288430147, t609 * (-0.1204200126664752)),
+    );
+    let t646 = math::mul_add(t584, t319, t320 * t618);
+    let t647 = math::mul_add(t599, t65, t66 * t623);
+    let t648 = math::mul_add(t612, t197, t198 * t628);
+    let t649 = t18 * 50.0;
+    let t650 = math::sub_mul(t18 * t20, t17, t19) * 30.0;
+    let t651 = 5.0 + t649 + t650
         - (phi_d[2]
             + math::mul_add(
-                t570,
+                t579,
                 (-0.8335859045716063),
-                math::mul_add(t571, (-12.548509402143718), t572 * 5.14143071558808),
+                math::mul_add(t580, (-12.548509402143718), t581 * 5.14143071558808),
             ));
-    let t649 = math::mul_add(
-        (-0.6103785958842798),
-        t456,
-        math::mul_add(0.7810031365398049, t457, (-0.13218195943971464) * t458),
-    );
-    let t650 = math::mul_add(
-        (-0.8335859045716063),
-        t292,
-        math::mul_add((-12.548509402143718), t293, 5.14143071558808 * t294),
-    );
-    let t651 = t650 * t301;
     let t652 = math::mul_add(
-        t570,
         (-0.6103785958842798),
-        math::mul_add(t571, 0.7810031365398049, t572 * (-0.13218195943971464)),
+        t465,
+        math::mul_add(0.7810031365398049, t466, (-0.13218195943971464) * t467),
     );
     let t653 = math::mul_add(
         (-0.8335859045716063),
-        t456,
-        math::mul_add((-12.548509402143718), t457, 5.14143071558808 * t458),
+        t313,
+        math::mul_add((-12.548509402143718), t314, 5.14143071558808 * t315),
     );
-    let t654 = 0.1 + phi_d[19];
-    let (t655, t656) = math::sin_cos(t654);
-    let t657 = t656 * t641;
+    let t654 = t653 * t322;
+    let t655 = math::mul_add(
+        t579,
+        (-0.6103785958842798),
+        math::mul_add(t580, 0.7810031365398049, t581 * (-0.13218195943971464)),
+    );
+    let t656 = math::mul_add(
+        (-0.8335859045716063),
+        t465,
+        math::mul_add((-12.548509402143718), t466, 5.14143071558808 * t467),
+    );
+    let t657 = t16 * t17;
     let t658 = t657 * 50.0;
-    let t659 = t656 * t642;
-    let t660 = math::mul_add(t659, t645, t657 * t646) * 30.0;
+    let t659 = t16 * t18;
+    let t660 = math::mul_add(t659, t19, t657 * t20) * 30.0;
     let t661 = (-40.0) + t658 + t660
         - (phi_d[0]
             + math::mul_add(
-                t585,
+                t594,
                 (-0.8335859045716063),
-                math::mul_add(t586, (-12.548509402143718), t587 * 5.14143071558808),
+                math::mul_add(t595, (-12.548509402143718), t596 * 5.14143071558808),
             ));
     let t662 = math::mul_add(
         (-0.6103785958842798),
-        t404,
-        math::mul_add(0.7810031365398049, t405, (-0.13218195943971464) * t406),
+        t416,
+        math::mul_add(0.7810031365398049, t417, (-0.13218195943971464) * t418),
     );
     let t663 = math::mul_add(
         (-0.8335859045716063),
-        t38,
-        math::mul_add((-12.548509402143718), t39, 5.14143071558808 * t40),
+        t59,
+        math::mul_add((-12.548509402143718), t60, 5.14143071558808 * t61),
     );
-    let t664 = t663 * t47;
+    let t664 = t663 * t68;
     let t665 = math::mul_add(
-        t585,
+        t594,
         (-0.6103785958842798),
-        math::mul_add(t586, 0.7810031365398049, t587 * (-0.13218195943971464)),
+        math::mul_add(t595, 0.7810031365398049, t596 * (-0.13218195943971464)),
     );
     let t666 = math::mul_add(
         (-0.8335859045716063),
-        t404,
-        math::mul_add((-12.548509402143718), t405, 5.14143071558808 * t406),
+        t416,
+        math::mul_add((-12.548509402143718), t417, 5.14143071558808 * t418),
     );
-    let t667 = t655 * t641;
-    let t668 = t655 * t642;
-    let t669 = math::mul_add(t668, t645, t667 * t646) * 30.0;
+    let t667 = t15 * t17;
+    let t668 = t15 * t18;
+    let t669 = math::mul_add(t668, t19, t667 * t20) * 30.0;
     let t670 = math::mul_add(t667, 50.0, t669);
     let t671 = t670
         - (phi_d[1]
             + math::mul_add(
-                t598,
+                t607,
                 (-0.8335859045716063),
-                math::mul_add(t599, (-12.548509402143718), t600 * 5.14143071558808),
+                math::mul_add(t608, (-12.548509402143718), t609 * 5.14143071558808),
             ));
     let t672 = math::mul_add(
         (-0.6103785958842798),
-        t434,
-        math::mul_add(0.7810031365398049, t435, (-0.13218195943971464) * t436),
+        t443,
+        math::mul_add(0.7810031365398049, t444, (-0.13218195943971464) * t445),
     );
     let t673 = math::mul_add(
         (-0.8335859045716063),
-        t170,
-        math::mul_add((-12.548509402143718), t171, 5.14143071558808 * t172),
+        t191,
+        math::mul_add((-12.548509402143718), t192, 5.14143071558808 * t193),
     );
-    let t674 = t673 * t179;
+    let t674 = t673 * t200;
     let t675 = math::mul_add(
-        t598,
+        t607,
         (-0.6103785958842798),
-        math::mul_add(t599, 0.7810031365398049, t600 * (-0.13218195943971464)),
+        math::mul_add(t608, 0.7810031365398049, t609 * (-0.13218195943971464)),
     );
     let t676 = math::mul_add(
         (-0.8335859045716063),
-        t434,
-        math::mul_add((-12.548509402143718), t435, 5.14143071558808 * t436),
+        t443,
+        math::mul_add((-12.548509402143718), t444, 5.14143071558808 * t445),
     );
-    let t677 = t641 * v_d[20];
-    let t678 = t642 * v_d[20];
-    let t679 = t646 * v_d[21];
-    let t680 = t645 * v_d[21];
+    let t677 = t17 * v_d[20];
+    let t678 = t18 * v_d[20];
+    let t679 = t20 * v_d[21];
+    let t680 = t19 * v_d[21];
     let t681 = 30.0
-        * (math::mul_add(t645, t678, t641 * t679)
-            + math::mul_add(t646, t677, t642 * t680));
+        * (math::mul_add(t19, t678, t17 * t679) + math::mul_add(t20, t677, t18 * t680));
     let t682 = math::mul_add(50.0, t677, t681);
     let t683 = t682
         + (v_d[2]
             + math::mul_add(
                 (-0.8335859045716063),
-                t374,
-                math::mul_add((-12.548509402143718), t375, 5.14143071558808 * t376),
+                t395,
+                math::mul_add((-12.548509402143718), t396, 5.14143071558808 * t397),
             ));
     let t684 = math::mul_add(
         (-0.8335859045716063),
-        t285,
-        math::mul_add((-12.548509402143718), t286, 5.14143071558808 * t287),
+        t306,
+        math::mul_add((-12.548509402143718), t307, 5.14143071558808 * t308),
     );
-    let t685 = math::mul_add(t301, t684, t650 * t300);
+    let t685 = math::mul_add(t322, t684, t653 * t321);
     let t686 = math::mul_add(
         (-0.8335859045716063),
-        t542,
-        math::mul_add((-12.548509402143718), t543, 5.14143071558808 * t544),
+        t551,
+        math::mul_add((-12.548509402143718), t552, 5.14143071558808 * t553),
     );
-    let t687 = t655 * v_d[19];
-    let t688 = math::sub_mul(t656 * t678, t641, t687);
-    let t689 = math::mul_add(t642, t687, t656 * t677);
+    let t687 = t15 * v_d[19];
+    let t688 = math::sub_mul(t16 * t678, t17, t687);
+    let t689 = math::mul_add(t18, t687, t16 * t677);
     let t690 = 30.0
-        * (math::sub_mul(t659 * t679, t645, t689)
-            + math::sub_mul(t646 * t688, t657, t680));
+        * (math::sub_mul(t659 * t679, t19, t689)
+            + math::sub_mul(t20 * t688, t657, t680));
     let t691 = math::mul_add(50.0, t688, t690);
     let t692 = t691
         - (v_d[0]
             + math::mul_add(
                 (-0.8335859045716063),
-                t143,
-                math::mul_add((-12.548509402143718), t144, 5.14143071558808 * t145),
+                t164,
+                math::mul_add((-12.548509402143718), t165, 5.14143071558808 * t166),
             ));
     let t693 = math::mul_add(
         (-0.8335859045716063),
-        t31,
-        math::mul_add((-12.548509402143718), t32, 5.14143071558808 * t33),
+        t52,
+        math::mul_add((-12.548509402143718), t53, 5.14143071558808 * t54),
     );
-    let t694 = math::mul_add(t47, t693, t663 * t46);
+    let t694 = math::mul_add(t68, t693, t663 * t67);
     let t695 = math::mul_add(
         (-0.8335859045716063),
-        t494,
-        math::mul_add((-12.548509402143718), t495, 5.14143071558808 * t496),
+        t503,
+        math::mul_add((-12.548509402143718), t504, 5.14143071558808 * t505),
     );
-    let t696 = t656 * v_d[19];
-    let t697 = math::mul_add(t641, t696, t655 * t678);
-    let t698 = math::sub_mul(t642 * t696, t655, t677);
+    let t696 = t16 * v_d[19];
+    let t697 = math::mul_add(t17, t696, t15 * t678);
+    let t698 = math::sub_mul(t18 * t696, t15, t677);
     let t699 = 30.0
-        * (math::mul_add(t645, t698, t668 * t679)
-            + math::sub_mul(t646 * t697, t667, t680));
+        * (math::mul_add(t19, t698, t668 * t679)
+            + math::sub_mul(t20 * t697, t667, t680));
     let t700 = math::mul_add(50.0, t697, t699);
     let t701 = t700
         - (v_d[1]
             + math::mul_add(
                 (-0.8335859045716063),
-                t267,
-                math::mul_add((-12.548509402143718), t268, 5.14143071558808 * t269),
+                t288,
+                math::mul_add((-12.548509402143718), t289, 5.14143071558808 * t290),
             ));
     let t702 = math::mul_add(
         (-0.8335859045716063),
-        t163,
-        math::mul_add((-12.548509402143718), t164, 5.14143071558808 * t165),
+        t184,
+        math::mul_add((-12.548509402143718), t185, 5.14143071558808 * t186),
     );
-    let t703 = math::mul_add(t179, t702, t673 * t178);
+    let t703 = math::mul_add(t200, t702, t673 * t199);
     let t704 = math::mul_add(
         (-0.8335859045716063),
-        t521,
-        math::mul_add((-12.548509402143718), t522, 5.14143071558808 * t523),
+        t530,
+        math::mul_add((-12.548509402143718), t531, 5.14143071558808 * t532),
     );
     let t705 = math::mul_add(
         (-0.7864861001412772),
-        t456,
-        math::mul_add((-0.6173968195084524), t457, (-0.016148732006341593) * t458),
+        t465,
+        math::mul_add((-0.6173968195084524), t466, (-0.016148732006341593) * t467),
     );
-    let t706 = t303 * t650;
+    let t706 = t324 * t653;
     let t707 = math::mul_add(
-        t570,
+        t579,
         (-0.7864861001412772),
-        math::mul_add(t571, (-0.6173968195084524), t572 * (-0.016148732006341593)),
+        math::mul_add(t580, (-0.6173968195084524), t581 * (-0.016148732006341593)),
     );
     let t708 = math::mul_add(
         (-0.7864861001412772),
-        t404,
-        math::mul_add((-0.6173968195084524), t405, (-0.016148732006341593) * t406),
+        t416,
+        math::mul_add((-0.6173968195084524), t417, (-0.016148732006341593) * t418),
     );
-    let t709 = t49 * t663;
+    let t709 = t70 * t663;
     let t710 = math::mul_add(
-        t585,
+        t594,
         (-0.7864861001412772),
-        math::mul_add(t586, (-0.6173968195084524), t587 * (-0.016148732006341593)),
+        math::mul_add(t595, (-0.6173968195084524), t596 * (-0.016148732006341593)),
     );
     let t711 = math::mul_add(
         (-0.7864861001412772),
-        t434,
-        math::mul_add((-0.6173968195084524), t435, (-0.016148732006341593) * t436),
+        t443,
+        math::mul_add((-0.6173968195084524), t444, (-0.016148732006341593) * t445),
     );
-    let t712 = t181 * t673;
+    let t712 = t202 * t673;
     let t713 = math::mul_add(
-        t598,
+        t607,
         (-0.7864861001412772),
-        math::mul_add(t599, (-0.6173968195084524), t600 * (-0.016148732006341593)),
+        math::mul_add(t608, (-0.6173968195084524), t609 * (-0.016148732006341593)),
     );
-    let t714 = math::mul_add(t650, t302, t303 * t684);
-    let t715 = math::mul_add(t663, t48, t49 * t693);
-    let t716 = math::mul_add(t673, t180, t181 * t702);
+    let t714 = math::mul_add(t653, t323, t324 * t684);
+    let t715 = math::mul_add(t663, t69, t70 * t693);
+    let t716 = math::mul_add(t673, t201, t202 * t702);
     let t717 = math::mul_add(
         (-0.09422093170256858),
-        t456,
-        math::mul_add(0.0941024334214313, t457, 0.9910939148502856 * t458),
+        t465,
+        math::mul_add(0.0941024334214313, t466, 0.9910939148502856 * t467),
     );
-    let t718 = t650 * t305;
+    let t718 = t653 * t326;
     let t719 = math::mul_add(
-        t570,
+        t579,
         (-0.09422093170256858),
-        math::mul_add(t571, 0.0941024334214313, t572 * 0.9910939148502856),
+        math::mul_add(t580, 0.0941024334214313, t581 * 0.9910939148502856),
     );
     let t720 = math::mul_add(
         (-0.09422093170256858),
-        t404,
-        math::mul_add(0.0941024334214313, t405, 0.9910939148502856 * t406),
+        t416,
+        math::mul_add(0.0941024334214313, t417, 0.9910939148502856 * t418),
     );
-    let t721 = t663 * t51;
+    let t721 = t663 * t72;
     let t722 = math::mul_add(
-        t585,
+        t594,
         (-0.09422093170256858),
-        math::mul_add(t586, 0.0941024334214313, t587 * 0.9910939148502856),
+        math::mul_add(t595, 0.0941024334214313, t596 * 0.9910939148502856),
     );
     let t723 = math::mul_add(
         (-0.09422093170256858),
-        t434,
-        math::mul_add(0.0941024334214313, t435, 0.9910939148502856 * t436),
+        t443,
+        math::mul_add(0.0941024334214313, t444, 0.9910939148502856 * t445),
     );
-    let t724 = t673 * t183;
+    let t724 = t673 * t204;
     let t725 = math::mul_add(
-        t598,
+        t607,
         (-0.09422093170256858),
-        math::mul_add(t599, 0.0941024334214313, t600 * 0.9910939148502856),
+        math::mul_add(t608, 0.0941024334214313, t609 * 0.9910939148502856),
     );
-    let t726 = math::mul_add(t305, t684, t650 * t304);
-    let t727 = math::mul_add(t51, t693, t663 * t50);
-    let t728 = math::mul_add(t183, t702, t673 * t182);
+    let t726 = math::mul_add(t326, t684, t653 * t325);
+    let t727 = math::mul_add(t72, t693, t663 * t71);
+    let t728 = math::mul_add(t204, t702, t673 * t203);
     let t729 = -(math::mul_add(
         0.5
-            * (math::sub_mul(math::sub_mul(t400 * t407, t428, t437), t450, t459)
-                - math::mul_add(t466, t467, math::sub_mul(t471 * t472, t474, t475))),
+            * (math::sub_mul(math::sub_mul(t412 * t419, t437, t446), t459, t468)
+                - math::mul_add(t475, t476, math::sub_mul(t480 * t481, t483, t484))),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t407, t491, t400 * t497)
-                    - math::mul_add(t437, t518, t428 * t524)
-                    - math::mul_add(t459, t539, t450 * t545)
-                    - (math::mul_add(t467, t553, t466 * t554)
-                        + (math::mul_add(t472, t560, t471 * t561)
-                            - math::mul_add(t475, t564, t474 * t565))))),
+                * (math::mul_add(t419, t500, t412 * t506)
+                    - math::mul_add(t446, t527, t437 * t533)
+                    - math::mul_add(t468, t548, t459 * t554)
+                    - (math::mul_add(t476, t562, t475 * t563)
+                        + (math::mul_add(t481, t569, t480 * t570)
+                            - math::mul_add(t484, t573, t483 * t574))))),
     )
         + (math::mul_add(
-            math::mul_sub(t573, t574, t576) - math::add_mul(t576, t577, t578)
-                + (math::mul_sub(t588, t589, t591) - math::add_mul(t591, t592, t593)
-                    + (math::mul_sub(t601, t602, t604)
-                        - math::add_mul(t604, t605, t606))),
+            math::mul_sub(t582, t583, t585) - math::add_mul(t585, t586, t587)
+                + (math::mul_sub(t597, t598, t600) - math::add_mul(t600, t601, t602)
+                    + (math::mul_sub(t610, t611, t613)
+                        - math::add_mul(t613, t614, t615))),
             v_d[11],
             phi_d[11]
                 * (math::mul_add(
-                    t574,
-                    t608,
-                    t573
+                    t583,
+                    t617,
+                    t582
                         * math::mul_add(
                             (-0.5153308899715733),
-                            t542,
+                            t551,
                             math::mul_add(
                                 (-0.8488290238567471),
-                                t543,
-                                (-0.11799729700085579) * t544,
+                                t552,
+                                (-0.11799729700085579) * t553,
                             ),
                         ),
-                ) - t610 - (t610 + math::mul_add(t578, t382, t577 * t611))
+                ) - t619 - (t619 + math::mul_add(t587, t403, t586 * t620))
                     + (math::sub_mul(
-                        t588
+                        t597
                             * math::mul_add(
                                 (-0.5153308899715733),
-                                t494,
+                                t503,
                                 math::mul_add(
                                     (-0.8488290238567471),
-                                    t495,
-                                    (-0.11799729700085579) * t496,
+                                    t504,
+                                    (-0.11799729700085579) * t505,
                                 ),
                             ),
-                        t589,
-                        t613,
-                    ) - t615 - (t615 + math::mul_add(t593, t151, t592 * t616))
+                        t598,
+                        t622,
+                    ) - t624 - (t624 + math::mul_add(t602, t172, t601 * t625))
                         + (math::mul_add(
-                            t602,
-                            t618,
-                            t601
+                            t611,
+                            t627,
+                            t610
                                 * math::mul_add(
                                     (-0.5153308899715733),
-                                    t521,
+                                    t530,
                                     math::mul_add(
                                         (-0.8488290238567471),
-                                        t522,
-                                        (-0.11799729700085579) * t523,
+                                        t531,
+                                        (-0.11799729700085579) * t532,
                                     ),
                                 ),
-                        ) - t620 - (t620 + math::mul_add(t606, t275, t605 * t621))))),
+                        ) - t629 - (t629 + math::mul_add(t615, t296, t614 * t630))))),
         )
             + (math::mul_add(
-                math::mul_sub(t573, t459, t622) - math::add_mul(t622, t623, t578)
-                    + (math::mul_sub(t588, t407, t624) - math::add_mul(t624, t625, t593)
-                        + (math::mul_sub(t601, t437, t626)
-                            - math::add_mul(t626, t627, t606))),
+                math::mul_sub(t582, t468, t631) - math::add_mul(t631, t632, t587)
+                    + (math::mul_sub(t597, t419, t633) - math::add_mul(t633, t634, t602)
+                        + (math::mul_sub(t610, t446, t635)
+                            - math::add_mul(t635, t636, t615))),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t459, t608, t573 * t545) - t628
-                        - (t628 + math::mul_add(t578, t381, t623 * t611))
-                        + (math::sub_mul(t588 * t497, t407, t613) - t629
-                            - (t629 + math::mul_add(t593, t150, t625 * t616))
-                            + (math::mul_add(t437, t618, t601 * t524) - t630
-                                - (t630 + math::mul_add(t606, t274, t627 * t621))))),
+                    * (math::mul_add(t468, t617, t582 * t554) - t637
+                        - (t637 + math::mul_add(t587, t402, t632 * t620))
+                        + (math::sub_mul(t597 * t506, t419, t622) - t638
+                            - (t638 + math::mul_add(t602, t171, t634 * t625))
+                            + (math::mul_add(t446, t627, t610 * t533) - t639
+                                - (t639 + math::mul_add(t615, t295, t636 * t630))))),
             )
                 + (math::mul_add(
-                    math::mul_sub(t573, t467, t631) - math::add_mul(t631, t632, t578)
-                        + (math::mul_sub(t588, t475, t633)
-                            - math::add_mul(t633, t634, t593)
-                            + (math::mul_sub(t601, t472, t635)
-                                - math::add_mul(t635, t636, t606))),
+                    math::mul_sub(t582, t476, t640) - math::add_mul(t640, t641, t587)
+                        + (math::mul_sub(t597, t484, t642)
+                            - math::add_mul(t642, t643, t602)
+                            + (math::mul_sub(t610, t481, t644)
+                                - math::add_mul(t644, t645, t615))),
                     v_d[9],
                     phi_d[9]
-                        * (math::mul_add(t467, t608, t573 * t554) - t637
-                            - (t637 + math::mul_add(t578, t380, t632 * t611))
-                            + (math::sub_mul(t588 * t565, t475, t613) - t638
-                                - (t638 + math::mul_add(t593, t149, t634 * t616))
-                                + (math::mul_add(t472, t618, t601 * t561) - t639
-                                    - (t639 + math::mul_add(t606, t273, t636 * t621))))),
+                        * (math::mul_add(t476, t617, t582 * t563) - t646
+                            - (t646 + math::mul_add(t587, t401, t641 * t620))
+                            + (math::sub_mul(t597 * t574, t484, t622) - t647
+                                - (t647 + math::mul_add(t602, t170, t643 * t625))
+                                + (math::mul_add(t481, t627, t610 * t570) - t648
+                                    - (t648 + math::mul_add(t615, t294, t645 * t630))))),
                 )
                     + (math::mul_add(
-                        math::mul_sub(t648, t649, t651) - math::add_mul(t651, t652, t653)
+                        math::mul_sub(t651, t652, t654) - math::add_mul(t654, t655, t656)
                             + (math::mul_sub(t661, t662, t664)
                                 - math::add_mul(t664, t665, t666)
                                 + (math::mul_sub(t671, t672, t674)
@@ -5570,52 +5641,52 @@ pub fn kernel_directional(
                         v_d[8],
                         phi_d[8]
                             * (math::sub_mul(
-                                t648
+                                t651
                                     * math::mul_add(
                                         (-0.6103785958842798),
-                                        t542,
+                                        t551,
                                         math::mul_add(
                                             0.7810031365398049,
-                                            t543,
-                                            (-0.13218195943971464) * t544,
+                                            t552,
+                                            (-0.13218195943971464) * t553,
                                         ),
                                     ),
-                                t649,
+                                t652,
                                 t683,
-                            ) - t685 - (t685 + math::mul_add(t653, t379, t652 * t686))
+                            ) - t685 - (t685 + math::mul_add(t656, t400, t655 * t686))
                                 + (math::mul_add(
                                     t662,
                                     t692,
                                     t661
                                         * math::mul_add(
                                             (-0.6103785958842798),
-                                            t494,
+                                            t503,
                                             math::mul_add(
                                                 0.7810031365398049,
-                                                t495,
-                                                (-0.13218195943971464) * t496,
+                                                t504,
+                                                (-0.13218195943971464) * t505,
                                             ),
                                         ),
-                                ) - t694 - (t694 + math::mul_add(t666, t148, t665 * t695))
+                                ) - t694 - (t694 + math::mul_add(t666, t169, t665 * t695))
                                     + (math::mul_add(
                                         t672,
                                         t701,
                                         t671
                                             * math::mul_add(
                                                 (-0.6103785958842798),
-                                                t521,
+                                                t530,
                                                 math::mul_add(
                                                     0.7810031365398049,
-                                                    t522,
-                                                    (-0.13218195943971464) * t523,
+                                                    t531,
+                                                    (-0.13218195943971464) * t532,
                                                 ),
                                             ),
                                     ) - t703
-                                        - (t703 + math::mul_add(t676, t272, t675 * t704))))),
+                                        - (t703 + math::mul_add(t676, t293, t675 * t704))))),
                     )
                         + (math::mul_add(
-                            math::mul_sub(t648, t705, t706)
-                                - math::add_mul(t706, t707, t653)
+                            math::mul_sub(t651, t705, t706)
+                                - math::add_mul(t706, t707, t656)
                                 + (math::mul_sub(t661, t708, t709)
                                     - math::add_mul(t709, t710, t666)
                                     + (math::mul_sub(t671, t711, t712)
@@ -5623,52 +5694,52 @@ pub fn kernel_directional(
                             v_d[6],
                             phi_d[6]
                                 * (math::sub_mul(
-                                    t648
+                                    t651
                                         * math::mul_add(
                                             (-0.7864861001412772),
-                                            t542,
+                                            t551,
                                             math::mul_add(
                                                 (-0.6173968195084524),
-                                                t543,
-                                                (-0.016148732006341593) * t544,
+                                                t552,
+                                                (-0.016148732006341593) * t553,
                                             ),
                                         ),
                                     t705,
                                     t683,
-                                ) - t714 - (t714 + math::mul_add(t653, t377, t707 * t686))
+                                ) - t714 - (t714 + math::mul_add(t656, t398, t707 * t686))
                                     + (math::mul_add(
                                         t708,
                                         t692,
                                         t661
                                             * math::mul_add(
                                                 (-0.7864861001412772),
-                                                t494,
+                                                t503,
                                                 math::mul_add(
                                                     (-0.6173968195084524),
-                                                    t495,
-                                                    (-0.016148732006341593) * t496,
+                                                    t504,
+                                                    (-0.016148732006341593) * t505,
                                                 ),
                                             ),
-                                    ) - t715 - (t715 + math::mul_add(t666, t146, t710 * t695))
+                                    ) - t715 - (t715 + math::mul_add(t666, t167, t710 * t695))
                                         + (math::mul_add(
                                             t711,
                                             t701,
                                             t671
                                                 * math::mul_add(
                                                     (-0.7864861001412772),
-                                                    t521,
+                                                    t530,
                                                     math::mul_add(
                                                         (-0.6173968195084524),
-                                                        t522,
-                                                        (-0.016148732006341593) * t523,
+                                                        t531,
+                                                        (-0.016148732006341593) * t532,
                                                     ),
                                                 ),
                                         ) - t716
-                                            - (t716 + math::mul_add(t676, t270, t713 * t704))))),
+                                            - (t716 + math::mul_add(t676, t291, t713 * t704))))),
                         )
                             + math::mul_add(
-                                math::mul_sub(t648, t717, t718)
-                                    - math::add_mul(t718, t719, t653)
+                                math::mul_sub(t651, t717, t718)
+                                    - math::add_mul(t718, t719, t656)
                                     + (math::mul_sub(t661, t720, t721)
                                         - math::add_mul(t721, t722, t666)
                                         + (math::mul_sub(t671, t723, t724)
@@ -5676,54 +5747,54 @@ pub fn kernel_directional(
                                 v_d[7],
                                 phi_d[7]
                                     * (math::sub_mul(
-                                        t648
+                                        t651
                                             * math::mul_add(
                                                 (-0.09422093170256858),
-                                                t542,
+                                                t551,
                                                 math::mul_add(
                                                     0.0941024334214313,
-                                                    t543,
-                                                    0.9910939148502856 * t544,
+                                                    t552,
+                                                    0.9910939148502856 * t553,
                                                 ),
                                             ),
                                         t717,
                                         t683,
-                                    ) - t726 - (t726 + math::mul_add(t653, t378, t719 * t686))
+                                    ) - t726 - (t726 + math::mul_add(t656, t399, t719 * t686))
                                         + (math::mul_add(
                                             t720,
                                             t692,
                                             t661
                                                 * math::mul_add(
                                                     (-0.09422093170256858),
-                                                    t494,
+                                                    t503,
                                                     math::mul_add(
                                                         0.0941024334214313,
-                                                        t495,
-                                                        0.9910939148502856 * t496,
+                                                        t504,
+                                                        0.9910939148502856 * t505,
                                                     ),
                                                 ),
-                                        ) - t727 - (t727 + math::mul_add(t666, t147, t722 * t695))
+                                        ) - t727 - (t727 + math::mul_add(t666, t168, t722 * t695))
                                             + (math::mul_add(
                                                 t723,
                                                 t701,
                                                 t671
                                                     * math::mul_add(
                                                         (-0.09422093170256858),
-                                                        t521,
+                                                        t530,
                                                         math::mul_add(
                                                             0.0941024334214313,
-                                                            t522,
-                                                            0.9910939148502856 * t523,
+                                                            t531,
+                                                            0.9910939148502856 * t532,
                                                         ),
                                                     ),
                                             ) - t728
-                                                - (t728 + math::mul_add(t676, t271, t725 * t704))))),
+                                                - (t728 + math::mul_add(t676, t292, t725 * t704))))),
                             )))))));
     djd[84] = t729;
-    let t730 = math::sub_mul(t22 * t53, t1, t55);
-    let t731 = math::sub_mul(t6 * t65, t7, t730);
-    let t732 = math::mul_add(t6, t730, t7 * t65);
-    let t733 = math::mul_add(t22, t61, t2 * t55);
+    let t730 = math::sub_mul(t43 * t74, t11, t76);
+    let t731 = math::sub_mul(t9 * t86, t10, t730);
+    let t732 = math::mul_add(t9, t730, t10 * t86);
+    let t733 = math::mul_add(t43, t82, t12 * t76);
     let t734 = math::sub_mul(
         math::mul_add(chart[2], t731, chart[5] * t732),
         chart[8],
@@ -5744,10 +5815,10 @@ pub fn kernel_directional(
         t734,
         math::mul_add(0.03718740572838938, t735, (-0.9856853749802206) * t736),
     );
-    let t738 = math::mul_add(t153, t53, t1 * t194);
-    let t739 = math::mul_add(t7, t738, t6 * t192);
-    let t740 = math::sub_mul(t7 * t192, t6, t738);
-    let t741 = math::sub_mul(t2 * t194, t153, t61);
+    let t738 = math::mul_add(t174, t74, t11 * t215);
+    let t739 = math::mul_add(t10, t738, t9 * t213);
+    let t740 = math::sub_mul(t10 * t213, t9, t738);
+    let t741 = math::sub_mul(t12 * t215, t174, t82);
     let t742 = math::sub_mul(
         math::mul_add(chart[2], t739, chart[5] * t740),
         chart[8],
@@ -5768,10 +5839,10 @@ pub fn kernel_directional(
         t742,
         math::mul_add(0.03718740572838938, t743, (-0.9856853749802206) * t744),
     );
-    let t746 = math::mul_add(t276, t61, t2 * t312);
-    let t747 = math::sub_mul(t276 * t53, t1, t312);
-    let t748 = math::sub_mul(t7 * t747, t6, t307);
-    let t749 = math::mul_add(t6, t747, t7 * t307);
+    let t746 = math::mul_add(t297, t82, t12 * t333);
+    let t747 = math::sub_mul(t297 * t74, t11, t333);
+    let t748 = math::sub_mul(t10 * t747, t9, t328);
+    let t749 = math::mul_add(t9, t747, t10 * t328);
     let t750 = math::mul_add(
         chart[8],
         t746,
@@ -5807,10 +5878,10 @@ pub fn kernel_directional(
         t734,
         math::mul_add(0.5273579288430147, t735, (-0.1204200126664752) * t736),
     );
-    let t757 = math::sub_mul(t53 * t19, t22, t56) - math::mul_add(t55, t13, t1 * t58);
-    let t758 = math::sub_mul(t65 * t9, t6, t66) - math::sub_mul(t7 * t757, t730, t14);
-    let t759 = math::mul_add(t730, t9, t6 * t757) - math::mul_add(t65, t14, t7 * t66);
-    let t760 = math::mul_add(t61, t19, t22 * t60) + math::sub_mul(t2 * t58, t55, t23);
+    let t757 = math::sub_mul(t74 * t40, t43, t77) - math::mul_add(t76, t34, t11 * t79);
+    let t758 = math::sub_mul(t86 * t30, t9, t87) - math::sub_mul(t10 * t757, t730, t35);
+    let t759 = math::mul_add(t730, t30, t9 * t757) - math::mul_add(t86, t35, t10 * t87);
+    let t760 = math::mul_add(t82, t40, t43 * t81) + math::sub_mul(t12 * t79, t76, t44);
     let t761 = math::sub_mul(
         math::mul_add(chart[2], t758, chart[5] * t759),
         chart[8],
@@ -5831,12 +5902,14 @@ pub fn kernel_directional(
         t761,
         math::mul_add(0.03718740572838938, t762, (-0.9856853749802206) * t763),
     );
-    let t765 = math::sub_mul(t53 * t155, t153, t56)
-        + math::mul_add(t194, t13, t1 * t195);
-    let t766 = math::sub_mul(t7 * t765, t738, t14) + math::mul_add(t192, t9, t6 * t191);
-    let t767 = math::sub_mul(t7 * t191, t192, t14) - math::mul_add(t738, t9, t6 * t765);
-    let t768 = math::sub_mul(t2 * t195, t194, t23)
-        - math::mul_add(t61, t155, t153 * t60);
+    let t765 = math::sub_mul(t74 * t176, t174, t77)
+        + math::mul_add(t215, t34, t11 * t216);
+    let t766 = math::sub_mul(t10 * t765, t738, t35)
+        + math::mul_add(t213, t30, t9 * t212);
+    let t767 = math::sub_mul(t10 * t212, t213, t35)
+        - math::mul_add(t738, t30, t9 * t765);
+    let t768 = math::sub_mul(t12 * t216, t215, t44)
+        - math::mul_add(t82, t176, t174 * t81);
     let t769 = math::sub_mul(
         math::mul_add(chart[2], t766, chart[5] * t767),
         chart[8],
@@ -5857,12 +5930,14 @@ pub fn kernel_directional(
         t769,
         math::mul_add(0.03718740572838938, t770, (-0.9856853749802206) * t771),
     );
-    let t773 = math::mul_add(t61, t277, t276 * t60)
-        + math::sub_mul(t2 * t311, t312, t23);
-    let t774 = math::sub_mul(t53 * t277, t276, t56)
-        - math::mul_add(t312, t13, t1 * t311);
-    let t775 = math::sub_mul(t7 * t774, t747, t14) - math::mul_add(t307, t9, t6 * t309);
-    let t776 = math::mul_add(t747, t9, t6 * t774) + math::sub_mul(t7 * t309, t307, t14);
+    let t773 = math::mul_add(t82, t298, t297 * t81)
+        + math::sub_mul(t12 * t332, t333, t44);
+    let t774 = math::sub_mul(t74 * t298, t297, t77)
+        - math::mul_add(t333, t34, t11 * t332);
+    let t775 = math::sub_mul(t10 * t774, t747, t35)
+        - math::mul_add(t328, t30, t9 * t330);
+    let t776 = math::mul_add(t747, t30, t9 * t774)
+        + math::sub_mul(t10 * t330, t328, t35);
     let t777 = math::mul_add(
         chart[8],
         t773,
@@ -5905,8 +5980,8 @@ pub fn kernel_directional(
     );
     let t785 = math::mul_add(
         (-1.496147294281485),
-        t325,
-        math::mul_add(11.228400264050178, t326, (-3.854209468863141) * t327),
+        t346,
+        math::mul_add(11.228400264050178, t347, (-3.854209468863141) * t348),
     );
     let t786 = math::mul_add(
         (-1.496147294281485),
@@ -5920,8 +5995,8 @@ pub fn kernel_directional(
     );
     let t788 = math::mul_add(
         (-1.496147294281485),
-        t79,
-        math::mul_add(11.228400264050178, t80, (-3.854209468863141) * t81),
+        t100,
+        math::mul_add(11.228400264050178, t101, (-3.854209468863141) * t102),
     );
     let t789 = math::mul_add(
         (-1.496147294281485),
@@ -5935,8 +6010,8 @@ pub fn kernel_directional(
     );
     let t791 = math::mul_add(
         (-1.496147294281485),
-        t207,
-        math::mul_add(11.228400264050178, t208, (-3.854209468863141) * t209),
+        t228,
+        math::mul_add(11.228400264050178, t229, (-3.854209468863141) * t230),
     );
     let t792 = math::mul_add(
         (-1.496147294281485),
@@ -5945,8 +6020,8 @@ pub fn kernel_directional(
     );
     let t793 = math::mul_add(
         (-1.496147294281485),
-        t317,
-        math::mul_add(11.228400264050178, t318, (-3.854209468863141) * t319),
+        t338,
+        math::mul_add(11.228400264050178, t339, (-3.854209468863141) * t340),
     );
     let t794 = math::mul_add(
         (-1.496147294281485),
@@ -5955,8 +6030,8 @@ pub fn kernel_directional(
     );
     let t795 = math::mul_add(
         (-1.496147294281485),
-        t72,
-        math::mul_add(11.228400264050178, t73, (-3.854209468863141) * t74),
+        t93,
+        math::mul_add(11.228400264050178, t94, (-3.854209468863141) * t95),
     );
     let t796 = math::mul_add(
         (-1.496147294281485),
@@ -5965,8 +6040,8 @@ pub fn kernel_directional(
     );
     let t797 = math::mul_add(
         (-1.496147294281485),
-        t200,
-        math::mul_add(11.228400264050178, t201, (-3.854209468863141) * t202),
+        t221,
+        math::mul_add(11.228400264050178, t222, (-3.854209468863141) * t223),
     );
     let t798 = math::mul_add(
         (-1.496147294281485),
@@ -5980,8 +6055,8 @@ pub fn kernel_directional(
     );
     let t800 = math::mul_add(
         (-0.8335859045716063),
-        t325,
-        math::mul_add((-12.548509402143718), t326, 5.14143071558808 * t327),
+        t346,
+        math::mul_add((-12.548509402143718), t347, 5.14143071558808 * t348),
     );
     let t801 = math::mul_add(
         (-0.8335859045716063),
@@ -5995,8 +6070,8 @@ pub fn kernel_directional(
     );
     let t803 = math::mul_add(
         (-0.8335859045716063),
-        t79,
-        math::mul_add((-12.548509402143718), t80, 5.14143071558808 * t81),
+        t100,
+        math::mul_add((-12.548509402143718), t101, 5.14143071558808 * t102),
     );
     let t804 = math::mul_add(
         (-0.8335859045716063),
@@ -6010,8 +6085,8 @@ pub fn kernel_directional(
     );
     let t806 = math::mul_add(
         (-0.8335859045716063),
-        t207,
-        math::mul_add((-12.548509402143718), t208, 5.14143071558808 * t209),
+        t228,
+        math::mul_add((-12.548509402143718), t229, 5.14143071558808 * t230),
     );
     let t807 = math::mul_add(
         (-0.8335859045716063),
@@ -6020,8 +6095,8 @@ pub fn kernel_directional(
     );
     let t808 = math::mul_add(
         (-0.8335859045716063),
-        t317,
-        math::mul_add((-12.548509402143718), t318, 5.14143071558808 * t319),
+        t338,
+        math::mul_add((-12.548509402143718), t339, 5.14143071558808 * t340),
     );
     let t809 = math::mul_add(
         (-0.8335859045716063),
@@ -6030,8 +6105,8 @@ pub fn kernel_directional(
     );
     let t810 = math::mul_add(
         (-0.8335859045716063),
-        t72,
-        math::mul_add((-12.548509402143718), t73, 5.14143071558808 * t74),
+        t93,
+        math::mul_add((-12.548509402143718), t94, 5.14143071558808 * t95),
     );
     let t811 = math::mul_add(
         (-0.8335859045716063),
@@ -6040,8 +6115,8 @@ pub fn kernel_directional(
     );
     let t812 = math::mul_add(
         (-0.8335859045716063),
-        t200,
-        math::mul_add((-12.548509402143718), t201, 5.14143071558808 * t202),
+        t221,
+        math::mul_add((-12.548509402143718), t222, 5.14143071558808 * t223),
     );
     let t813 = math::mul_add(
         (-0.8335859045716063),
@@ -6080,31 +6155,31 @@ pub fn kernel_directional(
     );
     let t820 = -(math::mul_add(
         0.5
-            * (math::sub_mul(math::sub_mul(t400 * t737, t428, t745), t450, t753)
-                - math::mul_add(t466, t754, math::sub_mul(t471 * t755, t474, t756))),
+            * (math::sub_mul(math::sub_mul(t412 * t737, t437, t745), t459, t753)
+                - math::mul_add(t475, t754, math::sub_mul(t480 * t755, t483, t756))),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t737, t491, t400 * t764)
-                    - math::mul_add(t745, t518, t428 * t772)
-                    - math::mul_add(t753, t539, t450 * t780)
-                    - (math::mul_add(t754, t553, t466 * t781)
-                        + (math::mul_add(t755, t560, t471 * t782)
-                            - math::mul_add(t756, t564, t474 * t783))))),
+                * (math::mul_add(t737, t500, t412 * t764)
+                    - math::mul_add(t745, t527, t437 * t772)
+                    - math::mul_add(t753, t548, t459 * t780)
+                    - (math::mul_add(t754, t562, t475 * t781)
+                        + (math::mul_add(t755, t569, t480 * t782)
+                            - math::mul_add(t756, t573, t483 * t783))))),
     )
         + (math::mul_add(
-            math::sub_mul(t573 * t784, t785, t295)
-                - math::mul_add(t575, t328, t577 * t786)
-                + (math::sub_mul(t588 * t787, t788, t41)
-                    - math::mul_add(t590, t82, t592 * t789)
-                    + (math::sub_mul(t601 * t790, t791, t173)
-                        - math::mul_add(t603, t210, t605 * t792))),
+            math::sub_mul(t582 * t784, t785, t316)
+                - math::mul_add(t584, t349, t586 * t786)
+                + (math::sub_mul(t597 * t787, t788, t62)
+                    - math::mul_add(t599, t103, t601 * t789)
+                    + (math::sub_mul(t610 * t790, t791, t194)
+                        - math::mul_add(t612, t231, t614 * t792))),
             v_d[11],
             phi_d[11]
                 * (math::mul_add(
                     t784,
-                    t608,
-                    t573
+                    t617,
+                    t582
                         * math::mul_add(
                             (-0.5153308899715733),
                             t777,
@@ -6114,11 +6189,11 @@ pub fn kernel_directional(
                                 (-0.11799729700085579) * t779,
                             ),
                         ),
-                ) - math::mul_add(t295, t793, t785 * t288)
-                    - (math::mul_add(t328, t609, t575 * t320)
-                        + math::mul_add(t786, t382, t577 * t794))
+                ) - math::mul_add(t316, t793, t785 * t309)
+                    - (math::mul_add(t349, t618, t584 * t341)
+                        + math::mul_add(t786, t403, t586 * t794))
                     + (math::sub_mul(
-                        t588
+                        t597
                             * math::mul_add(
                                 (-0.5153308899715733),
                                 t761,
@@ -6129,14 +6204,14 @@ pub fn kernel_directional(
                                 ),
                             ),
                         t787,
-                        t613,
-                    ) - math::mul_add(t41, t795, t788 * t34)
-                        - (math::mul_add(t82, t614, t590 * t75)
-                            + math::mul_add(t789, t151, t592 * t796))
+                        t622,
+                    ) - math::mul_add(t62, t795, t788 * t55)
+                        - (math::mul_add(t103, t623, t599 * t96)
+                            + math::mul_add(t789, t172, t601 * t796))
                         + (math::mul_add(
                             t790,
-                            t618,
-                            t601
+                            t627,
+                            t610
                                 * math::mul_add(
                                     (-0.5153308899715733),
                                     t769,
@@ -6146,65 +6221,65 @@ pub fn kernel_directional(
                                         (-0.11799729700085579) * t771,
                                     ),
                                 ),
-                        ) - math::mul_add(t173, t797, t791 * t166)
-                            - (math::mul_add(t210, t619, t603 * t203)
-                                + math::mul_add(t792, t275, t605 * t798))))),
+                        ) - math::mul_add(t194, t797, t791 * t187)
+                            - (math::mul_add(t231, t628, t612 * t224)
+                                + math::mul_add(t792, t296, t614 * t798))))),
         )
             + (math::mul_add(
-                math::sub_mul(t573 * t753, t785, t297)
-                    - math::mul_add(t575, t330, t623 * t786)
-                    + (math::sub_mul(t588 * t737, t788, t43)
-                        - math::mul_add(t590, t84, t625 * t789)
-                        + (math::sub_mul(t601 * t745, t791, t175)
-                            - math::mul_add(t603, t212, t627 * t792))),
+                math::sub_mul(t582 * t753, t785, t318)
+                    - math::mul_add(t584, t351, t632 * t786)
+                    + (math::sub_mul(t597 * t737, t788, t64)
+                        - math::mul_add(t599, t105, t634 * t789)
+                        + (math::sub_mul(t610 * t745, t791, t196)
+                            - math::mul_add(t612, t233, t636 * t792))),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t753, t608, t573 * t780)
-                        - math::mul_add(t297, t793, t785 * t296)
-                        - (math::mul_add(t330, t609, t575 * t329)
-                            + math::mul_add(t786, t381, t623 * t794))
-                        + (math::sub_mul(t588 * t764, t737, t613)
-                            - math::mul_add(t43, t795, t788 * t42)
-                            - (math::mul_add(t84, t614, t590 * t83)
-                                + math::mul_add(t789, t150, t625 * t796))
-                            + (math::mul_add(t745, t618, t601 * t772)
-                                - math::mul_add(t175, t797, t791 * t174)
-                                - (math::mul_add(t212, t619, t603 * t211)
-                                    + math::mul_add(t792, t274, t627 * t798))))),
+                    * (math::mul_add(t753, t617, t582 * t780)
+                        - math::mul_add(t318, t793, t785 * t317)
+                        - (math::mul_add(t351, t618, t584 * t350)
+                            + math::mul_add(t786, t402, t632 * t794))
+                        + (math::sub_mul(t597 * t764, t737, t622)
+                            - math::mul_add(t64, t795, t788 * t63)
+                            - (math::mul_add(t105, t623, t599 * t104)
+                                + math::mul_add(t789, t171, t634 * t796))
+                            + (math::mul_add(t745, t627, t610 * t772)
+                                - math::mul_add(t196, t797, t791 * t195)
+                                - (math::mul_add(t233, t628, t612 * t232)
+                                    + math::mul_add(t792, t295, t636 * t798))))),
             )
                 + (math::mul_add(
-                    math::sub_mul(t573 * t754, t299, t785)
-                        - math::mul_add(t575, t332, t632 * t786)
-                        + (math::sub_mul(t588 * t756, t45, t788)
-                            - math::mul_add(t590, t86, t634 * t789)
-                            + (math::sub_mul(t601 * t755, t177, t791)
-                                - math::mul_add(t603, t214, t636 * t792))),
+                    math::sub_mul(t582 * t754, t320, t785)
+                        - math::mul_add(t584, t353, t641 * t786)
+                        + (math::sub_mul(t597 * t756, t66, t788)
+                            - math::mul_add(t599, t107, t643 * t789)
+                            + (math::sub_mul(t610 * t755, t198, t791)
+                                - math::mul_add(t612, t235, t645 * t792))),
                     v_d[9],
                     phi_d[9]
-                        * (math::mul_add(t754, t608, t573 * t781)
-                            - math::mul_add(t785, t298, t299 * t793)
-                            - (math::mul_add(t332, t609, t575 * t331)
-                                + math::mul_add(t786, t380, t632 * t794))
-                            + (math::sub_mul(t588 * t783, t756, t613)
-                                - math::mul_add(t788, t44, t45 * t795)
-                                - (math::mul_add(t86, t614, t590 * t85)
-                                    + math::mul_add(t789, t149, t634 * t796))
-                                + (math::mul_add(t755, t618, t601 * t782)
-                                    - math::mul_add(t791, t176, t177 * t797)
-                                    - (math::mul_add(t214, t619, t603 * t213)
-                                        + math::mul_add(t792, t273, t636 * t798))))),
+                        * (math::mul_add(t754, t617, t582 * t781)
+                            - math::mul_add(t785, t319, t320 * t793)
+                            - (math::mul_add(t353, t618, t584 * t352)
+                                + math::mul_add(t786, t401, t641 * t794))
+                            + (math::sub_mul(t597 * t783, t756, t622)
+                                - math::mul_add(t788, t65, t66 * t795)
+                                - (math::mul_add(t107, t623, t599 * t106)
+                                    + math::mul_add(t789, t170, t643 * t796))
+                                + (math::mul_add(t755, t627, t610 * t782)
+                                    - math::mul_add(t791, t197, t198 * t797)
+                                    - (math::mul_add(t235, t628, t612 * t234)
+                                        + math::mul_add(t792, t294, t645 * t798))))),
                 )
                     + (math::mul_add(
-                        math::sub_mul(t648 * t799, t800, t301)
-                            - math::mul_add(t650, t334, t652 * t801)
-                            + (math::sub_mul(t661 * t802, t803, t47)
-                                - math::mul_add(t663, t88, t665 * t804)
-                                + (math::sub_mul(t671 * t805, t806, t179)
-                                    - math::mul_add(t673, t216, t675 * t807))),
+                        math::sub_mul(t651 * t799, t800, t322)
+                            - math::mul_add(t653, t355, t655 * t801)
+                            + (math::sub_mul(t661 * t802, t803, t68)
+                                - math::mul_add(t663, t109, t665 * t804)
+                                + (math::sub_mul(t671 * t805, t806, t200)
+                                    - math::mul_add(t673, t237, t675 * t807))),
                         v_d[8],
                         phi_d[8]
                             * (math::sub_mul(
-                                t648
+                                t651
                                     * math::mul_add(
                                         (-0.6103785958842798),
                                         t777,
@@ -6216,9 +6291,9 @@ pub fn kernel_directional(
                                     ),
                                 t799,
                                 t683,
-                            ) - math::mul_add(t301, t808, t800 * t300)
-                                - (math::mul_add(t334, t684, t650 * t333)
-                                    + math::mul_add(t801, t379, t652 * t809))
+                            ) - math::mul_add(t322, t808, t800 * t321)
+                                - (math::mul_add(t355, t684, t653 * t354)
+                                    + math::mul_add(t801, t400, t655 * t809))
                                 + (math::mul_add(
                                     t802,
                                     t692,
@@ -6232,9 +6307,9 @@ pub fn kernel_directional(
                                                 (-0.13218195943971464) * t763,
                                             ),
                                         ),
-                                ) - math::mul_add(t47, t810, t803 * t46)
-                                    - (math::mul_add(t88, t693, t663 * t87)
-                                        + math::mul_add(t804, t148, t665 * t811))
+                                ) - math::mul_add(t68, t810, t803 * t67)
+                                    - (math::mul_add(t109, t693, t663 * t108)
+                                        + math::mul_add(t804, t169, t665 * t811))
                                     + (math::mul_add(
                                         t805,
                                         t701,
@@ -6248,21 +6323,21 @@ pub fn kernel_directional(
                                                     (-0.13218195943971464) * t771,
                                                 ),
                                             ),
-                                    ) - math::mul_add(t179, t812, t806 * t178)
-                                        - (math::mul_add(t216, t702, t673 * t215)
-                                            + math::mul_add(t807, t272, t675 * t813))))),
+                                    ) - math::mul_add(t200, t812, t806 * t199)
+                                        - (math::mul_add(t237, t702, t673 * t236)
+                                            + math::mul_add(t807, t293, t675 * t813))))),
                     )
                         + (math::mul_add(
-                            math::sub_mul(t648 * t814, t303, t800)
-                                - math::mul_add(t650, t336, t707 * t801)
-                                + (math::sub_mul(t661 * t815, t49, t803)
-                                    - math::mul_add(t663, t90, t710 * t804)
-                                    + (math::sub_mul(t671 * t816, t181, t806)
-                                        - math::mul_add(t673, t218, t713 * t807))),
+                            math::sub_mul(t651 * t814, t324, t800)
+                                - math::mul_add(t653, t357, t707 * t801)
+                                + (math::sub_mul(t661 * t815, t70, t803)
+                                    - math::mul_add(t663, t111, t710 * t804)
+                                    + (math::sub_mul(t671 * t816, t202, t806)
+                                        - math::mul_add(t673, t239, t713 * t807))),
                             v_d[6],
                             phi_d[6]
                                 * (math::sub_mul(
-                                    t648
+                                    t651
                                         * math::mul_add(
                                             (-0.7864861001412772),
                                             t777,
@@ -6274,9 +6349,9 @@ pub fn kernel_directional(
                                         ),
                                     t814,
                                     t683,
-                                ) - math::mul_add(t800, t302, t303 * t808)
-                                    - (math::mul_add(t336, t684, t650 * t335)
-                                        + math::mul_add(t801, t377, t707 * t809))
+                                ) - math::mul_add(t800, t323, t324 * t808)
+                                    - (math::mul_add(t357, t684, t653 * t356)
+                                        + math::mul_add(t801, t398, t707 * t809))
                                     + (math::mul_add(
                                         t815,
                                         t692,
@@ -6290,9 +6365,9 @@ pub fn kernel_directional(
                                                     (-0.016148732006341593) * t763,
                                                 ),
                                             ),
-                                    ) - math::mul_add(t803, t48, t49 * t810)
-                                        - (math::mul_add(t90, t693, t663 * t89)
-                                            + math::mul_add(t804, t146, t710 * t811))
+                                    ) - math::mul_add(t803, t69, t70 * t810)
+                                        - (math::mul_add(t111, t693, t663 * t110)
+                                            + math::mul_add(t804, t167, t710 * t811))
                                         + (math::mul_add(
                                             t816,
                                             t701,
@@ -6306,21 +6381,21 @@ pub fn kernel_directional(
                                                         (-0.016148732006341593) * t771,
                                                     ),
                                                 ),
-                                        ) - math::mul_add(t806, t180, t181 * t812)
-                                            - (math::mul_add(t218, t702, t673 * t217)
-                                                + math::mul_add(t807, t270, t713 * t813))))),
+                                        ) - math::mul_add(t806, t201, t202 * t812)
+                                            - (math::mul_add(t239, t702, t673 * t238)
+                                                + math::mul_add(t807, t291, t713 * t813))))),
                         )
                             + math::mul_add(
-                                math::sub_mul(t648 * t817, t800, t305)
-                                    - math::mul_add(t650, t338, t719 * t801)
-                                    + (math::sub_mul(t661 * t818, t803, t51)
-                                        - math::mul_add(t663, t92, t722 * t804)
-                                        + (math::sub_mul(t671 * t819, t806, t183)
-                                            - math::mul_add(t673, t220, t725 * t807))),
+                                math::sub_mul(t651 * t817, t800, t326)
+                                    - math::mul_add(t653, t359, t719 * t801)
+                                    + (math::sub_mul(t661 * t818, t803, t72)
+                                        - math::mul_add(t663, t113, t722 * t804)
+                                        + (math::sub_mul(t671 * t819, t806, t204)
+                                            - math::mul_add(t673, t241, t725 * t807))),
                                 v_d[7],
                                 phi_d[7]
                                     * (math::sub_mul(
-                                        t648
+                                        t651
                                             * math::mul_add(
                                                 (-0.09422093170256858),
                                                 t777,
@@ -6332,9 +6407,9 @@ pub fn kernel_directional(
                                             ),
                                         t817,
                                         t683,
-                                    ) - math::mul_add(t305, t808, t800 * t304)
-                                        - (math::mul_add(t338, t684, t650 * t337)
-                                            + math::mul_add(t801, t378, t719 * t809))
+                                    ) - math::mul_add(t326, t808, t800 * t325)
+                                        - (math::mul_add(t359, t684, t653 * t358)
+                                            + math::mul_add(t801, t399, t719 * t809))
                                         + (math::mul_add(
                                             t818,
                                             t692,
@@ -6348,9 +6423,9 @@ pub fn kernel_directional(
                                                         0.9910939148502856 * t763,
                                                     ),
                                                 ),
-                                        ) - math::mul_add(t51, t810, t803 * t50)
-                                            - (math::mul_add(t92, t693, t663 * t91)
-                                                + math::mul_add(t804, t147, t722 * t811))
+                                        ) - math::mul_add(t72, t810, t803 * t71)
+                                            - (math::mul_add(t113, t693, t663 * t112)
+                                                + math::mul_add(t804, t168, t722 * t811))
                                             + (math::mul_add(
                                                 t819,
                                                 t701,
@@ -6364,15 +6439,17 @@ pub fn kernel_directional(
                                                             0.9910939148502856 * t771,
                                                         ),
                                                     ),
-                                            ) - math::mul_add(t183, t812, t806 * t182)
-                                                - (math::mul_add(t220, t702, t673 * t219)
-                                                    + math::mul_add(t807, t271, t725 * t813))))),
+                                            ) - math::mul_add(t204, t812, t806 * t203)
+                                                - (math::mul_add(t241, t702, t673 * t240)
+                                                    + math::mul_add(t807, t292, t725 * t813))))),
                             )))))));
     djd[111] = t820;
-    let t821 = t2 * t107;
-    let t822 = t1 * t107;
-    let t823 = math::mul_add(t25, t94, t6 * t101) - math::sub_mul(t7 * t822, t28, t96);
-    let t824 = math::mul_add(t28, t94, t6 * t822) + math::sub_mul(t7 * t101, t25, t96);
+    let t821 = t12 * t128;
+    let t822 = t11 * t128;
+    let t823 = math::mul_add(t46, t115, t9 * t122)
+        - math::sub_mul(t10 * t822, t49, t117);
+    let t824 = math::mul_add(t49, t115, t9 * t822)
+        + math::sub_mul(t10 * t122, t46, t117);
     let t825 = math::mul_add(
         chart[8],
         t821,
@@ -6393,10 +6470,12 @@ pub fn kernel_directional(
         t825,
         math::mul_add(0.03718740572838938, t826, (-0.9856853749802206) * t827),
     );
-    let t829 = t1 * t229;
-    let t830 = math::sub_mul(t7 * t829, t157, t96) + math::mul_add(t158, t94, t6 * t227);
-    let t831 = math::sub_mul(t7 * t227, t158, t96) - math::mul_add(t157, t94, t6 * t829);
-    let t832 = t2 * t229;
+    let t829 = t11 * t250;
+    let t830 = math::sub_mul(t10 * t829, t178, t117)
+        + math::mul_add(t179, t115, t9 * t248);
+    let t831 = math::sub_mul(t10 * t248, t179, t117)
+        - math::mul_add(t178, t115, t9 * t829);
+    let t832 = t12 * t250;
     let t833 = math::sub_mul(
         math::mul_add(chart[2], t830, chart[5] * t831),
         chart[8],
@@ -6417,8 +6496,8 @@ pub fn kernel_directional(
         t833,
         math::mul_add(0.03718740572838938, t834, (-0.9856853749802206) * t835),
     );
-    let t837 = math::sub_mul(t280 * t94, t279, t96);
-    let t838 = math::mul_add(t279, t94, t280 * t96);
+    let t837 = math::sub_mul(t301 * t115, t300, t117);
+    let t838 = math::mul_add(t300, t115, t301 * t117);
     let t839 = math::sub_mul(chart[2] * t837, chart[5], t838);
     let t840 = math::sub_mul(chart[0] * t837, chart[3], t838);
     let t841 = math::sub_mul(chart[1] * t837, chart[4], t838);
@@ -6442,12 +6521,12 @@ pub fn kernel_directional(
         t825,
         math::mul_add(0.5273579288430147, t826, (-0.1204200126664752) * t827),
     );
-    let t846 = math::sub_mul(t2 * t108, t107, t23);
-    let t847 = math::mul_add(t107, t13, t1 * t108);
-    let t848 = math::sub_mul(t94 * t26, t25, t95) + math::mul_add(t101, t9, t6 * t100)
-        - (math::sub_mul(t7 * t847, t822, t14) - math::mul_add(t96, t27, t28 * t97));
-    let t849 = math::sub_mul(t94 * t27, t28, t95) + math::mul_add(t822, t9, t6 * t847)
-        + (math::sub_mul(t7 * t100, t101, t14) - math::mul_add(t96, t26, t25 * t97));
+    let t846 = math::sub_mul(t12 * t129, t128, t44);
+    let t847 = math::mul_add(t128, t34, t11 * t129);
+    let t848 = math::sub_mul(t115 * t47, t46, t116) + math::mul_add(t122, t30, t9 * t121)
+        - (math::sub_mul(t10 * t847, t822, t35) - math::mul_add(t117, t48, t49 * t118));
+    let t849 = math::sub_mul(t115 * t48, t49, t116) + math::mul_add(t822, t30, t9 * t847)
+        + (math::sub_mul(t10 * t121, t122, t35) - math::mul_add(t117, t47, t46 * t118));
     let t850 = math::mul_add(
         chart[8],
         t846,
@@ -6468,12 +6547,14 @@ pub fn kernel_directional(
         t850,
         math::mul_add(0.03718740572838938, t851, (-0.9856853749802206) * t852),
     );
-    let t854 = math::mul_add(t229, t13, t1 * t230);
-    let t855 = math::sub_mul(t7 * t854, t829, t14) - math::mul_add(t96, t156, t157 * t97)
-        + (math::sub_mul(t94 * t159, t158, t95) + math::mul_add(t227, t9, t6 * t226));
-    let t856 = math::sub_mul(t7 * t226, t227, t14) - math::mul_add(t96, t159, t158 * t97)
-        - (math::sub_mul(t94 * t156, t157, t95) + math::mul_add(t829, t9, t6 * t854));
-    let t857 = math::sub_mul(t2 * t230, t229, t23);
+    let t854 = math::mul_add(t250, t34, t11 * t251);
+    let t855 = math::sub_mul(t10 * t854, t829, t35)
+        - math::mul_add(t117, t177, t178 * t118)
+        + (math::sub_mul(t115 * t180, t179, t116) + math::mul_add(t248, t30, t9 * t247));
+    let t856 = math::sub_mul(t10 * t247, t248, t35)
+        - math::mul_add(t117, t180, t179 * t118)
+        - (math::sub_mul(t115 * t177, t178, t116) + math::mul_add(t829, t30, t9 * t854));
+    let t857 = math::sub_mul(t12 * t251, t250, t44);
     let t858 = math::sub_mul(
         math::mul_add(chart[2], t855, chart[5] * t856),
         chart[8],
@@ -6494,10 +6575,10 @@ pub fn kernel_directional(
         t858,
         math::mul_add(0.03718740572838938, t859, (-0.9856853749802206) * t860),
     );
-    let t862 = math::mul_add(t96, t278, t279 * t97)
-        + math::mul_add(t94, t281, t280 * t95);
-    let t863 = math::sub_mul(t94 * t278, t279, t95)
-        + math::sub_mul(t280 * t97, t96, t281);
+    let t862 = math::mul_add(t117, t299, t300 * t118)
+        + math::mul_add(t115, t302, t301 * t116);
+    let t863 = math::sub_mul(t115 * t299, t300, t116)
+        + math::sub_mul(t301 * t118, t117, t302);
     let t864 = math::mul_add(chart[2], t862, chart[5] * t863);
     let t865 = math::mul_add(chart[0], t862, chart[3] * t863);
     let t866 = math::mul_add(chart[1], t862, chart[4] * t863);
@@ -6528,8 +6609,8 @@ pub fn kernel_directional(
     );
     let t872 = math::mul_add(
         (-1.496147294281485),
-        t352,
-        math::mul_add(11.228400264050178, t353, (-3.854209468863141) * t354),
+        t373,
+        math::mul_add(11.228400264050178, t374, (-3.854209468863141) * t375),
     );
     let t873 = math::mul_add(
         (-1.496147294281485),
@@ -6543,8 +6624,8 @@ pub fn kernel_directional(
     );
     let t875 = math::mul_add(
         (-1.496147294281485),
-        t124,
-        math::mul_add(11.228400264050178, t125, (-3.854209468863141) * t126),
+        t145,
+        math::mul_add(11.228400264050178, t146, (-3.854209468863141) * t147),
     );
     let t876 = math::mul_add(
         (-1.496147294281485),
@@ -6558,8 +6639,8 @@ pub fn kernel_directional(
     );
     let t878 = math::mul_add(
         (-1.496147294281485),
-        t246,
-        math::mul_add(11.228400264050178, t247, (-3.854209468863141) * t248),
+        t267,
+        math::mul_add(11.228400264050178, t268, (-3.854209468863141) * t269),
     );
     let t879 = math::mul_add(
         (-1.496147294281485),
@@ -6568,8 +6649,8 @@ pub fn kernel_directional(
     );
     let t880 = math::mul_add(
         (-1.496147294281485),
-        t346,
-        math::mul_add(11.228400264050178, t347, (-3.854209468863141) * t348),
+        t367,
+        math::mul_add(11.228400264050178, t368, (-3.854209468863141) * t369),
     );
     let t881 = math::mul_add(
         (-1.496147294281485),
@@ -6578,8 +6659,8 @@ pub fn kernel_directional(
     );
     let t882 = math::mul_add(
         (-1.496147294281485),
-        t117,
-        math::mul_add(11.228400264050178, t118, (-3.854209468863141) * t119),
+        t138,
+        math::mul_add(11.228400264050178, t139, (-3.854209468863141) * t140),
     );
     let t883 = math::mul_add(
         (-1.496147294281485),
@@ -6588,8 +6669,8 @@ pub fn kernel_directional(
     );
     let t884 = math::mul_add(
         (-1.496147294281485),
-        t239,
-        math::mul_add(11.228400264050178, t240, (-3.854209468863141) * t241),
+        t260,
+        math::mul_add(11.228400264050178, t261, (-3.854209468863141) * t262),
     );
     let t885 = math::mul_add(
         (-1.496147294281485),
@@ -6603,8 +6684,8 @@ pub fn kernel_directional(
     );
     let t887 = math::mul_add(
         (-0.8335859045716063),
-        t352,
-        math::mul_add((-12.548509402143718), t353, 5.14143071558808 * t354),
+        t373,
+        math::mul_add((-12.548509402143718), t374, 5.14143071558808 * t375),
     );
     let t888 = math::mul_add(
         (-0.8335859045716063),
@@ -6618,8 +6699,8 @@ pub fn kernel_directional(
     );
     let t890 = math::mul_add(
         (-0.8335859045716063),
-        t124,
-        math::mul_add((-12.548509402143718), t125, 5.14143071558808 * t126),
+        t145,
+        math::mul_add((-12.548509402143718), t146, 5.14143071558808 * t147),
     );
     let t891 = math::mul_add(
         (-0.8335859045716063),
@@ -6633,8 +6714,8 @@ pub fn kernel_directional(
     );
     let t893 = math::mul_add(
         (-0.8335859045716063),
-        t246,
-        math::mul_add((-12.548509402143718), t247, 5.14143071558808 * t248),
+        t267,
+        math::mul_add((-12.548509402143718), t268, 5.14143071558808 * t269),
     );
     let t894 = math::mul_add(
         (-0.8335859045716063),
@@ -6643,8 +6724,8 @@ pub fn kernel_directional(
     );
     let t895 = math::mul_add(
         (-0.8335859045716063),
-        t117,
-        math::mul_add((-12.548509402143718), t118, 5.14143071558808 * t119),
+        t138,
+        math::mul_add((-12.548509402143718), t139, 5.14143071558808 * t140),
     );
     let t896 = math::mul_add(
         (-0.8335859045716063),
@@ -6653,8 +6734,8 @@ pub fn kernel_directional(
     );
     let t897 = math::mul_add(
         (-0.8335859045716063),
-        t239,
-        math::mul_add((-12.548509402143718), t240, 5.14143071558808 * t241),
+        t260,
+        math::mul_add((-12.548509402143718), t261, 5.14143071558808 * t262),
     );
     let t898 = math::mul_add(
         (-0.8335859045716063),
@@ -6663,8 +6744,8 @@ pub fn kernel_directional(
     );
     let t899 = math::mul_add(
         (-0.8335859045716063),
-        t346,
-        math::mul_add((-12.548509402143718), t347, 5.14143071558808 * t348),
+        t367,
+        math::mul_add((-12.548509402143718), t368, 5.14143071558808 * t369),
     );
     let t900 = math::mul_add(
         (-0.8335859045716063),
@@ -6703,30 +6784,30 @@ pub fn kernel_directional(
     );
     let t907 = -(math::mul_add(
         0.5
-            * (math::sub_mul(math::sub_mul(t400 * t828, t428, t836), t450, t842)
-                - math::mul_add(t466, t843, math::sub_mul(t471 * t844, t474, t845))),
+            * (math::sub_mul(math::sub_mul(t412 * t828, t437, t836), t459, t842)
+                - math::mul_add(t475, t843, math::sub_mul(t480 * t844, t483, t845))),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t828, t491, t400 * t853)
-                    - math::mul_add(t836, t518, t428 * t861)
-                    - math::sub_mul(t842 * t539, t450, t867)
-                    - (math::sub_mul(t843 * t553, t466, t868)
-                        + (math::mul_add(t844, t560, t471 * t869)
-                            - math::mul_add(t845, t564, t474 * t870))))),
+                * (math::mul_add(t828, t500, t412 * t853)
+                    - math::mul_add(t836, t527, t437 * t861)
+                    - math::sub_mul(t842 * t548, t459, t867)
+                    - (math::sub_mul(t843 * t562, t475, t868)
+                        + (math::mul_add(t844, t569, t480 * t869)
+                            - math::mul_add(t845, t573, t483 * t870))))),
     )
         + (math::mul_add(
-            math::sub_mul(t573 * t871, t872, t295)
-                - math::mul_add(t575, t355, t577 * t873)
-                + (math::sub_mul(t588 * t874, t875, t41)
-                    - math::mul_add(t590, t127, t592 * t876)
-                    + (math::sub_mul(t601 * t877, t878, t173)
-                        - math::mul_add(t603, t249, t605 * t879))),
+            math::sub_mul(t582 * t871, t872, t316)
+                - math::mul_add(t584, t376, t586 * t873)
+                + (math::sub_mul(t597 * t874, t875, t62)
+                    - math::mul_add(t599, t148, t601 * t876)
+                    + (math::sub_mul(t610 * t877, t878, t194)
+                        - math::mul_add(t612, t270, t614 * t879))),
             v_d[11],
             phi_d[11]
                 * (math::sub_mul(
-                    t871 * t608,
-                    t573,
+                    t871 * t617,
+                    t582,
                     math::mul_add(
                         (-0.5153308899715733),
                         t864,
@@ -6736,11 +6817,11 @@ pub fn kernel_directional(
                             (-0.11799729700085579) * t866,
                         ),
                     ),
-                ) - math::mul_add(t295, t880, t872 * t288)
-                    - (math::mul_add(t355, t609, t575 * t349)
-                        + math::sub_mul(t873 * t382, t577, t881))
+                ) - math::mul_add(t316, t880, t872 * t309)
+                    - (math::mul_add(t376, t618, t584 * t370)
+                        + math::sub_mul(t873 * t403, t586, t881))
                     + (math::sub_mul(
-                        t588
+                        t597
                             * math::mul_add(
                                 (-0.5153308899715733),
                                 t850,
@@ -6751,14 +6832,14 @@ pub fn kernel_directional(
                                 ),
                             ),
                         t874,
-                        t613,
-                    ) - math::mul_add(t41, t882, t875 * t34)
-                        - (math::mul_add(t127, t614, t590 * t120)
-                            + math::mul_add(t876, t151, t592 * t883))
+                        t622,
+                    ) - math::mul_add(t62, t882, t875 * t55)
+                        - (math::mul_add(t148, t623, t599 * t141)
+                            + math::mul_add(t876, t172, t601 * t883))
                         + (math::mul_add(
                             t877,
-                            t618,
-                            t601
+                            t627,
+                            t610
                                 * math::mul_add(
                                     (-0.5153308899715733),
                                     t858,
@@ -6768,61 +6849,61 @@ pub fn kernel_directional(
                                         (-0.11799729700085579) * t860,
                                     ),
                                 ),
-                        ) - math::mul_add(t173, t884, t878 * t166)
-                            - (math::mul_add(t249, t619, t603 * t242)
-                                + math::mul_add(t879, t275, t605 * t885))))),
+                        ) - math::mul_add(t194, t884, t878 * t187)
+                            - (math::mul_add(t270, t628, t612 * t263)
+                                + math::mul_add(t879, t296, t614 * t885))))),
         )
             + (math::mul_add(
-                math::sub_mul(t573 * t842, t872, t297)
-                    - math::mul_add(t575, t357, t623 * t873)
-                    + (math::sub_mul(t588 * t828, t875, t43)
-                        - math::mul_add(t590, t129, t625 * t876)
-                        + (math::sub_mul(t601 * t836, t878, t175)
-                            - math::mul_add(t603, t251, t627 * t879))),
+                math::sub_mul(t582 * t842, t872, t318)
+                    - math::mul_add(t584, t378, t632 * t873)
+                    + (math::sub_mul(t597 * t828, t875, t64)
+                        - math::mul_add(t599, t150, t634 * t876)
+                        + (math::sub_mul(t610 * t836, t878, t196)
+                            - math::mul_add(t612, t272, t636 * t879))),
                 v_d[10],
                 phi_d[10]
-                    * (math::sub_mul(t842 * t608, t573, t867)
-                        - math::mul_add(t297, t880, t872 * t296)
-                        - (math::mul_add(t357, t609, t575 * t356)
-                            + math::sub_mul(t873 * t381, t623, t881))
-                        + (math::sub_mul(t588 * t853, t828, t613)
-                            - math::mul_add(t43, t882, t875 * t42)
-                            - (math::mul_add(t129, t614, t590 * t128)
-                                + math::mul_add(t876, t150, t625 * t883))
-                            + (math::mul_add(t836, t618, t601 * t861)
-                                - math::mul_add(t175, t884, t878 * t174)
-                                - (math::mul_add(t251, t619, t603 * t250)
-                                    + math::mul_add(t879, t274, t627 * t885))))),
+                    * (math::sub_mul(t842 * t617, t582, t867)
+                        - math::mul_add(t318, t880, t872 * t317)
+                        - (math::mul_add(t378, t618, t584 * t377)
+                            + math::sub_mul(t873 * t402, t632, t881))
+                        + (math::sub_mul(t597 * t853, t828, t622)
+                            - math::mul_add(t64, t882, t875 * t63)
+                            - (math::mul_add(t150, t623, t599 * t149)
+                                + math::mul_add(t876, t171, t634 * t883))
+                            + (math::mul_add(t836, t627, t610 * t861)
+                                - math::mul_add(t196, t884, t878 * t195)
+                                - (math::mul_add(t272, t628, t612 * t271)
+                                    + math::mul_add(t879, t295, t636 * t885))))),
             )
                 + (math::mul_add(
-                    math::sub_mul(t573 * t843, t299, t872)
-                        - math::mul_add(t575, t359, t632 * t873)
-                        + (math::sub_mul(t588 * t845, t45, t875)
-                            - math::mul_add(t590, t131, t634 * t876)
-                            + (math::sub_mul(t601 * t844, t177, t878)
-                                - math::mul_add(t603, t253, t636 * t879))),
+                    math::sub_mul(t582 * t843, t320, t872)
+                        - math::mul_add(t584, t380, t641 * t873)
+                        + (math::sub_mul(t597 * t845, t66, t875)
+                            - math::mul_add(t599, t152, t643 * t876)
+                            + (math::sub_mul(t610 * t844, t198, t878)
+                                - math::mul_add(t612, t274, t645 * t879))),
                     v_d[9],
                     phi_d[9]
-                        * (math::sub_mul(t843 * t608, t573, t868)
-                            - math::mul_add(t872, t298, t299 * t880)
-                            - (math::mul_add(t359, t609, t575 * t358)
-                                + math::sub_mul(t873 * t380, t632, t881))
-                            + (math::sub_mul(t588 * t870, t845, t613)
-                                - math::mul_add(t875, t44, t45 * t882)
-                                - (math::mul_add(t131, t614, t590 * t130)
-                                    + math::mul_add(t876, t149, t634 * t883))
-                                + (math::mul_add(t844, t618, t601 * t869)
-                                    - math::mul_add(t878, t176, t177 * t884)
-                                    - (math::mul_add(t253, t619, t603 * t252)
-                                        + math::mul_add(t879, t273, t636 * t885))))),
+                        * (math::sub_mul(t843 * t617, t582, t868)
+                            - math::mul_add(t872, t319, t320 * t880)
+                            - (math::mul_add(t380, t618, t584 * t379)
+                                + math::sub_mul(t873 * t401, t641, t881))
+                            + (math::sub_mul(t597 * t870, t845, t622)
+                                - math::mul_add(t875, t65, t66 * t882)
+                                - (math::mul_add(t152, t623, t599 * t151)
+                                    + math::mul_add(t876, t170, t643 * t883))
+                                + (math::mul_add(t844, t627, t610 * t869)
+                                    - math::mul_add(t878, t197, t198 * t884)
+                                    - (math::mul_add(t274, t628, t612 * t273)
+                                        + math::mul_add(t879, t294, t645 * t885))))),
                 )
                     + (math::mul_add(
-                        math::sub_mul(t648 * t886, t887, t301)
-                            - math::mul_add(t650, t361, t652 * t888)
-                            + (math::sub_mul(t661 * t889, t890, t47)
-                                - math::mul_add(t663, t133, t665 * t891)
-                                + (math::sub_mul(t671 * t892, t893, t179)
-                                    - math::mul_add(t673, t255, t675 * t894))),
+                        math::sub_mul(t651 * t886, t887, t322)
+                            - math::mul_add(t653, t382, t655 * t888)
+                            + (math::sub_mul(t661 * t889, t890, t68)
+                                - math::mul_add(t663, t154, t665 * t891)
+                                + (math::sub_mul(t671 * t892, t893, t200)
+                                    - math::mul_add(t673, t276, t675 * t894))),
                         v_d[8],
                         phi_d[8]
                             * (math::mul_add(
@@ -6838,9 +6919,9 @@ pub fn kernel_directional(
                                             (-0.13218195943971464) * t852,
                                         ),
                                     ),
-                            ) - math::mul_add(t47, t895, t890 * t46)
-                                - (math::mul_add(t133, t693, t663 * t132)
-                                    + math::mul_add(t891, t148, t665 * t896))
+                            ) - math::mul_add(t68, t895, t890 * t67)
+                                - (math::mul_add(t154, t693, t663 * t153)
+                                    + math::mul_add(t891, t169, t665 * t896))
                                 + (math::mul_add(
                                     t892,
                                     t701,
@@ -6854,14 +6935,14 @@ pub fn kernel_directional(
                                                 (-0.13218195943971464) * t860,
                                             ),
                                         ),
-                                ) - math::mul_add(t179, t897, t893 * t178)
-                                    - (math::mul_add(t255, t702, t673 * t254)
-                                        + math::mul_add(t894, t272, t675 * t898)))
-                                - (math::mul_add(t301, t899, t887 * t300)
+                                ) - math::mul_add(t200, t897, t893 * t199)
+                                    - (math::mul_add(t276, t702, t673 * t275)
+                                        + math::mul_add(t894, t293, t675 * t898)))
+                                - (math::mul_add(t322, t899, t887 * t321)
                                     + math::mul_add(
                                         t886,
                                         t683,
-                                        t648
+                                        t651
                                             * math::mul_add(
                                                 (-0.6103785958842798),
                                                 t864,
@@ -6872,16 +6953,16 @@ pub fn kernel_directional(
                                                 ),
                                             ),
                                     )
-                                    + (math::mul_add(t361, t684, t650 * t360)
-                                        + math::sub_mul(t888 * t379, t652, t900)))),
+                                    + (math::mul_add(t382, t684, t653 * t381)
+                                        + math::sub_mul(t888 * t400, t655, t900)))),
                     )
                         + (math::mul_add(
-                            math::sub_mul(t648 * t901, t303, t887)
-                                - math::mul_add(t650, t363, t707 * t888)
-                                + (math::sub_mul(t661 * t902, t49, t890)
-                                    - math::mul_add(t663, t135, t710 * t891)
-                                    + (math::sub_mul(t671 * t903, t181, t893)
-                                        - math::mul_add(t673, t257, t713 * t894))),
+                            math::sub_mul(t651 * t901, t324, t887)
+                                - math::mul_add(t653, t384, t707 * t888)
+                                + (math::sub_mul(t661 * t902, t70, t890)
+                                    - math::mul_add(t663, t156, t710 * t891)
+                                    + (math::sub_mul(t671 * t903, t202, t893)
+                                        - math::mul_add(t673, t278, t713 * t894))),
                             v_d[6],
                             phi_d[6]
                                 * (math::mul_add(
@@ -6897,9 +6978,9 @@ pub fn kernel_directional(
                                                 (-0.016148732006341593) * t852,
                                             ),
                                         ),
-                                ) - math::mul_add(t890, t48, t49 * t895)
-                                    - (math::mul_add(t135, t693, t663 * t134)
-                                        + math::mul_add(t891, t146, t710 * t896))
+                                ) - math::mul_add(t890, t69, t70 * t895)
+                                    - (math::mul_add(t156, t693, t663 * t155)
+                                        + math::mul_add(t891, t167, t710 * t896))
                                     + (math::mul_add(
                                         t903,
                                         t701,
@@ -6913,14 +6994,14 @@ pub fn kernel_directional(
                                                     (-0.016148732006341593) * t860,
                                                 ),
                                             ),
-                                    ) - math::mul_add(t893, t180, t181 * t897)
-                                        - (math::mul_add(t257, t702, t673 * t256)
-                                            + math::mul_add(t894, t270, t713 * t898)))
-                                    - (math::mul_add(t887, t302, t303 * t899)
+                                    ) - math::mul_add(t893, t201, t202 * t897)
+                                        - (math::mul_add(t278, t702, t673 * t277)
+                                            + math::mul_add(t894, t291, t713 * t898)))
+                                    - (math::mul_add(t887, t323, t324 * t899)
                                         + math::mul_add(
                                             t901,
                                             t683,
-                                            t648
+                                            t651
                                                 * math::mul_add(
                                                     (-0.7864861001412772),
                                                     t864,
@@ -6931,16 +7012,16 @@ pub fn kernel_directional(
                                                     ),
                                                 ),
                                         )
-                                        + (math::mul_add(t363, t684, t650 * t362)
-                                            + math::sub_mul(t888 * t377, t707, t900)))),
+                                        + (math::mul_add(t384, t684, t653 * t383)
+                                            + math::sub_mul(t888 * t398, t707, t900)))),
                         )
                             + math::mul_add(
-                                math::sub_mul(t648 * t904, t887, t305)
-                                    - math::mul_add(t650, t365, t719 * t888)
-                                    + (math::sub_mul(t661 * t905, t890, t51)
-                                        - math::mul_add(t663, t137, t722 * t891)
-                                        + (math::sub_mul(t671 * t906, t893, t183)
-                                            - math::mul_add(t673, t259, t725 * t894))),
+                                math::sub_mul(t651 * t904, t887, t326)
+                                    - math::mul_add(t653, t386, t719 * t888)
+                                    + (math::sub_mul(t661 * t905, t890, t72)
+                                        - math::mul_add(t663, t158, t722 * t891)
+                                        + (math::sub_mul(t671 * t906, t893, t204)
+                                            - math::mul_add(t673, t280, t725 * t894))),
                                 v_d[7],
                                 phi_d[7]
                                     * (math::mul_add(
@@ -6956,9 +7037,9 @@ pub fn kernel_directional(
                                                     0.9910939148502856 * t852,
                                                 ),
                                             ),
-                                    ) - math::mul_add(t51, t895, t890 * t50)
-                                        - (math::mul_add(t137, t693, t663 * t136)
-                                            + math::mul_add(t891, t147, t722 * t896))
+                                    ) - math::mul_add(t72, t895, t890 * t71)
+                                        - (math::mul_add(t158, t693, t663 * t157)
+                                            + math::mul_add(t891, t168, t722 * t896))
                                         + (math::mul_add(
                                             t906,
                                             t701,
@@ -6972,14 +7053,14 @@ pub fn kernel_directional(
                                                         0.9910939148502856 * t860,
                                                     ),
                                                 ),
-                                        ) - math::mul_add(t183, t897, t893 * t182)
-                                            - (math::mul_add(t259, t702, t673 * t258)
-                                                + math::mul_add(t894, t271, t725 * t898)))
-                                        - (math::mul_add(t305, t899, t887 * t304)
+                                        ) - math::mul_add(t204, t897, t893 * t203)
+                                            - (math::mul_add(t280, t702, t673 * t279)
+                                                + math::mul_add(t894, t292, t725 * t898)))
+                                        - (math::mul_add(t326, t899, t887 * t325)
                                             + math::mul_add(
                                                 t904,
                                                 t683,
-                                                t648
+                                                t651
                                                     * math::mul_add(
                                                         (-0.09422093170256858),
                                                         t864,
@@ -6990,376 +7071,375 @@ pub fn kernel_directional(
                                                         ),
                                                     ),
                                             )
-                                            + (math::mul_add(t365, t684, t650 * t364)
-                                                + math::sub_mul(t888 * t378, t719, t900)))),
+                                            + (math::mul_add(t386, t684, t653 * t385)
+                                                + math::sub_mul(t888 * t399, t719, t900)))),
                             )))))));
     djd[138] = t907;
-    let t908 = math::sub_mul(t648 * t302, t303, t683)
-        - math::mul_add(t650, t377, t707 * t684)
-        + (math::mul_add(t49, t692, t661 * t48) - math::mul_add(t663, t146, t710 * t693)
-            + (math::mul_add(t181, t701, t671 * t180)
-                - math::mul_add(t673, t270, t713 * t702)));
+    let t908 = math::sub_mul(t651 * t323, t324, t683)
+        - math::mul_add(t653, t398, t707 * t684)
+        + (math::mul_add(t70, t692, t661 * t69) - math::mul_add(t663, t167, t710 * t693)
+            + (math::mul_add(t202, t701, t671 * t201)
+                - math::mul_add(t673, t291, t713 * t702)));
     let t909 = -t908;
     djd[165] = t909;
-    let t910 = math::sub_mul(t648 * t304, t305, t683)
-        - math::mul_add(t650, t378, t719 * t684)
-        + (math::mul_add(t51, t692, t661 * t50) - math::mul_add(t663, t147, t722 * t693)
-            + (math::mul_add(t183, t701, t671 * t182)
-                - math::mul_add(t673, t271, t725 * t702)));
+    let t910 = math::sub_mul(t651 * t325, t326, t683)
+        - math::mul_add(t653, t399, t719 * t684)
+        + (math::mul_add(t72, t692, t661 * t71) - math::mul_add(t663, t168, t722 * t693)
+            + (math::mul_add(t204, t701, t671 * t203)
+                - math::mul_add(t673, t292, t725 * t702)));
     let t911 = -t910;
     djd[192] = t911;
-    let t912 = math::sub_mul(t648 * t300, t301, t683)
-        - math::mul_add(t650, t379, t652 * t684)
-        + (math::mul_add(t47, t692, t661 * t46) - math::mul_add(t663, t148, t665 * t693)
-            + (math::mul_add(t179, t701, t671 * t178)
-                - math::mul_add(t673, t272, t675 * t702)));
+    let t912 = math::sub_mul(t651 * t321, t322, t683)
+        - math::mul_add(t653, t400, t655 * t684)
+        + (math::mul_add(t68, t692, t661 * t67) - math::mul_add(t663, t169, t665 * t693)
+            + (math::mul_add(t200, t701, t671 * t199)
+                - math::mul_add(t673, t293, t675 * t702)));
     let t913 = -t912;
     djd[219] = t913;
-    let t914 = math::mul_add(t299, t608, t573 * t298)
-        - math::mul_add(t575, t380, t632 * t609)
-        + (math::sub_mul(t588 * t44, t45, t613) - math::mul_add(t590, t149, t634 * t614)
-            + (math::mul_add(t177, t618, t601 * t176)
-                - math::mul_add(t603, t273, t636 * t619)));
+    let t914 = math::mul_add(t320, t617, t582 * t319)
+        - math::mul_add(t584, t401, t641 * t618)
+        + (math::sub_mul(t597 * t65, t66, t622) - math::mul_add(t599, t170, t643 * t623)
+            + (math::mul_add(t198, t627, t610 * t197)
+                - math::mul_add(t612, t294, t645 * t628)));
     let t915 = -t914;
     djd[246] = t915;
-    let t916 = math::mul_add(t297, t608, t573 * t296)
-        - math::mul_add(t575, t381, t623 * t609)
-        + (math::sub_mul(t588 * t42, t43, t613) - math::mul_add(t590, t150, t625 * t614)
-            + (math::mul_add(t175, t618, t601 * t174)
-                - math::mul_add(t603, t274, t627 * t619)));
+    let t916 = math::mul_add(t318, t617, t582 * t317)
+        - math::mul_add(t584, t402, t632 * t618)
+        + (math::sub_mul(t597 * t63, t64, t622) - math::mul_add(t599, t171, t634 * t623)
+            + (math::mul_add(t196, t627, t610 * t195)
+                - math::mul_add(t612, t295, t636 * t628)));
     let t917 = -t916;
     djd[273] = t917;
-    let t918 = math::mul_add(t295, t608, t573 * t288)
-        - math::mul_add(t575, t382, t577 * t609)
-        + (math::sub_mul(t588 * t34, t41, t613) - math::mul_add(t590, t151, t592 * t614)
-            + (math::mul_add(t173, t618, t601 * t166)
-                - math::mul_add(t603, t275, t605 * t619)));
+    let t918 = math::mul_add(t316, t617, t582 * t309)
+        - math::mul_add(t584, t403, t586 * t618)
+        + (math::sub_mul(t597 * t55, t62, t622) - math::mul_add(t599, t172, t601 * t623)
+            + (math::mul_add(t194, t627, t610 * t187)
+                - math::mul_add(t612, t296, t614 * t628)));
     let t919 = -t918;
     djd[300] = t919;
-    let t920 = math::mul_add(t43, t491, t400 * t42)
-        - math::mul_add(t175, t518, t428 * t174) - math::mul_add(t297, t539, t450 * t296)
-        - (math::mul_add(t299, t553, t466 * t298)
-            + (math::mul_add(t177, t560, t471 * t176)
-                - math::mul_add(t45, t564, t474 * t44)));
+    let t920 = math::mul_add(t64, t500, t412 * t63)
+        - math::mul_add(t196, t527, t437 * t195) - math::mul_add(t318, t548, t459 * t317)
+        - (math::mul_add(t320, t562, t475 * t319)
+            + (math::mul_add(t198, t569, t480 * t197)
+                - math::mul_add(t66, t573, t483 * t65)));
     let t921 = -(0.5 * t920);
     djd[327] = t921;
     let t922 = t658 + t660;
     let t923 = -(math::mul_add(
-        math::sub_mul(t922 * t179, t670, t47),
+        math::sub_mul(t922 * t200, t670, t68),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t179, t691, t922 * t178)
-                - math::mul_add(t47, t700, t670 * t46)),
+            * (math::mul_add(t200, t691, t922 * t199)
+                - math::mul_add(t68, t700, t670 * t67)),
     )
         + (math::mul_add(
-            math::sub_mul(t922 * t181, t670, t49),
+            math::sub_mul(t922 * t202, t670, t70),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t181, t691, t922 * t180)
-                    - math::mul_add(t49, t700, t670 * t48)),
+                * (math::mul_add(t202, t691, t922 * t201)
+                    - math::mul_add(t70, t700, t670 * t69)),
         )
             + math::mul_add(
-                math::sub_mul(t922 * t183, t670, t51),
+                math::sub_mul(t922 * t204, t670, t72),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t183, t691, t922 * t182)
-                        - math::mul_add(t51, t700, t670 * t50)),
+                    * (math::mul_add(t204, t691, t922 * t203)
+                        - math::mul_add(t72, t700, t670 * t71)),
             )));
     djd[516] = t923;
-    let t924 = math::sub_mul(t659 * t646, t657, t645) * 30.0;
+    let t924 = math::sub_mul(t659 * t20, t657, t19) * 30.0;
     let t925 = math::mul_add(t659, 50.0, t924);
-    let t926 = math::sub_mul(t668 * t646, t667, t645) * 30.0;
+    let t926 = math::sub_mul(t668 * t20, t667, t19) * 30.0;
     let t927 = math::mul_add(t668, 50.0, t926);
-    let t928 = math::mul_add(t641, t646, t642 * t645) * 30.0;
-    let t929 = math::mul_add(t641, 50.0, t928);
+    let t928 = math::mul_add(t17, t20, t18 * t19) * 30.0;
+    let t929 = math::mul_add(t17, 50.0, t928);
     let t930 = 30.0
-        * (math::mul_add(t646, t689, t659 * t680)
-            + math::mul_add(t645, t688, t657 * t679));
+        * (math::mul_add(t20, t689, t659 * t680)
+            + math::mul_add(t19, t688, t657 * t679));
     let t931 = math::mul_add(50.0, t689, t930);
     let t932 = 30.0
-        * (math::sub_mul(t646 * t698, t668, t680)
-            - math::mul_add(t645, t697, t667 * t679));
+        * (math::sub_mul(t20 * t698, t668, t680)
+            - math::mul_add(t19, t697, t667 * t679));
     let t933 = math::mul_add(50.0, t698, t932);
     let t934 = 30.0
-        * (math::sub_mul(t646 * t678, t641, t680)
-            + math::sub_mul(t642 * t679, t645, t677));
+        * (math::sub_mul(t20 * t678, t17, t680) + math::sub_mul(t18 * t679, t19, t677));
     let t935 = math::mul_add(50.0, t678, t934);
     let t936 = -(math::mul_add(
-        math::sub_mul(math::mul_add(t925, t47, t927 * t179), t929, t301),
+        math::sub_mul(math::mul_add(t925, t68, t927 * t200), t929, t322),
         v_d[8],
         phi_d[8]
-            * (math::sub_mul(t925 * t46, t47, t931)
-                + math::mul_add(t179, t933, t927 * t178)
-                - math::mul_add(t301, t935, t929 * t300)),
+            * (math::sub_mul(t925 * t67, t68, t931)
+                + math::mul_add(t200, t933, t927 * t199)
+                - math::mul_add(t322, t935, t929 * t321)),
     )
         + (math::mul_add(
-            math::sub_mul(math::mul_add(t925, t49, t927 * t181), t929, t303),
+            math::sub_mul(math::mul_add(t925, t70, t927 * t202), t929, t324),
             v_d[6],
             phi_d[6]
-                * (math::sub_mul(t925 * t48, t49, t931)
-                    + math::mul_add(t181, t933, t927 * t180)
-                    - math::mul_add(t303, t935, t929 * t302)),
+                * (math::sub_mul(t925 * t69, t70, t931)
+                    + math::mul_add(t202, t933, t927 * t201)
+                    - math::mul_add(t324, t935, t929 * t323)),
         )
             + math::mul_add(
-                math::sub_mul(math::mul_add(t925, t51, t927 * t183), t929, t305),
+                math::sub_mul(math::mul_add(t925, t72, t927 * t204), t929, t326),
                 v_d[7],
                 phi_d[7]
-                    * (math::sub_mul(t925 * t50, t51, t931)
-                        + math::mul_add(t183, t933, t927 * t182)
-                        - math::mul_add(t305, t935, t929 * t304)),
+                    * (math::sub_mul(t925 * t71, t72, t931)
+                        + math::mul_add(t204, t933, t927 * t203)
+                        - math::mul_add(t326, t935, t929 * t325)),
             )));
     djd[543] = t936;
     let t937 = -(math::mul_add(
-        math::sub_mul(math::mul_add(t924, t47, t926 * t179), t928, t301),
+        math::sub_mul(math::mul_add(t924, t68, t926 * t200), t928, t322),
         v_d[8],
         phi_d[8]
-            * (math::sub_mul(t924 * t46, t47, t930)
-                + math::mul_add(t179, t932, t926 * t178)
-                - math::mul_add(t301, t934, t928 * t300)),
+            * (math::sub_mul(t924 * t67, t68, t930)
+                + math::mul_add(t200, t932, t926 * t199)
+                - math::mul_add(t322, t934, t928 * t321)),
     )
         + (math::mul_add(
-            math::sub_mul(math::mul_add(t924, t49, t926 * t181), t928, t303),
+            math::sub_mul(math::mul_add(t924, t70, t926 * t202), t928, t324),
             v_d[6],
             phi_d[6]
-                * (math::sub_mul(t924 * t48, t49, t930)
-                    + math::mul_add(t181, t932, t926 * t180)
-                    - math::mul_add(t303, t934, t928 * t302)),
+                * (math::sub_mul(t924 * t69, t70, t930)
+                    + math::mul_add(t202, t932, t926 * t201)
+                    - math::mul_add(t324, t934, t928 * t323)),
         )
             + math::mul_add(
-                math::sub_mul(math::mul_add(t924, t51, t926 * t183), t928, t305),
+                math::sub_mul(math::mul_add(t924, t72, t926 * t204), t928, t326),
                 v_d[7],
                 phi_d[7]
-                    * (math::sub_mul(t924 * t50, t51, t930)
-                        + math::mul_add(t183, t932, t926 * t182)
-                        - math::mul_add(t305, t934, t928 * t304)),
+                    * (math::sub_mul(t924 * t71, t72, t930)
+                        + math::mul_add(t204, t932, t926 * t203)
+                        - math::mul_add(t326, t934, t928 * t325)),
             )));
     djd[570] = t937;
-    let t938 = t441 * t384;
-    let t939 = t441 * t385;
-    let t940 = math::sub_mul(math::mul_add(t395, t938, t438 * t424), t398, t939);
-    let t941 = math::sub_mul(math::mul_add(t388, t938, t438 * t417), t389, t939);
-    let t942 = math::mul_add(t392, t941, t393 * t940);
+    let t938 = t450 * t23;
+    let t939 = t450 * t24;
+    let t940 = math::sub_mul(math::mul_add(t407, t938, t447 * t433), t410, t939);
+    let t941 = math::sub_mul(math::mul_add(t26, t938, t447 * t426), t404, t939);
+    let t942 = math::mul_add(t27, t941, t28 * t940);
     let t943 = math::add_mul(math::sub_mul(20.0 * t940, 45.0, t939), 15.0, t942);
-    let t944 = t416 * t384;
-    let t945 = t416 * t385;
-    let t946 = math::sub_mul(math::mul_add(t395, t944, t412 * t424), t398, t945);
-    let t947 = math::sub_mul(math::mul_add(t388, t944, t412 * t417), t389, t945);
-    let t948 = math::mul_add(t392, t947, t393 * t946);
+    let t944 = t425 * t23;
+    let t945 = t425 * t24;
+    let t946 = math::sub_mul(math::mul_add(t407, t944, t421 * t433), t410, t945);
+    let t947 = math::sub_mul(math::mul_add(t26, t944, t421 * t426), t404, t945);
+    let t948 = math::mul_add(t27, t947, t28 * t946);
     let t949 = math::add_mul(math::sub_mul(20.0 * t946, 45.0, t945), 15.0, t948);
-    let t950 = math::mul_add(t384, t528, t441 * t476);
-    let t951 = math::sub_mul(t385 * t528, t441, t479);
-    let t952 = math::mul_add(t938, t485, t395 * t950)
-        - math::mul_add(t424, t525, t438 * t511)
-        - math::sub_mul(t398 * t951, t939, t487);
-    let t953 = math::sub_mul(t388 * t950, t938, t480)
-        + math::sub_mul(t438 * t506, t417, t525)
-        - math::mul_add(t939, t478, t389 * t951);
-    let t954 = math::mul_add(t941, t483, t392 * t953)
-        + math::sub_mul(t393 * t952, t940, t490);
+    let t950 = math::mul_add(t23, t537, t450 * t485);
+    let t951 = math::sub_mul(t24 * t537, t450, t488);
+    let t952 = math::mul_add(t938, t494, t407 * t950)
+        - math::mul_add(t433, t534, t447 * t520)
+        - math::sub_mul(t410 * t951, t939, t496);
+    let t953 = math::sub_mul(t26 * t950, t938, t489)
+        + math::sub_mul(t447 * t515, t426, t534)
+        - math::mul_add(t939, t487, t404 * t951);
+    let t954 = math::mul_add(t941, t492, t27 * t953)
+        + math::sub_mul(t28 * t952, t940, t499);
     let t955 = math::add_mul(math::sub_mul(20.0 * t952, 45.0, t951), 15.0, t954);
-    let t956 = math::mul_add(t384, t505, t416 * t476);
-    let t957 = math::sub_mul(t385 * t505, t416, t479);
-    let t958 = math::mul_add(t944, t485, t395 * t956)
-        - math::mul_add(t424, t501, t412 * t511)
-        - math::sub_mul(t398 * t957, t945, t487);
-    let t959 = math::sub_mul(t388 * t956, t944, t480)
-        + math::sub_mul(t412 * t506, t417, t501)
-        - math::mul_add(t945, t478, t389 * t957);
-    let t960 = math::mul_add(t947, t483, t392 * t959)
-        + math::sub_mul(t393 * t958, t946, t490);
+    let t956 = math::mul_add(t23, t514, t425 * t485);
+    let t957 = math::sub_mul(t24 * t514, t425, t488);
+    let t958 = math::mul_add(t944, t494, t407 * t956)
+        - math::mul_add(t433, t510, t421 * t520)
+        - math::sub_mul(t410 * t957, t945, t496);
+    let t959 = math::sub_mul(t26 * t956, t944, t489)
+        + math::sub_mul(t421 * t515, t426, t510)
+        - math::mul_add(t945, t487, t404 * t957);
+    let t960 = math::mul_add(t947, t492, t27 * t959)
+        + math::sub_mul(t28 * t958, t946, t499);
     let t961 = math::add_mul(math::sub_mul(20.0 * t958, 45.0, t957), 15.0, t960);
-    let t962 = math::sub_mul(math::mul_add(t464, t938, t438 * t462), t424, t939);
-    let t963 = math::sub_mul(math::mul_add(t464, t944, t412 * t462), t424, t945);
-    let t964 = math::mul_add(t938, t549, t464 * t950)
-        - math::mul_add(t462, t525, t438 * t546)
-        - math::sub_mul(t424 * t951, t939, t511);
-    let t965 = math::mul_add(t944, t549, t464 * t956)
-        - math::mul_add(t462, t501, t412 * t546)
-        - math::sub_mul(t424 * t957, t945, t511);
+    let t962 = math::sub_mul(math::mul_add(t473, t938, t447 * t471), t433, t939);
+    let t963 = math::sub_mul(math::mul_add(t473, t944, t421 * t471), t433, t945);
+    let t964 = math::mul_add(t938, t558, t473 * t950)
+        - math::mul_add(t471, t534, t447 * t555)
+        - math::sub_mul(t433 * t951, t939, t520);
+    let t965 = math::mul_add(t944, t558, t473 * t956)
+        - math::mul_add(t471, t510, t421 * t555)
+        - math::sub_mul(t433 * t957, t945, t520);
     let t966 = -(math::mul_add(
-        math::mul_add(t943, t295, t949 * t173),
+        math::mul_add(t943, t316, t949 * t194),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t295, t955, t943 * t288)
-                + math::mul_add(t173, t961, t949 * t166)),
+            * (math::mul_add(t316, t955, t943 * t309)
+                + math::mul_add(t194, t961, t949 * t187)),
     )
         + (math::mul_add(
-            math::mul_add(t943, t297, t949 * t175),
+            math::mul_add(t943, t318, t949 * t196),
             v_d[10],
             phi_d[10]
-                * (math::mul_add(t297, t955, t943 * t296)
-                    + math::mul_add(t175, t961, t949 * t174)),
+                * (math::mul_add(t318, t955, t943 * t317)
+                    + math::mul_add(t196, t961, t949 * t195)),
         )
             + math::mul_add(
-                math::mul_add(t943, t299, t949 * t177),
+                math::mul_add(t943, t320, t949 * t198),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t299, t955, t943 * t298)
-                        + math::mul_add(t177, t961, t949 * t176)),
+                    * (math::mul_add(t320, t955, t943 * t319)
+                        + math::mul_add(t198, t961, t949 * t197)),
             ))
         - math::mul_add(
             0.5
-                * (math::mul_add(t942, t297, t948 * t175)
-                    + math::mul_add(t299, t962, t177 * t963)),
+                * (math::mul_add(t942, t318, t948 * t196)
+                    + math::mul_add(t320, t962, t198 * t963)),
             v_d[12],
             phi_d[12]
                 * (0.5
-                    * (math::mul_add(t297, t954, t942 * t296)
-                        + math::mul_add(t175, t960, t948 * t174)
-                        + (math::mul_add(t962, t298, t299 * t964)
-                            + math::mul_add(t963, t176, t177 * t965)))),
+                    * (math::mul_add(t318, t954, t942 * t317)
+                        + math::mul_add(t196, t960, t948 * t195)
+                        + (math::mul_add(t962, t319, t320 * t964)
+                            + math::mul_add(t963, t197, t198 * t965)))),
         ));
     djd[597] = t966;
-    let t967 = math::mul_add(t443, t389, t439 * t388);
-    let t968 = math::mul_add(t443, t398, t439 * t395);
-    let t969 = math::mul_add(t392, t967, t393 * t968);
-    let t970 = math::sub_mul(t385 * t389, t384, t388);
-    let t971 = math::sub_mul(t385 * t398, t384, t395);
-    let t972 = math::mul_add(t392, t970, t393 * t971);
-    let t973 = math::mul_add(t419, t389, t413 * t388);
-    let t974 = math::mul_add(t419, t398, t413 * t395);
-    let t975 = math::mul_add(t392, t973, t393 * t974);
-    let t976 = math::mul_add(t443, t424, t439 * t464);
-    let t977 = math::sub_mul(t385 * t424, t384, t464);
-    let t978 = math::mul_add(t419, t424, t413 * t464);
-    let t979 = math::mul_add(t389, t530, t443 * t478)
-        - math::mul_add(t388, t526, t439 * t480);
-    let t980 = math::sub_mul(t398 * t530, t443, t487)
-        + math::sub_mul(t439 * t485, t395, t526);
-    let t981 = math::mul_add(t967, t483, t392 * t979)
-        + math::sub_mul(t393 * t980, t968, t490);
-    let t982 = math::sub_mul(t385 * t478, t389, t479)
-        - math::sub_mul(t388 * t476, t384, t480);
-    let t983 = math::mul_add(t395, t476, t384 * t485)
-        + math::mul_add(t398, t479, t385 * t487);
-    let t984 = math::mul_add(t970, t483, t392 * t982)
-        - math::mul_add(t971, t490, t393 * t983);
-    let t985 = math::mul_add(t389, t508, t419 * t478)
-        - math::mul_add(t388, t502, t413 * t480);
-    let t986 = math::sub_mul(t398 * t508, t419, t487)
-        + math::sub_mul(t413 * t485, t395, t502);
-    let t987 = math::mul_add(t973, t483, t392 * t985)
-        + math::sub_mul(t393 * t986, t974, t490);
-    let t988 = math::sub_mul(t424 * t530, t443, t511)
-        + math::sub_mul(t439 * t549, t464, t526);
-    let t989 = math::mul_add(t464, t476, t384 * t549)
-        + math::mul_add(t424, t479, t385 * t511);
-    let t990 = math::sub_mul(t424 * t508, t419, t511)
-        + math::sub_mul(t413 * t549, t464, t502);
-    let t991 = math::add_mul(math::mul_add(t443, 45.0, 20.0 * t968), 15.0, t969);
-    let t992 = math::add_mul(math::mul_add(t385, 45.0, 20.0 * t971), 15.0, t972);
-    let t993 = math::add_mul(math::mul_add(t419, 45.0, 20.0 * t974), 15.0, t975);
-    let t994 = math::add_mul(math::mul_add(45.0, t530, 20.0 * t980), 15.0, t981);
-    let t995 = math::mul_sub(15.0, t984, math::mul_add(45.0, t479, 20.0 * t983));
-    let t996 = math::add_mul(math::mul_add(45.0, t508, 20.0 * t986), 15.0, t987);
+    let t967 = math::mul_add(t452, t404, t448 * t26);
+    let t968 = math::mul_add(t452, t410, t448 * t407);
+    let t969 = math::mul_add(t27, t967, t28 * t968);
+    let t970 = math::sub_mul(t24 * t404, t23, t26);
+    let t971 = math::sub_mul(t24 * t410, t23, t407);
+    let t972 = math::mul_add(t27, t970, t28 * t971);
+    let t973 = math::mul_add(t428, t404, t422 * t26);
+    let t974 = math::mul_add(t428, t410, t422 * t407);
+    let t975 = math::mul_add(t27, t973, t28 * t974);
+    let t976 = math::mul_add(t452, t433, t448 * t473);
+    let t977 = math::sub_mul(t24 * t433, t23, t473);
+    let t978 = math::mul_add(t428, t433, t422 * t473);
+    let t979 = math::mul_add(t404, t539, t452 * t487)
+        - math::mul_add(t26, t535, t448 * t489);
+    let t980 = math::sub_mul(t410 * t539, t452, t496)
+        + math::sub_mul(t448 * t494, t407, t535);
+    let t981 = math::mul_add(t967, t492, t27 * t979)
+        + math::sub_mul(t28 * t980, t968, t499);
+    let t982 = math::sub_mul(t24 * t487, t404, t488)
+        - math::sub_mul(t26 * t485, t23, t489);
+    let t983 = math::mul_add(t407, t485, t23 * t494)
+        + math::mul_add(t410, t488, t24 * t496);
+    let t984 = math::mul_add(t970, t492, t27 * t982)
+        - math::mul_add(t971, t499, t28 * t983);
+    let t985 = math::mul_add(t404, t517, t428 * t487)
+        - math::mul_add(t26, t511, t422 * t489);
+    let t986 = math::sub_mul(t410 * t517, t428, t496)
+        + math::sub_mul(t422 * t494, t407, t511);
+    let t987 = math::mul_add(t973, t492, t27 * t985)
+        + math::sub_mul(t28 * t986, t974, t499);
+    let t988 = math::sub_mul(t433 * t539, t452, t520)
+        + math::sub_mul(t448 * t558, t473, t535);
+    let t989 = math::mul_add(t473, t485, t23 * t558)
+        + math::mul_add(t433, t488, t24 * t520);
+    let t990 = math::sub_mul(t433 * t517, t428, t520)
+        + math::sub_mul(t422 * t558, t473, t511);
+    let t991 = math::add_mul(math::mul_add(t452, 45.0, 20.0 * t968), 15.0, t969);
+    let t992 = math::add_mul(math::mul_add(t24, 45.0, 20.0 * t971), 15.0, t972);
+    let t993 = math::add_mul(math::mul_add(t428, 45.0, 20.0 * t974), 15.0, t975);
+    let t994 = math::add_mul(math::mul_add(45.0, t539, 20.0 * t980), 15.0, t981);
+    let t995 = math::mul_sub(15.0, t984, math::mul_add(45.0, t488, 20.0 * t983));
+    let t996 = math::add_mul(math::mul_add(45.0, t517, 20.0 * t986), 15.0, t987);
     let t997 = -(math::mul_add(
         0.5
-            * (math::mul_add(t969, t297, math::mul_add(t972, t43, t975 * t175))
-                + math::mul_add(t299, t976, math::mul_add(t45, t977, t177 * t978))),
+            * (math::mul_add(t969, t318, math::mul_add(t972, t64, t975 * t196))
+                + math::mul_add(t320, t976, math::mul_add(t66, t977, t198 * t978))),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t297, t981, t969 * t296)
-                    + (math::mul_add(t43, t984, t972 * t42)
-                        + math::mul_add(t175, t987, t975 * t174))
-                    + (math::mul_add(t976, t298, t299 * t988)
-                        + (math::sub_mul(t977 * t44, t45, t989)
-                            + math::mul_add(t978, t176, t177 * t990))))),
+                * (math::mul_add(t318, t981, t969 * t317)
+                    + (math::mul_add(t64, t984, t972 * t63)
+                        + math::mul_add(t196, t987, t975 * t195))
+                    + (math::mul_add(t976, t319, t320 * t988)
+                        + (math::sub_mul(t977 * t65, t66, t989)
+                            + math::mul_add(t978, t197, t198 * t990))))),
     )
         - (math::mul_add(
-            math::mul_add(t991, t295, math::mul_add(t992, t41, t993 * t173)),
+            math::mul_add(t991, t316, math::mul_add(t992, t62, t993 * t194)),
             v_d[11],
             phi_d[11]
-                * (math::mul_add(t295, t994, t991 * t288)
-                    + (math::mul_add(t41, t995, t992 * t34)
-                        + math::mul_add(t173, t996, t993 * t166))),
+                * (math::mul_add(t316, t994, t991 * t309)
+                    + (math::mul_add(t62, t995, t992 * t55)
+                        + math::mul_add(t194, t996, t993 * t187))),
         )
             + (math::mul_add(
-                math::mul_add(t991, t297, math::mul_add(t992, t43, t993 * t175)),
+                math::mul_add(t991, t318, math::mul_add(t992, t64, t993 * t196)),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t297, t994, t991 * t296)
-                        + (math::mul_add(t43, t995, t992 * t42)
-                            + math::mul_add(t175, t996, t993 * t174))),
+                    * (math::mul_add(t318, t994, t991 * t317)
+                        + (math::mul_add(t64, t995, t992 * t63)
+                            + math::mul_add(t196, t996, t993 * t195))),
             )
                 + math::mul_add(
-                    math::mul_add(t991, t299, math::mul_add(t992, t45, t993 * t177)),
+                    math::mul_add(t991, t320, math::mul_add(t992, t66, t993 * t198)),
                     v_d[9],
                     phi_d[9]
-                        * (math::mul_add(t299, t994, t991 * t298)
-                            + (math::mul_add(t45, t995, t992 * t44)
-                                + math::mul_add(t177, t996, t993 * t176))),
+                        * (math::mul_add(t320, t994, t991 * t319)
+                            + (math::mul_add(t66, t995, t992 * t65)
+                                + math::mul_add(t198, t996, t993 * t197))),
                 ))));
     djd[624] = t997;
-    let t998 = t388 * (-0.6);
-    let t999 = math::sub_mul(t384 * t998, t385, t387);
-    let t1000 = 0.5 * t393;
-    let t1001 = t388 * 0.6;
-    let t1002 = t387 * 0.3599999999999999;
-    let t1003 = math::sub_mul(t385 * t1001, t384, t1002);
-    let t1004 = 0.5 * t392;
-    let t1005 = math::mul_add(t392, t999, t390 * t1000)
-        + math::sub_mul(t393 * t1003, t399, t1004);
-    let t1006 = t388 * 0.8;
-    let t1007 = math::mul_add(t413, t998, math::mul_add(t419, t387, t416 * t1006));
-    let t1008 = t387 * (-0.48);
-    let t1009 = math::mul_add(t413, t1002, math::mul_add(t419, t1001, t416 * t1008));
-    let t1010 = math::mul_add(t392, t1007, t421 * t1000)
-        - math::mul_add(t393, t1009, t427 * t1004);
-    let t1011 = math::mul_add(t439, t998, math::mul_add(t443, t387, t441 * t1006));
-    let t1012 = math::mul_add(t439, t1002, math::mul_add(t443, t1001, t441 * t1008));
-    let t1013 = math::mul_add(t392, t1011, t445 * t1000)
-        - math::mul_add(t393, t1012, t449 * t1004);
-    let t1014 = t388 * (-0.8);
-    let t1015 = t387 * 0.64;
-    let t1016 = math::mul_add(t439, t1008, math::mul_add(t443, t1014, t441 * t1015));
-    let t1017 = math::sub_mul(t385 * t1014, t384, t1008);
-    let t1018 = math::mul_add(t413, t1008, math::mul_add(t419, t1014, t416 * t1015));
-    let t1019 = (-0.6) * t480;
-    let t1020 = math::sub_mul(t998 * t476, t384, t1019)
-        - math::sub_mul(t385 * t477, t387, t479);
-    let t1021 = 0.5 * t490;
-    let t1022 = 0.6 * t480;
-    let t1023 = 0.3599999999999999 * t477;
-    let t1024 = math::mul_add(t1001, t479, t385 * t1022)
-        + math::mul_add(t1002, t476, t384 * t1023);
-    let t1025 = 0.5 * t483;
-    let t1026 = math::mul_add(t999, t483, t392 * t1020)
-        + math::sub_mul(t1000 * t481, t390, t1021)
-        - (math::mul_add(t1003, t490, t393 * t1024)
-            + math::mul_add(t1004, t489, t399 * t1025));
-    let t1027 = 0.8 * t480;
-    let t1028 = math::mul_add(t387, t508, t419 * t477)
-        + math::sub_mul(t1006 * t505, t416, t1027)
-        - math::mul_add(t998, t502, t413 * t1019);
-    let t1029 = (-0.48) * t477;
-    let t1030 = math::sub_mul(t413 * t1023, t1002, t502)
-        + (math::sub_mul(t1001 * t508, t419, t1022)
-            + math::mul_add(t1008, t505, t416 * t1029));
-    let t1031 = math::mul_add(t1007, t483, t392 * t1028)
-        + math::sub_mul(t1000 * t510, t421, t1021)
-        - (math::sub_mul(t393 * t1030, t1009, t490)
-            + math::mul_add(t1004, t517, t427 * t1025));
-    let t1032 = math::mul_add(t387, t530, t443 * t477)
-        + math::sub_mul(t1006 * t528, t441, t1027)
-        - math::mul_add(t998, t526, t439 * t1019);
-    let t1033 = math::sub_mul(t439 * t1023, t1002, t526)
-        + (math::sub_mul(t1001 * t530, t443, t1022)
-            + math::mul_add(t1008, t528, t441 * t1029));
-    let t1034 = math::mul_add(t1011, t483, t392 * t1032)
-        + math::sub_mul(t1000 * t532, t445, t1021)
-        - (math::sub_mul(t393 * t1033, t1012, t490)
-            + math::mul_add(t1004, t538, t449 * t1025));
-    let t1035 = (-0.8) * t480;
-    let t1036 = 0.64 * t477;
-    let t1037 = math::sub_mul(t439 * t1029, t1008, t526)
-        + (math::sub_mul(t1014 * t530, t443, t1035)
-            + math::mul_add(t1015, t528, t441 * t1036));
-    let t1038 = math::mul_add(t1014, t479, t385 * t1035)
-        + math::mul_add(t1008, t476, t384 * t1029);
-    let t1039 = math::sub_mul(t413 * t1029, t1008, t502)
-        + (math::sub_mul(t1014 * t508, t419, t1035)
-            + math::mul_add(t1015, t505, t416 * t1036));
+    let t998 = t26 * (-0.6);
+    let t999 = math::sub_mul(t23 * t998, t24, t25);
+    let t1000 = 0.5 * t28;
+    let t1001 = t26 * 0.6;
+    let t1002 = t25 * 0.3599999999999999;
+    let t1003 = math::sub_mul(t24 * t1001, t23, t1002);
+    let t1004 = 0.5 * t27;
+    let t1005 = math::mul_add(t27, t999, t405 * t1000)
+        + math::sub_mul(t28 * t1003, t411, t1004);
+    let t1006 = t26 * 0.8;
+    let t1007 = math::mul_add(t422, t998, math::mul_add(t428, t25, t425 * t1006));
+    let t1008 = t25 * (-0.48);
+    let t1009 = math::mul_add(t422, t1002, math::mul_add(t428, t1001, t425 * t1008));
+    let t1010 = math::mul_add(t27, t1007, t430 * t1000)
+        - math::mul_add(t28, t1009, t436 * t1004);
+    let t1011 = math::mul_add(t448, t998, math::mul_add(t452, t25, t450 * t1006));
+    let t1012 = math::mul_add(t448, t1002, math::mul_add(t452, t1001, t450 * t1008));
+    let t1013 = math::mul_add(t27, t1011, t454 * t1000)
+        - math::mul_add(t28, t1012, t458 * t1004);
+    let t1014 = t26 * (-0.8);
+    let t1015 = t25 * 0.64;
+    let t1016 = math::mul_add(t448, t1008, math::mul_add(t452, t1014, t450 * t1015));
+    let t1017 = math::sub_mul(t24 * t1014, t23, t1008);
+    let t1018 = math::mul_add(t422, t1008, math::mul_add(t428, t1014, t425 * t1015));
+    let t1019 = (-0.6) * t489;
+    let t1020 = math::sub_mul(t998 * t485, t23, t1019)
+        - math::sub_mul(t24 * t486, t25, t488);
+    let t1021 = 0.5 * t499;
+    let t1022 = 0.6 * t489;
+    let t1023 = 0.3599999999999999 * t486;
+    let t1024 = math::mul_add(t1001, t488, t24 * t1022)
+        + math::mul_add(t1002, t485, t23 * t1023);
+    let t1025 = 0.5 * t492;
+    let t1026 = math::mul_add(t999, t492, t27 * t1020)
+        + math::sub_mul(t1000 * t490, t405, t1021)
+        - (math::mul_add(t1003, t499, t28 * t1024)
+            + math::mul_add(t1004, t498, t411 * t1025));
+    let t1027 = 0.8 * t489;
+    let t1028 = math::mul_add(t25, t517, t428 * t486)
+        + math::sub_mul(t1006 * t514, t425, t1027)
+        - math::mul_add(t998, t511, t422 * t1019);
+    let t1029 = (-0.48) * t486;
+    let t1030 = math::sub_mul(t422 * t1023, t1002, t511)
+        + (math::sub_mul(t1001 * t517, t428, t1022)
+            + math::mul_add(t1008, t514, t425 * t1029));
+    let t1031 = math::mul_add(t1007, t492, t27 * t1028)
+        + math::sub_mul(t1000 * t519, t430, t1021)
+        - (math::sub_mul(t28 * t1030, t1009, t499)
+            + math::mul_add(t1004, t526, t436 * t1025));
+    let t1032 = math::mul_add(t25, t539, t452 * t486)
+        + math::sub_mul(t1006 * t537, t450, t1027)
+        - math::mul_add(t998, t535, t448 * t1019);
+    let t1033 = math::sub_mul(t448 * t1023, t1002, t535)
+        + (math::sub_mul(t1001 * t539, t452, t1022)
+            + math::mul_add(t1008, t537, t450 * t1029));
+    let t1034 = math::mul_add(t1011, t492, t27 * t1032)
+        + math::sub_mul(t1000 * t541, t454, t1021)
+        - (math::sub_mul(t28 * t1033, t1012, t499)
+            + math::mul_add(t1004, t547, t458 * t1025));
+    let t1035 = (-0.8) * t489;
+    let t1036 = 0.64 * t486;
+    let t1037 = math::sub_mul(t448 * t1029, t1008, t535)
+        + (math::sub_mul(t1014 * t539, t452, t1035)
+            + math::mul_add(t1015, t537, t450 * t1036));
+    let t1038 = math::mul_add(t1014, t488, t24 * t1035)
+        + math::mul_add(t1008, t485, t23 * t1029);
+    let t1039 = math::sub_mul(t422 * t1029, t1008, t511)
+        + (math::sub_mul(t1014 * t517, t428, t1035)
+            + math::mul_add(t1015, t514, t425 * t1036));
     let t1040 = math::sub_mul(15.0 * t1013, 20.0, t1012);
     let t1041 = math::sub_mul(15.0 * t1010, 20.0, t1009);
     let t1042 = math::mul_add(20.0, t1003, 15.0 * t1005);
@@ -7368,61 +7448,61 @@ pub fn kernel_directional(
     let t1045 = math::sub_mul(15.0 * t1026, 20.0, t1024);
     let t1046 = -(math::mul_add(
         0.5
-            * (math::sub_mul(math::sub_mul(t1005 * t43, t1010, t175), t1013, t297)
-                + math::mul_add(t299, t1016, math::mul_add(t45, t1017, t177 * t1018))),
+            * (math::sub_mul(math::sub_mul(t1005 * t64, t1010, t196), t1013, t318)
+                + math::mul_add(t320, t1016, math::mul_add(t66, t1017, t198 * t1018))),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t43, t1026, t1005 * t42)
-                    - math::mul_add(t175, t1031, t1010 * t174)
-                    - math::mul_add(t297, t1034, t1013 * t296)
-                    + (math::mul_add(t1016, t298, t299 * t1037)
-                        + (math::sub_mul(t1017 * t44, t45, t1038)
-                            + math::mul_add(t1018, t176, t177 * t1039))))),
+                * (math::mul_add(t64, t1026, t1005 * t63)
+                    - math::mul_add(t196, t1031, t1010 * t195)
+                    - math::mul_add(t318, t1034, t1013 * t317)
+                    + (math::mul_add(t1016, t319, t320 * t1037)
+                        + (math::sub_mul(t1017 * t65, t66, t1038)
+                            + math::mul_add(t1018, t197, t198 * t1039))))),
     )
         + (math::mul_add(
-            math::mul_add(t1040, t295, math::sub_mul(t1041 * t173, t1042, t41)),
+            math::mul_add(t1040, t316, math::sub_mul(t1041 * t194, t1042, t62)),
             v_d[11],
             phi_d[11]
-                * (math::mul_add(t295, t1043, t1040 * t288)
-                    + (math::mul_add(t173, t1044, t1041 * t166)
-                        - math::mul_add(t41, t1045, t1042 * t34))),
+                * (math::mul_add(t316, t1043, t1040 * t309)
+                    + (math::mul_add(t194, t1044, t1041 * t187)
+                        - math::mul_add(t62, t1045, t1042 * t55))),
         )
             + (math::mul_add(
-                math::mul_add(t1040, t297, math::sub_mul(t1041 * t175, t1042, t43)),
+                math::mul_add(t1040, t318, math::sub_mul(t1041 * t196, t1042, t64)),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t297, t1043, t1040 * t296)
-                        + (math::mul_add(t175, t1044, t1041 * t174)
-                            - math::mul_add(t43, t1045, t1042 * t42))),
+                    * (math::mul_add(t318, t1043, t1040 * t317)
+                        + (math::mul_add(t196, t1044, t1041 * t195)
+                            - math::mul_add(t64, t1045, t1042 * t63))),
             )
                 + math::mul_add(
-                    math::mul_add(t1040, t299, math::sub_mul(t1041 * t177, t1042, t45)),
+                    math::mul_add(t1040, t320, math::sub_mul(t1041 * t198, t1042, t66)),
                     v_d[9],
                     phi_d[9]
-                        * (math::mul_add(t299, t1043, t1040 * t298)
-                            + (math::mul_add(t177, t1044, t1041 * t176)
-                                - math::mul_add(t45, t1045, t1042 * t44))),
+                        * (math::mul_add(t320, t1043, t1040 * t319)
+                            + (math::mul_add(t198, t1044, t1041 * t197)
+                                - math::mul_add(t66, t1045, t1042 * t65))),
                 ))));
     djd[651] = t1046;
-    djd[4] = t93;
-    djd[31] = t221;
-    djd[58] = t339;
+    djd[4] = t114;
+    djd[31] = t242;
+    djd[58] = t360;
     djd[85] = t820;
-    let t1047 = t1 * 0.25;
-    let t1048 = math::sub_mul(t53 * t53, t1, t1047);
-    let t1049 = t2 * 0.25;
-    let t1050 = t61 * t307;
-    let t1051 = t4 * t1049;
+    let t1047 = t11 * 0.25;
+    let t1048 = math::sub_mul(t74 * t74, t11, t1047);
+    let t1049 = t12 * 0.25;
+    let t1050 = t82 * t328;
+    let t1051 = t14 * t1049;
     let t1052 = t1048 + t1048
-        + (math::mul_sub(t280, t1049, t1050) + math::mul_sub(t2, t1051, t1050));
-    let t1053 = t3 * t1049;
-    let t1054 = t53 * t61;
-    let t1055 = t53 * t307;
-    let t1056 = math::add_mul(t1054, t1, t1049) + math::add_mul(t1054, t2, t1047)
-        + (math::add_mul(t1055, t280, t1047) + math::add_mul(t1055, t1, t1051));
-    let t1057 = math::sub_mul(t6 * t1053, t7, t1056);
-    let t1058 = math::mul_add(t6, t1056, t7 * t1053);
+        + (math::mul_sub(t301, t1049, t1050) + math::mul_sub(t12, t1051, t1050));
+    let t1053 = t13 * t1049;
+    let t1054 = t74 * t82;
+    let t1055 = t74 * t328;
+    let t1056 = math::add_mul(t1054, t11, t1049) + math::add_mul(t1054, t12, t1047)
+        + (math::add_mul(t1055, t301, t1047) + math::add_mul(t1055, t11, t1051));
+    let t1057 = math::sub_mul(t9 * t1053, t10, t1056);
+    let t1058 = math::mul_add(t9, t1056, t10 * t1053);
     let t1059 = math::mul_add(
         chart[8],
         t1052,
@@ -7443,20 +7523,20 @@ pub fn kernel_directional(
         t1059,
         math::mul_add(0.03718740572838938, t1060, (-0.9856853749802206) * t1061),
     );
-    let t1063 = t61 * t64;
-    let t1064 = t7 * t1049;
-    let t1065 = t53 * t65;
-    let t1066 = t7 * t1047;
-    let t1067 = t4 * t1066;
-    let t1068 = math::mul_sub(t59, t1049, t1063) + math::mul_sub(t2, t1064, t1063)
-        + (math::sub_mul(t1065, t25, t1047) + math::sub_mul(t1065, t1, t1067));
-    let t1069 = t3 * t1066;
-    let t1070 = math::sub_mul(t6 * t1068, t7, t1069);
-    let t1071 = math::mul_add(t7, t1068, t6 * t1069);
-    let t1072 = t53 * t64;
-    let t1073 = t61 * t65;
-    let t1074 = math::add_mul(t1072, t59, t1047) + math::add_mul(t1072, t1, t1064)
-        + (math::add_mul(t1073, t25, t1049) + math::add_mul(t1073, t2, t1067));
+    let t1063 = t82 * t85;
+    let t1064 = t10 * t1049;
+    let t1065 = t74 * t86;
+    let t1066 = t10 * t1047;
+    let t1067 = t14 * t1066;
+    let t1068 = math::mul_sub(t80, t1049, t1063) + math::mul_sub(t12, t1064, t1063)
+        + (math::sub_mul(t1065, t46, t1047) + math::sub_mul(t1065, t11, t1067));
+    let t1069 = t13 * t1066;
+    let t1070 = math::sub_mul(t9 * t1068, t10, t1069);
+    let t1071 = math::mul_add(t10, t1068, t9 * t1069);
+    let t1072 = t74 * t85;
+    let t1073 = t82 * t86;
+    let t1074 = math::add_mul(t1072, t80, t1047) + math::add_mul(t1072, t11, t1064)
+        + (math::add_mul(t1073, t46, t1049) + math::add_mul(t1073, t12, t1067));
     let t1075 = math::sub_mul(
         math::sub_mul(chart[5] * t1070, chart[2], t1071),
         chart[8],
@@ -7477,20 +7557,20 @@ pub fn kernel_directional(
         t1075,
         math::mul_add(0.03718740572838938, t1076, (-0.9856853749802206) * t1077),
     );
-    let t1079 = t61 * t187;
-    let t1080 = t6 * t1049;
-    let t1081 = t53 * t192;
-    let t1082 = t6 * t1047;
-    let t1083 = t4 * t1082;
-    let t1084 = math::mul_sub(t186, t1049, t1079) + math::mul_sub(t2, t1080, t1079)
-        + (math::sub_mul(t1081, t158, t1047) + math::sub_mul(t1081, t1, t1083));
-    let t1085 = t3 * t1082;
-    let t1086 = math::sub_mul(t6 * t1084, t7, t1085);
-    let t1087 = math::mul_add(t7, t1084, t6 * t1085);
-    let t1088 = t53 * t187;
-    let t1089 = t61 * t192;
-    let t1090 = math::add_mul(t1088, t186, t1047) + math::add_mul(t1088, t1, t1080)
-        + (math::add_mul(t1089, t158, t1049) + math::add_mul(t1089, t2, t1083));
+    let t1079 = t82 * t208;
+    let t1080 = t9 * t1049;
+    let t1081 = t74 * t213;
+    let t1082 = t9 * t1047;
+    let t1083 = t14 * t1082;
+    let t1084 = math::mul_sub(t207, t1049, t1079) + math::mul_sub(t12, t1080, t1079)
+        + (math::sub_mul(t1081, t179, t1047) + math::sub_mul(t1081, t11, t1083));
+    let t1085 = t13 * t1082;
+    let t1086 = math::sub_mul(t9 * t1084, t10, t1085);
+    let t1087 = math::mul_add(t10, t1084, t9 * t1085);
+    let t1088 = t74 * t208;
+    let t1089 = t82 * t213;
+    let t1090 = math::add_mul(t1088, t207, t1047) + math::add_mul(t1088, t11, t1080)
+        + (math::add_mul(t1089, t179, t1049) + math::add_mul(t1089, t12, t1083));
     let t1091 = math::sub_mul(
         math::sub_mul(chart[5] * t1086, chart[2], t1087),
         chart[8],
@@ -7526,26 +7606,26 @@ pub fn kernel_directional(
         t1059,
         math::mul_add(0.5273579288430147, t1060, (-0.1204200126664752) * t1061),
     );
-    let t1098 = 0.25 * t23;
-    let t1099 = math::sub_mul(t1049 * t17, t3, t1098);
-    let t1100 = math::sub_mul(t53 * t60, t61, t56);
-    let t1101 = 0.25 * t13;
-    let t1102 = math::sub_mul(t53 * t309, t307, t56);
-    let t1103 = math::mul_add(t1049, t10, t4 * t1098);
-    let t1104 = t1100 + math::sub_mul(t1049 * t13, t1, t1098)
-        + (t1100 + math::sub_mul(t2 * t1101, t1047, t23))
-        + (t1102 + math::sub_mul(t280 * t1101, t1047, t281)
-            + (t1102 + math::sub_mul(t1051 * t13, t1, t1103)));
-    let t1105 = math::mul_add(t1053, t9, t6 * t1099)
-        - math::sub_mul(t7 * t1104, t1056, t14);
-    let t1106 = math::mul_add(t1056, t9, t6 * t1104)
-        + math::sub_mul(t7 * t1099, t1053, t14);
-    let t1107 = t53 * t56;
-    let t1108 = t1107 + t1107 + math::mul_add(t1047, t13, t1 * t1101);
-    let t1109 = math::mul_add(t307, t60, t61 * t309);
+    let t1098 = 0.25 * t44;
+    let t1099 = math::sub_mul(t1049 * t38, t13, t1098);
+    let t1100 = math::sub_mul(t74 * t81, t82, t77);
+    let t1101 = 0.25 * t34;
+    let t1102 = math::sub_mul(t74 * t330, t328, t77);
+    let t1103 = math::mul_add(t1049, t31, t14 * t1098);
+    let t1104 = t1100 + math::sub_mul(t1049 * t34, t11, t1098)
+        + (t1100 + math::sub_mul(t12 * t1101, t1047, t44))
+        + (t1102 + math::sub_mul(t301 * t1101, t1047, t302)
+            + (t1102 + math::sub_mul(t1051 * t34, t11, t1103)));
+    let t1105 = math::mul_add(t1053, t30, t9 * t1099)
+        - math::sub_mul(t10 * t1104, t1056, t35);
+    let t1106 = math::mul_add(t1056, t30, t9 * t1104)
+        + math::sub_mul(t10 * t1099, t1053, t35);
+    let t1107 = t74 * t77;
+    let t1108 = t1107 + t1107 + math::mul_add(t1047, t34, t11 * t1101);
+    let t1109 = math::mul_add(t328, t81, t82 * t330);
     let t1110 = t1108 + t1108
-        + (t1109 + math::mul_add(t1049, t281, t280 * t1098)
-            + (t1109 + math::mul_add(t1051, t23, t2 * t1103)));
+        + (t1109 + math::mul_add(t1049, t302, t301 * t1098)
+            + (t1109 + math::mul_add(t1051, t44, t12 * t1103)));
     let t1111 = math::sub_mul(
         math::mul_add(chart[2], t1105, chart[5] * t1106),
         chart[8],
@@ -7566,26 +7646,26 @@ pub fn kernel_directional(
         t1111,
         math::mul_add(0.03718740572838938, t1112, (-0.9856853749802206) * t1113),
     );
-    let t1115 = math::mul_add(t64, t60, t61 * t63);
-    let t1116 = math::mul_add(t1049, t14, t7 * t1098);
-    let t1117 = math::mul_add(t65, t56, t53 * t66);
-    let t1118 = math::sub_mul(t7 * t1101, t1047, t14);
-    let t1119 = math::sub_mul(t4 * t1118, t1066, t10);
-    let t1120 = t1115 + math::mul_add(t1049, t62, t59 * t1098)
-        + (t1115 + math::mul_add(t1064, t23, t2 * t1116))
-        + (t1117 + math::mul_add(t1047, t26, t25 * t1101)
-            + (t1117 + math::mul_add(t1067, t13, t1 * t1119)));
-    let t1121 = math::mul_add(t1066, t17, t3 * t1118);
-    let t1122 = math::sub_mul(t1068 * t9, t6, t1120)
-        - math::sub_mul(t7 * t1121, t1069, t14);
-    let t1123 = math::mul_add(t1069, t9, t6 * t1121)
-        - math::mul_add(t1068, t14, t7 * t1120);
-    let t1124 = math::sub_mul(t53 * t63, t64, t56);
-    let t1125 = math::sub_mul(t65 * t60, t61, t66);
-    let t1126 = t1124 + math::sub_mul(t59 * t1101, t1047, t62)
-        + (t1124 + math::sub_mul(t1064 * t13, t1, t1116))
-        + (t1125 + math::sub_mul(t1049 * t26, t25, t1098)
-            + (t1125 + math::sub_mul(t2 * t1119, t1067, t23)));
+    let t1115 = math::mul_add(t85, t81, t82 * t84);
+    let t1116 = math::mul_add(t1049, t35, t10 * t1098);
+    let t1117 = math::mul_add(t86, t77, t74 * t87);
+    let t1118 = math::sub_mul(t10 * t1101, t1047, t35);
+    let t1119 = math::sub_mul(t14 * t1118, t1066, t31);
+    let t1120 = t1115 + math::mul_add(t1049, t83, t80 * t1098)
+        + (t1115 + math::mul_add(t1064, t44, t12 * t1116))
+        + (t1117 + math::mul_add(t1047, t47, t46 * t1101)
+            + (t1117 + math::mul_add(t1067, t34, t11 * t1119)));
+    let t1121 = math::mul_add(t1066, t38, t13 * t1118);
+    let t1122 = math::sub_mul(t1068 * t30, t9, t1120)
+        - math::sub_mul(t10 * t1121, t1069, t35);
+    let t1123 = math::mul_add(t1069, t30, t9 * t1121)
+        - math::mul_add(t1068, t35, t10 * t1120);
+    let t1124 = math::sub_mul(t74 * t84, t85, t77);
+    let t1125 = math::sub_mul(t86 * t81, t82, t87);
+    let t1126 = t1124 + math::sub_mul(t80 * t1101, t1047, t83)
+        + (t1124 + math::sub_mul(t1064 * t34, t11, t1116))
+        + (t1125 + math::sub_mul(t1049 * t47, t46, t1098)
+            + (t1125 + math::sub_mul(t12 * t1119, t1067, t44)));
     let t1127 = math::sub_mul(
         math::sub_mul(chart[5] * t1122, chart[2], t1123),
         chart[8],
@@ -7606,26 +7686,26 @@ pub fn kernel_directional(
         t1127,
         math::mul_add(0.03718740572838938, t1128, (-0.9856853749802206) * t1129),
     );
-    let t1131 = math::mul_add(t187, t60, t61 * t188);
-    let t1132 = math::sub_mul(t1049 * t9, t6, t1098);
-    let t1133 = math::sub_mul(t53 * t191, t192, t56);
-    let t1134 = math::mul_add(t1047, t9, t6 * t1101);
-    let t1135 = math::sub_mul(t4 * t1134, t1082, t10);
-    let t1136 = math::sub_mul(t1049 * t185, t186, t1098) - t1131
-        + (math::sub_mul(t2 * t1132, t1080, t23) - t1131)
-        + (t1133 - math::mul_add(t1047, t159, t158 * t1101)
-            + (t1133 - math::mul_add(t1083, t13, t1 * t1135)));
-    let t1137 = math::mul_add(t1082, t17, t3 * t1134);
-    let t1138 = math::mul_add(t1084, t9, t6 * t1136)
-        - math::sub_mul(t7 * t1137, t1085, t14);
-    let t1139 = math::sub_mul(t7 * t1136, t1084, t14)
-        + math::mul_add(t1085, t9, t6 * t1137);
-    let t1140 = math::sub_mul(t53 * t188, t187, t56);
-    let t1141 = math::mul_add(t192, t60, t61 * t191);
-    let t1142 = t1140 + math::mul_add(t1047, t185, t186 * t1101)
-        + (t1140 + math::mul_add(t1080, t13, t1 * t1132))
-        + (t1141 + math::sub_mul(t1049 * t159, t158, t1098)
-            + (t1141 + math::sub_mul(t2 * t1135, t1083, t23)));
+    let t1131 = math::mul_add(t208, t81, t82 * t209);
+    let t1132 = math::sub_mul(t1049 * t30, t9, t1098);
+    let t1133 = math::sub_mul(t74 * t212, t213, t77);
+    let t1134 = math::mul_add(t1047, t30, t9 * t1101);
+    let t1135 = math::sub_mul(t14 * t1134, t1082, t31);
+    let t1136 = math::sub_mul(t1049 * t206, t207, t1098) - t1131
+        + (math::sub_mul(t12 * t1132, t1080, t44) - t1131)
+        + (t1133 - math::mul_add(t1047, t180, t179 * t1101)
+            + (t1133 - math::mul_add(t1083, t34, t11 * t1135)));
+    let t1137 = math::mul_add(t1082, t38, t13 * t1134);
+    let t1138 = math::mul_add(t1084, t30, t9 * t1136)
+        - math::sub_mul(t10 * t1137, t1085, t35);
+    let t1139 = math::sub_mul(t10 * t1136, t1084, t35)
+        + math::mul_add(t1085, t30, t9 * t1137);
+    let t1140 = math::sub_mul(t74 * t209, t208, t77);
+    let t1141 = math::mul_add(t213, t81, t82 * t212);
+    let t1142 = t1140 + math::mul_add(t1047, t206, t207 * t1101)
+        + (t1140 + math::mul_add(t1080, t34, t11 * t1132))
+        + (t1141 + math::sub_mul(t1049 * t180, t179, t1098)
+            + (t1141 + math::sub_mul(t12 * t1135, t1083, t44)));
     let t1143 = math::sub_mul(
         math::sub_mul(chart[5] * t1138, chart[2], t1139),
         chart[8],
@@ -7666,7 +7746,7 @@ pub fn kernel_directional(
         t1075,
         math::mul_add((-0.8488290238567471), t1076, (-0.11799729700085579) * t1077),
     );
-    let t1151 = t788 * t82;
+    let t1151 = t788 * t103;
     let t1152 = math::mul_add(
         (-1.496147294281485),
         t1075,
@@ -7677,13 +7757,13 @@ pub fn kernel_directional(
         t1091,
         math::mul_add((-0.8488290238567471), t1092, (-0.11799729700085579) * t1093),
     );
-    let t1154 = t791 * t210;
+    let t1154 = t791 * t231;
     let t1155 = math::mul_add(
         (-1.496147294281485),
         t1091,
         math::mul_add(11.228400264050178, t1092, (-3.854209468863141) * t1093),
     );
-    let t1156 = t785 * t328;
+    let t1156 = t785 * t349;
     let t1157 = math::mul_add(
         (-0.5153308899715733),
         t1059,
@@ -7694,42 +7774,42 @@ pub fn kernel_directional(
         t1059,
         math::mul_add(11.228400264050178, t1060, (-3.854209468863141) * t1061),
     );
-    let t1159 = math::mul_add(t82, t795, t788 * t75);
+    let t1159 = math::mul_add(t103, t795, t788 * t96);
     let t1160 = math::mul_add(
         (-1.496147294281485),
         t1127,
         math::mul_add(11.228400264050178, t1128, (-3.854209468863141) * t1129),
     );
-    let t1161 = math::mul_add(t210, t797, t791 * t203);
+    let t1161 = math::mul_add(t231, t797, t791 * t224);
     let t1162 = math::mul_add(
         (-1.496147294281485),
         t1143,
         math::mul_add(11.228400264050178, t1144, (-3.854209468863141) * t1145),
     );
-    let t1163 = math::mul_add(t328, t793, t785 * t320);
+    let t1163 = math::mul_add(t349, t793, t785 * t341);
     let t1164 = math::mul_add(
         (-1.496147294281485),
         t1111,
         math::mul_add(11.228400264050178, t1112, (-3.854209468863141) * t1113),
     );
-    let t1165 = t788 * t84;
-    let t1166 = t791 * t212;
-    let t1167 = t785 * t330;
-    let t1168 = math::mul_add(t84, t795, t788 * t83);
-    let t1169 = math::mul_add(t212, t797, t791 * t211);
-    let t1170 = math::mul_add(t330, t793, t785 * t329);
-    let t1171 = t86 * t788;
-    let t1172 = t214 * t791;
-    let t1173 = t332 * t785;
-    let t1174 = math::mul_add(t788, t85, t86 * t795);
-    let t1175 = math::mul_add(t791, t213, t214 * t797);
-    let t1176 = math::mul_add(t785, t331, t332 * t793);
+    let t1165 = t788 * t105;
+    let t1166 = t791 * t233;
+    let t1167 = t785 * t351;
+    let t1168 = math::mul_add(t105, t795, t788 * t104);
+    let t1169 = math::mul_add(t233, t797, t791 * t232);
+    let t1170 = math::mul_add(t351, t793, t785 * t350);
+    let t1171 = t107 * t788;
+    let t1172 = t235 * t791;
+    let t1173 = t353 * t785;
+    let t1174 = math::mul_add(t788, t106, t107 * t795);
+    let t1175 = math::mul_add(t791, t234, t235 * t797);
+    let t1176 = math::mul_add(t785, t352, t353 * t793);
     let t1177 = math::mul_add(
         (-0.6103785958842798),
         t1075,
         math::mul_add(0.7810031365398049, t1076, (-0.13218195943971464) * t1077),
     );
-    let t1178 = t803 * t88;
+    let t1178 = t803 * t109;
     let t1179 = math::mul_add(
         (-0.8335859045716063),
         t1075,
@@ -7740,13 +7820,13 @@ pub fn kernel_directional(
         t1091,
         math::mul_add(0.7810031365398049, t1092, (-0.13218195943971464) * t1093),
     );
-    let t1181 = t806 * t216;
+    let t1181 = t806 * t237;
     let t1182 = math::mul_add(
         (-0.8335859045716063),
         t1091,
         math::mul_add((-12.548509402143718), t1092, 5.14143071558808 * t1093),
     );
-    let t1183 = t800 * t334;
+    let t1183 = t800 * t355;
     let t1184 = math::mul_add(
         (-0.6103785958842798),
         t1059,
@@ -7757,19 +7837,19 @@ pub fn kernel_directional(
         t1059,
         math::mul_add((-12.548509402143718), t1060, 5.14143071558808 * t1061),
     );
-    let t1186 = math::mul_add(t88, t810, t803 * t87);
+    let t1186 = math::mul_add(t109, t810, t803 * t108);
     let t1187 = math::mul_add(
         (-0.8335859045716063),
         t1127,
         math::mul_add((-12.548509402143718), t1128, 5.14143071558808 * t1129),
     );
-    let t1188 = math::mul_add(t216, t812, t806 * t215);
+    let t1188 = math::mul_add(t237, t812, t806 * t236);
     let t1189 = math::mul_add(
         (-0.8335859045716063),
         t1143,
         math::mul_add((-12.548509402143718), t1144, 5.14143071558808 * t1145),
     );
-    let t1190 = math::mul_add(t334, t808, t800 * t333);
+    let t1190 = math::mul_add(t355, t808, t800 * t354);
     let t1191 = math::mul_add(
         (-0.8335859045716063),
         t1111,
@@ -7780,66 +7860,66 @@ pub fn kernel_directional(
         t1075,
         math::mul_add((-0.6173968195084524), t1076, (-0.016148732006341593) * t1077),
     );
-    let t1193 = t90 * t803;
+    let t1193 = t111 * t803;
     let t1194 = math::mul_add(
         (-0.7864861001412772),
         t1091,
         math::mul_add((-0.6173968195084524), t1092, (-0.016148732006341593) * t1093),
     );
-    let t1195 = t218 * t806;
-    let t1196 = t336 * t800;
+    let t1195 = t239 * t806;
+    let t1196 = t357 * t800;
     let t1197 = math::mul_add(
         (-0.7864861001412772),
         t1059,
         math::mul_add((-0.6173968195084524), t1060, (-0.016148732006341593) * t1061),
     );
-    let t1198 = math::mul_add(t803, t89, t90 * t810);
-    let t1199 = math::mul_add(t806, t217, t218 * t812);
-    let t1200 = math::mul_add(t800, t335, t336 * t808);
+    let t1198 = math::mul_add(t803, t110, t111 * t810);
+    let t1199 = math::mul_add(t806, t238, t239 * t812);
+    let t1200 = math::mul_add(t800, t356, t357 * t808);
     let t1201 = math::mul_add(
         (-0.09422093170256858),
         t1075,
         math::mul_add(0.0941024334214313, t1076, 0.9910939148502856 * t1077),
     );
-    let t1202 = t803 * t92;
+    let t1202 = t803 * t113;
     let t1203 = math::mul_add(
         (-0.09422093170256858),
         t1091,
         math::mul_add(0.0941024334214313, t1092, 0.9910939148502856 * t1093),
     );
-    let t1204 = t806 * t220;
-    let t1205 = t800 * t338;
+    let t1204 = t806 * t241;
+    let t1205 = t800 * t359;
     let t1206 = math::mul_add(
         (-0.09422093170256858),
         t1059,
         math::mul_add(0.0941024334214313, t1060, 0.9910939148502856 * t1061),
     );
-    let t1207 = math::mul_add(t92, t810, t803 * t91);
-    let t1208 = math::mul_add(t220, t812, t806 * t219);
-    let t1209 = math::mul_add(t338, t808, t800 * t337);
+    let t1207 = math::mul_add(t113, t810, t803 * t112);
+    let t1208 = math::mul_add(t241, t812, t806 * t240);
+    let t1209 = math::mul_add(t359, t808, t800 * t358);
     let t1210 = -(math::mul_add(
         0.5
-            * (math::mul_add(t450, t1062, math::sub_mul(t400 * t1078, t428, t1094))
-                - math::sub_mul(math::sub_mul(t471 * t1095, t474, t1096), t466, t1097)),
+            * (math::mul_add(t459, t1062, math::sub_mul(t412 * t1078, t437, t1094))
+                - math::sub_mul(math::sub_mul(t480 * t1095, t483, t1096), t475, t1097)),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t1062, t539, t450 * t1114)
-                    + (math::mul_add(t1078, t491, t400 * t1130)
-                        - math::mul_add(t1094, t518, t428 * t1146))
-                    - (math::mul_add(t1095, t560, t471 * t1147)
-                        - math::mul_add(t1096, t564, t474 * t1148)
-                        - math::mul_add(t1097, t553, t466 * t1149)))),
+                * (math::mul_add(t1062, t548, t459 * t1114)
+                    + (math::mul_add(t1078, t500, t412 * t1130)
+                        - math::mul_add(t1094, t527, t437 * t1146))
+                    - (math::mul_add(t1095, t569, t480 * t1147)
+                        - math::mul_add(t1096, t573, t483 * t1148)
+                        - math::mul_add(t1097, t562, t475 * t1149)))),
     )
         + (math::mul_add(
-            math::mul_sub(t588, t1150, t1151) - math::add_mul(t1151, t592, t1152)
-                + (math::mul_sub(t601, t1153, t1154) - math::add_mul(t1154, t605, t1155))
-                - (math::add_mul(t1156, t573, t1157)
-                    + math::sub_mul(t1156, t577, t1158)),
+            math::mul_sub(t597, t1150, t1151) - math::add_mul(t1151, t601, t1152)
+                + (math::mul_sub(t610, t1153, t1154) - math::add_mul(t1154, t614, t1155))
+                - (math::add_mul(t1156, t582, t1157)
+                    + math::sub_mul(t1156, t586, t1158)),
             v_d[11],
             phi_d[11]
                 * (math::sub_mul(
-                    t588
+                    t597
                         * math::mul_add(
                             (-0.5153308899715733),
                             t1127,
@@ -7850,12 +7930,12 @@ pub fn kernel_directional(
                             ),
                         ),
                     t1150,
-                    t613,
-                ) - t1159 - (t1159 + math::mul_add(t1152, t151, t592 * t1160))
+                    t622,
+                ) - t1159 - (t1159 + math::mul_add(t1152, t172, t601 * t1160))
                     + (math::mul_add(
                         t1153,
-                        t618,
-                        t601
+                        t627,
+                        t610
                             * math::mul_add(
                                 (-0.5153308899715733),
                                 t1143,
@@ -7865,12 +7945,12 @@ pub fn kernel_directional(
                                     (-0.11799729700085579) * t1145,
                                 ),
                             ),
-                    ) - t1161 - (t1161 + math::mul_add(t1155, t275, t605 * t1162)))
+                    ) - t1161 - (t1161 + math::mul_add(t1155, t296, t614 * t1162)))
                     - (t1163
                         + math::mul_add(
                             t1157,
-                            t608,
-                            t573
+                            t617,
+                            t582
                                 * math::mul_add(
                                     (-0.5153308899715733),
                                     t1111,
@@ -7880,45 +7960,45 @@ pub fn kernel_directional(
                                         (-0.11799729700085579) * t1113,
                                     ),
                                 ),
-                        ) + (t1163 - math::mul_add(t1158, t382, t577 * t1164)))),
+                        ) + (t1163 - math::mul_add(t1158, t403, t586 * t1164)))),
         )
             + (math::mul_add(
-                math::mul_sub(t588, t1078, t1165) - math::add_mul(t1165, t625, t1152)
-                    + (math::mul_sub(t601, t1094, t1166)
-                        - math::add_mul(t1166, t627, t1155))
-                    - (math::add_mul(t1167, t573, t1062)
-                        + math::sub_mul(t1167, t623, t1158)),
+                math::mul_sub(t597, t1078, t1165) - math::add_mul(t1165, t634, t1152)
+                    + (math::mul_sub(t610, t1094, t1166)
+                        - math::add_mul(t1166, t636, t1155))
+                    - (math::add_mul(t1167, t582, t1062)
+                        + math::sub_mul(t1167, t632, t1158)),
                 v_d[10],
                 phi_d[10]
-                    * (math::sub_mul(t588 * t1130, t1078, t613) - t1168
-                        - (t1168 + math::mul_add(t1152, t150, t625 * t1160))
-                        + (math::mul_add(t1094, t618, t601 * t1146) - t1169
-                            - (t1169 + math::mul_add(t1155, t274, t627 * t1162)))
-                        - (t1170 + math::mul_add(t1062, t608, t573 * t1114)
-                            + (t1170 - math::mul_add(t1158, t381, t623 * t1164)))),
+                    * (math::sub_mul(t597 * t1130, t1078, t622) - t1168
+                        - (t1168 + math::mul_add(t1152, t171, t634 * t1160))
+                        + (math::mul_add(t1094, t627, t610 * t1146) - t1169
+                            - (t1169 + math::mul_add(t1155, t295, t636 * t1162)))
+                        - (t1170 + math::mul_add(t1062, t617, t582 * t1114)
+                            + (t1170 - math::mul_add(t1158, t402, t632 * t1164)))),
             )
                 + (math::mul_add(
-                    math::mul_sub(t588, t1096, t1171) - math::add_mul(t1171, t634, t1152)
-                        + (math::mul_sub(t601, t1095, t1172)
-                            - math::add_mul(t1172, t636, t1155))
-                        - (math::add_mul(t1173, t573, t1097)
-                            + math::sub_mul(t1173, t632, t1158)),
+                    math::mul_sub(t597, t1096, t1171) - math::add_mul(t1171, t643, t1152)
+                        + (math::mul_sub(t610, t1095, t1172)
+                            - math::add_mul(t1172, t645, t1155))
+                        - (math::add_mul(t1173, t582, t1097)
+                            + math::sub_mul(t1173, t641, t1158)),
                     v_d[9],
                     phi_d[9]
-                        * (math::sub_mul(t588 * t1148, t1096, t613) - t1174
-                            - (t1174 + math::mul_add(t1152, t149, t634 * t1160))
-                            + (math::mul_add(t1095, t618, t601 * t1147) - t1175
-                                - (t1175 + math::mul_add(t1155, t273, t636 * t1162)))
-                            - (t1176 + math::mul_add(t1097, t608, t573 * t1149)
-                                + (t1176 - math::mul_add(t1158, t380, t632 * t1164)))),
+                        * (math::sub_mul(t597 * t1148, t1096, t622) - t1174
+                            - (t1174 + math::mul_add(t1152, t170, t643 * t1160))
+                            + (math::mul_add(t1095, t627, t610 * t1147) - t1175
+                                - (t1175 + math::mul_add(t1155, t294, t645 * t1162)))
+                            - (t1176 + math::mul_add(t1097, t617, t582 * t1149)
+                                + (t1176 - math::mul_add(t1158, t401, t641 * t1164)))),
                 )
                     + (math::mul_add(
                         math::mul_sub(t661, t1177, t1178)
                             - math::add_mul(t1178, t665, t1179)
                             + (math::mul_sub(t671, t1180, t1181)
                                 - math::add_mul(t1181, t675, t1182))
-                            - (math::add_mul(t1183, t648, t1184)
-                                + math::sub_mul(t1183, t652, t1185)),
+                            - (math::add_mul(t1183, t651, t1184)
+                                + math::sub_mul(t1183, t655, t1185)),
                         v_d[8],
                         phi_d[8]
                             * (math::mul_add(
@@ -7935,7 +8015,7 @@ pub fn kernel_directional(
                                         ),
                                     ),
                             ) - t1186
-                                - (t1186 + math::mul_add(t1179, t148, t665 * t1187))
+                                - (t1186 + math::mul_add(t1179, t169, t665 * t1187))
                                 + (math::mul_add(
                                     t1180,
                                     t701,
@@ -7950,10 +8030,10 @@ pub fn kernel_directional(
                                             ),
                                         ),
                                 ) - t1188
-                                    - (t1188 + math::mul_add(t1182, t272, t675 * t1189)))
+                                    - (t1188 + math::mul_add(t1182, t293, t675 * t1189)))
                                 - (t1190
                                     + math::sub_mul(
-                                        t648
+                                        t651
                                             * math::mul_add(
                                                 (-0.6103785958842798),
                                                 t1111,
@@ -7965,14 +8045,14 @@ pub fn kernel_directional(
                                             ),
                                         t1184,
                                         t683,
-                                    ) + (t1190 - math::mul_add(t1185, t379, t652 * t1191)))),
+                                    ) + (t1190 - math::mul_add(t1185, t400, t655 * t1191)))),
                     )
                         + (math::mul_add(
                             math::mul_sub(t661, t1192, t1193)
                                 - math::add_mul(t1193, t710, t1179)
                                 + (math::mul_sub(t671, t1194, t1195)
                                     - math::add_mul(t1195, t713, t1182))
-                                - (math::add_mul(t1196, t648, t1197)
+                                - (math::add_mul(t1196, t651, t1197)
                                     + math::sub_mul(t1196, t707, t1185)),
                             v_d[6],
                             phi_d[6]
@@ -7990,7 +8070,7 @@ pub fn kernel_directional(
                                             ),
                                         ),
                                 ) - t1198
-                                    - (t1198 + math::mul_add(t1179, t146, t710 * t1187))
+                                    - (t1198 + math::mul_add(t1179, t167, t710 * t1187))
                                     + (math::mul_add(
                                         t1194,
                                         t701,
@@ -8005,10 +8085,10 @@ pub fn kernel_directional(
                                                 ),
                                             ),
                                     ) - t1199
-                                        - (t1199 + math::mul_add(t1182, t270, t713 * t1189)))
+                                        - (t1199 + math::mul_add(t1182, t291, t713 * t1189)))
                                     - (t1200
                                         + math::sub_mul(
-                                            t648
+                                            t651
                                                 * math::mul_add(
                                                     (-0.7864861001412772),
                                                     t1111,
@@ -8020,14 +8100,14 @@ pub fn kernel_directional(
                                                 ),
                                             t1197,
                                             t683,
-                                        ) + (t1200 - math::mul_add(t1185, t377, t707 * t1191)))),
+                                        ) + (t1200 - math::mul_add(t1185, t398, t707 * t1191)))),
                         )
                             + math::mul_add(
                                 math::mul_sub(t661, t1201, t1202)
                                     - math::add_mul(t1202, t722, t1179)
                                     + (math::mul_sub(t671, t1203, t1204)
                                         - math::add_mul(t1204, t725, t1182))
-                                    - (math::add_mul(t1205, t648, t1206)
+                                    - (math::add_mul(t1205, t651, t1206)
                                         + math::sub_mul(t1205, t719, t1185)),
                                 v_d[7],
                                 phi_d[7]
@@ -8045,7 +8125,7 @@ pub fn kernel_directional(
                                                 ),
                                             ),
                                     ) - t1207
-                                        - (t1207 + math::mul_add(t1179, t147, t722 * t1187))
+                                        - (t1207 + math::mul_add(t1179, t168, t722 * t1187))
                                         + (math::mul_add(
                                             t1203,
                                             t701,
@@ -8060,10 +8140,10 @@ pub fn kernel_directional(
                                                     ),
                                                 ),
                                         ) - t1208
-                                            - (t1208 + math::mul_add(t1182, t271, t725 * t1189)))
+                                            - (t1208 + math::mul_add(t1182, t292, t725 * t1189)))
                                         - (t1209
                                             + math::sub_mul(
-                                                t648
+                                                t651
                                                     * math::mul_add(
                                                         (-0.09422093170256858),
                                                         t1111,
@@ -8075,21 +8155,21 @@ pub fn kernel_directional(
                                                     ),
                                                 t1206,
                                                 t683,
-                                            ) + (t1209 - math::mul_add(t1185, t378, t719 * t1191)))),
+                                            ) + (t1209 - math::mul_add(t1185, t399, t719 * t1191)))),
                             )))))));
     djd[112] = t1210;
-    let t1211 = t61 * t96;
-    let t1212 = t53 * t96;
-    let t1213 = t4 * t1212;
-    let t1214 = math::sub_mul(t1 * t1211, t53, t102)
-        - math::mul_add(t61, t101, t2 * t1213);
-    let t1215 = t3 * t1212;
-    let t1216 = math::sub_mul(t53 * t101, t1, t1213)
-        - math::mul_add(t61, t102, t2 * t1211);
-    let t1217 = math::sub_mul(t55 * t94, t6, t1215)
-        - math::sub_mul(t7 * t1216, t68, t96);
-    let t1218 = math::mul_add(t68, t94, t6 * t1216)
-        - math::mul_add(t55, t96, t7 * t1215);
+    let t1211 = t82 * t117;
+    let t1212 = t74 * t117;
+    let t1213 = t14 * t1212;
+    let t1214 = math::sub_mul(t11 * t1211, t74, t123)
+        - math::mul_add(t82, t122, t12 * t1213);
+    let t1215 = t13 * t1212;
+    let t1216 = math::sub_mul(t74 * t122, t11, t1213)
+        - math::mul_add(t82, t123, t12 * t1211);
+    let t1217 = math::sub_mul(t76 * t115, t9, t1215)
+        - math::sub_mul(t10 * t1216, t89, t117);
+    let t1218 = math::mul_add(t89, t115, t9 * t1216)
+        - math::mul_add(t76, t117, t10 * t1215);
     let t1219 = math::mul_add(
         chart[8],
         t1214,
@@ -8110,18 +8190,18 @@ pub fn kernel_directional(
         t1219,
         math::mul_add(0.03718740572838938, t1220, (-0.9856853749802206) * t1221),
     );
-    let t1223 = t61 * t94;
-    let t1224 = t53 * t94;
-    let t1225 = t4 * t1224;
-    let t1226 = math::sub_mul(t53 * t222, t1, t1223)
-        + math::sub_mul(t2 * t1225, t61, t227);
-    let t1227 = t3 * t1224;
-    let t1228 = math::mul_add(t61, t222, t2 * t1223)
-        + math::mul_add(t53, t227, t1 * t1225);
-    let t1229 = math::mul_add(t194, t94, t6 * t1227)
-        - math::sub_mul(t7 * t1228, t197, t96);
-    let t1230 = math::mul_add(t197, t94, t6 * t1228)
-        + math::sub_mul(t7 * t1227, t194, t96);
+    let t1223 = t82 * t115;
+    let t1224 = t74 * t115;
+    let t1225 = t14 * t1224;
+    let t1226 = math::sub_mul(t74 * t243, t11, t1223)
+        + math::sub_mul(t12 * t1225, t82, t248);
+    let t1227 = t13 * t1224;
+    let t1228 = math::mul_add(t82, t243, t12 * t1223)
+        + math::mul_add(t74, t248, t11 * t1225);
+    let t1229 = math::mul_add(t215, t115, t9 * t1227)
+        - math::sub_mul(t10 * t1228, t218, t117);
+    let t1230 = math::mul_add(t218, t115, t9 * t1228)
+        + math::sub_mul(t10 * t1227, t215, t117);
     let t1231 = math::mul_add(
         chart[8],
         t1226,
@@ -8142,8 +8222,8 @@ pub fn kernel_directional(
         t1231,
         math::mul_add(0.03718740572838938, t1232, (-0.9856853749802206) * t1233),
     );
-    let t1235 = math::mul_add(t308, t94, t312 * t96);
-    let t1236 = math::sub_mul(t312 * t94, t308, t96);
+    let t1235 = math::mul_add(t329, t115, t333 * t117);
+    let t1236 = math::sub_mul(t333 * t115, t329, t117);
     let t1237 = math::sub_mul(chart[5] * t1235, chart[2], t1236);
     let t1238 = math::sub_mul(chart[3] * t1235, chart[0], t1236);
     let t1239 = math::sub_mul(chart[4] * t1235, chart[1], t1236);
@@ -8167,20 +8247,26 @@ pub fn kernel_directional(
         t1219,
         math::mul_add(0.5273579288430147, t1220, (-0.1204200126664752) * t1221),
     );
-    let t1244 = math::mul_add(t96, t60, t61 * t97);
-    let t1245 = math::sub_mul(t53 * t97, t96, t56);
-    let t1246 = math::sub_mul(t4 * t1245, t1212, t10);
-    let t1247 = math::mul_add(t1211, t13, t1 * t1244)
-        - math::sub_mul(t53 * t103, t102, t56)
-        - (math::mul_add(t101, t60, t61 * t100) + math::sub_mul(t2 * t1246, t1213, t23));
-    let t1248 = math::mul_add(t1212, t17, t3 * t1245);
-    let t1249 = math::sub_mul(t53 * t100, t101, t56)
-        - math::mul_add(t1213, t13, t1 * t1246)
-        - (math::mul_add(t102, t60, t61 * t103) + math::sub_mul(t2 * t1244, t1211, t23));
-    let t1250 = math::sub_mul(t94 * t58, t55, t95) - math::mul_add(t1215, t9, t6 * t1248)
-        - (math::sub_mul(t7 * t1249, t1216, t14) - math::mul_add(t96, t67, t68 * t97));
-    let t1251 = math::sub_mul(t94 * t67, t68, t95) + math::mul_add(t1216, t9, t6 * t1249)
-        - (math::mul_add(t96, t58, t55 * t97) + math::sub_mul(t7 * t1248, t1215, t14));
+    let t1244 = math::mul_add(t117, t81, t82 * t118);
+    let t1245 = math::sub_mul(t74 * t118, t117, t77);
+    let t1246 = math::sub_mul(t14 * t1245, t1212, t31);
+    let t1247 = math::mul_add(t1211, t34, t11 * t1244)
+        - math::sub_mul(t74 * t124, t123, t77)
+        - (math::mul_add(t122, t81, t82 * t121)
+            + math::sub_mul(t12 * t1246, t1213, t44));
+    let t1248 = math::mul_add(t1212, t38, t13 * t1245);
+    let t1249 = math::sub_mul(t74 * t121, t122, t77)
+        - math::mul_add(t1213, t34, t11 * t1246)
+        - (math::mul_add(t123, t81, t82 * t124)
+            + math::sub_mul(t12 * t1244, t1211, t44));
+    let t1250 = math::sub_mul(t115 * t79, t76, t116)
+        - math::mul_add(t1215, t30, t9 * t1248)
+        - (math::sub_mul(t10 * t1249, t1216, t35)
+            - math::mul_add(t117, t88, t89 * t118));
+    let t1251 = math::sub_mul(t115 * t88, t89, t116)
+        + math::mul_add(t1216, t30, t9 * t1249)
+        - (math::mul_add(t117, t79, t76 * t118)
+            + math::sub_mul(t10 * t1248, t1215, t35));
     let t1252 = math::mul_add(
         chart[8],
         t1247,
@@ -8201,22 +8287,26 @@ pub fn kernel_directional(
         t1252,
         math::mul_add(0.03718740572838938, t1253, (-0.9856853749802206) * t1254),
     );
-    let t1256 = math::mul_add(t94, t56, t53 * t95);
-    let t1257 = math::sub_mul(t1224 * t17, t3, t1256);
-    let t1258 = math::sub_mul(t94 * t60, t61, t95);
-    let t1259 = math::mul_add(t1224, t10, t4 * t1256);
-    let t1260 = math::sub_mul(t222 * t60, t61, t223)
-        + math::sub_mul(t2 * t1258, t1223, t23)
-        + (math::sub_mul(t53 * t226, t227, t56) + math::sub_mul(t1225 * t13, t1, t1259));
-    let t1261 = math::sub_mul(t94 * t195, t194, t95)
-        + math::mul_add(t1227, t9, t6 * t1257)
-        - (math::sub_mul(t7 * t1260, t1228, t14) - math::mul_add(t96, t196, t197 * t97));
-    let t1262 = math::sub_mul(t94 * t196, t197, t95)
-        + math::mul_add(t1228, t9, t6 * t1260)
-        + (math::sub_mul(t7 * t1257, t1227, t14) - math::mul_add(t96, t195, t194 * t97));
-    let t1263 = math::mul_add(t222, t56, t53 * t223)
-        + math::mul_add(t1223, t13, t1 * t1258)
-        + (math::mul_add(t227, t60, t61 * t226) + math::mul_add(t1225, t23, t2 * t1259));
+    let t1256 = math::mul_add(t115, t77, t74 * t116);
+    let t1257 = math::sub_mul(t1224 * t38, t13, t1256);
+    let t1258 = math::sub_mul(t115 * t81, t82, t116);
+    let t1259 = math::mul_add(t1224, t31, t14 * t1256);
+    let t1260 = math::sub_mul(t243 * t81, t82, t244)
+        + math::sub_mul(t12 * t1258, t1223, t44)
+        + (math::sub_mul(t74 * t247, t248, t77)
+            + math::sub_mul(t1225 * t34, t11, t1259));
+    let t1261 = math::sub_mul(t115 * t216, t215, t116)
+        + math::mul_add(t1227, t30, t9 * t1257)
+        - (math::sub_mul(t10 * t1260, t1228, t35)
+            - math::mul_add(t117, t217, t218 * t118));
+    let t1262 = math::sub_mul(t115 * t217, t218, t116)
+        + math::mul_add(t1228, t30, t9 * t1260)
+        + (math::sub_mul(t10 * t1257, t1227, t35)
+            - math::mul_add(t117, t216, t215 * t118));
+    let t1263 = math::mul_add(t243, t77, t74 * t244)
+        + math::mul_add(t1223, t34, t11 * t1258)
+        + (math::mul_add(t248, t81, t82 * t247)
+            + math::mul_add(t1225, t44, t12 * t1259));
     let t1264 = math::sub_mul(
         math::mul_add(chart[2], t1261, chart[5] * t1262),
         chart[8],
@@ -8237,10 +8327,10 @@ pub fn kernel_directional(
         t1264,
         math::mul_add(0.03718740572838938, t1265, (-0.9856853749802206) * t1266),
     );
-    let t1268 = math::mul_add(t96, t311, t312 * t97)
-        - math::mul_add(t94, t310, t308 * t95);
-    let t1269 = math::sub_mul(t94 * t311, t312, t95)
-        - math::sub_mul(t308 * t97, t96, t310);
+    let t1268 = math::mul_add(t117, t332, t333 * t118)
+        - math::mul_add(t115, t331, t329 * t116);
+    let t1269 = math::sub_mul(t115 * t332, t333, t116)
+        - math::sub_mul(t329 * t118, t117, t331);
     let t1270 = math::sub_mul(chart[5] * t1268, chart[2], t1269);
     let t1271 = math::sub_mul(chart[3] * t1268, chart[0], t1269);
     let t1272 = math::sub_mul(chart[4] * t1268, chart[1], t1269);
@@ -8386,31 +8476,31 @@ pub fn kernel_directional(
     );
     let t1301 = -(math::mul_add(
         0.5
-            * (math::sub_mul(math::sub_mul(t400 * t1222, t428, t1234), t450, t1240)
-                - math::mul_add(t466, t1241, math::sub_mul(t471 * t1242, t474, t1243))),
+            * (math::sub_mul(math::sub_mul(t412 * t1222, t437, t1234), t459, t1240)
+                - math::mul_add(t475, t1241, math::sub_mul(t480 * t1242, t483, t1243))),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t1222, t491, t400 * t1255)
-                    - math::mul_add(t1234, t518, t428 * t1267)
-                    - math::mul_add(t1240, t539, t450 * t1273)
-                    - (math::mul_add(t1241, t553, t466 * t1274)
-                        + (math::mul_add(t1242, t560, t471 * t1275)
-                            - math::mul_add(t1243, t564, t474 * t1276))))),
+                * (math::mul_add(t1222, t500, t412 * t1255)
+                    - math::mul_add(t1234, t527, t437 * t1267)
+                    - math::mul_add(t1240, t548, t459 * t1273)
+                    - (math::mul_add(t1241, t562, t475 * t1274)
+                        + (math::mul_add(t1242, t569, t480 * t1275)
+                            - math::mul_add(t1243, t573, t483 * t1276))))),
     )
         + (math::mul_add(
-            math::sub_mul(t573 * t1277, t872, t328)
-                - math::mul_add(t785, t355, t577 * t1278)
-                + (math::sub_mul(t588 * t1279, t875, t82)
-                    - math::mul_add(t788, t127, t592 * t1280)
-                    + (math::sub_mul(t601 * t1281, t878, t210)
-                        - math::mul_add(t791, t249, t605 * t1282))),
+            math::sub_mul(t582 * t1277, t872, t349)
+                - math::mul_add(t785, t376, t586 * t1278)
+                + (math::sub_mul(t597 * t1279, t875, t103)
+                    - math::mul_add(t788, t148, t601 * t1280)
+                    + (math::sub_mul(t610 * t1281, t878, t231)
+                        - math::mul_add(t791, t270, t614 * t1282))),
             v_d[11],
             phi_d[11]
                 * (math::mul_add(
                     t1277,
-                    t608,
-                    t573
+                    t617,
+                    t582
                         * math::mul_add(
                             (-0.5153308899715733),
                             t1270,
@@ -8420,11 +8510,11 @@ pub fn kernel_directional(
                                 (-0.11799729700085579) * t1272,
                             ),
                         ),
-                ) - math::mul_add(t328, t880, t872 * t320)
-                    - (math::mul_add(t355, t793, t785 * t349)
-                        + math::mul_add(t1278, t382, t577 * t1283))
+                ) - math::mul_add(t349, t880, t872 * t341)
+                    - (math::mul_add(t376, t793, t785 * t370)
+                        + math::mul_add(t1278, t403, t586 * t1283))
                     + (math::sub_mul(
-                        t588
+                        t597
                             * math::mul_add(
                                 (-0.5153308899715733),
                                 t1252,
@@ -8435,14 +8525,14 @@ pub fn kernel_directional(
                                 ),
                             ),
                         t1279,
-                        t613,
-                    ) - math::mul_add(t82, t882, t875 * t75)
-                        - (math::mul_add(t127, t795, t788 * t120)
-                            + math::mul_add(t1280, t151, t592 * t1284))
+                        t622,
+                    ) - math::mul_add(t103, t882, t875 * t96)
+                        - (math::mul_add(t148, t795, t788 * t141)
+                            + math::mul_add(t1280, t172, t601 * t1284))
                         + (math::mul_add(
                             t1281,
-                            t618,
-                            t601
+                            t627,
+                            t610
                                 * math::mul_add(
                                     (-0.5153308899715733),
                                     t1264,
@@ -8452,65 +8542,65 @@ pub fn kernel_directional(
                                         (-0.11799729700085579) * t1266,
                                     ),
                                 ),
-                        ) - math::mul_add(t210, t884, t878 * t203)
-                            - (math::mul_add(t249, t797, t791 * t242)
-                                + math::mul_add(t1282, t275, t605 * t1285))))),
+                        ) - math::mul_add(t231, t884, t878 * t224)
+                            - (math::mul_add(t270, t797, t791 * t263)
+                                + math::mul_add(t1282, t296, t614 * t1285))))),
         )
             + (math::mul_add(
-                math::sub_mul(t573 * t1240, t872, t330)
-                    - math::mul_add(t785, t357, t623 * t1278)
-                    + (math::sub_mul(t588 * t1222, t875, t84)
-                        - math::mul_add(t788, t129, t625 * t1280)
-                        + (math::sub_mul(t601 * t1234, t878, t212)
-                            - math::mul_add(t791, t251, t627 * t1282))),
+                math::sub_mul(t582 * t1240, t872, t351)
+                    - math::mul_add(t785, t378, t632 * t1278)
+                    + (math::sub_mul(t597 * t1222, t875, t105)
+                        - math::mul_add(t788, t150, t634 * t1280)
+                        + (math::sub_mul(t610 * t1234, t878, t233)
+                            - math::mul_add(t791, t272, t636 * t1282))),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t1240, t608, t573 * t1273)
-                        - math::mul_add(t330, t880, t872 * t329)
-                        - (math::mul_add(t357, t793, t785 * t356)
-                            + math::mul_add(t1278, t381, t623 * t1283))
-                        + (math::sub_mul(t588 * t1255, t1222, t613)
-                            - math::mul_add(t84, t882, t875 * t83)
-                            - (math::mul_add(t129, t795, t788 * t128)
-                                + math::mul_add(t1280, t150, t625 * t1284))
-                            + (math::mul_add(t1234, t618, t601 * t1267)
-                                - math::mul_add(t212, t884, t878 * t211)
-                                - (math::mul_add(t251, t797, t791 * t250)
-                                    + math::mul_add(t1282, t274, t627 * t1285))))),
+                    * (math::mul_add(t1240, t617, t582 * t1273)
+                        - math::mul_add(t351, t880, t872 * t350)
+                        - (math::mul_add(t378, t793, t785 * t377)
+                            + math::mul_add(t1278, t402, t632 * t1283))
+                        + (math::sub_mul(t597 * t1255, t1222, t622)
+                            - math::mul_add(t105, t882, t875 * t104)
+                            - (math::mul_add(t150, t795, t788 * t149)
+                                + math::mul_add(t1280, t171, t634 * t1284))
+                            + (math::mul_add(t1234, t627, t610 * t1267)
+                                - math::mul_add(t233, t884, t878 * t232)
+                                - (math::mul_add(t272, t797, t791 * t271)
+                                    + math::mul_add(t1282, t295, t636 * t1285))))),
             )
                 + (math::mul_add(
-                    math::sub_mul(t573 * t1241, t332, t872)
-                        - math::mul_add(t785, t359, t632 * t1278)
-                        + (math::sub_mul(t588 * t1243, t86, t875)
-                            - math::mul_add(t788, t131, t634 * t1280)
-                            + (math::sub_mul(t601 * t1242, t214, t878)
-                                - math::mul_add(t791, t253, t636 * t1282))),
+                    math::sub_mul(t582 * t1241, t353, t872)
+                        - math::mul_add(t785, t380, t641 * t1278)
+                        + (math::sub_mul(t597 * t1243, t107, t875)
+                            - math::mul_add(t788, t152, t643 * t1280)
+                            + (math::sub_mul(t610 * t1242, t235, t878)
+                                - math::mul_add(t791, t274, t645 * t1282))),
                     v_d[9],
                     phi_d[9]
-                        * (math::mul_add(t1241, t608, t573 * t1274)
-                            - math::mul_add(t872, t331, t332 * t880)
-                            - (math::mul_add(t359, t793, t785 * t358)
-                                + math::mul_add(t1278, t380, t632 * t1283))
-                            + (math::sub_mul(t588 * t1276, t1243, t613)
-                                - math::mul_add(t875, t85, t86 * t882)
-                                - (math::mul_add(t131, t795, t788 * t130)
-                                    + math::mul_add(t1280, t149, t634 * t1284))
-                                + (math::mul_add(t1242, t618, t601 * t1275)
-                                    - math::mul_add(t878, t213, t214 * t884)
-                                    - (math::mul_add(t253, t797, t791 * t252)
-                                        + math::mul_add(t1282, t273, t636 * t1285))))),
+                        * (math::mul_add(t1241, t617, t582 * t1274)
+                            - math::mul_add(t872, t352, t353 * t880)
+                            - (math::mul_add(t380, t793, t785 * t379)
+                                + math::mul_add(t1278, t401, t641 * t1283))
+                            + (math::sub_mul(t597 * t1276, t1243, t622)
+                                - math::mul_add(t875, t106, t107 * t882)
+                                - (math::mul_add(t152, t795, t788 * t151)
+                                    + math::mul_add(t1280, t170, t643 * t1284))
+                                + (math::mul_add(t1242, t627, t610 * t1275)
+                                    - math::mul_add(t878, t234, t235 * t884)
+                                    - (math::mul_add(t274, t797, t791 * t273)
+                                        + math::mul_add(t1282, t294, t645 * t1285))))),
                 )
                     + (math::mul_add(
-                        math::sub_mul(t648 * t1286, t887, t334)
-                            - math::mul_add(t800, t361, t652 * t1287)
-                            + (math::sub_mul(t661 * t1288, t890, t88)
-                                - math::mul_add(t803, t133, t665 * t1289)
-                                + (math::sub_mul(t671 * t1290, t893, t216)
-                                    - math::mul_add(t806, t255, t675 * t1291))),
+                        math::sub_mul(t651 * t1286, t887, t355)
+                            - math::mul_add(t800, t382, t655 * t1287)
+                            + (math::sub_mul(t661 * t1288, t890, t109)
+                                - math::mul_add(t803, t154, t665 * t1289)
+                                + (math::sub_mul(t671 * t1290, t893, t237)
+                                    - math::mul_add(t806, t276, t675 * t1291))),
                         v_d[8],
                         phi_d[8]
                             * (math::sub_mul(
-                                t648
+                                t651
                                     * math::mul_add(
                                         (-0.6103785958842798),
                                         t1270,
@@ -8522,9 +8612,9 @@ pub fn kernel_directional(
                                     ),
                                 t1286,
                                 t683,
-                            ) - math::mul_add(t334, t899, t887 * t333)
-                                - (math::mul_add(t361, t808, t800 * t360)
-                                    + math::mul_add(t1287, t379, t652 * t1292))
+                            ) - math::mul_add(t355, t899, t887 * t354)
+                                - (math::mul_add(t382, t808, t800 * t381)
+                                    + math::mul_add(t1287, t400, t655 * t1292))
                                 + (math::mul_add(
                                     t1288,
                                     t692,
@@ -8538,9 +8628,9 @@ pub fn kernel_directional(
                                                 (-0.13218195943971464) * t1254,
                                             ),
                                         ),
-                                ) - math::mul_add(t88, t895, t890 * t87)
-                                    - (math::mul_add(t133, t810, t803 * t132)
-                                        + math::mul_add(t1289, t148, t665 * t1293))
+                                ) - math::mul_add(t109, t895, t890 * t108)
+                                    - (math::mul_add(t154, t810, t803 * t153)
+                                        + math::mul_add(t1289, t169, t665 * t1293))
                                     + (math::mul_add(
                                         t1290,
                                         t701,
@@ -8554,21 +8644,21 @@ pub fn kernel_directional(
                                                     (-0.13218195943971464) * t1266,
                                                 ),
                                             ),
-                                    ) - math::mul_add(t216, t897, t893 * t215)
-                                        - (math::mul_add(t255, t812, t806 * t254)
-                                            + math::mul_add(t1291, t272, t675 * t1294))))),
+                                    ) - math::mul_add(t237, t897, t893 * t236)
+                                        - (math::mul_add(t276, t812, t806 * t275)
+                                            + math::mul_add(t1291, t293, t675 * t1294))))),
                     )
                         + (math::mul_add(
-                            math::sub_mul(t648 * t1295, t336, t887)
-                                - math::mul_add(t800, t363, t707 * t1287)
-                                + (math::sub_mul(t661 * t1296, t90, t890)
-                                    - math::mul_add(t803, t135, t710 * t1289)
-                                    + (math::sub_mul(t671 * t1297, t218, t893)
-                                        - math::mul_add(t806, t257, t713 * t1291))),
+                            math::sub_mul(t651 * t1295, t357, t887)
+                                - math::mul_add(t800, t384, t707 * t1287)
+                                + (math::sub_mul(t661 * t1296, t111, t890)
+                                    - math::mul_add(t803, t156, t710 * t1289)
+                                    + (math::sub_mul(t671 * t1297, t239, t893)
+                                        - math::mul_add(t806, t278, t713 * t1291))),
                             v_d[6],
                             phi_d[6]
                                 * (math::sub_mul(
-                                    t648
+                                    t651
                                         * math::mul_add(
                                             (-0.7864861001412772),
                                             t1270,
@@ -8580,9 +8670,9 @@ pub fn kernel_directional(
                                         ),
                                     t1295,
                                     t683,
-                                ) - math::mul_add(t887, t335, t336 * t899)
-                                    - (math::mul_add(t363, t808, t800 * t362)
-                                        + math::mul_add(t1287, t377, t707 * t1292))
+                                ) - math::mul_add(t887, t356, t357 * t899)
+                                    - (math::mul_add(t384, t808, t800 * t383)
+                                        + math::mul_add(t1287, t398, t707 * t1292))
                                     + (math::mul_add(
                                         t1296,
                                         t692,
@@ -8596,9 +8686,9 @@ pub fn kernel_directional(
                                                     (-0.016148732006341593) * t1254,
                                                 ),
                                             ),
-                                    ) - math::mul_add(t890, t89, t90 * t895)
-                                        - (math::mul_add(t135, t810, t803 * t134)
-                                            + math::mul_add(t1289, t146, t710 * t1293))
+                                    ) - math::mul_add(t890, t110, t111 * t895)
+                                        - (math::mul_add(t156, t810, t803 * t155)
+                                            + math::mul_add(t1289, t167, t710 * t1293))
                                         + (math::mul_add(
                                             t1297,
                                             t701,
@@ -8612,21 +8702,21 @@ pub fn kernel_directional(
                                                         (-0.016148732006341593) * t1266,
                                                     ),
                                                 ),
-                                        ) - math::mul_add(t893, t217, t218 * t897)
-                                            - (math::mul_add(t257, t812, t806 * t256)
-                                                + math::mul_add(t1291, t270, t713 * t1294))))),
+                                        ) - math::mul_add(t893, t238, t239 * t897)
+                                            - (math::mul_add(t278, t812, t806 * t277)
+                                                + math::mul_add(t1291, t291, t713 * t1294))))),
                         )
                             + math::mul_add(
-                                math::sub_mul(t648 * t1298, t887, t338)
-                                    - math::mul_add(t800, t365, t719 * t1287)
-                                    + (math::sub_mul(t661 * t1299, t890, t92)
-                                        - math::mul_add(t803, t137, t722 * t1289)
-                                        + (math::sub_mul(t671 * t1300, t893, t220)
-                                            - math::mul_add(t806, t259, t725 * t1291))),
+                                math::sub_mul(t651 * t1298, t887, t359)
+                                    - math::mul_add(t800, t386, t719 * t1287)
+                                    + (math::sub_mul(t661 * t1299, t890, t113)
+                                        - math::mul_add(t803, t158, t722 * t1289)
+                                        + (math::sub_mul(t671 * t1300, t893, t241)
+                                            - math::mul_add(t806, t280, t725 * t1291))),
                                 v_d[7],
                                 phi_d[7]
                                     * (math::sub_mul(
-                                        t648
+                                        t651
                                             * math::mul_add(
                                                 (-0.09422093170256858),
                                                 t1270,
@@ -8638,9 +8728,9 @@ pub fn kernel_directional(
                                             ),
                                         t1298,
                                         t683,
-                                    ) - math::mul_add(t338, t899, t887 * t337)
-                                        - (math::mul_add(t365, t808, t800 * t364)
-                                            + math::mul_add(t1287, t378, t719 * t1292))
+                                    ) - math::mul_add(t359, t899, t887 * t358)
+                                        - (math::mul_add(t386, t808, t800 * t385)
+                                            + math::mul_add(t1287, t399, t719 * t1292))
                                         + (math::mul_add(
                                             t1299,
                                             t692,
@@ -8654,9 +8744,9 @@ pub fn kernel_directional(
                                                         0.9910939148502856 * t1254,
                                                     ),
                                                 ),
-                                        ) - math::mul_add(t92, t895, t890 * t91)
-                                            - (math::mul_add(t137, t810, t803 * t136)
-                                                + math::mul_add(t1289, t147, t722 * t1293))
+                                        ) - math::mul_add(t113, t895, t890 * t112)
+                                            - (math::mul_add(t158, t810, t803 * t157)
+                                                + math::mul_add(t1289, t168, t722 * t1293))
                                             + (math::mul_add(
                                                 t1300,
                                                 t701,
@@ -8670,253 +8760,258 @@ pub fn kernel_directional(
                                                             0.9910939148502856 * t1266,
                                                         ),
                                                     ),
-                                            ) - math::mul_add(t220, t897, t893 * t219)
-                                                - (math::mul_add(t259, t812, t806 * t258)
-                                                    + math::mul_add(t1291, t271, t725 * t1294))))),
+                                            ) - math::mul_add(t241, t897, t893 * t240)
+                                                - (math::mul_add(t280, t812, t806 * t279)
+                                                    + math::mul_add(t1291, t292, t725 * t1294))))),
                             )))))));
     djd[139] = t1301;
-    let t1302 = math::sub_mul(t648 * t335, t336, t683)
-        - math::mul_add(t800, t377, t707 * t808)
-        + (math::mul_add(t90, t692, t661 * t89) - math::mul_add(t803, t146, t710 * t810)
-            + (math::mul_add(t218, t701, t671 * t217)
-                - math::mul_add(t806, t270, t713 * t812)));
+    let t1302 = math::sub_mul(t651 * t356, t357, t683)
+        - math::mul_add(t800, t398, t707 * t808)
+        + (math::mul_add(t111, t692, t661 * t110)
+            - math::mul_add(t803, t167, t710 * t810)
+            + (math::mul_add(t239, t701, t671 * t238)
+                - math::mul_add(t806, t291, t713 * t812)));
     let t1303 = -t1302;
     djd[166] = t1303;
-    let t1304 = math::sub_mul(t648 * t337, t338, t683)
-        - math::mul_add(t800, t378, t719 * t808)
-        + (math::mul_add(t92, t692, t661 * t91) - math::mul_add(t803, t147, t722 * t810)
-            + (math::mul_add(t220, t701, t671 * t219)
-                - math::mul_add(t806, t271, t725 * t812)));
+    let t1304 = math::sub_mul(t651 * t358, t359, t683)
+        - math::mul_add(t800, t399, t719 * t808)
+        + (math::mul_add(t113, t692, t661 * t112)
+            - math::mul_add(t803, t168, t722 * t810)
+            + (math::mul_add(t241, t701, t671 * t240)
+                - math::mul_add(t806, t292, t725 * t812)));
     let t1305 = -t1304;
     djd[193] = t1305;
-    let t1306 = math::sub_mul(t648 * t333, t334, t683)
-        - math::mul_add(t800, t379, t652 * t808)
-        + (math::mul_add(t88, t692, t661 * t87) - math::mul_add(t803, t148, t665 * t810)
-            + (math::mul_add(t216, t701, t671 * t215)
-                - math::mul_add(t806, t272, t675 * t812)));
+    let t1306 = math::sub_mul(t651 * t354, t355, t683)
+        - math::mul_add(t800, t400, t655 * t808)
+        + (math::mul_add(t109, t692, t661 * t108)
+            - math::mul_add(t803, t169, t665 * t810)
+            + (math::mul_add(t237, t701, t671 * t236)
+                - math::mul_add(t806, t293, t675 * t812)));
     let t1307 = -t1306;
     djd[220] = t1307;
-    let t1308 = math::mul_add(t332, t608, t573 * t331)
-        - math::mul_add(t785, t380, t632 * t793)
-        + (math::sub_mul(t588 * t85, t86, t613) - math::mul_add(t788, t149, t634 * t795)
-            + (math::mul_add(t214, t618, t601 * t213)
-                - math::mul_add(t791, t273, t636 * t797)));
+    let t1308 = math::mul_add(t353, t617, t582 * t352)
+        - math::mul_add(t785, t401, t641 * t793)
+        + (math::sub_mul(t597 * t106, t107, t622)
+            - math::mul_add(t788, t170, t643 * t795)
+            + (math::mul_add(t235, t627, t610 * t234)
+                - math::mul_add(t791, t294, t645 * t797)));
     let t1309 = -t1308;
     djd[247] = t1309;
-    let t1310 = math::mul_add(t330, t608, t573 * t329)
-        - math::mul_add(t785, t381, t623 * t793)
-        + (math::sub_mul(t588 * t83, t84, t613) - math::mul_add(t788, t150, t625 * t795)
-            + (math::mul_add(t212, t618, t601 * t211)
-                - math::mul_add(t791, t274, t627 * t797)));
+    let t1310 = math::mul_add(t351, t617, t582 * t350)
+        - math::mul_add(t785, t402, t632 * t793)
+        + (math::sub_mul(t597 * t104, t105, t622)
+            - math::mul_add(t788, t171, t634 * t795)
+            + (math::mul_add(t233, t627, t610 * t232)
+                - math::mul_add(t791, t295, t636 * t797)));
     let t1311 = -t1310;
     djd[274] = t1311;
-    let t1312 = math::mul_add(t328, t608, t573 * t320)
-        - math::mul_add(t785, t382, t577 * t793)
-        + (math::sub_mul(t588 * t75, t82, t613) - math::mul_add(t788, t151, t592 * t795)
-            + (math::mul_add(t210, t618, t601 * t203)
-                - math::mul_add(t791, t275, t605 * t797)));
+    let t1312 = math::mul_add(t349, t617, t582 * t341)
+        - math::mul_add(t785, t403, t586 * t793)
+        + (math::sub_mul(t597 * t96, t103, t622) - math::mul_add(t788, t172, t601 * t795)
+            + (math::mul_add(t231, t627, t610 * t224)
+                - math::mul_add(t791, t296, t614 * t797)));
     let t1313 = -t1312;
     djd[301] = t1313;
-    let t1314 = math::mul_add(t84, t491, t400 * t83)
-        - math::mul_add(t212, t518, t428 * t211) - math::mul_add(t330, t539, t450 * t329)
-        - (math::mul_add(t332, t553, t466 * t331)
-            + (math::mul_add(t214, t560, t471 * t213)
-                - math::mul_add(t86, t564, t474 * t85)));
+    let t1314 = math::mul_add(t105, t500, t412 * t104)
+        - math::mul_add(t233, t527, t437 * t232) - math::mul_add(t351, t548, t459 * t350)
+        - (math::mul_add(t353, t562, t475 * t352)
+            + (math::mul_add(t235, t569, t480 * t234)
+                - math::mul_add(t107, t573, t483 * t106)));
     let t1315 = -(0.5 * t1314);
     djd[328] = t1315;
     let t1316 = -(math::mul_add(
-        math::sub_mul(t922 * t216, t670, t88),
+        math::sub_mul(t922 * t237, t670, t109),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t216, t691, t922 * t215)
-                - math::mul_add(t88, t700, t670 * t87)),
+            * (math::mul_add(t237, t691, t922 * t236)
+                - math::mul_add(t109, t700, t670 * t108)),
     )
         + (math::mul_add(
-            math::sub_mul(t922 * t218, t670, t90),
+            math::sub_mul(t922 * t239, t670, t111),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t218, t691, t922 * t217)
-                    - math::mul_add(t90, t700, t670 * t89)),
+                * (math::mul_add(t239, t691, t922 * t238)
+                    - math::mul_add(t111, t700, t670 * t110)),
         )
             + math::mul_add(
-                math::sub_mul(t922 * t220, t670, t92),
+                math::sub_mul(t922 * t241, t670, t113),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t220, t691, t922 * t219)
-                        - math::mul_add(t92, t700, t670 * t91)),
+                    * (math::mul_add(t241, t691, t922 * t240)
+                        - math::mul_add(t113, t700, t670 * t112)),
             )));
     djd[517] = t1316;
     let t1317 = -(math::mul_add(
-        math::sub_mul(math::mul_add(t925, t88, t927 * t216), t929, t334),
+        math::sub_mul(math::mul_add(t925, t109, t927 * t237), t929, t355),
         v_d[8],
         phi_d[8]
-            * (math::sub_mul(t925 * t87, t88, t931)
-                + math::mul_add(t216, t933, t927 * t215)
-                - math::mul_add(t334, t935, t929 * t333)),
+            * (math::sub_mul(t925 * t108, t109, t931)
+                + math::mul_add(t237, t933, t927 * t236)
+                - math::mul_add(t355, t935, t929 * t354)),
     )
         + (math::mul_add(
-            math::sub_mul(math::mul_add(t925, t90, t927 * t218), t929, t336),
+            math::sub_mul(math::mul_add(t925, t111, t927 * t239), t929, t357),
             v_d[6],
             phi_d[6]
-                * (math::sub_mul(t925 * t89, t90, t931)
-                    + math::mul_add(t218, t933, t927 * t217)
-                    - math::mul_add(t336, t935, t929 * t335)),
+                * (math::sub_mul(t925 * t110, t111, t931)
+                    + math::mul_add(t239, t933, t927 * t238)
+                    - math::mul_add(t357, t935, t929 * t356)),
         )
             + math::mul_add(
-                math::sub_mul(math::mul_add(t925, t92, t927 * t220), t929, t338),
+                math::sub_mul(math::mul_add(t925, t113, t927 * t241), t929, t359),
                 v_d[7],
                 phi_d[7]
-                    * (math::sub_mul(t925 * t91, t92, t931)
-                        + math::mul_add(t220, t933, t927 * t219)
-                        - math::mul_add(t338, t935, t929 * t337)),
+                    * (math::sub_mul(t925 * t112, t113, t931)
+                        + math::mul_add(t241, t933, t927 * t240)
+                        - math::mul_add(t359, t935, t929 * t358)),
             )));
     djd[544] = t1317;
     let t1318 = -(math::mul_add(
-        math::sub_mul(math::mul_add(t924, t88, t926 * t216), t928, t334),
+        math::sub_mul(math::mul_add(t924, t109, t926 * t237), t928, t355),
         v_d[8],
         phi_d[8]
-            * (math::sub_mul(t924 * t87, t88, t930)
-                + math::mul_add(t216, t932, t926 * t215)
-                - math::mul_add(t334, t934, t928 * t333)),
+            * (math::sub_mul(t924 * t108, t109, t930)
+                + math::mul_add(t237, t932, t926 * t236)
+                - math::mul_add(t355, t934, t928 * t354)),
     )
         + (math::mul_add(
-            math::sub_mul(math::mul_add(t924, t90, t926 * t218), t928, t336),
+            math::sub_mul(math::mul_add(t924, t111, t926 * t239), t928, t357),
             v_d[6],
             phi_d[6]
-                * (math::sub_mul(t924 * t89, t90, t930)
-                    + math::mul_add(t218, t932, t926 * t217)
-                    - math::mul_add(t336, t934, t928 * t335)),
+                * (math::sub_mul(t924 * t110, t111, t930)
+                    + math::mul_add(t239, t932, t926 * t238)
+                    - math::mul_add(t357, t934, t928 * t356)),
         )
             + math::mul_add(
-                math::sub_mul(math::mul_add(t924, t92, t926 * t220), t928, t338),
+                math::sub_mul(math::mul_add(t924, t113, t926 * t241), t928, t359),
                 v_d[7],
                 phi_d[7]
-                    * (math::sub_mul(t924 * t91, t92, t930)
-                        + math::mul_add(t220, t932, t926 * t219)
-                        - math::mul_add(t338, t934, t928 * t337)),
+                    * (math::sub_mul(t924 * t112, t113, t930)
+                        + math::mul_add(t241, t932, t926 * t240)
+                        - math::mul_add(t359, t934, t928 * t358)),
             )));
     djd[571] = t1318;
     let t1319 = -(math::mul_add(
-        math::mul_add(t943, t328, t949 * t210),
+        math::mul_add(t943, t349, t949 * t231),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t328, t955, t943 * t320)
-                + math::mul_add(t210, t961, t949 * t203)),
+            * (math::mul_add(t349, t955, t943 * t341)
+                + math::mul_add(t231, t961, t949 * t224)),
     )
         + (math::mul_add(
-            math::mul_add(t943, t330, t949 * t212),
+            math::mul_add(t943, t351, t949 * t233),
             v_d[10],
             phi_d[10]
-                * (math::mul_add(t330, t955, t943 * t329)
-                    + math::mul_add(t212, t961, t949 * t211)),
+                * (math::mul_add(t351, t955, t943 * t350)
+                    + math::mul_add(t233, t961, t949 * t232)),
         )
             + math::mul_add(
-                math::mul_add(t943, t332, t949 * t214),
+                math::mul_add(t943, t353, t949 * t235),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t332, t955, t943 * t331)
-                        + math::mul_add(t214, t961, t949 * t213)),
+                    * (math::mul_add(t353, t955, t943 * t352)
+                        + math::mul_add(t235, t961, t949 * t234)),
             ))
         - math::mul_add(
             0.5
-                * (math::mul_add(t942, t330, t948 * t212)
-                    + math::mul_add(t332, t962, t214 * t963)),
+                * (math::mul_add(t942, t351, t948 * t233)
+                    + math::mul_add(t353, t962, t235 * t963)),
             v_d[12],
             phi_d[12]
                 * (0.5
-                    * (math::mul_add(t330, t954, t942 * t329)
-                        + math::mul_add(t212, t960, t948 * t211)
-                        + (math::mul_add(t962, t331, t332 * t964)
-                            + math::mul_add(t963, t213, t214 * t965)))),
+                    * (math::mul_add(t351, t954, t942 * t350)
+                        + math::mul_add(t233, t960, t948 * t232)
+                        + (math::mul_add(t962, t352, t353 * t964)
+                            + math::mul_add(t963, t234, t235 * t965)))),
         ));
     djd[598] = t1319;
     let t1320 = -(math::mul_add(
         0.5
-            * (math::mul_add(t969, t330, math::mul_add(t972, t84, t975 * t212))
-                + math::mul_add(t332, t976, math::mul_add(t86, t977, t214 * t978))),
+            * (math::mul_add(t969, t351, math::mul_add(t972, t105, t975 * t233))
+                + math::mul_add(t353, t976, math::mul_add(t107, t977, t235 * t978))),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t330, t981, t969 * t329)
-                    + (math::mul_add(t84, t984, t972 * t83)
-                        + math::mul_add(t212, t987, t975 * t211))
-                    + (math::mul_add(t976, t331, t332 * t988)
-                        + (math::sub_mul(t977 * t85, t86, t989)
-                            + math::mul_add(t978, t213, t214 * t990))))),
+                * (math::mul_add(t351, t981, t969 * t350)
+                    + (math::mul_add(t105, t984, t972 * t104)
+                        + math::mul_add(t233, t987, t975 * t232))
+                    + (math::mul_add(t976, t352, t353 * t988)
+                        + (math::sub_mul(t977 * t106, t107, t989)
+                            + math::mul_add(t978, t234, t235 * t990))))),
     )
         - (math::mul_add(
-            math::mul_add(t991, t328, math::mul_add(t992, t82, t993 * t210)),
+            math::mul_add(t991, t349, math::mul_add(t992, t103, t993 * t231)),
             v_d[11],
             phi_d[11]
-                * (math::mul_add(t328, t994, t991 * t320)
-                    + (math::mul_add(t82, t995, t992 * t75)
-                        + math::mul_add(t210, t996, t993 * t203))),
+                * (math::mul_add(t349, t994, t991 * t341)
+                    + (math::mul_add(t103, t995, t992 * t96)
+                        + math::mul_add(t231, t996, t993 * t224))),
         )
             + (math::mul_add(
-                math::mul_add(t991, t330, math::mul_add(t992, t84, t993 * t212)),
+                math::mul_add(t991, t351, math::mul_add(t992, t105, t993 * t233)),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t330, t994, t991 * t329)
-                        + (math::mul_add(t84, t995, t992 * t83)
-                            + math::mul_add(t212, t996, t993 * t211))),
+                    * (math::mul_add(t351, t994, t991 * t350)
+                        + (math::mul_add(t105, t995, t992 * t104)
+                            + math::mul_add(t233, t996, t993 * t232))),
             )
                 + math::mul_add(
-                    math::mul_add(t991, t332, math::mul_add(t992, t86, t993 * t214)),
+                    math::mul_add(t991, t353, math::mul_add(t992, t107, t993 * t235)),
                     v_d[9],
                     phi_d[9]
-                        * (math::mul_add(t332, t994, t991 * t331)
-                            + (math::mul_add(t86, t995, t992 * t85)
-                                + math::mul_add(t214, t996, t993 * t213))),
+                        * (math::mul_add(t353, t994, t991 * t352)
+                            + (math::mul_add(t107, t995, t992 * t106)
+                                + math::mul_add(t235, t996, t993 * t234))),
                 ))));
     djd[625] = t1320;
     let t1321 = -(math::mul_add(
         0.5
-            * (math::sub_mul(math::sub_mul(t1005 * t84, t1010, t212), t1013, t330)
-                + math::mul_add(t332, t1016, math::mul_add(t86, t1017, t214 * t1018))),
+            * (math::sub_mul(math::sub_mul(t1005 * t105, t1010, t233), t1013, t351)
+                + math::mul_add(t353, t1016, math::mul_add(t107, t1017, t235 * t1018))),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t84, t1026, t1005 * t83)
-                    - math::mul_add(t212, t1031, t1010 * t211)
-                    - math::mul_add(t330, t1034, t1013 * t329)
-                    + (math::mul_add(t1016, t331, t332 * t1037)
-                        + (math::sub_mul(t1017 * t85, t86, t1038)
-                            + math::mul_add(t1018, t213, t214 * t1039))))),
+                * (math::mul_add(t105, t1026, t1005 * t104)
+                    - math::mul_add(t233, t1031, t1010 * t232)
+                    - math::mul_add(t351, t1034, t1013 * t350)
+                    + (math::mul_add(t1016, t352, t353 * t1037)
+                        + (math::sub_mul(t1017 * t106, t107, t1038)
+                            + math::mul_add(t1018, t234, t235 * t1039))))),
     )
         + (math::mul_add(
-            math::mul_add(t1040, t328, math::sub_mul(t1041 * t210, t1042, t82)),
+            math::mul_add(t1040, t349, math::sub_mul(t1041 * t231, t1042, t103)),
             v_d[11],
             phi_d[11]
-                * (math::mul_add(t328, t1043, t1040 * t320)
-                    + (math::mul_add(t210, t1044, t1041 * t203)
-                        - math::mul_add(t82, t1045, t1042 * t75))),
+                * (math::mul_add(t349, t1043, t1040 * t341)
+                    + (math::mul_add(t231, t1044, t1041 * t224)
+                        - math::mul_add(t103, t1045, t1042 * t96))),
         )
             + (math::mul_add(
-                math::mul_add(t1040, t330, math::sub_mul(t1041 * t212, t1042, t84)),
+                math::mul_add(t1040, t351, math::sub_mul(t1041 * t233, t1042, t105)),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t330, t1043, t1040 * t329)
-                        + (math::mul_add(t212, t1044, t1041 * t211)
-                            - math::mul_add(t84, t1045, t1042 * t83))),
+                    * (math::mul_add(t351, t1043, t1040 * t350)
+                        + (math::mul_add(t233, t1044, t1041 * t232)
+                            - math::mul_add(t105, t1045, t1042 * t104))),
             )
                 + math::mul_add(
-                    math::mul_add(t1040, t332, math::sub_mul(t1041 * t214, t1042, t86)),
+                    math::mul_add(t1040, t353, math::sub_mul(t1041 * t235, t1042, t107)),
                     v_d[9],
                     phi_d[9]
-                        * (math::mul_add(t332, t1043, t1040 * t331)
-                            + (math::mul_add(t214, t1044, t1041 * t213)
-                                - math::mul_add(t86, t1045, t1042 * t85))),
+                        * (math::mul_add(t353, t1043, t1040 * t352)
+                            + (math::mul_add(t235, t1044, t1041 * t234)
+                                - math::mul_add(t107, t1045, t1042 * t106))),
                 ))));
     djd[652] = t1321;
-    djd[5] = t138;
-    djd[32] = t260;
-    djd[59] = t366;
+    djd[5] = t159;
+    djd[32] = t281;
+    djd[59] = t387;
     djd[86] = t907;
     djd[113] = t1301;
-    let t1322 = t7 * 0.25;
-    let t1323 = t6 * 0.25;
-    let t1324 = math::sub_mul(t343 * t1322, t276, t1323);
-    let t1325 = math::mul_add(t343, t1323, t276 * t1322);
+    let t1322 = t10 * 0.25;
+    let t1323 = t9 * 0.25;
+    let t1324 = math::sub_mul(t364 * t1322, t297, t1323);
+    let t1325 = math::mul_add(t364, t1323, t297 * t1322);
     let t1326 = math::sub_mul(chart[2] * t1324, chart[5], t1325);
     let t1327 = math::sub_mul(chart[0] * t1324, chart[3], t1325);
     let t1328 = math::sub_mul(chart[1] * t1324, chart[4], t1325);
@@ -8925,26 +9020,26 @@ pub fn kernel_directional(
         t1326,
         math::mul_add((-0.8488290238567471), t1327, (-0.11799729700085579) * t1328),
     );
-    let t1330 = t872 * t355;
+    let t1330 = t872 * t376;
     let t1331 = math::mul_add(
         (-1.496147294281485),
         t1326,
         math::mul_add(11.228400264050178, t1327, (-3.854209468863141) * t1328),
     );
-    let t1332 = t1 * t1323;
-    let t1333 = math::sub_mul(t3 * t1322, t4, t1332);
-    let t1334 = t2 * t1323;
-    let t1335 = math::sub_mul(t2 * t1333, t1, t1334);
-    let t1336 = t94 * t229;
-    let t1337 = math::mul_add(t4, t1322, t3 * t1332);
-    let t1338 = t96 * t235;
-    let t1339 = math::mul_add(t2, t1334, t1 * t1333);
-    let t1340 = math::sub_mul(t1336, t153, t1323) + math::sub_mul(t1336, t6, t1337)
-        - (math::add_mul(t1338, t234, t1322) + math::add_mul(t1338, t7, t1339));
-    let t1341 = t94 * t235;
-    let t1342 = t96 * t229;
-    let t1343 = math::sub_mul(t1341, t234, t1323) + math::sub_mul(t1341, t6, t1339)
-        + (math::add_mul(t1342, t153, t1322) + math::add_mul(t1342, t7, t1337));
+    let t1332 = t11 * t1323;
+    let t1333 = math::sub_mul(t13 * t1322, t14, t1332);
+    let t1334 = t12 * t1323;
+    let t1335 = math::sub_mul(t12 * t1333, t11, t1334);
+    let t1336 = t115 * t250;
+    let t1337 = math::mul_add(t14, t1322, t13 * t1332);
+    let t1338 = t117 * t256;
+    let t1339 = math::mul_add(t12, t1334, t11 * t1333);
+    let t1340 = math::sub_mul(t1336, t174, t1323) + math::sub_mul(t1336, t9, t1337)
+        - (math::add_mul(t1338, t255, t1322) + math::add_mul(t1338, t10, t1339));
+    let t1341 = t115 * t256;
+    let t1342 = t117 * t250;
+    let t1343 = math::sub_mul(t1341, t255, t1323) + math::sub_mul(t1341, t9, t1339)
+        + (math::add_mul(t1342, t174, t1322) + math::add_mul(t1342, t10, t1337));
     let t1344 = math::mul_add(
         chart[8],
         t1335,
@@ -8965,27 +9060,27 @@ pub fn kernel_directional(
         t1344,
         math::mul_add((-0.8488290238567471), t1345, (-0.11799729700085579) * t1346),
     );
-    let t1348 = t878 * t249;
+    let t1348 = t878 * t270;
     let t1349 = math::mul_add(
         (-1.496147294281485),
         t1344,
         math::mul_add(11.228400264050178, t1345, (-3.854209468863141) * t1346),
     );
-    let t1350 = t875 * t127;
-    let t1351 = t2 * t1322;
-    let t1352 = t1 * t1322;
-    let t1353 = math::mul_add(t3, t1323, t4 * t1352);
-    let t1354 = math::mul_add(t1, t1351, t2 * t1353);
-    let t1355 = t96 * t114;
-    let t1356 = math::sub_mul(t2 * t1351, t1, t1353);
-    let t1357 = t94 * t107;
-    let t1358 = math::sub_mul(t3 * t1352, t4, t1323);
-    let t1359 = math::mul_sub(t110, t1322, t1355) + math::mul_sub(t7, t1356, t1355)
-        + (math::add_mul(t1357, t106, t1323) + math::add_mul(t1357, t6, t1358));
-    let t1360 = t96 * t107;
-    let t1361 = t94 * t114;
-    let t1362 = math::mul_sub(t106, t1322, t1360) + math::mul_sub(t7, t1358, t1360)
-        - (math::add_mul(t1361, t110, t1323) + math::add_mul(t1361, t6, t1356));
+    let t1350 = t875 * t148;
+    let t1351 = t12 * t1322;
+    let t1352 = t11 * t1322;
+    let t1353 = math::mul_add(t13, t1323, t14 * t1352);
+    let t1354 = math::mul_add(t11, t1351, t12 * t1353);
+    let t1355 = t117 * t135;
+    let t1356 = math::sub_mul(t12 * t1351, t11, t1353);
+    let t1357 = t115 * t128;
+    let t1358 = math::sub_mul(t13 * t1352, t14, t1323);
+    let t1359 = math::mul_sub(t131, t1322, t1355) + math::mul_sub(t10, t1356, t1355)
+        + (math::add_mul(t1357, t127, t1323) + math::add_mul(t1357, t9, t1358));
+    let t1360 = t117 * t128;
+    let t1361 = t115 * t135;
+    let t1362 = math::mul_sub(t127, t1322, t1360) + math::mul_sub(t10, t1358, t1360)
+        - (math::add_mul(t1361, t131, t1323) + math::add_mul(t1361, t9, t1356));
     let t1363 = math::mul_add(
         chart[8],
         t1354,
@@ -9011,43 +9106,43 @@ pub fn kernel_directional(
         t1363,
         math::mul_add(11.228400264050178, t1364, (-3.854209468863141) * t1365),
     );
-    let t1368 = 0.25 * t14;
-    let t1369 = 0.25 * t9;
-    let t1370 = math::sub_mul(t1322 * t341, t343, t1368)
-        - math::mul_add(t1323, t277, t276 * t1369);
-    let t1371 = math::mul_add(t1323, t341, t343 * t1369)
-        + math::sub_mul(t1322 * t277, t276, t1368);
+    let t1368 = 0.25 * t35;
+    let t1369 = 0.25 * t30;
+    let t1370 = math::sub_mul(t1322 * t362, t364, t1368)
+        - math::mul_add(t1323, t298, t297 * t1369);
+    let t1371 = math::mul_add(t1323, t362, t364 * t1369)
+        + math::sub_mul(t1322 * t298, t297, t1368);
     let t1372 = math::sub_mul(chart[2] * t1370, chart[5], t1371);
     let t1373 = math::sub_mul(chart[0] * t1370, chart[3], t1371);
     let t1374 = math::sub_mul(chart[1] * t1370, chart[4], t1371);
-    let t1375 = math::mul_add(t355, t880, t872 * t349);
+    let t1375 = math::mul_add(t376, t880, t872 * t370);
     let t1376 = math::mul_add(
         (-1.496147294281485),
         t1372,
         math::mul_add(11.228400264050178, t1373, (-3.854209468863141) * t1374),
     );
-    let t1377 = math::mul_add(t1323, t13, t1 * t1369);
-    let t1378 = math::sub_mul(t1322 * t17, t3, t1368)
-        - math::sub_mul(t4 * t1377, t1332, t10);
-    let t1379 = math::sub_mul(t2 * t1369, t1323, t23);
-    let t1380 = math::sub_mul(t2 * t1378, t1333, t23)
-        - math::mul_add(t1334, t13, t1 * t1379);
-    let t1381 = math::sub_mul(t94 * t230, t229, t95);
-    let t1382 = math::mul_add(t1332, t17, t3 * t1377)
-        - math::mul_add(t1322, t10, t4 * t1368);
-    let t1383 = math::sub_mul(t235 * t97, t96, t236);
-    let t1384 = math::sub_mul(t2 * t1379, t1334, t23)
-        + math::mul_add(t1333, t13, t1 * t1378);
-    let t1385 = t1381 - math::mul_add(t1323, t155, t153 * t1369)
-        + (t1381 - math::mul_add(t1337, t9, t6 * t1382))
-        - (t1383 + math::sub_mul(t1322 * t232, t234, t1368)
-            + (t1383 + math::sub_mul(t7 * t1384, t1339, t14)));
-    let t1386 = math::mul_add(t229, t97, t96 * t230);
-    let t1387 = math::mul_add(t235, t95, t94 * t236);
-    let t1388 = t1386 + math::sub_mul(t1322 * t155, t153, t1368)
-        + (t1386 + math::sub_mul(t7 * t1382, t1337, t14))
-        - (t1387 + math::mul_add(t1323, t232, t234 * t1369)
-            + (t1387 + math::mul_add(t1339, t9, t6 * t1384)));
+    let t1377 = math::mul_add(t1323, t34, t11 * t1369);
+    let t1378 = math::sub_mul(t1322 * t38, t13, t1368)
+        - math::sub_mul(t14 * t1377, t1332, t31);
+    let t1379 = math::sub_mul(t12 * t1369, t1323, t44);
+    let t1380 = math::sub_mul(t12 * t1378, t1333, t44)
+        - math::mul_add(t1334, t34, t11 * t1379);
+    let t1381 = math::sub_mul(t115 * t251, t250, t116);
+    let t1382 = math::mul_add(t1332, t38, t13 * t1377)
+        - math::mul_add(t1322, t31, t14 * t1368);
+    let t1383 = math::sub_mul(t256 * t118, t117, t257);
+    let t1384 = math::sub_mul(t12 * t1379, t1334, t44)
+        + math::mul_add(t1333, t34, t11 * t1378);
+    let t1385 = t1381 - math::mul_add(t1323, t176, t174 * t1369)
+        + (t1381 - math::mul_add(t1337, t30, t9 * t1382))
+        - (t1383 + math::sub_mul(t1322 * t253, t255, t1368)
+            + (t1383 + math::sub_mul(t10 * t1384, t1339, t35)));
+    let t1386 = math::mul_add(t250, t118, t117 * t251);
+    let t1387 = math::mul_add(t256, t116, t115 * t257);
+    let t1388 = t1386 + math::sub_mul(t1322 * t176, t174, t1368)
+        + (t1386 + math::sub_mul(t10 * t1382, t1337, t35))
+        - (t1387 + math::mul_add(t1323, t253, t255 * t1369)
+            + (t1387 + math::mul_add(t1339, t30, t9 * t1384)));
     let t1389 = math::mul_add(
         chart[8],
         t1380,
@@ -9063,35 +9158,35 @@ pub fn kernel_directional(
         t1380,
         math::sub_mul(chart[1] * t1385, chart[4], t1388),
     );
-    let t1392 = math::mul_add(t249, t884, t878 * t242);
+    let t1392 = math::mul_add(t270, t884, t878 * t263);
     let t1393 = math::mul_add(
         (-1.496147294281485),
         t1389,
         math::mul_add(11.228400264050178, t1390, (-3.854209468863141) * t1391),
     );
-    let t1394 = math::mul_add(t127, t882, t875 * t120);
-    let t1395 = math::mul_add(t1322, t23, t2 * t1368);
-    let t1396 = math::sub_mul(t1322 * t13, t1, t1368);
-    let t1397 = math::mul_add(t1323, t17, t3 * t1369)
-        + math::sub_mul(t4 * t1396, t1352, t10);
-    let t1398 = math::sub_mul(t1351 * t13, t1, t1395)
-        + math::sub_mul(t2 * t1397, t1353, t23);
-    let t1399 = math::sub_mul(t94 * t108, t107, t95);
-    let t1400 = math::mul_add(t1352, t17, t3 * t1396)
-        - math::sub_mul(t4 * t1369, t1323, t10);
-    let t1401 = math::mul_add(t114, t97, t96 * t113);
-    let t1402 = math::mul_add(t1351, t23, t2 * t1395)
-        + math::mul_add(t1353, t13, t1 * t1397);
-    let t1403 = t1399 + math::mul_add(t1323, t105, t106 * t1369)
-        + (t1399 + math::mul_add(t1358, t9, t6 * t1400))
-        - (t1401 + math::mul_add(t1322, t112, t110 * t1368)
-            + (t1401 + math::mul_add(t1356, t14, t7 * t1402)));
-    let t1404 = math::mul_add(t107, t97, t96 * t108);
-    let t1405 = math::sub_mul(t94 * t113, t114, t95);
-    let t1406 = math::sub_mul(t1322 * t105, t106, t1368) - t1404
-        + (math::sub_mul(t7 * t1400, t1358, t14) - t1404)
-        - (t1405 + math::sub_mul(t110 * t1369, t1323, t112)
-            + (t1405 + math::sub_mul(t1356 * t9, t6, t1402)));
+    let t1394 = math::mul_add(t148, t882, t875 * t141);
+    let t1395 = math::mul_add(t1322, t44, t12 * t1368);
+    let t1396 = math::sub_mul(t1322 * t34, t11, t1368);
+    let t1397 = math::mul_add(t1323, t38, t13 * t1369)
+        + math::sub_mul(t14 * t1396, t1352, t31);
+    let t1398 = math::sub_mul(t1351 * t34, t11, t1395)
+        + math::sub_mul(t12 * t1397, t1353, t44);
+    let t1399 = math::sub_mul(t115 * t129, t128, t116);
+    let t1400 = math::mul_add(t1352, t38, t13 * t1396)
+        - math::sub_mul(t14 * t1369, t1323, t31);
+    let t1401 = math::mul_add(t135, t118, t117 * t134);
+    let t1402 = math::mul_add(t1351, t44, t12 * t1395)
+        + math::mul_add(t1353, t34, t11 * t1397);
+    let t1403 = t1399 + math::mul_add(t1323, t126, t127 * t1369)
+        + (t1399 + math::mul_add(t1358, t30, t9 * t1400))
+        - (t1401 + math::mul_add(t1322, t133, t131 * t1368)
+            + (t1401 + math::mul_add(t1356, t35, t10 * t1402)));
+    let t1404 = math::mul_add(t128, t118, t117 * t129);
+    let t1405 = math::sub_mul(t115 * t134, t135, t116);
+    let t1406 = math::sub_mul(t1322 * t126, t127, t1368) - t1404
+        + (math::sub_mul(t10 * t1400, t1358, t35) - t1404)
+        - (t1405 + math::sub_mul(t131 * t1369, t1323, t133)
+            + (t1405 + math::sub_mul(t1356 * t30, t9, t1402)));
     let t1407 = math::mul_add(
         chart[8],
         t1398,
@@ -9117,14 +9212,14 @@ pub fn kernel_directional(
         t1326,
         math::mul_add(0.03718740572838938, t1327, (-0.9856853749802206) * t1328),
     );
-    let t1412 = t872 * t357;
+    let t1412 = t872 * t378;
     let t1413 = math::mul_add(
         0.16444281195994676,
         t1344,
         math::mul_add(0.03718740572838938, t1345, (-0.9856853749802206) * t1346),
     );
-    let t1414 = t878 * t251;
-    let t1415 = t875 * t129;
+    let t1414 = t878 * t272;
+    let t1415 = t875 * t150;
     let t1416 = math::mul_add(
         0.16444281195994676,
         t1363,
@@ -9135,14 +9230,14 @@ pub fn kernel_directional(
         t1372,
         math::mul_add(0.03718740572838938, t1373, (-0.9856853749802206) * t1374),
     );
-    let t1418 = math::mul_add(t357, t880, t872 * t356);
+    let t1418 = math::mul_add(t378, t880, t872 * t377);
     let t1419 = math::mul_add(
         0.16444281195994676,
         t1389,
         math::mul_add(0.03718740572838938, t1390, (-0.9856853749802206) * t1391),
     );
-    let t1420 = math::mul_add(t251, t884, t878 * t250);
-    let t1421 = math::mul_add(t129, t882, t875 * t128);
+    let t1420 = math::mul_add(t272, t884, t878 * t271);
+    let t1421 = math::mul_add(t150, t882, t875 * t149);
     let t1422 = math::mul_add(
         0.16444281195994676,
         t1407,
@@ -9153,14 +9248,14 @@ pub fn kernel_directional(
         t1326,
         math::mul_add(0.5273579288430147, t1327, (-0.1204200126664752) * t1328),
     );
-    let t1424 = t359 * t872;
+    let t1424 = t380 * t872;
     let t1425 = math::mul_add(
         (-0.8410663680327563),
         t1344,
         math::mul_add(0.5273579288430147, t1345, (-0.1204200126664752) * t1346),
     );
-    let t1426 = t253 * t878;
-    let t1427 = t131 * t875;
+    let t1426 = t274 * t878;
+    let t1427 = t152 * t875;
     let t1428 = math::mul_add(
         (-0.8410663680327563),
         t1363,
@@ -9171,14 +9266,14 @@ pub fn kernel_directional(
         t1372,
         math::mul_add(0.5273579288430147, t1373, (-0.1204200126664752) * t1374),
     );
-    let t1430 = math::mul_add(t872, t358, t359 * t880);
+    let t1430 = math::mul_add(t872, t379, t380 * t880);
     let t1431 = math::mul_add(
         (-0.8410663680327563),
         t1389,
         math::mul_add(0.5273579288430147, t1390, (-0.1204200126664752) * t1391),
     );
-    let t1432 = math::mul_add(t878, t252, t253 * t884);
-    let t1433 = math::mul_add(t875, t130, t131 * t882);
+    let t1432 = math::mul_add(t878, t273, t274 * t884);
+    let t1433 = math::mul_add(t875, t151, t152 * t882);
     let t1434 = math::mul_add(
         (-0.8410663680327563),
         t1407,
@@ -9189,7 +9284,7 @@ pub fn kernel_directional(
         t1326,
         math::mul_add(0.7810031365398049, t1327, (-0.13218195943971464) * t1328),
     );
-    let t1436 = t887 * t361;
+    let t1436 = t887 * t382;
     let t1437 = math::mul_add(
         (-0.8335859045716063),
         t1326,
@@ -9200,13 +9295,13 @@ pub fn kernel_directional(
         t1344,
         math::mul_add(0.7810031365398049, t1345, (-0.13218195943971464) * t1346),
     );
-    let t1439 = t893 * t255;
+    let t1439 = t893 * t276;
     let t1440 = math::mul_add(
         (-0.8335859045716063),
         t1344,
         math::mul_add((-12.548509402143718), t1345, 5.14143071558808 * t1346),
     );
-    let t1441 = t890 * t133;
+    let t1441 = t890 * t154;
     let t1442 = math::mul_add(
         (-0.6103785958842798),
         t1363,
@@ -9217,19 +9312,19 @@ pub fn kernel_directional(
         t1363,
         math::mul_add((-12.548509402143718), t1364, 5.14143071558808 * t1365),
     );
-    let t1444 = math::mul_add(t361, t899, t887 * t360);
+    let t1444 = math::mul_add(t382, t899, t887 * t381);
     let t1445 = math::mul_add(
         (-0.8335859045716063),
         t1372,
         math::mul_add((-12.548509402143718), t1373, 5.14143071558808 * t1374),
     );
-    let t1446 = math::mul_add(t255, t897, t893 * t254);
+    let t1446 = math::mul_add(t276, t897, t893 * t275);
     let t1447 = math::mul_add(
         (-0.8335859045716063),
         t1389,
         math::mul_add((-12.548509402143718), t1390, 5.14143071558808 * t1391),
     );
-    let t1448 = math::mul_add(t133, t895, t890 * t132);
+    let t1448 = math::mul_add(t154, t895, t890 * t153);
     let t1449 = math::mul_add(
         (-0.8335859045716063),
         t1407,
@@ -9240,54 +9335,54 @@ pub fn kernel_directional(
         t1326,
         math::mul_add((-0.6173968195084524), t1327, (-0.016148732006341593) * t1328),
     );
-    let t1451 = t363 * t887;
+    let t1451 = t384 * t887;
     let t1452 = math::mul_add(
         (-0.7864861001412772),
         t1344,
         math::mul_add((-0.6173968195084524), t1345, (-0.016148732006341593) * t1346),
     );
-    let t1453 = t257 * t893;
-    let t1454 = t135 * t890;
+    let t1453 = t278 * t893;
+    let t1454 = t156 * t890;
     let t1455 = math::mul_add(
         (-0.7864861001412772),
         t1363,
         math::mul_add((-0.6173968195084524), t1364, (-0.016148732006341593) * t1365),
     );
-    let t1456 = math::mul_add(t887, t362, t363 * t899);
-    let t1457 = math::mul_add(t893, t256, t257 * t897);
-    let t1458 = math::mul_add(t890, t134, t135 * t895);
+    let t1456 = math::mul_add(t887, t383, t384 * t899);
+    let t1457 = math::mul_add(t893, t277, t278 * t897);
+    let t1458 = math::mul_add(t890, t155, t156 * t895);
     let t1459 = math::mul_add(
         (-0.09422093170256858),
         t1326,
         math::mul_add(0.0941024334214313, t1327, 0.9910939148502856 * t1328),
     );
-    let t1460 = t887 * t365;
+    let t1460 = t887 * t386;
     let t1461 = math::mul_add(
         (-0.09422093170256858),
         t1344,
         math::mul_add(0.0941024334214313, t1345, 0.9910939148502856 * t1346),
     );
-    let t1462 = t893 * t259;
-    let t1463 = t890 * t137;
+    let t1462 = t893 * t280;
+    let t1463 = t890 * t158;
     let t1464 = math::mul_add(
         (-0.09422093170256858),
         t1363,
         math::mul_add(0.0941024334214313, t1364, 0.9910939148502856 * t1365),
     );
-    let t1465 = math::mul_add(t365, t899, t887 * t364);
-    let t1466 = math::mul_add(t259, t897, t893 * t258);
-    let t1467 = math::mul_add(t137, t895, t890 * t136);
+    let t1465 = math::mul_add(t386, t899, t887 * t385);
+    let t1466 = math::mul_add(t280, t897, t893 * t279);
+    let t1467 = math::mul_add(t158, t895, t890 * t157);
     let t1468 = -(math::mul_add(
-        math::mul_sub(t573, t1329, t1330) - math::add_mul(t1330, t577, t1331)
-            + (math::mul_sub(t601, t1347, t1348) - math::add_mul(t1348, t605, t1349)
-                - (math::add_mul(t1350, t588, t1366)
-                    + math::sub_mul(t1350, t592, t1367))),
+        math::mul_sub(t582, t1329, t1330) - math::add_mul(t1330, t586, t1331)
+            + (math::mul_sub(t610, t1347, t1348) - math::add_mul(t1348, t614, t1349)
+                - (math::add_mul(t1350, t597, t1366)
+                    + math::sub_mul(t1350, t601, t1367))),
         v_d[11],
         phi_d[11]
             * (math::mul_add(
                 t1329,
-                t608,
-                t573
+                t617,
+                t582
                     * math::mul_add(
                         (-0.5153308899715733),
                         t1372,
@@ -9297,11 +9392,11 @@ pub fn kernel_directional(
                             (-0.11799729700085579) * t1374,
                         ),
                     ),
-            ) - t1375 - (t1375 + math::mul_add(t1331, t382, t577 * t1376))
+            ) - t1375 - (t1375 + math::mul_add(t1331, t403, t586 * t1376))
                 + (math::mul_add(
                     t1347,
-                    t618,
-                    t601
+                    t627,
+                    t610
                         * math::mul_add(
                             (-0.5153308899715733),
                             t1389,
@@ -9311,10 +9406,10 @@ pub fn kernel_directional(
                                 (-0.11799729700085579) * t1391,
                             ),
                         ),
-                ) - t1392 - (t1392 + math::mul_add(t1349, t275, t605 * t1393))
+                ) - t1392 - (t1392 + math::mul_add(t1349, t296, t614 * t1393))
                     - (t1394
                         + math::sub_mul(
-                            t588
+                            t597
                                 * math::mul_add(
                                     (-0.5153308899715733),
                                     t1407,
@@ -9325,40 +9420,40 @@ pub fn kernel_directional(
                                     ),
                                 ),
                             t1366,
-                            t613,
-                        ) + (t1394 - math::mul_add(t1367, t151, t592 * t1410))))),
+                            t622,
+                        ) + (t1394 - math::mul_add(t1367, t172, t601 * t1410))))),
     )
         + (math::mul_add(
-            math::mul_sub(t573, t1411, t1412) - math::add_mul(t1412, t623, t1331)
-                + (math::mul_sub(t601, t1413, t1414) - math::add_mul(t1414, t627, t1349)
-                    - (math::add_mul(t1415, t588, t1416)
-                        + math::sub_mul(t1415, t625, t1367))),
+            math::mul_sub(t582, t1411, t1412) - math::add_mul(t1412, t632, t1331)
+                + (math::mul_sub(t610, t1413, t1414) - math::add_mul(t1414, t636, t1349)
+                    - (math::add_mul(t1415, t597, t1416)
+                        + math::sub_mul(t1415, t634, t1367))),
             v_d[10],
             phi_d[10]
-                * (math::mul_add(t1411, t608, t573 * t1417) - t1418
-                    - (t1418 + math::mul_add(t1331, t381, t623 * t1376))
-                    + (math::mul_add(t1413, t618, t601 * t1419) - t1420
-                        - (t1420 + math::mul_add(t1349, t274, t627 * t1393))
-                        - (t1421 + math::sub_mul(t588 * t1422, t1416, t613)
-                            + (t1421 - math::mul_add(t1367, t150, t625 * t1410))))),
+                * (math::mul_add(t1411, t617, t582 * t1417) - t1418
+                    - (t1418 + math::mul_add(t1331, t402, t632 * t1376))
+                    + (math::mul_add(t1413, t627, t610 * t1419) - t1420
+                        - (t1420 + math::mul_add(t1349, t295, t636 * t1393))
+                        - (t1421 + math::sub_mul(t597 * t1422, t1416, t622)
+                            + (t1421 - math::mul_add(t1367, t171, t634 * t1410))))),
         )
             + (math::mul_add(
-                math::mul_sub(t573, t1423, t1424) - math::add_mul(t1424, t632, t1331)
-                    + (math::mul_sub(t601, t1425, t1426)
-                        - math::add_mul(t1426, t636, t1349)
-                        - (math::add_mul(t1427, t588, t1428)
-                            + math::sub_mul(t1427, t634, t1367))),
+                math::mul_sub(t582, t1423, t1424) - math::add_mul(t1424, t641, t1331)
+                    + (math::mul_sub(t610, t1425, t1426)
+                        - math::add_mul(t1426, t645, t1349)
+                        - (math::add_mul(t1427, t597, t1428)
+                            + math::sub_mul(t1427, t643, t1367))),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t1423, t608, t573 * t1429) - t1430
-                        - (t1430 + math::mul_add(t1331, t380, t632 * t1376))
-                        + (math::mul_add(t1425, t618, t601 * t1431) - t1432
-                            - (t1432 + math::mul_add(t1349, t273, t636 * t1393))
-                            - (t1433 + math::sub_mul(t588 * t1434, t1428, t613)
-                                + (t1433 - math::mul_add(t1367, t149, t634 * t1410))))),
+                    * (math::mul_add(t1423, t617, t582 * t1429) - t1430
+                        - (t1430 + math::mul_add(t1331, t401, t641 * t1376))
+                        + (math::mul_add(t1425, t627, t610 * t1431) - t1432
+                            - (t1432 + math::mul_add(t1349, t294, t645 * t1393))
+                            - (t1433 + math::sub_mul(t597 * t1434, t1428, t622)
+                                + (t1433 - math::mul_add(t1367, t170, t643 * t1410))))),
             )
                 + (math::mul_add(
-                    math::mul_sub(t648, t1435, t1436) - math::add_mul(t1436, t652, t1437)
+                    math::mul_sub(t651, t1435, t1436) - math::add_mul(t1436, t655, t1437)
                         + (math::mul_sub(t671, t1438, t1439)
                             - math::add_mul(t1439, t675, t1440)
                             - (math::add_mul(t1441, t661, t1442)
@@ -9366,7 +9461,7 @@ pub fn kernel_directional(
                     v_d[8],
                     phi_d[8]
                         * (math::sub_mul(
-                            t648
+                            t651
                                 * math::mul_add(
                                     (-0.6103785958842798),
                                     t1372,
@@ -9378,7 +9473,7 @@ pub fn kernel_directional(
                                 ),
                             t1435,
                             t683,
-                        ) - t1444 - (t1444 + math::mul_add(t1437, t379, t652 * t1445))
+                        ) - t1444 - (t1444 + math::mul_add(t1437, t400, t655 * t1445))
                             + (math::mul_add(
                                 t1438,
                                 t701,
@@ -9393,7 +9488,7 @@ pub fn kernel_directional(
                                         ),
                                     ),
                             ) - t1446
-                                - (t1446 + math::mul_add(t1440, t272, t675 * t1447))
+                                - (t1446 + math::mul_add(t1440, t293, t675 * t1447))
                                 - (t1448
                                     + math::mul_add(
                                         t1442,
@@ -9408,10 +9503,10 @@ pub fn kernel_directional(
                                                     (-0.13218195943971464) * t1409,
                                                 ),
                                             ),
-                                    ) + (t1448 - math::mul_add(t1443, t148, t665 * t1449))))),
+                                    ) + (t1448 - math::mul_add(t1443, t169, t665 * t1449))))),
                 )
                     + (math::mul_add(
-                        math::mul_sub(t648, t1450, t1451)
+                        math::mul_sub(t651, t1450, t1451)
                             - math::add_mul(t1451, t707, t1437)
                             + (math::mul_sub(t671, t1452, t1453)
                                 - math::add_mul(t1453, t713, t1440)
@@ -9420,7 +9515,7 @@ pub fn kernel_directional(
                         v_d[6],
                         phi_d[6]
                             * (math::sub_mul(
-                                t648
+                                t651
                                     * math::mul_add(
                                         (-0.7864861001412772),
                                         t1372,
@@ -9433,7 +9528,7 @@ pub fn kernel_directional(
                                 t1450,
                                 t683,
                             ) - t1456
-                                - (t1456 + math::mul_add(t1437, t377, t707 * t1445))
+                                - (t1456 + math::mul_add(t1437, t398, t707 * t1445))
                                 + (math::mul_add(
                                     t1452,
                                     t701,
@@ -9448,7 +9543,7 @@ pub fn kernel_directional(
                                             ),
                                         ),
                                 ) - t1457
-                                    - (t1457 + math::mul_add(t1440, t270, t713 * t1447))
+                                    - (t1457 + math::mul_add(t1440, t291, t713 * t1447))
                                     - (t1458
                                         + math::mul_add(
                                             t1455,
@@ -9463,10 +9558,10 @@ pub fn kernel_directional(
                                                         (-0.016148732006341593) * t1409,
                                                     ),
                                                 ),
-                                        ) + (t1458 - math::mul_add(t1443, t146, t710 * t1449))))),
+                                        ) + (t1458 - math::mul_add(t1443, t167, t710 * t1449))))),
                     )
                         + math::mul_add(
-                            math::mul_sub(t648, t1459, t1460)
+                            math::mul_sub(t651, t1459, t1460)
                                 - math::add_mul(t1460, t719, t1437)
                                 + (math::mul_sub(t671, t1461, t1462)
                                     - math::add_mul(t1462, t725, t1440)
@@ -9475,7 +9570,7 @@ pub fn kernel_directional(
                             v_d[7],
                             phi_d[7]
                                 * (math::sub_mul(
-                                    t648
+                                    t651
                                         * math::mul_add(
                                             (-0.09422093170256858),
                                             t1372,
@@ -9488,7 +9583,7 @@ pub fn kernel_directional(
                                     t1459,
                                     t683,
                                 ) - t1465
-                                    - (t1465 + math::mul_add(t1437, t378, t719 * t1445))
+                                    - (t1465 + math::mul_add(t1437, t399, t719 * t1445))
                                     + (math::mul_add(
                                         t1461,
                                         t701,
@@ -9503,7 +9598,7 @@ pub fn kernel_directional(
                                                 ),
                                             ),
                                     ) - t1466
-                                        - (t1466 + math::mul_add(t1440, t271, t725 * t1447))
+                                        - (t1466 + math::mul_add(t1440, t292, t725 * t1447))
                                         - (t1467
                                             + math::mul_add(
                                                 t1464,
@@ -9518,291 +9613,291 @@ pub fn kernel_directional(
                                                             0.9910939148502856 * t1409,
                                                         ),
                                                     ),
-                                            ) + (t1467 - math::mul_add(t1443, t147, t722 * t1449))))),
+                                            ) + (t1467 - math::mul_add(t1443, t168, t722 * t1449))))),
                         )))))
         - math::mul_add(
             0.5
-                * (math::mul_add(t450, t1411, math::mul_add(t400, t1416, t428 * t1413))
+                * (math::mul_add(t459, t1411, math::mul_add(t412, t1416, t437 * t1413))
                     + math::mul_add(
-                        t466,
+                        t475,
                         t1423,
-                        math::mul_add(t474, t1428, t471 * t1425),
+                        math::mul_add(t483, t1428, t480 * t1425),
                     )),
             v_d[12],
             phi_d[12]
                 * (0.5
-                    * (math::mul_add(t1411, t539, t450 * t1417)
-                        + (math::mul_add(t1416, t491, t400 * t1422)
-                            + math::mul_add(t1413, t518, t428 * t1419))
-                        + (math::mul_add(t1423, t553, t466 * t1429)
-                            + (math::mul_add(t1428, t564, t474 * t1434)
-                                + math::mul_add(t1425, t560, t471 * t1431))))),
+                    * (math::mul_add(t1411, t548, t459 * t1417)
+                        + (math::mul_add(t1416, t500, t412 * t1422)
+                            + math::mul_add(t1413, t527, t437 * t1419))
+                        + (math::mul_add(t1423, t562, t475 * t1429)
+                            + (math::mul_add(t1428, t573, t483 * t1434)
+                                + math::mul_add(t1425, t569, t480 * t1431))))),
         ));
     djd[140] = t1468;
-    let t1469 = math::sub_mul(t648 * t362, t363, t683)
-        - math::mul_add(t887, t377, t707 * t899)
-        + (math::mul_add(t135, t692, t661 * t134)
-            - math::mul_add(t890, t146, t710 * t895)
-            + (math::mul_add(t257, t701, t671 * t256)
-                - math::mul_add(t893, t270, t713 * t897)));
+    let t1469 = math::sub_mul(t651 * t383, t384, t683)
+        - math::mul_add(t887, t398, t707 * t899)
+        + (math::mul_add(t156, t692, t661 * t155)
+            - math::mul_add(t890, t167, t710 * t895)
+            + (math::mul_add(t278, t701, t671 * t277)
+                - math::mul_add(t893, t291, t713 * t897)));
     let t1470 = -t1469;
     djd[167] = t1470;
-    let t1471 = math::sub_mul(t648 * t364, t365, t683)
-        - math::mul_add(t887, t378, t719 * t899)
-        + (math::mul_add(t137, t692, t661 * t136)
-            - math::mul_add(t890, t147, t722 * t895)
-            + (math::mul_add(t259, t701, t671 * t258)
-                - math::mul_add(t893, t271, t725 * t897)));
+    let t1471 = math::sub_mul(t651 * t385, t386, t683)
+        - math::mul_add(t887, t399, t719 * t899)
+        + (math::mul_add(t158, t692, t661 * t157)
+            - math::mul_add(t890, t168, t722 * t895)
+            + (math::mul_add(t280, t701, t671 * t279)
+                - math::mul_add(t893, t292, t725 * t897)));
     let t1472 = -t1471;
     djd[194] = t1472;
-    let t1473 = math::sub_mul(t648 * t360, t361, t683)
-        - math::mul_add(t887, t379, t652 * t899)
-        + (math::mul_add(t133, t692, t661 * t132)
-            - math::mul_add(t890, t148, t665 * t895)
-            + (math::mul_add(t255, t701, t671 * t254)
-                - math::mul_add(t893, t272, t675 * t897)));
+    let t1473 = math::sub_mul(t651 * t381, t382, t683)
+        - math::mul_add(t887, t400, t655 * t899)
+        + (math::mul_add(t154, t692, t661 * t153)
+            - math::mul_add(t890, t169, t665 * t895)
+            + (math::mul_add(t276, t701, t671 * t275)
+                - math::mul_add(t893, t293, t675 * t897)));
     let t1474 = -t1473;
     djd[221] = t1474;
-    let t1475 = math::mul_add(t359, t608, t573 * t358)
-        - math::mul_add(t872, t380, t632 * t880)
-        + (math::sub_mul(t588 * t130, t131, t613)
-            - math::mul_add(t875, t149, t634 * t882)
-            + (math::mul_add(t253, t618, t601 * t252)
-                - math::mul_add(t878, t273, t636 * t884)));
+    let t1475 = math::mul_add(t380, t617, t582 * t379)
+        - math::mul_add(t872, t401, t641 * t880)
+        + (math::sub_mul(t597 * t151, t152, t622)
+            - math::mul_add(t875, t170, t643 * t882)
+            + (math::mul_add(t274, t627, t610 * t273)
+                - math::mul_add(t878, t294, t645 * t884)));
     let t1476 = -t1475;
     djd[248] = t1476;
-    let t1477 = math::mul_add(t357, t608, t573 * t356)
-        - math::mul_add(t872, t381, t623 * t880)
-        + (math::sub_mul(t588 * t128, t129, t613)
-            - math::mul_add(t875, t150, t625 * t882)
-            + (math::mul_add(t251, t618, t601 * t250)
-                - math::mul_add(t878, t274, t627 * t884)));
+    let t1477 = math::mul_add(t378, t617, t582 * t377)
+        - math::mul_add(t872, t402, t632 * t880)
+        + (math::sub_mul(t597 * t149, t150, t622)
+            - math::mul_add(t875, t171, t634 * t882)
+            + (math::mul_add(t272, t627, t610 * t271)
+                - math::mul_add(t878, t295, t636 * t884)));
     let t1478 = -t1477;
     djd[275] = t1478;
-    let t1479 = math::mul_add(t355, t608, t573 * t349)
-        - math::mul_add(t872, t382, t577 * t880)
-        + (math::sub_mul(t588 * t120, t127, t613)
-            - math::mul_add(t875, t151, t592 * t882)
-            + (math::mul_add(t249, t618, t601 * t242)
-                - math::mul_add(t878, t275, t605 * t884)));
+    let t1479 = math::mul_add(t376, t617, t582 * t370)
+        - math::mul_add(t872, t403, t586 * t880)
+        + (math::sub_mul(t597 * t141, t148, t622)
+            - math::mul_add(t875, t172, t601 * t882)
+            + (math::mul_add(t270, t627, t610 * t263)
+                - math::mul_add(t878, t296, t614 * t884)));
     let t1480 = -t1479;
     djd[302] = t1480;
-    let t1481 = math::mul_add(t129, t491, t400 * t128)
-        - math::mul_add(t251, t518, t428 * t250) - math::mul_add(t357, t539, t450 * t356)
-        - (math::mul_add(t359, t553, t466 * t358)
-            + (math::mul_add(t253, t560, t471 * t252)
-                - math::mul_add(t131, t564, t474 * t130)));
+    let t1481 = math::mul_add(t150, t500, t412 * t149)
+        - math::mul_add(t272, t527, t437 * t271) - math::mul_add(t378, t548, t459 * t377)
+        - (math::mul_add(t380, t562, t475 * t379)
+            + (math::mul_add(t274, t569, t480 * t273)
+                - math::mul_add(t152, t573, t483 * t151)));
     let t1482 = -(0.5 * t1481);
     djd[329] = t1482;
     let t1483 = -(math::mul_add(
-        math::sub_mul(t922 * t255, t670, t133),
+        math::sub_mul(t922 * t276, t670, t154),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t255, t691, t922 * t254)
-                - math::mul_add(t133, t700, t670 * t132)),
+            * (math::mul_add(t276, t691, t922 * t275)
+                - math::mul_add(t154, t700, t670 * t153)),
     )
         + (math::mul_add(
-            math::sub_mul(t922 * t257, t670, t135),
+            math::sub_mul(t922 * t278, t670, t156),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t257, t691, t922 * t256)
-                    - math::mul_add(t135, t700, t670 * t134)),
+                * (math::mul_add(t278, t691, t922 * t277)
+                    - math::mul_add(t156, t700, t670 * t155)),
         )
             + math::mul_add(
-                math::sub_mul(t922 * t259, t670, t137),
+                math::sub_mul(t922 * t280, t670, t158),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t259, t691, t922 * t258)
-                        - math::mul_add(t137, t700, t670 * t136)),
+                    * (math::mul_add(t280, t691, t922 * t279)
+                        - math::mul_add(t158, t700, t670 * t157)),
             )));
     djd[518] = t1483;
     let t1484 = -(math::mul_add(
-        math::sub_mul(math::mul_add(t925, t133, t927 * t255), t929, t361),
+        math::sub_mul(math::mul_add(t925, t154, t927 * t276), t929, t382),
         v_d[8],
         phi_d[8]
-            * (math::sub_mul(t925 * t132, t133, t931)
-                + math::mul_add(t255, t933, t927 * t254)
-                - math::mul_add(t361, t935, t929 * t360)),
+            * (math::sub_mul(t925 * t153, t154, t931)
+                + math::mul_add(t276, t933, t927 * t275)
+                - math::mul_add(t382, t935, t929 * t381)),
     )
         + (math::mul_add(
-            math::sub_mul(math::mul_add(t925, t135, t927 * t257), t929, t363),
+            math::sub_mul(math::mul_add(t925, t156, t927 * t278), t929, t384),
             v_d[6],
             phi_d[6]
-                * (math::sub_mul(t925 * t134, t135, t931)
-                    + math::mul_add(t257, t933, t927 * t256)
-                    - math::mul_add(t363, t935, t929 * t362)),
+                * (math::sub_mul(t925 * t155, t156, t931)
+                    + math::mul_add(t278, t933, t927 * t277)
+                    - math::mul_add(t384, t935, t929 * t383)),
         )
             + math::mul_add(
-                math::sub_mul(math::mul_add(t925, t137, t927 * t259), t929, t365),
+                math::sub_mul(math::mul_add(t925, t158, t927 * t280), t929, t386),
                 v_d[7],
                 phi_d[7]
-                    * (math::sub_mul(t925 * t136, t137, t931)
-                        + math::mul_add(t259, t933, t927 * t258)
-                        - math::mul_add(t365, t935, t929 * t364)),
+                    * (math::sub_mul(t925 * t157, t158, t931)
+                        + math::mul_add(t280, t933, t927 * t279)
+                        - math::mul_add(t386, t935, t929 * t385)),
             )));
     djd[545] = t1484;
     let t1485 = -(math::mul_add(
-        math::sub_mul(math::mul_add(t924, t133, t926 * t255), t928, t361),
+        math::sub_mul(math::mul_add(t924, t154, t926 * t276), t928, t382),
         v_d[8],
         phi_d[8]
-            * (math::sub_mul(t924 * t132, t133, t930)
-                + math::mul_add(t255, t932, t926 * t254)
-                - math::mul_add(t361, t934, t928 * t360)),
+            * (math::sub_mul(t924 * t153, t154, t930)
+                + math::mul_add(t276, t932, t926 * t275)
+                - math::mul_add(t382, t934, t928 * t381)),
     )
         + (math::mul_add(
-            math::sub_mul(math::mul_add(t924, t135, t926 * t257), t928, t363),
+            math::sub_mul(math::mul_add(t924, t156, t926 * t278), t928, t384),
             v_d[6],
             phi_d[6]
-                * (math::sub_mul(t924 * t134, t135, t930)
-                    + math::mul_add(t257, t932, t926 * t256)
-                    - math::mul_add(t363, t934, t928 * t362)),
+                * (math::sub_mul(t924 * t155, t156, t930)
+                    + math::mul_add(t278, t932, t926 * t277)
+                    - math::mul_add(t384, t934, t928 * t383)),
         )
             + math::mul_add(
-                math::sub_mul(math::mul_add(t924, t137, t926 * t259), t928, t365),
+                math::sub_mul(math::mul_add(t924, t158, t926 * t280), t928, t386),
                 v_d[7],
                 phi_d[7]
-                    * (math::sub_mul(t924 * t136, t137, t930)
-                        + math::mul_add(t259, t932, t926 * t258)
-                        - math::mul_add(t365, t934, t928 * t364)),
+                    * (math::sub_mul(t924 * t157, t158, t930)
+                        + math::mul_add(t280, t932, t926 * t279)
+                        - math::mul_add(t386, t934, t928 * t385)),
             )));
     djd[572] = t1485;
     let t1486 = -(math::mul_add(
-        math::mul_add(t943, t355, t949 * t249),
+        math::mul_add(t943, t376, t949 * t270),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t355, t955, t943 * t349)
-                + math::mul_add(t249, t961, t949 * t242)),
+            * (math::mul_add(t376, t955, t943 * t370)
+                + math::mul_add(t270, t961, t949 * t263)),
     )
         + (math::mul_add(
-            math::mul_add(t943, t357, t949 * t251),
+            math::mul_add(t943, t378, t949 * t272),
             v_d[10],
             phi_d[10]
-                * (math::mul_add(t357, t955, t943 * t356)
-                    + math::mul_add(t251, t961, t949 * t250)),
+                * (math::mul_add(t378, t955, t943 * t377)
+                    + math::mul_add(t272, t961, t949 * t271)),
         )
             + math::mul_add(
-                math::mul_add(t943, t359, t949 * t253),
+                math::mul_add(t943, t380, t949 * t274),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t359, t955, t943 * t358)
-                        + math::mul_add(t253, t961, t949 * t252)),
+                    * (math::mul_add(t380, t955, t943 * t379)
+                        + math::mul_add(t274, t961, t949 * t273)),
             ))
         - math::mul_add(
             0.5
-                * (math::mul_add(t942, t357, t948 * t251)
-                    + math::mul_add(t359, t962, t253 * t963)),
+                * (math::mul_add(t942, t378, t948 * t272)
+                    + math::mul_add(t380, t962, t274 * t963)),
             v_d[12],
             phi_d[12]
                 * (0.5
-                    * (math::mul_add(t357, t954, t942 * t356)
-                        + math::mul_add(t251, t960, t948 * t250)
-                        + (math::mul_add(t962, t358, t359 * t964)
-                            + math::mul_add(t963, t252, t253 * t965)))),
+                    * (math::mul_add(t378, t954, t942 * t377)
+                        + math::mul_add(t272, t960, t948 * t271)
+                        + (math::mul_add(t962, t379, t380 * t964)
+                            + math::mul_add(t963, t273, t274 * t965)))),
         ));
     djd[599] = t1486;
     let t1487 = -(math::mul_add(
         0.5
-            * (math::mul_add(t969, t357, math::mul_add(t972, t129, t975 * t251))
-                + math::mul_add(t359, t976, math::mul_add(t131, t977, t253 * t978))),
+            * (math::mul_add(t969, t378, math::mul_add(t972, t150, t975 * t272))
+                + math::mul_add(t380, t976, math::mul_add(t152, t977, t274 * t978))),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t357, t981, t969 * t356)
-                    + (math::mul_add(t129, t984, t972 * t128)
-                        + math::mul_add(t251, t987, t975 * t250))
-                    + (math::mul_add(t976, t358, t359 * t988)
-                        + (math::sub_mul(t977 * t130, t131, t989)
-                            + math::mul_add(t978, t252, t253 * t990))))),
+                * (math::mul_add(t378, t981, t969 * t377)
+                    + (math::mul_add(t150, t984, t972 * t149)
+                        + math::mul_add(t272, t987, t975 * t271))
+                    + (math::mul_add(t976, t379, t380 * t988)
+                        + (math::sub_mul(t977 * t151, t152, t989)
+                            + math::mul_add(t978, t273, t274 * t990))))),
     )
         - (math::mul_add(
-            math::mul_add(t991, t355, math::mul_add(t992, t127, t993 * t249)),
+            math::mul_add(t991, t376, math::mul_add(t992, t148, t993 * t270)),
             v_d[11],
             phi_d[11]
-                * (math::mul_add(t355, t994, t991 * t349)
-                    + (math::mul_add(t127, t995, t992 * t120)
-                        + math::mul_add(t249, t996, t993 * t242))),
+                * (math::mul_add(t376, t994, t991 * t370)
+                    + (math::mul_add(t148, t995, t992 * t141)
+                        + math::mul_add(t270, t996, t993 * t263))),
         )
             + (math::mul_add(
-                math::mul_add(t991, t357, math::mul_add(t992, t129, t993 * t251)),
+                math::mul_add(t991, t378, math::mul_add(t992, t150, t993 * t272)),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t357, t994, t991 * t356)
-                        + (math::mul_add(t129, t995, t992 * t128)
-                            + math::mul_add(t251, t996, t993 * t250))),
+                    * (math::mul_add(t378, t994, t991 * t377)
+                        + (math::mul_add(t150, t995, t992 * t149)
+                            + math::mul_add(t272, t996, t993 * t271))),
             )
                 + math::mul_add(
-                    math::mul_add(t991, t359, math::mul_add(t992, t131, t993 * t253)),
+                    math::mul_add(t991, t380, math::mul_add(t992, t152, t993 * t274)),
                     v_d[9],
                     phi_d[9]
-                        * (math::mul_add(t359, t994, t991 * t358)
-                            + (math::mul_add(t131, t995, t992 * t130)
-                                + math::mul_add(t253, t996, t993 * t252))),
+                        * (math::mul_add(t380, t994, t991 * t379)
+                            + (math::mul_add(t152, t995, t992 * t151)
+                                + math::mul_add(t274, t996, t993 * t273))),
                 ))));
     djd[626] = t1487;
     let t1488 = -(math::mul_add(
         0.5
-            * (math::sub_mul(math::sub_mul(t1005 * t129, t1010, t251), t1013, t357)
-                + math::mul_add(t359, t1016, math::mul_add(t131, t1017, t253 * t1018))),
+            * (math::sub_mul(math::sub_mul(t1005 * t150, t1010, t272), t1013, t378)
+                + math::mul_add(t380, t1016, math::mul_add(t152, t1017, t274 * t1018))),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t129, t1026, t1005 * t128)
-                    - math::mul_add(t251, t1031, t1010 * t250)
-                    - math::mul_add(t357, t1034, t1013 * t356)
-                    + (math::mul_add(t1016, t358, t359 * t1037)
-                        + (math::sub_mul(t1017 * t130, t131, t1038)
-                            + math::mul_add(t1018, t252, t253 * t1039))))),
+                * (math::mul_add(t150, t1026, t1005 * t149)
+                    - math::mul_add(t272, t1031, t1010 * t271)
+                    - math::mul_add(t378, t1034, t1013 * t377)
+                    + (math::mul_add(t1016, t379, t380 * t1037)
+                        + (math::sub_mul(t1017 * t151, t152, t1038)
+                            + math::mul_add(t1018, t273, t274 * t1039))))),
     )
         + (math::mul_add(
-            math::mul_add(t1040, t355, math::sub_mul(t1041 * t249, t1042, t127)),
+            math::mul_add(t1040, t376, math::sub_mul(t1041 * t270, t1042, t148)),
             v_d[11],
             phi_d[11]
-                * (math::mul_add(t355, t1043, t1040 * t349)
-                    + (math::mul_add(t249, t1044, t1041 * t242)
-                        - math::mul_add(t127, t1045, t1042 * t120))),
+                * (math::mul_add(t376, t1043, t1040 * t370)
+                    + (math::mul_add(t270, t1044, t1041 * t263)
+                        - math::mul_add(t148, t1045, t1042 * t141))),
         )
             + (math::mul_add(
-                math::mul_add(t1040, t357, math::sub_mul(t1041 * t251, t1042, t129)),
+                math::mul_add(t1040, t378, math::sub_mul(t1041 * t272, t1042, t150)),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t357, t1043, t1040 * t356)
-                        + (math::mul_add(t251, t1044, t1041 * t250)
-                            - math::mul_add(t129, t1045, t1042 * t128))),
+                    * (math::mul_add(t378, t1043, t1040 * t377)
+                        + (math::mul_add(t272, t1044, t1041 * t271)
+                            - math::mul_add(t150, t1045, t1042 * t149))),
             )
                 + math::mul_add(
-                    math::mul_add(t1040, t359, math::sub_mul(t1041 * t253, t1042, t131)),
+                    math::mul_add(t1040, t380, math::sub_mul(t1041 * t274, t1042, t152)),
                     v_d[9],
                     phi_d[9]
-                        * (math::mul_add(t359, t1043, t1040 * t358)
-                            + (math::mul_add(t253, t1044, t1041 * t252)
-                                - math::mul_add(t131, t1045, t1042 * t130))),
+                        * (math::mul_add(t380, t1043, t1040 * t379)
+                            + (math::mul_add(t274, t1044, t1041 * t273)
+                                - math::mul_add(t152, t1045, t1042 * t151))),
                 ))));
     djd[653] = t1488;
     djd[87] = t923;
     djd[114] = t1316;
     djd[141] = t1483;
-    let t1489 = math::mul_add(t922, t270, t713 * t691)
-        - math::mul_add(t710, t700, t670 * t146);
+    let t1489 = math::mul_add(t922, t291, t713 * t691)
+        - math::mul_add(t710, t700, t670 * t167);
     let t1490 = -t1489;
     djd[168] = t1490;
-    let t1491 = math::mul_add(t922, t271, t725 * t691)
-        - math::mul_add(t722, t700, t670 * t147);
+    let t1491 = math::mul_add(t922, t292, t725 * t691)
+        - math::mul_add(t722, t700, t670 * t168);
     let t1492 = -t1491;
     djd[195] = t1492;
-    let t1493 = math::mul_add(t922, t272, t675 * t691)
-        - math::mul_add(t665, t700, t670 * t148);
+    let t1493 = math::mul_add(t922, t293, t675 * t691)
+        - math::mul_add(t665, t700, t670 * t169);
     let t1494 = -t1493;
     djd[222] = t1494;
     djd[357] = 0.0;
     let t1495 = math::mul_add(t665, t922, t670 * t675);
-    let t1496 = math::mul_add(t922, t148, t665 * t691)
-        + math::mul_add(t675, t700, t670 * t272);
+    let t1496 = math::mul_add(t922, t169, t665 * t691)
+        + math::mul_add(t675, t700, t670 * t293);
     let t1497 = math::mul_add(t710, t922, t670 * t713);
-    let t1498 = math::mul_add(t922, t146, t710 * t691)
-        + math::mul_add(t713, t700, t670 * t270);
+    let t1498 = math::mul_add(t922, t167, t710 * t691)
+        + math::mul_add(t713, t700, t670 * t291);
     let t1499 = math::mul_add(t722, t922, t670 * t725);
-    let t1500 = math::mul_add(t922, t147, t722 * t691)
-        + math::mul_add(t725, t700, t670 * t271);
+    let t1500 = math::mul_add(t922, t168, t722 * t691)
+        + math::mul_add(t725, t700, t670 * t292);
     let t1501 = math::mul_add(t1495, v_d[8], phi_d[8] * t1496)
         + (math::mul_add(t1497, v_d[6], phi_d[6] * t1498)
             + math::mul_add(t1499, v_d[7], phi_d[7] * t1500));
@@ -9811,124 +9906,124 @@ pub fn kernel_directional(
         math::sub_mul(t675 * t925, t665, t927),
         v_d[8],
         phi_d[8]
-            * (math::sub_mul(t925 * t272, t675, t931)
-                - math::mul_add(t927, t148, t665 * t933)),
+            * (math::sub_mul(t925 * t293, t675, t931)
+                - math::mul_add(t927, t169, t665 * t933)),
     )
         + (math::mul_add(
             math::sub_mul(t713 * t925, t710, t927),
             v_d[6],
             phi_d[6]
-                * (math::sub_mul(t925 * t270, t713, t931)
-                    - math::mul_add(t927, t146, t710 * t933)),
+                * (math::sub_mul(t925 * t291, t713, t931)
+                    - math::mul_add(t927, t167, t710 * t933)),
         )
             + math::mul_add(
                 math::sub_mul(t725 * t925, t722, t927),
                 v_d[7],
                 phi_d[7]
-                    * (math::sub_mul(t925 * t271, t725, t931)
-                        - math::mul_add(t927, t147, t722 * t933)),
+                    * (math::sub_mul(t925 * t292, t725, t931)
+                        - math::mul_add(t927, t168, t722 * t933)),
             )));
     djd[546] = t1502;
     let t1503 = -(math::mul_add(
         math::sub_mul(t675 * t924, t665, t926),
         v_d[8],
         phi_d[8]
-            * (math::sub_mul(t924 * t272, t675, t930)
-                - math::mul_add(t926, t148, t665 * t932)),
+            * (math::sub_mul(t924 * t293, t675, t930)
+                - math::mul_add(t926, t169, t665 * t932)),
     )
         + (math::mul_add(
             math::sub_mul(t713 * t924, t710, t926),
             v_d[6],
             phi_d[6]
-                * (math::sub_mul(t924 * t270, t713, t930)
-                    - math::mul_add(t926, t146, t710 * t932)),
+                * (math::sub_mul(t924 * t291, t713, t930)
+                    - math::mul_add(t926, t167, t710 * t932)),
         )
             + math::mul_add(
                 math::sub_mul(t725 * t924, t722, t926),
                 v_d[7],
                 phi_d[7]
-                    * (math::sub_mul(t924 * t271, t725, t930)
-                        - math::mul_add(t926, t147, t722 * t932)),
+                    * (math::sub_mul(t924 * t292, t725, t930)
+                        - math::mul_add(t926, t168, t722 * t932)),
             )));
     djd[573] = t1503;
     djd[88] = t936;
     djd[115] = t1317;
     djd[142] = t1484;
-    let t1504 = math::sub_mul(t925 * t146, t710, t931)
-        + math::mul_add(t927, t270, t713 * t933)
-        - math::mul_add(t929, t377, t707 * t935);
+    let t1504 = math::sub_mul(t925 * t167, t710, t931)
+        + math::mul_add(t927, t291, t713 * t933)
+        - math::mul_add(t929, t398, t707 * t935);
     let t1505 = -t1504;
     djd[169] = t1505;
-    let t1506 = math::sub_mul(t925 * t147, t722, t931)
-        + math::mul_add(t927, t271, t725 * t933)
-        - math::mul_add(t929, t378, t719 * t935);
+    let t1506 = math::sub_mul(t925 * t168, t722, t931)
+        + math::mul_add(t927, t292, t725 * t933)
+        - math::mul_add(t929, t399, t719 * t935);
     let t1507 = -t1506;
     djd[196] = t1507;
-    let t1508 = math::sub_mul(t925 * t148, t665, t931)
-        + math::mul_add(t927, t272, t675 * t933)
-        - math::mul_add(t929, t379, t652 * t935);
+    let t1508 = math::sub_mul(t925 * t169, t665, t931)
+        + math::mul_add(t927, t293, t675 * t933)
+        - math::mul_add(t929, t400, t655 * t935);
     let t1509 = -t1508;
     djd[223] = t1509;
     djd[385] = 0.0;
     djd[520] = t1502;
-    let t1510 = t643 + t647;
+    let t1510 = t649 + t650;
     let t1511 = math::mul_add(
-        math::add_mul(t1495, t652, t1510),
+        math::add_mul(t1495, t655, t1510),
         v_d[8],
-        phi_d[8] * (t1496 + math::sub_mul(t1510 * t379, t652, t682)),
+        phi_d[8] * (t1496 + math::sub_mul(t1510 * t400, t655, t682)),
     )
         + (math::mul_add(
             math::add_mul(t1497, t707, t1510),
             v_d[6],
-            phi_d[6] * (t1498 + math::sub_mul(t1510 * t377, t707, t682)),
+            phi_d[6] * (t1498 + math::sub_mul(t1510 * t398, t707, t682)),
         )
             + math::mul_add(
                 math::add_mul(t1499, t719, t1510),
                 v_d[7],
-                phi_d[7] * (t1500 + math::sub_mul(t1510 * t378, t719, t682)),
+                phi_d[7] * (t1500 + math::sub_mul(t1510 * t399, t719, t682)),
             ));
     djd[547] = t1511;
     let t1512 = math::mul_add(
-        math::mul_add(t647, t652, math::mul_add(t660, t665, t669 * t675)),
+        math::mul_add(t650, t655, math::mul_add(t660, t665, t669 * t675)),
         v_d[8],
         phi_d[8]
-            * (math::sub_mul(t647 * t379, t652, t681)
-                + (math::mul_add(t665, t690, t660 * t148)
-                    + math::mul_add(t675, t699, t669 * t272))),
+            * (math::sub_mul(t650 * t400, t655, t681)
+                + (math::mul_add(t665, t690, t660 * t169)
+                    + math::mul_add(t675, t699, t669 * t293))),
     )
         + (math::mul_add(
-            math::mul_add(t647, t707, math::mul_add(t660, t710, t669 * t713)),
+            math::mul_add(t650, t707, math::mul_add(t660, t710, t669 * t713)),
             v_d[6],
             phi_d[6]
-                * (math::sub_mul(t647 * t377, t707, t681)
-                    + (math::mul_add(t710, t690, t660 * t146)
-                        + math::mul_add(t713, t699, t669 * t270))),
+                * (math::sub_mul(t650 * t398, t707, t681)
+                    + (math::mul_add(t710, t690, t660 * t167)
+                        + math::mul_add(t713, t699, t669 * t291))),
         )
             + math::mul_add(
-                math::mul_add(t647, t719, math::mul_add(t660, t722, t669 * t725)),
+                math::mul_add(t650, t719, math::mul_add(t660, t722, t669 * t725)),
                 v_d[7],
                 phi_d[7]
-                    * (math::sub_mul(t647 * t378, t719, t681)
-                        + (math::mul_add(t722, t690, t660 * t147)
-                            + math::mul_add(t725, t699, t669 * t271))),
+                    * (math::sub_mul(t650 * t399, t719, t681)
+                        + (math::mul_add(t722, t690, t660 * t168)
+                            + math::mul_add(t725, t699, t669 * t292))),
             ));
     djd[574] = t1512;
     djd[89] = t937;
     djd[116] = t1318;
     djd[143] = t1485;
-    let t1513 = math::sub_mul(t924 * t146, t710, t930)
-        + math::mul_add(t926, t270, t713 * t932)
-        - math::mul_add(t928, t377, t707 * t934);
+    let t1513 = math::sub_mul(t924 * t167, t710, t930)
+        + math::mul_add(t926, t291, t713 * t932)
+        - math::mul_add(t928, t398, t707 * t934);
     let t1514 = -t1513;
     djd[170] = t1514;
-    let t1515 = math::sub_mul(t924 * t147, t722, t930)
-        + math::mul_add(t926, t271, t725 * t932)
-        - math::mul_add(t928, t378, t719 * t934);
+    let t1515 = math::sub_mul(t924 * t168, t722, t930)
+        + math::mul_add(t926, t292, t725 * t932)
+        - math::mul_add(t928, t399, t719 * t934);
     let t1516 = -t1515;
     djd[197] = t1516;
-    let t1517 = math::sub_mul(t924 * t148, t665, t930)
-        + math::mul_add(t926, t272, t675 * t932)
-        - math::mul_add(t928, t379, t652 * t934);
+    let t1517 = math::sub_mul(t924 * t169, t665, t930)
+        + math::mul_add(t926, t293, t675 * t932)
+        - math::mul_add(t928, t400, t655 * t934);
     let t1518 = -t1517;
     djd[224] = t1518;
     djd[413] = 0.0;
@@ -9938,381 +10033,381 @@ pub fn kernel_directional(
     djd[90] = t966;
     djd[117] = t1319;
     djd[144] = t1486;
-    let t1519 = math::mul_add(t943, t380, t632 * t955)
-        + math::mul_add(t949, t273, t636 * t961);
+    let t1519 = math::mul_add(t943, t401, t641 * t955)
+        + math::mul_add(t949, t294, t645 * t961);
     let t1520 = -t1519;
     djd[252] = t1520;
-    let t1521 = math::mul_add(t943, t381, t623 * t955)
-        + math::mul_add(t949, t274, t627 * t961);
+    let t1521 = math::mul_add(t943, t402, t632 * t955)
+        + math::mul_add(t949, t295, t636 * t961);
     let t1522 = -t1521;
     djd[279] = t1522;
-    let t1523 = math::mul_add(t943, t382, t577 * t955)
-        + math::mul_add(t949, t275, t605 * t961);
+    let t1523 = math::mul_add(t943, t403, t586 * t955)
+        + math::mul_add(t949, t296, t614 * t961);
     let t1524 = -t1523;
     djd[306] = t1524;
-    let t1525 = math::mul_add(t942, t381, t623 * t954)
-        + math::mul_add(t948, t274, t627 * t960)
-        + (math::mul_add(t962, t380, t632 * t964)
-            + math::mul_add(t963, t273, t636 * t965));
+    let t1525 = math::mul_add(t942, t402, t632 * t954)
+        + math::mul_add(t948, t295, t636 * t960)
+        + (math::mul_add(t962, t401, t641 * t964)
+            + math::mul_add(t963, t294, t645 * t965));
     let t1526 = 0.5 * t1525;
     djd[333] = t1526;
     djd[441] = 0.0;
-    let t1527 = t448 - t447 - t446;
-    let t1528 = t444 - t442 - t440;
-    let t1529 = t392 * t1528;
-    let t1530 = math::add_mul(t1529, t393, t1527);
-    let t1531 = math::add_mul(math::mul_sub(20.0, t1527, t566), 15.0, t1530);
-    let t1532 = t426 - t425 - t422;
-    let t1533 = t420 - t418 - t414;
-    let t1534 = t392 * t1533;
-    let t1535 = math::add_mul(t1534, t393, t1532);
-    let t1536 = math::add_mul(math::mul_sub(20.0, t1532, t594), 15.0, t1535);
-    let t1537 = t537 + (t535 - t534);
-    let t1538 = math::mul_add(t1528, t483, t392 * (t531 - t529 - t527));
-    let t1539 = t1538 + math::sub_mul(t393 * t1537, t1527, t490);
-    let t1540 = math::add_mul(math::add_mul(t607, 20.0, t1537), 15.0, t1539);
-    let t1541 = t516 + (t514 - t513);
-    let t1542 = math::mul_add(t1533, t483, t392 * (t509 - t507 - t503));
-    let t1543 = t1542 + math::sub_mul(t393 * t1541, t1532, t490);
-    let t1544 = math::add_mul(math::add_mul(t617, 20.0, t1541), 15.0, t1543);
-    let t1545 = t465 - t463 - t460;
-    let t1546 = t470 - t469 - t468;
+    let t1527 = t457 - t456 - t455;
+    let t1528 = t453 - t451 - t449;
+    let t1529 = t27 * t1528;
+    let t1530 = math::add_mul(t1529, t28, t1527);
+    let t1531 = math::add_mul(math::mul_sub(20.0, t1527, t575), 15.0, t1530);
+    let t1532 = t435 - t434 - t431;
+    let t1533 = t429 - t427 - t423;
+    let t1534 = t27 * t1533;
+    let t1535 = math::add_mul(t1534, t28, t1532);
+    let t1536 = math::add_mul(math::mul_sub(20.0, t1532, t603), 15.0, t1535);
+    let t1537 = t546 + (t544 - t543);
+    let t1538 = math::mul_add(t1528, t492, t27 * (t540 - t538 - t536));
+    let t1539 = t1538 + math::sub_mul(t28 * t1537, t1527, t499);
+    let t1540 = math::add_mul(math::add_mul(t616, 20.0, t1537), 15.0, t1539);
+    let t1541 = t525 + (t523 - t522);
+    let t1542 = math::mul_add(t1533, t492, t27 * (t518 - t516 - t512));
+    let t1543 = t1542 + math::sub_mul(t28 * t1541, t1532, t499);
+    let t1544 = math::add_mul(math::add_mul(t626, 20.0, t1541), 15.0, t1543);
+    let t1545 = t474 - t472 - t469;
+    let t1546 = t479 - t478 - t477;
     let t1547 = -(math::mul_add(
-        math::mul_add(t577, t1531, t605 * t1536),
+        math::mul_add(t586, t1531, t614 * t1536),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t1531, t382, t577 * t1540)
-                + math::mul_add(t1536, t275, t605 * t1544)),
+            * (math::mul_add(t1531, t403, t586 * t1540)
+                + math::mul_add(t1536, t296, t614 * t1544)),
     )
         + (math::mul_add(
-            math::mul_add(t632, t1531, t636 * t1536),
+            math::mul_add(t641, t1531, t645 * t1536),
             v_d[9],
             phi_d[9]
-                * (math::mul_add(t1531, t380, t632 * t1540)
-                    + math::mul_add(t1536, t273, t636 * t1544)),
+                * (math::mul_add(t1531, t401, t641 * t1540)
+                    + math::mul_add(t1536, t294, t645 * t1544)),
         )
             + math::mul_add(
-                math::mul_add(t623, t1531, t627 * t1536),
+                math::mul_add(t632, t1531, t636 * t1536),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t1531, t381, t623 * t1540)
-                        + math::mul_add(t1536, t274, t627 * t1544)),
+                    * (math::mul_add(t1531, t402, t632 * t1540)
+                        + math::mul_add(t1536, t295, t636 * t1544)),
             ))
         - math::mul_add(
             0.5
-                * (math::mul_add(t623, t1530, t627 * t1535)
-                    + math::mul_add(t632, t1545, t636 * t1546)),
+                * (math::mul_add(t632, t1530, t636 * t1535)
+                    + math::mul_add(t641, t1545, t645 * t1546)),
             v_d[12],
             phi_d[12]
                 * (0.5
-                    * (math::mul_add(t1530, t381, t623 * t1539)
-                        + math::mul_add(t1535, t274, t627 * t1543)
-                        + (math::mul_add(t1545, t380, t632 * (t552 + (t550 - t548)))
+                    * (math::mul_add(t1530, t402, t632 * t1539)
+                        + math::mul_add(t1535, t295, t636 * t1543)
+                        + (math::mul_add(t1545, t401, t641 * (t561 + (t559 - t557)))
                             + math::mul_add(
                                 t1546,
-                                t273,
-                                t636 * (t559 + (t557 - t556)),
+                                t294,
+                                t645 * (t568 + (t566 - t565)),
                             )))),
         ));
     djd[603] = t1547;
-    let t1548 = math::mul_add(t398, t938, t395 * t939);
-    let t1549 = math::mul_add(t389, t938, t388 * t939);
-    let t1550 = math::mul_add(t392, t1549, t393 * t1548);
+    let t1548 = math::mul_add(t410, t938, t407 * t939);
+    let t1549 = math::mul_add(t404, t938, t26 * t939);
+    let t1550 = math::mul_add(t27, t1549, t28 * t1548);
     let t1551 = math::add_mul(math::mul_add(45.0, t938, 20.0 * t1548), 15.0, t1550);
-    let t1552 = math::mul_add(t398, t944, t395 * t945);
-    let t1553 = math::mul_add(t389, t944, t388 * t945);
-    let t1554 = math::mul_add(t392, t1553, t393 * t1552);
+    let t1552 = math::mul_add(t410, t944, t407 * t945);
+    let t1553 = math::mul_add(t404, t944, t26 * t945);
+    let t1554 = math::mul_add(t27, t1553, t28 * t1552);
     let t1555 = math::add_mul(math::mul_add(45.0, t944, 20.0 * t1552), 15.0, t1554);
-    let t1556 = math::sub_mul(t398 * t950, t938, t487)
-        + math::mul_add(t939, t485, t395 * t951);
+    let t1556 = math::sub_mul(t410 * t950, t938, t496)
+        + math::mul_add(t939, t494, t407 * t951);
     let t1557 = math::mul_add(
         t1549,
-        t483,
-        t392
-            * (math::mul_add(t938, t478, t389 * t950)
-                + math::sub_mul(t388 * t951, t939, t480)),
-    ) + math::sub_mul(t393 * t1556, t1548, t490);
+        t492,
+        t27
+            * (math::mul_add(t938, t487, t404 * t950)
+                + math::sub_mul(t26 * t951, t939, t489)),
+    ) + math::sub_mul(t28 * t1556, t1548, t499);
     let t1558 = math::add_mul(math::mul_add(45.0, t950, 20.0 * t1556), 15.0, t1557);
-    let t1559 = math::sub_mul(t398 * t956, t944, t487)
-        + math::mul_add(t945, t485, t395 * t957);
+    let t1559 = math::sub_mul(t410 * t956, t944, t496)
+        + math::mul_add(t945, t494, t407 * t957);
     let t1560 = math::mul_add(
         t1553,
-        t483,
-        t392
-            * (math::mul_add(t944, t478, t389 * t956)
-                + math::sub_mul(t388 * t957, t945, t480)),
-    ) + math::sub_mul(t393 * t1559, t1552, t490);
+        t492,
+        t27
+            * (math::mul_add(t944, t487, t404 * t956)
+                + math::sub_mul(t26 * t957, t945, t489)),
+    ) + math::sub_mul(t28 * t1559, t1552, t499);
     let t1561 = math::add_mul(math::mul_add(45.0, t956, 20.0 * t1559), 15.0, t1560);
-    let t1562 = math::mul_add(t424, t938, t464 * t939);
-    let t1563 = math::mul_add(t424, t944, t464 * t945);
+    let t1562 = math::mul_add(t433, t938, t473 * t939);
+    let t1563 = math::mul_add(t433, t944, t473 * t945);
     let t1564 = -(math::mul_add(
-        math::mul_add(t577, t1551, t605 * t1555),
+        math::mul_add(t586, t1551, t614 * t1555),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t1551, t382, t577 * t1558)
-                + math::mul_add(t1555, t275, t605 * t1561)),
+            * (math::mul_add(t1551, t403, t586 * t1558)
+                + math::mul_add(t1555, t296, t614 * t1561)),
     )
         + (math::mul_add(
-            math::mul_add(t632, t1551, t636 * t1555),
+            math::mul_add(t641, t1551, t645 * t1555),
             v_d[9],
             phi_d[9]
-                * (math::mul_add(t1551, t380, t632 * t1558)
-                    + math::mul_add(t1555, t273, t636 * t1561)),
+                * (math::mul_add(t1551, t401, t641 * t1558)
+                    + math::mul_add(t1555, t294, t645 * t1561)),
         )
             + math::mul_add(
-                math::mul_add(t623, t1551, t627 * t1555),
+                math::mul_add(t632, t1551, t636 * t1555),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t1551, t381, t623 * t1558)
-                        + math::mul_add(t1555, t274, t627 * t1561)),
+                    * (math::mul_add(t1551, t402, t632 * t1558)
+                        + math::mul_add(t1555, t295, t636 * t1561)),
             ))
         - math::mul_add(
             0.5
-                * (math::mul_add(t623, t1550, t627 * t1554)
-                    + math::mul_add(t632, t1562, t636 * t1563)),
+                * (math::mul_add(t632, t1550, t636 * t1554)
+                    + math::mul_add(t641, t1562, t645 * t1563)),
             v_d[12],
             phi_d[12]
                 * (0.5
-                    * (math::mul_add(t1550, t381, t623 * t1557)
-                        + math::mul_add(t1554, t274, t627 * t1560)
+                    * (math::mul_add(t1550, t402, t632 * t1557)
+                        + math::mul_add(t1554, t295, t636 * t1560)
                         + (math::mul_add(
                             t1562,
-                            t380,
-                            t632
-                                * (math::sub_mul(t424 * t950, t938, t511)
-                                    + math::mul_add(t939, t549, t464 * t951)),
+                            t401,
+                            t641
+                                * (math::sub_mul(t433 * t950, t938, t520)
+                                    + math::mul_add(t939, t558, t473 * t951)),
                         )
                             + math::mul_add(
                                 t1563,
-                                t273,
-                                t636
-                                    * (math::sub_mul(t424 * t956, t944, t511)
-                                        + math::mul_add(t945, t549, t464 * t957)),
+                                t294,
+                                t645
+                                    * (math::sub_mul(t433 * t956, t944, t520)
+                                        + math::mul_add(t945, t558, t473 * t957)),
                             )))),
         ));
     djd[630] = t1564;
-    let t1565 = math::mul_add(t939, t1002, math::sub_mul(t938 * t1001, t438, t1008));
-    let t1566 = math::sub_mul(math::sub_mul(t438 * t1006, t387, t938), t939, t998);
-    let t1567 = math::mul_add(t941, t1000, t392 * t1566)
-        + math::sub_mul(t393 * t1565, t940, t1004);
+    let t1565 = math::mul_add(t939, t1002, math::sub_mul(t938 * t1001, t447, t1008));
+    let t1566 = math::sub_mul(math::sub_mul(t447 * t1006, t25, t938), t939, t998);
+    let t1567 = math::mul_add(t941, t1000, t27 * t1566)
+        + math::sub_mul(t28 * t1565, t940, t1004);
     let t1568 = math::mul_add(20.0, t1565, 15.0 * t1567);
-    let t1569 = math::mul_add(t945, t1002, math::sub_mul(t944 * t1001, t412, t1008));
-    let t1570 = math::sub_mul(math::sub_mul(t412 * t1006, t387, t944), t945, t998);
-    let t1571 = math::mul_add(t947, t1000, t392 * t1570)
-        + math::sub_mul(t393 * t1569, t946, t1004);
+    let t1569 = math::mul_add(t945, t1002, math::sub_mul(t944 * t1001, t421, t1008));
+    let t1570 = math::sub_mul(math::sub_mul(t421 * t1006, t25, t944), t945, t998);
+    let t1571 = math::mul_add(t947, t1000, t27 * t1570)
+        + math::sub_mul(t28 * t1569, t946, t1004);
     let t1572 = math::mul_add(20.0, t1569, 15.0 * t1571);
     let t1573 = math::mul_add(t1002, t951, t939 * t1023)
         + (math::sub_mul(t1001 * t950, t938, t1022)
-            - math::sub_mul(t438 * t1029, t1008, t525));
+            - math::sub_mul(t447 * t1029, t1008, t534));
     let t1574 = math::sub_mul(t1000 * t953, t941, t1021)
         + math::sub_mul(
-            t1566 * t483,
-            t392,
+            t1566 * t492,
+            t27,
             math::sub_mul(t998 * t951, t939, t1019)
-                + (math::mul_add(t938, t477, t387 * t950)
-                    + math::mul_add(t1006, t525, t438 * t1027)),
+                + (math::mul_add(t938, t486, t25 * t950)
+                    + math::mul_add(t1006, t534, t447 * t1027)),
         )
-        + (math::sub_mul(t393 * t1573, t1565, t490)
+        + (math::sub_mul(t28 * t1573, t1565, t499)
             - math::mul_add(t1004, t952, t940 * t1025));
     let t1575 = math::mul_add(20.0, t1573, 15.0 * t1574);
     let t1576 = math::mul_add(t1002, t957, t945 * t1023)
         + (math::sub_mul(t1001 * t956, t944, t1022)
-            - math::sub_mul(t412 * t1029, t1008, t501));
+            - math::sub_mul(t421 * t1029, t1008, t510));
     let t1577 = math::sub_mul(t1000 * t959, t947, t1021)
         + math::sub_mul(
-            t1570 * t483,
-            t392,
+            t1570 * t492,
+            t27,
             math::sub_mul(t998 * t957, t945, t1019)
-                + (math::mul_add(t944, t477, t387 * t956)
-                    + math::mul_add(t1006, t501, t412 * t1027)),
+                + (math::mul_add(t944, t486, t25 * t956)
+                    + math::mul_add(t1006, t510, t421 * t1027)),
         )
-        + (math::sub_mul(t393 * t1576, t1569, t490)
+        + (math::sub_mul(t28 * t1576, t1569, t499)
             - math::mul_add(t1004, t958, t946 * t1025));
     let t1578 = math::mul_add(20.0, t1576, 15.0 * t1577);
-    let t1579 = math::mul_add(t939, t1008, math::sub_mul(t938 * t1014, t438, t1015));
-    let t1580 = math::mul_add(t945, t1008, math::sub_mul(t944 * t1014, t412, t1015));
+    let t1579 = math::mul_add(t939, t1008, math::sub_mul(t938 * t1014, t447, t1015));
+    let t1580 = math::mul_add(t945, t1008, math::sub_mul(t944 * t1014, t421, t1015));
     let t1581 = -(math::mul_add(
-        math::mul_add(t577, t1568, t605 * t1572),
+        math::mul_add(t586, t1568, t614 * t1572),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t1568, t382, t577 * t1575)
-                + math::mul_add(t1572, t275, t605 * t1578)),
+            * (math::mul_add(t1568, t403, t586 * t1575)
+                + math::mul_add(t1572, t296, t614 * t1578)),
     )
         + (math::mul_add(
-            math::mul_add(t632, t1568, t636 * t1572),
+            math::mul_add(t641, t1568, t645 * t1572),
             v_d[9],
             phi_d[9]
-                * (math::mul_add(t1568, t380, t632 * t1575)
-                    + math::mul_add(t1572, t273, t636 * t1578)),
+                * (math::mul_add(t1568, t401, t641 * t1575)
+                    + math::mul_add(t1572, t294, t645 * t1578)),
         )
             + math::mul_add(
-                math::mul_add(t623, t1568, t627 * t1572),
+                math::mul_add(t632, t1568, t636 * t1572),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t1568, t381, t623 * t1575)
-                        + math::mul_add(t1572, t274, t627 * t1578)),
+                    * (math::mul_add(t1568, t402, t632 * t1575)
+                        + math::mul_add(t1572, t295, t636 * t1578)),
             ))
         - math::mul_add(
             0.5
-                * (math::mul_add(t623, t1567, t627 * t1571)
-                    + math::mul_add(t632, t1579, t636 * t1580)),
+                * (math::mul_add(t632, t1567, t636 * t1571)
+                    + math::mul_add(t641, t1579, t645 * t1580)),
             v_d[12],
             phi_d[12]
                 * (0.5
-                    * (math::mul_add(t1567, t381, t623 * t1574)
-                        + math::mul_add(t1571, t274, t627 * t1577)
+                    * (math::mul_add(t1567, t402, t632 * t1574)
+                        + math::mul_add(t1571, t295, t636 * t1577)
                         + (math::mul_add(
                             t1579,
-                            t380,
-                            t632
+                            t401,
+                            t641
                                 * (math::mul_add(t1008, t951, t939 * t1029)
                                     + (math::sub_mul(t1014 * t950, t938, t1035)
-                                        - math::sub_mul(t438 * t1036, t1015, t525))),
+                                        - math::sub_mul(t447 * t1036, t1015, t534))),
                         )
                             + math::mul_add(
                                 t1580,
-                                t273,
-                                t636
+                                t294,
+                                t645
                                     * (math::mul_add(t1008, t957, t945 * t1029)
                                         + (math::sub_mul(t1014 * t956, t944, t1035)
-                                            - math::sub_mul(t412 * t1036, t1015, t501))),
+                                            - math::sub_mul(t421 * t1036, t1015, t510))),
                             )))),
         ));
     djd[657] = t1581;
     djd[91] = t997;
     djd[118] = t1320;
     djd[145] = t1487;
-    let t1582 = math::mul_add(t991, t380, t632 * t994)
-        + (math::mul_add(t992, t149, t634 * t995)
-            + math::mul_add(t993, t273, t636 * t996));
+    let t1582 = math::mul_add(t991, t401, t641 * t994)
+        + (math::mul_add(t992, t170, t643 * t995)
+            + math::mul_add(t993, t294, t645 * t996));
     djd[253] = t1582;
-    let t1583 = math::mul_add(t991, t381, t623 * t994)
-        + (math::mul_add(t992, t150, t625 * t995)
-            + math::mul_add(t993, t274, t627 * t996));
+    let t1583 = math::mul_add(t991, t402, t632 * t994)
+        + (math::mul_add(t992, t171, t634 * t995)
+            + math::mul_add(t993, t295, t636 * t996));
     djd[280] = t1583;
-    let t1584 = math::mul_add(t991, t382, t577 * t994)
-        + (math::mul_add(t992, t151, t592 * t995)
-            + math::mul_add(t993, t275, t605 * t996));
+    let t1584 = math::mul_add(t991, t403, t586 * t994)
+        + (math::mul_add(t992, t172, t601 * t995)
+            + math::mul_add(t993, t296, t614 * t996));
     djd[307] = t1584;
-    let t1585 = math::mul_add(t969, t381, t623 * t981)
-        + (math::mul_add(t972, t150, t625 * t984)
-            + math::mul_add(t975, t274, t627 * t987))
-        + (math::mul_add(t976, t380, t632 * t988)
-            + (math::sub_mul(t977 * t149, t634, t989)
-                + math::mul_add(t978, t273, t636 * t990)));
+    let t1585 = math::mul_add(t969, t402, t632 * t981)
+        + (math::mul_add(t972, t171, t634 * t984)
+            + math::mul_add(t975, t295, t636 * t987))
+        + (math::mul_add(t976, t401, t641 * t988)
+            + (math::sub_mul(t977 * t170, t643, t989)
+                + math::mul_add(t978, t294, t645 * t990)));
     let t1586 = -(0.5 * t1585);
     djd[334] = t1586;
     djd[469] = 0.0;
     djd[604] = t1564;
-    let t1587 = t440 - t444;
-    let t1588 = t446 - t448;
-    let t1589 = math::mul_add(t392, t1587, t393 * t1588);
-    let t1590 = t414 - t420;
-    let t1591 = t422 - t426;
-    let t1592 = math::mul_add(t392, t1590, t393 * t1591);
-    let t1593 = t460 - t465;
-    let t1594 = t468 - t470;
-    let t1595 = t535 + t537;
-    let t1596 = math::mul_add(t1587, t483, t392 * (t527 - t531))
-        - math::mul_add(t1588, t490, t393 * t1595);
-    let t1597 = t514 + t516;
-    let t1598 = math::mul_add(t1590, t483, t392 * (t503 - t509))
-        - math::mul_add(t1591, t490, t393 * t1597);
-    let t1599 = math::add_mul(math::add_mul(t566, 20.0, t1588), 15.0, t1589);
-    let t1600 = math::add_mul(math::add_mul(t594, 20.0, t1591), 15.0, t1592);
-    let t1601 = t581 + (t579 + t580);
-    let t1602 = math::mul_sub(15.0, t1596, math::add_mul(t607, 20.0, t1595));
-    let t1603 = math::mul_sub(15.0, t1598, math::add_mul(t617, 20.0, t1597));
+    let t1587 = t449 - t453;
+    let t1588 = t455 - t457;
+    let t1589 = math::mul_add(t27, t1587, t28 * t1588);
+    let t1590 = t423 - t429;
+    let t1591 = t431 - t435;
+    let t1592 = math::mul_add(t27, t1590, t28 * t1591);
+    let t1593 = t469 - t474;
+    let t1594 = t477 - t479;
+    let t1595 = t544 + t546;
+    let t1596 = math::mul_add(t1587, t492, t27 * (t536 - t540))
+        - math::mul_add(t1588, t499, t28 * t1595);
+    let t1597 = t523 + t525;
+    let t1598 = math::mul_add(t1590, t492, t27 * (t512 - t518))
+        - math::mul_add(t1591, t499, t28 * t1597);
+    let t1599 = math::add_mul(math::add_mul(t575, 20.0, t1588), 15.0, t1589);
+    let t1600 = math::add_mul(math::add_mul(t603, 20.0, t1591), 15.0, t1592);
+    let t1601 = t590 + (t588 + t589);
+    let t1602 = math::mul_sub(15.0, t1596, math::add_mul(t616, 20.0, t1595));
+    let t1603 = math::mul_sub(15.0, t1598, math::add_mul(t626, 20.0, t1597));
     let t1604 = -(math::mul_add(
         0.5
-            * (math::mul_add(t623, t1589, math::sub_mul(t627 * t1592, t400, t625))
-                + math::mul_add(t632, t1593, math::sub_mul(t636 * t1594, t474, t634))),
+            * (math::mul_add(t632, t1589, math::sub_mul(t636 * t1592, t412, t634))
+                + math::mul_add(t641, t1593, math::sub_mul(t645 * t1594, t483, t643))),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t1589, t381, t623 * t1596)
-                    + (math::mul_add(t1592, t274, t627 * t1598)
-                        - math::mul_add(t625, t491, t400 * t150))
-                    + (math::sub_mul(t1593 * t380, t632, t550 + t552)
-                        + (math::sub_mul(t1594 * t273, t636, t557 + t559)
-                            - math::mul_add(t634, t564, t474 * t149))))),
+                * (math::mul_add(t1589, t402, t632 * t1596)
+                    + (math::mul_add(t1592, t295, t636 * t1598)
+                        - math::mul_add(t634, t500, t412 * t171))
+                    + (math::sub_mul(t1593 * t401, t641, t559 + t561)
+                        + (math::sub_mul(t1594 * t294, t645, t566 + t568)
+                            - math::mul_add(t643, t573, t483 * t170))))),
     )
         - (math::mul_add(
-            math::mul_add(t577, t1599, math::sub_mul(t605 * t1600, t592, t1601)),
+            math::mul_add(t586, t1599, math::sub_mul(t614 * t1600, t601, t1601)),
             v_d[11],
             phi_d[11]
-                * (math::mul_add(t1599, t382, t577 * t1602)
-                    + (math::mul_add(t1600, t275, t605 * t1603)
-                        - math::mul_add(t1601, t151, t592 * t612))),
+                * (math::mul_add(t1599, t403, t586 * t1602)
+                    + (math::mul_add(t1600, t296, t614 * t1603)
+                        - math::mul_add(t1601, t172, t601 * t621))),
         )
             + (math::mul_add(
-                math::mul_add(t632, t1599, math::sub_mul(t636 * t1600, t634, t1601)),
+                math::mul_add(t641, t1599, math::sub_mul(t645 * t1600, t643, t1601)),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t1599, t380, t632 * t1602)
-                        + (math::mul_add(t1600, t273, t636 * t1603)
-                            - math::mul_add(t1601, t149, t634 * t612))),
+                    * (math::mul_add(t1599, t401, t641 * t1602)
+                        + (math::mul_add(t1600, t294, t645 * t1603)
+                            - math::mul_add(t1601, t170, t643 * t621))),
             )
                 + math::mul_add(
-                    math::mul_add(t623, t1599, math::sub_mul(t627 * t1600, t625, t1601)),
+                    math::mul_add(t632, t1599, math::sub_mul(t636 * t1600, t634, t1601)),
                     v_d[10],
                     phi_d[10]
-                        * (math::mul_add(t1599, t381, t623 * t1602)
-                            + (math::mul_add(t1600, t274, t627 * t1603)
-                                - math::mul_add(t1601, t150, t625 * t612))),
+                        * (math::mul_add(t1599, t402, t632 * t1602)
+                            + (math::mul_add(t1600, t295, t636 * t1603)
+                                - math::mul_add(t1601, t171, t634 * t621))),
                 ))));
     djd[631] = t1604;
-    let t1605 = math::sub_mul(t443 * t998, t439, t387);
-    let t1606 = math::sub_mul(t439 * t1001, t443, t1002);
-    let t1607 = math::mul_add(t967, t1000, t392 * t1605)
-        + math::sub_mul(t393 * t1606, t968, t1004);
-    let t1608 = math::mul_add(t384, t387, t385 * t998);
-    let t1609 = math::mul_add(t384, t1001, t385 * t1002);
-    let t1610 = math::mul_add(t970, t1000, t392 * t1608)
-        - math::mul_add(t971, t1004, t393 * t1609);
-    let t1611 = math::sub_mul(t419 * t998, t413, t387);
-    let t1612 = math::sub_mul(t413 * t1001, t419, t1002);
-    let t1613 = math::mul_add(t973, t1000, t392 * t1611)
-        + math::sub_mul(t393 * t1612, t974, t1004);
-    let t1614 = math::sub_mul(t439 * t1014, t443, t1008);
-    let t1615 = math::sub_mul(t413 * t1014, t419, t1008);
-    let t1616 = math::mul_add(t384, t1014, t385 * t1008);
-    let t1617 = math::mul_add(t1002, t530, t443 * t1023)
-        + math::mul_add(t1001, t526, t439 * t1022);
+    let t1605 = math::sub_mul(t452 * t998, t448, t25);
+    let t1606 = math::sub_mul(t448 * t1001, t452, t1002);
+    let t1607 = math::mul_add(t967, t1000, t27 * t1605)
+        + math::sub_mul(t28 * t1606, t968, t1004);
+    let t1608 = math::mul_add(t23, t25, t24 * t998);
+    let t1609 = math::mul_add(t23, t1001, t24 * t1002);
+    let t1610 = math::mul_add(t970, t1000, t27 * t1608)
+        - math::mul_add(t971, t1004, t28 * t1609);
+    let t1611 = math::sub_mul(t428 * t998, t422, t25);
+    let t1612 = math::sub_mul(t422 * t1001, t428, t1002);
+    let t1613 = math::mul_add(t973, t1000, t27 * t1611)
+        + math::sub_mul(t28 * t1612, t974, t1004);
+    let t1614 = math::sub_mul(t448 * t1014, t452, t1008);
+    let t1615 = math::sub_mul(t422 * t1014, t428, t1008);
+    let t1616 = math::mul_add(t23, t1014, t24 * t1008);
+    let t1617 = math::mul_add(t1002, t539, t452 * t1023)
+        + math::mul_add(t1001, t535, t448 * t1022);
     let t1618 = math::sub_mul(t1000 * t979, t967, t1021)
         + math::mul_add(
             t1605,
-            t483,
-            t392
-                * (math::sub_mul(t998 * t530, t443, t1019)
-                    - math::sub_mul(t439 * t477, t387, t526)),
+            t492,
+            t27
+                * (math::sub_mul(t998 * t539, t452, t1019)
+                    - math::sub_mul(t448 * t486, t25, t535)),
         )
         - (math::mul_add(t1004, t980, t968 * t1025)
-            + math::mul_add(t1606, t490, t393 * t1617));
-    let t1619 = math::sub_mul(t1001 * t476, t384, t1022)
-        + math::sub_mul(t385 * t1023, t1002, t479);
+            + math::mul_add(t1606, t499, t28 * t1617));
+    let t1619 = math::sub_mul(t1001 * t485, t23, t1022)
+        + math::sub_mul(t24 * t1023, t1002, t488);
     let t1620 = math::sub_mul(t1000 * t982, t970, t1021)
         + math::mul_add(
             t1608,
-            t483,
-            t392
-                * (math::mul_add(t387, t476, t384 * t477)
-                    - math::mul_add(t998, t479, t385 * t1019)),
+            t492,
+            t27
+                * (math::mul_add(t25, t485, t23 * t486)
+                    - math::mul_add(t998, t488, t24 * t1019)),
         )
         - (math::sub_mul(t971 * t1025, t1004, t983)
-            + math::sub_mul(t393 * t1619, t1609, t490));
-    let t1621 = math::mul_add(t1002, t508, t419 * t1023)
-        + math::mul_add(t1001, t502, t413 * t1022);
+            + math::sub_mul(t28 * t1619, t1609, t499));
+    let t1621 = math::mul_add(t1002, t517, t428 * t1023)
+        + math::mul_add(t1001, t511, t422 * t1022);
     let t1622 = math::sub_mul(t1000 * t985, t973, t1021)
         + math::mul_add(
             t1611,
-            t483,
-            t392
-                * (math::sub_mul(t998 * t508, t419, t1019)
-                    - math::sub_mul(t413 * t477, t387, t502)),
+            t492,
+            t27
+                * (math::sub_mul(t998 * t517, t428, t1019)
+                    - math::sub_mul(t422 * t486, t25, t511)),
         )
         - (math::mul_add(t1004, t986, t974 * t1025)
-            + math::mul_add(t1612, t490, t393 * t1621));
+            + math::mul_add(t1612, t499, t28 * t1621));
     let t1623 = math::mul_add(20.0, t1606, 15.0 * t1607);
     let t1624 = math::sub_mul(15.0 * t1610, 20.0, t1609);
     let t1625 = math::mul_add(20.0, t1612, 15.0 * t1613);
@@ -10321,128 +10416,128 @@ pub fn kernel_directional(
     let t1628 = math::sub_mul(15.0 * t1622, 20.0, t1621);
     let t1629 = -(math::mul_add(
         0.5
-            * (math::mul_add(t623, t1607, math::mul_add(t625, t1610, t627 * t1613))
-                + math::mul_add(t632, t1614, math::sub_mul(t636 * t1615, t634, t1616))),
+            * (math::mul_add(t632, t1607, math::mul_add(t634, t1610, t636 * t1613))
+                + math::mul_add(t641, t1614, math::sub_mul(t645 * t1615, t643, t1616))),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t1607, t381, t623 * t1618)
-                    + (math::mul_add(t1610, t150, t625 * t1620)
-                        + math::mul_add(t1613, t274, t627 * t1622))
+                * (math::mul_add(t1607, t402, t632 * t1618)
+                    + (math::mul_add(t1610, t171, t634 * t1620)
+                        + math::mul_add(t1613, t295, t636 * t1622))
                     + (math::sub_mul(
-                        t1614 * t380,
-                        t632,
-                        math::mul_add(t1008, t530, t443 * t1029)
-                            + math::mul_add(t1014, t526, t439 * t1035),
+                        t1614 * t401,
+                        t641,
+                        math::mul_add(t1008, t539, t452 * t1029)
+                            + math::mul_add(t1014, t535, t448 * t1035),
                     )
                         + (math::sub_mul(
-                            t1615 * t273,
-                            t636,
-                            math::mul_add(t1008, t508, t419 * t1029)
-                                + math::mul_add(t1014, t502, t413 * t1035),
+                            t1615 * t294,
+                            t645,
+                            math::mul_add(t1008, t517, t428 * t1029)
+                                + math::mul_add(t1014, t511, t422 * t1035),
                         )
                             - math::mul_add(
                                 t1616,
-                                t149,
-                                t634
-                                    * (math::sub_mul(t1014 * t476, t384, t1035)
-                                        + math::sub_mul(t385 * t1029, t1008, t479)),
+                                t170,
+                                t643
+                                    * (math::sub_mul(t1014 * t485, t23, t1035)
+                                        + math::sub_mul(t24 * t1029, t1008, t488)),
                             ))))),
     )
         - (math::mul_add(
-            math::mul_add(t577, t1623, math::mul_add(t592, t1624, t605 * t1625)),
+            math::mul_add(t586, t1623, math::mul_add(t601, t1624, t614 * t1625)),
             v_d[11],
             phi_d[11]
-                * (math::mul_add(t1623, t382, t577 * t1626)
-                    + (math::mul_add(t1624, t151, t592 * t1627)
-                        + math::mul_add(t1625, t275, t605 * t1628))),
+                * (math::mul_add(t1623, t403, t586 * t1626)
+                    + (math::mul_add(t1624, t172, t601 * t1627)
+                        + math::mul_add(t1625, t296, t614 * t1628))),
         )
             + (math::mul_add(
-                math::mul_add(t632, t1623, math::mul_add(t634, t1624, t636 * t1625)),
+                math::mul_add(t641, t1623, math::mul_add(t643, t1624, t645 * t1625)),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t1623, t380, t632 * t1626)
-                        + (math::mul_add(t1624, t149, t634 * t1627)
-                            + math::mul_add(t1625, t273, t636 * t1628))),
+                    * (math::mul_add(t1623, t401, t641 * t1626)
+                        + (math::mul_add(t1624, t170, t643 * t1627)
+                            + math::mul_add(t1625, t294, t645 * t1628))),
             )
                 + math::mul_add(
-                    math::mul_add(t623, t1623, math::mul_add(t625, t1624, t627 * t1625)),
+                    math::mul_add(t632, t1623, math::mul_add(t634, t1624, t636 * t1625)),
                     v_d[10],
                     phi_d[10]
-                        * (math::mul_add(t1623, t381, t623 * t1626)
-                            + (math::mul_add(t1624, t150, t625 * t1627)
-                                + math::mul_add(t1625, t274, t627 * t1628))),
+                        * (math::mul_add(t1623, t402, t632 * t1626)
+                            + (math::mul_add(t1624, t171, t634 * t1627)
+                                + math::mul_add(t1625, t295, t636 * t1628))),
                 ))));
     djd[658] = t1629;
     djd[92] = t1046;
     djd[119] = t1321;
     djd[146] = t1488;
-    let t1630 = math::mul_add(t1040, t380, t632 * t1043)
-        + (math::mul_add(t1041, t273, t636 * t1044)
-            - math::mul_add(t1042, t149, t634 * t1045));
+    let t1630 = math::mul_add(t1040, t401, t641 * t1043)
+        + (math::mul_add(t1041, t294, t645 * t1044)
+            - math::mul_add(t1042, t170, t643 * t1045));
     let t1631 = -t1630;
     djd[254] = t1631;
-    let t1632 = math::mul_add(t1040, t381, t623 * t1043)
-        + (math::mul_add(t1041, t274, t627 * t1044)
-            - math::mul_add(t1042, t150, t625 * t1045));
+    let t1632 = math::mul_add(t1040, t402, t632 * t1043)
+        + (math::mul_add(t1041, t295, t636 * t1044)
+            - math::mul_add(t1042, t171, t634 * t1045));
     let t1633 = -t1632;
     djd[281] = t1633;
-    let t1634 = math::mul_add(t1040, t382, t577 * t1043)
-        + (math::mul_add(t1041, t275, t605 * t1044)
-            - math::mul_add(t1042, t151, t592 * t1045));
+    let t1634 = math::mul_add(t1040, t403, t586 * t1043)
+        + (math::mul_add(t1041, t296, t614 * t1044)
+            - math::mul_add(t1042, t172, t601 * t1045));
     let t1635 = -t1634;
     djd[308] = t1635;
-    let t1636 = math::mul_add(t1005, t150, t625 * t1026)
-        - math::mul_add(t1010, t274, t627 * t1031)
-        - math::mul_add(t1013, t381, t623 * t1034)
-        + (math::mul_add(t1016, t380, t632 * t1037)
-            + (math::sub_mul(t1017 * t149, t634, t1038)
-                + math::mul_add(t1018, t273, t636 * t1039)));
+    let t1636 = math::mul_add(t1005, t171, t634 * t1026)
+        - math::mul_add(t1010, t295, t636 * t1031)
+        - math::mul_add(t1013, t402, t632 * t1034)
+        + (math::mul_add(t1016, t401, t641 * t1037)
+            + (math::sub_mul(t1017 * t170, t643, t1038)
+                + math::mul_add(t1018, t294, t645 * t1039)));
     let t1637 = -(0.5 * t1636);
     djd[335] = t1637;
     djd[497] = 0.0;
     djd[605] = t1581;
     djd[632] = t1629;
     let t1638 = t1000 * t999;
-    let t1639 = 0.25 * t392;
+    let t1639 = 0.25 * t27;
     let t1640 = t1004 * t1003;
-    let t1641 = math::add_mul(t396, t384, t397);
-    let t1642 = 0.25 * t393;
-    let t1643 = t1638 - t394 + math::sub_mul(t1638, t390, t1639)
-        - (math::add_mul(t1640, t393, t1641) + math::add_mul(t1640, t399, t1642));
+    let t1641 = math::add_mul(t408, t23, t409);
+    let t1642 = 0.25 * t28;
+    let t1643 = t1638 - t406 + math::sub_mul(t1638, t405, t1639)
+        - (math::add_mul(t1640, t28, t1641) + math::add_mul(t1640, t411, t1642));
     let t1644 = t1000 * t1007;
-    let t1645 = math::mul_add(t413, t397, math::mul_sub(t416, t423, t426));
+    let t1645 = math::mul_add(t422, t409, math::mul_sub(t425, t432, t435));
     let t1646 = t1004 * t1009;
-    let t1647 = t1534 + t1644 + math::sub_mul(t1644, t421, t1639)
-        - (math::mul_sub(t393, t1645, t1646) + math::mul_sub(t427, t1642, t1646));
+    let t1647 = t1534 + t1644 + math::sub_mul(t1644, t430, t1639)
+        - (math::mul_sub(t28, t1645, t1646) + math::mul_sub(t436, t1642, t1646));
     let t1648 = t1011 * t1000;
-    let t1649 = math::mul_add(t439, t397, math::mul_sub(t441, t423, t448));
+    let t1649 = math::mul_add(t448, t409, math::mul_sub(t450, t432, t457));
     let t1650 = t1012 * t1004;
-    let t1651 = t1529 + t1648 + math::sub_mul(t1648, t445, t1639)
-        - (math::mul_sub(t393, t1649, t1650) + math::mul_sub(t449, t1642, t1650));
-    let t1652 = math::mul_add(t439, t423, math::mul_sub(t441, t461, t465));
-    let t1653 = math::mul_add(t413, t423, math::mul_sub(t416, t461, t470));
-    let t1654 = math::add_mul(t473, t384, t423);
+    let t1651 = t1529 + t1648 + math::sub_mul(t1648, t454, t1639)
+        - (math::mul_sub(t28, t1649, t1650) + math::mul_sub(t458, t1642, t1650));
+    let t1652 = math::mul_add(t448, t432, math::mul_sub(t450, t470, t474));
+    let t1653 = math::mul_add(t422, t432, math::mul_sub(t425, t470, t479));
+    let t1654 = math::add_mul(t482, t23, t432);
     let t1655 = math::sub_mul(t1000 * t1020, t999, t1021);
-    let t1656 = 0.25 * t483;
+    let t1656 = 0.25 * t492;
     let t1657 = math::sub_mul(t1003 * t1025, t1004, t1024);
-    let t1658 = t486 + math::mul_sub(t397, t476, t488);
-    let t1659 = 0.25 * t490;
-    let t1660 = t1655 - t484 + (t1655 - math::mul_add(t1639, t481, t390 * t1656))
-        - (t1657 + math::sub_mul(t393 * t1658, t1641, t490)
-            + (t1657 + math::sub_mul(t1642 * t489, t399, t1659)));
+    let t1658 = t495 + math::mul_sub(t409, t485, t497);
+    let t1659 = 0.25 * t499;
+    let t1660 = t1655 - t493 + (t1655 - math::mul_add(t1639, t490, t405 * t1656))
+        - (t1657 + math::sub_mul(t28 * t1658, t1641, t499)
+            + (t1657 + math::sub_mul(t1642 * t498, t411, t1659)));
     let t1661 = math::sub_mul(t1000 * t1028, t1007, t1021);
-    let t1662 = math::mul_sub(t423, t505, t512) - t514 - math::add_mul(t515, t397, t502);
+    let t1662 = math::mul_sub(t432, t514, t521) - t523 - math::add_mul(t524, t409, t511);
     let t1663 = math::mul_add(t1009, t1025, t1004 * t1030);
-    let t1664 = t1542 + t1661 + (t1661 - math::mul_add(t1639, t510, t421 * t1656))
-        - (math::sub_mul(t393 * t1662, t1645, t490) - t1663
-            + (math::sub_mul(t1642 * t517, t427, t1659) - t1663));
+    let t1664 = t1542 + t1661 + (t1661 - math::mul_add(t1639, t519, t430 * t1656))
+        - (math::sub_mul(t28 * t1662, t1645, t499) - t1663
+            + (math::sub_mul(t1642 * t526, t436, t1659) - t1663));
     let t1665 = math::sub_mul(t1000 * t1032, t1011, t1021);
-    let t1666 = math::mul_sub(t423, t528, t533) - t535 - math::add_mul(t536, t397, t526);
+    let t1666 = math::mul_sub(t432, t537, t542) - t544 - math::add_mul(t545, t409, t535);
     let t1667 = math::mul_add(t1004, t1033, t1012 * t1025);
-    let t1668 = t1538 + t1665 + (t1665 - math::mul_add(t1639, t532, t445 * t1656))
-        - (math::sub_mul(t393 * t1666, t1649, t490) - t1667
-            + (math::sub_mul(t1642 * t538, t449, t1659) - t1667));
+    let t1668 = t1538 + t1665 + (t1665 - math::mul_add(t1639, t541, t454 * t1656))
+        - (math::sub_mul(t28 * t1666, t1649, t499) - t1667
+            + (math::sub_mul(t1642 * t547, t458, t1659) - t1667));
     let t1669 = math::sub_mul(15.0 * t1651, 20.0, t1649);
     let t1670 = math::sub_mul(15.0 * t1647, 20.0, t1645);
     let t1671 = math::sub_mul(15.0 * t1643, 20.0, t1641);
@@ -10451,64 +10546,64 @@ pub fn kernel_directional(
     let t1674 = math::sub_mul(15.0 * t1660, 20.0, t1658);
     let t1675 = -(math::mul_add(
         0.5
-            * (math::sub_mul(math::sub_mul(t625 * t1643, t627, t1647), t623, t1651)
-                + math::mul_add(t632, t1652, math::sub_mul(t636 * t1653, t634, t1654))),
+            * (math::sub_mul(math::sub_mul(t634 * t1643, t636, t1647), t632, t1651)
+                + math::mul_add(t641, t1652, math::sub_mul(t645 * t1653, t643, t1654))),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t1643, t150, t625 * t1660)
-                    - math::mul_add(t1647, t274, t627 * t1664)
-                    - math::mul_add(t1651, t381, t623 * t1668)
+                * (math::mul_add(t1643, t171, t634 * t1660)
+                    - math::mul_add(t1647, t295, t636 * t1664)
+                    - math::mul_add(t1651, t402, t632 * t1668)
                     + (math::mul_add(
                         t1652,
-                        t380,
-                        t632
-                            * (math::mul_sub(t461, t528, t547) - t550
-                                - math::add_mul(t551, t423, t526)),
+                        t401,
+                        t641
+                            * (math::mul_sub(t470, t537, t556) - t559
+                                - math::add_mul(t560, t432, t535)),
                     )
                         + (math::mul_add(
                             t1653,
-                            t273,
-                            t636
-                                * (math::mul_sub(t461, t505, t555) - t557
-                                    - math::add_mul(t558, t423, t502)),
+                            t294,
+                            t645
+                                * (math::mul_sub(t470, t514, t564) - t566
+                                    - math::add_mul(t567, t432, t511)),
                         )
                             - math::mul_add(
                                 t1654,
-                                t149,
-                                t634 * (t562 + math::mul_sub(t423, t476, t563)),
+                                t170,
+                                t643 * (t571 + math::mul_sub(t432, t485, t572)),
                             ))))),
     )
         + (math::mul_add(
-            math::mul_add(t577, t1669, math::sub_mul(t605 * t1670, t592, t1671)),
+            math::mul_add(t586, t1669, math::sub_mul(t614 * t1670, t601, t1671)),
             v_d[11],
             phi_d[11]
-                * (math::mul_add(t1669, t382, t577 * t1672)
-                    + (math::mul_add(t1670, t275, t605 * t1673)
-                        - math::mul_add(t1671, t151, t592 * t1674))),
+                * (math::mul_add(t1669, t403, t586 * t1672)
+                    + (math::mul_add(t1670, t296, t614 * t1673)
+                        - math::mul_add(t1671, t172, t601 * t1674))),
         )
             + (math::mul_add(
-                math::mul_add(t632, t1669, math::sub_mul(t636 * t1670, t634, t1671)),
+                math::mul_add(t641, t1669, math::sub_mul(t645 * t1670, t643, t1671)),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t1669, t380, t632 * t1672)
-                        + (math::mul_add(t1670, t273, t636 * t1673)
-                            - math::mul_add(t1671, t149, t634 * t1674))),
+                    * (math::mul_add(t1669, t401, t641 * t1672)
+                        + (math::mul_add(t1670, t294, t645 * t1673)
+                            - math::mul_add(t1671, t170, t643 * t1674))),
             )
                 + math::mul_add(
-                    math::mul_add(t623, t1669, math::sub_mul(t627 * t1670, t625, t1671)),
+                    math::mul_add(t632, t1669, math::sub_mul(t636 * t1670, t634, t1671)),
                     v_d[10],
                     phi_d[10]
-                        * (math::mul_add(t1669, t381, t623 * t1672)
-                            + (math::mul_add(t1670, t274, t627 * t1673)
-                                - math::mul_add(t1671, t150, t625 * t1674))),
+                        * (math::mul_add(t1669, t402, t632 * t1672)
+                            + (math::mul_add(t1670, t295, t636 * t1673)
+                                - math::mul_add(t1671, t171, t634 * t1674))),
                 ))));
     djd[659] = t1675;
-    let t1676 = 5.0 * t146;
+    let t1676 = 5.0 * t167;
     djd[12] = t1676;
-    let t1677 = 5.0 * t270;
+    let t1677 = 5.0 * t291;
     djd[39] = t1677;
-    let t1678 = 5.0 * t377;
+    let t1678 = 5.0 * t398;
     djd[66] = t1678;
     let t1679 = -(5.0 * t908);
     djd[93] = t1679;
@@ -10523,11 +10618,11 @@ pub fn kernel_directional(
     djd[552] = t1683;
     let t1684 = -(5.0 * t1513);
     djd[579] = t1684;
-    let t1685 = 5.0 * t147;
+    let t1685 = 5.0 * t168;
     djd[13] = t1685;
-    let t1686 = 5.0 * t271;
+    let t1686 = 5.0 * t292;
     djd[40] = t1686;
-    let t1687 = 5.0 * t378;
+    let t1687 = 5.0 * t399;
     djd[67] = t1687;
     let t1688 = -(5.0 * t910);
     djd[94] = t1688;
@@ -10542,11 +10637,11 @@ pub fn kernel_directional(
     djd[553] = t1692;
     let t1693 = -(5.0 * t1515);
     djd[580] = t1693;
-    let t1694 = 8.0 * t148;
+    let t1694 = 8.0 * t169;
     djd[14] = t1694;
-    let t1695 = 8.0 * t272;
+    let t1695 = 8.0 * t293;
     djd[41] = t1695;
-    let t1696 = 8.0 * t379;
+    let t1696 = 8.0 * t400;
     djd[68] = t1696;
     let t1697 = -(8.0 * t912);
     djd[95] = t1697;
@@ -10561,11 +10656,11 @@ pub fn kernel_directional(
     djd[554] = t1701;
     let t1702 = -(8.0 * t1517);
     djd[581] = t1702;
-    let t1703 = 6.0 * t149;
+    let t1703 = 6.0 * t170;
     djd[15] = t1703;
-    let t1704 = 6.0 * t273;
+    let t1704 = 6.0 * t294;
     djd[42] = t1704;
-    let t1705 = 6.0 * t380;
+    let t1705 = 6.0 * t401;
     djd[69] = t1705;
     let t1706 = -(6.0 * t914);
     djd[96] = t1706;
@@ -10580,11 +10675,11 @@ pub fn kernel_directional(
     djd[636] = t1710;
     let t1711 = -(6.0 * t1630);
     djd[663] = t1711;
-    let t1712 = 6.0 * t150;
+    let t1712 = 6.0 * t171;
     djd[16] = t1712;
-    let t1713 = 6.0 * t274;
+    let t1713 = 6.0 * t295;
     djd[43] = t1713;
-    let t1714 = 6.0 * t381;
+    let t1714 = 6.0 * t402;
     djd[70] = t1714;
     let t1715 = -(6.0 * t916);
     djd[97] = t1715;
@@ -10599,11 +10694,11 @@ pub fn kernel_directional(
     djd[637] = t1719;
     let t1720 = -(6.0 * t1632);
     djd[664] = t1720;
-    let t1721 = 6.0 * t151;
+    let t1721 = 6.0 * t172;
     djd[17] = t1721;
-    let t1722 = 6.0 * t275;
+    let t1722 = 6.0 * t296;
     djd[44] = t1722;
-    let t1723 = 6.0 * t382;
+    let t1723 = 6.0 * t403;
     djd[71] = t1723;
     let t1724 = -(6.0 * t918);
     djd[98] = t1724;
@@ -22215,8 +22310,9 @@ impl graspc_runtime::GraspModel for Pinch3d {
 /// argument reduction (fdlibm's kernels, error below 1 ulp, as in musl and the
 /// `libm` crate) for |x| < 10⁵ rad; beyond (and for NaN, ±∞) `std`'s by default,
 /// `libm`'s with the `libm` feature of the crate that includes this file (for
-/// `no_std` targets).
-mod math {
+/// `no_std` targets). The fused kernels take every sine and cosine they need from one
+/// call of `sin_cos_n`, whose lanes the compiler runs as vectors.
+pub mod math {
     #[cfg(not(feature = "libm"))]
     #[inline(never)]
     fn far(x: f64) -> (f64, f64) {
@@ -22242,9 +22338,7 @@ mod math {
     const TO_INT: f64 = 1.5 / f64::EPSILON;
     const INV_PIO2: f64 = 6.36619772367581382433e-01;
     const PIO2_1: f64 = 1.57079632673412561417e+00;
-    const PIO2_1T: f64 = 6.07710050650619224932e-11;
     const PIO2_2: f64 = 6.07710050630396597660e-11;
-    const PIO2_2T: f64 = 2.02226624879595063154e-21;
     const PIO2_3: f64 = 2.02226624871116645580e-21;
     const PIO2_3T: f64 = 8.47842766036889956997e-32;
     /// sin(x + y) on |x + y| ≤ π/4, y the tail of x.
@@ -22266,39 +22360,74 @@ mod math {
         let w = 1.0 - hz;
         w + (((1.0 - w) - hz) + (z * r - x * y))
     }
-    /// (sin x, cos x).
+    /// (sin x, cos x) of every lane, lane by lane the same IEEE operations (so a
+    /// lane's result does not depend on the number of lanes or on the other lanes,
+    /// and the compiler may run the lanes as one vector): x = n π/2 + (y0 + y1) by
+    /// Cody–Waite with π/2 in three parts (up to 118 bits of π/2, musl's "medium"
+    /// reduction with every step taken), then the kernels on |y0 + y1| ≤ π/4 and
+    /// the quadrant n mod 4 chosen by bit operations, without branches.
+    #[inline(always)]
+    fn lanes<const L: usize>(x: [f64; L]) -> ([f64; L], [f64; L]) {
+        let mut s = [0.0; L];
+        let mut c = [0.0; L];
+        for k in 0..L {
+            let x = x[k];
+            let big = x * INV_PIO2 + TO_INT;
+            let f_n = big - TO_INT;
+            let n = big.to_bits();
+            let t = x - f_n * PIO2_1;
+            let w = f_n * PIO2_2;
+            let r2 = t - w;
+            let c2 = (t - r2) - w;
+            let w = f_n * PIO2_3;
+            let r = r2 - w;
+            let c3 = (r2 - r) - w;
+            let w = f_n * PIO2_3T - (c3 + c2);
+            let y0 = r - w;
+            let y1 = (r - y0) - w;
+            let (sk, ck) = (k_sin(y0, y1), k_cos(y0, y1));
+            let swap = 0u64.wrapping_sub(n & 1);
+            let (sb, cb) = (sk.to_bits(), ck.to_bits());
+            let so = (sb & !swap) | (cb & swap);
+            let co = (cb & !swap) | (sb & swap);
+            s[k] = f64::from_bits(so ^ ((n & 2) << 62));
+            c[k] = f64::from_bits(co ^ ((n.wrapping_add(1) & 2) << 62));
+        }
+        (s, c)
+    }
+    /// (sin, cos) of every argument, four lanes at a time ([`lanes`]); arguments
+    /// with |x| ≥ 10⁵ (and NaN, ±∞) by [`far`].
+    #[inline(always)]
+    pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+        let mut s = [0.0; N];
+        let mut c = [0.0; N];
+        let mut k = 0;
+        while k < N {
+            let mut v = [0.0; 4];
+            let m = if N - k < 4 { N - k } else { 4 };
+            v[..m].copy_from_slice(&x[k..k + m]);
+            let (sv, cv) = lanes(v);
+            s[k..k + m].copy_from_slice(&sv[..m]);
+            c[k..k + m].copy_from_slice(&cv[..m]);
+            k += 4;
+        }
+        if !x.iter().all(|v| v.abs() < 1.0e5) {
+            for k in 0..N {
+                if !(x[k].abs() < 1.0e5) {
+                    (s[k], c[k]) = far(x[k]);
+                }
+            }
+        }
+        (s, c)
+    }
+    /// (sin x, cos x): one lane of [`sin_cos_n`], bit for bit.
     #[inline(always)]
     pub fn sin_cos(x: f64) -> (f64, f64) {
         if !(x.abs() < 1.0e5) {
             return far(x);
         }
-        let f_n = (x * INV_PIO2 + TO_INT) - TO_INT;
-        let mut r = x - f_n * PIO2_1;
-        let mut w = f_n * PIO2_1T;
-        let mut y0 = r - w;
-        let ex = ((x.to_bits() >> 52) & 0x7ff) as i32;
-        if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 16 {
-            let t = r;
-            w = f_n * PIO2_2;
-            r = t - w;
-            w = f_n * PIO2_2T - ((t - r) - w);
-            y0 = r - w;
-            if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 49 {
-                let t = r;
-                w = f_n * PIO2_3;
-                r = t - w;
-                w = f_n * PIO2_3T - ((t - r) - w);
-                y0 = r - w;
-            }
-        }
-        let y1 = (r - y0) - w;
-        let (s, c) = (k_sin(y0, y1), k_cos(y0, y1));
-        match (f_n as i64) & 3 {
-            0 => (s, c),
-            1 => (c, -s),
-            2 => (-s, -c),
-            _ => (-c, s),
-        }
+        let (s, c) = lanes([x]);
+        (s[0], c[0])
     }
     /// a·b + c: one fused multiply-add (a single rounding) where the build enables
     /// the instruction (std builds for x86-64 with `fma`, e.g. `-C

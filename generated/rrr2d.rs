@@ -4,16 +4,16 @@
 // planar model: n_u = 3, n_c = 4, n_q = 6, n_s = 3; φ = [u, f, τ, q, η, w, k_q, σ] (paper eq. 17).
 // Units: mm, N, rad, N·mm, N·mm/rad, N/mm. Depends on `core`, a math shim and, for the
 // model type at the end (`GraspModel`), the `graspc-runtime` crate (no_std, no heap).
-// Operation count: 335 for E + Φ_d* + Φ_i* in the fused `kernel` (504 in the three
+// Operation count: 291 for E + Φ_d* + Φ_i* in the fused `kernel` (438 in the three
 // separate functions); Φ_d* has 114 and Φ_i* 15 structural non-zeros.
-//   residual               233 operations (113 add, 106 mul, 0 neg, 14 sin/cos).
-//   kernel                 335 operations (138 add, 140 mul, 43 neg, 14 sin/cos).
-//   kernel_directional     583 operations (244 add, 280 mul, 45 neg, 14 sin/cos).
-//   phi_d_star             259 operations (94 add, 114 mul, 37 neg, 14 sin/cos).
+//   residual               207 operations (99 add, 94 mul, 0 neg, 14 sin/cos).
+//   kernel                 291 operations (108 add, 126 mul, 43 neg, 14 sin/cos).
+//   kernel_directional     491 operations (184 add, 248 mul, 45 neg, 14 sin/cos).
+//   phi_d_star             219 operations (66 add, 102 mul, 37 neg, 14 sin/cos).
 //   phi_i_star             12 operations (6 add, 0 mul, 6 neg, 0 sin/cos).
-//   block_grasp_matrix     108 operations (43 add, 48 mul, 3 neg, 14 sin/cos).
+//   block_grasp_matrix     84 operations (31 add, 36 mul, 3 neg, 14 sin/cos).
 //   block_hand_jacobian    103 operations (37 add, 52 mul, 0 neg, 14 sin/cos).
-//   block_u_g              139 operations (64 add, 60 mul, 1 neg, 14 sin/cos).
+//   block_u_g              103 operations (40 add, 48 mul, 1 neg, 14 sin/cos).
 //   block_q_g              121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
 //   block_u_j              121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
 //   block_q_j              121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
@@ -240,7 +240,7 @@ pub const CONTACT_FRICTION: [Option<f64>; N_CONTACTS] = [Some(0.5), Some(0.5)];
 pub const CONTACT_TORSIONAL_FRICTION: [Option<f64>; N_CONTACTS] = [None, None];
 /// Smallest admissible normal force of each contact, N.
 pub const CONTACT_MIN_NORMAL_FORCE: [f64; N_CONTACTS] = [0.0, 0.0];
-/// E(φ), paper eq. (17), rows [w + ᵛG f; τ − Jᵀ f; f − K_c p_oh; τ − K_q (S σ − q); η − Sᵀ τ]. 233 operations (113 add, 106 mul, 0 neg, 14 sin/cos).
+/// E(φ), paper eq. (17), rows [w + ᵛG f; τ − Jᵀ f; f − K_c p_oh; τ − K_q (S σ − q); η − Sᵀ τ]. 207 operations (99 add, 94 mul, 0 neg, 14 sin/cos).
 pub fn residual(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [f64; N_D]) {
     let (t0, t1) = math::sin_cos(phi[2]);
     let t2 = math::sub_mul(
@@ -265,129 +265,113 @@ pub fn residual(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [f64; N_D
     let (t13, t14) = math::sin_cos(t12);
     let t15 = math::mul_add(t5, t8, t4 * t9);
     let t16 = 50.0 * math::sub_mul(t10 * t14, t15, t13);
-    let t17 = t1 * 25.0;
-    let t18 = 25.0 + t6 + t11 + t16 - (phi[0] + t17);
-    let t19 = t1 * t18;
-    let t20 = t0 * 25.0;
-    let t21 = 50.0 * t15;
-    let t22 = 50.0 * math::mul_add(t10, t13, t15 * t14);
-    let t23 = math::mul_add(50.0, t4, t21) + t22;
-    let t24 = t23 - (phi[1] + t20);
-    let t25 = t0 * t24;
-    let t26 = 3.141592653589793 + phi[13];
-    let (t27, t28) = math::sin_cos(t26);
-    let t29 = t28 * 50.0;
-    let t30 = (-1.5707963267948966) + phi[14];
-    let (t31, t32) = math::sin_cos(t30);
-    let t33 = math::sub_mul(t28 * t32, t27, t31);
-    let t34 = 50.0 * t33;
-    let t35 = (-1.5707963267948966) + phi[15];
-    let (t36, t37) = math::sin_cos(t35);
-    let t38 = math::mul_add(t28, t31, t27 * t32);
-    let t39 = 50.0 * math::sub_mul(t33 * t37, t38, t36);
-    let t40 = t1 * (-25.0);
-    let t41 = (-25.0) + t29 + t34 + t39 - (phi[0] + t40);
-    let t42 = t1 * t41;
-    let t43 = t0 * (-25.0);
-    let t44 = 50.0 * t38;
-    let t45 = 50.0 * math::mul_add(t33, t36, t38 * t37);
-    let t46 = math::mul_add(t27, 50.0, t44) + t45;
-    let t47 = t46 - (phi[1] + t43);
-    let t48 = t0 * t47;
-    let t49 = t0 * t41;
-    let t50 = t1 * t47;
-    let t51 = t0 * t18;
-    let t52 = t1 * t24;
-    let t53 = math::mul_add(
-        math::add_mul(t19, t0, t20) + math::add_mul(t25, t1, t17),
+    let t17 = 25.0 + t6 + t11 + t16 - phi[0];
+    let t18 = 50.0 * t15;
+    let t19 = 50.0 * math::mul_add(t10, t13, t15 * t14);
+    let t20 = math::mul_add(50.0, t4, t18) + t19;
+    let t21 = t20 - phi[1];
+    let t22 = math::mul_add(t1, t17, t0 * t21);
+    let t23 = 3.141592653589793 + phi[13];
+    let (t24, t25) = math::sin_cos(t23);
+    let t26 = t25 * 50.0;
+    let t27 = (-1.5707963267948966) + phi[14];
+    let (t28, t29) = math::sin_cos(t27);
+    let t30 = math::sub_mul(t25 * t29, t24, t28);
+    let t31 = 50.0 * t30;
+    let t32 = (-1.5707963267948966) + phi[15];
+    let (t33, t34) = math::sin_cos(t32);
+    let t35 = math::mul_add(t25, t28, t24 * t29);
+    let t36 = 50.0 * math::sub_mul(t30 * t34, t35, t33);
+    let t37 = (-25.0) + t26 + t31 + t36 - phi[0];
+    let t38 = 50.0 * t35;
+    let t39 = 50.0 * math::mul_add(t30, t33, t35 * t34);
+    let t40 = math::mul_add(t24, 50.0, t38) + t39;
+    let t41 = t40 - phi[1];
+    let t42 = math::mul_add(t1, t37, t0 * t41);
+    let t43 = math::sub_mul(t1 * t41, t0, t37);
+    let t44 = math::sub_mul(t1 * t21, t0, t17);
+    let t45 = math::mul_add(
+        t22,
         phi[6],
-        math::sub_mul(
-            math::sub_mul(
-                (math::add_mul(t42, t0, t43) + math::add_mul(t48, t1, t40)) * phi[4],
-                math::mul_sub(t1, t43, t49) + math::sub_mul(t50, t0, t40),
-                phi[3],
-            ),
-            math::mul_sub(t1, t20, t51) + math::sub_mul(t52, t0, t17),
-            phi[5],
-        ),
+        math::sub_mul(math::sub_mul(t42 * phi[4], t43, phi[3]), t44, phi[5]),
     ) + phi[24];
-    out[2] = t53;
-    let t54 = t39 + (t29 + t34);
-    let t55 = phi[7]
+    out[2] = t45;
+    let t46 = t36 + (t26 + t31);
+    let t47 = phi[7]
         - math::mul_add(
-            math::sub_mul(t0 * t54, t1, t46),
+            math::sub_mul(t0 * t46, t1, t40),
             phi[3],
-            math::mul_add(t0, t46, t1 * t54) * phi[4],
+            math::mul_add(t0, t40, t1 * t46) * phi[4],
         );
-    out[3] = t55;
-    let t56 = t34 + t39;
-    let t57 = t44 + t45;
-    let t58 = phi[8]
+    out[3] = t47;
+    let t48 = t31 + t36;
+    let t49 = t38 + t39;
+    let t50 = phi[8]
         - math::mul_add(
-            math::sub_mul(t0 * t56, t1, t57),
+            math::sub_mul(t0 * t48, t1, t49),
             phi[3],
-            math::mul_add(t0, t57, t1 * t56) * phi[4],
+            math::mul_add(t0, t49, t1 * t48) * phi[4],
         );
-    out[4] = t58;
-    let t59 = phi[9]
+    out[4] = t50;
+    let t51 = phi[9]
         - math::mul_add(
-            math::sub_mul(t0 * t39, t1, t45),
+            math::sub_mul(t0 * t36, t1, t39),
             phi[3],
-            math::mul_add(t0, t45, t1 * t39) * phi[4],
+            math::mul_add(t0, t39, t1 * t36) * phi[4],
         );
-    out[5] = t59;
-    let t60 = t16 + (t6 + t11);
-    let t61 = phi[10]
+    out[5] = t51;
+    let t52 = t16 + (t6 + t11);
+    let t53 = phi[10]
         - math::mul_add(
-            math::sub_mul(t0 * t60, t1, t23),
+            math::sub_mul(t0 * t52, t1, t20),
             phi[5],
-            math::mul_add(t0, t23, t1 * t60) * phi[6],
+            math::mul_add(t0, t20, t1 * t52) * phi[6],
         );
-    out[6] = t61;
-    let t62 = t11 + t16;
-    let t63 = t21 + t22;
-    let t64 = phi[11]
+    out[6] = t53;
+    let t54 = t11 + t16;
+    let t55 = t18 + t19;
+    let t56 = phi[11]
         - math::mul_add(
-            math::sub_mul(t0 * t62, t1, t63),
+            math::sub_mul(t0 * t54, t1, t55),
             phi[5],
-            math::mul_add(t0, t63, t1 * t62) * phi[6],
+            math::mul_add(t0, t55, t1 * t54) * phi[6],
         );
-    out[7] = t64;
-    let t65 = phi[12]
+    out[7] = t56;
+    let t57 = phi[12]
         - math::mul_add(
-            math::sub_mul(t0 * t16, t1, t22),
+            math::sub_mul(t0 * t16, t1, t19),
             phi[5],
-            math::mul_add(t0, t22, t1 * t16) * phi[6],
+            math::mul_add(t0, t19, t1 * t16) * phi[6],
         );
-    out[8] = t65;
-    let t66 = math::sub_mul(phi[3], t42 + t48, 10.0);
-    out[9] = t66;
-    let t67 = math::sub_mul(phi[4], t50 - t49, 10.0);
-    out[10] = t67;
-    let t68 = math::sub_mul(phi[5], t19 + t25, 10.0);
-    out[11] = t68;
-    let t69 = math::sub_mul(phi[6], t52 - t51, 10.0);
-    out[12] = t69;
-    let t70 = math::sub_mul(phi[7], phi[31] - phi[13], phi[25]);
-    out[13] = t70;
-    let t71 = math::sub_mul(phi[8], phi[32] - phi[14], phi[26]);
-    out[14] = t71;
-    let t72 = math::sub_mul(phi[9], phi[33] - phi[15], phi[27]);
-    out[15] = t72;
-    let t73 = math::add_mul(phi[10], phi[16] + phi[31], phi[28]);
-    out[16] = t73;
-    let t74 = math::add_mul(phi[11], phi[17] + phi[32], phi[29]);
-    out[17] = t74;
-    let t75 = math::add_mul(phi[12], phi[18] + phi[33], phi[30]);
-    out[18] = t75;
-    let t76 = phi[19] - (phi[7] - phi[10]);
-    out[19] = t76;
-    let t77 = phi[20] - (phi[8] - phi[11]);
-    out[20] = t77;
-    let t78 = phi[21] - (phi[9] - phi[12]);
-    out[21] = t78;
+    out[8] = t57;
+    let t58 = math::sub_mul(phi[3], t42 + 25.0, 10.0);
+    out[9] = t58;
+    let t59 = math::sub_mul(phi[4], t43, 10.0);
+    out[10] = t59;
+    let t60 = math::sub_mul(phi[5], (-25.0) + t22, 10.0);
+    out[11] = t60;
+    let t61 = math::sub_mul(phi[6], t44, 10.0);
+    out[12] = t61;
+    let t62 = math::sub_mul(phi[7], phi[31] - phi[13], phi[25]);
+    out[13] = t62;
+    let t63 = math::sub_mul(phi[8], phi[32] - phi[14], phi[26]);
+    out[14] = t63;
+    let t64 = math::sub_mul(phi[9], phi[33] - phi[15], phi[27]);
+    out[15] = t64;
+    let t65 = math::add_mul(phi[10], phi[16] + phi[31], phi[28]);
+    out[16] = t65;
+    let t66 = math::add_mul(phi[11], phi[17] + phi[32], phi[29]);
+    out[17] = t66;
+    let t67 = math::add_mul(phi[12], phi[18] + phi[33], phi[30]);
+    out[18] = t67;
+    let t68 = phi[19] - (phi[7] - phi[10]);
+    out[19] = t68;
+    let t69 = phi[20] - (phi[8] - phi[11]);
+    out[20] = t69;
+    let t70 = phi[21] - (phi[9] - phi[12]);
+    out[21] = t70;
 }
-/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both (each sum of a single-use product then one fused multiply-add, so the results differ from the portable copy's by rounding). 335 operations (138 add, 140 mul, 43 neg, 14 sin/cos).
+/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both (each sum of a single-use product then one fused multiply-add, so the results differ from the portable copy's by rounding). 291 operations (108 add, 126 mul, 43 neg, 14 sin/cos).
 pub fn kernel(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
@@ -446,313 +430,277 @@ fn kernel_body<F: math::MulAdd>(
     jd: Option<&mut [f64; N_D * N_D]>,
     ji: Option<&mut [f64; N_D * N_I]>,
 ) {
-    let (t0, t1) = math::sin_cos(phi_d[2]);
-    let t2 = F::sub_mul(
-        F::mul_add(t1, phi_d[5], F::sub_mul(t1 * phi_d[3], t0, phi_d[4])),
+    let t0 = 3.141592653589793 + phi_d[13];
+    let t1 = (-1.5707963267948966) + phi_d[14];
+    let t2 = (-1.5707963267948966) + phi_d[15];
+    let t3 = 1.5707963267948966 + phi_d[17];
+    let t4 = 1.5707963267948966 + phi_d[18];
+    let ([t5, t7, t9, t11, t13, t15, t17], [t6, t8, t10, t12, t14, t16, t18]) = math::sin_cos_n([
+        phi_d[2],
         t0,
-        phi_d[6],
-    );
-    let t3 = t2 + phi_i[0];
-    e[0] = t3;
-    let t4 = F::mul_add(
         t1,
+        t2,
+        phi_d[16],
+        t3,
+        t4,
+    ]);
+    let t19 = F::sub_mul(
+        F::mul_add(t6, phi_d[5], F::sub_mul(t6 * phi_d[3], t5, phi_d[4])),
+        t5,
         phi_d[6],
-        F::mul_add(t0, phi_d[5], F::mul_add(t0, phi_d[3], t1 * phi_d[4])),
     );
-    let t5 = t4 + phi_i[1];
-    e[1] = t5;
-    let (t6, t7) = math::sin_cos(phi_d[16]);
-    let t8 = 50.0 * t7;
-    let t9 = 1.5707963267948966 + phi_d[17];
-    let (t10, t11) = math::sin_cos(t9);
-    let t12 = F::sub_mul(t7 * t11, t6, t10);
-    let t13 = 50.0 * t12;
-    let t14 = 1.5707963267948966 + phi_d[18];
-    let (t15, t16) = math::sin_cos(t14);
-    let t17 = F::mul_add(t7, t10, t6 * t11);
-    let t18 = 50.0 * F::sub_mul(t12 * t16, t17, t15);
-    let t19 = t1 * 25.0;
-    let t20 = 25.0 + t8 + t13 + t18 - (phi_d[0] + t19);
-    let t21 = t1 * t20;
-    let t22 = t0 * 25.0;
-    let t23 = t0 * t22;
-    let t24 = t21 + t23;
-    let t25 = 50.0 * t17;
-    let t26 = 50.0 * F::mul_add(t12, t15, t17 * t16);
-    let t27 = F::mul_add(50.0, t6, t25) + t26;
-    let t28 = t27 - (phi_d[1] + t22);
-    let t29 = t0 * t28;
-    let t30 = t1 * t19;
-    let t31 = t29 + t30;
-    let t32 = t24 + t31;
-    let t33 = 3.141592653589793 + phi_d[13];
-    let (t34, t35) = math::sin_cos(t33);
-    let t36 = t35 * 50.0;
-    let t37 = (-1.5707963267948966) + phi_d[14];
-    let (t38, t39) = math::sin_cos(t37);
-    let t40 = F::sub_mul(t35 * t39, t34, t38);
-    let t41 = 50.0 * t40;
-    let t42 = (-1.5707963267948966) + phi_d[15];
-    let (t43, t44) = math::sin_cos(t42);
-    let t45 = F::mul_add(t35, t38, t34 * t39);
-    let t46 = 50.0 * F::sub_mul(t40 * t44, t45, t43);
-    let t47 = t1 * (-25.0);
-    let t48 = (-25.0) + t36 + t41 + t46 - (phi_d[0] + t47);
-    let t49 = t1 * t48;
-    let t50 = t0 * (-25.0);
-    let t51 = t0 * t50;
-    let t52 = t49 + t51;
-    let t53 = 50.0 * t45;
-    let t54 = 50.0 * F::mul_add(t40, t43, t45 * t44);
-    let t55 = F::mul_add(t34, 50.0, t53) + t54;
-    let t56 = t55 - (phi_d[1] + t50);
-    let t57 = t0 * t56;
-    let t58 = t1 * t47;
-    let t59 = t57 + t58;
-    let t60 = t52 + t59;
-    let t61 = t1 * t50;
-    let t62 = t0 * t48;
-    let t63 = t61 - t62;
-    let t64 = t1 * t56;
-    let t65 = t0 * t47;
-    let t66 = t64 - t65;
-    let t67 = t63 + t66;
-    let t68 = t1 * t22;
-    let t69 = t0 * t20;
-    let t70 = t68 - t69;
-    let t71 = t1 * t28;
-    let t72 = t0 * t19;
-    let t73 = t71 - t72;
-    let t74 = t70 + t73;
-    let t75 = F::mul_add(
-        t32,
+    let t20 = t19 + phi_i[0];
+    e[0] = t20;
+    let t21 = F::mul_add(
+        t6,
         phi_d[6],
-        F::sub_mul(F::sub_mul(t60 * phi_d[4], t67, phi_d[3]), t74, phi_d[5]),
+        F::mul_add(t5, phi_d[5], F::mul_add(t5, phi_d[3], t6 * phi_d[4])),
+    );
+    let t22 = t21 + phi_i[1];
+    e[1] = t22;
+    let t23 = 50.0 * t14;
+    let t24 = F::sub_mul(t14 * t16, t13, t15);
+    let t25 = 50.0 * t24;
+    let t26 = F::mul_add(t14, t15, t13 * t16);
+    let t27 = 50.0 * F::sub_mul(t24 * t18, t26, t17);
+    let t28 = 25.0 + t23 + t25 + t27 - phi_d[0];
+    let t29 = 50.0 * t26;
+    let t30 = 50.0 * F::mul_add(t24, t17, t26 * t18);
+    let t31 = F::mul_add(50.0, t13, t29) + t30;
+    let t32 = t31 - phi_d[1];
+    let t33 = F::mul_add(t6, t28, t5 * t32);
+    let t34 = t8 * 50.0;
+    let t35 = F::sub_mul(t8 * t10, t7, t9);
+    let t36 = 50.0 * t35;
+    let t37 = F::mul_add(t8, t9, t7 * t10);
+    let t38 = 50.0 * F::sub_mul(t35 * t12, t37, t11);
+    let t39 = (-25.0) + t34 + t36 + t38 - phi_d[0];
+    let t40 = 50.0 * t37;
+    let t41 = 50.0 * F::mul_add(t35, t11, t37 * t12);
+    let t42 = F::mul_add(t7, 50.0, t40) + t41;
+    let t43 = t42 - phi_d[1];
+    let t44 = F::mul_add(t6, t39, t5 * t43);
+    let t45 = F::sub_mul(t6 * t43, t5, t39);
+    let t46 = F::sub_mul(t6 * t32, t5, t28);
+    let t47 = F::mul_add(
+        t33,
+        phi_d[6],
+        F::sub_mul(F::sub_mul(t44 * phi_d[4], t45, phi_d[3]), t46, phi_d[5]),
     ) + phi_i[2];
-    e[2] = t75;
-    let t76 = t46 + (t36 + t41);
-    let t77 = F::sub_mul(t0 * t76, t1, t55);
-    let t78 = F::mul_add(t0, t55, t1 * t76);
-    let t79 = phi_d[7] - F::mul_add(t77, phi_d[3], t78 * phi_d[4]);
-    e[3] = t79;
-    let t80 = t41 + t46;
-    let t81 = t53 + t54;
-    let t82 = F::sub_mul(t0 * t80, t1, t81);
-    let t83 = F::mul_add(t0, t81, t1 * t80);
-    let t84 = phi_d[8] - F::mul_add(t82, phi_d[3], t83 * phi_d[4]);
-    e[4] = t84;
-    let t85 = F::sub_mul(t0 * t46, t1, t54);
-    let t86 = F::mul_add(t0, t54, t1 * t46);
-    let t87 = phi_d[9] - F::mul_add(t85, phi_d[3], t86 * phi_d[4]);
-    e[5] = t87;
-    let t88 = t18 + (t8 + t13);
-    let t89 = F::sub_mul(t0 * t88, t1, t27);
-    let t90 = F::mul_add(t0, t27, t1 * t88);
-    let t91 = phi_d[10] - F::mul_add(t89, phi_d[5], t90 * phi_d[6]);
-    e[6] = t91;
-    let t92 = t13 + t18;
-    let t93 = t25 + t26;
-    let t94 = F::sub_mul(t0 * t92, t1, t93);
-    let t95 = F::mul_add(t0, t93, t1 * t92);
-    let t96 = phi_d[11] - F::mul_add(t94, phi_d[5], t95 * phi_d[6]);
-    e[7] = t96;
-    let t97 = F::sub_mul(t0 * t18, t1, t26);
-    let t98 = F::mul_add(t0, t26, t1 * t18);
-    let t99 = phi_d[12] - F::mul_add(t97, phi_d[5], t98 * phi_d[6]);
-    e[8] = t99;
-    let t100 = F::sub_mul(phi_d[3], t49 + t57, 10.0);
-    e[9] = t100;
-    let t101 = F::sub_mul(phi_d[4], t64 - t62, 10.0);
-    e[10] = t101;
-    let t102 = F::sub_mul(phi_d[5], t21 + t29, 10.0);
-    e[11] = t102;
-    let t103 = F::sub_mul(phi_d[6], t71 - t69, 10.0);
-    e[12] = t103;
-    let t104 = phi_i[9] - phi_d[13];
-    let t105 = F::sub_mul(phi_d[7], t104, phi_i[3]);
-    e[13] = t105;
-    let t106 = phi_i[10] - phi_d[14];
-    let t107 = F::sub_mul(phi_d[8], t106, phi_i[4]);
-    e[14] = t107;
-    let t108 = phi_i[11] - phi_d[15];
-    let t109 = F::sub_mul(phi_d[9], t108, phi_i[5]);
-    e[15] = t109;
-    let t110 = phi_d[16] + phi_i[9];
-    let t111 = F::add_mul(phi_d[10], t110, phi_i[6]);
-    e[16] = t111;
-    let t112 = phi_d[17] + phi_i[10];
-    let t113 = F::add_mul(phi_d[11], t112, phi_i[7]);
-    e[17] = t113;
-    let t114 = phi_d[18] + phi_i[11];
-    let t115 = F::add_mul(phi_d[12], t114, phi_i[8]);
-    e[18] = t115;
-    let t116 = phi_d[19] - (phi_d[7] - phi_d[10]);
-    e[19] = t116;
-    let t117 = phi_d[20] - (phi_d[8] - phi_d[11]);
-    e[20] = t117;
-    let t118 = phi_d[21] - (phi_d[9] - phi_d[12]);
-    e[21] = t118;
+    e[2] = t47;
+    let t48 = t38 + (t34 + t36);
+    let t49 = F::sub_mul(t5 * t48, t6, t42);
+    let t50 = F::mul_add(t5, t42, t6 * t48);
+    let t51 = phi_d[7] - F::mul_add(t49, phi_d[3], t50 * phi_d[4]);
+    e[3] = t51;
+    let t52 = t36 + t38;
+    let t53 = t40 + t41;
+    let t54 = F::sub_mul(t5 * t52, t6, t53);
+    let t55 = F::mul_add(t5, t53, t6 * t52);
+    let t56 = phi_d[8] - F::mul_add(t54, phi_d[3], t55 * phi_d[4]);
+    e[4] = t56;
+    let t57 = F::sub_mul(t5 * t38, t6, t41);
+    let t58 = F::mul_add(t5, t41, t6 * t38);
+    let t59 = phi_d[9] - F::mul_add(t57, phi_d[3], t58 * phi_d[4]);
+    e[5] = t59;
+    let t60 = t27 + (t23 + t25);
+    let t61 = F::sub_mul(t5 * t60, t6, t31);
+    let t62 = F::mul_add(t5, t31, t6 * t60);
+    let t63 = phi_d[10] - F::mul_add(t61, phi_d[5], t62 * phi_d[6]);
+    e[6] = t63;
+    let t64 = t25 + t27;
+    let t65 = t29 + t30;
+    let t66 = F::sub_mul(t5 * t64, t6, t65);
+    let t67 = F::mul_add(t5, t65, t6 * t64);
+    let t68 = phi_d[11] - F::mul_add(t66, phi_d[5], t67 * phi_d[6]);
+    e[7] = t68;
+    let t69 = F::sub_mul(t5 * t27, t6, t30);
+    let t70 = F::mul_add(t5, t30, t6 * t27);
+    let t71 = phi_d[12] - F::mul_add(t69, phi_d[5], t70 * phi_d[6]);
+    e[8] = t71;
+    let t72 = F::sub_mul(phi_d[3], t44 + 25.0, 10.0);
+    e[9] = t72;
+    let t73 = t45 * 10.0;
+    let t74 = phi_d[4] - t73;
+    e[10] = t74;
+    let t75 = F::sub_mul(phi_d[5], (-25.0) + t33, 10.0);
+    e[11] = t75;
+    let t76 = t46 * 10.0;
+    let t77 = phi_d[6] - t76;
+    e[12] = t77;
+    let t78 = phi_i[9] - phi_d[13];
+    let t79 = F::sub_mul(phi_d[7], t78, phi_i[3]);
+    e[13] = t79;
+    let t80 = phi_i[10] - phi_d[14];
+    let t81 = F::sub_mul(phi_d[8], t80, phi_i[4]);
+    e[14] = t81;
+    let t82 = phi_i[11] - phi_d[15];
+    let t83 = F::sub_mul(phi_d[9], t82, phi_i[5]);
+    e[15] = t83;
+    let t84 = phi_d[16] + phi_i[9];
+    let t85 = F::add_mul(phi_d[10], t84, phi_i[6]);
+    e[16] = t85;
+    let t86 = phi_d[17] + phi_i[10];
+    let t87 = F::add_mul(phi_d[11], t86, phi_i[7]);
+    e[17] = t87;
+    let t88 = phi_d[18] + phi_i[11];
+    let t89 = F::add_mul(phi_d[12], t88, phi_i[8]);
+    e[18] = t89;
+    let t90 = phi_d[19] - (phi_d[7] - phi_d[10]);
+    e[19] = t90;
+    let t91 = phi_d[20] - (phi_d[8] - phi_d[11]);
+    e[20] = t91;
+    let t92 = phi_d[21] - (phi_d[9] - phi_d[12]);
+    e[21] = t92;
     if jd.is_none() && ji.is_none() {
         return;
     }
     if let Some(jd) = jd {
-        let t119 = -t4;
-        jd[44] = t119;
-        jd[66] = t1;
-        let t120 = -t0;
-        jd[88] = t120;
-        jd[110] = t1;
-        jd[132] = t120;
-        jd[45] = t2;
-        jd[67] = t0;
-        jd[89] = t1;
-        jd[111] = t0;
-        jd[133] = t1;
-        jd[2] = t119;
-        jd[24] = t2;
-        let t121 = t68 + t72;
-        let t122 = t61 + t65;
-        let t123 = t58 - t51;
-        let t124 = t30 - t23;
-        let t125 = F::mul_add(
+        let t93 = -t21;
+        jd[44] = t93;
+        jd[66] = t6;
+        let t94 = -t5;
+        jd[88] = t94;
+        jd[110] = t6;
+        jd[132] = t94;
+        jd[45] = t19;
+        jd[67] = t5;
+        jd[89] = t6;
+        jd[111] = t5;
+        jd[133] = t6;
+        jd[2] = t93;
+        jd[24] = t19;
+        let t95 = F::mul_add(
+            t46,
             phi_d[6],
-            t70 + t121 + (t73 - t121),
-            F::sub_mul(
-                F::sub_mul(
-                    phi_d[4] * (t63 + t122 + (t66 - t122)),
-                    phi_d[3],
-                    t123 - t52 - (t59 + t123),
-                ),
-                phi_d[5],
-                t124 - t24 - (t31 + t124),
-            ),
+            F::mul_add(t33, phi_d[5], F::mul_add(t44, phi_d[3], t45 * phi_d[4])),
         );
-        jd[46] = t125;
-        let t126 = -t67;
-        jd[68] = t126;
-        jd[90] = t60;
-        let t127 = -t74;
-        jd[112] = t127;
-        jd[134] = t32;
-        let t128 = F::sub_mul(t77 * phi_d[4], t78, phi_d[3]);
-        jd[288] = t128;
-        let t129 = F::sub_mul(t82 * phi_d[4], t83, phi_d[3]);
-        jd[310] = t129;
-        let t130 = F::sub_mul(t85 * phi_d[4], t86, phi_d[3]);
-        jd[332] = t130;
-        let t131 = F::sub_mul(t89 * phi_d[6], t90, phi_d[5]);
-        jd[354] = t131;
-        let t132 = F::sub_mul(t94 * phi_d[6], t95, phi_d[5]);
-        jd[376] = t132;
-        let t133 = F::sub_mul(t97 * phi_d[6], t98, phi_d[5]);
-        jd[398] = t133;
-        jd[47] = t128;
-        let t134 = -t77;
-        jd[69] = t134;
-        let t135 = -t78;
-        jd[91] = t135;
+        jd[46] = t95;
+        let t96 = -t45;
+        jd[68] = t96;
+        jd[90] = t44;
+        let t97 = -t46;
+        jd[112] = t97;
+        jd[134] = t33;
+        let t98 = F::sub_mul(t49 * phi_d[4], t50, phi_d[3]);
+        jd[288] = t98;
+        let t99 = F::sub_mul(t54 * phi_d[4], t55, phi_d[3]);
+        jd[310] = t99;
+        let t100 = F::sub_mul(t57 * phi_d[4], t58, phi_d[3]);
+        jd[332] = t100;
+        let t101 = F::sub_mul(t61 * phi_d[6], t62, phi_d[5]);
+        jd[354] = t101;
+        let t102 = F::sub_mul(t66 * phi_d[6], t67, phi_d[5]);
+        jd[376] = t102;
+        let t103 = F::sub_mul(t69 * phi_d[6], t70, phi_d[5]);
+        jd[398] = t103;
+        jd[47] = t98;
+        let t104 = -t49;
+        jd[69] = t104;
+        let t105 = -t50;
+        jd[91] = t105;
         jd[157] = 1.0;
-        let t136 = -t128;
-        jd[289] = t136;
-        let t137 = -t129;
-        jd[311] = t137;
-        let t138 = -t130;
-        jd[333] = t138;
-        jd[48] = t129;
-        let t139 = -t82;
-        jd[70] = t139;
-        let t140 = -t83;
-        jd[92] = t140;
+        let t106 = -t98;
+        jd[289] = t106;
+        let t107 = -t99;
+        jd[311] = t107;
+        let t108 = -t100;
+        jd[333] = t108;
+        jd[48] = t99;
+        let t109 = -t54;
+        jd[70] = t109;
+        let t110 = -t55;
+        jd[92] = t110;
         jd[180] = 1.0;
-        jd[290] = t137;
-        jd[312] = t137;
-        jd[334] = t138;
-        jd[49] = t130;
-        let t141 = -t85;
-        jd[71] = t141;
-        let t142 = -t86;
-        jd[93] = t142;
+        jd[290] = t107;
+        jd[312] = t107;
+        jd[334] = t108;
+        jd[49] = t100;
+        let t111 = -t57;
+        jd[71] = t111;
+        let t112 = -t58;
+        jd[93] = t112;
         jd[203] = 1.0;
-        jd[291] = t138;
-        jd[313] = t138;
-        jd[335] = t138;
-        jd[50] = t131;
-        let t143 = -t89;
-        jd[116] = t143;
-        let t144 = -t90;
-        jd[138] = t144;
+        jd[291] = t108;
+        jd[313] = t108;
+        jd[335] = t108;
+        jd[50] = t101;
+        let t113 = -t61;
+        jd[116] = t113;
+        let t114 = -t62;
+        jd[138] = t114;
         jd[226] = 1.0;
-        let t145 = -t131;
-        jd[358] = t145;
-        let t146 = -t132;
-        jd[380] = t146;
-        let t147 = -t133;
-        jd[402] = t147;
-        jd[51] = t132;
-        let t148 = -t94;
-        jd[117] = t148;
-        let t149 = -t95;
-        jd[139] = t149;
+        let t115 = -t101;
+        jd[358] = t115;
+        let t116 = -t102;
+        jd[380] = t116;
+        let t117 = -t103;
+        jd[402] = t117;
+        jd[51] = t102;
+        let t118 = -t66;
+        jd[117] = t118;
+        let t119 = -t67;
+        jd[139] = t119;
         jd[249] = 1.0;
-        jd[359] = t146;
-        jd[381] = t146;
-        jd[403] = t147;
-        jd[52] = t133;
-        let t150 = -t97;
-        jd[118] = t150;
-        let t151 = -t98;
-        jd[140] = t151;
+        jd[359] = t116;
+        jd[381] = t116;
+        jd[403] = t117;
+        jd[52] = t103;
+        let t120 = -t69;
+        jd[118] = t120;
+        let t121 = -t70;
+        jd[140] = t121;
         jd[272] = 1.0;
-        jd[360] = t147;
-        jd[382] = t147;
-        jd[404] = t147;
-        let t152 = t1 * 10.0;
-        jd[9] = t152;
-        let t153 = t0 * 10.0;
-        jd[31] = t153;
-        let t154 = -(t67 * 10.0);
-        jd[53] = t154;
+        jd[360] = t117;
+        jd[382] = t117;
+        jd[404] = t117;
+        let t122 = t6 * 10.0;
+        jd[9] = t122;
+        let t123 = t5 * 10.0;
+        jd[31] = t123;
+        let t124 = -t73;
+        jd[53] = t124;
         jd[75] = 1.0;
-        let t155 = -(t77 * 10.0);
-        jd[295] = t155;
-        let t156 = -(t82 * 10.0);
-        jd[317] = t156;
-        let t157 = -(t85 * 10.0);
-        jd[339] = t157;
-        let t158 = -t153;
-        jd[10] = t158;
-        jd[32] = t152;
-        let t159 = t60 * 10.0;
-        jd[54] = t159;
+        let t125 = -(t49 * 10.0);
+        jd[295] = t125;
+        let t126 = -(t54 * 10.0);
+        jd[317] = t126;
+        let t127 = -(t57 * 10.0);
+        jd[339] = t127;
+        let t128 = -t123;
+        jd[10] = t128;
+        jd[32] = t122;
+        let t129 = t44 * 10.0;
+        jd[54] = t129;
         jd[98] = 1.0;
-        let t160 = -(t78 * 10.0);
-        jd[296] = t160;
-        let t161 = -(t83 * 10.0);
-        jd[318] = t161;
-        let t162 = -(t86 * 10.0);
-        jd[340] = t162;
-        jd[11] = t152;
-        jd[33] = t153;
-        let t163 = -(t74 * 10.0);
-        jd[55] = t163;
+        let t130 = -(t50 * 10.0);
+        jd[296] = t130;
+        let t131 = -(t55 * 10.0);
+        jd[318] = t131;
+        let t132 = -(t58 * 10.0);
+        jd[340] = t132;
+        jd[11] = t122;
+        jd[33] = t123;
+        let t133 = -t76;
+        jd[55] = t133;
         jd[121] = 1.0;
-        let t164 = -(t89 * 10.0);
-        jd[363] = t164;
-        let t165 = -(t94 * 10.0);
-        jd[385] = t165;
-        let t166 = -(t97 * 10.0);
-        jd[407] = t166;
-        jd[12] = t158;
-        jd[34] = t152;
-        let t167 = t32 * 10.0;
-        jd[56] = t167;
+        let t134 = -(t61 * 10.0);
+        jd[363] = t134;
+        let t135 = -(t66 * 10.0);
+        jd[385] = t135;
+        let t136 = -(t69 * 10.0);
+        jd[407] = t136;
+        jd[12] = t128;
+        jd[34] = t122;
+        let t137 = t33 * 10.0;
+        jd[56] = t137;
         jd[144] = 1.0;
-        let t168 = -(t90 * 10.0);
-        jd[364] = t168;
-        let t169 = -(t95 * 10.0);
-        jd[386] = t169;
-        let t170 = -(t98 * 10.0);
-        jd[408] = t170;
+        let t138 = -(t62 * 10.0);
+        jd[364] = t138;
+        let t139 = -(t67 * 10.0);
+        jd[386] = t139;
+        let t140 = -(t70 * 10.0);
+        jd[408] = t140;
         jd[167] = 1.0;
         jd[299] = phi_i[3];
         jd[190] = 1.0;
@@ -779,27 +727,27 @@ fn kernel_body<F: math::MulAdd>(
         ji[0] = 1.0;
         ji[23] = 1.0;
         ji[46] = 1.0;
-        let t171 = -t104;
-        ji[79] = t171;
-        let t172 = -phi_i[3];
-        ji[211] = t172;
-        let t173 = -t106;
-        ji[102] = t173;
-        let t174 = -phi_i[4];
-        ji[234] = t174;
-        let t175 = -t108;
-        ji[125] = t175;
-        let t176 = -phi_i[5];
-        ji[257] = t176;
-        ji[148] = t110;
+        let t141 = -t78;
+        ji[79] = t141;
+        let t142 = -phi_i[3];
+        ji[211] = t142;
+        let t143 = -t80;
+        ji[102] = t143;
+        let t144 = -phi_i[4];
+        ji[234] = t144;
+        let t145 = -t82;
+        ji[125] = t145;
+        let t146 = -phi_i[5];
+        ji[257] = t146;
+        ji[148] = t84;
         ji[214] = phi_i[6];
-        ji[171] = t112;
+        ji[171] = t86;
         ji[237] = phi_i[7];
-        ji[194] = t114;
+        ji[194] = t88;
         ji[260] = phi_i[8];
     }
 }
-/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `c * N_D + r`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). 583 operations (244 add, 280 mul, 45 neg, 14 sin/cos).
+/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `c * N_D + r`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). 491 operations (184 add, 248 mul, 45 neg, 14 sin/cos).
 pub fn kernel_directional(
     phi_d: &[f64; N_D],
     _phi_i: &[f64; N_I],
@@ -809,318 +757,266 @@ pub fn kernel_directional(
     djd: &mut [f64; N_D * N_D],
     dji: &mut [f64; N_D * N_I],
 ) {
-    let (t0, t1) = math::sin_cos(phi_d[2]);
-    let t2 = t0 * v_d[2];
-    let t3 = t1 * v_d[2];
-    let t4 = -(math::sub_mul(t1 * v_d[6], phi_d[6], t2)
-        + (math::mul_add(phi_d[5], t3, t0 * v_d[5])
-            + (math::mul_add(phi_d[3], t3, t0 * v_d[3])
-                + math::sub_mul(t1 * v_d[4], phi_d[4], t2))));
-    djd[44] = t4;
-    let t5 = -t2;
-    djd[66] = t5;
-    let t6 = -t3;
-    djd[88] = t6;
-    djd[110] = t5;
-    djd[132] = t6;
-    let t7 = math::sub_mul(t1 * v_d[5], phi_d[5], t2)
-        + (math::sub_mul(t1 * v_d[3], phi_d[3], t2)
-            - math::mul_add(phi_d[4], t3, t0 * v_d[4]))
-        - math::mul_add(phi_d[6], t3, t0 * v_d[6]);
-    djd[45] = t7;
-    djd[67] = t3;
-    djd[89] = t5;
-    djd[111] = t3;
-    djd[133] = t5;
-    djd[2] = t4;
-    djd[24] = t7;
-    let t8 = t0 * 25.0;
-    let t9 = t1 * t8;
-    let (t10, t11) = math::sin_cos(phi_d[16]);
-    let t12 = 50.0 * t11;
-    let t13 = 1.5707963267948966 + phi_d[17];
-    let (t14, t15) = math::sin_cos(t13);
-    let t16 = math::sub_mul(t11 * t15, t10, t14);
-    let t17 = 50.0 * t16;
-    let t18 = 1.5707963267948966 + phi_d[18];
-    let (t19, t20) = math::sin_cos(t18);
-    let t21 = math::mul_add(t11, t14, t10 * t15);
-    let t22 = 50.0 * math::sub_mul(t16 * t20, t21, t19);
-    let t23 = t1 * 25.0;
-    let t24 = 25.0 + t12 + t17 + t22 - (phi_d[0] + t23);
-    let t25 = t0 * t23;
-    let t26 = t9 + t25;
-    let t27 = 50.0 * t21;
-    let t28 = 50.0 * math::mul_add(t16, t19, t21 * t20);
-    let t29 = math::mul_add(50.0, t10, t27) + t28;
-    let t30 = t29 - (phi_d[1] + t8);
-    let t31 = 25.0 * t3;
-    let t32 = math::sub_mul(t1 * t31, t8, t2);
-    let t33 = t10 * v_d[16];
-    let t34 = t14 * v_d[17];
-    let t35 = t11 * v_d[16];
-    let t36 = t15 * v_d[17];
-    let t37 = math::mul_add(t15, t33, t11 * t34) + math::mul_add(t14, t35, t10 * t36);
-    let t38 = 50.0 * t37;
-    let t39 = t19 * v_d[18];
-    let t40 = math::sub_mul(t11 * t36, t14, t33) + math::sub_mul(t15 * t35, t10, t34);
-    let t41 = t20 * v_d[18];
-    let t42 = 50.0
-        * (math::mul_add(t20, t37, t16 * t39) + math::mul_add(t19, t40, t21 * t41));
-    let t43 = math::mul_add(50.0, t33, t38) + t42;
-    let t44 = 25.0 * t2;
-    let t45 = t43 + (v_d[0] - t44);
-    let t46 = t32 - math::sub_mul(t24 * t3, t0, t45);
-    let t47 = math::sub_mul(t23 * t3, t0, t44);
-    let t48 = t32 + t47;
-    let t49 = 50.0 * t40;
-    let t50 = 50.0
-        * (math::sub_mul(t16 * t41, t19, t37) + math::sub_mul(t20 * t40, t21, t39));
-    let t51 = math::mul_add(50.0, t35, t49) + t50;
-    let t52 = t51 - (v_d[1] + t31);
-    let t53 = math::sub_mul(t1 * t52, t30, t2) - t47;
-    let t54 = t0 * (-25.0);
-    let t55 = t1 * t54;
-    let t56 = 3.141592653589793 + phi_d[13];
-    let (t57, t58) = math::sin_cos(t56);
-    let t59 = t58 * 50.0;
-    let t60 = (-1.5707963267948966) + phi_d[14];
-    let (t61, t62) = math::sin_cos(t60);
-    let t63 = math::sub_mul(t58 * t62, t57, t61);
+    let t0 = 3.141592653589793 + phi_d[13];
+    let t1 = (-1.5707963267948966) + phi_d[14];
+    let t2 = (-1.5707963267948966) + phi_d[15];
+    let t3 = 1.5707963267948966 + phi_d[17];
+    let t4 = 1.5707963267948966 + phi_d[18];
+    let ([t5, t7, t9, t11, t13, t15, t17], [t6, t8, t10, t12, t14, t16, t18]) = math::sin_cos_n([
+        phi_d[2],
+        t0,
+        t1,
+        t2,
+        phi_d[16],
+        t3,
+        t4,
+    ]);
+    let t19 = t5 * v_d[2];
+    let t20 = t6 * v_d[2];
+    let t21 = -(math::sub_mul(t6 * v_d[6], phi_d[6], t19)
+        + (math::mul_add(phi_d[5], t20, t5 * v_d[5])
+            + (math::mul_add(phi_d[3], t20, t5 * v_d[3])
+                + math::sub_mul(t6 * v_d[4], phi_d[4], t19))));
+    djd[44] = t21;
+    let t22 = -t19;
+    djd[66] = t22;
+    let t23 = -t20;
+    djd[88] = t23;
+    djd[110] = t22;
+    djd[132] = t23;
+    let t24 = math::sub_mul(t6 * v_d[5], phi_d[5], t19)
+        + (math::sub_mul(t6 * v_d[3], phi_d[3], t19)
+            - math::mul_add(phi_d[4], t20, t5 * v_d[4]))
+        - math::mul_add(phi_d[6], t20, t5 * v_d[6]);
+    djd[45] = t24;
+    djd[67] = t20;
+    djd[89] = t22;
+    djd[111] = t20;
+    djd[133] = t22;
+    djd[2] = t21;
+    djd[24] = t24;
+    let t25 = t14 * v_d[16];
+    let t26 = t16 * v_d[17];
+    let t27 = t13 * v_d[16];
+    let t28 = t15 * v_d[17];
+    let t29 = math::sub_mul(t14 * t26, t15, t27) + math::sub_mul(t16 * t25, t13, t28);
+    let t30 = 50.0 * t29;
+    let t31 = math::sub_mul(t14 * t16, t13, t15);
+    let t32 = t18 * v_d[18];
+    let t33 = math::mul_add(t16, t27, t14 * t28) + math::mul_add(t15, t25, t13 * t26);
+    let t34 = math::mul_add(t14, t15, t13 * t16);
+    let t35 = t17 * v_d[18];
+    let t36 = 50.0
+        * (math::sub_mul(t31 * t32, t17, t33) + math::sub_mul(t18 * t29, t34, t35));
+    let t37 = math::mul_add(50.0, t25, t30) + t36;
+    let t38 = t37 - v_d[1];
+    let t39 = 50.0 * t34;
+    let t40 = 50.0 * math::mul_add(t31, t17, t34 * t18);
+    let t41 = math::mul_add(50.0, t13, t39) + t40;
+    let t42 = t41 - phi_d[1];
+    let t43 = 50.0 * t14;
+    let t44 = 50.0 * t31;
+    let t45 = 50.0 * math::sub_mul(t31 * t18, t34, t17);
+    let t46 = 25.0 + t43 + t44 + t45 - phi_d[0];
+    let t47 = 50.0 * t33;
+    let t48 = 50.0
+        * (math::mul_add(t18, t33, t31 * t35) + math::mul_add(t17, t29, t34 * t32));
+    let t49 = math::mul_add(50.0, t27, t47) + t48;
+    let t50 = v_d[0] + t49;
+    let t51 = math::sub_mul(t6 * t38, t42, t19) - math::sub_mul(t46 * t20, t5, t50);
+    let t52 = math::mul_add(t42, t20, t5 * t38) - math::mul_add(t46, t19, t6 * t50);
+    let t53 = math::mul_add(t8, t9, t7 * t10);
+    let t54 = 50.0 * t53;
+    let t55 = math::sub_mul(t8 * t10, t7, t9);
+    let t56 = 50.0 * math::mul_add(t55, t11, t53 * t12);
+    let t57 = math::mul_add(t7, 50.0, t54) + t56;
+    let t58 = t57 - phi_d[1];
+    let t59 = t8 * v_d[13];
+    let t60 = t10 * v_d[14];
+    let t61 = t7 * v_d[13];
+    let t62 = t9 * v_d[14];
+    let t63 = math::sub_mul(t8 * t60, t9, t61) + math::sub_mul(t10 * t59, t7, t62);
     let t64 = 50.0 * t63;
-    let t65 = (-1.5707963267948966) + phi_d[15];
-    let (t66, t67) = math::sin_cos(t65);
-    let t68 = math::mul_add(t58, t61, t57 * t62);
-    let t69 = 50.0 * math::sub_mul(t63 * t67, t68, t66);
-    let t70 = t1 * (-25.0);
-    let t71 = (-25.0) + t59 + t64 + t69 - (phi_d[0] + t70);
-    let t72 = t0 * t70;
-    let t73 = t55 + t72;
-    let t74 = 50.0 * t68;
-    let t75 = 50.0 * math::mul_add(t63, t66, t68 * t67);
-    let t76 = math::mul_add(t57, 50.0, t74) + t75;
-    let t77 = t76 - (phi_d[1] + t54);
-    let t78 = (-25.0) * t3;
-    let t79 = math::sub_mul(t1 * t78, t54, t2);
-    let t80 = t57 * v_d[13];
-    let t81 = t61 * v_d[14];
-    let t82 = t58 * v_d[13];
-    let t83 = t62 * v_d[14];
-    let t84 = math::mul_add(t62, t80, t58 * t81) + math::mul_add(t61, t82, t57 * t83);
-    let t85 = 50.0 * t84;
-    let t86 = t66 * v_d[15];
-    let t87 = math::sub_mul(t58 * t83, t61, t80) + math::sub_mul(t62 * t82, t57, t81);
-    let t88 = t67 * v_d[15];
-    let t89 = 50.0
-        * (math::mul_add(t67, t84, t63 * t86) + math::mul_add(t66, t87, t68 * t88));
-    let t90 = math::mul_add(50.0, t80, t85) + t89;
-    let t91 = (-25.0) * t2;
-    let t92 = t90 + (v_d[0] - t91);
-    let t93 = t79 - math::sub_mul(t71 * t3, t0, t92);
-    let t94 = math::sub_mul(t70 * t3, t0, t91);
-    let t95 = t79 + t94;
-    let t96 = 50.0 * t87;
-    let t97 = 50.0
-        * (math::sub_mul(t63 * t88, t66, t84) + math::sub_mul(t67 * t87, t68, t86));
-    let t98 = math::mul_add(50.0, t82, t96) + t97;
-    let t99 = t98 - (v_d[1] + t78);
-    let t100 = math::sub_mul(t1 * t99, t77, t2) - t94;
-    let t101 = t1 * t70;
-    let t102 = t0 * t54;
-    let t103 = t101 - t102;
-    let t104 = math::mul_add(t54, t3, t0 * t78);
-    let t105 = t104 - math::mul_add(t71, t2, t1 * t92);
-    let t106 = math::mul_add(t70, t2, t1 * t91);
-    let t107 = t104 + t106;
-    let t108 = math::mul_add(t77, t3, t0 * t99) - t106;
-    let t109 = t1 * t23;
-    let t110 = t0 * t8;
-    let t111 = t109 - t110;
-    let t112 = math::mul_add(t8, t3, t0 * t31);
-    let t113 = t112 - math::mul_add(t24, t2, t1 * t45);
-    let t114 = math::mul_add(t23, t2, t1 * t44);
-    let t115 = t112 + t114;
-    let t116 = math::mul_add(t30, t3, t0 * t52) - t114;
-    let t117 = math::mul_add(
-        math::sub_mul(t9, t0, t24) + t26 + (math::mul_sub(t1, t30, t25) - t26),
-        v_d[6],
-        phi_d[6] * (t46 + t48 + (t53 - t48)),
-    )
-        + (math::mul_add(
-            math::sub_mul(t55, t0, t71) + t73 + (math::mul_sub(t1, t77, t72) - t73),
-            v_d[4],
-            phi_d[4] * (t93 + t95 + (t100 - t95)),
-        )
-            - math::sub_mul(
-                (t103 - math::mul_add(t1, t71, t102)
-                    - (math::mul_add(t0, t77, t101) + t103)) * v_d[3],
-                phi_d[3],
-                t105 + t107 + (t108 - t107),
-            )
-            - math::sub_mul(
-                (t111 - math::mul_add(t1, t24, t110)
-                    - (math::mul_add(t0, t30, t109) + t111)) * v_d[5],
-                phi_d[5],
-                t113 + t115 + (t116 - t115),
-            ));
-    djd[46] = t117;
-    let t118 = t93 + t100;
-    let t119 = -t118;
-    djd[68] = t119;
-    let t120 = t105 + t108;
-    djd[90] = t120;
-    let t121 = t46 + t53;
-    let t122 = -t121;
-    djd[112] = t122;
-    let t123 = t113 + t116;
-    djd[134] = t123;
-    let t124 = t69 + (t59 + t64);
-    let t125 = math::sub_mul(t124 * t3, t0, t90) - math::sub_mul(t1 * t98, t76, t2);
-    let t126 = math::mul_add(t76, t3, t0 * t98) - math::mul_add(t124, t2, t1 * t90);
-    let t127 = math::mul_add(phi_d[4], t125, math::sub_mul(t0 * t124, t1, t76) * v_d[4])
-        - math::mul_add(phi_d[3], t126, math::mul_add(t0, t76, t1 * t124) * v_d[3]);
-    djd[288] = t127;
-    let t128 = t64 + t69;
-    let t129 = t85 + t89;
-    let t130 = t96 + t97;
-    let t131 = t74 + t75;
-    let t132 = math::sub_mul(t128 * t3, t0, t129) - math::sub_mul(t1 * t130, t131, t2);
-    let t133 = math::mul_add(t131, t3, t0 * t130) - math::mul_add(t128, t2, t1 * t129);
-    let t134 = math::mul_add(phi_d[4], t132, math::sub_mul(t0 * t128, t1, t131) * v_d[4])
-        - math::mul_add(phi_d[3], t133, math::mul_add(t0, t131, t1 * t128) * v_d[3]);
-    djd[310] = t134;
-    let t135 = math::sub_mul(t69 * t3, t0, t89) - math::sub_mul(t1 * t97, t75, t2);
-    let t136 = math::mul_add(t75, t3, t0 * t97) - math::mul_add(t69, t2, t1 * t89);
-    let t137 = math::mul_add(phi_d[4], t135, math::sub_mul(t0 * t69, t1, t75) * v_d[4])
-        - math::mul_add(phi_d[3], t136, math::mul_add(t0, t75, t1 * t69) * v_d[3]);
-    djd[332] = t137;
-    let t138 = t22 + (t12 + t17);
-    let t139 = math::sub_mul(t138 * t3, t0, t43) - math::sub_mul(t1 * t51, t29, t2);
-    let t140 = math::mul_add(t29, t3, t0 * t51) - math::mul_add(t138, t2, t1 * t43);
-    let t141 = math::mul_add(phi_d[6], t139, math::sub_mul(t0 * t138, t1, t29) * v_d[6])
-        - math::mul_add(phi_d[5], t140, math::mul_add(t0, t29, t1 * t138) * v_d[5]);
-    djd[354] = t141;
-    let t142 = t17 + t22;
-    let t143 = t38 + t42;
-    let t144 = t49 + t50;
-    let t145 = t27 + t28;
-    let t146 = math::sub_mul(t142 * t3, t0, t143) - math::sub_mul(t1 * t144, t145, t2);
-    let t147 = math::mul_add(t145, t3, t0 * t144) - math::mul_add(t142, t2, t1 * t143);
-    let t148 = math::mul_add(phi_d[6], t146, math::sub_mul(t0 * t142, t1, t145) * v_d[6])
-        - math::mul_add(phi_d[5], t147, math::mul_add(t0, t145, t1 * t142) * v_d[5]);
-    djd[376] = t148;
-    let t149 = math::sub_mul(t22 * t3, t0, t42) - math::sub_mul(t1 * t50, t28, t2);
-    let t150 = math::mul_add(t28, t3, t0 * t50) - math::mul_add(t22, t2, t1 * t42);
-    let t151 = math::mul_add(phi_d[6], t149, math::sub_mul(t0 * t22, t1, t28) * v_d[6])
-        - math::mul_add(phi_d[5], t150, math::mul_add(t0, t28, t1 * t22) * v_d[5]);
-    djd[398] = t151;
-    djd[47] = t127;
-    let t152 = -t125;
-    djd[69] = t152;
-    let t153 = -t126;
-    djd[91] = t153;
+    let t65 = t12 * v_d[15];
+    let t66 = math::mul_add(t10, t61, t8 * t62) + math::mul_add(t9, t59, t7 * t60);
+    let t67 = t11 * v_d[15];
+    let t68 = 50.0
+        * (math::sub_mul(t55 * t65, t11, t66) + math::sub_mul(t12 * t63, t53, t67));
+    let t69 = math::mul_add(50.0, t59, t64) + t68;
+    let t70 = t69 - v_d[1];
+    let t71 = t8 * 50.0;
+    let t72 = 50.0 * t55;
+    let t73 = 50.0 * math::sub_mul(t55 * t12, t53, t11);
+    let t74 = (-25.0) + t71 + t72 + t73 - phi_d[0];
+    let t75 = 50.0 * t66;
+    let t76 = 50.0
+        * (math::mul_add(t12, t66, t55 * t67) + math::mul_add(t11, t63, t53 * t65));
+    let t77 = math::mul_add(50.0, t61, t75) + t76;
+    let t78 = v_d[0] + t77;
+    let t79 = math::mul_add(t58, t20, t5 * t70) - math::mul_add(t74, t19, t6 * t78);
+    let t80 = math::sub_mul(t6 * t70, t58, t19) - math::sub_mul(t74 * t20, t5, t78);
+    let t81 = math::mul_add(phi_d[6], t51, math::sub_mul(t6 * t42, t5, t46) * v_d[6])
+        + (math::mul_add(phi_d[5], t52, math::mul_add(t6, t46, t5 * t42) * v_d[5])
+            + (math::mul_add(phi_d[3], t79, math::mul_add(t6, t74, t5 * t58) * v_d[3])
+                + math::mul_add(
+                    phi_d[4],
+                    t80,
+                    math::sub_mul(t6 * t58, t5, t74) * v_d[4],
+                )));
+    djd[46] = t81;
+    let t82 = -t80;
+    djd[68] = t82;
+    djd[90] = t79;
+    let t83 = -t51;
+    djd[112] = t83;
+    djd[134] = t52;
+    let t84 = t73 + (t71 + t72);
+    let t85 = math::sub_mul(t84 * t20, t5, t77) - math::sub_mul(t6 * t69, t57, t19);
+    let t86 = math::mul_add(t57, t20, t5 * t69) - math::mul_add(t84, t19, t6 * t77);
+    let t87 = math::mul_add(phi_d[4], t85, math::sub_mul(t5 * t84, t6, t57) * v_d[4])
+        - math::mul_add(phi_d[3], t86, math::mul_add(t5, t57, t6 * t84) * v_d[3]);
+    djd[288] = t87;
+    let t88 = t72 + t73;
+    let t89 = t75 + t76;
+    let t90 = t64 + t68;
+    let t91 = t54 + t56;
+    let t92 = math::sub_mul(t88 * t20, t5, t89) - math::sub_mul(t6 * t90, t91, t19);
+    let t93 = math::mul_add(t91, t20, t5 * t90) - math::mul_add(t88, t19, t6 * t89);
+    let t94 = math::mul_add(phi_d[4], t92, math::sub_mul(t5 * t88, t6, t91) * v_d[4])
+        - math::mul_add(phi_d[3], t93, math::mul_add(t5, t91, t6 * t88) * v_d[3]);
+    djd[310] = t94;
+    let t95 = math::sub_mul(t73 * t20, t5, t76) - math::sub_mul(t6 * t68, t56, t19);
+    let t96 = math::mul_add(t56, t20, t5 * t68) - math::mul_add(t73, t19, t6 * t76);
+    let t97 = math::mul_add(phi_d[4], t95, math::sub_mul(t5 * t73, t6, t56) * v_d[4])
+        - math::mul_add(phi_d[3], t96, math::mul_add(t5, t56, t6 * t73) * v_d[3]);
+    djd[332] = t97;
+    let t98 = t45 + (t43 + t44);
+    let t99 = math::sub_mul(t98 * t20, t5, t49) - math::sub_mul(t6 * t37, t41, t19);
+    let t100 = math::mul_add(t41, t20, t5 * t37) - math::mul_add(t98, t19, t6 * t49);
+    let t101 = math::mul_add(phi_d[6], t99, math::sub_mul(t5 * t98, t6, t41) * v_d[6])
+        - math::mul_add(phi_d[5], t100, math::mul_add(t5, t41, t6 * t98) * v_d[5]);
+    djd[354] = t101;
+    let t102 = t44 + t45;
+    let t103 = t47 + t48;
+    let t104 = t30 + t36;
+    let t105 = t39 + t40;
+    let t106 = math::sub_mul(t102 * t20, t5, t103) - math::sub_mul(t6 * t104, t105, t19);
+    let t107 = math::mul_add(t105, t20, t5 * t104) - math::mul_add(t102, t19, t6 * t103);
+    let t108 = math::mul_add(phi_d[6], t106, math::sub_mul(t5 * t102, t6, t105) * v_d[6])
+        - math::mul_add(phi_d[5], t107, math::mul_add(t5, t105, t6 * t102) * v_d[5]);
+    djd[376] = t108;
+    let t109 = math::sub_mul(t45 * t20, t5, t48) - math::sub_mul(t6 * t36, t40, t19);
+    let t110 = math::mul_add(t40, t20, t5 * t36) - math::mul_add(t45, t19, t6 * t48);
+    let t111 = math::mul_add(phi_d[6], t109, math::sub_mul(t5 * t45, t6, t40) * v_d[6])
+        - math::mul_add(phi_d[5], t110, math::mul_add(t5, t40, t6 * t45) * v_d[5]);
+    djd[398] = t111;
+    djd[47] = t87;
+    let t112 = -t85;
+    djd[69] = t112;
+    let t113 = -t86;
+    djd[91] = t113;
     djd[157] = 0.0;
-    let t154 = -t127;
-    djd[289] = t154;
-    let t155 = -t134;
-    djd[311] = t155;
-    let t156 = -t137;
-    djd[333] = t156;
-    djd[48] = t134;
-    let t157 = -t132;
-    djd[70] = t157;
-    let t158 = -t133;
-    djd[92] = t158;
+    let t114 = -t87;
+    djd[289] = t114;
+    let t115 = -t94;
+    djd[311] = t115;
+    let t116 = -t97;
+    djd[333] = t116;
+    djd[48] = t94;
+    let t117 = -t92;
+    djd[70] = t117;
+    let t118 = -t93;
+    djd[92] = t118;
     djd[180] = 0.0;
-    djd[290] = t155;
-    djd[312] = t155;
-    djd[334] = t156;
-    djd[49] = t137;
-    let t159 = -t135;
-    djd[71] = t159;
-    let t160 = -t136;
-    djd[93] = t160;
+    djd[290] = t115;
+    djd[312] = t115;
+    djd[334] = t116;
+    djd[49] = t97;
+    let t119 = -t95;
+    djd[71] = t119;
+    let t120 = -t96;
+    djd[93] = t120;
     djd[203] = 0.0;
-    djd[291] = t156;
-    djd[313] = t156;
-    djd[335] = t156;
-    djd[50] = t141;
-    let t161 = -t139;
-    djd[116] = t161;
-    let t162 = -t140;
-    djd[138] = t162;
+    djd[291] = t116;
+    djd[313] = t116;
+    djd[335] = t116;
+    djd[50] = t101;
+    let t121 = -t99;
+    djd[116] = t121;
+    let t122 = -t100;
+    djd[138] = t122;
     djd[226] = 0.0;
-    let t163 = -t141;
-    djd[358] = t163;
-    let t164 = -t148;
-    djd[380] = t164;
-    let t165 = -t151;
-    djd[402] = t165;
-    djd[51] = t148;
-    let t166 = -t146;
-    djd[117] = t166;
-    let t167 = -t147;
-    djd[139] = t167;
+    let t123 = -t101;
+    djd[358] = t123;
+    let t124 = -t108;
+    djd[380] = t124;
+    let t125 = -t111;
+    djd[402] = t125;
+    djd[51] = t108;
+    let t126 = -t106;
+    djd[117] = t126;
+    let t127 = -t107;
+    djd[139] = t127;
     djd[249] = 0.0;
-    djd[359] = t164;
-    djd[381] = t164;
-    djd[403] = t165;
-    djd[52] = t151;
-    let t168 = -t149;
-    djd[118] = t168;
-    let t169 = -t150;
-    djd[140] = t169;
+    djd[359] = t124;
+    djd[381] = t124;
+    djd[403] = t125;
+    djd[52] = t111;
+    let t128 = -t109;
+    djd[118] = t128;
+    let t129 = -t110;
+    djd[140] = t129;
     djd[272] = 0.0;
-    djd[360] = t165;
-    djd[382] = t165;
-    djd[404] = t165;
-    let t170 = -(10.0 * t2);
-    djd[9] = t170;
-    let t171 = 10.0 * t3;
-    djd[31] = t171;
-    let t172 = -(10.0 * t118);
-    djd[53] = t172;
+    djd[360] = t125;
+    djd[382] = t125;
+    djd[404] = t125;
+    let t130 = -(10.0 * t19);
+    djd[9] = t130;
+    let t131 = 10.0 * t20;
+    djd[31] = t131;
+    let t132 = -(10.0 * t80);
+    djd[53] = t132;
     djd[75] = 0.0;
-    let t173 = -(10.0 * t125);
-    djd[295] = t173;
-    let t174 = -(10.0 * t132);
-    djd[317] = t174;
-    let t175 = -(10.0 * t135);
-    djd[339] = t175;
-    let t176 = -t171;
-    djd[10] = t176;
-    djd[32] = t170;
-    let t177 = 10.0 * t120;
-    djd[54] = t177;
+    let t133 = -(10.0 * t85);
+    djd[295] = t133;
+    let t134 = -(10.0 * t92);
+    djd[317] = t134;
+    let t135 = -(10.0 * t95);
+    djd[339] = t135;
+    let t136 = -t131;
+    djd[10] = t136;
+    djd[32] = t130;
+    let t137 = 10.0 * t79;
+    djd[54] = t137;
     djd[98] = 0.0;
-    let t178 = -(10.0 * t126);
-    djd[296] = t178;
-    let t179 = -(10.0 * t133);
-    djd[318] = t179;
-    let t180 = -(10.0 * t136);
-    djd[340] = t180;
-    djd[11] = t170;
-    djd[33] = t171;
-    let t181 = -(10.0 * t121);
-    djd[55] = t181;
+    let t138 = -(10.0 * t86);
+    djd[296] = t138;
+    let t139 = -(10.0 * t93);
+    djd[318] = t139;
+    let t140 = -(10.0 * t96);
+    djd[340] = t140;
+    djd[11] = t130;
+    djd[33] = t131;
+    let t141 = -(10.0 * t51);
+    djd[55] = t141;
     djd[121] = 0.0;
-    let t182 = -(10.0 * t139);
-    djd[363] = t182;
-    let t183 = -(10.0 * t146);
-    djd[385] = t183;
-    let t184 = -(10.0 * t149);
-    djd[407] = t184;
-    djd[12] = t176;
-    djd[34] = t170;
-    let t185 = 10.0 * t123;
-    djd[56] = t185;
+    let t142 = -(10.0 * t99);
+    djd[363] = t142;
+    let t143 = -(10.0 * t106);
+    djd[385] = t143;
+    let t144 = -(10.0 * t109);
+    djd[407] = t144;
+    djd[12] = t136;
+    djd[34] = t130;
+    let t145 = 10.0 * t52;
+    djd[56] = t145;
     djd[144] = 0.0;
-    let t186 = -(10.0 * t140);
-    djd[364] = t186;
-    let t187 = -(10.0 * t147);
-    djd[386] = t187;
-    let t188 = -(10.0 * t150);
-    djd[408] = t188;
+    let t146 = -(10.0 * t100);
+    djd[364] = t146;
+    let t147 = -(10.0 * t107);
+    djd[386] = t147;
+    let t148 = -(10.0 * t110);
+    djd[408] = t148;
     djd[167] = 0.0;
     djd[299] = v_i[3];
     djd[190] = 0.0;
@@ -1145,26 +1041,26 @@ pub fn kernel_directional(
     dji[0] = 0.0;
     dji[23] = 0.0;
     dji[46] = 0.0;
-    let t189 = -(v_i[9] - v_d[13]);
-    dji[79] = t189;
-    let t190 = -v_i[3];
-    dji[211] = t190;
-    let t191 = -(v_i[10] - v_d[14]);
-    dji[102] = t191;
-    let t192 = -v_i[4];
-    dji[234] = t192;
-    let t193 = -(v_i[11] - v_d[15]);
-    dji[125] = t193;
-    let t194 = -v_i[5];
-    dji[257] = t194;
-    let t195 = v_d[16] + v_i[9];
-    dji[148] = t195;
+    let t149 = -(v_i[9] - v_d[13]);
+    dji[79] = t149;
+    let t150 = -v_i[3];
+    dji[211] = t150;
+    let t151 = -(v_i[10] - v_d[14]);
+    dji[102] = t151;
+    let t152 = -v_i[4];
+    dji[234] = t152;
+    let t153 = -(v_i[11] - v_d[15]);
+    dji[125] = t153;
+    let t154 = -v_i[5];
+    dji[257] = t154;
+    let t155 = v_d[16] + v_i[9];
+    dji[148] = t155;
     dji[214] = v_i[6];
-    let t196 = v_d[17] + v_i[10];
-    dji[171] = t196;
+    let t156 = v_d[17] + v_i[10];
+    dji[171] = t156;
     dji[237] = v_i[7];
-    let t197 = v_d[18] + v_i[11];
-    dji[194] = t197;
+    let t157 = v_d[18] + v_i[11];
+    dji[194] = t157;
     dji[260] = v_i[8];
 }
 /// Number of structural non-zeros of Φ_d* = ∂E/∂φ_d (eqs. 29, 32).
@@ -1185,7 +1081,7 @@ pub const PHI_D_STAR_COLS: [u16; PHI_D_STAR_NNZ] = [
     2, 4, 13, 14, 15, 0, 1, 2, 5, 16, 17, 18, 0, 1, 2, 6, 16, 17, 18, 7, 13, 8, 14, 9,
     15, 10, 16, 11, 17, 12, 18, 7, 10, 19, 8, 11, 20, 9, 12, 21,
 ];
-/// Φ_d* = ∂E/∂φ_d (eqs. 29, 32): the structural non-zeros, row-major, at `(PHI_D_STAR_ROWS[k], PHI_D_STAR_COLS[k])`. 259 operations (94 add, 114 mul, 37 neg, 14 sin/cos).
+/// Φ_d* = ∂E/∂φ_d (eqs. 29, 32): the structural non-zeros, row-major, at `(PHI_D_STAR_ROWS[k], PHI_D_STAR_COLS[k])`. 219 operations (66 add, 102 mul, 37 neg, 14 sin/cos).
 pub fn phi_d_star(
     phi: &[f64; N_PHI],
     _chart: &[f64; N_CHART],
@@ -1215,222 +1111,190 @@ pub fn phi_d_star(
     out[9] = t1;
     out[10] = t2;
     out[11] = t4;
-    let t5 = t0 * 25.0;
-    let t6 = t1 * t5;
-    let (t7, t8) = math::sin_cos(phi[16]);
-    let t9 = 50.0 * t8;
-    let t10 = 1.5707963267948966 + phi[17];
-    let (t11, t12) = math::sin_cos(t10);
-    let t13 = math::sub_mul(t8 * t12, t7, t11);
-    let t14 = 50.0 * t13;
-    let t15 = 1.5707963267948966 + phi[18];
-    let (t16, t17) = math::sin_cos(t15);
-    let t18 = math::mul_add(t8, t11, t7 * t12);
-    let t19 = 50.0 * math::sub_mul(t13 * t17, t18, t16);
-    let t20 = t1 * 25.0;
-    let t21 = 25.0 + t9 + t14 + t19 - (phi[0] + t20);
-    let t22 = math::sub_mul(t6, t0, t21);
-    let t23 = t0 * t20;
-    let t24 = t6 + t23;
-    let t25 = 50.0 * t18;
-    let t26 = 50.0 * math::mul_add(t13, t16, t18 * t17);
-    let t27 = math::mul_add(50.0, t7, t25) + t26;
-    let t28 = t27 - (phi[1] + t5);
-    let t29 = math::mul_sub(t1, t28, t23);
-    let t30 = t0 * (-25.0);
-    let t31 = t1 * t30;
-    let t32 = 3.141592653589793 + phi[13];
-    let (t33, t34) = math::sin_cos(t32);
-    let t35 = t34 * 50.0;
-    let t36 = (-1.5707963267948966) + phi[14];
-    let (t37, t38) = math::sin_cos(t36);
-    let t39 = math::sub_mul(t34 * t38, t33, t37);
-    let t40 = 50.0 * t39;
-    let t41 = (-1.5707963267948966) + phi[15];
-    let (t42, t43) = math::sin_cos(t41);
-    let t44 = math::mul_add(t34, t37, t33 * t38);
-    let t45 = 50.0 * math::sub_mul(t39 * t43, t44, t42);
-    let t46 = t1 * (-25.0);
-    let t47 = (-25.0) + t35 + t40 + t45 - (phi[0] + t46);
-    let t48 = math::sub_mul(t31, t0, t47);
-    let t49 = t0 * t46;
-    let t50 = t31 + t49;
-    let t51 = 50.0 * t44;
-    let t52 = 50.0 * math::mul_add(t39, t42, t44 * t43);
-    let t53 = math::mul_add(t33, 50.0, t51) + t52;
-    let t54 = t53 - (phi[1] + t30);
-    let t55 = math::mul_sub(t1, t54, t49);
-    let t56 = t1 * t46;
-    let t57 = t0 * t30;
-    let t58 = t56 - t57;
-    let t59 = math::mul_add(t1, t47, t57);
-    let t60 = math::mul_add(t0, t54, t56);
-    let t61 = t1 * t20;
-    let t62 = t0 * t5;
-    let t63 = t61 - t62;
-    let t64 = math::mul_add(t1, t21, t62);
-    let t65 = math::mul_add(t0, t28, t61);
-    let t66 = math::mul_add(
+    let (t5, t6) = math::sin_cos(phi[16]);
+    let t7 = 1.5707963267948966 + phi[17];
+    let (t8, t9) = math::sin_cos(t7);
+    let t10 = math::mul_add(t6, t8, t5 * t9);
+    let t11 = 50.0 * t10;
+    let t12 = math::sub_mul(t6 * t9, t5, t8);
+    let t13 = 1.5707963267948966 + phi[18];
+    let (t14, t15) = math::sin_cos(t13);
+    let t16 = 50.0 * math::mul_add(t12, t14, t10 * t15);
+    let t17 = math::mul_add(50.0, t5, t11) + t16;
+    let t18 = t17 - phi[1];
+    let t19 = 50.0 * t6;
+    let t20 = 50.0 * t12;
+    let t21 = 50.0 * math::sub_mul(t12 * t15, t10, t14);
+    let t22 = 25.0 + t19 + t20 + t21 - phi[0];
+    let t23 = math::sub_mul(t1 * t18, t0, t22);
+    let t24 = math::mul_add(t1, t22, t0 * t18);
+    let t25 = 3.141592653589793 + phi[13];
+    let (t26, t27) = math::sin_cos(t25);
+    let t28 = t27 * 50.0;
+    let t29 = (-1.5707963267948966) + phi[14];
+    let (t30, t31) = math::sin_cos(t29);
+    let t32 = math::sub_mul(t27 * t31, t26, t30);
+    let t33 = 50.0 * t32;
+    let t34 = (-1.5707963267948966) + phi[15];
+    let (t35, t36) = math::sin_cos(t34);
+    let t37 = math::mul_add(t27, t30, t26 * t31);
+    let t38 = 50.0 * math::sub_mul(t32 * t36, t37, t35);
+    let t39 = (-25.0) + t28 + t33 + t38 - phi[0];
+    let t40 = 50.0 * t37;
+    let t41 = 50.0 * math::mul_add(t32, t35, t37 * t36);
+    let t42 = math::mul_add(t26, 50.0, t40) + t41;
+    let t43 = t42 - phi[1];
+    let t44 = math::mul_add(t1, t39, t0 * t43);
+    let t45 = math::sub_mul(t1 * t43, t0, t39);
+    let t46 = math::mul_add(
+        t23,
         phi[6],
-        t22 + t24 + (t29 - t24),
-        math::sub_mul(
-            math::sub_mul(
-                phi[4] * (t48 + t50 + (t55 - t50)),
-                phi[3],
-                t58 - t59 - (t60 + t58),
-            ),
-            phi[5],
-            t63 - t64 - (t65 + t63),
-        ),
+        math::mul_add(t24, phi[5], math::mul_add(t44, phi[3], t45 * phi[4])),
     );
-    out[12] = t66;
-    let t67 = t48 + t55;
-    let t68 = -t67;
-    out[13] = t68;
-    let t69 = t59 + t60;
-    out[14] = t69;
-    let t70 = t22 + t29;
-    let t71 = -t70;
-    out[15] = t71;
-    let t72 = t64 + t65;
-    out[16] = t72;
-    let t73 = t45 + (t35 + t40);
-    let t74 = math::sub_mul(t0 * t73, t1, t53);
-    let t75 = math::mul_add(t0, t53, t1 * t73);
-    let t76 = math::sub_mul(t74 * phi[4], t75, phi[3]);
-    out[17] = t76;
-    let t77 = t40 + t45;
-    let t78 = t51 + t52;
-    let t79 = math::sub_mul(t0 * t77, t1, t78);
-    let t80 = math::mul_add(t0, t78, t1 * t77);
-    let t81 = math::sub_mul(t79 * phi[4], t80, phi[3]);
-    out[18] = t81;
-    let t82 = math::sub_mul(t0 * t45, t1, t52);
-    let t83 = math::mul_add(t0, t52, t1 * t45);
-    let t84 = math::sub_mul(t82 * phi[4], t83, phi[3]);
-    out[19] = t84;
-    let t85 = t19 + (t9 + t14);
-    let t86 = math::sub_mul(t0 * t85, t1, t27);
-    let t87 = math::mul_add(t0, t27, t1 * t85);
-    let t88 = math::sub_mul(t86 * phi[6], t87, phi[5]);
-    out[20] = t88;
-    let t89 = t14 + t19;
-    let t90 = t25 + t26;
-    let t91 = math::sub_mul(t0 * t89, t1, t90);
-    let t92 = math::mul_add(t0, t90, t1 * t89);
-    let t93 = math::sub_mul(t91 * phi[6], t92, phi[5]);
-    out[21] = t93;
-    let t94 = math::sub_mul(t0 * t19, t1, t26);
-    let t95 = math::mul_add(t0, t26, t1 * t19);
-    let t96 = math::sub_mul(t94 * phi[6], t95, phi[5]);
-    out[22] = t96;
-    out[23] = t76;
-    let t97 = -t74;
-    out[24] = t97;
-    let t98 = -t75;
-    out[25] = t98;
+    out[12] = t46;
+    let t47 = -t45;
+    out[13] = t47;
+    out[14] = t44;
+    let t48 = -t23;
+    out[15] = t48;
+    out[16] = t24;
+    let t49 = t38 + (t28 + t33);
+    let t50 = math::sub_mul(t0 * t49, t1, t42);
+    let t51 = math::mul_add(t0, t42, t1 * t49);
+    let t52 = math::sub_mul(t50 * phi[4], t51, phi[3]);
+    out[17] = t52;
+    let t53 = t33 + t38;
+    let t54 = t40 + t41;
+    let t55 = math::sub_mul(t0 * t53, t1, t54);
+    let t56 = math::mul_add(t0, t54, t1 * t53);
+    let t57 = math::sub_mul(t55 * phi[4], t56, phi[3]);
+    out[18] = t57;
+    let t58 = math::sub_mul(t0 * t38, t1, t41);
+    let t59 = math::mul_add(t0, t41, t1 * t38);
+    let t60 = math::sub_mul(t58 * phi[4], t59, phi[3]);
+    out[19] = t60;
+    let t61 = t21 + (t19 + t20);
+    let t62 = math::sub_mul(t0 * t61, t1, t17);
+    let t63 = math::mul_add(t0, t17, t1 * t61);
+    let t64 = math::sub_mul(t62 * phi[6], t63, phi[5]);
+    out[20] = t64;
+    let t65 = t20 + t21;
+    let t66 = t11 + t16;
+    let t67 = math::sub_mul(t0 * t65, t1, t66);
+    let t68 = math::mul_add(t0, t66, t1 * t65);
+    let t69 = math::sub_mul(t67 * phi[6], t68, phi[5]);
+    out[21] = t69;
+    let t70 = math::sub_mul(t0 * t21, t1, t16);
+    let t71 = math::mul_add(t0, t16, t1 * t21);
+    let t72 = math::sub_mul(t70 * phi[6], t71, phi[5]);
+    out[22] = t72;
+    out[23] = t52;
+    let t73 = -t50;
+    out[24] = t73;
+    let t74 = -t51;
+    out[25] = t74;
     out[26] = 1.0;
-    let t99 = -t76;
-    out[27] = t99;
-    let t100 = -t81;
-    out[28] = t100;
-    let t101 = -t84;
-    out[29] = t101;
-    out[30] = t81;
-    let t102 = -t79;
-    out[31] = t102;
-    let t103 = -t80;
-    out[32] = t103;
+    let t75 = -t52;
+    out[27] = t75;
+    let t76 = -t57;
+    out[28] = t76;
+    let t77 = -t60;
+    out[29] = t77;
+    out[30] = t57;
+    let t78 = -t55;
+    out[31] = t78;
+    let t79 = -t56;
+    out[32] = t79;
     out[33] = 1.0;
-    out[34] = t100;
-    out[35] = t100;
-    out[36] = t101;
-    out[37] = t84;
-    let t104 = -t82;
-    out[38] = t104;
-    let t105 = -t83;
-    out[39] = t105;
+    out[34] = t76;
+    out[35] = t76;
+    out[36] = t77;
+    out[37] = t60;
+    let t80 = -t58;
+    out[38] = t80;
+    let t81 = -t59;
+    out[39] = t81;
     out[40] = 1.0;
-    out[41] = t101;
-    out[42] = t101;
-    out[43] = t101;
-    out[44] = t88;
-    let t106 = -t86;
-    out[45] = t106;
-    let t107 = -t87;
-    out[46] = t107;
+    out[41] = t77;
+    out[42] = t77;
+    out[43] = t77;
+    out[44] = t64;
+    let t82 = -t62;
+    out[45] = t82;
+    let t83 = -t63;
+    out[46] = t83;
     out[47] = 1.0;
-    let t108 = -t88;
-    out[48] = t108;
-    let t109 = -t93;
-    out[49] = t109;
-    let t110 = -t96;
-    out[50] = t110;
-    out[51] = t93;
-    let t111 = -t91;
-    out[52] = t111;
-    let t112 = -t92;
-    out[53] = t112;
+    let t84 = -t64;
+    out[48] = t84;
+    let t85 = -t69;
+    out[49] = t85;
+    let t86 = -t72;
+    out[50] = t86;
+    out[51] = t69;
+    let t87 = -t67;
+    out[52] = t87;
+    let t88 = -t68;
+    out[53] = t88;
     out[54] = 1.0;
-    out[55] = t109;
-    out[56] = t109;
-    out[57] = t110;
-    out[58] = t96;
-    let t113 = -t94;
-    out[59] = t113;
-    let t114 = -t95;
-    out[60] = t114;
+    out[55] = t85;
+    out[56] = t85;
+    out[57] = t86;
+    out[58] = t72;
+    let t89 = -t70;
+    out[59] = t89;
+    let t90 = -t71;
+    out[60] = t90;
     out[61] = 1.0;
-    out[62] = t110;
-    out[63] = t110;
-    out[64] = t110;
-    let t115 = t1 * 10.0;
-    out[65] = t115;
-    let t116 = t0 * 10.0;
-    out[66] = t116;
-    let t117 = -(t67 * 10.0);
-    out[67] = t117;
+    out[62] = t86;
+    out[63] = t86;
+    out[64] = t86;
+    let t91 = t1 * 10.0;
+    out[65] = t91;
+    let t92 = t0 * 10.0;
+    out[66] = t92;
+    let t93 = -(t45 * 10.0);
+    out[67] = t93;
     out[68] = 1.0;
-    let t118 = -(t74 * 10.0);
-    out[69] = t118;
-    let t119 = -(t79 * 10.0);
-    out[70] = t119;
-    let t120 = -(t82 * 10.0);
-    out[71] = t120;
-    let t121 = -t116;
-    out[72] = t121;
-    out[73] = t115;
-    let t122 = t69 * 10.0;
-    out[74] = t122;
+    let t94 = -(t50 * 10.0);
+    out[69] = t94;
+    let t95 = -(t55 * 10.0);
+    out[70] = t95;
+    let t96 = -(t58 * 10.0);
+    out[71] = t96;
+    let t97 = -t92;
+    out[72] = t97;
+    out[73] = t91;
+    let t98 = t44 * 10.0;
+    out[74] = t98;
     out[75] = 1.0;
-    let t123 = -(t75 * 10.0);
-    out[76] = t123;
-    let t124 = -(t80 * 10.0);
-    out[77] = t124;
-    let t125 = -(t83 * 10.0);
-    out[78] = t125;
-    out[79] = t115;
-    out[80] = t116;
-    let t126 = -(t70 * 10.0);
-    out[81] = t126;
+    let t99 = -(t51 * 10.0);
+    out[76] = t99;
+    let t100 = -(t56 * 10.0);
+    out[77] = t100;
+    let t101 = -(t59 * 10.0);
+    out[78] = t101;
+    out[79] = t91;
+    out[80] = t92;
+    let t102 = -(t23 * 10.0);
+    out[81] = t102;
     out[82] = 1.0;
-    let t127 = -(t86 * 10.0);
-    out[83] = t127;
-    let t128 = -(t91 * 10.0);
-    out[84] = t128;
-    let t129 = -(t94 * 10.0);
-    out[85] = t129;
-    out[86] = t121;
-    out[87] = t115;
-    let t130 = t72 * 10.0;
-    out[88] = t130;
+    let t103 = -(t62 * 10.0);
+    out[83] = t103;
+    let t104 = -(t67 * 10.0);
+    out[84] = t104;
+    let t105 = -(t70 * 10.0);
+    out[85] = t105;
+    out[86] = t97;
+    out[87] = t91;
+    let t106 = t24 * 10.0;
+    out[88] = t106;
     out[89] = 1.0;
-    let t131 = -(t87 * 10.0);
-    out[90] = t131;
-    let t132 = -(t92 * 10.0);
-    out[91] = t132;
-    let t133 = -(t95 * 10.0);
-    out[92] = t133;
+    let t107 = -(t63 * 10.0);
+    out[90] = t107;
+    let t108 = -(t68 * 10.0);
+    out[91] = t108;
+    let t109 = -(t71 * 10.0);
+    out[92] = t109;
     out[93] = 1.0;
     out[94] = phi[25];
     out[95] = 1.0;
@@ -1494,7 +1358,7 @@ pub fn phi_i_star(
     out[13] = t8;
     out[14] = phi[30];
 }
-/// ᵛG = −(∂p_oh/∂u)ᵀ, n_u × n_c (energy-consistent grasp matrix). 108 operations (43 add, 48 mul, 3 neg, 14 sin/cos).
+/// ᵛG = −(∂p_oh/∂u)ᵀ, n_u × n_c (energy-consistent grasp matrix). 84 operations (31 add, 36 mul, 3 neg, 14 sin/cos).
 pub fn block_grasp_matrix(
     phi: &[f64; N_PHI],
     _chart: &[f64; N_CHART],
@@ -1510,53 +1374,49 @@ pub fn block_grasp_matrix(
     out[1][1] = t1;
     out[1][2] = t0;
     out[1][3] = t1;
-    let t3 = t0 * (-25.0);
-    let t4 = 3.141592653589793 + phi[13];
-    let (t5, t6) = math::sin_cos(t4);
-    let t7 = (-1.5707963267948966) + phi[14];
-    let (t8, t9) = math::sin_cos(t7);
-    let t10 = math::sub_mul(t6 * t9, t5, t8);
+    let t3 = 3.141592653589793 + phi[13];
+    let (t4, t5) = math::sin_cos(t3);
+    let t6 = (-1.5707963267948966) + phi[14];
+    let (t7, t8) = math::sin_cos(t6);
+    let t9 = math::mul_add(t5, t7, t4 * t8);
+    let t10 = math::sub_mul(t5 * t8, t4, t7);
     let t11 = (-1.5707963267948966) + phi[15];
     let (t12, t13) = math::sin_cos(t11);
-    let t14 = math::mul_add(t6, t8, t5 * t9);
-    let t15 = t1 * (-25.0);
-    let t16 = math::add_mul(
-        math::add_mul(math::add_mul((-25.0), t6, 50.0), 50.0, t10),
+    let t14 = math::add_mul(
+        math::mul_add(t4, 50.0, 50.0 * t9),
         50.0,
-        math::sub_mul(t10 * t13, t14, t12),
-    ) - (phi[0] + t15);
-    let t17 = math::add_mul(
-        math::mul_add(t5, 50.0, 50.0 * t14),
+        math::mul_add(t10, t12, t9 * t13),
+    ) - phi[1];
+    let t15 = math::add_mul(
+        math::add_mul(math::add_mul((-25.0), t5, 50.0), 50.0, t10),
         50.0,
-        math::mul_add(t10, t12, t14 * t13),
-    ) - (phi[1] + t3);
-    let t18 = -(math::sub_mul(t1 * t3, t0, t16) + math::sub_mul(t1 * t17, t0, t15));
-    out[2][0] = t18;
-    let t19 = math::mul_add(t1, t16, t0 * t3) + math::mul_add(t0, t17, t1 * t15);
-    out[2][1] = t19;
-    let t20 = t0 * 25.0;
-    let (t21, t22) = math::sin_cos(phi[16]);
-    let t23 = 1.5707963267948966 + phi[17];
-    let (t24, t25) = math::sin_cos(t23);
-    let t26 = math::sub_mul(t22 * t25, t21, t24);
-    let t27 = 1.5707963267948966 + phi[18];
-    let (t28, t29) = math::sin_cos(t27);
-    let t30 = math::mul_add(t22, t24, t21 * t25);
-    let t31 = t1 * 25.0;
-    let t32 = math::add_mul(
-        math::add_mul(math::add_mul(25.0, 50.0, t22), 50.0, t26),
+        math::sub_mul(t10 * t13, t9, t12),
+    ) - phi[0];
+    let t16 = -math::sub_mul(t1 * t14, t0, t15);
+    out[2][0] = t16;
+    let t17 = math::mul_add(t1, t15, t0 * t14);
+    out[2][1] = t17;
+    let (t18, t19) = math::sin_cos(phi[16]);
+    let t20 = 1.5707963267948966 + phi[17];
+    let (t21, t22) = math::sin_cos(t20);
+    let t23 = math::mul_add(t19, t21, t18 * t22);
+    let t24 = math::sub_mul(t19 * t22, t18, t21);
+    let t25 = 1.5707963267948966 + phi[18];
+    let (t26, t27) = math::sin_cos(t25);
+    let t28 = math::add_mul(
+        math::mul_add(50.0, t18, 50.0 * t23),
         50.0,
-        math::sub_mul(t26 * t29, t30, t28),
-    ) - (phi[0] + t31);
-    let t33 = math::add_mul(
-        math::mul_add(50.0, t21, 50.0 * t30),
+        math::mul_add(t24, t26, t23 * t27),
+    ) - phi[1];
+    let t29 = math::add_mul(
+        math::add_mul(math::add_mul(25.0, 50.0, t19), 50.0, t24),
         50.0,
-        math::mul_add(t26, t28, t30 * t29),
-    ) - (phi[1] + t20);
-    let t34 = -(math::sub_mul(t1 * t20, t0, t32) + math::sub_mul(t1 * t33, t0, t31));
-    out[2][2] = t34;
-    let t35 = math::mul_add(t1, t32, t0 * t20) + math::mul_add(t0, t33, t1 * t31);
-    out[2][3] = t35;
+        math::sub_mul(t24 * t27, t23, t26),
+    ) - phi[0];
+    let t30 = -math::sub_mul(t1 * t28, t0, t29);
+    out[2][2] = t30;
+    let t31 = math::mul_add(t1, t29, t0 * t28);
+    out[2][3] = t31;
 }
 /// J = ∂p_oh/∂q, n_c × n_q (energy-consistent hand Jacobian). 103 operations (37 add, 52 mul, 0 neg, 14 sin/cos).
 pub fn block_hand_jacobian(
@@ -1633,7 +1493,7 @@ pub fn block_hand_jacobian(
     let t50 = math::mul_add(t0, t41, t1 * t37);
     out[3][5] = t50;
 }
-/// U_g = ∂(ᵛG f)/∂u, n_u × n_u (eq. 29). 139 operations (64 add, 60 mul, 1 neg, 14 sin/cos).
+/// U_g = ∂(ᵛG f)/∂u, n_u × n_u (eq. 29). 103 operations (40 add, 48 mul, 1 neg, 14 sin/cos).
 pub fn block_u_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 3]; 3]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;
@@ -1654,73 +1514,55 @@ pub fn block_u_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 3
     out[1][2] = t3;
     out[2][0] = t2;
     out[2][1] = t3;
-    let t4 = t0 * 25.0;
-    let t5 = t1 * t4;
-    let (t6, t7) = math::sin_cos(phi[16]);
-    let t8 = 1.5707963267948966 + phi[17];
-    let (t9, t10) = math::sin_cos(t8);
-    let t11 = math::sub_mul(t7 * t10, t6, t9);
-    let t12 = 1.5707963267948966 + phi[18];
-    let (t13, t14) = math::sin_cos(t12);
-    let t15 = math::mul_add(t7, t9, t6 * t10);
-    let t16 = t1 * 25.0;
-    let t17 = math::add_mul(
-        math::add_mul(math::add_mul(25.0, 50.0, t7), 50.0, t11),
+    let (t4, t5) = math::sin_cos(phi[16]);
+    let t6 = 1.5707963267948966 + phi[17];
+    let (t7, t8) = math::sin_cos(t6);
+    let t9 = math::mul_add(t5, t7, t4 * t8);
+    let t10 = math::sub_mul(t5 * t8, t4, t7);
+    let t11 = 1.5707963267948966 + phi[18];
+    let (t12, t13) = math::sin_cos(t11);
+    let t14 = math::add_mul(
+        math::mul_add(50.0, t4, 50.0 * t9),
         50.0,
-        math::sub_mul(t11 * t14, t15, t13),
-    ) - (phi[0] + t16);
-    let t18 = t0 * t16;
-    let t19 = t5 + t18;
-    let t20 = math::add_mul(
-        math::mul_add(50.0, t6, 50.0 * t15),
+        math::mul_add(t10, t12, t9 * t13),
+    ) - phi[1];
+    let t15 = math::add_mul(
+        math::add_mul(math::add_mul(25.0, 50.0, t5), 50.0, t10),
         50.0,
-        math::mul_add(t11, t13, t15 * t14),
-    ) - (phi[1] + t4);
-    let t21 = t0 * (-25.0);
-    let t22 = t1 * t21;
-    let t23 = 3.141592653589793 + phi[13];
+        math::sub_mul(t10 * t13, t9, t12),
+    ) - phi[0];
+    let t16 = 3.141592653589793 + phi[13];
+    let (t17, t18) = math::sin_cos(t16);
+    let t19 = (-1.5707963267948966) + phi[14];
+    let (t20, t21) = math::sin_cos(t19);
+    let t22 = math::sub_mul(t18 * t21, t17, t20);
+    let t23 = (-1.5707963267948966) + phi[15];
     let (t24, t25) = math::sin_cos(t23);
-    let t26 = (-1.5707963267948966) + phi[14];
-    let (t27, t28) = math::sin_cos(t26);
-    let t29 = math::sub_mul(t25 * t28, t24, t27);
-    let t30 = (-1.5707963267948966) + phi[15];
-    let (t31, t32) = math::sin_cos(t30);
-    let t33 = math::mul_add(t25, t27, t24 * t28);
-    let t34 = t1 * (-25.0);
-    let t35 = math::add_mul(
-        math::add_mul(math::add_mul((-25.0), t25, 50.0), 50.0, t29),
+    let t26 = math::mul_add(t18, t20, t17 * t21);
+    let t27 = math::add_mul(
+        math::add_mul(math::add_mul((-25.0), t18, 50.0), 50.0, t22),
         50.0,
-        math::sub_mul(t29 * t32, t33, t31),
-    ) - (phi[0] + t34);
-    let t36 = t0 * t34;
-    let t37 = t22 + t36;
-    let t38 = math::add_mul(
-        math::mul_add(t24, 50.0, 50.0 * t33),
+        math::sub_mul(t22 * t25, t26, t24),
+    ) - phi[0];
+    let t28 = math::add_mul(
+        math::mul_add(t17, 50.0, 50.0 * t26),
         50.0,
-        math::mul_add(t29, t31, t33 * t32),
-    ) - (phi[1] + t21);
-    let t39 = t1 * t34;
-    let t40 = t0 * t21;
-    let t41 = t39 - t40;
-    let t42 = t1 * t16;
-    let t43 = t0 * t4;
-    let t44 = t42 - t43;
-    let t45 = math::mul_add(
+        math::mul_add(t22, t24, t26 * t25),
+    ) - phi[1];
+    let t29 = math::mul_add(
+        math::sub_mul(t1 * t14, t0, t15),
         phi[6],
-        math::sub_mul(t5, t0, t17) + t19 + (math::mul_sub(t1, t20, t18) - t19),
-        math::sub_mul(
-            math::sub_mul(
-                phi[4]
-                    * (math::sub_mul(t22, t0, t35) + t37
-                        + (math::mul_sub(t1, t38, t36) - t37)),
-                phi[3],
-                t41 - math::mul_add(t1, t35, t40) - (math::mul_add(t0, t38, t39) + t41),
-            ),
+        math::mul_add(
+            math::mul_add(t1, t15, t0 * t14),
             phi[5],
-            t44 - math::mul_add(t1, t17, t43) - (math::mul_add(t0, t20, t42) + t44),
+            math::mul_add(
+                math::mul_add(t1, t27, t0 * t28),
+                phi[3],
+                math::sub_mul(t1 * t28, t0, t27) * phi[4],
+            ),
         ),
     );
-    out[2][2] = t45;
+    out[2][2] = t29;
 }
 /// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (DESIGN.md; absent from eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
 pub fn block_q_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6]; 3]) {
@@ -2328,8 +2170,9 @@ impl graspc_runtime::GraspModel for Rrr2d {
 /// argument reduction (fdlibm's kernels, error below 1 ulp, as in musl and the
 /// `libm` crate) for |x| < 10⁵ rad; beyond (and for NaN, ±∞) `std`'s by default,
 /// `libm`'s with the `libm` feature of the crate that includes this file (for
-/// `no_std` targets).
-mod math {
+/// `no_std` targets). The fused kernels take every sine and cosine they need from one
+/// call of `sin_cos_n`, whose lanes the compiler runs as vectors.
+pub mod math {
     #[cfg(not(feature = "libm"))]
     #[inline(never)]
     fn far(x: f64) -> (f64, f64) {
@@ -2355,9 +2198,7 @@ mod math {
     const TO_INT: f64 = 1.5 / f64::EPSILON;
     const INV_PIO2: f64 = 6.36619772367581382433e-01;
     const PIO2_1: f64 = 1.57079632673412561417e+00;
-    const PIO2_1T: f64 = 6.07710050650619224932e-11;
     const PIO2_2: f64 = 6.07710050630396597660e-11;
-    const PIO2_2T: f64 = 2.02226624879595063154e-21;
     const PIO2_3: f64 = 2.02226624871116645580e-21;
     const PIO2_3T: f64 = 8.47842766036889956997e-32;
     /// sin(x + y) on |x + y| ≤ π/4, y the tail of x.
@@ -2379,39 +2220,74 @@ mod math {
         let w = 1.0 - hz;
         w + (((1.0 - w) - hz) + (z * r - x * y))
     }
-    /// (sin x, cos x).
+    /// (sin x, cos x) of every lane, lane by lane the same IEEE operations (so a
+    /// lane's result does not depend on the number of lanes or on the other lanes,
+    /// and the compiler may run the lanes as one vector): x = n π/2 + (y0 + y1) by
+    /// Cody–Waite with π/2 in three parts (up to 118 bits of π/2, musl's "medium"
+    /// reduction with every step taken), then the kernels on |y0 + y1| ≤ π/4 and
+    /// the quadrant n mod 4 chosen by bit operations, without branches.
+    #[inline(always)]
+    fn lanes<const L: usize>(x: [f64; L]) -> ([f64; L], [f64; L]) {
+        let mut s = [0.0; L];
+        let mut c = [0.0; L];
+        for k in 0..L {
+            let x = x[k];
+            let big = x * INV_PIO2 + TO_INT;
+            let f_n = big - TO_INT;
+            let n = big.to_bits();
+            let t = x - f_n * PIO2_1;
+            let w = f_n * PIO2_2;
+            let r2 = t - w;
+            let c2 = (t - r2) - w;
+            let w = f_n * PIO2_3;
+            let r = r2 - w;
+            let c3 = (r2 - r) - w;
+            let w = f_n * PIO2_3T - (c3 + c2);
+            let y0 = r - w;
+            let y1 = (r - y0) - w;
+            let (sk, ck) = (k_sin(y0, y1), k_cos(y0, y1));
+            let swap = 0u64.wrapping_sub(n & 1);
+            let (sb, cb) = (sk.to_bits(), ck.to_bits());
+            let so = (sb & !swap) | (cb & swap);
+            let co = (cb & !swap) | (sb & swap);
+            s[k] = f64::from_bits(so ^ ((n & 2) << 62));
+            c[k] = f64::from_bits(co ^ ((n.wrapping_add(1) & 2) << 62));
+        }
+        (s, c)
+    }
+    /// (sin, cos) of every argument, four lanes at a time ([`lanes`]); arguments
+    /// with |x| ≥ 10⁵ (and NaN, ±∞) by [`far`].
+    #[inline(always)]
+    pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+        let mut s = [0.0; N];
+        let mut c = [0.0; N];
+        let mut k = 0;
+        while k < N {
+            let mut v = [0.0; 4];
+            let m = if N - k < 4 { N - k } else { 4 };
+            v[..m].copy_from_slice(&x[k..k + m]);
+            let (sv, cv) = lanes(v);
+            s[k..k + m].copy_from_slice(&sv[..m]);
+            c[k..k + m].copy_from_slice(&cv[..m]);
+            k += 4;
+        }
+        if !x.iter().all(|v| v.abs() < 1.0e5) {
+            for k in 0..N {
+                if !(x[k].abs() < 1.0e5) {
+                    (s[k], c[k]) = far(x[k]);
+                }
+            }
+        }
+        (s, c)
+    }
+    /// (sin x, cos x): one lane of [`sin_cos_n`], bit for bit.
     #[inline(always)]
     pub fn sin_cos(x: f64) -> (f64, f64) {
         if !(x.abs() < 1.0e5) {
             return far(x);
         }
-        let f_n = (x * INV_PIO2 + TO_INT) - TO_INT;
-        let mut r = x - f_n * PIO2_1;
-        let mut w = f_n * PIO2_1T;
-        let mut y0 = r - w;
-        let ex = ((x.to_bits() >> 52) & 0x7ff) as i32;
-        if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 16 {
-            let t = r;
-            w = f_n * PIO2_2;
-            r = t - w;
-            w = f_n * PIO2_2T - ((t - r) - w);
-            y0 = r - w;
-            if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 49 {
-                let t = r;
-                w = f_n * PIO2_3;
-                r = t - w;
-                w = f_n * PIO2_3T - ((t - r) - w);
-                y0 = r - w;
-            }
-        }
-        let y1 = (r - y0) - w;
-        let (s, c) = (k_sin(y0, y1), k_cos(y0, y1));
-        match (f_n as i64) & 3 {
-            0 => (s, c),
-            1 => (c, -s),
-            2 => (-s, -c),
-            _ => (-c, s),
-        }
+        let (s, c) = lanes([x]);
+        (s[0], c[0])
     }
     /// a·b + c: one fused multiply-add (a single rounding) where the build enables
     /// the instruction (std builds for x86-64 with `fma`, e.g. `-C

@@ -4,22 +4,22 @@
 // planar model: n_u = 3, n_c = 6, n_q = 6, n_s = 3; φ = [u, f, τ, q, η, w, k_q, σ] (paper eq. 17).
 // Units: mm, N, rad, N·mm, N·mm/rad, N/mm. Depends on `core`, a math shim and, for the
 // model type at the end (`GraspModel`), the `graspc-runtime` crate (no_std, no heap).
-// Operation count: 398 for E + Φ_d* + Φ_i* in the fused `kernel` (594 in the three
+// Operation count: 334 for E + Φ_d* + Φ_i* in the fused `kernel` (496 in the three
 // separate functions); Φ_d* has 128 and Φ_i* 15 structural non-zeros.
-//   residual               273 operations (133 add, 126 mul, 0 neg, 14 sin/cos).
-//   kernel                 398 operations (168 add, 168 mul, 48 neg, 14 sin/cos).
-//   kernel_directional     686 operations (295 add, 326 mul, 51 neg, 14 sin/cos).
-//   phi_d_star             309 operations (117 add, 136 mul, 42 neg, 14 sin/cos).
+//   residual               235 operations (113 add, 108 mul, 0 neg, 14 sin/cos).
+//   kernel                 334 operations (124 add, 148 mul, 48 neg, 14 sin/cos).
+//   kernel_directional     548 operations (205 add, 278 mul, 51 neg, 14 sin/cos).
+//   phi_d_star             249 operations (75 add, 118 mul, 42 neg, 14 sin/cos).
 //   phi_i_star             12 operations (6 add, 0 mul, 6 neg, 0 sin/cos).
-//   block_grasp_matrix     129 operations (52 add, 58 mul, 5 neg, 14 sin/cos).
+//   block_grasp_matrix     93 operations (34 add, 40 mul, 5 neg, 14 sin/cos).
 //   block_hand_jacobian    103 operations (37 add, 52 mul, 0 neg, 14 sin/cos).
-//   block_u_g              176 operations (85 add, 76 mul, 1 neg, 14 sin/cos).
+//   block_u_g              122 operations (49 add, 58 mul, 1 neg, 14 sin/cos).
 //   block_q_g              121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
 //   block_u_j              121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
 //   block_q_j              121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
 //   block_d_kq             9 operations (6 add, 0 mul, 3 neg, 0 sin/cos).
 //   contact_frames         81 operations (29 add, 34 mul, 4 neg, 14 sin/cos).
-//   penetration            11 operations (5 add, 4 mul, 0 neg, 2 sin/cos).
+//   penetration            8 operations (4 add, 2 mul, 0 neg, 2 sin/cos).
 
 /// Model name.
 pub const NAME: &str = "rrr2d_palm";
@@ -266,21 +266,17 @@ pub const UNILATERAL_CONTACTS: [usize; N_UNILATERAL] = [2];
 pub const UNILATERAL_GAP: [f64; N_UNILATERAL] = [0.5];
 /// Normal stiffness nᵀ K_c n of each unilateral contact, N/mm.
 pub const UNILATERAL_NORMAL_STIFFNESS: [f64; N_UNILATERAL] = [10.0];
-/// Per unilateral contact: its penetration δ = nᵀ p_oh,lin − g, mm (DESIGN.md, "Unilateral contacts"; > 0 where the contact would overlap the object). 11 operations (5 add, 4 mul, 0 neg, 2 sin/cos).
+/// Per unilateral contact: its penetration δ = nᵀ p_oh,lin − g, mm (DESIGN.md, "Unilateral contacts"; > 0 where the contact would overlap the object). 8 operations (4 add, 2 mul, 0 neg, 2 sin/cos).
 pub fn penetration(
     phi: &[f64; N_PHI],
     chart: &[f64; N_CHART],
     out: &mut [f64; N_UNILATERAL],
 ) {
     let (t0, t1) = math::sin_cos(phi[2]);
-    let t2 = math::mul_add(
-        t0,
-        math::sub_mul(phi[0], t0, (-25.5)),
-        t1 * (24.5 - math::add_mul(phi[1], t1, (-25.5))),
-    ) + (-0.5);
+    let t2 = math::mul_add(phi[0], t0, t1 * (24.5 - phi[1])) + 25.5 + (-0.5);
     out[0] = t2;
 }
-/// E(φ), paper eq. (17), rows [w + ᵛG f; τ − Jᵀ f; f − K_c p_oh; τ − K_q (S σ − q); η − Sᵀ τ]. 273 operations (133 add, 126 mul, 0 neg, 14 sin/cos).
+/// E(φ), paper eq. (17), rows [w + ᵛG f; τ − Jᵀ f; f − K_c p_oh; τ − K_q (S σ − q); η − Sᵀ τ]. 235 operations (113 add, 108 mul, 0 neg, 14 sin/cos).
 pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]) {
     let (t0, t1) = math::sin_cos(phi[2]);
     let t2 = math::sub_mul(
@@ -321,150 +317,129 @@ pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]
     let (t13, t14) = math::sin_cos(t12);
     let t15 = math::mul_add(t5, t8, t4 * t9);
     let t16 = 50.0 * math::sub_mul(t10 * t14, t15, t13);
-    let t17 = t1 * 25.0;
-    let t18 = 25.0 + t6 + t11 + t16 - (phi[0] + t17);
-    let t19 = t1 * t18;
-    let t20 = t0 * 25.0;
-    let t21 = 50.0 * t15;
-    let t22 = 50.0 * math::mul_add(t10, t13, t15 * t14);
-    let t23 = math::mul_add(50.0, t4, t21) + t22;
-    let t24 = t23 - (phi[1] + t20);
-    let t25 = t0 * t24;
-    let t26 = 3.141592653589793 + phi[15];
-    let (t27, t28) = math::sin_cos(t26);
-    let t29 = t28 * 50.0;
-    let t30 = (-1.5707963267948966) + phi[16];
-    let (t31, t32) = math::sin_cos(t30);
-    let t33 = math::sub_mul(t28 * t32, t27, t31);
-    let t34 = 50.0 * t33;
-    let t35 = (-1.5707963267948966) + phi[17];
-    let (t36, t37) = math::sin_cos(t35);
-    let t38 = math::mul_add(t28, t31, t27 * t32);
-    let t39 = 50.0 * math::sub_mul(t33 * t37, t38, t36);
-    let t40 = t1 * (-25.0);
-    let t41 = (-25.0) + t29 + t34 + t39 - (phi[0] + t40);
-    let t42 = t1 * t41;
-    let t43 = t0 * (-25.0);
-    let t44 = 50.0 * t38;
-    let t45 = 50.0 * math::mul_add(t33, t36, t38 * t37);
-    let t46 = math::mul_add(t27, 50.0, t44) + t45;
-    let t47 = t46 - (phi[1] + t43);
-    let t48 = t0 * t47;
-    let t49 = t0 * t41;
-    let t50 = t1 * t47;
-    let t51 = t0 * t18;
-    let t52 = t1 * t24;
-    let t53 = t0 * (-25.5);
-    let t54 = phi[0] - t53;
-    let t55 = t0 * t54;
-    let t56 = t1 * (-25.5);
-    let t57 = 24.5 - (phi[1] + t56);
-    let t58 = t1 * t57;
-    let t59 = t1 * t54;
-    let t60 = t0 * t57;
-    let t61 = math::sub_mul(
+    let t17 = 25.0 + t6 + t11 + t16 - phi[0];
+    let t18 = 50.0 * t15;
+    let t19 = 50.0 * math::mul_add(t10, t13, t15 * t14);
+    let t20 = math::mul_add(50.0, t4, t18) + t19;
+    let t21 = t20 - phi[1];
+    let t22 = math::mul_add(t1, t17, t0 * t21);
+    let t23 = 3.141592653589793 + phi[15];
+    let (t24, t25) = math::sin_cos(t23);
+    let t26 = t25 * 50.0;
+    let t27 = (-1.5707963267948966) + phi[16];
+    let (t28, t29) = math::sin_cos(t27);
+    let t30 = math::sub_mul(t25 * t29, t24, t28);
+    let t31 = 50.0 * t30;
+    let t32 = (-1.5707963267948966) + phi[17];
+    let (t33, t34) = math::sin_cos(t32);
+    let t35 = math::mul_add(t25, t28, t24 * t29);
+    let t36 = 50.0 * math::sub_mul(t30 * t34, t35, t33);
+    let t37 = (-25.0) + t26 + t31 + t36 - phi[0];
+    let t38 = 50.0 * t35;
+    let t39 = 50.0 * math::mul_add(t30, t33, t35 * t34);
+    let t40 = math::mul_add(t24, 50.0, t38) + t39;
+    let t41 = t40 - phi[1];
+    let t42 = math::mul_add(t1, t37, t0 * t41);
+    let t43 = math::sub_mul(t1 * t41, t0, t37);
+    let t44 = math::sub_mul(t1 * t21, t0, t17);
+    let t45 = 24.5 - phi[1];
+    let t46 = math::mul_add(phi[0], t0, t1 * t45);
+    let t47 = phi[0] * t1;
+    let t48 = t0 * t45;
+    let t49 = math::sub_mul(
         math::sub_mul(
             math::mul_add(
-                math::add_mul(t19, t0, t20) + math::add_mul(t25, t1, t17),
+                t22,
                 phi[6],
-                math::sub_mul(
-                    math::sub_mul(
-                        (math::add_mul(t42, t0, t43) + math::add_mul(t48, t1, t40))
-                            * phi[4],
-                        math::mul_sub(t1, t43, t49) + math::sub_mul(t50, t0, t40),
-                        phi[3],
-                    ),
-                    math::mul_sub(t1, t20, t51) + math::sub_mul(t52, t0, t17),
-                    phi[5],
-                ),
+                math::sub_mul(math::sub_mul(t42 * phi[4], t43, phi[3]), t44, phi[5]),
             ),
-            math::add_mul(t55, t1, t56) + math::add_mul(t58, t0, t53),
+            t46,
             phi[7],
         ),
-        math::sub_mul(t59, t0, t56) + math::mul_sub(t1, t53, t60),
+        t47 - t48,
         phi[8],
     ) + phi[26];
-    out[2] = t61;
-    let t62 = t39 + (t29 + t34);
-    let t63 = phi[9]
+    out[2] = t49;
+    let t50 = t36 + (t26 + t31);
+    let t51 = phi[9]
         - math::mul_add(
-            math::sub_mul(t0 * t62, t1, t46),
+            math::sub_mul(t0 * t50, t1, t40),
             phi[3],
-            math::mul_add(t0, t46, t1 * t62) * phi[4],
+            math::mul_add(t0, t40, t1 * t50) * phi[4],
         );
-    out[3] = t63;
-    let t64 = t34 + t39;
-    let t65 = t44 + t45;
-    let t66 = phi[10]
+    out[3] = t51;
+    let t52 = t31 + t36;
+    let t53 = t38 + t39;
+    let t54 = phi[10]
         - math::mul_add(
-            math::sub_mul(t0 * t64, t1, t65),
+            math::sub_mul(t0 * t52, t1, t53),
             phi[3],
-            math::mul_add(t0, t65, t1 * t64) * phi[4],
+            math::mul_add(t0, t53, t1 * t52) * phi[4],
         );
-    out[4] = t66;
-    let t67 = phi[11]
+    out[4] = t54;
+    let t55 = phi[11]
         - math::mul_add(
-            math::sub_mul(t0 * t39, t1, t45),
+            math::sub_mul(t0 * t36, t1, t39),
             phi[3],
-            math::mul_add(t0, t45, t1 * t39) * phi[4],
+            math::mul_add(t0, t39, t1 * t36) * phi[4],
         );
-    out[5] = t67;
-    let t68 = t16 + (t6 + t11);
-    let t69 = phi[12]
+    out[5] = t55;
+    let t56 = t16 + (t6 + t11);
+    let t57 = phi[12]
         - math::mul_add(
-            math::sub_mul(t0 * t68, t1, t23),
+            math::sub_mul(t0 * t56, t1, t20),
             phi[5],
-            math::mul_add(t0, t23, t1 * t68) * phi[6],
+            math::mul_add(t0, t20, t1 * t56) * phi[6],
         );
-    out[6] = t69;
-    let t70 = t11 + t16;
-    let t71 = t21 + t22;
-    let t72 = phi[13]
+    out[6] = t57;
+    let t58 = t11 + t16;
+    let t59 = t18 + t19;
+    let t60 = phi[13]
         - math::mul_add(
-            math::sub_mul(t0 * t70, t1, t71),
+            math::sub_mul(t0 * t58, t1, t59),
             phi[5],
-            math::mul_add(t0, t71, t1 * t70) * phi[6],
+            math::mul_add(t0, t59, t1 * t58) * phi[6],
         );
-    out[7] = t72;
-    let t73 = phi[14]
+    out[7] = t60;
+    let t61 = phi[14]
         - math::mul_add(
-            math::sub_mul(t0 * t16, t1, t22),
+            math::sub_mul(t0 * t16, t1, t19),
             phi[5],
-            math::mul_add(t0, t22, t1 * t16) * phi[6],
+            math::mul_add(t0, t19, t1 * t16) * phi[6],
         );
-    out[8] = t73;
-    let t74 = math::sub_mul(phi[3], t42 + t48, 10.0);
-    out[9] = t74;
-    let t75 = math::sub_mul(phi[4], t50 - t49, 10.0);
-    out[10] = t75;
-    let t76 = math::sub_mul(phi[5], t19 + t25, 10.0);
-    out[11] = t76;
-    let t77 = math::sub_mul(phi[6], t52 - t51, 10.0);
-    out[12] = t77;
-    let t78 = math::sub_mul(phi[7], chart[0], (t60 - t59) * 10.0);
-    out[13] = t78;
-    let t79 = math::sub_mul(phi[8], chart[0], (t55 + t58 + (-0.5)) * 10.0);
-    out[14] = t79;
-    let t80 = math::sub_mul(phi[9], phi[33] - phi[15], phi[27]);
-    out[15] = t80;
-    let t81 = math::sub_mul(phi[10], phi[34] - phi[16], phi[28]);
-    out[16] = t81;
-    let t82 = math::sub_mul(phi[11], phi[35] - phi[17], phi[29]);
-    out[17] = t82;
-    let t83 = math::add_mul(phi[12], phi[18] + phi[33], phi[30]);
-    out[18] = t83;
-    let t84 = math::add_mul(phi[13], phi[19] + phi[34], phi[31]);
-    out[19] = t84;
-    let t85 = math::add_mul(phi[14], phi[20] + phi[35], phi[32]);
-    out[20] = t85;
-    let t86 = phi[21] - (phi[9] - phi[12]);
-    out[21] = t86;
-    let t87 = phi[22] - (phi[10] - phi[13]);
-    out[22] = t87;
-    let t88 = phi[23] - (phi[11] - phi[14]);
-    out[23] = t88;
+    out[8] = t61;
+    let t62 = math::sub_mul(phi[3], t42 + 25.0, 10.0);
+    out[9] = t62;
+    let t63 = math::sub_mul(phi[4], t43, 10.0);
+    out[10] = t63;
+    let t64 = math::sub_mul(phi[5], (-25.0) + t22, 10.0);
+    out[11] = t64;
+    let t65 = math::sub_mul(phi[6], t44, 10.0);
+    out[12] = t65;
+    let t66 = math::sub_mul(phi[7], chart[0], (t48 - t47) * 10.0);
+    out[13] = t66;
+    let t67 = math::sub_mul(phi[8], chart[0], (t46 + 25.5 + (-0.5)) * 10.0);
+    out[14] = t67;
+    let t68 = math::sub_mul(phi[9], phi[33] - phi[15], phi[27]);
+    out[15] = t68;
+    let t69 = math::sub_mul(phi[10], phi[34] - phi[16], phi[28]);
+    out[16] = t69;
+    let t70 = math::sub_mul(phi[11], phi[35] - phi[17], phi[29]);
+    out[17] = t70;
+    let t71 = math::add_mul(phi[12], phi[18] + phi[33], phi[30]);
+    out[18] = t71;
+    let t72 = math::add_mul(phi[13], phi[19] + phi[34], phi[31]);
+    out[19] = t72;
+    let t73 = math::add_mul(phi[14], phi[20] + phi[35], phi[32]);
+    out[20] = t73;
+    let t74 = phi[21] - (phi[9] - phi[12]);
+    out[21] = t74;
+    let t75 = phi[22] - (phi[10] - phi[13]);
+    out[22] = t75;
+    let t76 = phi[23] - (phi[11] - phi[14]);
+    out[23] = t76;
 }
-/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both (each sum of a single-use product then one fused multiply-add, so the results differ from the portable copy's by rounding). 398 operations (168 add, 168 mul, 48 neg, 14 sin/cos).
+/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both (each sum of a single-use product then one fused multiply-add, so the results differ from the portable copy's by rounding). 334 operations (124 add, 148 mul, 48 neg, 14 sin/cos).
 pub fn kernel(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
@@ -523,389 +498,338 @@ fn kernel_body<F: math::MulAdd>(
     jd: Option<&mut [f64; N_D * N_D]>,
     ji: Option<&mut [f64; N_D * N_I]>,
 ) {
-    let (t0, t1) = math::sin_cos(phi_d[2]);
-    let t2 = F::sub_mul(
+    let t0 = 3.141592653589793 + phi_d[15];
+    let t1 = (-1.5707963267948966) + phi_d[16];
+    let t2 = (-1.5707963267948966) + phi_d[17];
+    let t3 = 1.5707963267948966 + phi_d[19];
+    let t4 = 1.5707963267948966 + phi_d[20];
+    let ([t5, t7, t9, t11, t13, t15, t17], [t6, t8, t10, t12, t14, t16, t18]) = math::sin_cos_n([
+        phi_d[2],
+        t0,
+        t1,
+        t2,
+        phi_d[18],
+        t3,
+        t4,
+    ]);
+    let t19 = F::sub_mul(
         F::mul_add(
-            t1,
+            t6,
             phi_d[7],
             F::sub_mul(
-                F::mul_add(t1, phi_d[5], F::sub_mul(t1 * phi_d[3], t0, phi_d[4])),
-                t0,
+                F::mul_add(t6, phi_d[5], F::sub_mul(t6 * phi_d[3], t5, phi_d[4])),
+                t5,
                 phi_d[6],
             ),
         ),
-        t0,
+        t5,
         phi_d[8],
     );
-    let t3 = t2 + phi_i[0];
-    e[0] = t3;
-    let t4 = F::mul_add(
-        t1,
+    let t20 = t19 + phi_i[0];
+    e[0] = t20;
+    let t21 = F::mul_add(
+        t6,
         phi_d[8],
         F::mul_add(
-            t0,
+            t5,
             phi_d[7],
             F::mul_add(
-                t1,
+                t6,
                 phi_d[6],
-                F::mul_add(t0, phi_d[5], F::mul_add(t0, phi_d[3], t1 * phi_d[4])),
+                F::mul_add(t5, phi_d[5], F::mul_add(t5, phi_d[3], t6 * phi_d[4])),
             ),
         ),
     );
-    let t5 = t4 + phi_i[1];
-    e[1] = t5;
-    let (t6, t7) = math::sin_cos(phi_d[18]);
-    let t8 = 50.0 * t7;
-    let t9 = 1.5707963267948966 + phi_d[19];
-    let (t10, t11) = math::sin_cos(t9);
-    let t12 = F::sub_mul(t7 * t11, t6, t10);
-    let t13 = 50.0 * t12;
-    let t14 = 1.5707963267948966 + phi_d[20];
-    let (t15, t16) = math::sin_cos(t14);
-    let t17 = F::mul_add(t7, t10, t6 * t11);
-    let t18 = 50.0 * F::sub_mul(t12 * t16, t17, t15);
-    let t19 = t1 * 25.0;
-    let t20 = 25.0 + t8 + t13 + t18 - (phi_d[0] + t19);
-    let t21 = t1 * t20;
-    let t22 = t0 * 25.0;
-    let t23 = t0 * t22;
-    let t24 = t21 + t23;
-    let t25 = 50.0 * t17;
-    let t26 = 50.0 * F::mul_add(t12, t15, t17 * t16);
-    let t27 = F::mul_add(50.0, t6, t25) + t26;
-    let t28 = t27 - (phi_d[1] + t22);
-    let t29 = t0 * t28;
-    let t30 = t1 * t19;
-    let t31 = t29 + t30;
-    let t32 = t24 + t31;
-    let t33 = 3.141592653589793 + phi_d[15];
-    let (t34, t35) = math::sin_cos(t33);
-    let t36 = t35 * 50.0;
-    let t37 = (-1.5707963267948966) + phi_d[16];
-    let (t38, t39) = math::sin_cos(t37);
-    let t40 = F::sub_mul(t35 * t39, t34, t38);
-    let t41 = 50.0 * t40;
-    let t42 = (-1.5707963267948966) + phi_d[17];
-    let (t43, t44) = math::sin_cos(t42);
-    let t45 = F::mul_add(t35, t38, t34 * t39);
-    let t46 = 50.0 * F::sub_mul(t40 * t44, t45, t43);
-    let t47 = t1 * (-25.0);
-    let t48 = (-25.0) + t36 + t41 + t46 - (phi_d[0] + t47);
-    let t49 = t1 * t48;
-    let t50 = t0 * (-25.0);
-    let t51 = t0 * t50;
-    let t52 = t49 + t51;
-    let t53 = 50.0 * t45;
-    let t54 = 50.0 * F::mul_add(t40, t43, t45 * t44);
-    let t55 = F::mul_add(t34, 50.0, t53) + t54;
-    let t56 = t55 - (phi_d[1] + t50);
-    let t57 = t0 * t56;
-    let t58 = t1 * t47;
-    let t59 = t57 + t58;
-    let t60 = t52 + t59;
-    let t61 = t1 * t50;
-    let t62 = t0 * t48;
-    let t63 = t61 - t62;
-    let t64 = t1 * t56;
-    let t65 = t0 * t47;
-    let t66 = t64 - t65;
-    let t67 = t63 + t66;
-    let t68 = t1 * t22;
-    let t69 = t0 * t20;
-    let t70 = t68 - t69;
-    let t71 = t1 * t28;
-    let t72 = t0 * t19;
-    let t73 = t71 - t72;
-    let t74 = t70 + t73;
-    let t75 = t0 * (-25.5);
-    let t76 = phi_d[0] - t75;
-    let t77 = t0 * t76;
-    let t78 = t1 * (-25.5);
-    let t79 = t1 * t78;
-    let t80 = t77 + t79;
-    let t81 = 24.5 - (phi_d[1] + t78);
-    let t82 = t1 * t81;
-    let t83 = t0 * t75;
-    let t84 = t82 + t83;
-    let t85 = t80 + t84;
-    let t86 = t1 * t76;
-    let t87 = t0 * t78;
-    let t88 = t86 - t87;
-    let t89 = t1 * t75;
-    let t90 = t0 * t81;
-    let t91 = t89 - t90;
-    let t92 = t88 + t91;
-    let t93 = F::sub_mul(
+    let t22 = t21 + phi_i[1];
+    e[1] = t22;
+    let t23 = 50.0 * t14;
+    let t24 = F::sub_mul(t14 * t16, t13, t15);
+    let t25 = 50.0 * t24;
+    let t26 = F::mul_add(t14, t15, t13 * t16);
+    let t27 = 50.0 * F::sub_mul(t24 * t18, t26, t17);
+    let t28 = 25.0 + t23 + t25 + t27 - phi_d[0];
+    let t29 = 50.0 * t26;
+    let t30 = 50.0 * F::mul_add(t24, t17, t26 * t18);
+    let t31 = F::mul_add(50.0, t13, t29) + t30;
+    let t32 = t31 - phi_d[1];
+    let t33 = F::mul_add(t6, t28, t5 * t32);
+    let t34 = t8 * 50.0;
+    let t35 = F::sub_mul(t8 * t10, t7, t9);
+    let t36 = 50.0 * t35;
+    let t37 = F::mul_add(t8, t9, t7 * t10);
+    let t38 = 50.0 * F::sub_mul(t35 * t12, t37, t11);
+    let t39 = (-25.0) + t34 + t36 + t38 - phi_d[0];
+    let t40 = 50.0 * t37;
+    let t41 = 50.0 * F::mul_add(t35, t11, t37 * t12);
+    let t42 = F::mul_add(t7, 50.0, t40) + t41;
+    let t43 = t42 - phi_d[1];
+    let t44 = F::mul_add(t6, t39, t5 * t43);
+    let t45 = F::sub_mul(t6 * t43, t5, t39);
+    let t46 = F::sub_mul(t6 * t32, t5, t28);
+    let t47 = 24.5 - phi_d[1];
+    let t48 = F::mul_add(phi_d[0], t5, t6 * t47);
+    let t49 = phi_d[0] * t6;
+    let t50 = t5 * t47;
+    let t51 = t49 - t50;
+    let t52 = F::sub_mul(
         F::sub_mul(
             F::mul_add(
-                t32,
+                t33,
                 phi_d[6],
-                F::sub_mul(F::sub_mul(t60 * phi_d[4], t67, phi_d[3]), t74, phi_d[5]),
+                F::sub_mul(F::sub_mul(t44 * phi_d[4], t45, phi_d[3]), t46, phi_d[5]),
             ),
-            t85,
+            t48,
             phi_d[7],
         ),
-        t92,
+        t51,
         phi_d[8],
     ) + phi_i[2];
-    e[2] = t93;
-    let t94 = t46 + (t36 + t41);
-    let t95 = F::sub_mul(t0 * t94, t1, t55);
-    let t96 = F::mul_add(t0, t55, t1 * t94);
-    let t97 = phi_d[9] - F::mul_add(t95, phi_d[3], t96 * phi_d[4]);
-    e[3] = t97;
-    let t98 = t41 + t46;
-    let t99 = t53 + t54;
-    let t100 = F::sub_mul(t0 * t98, t1, t99);
-    let t101 = F::mul_add(t0, t99, t1 * t98);
-    let t102 = phi_d[10] - F::mul_add(t100, phi_d[3], t101 * phi_d[4]);
-    e[4] = t102;
-    let t103 = F::sub_mul(t0 * t46, t1, t54);
-    let t104 = F::mul_add(t0, t54, t1 * t46);
-    let t105 = phi_d[11] - F::mul_add(t103, phi_d[3], t104 * phi_d[4]);
-    e[5] = t105;
-    let t106 = t18 + (t8 + t13);
-    let t107 = F::sub_mul(t0 * t106, t1, t27);
-    let t108 = F::mul_add(t0, t27, t1 * t106);
-    let t109 = phi_d[12] - F::mul_add(t107, phi_d[5], t108 * phi_d[6]);
-    e[6] = t109;
-    let t110 = t13 + t18;
-    let t111 = t25 + t26;
-    let t112 = F::sub_mul(t0 * t110, t1, t111);
-    let t113 = F::mul_add(t0, t111, t1 * t110);
-    let t114 = phi_d[13] - F::mul_add(t112, phi_d[5], t113 * phi_d[6]);
-    e[7] = t114;
-    let t115 = F::sub_mul(t0 * t18, t1, t26);
-    let t116 = F::mul_add(t0, t26, t1 * t18);
-    let t117 = phi_d[14] - F::mul_add(t115, phi_d[5], t116 * phi_d[6]);
-    e[8] = t117;
-    let t118 = F::sub_mul(phi_d[3], t49 + t57, 10.0);
-    e[9] = t118;
-    let t119 = F::sub_mul(phi_d[4], t64 - t62, 10.0);
-    e[10] = t119;
-    let t120 = F::sub_mul(phi_d[5], t21 + t29, 10.0);
-    e[11] = t120;
-    let t121 = F::sub_mul(phi_d[6], t71 - t69, 10.0);
-    e[12] = t121;
-    let t122 = F::sub_mul(phi_d[7], chart[0], (t90 - t86) * 10.0);
-    e[13] = t122;
-    let t123 = F::sub_mul(phi_d[8], chart[0], (t77 + t82 + (-0.5)) * 10.0);
-    e[14] = t123;
-    let t124 = phi_i[9] - phi_d[15];
-    let t125 = F::sub_mul(phi_d[9], t124, phi_i[3]);
-    e[15] = t125;
-    let t126 = phi_i[10] - phi_d[16];
-    let t127 = F::sub_mul(phi_d[10], t126, phi_i[4]);
-    e[16] = t127;
-    let t128 = phi_i[11] - phi_d[17];
-    let t129 = F::sub_mul(phi_d[11], t128, phi_i[5]);
-    e[17] = t129;
-    let t130 = phi_d[18] + phi_i[9];
-    let t131 = F::add_mul(phi_d[12], t130, phi_i[6]);
-    e[18] = t131;
-    let t132 = phi_d[19] + phi_i[10];
-    let t133 = F::add_mul(phi_d[13], t132, phi_i[7]);
-    e[19] = t133;
-    let t134 = phi_d[20] + phi_i[11];
-    let t135 = F::add_mul(phi_d[14], t134, phi_i[8]);
-    e[20] = t135;
-    let t136 = phi_d[21] - (phi_d[9] - phi_d[12]);
-    e[21] = t136;
-    let t137 = phi_d[22] - (phi_d[10] - phi_d[13]);
-    e[22] = t137;
-    let t138 = phi_d[23] - (phi_d[11] - phi_d[14]);
-    e[23] = t138;
+    e[2] = t52;
+    let t53 = t38 + (t34 + t36);
+    let t54 = F::sub_mul(t5 * t53, t6, t42);
+    let t55 = F::mul_add(t5, t42, t6 * t53);
+    let t56 = phi_d[9] - F::mul_add(t54, phi_d[3], t55 * phi_d[4]);
+    e[3] = t56;
+    let t57 = t36 + t38;
+    let t58 = t40 + t41;
+    let t59 = F::sub_mul(t5 * t57, t6, t58);
+    let t60 = F::mul_add(t5, t58, t6 * t57);
+    let t61 = phi_d[10] - F::mul_add(t59, phi_d[3], t60 * phi_d[4]);
+    e[4] = t61;
+    let t62 = F::sub_mul(t5 * t38, t6, t41);
+    let t63 = F::mul_add(t5, t41, t6 * t38);
+    let t64 = phi_d[11] - F::mul_add(t62, phi_d[3], t63 * phi_d[4]);
+    e[5] = t64;
+    let t65 = t27 + (t23 + t25);
+    let t66 = F::sub_mul(t5 * t65, t6, t31);
+    let t67 = F::mul_add(t5, t31, t6 * t65);
+    let t68 = phi_d[12] - F::mul_add(t66, phi_d[5], t67 * phi_d[6]);
+    e[6] = t68;
+    let t69 = t25 + t27;
+    let t70 = t29 + t30;
+    let t71 = F::sub_mul(t5 * t69, t6, t70);
+    let t72 = F::mul_add(t5, t70, t6 * t69);
+    let t73 = phi_d[13] - F::mul_add(t71, phi_d[5], t72 * phi_d[6]);
+    e[7] = t73;
+    let t74 = F::sub_mul(t5 * t27, t6, t30);
+    let t75 = F::mul_add(t5, t30, t6 * t27);
+    let t76 = phi_d[14] - F::mul_add(t74, phi_d[5], t75 * phi_d[6]);
+    e[8] = t76;
+    let t77 = F::sub_mul(phi_d[3], t44 + 25.0, 10.0);
+    e[9] = t77;
+    let t78 = t45 * 10.0;
+    let t79 = phi_d[4] - t78;
+    e[10] = t79;
+    let t80 = F::sub_mul(phi_d[5], (-25.0) + t33, 10.0);
+    e[11] = t80;
+    let t81 = t46 * 10.0;
+    let t82 = phi_d[6] - t81;
+    e[12] = t82;
+    let t83 = F::sub_mul(phi_d[7], chart[0], (t50 - t49) * 10.0);
+    e[13] = t83;
+    let t84 = F::sub_mul(phi_d[8], chart[0], (t48 + 25.5 + (-0.5)) * 10.0);
+    e[14] = t84;
+    let t85 = phi_i[9] - phi_d[15];
+    let t86 = F::sub_mul(phi_d[9], t85, phi_i[3]);
+    e[15] = t86;
+    let t87 = phi_i[10] - phi_d[16];
+    let t88 = F::sub_mul(phi_d[10], t87, phi_i[4]);
+    e[16] = t88;
+    let t89 = phi_i[11] - phi_d[17];
+    let t90 = F::sub_mul(phi_d[11], t89, phi_i[5]);
+    e[17] = t90;
+    let t91 = phi_d[18] + phi_i[9];
+    let t92 = F::add_mul(phi_d[12], t91, phi_i[6]);
+    e[18] = t92;
+    let t93 = phi_d[19] + phi_i[10];
+    let t94 = F::add_mul(phi_d[13], t93, phi_i[7]);
+    e[19] = t94;
+    let t95 = phi_d[20] + phi_i[11];
+    let t96 = F::add_mul(phi_d[14], t95, phi_i[8]);
+    e[20] = t96;
+    let t97 = phi_d[21] - (phi_d[9] - phi_d[12]);
+    e[21] = t97;
+    let t98 = phi_d[22] - (phi_d[10] - phi_d[13]);
+    e[22] = t98;
+    let t99 = phi_d[23] - (phi_d[11] - phi_d[14]);
+    e[23] = t99;
     if jd.is_none() && ji.is_none() {
         return;
     }
     if let Some(jd) = jd {
-        let t139 = -t4;
-        jd[48] = t139;
-        jd[72] = t1;
-        let t140 = -t0;
-        jd[96] = t140;
-        jd[120] = t1;
-        jd[144] = t140;
-        jd[168] = t1;
-        jd[192] = t140;
-        jd[49] = t2;
-        jd[73] = t0;
-        jd[97] = t1;
-        jd[121] = t0;
-        jd[145] = t1;
-        jd[169] = t0;
-        jd[193] = t1;
-        jd[2] = t139;
-        jd[26] = t2;
-        let t141 = t68 + t72;
-        let t142 = t61 + t65;
-        let t143 = t58 - t51;
-        let t144 = t30 - t23;
-        let t145 = t87 + t89;
-        let t146 = t79 - t83;
-        let t147 = F::sub_mul(
+        let t100 = -t21;
+        jd[48] = t100;
+        jd[72] = t6;
+        let t101 = -t5;
+        jd[96] = t101;
+        jd[120] = t6;
+        jd[144] = t101;
+        jd[168] = t6;
+        jd[192] = t101;
+        jd[49] = t19;
+        jd[73] = t5;
+        jd[97] = t6;
+        jd[121] = t5;
+        jd[145] = t6;
+        jd[169] = t5;
+        jd[193] = t6;
+        jd[2] = t100;
+        jd[26] = t19;
+        let t102 = F::mul_add(
+            t48,
+            phi_d[8],
             F::sub_mul(
                 F::mul_add(
+                    t46,
                     phi_d[6],
-                    t70 + t141 + (t73 - t141),
-                    F::sub_mul(
-                        F::sub_mul(
-                            phi_d[4] * (t63 + t142 + (t66 - t142)),
-                            phi_d[3],
-                            t143 - t52 - (t59 + t143),
-                        ),
-                        phi_d[5],
-                        t144 - t24 - (t31 + t144),
-                    ),
+                    F::mul_add(t33, phi_d[5], F::mul_add(t44, phi_d[3], t45 * phi_d[4])),
                 ),
+                t51,
                 phi_d[7],
-                t88 - t145 + (t91 + t145),
             ),
-            phi_d[8],
-            t146 - t84 - (t80 + t146),
         );
-        jd[50] = t147;
-        let t148 = -t67;
-        jd[74] = t148;
-        jd[98] = t60;
-        let t149 = -t74;
-        jd[122] = t149;
-        jd[146] = t32;
-        let t150 = -t85;
-        jd[170] = t150;
-        let t151 = -t92;
-        jd[194] = t151;
-        let t152 = F::sub_mul(t95 * phi_d[4], t96, phi_d[3]);
-        jd[362] = t152;
-        let t153 = F::sub_mul(t100 * phi_d[4], t101, phi_d[3]);
-        jd[386] = t153;
-        let t154 = F::sub_mul(t103 * phi_d[4], t104, phi_d[3]);
-        jd[410] = t154;
-        let t155 = F::sub_mul(t107 * phi_d[6], t108, phi_d[5]);
-        jd[434] = t155;
-        let t156 = F::sub_mul(t112 * phi_d[6], t113, phi_d[5]);
-        jd[458] = t156;
-        let t157 = F::sub_mul(t115 * phi_d[6], t116, phi_d[5]);
-        jd[482] = t157;
-        jd[51] = t152;
-        let t158 = -t95;
-        jd[75] = t158;
-        let t159 = -t96;
-        jd[99] = t159;
+        jd[50] = t102;
+        let t103 = -t45;
+        jd[74] = t103;
+        jd[98] = t44;
+        let t104 = -t46;
+        jd[122] = t104;
+        jd[146] = t33;
+        let t105 = -t48;
+        jd[170] = t105;
+        let t106 = -t51;
+        jd[194] = t106;
+        let t107 = F::sub_mul(t54 * phi_d[4], t55, phi_d[3]);
+        jd[362] = t107;
+        let t108 = F::sub_mul(t59 * phi_d[4], t60, phi_d[3]);
+        jd[386] = t108;
+        let t109 = F::sub_mul(t62 * phi_d[4], t63, phi_d[3]);
+        jd[410] = t109;
+        let t110 = F::sub_mul(t66 * phi_d[6], t67, phi_d[5]);
+        jd[434] = t110;
+        let t111 = F::sub_mul(t71 * phi_d[6], t72, phi_d[5]);
+        jd[458] = t111;
+        let t112 = F::sub_mul(t74 * phi_d[6], t75, phi_d[5]);
+        jd[482] = t112;
+        jd[51] = t107;
+        let t113 = -t54;
+        jd[75] = t113;
+        let t114 = -t55;
+        jd[99] = t114;
         jd[219] = 1.0;
-        let t160 = -t152;
-        jd[363] = t160;
-        let t161 = -t153;
-        jd[387] = t161;
-        let t162 = -t154;
-        jd[411] = t162;
-        jd[52] = t153;
-        let t163 = -t100;
-        jd[76] = t163;
-        let t164 = -t101;
-        jd[100] = t164;
+        let t115 = -t107;
+        jd[363] = t115;
+        let t116 = -t108;
+        jd[387] = t116;
+        let t117 = -t109;
+        jd[411] = t117;
+        jd[52] = t108;
+        let t118 = -t59;
+        jd[76] = t118;
+        let t119 = -t60;
+        jd[100] = t119;
         jd[244] = 1.0;
-        jd[364] = t161;
-        jd[388] = t161;
-        jd[412] = t162;
-        jd[53] = t154;
-        let t165 = -t103;
-        jd[77] = t165;
-        let t166 = -t104;
-        jd[101] = t166;
+        jd[364] = t116;
+        jd[388] = t116;
+        jd[412] = t117;
+        jd[53] = t109;
+        let t120 = -t62;
+        jd[77] = t120;
+        let t121 = -t63;
+        jd[101] = t121;
         jd[269] = 1.0;
-        jd[365] = t162;
-        jd[389] = t162;
-        jd[413] = t162;
-        jd[54] = t155;
-        let t167 = -t107;
-        jd[126] = t167;
-        let t168 = -t108;
-        jd[150] = t168;
+        jd[365] = t117;
+        jd[389] = t117;
+        jd[413] = t117;
+        jd[54] = t110;
+        let t122 = -t66;
+        jd[126] = t122;
+        let t123 = -t67;
+        jd[150] = t123;
         jd[294] = 1.0;
-        let t169 = -t155;
-        jd[438] = t169;
-        let t170 = -t156;
-        jd[462] = t170;
-        let t171 = -t157;
-        jd[486] = t171;
-        jd[55] = t156;
-        let t172 = -t112;
-        jd[127] = t172;
-        let t173 = -t113;
-        jd[151] = t173;
+        let t124 = -t110;
+        jd[438] = t124;
+        let t125 = -t111;
+        jd[462] = t125;
+        let t126 = -t112;
+        jd[486] = t126;
+        jd[55] = t111;
+        let t127 = -t71;
+        jd[127] = t127;
+        let t128 = -t72;
+        jd[151] = t128;
         jd[319] = 1.0;
-        jd[439] = t170;
-        jd[463] = t170;
-        jd[487] = t171;
-        jd[56] = t157;
-        let t174 = -t115;
-        jd[128] = t174;
-        let t175 = -t116;
-        jd[152] = t175;
+        jd[439] = t125;
+        jd[463] = t125;
+        jd[487] = t126;
+        jd[56] = t112;
+        let t129 = -t74;
+        jd[128] = t129;
+        let t130 = -t75;
+        jd[152] = t130;
         jd[344] = 1.0;
-        jd[440] = t171;
-        jd[464] = t171;
-        jd[488] = t171;
-        let t176 = t1 * 10.0;
-        jd[9] = t176;
-        let t177 = t0 * 10.0;
-        jd[33] = t177;
-        let t178 = -(t67 * 10.0);
-        jd[57] = t178;
+        jd[440] = t126;
+        jd[464] = t126;
+        jd[488] = t126;
+        let t131 = t6 * 10.0;
+        jd[9] = t131;
+        let t132 = t5 * 10.0;
+        jd[33] = t132;
+        let t133 = -t78;
+        jd[57] = t133;
         jd[81] = 1.0;
-        let t179 = -(t95 * 10.0);
-        jd[369] = t179;
-        let t180 = -(t100 * 10.0);
-        jd[393] = t180;
-        let t181 = -(t103 * 10.0);
-        jd[417] = t181;
-        let t182 = -t177;
-        jd[10] = t182;
-        jd[34] = t176;
-        let t183 = t60 * 10.0;
-        jd[58] = t183;
+        let t134 = -(t54 * 10.0);
+        jd[369] = t134;
+        let t135 = -(t59 * 10.0);
+        jd[393] = t135;
+        let t136 = -(t62 * 10.0);
+        jd[417] = t136;
+        let t137 = -t132;
+        jd[10] = t137;
+        jd[34] = t131;
+        let t138 = t44 * 10.0;
+        jd[58] = t138;
         jd[106] = 1.0;
-        let t184 = -(t96 * 10.0);
-        jd[370] = t184;
-        let t185 = -(t101 * 10.0);
-        jd[394] = t185;
-        let t186 = -(t104 * 10.0);
-        jd[418] = t186;
-        jd[11] = t176;
-        jd[35] = t177;
-        let t187 = -(t74 * 10.0);
-        jd[59] = t187;
+        let t139 = -(t55 * 10.0);
+        jd[370] = t139;
+        let t140 = -(t60 * 10.0);
+        jd[394] = t140;
+        let t141 = -(t63 * 10.0);
+        jd[418] = t141;
+        jd[11] = t131;
+        jd[35] = t132;
+        let t142 = -t81;
+        jd[59] = t142;
         jd[131] = 1.0;
-        let t188 = -(t107 * 10.0);
-        jd[443] = t188;
-        let t189 = -(t112 * 10.0);
-        jd[467] = t189;
-        let t190 = -(t115 * 10.0);
-        jd[491] = t190;
-        jd[12] = t182;
-        jd[36] = t176;
-        let t191 = t32 * 10.0;
-        jd[60] = t191;
+        let t143 = -(t66 * 10.0);
+        jd[443] = t143;
+        let t144 = -(t71 * 10.0);
+        jd[467] = t144;
+        let t145 = -(t74 * 10.0);
+        jd[491] = t145;
+        jd[12] = t137;
+        jd[36] = t131;
+        let t146 = t33 * 10.0;
+        jd[60] = t146;
         jd[156] = 1.0;
-        let t192 = -(t108 * 10.0);
-        jd[444] = t192;
-        let t193 = -(t113 * 10.0);
-        jd[468] = t193;
-        let t194 = -(t116 * 10.0);
-        jd[492] = t194;
-        let t195 = chart[0] * t176;
-        jd[13] = t195;
-        let t196 = chart[0] * t177;
-        jd[37] = t196;
-        let t197 = -(chart[0] * (t85 * 10.0));
-        jd[61] = t197;
+        let t147 = -(t67 * 10.0);
+        jd[444] = t147;
+        let t148 = -(t72 * 10.0);
+        jd[468] = t148;
+        let t149 = -(t75 * 10.0);
+        jd[492] = t149;
+        let t150 = chart[0] * t131;
+        jd[13] = t150;
+        let t151 = chart[0] * t132;
+        jd[37] = t151;
+        let t152 = -(chart[0] * (t48 * 10.0));
+        jd[61] = t152;
         jd[181] = 1.0;
-        let t198 = -t196;
-        jd[14] = t198;
-        jd[38] = t195;
-        let t199 = -(chart[0] * (t92 * 10.0));
-        jd[62] = t199;
+        let t153 = -t151;
+        jd[14] = t153;
+        jd[38] = t150;
+        let t154 = -(chart[0] * (t51 * 10.0));
+        jd[62] = t154;
         jd[206] = 1.0;
         jd[231] = 1.0;
         jd[375] = phi_i[3];
@@ -933,27 +857,27 @@ fn kernel_body<F: math::MulAdd>(
         ji[0] = 1.0;
         ji[25] = 1.0;
         ji[50] = 1.0;
-        let t200 = -t124;
-        ji[87] = t200;
-        let t201 = -phi_i[3];
-        ji[231] = t201;
-        let t202 = -t126;
-        ji[112] = t202;
-        let t203 = -phi_i[4];
-        ji[256] = t203;
-        let t204 = -t128;
-        ji[137] = t204;
-        let t205 = -phi_i[5];
-        ji[281] = t205;
-        ji[162] = t130;
+        let t155 = -t85;
+        ji[87] = t155;
+        let t156 = -phi_i[3];
+        ji[231] = t156;
+        let t157 = -t87;
+        ji[112] = t157;
+        let t158 = -phi_i[4];
+        ji[256] = t158;
+        let t159 = -t89;
+        ji[137] = t159;
+        let t160 = -phi_i[5];
+        ji[281] = t160;
+        ji[162] = t91;
         ji[234] = phi_i[6];
-        ji[187] = t132;
+        ji[187] = t93;
         ji[259] = phi_i[7];
-        ji[212] = t134;
+        ji[212] = t95;
         ji[284] = phi_i[8];
     }
 }
-/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `c * N_D + r`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). 686 operations (295 add, 326 mul, 51 neg, 14 sin/cos).
+/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `c * N_D + r`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). 548 operations (205 add, 278 mul, 51 neg, 14 sin/cos).
 pub fn kernel_directional(
     phi_d: &[f64; N_D],
     _phi_i: &[f64; N_I],
@@ -963,381 +887,310 @@ pub fn kernel_directional(
     djd: &mut [f64; N_D * N_D],
     dji: &mut [f64; N_D * N_I],
 ) {
-    let (t0, t1) = math::sin_cos(phi_d[2]);
-    let t2 = t0 * v_d[2];
-    let t3 = t1 * v_d[2];
-    let t4 = -(math::sub_mul(t1 * v_d[8], phi_d[8], t2)
-        + (math::mul_add(phi_d[7], t3, t0 * v_d[7])
-            + (math::sub_mul(t1 * v_d[6], phi_d[6], t2)
-                + (math::mul_add(phi_d[5], t3, t0 * v_d[5])
-                    + (math::mul_add(phi_d[3], t3, t0 * v_d[3])
-                        + math::sub_mul(t1 * v_d[4], phi_d[4], t2))))));
-    djd[48] = t4;
-    let t5 = -t2;
-    djd[72] = t5;
-    let t6 = -t3;
-    djd[96] = t6;
-    djd[120] = t5;
-    djd[144] = t6;
-    djd[168] = t5;
-    djd[192] = t6;
-    let t7 = math::sub_mul(t1 * v_d[7], phi_d[7], t2)
-        + (math::sub_mul(t1 * v_d[5], phi_d[5], t2)
-            + (math::sub_mul(t1 * v_d[3], phi_d[3], t2)
-                - math::mul_add(phi_d[4], t3, t0 * v_d[4]))
-            - math::mul_add(phi_d[6], t3, t0 * v_d[6]))
-        - math::mul_add(phi_d[8], t3, t0 * v_d[8]);
-    djd[49] = t7;
-    djd[73] = t3;
-    djd[97] = t5;
-    djd[121] = t3;
-    djd[145] = t5;
-    djd[169] = t3;
-    djd[193] = t5;
-    djd[2] = t4;
-    djd[26] = t7;
-    let t8 = t0 * 25.0;
-    let t9 = t1 * t8;
-    let (t10, t11) = math::sin_cos(phi_d[18]);
-    let t12 = 50.0 * t11;
-    let t13 = 1.5707963267948966 + phi_d[19];
-    let (t14, t15) = math::sin_cos(t13);
-    let t16 = math::sub_mul(t11 * t15, t10, t14);
-    let t17 = 50.0 * t16;
-    let t18 = 1.5707963267948966 + phi_d[20];
-    let (t19, t20) = math::sin_cos(t18);
-    let t21 = math::mul_add(t11, t14, t10 * t15);
-    let t22 = 50.0 * math::sub_mul(t16 * t20, t21, t19);
-    let t23 = t1 * 25.0;
-    let t24 = 25.0 + t12 + t17 + t22 - (phi_d[0] + t23);
-    let t25 = t0 * t23;
-    let t26 = t9 + t25;
-    let t27 = 50.0 * t21;
-    let t28 = 50.0 * math::mul_add(t16, t19, t21 * t20);
-    let t29 = math::mul_add(50.0, t10, t27) + t28;
-    let t30 = t29 - (phi_d[1] + t8);
-    let t31 = 25.0 * t3;
-    let t32 = math::sub_mul(t1 * t31, t8, t2);
-    let t33 = t10 * v_d[18];
-    let t34 = t14 * v_d[19];
-    let t35 = t11 * v_d[18];
-    let t36 = t15 * v_d[19];
-    let t37 = math::mul_add(t15, t33, t11 * t34) + math::mul_add(t14, t35, t10 * t36);
-    let t38 = 50.0 * t37;
-    let t39 = t19 * v_d[20];
-    let t40 = math::sub_mul(t11 * t36, t14, t33) + math::sub_mul(t15 * t35, t10, t34);
-    let t41 = t20 * v_d[20];
-    let t42 = 50.0
-        * (math::mul_add(t20, t37, t16 * t39) + math::mul_add(t19, t40, t21 * t41));
-    let t43 = math::mul_add(50.0, t33, t38) + t42;
-    let t44 = 25.0 * t2;
-    let t45 = t43 + (v_d[0] - t44);
-    let t46 = t32 - math::sub_mul(t24 * t3, t0, t45);
-    let t47 = math::sub_mul(t23 * t3, t0, t44);
-    let t48 = t32 + t47;
-    let t49 = 50.0 * t40;
+    let t0 = 3.141592653589793 + phi_d[15];
+    let t1 = (-1.5707963267948966) + phi_d[16];
+    let t2 = (-1.5707963267948966) + phi_d[17];
+    let t3 = 1.5707963267948966 + phi_d[19];
+    let t4 = 1.5707963267948966 + phi_d[20];
+    let ([t5, t7, t9, t11, t13, t15, t17], [t6, t8, t10, t12, t14, t16, t18]) = math::sin_cos_n([
+        phi_d[2],
+        t0,
+        t1,
+        t2,
+        phi_d[18],
+        t3,
+        t4,
+    ]);
+    let t19 = t5 * v_d[2];
+    let t20 = t6 * v_d[2];
+    let t21 = -(math::sub_mul(t6 * v_d[8], phi_d[8], t19)
+        + (math::mul_add(phi_d[7], t20, t5 * v_d[7])
+            + (math::sub_mul(t6 * v_d[6], phi_d[6], t19)
+                + (math::mul_add(phi_d[5], t20, t5 * v_d[5])
+                    + (math::mul_add(phi_d[3], t20, t5 * v_d[3])
+                        + math::sub_mul(t6 * v_d[4], phi_d[4], t19))))));
+    djd[48] = t21;
+    let t22 = -t19;
+    djd[72] = t22;
+    let t23 = -t20;
+    djd[96] = t23;
+    djd[120] = t22;
+    djd[144] = t23;
+    djd[168] = t22;
+    djd[192] = t23;
+    let t24 = math::sub_mul(t6 * v_d[7], phi_d[7], t19)
+        + (math::sub_mul(t6 * v_d[5], phi_d[5], t19)
+            + (math::sub_mul(t6 * v_d[3], phi_d[3], t19)
+                - math::mul_add(phi_d[4], t20, t5 * v_d[4]))
+            - math::mul_add(phi_d[6], t20, t5 * v_d[6]))
+        - math::mul_add(phi_d[8], t20, t5 * v_d[8]);
+    djd[49] = t24;
+    djd[73] = t20;
+    djd[97] = t22;
+    djd[121] = t20;
+    djd[145] = t22;
+    djd[169] = t20;
+    djd[193] = t22;
+    djd[2] = t21;
+    djd[26] = t24;
+    let t25 = 24.5 - phi_d[1];
+    let t26 = math::mul_add(t5, v_d[0], phi_d[0] * t20)
+        - math::mul_add(t25, t19, t6 * v_d[1]);
+    let t27 = t14 * v_d[18];
+    let t28 = t16 * v_d[19];
+    let t29 = t13 * v_d[18];
+    let t30 = t15 * v_d[19];
+    let t31 = math::sub_mul(t14 * t28, t15, t29) + math::sub_mul(t16 * t27, t13, t30);
+    let t32 = 50.0 * t31;
+    let t33 = math::sub_mul(t14 * t16, t13, t15);
+    let t34 = t18 * v_d[20];
+    let t35 = math::mul_add(t16, t29, t14 * t30) + math::mul_add(t15, t27, t13 * t28);
+    let t36 = math::mul_add(t14, t15, t13 * t16);
+    let t37 = t17 * v_d[20];
+    let t38 = 50.0
+        * (math::sub_mul(t33 * t34, t17, t35) + math::sub_mul(t18 * t31, t36, t37));
+    let t39 = math::mul_add(50.0, t27, t32) + t38;
+    let t40 = t39 - v_d[1];
+    let t41 = 50.0 * t36;
+    let t42 = 50.0 * math::mul_add(t33, t17, t36 * t18);
+    let t43 = math::mul_add(50.0, t13, t41) + t42;
+    let t44 = t43 - phi_d[1];
+    let t45 = 50.0 * t14;
+    let t46 = 50.0 * t33;
+    let t47 = 50.0 * math::sub_mul(t33 * t18, t36, t17);
+    let t48 = 25.0 + t45 + t46 + t47 - phi_d[0];
+    let t49 = 50.0 * t35;
     let t50 = 50.0
-        * (math::sub_mul(t16 * t41, t19, t37) + math::sub_mul(t20 * t40, t21, t39));
-    let t51 = math::mul_add(50.0, t35, t49) + t50;
-    let t52 = t51 - (v_d[1] + t31);
-    let t53 = math::sub_mul(t1 * t52, t30, t2) - t47;
-    let t54 = t0 * (-25.0);
-    let t55 = t1 * t54;
-    let t56 = 3.141592653589793 + phi_d[15];
-    let (t57, t58) = math::sin_cos(t56);
-    let t59 = t58 * 50.0;
-    let t60 = (-1.5707963267948966) + phi_d[16];
-    let (t61, t62) = math::sin_cos(t60);
-    let t63 = math::sub_mul(t58 * t62, t57, t61);
-    let t64 = 50.0 * t63;
-    let t65 = (-1.5707963267948966) + phi_d[17];
-    let (t66, t67) = math::sin_cos(t65);
-    let t68 = math::mul_add(t58, t61, t57 * t62);
-    let t69 = 50.0 * math::sub_mul(t63 * t67, t68, t66);
-    let t70 = t1 * (-25.0);
-    let t71 = (-25.0) + t59 + t64 + t69 - (phi_d[0] + t70);
-    let t72 = t0 * t70;
-    let t73 = t55 + t72;
-    let t74 = 50.0 * t68;
-    let t75 = 50.0 * math::mul_add(t63, t66, t68 * t67);
-    let t76 = math::mul_add(t57, 50.0, t74) + t75;
-    let t77 = t76 - (phi_d[1] + t54);
-    let t78 = (-25.0) * t3;
-    let t79 = math::sub_mul(t1 * t78, t54, t2);
-    let t80 = t57 * v_d[15];
-    let t81 = t61 * v_d[16];
-    let t82 = t58 * v_d[15];
-    let t83 = t62 * v_d[16];
-    let t84 = math::mul_add(t62, t80, t58 * t81) + math::mul_add(t61, t82, t57 * t83);
-    let t85 = 50.0 * t84;
-    let t86 = t66 * v_d[17];
-    let t87 = math::sub_mul(t58 * t83, t61, t80) + math::sub_mul(t62 * t82, t57, t81);
-    let t88 = t67 * v_d[17];
-    let t89 = 50.0
-        * (math::mul_add(t67, t84, t63 * t86) + math::mul_add(t66, t87, t68 * t88));
-    let t90 = math::mul_add(50.0, t80, t85) + t89;
-    let t91 = (-25.0) * t2;
-    let t92 = t90 + (v_d[0] - t91);
-    let t93 = t79 - math::sub_mul(t71 * t3, t0, t92);
-    let t94 = math::sub_mul(t70 * t3, t0, t91);
-    let t95 = t79 + t94;
-    let t96 = 50.0 * t87;
-    let t97 = 50.0
-        * (math::sub_mul(t63 * t88, t66, t84) + math::sub_mul(t67 * t87, t68, t86));
-    let t98 = math::mul_add(50.0, t82, t96) + t97;
-    let t99 = t98 - (v_d[1] + t78);
-    let t100 = math::sub_mul(t1 * t99, t77, t2) - t94;
-    let t101 = t1 * t70;
-    let t102 = t0 * t54;
-    let t103 = t101 - t102;
-    let t104 = math::mul_add(t54, t3, t0 * t78);
-    let t105 = t104 - math::mul_add(t71, t2, t1 * t92);
-    let t106 = math::mul_add(t70, t2, t1 * t91);
-    let t107 = t104 + t106;
-    let t108 = math::mul_add(t77, t3, t0 * t99) - t106;
-    let t109 = t1 * t23;
-    let t110 = t0 * t8;
-    let t111 = t109 - t110;
-    let t112 = math::mul_add(t8, t3, t0 * t31);
-    let t113 = t112 - math::mul_add(t24, t2, t1 * t45);
-    let t114 = math::mul_add(t23, t2, t1 * t44);
-    let t115 = t112 + t114;
-    let t116 = math::mul_add(t30, t3, t0 * t52) - t114;
-    let t117 = t0 * (-25.5);
-    let t118 = phi_d[0] - t117;
-    let t119 = t1 * (-25.5);
-    let t120 = t0 * t119;
-    let t121 = t1 * t117;
-    let t122 = t120 + t121;
-    let t123 = 24.5 - (phi_d[1] + t119);
-    let t124 = (-25.5) * t3;
-    let t125 = v_d[0] - t124;
-    let t126 = (-25.5) * t2;
-    let t127 = math::sub_mul(t119 * t3, t0, t126);
-    let t128 = math::sub_mul(t1 * t125, t118, t2) - t127;
-    let t129 = math::sub_mul(t1 * t124, t117, t2);
-    let t130 = t127 + t129;
-    let t131 = v_d[1] - t126;
-    let t132 = t129 - math::sub_mul(t123 * t3, t0, t131);
-    let t133 = t1 * t119;
-    let t134 = t0 * t117;
-    let t135 = t133 - t134;
-    let t136 = math::mul_add(t119, t2, t1 * t126);
-    let t137 = math::mul_add(t118, t3, t0 * t125) - t136;
-    let t138 = math::mul_add(t117, t3, t0 * t124);
-    let t139 = t136 + t138;
-    let t140 = t138 - math::mul_add(t123, t2, t1 * t131);
-    let t141 = math::mul_add(
-        math::sub_mul(t9, t0, t24) + t26 + (math::mul_sub(t1, t30, t25) - t26),
-        v_d[6],
-        phi_d[6] * (t46 + t48 + (t53 - t48)),
+        * (math::mul_add(t18, t35, t33 * t37) + math::mul_add(t17, t31, t36 * t34));
+    let t51 = math::mul_add(50.0, t29, t49) + t50;
+    let t52 = v_d[0] + t51;
+    let t53 = math::sub_mul(t6 * t40, t44, t19) - math::sub_mul(t48 * t20, t5, t52);
+    let t54 = math::mul_add(t44, t20, t5 * t40) - math::mul_add(t48, t19, t6 * t52);
+    let t55 = math::mul_add(t8, t9, t7 * t10);
+    let t56 = 50.0 * t55;
+    let t57 = math::sub_mul(t8 * t10, t7, t9);
+    let t58 = 50.0 * math::mul_add(t57, t11, t55 * t12);
+    let t59 = math::mul_add(t7, 50.0, t56) + t58;
+    let t60 = t59 - phi_d[1];
+    let t61 = t8 * v_d[15];
+    let t62 = t10 * v_d[16];
+    let t63 = t7 * v_d[15];
+    let t64 = t9 * v_d[16];
+    let t65 = math::sub_mul(t8 * t62, t9, t63) + math::sub_mul(t10 * t61, t7, t64);
+    let t66 = 50.0 * t65;
+    let t67 = t12 * v_d[17];
+    let t68 = math::mul_add(t10, t63, t8 * t64) + math::mul_add(t9, t61, t7 * t62);
+    let t69 = t11 * v_d[17];
+    let t70 = 50.0
+        * (math::sub_mul(t57 * t67, t11, t68) + math::sub_mul(t12 * t65, t55, t69));
+    let t71 = math::mul_add(50.0, t61, t66) + t70;
+    let t72 = t71 - v_d[1];
+    let t73 = t8 * 50.0;
+    let t74 = 50.0 * t57;
+    let t75 = 50.0 * math::sub_mul(t57 * t12, t55, t11);
+    let t76 = (-25.0) + t73 + t74 + t75 - phi_d[0];
+    let t77 = 50.0 * t68;
+    let t78 = 50.0
+        * (math::mul_add(t12, t68, t57 * t69) + math::mul_add(t11, t65, t55 * t67));
+    let t79 = math::mul_add(50.0, t63, t77) + t78;
+    let t80 = v_d[0] + t79;
+    let t81 = math::mul_add(t60, t20, t5 * t72) - math::mul_add(t76, t19, t6 * t80);
+    let t82 = math::sub_mul(t6 * t72, t60, t19) - math::sub_mul(t76 * t20, t5, t80);
+    let t83 = math::sub_mul(t6 * v_d[0], phi_d[0], t19)
+        - math::sub_mul(t25 * t20, t5, v_d[1]);
+    let t84 = math::mul_add(
+        phi_d[8],
+        t26,
+        math::mul_add(phi_d[0], t5, t6 * t25) * v_d[8],
     )
-        + (math::mul_add(
-            math::sub_mul(t55, t0, t71) + t73 + (math::mul_sub(t1, t77, t72) - t73),
-            v_d[4],
-            phi_d[4] * (t93 + t95 + (t100 - t95)),
-        )
-            - math::sub_mul(
-                (t103 - math::mul_add(t1, t71, t102)
-                    - (math::mul_add(t0, t77, t101) + t103)) * v_d[3],
-                phi_d[3],
-                t105 + t107 + (t108 - t107),
-            )
-            - math::sub_mul(
-                (t111 - math::mul_add(t1, t24, t110)
-                    - (math::mul_add(t0, t30, t109) + t111)) * v_d[5],
-                phi_d[5],
-                t113 + t115 + (t116 - t115),
-            ))
-        - math::mul_add(
-            math::mul_sub(t1, t118, t120) - t122
-                + (math::sub_mul(t121, t0, t123) + t122),
-            v_d[7],
-            phi_d[7] * (t128 - t130 + (t132 + t130)),
-        )
-        - math::sub_mul(
-            (t135 - math::mul_add(t1, t123, t134)
-                - (math::mul_add(t0, t118, t133) + t135)) * v_d[8],
-            phi_d[8],
-            t137 - t139 + (t140 + t139),
-        );
-    djd[50] = t141;
-    let t142 = t93 + t100;
-    let t143 = -t142;
-    djd[74] = t143;
-    let t144 = t105 + t108;
-    djd[98] = t144;
-    let t145 = t46 + t53;
-    let t146 = -t145;
-    djd[122] = t146;
-    let t147 = t113 + t116;
-    djd[146] = t147;
-    let t148 = t137 + t140;
-    let t149 = -t148;
-    djd[170] = t149;
-    let t150 = t128 + t132;
-    let t151 = -t150;
-    djd[194] = t151;
-    let t152 = t69 + (t59 + t64);
-    let t153 = math::sub_mul(t152 * t3, t0, t90) - math::sub_mul(t1 * t98, t76, t2);
-    let t154 = math::mul_add(t76, t3, t0 * t98) - math::mul_add(t152, t2, t1 * t90);
-    let t155 = math::mul_add(phi_d[4], t153, math::sub_mul(t0 * t152, t1, t76) * v_d[4])
-        - math::mul_add(phi_d[3], t154, math::mul_add(t0, t76, t1 * t152) * v_d[3]);
-    djd[362] = t155;
-    let t156 = t64 + t69;
-    let t157 = t85 + t89;
-    let t158 = t96 + t97;
-    let t159 = t74 + t75;
-    let t160 = math::sub_mul(t156 * t3, t0, t157) - math::sub_mul(t1 * t158, t159, t2);
-    let t161 = math::mul_add(t159, t3, t0 * t158) - math::mul_add(t156, t2, t1 * t157);
-    let t162 = math::mul_add(phi_d[4], t160, math::sub_mul(t0 * t156, t1, t159) * v_d[4])
-        - math::mul_add(phi_d[3], t161, math::mul_add(t0, t159, t1 * t156) * v_d[3]);
-    djd[386] = t162;
-    let t163 = math::sub_mul(t69 * t3, t0, t89) - math::sub_mul(t1 * t97, t75, t2);
-    let t164 = math::mul_add(t75, t3, t0 * t97) - math::mul_add(t69, t2, t1 * t89);
-    let t165 = math::mul_add(phi_d[4], t163, math::sub_mul(t0 * t69, t1, t75) * v_d[4])
-        - math::mul_add(phi_d[3], t164, math::mul_add(t0, t75, t1 * t69) * v_d[3]);
-    djd[410] = t165;
-    let t166 = t22 + (t12 + t17);
-    let t167 = math::sub_mul(t166 * t3, t0, t43) - math::sub_mul(t1 * t51, t29, t2);
-    let t168 = math::mul_add(t29, t3, t0 * t51) - math::mul_add(t166, t2, t1 * t43);
-    let t169 = math::mul_add(phi_d[6], t167, math::sub_mul(t0 * t166, t1, t29) * v_d[6])
-        - math::mul_add(phi_d[5], t168, math::mul_add(t0, t29, t1 * t166) * v_d[5]);
-    djd[434] = t169;
-    let t170 = t17 + t22;
-    let t171 = t38 + t42;
-    let t172 = t49 + t50;
-    let t173 = t27 + t28;
-    let t174 = math::sub_mul(t170 * t3, t0, t171) - math::sub_mul(t1 * t172, t173, t2);
-    let t175 = math::mul_add(t173, t3, t0 * t172) - math::mul_add(t170, t2, t1 * t171);
-    let t176 = math::mul_add(phi_d[6], t174, math::sub_mul(t0 * t170, t1, t173) * v_d[6])
-        - math::mul_add(phi_d[5], t175, math::mul_add(t0, t173, t1 * t170) * v_d[5]);
-    djd[458] = t176;
-    let t177 = math::sub_mul(t22 * t3, t0, t42) - math::sub_mul(t1 * t50, t28, t2);
-    let t178 = math::mul_add(t28, t3, t0 * t50) - math::mul_add(t22, t2, t1 * t42);
-    let t179 = math::mul_add(phi_d[6], t177, math::sub_mul(t0 * t22, t1, t28) * v_d[6])
-        - math::mul_add(phi_d[5], t178, math::mul_add(t0, t28, t1 * t22) * v_d[5]);
-    djd[482] = t179;
-    djd[51] = t155;
-    let t180 = -t153;
-    djd[75] = t180;
-    let t181 = -t154;
-    djd[99] = t181;
+        + (math::mul_add(phi_d[6], t53, math::sub_mul(t6 * t44, t5, t48) * v_d[6])
+            + (math::mul_add(phi_d[5], t54, math::mul_add(t6, t48, t5 * t44) * v_d[5])
+                + (math::mul_add(
+                    phi_d[3],
+                    t81,
+                    math::mul_add(t6, t76, t5 * t60) * v_d[3],
+                )
+                    + math::mul_add(
+                        phi_d[4],
+                        t82,
+                        math::sub_mul(t6 * t60, t5, t76) * v_d[4],
+                    )))
+            - math::mul_add(
+                phi_d[7],
+                t83,
+                math::sub_mul(phi_d[0] * t6, t5, t25) * v_d[7],
+            ));
+    djd[50] = t84;
+    let t85 = -t82;
+    djd[74] = t85;
+    djd[98] = t81;
+    let t86 = -t53;
+    djd[122] = t86;
+    djd[146] = t54;
+    let t87 = -t26;
+    djd[170] = t87;
+    let t88 = -t83;
+    djd[194] = t88;
+    let t89 = t75 + (t73 + t74);
+    let t90 = math::sub_mul(t89 * t20, t5, t79) - math::sub_mul(t6 * t71, t59, t19);
+    let t91 = math::mul_add(t59, t20, t5 * t71) - math::mul_add(t89, t19, t6 * t79);
+    let t92 = math::mul_add(phi_d[4], t90, math::sub_mul(t5 * t89, t6, t59) * v_d[4])
+        - math::mul_add(phi_d[3], t91, math::mul_add(t5, t59, t6 * t89) * v_d[3]);
+    djd[362] = t92;
+    let t93 = t74 + t75;
+    let t94 = t77 + t78;
+    let t95 = t66 + t70;
+    let t96 = t56 + t58;
+    let t97 = math::sub_mul(t93 * t20, t5, t94) - math::sub_mul(t6 * t95, t96, t19);
+    let t98 = math::mul_add(t96, t20, t5 * t95) - math::mul_add(t93, t19, t6 * t94);
+    let t99 = math::mul_add(phi_d[4], t97, math::sub_mul(t5 * t93, t6, t96) * v_d[4])
+        - math::mul_add(phi_d[3], t98, math::mul_add(t5, t96, t6 * t93) * v_d[3]);
+    djd[386] = t99;
+    let t100 = math::sub_mul(t75 * t20, t5, t78) - math::sub_mul(t6 * t70, t58, t19);
+    let t101 = math::mul_add(t58, t20, t5 * t70) - math::mul_add(t75, t19, t6 * t78);
+    let t102 = math::mul_add(phi_d[4], t100, math::sub_mul(t5 * t75, t6, t58) * v_d[4])
+        - math::mul_add(phi_d[3], t101, math::mul_add(t5, t58, t6 * t75) * v_d[3]);
+    djd[410] = t102;
+    let t103 = t47 + (t45 + t46);
+    let t104 = math::sub_mul(t103 * t20, t5, t51) - math::sub_mul(t6 * t39, t43, t19);
+    let t105 = math::mul_add(t43, t20, t5 * t39) - math::mul_add(t103, t19, t6 * t51);
+    let t106 = math::mul_add(phi_d[6], t104, math::sub_mul(t5 * t103, t6, t43) * v_d[6])
+        - math::mul_add(phi_d[5], t105, math::mul_add(t5, t43, t6 * t103) * v_d[5]);
+    djd[434] = t106;
+    let t107 = t46 + t47;
+    let t108 = t49 + t50;
+    let t109 = t32 + t38;
+    let t110 = t41 + t42;
+    let t111 = math::sub_mul(t107 * t20, t5, t108) - math::sub_mul(t6 * t109, t110, t19);
+    let t112 = math::mul_add(t110, t20, t5 * t109) - math::mul_add(t107, t19, t6 * t108);
+    let t113 = math::mul_add(phi_d[6], t111, math::sub_mul(t5 * t107, t6, t110) * v_d[6])
+        - math::mul_add(phi_d[5], t112, math::mul_add(t5, t110, t6 * t107) * v_d[5]);
+    djd[458] = t113;
+    let t114 = math::sub_mul(t47 * t20, t5, t50) - math::sub_mul(t6 * t38, t42, t19);
+    let t115 = math::mul_add(t42, t20, t5 * t38) - math::mul_add(t47, t19, t6 * t50);
+    let t116 = math::mul_add(phi_d[6], t114, math::sub_mul(t5 * t47, t6, t42) * v_d[6])
+        - math::mul_add(phi_d[5], t115, math::mul_add(t5, t42, t6 * t47) * v_d[5]);
+    djd[482] = t116;
+    djd[51] = t92;
+    let t117 = -t90;
+    djd[75] = t117;
+    let t118 = -t91;
+    djd[99] = t118;
     djd[219] = 0.0;
-    let t182 = -t155;
-    djd[363] = t182;
-    let t183 = -t162;
-    djd[387] = t183;
-    let t184 = -t165;
-    djd[411] = t184;
-    djd[52] = t162;
-    let t185 = -t160;
-    djd[76] = t185;
-    let t186 = -t161;
-    djd[100] = t186;
+    let t119 = -t92;
+    djd[363] = t119;
+    let t120 = -t99;
+    djd[387] = t120;
+    let t121 = -t102;
+    djd[411] = t121;
+    djd[52] = t99;
+    let t122 = -t97;
+    djd[76] = t122;
+    let t123 = -t98;
+    djd[100] = t123;
     djd[244] = 0.0;
-    djd[364] = t183;
-    djd[388] = t183;
-    djd[412] = t184;
-    djd[53] = t165;
-    let t187 = -t163;
-    djd[77] = t187;
-    let t188 = -t164;
-    djd[101] = t188;
+    djd[364] = t120;
+    djd[388] = t120;
+    djd[412] = t121;
+    djd[53] = t102;
+    let t124 = -t100;
+    djd[77] = t124;
+    let t125 = -t101;
+    djd[101] = t125;
     djd[269] = 0.0;
-    djd[365] = t184;
-    djd[389] = t184;
-    djd[413] = t184;
-    djd[54] = t169;
-    let t189 = -t167;
-    djd[126] = t189;
-    let t190 = -t168;
-    djd[150] = t190;
+    djd[365] = t121;
+    djd[389] = t121;
+    djd[413] = t121;
+    djd[54] = t106;
+    let t126 = -t104;
+    djd[126] = t126;
+    let t127 = -t105;
+    djd[150] = t127;
     djd[294] = 0.0;
-    let t191 = -t169;
-    djd[438] = t191;
-    let t192 = -t176;
-    djd[462] = t192;
-    let t193 = -t179;
-    djd[486] = t193;
-    djd[55] = t176;
-    let t194 = -t174;
-    djd[127] = t194;
-    let t195 = -t175;
-    djd[151] = t195;
+    let t128 = -t106;
+    djd[438] = t128;
+    let t129 = -t113;
+    djd[462] = t129;
+    let t130 = -t116;
+    djd[486] = t130;
+    djd[55] = t113;
+    let t131 = -t111;
+    djd[127] = t131;
+    let t132 = -t112;
+    djd[151] = t132;
     djd[319] = 0.0;
-    djd[439] = t192;
-    djd[463] = t192;
-    djd[487] = t193;
-    djd[56] = t179;
-    let t196 = -t177;
-    djd[128] = t196;
-    let t197 = -t178;
-    djd[152] = t197;
+    djd[439] = t129;
+    djd[463] = t129;
+    djd[487] = t130;
+    djd[56] = t116;
+    let t133 = -t114;
+    djd[128] = t133;
+    let t134 = -t115;
+    djd[152] = t134;
     djd[344] = 0.0;
-    djd[440] = t193;
-    djd[464] = t193;
-    djd[488] = t193;
-    let t198 = 10.0 * t2;
-    let t199 = -t198;
-    djd[9] = t199;
-    let t200 = 10.0 * t3;
-    djd[33] = t200;
-    let t201 = -(10.0 * t142);
-    djd[57] = t201;
+    djd[440] = t130;
+    djd[464] = t130;
+    djd[488] = t130;
+    let t135 = 10.0 * t19;
+    let t136 = -t135;
+    djd[9] = t136;
+    let t137 = 10.0 * t20;
+    djd[33] = t137;
+    let t138 = -(10.0 * t82);
+    djd[57] = t138;
     djd[81] = 0.0;
-    let t202 = -(10.0 * t153);
-    djd[369] = t202;
-    let t203 = -(10.0 * t160);
-    djd[393] = t203;
-    let t204 = -(10.0 * t163);
-    djd[417] = t204;
-    let t205 = -t200;
-    djd[10] = t205;
-    djd[34] = t199;
-    let t206 = 10.0 * t144;
-    djd[58] = t206;
+    let t139 = -(10.0 * t90);
+    djd[369] = t139;
+    let t140 = -(10.0 * t97);
+    djd[393] = t140;
+    let t141 = -(10.0 * t100);
+    djd[417] = t141;
+    let t142 = -t137;
+    djd[10] = t142;
+    djd[34] = t136;
+    let t143 = 10.0 * t81;
+    djd[58] = t143;
     djd[106] = 0.0;
-    let t207 = -(10.0 * t154);
-    djd[370] = t207;
-    let t208 = -(10.0 * t161);
-    djd[394] = t208;
-    let t209 = -(10.0 * t164);
-    djd[418] = t209;
-    djd[11] = t199;
-    djd[35] = t200;
-    let t210 = -(10.0 * t145);
-    djd[59] = t210;
+    let t144 = -(10.0 * t91);
+    djd[370] = t144;
+    let t145 = -(10.0 * t98);
+    djd[394] = t145;
+    let t146 = -(10.0 * t101);
+    djd[418] = t146;
+    djd[11] = t136;
+    djd[35] = t137;
+    let t147 = -(10.0 * t53);
+    djd[59] = t147;
     djd[131] = 0.0;
-    let t211 = -(10.0 * t167);
-    djd[443] = t211;
-    let t212 = -(10.0 * t174);
-    djd[467] = t212;
-    let t213 = -(10.0 * t177);
-    djd[491] = t213;
-    djd[12] = t205;
-    djd[36] = t199;
-    let t214 = 10.0 * t147;
-    djd[60] = t214;
+    let t148 = -(10.0 * t104);
+    djd[443] = t148;
+    let t149 = -(10.0 * t111);
+    djd[467] = t149;
+    let t150 = -(10.0 * t114);
+    djd[491] = t150;
+    djd[12] = t142;
+    djd[36] = t136;
+    let t151 = 10.0 * t54;
+    djd[60] = t151;
     djd[156] = 0.0;
-    let t215 = -(10.0 * t168);
-    djd[444] = t215;
-    let t216 = -(10.0 * t175);
-    djd[468] = t216;
-    let t217 = -(10.0 * t178);
-    djd[492] = t217;
-    let t218 = -(chart[0] * t198);
-    djd[13] = t218;
-    let t219 = chart[0] * t200;
-    djd[37] = t219;
-    let t220 = -(chart[0] * (10.0 * t148));
-    djd[61] = t220;
+    let t152 = -(10.0 * t105);
+    djd[444] = t152;
+    let t153 = -(10.0 * t112);
+    djd[468] = t153;
+    let t154 = -(10.0 * t115);
+    djd[492] = t154;
+    let t155 = -(chart[0] * t135);
+    djd[13] = t155;
+    let t156 = chart[0] * t137;
+    djd[37] = t156;
+    let t157 = -(chart[0] * (10.0 * t26));
+    djd[61] = t157;
     djd[181] = 0.0;
-    let t221 = -t219;
-    djd[14] = t221;
-    djd[38] = t218;
-    let t222 = -(chart[0] * (10.0 * t150));
-    djd[62] = t222;
+    let t158 = -t156;
+    djd[14] = t158;
+    djd[38] = t155;
+    let t159 = -(chart[0] * (10.0 * t83));
+    djd[62] = t159;
     djd[206] = 0.0;
     djd[231] = 0.0;
     djd[375] = v_i[3];
@@ -1363,26 +1216,26 @@ pub fn kernel_directional(
     dji[0] = 0.0;
     dji[25] = 0.0;
     dji[50] = 0.0;
-    let t223 = -(v_i[9] - v_d[15]);
-    dji[87] = t223;
-    let t224 = -v_i[3];
-    dji[231] = t224;
-    let t225 = -(v_i[10] - v_d[16]);
-    dji[112] = t225;
-    let t226 = -v_i[4];
-    dji[256] = t226;
-    let t227 = -(v_i[11] - v_d[17]);
-    dji[137] = t227;
-    let t228 = -v_i[5];
-    dji[281] = t228;
-    let t229 = v_d[18] + v_i[9];
-    dji[162] = t229;
+    let t160 = -(v_i[9] - v_d[15]);
+    dji[87] = t160;
+    let t161 = -v_i[3];
+    dji[231] = t161;
+    let t162 = -(v_i[10] - v_d[16]);
+    dji[112] = t162;
+    let t163 = -v_i[4];
+    dji[256] = t163;
+    let t164 = -(v_i[11] - v_d[17]);
+    dji[137] = t164;
+    let t165 = -v_i[5];
+    dji[281] = t165;
+    let t166 = v_d[18] + v_i[9];
+    dji[162] = t166;
     dji[234] = v_i[6];
-    let t230 = v_d[19] + v_i[10];
-    dji[187] = t230;
+    let t167 = v_d[19] + v_i[10];
+    dji[187] = t167;
     dji[259] = v_i[7];
-    let t231 = v_d[20] + v_i[11];
-    dji[212] = t231;
+    let t168 = v_d[20] + v_i[11];
+    dji[212] = t168;
     dji[284] = v_i[8];
 }
 /// Number of structural non-zeros of Φ_d* = ∂E/∂φ_d (eqs. 29, 32).
@@ -1405,7 +1258,7 @@ pub const PHI_D_STAR_COLS: [u16; PHI_D_STAR_NNZ] = [
     0, 1, 2, 7, 0, 1, 2, 8, 9, 15, 10, 16, 11, 17, 12, 18, 13, 19, 14, 20, 9, 12, 21, 10,
     13, 22, 11, 14, 23,
 ];
-/// Φ_d* = ∂E/∂φ_d (eqs. 29, 32): the structural non-zeros, row-major, at `(PHI_D_STAR_ROWS[k], PHI_D_STAR_COLS[k])`. 309 operations (117 add, 136 mul, 42 neg, 14 sin/cos).
+/// Φ_d* = ∂E/∂φ_d (eqs. 29, 32): the structural non-zeros, row-major, at `(PHI_D_STAR_ROWS[k], PHI_D_STAR_COLS[k])`. 249 operations (75 add, 118 mul, 42 neg, 14 sin/cos).
 pub fn phi_d_star(
     phi: &[f64; N_PHI],
     chart: &[f64; N_CHART],
@@ -1455,262 +1308,217 @@ pub fn phi_d_star(
     out[13] = t1;
     out[14] = t2;
     out[15] = t4;
-    let t5 = t0 * 25.0;
-    let t6 = t1 * t5;
+    let t5 = 24.5 - phi[1];
+    let t6 = math::mul_add(phi[0], t0, t1 * t5);
     let (t7, t8) = math::sin_cos(phi[18]);
-    let t9 = 50.0 * t8;
-    let t10 = 1.5707963267948966 + phi[19];
-    let (t11, t12) = math::sin_cos(t10);
-    let t13 = math::sub_mul(t8 * t12, t7, t11);
-    let t14 = 50.0 * t13;
+    let t9 = 1.5707963267948966 + phi[19];
+    let (t10, t11) = math::sin_cos(t9);
+    let t12 = math::mul_add(t8, t10, t7 * t11);
+    let t13 = 50.0 * t12;
+    let t14 = math::sub_mul(t8 * t11, t7, t10);
     let t15 = 1.5707963267948966 + phi[20];
     let (t16, t17) = math::sin_cos(t15);
-    let t18 = math::mul_add(t8, t11, t7 * t12);
-    let t19 = 50.0 * math::sub_mul(t13 * t17, t18, t16);
-    let t20 = t1 * 25.0;
-    let t21 = 25.0 + t9 + t14 + t19 - (phi[0] + t20);
-    let t22 = math::sub_mul(t6, t0, t21);
-    let t23 = t0 * t20;
-    let t24 = t6 + t23;
-    let t25 = 50.0 * t18;
-    let t26 = 50.0 * math::mul_add(t13, t16, t18 * t17);
-    let t27 = math::mul_add(50.0, t7, t25) + t26;
-    let t28 = t27 - (phi[1] + t5);
-    let t29 = math::mul_sub(t1, t28, t23);
-    let t30 = t0 * (-25.0);
-    let t31 = t1 * t30;
-    let t32 = 3.141592653589793 + phi[15];
-    let (t33, t34) = math::sin_cos(t32);
-    let t35 = t34 * 50.0;
-    let t36 = (-1.5707963267948966) + phi[16];
+    let t18 = 50.0 * math::mul_add(t14, t16, t12 * t17);
+    let t19 = math::mul_add(50.0, t7, t13) + t18;
+    let t20 = t19 - phi[1];
+    let t21 = 50.0 * t8;
+    let t22 = 50.0 * t14;
+    let t23 = 50.0 * math::sub_mul(t14 * t17, t12, t16);
+    let t24 = 25.0 + t21 + t22 + t23 - phi[0];
+    let t25 = math::sub_mul(t1 * t20, t0, t24);
+    let t26 = math::mul_add(t1, t24, t0 * t20);
+    let t27 = 3.141592653589793 + phi[15];
+    let (t28, t29) = math::sin_cos(t27);
+    let t30 = t29 * 50.0;
+    let t31 = (-1.5707963267948966) + phi[16];
+    let (t32, t33) = math::sin_cos(t31);
+    let t34 = math::sub_mul(t29 * t33, t28, t32);
+    let t35 = 50.0 * t34;
+    let t36 = (-1.5707963267948966) + phi[17];
     let (t37, t38) = math::sin_cos(t36);
-    let t39 = math::sub_mul(t34 * t38, t33, t37);
-    let t40 = 50.0 * t39;
-    let t41 = (-1.5707963267948966) + phi[17];
-    let (t42, t43) = math::sin_cos(t41);
-    let t44 = math::mul_add(t34, t37, t33 * t38);
-    let t45 = 50.0 * math::sub_mul(t39 * t43, t44, t42);
-    let t46 = t1 * (-25.0);
-    let t47 = (-25.0) + t35 + t40 + t45 - (phi[0] + t46);
-    let t48 = math::sub_mul(t31, t0, t47);
-    let t49 = t0 * t46;
-    let t50 = t31 + t49;
-    let t51 = 50.0 * t44;
-    let t52 = 50.0 * math::mul_add(t39, t42, t44 * t43);
-    let t53 = math::mul_add(t33, 50.0, t51) + t52;
-    let t54 = t53 - (phi[1] + t30);
-    let t55 = math::mul_sub(t1, t54, t49);
-    let t56 = t1 * t46;
-    let t57 = t0 * t30;
-    let t58 = t56 - t57;
-    let t59 = math::mul_add(t1, t47, t57);
-    let t60 = math::mul_add(t0, t54, t56);
-    let t61 = t1 * t20;
-    let t62 = t0 * t5;
-    let t63 = t61 - t62;
-    let t64 = math::mul_add(t1, t21, t62);
-    let t65 = math::mul_add(t0, t28, t61);
-    let t66 = t0 * (-25.5);
-    let t67 = phi[0] - t66;
-    let t68 = t1 * (-25.5);
-    let t69 = t0 * t68;
-    let t70 = math::mul_sub(t1, t67, t69);
-    let t71 = t1 * t66;
-    let t72 = t69 + t71;
-    let t73 = 24.5 - (phi[1] + t68);
-    let t74 = math::sub_mul(t71, t0, t73);
-    let t75 = t1 * t68;
-    let t76 = t0 * t66;
-    let t77 = t75 - t76;
-    let t78 = math::mul_add(t1, t73, t76);
-    let t79 = math::mul_add(t0, t67, t75);
-    let t80 = math::sub_mul(
+    let t39 = math::mul_add(t29, t32, t28 * t33);
+    let t40 = 50.0 * math::sub_mul(t34 * t38, t39, t37);
+    let t41 = (-25.0) + t30 + t35 + t40 - phi[0];
+    let t42 = 50.0 * t39;
+    let t43 = 50.0 * math::mul_add(t34, t37, t39 * t38);
+    let t44 = math::mul_add(t28, 50.0, t42) + t43;
+    let t45 = t44 - phi[1];
+    let t46 = math::mul_add(t1, t41, t0 * t45);
+    let t47 = math::sub_mul(t1 * t45, t0, t41);
+    let t48 = math::sub_mul(phi[0] * t1, t0, t5);
+    let t49 = math::mul_add(
+        t6,
+        phi[8],
         math::sub_mul(
             math::mul_add(
+                t25,
                 phi[6],
-                t22 + t24 + (t29 - t24),
-                math::sub_mul(
-                    math::sub_mul(
-                        phi[4] * (t48 + t50 + (t55 - t50)),
-                        phi[3],
-                        t58 - t59 - (t60 + t58),
-                    ),
-                    phi[5],
-                    t63 - t64 - (t65 + t63),
-                ),
+                math::mul_add(t26, phi[5], math::mul_add(t46, phi[3], t47 * phi[4])),
             ),
+            t48,
             phi[7],
-            t70 - t72 + (t74 + t72),
         ),
-        phi[8],
-        t77 - t78 - (t79 + t77),
     );
-    out[16] = t80;
-    let t81 = t48 + t55;
-    let t82 = -t81;
-    out[17] = t82;
-    let t83 = t59 + t60;
-    out[18] = t83;
-    let t84 = t22 + t29;
-    let t85 = -t84;
-    out[19] = t85;
-    let t86 = t64 + t65;
-    out[20] = t86;
-    let t87 = t79 + t78;
-    let t88 = -t87;
-    out[21] = t88;
-    let t89 = t70 + t74;
-    let t90 = -t89;
-    out[22] = t90;
-    let t91 = t45 + (t35 + t40);
-    let t92 = math::sub_mul(t0 * t91, t1, t53);
-    let t93 = math::mul_add(t0, t53, t1 * t91);
-    let t94 = math::sub_mul(t92 * phi[4], t93, phi[3]);
-    out[23] = t94;
-    let t95 = t40 + t45;
-    let t96 = t51 + t52;
-    let t97 = math::sub_mul(t0 * t95, t1, t96);
-    let t98 = math::mul_add(t0, t96, t1 * t95);
-    let t99 = math::sub_mul(t97 * phi[4], t98, phi[3]);
-    out[24] = t99;
-    let t100 = math::sub_mul(t0 * t45, t1, t52);
-    let t101 = math::mul_add(t0, t52, t1 * t45);
-    let t102 = math::sub_mul(t100 * phi[4], t101, phi[3]);
-    out[25] = t102;
-    let t103 = t19 + (t9 + t14);
-    let t104 = math::sub_mul(t0 * t103, t1, t27);
-    let t105 = math::mul_add(t0, t27, t1 * t103);
-    let t106 = math::sub_mul(t104 * phi[6], t105, phi[5]);
-    out[26] = t106;
-    let t107 = t14 + t19;
-    let t108 = t25 + t26;
-    let t109 = math::sub_mul(t0 * t107, t1, t108);
-    let t110 = math::mul_add(t0, t108, t1 * t107);
-    let t111 = math::sub_mul(t109 * phi[6], t110, phi[5]);
-    out[27] = t111;
-    let t112 = math::sub_mul(t0 * t19, t1, t26);
-    let t113 = math::mul_add(t0, t26, t1 * t19);
-    let t114 = math::sub_mul(t112 * phi[6], t113, phi[5]);
-    out[28] = t114;
-    out[29] = t94;
-    let t115 = -t92;
-    out[30] = t115;
-    let t116 = -t93;
-    out[31] = t116;
+    out[16] = t49;
+    let t50 = -t47;
+    out[17] = t50;
+    out[18] = t46;
+    let t51 = -t25;
+    out[19] = t51;
+    out[20] = t26;
+    let t52 = -t6;
+    out[21] = t52;
+    let t53 = -t48;
+    out[22] = t53;
+    let t54 = t40 + (t30 + t35);
+    let t55 = math::sub_mul(t0 * t54, t1, t44);
+    let t56 = math::mul_add(t0, t44, t1 * t54);
+    let t57 = math::sub_mul(t55 * phi[4], t56, phi[3]);
+    out[23] = t57;
+    let t58 = t35 + t40;
+    let t59 = t42 + t43;
+    let t60 = math::sub_mul(t0 * t58, t1, t59);
+    let t61 = math::mul_add(t0, t59, t1 * t58);
+    let t62 = math::sub_mul(t60 * phi[4], t61, phi[3]);
+    out[24] = t62;
+    let t63 = math::sub_mul(t0 * t40, t1, t43);
+    let t64 = math::mul_add(t0, t43, t1 * t40);
+    let t65 = math::sub_mul(t63 * phi[4], t64, phi[3]);
+    out[25] = t65;
+    let t66 = t23 + (t21 + t22);
+    let t67 = math::sub_mul(t0 * t66, t1, t19);
+    let t68 = math::mul_add(t0, t19, t1 * t66);
+    let t69 = math::sub_mul(t67 * phi[6], t68, phi[5]);
+    out[26] = t69;
+    let t70 = t22 + t23;
+    let t71 = t13 + t18;
+    let t72 = math::sub_mul(t0 * t70, t1, t71);
+    let t73 = math::mul_add(t0, t71, t1 * t70);
+    let t74 = math::sub_mul(t72 * phi[6], t73, phi[5]);
+    out[27] = t74;
+    let t75 = math::sub_mul(t0 * t23, t1, t18);
+    let t76 = math::mul_add(t0, t18, t1 * t23);
+    let t77 = math::sub_mul(t75 * phi[6], t76, phi[5]);
+    out[28] = t77;
+    out[29] = t57;
+    let t78 = -t55;
+    out[30] = t78;
+    let t79 = -t56;
+    out[31] = t79;
     out[32] = 1.0;
-    let t117 = -t94;
-    out[33] = t117;
-    let t118 = -t99;
-    out[34] = t118;
-    let t119 = -t102;
-    out[35] = t119;
-    out[36] = t99;
-    let t120 = -t97;
-    out[37] = t120;
-    let t121 = -t98;
-    out[38] = t121;
+    let t80 = -t57;
+    out[33] = t80;
+    let t81 = -t62;
+    out[34] = t81;
+    let t82 = -t65;
+    out[35] = t82;
+    out[36] = t62;
+    let t83 = -t60;
+    out[37] = t83;
+    let t84 = -t61;
+    out[38] = t84;
     out[39] = 1.0;
-    out[40] = t118;
-    out[41] = t118;
-    out[42] = t119;
-    out[43] = t102;
-    let t122 = -t100;
-    out[44] = t122;
-    let t123 = -t101;
-    out[45] = t123;
+    out[40] = t81;
+    out[41] = t81;
+    out[42] = t82;
+    out[43] = t65;
+    let t85 = -t63;
+    out[44] = t85;
+    let t86 = -t64;
+    out[45] = t86;
     out[46] = 1.0;
-    out[47] = t119;
-    out[48] = t119;
-    out[49] = t119;
-    out[50] = t106;
-    let t124 = -t104;
-    out[51] = t124;
-    let t125 = -t105;
-    out[52] = t125;
+    out[47] = t82;
+    out[48] = t82;
+    out[49] = t82;
+    out[50] = t69;
+    let t87 = -t67;
+    out[51] = t87;
+    let t88 = -t68;
+    out[52] = t88;
     out[53] = 1.0;
-    let t126 = -t106;
-    out[54] = t126;
-    let t127 = -t111;
-    out[55] = t127;
-    let t128 = -t114;
-    out[56] = t128;
-    out[57] = t111;
-    let t129 = -t109;
-    out[58] = t129;
-    let t130 = -t110;
-    out[59] = t130;
+    let t89 = -t69;
+    out[54] = t89;
+    let t90 = -t74;
+    out[55] = t90;
+    let t91 = -t77;
+    out[56] = t91;
+    out[57] = t74;
+    let t92 = -t72;
+    out[58] = t92;
+    let t93 = -t73;
+    out[59] = t93;
     out[60] = 1.0;
-    out[61] = t127;
-    out[62] = t127;
-    out[63] = t128;
-    out[64] = t114;
-    let t131 = -t112;
-    out[65] = t131;
-    let t132 = -t113;
-    out[66] = t132;
+    out[61] = t90;
+    out[62] = t90;
+    out[63] = t91;
+    out[64] = t77;
+    let t94 = -t75;
+    out[65] = t94;
+    let t95 = -t76;
+    out[66] = t95;
     out[67] = 1.0;
-    out[68] = t128;
-    out[69] = t128;
-    out[70] = t128;
-    let t133 = t1 * 10.0;
-    out[71] = t133;
-    let t134 = t0 * 10.0;
-    out[72] = t134;
-    let t135 = -(t81 * 10.0);
-    out[73] = t135;
+    out[68] = t91;
+    out[69] = t91;
+    out[70] = t91;
+    let t96 = t1 * 10.0;
+    out[71] = t96;
+    let t97 = t0 * 10.0;
+    out[72] = t97;
+    let t98 = -(t47 * 10.0);
+    out[73] = t98;
     out[74] = 1.0;
-    let t136 = -(t92 * 10.0);
-    out[75] = t136;
-    let t137 = -(t97 * 10.0);
-    out[76] = t137;
-    let t138 = -(t100 * 10.0);
-    out[77] = t138;
-    let t139 = -t134;
-    out[78] = t139;
-    out[79] = t133;
-    let t140 = t83 * 10.0;
-    out[80] = t140;
+    let t99 = -(t55 * 10.0);
+    out[75] = t99;
+    let t100 = -(t60 * 10.0);
+    out[76] = t100;
+    let t101 = -(t63 * 10.0);
+    out[77] = t101;
+    let t102 = -t97;
+    out[78] = t102;
+    out[79] = t96;
+    let t103 = t46 * 10.0;
+    out[80] = t103;
     out[81] = 1.0;
-    let t141 = -(t93 * 10.0);
-    out[82] = t141;
-    let t142 = -(t98 * 10.0);
-    out[83] = t142;
-    let t143 = -(t101 * 10.0);
-    out[84] = t143;
-    out[85] = t133;
-    out[86] = t134;
-    let t144 = -(t84 * 10.0);
-    out[87] = t144;
+    let t104 = -(t56 * 10.0);
+    out[82] = t104;
+    let t105 = -(t61 * 10.0);
+    out[83] = t105;
+    let t106 = -(t64 * 10.0);
+    out[84] = t106;
+    out[85] = t96;
+    out[86] = t97;
+    let t107 = -(t25 * 10.0);
+    out[87] = t107;
     out[88] = 1.0;
-    let t145 = -(t104 * 10.0);
-    out[89] = t145;
-    let t146 = -(t109 * 10.0);
-    out[90] = t146;
-    let t147 = -(t112 * 10.0);
-    out[91] = t147;
-    out[92] = t139;
-    out[93] = t133;
-    let t148 = t86 * 10.0;
-    out[94] = t148;
+    let t108 = -(t67 * 10.0);
+    out[89] = t108;
+    let t109 = -(t72 * 10.0);
+    out[90] = t109;
+    let t110 = -(t75 * 10.0);
+    out[91] = t110;
+    out[92] = t102;
+    out[93] = t96;
+    let t111 = t26 * 10.0;
+    out[94] = t111;
     out[95] = 1.0;
-    let t149 = -(t105 * 10.0);
-    out[96] = t149;
-    let t150 = -(t110 * 10.0);
-    out[97] = t150;
-    let t151 = -(t113 * 10.0);
-    out[98] = t151;
-    let t152 = chart[0] * t133;
-    out[99] = t152;
-    let t153 = chart[0] * t134;
-    out[100] = t153;
-    let t154 = -(chart[0] * (t87 * 10.0));
-    out[101] = t154;
+    let t112 = -(t68 * 10.0);
+    out[96] = t112;
+    let t113 = -(t73 * 10.0);
+    out[97] = t113;
+    let t114 = -(t76 * 10.0);
+    out[98] = t114;
+    let t115 = chart[0] * t96;
+    out[99] = t115;
+    let t116 = chart[0] * t97;
+    out[100] = t116;
+    let t117 = -(chart[0] * (t6 * 10.0));
+    out[101] = t117;
     out[102] = 1.0;
-    let t155 = -t153;
-    out[103] = t155;
-    out[104] = t152;
-    let t156 = -(chart[0] * (t89 * 10.0));
-    out[105] = t156;
+    let t118 = -t116;
+    out[103] = t118;
+    out[104] = t115;
+    let t119 = -(chart[0] * (t48 * 10.0));
+    out[105] = t119;
     out[106] = 1.0;
     out[107] = 1.0;
     out[108] = phi[27];
@@ -1775,7 +1583,7 @@ pub fn phi_i_star(
     out[13] = t8;
     out[14] = phi[32];
 }
-/// ᵛG = −(∂p_oh/∂u)ᵀ, n_u × n_c (energy-consistent grasp matrix). 129 operations (52 add, 58 mul, 5 neg, 14 sin/cos).
+/// ᵛG = −(∂p_oh/∂u)ᵀ, n_u × n_c (energy-consistent grasp matrix). 93 operations (34 add, 40 mul, 5 neg, 14 sin/cos).
 pub fn block_grasp_matrix(
     phi: &[f64; N_PHI],
     chart: &[f64; N_CHART],
@@ -1795,61 +1603,54 @@ pub fn block_grasp_matrix(
     out[1][3] = t1;
     out[1][4] = t0;
     out[1][5] = t1;
-    let t3 = t0 * (-25.0);
-    let t4 = 3.141592653589793 + phi[15];
-    let (t5, t6) = math::sin_cos(t4);
-    let t7 = (-1.5707963267948966) + phi[16];
-    let (t8, t9) = math::sin_cos(t7);
-    let t10 = math::sub_mul(t6 * t9, t5, t8);
+    let t3 = 3.141592653589793 + phi[15];
+    let (t4, t5) = math::sin_cos(t3);
+    let t6 = (-1.5707963267948966) + phi[16];
+    let (t7, t8) = math::sin_cos(t6);
+    let t9 = math::mul_add(t5, t7, t4 * t8);
+    let t10 = math::sub_mul(t5 * t8, t4, t7);
     let t11 = (-1.5707963267948966) + phi[17];
     let (t12, t13) = math::sin_cos(t11);
-    let t14 = math::mul_add(t6, t8, t5 * t9);
-    let t15 = t1 * (-25.0);
-    let t16 = math::add_mul(
-        math::add_mul(math::add_mul((-25.0), t6, 50.0), 50.0, t10),
+    let t14 = math::add_mul(
+        math::mul_add(t4, 50.0, 50.0 * t9),
         50.0,
-        math::sub_mul(t10 * t13, t14, t12),
-    ) - (phi[0] + t15);
-    let t17 = math::add_mul(
-        math::mul_add(t5, 50.0, 50.0 * t14),
+        math::mul_add(t10, t12, t9 * t13),
+    ) - phi[1];
+    let t15 = math::add_mul(
+        math::add_mul(math::add_mul((-25.0), t5, 50.0), 50.0, t10),
         50.0,
-        math::mul_add(t10, t12, t14 * t13),
-    ) - (phi[1] + t3);
-    let t18 = -(math::sub_mul(t1 * t3, t0, t16) + math::sub_mul(t1 * t17, t0, t15));
-    out[2][0] = t18;
-    let t19 = math::mul_add(t1, t16, t0 * t3) + math::mul_add(t0, t17, t1 * t15);
-    out[2][1] = t19;
-    let t20 = t0 * 25.0;
-    let (t21, t22) = math::sin_cos(phi[18]);
-    let t23 = 1.5707963267948966 + phi[19];
-    let (t24, t25) = math::sin_cos(t23);
-    let t26 = math::sub_mul(t22 * t25, t21, t24);
-    let t27 = 1.5707963267948966 + phi[20];
-    let (t28, t29) = math::sin_cos(t27);
-    let t30 = math::mul_add(t22, t24, t21 * t25);
-    let t31 = t1 * 25.0;
-    let t32 = math::add_mul(
-        math::add_mul(math::add_mul(25.0, 50.0, t22), 50.0, t26),
+        math::sub_mul(t10 * t13, t9, t12),
+    ) - phi[0];
+    let t16 = -math::sub_mul(t1 * t14, t0, t15);
+    out[2][0] = t16;
+    let t17 = math::mul_add(t1, t15, t0 * t14);
+    out[2][1] = t17;
+    let (t18, t19) = math::sin_cos(phi[18]);
+    let t20 = 1.5707963267948966 + phi[19];
+    let (t21, t22) = math::sin_cos(t20);
+    let t23 = math::mul_add(t19, t21, t18 * t22);
+    let t24 = math::sub_mul(t19 * t22, t18, t21);
+    let t25 = 1.5707963267948966 + phi[20];
+    let (t26, t27) = math::sin_cos(t25);
+    let t28 = math::add_mul(
+        math::mul_add(50.0, t18, 50.0 * t23),
         50.0,
-        math::sub_mul(t26 * t29, t30, t28),
-    ) - (phi[0] + t31);
-    let t33 = math::add_mul(
-        math::mul_add(50.0, t21, 50.0 * t30),
+        math::mul_add(t24, t26, t23 * t27),
+    ) - phi[1];
+    let t29 = math::add_mul(
+        math::add_mul(math::add_mul(25.0, 50.0, t19), 50.0, t24),
         50.0,
-        math::mul_add(t26, t28, t30 * t29),
-    ) - (phi[1] + t20);
-    let t34 = -(math::sub_mul(t1 * t20, t0, t32) + math::sub_mul(t1 * t33, t0, t31));
-    out[2][2] = t34;
-    let t35 = math::mul_add(t1, t32, t0 * t20) + math::mul_add(t0, t33, t1 * t31);
-    out[2][3] = t35;
-    let t36 = t0 * (-25.5);
-    let t37 = phi[0] - t36;
-    let t38 = t1 * (-25.5);
-    let t39 = 24.5 - (phi[1] + t38);
-    let t40 = -(math::mul_add(t0, t37, t1 * t38) + math::mul_add(t1, t39, t0 * t36));
-    out[2][4] = t40;
-    let t41 = -(math::sub_mul(t1 * t37, t0, t38) + math::sub_mul(t1 * t36, t0, t39));
-    out[2][5] = t41;
+        math::sub_mul(t24 * t27, t23, t26),
+    ) - phi[0];
+    let t30 = -math::sub_mul(t1 * t28, t0, t29);
+    out[2][2] = t30;
+    let t31 = math::mul_add(t1, t29, t0 * t28);
+    out[2][3] = t31;
+    let t32 = 24.5 - phi[1];
+    let t33 = -math::mul_add(phi[0], t0, t1 * t32);
+    out[2][4] = t33;
+    let t34 = -math::sub_mul(phi[0] * t1, t0, t32);
+    out[2][5] = t34;
 }
 /// J = ∂p_oh/∂q, n_c × n_q (energy-consistent hand Jacobian). 103 operations (37 add, 52 mul, 0 neg, 14 sin/cos).
 pub fn block_hand_jacobian(
@@ -1938,7 +1739,7 @@ pub fn block_hand_jacobian(
     out[5][4] = 0.0;
     out[5][5] = 0.0;
 }
-/// U_g = ∂(ᵛG f)/∂u, n_u × n_u (eq. 29). 176 operations (85 add, 76 mul, 1 neg, 14 sin/cos).
+/// U_g = ∂(ᵛG f)/∂u, n_u × n_u (eq. 29). 122 operations (49 add, 58 mul, 1 neg, 14 sin/cos).
 pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 3]; 3]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;
@@ -1975,93 +1776,64 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 3]
     out[1][2] = t3;
     out[2][0] = t2;
     out[2][1] = t3;
-    let t4 = t0 * 25.0;
-    let t5 = t1 * t4;
-    let (t6, t7) = math::sin_cos(phi[18]);
-    let t8 = 1.5707963267948966 + phi[19];
-    let (t9, t10) = math::sin_cos(t8);
-    let t11 = math::sub_mul(t7 * t10, t6, t9);
+    let t4 = 24.5 - phi[1];
+    let (t5, t6) = math::sin_cos(phi[18]);
+    let t7 = 1.5707963267948966 + phi[19];
+    let (t8, t9) = math::sin_cos(t7);
+    let t10 = math::mul_add(t6, t8, t5 * t9);
+    let t11 = math::sub_mul(t6 * t9, t5, t8);
     let t12 = 1.5707963267948966 + phi[20];
     let (t13, t14) = math::sin_cos(t12);
-    let t15 = math::mul_add(t7, t9, t6 * t10);
-    let t16 = t1 * 25.0;
-    let t17 = math::add_mul(
-        math::add_mul(math::add_mul(25.0, 50.0, t7), 50.0, t11),
+    let t15 = math::add_mul(
+        math::mul_add(50.0, t5, 50.0 * t10),
         50.0,
-        math::sub_mul(t11 * t14, t15, t13),
-    ) - (phi[0] + t16);
-    let t18 = t0 * t16;
-    let t19 = t5 + t18;
-    let t20 = math::add_mul(
-        math::mul_add(50.0, t6, 50.0 * t15),
+        math::mul_add(t11, t13, t10 * t14),
+    ) - phi[1];
+    let t16 = math::add_mul(
+        math::add_mul(math::add_mul(25.0, 50.0, t6), 50.0, t11),
         50.0,
-        math::mul_add(t11, t13, t15 * t14),
-    ) - (phi[1] + t4);
-    let t21 = t0 * (-25.0);
-    let t22 = t1 * t21;
-    let t23 = 3.141592653589793 + phi[15];
-    let (t24, t25) = math::sin_cos(t23);
-    let t26 = (-1.5707963267948966) + phi[16];
-    let (t27, t28) = math::sin_cos(t26);
-    let t29 = math::sub_mul(t25 * t28, t24, t27);
-    let t30 = (-1.5707963267948966) + phi[17];
-    let (t31, t32) = math::sin_cos(t30);
-    let t33 = math::mul_add(t25, t27, t24 * t28);
-    let t34 = t1 * (-25.0);
-    let t35 = math::add_mul(
-        math::add_mul(math::add_mul((-25.0), t25, 50.0), 50.0, t29),
+        math::sub_mul(t11 * t14, t10, t13),
+    ) - phi[0];
+    let t17 = 3.141592653589793 + phi[15];
+    let (t18, t19) = math::sin_cos(t17);
+    let t20 = (-1.5707963267948966) + phi[16];
+    let (t21, t22) = math::sin_cos(t20);
+    let t23 = math::sub_mul(t19 * t22, t18, t21);
+    let t24 = (-1.5707963267948966) + phi[17];
+    let (t25, t26) = math::sin_cos(t24);
+    let t27 = math::mul_add(t19, t21, t18 * t22);
+    let t28 = math::add_mul(
+        math::add_mul(math::add_mul((-25.0), t19, 50.0), 50.0, t23),
         50.0,
-        math::sub_mul(t29 * t32, t33, t31),
-    ) - (phi[0] + t34);
-    let t36 = t0 * t34;
-    let t37 = t22 + t36;
-    let t38 = math::add_mul(
-        math::mul_add(t24, 50.0, 50.0 * t33),
+        math::sub_mul(t23 * t26, t27, t25),
+    ) - phi[0];
+    let t29 = math::add_mul(
+        math::mul_add(t18, 50.0, 50.0 * t27),
         50.0,
-        math::mul_add(t29, t31, t33 * t32),
-    ) - (phi[1] + t21);
-    let t39 = t1 * t34;
-    let t40 = t0 * t21;
-    let t41 = t39 - t40;
-    let t42 = t1 * t16;
-    let t43 = t0 * t4;
-    let t44 = t42 - t43;
-    let t45 = t0 * (-25.5);
-    let t46 = phi[0] - t45;
-    let t47 = t1 * (-25.5);
-    let t48 = t0 * t47;
-    let t49 = t1 * t45;
-    let t50 = t48 + t49;
-    let t51 = 24.5 - (phi[1] + t47);
-    let t52 = t1 * t47;
-    let t53 = t0 * t45;
-    let t54 = t52 - t53;
-    let t55 = math::sub_mul(
+        math::mul_add(t23, t25, t27 * t26),
+    ) - phi[1];
+    let t30 = math::mul_add(
+        math::mul_add(phi[0], t0, t1 * t4),
+        phi[8],
         math::sub_mul(
             math::mul_add(
+                math::sub_mul(t1 * t15, t0, t16),
                 phi[6],
-                math::sub_mul(t5, t0, t17) + t19 + (math::mul_sub(t1, t20, t18) - t19),
-                math::sub_mul(
-                    math::sub_mul(
-                        phi[4]
-                            * (math::sub_mul(t22, t0, t35) + t37
-                                + (math::mul_sub(t1, t38, t36) - t37)),
-                        phi[3],
-                        t41 - math::mul_add(t1, t35, t40)
-                            - (math::mul_add(t0, t38, t39) + t41),
-                    ),
+                math::mul_add(
+                    math::mul_add(t1, t16, t0 * t15),
                     phi[5],
-                    t44 - math::mul_add(t1, t17, t43)
-                        - (math::mul_add(t0, t20, t42) + t44),
+                    math::mul_add(
+                        math::mul_add(t1, t28, t0 * t29),
+                        phi[3],
+                        math::sub_mul(t1 * t29, t0, t28) * phi[4],
+                    ),
                 ),
             ),
+            math::sub_mul(phi[0] * t1, t0, t4),
             phi[7],
-            math::mul_sub(t1, t46, t48) - t50 + (math::sub_mul(t49, t0, t51) + t50),
         ),
-        phi[8],
-        t54 - math::mul_add(t1, t51, t53) - (math::mul_add(t0, t46, t52) + t54),
     );
-    out[2][2] = t55;
+    out[2][2] = t30;
 }
 /// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (DESIGN.md; absent from eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
 pub fn block_q_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 3]) {
@@ -2729,8 +2501,9 @@ impl graspc_runtime::GraspModel for Rrr2dPalm {
 /// argument reduction (fdlibm's kernels, error below 1 ulp, as in musl and the
 /// `libm` crate) for |x| < 10⁵ rad; beyond (and for NaN, ±∞) `std`'s by default,
 /// `libm`'s with the `libm` feature of the crate that includes this file (for
-/// `no_std` targets).
-mod math {
+/// `no_std` targets). The fused kernels take every sine and cosine they need from one
+/// call of `sin_cos_n`, whose lanes the compiler runs as vectors.
+pub mod math {
     #[cfg(not(feature = "libm"))]
     #[inline(never)]
     fn far(x: f64) -> (f64, f64) {
@@ -2756,9 +2529,7 @@ mod math {
     const TO_INT: f64 = 1.5 / f64::EPSILON;
     const INV_PIO2: f64 = 6.36619772367581382433e-01;
     const PIO2_1: f64 = 1.57079632673412561417e+00;
-    const PIO2_1T: f64 = 6.07710050650619224932e-11;
     const PIO2_2: f64 = 6.07710050630396597660e-11;
-    const PIO2_2T: f64 = 2.02226624879595063154e-21;
     const PIO2_3: f64 = 2.02226624871116645580e-21;
     const PIO2_3T: f64 = 8.47842766036889956997e-32;
     /// sin(x + y) on |x + y| ≤ π/4, y the tail of x.
@@ -2780,39 +2551,74 @@ mod math {
         let w = 1.0 - hz;
         w + (((1.0 - w) - hz) + (z * r - x * y))
     }
-    /// (sin x, cos x).
+    /// (sin x, cos x) of every lane, lane by lane the same IEEE operations (so a
+    /// lane's result does not depend on the number of lanes or on the other lanes,
+    /// and the compiler may run the lanes as one vector): x = n π/2 + (y0 + y1) by
+    /// Cody–Waite with π/2 in three parts (up to 118 bits of π/2, musl's "medium"
+    /// reduction with every step taken), then the kernels on |y0 + y1| ≤ π/4 and
+    /// the quadrant n mod 4 chosen by bit operations, without branches.
+    #[inline(always)]
+    fn lanes<const L: usize>(x: [f64; L]) -> ([f64; L], [f64; L]) {
+        let mut s = [0.0; L];
+        let mut c = [0.0; L];
+        for k in 0..L {
+            let x = x[k];
+            let big = x * INV_PIO2 + TO_INT;
+            let f_n = big - TO_INT;
+            let n = big.to_bits();
+            let t = x - f_n * PIO2_1;
+            let w = f_n * PIO2_2;
+            let r2 = t - w;
+            let c2 = (t - r2) - w;
+            let w = f_n * PIO2_3;
+            let r = r2 - w;
+            let c3 = (r2 - r) - w;
+            let w = f_n * PIO2_3T - (c3 + c2);
+            let y0 = r - w;
+            let y1 = (r - y0) - w;
+            let (sk, ck) = (k_sin(y0, y1), k_cos(y0, y1));
+            let swap = 0u64.wrapping_sub(n & 1);
+            let (sb, cb) = (sk.to_bits(), ck.to_bits());
+            let so = (sb & !swap) | (cb & swap);
+            let co = (cb & !swap) | (sb & swap);
+            s[k] = f64::from_bits(so ^ ((n & 2) << 62));
+            c[k] = f64::from_bits(co ^ ((n.wrapping_add(1) & 2) << 62));
+        }
+        (s, c)
+    }
+    /// (sin, cos) of every argument, four lanes at a time ([`lanes`]); arguments
+    /// with |x| ≥ 10⁵ (and NaN, ±∞) by [`far`].
+    #[inline(always)]
+    pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+        let mut s = [0.0; N];
+        let mut c = [0.0; N];
+        let mut k = 0;
+        while k < N {
+            let mut v = [0.0; 4];
+            let m = if N - k < 4 { N - k } else { 4 };
+            v[..m].copy_from_slice(&x[k..k + m]);
+            let (sv, cv) = lanes(v);
+            s[k..k + m].copy_from_slice(&sv[..m]);
+            c[k..k + m].copy_from_slice(&cv[..m]);
+            k += 4;
+        }
+        if !x.iter().all(|v| v.abs() < 1.0e5) {
+            for k in 0..N {
+                if !(x[k].abs() < 1.0e5) {
+                    (s[k], c[k]) = far(x[k]);
+                }
+            }
+        }
+        (s, c)
+    }
+    /// (sin x, cos x): one lane of [`sin_cos_n`], bit for bit.
     #[inline(always)]
     pub fn sin_cos(x: f64) -> (f64, f64) {
         if !(x.abs() < 1.0e5) {
             return far(x);
         }
-        let f_n = (x * INV_PIO2 + TO_INT) - TO_INT;
-        let mut r = x - f_n * PIO2_1;
-        let mut w = f_n * PIO2_1T;
-        let mut y0 = r - w;
-        let ex = ((x.to_bits() >> 52) & 0x7ff) as i32;
-        if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 16 {
-            let t = r;
-            w = f_n * PIO2_2;
-            r = t - w;
-            w = f_n * PIO2_2T - ((t - r) - w);
-            y0 = r - w;
-            if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 49 {
-                let t = r;
-                w = f_n * PIO2_3;
-                r = t - w;
-                w = f_n * PIO2_3T - ((t - r) - w);
-                y0 = r - w;
-            }
-        }
-        let y1 = (r - y0) - w;
-        let (s, c) = (k_sin(y0, y1), k_cos(y0, y1));
-        match (f_n as i64) & 3 {
-            0 => (s, c),
-            1 => (c, -s),
-            2 => (-s, -c),
-            _ => (-c, s),
-        }
+        let (s, c) = lanes([x]);
+        (s[0], c[0])
     }
     /// a·b + c: one fused multiply-add (a single rounding) where the build enables
     /// the instruction (std builds for x86-64 with `fma`, e.g. `-C

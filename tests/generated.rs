@@ -484,3 +484,87 @@ fn a_directory_runs_compiled_exactly_when_its_inputs_are_unchanged() {
     );
     assert_eq!(evaluation(&dir), "interpreted");
 }
+
+/// Units in the last place of the larger of |a|, |b| (at least the smallest normal's).
+fn ulp(a: f64, b: f64) -> f64 {
+    let m = a.abs().max(b.abs()).max(f64::MIN_POSITIVE);
+    f64::from_bits(m.to_bits() + 1) - m
+}
+
+/// The generated files' sine and cosine against `std`'s: both claim an error below
+/// 1 ulp (fdlibm's kernels after an argument reduction to 118 bits or more of π/2;
+/// glibc's), so they differ by less than 2 ulp of the larger result, at any argument
+/// below 10⁵ rad, the multiples of π/2 where the reduction cancels most included.
+/// Beyond 10⁵ rad (and for NaN, ±∞) the shim calls `std`, so it equals it bit for bit.
+/// The batched `sin_cos_n`, whose lanes run as vectors, equals one-lane `sin_cos` bit for
+/// bit in every lane, whatever the batch size.
+#[test]
+fn sine_and_cosine_within_two_ulp_of_std() {
+    use graspc::compiled::rrr2d::math;
+    let mut rng = Rng::new(41);
+    let mut xs: Vec<f64> = Vec::new();
+    for _ in 0..20_000 {
+        // magnitudes 1e-8 .. 1e5, both signs
+        let m = 10f64.powf(-8.0 + 13.0 * rng.unit());
+        xs.push(if rng.unit() < 0.5 { -m } else { m });
+    }
+    for k in (-2000i32..=2000).filter(|&k| k != 0) {
+        let x = f64::from(k) * std::f64::consts::FRAC_PI_2;
+        for d in -3i64..=3 {
+            let b = x.to_bits() as i64 + d;
+            xs.push(f64::from_bits(b as u64));
+        }
+    }
+    let pi4 = std::f64::consts::FRAC_PI_4;
+    xs.extend([0.0, -0.0, 1e-300, -5e-324, pi4, -pi4, 99_999.9]);
+    let mut worst = 0.0_f64;
+    for &x in &xs {
+        let (s, c) = math::sin_cos(x);
+        let (es, ec) = (x.sin(), x.cos());
+        for (got, want, what) in [(s, es, "sin"), (c, ec, "cos")] {
+            let err = (got - want).abs() / ulp(got, want);
+            worst = worst.max(err);
+            assert!(
+                err < 2.0,
+                "{what}({x:e}) = {got:e}, std {want:e}: {err} ulp"
+            );
+        }
+    }
+    eprintln!(
+        "largest difference from std: {worst} ulp over {} arguments",
+        xs.len()
+    );
+    for x in [
+        1e5,
+        -1e5,
+        3.7e7,
+        1e300,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NAN,
+    ] {
+        let (s, c) = math::sin_cos(x);
+        assert_eq!(
+            (s.to_bits(), c.to_bits()),
+            (x.sin().to_bits(), x.cos().to_bits()),
+            "{x:e}"
+        );
+    }
+    // batches of 1..=9 (whole and partial vectors), far arguments mixed in
+    let mut at = 0;
+    for n in 1..=9 {
+        let mut v = [0.0; 9];
+        for (k, x) in v.iter_mut().enumerate().take(n) {
+            *x = if k == 2 { 2.5e6 } else { xs[at % xs.len()] };
+            at += 7919;
+        }
+        let (s, c) = math::sin_cos_n(v);
+        for k in 0..n {
+            let (s1, c1) = math::sin_cos(v[k]);
+            assert_eq!(
+                (s[k].to_bits(), c[k].to_bits()),
+                (s1.to_bits(), c1.to_bits())
+            );
+        }
+    }
+}

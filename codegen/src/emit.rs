@@ -402,6 +402,43 @@ impl<'g> Emitter<'g> {
         out
     }
 
+    /// One statement computing every live sine and cosine from one
+    /// `math::sin_cos_n` call (one argument reduction per argument, the arguments in
+    /// vector lanes), preceded by the statements of the arguments; the sines and
+    /// cosines are marked placed and named. Empty when no trigonometric node is live.
+    fn trig_batch(&mut self) -> Vec<TokenStream> {
+        let mut args: Vec<Id> = Vec::new();
+        for &id in &self.live {
+            if let Node::Sin(a) | Node::Cos(a) = self.g.node(id)
+                && !args.contains(&a)
+            {
+                args.push(a);
+            }
+        }
+        if args.is_empty() {
+            return Vec::new();
+        }
+        let mut out = self.stmts(&args, &|_| true, true);
+        let (mut s_pat, mut c_pat, mut xs) = (Vec::new(), Vec::new(), Vec::new());
+        for &a in &args {
+            xs.push(self.operand(a).0);
+            for (node, pat) in [(Node::Sin(a), &mut s_pat), (Node::Cos(a), &mut c_pat)] {
+                match self.g.find(node).filter(|id| self.live.contains(id)) {
+                    Some(id) if self.placed.insert(id) => {
+                        let n = ident(&format!("t{}", self.names.len()));
+                        pat.push(quote!(#n));
+                        self.inline.remove(&id);
+                        self.names.insert(id, n);
+                        self.count.trig += 1;
+                    }
+                    _ => pat.push(quote!(_)),
+                }
+            }
+        }
+        out.push(quote!(let ([#(#s_pat),*], [#(#c_pat),*]) = math::sin_cos_n([#(#xs),*]);));
+        out
+    }
+
     /// The value of an output, as an assignment's right-hand side.
     fn value(&self, id: Id) -> TokenStream {
         self.operand(id).0
@@ -473,7 +510,7 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
         if m & E != 0 { E } else { m }
     };
     // each output's statements just before its store (see `Emitter::post_order`)
-    let mut e_stmts = Vec::new();
+    let mut e_stmts = em.trig_batch();
     for (k, &o) in res.iter().enumerate() {
         e_stmts.extend(em.stmts(&[o], &|id| group(id) == E, true));
         let k = lit_usize(k);
@@ -676,7 +713,7 @@ fn kernel_directional_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, 
         },
         &outputs,
     );
-    let mut stmts = Vec::new();
+    let mut stmts = em.trig_batch();
     for (&(r, c, o), dst) in dir
         .phi_d_star
         .iter()
@@ -1367,8 +1404,9 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         /// argument reduction (fdlibm's kernels, error below 1 ulp, as in musl and the
         /// `libm` crate) for |x| < 10⁵ rad; beyond (and for NaN, ±∞) `std`'s by default,
         /// `libm`'s with the `libm` feature of the crate that includes this file (for
-        /// `no_std` targets).
-        mod math {
+        /// `no_std` targets). The fused kernels take every sine and cosine they need from one
+        /// call of `sin_cos_n`, whose lanes the compiler runs as vectors.
+        pub mod math {
             #[cfg(not(feature = "libm"))]
             #[inline(never)]
             fn far(x: f64) -> (f64, f64) { (x.sin(), x.cos()) }
@@ -1390,9 +1428,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
             const TO_INT: f64 = 1.5 / f64::EPSILON;
             const INV_PIO2: f64 = 6.36619772367581382433e-01;
             const PIO2_1: f64 = 1.57079632673412561417e+00;
-            const PIO2_1T: f64 = 6.07710050650619224932e-11;
             const PIO2_2: f64 = 6.07710050630396597660e-11;
-            const PIO2_2T: f64 = 2.02226624879595063154e-21;
             const PIO2_3: f64 = 2.02226624871116645580e-21;
             const PIO2_3T: f64 = 8.47842766036889956997e-32;
             /// sin(x + y) on |x + y| ≤ π/4, y the tail of x.
@@ -1414,41 +1450,79 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
                 let w = 1.0 - hz;
                 w + (((1.0 - w) - hz) + (z * r - x * y))
             }
-            /// (sin x, cos x).
+            /// (sin x, cos x) of every lane, lane by lane the same IEEE operations (so a
+            /// lane's result does not depend on the number of lanes or on the other lanes,
+            /// and the compiler may run the lanes as one vector): x = n π/2 + (y0 + y1) by
+            /// Cody–Waite with π/2 in three parts (up to 118 bits of π/2, musl's "medium"
+            /// reduction with every step taken), then the kernels on |y0 + y1| ≤ π/4 and
+            /// the quadrant n mod 4 chosen by bit operations, without branches.
+            #[inline(always)]
+            fn lanes<const L: usize>(x: [f64; L]) -> ([f64; L], [f64; L]) {
+                let mut s = [0.0; L];
+                let mut c = [0.0; L];
+                for k in 0..L {
+                    let x = x[k];
+                    // n in the low bits of the mantissa (two's complement mod 4)
+                    let big = x * INV_PIO2 + TO_INT;
+                    let f_n = big - TO_INT;
+                    let n = big.to_bits();
+                    // x − n π/2 = t − n p₂ − n p₃ − n p₃ₜ (π/2 = p₁ + p₂ + p₃ + p₃ₜ, the
+                    // products exact: n < 2¹⁷ and p₁, p₂, p₃ have 33 significant bits); each
+                    // subtraction's rounding error kept (c₂, c₃), all folded into w
+                    let t = x - f_n * PIO2_1;
+                    let w = f_n * PIO2_2;
+                    let r2 = t - w;
+                    let c2 = (t - r2) - w;
+                    let w = f_n * PIO2_3;
+                    let r = r2 - w;
+                    let c3 = (r2 - r) - w;
+                    let w = f_n * PIO2_3T - (c3 + c2);
+                    let y0 = r - w;
+                    let y1 = (r - y0) - w;
+                    let (sk, ck) = (k_sin(y0, y1), k_cos(y0, y1));
+                    // odd n: swap; n = 2, 3: sine negated; n = 1, 2: cosine negated
+                    let swap = 0u64.wrapping_sub(n & 1);
+                    let (sb, cb) = (sk.to_bits(), ck.to_bits());
+                    let so = (sb & !swap) | (cb & swap);
+                    let co = (cb & !swap) | (sb & swap);
+                    s[k] = f64::from_bits(so ^ ((n & 2) << 62));
+                    c[k] = f64::from_bits(co ^ ((n.wrapping_add(1) & 2) << 62));
+                }
+                (s, c)
+            }
+            /// (sin, cos) of every argument, four lanes at a time ([`lanes`]); arguments
+            /// with |x| ≥ 10⁵ (and NaN, ±∞) by [`far`].
+            #[inline(always)]
+            pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+                let mut s = [0.0; N];
+                let mut c = [0.0; N];
+                let mut k = 0;
+                while k < N {
+                    let mut v = [0.0; 4];
+                    let m = if N - k < 4 { N - k } else { 4 };
+                    v[..m].copy_from_slice(&x[k..k + m]);
+                    let (sv, cv) = lanes(v);
+                    s[k..k + m].copy_from_slice(&sv[..m]);
+                    c[k..k + m].copy_from_slice(&cv[..m]);
+                    k += 4;
+                }
+                if !x.iter().all(|v| v.abs() < 1.0e5) {
+                    for k in 0..N {
+                        if !(x[k].abs() < 1.0e5) {
+                            (s[k], c[k]) = far(x[k]);
+                        }
+                    }
+                }
+                (s, c)
+            }
+            /// (sin x, cos x): one lane of [`sin_cos_n`], bit for bit.
             #[inline(always)]
             pub fn sin_cos(x: f64) -> (f64, f64) {
                 if !(x.abs() < 1.0e5) {
                     return far(x);
                 }
-                // x = n π/2 + (y0 + y1), Cody–Waite with π/2 in three parts (musl's
-                // "medium" reduction: up to 118 bits of π/2 when cancellation needs them)
-                let f_n = (x * INV_PIO2 + TO_INT) - TO_INT;
-                let mut r = x - f_n * PIO2_1;
-                let mut w = f_n * PIO2_1T;
-                let mut y0 = r - w;
-                let ex = ((x.to_bits() >> 52) & 0x7ff) as i32;
-                if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 16 {
-                    let t = r;
-                    w = f_n * PIO2_2;
-                    r = t - w;
-                    w = f_n * PIO2_2T - ((t - r) - w);
-                    y0 = r - w;
-                    if ex - ((y0.to_bits() >> 52) & 0x7ff) as i32 > 49 {
-                        let t = r;
-                        w = f_n * PIO2_3;
-                        r = t - w;
-                        w = f_n * PIO2_3T - ((t - r) - w);
-                        y0 = r - w;
-                    }
-                }
-                let y1 = (r - y0) - w;
-                let (s, c) = (k_sin(y0, y1), k_cos(y0, y1));
-                match (f_n as i64) & 3 {
-                    0 => (s, c),
-                    1 => (c, -s),
-                    2 => (-s, -c),
-                    _ => (-c, s),
-                }
+                let (s, c) = lanes([x]);
+                (s[0], c[0])
             }
             /// a·b + c: one fused multiply-add (a single rounding) where the build enables
             /// the instruction (std builds for x86-64 with `fma`, e.g. `-C

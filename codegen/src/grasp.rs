@@ -493,11 +493,42 @@ impl GraspSystem {
                 frames.extend(fr.r.iter().flatten().copied());
             }
             // d = R_oᵀ (p_h − p_o)
-            let diff: Vec<Id> = (0..3).map(|i| g.sub(h.p[i], o.p[i])).collect();
             let mut full = [g.zero(); 6];
-            for (i, slot) in full.iter_mut().enumerate().take(3) {
-                let terms: Vec<Id> = (0..3).map(|k| g.mul(o.r[k][i], diff[k])).collect();
-                *slot = g.sum(terms);
+            match kind {
+                // with R_o = R_ab R_bo and p_o = p_ab + R_ab p_bo, as R_boᵀ (R_abᵀ (p_h −
+                // p_ab) − p_bo): the same function of φ (R_abᵀ R_ab = I for every angle),
+                // without the terms R_abᵀ R_ab p_bo whose derivatives all vanish but would
+                // be computed (c² + s² and its partials); rrr2d's kernel 335 → 291
+                // operations, rrr2d_palm's 398 → 334
+                Kind::Planar => {
+                    let diff: Vec<Id> = (0..3).map(|i| g.sub(h.p[i], t_ab.p[i])).collect();
+                    let mut local = [g.zero(); 3];
+                    for (i, slot) in local.iter_mut().enumerate() {
+                        let terms: Vec<Id> = (0..3).map(|k| g.mul(t_ab.r[k][i], diff[k])).collect();
+                        let w = g.sum(terms);
+                        let p_bo = g.constant(t_bo.p[i]);
+                        *slot = g.sub(w, p_bo);
+                    }
+                    for (i, slot) in full.iter_mut().enumerate().take(3) {
+                        let terms: Vec<Id> = (0..3)
+                            .map(|k| {
+                                let r = g.constant(t_bo.r.0[k][i]);
+                                g.mul(r, local[k])
+                            })
+                            .collect();
+                        *slot = g.sum(terms);
+                    }
+                }
+                // spatial: at the chart origin R_o is R_ref R_bo, nine values linear in the
+                // chart; the factored form costs more there (pinch3d's kernel 2426 → 2813
+                // operations, dlr_hit_ii's 3533 → 3872)
+                Kind::Spatial => {
+                    let diff: Vec<Id> = (0..3).map(|i| g.sub(h.p[i], o.p[i])).collect();
+                    for (i, slot) in full.iter_mut().enumerate().take(3) {
+                        let terms: Vec<Id> = (0..3).map(|k| g.mul(o.r[k][i], diff[k])).collect();
+                        *slot = g.sum(terms);
+                    }
+                }
             }
             // R_rel = R_oᵀ R_h, only the off-diagonal entries ρ needs
             let needs_rot = c.selection.iter().any(|&s| s >= 3);
