@@ -227,6 +227,7 @@ macro_rules! bench_model {
 
 fn benches(c: &mut Criterion) {
     bench_model!(c, rrr2d, Rrr2d, -0.3);
+    bench_model!(c, rrr2d_palm, Rrr2dPalm, -0.3);
     bench_model!(c, pinch3d, Pinch3d, 0.1);
     bench_model!(c, dlr_hit_ii, DlrHitIi, 0.3);
 }
