@@ -719,6 +719,7 @@ where
     if !rep.converged() {
         return Err(Error::NoEquilibrium {
             reason: rep.stop.name().to_string(),
+            detail: crate::stop::inner_stop_detail(rep.stop),
             groups: residual_groups(m, &chart, phi_d.as_slice(), phi_i.as_slice()),
             best: Some(Box::new(State::from_phi(
                 &d,

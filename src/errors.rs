@@ -74,10 +74,12 @@ pub enum Error {
         state: String,
     },
     /// The equilibrium solve did not converge.
-    #[error("the equilibrium solve did not converge ({reason}); residual per row group: {groups}")]
+    #[error("the equilibrium solve did not converge ({reason}{detail}); residual per row group: {groups}")]
     NoEquilibrium {
         /// The solver's stop reason.
         reason: String,
+        /// What the stop means (empty, or `": "` and an explanation).
+        detail: &'static str,
         /// ‖E‖_∞ per row group, in the rows' units.
         groups: String,
         /// The best (last accepted) state of the solve, when there is one.

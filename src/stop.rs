@@ -30,10 +30,26 @@ impl StopReason for InnerStop {
             InnerStop::IterationLimit => "iteration_limit",
             InnerStop::Stalled => "stalled",
             InnerStop::ActiveSetCycle => "active_set_cycle",
+            InnerStop::Released => "object_released",
         }
     }
     fn converged(self) -> bool {
         self == InnerStop::Converged
+    }
+}
+
+/// What an inner stop means for the user, to follow its name in an error message
+/// (empty where the name says it all).
+pub fn inner_stop_detail(stop: InnerStop) -> &'static str {
+    match stop {
+        InnerStop::Released => {
+            ": every contact would open (the closed ones pull, the open ones do not touch), so \
+             nothing holds the object at this load and these synergy references"
+        }
+        InnerStop::ActiveSetCycle => {
+            ": the contacts' open/closed states cycle without a consistent set"
+        }
+        InnerStop::Converged | InnerStop::IterationLimit | InnerStop::Stalled => "",
     }
 }
 

@@ -643,6 +643,51 @@ fn an_inconsistent_active_set_ends_with_a_named_stop() {
     assert!(rep.active_set_changes >= 1 && rep.active_set_changes <= 10);
 }
 
+/// A hand whose contacts are all unilateral lets the object go when its synergy opens the
+/// fingers: on dlr_hit_ii (three pads and the palm, all unilateral) σ = −0.3 pulls the pads
+/// off the ball. The solve ends with the named stop `Released` instead of running a branch
+/// with no contact force to its iteration limit; at the state it returns (the last branch
+/// solved) the physics says so independently: every closed contact pulls
+/// (f_n < −SWITCH_FORCE) and no open one touches (k_n δ ≤ SWITCH_FORCE), so the next set is
+/// all open. The CLI names it (exit 3, `object_released`, what it means).
+#[test]
+fn opening_every_unilateral_contact_is_a_named_release() {
+    let m = graspc::compiled::DlrHitIi;
+    assert_eq!(m.n_unilateral(), m.n_contacts());
+    let d = m.dims();
+    let mut pd = OVector::<f64, <graspc::compiled::DlrHitIi as GraspModel>::D>::zeros();
+    m.initial_phi_d(pd.as_mut_slice());
+    let mut pi = OVector::<f64, <graspc::compiled::DlrHitIi as GraspModel>::I>::zeros();
+    let [_, k, s] = d.i_offsets();
+    pi.as_mut_slice()[k..s].copy_from_slice(m.kq0());
+    pi[s] = -0.3;
+    let mut chart = Chart::initial(&m);
+    let rep = solve_equilibrium(&m, &mut chart, &mut pd, &pi, &InnerOptions::default())
+        .expect("the solve runs");
+    assert_eq!(rep.stop, InnerStop::Released, "{rep:?}");
+    assert!(!rep.converged());
+    let mut st = [UnilateralState::default(); graspc::runtime::chart::MAX_UNILATERAL];
+    unilateral_states(&m, &chart, pd.as_slice(), pi.as_slice(), &mut st).expect("states");
+    assert!(st[..m.n_unilateral()].iter().any(|s| s.closed));
+    for s in &st[..m.n_unilateral()] {
+        if s.closed {
+            assert!(s.normal_force < -graspc::runtime::SWITCH_FORCE, "{s:?}");
+        } else {
+            assert!(s.violation() <= graspc::runtime::SWITCH_FORCE, "{s:?}");
+        }
+    }
+    let o = Command::new(env!("CARGO_BIN_EXE_graspc"))
+        .args(["compliance", "dlr_hit_ii", "--sigma=-0.3", "--json"])
+        .output()
+        .expect("graspc runs");
+    assert_eq!(o.status.code(), Some(3), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    assert_eq!(v["converged"], false);
+    assert_eq!(v["stop_reason"], "object_released");
+    let msg = v["error"]["message"].as_str().expect("message");
+    assert!(msg.contains("nothing holds the object"), "{msg}");
+}
+
 /// A state file carries the active set (`closed`): `eval` of a solved closed state is an
 /// equilibrium; the same state with the pad declared open is not (the pad's force rows
 /// then say f = 0).

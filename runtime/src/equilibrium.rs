@@ -87,6 +87,12 @@ pub enum InnerStop {
     /// unilateral contacts), without finding a set whose equilibrium satisfies
     /// f_n ≥ 0 (closed) and δ ≤ 0 (open). The returned φ_d solves the last set's branch.
     ActiveSetCycle,
+    /// Models whose contacts are all unilateral: the active-set loop would open every
+    /// one of them (each closed contact pulls, no open one touches), so nothing holds the
+    /// object and the grasp has no equilibrium at this load and these references: the
+    /// hand lets the object go. The returned φ_d solves the last set's branch, where the
+    /// contacts pull ([`unilateral_states`] gives their forces).
+    Released,
 }
 
 /// The outcome of [`solve_equilibrium`].
@@ -170,7 +176,9 @@ where
 /// closed, and the branch of the new set is solved from the current φ_d, until no contact
 /// violates f_n ≥ 0, δ ≤ 0, f_n δ = 0 (the complementarity conditions). A set met twice
 /// makes the loop switch only the worst violator per round; a set met twice again, or
-/// more than 2 c + 8 rounds, stops it with [`InnerStop::ActiveSetCycle`]. `chart`
+/// more than 2 c + 8 rounds, stops it with [`InnerStop::ActiveSetCycle`]; a set with
+/// every contact open, when all of them are unilateral, stops it with
+/// [`InnerStop::Released`] (nothing would hold the object). `chart`
 /// receives the active set found (its states), and `iterations` counts the steps of
 /// every branch solved.
 ///
@@ -247,6 +255,12 @@ where
         }
         if n_seen >= limit {
             rep.stop = InnerStop::ActiveSetCycle;
+            return Ok(rep);
+        }
+        // every contact open and none bilateral: no contact force, so the object's rows
+        // w + ᵛG f = 0 have no solution for w ≠ 0 (and an undetermined pose for w = 0)
+        if n_a == m.n_contacts() && (0..n_a).all(|j| !next.is_closed(j)) {
+            rep.stop = InnerStop::Released;
             return Ok(rep);
         }
         *chart = next;

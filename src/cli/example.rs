@@ -175,9 +175,10 @@ where
         if !rep.converged() {
             return Err(Error::NoEquilibrium {
                 reason: format!(
-                    "loaded equilibrium, continuation step {step}: {:?}",
-                    rep.stop
+                    "loaded equilibrium, continuation step {step}: {}",
+                    graspc::stop::Stop(rep.stop)
                 ),
+                detail: graspc::stop::inner_stop_detail(rep.stop),
                 groups: api::residual_groups(m, &chart, phi_d.as_slice(), phi_i.as_slice()),
                 best: None,
             });

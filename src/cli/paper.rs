@@ -239,7 +239,8 @@ fn solve(phi_d: &mut VecD, phi_i: &VecI) -> Result<Eq, Error> {
     )?;
     if !rep.converged() {
         return Err(Error::NoEquilibrium {
-            reason: format!("{:?}", rep.stop),
+            reason: graspc::stop::Stop(rep.stop).to_string(),
+            detail: graspc::stop::inner_stop_detail(rep.stop),
             groups: api::residual_groups(&m, &Chart::NONE, phi_d.as_slice(), phi_i.as_slice()),
             best: None,
         });
