@@ -74,7 +74,9 @@ pub enum Error {
         state: String,
     },
     /// The equilibrium solve did not converge.
-    #[error("the equilibrium solve did not converge ({reason}{detail}); residual per row group: {groups}")]
+    #[error(
+        "the equilibrium solve did not converge ({reason}{detail}); residual per row group: {groups}"
+    )]
     NoEquilibrium {
         /// The solver's stop reason.
         reason: String,

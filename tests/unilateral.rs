@@ -680,7 +680,12 @@ fn opening_every_unilateral_contact_is_a_named_release() {
         .args(["compliance", "dlr_hit_ii", "--sigma=-0.3", "--json"])
         .output()
         .expect("graspc runs");
-    assert_eq!(o.status.code(), Some(3), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        o.status.code(),
+        Some(3),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
     assert_eq!(v["converged"], false);
     assert_eq!(v["stop_reason"], "object_released");
