@@ -5,6 +5,7 @@
 //! interpreted / generated is the speed-up the code generation buys. The solver steps
 //! run with the dense LU of Φ_d* and with its block elimination in the same run (the
 //! default factorisation is the faster one), and both factorise the same scaled Φ_d*.
+//! The group `regulation` times full regulations (Algorithm 1) on a workspace built once.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use graspc::runtime::{Factorisation, GraspModel, InnerOptions, Lu, TangentOptions};
@@ -155,7 +156,100 @@ fn bench_model<
     g.finish();
 }
 
+/// A full regulation (Algorithm 1) on a workspace built once (`RegulateWorkspace::run`,
+/// no allocation for a compiled model), from the model's start, towards `target`.
+fn bench_regulation<M: GraspModel>(
+    c: &mut Criterion,
+    m: &M,
+    label: &str,
+    target: &[f64],
+    vary: graspc::runtime::Vary,
+    sigma0: f64,
+) where
+    nalgebra::DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
+{
+    let d = m.dims();
+    let mut phi_d = vec![0.0; d.n_d()];
+    m.initial_phi_d(&mut phi_d);
+    let mut phi_i = vec![0.0; d.n_i()];
+    let [_, k0, s0] = d.i_offsets();
+    phi_i[k0..s0].copy_from_slice(m.kq0());
+    phi_i[s0] = sigma0;
+    let chart = graspc::runtime::Chart::initial(m);
+    let opts = graspc::runtime::RegulateOptions::default();
+    let mut ws = graspc::runtime::RegulateWorkspace::new(m, vary, 0, &opts).expect("workspace");
+    let s = ws
+        .run(m, &chart, &phi_d, &phi_i, target, &[])
+        .expect("regulation");
+    assert!(s.stop.converged(), "{label}: {:?}", s.stop);
+    let mut g = c.benchmark_group("regulation");
+    g.sample_size(10);
+    g.bench_function(
+        format!("{label} ({} outer iterations)", s.outer_iterations),
+        |b| {
+            b.iter(|| {
+                ws.run(m, &chart, black_box(&phi_d), &phi_i, target, &[])
+                    .expect("regulation")
+                    .outer_iterations
+            })
+        },
+    );
+    g.finish();
+}
+
+/// C_g (column-major) of a compiled model at its start with every k_q scaled by `scale`.
+fn compliance_at<M: GraspModel>(m: &M, scale: f64, sigma0: f64) -> Vec<f64>
+where
+    nalgebra::DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
+{
+    let d = m.dims();
+    let mut phi_d = nalgebra::OVector::<f64, M::D>::zeros_generic(m.dim_d(), nalgebra::U1);
+    m.initial_phi_d(phi_d.as_mut_slice());
+    let mut phi_i = nalgebra::OVector::<f64, M::I>::zeros_generic(m.dim_i(), nalgebra::U1);
+    let [_, k0, s0] = d.i_offsets();
+    for (x, k) in phi_i.as_mut_slice()[k0..s0].iter_mut().zip(m.kq0()) {
+        *x = scale * k;
+    }
+    phi_i[s0] = sigma0;
+    let mut chart = graspc::runtime::Chart::initial(m);
+    graspc::runtime::solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &InnerOptions::default())
+        .expect("solve");
+    let t = graspc::runtime::tangent(m, &chart, &phi_d, &phi_i).expect("tangent");
+    graspc::runtime::compliance(m, &t).as_slice().to_vec()
+}
+
 fn benches(c: &mut Criterion) {
+    use graspc::runtime::Vary;
+    // the paper's Sec. VI-C: k_q and σ of the 2-RRR gripper towards Fig. 3's C_g (45)
+    // ([C11, C22, C33, C12, C13, C23] = [56.15, 3.64, 0.03, 0, 1.07, 0]), column-major
+    let c45 = [56.15, 0.0, 1.07, 0.0, 3.64, 0.0, 1.07, 0.0, 0.03];
+    bench_regulation(
+        c,
+        &graspc::compiled::Rrr2d,
+        "rrr2d, VI-C: k_q and σ towards (45)",
+        &c45,
+        Vary::Both,
+        0.0,
+    );
+    // the spatial models: k_q towards the compliance of 1.2 k_q0 (reachable)
+    let t = compliance_at(&graspc::compiled::Pinch3d, 1.2, 0.1);
+    bench_regulation(
+        c,
+        &graspc::compiled::Pinch3d,
+        "pinch3d: k_q towards C_g at 1.2 k_q0",
+        &t,
+        Vary::Kq,
+        0.1,
+    );
+    let t = compliance_at(&graspc::compiled::DlrHitIi, 1.2, 0.3);
+    bench_regulation(
+        c,
+        &graspc::compiled::DlrHitIi,
+        "dlr_hit_ii: k_q towards C_g at 1.2 k_q0",
+        &t,
+        Vary::Kq,
+        0.3,
+    );
     bench_model(c, &graspc::compiled::Rrr2d, "rrr2d", -0.3);
     bench_model(c, &graspc::compiled::Pinch3d, "pinch3d", 0.1);
     bench_model(c, &graspc::compiled::DlrHitIi, "dlr_hit_ii", 0.3);
