@@ -5,25 +5,32 @@
 //!   37–41).
 //! - [`tangent()`] / [`compliance`]: Φ_i = Φ_d*⁻¹ Φ_i* (eq. 33), its blocks (eq. 35) and
 //!   C_g = Ω_u (eq. 36).
-//! - `regulate` (feature `std`): the outer loop, moving k_q and/or σ until C_g reaches a
-//!   target (eqs. 42, 52); on a preallocated `RegulateWorkspace` it makes no heap
+//! - `regulate` (feature `alloc`): the outer loop, moving k_q and/or σ until C_g reaches
+//!   a target (eqs. 42, 52); on a preallocated `RegulateWorkspace` it makes no heap
 //!   allocation for models with `Const` dimensions.
 //!
 //! The core (errors, equilibrium, tangent) is `no_std` and allocation-free for models
-//! with `Const` dimensions.
+//! with `Const` dimensions. The feature `alloc` (implied by the default `std`) adds the
+//! regulation and the stability test, also without std: their workspace allocates its
+//! buffers once (`Vec`), after which a run makes no heap allocation, so firmware with
+//! a global allocator (a static arena) can regulate too. `std` adds std's f64 math (libm
+//! otherwise, feature `libm`) and is what a host build wants.
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(missing_docs)]
 
+#[cfg(feature = "alloc")]
+extern crate alloc;
+
 pub mod chart;
-// heap-free kernels, used by the std-only stability test and regulation so far
-#[cfg(feature = "std")]
+// heap-free kernels, used by the stability test and the regulation (feature `alloc`)
+#[cfg(feature = "alloc")]
 mod dense;
 pub mod equilibrium;
 pub mod errors;
 mod eval;
 pub mod linalg;
 pub mod model;
-#[cfg(feature = "std")]
+#[cfg(feature = "alloc")]
 pub mod regulate;
 mod shift;
 pub mod tangent;
@@ -49,7 +56,7 @@ pub use model::{
 /// The linear-algebra crate of the solvers (generated models name its `Const` sizes
 /// through this, so one dependency on `graspc-runtime` is enough to embed them).
 pub use nalgebra;
-#[cfg(feature = "std")]
+#[cfg(feature = "alloc")]
 pub use regulate::{
     ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, RegulateReport, RegulateSummary,
     RegulateWorkspace, Vary, regulate,
@@ -59,5 +66,5 @@ pub use tangent::{
     tangent, tangent_with,
 };
 pub use validity::{ContactForce, FORCE_TOLERANCE, contact_force};
-#[cfg(feature = "std")]
+#[cfg(feature = "alloc")]
 pub use validity::{STABILITY_MARGIN, Stability, stability};

@@ -70,7 +70,7 @@ impl Shift {
     }
 
     /// The inverse change of coordinates: T(r)⁻¹ = T(−r).
-    #[cfg(feature = "std")]
+    #[cfg(feature = "alloc")]
     pub(crate) fn inverse(&self) -> Shift {
         Shift {
             r: [-self.r[0], -self.r[1], -self.r[2]],

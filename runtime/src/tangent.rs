@@ -149,26 +149,26 @@ where
     }
 
     /// The block of −Φ_i with the rows of `x` and the columns of `y` (eq. 35).
-    #[cfg(feature = "std")]
+    #[cfg(feature = "alloc")]
     pub fn block(&self, dims: &Dims, x: Dependent, y: Independent) -> nalgebra::DMatrix<f64> {
         let v = self.phi_i_block(dims, x, y);
         nalgebra::DMatrix::from_fn(v.nrows(), v.ncols(), |r, c| -v[(r, c)])
     }
 
     /// Ω_x = ∂x/∂w (eq. 35); Ω_u is the grasp compliance C_g (eq. 36).
-    #[cfg(feature = "std")]
+    #[cfg(feature = "alloc")]
     pub fn omega(&self, dims: &Dims, x: Dependent) -> nalgebra::DMatrix<f64> {
         self.block(dims, x, Independent::W)
     }
 
     /// X_x = ∂x/∂k_q (eq. 35).
-    #[cfg(feature = "std")]
+    #[cfg(feature = "alloc")]
     pub fn chi(&self, dims: &Dims, x: Dependent) -> nalgebra::DMatrix<f64> {
         self.block(dims, x, Independent::Kq)
     }
 
     /// Ψ_x = ∂x/∂σ (eq. 35).
-    #[cfg(feature = "std")]
+    #[cfg(feature = "alloc")]
     pub fn psi(&self, dims: &Dims, x: Dependent) -> nalgebra::DMatrix<f64> {
         self.block(dims, x, Independent::Sigma)
     }

@@ -97,16 +97,17 @@ pub fn contact_force(c: &ContactSpec<'_>, f: &[f64]) -> ContactForce {
     }
 }
 
-#[cfg(feature = "std")]
+#[cfg(feature = "alloc")]
 pub(crate) use constraints_impl::{ConstraintKind, Constraints, contact_constraints};
-#[cfg(feature = "std")]
+#[cfg(feature = "alloc")]
 pub use stability_impl::{STABILITY_MARGIN, Stability, stability};
-#[cfg(feature = "std")]
+#[cfg(feature = "alloc")]
 pub(crate) use stability_impl::{StabilityScratch, stability_in};
 
-#[cfg(feature = "std")]
+#[cfg(feature = "alloc")]
 mod constraints_impl {
     use super::*;
+    use alloc::vec::Vec;
 
     /// What a contact constraint of the outer problem bounds.
     #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -224,7 +225,7 @@ mod constraints_impl {
             lin[1] - f_n * n[1],
             lin[2] - f_n * n[2],
         ];
-        let tn = dot(&t, &t).sqrt();
+        let tn = sqrt(dot(&t, &t));
         let m_n = dot(&n, &mom);
         let grad = out.push(ci, ConstraintKind::Pushing, f_n - c.min_normal_force);
         for (p, g) in grad.iter_mut().enumerate().take(n_p) {
@@ -260,9 +261,11 @@ mod constraints_impl {
     }
 }
 
-#[cfg(feature = "std")]
+#[cfg(feature = "alloc")]
 mod stability_impl {
     use crate::model::{Dims, ModelAllocator};
+    use alloc::vec;
+    use alloc::vec::Vec;
     use nalgebra::{DMatrix, DMatrixViewMut, DefaultAllocator, OMatrix, OVector};
 
     use crate::chart::Chart;

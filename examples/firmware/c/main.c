@@ -2,7 +2,11 @@
  * (the 2-RRR gripper at k_q = 300, sigma = 0 is the paper's (43)), one row per line after a
  * "model NAME STACK_BYTES" line, where STACK_BYTES is the stack the call used, measured by
  * painting the stack below this frame with a pattern and finding the deepest word the call
- * overwrote. */
+ * overwrote. Then regulates the gripper's k_q towards the Fig. 3 compliance (45) (the
+ * paper's Sec. VI-A, which ends on the bounds with (47)), without and with contact
+ * constraints: a "regulate CONSTRAINTS STACK_BYTES STOP OUTER INNER RUN_ALLOCATIONS
+ * ALLOCATIONS ARENA_BYTES ARENA_CAPACITY" line, then "regulate.target", "regulate.kq" and
+ * "regulate.c" lines (row-major). */
 #include <stdint.h>
 #include <stdio.h>
 
@@ -73,6 +77,52 @@ static int run(const char *name, compliance_fn f, const double *kq, const double
     return 0;
 }
 
+/* The paper's Sec. VI-A towards (45): the target is C_g at k_q = 350, sigma = sigma(44)
+ * (the Fig. 3 configuration), computed by this library; the regulation starts from
+ * k_q = 300, sigma = 0. */
+static int regulate(void) {
+    const double kq350[GRASPC_RRR2D_NQ] = {350, 350, 350, 350, 350, 350};
+    const double sigma44[GRASPC_RRR2D_NS] = {-0.76, 0.21, 0.54};
+    double target[GRASPC_RRR2D_NU * GRASPC_RRR2D_NU];
+    if (graspc_rrr2d_compliance(kq350, sigma44, target) != GRASPC_OK) {
+        fprintf(stderr, "rrr2d: the target compliance failed\n");
+        return 1;
+    }
+    const double kq0[GRASPC_RRR2D_NQ] = {300, 300, 300, 300, 300, 300};
+    const double sigma0[GRASPC_RRR2D_NS] = {0, 0, 0};
+    for (int32_t constraints = 0; constraints < 2; constraints++) {
+        GraspcRrr2dRegulation r;
+        paint();
+        int status = graspc_rrr2d_regulate(target, kq0, sigma0, constraints, &r);
+        size_t stack = used();
+        if (status != GRASPC_OK) {
+            fprintf(stderr, "rrr2d: the regulation failed with status %d\n", status);
+            return 1;
+        }
+        if (stack >= PAINT_WORDS * sizeof(uint64_t)) {
+            fprintf(stderr, "rrr2d: the regulation used more than the painted stack\n");
+            return 1;
+        }
+        printf("regulate %d %zu %d %zu %zu %zu %zu %zu %zu\n", (int)constraints, stack,
+               (int)r.stop, r.outer_iterations, r.inner_iterations, r.run_allocations,
+               r.allocations, r.arena_bytes, r.arena_capacity);
+        printf("regulate.target");
+        for (size_t k = 0; k < GRASPC_RRR2D_NU * GRASPC_RRR2D_NU; k++) {
+            printf(" %.17g", target[k]);
+        }
+        printf("\nregulate.kq");
+        for (size_t k = 0; k < GRASPC_RRR2D_NQ; k++) {
+            printf(" %.17g", r.kq[k]);
+        }
+        printf("\nregulate.c");
+        for (size_t k = 0; k < GRASPC_RRR2D_NU * GRASPC_RRR2D_NU; k++) {
+            printf(" %.17g", r.c[k]);
+        }
+        printf("\n");
+    }
+    return 0;
+}
+
 int main(void) {
     paint();
     control();
@@ -90,5 +140,6 @@ int main(void) {
     failed |= run("dlr_hit_ii", graspc_dlr_hit_ii_compliance, NULL, sigma_d,
                   GRASPC_DLR_HIT_II_NU);
 #endif
+    failed |= regulate();
     return failed;
 }

@@ -82,6 +82,100 @@
 #define GRASPC_DLR_HIT_II_NU 6
 #endif
 
+/*
+ Stop of [`graspc_rrr2d_regulate`]: the target was reached.
+ */
+#define GRASPC_STOP_CONVERGED 0
+
+/*
+ Stop: a local minimum with parameters held on their bounds (the paper's (47)).
+ */
+#define GRASPC_STOP_STATIONARY_ON_BOUNDS 1
+
+/*
+ Stop: a local minimum inside the box that does not reach the target.
+ */
+#define GRASPC_STOP_STATIONARY 2
+
+/*
+ Stop: the iteration limit.
+ */
+#define GRASPC_STOP_ITERATION_LIMIT 3
+
+/*
+ Stop: the equilibrium could not be solved at the start or near the current state.
+ */
+#define GRASPC_STOP_INNER_FAILURE 4
+
+/*
+ Stop: the trust radius collapsed (the limit of precision of C_g).
+ */
+#define GRASPC_STOP_STALLED 5
+
+/*
+ Stop (contact constraints on): the closest valid grasp, constraints binding.
+ */
+#define GRASPC_STOP_STATIONARY_ON_CONSTRAINTS 6
+
+/*
+ Stop (contact constraints on): no valid grasp was found from the start.
+ */
+#define GRASPC_STOP_NO_VALID_GRASP 7
+
+/*
+ Size of the arena (the rrr2d regulation's workspace uses about two thirds of it,
+ `scripts/firmware-test` reports the figure).
+ */
+#define GRASPC_ARENA_BYTES (64 * 1024)
+
+/*
+ The outcome of [`graspc_rrr2d_regulate`].
+ */
+typedef struct GraspcRrr2dRegulation {
+  /*
+   The regulated joint stiffness k_q, N·mm/rad.
+   */
+  double kq[GRASPC_RRR2D_NQ];
+  /*
+   C_g at the returned state, row-major (mm/N, rad/N, rad/(N·mm)).
+   */
+  double c[9];
+  /*
+   Why the loop stopped (`GRASPC_STOP_*`).
+   */
+  int32_t stop;
+  /*
+   Outer iterations (trial points evaluated).
+   */
+  size_t outer_iterations;
+  /*
+   Inner (equilibrium) iterations, in total.
+   */
+  size_t inner_iterations;
+  /*
+   ‖C_des − C_g‖_F / ‖C_des‖_F at the returned state.
+   */
+  double compliance_residual;
+  /*
+   Heap allocations made by `RegulateWorkspace::run` (0: the workspace's buffers
+   are all allocated when it is built); counted by the arena, so 0 also when the
+   library is built without the feature `arena-allocator` (nothing to count).
+   */
+  size_t run_allocations;
+  /*
+   Allocations made in all by the call (building the workspace).
+   */
+  size_t allocations;
+  /*
+   The most bytes of the static arena in use so far (the workspace's buffers).
+   */
+  size_t arena_bytes;
+  /*
+   The arena's size.
+   */
+  size_t arena_capacity;
+} GraspcRrr2dRegulation;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -122,6 +216,30 @@ int32_t graspc_pinch3d_compliance(const double *kq, const double *sigma, double 
  */
 int32_t graspc_dlr_hit_ii_compliance(const double *kq, const double *sigma, double *c_out);
 #endif
+
+/*
+ Algorithm 1 on rrr2d moving k_q only (the paper's Sec. VI-A; towards the Fig. 3
+ compliance (45) it ends on the bounds with C_g = (47)): from the model's initial state
+ with stiffness `kq0` (6 values, N·mm/rad, inside [kq_min, kq_max]; NULL: the model's
+ own, 300) and synergy references `sigma` (3 values, rad, held fixed), towards the
+ compliance `target` (9 values, row-major), with the paper's W_c = I of eq. (42) and
+ otherwise the default options (`RegulateOptions`: 200 iterations, tol 1e-10);
+ `contact_constraints` non-zero keeps to physically valid grasps (every contact
+ pushes, inside its friction cone, stable). The workspace is built in the static
+ arena, then `run` regulates without allocating (`run_allocations` says so). Writes
+ `out` and returns [`GRASPC_OK`] when the loop ran (whatever its stop: see
+ `out.stop`), else [`GRASPC_ERROR`] (bad input, or the workspace could not be built)
+ and leaves `out` alone.
+
+ # Safety
+ `target` must point to 9 readable doubles, `kq0` be NULL or point to 6, `sigma` to
+ 3, and `out` to a writable [`GraspcRrr2dRegulation`].
+ */
+int32_t graspc_rrr2d_regulate(const double *target,
+                              const double *kq0,
+                              const double *sigma,
+                              int32_t contact_constraints,
+                              struct GraspcRrr2dRegulation *out);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -5,6 +5,9 @@
 // Index loops over parameters read best beside the bounds and scales they index.
 #![allow(clippy::needless_range_loop)]
 
+use alloc::format;
+use alloc::string::{String, ToString};
+use alloc::vec::Vec;
 use nalgebra::{DMatrix, DVector, DefaultAllocator, OVector, U1};
 
 use super::step::{
@@ -20,6 +23,7 @@ use crate::chart::Chart;
 use crate::equilibrium::solve_equilibrium;
 use crate::errors::RuntimeError;
 use crate::eval::check_model;
+use crate::linalg::sqrt;
 use crate::model::{GraspModel, ModelAllocator};
 use crate::tangent::{Stencil, compliance, compliance_derivative_factored, tangent_factored};
 use crate::validity::{FORCE_TOLERANCE, contact_constraints, stability_in};
@@ -371,7 +375,7 @@ where
     fn measures(&self, st: &State<M>) -> (f64, f64, f64) {
         let n_u = self.d.dims.n_u;
         let n2 = n_u * n_u;
-        let rc = norm_sq(&st.r[..n2]).sqrt() / self.d.target_norm;
+        let rc = sqrt(norm_sq(&st.r[..n2])) / self.d.target_norm;
         let mut num = 0.0;
         for j in 0..n_u {
             for i in 0..n_u {
@@ -379,7 +383,7 @@ where
                 num += d * d;
             }
         }
-        let raw = num.sqrt() / self.d.target_norm_raw;
+        let raw = sqrt(num) / self.d.target_norm_raw;
         let cfg = st.r[n2..].iter().fold(0.0_f64, |a, x| a.max(x.abs()));
         (rc, raw, cfg)
     }
@@ -508,7 +512,7 @@ where
             let st = &states[cur];
             // Gradient, active set and stationarity measure at the current state.
             mat_t_vec(&b.jac, n_res, np, &st.r, &mut b.g);
-            let rnorm = norm_sq(&st.r).sqrt();
+            let rnorm = sqrt(norm_sq(&st.r));
             cos_max = 0.0_f64;
             for k in 0..np {
                 let p = st.phi_i[data.params[k]];
@@ -556,7 +560,7 @@ where
             }
             for k in 0..np {
                 if !b.fixed[k] {
-                    let jn = norm_sq(&b.jac[k * n_res..(k + 1) * n_res]).sqrt().max(1.0);
+                    let jn = sqrt(norm_sq(&b.jac[k * n_res..(k + 1) * n_res])).max(1.0);
                     if rnorm > 0.0 {
                         cos_max = cos_max.max(b.gp[k].abs() / (jn * rnorm));
                     }
@@ -603,16 +607,20 @@ where
             if outer >= opts.max_iter {
                 break OuterStop::IterationLimit;
             }
-            let zn = (0..np)
-                .map(|k| (st.phi_i[data.params[k]] / data.scale[k]).powi(2))
-                .sum::<f64>()
-                .sqrt();
+            let zn = sqrt(
+                (0..np)
+                    .map(|k| {
+                        let z = st.phi_i[data.params[k]] / data.scale[k];
+                        z * z
+                    })
+                    .sum::<f64>(),
+            );
             if radius < opts.step_tol * (1.0 + zn) {
                 break if violated {
                     OuterStop::NoValidGrasp
                 } else if failures > 0 {
                     OuterStop::InnerFailure
-                } else if cos_max <= opts.gradient_tol.sqrt() {
+                } else if cos_max <= sqrt(opts.gradient_tol) {
                     // no step decreases l any more and the gradient is small to within
                     // the accuracy of the finite-difference derivative of C_g (≈ √tol):
                     // a minimum at the limit of precision, not a failure
@@ -671,7 +679,7 @@ where
                 }
             };
             to_full(&b.s_lm, &b.free, &mut b.s_full);
-            let gn = norm_sq(&b.gf[..nf]).sqrt();
+            let gn = sqrt(norm_sq(&b.gf[..nf]));
             mat_vec(&b.jf, n_res, nf, &b.gf, &mut b.jg);
             let jg2 = norm_sq(&b.jg[..n_res]);
             let tau = if jg2 > 0.0 {
@@ -757,7 +765,7 @@ where
                 radius *= 0.25;
                 continue;
             };
-            let snorm = norm_sq(&b.best[..np]).sqrt();
+            let snorm = sqrt(norm_sq(&b.best[..np]));
 
             // Trial point: exact bounds, predictor δφ_d = −Φ_i δφ_i (eq. 34).
             let mut pi_t = st.phi_i.clone();
@@ -820,7 +828,7 @@ where
                     if r2 > ratio && !(cons_on && c.violation() > 0.0) {
                         ratio = r2;
                         core::mem::swap(&mut tri, &mut soc);
-                        snorm = norm_sq(&b.s2[..np]).sqrt();
+                        snorm = sqrt(norm_sq(&b.s2[..np]));
                     }
                 }
             }

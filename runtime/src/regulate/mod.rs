@@ -1,6 +1,8 @@
 //! The outer loop of Algorithm 1: move the joint stiffness k_q and/or the synergy
 //! references σ until the grasp compliance C_g reaches a target (eq. 42), optionally
-//! steering the configuration too (eq. 52). Requires the `std` feature.
+//! steering the configuration too (eq. 52). Requires the `alloc` feature (implied by
+//! `std`); `no_std` firmware needs a global allocator for [`RegulateWorkspace::new`], not
+//! for [`RegulateWorkspace::run`].
 //!
 //! The parameters p ⊂ φ_i are scaled (k_q by its bound range, σ by 1 rad) and box
 //! bounded (k_q by `kq_min`/`kq_max`, σ by the optional `sigma_bounds`). The objective
@@ -51,6 +53,8 @@ pub use driver::{
     IterationRecord, OuterStop, RegulateReport, RegulateSummary, constraint_name, regulate,
 };
 pub use workspace::{ConstraintId, ContactConstraint, IterationView, RegulateWorkspace};
+
+use alloc::vec::Vec;
 
 use crate::equilibrium::InnerOptions;
 use crate::tangent::TangentOptions;

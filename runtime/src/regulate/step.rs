@@ -9,6 +9,9 @@
 // Index loops over rows and columns read best in these dense kernels.
 #![allow(clippy::needless_range_loop)]
 
+use alloc::vec;
+use alloc::vec::Vec;
+
 use crate::linalg::sqrt;
 use crate::validity::FORCE_TOLERANCE;
 

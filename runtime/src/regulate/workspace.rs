@@ -4,6 +4,8 @@
 //! dimensions (a compiled model), with or without contact constraints (their values,
 //! gradients and the stability test run on buffers reserved here too).
 
+use alloc::vec;
+use alloc::vec::Vec;
 use nalgebra::{DefaultAllocator, OMatrix, OVector};
 
 use super::driver::RegulateSummary;
@@ -12,7 +14,7 @@ use super::{ConfigEntry, RegulateOptions, Vary};
 use crate::chart::Chart;
 use crate::errors::RuntimeError;
 use crate::eval::check_model;
-use crate::linalg::Lu;
+use crate::linalg::{Lu, sqrt};
 use crate::model::{Dims, GraspModel, ModelAllocator};
 use crate::shift::Shift;
 use crate::tangent::{Factored, Tangent};
@@ -267,7 +269,7 @@ impl ProblemData {
                         index,
                     });
                 }
-                self.sqrt_wc.extend(w.iter().map(|x| x.sqrt()));
+                self.sqrt_wc.extend(w.iter().map(|&x| sqrt(x)));
             }
             None => {
                 let s = |i: usize| {
@@ -280,19 +282,24 @@ impl ProblemData {
                 let mut nrm = 0.0;
                 for j in 0..n_u {
                     for i in 0..n_u {
-                        nrm += (s(i) * s(j) * target[i + j * n_u]).powi(2);
+                        let e = s(i) * s(j) * target[i + j * n_u];
+                        nrm += e * e;
                     }
                 }
-                let nrm = nrm.sqrt();
+                let nrm = sqrt(nrm);
                 self.sqrt_wc
                     .extend((0..n2).map(|k| s(k % n_u) * s(k / n_u) / nrm));
             }
         }
-        self.target_norm = (0..n2)
-            .map(|k| (self.sqrt_wc[k] * target[k]).powi(2))
-            .sum::<f64>()
-            .sqrt();
-        self.target_norm_raw = target.iter().map(|x| x * x).sum::<f64>().sqrt();
+        self.target_norm = sqrt(
+            (0..n2)
+                .map(|k| {
+                    let e = self.sqrt_wc[k] * target[k];
+                    e * e
+                })
+                .sum::<f64>(),
+        );
+        self.target_norm_raw = sqrt(target.iter().map(|x| x * x).sum::<f64>());
         if !(self.target_norm > 0.0 && self.target_norm.is_finite()) {
             return Err(RuntimeError::InvalidTarget {
                 what: "the (weighted) target compliance is zero",
@@ -324,7 +331,7 @@ impl ProblemData {
                     index: e,
                 });
             }
-            self.cfg.push((en.index, en.desired, en.weight.sqrt()));
+            self.cfg.push((en.index, en.desired, sqrt(en.weight)));
         }
         mismatch("phi_d0", dims.n_d(), phi_d0.len())?;
         Ok(())
