@@ -123,10 +123,11 @@
 #define GRASPC_STOP_NO_VALID_GRASP 7
 
 /*
- Size of the arena (the rrr2d regulation's workspace uses about two thirds of it,
- `scripts/firmware-test` reports the figure).
+ Size of the arena: room for the rrr2d regulation's workspace (about half of it
+ without contact constraints, three quarters with them; `scripts/firmware-test`
+ reports the figures).
  */
-#define GRASPC_ARENA_BYTES (64 * 1024)
+#define GRASPC_ARENA_BYTES (96 * 1024)
 
 /*
  The outcome of [`graspc_rrr2d_regulate`].
@@ -158,16 +159,18 @@ typedef struct GraspcRrr2dRegulation {
   double compliance_residual;
   /*
    Heap allocations made by `RegulateWorkspace::run` (0: the workspace's buffers
-   are all allocated when it is built); counted by the arena, so 0 also when the
-   library is built without the feature `arena-allocator` (nothing to count).
+   are all allocated when it is built), counted by the arena; `SIZE_MAX` (not
+   counted) when the library is built without the feature `arena-allocator`.
    */
   size_t run_allocations;
   /*
-   Allocations made in all by the call (building the workspace).
+   Allocations made in all by the call (building the workspace); `SIZE_MAX` when
+   not counted.
    */
   size_t allocations;
   /*
-   The most bytes of the static arena in use so far (the workspace's buffers).
+   The most bytes of the static arena in use so far (the workspace's buffers); 0
+   without the arena.
    */
   size_t arena_bytes;
   /*

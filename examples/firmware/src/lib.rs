@@ -301,23 +301,33 @@ pub struct GraspcRrr2dRegulation {
     /// ‖C_des − C_g‖_F / ‖C_des‖_F at the returned state.
     pub compliance_residual: f64,
     /// Heap allocations made by `RegulateWorkspace::run` (0: the workspace's buffers
-    /// are all allocated when it is built); counted by the arena, so 0 also when the
-    /// library is built without the feature `arena-allocator` (nothing to count).
+    /// are all allocated when it is built), counted by the arena; `SIZE_MAX` (not
+    /// counted) when the library is built without the feature `arena-allocator`.
     pub run_allocations: usize,
-    /// Allocations made in all by the call (building the workspace).
+    /// Allocations made in all by the call (building the workspace); `SIZE_MAX` when
+    /// not counted.
     pub allocations: usize,
-    /// The most bytes of the static arena in use so far (the workspace's buffers).
+    /// The most bytes of the static arena in use so far (the workspace's buffers); 0
+    /// without the arena.
     pub arena_bytes: usize,
     /// The arena's size.
     pub arena_capacity: usize,
 }
 
-/// The allocation counter of the global allocator (0 without the arena).
-fn allocations() -> usize {
+/// The allocation counter of the global allocator (`None`: not the arena, not counted).
+fn allocations() -> Option<usize> {
     #[cfg(all(not(test), feature = "arena-allocator"))]
-    return ARENA.allocations();
+    return Some(ARENA.allocations());
     #[cfg(not(all(not(test), feature = "arena-allocator")))]
-    0
+    None
+}
+
+/// Allocations between two readings of [`allocations`] (`usize::MAX`: not counted).
+fn since(before: Option<usize>) -> usize {
+    match (before, allocations()) {
+        (Some(b), Some(a)) => a - b,
+        _ => usize::MAX,
+    }
 }
 
 /// Bytes of the arena in use at most so far (0 without the arena).
@@ -413,7 +423,7 @@ pub fn regulate_rrr2d(
     let mut ws = RegulateWorkspace::new(&m, Vary::Kq, 0, &opts).map_err(|_| GRASPC_ERROR)?;
     let before = allocations();
     let summary = ws.run(&m, &Chart::initial(&m), &phi_d, &phi_i, &target_cm, &[]);
-    let run_allocations = allocations() - before;
+    let run_allocations = since(before);
     let summary = summary.map_err(|_| GRASPC_ERROR)?;
     let mut out = GraspcRrr2dRegulation {
         kq: [0.0; GRASPC_RRR2D_NQ],
@@ -426,7 +436,7 @@ pub fn regulate_rrr2d(
         inner_iterations: summary.inner_iterations,
         compliance_residual: summary.compliance_residual_raw,
         run_allocations,
-        allocations: allocations() - allocations0,
+        allocations: since(allocations0),
         arena_bytes: arena_bytes(),
         arena_capacity: arena::GRASPC_ARENA_BYTES,
     };

@@ -34,7 +34,13 @@ fn the_committed_header_is_the_generated_one() {
         "graspc_dlr_hit_ii_compliance",
         "GRASPC_OK",
         "GRASPC_RRR2D_NQ",
+        "graspc_rrr2d_regulate",
+        "GraspcRrr2dRegulation",
+        "GRASPC_STOP_STATIONARY_ON_BOUNDS",
+        "GRASPC_ARENA_BYTES",
     ] {
         assert!(text.contains(name), "{name} missing from the header");
     }
+    // the static library's unwinding stub is not part of the API
+    assert!(!text.contains("rust_eh_personality"));
 }
