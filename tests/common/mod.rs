@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 pub mod fuzz;
+pub mod limits;
 
 use std::path::PathBuf;
 
