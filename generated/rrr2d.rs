@@ -2,8 +2,8 @@
 // Regenerate with `cargo build` (build.rs) or `graspc codegen MODEL_DIR`.
 //
 // planar model: n_u = 3, n_c = 4, n_q = 6, n_s = 3; φ = [u, f, τ, q, η, w, k_q, σ] (paper eq. 17).
-// Units: mm, N, rad, N·mm, N·mm/rad, N/mm. Depends on `core`, a math shim and, for the
-// model type at the end (`GraspModel`), the `graspc-runtime` crate (no_std, no heap).
+// Units: mm, N, rad, N·mm, N·mm/rad, N/mm. Depends on `core` and the `graspc-runtime`
+// crate (no_std, no heap): its `math` module and, for the model type at the end, `GraspModel`.
 // Operation count: 291 for E + Φ_d* + Φ_i* in the fused `kernel` (438 in the three
 // separate functions); Φ_d* has 114 and Φ_i* 15 structural non-zeros.
 //   residual               207 operations (99 add, 94 mul, 0 neg, 14 sin/cos).
@@ -20,6 +20,7 @@
 //   block_d_kq             9 operations (6 add, 0 mul, 3 neg, 0 sin/cos).
 //   contact_frames         77 operations (27 add, 32 mul, 4 neg, 14 sin/cos).
 
+use graspc_runtime::math;
 /// Model name.
 pub const NAME: &str = "rrr2d";
 /// The model file's description.
@@ -380,10 +381,8 @@ pub fn kernel(
     jd: Option<&mut [f64; N_D * N_D]>,
     ji: Option<&mut [f64; N_D * N_I]>,
 ) {
-    #[cfg(
-        all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma"))
-    )]
-    if std::is_x86_feature_detected!("fma") && std::is_x86_feature_detected!("avx2") {
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "fma")))]
+    if math::fused_available() {
         unsafe { kernel_fma(phi_d, phi_i, chart, e, jd, ji) };
         return;
     }
@@ -408,7 +407,7 @@ pub fn kernel_portable(
 /// # Safety
 ///
 /// The CPU must have AVX2 and FMA.
-#[cfg(all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma")))]
+#[cfg(all(target_arch = "x86_64", not(target_feature = "fma")))]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn kernel_fma(
     phi_d: &[f64; N_D],
@@ -2164,216 +2163,5 @@ impl graspc_runtime::GraspModel for Rrr2d {
             torsional_friction: CONTACT_TORSIONAL_FRICTION[i],
             min_normal_force: CONTACT_MIN_NORMAL_FORCE[i],
         })
-    }
-}
-/// The math the generated functions use: sine and cosine together from one
-/// argument reduction (fdlibm's kernels, error below 1 ulp, as in musl and the
-/// `libm` crate) for |x| < 10⁵ rad; beyond (and for NaN, ±∞) `std`'s by default,
-/// `libm`'s with the `libm` feature of the crate that includes this file (for
-/// `no_std` targets). The fused kernels take every sine and cosine they need from one
-/// call of `sin_cos_n`, whose lanes the compiler runs as vectors.
-pub mod math {
-    #[cfg(not(feature = "libm"))]
-    #[inline(never)]
-    fn far(x: f64) -> (f64, f64) {
-        (x.sin(), x.cos())
-    }
-    #[cfg(feature = "libm")]
-    #[inline(never)]
-    fn far(x: f64) -> (f64, f64) {
-        (libm::sin(x), libm::cos(x))
-    }
-    const S1: f64 = -1.66666666666666324348e-01;
-    const S2: f64 = 8.33333333332248946124e-03;
-    const S3: f64 = -1.98412698298579493134e-04;
-    const S4: f64 = 2.75573137070700676789e-06;
-    const S5: f64 = -2.50507602534068634195e-08;
-    const S6: f64 = 1.58969099521155010221e-10;
-    const C1: f64 = 4.16666666666666019037e-02;
-    const C2: f64 = -1.38888888888741095749e-03;
-    const C3: f64 = 2.48015872894767294178e-05;
-    const C4: f64 = -2.75573143513906633035e-07;
-    const C5: f64 = 2.08757232129817482790e-09;
-    const C6: f64 = -1.13596475577881948265e-11;
-    const TO_INT: f64 = 1.5 / f64::EPSILON;
-    const INV_PIO2: f64 = 6.36619772367581382433e-01;
-    const PIO2_1: f64 = 1.57079632673412561417e+00;
-    const PIO2_2: f64 = 6.07710050630396597660e-11;
-    const PIO2_3: f64 = 2.02226624871116645580e-21;
-    const PIO2_3T: f64 = 8.47842766036889956997e-32;
-    /// sin(x + y) on |x + y| ≤ π/4, y the tail of x.
-    #[inline(always)]
-    fn k_sin(x: f64, y: f64) -> f64 {
-        let z = x * x;
-        let w = z * z;
-        let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
-        let v = z * x;
-        x - ((z * (0.5 * y - v * r) - y) - v * S1)
-    }
-    /// cos(x + y) on |x + y| ≤ π/4, y the tail of x.
-    #[inline(always)]
-    fn k_cos(x: f64, y: f64) -> f64 {
-        let z = x * x;
-        let w = z * z;
-        let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
-        let hz = 0.5 * z;
-        let w = 1.0 - hz;
-        w + (((1.0 - w) - hz) + (z * r - x * y))
-    }
-    /// (sin x, cos x) of every lane, lane by lane the same IEEE operations (so a
-    /// lane's result does not depend on the number of lanes or on the other lanes,
-    /// and the compiler may run the lanes as one vector): x = n π/2 + (y0 + y1) by
-    /// Cody–Waite with π/2 in three parts (up to 118 bits of π/2, musl's "medium"
-    /// reduction with every step taken), then the kernels on |y0 + y1| ≤ π/4 and
-    /// the quadrant n mod 4 chosen by bit operations, without branches.
-    #[inline(always)]
-    fn lanes<const L: usize>(x: [f64; L]) -> ([f64; L], [f64; L]) {
-        let mut s = [0.0; L];
-        let mut c = [0.0; L];
-        for k in 0..L {
-            let x = x[k];
-            let big = x * INV_PIO2 + TO_INT;
-            let f_n = big - TO_INT;
-            let n = big.to_bits();
-            let t = x - f_n * PIO2_1;
-            let w = f_n * PIO2_2;
-            let r2 = t - w;
-            let c2 = (t - r2) - w;
-            let w = f_n * PIO2_3;
-            let r = r2 - w;
-            let c3 = (r2 - r) - w;
-            let w = f_n * PIO2_3T - (c3 + c2);
-            let y0 = r - w;
-            let y1 = (r - y0) - w;
-            let (sk, ck) = (k_sin(y0, y1), k_cos(y0, y1));
-            let swap = 0u64.wrapping_sub(n & 1);
-            let (sb, cb) = (sk.to_bits(), ck.to_bits());
-            let so = (sb & !swap) | (cb & swap);
-            let co = (cb & !swap) | (sb & swap);
-            s[k] = f64::from_bits(so ^ ((n & 2) << 62));
-            c[k] = f64::from_bits(co ^ ((n.wrapping_add(1) & 2) << 62));
-        }
-        (s, c)
-    }
-    /// (sin, cos) of every argument, four lanes at a time ([`lanes`]); arguments
-    /// with |x| ≥ 10⁵ (and NaN, ±∞) by [`far`].
-    #[inline(always)]
-    pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
-        let mut s = [0.0; N];
-        let mut c = [0.0; N];
-        let mut k = 0;
-        while k < N {
-            let mut v = [0.0; 4];
-            let m = if N - k < 4 { N - k } else { 4 };
-            v[..m].copy_from_slice(&x[k..k + m]);
-            let (sv, cv) = lanes(v);
-            s[k..k + m].copy_from_slice(&sv[..m]);
-            c[k..k + m].copy_from_slice(&cv[..m]);
-            k += 4;
-        }
-        if !x.iter().all(|v| v.abs() < 1.0e5) {
-            for k in 0..N {
-                if !(x[k].abs() < 1.0e5) {
-                    (s[k], c[k]) = far(x[k]);
-                }
-            }
-        }
-        (s, c)
-    }
-    /// (sin x, cos x): one lane of [`sin_cos_n`], bit for bit.
-    #[inline(always)]
-    pub fn sin_cos(x: f64) -> (f64, f64) {
-        if !(x.abs() < 1.0e5) {
-            return far(x);
-        }
-        let (s, c) = lanes([x]);
-        (s[0], c[0])
-    }
-    /// a·b + c: one fused multiply-add (a single rounding) where the build enables
-    /// the instruction (std builds for x86-64 with `fma`, e.g. `-C
-    /// target-cpu=native`), else the product rounded, then the sum, exactly as
-    /// `a * b + c` (a software `fma` would cost far more than it saves).
-    #[inline(always)]
-    pub fn mul_add(a: f64, b: f64, c: f64) -> f64 {
-        #[cfg(
-            all(not(feature = "libm"), target_arch = "x86_64", target_feature = "fma")
-        )] { a.mul_add(b, c) }
-        #[cfg(
-            not(
-                all(
-                    not(feature = "libm"),
-                    target_arch = "x86_64",
-                    target_feature = "fma"
-                )
-            )
-        )] { a * b + c }
-    }
-    /// A multiply-add a·b + c, chosen per compiled copy of the kernel.
-    pub trait MulAdd {
-        /// a·b + c.
-        fn mul_add(a: f64, b: f64, c: f64) -> f64;
-        /// a + b·c.
-        #[inline(always)]
-        fn add_mul(a: f64, b: f64, c: f64) -> f64 {
-            Self::mul_add(b, c, a)
-        }
-        /// a·b − c.
-        #[inline(always)]
-        fn mul_sub(a: f64, b: f64, c: f64) -> f64 {
-            Self::mul_add(a, b, -c)
-        }
-        /// a − b·c.
-        #[inline(always)]
-        fn sub_mul(a: f64, b: f64, c: f64) -> f64 {
-            Self::mul_add(-b, c, a)
-        }
-    }
-    /// [`mul_add`]: fused only where the build enables FMA.
-    pub struct Plain;
-    impl MulAdd for Plain {
-        #[inline(always)]
-        fn mul_add(a: f64, b: f64, c: f64) -> f64 {
-            mul_add(a, b, c)
-        }
-    }
-    /// Always one fused multiply-add: only for code compiled with the `fma` target
-    /// feature (elsewhere `f64::mul_add` is a slow software routine).
-    #[cfg(
-        all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma"))
-    )]
-    pub struct Fused;
-    #[cfg(
-        all(not(feature = "libm"), target_arch = "x86_64", not(target_feature = "fma"))
-    )]
-    impl MulAdd for Fused {
-        #[inline(always)]
-        fn mul_add(a: f64, b: f64, c: f64) -> f64 {
-            a.mul_add(b, c)
-        }
-    }
-    /// a + b·c (as `mul_add`).
-    #[inline(always)]
-    pub fn add_mul(a: f64, b: f64, c: f64) -> f64 {
-        mul_add(b, c, a)
-    }
-    /// a·b − c (as `mul_add`).
-    #[inline(always)]
-    pub fn mul_sub(a: f64, b: f64, c: f64) -> f64 {
-        mul_add(a, b, -c)
-    }
-    /// a − b·c (as `mul_add`).
-    #[inline(always)]
-    pub fn sub_mul(a: f64, b: f64, c: f64) -> f64 {
-        mul_add(-b, c, a)
-    }
-    /// sin x.
-    #[inline(always)]
-    pub fn sin(x: f64) -> f64 {
-        sin_cos(x).0
-    }
-    /// cos x.
-    #[inline(always)]
-    pub fn cos(x: f64) -> f64 {
-        sin_cos(x).1
     }
 }

@@ -29,6 +29,7 @@ pub mod equilibrium;
 pub mod errors;
 mod eval;
 pub mod linalg;
+pub mod math;
 pub mod model;
 #[cfg(feature = "alloc")]
 pub mod regulate;
