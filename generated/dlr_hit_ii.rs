@@ -436,7 +436,7 @@ pub const UNILATERAL_NORMAL_STIFFNESS: [f64; N_UNILATERAL] = [
     30.00000000000001,
     30.0,
 ];
-/// Per unilateral contact: its penetration δ = nᵀ p_oh,lin − g, mm (DESIGN.md, "Unilateral contacts"; > 0 where the contact would overlap the object). 504 operations (196 add, 284 mul, 0 neg, 24 sin/cos).
+/// Per unilateral contact: its penetration δ = nᵀ p_oh,lin − g, mm (docs/design.md, "Unilateral contacts"; > 0 where the contact would overlap the object). 504 operations (196 add, 284 mul, 0 neg, 24 sin/cos).
 pub fn penetration(
     phi: &[f64; N_PHI],
     chart: &[f64; N_CHART],
@@ -29909,7 +29909,7 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     );
     out[5][5] = t1087;
 }
-/// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (DESIGN.md; absent from eq. 29). 1601 operations (593 add, 957 mul, 27 neg, 24 sin/cos).
+/// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (docs/design.md; absent from eq. 29). 1601 operations (593 add, 957 mul, 27 neg, 24 sin/cos).
 pub fn block_q_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 9]; 6]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;

@@ -19573,7 +19573,7 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     );
     out[5][5] = t838;
 }
-/// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (DESIGN.md; absent from eq. 29). 1335 operations (490 add, 807 mul, 18 neg, 20 sin/cos).
+/// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (docs/design.md; absent from eq. 29). 1335 operations (490 add, 807 mul, 18 neg, 20 sin/cos).
 pub fn block_q_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;

@@ -1564,7 +1564,7 @@ pub fn block_u_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 3
     );
     out[2][2] = t29;
 }
-/// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (DESIGN.md; absent from eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
+/// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (docs/design.md; absent from eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
 pub fn block_q_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6]; 3]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;

@@ -266,7 +266,7 @@ pub const UNILATERAL_CONTACTS: [usize; N_UNILATERAL] = [2];
 pub const UNILATERAL_GAP: [f64; N_UNILATERAL] = [0.5];
 /// Normal stiffness nᵀ K_c n of each unilateral contact, N/mm.
 pub const UNILATERAL_NORMAL_STIFFNESS: [f64; N_UNILATERAL] = [10.0];
-/// Per unilateral contact: its penetration δ = nᵀ p_oh,lin − g, mm (DESIGN.md, "Unilateral contacts"; > 0 where the contact would overlap the object). 8 operations (4 add, 2 mul, 0 neg, 2 sin/cos).
+/// Per unilateral contact: its penetration δ = nᵀ p_oh,lin − g, mm (docs/design.md, "Unilateral contacts"; > 0 where the contact would overlap the object). 8 operations (4 add, 2 mul, 0 neg, 2 sin/cos).
 pub fn penetration(
     phi: &[f64; N_PHI],
     chart: &[f64; N_CHART],
@@ -1835,7 +1835,7 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 3]
     );
     out[2][2] = t30;
 }
-/// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (DESIGN.md; absent from eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
+/// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (docs/design.md; absent from eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
 pub fn block_q_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 3]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;

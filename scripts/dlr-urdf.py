@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes models/dlr_hit_ii/dlr_hit_ii.urdf from the published DLR/HIT Hand II kinematics
-(SynGrasp 2.2 SGDLRHandII.m, as listed in DESIGN.md) and checks the file it wrote.
+(SynGrasp 2.2 SGDLRHandII.m, as listed in docs/design.md) and checks the file it wrote.
 
 Data: standard DH per finger, rows [alpha a theta d] (mm, theta = q):
 J1 [pi/2 0 q 0], J2 [0 55 q 0], J3 [0 25 q 0], J4 [0 25 q 0]; finger bases base = H*B,

@@ -172,7 +172,7 @@ pub fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
         .collect()
 }
 
-/// One contact's force and its physical conditions (DESIGN.md, "Physical validity").
+/// One contact's force and its physical conditions (docs/design.md, "Physical validity").
 #[derive(Debug, Clone, Serialize)]
 pub struct ContactReport {
     /// The contact's name.
@@ -755,13 +755,13 @@ pub struct EvalOutput {
     pub model: String,
     /// Which implementation ran.
     pub evaluation: Evaluation,
-    /// E(φ), rows in DESIGN.md's order.
+    /// E(φ), rows in docs/design.md's order.
     pub residual: Vec<f64>,
     /// Φ_d*, dense rows.
     pub phi_d: Vec<Vec<f64>>,
     /// Φ_i*, dense rows.
     pub phi_i: Vec<Vec<f64>>,
-    /// The named blocks (eq. 29 and DESIGN.md), nested rows: `grasp_matrix` ᵛG,
+    /// The named blocks (eq. 29 and docs/design.md), nested rows: `grasp_matrix` ᵛG,
     /// `hand_jacobian` J, `u_g`, `q_g`, `u_j`, `q_j`, `d_kq`.
     pub blocks: std::collections::BTreeMap<String, Vec<Vec<f64>>>,
     /// C_g = −(Φ_d*⁻¹ Φ_i*)[u, w] at this state (meaningful at an equilibrium).

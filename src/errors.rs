@@ -130,7 +130,7 @@ impl Error {
     }
 
     /// A stable one-word name of the error's kind, the `error.kind` of the JSON error
-    /// object (README, "Exit statuses and errors").
+    /// object (docs/cli.md, "Exit status and errors").
     pub fn kind(&self) -> &'static str {
         match self {
             Error::Model(m) => match **m {

@@ -1,4 +1,4 @@
-//! The `graspc` command-line tool (see `graspc --help` and the README).
+//! The `graspc` command-line tool (see `graspc --help` and docs/cli.md).
 
 use std::process::ExitCode;
 

@@ -308,7 +308,7 @@ struct Ours {
     ji: Vec<f64>,
     /// C_g row-major n_u × n_u and the rcond of the scaled Φ_d*, or the tangent's error.
     compliance: Result<(Vec<f64>, f64), String>,
-    /// Per contact: (f_n, |f_t|) along its inward normal (DESIGN.md, "Physical validity").
+    /// Per contact: (f_n, |f_t|) along its inward normal (docs/design.md, "Physical validity").
     forces: Vec<(f64, f64)>,
     /// Per unilateral contact: the penetration δ = nᵀ p_oh,lin − g, mm.
     penetration: Vec<f64>,

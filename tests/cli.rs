@@ -424,7 +424,7 @@ fn numerical_failures_are_named_with_status_3() {
         e.contains("singular") && e.contains("rcond") && e.contains("u_x"),
         "{e}"
     );
-    // under --json the failure is a JSON error object on stdout (README, exit statuses)
+    // under --json the failure is a JSON error object on stdout (docs/cli.md, exit statuses)
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON error on stdout");
     assert_eq!(v["error"]["kind"], "singular", "{v}");
     assert_eq!(v["error"]["exit_status"], 3, "{v}");

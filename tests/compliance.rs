@@ -1,6 +1,6 @@
 //! C_g (eq. 36) against the truth it stands for: apply δw, re-solve the equilibrium,
 //! measure δu; and its symmetry at every equilibrium (E is the stationarity of the
-//! grasp's potential energy, DESIGN.md).
+//! grasp's potential energy, docs/design.md).
 
 mod common;
 

@@ -1,4 +1,4 @@
-//! Physical validity of answers (DESIGN.md, "Physical validity"): per-contact normal and
+//! Physical validity of answers (docs/design.md, "Physical validity"): per-contact normal and
 //! tangential forces, the stability of the equilibrium from the energy Hessian, `valid`,
 //! `--strict`, and regulation among valid grasps.
 
@@ -128,7 +128,7 @@ impl api::Job for HessianJob {
     }
 }
 
-/// C_g = (H⁻¹)_uu (DESIGN.md): the energy Hessian, built by a Schur complement of Φ_d*,
+/// C_g = (H⁻¹)_uu (docs/design.md): the energy Hessian, built by a Schur complement of Φ_d*,
 /// and the canonical form Φ_d*⁻¹ Φ_i* (eq. 33) are two different computations of the
 /// same compliance. Tolerance 1e-8 relative: both are direct solves of systems whose
 /// condition number is below 1e6 on these states, so each carries ≲ 1e-10 relative

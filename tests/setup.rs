@@ -147,7 +147,7 @@ fn fk_json_has_the_documented_keys_and_the_paper_geometry() {
         String::from_utf8_lossy(&o.stderr)
     );
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
-    // DESIGN.md's geometry: finger 1's third link starts at (−75, 50), its tip touches
+    // docs/design.md's geometry: finger 1's third link starts at (−75, 50), its tip touches
     // the ball's left equator (−25, 50); the ball (radius 25) is centred at (0, 50)
     let l3 = &v["links"]["f1_l3"];
     assert_eq!(l3["position"][0].as_f64(), Some(-75.0));

@@ -1,4 +1,4 @@
-//! Unilateral contacts (DESIGN.md, "Unilateral contacts"): the planar model
+//! Unilateral contacts (docs/design.md, "Unilateral contacts"): the planar model
 //! `models/rrr2d_palm` is the paper's 2-RRR gripper holding its ball 0.5 mm above a
 //! unilateral palm pad. Pushing the ball down (w_y < 0) closes the pad once the ball has
 //! come down 0.5 mm, and taking the load off opens it again. The tests follow that

@@ -1242,7 +1242,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
             quote!(out[#k] = #v;)
         });
         let doc = format!(
-            " Per unilateral contact: its penetration δ = nᵀ p_oh,lin − g, mm (DESIGN.md, \
+            " Per unilateral contact: its penetration δ = nᵀ p_oh,lin − g, mm (docs/design.md, \
              \"Unilateral contacts\"; > 0 where the contact would overlap the object). {}",
             count_doc(&c)
         );
@@ -1289,7 +1289,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
             /// unilateral states (1 closed where the contact touches at the start, 0 open across a gap).
         }
     };
-    // contact physics (DESIGN.md, "Physical validity")
+    // contact physics (docs/design.md, "Physical validity")
     let contact_types = m.contacts.iter().map(|c| {
         Literal::u8_unsuffixed(match c.ctype {
             crate::model::ContactType::Hard => 0,

@@ -1,6 +1,6 @@
 //! The grasp system: E(φ) (paper eq. 17) and its exact derivative Φ* = [Φ_d* Φ_i*]
 //! (eqs. 29, 32) built symbolically from a validated [`Model`], with the named blocks
-//! and the contact frames. Conventions are DESIGN.md's (see `docs/model-format.md`).
+//! and the contact frames. Conventions are docs/design.md's (see `docs/model-format.md`).
 
 use crate::expr::{Graph, Id};
 use crate::kinematics::{Pose, Rot3, SymPose, chain_pose};
@@ -236,7 +236,7 @@ pub struct AtOrigin {
     pub phi_i_star: Vec<Id>,
 }
 
-/// A unilateral contact of a [`GraspSystem`] (DESIGN.md, "Unilateral contacts").
+/// A unilateral contact of a [`GraspSystem`] (docs/design.md, "Unilateral contacts").
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Unilateral {
     /// Index of the contact (file order).
@@ -471,7 +471,7 @@ impl GraspSystem {
         let normals = contact_normals(&model, &object_frames);
         let length_scale = default_length_scale(&model, &object_frames);
 
-        // strains p (eq. 13 with DESIGN's p_oh)
+        // strains p (eq. 13 with docs/design.md's p_oh)
         let t_ab = object_pose_symbolic(&mut g, kind, &sz);
         let qv = |k: usize| sz.q(k);
         let mut p: Vec<Id> = Vec::with_capacity(sz.n_c);
@@ -549,7 +549,7 @@ impl GraspSystem {
             let gap = c.gap.unwrap_or(0.0);
             let a = c.unilateral.then(|| {
                 let j = unilateral.len();
-                // δ = nᵀ p_oh,lin − g (DESIGN.md, "Unilateral contacts")
+                // δ = nᵀ p_oh,lin − g (docs/design.md, "Unilateral contacts")
                 let terms: Vec<Id> = (0..3)
                     .filter(|&i| normal[i] != 0.0)
                     .map(|i| {
@@ -734,7 +734,7 @@ impl GraspSystem {
             }
         };
 
-        // named blocks (eq. 29 and DESIGN.md's Q_g)
+        // named blocks (eq. 29 and docs/design.md's Q_g)
         let dense = |g: &mut Graph, outs: &[Id], vars: &[usize]| -> Vec<Id> {
             let mut e = Vec::new();
             for &o in outs {
@@ -770,7 +770,7 @@ impl GraspSystem {
             },
             Block {
                 name: "q_g",
-                doc: "Q_g = ∂(ᵛG f)/∂q, n_u × n_q (DESIGN.md; absent from eq. 29)",
+                doc: "Q_g = ∂(ᵛG f)/∂q, n_u × n_q (docs/design.md; absent from eq. 29)",
                 rows: sz.n_u,
                 cols: sz.n_q,
                 entries: dense(&mut g, &gf, &qvars),

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- The 2-RRR planar gripper of the paper's Sec. VI (see DESIGN.md): two fingers of
+<!-- The 2-RRR planar gripper of the paper's Sec. VI (see docs/design.md): two fingers of
      three 50 mm links each, first joints at x = -25 mm and x = +25 mm, all joint axes
      along z of the palm frame. Lengths in metres (URDF convention). -->
 <robot name="rrr2d">

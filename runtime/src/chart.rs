@@ -13,7 +13,7 @@
 //! about {A}'s axes. Planar models (one angle) have no chart ([`Chart::NONE`]).
 //!
 //! The chart also carries the state a_j ∈ {0, 1} (1 closed) of every unilateral contact
-//! (DESIGN.md, "Unilateral contacts"): the model reads them after R_ref, and
+//! (docs/design.md, "Unilateral contacts"): the model reads them after R_ref, and
 //! [`crate::solve_equilibrium`] sets them (its active-set loop), so that a state's chart
 //! says which branch of E its φ_d solves and which branch its C_g is the tangent of.
 

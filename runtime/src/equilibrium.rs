@@ -169,7 +169,7 @@ where
 /// finite is merely rejected and the radius shrunk).
 ///
 /// With unilateral contacts ([`GraspModel::n_unilateral`] > 0) the solve is a
-/// primal-dual active-set loop (DESIGN.md, "Unilateral contacts"): the branch of E with
+/// primal-dual active-set loop (docs/design.md, "Unilateral contacts"): the branch of E with
 /// the chart's states a (f = a K_c (p_oh − g n̂)) is solved as above; then every closed
 /// contact pulling (f_n < −[`SWITCH_FORCE`]) is opened and every open one overlapping the
 /// object (k_n δ > [`SWITCH_FORCE`], δ = nᵀ p_oh,lin − g, k_n its normal stiffness) is

@@ -67,7 +67,7 @@ fn axpy(y: &mut [f64], x: &[f64], alpha: f64) {
 /// [`crate::InnerOptions::factorisation`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Factorisation {
-    /// Block elimination (the default, chosen by measurement: README, "Benchmarks"): the
+    /// Block elimination (the default, chosen by measurement: docs/benchmarks.md): the
     /// rows η − Sᵀτ, τ − K_q(Sσ − q) and f − K_c p_oh are eliminated first with their
     /// identity blocks as static pivots (no search), leaving the (n_u + #q)-square Schur
     /// complement on (u, q), which is factorised with partial pivoting; the zeros of Φ_d*

@@ -61,7 +61,7 @@ pub enum ContactKind {
     Complete,
 }
 
-/// What the physical checks need to know of one contact (DESIGN.md, "Physical
+/// What the physical checks need to know of one contact (docs/design.md, "Physical
 /// validity"): where its components sit in f, its inward normal and its friction.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ContactSpec<'a> {
@@ -84,7 +84,7 @@ pub struct ContactSpec<'a> {
     pub min_normal_force: f64,
 }
 
-/// What the active-set solve needs to know of a unilateral contact (DESIGN.md,
+/// What the active-set solve needs to know of a unilateral contact (docs/design.md,
 /// "Unilateral contacts"): it carries f = a K_c (p_oh − g n̂), a ∈ {0, 1} its state, the
 /// chart parameter [`crate::Chart::is_closed`]`(index)`.
 #[derive(Debug, Clone, Copy, PartialEq)]

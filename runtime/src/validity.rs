@@ -1,4 +1,4 @@
-//! Physical validity of an equilibrium (DESIGN.md, "Physical validity"): the contact
+//! Physical validity of an equilibrium (docs/design.md, "Physical validity"): the contact
 //! forces split into normal and tangential parts with the unilateral and friction-cone
 //! conditions, and the stability of the equilibrium from the Hessian of the grasp's
 //! potential energy.
@@ -281,7 +281,7 @@ mod stability_impl {
     /// hundred times that, so "stable" is a strict minimum, not rounding noise.
     pub const STABILITY_MARGIN: f64 = 1e-12;
 
-    /// The stability of an equilibrium (DESIGN.md, "Physical validity").
+    /// The stability of an equilibrium (docs/design.md, "Physical validity").
     #[derive(Debug, Clone, PartialEq)]
     pub struct Stability {
         /// Smallest eigenvalue of D H_c D, N·mm: H_c the Hessian of the potential energy

@@ -326,7 +326,7 @@ pub fn translational(c: &[Vec<f64>]) -> [f64; 6] {
     [c[0][0], c[1][1], c[2][2], c[0][1], c[0][2], c[1][2]]
 }
 
-/// The table for the README and the CLI.
+/// The table for docs/paper.md and the CLI.
 pub fn table(r: &RoundTrip) -> String {
     let mut s = String::new();
     s.push_str(&format!(
@@ -341,7 +341,7 @@ pub fn table(r: &RoundTrip) -> String {
     ));
     s.push_str(
         "The paper's hand model (ADAMS) is not published; graspc's is built from the published \
-         kinematics (DESIGN.md), so (53) and (54) are compared, not checked: the ratio graspc / paper \
+         kinematics (docs/design.md), so (53) and (54) are compared, not checked: the ratio graspc / paper \
          per entry says how far apart the two models are.\n\n",
     );
     s.push_str("| C_g entry (mm/N) | (53) start, paper | graspc | ratio | (54) loaded, paper | graspc | ratio |\n|---|---|---|---|---|---|---|\n");

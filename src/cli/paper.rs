@@ -1,5 +1,5 @@
 //! `graspc paper`: the paper's Sec. VI planar experiments on the bundled 2-RRR gripper
-//! (`models/rrr2d`), each figure beside the value the paper prints (DESIGN.md).
+//! (`models/rrr2d`), each figure beside the value the paper prints (docs/design.md).
 //!
 //! # Tolerances
 //!
@@ -489,7 +489,7 @@ fn push_c(o: &mut Outputs, tag: &str, c: &DMatrix<f64>) {
     }
 }
 
-/// 1 when the rrr2d state is a valid grasp (DESIGN.md, "Physical validity": both
+/// 1 when the rrr2d state is a valid grasp (docs/design.md, "Physical validity": both
 /// contacts push, inside μ = 0.5, stable equilibrium), 0 otherwise or when it cannot be
 /// checked.
 fn valid01(pd: &[f64], pi: &[f64]) -> f64 {
@@ -500,7 +500,8 @@ fn valid01(pd: &[f64], pi: &[f64]) -> f64 {
 }
 
 /// Source of the validity rows.
-const VALID_SRC: &str = "physical validity (DESIGN.md): both contacts push, inside μ = 0.5, stable";
+const VALID_SRC: &str =
+    "physical validity (docs/design.md): both contacts push, inside μ = 0.5, stable";
 
 /// Every σ(44)-dependent experiment, run for the Fig. 3 σ `s44`.
 fn dependent(s44: &[f64; 3]) -> Result<Outputs, Error> {
@@ -1207,7 +1208,7 @@ fn num(x: Option<f64>) -> String {
     }
 }
 
-/// The table as text (also used in the README).
+/// The table as text (also quoted in docs/paper.md).
 pub fn table(r: &Report) -> String {
     let mut s = String::from(
         "| experiment | quantity | paper | graspc | difference | tolerance (source) | status |\n|---|---|---|---|---|---|---|\n",

@@ -3,7 +3,7 @@
 
 Shares no code with the Rust generator: it reads model.toml with tomllib and the
 URDF with xml.etree.ElementTree, builds E(phi) in CasADi SX from the definitions of
-docs/model-format.md / DESIGN.md, and takes Phi* = dE/dphi from casadi.jacobian.
+docs/model-format.md / docs/design.md, and takes Phi* = dE/dphi from casadi.jacobian.
 
 Usage:
   graspc_casadi.py info  --model DIR
@@ -527,7 +527,7 @@ def strain_and_translations(M, q, u, chart):
 
 
 def contact_normals(M):
-    """Each contact's inward unit normal in its {O} (DESIGN.md, "Physical validity"):
+    """Each contact's inward unit normal in its {O} (docs/design.md, "Physical validity"):
     the model's `normal`; soft contacts +z of {O}; otherwise the unit vector from the
     contact point towards the object origin {B}."""
     q00 = [ca.DM(v) for v in M.q0]

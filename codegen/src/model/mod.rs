@@ -148,7 +148,7 @@ pub struct Contact {
     /// along the normal that the contact must close before it carries force.
     pub gap: Option<f64>,
     /// Whether the contact is unilateral (`unilateral = true`): it carries force only
-    /// while closed, f = a K_c (p_oh − g n̂) with a ∈ {0, 1} its state (DESIGN.md,
+    /// while closed, f = a K_c (p_oh − g n̂) with a ∈ {0, 1} its state (docs/design.md,
     /// "Unilateral contacts"; `docs/model-format.md`).
     pub unilateral: bool,
     /// Joints from {A} to the link, root first.

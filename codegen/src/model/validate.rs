@@ -101,7 +101,7 @@ impl Ctx<'_> {
     }
 }
 
-/// The physical data of a contact (DESIGN.md, "Physical validity"): its inward normal in
+/// The physical data of a contact (docs/design.md, "Physical validity"): its inward normal in
 /// {O} (normalised), μ, μ_t and the smallest admissible normal force, validated.
 type ContactPhysics = (Option<[f64; 3]>, Option<f64>, Option<f64>, f64);
 

@@ -14,8 +14,8 @@
 //! then allocates nothing, which the C function reports (the arena counts allocations).
 //!
 //! Stack use is measured, not estimated: `c/main.c` paints the stack below its frame,
-//! calls each function once and reports the deepest byte written (the README's
-//! *In firmware* gives the figures).
+//! calls each function once and reports the deepest byte written
+//! (docs/generated-code.md, *In firmware*, gives the figures).
 #![cfg_attr(not(test), no_std)]
 #![deny(missing_docs)]
 

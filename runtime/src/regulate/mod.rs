@@ -138,7 +138,7 @@ pub struct RegulateOptions {
     pub inner: InnerOptions,
     /// Options of the canonical form (singularity threshold).
     pub tangent: TangentOptions,
-    /// Regulate among physically valid grasps only (DESIGN.md, "Regulation among valid
+    /// Regulate among physically valid grasps only (docs/design.md, "Regulation among valid
     /// grasps"): every contact of [`crate::GraspModel::contact`] pushes with f_n ≥ f_min, stays
     /// inside its exact friction cone where μ is declared (and its torsional limit), and
     /// the equilibrium is stable. `false` (the default) is the paper's unconstrained

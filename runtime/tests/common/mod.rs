@@ -1,5 +1,5 @@
 //! Hand-written toy grasp models for the tests (shared by the integration tests and the
-//! crate's unit tests). Both follow the DESIGN's row structure
+//! crate's unit tests). Both follow the row structure of docs/design.md
 //! [w + ᵛG f; τ − Jᵀ f; f − k_c p; τ − k_q (S σ − q); η − Sᵀ τ] with ᵛG = −(∂p/∂u)ᵀ and
 //! J = ∂p/∂q, so E = 0 is the stationarity of a potential and C_g is symmetric.
 #![allow(dead_code, clippy::needless_range_loop)]
