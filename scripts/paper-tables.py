@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""Replaces the two `graspc paper` outputs quoted in README.md (the Sec. VI-A/B/C table
+"""Replaces the two `graspc paper` outputs quoted in docs/paper.md (the Sec. VI-A/B/C table
 with its notes, and the Sec. VI-D round trip) with the real output of
-`cargo run --release -- paper`, so the README never shows figures the program did not
-print. Usage: scripts/readme-paper.py (from anywhere in the repository)."""
+`cargo run --release -- paper`, so the documentation never shows figures the program did
+not print. Usage: scripts/paper-tables.py (from anywhere in the repository)."""
 
 import pathlib
 import subprocess
@@ -29,7 +29,8 @@ def block(first, last):
 planar = block("| experiment | quantity", "Note: k_q of (50)")
 dlr = block("Sec. VI-D round trip on", "Sec. VI-D round trip:")
 
-readme = (root / "README.md").read_text().split("\n")
+page = root / "docs" / "paper.md"
+doc = page.read_text().split("\n")
 
 
 def replace(text, new, first, last):
@@ -38,7 +39,7 @@ def replace(text, new, first, last):
     return text[:i] + new + text[j + 1 :]
 
 
-readme = replace(readme, planar, "| experiment | quantity", "Note: k_q of (50)")
-readme = replace(readme, dlr, "Sec. VI-D round trip on", "Sec. VI-D round trip:")
-(root / "README.md").write_text("\n".join(readme))
-print("README.md: the paper's tables replaced by the real output")
+doc = replace(doc, planar, "| experiment | quantity", "Note: k_q of (50)")
+doc = replace(doc, dlr, "Sec. VI-D round trip on", "Sec. VI-D round trip:")
+page.write_text("\n".join(doc))
+print("docs/paper.md: the paper's tables replaced by the real output")
