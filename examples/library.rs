@@ -41,7 +41,9 @@ fn main() -> Result<(), Error> {
         name: "sigma1".into(),
         group: 2,
         index: Some(0),
-        values: (0..7).map(|k| -0.3 + 0.1 * k as f64).collect(),
+        start: -0.3,
+        stop: 0.3,
+        n: 7,
     };
     let cases = grid_cases(&[axis], &dims, &phi_i0)?;
     run_cases(&model, &cases, 2, true, |res| {

@@ -37,8 +37,14 @@ pub fn read_json(file: &Path) -> Result<serde_json::Value, Error> {
             e.column()
         ))
     };
-    serde_json::from_str::<NoDuplicateKeys>(&text).map_err(located)?;
-    serde_json::from_str(&text).map_err(located)
+    parse_json(&text).map_err(located)
+}
+
+/// Parse one JSON text as [`read_json`] does: valid JSON, no object with a repeated key
+/// (for inputs that are not whole files, such as the lines of `sweep --cases`).
+pub fn parse_json(text: &str) -> Result<serde_json::Value, serde_json::Error> {
+    serde_json::from_str::<NoDuplicateKeys>(text)?;
+    serde_json::from_str(text)
 }
 
 /// Deserializes any JSON value and fails on an object with a repeated key.

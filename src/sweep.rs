@@ -1,20 +1,33 @@
-//! Many compliance (or regulation) cases on one model, in parallel (rayon), answered in
-//! input order, and an SVG plot of chosen C_g entries over a grid. The `sweep` command's
-//! arguments, its progress bar and its JSON-lines/CSV writer belong to the binary.
+//! Many compliance (or regulation) cases on one model, in parallel, answered in input
+//! order as they complete, and an SVG plot of chosen C_g entries over a grid. The `sweep`
+//! command's arguments, its progress bar and its JSON-lines/CSV writer belong to the
+//! binary.
 //!
-//! Cases come from a JSON-lines file (each line any of `kq` (a number for every joint, or
-//! one per joint), `sigma`, `w`, and optionally a regulation `target` with `vary` and
-//! `tol`) or from a grid (`--grid sigma1=-0.5:0.5:21`, several axes make the Cartesian
-//! product, the last axis varying fastest). Cases run in contiguous chunks; inside a
-//! chunk every equilibrium solve starts from the previous case's equilibrium
-//! (continuation, so a sweep follows one branch), the first of a chunk from the model's
-//! initial state as a single `compliance` call does; a continuation that fails is
-//! retried from the initial state.
+//! Cases come from JSON lines (each line any of `kq` (a number for every joint, or one
+//! per joint), `sigma`, `w`, and optionally a regulation `target` with `vary` and `tol`)
+//! or from a grid (`--grid sigma1=-0.5:0.5:21`, several axes make the Cartesian product,
+//! the last axis varying fastest). Cases run in contiguous chunks; inside a chunk every
+//! equilibrium solve starts from the previous case's equilibrium (continuation, so a
+//! sweep follows one branch), the first of a chunk from the model's initial state as a
+//! single `compliance` call does; a continuation that fails is retried from the initial
+//! state.
+//!
+//! A sweep streams ([`run_stream`]): a reader thread takes the cases one by one from
+//! their [`CaseSource`] (a grid is generated lazily, a file or pipe is read line by line),
+//! a dispatcher groups them into chunks, `jobs` workers solve the chunks, and the calling
+//! thread hands the answers to a [`SweepSink`] in input order. The reorder window is
+//! bounded: a chunk is handed out only while fewer than [`WINDOW_PER_JOB`] × `jobs` chunks
+//! are handed out and not yet written, so at most (`WINDOW_PER_JOB` × `jobs` + 2) ×
+//! [`MAX_CHUNK`] cases (the window, the chunk being formed and the reader's queue) and
+//! their answers are in memory at any time, whatever the number of cases.
 
 use std::collections::BTreeMap;
-use std::path::Path;
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::mpsc;
+use std::io::{BufRead, Read as _};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{self, RecvTimeoutError, TryRecvError};
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
 
 use graspc_runtime::{GraspModel, ModelAllocator};
 use nalgebra::{DMatrix, DefaultAllocator};
@@ -25,6 +38,30 @@ use crate::api::{self, Evaluation, Inputs, Job};
 use crate::errors::{EXIT_NUMERICAL, Error};
 use crate::loaded::LoadedModel;
 use crate::regulation::{RegulateRequest, TargetSpec, parse_vary};
+
+/// Most cases of one sweep, from a grid or from `--cases` (10 000 000: about 10 GB of
+/// JSON lines for rrr2d, hours of work; a larger study is several sweeps).
+pub const MAX_CASES: usize = 10_000_000;
+/// Longest case line of `--cases`, bytes: one line is one JSON input, under the limit of
+/// every JSON input file ([`crate::input::MAX_INPUT_BYTES`], 64 MiB; a case of the
+/// largest model, 256 joints, is a few kB).
+pub const MAX_LINE_BYTES: u64 = crate::input::MAX_INPUT_BYTES;
+/// Threads per core `jobs` may ask for: the solves are CPU-bound, so more threads than
+/// cores only add switching; 4 per core leaves room for cores the count does not see
+/// (a shared machine's quota) and refuses a typing slip such as `--jobs 10000` before
+/// any thread exists.
+pub const MAX_JOBS_PER_CORE: usize = 4;
+/// Chunks handed out and not yet written, per worker: the reorder window (a slow chunk
+/// lets the other workers run this far ahead before they wait for it).
+pub const WINDOW_PER_JOB: usize = 4;
+/// Most cases of a chunk: long enough for continuation to pay and for the per-chunk
+/// hand-over (a few µs) to be small beside its solves (≥ 10 µs each), short enough to
+/// balance the workers and keep the window small.
+pub const MAX_CHUNK: usize = 64;
+/// How often a waiting sweep calls [`SweepSink::between_chunks`] (a Python caller checks
+/// for Ctrl-C there; a worker checks for a stop between its cases, so a stop waits at
+/// most for the cases being solved).
+pub const POLL_INTERVAL: Duration = Duration::from_millis(50);
 
 /// A number for every joint, or one value per joint.
 #[derive(Debug, Clone, Deserialize)]
@@ -60,7 +97,8 @@ pub struct Case {
     pub coords: Vec<f64>,
 }
 
-/// One axis of `--grid`.
+/// One axis of `--grid`: `n` points from `start` to `stop` (included), computed when
+/// asked for ([`Axis::value`]), so a 10 000 000-point axis costs nothing to hold.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Axis {
     /// As given: `sigma1`, `kq`, `kq3`, `w2`.
@@ -69,8 +107,27 @@ pub struct Axis {
     pub group: usize,
     /// 0-based entry; `None` for every joint (`kq` only).
     pub index: Option<usize>,
-    /// The values.
-    pub values: Vec<f64>,
+    /// The first value.
+    pub start: f64,
+    /// The last value (the first when `n` is 1).
+    pub stop: f64,
+    /// The number of points (≥ 1).
+    pub n: usize,
+}
+
+impl Axis {
+    /// The `i`-th point: `start + (stop − start) i / (n − 1)`.
+    pub fn value(&self, i: usize) -> f64 {
+        if self.n <= 1 {
+            self.start
+        } else {
+            self.start + (self.stop - self.start) * i as f64 / (self.n - 1) as f64
+        }
+    }
+    /// Every point, in order.
+    pub fn values(&self) -> impl Iterator<Item = f64> + '_ {
+        (0..self.n).map(|i| self.value(i))
+    }
 }
 
 /// A usage error of the `sweep` command naming its option.
@@ -79,6 +136,36 @@ pub fn usage(option: &str, message: String) -> Error {
         option: option.into(),
         message,
     }
+}
+
+/// The number of cores this process may use (the affinity mask and cgroup quota
+/// included, as [`std::thread::available_parallelism`] counts them; 1 if unknown).
+pub fn cores() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// The most threads a sweep takes: [`cores`] × [`MAX_JOBS_PER_CORE`].
+pub fn max_jobs() -> usize {
+    cores().saturating_mul(MAX_JOBS_PER_CORE)
+}
+
+/// `jobs` as a thread count: 0 is one per core; more than [`max_jobs`] is a usage error
+/// of `--jobs`, given before any thread is created.
+pub fn resolve_jobs(jobs: usize) -> Result<usize, Error> {
+    if jobs == 0 {
+        return Ok(cores());
+    }
+    let max = max_jobs();
+    if jobs > max {
+        return Err(usage(
+            "--jobs",
+            format!(
+                "{jobs} threads is more than {MAX_JOBS_PER_CORE} per core ({} cores here: at most {max})",
+                cores()
+            ),
+        ));
+    }
+    Ok(jobs)
 }
 
 /// Parse `NAME=START:STOP:N` (N ≥ 1 points, STOP included; N = 1 gives START).
@@ -122,75 +209,94 @@ pub fn parse_axis(s: &str) -> Result<Axis, Error> {
     if !a.is_finite() || !b.is_finite() {
         return Err(bad("START and STOP must be finite"));
     }
-    if n == 0 || n > 10_000_000 {
+    if n == 0 || n > MAX_CASES {
         return Err(bad("N must be between 1 and 10 000 000"));
     }
-    let values = (0..n)
-        .map(|i| {
-            if n == 1 {
-                a
-            } else {
-                a + (b - a) * i as f64 / (n - 1) as f64
-            }
-        })
-        .collect();
     Ok(Axis {
         name: name.to_string(),
         group,
         index,
-        values,
+        start: a,
+        stop: if n == 1 { a } else { b },
+        n,
     })
 }
 
-/// The Cartesian product of the axes (the last varying fastest), as cases over the
-/// model's initial independent variables (`phi_i0`, sizes from `dims`).
-pub fn grid_cases(
-    axes: &[Axis],
-    dims: &graspc_runtime::Dims,
-    phi_i0: &[f64],
-) -> Result<Vec<Case>, Error> {
-    let sizes = [dims.n_u, dims.n_q, dims.n_s];
-    for a in axes {
-        if let Some(i) = a.index
-            && i >= sizes[a.group]
-        {
-            return Err(usage(
-                "--grid",
-                format!(
-                    "`{}`: the model has {} such entries",
-                    a.name, sizes[a.group]
-                ),
-            ));
-        }
+/// Where a sweep's cases come from, one at a time, on the sweep's reader thread.
+pub trait CaseSource: Send + 'static {
+    /// The next case (`None` at the end); an error ends the cases (the answers before it
+    /// are still delivered, then the sweep fails with it).
+    fn next_case(&mut self) -> Option<Result<Case, Error>>;
+    /// How many cases there are, when known beforehand (it sets the chunk length).
+    fn len_hint(&self) -> Option<usize>;
+    /// Whether the cases arrive over time (a pipe, a FIFO, a terminal): then a chunk is
+    /// handed out as soon as no further case is waiting, so every answer comes without
+    /// waiting for later input. Otherwise chunks are always full (up to the last), and
+    /// the answers do not depend on timing.
+    fn streams(&self) -> bool {
+        false
     }
-    let total: usize = axes.iter().map(|a| a.values.len()).product();
-    if total > 10_000_000 {
-        return Err(usage(
-            "--grid",
-            format!("{total} cases is too many (at most 10 000 000)"),
-        ));
-    }
-    let off = dims.i_offsets();
-    let mut cases = Vec::with_capacity(total);
-    for k in 0..total {
-        let mut phi = phi_i0.to_vec();
-        let mut rem = k;
-        let mut coords = vec![0.0; axes.len()];
-        for (ai, a) in axes.iter().enumerate().rev() {
-            let n = a.values.len();
-            coords[ai] = a.values[rem % n];
-            rem /= n;
+}
+
+/// The Cartesian product of grid axes (the last varying fastest), generated one case at
+/// a time over the model's initial independent variables.
+pub struct GridCases {
+    axes: Vec<Axis>,
+    sizes: [usize; 3],
+    off: [usize; 3],
+    phi_i0: Vec<f64>,
+    next: usize,
+    total: usize,
+}
+
+impl GridCases {
+    /// The grid of `axes` on a model of `dims` whose initial φ_i is `phi_i0`; an axis
+    /// entry the model does not have, or more than [`MAX_CASES`] cases, is a usage error.
+    pub fn new(
+        axes: &[Axis],
+        dims: &graspc_runtime::Dims,
+        phi_i0: &[f64],
+    ) -> Result<GridCases, Error> {
+        let sizes = [dims.n_u, dims.n_q, dims.n_s];
+        for a in axes {
+            if let Some(i) = a.index
+                && i >= sizes[a.group]
+            {
+                return Err(usage(
+                    "--grid",
+                    format!(
+                        "`{}`: the model has {} such entries",
+                        a.name, sizes[a.group]
+                    ),
+                ));
+            }
         }
+        let total = grid_len(axes)?;
+        let o = dims.i_offsets();
+        Ok(GridCases {
+            axes: axes.to_vec(),
+            sizes,
+            off: [o[0], o[1], o[2]],
+            phi_i0: phi_i0.to_vec(),
+            next: 0,
+            total,
+        })
+    }
+
+    /// The case of index `k` (< the number of cases).
+    pub fn case(&self, k: usize) -> Case {
+        let (sizes, off) = (self.sizes, self.off);
+        let mut phi = self.phi_i0.clone();
+        let coords = grid_coords(&self.axes, k);
         let mut input = serde_json::Map::new();
-        for (ai, a) in axes.iter().enumerate() {
-            let v = coords[ai];
+        for (a, &v) in self.axes.iter().zip(&coords) {
             match a.index {
                 Some(i) => phi[off[a.group] + i] = v,
                 None => phi[off[a.group]..off[a.group] + sizes[a.group]].fill(v),
             }
             input.insert(a.name.clone(), Value::from(v));
         }
-        cases.push(Case {
+        Case {
             inputs: Inputs {
                 w: Some(phi[off[0]..off[0] + sizes[0]].to_vec()),
                 kq: Some(phi[off[1]..off[1] + sizes[1]].to_vec()),
@@ -199,18 +305,342 @@ pub fn grid_cases(
             regulate: None,
             input: Value::Object(input),
             coords,
-        });
+        }
     }
-    Ok(cases)
 }
 
-/// Parse a JSON-lines case file (blank lines and lines starting with `#` skipped).
+/// The number of cases of a grid (the product of the axes' lengths); more than
+/// [`MAX_CASES`] is a usage error.
+pub fn grid_len(axes: &[Axis]) -> Result<usize, Error> {
+    let total = axes
+        .iter()
+        .try_fold(1usize, |t, a| t.checked_mul(a.n))
+        .filter(|&t| t <= MAX_CASES);
+    total.ok_or_else(|| {
+        usage(
+            "--grid",
+            format!(
+                "{} cases is too many (at most 10 000 000)",
+                axes.iter()
+                    .map(|a| a.n.to_string())
+                    .collect::<Vec<_>>()
+                    .join(" × ")
+            ),
+        )
+    })
+}
+
+/// The coordinates of grid case `k` (one per axis, the last axis varying fastest).
+pub fn grid_coords(axes: &[Axis], k: usize) -> Vec<f64> {
+    let mut rem = k;
+    let mut coords = vec![0.0; axes.len()];
+    for (ai, a) in axes.iter().enumerate().rev() {
+        coords[ai] = a.value(rem % a.n);
+        rem /= a.n;
+    }
+    coords
+}
+
+impl CaseSource for GridCases {
+    fn next_case(&mut self) -> Option<Result<Case, Error>> {
+        if self.next >= self.total {
+            return None;
+        }
+        let c = self.case(self.next);
+        self.next += 1;
+        Some(Ok(c))
+    }
+    fn len_hint(&self) -> Option<usize> {
+        Some(self.total)
+    }
+}
+
+/// The whole grid as a list (see [`GridCases`], which generates it one case at a time).
+pub fn grid_cases(
+    axes: &[Axis],
+    dims: &graspc_runtime::Dims,
+    phi_i0: &[f64],
+) -> Result<Vec<Case>, Error> {
+    let g = GridCases::new(axes, dims, phi_i0)?;
+    Ok((0..g.total).map(|k| g.case(k)).collect())
+}
+
+/// Cases already in memory.
+pub struct VecCases(std::vec::IntoIter<Case>);
+
+impl VecCases {
+    /// The cases, in order.
+    pub fn new(cases: Vec<Case>) -> Self {
+        VecCases(cases.into_iter())
+    }
+}
+
+impl CaseSource for VecCases {
+    fn next_case(&mut self) -> Option<Result<Case, Error>> {
+        self.0.next().map(Ok)
+    }
+    fn len_hint(&self) -> Option<usize> {
+        Some(self.0.len())
+    }
+}
+
+/// Case lines given as strings (one JSON object each; blank and `#` lines skipped),
+/// parsed one at a time; errors name `label` and the line counted from `first_line`.
+pub struct StringCases {
+    lines: std::vec::IntoIter<String>,
+    label: PathBuf,
+    line: usize,
+    count: usize,
+    done: bool,
+}
+
+impl StringCases {
+    /// Lines numbered from `first_line` (1 for the first line of a whole input).
+    pub fn new(lines: Vec<String>, label: &Path, first_line: usize) -> Self {
+        StringCases {
+            lines: lines.into_iter(),
+            label: label.to_path_buf(),
+            line: first_line.saturating_sub(1),
+            count: 0,
+            done: false,
+        }
+    }
+}
+
+impl CaseSource for StringCases {
+    fn next_case(&mut self) -> Option<Result<Case, Error>> {
+        while !self.done {
+            let l = self.lines.next()?;
+            self.line += 1;
+            match counted_case(&l, self.line, &self.label, &mut self.count) {
+                Ok(None) => continue,
+                Ok(Some(c)) => return Some(Ok(c)),
+                Err(e) => {
+                    self.done = true;
+                    return Some(Err(e));
+                }
+            }
+        }
+        None
+    }
+    fn len_hint(&self) -> Option<usize> {
+        Some(self.lines.len())
+    }
+}
+
+fn counted_case(
+    line: &str,
+    ln: usize,
+    file: &Path,
+    count: &mut usize,
+) -> Result<Option<Case>, Error> {
+    let c = parse_case_line(line, ln, file)?;
+    if c.is_some() {
+        *count += 1;
+        if *count > MAX_CASES {
+            return Err(Error::InputFile {
+                file: file.to_path_buf(),
+                message: format!("line {ln}: more than 10 000 000 cases (the most a sweep takes)"),
+            });
+        }
+    }
+    Ok(c)
+}
+
+/// JSON-lines cases read line by line from a file, a FIFO, a pipe or standard input:
+/// nothing is read ahead beyond the sweep's queue, a line is held only while it is
+/// parsed, and every line is one JSON input under the limits of any JSON input file
+/// (at most [`MAX_LINE_BYTES`], UTF-8, valid JSON, no repeated key); the total is not
+/// limited in bytes (it is never held), only in cases ([`MAX_CASES`]).
+pub struct FileCases {
+    reader: Box<dyn BufRead + Send>,
+    label: PathBuf,
+    line: usize,
+    count: usize,
+    buf: Vec<u8>,
+    done: bool,
+    hint: Option<usize>,
+    streams: bool,
+}
+
+impl FileCases {
+    /// Open `file` (`-`: standard input). A directory, or a path that cannot be opened,
+    /// is an input-file error naming it. A regular file is counted first (its lines,
+    /// for the chunk length; no line is kept); anything else (a FIFO, a pipe, a
+    /// terminal, a device) is read as it comes. Opening a FIFO waits for its writer.
+    pub fn open(file: &Path) -> Result<FileCases, Error> {
+        let bad = |message: String| Error::InputFile {
+            file: file.to_path_buf(),
+            message,
+        };
+        let (f, label) = if file.as_os_str() == "-" {
+            let fd = stdin_file().map_err(|e| bad(format!("cannot read standard input: {e}")))?;
+            (fd, PathBuf::from("stdin"))
+        } else {
+            let meta = std::fs::metadata(file).map_err(|e| bad(format!("cannot read: {e}")))?;
+            if meta.is_dir() {
+                return Err(bad("a directory, not a file of cases".into()));
+            }
+            let f = std::fs::File::open(file).map_err(|e| bad(format!("cannot read: {e}")))?;
+            (f, file.to_path_buf())
+        };
+        let meta = f.metadata().map_err(|e| bad(format!("cannot read: {e}")))?;
+        if meta.is_dir() {
+            return Err(bad("a directory, not a file of cases".into()));
+        }
+        let regular = meta.is_file();
+        let hint = if regular {
+            Some(count_lines(&f).map_err(|e| bad(format!("cannot read: {e}")))?)
+        } else {
+            None
+        };
+        Ok(FileCases {
+            reader: Box::new(std::io::BufReader::with_capacity(64 << 10, f)),
+            label,
+            line: 0,
+            count: 0,
+            buf: Vec::new(),
+            done: false,
+            hint,
+            streams: !regular,
+        })
+    }
+
+    /// Cases read from any reader (`streams`: see [`CaseSource::streams`]); errors name
+    /// `label`.
+    pub fn from_reader(reader: Box<dyn BufRead + Send>, label: &Path, streams: bool) -> Self {
+        FileCases {
+            reader,
+            label: label.to_path_buf(),
+            line: 0,
+            count: 0,
+            buf: Vec::new(),
+            done: false,
+            hint: None,
+            streams,
+        }
+    }
+
+    fn fail(&mut self, message: String) -> Option<Result<Case, Error>> {
+        self.done = true;
+        self.buf = Vec::new();
+        Some(Err(Error::InputFile {
+            file: self.label.clone(),
+            message,
+        }))
+    }
+}
+
+/// Standard input as an owned file (a duplicate of its descriptor), so that a reader
+/// thread can own it.
+#[cfg(unix)]
+fn stdin_file() -> std::io::Result<std::fs::File> {
+    use std::os::fd::AsFd as _;
+    Ok(std::fs::File::from(
+        std::io::stdin().as_fd().try_clone_to_owned()?,
+    ))
+}
+
+#[cfg(not(unix))]
+fn stdin_file() -> std::io::Result<std::fs::File> {
+    Err(std::io::Error::new(
+        std::io::ErrorKind::Unsupported,
+        "`--cases -` needs a Unix system",
+    ))
+}
+
+/// The number of lines of a regular file (a last line without a newline counted), read
+/// through a second handle in 64 kB blocks.
+fn count_lines(f: &std::fs::File) -> std::io::Result<usize> {
+    use std::io::Seek as _;
+    // the clone shares the file offset: read from where the reader starts, then rewind
+    let mut f = f.try_clone()?;
+    let start = f.stream_position()?;
+    let (mut n, mut last) = (0usize, b'\n');
+    let mut block = vec![0u8; 64 << 10];
+    loop {
+        let k = match f.read(&mut block) {
+            Ok(k) => k,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(e),
+        };
+        if k == 0 {
+            break;
+        }
+        n += block[..k].iter().filter(|&&b| b == b'\n').count();
+        last = block[k - 1];
+    }
+    f.seek(std::io::SeekFrom::Start(start))?;
+    Ok(n + usize::from(last != b'\n'))
+}
+
+impl CaseSource for FileCases {
+    fn next_case(&mut self) -> Option<Result<Case, Error>> {
+        while !self.done {
+            self.buf.clear();
+            let ln = self.line + 1;
+            // one byte more than the limit tells a line at the limit from a longer one
+            let read = (&mut self.reader)
+                .take(MAX_LINE_BYTES + 1)
+                .read_until(b'\n', &mut self.buf);
+            match read {
+                Err(e) => return self.fail(format!("line {ln}: cannot read: {e}")),
+                Ok(0) => {
+                    self.done = true;
+                    return None;
+                }
+                Ok(_) => {}
+            }
+            self.line = ln;
+            if self.buf.last() == Some(&b'\n') {
+                self.buf.pop();
+            } else if self.buf.len() as u64 > MAX_LINE_BYTES {
+                return self.fail(format!(
+                    "line {ln}: longer than {MAX_LINE_BYTES} bytes, the limit of a JSON input (a case is one line)"
+                ));
+            }
+            let text = match std::str::from_utf8(&self.buf) {
+                Ok(t) => t,
+                Err(e) => {
+                    let at = e.valid_up_to();
+                    return self.fail(format!("line {ln}: not UTF-8 text (byte {})", at + 1));
+                }
+            };
+            match counted_case(text, ln, &self.label, &mut self.count) {
+                Ok(None) => {}
+                Ok(Some(c)) => {
+                    if self.buf.capacity() > 1 << 20 {
+                        // do not keep a huge line's buffer for the small ones after it
+                        self.buf = Vec::new();
+                    }
+                    return Some(Ok(c));
+                }
+                Err(e) => {
+                    self.done = true;
+                    self.buf = Vec::new();
+                    return Some(Err(e));
+                }
+            }
+        }
+        None
+    }
+    fn len_hint(&self) -> Option<usize> {
+        self.hint
+    }
+    fn streams(&self) -> bool {
+        self.streams
+    }
+}
+
+/// Parse a JSON-lines case file (blank lines and lines starting with `#` skipped) into a
+/// list ([`FileCases`] reads it one case at a time).
 pub fn read_cases(file: &Path) -> Result<Vec<Case>, Error> {
-    let text = std::fs::read_to_string(file).map_err(|e| Error::InputFile {
-        file: file.to_path_buf(),
-        message: format!("cannot read: {e}"),
-    })?;
-    cases_from_lines(text.lines(), file)
+    let mut src = FileCases::open(file)?;
+    let mut cases = Vec::new();
+    while let Some(c) = src.next_case() {
+        cases.push(c?);
+    }
+    Ok(cases)
 }
 
 /// Parse cases, one JSON object a line (blank lines and `#` lines skipped); errors name
@@ -220,76 +650,101 @@ pub fn cases_from_lines<'a>(
     file: &Path,
 ) -> Result<Vec<Case>, Error> {
     let mut cases = Vec::new();
+    let mut count = 0;
     for (ln, line) in lines.enumerate() {
-        let line = line.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
+        if let Some(c) = counted_case(line, ln + 1, file, &mut count)? {
+            cases.push(c);
         }
-        let bad = |m: String| Error::InputFile {
-            file: file.to_path_buf(),
-            message: format!("line {}: {m}", ln + 1),
-        };
-        let input: Value =
-            serde_json::from_str(line).map_err(|e| bad(format!("invalid JSON: {e}")))?;
-        let c: CaseLine = serde_json::from_value(input.clone()).map_err(|e| {
-            bad(format!(
-                "{e} (a case has any of kq, sigma, w, and optionally target, vary, tol)"
-            ))
-        })?;
-        let inputs = Inputs {
-            kq: c.kq.map(|k| match k {
-                NumOrVec::One(x) => vec![x],
-                NumOrVec::Many(v) => v,
-            }),
-            sigma: c.sigma,
-            w: c.w,
-        };
-        let regulate = match c.target {
-            None => {
-                if c.vary.is_some() || c.tol.is_some() {
-                    return Err(bad("`vary` and `tol` need a `target`".into()));
-                }
-                None
-            }
-            Some(t) => {
-                let target = match &t {
-                    Value::Array(a) if a.iter().all(Value::is_number) => TargetSpec::Text(
-                        a.iter()
-                            .map(|x| x.to_string())
-                            .collect::<Vec<_>>()
-                            .join(","),
-                    ),
-                    Value::Array(a) if a.iter().all(Value::is_array) => {
-                        let rows: Vec<Vec<f64>> = serde_json::from_value(t.clone())
-                            .map_err(|e| bad(format!("`target`: {e}")))?;
-                        let n = rows.len();
-                        if rows.iter().any(|r| r.len() != n) {
-                            return Err(bad("`target` must be square".into()));
-                        }
-                        TargetSpec::Matrix(DMatrix::from_fn(n, n, |r, k| rows[r][k]))
-                    }
-                    _ => {
-                        return Err(bad(
-                            "`target` must be the flattening (numbers) or nested rows".into(),
-                        ));
-                    }
-                };
-                let vary = parse_vary(c.vary.as_deref().unwrap_or("kq,sigma"))
-                    .map_err(|e| bad(e.to_string()))?;
-                let mut r = RegulateRequest::new(target, vary);
-                r.tol = c.tol;
-                r.start = inputs.clone();
-                Some(r)
-            }
-        };
-        cases.push(Case {
-            inputs,
-            regulate,
-            input,
-            coords: Vec::new(),
-        });
     }
     Ok(cases)
+}
+
+/// A serde_json message without its ` at line L column C` (a case is one line: the
+/// caller names the file's line and the column).
+fn json_message(e: &serde_json::Error) -> String {
+    let m = e.to_string();
+    let suffix = format!(" at line {} column {}", e.line(), e.column());
+    match m.strip_suffix(&suffix) {
+        Some(s) => s.to_string(),
+        None => m,
+    }
+}
+
+/// One case line (line number `ln`, counted from 1): `None` for a blank or `#` line.
+/// The line is JSON without repeated keys, like every JSON input of graspc.
+pub fn parse_case_line(line: &str, ln: usize, file: &Path) -> Result<Option<Case>, Error> {
+    let line = line.trim();
+    if line.is_empty() || line.starts_with('#') {
+        return Ok(None);
+    }
+    let bad = |m: String| Error::InputFile {
+        file: file.to_path_buf(),
+        message: format!("line {ln}: {m}"),
+    };
+    let input: Value = crate::input::parse_json(line).map_err(|e| {
+        bad(format!(
+            "invalid JSON at column {}: {}",
+            e.column(),
+            json_message(&e)
+        ))
+    })?;
+    let c: CaseLine = serde_json::from_value(input.clone()).map_err(|e| {
+        bad(format!(
+            "{e} (a case has any of kq, sigma, w, and optionally target, vary, tol)"
+        ))
+    })?;
+    let inputs = Inputs {
+        kq: c.kq.map(|k| match k {
+            NumOrVec::One(x) => vec![x],
+            NumOrVec::Many(v) => v,
+        }),
+        sigma: c.sigma,
+        w: c.w,
+    };
+    let regulate = match c.target {
+        None => {
+            if c.vary.is_some() || c.tol.is_some() {
+                return Err(bad("`vary` and `tol` need a `target`".into()));
+            }
+            None
+        }
+        Some(t) => {
+            let target = match &t {
+                Value::Array(a) if a.iter().all(Value::is_number) => TargetSpec::Text(
+                    a.iter()
+                        .map(|x| x.to_string())
+                        .collect::<Vec<_>>()
+                        .join(","),
+                ),
+                Value::Array(a) if a.iter().all(Value::is_array) => {
+                    let rows: Vec<Vec<f64>> = serde_json::from_value(t.clone())
+                        .map_err(|e| bad(format!("`target`: {e}")))?;
+                    let n = rows.len();
+                    if rows.iter().any(|r| r.len() != n) {
+                        return Err(bad("`target` must be square".into()));
+                    }
+                    TargetSpec::Matrix(DMatrix::from_fn(n, n, |r, k| rows[r][k]))
+                }
+                _ => {
+                    return Err(bad(
+                        "`target` must be the flattening (numbers) or nested rows".into(),
+                    ));
+                }
+            };
+            let vary = parse_vary(c.vary.as_deref().unwrap_or("kq,sigma"))
+                .map_err(|e| bad(e.to_string()))?;
+            let mut r = RegulateRequest::new(target, vary);
+            r.tol = c.tol;
+            r.start = inputs.clone();
+            Some(r)
+        }
+    };
+    Ok(Some(Case {
+        inputs,
+        regulate,
+        input,
+        coords: Vec::new(),
+    }))
 }
 
 /// The error's kind, as in the CLI's JSON error object ([`Error::kind`]).
@@ -307,7 +762,11 @@ pub struct CaseResult {
     pub json: Value,
     /// C_g flattened (diagonal, then the upper triangle by rows), when solved.
     pub flat: Option<Vec<f64>>,
-    /// The exit status this case alone would give (0 for an answer).
+    /// Whether the answer is a valid grasp (`None`: no answer).
+    pub valid: Option<bool>,
+    /// The exit status this case alone would give (0 for an answer), from the typed
+    /// result: 0, 3 for a solve that did not converge or failed numerically, 4 for an
+    /// unreached regulation target, 2 for bad input.
     pub exit_code: i32,
 }
 
@@ -335,6 +794,7 @@ struct ChunkJob<'a> {
     cases: &'a [Case],
     first: usize,
     continuation: bool,
+    stop: &'a AtomicBool,
 }
 
 fn with_case(mut v: Value, case: usize, input: &Value) -> Value {
@@ -347,6 +807,10 @@ fn with_case(mut v: Value, case: usize, input: &Value) -> Value {
     Value::Object(m)
 }
 
+/// A solved case before it becomes a [`CaseResult`]: its JSON, C_g, validity and
+/// whether its solve converged.
+type Solved = (Value, Vec<Vec<f64>>, bool, bool);
+
 impl Job for ChunkJob<'_> {
     type Output = Vec<CaseResult>;
     fn run<M: GraspModel>(self, m: &M, ev: Evaluation) -> Self::Output
@@ -358,13 +822,21 @@ impl Job for ChunkJob<'_> {
         let mut prev: Option<(Vec<f64>, graspc_runtime::Chart)> = None;
         let mut out = Vec::with_capacity(self.cases.len());
         for (k, c) in self.cases.iter().enumerate() {
+            if self.stop.load(Ordering::Relaxed) {
+                // the sweep ended (an error or an interrupt): nobody wants the rest
+                break;
+            }
             let case = self.first + k;
-            let res: Result<(Value, Vec<Vec<f64>>), Error> = match &c.regulate {
+            let json_err = |e: serde_json::Error| usage("json", e.to_string());
+            let res: Result<Solved, Error> = match &c.regulate {
                 Some(req) => req.run_ref(m, ev).and_then(|o| {
+                    let (valid, converged) = (o.physics.valid, o.stop.converged());
                     let rows = o.compliance.clone();
                     Ok((
-                        serde_json::to_value(&o).map_err(|e| usage("json", e.to_string()))?,
+                        serde_json::to_value(&o).map_err(json_err)?,
                         rows,
+                        valid,
+                        converged,
                     ))
                 }),
                 None => {
@@ -384,10 +856,11 @@ impl Job for ChunkJob<'_> {
                                 .to_phi(&d, &graspc_runtime::Chart::initial(m))
                                 .ok()
                                 .map(|(pd, _, chart)| (pd, chart));
+                            let (valid, converged) = (o.physics.valid, o.stop.converged());
                             let rows = o.compliance.clone();
                             serde_json::to_value(&o)
-                                .map(|v| (v, rows))
-                                .map_err(|e| usage("json", e.to_string()))
+                                .map(|v| (v, rows, valid, converged))
+                                .map_err(json_err)
                         }
                         Err(e) => {
                             prev = None;
@@ -397,16 +870,17 @@ impl Job for ChunkJob<'_> {
                 }
             };
             out.push(match res {
-                Ok((v, rows)) => {
-                    let exit_code = match v.get("converged").and_then(Value::as_bool) {
-                        Some(true) | None => 0,
-                        Some(_) if c.regulate.is_some() => crate::errors::EXIT_UNREACHED,
-                        Some(_) => EXIT_NUMERICAL,
+                Ok((v, rows, valid, converged)) => {
+                    let exit_code = match converged {
+                        true => 0,
+                        false if c.regulate.is_some() => crate::errors::EXIT_UNREACHED,
+                        false => EXIT_NUMERICAL,
                     };
                     CaseResult {
                         case,
                         json: with_case(v, case, &c.input),
                         flat: Some(flatten(&rows)),
+                        valid: Some(valid),
                         exit_code,
                     }
                 }
@@ -422,6 +896,7 @@ impl Job for ChunkJob<'_> {
                         &c.input,
                     ),
                     flat: None,
+                    valid: None,
                     exit_code: e.exit_code(),
                 },
             });
@@ -430,101 +905,338 @@ impl Job for ChunkJob<'_> {
     }
 }
 
+/// Where a sweep's answers go, on the thread that called [`run_stream`].
+pub trait SweepSink {
+    /// The next answer, in input order. `Break` ends the sweep early without an error
+    /// (the reader of the output went away).
+    fn case(&mut self, r: CaseResult) -> Result<std::ops::ControlFlow<()>, Error>;
+    /// Called after every chunk of answers and at least every [`POLL_INTERVAL`] while
+    /// the sweep waits for answers: flush an output, look for an interrupt. `Break` ends
+    /// the sweep early without an error.
+    fn between_chunks(&mut self) -> Result<std::ops::ControlFlow<()>, Error> {
+        Ok(std::ops::ControlFlow::Continue(()))
+    }
+}
+
+struct FnSink<F>(F);
+
+impl<F: FnMut(CaseResult) -> Result<(), Error>> SweepSink for FnSink<F> {
+    fn case(&mut self, r: CaseResult) -> Result<std::ops::ControlFlow<()>, Error> {
+        (self.0)(r).map(std::ops::ControlFlow::Continue)
+    }
+}
+
 /// Run `cases` on `model` with `jobs` threads (0: one per core), calling `sink` with
-/// every answer in input order as soon as it and all before it are done.
+/// every answer in input order as soon as it and all before it are done (see
+/// [`run_stream`]).
 pub fn run_cases(
     model: &LoadedModel,
     cases: &[Case],
     jobs: usize,
     continuation: bool,
-    mut sink: impl FnMut(CaseResult) -> Result<(), Error>,
+    sink: impl FnMut(CaseResult) -> Result<(), Error>,
 ) -> Result<(), Error> {
-    let jobs = if jobs == 0 {
-        std::thread::available_parallelism().map_or(1, |n| n.get())
-    } else {
-        jobs
+    let jobs = resolve_jobs(jobs)?;
+    run_stream(
+        model,
+        VecCases::new(cases.to_vec()),
+        jobs,
+        continuation,
+        &mut FnSink(sink),
+    )
+    .map(|_| ())
+}
+
+/// One message to the collector: a chunk's answers, or the error that ends the sweep
+/// at that point of the input.
+enum Msg {
+    Done(Vec<CaseResult>),
+    Fail(Error),
+}
+
+/// Run the cases of `source` on `model` with `jobs` threads (0: one per core; more than
+/// [`max_jobs`] is refused before any thread exists), handing every answer to `sink` in
+/// input order as soon as it and all before it are done. Returns the number of answers
+/// delivered.
+///
+/// Memory is bounded independently of the number of cases: at most
+/// (`WINDOW_PER_JOB` × `jobs` + 2) chunks of at most `MAX_CHUNK` cases are read and not yet
+/// delivered. The chunk length is `len / (8 jobs)` clamped to 1..=`MAX_CHUNK` when the
+/// source knows its length (so even a small sweep keeps every thread busy), `MAX_CHUNK`
+/// otherwise; a streaming source ([`CaseSource::streams`]) also hands out a shorter chunk
+/// when no further case is waiting. An input error ends the sweep after the answers of
+/// the cases before it; a failed or `Break`ing sink ends it at once (the workers stop
+/// between cases, the reader thread is left to end with its input).
+pub fn run_stream(
+    model: &LoadedModel,
+    source: impl CaseSource,
+    jobs: usize,
+    continuation: bool,
+    sink: &mut dyn SweepSink,
+) -> Result<usize, Error> {
+    let jobs = resolve_jobs(jobs)?;
+    let chunk = source
+        .len_hint()
+        .map_or(MAX_CHUNK, |n| (n / (8 * jobs)).clamp(1, MAX_CHUNK));
+    let streams = source.streams();
+    let window = WINDOW_PER_JOB * jobs;
+    let stop = Arc::new(AtomicBool::new(false));
+    // the reader's queue of single cases
+    let (case_tx, case_rx) = mpsc::sync_channel::<Result<Case, Error>>(chunk);
+    // one token per chunk that may be handed out: the reorder window
+    let (token_tx, token_rx) = mpsc::sync_channel::<()>(window);
+    for _ in 0..window {
+        token_tx
+            .send(())
+            .map_err(|_| usage("sweep", "internal: the window queue closed".into()))?;
+    }
+    let (work_tx, work_rx) = mpsc::channel::<(usize, usize, Vec<Case>)>();
+    let (res_tx, res_rx) = mpsc::channel::<(usize, Msg)>();
+    let spawn = |name: &str, f: Box<dyn FnOnce() + Send>| {
+        std::thread::Builder::new()
+            .name(name.into())
+            .spawn(f)
+            .map(|_| ())
+            .map_err(|e| usage("--jobs", format!("cannot start a thread: {e}")))
     };
-    // chunks long enough for continuation to pay, short enough to balance the threads
-    // and keep the reorder buffer small
-    let chunk = (cases.len() / (8 * jobs)).clamp(1, 64);
-    let chunks: Vec<&[Case]> = cases.chunks(chunk).collect();
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs)
-        .build()
-        .map_err(|e| usage("--jobs", e.to_string()))?;
-    let next = AtomicUsize::new(0);
-    let (tx, rx) = mpsc::channel::<(usize, Result<Vec<CaseResult>, Error>)>();
-    let mut result = Ok(());
-    std::thread::scope(|s| {
-        let chunks = &chunks;
-        let next = &next;
-        s.spawn(move || {
-            pool.scope(|ps| {
-                for _ in 0..jobs {
-                    let tx = tx.clone();
-                    ps.spawn(move |_| {
-                        loop {
-                            let i = next.fetch_add(1, Ordering::Relaxed);
-                            if i >= chunks.len() {
-                                break;
-                            }
-                            let job = ChunkJob {
-                                cases: chunks[i],
-                                first: i * chunk,
-                                continuation,
-                            };
-                            if tx.send((i, model.run(job))).is_err() {
-                                break;
-                            }
-                        }
-                    });
-                }
-            });
-            drop(tx);
-        });
-        let mut pending: BTreeMap<usize, Vec<CaseResult>> = BTreeMap::new();
-        let mut want = 0;
-        for (i, r) in rx {
-            match r {
-                Ok(v) => {
-                    pending.insert(i, v);
-                }
-                Err(e) => {
-                    result = Err(e);
-                    // stop handing out work
-                    next.store(usize::MAX / 2, Ordering::Relaxed);
+    // the reader and the dispatcher are not joined: a read from a pipe can wait for
+    // ever, and the sweep must be able to end (an error, an interrupt) regardless
+    spawn(
+        "sweep-reader",
+        Box::new(move || {
+            let mut source = source;
+            while let Some(c) = source.next_case() {
+                let last = c.is_err();
+                if case_tx.send(c).is_err() || last {
                     break;
                 }
             }
-            while let Some(v) = pending.remove(&want) {
-                for c in v {
-                    if let Err(e) = sink(c) {
-                        result = Err(e);
-                        next.store(usize::MAX / 2, Ordering::Relaxed);
+        }),
+    )?;
+    {
+        let res_tx = res_tx.clone();
+        let stop = stop.clone();
+        spawn(
+            "sweep-dispatch",
+            Box::new(move || {
+                let (mut index, mut first) = (0usize, 0usize);
+                loop {
+                    let mut cases = Vec::with_capacity(chunk);
+                    let mut fail = None;
+                    let mut ended = false;
+                    match case_rx.recv() {
+                        Ok(Ok(c)) => cases.push(c),
+                        Ok(Err(e)) => fail = Some(e),
+                        Err(_) => ended = true,
+                    }
+                    while fail.is_none() && !ended && cases.len() < chunk {
+                        let next = if streams {
+                            match case_rx.try_recv() {
+                                Ok(c) => Some(c),
+                                Err(TryRecvError::Empty) => break,
+                                Err(TryRecvError::Disconnected) => None,
+                            }
+                        } else {
+                            case_rx.recv().ok()
+                        };
+                        match next {
+                            Some(Ok(c)) => cases.push(c),
+                            Some(Err(e)) => fail = Some(e),
+                            None => ended = true,
+                        }
+                    }
+                    if stop.load(Ordering::Relaxed) {
+                        return;
+                    }
+                    if !cases.is_empty() {
+                        // wait for room in the window (the collector gave up: end)
+                        if token_rx.recv().is_err() {
+                            return;
+                        }
+                        let n = cases.len();
+                        if work_tx.send((index, first, cases)).is_err() {
+                            return;
+                        }
+                        index += 1;
+                        first += n;
+                    }
+                    if let Some(e) = fail {
+                        let _ = res_tx.send((index, Msg::Fail(e)));
+                        return;
+                    }
+                    if ended {
+                        return;
                     }
                 }
-                want += 1;
-            }
-            if result.is_err() {
-                break;
+            }),
+        )?;
+    }
+    let work_rx = Mutex::new(work_rx);
+    std::thread::scope(|s| {
+        for w in 0..jobs {
+            let (work_rx, res_tx, stop) = (&work_rx, res_tx.clone(), &*stop);
+            let started = std::thread::Builder::new()
+                .name(format!("sweep-{w}"))
+                .spawn_scoped(s, move || {
+                    loop {
+                        if stop.load(Ordering::Relaxed) {
+                            return;
+                        }
+                        // a short wait, so that a stop is seen even while the
+                        // dispatcher waits for input
+                        let got = match work_rx.lock() {
+                            Ok(rx) => rx.recv_timeout(POLL_INTERVAL),
+                            Err(_) => return,
+                        };
+                        let (i, first, cases) = match got {
+                            Ok(x) => x,
+                            Err(RecvTimeoutError::Timeout) => continue,
+                            Err(RecvTimeoutError::Disconnected) => return,
+                        };
+                        let job = ChunkJob {
+                            cases: &cases,
+                            first,
+                            continuation,
+                            stop,
+                        };
+                        let msg = match model.run(job) {
+                            Ok(v) => Msg::Done(v),
+                            Err(e) => Msg::Fail(e),
+                        };
+                        if res_tx.send((i, msg)).is_err() {
+                            return;
+                        }
+                    }
+                });
+            if let Err(e) = started {
+                stop.store(true, Ordering::Relaxed);
+                return Err(usage("--jobs", format!("cannot start a thread: {e}")));
             }
         }
-    });
-    result
+        drop(res_tx);
+        let result = collect(&res_rx, &token_tx, sink);
+        // end the workers (between cases), the dispatcher (no more tokens) and, once its
+        // input allows, the reader
+        stop.store(true, Ordering::Relaxed);
+        drop(token_tx);
+        drop(res_rx);
+        result
+    })
 }
+
+/// The collector: answers in input order to `sink`, one window token back per chunk.
+fn collect(
+    res_rx: &mpsc::Receiver<(usize, Msg)>,
+    token_tx: &mpsc::SyncSender<()>,
+    sink: &mut dyn SweepSink,
+) -> Result<usize, Error> {
+    use std::ops::ControlFlow::Break;
+    let mut pending: BTreeMap<usize, Msg> = BTreeMap::new();
+    let (mut want, mut written) = (0usize, 0usize);
+    loop {
+        match res_rx.recv_timeout(POLL_INTERVAL) {
+            Ok((i, m)) => {
+                pending.insert(i, m);
+            }
+            Err(RecvTimeoutError::Timeout) => {
+                if let Break(()) = sink.between_chunks()? {
+                    return Ok(written);
+                }
+                continue;
+            }
+            Err(RecvTimeoutError::Disconnected) => break,
+        }
+        while let Some(m) = pending.remove(&want) {
+            match m {
+                Msg::Done(v) => {
+                    for r in v {
+                        written += 1;
+                        if let Break(()) = sink.case(r)? {
+                            return Ok(written);
+                        }
+                    }
+                    want += 1;
+                    // never blocks: at most `window` tokens are out
+                    let _ = token_tx.try_send(());
+                    if let Break(()) = sink.between_chunks()? {
+                        return Ok(written);
+                    }
+                }
+                Msg::Fail(e) => return Err(e),
+            }
+        }
+    }
+    if pending.is_empty() {
+        Ok(written)
+    } else {
+        // every sender is gone with answers still missing: a worker ended abnormally
+        Err(usage(
+            "sweep",
+            "internal: a worker ended before its answers were delivered".into(),
+        ))
+    }
+}
+
+/// The plotted values of a sweep: for every case, in order, the chosen C_g entries
+/// (NaN for a case without an answer). 8 bytes per entry per case; the grid coordinates
+/// are recomputed from the case's index, not kept.
+#[derive(Debug, Clone, Default)]
+pub struct PlotValues {
+    /// The flattening's indices of the plotted entries.
+    pub entries: Vec<usize>,
+    /// `entries.len()` values per case, case after case.
+    pub values: Vec<f64>,
+}
+
+impl PlotValues {
+    /// Keep `entries` of every answer.
+    pub fn new(entries: Vec<usize>) -> Self {
+        PlotValues {
+            entries,
+            values: Vec::new(),
+        }
+    }
+    /// Add the next case's answer (`None`: no answer).
+    pub fn push(&mut self, flat: Option<&[f64]>) {
+        for &e in &self.entries {
+            self.values
+                .push(flat.and_then(|f| f.get(e).copied()).unwrap_or(f64::NAN));
+        }
+    }
+    /// The number of cases held.
+    pub fn len(&self) -> usize {
+        self.values.len() / self.entries.len().max(1)
+    }
+    /// Whether no case is held.
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+    /// The `p`-th plotted entry of case `k`.
+    pub fn get(&self, k: usize, p: usize) -> f64 {
+        self.values[k * self.entries.len() + p]
+    }
+}
+
+/// Most cases `--plot` draws (1 000 000): 8 bytes per plotted entry per case are kept
+/// while the sweep runs, and the SVG carries every point (≈ 15 bytes each), so a larger
+/// grid would make a figure no viewer opens.
+pub const MAX_PLOT_CASES: usize = 1_000_000;
 
 /// An SVG figure of the chosen C_g entries over a one- or two-axis grid: one panel per
 /// entry, x the last (fastest) axis, one curve per value of the first axis for a
 /// two-axis grid. Cases without an answer leave gaps.
+///
+/// `data` holds the plotted values of every case of the grid, in order (case `k` has the
+/// coordinates [`grid_coords`]`(axes, k)`); `names` the entries' names.
 pub fn plot_svg(
     model: &LoadedModel,
     axes: &[Axis],
-    data: &[(Vec<f64>, Option<Vec<f64>>)],
-    entries: &[usize],
+    data: &PlotValues,
     names: &[String],
 ) -> Result<String, Error> {
     use plotters::prelude::*;
     let err = |e: String| usage("--plot", e);
+    let entries = &data.entries;
     let panels = entries.len().max(1);
     let (w, h) = (720u32, 260 * panels as u32);
     let mut svg = String::new();
@@ -533,30 +1245,27 @@ pub fn plot_svg(
         root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
         let areas = root.split_evenly((panels, 1));
         let xa = axes.last().ok_or_else(|| err("no grid axis".into()))?;
+        // a one-axis grid is one curve; a two-axis grid one curve per value of the
+        // first axis, its cases contiguous (the last axis varies fastest)
         let families: Vec<f64> = if axes.len() == 2 {
-            axes[0].values.clone()
+            axes[0].values().collect()
         } else {
             vec![f64::NAN]
         };
-        let (x0, x1) = (
-            xa.values.iter().cloned().fold(f64::INFINITY, f64::min),
-            xa.values.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
-        );
+        let per_curve = if axes.len() == 2 { xa.n } else { data.len() };
+        let (x0, x1) = (xa.start.min(xa.stop), xa.start.max(xa.stop));
         let (x0, x1) = if x0 == x1 {
             (x0 - 0.5, x1 + 0.5)
         } else {
             (x0, x1)
         };
-        for (pi, (area, &e)) in areas.iter().zip(entries).enumerate() {
-            let ys: Vec<f64> = data
-                .iter()
-                .filter_map(|(_, f)| f.as_ref().map(|f| f[e]))
+        for (pi, area) in areas.iter().enumerate().take(entries.len()) {
+            let (mut y0, mut y1) = (0..data.len())
+                .map(|k| data.get(k, pi))
                 .filter(|y| y.is_finite())
-                .collect();
-            let (mut y0, mut y1) = (
-                ys.iter().cloned().fold(f64::INFINITY, f64::min),
-                ys.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
-            );
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
+                    (a.min(y), b.max(y))
+                });
             if !y0.is_finite() {
                 (y0, y1) = (0.0, 1.0);
             }
@@ -584,17 +1293,15 @@ pub fn plot_svg(
                 let color = Palette99::pick(fi).to_rgba();
                 // one curve per family value; a case without an answer breaks it
                 let mut segments: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
-                for (coords, f) in data {
-                    if axes.len() == 2 && coords[0] != fv {
-                        continue;
-                    }
-                    match f {
-                        Some(f) if f[e].is_finite() => {
-                            if let Some(s) = segments.last_mut() {
-                                s.push((coords[coords.len() - 1], f[e]));
-                            }
+                let from = fi * per_curve;
+                for k in from..(from + per_curve).min(data.len()) {
+                    let y = data.get(k, pi);
+                    if y.is_finite() {
+                        if let Some(s) = segments.last_mut() {
+                            s.push((xa.value(k - from), y));
                         }
-                        _ => segments.push(Vec::new()),
+                    } else {
+                        segments.push(Vec::new());
                     }
                 }
                 let mut labelled = false;
