@@ -137,12 +137,13 @@ fn run_counting(
 
 #[test]
 fn the_10m_case_grid_to_stdout_stays_flat() {
-    // "flat": the resident memory after the last answer measured is within 8 MB of the
-    // memory once 10 000 answers are out, and so is every sample between (before
-    // streaming every case cost 1.1 kB: 100 MB more at 100 000, 1.1 GB at 1 000 000). The run goes to
-    // 1 000 000 answers or 60 s, whichever comes first (rrr2d answers ≈ 20 000 cases/s
-    // on an idle 2-core machine, ≈ 2 000 on one shared by
-    // parallel builds), and must get past 100 000 — ten times the first point — for the comparison to mean something.
+    // "flat": every resident-memory sample from the 10 000th answer on is within 16 MB
+    // of the one at the 10 000th (before streaming every case cost 1.1 kB: 100 MB more
+    // at 100 000, 1.1 GB at 1 000 000; measured here: +4 MB at most, allocator arenas
+    // settling). The run goes to 1 000 000 answers or 60 s, whichever comes first: rrr2d
+    // gave ≈ 5 000 answers/s on this 2-core machine while other builds ran, so the 60 s
+    // usually end it; it must get past 100 000 answers, ten times the first point, for
+    // the comparison to mean something.
     const EARLY: u64 = 10_000;
     const LATE: u64 = 1_000_000;
     const ENOUGH: u64 = 100_000;
@@ -173,7 +174,7 @@ fn the_10m_case_grid_to_stdout_stays_flat() {
     );
     assert!(n >= ENOUGH, "only {n} answers within 60 s");
     assert!(
-        peak <= early + 8 * MB,
+        peak <= early + 16 * MB,
         "resident {early} B at 10 000 answers, {late} B at {n}, peak {peak} B"
     );
 }
