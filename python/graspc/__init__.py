@@ -14,9 +14,10 @@ matrices as numpy arrays. Errors raise :class:`GraspcError` carrying the CLI's `
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
-from typing import Any, Iterable, Mapping, Optional, Sequence, Union
+from typing import Any, Iterable, Iterator, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
@@ -233,11 +234,52 @@ class Model:
         of ``compliance`` (or ``regulate`` for a case with a ``target``) plus ``case``
         and ``input``; a case without an answer has ``error`` (kind, message,
         exit_code) instead of raising. A case has any of ``kq``, ``sigma``, ``w`` (and
-        ``target``, ``vary``, ``tol``). ``jobs``: threads (default: one per core).
-        ``continuation``: start each solve from the previous case's equilibrium."""
+        ``target``, ``vary``, ``tol``). ``jobs``: threads (default: one per core, at
+        most 4 per core). ``continuation``: start each solve from the previous case's
+        equilibrium. Ctrl-C stops the sweep within about 50 ms plus the cases being
+        solved (KeyboardInterrupt). For answers one at a time, in bounded memory, see
+        :meth:`sweep_iter`."""
         lines = [json.dumps(_plain(c)) for c in cases]
         out = self._m.sweep_json(lines, jobs, continuation)
         return [_convert(json.loads(s)) for s in out]
+
+    def sweep_iter(
+        self,
+        cases: Iterable[Mapping[str, Any]],
+        jobs: Optional[int] = None,
+        continuation: bool = True,
+        batch: int = 1024,
+    ) -> Iterator[dict]:
+        """:meth:`sweep` as an iterator: yields each case's answer, in input order, as
+        soon as its batch is solved. ``cases`` may be any iterable, a generator
+        included; it is read ``batch`` cases at a time, so memory holds one batch of
+        cases and answers whatever their number. Each batch is one native sweep on
+        ``jobs`` threads (continuation runs inside a batch; a batch's first case starts
+        from the model's initial state). Ctrl-C raises KeyboardInterrupt within about
+        50 ms plus the cases being solved. A bad case line raises GraspcError (kind
+        ``input_file``, the line counted from the first case) after the answers before
+        its batch."""
+        if not isinstance(batch, int) or isinstance(batch, bool) or batch < 1:
+            raise _error("usage", f"batch: needs a whole number of at least 1, got {batch!r}")
+        return self._sweep_iter(iter(cases), jobs, continuation, batch)
+
+    def _sweep_iter(self, it, jobs, continuation, batch):
+        first = 0
+        while True:
+            block = [json.dumps(_plain(c)) for c in itertools.islice(it, batch)]
+            if not block:
+                return
+            try:
+                out = self._m.sweep_json(block, jobs, continuation, first + 1)
+            except GraspcError as e:
+                best = getattr(e, "best_state_json", None)
+                e.best_state = _convert(json.loads(best)) if best else None
+                raise
+            for s in out:
+                r = _convert(json.loads(s))
+                r["case"] += first
+                yield r
+            first += len(block)
 
 
 def _sweep_chunk(source: str, first: int, cases: list, continuation: bool) -> list:

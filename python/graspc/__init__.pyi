@@ -1,6 +1,6 @@
 """Type stubs of the graspc Python package (see the module docstring)."""
 
-from typing import Any, Iterable, Mapping, Optional, Sequence, Union
+from typing import Any, Iterable, Iterator, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
@@ -57,9 +57,22 @@ class Model:
     def fk(self, state: Optional[Mapping[str, Any]] = None) -> dict[str, Any]:
         """Link and contact frames in {A}, mm, the keys of ``graspc fk --json``."""
     def sweep(
-        self, cases: Iterable[Mapping[str, Any]], jobs: Optional[int] = None
+        self,
+        cases: Iterable[Mapping[str, Any]],
+        jobs: Optional[int] = None,
+        continuation: bool = True,
     ) -> list[dict[str, Any]]:
-        """One answer per case, in order, the keys of ``graspc sweep`` lines."""
+        """One answer per case, in order, the keys of ``graspc sweep`` lines; Ctrl-C
+        raises KeyboardInterrupt."""
+    def sweep_iter(
+        self,
+        cases: Iterable[Mapping[str, Any]],
+        jobs: Optional[int] = None,
+        continuation: bool = True,
+        batch: int = 1024,
+    ) -> Iterator[dict[str, Any]]:
+        """The answers one at a time, in order, reading ``cases`` ``batch`` at a time
+        (bounded memory); Ctrl-C raises KeyboardInterrupt."""
 
 def load(path_or_name: str) -> Model:
     """Load a ``models/<name>`` directory or a compiled-in model."""

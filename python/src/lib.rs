@@ -4,8 +4,8 @@
 //! into numpy arrays.
 #![deny(missing_docs)]
 
-use graspc::api::{Inputs, Job};
 use graspc::api::{ComplianceJob, EvalJob};
+use graspc::api::{Inputs, Job};
 use graspc::errors::Error;
 use graspc::loaded::LoadedModel;
 use graspc::regulation::{ConfigSpec, RegulateRequest, TargetSpec, parse_vary};
@@ -196,28 +196,39 @@ impl Model {
     }
 
     /// `graspc sweep` on JSON-object cases (one string each): one JSON line per case, in
-    /// order (a failed case's line carries `error`).
-    #[pyo3(signature = (cases, jobs=None, continuation=true))]
+    /// order (a failed case's line carries `error`). Error messages number the lines
+    /// from `first_line`. Ctrl-C (any pending Python signal whose handler raises) is
+    /// checked after every chunk of answers and at least every 50 ms: the workers stop
+    /// between their cases and the exception is raised.
+    #[pyo3(signature = (cases, jobs=None, continuation=true, first_line=1))]
     fn sweep_json(
         &self,
         py: Python<'_>,
         cases: Vec<String>,
         jobs: Option<usize>,
         continuation: bool,
+        first_line: usize,
     ) -> PyResult<Vec<String>> {
-        py.detach(|| {
-            let cases = graspc::sweep::cases_from_lines(
-                cases.iter().map(String::as_str),
-                std::path::Path::new("cases"),
-            )?;
-            let mut out = Vec::with_capacity(cases.len());
-            graspc::sweep::run_cases(&self.inner, &cases, jobs.unwrap_or(0), continuation, |r| {
-                out.push(json(&r.json)?);
-                Ok(())
-            })?;
-            Ok(out)
-        })
-        .map_err(|e| to_py(py, e))
+        let mut sink = PySweepSink {
+            out: Vec::with_capacity(cases.len()),
+            raised: None,
+        };
+        let source =
+            graspc::sweep::StringCases::new(cases, std::path::Path::new("cases"), first_line);
+        let r = py.detach(|| {
+            graspc::sweep::run_stream(
+                &self.inner,
+                source,
+                jobs.unwrap_or(0),
+                continuation,
+                &mut sink,
+            )
+        });
+        if let Some(e) = sink.raised {
+            return Err(e);
+        }
+        r.map_err(|e| to_py(py, e))?;
+        Ok(sink.out)
     }
 
     /// `eval --json` at a state given as a JSON object (the fields u, f, tau, q, eta, w,
@@ -276,6 +287,31 @@ impl Model {
             json(&graspc::fk::forward(&m, &q, &u, &chart))
         })
         .map_err(|e| to_py(py, e))
+    }
+}
+
+/// A sweep's answers as JSON lines, with a look for Python signals between chunks.
+struct PySweepSink {
+    out: Vec<String>,
+    /// The exception a signal handler raised (KeyboardInterrupt for Ctrl-C).
+    raised: Option<PyErr>,
+}
+
+impl graspc::sweep::SweepSink for PySweepSink {
+    fn case(&mut self, r: graspc::sweep::CaseResult) -> Result<std::ops::ControlFlow<()>, Error> {
+        self.out.push(json(&r.json)?);
+        Ok(std::ops::ControlFlow::Continue(()))
+    }
+
+    fn between_chunks(&mut self) -> Result<std::ops::ControlFlow<()>, Error> {
+        // signal handlers run on the main thread, with the GIL: take it for a moment
+        match Python::attach(|py| py.check_signals()) {
+            Ok(()) => Ok(std::ops::ControlFlow::Continue(())),
+            Err(e) => {
+                self.raised = Some(e);
+                Ok(std::ops::ControlFlow::Break(()))
+            }
+        }
     }
 }
 

@@ -1,5 +1,11 @@
 """Sweeps from Python: serial (threads) and on a Dask LocalCluster of two workers."""
 
+import itertools
+import json
+import signal
+import threading
+import time
+
 import numpy as np
 import pytest
 from dask.distributed import Client, LocalCluster
@@ -58,3 +64,82 @@ def test_dask_local_cluster_of_two_workers_equals_serial():
         # CLI's 1000-case test measures 1e-13 on dlr_hit_ii)
         scale = np.abs(b["compliance"]).max()
         assert np.abs(a["compliance"] - b["compliance"]).max() <= 1e-12 * scale
+
+
+def test_sweep_iter_yields_the_list_answers_in_order_and_lazily():
+    m = graspc.load("rrr2d")
+    listed = m.sweep(cases(), continuation=False)
+    # batches of 7: each batch is one native sweep; without continuation the answers
+    # do not depend on the batches, bit for bit
+    it = m.sweep_iter(iter(cases()), continuation=False, batch=7)
+    assert not isinstance(it, list)
+    streamed = list(it)
+    assert [r["case"] for r in streamed] == list(range(60))
+    for a, b in zip(streamed, listed):
+        np.testing.assert_array_equal(a["compliance"], b["compliance"])
+        assert a["input"]["kq"] == b["input"]["kq"]
+        np.testing.assert_array_equal(a["input"]["sigma"], b["input"]["sigma"])
+
+    # an endless generator of cases: the iterator reads one batch at a time
+    def endless():
+        k = 0
+        while True:
+            yield {"kq": 250.0 + (k % 100)}
+            k += 1
+
+    first = list(itertools.islice(m.sweep_iter(endless(), batch=16), 40))
+    assert [r["case"] for r in first] == list(range(40))
+    assert first[39]["state"]["kq"][0] == 289.0
+
+
+def test_sweep_iter_names_a_bad_line_counted_from_the_first_case():
+    m = graspc.load("rrr2d")
+    got = []
+    with pytest.raises(graspc.GraspcError) as e:
+        for r in m.sweep_iter([{"kq": 300}] * 5 + [{"stiffness": 3}], batch=4):
+            got.append(r)
+    assert e.value.kind == "input_file" and "line 6" in e.value.message
+    assert [r["case"] for r in got] == [0, 1, 2, 3]
+    with pytest.raises(graspc.GraspcError) as e:
+        m.sweep_iter([], batch=0)
+    assert e.value.kind == "usage"
+
+
+def _interrupt_after(seconds):
+    """SIGINT to this process from a timer thread, as Ctrl-C would send it."""
+    t = threading.Timer(seconds, lambda: signal.raise_signal(signal.SIGINT))
+    t.start()
+    return t
+
+
+def test_a_sweep_stops_on_ctrl_c():
+    m = graspc.load("rrr2d")
+    # 400 000 cases: tens of seconds of solves (the issue's run went on 196 s after
+    # SIGINT); the lines are built before the timer starts, so the signal lands in the
+    # native sweep
+    lines = [json.dumps({"sigma": [0.6 * k / 400_000, 0, 0]}) for k in range(400_000)]
+    timer = _interrupt_after(0.5)
+    t0 = time.monotonic()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            m._m.sweep_json(lines, 1, True)
+    finally:
+        timer.cancel()
+    # the check runs every 50 ms and after every chunk (≤ 64 cases of ≈ 50 µs): 2 s
+    # after the signal leaves room for a busy machine
+    elapsed = time.monotonic() - t0
+    assert elapsed < 0.5 + 2.0, elapsed
+
+
+def test_the_list_and_the_iterator_forms_stop_on_ctrl_c():
+    m = graspc.load("rrr2d")
+    many = [{"sigma": [0.6 * k / 200_000, 0, 0]} for k in range(200_000)]
+    for run in (lambda: m.sweep(many, jobs=1), lambda: sum(1 for _ in m.sweep_iter(many, jobs=1))):
+        timer = _interrupt_after(0.5)
+        t0 = time.monotonic()
+        try:
+            with pytest.raises(KeyboardInterrupt):
+                run()
+        finally:
+            timer.cancel()
+        assert time.monotonic() - t0 < 0.5 + 2.0
