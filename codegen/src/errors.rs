@@ -61,10 +61,12 @@ pub enum ModelError {
         what: String,
     },
     /// The model exceeds one of graspc's resource limits (see `limits`).
-    #[error("{}: the model exceeds graspc's limit on the {limit}: {found} > {max}", file.display())]
+    #[error("{}{}: the model exceeds graspc's limit on the {limit}: {found} > {max}", file.display(), at(location))]
     Limit {
         /// The file.
         file: PathBuf,
+        /// Where the check stopped (the element or token that went over), when known.
+        location: Option<Location>,
         /// Which limit ("number of contacts", "XML nesting depth", ...).
         limit: &'static str,
         /// The value found (or reached when the check stopped).

@@ -233,10 +233,22 @@ pub fn is_identifier(name: &str) -> bool {
         && name != "_"
 }
 
+/// Read a URDF file within the limits (`crate::limits`): its size before it is read, its
+/// markup (element counts, nesting) in a streaming pass before the URDF reader builds
+/// its document tree. The only way graspc reads a URDF.
+pub fn read_urdf(file: &Path) -> Result<urdf_rs::Robot, ModelError> {
+    let src = crate::limits::read_bounded(file, crate::limits::MAX_URDF_BYTES)?;
+    crate::limits::check_urdf_markup(file, &src)?;
+    urdf_rs::read_from_string(&src).map_err(|e| ModelError::Urdf {
+        file: file.to_path_buf(),
+        message: e.to_string(),
+    })
+}
+
 /// Load and validate the model in directory `dir` (its `model.toml` and URDF).
 pub fn load(dir: &Path) -> Result<Model, ModelError> {
     let file = dir.join("model.toml");
-    let src = crate::limits::read_bounded(&file, crate::limits::MAX_FILE_BYTES)?;
+    let src = crate::limits::read_bounded(&file, crate::limits::MAX_MODEL_TOML_BYTES)?;
     let name = dir
         .file_name()
         .and_then(|n| n.to_str())
@@ -260,6 +272,8 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
             ),
         });
     }
+    // the TOML reader builds a value tree: bound it before it runs
+    crate::limits::check_toml_size(file, src)?;
     let raw: RawModel = toml::from_str(src).map_err(|e| ModelError::Toml {
         file: file.to_path_buf(),
         location: e.span().map(|s| Location::of_offset(src, s.start)),

@@ -241,20 +241,7 @@ pub(super) fn urdf(
         },
     };
     let urdf_path = dir.join(raw.urdf.get_ref());
-    let urdf_src = crate::limits::read_bounded(&urdf_path, crate::limits::MAX_FILE_BYTES)?;
-    // the XML reader recurses per element: bound the depth before it runs
-    if let Err(depth) = crate::limits::xml_depth(&urdf_src, crate::limits::MAX_XML_DEPTH) {
-        return Err(crate::limits::exceeded(
-            &urdf_path,
-            "XML nesting depth",
-            depth as u64,
-            crate::limits::MAX_XML_DEPTH as u64,
-        ));
-    }
-    let robot = urdf_rs::read_from_string(&urdf_src).map_err(|e| ModelError::Urdf {
-        file: urdf_path.clone(),
-        message: e.to_string(),
-    })?;
+    let robot = super::read_urdf(&urdf_path)?;
     let tree = UrdfTree::new(&robot, &urdf_path, unit)?;
     Ok((unit, urdf_path, tree))
 }
