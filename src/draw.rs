@@ -567,14 +567,20 @@ pub fn grasp(model: &Model, fk: &Fk, q: &[f64], overlay: &Overlay) -> Document {
                 "force on the object: invalid contact (pulling or slipping)".into(),
             ),
         ];
-        let (n_vis, n_skip) = (overlay.visuals.items.len(), overlay.visuals.skipped);
+        let (n_vis, n_skip) = (
+            overlay.visuals.items.len(),
+            overlay.visuals.skipped + overlay.visuals.over_budget,
+        );
         if n_vis > 0 || n_skip > 0 {
             items.push((
                 colour::VISUAL_EDGE,
                 format!(
                     "URDF visuals: {n_vis} box/cylinder/sphere drawn{}",
                     if n_skip > 0 {
-                        format!(", {n_skip} not drawn (meshes, capsules, links off the tree)")
+                        format!(
+                            ", {n_skip} not drawn (meshes, capsules, links off the tree, over the budget of {})",
+                            crate::visuals::MAX_DRAWN_VISUALS
+                        )
                     } else {
                         String::new()
                     }
@@ -692,6 +698,13 @@ fn draw_with(
         note!(
             "graspc: warning: {} of the URDF's visuals are not drawn: only boxes, cylinders and spheres are (meshes and capsules are skipped, as are visuals of links not connected to the root link)",
             visuals.skipped
+        );
+    }
+    if visuals.over_budget > 0 {
+        note!(
+            "graspc: warning: {} of the URDF's visuals are not drawn: a picture draws at most {} (the first in the URDF)",
+            visuals.over_budget,
+            crate::visuals::MAX_DRAWN_VISUALS
         );
     }
     let (u, chart) = crate::fk::state_pose(model, st);

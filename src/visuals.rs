@@ -50,15 +50,22 @@ pub struct Visuals {
     /// Visuals not drawn: meshes and capsules (and shapes with a negative or non-finite
     /// dimension), and visuals of links not connected to {A}'s link.
     pub skipped: usize,
+    /// Drawable visuals beyond the drawing budget [`MAX_DRAWN_VISUALS`], not drawn.
+    pub over_budget: usize,
 }
+
+/// Most visuals a picture draws (the first ones in URDF order; the rest are counted in
+/// [`Visuals::over_budget`] and named in a warning). Each drawn visual is one polygon per
+/// view of at most 144 points of ≈ 16 bytes (a cylinder's hull; a box's has at most 8),
+/// ≈ 2.5 kB: at most ≈ 7.5 MB over three views, and a picture's time stays about a second.
+/// The shipped models draw at most 40.
+pub const MAX_DRAWN_VISUALS: usize = 1000;
 
 /// Read the `<visual>` elements of the model's URDF (lengths converted by the model's
 /// `urdf_length_unit`).
 pub fn read(model: &Model) -> Result<Visuals, Error> {
-    let robot = urdf_rs::read_file(&model.urdf_file).map_err(|e| Error::InputFile {
-        file: model.urdf_file.clone(),
-        message: format!("cannot read the URDF's visuals: {e}"),
-    })?;
+    // the same bounded reader as the model's load (limits on the file and its markup)
+    let robot = graspc_codegen::model::read_urdf(&model.urdf_file)?;
     let unit = model.urdf_unit;
     let index: HashMap<&str, usize> = model
         .joints
@@ -143,14 +150,22 @@ pub fn read(model: &Model) -> Result<Visuals, Error> {
                 }
                 VisualShape::Sphere(r) => r.is_finite() && r >= 0.0,
             };
-            match (shape.filter(finite), chain_to(&link.name)) {
-                (Some(shape), Some(chain)) => v.items.push(Visual {
+            let Some(shape) = shape.filter(finite) else {
+                v.skipped += 1;
+                continue;
+            };
+            if v.items.len() >= MAX_DRAWN_VISUALS {
+                v.over_budget += 1;
+                continue;
+            }
+            match chain_to(&link.name) {
+                Some(chain) => v.items.push(Visual {
                     link: link.name.clone(),
                     shape,
                     origin: Pose::from_xyz_rpy(vis.origin.xyz.map(|x| x * unit), *vis.origin.rpy),
                     chain,
                 }),
-                _ => v.skipped += 1,
+                None => v.skipped += 1,
             }
         }
     }
