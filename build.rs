@@ -34,21 +34,30 @@ fn main() {
             .and_then(|n| n.to_str())
             .unwrap_or_default()
             .to_string();
-        let file = Path::new(&out).join(format!("{name}.rs"));
+        // the module and its file are named by the model's Rust identifier (keywords and
+        // other characters mangled, graspc_codegen::names); the name itself only appears
+        // in string literals, escaped
+        let id = graspc_codegen::names::rust_identifier(&name);
+        if let Some((other, _, _)) = names.iter().find(|(_, i, _)| *i == id) {
+            fail(&format!(
+                "models {other:?} and {name:?} both have the Rust identifier `{id}`: rename one"
+            ));
+        }
+        let file = Path::new(&out).join(format!("{id}.rs"));
         if let Err(e) = std::fs::write(&file, &code) {
             fail(&format!("cannot write {}: {e}", file.display()));
         }
         let ty = graspc_codegen::emit::type_name(&name);
         let _ = writeln!(
             index,
-            "/// Generated code of model `{name}` (models/{name}).\n\
+            "/// Generated code of model {name:?} (its directory under models/).\n\
              #[allow(clippy::all, clippy::pedantic, unused)]\n\
-             pub mod {name} {{ include!(concat!(env!(\"OUT_DIR\"), \"/{name}.rs\")); }}\n\
-             pub use {name}::{ty};"
+             pub mod {id} {{ include!(concat!(env!(\"OUT_DIR\"), \"/{id}.rs\")); }}\n\
+             pub use {id}::{ty};"
         );
-        names.push((name, ty));
+        names.push((name, id, ty));
     }
-    let list: Vec<String> = names.iter().map(|(n, _)| format!("\"{n}\"")).collect();
+    let list: Vec<String> = names.iter().map(|(n, _, _)| format!("{n:?}")).collect();
     let _ = writeln!(
         index,
         "/// Names of the compiled-in models.\npub const MODELS: &[&str] = &[{}];",
@@ -56,7 +65,9 @@ fn main() {
     );
     let srcs: Vec<String> = names
         .iter()
-        .map(|(n, _)| format!("(\"{n}\", include_str!(concat!(env!(\"OUT_DIR\"), \"/{n}.rs\")))"))
+        .map(|(n, id, _)| {
+            format!("({n:?}, include_str!(concat!(env!(\"OUT_DIR\"), \"/{id}.rs\")))")
+        })
         .collect();
     let _ = writeln!(
         index,
@@ -66,7 +77,7 @@ fn main() {
     let hashes: Vec<String> = dirs
         .iter()
         .zip(&names)
-        .map(|(d, (n, _))| format!("(\"{n}\", \"{}\")", graspc_codegen::input_hash(d)))
+        .map(|(d, (n, _, _))| format!("({n:?}, \"{}\")", graspc_codegen::input_hash(d)))
         .collect();
     let _ = writeln!(
         index,
@@ -75,7 +86,7 @@ fn main() {
     );
     let arms: Vec<String> = names
         .iter()
-        .map(|(n, t)| format!("\"{n}\" => {{ let $m = $crate::compiled::{t}; Some($body) }}"))
+        .map(|(n, _, t)| format!("{n:?} => {{ let $m = $crate::compiled::{t}; Some($body) }}"))
         .collect();
     let _ = writeln!(
         index,

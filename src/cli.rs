@@ -597,11 +597,16 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             }
             for dir in &dirs {
                 let code = graspc::codegen::generate(dir)?;
+                // the generated file is named by the model's Rust identifier, as build.rs
+                // names it (keywords and other characters mangled)
                 let name = dir
                     .canonicalize()
                     .ok()
                     .and_then(|c| c.file_name().and_then(|n| n.to_str()).map(str::to_string))
-                    .unwrap_or_else(|| "model".into());
+                    .map_or_else(
+                        || "model".into(),
+                        |n| graspc::codegen::names::rust_identifier(&n),
+                    );
                 let file = match (&out, dirs.len()) {
                     (Some(o), 1) if o.extension().is_some() => o.clone(),
                     (Some(o), _) => o.join(format!("{name}.rs")),

@@ -791,18 +791,9 @@ fn str_array(v: &[String]) -> TokenStream {
     quote!([#(#v),*])
 }
 
-/// The name of a model's type in its generated file: the model name in upper camel
-/// case (`dlr_hit_ii` → `DlrHitIi`).
+/// The name of a model's type in its generated file ([`crate::names::type_name`]).
 pub fn type_name(model: &str) -> String {
-    model
-        .split('_')
-        .map(|p| {
-            let mut c = p.chars();
-            c.next()
-                .map(|f| f.to_ascii_uppercase().to_string() + c.as_str())
-                .unwrap_or_default()
-        })
-        .collect()
+    crate::names::type_name(model)
 }
 
 /// The model type of a generated file: a zero-sized struct implementing

@@ -225,7 +225,14 @@ impl Model {
     }
 }
 
-/// Whether `name` can name a Rust module.
+/// Whether `name` can name a model: any directory name without control characters (a
+/// newline would end the generated file's doc comments); its Rust identifiers are
+/// derived by [`crate::names::rust_identifier`].
+pub fn is_model_name(name: &str) -> bool {
+    !name.is_empty() && name != "." && name != ".." && !name.chars().any(char::is_control)
+}
+
+/// Whether `name` is a lower-case Rust identifier as it is (no mangling needed).
 pub fn is_identifier(name: &str) -> bool {
     let mut chars = name.chars();
     matches!(chars.next(), Some(c) if c.is_ascii_lowercase() || c == '_')
@@ -262,13 +269,13 @@ pub fn load(dir: &Path) -> Result<Model, ModelError> {
 /// `urdf.rs`), in the order below.
 pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, ModelError> {
     let cx = Ctx { file, src };
-    if !is_identifier(name) {
+    if !is_model_name(name) {
         return Err(ModelError::InvalidField {
             file: file.to_path_buf(),
             field: "(model directory name)".into(),
             location: None,
             message: format!(
-                "`{name}` is not a valid model name: use lower-case letters, digits and `_`, not starting with a digit"
+                "{name:?} is not a valid model name: a model directory's name must not be empty nor contain control characters"
             ),
         });
     }
