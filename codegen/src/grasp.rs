@@ -266,36 +266,41 @@ pub fn start_object_frames(model: &Model) -> Vec<Pose> {
         .collect()
 }
 
-/// The model's length scale: given, or the mean distance of the contact points {O_i}
-/// from the object origin, but no more than the grasp's extent (the largest distance
-/// between two contacts), so that a reference point far from the grasp does not set the
-/// scale (1 mm when every contact is at the origin).
+/// The model's length scale: given, or [`geometric_length_scale`].
 pub fn default_length_scale(model: &Model, object_frames: &[Pose]) -> f64 {
-    model.length_scale.unwrap_or_else(|| {
-        let dist = |a: &[f64; 3], b: &[f64; 3]| {
-            a.iter()
-                .zip(b)
-                .map(|(x, y)| (x - y) * (x - y))
-                .sum::<f64>()
-                .sqrt()
-        };
-        let mean = object_frames
-            .iter()
-            .map(|p| dist(&p.p, &[0.0; 3]))
+    model
+        .length_scale
+        .unwrap_or_else(|| geometric_length_scale(object_frames))
+}
+
+/// The grasp's own length, mm: the mean distance of the contact points {O_i} from the
+/// object origin, but no more than the grasp's extent (the largest distance between two
+/// contacts), so that a reference point far from the grasp does not set the scale (1 mm
+/// when every contact is at the origin).
+pub fn geometric_length_scale(object_frames: &[Pose]) -> f64 {
+    let dist = |a: &[f64; 3], b: &[f64; 3]| {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y) * (x - y))
             .sum::<f64>()
-            / object_frames.len().max(1) as f64;
-        let extent = object_frames
-            .iter()
-            .enumerate()
-            .flat_map(|(i, a)| object_frames[i + 1..].iter().map(move |b| dist(&a.p, &b.p)))
-            .fold(0.0_f64, f64::max);
-        let l = if extent > 1e-9 {
-            mean.min(extent)
-        } else {
-            mean
-        };
-        if l > 1e-9 { l } else { 1.0 }
-    })
+            .sqrt()
+    };
+    let mean = object_frames
+        .iter()
+        .map(|p| dist(&p.p, &[0.0; 3]))
+        .sum::<f64>()
+        / object_frames.len().max(1) as f64;
+    let extent = object_frames
+        .iter()
+        .enumerate()
+        .flat_map(|(i, a)| object_frames[i + 1..].iter().map(move |b| dist(&a.p, &b.p)))
+        .fold(0.0_f64, f64::max);
+    let l = if extent > 1e-9 {
+        mean.min(extent)
+    } else {
+        mean
+    };
+    if l > 1e-9 { l } else { 1.0 }
 }
 
 /// Numeric forward kinematics of a chain at absolute joint values from q0 (q = 0).

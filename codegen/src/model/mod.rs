@@ -340,6 +340,7 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         urdf_unit: unit,
         warnings: Vec::new(),
     };
+    validate::length_scale_range(&cx, raw.length_scale.as_ref(), &model)?;
     let contact_spans: Vec<_> = raw.contact.iter().map(|c| c.name.span()).collect();
     validate::check_surface(&cx, &mut model, &contact_spans)?;
     if let Some(w) = validate::unit_warning(&model) {

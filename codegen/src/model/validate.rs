@@ -776,6 +776,42 @@ pub(super) fn length_scale(cx: &Ctx<'_>, raw: &RawModel) -> Result<Option<f64>, 
     Ok(length_scale)
 }
 
+/// Largest ratio between a given `length_scale` and the grasp's own length
+/// ([`crate::grasp::geometric_length_scale`]), either way. The length scale divides the
+/// moment rows of E and multiplies the angle and torque variables (`residual_scale`,
+/// `variable_scale`): a scale ρ times off the grasp's length scales rows and columns of
+/// the scaled Φ_d* against each other by up to ρ each, its condition number by up to ρ².
+/// The singularity test refuses a reciprocal condition below 1e-13
+/// (`graspc_runtime::tangent`), and a well-posed grasp scaled by its own length has one
+/// of 1e-2 to 1e-5: ρ = 10³ (a factor of 10⁶) keeps such a grasp regular with margin,
+/// while 10⁸ (the mistake of a length in metres where mm are meant, squared by the two
+/// scalings, or a typo) makes an unchanged grasp "singular". The shipped models solve at
+/// both ends of the range.
+pub const LENGTH_SCALE_RATIO: f64 = 1e3;
+
+/// `length_scale`, when given, within [`LENGTH_SCALE_RATIO`] of the grasp's own length.
+pub(super) fn length_scale_range(
+    cx: &Ctx<'_>,
+    given: Option<&Spanned<f64>>,
+    model: &Model,
+) -> Result<(), ModelError> {
+    let (Some(l), Some(sp)) = (model.length_scale, given) else {
+        return Ok(());
+    };
+    let own = crate::grasp::geometric_length_scale(&crate::grasp::start_object_frames(model));
+    let (lo, hi) = (own / LENGTH_SCALE_RATIO, own * LENGTH_SCALE_RATIO);
+    if l < lo || l > hi {
+        return Err(cx.invalid(
+            "length_scale",
+            sp.span(),
+            format!(
+                "{l:e} mm is outside [{lo:.3e}, {hi:.3e}] mm, within a factor {LENGTH_SCALE_RATIO:e} of the grasp's own length ({own:.4} mm, the mean distance of the contacts from the object origin): the moment rows and angles would be weighted so far from the forces that an unchanged grasp becomes numerically singular"
+            ),
+        ));
+    }
+    Ok(())
+}
+
 fn object_shape(cx: &Ctx<'_>, kind: Kind, o: &RawObject) -> Result<Option<Shape>, ModelError> {
     let Some(name) = &o.shape else {
         for (f, sp) in [
