@@ -82,12 +82,13 @@ impl State {
         }
     }
 
-    /// Join into φ_d, φ_i and the chart, checking every size, that every value is
-    /// finite and that `rotation` is a rotation matrix. `start` is the model's start
-    /// chart: the default orientation, and [`Chart::NONE`] for a model without a chart
-    /// (which then rejects `rotation`).
-    pub fn to_phi(&self, d: &Dims, start: &Chart) -> Result<(Vec<f64>, Vec<f64>, Chart), String> {
-        let chart = match (&self.rotation, start.rotation()) {
+    /// The chart of the state's `rotation` (the start's without one), checked: for
+    /// spatial models only, 3 rows of 3 finite numbers, a rotation matrix
+    /// ([`Chart::from_rotation`]: RᵀR = I within 1e-6 and det = +1). `start` is the
+    /// model's start chart ([`Chart::NONE`] for a model without a rotation chart). Every
+    /// command that takes a state checks its rotation here (`eval`, `draw`, `fk`).
+    pub fn rotation_chart(&self, start: &Chart) -> Result<Chart, String> {
+        Ok(match (&self.rotation, start.rotation()) {
             (None, _) => *start,
             (Some(_), None) => {
                 return Err("field `rotation` is for spatial models only".into());
@@ -108,7 +109,15 @@ impl State {
                 })?
                 .with_unilateral_of(start)
             }
-        };
+        })
+    }
+
+    /// Join into φ_d, φ_i and the chart, checking every size, that every value is
+    /// finite and that `rotation` is a rotation matrix. `start` is the model's start
+    /// chart: the default orientation, and [`Chart::NONE`] for a model without a chart
+    /// (which then rejects `rotation`).
+    pub fn to_phi(&self, d: &Dims, start: &Chart) -> Result<(Vec<f64>, Vec<f64>, Chart), String> {
+        let chart = self.rotation_chart(start)?;
         let mut chart = chart;
         if let Some(closed) = &self.closed {
             let n = start.n_unilateral();

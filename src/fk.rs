@@ -226,8 +226,30 @@ pub fn state_uq(
             });
         }
     }
-    let (u, chart) = state_pose(model, &st);
-    Ok((u, chart, st.q))
+    // `rotation` checked as every state-taking command checks it (`eval`, `draw`)
+    let (_, start_chart) = start(model);
+    let start = match <[f64; 9]>::try_from(start_chart.as_slice()) {
+        Ok(r) => graspc_runtime::Chart::from_rotation([
+            [r[0], r[1], r[2]],
+            [r[3], r[4], r[5]],
+            [r[6], r[7], r[8]],
+        ])
+        .map_err(|e| Error::InputFile {
+            file: file.to_path_buf(),
+            message: format!("the model's start orientation: {e}"),
+        })?,
+        Err(_) => graspc_runtime::Chart::NONE,
+    };
+    let chart = st
+        .rotation_chart(&start)
+        .map_err(|message| Error::InputFile {
+            file: file.to_path_buf(),
+            message,
+        })?;
+    let chart = chart
+        .rotation()
+        .map_or_else(Vec::new, |r| r.iter().flatten().copied().collect());
+    Ok((st.u.clone(), chart, st.q))
 }
 
 /// A text table of the forward kinematics.
