@@ -155,6 +155,14 @@ pub enum Command {
         /// --center or the model's u0); the placed centre is written as u0.
         #[arg(long)]
         free_object: bool,
+        /// The search's budget of residual evaluations (deterministic; default 10⁷ over
+        /// the number of joints on the contacts' chains, at least 10000).
+        #[arg(long)]
+        max_evaluations: Option<usize>,
+        /// Stop the search after this many seconds of wall-clock time (reported as
+        /// `stop: time_limit`).
+        #[arg(long, allow_hyphen_values = true)]
+        time_limit: Option<f64>,
         /// Print JSON.
         #[arg(long)]
         json: bool,
@@ -425,6 +433,8 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             start,
             out,
             free_object,
+            max_evaluations,
+            time_limit,
             json,
         } => {
             let p = graspc::place::run(&graspc::place::PlaceArgs {
@@ -438,6 +448,8 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                 start,
                 out,
                 free_object,
+                max_evaluations,
+                time_limit,
             })?;
             if json {
                 print_json(&p)?;

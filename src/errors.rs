@@ -96,6 +96,8 @@ pub enum Error {
     Placement {
         /// The worst contact.
         contact: String,
+        /// Why the search ended (`finished`, `evaluation_budget`, `time_limit`).
+        stop_reason: &'static str,
         /// What was reached (distance, normal error, penetration).
         message: String,
     },
@@ -167,6 +169,9 @@ impl Error {
             v["converged"] = false.into();
             v["stop_reason"] = reason.clone().into();
             v["state"] = serde_json::to_value(state).unwrap_or_default();
+        }
+        if let Error::Placement { stop_reason, .. } = self {
+            v["stop_reason"] = (*stop_reason).into();
         }
         v
     }

@@ -31,10 +31,20 @@
 //!
 //! The Jacobian is by central differences of the numeric forward kinematics (step 1e-6 in
 //! z: truncation O(1e-12), rounding O(1e-10), far below the solver's tolerances).
+//!
+//! The search is bounded ([`Budget`]): by a number of residual evaluations (every one,
+//! the finite differences' included; [`default_evaluations`] unless `--max-evaluations`),
+//! deterministic, and optionally by wall-clock time (`--time-limit`). The default count
+//! is scaled by the model's size ([`default_evaluations`]). The budget is
+//! checked at every evaluation; the solver then stops at the last point where it took a
+//! Jacobian (an accepted iterate), the further starts are not tried, and the placement
+//! reports why it stopped ([`PlaceStop`]).
 
 use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 
 use graspc_codegen::Model;
+use graspc_codegen::grasp::chain_pose_numeric;
 use graspc_codegen::kinematics::Pose;
 use graspc_codegen::model::{ContactType, Kind, SURFACE_TOLERANCE};
 use graspc_codegen::shape::Shape;
@@ -74,6 +84,90 @@ pub struct PlaceArgs {
     pub out: Option<PathBuf>,
     /// `--free-object`: the object's centre is an unknown too (from `center`).
     pub free_object: bool,
+    /// `--max-evaluations`: the evaluation budget (default [`default_evaluations`]).
+    pub max_evaluations: Option<usize>,
+    /// `--time-limit`: a wall-clock cap on the search, seconds.
+    pub time_limit: Option<f64>,
+}
+
+/// The default evaluation budget of a search, in joint steps: an evaluation costs one
+/// joint transform (and four surface distances) per joint on a contact's chain, so the
+/// default count is `DEFAULT_JOINT_STEPS` over the number of those joints
+/// ([`default_evaluations`]), about 5 s of forward kinematics whatever the model's size.
+/// The placements of the shipped and test models take 115 to 8 600 evaluations (≤ 0.2 M
+/// joint steps); the DLR/HIT fingertips' unreachable ball tries every further start in
+/// 530 000 (≈ 11 M joint steps, 14 s on a loaded machine) and stops at the budget instead;
+/// a 200-joint chain gets 50 000 evaluations. A count, not a time, so that the same
+/// command gives the same answer on every machine.
+pub const DEFAULT_JOINT_STEPS: usize = 10_000_000;
+
+/// The fewest evaluations a default budget gives (a model of few joints).
+pub const MIN_DEFAULT_EVALUATIONS: usize = 10_000;
+
+/// The default evaluation budget for `model`: [`DEFAULT_JOINT_STEPS`] over the joints on
+/// its contacts' chains, at least [`MIN_DEFAULT_EVALUATIONS`].
+pub fn default_evaluations(model: &Model) -> usize {
+    let steps: usize = model.contacts.iter().map(|c| c.chain.len().max(1)).sum();
+    (DEFAULT_JOINT_STEPS / steps.max(1)).max(MIN_DEFAULT_EVALUATIONS)
+}
+
+/// Most evaluations `--max-evaluations` accepts (about an hour of a 200-joint chain).
+pub const MAX_EVALUATIONS: usize = 100_000_000;
+
+/// What bounds a search.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Budget {
+    /// Most residual evaluations.
+    pub evaluations: usize,
+    /// Wall-clock cap, when given.
+    pub time_limit: Option<Duration>,
+}
+
+impl Budget {
+    /// The default budget of `model`'s searches: [`default_evaluations`], no time limit.
+    pub fn default_for(model: &Model) -> Self {
+        Budget {
+            evaluations: default_evaluations(model),
+            time_limit: None,
+        }
+    }
+}
+
+/// Why a search ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PlaceStop {
+    /// It ran to its end: the solver stopped by itself from every start it tried.
+    Finished,
+    /// The evaluation budget was used up.
+    EvaluationBudget,
+    /// The wall-clock limit was reached.
+    TimeLimit,
+}
+
+impl PlaceStop {
+    /// The JSON name (`finished`, `evaluation_budget`, `time_limit`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            PlaceStop::Finished => "finished",
+            PlaceStop::EvaluationBudget => "evaluation_budget",
+            PlaceStop::TimeLimit => "time_limit",
+        }
+    }
+
+    fn describe(self, b: &Budget) -> String {
+        match self {
+            PlaceStop::Finished => "the search ran to its end".into(),
+            PlaceStop::EvaluationBudget => format!(
+                "the search stopped at its evaluation budget ({} evaluations; --max-evaluations)",
+                b.evaluations
+            ),
+            PlaceStop::TimeLimit => format!(
+                "the search stopped at its time limit ({} s; --time-limit)",
+                b.time_limit.map_or(0.0, |t| t.as_secs_f64())
+            ),
+        }
+    }
 }
 
 /// One contact's placement.
@@ -111,6 +205,13 @@ pub struct Placement {
     pub evaluations: usize,
     /// The solver's stop reason.
     pub termination: String,
+    /// Why the search ended: `finished`, or the budget that stopped it
+    /// (`evaluation_budget`, `time_limit`).
+    pub stop: PlaceStop,
+    /// The evaluation budget the search had.
+    pub max_evaluations: usize,
+    /// The wall-clock limit the search had, seconds, when given.
+    pub time_limit: Option<f64>,
     /// The model directory written, when `-o` was given.
     pub out_dir: Option<String>,
     /// Whether the written model's equilibrium was solved (it loads and solves).
@@ -198,8 +299,23 @@ struct Problem<'a> {
     /// `t_ab`'s origin over the object's extent (planar 2, spatial 3 entries).
     free_object: bool,
     evals: std::cell::Cell<usize>,
+    /// The search's bounds, with the wall-clock deadline they give.
+    budget: Budget,
+    deadline: Option<Instant>,
+    /// Set once the budget stops the search.
+    stopped: std::cell::Cell<Option<PlaceStop>>,
+    /// The unknowns where the solver last took a Jacobian (an accepted iterate): where a
+    /// search stopped by its budget ends.
+    anchor: std::cell::RefCell<Option<DVector<f64>>>,
     /// Continuation stage: 1 positions and normals, 2 + penetration and clearance.
     stage: u8,
+}
+
+/// The point `p` (mm, in {A}) in the frame whose inverse is `inv`: the same arithmetic as
+/// composing with a pure translation, without building its rotation.
+fn point_in(inv: &Pose, p: [f64; 3]) -> [f64; 3] {
+    let rp = inv.r.apply(p);
+    [0, 1, 2].map(|i| inv.p[i] + rp[i])
 }
 
 fn planar_dims(kind: Kind) -> usize {
@@ -262,11 +378,6 @@ impl Problem<'_> {
     /// ([`CLEARANCE`] × L, so that no joint rests on the object beside the fingertip).
     fn contact_geometry(&self, i: usize, q_abs: &[f64]) -> (Pose, Vec<([f64; 3], f64)>) {
         let c = &self.model.contacts[i];
-        let q_rel: Vec<f64> = q_abs
-            .iter()
-            .zip(&self.model.q0)
-            .map(|(a, b)| a - b)
-            .collect();
         let mut pts = Vec::new();
         let mut prev = [0.0; 3];
         let add_segment = |a: [f64; 3], b: [f64; 3], pts: &mut Vec<([f64; 3], f64)>| {
@@ -274,15 +385,21 @@ impl Problem<'_> {
                 pts.push(([0, 1, 2].map(|k| a[k] + t * (b[k] - a[k])), 0.0));
             }
         };
+        // the link frames joint by joint, each from the one before (linear in the chain's
+        // length: a 200-joint chain is 200 compositions an evaluation, not 20 000)
+        let mut t_al = Pose {
+            r: graspc_codegen::kinematics::Rot3::identity(),
+            p: [0.0; 3],
+        };
         for k in 1..=c.chain.len() {
-            let p = crate::fk::link_pose(self.model, &c.chain[..k], &q_rel).p;
+            t_al = t_al.compose(&chain_pose_numeric(&c.chain[k - 1..k], q_abs));
+            let p = t_al.p;
             add_segment(prev, p, &mut pts);
             if k < c.chain.len() {
                 pts.push((p, CLEARANCE * self.scale));
             }
             prev = p;
         }
-        let t_al = crate::fk::link_pose(self.model, &c.chain, &q_rel);
         let h = t_al.compose(&Pose::from_xyz_rpy(c.xyz, c.rpy));
         add_segment(prev, h.p, &mut pts);
         (h, pts)
@@ -292,6 +409,13 @@ impl Problem<'_> {
     /// at absolute q and the object frame t_ab.
     fn eval(&self, q_abs: &[f64], t_ab: &Pose) -> Vec<f64> {
         self.evals.set(self.evals.get() + 1);
+        if self.stopped.get().is_none() {
+            if self.evals.get() >= self.budget.evaluations {
+                self.stopped.set(Some(PlaceStop::EvaluationBudget));
+            } else if self.deadline.is_some_and(|d| Instant::now() >= d) {
+                self.stopped.set(Some(PlaceStop::TimeLimit));
+            }
+        }
         let kind = self.model.kind;
         let nd = planar_dims(kind);
         let inv = t_ab.inverse();
@@ -312,10 +436,7 @@ impl Problem<'_> {
                 r.extend((0..nd).map(|k| have[k] - want[k]));
             }
             for (p, clearance) in pts.iter().filter(|_| self.stage >= 2) {
-                let d = self
-                    .shape
-                    .distance_and_normal(kind, inv.compose(&Pose::from_xyz_rpy(*p, [0.0; 3])).p)
-                    .0;
+                let d = self.shape.distance_and_normal(kind, point_in(&inv, *p)).0;
                 r.push((clearance - d).max(0.0) / self.scale);
             }
         }
@@ -335,6 +456,10 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
         self.z.clone()
     }
     fn residuals(&self) -> Option<DVector<f64>> {
+        // a stopped search ends the solver (it then returns to `anchor`, see solve_from)
+        if self.stopped.get().is_some() {
+            return None;
+        }
         let r = self.eval(&self.q_of(&self.z), &self.t_of(&self.z));
         r.iter()
             .all(|x| x.is_finite())
@@ -342,6 +467,11 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
     }
     fn jacobian(&self) -> Option<DMatrix<f64>> {
         const H: f64 = 1e-6;
+        if self.stopped.get().is_some() {
+            return None;
+        }
+        // the solver takes a Jacobian only at an accepted iterate
+        *self.anchor.borrow_mut() = Some(self.z.clone());
         let n = self.z.len();
         let m = self.eval(&self.q_of(&self.z), &self.t_of(&self.z)).len();
         let mut j = DMatrix::zeros(m, n);
@@ -369,6 +499,7 @@ pub fn place(
     center: &[f64],
     start: &[f64],
     free_object: bool,
+    budget: Budget,
 ) -> Result<Placement, Error> {
     let kind = model.kind;
     let mut u0 = model.u0.clone();
@@ -421,6 +552,12 @@ pub fn place(
         patience: 400,
         free_object,
         evals: std::cell::Cell::new(0),
+        budget,
+        deadline: budget
+            .time_limit
+            .and_then(|t| Instant::now().checked_add(t)),
+        stopped: std::cell::Cell::new(None),
+        anchor: std::cell::RefCell::new(None),
         stage: 0,
     };
     // the given start first: a placement near it is the answer
@@ -431,7 +568,7 @@ pub fn place(
     let mut q0 = first.q.clone();
     let mut evaluations = prob.evals.get();
     let mut termination = format!("{:?}", first.termination);
-    if contacts.iter().any(|c| !accepted(scale, c)) {
+    if contacts.iter().any(|c| !accepted(scale, c)) && prob.stopped.get().is_none() {
         // from further deterministic starts, each group of contacts that share joints (a
         // finger, mostly) takes the accepted placement closest to the given start
         // with a free object every contact moves with it: one group
@@ -469,6 +606,9 @@ pub fn place(
             prob.free = joints.clone();
             prob.active = cts.clone();
             for s in &starts {
+                if prob.stopped.get().is_some() {
+                    break;
+                }
                 let (p, r) = solve_from(prob, s);
                 prob = p;
                 let cs = assess(&prob, &r.q, &r.t_ab);
@@ -503,11 +643,21 @@ pub fn place(
         .filter_map(|c| c.normal_error)
         .fold(0.0, f64::max);
     let tol_d = 0.1 * SURFACE_TOLERANCE * scale;
+    let stop = prob.stopped.get().unwrap_or(PlaceStop::Finished);
     if let Some(bad) = contacts.iter().find(|c| !accepted(scale, c)) {
+        let hint = match stop {
+            PlaceStop::Finished => {
+                "try another --center, start posture (--from-zero) or object size"
+            }
+            _ => {
+                "try another --center, start posture (--from-zero) or object size, or a larger budget"
+            }
+        };
         return Err(Error::Placement {
             contact: bad.name.clone(),
+            stop_reason: stop.as_str(),
             message: format!(
-                "no placement found: contact `{}` ends {:.4} mm from the {}'s surface (tolerance {:.1e} mm), normal error {} rad, link penetration {:.4} mm, joint clearance short by {:.4} mm, after {} evaluations ({}); try another --center, start posture (--from-zero) or object size",
+                "no placement found: contact `{}` ends {:.4} mm from the {}'s surface (tolerance {:.1e} mm), normal error {} rad, link penetration {:.4} mm, joint clearance short by {:.4} mm, after {} evaluations ({}); {}; {hint}",
                 bad.name,
                 bad.surface_distance,
                 shape.kind_name(),
@@ -516,7 +666,8 @@ pub fn place(
                 bad.penetration,
                 bad.clearance_violation,
                 evaluations,
-                termination
+                termination,
+                stop.describe(&budget)
             ),
         });
     }
@@ -531,6 +682,9 @@ pub fn place(
         max_normal_error,
         evaluations,
         termination,
+        stop,
+        max_evaluations: budget.evaluations,
+        time_limit: budget.time_limit.map(|t| t.as_secs_f64()),
         out_dir: None,
         solves: None,
     })
@@ -557,10 +711,20 @@ fn solve_from<'a>(mut prob: Problem<'a>, start: &[f64]) -> (Problem<'a>, Solved)
         .with_patience(prob.patience);
     let mut termination = levenberg_marquardt::TerminationReason::User("not run");
     for stage in 1..=2 {
+        if prob.stopped.get().is_some() {
+            break;
+        }
         prob.stage = stage;
+        *prob.anchor.borrow_mut() = None;
         let (p, r) = lm.minimize(prob);
         prob = p;
         termination = r.termination;
+        if prob.stopped.get().is_some() {
+            // stopped by the budget, perhaps at a trial step: back to the accepted iterate
+            if let Some(z) = prob.anchor.borrow_mut().take() {
+                prob.z = z;
+            }
+        }
     }
     let q = prob.q_of(&prob.z);
     let t_ab = prob.t_of(&prob.z);
@@ -593,20 +757,12 @@ fn assess(prob: &Problem<'_>, q0: &[f64], t_ab: &Pose) -> Vec<PlacedContact> {
         });
         let penetration = pts
             .iter()
-            .map(|(p, _)| {
-                -shape
-                    .distance_and_normal(kind, inv.compose(&Pose::from_xyz_rpy(*p, [0.0; 3])).p)
-                    .0
-            })
+            .map(|(p, _)| -shape.distance_and_normal(kind, point_in(&inv, *p)).0)
             .fold(0.0, f64::max);
         let clearance_violation = pts
             .iter()
             .filter(|(_, c)| *c > 0.0)
-            .map(|(p, c)| {
-                c - shape
-                    .distance_and_normal(kind, inv.compose(&Pose::from_xyz_rpy(*p, [0.0; 3])).p)
-                    .0
-            })
+            .map(|(p, c)| c - shape.distance_and_normal(kind, point_in(&inv, *p)).0)
             .fold(0.0, f64::max);
         contacts.push(PlacedContact {
             name: c.name.clone(),
@@ -787,6 +943,37 @@ pub fn write_model(model: &Model, shape: Shape, p: &Placement, out: &Path) -> Re
     Ok(())
 }
 
+/// The search's budget from `--max-evaluations` and `--time-limit`.
+pub fn budget_from_args(model: &Model, a: &PlaceArgs) -> Result<Budget, Error> {
+    let evaluations = match a.max_evaluations {
+        None => default_evaluations(model),
+        Some(n) if (1..=MAX_EVALUATIONS).contains(&n) => n,
+        Some(n) => {
+            return Err(Error::Usage {
+                option: "--max-evaluations".into(),
+                message: format!("{n} is outside 1 to {MAX_EVALUATIONS}"),
+            });
+        }
+    };
+    // at most a day: Duration::from_secs_f64 refuses what does not fit, and a batch job
+    // has its own wall-clock limit far below
+    const MAX_SECONDS: f64 = 86_400.0;
+    let time_limit = match a.time_limit {
+        None => None,
+        Some(t) if t > 0.0 && t <= MAX_SECONDS => Some(Duration::from_secs_f64(t)),
+        Some(t) => {
+            return Err(Error::Usage {
+                option: "--time-limit".into(),
+                message: format!("{t} s is not a time limit: give seconds in (0, {MAX_SECONDS}]"),
+            });
+        }
+    };
+    Ok(Budget {
+        evaluations,
+        time_limit,
+    })
+}
+
 /// Run `place` from the command line.
 pub fn run(a: &PlaceArgs) -> Result<Placement, Error> {
     let model = crate::fk::load_model(&a.model)?;
@@ -817,14 +1004,15 @@ pub fn run(a: &PlaceArgs) -> Result<Placement, Error> {
         (None, true) => vec![0.0; model.n_q()],
         (None, false) => model.q0.clone(),
     };
-    let mut p = place(&model, shape, &center, &start, a.free_object)?;
+    let budget = budget_from_args(&model, a)?;
+    let mut p = place(&model, shape, &center, &start, a.free_object, budget)?;
     if let Some(out) = &a.out {
         let name = out.file_name().and_then(|n| n.to_str()).unwrap_or_default();
-        if !graspc_codegen::model::is_identifier(name) {
+        if !graspc_codegen::model::is_model_name(name) {
             return Err(Error::Usage {
                 option: "-o".into(),
                 message: format!(
-                    "the output directory's name `{name}` names the model: use lower-case letters, digits and `_`"
+                    "the output directory's name {name:?} names the model: it must not be empty nor contain control characters"
                 ),
             });
         }
@@ -850,6 +1038,18 @@ pub fn table(p: &Placement) -> String {
         "placed: largest surface distance {:.3e} mm, largest normal error {:.3e} rad ({} evaluations, {})",
         p.max_surface_distance, p.max_normal_error, p.evaluations, p.termination
     );
+    if p.stop != PlaceStop::Finished {
+        let budget = Budget {
+            evaluations: p.max_evaluations,
+            time_limit: p.time_limit.map(Duration::from_secs_f64),
+        };
+        let _ = writeln!(
+            s,
+            "stopped: {} (stop: {})",
+            p.stop.describe(&budget),
+            p.stop.as_str()
+        );
+    }
     let _ = writeln!(s, "q0 = {:?}", p.q0);
     let _ = writeln!(s, "u0 = {:?}", p.u0);
     for c in &p.contacts {
