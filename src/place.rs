@@ -93,12 +93,13 @@ pub struct PlaceArgs {
 /// The default evaluation budget of a search, in joint steps: an evaluation costs one
 /// joint transform (and four surface distances) per joint on a contact's chain, so the
 /// default count is `DEFAULT_JOINT_STEPS` over the number of those joints
-/// ([`default_evaluations`]), about 5 s of forward kinematics whatever the model's size.
-/// The placements of the shipped and test models take 115 to 8 600 evaluations (≤ 0.2 M
-/// joint steps); the DLR/HIT fingertips' unreachable ball tries every further start in
-/// 530 000 (≈ 11 M joint steps, 14 s on a loaded machine) and stops at the budget instead;
-/// a 200-joint chain gets 50 000 evaluations. A count, not a time, so that the same
-/// command gives the same answer on every machine.
+/// ([`default_evaluations`]), which keeps a search's time about the same whatever the
+/// model's size. The placements of the shipped and test models take 115 to 8 600
+/// evaluations (≤ 0.2 M joint steps, 50 times less); the DLR/HIT fingertips'
+/// unreachable ball, which tried every further start in 530 000 evaluations, stops at
+/// its 500 000 (7 s on a loaded 2-core machine); a 200-joint chain gets 50 000 (12 s
+/// there, an evaluation also carrying the 200-parameter solver's linear algebra). A
+/// count, not a time, so that the same command gives the same answer on every machine.
 pub const DEFAULT_JOINT_STEPS: usize = 10_000_000;
 
 /// The fewest evaluations a default budget gives (a model of few joints).

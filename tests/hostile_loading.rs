@@ -326,7 +326,7 @@ fn draw_draws_at_most_its_budget_of_visuals() {
     assert!(svg.contains("URDF visuals: 1000 box/cylinder/sphere drawn, 4000 not drawn"));
     // one polygon per drawn visual (a planar model: one view), none for the others
     let polygons = svg.matches("fill=\"").count();
-    assert!(polygons >= 1000 && polygons < 1100, "{polygons} fills");
+    assert!((1000..1100).contains(&polygons), "{polygons} fills");
     assert!(svg.len() < 2_500_000, "{} bytes", svg.len());
 }
 
