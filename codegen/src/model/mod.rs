@@ -225,7 +225,14 @@ impl Model {
     }
 }
 
-/// Whether `name` can name a Rust module.
+/// Whether `name` can name a model: any directory name without control characters (a
+/// newline would end the generated file's doc comments); its Rust identifiers are
+/// derived by [`crate::names::rust_identifier`].
+pub fn is_model_name(name: &str) -> bool {
+    !name.is_empty() && name != "." && name != ".." && !name.chars().any(char::is_control)
+}
+
+/// Whether `name` is a lower-case Rust identifier as it is (no mangling needed).
 pub fn is_identifier(name: &str) -> bool {
     let mut chars = name.chars();
     matches!(chars.next(), Some(c) if c.is_ascii_lowercase() || c == '_')
@@ -233,10 +240,22 @@ pub fn is_identifier(name: &str) -> bool {
         && name != "_"
 }
 
+/// Read a URDF file within the limits (`crate::limits`): its size before it is read, its
+/// markup (element counts, nesting) in a streaming pass before the URDF reader builds
+/// its document tree. The only way graspc reads a URDF.
+pub fn read_urdf(file: &Path) -> Result<urdf_rs::Robot, ModelError> {
+    let src = crate::limits::read_bounded(file, crate::limits::MAX_URDF_BYTES)?;
+    crate::limits::check_urdf_markup(file, &src)?;
+    urdf_rs::read_from_string(&src).map_err(|e| ModelError::Urdf {
+        file: file.to_path_buf(),
+        message: e.to_string(),
+    })
+}
+
 /// Load and validate the model in directory `dir` (its `model.toml` and URDF).
 pub fn load(dir: &Path) -> Result<Model, ModelError> {
     let file = dir.join("model.toml");
-    let src = crate::limits::read_bounded(&file, crate::limits::MAX_FILE_BYTES)?;
+    let src = crate::limits::read_bounded(&file, crate::limits::MAX_MODEL_TOML_BYTES)?;
     let name = dir
         .file_name()
         .and_then(|n| n.to_str())
@@ -250,16 +269,18 @@ pub fn load(dir: &Path) -> Result<Model, ModelError> {
 /// `urdf.rs`), in the order below.
 pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, ModelError> {
     let cx = Ctx { file, src };
-    if !is_identifier(name) {
+    if !is_model_name(name) {
         return Err(ModelError::InvalidField {
             file: file.to_path_buf(),
             field: "(model directory name)".into(),
             location: None,
             message: format!(
-                "`{name}` is not a valid model name: use lower-case letters, digits and `_`, not starting with a digit"
+                "{name:?} is not a valid model name: a model directory's name must not be empty nor contain control characters"
             ),
         });
     }
+    // the TOML reader builds a value tree: bound it before it runs
+    crate::limits::check_toml_size(file, src)?;
     let raw: RawModel = toml::from_str(src).map_err(|e| ModelError::Toml {
         file: file.to_path_buf(),
         location: e.span().map(|s| Location::of_offset(src, s.start)),
@@ -319,6 +340,7 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         urdf_unit: unit,
         warnings: Vec::new(),
     };
+    validate::length_scale_range(&cx, raw.length_scale.as_ref(), &model)?;
     let contact_spans: Vec<_> = raw.contact.iter().map(|c| c.name.span()).collect();
     validate::check_surface(&cx, &mut model, &contact_spans)?;
     if let Some(w) = validate::unit_warning(&model) {
