@@ -358,8 +358,8 @@ pub fn execute(cli: Cli) -> i32 {
     };
     match graspc::output::finish_stdout() {
         Ok(()) => code,
-        Err(kind) => {
-            let e = Error::Stdout(kind);
+        Err(source) => {
+            let e = Error::Stdout(source);
             note!("graspc: error: {e}");
             e.exit_code()
         }
@@ -462,7 +462,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                 ))
             });
             graspc::draw::save(&doc, &file)?;
-            note!("graspc: wrote {}", file.display());
+            note!("graspc: wrote {}", graspc::output::shown(&file));
             Ok(0)
         }
         Command::Fk { model, state, json } => {
@@ -529,6 +529,12 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
         Command::Sweep(c) => sweep::run_cli(c.into_args(strict)),
         Command::Paper { json, figures } => {
             if let Some(dir) = figures {
+                if graspc::output::is_stdout(&dir) {
+                    return Err(Error::Usage {
+                        option: "--figures".into(),
+                        message: "`-` (standard output) cannot take a directory of figures: give a directory".into(),
+                    });
+                }
                 for f in figures::write(&dir)? {
                     note!("graspc: wrote {}", f.display());
                 }
@@ -595,6 +601,26 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                     message: "give model directories or --all".into(),
                 });
             }
+            // `-o` names a file for one model when it is `-` (standard output), has an
+            // extension, or is something other than a directory already (a device, a
+            // FIFO, a link to a file); otherwise it is a directory
+            let out_is_file = out.as_deref().is_some_and(|o| {
+                graspc::output::is_stdout(o)
+                    || o.extension().is_some()
+                    || std::fs::metadata(o).is_ok_and(|m| !m.is_dir())
+            });
+            if out_is_file && dirs.len() > 1 {
+                return Err(Error::Usage {
+                    option: "--out".into(),
+                    message: format!(
+                        "`{}` is a file and takes one model, but {} are given: give a directory",
+                        out.as_deref()
+                            .map(graspc::output::shown)
+                            .unwrap_or_default(),
+                        dirs.len()
+                    ),
+                });
+            }
             for dir in &dirs {
                 let code = graspc::codegen::generate(dir)?;
                 let name = dir
@@ -602,12 +628,13 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                     .ok()
                     .and_then(|c| c.file_name().and_then(|n| n.to_str()).map(str::to_string))
                     .unwrap_or_else(|| "model".into());
-                let file = match (&out, dirs.len()) {
-                    (Some(o), 1) if o.extension().is_some() => o.clone(),
-                    (Some(o), _) => o.join(format!("{name}.rs")),
-                    (None, _) => root.join("generated").join(format!("{name}.rs")),
+                let file = match &out {
+                    Some(o) if out_is_file => o.clone(),
+                    Some(o) => o.join(format!("{name}.rs")),
+                    None => root.join("generated").join(format!("{name}.rs")),
                 };
-                if let Some(parent) = file.parent()
+                if !out_is_file
+                    && let Some(parent) = file.parent()
                     && !parent.as_os_str().is_empty()
                 {
                     std::fs::create_dir_all(parent).map_err(|source| {
@@ -618,13 +645,9 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                     })?;
                 }
                 // atomic: a failure or a concurrent run never leaves a partial or mixed file
-                graspc::output::write_atomic(&file, code.as_bytes()).map_err(|e| {
-                    Error::from(graspc::codegen::CodegenError::Write {
-                        file: e.file,
-                        source: e.source,
-                    })
-                })?;
-                note!("graspc: wrote {}", file.display());
+                graspc::output::write_atomic(&file, code.as_bytes())
+                    .map_err(graspc::output::write_error)?;
+                note!("graspc: wrote {}", graspc::output::shown(&file));
             }
             Ok(0)
         }
@@ -652,7 +675,7 @@ fn regulate(a: graspc::regulation::RegulateArgs) -> Result<i32, Error> {
             out.model, vary, out.stop, out.outer_iterations
         );
         graspc::convergence::write(&out.convergence(title), file)?;
-        note!("graspc: wrote {}", file.display());
+        note!("graspc: wrote {}", graspc::output::shown(file));
     }
     let failure = match out.stop.0 {
         OuterStop::Converged if strict && !out.physics.valid => Some((

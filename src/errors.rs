@@ -89,8 +89,8 @@ pub enum Error {
     },
     /// Writing the result to standard output failed (a full disk, an I/O error); the
     /// result is lost, so the command fails.
-    #[error("cannot write the result to standard output: {}", std::io::Error::from(*.0))]
-    Stdout(std::io::ErrorKind),
+    #[error("cannot write the result to standard output: {0}")]
+    Stdout(std::io::Error),
     /// `graspc place` found no posture that puts every contact on the object.
     #[error("{message}")]
     Placement {

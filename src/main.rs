@@ -10,7 +10,31 @@ extern crate graspc;
 
 mod cli;
 
+/// Standard output was closed (`graspc ... >&-`) when the process started.
+static STDOUT_CLOSED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Looks at descriptor 1 before the Rust runtime starts: the runtime reopens a closed
+/// standard descriptor on `/dev/null`, after which a closed stdout cannot be told from
+/// `>/dev/null`, and a result printed to it would vanish with exit status 0. Run from
+/// `.init_array` by the C runtime, before `main` and before the runtime's own start.
+#[cfg(target_os = "linux")]
+#[used]
+#[unsafe(link_section = ".init_array")]
+static LOOK_AT_STDOUT: extern "C" fn() = {
+    extern "C" fn look() {
+        // SAFETY: F_GETFD only reads the descriptor's flags; -1 means it is not open
+        if unsafe { libc::fcntl(1, libc::F_GETFD) } == -1 {
+            STDOUT_CLOSED.store(true, std::sync::atomic::Ordering::Relaxed);
+        }
+    }
+    look
+};
+
 fn main() -> ExitCode {
+    graspc::output::stdout_closed_at_start(
+        STDOUT_CLOSED.load(std::sync::atomic::Ordering::Relaxed),
+    );
+    graspc::output::remove_temporaries_on_signals();
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {

@@ -720,11 +720,7 @@ pub fn write_model(model: &Model, shape: Shape, p: &Placement, out: &Path) -> Re
         message: e.to_string(),
     })?;
     let arr = |v: &[f64]| toml::Value::Array(v.iter().map(|x| toml::Value::Float(*x)).collect());
-    let urdf_name = model
-        .urdf_file
-        .file_name()
-        .map(|n| n.to_string_lossy().to_string())
-        .unwrap_or_else(|| "hand.urdf".into());
+    let urdf_name = urdf_copy_name(&model.urdf_file);
     t.insert("urdf".into(), toml::Value::String(urdf_name.clone()));
     if let Some(toml::Value::Table(h)) = t.get_mut("hand") {
         h.insert("q0".into(), arr(&p.q0));
@@ -764,27 +760,98 @@ pub fn write_model(model: &Model, shape: Shape, p: &Placement, out: &Path) -> Re
             }
         }
     }
-    std::fs::create_dir_all(out).map_err(|e| io(e, out))?;
     let body = toml::to_string(&t).map_err(|e| Error::InputFile {
         file: out.join("model.toml"),
         message: e.to_string(),
     })?;
     let header = format!(
-        "# Placed by `graspc place` from {}: fingertips on a {} (largest surface distance {:.2e} mm, normal error {:.2e} rad).\n",
+        "{PLACED_HEADER} from {}: fingertips on a {} (largest surface distance {:.2e} mm, normal error {:.2e} rad).\n",
         model.name,
         shape.kind_name(),
         p.max_surface_distance,
         p.max_normal_error
     );
-    let f = out.join("model.toml");
-    crate::output::write_atomic(&f, (header + &body).as_bytes()).map_err(|e| io(e.source, &f))?;
-    let dst = out.join(&urdf_name);
+    // read before anything is written: OUT_DIR may be the model's own directory
     let urdf = graspc_codegen::limits::read_bounded(
         &model.urdf_file,
         graspc_codegen::limits::MAX_FILE_BYTES,
     )?;
-    crate::output::write_atomic(&dst, urdf.as_bytes()).map_err(|e| io(e.source, &dst))?;
-    Ok(())
+    check_out_dir(out)?;
+    // every file is written into a temporary directory beside OUT_DIR, which then takes
+    // OUT_DIR's place whole: a failure on the way leaves the old OUT_DIR (or none)
+    let w = crate::output::write_error;
+    let dir = crate::output::AtomicDir::create(out).map_err(w)?;
+    dir.write_file("model.toml", (header + &body).as_bytes())
+        .map_err(w)?;
+    dir.write_file(&urdf_name, urdf.as_bytes()).map_err(w)?;
+    dir.commit().map_err(w)
+}
+
+/// The file name of the URDF copy in a placed model's directory: the source URDF's
+/// file name with its extension replaced by `.urdf` (`hand.urdf` stays, `sub/model.toml`
+/// becomes `model.urdf`, a name without a usable stem `hand.urdf`), so it never equals
+/// the placed `model.toml`.
+pub fn urdf_copy_name(urdf: &Path) -> String {
+    match urdf.file_stem().and_then(|s| s.to_str()) {
+        Some(stem) if !stem.is_empty() && !stem.starts_with('.') => format!("{stem}.urdf"),
+        _ => "hand.urdf".into(),
+    }
+}
+
+/// The first line of a placed `model.toml`: an existing OUT_DIR is replaced only when
+/// its `model.toml` begins with it.
+const PLACED_HEADER: &str = "# Placed by `graspc place`";
+
+/// Check `-o OUT_DIR` before any work: `-` is a usage error; a path that is (or links
+/// to) anything but a directory is an `output` error; an existing directory is replaced
+/// whole only when it is empty or is an earlier `place` output (its `model.toml` begins
+/// with the placed header), so that `place` never deletes a model directory or any
+/// other files it did not write.
+pub fn check_out_dir(out: &Path) -> Result<(), Error> {
+    if crate::output::is_stdout(out) {
+        return Err(Error::Usage {
+            option: "-o".into(),
+            message: "`-` (standard output) cannot take the placed model, a directory: give a directory path".into(),
+        });
+    }
+    let (dir, exists) = crate::output::directory_target(out).map_err(crate::output::write_error)?;
+    if !exists {
+        return Ok(());
+    }
+    let refuse = |why: String| {
+        crate::output::write_error(crate::output::WriteError {
+            file: out.to_path_buf(),
+            source: std::io::Error::new(std::io::ErrorKind::InvalidInput, why),
+        })
+    };
+    let mut entries = std::fs::read_dir(&dir).map_err(|source| {
+        crate::output::write_error(crate::output::WriteError {
+            file: out.to_path_buf(),
+            source,
+        })
+    })?;
+    if entries.next().is_none() {
+        return Ok(());
+    }
+    let first_line = std::fs::File::open(dir.join("model.toml"))
+        .ok()
+        .and_then(|f| {
+            use std::io::{BufRead as _, Read as _};
+            let mut line = String::new();
+            // one line, at most 256 bytes: the header is shorter
+            std::io::BufReader::new(f)
+                .take(256)
+                .read_line(&mut line)
+                .ok()?;
+            Some(line)
+        });
+    if first_line.is_some_and(|l| l.starts_with(PLACED_HEADER)) {
+        Ok(())
+    } else {
+        Err(refuse(
+            "the directory exists and is not an earlier `graspc place` output (no model.toml beginning `# Placed by`); it would be replaced whole, so give a new or empty directory".into(),
+        ))
+    }
 }
 
 /// Run `place` from the command line.
@@ -817,8 +884,9 @@ pub fn run(a: &PlaceArgs) -> Result<Placement, Error> {
         (None, true) => vec![0.0; model.n_q()],
         (None, false) => model.q0.clone(),
     };
-    let mut p = place(&model, shape, &center, &start, a.free_object)?;
+    // the output directory is checked before the (long) placement
     if let Some(out) = &a.out {
+        check_out_dir(out)?;
         let name = out.file_name().and_then(|n| n.to_str()).unwrap_or_default();
         if !graspc_codegen::model::is_identifier(name) {
             return Err(Error::Usage {
@@ -828,6 +896,9 @@ pub fn run(a: &PlaceArgs) -> Result<Placement, Error> {
                 ),
             });
         }
+    }
+    let mut p = place(&model, shape, &center, &start, a.free_object)?;
+    if let Some(out) = &a.out {
         write_model(&model, shape, &p, out)?;
         p.out_dir = Some(out.display().to_string());
         let job = crate::api::ComplianceJob(crate::api::Inputs {

@@ -12,9 +12,13 @@ use graspc::errors::Error;
 
 /// Write the figures into `dir`; the files written.
 pub fn write(dir: &Path) -> Result<Vec<PathBuf>, Error> {
-    std::fs::create_dir_all(dir).map_err(|e| Error::InputFile {
-        file: dir.to_path_buf(),
-        message: format!("cannot create: {e}"),
+    // the figures are written one by one, each atomically; the directory is created
+    // (an `output` error, exit 2, when that fails: a file in the way, no permission)
+    std::fs::create_dir_all(dir).map_err(|source| {
+        graspc::output::write_error(graspc::output::WriteError {
+            file: dir.to_path_buf(),
+            source,
+        })
     })?;
     let mut files = Vec::new();
     let mut put = |name: &str, doc: svg::Document| -> Result<(), Error> {

@@ -91,11 +91,9 @@ enum Out {
     Csv(Box<csv::Writer<graspc::output::AtomicFile>>, usize),
 }
 
+/// A failed write of the answers: kind `output` (exit status 2), naming the file.
 fn write_err(file: &Path, e: impl std::fmt::Display) -> Error {
-    Error::InputFile {
-        file: file.to_path_buf(),
-        message: format!("cannot write: {e}"),
-    }
+    graspc::output::output_error(file, e)
 }
 
 /// One answer as a JSON line; a closed pipe (`| head`) ends the output quietly.
@@ -176,7 +174,11 @@ pub fn run_cli(a: SweepArgs) -> Result<i32, Error> {
         Some(p) => Out::Lines(std::io::BufWriter::new(
             graspc::output::AtomicFile::create(p).map_err(graspc::output::write_error)?,
         )),
-        None => Out::Stdout(std::io::BufWriter::new(std::io::stdout())),
+        None => {
+            // a standard output closed at the start fails now, not after the work
+            graspc::output::check_stdout().map_err(|e| write_err(Path::new("-"), e))?;
+            Out::Stdout(std::io::BufWriter::new(std::io::stdout()))
+        }
     };
     let out_name = a.out.clone().unwrap_or_else(|| PathBuf::from("stdout"));
     let bar = if std::io::stderr().is_terminal() {
@@ -284,7 +286,7 @@ pub fn run_cli(a: SweepArgs) -> Result<i32, Error> {
         let sel: Vec<String> = plot_idx.iter().map(|&i| names[i].clone()).collect();
         let svg = plot_svg(&model, &axes, &plot_data, &plot_idx, &sel)?;
         graspc::output::write_atomic(p, svg.as_bytes()).map_err(graspc::output::write_error)?;
-        note!("graspc: wrote {}", p.display());
+        note!("graspc: wrote {}", graspc::output::shown(p));
     }
     if a.strict && invalid {
         note!("graspc: some answers are not valid grasps (--strict)");
