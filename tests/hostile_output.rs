@@ -633,15 +633,16 @@ fn a_failed_write_of_a_file_leaves_the_old_file_and_no_temporary() {
 
 // ---------------------------------------------------------------- signals
 
-/// A `sweep -o` long enough to be interrupted: 200 000 rrr2d cases on one thread take
-/// several seconds on this project's machines (the signal comes after one).
+/// A `sweep -o` long enough to be interrupted: 50 000 rrr2d cases on one thread take
+/// 20–35 s on this project's shared machine (1 400–2 400 cases/s measured); the signal
+/// comes about a second after the output is open, and the run's memory stays small.
 fn long_sweep(out: &Path, named: bool) -> std::process::Child {
     let mut c = graspc();
     c.args([
         "sweep",
         "rrr2d",
         "--grid",
-        "sigma1=0:0.6:200000",
+        "sigma1=0:0.6:50000",
         "--jobs",
         "1",
         "-o",
@@ -670,11 +671,34 @@ fn wait_with_limit(child: &mut std::process::Child, limit: Duration) -> std::pro
     }
 }
 
+/// Wait (at most 20 s: the model load and the grid take well under a second alone)
+/// until the process `pid` has a file in `dir` open, named or unnamed (an `O_TMPFILE`
+/// shows in /proc as `DIR/#INODE (deleted)`).
+fn wait_for_open_output(pid: u32, dir: &Path) {
+    let t0 = std::time::Instant::now();
+    let dir = dir.to_string_lossy().into_owned();
+    while t0.elapsed() < Duration::from_secs(20) {
+        if let Ok(fds) = std::fs::read_dir(format!("/proc/{pid}/fd")) {
+            for fd in fds.flatten() {
+                if let Ok(t) = std::fs::read_link(fd.path())
+                    && t.to_string_lossy().starts_with(&dir)
+                {
+                    return;
+                }
+            }
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    panic!("the sweep did not open its output within 20 s");
+}
+
 fn interrupt(sig: libc::c_int, named: bool) {
     let d = tempfile::tempdir().expect("temp dir");
     let f = d.path().join("study.jsonl");
     std::fs::write(&f, "old\n").expect("write");
     let mut child = long_sweep(&f, named);
+    // the signal handlers are installed when the output opens: wait for that
+    wait_for_open_output(child.id(), d.path());
     std::thread::sleep(Duration::from_secs(1));
     assert!(
         child.try_wait().expect("wait").is_none(),
