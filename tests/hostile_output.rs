@@ -296,7 +296,7 @@ fn dash_is_standard_output() {
             // regulate prints its answer after the plot
             Writer::Plot => {
                 let end = out.find("</svg>").expect("the plot on stdout") + "</svg>".len();
-                assert!(Writer::Plot.complete(out[..end].as_bytes()), "{out}");
+                assert!(Writer::Plot.complete(&out.as_bytes()[..end]), "{out}");
             }
             _ => assert!(w.complete(&m.stdout), "{w:?}: stdout: {out}"),
         }
