@@ -17,8 +17,8 @@
 //!   and is never replaced.
 //!
 //! A temporary file or directory is removed when the process receives SIGINT, SIGTERM
-//! or SIGHUP, which then ends it with status 128 + the signal's number
-//! ([`remove_temporaries_on_signals`]); an unnamed temporary file vanishes even on
+//! or SIGHUP (one not ignored at the start, as under `nohup`), which then ends it with
+//! status 128 + the signal's number ([`remove_temporaries_on_signals`]); an unnamed temporary file vanishes even on
 //! SIGKILL. A failed write to standard output is remembered so that the command fails
 //! (exit 2) instead of reporting success with a truncated result, and so is a result
 //! printed to a standard output that was closed when the process started
@@ -844,8 +844,16 @@ fn install_signal_cleanup() {
     if CLEANUP_WANTED.load(Ordering::Relaxed) {
         CLEANUP_INSTALLED.call_once(|| {
             use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
-            let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP])
-            else {
+            // a signal ignored when graspc started stays ignored (`nohup`, a shell
+            // script's background job): catching it would end a run its caller shielded
+            let wanted: Vec<libc::c_int> = [SIGINT, SIGTERM, SIGHUP]
+                .into_iter()
+                .filter(|&s| !ignored(s))
+                .collect();
+            if wanted.is_empty() {
+                return;
+            }
+            let Ok(mut signals) = signal_hook::iterator::Signals::new(wanted) else {
                 return;
             };
             let _ = std::thread::Builder::new()
@@ -872,5 +880,15 @@ fn install_signal_cleanup() {
                     }
                 });
         });
+    }
+}
+
+/// Whether the signal `sig` is ignored (`SIG_IGN`) in this process now.
+#[cfg(unix)]
+fn ignored(sig: libc::c_int) -> bool {
+    // SAFETY: sigaction with a null new action only reads the current one into `old`
+    unsafe {
+        let mut old: libc::sigaction = std::mem::zeroed();
+        libc::sigaction(sig, std::ptr::null(), &mut old) == 0 && old.sa_sigaction == libc::SIG_IGN
     }
 }

@@ -636,7 +636,7 @@ fn a_failed_write_of_a_file_leaves_the_old_file_and_no_temporary() {
 /// A `sweep -o` long enough to be interrupted: 50 000 rrr2d cases on one thread take
 /// 20–35 s on this project's shared machine (1 400–2 400 cases/s measured); the signal
 /// comes about a second after the output is open, and the run's memory stays small.
-fn long_sweep(out: &Path, named: bool) -> std::process::Child {
+fn long_sweep(out: &Path, named: bool, ignore_hup: bool) -> std::process::Child {
     let mut c = graspc();
     c.args([
         "sweep",
@@ -653,6 +653,20 @@ fn long_sweep(out: &Path, named: bool) -> std::process::Child {
     .stderr(Stdio::piped());
     if named {
         c.env(graspc::output::NAMED_TEMPORARY_VAR, "1");
+    }
+    // the default dispositions, whatever the test runner inherited (a script's
+    // background job ignores SIGINT), and SIGHUP ignored when asked, as `nohup` does
+    // SAFETY: signal is async-signal-safe; nothing else runs in the child
+    unsafe {
+        c.pre_exec(move || {
+            for s in [libc::SIGINT, libc::SIGTERM, libc::SIGHUP] {
+                libc::signal(s, libc::SIG_DFL);
+            }
+            if ignore_hup {
+                libc::signal(libc::SIGHUP, libc::SIG_IGN);
+            }
+            Ok(())
+        });
     }
     c.spawn().expect("spawn")
 }
@@ -696,7 +710,7 @@ fn interrupt(sig: libc::c_int, named: bool) {
     let d = tempfile::tempdir().expect("temp dir");
     let f = d.path().join("study.jsonl");
     std::fs::write(&f, "old\n").expect("write");
-    let mut child = long_sweep(&f, named);
+    let mut child = long_sweep(&f, named, false);
     // the signal handlers are installed when the output opens: wait for that
     wait_for_open_output(child.id(), d.path());
     std::thread::sleep(Duration::from_secs(1));
@@ -753,6 +767,30 @@ fn sigint_during_a_sweep_with_an_unnamed_temporary_exits_130() {
 #[test]
 fn sigkill_during_a_sweep_leaves_nothing_with_an_unnamed_temporary() {
     interrupt(libc::SIGKILL, false);
+}
+
+#[test]
+fn a_sighup_ignored_at_the_start_stays_ignored() {
+    // `nohup graspc sweep ... -o F &`: a hangup must not end the run
+    let d = tempfile::tempdir().expect("temp dir");
+    let f = d.path().join("study.jsonl");
+    std::fs::write(&f, "old\n").expect("write");
+    let mut child = long_sweep(&f, true, true);
+    wait_for_open_output(child.id(), d.path());
+    let pid = child.id() as libc::pid_t;
+    // SAFETY: signalling our own child
+    assert_eq!(unsafe { libc::kill(pid, libc::SIGHUP) }, 0);
+    std::thread::sleep(Duration::from_millis(500));
+    assert!(
+        child.try_wait().expect("wait").is_none(),
+        "an ignored SIGHUP ended the run"
+    );
+    // SAFETY: as above
+    assert_eq!(unsafe { libc::kill(pid, libc::SIGTERM) }, 0);
+    let status = wait_with_limit(&mut child, Duration::from_secs(20));
+    assert_eq!(status.code(), Some(128 + libc::SIGTERM), "{status:?}");
+    assert_eq!(std::fs::read_to_string(&f).expect("read"), "old\n");
+    assert_eq!(names(d.path()), ["study.jsonl"]);
 }
 
 // ---------------------------------------------------------------- closed stdout
