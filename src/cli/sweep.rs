@@ -92,12 +92,9 @@ enum Out {
     Csv(Box<csv::Writer<graspc::output::AtomicFile>>, usize),
 }
 
-/// A failed write of the output (kind `output`, exit status 2), naming it.
-fn write_err(file: &Path, e: impl Into<std::io::Error>) -> Error {
-    graspc::output::write_error(graspc::output::WriteError {
-        file: file.to_path_buf(),
-        source: e.into(),
-    })
+/// A failed write of the answers: kind `output` (exit status 2), naming the file.
+fn write_err(file: &Path, e: impl std::fmt::Display) -> Error {
+    graspc::output::output_error(file, e)
 }
 
 /// The sweep's answers on their way out: the output, the exit status so far (from the
@@ -295,7 +292,11 @@ pub fn run_cli(a: SweepArgs) -> Result<i32, Error> {
         Some(p) => Out::Lines(std::io::BufWriter::new(
             graspc::output::AtomicFile::create(p).map_err(graspc::output::write_error)?,
         )),
-        None => Out::Stdout(std::io::BufWriter::new(std::io::stdout())),
+        None => {
+            // a standard output closed at the start fails now, not after the work
+            graspc::output::check_stdout().map_err(|e| write_err(Path::new("-"), e))?;
+            Out::Stdout(std::io::BufWriter::new(std::io::stdout()))
+        }
     };
     let bar = if std::io::stderr().is_terminal() {
         let (b, template) = match len_hint {
@@ -369,7 +370,7 @@ pub fn run_cli(a: SweepArgs) -> Result<i32, Error> {
         let sel: Vec<String> = plot_idx.iter().map(|&i| names[i].clone()).collect();
         let svg = plot_svg(&model, &axes, data, &sel)?;
         graspc::output::write_atomic(p, svg.as_bytes()).map_err(graspc::output::write_error)?;
-        note!("graspc: wrote {}", p.display());
+        note!("graspc: wrote {}", graspc::output::shown(p));
     }
     let worst = sink.worst;
     if a.strict && sink.invalid {
