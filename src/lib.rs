@@ -54,6 +54,7 @@ pub mod stop;
 pub mod sweep;
 pub mod visuals;
 
+pub use graspc_codegen::num;
 pub use interpreted::InterpretedModel;
 
 pub use graspc_codegen as codegen;

@@ -127,7 +127,8 @@ pub fn shape_from_args(kind: Kind, a: &PlaceArgs) -> Result<Shape, Error> {
         match v {
             Some(x) if x.is_finite() && x > 0.0 => Ok(x),
             Some(x) => Err(usage(format!(
-                "--{name} must be positive and finite, got {x}"
+                "--{name} must be positive and finite, got {}",
+                crate::num::Num(x)
             ))),
             None => Err(usage(format!("a {} needs --{name} (mm)", a.object))),
         }
@@ -797,7 +798,7 @@ pub fn run(a: &PlaceArgs) -> Result<Placement, Error> {
         Some(c) => {
             return Err(Error::Usage {
                 option: "--center".into(),
-                message: format!("needs {nd} finite values (mm), got {c:?}"),
+                message: format!("needs {nd} finite values (mm), got {}", crate::num::Nums(c)),
             });
         }
         None => model.u0[..nd].to_vec(),

@@ -217,7 +217,7 @@ fn a_contact_that_misses_the_ball_by_2_mm_is_refused_with_the_distance() {
     assert_eq!(o.status.code(), Some(2));
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(
-        e.contains("tip1") && e.contains("2.0000 mm outside") && e.contains("--allow-gap"),
+        e.contains("tip1") && e.contains("2 mm outside") && e.contains("--allow-gap"),
         "{e}"
     );
     assert_eq!(e.trim().lines().count(), 1, "{e}");
@@ -225,10 +225,7 @@ fn a_contact_that_misses_the_ball_by_2_mm_is_refused_with_the_distance() {
     let o = graspc(&["compliance", d.to_str().unwrap(), "--allow-gap"]);
     let e = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(0), "{e}");
-    assert!(
-        e.contains("warning") && e.contains("2.0000 mm outside"),
-        "{e}"
-    );
+    assert!(e.contains("warning") && e.contains("2 mm outside"), "{e}");
     // a declared gap of 2 mm on both contacts is accepted without warning
     let d = rrr2d_variant("gap", |t| {
         t.replace("radius = 25.0", "radius = 23.0")

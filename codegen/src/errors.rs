@@ -120,7 +120,7 @@ pub enum ModelError {
         found: usize,
     },
     /// A stiffness (or bound) that must be finite and positive is not.
-    #[error("{}{}: field `{field}`: value {value} must be finite and positive", file.display(), at(location))]
+    #[error("{}{}: field `{field}`: value {} must be finite and positive", file.display(), at(location), crate::num::Num(*value))]
     NonPositive {
         /// The file.
         file: PathBuf,

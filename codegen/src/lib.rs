@@ -12,6 +12,7 @@ pub mod interp;
 pub mod kinematics;
 pub mod limits;
 pub mod model;
+pub mod num;
 pub mod shape;
 
 use std::path::{Path, PathBuf};

@@ -13,6 +13,7 @@ use serde::Serialize;
 
 use graspc::api::{self, Evaluation, Inputs};
 use graspc::errors::Error;
+use graspc::num::Num;
 
 /// Everything the round trip measured.
 #[derive(Debug, Clone, Serialize)]
@@ -118,8 +119,13 @@ where
             return Err(Error::Usage {
                 option: "--dkq".into(),
                 message: format!(
-                    "the loaded kq[{}] = {k_0} + {dkq} = {v} is outside [kq_min, kq_max] = [{lo}, {hi}]",
-                    api::input_name(m, 1, k)
+                    "the loaded kq[{}] = {} + {} = {} is outside [kq_min, kq_max] = [{}, {}]",
+                    api::input_name(m, 1, k),
+                    Num(k_0),
+                    Num(dkq),
+                    Num(v),
+                    Num(lo),
+                    Num(hi)
                 ),
             });
         }
@@ -130,10 +136,11 @@ where
                 return Err(Error::Usage {
                     option: "--dsigma".into(),
                     message: format!(
-                        "the loaded sigma[{}] = {dsigma} is outside [sigma_min, sigma_max] = [{}, {}]",
+                        "the loaded sigma[{}] = {} is outside [sigma_min, sigma_max] = [{}, {}]",
                         api::input_name(m, 2, s),
-                        lo[s],
-                        hi[s]
+                        Num(dsigma),
+                        Num(lo[s]),
+                        Num(hi[s])
                     ),
                 });
             }

@@ -13,6 +13,7 @@ use super::{
     ALLOW_GAP, Contact, ContactType, JointMotion, JointValue, Kind, Model, SURFACE_TOLERANCE,
 };
 use crate::errors::{Location, ModelError};
+use crate::num::Num;
 use crate::shape::Shape;
 
 /// The file being validated, for the locations in messages.
@@ -82,7 +83,7 @@ impl Ctx<'_> {
             Some(i) => Err(self.invalid(
                 format!("{field}[{i}]"),
                 span,
-                format!("value {} is not finite", v[i]),
+                format!("value {} is not finite", Num(v[i])),
             )),
             None => Ok(()),
         }
@@ -152,7 +153,7 @@ fn contact_physics(
             Some(x) => Err(cx.invalid(
                 field(name),
                 x.span(),
-                format!("must be finite and >= 0, found {}", x.get_ref()),
+                format!("must be finite and >= 0, found {}", Num(*x.get_ref())),
             )),
         }
     };
@@ -390,7 +391,9 @@ pub(super) fn stiffness(
                 location: cx.loc(st.kq_min.span()),
                 message: format!(
                     "lower bound {} is above the upper bound {} (joint `{}`)",
-                    kq_min[i], kq_max[i], joints[i]
+                    Num(kq_min[i]),
+                    Num(kq_max[i]),
+                    joints[i]
                 ),
             });
         }
@@ -401,7 +404,10 @@ pub(super) fn stiffness(
                 location: cx.loc(st.kq.span()),
                 message: format!(
                     "initial stiffness {} is outside its bounds [{}, {}] (joint `{}`)",
-                    kq0[i], kq_min[i], kq_max[i], joints[i]
+                    Num(kq0[i]),
+                    Num(kq_min[i]),
+                    Num(kq_max[i]),
+                    joints[i]
                 ),
             });
         }
@@ -486,8 +492,8 @@ pub(super) fn synergy(cx: &Ctx<'_>, raw: &RawModel, n_q: usize) -> Result<Synerg
                         location: cx.loc(lo.span()),
                         message: format!(
                             "lower bound {} is above the upper bound {}",
-                            lo.get_ref()[i],
-                            hi.get_ref()[i]
+                            Num(lo.get_ref()[i]),
+                            Num(hi.get_ref()[i])
                         ),
                     });
                 }
@@ -682,7 +688,7 @@ pub(super) fn contacts(
                         g.span(),
                         format!(
                             "a unilateral contact's `gap` is the distance it must close along its normal before it carries force: it must be >= 0, found {}",
-                            g.get_ref()
+                            Num(*g.get_ref())
                         ),
                     ));
                 }
@@ -900,23 +906,23 @@ pub(super) fn check_surface(
         let want = c.gap.unwrap_or(0.0);
         if (d - want).abs() > tol {
             let message = format!(
-                "contact `{}`'s point ({:.4}, {:.4}, {:.4}) mm in {{B}} is {:.4} mm {} the object's {} surface{} (tolerance {:.2e} mm = {:.0e} of the length scale {:.4} mm); fix q0/u0/xyz, run `graspc place`, declare `gap = {:.4}` or pass --allow-gap",
+                "contact `{}`'s point ({}, {}, {}) mm in {{B}} is {} mm {} the object's {} surface{} (tolerance {:.2e} mm = {:.0e} of the length scale {} mm); fix q0/u0/xyz, run `graspc place`, declare `gap = {}` or pass --allow-gap",
                 c.name,
-                t_bo.p[0],
-                t_bo.p[1],
-                t_bo.p[2],
-                d.abs(),
+                Num(round4(t_bo.p[0])),
+                Num(round4(t_bo.p[1])),
+                Num(round4(t_bo.p[2])),
+                Num(round4(d.abs())),
                 if d >= 0.0 { "outside" } else { "inside" },
                 shape.kind_name(),
                 if c.gap.is_some() {
-                    format!(", not at its declared gap {want} mm")
+                    format!(", not at its declared gap {} mm", Num(want))
                 } else {
                     String::new()
                 },
                 tol,
                 SURFACE_TOLERANCE,
-                scale,
-                d,
+                Num(round4(scale)),
+                Num(round4(d)),
             );
             if allow {
                 model.warnings.push(message);
@@ -992,7 +998,10 @@ pub(super) fn unit_warning(model: &Model) -> Option<String> {
     let lo = present.iter().copied().fold(f64::INFINITY, f64::min);
     (present.len() >= 2 && hi > 100.0 * lo).then(|| {
         format!(
-            "the URDF's hand measures {hand:.4} mm from {{A}}, the contact offsets reach {offsets:.4} mm and the object is {object:.4} mm from {{A}}: they differ by more than a factor of 100, the signature of a wrong `urdf_length_unit` (now \"{}\")",
+            "the URDF's hand measures {} mm from {{A}}, the contact offsets reach {} mm and the object is {} mm from {{A}}: they differ by more than a factor of 100, the signature of a wrong `urdf_length_unit` (now \"{}\")",
+            Num(round4(hand)),
+            Num(round4(offsets)),
+            Num(round4(object)),
             if (model.urdf_unit - 1000.0).abs() < 1e-9 { "m" } else { "mm" }
         )
     })
@@ -1034,4 +1043,15 @@ fn numeric_rank(rows: &[Vec<f64>], m: usize) -> usize {
         rank += 1;
     }
     rank
+}
+
+/// A computed length for a message: rounded to 4 decimals (0.1 µm, what the messages
+/// always showed) where that is a short number, then printed by [`Num`]'s rule (an
+/// exponent for magnitudes where four decimals would mean dozens of digits).
+fn round4(x: f64) -> f64 {
+    if x.abs() < 1e12 {
+        (x * 1e4).round() / 1e4
+    } else {
+        x
+    }
 }
