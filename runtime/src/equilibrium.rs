@@ -268,6 +268,67 @@ where
     }
 }
 
+/// Whether a given state is an equilibrium ([`equilibrium_check`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EquilibriumCheck {
+    /// The state passes [`solve_equilibrium`]'s own acceptance test (with the options
+    /// given) without a step, and no unilateral contact violates its branch by more than
+    /// [`SWITCH_FORCE`] (a closed one pulling, an open one overlapping the object).
+    pub accepted: bool,
+    /// ‖W_e^{1/2} E‖_∞ at the state.
+    pub residual_norm: f64,
+    /// ‖E‖_∞ at the state, in the rows' own units.
+    pub raw_residual_inf: f64,
+    /// The largest unilateral violation, N (0 without unilateral contacts; ≤ 0 when
+    /// every one meets its branch's condition).
+    pub unilateral_violation: f64,
+}
+
+/// Whether φ (with the chart's orientation and active set) is an equilibrium by the
+/// test [`solve_equilibrium`] stops at: ‖W_e^{1/2} E‖_∞ ≤ `opts.tolerance`, or the
+/// rounding-level criterion of [`InnerOptions::step_tolerance`] /
+/// [`InnerOptions::residual_floor_factor`] below `opts.floor_tolerance`; and, with
+/// unilateral contacts, the complementarity the active-set loop ends on (no violation
+/// above [`SWITCH_FORCE`]). A state this accepts is one the solver would return
+/// unchanged (so every solved answer passes, with the same options); a state given by
+/// hand that fails is not a grasp at rest, whatever its forces and stability say.
+/// Evaluates E and Φ* once; the inputs are not changed. Errors as [`solve_equilibrium`]
+/// (sizes, scales, NaN/∞).
+pub fn equilibrium_check<M: GraspModel>(
+    m: &M,
+    chart: &Chart,
+    phi_d: &OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+    opts: &InnerOptions,
+) -> Result<EquilibriumCheck, RuntimeError>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    let mut c = *chart;
+    let mut p = phi_d.clone();
+    // no step: the solve's first convergence test is the whole answer
+    let o = InnerOptions {
+        max_iter: 0,
+        ..*opts
+    };
+    let rep = solve_branch(m, &mut c, &mut p, phi_i, &o)?;
+    let n_a = m.n_unilateral();
+    let mut violation = 0.0_f64;
+    if n_a > 0 {
+        let mut st = [UnilateralState::default(); MAX_UNILATERAL];
+        unilateral_states(m, chart, phi_d.as_slice(), phi_i.as_slice(), &mut st)?;
+        violation = st[..n_a]
+            .iter()
+            .fold(f64::NEG_INFINITY, |a, s| a.max(s.violation()));
+    }
+    Ok(EquilibriumCheck {
+        accepted: rep.converged() && violation <= SWITCH_FORCE,
+        residual_norm: rep.residual_norm,
+        raw_residual_inf: rep.raw_residual_inf,
+        unilateral_violation: violation,
+    })
+}
+
 /// Slack of the active-set switch, N: a closed unilateral contact opens when its normal
 /// force f_n < −`SWITCH_FORCE`, an open one closes when k_n δ > `SWITCH_FORCE` (the
 /// normal force it would carry). Equal to [`crate::FORCE_TOLERANCE`], two orders of

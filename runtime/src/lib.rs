@@ -45,8 +45,8 @@ mod test_models;
 
 pub use chart::Chart;
 pub use equilibrium::{
-    InnerOptions, InnerReport, InnerStop, NEAR_SWITCH_FORCE, SWITCH_FORCE, UnilateralState,
-    solve_equilibrium, unilateral_states,
+    EquilibriumCheck, InnerOptions, InnerReport, InnerStop, NEAR_SWITCH_FORCE, SWITCH_FORCE,
+    UnilateralState, equilibrium_check, solve_equilibrium, unilateral_states,
 };
 pub use errors::{DominantVariables, RuntimeError};
 pub use linalg::{Factorisation, Lu};

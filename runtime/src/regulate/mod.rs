@@ -52,7 +52,10 @@ mod workspace;
 pub use driver::{
     IterationRecord, OuterStop, RegulateReport, RegulateSummary, constraint_name, regulate,
 };
-pub use workspace::{ConstraintId, ContactConstraint, IterationView, RegulateWorkspace};
+pub use workspace::{
+    ConstraintId, ContactConstraint, HISTORY_BUDGET_BYTES, IterationView, MAX_ITER_LIMIT,
+    RegulateWorkspace, max_iter_limit,
+};
 
 use alloc::vec::Vec;
 

@@ -419,6 +419,49 @@ impl History {
     }
 }
 
+/// The most outer iterations [`max_iter_limit`] ever allows: 500 times the default of
+/// 200 and over 100 times the longest regulation seen converging (745 iterations). Each
+/// iteration solves at least one equilibrium (≈ 10 µs on the smallest shipped model, ms on
+/// the largest), so a run this long takes minutes to hours: a larger limit only delays
+/// an answer the loop's own stops (stationary, stalled) give far earlier.
+pub const MAX_ITER_LIMIT: usize = 100_000;
+
+/// The most memory the history of one regulation may reserve, bytes (256 MiB): its room
+/// for `max_iter + 1` records is reserved up front (no allocation in the loop), so this
+/// bounds what a large `max_iter` asks of the allocator, whether or not the run fills it.
+pub const HISTORY_BUDGET_BYTES: usize = 256 << 20;
+
+/// Bytes of one history record for `m` regulated by `vary`, with or without the contact
+/// constraints (the strides of [`History`]).
+fn record_bytes<M: GraspModel>(m: &M, vary: Vary, contact_constraints: bool) -> usize {
+    let d = m.dims();
+    let np = match vary {
+        Vary::Kq => d.n_q,
+        Vary::Sigma => d.n_s,
+        Vary::Both => d.n_q + d.n_s,
+    };
+    let n_cons = if contact_constraints {
+        3 * m.n_contacts()
+    } else {
+        0
+    };
+    core::mem::size_of::<RecordScalars>()
+        + np * core::mem::size_of::<usize>()
+        + n_cons * core::mem::size_of::<ConstraintId>()
+        + (d.n_q + d.n_s) * core::mem::size_of::<f64>()
+}
+
+/// The largest `max_iter` the regulation of `m` by `vary` accepts: [`MAX_ITER_LIMIT`],
+/// or fewer where `max_iter + 1` history records would exceed [`HISTORY_BUDGET_BYTES`]
+/// (a model with many joints or contacts). A front end checks its option against this
+/// before regulating (the workspace itself only refuses a history it cannot reserve).
+pub fn max_iter_limit<M: GraspModel>(m: &M, vary: Vary, contact_constraints: bool) -> usize {
+    let per = record_bytes(m, vary, contact_constraints).max(1);
+    (HISTORY_BUDGET_BYTES / per)
+        .saturating_sub(1)
+        .min(MAX_ITER_LIMIT)
+}
+
 /// An empty vector with room for `n` entries, or the options reported as unusable (a
 /// `max_iter` too large for its history to fit in memory).
 fn reserved<T>(n: usize) -> Result<Vec<T>, RuntimeError> {
