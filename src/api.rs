@@ -10,6 +10,7 @@ use nalgebra::{DMatrix, DefaultAllocator, OVector};
 use serde::{Deserialize, Serialize};
 
 use crate::errors::Error;
+use crate::num::{Num, Nums};
 use crate::stop::{Stop, StopReason};
 
 /// Which implementation evaluated the model.
@@ -152,7 +153,7 @@ impl State {
             {
                 return Err(format!(
                     "field `kq[{i}]` = {}: joint stiffness must be positive (a non-positive stiffness is no spring)",
-                    v[i]
+                    Num(v[i])
                 ));
             }
             if k < 5 {
@@ -228,8 +229,14 @@ pub struct Physics {
     pub stable: bool,
     /// Smallest eigenvalue of D H D, N·mm (H the energy Hessian, D the variable scales).
     pub min_stiffness_eigenvalue: f64,
-    /// Stable, every contact pushing with f_n ≥ min_normal_force, and inside its cone
-    /// where μ is given.
+    /// The state is an equilibrium: E = 0 within the equilibrium solve's own acceptance
+    /// (`graspc_runtime::equilibrium_check` with the default inner options, ‖W_e^{1/2}
+    /// E‖_∞ ≤ 1e-11 or its rounding-level criterion, unilateral contacts consistent with
+    /// their branch). Always true for a solved answer; a state given by hand (`eval`,
+    /// `draw --state`) that is not one is reported so and is not a valid grasp.
+    pub equilibrium: bool,
+    /// An equilibrium, stable, every contact pushing with f_n ≥ min_normal_force, and
+    /// inside its cone where μ is given.
     pub valid: bool,
     /// One sentence per violated condition, naming the contact.
     pub warnings: Vec<String>,
@@ -282,7 +289,12 @@ impl Physics {
             ));
         }
         s.push_str(&format!(
-            "{} (smallest scaled stiffness eigenvalue {:.4e} N·mm); {}\n",
+            "{}{} (smallest scaled stiffness eigenvalue {:.4e} N·mm); {}\n",
+            if self.equilibrium {
+                ""
+            } else {
+                "NOT an equilibrium; "
+            },
             if self.stable { "stable" } else { "NOT STABLE" },
             self.min_stiffness_eigenvalue,
             if self.valid {
@@ -344,23 +356,26 @@ where
         if !r.pushing {
             warnings.push(if c.min_normal_force > 0.0 {
                 format!(
-                    "contact `{}` pushes with only {:.4} N, below its min_normal_force {} N",
-                    c.name, r.normal_force, c.min_normal_force
+                    "contact `{}` pushes with only {} N, below its min_normal_force {} N",
+                    c.name,
+                    Num(r.normal_force),
+                    Num(c.min_normal_force)
                 )
             } else {
                 format!(
-                    "contact `{}` pulls on the object (normal force {:.4} N)",
-                    c.name, r.normal_force
+                    "contact `{}` pulls on the object (normal force {} N)",
+                    c.name,
+                    Num(r.normal_force)
                 )
             });
         }
         if !r.in_cone {
             warnings.push(match r.friction_usage {
                 Some(u) => format!(
-                    "contact `{}` slips: its force is outside the friction cone (usage {:.3} > 1, μ = {})",
+                    "contact `{}` slips: its force is outside the friction cone (usage {} > 1, μ = {})",
                     c.name,
-                    u,
-                    c.friction.unwrap_or(0.0)
+                    Num(u),
+                    Num(c.friction.unwrap_or(0.0))
                 ),
                 None => format!(
                     "contact `{}` is outside its friction cone (it does not push)",
@@ -402,6 +417,7 @@ where
     let valid = st.stable && contacts.iter().all(|c| c.pushing && c.in_cone);
     Ok(Physics {
         contacts,
+        equilibrium: true,
         stable: st.stable,
         min_stiffness_eigenvalue: st.min_eigenvalue,
         valid,
@@ -409,6 +425,49 @@ where
         compliance_one_sided: !notes.is_empty(),
         notes,
     })
+}
+
+/// The physical checks at a state given by hand (not solved): [`physics`], and whether
+/// the state is an equilibrium at all ([`graspc_runtime::equilibrium_check`] with the
+/// equilibrium solve's default options, the ones every solved answer meets). A state
+/// that is not one gets `equilibrium: false`, `valid: false` and a warning naming ‖E‖_∞
+/// per row group; its contact and stability reports are kept (they say what the forces
+/// of that state would be, not what holds).
+pub fn physics_of_state<M: GraspModel>(
+    m: &M,
+    chart: &Chart,
+    phi_d: &OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+) -> Result<Physics, RuntimeError>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    let mut p = physics(m, chart, phi_d, phi_i)?;
+    let opts = InnerOptions::default();
+    let eq = graspc_runtime::equilibrium_check(m, chart, phi_d, phi_i, &opts)?;
+    if !eq.accepted {
+        p.equilibrium = false;
+        p.valid = false;
+        let scaled = if eq.residual_norm > opts.tolerance {
+            format!(
+                "‖E‖_∞ = {} in the rows' units, ‖W_e^½ E‖_∞ = {} above the equilibrium solve's acceptance {} (per row group: {})",
+                Num(eq.raw_residual_inf),
+                Num(eq.residual_norm),
+                Num(opts.tolerance),
+                residual_groups(m, chart, phi_d.as_slice(), phi_i.as_slice())
+            )
+        } else {
+            format!(
+                "a unilateral contact contradicts its declared state by {} N (a closed one pulls or an open one overlaps the object; `closed` in the state)",
+                Num(eq.unilateral_violation)
+            )
+        };
+        p.warnings.insert(
+            0,
+            format!("the state is not an equilibrium: {scaled}; it is no grasp at rest"),
+        );
+    }
+    Ok(p)
 }
 
 /// Result of `compliance`: the equilibrium reached and its compliance.
@@ -481,7 +540,7 @@ fn check_values(
         };
         return Err(Error::Usage {
             option: option.into(),
-            message: format!("{which} = {} is not finite", v[i]),
+            message: format!("{which} = {} is not finite", Num(v[i])),
         });
     }
     if allow_one && v.len() == 1 {
@@ -522,19 +581,59 @@ pub fn initial_phi_i_as<M: GraspModel>(
         if let Some(i) = kq.iter().position(|&k| k <= 0.0) {
             let var = kq_option.trim_start_matches("--").replace('-', "_");
             let which = if inputs.kq.as_ref().is_some_and(|v| v.len() == 1) {
-                format!("{var} = {} (every joint)", kq[i])
+                format!("{var} = {} (every joint)", Num(kq[i]))
             } else {
-                format!("{var}[{}] = {}", input_name(m, 1, i), kq[i])
+                format!("{var}[{}] = {}", input_name(m, 1, i), Num(kq[i]))
             };
             return Err(Error::Usage {
                 option: kq_option.into(),
                 message: format!("{which} must be positive (a joint stiffness)"),
             });
         }
+        // the model's box [kq_min, kq_max] (README: a given k_q outside it is bad input,
+        // exit 2, for every command, not only for the regulation that moves inside it)
+        let var = kq_option.trim_start_matches("--").replace('-', "_");
+        for (k, &v) in kq.iter().enumerate() {
+            let (lo, hi) = (m.kq_min()[k], m.kq_max()[k]);
+            let which = format!("{var}[{}] = {}", input_name(m, 1, k), Num(v));
+            let message = if v < lo {
+                format!("{which} is below kq_min = {}", Num(lo))
+            } else if v > hi {
+                format!("{which} is above kq_max = {}", Num(hi))
+            } else {
+                continue;
+            };
+            return Err(Error::Usage {
+                option: kq_option.into(),
+                message,
+            });
+        }
         phi_i[k0..s0].copy_from_slice(&kq);
     }
     if let Some(s) = &inputs.sigma {
         let s = check_values("--sigma", s, d.n_s, false, &|k| input_name(m, 2, k))?;
+        // the model's synergy bounds, where it declares them (the same rule as k_q)
+        if let Some((lo, hi)) = m.sigma_bounds() {
+            let var = if kq_option == "--kq-start" {
+                "sigma_start"
+            } else {
+                "sigma"
+            };
+            for (k, &v) in s.iter().enumerate() {
+                if !(v >= lo[k] && v <= hi[k]) {
+                    return Err(Error::Usage {
+                        option: format!("--{}", var.replace('_', "-")),
+                        message: format!(
+                            "{var}[{}] = {} is outside [sigma_min, sigma_max] = [{}, {}]",
+                            input_name(m, 2, k),
+                            Num(v),
+                            Num(lo[k]),
+                            Num(hi[k])
+                        ),
+                    });
+                }
+            }
+        }
         phi_i[s0..].copy_from_slice(&s);
     }
     if let Some(w) = &inputs.w {
@@ -593,8 +692,11 @@ pub fn named<M: GraspModel>(
                 what: what.to_string(),
                 entry,
                 state: format!(
-                    "u = {:?}, q = {:?}, kq = {:?}, sigma = {:?}",
-                    st.u, st.q, st.kq, st.sigma
+                    "u = {}, q = {}, kq = {}, sigma = {}",
+                    Nums(&st.u),
+                    Nums(&st.q),
+                    Nums(&st.kq),
+                    Nums(&st.sigma)
                 ),
             }
         }
@@ -606,8 +708,11 @@ pub fn named<M: GraspModel>(
         } => Error::Usage {
             option: "start".into(),
             message: format!(
-                "{} = {value} is outside its bounds [{lower}, {upper}]",
-                name(d.n_d() + index)
+                "{} = {} is outside its bounds [{}, {}]",
+                name(d.n_d() + index),
+                Num(value),
+                Num(lower),
+                Num(upper)
             ),
         },
         RuntimeError::InvalidTarget { what, index } => Error::Usage {
@@ -770,7 +875,7 @@ pub struct EvalOutput {
     pub rcond: f64,
     /// ‖E‖_∞.
     pub equilibrium_residual: f64,
-    /// Whether the state is a physical grasp (meaningful at an equilibrium).
+    /// Whether the state is an equilibrium ([`physics_of_state`]) and a physical grasp.
     #[serde(flatten)]
     pub physics: Physics,
 }
@@ -810,7 +915,17 @@ pub fn named_blocks(
 /// Read a state file (JSON with the fields of [`State`]).
 pub fn read_state(file: &Path) -> Result<State, Error> {
     // bounded, regular files only, no duplicate keys
-    let v = crate::input::read_json(file)?;
+    state_from_value(crate::input::read_json(file)?, file)
+}
+
+/// Parse a state given as JSON text (`label` names it in messages) by the rules of
+/// [`read_state`]: no duplicate keys, a bare state or an answer with a `state` member
+/// (`compliance`, `regulate`), unknown fields named. The Python `Model.eval` uses it.
+pub fn parse_state(text: &str, label: &Path) -> Result<State, Error> {
+    state_from_value(crate::input::parse_json(text, label)?, label)
+}
+
+fn state_from_value(v: serde_json::Value, file: &Path) -> Result<State, Error> {
     // accept a bare state or a solve output with a `state` field
     let v = match v.get("state") {
         Some(s) => s.clone(),
@@ -860,7 +975,8 @@ where
     let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &pi);
     let (c, rcond) =
         compliance_at(m, &chart, &phi_d, &phi_i).map_err(|e| named(m, e, &chart, &pd, &pi))?;
-    let physics = physics(m, &chart, &phi_d, &phi_i).map_err(|e| named(m, e, &chart, &pd, &pi))?;
+    let physics =
+        physics_of_state(m, &chart, &phi_d, &phi_i).map_err(|e| named(m, e, &chart, &pd, &pi))?;
     let jd = DMatrix::from_column_slice(d.n_d(), d.n_d(), &jd);
     let ji = DMatrix::from_column_slice(d.n_d(), d.n_i(), &ji);
     let blocks = named_blocks(&d, &jd, &ji);

@@ -129,8 +129,25 @@ where
         p.as_mut_slice().copy_from_slice(&points[k % N_POINTS]);
         let mut c = chart;
         let t = Instant::now();
-        solve_equilibrium(m, &mut c, &mut p, &phi_i, &InnerOptions::default())?;
+        use crate::stop::StopReason as _;
+        let rep = solve_equilibrium(m, &mut c, &mut p, &phi_i, &InnerOptions::default())
+            .map_err(|e| crate::api::named(m, e, &c, p.as_slice(), phi_i.as_slice()))?;
         solve_us.push(t.elapsed().as_nanos() as f64 / 1e3);
+        // a time is only worth reporting for a solve that found the equilibrium: a model
+        // whose solve fails is a failure of the command (exit 3), with the solver's reason
+        if !rep.converged() {
+            return Err(Error::NoEquilibrium {
+                reason: rep.stop.name().to_string(),
+                detail: crate::stop::inner_stop_detail(rep.stop),
+                groups: crate::api::residual_groups(m, &c, p.as_slice(), phi_i.as_slice()),
+                best: Some(Box::new(crate::api::State::from_phi(
+                    &dims,
+                    &c,
+                    p.as_slice(),
+                    phi_i.as_slice(),
+                ))),
+            });
+        }
     }
     let solve_us_median = median(&mut solve_us);
     Ok(BenchOutput {

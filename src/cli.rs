@@ -451,7 +451,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             })
         }
         Command::Draw { model, state, out } => {
-            let doc = graspc::draw::draw_model(&model, state.as_deref())?;
+            let (doc, physics) = graspc::draw::draw_model_checked(&model, state.as_deref())?;
             let file = out.unwrap_or_else(|| {
                 PathBuf::from(format!(
                     "{}.svg",
@@ -463,7 +463,9 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             });
             graspc::draw::save(&doc, &file)?;
             note!("graspc: wrote {}", file.display());
-            Ok(0)
+            // the picture is written either way; under --strict an invalid grasp (or a
+            // state file that is no equilibrium) is status 5, as for compliance and eval
+            Ok(physics_status(&physics, strict))
         }
         Command::Fk { model, state, json } => {
             let m = graspc::fk::load_model(&model)?;
@@ -556,7 +558,10 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                 if !v.is_finite() {
                     return Err(Error::Usage {
                         option: option.into(),
-                        message: format!("the increment must be finite, found {v}"),
+                        message: format!(
+                            "the increment must be finite, found {}",
+                            graspc::num::Num(v)
+                        ),
                     });
                 }
             }

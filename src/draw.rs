@@ -646,12 +646,21 @@ pub fn overlay_of(
 
 /// `graspc draw`: solve the model's start (or evaluate a state file) and draw it.
 pub fn draw_model(arg: &str, state: Option<&std::path::Path>) -> Result<Document, Error> {
+    draw_model_checked(arg, state).map(|(doc, _)| doc)
+}
+
+/// [`draw_model`] with the physical checks of the state drawn (validity, and for a
+/// state file whether it is an equilibrium), for `--strict` and the warnings.
+pub fn draw_model_checked(
+    arg: &str,
+    state: Option<&std::path::Path>,
+) -> Result<(Document, crate::api::Physics), Error> {
     match state {
         Some(file) => {
             let st = crate::api::read_state(file)?;
-            draw_state(arg, st, &format!("state {}", file.display()))
+            draw_state_checked(arg, st, &format!("state {}", file.display()))
         }
-        None => draw_solved(
+        None => draw_solved_checked(
             arg,
             crate::api::Inputs {
                 kq: None,
@@ -665,19 +674,37 @@ pub fn draw_model(arg: &str, state: Option<&std::path::Path>) -> Result<Document
 
 /// Solve the equilibrium of `arg` at `inputs` from its start and draw it.
 pub fn draw_solved(arg: &str, inputs: crate::api::Inputs, what: &str) -> Result<Document, Error> {
+    draw_solved_checked(arg, inputs, what).map(|(doc, _)| doc)
+}
+
+fn draw_solved_checked(
+    arg: &str,
+    inputs: crate::api::Inputs,
+    what: &str,
+) -> Result<(Document, crate::api::Physics), Error> {
     let model = crate::fk::load_model(arg)?;
     let (out, _) = crate::api::with_model(arg, crate::api::ComplianceJob(inputs))??;
-    draw_with(&model, &out.state, &out.physics, &out.compliance, what)
+    let doc = draw_with(&model, &out.state, &out.physics, &out.compliance, what)?;
+    Ok((doc, out.physics))
 }
 
 /// Evaluate (no solve) the state `st` of `arg` and draw it.
 pub fn draw_state(arg: &str, st: crate::api::State, what: &str) -> Result<Document, Error> {
+    draw_state_checked(arg, st, what).map(|(doc, _)| doc)
+}
+
+fn draw_state_checked(
+    arg: &str,
+    st: crate::api::State,
+    what: &str,
+) -> Result<(Document, crate::api::Physics), Error> {
     let model = crate::fk::load_model(arg)?;
     let out = crate::api::with_model(
         arg,
         crate::api::EvalJob(st.clone(), std::path::PathBuf::from(what)),
     )??;
-    draw_with(&model, &st, &out.physics, &out.compliance, what)
+    let doc = draw_with(&model, &st, &out.physics, &out.compliance, what)?;
+    Ok((doc, out.physics))
 }
 
 fn draw_with(
@@ -710,7 +737,9 @@ fn draw_with(
         format!(
             "{}: {what}{}",
             model.name,
-            if physics.valid {
+            if !physics.equilibrium {
+                " (not an equilibrium: not a valid grasp)"
+            } else if physics.valid {
                 ""
             } else {
                 " (not a valid grasp)"

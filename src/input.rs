@@ -30,15 +30,22 @@ pub fn read_json(file: &Path) -> Result<serde_json::Value, Error> {
             )),
             other => bad(other.to_string()),
         })?;
-    let located = |e: serde_json::Error| {
-        bad(format!(
+    parse_json(&text, file)
+}
+
+/// Parse JSON text read from `file` (or given in memory under that label) by the rules
+/// of [`read_json`]: valid JSON, no object with a repeated key.
+pub fn parse_json(text: &str, file: &Path) -> Result<serde_json::Value, Error> {
+    let located = |e: serde_json::Error| Error::InputFile {
+        file: file.to_path_buf(),
+        message: format!(
             "invalid JSON at line {}, column {}: {e}",
             e.line(),
             e.column()
-        ))
+        ),
     };
-    serde_json::from_str::<NoDuplicateKeys>(&text).map_err(located)?;
-    serde_json::from_str(&text).map_err(located)
+    serde_json::from_str::<NoDuplicateKeys>(text).map_err(located)?;
+    serde_json::from_str(text).map_err(located)
 }
 
 /// Deserializes any JSON value and fails on an object with a repeated key.

@@ -11,6 +11,7 @@ use serde::Serialize;
 
 use crate::api::{self, Evaluation, Inputs, State};
 use crate::errors::Error;
+use crate::num::Num;
 use crate::stop::Stop;
 
 /// Result of `regulate`.
@@ -286,7 +287,10 @@ pub fn check_target_magnitude(m: &DMatrix<f64>) -> Result<(), String> {
     let (lo, hi) = TARGET_NORM_RANGE;
     if !(fro >= lo && fro <= hi) {
         return Err(format!(
-            "the target's magnitude ‖C_des‖_F = {fro:e} is outside the usable range [{lo:e}, {hi:e}]"
+            "the target's magnitude ‖C_des‖_F = {} is outside the usable range [{}, {}]",
+            Num(fro),
+            Num(lo),
+            Num(hi)
         ));
     }
     Ok(())
@@ -301,7 +305,8 @@ pub fn check_target(m: &DMatrix<f64>) -> Result<(), String> {
         .fold(0.0_f64, |a, x| a.max(x.abs()));
     if asym > 1e-9 * scale {
         return Err(format!(
-            "the target is not symmetric (max |C − Cᵀ| = {asym:e}); a compliance always is"
+            "the target is not symmetric (max |C − Cᵀ| = {}); a compliance always is",
+            Num(asym)
         ));
     }
     if nalgebra::Cholesky::new(m.clone()).is_none() {
@@ -475,11 +480,11 @@ fn check_start<M: GraspModel>(m: &M, vary: Vary, start: &Inputs) -> Result<(), E
         for k in 0..d.n_q {
             let v = phi_i[k0 + k];
             let (lo, hi) = (m.kq_min()[k], m.kq_max()[k]);
-            let which = format!("kq_start[{}] = {v}", api::input_name(m, 1, k));
+            let which = format!("kq_start[{}] = {}", api::input_name(m, 1, k), Num(v));
             let message = if v < lo {
-                format!("{which} is below kq_min = {lo}")
+                format!("{which} is below kq_min = {}", Num(lo))
             } else if v > hi {
-                format!("{which} is above kq_max = {hi}")
+                format!("{which} is above kq_max = {}", Num(hi))
             } else {
                 continue;
             };
@@ -496,10 +501,11 @@ fn check_start<M: GraspModel>(m: &M, vary: Vary, start: &Inputs) -> Result<(), E
                 return Err(Error::Usage {
                     option: "model sigma bounds".into(),
                     message: format!(
-                        "the start sigma[{}] = {v} is outside [sigma_min, sigma_max] = [{}, {}]",
+                        "the start sigma[{}] = {} is outside [sigma_min, sigma_max] = [{}, {}]",
                         api::input_name(m, 2, s),
-                        lo[s],
-                        hi[s]
+                        Num(v),
+                        Num(lo[s]),
+                        Num(hi[s])
                     ),
                 });
             }
@@ -697,6 +703,22 @@ impl RegulateRequest {
         DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
     {
         let n = m.dims().n_u;
+        let contact_constraints = self.constraints.unwrap_or_else(|| declares_friction(m));
+        if let Some(k) = self.max_iter {
+            // checked before anything is solved or reserved: the history is preallocated
+            // for max_iter + 1 records (README: a value beyond the limit is bad usage)
+            let limit = graspc_runtime::regulate::max_iter_limit(m, self.vary, contact_constraints);
+            if k > limit {
+                return Err(Error::Usage {
+                    option: "--max-iter".into(),
+                    message: format!(
+                        "{k} is above the limit {limit} for this model (at most {} outer iterations, and the preallocated iteration history within {} MiB)",
+                        graspc_runtime::regulate::MAX_ITER_LIMIT,
+                        graspc_runtime::regulate::HISTORY_BUDGET_BYTES >> 20
+                    ),
+                });
+            }
+        }
         let target = match &self.target {
             TargetSpec::Text(t) => parse_target(t, n)?,
             TargetSpec::Matrix(t) => {
@@ -748,7 +770,7 @@ impl RegulateRequest {
         {
             return Err(Error::Usage {
                 option: "--tol".into(),
-                message: format!("`{t}` must be a finite number ≥ 0"),
+                message: format!("`{}` must be a finite number ≥ 0", Num(t)),
             });
         }
         let defaults = RegulateOptions::default();
@@ -759,7 +781,7 @@ impl RegulateRequest {
         });
         let opts = RegulateOptions {
             compliance_weights: self.identity_weights.then(|| vec![1.0; n * n]),
-            contact_constraints: self.constraints.unwrap_or_else(|| declares_friction(m)),
+            contact_constraints,
             tol: tol.min(defaults.tol),
             accept_tol: tol,
             max_iter: self.max_iter.unwrap_or(defaults.max_iter),

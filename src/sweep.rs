@@ -303,7 +303,7 @@ pub struct CaseResult {
     /// The case's index in the input.
     pub case: usize,
     /// The output object: `case`, `input`, then the keys of `compliance --json` (or of
-    /// `regulate --json`), or `error` with `kind`, `message`, `exit_code`.
+    /// `regulate --json`), or `error` with `kind`, `message`, `exit_status`.
     pub json: Value,
     /// C_g flattened (diagonal, then the upper triangle by rows), when solved.
     pub flat: Option<Vec<f64>>,
@@ -413,11 +413,12 @@ impl Job for ChunkJob<'_> {
                 Err(e) => CaseResult {
                     case,
                     json: with_case(
-                        serde_json::json!({"error": {
-                            "kind": error_kind(&e),
-                            "message": e.to_string(),
-                            "exit_code": e.exit_code(),
-                        }}),
+                        // the error object every JSON failure prints (README: `exit_status`)
+                        serde_json::json!({"error": crate::errors::error_object(
+                            error_kind(&e),
+                            &e.to_string(),
+                            e.exit_code(),
+                        )}),
                         case,
                         &c.input,
                     ),
