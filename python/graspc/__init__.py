@@ -9,7 +9,8 @@ array([8.38, 0.  , 0.17])
 
 Every answer is a dict with the same keys as the CLI's ``--json`` output, vectors and
 matrices as numpy arrays. Errors raise :class:`GraspcError` carrying the CLI's ``kind``,
-``message`` and ``exit_code``.
+``message`` and ``exit_status`` (the CLI's exit status, as in its JSON error object;
+``exit_code`` is the same number under its former name).
 """
 
 from __future__ import annotations
@@ -32,7 +33,8 @@ def _error(kind: str, message: str) -> GraspcError:
     """A GraspcError raised by the Python layer (bad arguments): kind ``usage``, exit
     code 2, as the CLI reports bad usage."""
     e = GraspcError(message)
-    e.kind, e.message, e.exit_code, e.best_state_json = kind, message, 2, None
+    e.kind, e.message, e.exit_status, e.best_state_json = kind, message, 2, None
+    e.exit_code = e.exit_status
     return e
 
 
@@ -201,14 +203,15 @@ class Model:
     def eval(self, state: Mapping[str, Any]) -> dict:
         """E, Φ_d*, Φ_i*, the named blocks and C_g at a given state, no solve, as
         ``graspc eval --json``. ``state`` has the fields u, f, tau, q, eta, w, kq, sigma
-        (a ``compliance()`` result, or its ``"state"``, works)."""
-        st = state.get("state", state) if isinstance(state, Mapping) else state
-        keys = ["u", "f", "tau", "q", "eta", "w", "kq", "sigma"]
-        plain = {k: _plain(st[k]) for k in keys if k in st}
-        extra = sorted(set(st) - set(keys))
-        if extra:
-            raise _error("input_file", f"state: unknown field(s) {', '.join(extra)}")
-        return _convert(json.loads(self._m.eval_json(json.dumps(plain))))
+        and, where the model has them, ``rotation`` (spatial) and ``closed`` (unilateral
+        contacts); a ``compliance()`` or ``regulate()`` result, or its ``"state"``,
+        works. The state is read by the same parser as ``graspc eval --state`` (unknown
+        fields named). ``equilibrium`` in the answer says whether it is one."""
+        if not isinstance(state, Mapping):
+            raise _error("input_file", "state: expected a mapping of the state's fields")
+        # only the state travels (an answer's other members may hold nan, which is not JSON)
+        st = state.get("state", state)
+        return _convert(json.loads(self._m.eval_json(json.dumps(_plain(st)))))
 
 
     @_wrap_errors
@@ -232,7 +235,7 @@ class Model:
         """``graspc sweep`` on this model: one answer per case, in order, with the keys
         of ``compliance`` (or ``regulate`` for a case with a ``target``) plus ``case``
         and ``input``; a case without an answer has ``error`` (kind, message,
-        exit_code) instead of raising. A case has any of ``kq``, ``sigma``, ``w`` (and
+        exit_status) instead of raising. A case has any of ``kq``, ``sigma``, ``w`` (and
         ``target``, ``vary``, ``tol``). ``jobs``: threads (default: one per core).
         ``continuation``: start each solve from the previous case's equilibrium."""
         lines = [json.dumps(_plain(c)) for c in cases]

@@ -14,8 +14,11 @@ class GraspcError(Exception):
     numerical, singular, non_finite, no_equilibrium."""
     message: str
     """The CLI's one-sentence message."""
+    exit_status: int
+    """The CLI's exit status for this error (2 input, 3 numerical), the
+    ``exit_status`` of its JSON error object."""
     exit_code: int
-    """The CLI's exit status for this error (2 input, 3 numerical)."""
+    """``exit_status`` under its former name."""
     best_state: Optional[dict[str, np.ndarray]]
     """For ``no_equilibrium``: the best state of the failed solve."""
 

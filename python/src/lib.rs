@@ -19,7 +19,7 @@ create_exception!(
     _graspc,
     GraspcError,
     PyException,
-    "An error of graspc: `kind` names it as the CLI does, `message` is the CLI's sentence, `exit_code` the CLI's exit status."
+    "An error of graspc: `kind` names it as the CLI does, `message` is the CLI's sentence, `exit_status` the CLI's exit status (`exit_code`: the same, its former name)."
 );
 
 /// The error's kind, as in the CLI's JSON error object ([`Error::kind`]).
@@ -37,6 +37,7 @@ fn to_py(py: Python<'_>, e: Error) -> PyErr {
     };
     let _ = v.setattr("kind", kind(&e));
     let _ = v.setattr("message", message);
+    let _ = v.setattr("exit_status", e.exit_code());
     let _ = v.setattr("exit_code", e.exit_code());
     let _ = v.setattr("best_state_json", best);
     err
@@ -220,19 +221,12 @@ impl Model {
         .map_err(|e| to_py(py, e))
     }
 
-    /// `eval --json` at a state given as a JSON object (the fields u, f, tau, q, eta, w,
-    /// kq, sigma), as a JSON string.
+    /// `eval --json` at a state given as a JSON object (the fields of a state file, or a
+    /// `compliance`/`regulate` answer with its `state`), as a JSON string: read by
+    /// `graspc::api::parse_state`, the parser of `eval --state`.
     fn eval_json(&self, py: Python<'_>, state: &str) -> PyResult<String> {
         let label = std::path::PathBuf::from("state");
-        let st: graspc::api::State = serde_json::from_str(state).map_err(|e| {
-            to_py(
-                py,
-                Error::InputFile {
-                    file: label.clone(),
-                    message: format!("not a state: {e}"),
-                },
-            )
-        })?;
+        let st = graspc::api::parse_state(state, &label).map_err(|e| to_py(py, e))?;
         py.detach(|| json(&self.inner.run(EvalJob(st, label))??))
             .map_err(|e| to_py(py, e))
     }

@@ -171,3 +171,41 @@ def test_errors_carry_the_cli_kind_and_message():
     with pytest.raises(graspc.GraspcError) as e:
         m.eval({"u": [0, 0]})
     assert e.value.kind == "input_file"
+
+
+def test_eval_takes_a_compliance_result():
+    # a spatial model's answer carries `rotation`, a unilateral one's `closed`: eval takes
+    # the whole result (or its "state") and finds the solved state an equilibrium with
+    # the same C_g (the state round-trips exactly through JSON; the tangent is recomputed
+    # from it, so only rounding separates them: 1e-9 relative)
+    for name, kw in [("pinch3d", {}), ("rrr2d_palm", {"w": [0, -0.2, 0]}), ("rrr2d", {})]:
+        m = graspc.load(name)
+        c = m.compliance(**kw)
+        for given in (c, c["state"]):
+            e = m.eval(given)
+            assert e["equilibrium"] is True, name
+            assert e["valid"] == c["valid"], name
+            assert np.allclose(e["compliance"], c["compliance"], rtol=1e-9, atol=0), name
+    # a state moved 20 mm off its equilibrium is reported as none (and not valid)
+    m = graspc.load("rrr2d")
+    st = dict(m.compliance()["state"])
+    st["u"] = st["u"] + np.array([20.0, 0.0, 0.0])
+    e = m.eval(st)
+    assert e["equilibrium"] is False and e["valid"] is False
+    assert any("not an equilibrium" in w for w in e["warnings"])
+    # an unknown field is named by the same parser as the CLI's
+    with pytest.raises(graspc.GraspcError) as err:
+        m.eval({**m.compliance()["state"], "bogus": 1})
+    assert err.value.kind == "input_file" and "bogus" in err.value.message
+    assert err.value.exit_status == 2 and err.value.exit_code == 2
+
+
+def test_out_of_bounds_inputs_are_usage_errors():
+    m = graspc.load("rrr2d")
+    with pytest.raises(graspc.GraspcError) as e:
+        m.compliance(kq=1000)
+    assert e.value.kind == "usage" and e.value.exit_status == 2
+    assert "kq[f1_j1] = 1000 is above kq_max = 400" in e.value.message
+    with pytest.raises(graspc.GraspcError) as e:
+        m.regulate(m.compliance()["compliance"], vary="kq", max_iter=10**9)
+    assert e.value.kind == "usage" and "--max-iter" in e.value.message
