@@ -419,10 +419,12 @@ fn every_subcommands_failures_print_the_json_error_with_the_right_status() {
             "sigma[s1] = NaN",
         ),
         (
+            // outside [kq_min, kq_max]: bad input (README), refused before the solve that
+            // would find it singular
             vec!["compliance", "rrr2d", "--kq", "1e300"],
-            3,
-            "singular",
-            "singular",
+            2,
+            "usage",
+            "kq[f1_j1] = 1e300 is above kq_max = 400",
         ),
         (
             vec!["compliance", "rrr2d", "--bogus"],

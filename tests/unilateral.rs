@@ -676,8 +676,29 @@ fn opening_every_unilateral_contact_is_a_named_release() {
             assert!(s.violation() <= graspc::runtime::SWITCH_FORCE, "{s:?}");
         }
     }
+    // σ = −0.3 is below the model's declared sigma_min = −0.12, which the CLI refuses as
+    // bad input (exit 2): the CLI half runs on a copy whose declared range includes it
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("unilateral")
+        .join("dlr_hit_ii");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("dir");
+    let src = model_dir("dlr_hit_ii");
+    std::fs::copy(src.join("dlr_hit_ii.urdf"), dir.join("dlr_hit_ii.urdf")).expect("copy");
+    let text = std::fs::read_to_string(src.join("model.toml")).expect("read");
+    assert!(text.contains("sigma_min = [-0.12]"));
+    std::fs::write(
+        dir.join("model.toml"),
+        text.replace("sigma_min = [-0.12]", "sigma_min = [-0.5]"),
+    )
+    .expect("write");
     let o = Command::new(env!("CARGO_BIN_EXE_graspc"))
-        .args(["compliance", "dlr_hit_ii", "--sigma=-0.3", "--json"])
+        .args([
+            "compliance",
+            dir.to_str().expect("utf-8"),
+            "--sigma=-0.3",
+            "--json",
+        ])
         .output()
         .expect("graspc runs");
     assert_eq!(
