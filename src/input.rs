@@ -30,19 +30,27 @@ pub fn read_json(file: &Path) -> Result<serde_json::Value, Error> {
             )),
             other => bad(other.to_string()),
         })?;
-    let located = |e: serde_json::Error| {
-        bad(format!(
+    parse_json(&text, file)
+}
+
+/// Parse JSON text read from `file` (or given in memory under that label) by the rules
+/// of [`read_json`]: valid JSON, no object with a repeated key.
+pub fn parse_json(text: &str, file: &Path) -> Result<serde_json::Value, Error> {
+    let located = |e: serde_json::Error| Error::InputFile {
+        file: file.to_path_buf(),
+        message: format!(
             "invalid JSON at line {}, column {}: {e}",
             e.line(),
             e.column()
-        ))
+        ),
     };
-    parse_json(&text).map_err(located)
+    parse_json_text(text).map_err(located)
 }
 
 /// Parse one JSON text as [`read_json`] does: valid JSON, no object with a repeated key
-/// (for inputs that are not whole files, such as the lines of `sweep --cases`).
-pub fn parse_json(text: &str) -> Result<serde_json::Value, serde_json::Error> {
+/// (for inputs that are not whole files, such as the lines of `sweep --cases`), with
+/// serde_json's own error for the caller to place.
+pub fn parse_json_text(text: &str) -> Result<serde_json::Value, serde_json::Error> {
     serde_json::from_str::<NoDuplicateKeys>(text)?;
     serde_json::from_str(text)
 }

@@ -681,7 +681,7 @@ pub fn parse_case_line(line: &str, ln: usize, file: &Path) -> Result<Option<Case
         file: file.to_path_buf(),
         message: format!("line {ln}: {m}"),
     };
-    let input: Value = crate::input::parse_json(line).map_err(|e| {
+    let input: Value = crate::input::parse_json_text(line).map_err(|e| {
         bad(format!(
             "invalid JSON at column {}: {}",
             e.column(),
@@ -758,7 +758,7 @@ pub struct CaseResult {
     /// The case's index in the input.
     pub case: usize,
     /// The output object: `case`, `input`, then the keys of `compliance --json` (or of
-    /// `regulate --json`), or `error` with `kind`, `message`, `exit_code`.
+    /// `regulate --json`), or `error` with `kind`, `message`, `exit_status`.
     pub json: Value,
     /// C_g flattened (diagonal, then the upper triangle by rows), when solved.
     pub flat: Option<Vec<f64>>,
@@ -887,11 +887,12 @@ impl Job for ChunkJob<'_> {
                 Err(e) => CaseResult {
                     case,
                     json: with_case(
-                        serde_json::json!({"error": {
-                            "kind": error_kind(&e),
-                            "message": e.to_string(),
-                            "exit_code": e.exit_code(),
-                        }}),
+                        // the error object every JSON failure prints (README: `exit_status`)
+                        serde_json::json!({"error": crate::errors::error_object(
+                            error_kind(&e),
+                            &e.to_string(),
+                            e.exit_code(),
+                        )}),
                         case,
                         &c.input,
                     ),

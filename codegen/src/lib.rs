@@ -13,6 +13,7 @@ pub mod kinematics;
 pub mod limits;
 pub mod model;
 pub mod names;
+pub mod num;
 pub mod shape;
 
 use std::path::{Path, PathBuf};
