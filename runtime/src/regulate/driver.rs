@@ -852,7 +852,6 @@ where
             | OuterStop::StationaryOnBounds
             | OuterStop::StationaryOnConstraints
             | OuterStop::Stalled
-            | OuterStop::IterationLimit
                 if rc <= opts.accept_tol
                     && cfg <= opts.config_tol
                     && !(cons_on && st.violation() > 0.0) =>

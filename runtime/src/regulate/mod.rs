@@ -103,12 +103,14 @@ pub struct RegulateOptions {
     /// See `tol`.
     pub config_tol: f64,
     /// A target that is reached only approximately (a target typed with few digits):
-    /// when the loop stops at a stationary point (or stalls, or hits `max_iter`) whose
-    /// relative compliance residual is ≤ `accept_tol` (configuration within
-    /// `config_tol`, contact constraints holding), the stop counts as
-    /// [`OuterStop::Converged`]. Unlike `tol` it does not stop the loop early, so the
-    /// answer is the closest state, not the first one within the tolerance. 0 (the
-    /// default): only `tol` counts.
+    /// when the loop stops at a stationary point (or stalls) whose relative compliance
+    /// residual is ≤ `accept_tol` (configuration within `config_tol`, contact
+    /// constraints holding), the stop counts as [`OuterStop::Converged`]. Unlike `tol`
+    /// it does not stop the loop early, so the answer is the closest state, not the
+    /// first one within the tolerance; for the same reason a stop at `max_iter` stays
+    /// [`OuterStop::IterationLimit`] (the loop was still moving towards a closer state,
+    /// so its last state is not the answer `accept_tol` describes). 0 (the default):
+    /// only `tol` counts.
     pub accept_tol: f64,
     /// Also converged when the objective l ≤ `objective_tol`.
     pub objective_tol: f64,
