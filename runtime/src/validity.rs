@@ -98,7 +98,9 @@ pub fn contact_force(c: &ContactSpec<'_>, f: &[f64]) -> ContactForce {
 }
 
 #[cfg(feature = "alloc")]
-pub(crate) use constraints_impl::{ConstraintKind, Constraints, contact_constraints};
+pub(crate) use constraints_impl::{
+    ConstraintKind, Constraints, ROWS_PER_CONTACT, contact_constraints,
+};
 #[cfg(feature = "alloc")]
 pub use stability_impl::{STABILITY_MARGIN, Stability, stability};
 #[cfg(feature = "alloc")]
@@ -121,7 +123,8 @@ mod constraints_impl {
     }
 
     /// Contact constraints g ≥ 0 (all in N) with their gradients over `n_p` parameters,
-    /// in storage reserved once (at most 3 per contact: pushing, cone, torsion); rows
+    /// in storage reserved once (at most [`ROWS_PER_CONTACT`] per contact: pushing, the
+    /// cone's and the torsional limit's faces); rows
     /// appended within the reserved room make no allocation.
     #[derive(Debug, Clone)]
     pub(crate) struct Constraints {
@@ -199,10 +202,46 @@ mod constraints_impl {
         a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
     }
 
+    fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    }
+
+    /// A unit tangent of the unit normal `n`: in the plane for a planar contact (n × z),
+    /// otherwise n × the coordinate axis least aligned with n.
+    fn tangent_of(n: &[f64; 3], planar: bool) -> [f64; 3] {
+        let axis = if planar {
+            [0.0, 0.0, 1.0]
+        } else {
+            let a = [n[0].abs(), n[1].abs(), n[2].abs()];
+            let k = if a[0] <= a[1] && a[0] <= a[2] {
+                0
+            } else if a[1] <= a[2] {
+                1
+            } else {
+                2
+            };
+            let mut e = [0.0; 3];
+            e[k] = 1.0;
+            e
+        };
+        let t = cross(n, &axis);
+        let l = sqrt(dot(&t, &t));
+        [t[0] / l, t[1] / l, t[2] / l]
+    }
+
+    /// Most rows [`contact_constraints`] appends for one contact: pushing, four cone
+    /// faces (two for a planar contact) and two torsion faces.
+    pub(crate) const ROWS_PER_CONTACT: usize = 7;
+
     /// Appends to `out` the contact constraints g ≥ 0 (all in N) of contact `ci` (spec
     /// `c`) at the contact forces `f`, and their derivatives along the columns of `df`
     /// (`out`'s n_p columns of `n_f` entries, column p the change of f per unit of
-    /// parameter p): pushing, then the cone and the torsional limit where declared.
+    /// parameter p): pushing, then the faces of the cone and of the torsional limit where
+    /// declared (at most [`ROWS_PER_CONTACT`] rows).
     /// Nothing for a complete (bonded) contact. No allocation within `out`'s room.
     pub(crate) fn contact_constraints(
         ci: usize,
@@ -232,29 +271,52 @@ mod constraints_impl {
             *g = dot(&n, &col(p).0);
         }
         if let Some(mu) = c.friction {
-            // d|f_t| = (t/|t|)ᵀ (d lin − d f_n n); at f_t = 0 the cone's edge is not
-            // differentiable and 0 is the subgradient taken (trial points are checked
-            // exactly before they are accepted)
-            let grad = out.push(ci, ConstraintKind::Cone, mu * f_n - tn);
-            for (p, g) in grad.iter_mut().enumerate().take(n_p) {
-                let (l, _) = col(p);
-                let dn = dot(&n, &l);
-                let dt = if tn > 1e-12 * (1.0 + f_n.abs()) {
-                    let dl = [l[0] - dn * n[0], l[1] - dn * n[1], l[2] - dn * n[2]];
-                    dot(&t, &dl) / tn
-                } else {
-                    0.0
+            // The cone |f_t| ≤ μ f_n as its faces μ f_n − e·f ≥ 0 for tangent unit
+            // vectors e: each face is linear in f, so its linearisation is exact in f
+            // wherever f_t is, the cone's apex (f = 0, not differentiable) included. A
+            // planar contact's tangent space is one line, and its two faces (±e) are the
+            // cone exactly. A spatial contact gets four: ±t̂ along the current f_t (the
+            // +t̂ face is the cone's tangent plane, value μ f_n − |f_t|) and ±b̂ = ±n × t̂
+            // (value μ f_n): their intersection, a square pyramid around the cone, is
+            // necessary for it, and trial points are checked on the exact cone before
+            // they are accepted. A single gradient row would bound only the change of
+            // |f_t| along the current f_t: at the apex (f_t = 0, e.g. an unloaded grasp)
+            // its subgradient 0 left the tangential force free, steps that slip were
+            // predicted valid and every trial was rejected.
+            let planar = !c.directions.contains(&2) && n[2] == 0.0;
+            let t_hat = if tn > 1e-12 * (1.0 + f_n.abs()) {
+                [t[0] / tn, t[1] / tn, t[2] / tn]
+            } else {
+                tangent_of(&n, planar)
+            };
+            let b_hat = cross(&n, &t_hat);
+            let faces = if planar { 2 } else { 4 };
+            for face in 0..faces {
+                let e = match face {
+                    0 => t_hat,
+                    1 => [-t_hat[0], -t_hat[1], -t_hat[2]],
+                    2 => b_hat,
+                    _ => [-b_hat[0], -b_hat[1], -b_hat[2]],
                 };
-                *g = mu * dn - dt;
+                let grad = out.push(ci, ConstraintKind::Cone, mu * f_n - dot(&e, &t));
+                for (p, g) in grad.iter_mut().enumerate().take(n_p) {
+                    let (l, _) = col(p);
+                    // e ⊥ n: e·d f_t = e·d lin
+                    *g = mu * dot(&n, &l) - dot(&e, &l);
+                }
             }
             if let (Some(mt), ContactKind::Soft) = (c.torsional_friction, c.kind)
                 && mt > 0.0
             {
+                // |m_n| ≤ μ_t f_n as its two faces f_n ∓ m_n / μ_t ≥ 0 (exact, linear in
+                // f), the one of m_n's sign first
                 let sg = if m_n >= 0.0 { 1.0 } else { -1.0 };
-                let grad = out.push(ci, ConstraintKind::Torsion, f_n - m_n.abs() / mt);
-                for (p, g) in grad.iter_mut().enumerate().take(n_p) {
-                    let (l, m) = col(p);
-                    *g = dot(&n, &l) - sg * dot(&n, &m) / mt;
+                for side in [sg, -sg] {
+                    let grad = out.push(ci, ConstraintKind::Torsion, f_n - side * m_n / mt);
+                    for (p, g) in grad.iter_mut().enumerate().take(n_p) {
+                        let (l, m) = col(p);
+                        *g = dot(&n, &l) - side * dot(&n, &m) / mt;
+                    }
                 }
             }
         }

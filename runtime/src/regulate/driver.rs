@@ -395,6 +395,18 @@ where
     }
 }
 
+/// The constraints of `ids` without repeats of the one before: a contact's faces of
+/// one constraint (the friction cone's, the torsional limit's) are adjacent rows and
+/// one constraint to the user.
+fn distinct(ids: impl Iterator<Item = ConstraintId>) -> impl Iterator<Item = ConstraintId> {
+    let mut last: Option<ConstraintId> = None;
+    ids.filter(move |&id| {
+        let new = last != Some(id);
+        last = Some(id);
+        new
+    })
+}
+
 /// The tangent predictor φ_d − Φ_i (π − φ_i) (eq. 34) from `base` to φ_i = `pi`.
 fn predictor<M: GraspModel>(base: &State<M>, pi: &OVector<f64, M::I>) -> OVector<f64, M::D>
 where
@@ -583,10 +595,10 @@ where
                         n_constraints: 0,
                     },
                     (0..np).filter(|&k| b.fixed[k]).map(|k| data.params[k]),
-                    b.act.iter().filter(|_| cons_on).map(|&k| ConstraintId {
+                    distinct(b.act.iter().filter(|_| cons_on).map(|&k| ConstraintId {
                         contact: cons.contact(k),
                         kind: ContactConstraint::from(cons.kind(k)),
-                    }),
+                    })),
                     &st.phi_i.as_slice()[k_off..k_off + n_q],
                     &st.phi_i.as_slice()[s_off..s_off + n_s],
                 );
@@ -867,13 +879,13 @@ where
                 kind: ContactConstraint::from(st.cons.kind(k)),
             };
             if stop == OuterStop::NoValidGrasp {
-                binding.extend(
+                binding.extend(distinct(
                     (0..st.cons.len())
                         .filter(|&k| st.cons.values()[k] < -FORCE_TOLERANCE)
                         .map(id),
-                );
+                ));
             } else {
-                binding.extend(b.act.iter().map(|&k| id(k)));
+                binding.extend(distinct(b.act.iter().map(|&k| id(k))));
             }
         }
         let constraint_violation = st

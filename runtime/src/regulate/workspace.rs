@@ -18,7 +18,9 @@ use crate::linalg::{Lu, sqrt};
 use crate::model::{Dims, GraspModel, ModelAllocator};
 use crate::shift::Shift;
 use crate::tangent::{Factored, Tangent};
-use crate::validity::{ConstraintKind, Constraints, FORCE_TOLERANCE, StabilityScratch};
+use crate::validity::{
+    ConstraintKind, Constraints, FORCE_TOLERANCE, ROWS_PER_CONTACT, StabilityScratch,
+};
 
 /// What a contact constraint of the regulation bounds (see
 /// [`RegulateOptions::contact_constraints`]).
@@ -593,7 +595,7 @@ where
         let n2 = dims.n_u * dims.n_u;
         let n_res = n2 + config_entries;
         let n_cons = if opts.contact_constraints {
-            3 * m.n_contacts()
+            ROWS_PER_CONTACT * m.n_contacts()
         } else {
             0
         };
