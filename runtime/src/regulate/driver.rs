@@ -777,7 +777,7 @@ where
                 radius *= 0.25;
                 continue;
             };
-            let snorm = sqrt(norm_sq(&b.best[..np]));
+            let mut snorm = sqrt(norm_sq(&b.best[..np]));
 
             // Trial point: exact bounds, predictor δφ_d = −Φ_i δφ_i (eq. 34).
             let mut pi_t = st.phi_i.clone();
@@ -795,8 +795,8 @@ where
                 continue;
             }
             failures = 0;
-            let (st, new) = (&states[cur], &states[tri]);
             if cons_on {
+                let (st, new) = (&states[cur], &states[tri]);
                 let (vc, vn) = (st.violation(), new.violation());
                 if vc > 0.0 {
                     // restoration: accept what reduces the violation
@@ -809,14 +809,43 @@ where
                     continue;
                 }
                 if vn > 0.0 {
-                    // never accept an invalid trial state
-                    radius = 0.25 * snorm.min(radius);
-                    continue;
+                    // The linearised constraints held, the trial does not: their
+                    // curvature. A step along a constraint's bound (an unloaded contact
+                    // at its cone's apex, whose forces stay 0 only to first order) leaves
+                    // it to second order, by ≈ ½ g''[s, s], however small the slack
+                    // tolerance; shrinking the radius until that falls below the 1e-9 N
+                    // tolerance crawls (radius ≈ 1e-4). One correction back onto the
+                    // valid side from the trial point (one more trial point), as the
+                    // second-order correction of the objective below.
+                    let mut restored = false;
+                    if outer < opts.max_iter
+                        && constraint_correction(
+                            &mut pb,
+                            states,
+                            (cur, tri, soc),
+                            b,
+                            (n_res, snorm),
+                            &mut inner_total,
+                        )?
+                    {
+                        outer += 1;
+                        if states[soc].violation() == 0.0 {
+                            core::mem::swap(&mut tri, &mut soc);
+                            b.best[..np].copy_from_slice(&b.s2[..np]);
+                            snorm = sqrt(norm_sq(&b.best[..np]));
+                            restored = true;
+                        }
+                    }
+                    if !restored {
+                        // never accept an invalid trial state
+                        radius = 0.25 * snorm.min(radius);
+                        continue;
+                    }
                 }
             }
+            let (st, new) = (&states[cur], &states[tri]);
             let ared = st.obj - new.obj;
             let mut ratio = ared / pred;
-            let mut snorm = snorm;
             if ratio < SOC_RATIO && outer < opts.max_iter && rank < nf {
                 // the Gauss-Newton model missed: one second-order correction from the
                 // trial point (one more trial point); only with more free parameters
@@ -1022,6 +1051,77 @@ where
         &mut b.cand,
     );
     if b.cand[..nf].iter().all(|&x| x == 0.0) {
+        return Ok(false);
+    }
+    b.s2[..np].copy_from_slice(&b.best[..np]);
+    for (a, &k) in b.free.iter().enumerate() {
+        b.s2[k] += b.cand[a];
+    }
+    let st = &states[cur];
+    let mut pi_c = st.phi_i.clone();
+    for k in 0..np {
+        let pk = d.params[k];
+        let p = (st.phi_i[pk] + d.scale[k] * b.s2[k]).clamp(d.lo[k], d.hi[k]);
+        b.s2[k] = (p - st.phi_i[pk]) / d.scale[k];
+        pi_c[pk] = p;
+    }
+    let (trial, out) = pair(states, tri, soc);
+    pb.evaluate_near(trial, pi_c, inner_total, out)
+}
+
+/// The correction of a trial step `b.best` (scaled, full) from the state in slot `cur`
+/// whose trial state (slot `tri`) violates contact constraints that the linearisation
+/// kept: from the trial point, a change c of the free parameters (within the step's
+/// length `snorm`: a correction longer than the step is no second-order term) that
+/// restores the trial's linearised constraints g + G c ≥ 0, with the trial's own values
+/// and gradients (the rows of two states need not correspond: a cone's faces follow its
+/// tangential force). It is the constrained step of the Gauss-Newton model of the
+/// change, ½‖J c‖², at c = 0 (the active-set method of [`constrained_step`]: the most
+/// violated constraint joins, and so on, so that many nearly parallel rows, the
+/// contacts of one fingertip, are not all held as equalities whose right-hand sides
+/// contradict each other): c restores the constraints while changing the compliance
+/// as little as the remaining freedom allows. Projected onto the box; the state goes
+/// into slot `soc` and the corrected step into `b.s2`. `Ok(false)` when there is no
+/// correction or the inner loop fails there.
+fn constraint_correction<M: GraspModel>(
+    pb: &mut Problem<'_, M>,
+    states: &mut [State<M>; 3],
+    (cur, tri, soc): (usize, usize, usize),
+    b: &mut super::workspace::Buffers,
+    (n_res, snorm): (usize, f64),
+    inner_total: &mut usize,
+) -> Result<bool, RuntimeError>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    let d = pb.d;
+    let np = d.params.len();
+    let nf = b.free.len();
+    let trial = &states[tri];
+    let nc = trial.cons.len();
+    if nc == 0 || nf == 0 {
+        return Ok(false);
+    }
+    for k in 0..nc {
+        b.gv[k] = trial.cons.values()[k];
+        let gk = trial.cons.grad(k);
+        for (a, &p) in b.free.iter().enumerate() {
+            b.gm[k + a * nc] = gk[p];
+        }
+    }
+    b.miss[..n_res].fill(0.0);
+    constrained_step(
+        &b.jf,
+        nf,
+        &b.miss[..n_res],
+        &b.gv[..nc],
+        &b.gm[..nc * nf],
+        snorm,
+        &mut b.scratch,
+        &mut b.cand,
+    );
+    let cn = sqrt(norm_sq(&b.cand[..nf]));
+    if cn == 0.0 || !cn.is_finite() {
         return Ok(false);
     }
     b.s2[..np].copy_from_slice(&b.best[..np]);

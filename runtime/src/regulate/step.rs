@@ -95,7 +95,7 @@ pub(crate) struct Scratch {
     /// minimum-norm point and the null-space basis (cols × cols), J times it.
     active: Vec<usize>,
     rhs: Vec<f64>,
-    s0: Vec<f64>,
+    pub(crate) s0: Vec<f64>,
     pub(crate) null: Vec<f64>,
     j_null: Vec<f64>,
 }
