@@ -521,6 +521,23 @@ pub struct Inputs {
     pub w: Option<Vec<f64>>,
 }
 
+/// The first joint stiffness of `kq` outside the model's box [kq_min, kq_max], as the
+/// sentence that names it (`kq_start[f1_j3] = 1000 is above kq_max = 400`, `var` the name
+/// the user knows the values by), or `None` when every one lies inside.
+pub fn kq_outside_bounds<M: GraspModel>(m: &M, var: &str, kq: &[f64]) -> Option<String> {
+    kq.iter().enumerate().find_map(|(k, &v)| {
+        let (lo, hi) = (m.kq_min()[k], m.kq_max()[k]);
+        let which = || format!("{var}[{}] = {}", input_name(m, 1, k), Num(v));
+        if v < lo {
+            Some(format!("{} is below kq_min = {}", which(), Num(lo)))
+        } else if v > hi {
+            Some(format!("{} is above kq_max = {}", which(), Num(hi)))
+        } else {
+            None
+        }
+    })
+}
+
 /// The user's name of φ_i entry `k` of group `group` (0 w, 1 k_q, 2 σ): the joint, synergy
 /// or coordinate name (`f1_j3`), or the index when the model has no names.
 pub fn input_name<M: GraspModel>(m: &M, group: usize, k: usize) -> String {
@@ -602,16 +619,7 @@ pub fn initial_phi_i_as<M: GraspModel>(
         // the model's box [kq_min, kq_max] (README: a given k_q outside it is bad input,
         // exit 2, for every command, not only for the regulation that moves inside it)
         let var = kq_option.trim_start_matches("--").replace('-', "_");
-        for (k, &v) in kq.iter().enumerate() {
-            let (lo, hi) = (m.kq_min()[k], m.kq_max()[k]);
-            let which = format!("{var}[{}] = {}", input_name(m, 1, k), Num(v));
-            let message = if v < lo {
-                format!("{which} is below kq_min = {}", Num(lo))
-            } else if v > hi {
-                format!("{which} is above kq_max = {}", Num(hi))
-            } else {
-                continue;
-            };
+        if let Some(message) = kq_outside_bounds(m, &var, &kq) {
             return Err(Error::Usage {
                 option: kq_option.into(),
                 message,

@@ -477,17 +477,7 @@ fn check_start<M: GraspModel>(m: &M, vary: Vary, start: &Inputs) -> Result<(), E
         "model kq"
     };
     if matches!(vary, Vary::Kq | Vary::Both) {
-        for k in 0..d.n_q {
-            let v = phi_i[k0 + k];
-            let (lo, hi) = (m.kq_min()[k], m.kq_max()[k]);
-            let which = format!("kq_start[{}] = {}", api::input_name(m, 1, k), Num(v));
-            let message = if v < lo {
-                format!("{which} is below kq_min = {}", Num(lo))
-            } else if v > hi {
-                format!("{which} is above kq_max = {}", Num(hi))
-            } else {
-                continue;
-            };
+        if let Some(message) = api::kq_outside_bounds(m, "kq_start", &phi_i[k0..k0 + d.n_q]) {
             return Err(Error::Usage {
                 option: option.into(),
                 message,
