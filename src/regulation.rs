@@ -476,13 +476,13 @@ fn check_start<M: GraspModel>(m: &M, vary: Vary, start: &Inputs) -> Result<(), E
     } else {
         "model kq"
     };
-    if matches!(vary, Vary::Kq | Vary::Both) {
-        if let Some(message) = api::kq_outside_bounds(m, "kq_start", &phi_i[k0..k0 + d.n_q]) {
-            return Err(Error::Usage {
-                option: option.into(),
-                message,
-            });
-        }
+    if matches!(vary, Vary::Kq | Vary::Both)
+        && let Some(message) = api::kq_outside_bounds(m, "kq_start", &phi_i[k0..k0 + d.n_q])
+    {
+        return Err(Error::Usage {
+            option: option.into(),
+            message,
+        });
     }
     if let (Vary::Sigma | Vary::Both, Some((lo, hi))) = (vary, m.sigma_bounds()) {
         for s in 0..d.n_s {
