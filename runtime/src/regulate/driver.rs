@@ -12,7 +12,7 @@ use nalgebra::{DMatrix, DVector, DefaultAllocator, OVector, U1};
 
 use super::step::{
     box_lm_step, constrained_step, lm_step, mat_t_vec, mat_vec, norm_sq, null_space, predicted,
-    select_columns,
+    qp_step, select_columns,
 };
 use super::workspace::{
     ConstraintId, ContactConstraint, EvalScratch, ProblemData, RecordScalars, RegulateWorkspace,
@@ -1076,11 +1076,17 @@ where
 /// restores the trial's linearised constraints g + G c ≥ 0, with the trial's own values
 /// and gradients (the rows of two states need not correspond: a cone's faces follow its
 /// tangential force). It is the constrained step of the Gauss-Newton model of the
-/// change, ½‖J c‖², at c = 0 (the active-set method of [`constrained_step`]: the most
-/// violated constraint joins, and so on, so that many nearly parallel rows, the
-/// contacts of one fingertip, are not all held as equalities whose right-hand sides
-/// contradict each other): c restores the constraints while changing the compliance
-/// as little as the remaining freedom allows. Projected onto the box; the state goes
+/// change, ½‖J c‖², at c = 0, solved as the inequality QP of [`qp_step`]: rows join
+/// and leave its active set by the signs of their multipliers, so that of many nearly
+/// parallel rows (the contacts of one fingertip) only the binding ones are held, and the
+/// correction may move into the interior (squeeze) where the trial pulls or slips.
+/// Holding every joined row as an equality ([`constrained_step`]) did not: on rrr2d
+/// with 50 fingertip contacts, from σ = 0 the step moves hand and object together
+/// (σ₁ = −σ₂ ≈ 0.034, forces 0 to first order), the trial pulls by 1.9e-4 N, and that
+/// correction came out as long as the step (0.25) and pulling by 5.5e-4 N, so the
+/// radius shrank instead (200 iterations, residual 0.087). c restores the constraints
+/// while changing the compliance as little as the remaining freedom allows. Projected
+/// onto the box; the state goes
 /// into slot `soc` and the corrected step into `b.s2`. `Ok(false)` when there is no
 /// correction or the inner loop fails there.
 fn constraint_correction<M: GraspModel>(
@@ -1110,7 +1116,7 @@ where
         }
     }
     b.miss[..n_res].fill(0.0);
-    constrained_step(
+    qp_step(
         &b.jf,
         nf,
         &b.miss[..n_res],

@@ -98,6 +98,21 @@ pub(crate) struct Scratch {
     pub(crate) s0: Vec<f64>,
     pub(crate) null: Vec<f64>,
     j_null: Vec<f64>,
+    /// The constrained step's QP ([`qp_solve`]): JᵀJ, its Cholesky factor, L⁻ᵀ rotated
+    /// (cols × cols each), R of the active rows (cols × cols), Jᵀr, the iterate, scratch
+    /// vectors (cols), the multipliers (cols + 1) and the active rows.
+    qp_h: Vec<f64>,
+    qp_l: Vec<f64>,
+    qp_jm: Vec<f64>,
+    qp_r: Vec<f64>,
+    qp_c: Vec<f64>,
+    qp_x: Vec<f64>,
+    qp_d: Vec<f64>,
+    qp_z: Vec<f64>,
+    qp_np: Vec<f64>,
+    qp_rv: Vec<f64>,
+    qp_u: Vec<f64>,
+    qp_act: Vec<usize>,
 }
 
 impl Scratch {
@@ -119,6 +134,18 @@ impl Scratch {
             s0: vec![0.0; cols],
             null: vec![0.0; cols * cols],
             j_null: vec![0.0; rows * cols],
+            qp_h: vec![0.0; cols * cols],
+            qp_l: vec![0.0; cols * cols],
+            qp_jm: vec![0.0; cols * cols],
+            qp_r: vec![0.0; cols * cols],
+            qp_c: vec![0.0; cols],
+            qp_x: vec![0.0; cols],
+            qp_d: vec![0.0; cols],
+            qp_z: vec![0.0; cols],
+            qp_np: vec![0.0; cols],
+            qp_rv: vec![0.0; cols],
+            qp_u: vec![0.0; cols + 1],
+            qp_act: Vec::with_capacity(cols + 1),
         }
     }
 }
@@ -349,6 +376,276 @@ pub(crate) fn null_space(a: &[f64], rows: usize, n: usize, c: &[f64], w: &mut Sc
     k
 }
 
+/// A row of the constrained step's QP counts as violated below this, N: a thousandth of
+/// [`FORCE_TOLERANCE`], so that the step keeps the linearised constraints to well within
+/// the tolerance the trial state is checked with.
+const QP_FEASIBLE: f64 = 1e-3 * FORCE_TOLERANCE;
+
+/// A constraint row whose part outside the span of the active rows (in the metric of
+/// the QP's Hessian) is below this fraction of its length counts as linearly dependent
+/// on them: the same relative level, 1e-10, at which [`null_space`] drops a singular
+/// value (`NULL_TOL`), here squared since the test compares squared lengths.
+const QP_DEPENDENT: f64 = NULL_TOL * NULL_TOL;
+
+/// The right-hand side b_k of the QP's row G_k s ≥ b_k for a constraint of value g_k:
+/// the step keeps a tenth of the slack of a satisfied constraint (the linearisation's
+/// curvature error has that room, as in [`constrained_step`]) and restores a violated
+/// one to [`FORCE_TOLERANCE`] inside its bound.
+fn qp_bound(g: f64) -> f64 {
+    if g > 0.0 {
+        -0.9 * g
+    } else {
+        -g + FORCE_TOLERANCE
+    }
+}
+
+/// The convex QP min ½ xᵀ(H + μI)x + cᵀx subject to G_k x ≥ [`qp_bound`](g_k) for the
+/// `g.len()` rows of the column-major `gm`, by the dual active-set method of Goldfarb
+/// and Idnani (1983): from the unconstrained minimiser, the most violated row joins the
+/// active set, and a row whose multiplier would turn negative (the objective gains by
+/// moving off it, into the interior) leaves it, so that the active rows stay linearly
+/// independent (at most n of them, however many rows are nearly parallel: the contacts
+/// of one fingertip) and the multipliers non-negative. `H` is `w.qp_h` (n × n), `c` is
+/// `w.qp_c`; writes x into `w.qp_x`. Returns false when the rows are infeasible or
+/// H + μI is not positive definite (x is then the last iterate).
+fn qp_solve(n: usize, mu: f64, g: &[f64], gm: &[f64], w: &mut Scratch) -> bool {
+    let nc = g.len();
+    // Cholesky H + μI = L Lᵀ (L lower, in qp_l)
+    for k in 0..n {
+        for i in k..n {
+            let mut v = w.qp_h[i + k * n] + if i == k { mu } else { 0.0 };
+            for p in 0..k {
+                v -= w.qp_l[i + p * n] * w.qp_l[k + p * n];
+            }
+            if i == k {
+                if v.is_nan() || v <= 0.0 {
+                    return false;
+                }
+                w.qp_l[k + k * n] = sqrt(v);
+            } else {
+                w.qp_l[i + k * n] = v / w.qp_l[k + k * n];
+            }
+        }
+    }
+    // Jm = L⁻ᵀ: column k of L⁻¹ solves L y = e_k; Jm[i][k] = (L⁻¹)[k][i]
+    w.qp_jm[..n * n].fill(0.0);
+    for k in 0..n {
+        // y = L⁻¹ e_k, into qp_d
+        for i in 0..n {
+            let mut v = if i == k { 1.0 } else { 0.0 };
+            for p in k..i {
+                v -= w.qp_l[i + p * n] * w.qp_d[p];
+            }
+            w.qp_d[i] = if i < k { 0.0 } else { v / w.qp_l[i + i * n] };
+        }
+        for i in 0..n {
+            w.qp_jm[k + i * n] = w.qp_d[i];
+        }
+    }
+    // x = −Jm Jmᵀ c
+    for i in 0..n {
+        w.qp_z[i] = (0..n).map(|k| w.qp_jm[k + i * n] * w.qp_c[k]).sum();
+    }
+    for k in 0..n {
+        w.qp_x[k] = -(0..n).map(|i| w.qp_jm[k + i * n] * w.qp_z[i]).sum::<f64>();
+    }
+    w.qp_act.clear();
+    let row = |k: usize, x: &[f64]| (0..n).map(|b| gm[k + b * nc] * x[b]).sum::<f64>();
+    // every pass adds or drops a row; a bound far above what a well-posed problem takes
+    // (each row joins about once) that stops a cycle of degenerate rows
+    for _ in 0..4 * (nc + n) + 10 {
+        // the most violated row not active
+        let mut worst: Option<(usize, f64)> = None;
+        for k in 0..nc {
+            if w.qp_act.contains(&k) {
+                continue;
+            }
+            let v = row(k, &w.qp_x[..n]) - qp_bound(g[k]);
+            if v < -QP_FEASIBLE && worst.is_none_or(|(_, b)| v < b) {
+                worst = Some((k, v));
+            }
+        }
+        let Some((p, _)) = worst else {
+            return true;
+        };
+        for b in 0..n {
+            w.qp_np[b] = gm[p + b * nc];
+        }
+        let mut u_plus = 0.0;
+        loop {
+            let q = w.qp_act.len();
+            for i in 0..n {
+                w.qp_d[i] = (0..n).map(|k| w.qp_jm[k + i * n] * w.qp_np[k]).sum();
+            }
+            // primal direction z = J₂ d₂, dual direction r = R⁻¹ d₁
+            for k in 0..n {
+                w.qp_z[k] = (q..n).map(|i| w.qp_jm[k + i * n] * w.qp_d[i]).sum();
+            }
+            for a in (0..q).rev() {
+                let mut v = w.qp_d[a];
+                for c in a + 1..q {
+                    v -= w.qp_r[a + c * n] * w.qp_rv[c];
+                }
+                w.qp_rv[a] = v / w.qp_r[a + a * n];
+            }
+            let mut t1 = f64::INFINITY;
+            let mut l = usize::MAX;
+            for a in 0..q {
+                if w.qp_rv[a] > 0.0 {
+                    let t = w.qp_u[a] / w.qp_rv[a];
+                    if t < t1 {
+                        t1 = t;
+                        l = a;
+                    }
+                }
+            }
+            let d2: f64 = w.qp_d[q..n].iter().map(|x| x * x).sum();
+            let dd = norm_sq(&w.qp_d[..n]);
+            let zn: f64 = (0..n).map(|k| w.qp_z[k] * w.qp_np[k]).sum();
+            let sp = row(p, &w.qp_x[..n]) - qp_bound(g[p]);
+            let t2 = if d2 > QP_DEPENDENT * dd && zn > 0.0 {
+                -sp / zn
+            } else {
+                f64::INFINITY
+            };
+            let t = t1.min(t2);
+            if !t.is_finite() {
+                return false;
+            }
+            if t2.is_finite() {
+                for k in 0..n {
+                    w.qp_x[k] += t * w.qp_z[k];
+                }
+            }
+            for a in 0..q {
+                w.qp_u[a] -= t * w.qp_rv[a];
+            }
+            u_plus += t;
+            if t2 <= t1 {
+                // p joins: rotate d₂ onto its first entry (Givens, the same on Jm's
+                // columns), R gains the column d[..=q]
+                for i in (q + 1..n).rev() {
+                    let (a, b) = (w.qp_d[i - 1], w.qp_d[i]);
+                    if b == 0.0 {
+                        continue;
+                    }
+                    let h = sqrt(a * a + b * b);
+                    let (c, s) = (a / h, b / h);
+                    w.qp_d[i - 1] = h;
+                    w.qp_d[i] = 0.0;
+                    for k in 0..n {
+                        let (x, y) = (w.qp_jm[k + (i - 1) * n], w.qp_jm[k + i * n]);
+                        w.qp_jm[k + (i - 1) * n] = c * x + s * y;
+                        w.qp_jm[k + i * n] = -s * x + c * y;
+                    }
+                }
+                for a in 0..=q {
+                    w.qp_r[a + q * n] = w.qp_d[a];
+                }
+                w.qp_act.push(p);
+                w.qp_u[q] = u_plus;
+                break;
+            }
+            // row l leaves: its column out of R, R back to triangular by Givens on its
+            // rows (the same on Jm's columns)
+            w.qp_act.remove(l);
+            for a in l..q - 1 {
+                w.qp_u[a] = w.qp_u[a + 1];
+                for i in 0..n {
+                    w.qp_r[i + a * n] = w.qp_r[i + (a + 1) * n];
+                }
+            }
+            for k in l..q - 1 {
+                let (a, b) = (w.qp_r[k + k * n], w.qp_r[k + 1 + k * n]);
+                if b == 0.0 {
+                    continue;
+                }
+                let h = sqrt(a * a + b * b);
+                let (c, s) = (a / h, b / h);
+                for cc in k..q - 1 {
+                    let (x, y) = (w.qp_r[k + cc * n], w.qp_r[k + 1 + cc * n]);
+                    w.qp_r[k + cc * n] = c * x + s * y;
+                    w.qp_r[k + 1 + cc * n] = -s * x + c * y;
+                }
+                w.qp_r[k + 1 + k * n] = 0.0;
+                for i in 0..n {
+                    let (x, y) = (w.qp_jm[i + k * n], w.qp_jm[i + (k + 1) * n]);
+                    w.qp_jm[i + k * n] = c * x + s * y;
+                    w.qp_jm[i + (k + 1) * n] = -s * x + c * y;
+                }
+            }
+        }
+    }
+    false
+}
+
+/// The Levenberg-Marquardt step of [`lm_step`] (on the `r.len() × n` `j`) subject to the
+/// linearised contact constraints g + G s ≥ 0 (`g.len() × n` column-major `gm`), each
+/// row with the margin of [`qp_bound`] (a tenth of a satisfied constraint's slack
+/// kept, a violated one restored): the inequality QP min ½‖r + J s‖² + ½μ‖s‖² over
+/// those rows ([`qp_solve`]: rows enter and leave the active set by the signs of their
+/// multipliers, so a step may move off a bound into the interior, for example by
+/// squeezing), with the Levenberg-Marquardt parameter μ ≥ 0 raised until ‖s‖ ≤ radius.
+/// Writes the step into `out[..n]`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn qp_step(
+    j: &[f64],
+    n: usize,
+    r: &[f64],
+    g: &[f64],
+    gm: &[f64],
+    radius: f64,
+    w: &mut Scratch,
+    out: &mut [f64],
+) {
+    let m = r.len();
+    for a in 0..n {
+        for b in 0..=a {
+            let h: f64 = (0..m).map(|i| j[i + a * m] * j[i + b * m]).sum();
+            w.qp_h[a + b * n] = h;
+            w.qp_h[b + a * n] = h;
+        }
+    }
+    mat_t_vec(j, m, n, r, &mut w.qp_c);
+    let trace: f64 = (0..n).map(|a| w.qp_h[a + a * n]).sum::<f64>() / n.max(1) as f64;
+    // μ from 1e-10 of the mean curvature (a regularisation of a rank-deficient JᵀJ far
+    // below its kept singular values², the minimum-norm step's limit) up by factors of
+    // 4 until the step fits the radius, then bisected (in log μ) towards ‖s‖ = radius
+    let scale = if trace > 0.0 { trace } else { 1.0 };
+    let mut mu = 1e-10 * scale;
+    let mut lo = 0.0;
+    out[..n].fill(0.0);
+    let mut found = false;
+    for _ in 0..60 {
+        let ok = qp_solve(n, mu, g, gm, w);
+        out[..n].copy_from_slice(&w.qp_x[..n]);
+        if ok && sqrt(norm_sq(&out[..n])) <= radius {
+            found = true;
+            break;
+        }
+        lo = mu;
+        mu *= 4.0;
+    }
+    if !found || lo == 0.0 {
+        return;
+    }
+    let mut hi = mu;
+    for _ in 0..8 {
+        let mid = sqrt(lo * hi);
+        let ok = qp_solve(n, mid, g, gm, w);
+        let nm = sqrt(norm_sq(&w.qp_x[..n]));
+        if ok && nm <= radius {
+            hi = mid;
+            out[..n].copy_from_slice(&w.qp_x[..n]);
+            if nm >= 0.9 * radius {
+                break;
+            }
+        } else {
+            lo = mid;
+        }
+    }
+}
+
 /// The Levenberg-Marquardt step of [`lm_step`] (on the `r.len() × n` `j`) subject to the
 /// linearised contact constraints g + G s ≥ 0 (`g.len() × n` column-major `gm`; an
 /// active-set method: the most violated constraint joins the active set, held as an
@@ -486,6 +783,36 @@ mod tests {
             let rank = s.iter().filter(|&&x| x > RANK_TOL * s_max(&s)).count();
             assert_eq!(rank, m.min(n).min(if m == 3 && n == 3 { 2 } else { 3 }));
         }
+    }
+
+    /// The inequality QP step: min ½‖s − (1, 1)‖² subject to s₀ ≤ −1e-9 held by 40 nearly
+    /// parallel rows (one binds, the others stay inactive instead of contradicting it as
+    /// equalities) and s₁ ≥ 1e-9, which the minimiser keeps with slack (its multiplier
+    /// would be negative): s = (−1e-9, 1) to the μ regularisation (1e-10 relative).
+    #[test]
+    fn qp_step_holds_only_binding_rows() {
+        let j = [1.0, 0.0, 0.0, 1.0];
+        let r = [-1.0, -1.0];
+        let nc = 41;
+        let g = vec![0.0; nc];
+        let mut gm = vec![0.0; nc * 2];
+        for k in 0..40 {
+            gm[k] = -1.0;
+            gm[k + nc] = 1e-3 * k as f64;
+        }
+        gm[40 + nc] = 1.0;
+        let mut w = Scratch::new(nc, 2);
+        let mut s = [0.0; 2];
+        qp_step(&j, 2, &r, &g, &gm, 10.0, &mut w, &mut s);
+        assert!(s[0].abs() <= 1e-8 && (s[1] - 1.0).abs() <= 1e-8, "{s:?}");
+        for k in 0..nc {
+            let v = gm[k] * s[0] + gm[k + nc] * s[1];
+            assert!(v >= 1e-9 - QP_FEASIBLE, "row {k}: {v}");
+        }
+        // a radius of 0.5: the step shortens onto it (within [0.9, 1] of it)
+        qp_step(&j, 2, &r, &g, &gm, 0.5, &mut w, &mut s);
+        let n = sqrt(norm_sq(&s));
+        assert!((0.45..=0.5).contains(&n), "{n}");
     }
 
     /// The unconstrained LM step inside a large radius is the least-squares solution
