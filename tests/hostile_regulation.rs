@@ -162,13 +162,11 @@ fn reaches_its_own_compliance(n: usize) {
 }
 
 #[test]
-#[ignore = "not yet: the constrained step still follows the contacts' curved bound in small steps (residual 0.087 after 200 iterations)"]
 fn fifty_fingertip_contacts_reach_their_own_compliance() {
     reaches_its_own_compliance(50);
 }
 
 #[test]
-#[ignore = "not yet: the constrained step still follows the contacts' curved bound in small steps (residual 0.093 after 200 iterations)"]
 fn one_hundred_sixty_four_fingertip_contacts_reach_their_own_compliance() {
     // 164 contacts: 2·3 + 6·164 + 5·6 = 1 020 variables, at the 1 024 limit
     reaches_its_own_compliance(164);
