@@ -1053,20 +1053,7 @@ where
     if b.cand[..nf].iter().all(|&x| x == 0.0) {
         return Ok(false);
     }
-    b.s2[..np].copy_from_slice(&b.best[..np]);
-    for (a, &k) in b.free.iter().enumerate() {
-        b.s2[k] += b.cand[a];
-    }
-    let st = &states[cur];
-    let mut pi_c = st.phi_i.clone();
-    for k in 0..np {
-        let pk = d.params[k];
-        let p = (st.phi_i[pk] + d.scale[k] * b.s2[k]).clamp(d.lo[k], d.hi[k]);
-        b.s2[k] = (p - st.phi_i[pk]) / d.scale[k];
-        pi_c[pk] = p;
-    }
-    let (trial, out) = pair(states, tri, soc);
-    pb.evaluate_near(trial, pi_c, inner_total, out)
+    corrected_trial(pb, states, (cur, tri, soc), b, inner_total)
 }
 
 /// The correction of a trial step `b.best` (scaled, full) from the state in slot `cur`
@@ -1100,8 +1087,6 @@ fn constraint_correction<M: GraspModel>(
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    let d = pb.d;
-    let np = d.params.len();
     let nf = b.free.len();
     let trial = &states[tri];
     let nc = trial.cons.len();
@@ -1130,6 +1115,24 @@ where
     if cn == 0.0 || !cn.is_finite() {
         return Ok(false);
     }
+    corrected_trial(pb, states, (cur, tri, soc), b, inner_total)
+}
+
+/// The corrected trial of [`second_order_correction`] and [`constraint_correction`]: the
+/// step `b.best` plus the correction `b.cand` on the free parameters, projected onto the
+/// box (into `b.s2`), evaluated from the trial state (slot `tri`) into slot `soc`.
+fn corrected_trial<M: GraspModel>(
+    pb: &mut Problem<'_, M>,
+    states: &mut [State<M>; 3],
+    (cur, tri, soc): (usize, usize, usize),
+    b: &mut super::workspace::Buffers,
+    inner_total: &mut usize,
+) -> Result<bool, RuntimeError>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    let d = pb.d;
+    let np = d.params.len();
     b.s2[..np].copy_from_slice(&b.best[..np]);
     for (a, &k) in b.free.iter().enumerate() {
         b.s2[k] += b.cand[a];
