@@ -127,7 +127,7 @@
  without contact constraints, three quarters with them; `scripts/firmware-test`
  reports the figures).
  */
-#define GRASPC_ARENA_BYTES (96 * 1024)
+#define GRASPC_ARENA_BYTES (128 * 1024)
 
 /*
  The outcome of [`graspc_rrr2d_regulate`].

@@ -21,7 +21,7 @@ use core::sync::atomic::{AtomicUsize, Ordering};
 /// Size of the arena: room for the rrr2d regulation's workspace (about half of it
 /// without contact constraints, three quarters with them; `scripts/firmware-test`
 /// reports the figures).
-pub const GRASPC_ARENA_BYTES: usize = 96 * 1024;
+pub const GRASPC_ARENA_BYTES: usize = 128 * 1024;
 
 /// `state` packs the offset of the first free byte (low [`TOP_BITS`] bits) and the
 /// number of live allocations (the bits above), so one compare-and-swap moves both.
