@@ -223,7 +223,13 @@ mod tests {
         in_repo(|| {
             let rt = crate::cli::example::run("dlr_hit_ii", 100.0, 0.6).expect("round trip");
             let h = &rt.convergence.history;
-            assert_eq!(h.len(), rt.outer_iterations + 1);
+            // one record per iteration of the loop, from the start (0) to the answer; a
+            // correction (of the objective or of the constraints) is one more trial point
+            // between two records, so the count of trial points can exceed the records'
+            assert_eq!(h[0].iteration, 0);
+            assert!(h.windows(2).all(|p| p[0].iteration < p[1].iteration));
+            assert_eq!(h[h.len() - 1].iteration, rt.outer_iterations);
+            assert!(h.len() <= rt.outer_iterations + 1);
             assert!(h.iter().all(|r| r.kq.len() == 9 && r.sigma.len() == 1));
             // the path ends at the recovered stiffness: start + 100 within the round trip's
             // own bound on k_q
