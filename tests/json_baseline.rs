@@ -248,7 +248,9 @@ fn compare(
                 return;
             }
             let s = arr_scale.max(a.abs()).max(b.abs());
-            if !((a - b).abs() <= REL * s) {
+            // NaN compares false, so it is reported too
+            let close = (a - b).abs() <= REL * s;
+            if !close {
                 errs.push(format!("{path}: {a:e} became {b:e} (scale {s:e})"));
             }
         }
