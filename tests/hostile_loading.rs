@@ -267,7 +267,13 @@ fn three_hundred_thousand_visuals_are_a_named_limit() {
     for (m, limit) in [
         (
             &boxes,
-            "file size in bytes: 27901896 > 16777216".to_string(),
+            // the size of the file this test wrote (the shipped URDF's text plus the boxes)
+            format!(
+                "file size in bytes: {} > 16777216",
+                std::fs::metadata(boxes.join("rrr2d.urdf"))
+                    .expect("the written URDF")
+                    .len()
+            ),
         ),
         (
             &bare,
