@@ -9,8 +9,8 @@ use graspc_runtime::{Chart, GraspModel, InnerOptions, ModelAllocator, solve_equi
 use nalgebra::{DefaultAllocator, OVector, U1};
 use serde::Serialize;
 
-use crate::api::Evaluation;
-use crate::errors::Error;
+use graspc::api::Evaluation;
+use graspc::errors::Error;
 
 /// Batches of kernel evaluations timed (min and median over them).
 pub const KERNEL_BATCHES: usize = 200;
@@ -129,18 +129,18 @@ where
         p.as_mut_slice().copy_from_slice(&points[k % N_POINTS]);
         let mut c = chart;
         let t = Instant::now();
-        use crate::stop::StopReason as _;
+        use graspc::stop::StopReason as _;
         let rep = solve_equilibrium(m, &mut c, &mut p, &phi_i, &InnerOptions::default())
-            .map_err(|e| crate::api::named(m, e, &c, p.as_slice(), phi_i.as_slice()))?;
+            .map_err(|e| graspc::api::named(m, e, &c, p.as_slice(), phi_i.as_slice()))?;
         solve_us.push(t.elapsed().as_nanos() as f64 / 1e3);
         // a time is only worth reporting for a solve that found the equilibrium: a model
         // whose solve fails is a failure of the command (exit 3), with the solver's reason
         if !rep.converged() {
             return Err(Error::NoEquilibrium {
                 reason: rep.stop.name().to_string(),
-                detail: crate::stop::inner_stop_detail(rep.stop),
-                groups: crate::api::residual_groups(m, &c, p.as_slice(), phi_i.as_slice()),
-                best: Some(Box::new(crate::api::State::from_phi(
+                detail: graspc::stop::inner_stop_detail(rep.stop),
+                groups: graspc::api::residual_groups(m, &c, p.as_slice(), phi_i.as_slice()),
+                best: Some(Box::new(graspc::api::State::from_phi(
                     &dims,
                     &c,
                     p.as_slice(),
@@ -165,9 +165,9 @@ where
     })
 }
 
-/// The `bench` command's job for [`crate::api::with_model`].
+/// The `bench` command's job for [`graspc::api::with_model`].
 pub struct BenchJob;
-impl crate::api::Job for BenchJob {
+impl graspc::api::Job for BenchJob {
     type Output = Result<BenchOutput, Error>;
     fn run<M: GraspModel>(self, m: &M, ev: Evaluation) -> Self::Output
     where

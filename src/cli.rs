@@ -214,7 +214,7 @@ pub fn print_json_with_error<T: serde::Serialize>(
     if let Some(o) = v.as_object_mut() {
         o.insert(
             "error".into(),
-            graspc::errors::error_object(kind, message, exit_status),
+            graspc::schema::error_object(kind, message, exit_status),
         );
     }
     print_json(&v)
@@ -277,10 +277,10 @@ pub struct RegulateCommand {
 }
 
 impl RegulateCommand {
-    /// The arguments of [`graspc::regulation::regulate_args`]; `strict` is the global
+    /// The arguments of [`graspc_cli::commands::regulate_args`]; `strict` is the global
     /// `--strict`.
-    pub fn into_args(self, strict: bool) -> graspc::regulation::RegulateArgs {
-        graspc::regulation::RegulateArgs {
+    pub fn into_args(self, strict: bool) -> graspc_cli::commands::RegulateArgs {
+        graspc_cli::commands::RegulateArgs {
             model: self.model,
             target: self.target,
             vary: self.vary,
@@ -342,7 +342,7 @@ impl Cli {
 /// on stdout ([`Error::to_json`], with `model` when the command names one).
 pub fn report_error(e: &Error, json: bool, model: Option<&str>) {
     if json {
-        let mut v = e.to_json();
+        let mut v = graspc::schema::error_json(e);
         if let (Some(m), Some(o)) = (model, v.as_object_mut()) {
             o.insert("model".into(), m.into());
         }
@@ -361,15 +361,15 @@ pub fn execute(cli: Cli) -> i32 {
         Ok(c) => c,
         Err(e) => {
             report_error(&e, json, model.as_deref());
-            e.exit_code()
+            graspc::schema::exit_status(&e)
         }
     };
-    match graspc::output::finish_stdout() {
+    match graspc_cli::output::finish_stdout() {
         Ok(()) => code,
         Err(source) => {
             let e = Error::Stdout(source);
             note!("graspc: error: {e}");
-            e.exit_code()
+            graspc::schema::exit_status(&e)
         }
     }
 }
@@ -385,7 +385,7 @@ fn physics_status(p: &api::Physics, strict: bool) -> i32 {
     }
     if strict && !p.valid {
         note!("graspc: {}", invalid_message(p));
-        graspc::errors::EXIT_INVALID
+        graspc::schema::EXIT_INVALID
     } else {
         0
     }
@@ -410,7 +410,7 @@ fn print_json_checked<T: serde::Serialize>(
             out,
             "invalid_grasp",
             &invalid_message(p),
-            graspc::errors::EXIT_INVALID,
+            graspc::schema::EXIT_INVALID,
         )
     } else {
         print_json(out)
@@ -437,7 +437,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             time_limit,
             json,
         } => {
-            let p = graspc::place::run(&graspc::place::PlaceArgs {
+            let p = graspc_cli::placed::run(&graspc_cli::placed::PlaceArgs {
                 model,
                 object,
                 radius,
@@ -454,16 +454,16 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             if json {
                 print_json(&p)?;
             } else {
-                say!("{}", graspc::place::table(&p));
+                say!("{}", graspc_cli::placed::table(&p));
             }
             Ok(if p.solves == Some(false) {
-                graspc::errors::EXIT_NUMERICAL
+                graspc::schema::EXIT_NUMERICAL
             } else {
                 0
             })
         }
         Command::Draw { model, state, out } => {
-            let (doc, physics) = graspc::draw::draw_model_checked(&model, state.as_deref())?;
+            let (doc, physics) = graspc_cli::draw::draw_model_checked(&model, state.as_deref())?;
             let file = out.unwrap_or_else(|| {
                 PathBuf::from(format!(
                     "{}.svg",
@@ -473,14 +473,14 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                         .unwrap_or("grasp")
                 ))
             });
-            graspc::draw::save(&doc, &file)?;
-            note!("graspc: wrote {}", graspc::output::shown(&file));
+            graspc_cli::draw::save(&doc, &file)?;
+            note!("graspc: wrote {}", graspc_cli::output::shown(&file));
             // the picture is written either way; under --strict an invalid grasp (or a
             // state file that is no equilibrium) is status 5, as for compliance and eval
             Ok(physics_status(&physics, strict))
         }
         Command::Fk { model, state, json } => {
-            let m = graspc::fk::load_model(&model)?;
+            let m = graspc_cli::models::load_model(&model)?;
             let (u, chart, q) = graspc::fk::state_uq(&m, state.as_deref())?;
             let out = graspc::fk::forward(&m, &q, &u, &chart);
             if json {
@@ -498,7 +498,8 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             json,
         } => {
             // a failed solve reports its best state through Error::to_json
-            let (out, labels) = api::with_model(&model, ComplianceJob(Inputs { kq, sigma, w }))??;
+            let (out, labels) =
+                graspc_cli::models::with_model(&model, ComplianceJob(Inputs { kq, sigma, w }))??;
             if json {
                 print_json_checked(&out, &out.physics, strict)?;
             } else {
@@ -511,7 +512,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             Ok(physics_status(&out.physics, strict))
         }
         Command::Bench { model, json } => {
-            let out = api::with_model(&model, graspc::bench::BenchJob)??;
+            let out = graspc_cli::models::with_model(&model, graspc_cli::bench::BenchJob)??;
             if json {
                 print_json(&out)?;
             } else {
@@ -531,7 +532,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
         }
         Command::Eval { model, state, json } => {
             let st = api::read_state(&state)?;
-            let out = api::with_model(&model, EvalJob(st, state.clone()))??;
+            let out = graspc_cli::models::with_model(&model, EvalJob(st, state.clone()))??;
             if json {
                 print_json_checked(&out, &out.physics, strict)?;
             } else {
@@ -543,7 +544,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
         Command::Sweep(c) => sweep::run_cli(c.into_args(strict)),
         Command::Paper { json, figures } => {
             if let Some(dir) = figures {
-                if graspc::output::is_stdout(&dir) {
+                if graspc_cli::output::is_stdout(&dir) {
                     return Err(Error::Usage {
                         option: "--figures".into(),
                         message: "`-` (standard output) cannot take a directory of figures: give a directory".into(),
@@ -596,7 +597,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                 "the round trip did not recover the loaded state (regulation stopped: {})",
                 r.stop.name()
             );
-            let code = graspc::errors::EXIT_NUMERICAL;
+            let code = graspc::schema::EXIT_NUMERICAL;
             if json {
                 print_json_with_error(&r, "not_recovered", &message, code)?;
             } else {
@@ -622,7 +623,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             // extension, or is something other than a directory already (a device, a
             // FIFO, a link to a file); otherwise it is a directory
             let out_is_file = out.as_deref().is_some_and(|o| {
-                graspc::output::is_stdout(o)
+                graspc_cli::output::is_stdout(o)
                     || o.extension().is_some()
                     || std::fs::metadata(o).is_ok_and(|m| !m.is_dir())
             });
@@ -632,7 +633,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                     message: format!(
                         "`{}` is a file and takes one model, but {} are given: give a directory",
                         out.as_deref()
-                            .map(graspc::output::shown)
+                            .map(graspc_cli::output::shown)
                             .unwrap_or_default(),
                         dirs.len()
                     ),
@@ -667,9 +668,9 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                     })?;
                 }
                 // atomic: a failure or a concurrent run never leaves a partial or mixed file
-                graspc::output::write_atomic(&file, code.as_bytes())
-                    .map_err(graspc::output::write_error)?;
-                note!("graspc: wrote {}", graspc::output::shown(&file));
+                graspc_cli::output::write_atomic(&file, code.as_bytes())
+                    .map_err(graspc_cli::output::write_error)?;
+                note!("graspc: wrote {}", graspc_cli::output::shown(&file));
             }
             Ok(0)
         }
@@ -677,13 +678,13 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
 }
 
 /// The `regulate` command.
-fn regulate(a: graspc::regulation::RegulateArgs) -> Result<i32, Error> {
+fn regulate(a: graspc_cli::commands::RegulateArgs) -> Result<i32, Error> {
     let json = a.json;
     let strict = a.strict;
     let verbose = a.verbose;
     let plot = a.plot.clone();
     let vary = a.vary.clone();
-    let out = graspc::regulation::regulate_args(a)?;
+    let out = graspc_cli::commands::regulate_args(a)?;
     if verbose {
         for h in &out.history {
             note!("graspc: {}", h.line());
@@ -696,8 +697,8 @@ fn regulate(a: graspc::regulation::RegulateArgs) -> Result<i32, Error> {
             "{}: regulate --vary {}\n{}, {} outer iterations",
             out.model, vary, out.stop, out.outer_iterations
         );
-        graspc::convergence::write(&out.convergence(title), file)?;
-        note!("graspc: wrote {}", graspc::output::shown(file));
+        graspc_cli::plots::convergence::write(&out.convergence(title), file)?;
+        note!("graspc: wrote {}", graspc_cli::output::shown(file));
     }
     let failure = match out.stop.0 {
         OuterStop::Converged if strict && !out.physics.valid => Some((
@@ -706,7 +707,7 @@ fn regulate(a: graspc::regulation::RegulateArgs) -> Result<i32, Error> {
                 "the answer is not a valid grasp (--strict): {}",
                 out.physics.warnings.join("; ")
             ),
-            graspc::errors::EXIT_INVALID,
+            graspc::schema::EXIT_INVALID,
         )),
         OuterStop::Converged => None,
         OuterStop::StationaryOnConstraints => Some((
@@ -715,7 +716,7 @@ fn regulate(a: graspc::regulation::RegulateArgs) -> Result<i32, Error> {
                 "no valid grasp reaches the target: the state shown is the closest valid one; binding: {}",
                 out.binding_constraints.join("; ")
             ),
-            graspc::errors::EXIT_UNREACHED,
+            graspc::schema::EXIT_UNREACHED,
         )),
         OuterStop::NoValidGrasp => Some((
             "no_valid_grasp",
@@ -723,7 +724,7 @@ fn regulate(a: graspc::regulation::RegulateArgs) -> Result<i32, Error> {
                 "no valid grasp found from the start (violated: {}); the state shown violates the least",
                 out.binding_constraints.join("; ")
             ),
-            graspc::errors::EXIT_UNREACHED,
+            graspc::schema::EXIT_UNREACHED,
         )),
         r @ (OuterStop::Stationary | OuterStop::StationaryOnBounds) => Some((
             "unreachable",
@@ -731,12 +732,12 @@ fn regulate(a: graspc::regulation::RegulateArgs) -> Result<i32, Error> {
                 "the target is not reachable: {} (the state shown is the closest reachable)",
                 r.name()
             ),
-            graspc::errors::EXIT_UNREACHED,
+            graspc::schema::EXIT_UNREACHED,
         )),
         other => Some((
             "not_converged",
             format!("regulation did not converge: {}", other.name()),
-            graspc::errors::EXIT_NUMERICAL,
+            graspc::schema::EXIT_NUMERICAL,
         )),
     };
     if json {
@@ -923,7 +924,7 @@ mod tests {
                         w,
                         ..
                     } => {
-                        match api::with_model(
+                        match graspc_cli::models::with_model(
                             &model,
                             graspc::api::ComplianceJob(Inputs { kq, sigma, w }),
                         ) {
@@ -944,20 +945,21 @@ mod tests {
                                 let _ = graspc::regulation::check_target(&t);
                             }
                         }
-                        api::with_model(&c.model, Check)??;
+                        graspc_cli::models::with_model(&c.model, Check)??;
                         // the whole command: target checks, start checks, the outer loop
                         let mut a = c.into_args(false);
                         // the fuzzer writes no files: the plot is drawn below, in memory
                         a.plot = None;
-                        match graspc::regulation::regulate_args(a) {
+                        match graspc_cli::commands::regulate_args(a) {
                             Ok(out) => {
                                 assert!(out.compliance.iter().all(|r| all_finite(r)), "NaN in C_g");
                                 assert!(all_finite(&out.state.kq) && all_finite(&out.state.q));
                                 assert!(out.compliance_residual.is_finite());
                                 // every answer has a convergence plot (and drawing it never panics)
-                                let svg =
-                                    graspc::convergence::plot(&out.convergence("fuzz".into()))
-                                        .expect("a convergence plot");
+                                let svg = graspc_cli::plots::convergence::plot(
+                                    &out.convergence("fuzz".into()),
+                                )
+                                .expect("a convergence plot");
                                 assert!(svg.contains("<svg"));
                                 REGULATED.fetch_add(1, Ordering::Relaxed);
                                 Ok(true)

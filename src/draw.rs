@@ -11,8 +11,8 @@ use graspc_codegen::shape::Shape;
 use svg::Document;
 use svg::node::element::{Circle, Group, Line, Polygon, Polyline, Rectangle, Text};
 
-use crate::errors::Error;
-use crate::fk::Fk;
+use graspc::errors::Error;
+use graspc::fk::Fk;
 
 /// Colours of the pictures.
 pub mod colour {
@@ -161,7 +161,7 @@ pub struct Overlay {
     /// The translational block of C_g (mm/N), 2×2 (planar) or 3×3 (spatial).
     pub compliance: Option<Vec<Vec<f64>>>,
     /// The URDF's box, cylinder and sphere visuals (and how many were not drawn).
-    pub visuals: crate::visuals::Visuals,
+    pub visuals: graspc::visuals::Visuals,
 }
 
 /// The hand's link segments (joint to joint, the last to each fingertip), in {A}.
@@ -170,13 +170,13 @@ pub fn link_segments(model: &Model, q: &[f64]) -> Vec<([f64; 3], [f64; 3])> {
     for c in &model.contacts {
         let mut prev = [0.0; 3];
         for k in 1..=c.chain.len() {
-            let p = crate::fk::link_pose(model, &c.chain[..k], q).p;
+            let p = graspc::fk::link_pose(model, &c.chain[..k], q).p;
             if !segs.contains(&(prev, p)) {
                 segs.push((prev, p));
             }
             prev = p;
         }
-        let h = crate::fk::link_pose(model, &c.chain, q)
+        let h = graspc::fk::link_pose(model, &c.chain, q)
             .compose(&Pose::from_xyz_rpy(c.xyz, c.rpy))
             .p;
         segs.push((prev, h));
@@ -311,7 +311,7 @@ pub fn views(model: &Model, fk: &Fk, q: &[f64]) -> Vec<View> {
 /// [`views`] fitting also the points `extra` of {A} (mm), e.g. the URDF visuals'
 /// outlines ([`visual_points`]).
 pub fn views_with(model: &Model, fk: &Fk, q: &[f64], extra: &[[f64; 3]]) -> Vec<View> {
-    let t_ab = crate::fk::object_pose(model, &fk.u, &fk.chart);
+    let t_ab = graspc::fk::object_pose(model, &fk.u, &fk.chart);
     let segs = link_segments(model, q);
     let mut pts: Vec<[f64; 3]> = segs.iter().flat_map(|(a, b)| [*a, *b]).collect();
     pts.extend_from_slice(extra);
@@ -356,11 +356,15 @@ pub fn views_with(model: &Model, fk: &Fk, q: &[f64], extra: &[[f64; 3]]) -> Vec<
 
 /// Points of {A} (mm) that bound the visuals' projections: each visual's outline points,
 /// and a sphere's centre ± its radius along every axis.
-pub fn visual_points(model: &Model, q: &[f64], visuals: &crate::visuals::Visuals) -> Vec<[f64; 3]> {
+pub fn visual_points(
+    model: &Model,
+    q: &[f64],
+    visuals: &graspc::visuals::Visuals,
+) -> Vec<[f64; 3]> {
     let mut pts = Vec::new();
     for v in &visuals.items {
         let o = v.outline_points(model, q);
-        if let crate::visuals::VisualShape::Sphere(r) = v.shape {
+        if let graspc::visuals::VisualShape::Sphere(r) = v.shape {
             for p in &o {
                 for k in 0..3 {
                     for s in [-r, r] {
@@ -382,11 +386,11 @@ pub fn visual_points(model: &Model, q: &[f64], visuals: &crate::visuals::Visuals
 pub fn visual_outline(
     model: &Model,
     q: &[f64],
-    v: &crate::visuals::Visual,
+    v: &graspc::visuals::Visual,
     view: &View,
 ) -> Vec<(f64, f64)> {
     let pts = v.outline_points(model, q);
-    if let crate::visuals::VisualShape::Sphere(r) = v.shape {
+    if let graspc::visuals::VisualShape::Sphere(r) = v.shape {
         let c = view.px(pts[0]);
         let r = r * view.scale;
         return (0..72)
@@ -397,12 +401,12 @@ pub fn visual_outline(
             .collect();
     }
     let page: Vec<(f64, f64)> = pts.iter().map(|p| view.px(*p)).collect();
-    crate::visuals::convex_hull(&page)
+    graspc::visuals::convex_hull(&page)
 }
 
 /// Draw the grasp at forward kinematics `fk` (of `model` at joint displacements `q`).
 pub fn grasp(model: &Model, fk: &Fk, q: &[f64], overlay: &Overlay) -> Document {
-    let t_ab = crate::fk::object_pose(model, &fk.u, &fk.chart);
+    let t_ab = graspc::fk::object_pose(model, &fk.u, &fk.chart);
     let segs = link_segments(model, q);
     let views = views_with(model, fk, q, &visual_points(model, q, &overlay.visuals));
     let (size, margin, legend_h) = (SIZE, MARGIN, 130.0);
@@ -579,7 +583,7 @@ pub fn grasp(model: &Model, fk: &Fk, q: &[f64], overlay: &Overlay) -> Document {
                     if n_skip > 0 {
                         format!(
                             ", {n_skip} not drawn (meshes, capsules, links off the tree, over the budget of {})",
-                            crate::visuals::MAX_DRAWN_VISUALS
+                            graspc::visuals::MAX_DRAWN_VISUALS
                         )
                     } else {
                         String::new()
@@ -646,7 +650,7 @@ pub fn overlay_of(
         title,
         forces,
         compliance: (ct.len() == nt).then_some(ct),
-        visuals: crate::visuals::Visuals::default(),
+        visuals: graspc::visuals::Visuals::default(),
     }
 }
 
@@ -660,15 +664,15 @@ pub fn draw_model(arg: &str, state: Option<&std::path::Path>) -> Result<Document
 pub fn draw_model_checked(
     arg: &str,
     state: Option<&std::path::Path>,
-) -> Result<(Document, crate::api::Physics), Error> {
+) -> Result<(Document, graspc::api::Physics), Error> {
     match state {
         Some(file) => {
-            let st = crate::api::read_state(file)?;
+            let st = graspc::api::read_state(file)?;
             draw_state_checked(arg, st, &format!("state {}", file.display()))
         }
         None => draw_solved_checked(
             arg,
-            crate::api::Inputs {
+            graspc::api::Inputs {
                 kq: None,
                 sigma: None,
                 w: None,
@@ -679,35 +683,35 @@ pub fn draw_model_checked(
 }
 
 /// Solve the equilibrium of `arg` at `inputs` from its start and draw it.
-pub fn draw_solved(arg: &str, inputs: crate::api::Inputs, what: &str) -> Result<Document, Error> {
+pub fn draw_solved(arg: &str, inputs: graspc::api::Inputs, what: &str) -> Result<Document, Error> {
     draw_solved_checked(arg, inputs, what).map(|(doc, _)| doc)
 }
 
 fn draw_solved_checked(
     arg: &str,
-    inputs: crate::api::Inputs,
+    inputs: graspc::api::Inputs,
     what: &str,
-) -> Result<(Document, crate::api::Physics), Error> {
-    let model = crate::fk::load_model(arg)?;
-    let (out, _) = crate::api::with_model(arg, crate::api::ComplianceJob(inputs))??;
+) -> Result<(Document, graspc::api::Physics), Error> {
+    let model = crate::models::load_model(arg)?;
+    let (out, _) = crate::models::with_model(arg, graspc::api::ComplianceJob(inputs))??;
     let doc = draw_with(&model, &out.state, &out.physics, &out.compliance, what)?;
     Ok((doc, out.physics))
 }
 
 /// Evaluate (no solve) the state `st` of `arg` and draw it.
-pub fn draw_state(arg: &str, st: crate::api::State, what: &str) -> Result<Document, Error> {
+pub fn draw_state(arg: &str, st: graspc::api::State, what: &str) -> Result<Document, Error> {
     draw_state_checked(arg, st, what).map(|(doc, _)| doc)
 }
 
 fn draw_state_checked(
     arg: &str,
-    st: crate::api::State,
+    st: graspc::api::State,
     what: &str,
-) -> Result<(Document, crate::api::Physics), Error> {
-    let model = crate::fk::load_model(arg)?;
-    let out = crate::api::with_model(
+) -> Result<(Document, graspc::api::Physics), Error> {
+    let model = crate::models::load_model(arg)?;
+    let out = crate::models::with_model(
         arg,
-        crate::api::EvalJob(st.clone(), std::path::PathBuf::from(what)),
+        graspc::api::EvalJob(st.clone(), std::path::PathBuf::from(what)),
     )??;
     let doc = draw_with(&model, &st, &out.physics, &out.compliance, what)?;
     Ok((doc, out.physics))
@@ -715,12 +719,12 @@ fn draw_state_checked(
 
 fn draw_with(
     model: &Model,
-    st: &crate::api::State,
-    physics: &crate::api::Physics,
+    st: &graspc::api::State,
+    physics: &graspc::api::Physics,
     compliance: &[Vec<f64>],
     what: &str,
 ) -> Result<Document, Error> {
-    let visuals = crate::visuals::read(model)?;
+    let visuals = graspc::visuals::read(model)?;
     if visuals.skipped > 0 {
         note!(
             "graspc: warning: {} of the URDF's visuals are not drawn: only boxes, cylinders and spheres are (meshes and capsules are skipped, as are visuals of links not connected to the root link)",
@@ -731,11 +735,11 @@ fn draw_with(
         note!(
             "graspc: warning: {} of the URDF's visuals are not drawn: a picture draws at most {} (the first in the URDF)",
             visuals.over_budget,
-            crate::visuals::MAX_DRAWN_VISUALS
+            graspc::visuals::MAX_DRAWN_VISUALS
         );
     }
-    let (u, chart) = crate::fk::state_pose(model, st);
-    let fk = crate::fk::forward(model, &st.q, &u, &chart);
+    let (u, chart) = graspc::fk::state_pose(model, st);
+    let fk = graspc::fk::forward(model, &st.q, &u, &chart);
     let valid: Vec<bool> = physics
         .contacts
         .iter()

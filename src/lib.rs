@@ -1,7 +1,10 @@
-//! graspc: grasp compliance regulation for synergistic, variable-stiffness robotic hands.
-//!
-//! The library facade over the generator ([`graspc_codegen`]), the solvers
-//! ([`graspc_runtime`]) and the models compiled in by `build.rs` ([`compiled`]).
+//! The `graspc` command-line tool's library: what the binary (`src/main.rs`) runs over the
+//! typed [`graspc`] library — output files ([`output`]), drawings ([`draw`]), plots
+//! ([`plots`]), the kernel benchmark command ([`bench`]), the placed model's directory
+//! ([`placed`]); the exit statuses and the JSON error object are the library's
+//! ([`graspc::schema`]). The command line
+//! itself (clap, the commands, the paper and example runners, the tables) is the binary's
+//! `cli` module.
 #![deny(missing_docs)]
 
 /// Print to stdout; a closed pipe (`graspc ... | head`) is ignored, any other write
@@ -36,26 +39,10 @@ macro_rules! note {
     }};
 }
 
-#[macro_use]
-pub mod compiled;
-pub mod api;
 pub mod bench;
-pub mod convergence;
+pub mod commands;
 pub mod draw;
-pub mod errors;
-pub mod fk;
-pub mod input;
-pub mod interpreted;
-pub mod loaded;
+pub mod models;
 pub mod output;
-pub mod place;
-pub mod regulation;
-pub mod stop;
-pub mod sweep;
-pub mod visuals;
-
-pub use graspc_codegen::num;
-pub use interpreted::InterpretedModel;
-
-pub use graspc_codegen as codegen;
-pub use graspc_runtime as runtime;
+pub mod placed;
+pub mod plots;

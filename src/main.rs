@@ -6,7 +6,7 @@ use clap::Parser;
 use cli::{Cli, execute};
 
 #[macro_use]
-extern crate graspc;
+extern crate graspc_cli;
 
 mod cli;
 
@@ -31,10 +31,10 @@ static LOOK_AT_STDOUT: extern "C" fn() = {
 };
 
 fn main() -> ExitCode {
-    graspc::output::stdout_closed_at_start(
+    graspc_cli::output::stdout_closed_at_start(
         STDOUT_CLOSED.load(std::sync::atomic::Ordering::Relaxed),
     );
-    graspc::output::remove_temporaries_on_signals();
+    graspc_cli::output::remove_temporaries_on_signals();
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
@@ -43,7 +43,7 @@ fn main() -> ExitCode {
                 let _ = e.print();
                 return ExitCode::from(0);
             }
-            let code = graspc::errors::EXIT_INPUT;
+            let code = graspc::schema::EXIT_INPUT;
             // the JSON promise holds for a command line clap rejects, too
             if std::env::args().any(|a| a == "--json") {
                 let msg = e.kind().to_string();
@@ -54,13 +54,13 @@ fn main() -> ExitCode {
                     .unwrap_or(&msg)
                     .trim_start_matches("error: ");
                 let v = serde_json::json!({
-                    "error": graspc::errors::error_object("usage", first, code)
+                    "error": graspc::schema::error_object("usage", first, code)
                 });
-                graspc::output::stdout_fmt(format_args!(
+                graspc_cli::output::stdout_fmt(format_args!(
                     "{}\n",
                     serde_json::to_string_pretty(&v).unwrap_or_default()
                 ));
-                let _ = graspc::output::finish_stdout();
+                let _ = graspc_cli::output::finish_stdout();
             }
             let _ = e.print();
             return ExitCode::from(code as u8);

@@ -136,8 +136,8 @@ pub struct WriteError {
 
 /// The error a failed write of an output is reported as: kind `output`, exit status 2,
 /// naming the file and the operating system's reason.
-pub fn write_error(e: WriteError) -> crate::errors::Error {
-    crate::errors::Error::from(graspc_codegen::CodegenError::Write {
+pub fn write_error(e: WriteError) -> graspc::errors::Error {
+    graspc::errors::Error::from(graspc_codegen::CodegenError::Write {
         file: e.file,
         source: e.source,
     })
@@ -145,7 +145,7 @@ pub fn write_error(e: WriteError) -> crate::errors::Error {
 
 /// An `output` error (exit status 2) for `file` with a reason that is not an
 /// operating-system error (a CSV writer's, a serializer's).
-pub fn output_error(file: &Path, reason: impl std::fmt::Display) -> crate::errors::Error {
+pub fn output_error(file: &Path, reason: impl std::fmt::Display) -> graspc::errors::Error {
     write_error(f_err(file, io::Error::other(reason.to_string())))
 }
 

@@ -444,7 +444,12 @@ fn random_valid_models_at_random_states_give_finite_answers_or_named_errors() {
             }
             Err(e) => {
                 // a singular grasp or no equilibrium is a named numerical failure
-                prop_assert_eq!(e.exit_code(), graspc::errors::EXIT_NUMERICAL, "{}", e);
+                prop_assert_eq!(
+                    graspc::schema::exit_status(&e),
+                    graspc::schema::EXIT_NUMERICAL,
+                    "{}",
+                    e
+                );
                 numerical.fetch_add(1, Ordering::Relaxed);
             }
         }

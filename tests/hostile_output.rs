@@ -613,7 +613,7 @@ fn a_failed_write_of_a_file_leaves_the_old_file_and_no_temporary() {
             let mut c = graspc();
             c.args(w.args(f.to_str().expect("utf-8")));
             if named {
-                c.env(graspc::output::NAMED_TEMPORARY_VAR, "1");
+                c.env(graspc_cli::output::NAMED_TEMPORARY_VAR, "1");
             }
             // 100 bytes: smaller than any of the three outputs
             limit_file_size(&mut c, 100);
@@ -652,7 +652,7 @@ fn long_sweep(out: &Path, named: bool, ignore_hup: bool) -> std::process::Child 
     .stdout(Stdio::null())
     .stderr(Stdio::piped());
     if named {
-        c.env(graspc::output::NAMED_TEMPORARY_VAR, "1");
+        c.env(graspc_cli::output::NAMED_TEMPORARY_VAR, "1");
     }
     // the default dispositions, whatever the test runner inherited (a script's
     // background job ignores SIGINT), and SIGHUP ignored when asked, as `nohup` does

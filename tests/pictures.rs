@@ -11,13 +11,13 @@ use pixels::*;
 #[test]
 fn the_dlr_hit_picture_has_three_views_with_the_ball_in_each() {
     in_repo(|| {
-        let doc = graspc::draw::draw_model("dlr_hit_ii", None).expect("draw");
+        let doc = graspc_cli::draw::draw_model("dlr_hit_ii", None).expect("draw");
         let pix = render(&doc, Some(&out_dir().join("dlr.png")));
         let m = graspc::fk::load_model("dlr_hit_ii").expect("model");
         let q = vec![0.0; m.n_q()];
         let (u0, chart0) = graspc::fk::start(&m);
         let fk = graspc::fk::forward(&m, &q, &u0, &chart0);
-        let views = graspc::draw::views(&m, &fk, &q);
+        let views = graspc_cli::draw::views(&m, &fk, &q);
         assert_eq!(views.len(), 3);
         let c = [m.u0[0], m.u0[1], m.u0[2]];
         for v in &views {
@@ -38,7 +38,7 @@ fn the_dlr_hit_picture_has_three_views_with_the_ball_in_each() {
 }
 
 fn regulate_rrr2d(target: &str, vary: &str) -> graspc::regulation::RegulateOutput {
-    graspc::regulation::regulate_args(graspc::regulation::RegulateArgs {
+    graspc_cli::commands::regulate_args(graspc_cli::commands::RegulateArgs {
         model: "rrr2d".into(),
         target: target.into(),
         vary: vary.into(),
@@ -65,7 +65,7 @@ fn regulate_rrr2d(target: &str, vary: &str) -> graspc::regulation::RegulateOutpu
 /// and σ paths drawn.
 #[test]
 fn the_convergence_plot_shows_every_iteration_and_the_residual_descending() {
-    use graspc::convergence as cv;
+    use graspc_cli::plots::convergence as cv;
     in_repo(|| {
         // VI-A (k_q only, converged, 6 records) and VI-B (σ only, stationary: exit 4, 16
         // records): a plot for any outcome
@@ -169,14 +169,14 @@ fn draw_shows_the_urdf_visuals_where_the_kinematics_puts_them() {
         let m = graspc::fk::load_model(arg).expect("model");
         let vis = graspc::visuals::read(&m).expect("visuals");
         assert_eq!((vis.items.len(), vis.skipped), (2, 1));
-        let doc = graspc::draw::draw_model(arg, None).expect("draw");
+        let doc = graspc_cli::draw::draw_model(arg, None).expect("draw");
         let pix = render(&doc, Some(&out_dir().join("visuals.png")));
         // the start: q = 0 (no preload, so the solved start stays at q0), fingers straight up
         let q = vec![0.0; m.n_q()];
         let (u0, chart0) = graspc::fk::start(&m);
         let fk = graspc::fk::forward(&m, &q, &u0, &chart0);
-        let extra = graspc::draw::visual_points(&m, &q, &vis);
-        let views = graspc::draw::views_with(&m, &fk, &q, &extra);
+        let extra = graspc_cli::draw::visual_points(&m, &q, &vis);
+        let views = graspc_cli::draw::views_with(&m, &fk, &q, &extra);
         let xz = views.iter().find(|v| v.axes == (0, 2)).expect("x-z view");
         // the fill #e0b070 at opacity 0.8 over white is (230, 192, 141)
         let is_visual = |c: (u8, u8, u8)| {

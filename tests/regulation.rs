@@ -40,7 +40,7 @@ fn vi_c_printed_target_converges_within_30_outer_iterations_with_either_weightin
     let printed = [56.23, 3.66, 0.03, 0.0, 1.08, 0.0];
     let at = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
     for weights in ["scaled", "identity"] {
-        let out = graspc::regulation::regulate_args(graspc::regulation::RegulateArgs {
+        let out = graspc_cli::commands::regulate_args(graspc_cli::commands::RegulateArgs {
             model: "rrr2d".into(),
             target: "56.23,3.66,0.03,0,1.08,0".into(),
             vary: "kq,sigma".into(),

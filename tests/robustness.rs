@@ -73,7 +73,7 @@ fn a_failed_write_keeps_the_old_file_and_leaves_no_temporary() {
     let d = tmp("atomic");
     let f = d.join("out.rs");
     std::fs::write(&f, "old contents\n").expect("write");
-    let r = graspc::output::write_atomic_with(&f, |w| {
+    let r = graspc_cli::output::write_atomic_with(&f, |w| {
         w.write_all(&[b'x'; 409_600])?;
         w.flush()?;
         // this is the state a kill at this moment would leave: the target untouched
@@ -90,7 +90,7 @@ fn a_failed_write_keeps_the_old_file_and_leaves_no_temporary() {
     let left: Vec<_> = std::fs::read_dir(&d).expect("dir").collect();
     assert_eq!(left.len(), 1, "a temporary file was left behind: {left:?}");
     // and a successful write replaces the file whole
-    graspc::output::write_atomic(&f, b"new\n").expect("write");
+    graspc_cli::output::write_atomic(&f, b"new\n").expect("write");
     assert_eq!(std::fs::read_to_string(&f).expect("read"), "new\n");
     assert_eq!(std::fs::read_dir(&d).expect("dir").count(), 1);
 }

@@ -37,8 +37,8 @@ fn to_py(py: Python<'_>, e: Error) -> PyErr {
     };
     let _ = v.setattr("kind", kind(&e));
     let _ = v.setattr("message", message);
-    let _ = v.setattr("exit_status", e.exit_code());
-    let _ = v.setattr("exit_code", e.exit_code());
+    let _ = v.setattr("exit_status", graspc::schema::exit_status(&e));
+    let _ = v.setattr("exit_code", graspc::schema::exit_status(&e));
     let _ = v.setattr("best_state_json", best);
     err
 }

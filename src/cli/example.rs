@@ -82,7 +82,7 @@ pub struct RoundTrip {
     /// The regulation's convergence (its history, for the plot of
     /// [`graspc::convergence`]); not serialized.
     #[serde(skip)]
-    pub convergence: graspc::convergence::Convergence,
+    pub convergence: graspc::regulation::Convergence,
 }
 
 /// The round trip's regulation options: the defaults with the contact constraints on (every
@@ -258,7 +258,7 @@ where
     };
     let (kq_names, sigma_names) = graspc::regulation::input_names(m);
     let opts = constrained();
-    let convergence = graspc::convergence::Convergence {
+    let convergence = graspc::regulation::Convergence {
         title: format!(
             "{}, Sec. VI-D round trip: k_q and σ towards the loaded C_g (δk_q = {dkq:+}, δσ = {dsigma:+})\n{}, {} outer iterations",
             m.name(),
@@ -325,7 +325,7 @@ impl api::Job for RoundTripJob {
 
 /// Run the round trip on the model named by `arg`.
 pub fn run(arg: &str, dkq: f64, dsigma: f64) -> Result<RoundTrip, Error> {
-    api::with_model(arg, RoundTripJob(dkq, dsigma))?
+    graspc_cli::models::with_model(arg, RoundTripJob(dkq, dsigma))?
 }
 
 /// Translational block of C flattened as [C11, C22, C33, C12, C13, C23].

@@ -15,7 +15,7 @@ pub fn write(dir: &Path) -> Result<Vec<PathBuf>, Error> {
     // the figures are written one by one, each atomically; the directory is created
     // (an `output` error, exit 2, when that fails: a file in the way, no permission)
     std::fs::create_dir_all(dir).map_err(|source| {
-        graspc::output::write_error(graspc::output::WriteError {
+        graspc_cli::output::write_error(graspc_cli::output::WriteError {
             file: dir.to_path_buf(),
             source,
         })
@@ -23,16 +23,16 @@ pub fn write(dir: &Path) -> Result<Vec<PathBuf>, Error> {
     let mut files = Vec::new();
     let mut put = |name: &str, doc: svg::Document| -> Result<(), Error> {
         let f = dir.join(name);
-        graspc::draw::save(&doc, &f)?;
+        graspc_cli::draw::save(&doc, &f)?;
         files.push(f);
         Ok(())
     };
     put(
         "fig2_rrr2d_start.svg",
-        graspc::draw::draw_solved("rrr2d", none(), "Fig. 2, start (k_q = 300)")?,
+        graspc_cli::draw::draw_solved("rrr2d", none(), "Fig. 2, start (k_q = 300)")?,
     )?;
     let (phi_d, phi_i, _) = super::paper::fig3_state()?;
-    let m = graspc::fk::load_model("rrr2d")?;
+    let m = graspc_cli::models::load_model("rrr2d")?;
     let dims = graspc_runtime::Dims {
         n_u: m.n_u(),
         n_c: m.n_c(),
@@ -47,7 +47,7 @@ pub fn write(dir: &Path) -> Result<Vec<PathBuf>, Error> {
     );
     put(
         "fig3_rrr2d_target.svg",
-        graspc::draw::draw_state("rrr2d", st, "Fig. 3, the Sec. VI target (k_q = 350)")?,
+        graspc_cli::draw::draw_state("rrr2d", st, "Fig. 3, the Sec. VI target (k_q = 350)")?,
     )?;
     let regulations = super::paper::regulations()?;
     for (name, stem, what) in [
@@ -70,13 +70,13 @@ pub fn write(dir: &Path) -> Result<Vec<PathBuf>, Error> {
                 option: "--figures".into(),
                 message: format!("no regulation {stem}"),
             })?;
-        put(name, graspc::draw::draw_state("rrr2d", st, what)?)?;
+        put(name, graspc_cli::draw::draw_state("rrr2d", st, what)?)?;
     }
     put(
         "fig6_dlr_hit_ii_start.svg",
-        graspc::draw::draw_solved("dlr_hit_ii", none(), "Fig. 6, start")?,
+        graspc_cli::draw::draw_solved("dlr_hit_ii", none(), "Fig. 6, start")?,
     )?;
-    let d = graspc::fk::load_model("dlr_hit_ii")?;
+    let d = graspc_cli::models::load_model("dlr_hit_ii")?;
     let loaded = graspc::api::Inputs {
         kq: Some(d.kq0.iter().map(|k| k + 100.0).collect()),
         sigma: Some(vec![0.6; d.n_s()]),
@@ -84,7 +84,7 @@ pub fn write(dir: &Path) -> Result<Vec<PathBuf>, Error> {
     };
     put(
         "fig7_dlr_hit_ii_loaded.svg",
-        graspc::draw::draw_solved(
+        graspc_cli::draw::draw_solved(
             "dlr_hit_ii",
             loaded,
             "Fig. 7, loaded: δk_q = +100, δσ = +0.6",
@@ -92,12 +92,12 @@ pub fn write(dir: &Path) -> Result<Vec<PathBuf>, Error> {
     )?;
     for (stem, title, out) in &regulations {
         let f = dir.join(format!("{stem}.svg"));
-        graspc::convergence::write(&out.convergence(title.clone()), &f)?;
+        graspc_cli::plots::convergence::write(&out.convergence(title.clone()), &f)?;
         files.push(f);
     }
     let rt = super::example::run("dlr_hit_ii", 100.0, 0.6)?;
     let f = dir.join("convergence_vi_d_dlr_hit_ii_round_trip.svg");
-    graspc::convergence::write(&rt.convergence, &f)?;
+    graspc_cli::plots::convergence::write(&rt.convergence, &f)?;
     files.push(f);
     Ok(files)
 }
@@ -141,7 +141,7 @@ mod tests {
                 assert!(ink > 5000, "{stem}: {ink}");
             }
             let (phi_d, phi_i, _) = crate::cli::paper::fig3_state().expect("fig 3");
-            let m = graspc::fk::load_model("rrr2d").expect("model");
+            let m = graspc_cli::models::load_model("rrr2d").expect("model");
             let dims = graspc::runtime::Dims {
                 n_u: 3,
                 n_c: 4,
@@ -154,18 +154,18 @@ mod tests {
                 phi_d.as_slice(),
                 phi_i.as_slice(),
             );
-            let doc = graspc::draw::draw_state("rrr2d", st.clone(), "Fig. 3").expect("draw");
+            let doc = graspc_cli::draw::draw_state("rrr2d", st.clone(), "Fig. 3").expect("draw");
             let pix = render(&doc, Some(&out_dir().join("fig3.png")));
             let (u, chart) = graspc::fk::state_pose(&m, &st);
             let fk = graspc::fk::forward(&m, &st.q, &u, &chart);
-            let view = graspc::draw::views(&m, &fk, &st.q)[0];
+            let view = graspc_cli::draw::views(&m, &fk, &st.q)[0];
             // the ball (fill #9ec9f0 at opacity 0.6 over white ≈ (197, 223, 246)) 10 mm off
             // its centre, which Fig. 3 puts at u ≈ (0, 100)
             assert!((st.u[1] - 100.0).abs() < 1.0);
             let (r, g, b) = rgb(&pix, view.px([st.u[0] - 10.0, st.u[1] + 3.0, 0.0]));
             assert!(b > 230 && r < 215 && r > 170, "ball pixel ({r}, {g}, {b})");
             // a hand link: the middle of finger 1's first link is dark grey
-            let segs = graspc::draw::link_segments(&m, &st.q);
+            let segs = graspc_cli::draw::link_segments(&m, &st.q);
             let (a, c) = segs[1];
             let mid = [0, 1, 2].map(|k| 0.5 * (a[k] + c[k]));
             let (r, g, b) = rgb(&pix, view.px(mid));
@@ -187,7 +187,7 @@ mod tests {
     #[test]
     fn figs_4_and_5_show_the_regulated_states_with_the_ball_in_place() {
         in_repo(|| {
-            let m = graspc::fk::load_model("rrr2d").expect("model");
+            let m = graspc_cli::models::load_model("rrr2d").expect("model");
             let dims = graspc::runtime::Dims {
                 n_u: 3,
                 n_c: 4,
@@ -198,11 +198,12 @@ mod tests {
                 let (pd, pi) = crate::cli::paper::regulated_state(vary).expect("regulated");
                 let st =
                     graspc::api::State::from_phi(&dims, &graspc::runtime::Chart::NONE, &pd, &pi);
-                let doc = graspc::draw::draw_state("rrr2d", st.clone(), "regulated").expect("draw");
+                let doc =
+                    graspc_cli::draw::draw_state("rrr2d", st.clone(), "regulated").expect("draw");
                 let pix = render(&doc, None);
                 let (u, chart) = graspc::fk::state_pose(&m, &st);
                 let fk = graspc::fk::forward(&m, &st.q, &u, &chart);
-                let view = graspc::draw::views(&m, &fk, &st.q)[0];
+                let view = graspc_cli::draw::views(&m, &fk, &st.q)[0];
                 // the ball's fill 15 mm above its centre: inside the 25 mm ball, clear of the
                 // compliance ellipse, which is long along x and thin along y here (C11 ≫ C22)
                 let (r, g, b) = rgb(&pix, view.px([st.u[0] - 5.0, st.u[1] + 15.0, 0.0]));
@@ -233,11 +234,11 @@ mod tests {
             assert!(h.iter().all(|r| r.kq.len() == 9 && r.sigma.len() == 1));
             // the path ends at the recovered stiffness: start + 100 within the round trip's
             // own bound on k_q
-            let m = graspc::fk::load_model("dlr_hit_ii").expect("model");
+            let m = graspc_cli::models::load_model("dlr_hit_ii").expect("model");
             for (k, kq) in h[h.len() - 1].kq.iter().enumerate() {
                 assert!((kq - (m.kq0[k] + 100.0)).abs() <= rt.kq_error + 1e-9);
             }
-            let svg = graspc::convergence::plot(&rt.convergence).expect("plot");
+            let svg = graspc_cli::plots::convergence::plot(&rt.convergence).expect("plot");
             let pix = render_str(&svg, Some(&out_dir().join("conv_vi_d.png")));
             let marks = residual_markers(&pix);
             assert_eq!(marks.len(), h.len(), "{marks:?}");

@@ -44,7 +44,8 @@ use serde::Serialize;
 
 use graspc::api::{self, Inputs};
 use graspc::compiled::Rrr2d;
-use graspc::errors::{EXIT_NUMERICAL, Error};
+use graspc::errors::Error;
+use graspc::schema::EXIT_NUMERICAL;
 
 type M = Rrr2d;
 type VecD = OVector<f64, <M as GraspModel>::D>;

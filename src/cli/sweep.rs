@@ -11,6 +11,7 @@ use serde_json::Value;
 use graspc::errors::Error;
 use graspc::loaded::LoadedModel;
 use graspc::sweep::*;
+use graspc_cli::plots::sweep::{MAX_PLOT_CASES, PlotValues, plot_svg};
 
 /// `graspc sweep` on the command line.
 #[derive(clap::Args, Debug)]
@@ -88,13 +89,13 @@ pub struct SweepArgs {
 /// (JSON lines or CSV), renamed over its target only once every case is written.
 enum Out {
     Stdout(std::io::BufWriter<std::io::Stdout>),
-    Lines(std::io::BufWriter<graspc::output::AtomicFile>),
-    Csv(Box<csv::Writer<graspc::output::AtomicFile>>, usize),
+    Lines(std::io::BufWriter<graspc_cli::output::AtomicFile>),
+    Csv(Box<csv::Writer<graspc_cli::output::AtomicFile>>, usize),
 }
 
 /// A failed write of the answers: kind `output` (exit status 2), naming the file.
 fn write_err(file: &Path, e: impl std::fmt::Display) -> Error {
-    graspc::output::output_error(file, e)
+    graspc_cli::output::output_error(file, e)
 }
 
 /// The sweep's answers on their way out: the output, the exit status so far (from the
@@ -278,7 +279,8 @@ pub fn run_cli(a: SweepArgs) -> Result<i32, Error> {
     };
     let out = match &a.out {
         Some(p) if p.extension().is_some_and(|e| e == "csv") => {
-            let f = graspc::output::AtomicFile::create(p).map_err(graspc::output::write_error)?;
+            let f = graspc_cli::output::AtomicFile::create(p)
+                .map_err(graspc_cli::output::write_error)?;
             let mut w = csv::Writer::from_writer(f);
             let mut head = vec!["case".to_string(), "input".into(), "converged".into()];
             head.extend(
@@ -290,11 +292,11 @@ pub fn run_cli(a: SweepArgs) -> Result<i32, Error> {
             Out::Csv(Box::new(w), names.len())
         }
         Some(p) => Out::Lines(std::io::BufWriter::new(
-            graspc::output::AtomicFile::create(p).map_err(graspc::output::write_error)?,
+            graspc_cli::output::AtomicFile::create(p).map_err(graspc_cli::output::write_error)?,
         )),
         None => {
             // a standard output closed at the start fails now, not after the work
-            graspc::output::check_stdout().map_err(|e| write_err(Path::new("-"), e))?;
+            graspc_cli::output::check_stdout().map_err(|e| write_err(Path::new("-"), e))?;
             Out::Stdout(std::io::BufWriter::new(std::io::stdout()))
         }
     };
@@ -345,13 +347,13 @@ pub fn run_cli(a: SweepArgs) -> Result<i32, Error> {
             let f = w
                 .into_inner()
                 .map_err(|e| write_err(&out_name, e.into_error()))?;
-            f.commit().map_err(graspc::output::write_error)?;
+            f.commit().map_err(graspc_cli::output::write_error)?;
         }
         Out::Csv(w, _) => {
             let f = w
                 .into_inner()
                 .map_err(|e| write_err(&out_name, e.into_error()))?;
-            f.commit().map_err(graspc::output::write_error)?;
+            f.commit().map_err(graspc_cli::output::write_error)?;
         }
     }
     let secs = t0.elapsed().as_secs_f64();
@@ -369,13 +371,14 @@ pub fn run_cli(a: SweepArgs) -> Result<i32, Error> {
     if let (Some(p), Some(data)) = (&a.plot, &sink.plot) {
         let sel: Vec<String> = plot_idx.iter().map(|&i| names[i].clone()).collect();
         let svg = plot_svg(&model, &axes, data, &sel)?;
-        graspc::output::write_atomic(p, svg.as_bytes()).map_err(graspc::output::write_error)?;
-        note!("graspc: wrote {}", graspc::output::shown(p));
+        graspc_cli::output::write_atomic(p, svg.as_bytes())
+            .map_err(graspc_cli::output::write_error)?;
+        note!("graspc: wrote {}", graspc_cli::output::shown(p));
     }
     let worst = sink.worst;
     if a.strict && sink.invalid {
         note!("graspc: some answers are not valid grasps (--strict)");
-        return Ok(graspc::errors::EXIT_INVALID.max(worst));
+        return Ok(graspc::schema::EXIT_INVALID.max(worst));
     }
     if worst != 0 {
         note!(

@@ -109,7 +109,7 @@ pub fn blobs(
 
 /// Residual markers of a rendered convergence plot (top panel, left of the legend).
 pub fn residual_markers(pix: &Pixmap) -> Vec<(f64, f64, usize)> {
-    use graspc::convergence as cv;
+    use graspc_cli::plots::convergence as cv;
     let panel = (
         0,
         cv::TITLE_HEIGHT,

@@ -1,5 +1,5 @@
 //! Runs the graspc generator on every model under `models/` and writes the code into
-//! OUT_DIR: one `<name>.rs` per model and `models.rs`, which `src/compiled.rs` includes.
+//! OUT_DIR: one `<name>.rs` per model and `models.rs`, which `core/src/compiled.rs` includes.
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -8,7 +8,8 @@ fn main() {
     // invariant: cargo always sets both for build scripts
     let root = std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR");
     let out = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR");
-    let models = Path::new(&root).join("models");
+    // the shipped models sit at the repository root, beside this crate
+    let models = Path::new(&root).join("..").join("models");
     println!("cargo::rerun-if-changed={}", models.display());
     let dirs = match graspc_codegen::model_dirs(&models) {
         Ok(d) => d,

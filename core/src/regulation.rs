@@ -66,8 +66,8 @@ pub struct RegulateOutput {
 
 impl RegulateOutput {
     /// The convergence plot of this regulation ([`crate::convergence`]).
-    pub fn convergence(&self, title: String) -> crate::convergence::Convergence {
-        crate::convergence::Convergence {
+    pub fn convergence(&self, title: String) -> Convergence {
+        Convergence {
             title,
             history: self.history.clone(),
             tol: Some(self.tol),
@@ -738,9 +738,10 @@ impl RegulateRequest {
             });
         }
         check_start(m, self.vary, &self.start)?;
+        let mut forced = None;
         if let Err(msg) = check_target(&target) {
             if self.force {
-                note!("graspc: warning: {msg}; continuing because of --force");
+                forced = Some(format!("{msg}; regulated towards it anyway (forced)"));
             } else {
                 return Err(Error::Usage {
                     option: "--target".into(),
@@ -777,7 +778,7 @@ impl RegulateRequest {
             max_iter: self.max_iter.unwrap_or(defaults.max_iter),
             ..defaults
         };
-        let (out, _) = regulate(
+        let (mut out, _) = regulate(
             m,
             ev,
             &target,
@@ -786,73 +787,25 @@ impl RegulateRequest {
             config.as_ref(),
             &opts,
         )?;
+        // the forced target's defect is part of the answer (its warnings)
+        out.physics.warnings.splice(0..0, forced);
         Ok(out)
     }
 }
 
-/// The `regulate` command's arguments.
-#[derive(Debug, Clone)]
-pub struct RegulateArgs {
-    /// Model directory or compiled-in name.
-    pub model: String,
-    /// `--target`.
-    pub target: String,
-    /// `--vary`.
-    pub vary: String,
-    /// `--kq-start`.
-    pub kq_start: Option<Vec<f64>>,
-    /// `--sigma-start`.
-    pub sigma_start: Option<Vec<f64>>,
-    /// `--tol`: relative compliance residual accepted as reached (default: what the
-    /// target's printed digits resolve, at least [`EXACT_TOL`]).
+/// What one convergence plot shows.
+#[derive(Debug, Clone, Default)]
+pub struct Convergence {
+    /// The title: a line naming the model and the experiment, optionally a second (after
+    /// a newline) with the outcome.
+    pub title: String,
+    /// The regulation's history, one entry per outer iteration from the start
+    /// ([`RegulateOutput::history`]).
+    pub history: Vec<IterationOutput>,
+    /// The relative compliance residual accepted as reached, drawn as a dashed line.
     pub tol: Option<f64>,
-    /// `--max-iter`: outer iterations.
-    pub max_iter: Option<usize>,
-    /// `-v`: one line per outer iteration on stderr.
-    pub verbose: bool,
-    /// `--config-target`.
-    pub config: Option<PathBuf>,
-    /// `--force`.
-    pub force: bool,
-    /// `--weights`: scaled or identity.
-    pub weights: String,
-    /// `--contact-constraints` (Some(true)), `--no-contact-constraints` (Some(false)), or
-    /// neither (on when the model declares friction).
-    pub constraints: Option<bool>,
-    /// `--strict`: exit 5 when the answer is not a valid grasp.
-    pub strict: bool,
-    /// `--json`.
-    pub json: bool,
-    /// `--plot FILE.svg`: write the convergence plot ([`crate::convergence`]) there.
-    pub plot: Option<PathBuf>,
-}
-
-/// Run `regulate` as the command does, without printing: the output, or the error.
-pub fn regulate_args(a: RegulateArgs) -> Result<RegulateOutput, Error> {
-    let identity_weights = match a.weights.as_str() {
-        "scaled" => false,
-        "identity" => true,
-        other => {
-            return Err(Error::Usage {
-                option: "--weights".into(),
-                message: format!("`{other}` is not one of scaled, identity"),
-            });
-        }
-    };
-    let job = RegulateRequest {
-        tol: a.tol,
-        max_iter: a.max_iter,
-        target: TargetSpec::Text(a.target),
-        vary: parse_vary(&a.vary)?,
-        start: Inputs {
-            kq: a.kq_start,
-            sigma: a.sigma_start,
-            ..Inputs::default()
-        },
-        config: a.config.map(ConfigSpec::File),
-        force: a.force,
-        identity_weights,
-        constraints: a.constraints,
-    };
-    api::with_model(&a.model, job)?
+    /// Names of the joints (k_q legend), one per entry of each record's `kq`.
+    pub kq_names: Vec<String>,
+    /// Names of the synergies (σ legend), one per entry of each record's `sigma`.
+    pub sigma_names: Vec<String>,
 }

@@ -176,6 +176,7 @@ pub fn model_dir(arg: &str) -> Result<PathBuf, Error> {
     // a compiled-in model's own directory, where this binary was built from
     if crate::compiled::MODELS.contains(&arg) {
         let built = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("..")
             .join("models")
             .join(arg);
         if built.join("model.toml").is_file() {
@@ -190,14 +191,10 @@ pub fn model_dir(arg: &str) -> Result<PathBuf, Error> {
     })
 }
 
-/// Load a model directory, printing its load warnings to stderr.
+/// Load a model directory (or a shipped model's, [`model_dir`]); its load warnings are
+/// in [`Model::warnings`].
 pub fn load_model(arg: &str) -> Result<Model, Error> {
-    let dir = model_dir(arg)?;
-    let m = graspc_codegen::model::load(&dir)?;
-    for w in &m.warnings {
-        note!("graspc: warning: {w}");
-    }
-    Ok(m)
+    Ok(graspc_codegen::model::load(&model_dir(arg)?)?)
 }
 
 /// u, its chart and q of a state file (a bare state or a solve output), checked against

@@ -61,35 +61,6 @@ pub const CLEARANCE: f64 = 0.01;
 /// Margin kept from every URDF joint limit: this fraction of the joint's range.
 pub const LIMIT_MARGIN: f64 = 0.01;
 
-/// The command line of `place`.
-#[derive(Debug, Clone)]
-pub struct PlaceArgs {
-    /// Model directory (or a name under models/).
-    pub model: String,
-    /// `sphere`, `box` or `cylinder`.
-    pub object: String,
-    /// Sphere/cylinder radius, mm.
-    pub radius: Option<f64>,
-    /// Box edge lengths, mm.
-    pub size: Option<Vec<f64>>,
-    /// Cylinder length, mm.
-    pub length: Option<f64>,
-    /// Object centre in {A}, mm; default: the model's u0 position.
-    pub center: Option<Vec<f64>>,
-    /// Start from q = 0 (absolute) instead of the model's q0.
-    pub from_zero: bool,
-    /// Start from these absolute joint values instead of the model's q0.
-    pub start: Option<Vec<f64>>,
-    /// Output model directory.
-    pub out: Option<PathBuf>,
-    /// `--free-object`: the object's centre is an unknown too (from `center`).
-    pub free_object: bool,
-    /// `--max-evaluations`: the evaluation budget (default [`default_evaluations`]).
-    pub max_evaluations: Option<usize>,
-    /// `--time-limit`: a wall-clock cap on the search, seconds.
-    pub time_limit: Option<f64>,
-}
-
 /// The default evaluation budget of a search, in joint steps: an evaluation costs one
 /// joint transform (and four surface distances) per joint on a contact's chain, so the
 /// default count is `DEFAULT_JOINT_STEPS` over the number of those joints
@@ -156,7 +127,8 @@ impl PlaceStop {
         }
     }
 
-    fn describe(self, b: &Budget) -> String {
+    /// What the stop means, in a sentence, for the budget `b` the search had.
+    pub fn describe(self, b: &Budget) -> String {
         match self {
             PlaceStop::Finished => "the search ran to its end".into(),
             PlaceStop::EvaluationBudget => format!(
@@ -219,59 +191,6 @@ pub struct Placement {
     pub solves: Option<bool>,
 }
 
-/// Build the shape from the command line.
-pub fn shape_from_args(kind: Kind, a: &PlaceArgs) -> Result<Shape, Error> {
-    let usage = |m: String| Error::Usage {
-        option: "--object".into(),
-        message: m,
-    };
-    let pos = |name: &str, v: Option<f64>| -> Result<f64, Error> {
-        match v {
-            Some(x) if x.is_finite() && x > 0.0 => Ok(x),
-            Some(x) => Err(usage(format!(
-                "--{name} must be positive and finite, got {}",
-                crate::num::Num(x)
-            ))),
-            None => Err(usage(format!("a {} needs --{name} (mm)", a.object))),
-        }
-    };
-    match a.object.as_str() {
-        "sphere" => Ok(Shape::Sphere {
-            radius: pos("radius", a.radius)?,
-        }),
-        "cylinder" => Ok(Shape::Cylinder {
-            radius: pos("radius", a.radius)?,
-            length: match kind {
-                Kind::Planar => a
-                    .length
-                    .map_or(Ok(f64::INFINITY), |l| pos("length", Some(l)))?,
-                Kind::Spatial => pos("length", a.length)?,
-            },
-        }),
-        "box" => {
-            let want = if kind == Kind::Planar { 2 } else { 3 };
-            let s = a
-                .size
-                .as_ref()
-                .ok_or_else(|| usage("a box needs --size a,b[,c] (edge lengths, mm)".into()))?;
-            if s.len() != want {
-                return Err(usage(format!(
-                    "--size needs {want} values for this model, got {}",
-                    s.len()
-                )));
-            }
-            let mut size = [f64::INFINITY; 3];
-            for (i, x) in s.iter().enumerate() {
-                size[i] = pos("size", Some(*x))?;
-            }
-            Ok(Shape::Box { size })
-        }
-        other => Err(usage(format!(
-            "unknown object `{other}`; use sphere, box or cylinder"
-        ))),
-    }
-}
-
 /// What every contact asks of the placement.
 struct Target {
     /// The prescribed object point in {B}, when the contact gives `object_xyz`.
@@ -320,7 +239,8 @@ fn point_in(inv: &Pose, p: [f64; 3]) -> [f64; 3] {
     [0, 1, 2].map(|i| inv.p[i] + rp[i])
 }
 
-fn planar_dims(kind: Kind) -> usize {
+/// The number of position coordinates of an object centre: 2 planar, 3 spatial.
+pub fn planar_dims(kind: Kind) -> usize {
     if kind == Kind::Planar { 2 } else { 3 }
 }
 
@@ -864,15 +784,31 @@ fn further_starts(prob: &Problem<'_>, start: &[f64], n: usize) -> Vec<Vec<f64>> 
     out
 }
 
-/// Write the placed model: `model.toml` with the new q0, u0 and shape (contacts' {O}
-/// defaults to {H} at the new start), and the URDF copied.
-pub fn write_model(model: &Model, shape: Shape, p: &Placement, out: &Path) -> Result<(), Error> {
-    let io = |e: std::io::Error, f: &Path| Error::InputFile {
-        file: f.to_path_buf(),
-        message: format!("cannot write: {e}"),
-    };
+/// The files of a placed model directory ([`placed_model`]).
+#[derive(Debug, Clone)]
+pub struct PlacedModel {
+    /// `model.toml`: the source's, with the placed q0, u0 and shape, its first line
+    /// [`PLACED_HEADER`].
+    pub model_toml: String,
+    /// The URDF copy's file name ([`urdf_copy_name`]).
+    pub urdf_name: String,
+    /// The URDF, copied.
+    pub urdf: String,
+}
+
+/// The first line of a placed `model.toml`; a tool that replaces a directory may trust
+/// one that begins with it to be an earlier placement.
+pub const PLACED_HEADER: &str = "# Placed by `graspc place`";
+
+/// The placed model: `model.toml` with the new q0, u0 and shape (contacts' {O} defaults
+/// to {H} at the new start), and the URDF to copy beside it. Reads the model's files
+/// (the URDF bounded by [`graspc_codegen::limits::MAX_FILE_BYTES`]); writes nothing.
+pub fn placed_model(model: &Model, shape: Shape, p: &Placement) -> Result<PlacedModel, Error> {
     let src_file = model.dir.join("model.toml");
-    let text = std::fs::read_to_string(&src_file).map_err(|e| io(e, &src_file))?;
+    let text = std::fs::read_to_string(&src_file).map_err(|e| Error::InputFile {
+        file: src_file.clone(),
+        message: format!("cannot read: {e}"),
+    })?;
     let mut t: toml::Table = toml::from_str(&text).map_err(|e| Error::InputFile {
         file: src_file.clone(),
         message: e.to_string(),
@@ -919,7 +855,7 @@ pub fn write_model(model: &Model, shape: Shape, p: &Placement, out: &Path) -> Re
         }
     }
     let body = toml::to_string(&t).map_err(|e| Error::InputFile {
-        file: out.join("model.toml"),
+        file: PathBuf::from("model.toml"),
         message: e.to_string(),
     })?;
     let header = format!(
@@ -929,20 +865,15 @@ pub fn write_model(model: &Model, shape: Shape, p: &Placement, out: &Path) -> Re
         p.max_surface_distance,
         p.max_normal_error
     );
-    // read before anything is written: OUT_DIR may be the model's own directory
     let urdf = graspc_codegen::limits::read_bounded(
         &model.urdf_file,
         graspc_codegen::limits::MAX_FILE_BYTES,
     )?;
-    check_out_dir(out)?;
-    // every file is written into a temporary directory beside OUT_DIR, which then takes
-    // OUT_DIR's place whole: a failure on the way leaves the old OUT_DIR (or none)
-    let w = crate::output::write_error;
-    let dir = crate::output::AtomicDir::create(out).map_err(w)?;
-    dir.write_file("model.toml", (header + &body).as_bytes())
-        .map_err(w)?;
-    dir.write_file(&urdf_name, urdf.as_bytes()).map_err(w)?;
-    dir.commit().map_err(w)
+    Ok(PlacedModel {
+        model_toml: header + &body,
+        urdf_name,
+        urdf,
+    })
 }
 
 /// The file name of the URDF copy in a placed model's directory: the source URDF's
@@ -954,198 +885,4 @@ pub fn urdf_copy_name(urdf: &Path) -> String {
         Some(stem) if !stem.is_empty() && !stem.starts_with('.') => format!("{stem}.urdf"),
         _ => "hand.urdf".into(),
     }
-}
-
-/// The first line of a placed `model.toml`: an existing OUT_DIR is replaced only when
-/// its `model.toml` begins with it.
-const PLACED_HEADER: &str = "# Placed by `graspc place`";
-
-/// Check `-o OUT_DIR` before any work: `-` is a usage error; a path that is (or links
-/// to) anything but a directory is an `output` error; an existing directory is replaced
-/// whole only when it is empty or is an earlier `place` output (its `model.toml` begins
-/// with the placed header), so that `place` never deletes a model directory or any
-/// other files it did not write.
-pub fn check_out_dir(out: &Path) -> Result<(), Error> {
-    if crate::output::is_stdout(out) {
-        return Err(Error::Usage {
-            option: "-o".into(),
-            message: "`-` (standard output) cannot take the placed model, a directory: give a directory path".into(),
-        });
-    }
-    let (dir, exists) = crate::output::directory_target(out).map_err(crate::output::write_error)?;
-    if !exists {
-        return Ok(());
-    }
-    let refuse = |why: String| {
-        crate::output::write_error(crate::output::WriteError {
-            file: out.to_path_buf(),
-            source: std::io::Error::new(std::io::ErrorKind::InvalidInput, why),
-        })
-    };
-    let mut entries = std::fs::read_dir(&dir).map_err(|source| {
-        crate::output::write_error(crate::output::WriteError {
-            file: out.to_path_buf(),
-            source,
-        })
-    })?;
-    if entries.next().is_none() {
-        return Ok(());
-    }
-    let first_line = std::fs::File::open(dir.join("model.toml"))
-        .ok()
-        .and_then(|f| {
-            use std::io::{BufRead as _, Read as _};
-            let mut line = String::new();
-            // one line, at most 256 bytes: the header is shorter
-            std::io::BufReader::new(f)
-                .take(256)
-                .read_line(&mut line)
-                .ok()?;
-            Some(line)
-        });
-    if first_line.is_some_and(|l| l.starts_with(PLACED_HEADER)) {
-        Ok(())
-    } else {
-        Err(refuse(
-            "the directory exists and is not an earlier `graspc place` output (no model.toml beginning `# Placed by`); it would be replaced whole, so give a new or empty directory".into(),
-        ))
-    }
-}
-
-/// The search's budget from `--max-evaluations` and `--time-limit`.
-pub fn budget_from_args(model: &Model, a: &PlaceArgs) -> Result<Budget, Error> {
-    let evaluations = match a.max_evaluations {
-        None => default_evaluations(model),
-        Some(n) if (1..=MAX_EVALUATIONS).contains(&n) => n,
-        Some(n) => {
-            return Err(Error::Usage {
-                option: "--max-evaluations".into(),
-                message: format!("{n} is outside 1 to {MAX_EVALUATIONS}"),
-            });
-        }
-    };
-    // at most a day: Duration::from_secs_f64 refuses what does not fit, and a batch job
-    // has its own wall-clock limit far below
-    const MAX_SECONDS: f64 = 86_400.0;
-    let time_limit = match a.time_limit {
-        None => None,
-        Some(t) if t > 0.0 && t <= MAX_SECONDS => Some(Duration::from_secs_f64(t)),
-        Some(t) => {
-            return Err(Error::Usage {
-                option: "--time-limit".into(),
-                message: format!("{t} s is not a time limit: give seconds in (0, {MAX_SECONDS}]"),
-            });
-        }
-    };
-    Ok(Budget {
-        evaluations,
-        time_limit,
-    })
-}
-
-/// Run `place` from the command line.
-pub fn run(a: &PlaceArgs) -> Result<Placement, Error> {
-    let model = crate::fk::load_model(&a.model)?;
-    let shape = shape_from_args(model.kind, a)?;
-    let nd = planar_dims(model.kind);
-    let center = match &a.center {
-        Some(c) if c.len() == nd && c.iter().all(|x| x.is_finite()) => c.clone(),
-        Some(c) => {
-            return Err(Error::Usage {
-                option: "--center".into(),
-                message: format!("needs {nd} finite values (mm), got {}", crate::num::Nums(c)),
-            });
-        }
-        None => model.u0[..nd].to_vec(),
-    };
-    let start = match (&a.start, a.from_zero) {
-        (Some(s), _) if s.len() == model.n_q() && s.iter().all(|x| x.is_finite()) => s.clone(),
-        (Some(s), _) => {
-            return Err(Error::Usage {
-                option: "--start".into(),
-                message: format!(
-                    "needs {} finite joint values (rad, mm), got {}",
-                    model.n_q(),
-                    s.len()
-                ),
-            });
-        }
-        (None, true) => vec![0.0; model.n_q()],
-        (None, false) => model.q0.clone(),
-    };
-    // the output directory is checked before the (long) placement
-    if let Some(out) = &a.out {
-        check_out_dir(out)?;
-        let name = out.file_name().and_then(|n| n.to_str()).unwrap_or_default();
-        if !graspc_codegen::model::is_model_name(name) {
-            return Err(Error::Usage {
-                option: "-o".into(),
-                message: format!(
-                    "the output directory's name {name:?} names the model: it must not be empty nor contain control characters"
-                ),
-            });
-        }
-    }
-    let budget = budget_from_args(&model, a)?;
-    let mut p = place(&model, shape, &center, &start, a.free_object, budget)?;
-    if let Some(out) = &a.out {
-        write_model(&model, shape, &p, out)?;
-        p.out_dir = Some(out.display().to_string());
-        let job = crate::api::ComplianceJob(crate::api::Inputs {
-            kq: None,
-            sigma: None,
-            w: None,
-        });
-        let solved = crate::api::with_model(&out.display().to_string(), job)?;
-        p.solves = Some(solved.is_ok());
-    }
-    Ok(p)
-}
-
-/// A text report.
-pub fn table(p: &Placement) -> String {
-    use std::fmt::Write as _;
-    let mut s = String::new();
-    let _ = writeln!(
-        s,
-        "placed: largest surface distance {:.3e} mm, largest normal error {:.3e} rad ({} evaluations, {})",
-        p.max_surface_distance, p.max_normal_error, p.evaluations, p.termination
-    );
-    if p.stop != PlaceStop::Finished {
-        let budget = Budget {
-            evaluations: p.max_evaluations,
-            time_limit: p.time_limit.map(Duration::from_secs_f64),
-        };
-        let _ = writeln!(
-            s,
-            "stopped: {} (stop: {})",
-            p.stop.describe(&budget),
-            p.stop.as_str()
-        );
-    }
-    let _ = writeln!(s, "q0 = {:?}", p.q0);
-    let _ = writeln!(s, "u0 = {:?}", p.u0);
-    for c in &p.contacts {
-        let _ = writeln!(
-            s,
-            "  {:<12} surface distance {:+.3e} mm  normal error {}  penetration {:.3e} mm",
-            c.name,
-            c.surface_distance,
-            c.normal_error
-                .map_or("-".into(), |e| format!("{e:.3e} rad")),
-            c.penetration
-        );
-    }
-    if let Some(d) = &p.out_dir {
-        let _ = writeln!(
-            s,
-            "wrote {d} (its equilibrium {})",
-            if p.solves == Some(true) {
-                "solves"
-            } else {
-                "does NOT solve"
-            }
-        );
-    }
-    s
 }

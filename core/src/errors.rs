@@ -1,23 +1,13 @@
-//! The facade's error type: everything the CLI can report, each with its exit status.
+//! The library's error type: everything that can go wrong, each with a stable kind
+//! ([`Error::kind`]); the exit status and JSON object the CLI gives each are in
+//! [`crate::schema`].
 
 use std::path::PathBuf;
 
 use graspc_codegen::{CodegenError, ModelError};
 use graspc_runtime::RuntimeError;
 
-/// Exit status for bad usage, bad model files and bad input files.
-pub const EXIT_INPUT: i32 = 2;
-/// Exit status for numerical failure: no valid answer (singular grasp, no equilibrium,
-/// a solver that did not converge).
-pub const EXIT_NUMERICAL: i32 = 3;
-/// Exit status of `regulate` when the target is not reachable: the answer is the best
-/// reachable compliance (a local minimum, possibly on the bounds), not the target.
-pub const EXIT_UNREACHED: i32 = 4;
-/// Exit status under `--strict` when the answer is not a valid grasp (a contact pulls
-/// or slips, or the equilibrium is unstable); the answer is printed all the same.
-pub const EXIT_INVALID: i32 = 5;
-
-/// An error of the graspc library or CLI.
+/// An error of the graspc library.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
@@ -119,18 +109,6 @@ impl From<CodegenError> for Error {
 }
 
 impl Error {
-    /// The process exit status for this error.
-    pub fn exit_code(&self) -> i32 {
-        match self {
-            Error::Numerical(_)
-            | Error::NoEquilibrium { .. }
-            | Error::Singular { .. }
-            | Error::NonFinite { .. }
-            | Error::Placement { .. } => EXIT_NUMERICAL,
-            _ => EXIT_INPUT,
-        }
-    }
-
     /// A stable one-word name of the error's kind, the `error.kind` of the JSON error
     /// object (docs/cli.md, "Exit status and errors").
     pub fn kind(&self) -> &'static str {
@@ -154,30 +132,4 @@ impl Error {
             Error::Placement { .. } => "placement",
         }
     }
-
-    /// The JSON error object printed on stdout under `--json`: `{"error": {"kind",
-    /// "message", "exit_status"}}`, plus `converged`, `stop_reason` and `state` (the best
-    /// state reached) when the failure has one.
-    pub fn to_json(&self) -> serde_json::Value {
-        let mut v = serde_json::json!({ "error": error_object(self.kind(), &self.to_string(), self.exit_code()) });
-        if let Error::NoEquilibrium {
-            reason,
-            best: Some(state),
-            ..
-        } = self
-        {
-            v["converged"] = false.into();
-            v["stop_reason"] = reason.clone().into();
-            v["state"] = serde_json::to_value(state).unwrap_or_default();
-        }
-        if let Error::Placement { stop_reason, .. } = self {
-            v["stop_reason"] = (*stop_reason).into();
-        }
-        v
-    }
-}
-
-/// The `error` member of a JSON failure: `{"kind", "message", "exit_status"}`.
-pub fn error_object(kind: &str, message: &str, exit_status: i32) -> serde_json::Value {
-    serde_json::json!({ "kind": kind, "message": message, "exit_status": exit_status })
 }

@@ -9,25 +9,8 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use crate::errors::Error;
-use crate::regulation::IterationOutput;
-
-/// What one convergence plot shows.
-#[derive(Debug, Clone, Default)]
-pub struct Convergence {
-    /// The title: a line naming the model and the experiment, optionally a second (after
-    /// a newline) with the outcome.
-    pub title: String,
-    /// The regulation's history, one entry per outer iteration from the start
-    /// ([`crate::regulation::RegulateOutput::history`]).
-    pub history: Vec<IterationOutput>,
-    /// The relative compliance residual accepted as reached, drawn as a dashed line.
-    pub tol: Option<f64>,
-    /// Names of the joints (k_q legend), one per entry of each record's `kq`.
-    pub kq_names: Vec<String>,
-    /// Names of the synergies (σ legend), one per entry of each record's `sigma`.
-    pub sigma_names: Vec<String>,
-}
+use graspc::errors::Error;
+use graspc::regulation::{Convergence, IterationOutput};
 
 /// Picture width, px.
 pub const WIDTH: u32 = 860;

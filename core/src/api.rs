@@ -1081,8 +1081,19 @@ pub trait Job {
 }
 
 /// Run `job` on the model named by `arg`: the compiled code when it is current, the
-/// interpreter otherwise.
+/// interpreter otherwise. The model's load warnings are dropped: see
+/// [`with_model_warned`].
 pub fn with_model<J: Job>(arg: &str, job: J) -> Result<J::Output, Error> {
+    with_model_warned(arg, job, &mut |_| {})
+}
+
+/// [`with_model`], calling `warn` with each of the model's load warnings (a model read
+/// from its directory; a compiled-in model's were the build's) before the job runs.
+pub fn with_model_warned<J: Job>(
+    arg: &str,
+    job: J,
+    warn: &mut dyn FnMut(&str),
+) -> Result<J::Output, Error> {
     let spec = ModelSpec::resolve(arg)?;
     if spec.compiled_is_current()? {
         let name = spec.name.as_str();
@@ -1110,7 +1121,7 @@ pub fn with_model<J: Job>(arg: &str, job: J) -> Result<J::Output, Error> {
     };
     let m = crate::InterpretedModel::load(&dir)?;
     for w in &m.interpreted().system.model.warnings {
-        note!("graspc: warning: {w}");
+        warn(w);
     }
     Ok(job.run(&m, Evaluation::Interpreted))
 }

@@ -1,0 +1,31 @@
+//! graspc: grasp compliance regulation for synergistic, variable-stiffness robotic hands.
+//!
+//! The typed library: the models (compiled in by `build.rs` ([`compiled`]), loaded from
+//! a directory and interpreted ([`interpreted`]), resolved by name ([`api::with_model`])),
+//! the facade over the solvers of [`graspc_runtime`] ([`api`], [`regulation`]), the grasp
+//! search ([`place`]), forward kinematics ([`fk`]) and parallel sweeps ([`sweep`]). It
+//! prints nothing and owns no process state; the `graspc` command line (the
+//! `graspc-cli` crate) is built on it, and so is the Python package. docs/design.md,
+//! "Architecture", draws the house.
+#![deny(missing_docs)]
+
+#[macro_use]
+pub mod compiled;
+pub mod api;
+pub mod errors;
+pub mod fk;
+pub mod input;
+pub mod interpreted;
+pub mod loaded;
+pub mod place;
+pub mod regulation;
+pub mod schema;
+pub mod stop;
+pub mod sweep;
+pub mod visuals;
+
+pub use graspc_codegen::num;
+pub use interpreted::InterpretedModel;
+
+pub use graspc_codegen as codegen;
+pub use graspc_runtime as runtime;

@@ -1,0 +1,75 @@
+//! Commands run as the command line runs them, without printing, for the binary and the
+//! tests: `regulate`'s arguments and run.
+
+use std::path::PathBuf;
+
+use graspc::api::Inputs;
+use graspc::errors::Error;
+use graspc::regulation::{ConfigSpec, RegulateOutput, RegulateRequest, TargetSpec, parse_vary};
+
+/// The `regulate` command's arguments.
+#[derive(Debug, Clone)]
+pub struct RegulateArgs {
+    /// Model directory or compiled-in name.
+    pub model: String,
+    /// `--target`.
+    pub target: String,
+    /// `--vary`.
+    pub vary: String,
+    /// `--kq-start`.
+    pub kq_start: Option<Vec<f64>>,
+    /// `--sigma-start`.
+    pub sigma_start: Option<Vec<f64>>,
+    /// `--tol`: relative compliance residual accepted as reached (default: what the
+    /// target's printed digits resolve, at least [`EXACT_TOL`]).
+    pub tol: Option<f64>,
+    /// `--max-iter`: outer iterations.
+    pub max_iter: Option<usize>,
+    /// `-v`: one line per outer iteration on stderr.
+    pub verbose: bool,
+    /// `--config-target`.
+    pub config: Option<PathBuf>,
+    /// `--force`.
+    pub force: bool,
+    /// `--weights`: scaled or identity.
+    pub weights: String,
+    /// `--contact-constraints` (Some(true)), `--no-contact-constraints` (Some(false)), or
+    /// neither (on when the model declares friction).
+    pub constraints: Option<bool>,
+    /// `--strict`: exit 5 when the answer is not a valid grasp.
+    pub strict: bool,
+    /// `--json`.
+    pub json: bool,
+    /// `--plot FILE.svg`: write the convergence plot ([`crate::plots::convergence`]) there.
+    pub plot: Option<PathBuf>,
+}
+
+/// Run `regulate` as the command does, without printing: the output, or the error.
+pub fn regulate_args(a: RegulateArgs) -> Result<RegulateOutput, Error> {
+    let identity_weights = match a.weights.as_str() {
+        "scaled" => false,
+        "identity" => true,
+        other => {
+            return Err(Error::Usage {
+                option: "--weights".into(),
+                message: format!("`{other}` is not one of scaled, identity"),
+            });
+        }
+    };
+    let job = RegulateRequest {
+        tol: a.tol,
+        max_iter: a.max_iter,
+        target: TargetSpec::Text(a.target),
+        vary: parse_vary(&a.vary)?,
+        start: Inputs {
+            kq: a.kq_start,
+            sigma: a.sigma_start,
+            ..Inputs::default()
+        },
+        config: a.config.map(ConfigSpec::File),
+        force: a.force,
+        identity_weights,
+        constraints: a.constraints,
+    };
+    crate::models::with_model(&a.model, job)?
+}

@@ -1,0 +1,306 @@
+//! `graspc place` on the command line: its arguments, the shape they name, the budget,
+//! the run (search, then the placed model directory written and solved) and the text
+//! report. The search itself is [`graspc::place`].
+
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use graspc::codegen::Model;
+use graspc::codegen::model::Kind;
+use graspc::codegen::shape::Shape;
+use graspc::errors::Error;
+use graspc::place::{
+    Budget, MAX_EVALUATIONS, PLACED_HEADER, PlaceStop, Placement, default_evaluations, place,
+    placed_model, planar_dims,
+};
+
+/// The command line of `place`.
+#[derive(Debug, Clone)]
+pub struct PlaceArgs {
+    /// Model directory (or a name under models/).
+    pub model: String,
+    /// `sphere`, `box` or `cylinder`.
+    pub object: String,
+    /// Sphere/cylinder radius, mm.
+    pub radius: Option<f64>,
+    /// Box edge lengths, mm.
+    pub size: Option<Vec<f64>>,
+    /// Cylinder length, mm.
+    pub length: Option<f64>,
+    /// Object centre in {A}, mm; default: the model's u0 position.
+    pub center: Option<Vec<f64>>,
+    /// Start from q = 0 (absolute) instead of the model's q0.
+    pub from_zero: bool,
+    /// Start from these absolute joint values instead of the model's q0.
+    pub start: Option<Vec<f64>>,
+    /// Output model directory.
+    pub out: Option<PathBuf>,
+    /// `--free-object`: the object's centre is an unknown too (from `center`).
+    pub free_object: bool,
+    /// `--max-evaluations`: the evaluation budget (default [`default_evaluations`]).
+    pub max_evaluations: Option<usize>,
+    /// `--time-limit`: a wall-clock cap on the search, seconds.
+    pub time_limit: Option<f64>,
+}
+
+/// Build the shape from the command line.
+pub fn shape_from_args(kind: Kind, a: &PlaceArgs) -> Result<Shape, Error> {
+    let usage = |m: String| Error::Usage {
+        option: "--object".into(),
+        message: m,
+    };
+    let pos = |name: &str, v: Option<f64>| -> Result<f64, Error> {
+        match v {
+            Some(x) if x.is_finite() && x > 0.0 => Ok(x),
+            Some(x) => Err(usage(format!(
+                "--{name} must be positive and finite, got {}",
+                graspc::num::Num(x)
+            ))),
+            None => Err(usage(format!("a {} needs --{name} (mm)", a.object))),
+        }
+    };
+    match a.object.as_str() {
+        "sphere" => Ok(Shape::Sphere {
+            radius: pos("radius", a.radius)?,
+        }),
+        "cylinder" => Ok(Shape::Cylinder {
+            radius: pos("radius", a.radius)?,
+            length: match kind {
+                Kind::Planar => a
+                    .length
+                    .map_or(Ok(f64::INFINITY), |l| pos("length", Some(l)))?,
+                Kind::Spatial => pos("length", a.length)?,
+            },
+        }),
+        "box" => {
+            let want = if kind == Kind::Planar { 2 } else { 3 };
+            let s = a
+                .size
+                .as_ref()
+                .ok_or_else(|| usage("a box needs --size a,b[,c] (edge lengths, mm)".into()))?;
+            if s.len() != want {
+                return Err(usage(format!(
+                    "--size needs {want} values for this model, got {}",
+                    s.len()
+                )));
+            }
+            let mut size = [f64::INFINITY; 3];
+            for (i, x) in s.iter().enumerate() {
+                size[i] = pos("size", Some(*x))?;
+            }
+            Ok(Shape::Box { size })
+        }
+        other => Err(usage(format!(
+            "unknown object `{other}`; use sphere, box or cylinder"
+        ))),
+    }
+}
+
+/// Write the placed model directory `out` ([`graspc::place::placed_model`]) whole:
+/// every file goes into a temporary directory beside `out`, which then takes `out`'s
+/// place, so a failure on the way leaves the old `out` (or none).
+pub fn write_model(model: &Model, shape: Shape, p: &Placement, out: &Path) -> Result<(), Error> {
+    // read before anything is written: OUT_DIR may be the model's own directory
+    let files = placed_model(model, shape, p)?;
+    check_out_dir(out)?;
+    let w = crate::output::write_error;
+    let dir = crate::output::AtomicDir::create(out).map_err(w)?;
+    dir.write_file("model.toml", files.model_toml.as_bytes())
+        .map_err(w)?;
+    dir.write_file(&files.urdf_name, files.urdf.as_bytes())
+        .map_err(w)?;
+    dir.commit().map_err(w)
+}
+
+/// Check `-o OUT_DIR` before any work: `-` is a usage error; a path that is (or links
+/// to) anything but a directory is an `output` error; an existing directory is replaced
+/// whole only when it is empty or is an earlier `place` output (its `model.toml` begins
+/// with the placed header), so that `place` never deletes a model directory or any
+/// other files it did not write.
+pub fn check_out_dir(out: &Path) -> Result<(), Error> {
+    if crate::output::is_stdout(out) {
+        return Err(Error::Usage {
+            option: "-o".into(),
+            message: "`-` (standard output) cannot take the placed model, a directory: give a directory path".into(),
+        });
+    }
+    let (dir, exists) = crate::output::directory_target(out).map_err(crate::output::write_error)?;
+    if !exists {
+        return Ok(());
+    }
+    let refuse = |why: String| {
+        crate::output::write_error(crate::output::WriteError {
+            file: out.to_path_buf(),
+            source: std::io::Error::new(std::io::ErrorKind::InvalidInput, why),
+        })
+    };
+    let mut entries = std::fs::read_dir(&dir).map_err(|source| {
+        crate::output::write_error(crate::output::WriteError {
+            file: out.to_path_buf(),
+            source,
+        })
+    })?;
+    if entries.next().is_none() {
+        return Ok(());
+    }
+    let first_line = std::fs::File::open(dir.join("model.toml"))
+        .ok()
+        .and_then(|f| {
+            use std::io::{BufRead as _, Read as _};
+            let mut line = String::new();
+            // one line, at most 256 bytes: the header is shorter
+            std::io::BufReader::new(f)
+                .take(256)
+                .read_line(&mut line)
+                .ok()?;
+            Some(line)
+        });
+    if first_line.is_some_and(|l| l.starts_with(PLACED_HEADER)) {
+        Ok(())
+    } else {
+        Err(refuse(
+            "the directory exists and is not an earlier `graspc place` output (no model.toml beginning `# Placed by`); it would be replaced whole, so give a new or empty directory".into(),
+        ))
+    }
+}
+
+/// The search's budget from `--max-evaluations` and `--time-limit`.
+pub fn budget_from_args(model: &Model, a: &PlaceArgs) -> Result<Budget, Error> {
+    let evaluations = match a.max_evaluations {
+        None => default_evaluations(model),
+        Some(n) if (1..=MAX_EVALUATIONS).contains(&n) => n,
+        Some(n) => {
+            return Err(Error::Usage {
+                option: "--max-evaluations".into(),
+                message: format!("{n} is outside 1 to {MAX_EVALUATIONS}"),
+            });
+        }
+    };
+    // at most a day: Duration::from_secs_f64 refuses what does not fit, and a batch job
+    // has its own wall-clock limit far below
+    const MAX_SECONDS: f64 = 86_400.0;
+    let time_limit = match a.time_limit {
+        None => None,
+        Some(t) if t > 0.0 && t <= MAX_SECONDS => Some(Duration::from_secs_f64(t)),
+        Some(t) => {
+            return Err(Error::Usage {
+                option: "--time-limit".into(),
+                message: format!("{t} s is not a time limit: give seconds in (0, {MAX_SECONDS}]"),
+            });
+        }
+    };
+    Ok(Budget {
+        evaluations,
+        time_limit,
+    })
+}
+
+/// Run `place` from the command line.
+pub fn run(a: &PlaceArgs) -> Result<Placement, Error> {
+    let model = crate::models::load_model(&a.model)?;
+    let shape = shape_from_args(model.kind, a)?;
+    let nd = planar_dims(model.kind);
+    let center = match &a.center {
+        Some(c) if c.len() == nd && c.iter().all(|x| x.is_finite()) => c.clone(),
+        Some(c) => {
+            return Err(Error::Usage {
+                option: "--center".into(),
+                message: format!(
+                    "needs {nd} finite values (mm), got {}",
+                    graspc::num::Nums(c)
+                ),
+            });
+        }
+        None => model.u0[..nd].to_vec(),
+    };
+    let start = match (&a.start, a.from_zero) {
+        (Some(s), _) if s.len() == model.n_q() && s.iter().all(|x| x.is_finite()) => s.clone(),
+        (Some(s), _) => {
+            return Err(Error::Usage {
+                option: "--start".into(),
+                message: format!(
+                    "needs {} finite joint values (rad, mm), got {}",
+                    model.n_q(),
+                    s.len()
+                ),
+            });
+        }
+        (None, true) => vec![0.0; model.n_q()],
+        (None, false) => model.q0.clone(),
+    };
+    // the output directory is checked before the (long) placement
+    if let Some(out) = &a.out {
+        check_out_dir(out)?;
+        let name = out.file_name().and_then(|n| n.to_str()).unwrap_or_default();
+        if !graspc_codegen::model::is_model_name(name) {
+            return Err(Error::Usage {
+                option: "-o".into(),
+                message: format!(
+                    "the output directory's name {name:?} names the model: it must not be empty nor contain control characters"
+                ),
+            });
+        }
+    }
+    let budget = budget_from_args(&model, a)?;
+    let mut p = place(&model, shape, &center, &start, a.free_object, budget)?;
+    if let Some(out) = &a.out {
+        write_model(&model, shape, &p, out)?;
+        p.out_dir = Some(out.display().to_string());
+        let job = graspc::api::ComplianceJob(graspc::api::Inputs {
+            kq: None,
+            sigma: None,
+            w: None,
+        });
+        let solved = crate::models::with_model(&out.display().to_string(), job)?;
+        p.solves = Some(solved.is_ok());
+    }
+    Ok(p)
+}
+
+/// A text report.
+pub fn table(p: &Placement) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "placed: largest surface distance {:.3e} mm, largest normal error {:.3e} rad ({} evaluations, {})",
+        p.max_surface_distance, p.max_normal_error, p.evaluations, p.termination
+    );
+    if p.stop != PlaceStop::Finished {
+        let budget = Budget {
+            evaluations: p.max_evaluations,
+            time_limit: p.time_limit.map(Duration::from_secs_f64),
+        };
+        let _ = writeln!(
+            s,
+            "stopped: {} (stop: {})",
+            p.stop.describe(&budget),
+            p.stop.as_str()
+        );
+    }
+    let _ = writeln!(s, "q0 = {:?}", p.q0);
+    let _ = writeln!(s, "u0 = {:?}", p.u0);
+    for c in &p.contacts {
+        let _ = writeln!(
+            s,
+            "  {:<12} surface distance {:+.3e} mm  normal error {}  penetration {:.3e} mm",
+            c.name,
+            c.surface_distance,
+            c.normal_error
+                .map_or("-".into(), |e| format!("{e:.3e} rad")),
+            c.penetration
+        );
+    }
+    if let Some(d) = &p.out_dir {
+        let _ = writeln!(
+            s,
+            "wrote {d} (its equilibrium {})",
+            if p.solves == Some(true) {
+                "solves"
+            } else {
+                "does NOT solve"
+            }
+        );
+    }
+    s
+}
