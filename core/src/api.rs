@@ -1021,8 +1021,10 @@ pub struct ModelSpec {
 }
 
 impl ModelSpec {
-    /// Resolve `arg`: a directory containing `model.toml`, else a compiled-in name (whose
-    /// directory `models/<name>` is used when present).
+    /// Resolve `arg`, the one model resolver of the library: a directory containing
+    /// `model.toml`; else a compiled-in model's name (its code is trusted, `dir` is
+    /// `None`); else the name of a shipped model directory `models/<arg>` that is not
+    /// compiled in (interpreted).
     pub fn resolve(arg: &str) -> Result<ModelSpec, Error> {
         let p = Path::new(arg);
         if p.join("model.toml").is_file() {
@@ -1042,6 +1044,13 @@ impl ModelSpec {
                 dir: None,
             });
         }
+        let shipped = Path::new("models").join(arg);
+        if !arg.is_empty() && shipped.join("model.toml").is_file() {
+            return Ok(ModelSpec {
+                name: arg.to_string(),
+                dir: Some(shipped),
+            });
+        }
         Err(Error::UnknownModel {
             name: arg.to_string(),
             known: crate::compiled::MODELS
@@ -1049,6 +1058,25 @@ impl ModelSpec {
                 .map(|s| s.to_string())
                 .collect(),
         })
+    }
+
+    /// The directory holding the model's files (for the commands that read the URDF or
+    /// `model.toml` themselves): its own; for a compiled-in model the shipped
+    /// `models/<name>` under the working directory, else the one it was built from.
+    pub fn files(&self) -> Option<PathBuf> {
+        if let Some(d) = &self.dir {
+            return Some(d.clone());
+        }
+        let shipped = Path::new("models").join(&self.name);
+        if shipped.join("model.toml").is_file() {
+            return Some(shipped);
+        }
+        // a compiled-in model's own directory, where this library was built from
+        let built = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("..")
+            .join("models")
+            .join(&self.name);
+        built.join("model.toml").is_file().then_some(built)
     }
 
     /// Whether the compiled-in code is the code this model would generate now (a

@@ -162,28 +162,12 @@ pub fn forward(model: &Model, q: &[f64], u: &[f64], chart: &[f64]) -> Fk {
     }
 }
 
-/// The model directory for a command-line model argument: the directory itself, or
-/// `models/<name>` for a shipped model's name.
+/// The model directory for a model argument ([`crate::api::ModelSpec`]: the directory
+/// itself, a shipped or compiled-in model's name): for the commands that read the
+/// model's files.
 pub fn model_dir(arg: &str) -> Result<PathBuf, Error> {
-    let p = Path::new(arg);
-    if p.join("model.toml").is_file() {
-        return Ok(p.to_path_buf());
-    }
-    let shipped = Path::new("models").join(arg);
-    if shipped.join("model.toml").is_file() {
-        return Ok(shipped);
-    }
-    // a compiled-in model's own directory, where this binary was built from
-    if crate::compiled::MODELS.contains(&arg) {
-        let built = Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("..")
-            .join("models")
-            .join(arg);
-        if built.join("model.toml").is_file() {
-            return Ok(built);
-        }
-    }
-    Err(Error::Usage {
+    let spec = crate::api::ModelSpec::resolve(arg).ok();
+    spec.and_then(|s| s.files()).ok_or_else(|| Error::Usage {
         option: "MODEL".into(),
         message: format!(
             "`{arg}` is not a model directory (a directory with a model.toml), nor is there a models/{arg}: this command reads the model's files"
