@@ -486,7 +486,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             if json {
                 print_json(&out)?;
             } else {
-                say!("{}", graspc::fk::table(&out));
+                say!("{}", report::fk_table(&out));
             }
             Ok(0)
         }
@@ -506,7 +506,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                 say!(
                     "{}{}",
                     report::solve_table(&out, &labels),
-                    out.physics.table()
+                    report::physics_table(&out.physics)
                 );
             }
             Ok(physics_status(&out.physics, strict))
@@ -536,7 +536,11 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             if json {
                 print_json_checked(&out, &out.physics, strict)?;
             } else {
-                say!("{}{}", report::eval_table(&out), out.physics.table());
+                say!(
+                    "{}{}",
+                    report::eval_table(&out),
+                    report::physics_table(&out.physics)
+                );
             }
             Ok(physics_status(&out.physics, strict))
         }
@@ -776,7 +780,7 @@ fn regulate(a: graspc_cli::commands::RegulateArgs) -> Result<i32, Error> {
             report::matrix_table("C_g reached", &out.compliance, &labels)
         );
         say!("{}", report::matrix_table("target", &out.target, &labels));
-        say!("{}", out.physics.table());
+        say!("{}", report::physics_table(&out.physics));
     }
     if !json && !out.binding_constraints.is_empty() {
         sayln!(

@@ -26,7 +26,11 @@ fn closure(lock: &Path, root: &str) -> BTreeSet<String> {
             .map(|s| s.split(' ').next().unwrap_or(s).to_string());
         deps.entry(name).or_default().extend(list);
     }
-    assert!(deps.contains_key(root), "{root} is not in {}", lock.display());
+    assert!(
+        deps.contains_key(root),
+        "{root} is not in {}",
+        lock.display()
+    );
     let mut seen = BTreeSet::new();
     let mut todo = vec![root.to_string()];
     while let Some(n) = todo.pop() {
@@ -43,7 +47,10 @@ fn the_core_library_has_none_of_the_command_lines_crates() {
     let core = closure(&root.join("Cargo.lock"), "graspc");
     // the closure is real: the core's own dependencies are in it
     for needed in ["graspc-runtime", "graspc-codegen", "nalgebra", "serde_json"] {
-        assert!(core.contains(needed), "{needed} missing from graspc's closure");
+        assert!(
+            core.contains(needed),
+            "{needed} missing from graspc's closure"
+        );
     }
     for c in CLI_ONLY {
         assert!(!core.contains(*c), "the core library depends on {c}");
@@ -61,7 +68,10 @@ fn the_python_package_builds_against_the_core_only() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let py = closure(&root.join("python/Cargo.lock"), "graspc-python");
     assert!(py.contains("graspc"), "the Python package binds the core");
-    assert!(!py.contains("graspc-cli"), "the Python package links the CLI");
+    assert!(
+        !py.contains("graspc-cli"),
+        "the Python package links the CLI"
+    );
     for c in CLI_ONLY {
         assert!(!py.contains(*c), "the Python package depends on {c}");
     }

@@ -258,64 +258,6 @@ pub struct Physics {
     pub notes: Vec<String>,
 }
 
-impl Physics {
-    /// The text report: one line per contact and a verdict.
-    pub fn table(&self) -> String {
-        let mut s = String::from(
-            "contacts (f_n > 0 pushes; usage = |f_t| / (μ f_n))\n     name            type       f_n (N)    |f_t| (N)     μ    usage  pushing  in cone\n",
-        );
-        for c in &self.contacts {
-            let opt =
-                |v: Option<f64>, p: usize| v.map_or("—".to_string(), |x| format!("{x:.p$}"));
-            s.push_str(&format!(
-                "     {:<15} {:<8} {:>10.4} {:>12.4} {:>5} {:>8} {:>8} {:>8}\n",
-                c.name,
-                c.kind,
-                c.normal_force,
-                c.tangential_force,
-                opt(c.friction_coefficient, 2),
-                opt(c.friction_usage, 3),
-                if c.pushing { "yes" } else { "NO" },
-                if c.in_cone { "yes" } else { "NO" },
-            ));
-        }
-        for c in self.contacts.iter().filter(|c| c.unilateral) {
-            s.push_str(&format!(
-                "     {:<15} unilateral, {} (gap {:.4} mm, penetration {:.4e} mm){}\n",
-                c.name,
-                if c.closed == Some(true) {
-                    "closed"
-                } else {
-                    "open"
-                },
-                c.gap.unwrap_or(0.0),
-                c.penetration.unwrap_or(0.0),
-                if c.near_switch == Some(true) {
-                    ", near its switch: C_g one-sided"
-                } else {
-                    ""
-                }
-            ));
-        }
-        s.push_str(&format!(
-            "{}{} (smallest scaled stiffness eigenvalue {:.4e} N·mm); {}\n",
-            if self.equilibrium {
-                ""
-            } else {
-                "NOT an equilibrium; "
-            },
-            if self.stable { "stable" } else { "NOT STABLE" },
-            self.min_stiffness_eigenvalue,
-            if self.valid {
-                "a valid grasp"
-            } else {
-                "NOT a valid grasp"
-            }
-        ));
-        s
-    }
-}
-
 /// The physical checks at a state (meaningful at an equilibrium).
 pub fn physics<M: GraspModel>(
     m: &M,

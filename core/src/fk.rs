@@ -232,35 +232,3 @@ pub fn state_uq(
         .map_or_else(Vec::new, |r| r.iter().flatten().copied().collect());
     Ok((st.u.clone(), chart, st.q))
 }
-
-/// A text table of the forward kinematics.
-pub fn table(fk: &Fk) -> String {
-    use std::fmt::Write as _;
-    let v3 = |p: &[f64; 3]| format!("({:10.4}, {:10.4}, {:10.4})", p[0], p[1], p[2]);
-    let mut s = String::new();
-    let _ = writeln!(s, "model {}: frames in {{A}}, mm", fk.model);
-    let _ = writeln!(
-        s,
-        "object {{B}} at {}{}",
-        v3(&fk.object.position),
-        fk.shape.map(|x| format!(" ({x})")).unwrap_or_default()
-    );
-    let _ = writeln!(s, "links:");
-    for (name, f) in &fk.links {
-        let _ = writeln!(s, "  {name:<20} {}", v3(&f.position));
-    }
-    let _ = writeln!(s, "contacts:");
-    for c in &fk.contacts {
-        let _ = writeln!(
-            s,
-            "  {:<10} hand {}  object {}  normal {}  surface distance {}",
-            c.name,
-            v3(&c.hand_position),
-            v3(&c.object_position),
-            v3(&c.normal),
-            c.surface_distance
-                .map_or("-".to_string(), |d| format!("{d:.6} mm"))
-        );
-    }
-    s
-}

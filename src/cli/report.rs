@@ -2,7 +2,8 @@
 
 use std::fmt::Write as _;
 
-use graspc::api::{EvalOutput, SolveOutput, State};
+use graspc::api::{EvalOutput, Physics, SolveOutput, State};
+use graspc::fk::Fk;
 
 fn vec_line(out: &mut String, name: &str, unit: &str, v: &[f64]) {
     let vals: Vec<String> = v.iter().map(|x| format!("{x:.6}")).collect();
@@ -106,4 +107,90 @@ pub fn eval_table(o: &EvalOutput) -> String {
     out.push_str(&matrix_table("C_g (at this state)", &o.compliance, &labels));
     let _ = writeln!(out, "(Φ_d*, Φ_i* and the full output: --json)");
     out
+}
+
+/// The physical checks' text report: one line per contact and a verdict.
+pub fn physics_table(p: &Physics) -> String {
+    let mut s = String::from(
+        "contacts (f_n > 0 pushes; usage = |f_t| / (μ f_n))\n     name            type       f_n (N)    |f_t| (N)     μ    usage  pushing  in cone\n",
+    );
+    for c in &p.contacts {
+        let opt = |v: Option<f64>, p: usize| v.map_or("—".to_string(), |x| format!("{x:.p$}"));
+        s.push_str(&format!(
+            "     {:<15} {:<8} {:>10.4} {:>12.4} {:>5} {:>8} {:>8} {:>8}\n",
+            c.name,
+            c.kind,
+            c.normal_force,
+            c.tangential_force,
+            opt(c.friction_coefficient, 2),
+            opt(c.friction_usage, 3),
+            if c.pushing { "yes" } else { "NO" },
+            if c.in_cone { "yes" } else { "NO" },
+        ));
+    }
+    for c in p.contacts.iter().filter(|c| c.unilateral) {
+        s.push_str(&format!(
+            "     {:<15} unilateral, {} (gap {:.4} mm, penetration {:.4e} mm){}\n",
+            c.name,
+            if c.closed == Some(true) {
+                "closed"
+            } else {
+                "open"
+            },
+            c.gap.unwrap_or(0.0),
+            c.penetration.unwrap_or(0.0),
+            if c.near_switch == Some(true) {
+                ", near its switch: C_g one-sided"
+            } else {
+                ""
+            }
+        ));
+    }
+    s.push_str(&format!(
+        "{}{} (smallest scaled stiffness eigenvalue {:.4e} N·mm); {}\n",
+        if p.equilibrium {
+            ""
+        } else {
+            "NOT an equilibrium; "
+        },
+        if p.stable { "stable" } else { "NOT STABLE" },
+        p.min_stiffness_eigenvalue,
+        if p.valid {
+            "a valid grasp"
+        } else {
+            "NOT a valid grasp"
+        }
+    ));
+    s
+}
+
+/// A text table of the forward kinematics.
+pub fn fk_table(fk: &Fk) -> String {
+    let v3 = |p: &[f64; 3]| format!("({:10.4}, {:10.4}, {:10.4})", p[0], p[1], p[2]);
+    let mut s = String::new();
+    let _ = writeln!(s, "model {}: frames in {{A}}, mm", fk.model);
+    let _ = writeln!(
+        s,
+        "object {{B}} at {}{}",
+        v3(&fk.object.position),
+        fk.shape.map(|x| format!(" ({x})")).unwrap_or_default()
+    );
+    let _ = writeln!(s, "links:");
+    for (name, f) in &fk.links {
+        let _ = writeln!(s, "  {name:<20} {}", v3(&f.position));
+    }
+    let _ = writeln!(s, "contacts:");
+    for c in &fk.contacts {
+        let _ = writeln!(
+            s,
+            "  {:<10} hand {}  object {}  normal {}  surface distance {}",
+            c.name,
+            v3(&c.hand_position),
+            v3(&c.object_position),
+            v3(&c.normal),
+            c.surface_distance
+                .map_or("-".to_string(), |d| format!("{d:.6} mm"))
+        );
+    }
+    s
 }
