@@ -339,7 +339,7 @@ impl Cli {
 }
 
 /// Report a failure: one sentence on stderr and, under `--json`, the JSON error object
-/// on stdout ([`Error::to_json`], with `model` when the command names one).
+/// on stdout ([`graspc::schema::error_json`], with `model` when the command names one).
 pub fn report_error(e: &Error, json: bool, model: Option<&str>) {
     if json {
         let mut v = graspc::schema::error_json(e);
@@ -360,6 +360,7 @@ pub fn execute(cli: Cli) -> i32 {
     let code = match run(cli) {
         Ok(c) => c,
         Err(e) => {
+            let e = graspc_cli::flags::with_flags(e);
             report_error(&e, json, model.as_deref());
             graspc::schema::exit_status(&e)
         }

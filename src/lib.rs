@@ -42,6 +42,7 @@ macro_rules! note {
 pub mod bench;
 pub mod commands;
 pub mod draw;
+pub mod flags;
 pub mod models;
 pub mod output;
 pub mod placed;

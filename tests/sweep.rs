@@ -157,12 +157,9 @@ fn cases_file_order_errors_and_csv() {
         assert_eq!(line["input"]["kq"].as_f64(), Some(kq));
     }
     assert_eq!(v[40]["error"]["kind"], "usage");
-    assert!(
-        v[40]["error"]["message"]
-            .as_str()
-            .expect("msg")
-            .contains("--kq")
-    );
+    // a case's bad value is named by its key in the case, not by a flag
+    let msg = v[40]["error"]["message"].as_str().expect("msg");
+    assert!(msg.starts_with("kq: "), "{msg}");
     // a regulation case answers with regulate's keys
     assert_eq!(v[41]["converged"], true);
     for k in v[41]["state"]["kq"].as_array().expect("kq") {

@@ -499,10 +499,10 @@ fn check_values(
     allow_one: bool,
     name: &dyn Fn(usize) -> String,
 ) -> Result<Vec<f64>, Error> {
-    let var = option.trim_start_matches("--").replace('-', "_");
+    let var = option;
     if let Some(i) = v.iter().position(|x| !x.is_finite()) {
         let which = if allow_one && v.len() == 1 {
-            var.clone()
+            var.to_string()
         } else {
             format!("{var}[{}]", name(i))
         };
@@ -530,10 +530,10 @@ fn check_values(
 /// The model's initial φ_i with the given overrides (validated: sizes, finiteness,
 /// k_q > 0).
 pub fn initial_phi_i<M: GraspModel>(m: &M, inputs: &Inputs) -> Result<Vec<f64>, Error> {
-    initial_phi_i_as(m, inputs, "--kq")
+    initial_phi_i_as(m, inputs, "kq")
 }
 
-/// [`initial_phi_i`] with k_q given by option `kq_option` (`--kq`, `--kq-start`), the
+/// [`initial_phi_i`] with k_q given as the input `kq_option` (`kq`, `kq_start`), the
 /// name messages use.
 pub fn initial_phi_i_as<M: GraspModel>(
     m: &M,
@@ -547,7 +547,7 @@ pub fn initial_phi_i_as<M: GraspModel>(
     if let Some(kq) = &inputs.kq {
         let kq = check_values(kq_option, kq, d.n_q, true, &|k| input_name(m, 1, k))?;
         if let Some(i) = kq.iter().position(|&k| k <= 0.0) {
-            let var = kq_option.trim_start_matches("--").replace('-', "_");
+            let var = kq_option;
             let which = if inputs.kq.as_ref().is_some_and(|v| v.len() == 1) {
                 format!("{var} = {} (every joint)", Num(kq[i]))
             } else {
@@ -560,8 +560,7 @@ pub fn initial_phi_i_as<M: GraspModel>(
         }
         // the model's box [kq_min, kq_max] (README: a given k_q outside it is bad input,
         // exit 2, for every command, not only for the regulation that moves inside it)
-        let var = kq_option.trim_start_matches("--").replace('-', "_");
-        if let Some(message) = kq_outside_bounds(m, &var, &kq) {
+        if let Some(message) = kq_outside_bounds(m, kq_option, &kq) {
             return Err(Error::Usage {
                 option: kq_option.into(),
                 message,
@@ -570,10 +569,10 @@ pub fn initial_phi_i_as<M: GraspModel>(
         phi_i[k0..s0].copy_from_slice(&kq);
     }
     if let Some(s) = &inputs.sigma {
-        let s = check_values("--sigma", s, d.n_s, false, &|k| input_name(m, 2, k))?;
+        let s = check_values("sigma", s, d.n_s, false, &|k| input_name(m, 2, k))?;
         // the model's synergy bounds, where it declares them (the same rule as k_q)
         if let Some((lo, hi)) = m.sigma_bounds() {
-            let var = if kq_option == "--kq-start" {
+            let var = if kq_option == "kq_start" {
                 "sigma_start"
             } else {
                 "sigma"
@@ -581,7 +580,7 @@ pub fn initial_phi_i_as<M: GraspModel>(
             for (k, &v) in s.iter().enumerate() {
                 if !(v >= lo[k] && v <= hi[k]) {
                     return Err(Error::Usage {
-                        option: format!("--{}", var.replace('_', "-")),
+                        option: var.into(),
                         message: format!(
                             "{var}[{}] = {} is outside [sigma_min, sigma_max] = [{}, {}]",
                             input_name(m, 2, k),
@@ -596,7 +595,7 @@ pub fn initial_phi_i_as<M: GraspModel>(
         phi_i[s0..].copy_from_slice(&s);
     }
     if let Some(w) = &inputs.w {
-        let w = check_values("--w", w, d.n_u, false, &|k| input_name(m, 0, k))?;
+        let w = check_values("w", w, d.n_u, false, &|k| input_name(m, 0, k))?;
         phi_i[w0..k0].copy_from_slice(&w);
     }
     Ok(phi_i)
@@ -675,7 +674,7 @@ pub fn named<M: GraspModel>(
             ),
         },
         RuntimeError::InvalidTarget { what, index } => Error::Usage {
-            option: "--target".into(),
+            option: "target".into(),
             message: format!("{what} (entry {index})"),
         },
         other => Error::Numerical(other),

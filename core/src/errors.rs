@@ -25,10 +25,11 @@ pub enum Error {
         /// The compiled-in models.
         known: Vec<String>,
     },
-    /// A command-line value is invalid.
+    /// An argument is invalid.
     #[error("{option}: {message}")]
     Usage {
-        /// The option (`--kq`, `--target`, ...).
+        /// The argument, as the library names it (`kq`, `kq_start`, `target`, ...; the
+        /// command line shows its flag, `--kq`).
         option: String,
         /// What is wrong.
         message: String,

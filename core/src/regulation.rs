@@ -194,7 +194,7 @@ pub fn parse_vary(s: &str) -> Result<Vary, Error> {
     parts.sort_unstable();
     if let Some(w) = parts.windows(2).find(|w| w[0] == w[1]) {
         return Err(Error::Usage {
-            option: "--vary".into(),
+            option: "vary".into(),
             message: format!("`{}` is given twice in `{s}`", w[0]),
         });
     }
@@ -203,7 +203,7 @@ pub fn parse_vary(s: &str) -> Result<Vary, Error> {
         ["sigma"] => Ok(Vary::Sigma),
         ["kq", "sigma"] => Ok(Vary::Both),
         _ => Err(Error::Usage {
-            option: "--vary".into(),
+            option: "vary".into(),
             message: format!("`{s}` is not one of kq, sigma, kq,sigma"),
         }),
     }
@@ -236,13 +236,13 @@ pub fn parse_target(arg: &str, n: usize) -> Result<DMatrix<f64>, Error> {
     }
     let vals: Result<Vec<f64>, _> = arg.split(',').map(|s| s.trim().parse::<f64>()).collect();
     let vals = vals.map_err(|e| Error::Usage {
-        option: "--target".into(),
+        option: "target".into(),
         message: format!("`{arg}` is neither a file nor a comma list of numbers ({e})"),
     })?;
     let need = n * (n + 1) / 2;
     if vals.len() != need {
         return Err(Error::Usage {
-            option: "--target".into(),
+            option: "target".into(),
             message: format!(
                 "expected {need} values (diagonal, then upper triangle by rows) for n_u = {n}, found {}",
                 vals.len()
@@ -251,7 +251,7 @@ pub fn parse_target(arg: &str, n: usize) -> Result<DMatrix<f64>, Error> {
     }
     if let Some(i) = vals.iter().position(|x| !x.is_finite()) {
         return Err(Error::Usage {
-            option: "--target".into(),
+            option: "target".into(),
             message: format!("value {i} is not finite"),
         });
     }
@@ -468,11 +468,11 @@ where
 /// The start values of the regulated parameters must lie inside their bounds (eq. 42's
 /// box): `kq_start[f1_j3] = 1000 is above kq_max = 400`.
 fn check_start<M: GraspModel>(m: &M, vary: Vary, start: &Inputs) -> Result<(), Error> {
-    let phi_i = api::initial_phi_i_as(m, start, "--kq-start")?;
+    let phi_i = api::initial_phi_i_as(m, start, "kq_start")?;
     let d = m.dims();
     let [_, k0, s0] = d.i_offsets();
     let option = if start.kq.is_some() {
-        "--kq-start"
+        "kq_start"
     } else {
         "model kq"
     };
@@ -700,7 +700,7 @@ impl RegulateRequest {
             let limit = graspc_runtime::regulate::max_iter_limit(m, self.vary, contact_constraints);
             if k > limit {
                 return Err(Error::Usage {
-                    option: "--max-iter".into(),
+                    option: "max_iter".into(),
                     message: format!(
                         "{k} is above the limit {limit} for this model (at most {} outer iterations, and the preallocated iteration history within {} MiB)",
                         graspc_runtime::regulate::MAX_ITER_LIMIT,
@@ -733,7 +733,7 @@ impl RegulateRequest {
         };
         if let Err(message) = check_target_magnitude(&target) {
             return Err(Error::Usage {
-                option: "--target".into(),
+                option: "target".into(),
                 message,
             });
         }
@@ -744,7 +744,7 @@ impl RegulateRequest {
                 forced = Some(format!("{msg}; regulated towards it anyway (forced)"));
             } else {
                 return Err(Error::Usage {
-                    option: "--target".into(),
+                    option: "target".into(),
                     message: format!("{msg} (use --force to regulate towards it anyway)"),
                 });
             }
@@ -760,7 +760,7 @@ impl RegulateRequest {
             && !(t.is_finite() && t >= 0.0)
         {
             return Err(Error::Usage {
-                option: "--tol".into(),
+                option: "tol".into(),
                 message: format!("`{}` must be a finite number ≥ 0", Num(t)),
             });
         }

@@ -159,7 +159,7 @@ pub fn resolve_jobs(jobs: usize) -> Result<usize, Error> {
     let max = max_jobs();
     if jobs > max {
         return Err(usage(
-            "--jobs",
+            "jobs",
             format!(
                 "{jobs} threads is more than {MAX_JOBS_PER_CORE} per core ({} cores here: at most {max})",
                 cores()
@@ -173,7 +173,7 @@ pub fn resolve_jobs(jobs: usize) -> Result<usize, Error> {
 pub fn parse_axis(s: &str) -> Result<Axis, Error> {
     let bad = |m: &str| {
         usage(
-            "--grid",
+            "grid",
             format!("`{s}`: {m} (expected e.g. sigma1=-0.5:0.5:21)"),
         )
     };
@@ -264,7 +264,7 @@ impl GridCases {
                 && i >= sizes[a.group]
             {
                 return Err(usage(
-                    "--grid",
+                    "grid",
                     format!(
                         "`{}`: the model has {} such entries",
                         a.name, sizes[a.group]
@@ -319,7 +319,7 @@ pub fn grid_len(axes: &[Axis]) -> Result<usize, Error> {
         .filter(|&t| t <= MAX_CASES);
     total.ok_or_else(|| {
         usage(
-            "--grid",
+            "grid",
             format!(
                 "{} cases is too many (at most 10 000 000)",
                 axes.iter()
@@ -999,7 +999,7 @@ pub fn run_stream(
             .name(name.into())
             .spawn(f)
             .map(|_| ())
-            .map_err(|e| usage("--jobs", format!("cannot start a thread: {e}")))
+            .map_err(|e| usage("jobs", format!("cannot start a thread: {e}")))
     };
     // the reader and the dispatcher are not joined: a read from a pipe can wait for
     // ever, and the sweep must be able to end (an error, an interrupt) regardless
@@ -1112,7 +1112,7 @@ pub fn run_stream(
                 });
             if let Err(e) = started {
                 stop.store(true, Ordering::Relaxed);
-                return Err(usage("--jobs", format!("cannot start a thread: {e}")));
+                return Err(usage("jobs", format!("cannot start a thread: {e}")));
             }
         }
         drop(res_tx);

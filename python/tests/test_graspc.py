@@ -158,7 +158,8 @@ def test_errors_carry_the_cli_kind_and_message():
     with pytest.raises(graspc.GraspcError) as e:
         m.compliance(kq=[1.0, 2.0])
     assert e.value.kind == "usage"
-    assert e.value.message == "--kq: expected 6 values (or one for all), found 2"
+    # the argument is named as the Python call names it, not by a CLI flag
+    assert e.value.message == "kq: expected 6 values (or one for all), found 2"
     with pytest.raises(graspc.GraspcError) as e:
         m.compliance(kq=-5)
     assert e.value.kind == "usage" and e.value.exit_code == 2
@@ -167,7 +168,7 @@ def test_errors_carry_the_cli_kind_and_message():
     assert e.value.kind == "usage"
     with pytest.raises(graspc.GraspcError) as e:
         m.regulate(np.eye(3), vary="stiffness")
-    assert e.value.kind == "usage" and "--vary" in e.value.message
+    assert e.value.kind == "usage" and e.value.message.startswith("vary: ")
     with pytest.raises(graspc.GraspcError) as e:
         m.eval({"u": [0, 0]})
     assert e.value.kind == "input_file"
@@ -208,4 +209,4 @@ def test_out_of_bounds_inputs_are_usage_errors():
     assert "kq[f1_j1] = 1000 is above kq_max = 400" in e.value.message
     with pytest.raises(graspc.GraspcError) as e:
         m.regulate(m.compliance()["compliance"], vary="kq", max_iter=10**9)
-    assert e.value.kind == "usage" and "--max-iter" in e.value.message
+    assert e.value.kind == "usage" and e.value.message.startswith("max_iter: ")
