@@ -878,12 +878,15 @@ pub fn read_state(file: &Path) -> Result<State, Error> {
 
 /// Parse a state given as JSON text (`label` names it in messages) by the rules of
 /// [`read_state`]: no duplicate keys, a bare state or an answer with a `state` member
-/// (`compliance`, `regulate`), unknown fields named. The Python `Model.eval` uses it.
+/// (`compliance`, `regulate`), unknown fields named.
 pub fn parse_state(text: &str, label: &Path) -> Result<State, Error> {
     state_from_value(crate::input::parse_json(text, label)?, label)
 }
 
-fn state_from_value(v: serde_json::Value, file: &Path) -> Result<State, Error> {
+/// A state from a JSON value (`label` names it in messages) by the rules of
+/// [`read_state`]: a bare state or an answer with a `state` member, unknown fields
+/// named. The Python `Model.eval` and `Model.fk` use it on the dict they are given.
+pub fn state_from_value(v: serde_json::Value, file: &Path) -> Result<State, Error> {
     // accept a bare state or a solve output with a `state` field
     let v = match v.get("state") {
         Some(s) => s.clone(),

@@ -429,6 +429,51 @@ impl CaseSource for StringCases {
     }
 }
 
+/// Cases given as JSON values (a binding's dicts, say), converted one at a time; errors
+/// name `label` and the case counted from `first_line` as "line N", like
+/// [`StringCases`].
+pub struct ValueCases {
+    cases: std::vec::IntoIter<Value>,
+    label: PathBuf,
+    line: usize,
+    count: usize,
+    done: bool,
+}
+
+impl ValueCases {
+    /// Cases numbered from `first_line` (1 for the first case of a whole input).
+    pub fn new(cases: Vec<Value>, label: &Path, first_line: usize) -> Self {
+        ValueCases {
+            cases: cases.into_iter(),
+            label: label.to_path_buf(),
+            line: first_line.saturating_sub(1),
+            count: 0,
+            done: false,
+        }
+    }
+}
+
+impl CaseSource for ValueCases {
+    fn next_case(&mut self) -> Option<Result<Case, Error>> {
+        if self.done {
+            return None;
+        }
+        let v = self.cases.next()?;
+        self.line += 1;
+        self.count += 1;
+        let c = if self.count > MAX_CASES {
+            Err(too_many_cases(&self.label, self.line))
+        } else {
+            case_from_value(v, self.line, &self.label)
+        };
+        self.done = c.is_err();
+        Some(c)
+    }
+    fn len_hint(&self) -> Option<usize> {
+        Some(self.cases.len())
+    }
+}
+
 fn counted_case(
     line: &str,
     ln: usize,
@@ -439,13 +484,18 @@ fn counted_case(
     if c.is_some() {
         *count += 1;
         if *count > MAX_CASES {
-            return Err(Error::InputFile {
-                file: file.to_path_buf(),
-                message: format!("line {ln}: more than 10 000 000 cases (the most a sweep takes)"),
-            });
+            return Err(too_many_cases(file, ln));
         }
     }
     Ok(c)
+}
+
+/// The error of the case on line `ln` that is one more than [`MAX_CASES`].
+fn too_many_cases(file: &Path, ln: usize) -> Error {
+    Error::InputFile {
+        file: file.to_path_buf(),
+        message: format!("line {ln}: more than 10 000 000 cases (the most a sweep takes)"),
+    }
 }
 
 /// JSON-lines cases read line by line from a file, a FIFO, a pipe or standard input:
@@ -689,6 +739,16 @@ pub fn parse_case_line(line: &str, ln: usize, file: &Path) -> Result<Option<Case
             json_message(&e)
         ))
     })?;
+    case_from_value(input, ln, file).map(Some)
+}
+
+/// One case given as a JSON value (case number `ln`, counted from 1; `file` names the
+/// input in messages): the fields of a case line ([`parse_case_line`]).
+pub fn case_from_value(input: Value, ln: usize, file: &Path) -> Result<Case, Error> {
+    let bad = |m: String| Error::InputFile {
+        file: file.to_path_buf(),
+        message: format!("line {ln}: {m}"),
+    };
     let c: CaseLine = serde_json::from_value(input.clone()).map_err(|e| {
         bad(format!(
             "{e} (a case has any of kq, sigma, w, and optionally target, vary, tol)"
@@ -740,12 +800,12 @@ pub fn parse_case_line(line: &str, ln: usize, file: &Path) -> Result<Option<Case
             Some(r)
         }
     };
-    Ok(Some(Case {
+    Ok(Case {
         inputs,
         regulate,
         input,
         coords: Vec::new(),
-    }))
+    })
 }
 
 /// The error's kind, as in the CLI's JSON error object ([`Error::kind`]).

@@ -16,7 +16,6 @@ matrices as numpy arrays. Errors raise :class:`GraspcError` carrying the CLI's `
 from __future__ import annotations
 
 import itertools
-import json
 import math
 from typing import Any, Iterable, Iterator, Mapping, Optional, Sequence, Union
 
@@ -34,7 +33,7 @@ def _error(kind: str, message: str) -> GraspcError:
     """A GraspcError raised by the Python layer (bad arguments): kind ``usage``, exit
     code 2, as the CLI reports bad usage."""
     e = GraspcError(message)
-    e.kind, e.message, e.exit_status, e.best_state_json = kind, message, 2, None
+    e.kind, e.message, e.exit_status, e.best_state = kind, message, 2, None
     e.exit_code = e.exit_status
     return e
 
@@ -44,9 +43,9 @@ def _is_number(x: Any) -> bool:
 
 
 def _convert(v: Any) -> Any:
-    """JSON value -> Python: lists of numbers (and rectangular nested lists of numbers)
-    become float numpy arrays (a JSON null inside them, a non-finite number, becomes
-    nan); objects are converted recursively; everything else is kept."""
+    """An answer's Python objects -> numpy: lists of numbers (and rectangular nested
+    lists of numbers) become float numpy arrays (a None inside them becomes nan); dicts
+    are converted recursively; everything else is kept."""
     if isinstance(v, dict):
         return {k: _convert(x) for k, x in v.items()}
     if isinstance(v, list) and v:
@@ -62,7 +61,7 @@ def _convert(v: Any) -> Any:
 
 
 def _plain(v: Any) -> Any:
-    """numpy arrays and scalars -> JSON-able Python values."""
+    """numpy arrays and scalars -> plain Python values (lists, floats, ints)."""
     if isinstance(v, np.ndarray):
         return v.tolist()
     if isinstance(v, np.generic):
@@ -88,8 +87,7 @@ def _wrap_errors(f):
         try:
             return f(*args, **kwargs)
         except GraspcError as e:
-            best = getattr(e, "best_state_json", None)
-            e.best_state = _convert(json.loads(best)) if best else None
+            e.best_state = _convert(getattr(e, "best_state", None))
             raise
 
     call.__name__ = f.__name__
@@ -140,10 +138,9 @@ class Model:
         external generalized force on the object (N, N·mm). Raises GraspcError (kind
         ``no_equilibrium``, with ``best_state``) when the solve does not converge.
         """
-        s = self._m.compliance_json(
-            _vector("kq", kq), _vector("sigma", sigma), _vector("w", w)
+        return _convert(
+            self._m.compliance(_vector("kq", kq), _vector("sigma", sigma), _vector("w", w))
         )
-        return _convert(json.loads(s))
 
     @_wrap_errors
     def regulate(
@@ -186,7 +183,7 @@ class Model:
                 "usage",
                 f"target: expected an {n}×{n} matrix or its {n * (n + 1) // 2} values",
             )
-        s = self._m.regulate_json(
+        r = self._m.regulate(
             t.tolist(),
             vary,
             tol,
@@ -195,10 +192,10 @@ class Model:
             _vector("sigma_start", sigma_start),
             weights,
             contact_constraints,
-            None if config_target is None else json.dumps(_plain(config_target)),
+            None if config_target is None else _plain(config_target),
             force,
         )
-        return _convert(json.loads(s))
+        return _convert(r)
 
     @_wrap_errors
     def eval(self, state: Mapping[str, Any]) -> dict:
@@ -210,9 +207,9 @@ class Model:
         fields named). ``equilibrium`` in the answer says whether it is one."""
         if not isinstance(state, Mapping):
             raise _error("input_file", "state: expected a mapping of the state's fields")
-        # only the state travels (an answer's other members may hold nan, which is not JSON)
+        # only the state travels (the rest of an answer is not read)
         st = state.get("state", state)
-        return _convert(json.loads(self._m.eval_json(json.dumps(_plain(st)))))
+        return _convert(self._m.eval(_plain(st)))
 
 
     @_wrap_errors
@@ -221,10 +218,10 @@ class Model:
         to the object's surface) in {A}, mm, at the start or at ``state`` (a
         ``compliance()`` result, or its ``"state"``, works), as ``graspc fk --json``."""
         if state is None:
-            return _convert(json.loads(self._m.fk_json(None)))
+            return _convert(self._m.fk(None))
         st = state.get("state", state) if isinstance(state, Mapping) else state
         plain = {k: _plain(st[k]) for k in ["u", "f", "tau", "q", "eta", "w", "kq", "sigma", "rotation"] if k in st}
-        return _convert(json.loads(self._m.fk_json(json.dumps(plain))))
+        return _convert(self._m.fk(plain))
 
     @_wrap_errors
     def sweep(
@@ -242,9 +239,8 @@ class Model:
         equilibrium. Ctrl-C stops the sweep within about 50 ms plus the cases being
         solved (KeyboardInterrupt). For answers one at a time, in bounded memory, see
         :meth:`sweep_iter`."""
-        lines = [json.dumps(_plain(c)) for c in cases]
-        out = self._m.sweep_json(lines, jobs, continuation)
-        return [_convert(json.loads(s)) for s in out]
+        out = self._m.sweep([_plain(c) for c in cases], jobs, continuation)
+        return [_convert(r) for r in out]
 
     def sweep_iter(
         self,
@@ -269,17 +265,16 @@ class Model:
     def _sweep_iter(self, it, jobs, continuation, batch):
         first = 0
         while True:
-            block = [json.dumps(_plain(c)) for c in itertools.islice(it, batch)]
+            block = [_plain(c) for c in itertools.islice(it, batch)]
             if not block:
                 return
             try:
-                out = self._m.sweep_json(block, jobs, continuation, first + 1)
+                out = self._m.sweep(block, jobs, continuation, first + 1)
             except GraspcError as e:
-                best = getattr(e, "best_state_json", None)
-                e.best_state = _convert(json.loads(best)) if best else None
+                e.best_state = _convert(getattr(e, "best_state", None))
                 raise
-            for s in out:
-                r = _convert(json.loads(s))
+            for a in out:
+                r = _convert(a)
                 r["case"] += first
                 yield r
             first += len(block)

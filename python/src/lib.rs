@@ -1,7 +1,8 @@
 //! The native part of the `graspc` Python package: a loaded model and its questions,
-//! answered with the library's output structs serialized to JSON (the same keys as the
-//! CLI's `--json`); the Python layer (`graspc/__init__.py`) turns vectors and matrices
-//! into numpy arrays.
+//! answered with the library's output structs converted to Python objects by their
+//! `serde` form (`pythonize`: the same keys as the CLI's `--json`, no JSON text in
+//! between); the Python layer (`graspc/__init__.py`) turns vectors and matrices into
+//! numpy arrays.
 #![deny(missing_docs)]
 
 use graspc::api::{ComplianceJob, EvalJob};
@@ -14,6 +15,7 @@ use nalgebra::{DMatrix, DefaultAllocator};
 use pyo3::create_exception;
 use pyo3::exceptions::PyException;
 use pyo3::prelude::*;
+use pythonize::{depythonize, pythonize};
 
 create_exception!(
     _graspc,
@@ -32,22 +34,34 @@ fn to_py(py: Python<'_>, e: Error) -> PyErr {
     let err = GraspcError::new_err(message.clone());
     let v = err.value(py);
     let best = match &e {
-        Error::NoEquilibrium { best: Some(b), .. } => serde_json::to_string(b).ok(),
+        Error::NoEquilibrium { best: Some(b), .. } => pythonize(py, b).ok(),
         _ => None,
     };
     let _ = v.setattr("kind", kind(&e));
     let _ = v.setattr("message", message);
     let _ = v.setattr("exit_status", graspc::schema::exit_status(&e));
     let _ = v.setattr("exit_code", graspc::schema::exit_status(&e));
-    let _ = v.setattr("best_state_json", best);
+    let _ = v.setattr("best_state", best);
     err
 }
 
-fn json<T: serde::Serialize>(v: &T) -> Result<String, Error> {
-    serde_json::to_string(v).map_err(|e| Error::Usage {
-        option: "json".into(),
-        message: e.to_string(),
-    })
+/// A result as Python objects (dicts, lists, floats) by its `serde` form.
+fn to_object<T: serde::Serialize>(py: Python<'_>, v: &T) -> PyResult<Py<PyAny>> {
+    pythonize(py, v)
+        .map(Bound::unbind)
+        .map_err(|e| to_py(py, usage("result", e.to_string())))
+}
+
+/// An argument given as Python objects (a dict, say) as a JSON value.
+fn to_value(py: Python<'_>, what: &str, v: &Bound<'_, PyAny>) -> PyResult<serde_json::Value> {
+    depythonize(v).map_err(|e| to_py(py, usage(what, e.to_string())))
+}
+
+fn usage(option: &str, message: String) -> Error {
+    Error::Usage {
+        option: option.into(),
+        message,
+    }
 }
 
 /// Dimensions of a model.
@@ -106,26 +120,28 @@ impl Model {
         self.inner.run(DimsJob).map_err(|e| to_py(py, e))
     }
 
-    /// `compliance --json` as a JSON string.
+    /// `compliance --json` as a dict.
     #[pyo3(signature = (kq=None, sigma=None, w=None))]
-    fn compliance_json(
+    fn compliance(
         &self,
         py: Python<'_>,
         kq: Option<Vec<f64>>,
         sigma: Option<Vec<f64>>,
         w: Option<Vec<f64>>,
-    ) -> PyResult<String> {
-        py.detach(|| {
-            let (out, _) = self.inner.run(ComplianceJob(Inputs { kq, sigma, w }))??;
-            json(&out)
-        })
-        .map_err(|e| to_py(py, e))
+    ) -> PyResult<Py<PyAny>> {
+        let out = py
+            .detach(|| {
+                let (out, _) = self.inner.run(ComplianceJob(Inputs { kq, sigma, w }))??;
+                Ok::<_, Error>(out)
+            })
+            .map_err(|e| to_py(py, e))?;
+        to_object(py, &out)
     }
 
-    /// `regulate --json` as a JSON string; `target` is the full n_u × n_u matrix.
+    /// `regulate --json` as a dict; `target` is the full n_u × n_u matrix.
     #[pyo3(signature = (target, vary, tol=None, max_iter=None, kq_start=None, sigma_start=None, weights="scaled", contact_constraints=None, config_target=None, force=false))]
     #[allow(clippy::too_many_arguments)]
-    fn regulate_json(
+    fn regulate(
         &self,
         py: Python<'_>,
         target: Vec<Vec<f64>>,
@@ -136,9 +152,9 @@ impl Model {
         sigma_start: Option<Vec<f64>>,
         weights: &str,
         contact_constraints: Option<bool>,
-        config_target: Option<String>,
+        config_target: Option<Bound<'_, PyAny>>,
         force: bool,
-    ) -> PyResult<String> {
+    ) -> PyResult<Py<PyAny>> {
         let vary = parse_vary(vary).map_err(|e| to_py(py, e))?;
         let identity_weights = match weights {
             "scaled" => false,
@@ -165,17 +181,7 @@ impl Model {
         }
         let config = match config_target {
             None => None,
-            Some(s) => Some(ConfigSpec::Value(serde_json::from_str(&s).map_err(
-                |e| {
-                    to_py(
-                        py,
-                        Error::Usage {
-                            option: "config_target".into(),
-                            message: e.to_string(),
-                        },
-                    )
-                },
-            )?)),
+            Some(c) => Some(ConfigSpec::Value(to_value(py, "config_target", &c)?)),
         };
         let mut req = RegulateRequest::new(
             TargetSpec::Matrix(DMatrix::from_fn(n, n, |r, c| target[r][c])),
@@ -192,30 +198,36 @@ impl Model {
         req.force = force;
         req.identity_weights = identity_weights;
         req.constraints = contact_constraints;
-        py.detach(|| json(&self.inner.run(req)??))
-            .map_err(|e| to_py(py, e))
+        let out = py
+            .detach(|| self.inner.run(req)?)
+            .map_err(|e| to_py(py, e))?;
+        to_object(py, &out)
     }
 
-    /// `graspc sweep` on JSON-object cases (one string each): one JSON line per case, in
-    /// order (a failed case's line carries `error`). Error messages number the lines
-    /// from `first_line`. Ctrl-C (any pending Python signal whose handler raises) is
+    /// `graspc sweep` on cases given as dicts: one answer (a dict) per case, in order (a
+    /// failed case's carries `error`). Error messages number the cases as lines from
+    /// `first_line`. Ctrl-C (any pending Python signal whose handler raises) is
     /// checked after every chunk of answers and at least every 50 ms: the workers stop
     /// between their cases and the exception is raised.
     #[pyo3(signature = (cases, jobs=None, continuation=true, first_line=1))]
-    fn sweep_json(
+    fn sweep(
         &self,
         py: Python<'_>,
-        cases: Vec<String>,
+        cases: Vec<Bound<'_, PyAny>>,
         jobs: Option<usize>,
         continuation: bool,
         first_line: usize,
-    ) -> PyResult<Vec<String>> {
+    ) -> PyResult<Vec<Py<PyAny>>> {
+        let values = cases
+            .iter()
+            .map(|c| to_value(py, "cases", c))
+            .collect::<PyResult<Vec<_>>>()?;
         let mut sink = PySweepSink {
-            out: Vec::with_capacity(cases.len()),
+            out: Vec::with_capacity(values.len()),
             raised: None,
         };
         let source =
-            graspc::sweep::StringCases::new(cases, std::path::Path::new("cases"), first_line);
+            graspc::sweep::ValueCases::new(values, std::path::Path::new("cases"), first_line);
         let r = py.detach(|| {
             graspc::sweep::run_stream(
                 &self.inner,
@@ -229,38 +241,36 @@ impl Model {
             return Err(e);
         }
         r.map_err(|e| to_py(py, e))?;
-        Ok(sink.out)
+        sink.out.iter().map(|v| to_object(py, v)).collect()
     }
 
-    /// `eval --json` at a state given as a JSON object (the fields of a state file, or a
-    /// `compliance`/`regulate` answer with its `state`), as a JSON string: read by
-    /// `graspc::api::parse_state`, the parser of `eval --state`.
-    fn eval_json(&self, py: Python<'_>, state: &str) -> PyResult<String> {
+    /// `eval --json` at a state given as a dict (the fields of a state file, or a
+    /// `compliance`/`regulate` answer with its `state`), as a dict: read by
+    /// `graspc::api::state_from_value`, the rules of `eval --state`.
+    fn eval(&self, py: Python<'_>, state: Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
         let label = std::path::PathBuf::from("state");
-        let st = graspc::api::parse_state(state, &label).map_err(|e| to_py(py, e))?;
-        py.detach(|| json(&self.inner.run(EvalJob(st, label))??))
-            .map_err(|e| to_py(py, e))
+        let v = to_value(py, "state", &state)?;
+        let st = graspc::api::state_from_value(v, &label).map_err(|e| to_py(py, e))?;
+        let out = py
+            .detach(|| self.inner.run(EvalJob(st, label))?)
+            .map_err(|e| to_py(py, e))?;
+        to_object(py, &out)
     }
 
-    /// `fk --json` at the start or at a state given as a JSON object (`u`, `q` and, for
-    /// spatial models, optionally `rotation`), as a JSON string. Reads the model's files
-    /// (a compiled-in name resolves to `models/<name>`).
+    /// `fk --json` at the start or at a state given as a dict (`u`, `q` and, for spatial
+    /// models, optionally `rotation`), as a dict. Reads the model's files (a compiled-in
+    /// name resolves to `models/<name>`).
     #[pyo3(signature = (state=None))]
-    fn fk_json(&self, py: Python<'_>, state: Option<&str>) -> PyResult<String> {
+    fn fk(&self, py: Python<'_>, state: Option<Bound<'_, PyAny>>) -> PyResult<Py<PyAny>> {
         let label = std::path::PathBuf::from("state");
         let st: Option<graspc::api::State> = match state {
             None => None,
-            Some(s) => Some(serde_json::from_str(s).map_err(|e| {
-                to_py(
-                    py,
-                    Error::InputFile {
-                        file: label.clone(),
-                        message: format!("not a state: {e}"),
-                    },
-                )
-            })?),
+            Some(s) => {
+                let v = to_value(py, "state", &s)?;
+                Some(graspc::api::state_from_value(v, &label).map_err(|e| to_py(py, e))?)
+            }
         };
-        py.detach(|| {
+        let out = py.detach(|| {
             let m = graspc::fk::load_model(&self.arg)?;
             let (u, chart, q) = match &st {
                 None => {
@@ -278,22 +288,22 @@ impl Model {
                     (u, chart, st.q.clone())
                 }
             };
-            json(&graspc::fk::forward(&m, &q, &u, &chart))
-        })
-        .map_err(|e| to_py(py, e))
+            Ok(graspc::fk::forward(&m, &q, &u, &chart))
+        });
+        to_object(py, &out.map_err(|e| to_py(py, e))?)
     }
 }
 
-/// A sweep's answers as JSON lines, with a look for Python signals between chunks.
+/// A sweep's answers, with a look for Python signals between chunks.
 struct PySweepSink {
-    out: Vec<String>,
+    out: Vec<serde_json::Value>,
     /// The exception a signal handler raised (KeyboardInterrupt for Ctrl-C).
     raised: Option<PyErr>,
 }
 
 impl graspc::sweep::SweepSink for PySweepSink {
     fn case(&mut self, r: graspc::sweep::CaseResult) -> Result<std::ops::ControlFlow<()>, Error> {
-        self.out.push(json(&r.json)?);
+        self.out.push(r.json);
         Ok(std::ops::ControlFlow::Continue(()))
     }
 

@@ -112,6 +112,20 @@ def test_same_keys_and_values_as_the_cli():
     np.testing.assert_allclose(r["state"]["kq"], r_cli["state"]["kq"], rtol=1e-12)
 
 
+def test_the_native_layer_hands_over_objects_not_json_text():
+    # the binding converts the library's results by their serde form: dicts of floats,
+    # lists and strings, never a JSON string to parse
+    m = graspc.load("rrr2d")
+    raw = m._m.compliance(None, None, None)
+    assert isinstance(raw, dict) and isinstance(raw["compliance"], list)
+    assert isinstance(raw["compliance"][0][0], float)
+    assert isinstance(raw["converged"], bool) and isinstance(raw["stop_reason"], str)
+    assert isinstance(m._m.fk(None), dict)
+    out = m._m.sweep([{"kq": 350}, {"kq": -1}], 1, True)
+    assert [type(r) for r in out] == [dict, dict]
+    assert out[1]["error"]["kind"] == "usage" and out[1]["error"]["exit_status"] == 2
+
+
 def test_fk_has_the_cli_keys_and_values():
     m = graspc.load("rrr2d")
     py = m.fk()

@@ -1,7 +1,6 @@
 """Sweeps from Python: serial (threads) and on a Dask LocalCluster of two workers."""
 
 import itertools
-import json
 import signal
 import threading
 import time
@@ -117,12 +116,12 @@ def test_a_sweep_stops_on_ctrl_c():
     # 400 000 cases: tens of seconds of solves (the issue's run went on 196 s after
     # SIGINT); the lines are built before the timer starts, so the signal lands in the
     # native sweep
-    lines = [json.dumps({"sigma": [0.6 * k / 400_000, 0, 0]}) for k in range(400_000)]
+    cases = [{"sigma": [0.6 * k / 400_000, 0, 0]} for k in range(400_000)]
     timer = _interrupt_after(0.5)
     t0 = time.monotonic()
     try:
         with pytest.raises(KeyboardInterrupt):
-            m._m.sweep_json(lines, 1, True)
+            m._m.sweep(cases, 1, True)
     finally:
         timer.cancel()
     # the check runs every 50 ms and after every chunk (≤ 64 cases of ≈ 50 µs): 2 s
