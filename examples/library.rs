@@ -17,15 +17,13 @@ fn main() -> Result<(), Error> {
     let model = LoadedModel::load("rrr2d")?;
     // (43): C_g at the initial state
     let (c0, _) = model.run(ComplianceJob(Inputs::default()))??;
-    println!("C_g0 = {:?}", c0.compliance);
+    println!("C_g0 = {}", c0.compliance);
     // VI-A: the compliance of k_q = 350 as the target, regulate k_q from 300
     let (target, _) = model.run(ComplianceJob(Inputs {
         kq: Some(vec![350.0]),
         ..Inputs::default()
     }))??;
-    let n = target.compliance.len();
-    let t = nalgebra::DMatrix::from_fn(n, n, |r, c| target.compliance[r][c]);
-    let mut req = RegulateRequest::new(TargetSpec::Matrix(t), Vary::Kq);
+    let mut req = RegulateRequest::new(TargetSpec::Matrix(target.compliance), Vary::Kq);
     req.max_iter = Some(50);
     let r = model.run(req)??;
     println!(

@@ -774,7 +774,7 @@ fn regulate(a: graspc_cli::commands::RegulateArgs) -> Result<i32, Error> {
             }
         );
         say!("{}", report::state_table(&out.state));
-        let n = out.compliance.len();
+        let n = out.compliance.nrows();
         let labels: Vec<String> = (1..=n).map(|i| format!("u{i}")).collect();
         say!(
             "{}",
@@ -934,7 +934,7 @@ mod tests {
                             graspc::api::ComplianceJob(Inputs { kq, sigma, w }),
                         ) {
                             Ok(Ok((out, _))) => {
-                                assert!(out.compliance.iter().all(|r| all_finite(r)), "NaN in C_g");
+                                assert!(out.compliance.iter().all(|x| x.is_finite()), "NaN in C_g");
                                 assert!(all_finite(&out.state.u) && all_finite(&out.state.f));
                                 Ok(true)
                             }
@@ -957,7 +957,7 @@ mod tests {
                         a.plot = None;
                         match graspc_cli::commands::regulate_args(a) {
                             Ok(out) => {
-                                assert!(out.compliance.iter().all(|r| all_finite(r)), "NaN in C_g");
+                                assert!(out.compliance.iter().all(|x| x.is_finite()), "NaN in C_g");
                                 assert!(all_finite(&out.state.kq) && all_finite(&out.state.q));
                                 assert!(out.compliance_residual.is_finite());
                                 // every answer has a convergence plot (and drawing it never panics)

@@ -8,6 +8,7 @@ use graspc_codegen::Model;
 use graspc_codegen::kinematics::Pose;
 use graspc_codegen::model::Kind;
 use graspc_codegen::shape::Shape;
+use nalgebra::DMatrix;
 use svg::Document;
 use svg::node::element::{Circle, Group, Line, Polygon, Polyline, Rectangle, Text};
 
@@ -623,7 +624,7 @@ pub fn overlay_of(
     fk: &Fk,
     f: &[f64],
     valid: &[bool],
-    compliance: &[Vec<f64>],
+    compliance: &DMatrix<f64>,
     title: String,
 ) -> Overlay {
     let mut forces = Vec::new();
@@ -641,15 +642,15 @@ pub fn overlay_of(
         forces.push((fa, valid.get(forces.len()).copied().unwrap_or(true)));
     }
     let nt = if model.kind == Kind::Planar { 2 } else { 3 };
-    let ct: Vec<Vec<f64>> = compliance
-        .iter()
-        .take(nt)
-        .map(|r| r[..nt].to_vec())
-        .collect();
+    let ct = (compliance.nrows() >= nt && compliance.ncols() >= nt).then(|| {
+        (0..nt)
+            .map(|i| (0..nt).map(|j| compliance[(i, j)]).collect())
+            .collect()
+    });
     Overlay {
         title,
         forces,
-        compliance: (ct.len() == nt).then_some(ct),
+        compliance: ct,
         visuals: graspc::visuals::Visuals::default(),
     }
 }
@@ -721,7 +722,7 @@ fn draw_with(
     model: &Model,
     st: &graspc::api::State,
     physics: &graspc::api::Physics,
-    compliance: &[Vec<f64>],
+    compliance: &DMatrix<f64>,
     what: &str,
 ) -> Result<Document, Error> {
     let visuals = graspc::visuals::read(model)?;

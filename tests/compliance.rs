@@ -241,7 +241,7 @@ fn rrr2d_unloaded_compliance_equals_the_closed_form() {
             let tol = 100.0 * f64::EPSILON / out.rcond * a;
             for (i, row) in exact.iter().enumerate() {
                 for (j, e) in row.iter().enumerate() {
-                    let g = out.compliance[i][j];
+                    let g = out.compliance[(i, j)];
                     assert!(
                         (g - e).abs() <= tol,
                         "k = {k} ({ev:?}): C{}{} = {g}, exact {e} (tol {tol:e})",

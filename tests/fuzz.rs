@@ -307,7 +307,7 @@ fn structural_inputs_end_with_an_answer_or_a_named_error() {
             Ok(model) => {
                 match api::compliance(&model, api::Evaluation::Interpreted, &Inputs::default()) {
                     Ok(out) => {
-                        assert!(out.compliance.iter().all(|r| all_finite(r)), "NaN in C_g");
+                        assert!(out.compliance.iter().all(|x| x.is_finite()), "NaN in C_g");
                         assert!(all_finite(&out.state.u) && all_finite(&out.state.f));
                         true
                     }
@@ -434,7 +434,7 @@ fn random_valid_models_at_random_states_give_finite_answers_or_named_errors() {
         total.fetch_add(1, Ordering::Relaxed);
         match api::compliance(&m, api::Evaluation::Interpreted, &inputs) {
             Ok(out) => {
-                prop_assert!(out.compliance.iter().all(|r| all_finite(r)));
+                prop_assert!(out.compliance.iter().all(|x| x.is_finite()));
                 prop_assert!(
                     all_finite(&out.state.u)
                         && all_finite(&out.state.q)

@@ -276,7 +276,7 @@ fn the_issues_pinch3d_case_reaches_a_true_equilibrium_or_reports_failure() {
         evaluation: Evaluation::Compiled,
         stop: graspc::stop::Stop(graspc::runtime::InnerStop::Converged),
         state,
-        compliance: Vec::new(),
+        compliance: nalgebra::DMatrix::zeros(0, 0),
         equilibrium_residual: 0.0,
         scaled_residual: 0.0,
         inner_iterations: 0,

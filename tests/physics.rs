@@ -118,7 +118,7 @@ impl api::Job for HessianJob {
             .expect("D H D is regular");
         let vs = m.variable_scale();
         let hinv_uu = DMatrix::from_fn(n_u, n_u, |r, c| inv[(r, c)] * vs[r] * vs[c]);
-        let c = DMatrix::from_fn(n_u, n_u, |r, k| out.compliance[r][k]);
+        let c = out.compliance.clone();
         Checked {
             c,
             hinv_uu,

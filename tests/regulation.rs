@@ -65,7 +65,7 @@ fn vi_c_printed_target_converges_within_30_outer_iterations_with_either_weightin
             out.outer_iterations
         );
         for (&p, &(i, j)) in printed.iter().zip(&at) {
-            let c = out.compliance[i][j];
+            let c = out.compliance[(i, j)];
             // the paper prints two decimals: the answer rounds to the printed figure
             // (half a unit in the last digit)
             assert!(

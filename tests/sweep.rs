@@ -32,19 +32,16 @@ fn lines(o: &Output) -> Vec<serde_json::Value> {
         .collect()
 }
 
-fn matrix(v: &serde_json::Value) -> Vec<Vec<f64>> {
-    serde_json::from_value(v.clone()).expect("nested rows")
+fn matrix(v: &serde_json::Value) -> nalgebra::DMatrix<f64> {
+    let rows: Vec<Vec<f64>> = serde_json::from_value(v.clone()).expect("nested rows");
+    let n = rows.len();
+    nalgebra::DMatrix::from_fn(n, n, |r, c| rows[r][c])
 }
 
 /// Largest |a − b| over max |b|.
-fn rel_diff(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
-    let scale = b.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
-    let d = a
-        .iter()
-        .flatten()
-        .zip(b.iter().flatten())
-        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
-    d / scale
+fn rel_diff(a: &nalgebra::DMatrix<f64>, b: &nalgebra::DMatrix<f64>) -> f64 {
+    assert_eq!(a.shape(), b.shape());
+    (a - b).amax() / b.amax()
 }
 
 #[test]

@@ -435,8 +435,9 @@ pub struct SolveOutput {
     pub stop: Stop<InnerStop>,
     /// The state.
     pub state: State,
-    /// C_g (eq. 36), nested rows, n_u × n_u.
-    pub compliance: Vec<Vec<f64>>,
+    /// C_g (eq. 36), n_u × n_u (serialized as nested rows).
+    #[serde(serialize_with = "crate::schema::rows")]
+    pub compliance: DMatrix<f64>,
     /// ‖E‖_∞ at the state, in the rows' own units.
     pub equilibrium_residual: f64,
     /// ‖W_e^{1/2} E‖_∞ (rows divided by their scale).
@@ -803,7 +804,7 @@ where
         stop: Stop(rep.stop),
         state: State::from_phi(&d, &chart, phi_d.as_slice(), phi_i.as_slice()),
         asymmetry: asymmetry(&c),
-        compliance: rows(&c),
+        compliance: c,
         equilibrium_residual: rep.raw_residual_inf,
         scaled_residual: rep.residual_norm,
         inner_iterations: rep.iterations,
@@ -820,15 +821,19 @@ pub struct EvalOutput {
     pub evaluation: Evaluation,
     /// E(φ), rows in docs/design.md's order.
     pub residual: Vec<f64>,
-    /// Φ_d*, dense rows.
-    pub phi_d: Vec<Vec<f64>>,
-    /// Φ_i*, dense rows.
-    pub phi_i: Vec<Vec<f64>>,
-    /// The named blocks (eq. 29 and docs/design.md), nested rows: `grasp_matrix` ᵛG,
-    /// `hand_jacobian` J, `u_g`, `q_g`, `u_j`, `q_j`, `d_kq`.
-    pub blocks: std::collections::BTreeMap<String, Vec<Vec<f64>>>,
+    /// Φ_d* (serialized as dense rows).
+    #[serde(serialize_with = "crate::schema::rows")]
+    pub phi_d: DMatrix<f64>,
+    /// Φ_i* (serialized as dense rows).
+    #[serde(serialize_with = "crate::schema::rows")]
+    pub phi_i: DMatrix<f64>,
+    /// The named blocks (eq. 29 and docs/design.md): `grasp_matrix` ᵛG,
+    /// `hand_jacobian` J, `u_g`, `q_g`, `u_j`, `q_j`, `d_kq` (serialized as nested rows).
+    #[serde(serialize_with = "crate::schema::rows_map")]
+    pub blocks: std::collections::BTreeMap<String, DMatrix<f64>>,
     /// C_g = −(Φ_d*⁻¹ Φ_i*)[u, w] at this state (meaningful at an equilibrium).
-    pub compliance: Vec<Vec<f64>>,
+    #[serde(serialize_with = "crate::schema::rows")]
+    pub compliance: DMatrix<f64>,
     /// Estimated reciprocal condition number of the scaled Φ_d*.
     pub rcond: f64,
     /// ‖E‖_∞.
@@ -845,7 +850,7 @@ pub fn named_blocks(
     d: &Dims,
     jd: &DMatrix<f64>,
     ji: &DMatrix<f64>,
-) -> std::collections::BTreeMap<String, Vec<Vec<f64>>> {
+) -> std::collections::BTreeMap<String, DMatrix<f64>> {
     let [u, f, _, q, _] = d.d_offsets();
     let [r1, r2, _, r4, _] = d.row_offsets();
     let [_, k, _] = d.i_offsets();
@@ -854,19 +859,16 @@ pub fn named_blocks(
             m.view((r, c), (nr, nc)).map(|x| sign * x)
         };
     let mut b = std::collections::BTreeMap::new();
-    b.insert(
-        "grasp_matrix".into(),
-        rows(&sub(jd, r1, d.n_u, f, d.n_c, 1.0)),
-    );
+    b.insert("grasp_matrix".into(), sub(jd, r1, d.n_u, f, d.n_c, 1.0));
     b.insert(
         "hand_jacobian".into(),
-        rows(&sub(jd, r2, d.n_q, f, d.n_c, -1.0).transpose()),
+        sub(jd, r2, d.n_q, f, d.n_c, -1.0).transpose(),
     );
-    b.insert("u_g".into(), rows(&sub(jd, r1, d.n_u, u, d.n_u, 1.0)));
-    b.insert("q_g".into(), rows(&sub(jd, r1, d.n_u, q, d.n_q, 1.0)));
-    b.insert("u_j".into(), rows(&sub(jd, r2, d.n_q, u, d.n_u, -1.0)));
-    b.insert("q_j".into(), rows(&sub(jd, r2, d.n_q, q, d.n_q, -1.0)));
-    b.insert("d_kq".into(), rows(&sub(ji, r4, d.n_q, k, d.n_q, -1.0)));
+    b.insert("u_g".into(), sub(jd, r1, d.n_u, u, d.n_u, 1.0));
+    b.insert("q_g".into(), sub(jd, r1, d.n_u, q, d.n_q, 1.0));
+    b.insert("u_j".into(), sub(jd, r2, d.n_q, u, d.n_u, -1.0));
+    b.insert("q_j".into(), sub(jd, r2, d.n_q, q, d.n_q, -1.0));
+    b.insert("d_kq".into(), sub(ji, r4, d.n_q, k, d.n_q, -1.0));
     b
 }
 
@@ -948,9 +950,9 @@ where
         evaluation,
         equilibrium_residual: r.iter().fold(0.0_f64, |a, x| a.max(x.abs())),
         residual: r,
-        phi_d: rows(&jd),
-        phi_i: rows(&ji),
-        compliance: rows(&c),
+        phi_d: jd,
+        phi_i: ji,
+        compliance: c,
         rcond,
     })
 }

@@ -29,9 +29,11 @@ pub struct RegulateOutput {
     /// The final (best) state.
     pub state: State,
     /// C_g at the final state.
-    pub compliance: Vec<Vec<f64>>,
+    #[serde(serialize_with = "crate::schema::rows")]
+    pub compliance: DMatrix<f64>,
     /// The target.
-    pub target: Vec<Vec<f64>>,
+    #[serde(serialize_with = "crate::schema::rows")]
+    pub target: DMatrix<f64>,
     /// ‖C_des − C_g‖_F / ‖C_des‖_F.
     pub compliance_residual: f64,
     /// Configuration residual of eq. (52) (0 without a configuration target).
@@ -449,8 +451,8 @@ where
         evaluation,
         stop: Stop(rep.stop),
         state: State::from_phi(&d, &rep.chart, rep.phi_d.as_slice(), rep.phi_i.as_slice()),
-        compliance: api::rows(&rep.compliance),
-        target: api::rows(target),
+        compliance: rep.compliance.clone(),
+        target: target.clone(),
         compliance_residual: rep.compliance_residual,
         config_residual: rep.config_residual,
         equilibrium_residual: r.iter().fold(0.0_f64, |a, x| a.max(x.abs())),

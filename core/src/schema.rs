@@ -56,3 +56,34 @@ pub fn error_json(e: &Error) -> serde_json::Value {
 pub fn error_object(kind: &str, message: &str, exit_status: i32) -> serde_json::Value {
     serde_json::json!({ "kind": kind, "message": message, "exit_status": exit_status })
 }
+
+/// A matrix in the JSON schema: its rows, as nested arrays (`[[C11, C12, …], …]`).
+/// `#[serde(serialize_with = "crate::schema::rows")]` on a `DMatrix<f64>` field.
+pub fn rows<S: serde::Serializer>(m: &nalgebra::DMatrix<f64>, s: S) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeSeq as _;
+    let mut seq = s.serialize_seq(Some(m.nrows()))?;
+    for r in m.row_iter() {
+        let row: Vec<f64> = r.iter().copied().collect();
+        seq.serialize_element(&row)?;
+    }
+    seq.end()
+}
+
+/// Named matrices in the JSON schema: an object of [`rows`].
+pub fn rows_map<S: serde::Serializer>(
+    m: &std::collections::BTreeMap<String, nalgebra::DMatrix<f64>>,
+    s: S,
+) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeMap as _;
+    struct Rows<'a>(&'a nalgebra::DMatrix<f64>);
+    impl serde::Serialize for Rows<'_> {
+        fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            rows(self.0, s)
+        }
+    }
+    let mut map = s.serialize_map(Some(m.len()))?;
+    for (k, v) in m {
+        map.serialize_entry(k, &Rows(v))?;
+    }
+    map.end()
+}

@@ -831,11 +831,12 @@ pub struct CaseResult {
     pub exit_code: i32,
 }
 
-/// The flattening C11..Cnn, C12.., C23.. of nested rows.
-pub fn flatten(rows: &[Vec<f64>]) -> Vec<f64> {
-    let mut v: Vec<f64> = rows.iter().enumerate().map(|(i, r)| r[i]).collect();
-    for (i, r) in rows.iter().enumerate() {
-        v.extend(r.iter().skip(i + 1));
+/// The flattening C11..Cnn, C12.., C23.. of a square matrix.
+pub fn flatten(m: &DMatrix<f64>) -> Vec<f64> {
+    let n = m.nrows();
+    let mut v: Vec<f64> = (0..n).map(|i| m[(i, i)]).collect();
+    for i in 0..n {
+        v.extend((i + 1..n).map(|j| m[(i, j)]));
     }
     v
 }
@@ -870,7 +871,7 @@ fn with_case(mut v: Value, case: usize, input: &Value) -> Value {
 
 /// A solved case before it becomes a [`CaseResult`]: its JSON, C_g, validity and
 /// whether its solve converged.
-type Solved = (Value, Vec<Vec<f64>>, bool, bool);
+type Solved = (Value, DMatrix<f64>, bool, bool);
 
 impl Job for ChunkJob<'_> {
     type Output = Vec<CaseResult>;

@@ -39,9 +39,11 @@ pub struct RoundTrip {
     /// (`floor_tolerance`), relative to the row scales.
     pub start_residual_bound: f64,
     /// C_g at the start.
-    pub start_compliance: Vec<Vec<f64>>,
+    #[serde(serialize_with = "graspc::schema::rows")]
+    pub start_compliance: DMatrix<f64>,
     /// C_g of the loaded equilibrium (the target).
-    pub target_compliance: Vec<Vec<f64>>,
+    #[serde(serialize_with = "graspc::schema::rows")]
+    pub target_compliance: DMatrix<f64>,
     /// Largest contact force in the loaded equilibrium.
     pub loaded_max_force: f64,
     /// The regulation's stop, serialized as its name under `stop_reason`.
@@ -248,7 +250,7 @@ where
         .fold(0.0_f64, f64::max);
     let q_gain = jq.singular_values().max();
     let start_t = translational(&start.compliance);
-    let loaded_t = translational(&api::rows(&target));
+    let loaded_t = translational(&target);
     let ratio = |a: [f64; 6], p: [f64; 6]| -> [f64; 6] {
         let mut r = [0.0; 6];
         for i in 0..6 {
@@ -288,7 +290,7 @@ where
             ),
         start_residual_bound: InnerOptions::default().floor_tolerance,
         start_compliance: start.compliance,
-        target_compliance: api::rows(&target),
+        target_compliance: target.clone(),
         loaded_max_force: inf_norm(phi_d.as_slice()[f0..f0 + d.n_c].iter().copied()),
         stop: rep.stop,
         outer_iterations: rep.outer_iterations,
@@ -329,8 +331,15 @@ pub fn run(arg: &str, dkq: f64, dsigma: f64) -> Result<RoundTrip, Error> {
 }
 
 /// Translational block of C flattened as [C11, C22, C33, C12, C13, C23].
-pub fn translational(c: &[Vec<f64>]) -> [f64; 6] {
-    [c[0][0], c[1][1], c[2][2], c[0][1], c[0][2], c[1][2]]
+pub fn translational(c: &DMatrix<f64>) -> [f64; 6] {
+    [
+        c[(0, 0)],
+        c[(1, 1)],
+        c[(2, 2)],
+        c[(0, 1)],
+        c[(0, 2)],
+        c[(1, 2)],
+    ]
 }
 
 /// The table for docs/paper.md and the CLI.

@@ -4,6 +4,7 @@ use std::fmt::Write as _;
 
 use graspc::api::{EvalOutput, Physics, SolveOutput, State};
 use graspc::fk::Fk;
+use nalgebra::DMatrix;
 
 fn vec_line(out: &mut String, name: &str, unit: &str, v: &[f64]) {
     let vals: Vec<String> = v.iter().map(|x| format!("{x:.6}")).collect();
@@ -41,7 +42,7 @@ pub fn state_table(s: &State) -> String {
 }
 
 /// A matrix with a title and labels.
-pub fn matrix_table(title: &str, m: &[Vec<f64>], labels: &[String]) -> String {
+pub fn matrix_table(title: &str, m: &DMatrix<f64>, labels: &[String]) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "{title}");
     let _ = write!(out, "  {:>4}", "");
@@ -49,13 +50,13 @@ pub fn matrix_table(title: &str, m: &[Vec<f64>], labels: &[String]) -> String {
         let _ = write!(out, " {l:>13}");
     }
     let _ = writeln!(out);
-    for (r, row) in m.iter().enumerate() {
+    for (r, row) in m.row_iter().enumerate() {
         let _ = write!(
             out,
             "  {:>4}",
             labels.get(r).map(String::as_str).unwrap_or("")
         );
-        for x in row {
+        for x in row.iter() {
             let _ = write!(out, " {x:>13.6e}");
         }
         let _ = writeln!(out);
@@ -102,7 +103,7 @@ pub fn eval_table(o: &EvalOutput) -> String {
         "rows: w+Gf, τ−Jᵀf, f−K_c p, τ−K_q(Sσ−q), η−Sᵀτ",
         &o.residual,
     );
-    let n = o.compliance.len();
+    let n = o.compliance.nrows();
     let labels: Vec<String> = (1..=n).map(|i| format!("u{i}")).collect();
     out.push_str(&matrix_table("C_g (at this state)", &o.compliance, &labels));
     let _ = writeln!(out, "(Φ_d*, Φ_i* and the full output: --json)");
