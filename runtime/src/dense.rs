@@ -1,23 +1,53 @@
-//! In-place dense kernels on column-major slices (`a[i + j * n]`), for matrices whose
-//! size is known only at run time but whose storage is allocated once by the caller:
-//! LU with partial pivoting and its solve, and the eigenvalues of a symmetric matrix by
-//! the cyclic Jacobi method. No heap, no std.
+//! The dense kernels of the solvers, in place on column-major slices (`a[i + j * n]`),
+//! for matrices whose size is known only at run time but whose storage is allocated
+//! once by the caller (no heap, no std): the one LU with partial pivoting of the runtime
+//! ([`lu_factor`], [`lu_solve`]; the dense Φ_d* factorisation, the Schur complement of
+//! the block elimination and the stability test's elimination all run on it, and
+//! [`crate::Lu::rcond`] estimates its condition), the one-sided Jacobi SVD of the outer
+//! loop's steps ([`jacobi_svd`]) and the eigenvalues of a symmetric matrix by the cyclic
+//! Jacobi method ([`jacobi_eigenvalues`], the stability test).
 
+// The SVD and the eigenvalues serve the regulation and the stability test, which need
+// the feature `alloc` (the kernels themselves allocate nothing).
+//
 // Index loops read best in these dense kernels.
 #![allow(clippy::needless_range_loop)]
 
+#[cfg(feature = "alloc")]
 use crate::linalg::sqrt;
 
-/// P A = L U in place for the `n × n` column-major `a` (L unit lower triangular below
-/// the diagonal, U on and above it; `ipiv[k]` the row swapped with row k at step k, the
-/// LAPACK convention; whole rows are swapped). `Err(k)` at the first step whose pivot
-/// column is exactly zero (the matrix is singular; `a` is left part-factorised).
-pub(crate) fn lu_in_place(a: &mut [f64], n: usize, ipiv: &mut [usize]) -> Result<(), usize> {
-    for k in 0..n {
+/// Sum of squares (the squared Euclidean norm).
+#[cfg(feature = "alloc")]
+pub(crate) fn norm_sq(v: &[f64]) -> f64 {
+    v.iter().map(|x| x * x).sum()
+}
+
+/// Columns shorter than this fraction of ‖A‖_F count as zero in the Jacobi SVD.
+#[cfg(feature = "alloc")]
+const NEGLIGIBLE: f64 = 1e-14;
+
+/// P A = L U in place, with partial pivoting, for the `ny × ny` matrix whose column k is
+/// the column `col(k)` of the column-major `a` (leading dimension `n`, rows 0..ny): L
+/// unit lower triangular below the diagonal, U on and above it; `ipiv[k]` the row
+/// swapped with row k at step k (the LAPACK convention), whole rows (all `n` columns of
+/// `a`) being swapped. The dense LU is `ny = n`, `col(k) = k`; the Schur complement of
+/// the block elimination ([`crate::Factorisation::Block`]) is its rows 0..ny in the
+/// (u, q) columns. A step whose pivot column is exactly zero is skipped (the matrix is
+/// singular; the solves are then invalid) and the first such step is returned.
+pub(crate) fn lu_factor(
+    a: &mut [f64],
+    n: usize,
+    ny: usize,
+    col: impl Fn(usize) -> usize,
+    ipiv: &mut [usize],
+) -> Option<usize> {
+    let mut zero = None;
+    for k in 0..ny {
+        let c = col(k);
         let mut p = k;
-        let mut best = a[k + k * n].abs();
-        for i in k + 1..n {
-            let v = a[i + k * n].abs();
+        let mut best = a[k + c * n].abs();
+        for i in k + 1..ny {
+            let v = a[i + c * n].abs();
             if v > best {
                 best = v;
                 p = i;
@@ -25,33 +55,35 @@ pub(crate) fn lu_in_place(a: &mut [f64], n: usize, ipiv: &mut [usize]) -> Result
         }
         ipiv[k] = p;
         if best == 0.0 {
-            return Err(k);
+            zero = zero.or(Some(k));
+            continue;
         }
         if p != k {
             for j in 0..n {
                 a.swap(k + j * n, p + j * n);
             }
         }
-        let piv = a[k + k * n];
-        for i in k + 1..n {
-            a[i + k * n] /= piv;
+        let piv = a[k + c * n];
+        for i in k + 1..ny {
+            a[i + c * n] /= piv;
         }
-        for j in k + 1..n {
+        for jp in k + 1..ny {
+            let j = col(jp);
             let akj = a[k + j * n];
             if akj != 0.0 {
-                for i in k + 1..n {
-                    let l = a[i + k * n];
+                for i in k + 1..ny {
+                    let l = a[i + c * n];
                     a[i + j * n] -= l * akj;
                 }
             }
         }
     }
-    Ok(())
+    zero
 }
 
 /// Solves A X = B in place for the `n × m` column-major `b`, with `lu` and `ipiv` from
-/// [`lu_in_place`] (which returned `Ok`).
-pub(crate) fn lu_solve_in_place(lu: &[f64], n: usize, ipiv: &[usize], b: &mut [f64], m: usize) {
+/// the dense [`lu_factor`] (`ny = n`, `col(k) = k`) without a zero pivot.
+pub(crate) fn lu_solve(lu: &[f64], n: usize, ipiv: &[usize], b: &mut [f64], m: usize) {
     for c in 0..m {
         let x = &mut b[c * n..(c + 1) * n];
         for k in 0..n {
@@ -79,8 +111,73 @@ pub(crate) fn lu_solve_in_place(lu: &[f64], n: usize, ipiv: &[usize], b: &mut [f
     }
 }
 
+/// One-sided (Hestenes) Jacobi SVD in place: on return the columns of the `m × n`
+/// column-major `a` are uᵢ σᵢ (A V = U Σ), `v` (`n × n`) is orthogonal and `s[i]` =
+/// ‖aᵢ‖ = σᵢ (unsorted; n − rank of them are zero to rounding). Plane rotations
+/// orthogonalise every pair of columns until none is off by more than the unit roundoff
+/// relative to their norms (at most 60 sweeps; a few suffice at these sizes). A column
+/// whose norm falls below [`NEGLIGIBLE`] ‖A‖_F is left alone: it is rounding noise in a
+/// null direction (rank-deficient or wide A), whose rotations against another such
+/// column would never settle, and leaving it is a perturbation of A below
+/// 1e-14 ‖A‖_F ≤ 1e-14 √n σ_max, far below the truncation of the outer loop's steps (`RANK_TOL` σ_max).
+#[cfg(feature = "alloc")]
+pub(crate) fn jacobi_svd(a: &mut [f64], m: usize, n: usize, v: &mut [f64], s: &mut [f64]) {
+    v[..n * n].fill(0.0);
+    for k in 0..n {
+        v[k + k * n] = 1.0;
+    }
+    let zero = NEGLIGIBLE * NEGLIGIBLE * norm_sq(&a[..m * n]);
+    for _sweep in 0..60 {
+        let mut rotated = false;
+        for p in 0..n {
+            for q in p + 1..n {
+                let (mut alpha, mut beta, mut gamma) = (0.0, 0.0, 0.0);
+                for i in 0..m {
+                    let (x, y) = (a[i + p * m], a[i + q * m]);
+                    alpha += x * x;
+                    beta += y * y;
+                    gamma += x * y;
+                }
+                if gamma == 0.0 || alpha <= zero || beta <= zero {
+                    continue;
+                }
+                if gamma.abs() <= f64::EPSILON * sqrt(alpha) * sqrt(beta) {
+                    continue;
+                }
+                rotated = true;
+                // the rotation that zeroes the (p, q) entry of AᵀA
+                let zeta = (beta - alpha) / (2.0 * gamma);
+                let t = if zeta.abs() > 1e150 {
+                    0.5 / zeta
+                } else {
+                    zeta.signum() / (zeta.abs() + sqrt(1.0 + zeta * zeta))
+                };
+                let c = 1.0 / sqrt(1.0 + t * t);
+                let sn = c * t;
+                for i in 0..m {
+                    let (x, y) = (a[i + p * m], a[i + q * m]);
+                    a[i + p * m] = c * x - sn * y;
+                    a[i + q * m] = sn * x + c * y;
+                }
+                for i in 0..n {
+                    let (x, y) = (v[i + p * n], v[i + q * n]);
+                    v[i + p * n] = c * x - sn * y;
+                    v[i + q * n] = sn * x + c * y;
+                }
+            }
+        }
+        if !rotated {
+            break;
+        }
+    }
+    for k in 0..n {
+        s[k] = sqrt(norm_sq(&a[k * m..(k + 1) * m]));
+    }
+}
+
 /// The most sweeps [`jacobi_eigenvalues`] makes (convergence is quadratic: a handful
 /// suffice at any size met here; the cap only bounds the work for non-finite input).
+#[cfg(feature = "alloc")]
 const JACOBI_SWEEPS: usize = 60;
 
 /// The eigenvalues of the symmetric `n × n` column-major `a` by the cyclic Jacobi
@@ -96,6 +193,7 @@ const JACOBI_SWEEPS: usize = 60;
 /// touches) and the neglected off-diagonal part (≤ ε ‖A‖_F): a backward-stable
 /// method, so |λ̂_i − λ_i| ≤ ‖E‖₂ by Weyl's inequality (tested against nalgebra's
 /// symmetric QR in this module's tests).
+#[cfg(feature = "alloc")]
 pub(crate) fn jacobi_eigenvalues(a: &mut [f64], n: usize) {
     let fro2: f64 = a[..n * n].iter().map(|x| x * x).sum();
     let tol2 = f64::EPSILON * f64::EPSILON * fro2;
@@ -236,15 +334,59 @@ mod tests {
         let b = &a * &x;
         let mut lu = a.as_slice().to_vec();
         let mut ipiv = vec![0; n];
-        lu_in_place(&mut lu, n, &mut ipiv).unwrap();
+        assert_eq!(lu_factor(&mut lu, n, n, |j| j, &mut ipiv), None);
         let mut got = b.as_slice().to_vec();
-        lu_solve_in_place(&lu, n, &ipiv, &mut got, 3);
+        lu_solve(&lu, n, &ipiv, &mut got, 3);
         for (g, e) in got.iter().zip(x.as_slice()) {
             assert!((g - e).abs() <= 1e-13 * x.amax(), "{g} vs {e}");
         }
         let mut s = a.clone();
         s.column_mut(3).fill(0.0);
         let mut lu = s.as_slice().to_vec();
-        assert!(lu_in_place(&mut lu, n, &mut ipiv).is_err());
+        assert_eq!(lu_factor(&mut lu, n, n, |j| j, &mut ipiv), Some(3));
+    }
+
+    /// The Jacobi SVD reproduces A = U Σ Vᵀ with orthogonal V, for tall, wide and
+    /// rank-deficient matrices, to rounding (1e-13 relative: a few ulps per rotation
+    /// over a handful of sweeps).
+    #[test]
+    fn jacobi_svd_factorises() {
+        let cases: [(usize, usize, Vec<f64>); 3] = [
+            (
+                4,
+                3,
+                vec![1.0, 2.0, 0.5, -1.0, 0.3, 4.0, 2.0, 1.0, -2.0, 0.1, 0.7, 3.0],
+            ),
+            (2, 4, vec![1.0, 2.0, 0.5, -1.0, 0.3, 4.0, 2.0, 1.0]),
+            // third column = first + second: rank 2
+            (3, 3, vec![1.0, 2.0, 3.0, -1.0, 0.5, 2.0, 0.0, 2.5, 5.0]),
+        ];
+        for (m, n, a0) in cases {
+            let mut a = a0.clone();
+            let (mut v, mut s) = (vec![0.0; n * n], vec![0.0; n]);
+            jacobi_svd(&mut a, m, n, &mut v, &mut s);
+            let scale = a0.iter().fold(0.0_f64, |x, y| x.max(y.abs()));
+            // (A V) Vᵀ = A
+            for i in 0..m {
+                for j in 0..n {
+                    let x: f64 = (0..n).map(|k| a[i + k * m] * v[j + k * n]).sum();
+                    assert!((x - a0[i + j * m]).abs() <= 1e-13 * scale, "{m}x{n}");
+                }
+            }
+            // VᵀV = I and the columns of A V orthogonal
+            for p in 0..n {
+                for q in 0..n {
+                    let vv: f64 = (0..n).map(|k| v[k + p * n] * v[k + q * n]).sum();
+                    assert!((vv - f64::from(u8::from(p == q))).abs() <= 1e-13);
+                    if p != q {
+                        let aa: f64 = (0..m).map(|k| a[k + p * m] * a[k + q * m]).sum();
+                        assert!(aa.abs() <= 1e-13 * scale * scale, "{m}x{n}: {aa}");
+                    }
+                }
+            }
+            let smax = s.iter().fold(0.0_f64, |a, &x| a.max(x));
+            let rank = s.iter().filter(|&&x| x > 1e-12 * smax).count();
+            assert_eq!(rank, m.min(n).min(if m == 3 && n == 3 { 2 } else { 3 }));
+        }
     }
 }

@@ -22,8 +22,7 @@
 extern crate alloc;
 
 pub mod chart;
-// heap-free kernels, used by the stability test and the regulation (feature `alloc`)
-#[cfg(feature = "alloc")]
+// the heap-free dense kernels: the LU, the SVD, the symmetric eigenvalues
 mod dense;
 pub mod equilibrium;
 pub mod errors;

@@ -9,6 +9,7 @@
 use nalgebra::allocator::Allocator;
 use nalgebra::{DefaultAllocator, Dim, OMatrix, OVector, U1};
 
+use crate::dense::{lu_factor, lu_solve};
 use crate::model::Dims;
 
 /// `sqrt` that works with and without std (libm through simba).
@@ -111,42 +112,7 @@ where
             norm1 = norm1.max(s);
         }
         let mut ipiv = OVector::<usize, D>::from_element_generic(d, U1, 0);
-        let mut zero_pivot = None;
-        for k in 0..n {
-            // Pivot search in column k.
-            let mut p = k;
-            let mut best = a[(k, k)].abs();
-            for i in k + 1..n {
-                let v = a[(i, k)].abs();
-                if v > best {
-                    best = v;
-                    p = i;
-                }
-            }
-            ipiv[k] = p;
-            if best == 0.0 {
-                if zero_pivot.is_none() {
-                    zero_pivot = Some(k);
-                }
-                continue;
-            }
-            if p != k {
-                a.swap_rows(p, k);
-            }
-            let piv = a[(k, k)];
-            for i in k + 1..n {
-                a[(i, k)] /= piv;
-            }
-            for j in k + 1..n {
-                let akj = a[(k, j)];
-                if akj != 0.0 {
-                    for i in k + 1..n {
-                        let l = a[(i, k)];
-                        a[(i, j)] -= l * akj;
-                    }
-                }
-            }
-        }
+        let zero_pivot = lu_factor(a.as_mut_slice(), n, n, |j| j, ipiv.as_mut_slice());
         DenseLu {
             lu: a,
             ipiv,
@@ -172,29 +138,7 @@ where
 
     /// Solves A x = b in place (`b.len() == n`).
     fn solve_in_place(&self, b: &mut [f64]) {
-        let n = self.n();
-        for k in 0..n {
-            b.swap(k, self.ipiv[k]);
-        }
-        // L y = P b (unit diagonal).
-        for j in 0..n {
-            let bj = b[j];
-            if bj != 0.0 {
-                for i in j + 1..n {
-                    b[i] -= self.lu[(i, j)] * bj;
-                }
-            }
-        }
-        // U x = y.
-        for j in (0..n).rev() {
-            b[j] /= self.lu[(j, j)];
-            let bj = b[j];
-            if bj != 0.0 {
-                for i in 0..j {
-                    b[i] -= self.lu[(i, j)] * bj;
-                }
-            }
-        }
+        lu_solve(self.lu.as_slice(), self.n(), self.ipiv.as_slice(), b, 1);
     }
 
     /// Solves Aᵀ x = b in place (Aᵀ = Uᵀ Lᵀ P).
@@ -458,42 +402,9 @@ where
                 }
             }
         }
-        for kp in 0..ny {
-            let c = self.ycols[kp];
-            let mut p = kp;
-            let mut best = a[c * n + kp].abs();
-            for i in kp + 1..ny {
-                let v = a[c * n + i].abs();
-                if v > best {
-                    best = v;
-                    p = i;
-                }
-            }
-            self.ipiv[kp] = p;
-            if best == 0.0 {
-                if self.zero_pivot.is_none() {
-                    self.zero_pivot = Some(kp);
-                }
-                continue;
-            }
-            if p != kp {
-                for col in a.chunks_exact_mut(n) {
-                    col.swap(p, kp);
-                }
-            }
-            let piv = a[c * n + kp];
-            for x in &mut a[c * n + kp + 1..c * n + ny] {
-                *x /= piv;
-            }
-            for jp in kp + 1..ny {
-                let j = self.ycols[jp];
-                let akj = a[j * n + kp];
-                if akj != 0.0 {
-                    let (dst, src) = two_cols(a, n, j, c);
-                    axpy(&mut dst[kp + 1..ny], &src[kp + 1..ny], akj);
-                }
-            }
-        }
+        // the Schur complement on (u, q): rows 0..ny, columns `ycols`
+        let ycols = &self.ycols;
+        self.zero_pivot = lu_factor(a, n, ny, |jp| ycols[jp], self.ipiv.as_mut_slice());
         // the row swaps moved L's static entries among the Schur rows
         for k in 0..ns {
             if self.l_lo[k] < self.l_hi[k] {

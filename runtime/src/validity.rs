@@ -331,7 +331,7 @@ mod stability_impl {
     use nalgebra::{DMatrix, DMatrixViewMut, DefaultAllocator, OMatrix, OVector};
 
     use crate::chart::Chart;
-    use crate::dense::{jacobi_eigenvalues, lu_in_place, lu_solve_in_place};
+    use crate::dense::{jacobi_eigenvalues, lu_factor, lu_solve};
     use crate::errors::RuntimeError;
     use crate::eval::{check_model, check_point, jacobians};
     use crate::model::GraspModel;
@@ -522,13 +522,13 @@ mod stability_impl {
                 elim[r + c * ny] = jd[(nx + r, xc)];
             }
         }
-        if lu_in_place(a_by, ny, ipiv).is_err() {
+        if lu_factor(a_by, ny, ny, |j| j, ipiv).is_some() {
             return Err(RuntimeError::InvalidModel {
                 what: "∂(E₃, E₄, E₅)/∂(f, τ, η) is singular",
                 index: 0,
             });
         }
-        lu_solve_in_place(a_by, ny, ipiv, elim, nx);
+        lu_solve(a_by, ny, ipiv, elim, nx);
         // H_c = −(A_ax − A_ay A_by⁻¹ A_bx)
         for (c, &xc) in x.iter().enumerate() {
             for r in 0..nx {

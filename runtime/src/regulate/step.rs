@@ -12,6 +12,7 @@
 use alloc::vec;
 use alloc::vec::Vec;
 
+pub(crate) use crate::dense::{jacobi_svd, norm_sq};
 use crate::linalg::sqrt;
 use crate::validity::FORCE_TOLERANCE;
 
@@ -19,17 +20,9 @@ use crate::validity::FORCE_TOLERANCE;
 /// steps (minimum-norm steps for rank-deficient Jacobians).
 pub(crate) const RANK_TOL: f64 = 1e-12;
 
-/// Columns shorter than this fraction of ‖A‖_F count as zero in the Jacobi SVD.
-const NEGLIGIBLE: f64 = 1e-14;
-
 /// Singular values below this fraction of the largest span the null space of the
 /// active contact constraints.
 const NULL_TOL: f64 = 1e-10;
-
-/// Sum of squares (the squared Euclidean norm).
-pub(crate) fn norm_sq(v: &[f64]) -> f64 {
-    v.iter().map(|x| x * x).sum()
-}
 
 /// `y = a x` for the `rows × cols` column-major `a`.
 pub(crate) fn mat_vec(a: &[f64], rows: usize, cols: usize, x: &[f64], y: &mut [f64]) {
@@ -147,69 +140,6 @@ impl Scratch {
             qp_u: vec![0.0; cols + 1],
             qp_act: Vec::with_capacity(cols + 1),
         }
-    }
-}
-
-/// One-sided (Hestenes) Jacobi SVD in place: on return the columns of the `m × n`
-/// column-major `a` are uᵢ σᵢ (A V = U Σ), `v` (`n × n`) is orthogonal and `s[i]` =
-/// ‖aᵢ‖ = σᵢ (unsorted; n − rank of them are zero to rounding). Plane rotations
-/// orthogonalise every pair of columns until none is off by more than the unit roundoff
-/// relative to their norms (at most 60 sweeps; a few suffice at these sizes). A column
-/// whose norm falls below [`NEGLIGIBLE`] ‖A‖_F is left alone: it is rounding noise in a
-/// null direction (rank-deficient or wide A), whose rotations against another such
-/// column would never settle, and leaving it is a perturbation of A below
-/// 1e-14 ‖A‖_F ≤ 1e-14 √n σ_max, far below the steps' truncation at [`RANK_TOL`] σ_max.
-pub(crate) fn jacobi_svd(a: &mut [f64], m: usize, n: usize, v: &mut [f64], s: &mut [f64]) {
-    v[..n * n].fill(0.0);
-    for k in 0..n {
-        v[k + k * n] = 1.0;
-    }
-    let zero = NEGLIGIBLE * NEGLIGIBLE * norm_sq(&a[..m * n]);
-    for _sweep in 0..60 {
-        let mut rotated = false;
-        for p in 0..n {
-            for q in p + 1..n {
-                let (mut alpha, mut beta, mut gamma) = (0.0, 0.0, 0.0);
-                for i in 0..m {
-                    let (x, y) = (a[i + p * m], a[i + q * m]);
-                    alpha += x * x;
-                    beta += y * y;
-                    gamma += x * y;
-                }
-                if gamma == 0.0 || alpha <= zero || beta <= zero {
-                    continue;
-                }
-                if gamma.abs() <= f64::EPSILON * sqrt(alpha) * sqrt(beta) {
-                    continue;
-                }
-                rotated = true;
-                // the rotation that zeroes the (p, q) entry of AᵀA
-                let zeta = (beta - alpha) / (2.0 * gamma);
-                let t = if zeta.abs() > 1e150 {
-                    0.5 / zeta
-                } else {
-                    zeta.signum() / (zeta.abs() + sqrt(1.0 + zeta * zeta))
-                };
-                let c = 1.0 / sqrt(1.0 + t * t);
-                let sn = c * t;
-                for i in 0..m {
-                    let (x, y) = (a[i + p * m], a[i + q * m]);
-                    a[i + p * m] = c * x - sn * y;
-                    a[i + q * m] = sn * x + c * y;
-                }
-                for i in 0..n {
-                    let (x, y) = (v[i + p * n], v[i + q * n]);
-                    v[i + p * n] = c * x - sn * y;
-                    v[i + q * n] = sn * x + c * y;
-                }
-            }
-        }
-        if !rotated {
-            break;
-        }
-    }
-    for k in 0..n {
-        s[k] = sqrt(norm_sq(&a[k * m..(k + 1) * m]));
     }
 }
 
@@ -741,49 +671,6 @@ pub(crate) fn constrained_step(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// The Jacobi SVD reproduces A = U Σ Vᵀ with orthogonal V, for tall, wide and
-    /// rank-deficient matrices, to rounding (1e-13 relative: a few ulps per rotation
-    /// over a handful of sweeps).
-    #[test]
-    fn jacobi_svd_factorises() {
-        let cases: [(usize, usize, Vec<f64>); 3] = [
-            (
-                4,
-                3,
-                vec![1.0, 2.0, 0.5, -1.0, 0.3, 4.0, 2.0, 1.0, -2.0, 0.1, 0.7, 3.0],
-            ),
-            (2, 4, vec![1.0, 2.0, 0.5, -1.0, 0.3, 4.0, 2.0, 1.0]),
-            // third column = first + second: rank 2
-            (3, 3, vec![1.0, 2.0, 3.0, -1.0, 0.5, 2.0, 0.0, 2.5, 5.0]),
-        ];
-        for (m, n, a0) in cases {
-            let mut a = a0.clone();
-            let (mut v, mut s) = (vec![0.0; n * n], vec![0.0; n]);
-            jacobi_svd(&mut a, m, n, &mut v, &mut s);
-            let scale = a0.iter().fold(0.0_f64, |x, y| x.max(y.abs()));
-            // (A V) Vᵀ = A
-            for i in 0..m {
-                for j in 0..n {
-                    let x: f64 = (0..n).map(|k| a[i + k * m] * v[j + k * n]).sum();
-                    assert!((x - a0[i + j * m]).abs() <= 1e-13 * scale, "{m}x{n}");
-                }
-            }
-            // VᵀV = I and the columns of A V orthogonal
-            for p in 0..n {
-                for q in 0..n {
-                    let vv: f64 = (0..n).map(|k| v[k + p * n] * v[k + q * n]).sum();
-                    assert!((vv - f64::from(u8::from(p == q))).abs() <= 1e-13);
-                    if p != q {
-                        let aa: f64 = (0..m).map(|k| a[k + p * m] * a[k + q * m]).sum();
-                        assert!(aa.abs() <= 1e-13 * scale * scale, "{m}x{n}: {aa}");
-                    }
-                }
-            }
-            let rank = s.iter().filter(|&&x| x > RANK_TOL * s_max(&s)).count();
-            assert_eq!(rank, m.min(n).min(if m == 3 && n == 3 { 2 } else { 3 }));
-        }
-    }
 
     /// The inequality QP step: min ½‖s − (1, 1)‖² subject to s₀ ≤ −1e-9 held by 40 nearly
     /// parallel rows (one binds, the others stay inactive instead of contradicting it as
