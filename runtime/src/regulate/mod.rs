@@ -39,22 +39,27 @@
 
 //!
 //! The module is split by role (after OpEn's cache / engine / optimizer): the
-//! [`RegulateWorkspace`] (`workspace`) holds every buffer, allocated once, so that
-//! [`RegulateWorkspace::run`] makes no heap allocation for a compiled model; `step` holds
-//! the steps (an in-place one-sided Jacobi SVD, the LM, box-aware and constrained steps,
-//! pure linear algebra on the workspace's buffers); `driver` runs Algorithm 1's loop, its
-//! stops and the owned report of the [`regulate`] convenience.
+//! [`RegulateWorkspace`] (`workspace`, the cache) holds every buffer, allocated once, so
+//! that [`RegulateWorkspace::run`] makes no heap allocation for a compiled model;
+//! `engine` runs one step of the iteration at a time (evaluation of a point, the
+//! stationarity and active set, the model step, the trial point, the constraints kept,
+//! the reduction ratio, the acceptance), on `step`'s linear algebra (the LM, box-aware and
+//! constrained steps on the workspace's buffers, with the SVD of `crate::dense`);
+//! `driver` is the optimizer: the loop, its stops, its history ([`IterationRecord`]) and
+//! the owned report of the [`regulate`] convenience.
 
 mod driver;
+mod engine;
 mod step;
 mod workspace;
 
 pub use driver::{
-    IterationRecord, OuterStop, RegulateReport, RegulateSummary, constraint_name, regulate,
+    IterationRecord, IterationView, OuterStop, RegulateReport, RegulateSummary, constraint_name,
+    regulate,
 };
 pub use workspace::{
-    ConstraintId, ContactConstraint, HISTORY_BUDGET_BYTES, IterationView, MAX_ITER_LIMIT,
-    RegulateWorkspace, max_iter_limit,
+    ConstraintId, ContactConstraint, HISTORY_BUDGET_BYTES, MAX_ITER_LIMIT, RegulateWorkspace,
+    max_iter_limit,
 };
 
 use alloc::vec::Vec;

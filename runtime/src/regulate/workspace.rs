@@ -8,7 +8,7 @@ use alloc::vec;
 use alloc::vec::Vec;
 use nalgebra::{DefaultAllocator, OMatrix, OVector};
 
-use super::driver::RegulateSummary;
+use super::driver::{IterationView, RegulateSummary, StoredRecord};
 use super::step::Scratch;
 use super::{ConfigEntry, RegulateOptions, Vary};
 use crate::chart::Chart;
@@ -340,27 +340,12 @@ impl ProblemData {
     }
 }
 
-/// The scalars of one history record (see [`super::IterationRecord`]).
-#[derive(Debug, Clone, Copy, Default)]
-pub(crate) struct RecordScalars {
-    pub(crate) iteration: usize,
-    pub(crate) compliance_residual: f64,
-    pub(crate) config_residual: f64,
-    pub(crate) objective: f64,
-    pub(crate) trust_radius: f64,
-    pub(crate) stationarity: f64,
-    pub(crate) constraint_violation: f64,
-    /// Parameters held on a bound, and active constraints, in this record.
-    pub(crate) n_bounds: usize,
-    pub(crate) n_constraints: usize,
-}
-
 /// The history: one record per outer iteration, in fixed-stride flat buffers
 /// (capacity: `max_iter + 1` records, the most the loop makes; reserved, not filled, so
 /// a large `max_iter` costs memory only for the records a run writes).
 #[derive(Debug, Clone)]
 pub(crate) struct History {
-    pub(crate) scalars: Vec<RecordScalars>,
+    pub(crate) records: Vec<StoredRecord>,
     /// φ_i indices of the parameters on a bound, stride n_p.
     pub(crate) bounds: Vec<usize>,
     /// Active constraints, stride `n_cons`.
@@ -378,7 +363,7 @@ pub(crate) struct History {
 impl History {
     /// Forgets the records (keeps the room).
     pub(crate) fn clear(&mut self) {
-        self.scalars.clear();
+        self.records.clear();
         self.bounds.clear();
         self.constraints.clear();
         self.kq.clear();
@@ -386,18 +371,18 @@ impl History {
     }
 
     /// Appends one record (within the reserved room: no allocation; ignored when full,
-    /// which the loop's iteration limit rules out): its scalars, the φ_i indices of the
-    /// parameters on a bound (at most n_p), the active constraints (at most `n_cons`),
-    /// k_q and σ.
+    /// which the loop's iteration limit rules out): its scalars (the lengths of its
+    /// lists are set here), the φ_i indices of the parameters on a bound (at most n_p),
+    /// the active constraints (at most `n_cons`), k_q and σ.
     pub(crate) fn push(
         &mut self,
-        scalars: RecordScalars,
+        record: StoredRecord,
         bounds: impl Iterator<Item = usize>,
         constraints: impl Iterator<Item = ConstraintId>,
         kq: &[f64],
         sigma: &[f64],
     ) {
-        if self.scalars.len() >= self.capacity {
+        if self.records.len() >= self.capacity {
             return;
         }
         let (b0, c0) = (self.bounds.len(), self.constraints.len());
@@ -413,10 +398,10 @@ impl History {
         self.constraints.resize(c0 + self.n_cons, pad);
         self.kq.extend_from_slice(&kq[..self.n_q]);
         self.sigma.extend_from_slice(&sigma[..self.n_s]);
-        self.scalars.push(RecordScalars {
-            n_bounds,
-            n_constraints,
-            ..scalars
+        self.records.push(StoredRecord {
+            active_bounds: n_bounds,
+            active_constraints: n_constraints,
+            ..record
         });
     }
 }
@@ -447,7 +432,7 @@ fn record_bytes<M: GraspModel>(m: &M, vary: Vary, contact_constraints: bool) -> 
     } else {
         0
     };
-    core::mem::size_of::<RecordScalars>()
+    core::mem::size_of::<StoredRecord>()
         + np * core::mem::size_of::<usize>()
         + n_cons * core::mem::size_of::<ConstraintId>()
         + (d.n_q + d.n_s) * core::mem::size_of::<f64>()
@@ -489,7 +474,7 @@ impl History {
             })
         };
         Ok(History {
-            scalars: reserved(capacity)?,
+            records: reserved(capacity)?,
             bounds: reserved(times(np)?)?,
             constraints: reserved(times(n_cons)?)?,
             kq: reserved(times(n_q)?)?,
@@ -501,34 +486,6 @@ impl History {
             capacity,
         })
     }
-}
-
-/// One record of the history, borrowed from the workspace (see
-/// [`super::IterationRecord`] for the fields' meaning).
-#[derive(Debug, Clone, Copy)]
-pub struct IterationView<'a> {
-    /// Trial points evaluated before this record (0: the start).
-    pub iteration: usize,
-    /// Relative compliance residual in the W_c metric.
-    pub compliance_residual: f64,
-    /// max √w |φ_m − φ_des| over the configuration terms.
-    pub config_residual: f64,
-    /// Objective l = ½ ‖r‖² (eq. 52).
-    pub objective: f64,
-    /// Trust radius for the next step, in scaled parameters.
-    pub trust_radius: f64,
-    /// Stationarity measure.
-    pub stationarity: f64,
-    /// Indices into φ_i of the parameters held on a bound.
-    pub active_bounds: &'a [usize],
-    /// With contact constraints: the active constraints that block steepest descent.
-    pub active_constraints: &'a [ConstraintId],
-    /// With contact constraints: the largest violation, N.
-    pub constraint_violation: f64,
-    /// Joint stiffness k_q of the state, N·mm/rad.
-    pub kq: &'a [f64],
-    /// Synergy references σ of the state, rad.
-    pub sigma: &'a [f64],
 }
 
 /// The preallocated workspace of the regulation (OpEn-style cache): the problem data,
@@ -756,21 +713,14 @@ where
     /// [`super::RegulateReport::history`]).
     pub fn history(&self) -> impl ExactSizeIterator<Item = IterationView<'_>> + '_ {
         let h = &self.hist;
-        (0..h.scalars.len()).map(move |k| {
-            let s = &h.scalars[k];
-            IterationView {
-                iteration: s.iteration,
-                compliance_residual: s.compliance_residual,
-                config_residual: s.config_residual,
-                objective: s.objective,
-                trust_radius: s.trust_radius,
-                stationarity: s.stationarity,
-                active_bounds: &h.bounds[k * h.np..k * h.np + s.n_bounds],
-                active_constraints: &h.constraints[k * h.n_cons..k * h.n_cons + s.n_constraints],
-                constraint_violation: s.constraint_violation,
-                kq: &h.kq[k * h.n_q..(k + 1) * h.n_q],
-                sigma: &h.sigma[k * h.n_s..(k + 1) * h.n_s],
-            }
+        h.records.iter().enumerate().map(move |(k, s)| {
+            let (b0, c0) = (k * h.np, k * h.n_cons);
+            s.map(
+                |n| &h.bounds[b0..b0 + n],
+                |n| &h.constraints[c0..c0 + n],
+                |()| &h.kq[k * h.n_q..(k + 1) * h.n_q],
+                |()| &h.sigma[k * h.n_s..(k + 1) * h.n_s],
+            )
         })
     }
 }
