@@ -16,7 +16,7 @@ use crate::chart::{Chart, MAX_UNILATERAL};
 use crate::errors::RuntimeError;
 use crate::eval::{check_model, check_point, evaluate_scaled, scale_jd, scaled_residual};
 use crate::linalg::{Factorisation, Lu, dot, norm_inf, norm2, sqrt};
-use crate::model::{GraspModel, ModelAllocator};
+use crate::model::{Dims, GraspModel, ModelAllocator};
 use crate::validity::contact_force;
 
 /// Options of [`solve_equilibrium`].
@@ -217,20 +217,7 @@ where
         if !rep.converged() {
             return Ok(rep);
         }
-        let mut all = *chart;
-        let mut worst: Option<(f64, usize)> = None;
-        let mut states = [UnilateralState::default(); MAX_UNILATERAL];
-        unilateral_states(m, chart, phi_d.as_slice(), phi_i.as_slice(), &mut states)?;
-        for st in &states[..n_a] {
-            let v = st.violation();
-            if v > SWITCH_FORCE {
-                all.set_closed(st.index, !st.closed);
-                if worst.is_none_or(|(w, _)| v > w) {
-                    worst = Some((v, st.index));
-                }
-            }
-        }
-        let Some((_, j)) = worst else {
+        let Some((all, j)) = switches(m, chart, phi_d, phi_i)? else {
             return Ok(rep);
         };
         let one = |c: &Chart| {
@@ -266,6 +253,35 @@ where
         *chart = next;
         changes += 1;
     }
+}
+
+/// The active-set switches at a solved branch (docs/design.md, "Unilateral contacts"):
+/// the chart with every violating unilateral contact switched (a closed one pulling by
+/// more than [`SWITCH_FORCE`] opened, an open one overlapping the object closed) and the
+/// index of the worst violator; `None` when none violates its branch.
+fn switches<M: GraspModel>(
+    m: &M,
+    chart: &Chart,
+    phi_d: &OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+) -> Result<Option<(Chart, usize)>, RuntimeError>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    let mut all = *chart;
+    let mut worst: Option<(f64, usize)> = None;
+    let mut states = [UnilateralState::default(); MAX_UNILATERAL];
+    unilateral_states(m, chart, phi_d.as_slice(), phi_i.as_slice(), &mut states)?;
+    for st in &states[..m.n_unilateral()] {
+        let v = st.violation();
+        if v > SWITCH_FORCE {
+            all.set_closed(st.index, !st.closed);
+            if worst.is_none_or(|(w, _)| v > w) {
+                worst = Some((v, st.index));
+            }
+        }
+    }
+    Ok(worst.map(|(_, j)| (all, j)))
 }
 
 /// Whether a given state is an equilibrium ([`equilibrium_check`]).
@@ -439,20 +455,8 @@ pub fn unilateral_states<M: GraspModel + ?Sized>(
     Ok(n_a)
 }
 
-/// One branch of E (the chart's active set fixed): the trust-region solve documented at
-/// [`solve_equilibrium`].
-fn solve_branch<M: GraspModel>(
-    m: &M,
-    chart: &mut Chart,
-    phi_d: &mut OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
-    opts: &InnerOptions,
-) -> Result<InnerReport, RuntimeError>
-where
-    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
-{
-    let dims = check_model(m)?;
-    check_point(m, &dims, chart, phi_d, phi_i)?;
+/// The options' checks of [`solve_equilibrium`].
+fn check_inner_options(opts: &InnerOptions) -> Result<(), RuntimeError> {
     if opts.tolerance.is_nan() || opts.tolerance < 0.0 {
         return Err(RuntimeError::InvalidOption {
             what: "InnerOptions::tolerance must be >= 0",
@@ -472,214 +476,336 @@ where
             what: "InnerOptions::max_rotation_step must be > 0",
         });
     }
-    let charted = m.chart_len() > 0 && dims.n_u >= 6;
-    if charted {
-        chart.recentre(&mut phi_d.as_mut_slice()[..6]);
-    }
-    let d = phi_d.shape_generic().0;
-    let i = phi_i.shape_generic().0;
-    let vs = m.variable_scale();
-    let rs = m.residual_scale();
-    let pi = phi_i.as_slice();
+    Ok(())
+}
 
-    let mut r = OVector::<f64, M::D>::zeros_generic(d, U1);
-    scaled_residual(m, chart, phi_d.as_slice(), pi, r.as_mut_slice())?;
-    let report = |stop, iterations, r: &OVector<f64, M::D>| {
-        let raw = r
-            .iter()
-            .zip(rs)
-            .fold(0.0_f64, |a, (x, s)| a.max((x * s).abs()));
-        InnerReport {
-            stop,
-            iterations,
-            residual_norm: norm_inf(r.as_slice()),
-            raw_residual_inf: raw,
-            active_set_changes: 0,
-        }
-    };
-    if norm_inf(r.as_slice()) <= opts.tolerance {
-        return Ok(report(InnerStop::Converged, 0, &r));
+/// The inner loop's radius after a trial with reduction ratio `ratio` by a step of
+/// length `snorm`: a quarter of the shorter of step and radius after a poor prediction
+/// (ratio < 1/4), doubled (to at most `max_radius`) after a good one (ratio > 3/4) by a
+/// step on the boundary, else unchanged.
+fn inner_radius(radius: f64, ratio: f64, snorm: f64, max_radius: f64) -> f64 {
+    if ratio < 0.25 {
+        0.25 * snorm.min(radius)
+    } else if ratio > 0.75 && snorm >= 0.99 * radius {
+        (2.0 * radius).min(max_radius)
+    } else {
+        radius
     }
+}
 
-    // Zeroed once: a model with a Jacobian pattern writes only its structural non-zeros
-    // (see `eval::jacobians`); the chart's correction is undone before every evaluation.
-    let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
-    let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
-    let mut r_t = OVector::<f64, M::D>::zeros_generic(d, U1);
-    // E again (discarded) with Φ*: one fused evaluation of the model
-    evaluate_scaled(
-        m,
-        chart,
-        phi_d.as_slice(),
-        pi,
-        r_t.as_mut_slice(),
-        &mut jd,
-        &mut ji,
-    )?;
-    scale_jd(m, &mut jd);
-    if charted {
-        recentred_jacobian(&mut jd, r.as_slice(), rs, vs, pi);
+/// The report of a stop after `iterations` steps at the scaled residual `r` (row
+/// scales `rs`).
+fn inner_report(stop: InnerStop, iterations: usize, r: &[f64], rs: &[f64]) -> InnerReport {
+    let raw = r
+        .iter()
+        .zip(rs)
+        .fold(0.0_f64, |a, (x, s)| a.max((x * s).abs()));
+    InnerReport {
+        stop,
+        iterations,
+        residual_norm: norm_inf(r),
+        raw_residual_inf: raw,
+        active_set_changes: 0,
     }
-    let mut lu = Lu::phi_d(jd.clone(), &dims, opts.factorisation);
+}
 
-    let mut radius = opts.initial_radius;
-    let mut s_n = OVector::<f64, M::D>::zeros_generic(d, U1);
-    let mut s = OVector::<f64, M::D>::zeros_generic(d, U1);
-    let mut trial = OVector::<f64, M::D>::zeros_generic(d, U1);
-    let mut iterations = 0;
-    loop {
-        // Gauss-Newton (= Newton) step of the quadratic model (38).
-        s_n.copy_from(&r);
-        s_n.neg_mut();
-        let newton_ok = lu.zero_pivot().is_none() && {
-            lu.solve_in_place(s_n.as_mut_slice());
-            s_n.iter().all(|x| x.is_finite())
+/// max_j |x_j| of the scaled variables x = S_v⁻¹ φ_d.
+fn scaled_inf(phi_d: &[f64], vs: &[f64]) -> f64 {
+    phi_d
+        .iter()
+        .zip(vs)
+        .fold(0.0_f64, |a, (x, s)| a.max((x / s).abs()))
+}
+
+/// One branch solve (the engine of the inner loop): the model, the fixed φ_i, the
+/// scales and options, and the cache — the scaled residual r̃ at the current and the
+/// trial point, the scaled Φ_d* (with the re-centred chart's correction) and Φ_i*, the
+/// factorisation of Φ_d*, the Newton step, the step and the trial point.
+struct Branch<'a, M: GraspModel>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    m: &'a M,
+    opts: &'a InnerOptions,
+    dims: Dims,
+    pi: &'a [f64],
+    vs: &'a [f64],
+    rs: &'a [f64],
+    charted: bool,
+    r: OVector<f64, M::D>,
+    r_t: OVector<f64, M::D>,
+    jd: OMatrix<f64, M::D, M::D>,
+    ji: OMatrix<f64, M::D, M::I>,
+    lu: Lu<M::D>,
+    s_n: OVector<f64, M::D>,
+    s: OVector<f64, M::D>,
+    trial: OVector<f64, M::D>,
+}
+
+impl<'a, M: GraspModel> Branch<'a, M>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    /// The cache at (φ_d, φ_i) with the scaled residual `r` there, linearised.
+    fn new(
+        m: &'a M,
+        opts: &'a InnerOptions,
+        dims: Dims,
+        (chart, phi_d, pi): (&Chart, &OVector<f64, M::D>, &'a [f64]),
+        r: OVector<f64, M::D>,
+    ) -> Result<Self, RuntimeError> {
+        let (d, i) = (m.dim_d(), m.dim_i());
+        let z = OVector::<f64, M::D>::zeros_generic(d, U1);
+        // Zeroed once: a model with a Jacobian pattern writes only its structural
+        // non-zeros (see `eval::jacobians`); the chart's correction is undone before
+        // every evaluation.
+        let jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
+        let mut b = Branch {
+            m,
+            opts,
+            dims,
+            pi,
+            vs: m.variable_scale(),
+            rs: m.residual_scale(),
+            charted: m.chart_len() > 0 && dims.n_u >= 6,
+            r,
+            r_t: z.clone(),
+            // replaced by the factorisation of the first linearisation below
+            lu: Lu::new(OMatrix::<f64, M::D, M::D>::zeros_generic(d, d)),
+            jd,
+            ji: OMatrix::<f64, M::D, M::I>::zeros_generic(d, i),
+            s_n: z.clone(),
+            s: z.clone(),
+            trial: z,
         };
-        // Newton correction at the rounding level: as converged as f64 allows.
-        let r_inf = norm_inf(r.as_slice());
-        if newton_ok && r_inf <= opts.floor_tolerance {
-            let xinf = phi_d
-                .iter()
-                .zip(vs)
-                .fold(0.0_f64, |a, (x, s)| a.max((x / s).abs()));
-            if norm_inf(s_n.as_slice()) <= opts.step_tolerance * (1.0 + xinf)
-                || at_rounding_floor(
-                    &jd,
-                    phi_d.as_slice(),
-                    vs,
-                    r.as_slice(),
-                    opts.residual_floor_factor,
-                )
-            {
-                return Ok(report(InnerStop::Converged, iterations, &r));
-            }
+        b.linearise(chart, phi_d)?;
+        Ok(b)
+    }
+
+    /// The report of a stop after `iterations` steps at the current residual.
+    fn report(&self, stop: InnerStop, iterations: usize) -> InnerReport {
+        inner_report(stop, iterations, self.r.as_slice(), self.rs)
+    }
+
+    /// The scaled Φ_d* (and Φ_i*) at φ_d, with the re-centred chart's correction
+    /// ([`recentred_jacobian`]), and its factorisation. (E is evaluated again with Φ*,
+    /// one fused evaluation of the model, and discarded.)
+    fn linearise(&mut self, chart: &Chart, phi_d: &OVector<f64, M::D>) -> Result<(), RuntimeError> {
+        if self.charted {
+            undo_recentred_jacobian(&mut self.jd);
         }
-        if iterations >= opts.max_iter {
-            return Ok(report(InnerStop::IterationLimit, iterations, &r));
+        let (pd, rt) = (phi_d.as_slice(), self.r_t.as_mut_slice());
+        evaluate_scaled(self.m, chart, pd, self.pi, rt, &mut self.jd, &mut self.ji)?;
+        scale_jd(self.m, &mut self.jd);
+        if self.charted {
+            recentred_jacobian(&mut self.jd, self.r.as_slice(), self.rs, self.vs, self.pi);
         }
-        // Gradient of the model (40) and the Cauchy point.
-        let g = jd.tr_mul(&r);
+        self.lu = Lu::phi_d(self.jd.clone(), &self.dims, self.opts.factorisation);
+        Ok(())
+    }
+
+    /// The Gauss-Newton (= Newton) step −J̃⁻¹ r̃ of the quadratic model (38), into
+    /// `s_n`; whether it exists (no zero pivot, finite).
+    fn newton_step(&mut self) -> bool {
+        self.s_n.copy_from(&self.r);
+        self.s_n.neg_mut();
+        self.lu.zero_pivot().is_none() && {
+            self.lu.solve_in_place(self.s_n.as_mut_slice());
+            self.s_n.iter().all(|x| x.is_finite())
+        }
+    }
+
+    /// Converged at the rounding level (with the Newton step of [`Branch::newton_step`]):
+    /// the residual within `floor_tolerance` and the Newton correction at the rounding
+    /// level of φ_d, or every row at its rounding floor ([`at_rounding_floor`]).
+    fn at_rounding_level(&self, phi_d: &OVector<f64, M::D>) -> bool {
+        if norm_inf(self.r.as_slice()) > self.opts.floor_tolerance {
+            return false;
+        }
+        let xinf = scaled_inf(phi_d.as_slice(), self.vs);
+        norm_inf(self.s_n.as_slice()) <= self.opts.step_tolerance * (1.0 + xinf)
+            || at_rounding_floor(
+                &self.jd,
+                phi_d.as_slice(),
+                self.vs,
+                self.r.as_slice(),
+                self.opts.residual_floor_factor,
+            )
+    }
+
+    /// Powell's dogleg step within `radius` (eqs. 38–41) between the Newton step (if
+    /// `newton_ok`) and the Cauchy point along −∇l_Q = −J̃ᵀ r̃ (eq. 40), into `s`; false
+    /// when there is neither (a stall).
+    fn dogleg(&mut self, radius: f64, newton_ok: bool) -> bool {
+        let g = self.jd.tr_mul(&self.r);
         let gnorm = norm2(g.as_slice());
         let n_norm = if newton_ok {
-            norm2(s_n.as_slice())
+            norm2(self.s_n.as_slice())
         } else {
             f64::INFINITY
         };
+        let s = &mut self.s;
         if newton_ok && n_norm <= radius {
-            s.copy_from(&s_n);
-        } else if gnorm == 0.0 || !gnorm.is_finite() {
+            s.copy_from(&self.s_n);
+            return true;
+        }
+        if gnorm == 0.0 || !gnorm.is_finite() {
             if newton_ok {
-                s.copy_from(&s_n);
-                s *= radius / n_norm;
-            } else {
-                return Ok(report(InnerStop::Stalled, iterations, &r));
+                s.copy_from(&self.s_n);
+                *s *= radius / n_norm;
             }
+            return newton_ok;
+        }
+        let jg = &self.jd * &g;
+        let jgn = norm2(jg.as_slice());
+        let alpha = if jgn > 0.0 {
+            (gnorm / jgn) * (gnorm / jgn)
         } else {
-            let jg = &jd * &g;
-            let jgn = norm2(jg.as_slice());
-            let alpha = if jgn > 0.0 {
-                (gnorm / jgn) * (gnorm / jgn)
-            } else {
-                f64::INFINITY
-            };
-            let c_norm = alpha * gnorm;
-            if c_norm >= radius || (!newton_ok && !c_norm.is_finite()) {
-                s.copy_from(&g);
-                s *= -radius / gnorm;
-            } else if !newton_ok {
-                s.copy_from(&g);
-                s *= -alpha;
-            } else {
-                // Dogleg: s = s_c + t (s_n − s_c) with ‖s‖ = radius, t ∈ [0, 1].
-                s.copy_from(&g);
-                s *= -alpha;
-                let dlt = &s_n - &s;
-                let a = dot(dlt.as_slice(), dlt.as_slice());
-                let b = 2.0 * dot(s.as_slice(), dlt.as_slice());
-                let c = c_norm * c_norm - radius * radius;
-                let disc = sqrt((b * b - 4.0 * a * c).max(0.0));
-                let t = if b > 0.0 {
-                    -2.0 * c / (b + disc)
-                } else {
-                    (disc - b) / (2.0 * a)
-                };
-                s.axpy(t.clamp(0.0, 1.0), &dlt, 1.0);
-            }
-        }
-        if charted {
-            // shorten the step along its direction (the model still decreases on the
-            // segment from 0 to s, so the predicted reduction stays positive)
-            let dw = sqrt((3..6).map(|k| (vs[k] * s[k]) * (vs[k] * s[k])).sum::<f64>());
-            if dw > opts.max_rotation_step {
-                s *= opts.max_rotation_step / dw;
-            }
-        }
-        let snorm = norm2(s.as_slice());
-        // Predicted reduction of the quadratic model (39).
-        let mut lin = &jd * &s;
-        lin += &r;
-        let r2 = dot(r.as_slice(), r.as_slice());
-        let pred = 0.5 * (r2 - dot(lin.as_slice(), lin.as_slice()));
-
-        // Trial point.
-        for k in 0..dims.n_d() {
-            trial[k] = phi_d[k] + vs[k] * s[k];
-        }
-        iterations += 1;
-        let ok = scaled_residual(m, chart, trial.as_slice(), pi, r_t.as_mut_slice()).is_ok();
-        let (ared, t_inf) = if ok {
-            (
-                0.5 * (r2 - dot(r_t.as_slice(), r_t.as_slice())),
-                norm_inf(r_t.as_slice()),
-            )
-        } else {
-            (f64::NEG_INFINITY, f64::INFINITY)
+            f64::INFINITY
         };
-        let ratio = if pred > 0.0 { ared / pred } else { -1.0 };
-        if ratio < 0.25 {
-            radius = 0.25 * snorm.min(radius);
-        } else if ratio > 0.75 && snorm >= 0.99 * radius {
-            radius = (2.0 * radius).min(opts.max_radius);
-        }
-        let accept = ok && ared > 0.0 && (ratio > 1e-4 || t_inf <= opts.tolerance);
-        if accept {
-            phi_d.copy_from(&trial);
-            r.copy_from(&r_t);
-            let mut t_inf = t_inf;
-            if charted && phi_d.as_slice()[3..6].iter().any(|&w| w != 0.0) {
-                // the same pose in the re-centred chart; E's first rows change meaning
-                // (generalized forces of the new chart), so evaluate it again
-                chart.recentre(&mut phi_d.as_mut_slice()[..6]);
-                scaled_residual(m, chart, phi_d.as_slice(), pi, r.as_mut_slice())?;
-                t_inf = norm_inf(r.as_slice());
-            }
-            if t_inf <= opts.tolerance {
-                return Ok(report(InnerStop::Converged, iterations, &r));
-            }
-            if charted {
-                undo_recentred_jacobian(&mut jd);
-            }
-            evaluate_scaled(
-                m,
-                chart,
-                phi_d.as_slice(),
-                pi,
-                r_t.as_mut_slice(),
-                &mut jd,
-                &mut ji,
-            )?;
-            scale_jd(m, &mut jd);
-            if charted {
-                recentred_jacobian(&mut jd, r.as_slice(), rs, vs, pi);
-            }
-            lu = Lu::phi_d(jd.clone(), &dims, opts.factorisation);
+        let c_norm = alpha * gnorm;
+        s.copy_from(&g);
+        if c_norm >= radius || (!newton_ok && !c_norm.is_finite()) {
+            *s *= -radius / gnorm;
+        } else if !newton_ok {
+            *s *= -alpha;
         } else {
-            let xnorm = phi_d
-                .iter()
-                .zip(vs)
-                .fold(0.0_f64, |a, (x, s)| a.max((x / s).abs()));
+            // Dogleg: s = s_c + t (s_n − s_c) with ‖s‖ = radius, t ∈ [0, 1].
+            *s *= -alpha;
+            let dlt = &self.s_n - &*s;
+            let a = dot(dlt.as_slice(), dlt.as_slice());
+            let b = 2.0 * dot(s.as_slice(), dlt.as_slice());
+            let c = c_norm * c_norm - radius * radius;
+            let disc = sqrt((b * b - 4.0 * a * c).max(0.0));
+            let t = if b > 0.0 {
+                -2.0 * c / (b + disc)
+            } else {
+                (disc - b) / (2.0 * a)
+            };
+            s.axpy(t.clamp(0.0, 1.0), &dlt, 1.0);
+        }
+        true
+    }
+
+    /// Models with a rotation chart: the step shortened along its direction so that ω
+    /// changes by at most [`InnerOptions::max_rotation_step`] (the model still decreases
+    /// on the segment from 0 to s, so the predicted reduction stays positive).
+    fn limit_rotation(&mut self) {
+        if !self.charted {
+            return;
+        }
+        let (vs, s) = (self.vs, &mut self.s);
+        let dw = sqrt((3..6).map(|k| (vs[k] * s[k]) * (vs[k] * s[k])).sum::<f64>());
+        if dw > self.opts.max_rotation_step {
+            *s *= self.opts.max_rotation_step / dw;
+        }
+    }
+
+    /// The predicted reduction ½‖r̃‖² − ½‖r̃ + J̃ s‖² of the quadratic model (39), and
+    /// ‖r̃‖².
+    fn predicted(&self) -> (f64, f64) {
+        let mut lin = &self.jd * &self.s;
+        lin += &self.r;
+        let r2 = dot(self.r.as_slice(), self.r.as_slice());
+        (0.5 * (r2 - dot(lin.as_slice(), lin.as_slice())), r2)
+    }
+
+    /// The trial point φ_d + S_v s and its scaled residual (into `trial`, `r_t`): the
+    /// actual reduction from ‖r̃‖² = `r2` and ‖r̃_t‖_∞, or (−∞, ∞) where E is not finite
+    /// there (rejected, never accepted).
+    fn trial_point(&mut self, chart: &Chart, phi_d: &OVector<f64, M::D>, r2: f64) -> (f64, f64) {
+        for k in 0..self.dims.n_d() {
+            self.trial[k] = phi_d[k] + self.vs[k] * self.s[k];
+        }
+        let (tr, rt) = (self.trial.as_slice(), self.r_t.as_mut_slice());
+        if scaled_residual(self.m, chart, tr, self.pi, rt).is_err() {
+            return (f64::NEG_INFINITY, f64::INFINITY);
+        }
+        let r_t = self.r_t.as_slice();
+        (0.5 * (r2 - dot(r_t, r_t)), norm_inf(r_t))
+    }
+
+    /// The trial accepted: φ_d and r̃ move there, the chart is re-centred (E evaluated
+    /// again in the new chart, whose first rows change meaning) and, unless the
+    /// residual is within the tolerance (`Ok(true)`: converged), linearised there.
+    fn accept(
+        &mut self,
+        chart: &mut Chart,
+        phi_d: &mut OVector<f64, M::D>,
+        mut t_inf: f64,
+    ) -> Result<bool, RuntimeError> {
+        phi_d.copy_from(&self.trial);
+        self.r.copy_from(&self.r_t);
+        if self.charted && phi_d.as_slice()[3..6].iter().any(|&w| w != 0.0) {
+            chart.recentre(&mut phi_d.as_mut_slice()[..6]);
+            let r = self.r.as_mut_slice();
+            scaled_residual(self.m, chart, phi_d.as_slice(), self.pi, r)?;
+            t_inf = norm_inf(self.r.as_slice());
+        }
+        if t_inf <= self.opts.tolerance {
+            return Ok(true);
+        }
+        self.linearise(chart, phi_d)?;
+        Ok(false)
+    }
+}
+
+/// One branch of E (the chart's active set fixed): the trust-region solve documented at
+/// [`solve_equilibrium`] — the loop (stops: converged, iteration limit, stalled) over the
+/// steps of [`Branch`].
+fn solve_branch<M: GraspModel>(
+    m: &M,
+    chart: &mut Chart,
+    phi_d: &mut OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+    opts: &InnerOptions,
+) -> Result<InnerReport, RuntimeError>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    let dims = check_model(m)?;
+    check_point(m, &dims, chart, phi_d, phi_i)?;
+    check_inner_options(opts)?;
+    if m.chart_len() > 0 && dims.n_u >= 6 {
+        chart.recentre(&mut phi_d.as_mut_slice()[..6]);
+    }
+    let pi = phi_i.as_slice();
+    let mut r = OVector::<f64, M::D>::zeros_generic(m.dim_d(), U1);
+    scaled_residual(m, chart, phi_d.as_slice(), pi, r.as_mut_slice())?;
+    if norm_inf(r.as_slice()) <= opts.tolerance {
+        let rep = inner_report(InnerStop::Converged, 0, r.as_slice(), m.residual_scale());
+        return Ok(rep);
+    }
+    let mut b = Branch::new(m, opts, dims, (chart, phi_d, pi), r)?;
+    let mut radius = opts.initial_radius;
+    let mut iterations = 0;
+    loop {
+        let newton_ok = b.newton_step();
+        // Newton correction at the rounding level: as converged as f64 allows.
+        if newton_ok && b.at_rounding_level(phi_d) {
+            return Ok(b.report(InnerStop::Converged, iterations));
+        }
+        if iterations >= opts.max_iter {
+            return Ok(b.report(InnerStop::IterationLimit, iterations));
+        }
+        if !b.dogleg(radius, newton_ok) {
+            return Ok(b.report(InnerStop::Stalled, iterations));
+        }
+        b.limit_rotation();
+        let snorm = norm2(b.s.as_slice());
+        let (pred, r2) = b.predicted();
+        iterations += 1;
+        let (ared, t_inf) = b.trial_point(chart, phi_d, r2);
+        let ratio = if pred > 0.0 { ared / pred } else { -1.0 };
+        radius = inner_radius(radius, ratio, snorm, opts.max_radius);
+        if ared > 0.0 && (ratio > 1e-4 || t_inf <= opts.tolerance) {
+            if b.accept(chart, phi_d, t_inf)? {
+                return Ok(b.report(InnerStop::Converged, iterations));
+            }
+        } else {
+            let xnorm = scaled_inf(phi_d.as_slice(), b.vs);
             if radius < opts.min_radius * (1.0 + xnorm) || pred <= 0.0 {
-                return Ok(report(InnerStop::Stalled, iterations, &r));
+                return Ok(b.report(InnerStop::Stalled, iterations));
             }
         }
     }
@@ -726,5 +852,57 @@ where
         for b in 3..6 {
             jd[(a, b)] = 0.0;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_models::Toy2;
+
+    /// The inner radius rule: a quarter of the shorter of step and radius after a poor
+    /// ratio, doubled (capped) after a good one on the boundary, else kept.
+    #[test]
+    fn inner_radius_by_hand() {
+        assert_eq!(inner_radius(1.0, 0.1, 0.5, 1e4), 0.125);
+        assert_eq!(inner_radius(1.0, 0.9, 0.995, 1e4), 2.0);
+        assert_eq!(inner_radius(1.0, 0.9, 0.9, 1e4), 1.0);
+        assert_eq!(inner_radius(1.0, 0.5, 1.0, 1e4), 1.0);
+        assert_eq!(inner_radius(8e3, 0.9, 8e3, 1e4), 1e4);
+    }
+
+    /// The dogleg step: the Newton step inside a large radius, a step on the boundary
+    /// of a smaller one, along −g (the Cauchy direction) for a radius below the Cauchy
+    /// point, and the predicted reduction of each positive.
+    #[test]
+    fn dogleg_steps_by_radius() {
+        let m: Toy2 = Toy2::default();
+        let opts = InnerOptions::default();
+        let mut phi_d = OVector::<f64, nalgebra::Const<16>>::zeros();
+        m.initial_phi_d(phi_d.as_mut_slice());
+        let mut phi_i = OVector::<f64, nalgebra::Const<8>>::zeros();
+        phi_i.as_mut_slice()[..6].copy_from_slice(&[1.0, -2.0, 300.0, 250.0, 350.0, 320.0]);
+        let chart = Chart::NONE;
+        let dims = m.dims();
+        let mut r = OVector::<f64, nalgebra::Const<16>>::zeros();
+        let pi = phi_i.as_slice();
+        scaled_residual(&m, &chart, phi_d.as_slice(), pi, r.as_mut_slice()).unwrap();
+        let mut b = Branch::new(&m, &opts, dims, (&chart, &phi_d, pi), r).unwrap();
+        assert!(b.newton_step());
+        let n_norm = norm2(b.s_n.as_slice());
+        assert!(n_norm > 0.0);
+        assert!(b.dogleg(2.0 * n_norm, true));
+        assert_eq!(b.s, b.s_n);
+        for radius in [0.5 * n_norm, 1e-6 * n_norm] {
+            assert!(b.dogleg(radius, true));
+            let sn = norm2(b.s.as_slice());
+            assert!((sn - radius).abs() <= 1e-12 * radius, "{sn} vs {radius}");
+            assert!(b.predicted().0 > 0.0);
+        }
+        // the shortest: −g scaled to the radius
+        let g = b.jd.tr_mul(&b.r);
+        let cos =
+            -dot(b.s.as_slice(), g.as_slice()) / (norm2(b.s.as_slice()) * norm2(g.as_slice()));
+        assert!((cos - 1.0).abs() < 1e-12, "{cos}");
     }
 }

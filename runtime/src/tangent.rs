@@ -390,6 +390,102 @@ where
     Ok(())
 }
 
+/// (DΦ_d*[t], DΦ_i*[t]) of a model ([`directional`]).
+type Directional<M> = (
+    OMatrix<f64, <M as GraspModel>::D, <M as GraspModel>::D>,
+    OMatrix<f64, <M as GraspModel>::D, <M as GraspModel>::I>,
+);
+
+/// DΦ_d*[t] and DΦ_i*[t] along the tangent t_k = (−Φ_i e_k, e_k) (eq. 34) at
+/// (φ_d, φ_i) with the tangent `t`: exactly from the model when it has the generated
+/// directional derivative, else by the finite-difference stencil (`h`, `stencil`) of its
+/// exact Jacobians ([`directional_fd`]).
+fn directional<M: GraspModel>(
+    m: &M,
+    chart: &Chart,
+    phi_d: &OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+    t: &Tangent<M::D, M::I>,
+    k: usize,
+    (h, stencil): (f64, Stencil),
+) -> Result<Directional<M>, RuntimeError>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    let d = phi_d.shape_generic().0;
+    let i = phi_i.shape_generic().0;
+    let mut dd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
+    let mut di = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
+    let mut vd = OVector::<f64, M::D>::zeros_generic(d, U1);
+    for r in 0..d.value() {
+        vd[r] = -t.phi_i[(r, k)];
+    }
+    let mut vi = OVector::<f64, M::I>::zeros_generic(i, U1);
+    vi[k] = 1.0;
+    let exact = m.jacobians_directional(
+        chart.as_slice(),
+        phi_d.as_slice(),
+        phi_i.as_slice(),
+        vd.as_slice(),
+        vi.as_slice(),
+        dd.as_mut_slice(),
+        di.as_mut_slice(),
+    );
+    if exact {
+        if let Some(index) = crate::linalg::first_non_finite(dd.as_slice())
+            .or_else(|| crate::linalg::first_non_finite(di.as_slice()))
+        {
+            return Err(RuntimeError::NonFinite {
+                what: "directional derivative of phi*",
+                index,
+            });
+        }
+    } else {
+        directional_fd(m, chart, phi_d, phi_i, t, k, h, stencil, &mut dd, &mut di)?;
+    }
+    Ok((dd, di))
+}
+
+/// The re-centred chart's part of dC_g/dp_k (spatial models), added to `dc`.
+fn recentred_derivative<D: Dim, I: Dim, U: Dim>(
+    t: &Tangent<D, I>,
+    k: usize,
+    n_u: usize,
+    dc: &mut OMatrix<f64, U, U>,
+) where
+    DefaultAllocator: Allocator<D, I> + Allocator<U, U>,
+{
+    // The chart is re-centred at every answer, so the C_g that is reported along the
+    // manifold is J C Jᵀ, with J = diag(I, J_l(ω)) the chart's Jacobian (spatial
+    // rotation per δω) at the state's ω in this chart: J = I at ω = 0 and
+    // dJ/dp_k = diag(0, ½[v]×), v = dω/dp_k (the chart equals exp([ω]×) to second
+    // order, so its Jacobian is I + ½[ω]× + O(‖ω‖²)). Hence
+    // d(J C Jᵀ)/dp_k = dC/dp_k + K C + C Kᵀ with K = diag(0, ½[v]×).
+    let v = [-t.phi_i[(3, k)], -t.phi_i[(4, k)], -t.phi_i[(5, k)]];
+    let kx = [
+        [0.0, -0.5 * v[2], 0.5 * v[1]],
+        [0.5 * v[2], 0.0, -0.5 * v[0]],
+        [-0.5 * v[1], 0.5 * v[0], 0.0],
+    ];
+    let kk = |r: usize, c: usize| -> f64 {
+        if (3..6).contains(&r) && (3..6).contains(&c) {
+            kx[r - 3][c - 3]
+        } else {
+            0.0
+        }
+    };
+    let cg = |r: usize, c: usize| -t.phi_i[(r, c)];
+    for r in 0..n_u {
+        for c in 0..n_u {
+            let mut x = 0.0;
+            for j in 3..6 {
+                x += kk(r, j) * cg(j, c) + cg(r, j) * kk(c, j);
+            }
+            dc[(r, c)] += x;
+        }
+    }
+}
+
 /// dΦ_i/dp · [w columns] rows of u, i.e. −dC_g/dφ_i\[k\], along the equilibrium manifold
 /// (helper of [`compliance_derivative`]).
 #[allow(clippy::too_many_arguments)]
@@ -423,38 +519,7 @@ where
             what: "finite-difference step must be finite and > 0",
         });
     }
-    // Tangent direction t_k = (−Φ_i e_k, e_k) (eq. 34); DΦ*[t] exactly from the model
-    // when it has the generated directional derivative, else by a finite-difference
-    // stencil of its exact Jacobians.
-    let mut dd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
-    let mut di = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
-    let mut vd = OVector::<f64, M::D>::zeros_generic(d, U1);
-    for r in 0..d.value() {
-        vd[r] = -t.phi_i[(r, k)];
-    }
-    let mut vi = OVector::<f64, M::I>::zeros_generic(i, U1);
-    vi[k] = 1.0;
-    let exact = m.jacobians_directional(
-        chart.as_slice(),
-        phi_d.as_slice(),
-        phi_i.as_slice(),
-        vd.as_slice(),
-        vi.as_slice(),
-        dd.as_mut_slice(),
-        di.as_mut_slice(),
-    );
-    if exact {
-        if let Some(index) = crate::linalg::first_non_finite(dd.as_slice())
-            .or_else(|| crate::linalg::first_non_finite(di.as_slice()))
-        {
-            return Err(RuntimeError::NonFinite {
-                what: "directional derivative of phi*",
-                index,
-            });
-        }
-    } else {
-        directional_fd(m, chart, phi_d, phi_i, t, k, h, stencil, &mut dd, &mut di)?;
-    }
+    let (dd, di) = directional(m, chart, phi_d, phi_i, t, k, (h, stencil))?;
     // M = DΦ_i*[t] − DΦ_d*[t] Φ_i on the w columns.
     let mut rhs = OMatrix::<f64, M::D, M::U>::zeros_generic(d, u);
     for c in 0..n_u {
@@ -470,35 +535,7 @@ where
     f.solve_columns(m, rhs.as_mut_slice());
     let mut dc = OMatrix::from_fn_generic(u, u, |r, c| -rhs[(r, c)]);
     if m.chart_len() > 0 && n_u >= 6 {
-        // The chart is re-centred at every answer, so the C_g that is reported along the
-        // manifold is J C Jᵀ, with J = diag(I, J_l(ω)) the chart's Jacobian (spatial
-        // rotation per δω) at the state's ω in this chart: J = I at ω = 0 and
-        // dJ/dp_k = diag(0, ½[v]×), v = dω/dp_k (the chart equals exp([ω]×) to second
-        // order, so its Jacobian is I + ½[ω]× + O(‖ω‖²)). Hence
-        // d(J C Jᵀ)/dp_k = dC/dp_k + K C + C Kᵀ with K = diag(0, ½[v]×).
-        let v = [-t.phi_i[(3, k)], -t.phi_i[(4, k)], -t.phi_i[(5, k)]];
-        let kx = [
-            [0.0, -0.5 * v[2], 0.5 * v[1]],
-            [0.5 * v[2], 0.0, -0.5 * v[0]],
-            [-0.5 * v[1], 0.5 * v[0], 0.0],
-        ];
-        let kk = |r: usize, c: usize| -> f64 {
-            if (3..6).contains(&r) && (3..6).contains(&c) {
-                kx[r - 3][c - 3]
-            } else {
-                0.0
-            }
-        };
-        let cg = |r: usize, c: usize| -t.phi_i[(r, c)];
-        for r in 0..n_u {
-            for c in 0..n_u {
-                let mut x = 0.0;
-                for j in 3..6 {
-                    x += kk(r, j) * cg(j, c) + cg(r, j) * kk(c, j);
-                }
-                dc[(r, c)] += x;
-            }
-        }
+        recentred_derivative(t, k, n_u, &mut dc);
     }
     Ok(dc)
 }

@@ -457,6 +457,56 @@ mod stability_impl {
         })
     }
 
+    /// H_c = −(A_ax − A_ay A_by⁻¹ A_bx) (the Schur complement of the grasp-centred Φ_d*
+    /// `jd`, see [`stability`]) into `w.h_c`, by the dense LU of A_by.
+    fn schur_hessian<D: nalgebra::Dim>(
+        jd: &OMatrix<f64, D, D>,
+        w: &mut StabilityScratch,
+    ) -> Result<(), RuntimeError>
+    where
+        DefaultAllocator: nalgebra::allocator::Allocator<D, D>,
+    {
+        let StabilityScratch {
+            x,
+            y,
+            a_by,
+            ipiv,
+            elim,
+            h_c,
+            ..
+        } = w;
+        let (nx, ny) = (x.len(), y.len());
+        // rows a = 0..n_x (E₁, E₂), b = n_x..n_d (E₃, E₄, E₅)
+        for (c, &yc) in y.iter().enumerate() {
+            for r in 0..ny {
+                a_by[r + c * ny] = jd[(nx + r, yc)];
+            }
+        }
+        for (c, &xc) in x.iter().enumerate() {
+            for r in 0..ny {
+                elim[r + c * ny] = jd[(nx + r, xc)];
+            }
+        }
+        if lu_factor(a_by, ny, ny, |j| j, ipiv).is_some() {
+            return Err(RuntimeError::InvalidModel {
+                what: "∂(E₃, E₄, E₅)/∂(f, τ, η) is singular",
+                index: 0,
+            });
+        }
+        lu_solve(a_by, ny, ipiv, elim, nx);
+        // H_c = −(A_ax − A_ay A_by⁻¹ A_bx)
+        for (c, &xc) in x.iter().enumerate() {
+            for r in 0..nx {
+                let mut s = jd[(r, xc)];
+                for (k, &yk) in y.iter().enumerate() {
+                    s -= jd[(r, yk)] * elim[k + c * ny];
+                }
+                h_c[r + c * nx] = -s;
+            }
+        }
+        Ok(())
+    }
+
     /// [`stability`] on the buffers `w` (built for `m`'s dimensions): the Schur
     /// complement by an in-place LU with partial pivoting, the eigenvalues of D H_c D by
     /// the cyclic Jacobi method ([`crate::dense`]); D H D is left in `w.dhd`. No heap
@@ -498,47 +548,16 @@ mod stability_impl {
             crate::shift::Shift::new(m, chart.as_slice(), phi_d.as_slice(), phi_i.as_slice());
         shift.rows(&mut jd);
         shift.columns(&mut jd);
+        schur_hessian(&jd, w)?;
         let StabilityScratch {
             x,
-            y,
-            a_by,
-            ipiv,
-            elim,
             h_c,
             h,
             work,
             dhd,
             ..
         } = w;
-        let (nx, ny) = (x.len(), y.len());
-        // rows a = 0..n_x (E₁, E₂), b = n_x..n_d (E₃, E₄, E₅)
-        for (c, &yc) in y.iter().enumerate() {
-            for r in 0..ny {
-                a_by[r + c * ny] = jd[(nx + r, yc)];
-            }
-        }
-        for (c, &xc) in x.iter().enumerate() {
-            for r in 0..ny {
-                elim[r + c * ny] = jd[(nx + r, xc)];
-            }
-        }
-        if lu_factor(a_by, ny, ny, |j| j, ipiv).is_some() {
-            return Err(RuntimeError::InvalidModel {
-                what: "∂(E₃, E₄, E₅)/∂(f, τ, η) is singular",
-                index: 0,
-            });
-        }
-        lu_solve(a_by, ny, ipiv, elim, nx);
-        // H_c = −(A_ax − A_ay A_by⁻¹ A_bx)
-        for (c, &xc) in x.iter().enumerate() {
-            for r in 0..nx {
-                let mut s = jd[(r, xc)];
-                for (k, &yk) in y.iter().enumerate() {
-                    s -= jd[(r, yk)] * elim[k + c * ny];
-                }
-                h_c[r + c * nx] = -s;
-            }
-        }
+        let nx = x.len();
         // back to the model's own u: H = T⁻ᵀ H_c T⁻¹
         h.copy_from_slice(h_c);
         let back = shift.inverse();
@@ -563,15 +582,22 @@ mod stability_impl {
                 index,
             });
         }
+        Ok(verdict(work, nx))
+    }
+
+    /// The eigenvalues of the symmetric `nx × nx` D H_c D in `work` (overwritten by the
+    /// Jacobi rotations) and the verdict: stable when the smallest exceeds
+    /// [`STABILITY_MARGIN`] times the largest magnitude.
+    fn verdict(work: &mut [f64], nx: usize) -> StabilityValues {
         jacobi_eigenvalues(work, nx);
         let eig = (0..nx).map(|k| work[k + k * nx]);
         let min = eig.clone().fold(f64::INFINITY, |a, v| a.min(v));
         let max = eig.fold(0.0_f64, |a, v| a.max(v.abs()));
-        Ok(StabilityValues {
+        StabilityValues {
             min_eigenvalue: min,
             max_eigenvalue: max,
             stable: min > STABILITY_MARGIN * max,
-        })
+        }
     }
 }
 

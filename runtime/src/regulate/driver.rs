@@ -12,7 +12,9 @@ use alloc::vec::Vec;
 use nalgebra::{DMatrix, DVector, DefaultAllocator};
 
 use super::engine::{Engine, Progress, distinct};
-use super::workspace::{ConstraintId, ContactConstraint, History, RegulateWorkspace, State};
+use super::workspace::{
+    ConstraintId, ContactConstraint, History, RegulateWorkspace, State, mismatch,
+};
 use super::{ConfigTarget, RegulateOptions, Vary};
 use crate::chart::Chart;
 use crate::errors::RuntimeError;
@@ -627,17 +629,6 @@ where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let dims = check_model(m)?;
-    let mismatch = |what, expected: usize, found: usize| {
-        if expected == found {
-            Ok(())
-        } else {
-            Err(RuntimeError::DimensionMismatch {
-                what,
-                expected,
-                found,
-            })
-        }
-    };
     mismatch("phi_i0", dims.n_i(), phi_i0.len())?;
     mismatch("target rows", dims.n_u, target.nrows())?;
     mismatch("target columns", dims.n_u, target.ncols())?;

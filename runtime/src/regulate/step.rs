@@ -329,18 +329,14 @@ fn qp_bound(g: f64) -> f64 {
     }
 }
 
-/// The convex QP min ½ xᵀ(H + μI)x + cᵀx subject to G_k x ≥ [`qp_bound`](g_k) for the
-/// `g.len()` rows of the column-major `gm`, by the dual active-set method of Goldfarb
-/// and Idnani (1983): from the unconstrained minimiser, the most violated row joins the
-/// active set, and a row whose multiplier would turn negative (the objective gains by
-/// moving off it, into the interior) leaves it, so that the active rows stay linearly
-/// independent (at most n of them, however many rows are nearly parallel: the contacts
-/// of one fingertip) and the multipliers non-negative. `H` is `w.qp_h` (n × n), `c` is
-/// `w.qp_c`; writes x into `w.qp_x`. Returns false when the rows are infeasible or
-/// H + μI is not positive definite (x is then the last iterate).
-fn qp_solve(n: usize, mu: f64, g: &[f64], gm: &[f64], w: &mut Scratch) -> bool {
-    let nc = g.len();
-    // Cholesky H + μI = L Lᵀ (L lower, in qp_l)
+/// G_k x for the row k of the `nc`-row column-major `gm` (n columns).
+fn qp_row(gm: &[f64], nc: usize, n: usize, k: usize, x: &[f64]) -> f64 {
+    (0..n).map(|b| gm[k + b * nc] * x[b]).sum::<f64>()
+}
+
+/// The Cholesky factor H + μI = L Lᵀ (L lower, into `w.qp_l`) of `w.qp_h`; false when
+/// H + μI is not positive definite.
+fn qp_cholesky(n: usize, mu: f64, w: &mut Scratch) -> bool {
     for k in 0..n {
         for i in k..n {
             let mut v = w.qp_h[i + k * n] + if i == k { mu } else { 0.0 };
@@ -357,7 +353,12 @@ fn qp_solve(n: usize, mu: f64, g: &[f64], gm: &[f64], w: &mut Scratch) -> bool {
             }
         }
     }
-    // Jm = L⁻ᵀ: column k of L⁻¹ solves L y = e_k; Jm[i][k] = (L⁻¹)[k][i]
+    true
+}
+
+/// Jm = L⁻ᵀ (into `w.qp_jm`): column k of L⁻¹ solves L y = e_k; Jm[i][k] = (L⁻¹)[k][i].
+/// Then the unconstrained minimiser x = −Jm Jmᵀ c (into `w.qp_x`).
+fn qp_start(n: usize, w: &mut Scratch) {
     w.qp_jm[..n * n].fill(0.0);
     for k in 0..n {
         // y = L⁻¹ e_k, into qp_d
@@ -372,30 +373,159 @@ fn qp_solve(n: usize, mu: f64, g: &[f64], gm: &[f64], w: &mut Scratch) -> bool {
             w.qp_jm[k + i * n] = w.qp_d[i];
         }
     }
-    // x = −Jm Jmᵀ c
     for i in 0..n {
         w.qp_z[i] = (0..n).map(|k| w.qp_jm[k + i * n] * w.qp_c[k]).sum();
     }
     for k in 0..n {
         w.qp_x[k] = -(0..n).map(|i| w.qp_jm[k + i * n] * w.qp_z[i]).sum::<f64>();
     }
+}
+
+/// The most violated row (by more than [`QP_FEASIBLE`]) not in the active set.
+fn qp_most_violated(n: usize, g: &[f64], gm: &[f64], w: &Scratch) -> Option<usize> {
+    let nc = g.len();
+    let mut worst: Option<(usize, f64)> = None;
+    for k in 0..nc {
+        if w.qp_act.contains(&k) {
+            continue;
+        }
+        let v = qp_row(gm, nc, n, k, &w.qp_x[..n]) - qp_bound(g[k]);
+        if v < -QP_FEASIBLE && worst.is_none_or(|(_, b)| v < b) {
+            worst = Some((k, v));
+        }
+    }
+    worst.map(|(k, _)| k)
+}
+
+/// With `q` active rows and the joining row's normal in `w.qp_np`: d = Jmᵀ n, the
+/// primal direction z = J₂ d₂ and the dual direction r = R⁻¹ d₁ (into `qp_d`, `qp_z`,
+/// `qp_rv`).
+fn qp_directions(n: usize, q: usize, w: &mut Scratch) {
+    for i in 0..n {
+        w.qp_d[i] = (0..n).map(|k| w.qp_jm[k + i * n] * w.qp_np[k]).sum();
+    }
+    for k in 0..n {
+        w.qp_z[k] = (q..n).map(|i| w.qp_jm[k + i * n] * w.qp_d[i]).sum();
+    }
+    for a in (0..q).rev() {
+        let mut v = w.qp_d[a];
+        for c in a + 1..q {
+            v -= w.qp_r[a + c * n] * w.qp_rv[c];
+        }
+        w.qp_rv[a] = v / w.qp_r[a + a * n];
+    }
+}
+
+/// The partial step t1 (a multiplier reaching 0, of the active row `l`) and the full
+/// step t2 (the row `p` satisfied; ∞ when it depends on the active rows) along the
+/// directions of [`qp_directions`].
+fn qp_step_lengths(
+    n: usize,
+    q: usize,
+    p: usize,
+    g: &[f64],
+    gm: &[f64],
+    w: &Scratch,
+) -> (f64, usize, f64) {
+    let mut t1 = f64::INFINITY;
+    let mut l = usize::MAX;
+    for a in 0..q {
+        if w.qp_rv[a] > 0.0 {
+            let t = w.qp_u[a] / w.qp_rv[a];
+            if t < t1 {
+                t1 = t;
+                l = a;
+            }
+        }
+    }
+    let d2: f64 = w.qp_d[q..n].iter().map(|x| x * x).sum();
+    let dd = norm_sq(&w.qp_d[..n]);
+    let zn: f64 = (0..n).map(|k| w.qp_z[k] * w.qp_np[k]).sum();
+    let sp = qp_row(gm, g.len(), n, p, &w.qp_x[..n]) - qp_bound(g[p]);
+    let t2 = if d2 > QP_DEPENDENT * dd && zn > 0.0 {
+        -sp / zn
+    } else {
+        f64::INFINITY
+    };
+    (t1, l, t2)
+}
+
+/// Row `p` joins as the active row `q` with multiplier `u_plus`: d₂ rotated onto its
+/// first entry (Givens, the same on Jm's columns), R gains the column d[..=q].
+fn qp_join(n: usize, q: usize, p: usize, u_plus: f64, w: &mut Scratch) {
+    for i in (q + 1..n).rev() {
+        let (a, b) = (w.qp_d[i - 1], w.qp_d[i]);
+        if b == 0.0 {
+            continue;
+        }
+        let h = sqrt(a * a + b * b);
+        let (c, s) = (a / h, b / h);
+        w.qp_d[i - 1] = h;
+        w.qp_d[i] = 0.0;
+        for k in 0..n {
+            let (x, y) = (w.qp_jm[k + (i - 1) * n], w.qp_jm[k + i * n]);
+            w.qp_jm[k + (i - 1) * n] = c * x + s * y;
+            w.qp_jm[k + i * n] = -s * x + c * y;
+        }
+    }
+    for a in 0..=q {
+        w.qp_r[a + q * n] = w.qp_d[a];
+    }
+    w.qp_act.push(p);
+    w.qp_u[q] = u_plus;
+}
+
+/// The active row `l` of `q` leaves: its column out of R, R back to triangular by
+/// Givens on its rows (the same on Jm's columns).
+fn qp_drop(n: usize, q: usize, l: usize, w: &mut Scratch) {
+    w.qp_act.remove(l);
+    for a in l..q - 1 {
+        w.qp_u[a] = w.qp_u[a + 1];
+        for i in 0..n {
+            w.qp_r[i + a * n] = w.qp_r[i + (a + 1) * n];
+        }
+    }
+    for k in l..q - 1 {
+        let (a, b) = (w.qp_r[k + k * n], w.qp_r[k + 1 + k * n]);
+        if b == 0.0 {
+            continue;
+        }
+        let h = sqrt(a * a + b * b);
+        let (c, s) = (a / h, b / h);
+        for cc in k..q - 1 {
+            let (x, y) = (w.qp_r[k + cc * n], w.qp_r[k + 1 + cc * n]);
+            w.qp_r[k + cc * n] = c * x + s * y;
+            w.qp_r[k + 1 + cc * n] = -s * x + c * y;
+        }
+        w.qp_r[k + 1 + k * n] = 0.0;
+        for i in 0..n {
+            let (x, y) = (w.qp_jm[i + k * n], w.qp_jm[i + (k + 1) * n]);
+            w.qp_jm[i + k * n] = c * x + s * y;
+            w.qp_jm[i + (k + 1) * n] = -s * x + c * y;
+        }
+    }
+}
+
+/// The convex QP min ½ xᵀ(H + μI)x + cᵀx subject to G_k x ≥ [`qp_bound`](g_k) for the
+/// `g.len()` rows of the column-major `gm`, by the dual active-set method of Goldfarb
+/// and Idnani (1983): from the unconstrained minimiser, the most violated row joins the
+/// active set, and a row whose multiplier would turn negative (the objective gains by
+/// moving off it, into the interior) leaves it, so that the active rows stay linearly
+/// independent (at most n of them, however many rows are nearly parallel: the contacts
+/// of one fingertip) and the multipliers non-negative. `H` is `w.qp_h` (n × n), `c` is
+/// `w.qp_c`; writes x into `w.qp_x`. Returns false when the rows are infeasible or
+/// H + μI is not positive definite (x is then the last iterate).
+fn qp_solve(n: usize, mu: f64, g: &[f64], gm: &[f64], w: &mut Scratch) -> bool {
+    let nc = g.len();
+    if !qp_cholesky(n, mu, w) {
+        return false;
+    }
+    qp_start(n, w);
     w.qp_act.clear();
-    let row = |k: usize, x: &[f64]| (0..n).map(|b| gm[k + b * nc] * x[b]).sum::<f64>();
     // every pass adds or drops a row; a bound far above what a well-posed problem takes
     // (each row joins about once) that stops a cycle of degenerate rows
     for _ in 0..4 * (nc + n) + 10 {
-        // the most violated row not active
-        let mut worst: Option<(usize, f64)> = None;
-        for k in 0..nc {
-            if w.qp_act.contains(&k) {
-                continue;
-            }
-            let v = row(k, &w.qp_x[..n]) - qp_bound(g[k]);
-            if v < -QP_FEASIBLE && worst.is_none_or(|(_, b)| v < b) {
-                worst = Some((k, v));
-            }
-        }
-        let Some((p, _)) = worst else {
+        let Some(p) = qp_most_violated(n, g, gm, w) else {
             return true;
         };
         for b in 0..n {
@@ -404,40 +534,8 @@ fn qp_solve(n: usize, mu: f64, g: &[f64], gm: &[f64], w: &mut Scratch) -> bool {
         let mut u_plus = 0.0;
         loop {
             let q = w.qp_act.len();
-            for i in 0..n {
-                w.qp_d[i] = (0..n).map(|k| w.qp_jm[k + i * n] * w.qp_np[k]).sum();
-            }
-            // primal direction z = J₂ d₂, dual direction r = R⁻¹ d₁
-            for k in 0..n {
-                w.qp_z[k] = (q..n).map(|i| w.qp_jm[k + i * n] * w.qp_d[i]).sum();
-            }
-            for a in (0..q).rev() {
-                let mut v = w.qp_d[a];
-                for c in a + 1..q {
-                    v -= w.qp_r[a + c * n] * w.qp_rv[c];
-                }
-                w.qp_rv[a] = v / w.qp_r[a + a * n];
-            }
-            let mut t1 = f64::INFINITY;
-            let mut l = usize::MAX;
-            for a in 0..q {
-                if w.qp_rv[a] > 0.0 {
-                    let t = w.qp_u[a] / w.qp_rv[a];
-                    if t < t1 {
-                        t1 = t;
-                        l = a;
-                    }
-                }
-            }
-            let d2: f64 = w.qp_d[q..n].iter().map(|x| x * x).sum();
-            let dd = norm_sq(&w.qp_d[..n]);
-            let zn: f64 = (0..n).map(|k| w.qp_z[k] * w.qp_np[k]).sum();
-            let sp = row(p, &w.qp_x[..n]) - qp_bound(g[p]);
-            let t2 = if d2 > QP_DEPENDENT * dd && zn > 0.0 {
-                -sp / zn
-            } else {
-                f64::INFINITY
-            };
+            qp_directions(n, q, w);
+            let (t1, l, t2) = qp_step_lengths(n, q, p, g, gm, w);
             let t = t1.min(t2);
             if !t.is_finite() {
                 return false;
@@ -452,58 +550,10 @@ fn qp_solve(n: usize, mu: f64, g: &[f64], gm: &[f64], w: &mut Scratch) -> bool {
             }
             u_plus += t;
             if t2 <= t1 {
-                // p joins: rotate d₂ onto its first entry (Givens, the same on Jm's
-                // columns), R gains the column d[..=q]
-                for i in (q + 1..n).rev() {
-                    let (a, b) = (w.qp_d[i - 1], w.qp_d[i]);
-                    if b == 0.0 {
-                        continue;
-                    }
-                    let h = sqrt(a * a + b * b);
-                    let (c, s) = (a / h, b / h);
-                    w.qp_d[i - 1] = h;
-                    w.qp_d[i] = 0.0;
-                    for k in 0..n {
-                        let (x, y) = (w.qp_jm[k + (i - 1) * n], w.qp_jm[k + i * n]);
-                        w.qp_jm[k + (i - 1) * n] = c * x + s * y;
-                        w.qp_jm[k + i * n] = -s * x + c * y;
-                    }
-                }
-                for a in 0..=q {
-                    w.qp_r[a + q * n] = w.qp_d[a];
-                }
-                w.qp_act.push(p);
-                w.qp_u[q] = u_plus;
+                qp_join(n, q, p, u_plus, w);
                 break;
             }
-            // row l leaves: its column out of R, R back to triangular by Givens on its
-            // rows (the same on Jm's columns)
-            w.qp_act.remove(l);
-            for a in l..q - 1 {
-                w.qp_u[a] = w.qp_u[a + 1];
-                for i in 0..n {
-                    w.qp_r[i + a * n] = w.qp_r[i + (a + 1) * n];
-                }
-            }
-            for k in l..q - 1 {
-                let (a, b) = (w.qp_r[k + k * n], w.qp_r[k + 1 + k * n]);
-                if b == 0.0 {
-                    continue;
-                }
-                let h = sqrt(a * a + b * b);
-                let (c, s) = (a / h, b / h);
-                for cc in k..q - 1 {
-                    let (x, y) = (w.qp_r[k + cc * n], w.qp_r[k + 1 + cc * n]);
-                    w.qp_r[k + cc * n] = c * x + s * y;
-                    w.qp_r[k + 1 + cc * n] = -s * x + c * y;
-                }
-                w.qp_r[k + 1 + k * n] = 0.0;
-                for i in 0..n {
-                    let (x, y) = (w.qp_jm[i + k * n], w.qp_jm[i + (k + 1) * n]);
-                    w.qp_jm[i + k * n] = c * x + s * y;
-                    w.qp_jm[i + (k + 1) * n] = -s * x + c * y;
-                }
-            }
+            qp_drop(n, q, l, w);
         }
     }
     false
@@ -576,6 +626,49 @@ pub(crate) fn qp_step(
     }
 }
 
+/// The part of the constrained step inside the active rows' null space: from the
+/// minimum-norm point s0 (`w.s0`), the LM step of r + J s0 over the `nn` null-space
+/// directions (`w.null`) within what remains of the radius, added to `out`.
+fn null_space_step(
+    j: &[f64],
+    (n, nn): (usize, usize),
+    r: &[f64],
+    radius: f64,
+    w: &mut Scratch,
+    out: &mut [f64],
+) {
+    let m = r.len();
+    let rest = sqrt((radius * radius - norm_sq(&w.s0[..n])).max(0.0));
+    if rest.is_nan() || rest <= 0.0 {
+        return;
+    }
+    // r0 = r + J s0, J N, and the step z in N's coordinates
+    mat_vec(j, m, n, &w.s0, &mut w.r0);
+    for (x, y) in w.r0[..m].iter_mut().zip(r) {
+        *x += y;
+    }
+    for c in 0..nn {
+        let (null, jn) = (
+            &w.null[c * n..(c + 1) * n],
+            &mut w.j_null[c * m..(c + 1) * m],
+        );
+        mat_vec(j, m, n, null, jn);
+    }
+    let (jn, r0, mut z) = (
+        core::mem::take(&mut w.j_null),
+        core::mem::take(&mut w.r0),
+        core::mem::take(&mut w.z),
+    );
+    lm_step(&jn, nn, &r0[..m], rest, w, &mut z);
+    (w.j_null, w.r0) = (jn, r0);
+    for c in 0..nn {
+        for b in 0..n {
+            out[b] += w.null[b + c * n] * z[c];
+        }
+    }
+    w.z = z;
+}
+
 /// The Levenberg-Marquardt step of [`lm_step`] (on the `r.len() × n` `j`) subject to the
 /// linearised contact constraints g + G s ≥ 0 (`g.len() × n` column-major `gm`; an
 /// active-set method: the most violated constraint joins the active set, held as an
@@ -592,7 +685,7 @@ pub(crate) fn constrained_step(
     w: &mut Scratch,
     out: &mut [f64],
 ) {
-    let (m, nc) = (r.len(), g.len());
+    let nc = g.len();
     w.active.clear();
     lm_step(j, n, r, radius, w, out);
     let row_dot = |k: usize, s: &[f64]| (0..n).map(|b| gm[k + b * nc] * s[b]).sum::<f64>();
@@ -637,34 +730,7 @@ pub(crate) fn constrained_step(
         if nn == 0 {
             continue;
         }
-        let rest = sqrt((radius * radius - norm_sq(&w.s0[..n])).max(0.0));
-        if rest > 0.0 {
-            // r0 = r + J s0, J N, and the step z in N's coordinates
-            mat_vec(j, m, n, &w.s0, &mut w.r0);
-            for (x, y) in w.r0[..m].iter_mut().zip(r) {
-                *x += y;
-            }
-            for c in 0..nn {
-                let (null, jn) = (
-                    &w.null[c * n..(c + 1) * n],
-                    &mut w.j_null[c * m..(c + 1) * m],
-                );
-                mat_vec(j, m, n, null, jn);
-            }
-            let (jn, r0, mut z) = (
-                core::mem::take(&mut w.j_null),
-                core::mem::take(&mut w.r0),
-                core::mem::take(&mut w.z),
-            );
-            lm_step(&jn, nn, &r0[..m], rest, w, &mut z);
-            (w.j_null, w.r0) = (jn, r0);
-            for c in 0..nn {
-                for b in 0..n {
-                    out[b] += w.null[b + c * n] * z[c];
-                }
-            }
-            w.z = z;
-        }
+        null_space_step(j, (n, nn), r, radius, w, out);
     }
 }
 

@@ -149,7 +149,9 @@ impl ProblemData {
     }
 
     /// Validates the inputs of one run and fills the problem data (within the
-    /// capacities reserved by [`RegulateWorkspace::new`]: no allocation).
+    /// capacities reserved by [`RegulateWorkspace::new`]: no allocation): the sizes and
+    /// options, the parameters with their bounds and scales, the weights and the
+    /// configuration terms (in this order of the errors).
     pub(crate) fn set<M: GraspModel>(
         &mut self,
         m: &M,
@@ -159,18 +161,23 @@ impl ProblemData {
         config: &[ConfigEntry],
     ) -> Result<(), RuntimeError> {
         let dims = check_model(m)?;
+        self.check_inputs(m, &dims, phi_i0, target)?;
+        self.set_parameters(m, &dims, phi_i0)?;
+        self.set_weights(m, target)?;
+        self.set_config(m, &dims, config)?;
+        mismatch("phi_d0", dims.n_d(), phi_d0.len())
+    }
+
+    /// The sizes of the model (against the workspace's), of φ_i0 and the target, a
+    /// finite target and usable options.
+    fn check_inputs<M: GraspModel>(
+        &self,
+        m: &M,
+        dims: &Dims,
+        phi_i0: &[f64],
+        target: &[f64],
+    ) -> Result<(), RuntimeError> {
         let (n_u, n_q, n_s) = (dims.n_u, dims.n_q, dims.n_s);
-        let mismatch = |what, expected: usize, found: usize| {
-            if expected == found {
-                Ok(())
-            } else {
-                Err(RuntimeError::DimensionMismatch {
-                    what,
-                    expected,
-                    found,
-                })
-            }
-        };
         mismatch("n_u (of the workspace's model)", self.dims.n_u, n_u)?;
         mismatch("n_c (of the workspace's model)", self.dims.n_c, dims.n_c)?;
         mismatch("n_q (of the workspace's model)", self.dims.n_q, n_q)?;
@@ -202,8 +209,18 @@ impl ProblemData {
                 what: "RegulateOptions: need tol >= 0, accept_tol >= 0 and initial_radius > 0",
             });
         }
+        Ok(())
+    }
 
-        // Parameters, bounds, scales.
+    /// The regulated entries of φ_i ([`Vary`]) with their bounds and scales (k_q by
+    /// its bound range, σ by 1 rad), and φ_i0 inside them.
+    fn set_parameters<M: GraspModel>(
+        &mut self,
+        m: &M,
+        dims: &Dims,
+        phi_i0: &[f64],
+    ) -> Result<(), RuntimeError> {
+        let (n_q, n_s) = (dims.n_q, dims.n_s);
         let io = dims.i_offsets();
         self.params.clear();
         self.lo.clear();
@@ -257,7 +274,14 @@ impl ProblemData {
             }
         }
 
-        // Weights.
+        Ok(())
+    }
+
+    /// vec(C_des), √W_c (given, or the default scaling of
+    /// [`RegulateOptions::compliance_weights`]) and the target's norms.
+    fn set_weights<M: GraspModel>(&mut self, m: &M, target: &[f64]) -> Result<(), RuntimeError> {
+        let n_u = m.dims().n_u;
+        let opts = &self.opts;
         let n2 = n_u * n_u;
         self.target.clear();
         self.target.extend_from_slice(target);
@@ -308,6 +332,17 @@ impl ProblemData {
                 index: 0,
             });
         }
+        Ok(())
+    }
+
+    /// The configuration terms (eq. 52): (index, desired, √weight), checked.
+    fn set_config<M: GraspModel>(
+        &mut self,
+        m: &M,
+        dims: &Dims,
+        config: &[ConfigEntry],
+    ) -> Result<(), RuntimeError> {
+        let n_u = dims.n_u;
         if config.len() > self.cfg_capacity {
             return Err(RuntimeError::InvalidOption {
                 what: "more configuration entries than the regulation workspace was built for",
@@ -335,8 +370,24 @@ impl ProblemData {
             }
             self.cfg.push((en.index, en.desired, sqrt(en.weight)));
         }
-        mismatch("phi_d0", dims.n_d(), phi_d0.len())?;
         Ok(())
+    }
+}
+
+/// `Ok` when `found == expected`, else the [`RuntimeError::DimensionMismatch`] of `what`.
+pub(crate) fn mismatch(
+    what: &'static str,
+    expected: usize,
+    found: usize,
+) -> Result<(), RuntimeError> {
+    if expected == found {
+        Ok(())
+    } else {
+        Err(RuntimeError::DimensionMismatch {
+            what,
+            expected,
+            found,
+        })
     }
 }
 
@@ -571,6 +622,39 @@ pub(crate) struct Buffers {
     pub(crate) scratch: Scratch,
 }
 
+impl Buffers {
+    /// The buffers for `n_res` residual entries, `np` parameters and `n_cons` contact
+    /// constraints.
+    fn new(n_res: usize, np: usize, n_cons: usize) -> Self {
+        let v = |n: usize| vec![0.0; n];
+        Buffers {
+            jac: v(n_res * np),
+            jf: v(n_res * np),
+            g: v(np),
+            gp: v(np),
+            gf: v(np),
+            fixed: vec![false; np],
+            free: Vec::with_capacity(np),
+            free_now: Vec::with_capacity(np),
+            room: vec![(0.0, 0.0); np],
+            act: Vec::with_capacity(n_cons),
+            s_lm: v(np),
+            s_full: v(np),
+            s_c: v(np),
+            s_box: v(np),
+            cand: v(np),
+            best: v(np),
+            s2: v(np),
+            jg: v(n_res),
+            lin: v(n_res),
+            miss: v(n_res),
+            gv: v(n_cons),
+            gm: v(n_cons * np),
+            scratch: Scratch::new(n_res.max(n_cons), np),
+        }
+    }
+}
+
 impl<M: GraspModel> RegulateWorkspace<M>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
@@ -599,7 +683,6 @@ where
         } else {
             0
         };
-        let rows = n_res.max(n_cons);
         let hist = History::new(
             opts.max_iter.saturating_add(1),
             np,
@@ -622,32 +705,7 @@ where
             cfg: Vec::with_capacity(config_entries),
             cfg_capacity: config_entries,
         };
-        let v = |n: usize| vec![0.0; n];
-        let buf = Buffers {
-            jac: v(n_res * np),
-            jf: v(n_res * np),
-            g: v(np),
-            gp: v(np),
-            gf: v(np),
-            fixed: vec![false; np],
-            free: Vec::with_capacity(np),
-            free_now: Vec::with_capacity(np),
-            room: vec![(0.0, 0.0); np],
-            act: Vec::with_capacity(n_cons),
-            s_lm: v(np),
-            s_full: v(np),
-            s_c: v(np),
-            s_box: v(np),
-            cand: v(np),
-            best: v(np),
-            s2: v(np),
-            jg: v(n_res),
-            lin: v(n_res),
-            miss: v(n_res),
-            gv: v(n_cons),
-            gm: v(n_cons * np),
-            scratch: Scratch::new(rows, np),
-        };
+        let buf = Buffers::new(n_res, np, n_cons);
         Ok(RegulateWorkspace {
             data,
             states: [
