@@ -37,9 +37,9 @@ fn bench_model<
     phi_i[s0] = sigma0;
     let start = phi_d;
     let chart0 = graspc::runtime::Chart::initial(m);
-    let mut chart = chart0;
-    graspc::runtime::solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &InnerOptions::default())
-        .expect("solve");
+    let mut point = graspc::runtime::Point::new(chart0, phi_d, phi_i);
+    graspc::runtime::solve_equilibrium(m, &mut point, &InnerOptions::default()).expect("solve");
+    let (chart, phi_d) = (point.chart, point.phi_d);
     let mut r = vec![0.0; ND];
     let mut jd = vec![0.0; ND * ND];
     let mut ji = vec![0.0; ND * NI];
@@ -88,25 +88,23 @@ fn bench_model<
         };
         g.bench_function(format!("equilibrium solve from the start, {label}"), |b| {
             b.iter(|| {
-                let mut p = start;
-                let mut c = chart0;
-                graspc::runtime::solve_equilibrium(m, &mut c, &mut p, black_box(&phi_i), &inner)
-                    .expect("solve")
+                let mut p = graspc::runtime::Point::new(chart0, start, *black_box(&phi_i));
+                graspc::runtime::solve_equilibrium(m, &mut p, &inner).expect("solve")
             })
         });
         let topts = TangentOptions {
             factorisation: how,
             ..TangentOptions::default()
         };
-        let t = graspc::runtime::tangent_with(m, &chart, &phi_d, &phi_i, &topts).expect("tangent");
+        let t = graspc::runtime::tangent_with(m, &point, &topts).expect("tangent");
         assert_eq!(
             t.factorisation, how,
             "{name}: the factorisation asked for ran"
         );
         g.bench_function(format!("tangent + C_g, {label}"), |b| {
             b.iter(|| {
-                let t = graspc::runtime::tangent_with(m, &chart, black_box(&phi_d), &phi_i, &topts)
-                    .expect("tangent");
+                let t =
+                    graspc::runtime::tangent_with(m, black_box(&point), &topts).expect("tangent");
                 graspc::runtime::compliance(m, &t)
             })
         });
@@ -211,10 +209,9 @@ where
         *x = scale * k;
     }
     phi_i[s0] = sigma0;
-    let mut chart = graspc::runtime::Chart::initial(m);
-    graspc::runtime::solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &InnerOptions::default())
-        .expect("solve");
-    let t = graspc::runtime::tangent(m, &chart, &phi_d, &phi_i).expect("tangent");
+    let mut point = graspc::runtime::Point::new(graspc::runtime::Chart::initial(m), phi_d, phi_i);
+    graspc::runtime::solve_equilibrium(m, &mut point, &InnerOptions::default()).expect("solve");
+    let t = graspc::runtime::tangent(m, &point).expect("tangent");
     graspc::runtime::compliance(m, &t).as_slice().to_vec()
 }
 

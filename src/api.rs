@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use graspc_runtime::{
-    Chart, Dims, GraspModel, InnerOptions, InnerStop, ModelAllocator, RuntimeError,
+    Chart, Dims, GraspModel, InnerOptions, InnerStop, ModelAllocator, Point, RuntimeError,
 };
 use nalgebra::{DMatrix, DefaultAllocator, OVector};
 use serde::{Deserialize, Serialize};
@@ -333,7 +333,8 @@ where
     let mut warnings = Vec::new();
     let mut notes = Vec::new();
     let mut uni = vec![graspc_runtime::UnilateralState::default(); m.n_unilateral()];
-    graspc_runtime::unilateral_states(m, chart, phi_d.as_slice(), phi_i.as_slice(), &mut uni)?;
+    let point = Point::new(*chart, phi_d.clone(), phi_i.clone());
+    graspc_runtime::unilateral_states(m, &point, &mut uni)?;
     for i in 0..m.n_contacts() {
         let Some(c) = m.contact(i) else { continue };
         let mut r = graspc_runtime::contact_force(&c, f);
@@ -414,7 +415,7 @@ where
             near_switch: u.map(|u| u.near_switch),
         });
     }
-    let st = graspc_runtime::stability(m, chart, phi_d, phi_i)?;
+    let st = graspc_runtime::stability(m, &point)?;
     if !st.stable {
         warnings.push(format!(
             "the equilibrium is not stable: the energy Hessian's smallest scaled eigenvalue is {:.4e} N·mm (needs > {:.1e} of its largest, {:.4e})",
@@ -453,7 +454,8 @@ where
 {
     let mut p = physics(m, chart, phi_d, phi_i)?;
     let opts = InnerOptions::default();
-    let eq = graspc_runtime::equilibrium_check(m, chart, phi_d, phi_i, &opts)?;
+    let point = Point::new(*chart, phi_d.clone(), phi_i.clone());
+    let eq = graspc_runtime::equilibrium_check(m, &point, &opts)?;
     if !eq.accepted {
         p.equilibrium = false;
         p.valid = false;
@@ -778,7 +780,7 @@ pub fn compliance_at<M: GraspModel>(
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    let t = graspc_runtime::tangent(m, chart, phi_d, phi_i)?;
+    let t = graspc_runtime::tangent(m, &Point::new(*chart, phi_d.clone(), phi_i.clone()))?;
     let c = graspc_runtime::compliance(m, &t);
     let n = m.dims().n_u;
     Ok((DMatrix::from_fn(n, n, |r, k| c[(r, k)]), t.rcond))
@@ -830,14 +832,14 @@ where
         _ => m.initial_phi_d(phi_d.as_mut_slice()),
     }
     let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &phi_i_v);
-    let rep = graspc_runtime::solve_equilibrium(
-        m,
-        &mut chart,
-        &mut phi_d,
-        &phi_i,
-        &InnerOptions::default(),
-    )
-    .map_err(|e| named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
+    let mut point = Point::new(chart, phi_d, phi_i);
+    let rep = graspc_runtime::solve_equilibrium(m, &mut point, &InnerOptions::default());
+    let Point {
+        chart,
+        phi_d,
+        phi_i,
+    } = point;
+    let rep = rep.map_err(|e| named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
     if !rep.converged() {
         return Err(Error::NoEquilibrium {
             reason: rep.stop.name().to_string(),

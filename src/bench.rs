@@ -5,7 +5,7 @@
 
 use std::time::Instant;
 
-use graspc_runtime::{Chart, GraspModel, InnerOptions, ModelAllocator, solve_equilibrium};
+use graspc_runtime::{Chart, GraspModel, InnerOptions, ModelAllocator, Point, solve_equilibrium};
 use nalgebra::{DefaultAllocator, OVector, U1};
 use serde::Serialize;
 
@@ -127,12 +127,13 @@ where
     for k in 0..SOLVES {
         let mut p = phi_d.clone();
         p.as_mut_slice().copy_from_slice(&points[k % N_POINTS]);
-        let mut c = chart;
+        let mut point = Point::new(chart, p, phi_i.clone());
         let t = Instant::now();
         use crate::stop::StopReason as _;
-        let rep = solve_equilibrium(m, &mut c, &mut p, &phi_i, &InnerOptions::default())
-            .map_err(|e| crate::api::named(m, e, &c, p.as_slice(), phi_i.as_slice()))?;
+        let rep = solve_equilibrium(m, &mut point, &InnerOptions::default());
         solve_us.push(t.elapsed().as_nanos() as f64 / 1e3);
+        let (c, p) = (point.chart, point.phi_d);
+        let rep = rep.map_err(|e| crate::api::named(m, e, &c, p.as_slice(), phi_i.as_slice()))?;
         // a time is only worth reporting for a solve that found the equilibrium: a model
         // whose solve fails is a failure of the command (exit 3), with the solver's reason
         if !rep.converged() {

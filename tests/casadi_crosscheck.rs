@@ -268,7 +268,14 @@ where
         let mut phi_d = OVector::<f64, M::D>::from_column_slice_generic(m.dim_d(), U1, &pd0);
         let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), U1, &pi);
         let mut chart = Chart::initial(m);
-        match solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &InnerOptions::default()) {
+        let res = {
+            let mut p = graspc_runtime::Point::new(chart, phi_d.clone(), phi_i.clone());
+            let rep = solve_equilibrium(m, &mut p, &InnerOptions::default());
+            chart = p.chart;
+            phi_d = p.phi_d;
+            rep
+        };
+        match res {
             Ok(rep) if rep.converged() => {
                 let mut phi = phi_d.as_slice().to_vec();
                 phi.extend_from_slice(&pi);
@@ -370,7 +377,10 @@ where
                 &p.chart[..],
                 "the chart is already orthonormal"
             );
-            let tangent = graspc_runtime::tangent(m, &chart, &phi_d, &phi_i);
+            let tangent = graspc_runtime::tangent(
+                m,
+                &graspc_runtime::Point::new(chart, phi_d.clone(), phi_i.clone()),
+            );
             // at an equilibrium: the manifold's tangent along k_q[0], (−Φ_i e_k, e_k)
             let dir = match (&tangent, p.kind) {
                 (Ok(t), "solved equilibrium") => {

@@ -21,7 +21,14 @@ fn solved<
 ) -> (Chart, OVector<f64, M::D>) {
     let mut d = *start;
     let mut c = *chart;
-    let rep = solve_equilibrium(m, &mut c, &mut d, phi_i, &InnerOptions::default()).expect("solve");
+    let rep = {
+        let mut p = graspc::runtime::Point::new(c, d, *phi_i);
+        let rep = solve_equilibrium(m, &mut p, &InnerOptions::default());
+        c = p.chart;
+        d = p.phi_d;
+        rep
+    }
+    .expect("solve");
     assert!(rep.converged(), "equilibrium did not converge: {rep:?}");
     (c, d)
 }
@@ -83,7 +90,8 @@ fn check_against_fd<
         }
         (chart, phi_d) = solved(m, &chart, &phi_d, &phi_i);
     }
-    let t = graspc::runtime::tangent(m, &chart, &phi_d, &phi_i).expect("tangent");
+    let t = graspc::runtime::tangent(m, &graspc::runtime::Point::new(chart, phi_d, phi_i))
+        .expect("tangent");
     let c = graspc::runtime::compliance(m, &t);
     let fd = fd_compliance(m, &chart, &phi_d, &phi_i);
     let scale = c.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
@@ -142,12 +150,19 @@ fn check_symmetry<
             phi_i[w0 + i] = rng.sym(0.5) * m.residual_scale()[i];
         }
         let mut chart = Chart::initial(m);
-        let rep = solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &InnerOptions::default())
-            .expect("solve");
+        let rep = {
+            let mut p = graspc::runtime::Point::new(chart, phi_d, phi_i);
+            let rep = solve_equilibrium(m, &mut p, &InnerOptions::default());
+            chart = p.chart;
+            phi_d = p.phi_d;
+            rep
+        }
+        .expect("solve");
         if !rep.converged() {
             continue;
         }
-        let t = graspc::runtime::tangent(m, &chart, &phi_d, &phi_i).expect("tangent");
+        let t = graspc::runtime::tangent(m, &graspc::runtime::Point::new(chart, phi_d, phi_i))
+            .expect("tangent");
         let c = graspc::runtime::compliance(m, &t);
         let scale = c.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
         let asym = (c - c.transpose())
@@ -275,16 +290,15 @@ fn pinch3d_compliance_derivative_matches_resolved_compliances() {
     for _ in 0..2 {
         (chart, phi_d) = solved(&m, &chart, &phi_d, &phi_i);
     }
-    let t = graspc::runtime::tangent(&m, &chart, &phi_d, &phi_i).expect("tangent");
+    let t = graspc::runtime::tangent(&m, &graspc::runtime::Point::new(chart, phi_d, phi_i))
+        .expect("tangent");
     let c0 = graspc::runtime::compliance(&m, &t);
     let scale = c0.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
     for k in 0..d.n_s {
         let idx = s0 + k;
         let an = graspc::runtime::compliance_derivative(
             &m,
-            &chart,
-            &phi_d,
-            &phi_i,
+            &graspc::runtime::Point::new(chart, phi_d, phi_i),
             &t,
             idx,
             6e-6,
@@ -297,7 +311,8 @@ fn pinch3d_compliance_derivative_matches_resolved_compliances() {
             let mut p = phi_i;
             p[idx] += delta;
             let (cc, dd) = solved(&m, &chart, &phi_d, &p);
-            let t = graspc::runtime::tangent(&m, &cc, &dd, &p).expect("tangent");
+            let t = graspc::runtime::tangent(&m, &graspc::runtime::Point::new(cc, dd, p))
+                .expect("tangent");
             graspc::runtime::compliance(&m, &t)
         };
         let fd = (c_at(h) - c_at(-h)) / (2.0 * h);

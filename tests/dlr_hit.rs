@@ -30,13 +30,14 @@ fn start_is_an_unloaded_equilibrium() {
     let [_, k0, s0] = d.i_offsets();
     pi.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
     let mut r = vec![0.0; d.n_d()];
-    let mut chart = Chart::initial(&m);
+    let chart = Chart::initial(&m);
     m.residual(chart.as_slice(), pd.as_slice(), pi.as_slice(), &mut r);
     for (i, (x, s)) in r.iter().zip(m.residual_scale()).enumerate() {
         assert!((x / s).abs() <= 1e-9, "row {i}: E = {x}");
     }
-    let rep =
-        solve_equilibrium(&m, &mut chart, &mut pd, &pi, &InnerOptions::default()).expect("solve");
+    let mut p = graspc::runtime::Point::new(chart, pd, pi);
+    let rep = solve_equilibrium(&m, &mut p, &InnerOptions::default()).expect("solve");
+    let pd = p.phi_d;
     assert!(rep.converged());
     let [_, f0, t0, ..] = d.d_offsets();
     assert!(
@@ -59,12 +60,19 @@ fn check_fd(sigma: f64, dkq: f64) {
     for step in 1..=6 {
         pi[s0] = sigma * f64::from(step) / 6.0;
         assert!(
-            solve_equilibrium(&m, &mut chart, &mut pd, &pi, &InnerOptions::default())
-                .expect("solve")
-                .converged()
+            {
+                let mut p = graspc::runtime::Point::new(chart, pd, pi);
+                let rep = solve_equilibrium(&m, &mut p, &InnerOptions::default());
+                chart = p.chart;
+                pd = p.phi_d;
+                rep
+            }
+            .expect("solve")
+            .converged()
         );
     }
-    let t = graspc::runtime::tangent(&m, &chart, &pd, &pi).expect("tangent");
+    let t =
+        graspc::runtime::tangent(&m, &graspc::runtime::Point::new(chart, pd, pi)).expect("tangent");
     let c = graspc::runtime::compliance(&m, &t);
     let scale = c.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
     for j in 0..d.n_u {
@@ -76,14 +84,26 @@ fn check_fd(sigma: f64, dkq: f64) {
         let (mut up, mut um) = (pd, pd);
         let (mut cp, mut cm) = (chart, chart);
         assert!(
-            solve_equilibrium(&m, &mut cp, &mut up, &p, &InnerOptions::default())
-                .expect("solve")
-                .converged()
+            {
+                let mut p = graspc::runtime::Point::new(cp, up, p);
+                let rep = solve_equilibrium(&m, &mut p, &InnerOptions::default());
+                cp = p.chart;
+                up = p.phi_d;
+                rep
+            }
+            .expect("solve")
+            .converged()
         );
         assert!(
-            solve_equilibrium(&m, &mut cm, &mut um, &q, &InnerOptions::default())
-                .expect("solve")
-                .converged()
+            {
+                let mut p = graspc::runtime::Point::new(cm, um, q);
+                let rep = solve_equilibrium(&m, &mut p, &InnerOptions::default());
+                cm = p.chart;
+                um = p.phi_d;
+                rep
+            }
+            .expect("solve")
+            .converged()
         );
         // rotations as rotation vectors about {A}'s axes (the solver re-centres its chart)
         let du = common::pose_difference(&up.as_slice()[..6], &cp, &um.as_slice()[..6], &cm);

@@ -145,8 +145,20 @@ where
         pi0[s0 + k] = pi0[s0 + k].abs();
     }
     let mut c = chart;
-    solve_equilibrium(m, &mut c, &mut pd, &pi0, &InnerOptions::default()).expect("solve");
-    let t = tangent_with(m, &c, &pd, &pi0, &TangentOptions::default()).expect("tangent");
+    {
+        let mut p = graspc::runtime::Point::new(c, pd, pi0);
+        let rep = solve_equilibrium(m, &mut p, &InnerOptions::default());
+        c = p.chart;
+        pd = p.phi_d;
+        rep
+    }
+    .expect("solve");
+    let t = tangent_with(
+        m,
+        &graspc::runtime::Point::new(c, pd, pi0),
+        &TangentOptions::default(),
+    )
+    .expect("tangent");
     assert_eq!(t.factorisation, Factorisation::Block, "{}", m.name());
 }
 

@@ -56,16 +56,21 @@ fn check<
     let opts = graspc::runtime::InnerOptions::default();
     let mut chart = graspc::runtime::Chart::initial(m);
     let before = allocations();
-    let rep = graspc::runtime::solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &opts)
-        .expect("solve");
-    let t = graspc::runtime::tangent(m, &chart, &phi_d, &phi_i).expect("tangent");
+    let rep = {
+        let mut p = graspc::runtime::Point::new(chart, phi_d, phi_i);
+        let rep = graspc::runtime::solve_equilibrium(m, &mut p, &opts);
+        chart = p.chart;
+        phi_d = p.phi_d;
+        rep
+    }
+    .expect("solve");
+    let t = graspc::runtime::tangent(m, &graspc::runtime::Point::new(chart, phi_d, phi_i))
+        .expect("tangent");
     let c = graspc::runtime::compliance(m, &t);
     // dC_g/dk_q[0] and dC_g/dσ[0] along the manifold
     let dk = graspc::runtime::compliance_derivative(
         m,
-        &chart,
-        &phi_d,
-        &phi_i,
+        &graspc::runtime::Point::new(chart, phi_d, phi_i),
         &t,
         k0,
         1e-3,
@@ -73,9 +78,7 @@ fn check<
     );
     let ds = graspc::runtime::compliance_derivative(
         m,
-        &chart,
-        &phi_d,
-        &phi_i,
+        &graspc::runtime::Point::new(chart, phi_d, phi_i),
         &t,
         s0,
         1e-6,
@@ -262,10 +265,17 @@ fn compliance_at_kq<
     let [_, k0, s0] = m.dims().i_offsets();
     phi_i.as_mut_slice()[k0..s0].fill(kq);
     let opts = graspc::runtime::InnerOptions::default();
-    let rep = graspc::runtime::solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &opts)
-        .expect("solve");
+    let rep = {
+        let mut p = graspc::runtime::Point::new(chart, phi_d, phi_i);
+        let rep = graspc::runtime::solve_equilibrium(m, &mut p, &opts);
+        chart = p.chart;
+        phi_d = p.phi_d;
+        rep
+    }
+    .expect("solve");
     assert!(rep.converged());
-    let t = graspc::runtime::tangent(m, &chart, &phi_d, &phi_i).expect("tangent");
+    let t = graspc::runtime::tangent(m, &graspc::runtime::Point::new(chart, phi_d, phi_i))
+        .expect("tangent");
     let c = graspc::runtime::compliance(m, &t);
     nalgebra::DMatrix::from_column_slice(NU, NU, c.as_slice())
 }
@@ -336,10 +346,17 @@ fn state_at<
     phi_i.as_mut_slice()[s0..s0 + sigma.len()].copy_from_slice(sigma);
     phi_i[1] = w_y;
     let opts = graspc::runtime::InnerOptions::default();
-    let rep = graspc::runtime::solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &opts)
-        .expect("solve");
+    let rep = {
+        let mut p = graspc::runtime::Point::new(chart, phi_d, phi_i);
+        let rep = graspc::runtime::solve_equilibrium(m, &mut p, &opts);
+        chart = p.chart;
+        phi_d = p.phi_d;
+        rep
+    }
+    .expect("solve");
     assert!(rep.converged());
-    let t = graspc::runtime::tangent(m, &chart, &phi_d, &phi_i).expect("tangent");
+    let t = graspc::runtime::tangent(m, &graspc::runtime::Point::new(chart, phi_d, phi_i))
+        .expect("tangent");
     let c = graspc::runtime::compliance(m, &t);
     (
         (chart, phi_d.as_slice().to_vec(), phi_i.as_slice().to_vec()),

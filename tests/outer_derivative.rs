@@ -23,7 +23,14 @@ where
 {
     let mut d = start.clone();
     let mut c = *chart;
-    let rep = solve_equilibrium(m, &mut c, &mut d, phi_i, &InnerOptions::default()).expect("solve");
+    let rep = {
+        let mut p = graspc::runtime::Point::new(c, d.clone(), phi_i.clone());
+        let rep = solve_equilibrium(m, &mut p, &InnerOptions::default());
+        c = p.chart;
+        d = p.phi_d;
+        rep
+    }
+    .expect("solve");
     assert!(rep.converged(), "{}: equilibrium: {rep:?}", m.name());
     (c, d)
 }
@@ -39,7 +46,8 @@ where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let (c, d) = solved(m, chart, phi_d, phi_i);
-    let t = graspc::runtime::tangent(m, &c, &d, phi_i).expect("tangent");
+    let t = graspc::runtime::tangent(m, &graspc::runtime::Point::new(c, d.clone(), phi_i.clone()))
+        .expect("tangent");
     let cg = graspc::runtime::compliance(m, &t);
     DMatrix::from_fn(cg.nrows(), cg.ncols(), |r, k| cg[(r, k)])
 }
@@ -68,7 +76,11 @@ where
     for _ in 0..2 {
         (chart, phi_d) = solved(m, &chart, &phi_d, &phi_i);
     }
-    let t = graspc::runtime::tangent(m, &chart, &phi_d, &phi_i).expect("tangent");
+    let t = graspc::runtime::tangent(
+        m,
+        &graspc::runtime::Point::new(chart, phi_d.clone(), phi_i.clone()),
+    )
+    .expect("tangent");
     let c0 = compliance_at(m, &chart, &phi_d, &phi_i);
     // rounding noise of a re-solved C_g: the same point solved from a start displaced
     // along the tangent (a different path to the same equilibrium), at least 64 ε of C_g
@@ -84,12 +96,9 @@ where
     for idx in k0..d.n_i() {
         let an = graspc::runtime::compliance_derivative(
             m,
-            &chart,
-            &phi_d,
-            &phi_i,
+            &graspc::runtime::Point::new(chart, phi_d.clone(), phi_i.clone()),
             &t,
-            idx,
-            // unused: the compiled model's derivative is exact
+            idx, // unused: the compiled model's derivative is exact
             1.0,
             graspc::runtime::Stencil::Central,
         )

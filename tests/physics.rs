@@ -108,7 +108,11 @@ impl api::Job for HessianJob {
             .unwrap();
         let pd = OVector::<f64, M::D>::from_column_slice_generic(m.dim_d(), nalgebra::U1, &pd);
         let pi = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &pi);
-        let st = graspc::runtime::stability(m, &chart, &pd, &pi).unwrap();
+        let st = graspc::runtime::stability(
+            m,
+            &graspc::runtime::Point::new(chart, pd.clone(), pi.clone()),
+        )
+        .unwrap();
         // H⁻¹ = D (D H D)⁻¹ D; its u block
         let n_u = d.n_u;
         let inv = st

@@ -19,9 +19,8 @@ fn inner_solve_that_cannot_converge_says_so() {
         max_iter: 1,
         ..Default::default()
     };
-    let mut chart = graspc::runtime::Chart::NONE;
-    let rep = graspc::runtime::solve_equilibrium(&m, &mut chart, &mut phi_d, &phi_i, &opts)
-        .expect("runs");
+    let mut p = graspc::runtime::Point::new(graspc::runtime::Chart::NONE, phi_d, phi_i);
+    let rep = graspc::runtime::solve_equilibrium(&m, &mut p, &opts).expect("runs");
     assert!(!rep.converged());
     assert_eq!(rep.stop, graspc::runtime::InnerStop::IterationLimit);
 }

@@ -54,11 +54,24 @@ where
         None => m.initial_phi_d(pd.as_mut_slice()),
     }
     let pi = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), U1, phi_i);
-    let rep = solve_equilibrium(m, &mut chart, &mut pd, &pi, &InnerOptions::default())
-        .expect("the solve runs");
+    let rep = {
+        let mut p = graspc::runtime::Point::new(chart, pd.clone(), pi.clone());
+        let rep = solve_equilibrium(m, &mut p, &InnerOptions::default());
+        chart = p.chart;
+        pd = p.phi_d;
+        rep
+    }
+    .expect("the solve runs");
     let n = m.dims().n_u;
     let c = if rep.converged() {
-        let cg = compliance(m, &tangent(m, &chart, &pd, &pi).expect("regular Φ_d*"));
+        let cg = compliance(
+            m,
+            &tangent(
+                m,
+                &graspc::runtime::Point::new(chart, pd.clone(), pi.clone()),
+            )
+            .expect("regular Φ_d*"),
+        );
         (0..n * n).map(|k| cg[(k / n, k % n)]).collect()
     } else {
         Vec::new()
@@ -73,9 +86,14 @@ where
 }
 
 /// The palm pad's state at a solved state (the model's only unilateral contact).
-fn palm<M: GraspModel>(m: &M, s: &Solved) -> UnilateralState {
+fn palm<M: GraspModel>(m: &M, s: &Solved) -> UnilateralState
+where
+    nalgebra::DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
+{
     let mut out = [UnilateralState::default(); 1];
-    let n = unilateral_states(m, &s.chart, &s.phi_d, &s.phi_i, &mut out).expect("states");
+    let point = graspc::runtime::ModelPoint::<M>::from_slices(m, s.chart, &s.phi_d, &s.phi_i)
+        .expect("the model's sizes");
+    let n = unilateral_states(m, &point, &mut out).expect("states");
     assert_eq!(n, 1);
     out[0]
 }
@@ -634,8 +652,8 @@ fn an_inconsistent_active_set_ends_with_a_named_stop() {
     m.initial_phi_d(pd.as_mut_slice());
     let pi =
         OVector::<f64, <Contradictory as GraspModel>::I>::from_column_slice(&phi_i_at(&m, 0.0));
-    let rep = solve_equilibrium(&m, &mut chart, &mut pd, &pi, &InnerOptions::default())
-        .expect("the solve runs");
+    let mut p = graspc::runtime::Point::new(chart, pd, pi);
+    let rep = solve_equilibrium(&m, &mut p, &InnerOptions::default()).expect("the solve runs");
     assert_eq!(rep.stop, InnerStop::ActiveSetCycle, "{rep:?}");
     assert!(!rep.converged());
     // closed → open → closed is a revisit; the single-switch retry revisits too (the
@@ -662,12 +680,18 @@ fn opening_every_unilateral_contact_is_a_named_release() {
     pi.as_mut_slice()[k..s].copy_from_slice(m.kq0());
     pi[s] = -0.3;
     let mut chart = Chart::initial(&m);
-    let rep = solve_equilibrium(&m, &mut chart, &mut pd, &pi, &InnerOptions::default())
-        .expect("the solve runs");
+    let rep = {
+        let mut p = graspc::runtime::Point::new(chart, pd, pi);
+        let rep = solve_equilibrium(&m, &mut p, &InnerOptions::default());
+        chart = p.chart;
+        pd = p.phi_d;
+        rep
+    }
+    .expect("the solve runs");
     assert_eq!(rep.stop, InnerStop::Released, "{rep:?}");
     assert!(!rep.converged());
     let mut st = [UnilateralState::default(); graspc::runtime::chart::MAX_UNILATERAL];
-    unilateral_states(&m, &chart, pd.as_slice(), pi.as_slice(), &mut st).expect("states");
+    unilateral_states(&m, &graspc::runtime::Point::new(chart, pd, pi), &mut st).expect("states");
     assert!(st[..m.n_unilateral()].iter().any(|s| s.closed));
     for s in &st[..m.n_unilateral()] {
         if s.closed {

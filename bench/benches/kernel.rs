@@ -51,15 +51,10 @@ macro_rules! bench_model {
         let [_, k0, s0] = d.i_offsets();
         phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
         phi_i[s0] = $sigma0;
-        let mut chart = Chart::initial(&m);
-        graspc::runtime::solve_equilibrium(
-            &m,
-            &mut chart,
-            &mut phi_d,
-            &phi_i,
-            &InnerOptions::default(),
-        )
-        .expect("solve");
+        let mut point = graspc::runtime::Point::new(Chart::initial(&m), phi_d, phi_i);
+        graspc::runtime::solve_equilibrium(&m, &mut point, &InnerOptions::default())
+            .expect("solve");
+        let (chart, phi_d) = (point.chart, point.phi_d);
         let ch: [f64; g::N_CHART] = chart.as_slice().try_into().expect("chart");
         let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
         let mut rnd = move || {
@@ -213,11 +208,9 @@ macro_rules! bench_model {
                 );
             }
         }
-        let pd0 = phi_d;
         grp.bench_function("tangent + C_g (for scale)", |b| {
             b.iter(|| {
-                let t = graspc::runtime::tangent(&m, &chart, black_box(&pd0), &phi_i)
-                    .expect("tangent");
+                let t = graspc::runtime::tangent(&m, black_box(&point)).expect("tangent");
                 graspc::runtime::compliance(&m, &t)
             })
         });

@@ -17,6 +17,7 @@ use crate::errors::RuntimeError;
 use crate::eval::{check_model, check_point, evaluate_scaled, scale_jd, scaled_residual};
 use crate::linalg::{Factorisation, Lu, dot, norm_inf, norm2, sqrt};
 use crate::model::{Dims, GraspModel, ModelAllocator};
+use crate::point::{ModelPoint, Point};
 use crate::validity::contact_force;
 
 /// Options of [`solve_equilibrium`].
@@ -185,9 +186,7 @@ where
 /// No heap allocation when `M::D` and `M::I` are `Const`.
 pub fn solve_equilibrium<M: GraspModel>(
     m: &M,
-    chart: &mut Chart,
-    phi_d: &mut OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &mut ModelPoint<M>,
     opts: &InnerOptions,
 ) -> Result<InnerReport, RuntimeError>
 where
@@ -195,7 +194,7 @@ where
 {
     let n_a = m.n_unilateral();
     if n_a == 0 {
-        return solve_branch(m, chart, phi_d, phi_i, opts);
+        return solve_branch(m, point, opts);
     }
     if n_a > MAX_UNILATERAL {
         return Err(RuntimeError::InvalidModel {
@@ -210,14 +209,14 @@ where
     let mut iterations = 0;
     let mut changes = 0;
     loop {
-        let mut rep = solve_branch(m, chart, phi_d, phi_i, opts)?;
+        let mut rep = solve_branch(m, point, opts)?;
         iterations += rep.iterations;
         rep.iterations = iterations;
         rep.active_set_changes = changes;
         if !rep.converged() {
             return Ok(rep);
         }
-        let Some((all, j)) = switches(m, chart, phi_d, phi_i)? else {
+        let Some((all, j)) = switches(m, point)? else {
             return Ok(rep);
         };
         let one = |c: &Chart| {
@@ -225,6 +224,7 @@ where
             c.set_closed(j, !c.is_closed(j));
             c
         };
+        let chart = &mut point.chart;
         seen[n_seen] = chart.closed_bits();
         n_seen += 1;
         let mut next = if single { one(chart) } else { all };
@@ -261,17 +261,15 @@ where
 /// index of the worst violator; `None` when none violates its branch.
 fn switches<M: GraspModel>(
     m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &ModelPoint<M>,
 ) -> Result<Option<(Chart, usize)>, RuntimeError>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    let mut all = *chart;
+    let mut all = point.chart;
     let mut worst: Option<(f64, usize)> = None;
     let mut states = [UnilateralState::default(); MAX_UNILATERAL];
-    unilateral_states(m, chart, phi_d.as_slice(), phi_i.as_slice(), &mut states)?;
+    unilateral_states(m, point, &mut states)?;
     for st in &states[..m.n_unilateral()] {
         let v = st.violation();
         if v > SWITCH_FORCE {
@@ -312,27 +310,24 @@ pub struct EquilibriumCheck {
 /// (sizes, scales, NaN/∞).
 pub fn equilibrium_check<M: GraspModel>(
     m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &ModelPoint<M>,
     opts: &InnerOptions,
 ) -> Result<EquilibriumCheck, RuntimeError>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    let mut c = *chart;
-    let mut p = phi_d.clone();
+    let mut p = point.clone();
     // no step: the solve's first convergence test is the whole answer
     let o = InnerOptions {
         max_iter: 0,
         ..*opts
     };
-    let rep = solve_branch(m, &mut c, &mut p, phi_i, &o)?;
+    let rep = solve_branch(m, &mut p, &o)?;
     let n_a = m.n_unilateral();
     let mut violation = 0.0_f64;
     if n_a > 0 {
         let mut st = [UnilateralState::default(); MAX_UNILATERAL];
-        unilateral_states(m, chart, phi_d.as_slice(), phi_i.as_slice(), &mut st)?;
+        unilateral_states(m, point, &mut st)?;
         violation = st[..n_a]
             .iter()
             .fold(f64::NEG_INFINITY, |a, s| a.max(s.violation()));
@@ -400,11 +395,14 @@ impl UnilateralState {
 /// ([`RuntimeError::NonFinite`]).
 pub fn unilateral_states<M: GraspModel + ?Sized>(
     m: &M,
-    chart: &Chart,
-    phi_d: &[f64],
-    phi_i: &[f64],
+    point: &Point<M::D, M::I>,
     out: &mut [UnilateralState],
-) -> Result<usize, RuntimeError> {
+) -> Result<usize, RuntimeError>
+where
+    DefaultAllocator: Allocator<M::D> + Allocator<M::I>,
+{
+    let chart = &point.chart;
+    let (phi_d, phi_i) = (point.phi_d.as_slice(), point.phi_i.as_slice());
     let n_a = m.n_unilateral();
     if n_a > out.len() || n_a > MAX_UNILATERAL {
         return Err(RuntimeError::DimensionMismatch {
@@ -755,17 +753,20 @@ where
 /// steps of [`Branch`].
 fn solve_branch<M: GraspModel>(
     m: &M,
-    chart: &mut Chart,
-    phi_d: &mut OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &mut ModelPoint<M>,
     opts: &InnerOptions,
 ) -> Result<InnerReport, RuntimeError>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let dims = check_model(m)?;
-    check_point(m, &dims, chart, phi_d, phi_i)?;
+    check_point(m, &dims, point)?;
     check_inner_options(opts)?;
+    let Point {
+        chart,
+        phi_d,
+        phi_i,
+    } = point;
     if m.chart_len() > 0 && dims.n_u >= 6 {
         chart.recentre(&mut phi_d.as_mut_slice()[..6]);
     }

@@ -7,6 +7,7 @@ use crate::chart::Chart;
 use crate::errors::RuntimeError;
 use crate::linalg::first_non_finite;
 use crate::model::{Dims, GraspModel, ModelAllocator};
+use crate::point::Point;
 
 /// Checks the model's sizes and scales; returns its [`Dims`].
 pub(crate) fn check_model<M: GraspModel>(m: &M) -> Result<Dims, RuntimeError> {
@@ -69,17 +70,15 @@ pub(crate) fn check_model<M: GraspModel>(m: &M) -> Result<Dims, RuntimeError> {
 pub(crate) fn check_point<M: GraspModel + ?Sized, D: Dim, I: Dim>(
     m: &M,
     dims: &Dims,
-    chart: &Chart,
-    phi_d: &OVector<f64, D>,
-    phi_i: &OVector<f64, I>,
+    point: &Point<D, I>,
 ) -> Result<(), RuntimeError>
 where
     DefaultAllocator: Allocator<D> + Allocator<I>,
 {
     for (what, expected, v) in [
-        ("chart", m.chart_len(), chart.as_slice()),
-        ("phi_d", dims.n_d(), phi_d.as_slice()),
-        ("phi_i", dims.n_i(), phi_i.as_slice()),
+        ("chart", m.chart_len(), point.chart.as_slice()),
+        ("phi_d", dims.n_d(), point.phi_d.as_slice()),
+        ("phi_i", dims.n_i(), point.phi_i.as_slice()),
     ] {
         if v.len() != expected {
             return Err(RuntimeError::DimensionMismatch {
@@ -92,11 +91,11 @@ where
             return Err(RuntimeError::NonFinite { what, index });
         }
     }
-    if chart.n_unilateral() != m.n_unilateral() {
+    if point.chart.n_unilateral() != m.n_unilateral() {
         return Err(RuntimeError::DimensionMismatch {
             what: "chart: unilateral contact states",
             expected: m.n_unilateral(),
-            found: chart.n_unilateral(),
+            found: point.chart.n_unilateral(),
         });
     }
     Ok(())

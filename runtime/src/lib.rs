@@ -30,6 +30,7 @@ mod eval;
 pub mod linalg;
 pub mod math;
 pub mod model;
+pub mod point;
 #[cfg(feature = "alloc")]
 pub mod regulate;
 mod shift;
@@ -56,6 +57,7 @@ pub use model::{
 /// The linear-algebra crate of the solvers (generated models name its `Const` sizes
 /// through this, so one dependency on `graspc-runtime` is enough to embed them).
 pub use nalgebra;
+pub use point::{ModelPoint, Point};
 #[cfg(feature = "alloc")]
 pub use regulate::{
     ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, RegulateReport, RegulateSummary,

@@ -6,11 +6,11 @@ use nalgebra::allocator::Allocator;
 use nalgebra::base::storage::RawStorage;
 use nalgebra::{DefaultAllocator, Dim, Dyn, MatrixView, OMatrix, OVector, Owned, U1};
 
-use crate::chart::Chart;
 use crate::errors::{DominantVariables, RuntimeError};
 use crate::eval::{check_model, check_point, jacobians, scale_jd, scale_jd_dense};
 use crate::linalg::{Factorisation, Lu};
 use crate::model::{Dims, GraspModel, ModelAllocator};
+use crate::point::ModelPoint;
 use crate::shift::Shift;
 
 /// Options of [`tangent_with`].
@@ -220,16 +220,15 @@ pub(crate) type TangentAndFactors<M> = (
 /// [`tangent_with`] that also returns the factorisation.
 pub(crate) fn tangent_factored<M: GraspModel>(
     m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &ModelPoint<M>,
     opts: &TangentOptions,
 ) -> Result<TangentAndFactors<M>, RuntimeError>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
+    let (chart, phi_d, phi_i) = (&point.chart, &point.phi_d, &point.phi_i);
     let dims = check_model(m)?;
-    check_point(m, &dims, chart, phi_d, phi_i)?;
+    check_point(m, &dims, point)?;
     let d = phi_d.shape_generic().0;
     let i = phi_i.shape_generic().0;
     let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
@@ -283,14 +282,12 @@ where
 /// φ should be an equilibrium (see [`crate::solve_equilibrium`]).
 pub fn tangent<M: GraspModel>(
     m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &ModelPoint<M>,
 ) -> Result<Tangent<M::D, M::I>, RuntimeError>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    tangent_with(m, chart, phi_d, phi_i, &TangentOptions::default())
+    tangent_with(m, point, &TangentOptions::default())
 }
 
 /// The canonical form Φ_i = Φ_d*⁻¹ Φ_i* (eq. 33) at φ and `chart` (the model's chart
@@ -309,15 +306,13 @@ where
 /// `Const` dimensions.
 pub fn tangent_with<M: GraspModel>(
     m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &ModelPoint<M>,
     opts: &TangentOptions,
 ) -> Result<Tangent<M::D, M::I>, RuntimeError>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    tangent_factored(m, chart, phi_d, phi_i, opts).map(|(t, _)| t)
+    tangent_factored(m, point, opts).map(|(t, _)| t)
 }
 
 /// The grasp compliance C_g = Ω_u = −Φ_i[u rows, w columns] (eqs. 35–36), as computed
@@ -349,9 +344,7 @@ pub enum Stencil {
 #[allow(clippy::too_many_arguments)]
 fn directional_fd<M: GraspModel>(
     m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &ModelPoint<M>,
     t: &Tangent<M::D, M::I>,
     k: usize,
     h: f64,
@@ -362,6 +355,7 @@ fn directional_fd<M: GraspModel>(
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
+    let (chart, phi_d, phi_i) = (&point.chart, &point.phi_d, &point.phi_i);
     let d = phi_d.shape_generic().0;
     let i = phi_i.shape_generic().0;
     let (pts, nps): ([(f64, f64); 3], usize) = match stencil {
@@ -402,9 +396,7 @@ type Directional<M> = (
 /// exact Jacobians ([`directional_fd`]).
 fn directional<M: GraspModel>(
     m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &ModelPoint<M>,
     t: &Tangent<M::D, M::I>,
     k: usize,
     (h, stencil): (f64, Stencil),
@@ -412,6 +404,7 @@ fn directional<M: GraspModel>(
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
+    let (chart, phi_d, phi_i) = (&point.chart, &point.phi_d, &point.phi_i);
     let d = phi_d.shape_generic().0;
     let i = phi_i.shape_generic().0;
     let mut dd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
@@ -441,7 +434,7 @@ where
             });
         }
     } else {
-        directional_fd(m, chart, phi_d, phi_i, t, k, h, stencil, &mut dd, &mut di)?;
+        directional_fd(m, point, t, k, h, stencil, &mut dd, &mut di)?;
     }
     Ok((dd, di))
 }
@@ -491,9 +484,7 @@ fn recentred_derivative<D: Dim, I: Dim, U: Dim>(
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn compliance_derivative_factored<M: GraspModel>(
     m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &ModelPoint<M>,
     t: &Tangent<M::D, M::I>,
     f: &Factored<M::D>,
     k: usize,
@@ -503,8 +494,8 @@ pub(crate) fn compliance_derivative_factored<M: GraspModel>(
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    let d = phi_d.shape_generic().0;
-    let i = phi_i.shape_generic().0;
+    let d = point.phi_d.shape_generic().0;
+    let i = point.phi_i.shape_generic().0;
     let u = m.dim_u();
     let n_u = u.value();
     if k >= i.value() {
@@ -519,7 +510,7 @@ where
             what: "finite-difference step must be finite and > 0",
         });
     }
-    let (dd, di) = directional(m, chart, phi_d, phi_i, t, k, (h, stencil))?;
+    let (dd, di) = directional(m, point, t, k, (h, stencil))?;
     // M = DΦ_i*[t] − DΦ_d*[t] Φ_i on the w columns.
     let mut rhs = OMatrix::<f64, M::D, M::U>::zeros_generic(d, u);
     for c in 0..n_u {
@@ -561,9 +552,7 @@ where
 #[allow(clippy::too_many_arguments)]
 pub fn compliance_derivative<M: GraspModel>(
     m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &ModelPoint<M>,
     t: &Tangent<M::D, M::I>,
     k: usize,
     h: f64,
@@ -576,6 +565,6 @@ where
         rcond_min: 0.0,
         ..TangentOptions::default()
     };
-    let (_, f) = tangent_factored(m, chart, phi_d, phi_i, &opts)?;
-    compliance_derivative_factored(m, chart, phi_d, phi_i, t, &f, k, h, stencil)
+    let (_, f) = tangent_factored(m, point, &opts)?;
+    compliance_derivative_factored(m, point, t, &f, k, h, stencil)
 }

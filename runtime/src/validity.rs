@@ -328,13 +328,13 @@ mod stability_impl {
     use crate::model::{Dims, ModelAllocator};
     use alloc::vec;
     use alloc::vec::Vec;
-    use nalgebra::{DMatrix, DMatrixViewMut, DefaultAllocator, OMatrix, OVector};
+    use nalgebra::{DMatrix, DMatrixViewMut, DefaultAllocator, OMatrix};
 
-    use crate::chart::Chart;
     use crate::dense::{jacobi_eigenvalues, lu_factor, lu_solve};
     use crate::errors::RuntimeError;
     use crate::eval::{check_model, check_point, jacobians};
     use crate::model::GraspModel;
+    use crate::point::ModelPoint;
 
     /// An equilibrium is stable when the smallest eigenvalue of D H D exceeds this
     /// fraction of the largest magnitude. The rounding error of D H D (entries of Φ_d*
@@ -436,18 +436,13 @@ mod stability_impl {
     ///
     /// The convenience over [`stability_in`] (the same computation on buffers
     /// allocated here, with the matrix returned owned).
-    pub fn stability<M: GraspModel>(
-        m: &M,
-        chart: &Chart,
-        phi_d: &OVector<f64, M::D>,
-        phi_i: &OVector<f64, M::I>,
-    ) -> Result<Stability, RuntimeError>
+    pub fn stability<M: GraspModel>(m: &M, point: &ModelPoint<M>) -> Result<Stability, RuntimeError>
     where
         DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
     {
         let dims = check_model(m)?;
         let mut w = StabilityScratch::new(&dims);
-        let v = stability_in(m, chart, phi_d, phi_i, &mut w)?;
+        let v = stability_in(m, point, &mut w)?;
         let nx = w.n_x();
         Ok(Stability {
             min_eigenvalue: v.min_eigenvalue,
@@ -513,16 +508,15 @@ mod stability_impl {
     /// allocation for a model with `Const` dimensions.
     pub(crate) fn stability_in<M: GraspModel>(
         m: &M,
-        chart: &Chart,
-        phi_d: &OVector<f64, M::D>,
-        phi_i: &OVector<f64, M::I>,
+        point: &ModelPoint<M>,
         w: &mut StabilityScratch,
     ) -> Result<StabilityValues, RuntimeError>
     where
         DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
     {
+        let (chart, phi_d, phi_i) = (&point.chart, &point.phi_d, &point.phi_i);
         let dims = check_model(m)?;
-        check_point(m, &dims, chart, phi_d, phi_i)?;
+        check_point(m, &dims, point)?;
         if dims != w.dims {
             return Err(RuntimeError::DimensionMismatch {
                 what: "n_d (of the stability buffers' model)",

@@ -9,7 +9,7 @@ use std::cell::Cell;
 use common::{Toy1, Toy2};
 use graspc_runtime::Chart;
 use graspc_runtime::{
-    GraspModel, InnerOptions, Stencil, compliance, compliance_derivative, solve_equilibrium,
+    GraspModel, InnerOptions, Point, Stencil, compliance, compliance_derivative, solve_equilibrium,
     tangent,
 };
 use nalgebra::SVector;
@@ -58,9 +58,10 @@ fn hot_path_does_not_allocate() {
     i[7] = -0.2;
     let opts = InnerOptions::default();
 
+    let mut p = Point::new(Chart::default(), d, i);
     let before = allocations();
-    let rep = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &opts);
-    let t = tangent(&m, &Chart::NONE, &d, &i);
+    let rep = solve_equilibrium(&m, &mut p, &opts);
+    let t = tangent(&m, &p);
     let after = allocations();
     assert_eq!(after, before, "solve_equilibrium/tangent allocated");
     let rep = rep.unwrap();
@@ -69,16 +70,16 @@ fn hot_path_does_not_allocate() {
 
     let before = allocations();
     let c = compliance(&m, &t);
-    let dc = compliance_derivative(&m, &Chart::NONE, &d, &i, &t, 2, 1e-3, Stencil::Forward);
+    let dc = compliance_derivative(&m, &p, &t, 2, 1e-3, Stencil::Forward);
     // A singular point (error path) must not allocate either.
     let mut m1 = Toy1::<nalgebra::Const<5>, nalgebra::Const<3>, nalgebra::Const<1>>::new();
     m1.kc = 0.0;
-    let e = tangent(
-        &m1,
-        &Chart::NONE,
-        &SVector::<f64, 5>::zeros(),
-        &SVector::<f64, 3>::new(0.0, 300.0, 0.0),
+    let p1 = Point::new(
+        Chart::NONE,
+        SVector::<f64, 5>::zeros(),
+        SVector::<f64, 3>::new(0.0, 300.0, 0.0),
     );
+    let e = tangent(&m1, &p1);
     let after = allocations();
     assert_eq!(
         after, before,

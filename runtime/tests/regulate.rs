@@ -7,7 +7,7 @@ use std::cell::Cell;
 use common::{Toy1, Toy2, Toy2Dyn};
 use graspc_runtime::Chart;
 use graspc_runtime::{
-    ConfigEntry, ConfigTarget, Dims, GraspModel, InnerOptions, OuterStop, RegulateOptions,
+    ConfigEntry, ConfigTarget, Dims, GraspModel, InnerOptions, OuterStop, Point, RegulateOptions,
     RuntimeError, Vary, compliance, regulate, solve_equilibrium, tangent,
 };
 use nalgebra::{DMatrix, DVector, Dyn};
@@ -21,18 +21,11 @@ fn equilibrium<M: GraspModel<D = Dyn, I = Dyn, U = Dyn>>(
 ) -> (DVector<f64>, DMatrix<f64>) {
     let mut d = DVector::zeros(m.dims().n_d());
     m.initial_phi_d(d.as_mut_slice());
-    let i = DVector::from_column_slice(phi_i);
-    let rep = solve_equilibrium(
-        m,
-        &mut Chart::default(),
-        &mut d,
-        &i,
-        &InnerOptions::default(),
-    )
-    .unwrap();
+    let mut p = Point::new(Chart::default(), d, DVector::from_column_slice(phi_i));
+    let rep = solve_equilibrium(m, &mut p, &InnerOptions::default()).unwrap();
     assert!(rep.converged(), "{rep:?}");
-    let c = compliance(m, &tangent(m, &Chart::NONE, &d, &i).unwrap());
-    (d, c)
+    let c = compliance(m, &tangent(m, &p).unwrap());
+    (p.phi_d, c)
 }
 
 fn toy2_phi_i(kq: [f64; 4], sigma: [f64; 2]) -> Vec<f64> {

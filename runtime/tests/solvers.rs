@@ -3,8 +3,8 @@
 mod common;
 
 use common::{Toy1, Toy1Dyn, Toy2, Toy2Dyn};
-use graspc_runtime::Chart;
 use graspc_runtime::tangent::{Dependent, Independent};
+use graspc_runtime::{Chart, Point};
 use graspc_runtime::{
     GraspModel, InnerOptions, InnerStop, RuntimeError, Stencil, compliance, compliance_derivative,
     solve_equilibrium, tangent,
@@ -14,14 +14,14 @@ use nalgebra::{DMatrix, DVector, SVector};
 type V16 = SVector<f64, 16>;
 type V8 = SVector<f64, 8>;
 
-fn toy2_start(m: &Toy2, sigma: [f64; 2]) -> (V16, V8) {
+fn toy2_start(m: &Toy2, sigma: [f64; 2]) -> Point<nalgebra::Const<16>, nalgebra::Const<8>> {
     let mut d = V16::zeros();
     m.initial_phi_d(d.as_mut_slice());
     let mut i = V8::zeros();
     i.fixed_rows_mut::<4>(2).copy_from_slice(m.kq0());
     i[6] = sigma[0];
     i[7] = sigma[1];
-    (d, i)
+    Point::new(Chart::default(), d, i)
 }
 
 /// Central finite differences of the residual vs. the model's Jacobians.
@@ -80,15 +80,9 @@ fn toy_jacobians_match_finite_differences() {
 #[test]
 fn inner_converges_const_and_dyn_agree() {
     let m = Toy2::default();
-    let (mut d, i) = toy2_start(&m, [0.3, -0.2]);
-    let rep = solve_equilibrium(
-        &m,
-        &mut Chart::default(),
-        &mut d,
-        &i,
-        &InnerOptions::default(),
-    )
-    .unwrap();
+    let mut p = toy2_start(&m, [0.3, -0.2]);
+    let rep = solve_equilibrium(&m, &mut p, &InnerOptions::default()).unwrap();
+    let d = p.phi_d;
     assert!(rep.converged(), "{rep:?}");
     assert_eq!(rep.stop, InnerStop::Converged);
     assert!(rep.iterations <= 15, "{rep:?}");
@@ -99,44 +93,29 @@ fn inner_converges_const_and_dyn_agree() {
     let md = Toy2Dyn::default();
     let mut dd = DVector::zeros(16);
     md.initial_phi_d(dd.as_mut_slice());
-    let id = DVector::from_column_slice(i.as_slice());
-    let rep2 = solve_equilibrium(
-        &md,
-        &mut Chart::default(),
-        &mut dd,
-        &id,
-        &InnerOptions::default(),
-    )
-    .unwrap();
+    let id = DVector::from_column_slice(p.phi_i.as_slice());
+    let mut pd = Point::new(Chart::default(), dd, id);
+    let rep2 = solve_equilibrium(&md, &mut pd, &InnerOptions::default()).unwrap();
     assert!(rep2.converged());
     assert_eq!(rep2.iterations, rep.iterations);
-    assert!((dd - DVector::from_column_slice(d.as_slice())).norm() < 1e-12);
+    assert!((pd.phi_d - DVector::from_column_slice(d.as_slice())).norm() < 1e-12);
 }
 
 #[test]
 fn inner_converges_quadratically() {
     let m = Toy2::default();
-    let (d0, i) = toy2_start(&m, [0.3, -0.2]);
-    let mut d = d0;
-    let full = solve_equilibrium(
-        &m,
-        &mut Chart::default(),
-        &mut d,
-        &i,
-        &InnerOptions::default(),
-    )
-    .unwrap();
+    let p0 = toy2_start(&m, [0.3, -0.2]);
+    let full = solve_equilibrium(&m, &mut p0.clone(), &InnerOptions::default()).unwrap();
     assert!(full.converged());
     // The iterates are deterministic: the state after k steps is the report of a solve
     // capped at k steps.
     let mut norms = Vec::new();
     for k in 0..=full.iterations {
-        let mut d = d0;
         let opts = InnerOptions {
             max_iter: k,
             ..Default::default()
         };
-        let rep = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &opts).unwrap();
+        let rep = solve_equilibrium(&m, &mut p0.clone(), &opts).unwrap();
         norms.push(rep.residual_norm);
     }
     // The last steps: r_{k+1} ≤ C r_k² with a moderate C.
@@ -150,13 +129,14 @@ fn inner_converges_quadratically() {
 #[test]
 fn inner_reports_non_convergence() {
     let m = Toy2::default();
-    let (mut d, i) = toy2_start(&m, [0.8, 0.6]);
-    let before = d;
+    let mut p = toy2_start(&m, [0.8, 0.6]);
+    let before = p.phi_d;
     let opts = InnerOptions {
         max_iter: 1,
         ..Default::default()
     };
-    let rep = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &opts).unwrap();
+    let rep = solve_equilibrium(&m, &mut p, &opts).unwrap();
+    let (d, i) = (p.phi_d, p.phi_i);
     assert!(!rep.converged());
     assert_eq!(rep.stop, InnerStop::IterationLimit);
     assert_eq!(rep.iterations, 1);
@@ -179,12 +159,11 @@ fn inner_converges_at_the_rounding_floor() {
     // A zero tolerance cannot be met in floating point: the solve still converges once
     // the Newton correction is at the rounding level, instead of stalling.
     let m = Toy2::default();
-    let (mut d, i) = toy2_start(&m, [0.3, -0.2]);
     let opts = InnerOptions {
         tolerance: 0.0,
         ..Default::default()
     };
-    let rep = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &opts).unwrap();
+    let rep = solve_equilibrium(&m, &mut toy2_start(&m, [0.3, -0.2]), &opts).unwrap();
     assert!(
         rep.converged() && rep.stop == InnerStop::Converged,
         "{rep:?}"
@@ -192,14 +171,13 @@ fn inner_converges_at_the_rounding_floor() {
     assert!(rep.residual_norm < 1e-12, "{rep:?}");
     // Without the floor criteria (Newton step and residual at the rounding level) it is
     // reported as not converged.
-    let (mut d, i) = toy2_start(&m, [0.3, -0.2]);
     let opts = InnerOptions {
         tolerance: 0.0,
         step_tolerance: 0.0,
         residual_floor_factor: 0.0,
         ..Default::default()
     };
-    let rep = solve_equilibrium(&m, &mut Chart::default(), &mut d, &i, &opts).unwrap();
+    let rep = solve_equilibrium(&m, &mut toy2_start(&m, [0.3, -0.2]), &opts).unwrap();
     assert!(!rep.converged(), "{rep:?}");
     assert!(rep.residual_norm < 1e-12, "{rep:?}");
 }
@@ -209,16 +187,9 @@ fn inner_errors() {
     // NaN produced by the model.
     let mut m = Toy1::<nalgebra::Const<5>, nalgebra::Const<3>, nalgebra::Const<1>>::new();
     m.l = f64::NAN;
-    let mut d = SVector::<f64, 5>::zeros();
     let i = SVector::<f64, 3>::new(0.0, 300.0, 0.1);
-    let e = solve_equilibrium(
-        &m,
-        &mut Chart::default(),
-        &mut d,
-        &i,
-        &InnerOptions::default(),
-    )
-    .unwrap_err();
+    let mut p = Point::new(Chart::default(), SVector::<f64, 5>::zeros(), i);
+    let e = solve_equilibrium(&m, &mut p, &InnerOptions::default()).unwrap_err();
     assert!(
         matches!(
             e,
@@ -231,16 +202,9 @@ fn inner_errors() {
     );
     // NaN in the input.
     let m = Toy1Dyn::new();
-    let mut d = DVector::zeros(5);
     let i = DVector::from_vec(vec![f64::NAN, 300.0, 0.0]);
-    let e = solve_equilibrium(
-        &m,
-        &mut Chart::default(),
-        &mut d,
-        &i,
-        &InnerOptions::default(),
-    )
-    .unwrap_err();
+    let mut p = Point::new(Chart::default(), DVector::zeros(5), i);
+    let e = solve_equilibrium(&m, &mut p, &InnerOptions::default()).unwrap_err();
     assert_eq!(
         e,
         RuntimeError::NonFinite {
@@ -249,16 +213,9 @@ fn inner_errors() {
         }
     );
     // Wrong length.
-    let mut d = DVector::zeros(4);
     let i = DVector::from_vec(vec![0.0, 300.0, 0.0]);
-    let e = solve_equilibrium(
-        &m,
-        &mut Chart::default(),
-        &mut d,
-        &i,
-        &InnerOptions::default(),
-    )
-    .unwrap_err();
+    let mut p = Point::new(Chart::default(), DVector::zeros(4), i);
+    let e = solve_equilibrium(&m, &mut p, &InnerOptions::default()).unwrap_err();
     assert_eq!(
         e,
         RuntimeError::DimensionMismatch {
@@ -272,9 +229,8 @@ fn inner_errors() {
 #[test]
 fn toy1_unloaded_compliance_is_series_springs() {
     let m = Toy1::<nalgebra::Const<5>, nalgebra::Const<3>, nalgebra::Const<1>>::new();
-    let d = SVector::<f64, 5>::zeros();
     let i = SVector::<f64, 3>::new(0.0, 300.0, 0.0);
-    let t = tangent(&m, &Chart::NONE, &d, &i).unwrap();
+    let t = tangent(&m, &Point::new(Chart::NONE, SVector::zeros(), i)).unwrap();
     let c = compliance(&m, &t);
     let j = m.l * m.q0.cos();
     let expect = 1.0 / m.kc + j * j / 300.0;
@@ -292,14 +248,14 @@ fn resolve<M: GraspModel<D = nalgebra::Dyn, I = nalgebra::Dyn, U = nalgebra::Dyn
     d: &DVector<f64>,
     i: &DVector<f64>,
 ) -> DVector<f64> {
-    let mut d = d.clone();
+    let mut p = Point::new(Chart::default(), d.clone(), i.clone());
     let opts = InnerOptions {
         tolerance: 1e-14,
         ..Default::default()
     };
-    let rep = solve_equilibrium(m, &mut Chart::default(), &mut d, i, &opts).unwrap();
+    let rep = solve_equilibrium(m, &mut p, &opts).unwrap();
     assert!(rep.converged() || rep.stop == InnerStop::Stalled && rep.residual_norm < 1e-12);
-    d
+    p.phi_d
 }
 
 fn toy2_dyn_equilibrium(sigma: [f64; 2], kq: [f64; 4]) -> (Toy2Dyn, DVector<f64>, DVector<f64>) {
@@ -326,7 +282,7 @@ fn fd_column(m: &Toy2Dyn, d: &DVector<f64>, i: &DVector<f64>, k: usize, h: f64) 
 #[test]
 fn compliance_and_blocks_match_resolved_equilibria() {
     let (m, d, i) = toy2_dyn_equilibrium([0.3, -0.2], [300.0, 250.0, 350.0, 320.0]);
-    let t = tangent(&m, &Chart::NONE, &d, &i).unwrap();
+    let t = tangent(&m, &Point::new(Chart::NONE, d.clone(), i.clone())).unwrap();
     let c = compliance(&m, &t);
     let dims = m.dims();
     // C_g: apply δw, re-solve, measure δu.
@@ -374,7 +330,7 @@ fn compliance_symmetric_at_preloaded_equilibria() {
         ([-0.4, 0.5], [210.0, 390.0, 250.0, 300.0]),
     ] {
         let (m, d, i) = toy2_dyn_equilibrium(sigma, kq);
-        let c = compliance(&m, &tangent(&m, &Chart::NONE, &d, &i).unwrap());
+        let c = compliance(&m, &tangent(&m, &Point::new(Chart::NONE, d, i)).unwrap());
         let asym = (&c - c.transpose()).norm() / c.norm();
         assert!(asym < 1e-12, "asymmetry {asym}: {c}");
         assert!(c.symmetric_eigenvalues().min() > 0.0, "{c}");
@@ -385,9 +341,12 @@ fn compliance_symmetric_at_preloaded_equilibria() {
 fn singular_model_names_the_undetermined_variable() {
     let mut m = Toy1::<nalgebra::Const<5>, nalgebra::Const<3>, nalgebra::Const<1>>::new();
     m.kc = 0.0; // no contact stiffness: the object pose u is undetermined
-    let d = SVector::<f64, 5>::zeros();
-    let i = SVector::<f64, 3>::new(0.0, 300.0, 0.0);
-    match tangent(&m, &Chart::NONE, &d, &i) {
+    let p = Point::new(
+        Chart::NONE,
+        SVector::<f64, 5>::zeros(),
+        SVector::<f64, 3>::new(0.0, 300.0, 0.0),
+    );
+    match tangent(&m, &p) {
         Err(RuntimeError::Singular { rcond, variables }) => {
             assert!(rcond < 1e-13);
             assert_eq!(variables.as_slice()[0], 0, "{variables}");
@@ -396,17 +355,21 @@ fn singular_model_names_the_undetermined_variable() {
     }
     // Nearly singular (tiny but non-zero k_c) is also caught by the estimator.
     m.kc = 1e-16;
-    let e = tangent(&m, &Chart::NONE, &d, &i).unwrap_err();
+    let e = tangent(&m, &p).unwrap_err();
     assert!(matches!(e, RuntimeError::Singular { .. }), "{e}");
 }
 
 #[test]
 fn compliance_derivative_matches_resolved_compliance() {
     let (m, d, i) = toy2_dyn_equilibrium([0.3, -0.2], [300.0, 250.0, 350.0, 320.0]);
-    let t = tangent(&m, &Chart::NONE, &d, &i).unwrap();
+    let p = Point::new(Chart::NONE, d.clone(), i.clone());
+    let t = tangent(&m, &p).unwrap();
     let cg = |ii: &DVector<f64>| {
         let dd = resolve(&m, &d, ii);
-        compliance(&m, &tangent(&m, &Chart::NONE, &dd, ii).unwrap())
+        compliance(
+            &m,
+            &tangent(&m, &Point::new(Chart::NONE, dd, ii.clone())).unwrap(),
+        )
     };
     for (k, h_fd, h) in [
         (2, 1e-1, 2e-3),
@@ -414,8 +377,7 @@ fn compliance_derivative_matches_resolved_compliance() {
         (6, 1e-4, 6e-6),
         (7, 1e-4, 6e-6),
     ] {
-        let an =
-            compliance_derivative(&m, &Chart::NONE, &d, &i, &t, k, h, Stencil::Central).unwrap();
+        let an = compliance_derivative(&m, &p, &t, k, h, Stencil::Central).unwrap();
         let mut ip = i.clone();
         ip[k] += h_fd;
         let mut im = i.clone();
@@ -424,7 +386,7 @@ fn compliance_derivative_matches_resolved_compliance() {
         let rel = (&an - &fd).norm() / fd.norm();
         assert!(rel < 1e-6, "k = {k}: {an} vs {fd} ({rel})");
         for st in [Stencil::Forward, Stencil::Backward] {
-            let one = compliance_derivative(&m, &Chart::NONE, &d, &i, &t, k, h, st).unwrap();
+            let one = compliance_derivative(&m, &p, &t, k, h, st).unwrap();
             let rel = (&one - &fd).norm() / fd.norm();
             assert!(rel < 1e-6, "k = {k}, {st:?}: {one} vs {fd} ({rel})");
         }

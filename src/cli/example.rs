@@ -7,7 +7,7 @@
 use std::time::Instant;
 
 use graspc_runtime::regulate::{RegulateOptions, Vary};
-use graspc_runtime::{Chart, GraspModel, InnerOptions, ModelAllocator, Stencil};
+use graspc_runtime::{Chart, GraspModel, InnerOptions, ModelAllocator, Point, Stencil};
 use nalgebra::{DMatrix, DefaultAllocator, OVector};
 use serde::Serialize;
 
@@ -171,14 +171,10 @@ where
         for s in 0..d.n_s {
             phi_i[s0 + s] = dsigma * f64::from(step) / f64::from(steps);
         }
-        let rep = graspc_runtime::solve_equilibrium(
-            m,
-            &mut chart,
-            &mut phi_d,
-            &phi_i,
-            &InnerOptions::default(),
-        )
-        .map_err(|e| api::named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
+        let mut point = Point::new(chart, phi_d, phi_i.clone());
+        let rep = graspc_runtime::solve_equilibrium(m, &mut point, &InnerOptions::default());
+        (chart, phi_d) = (point.chart, point.phi_d);
+        let rep = rep.map_err(|e| api::named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
         if !rep.converged() {
             return Err(Error::NoEquilibrium {
                 reason: format!(
@@ -212,7 +208,8 @@ where
     let regulation_seconds = t.elapsed().as_secs_f64();
     let diff = &rep.compliance - &target;
     // first-order bounds on the recovered parameters from the remaining C_g error
-    let tan = graspc_runtime::tangent(m, &chart, &phi_d, &phi_i)
+    let point = Point::new(chart, phi_d.clone(), phi_i.clone());
+    let tan = graspc_runtime::tangent(m, &point)
         .map_err(|e| api::named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
     let params: Vec<(usize, f64)> = (0..d.n_q)
         .map(|k| (k0 + k, phi_i[k0 + k].abs().max(1.0)))
@@ -223,17 +220,8 @@ where
     let mut jq = DMatrix::zeros(d.n_q, params.len());
     for (col, (k, scale)) in params.iter().enumerate() {
         let h = 6e-6 * phi_i[*k].abs().max(1.0);
-        let dc = graspc_runtime::compliance_derivative(
-            m,
-            &chart,
-            &phi_d,
-            &phi_i,
-            &tan,
-            *k,
-            h,
-            Stencil::Central,
-        )
-        .map_err(|e| api::named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
+        let dc = graspc_runtime::compliance_derivative(m, &point, &tan, *k, h, Stencil::Central)
+            .map_err(|e| api::named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
         for (r, x) in dc.iter().enumerate() {
             jc[(r, col)] = x * scale;
         }

@@ -38,7 +38,7 @@
 //! [`Status::Fail`] and makes `graspc paper` exit non-zero.
 
 use graspc_runtime::regulate::{ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, Vary};
-use graspc_runtime::{Chart, GraspModel, InnerOptions};
+use graspc_runtime::{Chart, GraspModel, InnerOptions, Point};
 use nalgebra::{DMatrix, OVector};
 use serde::Serialize;
 
@@ -230,13 +230,9 @@ fn phi_i_with(kq: &[f64], sigma: &[f64]) -> VecI {
 
 fn solve(phi_d: &mut VecD, phi_i: &VecI) -> Result<Eq, Error> {
     let m = Rrr2d;
-    let rep = graspc_runtime::solve_equilibrium(
-        &m,
-        &mut Chart::default(),
-        phi_d,
-        phi_i,
-        &InnerOptions::default(),
-    )?;
+    let mut point = Point::new(Chart::default(), *phi_d, *phi_i);
+    let rep = graspc_runtime::solve_equilibrium(&m, &mut point, &InnerOptions::default())?;
+    *phi_d = point.phi_d;
     if !rep.converged() {
         return Err(Error::NoEquilibrium {
             reason: graspc::stop::Stop(rep.stop).to_string(),

@@ -217,19 +217,13 @@ where
     let mut phi_i = SVector::<f64, NI>::zeros();
     phi_i.as_mut_slice()[k0..s0].copy_from_slice(kq);
     phi_i.as_mut_slice()[s0..].copy_from_slice(sigma);
-    let mut chart = Chart::initial(m);
-    let rep = graspc_runtime::solve_equilibrium(
-        m,
-        &mut chart,
-        &mut phi_d,
-        &phi_i,
-        &InnerOptions::default(),
-    )
-    .map_err(|_| GRASPC_ERROR)?;
+    let mut point = graspc_runtime::Point::new(Chart::initial(m), phi_d, phi_i);
+    let rep = graspc_runtime::solve_equilibrium(m, &mut point, &InnerOptions::default())
+        .map_err(|_| GRASPC_ERROR)?;
     if !rep.converged() {
         return Err(GRASPC_NO_EQUILIBRIUM);
     }
-    let t = graspc_runtime::tangent(m, &chart, &phi_d, &phi_i).map_err(|_| GRASPC_ERROR)?;
+    let t = graspc_runtime::tangent(m, &point).map_err(|_| GRASPC_ERROR)?;
     let c = graspc_runtime::compliance(m, &t);
     for r in 0..NU {
         for k in 0..NU {

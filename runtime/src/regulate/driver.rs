@@ -345,7 +345,7 @@ where
     let zn = sqrt(
         (0..np)
             .map(|k| {
-                let z = st.phi_i[d.params[k]] / d.scale[k];
+                let z = st.point.phi_i[d.params[k]] / d.scale[k];
                 z * z
             })
             .sum::<f64>(),
@@ -393,8 +393,8 @@ where
             contact: cons.contact(k),
             kind: ContactConstraint::from(cons.kind(k)),
         })),
-        &st.phi_i.as_slice()[k_off..k_off + n_q],
-        &st.phi_i.as_slice()[s_off..s_off + n_s],
+        &st.point.phi_i.as_slice()[k_off..k_off + n_q],
+        &st.point.phi_i.as_slice()[s_off..s_off + n_s],
     );
 }
 
@@ -551,9 +551,9 @@ where
             stop: s.stop,
             outer_iterations: s.outer_iterations,
             inner_iterations: s.inner_iterations,
-            phi_d: DVector::from_column_slice(st.phi_d.as_slice()),
-            chart: st.chart,
-            phi_i: DVector::from_column_slice(st.phi_i.as_slice()),
+            phi_d: DVector::from_column_slice(st.point.phi_d.as_slice()),
+            chart: st.point.chart,
+            phi_i: DVector::from_column_slice(st.point.phi_i.as_slice()),
             compliance: DMatrix::from_fn(n_u, n_u, |r, c| st.c[(r, c)]),
             compliance_residual: s.compliance_residual,
             compliance_residual_raw: s.compliance_residual_raw,

@@ -26,6 +26,7 @@ use crate::equilibrium::solve_equilibrium;
 use crate::errors::RuntimeError;
 use crate::linalg::sqrt;
 use crate::model::{GraspModel, ModelAllocator};
+use crate::point::{ModelPoint, Point};
 use crate::tangent::{
     Stencil, Tangent, compliance, compliance_derivative_factored, tangent_factored,
 };
@@ -55,15 +56,13 @@ where
     /// point, also when the model produces NaN).
     pub(crate) fn evaluate(
         &mut self,
-        mut phi_d: OVector<f64, M::D>,
-        mut chart: Chart,
-        phi_i: OVector<f64, M::I>,
+        mut point: ModelPoint<M>,
         inner_total: &mut usize,
         strict: bool,
         out: &mut State<M>,
     ) -> Result<bool, RuntimeError> {
         let opts = &self.d.opts;
-        let rep = match solve_equilibrium(self.m, &mut chart, &mut phi_d, &phi_i, &opts.inner) {
+        let rep = match solve_equilibrium(self.m, &mut point, &opts.inner) {
             Ok(rep) => rep,
             Err(e) if strict => return Err(e),
             Err(_) => return Ok(false),
@@ -72,20 +71,18 @@ where
         if !rep.converged() {
             return Ok(false);
         }
-        let (t, f) = match tangent_factored(self.m, &chart, &phi_d, &phi_i, &opts.tangent) {
+        let (t, f) = match tangent_factored(self.m, &point, &opts.tangent) {
             Ok(x) => x,
             Err(e) if strict => return Err(e),
             Err(_) => return Ok(false),
         };
         let c = compliance(self.m, &t);
-        if !self.constraints_at(&chart, &phi_d, &phi_i, &t, strict, out)? {
+        if !self.constraints_at(&point, &t, strict, out)? {
             return Ok(false);
         }
-        self.residual(&phi_d, &c, &mut out.r);
+        self.residual(&point.phi_d, &c, &mut out.r);
         out.obj = 0.5 * norm_sq(&out.r);
-        out.phi_d = phi_d;
-        out.chart = chart;
-        out.phi_i = phi_i;
+        out.point = point;
         out.t = t;
         out.f = f;
         out.c = c;
@@ -98,9 +95,7 @@ where
     /// stability test fails (not `strict`).
     fn constraints_at(
         &mut self,
-        chart: &Chart,
-        phi_d: &OVector<f64, M::D>,
-        phi_i: &OVector<f64, M::I>,
+        point: &ModelPoint<M>,
         t: &Tangent<M::D, M::I>,
         strict: bool,
         out: &mut State<M>,
@@ -113,7 +108,7 @@ where
         }
         let [_, fo, to, _, _] = self.d.dims.d_offsets();
         let n_f = to - fo;
-        let fv = &phi_d.as_slice()[fo..to];
+        let fv = &point.phi_d.as_slice()[fo..to];
         // δf = −Φ_i δφ_i (eq. 34), per scaled parameter
         let df = &mut self.ev.df[..np * n_f];
         for (p, (&pk, &sc)) in self.d.params.iter().zip(&self.d.scale).enumerate() {
@@ -128,12 +123,12 @@ where
             let open = self
                 .m
                 .unilateral(ci)
-                .is_some_and(|u| !chart.is_closed(u.index));
+                .is_some_and(|u| !point.chart.is_closed(u.index));
             if let (Some(spec), false) = (self.m.contact(ci), open) {
                 contact_constraints(ci, &spec, fv, df, n_f, &mut out.cons);
             }
         }
-        out.stable = match stability_in(self.m, chart, phi_d, phi_i, &mut self.ev.stab) {
+        out.stable = match stability_in(self.m, point, &mut self.ev.stab) {
             Ok(s) => s.stable,
             Err(e) if strict => return Err(e),
             Err(_) => return Ok(false),
@@ -169,7 +164,7 @@ where
         jac[..n_res * self.d.params.len()].fill(0.0);
         for (col, &pk) in self.d.params.iter().enumerate() {
             let (lo, hi, sc) = (self.d.lo[col], self.d.hi[col], self.d.scale[col]);
-            let p = st.phi_i[pk];
+            let p = st.point.phi_i[pk];
             let mut h = 6e-6 * sc;
             let stencil = if p - h >= lo && p + h <= hi {
                 Stencil::Central
@@ -187,7 +182,7 @@ where
             let column = &mut jac[col * n_res..(col + 1) * n_res];
             if h > 0.0 {
                 let dc = compliance_derivative_factored(
-                    self.m, &st.chart, &st.phi_d, &st.phi_i, &st.t, &st.f, pk, h, stencil,
+                    self.m, &st.point, &st.t, &st.f, pk, h, stencil,
                 )?;
                 for j in 0..n_u {
                     for i in 0..n_u {
@@ -213,18 +208,13 @@ where
         inner_total: &mut usize,
         out: &mut State<M>,
     ) -> Result<bool, RuntimeError> {
-        let pd_pred = predictor(base, &pi_t);
-        if self.evaluate(pd_pred, base.chart, pi_t.clone(), inner_total, false, out)? {
+        let chart = base.point.chart;
+        let predicted = Point::new(chart, predictor(base, &pi_t), pi_t.clone());
+        if self.evaluate(predicted, inner_total, false, out)? {
             return Ok(true);
         }
-        self.evaluate(
-            base.phi_d.clone(),
-            base.chart,
-            pi_t,
-            inner_total,
-            false,
-            out,
-        )
+        let from_base = Point::new(chart, base.point.phi_d.clone(), pi_t);
+        self.evaluate(from_base, inner_total, false, out)
     }
 
     /// (relative compliance residual, raw relative residual, config residual).
@@ -270,8 +260,8 @@ fn predictor<M: GraspModel>(base: &State<M>, pi: &OVector<f64, M::I>) -> OVector
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    let dpi = pi - &base.phi_i;
-    &base.phi_d - &base.t.phi_i * &dpi
+    let dpi = pi - &base.point.phi_i;
+    &base.point.phi_d - &base.t.phi_i * &dpi
 }
 
 /// Two distinct slots of the state array: `(&states[a], &mut states[b])`.
@@ -413,11 +403,11 @@ where
         b.s2[k] += b.cand[a];
     }
     let st = &states[cur];
-    let mut pi_c = st.phi_i.clone();
+    let mut pi_c = st.point.phi_i.clone();
     for k in 0..np {
         let pk = d.params[k];
-        let p = (st.phi_i[pk] + d.scale[k] * b.s2[k]).clamp(d.lo[k], d.hi[k]);
-        b.s2[k] = (p - st.phi_i[pk]) / d.scale[k];
+        let p = (st.point.phi_i[pk] + d.scale[k] * b.s2[k]).clamp(d.lo[k], d.hi[k]);
+        b.s2[k] = (p - st.point.phi_i[pk]) / d.scale[k];
         pi_c[pk] = p;
     }
     let (trial, out) = pair(states, tri, soc);
@@ -599,22 +589,17 @@ where
         let (d, i) = (m.dim_d(), m.dim_i());
         let pd0 = OVector::<f64, M::D>::from_iterator_generic(d, U1, phi_d0.iter().copied());
         let pi0 = OVector::<f64, M::I>::from_iterator_generic(i, U1, phi_i0.iter().copied());
+        let p0 = Point::new(*chart0, pd0, pi0);
         let st = &mut self.states[self.cur];
-        if self
-            .pb
-            .evaluate(pd0.clone(), *chart0, pi0.clone(), inner, true, st)?
-        {
+        if self.pb.evaluate(p0.clone(), inner, true, st)? {
             self.b.act.clear();
             self.pb.jacobian(&self.states[self.cur], &mut self.b.jac)?;
             self.b.fixed[..np].fill(false);
             return Ok(true);
         }
-        st.phi_d = pd0;
-        st.chart = *chart0;
         // Best state of the failed start: rerun to get the inner loop's best point.
-        let opts = &self.pb.d.opts.inner;
-        let _ = solve_equilibrium(m, &mut st.chart, &mut st.phi_d, &pi0, opts);
-        st.phi_i = pi0;
+        st.point = p0;
+        let _ = solve_equilibrium(m, &mut st.point, &self.pb.d.opts.inner);
         st.c.fill(f64::NAN);
         Ok(false)
     }
@@ -633,7 +618,7 @@ where
         mat_t_vec(&b.jac, n_res, np, &st.r, &mut b.g);
         let rnorm = sqrt(norm_sq(&st.r));
         for k in 0..np {
-            let p = st.phi_i[d.params[k]];
+            let p = st.point.phi_i[d.params[k]];
             let at_lo = p <= d.lo[k];
             let at_hi = p >= d.hi[k];
             let degenerate = d.lo[k] == d.hi[k];
@@ -684,7 +669,7 @@ where
             b.cand[a] = -b.gf[a] * tau;
         }
         to_full(&b.cand, &b.free, np, &mut b.s_c);
-        let at = st.phi_i.as_slice();
+        let at = st.point.phi_i.as_slice();
         for k in 0..np {
             let c = at[d.params[k]];
             b.room[k] = ((d.lo[k] - c) / d.scale[k], (d.hi[k] - c) / d.scale[k]);
@@ -709,7 +694,7 @@ where
         let d = self.pb.d;
         let (np, n_res) = (d.params.len(), d.n_res());
         let st = &self.states[self.cur];
-        let at = st.phi_i.as_slice();
+        let at = st.point.phi_i.as_slice();
         let b = &mut *self.b;
         let mut best_pred: Option<f64> = None;
         for which in 0..4 {
@@ -773,7 +758,7 @@ where
             &mut b.s_lm,
         );
         to_full(&b.s_lm, &b.free, np, &mut b.s_full);
-        truncate(d, st.phi_i.as_slice(), &b.s_full, &mut b.cand);
+        truncate(d, st.point.phi_i.as_slice(), &b.s_full, &mut b.cand);
         let pr = predicted(&b.jac[..n_res * np], &st.r, &b.cand[..np], &mut b.lin);
         if violated || pr > 0.0 {
             b.best[..np].copy_from_slice(&b.cand[..np]);
@@ -802,10 +787,10 @@ where
     pub(crate) fn trial_point(&mut self, inner: &mut usize) -> Result<bool, RuntimeError> {
         let d = self.pb.d;
         let st = &self.states[self.cur];
-        let mut pi_t = st.phi_i.clone();
+        let mut pi_t = st.point.phi_i.clone();
         for k in 0..d.params.len() {
             let pk = d.params[k];
-            pi_t[pk] = (st.phi_i[pk] + d.scale[k] * self.b.best[k]).clamp(d.lo[k], d.hi[k]);
+            pi_t[pk] = (st.point.phi_i[pk] + d.scale[k] * self.b.best[k]).clamp(d.lo[k], d.hi[k]);
         }
         let (base, out) = pair(self.states, self.cur, self.tri);
         self.pb.evaluate_near(base, pi_t, inner, out)
@@ -1033,14 +1018,11 @@ mod tests {
         delta: f64,
     ) -> DVector<f64> {
         let (n_res, np) = (pb.d.n_res(), pb.d.params.len());
-        let mut pi = st.phi_i.clone();
+        let mut pi = st.point.phi_i.clone();
         pi[k] += delta;
         let mut out = State::<Toy2Dyn>::empty(pb.m, n_res, 0, np);
-        let pd = st.phi_d.clone();
-        assert!(
-            pb.evaluate(pd, st.chart, pi, &mut 0, true, &mut out)
-                .unwrap()
-        );
+        let p = Point::new(st.point.chart, st.point.phi_d.clone(), pi);
+        assert!(pb.evaluate(p, &mut 0, true, &mut out).unwrap());
         DVector::from_vec(out.r)
     }
 
@@ -1059,7 +1041,7 @@ mod tests {
                 let (d, n_res) = (pb.d, pb.d.n_res());
                 let r0 = DVector::from_column_slice(&st.r);
                 for (col, &pk) in d.params.iter().enumerate() {
-                    let (sc, p) = (d.scale[col], st.phi_i[pk]);
+                    let (sc, p) = (d.scale[col], st.point.phi_i[pk]);
                     let dl = 1e-4 * sc;
                     let fd = if p + dl > d.hi[col] {
                         (&r0 * 3.0 - r_at(pb, st, pk, -dl) * 4.0 + r_at(pb, st, pk, -2.0 * dl))
@@ -1113,7 +1095,7 @@ mod tests {
                     let jk = &b.jac[k * n_res..(k + 1) * n_res];
                     let g: f64 = jk.iter().zip(&st.r).map(|(j, r)| j * r).sum();
                     assert!((g - b.g[k]).abs() <= 1e-12 * g.abs().max(1e-300));
-                    let p = st.phi_i[pk];
+                    let p = st.point.phi_i[pk];
                     let out = (p <= d.lo[k] && g > 0.0) || (p >= d.hi[k] && g < 0.0);
                     assert_eq!(b.fixed[k], out, "{kq:?}, parameter {k}");
                     if !out {
@@ -1151,7 +1133,7 @@ mod tests {
                 let s = &b.best[..np];
                 assert!(sqrt(norm_sq(s)) <= radius * (1.0 + 1e-12), "{s:?}");
                 for k in 0..np {
-                    let p = st.phi_i[d.params[k]] + d.scale[k] * s[k];
+                    let p = st.point.phi_i[d.params[k]] + d.scale[k] * s[k];
                     assert!(p >= d.lo[k] && p <= d.hi[k], "parameter {k}: {p}");
                     assert!(!b.fixed[k] || s[k] == 0.0, "held parameter {k} moved");
                 }
@@ -1174,10 +1156,12 @@ mod tests {
             assert!(eng.trial_point(&mut it.inner).unwrap());
             let (cur, tri, d) = (&eng.states[eng.cur], &eng.states[eng.tri], eng.pb.d);
             for (k, &pk) in d.params.iter().enumerate() {
-                assert_eq!(tri.phi_i[pk], cur.phi_i[pk] + d.scale[k] * eng.b.best[k]);
+                assert_eq!(
+                    tri.point.phi_i[pk],
+                    cur.point.phi_i[pk] + d.scale[k] * eng.b.best[k]
+                );
             }
-            let check =
-                crate::equilibrium_check(&m, &tri.chart, &tri.phi_d, &tri.phi_i, &opts.inner);
+            let check = crate::equilibrium_check(&m, &tri.point, &opts.inner);
             assert!(check.unwrap().accepted);
             let ratio = (cur.obj - tri.obj) / pred;
             assert!((ratio - 1.0).abs() < 0.05, "ratio {ratio}");

@@ -16,6 +16,7 @@ use crate::errors::RuntimeError;
 use crate::eval::check_model;
 use crate::linalg::{Lu, sqrt};
 use crate::model::{Dims, GraspModel, ModelAllocator};
+use crate::point::{ModelPoint, Point};
 use crate::shift::Shift;
 use crate::tangent::{Factored, Tangent};
 use crate::validity::{
@@ -59,9 +60,8 @@ pub(crate) struct State<M: GraspModel>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    pub(crate) phi_d: OVector<f64, M::D>,
-    pub(crate) chart: Chart,
-    pub(crate) phi_i: OVector<f64, M::I>,
+    /// The state's chart, φ_d and φ_i.
+    pub(crate) point: ModelPoint<M>,
     pub(crate) t: Tangent<M::D, M::I>,
     pub(crate) f: Factored<M::D>,
     pub(crate) c: OMatrix<f64, M::U, M::U>,
@@ -84,9 +84,11 @@ where
     pub(crate) fn empty(m: &M, n_res: usize, n_cons: usize, n_p: usize) -> Self {
         let (d, i, u) = (m.dim_d(), m.dim_i(), m.dim_u());
         State {
-            phi_d: OVector::zeros_generic(d, nalgebra::U1),
-            chart: Chart::NONE,
-            phi_i: OVector::zeros_generic(i, nalgebra::U1),
+            point: Point::new(
+                Chart::NONE,
+                OVector::zeros_generic(d, nalgebra::U1),
+                OVector::zeros_generic(i, nalgebra::U1),
+            ),
             t: Tangent {
                 phi_i: OMatrix::zeros_generic(d, i),
                 rcond: 0.0,
@@ -738,17 +740,17 @@ where
 
     /// Dependent variables at the last run's returned (best) state.
     pub fn phi_d(&self) -> &[f64] {
-        self.states[self.best].phi_d.as_slice()
+        self.states[self.best].point.phi_d.as_slice()
     }
 
     /// Independent variables at the returned state (the regulated k_q / σ inside).
     pub fn phi_i(&self) -> &[f64] {
-        self.states[self.best].phi_i.as_slice()
+        self.states[self.best].point.phi_i.as_slice()
     }
 
     /// The chart of the returned state.
     pub fn chart(&self) -> Chart {
-        self.states[self.best].chart
+        self.states[self.best].point.chart
     }
 
     /// C_g at the returned state (NaN if even the start could not be equilibrated).
