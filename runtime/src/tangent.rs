@@ -481,7 +481,6 @@ fn recentred_derivative<D: Dim, I: Dim, U: Dim>(
 
 /// dΦ_i/dp · [w columns] rows of u, i.e. −dC_g/dφ_i\[k\], along the equilibrium manifold
 /// (helper of [`compliance_derivative`]).
-#[allow(clippy::too_many_arguments)]
 pub(crate) fn compliance_derivative_factored<M: GraspModel>(
     m: &M,
     point: &ModelPoint<M>,
@@ -549,7 +548,6 @@ where
 /// For a model with a rotation chart the derivative is that of the chart-free C_g
 /// (rotations about {A}'s axes at every state, as reported after the chart is
 /// re-centred), not of the compliance in the fixed chart of `chart`.
-#[allow(clippy::too_many_arguments)]
 pub fn compliance_derivative<M: GraspModel>(
     m: &M,
     point: &ModelPoint<M>,
