@@ -19,18 +19,10 @@ fn solved<
     start: &OVector<f64, M::D>,
     phi_i: &OVector<f64, M::I>,
 ) -> (Chart, OVector<f64, M::D>) {
-    let mut d = *start;
-    let mut c = *chart;
-    let rep = {
-        let mut p = graspc::runtime::Point::new(c, d, *phi_i);
-        let rep = solve_equilibrium(m, &mut p, &InnerOptions::default());
-        c = p.chart;
-        d = p.phi_d;
-        rep
-    }
-    .expect("solve");
+    let mut p = graspc::runtime::Point::new(*chart, *start, *phi_i);
+    let rep = solve_equilibrium(m, &mut p, &InnerOptions::default()).expect("solve");
     assert!(rep.converged(), "equilibrium did not converge: {rep:?}");
-    (c, d)
+    (p.chart, p.phi_d)
 }
 
 /// C_g by central differences of re-solved equilibria, column j = (u(w + h e_j) − u(w − h e_j)) / 2h,
@@ -149,20 +141,12 @@ fn check_symmetry<
         for i in 0..d.n_u {
             phi_i[w0 + i] = rng.sym(0.5) * m.residual_scale()[i];
         }
-        let mut chart = Chart::initial(m);
-        let rep = {
-            let mut p = graspc::runtime::Point::new(chart, phi_d, phi_i);
-            let rep = solve_equilibrium(m, &mut p, &InnerOptions::default());
-            chart = p.chart;
-            phi_d = p.phi_d;
-            rep
-        }
-        .expect("solve");
+        let mut p = graspc::runtime::Point::new(Chart::initial(m), phi_d, phi_i);
+        let rep = solve_equilibrium(m, &mut p, &InnerOptions::default()).expect("solve");
         if !rep.converged() {
             continue;
         }
-        let t = graspc::runtime::tangent(m, &graspc::runtime::Point::new(chart, phi_d, phi_i))
-            .expect("tangent");
+        let t = graspc::runtime::tangent(m, &p).expect("tangent");
         let c = graspc::runtime::compliance(m, &t);
         let scale = c.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
         let asym = (c - c.transpose())

@@ -56,14 +56,9 @@ fn check<
     let opts = graspc::runtime::InnerOptions::default();
     let mut chart = graspc::runtime::Chart::initial(m);
     let before = allocations();
-    let rep = {
-        let mut p = graspc::runtime::Point::new(chart, phi_d, phi_i);
-        let rep = graspc::runtime::solve_equilibrium(m, &mut p, &opts);
-        chart = p.chart;
-        phi_d = p.phi_d;
-        rep
-    }
-    .expect("solve");
+    let mut p = graspc::runtime::Point::new(chart, phi_d, phi_i);
+    let rep = graspc::runtime::solve_equilibrium(m, &mut p, &opts).expect("solve");
+    (chart, phi_d) = (p.chart, p.phi_d);
     let t = graspc::runtime::tangent(m, &graspc::runtime::Point::new(chart, phi_d, phi_i))
         .expect("tangent");
     let c = graspc::runtime::compliance(m, &t);
@@ -265,14 +260,9 @@ fn compliance_at_kq<
     let [_, k0, s0] = m.dims().i_offsets();
     phi_i.as_mut_slice()[k0..s0].fill(kq);
     let opts = graspc::runtime::InnerOptions::default();
-    let rep = {
-        let mut p = graspc::runtime::Point::new(chart, phi_d, phi_i);
-        let rep = graspc::runtime::solve_equilibrium(m, &mut p, &opts);
-        chart = p.chart;
-        phi_d = p.phi_d;
-        rep
-    }
-    .expect("solve");
+    let mut p = graspc::runtime::Point::new(chart, phi_d, phi_i);
+    let rep = graspc::runtime::solve_equilibrium(m, &mut p, &opts).expect("solve");
+    (chart, phi_d) = (p.chart, p.phi_d);
     assert!(rep.converged());
     let t = graspc::runtime::tangent(m, &graspc::runtime::Point::new(chart, phi_d, phi_i))
         .expect("tangent");
@@ -346,14 +336,9 @@ fn state_at<
     phi_i.as_mut_slice()[s0..s0 + sigma.len()].copy_from_slice(sigma);
     phi_i[1] = w_y;
     let opts = graspc::runtime::InnerOptions::default();
-    let rep = {
-        let mut p = graspc::runtime::Point::new(chart, phi_d, phi_i);
-        let rep = graspc::runtime::solve_equilibrium(m, &mut p, &opts);
-        chart = p.chart;
-        phi_d = p.phi_d;
-        rep
-    }
-    .expect("solve");
+    let mut p = graspc::runtime::Point::new(chart, phi_d, phi_i);
+    let rep = graspc::runtime::solve_equilibrium(m, &mut p, &opts).expect("solve");
+    (chart, phi_d) = (p.chart, p.phi_d);
     assert!(rep.converged());
     let t = graspc::runtime::tangent(m, &graspc::runtime::Point::new(chart, phi_d, phi_i))
         .expect("tangent");

@@ -21,18 +21,10 @@ fn solved<M: GraspModel>(
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    let mut d = start.clone();
-    let mut c = *chart;
-    let rep = {
-        let mut p = graspc::runtime::Point::new(c, d.clone(), phi_i.clone());
-        let rep = solve_equilibrium(m, &mut p, &InnerOptions::default());
-        c = p.chart;
-        d = p.phi_d;
-        rep
-    }
-    .expect("solve");
+    let mut p = graspc::runtime::Point::new(*chart, start.clone(), phi_i.clone());
+    let rep = solve_equilibrium(m, &mut p, &InnerOptions::default()).expect("solve");
     assert!(rep.converged(), "{}: equilibrium: {rep:?}", m.name());
-    (c, d)
+    (p.chart, p.phi_d)
 }
 
 /// C_g at the equilibrium re-solved at `phi_i` from (chart, phi_d).

@@ -612,14 +612,9 @@ fn the_far_reference_point_copy_converges_and_its_compliance_is_the_moved_one() 
         pi.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
         pi.as_mut_slice()[s0..].copy_from_slice(&sigma);
         let mut chart = graspc::runtime::Chart::NONE;
-        let rep = {
-            let mut p = graspc::runtime::Point::new(chart, pd.clone(), pi.clone());
-            let rep = solve_equilibrium(m, &mut p, &InnerOptions::default());
-            chart = p.chart;
-            pd = p.phi_d;
-            rep
-        }
-        .expect("solve");
+        let mut p = graspc::runtime::Point::new(chart, pd.clone(), pi.clone());
+        let rep = solve_equilibrium(m, &mut p, &InnerOptions::default()).expect("solve");
+        (chart, pd) = (p.chart, p.phi_d);
         assert!(rep.converged(), "{}: {rep:?}", m.name());
         // the default rcond gate: the tangent is factorised about the grasp centre, so the
         // 1e6 mm lever arm does not make the far copy look singular

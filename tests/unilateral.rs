@@ -54,14 +54,9 @@ where
         None => m.initial_phi_d(pd.as_mut_slice()),
     }
     let pi = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), U1, phi_i);
-    let rep = {
-        let mut p = graspc::runtime::Point::new(chart, pd.clone(), pi.clone());
-        let rep = solve_equilibrium(m, &mut p, &InnerOptions::default());
-        chart = p.chart;
-        pd = p.phi_d;
-        rep
-    }
-    .expect("the solve runs");
+    let mut p = graspc::runtime::Point::new(chart, pd.clone(), pi.clone());
+    let rep = solve_equilibrium(m, &mut p, &InnerOptions::default()).expect("the solve runs");
+    (chart, pd) = (p.chart, p.phi_d);
     let n = m.dims().n_u;
     let c = if rep.converged() {
         let cg = compliance(
@@ -680,14 +675,9 @@ fn opening_every_unilateral_contact_is_a_named_release() {
     pi.as_mut_slice()[k..s].copy_from_slice(m.kq0());
     pi[s] = -0.3;
     let mut chart = Chart::initial(&m);
-    let rep = {
-        let mut p = graspc::runtime::Point::new(chart, pd, pi);
-        let rep = solve_equilibrium(&m, &mut p, &InnerOptions::default());
-        chart = p.chart;
-        pd = p.phi_d;
-        rep
-    }
-    .expect("the solve runs");
+    let mut p = graspc::runtime::Point::new(chart, pd, pi);
+    let rep = solve_equilibrium(&m, &mut p, &InnerOptions::default()).expect("the solve runs");
+    (chart, pd) = (p.chart, p.phi_d);
     assert_eq!(rep.stop, InnerStop::Released, "{rep:?}");
     assert!(!rep.converged());
     let mut st = [UnilateralState::default(); graspc::runtime::chart::MAX_UNILATERAL];
