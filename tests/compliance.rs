@@ -19,11 +19,10 @@ fn solved<
     start: &OVector<f64, M::D>,
     phi_i: &OVector<f64, M::I>,
 ) -> (Chart, OVector<f64, M::D>) {
-    let mut d = *start;
-    let mut c = *chart;
-    let rep = solve_equilibrium(m, &mut c, &mut d, phi_i, &InnerOptions::default()).expect("solve");
+    let mut p = graspc::runtime::Point::new(*chart, *start, *phi_i);
+    let rep = solve_equilibrium(m, &mut p, &InnerOptions::default()).expect("solve");
     assert!(rep.converged(), "equilibrium did not converge: {rep:?}");
-    (c, d)
+    (p.chart, p.phi_d)
 }
 
 /// C_g by central differences of re-solved equilibria, column j = (u(w + h e_j) − u(w − h e_j)) / 2h,
@@ -83,7 +82,8 @@ fn check_against_fd<
         }
         (chart, phi_d) = solved(m, &chart, &phi_d, &phi_i);
     }
-    let t = graspc::runtime::tangent(m, &chart, &phi_d, &phi_i).expect("tangent");
+    let t = graspc::runtime::tangent(m, &graspc::runtime::Point::new(chart, phi_d, phi_i))
+        .expect("tangent");
     let c = graspc::runtime::compliance(m, &t);
     let fd = fd_compliance(m, &chart, &phi_d, &phi_i);
     let scale = c.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
@@ -141,13 +141,12 @@ fn check_symmetry<
         for i in 0..d.n_u {
             phi_i[w0 + i] = rng.sym(0.5) * m.residual_scale()[i];
         }
-        let mut chart = Chart::initial(m);
-        let rep = solve_equilibrium(m, &mut chart, &mut phi_d, &phi_i, &InnerOptions::default())
-            .expect("solve");
+        let mut p = graspc::runtime::Point::new(Chart::initial(m), phi_d, phi_i);
+        let rep = solve_equilibrium(m, &mut p, &InnerOptions::default()).expect("solve");
         if !rep.converged() {
             continue;
         }
-        let t = graspc::runtime::tangent(m, &chart, &phi_d, &phi_i).expect("tangent");
+        let t = graspc::runtime::tangent(m, &p).expect("tangent");
         let c = graspc::runtime::compliance(m, &t);
         let scale = c.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
         let asym = (c - c.transpose())
@@ -275,16 +274,15 @@ fn pinch3d_compliance_derivative_matches_resolved_compliances() {
     for _ in 0..2 {
         (chart, phi_d) = solved(&m, &chart, &phi_d, &phi_i);
     }
-    let t = graspc::runtime::tangent(&m, &chart, &phi_d, &phi_i).expect("tangent");
+    let t = graspc::runtime::tangent(&m, &graspc::runtime::Point::new(chart, phi_d, phi_i))
+        .expect("tangent");
     let c0 = graspc::runtime::compliance(&m, &t);
     let scale = c0.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
     for k in 0..d.n_s {
         let idx = s0 + k;
         let an = graspc::runtime::compliance_derivative(
             &m,
-            &chart,
-            &phi_d,
-            &phi_i,
+            &graspc::runtime::Point::new(chart, phi_d, phi_i),
             &t,
             idx,
             6e-6,
@@ -297,7 +295,8 @@ fn pinch3d_compliance_derivative_matches_resolved_compliances() {
             let mut p = phi_i;
             p[idx] += delta;
             let (cc, dd) = solved(&m, &chart, &phi_d, &p);
-            let t = graspc::runtime::tangent(&m, &cc, &dd, &p).expect("tangent");
+            let t = graspc::runtime::tangent(&m, &graspc::runtime::Point::new(cc, dd, p))
+                .expect("tangent");
             graspc::runtime::compliance(&m, &t)
         };
         let fd = (c_at(h) - c_at(-h)) / (2.0 * h);

@@ -6,11 +6,11 @@ use nalgebra::allocator::Allocator;
 use nalgebra::base::storage::RawStorage;
 use nalgebra::{DefaultAllocator, Dim, Dyn, MatrixView, OMatrix, OVector, Owned, U1};
 
-use crate::chart::Chart;
 use crate::errors::{DominantVariables, RuntimeError};
 use crate::eval::{check_model, check_point, jacobians, scale_jd, scale_jd_dense};
 use crate::linalg::{Factorisation, Lu};
 use crate::model::{Dims, GraspModel, ModelAllocator};
+use crate::point::ModelPoint;
 use crate::shift::Shift;
 
 /// Options of [`tangent_with`].
@@ -220,16 +220,15 @@ pub(crate) type TangentAndFactors<M> = (
 /// [`tangent_with`] that also returns the factorisation.
 pub(crate) fn tangent_factored<M: GraspModel>(
     m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &ModelPoint<M>,
     opts: &TangentOptions,
 ) -> Result<TangentAndFactors<M>, RuntimeError>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
+    let (chart, phi_d, phi_i) = (&point.chart, &point.phi_d, &point.phi_i);
     let dims = check_model(m)?;
-    check_point(m, &dims, chart, phi_d, phi_i)?;
+    check_point(m, &dims, point)?;
     let d = phi_d.shape_generic().0;
     let i = phi_i.shape_generic().0;
     let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
@@ -283,14 +282,12 @@ where
 /// φ should be an equilibrium (see [`crate::solve_equilibrium`]).
 pub fn tangent<M: GraspModel>(
     m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &ModelPoint<M>,
 ) -> Result<Tangent<M::D, M::I>, RuntimeError>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    tangent_with(m, chart, phi_d, phi_i, &TangentOptions::default())
+    tangent_with(m, point, &TangentOptions::default())
 }
 
 /// The canonical form Φ_i = Φ_d*⁻¹ Φ_i* (eq. 33) at φ and `chart` (the model's chart
@@ -309,15 +306,13 @@ where
 /// `Const` dimensions.
 pub fn tangent_with<M: GraspModel>(
     m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &ModelPoint<M>,
     opts: &TangentOptions,
 ) -> Result<Tangent<M::D, M::I>, RuntimeError>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    tangent_factored(m, chart, phi_d, phi_i, opts).map(|(t, _)| t)
+    tangent_factored(m, point, opts).map(|(t, _)| t)
 }
 
 /// The grasp compliance C_g = Ω_u = −Φ_i[u rows, w columns] (eqs. 35–36), as computed
@@ -349,9 +344,7 @@ pub enum Stencil {
 #[allow(clippy::too_many_arguments)]
 fn directional_fd<M: GraspModel>(
     m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &ModelPoint<M>,
     t: &Tangent<M::D, M::I>,
     k: usize,
     h: f64,
@@ -362,6 +355,7 @@ fn directional_fd<M: GraspModel>(
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
+    let (chart, phi_d, phi_i) = (&point.chart, &point.phi_d, &point.phi_i);
     let d = phi_d.shape_generic().0;
     let i = phi_i.shape_generic().0;
     let (pts, nps): ([(f64, f64); 3], usize) = match stencil {
@@ -390,42 +384,29 @@ where
     Ok(())
 }
 
-/// dΦ_i/dp · [w columns] rows of u, i.e. −dC_g/dφ_i\[k\], along the equilibrium manifold
-/// (helper of [`compliance_derivative`]).
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn compliance_derivative_factored<M: GraspModel>(
+/// (DΦ_d*[t], DΦ_i*[t]) of a model ([`directional`]).
+type Directional<M> = (
+    OMatrix<f64, <M as GraspModel>::D, <M as GraspModel>::D>,
+    OMatrix<f64, <M as GraspModel>::D, <M as GraspModel>::I>,
+);
+
+/// DΦ_d*[t] and DΦ_i*[t] along the tangent t_k = (−Φ_i e_k, e_k) (eq. 34) at
+/// (φ_d, φ_i) with the tangent `t`: exactly from the model when it has the generated
+/// directional derivative, else by the finite-difference stencil (`h`, `stencil`) of its
+/// exact Jacobians ([`directional_fd`]).
+fn directional<M: GraspModel>(
     m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &ModelPoint<M>,
     t: &Tangent<M::D, M::I>,
-    f: &Factored<M::D>,
     k: usize,
-    h: f64,
-    stencil: Stencil,
-) -> Result<OMatrix<f64, M::U, M::U>, RuntimeError>
+    (h, stencil): (f64, Stencil),
+) -> Result<Directional<M>, RuntimeError>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
+    let (chart, phi_d, phi_i) = (&point.chart, &point.phi_d, &point.phi_i);
     let d = phi_d.shape_generic().0;
     let i = phi_i.shape_generic().0;
-    let u = m.dim_u();
-    let n_u = u.value();
-    if k >= i.value() {
-        return Err(RuntimeError::DimensionMismatch {
-            what: "parameter index (< n_i)",
-            expected: i.value(),
-            found: k,
-        });
-    }
-    if !(h > 0.0 && h.is_finite()) {
-        return Err(RuntimeError::InvalidOption {
-            what: "finite-difference step must be finite and > 0",
-        });
-    }
-    // Tangent direction t_k = (−Φ_i e_k, e_k) (eq. 34); DΦ*[t] exactly from the model
-    // when it has the generated directional derivative, else by a finite-difference
-    // stencil of its exact Jacobians.
     let mut dd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
     let mut di = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
     let mut vd = OVector::<f64, M::D>::zeros_generic(d, U1);
@@ -453,8 +434,82 @@ where
             });
         }
     } else {
-        directional_fd(m, chart, phi_d, phi_i, t, k, h, stencil, &mut dd, &mut di)?;
+        directional_fd(m, point, t, k, h, stencil, &mut dd, &mut di)?;
     }
+    Ok((dd, di))
+}
+
+/// The re-centred chart's part of dC_g/dp_k (spatial models), added to `dc`.
+fn recentred_derivative<D: Dim, I: Dim, U: Dim>(
+    t: &Tangent<D, I>,
+    k: usize,
+    n_u: usize,
+    dc: &mut OMatrix<f64, U, U>,
+) where
+    DefaultAllocator: Allocator<D, I> + Allocator<U, U>,
+{
+    // The chart is re-centred at every answer, so the C_g that is reported along the
+    // manifold is J C Jᵀ, with J = diag(I, J_l(ω)) the chart's Jacobian (spatial
+    // rotation per δω) at the state's ω in this chart: J = I at ω = 0 and
+    // dJ/dp_k = diag(0, ½[v]×), v = dω/dp_k (the chart equals exp([ω]×) to second
+    // order, so its Jacobian is I + ½[ω]× + O(‖ω‖²)). Hence
+    // d(J C Jᵀ)/dp_k = dC/dp_k + K C + C Kᵀ with K = diag(0, ½[v]×).
+    let v = [-t.phi_i[(3, k)], -t.phi_i[(4, k)], -t.phi_i[(5, k)]];
+    let kx = [
+        [0.0, -0.5 * v[2], 0.5 * v[1]],
+        [0.5 * v[2], 0.0, -0.5 * v[0]],
+        [-0.5 * v[1], 0.5 * v[0], 0.0],
+    ];
+    let kk = |r: usize, c: usize| -> f64 {
+        if (3..6).contains(&r) && (3..6).contains(&c) {
+            kx[r - 3][c - 3]
+        } else {
+            0.0
+        }
+    };
+    let cg = |r: usize, c: usize| -t.phi_i[(r, c)];
+    for r in 0..n_u {
+        for c in 0..n_u {
+            let mut x = 0.0;
+            for j in 3..6 {
+                x += kk(r, j) * cg(j, c) + cg(r, j) * kk(c, j);
+            }
+            dc[(r, c)] += x;
+        }
+    }
+}
+
+/// dΦ_i/dp · [w columns] rows of u, i.e. −dC_g/dφ_i\[k\], along the equilibrium manifold
+/// (helper of [`compliance_derivative`]).
+pub(crate) fn compliance_derivative_factored<M: GraspModel>(
+    m: &M,
+    point: &ModelPoint<M>,
+    t: &Tangent<M::D, M::I>,
+    f: &Factored<M::D>,
+    k: usize,
+    h: f64,
+    stencil: Stencil,
+) -> Result<OMatrix<f64, M::U, M::U>, RuntimeError>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    let d = point.phi_d.shape_generic().0;
+    let i = point.phi_i.shape_generic().0;
+    let u = m.dim_u();
+    let n_u = u.value();
+    if k >= i.value() {
+        return Err(RuntimeError::DimensionMismatch {
+            what: "parameter index (< n_i)",
+            expected: i.value(),
+            found: k,
+        });
+    }
+    if !(h > 0.0 && h.is_finite()) {
+        return Err(RuntimeError::InvalidOption {
+            what: "finite-difference step must be finite and > 0",
+        });
+    }
+    let (dd, di) = directional(m, point, t, k, (h, stencil))?;
     // M = DΦ_i*[t] − DΦ_d*[t] Φ_i on the w columns.
     let mut rhs = OMatrix::<f64, M::D, M::U>::zeros_generic(d, u);
     for c in 0..n_u {
@@ -470,35 +525,7 @@ where
     f.solve_columns(m, rhs.as_mut_slice());
     let mut dc = OMatrix::from_fn_generic(u, u, |r, c| -rhs[(r, c)]);
     if m.chart_len() > 0 && n_u >= 6 {
-        // The chart is re-centred at every answer, so the C_g that is reported along the
-        // manifold is J C Jᵀ, with J = diag(I, J_l(ω)) the chart's Jacobian (spatial
-        // rotation per δω) at the state's ω in this chart: J = I at ω = 0 and
-        // dJ/dp_k = diag(0, ½[v]×), v = dω/dp_k (the chart equals exp([ω]×) to second
-        // order, so its Jacobian is I + ½[ω]× + O(‖ω‖²)). Hence
-        // d(J C Jᵀ)/dp_k = dC/dp_k + K C + C Kᵀ with K = diag(0, ½[v]×).
-        let v = [-t.phi_i[(3, k)], -t.phi_i[(4, k)], -t.phi_i[(5, k)]];
-        let kx = [
-            [0.0, -0.5 * v[2], 0.5 * v[1]],
-            [0.5 * v[2], 0.0, -0.5 * v[0]],
-            [-0.5 * v[1], 0.5 * v[0], 0.0],
-        ];
-        let kk = |r: usize, c: usize| -> f64 {
-            if (3..6).contains(&r) && (3..6).contains(&c) {
-                kx[r - 3][c - 3]
-            } else {
-                0.0
-            }
-        };
-        let cg = |r: usize, c: usize| -t.phi_i[(r, c)];
-        for r in 0..n_u {
-            for c in 0..n_u {
-                let mut x = 0.0;
-                for j in 3..6 {
-                    x += kk(r, j) * cg(j, c) + cg(r, j) * kk(c, j);
-                }
-                dc[(r, c)] += x;
-            }
-        }
+        recentred_derivative(t, k, n_u, &mut dc);
     }
     Ok(dc)
 }
@@ -521,12 +548,9 @@ where
 /// For a model with a rotation chart the derivative is that of the chart-free C_g
 /// (rotations about {A}'s axes at every state, as reported after the chart is
 /// re-centred), not of the compliance in the fixed chart of `chart`.
-#[allow(clippy::too_many_arguments)]
 pub fn compliance_derivative<M: GraspModel>(
     m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &ModelPoint<M>,
     t: &Tangent<M::D, M::I>,
     k: usize,
     h: f64,
@@ -539,6 +563,6 @@ where
         rcond_min: 0.0,
         ..TangentOptions::default()
     };
-    let (_, f) = tangent_factored(m, chart, phi_d, phi_i, &opts)?;
-    compliance_derivative_factored(m, chart, phi_d, phi_i, t, &f, k, h, stencil)
+    let (_, f) = tangent_factored(m, point, &opts)?;
+    compliance_derivative_factored(m, point, t, &f, k, h, stencil)
 }

@@ -8,7 +8,7 @@ use alloc::vec;
 use alloc::vec::Vec;
 use nalgebra::{DefaultAllocator, OMatrix, OVector};
 
-use super::driver::RegulateSummary;
+use super::driver::{IterationView, RegulateSummary, StoredRecord};
 use super::step::Scratch;
 use super::{ConfigEntry, RegulateOptions, Vary};
 use crate::chart::Chart;
@@ -16,6 +16,7 @@ use crate::errors::RuntimeError;
 use crate::eval::check_model;
 use crate::linalg::{Lu, sqrt};
 use crate::model::{Dims, GraspModel, ModelAllocator};
+use crate::point::{ModelPoint, Point};
 use crate::shift::Shift;
 use crate::tangent::{Factored, Tangent};
 use crate::validity::{
@@ -59,9 +60,8 @@ pub(crate) struct State<M: GraspModel>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    pub(crate) phi_d: OVector<f64, M::D>,
-    pub(crate) chart: Chart,
-    pub(crate) phi_i: OVector<f64, M::I>,
+    /// The state's chart, φ_d and φ_i.
+    pub(crate) point: ModelPoint<M>,
     pub(crate) t: Tangent<M::D, M::I>,
     pub(crate) f: Factored<M::D>,
     pub(crate) c: OMatrix<f64, M::U, M::U>,
@@ -84,9 +84,11 @@ where
     pub(crate) fn empty(m: &M, n_res: usize, n_cons: usize, n_p: usize) -> Self {
         let (d, i, u) = (m.dim_d(), m.dim_i(), m.dim_u());
         State {
-            phi_d: OVector::zeros_generic(d, nalgebra::U1),
-            chart: Chart::NONE,
-            phi_i: OVector::zeros_generic(i, nalgebra::U1),
+            point: Point::new(
+                Chart::NONE,
+                OVector::zeros_generic(d, nalgebra::U1),
+                OVector::zeros_generic(i, nalgebra::U1),
+            ),
             t: Tangent {
                 phi_i: OMatrix::zeros_generic(d, i),
                 rcond: 0.0,
@@ -149,7 +151,9 @@ impl ProblemData {
     }
 
     /// Validates the inputs of one run and fills the problem data (within the
-    /// capacities reserved by [`RegulateWorkspace::new`]: no allocation).
+    /// capacities reserved by [`RegulateWorkspace::new`]: no allocation): the sizes and
+    /// options, the parameters with their bounds and scales, the weights and the
+    /// configuration terms (in this order of the errors).
     pub(crate) fn set<M: GraspModel>(
         &mut self,
         m: &M,
@@ -159,18 +163,23 @@ impl ProblemData {
         config: &[ConfigEntry],
     ) -> Result<(), RuntimeError> {
         let dims = check_model(m)?;
+        self.check_inputs(m, &dims, phi_i0, target)?;
+        self.set_parameters(m, &dims, phi_i0)?;
+        self.set_weights(m, target)?;
+        self.set_config(m, &dims, config)?;
+        mismatch("phi_d0", dims.n_d(), phi_d0.len())
+    }
+
+    /// The sizes of the model (against the workspace's), of φ_i0 and the target, a
+    /// finite target and usable options.
+    fn check_inputs<M: GraspModel>(
+        &self,
+        m: &M,
+        dims: &Dims,
+        phi_i0: &[f64],
+        target: &[f64],
+    ) -> Result<(), RuntimeError> {
         let (n_u, n_q, n_s) = (dims.n_u, dims.n_q, dims.n_s);
-        let mismatch = |what, expected: usize, found: usize| {
-            if expected == found {
-                Ok(())
-            } else {
-                Err(RuntimeError::DimensionMismatch {
-                    what,
-                    expected,
-                    found,
-                })
-            }
-        };
         mismatch("n_u (of the workspace's model)", self.dims.n_u, n_u)?;
         mismatch("n_c (of the workspace's model)", self.dims.n_c, dims.n_c)?;
         mismatch("n_q (of the workspace's model)", self.dims.n_q, n_q)?;
@@ -202,8 +211,18 @@ impl ProblemData {
                 what: "RegulateOptions: need tol >= 0, accept_tol >= 0 and initial_radius > 0",
             });
         }
+        Ok(())
+    }
 
-        // Parameters, bounds, scales.
+    /// The regulated entries of φ_i ([`Vary`]) with their bounds and scales (k_q by
+    /// its bound range, σ by 1 rad), and φ_i0 inside them.
+    fn set_parameters<M: GraspModel>(
+        &mut self,
+        m: &M,
+        dims: &Dims,
+        phi_i0: &[f64],
+    ) -> Result<(), RuntimeError> {
+        let (n_q, n_s) = (dims.n_q, dims.n_s);
         let io = dims.i_offsets();
         self.params.clear();
         self.lo.clear();
@@ -257,7 +276,14 @@ impl ProblemData {
             }
         }
 
-        // Weights.
+        Ok(())
+    }
+
+    /// vec(C_des), √W_c (given, or the default scaling of
+    /// [`RegulateOptions::compliance_weights`]) and the target's norms.
+    fn set_weights<M: GraspModel>(&mut self, m: &M, target: &[f64]) -> Result<(), RuntimeError> {
+        let n_u = m.dims().n_u;
+        let opts = &self.opts;
         let n2 = n_u * n_u;
         self.target.clear();
         self.target.extend_from_slice(target);
@@ -308,6 +334,17 @@ impl ProblemData {
                 index: 0,
             });
         }
+        Ok(())
+    }
+
+    /// The configuration terms (eq. 52): (index, desired, √weight), checked.
+    fn set_config<M: GraspModel>(
+        &mut self,
+        m: &M,
+        dims: &Dims,
+        config: &[ConfigEntry],
+    ) -> Result<(), RuntimeError> {
+        let n_u = dims.n_u;
         if config.len() > self.cfg_capacity {
             return Err(RuntimeError::InvalidOption {
                 what: "more configuration entries than the regulation workspace was built for",
@@ -335,24 +372,25 @@ impl ProblemData {
             }
             self.cfg.push((en.index, en.desired, sqrt(en.weight)));
         }
-        mismatch("phi_d0", dims.n_d(), phi_d0.len())?;
         Ok(())
     }
 }
 
-/// The scalars of one history record (see [`super::IterationRecord`]).
-#[derive(Debug, Clone, Copy, Default)]
-pub(crate) struct RecordScalars {
-    pub(crate) iteration: usize,
-    pub(crate) compliance_residual: f64,
-    pub(crate) config_residual: f64,
-    pub(crate) objective: f64,
-    pub(crate) trust_radius: f64,
-    pub(crate) stationarity: f64,
-    pub(crate) constraint_violation: f64,
-    /// Parameters held on a bound, and active constraints, in this record.
-    pub(crate) n_bounds: usize,
-    pub(crate) n_constraints: usize,
+/// `Ok` when `found == expected`, else the [`RuntimeError::DimensionMismatch`] of `what`.
+pub(crate) fn mismatch(
+    what: &'static str,
+    expected: usize,
+    found: usize,
+) -> Result<(), RuntimeError> {
+    if expected == found {
+        Ok(())
+    } else {
+        Err(RuntimeError::DimensionMismatch {
+            what,
+            expected,
+            found,
+        })
+    }
 }
 
 /// The history: one record per outer iteration, in fixed-stride flat buffers
@@ -360,7 +398,7 @@ pub(crate) struct RecordScalars {
 /// a large `max_iter` costs memory only for the records a run writes).
 #[derive(Debug, Clone)]
 pub(crate) struct History {
-    pub(crate) scalars: Vec<RecordScalars>,
+    pub(crate) records: Vec<StoredRecord>,
     /// φ_i indices of the parameters on a bound, stride n_p.
     pub(crate) bounds: Vec<usize>,
     /// Active constraints, stride `n_cons`.
@@ -378,7 +416,7 @@ pub(crate) struct History {
 impl History {
     /// Forgets the records (keeps the room).
     pub(crate) fn clear(&mut self) {
-        self.scalars.clear();
+        self.records.clear();
         self.bounds.clear();
         self.constraints.clear();
         self.kq.clear();
@@ -386,18 +424,18 @@ impl History {
     }
 
     /// Appends one record (within the reserved room: no allocation; ignored when full,
-    /// which the loop's iteration limit rules out): its scalars, the φ_i indices of the
-    /// parameters on a bound (at most n_p), the active constraints (at most `n_cons`),
-    /// k_q and σ.
+    /// which the loop's iteration limit rules out): its scalars (the lengths of its
+    /// lists are set here), the φ_i indices of the parameters on a bound (at most n_p),
+    /// the active constraints (at most `n_cons`), k_q and σ.
     pub(crate) fn push(
         &mut self,
-        scalars: RecordScalars,
+        record: StoredRecord,
         bounds: impl Iterator<Item = usize>,
         constraints: impl Iterator<Item = ConstraintId>,
         kq: &[f64],
         sigma: &[f64],
     ) {
-        if self.scalars.len() >= self.capacity {
+        if self.records.len() >= self.capacity {
             return;
         }
         let (b0, c0) = (self.bounds.len(), self.constraints.len());
@@ -413,10 +451,10 @@ impl History {
         self.constraints.resize(c0 + self.n_cons, pad);
         self.kq.extend_from_slice(&kq[..self.n_q]);
         self.sigma.extend_from_slice(&sigma[..self.n_s]);
-        self.scalars.push(RecordScalars {
-            n_bounds,
-            n_constraints,
-            ..scalars
+        self.records.push(StoredRecord {
+            active_bounds: n_bounds,
+            active_constraints: n_constraints,
+            ..record
         });
     }
 }
@@ -447,7 +485,7 @@ fn record_bytes<M: GraspModel>(m: &M, vary: Vary, contact_constraints: bool) -> 
     } else {
         0
     };
-    core::mem::size_of::<RecordScalars>()
+    core::mem::size_of::<StoredRecord>()
         + np * core::mem::size_of::<usize>()
         + n_cons * core::mem::size_of::<ConstraintId>()
         + (d.n_q + d.n_s) * core::mem::size_of::<f64>()
@@ -489,7 +527,7 @@ impl History {
             })
         };
         Ok(History {
-            scalars: reserved(capacity)?,
+            records: reserved(capacity)?,
             bounds: reserved(times(np)?)?,
             constraints: reserved(times(n_cons)?)?,
             kq: reserved(times(n_q)?)?,
@@ -501,34 +539,6 @@ impl History {
             capacity,
         })
     }
-}
-
-/// One record of the history, borrowed from the workspace (see
-/// [`super::IterationRecord`] for the fields' meaning).
-#[derive(Debug, Clone, Copy)]
-pub struct IterationView<'a> {
-    /// Trial points evaluated before this record (0: the start).
-    pub iteration: usize,
-    /// Relative compliance residual in the W_c metric.
-    pub compliance_residual: f64,
-    /// max √w |φ_m − φ_des| over the configuration terms.
-    pub config_residual: f64,
-    /// Objective l = ½ ‖r‖² (eq. 52).
-    pub objective: f64,
-    /// Trust radius for the next step, in scaled parameters.
-    pub trust_radius: f64,
-    /// Stationarity measure.
-    pub stationarity: f64,
-    /// Indices into φ_i of the parameters held on a bound.
-    pub active_bounds: &'a [usize],
-    /// With contact constraints: the active constraints that block steepest descent.
-    pub active_constraints: &'a [ConstraintId],
-    /// With contact constraints: the largest violation, N.
-    pub constraint_violation: f64,
-    /// Joint stiffness k_q of the state, N·mm/rad.
-    pub kq: &'a [f64],
-    /// Synergy references σ of the state, rad.
-    pub sigma: &'a [f64],
 }
 
 /// The preallocated workspace of the regulation (OpEn-style cache): the problem data,
@@ -614,6 +624,39 @@ pub(crate) struct Buffers {
     pub(crate) scratch: Scratch,
 }
 
+impl Buffers {
+    /// The buffers for `n_res` residual entries, `np` parameters and `n_cons` contact
+    /// constraints.
+    fn new(n_res: usize, np: usize, n_cons: usize) -> Self {
+        let v = |n: usize| vec![0.0; n];
+        Buffers {
+            jac: v(n_res * np),
+            jf: v(n_res * np),
+            g: v(np),
+            gp: v(np),
+            gf: v(np),
+            fixed: vec![false; np],
+            free: Vec::with_capacity(np),
+            free_now: Vec::with_capacity(np),
+            room: vec![(0.0, 0.0); np],
+            act: Vec::with_capacity(n_cons),
+            s_lm: v(np),
+            s_full: v(np),
+            s_c: v(np),
+            s_box: v(np),
+            cand: v(np),
+            best: v(np),
+            s2: v(np),
+            jg: v(n_res),
+            lin: v(n_res),
+            miss: v(n_res),
+            gv: v(n_cons),
+            gm: v(n_cons * np),
+            scratch: Scratch::new(n_res.max(n_cons), np),
+        }
+    }
+}
+
 impl<M: GraspModel> RegulateWorkspace<M>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
@@ -642,7 +685,6 @@ where
         } else {
             0
         };
-        let rows = n_res.max(n_cons);
         let hist = History::new(
             opts.max_iter.saturating_add(1),
             np,
@@ -665,32 +707,7 @@ where
             cfg: Vec::with_capacity(config_entries),
             cfg_capacity: config_entries,
         };
-        let v = |n: usize| vec![0.0; n];
-        let buf = Buffers {
-            jac: v(n_res * np),
-            jf: v(n_res * np),
-            g: v(np),
-            gp: v(np),
-            gf: v(np),
-            fixed: vec![false; np],
-            free: Vec::with_capacity(np),
-            free_now: Vec::with_capacity(np),
-            room: vec![(0.0, 0.0); np],
-            act: Vec::with_capacity(n_cons),
-            s_lm: v(np),
-            s_full: v(np),
-            s_c: v(np),
-            s_box: v(np),
-            cand: v(np),
-            best: v(np),
-            s2: v(np),
-            jg: v(n_res),
-            lin: v(n_res),
-            miss: v(n_res),
-            gv: v(n_cons),
-            gm: v(n_cons * np),
-            scratch: Scratch::new(rows, np),
-        };
+        let buf = Buffers::new(n_res, np, n_cons);
         Ok(RegulateWorkspace {
             data,
             states: [
@@ -723,17 +740,17 @@ where
 
     /// Dependent variables at the last run's returned (best) state.
     pub fn phi_d(&self) -> &[f64] {
-        self.states[self.best].phi_d.as_slice()
+        self.states[self.best].point.phi_d.as_slice()
     }
 
     /// Independent variables at the returned state (the regulated k_q / σ inside).
     pub fn phi_i(&self) -> &[f64] {
-        self.states[self.best].phi_i.as_slice()
+        self.states[self.best].point.phi_i.as_slice()
     }
 
     /// The chart of the returned state.
     pub fn chart(&self) -> Chart {
-        self.states[self.best].chart
+        self.states[self.best].point.chart
     }
 
     /// C_g at the returned state (NaN if even the start could not be equilibrated).
@@ -756,21 +773,14 @@ where
     /// [`super::RegulateReport::history`]).
     pub fn history(&self) -> impl ExactSizeIterator<Item = IterationView<'_>> + '_ {
         let h = &self.hist;
-        (0..h.scalars.len()).map(move |k| {
-            let s = &h.scalars[k];
-            IterationView {
-                iteration: s.iteration,
-                compliance_residual: s.compliance_residual,
-                config_residual: s.config_residual,
-                objective: s.objective,
-                trust_radius: s.trust_radius,
-                stationarity: s.stationarity,
-                active_bounds: &h.bounds[k * h.np..k * h.np + s.n_bounds],
-                active_constraints: &h.constraints[k * h.n_cons..k * h.n_cons + s.n_constraints],
-                constraint_violation: s.constraint_violation,
-                kq: &h.kq[k * h.n_q..(k + 1) * h.n_q],
-                sigma: &h.sigma[k * h.n_s..(k + 1) * h.n_s],
-            }
+        h.records.iter().enumerate().map(move |(k, s)| {
+            let (b0, c0) = (k * h.np, k * h.n_cons);
+            s.map(
+                |n| &h.bounds[b0..b0 + n],
+                |n| &h.constraints[c0..c0 + n],
+                |()| &h.kq[k * h.n_q..(k + 1) * h.n_q],
+                |()| &h.sigma[k * h.n_s..(k + 1) * h.n_s],
+            )
         })
     }
 }
