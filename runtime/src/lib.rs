@@ -26,8 +26,11 @@ pub mod chart;
 #[cfg(feature = "alloc")]
 mod dense;
 pub mod equilibrium;
+// dense Levenberg-Marquardt least squares (dynamic sizes: feature `alloc`), for `graspc place`
 pub mod errors;
 mod eval;
+#[cfg(feature = "alloc")]
+pub mod least_squares;
 pub mod linalg;
 pub mod math;
 pub mod model;
