@@ -3,10 +3,10 @@
 //! the inward surface normal and no link segment inside the object; write the placed
 //! model directory.
 //!
-//! The solver is MINPACK's Levenberg-Marquardt (the `levenberg-marquardt` crate), a
-//! bounded least squares through the change of variables q = m + h sin z (m, h the
-//! middle and half-width of the joint's limits less a margin), so every iterate is
-//! inside the limits. Residuals, per contact, scaled to be dimensionless:
+//! The solver is the runtime's Levenberg-Marquardt ([`graspc_runtime::least_squares`],
+//! after MINPACK's `lmder`), a bounded least squares through the change of variables
+//! q = m + h sin z (m, h the middle and half-width of the joint's limits less a margin), so
+//! every iterate is inside the limits. Residuals, per contact, scaled to be dimensionless:
 //! - the fingertip's signed distance to the surface / L (or, when the contact gives
 //!   `object_xyz`, its offset from that object point / L, so the contact location is
 //!   prescribed), L the object's extent;
@@ -36,9 +36,9 @@
 //! the finite differences' included; [`default_evaluations`] unless `--max-evaluations`),
 //! deterministic, and optionally by wall-clock time (`--time-limit`). The default count
 //! is scaled by the model's size ([`default_evaluations`]). The budget is
-//! checked at every evaluation; the solver then stops at the last point where it took a
-//! Jacobian (an accepted iterate), the further starts are not tried, and the placement
-//! reports why it stopped ([`PlaceStop`]).
+//! checked at every evaluation; the solver then stops at its last accepted iterate (the
+//! problem declines the next evaluation), the further starts are not tried, and the
+//! placement reports why it stopped ([`PlaceStop`]).
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -48,8 +48,10 @@ use graspc_codegen::grasp::chain_pose_numeric;
 use graspc_codegen::kinematics::Pose;
 use graspc_codegen::model::{ContactType, Kind, SURFACE_TOLERANCE};
 use graspc_codegen::shape::Shape;
-use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
-use nalgebra034::{DMatrix, DVector, Dyn, Owned};
+use graspc_runtime::least_squares::{
+    LeastSquaresOptions, LeastSquaresProblem, LeastSquaresStop, LevenbergMarquardt,
+};
+use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
 use crate::errors::Error;
@@ -207,14 +209,14 @@ struct Problem<'a> {
     scale: f64,
     mid: Vec<f64>,
     half: Vec<f64>,
-    z: DVector<f64>,
     /// The joints the solver moves (z holds their coordinates), q order.
     free: Vec<usize>,
     /// The contacts whose residuals count.
     active: Vec<usize>,
     /// Absolute joint values of the joints it does not move.
     base: Vec<f64>,
-    /// MINPACK's patience (evaluations per parameter).
+    /// The solver's patience: its evaluation limit is `patience` (n + 1) for n unknowns
+    /// (MINPACK's `maxfev` of `lmder1`; the finite differences not counted there).
     patience: usize,
     /// Whether the object's centre is an unknown: then z ends with its offset from
     /// `t_ab`'s origin over the object's extent (planar 2, spatial 3 entries).
@@ -225,9 +227,6 @@ struct Problem<'a> {
     deadline: Option<Instant>,
     /// Set once the budget stops the search.
     stopped: std::cell::Cell<Option<PlaceStop>>,
-    /// The unknowns where the solver last took a Jacobian (an accepted iterate): where a
-    /// search stopped by its budget ends.
-    anchor: std::cell::RefCell<Option<DVector<f64>>>,
     /// Continuation stage: 1 positions and normals, 2 + penetration and clearance.
     stage: u8,
 }
@@ -366,41 +365,29 @@ impl Problem<'_> {
     }
 }
 
-impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
-    type ResidualStorage = Owned<f64, Dyn>;
-    type JacobianStorage = Owned<f64, Dyn, Dyn>;
-    type ParameterStorage = Owned<f64, Dyn>;
-
-    fn set_params(&mut self, z: &DVector<f64>) {
-        self.z.copy_from(z);
-    }
-    fn params(&self) -> DVector<f64> {
-        self.z.clone()
-    }
-    fn residuals(&self) -> Option<DVector<f64>> {
-        // a stopped search ends the solver (it then returns to `anchor`, see solve_from)
+impl LeastSquaresProblem for Problem<'_> {
+    fn residuals(&mut self, z: &DVector<f64>) -> Option<DVector<f64>> {
+        // a stopped search ends the solver at its last accepted iterate
         if self.stopped.get().is_some() {
             return None;
         }
-        let r = self.eval(&self.q_of(&self.z), &self.t_of(&self.z));
+        let r = self.eval(&self.q_of(z), &self.t_of(z));
         r.iter()
             .all(|x| x.is_finite())
             .then(|| DVector::from_vec(r))
     }
-    fn jacobian(&self) -> Option<DMatrix<f64>> {
+    fn jacobian(&mut self, z: &DVector<f64>) -> Option<DMatrix<f64>> {
         const H: f64 = 1e-6;
         if self.stopped.get().is_some() {
             return None;
         }
-        // the solver takes a Jacobian only at an accepted iterate
-        *self.anchor.borrow_mut() = Some(self.z.clone());
-        let n = self.z.len();
-        let m = self.eval(&self.q_of(&self.z), &self.t_of(&self.z)).len();
+        let n = z.len();
+        let m = self.eval(&self.q_of(z), &self.t_of(z)).len();
         let mut j = DMatrix::zeros(m, n);
         for k in 0..n {
-            let mut zp = self.z.clone();
+            let mut zp = z.clone();
             zp[k] += H;
-            let mut zm = self.z.clone();
+            let mut zm = z.clone();
             zm[k] -= H;
             let rp = self.eval(&self.q_of(&zp), &self.t_of(&zp));
             let rm = self.eval(&self.q_of(&zm), &self.t_of(&zm));
@@ -467,7 +454,6 @@ pub fn place(
         scale,
         mid,
         half,
-        z: DVector::zeros(model.n_q()),
         free: (0..model.n_q()).collect(),
         active: (0..model.contacts.len()).collect(),
         base: start.to_vec(),
@@ -479,7 +465,6 @@ pub fn place(
             .time_limit
             .and_then(|t| Instant::now().checked_add(t)),
         stopped: std::cell::Cell::new(None),
-        anchor: std::cell::RefCell::new(None),
         stage: 0,
     };
     // the given start first: a placement near it is the answer
@@ -489,7 +474,7 @@ pub fn place(
     let mut t_placed = first.t_ab;
     let mut q0 = first.q.clone();
     let mut evaluations = prob.evals.get();
-    let mut termination = format!("{:?}", first.termination);
+    let mut termination = first.termination.as_str().to_string();
     if contacts.iter().any(|c| !accepted(scale, c)) && prob.stopped.get().is_none() {
         // from further deterministic starts, each group of contacts that share joints (a
         // finger, mostly) takes the accepted placement closest to the given start
@@ -619,37 +604,37 @@ struct Solved {
     q: Vec<f64>,
     /// The object frame reached.
     t_ab: Pose,
-    termination: levenberg_marquardt::TerminationReason,
+    /// The solver's stop in the last stage it ran.
+    termination: LeastSquaresStop,
 }
 
 /// The two-stage solve from the absolute joint values `start`.
 fn solve_from<'a>(mut prob: Problem<'a>, start: &[f64]) -> (Problem<'a>, Solved) {
     prob.base = start.to_vec();
-    prob.z = prob.z_of(start);
+    let mut z = prob.z_of(start);
     // continuation: put the fingertips on the surface with their normals first, then
     // push the links out of the object (the second stage starts where the first ended)
-    let lm = LevenbergMarquardt::new()
-        .with_tol(1e-15)
-        .with_patience(prob.patience);
-    let mut termination = levenberg_marquardt::TerminationReason::User("not run");
+    let lm = LevenbergMarquardt::new(LeastSquaresOptions {
+        ftol: 1e-15,
+        xtol: 1e-15,
+        gtol: 0.0,
+        max_evaluations: prob.patience * (z.len() + 1),
+        step_bound: 100.0,
+    });
+    // (a search already stopped by its budget runs no stage)
+    let mut termination = LeastSquaresStop::Declined;
     for stage in 1..=2 {
         if prob.stopped.get().is_some() {
             break;
         }
         prob.stage = stage;
-        *prob.anchor.borrow_mut() = None;
-        let (p, r) = lm.minimize(prob);
-        prob = p;
-        termination = r.termination;
-        if prob.stopped.get().is_some() {
-            // stopped by the budget, perhaps at a trial step: back to the accepted iterate
-            if let Some(z) = prob.anchor.borrow_mut().take() {
-                prob.z = z;
-            }
-        }
+        // stopped by the budget, the solver returns its last accepted iterate
+        let r = lm.minimize(&mut prob, z);
+        z = r.x;
+        termination = r.stop;
     }
-    let q = prob.q_of(&prob.z);
-    let t_ab = prob.t_of(&prob.z);
+    let q = prob.q_of(&z);
+    let t_ab = prob.t_of(&z);
     (
         prob,
         Solved {
