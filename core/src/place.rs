@@ -67,7 +67,7 @@ pub const LIMIT_MARGIN: f64 = 0.01;
 /// joint transform (and four surface distances) per joint on a contact's chain, so the
 /// default count is `DEFAULT_JOINT_STEPS` over the number of those joints
 /// ([`default_evaluations`]), which keeps a search's time about the same whatever the
-/// model's size. The placements of the shipped and test models take 115 to 8 600
+/// model's size. The placements of the shipped and test models take 115 to 8 300
 /// evaluations (≤ 0.2 M joint steps, 50 times less); the DLR/HIT fingertips'
 /// unreachable ball, which tried every further start in 530 000 evaluations, stops at
 /// its 500 000 (7 s on a loaded 2-core machine); a 200-joint chain gets 50 000 (12 s
@@ -178,7 +178,10 @@ pub struct Placement {
     pub max_normal_error: f64,
     /// Residual evaluations of the solver.
     pub evaluations: usize,
-    /// The solver's stop reason.
+    /// The solver's stop reason: the runtime's
+    /// [`LeastSquaresStop::as_str`] (`converged_xtol`, `residuals_zero`, `declined` when
+    /// the budget stopped it, …), for the last stage from the given start, followed by a
+    /// sentence when the further starts ran.
     pub termination: String,
     /// Why the search ended: `finished`, or the budget that stopped it
     /// (`evaluation_budget`, `time_limit`).
