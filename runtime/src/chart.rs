@@ -18,6 +18,7 @@
 //! says which branch of E its φ_d solves and which branch its C_g is the tangent of.
 
 use crate::errors::RuntimeError;
+use crate::layout::CHART_FACTORS;
 use crate::model::GraspModel;
 
 /// Number of chart parameters of a spatial model (R_ref, row-major).
@@ -26,9 +27,6 @@ pub const CHART_LEN: usize = 9;
 /// Most unilateral contacts a model may have (their states live in the fixed-size
 /// [`Chart`]); the model loader refuses more.
 pub const MAX_UNILATERAL: usize = 64;
-
-/// The chart's factors in order: (axis, fraction of ω_axis).
-const FACTORS: [(usize, f64); 5] = [(2, 0.5), (1, 0.5), (0, 1.0), (1, 0.5), (2, 0.5)];
 
 /// Deviation from orthonormality (max |RᵀR − I|) above which a reference orientation
 /// is rejected as not a rotation.
@@ -78,10 +76,10 @@ fn axis_rotation(axis: usize, angle: f64) -> [[f64; 3]; 3] {
 }
 
 /// The chart's rotation R(ω) = Rz(ω_z/2) Ry(ω_y/2) Rx(ω_x) Ry(ω_y/2) Rz(ω_z/2)
-/// (= exp([ω]×) + O(‖ω‖³)).
+/// (= exp([ω]×) + O(‖ω‖³)), the product of [`CHART_FACTORS`].
 pub fn chart_rotation(omega: [f64; 3]) -> [[f64; 3]; 3] {
     let mut r = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-    for &(a, frac) in &FACTORS {
+    for &(a, frac) in &CHART_FACTORS {
         r = mul(&r, &axis_rotation(a, frac * omega[a]));
     }
     r

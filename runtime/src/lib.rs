@@ -28,6 +28,7 @@ mod dense;
 pub mod equilibrium;
 pub mod errors;
 mod eval;
+pub mod layout;
 pub mod linalg;
 pub mod math;
 pub mod model;
@@ -50,6 +51,7 @@ pub use equilibrium::{
     UnilateralState, equilibrium_check, solve_equilibrium, unilateral_states,
 };
 pub use errors::{DominantVariables, RuntimeError};
+pub use layout::{ContactFrame, Label, Part, Pose, RowGroup, Side, Style};
 pub use linalg::{Factorisation, Lu};
 pub use model::{
     ContactKind, ContactSpec, Dims, GraspModel, JacobianPattern, ModelAllocator, UnilateralSpec,

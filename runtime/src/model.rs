@@ -4,6 +4,9 @@
 use nalgebra::Dim;
 use nalgebra::allocator::Allocator;
 
+pub use crate::layout::ContactKind;
+use crate::layout::{ContactFrame, Part, RowGroup};
+
 /// Sizes of a grasp model. `n_d` and `n_i` follow from them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Dims {
@@ -26,39 +29,39 @@ impl Dims {
     pub const fn n_i(&self) -> usize {
         self.n_u + self.n_q + self.n_s
     }
-    /// Offsets of u, f, τ, q, η inside φ_d.
+    /// All variables, n_d + n_i: the length of φ = [φ_d, φ_i].
+    pub const fn n_phi(&self) -> usize {
+        self.n_d() + self.n_i()
+    }
+    /// Offsets of u, f, τ, q, η inside φ_d ([`Part::offset`] of [`Part::DEPENDENT`]).
     pub const fn d_offsets(&self) -> [usize; 5] {
-        let u = 0;
-        let f = u + self.n_u;
-        let t = f + self.n_c;
-        let q = t + self.n_q;
-        let e = q + self.n_q;
-        [u, f, t, q, e]
+        [
+            Part::U.offset(self),
+            Part::F.offset(self),
+            Part::Tau.offset(self),
+            Part::Q.offset(self),
+            Part::Eta.offset(self),
+        ]
     }
-    /// Offsets of w, k_q, σ inside φ_i.
+    /// Offsets of w, k_q, σ inside φ_i ([`Part::offset`] of [`Part::INDEPENDENT`]).
     pub const fn i_offsets(&self) -> [usize; 3] {
-        [0, self.n_u, self.n_u + self.n_q]
+        [
+            Part::W.offset(self),
+            Part::Kq.offset(self),
+            Part::Sigma.offset(self),
+        ]
     }
-    /// Offsets of the five row groups of E: [w + ᵛG f, τ − Jᵀf, f − K_c p, τ − K_q(Sσ − q), η − Sᵀτ].
+    /// Offsets of the five row groups of E ([`RowGroup::offset`] of [`RowGroup::ALL`]):
+    /// [w + ᵛG f, τ − Jᵀf, f − K_c p, τ − K_q(Sσ − q), η − Sᵀτ].
     pub const fn row_offsets(&self) -> [usize; 5] {
-        let a = 0;
-        let b = a + self.n_u;
-        let c = b + self.n_q;
-        let d = c + self.n_c;
-        let e = d + self.n_q;
-        [a, b, c, d, e]
+        [
+            RowGroup::Wrench.offset(self),
+            RowGroup::Torque.offset(self),
+            RowGroup::Contact.offset(self),
+            RowGroup::Impedance.offset(self),
+            RowGroup::Synergy.offset(self),
+        ]
     }
-}
-
-/// The kind of a contact (paper Sec. II).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ContactKind {
-    /// Hard finger: forces only.
-    Hard,
-    /// Soft finger: forces and the moment about the normal (z of {O}).
-    Soft,
-    /// Complete (bonded): every force and moment; no friction cone.
-    Complete,
 }
 
 /// What the physical checks need to know of one contact (docs/design.md, "Physical
@@ -297,14 +300,15 @@ pub trait GraspModel {
 }
 
 /// The mean of the contacts' object-side points {O_i}, for
-/// [`GraspModel::grasp_centre`]: `frames` yields 24 values per contact ({H_i} then
-/// {O_i}, each position (mm, 3) then rotation (row-major, 9)), the layout of the
-/// generated `contact_frames`. `None` without contacts.
+/// [`GraspModel::grasp_centre`]: `frames` yields one flat [`ContactFrame`] record per
+/// contact ([`ContactFrame::LEN`] values, the layout of the generated `contact_frames`).
+/// `None` without contacts, or when a record is short.
 pub fn contact_centre<'a>(frames: impl IntoIterator<Item = &'a [f64]>) -> Option<[f64; 3]> {
     let mut sum = [0.0; 3];
     let mut n = 0_usize;
     for f in frames {
-        for (s, p) in sum.iter_mut().zip(f.get(12..15)?) {
+        let o = ContactFrame::from_slice(f)?.object.position;
+        for (s, p) in sum.iter_mut().zip(o) {
             *s += p;
         }
         n += 1;
