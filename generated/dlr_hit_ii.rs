@@ -33347,11 +33347,7 @@ impl graspc_runtime::GraspModel for DlrHitIi {
         let end = if i + 1 < N_CONTACTS { CONTACT_OFFSETS[i + 1] } else { N_C };
         Some(graspc_runtime::ContactSpec {
             name: CONTACT_NAMES[i],
-            kind: match CONTACT_TYPES[i] {
-                0 => graspc_runtime::ContactKind::Hard,
-                1 => graspc_runtime::ContactKind::Soft,
-                _ => graspc_runtime::ContactKind::Complete,
-            },
+            kind: graspc_runtime::ContactKind::from_code(CONTACT_TYPES[i])?,
             offset,
             directions: &CONTACT_DIRECTIONS[offset..end],
             normal: CONTACT_NORMALS[i],

@@ -82,13 +82,7 @@ impl GraspModel for InterpretedModel {
         &self.interp.system.model.name
     }
     fn dims(&self) -> Dims {
-        let s = self.interp.system.sizes;
-        Dims {
-            n_u: s.n_u,
-            n_c: s.n_c,
-            n_q: s.n_q,
-            n_s: s.n_s,
-        }
+        self.interp.system.sizes
     }
     fn dim_d(&self) -> Dyn {
         Dyn(self.interp.system.sizes.n_d())
@@ -186,11 +180,12 @@ impl GraspModel for InterpretedModel {
         if n == 0 {
             return None;
         }
-        let mut frames = vec![0.0; 24 * n];
+        let len = graspc_runtime::ContactFrame::LEN;
+        let mut frames = vec![0.0; len * n];
         self.with_phi(chart, phi_d, phi_i, |phi, work| {
             self.interp.frames(phi, work, &mut frames)
         });
-        graspc_runtime::model::contact_centre(frames.chunks_exact(24))
+        graspc_runtime::model::contact_centre(frames.chunks_exact(len))
     }
     fn n_unilateral(&self) -> usize {
         self.interp.system.unilateral.len()
@@ -221,13 +216,7 @@ impl GraspModel for InterpretedModel {
         let offset = self.offsets[i];
         Some(graspc_runtime::ContactSpec {
             name: &c.name,
-            kind: match c.ctype {
-                graspc_codegen::model::ContactType::Hard => graspc_runtime::ContactKind::Hard,
-                graspc_codegen::model::ContactType::Soft => graspc_runtime::ContactKind::Soft,
-                graspc_codegen::model::ContactType::Complete => {
-                    graspc_runtime::ContactKind::Complete
-                }
-            },
+            kind: c.ctype,
             offset,
             directions: &self.directions[offset..offset + c.selection.len()],
             normal: sys.normals[i].0,

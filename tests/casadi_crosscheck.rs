@@ -29,7 +29,7 @@ use std::process::Command;
 
 use common::{Rng, model_dir, random_chart, random_phi, vars};
 use graspc::codegen::{GraspSystem, Interpreted};
-use graspc_runtime::{Chart, GraspModel, InnerOptions, solve_equilibrium};
+use graspc_runtime::{Chart, GraspModel, InnerOptions, Part, solve_equilibrium};
 use nalgebra::{DefaultAllocator, OVector, U1};
 use serde_json::Value;
 
@@ -193,7 +193,7 @@ fn stretch(sys: &GraspSystem, phi: &[f64], alpha: f64) -> Vec<f64> {
     let phi0 = sys.initial_phi();
     let mut out = phi.to_vec();
     for i in 0..sz.n_phi() {
-        let is_kq = (0..sz.n_q).any(|k| sz.kq(k) == i);
+        let is_kq = (0..sz.n_q).any(|k| Part::Kq.phi_index(&sz, k) == i);
         if !is_kq {
             out[i] = phi0[i] + alpha * (phi[i] - phi0[i]);
         }
@@ -582,19 +582,22 @@ impl Labels {
         let n = &sys.names;
         let mut rows = Vec::with_capacity(sz.n_d());
         for i in 0..sz.n_u {
-            rows.push(format!("E[w + Gf] row {}", n[sz.w(i)]));
+            rows.push(format!("E[w + Gf] row {}", n[Part::W.phi_index(&sz, i)]));
         }
         for k in 0..sz.n_q {
-            rows.push(format!("E[τ − Jᵀf] row {}", n[sz.tau(k)]));
+            rows.push(format!("E[τ − Jᵀf] row {}", n[Part::Tau.phi_index(&sz, k)]));
         }
         for j in 0..sz.n_c {
-            rows.push(format!("E[f − K_c p] row {}", n[sz.f(j)]));
+            rows.push(format!("E[f − K_c p] row {}", n[Part::F.phi_index(&sz, j)]));
         }
         for k in 0..sz.n_q {
-            rows.push(format!("E[τ − K_q(Sσ − q)] row {}", n[sz.tau(k)]));
+            rows.push(format!(
+                "E[τ − K_q(Sσ − q)] row {}",
+                n[Part::Tau.phi_index(&sz, k)]
+            ));
         }
         for s in 0..sz.n_s {
-            rows.push(format!("E[η − Sᵀτ] row {}", n[sz.eta(s)]));
+            rows.push(format!("E[η − Sᵀτ] row {}", n[Part::Eta.phi_index(&sz, s)]));
         }
         Labels {
             names: n.clone(),
@@ -745,9 +748,9 @@ fn check_model(py: &Path, name: &str) -> Tally {
     col_scale.extend_from_slice(&rs[..n_u]);
     col_scale.extend_from_slice(&sys.model.kq0);
     col_scale.extend(std::iter::repeat_n(1.0, n_s));
-    let u_vs = &vs[sz.u(0)..sz.u(0) + n_u];
-    let f_vs = &vs[sz.f(0)..sz.f(0) + n_c];
-    let q_vs = &vs[sz.q(0)..sz.q(0) + n_q];
+    let u_vs = &vs[Part::U.phi_index(&sz, 0)..Part::U.phi_index(&sz, 0) + n_u];
+    let f_vs = &vs[Part::F.phi_index(&sz, 0)..Part::F.phi_index(&sz, 0) + n_c];
+    let q_vs = &vs[Part::Q.phi_index(&sz, 0)..Part::Q.phi_index(&sz, 0) + n_q];
     let w_rs = &rs[..n_u];
     let ones = vec![1.0; n_q.max(n_u).max(n_c)];
     let nm = |i: usize| labels.names[i].clone();
@@ -999,32 +1002,32 @@ fn check_model(py: &Path, name: &str) -> Tally {
             // row and column names and scales of the block
             let (rn, cn): (Namer, Namer) = match *gname {
                 "grasp_matrix" => (
-                    |s, r| s.names[s.sizes.w(r)].clone(),
-                    |s, c| s.names[s.sizes.f(c)].clone(),
+                    |s, r| s.names[Part::W.phi_index(&s.sizes, r)].clone(),
+                    |s, c| s.names[Part::F.phi_index(&s.sizes, c)].clone(),
                 ),
                 "hand_jacobian" => (
-                    |s, r| s.names[s.sizes.f(r)].clone(),
-                    |s, c| s.names[s.sizes.q(c)].clone(),
+                    |s, r| s.names[Part::F.phi_index(&s.sizes, r)].clone(),
+                    |s, c| s.names[Part::Q.phi_index(&s.sizes, c)].clone(),
                 ),
                 "u_g" => (
-                    |s, r| format!("(ᵛG f) {}", s.names[s.sizes.w(r)]),
-                    |s, c| s.names[s.sizes.u(c)].clone(),
+                    |s, r| format!("(ᵛG f) {}", s.names[Part::W.phi_index(&s.sizes, r)]),
+                    |s, c| s.names[Part::U.phi_index(&s.sizes, c)].clone(),
                 ),
                 "q_g" => (
-                    |s, r| format!("(ᵛG f) {}", s.names[s.sizes.w(r)]),
-                    |s, c| s.names[s.sizes.q(c)].clone(),
+                    |s, r| format!("(ᵛG f) {}", s.names[Part::W.phi_index(&s.sizes, r)]),
+                    |s, c| s.names[Part::Q.phi_index(&s.sizes, c)].clone(),
                 ),
                 "u_j" => (
-                    |s, r| format!("(Jᵀf) {}", s.names[s.sizes.tau(r)]),
-                    |s, c| s.names[s.sizes.u(c)].clone(),
+                    |s, r| format!("(Jᵀf) {}", s.names[Part::Tau.phi_index(&s.sizes, r)]),
+                    |s, c| s.names[Part::U.phi_index(&s.sizes, c)].clone(),
                 ),
                 "q_j" => (
-                    |s, r| format!("(Jᵀf) {}", s.names[s.sizes.tau(r)]),
-                    |s, c| s.names[s.sizes.q(c)].clone(),
+                    |s, r| format!("(Jᵀf) {}", s.names[Part::Tau.phi_index(&s.sizes, r)]),
+                    |s, c| s.names[Part::Q.phi_index(&s.sizes, c)].clone(),
                 ),
                 "d_kq" => (
-                    |s, r| format!("(Sσ − q) {}", s.names[s.sizes.q(r)]),
-                    |s, c| s.names[s.sizes.kq(c)].clone(),
+                    |s, r| format!("(Sσ − q) {}", s.names[Part::Q.phi_index(&s.sizes, r)]),
+                    |s, c| s.names[Part::Kq.phi_index(&s.sizes, c)].clone(),
                 ),
                 _ => unreachable!(),
             };
@@ -1103,8 +1106,8 @@ fn check_model(py: &Path, name: &str) -> Tally {
                     u_vs,
                     w_rs,
                     true,
-                    &|r| format!("δ{}", nm(sz.u(r))),
-                    &|c| nm(sz.w(c)),
+                    &|r| format!("δ{}", nm(Part::U.phi_index(&sz, r))),
+                    &|c| nm(Part::W.phi_index(&sz, c)),
                 );
             }
             (Err(e), true) => no_cg.push(format!("point {k}: {e}")),

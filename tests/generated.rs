@@ -6,6 +6,7 @@ mod common;
 
 use common::{Rng, model_dir, random_chart, random_phi, vars};
 use graspc::codegen::GraspSystem;
+use graspc::runtime::Part;
 
 #[test]
 fn committed_generated_files_are_up_to_date() {
@@ -109,7 +110,8 @@ macro_rules! model_tests {
                     let ch = chart(&s.chart0);
                     if trial > 0 {
                         for k in 0..s.sizes.n_q {
-                            phi[s.sizes.kq(k)] = rng.range(s.model.kq_min[k], s.model.kq_max[k]);
+                            phi[Part::Kq.phi_index(&s.sizes, k)] =
+                                rng.range(s.model.kq_min[k], s.model.kq_max[k]);
                         }
                     }
                     let mut r = [0.0; g::N_D];
@@ -417,25 +419,53 @@ macro_rules! model_tests {
                     g::block_d_kq(&p, &ch, &mut dk);
                     for i in 0..g::N_U {
                         for j in 0..g::N_C {
-                            close(gm[i][j], d[r_wg + i][sz.f(j)], "G = ∂E_1/∂f");
+                            close(
+                                gm[i][j],
+                                d[r_wg + i][Part::F.phi_index(&sz, j)],
+                                "G = ∂E_1/∂f",
+                            );
                         }
                         for j in 0..g::N_U {
-                            close(ug[i][j], d[r_wg + i][sz.u(j)], "U_g = ∂E_1/∂u");
+                            close(
+                                ug[i][j],
+                                d[r_wg + i][Part::U.phi_index(&sz, j)],
+                                "U_g = ∂E_1/∂u",
+                            );
                         }
                         for k in 0..g::N_Q {
-                            close(qg[i][k], d[r_wg + i][sz.q(k)], "Q_g = ∂E_1/∂q");
+                            close(
+                                qg[i][k],
+                                d[r_wg + i][Part::Q.phi_index(&sz, k)],
+                                "Q_g = ∂E_1/∂q",
+                            );
                         }
                     }
                     for k in 0..g::N_Q {
                         for j in 0..g::N_C {
-                            close(jm[j][k], -d[r_tj + k][sz.f(j)], "Jᵀ = −∂E_2/∂f");
+                            close(
+                                jm[j][k],
+                                -d[r_tj + k][Part::F.phi_index(&sz, j)],
+                                "Jᵀ = −∂E_2/∂f",
+                            );
                         }
                         for j in 0..g::N_U {
-                            close(uj[k][j], -d[r_tj + k][sz.u(j)], "U_j = −∂E_2/∂u");
+                            close(
+                                uj[k][j],
+                                -d[r_tj + k][Part::U.phi_index(&sz, j)],
+                                "U_j = −∂E_2/∂u",
+                            );
                         }
                         for l in 0..g::N_Q {
-                            close(qj[k][l], -d[r_tj + k][sz.q(l)], "Q_j = −∂E_2/∂q");
-                            close(dk[k][l], -d[r_kq + k][sz.kq(l)], "D_kq = −∂E_4/∂k_q");
+                            close(
+                                qj[k][l],
+                                -d[r_tj + k][Part::Q.phi_index(&sz, l)],
+                                "Q_j = −∂E_2/∂q",
+                            );
+                            close(
+                                dk[k][l],
+                                -d[r_kq + k][Part::Kq.phi_index(&sz, l)],
+                                "D_kq = −∂E_4/∂k_q",
+                            );
                         }
                     }
                 }

@@ -8,6 +8,7 @@ use std::process::{Command, Output};
 
 use common::{Rng, model_dir, random_phi};
 use graspc::codegen::Interpreted;
+use graspc::runtime::Part;
 
 fn graspc(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_graspc"))
@@ -67,7 +68,9 @@ macro_rules! fk_matches_generated {
             for _ in 0..50 {
                 let phi = random_phi(&sys, &mut rng);
                 let u = &phi[..sz.n_u];
-                let q: Vec<f64> = (0..sz.n_q).map(|k| phi[sz.q(k)]).collect();
+                let q: Vec<f64> = (0..sz.n_q)
+                    .map(|k| phi[Part::Q.phi_index(&sz, k)])
+                    .collect();
                 // a random reference orientation of the chart (spatial models)
                 let chart: Vec<f64> = if sys.rotation_chart_len() == 0 {
                     Vec::new()

@@ -11,6 +11,7 @@ use quote::quote;
 use crate::errors::CodegenError;
 use crate::expr::{Graph, Id, Node, OpCount};
 use crate::grasp::GraspSystem;
+use graspc_runtime::ContactFrame;
 
 /// Version of the generator, written into every file.
 pub const GENERATOR: &str = concat!("graspc-codegen ", env!("CARGO_PKG_VERSION"));
@@ -806,6 +807,7 @@ fn model_impl(model: &str, unilateral: &TokenStream) -> TokenStream {
     let doc = format!(
         " The model `{model}` for the solvers of `graspc-runtime`: fixed sizes, no heap allocation."
     );
+    let frame_len = lit_usize(ContactFrame::LEN);
     quote! {
         #[doc = #doc]
         #[derive(Debug, Clone, Copy, Default)]
@@ -967,7 +969,7 @@ fn model_impl(model: &str, unilateral: &TokenStream) -> TokenStream {
                 phi[N_D..].copy_from_slice(phi_i);
                 let mut params = [0.0; N_CHART];
                 params.copy_from_slice(chart);
-                let mut frames = [[0.0; 24]; N_CONTACTS];
+                let mut frames = [[0.0; #frame_len]; N_CONTACTS];
                 contact_frames(&phi, &params, &mut frames);
                 graspc_runtime::model::contact_centre(frames.iter().map(|f| &f[..]))
             }
@@ -982,11 +984,7 @@ fn model_impl(model: &str, unilateral: &TokenStream) -> TokenStream {
                 let end = if i + 1 < N_CONTACTS { CONTACT_OFFSETS[i + 1] } else { N_C };
                 Some(graspc_runtime::ContactSpec {
                     name: CONTACT_NAMES[i],
-                    kind: match CONTACT_TYPES[i] {
-                        0 => graspc_runtime::ContactKind::Hard,
-                        1 => graspc_runtime::ContactKind::Soft,
-                        _ => graspc_runtime::ContactKind::Complete,
-                    },
+                    kind: graspc_runtime::ContactKind::from_code(CONTACT_TYPES[i])?,
                     offset,
                     directions: &CONTACT_DIRECTIONS[offset..end],
                     normal: CONTACT_NORMALS[i],
@@ -1043,6 +1041,7 @@ fn unilateral_impl(n_uni: usize) -> TokenStream {
 /// Generate the Rust source of a model (deterministic: same model, same bytes).
 pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     let g = &sys.graph;
+    let frame_len = lit_usize(ContactFrame::LEN);
     let sz = sys.sizes;
     let m = &sys.model;
     let (n_u, n_c, n_q, n_s) = (
@@ -1170,7 +1169,10 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
 
     // contact frames
     let (b, c) = body(g, np, &sys.frames, &|k, v| {
-        let (ci, e) = (lit_usize(k / 24), lit_usize(k % 24));
+        let (ci, e) = (
+            lit_usize(k / ContactFrame::LEN),
+            lit_usize(k % ContactFrame::LEN),
+        );
         quote!(out[#ci][#e] = #v;)
     });
     let doc = format!(
@@ -1180,7 +1182,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     counts.push(("contact_frames".into(), c));
     fns.push(quote! {
         #[doc = #doc]
-        pub fn contact_frames(phi: &[f64; N_PHI], #chart_arg: &[f64; N_CHART], out: &mut [[f64; 24]; N_CONTACTS]) {
+        pub fn contact_frames(phi: &[f64; N_PHI], #chart_arg: &[f64; N_CHART], out: &mut [[f64; #frame_len]; N_CONTACTS]) {
             #b
         }
     });
@@ -1283,13 +1285,10 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         }
     };
     // contact physics (docs/design.md, "Physical validity")
-    let contact_types = m.contacts.iter().map(|c| {
-        Literal::u8_unsuffixed(match c.ctype {
-            crate::model::ContactType::Hard => 0,
-            crate::model::ContactType::Soft => 1,
-            crate::model::ContactType::Complete => 2,
-        })
-    });
+    let contact_types = m
+        .contacts
+        .iter()
+        .map(|c| Literal::u8_unsuffixed(c.ctype.code()));
     let mut offsets = Vec::new();
     let mut acc = 0usize;
     for c in &m.contacts {

@@ -5,6 +5,8 @@
 use crate::expr::{Graph, Id};
 use crate::kinematics::{Pose, Rot3, SymPose, chain_pose};
 use crate::model::{ChainJoint, JointMotion, JointValue, Kind, Model};
+use graspc_runtime::Dims;
+use graspc_runtime::layout::{self, DIRECTION_LABELS, Label, Part, Style};
 
 /// A sparse matrix of expressions: (row, column, expression) in row-major order, only
 /// structural non-zeros.
@@ -95,66 +97,6 @@ pub fn contact_normals(model: &Model, object_frames: &[Pose]) -> Vec<([f64; 3], 
         .collect()
 }
 
-/// Sizes of the system.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Sizes {
-    /// Virtual-chain coordinates.
-    pub n_u: usize,
-    /// Contact force components.
-    pub n_c: usize,
-    /// Joints.
-    pub n_q: usize,
-    /// Synergies.
-    pub n_s: usize,
-}
-
-impl Sizes {
-    /// Dependent variables (= rows of E).
-    pub fn n_d(&self) -> usize {
-        self.n_u + self.n_c + 2 * self.n_q + self.n_s
-    }
-    /// Independent variables.
-    pub fn n_i(&self) -> usize {
-        self.n_u + self.n_q + self.n_s
-    }
-    /// All variables.
-    pub fn n_phi(&self) -> usize {
-        self.n_d() + self.n_i()
-    }
-    /// Index of u_i in φ.
-    pub fn u(&self, i: usize) -> usize {
-        i
-    }
-    /// Index of f_i in φ.
-    pub fn f(&self, i: usize) -> usize {
-        self.n_u + i
-    }
-    /// Index of τ_i in φ.
-    pub fn tau(&self, i: usize) -> usize {
-        self.n_u + self.n_c + i
-    }
-    /// Index of q_i in φ.
-    pub fn q(&self, i: usize) -> usize {
-        self.n_u + self.n_c + self.n_q + i
-    }
-    /// Index of η_i in φ.
-    pub fn eta(&self, i: usize) -> usize {
-        self.n_u + self.n_c + 2 * self.n_q + i
-    }
-    /// Index of w_i in φ.
-    pub fn w(&self, i: usize) -> usize {
-        self.n_d() + i
-    }
-    /// Index of k_q,i in φ.
-    pub fn kq(&self, i: usize) -> usize {
-        self.n_d() + self.n_u + i
-    }
-    /// Index of σ_i in φ.
-    pub fn sigma(&self, i: usize) -> usize {
-        self.n_d() + self.n_u + self.n_q + i
-    }
-}
-
 /// The directional derivative DΦ*[v] of [`GraspSystem::directional`]: a graph over
 /// φ, the chart parameters and then the direction v (n_phi more variables, φ's layout),
 /// and the derivative of every structural non-zero of Φ_d* and Φ_i*, in their order.
@@ -175,8 +117,8 @@ pub struct GraspSystem {
     pub model: Model,
     /// The expression graph over φ.
     pub graph: Graph,
-    /// Sizes.
-    pub sizes: Sizes,
+    /// Sizes (φ's layout is [`graspc_runtime::layout`]'s).
+    pub sizes: Dims,
     /// E(φ), n_d rows.
     pub residual: Vec<Id>,
     /// Φ_d* non-zeros.
@@ -185,7 +127,8 @@ pub struct GraspSystem {
     pub phi_i_star: SparseExprs,
     /// Named blocks.
     pub blocks: Vec<Block>,
-    /// Per contact: {H_i} then {O_i} in {A}, each position (3) + rotation row-major (9).
+    /// Per contact: {H_i} then {O_i} in {A}, the flat record of
+    /// [`graspc_runtime::ContactFrame`] ([`graspc_runtime::ContactFrame::LEN`] entries).
     pub frames: Vec<Id>,
     /// {O_i} in {B}, per contact.
     pub object_frames: Vec<Pose>,
@@ -350,21 +293,21 @@ fn axis_angle(a: [f64; 3], th: f64) -> Rot3 {
 }
 
 /// The local rotation chart of spatial models: R(ω) = Rz(ω_z/2) Ry(ω_y/2) Rx(ω_x)
-/// Ry(ω_y/2) Rz(ω_z/2), applied on the left of the reference orientation R_ref.
+/// Ry(ω_y/2) Rz(ω_z/2), applied on the left of the reference orientation R_ref; its
+/// factors are the runtime's [`layout::CHART_FACTORS`], which the solvers' chart uses too.
 ///
 /// The palindromic product equals exp([ω]×) up to third-order terms (symmetric
 /// Baker–Campbell–Hausdorff), so at ω = 0 its first and second derivatives are those of
 /// the exponential map: E, Φ* and C_g evaluated at ω = 0 are the same as with rotation
-/// vectors, while the chart needs only sin and cos. The angles, applied in this order,
-/// as (axis, fraction of ω_axis).
-pub const CHART_FACTORS: [(usize, f64); 5] = [(2, 0.5), (1, 0.5), (0, 1.0), (1, 0.5), (2, 0.5)];
+/// vectors, while the chart needs only sin and cos.
+pub use graspc_runtime::layout::CHART_FACTORS;
 
 /// Number of chart parameters (entries of R_ref, row-major) of a model kind: 9 for
 /// spatial models, 0 for planar ones (one angle needs no chart).
 pub fn chart_len(kind: Kind) -> usize {
     match kind {
         Kind::Planar => 0,
-        Kind::Spatial => 9,
+        Kind::Spatial => graspc_runtime::chart::CHART_LEN,
     }
 }
 
@@ -418,22 +361,22 @@ pub fn object_pose_numeric(kind: Kind, u: &[f64], chart: &[f64]) -> Pose {
     }
 }
 
-fn object_pose_symbolic(g: &mut Graph, kind: Kind, sz: &Sizes) -> SymPose {
-    let x = g.var(sz.u(0));
-    let y = g.var(sz.u(1));
+fn object_pose_symbolic(g: &mut Graph, kind: Kind, sz: &Dims) -> SymPose {
+    let x = g.var(Part::U.phi_index(&sz, 0));
+    let y = g.var(Part::U.phi_index(&sz, 1));
     match kind {
         Kind::Planar => {
             let z = g.zero();
             let t = SymPose::translation_xyz(g, [x, y, z]);
-            let th = g.var(sz.u(2));
+            let th = g.var(Part::U.phi_index(&sz, 2));
             let r = SymPose::rotation(g, [0.0, 0.0, 1.0], th);
             t.compose(g, &r)
         }
         Kind::Spatial => {
-            let z = g.var(sz.u(2));
+            let z = g.var(Part::U.phi_index(&sz, 2));
             let mut t = SymPose::translation_xyz(g, [x, y, z]);
             for &(a, frac) in &CHART_FACTORS {
-                let w = g.var(sz.u(3 + a));
+                let w = g.var(Part::U.phi_index(&sz, 3 + a));
                 let angle = if frac == 1.0 {
                     w
                 } else {
@@ -455,13 +398,11 @@ fn object_pose_symbolic(g: &mut Graph, kind: Kind, sz: &Sizes) -> SymPose {
     }
 }
 
-const DIRS: [&str; 6] = ["x", "y", "z", "rx", "ry", "rz"];
-
 impl GraspSystem {
     /// Build E and Φ* for a model.
     pub fn build(model: Model) -> GraspSystem {
         let kind = model.kind;
-        let sz = Sizes {
+        let sz = Dims {
             n_u: model.n_u(),
             n_c: model.n_c(),
             n_q: model.n_q(),
@@ -478,7 +419,7 @@ impl GraspSystem {
 
         // strains p (eq. 13 with docs/design.md's p_oh)
         let t_ab = object_pose_symbolic(&mut g, kind, &sz);
-        let qv = |k: usize| sz.q(k);
+        let qv = |k: usize| Part::Q.phi_index(&sz, k);
         let mut p: Vec<Id> = Vec::with_capacity(sz.n_c);
         let mut kc: Vec<f64> = Vec::with_capacity(sz.n_c);
         let mut frames = Vec::new();
@@ -493,10 +434,13 @@ impl GraspSystem {
             let h = t_al.compose(&mut g, &t_lh);
             let t_bo_s = SymPose::constant(&mut g, t_bo);
             let o = t_ab.compose(&mut g, &t_bo_s);
+            // the record of graspc_runtime::ContactFrame: {H_i} then {O_i}, each
+            // position then rotation row-major
             for fr in [&h, &o] {
                 frames.extend_from_slice(&fr.p);
                 frames.extend(fr.r.iter().flatten().copied());
             }
+            debug_assert_eq!(frames.len(), (ci + 1) * graspc_runtime::ContactFrame::LEN);
             // d = R_oᵀ (p_h − p_o)
             let mut full = [g.zero(); 6];
             match kind {
@@ -591,14 +535,16 @@ impl GraspSystem {
         let mut gmat = vec![vec![g.zero(); sz.n_c]; sz.n_u];
         for (j, &pj) in p.iter().enumerate() {
             for (k, entry) in jac[j].iter_mut().enumerate() {
-                *entry = g.diff(pj, sz.q(k));
+                *entry = g.diff(pj, Part::Q.phi_index(&sz, k));
             }
             for (i, row) in gmat.iter_mut().enumerate() {
-                let d = g.diff(pj, sz.u(i));
+                let d = g.diff(pj, Part::U.phi_index(&sz, i));
                 row[j] = g.neg(d);
             }
         }
-        let fv: Vec<Id> = (0..sz.n_c).map(|i| g.var(sz.f(i))).collect();
+        let fv: Vec<Id> = (0..sz.n_c)
+            .map(|i| g.var(Part::F.phi_index(&sz, i)))
+            .collect();
         let gf: Vec<Id> = (0..sz.n_u)
             .map(|i| {
                 let t: Vec<Id> = (0..sz.n_c).map(|j| g.mul(gmat[i][j], fv[j])).collect();
@@ -615,11 +561,11 @@ impl GraspSystem {
         // E (eq. 17)
         let mut residual = Vec::with_capacity(sz.n_d());
         for (i, &gfi) in gf.iter().enumerate() {
-            let w = g.var(sz.w(i));
+            let w = g.var(Part::W.phi_index(&sz, i));
             residual.push(g.add(w, gfi));
         }
         for (k, &jtfk) in jtf.iter().enumerate() {
-            let t = g.var(sz.tau(k));
+            let t = g.var(Part::Tau.phi_index(&sz, k));
             residual.push(g.sub(t, jtfk));
         }
         for (j, &pj) in p.iter().enumerate() {
@@ -645,16 +591,16 @@ impl GraspSystem {
             let terms: Vec<Id> = (0..sz.n_s)
                 .map(|s| {
                     let c = g.constant(model.s[k][s]);
-                    let v = g.var(sz.sigma(s));
+                    let v = g.var(Part::Sigma.phi_index(&sz, s));
                     g.mul(c, v)
                 })
                 .collect();
             let ss = g.sum(terms);
-            let q = g.var(sz.q(k));
+            let q = g.var(Part::Q.phi_index(&sz, k));
             let d = g.sub(ss, q);
             ref_minus_q.push(d);
-            let kq = g.var(sz.kq(k));
-            let t = g.var(sz.tau(k));
+            let kq = g.var(Part::Kq.phi_index(&sz, k));
+            let t = g.var(Part::Tau.phi_index(&sz, k));
             let spring = g.mul(kq, d);
             residual.push(g.sub(t, spring));
         }
@@ -662,12 +608,12 @@ impl GraspSystem {
             let terms: Vec<Id> = (0..sz.n_q)
                 .map(|k| {
                     let c = g.constant(model.s[k][s]);
-                    let t = g.var(sz.tau(k));
+                    let t = g.var(Part::Tau.phi_index(&sz, k));
                     g.mul(c, t)
                 })
                 .collect();
             let st = g.sum(terms);
-            let e = g.var(sz.eta(s));
+            let e = g.var(Part::Eta.phi_index(&sz, s));
             residual.push(g.sub(e, st));
         }
 
@@ -680,8 +626,8 @@ impl GraspSystem {
         let hess_index = |v: usize| -> Option<usize> {
             if v < sz.n_u {
                 Some(v)
-            } else if (sz.q(0)..sz.q(0) + sz.n_q).contains(&v) {
-                Some(sz.n_u + v - sz.q(0))
+            } else if Part::Q.range(&sz).contains(&v) {
+                Some(sz.n_u + v - Part::Q.offset(&sz))
             } else {
                 None
             }
@@ -721,7 +667,11 @@ impl GraspSystem {
         let at_origin = match kind {
             Kind::Planar => None,
             Kind::Spatial => {
-                let omega = [sz.u(3), sz.u(4), sz.u(5)];
+                let omega = [
+                    Part::U.phi_index(&sz, 3),
+                    Part::U.phi_index(&sz, 4),
+                    Part::U.phi_index(&sz, 5),
+                ];
                 let vals: Vec<(usize, f64)> = omega.iter().map(|&v| (v, 0.0)).collect();
                 let ids: Vec<Id> = residual
                     .iter()
@@ -749,8 +699,8 @@ impl GraspSystem {
             }
             e
         };
-        let uvars: Vec<usize> = (0..sz.n_u).map(|i| sz.u(i)).collect();
-        let qvars: Vec<usize> = (0..sz.n_q).map(|i| sz.q(i)).collect();
+        let uvars: Vec<usize> = (0..sz.n_u).map(|i| Part::U.phi_index(&sz, i)).collect();
+        let qvars: Vec<usize> = (0..sz.n_q).map(|i| Part::Q.phi_index(&sz, i)).collect();
         let blocks = vec![
             Block {
                 name: "grasp_matrix",
@@ -816,49 +766,43 @@ impl GraspSystem {
         let mut names = Vec::with_capacity(sz.n_phi());
         let mut units = Vec::with_capacity(sz.n_phi());
         let u_names: &[&str] = match kind {
-            Kind::Planar => &["x", "y", "theta"],
-            Kind::Spatial => &["x", "y", "z", "rx", "ry", "rz"],
+            Kind::Planar => &layout::U_LABELS_PLANAR,
+            Kind::Spatial => &layout::U_LABELS_SPATIAL,
         };
-        let w_units = |i: usize| if kind.u_is_angle(i) { "N·mm" } else { "N" };
+        let mut push = |part: Part, label: &str, rotational: bool| {
+            names.push(part.entry(Label::Name(label), Style::Variable).to_string());
+            units.push(part.entry_unit(rotational));
+        };
         for (i, n) in u_names.iter().enumerate() {
-            names.push(format!("u_{n}"));
-            units.push(if kind.u_is_angle(i) { "rad" } else { "mm" });
+            push(Part::U, n, kind.u_is_angle(i));
         }
         let mut f_is_moment = Vec::new();
         for c in &model.contacts {
             for &s in &c.selection {
-                names.push(format!("f_{}_{}", c.name, DIRS[s]));
-                units.push(if s >= 3 { "N·mm" } else { "N" });
+                push(
+                    Part::F,
+                    &format!("{}_{}", c.name, DIRECTION_LABELS[s]),
+                    s >= 3,
+                );
                 f_is_moment.push(s >= 3);
             }
         }
-        for (k, j) in model.joints.iter().enumerate() {
-            names.push(format!("tau_{j}"));
-            units.push(if model.prismatic[k] { "N" } else { "N·mm" });
-        }
-        for (k, j) in model.joints.iter().enumerate() {
-            names.push(format!("q_{j}"));
-            units.push(if model.prismatic[k] { "mm" } else { "rad" });
+        for part in [Part::Tau, Part::Q] {
+            for (k, j) in model.joints.iter().enumerate() {
+                push(part, j, !model.prismatic[k]);
+            }
         }
         for s in &model.synergies {
-            names.push(format!("eta_{s}"));
-            units.push("N·mm");
+            push(Part::Eta, s, true);
         }
         for (i, n) in u_names.iter().enumerate() {
-            names.push(format!("w_{n}"));
-            units.push(w_units(i));
+            push(Part::W, n, kind.u_is_angle(i));
         }
         for (k, j) in model.joints.iter().enumerate() {
-            names.push(format!("kq_{j}"));
-            units.push(if model.prismatic[k] {
-                "N/mm"
-            } else {
-                "N·mm/rad"
-            });
+            push(Part::Kq, j, !model.prismatic[k]);
         }
         for s in &model.synergies {
-            names.push(format!("sigma_{s}"));
-            units.push("rad");
+            push(Part::Sigma, s, true);
         }
         let torque_scale = |k: usize| if model.prismatic[k] { 1.0 } else { l };
         let mut residual_scale = Vec::with_capacity(sz.n_d());
@@ -882,7 +826,7 @@ impl GraspSystem {
             let mut vars0 = vec![0.0; sz.n_phi()];
             vars0[..sz.n_u].copy_from_slice(&u0);
             for (k, &kq) in model.kq0.iter().enumerate() {
-                vars0[sz.kq(k)] = kq;
+                vars0[Part::Kq.phi_index(&sz, k)] = kq;
             }
             vars0.extend_from_slice(&chart0);
             vars0.extend(unilateral.iter().map(|_| 0.0));
@@ -976,7 +920,7 @@ impl GraspSystem {
         let mut phi = vec![0.0; sz.n_phi()];
         phi[..sz.n_u].copy_from_slice(&self.u0);
         for (k, &kq) in self.model.kq0.iter().enumerate() {
-            phi[sz.kq(k)] = kq;
+            phi[Part::Kq.phi_index(&sz, k)] = kq;
         }
         phi
     }

@@ -6,6 +6,8 @@ pub mod limits;
 
 use std::path::PathBuf;
 
+use graspc::runtime::Part;
+
 /// A small deterministic generator (SplitMix64): reproducible random points without a
 /// dependency.
 pub struct Rng(u64);
@@ -51,28 +53,29 @@ pub fn random_phi(sys: &graspc::codegen::GraspSystem, rng: &mut Rng) -> Vec<f64>
     let l = sys.length_scale;
     let mut phi = sys.initial_phi();
     for i in 0..sz.n_u {
-        phi[sz.u(i)] += if m.kind.u_is_angle(i) {
+        phi[Part::U.phi_index(&sz, i)] += if m.kind.u_is_angle(i) {
             rng.sym(0.2)
         } else {
             rng.sym(0.1 * l)
         };
-        phi[sz.w(i)] = if m.kind.u_is_angle(i) {
+        phi[Part::W.phi_index(&sz, i)] = if m.kind.u_is_angle(i) {
             rng.sym(5.0 * l)
         } else {
             rng.sym(5.0)
         };
     }
     for i in 0..sz.n_c {
-        phi[sz.f(i)] = rng.sym(5.0) * sys.variable_scale[sz.f(i)];
+        phi[Part::F.phi_index(&sz, i)] =
+            rng.sym(5.0) * sys.variable_scale[Part::F.phi_index(&sz, i)];
     }
     for k in 0..sz.n_q {
-        phi[sz.tau(k)] = rng.sym(300.0);
-        phi[sz.q(k)] = rng.sym(0.3);
-        phi[sz.kq(k)] = rng.range(m.kq_min[k], m.kq_max[k]);
+        phi[Part::Tau.phi_index(&sz, k)] = rng.sym(300.0);
+        phi[Part::Q.phi_index(&sz, k)] = rng.sym(0.3);
+        phi[Part::Kq.phi_index(&sz, k)] = rng.range(m.kq_min[k], m.kq_max[k]);
     }
     for s in 0..sz.n_s {
-        phi[sz.eta(s)] = rng.sym(300.0);
-        phi[sz.sigma(s)] = rng.sym(0.5);
+        phi[Part::Eta.phi_index(&sz, s)] = rng.sym(300.0);
+        phi[Part::Sigma.phi_index(&sz, s)] = rng.sym(0.5);
     }
     phi
 }

@@ -55,17 +55,9 @@ impl Kind {
     }
 }
 
-/// Contact type (paper Sec. II).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum ContactType {
-    /// Hard finger: forces only.
-    Hard,
-    /// Soft finger: forces and the moment about the contact normal (z of {O}).
-    Soft,
-    /// Complete constraint: all forces and moments.
-    Complete,
-}
+/// Contact type (paper Sec. II): the runtime's [`graspc_runtime::ContactKind`], read
+/// from a model file by its name (`hard`, `soft`, `complete`).
+pub use graspc_runtime::ContactKind as ContactType;
 
 /// How a URDF joint moves.
 #[derive(Debug, Clone, Copy, PartialEq)]
