@@ -4,7 +4,8 @@
 use std::path::{Path, PathBuf};
 
 use graspc_runtime::{
-    Chart, Dims, GraspModel, InnerOptions, InnerStop, ModelAllocator, RuntimeError,
+    Chart, Dims, GraspModel, InnerOptions, InnerStop, Label, ModelAllocator, Part, RowGroup,
+    RuntimeError, Side,
 };
 use nalgebra::{DMatrix, DefaultAllocator, OVector};
 use serde::{Deserialize, Serialize};
@@ -59,19 +60,22 @@ pub struct State {
 }
 
 impl State {
-    /// Split φ_d and φ_i into named parts, with the chart's orientation.
+    /// Split φ_d and φ_i into named parts ([`Part`]'s layout), with the chart's
+    /// orientation.
     pub fn from_phi(d: &Dims, chart: &Chart, phi_d: &[f64], phi_i: &[f64]) -> State {
-        let [u, f, t, q, e] = d.d_offsets();
-        let [w, k, s] = d.i_offsets();
+        let part = |p: Part| match p.side() {
+            Side::Dependent => phi_d[p.range(d)].to_vec(),
+            Side::Independent => phi_i[p.range(d)].to_vec(),
+        };
         State {
-            u: phi_d[u..f].to_vec(),
-            f: phi_d[f..t].to_vec(),
-            tau: phi_d[t..q].to_vec(),
-            q: phi_d[q..e].to_vec(),
-            eta: phi_d[e..].to_vec(),
-            w: phi_i[w..k].to_vec(),
-            kq: phi_i[k..s].to_vec(),
-            sigma: phi_i[s..].to_vec(),
+            u: part(Part::U),
+            f: part(Part::F),
+            tau: part(Part::Tau),
+            q: part(Part::Q),
+            eta: part(Part::Eta),
+            w: part(Part::W),
+            kq: part(Part::Kq),
+            sigma: part(Part::Sigma),
             rotation: chart
                 .rotation()
                 .map(|r| r.iter().map(|row| row.to_vec()).collect()),
@@ -80,6 +84,20 @@ impl State {
                     .map(|j| chart.is_closed(j))
                     .collect()
             }),
+        }
+    }
+
+    /// The values of part `p` (its field, whose key is [`Part::key`]).
+    pub fn part(&self, p: Part) -> &[f64] {
+        match p {
+            Part::U => &self.u,
+            Part::F => &self.f,
+            Part::Tau => &self.tau,
+            Part::Q => &self.q,
+            Part::Eta => &self.eta,
+            Part::W => &self.w,
+            Part::Kq => &self.kq,
+            Part::Sigma => &self.sigma,
         }
     }
 
@@ -135,20 +153,11 @@ impl State {
                 chart.set_closed(j, c);
             }
         }
-        let parts: [(&str, &Vec<f64>, usize); 8] = [
-            ("u", &self.u, d.n_u),
-            ("f", &self.f, d.n_c),
-            ("tau", &self.tau, d.n_q),
-            ("q", &self.q, d.n_q),
-            ("eta", &self.eta, d.n_s),
-            ("w", &self.w, d.n_u),
-            ("kq", &self.kq, d.n_q),
-            ("sigma", &self.sigma, d.n_s),
-        ];
         let mut phi_d = Vec::with_capacity(d.n_d());
         let mut phi_i = Vec::with_capacity(d.n_i());
-        for (k, (name, v, n)) in parts.iter().enumerate() {
-            if v.len() != *n {
+        for p in Part::ALL {
+            let (name, v, n) = (p.key(), self.part(p), p.len(d));
+            if v.len() != n {
                 return Err(format!(
                     "field `{name}` has {} values, expected {n}",
                     v.len()
@@ -157,18 +166,17 @@ impl State {
             if let Some(i) = v.iter().position(|x| !x.is_finite()) {
                 return Err(format!("field `{name}[{i}]` is not finite"));
             }
-            if *name == "kq"
+            if p == Part::Kq
                 && let Some(i) = v.iter().position(|&x| x <= 0.0)
             {
                 return Err(format!(
-                    "field `kq[{i}]` = {}: joint stiffness must be positive (a non-positive stiffness is no spring)",
+                    "field `{name}[{i}]` = {}: joint stiffness must be positive (a non-positive stiffness is no spring)",
                     Num(v[i])
                 ));
             }
-            if k < 5 {
-                phi_d.extend_from_slice(v);
-            } else {
-                phi_i.extend_from_slice(v);
+            match p.side() {
+                Side::Dependent => phi_d.extend_from_slice(v),
+                Side::Independent => phi_i.extend_from_slice(v),
             }
         }
         Ok((phi_d, phi_i, chart))
@@ -327,8 +335,7 @@ where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let d = m.dims();
-    let [_, fo, to, _, _] = d.d_offsets();
-    let f = &phi_d.as_slice()[fo..to];
+    let f = &phi_d.as_slice()[Part::F.range(&d)];
     let mut contacts = Vec::new();
     let mut warnings = Vec::new();
     let mut notes = Vec::new();
@@ -394,11 +401,7 @@ where
         }
         contacts.push(ContactReport {
             name: c.name.to_string(),
-            kind: match c.kind {
-                graspc_runtime::ContactKind::Hard => "hard",
-                graspc_runtime::ContactKind::Soft => "soft",
-                graspc_runtime::ContactKind::Complete => "complete",
-            },
+            kind: c.kind.name(),
             normal_force: r.normal_force,
             tangential_force: r.tangential_force,
             normal_moment: r.normal_moment,
@@ -527,7 +530,7 @@ pub struct Inputs {
 pub fn kq_outside_bounds<M: GraspModel>(m: &M, var: &str, kq: &[f64]) -> Option<String> {
     kq.iter().enumerate().find_map(|(k, &v)| {
         let (lo, hi) = (m.kq_min()[k], m.kq_max()[k]);
-        let which = || format!("{var}[{}] = {}", input_name(m, 1, k), Num(v));
+        let which = || format!("{var}[{}] = {}", input_name(m, Part::Kq, k), Num(v));
         if v < lo {
             Some(format!("{} is below kq_min = {}", which(), Num(lo)))
         } else if v > hi {
@@ -540,14 +543,10 @@ pub fn kq_outside_bounds<M: GraspModel>(m: &M, var: &str, kq: &[f64]) -> Option<
 
 /// The user's name of φ_i entry `k` of group `group` (0 w, 1 k_q, 2 σ): the joint, synergy
 /// or coordinate name (`f1_j3`), or the index when the model has no names.
-pub fn input_name<M: GraspModel>(m: &M, group: usize, k: usize) -> String {
-    let d = m.dims();
-    let i = d.n_d() + d.i_offsets()[group] + k;
-    let prefix = ["w_", "kq_", "sigma_"][group];
-    let n = m.variable_name(i);
-    n.strip_prefix(prefix)
-        .filter(|s| !s.is_empty())
-        .map_or_else(|| k.to_string(), str::to_string)
+pub fn input_name<M: GraspModel>(m: &M, part: Part, k: usize) -> String {
+    let n = m.variable_name(part.phi_index(&m.dims(), k));
+    part.variable_label(n)
+        .map_or_else(|| Label::Index(k).to_string(), str::to_string)
 }
 
 fn check_values(
@@ -599,17 +598,16 @@ pub fn initial_phi_i_as<M: GraspModel>(
     kq_option: &str,
 ) -> Result<Vec<f64>, Error> {
     let d = m.dims();
-    let [w0, k0, s0] = d.i_offsets();
     let mut phi_i = vec![0.0; d.n_i()];
-    phi_i[k0..s0].copy_from_slice(m.kq0());
+    phi_i[Part::Kq.range(&d)].copy_from_slice(m.kq0());
     if let Some(kq) = &inputs.kq {
-        let kq = check_values(kq_option, kq, d.n_q, true, &|k| input_name(m, 1, k))?;
+        let kq = check_values(kq_option, kq, d.n_q, true, &|k| input_name(m, Part::Kq, k))?;
         if let Some(i) = kq.iter().position(|&k| k <= 0.0) {
             let var = kq_option.trim_start_matches("--").replace('-', "_");
             let which = if inputs.kq.as_ref().is_some_and(|v| v.len() == 1) {
                 format!("{var} = {} (every joint)", Num(kq[i]))
             } else {
-                format!("{var}[{}] = {}", input_name(m, 1, i), Num(kq[i]))
+                format!("{var}[{}] = {}", input_name(m, Part::Kq, i), Num(kq[i]))
             };
             return Err(Error::Usage {
                 option: kq_option.into(),
@@ -625,10 +623,12 @@ pub fn initial_phi_i_as<M: GraspModel>(
                 message,
             });
         }
-        phi_i[k0..s0].copy_from_slice(&kq);
+        phi_i[Part::Kq.range(&d)].copy_from_slice(&kq);
     }
     if let Some(s) = &inputs.sigma {
-        let s = check_values("--sigma", s, d.n_s, false, &|k| input_name(m, 2, k))?;
+        let s = check_values("--sigma", s, d.n_s, false, &|k| {
+            input_name(m, Part::Sigma, k)
+        })?;
         // the model's synergy bounds, where it declares them (the same rule as k_q)
         if let Some((lo, hi)) = m.sigma_bounds() {
             let var = if kq_option == "--kq-start" {
@@ -642,7 +642,7 @@ pub fn initial_phi_i_as<M: GraspModel>(
                         option: format!("--{}", var.replace('_', "-")),
                         message: format!(
                             "{var}[{}] = {} is outside [sigma_min, sigma_max] = [{}, {}]",
-                            input_name(m, 2, k),
+                            input_name(m, Part::Sigma, k),
                             Num(v),
                             Num(lo[k]),
                             Num(hi[k])
@@ -651,11 +651,11 @@ pub fn initial_phi_i_as<M: GraspModel>(
                 }
             }
         }
-        phi_i[s0..].copy_from_slice(&s);
+        phi_i[Part::Sigma.range(&d)].copy_from_slice(&s);
     }
     if let Some(w) = &inputs.w {
-        let w = check_values("--w", w, d.n_u, false, &|k| input_name(m, 0, k))?;
-        phi_i[w0..k0].copy_from_slice(&w);
+        let w = check_values("--w", w, d.n_u, false, &|k| input_name(m, Part::W, k))?;
+        phi_i[Part::W.range(&d)].copy_from_slice(&w);
     }
     Ok(phi_i)
 }
@@ -677,17 +677,9 @@ pub fn named<M: GraspModel>(
             n.to_string()
         }
     };
-    let groups = [
-        "w + G f",
-        "τ − Jᵀf",
-        "f − K_c p",
-        "τ − K_q(Sσ − q)",
-        "η − Sᵀτ",
-    ];
     let row = |r: usize| -> String {
-        let o = d.row_offsets();
-        let g = (0..5).rev().find(|&g| r >= o[g]).unwrap_or(0);
-        format!("row {r} ({} [{}])", groups[g], r - o[g])
+        let (g, k) = RowGroup::of_row(&d, r).unwrap_or((RowGroup::Wrench, r));
+        format!("row {r} ({} [{k}])", g.name())
     };
     match e {
         RuntimeError::Singular { rcond, variables } => Error::Singular {
@@ -750,19 +742,11 @@ pub fn residual_groups<M: GraspModel>(
     let d = m.dims();
     let mut r = vec![0.0; d.n_d()];
     m.residual(chart.as_slice(), phi_d, phi_i, &mut r);
-    let o = d.row_offsets();
-    let names = [
-        "w + G f",
-        "τ − Jᵀf",
-        "f − K_c p",
-        "τ − K_q(Sσ − q)",
-        "η − Sᵀτ",
-    ];
-    (0..5)
+    RowGroup::ALL
+        .into_iter()
         .map(|g| {
-            let end = if g == 4 { d.n_d() } else { o[g + 1] };
-            let v = r[o[g]..end].iter().fold(0.0_f64, |a, x| a.max(x.abs()));
-            format!("{} {:.3e}", names[g], v)
+            let v = r[g.range(&d)].iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+            format!("{} {:.3e}", g.name(), v)
         })
         .collect::<Vec<_>>()
         .join(", ")
@@ -905,9 +889,9 @@ pub fn named_blocks(
     jd: &DMatrix<f64>,
     ji: &DMatrix<f64>,
 ) -> std::collections::BTreeMap<String, Vec<Vec<f64>>> {
-    let [u, f, _, q, _] = d.d_offsets();
-    let [r1, r2, _, r4, _] = d.row_offsets();
-    let [_, k, _] = d.i_offsets();
+    let (u, f, q) = (Part::U.offset(d), Part::F.offset(d), Part::Q.offset(d));
+    let (r1, r2) = (RowGroup::Wrench.offset(d), RowGroup::Torque.offset(d));
+    let (r4, k) = (RowGroup::Impedance.offset(d), Part::Kq.offset(d));
     let sub =
         |m: &DMatrix<f64>, r: usize, nr: usize, c: usize, nc: usize, sign: f64| -> DMatrix<f64> {
             m.view((r, c), (nr, nc)).map(|x| sign * x)

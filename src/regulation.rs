@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use graspc_runtime::regulate::{
     ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, RegulateReport, Vary,
 };
-use graspc_runtime::{Chart, GraspModel, ModelAllocator};
+use graspc_runtime::{Chart, Dims, GraspModel, Label, ModelAllocator, Part, Side, Style};
 use nalgebra::{DMatrix, DefaultAllocator};
 use serde::Serialize;
 
@@ -82,8 +82,12 @@ impl RegulateOutput {
 pub fn input_names<M: GraspModel>(m: &M) -> (Vec<String>, Vec<String>) {
     let d = m.dims();
     (
-        (0..d.n_q).map(|k| api::input_name(m, 1, k)).collect(),
-        (0..d.n_s).map(|k| api::input_name(m, 2, k)).collect(),
+        (0..d.n_q)
+            .map(|k| api::input_name(m, Part::Kq, k))
+            .collect(),
+        (0..d.n_s)
+            .map(|k| api::input_name(m, Part::Sigma, k))
+            .collect(),
     )
 }
 
@@ -143,17 +147,11 @@ impl IterationOutput {
 }
 
 /// The name of entry `i` of φ_i = [w, k_q, σ] as the output lists it: `w[0]`, `kq[2]`,
-/// `sigma[1]` (indices from 0 within each group).
-pub fn input_index_name(off: &[usize; 3], i: usize) -> String {
-    let names = ["w", "kq", "sigma"];
-    let g = if i >= off[2] {
-        2
-    } else if i >= off[1] {
-        1
-    } else {
-        0
-    };
-    format!("{}[{}]", names[g], i - off[g])
+/// `sigma[1]` (indices from 0 within each part; [`Style::Element`]).
+pub fn input_index_name(d: &Dims, i: usize) -> String {
+    let (part, k) = Part::of_side(d, Side::Independent, i)
+        .unwrap_or((Part::Sigma, i.saturating_sub(Part::Sigma.offset(d))));
+    part.entry(Label::Index(k), Style::Element).to_string()
 }
 
 /// The report's history as the output lists it ([`RegulateOutput::history`]), for a model
@@ -163,7 +161,6 @@ pub fn history_output(
     rep: &RegulateReport,
     contact_constraints: bool,
 ) -> Vec<IterationOutput> {
-    let off = d.i_offsets();
     rep.history
         .iter()
         .map(|h| IterationOutput {
@@ -176,7 +173,7 @@ pub fn history_output(
             active_bounds: h
                 .active_bounds
                 .iter()
-                .map(|&i| input_index_name(&off, i))
+                .map(|&i| input_index_name(d, i))
                 .collect(),
             active_constraints: h.active_constraints.clone(),
             constraint_violation: (contact_constraints && h.constraint_violation.is_finite())
@@ -198,10 +195,12 @@ pub fn parse_vary(s: &str) -> Result<Vary, Error> {
             message: format!("`{}` is given twice in `{s}`", w[0]),
         });
     }
-    match parts.as_slice() {
-        ["kq"] => Ok(Vary::Kq),
-        ["sigma"] => Ok(Vary::Sigma),
-        ["kq", "sigma"] => Ok(Vary::Both),
+    // the inputs by their keys ([`Part::key`]), in key order
+    let picked: Option<Vec<Part>> = parts.iter().map(|p| Part::from_key(p)).collect();
+    match picked.as_deref() {
+        Some([Part::Kq]) => Ok(Vary::Kq),
+        Some([Part::Sigma]) => Ok(Vary::Sigma),
+        Some([Part::Kq, Part::Sigma]) => Ok(Vary::Both),
         _ => Err(Error::Usage {
             option: "--vary".into(),
             message: format!("`{s}` is not one of kq, sigma, kq,sigma"),
@@ -340,8 +339,6 @@ pub fn config_target_from_value<M: GraspModel>(
         .as_object()
         .ok_or_else(|| bad("expected a JSON object".into()))?;
     let d = m.dims();
-    let off = d.d_offsets();
-    let sizes = [d.n_u, d.n_c, d.n_q, d.n_q, d.n_s];
     let weight = match obj.get("weight") {
         None => 1.0,
         Some(w) => w
@@ -351,22 +348,24 @@ pub fn config_target_from_value<M: GraspModel>(
     };
     let mut entries = Vec::new();
     for key in obj.keys() {
-        if !["u", "f", "tau", "q", "eta", "weight"].contains(&key.as_str()) {
+        let dependent = Part::from_key(key).is_some_and(|p| p.side() == Side::Dependent);
+        if key != "weight" && !dependent {
             return Err(bad(format!(
                 "unknown field `{key}` (use u, f, tau, q, eta, weight)"
             )));
         }
     }
-    for (g, key) in ["u", "f", "tau", "q", "eta"].iter().enumerate() {
-        let Some(arr) = obj.get(*key) else { continue };
+    for part in Part::DEPENDENT {
+        let key = part.key();
+        let Some(arr) = obj.get(key) else { continue };
         let arr = arr
             .as_array()
             .ok_or_else(|| bad(format!("`{key}` must be an array")))?;
-        if arr.len() != sizes[g] {
+        if arr.len() != part.len(&d) {
             return Err(bad(format!(
                 "`{key}` has {} values, expected {}",
                 arr.len(),
-                sizes[g]
+                part.len(&d)
             )));
         }
         for (i, x) in arr.iter().enumerate() {
@@ -377,7 +376,7 @@ pub fn config_target_from_value<M: GraspModel>(
                 .as_f64()
                 .filter(|v| v.is_finite())
                 .ok_or_else(|| bad(format!("`{key}[{i}]` must be a finite number or null")))?;
-            let index = off[g] + i;
+            let index = part.offset(&d) + i;
             let s = m.variable_scale()[index];
             entries.push(ConfigEntry {
                 index,
@@ -415,11 +414,10 @@ where
         m, &chart0, &phi_d0, &phi_i0, target, vary, config, opts,
     )
     .map_err(|e| api::named(m, e, &chart0, &phi_d0, &phi_i0))?;
-    let off = d.i_offsets();
     let active = rep
         .active_bounds
         .iter()
-        .map(|&i| input_index_name(&off, i))
+        .map(|&i| input_index_name(&d, i))
         .collect();
     let history = history_output(&d, &rep, opts.contact_constraints);
     let mut r = vec![0.0; d.n_d()];
@@ -470,14 +468,14 @@ where
 fn check_start<M: GraspModel>(m: &M, vary: Vary, start: &Inputs) -> Result<(), Error> {
     let phi_i = api::initial_phi_i_as(m, start, "--kq-start")?;
     let d = m.dims();
-    let [_, k0, s0] = d.i_offsets();
+    let (kq, sigma) = (&phi_i[Part::Kq.range(&d)], &phi_i[Part::Sigma.range(&d)]);
     let option = if start.kq.is_some() {
         "--kq-start"
     } else {
         "model kq"
     };
     if matches!(vary, Vary::Kq | Vary::Both)
-        && let Some(message) = api::kq_outside_bounds(m, "kq_start", &phi_i[k0..k0 + d.n_q])
+        && let Some(message) = api::kq_outside_bounds(m, "kq_start", kq)
     {
         return Err(Error::Usage {
             option: option.into(),
@@ -486,13 +484,13 @@ fn check_start<M: GraspModel>(m: &M, vary: Vary, start: &Inputs) -> Result<(), E
     }
     if let (Vary::Sigma | Vary::Both, Some((lo, hi))) = (vary, m.sigma_bounds()) {
         for s in 0..d.n_s {
-            let v = phi_i[s0 + s];
+            let v = sigma[s];
             if !(v >= lo[s] && v <= hi[s]) {
                 return Err(Error::Usage {
                     option: "model sigma bounds".into(),
                     message: format!(
                         "the start sigma[{}] = {} is outside [sigma_min, sigma_max] = [{}, {}]",
-                        api::input_name(m, 2, s),
+                        api::input_name(m, Part::Sigma, s),
                         Num(v),
                         Num(lo[s]),
                         Num(hi[s])

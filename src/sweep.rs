@@ -29,7 +29,8 @@ use std::sync::mpsc::{self, RecvTimeoutError, TryRecvError};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
-use graspc_runtime::{GraspModel, ModelAllocator};
+use graspc_runtime::layout::GridNameError;
+use graspc_runtime::{Dims, GraspModel, ModelAllocator, Part};
 use nalgebra::{DMatrix, DefaultAllocator};
 use serde::Deserialize;
 use serde_json::Value;
@@ -103,8 +104,8 @@ pub struct Case {
 pub struct Axis {
     /// As given: `sigma1`, `kq`, `kq3`, `w2`.
     pub name: String,
-    /// 0 w, 1 kq, 2 sigma.
-    pub group: usize,
+    /// The input it varies: [`Part::W`], [`Part::Kq`] or [`Part::Sigma`].
+    pub part: Part,
     /// 0-based entry; `None` for every joint (`kq` only).
     pub index: Option<usize>,
     /// The first value.
@@ -178,27 +179,14 @@ pub fn parse_axis(s: &str) -> Result<Axis, Error> {
     };
     let (name, range) = s.split_once('=').ok_or_else(|| bad("no `=`"))?;
     let name = name.trim();
-    let (group, rest) = if let Some(r) = name.strip_prefix("sigma") {
-        (2, r)
-    } else if let Some(r) = name.strip_prefix("kq") {
-        (1, r)
-    } else if let Some(r) = name.strip_prefix('w') {
-        (0, r)
-    } else {
-        return Err(bad("the name must be kq, kqN, sigmaN or wN (N from 1)"));
-    };
-    let index = if rest.is_empty() {
-        if group != 1 {
-            return Err(bad("sigma and w need an entry number, e.g. sigma1"));
-        }
-        None
-    } else {
-        let k: usize = rest.parse().map_err(|_| bad("bad entry number"))?;
-        if k == 0 {
-            return Err(bad("entries count from 1"));
-        }
-        Some(k - 1)
-    };
+    let (part, index) = Part::parse_grid(name).map_err(|e| match e {
+        GridNameError::UnknownPart => bad("the name must be kq, kqN, sigmaN or wN (N from 1)"),
+        GridNameError::BadNumber => bad("bad entry number"),
+        GridNameError::FromOne => bad("entries count from 1"),
+    })?;
+    if index.is_none() && part != Part::Kq {
+        return Err(bad("sigma and w need an entry number, e.g. sigma1"));
+    }
     let parts: Vec<&str> = range.split(':').collect();
     if parts.len() != 3 {
         return Err(bad("the range must be START:STOP:N"));
@@ -214,7 +202,7 @@ pub fn parse_axis(s: &str) -> Result<Axis, Error> {
     }
     Ok(Axis {
         name: name.to_string(),
-        group,
+        part,
         index,
         start: a,
         stop: if n == 1 { a } else { b },
@@ -242,8 +230,7 @@ pub trait CaseSource: Send + 'static {
 /// a time over the model's initial independent variables.
 pub struct GridCases {
     axes: Vec<Axis>,
-    sizes: [usize; 3],
-    off: [usize; 3],
+    dims: Dims,
     phi_i0: Vec<f64>,
     next: usize,
     total: usize,
@@ -252,31 +239,25 @@ pub struct GridCases {
 impl GridCases {
     /// The grid of `axes` on a model of `dims` whose initial φ_i is `phi_i0`; an axis
     /// entry the model does not have, or more than [`MAX_CASES`] cases, is a usage error.
-    pub fn new(
-        axes: &[Axis],
-        dims: &graspc_runtime::Dims,
-        phi_i0: &[f64],
-    ) -> Result<GridCases, Error> {
-        let sizes = [dims.n_u, dims.n_q, dims.n_s];
+    pub fn new(axes: &[Axis], dims: &Dims, phi_i0: &[f64]) -> Result<GridCases, Error> {
         for a in axes {
             if let Some(i) = a.index
-                && i >= sizes[a.group]
+                && i >= a.part.len(dims)
             {
                 return Err(usage(
                     "--grid",
                     format!(
                         "`{}`: the model has {} such entries",
-                        a.name, sizes[a.group]
+                        a.name,
+                        a.part.len(dims)
                     ),
                 ));
             }
         }
         let total = grid_len(axes)?;
-        let o = dims.i_offsets();
         Ok(GridCases {
             axes: axes.to_vec(),
-            sizes,
-            off: [o[0], o[1], o[2]],
+            dims: *dims,
             phi_i0: phi_i0.to_vec(),
             next: 0,
             total,
@@ -285,22 +266,22 @@ impl GridCases {
 
     /// The case of index `k` (< the number of cases).
     pub fn case(&self, k: usize) -> Case {
-        let (sizes, off) = (self.sizes, self.off);
+        let d = &self.dims;
         let mut phi = self.phi_i0.clone();
         let coords = grid_coords(&self.axes, k);
         let mut input = serde_json::Map::new();
         for (a, &v) in self.axes.iter().zip(&coords) {
             match a.index {
-                Some(i) => phi[off[a.group] + i] = v,
-                None => phi[off[a.group]..off[a.group] + sizes[a.group]].fill(v),
+                Some(i) => phi[a.part.offset(d) + i] = v,
+                None => phi[a.part.range(d)].fill(v),
             }
             input.insert(a.name.clone(), Value::from(v));
         }
         Case {
             inputs: Inputs {
-                w: Some(phi[off[0]..off[0] + sizes[0]].to_vec()),
-                kq: Some(phi[off[1]..off[1] + sizes[1]].to_vec()),
-                sigma: Some(phi[off[2]..off[2] + sizes[2]].to_vec()),
+                w: Some(phi[Part::W.range(d)].to_vec()),
+                kq: Some(phi[Part::Kq.range(d)].to_vec()),
+                sigma: Some(phi[Part::Sigma.range(d)].to_vec()),
             },
             regulate: None,
             input: Value::Object(input),
@@ -1287,7 +1268,7 @@ pub fn plot_svg(
                 .map_err(|e| err(e.to_string()))?;
             chart
                 .configure_mesh()
-                .x_desc(axis_label(&xa.name))
+                .x_desc(axis_label(xa))
                 .draw()
                 .map_err(|e| err(e.to_string()))?;
             for (fi, &fv) in families.iter().enumerate() {
@@ -1334,12 +1315,6 @@ pub fn plot_svg(
     Ok(svg)
 }
 
-fn axis_label(name: &str) -> String {
-    if name.starts_with("sigma") {
-        format!("{name} (rad, relative to q0)")
-    } else if name.starts_with("kq") {
-        format!("{name} (N·mm/rad)")
-    } else {
-        format!("{name} (N or N·mm)")
-    }
+fn axis_label(a: &Axis) -> String {
+    format!("{} ({})", a.name, a.part.unit())
 }

@@ -120,7 +120,7 @@ where
                 option: "--dkq".into(),
                 message: format!(
                     "the loaded kq[{}] = {} + {} = {} is outside [kq_min, kq_max] = [{}, {}]",
-                    api::input_name(m, 1, k),
+                    api::input_name(m, graspc::runtime::Part::Kq, k),
                     Num(k_0),
                     Num(dkq),
                     Num(v),
@@ -137,7 +137,7 @@ where
                     option: "--dsigma".into(),
                     message: format!(
                         "the loaded sigma[{}] = {} is outside [sigma_min, sigma_max] = [{}, {}]",
-                        api::input_name(m, 2, s),
+                        api::input_name(m, graspc::runtime::Part::Sigma, s),
                         Num(dsigma),
                         Num(lo[s]),
                         Num(hi[s])
@@ -282,7 +282,7 @@ where
         start_max_force: inf_norm(start.state.f.iter().copied()),
         start_force_bound: InnerOptions::default().floor_tolerance
             * inf_norm(
-                m.residual_scale()[d.n_u + d.n_q..d.n_u + d.n_q + d.n_c]
+                m.residual_scale()[graspc::runtime::RowGroup::Contact.range(&d)]
                     .iter()
                     .copied(),
             ),

@@ -3,28 +3,23 @@
 use std::fmt::Write as _;
 
 use graspc::api::{EvalOutput, SolveOutput, State};
+use graspc::runtime::Part;
 
 fn vec_line(out: &mut String, name: &str, unit: &str, v: &[f64]) {
     let vals: Vec<String> = v.iter().map(|x| format!("{x:.6}")).collect();
     let _ = writeln!(out, "  {name:<6} [{}]  {unit}", vals.join(", "));
 }
 
-/// The state, group by group.
+/// The state, part by part ([`Part`]'s keys and units).
 pub fn state_table(s: &State) -> String {
     let mut out = String::new();
-    let unit = if s.rotation.is_some() {
-        "mm; rad about {A}'s axes, relative to `R`"
-    } else {
-        "mm, rad"
-    };
-    vec_line(&mut out, "u", unit, &s.u);
-    vec_line(&mut out, "f", "N (N·mm)", &s.f);
-    vec_line(&mut out, "tau", "N·mm", &s.tau);
-    vec_line(&mut out, "q", "rad, relative to q0", &s.q);
-    vec_line(&mut out, "eta", "N·mm", &s.eta);
-    vec_line(&mut out, "w", "N, N·mm", &s.w);
-    vec_line(&mut out, "kq", "N·mm/rad", &s.kq);
-    vec_line(&mut out, "sigma", "rad, relative to q0", &s.sigma);
+    for p in Part::ALL {
+        let unit = match (p, &s.rotation) {
+            (Part::U, Some(_)) => "mm; rad about {A}'s axes, relative to `R`",
+            _ => p.unit(),
+        };
+        vec_line(&mut out, p.key(), unit, s.part(p));
+    }
     if let Some(r) = &s.rotation {
         for (i, row) in r.iter().enumerate() {
             let name = if i == 0 { "R" } else { "" };
