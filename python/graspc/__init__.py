@@ -25,7 +25,11 @@ import numpy as np
 from . import _graspc
 from ._graspc import GraspcError
 
-__all__ = ["GraspcError", "Model", "load", "sweep"]
+__all__ = ["GraspcError", "Model", "STATE_KEYS", "load", "sweep"]
+
+#: The keys of a state's parts in φ's order (u, f, tau, q, eta, w, kq, sigma), from the
+#: runtime's one definition of the layout (``graspc_runtime::layout::Part``).
+STATE_KEYS: tuple = tuple(_graspc.state_keys())
 
 ArrayLike = Union[float, Sequence[float], np.ndarray]
 
@@ -121,6 +125,17 @@ class Model:
         ``n_q`` (joints), ``n_s`` (synergies)."""
         n_u, n_c, n_q, n_s = self._m.dims()
         return {"n_u": n_u, "n_c": n_c, "n_q": n_q, "n_s": n_s}
+
+    @property
+    def layout(self) -> list:
+        """φ's parts in order (paper eq. 17), each a dict with ``key`` (the state's field:
+        u, f, tau, q, eta, w, kq, sigma), ``side`` (``"dependent"``, in φ_d, or
+        ``"independent"``, in φ_i), ``offset`` (in φ_d or φ_i), ``length`` and ``unit``:
+        the runtime's one definition of the layout."""
+        return [
+            {"key": k, "side": side, "offset": o, "length": n, "unit": unit}
+            for (k, side, o, n, unit) in self._m.layout()
+        ]
 
     def __repr__(self) -> str:
         return f"graspc.Model({self.name!r}, {self.evaluation})"
@@ -223,7 +238,7 @@ class Model:
         if state is None:
             return _convert(json.loads(self._m.fk_json(None)))
         st = state.get("state", state) if isinstance(state, Mapping) else state
-        plain = {k: _plain(st[k]) for k in ["u", "f", "tau", "q", "eta", "w", "kq", "sigma", "rotation"] if k in st}
+        plain = {k: _plain(st[k]) for k in [*STATE_KEYS, "rotation"] if k in st}
         return _convert(json.loads(self._m.fk_json(json.dumps(plain))))
 
     @_wrap_errors

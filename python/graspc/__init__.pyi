@@ -6,6 +6,9 @@ import numpy as np
 
 ArrayLike = Union[float, Sequence[float], np.ndarray]
 
+STATE_KEYS: tuple[str, ...]
+"""The keys of a state's parts in φ's order: u, f, tau, q, eta, w, kq, sigma."""
+
 class GraspcError(Exception):
     """An error of graspc, as the CLI reports it."""
 
@@ -34,6 +37,9 @@ class Model:
     @property
     def dims(self) -> dict[str, int]:
         """``n_u``, ``n_c``, ``n_q``, ``n_s``."""
+    @property
+    def layout(self) -> list[dict[str, Any]]:
+        """φ's parts in order: ``key``, ``side``, ``offset``, ``length``, ``unit``."""
     def compliance(
         self,
         kq: Optional[ArrayLike] = None,

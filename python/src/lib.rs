@@ -9,7 +9,7 @@ use graspc::api::{Inputs, Job};
 use graspc::errors::Error;
 use graspc::loaded::LoadedModel;
 use graspc::regulation::{ConfigSpec, RegulateRequest, TargetSpec, parse_vary};
-use graspc::runtime::{GraspModel, ModelAllocator};
+use graspc::runtime::{Dims, GraspModel, ModelAllocator, Part, Side};
 use nalgebra::{DMatrix, DefaultAllocator};
 use pyo3::create_exception;
 use pyo3::exceptions::PyException;
@@ -63,6 +63,35 @@ impl Job for DimsJob {
     }
 }
 
+/// One part of φ as the Python layer reads it: (key, side, offset in its side, length,
+/// unit), from the runtime's layout ([`Part`]; docs/design.md, "Variables and units").
+type PartRow = (&'static str, &'static str, usize, usize, &'static str);
+
+/// The model's φ layout, part by part in φ's order.
+fn layout_rows(d: &Dims) -> Vec<PartRow> {
+    Part::ALL
+        .into_iter()
+        .map(|p| {
+            let side = match p.side() {
+                Side::Dependent => "dependent",
+                Side::Independent => "independent",
+            };
+            (p.key(), side, p.offset(d), p.len(d), p.unit())
+        })
+        .collect()
+}
+
+struct LayoutJob;
+impl Job for LayoutJob {
+    type Output = Vec<PartRow>;
+    fn run<M: GraspModel>(self, m: &M, _: graspc::api::Evaluation) -> Self::Output
+    where
+        DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+    {
+        layout_rows(&m.dims())
+    }
+}
+
 /// A grasp model, resolved once (compiled code when current, the interpreter otherwise).
 #[pyclass(frozen, module = "graspc._graspc")]
 struct Model {
@@ -104,6 +133,12 @@ impl Model {
     /// synergies.
     fn dims(&self, py: Python<'_>) -> PyResult<(usize, usize, usize, usize)> {
         self.inner.run(DimsJob).map_err(|e| to_py(py, e))
+    }
+
+    /// φ's parts in order, each (key, "dependent" or "independent", offset in φ_d or
+    /// φ_i, length, unit): the keys of a state's fields.
+    fn layout(&self, py: Python<'_>) -> PyResult<Vec<PartRow>> {
+        self.inner.run(LayoutJob).map_err(|e| to_py(py, e))
     }
 
     /// `compliance --json` as a JSON string.
@@ -309,10 +344,18 @@ impl graspc::sweep::SweepSink for PySweepSink {
     }
 }
 
+/// The keys of a state's parts in φ's order (u, f, tau, q, eta, w, kq, sigma), from the
+/// runtime's layout ([`Part::key`]), for any model.
+#[pyfunction]
+fn state_keys() -> Vec<&'static str> {
+    Part::ALL.iter().map(|p| p.key()).collect()
+}
+
 /// The native module `graspc._graspc`.
 #[pymodule]
 fn _graspc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Model>()?;
+    m.add_function(wrap_pyfunction!(state_keys, m)?)?;
     m.add("GraspcError", m.py().get_type::<GraspcError>())?;
     Ok(())
 }

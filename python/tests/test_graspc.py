@@ -1,6 +1,7 @@
 """The graspc Python package against the paper's planar example (Sec. VI) and the CLI's
 contract (same keys, same errors)."""
 
+import itertools
 import json
 import math
 import subprocess
@@ -39,6 +40,26 @@ def test_paper_43_initial_compliance_exactly():
     # the paper prints them truncated to two decimals: 8.38, 6.31, 0.01, 0.16
     printed = [math.floor(C[i, j] * 100) / 100 for i, j in [(0, 0), (1, 1), (2, 2), (0, 2)]]
     assert printed == [8.38, 6.31, 0.01, 0.16]
+
+
+def test_layout_is_the_runtimes_and_keys_the_states():
+    m = graspc.load("rrr2d")
+    lay = m.layout
+    assert [p["key"] for p in lay] == list(graspc.STATE_KEYS)
+    assert graspc.STATE_KEYS == ("u", "f", "tau", "q", "eta", "w", "kq", "sigma")
+    d = m.dims
+    n = {"u": d["n_u"], "f": d["n_c"], "tau": d["n_q"], "q": d["n_q"], "eta": d["n_s"],
+         "w": d["n_u"], "kq": d["n_q"], "sigma": d["n_s"]}
+    for side in ["dependent", "independent"]:
+        parts = [p for p in lay if p["side"] == side]
+        assert [p["offset"] for p in parts] == list(
+            itertools.accumulate([0] + [p["length"] for p in parts[:-1]]))
+    for p in lay:
+        assert p["length"] == n[p["key"]]
+    # the parts are a state's fields, with the lengths of an answer's state
+    st = m.compliance()["state"]
+    for p in lay:
+        assert len(st[p["key"]]) == p["length"]
 
 
 def test_vi_a_regulation_recovers_kq_350():
