@@ -25,7 +25,7 @@ pub mod arena;
 
 use graspc_runtime::nalgebra::{Const, SVector};
 use graspc_runtime::regulate::{OuterStop, RegulateOptions, RegulateWorkspace, Vary};
-use graspc_runtime::{Chart, GraspModel, InnerOptions};
+use graspc_runtime::{Chart, GraspModel, InnerOptions, Part};
 
 /// The static library's global allocator: the arena the regulation's workspace is built
 /// in (never malloc; see [`arena`]).
@@ -203,7 +203,7 @@ where
     M: GraspModel<D = Const<ND>, I = Const<NI>, U = Const<NU>>,
 {
     let d = m.dims();
-    let [_, k0, s0] = d.i_offsets();
+    let (k, s) = (Part::Kq.range(&d), Part::Sigma.range(&d));
     if kq.len() != d.n_q
         || sigma.len() != d.n_s
         || out.len() != NU * NU
@@ -215,8 +215,8 @@ where
     let mut phi_d = SVector::<f64, ND>::zeros();
     m.initial_phi_d(phi_d.as_mut_slice());
     let mut phi_i = SVector::<f64, NI>::zeros();
-    phi_i.as_mut_slice()[k0..s0].copy_from_slice(kq);
-    phi_i.as_mut_slice()[s0..].copy_from_slice(sigma);
+    phi_i.as_mut_slice()[k].copy_from_slice(kq);
+    phi_i.as_mut_slice()[s].copy_from_slice(sigma);
     let mut chart = Chart::initial(m);
     let rep = graspc_runtime::solve_equilibrium(
         m,
@@ -398,15 +398,15 @@ pub fn regulate_rrr2d(
     const NU: usize = GRASPC_RRR2D_NU;
     let m = rrr2d::Rrr2d;
     let d = m.dims();
-    let [_, k0, s0] = d.i_offsets();
+    let (k, s) = (Part::Kq.range(&d), Part::Sigma.range(&d));
     if kq0.len() != d.n_q || sigma.len() != d.n_s {
         return Err(GRASPC_ERROR);
     }
     let mut phi_d = [0.0; rrr2d::N_D];
     m.initial_phi_d(&mut phi_d);
     let mut phi_i = [0.0; rrr2d::N_I];
-    phi_i[k0..s0].copy_from_slice(kq0);
-    phi_i[s0..].copy_from_slice(sigma);
+    phi_i[k.clone()].copy_from_slice(kq0);
+    phi_i[s].copy_from_slice(sigma);
     // the workspace takes vec(C_des) column-major
     let mut target_cm = [0.0; NU * NU];
     for r in 0..NU {
@@ -440,7 +440,7 @@ pub fn regulate_rrr2d(
         arena_bytes: arena_bytes(),
         arena_capacity: arena::GRASPC_ARENA_BYTES,
     };
-    out.kq.copy_from_slice(&ws.phi_i()[k0..s0]);
+    out.kq.copy_from_slice(&ws.phi_i()[k]);
     let c = ws.compliance();
     for r in 0..NU {
         for k in 0..NU {
