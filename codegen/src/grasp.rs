@@ -362,21 +362,21 @@ pub fn object_pose_numeric(kind: Kind, u: &[f64], chart: &[f64]) -> Pose {
 }
 
 fn object_pose_symbolic(g: &mut Graph, kind: Kind, sz: &Dims) -> SymPose {
-    let x = g.var(Part::U.phi_index(&sz, 0));
-    let y = g.var(Part::U.phi_index(&sz, 1));
+    let x = g.var(Part::U.phi_index(sz, 0));
+    let y = g.var(Part::U.phi_index(sz, 1));
     match kind {
         Kind::Planar => {
             let z = g.zero();
             let t = SymPose::translation_xyz(g, [x, y, z]);
-            let th = g.var(Part::U.phi_index(&sz, 2));
+            let th = g.var(Part::U.phi_index(sz, 2));
             let r = SymPose::rotation(g, [0.0, 0.0, 1.0], th);
             t.compose(g, &r)
         }
         Kind::Spatial => {
-            let z = g.var(Part::U.phi_index(&sz, 2));
+            let z = g.var(Part::U.phi_index(sz, 2));
             let mut t = SymPose::translation_xyz(g, [x, y, z]);
             for &(a, frac) in &CHART_FACTORS {
-                let w = g.var(Part::U.phi_index(&sz, 3 + a));
+                let w = g.var(Part::U.phi_index(sz, 3 + a));
                 let angle = if frac == 1.0 {
                     w
                 } else {
@@ -920,7 +920,7 @@ impl GraspSystem {
         let mut phi = vec![0.0; sz.n_phi()];
         phi[..sz.n_u].copy_from_slice(&self.u0);
         for (k, &kq) in self.model.kq0.iter().enumerate() {
-            phi[Part::Kq.phi_index(&sz, k)] = kq;
+            phi[Part::Kq.phi_index(sz, k)] = kq;
         }
         phi
     }
