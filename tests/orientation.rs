@@ -18,7 +18,7 @@ use std::path::{Path, PathBuf};
 use common::model_dir;
 use graspc::api::{self, Evaluation, Inputs, SolveOutput};
 use graspc::codegen::{GraspSystem, Interpreted};
-use graspc::runtime::{Chart, GraspModel};
+use graspc::runtime::{Chart, ContactFrame, GraspModel, Part};
 
 /// A copy of `models/pinch3d` whose object frame {B'} starts at the Rx(α)·Ry(β)·Rz(γ)
 /// orientation `angles` instead of the shipped one; its contact frames {O} are derived
@@ -45,10 +45,6 @@ fn rotated_copy(tag: &str, angles: [f64; 3]) -> PathBuf {
     std::fs::write(dir.join("model.toml"), toml.replace(shipped, &u0)).expect("write");
     std::fs::copy(src.join("pinch3d.urdf"), dir.join("pinch3d.urdf")).expect("copy urdf");
     dir
-}
-
-fn rows3(v: &[f64]) -> [[f64; 3]; 3] {
-    [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]]
 }
 
 fn mat(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
@@ -101,21 +97,23 @@ fn wrench_imbalance(sys: &GraspSystem, out: &SolveOutput) -> [f64; 6] {
     let r = rotation_of(out);
     let chart: Vec<f64> = r.iter().flatten().copied().collect();
     let mut phi = Vec::new();
-    for v in [
-        &st.u, &st.f, &st.tau, &st.q, &st.eta, &st.w, &st.kq, &st.sigma,
-    ] {
-        phi.extend_from_slice(v);
+    for p in Part::ALL {
+        phi.extend_from_slice(st.part(p));
     }
     let it = Interpreted::new(sys.clone());
-    let mut frames = vec![0.0; 24 * sys.model.contacts.len()];
+    let mut frames = vec![0.0; ContactFrame::LEN * sys.model.contacts.len()];
     it.frames(&common::vars(&phi, &chart), &mut Vec::new(), &mut frames);
     let p_b = [st.u[0], st.u[1], st.u[2]];
     let mut total = [st.w[0], st.w[1], st.w[2], st.w[3], st.w[4], st.w[5]];
     let mut k = 0;
-    for (c, fr) in sys.model.contacts.iter().zip(frames.chunks_exact(24)) {
-        let p_h = [fr[0], fr[1], fr[2]];
-        let r_h = rows3(&fr[3..12]);
-        let r_o = rows3(&fr[15..24]);
+    for (c, fr) in sys
+        .model
+        .contacts
+        .iter()
+        .zip(frames.chunks_exact(ContactFrame::LEN))
+    {
+        let fr = ContactFrame::from_slice(fr).expect("a contact-frame record");
+        let (p_h, r_h, r_o) = (fr.hand.position, fr.hand.rotation, fr.object.rotation);
         let mut f6 = [0.0; 6];
         for &s in &c.selection {
             f6[s] = st.f[k];

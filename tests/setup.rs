@@ -8,7 +8,7 @@ use std::process::{Command, Output};
 
 use common::{Rng, model_dir, random_phi};
 use graspc::codegen::Interpreted;
-use graspc::runtime::Part;
+use graspc::runtime::{ContactFrame, Part, Pose};
 
 fn graspc(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_graspc"))
@@ -45,12 +45,23 @@ fn max_diff(a: &[f64], b: &[f64]) -> f64 {
 /// fk's contact frames as the generated/interpreted layout: per contact {H} position,
 /// rotation rows, then {O}.
 fn fk_layout(fk: &graspc::fk::Fk) -> Vec<f64> {
-    let mut v = Vec::new();
-    for c in &fk.contacts {
-        v.extend_from_slice(&c.hand_position);
-        v.extend(c.hand_rotation.iter().flatten());
-        v.extend_from_slice(&c.object_position);
-        v.extend(c.object_rotation.iter().flatten());
+    let mut v = vec![0.0; ContactFrame::LEN * fk.contacts.len()];
+    for (c, out) in fk
+        .contacts
+        .iter()
+        .zip(v.chunks_exact_mut(ContactFrame::LEN))
+    {
+        ContactFrame {
+            hand: Pose {
+                position: c.hand_position,
+                rotation: c.hand_rotation,
+            },
+            object: Pose {
+                position: c.object_position,
+                rotation: c.object_rotation,
+            },
+        }
+        .write(out);
     }
     v
 }
@@ -99,7 +110,7 @@ macro_rules! fk_matches_generated {
                     .collect();
                 let mut carr = [0.0; g::N_CHART];
                 carr.copy_from_slice(&params);
-                let mut out = [[0.0; 24]; g::N_CONTACTS];
+                let mut out = [[0.0; ContactFrame::LEN]; g::N_CONTACTS];
                 g::contact_frames(&arr, &carr, &mut out);
                 let generated: Vec<f64> = out.iter().flatten().copied().collect();
                 let mut interpreted = vec![0.0; generated.len()];
