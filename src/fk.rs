@@ -49,23 +49,9 @@ pub fn link_pose(model: &Model, chain: &[graspc_codegen::model::ChainJoint], q: 
     chain_pose_numeric(chain, &q_abs)
 }
 
-/// A frame in {A}: origin (mm) and rotation (rows).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Frame {
-    /// Origin in {A}, mm.
-    pub position: [f64; 3],
-    /// Rotation matrix, rows (columns are the frame's axes in {A}).
-    pub rotation: [[f64; 3]; 3],
-}
-
-impl From<&Pose> for Frame {
-    fn from(p: &Pose) -> Self {
-        Frame {
-            position: p.p,
-            rotation: p.r.0,
-        }
-    }
-}
+/// A frame in {A}: origin (mm) and rotation (rows), the runtime's one frame record
+/// ([`graspc_runtime::Pose`], serialized as `position` and `rotation`).
+pub use graspc_runtime::Pose as Frame;
 
 /// One contact's frames in {A}.
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -68,6 +68,17 @@ pub struct Pose {
     pub p: [f64; 3],
 }
 
+/// The runtime's frame record ([`graspc_runtime::Pose`]: position, rotation rows) of a
+/// transform in {A}.
+impl From<&Pose> for graspc_runtime::Pose {
+    fn from(t: &Pose) -> Self {
+        graspc_runtime::Pose {
+            position: t.p,
+            rotation: t.r.0,
+        }
+    }
+}
+
 impl Pose {
     /// From a translation and URDF rpy.
     pub fn from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> Self {

@@ -391,8 +391,10 @@ impl RowGroup {
 }
 
 /// A frame in {A}: its origin (mm) and its rotation (rows of the rotation matrix whose
-/// columns are the frame's axes in {A}).
+/// columns are the frame's axes in {A}). With the feature `serde`, it serializes as
+/// `{"position": [..], "rotation": [[..], [..], [..]]}` (the CLI's `fk` frames).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Pose {
     /// Origin in {A}, mm.
     pub position: [f64; 3],
