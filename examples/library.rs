@@ -39,7 +39,7 @@ fn main() -> Result<(), Error> {
     let (dims, phi_i0) = (model.dims()?, model.initial_phi_i()?);
     let axis = Axis {
         name: "sigma1".into(),
-        group: 2,
+        part: graspc::runtime::Part::Sigma,
         index: Some(0),
         start: -0.3,
         stop: 0.3,
