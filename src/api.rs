@@ -634,7 +634,7 @@ pub fn initial_phi_i_as<M: GraspModel>(
             let var = if kq_option == "--kq-start" {
                 "sigma_start"
             } else {
-                "sigma"
+                Part::Sigma.key()
             };
             for (k, &v) in s.iter().enumerate() {
                 if !(v >= lo[k] && v <= hi[k]) {
@@ -1127,10 +1127,10 @@ impl Job for EvalJob {
 pub fn u_labels<M: GraspModel>(m: &M) -> Vec<String> {
     let n = m.dims().n_u;
     let names: &[&str] = if n == 3 {
-        &["x", "y", "θ"]
+        &graspc_runtime::layout::U_SYMBOLS_PLANAR
     } else {
         // rotations about the axes of {A} (the chart is re-centred at every answer)
-        &["x", "y", "z", "rx", "ry", "rz"]
+        &graspc_runtime::layout::U_LABELS_SPATIAL
     };
     names.iter().map(|s| s.to_string()).collect()
 }

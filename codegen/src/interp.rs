@@ -124,7 +124,9 @@ impl Interpreted {
         self.penetration.eval(vars, work, out);
     }
 
-    /// Contact frames, 24 values per contact ({H_i} then {O_i}: position, rotation row-major).
+    /// Contact frames: per contact the flat record of [`graspc_runtime::ContactFrame`]
+    /// ([`graspc_runtime::ContactFrame::LEN`] values, {H_i} then {O_i}: position, rotation
+    /// row-major).
     pub fn frames(&self, vars: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {
         self.frames.eval(vars, work, out);
     }

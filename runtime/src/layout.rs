@@ -45,7 +45,11 @@ pub enum Part {
 
 /// Labels of u's (and w's) entries, planar models: (x, y, θ).
 pub const U_LABELS_PLANAR: [&str; 3] = ["x", "y", "theta"];
-/// Labels of u's (and w's) entries, spatial models: (x, y, z, ω_x, ω_y, ω_z).
+/// The same coordinates as [`U_LABELS_PLANAR`] in the tables' notation (the CLI's
+/// compliance table): (x, y, θ).
+pub const U_SYMBOLS_PLANAR: [&str; 3] = ["x", "y", "θ"];
+/// Labels of u's (and w's) entries, spatial models: (x, y, z, ω_x, ω_y, ω_z), rotations
+/// about the axes of {A}; the tables use them too.
 pub const U_LABELS_SPATIAL: [&str; 6] = ["x", "y", "z", "rx", "ry", "rz"];
 /// Labels of the six strain directions of a contact in {O} (forces along x, y, z, then
 /// moments about x, y, z), the labels of f's entries after the contact's name.
