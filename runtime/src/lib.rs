@@ -25,9 +25,10 @@ pub mod chart;
 // the heap-free dense kernels: the LU, the SVD, the symmetric eigenvalues
 mod dense;
 pub mod equilibrium;
-// dense Levenberg-Marquardt least squares (dynamic sizes: feature `alloc`), for `graspc place`
 pub mod errors;
 mod eval;
+pub mod layout;
+// dense Levenberg-Marquardt least squares (dynamic sizes: feature `alloc`), for `graspc place`
 #[cfg(feature = "alloc")]
 pub mod least_squares;
 pub mod linalg;
@@ -53,6 +54,7 @@ pub use equilibrium::{
     UnilateralState, equilibrium_check, solve_equilibrium, unilateral_states,
 };
 pub use errors::{DominantVariables, RuntimeError};
+pub use layout::{ContactFrame, Label, Part, Pose, RowGroup, Side, Style};
 pub use linalg::{Factorisation, Lu};
 pub use model::{
     ContactKind, ContactSpec, Dims, GraspModel, JacobianPattern, ModelAllocator, UnilateralSpec,

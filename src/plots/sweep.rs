@@ -114,7 +114,7 @@ pub fn plot_svg(
                 .map_err(|e| err(e.to_string()))?;
             chart
                 .configure_mesh()
-                .x_desc(axis_label(&xa.name))
+                .x_desc(axis_label(xa))
                 .draw()
                 .map_err(|e| err(e.to_string()))?;
             for (fi, &fv) in families.iter().enumerate() {
@@ -161,12 +161,6 @@ pub fn plot_svg(
     Ok(svg)
 }
 
-fn axis_label(name: &str) -> String {
-    if name.starts_with("sigma") {
-        format!("{name} (rad, relative to q0)")
-    } else if name.starts_with("kq") {
-        format!("{name} (N·mm/rad)")
-    } else {
-        format!("{name} (N or N·mm)")
-    }
+fn axis_label(a: &Axis) -> String {
+    format!("{} ({})", a.name, a.part.unit())
 }
