@@ -387,3 +387,81 @@ fn contact_physics_fields_are_validated() {
         assert!(e.contains(needle) && e.contains("contact[0]"), "{to}: {e}");
     }
 }
+
+/// Solve `m`'s equilibrium from its start under the load `w` (its default k_q and σ).
+fn solved<M: GraspModel>(m: &M, w: &[f64]) -> graspc::runtime::ModelPoint<M>
+where
+    nalgebra::DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
+{
+    use graspc::runtime::{Chart, InnerOptions, Part, Point, solve_equilibrium};
+    let d = m.dims();
+    let mut phi_d = OVector::<f64, M::D>::zeros_generic(m.dim_d(), nalgebra::Const::<1>);
+    m.initial_phi_d(phi_d.as_mut_slice());
+    let mut phi_i = OVector::<f64, M::I>::zeros_generic(m.dim_i(), nalgebra::Const::<1>);
+    phi_i.as_mut_slice()[Part::Kq.range(&d)].copy_from_slice(m.kq0());
+    phi_i.as_mut_slice()[Part::W.range(&d)].copy_from_slice(w);
+    let mut p = Point::new(Chart::initial(m), phi_d, phi_i);
+    let rep = solve_equilibrium(m, &mut p, &InnerOptions::default()).expect("solve");
+    assert!(
+        rep.converged(),
+        "{}: the equilibrium solve converges",
+        m.name()
+    );
+    p
+}
+
+/// The runtime's one verdict, `validity(model, point)`, the question firmware can ask
+/// ("is this a grasp?"), against independent oracles: the residual of a moved state,
+/// the contact forces' signs by hand, and the definiteness of C_g (a stable grasp has a
+/// positive definite compliance, eq. 36 being the inverse of the Hessian's Schur block).
+#[test]
+fn the_runtime_verdict_says_whether_a_state_is_a_grasp() {
+    use graspc::runtime::{Part, validity};
+    // the paper's gripper at rest: an equilibrium, both contacts pushing, stable
+    let m = graspc::compiled::Rrr2d;
+    let p = solved(&m, &[0.0; 3]);
+    let v = validity(&m, &p).expect("validity");
+    assert!(v.equilibrium.accepted && v.contacts_hold && v.stability.stable && v.valid);
+    // the same state with one joint moved by 1 mrad is no equilibrium: E = K_q q ≠ 0
+    let mut moved = p.clone();
+    let q = Part::Q.offset(&m.dims());
+    moved.phi_d[q] += 1e-3;
+    let mut e = vec![0.0; m.dims().n_d()];
+    m.residual(
+        moved.chart.as_slice(),
+        moved.phi_d.as_slice(),
+        moved.phi_i.as_slice(),
+        &mut e,
+    );
+    assert!(e.iter().any(|x| x.abs() > 1e-3), "the oracle: E ≠ 0 there");
+    let v = validity(&m, &moved).expect("validity");
+    assert!(!v.equilibrium.accepted && !v.valid);
+
+    // the spatial pinch pulled down by 30 N: one contact pulls and C_g is not positive
+    // definite; the verdict says no on both counts
+    let m = graspc::compiled::Pinch3d;
+    let p = solved(&m, &[0.0, 0.0, -30.0, 0.0, 0.0, 0.0]);
+    let v = validity(&m, &p).expect("validity");
+    let t = graspc::runtime::tangent(&m, &p).expect("tangent");
+    let c = graspc::runtime::compliance(&m, &t);
+    let lmin = ((c.transpose() + c) * 0.5).symmetric_eigenvalues().min();
+    assert!(lmin < 0.0, "the oracle needs a non-PD C_g here: {lmin}");
+    assert!(!v.stability.stable && !v.valid && v.equilibrium.accepted);
+    let f = &p.phi_d.as_slice()[Part::F.range(&m.dims())];
+    let pulls = (0..m.n_contacts()).any(|i| {
+        let c = m.contact(i).expect("contact");
+        let lin: Vec<f64> = (0..3)
+            .map(|axis| {
+                c.directions
+                    .iter()
+                    .position(|&dir| dir as usize == axis)
+                    .map_or(0.0, |k| f[c.offset + k])
+            })
+            .collect();
+        // f_n = nᵀ f_lin, with the contact's components along its own axes: the
+        // oracle's sign only needs the normal's component, so the frame is {O}'s
+        (0..3).map(|k| c.normal[k] * lin[k]).sum::<f64>() < 0.0
+    });
+    assert!(pulls, "the oracle: some contact's normal force is negative");
+    assert!(!v.contacts_hold);
+}

@@ -266,7 +266,10 @@ pub struct Physics {
     pub notes: Vec<String>,
 }
 
-/// The physical checks at a state (meaningful at an equilibrium).
+/// The physical checks at a state: the runtime's verdict ([`graspc_runtime::validity`]:
+/// an equilibrium, every contact holding, stable) with a report per contact and one
+/// sentence per violated condition. A state given by hand that is not an equilibrium is
+/// reported so (the first warning names the residual) and is not a valid grasp.
 pub fn physics<M: GraspModel>(
     m: &M,
     chart: &Chart,
@@ -284,33 +287,32 @@ where
     let mut uni = vec![graspc_runtime::UnilateralState::default(); m.n_unilateral()];
     let point = Point::new(*chart, phi_d.clone(), phi_i.clone());
     graspc_runtime::unilateral_states(m, &point, &mut uni)?;
+    // the verdict is the runtime's; this adds the reports and the sentences
+    let verdict = graspc_runtime::validity(m, &point)?;
     for i in 0..m.n_contacts() {
-        let Some(c) = m.contact(i) else { continue };
-        let mut r = graspc_runtime::contact_force(&c, f);
-        let u = m.unilateral(i).and_then(|s| uni.get(s.index)).copied();
-        if let Some(u) = &u {
-            if !u.closed {
-                // open: no force, no condition to meet
-                r.pushing = true;
-                r.in_cone = true;
-            }
-            if u.near_switch {
-                notes.push(if u.closed {
-                    format!(
-                        "unilateral contact `{}` is closed with f_n = {:.3e} N, within {:.0e} N of opening: C_g one-sided (the closed branch's tangent)",
-                        c.name,
-                        u.normal_force,
-                        graspc_runtime::NEAR_SWITCH_FORCE
-                    )
-                } else {
-                    format!(
-                        "unilateral contact `{}` is open {:.3e} mm from touching, within {:.0e} N (k_n |δ|) of closing: C_g one-sided (the open branch's tangent)",
-                        c.name,
-                        -u.penetration,
-                        graspc_runtime::NEAR_SWITCH_FORCE
-                    )
-                });
-            }
+        let (Some(c), Some(v)) = (m.contact(i), graspc_runtime::contact_verdict(m, i, f, &uni))
+        else {
+            continue;
+        };
+        let (r, u) = (v.force, v.unilateral);
+        if let Some(u) = &u
+            && u.near_switch
+        {
+            notes.push(if u.closed {
+                format!(
+                    "unilateral contact `{}` is closed with f_n = {:.3e} N, within {:.0e} N of opening: C_g one-sided (the closed branch's tangent)",
+                    c.name,
+                    u.normal_force,
+                    graspc_runtime::NEAR_SWITCH_FORCE
+                )
+            } else {
+                format!(
+                    "unilateral contact `{}` is open {:.3e} mm from touching, within {:.0e} N (k_n |δ|) of closing: C_g one-sided (the open branch's tangent)",
+                    c.name,
+                    -u.penetration,
+                    graspc_runtime::NEAR_SWITCH_FORCE
+                )
+            });
         }
         if !r.pushing {
             warnings.push(if c.min_normal_force > 0.0 {
@@ -360,7 +362,7 @@ where
             near_switch: u.map(|u| u.near_switch),
         });
     }
-    let st = graspc_runtime::stability(m, &point)?;
+    let st = verdict.stability;
     if !st.stable {
         warnings.push(format!(
             "the equilibrium is not stable: the energy Hessian's smallest scaled eigenvalue is {:.4e} N·mm (needs > {:.1e} of its largest, {:.4e})",
@@ -369,41 +371,9 @@ where
             st.max_eigenvalue
         ));
     }
-    let valid = st.stable && contacts.iter().all(|c| c.pushing && c.in_cone);
-    Ok(Physics {
-        contacts,
-        equilibrium: true,
-        stable: st.stable,
-        min_stiffness_eigenvalue: st.min_eigenvalue,
-        valid,
-        warnings,
-        compliance_one_sided: !notes.is_empty(),
-        notes,
-    })
-}
-
-/// The physical checks at a state given by hand (not solved): [`physics`], and whether
-/// the state is an equilibrium at all ([`graspc_runtime::equilibrium_check`] with the
-/// equilibrium solve's default options, the ones every solved answer meets). A state
-/// that is not one gets `equilibrium: false`, `valid: false` and a warning naming ‖E‖_∞
-/// per row group; its contact and stability reports are kept (they say what the forces
-/// of that state would be, not what holds).
-pub fn physics_of_state<M: GraspModel>(
-    m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
-) -> Result<Physics, RuntimeError>
-where
-    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
-{
-    let mut p = physics(m, chart, phi_d, phi_i)?;
-    let opts = InnerOptions::default();
-    let point = Point::new(*chart, phi_d.clone(), phi_i.clone());
-    let eq = graspc_runtime::equilibrium_check(m, &point, &opts)?;
+    let eq = verdict.equilibrium;
     if !eq.accepted {
-        p.equilibrium = false;
-        p.valid = false;
+        let opts = InnerOptions::default();
         let scaled = if eq.residual_norm > opts.tolerance {
             format!(
                 "‖E‖_∞ = {} in the rows' units, ‖W_e^½ E‖_∞ = {} above the equilibrium solve's acceptance {} (per row group: {})",
@@ -418,12 +388,21 @@ where
                 Num(eq.unilateral_violation)
             )
         };
-        p.warnings.insert(
+        warnings.insert(
             0,
             format!("the state is not an equilibrium: {scaled}; it is no grasp at rest"),
         );
     }
-    Ok(p)
+    Ok(Physics {
+        contacts,
+        equilibrium: eq.accepted,
+        stable: st.stable,
+        min_stiffness_eigenvalue: st.min_eigenvalue,
+        valid: verdict.valid,
+        warnings,
+        compliance_one_sided: !notes.is_empty(),
+        notes,
+    })
 }
 
 /// Result of `compliance`: the equilibrium reached and its compliance.
@@ -822,7 +801,7 @@ pub struct EvalOutput {
     pub rcond: f64,
     /// ‖E‖_∞.
     pub equilibrium_residual: f64,
-    /// Whether the state is an equilibrium ([`physics_of_state`]) and a physical grasp.
+    /// Whether the state is an equilibrium and a physical grasp ([`physics`]).
     #[serde(flatten)]
     pub physics: Physics,
 }
@@ -922,8 +901,7 @@ where
     let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &pi);
     let (c, rcond) =
         compliance_at(m, &chart, &phi_d, &phi_i).map_err(|e| named(m, e, &chart, &pd, &pi))?;
-    let physics =
-        physics_of_state(m, &chart, &phi_d, &phi_i).map_err(|e| named(m, e, &chart, &pd, &pi))?;
+    let physics = physics(m, &chart, &phi_d, &phi_i).map_err(|e| named(m, e, &chart, &pd, &pi))?;
     let jd = DMatrix::from_column_slice(d.n_d(), d.n_d(), &jd);
     let ji = DMatrix::from_column_slice(d.n_d(), d.n_i(), &ji);
     let blocks = named_blocks(&d, &jd, &ji);
@@ -981,13 +959,7 @@ impl ModelSpec {
                 dir: Some(shipped),
             });
         }
-        Err(Error::UnknownModel {
-            name: arg.to_string(),
-            known: crate::compiled::MODELS
-                .iter()
-                .map(|s| s.to_string())
-                .collect(),
-        })
+        Err(Error::unknown_model(arg))
     }
 
     /// The directory holding the model's files (for the commands that read the URDF or
@@ -1060,22 +1032,10 @@ pub fn with_model_warned<J: Job>(
         if let Some(o) = out {
             return Ok(o);
         }
-        return Err(Error::UnknownModel {
-            name: spec.name.clone(),
-            known: crate::compiled::MODELS
-                .iter()
-                .map(|s| s.to_string())
-                .collect(),
-        });
+        return Err(Error::unknown_model(spec.name.clone()));
     }
     let Some(dir) = spec.dir else {
-        return Err(Error::UnknownModel {
-            name: spec.name,
-            known: crate::compiled::MODELS
-                .iter()
-                .map(|s| s.to_string())
-                .collect(),
-        });
+        return Err(Error::unknown_model(spec.name));
     };
     let m = crate::InterpretedModel::load(&dir)?;
     for w in &m.interpreted().system.model.warnings {

@@ -110,6 +110,17 @@ impl From<CodegenError> for Error {
 }
 
 impl Error {
+    /// [`Error::UnknownModel`] for `name`, listing the compiled-in models.
+    pub fn unknown_model(name: impl Into<String>) -> Self {
+        Error::UnknownModel {
+            name: name.into(),
+            known: crate::compiled::MODELS
+                .iter()
+                .map(|s| s.to_string())
+                .collect(),
+        }
+    }
+
     /// A stable one-word name of the error's kind, the `error.kind` of the JSON error
     /// object (docs/cli.md, "Exit status and errors").
     pub fn kind(&self) -> &'static str {

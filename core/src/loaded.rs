@@ -28,13 +28,7 @@ impl LoadedModel {
             });
         }
         let Some(dir) = spec.dir else {
-            return Err(Error::UnknownModel {
-                name: spec.name,
-                known: crate::compiled::MODELS
-                    .iter()
-                    .map(|s| s.to_string())
-                    .collect(),
-            });
+            return Err(Error::unknown_model(spec.name));
         };
         let sys = graspc_codegen::build_system(&dir)?;
         Ok(LoadedModel {
@@ -78,13 +72,7 @@ impl LoadedModel {
                 let name = self.name.as_str();
                 let out: Option<J::Output> =
                     with_compiled_model!(name, |m| job.run(&m, Evaluation::Compiled));
-                out.ok_or_else(|| Error::UnknownModel {
-                    name: self.name.clone(),
-                    known: crate::compiled::MODELS
-                        .iter()
-                        .map(|s| s.to_string())
-                        .collect(),
-                })
+                out.ok_or_else(|| Error::unknown_model(self.name.clone()))
             }
         }
     }

@@ -72,6 +72,6 @@ pub use tangent::{
     Dependent, Independent, Stencil, Tangent, TangentOptions, compliance, compliance_derivative,
     tangent, tangent_with,
 };
-pub use validity::{ContactForce, FORCE_TOLERANCE, contact_force};
+pub use validity::{ContactForce, ContactVerdict, FORCE_TOLERANCE, contact_force, contact_verdict};
 #[cfg(feature = "alloc")]
-pub use validity::{STABILITY_MARGIN, Stability, stability};
+pub use validity::{STABILITY_MARGIN, Stability, Validity, stability, validity};

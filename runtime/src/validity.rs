@@ -97,6 +97,100 @@ pub fn contact_force(c: &ContactSpec<'_>, f: &[f64]) -> ContactForce {
     }
 }
 
+/// One contact's verdict ([`contact_verdict`]): its forces and whether it holds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactVerdict {
+    /// The contact's forces and their checks ([`contact_force`]).
+    pub force: ContactForce,
+    /// Its unilateral state, for a unilateral contact.
+    pub unilateral: Option<crate::UnilateralState>,
+    /// It holds: pushing with at least its least normal force and inside its cone, or
+    /// open (a unilateral contact that does not touch carries nothing and asks nothing).
+    pub holds: bool,
+}
+
+/// The verdict of contact `i` (`i < m.n_contacts()`) for the contact forces `f` (the f
+/// part of φ_d) and the unilateral contacts' states `uni` ([`crate::unilateral_states`]);
+/// `None` when the model does not describe contact `i`.
+pub fn contact_verdict<M: crate::GraspModel + ?Sized>(
+    m: &M,
+    i: usize,
+    f: &[f64],
+    uni: &[crate::UnilateralState],
+) -> Option<ContactVerdict> {
+    let c = m.contact(i)?;
+    let mut force = contact_force(&c, f);
+    let unilateral = m.unilateral(i).and_then(|s| uni.get(s.index)).copied();
+    if unilateral.is_some_and(|u| !u.closed) {
+        // open: no force, no condition to meet
+        force.pushing = true;
+        force.in_cone = true;
+    }
+    Some(ContactVerdict {
+        force,
+        unilateral,
+        holds: force.pushing && force.in_cone,
+    })
+}
+
+#[cfg(feature = "alloc")]
+pub use verdict_impl::{Validity, validity};
+
+#[cfg(feature = "alloc")]
+mod verdict_impl {
+    use alloc::vec;
+
+    use nalgebra::DefaultAllocator;
+
+    use super::{Stability, contact_verdict, stability};
+    use crate::equilibrium::{EquilibriumCheck, InnerOptions, equilibrium_check};
+    use crate::errors::RuntimeError;
+    use crate::layout::Part;
+    use crate::model::{GraspModel, ModelAllocator};
+    use crate::point::ModelPoint;
+    use crate::{UnilateralState, unilateral_states};
+
+    /// Whether a state is a grasp (docs/design.md, "Physical validity"), in one answer:
+    /// [`validity`].
+    #[derive(Debug, Clone, PartialEq)]
+    pub struct Validity {
+        /// The equilibrium check with the default inner options: E = 0 within the
+        /// equilibrium solve's own acceptance, unilateral contacts consistent.
+        pub equilibrium: EquilibriumCheck,
+        /// Every contact holds ([`super::ContactVerdict::holds`]).
+        pub contacts_hold: bool,
+        /// The stability test.
+        pub stability: Stability,
+        /// The verdict: an equilibrium, every contact holding, stable.
+        pub valid: bool,
+    }
+
+    /// Is the state at `point` a grasp? An equilibrium (E = 0 within the inner solve's
+    /// acceptance), every contact pushing inside its friction cone (or open, for a
+    /// unilateral contact) and a strict local minimum of the potential energy: the one
+    /// verdict the library's reports and a firmware's "is this a grasp?" share.
+    pub fn validity<M: GraspModel>(m: &M, point: &ModelPoint<M>) -> Result<Validity, RuntimeError>
+    where
+        DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+    {
+        let equilibrium = equilibrium_check(m, point, &InnerOptions::default())?;
+        let mut uni = vec![UnilateralState::default(); m.n_unilateral()];
+        unilateral_states(m, point, &mut uni)?;
+        let f = &point.phi_d.as_slice()[Part::F.range(&m.dims())];
+        let contacts_hold = (0..m.n_contacts())
+            .filter_map(|i| contact_verdict(m, i, f, &uni))
+            .all(|v| v.holds);
+        let stability = stability(m, point)?;
+        let valid = equilibrium.accepted && contacts_hold && stability.stable;
+        Ok(Validity {
+            equilibrium,
+            contacts_hold,
+            stability,
+            valid,
+        })
+    }
+}
+
 #[cfg(feature = "alloc")]
 pub(crate) use constraints_impl::{
     ConstraintKind, Constraints, ROWS_PER_CONTACT, contact_constraints,

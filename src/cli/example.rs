@@ -237,8 +237,8 @@ where
         .map(|k| phi_i[k0 + k].abs())
         .fold(0.0_f64, f64::max);
     let q_gain = jq.singular_values().max();
-    let start_t = translational(&start.compliance);
-    let loaded_t = translational(&target);
+    let start_t = super::paper::flatten(&start.compliance);
+    let loaded_t = super::paper::flatten(&target);
     let ratio = |a: [f64; 6], p: [f64; 6]| -> [f64; 6] {
         let mut r = [0.0; 6];
         for i in 0..6 {
@@ -318,18 +318,6 @@ pub fn run(arg: &str, dkq: f64, dsigma: f64) -> Result<RoundTrip, Error> {
     graspc_cli::models::with_model(arg, RoundTripJob(dkq, dsigma))?
 }
 
-/// Translational block of C flattened as [C11, C22, C33, C12, C13, C23].
-pub fn translational(c: &DMatrix<f64>) -> [f64; 6] {
-    [
-        c[(0, 0)],
-        c[(1, 1)],
-        c[(2, 2)],
-        c[(0, 1)],
-        c[(0, 2)],
-        c[(1, 2)],
-    ]
-}
-
 /// The table for docs/paper.md and the CLI.
 pub fn table(r: &RoundTrip) -> String {
     let mut s = String::new();
@@ -349,8 +337,8 @@ pub fn table(r: &RoundTrip) -> String {
          per entry says how far apart the two models are.\n\n",
     );
     s.push_str("| C_g entry (mm/N) | (53) start, paper | graspc | ratio | (54) loaded, paper | graspc | ratio |\n|---|---|---|---|---|---|---|\n");
-    let st = translational(&r.start_compliance);
-    let lt = translational(&r.target_compliance);
+    let st = super::paper::flatten(&r.start_compliance);
+    let lt = super::paper::flatten(&r.target_compliance);
     for (i, name) in ["C11", "C22", "C33", "C12", "C13", "C23"]
         .iter()
         .enumerate()
@@ -501,7 +489,7 @@ mod tests {
         let t = table(&r);
         assert!(t.contains("ratio") && t.contains("Not checked"));
         for (i, p) in PAPER_53.iter().enumerate() {
-            let g = translational(&r.start_compliance)[i];
+            let g = crate::cli::paper::flatten(&r.start_compliance)[i];
             assert!((r.start_ratio[i] - g / p).abs() <= 1e-12 * (g / p).abs());
         }
         assert!(passes(&r));
