@@ -123,6 +123,25 @@ static int regulate(void) {
     return 0;
 }
 
+/* "Is this a grasp?" for rrr2d under the loads w (N, N, N·mm), one per line: "grasp w0 w1
+   w2 verdict" (the GRASPC_GRASP_* bits); scripts/firmware-test compares them with the
+   host build's `graspc compliance --w`. */
+static int is_grasp(void) {
+    const double sigma[GRASPC_RRR2D_NS] = {0, 0, 0};
+    const double loads[][GRASPC_RRR2D_NU] = {{0, 0, 0}, {0, 10, 0}, {0, -10, 0}};
+    for (size_t i = 0; i < sizeof loads / sizeof loads[0]; i++) {
+        int32_t verdict = -1;
+        int status = graspc_rrr2d_is_grasp(NULL, sigma, loads[i], &verdict);
+        if (status != GRASPC_OK) {
+            fprintf(stderr, "rrr2d: is_grasp failed with status %d\n", status);
+            return 1;
+        }
+        printf("grasp %.17g %.17g %.17g %d\n", loads[i][0], loads[i][1], loads[i][2],
+               (int)verdict);
+    }
+    return 0;
+}
+
 int main(void) {
     paint();
     control();
@@ -141,5 +160,6 @@ int main(void) {
                   GRASPC_DLR_HIT_II_NU);
 #endif
     failed |= regulate();
+    failed |= is_grasp();
     return failed;
 }

@@ -83,6 +83,28 @@
 #endif
 
 /*
+ Bit of [`graspc_rrr2d_is_grasp`]'s verdict: the state is an equilibrium (E = 0 within
+ the equilibrium solve's acceptance).
+ */
+#define GRASPC_GRASP_EQUILIBRIUM 1
+
+/*
+ Bit of the verdict: every contact pushes, with at least its least normal force,
+ inside its friction cone.
+ */
+#define GRASPC_GRASP_CONTACTS_HOLD 2
+
+/*
+ Bit of the verdict: the equilibrium is stable (a strict minimum of the energy).
+ */
+#define GRASPC_GRASP_STABLE 4
+
+/*
+ The verdict of a valid grasp: every bit set.
+ */
+#define GRASPC_GRASP_VALID ((GRASPC_GRASP_EQUILIBRIUM | GRASPC_GRASP_CONTACTS_HOLD) | GRASPC_GRASP_STABLE)
+
+/*
  Stop of [`graspc_rrr2d_regulate`]: the target was reached.
  */
 #define GRASPC_STOP_CONVERGED 0
@@ -219,6 +241,24 @@ int32_t graspc_pinch3d_compliance(const double *kq, const double *sigma, double 
  */
 int32_t graspc_dlr_hit_ii_compliance(const double *kq, const double *sigma, double *c_out);
 #endif
+
+/*
+ Is the equilibrium of rrr2d for joint stiffness `kq` (6 values, or NULL: the model's),
+ synergy references `sigma` (3) and the load `w` on the object (3 values: N, N, N·mm) a
+ grasp? Solves it from the initial state and writes the runtime's verdict
+ (`graspc_runtime::validity`) into `verdict_out` as the bits `GRASPC_GRASP_*`
+ ([`GRASPC_GRASP_VALID`]: all of them). Returns [`GRASPC_OK`],
+ [`GRASPC_NO_EQUILIBRIUM`] when the solve does not converge, or [`GRASPC_ERROR`] (bad
+ input); `verdict_out` is written only on success.
+
+ # Safety
+ `kq` must be NULL or point to 6 readable doubles, `sigma` and `w` to 3, and
+ `verdict_out` to a writable `int32_t`.
+ */
+int32_t graspc_rrr2d_is_grasp(const double *kq,
+                              const double *sigma,
+                              const double *w,
+                              int32_t *verdict_out);
 
 /*
  Algorithm 1 on rrr2d moving k_q only (the paper's Sec. VI-A; towards the Fig. 3

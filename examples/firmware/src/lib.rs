@@ -233,6 +233,100 @@ where
     Ok(())
 }
 
+/// Bit of [`graspc_rrr2d_is_grasp`]'s verdict: the state is an equilibrium (E = 0 within
+/// the equilibrium solve's acceptance).
+pub const GRASPC_GRASP_EQUILIBRIUM: i32 = 1;
+/// Bit of the verdict: every contact pushes, with at least its least normal force,
+/// inside its friction cone.
+pub const GRASPC_GRASP_CONTACTS_HOLD: i32 = 2;
+/// Bit of the verdict: the equilibrium is stable (a strict minimum of the energy).
+pub const GRASPC_GRASP_STABLE: i32 = 4;
+/// The verdict of a valid grasp: every bit set.
+pub const GRASPC_GRASP_VALID: i32 =
+    GRASPC_GRASP_EQUILIBRIUM | GRASPC_GRASP_CONTACTS_HOLD | GRASPC_GRASP_STABLE;
+
+/// Is the equilibrium of rrr2d for joint stiffness `kq` (6 values, or NULL: the model's),
+/// synergy references `sigma` (3) and the load `w` on the object (3 values: N, N, N·mm) a
+/// grasp? Solves it from the initial state and writes the runtime's verdict
+/// (`graspc_runtime::validity`) into `verdict_out` as the bits `GRASPC_GRASP_*`
+/// ([`GRASPC_GRASP_VALID`]: all of them). Returns [`GRASPC_OK`],
+/// [`GRASPC_NO_EQUILIBRIUM`] when the solve does not converge, or [`GRASPC_ERROR`] (bad
+/// input); `verdict_out` is written only on success.
+///
+/// # Safety
+/// `kq` must be NULL or point to 6 readable doubles, `sigma` and `w` to 3, and
+/// `verdict_out` to a writable `int32_t`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn graspc_rrr2d_is_grasp(
+    kq: *const f64,
+    sigma: *const f64,
+    w: *const f64,
+    verdict_out: *mut i32,
+) -> i32 {
+    if sigma.is_null() || w.is_null() || verdict_out.is_null() {
+        return GRASPC_ERROR;
+    }
+    let m = rrr2d::Rrr2d;
+    // SAFETY: the caller guarantees the sizes (the contract above).
+    let (kq, sigma, w) = unsafe {
+        (
+            if kq.is_null() {
+                m.kq0()
+            } else {
+                core::slice::from_raw_parts(kq, GRASPC_RRR2D_NQ)
+            },
+            core::slice::from_raw_parts(sigma, GRASPC_RRR2D_NS),
+            core::slice::from_raw_parts(w, GRASPC_RRR2D_NU),
+        )
+    };
+    match is_grasp(&m, kq, sigma, w) {
+        Ok(v) => {
+            // SAFETY: `verdict_out` is writable (the contract above).
+            unsafe { verdict_out.write(v) };
+            GRASPC_OK
+        }
+        Err(code) => code,
+    }
+}
+
+/// The verdict bits (`GRASPC_GRASP_*`) of the equilibrium for (k_q, σ, w).
+pub fn is_grasp<M, const ND: usize, const NI: usize, const NU: usize>(
+    m: &M,
+    kq: &[f64],
+    sigma: &[f64],
+    w: &[f64],
+) -> Result<i32, i32>
+where
+    M: GraspModel<D = Const<ND>, I = Const<NI>, U = Const<NU>>,
+{
+    let d = m.dims();
+    if kq.len() != d.n_q
+        || sigma.len() != d.n_s
+        || w.len() != d.n_u
+        || kq.iter().any(|&k| k.is_nan() || k <= 0.0)
+        || sigma.iter().chain(w).any(|x| !x.is_finite())
+    {
+        return Err(GRASPC_ERROR);
+    }
+    let mut phi_d = SVector::<f64, ND>::zeros();
+    m.initial_phi_d(phi_d.as_mut_slice());
+    let mut phi_i = SVector::<f64, NI>::zeros();
+    phi_i.as_mut_slice()[Part::Kq.range(&d)].copy_from_slice(kq);
+    phi_i.as_mut_slice()[Part::Sigma.range(&d)].copy_from_slice(sigma);
+    phi_i.as_mut_slice()[Part::W.range(&d)].copy_from_slice(w);
+    let mut point = graspc_runtime::Point::new(Chart::initial(m), phi_d, phi_i);
+    let rep = graspc_runtime::solve_equilibrium(m, &mut point, &InnerOptions::default())
+        .map_err(|_| GRASPC_ERROR)?;
+    if !rep.converged() {
+        return Err(GRASPC_NO_EQUILIBRIUM);
+    }
+    let v = graspc_runtime::validity(m, &point).map_err(|_| GRASPC_ERROR)?;
+    let bit = |on: bool, b: i32| if on { b } else { 0 };
+    Ok(bit(v.equilibrium.accepted, GRASPC_GRASP_EQUILIBRIUM)
+        | bit(v.contacts_hold, GRASPC_GRASP_CONTACTS_HOLD)
+        | bit(v.stability.stable, GRASPC_GRASP_STABLE))
+}
+
 /// Stop of [`graspc_rrr2d_regulate`]: the target was reached.
 pub const GRASPC_STOP_CONVERGED: i32 = 0;
 /// Stop: a local minimum with parameters held on their bounds (the paper's (47)).
