@@ -132,21 +132,23 @@ where
         use graspc::stop::StopReason as _;
         let rep = solve_equilibrium(m, &mut point, &InnerOptions::default());
         solve_us.push(t.elapsed().as_nanos() as f64 / 1e3);
-        let (c, p) = (point.chart, point.phi_d);
-        let rep = rep.map_err(|e| graspc::api::named(m, e, &c, p.as_slice(), phi_i.as_slice()))?;
+        let rep = rep.map_err(|e| {
+            graspc::api::named(
+                m,
+                e,
+                &point.chart,
+                point.phi_d.as_slice(),
+                point.phi_i.as_slice(),
+            )
+        })?;
         // a time is only worth reporting for a solve that found the equilibrium: a model
         // whose solve fails is a failure of the command (exit 3), with the solver's reason
         if !rep.converged() {
             return Err(Error::NoEquilibrium {
                 reason: rep.stop.name().to_string(),
                 detail: graspc::stop::inner_stop_detail(rep.stop),
-                groups: graspc::api::residual_groups(m, &c, p.as_slice(), phi_i.as_slice()),
-                best: Some(Box::new(graspc::api::State::from_phi(
-                    &dims,
-                    &c,
-                    p.as_slice(),
-                    phi_i.as_slice(),
-                ))),
+                groups: graspc::api::residual_groups(m, &point),
+                best: Some(Box::new(graspc::api::State::of_point(&dims, &point))),
             });
         }
     }

@@ -4,8 +4,8 @@
 use std::path::{Path, PathBuf};
 
 use graspc_runtime::{
-    Chart, Dims, GraspModel, InnerOptions, InnerStop, Label, ModelAllocator, Part, Point, RowGroup,
-    RuntimeError, Side,
+    Chart, Dims, GraspModel, InnerOptions, InnerStop, Label, ModelAllocator, ModelPoint, Part,
+    Point, RowGroup, RuntimeError, Side,
 };
 use nalgebra::{DMatrix, DefaultAllocator, OVector};
 use serde::{Deserialize, Serialize};
@@ -60,6 +60,14 @@ pub struct State {
 }
 
 impl State {
+    /// [`State::from_phi`] of a point.
+    pub fn of_point<D: nalgebra::Dim, I: nalgebra::Dim>(d: &Dims, p: &Point<D, I>) -> State
+    where
+        DefaultAllocator: nalgebra::allocator::Allocator<D> + nalgebra::allocator::Allocator<I>,
+    {
+        State::from_phi(d, &p.chart, p.phi_d.as_slice(), p.phi_i.as_slice())
+    }
+
     /// Split φ_d and φ_i into named parts ([`Part`]'s layout), with the chart's
     /// orientation.
     pub fn from_phi(d: &Dims, chart: &Chart, phi_d: &[f64], phi_i: &[f64]) -> State {
@@ -270,25 +278,19 @@ pub struct Physics {
 /// an equilibrium, every contact holding, stable) with a report per contact and one
 /// sentence per violated condition. A state given by hand that is not an equilibrium is
 /// reported so (the first warning names the residual) and is not a valid grasp.
-pub fn physics<M: GraspModel>(
-    m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
-) -> Result<Physics, RuntimeError>
+pub fn physics<M: GraspModel>(m: &M, point: &ModelPoint<M>) -> Result<Physics, RuntimeError>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let d = m.dims();
-    let f = &phi_d.as_slice()[Part::F.range(&d)];
+    let f = &point.phi_d.as_slice()[Part::F.range(&d)];
     let mut contacts = Vec::new();
     let mut warnings = Vec::new();
     let mut notes = Vec::new();
     let mut uni = vec![graspc_runtime::UnilateralState::default(); m.n_unilateral()];
-    let point = Point::new(*chart, phi_d.clone(), phi_i.clone());
-    graspc_runtime::unilateral_states(m, &point, &mut uni)?;
+    graspc_runtime::unilateral_states(m, point, &mut uni)?;
     // the verdict is the runtime's; this adds the reports and the sentences
-    let verdict = graspc_runtime::validity(m, &point)?;
+    let verdict = graspc_runtime::validity(m, point)?;
     for i in 0..m.n_contacts() {
         let (Some(c), Some(v)) = (m.contact(i), graspc_runtime::contact_verdict(m, i, f, &uni))
         else {
@@ -380,7 +382,7 @@ where
                 Num(eq.raw_residual_inf),
                 Num(eq.residual_norm),
                 Num(opts.tolerance),
-                residual_groups(m, chart, phi_d.as_slice(), phi_i.as_slice())
+                residual_groups(m, point)
             )
         } else {
             format!(
@@ -653,16 +655,19 @@ pub fn named<M: GraspModel>(
     }
 }
 
-/// ‖E‖_∞ per row group, for messages.
-pub fn residual_groups<M: GraspModel>(
-    m: &M,
-    chart: &Chart,
-    phi_d: &[f64],
-    phi_i: &[f64],
-) -> String {
+/// ‖E‖_∞ per row group at `point`, for messages.
+pub fn residual_groups<M: GraspModel>(m: &M, point: &ModelPoint<M>) -> String
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
     let d = m.dims();
     let mut r = vec![0.0; d.n_d()];
-    m.residual(chart.as_slice(), phi_d, phi_i, &mut r);
+    m.residual(
+        point.chart.as_slice(),
+        point.phi_d.as_slice(),
+        point.phi_i.as_slice(),
+        &mut r,
+    );
     RowGroup::ALL
         .into_iter()
         .map(|g| {
@@ -673,17 +678,15 @@ pub fn residual_groups<M: GraspModel>(
         .join(", ")
 }
 
-/// C_g from a solved state, with the condition estimate.
+/// C_g at a solved state, with the condition estimate.
 pub fn compliance_at<M: GraspModel>(
     m: &M,
-    chart: &Chart,
-    phi_d: &OVector<f64, M::D>,
-    phi_i: &OVector<f64, M::I>,
+    point: &ModelPoint<M>,
 ) -> Result<(DMatrix<f64>, f64), RuntimeError>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    let t = graspc_runtime::tangent(m, &Point::new(*chart, phi_d.clone(), phi_i.clone()))?;
+    let t = graspc_runtime::tangent(m, point)?;
     let c = graspc_runtime::compliance(m, &t);
     let n = m.dims().n_u;
     Ok((DMatrix::from_fn(n, n, |r, k| c[(r, k)]), t.rcond))
@@ -737,35 +740,32 @@ where
     let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &phi_i_v);
     let mut point = Point::new(chart, phi_d, phi_i);
     let rep = graspc_runtime::solve_equilibrium(m, &mut point, &InnerOptions::default());
-    let Point {
-        chart,
-        phi_d,
-        phi_i,
-    } = point;
-    let rep = rep.map_err(|e| named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
+    let at = |e| {
+        named(
+            m,
+            e,
+            &point.chart,
+            point.phi_d.as_slice(),
+            point.phi_i.as_slice(),
+        )
+    };
+    let rep = rep.map_err(at)?;
     if !rep.converged() {
         return Err(Error::NoEquilibrium {
             reason: rep.stop.name().to_string(),
             detail: crate::stop::inner_stop_detail(rep.stop),
-            groups: residual_groups(m, &chart, phi_d.as_slice(), phi_i.as_slice()),
-            best: Some(Box::new(State::from_phi(
-                &d,
-                &chart,
-                phi_d.as_slice(),
-                phi_i.as_slice(),
-            ))),
+            groups: residual_groups(m, &point),
+            best: Some(Box::new(State::of_point(&d, &point))),
         });
     }
-    let (c, rcond) = compliance_at(m, &chart, &phi_d, &phi_i)
-        .map_err(|e| named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
-    let physics = physics(m, &chart, &phi_d, &phi_i)
-        .map_err(|e| named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
+    let (c, rcond) = compliance_at(m, &point).map_err(at)?;
+    let physics = physics(m, &point).map_err(at)?;
     Ok(SolveOutput {
         physics,
         model: m.name().to_string(),
         evaluation,
         stop: Stop(rep.stop),
-        state: State::from_phi(&d, &chart, phi_d.as_slice(), phi_i.as_slice()),
+        state: State::of_point(&d, &point),
         asymmetry: asymmetry(&c),
         compliance: c,
         equilibrium_residual: rep.raw_residual_inf,
@@ -897,11 +897,10 @@ where
             ));
         }
     }
-    let phi_d = OVector::<f64, M::D>::from_column_slice_generic(m.dim_d(), nalgebra::U1, &pd);
-    let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &pi);
-    let (c, rcond) =
-        compliance_at(m, &chart, &phi_d, &phi_i).map_err(|e| named(m, e, &chart, &pd, &pi))?;
-    let physics = physics(m, &chart, &phi_d, &phi_i).map_err(|e| named(m, e, &chart, &pd, &pi))?;
+    let point =
+        Point::from_slices(m, chart, &pd, &pi).map_err(|e| named(m, e, &chart, &pd, &pi))?;
+    let (c, rcond) = compliance_at(m, &point).map_err(|e| named(m, e, &chart, &pd, &pi))?;
+    let physics = physics(m, &point).map_err(|e| named(m, e, &chart, &pd, &pi))?;
     let jd = DMatrix::from_column_slice(d.n_d(), d.n_d(), &jd);
     let ji = DMatrix::from_column_slice(d.n_d(), d.n_i(), &ji);
     let blocks = named_blocks(&d, &jd, &ji);

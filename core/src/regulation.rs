@@ -429,18 +429,15 @@ where
         rep.phi_i.as_slice(),
         &mut r,
     );
-    let pd = nalgebra::OVector::<f64, M::D>::from_column_slice_generic(
-        m.dim_d(),
-        nalgebra::U1,
+    let named = |e| api::named(m, e, &rep.chart, rep.phi_d.as_slice(), rep.phi_i.as_slice());
+    let point = graspc_runtime::Point::from_slices(
+        m,
+        rep.chart,
         rep.phi_d.as_slice(),
-    );
-    let pi = nalgebra::OVector::<f64, M::I>::from_column_slice_generic(
-        m.dim_i(),
-        nalgebra::U1,
         rep.phi_i.as_slice(),
-    );
-    let physics = api::physics(m, &rep.chart, &pd, &pi)
-        .map_err(|e| api::named(m, e, &rep.chart, rep.phi_d.as_slice(), rep.phi_i.as_slice()))?;
+    )
+    .map_err(named)?;
+    let physics = api::physics(m, &point).map_err(named)?;
     let out = RegulateOutput {
         contact_constraints: opts.contact_constraints,
         binding_constraints: rep.binding_constraints.clone(),

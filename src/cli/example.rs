@@ -184,15 +184,16 @@ where
                     graspc::stop::Stop(rep.stop)
                 ),
                 detail: graspc::stop::inner_stop_detail(rep.stop),
-                groups: api::residual_groups(m, &chart, phi_d.as_slice(), phi_i.as_slice()),
+                groups: api::residual_groups(m, &Point::new(chart, phi_d, phi_i)),
                 best: None,
             });
         }
     }
-    let (target, _) = api::compliance_at(m, &chart, &phi_d, &phi_i)
+    let point = Point::new(chart, phi_d.clone(), phi_i.clone());
+    let (target, _) = api::compliance_at(m, &point)
         .map_err(|e| api::named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
     let loaded_solve_seconds = t.elapsed().as_secs_f64();
-    let loaded_physics = api::physics(m, &chart, &phi_d, &phi_i)
+    let loaded_physics = api::physics(m, &point)
         .map_err(|e| api::named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
     // the regulation from the start
     let t = Instant::now();
@@ -210,7 +211,6 @@ where
     let regulation_seconds = t.elapsed().as_secs_f64();
     let diff = &rep.compliance - &target;
     // first-order bounds on the recovered parameters from the remaining C_g error
-    let point = Point::new(chart, phi_d.clone(), phi_i.clone());
     let tan = graspc_runtime::tangent(m, &point)
         .map_err(|e| api::named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
     let params: Vec<(usize, f64)> = (0..d.n_q)

@@ -238,11 +238,11 @@ fn solve(phi_d: &mut VecD, phi_i: &VecI) -> Result<Eq, Error> {
         return Err(Error::NoEquilibrium {
             reason: graspc::stop::Stop(rep.stop).to_string(),
             detail: graspc::stop::inner_stop_detail(rep.stop),
-            groups: api::residual_groups(&m, &Chart::NONE, phi_d.as_slice(), phi_i.as_slice()),
+            groups: api::residual_groups(&m, &point),
             best: None,
         });
     }
-    let (c, _) = api::compliance_at(&m, &Chart::NONE, phi_d, phi_i)?;
+    let (c, _) = api::compliance_at(&m, &point)?;
     Ok(Eq {
         phi_d: *phi_d,
         phi_i: *phi_i,
@@ -493,7 +493,8 @@ fn valid01(pd: &[f64], pi: &[f64]) -> f64 {
     let m = Rrr2d;
     let pd = VecD::from_column_slice(pd);
     let pi = VecI::from_column_slice(pi);
-    api::physics(&m, &Chart::NONE, &pd, &pi).map_or(0.0, |p| f64::from(u8::from(p.valid)))
+    let point = Point::new(Chart::NONE, pd, pi);
+    api::physics(&m, &point).map_or(0.0, |p| f64::from(u8::from(p.valid)))
 }
 
 /// Source of the validity rows.
