@@ -410,6 +410,34 @@ where
     p
 }
 
+/// Each contact's (f_n, |f_t|) at `p`, by hand from its components in {O} (the
+/// directions the model selects) and its inward normal.
+fn by_hand<M: GraspModel>(m: &M, p: &graspc::runtime::ModelPoint<M>) -> Vec<(f64, f64)>
+where
+    nalgebra::DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
+{
+    let f = &p.phi_d.as_slice()[graspc::runtime::Part::F.range(&m.dims())];
+    (0..m.n_contacts())
+        .map(|i| {
+            let c = m.contact(i).expect("contact");
+            let lin: Vec<f64> = (0..3)
+                .map(|axis| {
+                    c.directions
+                        .iter()
+                        .position(|&dir| dir as usize == axis)
+                        .map_or(0.0, |k| f[c.offset + k])
+                })
+                .collect();
+            let f_n: f64 = (0..3).map(|k| c.normal[k] * lin[k]).sum();
+            let f_t = (0..3)
+                .map(|k| (lin[k] - f_n * c.normal[k]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            (f_n, f_t)
+        })
+        .collect()
+}
+
 /// The runtime's one verdict, `validity(model, point)`, the question firmware can ask
 /// ("is this a grasp?"), against independent oracles: the residual of a moved state,
 /// the contact forces' signs by hand, and the definiteness of C_g (a stable grasp has a
@@ -447,21 +475,67 @@ fn the_runtime_verdict_says_whether_a_state_is_a_grasp() {
     let lmin = ((c.transpose() + c) * 0.5).symmetric_eigenvalues().min();
     assert!(lmin < 0.0, "the oracle needs a non-PD C_g here: {lmin}");
     assert!(!v.stability.stable && !v.valid && v.equilibrium.accepted);
-    let f = &p.phi_d.as_slice()[Part::F.range(&m.dims())];
-    let pulls = (0..m.n_contacts()).any(|i| {
-        let c = m.contact(i).expect("contact");
-        let lin: Vec<f64> = (0..3)
-            .map(|axis| {
-                c.directions
-                    .iter()
-                    .position(|&dir| dir as usize == axis)
-                    .map_or(0.0, |k| f[c.offset + k])
-            })
-            .collect();
-        // f_n = nᵀ f_lin, with the contact's components along its own axes: the
-        // oracle's sign only needs the normal's component, so the frame is {O}'s
-        (0..3).map(|k| c.normal[k] * lin[k]).sum::<f64>() < 0.0
-    });
+    let pulls = by_hand(&m, &p).iter().any(|&(f_n, _)| f_n < 0.0);
     assert!(pulls, "the oracle: some contact's normal force is negative");
     assert!(!v.contacts_hold);
+}
+
+/// The verdict on a hand the project does not ship: the four-finger test hand
+/// (tests/data/four_finger, a metre URDF) placed on a 30 mm ball. Unpreloaded, it holds
+/// the ball at rest; lifted by 20 N its fingertips pull; pressed down by 20 N they push,
+/// but the tangential share of the load exceeds μ f_n: every answer checked by hand from
+/// the contact forces (and C_g's definiteness for stability).
+#[test]
+fn the_verdict_on_a_hand_the_project_does_not_ship() {
+    use graspc::runtime::validity;
+    let src = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/four_finger");
+    let out = tmp("verdict_four").join("four");
+    let o = graspc(&[
+        "place",
+        src.to_str().unwrap(),
+        "--object",
+        "sphere",
+        "--radius",
+        "30",
+        "--center",
+        "0,0,60",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let m = graspc::InterpretedModel::load(&out).expect("the placed hand loads");
+    let limits: Vec<(f64, f64)> = (0..m.n_contacts())
+        .map(|i| {
+            let c = m.contact(i).expect("contact");
+            (c.friction.expect("μ declared"), c.min_normal_force)
+        })
+        .collect();
+    for (w_z, valid) in [(0.0, true), (20.0, false), (-20.0, false)] {
+        let p = solved(&m, &[0.0, 0.0, w_z, 0.0, 0.0, 0.0]);
+        let v = validity(&m, &p).expect("validity");
+        let t = graspc::runtime::tangent(&m, &p).expect("tangent");
+        let c = graspc::runtime::compliance(&m, &t);
+        let lmin = ((c.transpose() + c) * 0.5).symmetric_eigenvalues().min();
+        assert!(
+            lmin > 0.0 && v.stability.stable,
+            "w_z = {w_z}: C_g PD, stable"
+        );
+        // by hand: a contact holds when f_n ≥ f_min and |f_t| ≤ μ f_n, within the
+        // runtime's force tolerance (1e-9 N, two orders above the inner solve's on the
+        // force rows; the loads' forces are 0 or of order 0.1 to 10 N, far from it)
+        let tol = graspc::runtime::FORCE_TOLERANCE;
+        let hold = by_hand(&m, &p)
+            .iter()
+            .zip(&limits)
+            .all(|(&(f_n, f_t), &(mu, f_min))| f_n >= f_min - tol && f_t <= mu * f_n + tol);
+        assert_eq!(hold, valid, "w_z = {w_z}: the oracle's verdict");
+        assert_eq!(v.contacts_hold, hold, "w_z = {w_z}");
+        assert_eq!(v.valid, valid, "w_z = {w_z}");
+        assert!(v.equilibrium.accepted);
+    }
 }
