@@ -173,12 +173,12 @@ fn bench_regulation<M: GraspModel>(
     let [_, k0, s0] = d.i_offsets();
     phi_i[k0..s0].copy_from_slice(m.kq0());
     phi_i[s0] = sigma0;
-    let chart = graspc::runtime::Chart::initial(m);
+    let start =
+        graspc::runtime::Point::from_slices(m, graspc::runtime::Chart::initial(m), &phi_d, &phi_i)
+            .expect("start");
     let opts = graspc::runtime::RegulateOptions::default();
     let mut ws = graspc::runtime::RegulateWorkspace::new(m, vary, 0, &opts).expect("workspace");
-    let s = ws
-        .run(m, &chart, &phi_d, &phi_i, target, &[])
-        .expect("regulation");
+    let s = ws.run(m, &start, target, &[]).expect("regulation");
     assert!(s.stop.converged(), "{label}: {:?}", s.stop);
     let mut g = c.benchmark_group("regulation");
     g.sample_size(10);
@@ -186,7 +186,7 @@ fn bench_regulation<M: GraspModel>(
         format!("{label} ({} outer iterations)", s.outer_iterations),
         |b| {
             b.iter(|| {
-                ws.run(m, &chart, black_box(&phi_d), &phi_i, target, &[])
+                ws.run(m, black_box(&start), target, &[])
                     .expect("regulation")
                     .outer_iterations
             })

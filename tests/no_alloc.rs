@@ -180,16 +180,15 @@ where
     } else {
         ""
     };
+    let start = graspc::runtime::Point::from_slices(m, chart0, &phi_d0, &phi_i0).expect("start");
     let before = allocations();
-    let rep = regulate(m, &chart0, &phi_d0, &phi_i0, target, vary, None, &opts).expect("regulate");
+    let rep = regulate(m, &start, target, vary, None, &opts).expect("regulate");
     let convenience = allocations() - before;
     let mut ws = RegulateWorkspace::new(m, vary, 0, &opts).expect("workspace");
     // twice on the same workspace: the second run reuses it as the first left it
     for run in 0..2 {
         let before = allocations();
-        let out = ws
-            .run(m, &chart0, &phi_d0, &phi_i0, target.as_slice(), &[])
-            .expect("run");
+        let out = ws.run(m, &start, target.as_slice(), &[]).expect("run");
         let during = allocations() - before;
         println!(
             "{} {vary:?}{on}, run {run}: {during} allocations on the workspace",

@@ -412,10 +412,10 @@ where
     let mut phi_d0 = vec![0.0; d.n_d()];
     m.initial_phi_d(&mut phi_d0);
     let chart0 = Chart::initial(m);
-    let rep = graspc_runtime::regulate::regulate(
-        m, &chart0, &phi_d0, &phi_i0, target, vary, config, opts,
-    )
-    .map_err(|e| api::named(m, e, &chart0, &phi_d0, &phi_i0))?;
+    let named = |e| api::named(m, e, &chart0, &phi_d0, &phi_i0);
+    let start = graspc_runtime::Point::from_slices(m, chart0, &phi_d0, &phi_i0).map_err(named)?;
+    let rep =
+        graspc_runtime::regulate::regulate(m, &start, target, vary, config, opts).map_err(named)?;
     let active = rep
         .active_bounds
         .iter()

@@ -5,7 +5,7 @@ mod common;
 use std::cell::Cell;
 
 use common::{Toy1, Toy2, Toy2Dyn};
-use graspc_runtime::Chart;
+use graspc_runtime::{Chart, ModelPoint};
 use graspc_runtime::{
     ConfigEntry, ConfigTarget, Dims, GraspModel, InnerOptions, OuterStop, Point, RegulateOptions,
     RuntimeError, Vary, compliance, regulate, solve_equilibrium, tangent,
@@ -117,6 +117,14 @@ impl<M: GraspModel> GraspModel for Spy<'_, M> {
     }
 }
 
+/// The point (φ_d0, φ_i0) of `m` a regulation starts from (no chart).
+fn start<M: GraspModel>(m: &M, phi_d0: &[f64], phi_i0: &[f64]) -> ModelPoint<M>
+where
+    nalgebra::DefaultAllocator: graspc_runtime::ModelAllocator<M::D, M::I, M::U>,
+{
+    Point::from_slices(m, Chart::NONE, phi_d0, phi_i0).expect("the start's sizes")
+}
+
 #[test]
 fn recovers_a_known_stiffness_toy1() {
     let m = common::Toy1Dyn::new();
@@ -124,9 +132,7 @@ fn recovers_a_known_stiffness_toy1() {
     let mc = Toy1C::new();
     let rep = regulate(
         &mc,
-        &Chart::NONE,
-        &[0.0; 5],
-        &[0.0, 300.0, 0.2],
+        &start(&mc, &[0.0; 5], &[0.0, 300.0, 0.2]),
         &target,
         Vary::Kq,
         None,
@@ -144,9 +150,7 @@ fn recovers_a_known_stiffness_toy1() {
     // The same with Dyn dimensions.
     let rep_dyn = regulate(
         &m,
-        &Chart::NONE,
-        &[0.0; 5],
-        &[0.0, 300.0, 0.2],
+        &start(&m, &[0.0; 5], &[0.0, 300.0, 0.2]),
         &target,
         Vary::Kq,
         None,
@@ -171,9 +175,7 @@ fn reaches_reachable_targets_toy2() {
     let pi0 = toy2_phi_i([300.0; 4], sstar);
     let rep = regulate(
         &m,
-        &Chart::NONE,
-        &d0,
-        &pi0,
+        &start(&m, &d0, &pi0),
         &target,
         Vary::Kq,
         None,
@@ -195,9 +197,7 @@ fn reaches_reachable_targets_toy2() {
     let pi0 = toy2_phi_i(kstar, [0.3, -0.2]);
     let rep = regulate(
         &m,
-        &Chart::NONE,
-        &d0,
-        &pi0,
+        &start(&m, &d0, &pi0),
         &target,
         Vary::Sigma,
         None,
@@ -224,9 +224,7 @@ fn reaches_reachable_targets_toy2() {
     let pi0 = toy2_phi_i([300.0; 4], [0.3, -0.2]);
     let rep = regulate(
         &m,
-        &Chart::NONE,
-        &d0,
-        &pi0,
+        &start(&m, &d0, &pi0),
         &target,
         Vary::Both,
         Some(&config),
@@ -256,9 +254,7 @@ fn unreachable_target_stops_on_bounds_never_leaving_them() {
     let spy = Spy::new(&m);
     let rep = regulate(
         &spy,
-        &Chart::NONE,
-        &start_phi_d(&m),
-        &toy2_phi_i([300.0; 4], sigma),
+        &start(&spy, &start_phi_d(&m), &toy2_phi_i([300.0; 4], sigma)),
         &target,
         Vary::Kq,
         None,
@@ -287,9 +283,7 @@ fn unreachable_target_stops_on_bounds_never_leaving_them() {
     let spy = Spy::new(&m);
     let rep = regulate(
         &spy,
-        &Chart::NONE,
-        &start_phi_d(&m),
-        &toy2_phi_i([300.0; 4], sigma),
+        &start(&spy, &start_phi_d(&m), &toy2_phi_i([300.0; 4], sigma)),
         &target,
         Vary::Kq,
         None,
@@ -335,9 +329,7 @@ fn unreachable_target_inside_the_box_is_stationary() {
     let target = DMatrix::from_element(1, 1, 1.05 * c_best);
     let rep = regulate(
         &mc,
-        &Chart::NONE,
-        &[0.0; 5],
-        &[0.0, 300.0, 0.2],
+        &start(&mc, &[0.0; 5], &[0.0, 300.0, 0.2]),
         &target,
         Vary::Sigma,
         None,
@@ -373,9 +365,7 @@ fn inner_failure_at_the_start_is_reported() {
     };
     let rep = regulate(
         &m,
-        &Chart::NONE,
-        &start_phi_d(&m),
-        &toy2_phi_i([300.0; 4], [0.8, 0.6]),
+        &start(&m, &start_phi_d(&m), &toy2_phi_i([300.0; 4], [0.8, 0.6])),
         &target,
         Vary::Kq,
         None,
@@ -399,9 +389,7 @@ fn invalid_inputs_are_errors() {
     let o = RegulateOptions::default();
     let e = regulate(
         &m,
-        &Chart::NONE,
-        &d0,
-        &toy2_phi_i([450.0; 4], [0.0; 2]),
+        &start(&m, &d0, &toy2_phi_i([450.0; 4], [0.0; 2])),
         &target,
         Vary::Kq,
         None,
@@ -413,9 +401,7 @@ fn invalid_inputs_are_errors() {
     );
     let e = regulate(
         &m,
-        &Chart::NONE,
-        &d0,
-        &toy2_phi_i([300.0; 4], [0.0; 2]),
+        &start(&m, &d0, &toy2_phi_i([300.0; 4], [0.0; 2])),
         &DMatrix::zeros(2, 2),
         Vary::Kq,
         None,
@@ -427,9 +413,7 @@ fn invalid_inputs_are_errors() {
     );
     let e = regulate(
         &m,
-        &Chart::NONE,
-        &d0,
-        &toy2_phi_i([300.0; 4], [0.0; 2]),
+        &start(&m, &d0, &toy2_phi_i([300.0; 4], [0.0; 2])),
         &DMatrix::zeros(3, 3),
         Vary::Kq,
         None,
@@ -448,9 +432,7 @@ fn invalid_inputs_are_errors() {
     };
     let e = regulate(
         &m,
-        &Chart::NONE,
-        &d0,
-        &toy2_phi_i([300.0; 4], [0.0; 2]),
+        &start(&m, &d0, &toy2_phi_i([300.0; 4], [0.0; 2])),
         &target,
         Vary::Kq,
         Some(&bad),

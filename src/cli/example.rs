@@ -197,17 +197,11 @@ where
         .map_err(|e| api::named(m, e, &chart, phi_d.as_slice(), phi_i.as_slice()))?;
     // the regulation from the start
     let t = Instant::now();
-    let rep = graspc_runtime::regulate::regulate(
-        m,
-        &chart0,
-        &pd0,
-        &pi0,
-        &target,
-        Vary::Both,
-        None,
-        &constrained(),
-    )
-    .map_err(|e| api::named(m, e, &chart0, &pd0, &pi0))?;
+    let named0 = |e| api::named(m, e, &chart0, &pd0, &pi0);
+    let from = Point::from_slices(m, chart0, &pd0, &pi0).map_err(named0)?;
+    let rep =
+        graspc_runtime::regulate::regulate(m, &from, &target, Vary::Both, None, &constrained())
+            .map_err(named0)?;
     let regulation_seconds = t.elapsed().as_secs_f64();
     let diff = &rep.compliance - &target;
     // first-order bounds on the recovered parameters from the remaining C_g error

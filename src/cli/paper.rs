@@ -403,9 +403,7 @@ fn regulate_from(
     let e = equilibrium(kq, sigma)?;
     Ok(graspc_runtime::regulate::regulate(
         &m,
-        &Chart::NONE,
-        e.phi_d.as_slice(),
-        e.phi_i.as_slice(),
+        &Point::new(Chart::NONE, e.phi_d, e.phi_i),
         target,
         vary,
         None,

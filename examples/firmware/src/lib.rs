@@ -509,8 +509,13 @@ pub fn regulate_rrr2d(
         ..RegulateOptions::default()
     };
     let mut ws = RegulateWorkspace::new(&m, Vary::Kq, 0, &opts).map_err(|_| GRASPC_ERROR)?;
+    let start = graspc_runtime::Point::new(
+        Chart::initial(&m),
+        SVector::from(phi_d),
+        SVector::from(phi_i),
+    );
     let before = allocations();
-    let summary = ws.run(&m, &Chart::initial(&m), &phi_d, &phi_i, &target_cm, &[]);
+    let summary = ws.run(&m, &start, &target_cm, &[]);
     let run_allocations = since(before);
     let summary = summary.map_err(|_| GRASPC_ERROR)?;
     let mut out = GraspcRrr2dRegulation {

@@ -21,6 +21,7 @@ use crate::errors::RuntimeError;
 use crate::eval::check_model;
 use crate::linalg::sqrt;
 use crate::model::{GraspModel, ModelAllocator};
+use crate::point::ModelPoint;
 use crate::validity::FORCE_TOLERANCE;
 
 /// Why [`regulate`] stopped.
@@ -471,7 +472,7 @@ where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     /// Regulates the grasp compliance on this workspace: moves the parameters chosen at
-    /// [`RegulateWorkspace::new`] from the state (φ_d0, φ_i0) until C_g reaches `target`
+    /// [`RegulateWorkspace::new`] from the state `start` until C_g reaches `target`
     /// (vec(C_des), n_u² entries column-major; eq. 42), optionally steering φ_d towards
     /// the terms of `config` (eq. 52, at most as many as the workspace was built for).
     /// Algorithm 1 with the bounded trust-region method of the module documentation;
@@ -485,12 +486,12 @@ where
     pub fn run(
         &mut self,
         m: &M,
-        chart0: &Chart,
-        phi_d0: &[f64],
-        phi_i0: &[f64],
+        start: &ModelPoint<M>,
         target: &[f64],
         config: &[super::ConfigEntry],
     ) -> Result<RegulateSummary, RuntimeError> {
+        let (chart0, phi_d0, phi_i0) =
+            (&start.chart, start.phi_d.as_slice(), start.phi_i.as_slice());
         self.summary = None;
         self.hist.clear();
         self.active_bounds.clear();
@@ -601,25 +602,21 @@ pub fn constraint_name<M: GraspModel>(m: &M, id: &ConstraintId) -> String {
 }
 
 /// Regulates the grasp compliance: moves k_q and/or σ (per `vary`) from the state
-/// (φ_d0, φ_i0) until C_g reaches `target` (eq. 42), optionally also steering φ_d
+/// `start` until C_g reaches `target` (eq. 42), optionally also steering φ_d
 /// towards `config` (eq. 52); Algorithm 1 with the bounded trust-region method
 /// described in the module documentation. The convenience over
 /// [`RegulateWorkspace`]: builds one, runs it and returns the owned report.
 ///
-/// `phi_d0` (with its chart `chart0`, [`Chart::NONE`] for a model without one) is the
-/// start of the first equilibrium solve (need not be an equilibrium);
-/// `phi_i0` holds w (kept fixed) and the start values of k_q and σ, which must lie
-/// inside their bounds. The returned report always holds the best state found and why
+/// `start`'s φ_d (with its chart, [`Chart::NONE`] for a model without one) is the
+/// start of the first equilibrium solve (need not be an equilibrium); its φ_i holds w
+/// (kept fixed) and the start values of k_q and σ, which must lie inside their bounds. The returned report always holds the best state found and why
 /// the loop stopped; `Err` only for unusable inputs ([`RuntimeError::DimensionMismatch`],
 /// [`RuntimeError::InvalidTarget`], [`RuntimeError::InvalidModel`],
 /// [`RuntimeError::OutOfBounds`], [`RuntimeError::InvalidOption`]) and for a start
 /// where the model produces NaN or Φ_d* is singular.
-#[allow(clippy::too_many_arguments)]
 pub fn regulate<M: GraspModel>(
     m: &M,
-    chart0: &Chart,
-    phi_d0: &[f64],
-    phi_i0: &[f64],
+    start: &ModelPoint<M>,
     target: &DMatrix<f64>,
     vary: Vary,
     config: Option<&ConfigTarget>,
@@ -629,12 +626,12 @@ where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let dims = check_model(m)?;
-    mismatch("phi_i0", dims.n_i(), phi_i0.len())?;
+    mismatch("phi_i0", dims.n_i(), start.phi_i.len())?;
     mismatch("target rows", dims.n_u, target.nrows())?;
     mismatch("target columns", dims.n_u, target.ncols())?;
     let entries = config.map_or(&[][..], |c| &c.entries[..]);
     let mut ws = RegulateWorkspace::new(m, vary, entries.len(), opts)?;
-    ws.run(m, chart0, phi_d0, phi_i0, target.as_slice(), entries)?;
+    ws.run(m, start, target.as_slice(), entries)?;
     // Invariant: a run that returned Ok left its summary.
     ws.report(m).ok_or(RuntimeError::InvalidOption {
         what: "regulation workspace without a run",

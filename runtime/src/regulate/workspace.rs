@@ -554,11 +554,11 @@ impl History {
 /// # where nalgebra::DefaultAllocator: graspc_runtime::ModelAllocator<M::D, M::I, M::U>,
 /// # {
 /// use graspc_runtime::regulate::{RegulateOptions, RegulateWorkspace, Vary};
+/// use graspc_runtime::{Chart, Point};
+/// let start = Point::from_slices(m, Chart::initial(m), phi_d0, phi_i0).unwrap();
 /// let mut ws = RegulateWorkspace::new(m, Vary::Kq, 0, &RegulateOptions::default()).unwrap();
 /// // no allocation from here on (compiled models)
-/// let out = ws
-///     .run(m, &graspc_runtime::Chart::initial(m), phi_d0, phi_i0, target, &[])
-///     .unwrap();
+/// let out = ws.run(m, &start, target, &[]).unwrap();
 /// let kq = ws.phi_i(); // the regulated φ_i
 /// # let _ = (out, kq);
 /// # }
