@@ -1,6 +1,8 @@
 //! The library names its arguments as its API does (`kq`, `kq_start`, `max_iter`); the
 //! command line names them by their flags (`--kq`, `--kq-start`, `--max-iter`). This is
-//! the one translation, applied to an error before the command line reports it.
+//! the one translation, applied to an error before the command line reports it. Inside a
+//! message the library quotes an argument as `` `kq_start` ``; the command line writes
+//! `--kq-start` there.
 
 use graspc::errors::Error;
 
@@ -17,6 +19,11 @@ const FLAGS: &[&str] = &[
     "max_iter",
     "grid",
     "jobs",
+    "force",
+    "center",
+    "from_zero",
+    "max_evaluations",
+    "time_limit",
 ];
 
 /// The flag of a library argument name (`kq_start` → `--kq-start`); any other name as
@@ -29,12 +36,32 @@ pub fn flag(option: &str) -> String {
     }
 }
 
-/// `e` as the command line reports it: a bad argument named by its flag.
+/// `message` with every quoted library argument (`` `max_evaluations` ``) written as its
+/// flag (`--max-evaluations`); other quoted text as it is.
+pub fn in_message(message: &str) -> String {
+    let mut out = message.to_string();
+    for name in FLAGS {
+        out = out.replace(&format!("`{name}`"), &flag(name));
+    }
+    out
+}
+
+/// `e` as the command line reports it: a bad argument named by its flag, in the option
+/// and in the message.
 pub fn with_flags(e: Error) -> Error {
     match e {
         Error::Usage { option, message } => Error::Usage {
             option: flag(&option),
+            message: in_message(&message),
+        },
+        Error::Placement {
+            contact,
+            stop_reason,
             message,
+        } => Error::Placement {
+            contact,
+            stop_reason,
+            message: in_message(&message),
         },
         other => other,
     }
@@ -55,5 +82,22 @@ mod tests {
             message: "expected 6 values".into(),
         });
         assert_eq!(e.to_string(), "--kq: expected 6 values");
+    }
+
+    #[test]
+    fn quoted_arguments_in_messages_become_flags() {
+        assert_eq!(
+            in_message("stopped at its budget (5 evaluations; `max_evaluations`); try `center`"),
+            "stopped at its budget (5 evaluations; --max-evaluations); try --center"
+        );
+        assert_eq!(in_message("the `ball` shape"), "the `ball` shape");
+        let e = with_flags(Error::Usage {
+            option: "target".into(),
+            message: "too large (set `force` to regulate towards it anyway)".into(),
+        });
+        assert_eq!(
+            e.to_string(),
+            "--target: too large (set --force to regulate towards it anyway)"
+        );
     }
 }

@@ -274,7 +274,7 @@ pub fn table(p: &Placement) -> String {
         let _ = writeln!(
             s,
             "stopped: {} (stop: {})",
-            p.stop.describe(&budget),
+            crate::flags::in_message(&p.stop.describe(&budget)),
             p.stop.as_str()
         );
     }

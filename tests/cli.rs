@@ -368,6 +368,12 @@ fn regulate_reachable_unreachable_and_forced() {
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("not symmetric"), "{}", stderr(&o));
+    // the library's advice names its argument (`force`); the command line names the flag
+    assert!(
+        stderr(&o).contains("(set --force to regulate towards it anyway)"),
+        "{}",
+        stderr(&o)
+    );
     let o = graspc(&[
         "regulate",
         "rrr2d",

@@ -134,11 +134,11 @@ impl PlaceStop {
         match self {
             PlaceStop::Finished => "the search ran to its end".into(),
             PlaceStop::EvaluationBudget => format!(
-                "the search stopped at its evaluation budget ({} evaluations; --max-evaluations)",
+                "the search stopped at its evaluation budget ({} evaluations; `max_evaluations`)",
                 b.evaluations
             ),
             PlaceStop::TimeLimit => format!(
-                "the search stopped at its time limit ({} s; --time-limit)",
+                "the search stopped at its time limit ({} s; `time_limit`)",
                 b.time_limit.map_or(0.0, |t| t.as_secs_f64())
             ),
         }
@@ -557,10 +557,10 @@ pub fn place(
     if let Some(bad) = contacts.iter().find(|c| !accepted(scale, c)) {
         let hint = match stop {
             PlaceStop::Finished => {
-                "try another --center, start posture (--from-zero) or object size"
+                "try another `center`, start posture (`from_zero`) or object size"
             }
             _ => {
-                "try another --center, start posture (--from-zero) or object size, or a larger budget"
+                "try another `center`, start posture (`from_zero`) or object size, or a larger budget"
             }
         };
         return Err(Error::Placement {

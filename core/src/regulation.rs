@@ -742,7 +742,7 @@ impl RegulateRequest {
             } else {
                 return Err(Error::Usage {
                     option: "target".into(),
-                    message: format!("{msg} (use --force to regulate towards it anyway)"),
+                    message: format!("{msg} (set `force` to regulate towards it anyway)"),
                 });
             }
         }

@@ -577,7 +577,7 @@ fn stdin_file() -> std::io::Result<std::fs::File> {
 fn stdin_file() -> std::io::Result<std::fs::File> {
     Err(std::io::Error::new(
         std::io::ErrorKind::Unsupported,
-        "`--cases -` needs a Unix system",
+        "reading the cases from standard input needs a Unix system",
     ))
 }
 
