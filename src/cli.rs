@@ -226,9 +226,16 @@ pub struct RegulateCommand {
     /// A models/NAME directory or the name of a compiled-in model.
     model: String,
     /// Target compliance: the flattening C11,C22,..,C12,C13,.. (diagonal, then the
-    /// upper triangle row by row), or a JSON file with the full matrix as nested rows.
+    /// upper triangle row by row), or a JSON file with the full matrix as nested rows;
+    /// `null` marks a free entry (not regulated). With --target-block, either the full
+    /// matrix or the block's own entries.
     #[arg(long, allow_hyphen_values = true)]
     target: String,
+    /// The block of C_g the target states: full, translational (the object's
+    /// translations, mm/N) or rotational (its rotations, rad/(N·mm)); entries outside
+    /// it are free.
+    #[arg(long, default_value = "full")]
+    target_block: String,
     /// What to vary: kq, sigma or kq,sigma.
     #[arg(long, default_value = "kq,sigma")]
     vary: String,
@@ -258,8 +265,12 @@ pub struct RegulateCommand {
     force: bool,
     /// W_c of eq. (42): `scaled` (rotational entries scaled by the model's length so
     /// every entry counts alike) or `identity` (the paper's plain vec(C) distance).
-    #[arg(long, default_value = "scaled")]
+    #[arg(long, default_value = "scaled", conflicts_with = "weights_file")]
     weights: String,
+    /// W_c of eq. (42) as one weight (≥ 0, symmetric) per entry of C_g: a JSON file of
+    /// nested rows, n_u × n_u.
+    #[arg(long)]
+    weights_file: Option<PathBuf>,
     /// Regulate among valid grasps only (contacts pushing, inside their friction cones,
     /// stable equilibrium): the default when the model declares friction.
     #[arg(long, conflicts_with = "no_contact_constraints")]
@@ -292,6 +303,8 @@ impl RegulateCommand {
             config: self.config_target,
             force: self.force,
             weights: self.weights,
+            weights_file: self.weights_file,
+            target_block: self.target_block,
             constraints: graspc::regulation::constraint_choice(
                 self.contact_constraints,
                 self.no_contact_constraints,
@@ -780,7 +793,7 @@ fn regulate(a: graspc_cli::commands::RegulateArgs) -> Result<i32, Error> {
             "{}",
             report::matrix_table("C_g reached", &out.compliance, &labels)
         );
-        say!("{}", report::matrix_table("target", &out.target, &labels));
+        say!("{}", report::target_table("target", &out.target, &labels));
         say!("{}", report::physics_table(&out.physics));
     }
     if !json && !out.binding_constraints.is_empty() {
@@ -945,11 +958,6 @@ mod tests {
                         }
                     }
                     Command::Regulate(c) => {
-                        for n_u in [3, 6] {
-                            if let Ok(t) = graspc::regulation::parse_target(&c.target, n_u) {
-                                let _ = graspc::regulation::check_target(&t);
-                            }
-                        }
                         graspc_cli::models::with_model(&c.model, Check)??;
                         // the whole command: target checks, start checks, the outer loop
                         let mut a = c.into_args(false);

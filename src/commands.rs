@@ -4,8 +4,12 @@
 use std::path::PathBuf;
 
 use graspc::api::Inputs;
+use graspc::api::{Evaluation, Job};
 use graspc::errors::Error;
 use graspc::regulation::{ConfigSpec, RegulateOutput, RegulateRequest, TargetSpec, parse_vary};
+use graspc::runtime::{GraspModel, ModelAllocator};
+use graspc::target::{TargetBlock, Weights};
+use nalgebra::DefaultAllocator;
 
 /// The `regulate` command's arguments.
 #[derive(Debug, Clone)]
@@ -33,6 +37,10 @@ pub struct RegulateArgs {
     pub force: bool,
     /// `--weights`: scaled or identity.
     pub weights: String,
+    /// `--weights-file`: per-entry weights (replaces `--weights`).
+    pub weights_file: Option<PathBuf>,
+    /// `--target-block`: full, translational or rotational.
+    pub target_block: String,
     /// `--contact-constraints` (Some(true)), `--no-contact-constraints` (Some(false)), or
     /// neither (on when the model declares friction).
     pub constraints: Option<bool>,
@@ -46,16 +54,6 @@ pub struct RegulateArgs {
 
 /// Run `regulate` as the command does, without printing: the output, or the error.
 pub fn regulate_args(a: RegulateArgs) -> Result<RegulateOutput, Error> {
-    let identity_weights = match a.weights.as_str() {
-        "scaled" => false,
-        "identity" => true,
-        other => {
-            return Err(Error::Usage {
-                option: "--weights".into(),
-                message: format!("`{other}` is not one of scaled, identity"),
-            });
-        }
-    };
     let job = RegulateRequest {
         tol: a.tol,
         max_iter: a.max_iter,
@@ -68,8 +66,29 @@ pub fn regulate_args(a: RegulateArgs) -> Result<RegulateOutput, Error> {
         },
         config: a.config.map(ConfigSpec::File),
         force: a.force,
-        identity_weights,
+        weights: Weights::parse(&a.weights)?,
+        block: TargetBlock::parse(&a.target_block)?,
         constraints: a.constraints,
     };
-    crate::models::with_model(&a.model, job)?
+    match a.weights_file {
+        None => crate::models::with_model(&a.model, job)?,
+        Some(file) => crate::models::with_model(&a.model, WithWeights { job, file })?,
+    }
+}
+
+/// A regulation whose weights are read from a file once the model (its n_u) is known.
+struct WithWeights {
+    job: RegulateRequest,
+    file: PathBuf,
+}
+
+impl Job for WithWeights {
+    type Output = Result<RegulateOutput, Error>;
+    fn run<M: GraspModel>(mut self, m: &M, ev: Evaluation) -> Self::Output
+    where
+        DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+    {
+        self.job.weights = Weights::read(&self.file, m.dims().n_u)?;
+        self.job.run(m, ev)
+    }
 }

@@ -24,6 +24,9 @@ const FLAGS: &[&str] = &[
     "from_zero",
     "max_evaluations",
     "time_limit",
+    "target_block",
+    "weights",
+    "weights_file",
 ];
 
 /// The flag of a library argument name (`kq_start` → `--kq-start`); any other name as

@@ -50,6 +50,8 @@ fn regulate_rrr2d(target: &str, vary: &str) -> graspc::regulation::RegulateOutpu
         config: None,
         force: false,
         weights: "scaled".into(),
+        weights_file: None,
+        target_block: "full".into(),
         constraints: None,
         strict: false,
         json: false,

@@ -51,6 +51,8 @@ fn vi_c_printed_target_converges_within_30_outer_iterations_with_either_weightin
             config: None,
             force: false,
             weights: weights.into(),
+            weights_file: None,
+            target_block: "full".into(),
             constraints: None,
             strict: false,
             json: false,

@@ -22,6 +22,7 @@ pub mod regulation;
 pub mod schema;
 pub mod stop;
 pub mod sweep;
+pub mod target;
 pub mod visuals;
 
 pub use graspc_codegen::num;

@@ -13,6 +13,9 @@ use crate::api::{self, Evaluation, Inputs, State};
 use crate::errors::Error;
 use crate::num::Num;
 use crate::stop::Stop;
+use crate::target::{
+    PrintedHalves, Target, TargetBlock, Weights, parse_typed_target, printed_tolerance,
+};
 
 /// Result of `regulate`.
 #[derive(Debug, Clone, Serialize)]
@@ -31,10 +34,10 @@ pub struct RegulateOutput {
     /// C_g at the final state.
     #[serde(serialize_with = "crate::schema::rows")]
     pub compliance: DMatrix<f64>,
-    /// The target.
-    #[serde(serialize_with = "crate::schema::rows")]
-    pub target: DMatrix<f64>,
-    /// ‖C_des − C_g‖_F / ‖C_des‖_F.
+    /// The target, `null` at its free entries.
+    pub target: Target,
+    /// The relative compliance residual ‖W_c^{1/2} vec(C_des − C_g)‖ /
+    /// ‖W_c^{1/2} vec C_des‖ over the target's stated entries.
     pub compliance_residual: f64,
     /// Configuration residual of eq. (52) (0 without a configuration target).
     pub config_residual: f64,
@@ -210,67 +213,6 @@ pub fn parse_vary(s: &str) -> Result<Vary, Error> {
     }
 }
 
-/// Parse a target: a JSON file with nested rows, or the flattening
-/// C11,..,Cnn, C12,..,C1n, C23,.. (diagonal first, then the upper triangle by rows).
-pub fn parse_target(arg: &str, n: usize) -> Result<DMatrix<f64>, Error> {
-    let p = Path::new(arg);
-    if p.exists() {
-        let v = crate::input::read_json(p)?;
-        let rows: Vec<Vec<f64>> = serde_json::from_value(v).map_err(|e| Error::InputFile {
-            file: p.to_path_buf(),
-            message: format!("expected the target matrix as nested rows of numbers: {e}"),
-        })?;
-        if rows.len() != n || rows.iter().any(|r| r.len() != n) {
-            return Err(Error::InputFile {
-                file: p.to_path_buf(),
-                message: format!("the target must be {n}×{n} (n_u = {n})"),
-            });
-        }
-        let m = DMatrix::from_fn(n, n, |r, c| rows[r][c]);
-        if m.iter().any(|x| !x.is_finite()) {
-            return Err(Error::InputFile {
-                file: p.to_path_buf(),
-                message: "the target has non-finite entries".into(),
-            });
-        }
-        return Ok(m);
-    }
-    let vals: Result<Vec<f64>, _> = arg.split(',').map(|s| s.trim().parse::<f64>()).collect();
-    let vals = vals.map_err(|e| Error::Usage {
-        option: "target".into(),
-        message: format!("`{arg}` is neither a file nor a comma list of numbers ({e})"),
-    })?;
-    let need = n * (n + 1) / 2;
-    if vals.len() != need {
-        return Err(Error::Usage {
-            option: "target".into(),
-            message: format!(
-                "expected {need} values (diagonal, then upper triangle by rows) for n_u = {n}, found {}",
-                vals.len()
-            ),
-        });
-    }
-    if let Some(i) = vals.iter().position(|x| !x.is_finite()) {
-        return Err(Error::Usage {
-            option: "target".into(),
-            message: format!("value {i} is not finite"),
-        });
-    }
-    let mut m = DMatrix::zeros(n, n);
-    for i in 0..n {
-        m[(i, i)] = vals[i];
-    }
-    let mut k = n;
-    for i in 0..n {
-        for j in i + 1..n {
-            m[(i, j)] = vals[k];
-            m[(j, i)] = vals[k];
-            k += 1;
-        }
-    }
-    Ok(m)
-}
-
 /// Smallest and largest ‖C_des‖_F accepted (any unit system's compliance lies far inside;
 /// beyond, the squared entries of the distance (42), weighted by the length scale, under-
 /// or overflow).
@@ -398,7 +340,7 @@ pub fn config_target_from_value<M: GraspModel>(
 pub fn regulate<M: GraspModel>(
     m: &M,
     evaluation: Evaluation,
-    target: &DMatrix<f64>,
+    target: &Target,
     vary: Vary,
     start: &Inputs,
     config: Option<&ConfigTarget>,
@@ -414,8 +356,8 @@ where
     let chart0 = Chart::initial(m);
     let named = |e| api::named(m, e, &chart0, &phi_d0, &phi_i0);
     let start = graspc_runtime::Point::from_slices(m, chart0, &phi_d0, &phi_i0).map_err(named)?;
-    let rep =
-        graspc_runtime::regulate::regulate(m, &start, target, vary, config, opts).map_err(named)?;
+    let rep = graspc_runtime::regulate::regulate(m, &start, &target.values, vary, config, opts)
+        .map_err(named)?;
     let active = rep
         .active_bounds
         .iter()
@@ -509,7 +451,7 @@ pub const EXACT_TOL: f64 = 1e-10;
 /// Half a unit in the last printed digit of a decimal number (`7.1929` → 5e-5,
 /// `1.2e-3` → 5e-5, `350` → 0.5); a printed zero is taken as exact (a structural
 /// zero of the compliance, such as C12 of a symmetric grasp).
-fn half_unit(token: &str) -> Option<f64> {
+pub(crate) fn half_unit(token: &str) -> Option<f64> {
     let t = token.trim().trim_start_matches(['+', '-']);
     let v: f64 = t.parse().ok()?;
     if v == 0.0 {
@@ -523,77 +465,6 @@ fn half_unit(token: &str) -> Option<f64> {
     Some(0.5 * 10f64.powi(exp - decimals))
 }
 
-/// The relative compliance residual that the target's printed precision cannot resolve:
-/// with δ the matrix of half-units of the last printed digit of every entry, the true
-/// compliance the target was rounded from lies within ‖W^{1/2} vec δ‖ / ‖W^{1/2} vec
-/// C_des‖ of it (|e_ij| ≤ δ_ij implies ‖e‖ ≤ ‖δ‖ in any diagonal weighting), so a state
-/// that close is as consistent with the typed numbers as the true one. `None` when the
-/// printed digits are not available (a Python array).
-pub fn printed_tolerance<M: GraspModel>(
-    m: &M,
-    arg: &str,
-    target: &DMatrix<f64>,
-    identity_weights: bool,
-) -> Option<f64> {
-    let n = target.nrows();
-    let p = Path::new(arg);
-    let tokens: Vec<String> = if p.is_file() {
-        // number tokens of the JSON file, in order (row-major nested rows)
-        let text = std::fs::read_to_string(p).ok()?;
-        text.split(|c: char| !(c.is_ascii_digit() || "+-.eE".contains(c)))
-            .filter(|t| !t.is_empty())
-            .map(str::to_string)
-            .collect()
-    } else {
-        arg.split(',').map(str::to_string).collect()
-    };
-    let h: Vec<f64> = tokens.iter().map(|t| half_unit(t)).collect::<Option<_>>()?;
-    let mut delta = DMatrix::zeros(n, n);
-    if p.is_file() {
-        if h.len() != n * n {
-            return None;
-        }
-        for r in 0..n {
-            for c in 0..n {
-                delta[(r, c)] = h[r * n + c];
-            }
-        }
-    } else {
-        if h.len() != n * (n + 1) / 2 {
-            return None;
-        }
-        for i in 0..n {
-            delta[(i, i)] = h[i];
-        }
-        let mut k = n;
-        for i in 0..n {
-            for j in i + 1..n {
-                delta[(i, j)] = h[k];
-                delta[(j, i)] = h[k];
-                k += 1;
-            }
-        }
-    }
-    let s: Vec<f64> = (0..n)
-        .map(|i| {
-            if !identity_weights && m.u_is_angle()[i] {
-                m.residual_scale()[i]
-            } else {
-                1.0
-            }
-        })
-        .collect();
-    let (mut num, mut den) = (0.0, 0.0);
-    for r in 0..n {
-        for c in 0..n {
-            let w = s[r] * s[c];
-            num += (w * delta[(r, c)]).powi(2);
-            den += (w * target[(r, c)]).powi(2);
-        }
-    }
-    (den > 0.0).then(|| (num / den).sqrt())
-}
-
 /// The regulation target of a [`RegulateRequest`].
 #[derive(Debug, Clone)]
 pub enum TargetSpec {
@@ -603,6 +474,8 @@ pub enum TargetSpec {
     /// The full n_u × n_u matrix (full precision: the default tolerance is
     /// [`EXACT_TOL`]).
     Matrix(DMatrix<f64>),
+    /// The n_u × n_u entries, `None` where free (full precision).
+    Entries(DMatrix<Option<f64>>),
 }
 
 /// The configuration target of a [`RegulateRequest`] (eq. 52).
@@ -632,8 +505,10 @@ pub struct RegulateRequest {
     pub config: Option<ConfigSpec>,
     /// `--force`: accept a target that is not symmetric positive definite.
     pub force: bool,
-    /// `--weights identity` (the paper's W_c = I) instead of `scaled`.
-    pub identity_weights: bool,
+    /// The weighting W_c of the distance (42) (`weights`, `weights_file`).
+    pub weights: Weights,
+    /// The block of C_g the target states (`target_block`).
+    pub block: TargetBlock,
     /// `--contact-constraints` / `--no-contact-constraints` / neither.
     pub constraints: Option<bool>,
 }
@@ -649,7 +524,8 @@ impl RegulateRequest {
             start: Inputs::default(),
             config: None,
             force: false,
-            identity_weights: false,
+            weights: Weights::Scaled,
+            block: TargetBlock::Full,
             constraints: None,
         }
     }
@@ -689,7 +565,6 @@ impl RegulateRequest {
     where
         DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
     {
-        let n = m.dims().n_u;
         let contact_constraints = self.constraints.unwrap_or_else(|| declares_friction(m));
         if let Some(k) = self.max_iter {
             // checked before anything is solved or reserved: the history is preallocated
@@ -706,29 +581,14 @@ impl RegulateRequest {
                 });
             }
         }
-        let target = match &self.target {
-            TargetSpec::Text(t) => parse_target(t, n)?,
-            TargetSpec::Matrix(t) => {
-                if t.nrows() != n || t.ncols() != n {
-                    return Err(Error::Usage {
-                        option: "target".into(),
-                        message: format!(
-                            "the target must be {n}×{n} (n_u = {n}), found {}×{}",
-                            t.nrows(),
-                            t.ncols()
-                        ),
-                    });
-                }
-                if t.iter().any(|x| !x.is_finite()) {
-                    return Err(Error::Usage {
-                        option: "target".into(),
-                        message: "the target has non-finite entries".into(),
-                    });
-                }
-                t.clone()
-            }
-        };
-        if let Err(message) = check_target_magnitude(&target) {
+        let (target, halves) = self.target(m)?;
+        if target.n_stated() == 0 {
+            return Err(Error::Usage {
+                option: "target".into(),
+                message: "every entry of the target is free: nothing to regulate towards".into(),
+            });
+        }
+        if let Err(message) = check_target_magnitude(&target.values) {
             return Err(Error::Usage {
                 option: "target".into(),
                 message,
@@ -736,7 +596,7 @@ impl RegulateRequest {
         }
         check_start(m, self.vary, &self.start)?;
         let mut forced = None;
-        if let Err(msg) = check_target(&target) {
+        if let Err(msg) = target.check() {
             if self.force {
                 forced = Some(format!("{msg}; regulated towards it anyway (forced)"));
             } else {
@@ -746,6 +606,12 @@ impl RegulateRequest {
                 });
             }
         }
+        let weights = target
+            .compliance_weights(m, &self.weights)
+            .map_err(|message| Error::Usage {
+                option: "target".into(),
+                message,
+            })?;
         let config = match &self.config {
             Some(ConfigSpec::File(f)) => Some(read_config_target(m, f)?),
             Some(ConfigSpec::Value(v)) => {
@@ -762,13 +628,15 @@ impl RegulateRequest {
             });
         }
         let defaults = RegulateOptions::default();
-        let tol = self.tol.unwrap_or_else(|| match &self.target {
-            TargetSpec::Text(text) => printed_tolerance(m, text, &target, self.identity_weights)
-                .map_or(EXACT_TOL, |t| t.max(EXACT_TOL)),
-            TargetSpec::Matrix(_) => EXACT_TOL,
+        let tol = self.tol.unwrap_or_else(|| {
+            halves
+                .and_then(|h| printed_tolerance(&target, &h, &weights))
+                .map_or(EXACT_TOL, |t| t.max(EXACT_TOL))
         });
+        // the default weighting of a full target is the runtime's own (the same numbers)
+        let default_weights = target.is_full() && self.weights == Weights::Scaled;
         let opts = RegulateOptions {
-            compliance_weights: self.identity_weights.then(|| vec![1.0; n * n]),
+            compliance_weights: (!default_weights).then_some(weights),
             contact_constraints,
             tol: tol.min(defaults.tol),
             accept_tol: tol,
@@ -787,6 +655,62 @@ impl RegulateRequest {
         // the forced target's defect is part of the answer (its warnings)
         out.physics.warnings.splice(0..0, forced);
         Ok(out)
+    }
+}
+
+impl RegulateRequest {
+    /// The target as stated (its block applied), and the half-units of its printed digits
+    /// when it was typed.
+    fn target<M: GraspModel>(&self, m: &M) -> Result<(Target, Option<PrintedHalves>), Error> {
+        let n = m.dims().n_u;
+        let inside = self.block.coordinates(m);
+        let usage = |message: String| Error::Usage {
+            option: "target".into(),
+            message,
+        };
+        let idx: Vec<usize> = (0..n).filter(|&i| inside[i]).collect();
+        // an n × n matrix, or (with a block) the block's own k × k, in n × n entries
+        let embed = |e: &DMatrix<Option<f64>>| -> Result<DMatrix<Option<f64>>, Error> {
+            let (r, c) = e.shape();
+            if r == n && c == n {
+                Ok(e.clone())
+            } else if r == idx.len() && c == idx.len() {
+                let mut full = DMatrix::from_element(n, n, None);
+                for (a, &i) in idx.iter().enumerate() {
+                    for (b, &j) in idx.iter().enumerate() {
+                        full[(i, j)] = e[(a, b)];
+                    }
+                }
+                Ok(full)
+            } else {
+                let block = if idx.len() == n {
+                    String::new()
+                } else {
+                    format!(", or {0}×{0} for the block", idx.len())
+                };
+                Err(usage(format!(
+                    "the target must be {n}×{n} (n_u = {n}){block}, found {r}×{c}"
+                )))
+            }
+        };
+        match &self.target {
+            TargetSpec::Text(t) => {
+                let (target, halves) = parse_typed_target(m, t, self.block)?;
+                Ok((target, Some(halves)))
+            }
+            TargetSpec::Matrix(t) => {
+                if t.iter().any(|x| !x.is_finite()) {
+                    return Err(usage("the target has non-finite entries".into()));
+                }
+                let e = embed(&t.map(Some))?;
+                let t = Target::from_entries(&e).map_err(usage)?;
+                Ok((t.restricted(&inside), None))
+            }
+            TargetSpec::Entries(e) => {
+                let t = Target::from_entries(&embed(e)?).map_err(usage)?;
+                Ok((t.restricted(&inside), None))
+            }
+        }
     }
 }
 

@@ -99,6 +99,13 @@ def _wrap_errors(f):
     return call
 
 
+def _none_as_nan(x: Any) -> Any:
+    """A nested list with ``None`` (a free target entry) as nan, for numpy."""
+    if isinstance(x, (list, tuple)):
+        return [_none_as_nan(v) for v in x]
+    return np.nan if x is None else x
+
+
 class Model:
     """A grasp model: the compiled-in code when it is current, the interpreter otherwise
     (``evaluation`` says which). Create it with :func:`load`."""
@@ -166,40 +173,55 @@ class Model:
         max_iter: Optional[int] = None,
         kq_start: Optional[ArrayLike] = None,
         sigma_start: Optional[ArrayLike] = None,
-        weights: str = "scaled",
+        weights: Union[str, ArrayLike] = "scaled",
         contact_constraints: Optional[bool] = None,
         config_target: Optional[Mapping[str, Any]] = None,
         force: bool = False,
+        target_block: str = "full",
     ) -> dict:
         """Algorithm 1: change k_q and/or σ from the initial state until C_g matches
         ``target`` (eq. 42; eq. 52 with ``config_target``), as ``graspc regulate
         --json``.
 
         target: the n_u × n_u matrix, or its flattening (diagonal, then the upper
-        triangle by rows). vary: ``"kq"``, ``"sigma"`` or ``"kq,sigma"``. tol: relative
-        compliance residual accepted as reached (default 1e-10: a numpy target carries
-        no printed digits to derive a looser one from). weights: W_c, ``"scaled"`` or
-        ``"identity"`` (the paper's). contact_constraints: regulate among valid grasps
+        triangle by rows); ``None`` (or nan) marks a free entry, which the regulation
+        leaves alone. target_block: ``"full"``, ``"translational"`` or ``"rotational"``:
+        the block of C_g the target states (the target may then be the block's own
+        matrix or flattening). vary: ``"kq"``, ``"sigma"`` or ``"kq,sigma"``. tol:
+        relative compliance residual over the stated entries accepted as reached
+        (default 1e-10: a numpy target carries no printed digits to derive a looser one
+        from). weights: W_c, ``"scaled"``, ``"identity"`` (the paper's) or an n_u × n_u
+        matrix of per-entry weights (≥ 0, symmetric). contact_constraints: regulate among valid grasps
         (default: when the model declares friction). config_target: e.g.
         ``{"q": [...], "weight": 1.0}``. An unreachable target is not an error: the
         answer has ``converged = False`` and the closest state (the CLI exits 4).
         """
-        t = np.asarray(target, dtype=float)
+        t = np.asarray(_none_as_nan(target), dtype=float)
         n = self.dims["n_u"]
-        if t.ndim == 1 and t.size == n * (n + 1) // 2:
-            full = np.zeros((n, n))
-            full[np.diag_indices(n)] = t[:n]
-            iu = np.triu_indices(n, 1)
-            full[iu] = t[n:]
-            full[(iu[1], iu[0])] = t[n:]
+        if t.ndim == 1:
+            # the flattening of the whole matrix, or of the block's
+            k = n if t.size == n * (n + 1) // 2 else round((math.sqrt(8 * t.size + 1) - 1) / 2)
+            if k * (k + 1) // 2 != t.size:
+                raise _error(
+                    "usage",
+                    f"target: expected an {n}×{n} matrix or its {n * (n + 1) // 2} values",
+                )
+            full = np.zeros((k, k))
+            full[np.diag_indices(k)] = t[:k]
+            iu = np.triu_indices(k, 1)
+            full[iu] = t[k:]
+            full[(iu[1], iu[0])] = t[k:]
             t = full
         if t.ndim != 2:
             raise _error(
                 "usage",
                 f"target: expected an {n}×{n} matrix or its {n * (n + 1) // 2} values",
             )
+        entries = [[None if math.isnan(x) else float(x) for x in row] for row in t]
+        if not isinstance(weights, str):
+            weights = np.asarray(weights, dtype=float).tolist()
         r = self._m.regulate(
-            t.tolist(),
+            entries,
             vary,
             tol,
             max_iter,
@@ -209,6 +231,7 @@ class Model:
             contact_constraints,
             None if config_target is None else _plain(config_target),
             force,
+            target_block,
         )
         return _convert(r)
 

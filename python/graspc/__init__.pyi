@@ -55,12 +55,14 @@ class Model:
         max_iter: Optional[int] = None,
         kq_start: Optional[ArrayLike] = None,
         sigma_start: Optional[ArrayLike] = None,
-        weights: str = "scaled",
+        weights: Union[str, ArrayLike] = "scaled",
         contact_constraints: Optional[bool] = None,
         config_target: Optional[Mapping[str, Any]] = None,
         force: bool = False,
+        target_block: str = "full",
     ) -> dict[str, Any]:
-        """Algorithm 1 (eqs. 42, 52), the keys of ``graspc regulate --json``."""
+        """Algorithm 1 (eqs. 42, 52), the keys of ``graspc regulate --json``; ``None``
+        entries of ``target`` are free."""
     def eval(self, state: Mapping[str, Any]) -> dict[str, Any]:
         """E, Φ*, the named blocks and C_g at a state, the keys of ``graspc eval --json``."""
     def fk(self, state: Optional[Mapping[str, Any]] = None) -> dict[str, Any]:

@@ -10,6 +10,7 @@ use graspc::api::{Inputs, Job};
 use graspc::errors::Error;
 use graspc::loaded::LoadedModel;
 use graspc::regulation::{ConfigSpec, RegulateRequest, TargetSpec, parse_vary};
+use graspc::target::{TargetBlock, Weights};
 use graspc::runtime::{Dims, GraspModel, ModelAllocator, Part, Side};
 use nalgebra::{DMatrix, DefaultAllocator};
 use pyo3::create_exception;
@@ -173,36 +174,57 @@ impl Model {
         to_object(py, &out)
     }
 
-    /// `regulate --json` as a dict; `target` is the full n_u × n_u matrix.
-    #[pyo3(signature = (target, vary, tol=None, max_iter=None, kq_start=None, sigma_start=None, weights="scaled", contact_constraints=None, config_target=None, force=false))]
+    /// `regulate --json` as a dict; `target` is the n_u × n_u matrix, `None` at a free
+    /// entry; `target_block` as `--target-block`; `weights` is `"scaled"`, `"identity"`
+    /// or an n_u × n_u matrix of per-entry weights (as `--weights-file` holds them).
+    #[pyo3(signature = (target, vary, tol=None, max_iter=None, kq_start=None, sigma_start=None, weights=None, contact_constraints=None, config_target=None, force=false, target_block="full"))]
     #[allow(clippy::too_many_arguments)]
     fn regulate(
         &self,
         py: Python<'_>,
-        target: Vec<Vec<f64>>,
+        target: Vec<Vec<Option<f64>>>,
         vary: &str,
         tol: Option<f64>,
         max_iter: Option<usize>,
         kq_start: Option<Vec<f64>>,
         sigma_start: Option<Vec<f64>>,
-        weights: &str,
+        weights: Option<Bound<'_, PyAny>>,
         contact_constraints: Option<bool>,
         config_target: Option<Bound<'_, PyAny>>,
         force: bool,
+        target_block: &str,
     ) -> PyResult<Py<PyAny>> {
         let vary = parse_vary(vary).map_err(|e| to_py(py, e))?;
-        let identity_weights = match weights {
-            "scaled" => false,
-            "identity" => true,
-            other => {
-                return Err(to_py(
-                    py,
-                    Error::Usage {
-                        option: "weights".into(),
-                        message: format!("`{other}` is not one of scaled, identity"),
-                    },
-                ));
-            }
+        let block = TargetBlock::parse(target_block).map_err(|e| to_py(py, e))?;
+        let weights = match weights {
+            None => Weights::Scaled,
+            Some(w) => match w.extract::<String>() {
+                Ok(name) => Weights::parse(&name).map_err(|e| to_py(py, e))?,
+                Err(_) => {
+                    let rows: Vec<Vec<f64>> = w.extract()?;
+                    let n = rows.len();
+                    if rows.iter().any(|r| r.len() != n) {
+                        return Err(to_py(
+                            py,
+                            Error::Usage {
+                                option: "weights".into(),
+                                message: "per-entry weights must be a square matrix".into(),
+                            },
+                        ));
+                    }
+                    Weights::Entries(DMatrix::from_fn(n, n, |r, c| rows[r][c]))
+                        .checked()
+                        .map_err(|message| {
+                            to_py(
+                                py,
+                                Error::Usage {
+                                    option: "weights".into(),
+                                    message,
+                                },
+                            )
+                        })?
+                }
+            },
         };
         let n = target.len();
         if target.iter().any(|r| r.len() != n) {
@@ -218,10 +240,13 @@ impl Model {
             None => None,
             Some(c) => Some(ConfigSpec::Value(to_value(py, "config_target", &c)?)),
         };
-        let mut req = RegulateRequest::new(
-            TargetSpec::Matrix(DMatrix::from_fn(n, n, |r, c| target[r][c])),
-            vary,
-        );
+        let entries = DMatrix::from_fn(n, n, |r, c| target[r][c]);
+        let spec = if entries.iter().all(Option::is_some) {
+            TargetSpec::Matrix(entries.map(|x| x.unwrap_or_default()))
+        } else {
+            TargetSpec::Entries(entries)
+        };
+        let mut req = RegulateRequest::new(spec, vary);
         req.tol = tol;
         req.max_iter = max_iter;
         req.start = Inputs {
@@ -231,7 +256,8 @@ impl Model {
         };
         req.config = config;
         req.force = force;
-        req.identity_weights = identity_weights;
+        req.weights = weights;
+        req.block = block;
         req.constraints = contact_constraints;
         let out = py
             .detach(|| self.inner.run(req)?)

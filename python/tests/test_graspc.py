@@ -90,6 +90,36 @@ def test_vi_a_from_a_4_digit_target_within_tol():
     assert r["stop_reason"] == "iteration_limit" and r["outer_iterations"] == 1
 
 
+def test_free_entries_and_blocks_as_the_cli_takes_them(tmp_path):
+    # the same partial target through Python (None entries) and the CLI (null in JSON):
+    # the same regulation, so the same k_q and σ to rounding (1e-9 relative)
+    m = graspc.load("rrr2d")
+    c = m.compliance(kq=[250, 320, 380, 260, 300, 350], sigma=[0.01, -0.02, 0.015])["compliance"]
+    t = [[float(x) for x in row] for row in c]
+    for r, k in [(0, 2), (2, 0), (1, 2), (2, 1)]:
+        t[r][k] = None
+    r = m.regulate(t, vary="kq,sigma", weights="identity")
+    f = tmp_path / "t.json"
+    f.write_text(json.dumps(t))
+    cli = cli_json("regulate", "rrr2d", "--target", str(f), "--vary", "kq,sigma", "--weights", "identity")
+    assert r["converged"] is True and cli["converged"] is True
+    np.testing.assert_allclose(r["state"]["kq"], cli["state"]["kq"], rtol=1e-9)
+    np.testing.assert_allclose(r["state"]["sigma"], cli["state"]["sigma"], rtol=1e-9, atol=1e-12)
+    # the answer's target is a numpy array: a free entry is nan there (null in the JSON)
+    assert np.isnan(r["target"][0][2]) and r["target"][1][1] == t[1][1]
+    # per-entry weights with zeros at the free entries: the same answer again
+    w = [[1.0, 1.0, 0.0], [1.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    full = [[float(x) for x in row] for row in c]
+    rw = m.regulate(full, vary="kq,sigma", weights=w)
+    np.testing.assert_allclose(rw["state"]["kq"], r["state"]["kq"], rtol=1e-9)
+    # a block's own flattening (x, y of the planar grasp: 3 values)
+    b = m.regulate([c[0][0], c[1][1], c[0][1]], vary="kq", target_block="translational")
+    assert b["converged"] is True and np.isnan(b["target"][2][2])
+    with pytest.raises(graspc.GraspcError) as e:
+        m.regulate(full, vary="kq", target_block="diagonal")
+    assert e.value.kind == "usage" and "target_block" in str(e.value)
+
+
 def cli_json(*args):
     out = subprocess.run(
         [str(ROOT / "target" / "release" / "graspc"), *args, "--json"],

@@ -304,7 +304,7 @@ fn regulate(
     let (_, rep) = graspc::regulation::regulate(
         &m,
         api::Evaluation::Compiled,
-        target,
+        &graspc::target::Target::full(target.clone()),
         vary,
         &Inputs::default(),
         config,
@@ -377,7 +377,7 @@ pub fn regulations()
         let (o, _) = graspc::regulation::regulate(
             &Rrr2d,
             api::Evaluation::Compiled,
-            target,
+            &graspc::target::Target::full(target.clone()),
             vary,
             &Inputs::default(),
             config,
@@ -1542,7 +1542,7 @@ mod tests {
         let (_, rep) = graspc::regulation::regulate(
             &Rrr2d,
             graspc::api::Evaluation::Compiled,
-            target,
+            &graspc::target::Target::full(target.clone()),
             vary,
             &graspc::api::Inputs::default(),
             None,

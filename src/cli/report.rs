@@ -38,6 +38,17 @@ pub fn state_table(s: &State) -> String {
 
 /// A matrix with a title and labels.
 pub fn matrix_table(title: &str, m: &DMatrix<f64>, labels: &[String]) -> String {
+    entries_table(title, &m.map(Some), labels)
+}
+
+/// A regulation target as a table: its free entries as `free`.
+pub fn target_table(title: &str, t: &graspc::target::Target, labels: &[String]) -> String {
+    let n = t.dim();
+    let e = DMatrix::from_fn(n, n, |r, c| t.stated[(r, c)].then_some(t.values[(r, c)]));
+    entries_table(title, &e, labels)
+}
+
+fn entries_table(title: &str, m: &DMatrix<Option<f64>>, labels: &[String]) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "{title}");
     let _ = write!(out, "  {:>4}", "");
@@ -52,7 +63,14 @@ pub fn matrix_table(title: &str, m: &DMatrix<f64>, labels: &[String]) -> String 
             labels.get(r).map(String::as_str).unwrap_or("")
         );
         for x in row.iter() {
-            let _ = write!(out, " {x:>13.6e}");
+            match x {
+                Some(x) => {
+                    let _ = write!(out, " {x:>13.6e}");
+                }
+                None => {
+                    let _ = write!(out, " {:>13}", "free");
+                }
+            }
         }
         let _ = writeln!(out);
     }

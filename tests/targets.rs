@@ -1,0 +1,288 @@
+//! Targets a task states (docs/design.md, "Targets a task states"): free entries, the
+//! translational block of a spatial grasp, per-entry weights, and their errors.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use serde_json::{Value, json};
+
+fn graspc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_graspc"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("graspc runs")
+}
+
+fn json_of(o: &Output) -> Value {
+    let s = String::from_utf8_lossy(&o.stdout);
+    serde_json::from_str(&s).unwrap_or_else(|e| {
+        panic!(
+            "not JSON ({e}): {s}\nstderr: {}",
+            String::from_utf8_lossy(&o.stderr)
+        )
+    })
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("targets")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("tmp dir");
+    d
+}
+
+fn write(path: &Path, v: &Value) -> String {
+    std::fs::write(path, serde_json::to_string(v).expect("json")).expect("write");
+    path.to_str().expect("utf-8 path").to_string()
+}
+
+fn matrix(v: &Value) -> Vec<Vec<f64>> {
+    serde_json::from_value(v.clone()).expect("a matrix of numbers")
+}
+
+fn numbers(v: &Value) -> Vec<f64> {
+    serde_json::from_value(v.clone()).expect("numbers")
+}
+
+/// C_g of rrr2d at a stiffness other than the model's (a reachable compliance).
+fn reachable_rrr2d() -> Vec<Vec<f64>> {
+    let o = graspc(&[
+        "compliance",
+        "rrr2d",
+        "--kq",
+        "250,320,380,260,300,350",
+        "--sigma",
+        "0.01,-0.02,0.015",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0));
+    matrix(&json_of(&o)["compliance"])
+}
+
+/// A `null` entry is free: the regulation with C13 and C23 free equals the same
+/// regulation with those entries' weights set to 0 (`--weights-file`, the others 1, as
+/// `--weights identity`), whatever value the full target holds there; and it ends at a
+/// C_g whose stated entries meet the target within the reported tolerance.
+#[test]
+fn a_null_entry_is_an_entry_of_weight_zero() {
+    let d = tmp("null");
+    let c = reachable_rrr2d();
+    let free = [(0, 2), (2, 0), (1, 2), (2, 1)];
+    let mut partial: Vec<Vec<Value>> = c
+        .iter()
+        .map(|r| r.iter().map(|&x| json!(x)).collect())
+        .collect();
+    // the full target holds a value no grasp near here has at the free entries
+    let mut filled = c.clone();
+    let mut w = vec![vec![1.0; 3]; 3];
+    for &(r, k) in &free {
+        partial[r][k] = Value::Null;
+        filled[r][k] = 0.5 * c[r][k] + 3.0 * c[2][2].sqrt() * c[0][0].sqrt();
+        w[r][k] = 0.0;
+    }
+    let partial = write(&d.join("partial.json"), &json!(partial));
+    let filled = write(&d.join("filled.json"), &json!(filled));
+    let weights = write(&d.join("weights.json"), &json!(w));
+    let run = |extra: &[&str]| {
+        let mut a = vec!["regulate", "rrr2d", "--vary", "kq,sigma", "--json"];
+        a.extend_from_slice(extra);
+        let o = graspc(&a);
+        let v = json_of(&o);
+        assert_eq!(o.status.code(), Some(0), "{v}");
+        v
+    };
+    let a = run(&["--target", &partial, "--weights", "identity"]);
+    // (the filled target is not positive definite: regulated towards anyway, `--force`)
+    let b = run(&["--target", &filled, "--weights-file", &weights, "--force"]);
+    assert_eq!(a["stop_reason"], "converged", "{a}");
+    assert_eq!(a["stop_reason"], b["stop_reason"]);
+    assert_eq!(a["outer_iterations"], b["outer_iterations"]);
+    // the same path: the two residuals are the same numbers in the same order (W_c and
+    // the stated entries are equal), so the answers agree to rounding; 1e-9 relative
+    // leaves the rounding of a few dozen trust-region steps a wide margin
+    for key in ["kq", "sigma"] {
+        let (x, y) = (numbers(&a["state"][key]), numbers(&b["state"][key]));
+        for (p, q) in x.iter().zip(&y) {
+            assert!(
+                (p - q).abs() <= 1e-9 * p.abs().max(1.0),
+                "{key}: {x:?} vs {y:?}"
+            );
+        }
+    }
+    // the free entries are reported as null, the stated ones as typed
+    assert!(a["target"][0][2].is_null() && a["target"][2][1].is_null());
+    assert_eq!(a["target"][1][1], json!(c[1][1]));
+    // the stated entries are met within the tolerance the run reports (relative to the
+    // stated entries' norm, W_c = I)
+    let cg = matrix(&a["compliance"]);
+    let tol = a["tol"].as_f64().expect("tol");
+    let (mut num, mut den) = (0.0, 0.0);
+    for r in 0..3 {
+        for k in 0..3 {
+            if !free.contains(&(r, k)) {
+                num += (cg[r][k] - c[r][k]).powi(2);
+                den += c[r][k].powi(2);
+            }
+        }
+    }
+    assert!((num / den).sqrt() <= tol, "{} > {tol}", (num / den).sqrt());
+    // and the full target, whose filled entries no grasp near here has, is not reached
+    // with every weight 1
+    let f = graspc(&[
+        "regulate",
+        "rrr2d",
+        "--vary",
+        "kq,sigma",
+        "--weights",
+        "identity",
+        "--target",
+        &filled,
+        "--json",
+        "--force",
+    ]);
+    let f = json_of(&f);
+    assert_ne!(f["stop_reason"], "converged", "{f}");
+}
+
+/// The Sec. VI-D round trip on the translational block alone: the loaded state's
+/// translational C_g (graspc's, the counterpart of (54)) as the target, regulated from the
+/// unloaded start over k_q and σ among valid grasps. Six entries do not fix nine
+/// stiffnesses and a synergy, so the test checks the block and the validity, not k_q.
+#[test]
+fn the_dlr_round_trip_reaches_the_translational_block() {
+    let o = graspc(&["example", "dlr-hit", "--json"]);
+    assert_eq!(o.status.code(), Some(0));
+    let ex = json_of(&o);
+    let loaded = matrix(&ex["target_compliance"]);
+    let block: Vec<Vec<f64>> = (0..3).map(|r| loaded[r][..3].to_vec()).collect();
+    let d = tmp("dlr");
+    let t = write(&d.join("block.json"), &json!(block));
+    let o = graspc(&[
+        "regulate",
+        "dlr_hit_ii",
+        "--target",
+        &t,
+        "--target-block",
+        "translational",
+        "--vary",
+        "kq,sigma",
+        "--json",
+    ]);
+    let v = json_of(&o);
+    assert_eq!(o.status.code(), Some(0), "{v}");
+    assert_eq!(v["stop_reason"], "converged", "{v}");
+    assert_eq!(v["valid"], true, "{v}");
+    let cg = matrix(&v["compliance"]);
+    let tol = v["tol"].as_f64().expect("tol");
+    // the default weighting on the translational block is plain mm/N: the relative
+    // Frobenius distance of the 3×3 blocks
+    let (mut num, mut den) = (0.0, 0.0);
+    for r in 0..3 {
+        for k in 0..3 {
+            num += (cg[r][k] - block[r][k]).powi(2);
+            den += block[r][k].powi(2);
+        }
+        // the rotational rows are free and reported as null
+        assert!(v["target"][r + 3][r + 3].is_null());
+    }
+    assert!((num / den).sqrt() <= tol, "{} > {tol}", (num / den).sqrt());
+    eprintln!(
+        "translational block reached: kq = {}, sigma = {} (the loaded state: kq0 + {}, sigma = {})",
+        v["state"]["kq"], v["state"]["sigma"], ex["dkq"], ex["dsigma"]
+    );
+}
+
+/// A block target may be typed as the block's own flattening (6 values for a 3×3 block),
+/// and the errors of the new forms are named.
+#[test]
+fn block_flattening_and_named_errors() {
+    let o = graspc(&["compliance", "pinch3d", "--json"]);
+    let c = matrix(&json_of(&o)["compliance"]);
+    let flat = format!(
+        "{},{},{},{},{},{}",
+        c[0][0], c[1][1], c[2][2], c[0][1], c[0][2], c[1][2]
+    );
+    let o = graspc(&[
+        "regulate",
+        "pinch3d",
+        "--target",
+        &flat,
+        "--target-block",
+        "translational",
+        "--vary",
+        "kq",
+        "--json",
+    ]);
+    let v = json_of(&o);
+    // the start's own block: reached at once
+    assert_eq!(v["stop_reason"], "converged", "{v}");
+    assert_eq!(v["outer_iterations"], 0, "{v}");
+    let err = |args: &[&str], needle: &str| {
+        let o = graspc(args);
+        let e = String::from_utf8_lossy(&o.stderr).to_string();
+        assert_eq!(o.status.code(), Some(2), "{e}");
+        assert!(e.contains(needle), "expected `{needle}` in: {e}");
+    };
+    err(
+        &[
+            "regulate",
+            "pinch3d",
+            "--target",
+            &flat,
+            "--target-block",
+            "diagonal",
+        ],
+        "--target-block: `diagonal` is not one of full, translational, rotational",
+    );
+    err(
+        &[
+            "regulate",
+            "rrr2d",
+            "--target",
+            "null,null,null,null,null,null",
+        ],
+        "every entry of the target is free",
+    );
+    let d = tmp("errors");
+    let w = write(&d.join("w.json"), &json!([[1.0, 1.0], [1.0, 1.0]]));
+    err(
+        &[
+            "regulate",
+            "rrr2d",
+            "--target",
+            "1,1,1,0,0,0",
+            "--weights-file",
+            &w,
+        ],
+        "the weights must be 3×3",
+    );
+    let w = write(
+        &d.join("neg.json"),
+        &json!([[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]),
+    );
+    err(
+        &[
+            "regulate",
+            "rrr2d",
+            "--target",
+            "1,1,1,0,0,0",
+            "--weights-file",
+            &w,
+        ],
+        "weight [1][1] = -1 is not a finite number ≥ 0",
+    );
+    let w = write(&d.join("zero.json"), &json!(vec![vec![0.0; 3]; 3]));
+    err(
+        &[
+            "regulate",
+            "rrr2d",
+            "--target",
+            "1,1,1,0,0,0",
+            "--weights-file",
+            &w,
+        ],
+        "zero norm in the weighting",
+    );
+}
