@@ -236,6 +236,10 @@ pub struct RegulateCommand {
     /// it are free.
     #[arg(long, default_value = "full")]
     target_block: String,
+    /// The target is the grasp stiffness K_g = C_g⁻¹ (N/mm, N/rad, N·mm/rad), and the
+    /// residual is on K_g (with --target-block, on that block of K_g).
+    #[arg(long)]
+    target_stiffness: bool,
     /// What to vary: kq, sigma or kq,sigma.
     #[arg(long, default_value = "kq,sigma")]
     vary: String,
@@ -305,6 +309,7 @@ impl RegulateCommand {
             weights: self.weights,
             weights_file: self.weights_file,
             target_block: self.target_block,
+            target_stiffness: self.target_stiffness,
             constraints: graspc::regulation::constraint_choice(
                 self.contact_constraints,
                 self.no_contact_constraints,
@@ -793,7 +798,14 @@ fn regulate(a: graspc_cli::commands::RegulateArgs) -> Result<i32, Error> {
             "{}",
             report::matrix_table("C_g reached", &out.compliance, &labels)
         );
-        say!("{}", report::target_table("target", &out.target, &labels));
+        if let Some(k) = &out.stiffness {
+            say!("{}", report::matrix_table("K_g reached", k, &labels));
+        }
+        let title = match out.target_form {
+            graspc::runtime::regulate::TargetForm::Stiffness => "target (K_g)",
+            graspc::runtime::regulate::TargetForm::Compliance => "target",
+        };
+        say!("{}", report::target_table(title, &out.target, &labels));
         say!("{}", report::physics_table(&out.physics));
     }
     if !json && !out.binding_constraints.is_empty() {

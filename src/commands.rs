@@ -41,6 +41,8 @@ pub struct RegulateArgs {
     pub weights_file: Option<PathBuf>,
     /// `--target-block`: full, translational or rotational.
     pub target_block: String,
+    /// `--target-stiffness`: the target is K_g.
+    pub target_stiffness: bool,
     /// `--contact-constraints` (Some(true)), `--no-contact-constraints` (Some(false)), or
     /// neither (on when the model declares friction).
     pub constraints: Option<bool>,
@@ -68,6 +70,7 @@ pub fn regulate_args(a: RegulateArgs) -> Result<RegulateOutput, Error> {
         force: a.force,
         weights: Weights::parse(&a.weights)?,
         block: TargetBlock::parse(&a.target_block)?,
+        stiffness: a.target_stiffness,
         constraints: a.constraints,
     };
     match a.weights_file {

@@ -11,7 +11,8 @@
 //!
 //! Rules of the comparison:
 //! - Objects have the same keys (after the renames in [`RENAMES`], the deprecation list of
-//!   the move), arrays the same lengths, and every leaf the same JSON type.
+//!   the move, and beside the keys later features add, [`ADDED`]), arrays the same
+//!   lengths, and every leaf the same JSON type.
 //! - Strings, booleans and nulls are equal. Keys that count (`iterations`, `exit_status`,
 //!   …) are equal exactly: a restructuring that changes an iteration count changed the
 //!   algorithm.
@@ -33,6 +34,19 @@ const REL: f64 = 1e-8;
 
 /// Keys renamed since the freeze: (old, new). Empty until the move renames one.
 const RENAMES: &[(&str, &str)] = &[];
+
+/// Keys features added after the move, which the frozen output cannot have: (the key,
+/// the feature). Every frozen key must still be there.
+const ADDED: &[(&str, &str)] = &[
+    (
+        "stiffness",
+        "regulate reports K_g beside C_g (--target-stiffness)",
+    ),
+    (
+        "target_form",
+        "regulate says whether its target is C_g or K_g",
+    ),
+];
 
 /// The commands whose JSON is frozen: (file name, arguments after `graspc`).
 fn cases() -> Vec<(&'static str, Vec<&'static str>)> {
@@ -210,7 +224,11 @@ fn compare(
             let wk: Vec<&str> = w.keys().map(|k| renamed(k)).collect();
             let mut wk_sorted = wk.clone();
             wk_sorted.sort_unstable();
-            let mut gk: Vec<&str> = g.keys().map(String::as_str).collect();
+            let mut gk: Vec<&str> = g
+                .keys()
+                .map(String::as_str)
+                .filter(|k| wk.contains(k) || !ADDED.iter().any(|(a, _)| a == k))
+                .collect();
             gk.sort_unstable();
             if wk_sorted != gk {
                 errs.push(format!("{path}: keys {wk_sorted:?} became {gk:?}"));

@@ -52,6 +52,7 @@ fn regulate_rrr2d(target: &str, vary: &str) -> graspc::regulation::RegulateOutpu
         weights: "scaled".into(),
         weights_file: None,
         target_block: "full".into(),
+        target_stiffness: false,
         constraints: None,
         strict: false,
         json: false,

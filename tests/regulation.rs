@@ -53,6 +53,7 @@ fn vi_c_printed_target_converges_within_30_outer_iterations_with_either_weightin
             weights: weights.into(),
             weights_file: None,
             target_block: "full".into(),
+            target_stiffness: false,
             constraints: None,
             strict: false,
             json: false,

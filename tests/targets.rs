@@ -286,3 +286,61 @@ fn block_flattening_and_named_errors() {
         "zero norm in the weighting",
     );
 }
+
+/// `--target-stiffness`: the target is K_g = C_g⁻¹. K_des is the inverse (computed here)
+/// of a reachable C_g; the regulation ends with K_g = inv(C_g reached) within its
+/// tolerance of K_des, and reports both matrices.
+#[test]
+fn a_stiffness_target_is_met_on_k() {
+    let c = reachable_rrr2d();
+    let cm = nalgebra::DMatrix::from_fn(3, 3, |r, k| c[r][k]);
+    let k_des = cm.clone().try_inverse().expect("C_g is invertible");
+    let rows: Vec<Vec<f64>> = (0..3)
+        .map(|r| {
+            (0..3)
+                .map(|k| 0.5 * (k_des[(r, k)] + k_des[(k, r)]))
+                .collect()
+        })
+        .collect();
+    let d = tmp("stiffness");
+    let t = write(&d.join("k.json"), &json!(rows));
+    let o = graspc(&[
+        "regulate",
+        "rrr2d",
+        "--target",
+        &t,
+        "--target-stiffness",
+        "--weights",
+        "identity",
+        "--vary",
+        "kq,sigma",
+        "--json",
+    ]);
+    let v = json_of(&o);
+    assert_eq!(o.status.code(), Some(0), "{v}");
+    assert_eq!(v["stop_reason"], "converged", "{v}");
+    assert_eq!(v["target_form"], "stiffness");
+    let reached = matrix(&v["compliance"]);
+    let k = nalgebra::DMatrix::from_fn(3, 3, |r, j| reached[r][j])
+        .try_inverse()
+        .expect("the reached C_g is invertible");
+    let kd = nalgebra::DMatrix::from_fn(3, 3, |r, j| rows[r][j]);
+    let rel = (&kd - &k).norm() / kd.norm();
+    // the tolerance the run reports, plus the inversion here of a C_g printed to 17
+    // digits: relative error ≤ κ(C_g) ε with κ ≈ 1e3 on this grasp, < 1e-12
+    let tol = v["tol"].as_f64().expect("tol");
+    assert!(
+        rel <= tol + 1e-12,
+        "‖K_des − K_g‖/‖K_des‖ = {rel:e} > {tol:e}"
+    );
+    // the reported K_g is the inverse of the reported C_g
+    let ks = matrix(&v["stiffness"]);
+    for r in 0..3 {
+        for j in 0..3 {
+            assert!((ks[r][j] - k[(r, j)]).abs() <= 1e-9 * kd.norm());
+        }
+    }
+    // and C_g itself is the one K_des was made from: the map C ↦ C⁻¹ is one to one
+    let crel = (nalgebra::DMatrix::from_fn(3, 3, |r, j| reached[r][j]) - &cm).norm() / cm.norm();
+    assert!(crel <= 1e-8, "C_g off by {crel:e}");
+}

@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use graspc_runtime::regulate::{
-    ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, RegulateReport, Vary,
+    ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, RegulateReport, TargetForm, Vary,
 };
 use graspc_runtime::{Chart, Dims, GraspModel, Label, ModelAllocator, Part, Side, Style};
 use nalgebra::{DMatrix, DefaultAllocator};
@@ -34,6 +34,13 @@ pub struct RegulateOutput {
     /// C_g at the final state.
     #[serde(serialize_with = "crate::schema::rows")]
     pub compliance: DMatrix<f64>,
+    /// K_g = C_g⁻¹ at the final state (N/mm, N/rad, N·mm/rad); `null` where C_g is
+    /// singular.
+    #[serde(serialize_with = "crate::schema::rows_opt")]
+    pub stiffness: Option<DMatrix<f64>>,
+    /// What the target states: `compliance` (C_g) or `stiffness` (K_g).
+    #[serde(serialize_with = "form_name")]
+    pub target_form: TargetForm,
     /// The target, `null` at its free entries.
     pub target: Target,
     /// The relative compliance residual ‖W_c^{1/2} vec(C_des − C_g)‖ /
@@ -389,6 +396,8 @@ where
         stop: Stop(rep.stop),
         state: State::from_phi(&d, &rep.chart, rep.phi_d.as_slice(), rep.phi_i.as_slice()),
         compliance: rep.compliance.clone(),
+        stiffness: rep.compliance.clone().try_inverse(),
+        target_form: opts.target_form,
         target: target.clone(),
         compliance_residual: rep.compliance_residual,
         config_residual: rep.config_residual,
@@ -509,6 +518,9 @@ pub struct RegulateRequest {
     pub weights: Weights,
     /// The block of C_g the target states (`target_block`).
     pub block: TargetBlock,
+    /// Whether the target is the stiffness K_g = C_g⁻¹ (`target_stiffness`; with a
+    /// block, the block of K_g) rather than C_g.
+    pub stiffness: bool,
     /// `--contact-constraints` / `--no-contact-constraints` / neither.
     pub constraints: Option<bool>,
 }
@@ -526,6 +538,7 @@ impl RegulateRequest {
             force: false,
             weights: Weights::Scaled,
             block: TargetBlock::Full,
+            stiffness: false,
             constraints: None,
         }
     }
@@ -606,8 +619,13 @@ impl RegulateRequest {
                 });
             }
         }
+        let form = if self.stiffness {
+            TargetForm::Stiffness
+        } else {
+            TargetForm::Compliance
+        };
         let weights = target
-            .compliance_weights(m, &self.weights)
+            .compliance_weights(m, &self.weights, form)
             .map_err(|message| Error::Usage {
                 option: "target".into(),
                 message,
@@ -634,10 +652,12 @@ impl RegulateRequest {
                 .map_or(EXACT_TOL, |t| t.max(EXACT_TOL))
         });
         // the default weighting of a full target is the runtime's own (the same numbers)
-        let default_weights = target.is_full() && self.weights == Weights::Scaled;
+        let default_weights =
+            target.is_full() && self.weights == Weights::Scaled && form == TargetForm::Compliance;
         let opts = RegulateOptions {
             compliance_weights: (!default_weights).then_some(weights),
             contact_constraints,
+            target_form: form,
             tol: tol.min(defaults.tol),
             accept_tol: tol,
             max_iter: self.max_iter.unwrap_or(defaults.max_iter),
@@ -712,6 +732,13 @@ impl RegulateRequest {
             }
         }
     }
+}
+
+fn form_name<S: serde::Serializer>(f: &TargetForm, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_str(match f {
+        TargetForm::Compliance => "compliance",
+        TargetForm::Stiffness => "stiffness",
+    })
 }
 
 /// What one convergence plot shows.

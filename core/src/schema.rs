@@ -69,6 +69,17 @@ pub fn rows<S: serde::Serializer>(m: &nalgebra::DMatrix<f64>, s: S) -> Result<S:
     seq.end()
 }
 
+/// An optional matrix in the JSON schema: [`rows`], or `null`.
+pub fn rows_opt<S: serde::Serializer>(
+    m: &Option<nalgebra::DMatrix<f64>>,
+    s: S,
+) -> Result<S::Ok, S::Error> {
+    match m {
+        Some(m) => rows(m, s),
+        None => s.serialize_none(),
+    }
+}
+
 /// Named matrices in the JSON schema: an object of [`rows`].
 pub fn rows_map<S: serde::Serializer>(
     m: &std::collections::BTreeMap<String, nalgebra::DMatrix<f64>>,

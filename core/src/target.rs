@@ -8,6 +8,7 @@
 use std::path::{Path, PathBuf};
 
 use graspc_runtime::GraspModel;
+use graspc_runtime::regulate::TargetForm;
 use nalgebra::DMatrix;
 use serde::Serialize;
 use serde::ser::{SerializeSeq, Serializer};
@@ -278,11 +279,13 @@ impl Target {
     /// The diagonal of W_c over vec(C) (column-major, n_u² entries) for `weights`, zero on
     /// the free entries. `Scaled` weighs entry (i, j) by (s_i s_j)² / ‖S C_des S‖² over the
     /// stated entries, S = diag(s), s_i the model's length scale for angle coordinates and
-    /// 1 for lengths. Errors: a target of zero W-norm.
+    /// 1 for lengths (a stiffness target: S⁻¹ K_des S⁻¹, so that K's entries count in
+    /// N/mm alike). Errors: a target of zero W-norm.
     pub fn compliance_weights<M: GraspModel + ?Sized>(
         &self,
         m: &M,
         weights: &Weights,
+        form: TargetForm,
     ) -> Result<Vec<f64>, String> {
         let n = self.dim();
         if let Weights::Entries(e) = weights
@@ -308,6 +311,7 @@ impl Target {
                     return 0.0;
                 }
                 match weights {
+                    Weights::Scaled if form == TargetForm::Stiffness => (s(r) * s(c)).powi(-2),
                     Weights::Scaled => (s(r) * s(c)).powi(2),
                     Weights::Identity => 1.0,
                     Weights::Entries(e) => e[(r, c)],

@@ -178,6 +178,7 @@ class Model:
         config_target: Optional[Mapping[str, Any]] = None,
         force: bool = False,
         target_block: str = "full",
+        target_stiffness: bool = False,
     ) -> dict:
         """Algorithm 1: change k_q and/or σ from the initial state until C_g matches
         ``target`` (eq. 42; eq. 52 with ``config_target``), as ``graspc regulate
@@ -187,7 +188,8 @@ class Model:
         triangle by rows); ``None`` (or nan) marks a free entry, which the regulation
         leaves alone. target_block: ``"full"``, ``"translational"`` or ``"rotational"``:
         the block of C_g the target states (the target may then be the block's own
-        matrix or flattening). vary: ``"kq"``, ``"sigma"`` or ``"kq,sigma"``. tol:
+        matrix or flattening). target_stiffness: the target is K_g = C_g⁻¹ and the
+        residual is on K_g. vary: ``"kq"``, ``"sigma"`` or ``"kq,sigma"``. tol:
         relative compliance residual over the stated entries accepted as reached
         (default 1e-10: a numpy target carries no printed digits to derive a looser one
         from). weights: W_c, ``"scaled"``, ``"identity"`` (the paper's) or an n_u × n_u
@@ -232,6 +234,7 @@ class Model:
             None if config_target is None else _plain(config_target),
             force,
             target_block,
+            target_stiffness,
         )
         return _convert(r)
 

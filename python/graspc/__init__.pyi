@@ -60,6 +60,7 @@ class Model:
         config_target: Optional[Mapping[str, Any]] = None,
         force: bool = False,
         target_block: str = "full",
+        target_stiffness: bool = False,
     ) -> dict[str, Any]:
         """Algorithm 1 (eqs. 42, 52), the keys of ``graspc regulate --json``; ``None``
         entries of ``target`` are free."""

@@ -175,9 +175,10 @@ impl Model {
     }
 
     /// `regulate --json` as a dict; `target` is the n_u × n_u matrix, `None` at a free
-    /// entry; `target_block` as `--target-block`; `weights` is `"scaled"`, `"identity"`
+    /// entry; `target_block` as `--target-block`, `target_stiffness` as
+    /// `--target-stiffness`; `weights` is `"scaled"`, `"identity"`
     /// or an n_u × n_u matrix of per-entry weights (as `--weights-file` holds them).
-    #[pyo3(signature = (target, vary, tol=None, max_iter=None, kq_start=None, sigma_start=None, weights=None, contact_constraints=None, config_target=None, force=false, target_block="full"))]
+    #[pyo3(signature = (target, vary, tol=None, max_iter=None, kq_start=None, sigma_start=None, weights=None, contact_constraints=None, config_target=None, force=false, target_block="full", target_stiffness=false))]
     #[allow(clippy::too_many_arguments)]
     fn regulate(
         &self,
@@ -193,6 +194,7 @@ impl Model {
         config_target: Option<Bound<'_, PyAny>>,
         force: bool,
         target_block: &str,
+        target_stiffness: bool,
     ) -> PyResult<Py<PyAny>> {
         let vary = parse_vary(vary).map_err(|e| to_py(py, e))?;
         let block = TargetBlock::parse(target_block).map_err(|e| to_py(py, e))?;
@@ -258,6 +260,7 @@ impl Model {
         req.force = force;
         req.weights = weights;
         req.block = block;
+        req.stiffness = target_stiffness;
         req.constraints = contact_constraints;
         let out = py
             .detach(|| self.inner.run(req)?)

@@ -16,6 +16,7 @@
 use alloc::vec::Vec;
 use nalgebra::{DefaultAllocator, OVector, U1};
 
+use super::TargetForm;
 use super::step::{
     box_lm_step, constrained_step, lm_step, mat_t_vec, mat_vec, norm_sq, null_space, predicted,
     qp_step, select_columns,
@@ -77,15 +78,24 @@ where
             Err(_) => return Ok(false),
         };
         let c = compliance(self.m, &t);
+        // the regulated matrix; a C_g that cannot be inverted has no stiffness to compare
+        let x = match opts.target_form {
+            TargetForm::Compliance => c.clone(),
+            TargetForm::Stiffness => match c.clone().try_inverse() {
+                Some(k) if k.iter().all(|v| v.is_finite()) => k,
+                _ => return Ok(false),
+            },
+        };
         if !self.constraints_at(&point, &t, strict, out)? {
             return Ok(false);
         }
-        self.residual(&point.phi_d, &c, &mut out.r);
+        self.residual(&point.phi_d, &x, &mut out.r);
         out.obj = 0.5 * norm_sq(&out.r);
         out.point = point;
         out.t = t;
         out.f = f;
         out.c = c;
+        out.x = x;
         Ok(true)
     }
 
@@ -136,8 +146,8 @@ where
         Ok(true)
     }
 
-    /// r = [W_c^{1/2} vec(C_des − C_g); W_φ^{1/2} r_φ] (eqs. 42, 52), into `r` (within
-    /// its capacity).
+    /// r = [W_c^{1/2} vec(X_des − X); W_φ^{1/2} r_φ] (eqs. 42, 52), X = C_g or K_g
+    /// ([`TargetForm`]), into `r` (within its capacity).
     fn residual(
         &self,
         phi_d: &OVector<f64, M::D>,
@@ -181,9 +191,13 @@ where
             };
             let column = &mut jac[col * n_res..(col + 1) * n_res];
             if h > 0.0 {
-                let dc = compliance_derivative_factored(
+                let mut dc = compliance_derivative_factored(
                     self.m, &st.point, &st.t, &st.f, pk, h, stencil,
                 )?;
+                if self.d.opts.target_form == TargetForm::Stiffness {
+                    // ∂K = −K ∂C K
+                    dc = -(&st.x * &dc * &st.x);
+                }
                 for j in 0..n_u {
                     for i in 0..n_u {
                         let k = i + j * n_u;
@@ -225,7 +239,7 @@ where
         let mut num = 0.0;
         for j in 0..n_u {
             for i in 0..n_u {
-                let d = self.d.target[i + j * n_u] - st.c[(i, j)];
+                let d = self.d.target[i + j * n_u] - st.x[(i, j)];
                 num += d * d;
             }
         }
@@ -601,6 +615,7 @@ where
         st.point = p0;
         let _ = solve_equilibrium(m, &mut st.point, &self.pb.d.opts.inner);
         st.c.fill(f64::NAN);
+        st.x.fill(f64::NAN);
         Ok(false)
     }
 

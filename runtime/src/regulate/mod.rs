@@ -98,6 +98,17 @@ pub struct ConfigTarget {
     pub entries: Vec<ConfigEntry>,
 }
 
+/// What the target of [`regulate`] states (docs/design.md, "Targets a task states").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TargetForm {
+    /// The grasp compliance C_g (eq. 36): r = W_c^{1/2} vec(C_des − C_g), eq. (42).
+    #[default]
+    Compliance,
+    /// The grasp stiffness K_g = C_g⁻¹: r = W_c^{1/2} vec(K_des − K_g), with
+    /// ∂K_g/∂p = −K_g (∂C_g/∂p) K_g.
+    Stiffness,
+}
+
 /// Options of [`regulate`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct RegulateOptions {
@@ -148,6 +159,9 @@ pub struct RegulateOptions {
     pub inner: InnerOptions,
     /// Options of the canonical form (singularity threshold).
     pub tangent: TangentOptions,
+    /// Whether the target (and the residual) is C_g or K_g; the default is the paper's
+    /// C_g.
+    pub target_form: TargetForm,
     /// Regulate among physically valid grasps only (docs/design.md, "Regulation among valid
     /// grasps"): every contact of [`crate::GraspModel::contact`] pushes with f_n ≥ f_min, stays
     /// inside its exact friction cone where μ is declared (and its torsional limit), and
@@ -170,6 +184,7 @@ impl Default for RegulateOptions {
             compliance_weights: None,
             inner: InnerOptions::default(),
             tangent: TangentOptions::default(),
+            target_form: TargetForm::Compliance,
             contact_constraints: false,
         }
     }

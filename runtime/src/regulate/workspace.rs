@@ -65,6 +65,8 @@ where
     pub(crate) t: Tangent<M::D, M::I>,
     pub(crate) f: Factored<M::D>,
     pub(crate) c: OMatrix<f64, M::U, M::U>,
+    /// The regulated matrix: C_g, or K_g = C_g⁻¹ ([`super::TargetForm`]).
+    pub(crate) x: OMatrix<f64, M::U, M::U>,
     /// The residual r of eq. (52) (capacity for every configuration term).
     pub(crate) r: Vec<f64>,
     pub(crate) obj: f64,
@@ -99,6 +101,7 @@ where
                 shift: Shift::IDENTITY,
             },
             c: OMatrix::zeros_generic(u, u),
+            x: OMatrix::zeros_generic(u, u),
             r: Vec::with_capacity(n_res),
             obj: f64::NAN,
             cons: Constraints::with_capacity(n_cons, n_p),
