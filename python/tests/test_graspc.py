@@ -115,6 +115,11 @@ def test_free_entries_and_blocks_as_the_cli_takes_them(tmp_path):
     # a block's own flattening (x, y of the planar grasp: 3 values)
     b = m.regulate([c[0][0], c[1][1], c[0][1]], vary="kq", target_block="translational")
     assert b["converged"] is True and np.isnan(b["target"][2][2])
+    # the stiffness form: K_des = inv(C) (numpy's), met on K and reported beside C_g
+    k = m.regulate(np.linalg.inv(np.asarray(full)), vary="kq,sigma", target_stiffness=True)
+    assert k["converged"] is True and k["target_form"] == "stiffness"
+    np.testing.assert_allclose(np.linalg.inv(k["compliance"]), k["stiffness"], rtol=1e-9)
+    np.testing.assert_allclose(k["compliance"], np.asarray(full), rtol=1e-8, atol=1e-12)
     with pytest.raises(graspc.GraspcError) as e:
         m.regulate(full, vary="kq", target_block="diagonal")
     assert e.value.kind == "usage" and "target_block" in str(e.value)
