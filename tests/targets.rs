@@ -344,3 +344,112 @@ fn a_stiffness_target_is_met_on_k() {
     let crel = (nalgebra::DMatrix::from_fn(3, 3, |r, j| reached[r][j]) - &cm).norm() / cm.norm();
     assert!(crel <= 1e-8, "C_g off by {crel:e}");
 }
+
+/// `--weights-file` with a full W_c over the unique entries (6×6 for the planar grasp,
+/// in the flattening's order): a diagonal one equals the per-entry weights (an
+/// off-diagonal entry appears twice in vec(C), so its unique weight is twice the
+/// per-entry one), and a rank-one W_c = u uᵀ regulates uᵀ(C_des − C_g) alone.
+#[test]
+fn a_full_weight_matrix_over_the_unique_entries() {
+    let d = tmp("full-wc");
+    let c = reachable_rrr2d();
+    let t = write(&d.join("t.json"), &json!(c));
+    let per_entry = [[1.0, 0.5, 2.0], [0.5, 3.0, 0.25], [2.0, 0.25, 4.0]];
+    // unique entries: C11, C22, C33, C12, C13, C23
+    let unique = [
+        per_entry[0][0],
+        per_entry[1][1],
+        per_entry[2][2],
+        2.0 * per_entry[0][1],
+        2.0 * per_entry[0][2],
+        2.0 * per_entry[1][2],
+    ];
+    let full: Vec<Vec<f64>> = (0..6)
+        .map(|a| {
+            (0..6)
+                .map(|b| if a == b { unique[a] } else { 0.0 })
+                .collect()
+        })
+        .collect();
+    let we = write(&d.join("entries.json"), &json!(per_entry));
+    let wf = write(&d.join("full.json"), &json!(full));
+    let run = |w: &str| {
+        let o = graspc(&[
+            "regulate",
+            "rrr2d",
+            "--target",
+            &t,
+            "--vary",
+            "kq,sigma",
+            "--weights-file",
+            w,
+            "--json",
+        ]);
+        let v = json_of(&o);
+        assert_eq!(o.status.code(), Some(0), "{v}");
+        v
+    };
+    let (a, b) = (run(&we), run(&wf));
+    assert_eq!(a["stop_reason"], "converged", "{a}");
+    assert_eq!(b["stop_reason"], "converged", "{b}");
+    // the same objective, so the same path and answer up to the rounding of two
+    // summation orders on the way (1e-6 relative on k_q: the steps are the same
+    // minimum-norm steps, and a rounding difference of 1e-15 grows by at most the
+    // inverse of the smallest singular value kept, 1e-8 relative, per step)
+    let (ka, kb) = (numbers(&a["state"]["kq"]), numbers(&b["state"]["kq"]));
+    for (x, y) in ka.iter().zip(&kb) {
+        assert!((x - y).abs() <= 1e-6 * x.abs(), "{ka:?} vs {kb:?}");
+    }
+    assert!(
+        (a["compliance_residual"].as_f64().unwrap() - b["compliance_residual"].as_f64().unwrap())
+            .abs()
+            <= 1e-9
+    );
+    // rank one: only C11 + C22 is regulated
+    let u: Vec<Vec<f64>> = (0..6)
+        .map(|r| {
+            (0..6)
+                .map(|k| if r < 2 && k < 2 { 1.0 } else { 0.0 })
+                .collect()
+        })
+        .collect();
+    let wu = write(&d.join("rank1.json"), &json!(u));
+    let o = graspc(&[
+        "regulate",
+        "rrr2d",
+        "--target",
+        &t,
+        "--vary",
+        "kq,sigma",
+        "--weights-file",
+        &wu,
+        "--json",
+    ]);
+    let v = json_of(&o);
+    assert_eq!(v["stop_reason"], "converged", "{v}");
+    let cg = matrix(&v["compliance"]);
+    let tol = v["tol"].as_f64().expect("tol");
+    let (want, got) = (c[0][0] + c[1][1], cg[0][0] + cg[1][1]);
+    assert!((want - got).abs() <= tol * want, "{got} vs {want}");
+    // not positive semi-definite: refused, named
+    let mut bad = full.clone();
+    bad[0][1] = 10.0;
+    bad[1][0] = 10.0;
+    let wb = write(&d.join("bad.json"), &json!(bad));
+    let o = graspc(&[
+        "regulate",
+        "rrr2d",
+        "--target",
+        &t,
+        "--vary",
+        "kq",
+        "--weights-file",
+        &wb,
+    ]);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(
+        e.contains("bad.json") && e.contains("not positive semi-definite"),
+        "{e}"
+    );
+}

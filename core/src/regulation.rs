@@ -624,12 +624,21 @@ impl RegulateRequest {
         } else {
             TargetForm::Compliance
         };
-        let weights = target
-            .compliance_weights(m, &self.weights, form)
-            .map_err(|message| Error::Usage {
-                option: "target".into(),
-                message,
-            })?;
+        let usage = |message: String| Error::Usage {
+            option: "weights".into(),
+            message,
+        };
+        let (diagonal, factor, printed) = match &self.weights {
+            Weights::Full(w) => {
+                let (r, printed) = target.weight_factor(w, halves.as_ref()).map_err(usage)?;
+                (None, Some(r), printed)
+            }
+            other => {
+                let w = target.compliance_weights(m, other, form).map_err(usage)?;
+                let printed = halves.and_then(|h| printed_tolerance(&target, &h, &w));
+                (Some(w), None, printed)
+            }
+        };
         let config = match &self.config {
             Some(ConfigSpec::File(f)) => Some(read_config_target(m, f)?),
             Some(ConfigSpec::Value(v)) => {
@@ -646,16 +655,15 @@ impl RegulateRequest {
             });
         }
         let defaults = RegulateOptions::default();
-        let tol = self.tol.unwrap_or_else(|| {
-            halves
-                .and_then(|h| printed_tolerance(&target, &h, &weights))
-                .map_or(EXACT_TOL, |t| t.max(EXACT_TOL))
-        });
+        let tol = self
+            .tol
+            .unwrap_or_else(|| printed.map_or(EXACT_TOL, |t| t.max(EXACT_TOL)));
         // the default weighting of a full target is the runtime's own (the same numbers)
         let default_weights =
             target.is_full() && self.weights == Weights::Scaled && form == TargetForm::Compliance;
         let opts = RegulateOptions {
-            compliance_weights: (!default_weights).then_some(weights),
+            compliance_weights: diagonal.filter(|_| !default_weights),
+            compliance_weight_factor: factor,
             contact_constraints,
             target_form: form,
             tol: tol.min(defaults.tol),

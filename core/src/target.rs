@@ -70,6 +70,19 @@ pub enum Weights {
     Identity,
     /// One weight per entry of C (≥ 0, symmetric), as `weights_file` gives them.
     Entries(DMatrix<f64>),
+    /// A full W_c over the unique entries of C in the flattening's order (diagonal, then
+    /// the upper triangle by rows: n_u(n_u + 1)/2 of them), symmetric positive
+    /// semi-definite.
+    Full(DMatrix<f64>),
+}
+
+/// The n_u(n_u + 1)/2 unique entries of an n_u × n_u symmetric matrix in the
+/// flattening's order: the diagonal, then the upper triangle by rows.
+pub fn unique_entries(n: usize) -> Vec<(usize, usize)> {
+    (0..n)
+        .map(|i| (i, i))
+        .chain((0..n).flat_map(|i| (i + 1..n).map(move |j| (i, j))))
+        .collect()
 }
 
 impl Weights {
@@ -85,8 +98,9 @@ impl Weights {
         }
     }
 
-    /// Per-entry weights from a JSON file of nested rows (n_u × n_u numbers ≥ 0,
-    /// symmetric): W_c = diag(vec W).
+    /// Weights from a JSON file of nested rows: n_u × n_u per-entry weights (≥ 0,
+    /// symmetric; W_c = diag(vec W)), or the full m × m W_c over the unique entries
+    /// (m = n_u(n_u + 1)/2, symmetric positive semi-definite).
     pub fn read(file: &Path, n: usize) -> Result<Weights, Error> {
         let bad = |message: String| Error::InputFile {
             file: file.to_path_buf(),
@@ -98,15 +112,52 @@ impl Weights {
                 "expected the weights as nested rows of numbers ({n}×{n}): {e}"
             ))
         })?;
-        if rows.len() != n || rows.iter().any(|r| r.len() != n) {
-            return Err(bad(format!("the weights must be {n}×{n} (n_u = {n})")));
+        let m = n * (n + 1) / 2;
+        let size = rows.len();
+        if !(size == n || size == m) || rows.iter().any(|r| r.len() != size) {
+            return Err(bad(format!(
+                "the weights must be {n}×{n} (one per entry of C) or {m}×{m} (a full W_c over the unique entries) for n_u = {n}"
+            )));
         }
-        let w = DMatrix::from_fn(n, n, |r, c| rows[r][c]);
-        Weights::Entries(w).checked().map_err(bad)
+        let w = DMatrix::from_fn(size, size, |r, c| rows[r][c]);
+        let w = if size == n && n != m {
+            Weights::Entries(w)
+        } else {
+            Weights::Full(w)
+        };
+        w.checked().map_err(bad)
     }
 
-    /// The same weights, checked: per-entry weights finite, ≥ 0 and symmetric.
+    /// The same weights, checked: per-entry weights finite, ≥ 0 and symmetric; a full
+    /// W_c finite, symmetric and positive semi-definite (its smallest eigenvalue ≥
+    /// −1e-12 of its largest).
     pub fn checked(self) -> Result<Weights, String> {
+        if let Weights::Full(w) = &self {
+            if w.iter().any(|x| !x.is_finite()) {
+                return Err("the full W_c has non-finite entries".into());
+            }
+            let scale = w.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+            let asym = (w - w.transpose())
+                .iter()
+                .fold(0.0_f64, |a, x| a.max(x.abs()));
+            if asym > 1e-12 * scale {
+                return Err(format!(
+                    "the full W_c is not symmetric (max |W − Wᵀ| = {})",
+                    Num(asym)
+                ));
+            }
+            let e = nalgebra::SymmetricEigen::new(w.clone()).eigenvalues;
+            let (lo, hi) = e.iter().fold((f64::INFINITY, 0.0_f64), |(l, h), &x| {
+                (l.min(x), h.max(x.abs()))
+            });
+            if lo < -1e-12 * hi {
+                return Err(format!(
+                    "the full W_c is not positive semi-definite (an eigenvalue {})",
+                    Num(lo)
+                ));
+            }
+            return Ok(self);
+        }
         if let Weights::Entries(w) = &self {
             if let Some((k, x)) = w
                 .iter()
@@ -288,6 +339,9 @@ impl Target {
         form: TargetForm,
     ) -> Result<Vec<f64>, String> {
         let n = self.dim();
+        if let Weights::Full(_) = weights {
+            return Err("a full W_c has no diagonal; see Target::weight_factor".into());
+        }
         if let Weights::Entries(e) = weights
             && (e.nrows() != n || e.ncols() != n)
         {
@@ -315,6 +369,7 @@ impl Target {
                     Weights::Scaled => (s(r) * s(c)).powi(2),
                     Weights::Identity => 1.0,
                     Weights::Entries(e) => e[(r, c)],
+                    Weights::Full(_) => 0.0,
                 }
             })
             .collect();
@@ -333,6 +388,76 @@ impl Target {
             w.iter_mut().for_each(|x| *x /= norm2);
         }
         Ok(w)
+    }
+}
+
+impl Target {
+    /// The factor R of a full W_c = RᵀR over vec(C) (n_u² × n_u², column-major; the
+    /// runtime's `compliance_weight_factor`): with W' the given W_c over the unique
+    /// entries with the free ones' rows and columns zeroed, W' = V Λ Vᵀ and R's first m
+    /// rows are Λ^{1/2} Vᵀ P, P picking each unique entry's (upper-triangle) position of
+    /// vec(C), so ‖R vec E‖² = uᵀ W' u for the unique entries u of E. Also returns |R|
+    /// applied to the half-units of the printed digits where known (for the default
+    /// tolerance: |e| ≤ δ entry-wise gives ‖R e‖ ≤ ‖|R| δ‖). Errors: the wrong size, or a
+    /// target of zero norm in W'.
+    pub fn weight_factor(
+        &self,
+        w: &DMatrix<f64>,
+        halves: Option<&PrintedHalves>,
+    ) -> Result<(Vec<f64>, Option<f64>), String> {
+        let n = self.dim();
+        let n2 = n * n;
+        let pos = unique_entries(n);
+        let m = pos.len();
+        if w.nrows() != m || w.ncols() != m {
+            return Err(format!(
+                "the full W_c must be {m}×{m} (the unique entries of an {n}×{n} compliance), found {}×{}",
+                w.nrows(),
+                w.ncols()
+            ));
+        }
+        let stated: Vec<bool> = pos.iter().map(|&(i, j)| self.stated[(i, j)]).collect();
+        let wp = DMatrix::from_fn(m, m, |a, b| {
+            if stated[a] && stated[b] {
+                w[(a, b)]
+            } else {
+                0.0
+            }
+        });
+        let eig = nalgebra::SymmetricEigen::new(wp);
+        let mut r = vec![0.0; n2 * n2];
+        for k in 0..m {
+            let l = eig.eigenvalues[k].max(0.0).sqrt();
+            for (a, &(i, j)) in pos.iter().enumerate() {
+                r[k + (i + j * n) * n2] = l * eig.eigenvectors[(a, k)];
+            }
+        }
+        let apply = |v: &dyn Fn(usize) -> f64, abs: bool| -> f64 {
+            (0..n2)
+                .map(|k| {
+                    (0..n2)
+                        .map(|l| {
+                            let x = r[k + l * n2];
+                            if abs { x.abs() * v(l) } else { x * v(l) }
+                        })
+                        .sum::<f64>()
+                        .powi(2)
+                })
+                .sum::<f64>()
+                .sqrt()
+        };
+        let norm = apply(&|l| self.values[l], false);
+        if !(norm > 0.0 && norm.is_finite()) {
+            return Err(format!(
+                "the target's stated entries have zero norm in the weighting W_c ({} entries stated); nothing would be regulated",
+                self.n_stated()
+            ));
+        }
+        let tol = halves.and_then(|h| {
+            let known = (0..n2).all(|l| !self.stated[l] || h[l].is_some());
+            known.then(|| apply(&|l| h[l].unwrap_or(0.0), true) / norm)
+        });
+        Ok((r, tol))
     }
 }
 

@@ -156,11 +156,11 @@ where
     ) {
         let n_u = self.d.dims.n_u;
         r.clear();
-        for j in 0..n_u {
-            for i in 0..n_u {
-                let k = i + j * n_u;
-                r.push(self.d.sqrt_wc[k] * (self.d.target[k] - c[(i, j)]));
-            }
+        for k in 0..n_u * n_u {
+            r.push(
+                self.d
+                    .weighted(k, |l| self.d.target[l] - c[(l % n_u, l / n_u)]),
+            );
         }
         for &(index, desired, sw) in &self.d.cfg {
             r.push(sw * (phi_d[index] - desired));
@@ -198,11 +198,8 @@ where
                     // ∂K = −K ∂C K
                     dc = -(&st.x * &dc * &st.x);
                 }
-                for j in 0..n_u {
-                    for i in 0..n_u {
-                        let k = i + j * n_u;
-                        column[k] = -self.d.sqrt_wc[k] * dc[(i, j)] * sc;
-                    }
+                for (k, out) in column[..n_u * n_u].iter_mut().enumerate() {
+                    *out = -self.d.weighted(k, |l| dc[(l % n_u, l / n_u)]) * sc;
                 }
             }
             for (e, &(index, _, sw)) in self.d.cfg.iter().enumerate() {

@@ -155,6 +155,10 @@ pub struct RegulateOptions {
     /// which count C_θθ in mm/N (×L²), give a different — in that metric better —
     /// compromise for unreachable targets. Reachable targets give the same answer.
     pub compliance_weights: Option<Vec<f64>>,
+    /// A general W_c = RᵀR through its factor R (n_u² × n_u², column-major, over vec(C)):
+    /// the compliance residual is R vec(X_des − X). Takes the place of
+    /// `compliance_weights` when given (a diagonal W_c is R = diag(√w)).
+    pub compliance_weight_factor: Option<Vec<f64>>,
     /// Options of the inner loop at every trial point.
     pub inner: InnerOptions,
     /// Options of the canonical form (singularity threshold).
@@ -182,6 +186,7 @@ impl Default for RegulateOptions {
             step_tol: 1e-13,
             initial_radius: 0.5,
             compliance_weights: None,
+            compliance_weight_factor: None,
             inner: InnerOptions::default(),
             tangent: TangentOptions::default(),
             target_form: TargetForm::Compliance,

@@ -137,6 +137,8 @@ pub(crate) struct ProblemData {
     pub(crate) target: Vec<f64>,
     /// √W_c over vec(C), column-major.
     pub(crate) sqrt_wc: Vec<f64>,
+    /// R of a general W_c = RᵀR (n_u² × n_u², column-major); empty for a diagonal W_c.
+    pub(crate) factor: Vec<f64>,
     /// ‖W_c^{1/2} vec(C_des)‖.
     pub(crate) target_norm: f64,
     /// ‖vec(C_des)‖ (unweighted).
@@ -322,10 +324,21 @@ impl ProblemData {
                     .extend((0..n2).map(|k| s(k % n_u) * s(k / n_u) / nrm));
             }
         }
+        self.factor.clear();
+        if let Some(r) = &opts.compliance_weight_factor {
+            mismatch("compliance_weight_factor", n2 * n2, r.len())?;
+            if let Some(index) = r.iter().position(|x| !x.is_finite()) {
+                return Err(RuntimeError::InvalidTarget {
+                    what: "the compliance weight factor must be finite",
+                    index,
+                });
+            }
+            self.factor.extend_from_slice(r);
+        }
         self.target_norm = sqrt(
             (0..n2)
                 .map(|k| {
-                    let e = self.sqrt_wc[k] * target[k];
+                    let e = self.weighted(k, |l| target[l]);
                     e * e
                 })
                 .sum::<f64>(),
@@ -338,6 +351,18 @@ impl ProblemData {
             });
         }
         Ok(())
+    }
+
+    /// Entry `k` of W_c^{1/2} vec(X) for the matrix X whose vec entries `x` gives: √w_k
+    /// x_k for a diagonal W_c, (R vec X)_k for a general one.
+    #[inline]
+    pub(crate) fn weighted(&self, k: usize, x: impl Fn(usize) -> f64) -> f64 {
+        if self.factor.is_empty() {
+            self.sqrt_wc[k] * x(k)
+        } else {
+            let n2 = self.target.len();
+            (0..n2).map(|l| self.factor[k + l * n2] * x(l)).sum()
+        }
     }
 
     /// The configuration terms (eq. 52): (index, desired, √weight), checked.
@@ -705,6 +730,7 @@ where
             scale: Vec::with_capacity(np),
             target: Vec::with_capacity(n2),
             sqrt_wc: Vec::with_capacity(n2),
+            factor: Vec::with_capacity(n2 * n2),
             target_norm: f64::NAN,
             target_norm_raw: f64::NAN,
             cfg: Vec::with_capacity(config_entries),
