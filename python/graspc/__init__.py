@@ -192,8 +192,9 @@ class Model:
         residual is on K_g. vary: ``"kq"``, ``"sigma"`` or ``"kq,sigma"``. tol:
         relative compliance residual over the stated entries accepted as reached
         (default 1e-10: a numpy target carries no printed digits to derive a looser one
-        from). weights: W_c, ``"scaled"``, ``"identity"`` (the paper's) or an n_u × n_u
-        matrix of per-entry weights (≥ 0, symmetric). contact_constraints: regulate among valid grasps
+        from). weights: W_c, ``"scaled"``, ``"identity"`` (the paper's), an n_u × n_u
+        matrix of per-entry weights (≥ 0, symmetric), or a full W_c over the unique
+        entries (as ``--weights-file`` takes them). contact_constraints: regulate among valid grasps
         (default: when the model declares friction). config_target: e.g.
         ``{"q": [...], "weight": 1.0}``. An unreachable target is not an error: the
         answer has ``converged = False`` and the closest state (the CLI exits 4).

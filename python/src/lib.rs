@@ -210,12 +210,19 @@ impl Model {
                             py,
                             Error::Usage {
                                 option: "weights".into(),
-                                message: "per-entry weights must be a square matrix".into(),
+                                message: "the weights must be a square matrix".into(),
                             },
                         ));
                     }
-                    Weights::Entries(DMatrix::from_fn(n, n, |r, c| rows[r][c]))
-                        .checked()
+                    let w = DMatrix::from_fn(n, n, |r, c| rows[r][c]);
+                    // n_u × n_u per entry, or a full W_c over the unique entries
+                    let n_u = self.inner.run(DimsJob).map_err(|e| to_py(py, e))?.0;
+                    let w = if n == n_u && n_u > 1 {
+                        Weights::Entries(w)
+                    } else {
+                        Weights::Full(w)
+                    };
+                    w.checked()
                         .map_err(|message| {
                             to_py(
                                 py,
