@@ -10,6 +10,7 @@ use graspc::api::{self, ComplianceJob, EvalJob, Inputs};
 use graspc::errors::Error;
 use graspc_runtime::regulate::OuterStop;
 
+mod analyze;
 mod example;
 mod figures;
 mod paper;
@@ -59,6 +60,10 @@ pub enum Command {
     },
     /// Run Algorithm 1: change k_q and/or σ until C_g matches the target.
     Regulate(RegulateCommand),
+    /// Analyse the grasp at its equilibrium: G and J, rigid-body motions, internal and
+    /// controllable internal forces, quality measures (ε, isotropy, ellipsoids) and the
+    /// compliance axes (docs/analysis.md).
+    Analyze(analyze::AnalyzeCommand),
     /// Evaluate E, Φ_d*, Φ_i*, the named blocks and C_g at a given state (no solve).
     Eval {
         /// A models/NAME directory or the name of a compiled-in model.
@@ -309,6 +314,7 @@ impl Cli {
         match &self.command {
             Command::Compliance { json, .. }
             | Command::Regulate(RegulateCommand { json, .. })
+            | Command::Analyze(analyze::AnalyzeCommand { json, .. })
             | Command::Eval { json, .. }
             | Command::Paper { json, .. }
             | Command::Fk { json, .. }
@@ -326,6 +332,7 @@ impl Cli {
         match &self.command {
             Command::Compliance { model, .. }
             | Command::Regulate(RegulateCommand { model, .. })
+            | Command::Analyze(analyze::AnalyzeCommand { model, .. })
             | Command::Eval { model, .. }
             | Command::Fk { model, .. }
             | Command::Place { model, .. }
@@ -546,6 +553,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             Ok(physics_status(&out.physics, strict))
         }
         Command::Regulate(c) => regulate(c.into_args(strict)),
+        Command::Analyze(c) => analyze::run(c, strict),
         Command::Sweep(c) => sweep::run_cli(c.into_args(strict)),
         Command::Paper { json, figures } => {
             if let Some(dir) = figures {

@@ -11,6 +11,7 @@
 
 #[macro_use]
 pub mod compiled;
+pub mod analysis;
 pub mod api;
 pub mod errors;
 pub mod fk;
@@ -24,6 +25,7 @@ pub mod stop;
 pub mod sweep;
 pub mod visuals;
 
+pub use analysis::{AnalyzeOptions, analyze};
 pub use graspc_codegen::num;
 pub use interpreted::InterpretedModel;
 
