@@ -17,6 +17,9 @@ const FLAGS: &[&str] = &[
     "max_iter",
     "grid",
     "jobs",
+    "cone_edges",
+    "rank_tol",
+    "linf_max_points",
 ];
 
 /// The flag of a library argument name (`kq_start` → `--kq-start`); any other name as

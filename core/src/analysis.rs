@@ -48,6 +48,41 @@ impl Default for AnalyzeOptions {
     }
 }
 
+impl AnalyzeOptions {
+    /// The options from their API values, checked (errors name the argument as the API
+    /// does: `vary`, `cone_edges`, `rank_tol`, `linf_max_points`): `vary` one of kq,
+    /// sigma, kq,sigma; 3 to 64 cone edges; a rank tolerance in (0, 1).
+    pub fn new(
+        vary: &str,
+        cone_edges: usize,
+        rank_tol: f64,
+        linf_max_points: usize,
+    ) -> Result<Self, Error> {
+        let vary = crate::regulation::parse_vary(vary)?;
+        if !(3..=64).contains(&cone_edges) {
+            return Err(Error::Usage {
+                option: "cone_edges".into(),
+                message: format!("{cone_edges} is outside 3 to 64"),
+            });
+        }
+        if !(rank_tol.is_finite() && rank_tol > 0.0 && rank_tol < 1.0) {
+            return Err(Error::Usage {
+                option: "rank_tol".into(),
+                message: format!(
+                    "{} must be a number between 0 and 1 (exclusive)",
+                    crate::num::Num(rank_tol)
+                ),
+            });
+        }
+        Ok(AnalyzeOptions {
+            rank_tolerance: rank_tol,
+            cone_edges,
+            vary,
+            linf_max_points,
+        })
+    }
+}
+
 /// A subspace: its dimension and an orthonormal basis (see the field docs for the metric).
 #[derive(Debug, Clone, Serialize)]
 pub struct Subspace {

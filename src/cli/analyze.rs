@@ -49,34 +49,7 @@ pub struct AnalyzeCommand {
 
 /// Run the command; the result is the exit status.
 pub fn run(c: AnalyzeCommand, strict: bool) -> Result<i32, Error> {
-    let vary = graspc::regulation::parse_vary(&c.vary).map_err(|e| match e {
-        Error::Usage { message, .. } => Error::Usage {
-            option: "--vary".into(),
-            message,
-        },
-        e => e,
-    })?;
-    if !(3..=64).contains(&c.cone_edges) {
-        return Err(Error::Usage {
-            option: "--cone-edges".into(),
-            message: format!("{} is outside 3 to 64", c.cone_edges),
-        });
-    }
-    if !(c.rank_tol.is_finite() && c.rank_tol > 0.0 && c.rank_tol < 1.0) {
-        return Err(Error::Usage {
-            option: "--rank-tol".into(),
-            message: format!(
-                "{} must be a number between 0 and 1 (exclusive)",
-                graspc::num::Num(c.rank_tol)
-            ),
-        });
-    }
-    let opts = AnalyzeOptions {
-        rank_tolerance: c.rank_tol,
-        cone_edges: c.cone_edges,
-        vary,
-        linf_max_points: c.linf_max_points,
-    };
+    let opts = AnalyzeOptions::new(&c.vary, c.cone_edges, c.rank_tol, c.linf_max_points)?;
     let source = match &c.state {
         Some(file) => Source::State(api::read_state(file)?, file.clone()),
         None => Source::Solve(Inputs {
@@ -92,6 +65,15 @@ pub fn run(c: AnalyzeCommand, strict: bool) -> Result<i32, Error> {
         say!("{}{}", table(&out), report::physics_table(&out.physics));
     }
     Ok(super::physics_status(&out.physics, strict))
+}
+
+/// `s` padded to `width` columns, combining marks (the tilde of G̃) taking none.
+fn pad(s: &str, width: usize) -> String {
+    let cols = s
+        .chars()
+        .filter(|c| !('\u{300}'..='\u{36f}').contains(c))
+        .count();
+    format!("{s}{}", " ".repeat(width.saturating_sub(cols)))
 }
 
 fn num(x: f64) -> String {
@@ -183,9 +165,10 @@ pub fn table(a: &Analysis) -> String {
         graspc::num::Num(q.torque_scale),
         q.cone_edges
     );
-    let _ = writeln!(s, "     {:<36} {:>14}  unit", "measure", "value");
+    let _ = writeln!(s, "     {} {:>14}  unit", pad("measure", 36), "value");
     for (name, v, unit) in rows {
-        let _ = writeln!(s, "     {name:<36} {v:>14}  {unit}");
+        let line = format!("     {} {v:>14}  {unit}", pad(name, 36));
+        let _ = writeln!(s, "{}", line.trim_end());
     }
     let _ = writeln!(
         s,
