@@ -228,6 +228,47 @@ class Model:
 
 
     @_wrap_errors
+    def analyze(
+        self,
+        state: Optional[Mapping[str, Any]] = None,
+        kq: Optional[ArrayLike] = None,
+        sigma: Optional[ArrayLike] = None,
+        w: Optional[ArrayLike] = None,
+        vary: str = "kq,sigma",
+        cone_edges: int = 8,
+        rank_tol: float = 1e-9,
+        linf_max_points: int = 1000,
+    ) -> dict:
+        """Grasp analysis at the equilibrium solved for ``kq``, ``sigma``, ``w`` (as
+        :meth:`compliance`) or at a given ``state`` (as :meth:`eval`), as ``graspc
+        analyze --json`` (docs/analysis.md): ``grasp_matrix``, ``grasp_matrix_scaled``,
+        ``hand_jacobian``, their ranks and singular values, ``rigid_body_motions``,
+        ``internal_forces`` (with the controllable ones and their commands),
+        ``quality`` (σ_min(G̃), isotropy, wrench-ellipsoid volume, ε_L1, ε_L∞, force
+        closure, manipulability ellipsoids, …), ``compliance_axes``, the state and the
+        physical verdict. ``vary``: the inputs spanning the controllable internal
+        forces; ``cone_edges``: edges of each spatial friction cone for ε (3 to 64);
+        ``rank_tol``: relative rank tolerance; ``linf_max_points``: ε_L∞ is refused
+        (None) above this many points of the Minkowski sum."""
+        st = None
+        if state is not None:
+            if not isinstance(state, Mapping):
+                raise _error("input_file", "state: expected a mapping of the state's fields")
+            st = _plain(state.get("state", state))
+        return _convert(
+            self._m.analyze(
+                st,
+                _vector("kq", kq),
+                _vector("sigma", sigma),
+                _vector("w", w),
+                vary,
+                cone_edges,
+                rank_tol,
+                linf_max_points,
+            )
+        )
+
+    @_wrap_errors
     def fk(self, state: Optional[Mapping[str, Any]] = None) -> dict:
         """Every link frame and every contact (hand and object points, normal, distance
         to the object's surface) in {A}, mm, at the start or at ``state`` (a

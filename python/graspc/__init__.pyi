@@ -63,6 +63,20 @@ class Model:
         """Algorithm 1 (eqs. 42, 52), the keys of ``graspc regulate --json``."""
     def eval(self, state: Mapping[str, Any]) -> dict[str, Any]:
         """E, Φ*, the named blocks and C_g at a state, the keys of ``graspc eval --json``."""
+    def analyze(
+        self,
+        state: Optional[Mapping[str, Any]] = None,
+        kq: Optional[ArrayLike] = None,
+        sigma: Optional[ArrayLike] = None,
+        w: Optional[ArrayLike] = None,
+        vary: str = "kq,sigma",
+        cone_edges: int = 8,
+        rank_tol: float = 1e-9,
+        linf_max_points: int = 1000,
+    ) -> dict[str, Any]:
+        """Grasp analysis (G, J, rigid-body motions, internal forces, quality measures,
+        compliance axes) at the solved or given state, the keys of ``graspc analyze
+        --json``."""
     def fk(self, state: Optional[Mapping[str, Any]] = None) -> dict[str, Any]:
         """Link and contact frames in {A}, mm, the keys of ``graspc fk --json``."""
     def sweep(

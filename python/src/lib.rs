@@ -279,6 +279,50 @@ impl Model {
         sink.out.iter().map(|v| to_object(py, v)).collect()
     }
 
+    /// `analyze --json` as a dict: at the equilibrium solved for `kq`, `sigma`, `w`, or
+    /// at `state` (a dict read by the rules of `eval`), with the options of
+    /// `graspc::analysis::AnalyzeOptions::new`.
+    #[pyo3(signature = (state=None, kq=None, sigma=None, w=None, vary="kq,sigma", cone_edges=8, rank_tol=1e-9, linf_max_points=1000))]
+    #[allow(clippy::too_many_arguments)]
+    fn analyze(
+        &self,
+        py: Python<'_>,
+        state: Option<Bound<'_, PyAny>>,
+        kq: Option<Vec<f64>>,
+        sigma: Option<Vec<f64>>,
+        w: Option<Vec<f64>>,
+        vary: &str,
+        cone_edges: usize,
+        rank_tol: f64,
+        linf_max_points: usize,
+    ) -> PyResult<Py<PyAny>> {
+        use graspc::analysis::{AnalyzeJob, AnalyzeOptions, Source};
+        let opts = AnalyzeOptions::new(vary, cone_edges, rank_tol, linf_max_points)
+            .map_err(|e| to_py(py, e))?;
+        let source = match state {
+            Some(s) => {
+                if kq.is_some() || sigma.is_some() || w.is_some() {
+                    return Err(to_py(
+                        py,
+                        usage(
+                            "state",
+                            "a given state excludes kq, sigma and w (they are the state's)".into(),
+                        ),
+                    ));
+                }
+                let label = std::path::PathBuf::from("state");
+                let v = to_value(py, "state", &s)?;
+                let st = graspc::api::state_from_value(v, &label).map_err(|e| to_py(py, e))?;
+                Source::State(st, label)
+            }
+            None => Source::Solve(Inputs { kq, sigma, w }),
+        };
+        let out = py
+            .detach(|| self.inner.run(AnalyzeJob(source, opts))?)
+            .map_err(|e| to_py(py, e))?;
+        to_object(py, &out)
+    }
+
     /// `eval --json` at a state given as a dict (the fields of a state file, or a
     /// `compliance`/`regulate` answer with its `state`), as a dict: read by
     /// `graspc::api::state_from_value`, the rules of `eval --state`.
