@@ -453,8 +453,8 @@ where
     let psf = t.psi(&d, Dependent::F);
     let mut cols: Vec<(bool, usize, DVector<f64>)> = Vec::new();
     if use_kq {
-        for k in 0..d.n_q {
-            cols.push((true, k, xf.column(k) * kq_range[k]));
+        for (k, r) in kq_range.iter().enumerate() {
+            cols.push((true, k, xf.column(k) * *r));
         }
     }
     if use_s {
