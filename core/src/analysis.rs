@@ -908,3 +908,74 @@ impl Job for AnalyzeJob {
         analyze(m, ev, &state, &file, &self.1)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: &[f64]) -> DVector<f64> {
+        DVector::from_column_slice(x)
+    }
+
+    #[test]
+    fn unit_ball_volumes_are_the_closed_forms() {
+        let pi = std::f64::consts::PI;
+        for (n, want) in [
+            (1, 2.0),
+            (2, pi),
+            (3, 4.0 * pi / 3.0),
+            (6, pi.powi(3) / 6.0),
+        ] {
+            assert!((unit_ball_volume(n) - want).abs() < 1e-14 * want, "n = {n}");
+        }
+    }
+
+    /// The cube [−1, 1]³ about the origin holds the unit ball (ε = 1); shifted by 0.25
+    /// along x, a ball of 0.75; shifted by 2, none; a flat set none either.
+    #[test]
+    fn hull_radius_of_a_cube_and_of_degenerate_sets() {
+        let cube = |dx: f64| -> Vec<DVector<f64>> {
+            let mut p = Vec::new();
+            for x in [-1.0, 1.0] {
+                for y in [-1.0, 1.0] {
+                    for z in [-1.0, 1.0] {
+                        p.push(v(&[x + dx, y, z]));
+                    }
+                }
+            }
+            p
+        };
+        let (r, inside) = hull_radius(&cube(0.0), 3).unwrap();
+        assert!((r - 1.0).abs() < 1e-12 && inside);
+        let (r, inside) = hull_radius(&cube(0.25), 3).unwrap();
+        assert!((r - 0.75).abs() < 1e-12 && inside);
+        let (r, inside) = hull_radius(&cube(2.0), 3).unwrap();
+        assert!(r == 0.0 && !inside);
+        let flat: Vec<_> = cube(0.0)
+            .into_iter()
+            .map(|p| v(&[p[0], p[1], 0.0]))
+            .collect();
+        assert_eq!(hull_radius(&flat, 3).unwrap(), (0.0, false));
+        // the pruning keeps the 8 corners of a cube with its centre and face points added
+        let mut more = cube(0.0);
+        more.push(v(&[0.0, 0.0, 0.0]));
+        more.push(v(&[1.0, 0.0, 0.0]));
+        assert_eq!(hull_vertices(more, 3).len(), 8);
+    }
+
+    #[test]
+    fn the_options_are_checked_with_their_api_names() {
+        assert!(AnalyzeOptions::new("kq,sigma", 8, 1e-9, 1000).is_ok());
+        for (vary, edges, tol, name) in [
+            ("w", 8, 1e-9, "vary"),
+            ("sigma", 2, 1e-9, "cone_edges"),
+            ("sigma", 8, 0.0, "rank_tol"),
+            ("sigma", 8, f64::NAN, "rank_tol"),
+        ] {
+            match AnalyzeOptions::new(vary, edges, tol, 10) {
+                Err(Error::Usage { option, .. }) => assert_eq!(option, name),
+                other => panic!("{vary} {edges} {tol}: {other:?}"),
+            }
+        }
+    }
+}

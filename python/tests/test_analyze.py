@@ -32,16 +32,20 @@ ANGLE = 1e-8
 # (model, analyze arguments): the DLR/HIT hand under a preload σ = 0.3 (its start has
 # zero contact force, every unilateral contact at its switch, so re-solving along −δσ
 # would open them), with 4-edge cones so that ε_L∞ (5⁴ = 625 points) is computed
+# the spatial pinch is no force closure as shipped (a_tip's normal is 38° off the line to
+# b_tip, outside its μ = 0.5 cone: ε = 0 both ways); "pinch3d_mu" is a copy with μ = 1.5
+# (cones of 56°), run through the interpreter, where it is
 CASES = [
     ("rrr2d", {}),
     ("rrr2d", {"sigma": [-0.76, 0.21, 0.54], "kq": [350.0]}),
     ("pinch3d", {}),
+    ("pinch3d_mu", {}),
     ("dlr_hit_ii", {"sigma": [0.3], "cone_edges": 4}),
 ]
 
 
-def model_file(name):
-    with open(ROOT / "models" / name / "model.toml", "rb") as f:
+def model_file(d):
+    with open(Path(d) / "model.toml", "rb") as f:
         return tomllib.load(f)
 
 
@@ -56,12 +60,12 @@ def components(kind, planar):
 class Setup:
     """The printed matrices and the scalings written out from the definitions."""
 
-    def __init__(self, name, kwargs):
+    def __init__(self, name, kwargs, d):
         self.name = name
-        self.m = graspc.load(name)
+        self.m = graspc.load(str(d))
         self.kwargs = kwargs
         self.a = self.m.analyze(**kwargs)
-        self.toml = model_file(name)
+        self.toml = model_file(d)
         a = self.a
         self.G = a["grasp_matrix"]
         self.J = a["hand_jacobian"]
@@ -91,9 +95,23 @@ class Setup:
         self.JSs = self.Js @ self.S  # σ̃ = L σ: (J S)~ = D_f J S / L
 
 
-@pytest.fixture(scope="module", params=CASES, ids=["rrr2d", "rrr2d-fig3", "pinch3d", "dlr_hit_ii"])
-def setup(request):
-    return Setup(*request.param)
+@pytest.fixture(scope="module", params=CASES, ids=["rrr2d", "rrr2d-fig3", "pinch3d", "pinch3d_mu", "dlr_hit_ii"])
+def setup(request, tmp_path_factory):
+    name, kwargs = request.param
+    d = ROOT / "models" / name
+    if name == "pinch3d_mu":
+        d = tmp_path_factory.mktemp("models") / name
+        d.mkdir()
+        src = ROOT / "models" / "pinch3d"
+        (d / "pinch3d.urdf").write_bytes((src / "pinch3d.urdf").read_bytes())
+        text = (src / "model.toml").read_text()
+        assert text.count("friction = 0.5") == 2
+        (d / "model.toml").write_text(text.replace("friction = 0.5", "friction = 1.5"))
+    s = Setup(name, kwargs, d)
+    if name == "pinch3d_mu":
+        assert s.m.evaluation == "interpreted"
+        assert s.a["quality"]["force_closure"] is True
+    return s
 
 
 def close(a, b, rel=REL, what=""):
@@ -275,7 +293,7 @@ def test_controllable_internal_forces_by_re_solving(setup):
     100 Δ² = 1e-6 relative to the force's size."""
     a = setup.a
     st = a["state"]
-    kq_min = setup.toml["stiffness"]["kq_min"]
+    kq_min = setup.toml["stiffness"]["kq_min"]  # (one value for every joint here)
     kq_max = setup.toml["stiffness"]["kq_max"]
     rng = kq_max - kq_min
     ifs = a["internal_forces"]
