@@ -27,6 +27,9 @@ const FLAGS: &[&str] = &[
     "target_block",
     "weights",
     "weights_file",
+    "cone_edges",
+    "rank_tol",
+    "linf_max_points",
 ];
 
 /// The flag of a library argument name (`kq_start` → `--kq-start`); any other name as

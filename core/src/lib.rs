@@ -11,6 +11,7 @@
 
 #[macro_use]
 pub mod compiled;
+pub mod analysis;
 pub mod api;
 pub mod errors;
 pub mod fk;
@@ -25,6 +26,7 @@ pub mod sweep;
 pub mod target;
 pub mod visuals;
 
+pub use analysis::{AnalyzeOptions, analyze};
 pub use graspc_codegen::num;
 pub use interpreted::InterpretedModel;
 
