@@ -31,7 +31,7 @@ fn bench_model<
     let d = m.dims();
     let mut phi_d = nalgebra::SVector::<f64, ND>::zeros();
     let mut phi_i = nalgebra::SVector::<f64, NI>::zeros();
-    m.initial_phi_d(phi_d.as_mut_slice());
+    m.initial_phi_d(&mut phi_d);
     let [_, k0, s0] = d.i_offsets();
     phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
     phi_i[s0] = sigma0;
@@ -40,41 +40,32 @@ fn bench_model<
     let mut point = graspc::runtime::Point::new(chart0, phi_d, phi_i);
     graspc::runtime::solve_equilibrium(m, &mut point, &InnerOptions::default()).expect("solve");
     let (chart, phi_d) = (point.chart, point.phi_d);
-    let mut r = vec![0.0; ND];
-    let mut jd = vec![0.0; ND * ND];
-    let mut ji = vec![0.0; ND * NI];
+    let mut r = nalgebra::SVector::<f64, ND>::zeros();
+    let mut jd = nalgebra::SMatrix::<f64, ND, ND>::zeros();
+    let mut ji = nalgebra::SMatrix::<f64, ND, NI>::zeros();
     let mut g = c.benchmark_group(name);
     g.bench_function("E + Φ* generated", |b| {
         b.iter(|| {
-            m.residual(
-                chart.as_slice(),
-                black_box(phi_d.as_slice()),
-                phi_i.as_slice(),
-                &mut r,
-            );
-            m.jacobians(
-                chart.as_slice(),
-                black_box(phi_d.as_slice()),
-                phi_i.as_slice(),
-                &mut jd,
-                &mut ji,
-            );
+            m.residual(&chart, black_box(&phi_d), &phi_i, &mut r);
+            m.jacobians(&chart, black_box(&phi_d), &phi_i, &mut jd, &mut ji);
         })
     });
+    let (phi_d_dyn, phi_i_dyn) = (
+        nalgebra::DVector::from_column_slice(phi_d.as_slice()),
+        nalgebra::DVector::from_column_slice(phi_i.as_slice()),
+    );
+    let mut r_dyn = nalgebra::DVector::zeros(ND);
+    let mut jd_dyn = nalgebra::DMatrix::zeros(ND, ND);
+    let mut ji_dyn = nalgebra::DMatrix::zeros(ND, NI);
     g.bench_function("E + Φ* interpreted (baseline)", |b| {
         b.iter(|| {
-            interp.residual(
-                chart.as_slice(),
-                black_box(phi_d.as_slice()),
-                phi_i.as_slice(),
-                &mut r,
-            );
+            interp.residual(&chart, black_box(&phi_d_dyn), &phi_i_dyn, &mut r_dyn);
             interp.jacobians(
-                chart.as_slice(),
-                black_box(phi_d.as_slice()),
-                phi_i.as_slice(),
-                &mut jd,
-                &mut ji,
+                &chart,
+                black_box(&phi_d_dyn),
+                &phi_i_dyn,
+                &mut jd_dyn,
+                &mut ji_dyn,
             );
         })
     });
@@ -114,13 +105,7 @@ fn bench_model<
     // canonical form (eq. 33) as the tangent does them
     let mut a = nalgebra::SMatrix::<f64, ND, ND>::zeros();
     let mut ai = nalgebra::SMatrix::<f64, ND, NI>::zeros();
-    m.jacobians(
-        chart.as_slice(),
-        phi_d.as_slice(),
-        phi_i.as_slice(),
-        a.as_mut_slice(),
-        ai.as_mut_slice(),
-    );
+    m.jacobians(&chart, &phi_d, &phi_i, &mut a, &mut ai);
     let (rs, vs) = (m.residual_scale(), m.variable_scale());
     for c in 0..ND {
         for r in 0..ND {
@@ -167,15 +152,19 @@ fn bench_regulation<M: GraspModel>(
     nalgebra::DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
 {
     let d = m.dims();
-    let mut phi_d = vec![0.0; d.n_d()];
+    let mut phi_d = nalgebra::OVector::<f64, M::D>::zeros_generic(m.dim_d(), nalgebra::U1);
     m.initial_phi_d(&mut phi_d);
     let mut phi_i = vec![0.0; d.n_i()];
     let [_, k0, s0] = d.i_offsets();
     phi_i[k0..s0].copy_from_slice(m.kq0());
     phi_i[s0] = sigma0;
-    let start =
-        graspc::runtime::Point::from_slices(m, graspc::runtime::Chart::initial(m), &phi_d, &phi_i)
-            .expect("start");
+    let start = graspc::runtime::Point::from_slices(
+        m,
+        graspc::runtime::Chart::initial(m),
+        phi_d.as_slice(),
+        &phi_i,
+    )
+    .expect("start");
     let opts = graspc::runtime::RegulateOptions::default();
     let mut ws = graspc::runtime::RegulateWorkspace::new(m, vary, 0, &opts).expect("workspace");
     let s = ws.run(m, &start, target, &[]).expect("regulation");
@@ -202,7 +191,7 @@ where
 {
     let d = m.dims();
     let mut phi_d = nalgebra::OVector::<f64, M::D>::zeros_generic(m.dim_d(), nalgebra::U1);
-    m.initial_phi_d(phi_d.as_mut_slice());
+    m.initial_phi_d(&mut phi_d);
     let mut phi_i = nalgebra::OVector::<f64, M::I>::zeros_generic(m.dim_i(), nalgebra::U1);
     let [_, k0, s0] = d.i_offsets();
     for (x, k) in phi_i.as_mut_slice()[k0..s0].iter_mut().zip(m.kq0()) {

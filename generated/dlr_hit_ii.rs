@@ -267,6 +267,10 @@ pub const U_IS_ANGLE: [bool; N_U] = [false, false, false, true, true, true];
 /// a_j ∈ {0, 1} of each unilateral contact (1 closed: row f − a K_c (p_oh − g n̂)
 /// of E; see `docs/model-format.md`).
 pub const N_CHART: usize = 13;
+/// What every function takes as `chart`: the fixed-size storage of a
+/// `graspc_runtime::Chart` (`Chart::params`), whose first N_CHART entries are the chart
+/// parameters, at the same offsets; the entries beyond are not read.
+pub type ChartParams = [f64; graspc_runtime::chart::CHART_CAPACITY];
 /// The start chart: R_ref (row-major; the model file's `u0` angles), then the
 /// unilateral states (1 closed where the contact touches at the start, 0 open across a gap).
 pub const CHART0: [f64; N_CHART] = [
@@ -440,7 +444,7 @@ pub const UNILATERAL_NORMAL_STIFFNESS: [f64; N_UNILATERAL] = [
 /// Per unilateral contact: its penetration δ = nᵀ p_oh,lin − g, mm (docs/design.md, "Unilateral contacts"; > 0 where the contact would overlap the object). 504 operations (196 add, 284 mul, 0 neg, 24 sin/cos).
 pub fn penetration(
     phi: &[f64; N_PHI],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     out: &mut [f64; N_UNILATERAL],
 ) {
     let t0 = 0.5 * phi[4];
@@ -787,8 +791,15 @@ pub fn penetration(
     );
     out[3] = t107;
 }
+/// φ = [φ_d, φ_i], the argument of the separate functions.
+pub fn phi_of(phi_d: &[f64; N_D], phi_i: &[f64; N_I]) -> [f64; N_PHI] {
+    let mut phi = [0.0; N_PHI];
+    phi[..N_D].copy_from_slice(phi_d);
+    phi[N_D..].copy_from_slice(phi_i);
+    phi
+}
 /// E(φ), paper eq. (17), rows [w + ᵛG f; τ − Jᵀ f; f − K_c p_oh; τ − K_q (S σ − q); η − Sᵀ τ]. 2397 operations (981 add, 1392 mul, 0 neg, 24 sin/cos).
-pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]) {
+pub fn residual(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [f64; N_D]) {
     let t0 = 0.5 * phi[4];
     let (t1, t2) = math::sin_cos(t0);
     let t3 = phi[5] * 0.5;
@@ -3080,14 +3091,14 @@ pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]
         );
     out[36] = t384;
 }
-/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both (each sum of a single-use product then one fused multiply-add, so the results differ from the portable copy's by rounding). 3533 operations (1501 add, 1834 mul, 180 neg, 18 sin/cos). At the chart origin (the rotation coordinates ω = u[3..6] all 0, where the                  runtime evaluates Jacobians: it re-centres the chart first) the code is E and                  Φ* with ω replaced by 0 after the differentiation, R(ω) = I and its                  derivatives constants; any other φ is passed to `kernel_general`.
+/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `jd[c][r]`, the layout of nalgebra's `SMatrix` storage; the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both (each sum of a single-use product then one fused multiply-add, so the results differ from the portable copy's by rounding). 3533 operations (1501 add, 1834 mul, 180 neg, 18 sin/cos). At the chart origin (the rotation coordinates ω = u[3..6] all 0, where the                  runtime evaluates Jacobians: it re-centres the chart first) the code is E and                  Φ* with ω replaced by 0 after the differentiation, R(ω) = I and its                  derivatives constants; any other φ is passed to `kernel_general`.
 pub fn kernel(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
     if phi_d[3] != 0.0 || phi_d[4] != 0.0 || phi_d[5] != 0.0 {
         kernel_general(phi_d, phi_i, chart, e, jd, ji);
@@ -3106,10 +3117,10 @@ pub fn kernel(
 pub fn kernel_portable(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
     if phi_d[3] != 0.0 || phi_d[4] != 0.0 || phi_d[5] != 0.0 {
         kernel_general(phi_d, phi_i, chart, e, jd, ji);
@@ -3124,21 +3135,19 @@ pub fn kernel_portable(
 pub fn kernel_general(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
-    let mut phi = [0.0; N_PHI];
-    phi[..N_D].copy_from_slice(phi_d);
-    phi[N_D..].copy_from_slice(phi_i);
+    let phi = phi_of(phi_d, phi_i);
     residual(&phi, chart, e);
     if let Some(jd) = jd {
         let mut nz = [0.0; PHI_D_STAR_NNZ];
         phi_d_star(&phi, chart, &mut nz);
         for (k, v) in nz.iter().enumerate() {
             let (r, c) = (PHI_D_STAR_ROWS[k] as usize, PHI_D_STAR_COLS[k] as usize);
-            jd[c * N_D + r] = *v;
+            jd[c][r] = *v;
         }
     }
     if let Some(ji) = ji {
@@ -3146,7 +3155,7 @@ pub fn kernel_general(
         phi_i_star(&phi, chart, &mut nz);
         for (k, v) in nz.iter().enumerate() {
             let (r, c) = (PHI_I_STAR_ROWS[k] as usize, PHI_I_STAR_COLS[k] as usize);
-            ji[c * N_D + r] = *v;
+            ji[c][r] = *v;
         }
     }
 }
@@ -3161,10 +3170,10 @@ pub fn kernel_general(
 unsafe fn kernel_fma(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
     kernel_body::<math::Fused>(phi_d, phi_i, chart, e, jd, ji);
 }
@@ -3173,10 +3182,10 @@ unsafe fn kernel_fma(
 fn kernel_body<F: math::MulAdd>(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
     let t0 = (-0.187921831567) + phi_d[27];
     let t1 = 1.40949677559 + phi_d[28];
@@ -4136,57 +4145,57 @@ fn kernel_body<F: math::MulAdd>(
         return;
     }
     if let Some(jd) = jd {
-        jd[111] = 0.0;
-        jd[148] = t58;
+        jd[3][0] = 0.0;
+        jd[4][0] = t58;
         let t464 = -t47;
-        jd[185] = t464;
-        jd[222] = t34;
-        jd[259] = t35;
-        jd[296] = t33;
-        jd[333] = t32;
-        jd[370] = t31;
-        jd[407] = t30;
-        jd[444] = t29;
-        jd[481] = t28;
-        jd[518] = t27;
-        jd[555] = chart[0];
-        jd[592] = chart[1];
-        jd[629] = chart[2];
+        jd[5][0] = t464;
+        jd[6][0] = t34;
+        jd[7][0] = t35;
+        jd[8][0] = t33;
+        jd[9][0] = t32;
+        jd[10][0] = t31;
+        jd[11][0] = t30;
+        jd[12][0] = t29;
+        jd[13][0] = t28;
+        jd[14][0] = t27;
+        jd[15][0] = chart[0];
+        jd[16][0] = chart[1];
+        jd[17][0] = chart[2];
         let t465 = -t58;
-        jd[112] = t465;
-        jd[149] = 0.0;
-        jd[186] = t36;
-        jd[223] = t45;
-        jd[260] = t46;
-        jd[297] = t44;
-        jd[334] = t43;
-        jd[371] = t42;
-        jd[408] = t41;
-        jd[445] = t40;
-        jd[482] = t39;
-        jd[519] = t38;
-        jd[556] = chart[3];
-        jd[593] = chart[4];
-        jd[630] = chart[5];
-        jd[113] = t47;
+        jd[3][1] = t465;
+        jd[4][1] = 0.0;
+        jd[5][1] = t36;
+        jd[6][1] = t45;
+        jd[7][1] = t46;
+        jd[8][1] = t44;
+        jd[9][1] = t43;
+        jd[10][1] = t42;
+        jd[11][1] = t41;
+        jd[12][1] = t40;
+        jd[13][1] = t39;
+        jd[14][1] = t38;
+        jd[15][1] = chart[3];
+        jd[16][1] = chart[4];
+        jd[17][1] = chart[5];
+        jd[3][2] = t47;
         let t466 = -t36;
-        jd[150] = t466;
-        jd[187] = 0.0;
-        jd[224] = t56;
-        jd[261] = t57;
-        jd[298] = t55;
-        jd[335] = t54;
-        jd[372] = t53;
-        jd[409] = t52;
-        jd[446] = t51;
-        jd[483] = t50;
-        jd[520] = t49;
-        jd[557] = chart[6];
-        jd[594] = chart[7];
-        jd[631] = chart[8];
-        jd[3] = 0.0;
-        jd[40] = t465;
-        jd[77] = t47;
+        jd[4][2] = t466;
+        jd[5][2] = 0.0;
+        jd[6][2] = t56;
+        jd[7][2] = t57;
+        jd[8][2] = t55;
+        jd[9][2] = t54;
+        jd[10][2] = t53;
+        jd[11][2] = t52;
+        jd[12][2] = t51;
+        jd[13][2] = t50;
+        jd[14][2] = t49;
+        jd[15][2] = chart[6];
+        jd[16][2] = chart[7];
+        jd[17][2] = chart[8];
+        jd[0][3] = 0.0;
+        jd[1][3] = t465;
+        jd[2][3] = t47;
         let t467 = chart[5] * t62;
         let t468 = chart[8] * t60;
         let t469 = chart[4] * t62;
@@ -4258,7 +4267,7 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[114] = t491;
+        jd[3][3] = t491;
         let t492 = 0.5 * chart[2];
         let t493 = chart[0] * (-22.0);
         let t494 = 0.5 * chart[5];
@@ -4481,7 +4490,7 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[151] = t524;
+        jd[4][3] = t524;
         let t525 = 0.5 * chart[8];
         let t526 = chart[6] * (-22.0);
         let t527 = 0.5 * chart[7];
@@ -4616,31 +4625,31 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[188] = t541;
+        jd[5][3] = t541;
         let t542 = -t168;
-        jd[225] = t542;
+        jd[6][3] = t542;
         let t543 = -t171;
-        jd[262] = t543;
+        jd[7][3] = t543;
         let t544 = -t165;
-        jd[299] = t544;
+        jd[8][3] = t544;
         let t545 = -t138;
-        jd[336] = t545;
+        jd[9][3] = t545;
         let t546 = -t135;
-        jd[373] = t546;
+        jd[10][3] = t546;
         let t547 = -t132;
-        jd[410] = t547;
+        jd[11][3] = t547;
         let t548 = -t105;
-        jd[447] = t548;
+        jd[12][3] = t548;
         let t549 = -t102;
-        jd[484] = t549;
+        jd[13][3] = t549;
         let t550 = -t99;
-        jd[521] = t550;
+        jd[14][3] = t550;
         let t551 = -t72;
-        jd[558] = t551;
+        jd[15][3] = t551;
         let t552 = -t69;
-        jd[595] = t552;
+        jd[16][3] = t552;
         let t553 = -t66;
-        jd[632] = t553;
+        jd[17][3] = t553;
         let t554 = -F::mul_add(
             phi_d[8],
             F::sub_mul(t287 * t44, t299, t55),
@@ -4650,7 +4659,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::sub_mul(t287 * t46, t299, t57),
             ),
         );
-        jd[1002] = t554;
+        jd[27][3] = t554;
         let t555 = -F::mul_add(
             phi_d[8],
             F::sub_mul(t308 * t44, t314, t55),
@@ -4660,7 +4669,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::sub_mul(t308 * t46, t314, t57),
             ),
         );
-        jd[1039] = t555;
+        jd[28][3] = t555;
         let t556 = -F::mul_add(
             phi_d[8],
             F::sub_mul(t319 * t44, t321, t55),
@@ -4670,7 +4679,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::sub_mul(t319 * t46, t321, t57),
             ),
         );
-        jd[1076] = t556;
+        jd[29][3] = t556;
         let t557 = t326 * t41;
         let t558 = t330 * t52;
         let t559 = t326 * t42;
@@ -4682,7 +4691,7 @@ fn kernel_body<F: math::MulAdd>(
             t557 - t558,
             F::mul_add(phi_d[10], t559 - t560, phi_d[9] * (t561 - t562)),
         );
-        jd[1113] = t563;
+        jd[30][3] = t563;
         let t564 = F::mul_add(
             phi_d[11],
             F::mul_add(t338, t41, t344 * t52),
@@ -4693,7 +4702,7 @@ fn kernel_body<F: math::MulAdd>(
             ),
         );
         let t565 = -t564;
-        jd[1150] = t565;
+        jd[31][3] = t565;
         let t566 = t351 * t52;
         let t567 = t351 * t53;
         let t568 = t351 * t54;
@@ -4706,7 +4715,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[9] * F::mul_add(t349, t43, t568),
             ),
         );
-        jd[1187] = t569;
+        jd[32][3] = t569;
         let t570 = -F::mul_add(
             phi_d[14],
             F::sub_mul(t360 * t38, t372, t49),
@@ -4716,7 +4725,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[12] * F::sub_mul(t360 * t40, t372, t51),
             ),
         );
-        jd[1224] = t570;
+        jd[33][3] = t570;
         let t571 = -F::mul_add(
             phi_d[14],
             F::sub_mul(t381 * t38, t387, t49),
@@ -4726,7 +4735,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[12] * F::sub_mul(t381 * t40, t387, t51),
             ),
         );
-        jd[1261] = t571;
+        jd[34][3] = t571;
         let t572 = -F::mul_add(
             phi_d[14],
             F::sub_mul(t392 * t38, t394, t49),
@@ -4736,11 +4745,11 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[12] * F::sub_mul(t392 * t40, t394, t51),
             ),
         );
-        jd[1298] = t572;
-        jd[4] = t58;
-        jd[41] = 0.0;
-        jd[78] = t466;
-        jd[115] = t524;
+        jd[35][3] = t572;
+        jd[0][4] = t58;
+        jd[1][4] = 0.0;
+        jd[2][4] = t466;
+        jd[3][4] = t524;
         let t573 = chart[2] * t173;
         let t574 = chart[1] * t173;
         let t575 = chart[0] * t173;
@@ -4800,7 +4809,7 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[152] = t585;
+        jd[4][4] = t585;
         let t586 = -F::mul_add(
             phi_d[17],
             F::sub_mul(t61 * t494, chart[8], t495)
@@ -4859,31 +4868,31 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[189] = t586;
+        jd[5][4] = t586;
         let t587 = -t241;
-        jd[226] = t587;
+        jd[6][4] = t587;
         let t588 = -t244;
-        jd[263] = t588;
+        jd[7][4] = t588;
         let t589 = -t238;
-        jd[300] = t589;
+        jd[8][4] = t589;
         let t590 = -t222;
-        jd[337] = t590;
+        jd[9][4] = t590;
         let t591 = -t219;
-        jd[374] = t591;
+        jd[10][4] = t591;
         let t592 = -t216;
-        jd[411] = t592;
+        jd[11][4] = t592;
         let t593 = -t205;
-        jd[448] = t593;
+        jd[12][4] = t593;
         let t594 = -t202;
-        jd[485] = t594;
+        jd[13][4] = t594;
         let t595 = -t199;
-        jd[522] = t595;
+        jd[14][4] = t595;
         let t596 = -t183;
-        jd[559] = t596;
+        jd[15][4] = t596;
         let t597 = -t180;
-        jd[596] = t597;
+        jd[16][4] = t597;
         let t598 = -t177;
-        jd[633] = t598;
+        jd[17][4] = t598;
         let t599 = -F::mul_add(
             phi_d[8],
             F::sub_mul(t293 * t55, t287, t33),
@@ -4893,7 +4902,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::sub_mul(t293 * t57, t287, t35),
             ),
         );
-        jd[1003] = t599;
+        jd[27][4] = t599;
         let t600 = -F::mul_add(
             phi_d[8],
             F::sub_mul(t311 * t55, t308, t33),
@@ -4903,7 +4912,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::sub_mul(t311 * t57, t308, t35),
             ),
         );
-        jd[1040] = t600;
+        jd[28][4] = t600;
         let t601 = -F::mul_add(
             phi_d[8],
             F::sub_mul(t320 * t55, t319, t33),
@@ -4913,13 +4922,13 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::sub_mul(t320 * t57, t319, t35),
             ),
         );
-        jd[1077] = t601;
+        jd[29][4] = t601;
         let t602 = F::mul_add(
             phi_d[11],
             t326 * t30,
             F::mul_add(phi_d[10], t326 * t31, phi_d[9] * (t326 * t32)),
         );
-        jd[1114] = t602;
+        jd[30][4] = t602;
         let t603 = -F::mul_add(
             phi_d[11],
             F::sub_mul(t341 * t52, t338, t30),
@@ -4929,7 +4938,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[9] * F::sub_mul(t341 * t54, t338, t32),
             ),
         );
-        jd[1151] = t603;
+        jd[31][4] = t603;
         let t604 = -F::mul_add(
             phi_d[11],
             F::sub_mul(t350 * t52, t349, t30),
@@ -4939,7 +4948,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[9] * F::sub_mul(t350 * t54, t349, t32),
             ),
         );
-        jd[1188] = t604;
+        jd[32][4] = t604;
         let t605 = -F::mul_add(
             phi_d[14],
             F::sub_mul(t366 * t49, t360, t27),
@@ -4949,7 +4958,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[12] * F::sub_mul(t366 * t51, t360, t29),
             ),
         );
-        jd[1225] = t605;
+        jd[33][4] = t605;
         let t606 = -F::mul_add(
             phi_d[14],
             F::sub_mul(t384 * t49, t381, t27),
@@ -4959,7 +4968,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[12] * F::sub_mul(t384 * t51, t381, t29),
             ),
         );
-        jd[1262] = t606;
+        jd[34][4] = t606;
         let t607 = -F::mul_add(
             phi_d[14],
             F::sub_mul(t393 * t49, t392, t27),
@@ -4969,12 +4978,12 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[12] * F::sub_mul(t393 * t51, t392, t29),
             ),
         );
-        jd[1299] = t607;
-        jd[5] = t464;
-        jd[42] = t36;
-        jd[79] = 0.0;
-        jd[116] = t541;
-        jd[153] = t586;
+        jd[35][4] = t607;
+        jd[0][5] = t464;
+        jd[1][5] = t36;
+        jd[2][5] = 0.0;
+        jd[3][5] = t541;
+        jd[4][5] = t586;
         let t608 = F::mul_add(
             phi_d[17],
             t467 - t445 + (t467 - t573) + (t444 + t573 + (t573 - t467)),
@@ -5022,31 +5031,31 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[190] = t608;
+        jd[5][5] = t608;
         let t609 = -t278;
-        jd[227] = t609;
+        jd[6][5] = t609;
         let t610 = -t281;
-        jd[264] = t610;
+        jd[7][5] = t610;
         let t611 = -t275;
-        jd[301] = t611;
+        jd[8][5] = t611;
         let t612 = -t272;
-        jd[338] = t612;
+        jd[9][5] = t612;
         let t613 = -t269;
-        jd[375] = t613;
+        jd[10][5] = t613;
         let t614 = -t266;
-        jd[412] = t614;
+        jd[11][5] = t614;
         let t615 = -t263;
-        jd[449] = t615;
+        jd[12][5] = t615;
         let t616 = -t260;
-        jd[486] = t616;
+        jd[13][5] = t616;
         let t617 = -t257;
-        jd[523] = t617;
+        jd[14][5] = t617;
         let t618 = -t254;
-        jd[560] = t618;
+        jd[15][5] = t618;
         let t619 = -t251;
-        jd[597] = t619;
+        jd[16][5] = t619;
         let t620 = -t248;
-        jd[634] = t620;
+        jd[17][5] = t620;
         let t621 = -F::mul_add(
             phi_d[8],
             F::sub_mul(t299 * t33, t293, t44),
@@ -5056,7 +5065,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::sub_mul(t299 * t35, t293, t46),
             ),
         );
-        jd[1004] = t621;
+        jd[27][5] = t621;
         let t622 = -F::mul_add(
             phi_d[8],
             F::sub_mul(t314 * t33, t311, t44),
@@ -5066,7 +5075,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::sub_mul(t314 * t35, t311, t46),
             ),
         );
-        jd[1041] = t622;
+        jd[28][5] = t622;
         let t623 = -F::mul_add(
             phi_d[8],
             F::sub_mul(t321 * t33, t320, t44),
@@ -5076,13 +5085,13 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::sub_mul(t321 * t35, t320, t46),
             ),
         );
-        jd[1078] = t623;
+        jd[29][5] = t623;
         let t624 = -F::mul_add(
             phi_d[11],
             t330 * t30,
             F::mul_add(phi_d[10], t330 * t31, phi_d[9] * (t330 * t32)),
         );
-        jd[1115] = t624;
+        jd[30][5] = t624;
         let t625 = F::mul_add(
             phi_d[11],
             F::mul_add(t341, t41, t344 * t30),
@@ -5092,7 +5101,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[9] * F::mul_add(t341, t43, t344 * t32),
             ),
         );
-        jd[1152] = t625;
+        jd[31][5] = t625;
         let t626 = F::mul_add(
             phi_d[11],
             F::mul_add(t350, t41, t351 * t30),
@@ -5102,7 +5111,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[9] * F::mul_add(t350, t43, t351 * t32),
             ),
         );
-        jd[1189] = t626;
+        jd[32][5] = t626;
         let t627 = -F::mul_add(
             phi_d[14],
             F::sub_mul(t372 * t27, t366, t38),
@@ -5112,7 +5121,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[12] * F::sub_mul(t372 * t29, t366, t40),
             ),
         );
-        jd[1226] = t627;
+        jd[33][5] = t627;
         let t628 = -F::mul_add(
             phi_d[14],
             F::sub_mul(t387 * t27, t384, t38),
@@ -5122,7 +5131,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[12] * F::sub_mul(t387 * t29, t384, t40),
             ),
         );
-        jd[1263] = t628;
+        jd[34][5] = t628;
         let t629 = -F::mul_add(
             phi_d[14],
             F::sub_mul(t394 * t27, t393, t38),
@@ -5132,17 +5141,17 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[12] * F::sub_mul(t394 * t29, t393, t40),
             ),
         );
-        jd[1300] = t629;
-        jd[117] = t554;
-        jd[154] = t599;
-        jd[191] = t621;
+        jd[35][5] = t629;
+        jd[3][6] = t554;
+        jd[4][6] = t599;
+        jd[5][6] = t621;
         let t630 = -t301;
-        jd[228] = t630;
+        jd[6][6] = t630;
         let t631 = -t302;
-        jd[265] = t631;
+        jd[7][6] = t631;
         let t632 = -t300;
-        jd[302] = t632;
-        jd[672] = 1.0;
+        jd[8][6] = t632;
+        jd[18][6] = 1.0;
         let t633 = 25.0 * t306;
         let t634 = F::mul_sub(t14, t306, t146);
         let t635 = F::add_mul(t140 + t633, 21.720689879586, t634);
@@ -5170,7 +5179,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * (t642 + F::mul_add(t638, t35, t640 * t46)),
             ),
         );
-        jd[1005] = t643;
+        jd[27][6] = t643;
         let t644 = 25.0 * t286;
         let t645 = F::mul_add(t14, t286, t13 * t285);
         let t646 = F::add_mul(F::mul_add(55.0, t284, t644), 21.720689879586, t645);
@@ -5189,7 +5198,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::mul_add(t646, t57, F::mul_add(t649, t35, t652 * t46)),
             ),
         );
-        jd[1042] = t653;
+        jd[28][6] = t653;
         let t654 = F::add_mul(t644, 21.720689879586, t645 + t645);
         let t655 = F::add_mul(t647, 21.720689879586, t648 + t648);
         let t656 = F::add_mul(t650, 21.720689879586, t651 + t651);
@@ -5202,18 +5211,18 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::mul_add(t654, t57, F::mul_add(t655, t35, t656 * t46)),
             ),
         );
-        jd[1079] = t657;
-        jd[118] = t555;
-        jd[155] = t600;
-        jd[192] = t622;
+        jd[29][6] = t657;
+        jd[3][7] = t555;
+        jd[4][7] = t600;
+        jd[5][7] = t622;
         let t658 = -t316;
-        jd[229] = t658;
+        jd[6][7] = t658;
         let t659 = -t317;
-        jd[266] = t659;
+        jd[7][7] = t659;
         let t660 = -t315;
-        jd[303] = t660;
-        jd[710] = 1.0;
-        jd[1006] = t653;
+        jd[8][7] = t660;
+        jd[19][7] = 1.0;
+        jd[27][7] = t653;
         let t661 = t235 + (t228 + t232);
         let t662 = t163 + (t156 + t160);
         let t663 = -F::mul_add(
@@ -5225,7 +5234,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * (t642 - F::mul_add(t661, t35, t662 * t46)),
             ),
         );
-        jd[1043] = t663;
+        jd[28][7] = t663;
         let t664 = t634 + t634;
         let t665 = F::add_mul(t633, 21.720689879586, t664);
         let t666 = t234 + t234;
@@ -5241,19 +5250,19 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::mul_sub(t665, t57, F::mul_add(t667, t35, t669 * t46)),
             ),
         );
-        jd[1080] = t670;
-        jd[119] = t556;
-        jd[156] = t601;
-        jd[193] = t623;
+        jd[29][7] = t670;
+        jd[3][8] = t556;
+        jd[4][8] = t601;
+        jd[5][8] = t623;
         let t671 = -t323;
-        jd[230] = t671;
+        jd[6][8] = t671;
         let t672 = -t324;
-        jd[267] = t672;
+        jd[7][8] = t672;
         let t673 = -t322;
-        jd[304] = t673;
-        jd[748] = 1.0;
-        jd[1007] = t657;
-        jd[1044] = t670;
+        jd[8][8] = t673;
+        jd[20][8] = 1.0;
+        jd[27][8] = t657;
+        jd[28][8] = t670;
         let t674 = F::add_mul(t633, 21.720689879586, t664 + (t634 - t147));
         let t675 = F::add_mul(t232, 21.720689879586, t666 + t666);
         let t676 = F::add_mul(t160, 21.720689879586, t668 + t668);
@@ -5266,17 +5275,17 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::mul_sub(t674, t57, F::mul_add(t675, t35, t676 * t46)),
             ),
         );
-        jd[1081] = t677;
-        jd[120] = t563;
-        jd[157] = t602;
-        jd[194] = t624;
+        jd[29][8] = t677;
+        jd[3][9] = t563;
+        jd[4][9] = t602;
+        jd[5][9] = t624;
         let t678 = -t332;
-        jd[342] = t678;
+        jd[9][9] = t678;
         let t679 = -t333;
-        jd[379] = t679;
+        jd[10][9] = t679;
         let t680 = -t331;
-        jd[416] = t680;
-        jd[786] = 1.0;
+        jd[11][9] = t680;
+        jd[21][9] = 1.0;
         let t681 = t124 - t122;
         let t682 = F::add_mul(
             F::mul_sub(25.0, t681, t121),
@@ -5292,8 +5301,8 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[10] * F::add_mul(t560, t682, t42),
             ),
         );
-        jd[1119] = t683;
-        jd[1156] = t564;
+        jd[30][9] = t683;
+        jd[31][9] = t564;
         let t684 = F::add_mul(t335, 24.250933602064, t337 + t337);
         let t685 = F::mul_add(
             phi_d[11],
@@ -5304,18 +5313,18 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[10] * F::add_mul(t567, t684, t42),
             ),
         );
-        jd[1193] = t685;
-        jd[121] = t565;
-        jd[158] = t603;
-        jd[195] = t625;
+        jd[32][9] = t685;
+        jd[3][10] = t565;
+        jd[4][10] = t603;
+        jd[5][10] = t625;
         let t686 = -t346;
-        jd[343] = t686;
+        jd[9][10] = t686;
         let t687 = -t347;
-        jd[380] = t687;
+        jd[10][10] = t687;
         let t688 = -t345;
-        jd[417] = t688;
-        jd[824] = 1.0;
-        jd[1120] = t564;
+        jd[11][10] = t688;
+        jd[22][10] = 1.0;
+        jd[30][10] = t564;
         let t689 = t213 + (t208 + t210);
         let t690 = -F::mul_add(
             phi_d[11],
@@ -5326,7 +5335,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[10] * (t560 - F::add_mul(t559, t689, t31)),
             ),
         );
-        jd[1157] = t690;
+        jd[31][10] = t690;
         let t691 = t329 + t329;
         let t692 = F::add_mul(t328, 24.250933602064, t691);
         let t693 = t212 + t212;
@@ -5342,19 +5351,19 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[10] * F::mul_sub(t692, t53, F::mul_add(t694, t31, t696 * t42)),
             ),
         );
-        jd[1194] = t697;
-        jd[122] = t569;
-        jd[159] = t604;
-        jd[196] = t626;
+        jd[32][10] = t697;
+        jd[3][11] = t569;
+        jd[4][11] = t604;
+        jd[5][11] = t626;
         let t698 = -t353;
-        jd[344] = t698;
+        jd[9][11] = t698;
         let t699 = -t354;
-        jd[381] = t699;
+        jd[10][11] = t699;
         let t700 = -t352;
-        jd[418] = t700;
-        jd[862] = 1.0;
-        jd[1121] = t685;
-        jd[1158] = t697;
+        jd[11][11] = t700;
+        jd[23][11] = 1.0;
+        jd[30][11] = t685;
+        jd[31][11] = t697;
         let t701 = F::add_mul(t328, 24.250933602064, t691 + (t329 - t114));
         let t702 = F::add_mul(t210, 24.250933602064, t693 + t693);
         let t703 = F::add_mul(t126, 24.250933602064, t695 + t695);
@@ -5367,17 +5376,17 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[10] * F::mul_sub(t701, t53, F::mul_add(t702, t31, t703 * t42)),
             ),
         );
-        jd[1195] = t704;
-        jd[123] = t570;
-        jd[160] = t605;
-        jd[197] = t627;
+        jd[32][11] = t704;
+        jd[3][12] = t570;
+        jd[4][12] = t605;
+        jd[5][12] = t627;
         let t705 = -t374;
-        jd[456] = t705;
+        jd[12][12] = t705;
         let t706 = -t375;
-        jd[493] = t706;
+        jd[13][12] = t706;
         let t707 = -t373;
-        jd[530] = t707;
-        jd[900] = 1.0;
+        jd[14][12] = t707;
+        jd[24][12] = 1.0;
         let t708 = 25.0 * t379;
         let t709 = F::mul_sub(t26, t379, t80);
         let t710 = F::add_mul(t74 + t708, 22.654299644451, t709);
@@ -5405,7 +5414,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[13] * (t717 + F::mul_add(t713, t28, t715 * t39)),
             ),
         );
-        jd[1233] = t718;
+        jd[33][12] = t718;
         let t719 = 25.0 * t359;
         let t720 = F::mul_add(t26, t359, t25 * t358);
         let t721 = F::add_mul(F::mul_add(55.0, t357, t719), 22.654299644451, t720);
@@ -5424,7 +5433,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[13] * F::mul_add(t721, t50, F::mul_add(t724, t28, t727 * t39)),
             ),
         );
-        jd[1270] = t728;
+        jd[34][12] = t728;
         let t729 = F::add_mul(t719, 22.654299644451, t720 + t720);
         let t730 = F::add_mul(t722, 22.654299644451, t723 + t723);
         let t731 = F::add_mul(t725, 22.654299644451, t726 + t726);
@@ -5437,18 +5446,18 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[13] * F::mul_add(t729, t50, F::mul_add(t730, t28, t731 * t39)),
             ),
         );
-        jd[1307] = t732;
-        jd[124] = t571;
-        jd[161] = t606;
-        jd[198] = t628;
+        jd[35][12] = t732;
+        jd[3][13] = t571;
+        jd[4][13] = t606;
+        jd[5][13] = t628;
         let t733 = -t389;
-        jd[457] = t733;
+        jd[12][13] = t733;
         let t734 = -t390;
-        jd[494] = t734;
+        jd[13][13] = t734;
         let t735 = -t388;
-        jd[531] = t735;
-        jd[938] = 1.0;
-        jd[1234] = t728;
+        jd[14][13] = t735;
+        jd[25][13] = 1.0;
+        jd[33][13] = t728;
         let t736 = t196 + (t189 + t193);
         let t737 = t97 + (t90 + t94);
         let t738 = -F::mul_add(
@@ -5460,7 +5469,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[13] * (t717 - F::mul_add(t736, t28, t737 * t39)),
             ),
         );
-        jd[1271] = t738;
+        jd[34][13] = t738;
         let t739 = t709 + t709;
         let t740 = F::add_mul(t708, 22.654299644451, t739);
         let t741 = t195 + t195;
@@ -5476,19 +5485,19 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[13] * F::mul_sub(t740, t50, F::mul_add(t742, t28, t744 * t39)),
             ),
         );
-        jd[1308] = t745;
-        jd[125] = t572;
-        jd[162] = t607;
-        jd[199] = t629;
+        jd[35][13] = t745;
+        jd[3][14] = t572;
+        jd[4][14] = t607;
+        jd[5][14] = t629;
         let t746 = -t396;
-        jd[458] = t746;
+        jd[12][14] = t746;
         let t747 = -t397;
-        jd[495] = t747;
+        jd[13][14] = t747;
         let t748 = -t395;
-        jd[532] = t748;
-        jd[976] = 1.0;
-        jd[1235] = t732;
-        jd[1272] = t745;
+        jd[14][14] = t748;
+        jd[26][14] = 1.0;
+        jd[33][14] = t732;
+        jd[34][14] = t745;
         let t749 = F::add_mul(t708, 22.654299644451, t739 + (t709 - t81));
         let t750 = F::add_mul(t193, 22.654299644451, t741 + t741);
         let t751 = F::add_mul(t94, 22.654299644451, t743 + t743);
@@ -5501,288 +5510,288 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[13] * F::mul_sub(t749, t50, F::mul_add(t750, t28, t751 * t39)),
             ),
         );
-        jd[1309] = t752;
+        jd[35][14] = t752;
         let t753 = chart[9] * (30.0 * t34);
-        jd[15] = t753;
+        jd[0][15] = t753;
         let t754 = chart[9] * (30.0 * t45);
-        jd[52] = t754;
+        jd[1][15] = t754;
         let t755 = chart[9] * (30.0 * t56);
-        jd[89] = t755;
+        jd[2][15] = t755;
         let t756 = -(chart[9] * (30.0 * t168));
-        jd[126] = t756;
+        jd[3][15] = t756;
         let t757 = -(chart[9] * (30.0 * t241));
-        jd[163] = t757;
+        jd[4][15] = t757;
         let t758 = -(chart[9] * (30.0 * t278));
-        jd[200] = t758;
-        jd[237] = 1.0;
+        jd[5][15] = t758;
+        jd[6][15] = 1.0;
         let t759 = -(chart[9] * (30.0 * t301));
-        jd[1014] = t759;
+        jd[27][15] = t759;
         let t760 = -(chart[9] * (30.0 * t316));
-        jd[1051] = t760;
+        jd[28][15] = t760;
         let t761 = -(chart[9] * (30.0 * t323));
-        jd[1088] = t761;
+        jd[29][15] = t761;
         let t762 = chart[9] * (30.0 * t35);
-        jd[16] = t762;
+        jd[0][16] = t762;
         let t763 = chart[9] * (30.0 * t46);
-        jd[53] = t763;
+        jd[1][16] = t763;
         let t764 = chart[9] * (30.0 * t57);
-        jd[90] = t764;
+        jd[2][16] = t764;
         let t765 = -(chart[9] * (30.0 * t171));
-        jd[127] = t765;
+        jd[3][16] = t765;
         let t766 = -(chart[9] * (30.0 * t244));
-        jd[164] = t766;
+        jd[4][16] = t766;
         let t767 = -(chart[9] * (30.0 * t281));
-        jd[201] = t767;
-        jd[275] = 1.0;
+        jd[5][16] = t767;
+        jd[7][16] = 1.0;
         let t768 = -(chart[9] * (30.0 * t302));
-        jd[1015] = t768;
+        jd[27][16] = t768;
         let t769 = -(chart[9] * (30.0 * t317));
-        jd[1052] = t769;
+        jd[28][16] = t769;
         let t770 = -(chart[9] * (30.0 * t324));
-        jd[1089] = t770;
+        jd[29][16] = t770;
         let t771 = chart[9] * (30.0 * t33);
-        jd[17] = t771;
+        jd[0][17] = t771;
         let t772 = chart[9] * (30.0 * t44);
-        jd[54] = t772;
+        jd[1][17] = t772;
         let t773 = chart[9] * (30.0 * t55);
-        jd[91] = t773;
+        jd[2][17] = t773;
         let t774 = -(chart[9] * (30.0 * t165));
-        jd[128] = t774;
+        jd[3][17] = t774;
         let t775 = -(chart[9] * (30.0 * t238));
-        jd[165] = t775;
+        jd[4][17] = t775;
         let t776 = -(chart[9] * (30.0 * t275));
-        jd[202] = t776;
-        jd[313] = 1.0;
+        jd[5][17] = t776;
+        jd[8][17] = 1.0;
         let t777 = -(chart[9] * (30.0 * t300));
-        jd[1016] = t777;
+        jd[27][17] = t777;
         let t778 = -(chart[9] * (30.0 * t315));
-        jd[1053] = t778;
+        jd[28][17] = t778;
         let t779 = -(chart[9] * (30.0 * t322));
-        jd[1090] = t779;
+        jd[29][17] = t779;
         let t780 = chart[10] * (30.0 * t32);
-        jd[18] = t780;
+        jd[0][18] = t780;
         let t781 = chart[10] * (30.0 * t43);
-        jd[55] = t781;
+        jd[1][18] = t781;
         let t782 = chart[10] * (30.0 * t54);
-        jd[92] = t782;
+        jd[2][18] = t782;
         let t783 = -(chart[10] * (30.0 * t138));
-        jd[129] = t783;
+        jd[3][18] = t783;
         let t784 = -(chart[10] * (30.0 * t222));
-        jd[166] = t784;
+        jd[4][18] = t784;
         let t785 = -(chart[10] * (30.0 * t272));
-        jd[203] = t785;
-        jd[351] = 1.0;
+        jd[5][18] = t785;
+        jd[9][18] = 1.0;
         let t786 = -(chart[10] * (30.0 * t332));
-        jd[1128] = t786;
+        jd[30][18] = t786;
         let t787 = -(chart[10] * (30.0 * t346));
-        jd[1165] = t787;
+        jd[31][18] = t787;
         let t788 = -(chart[10] * (30.0 * t353));
-        jd[1202] = t788;
+        jd[32][18] = t788;
         let t789 = chart[10] * (30.0 * t31);
-        jd[19] = t789;
+        jd[0][19] = t789;
         let t790 = chart[10] * (30.0 * t42);
-        jd[56] = t790;
+        jd[1][19] = t790;
         let t791 = chart[10] * (30.0 * t53);
-        jd[93] = t791;
+        jd[2][19] = t791;
         let t792 = -(chart[10] * (30.0 * t135));
-        jd[130] = t792;
+        jd[3][19] = t792;
         let t793 = -(chart[10] * (30.0 * t219));
-        jd[167] = t793;
+        jd[4][19] = t793;
         let t794 = -(chart[10] * (30.0 * t269));
-        jd[204] = t794;
-        jd[389] = 1.0;
+        jd[5][19] = t794;
+        jd[10][19] = 1.0;
         let t795 = -(chart[10] * (30.0 * t333));
-        jd[1129] = t795;
+        jd[30][19] = t795;
         let t796 = -(chart[10] * (30.0 * t347));
-        jd[1166] = t796;
+        jd[31][19] = t796;
         let t797 = -(chart[10] * (30.0 * t354));
-        jd[1203] = t797;
+        jd[32][19] = t797;
         let t798 = chart[10] * (30.0 * t30);
-        jd[20] = t798;
+        jd[0][20] = t798;
         let t799 = chart[10] * (30.0 * t41);
-        jd[57] = t799;
+        jd[1][20] = t799;
         let t800 = chart[10] * (30.0 * t52);
-        jd[94] = t800;
+        jd[2][20] = t800;
         let t801 = -(chart[10] * (30.0 * t132));
-        jd[131] = t801;
+        jd[3][20] = t801;
         let t802 = -(chart[10] * (30.0 * t216));
-        jd[168] = t802;
+        jd[4][20] = t802;
         let t803 = -(chart[10] * (30.0 * t266));
-        jd[205] = t803;
-        jd[427] = 1.0;
+        jd[5][20] = t803;
+        jd[11][20] = 1.0;
         let t804 = -(chart[10] * (30.0 * t331));
-        jd[1130] = t804;
+        jd[30][20] = t804;
         let t805 = -(chart[10] * (30.0 * t345));
-        jd[1167] = t805;
+        jd[31][20] = t805;
         let t806 = -(chart[10] * (30.0 * t352));
-        jd[1204] = t806;
+        jd[32][20] = t806;
         let t807 = chart[11] * (30.0 * t29);
-        jd[21] = t807;
+        jd[0][21] = t807;
         let t808 = chart[11] * (30.0 * t40);
-        jd[58] = t808;
+        jd[1][21] = t808;
         let t809 = chart[11] * (30.0 * t51);
-        jd[95] = t809;
+        jd[2][21] = t809;
         let t810 = -(chart[11] * (30.0 * t105));
-        jd[132] = t810;
+        jd[3][21] = t810;
         let t811 = -(chart[11] * (30.0 * t205));
-        jd[169] = t811;
+        jd[4][21] = t811;
         let t812 = -(chart[11] * (30.0 * t263));
-        jd[206] = t812;
-        jd[465] = 1.0;
+        jd[5][21] = t812;
+        jd[12][21] = 1.0;
         let t813 = -(chart[11] * (30.0 * t374));
-        jd[1242] = t813;
+        jd[33][21] = t813;
         let t814 = -(chart[11] * (30.0 * t389));
-        jd[1279] = t814;
+        jd[34][21] = t814;
         let t815 = -(chart[11] * (30.0 * t396));
-        jd[1316] = t815;
+        jd[35][21] = t815;
         let t816 = chart[11] * (30.0 * t28);
-        jd[22] = t816;
+        jd[0][22] = t816;
         let t817 = chart[11] * (30.0 * t39);
-        jd[59] = t817;
+        jd[1][22] = t817;
         let t818 = chart[11] * (30.0 * t50);
-        jd[96] = t818;
+        jd[2][22] = t818;
         let t819 = -(chart[11] * (30.0 * t102));
-        jd[133] = t819;
+        jd[3][22] = t819;
         let t820 = -(chart[11] * (30.0 * t202));
-        jd[170] = t820;
+        jd[4][22] = t820;
         let t821 = -(chart[11] * (30.0 * t260));
-        jd[207] = t821;
-        jd[503] = 1.0;
+        jd[5][22] = t821;
+        jd[13][22] = 1.0;
         let t822 = -(chart[11] * (30.0 * t375));
-        jd[1243] = t822;
+        jd[33][22] = t822;
         let t823 = -(chart[11] * (30.0 * t390));
-        jd[1280] = t823;
+        jd[34][22] = t823;
         let t824 = -(chart[11] * (30.0 * t397));
-        jd[1317] = t824;
+        jd[35][22] = t824;
         let t825 = chart[11] * (30.0 * t27);
-        jd[23] = t825;
+        jd[0][23] = t825;
         let t826 = chart[11] * (30.0 * t38);
-        jd[60] = t826;
+        jd[1][23] = t826;
         let t827 = chart[11] * (30.0 * t49);
-        jd[97] = t827;
+        jd[2][23] = t827;
         let t828 = -(chart[11] * (30.0 * t99));
-        jd[134] = t828;
+        jd[3][23] = t828;
         let t829 = -(chart[11] * (30.0 * t199));
-        jd[171] = t829;
+        jd[4][23] = t829;
         let t830 = -(chart[11] * (30.0 * t257));
-        jd[208] = t830;
-        jd[541] = 1.0;
+        jd[5][23] = t830;
+        jd[14][23] = 1.0;
         let t831 = -(chart[11] * (30.0 * t373));
-        jd[1244] = t831;
+        jd[33][23] = t831;
         let t832 = -(chart[11] * (30.0 * t388));
-        jd[1281] = t832;
+        jd[34][23] = t832;
         let t833 = -(chart[11] * (30.0 * t395));
-        jd[1318] = t833;
+        jd[35][23] = t833;
         let t834 = chart[12] * (chart[0] * 30.0);
-        jd[24] = t834;
+        jd[0][24] = t834;
         let t835 = chart[12] * (chart[3] * 30.0);
-        jd[61] = t835;
+        jd[1][24] = t835;
         let t836 = chart[12] * (chart[6] * 30.0);
-        jd[98] = t836;
+        jd[2][24] = t836;
         let t837 = -(chart[12] * (30.0 * t72));
-        jd[135] = t837;
+        jd[3][24] = t837;
         let t838 = -(chart[12] * (30.0 * t183));
-        jd[172] = t838;
+        jd[4][24] = t838;
         let t839 = -(chart[12] * (30.0 * t254));
-        jd[209] = t839;
-        jd[579] = 1.0;
+        jd[5][24] = t839;
+        jd[15][24] = 1.0;
         let t840 = chart[12] * (chart[1] * 30.0);
-        jd[25] = t840;
+        jd[0][25] = t840;
         let t841 = chart[12] * (chart[4] * 30.0);
-        jd[62] = t841;
+        jd[1][25] = t841;
         let t842 = chart[12] * (chart[7] * 30.0);
-        jd[99] = t842;
+        jd[2][25] = t842;
         let t843 = -(chart[12] * (30.0 * t69));
-        jd[136] = t843;
+        jd[3][25] = t843;
         let t844 = -(chart[12] * (30.0 * t180));
-        jd[173] = t844;
+        jd[4][25] = t844;
         let t845 = -(chart[12] * (30.0 * t251));
-        jd[210] = t845;
-        jd[617] = 1.0;
+        jd[5][25] = t845;
+        jd[16][25] = 1.0;
         let t846 = chart[12] * (chart[2] * 30.0);
-        jd[26] = t846;
+        jd[0][26] = t846;
         let t847 = chart[12] * (chart[5] * 30.0);
-        jd[63] = t847;
+        jd[1][26] = t847;
         let t848 = chart[12] * (chart[8] * 30.0);
-        jd[100] = t848;
+        jd[2][26] = t848;
         let t849 = -(chart[12] * (30.0 * t66));
-        jd[137] = t849;
+        jd[3][26] = t849;
         let t850 = -(chart[12] * (30.0 * t177));
-        jd[174] = t850;
+        jd[4][26] = t850;
         let t851 = -(chart[12] * (30.0 * t248));
-        jd[211] = t851;
-        jd[655] = 1.0;
-        jd[693] = 1.0;
-        jd[1026] = phi_i[6];
-        jd[731] = 1.0;
-        jd[1064] = phi_i[7];
-        jd[769] = 1.0;
-        jd[1102] = phi_i[8];
-        jd[807] = 1.0;
-        jd[1140] = phi_i[9];
-        jd[845] = 1.0;
-        jd[1178] = phi_i[10];
-        jd[883] = 1.0;
-        jd[1216] = phi_i[11];
-        jd[921] = 1.0;
-        jd[1254] = phi_i[12];
-        jd[959] = 1.0;
-        jd[1292] = phi_i[13];
-        jd[997] = 1.0;
-        jd[1330] = phi_i[14];
-        jd[739] = (-0.5);
-        jd[776] = (-0.5);
-        jd[850] = (-0.5);
-        jd[887] = (-0.5);
-        jd[961] = (-0.5);
-        jd[998] = (-0.5);
-        jd[1368] = 1.0;
+        jd[5][26] = t851;
+        jd[17][26] = 1.0;
+        jd[18][27] = 1.0;
+        jd[27][27] = phi_i[6];
+        jd[19][28] = 1.0;
+        jd[28][28] = phi_i[7];
+        jd[20][29] = 1.0;
+        jd[29][29] = phi_i[8];
+        jd[21][30] = 1.0;
+        jd[30][30] = phi_i[9];
+        jd[22][31] = 1.0;
+        jd[31][31] = phi_i[10];
+        jd[23][32] = 1.0;
+        jd[32][32] = phi_i[11];
+        jd[24][33] = 1.0;
+        jd[33][33] = phi_i[12];
+        jd[25][34] = 1.0;
+        jd[34][34] = phi_i[13];
+        jd[26][35] = 1.0;
+        jd[35][35] = phi_i[14];
+        jd[19][36] = (-0.5);
+        jd[20][36] = (-0.5);
+        jd[22][36] = (-0.5);
+        jd[23][36] = (-0.5);
+        jd[25][36] = (-0.5);
+        jd[26][36] = (-0.5);
+        jd[36][36] = 1.0;
     }
     if let Some(ji) = ji {
-        ji[0] = 1.0;
-        ji[38] = 1.0;
-        ji[76] = 1.0;
-        ji[114] = 1.0;
-        ji[152] = 1.0;
-        ji[190] = 1.0;
-        ji[249] = phi_d[27];
+        ji[0][0] = 1.0;
+        ji[1][1] = 1.0;
+        ji[2][2] = 1.0;
+        ji[3][3] = 1.0;
+        ji[4][4] = 1.0;
+        ji[5][5] = 1.0;
+        ji[6][27] = phi_d[27];
         let t852 = -t449;
-        ji[287] = t852;
+        ji[7][28] = t852;
         let t853 = -(0.5 * phi_i[7]);
-        ji[583] = t853;
+        ji[15][28] = t853;
         let t854 = -t451;
-        ji[325] = t854;
+        ji[8][29] = t854;
         let t855 = -(0.5 * phi_i[8]);
-        ji[584] = t855;
-        ji[363] = phi_d[30];
+        ji[15][29] = t855;
+        ji[9][30] = phi_d[30];
         let t856 = -t454;
-        ji[401] = t856;
+        ji[10][31] = t856;
         let t857 = -(0.5 * phi_i[10]);
-        ji[586] = t857;
+        ji[15][31] = t857;
         let t858 = -t456;
-        ji[439] = t858;
+        ji[11][32] = t858;
         let t859 = -(0.5 * phi_i[11]);
-        ji[587] = t859;
-        ji[477] = phi_d[33];
+        ji[15][32] = t859;
+        ji[12][33] = phi_d[33];
         let t860 = -t459;
-        ji[515] = t860;
+        ji[13][34] = t860;
         let t861 = -(0.5 * phi_i[13]);
-        ji[589] = t861;
+        ji[15][34] = t861;
         let t862 = -t461;
-        ji[553] = t862;
+        ji[14][35] = t862;
         let t863 = -(0.5 * phi_i[14]);
-        ji[590] = t863;
+        ji[15][35] = t863;
     }
 }
-/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `c * N_D + r`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). 17168 operations (7532 add, 9429 mul, 183 neg, 24 sin/cos).
+/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `djd[c][r]`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). 17168 operations (7532 add, 9429 mul, 183 neg, 24 sin/cos).
 pub fn kernel_directional(
     phi_d: &[f64; N_D],
     _phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     v_d: &[f64; N_D],
     v_i: &[f64; N_I],
-    djd: &mut [f64; N_D * N_D],
-    dji: &mut [f64; N_D * N_I],
+    djd: &mut [[f64; N_D]; N_D],
+    dji: &mut [[f64; N_D]; N_I],
 ) {
     let t0 = phi_d[5] * 0.5;
     let t1 = 0.5 * phi_d[4];
@@ -5949,7 +5958,7 @@ pub fn kernel_directional(
                                         + (math::mul_add(phi_d[8], t79, t80 * v_d[8])
                                             + (math::mul_add(phi_d[6], t81, t82 * v_d[6])
                                                 + math::mul_add(phi_d[7], t83, t84 * v_d[7])))))))))));
-    djd[111] = t85;
+    djd[3][0] = t85;
     let t86 = 0.5 * t14;
     let t87 = t12 * t86;
     let t88 = t15 * t87;
@@ -6098,7 +6107,7 @@ pub fn kernel_directional(
                                         + (math::mul_add(phi_d[8], t126, t127 * v_d[8])
                                             + (math::mul_add(phi_d[6], t128, t129 * v_d[6])
                                                 + math::mul_add(phi_d[7], t130, t131 * v_d[7])))))))))));
-    djd[148] = t132;
+    djd[4][0] = t132;
     let t133 = 0.5 * t12;
     let t134 = 0.5 * t41;
     let t135 = 0.5 * t11;
@@ -6261,7 +6270,7 @@ pub fn kernel_directional(
                                         + (math::mul_add(phi_d[8], t177, t178 * v_d[8])
                                             + (math::mul_add(phi_d[6], t179, t180 * v_d[6])
                                                 + math::mul_add(phi_d[7], t181, t182 * v_d[7])))))))))));
-    djd[185] = t183;
+    djd[5][0] = t183;
     let t184 = math::sub_mul(t14 * t53, t52, t50);
     let t185 = math::sub_mul(t92 * t40, t13, t95) + t184;
     let t186 = math::mul_add(t145, t36, t11 * t144)
@@ -6288,54 +6297,54 @@ pub fn kernel_directional(
         t188,
         math::mul_add(0.37124981964090104, t189, 0.20534125601139 * t190),
     );
-    djd[222] = t191;
+    djd[6][0] = t191;
     let t192 = math::mul_add(
         0.3809076004585256,
         t188,
         math::mul_add((-0.9245769414311076), t189, (-0.008177975716904276) * t190),
     );
-    djd[259] = t192;
+    djd[7][0] = t192;
     let t193 = math::mul_add(
         0.18681771842270464,
         t188,
         math::mul_add(0.08562155564165215, t189, (-0.9786562671810969) * t190),
     );
-    djd[296] = t193;
+    djd[8][0] = t193;
     let t194 = math::mul_add(
         0.900766361144919,
         t188,
         math::mul_add(0.4072000635106128, t189, (-0.1510234117833859) * t190),
     );
-    djd[333] = t194;
+    djd[9][0] = t194;
     let t195 = math::mul_add(
         0.4015947244177938,
         t188,
         math::mul_add((-0.9133389886985845), t189, (-0.06733178330360207) * t190),
     );
-    djd[370] = t195;
+    djd[10][0] = t195;
     let t196 = math::mul_add((-0.986234434630257), t190, (-0.16535307662555715) * t188);
-    djd[407] = t196;
+    djd[11][0] = t196;
     let t197 = math::mul_add(
         0.9003634796240176,
         t188,
         math::mul_add(0.41891487047103276, t189, (-0.11771123930011526) * t190),
     );
-    djd[444] = t197;
+    djd[12][0] = t197;
     let t198 = math::mul_add(
         0.425870570179891,
         t188,
         math::mul_add((-0.9038665743394196), t189, 0.04073663273488348 * t190),
     );
-    djd[481] = t198;
+    djd[13][0] = t198;
     let t199 = math::mul_add(
         (-0.0893300734018831),
         t188,
         math::mul_add((-0.08680752899466702), t189, (-0.9922119687324148) * t190),
     );
-    djd[518] = t199;
-    djd[555] = t189;
-    djd[592] = t190;
-    djd[629] = t188;
+    djd[14][0] = t199;
+    djd[15][0] = t189;
+    djd[16][0] = t190;
+    djd[17][0] = t188;
     let t200 = t11 * t13;
     let t201 = math::mul_add(t12, t16, t200 * t15);
     let t202 = math::mul_add(t13, t36, t11 * t40);
@@ -6476,7 +6485,7 @@ pub fn kernel_directional(
                                         + (math::mul_add(phi_d[8], t232, t233 * v_d[8])
                                             + (math::mul_add(phi_d[6], t234, t235 * v_d[6])
                                                 + math::mul_add(phi_d[7], t236, t237 * v_d[7])))))))))));
-    djd[112] = t238;
+    djd[3][1] = t238;
     let t239 = math::sub_mul(t14 * t36, t11, t50);
     let t240 = t11 * t14;
     let t241 = t11 * t94;
@@ -6627,7 +6636,7 @@ pub fn kernel_directional(
                                         + (math::mul_add(phi_d[8], t275, t276 * v_d[8])
                                             + (math::mul_add(phi_d[6], t277, t278 * v_d[6])
                                                 + math::mul_add(phi_d[7], t279, t280 * v_d[7])))))))))));
-    djd[149] = t281;
+    djd[4][1] = t281;
     let t282 = t14 * t133;
     let t283 = math::mul_add(t133, t50, t14 * t134);
     let t284 = math::sub_mul(t133 * t40, t13, t134);
@@ -6784,7 +6793,7 @@ pub fn kernel_directional(
                                         + (math::mul_add(phi_d[8], t320, t321 * v_d[8])
                                             + (math::mul_add(phi_d[6], t322, t323 * v_d[6])
                                                 + math::mul_add(phi_d[7], t324, t325 * v_d[7])))))))))));
-    djd[186] = t326;
+    djd[5][1] = t326;
     let t327 = math::sub_mul(t14 * t207, t206, t50);
     let t328 = math::mul_add(t240, t40, t13 * t239) + t327;
     let t329 = math::mul_add(t201, t36, t11 * t203);
@@ -6811,54 +6820,54 @@ pub fn kernel_directional(
         t333,
         math::mul_add(0.37124981964090104, t334, 0.20534125601139 * t335),
     );
-    djd[223] = t336;
+    djd[6][1] = t336;
     let t337 = math::mul_add(
         0.3809076004585256,
         t333,
         math::mul_add((-0.9245769414311076), t334, (-0.008177975716904276) * t335),
     );
-    djd[260] = t337;
+    djd[7][1] = t337;
     let t338 = math::mul_add(
         0.18681771842270464,
         t333,
         math::mul_add(0.08562155564165215, t334, (-0.9786562671810969) * t335),
     );
-    djd[297] = t338;
+    djd[8][1] = t338;
     let t339 = math::mul_add(
         0.900766361144919,
         t333,
         math::mul_add(0.4072000635106128, t334, (-0.1510234117833859) * t335),
     );
-    djd[334] = t339;
+    djd[9][1] = t339;
     let t340 = math::mul_add(
         0.4015947244177938,
         t333,
         math::mul_add((-0.9133389886985845), t334, (-0.06733178330360207) * t335),
     );
-    djd[371] = t340;
+    djd[10][1] = t340;
     let t341 = math::mul_add((-0.986234434630257), t335, (-0.16535307662555715) * t333);
-    djd[408] = t341;
+    djd[11][1] = t341;
     let t342 = math::mul_add(
         0.9003634796240176,
         t333,
         math::mul_add(0.41891487047103276, t334, (-0.11771123930011526) * t335),
     );
-    djd[445] = t342;
+    djd[12][1] = t342;
     let t343 = math::mul_add(
         0.425870570179891,
         t333,
         math::mul_add((-0.9038665743394196), t334, 0.04073663273488348 * t335),
     );
-    djd[482] = t343;
+    djd[13][1] = t343;
     let t344 = math::mul_add(
         (-0.0893300734018831),
         t333,
         math::mul_add((-0.08680752899466702), t334, (-0.9922119687324148) * t335),
     );
-    djd[519] = t344;
-    djd[556] = t334;
-    djd[593] = t335;
-    djd[630] = t333;
+    djd[14][1] = t344;
+    djd[15][1] = t334;
+    djd[16][1] = t335;
+    djd[17][1] = t333;
     let t345 = t14 * t15;
     let t346 = math::sub_mul(t14 * t44, t15, t50);
     let t347 = math::mul_add(t345, t40, t13 * t346);
@@ -6997,7 +7006,7 @@ pub fn kernel_directional(
                                         + (math::mul_add(phi_d[8], t375, t376 * v_d[8])
                                             + (math::mul_add(phi_d[6], t377, t378 * v_d[6])
                                                 + math::mul_add(phi_d[7], t379, t380 * v_d[7])))))))))));
-    djd[113] = t381;
+    djd[3][2] = t381;
     let t382 = t16 * t94;
     let t383 = math::sub_mul(t14 * t86, t13, t94) + math::sub_mul(t349 * t86, t13, t382);
     let t384 = math::sub_mul(t16 * t93, t94, t37);
@@ -7140,7 +7149,7 @@ pub fn kernel_directional(
                                         + (math::mul_add(phi_d[8], t414, t415 * v_d[8])
                                             + (math::mul_add(phi_d[6], t416, t417 * v_d[6])
                                                 + math::mul_add(phi_d[7], t418, t419 * v_d[7])))))))))));
-    djd[150] = t420;
+    djd[4][2] = t420;
     let t421 = math::sub_mul(t349 * t40, t13, t350);
     let t422 = math::sub_mul(t14 * t40, t13, t50) + t421;
     let t423 = t13 * t349;
@@ -7251,7 +7260,7 @@ pub fn kernel_directional(
                                         + (math::mul_add(phi_d[8], t447, t448 * v_d[8])
                                             + (math::mul_add(phi_d[6], t449, t450 * v_d[6])
                                                 + math::mul_add(phi_d[7], t451, t452 * v_d[7])))))))))));
-    djd[187] = t453;
+    djd[5][2] = t453;
     let t454 = math::mul_add(t345, t36, t11 * t346);
     let t455 = t454 - math::sub_mul(t12 * t422, t424, t41);
     let t456 = math::sub_mul(t12 * t346, t345, t41);
@@ -7279,57 +7288,57 @@ pub fn kernel_directional(
         t461,
         math::mul_add(0.37124981964090104, t462, 0.20534125601139 * t463),
     );
-    djd[224] = t464;
+    djd[6][2] = t464;
     let t465 = math::mul_add(
         0.3809076004585256,
         t461,
         math::mul_add((-0.9245769414311076), t462, (-0.008177975716904276) * t463),
     );
-    djd[261] = t465;
+    djd[7][2] = t465;
     let t466 = math::mul_add(
         0.18681771842270464,
         t461,
         math::mul_add(0.08562155564165215, t462, (-0.9786562671810969) * t463),
     );
-    djd[298] = t466;
+    djd[8][2] = t466;
     let t467 = math::mul_add(
         0.900766361144919,
         t461,
         math::mul_add(0.4072000635106128, t462, (-0.1510234117833859) * t463),
     );
-    djd[335] = t467;
+    djd[9][2] = t467;
     let t468 = math::mul_add(
         0.4015947244177938,
         t461,
         math::mul_add((-0.9133389886985845), t462, (-0.06733178330360207) * t463),
     );
-    djd[372] = t468;
+    djd[10][2] = t468;
     let t469 = math::mul_add((-0.986234434630257), t463, (-0.16535307662555715) * t461);
-    djd[409] = t469;
+    djd[11][2] = t469;
     let t470 = math::mul_add(
         0.9003634796240176,
         t461,
         math::mul_add(0.41891487047103276, t462, (-0.11771123930011526) * t463),
     );
-    djd[446] = t470;
+    djd[12][2] = t470;
     let t471 = math::mul_add(
         0.425870570179891,
         t461,
         math::mul_add((-0.9038665743394196), t462, 0.04073663273488348 * t463),
     );
-    djd[483] = t471;
+    djd[13][2] = t471;
     let t472 = math::mul_add(
         (-0.0893300734018831),
         t461,
         math::mul_add((-0.08680752899466702), t462, (-0.9922119687324148) * t463),
     );
-    djd[520] = t472;
-    djd[557] = t462;
-    djd[594] = t463;
-    djd[631] = t461;
-    djd[3] = t85;
-    djd[40] = t238;
-    djd[77] = t381;
+    djd[14][2] = t472;
+    djd[15][2] = t462;
+    djd[16][2] = t463;
+    djd[17][2] = t461;
+    djd[0][3] = t85;
+    djd[1][3] = t238;
+    djd[2][3] = t381;
     let t473 = t14 * t349;
     let t474 = math::sub_mul(t473, t13, t13);
     let t475 = t11 * t345;
@@ -8862,7 +8871,7 @@ pub fn kernel_directional(
                                                                 ) - t914
                                                                     - (t914 + math::mul_add(t843, t337, t911 * t890))))),
                                                 ))))))))))));
-    djd[114] = t915;
+    djd[3][3] = t915;
     let t916 = math::mul_add(t345, t94, t14 * t387);
     let t917 = math::sub_mul(t345 * t86, t13, t387);
     let t918 = math::sub_mul(t12 * t917, t11, t382);
@@ -9875,7 +9884,7 @@ pub fn kernel_directional(
                                                                     - (math::mul_add(t280, t888, t840 * t279)
                                                                         + math::mul_add(t1020, t337, t911 * t1026))))),
                                                 ))))))))))));
-    djd[151] = t1033;
+    djd[4][3] = t1033;
     let t1034 = math::sub_mul(t349 * t133, t348, t135);
     let t1035 = math::mul_add(t348, t133, t349 * t135);
     let t1036 = math::sub_mul(chart[2] * t1034, chart[5], t1035);
@@ -10873,70 +10882,70 @@ pub fn kernel_directional(
                                                                     - (math::mul_add(t325, t888, t840 * t324)
                                                                         + math::mul_add(t1134, t337, t911 * t1140))))),
                                                 ))))))))))));
-    djd[188] = t1147;
+    djd[5][3] = t1147;
     let t1148 = math::mul_add(t378, t858, t804 * t377)
         - math::mul_add(t806, t464, t893 * t859)
         + (math::mul_add(t82, t873, t821 * t81) - math::mul_add(t823, t191, t896 * t874)
             + (math::mul_add(t235, t887, t838 * t234)
                 - math::mul_add(t840, t336, t899 * t888)));
     let t1149 = -t1148;
-    djd[225] = t1149;
+    djd[6][3] = t1149;
     let t1150 = math::mul_add(t380, t858, t804 * t379)
         - math::mul_add(t806, t465, t905 * t859)
         + (math::mul_add(t84, t873, t821 * t83) - math::mul_add(t823, t192, t908 * t874)
             + (math::mul_add(t237, t887, t838 * t236)
                 - math::mul_add(t840, t337, t911 * t888)));
     let t1151 = -t1150;
-    djd[262] = t1151;
+    djd[7][3] = t1151;
     let t1152 = math::mul_add(t376, t858, t804 * t375)
         - math::mul_add(t806, t466, t808 * t859)
         + (math::mul_add(t80, t873, t821 * t79) - math::mul_add(t823, t193, t825 * t874)
             + (math::mul_add(t233, t887, t838 * t232)
                 - math::mul_add(t840, t338, t842 * t888)));
     let t1153 = -t1152;
-    djd[299] = t1153;
+    djd[8][3] = t1153;
     let t1154 = math::mul_add(t374, t742, t693 * t373)
         - math::mul_add(t695, t467, t785 * t743)
         + (math::mul_add(t78, t751, t705 * t77) - math::mul_add(t707, t194, t788 * t752)
             + (math::mul_add(t231, t767, t722 * t230)
                 - math::mul_add(t724, t339, t791 * t768)));
     let t1155 = -t1154;
-    djd[336] = t1155;
+    djd[9][3] = t1155;
     let t1156 = math::mul_add(t372, t742, t693 * t371)
         - math::mul_add(t695, t468, t773 * t743)
         + (math::mul_add(t76, t751, t705 * t75) - math::mul_add(t707, t195, t776 * t752)
             + (math::mul_add(t229, t767, t722 * t228)
                 - math::mul_add(t724, t340, t779 * t768)));
     let t1157 = -t1156;
-    djd[373] = t1157;
+    djd[10][3] = t1157;
     let t1158 = math::mul_add(t370, t742, t693 * t369)
         - math::mul_add(t695, t469, t697 * t743)
         + (math::mul_add(t74, t751, t705 * t73) - math::mul_add(t707, t196, t709 * t752)
             + (math::mul_add(t227, t767, t722 * t226)
                 - math::mul_add(t724, t341, t726 * t768)));
     let t1159 = -t1158;
-    djd[410] = t1159;
+    djd[11][3] = t1159;
     let t1160 = math::mul_add(t368, t627, t573 * t367)
         - math::mul_add(t575, t470, t674 * t628)
         + (math::mul_add(t72, t642, t590 * t71) - math::mul_add(t592, t197, t677 * t643)
             + (math::mul_add(t225, t656, t607 * t224)
                 - math::mul_add(t609, t342, t680 * t657)));
     let t1161 = -t1160;
-    djd[447] = t1161;
+    djd[12][3] = t1161;
     let t1162 = math::mul_add(t366, t627, t573 * t365)
         - math::mul_add(t575, t471, t662 * t628)
         + (math::mul_add(t70, t642, t590 * t69) - math::mul_add(t592, t198, t665 * t643)
             + (math::mul_add(t223, t656, t607 * t222)
                 - math::mul_add(t609, t343, t668 * t657)));
     let t1163 = -t1162;
-    djd[484] = t1163;
+    djd[13][3] = t1163;
     let t1164 = math::mul_add(t364, t627, t573 * t363)
         - math::mul_add(t575, t472, t577 * t628)
         + (math::mul_add(t68, t642, t590 * t67) - math::mul_add(t592, t199, t594 * t643)
             + (math::mul_add(t221, t656, t607 * t220)
                 - math::mul_add(t609, t344, t611 * t657)));
     let t1165 = -t1164;
-    djd[521] = t1165;
+    djd[14][3] = t1165;
     let t1166 = math::sub_mul(t480 * t361, t362, t522)
         - math::mul_add(t484, t462, t479 * t523)
         + (math::sub_mul(t496 * t218, t219, t530)
@@ -10944,7 +10953,7 @@ pub fn kernel_directional(
             - (math::mul_add(t66, t537, t512 * t65)
                 + math::mul_add(t505, t189, t511 * t535)));
     let t1167 = -t1166;
-    djd[558] = t1167;
+    djd[15][3] = t1167;
     let t1168 = math::sub_mul(t480 * t359, t360, t522)
         - math::mul_add(t484, t463, t545 * t523)
         + (math::sub_mul(t496 * t216, t217, t530)
@@ -10952,7 +10961,7 @@ pub fn kernel_directional(
             - (math::mul_add(t64, t537, t512 * t63)
                 + math::mul_add(t505, t190, t551 * t535)));
     let t1169 = -t1168;
-    djd[595] = t1169;
+    djd[16][3] = t1169;
     let t1170 = math::sub_mul(t480 * t354, t358, t522)
         - math::mul_add(t484, t461, t486 * t523)
         + (math::sub_mul(t496 * t211, t215, t530)
@@ -10960,7 +10969,7 @@ pub fn kernel_directional(
             - (math::mul_add(t62, t537, t512 * t58)
                 + math::mul_add(t505, t188, t516 * t535)));
     let t1171 = -t1170;
-    djd[632] = t1171;
+    djd[17][3] = t1171;
     let t1172 = t17 * t20;
     let t1173 = t17 * t19;
     let t1174 = math::sub_mul(t22 * t1172, t21, t1173);
@@ -11049,7 +11058,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1182 * t83, t84, t1199)
                             + math::sub_mul(t1188 * t236, t237, t1205))),
             )));
-    djd[1002] = t1206;
+    djd[27][3] = t1206;
     let t1207 = t801 * 25.0;
     let t1208 = t22 * t801;
     let t1209 = t799 - t798;
@@ -11098,7 +11107,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1214 * t83, t84, t1225)
                             + math::sub_mul(t1217 * t236, t237, t1228))),
             )));
-    djd[1039] = t1229;
+    djd[28][3] = t1229;
     let t1230 = math::add_mul(
         t1207,
         21.720689879586,
@@ -11137,7 +11146,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1231 * t83, t84, t1234)
                             + math::sub_mul(t1232 * t236, t237, t1235))),
             )));
-    djd[1076] = t1236;
+    djd[29][3] = t1236;
     let t1237 = t721 + (t712 + t717);
     let t1238 = t688 - t687;
     let t1239 = 25.0 * t1238;
@@ -11166,7 +11175,7 @@ pub fn kernel_directional(
                     * (math::mul_add(t374, t766, t1237 * t373)
                         + math::sub_mul(t1241 * t230, t231, t1243)),
             )));
-    djd[1113] = t1244;
+    djd[30][3] = t1244;
     let t1245 = 25.0 * t690;
     let t1246 = t28 * t690;
     let t1247 = math::add_mul(t1246, t27, t1238);
@@ -11214,7 +11223,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1251 * t77, t78, t1262)
                             - math::mul_add(t231, t1265, t1254 * t230))),
             )));
-    djd[1150] = t1266;
+    djd[31][3] = t1266;
     let t1267 = math::add_mul(
         t1245,
         24.250933602064,
@@ -11253,7 +11262,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1268 * t77, t78, t1271)
                             - math::mul_add(t231, t1272, t1269 * t230))),
             )));
-    djd[1187] = t1273;
+    djd[32][3] = t1273;
     let t1274 = t29 * t32;
     let t1275 = t29 * t31;
     let t1276 = math::sub_mul(t34 * t1274, t33, t1275);
@@ -11342,7 +11351,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1284 * t71, t72, t1301)
                             + math::sub_mul(t1290 * t224, t225, t1307))),
             )));
-    djd[1224] = t1308;
+    djd[33][3] = t1308;
     let t1309 = 25.0 * t570;
     let t1310 = t34 * t570;
     let t1311 = t568 - t567;
@@ -11391,7 +11400,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1316 * t71, t72, t1327)
                             + math::sub_mul(t1319 * t224, t225, t1330))),
             )));
-    djd[1261] = t1331;
+    djd[34][3] = t1331;
     let t1332 = math::add_mul(
         t1309,
         22.654299644451,
@@ -11430,11 +11439,11 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1333 * t71, t72, t1336)
                             + math::sub_mul(t1334 * t224, t225, t1337))),
             )));
-    djd[1298] = t1338;
-    djd[4] = t132;
-    djd[41] = t281;
-    djd[78] = t420;
-    djd[115] = t1033;
+    djd[35][3] = t1338;
+    djd[0][4] = t132;
+    djd[1][4] = t281;
+    djd[2][4] = t420;
+    djd[3][4] = t1033;
     let t1339 = t14 * 0.25;
     let t1340 = t94 * t241;
     let t1341 = t11 * t1339;
@@ -12453,7 +12462,7 @@ pub fn kernel_directional(
                                                                         ),
                                                                 ) + (t1552 - math::mul_add(t1528, t465, t905 * t1534)))),
                                                 ))))))))))));
-    djd[152] = t1553;
+    djd[4][4] = t1553;
     let t1554 = math::mul_add(t383, t133, t387 * t135);
     let t1555 = math::sub_mul(t387 * t133, t383, t135);
     let t1556 = math::sub_mul(chart[5] * t1554, chart[2], t1555);
@@ -13397,7 +13406,7 @@ pub fn kernel_directional(
                                                                     - (math::mul_add(t325, t1025, t1019 * t324)
                                                                         + math::mul_add(t1649, t337, t911 * t1652))))),
                                                 ))))))))))));
-    djd[189] = t1659;
+    djd[5][4] = t1659;
     let t1660 = math::mul_add(t417, t858, t804 * t416)
         - math::mul_add(t1013, t464, t893 * t1021)
         + (math::mul_add(t129, t873, t821 * t128)
@@ -13405,7 +13414,7 @@ pub fn kernel_directional(
             + (math::mul_add(t278, t887, t838 * t277)
                 - math::mul_add(t1019, t336, t899 * t1025)));
     let t1661 = -t1660;
-    djd[226] = t1661;
+    djd[6][4] = t1661;
     let t1662 = math::mul_add(t419, t858, t804 * t418)
         - math::mul_add(t1013, t465, t905 * t1021)
         + (math::mul_add(t131, t873, t821 * t130)
@@ -13413,7 +13422,7 @@ pub fn kernel_directional(
             + (math::mul_add(t280, t887, t838 * t279)
                 - math::mul_add(t1019, t337, t911 * t1025)));
     let t1663 = -t1662;
-    djd[263] = t1663;
+    djd[7][4] = t1663;
     let t1664 = math::mul_add(t415, t858, t804 * t414)
         - math::mul_add(t1013, t466, t808 * t1021)
         + (math::mul_add(t127, t873, t821 * t126)
@@ -13421,7 +13430,7 @@ pub fn kernel_directional(
             + (math::mul_add(t276, t887, t838 * t275)
                 - math::mul_add(t1019, t338, t842 * t1025)));
     let t1665 = -t1664;
-    djd[300] = t1665;
+    djd[8][4] = t1665;
     let t1666 = math::mul_add(t413, t742, t693 * t412)
         - math::mul_add(t992, t467, t785 * t1000)
         + (math::mul_add(t125, t751, t705 * t124)
@@ -13429,7 +13438,7 @@ pub fn kernel_directional(
             + (math::mul_add(t274, t767, t722 * t273)
                 - math::mul_add(t998, t339, t791 * t1004)));
     let t1667 = -t1666;
-    djd[337] = t1667;
+    djd[9][4] = t1667;
     let t1668 = math::mul_add(t411, t742, t693 * t410)
         - math::mul_add(t992, t468, t773 * t1000)
         + (math::mul_add(t123, t751, t705 * t122)
@@ -13437,7 +13446,7 @@ pub fn kernel_directional(
             + (math::mul_add(t272, t767, t722 * t271)
                 - math::mul_add(t998, t340, t779 * t1004)));
     let t1669 = -t1668;
-    djd[374] = t1669;
+    djd[10][4] = t1669;
     let t1670 = math::mul_add(t409, t742, t693 * t408)
         - math::mul_add(t992, t469, t697 * t1000)
         + (math::mul_add(t121, t751, t705 * t120)
@@ -13445,7 +13454,7 @@ pub fn kernel_directional(
             + (math::mul_add(t270, t767, t722 * t269)
                 - math::mul_add(t998, t341, t726 * t1004)));
     let t1671 = -t1670;
-    djd[411] = t1671;
+    djd[11][4] = t1671;
     let t1672 = math::mul_add(t407, t627, t573 * t406)
         - math::mul_add(t971, t470, t674 * t979)
         + (math::mul_add(t119, t642, t590 * t118)
@@ -13453,7 +13462,7 @@ pub fn kernel_directional(
             + (math::mul_add(t268, t656, t607 * t267)
                 - math::mul_add(t977, t342, t680 * t983)));
     let t1673 = -t1672;
-    djd[448] = t1673;
+    djd[12][4] = t1673;
     let t1674 = math::mul_add(t405, t627, t573 * t404)
         - math::mul_add(t971, t471, t662 * t979)
         + (math::mul_add(t117, t642, t590 * t116)
@@ -13461,7 +13470,7 @@ pub fn kernel_directional(
             + (math::mul_add(t266, t656, t607 * t265)
                 - math::mul_add(t977, t343, t668 * t983)));
     let t1675 = -t1674;
-    djd[485] = t1675;
+    djd[13][4] = t1675;
     let t1676 = math::mul_add(t403, t627, t573 * t402)
         - math::mul_add(t971, t472, t577 * t979)
         + (math::mul_add(t115, t642, t590 * t114)
@@ -13469,7 +13478,7 @@ pub fn kernel_directional(
             + (math::mul_add(t264, t656, t607 * t263)
                 - math::mul_add(t977, t344, t611 * t983)));
     let t1677 = -t1676;
-    djd[522] = t1677;
+    djd[14][4] = t1677;
     let t1678 = math::sub_mul(t480 * t400, t401, t522)
         - math::mul_add(t921, t462, t479 * t945)
         + (math::sub_mul(t496 * t261, t262, t530)
@@ -13477,7 +13486,7 @@ pub fn kernel_directional(
             - (math::mul_add(t113, t537, t512 * t112)
                 + math::mul_add(t932, t189, t511 * t956)));
     let t1679 = -t1678;
-    djd[559] = t1679;
+    djd[15][4] = t1679;
     let t1680 = math::sub_mul(t480 * t398, t399, t522)
         - math::mul_add(t921, t463, t545 * t945)
         + (math::sub_mul(t496 * t259, t260, t530)
@@ -13485,7 +13494,7 @@ pub fn kernel_directional(
             - (math::mul_add(t111, t537, t512 * t110)
                 + math::mul_add(t932, t190, t551 * t956)));
     let t1681 = -t1680;
-    djd[596] = t1681;
+    djd[16][4] = t1681;
     let t1682 = math::sub_mul(t480 * t392, t397, t522)
         - math::mul_add(t921, t461, t486 * t945)
         + (math::sub_mul(t496 * t254, t258, t530)
@@ -13493,7 +13502,7 @@ pub fn kernel_directional(
             - (math::mul_add(t109, t537, t512 * t105)
                 + math::mul_add(t932, t188, t516 * t956)));
     let t1683 = -t1682;
-    djd[633] = t1683;
+    djd[17][4] = t1683;
     let t1684 = -(math::mul_add(
         math::mul_add(t1176, t415, math::mul_add(t1182, t127, t1188 * t276)),
         v_d[8],
@@ -13518,7 +13527,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1182 * t130, t131, t1199)
                             + math::sub_mul(t1188 * t279, t280, t1205))),
             )));
-    djd[1003] = t1684;
+    djd[27][4] = t1684;
     let t1685 = -(math::mul_add(
         math::mul_add(t1211, t415, math::mul_add(t1214, t127, t1217 * t276)),
         v_d[8],
@@ -13543,7 +13552,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1214 * t130, t131, t1225)
                             + math::sub_mul(t1217 * t279, t280, t1228))),
             )));
-    djd[1040] = t1685;
+    djd[28][4] = t1685;
     let t1686 = -(math::mul_add(
         math::mul_add(t1230, t415, math::mul_add(t1231, t127, t1232 * t276)),
         v_d[8],
@@ -13568,7 +13577,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1231 * t130, t131, t1234)
                             + math::sub_mul(t1232 * t279, t280, t1235))),
             )));
-    djd[1077] = t1686;
+    djd[29][4] = t1686;
     let t1687 = -(math::mul_add(
         math::mul_add(t1237, t409, t1241 * t270),
         v_d[11],
@@ -13590,7 +13599,7 @@ pub fn kernel_directional(
                     * (math::mul_add(t413, t766, t1237 * t412)
                         + math::sub_mul(t1241 * t273, t274, t1243)),
             )));
-    djd[1114] = t1687;
+    djd[30][4] = t1687;
     let t1688 = -(math::mul_add(
         math::mul_add(t1248, t409, math::sub_mul(t1251 * t121, t1254, t270)),
         v_d[11],
@@ -13615,7 +13624,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1251 * t124, t125, t1262)
                             - math::mul_add(t274, t1265, t1254 * t273))),
             )));
-    djd[1151] = t1688;
+    djd[31][4] = t1688;
     let t1689 = -(math::mul_add(
         math::mul_add(t1267, t409, math::sub_mul(t1268 * t121, t1269, t270)),
         v_d[11],
@@ -13640,7 +13649,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1268 * t124, t125, t1271)
                             - math::mul_add(t274, t1272, t1269 * t273))),
             )));
-    djd[1188] = t1689;
+    djd[32][4] = t1689;
     let t1690 = -(math::mul_add(
         math::mul_add(t1278, t403, math::mul_add(t1284, t115, t1290 * t264)),
         v_d[14],
@@ -13665,7 +13674,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1284 * t118, t119, t1301)
                             + math::sub_mul(t1290 * t267, t268, t1307))),
             )));
-    djd[1225] = t1690;
+    djd[33][4] = t1690;
     let t1691 = -(math::mul_add(
         math::mul_add(t1313, t403, math::mul_add(t1316, t115, t1319 * t264)),
         v_d[14],
@@ -13690,7 +13699,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1316 * t118, t119, t1327)
                             + math::sub_mul(t1319 * t267, t268, t1330))),
             )));
-    djd[1262] = t1691;
+    djd[34][4] = t1691;
     let t1692 = -(math::mul_add(
         math::mul_add(t1332, t403, math::mul_add(t1333, t115, t1334 * t264)),
         v_d[14],
@@ -13715,12 +13724,12 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1333 * t118, t119, t1336)
                             + math::sub_mul(t1334 * t267, t268, t1337))),
             )));
-    djd[1299] = t1692;
-    djd[5] = t183;
-    djd[42] = t326;
-    djd[79] = t453;
-    djd[116] = t1147;
-    djd[153] = t1659;
+    djd[35][4] = t1692;
+    djd[0][5] = t183;
+    djd[1][5] = t326;
+    djd[2][5] = t453;
+    djd[3][5] = t1147;
+    djd[4][5] = t1659;
     let t1693 = t12 * 0.25;
     let t1694 = t11 * 0.25;
     let t1695 = math::sub_mul(t424 * t1693, t345, t1694);
@@ -14696,7 +14705,7 @@ pub fn kernel_directional(
                                                                             ),
                                                                     ) + (t1889 - math::mul_add(t1865, t192, t908 * t1871))))),
                                                 ))))))))))));
-    djd[190] = t1890;
+    djd[5][5] = t1890;
     let t1891 = math::mul_add(t450, t858, t804 * t449)
         - math::mul_add(t1127, t464, t893 * t1135)
         + (math::mul_add(t180, t873, t821 * t179)
@@ -14704,7 +14713,7 @@ pub fn kernel_directional(
             + (math::mul_add(t323, t887, t838 * t322)
                 - math::mul_add(t1133, t336, t899 * t1139)));
     let t1892 = -t1891;
-    djd[227] = t1892;
+    djd[6][5] = t1892;
     let t1893 = math::mul_add(t452, t858, t804 * t451)
         - math::mul_add(t1127, t465, t905 * t1135)
         + (math::mul_add(t182, t873, t821 * t181)
@@ -14712,7 +14721,7 @@ pub fn kernel_directional(
             + (math::mul_add(t325, t887, t838 * t324)
                 - math::mul_add(t1133, t337, t911 * t1139)));
     let t1894 = -t1893;
-    djd[264] = t1894;
+    djd[7][5] = t1894;
     let t1895 = math::mul_add(t448, t858, t804 * t447)
         - math::mul_add(t1127, t466, t808 * t1135)
         + (math::mul_add(t178, t873, t821 * t177)
@@ -14720,7 +14729,7 @@ pub fn kernel_directional(
             + (math::mul_add(t321, t887, t838 * t320)
                 - math::mul_add(t1133, t338, t842 * t1139)));
     let t1896 = -t1895;
-    djd[301] = t1896;
+    djd[8][5] = t1896;
     let t1897 = math::mul_add(t446, t742, t693 * t445)
         - math::mul_add(t1106, t467, t785 * t1114)
         + (math::mul_add(t176, t751, t705 * t175)
@@ -14728,7 +14737,7 @@ pub fn kernel_directional(
             + (math::mul_add(t319, t767, t722 * t318)
                 - math::mul_add(t1112, t339, t791 * t1118)));
     let t1898 = -t1897;
-    djd[338] = t1898;
+    djd[9][5] = t1898;
     let t1899 = math::mul_add(t444, t742, t693 * t443)
         - math::mul_add(t1106, t468, t773 * t1114)
         + (math::mul_add(t174, t751, t705 * t173)
@@ -14736,7 +14745,7 @@ pub fn kernel_directional(
             + (math::mul_add(t317, t767, t722 * t316)
                 - math::mul_add(t1112, t340, t779 * t1118)));
     let t1900 = -t1899;
-    djd[375] = t1900;
+    djd[10][5] = t1900;
     let t1901 = math::mul_add(t442, t742, t693 * t441)
         - math::mul_add(t1106, t469, t697 * t1114)
         + (math::mul_add(t172, t751, t705 * t171)
@@ -14744,7 +14753,7 @@ pub fn kernel_directional(
             + (math::mul_add(t315, t767, t722 * t314)
                 - math::mul_add(t1112, t341, t726 * t1118)));
     let t1902 = -t1901;
-    djd[412] = t1902;
+    djd[11][5] = t1902;
     let t1903 = math::mul_add(t440, t627, t573 * t439)
         - math::mul_add(t1085, t470, t674 * t1093)
         + (math::mul_add(t170, t642, t590 * t169)
@@ -14752,7 +14761,7 @@ pub fn kernel_directional(
             + (math::mul_add(t313, t656, t607 * t312)
                 - math::mul_add(t1091, t342, t680 * t1097)));
     let t1904 = -t1903;
-    djd[449] = t1904;
+    djd[12][5] = t1904;
     let t1905 = math::mul_add(t438, t627, t573 * t437)
         - math::mul_add(t1085, t471, t662 * t1093)
         + (math::mul_add(t168, t642, t590 * t167)
@@ -14760,7 +14769,7 @@ pub fn kernel_directional(
             + (math::mul_add(t311, t656, t607 * t310)
                 - math::mul_add(t1091, t343, t668 * t1097)));
     let t1906 = -t1905;
-    djd[486] = t1906;
+    djd[13][5] = t1906;
     let t1907 = math::mul_add(t436, t627, t573 * t435)
         - math::mul_add(t1085, t472, t577 * t1093)
         + (math::mul_add(t166, t642, t590 * t165)
@@ -14768,7 +14777,7 @@ pub fn kernel_directional(
             + (math::mul_add(t309, t656, t607 * t308)
                 - math::mul_add(t1091, t344, t611 * t1097)));
     let t1908 = -t1907;
-    djd[523] = t1908;
+    djd[14][5] = t1908;
     let t1909 = math::sub_mul(t480 * t433, t434, t522)
         - math::mul_add(t1037, t462, t479 * t1072)
         + (math::sub_mul(t496 * t306, t307, t530)
@@ -14776,7 +14785,7 @@ pub fn kernel_directional(
             - (math::mul_add(t164, t537, t512 * t163)
                 + math::mul_add(t1048, t189, t511 * t1064)));
     let t1910 = -t1909;
-    djd[560] = t1910;
+    djd[15][5] = t1910;
     let t1911 = math::sub_mul(t480 * t431, t432, t522)
         - math::mul_add(t1037, t463, t545 * t1072)
         + (math::sub_mul(t496 * t304, t305, t530)
@@ -14784,7 +14793,7 @@ pub fn kernel_directional(
             - (math::mul_add(t162, t537, t512 * t161)
                 + math::mul_add(t1048, t190, t551 * t1064)));
     let t1912 = -t1911;
-    djd[597] = t1912;
+    djd[16][5] = t1912;
     let t1913 = math::sub_mul(t480 * t427, t430, t522)
         - math::mul_add(t1037, t461, t486 * t1072)
         + (math::sub_mul(t496 * t299, t303, t530)
@@ -14792,7 +14801,7 @@ pub fn kernel_directional(
             - (math::mul_add(t160, t537, t512 * t156)
                 + math::mul_add(t1048, t188, t516 * t1064)));
     let t1914 = -t1913;
-    djd[634] = t1914;
+    djd[17][5] = t1914;
     let t1915 = -(math::mul_add(
         math::mul_add(t1176, t448, math::mul_add(t1182, t178, t1188 * t321)),
         v_d[8],
@@ -14817,7 +14826,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1182 * t181, t182, t1199)
                             + math::sub_mul(t1188 * t324, t325, t1205))),
             )));
-    djd[1004] = t1915;
+    djd[27][5] = t1915;
     let t1916 = -(math::mul_add(
         math::mul_add(t1211, t448, math::mul_add(t1214, t178, t1217 * t321)),
         v_d[8],
@@ -14842,7 +14851,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1214 * t181, t182, t1225)
                             + math::sub_mul(t1217 * t324, t325, t1228))),
             )));
-    djd[1041] = t1916;
+    djd[28][5] = t1916;
     let t1917 = -(math::mul_add(
         math::mul_add(t1230, t448, math::mul_add(t1231, t178, t1232 * t321)),
         v_d[8],
@@ -14867,7 +14876,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1231 * t181, t182, t1234)
                             + math::sub_mul(t1232 * t324, t325, t1235))),
             )));
-    djd[1078] = t1917;
+    djd[29][5] = t1917;
     let t1918 = -(math::mul_add(
         math::mul_add(t1237, t442, t1241 * t315),
         v_d[11],
@@ -14889,7 +14898,7 @@ pub fn kernel_directional(
                     * (math::mul_add(t446, t766, t1237 * t445)
                         + math::sub_mul(t1241 * t318, t319, t1243)),
             )));
-    djd[1115] = t1918;
+    djd[30][5] = t1918;
     let t1919 = -(math::mul_add(
         math::mul_add(t1248, t442, math::sub_mul(t1251 * t172, t1254, t315)),
         v_d[11],
@@ -14914,7 +14923,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1251 * t175, t176, t1262)
                             - math::mul_add(t319, t1265, t1254 * t318))),
             )));
-    djd[1152] = t1919;
+    djd[31][5] = t1919;
     let t1920 = -(math::mul_add(
         math::mul_add(t1267, t442, math::sub_mul(t1268 * t172, t1269, t315)),
         v_d[11],
@@ -14939,7 +14948,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1268 * t175, t176, t1271)
                             - math::mul_add(t319, t1272, t1269 * t318))),
             )));
-    djd[1189] = t1920;
+    djd[32][5] = t1920;
     let t1921 = -(math::mul_add(
         math::mul_add(t1278, t436, math::mul_add(t1284, t166, t1290 * t309)),
         v_d[14],
@@ -14964,7 +14973,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1284 * t169, t170, t1301)
                             + math::sub_mul(t1290 * t312, t313, t1307))),
             )));
-    djd[1226] = t1921;
+    djd[33][5] = t1921;
     let t1922 = -(math::mul_add(
         math::mul_add(t1313, t436, math::mul_add(t1316, t166, t1319 * t309)),
         v_d[14],
@@ -14989,7 +14998,7 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1316 * t169, t170, t1327)
                             + math::sub_mul(t1319 * t312, t313, t1330))),
             )));
-    djd[1263] = t1922;
+    djd[34][5] = t1922;
     let t1923 = -(math::mul_add(
         math::mul_add(t1332, t436, math::mul_add(t1333, t166, t1334 * t309)),
         v_d[14],
@@ -15014,26 +15023,26 @@ pub fn kernel_directional(
                         + (math::sub_mul(t1333 * t169, t170, t1336)
                             + math::sub_mul(t1334 * t312, t313, t1337))),
             )));
-    djd[1300] = t1923;
-    djd[117] = t1206;
-    djd[154] = t1684;
-    djd[191] = t1915;
+    djd[35][5] = t1923;
+    djd[3][6] = t1206;
+    djd[4][6] = t1684;
+    djd[5][6] = t1915;
     let t1924 = math::mul_add(t1176, t464, t893 * t1193)
         + (math::sub_mul(t1182 * t191, t896, t1199)
             + math::sub_mul(t1188 * t336, t899, t1205));
     let t1925 = -t1924;
-    djd[228] = t1925;
+    djd[6][6] = t1925;
     let t1926 = math::mul_add(t1176, t465, t905 * t1193)
         + (math::sub_mul(t1182 * t192, t908, t1199)
             + math::sub_mul(t1188 * t337, t911, t1205));
     let t1927 = -t1926;
-    djd[265] = t1927;
+    djd[7][6] = t1927;
     let t1928 = math::mul_add(t1176, t466, t808 * t1193)
         + (math::sub_mul(t1182 * t193, t825, t1199)
             + math::sub_mul(t1188 * t338, t842, t1205));
     let t1929 = -t1928;
-    djd[302] = t1929;
-    djd[672] = 0.0;
+    djd[8][6] = t1929;
+    djd[18][6] = 0.0;
     let t1930 = 25.0 * t1209;
     let t1931 = math::mul_sub(t22, t1209, t802);
     let t1932 = math::add_mul(t796 + t1930, 21.720689879586, t1931);
@@ -15111,7 +15120,7 @@ pub fn kernel_directional(
                         + (math::mul_add(t1936, t192, t908 * t1944)
                             + math::mul_add(t1939, t337, t911 * t1946))),
             )));
-    djd[1005] = t1951;
+    djd[27][6] = t1951;
     let t1952 = 25.0 * t1175;
     let t1953 = math::mul_add(t22, t1175, t21 * t1174);
     let t1954 = math::add_mul(math::mul_add(55.0, t1173, t1952), 21.720689879586, t1953);
@@ -15157,7 +15166,7 @@ pub fn kernel_directional(
                         + (math::mul_add(t1957, t192, t908 * t1966)
                             + math::mul_add(t1960, t337, t911 * t1969))),
             ));
-    djd[1042] = t1970;
+    djd[28][6] = t1970;
     let t1971 = math::add_mul(t1952, 21.720689879586, t1953 + t1953);
     let t1972 = math::add_mul(t1955, 21.720689879586, t1956 + t1956);
     let t1973 = math::add_mul(t1958, 21.720689879586, t1959 + t1959);
@@ -15188,27 +15197,27 @@ pub fn kernel_directional(
                         + (math::mul_add(t1972, t192, t908 * t1975)
                             + math::mul_add(t1973, t337, t911 * t1976))),
             ));
-    djd[1079] = t1977;
-    djd[118] = t1229;
-    djd[155] = t1685;
-    djd[192] = t1916;
+    djd[29][6] = t1977;
+    djd[3][7] = t1229;
+    djd[4][7] = t1685;
+    djd[5][7] = t1916;
     let t1978 = math::mul_add(t1211, t464, t893 * t1222)
         + (math::sub_mul(t1214 * t191, t896, t1225)
             + math::sub_mul(t1217 * t336, t899, t1228));
     let t1979 = -t1978;
-    djd[229] = t1979;
+    djd[6][7] = t1979;
     let t1980 = math::mul_add(t1211, t465, t905 * t1222)
         + (math::sub_mul(t1214 * t192, t908, t1225)
             + math::sub_mul(t1217 * t337, t911, t1228));
     let t1981 = -t1980;
-    djd[266] = t1981;
+    djd[7][7] = t1981;
     let t1982 = math::mul_add(t1211, t466, t808 * t1222)
         + (math::sub_mul(t1214 * t193, t825, t1225)
             + math::sub_mul(t1217 * t338, t842, t1228));
     let t1983 = -t1982;
-    djd[303] = t1983;
-    djd[710] = 0.0;
-    djd[1006] = t1970;
+    djd[8][7] = t1983;
+    djd[19][7] = 0.0;
+    djd[27][7] = t1970;
     let t1984 = t820 + (t813 + t817);
     let t1985 = t837 + (t830 + t834);
     let t1986 = -(math::mul_add(
@@ -15235,7 +15244,7 @@ pub fn kernel_directional(
                         - (math::mul_add(t1984, t192, t908 * t872)
                             + math::mul_add(t1985, t337, t911 * t886))),
             )));
-    djd[1043] = t1986;
+    djd[28][7] = t1986;
     let t1987 = t1931 + t1931;
     let t1988 = math::add_mul(t1930, 21.720689879586, t1987);
     let t1989 = t819 + t819;
@@ -15272,28 +15281,28 @@ pub fn kernel_directional(
                         - (math::mul_add(t1990, t192, t908 * t1996)
                             + math::mul_add(t1992, t337, t911 * t1998))),
             )));
-    djd[1080] = t1999;
-    djd[119] = t1236;
-    djd[156] = t1686;
-    djd[193] = t1917;
+    djd[29][7] = t1999;
+    djd[3][8] = t1236;
+    djd[4][8] = t1686;
+    djd[5][8] = t1917;
     let t2000 = math::mul_add(t1230, t464, t893 * t1233)
         + (math::sub_mul(t1231 * t191, t896, t1234)
             + math::sub_mul(t1232 * t336, t899, t1235));
     let t2001 = -t2000;
-    djd[230] = t2001;
+    djd[6][8] = t2001;
     let t2002 = math::mul_add(t1230, t465, t905 * t1233)
         + (math::sub_mul(t1231 * t192, t908, t1234)
             + math::sub_mul(t1232 * t337, t911, t1235));
     let t2003 = -t2002;
-    djd[267] = t2003;
+    djd[7][8] = t2003;
     let t2004 = math::mul_add(t1230, t466, t808 * t1233)
         + (math::sub_mul(t1231 * t193, t825, t1234)
             + math::sub_mul(t1232 * t338, t842, t1235));
     let t2005 = -t2004;
-    djd[304] = t2005;
-    djd[748] = 0.0;
-    djd[1007] = t1977;
-    djd[1044] = t1999;
+    djd[8][8] = t2005;
+    djd[20][8] = 0.0;
+    djd[27][8] = t1977;
+    djd[28][8] = t1999;
     let t2006 = math::add_mul(t1930, 21.720689879586, t1987 + (t1931 - t803));
     let t2007 = math::add_mul(t817, 21.720689879586, t1989 + t1989);
     let t2008 = math::add_mul(t834, 21.720689879586, t1991 + t1991);
@@ -15324,23 +15333,23 @@ pub fn kernel_directional(
                         - (math::mul_add(t2007, t192, t908 * t2010)
                             + math::mul_add(t2008, t337, t911 * t2011))),
             )));
-    djd[1081] = t2012;
-    djd[120] = t1244;
-    djd[157] = t1687;
-    djd[194] = t1918;
+    djd[29][8] = t2012;
+    djd[3][9] = t1244;
+    djd[4][9] = t1687;
+    djd[5][9] = t1918;
     let t2013 = math::mul_add(t1237, t467, t785 * t766)
         + math::sub_mul(t1241 * t339, t791, t1243);
     let t2014 = -t2013;
-    djd[342] = t2014;
+    djd[9][9] = t2014;
     let t2015 = math::mul_add(t1237, t468, t773 * t766)
         + math::sub_mul(t1241 * t340, t779, t1243);
     let t2016 = -t2015;
-    djd[379] = t2016;
+    djd[10][9] = t2016;
     let t2017 = math::mul_add(t1237, t469, t697 * t766)
         + math::sub_mul(t1241 * t341, t726, t1243);
     let t2018 = -t2017;
-    djd[416] = t2018;
-    djd[786] = 0.0;
+    djd[11][9] = t2018;
+    djd[21][9] = 0.0;
     let t2019 = t697 * t1241;
     let t2020 = t715 - t713;
     let t2021 = math::add_mul(
@@ -15374,7 +15383,7 @@ pub fn kernel_directional(
                 v_d[10],
                 phi_d[10] * (t2028 + math::mul_add(t2021, t340, t779 * t2024)),
             )));
-    djd[1119] = t2029;
+    djd[30][9] = t2029;
     let t2030 = math::mul_add(
         math::mul_add(t697, t1254, t726 * t1248),
         v_d[11],
@@ -15396,7 +15405,7 @@ pub fn kernel_directional(
                     * (math::mul_add(t1254, t468, t773 * t1265)
                         + math::mul_add(t1248, t340, t779 * t1259)),
             ));
-    djd[1156] = t2030;
+    djd[31][9] = t2030;
     let t2031 = math::add_mul(t1245, 24.250933602064, t1247 + t1247);
     let t2032 = math::add_mul(t1255, 24.250933602064, t1258 + t1258);
     let t2033 = math::mul_add(
@@ -15420,27 +15429,27 @@ pub fn kernel_directional(
                     * (math::mul_add(t1269, t468, t773 * t1272)
                         + math::mul_add(t2031, t340, t779 * t2032)),
             ));
-    djd[1193] = t2033;
-    djd[121] = t1266;
-    djd[158] = t1688;
-    djd[195] = t1919;
+    djd[32][9] = t2033;
+    djd[3][10] = t1266;
+    djd[4][10] = t1688;
+    djd[5][10] = t1919;
     let t2034 = math::mul_add(t1248, t467, t785 * t1259)
         + (math::sub_mul(t1251 * t194, t788, t1262)
             - math::mul_add(t1254, t339, t791 * t1265));
     let t2035 = -t2034;
-    djd[343] = t2035;
+    djd[9][10] = t2035;
     let t2036 = math::mul_add(t1248, t468, t773 * t1259)
         + (math::sub_mul(t1251 * t195, t776, t1262)
             - math::mul_add(t1254, t340, t779 * t1265));
     let t2037 = -t2036;
-    djd[380] = t2037;
+    djd[10][10] = t2037;
     let t2038 = math::mul_add(t1248, t469, t697 * t1259)
         + (math::sub_mul(t1251 * t196, t709, t1262)
             - math::mul_add(t1254, t341, t726 * t1265));
     let t2039 = -t2038;
-    djd[417] = t2039;
-    djd[824] = 0.0;
-    djd[1120] = t2030;
+    djd[11][10] = t2039;
+    djd[22][10] = 0.0;
+    djd[30][10] = t2030;
     let t2040 = t704 + (t699 + t701);
     let t2041 = -(math::mul_add(
         t2019 - math::mul_add(t709, t2040, t726 * t1237),
@@ -15466,7 +15475,7 @@ pub fn kernel_directional(
                         - (math::mul_add(t2040, t195, t776 * t750)
                             + math::mul_add(t1237, t340, t779 * t766))),
             )));
-    djd[1157] = t2041;
+    djd[31][10] = t2041;
     let t2042 = t1240 + t1240;
     let t2043 = math::add_mul(t1239, 24.250933602064, t2042);
     let t2044 = t703 + t703;
@@ -15503,28 +15512,28 @@ pub fn kernel_directional(
                         - (math::mul_add(t2045, t195, t776 * t2051)
                             + math::mul_add(t2047, t340, t779 * t2053))),
             )));
-    djd[1194] = t2054;
-    djd[122] = t1273;
-    djd[159] = t1689;
-    djd[196] = t1920;
+    djd[32][10] = t2054;
+    djd[3][11] = t1273;
+    djd[4][11] = t1689;
+    djd[5][11] = t1920;
     let t2055 = math::mul_add(t1267, t467, t785 * t1270)
         + (math::sub_mul(t1268 * t194, t788, t1271)
             - math::mul_add(t1269, t339, t791 * t1272));
     let t2056 = -t2055;
-    djd[344] = t2056;
+    djd[9][11] = t2056;
     let t2057 = math::mul_add(t1267, t468, t773 * t1270)
         + (math::sub_mul(t1268 * t195, t776, t1271)
             - math::mul_add(t1269, t340, t779 * t1272));
     let t2058 = -t2057;
-    djd[381] = t2058;
+    djd[10][11] = t2058;
     let t2059 = math::mul_add(t1267, t469, t697 * t1270)
         + (math::sub_mul(t1268 * t196, t709, t1271)
             - math::mul_add(t1269, t341, t726 * t1272));
     let t2060 = -t2059;
-    djd[418] = t2060;
-    djd[862] = 0.0;
-    djd[1121] = t2033;
-    djd[1158] = t2054;
+    djd[11][11] = t2060;
+    djd[23][11] = 0.0;
+    djd[30][11] = t2033;
+    djd[31][11] = t2054;
     let t2061 = math::add_mul(t1239, 24.250933602064, t2042 + (t1240 - t692));
     let t2062 = math::add_mul(t701, 24.250933602064, t2044 + t2044);
     let t2063 = math::add_mul(t717, 24.250933602064, t2046 + t2046);
@@ -15555,26 +15564,26 @@ pub fn kernel_directional(
                         - (math::mul_add(t2062, t195, t776 * t2065)
                             + math::mul_add(t2063, t340, t779 * t2066))),
             )));
-    djd[1195] = t2067;
-    djd[123] = t1308;
-    djd[160] = t1690;
-    djd[197] = t1921;
+    djd[32][11] = t2067;
+    djd[3][12] = t1308;
+    djd[4][12] = t1690;
+    djd[5][12] = t1921;
     let t2068 = math::mul_add(t1278, t470, t674 * t1295)
         + (math::sub_mul(t1284 * t197, t677, t1301)
             + math::sub_mul(t1290 * t342, t680, t1307));
     let t2069 = -t2068;
-    djd[456] = t2069;
+    djd[12][12] = t2069;
     let t2070 = math::mul_add(t1278, t471, t662 * t1295)
         + (math::sub_mul(t1284 * t198, t665, t1301)
             + math::sub_mul(t1290 * t343, t668, t1307));
     let t2071 = -t2070;
-    djd[493] = t2071;
+    djd[13][12] = t2071;
     let t2072 = math::mul_add(t1278, t472, t577 * t1295)
         + (math::sub_mul(t1284 * t199, t594, t1301)
             + math::sub_mul(t1290 * t344, t611, t1307));
     let t2073 = -t2072;
-    djd[530] = t2073;
-    djd[900] = 0.0;
+    djd[14][12] = t2073;
+    djd[24][12] = 0.0;
     let t2074 = 25.0 * t1311;
     let t2075 = math::mul_sub(t34, t1311, t571);
     let t2076 = math::add_mul(t565 + t2074, 22.654299644451, t2075);
@@ -15652,7 +15661,7 @@ pub fn kernel_directional(
                         + (math::mul_add(t2080, t198, t665 * t2088)
                             + math::mul_add(t2083, t343, t668 * t2090))),
             )));
-    djd[1233] = t2095;
+    djd[33][12] = t2095;
     let t2096 = 25.0 * t1277;
     let t2097 = math::mul_add(t34, t1277, t33 * t1276);
     let t2098 = math::add_mul(math::mul_add(55.0, t1275, t2096), 22.654299644451, t2097);
@@ -15698,7 +15707,7 @@ pub fn kernel_directional(
                         + (math::mul_add(t2101, t198, t665 * t2110)
                             + math::mul_add(t2104, t343, t668 * t2113))),
             ));
-    djd[1270] = t2114;
+    djd[34][12] = t2114;
     let t2115 = math::add_mul(t2096, 22.654299644451, t2097 + t2097);
     let t2116 = math::add_mul(t2099, 22.654299644451, t2100 + t2100);
     let t2117 = math::add_mul(t2102, 22.654299644451, t2103 + t2103);
@@ -15729,27 +15738,27 @@ pub fn kernel_directional(
                         + (math::mul_add(t2116, t198, t665 * t2119)
                             + math::mul_add(t2117, t343, t668 * t2120))),
             ));
-    djd[1307] = t2121;
-    djd[124] = t1331;
-    djd[161] = t1691;
-    djd[198] = t1922;
+    djd[35][12] = t2121;
+    djd[3][13] = t1331;
+    djd[4][13] = t1691;
+    djd[5][13] = t1922;
     let t2122 = math::mul_add(t1313, t470, t674 * t1324)
         + (math::sub_mul(t1316 * t197, t677, t1327)
             + math::sub_mul(t1319 * t342, t680, t1330));
     let t2123 = -t2122;
-    djd[457] = t2123;
+    djd[12][13] = t2123;
     let t2124 = math::mul_add(t1313, t471, t662 * t1324)
         + (math::sub_mul(t1316 * t198, t665, t1327)
             + math::sub_mul(t1319 * t343, t668, t1330));
     let t2125 = -t2124;
-    djd[494] = t2125;
+    djd[13][13] = t2125;
     let t2126 = math::mul_add(t1313, t472, t577 * t1324)
         + (math::sub_mul(t1316 * t199, t594, t1327)
             + math::sub_mul(t1319 * t344, t611, t1330));
     let t2127 = -t2126;
-    djd[531] = t2127;
-    djd[938] = 0.0;
-    djd[1234] = t2114;
+    djd[14][13] = t2127;
+    djd[25][13] = 0.0;
+    djd[33][13] = t2114;
     let t2128 = t589 + (t582 + t586);
     let t2129 = t606 + (t599 + t603);
     let t2130 = -(math::mul_add(
@@ -15776,7 +15785,7 @@ pub fn kernel_directional(
                         - (math::mul_add(t2128, t198, t665 * t641)
                             + math::mul_add(t2129, t343, t668 * t655))),
             )));
-    djd[1271] = t2130;
+    djd[34][13] = t2130;
     let t2131 = t2075 + t2075;
     let t2132 = math::add_mul(t2074, 22.654299644451, t2131);
     let t2133 = t588 + t588;
@@ -15813,28 +15822,28 @@ pub fn kernel_directional(
                         - (math::mul_add(t2134, t198, t665 * t2140)
                             + math::mul_add(t2136, t343, t668 * t2142))),
             )));
-    djd[1308] = t2143;
-    djd[125] = t1338;
-    djd[162] = t1692;
-    djd[199] = t1923;
+    djd[35][13] = t2143;
+    djd[3][14] = t1338;
+    djd[4][14] = t1692;
+    djd[5][14] = t1923;
     let t2144 = math::mul_add(t1332, t470, t674 * t1335)
         + (math::sub_mul(t1333 * t197, t677, t1336)
             + math::sub_mul(t1334 * t342, t680, t1337));
     let t2145 = -t2144;
-    djd[458] = t2145;
+    djd[12][14] = t2145;
     let t2146 = math::mul_add(t1332, t471, t662 * t1335)
         + (math::sub_mul(t1333 * t198, t665, t1336)
             + math::sub_mul(t1334 * t343, t668, t1337));
     let t2147 = -t2146;
-    djd[495] = t2147;
+    djd[13][14] = t2147;
     let t2148 = math::mul_add(t1332, t472, t577 * t1335)
         + (math::sub_mul(t1333 * t199, t594, t1336)
             + math::sub_mul(t1334 * t344, t611, t1337));
     let t2149 = -t2148;
-    djd[532] = t2149;
-    djd[976] = 0.0;
-    djd[1235] = t2121;
-    djd[1272] = t2143;
+    djd[14][14] = t2149;
+    djd[26][14] = 0.0;
+    djd[33][14] = t2121;
+    djd[34][14] = t2143;
     let t2150 = math::add_mul(t2074, 22.654299644451, t2131 + (t2075 - t572));
     let t2151 = math::add_mul(t586, 22.654299644451, t2133 + t2133);
     let t2152 = math::add_mul(t603, 22.654299644451, t2135 + t2135);
@@ -15865,276 +15874,276 @@ pub fn kernel_directional(
                         - (math::mul_add(t2151, t198, t665 * t2154)
                             + math::mul_add(t2152, t343, t668 * t2155))),
             )));
-    djd[1309] = t2156;
+    djd[35][14] = t2156;
     let t2157 = chart[9] * (30.0 * t191);
-    djd[15] = t2157;
+    djd[0][15] = t2157;
     let t2158 = chart[9] * (30.0 * t336);
-    djd[52] = t2158;
+    djd[1][15] = t2158;
     let t2159 = chart[9] * (30.0 * t464);
-    djd[89] = t2159;
+    djd[2][15] = t2159;
     let t2160 = -(chart[9] * (30.0 * t1148));
-    djd[126] = t2160;
+    djd[3][15] = t2160;
     let t2161 = -(chart[9] * (30.0 * t1660));
-    djd[163] = t2161;
+    djd[4][15] = t2161;
     let t2162 = -(chart[9] * (30.0 * t1891));
-    djd[200] = t2162;
-    djd[237] = 0.0;
+    djd[5][15] = t2162;
+    djd[6][15] = 0.0;
     let t2163 = -(chart[9] * (30.0 * t1924));
-    djd[1014] = t2163;
+    djd[27][15] = t2163;
     let t2164 = -(chart[9] * (30.0 * t1978));
-    djd[1051] = t2164;
+    djd[28][15] = t2164;
     let t2165 = -(chart[9] * (30.0 * t2000));
-    djd[1088] = t2165;
+    djd[29][15] = t2165;
     let t2166 = chart[9] * (30.0 * t192);
-    djd[16] = t2166;
+    djd[0][16] = t2166;
     let t2167 = chart[9] * (30.0 * t337);
-    djd[53] = t2167;
+    djd[1][16] = t2167;
     let t2168 = chart[9] * (30.0 * t465);
-    djd[90] = t2168;
+    djd[2][16] = t2168;
     let t2169 = -(chart[9] * (30.0 * t1150));
-    djd[127] = t2169;
+    djd[3][16] = t2169;
     let t2170 = -(chart[9] * (30.0 * t1662));
-    djd[164] = t2170;
+    djd[4][16] = t2170;
     let t2171 = -(chart[9] * (30.0 * t1893));
-    djd[201] = t2171;
-    djd[275] = 0.0;
+    djd[5][16] = t2171;
+    djd[7][16] = 0.0;
     let t2172 = -(chart[9] * (30.0 * t1926));
-    djd[1015] = t2172;
+    djd[27][16] = t2172;
     let t2173 = -(chart[9] * (30.0 * t1980));
-    djd[1052] = t2173;
+    djd[28][16] = t2173;
     let t2174 = -(chart[9] * (30.0 * t2002));
-    djd[1089] = t2174;
+    djd[29][16] = t2174;
     let t2175 = chart[9] * (30.0 * t193);
-    djd[17] = t2175;
+    djd[0][17] = t2175;
     let t2176 = chart[9] * (30.0 * t338);
-    djd[54] = t2176;
+    djd[1][17] = t2176;
     let t2177 = chart[9] * (30.0 * t466);
-    djd[91] = t2177;
+    djd[2][17] = t2177;
     let t2178 = -(chart[9] * (30.0 * t1152));
-    djd[128] = t2178;
+    djd[3][17] = t2178;
     let t2179 = -(chart[9] * (30.0 * t1664));
-    djd[165] = t2179;
+    djd[4][17] = t2179;
     let t2180 = -(chart[9] * (30.0 * t1895));
-    djd[202] = t2180;
-    djd[313] = 0.0;
+    djd[5][17] = t2180;
+    djd[8][17] = 0.0;
     let t2181 = -(chart[9] * (30.0 * t1928));
-    djd[1016] = t2181;
+    djd[27][17] = t2181;
     let t2182 = -(chart[9] * (30.0 * t1982));
-    djd[1053] = t2182;
+    djd[28][17] = t2182;
     let t2183 = -(chart[9] * (30.0 * t2004));
-    djd[1090] = t2183;
+    djd[29][17] = t2183;
     let t2184 = chart[10] * (30.0 * t194);
-    djd[18] = t2184;
+    djd[0][18] = t2184;
     let t2185 = chart[10] * (30.0 * t339);
-    djd[55] = t2185;
+    djd[1][18] = t2185;
     let t2186 = chart[10] * (30.0 * t467);
-    djd[92] = t2186;
+    djd[2][18] = t2186;
     let t2187 = -(chart[10] * (30.0 * t1154));
-    djd[129] = t2187;
+    djd[3][18] = t2187;
     let t2188 = -(chart[10] * (30.0 * t1666));
-    djd[166] = t2188;
+    djd[4][18] = t2188;
     let t2189 = -(chart[10] * (30.0 * t1897));
-    djd[203] = t2189;
-    djd[351] = 0.0;
+    djd[5][18] = t2189;
+    djd[9][18] = 0.0;
     let t2190 = -(chart[10] * (30.0 * t2013));
-    djd[1128] = t2190;
+    djd[30][18] = t2190;
     let t2191 = -(chart[10] * (30.0 * t2034));
-    djd[1165] = t2191;
+    djd[31][18] = t2191;
     let t2192 = -(chart[10] * (30.0 * t2055));
-    djd[1202] = t2192;
+    djd[32][18] = t2192;
     let t2193 = chart[10] * (30.0 * t195);
-    djd[19] = t2193;
+    djd[0][19] = t2193;
     let t2194 = chart[10] * (30.0 * t340);
-    djd[56] = t2194;
+    djd[1][19] = t2194;
     let t2195 = chart[10] * (30.0 * t468);
-    djd[93] = t2195;
+    djd[2][19] = t2195;
     let t2196 = -(chart[10] * (30.0 * t1156));
-    djd[130] = t2196;
+    djd[3][19] = t2196;
     let t2197 = -(chart[10] * (30.0 * t1668));
-    djd[167] = t2197;
+    djd[4][19] = t2197;
     let t2198 = -(chart[10] * (30.0 * t1899));
-    djd[204] = t2198;
-    djd[389] = 0.0;
+    djd[5][19] = t2198;
+    djd[10][19] = 0.0;
     let t2199 = -(chart[10] * (30.0 * t2015));
-    djd[1129] = t2199;
+    djd[30][19] = t2199;
     let t2200 = -(chart[10] * (30.0 * t2036));
-    djd[1166] = t2200;
+    djd[31][19] = t2200;
     let t2201 = -(chart[10] * (30.0 * t2057));
-    djd[1203] = t2201;
+    djd[32][19] = t2201;
     let t2202 = chart[10] * (30.0 * t196);
-    djd[20] = t2202;
+    djd[0][20] = t2202;
     let t2203 = chart[10] * (30.0 * t341);
-    djd[57] = t2203;
+    djd[1][20] = t2203;
     let t2204 = chart[10] * (30.0 * t469);
-    djd[94] = t2204;
+    djd[2][20] = t2204;
     let t2205 = -(chart[10] * (30.0 * t1158));
-    djd[131] = t2205;
+    djd[3][20] = t2205;
     let t2206 = -(chart[10] * (30.0 * t1670));
-    djd[168] = t2206;
+    djd[4][20] = t2206;
     let t2207 = -(chart[10] * (30.0 * t1901));
-    djd[205] = t2207;
-    djd[427] = 0.0;
+    djd[5][20] = t2207;
+    djd[11][20] = 0.0;
     let t2208 = -(chart[10] * (30.0 * t2017));
-    djd[1130] = t2208;
+    djd[30][20] = t2208;
     let t2209 = -(chart[10] * (30.0 * t2038));
-    djd[1167] = t2209;
+    djd[31][20] = t2209;
     let t2210 = -(chart[10] * (30.0 * t2059));
-    djd[1204] = t2210;
+    djd[32][20] = t2210;
     let t2211 = chart[11] * (30.0 * t197);
-    djd[21] = t2211;
+    djd[0][21] = t2211;
     let t2212 = chart[11] * (30.0 * t342);
-    djd[58] = t2212;
+    djd[1][21] = t2212;
     let t2213 = chart[11] * (30.0 * t470);
-    djd[95] = t2213;
+    djd[2][21] = t2213;
     let t2214 = -(chart[11] * (30.0 * t1160));
-    djd[132] = t2214;
+    djd[3][21] = t2214;
     let t2215 = -(chart[11] * (30.0 * t1672));
-    djd[169] = t2215;
+    djd[4][21] = t2215;
     let t2216 = -(chart[11] * (30.0 * t1903));
-    djd[206] = t2216;
-    djd[465] = 0.0;
+    djd[5][21] = t2216;
+    djd[12][21] = 0.0;
     let t2217 = -(chart[11] * (30.0 * t2068));
-    djd[1242] = t2217;
+    djd[33][21] = t2217;
     let t2218 = -(chart[11] * (30.0 * t2122));
-    djd[1279] = t2218;
+    djd[34][21] = t2218;
     let t2219 = -(chart[11] * (30.0 * t2144));
-    djd[1316] = t2219;
+    djd[35][21] = t2219;
     let t2220 = chart[11] * (30.0 * t198);
-    djd[22] = t2220;
+    djd[0][22] = t2220;
     let t2221 = chart[11] * (30.0 * t343);
-    djd[59] = t2221;
+    djd[1][22] = t2221;
     let t2222 = chart[11] * (30.0 * t471);
-    djd[96] = t2222;
+    djd[2][22] = t2222;
     let t2223 = -(chart[11] * (30.0 * t1162));
-    djd[133] = t2223;
+    djd[3][22] = t2223;
     let t2224 = -(chart[11] * (30.0 * t1674));
-    djd[170] = t2224;
+    djd[4][22] = t2224;
     let t2225 = -(chart[11] * (30.0 * t1905));
-    djd[207] = t2225;
-    djd[503] = 0.0;
+    djd[5][22] = t2225;
+    djd[13][22] = 0.0;
     let t2226 = -(chart[11] * (30.0 * t2070));
-    djd[1243] = t2226;
+    djd[33][22] = t2226;
     let t2227 = -(chart[11] * (30.0 * t2124));
-    djd[1280] = t2227;
+    djd[34][22] = t2227;
     let t2228 = -(chart[11] * (30.0 * t2146));
-    djd[1317] = t2228;
+    djd[35][22] = t2228;
     let t2229 = chart[11] * (30.0 * t199);
-    djd[23] = t2229;
+    djd[0][23] = t2229;
     let t2230 = chart[11] * (30.0 * t344);
-    djd[60] = t2230;
+    djd[1][23] = t2230;
     let t2231 = chart[11] * (30.0 * t472);
-    djd[97] = t2231;
+    djd[2][23] = t2231;
     let t2232 = -(chart[11] * (30.0 * t1164));
-    djd[134] = t2232;
+    djd[3][23] = t2232;
     let t2233 = -(chart[11] * (30.0 * t1676));
-    djd[171] = t2233;
+    djd[4][23] = t2233;
     let t2234 = -(chart[11] * (30.0 * t1907));
-    djd[208] = t2234;
-    djd[541] = 0.0;
+    djd[5][23] = t2234;
+    djd[14][23] = 0.0;
     let t2235 = -(chart[11] * (30.0 * t2072));
-    djd[1244] = t2235;
+    djd[33][23] = t2235;
     let t2236 = -(chart[11] * (30.0 * t2126));
-    djd[1281] = t2236;
+    djd[34][23] = t2236;
     let t2237 = -(chart[11] * (30.0 * t2148));
-    djd[1318] = t2237;
+    djd[35][23] = t2237;
     let t2238 = chart[12] * (30.0 * t189);
-    djd[24] = t2238;
+    djd[0][24] = t2238;
     let t2239 = chart[12] * (30.0 * t334);
-    djd[61] = t2239;
+    djd[1][24] = t2239;
     let t2240 = chart[12] * (30.0 * t462);
-    djd[98] = t2240;
+    djd[2][24] = t2240;
     let t2241 = -(chart[12] * (30.0 * t1166));
-    djd[135] = t2241;
+    djd[3][24] = t2241;
     let t2242 = -(chart[12] * (30.0 * t1678));
-    djd[172] = t2242;
+    djd[4][24] = t2242;
     let t2243 = -(chart[12] * (30.0 * t1909));
-    djd[209] = t2243;
-    djd[579] = 0.0;
+    djd[5][24] = t2243;
+    djd[15][24] = 0.0;
     let t2244 = chart[12] * (30.0 * t190);
-    djd[25] = t2244;
+    djd[0][25] = t2244;
     let t2245 = chart[12] * (30.0 * t335);
-    djd[62] = t2245;
+    djd[1][25] = t2245;
     let t2246 = chart[12] * (30.0 * t463);
-    djd[99] = t2246;
+    djd[2][25] = t2246;
     let t2247 = -(chart[12] * (30.0 * t1168));
-    djd[136] = t2247;
+    djd[3][25] = t2247;
     let t2248 = -(chart[12] * (30.0 * t1680));
-    djd[173] = t2248;
+    djd[4][25] = t2248;
     let t2249 = -(chart[12] * (30.0 * t1911));
-    djd[210] = t2249;
-    djd[617] = 0.0;
+    djd[5][25] = t2249;
+    djd[16][25] = 0.0;
     let t2250 = chart[12] * (30.0 * t188);
-    djd[26] = t2250;
+    djd[0][26] = t2250;
     let t2251 = chart[12] * (30.0 * t333);
-    djd[63] = t2251;
+    djd[1][26] = t2251;
     let t2252 = chart[12] * (30.0 * t461);
-    djd[100] = t2252;
+    djd[2][26] = t2252;
     let t2253 = -(chart[12] * (30.0 * t1170));
-    djd[137] = t2253;
+    djd[3][26] = t2253;
     let t2254 = -(chart[12] * (30.0 * t1682));
-    djd[174] = t2254;
+    djd[4][26] = t2254;
     let t2255 = -(chart[12] * (30.0 * t1913));
-    djd[211] = t2255;
-    djd[655] = 0.0;
-    djd[693] = 0.0;
-    djd[1026] = v_i[6];
-    djd[731] = 0.0;
-    djd[1064] = v_i[7];
-    djd[769] = 0.0;
-    djd[1102] = v_i[8];
-    djd[807] = 0.0;
-    djd[1140] = v_i[9];
-    djd[845] = 0.0;
-    djd[1178] = v_i[10];
-    djd[883] = 0.0;
-    djd[1216] = v_i[11];
-    djd[921] = 0.0;
-    djd[1254] = v_i[12];
-    djd[959] = 0.0;
-    djd[1292] = v_i[13];
-    djd[997] = 0.0;
-    djd[1330] = v_i[14];
-    djd[739] = 0.0;
-    djd[776] = 0.0;
-    djd[850] = 0.0;
-    djd[887] = 0.0;
-    djd[961] = 0.0;
-    djd[998] = 0.0;
-    djd[1368] = 0.0;
-    dji[0] = 0.0;
-    dji[38] = 0.0;
-    dji[76] = 0.0;
-    dji[114] = 0.0;
-    dji[152] = 0.0;
-    dji[190] = 0.0;
-    dji[249] = v_d[27];
+    djd[5][26] = t2255;
+    djd[17][26] = 0.0;
+    djd[18][27] = 0.0;
+    djd[27][27] = v_i[6];
+    djd[19][28] = 0.0;
+    djd[28][28] = v_i[7];
+    djd[20][29] = 0.0;
+    djd[29][29] = v_i[8];
+    djd[21][30] = 0.0;
+    djd[30][30] = v_i[9];
+    djd[22][31] = 0.0;
+    djd[31][31] = v_i[10];
+    djd[23][32] = 0.0;
+    djd[32][32] = v_i[11];
+    djd[24][33] = 0.0;
+    djd[33][33] = v_i[12];
+    djd[25][34] = 0.0;
+    djd[34][34] = v_i[13];
+    djd[26][35] = 0.0;
+    djd[35][35] = v_i[14];
+    djd[19][36] = 0.0;
+    djd[20][36] = 0.0;
+    djd[22][36] = 0.0;
+    djd[23][36] = 0.0;
+    djd[25][36] = 0.0;
+    djd[26][36] = 0.0;
+    djd[36][36] = 0.0;
+    dji[0][0] = 0.0;
+    dji[1][1] = 0.0;
+    dji[2][2] = 0.0;
+    dji[3][3] = 0.0;
+    dji[4][4] = 0.0;
+    dji[5][5] = 0.0;
+    dji[6][27] = v_d[27];
     let t2256 = 0.5 * v_i[15];
     let t2257 = -(t2256 - v_d[28]);
-    dji[287] = t2257;
+    dji[7][28] = t2257;
     let t2258 = -(0.5 * v_i[7]);
-    dji[583] = t2258;
+    dji[15][28] = t2258;
     let t2259 = -(t2256 - v_d[29]);
-    dji[325] = t2259;
+    dji[8][29] = t2259;
     let t2260 = -(0.5 * v_i[8]);
-    dji[584] = t2260;
-    dji[363] = v_d[30];
+    dji[15][29] = t2260;
+    dji[9][30] = v_d[30];
     let t2261 = -(t2256 - v_d[31]);
-    dji[401] = t2261;
+    dji[10][31] = t2261;
     let t2262 = -(0.5 * v_i[10]);
-    dji[586] = t2262;
+    dji[15][31] = t2262;
     let t2263 = -(t2256 - v_d[32]);
-    dji[439] = t2263;
+    dji[11][32] = t2263;
     let t2264 = -(0.5 * v_i[11]);
-    dji[587] = t2264;
-    dji[477] = v_d[33];
+    dji[15][32] = t2264;
+    dji[12][33] = v_d[33];
     let t2265 = -(t2256 - v_d[34]);
-    dji[515] = t2265;
+    dji[13][34] = t2265;
     let t2266 = -(0.5 * v_i[13]);
-    dji[589] = t2266;
+    dji[15][34] = t2266;
     let t2267 = -(t2256 - v_d[35]);
-    dji[553] = t2267;
+    dji[14][35] = t2267;
     let t2268 = -(0.5 * v_i[14]);
-    dji[590] = t2268;
+    dji[15][35] = t2268;
 }
 /// Number of structural non-zeros of Φ_d* = ∂E/∂φ_d (eqs. 29, 32).
 pub const PHI_D_STAR_NNZ: usize = 352;
@@ -16177,7 +16186,7 @@ pub const PHI_D_STAR_COLS: [u16; PHI_D_STAR_NNZ] = [
 /// Φ_d* = ∂E/∂φ_d (eqs. 29, 32): the structural non-zeros, row-major, at `(PHI_D_STAR_ROWS[k], PHI_D_STAR_COLS[k])`. 7060 operations (2891 add, 3974 mul, 171 neg, 24 sin/cos).
 pub fn phi_d_star(
     phi: &[f64; N_PHI],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     out: &mut [f64; PHI_D_STAR_NNZ],
 ) {
     let t0 = 0.5 * phi[4];
@@ -22024,7 +22033,7 @@ pub const PHI_I_STAR_COLS: [u16; PHI_I_STAR_NNZ] = [
 /// Φ_i* = ∂E/∂φ_i (eqs. 29, 32): the structural non-zeros, row-major, at `(PHI_I_STAR_ROWS[k], PHI_I_STAR_COLS[k])`. 25 operations (6 add, 7 mul, 12 neg, 0 sin/cos).
 pub fn phi_i_star(
     phi: &[f64; N_PHI],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     out: &mut [f64; PHI_I_STAR_NNZ],
 ) {
     out[0] = 1.0;
@@ -22065,7 +22074,7 @@ pub fn phi_i_star(
 /// ᵛG = −(∂p_oh/∂u)ᵀ, n_u × n_c (energy-consistent grasp matrix). 1757 operations (688 add, 1009 mul, 36 neg, 24 sin/cos).
 pub fn block_grasp_matrix(
     phi: &[f64; N_PHI],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     out: &mut [[f64; 12]; 6],
 ) {
     let t0 = 0.5 * phi[4];
@@ -23749,7 +23758,7 @@ pub fn block_grasp_matrix(
 /// J = ∂p_oh/∂q, n_c × n_q (energy-consistent hand Jacobian). 706 operations (258 add, 424 mul, 0 neg, 24 sin/cos).
 pub fn block_hand_jacobian(
     phi: &[f64; N_PHI],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     out: &mut [[f64; 9]; 12],
 ) {
     let t0 = 0.5 * phi[4];
@@ -24216,7 +24225,7 @@ pub fn block_hand_jacobian(
     out[11][8] = 0.0;
 }
 /// U_g = ∂(ᵛG f)/∂u, n_u × n_u (eq. 29). 6039 operations (2767 add, 3239 mul, 9 neg, 24 sin/cos).
-pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
+pub fn block_u_g(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [[f64; 6]; 6]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;
     out[0][2] = 0.0;
@@ -29909,7 +29918,7 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     out[5][5] = t1087;
 }
 /// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (docs/design.md; absent from eq. 29). 1601 operations (593 add, 957 mul, 27 neg, 24 sin/cos).
-pub fn block_q_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 9]; 6]) {
+pub fn block_q_g(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [[f64; 9]; 6]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;
     out[0][2] = 0.0;
@@ -30920,7 +30929,7 @@ pub fn block_q_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 9]
     out[5][8] = t348;
 }
 /// U_j = ∂(Jᵀ f)/∂u, n_q × n_u (eq. 29). 1574 operations (593 add, 957 mul, 0 neg, 24 sin/cos).
-pub fn block_u_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 9]) {
+pub fn block_u_j(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [[f64; 6]; 9]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;
     out[0][2] = 0.0;
@@ -31902,7 +31911,7 @@ pub fn block_u_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     out[8][5] = t348;
 }
 /// Q_j = ∂(Jᵀ f)/∂q, n_q × n_q (eq. 29). 1122 operations (447 add, 645 mul, 6 neg, 24 sin/cos).
-pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 9]; 9]) {
+pub fn block_q_j(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [[f64; 9]; 9]) {
     let t0 = 0.5 * phi[4];
     let (t1, t2) = math::sin_cos(t0);
     let (t3, t4) = math::sin_cos(phi[3]);
@@ -32627,7 +32636,7 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 9]
     out[8][8] = t332;
 }
 /// D_kq = diag(S σ − q), n_q × n_q (eq. 29; Φ_i*'s k_q block is −D_kq). 10 operations (6 add, 1 mul, 3 neg, 0 sin/cos).
-pub fn block_d_kq(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 9]; 9]) {
+pub fn block_d_kq(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [[f64; 9]; 9]) {
     let t0 = -phi[27];
     out[0][0] = t0;
     out[0][1] = 0.0;
@@ -32723,7 +32732,7 @@ pub fn block_d_kq(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 9
 /// Contact frames in {A}: per contact, {H_i} then {O_i}, each position (mm, 3) then rotation (row-major, 9). 534 operations (195 add, 306 mul, 9 neg, 24 sin/cos).
 pub fn contact_frames(
     phi: &[f64; N_PHI],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     out: &mut [[f64; 24]; N_CONTACTS],
 ) {
     let t0 = (-0.187921831567) + phi[27];
@@ -33199,21 +33208,34 @@ impl graspc_runtime::GraspModel for DlrHitIi {
     fn initial_chart(&self, out: &mut [f64]) {
         out.copy_from_slice(&CHART0);
     }
-    fn residual(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
+    fn residual(
+        &self,
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        out: &mut graspc_runtime::nalgebra::OVector<f64, Self::D>,
+    ) {
         self.evaluate(chart, phi_d, phi_i, out, None);
     }
     fn jacobians(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        jac_d: &mut [f64],
-        jac_i: &mut [f64],
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        jac_d: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::D>,
+        jac_i: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::I>,
     ) {
         jac_d.fill(0.0);
         jac_i.fill(0.0);
         let mut e = [0.0; N_D];
-        self.evaluate(chart, phi_d, phi_i, &mut e, Some((jac_d, jac_i)));
+        kernel(
+            &phi_d.data.0[0],
+            &phi_i.data.0[0],
+            chart.params(),
+            &mut e,
+            Some(&mut jac_d.data.0),
+            Some(&mut jac_i.data.0),
+        );
     }
     fn jacobian_pattern(&self) -> Option<graspc_runtime::JacobianPattern<'_>> {
         Some(graspc_runtime::JacobianPattern {
@@ -33225,69 +33247,44 @@ impl graspc_runtime::GraspModel for DlrHitIi {
     }
     fn evaluate(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        e: &mut [f64],
-        jac: Option<(&mut [f64], &mut [f64])>,
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        e: &mut graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        jac: Option<graspc_runtime::JacobiansMut<'_, Self::D, Self::I>>,
     ) {
-        let (Ok(pd), Ok(pi), Ok(ch), Ok(eo)) = (
-            <&[f64; N_D]>::try_from(phi_d),
-            <&[f64; N_I]>::try_from(phi_i),
-            <&[f64; N_CHART]>::try_from(chart),
-            <&mut [f64; N_D]>::try_from(&mut *e),
-        ) else {
-            e.fill(f64::NAN);
-            if let Some((d, i)) = jac {
-                d.fill(f64::NAN);
-                i.fill(f64::NAN);
-            }
-            return;
+        let (jd, ji) = match jac {
+            Some((d, i)) => (Some(&mut d.data.0), Some(&mut i.data.0)),
+            None => (None, None),
         };
-        match jac {
-            None => kernel(pd, pi, ch, eo, None, None),
-            Some((d, i)) => {
-                match (
-                    <&mut [f64; N_D * N_D]>::try_from(&mut *d),
-                    <&mut [f64; N_D * N_I]>::try_from(&mut *i),
-                ) {
-                    (Ok(jd), Ok(ji)) => kernel(pd, pi, ch, eo, Some(jd), Some(ji)),
-                    _ => {
-                        eo.fill(f64::NAN);
-                        d.fill(f64::NAN);
-                        i.fill(f64::NAN);
-                    }
-                }
-            }
-        }
+        kernel(
+            &phi_d.data.0[0],
+            &phi_i.data.0[0],
+            chart.params(),
+            &mut e.data.0[0],
+            jd,
+            ji,
+        );
     }
     fn jacobians_directional(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        v_d: &[f64],
-        v_i: &[f64],
-        djac_d: &mut [f64],
-        djac_i: &mut [f64],
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        v_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        v_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        djac_d: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::D>,
+        djac_i: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::I>,
     ) -> bool {
-        match (
-            <&[f64; N_D]>::try_from(phi_d),
-            <&[f64; N_I]>::try_from(phi_i),
-            <&[f64; N_CHART]>::try_from(chart),
-            <&[f64; N_D]>::try_from(v_d),
-            <&[f64; N_I]>::try_from(v_i),
-            <&mut [f64; N_D * N_D]>::try_from(&mut *djac_d),
-            <&mut [f64; N_D * N_I]>::try_from(&mut *djac_i),
-        ) {
-            (Ok(pd), Ok(pi), Ok(ch), Ok(vd), Ok(vi), Ok(dd), Ok(di)) => {
-                kernel_directional(pd, pi, ch, vd, vi, dd, di)
-            }
-            _ => {
-                djac_d.fill(f64::NAN);
-                djac_i.fill(f64::NAN);
-            }
-        }
+        kernel_directional(
+            &phi_d.data.0[0],
+            &phi_i.data.0[0],
+            chart.params(),
+            &v_d.data.0[0],
+            &v_i.data.0[0],
+            &mut djac_d.data.0,
+            &mut djac_i.data.0,
+        );
         true
     }
     fn residual_scale(&self) -> &[f64] {
@@ -33296,8 +33293,9 @@ impl graspc_runtime::GraspModel for DlrHitIi {
     fn variable_scale(&self) -> &[f64] {
         &VARIABLE_SCALE
     }
-    fn initial_phi_d(&self, out: &mut [f64]) {
-        out.fill(0.0);
+    fn initial_phi_d(&self, out: &mut graspc_runtime::nalgebra::OVector<f64, Self::D>) {
+        let out = &mut out.data.0[0];
+        *out = [0.0; N_D];
         out[..N_U].copy_from_slice(&U0);
     }
     fn kq0(&self) -> &[f64] {
@@ -33323,17 +33321,13 @@ impl graspc_runtime::GraspModel for DlrHitIi {
     }
     fn grasp_centre(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
     ) -> Option<[f64; 3]> {
-        let mut phi = [0.0; N_PHI];
-        phi[..N_D].copy_from_slice(phi_d);
-        phi[N_D..].copy_from_slice(phi_i);
-        let mut params = [0.0; N_CHART];
-        params.copy_from_slice(chart);
+        let phi = phi_of(&phi_d.data.0[0], &phi_i.data.0[0]);
         let mut frames = [[0.0; 24]; N_CONTACTS];
-        contact_frames(&phi, &params, &mut frames);
+        contact_frames(&phi, chart.params(), &mut frames);
         graspc_runtime::model::contact_centre(frames.iter().map(|f| &f[..]))
     }
     fn n_contacts(&self) -> usize {
@@ -33369,25 +33363,16 @@ impl graspc_runtime::GraspModel for DlrHitIi {
     }
     fn penetrations(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        out: &mut [f64],
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        out: &mut [f64; graspc_runtime::chart::MAX_UNILATERAL],
     ) {
-        let (Ok(ch), Ok(o)) = (
-            <&[f64; N_CHART]>::try_from(chart),
-            <&mut [f64; N_UNILATERAL]>::try_from(&mut *out),
-        ) else {
-            out.fill(f64::NAN);
-            return;
-        };
-        if phi_d.len() != N_D || phi_i.len() != N_I {
-            o.fill(f64::NAN);
-            return;
+        let phi = phi_of(&phi_d.data.0[0], &phi_i.data.0[0]);
+        let mut o = [0.0; N_UNILATERAL];
+        penetration(&phi, chart.params(), &mut o);
+        for (d, s) in out.iter_mut().zip(o) {
+            *d = s;
         }
-        let mut phi = [0.0; N_PHI];
-        phi[..N_D].copy_from_slice(phi_d);
-        phi[N_D..].copy_from_slice(phi_i);
-        penetration(&phi, ch, o);
     }
 }

@@ -206,6 +206,10 @@ pub const U_IS_ANGLE: [bool; N_U] = [false, false, false, true, true, true];
 /// object's rotation is R = R(ω) R_ref with ω = u[3..6] (see `docs/model-format.md`).
 /// 9 for spatial models, 0 for planar ones.
 pub const N_CHART: usize = 9;
+/// What every function takes as `chart`: the fixed-size storage of a
+/// `graspc_runtime::Chart` (`Chart::params`), whose first N_CHART entries are the chart
+/// parameters, at the same offsets; the entries beyond are not read.
+pub type ChartParams = [f64; graspc_runtime::chart::CHART_CAPACITY];
 /// The start orientation R_ref (row-major; the model file's `u0` angles).
 pub const CHART0: [f64; N_CHART] = [
     0.9788417498233436,
@@ -284,8 +288,15 @@ pub const CONTACT_FRICTION: [Option<f64>; N_CONTACTS] = [Some(0.5), Some(0.5)];
 pub const CONTACT_TORSIONAL_FRICTION: [Option<f64>; N_CONTACTS] = [None, Some(2.0)];
 /// Smallest admissible normal force of each contact, N.
 pub const CONTACT_MIN_NORMAL_FORCE: [f64; N_CONTACTS] = [0.0, 0.0];
+/// φ = [φ_d, φ_i], the argument of the separate functions.
+pub fn phi_of(phi_d: &[f64; N_D], phi_i: &[f64; N_I]) -> [f64; N_PHI] {
+    let mut phi = [0.0; N_PHI];
+    phi[..N_D].copy_from_slice(phi_d);
+    phi[N_D..].copy_from_slice(phi_i);
+    phi
+}
 /// E(φ), paper eq. (17), rows [w + ᵛG f; τ − Jᵀ f; f − K_c p_oh; τ − K_q (S σ − q); η − Sᵀ τ]. 1766 operations (710 add, 1036 mul, 0 neg, 20 sin/cos).
-pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]) {
+pub fn residual(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [f64; N_D]) {
     let t0 = 0.5 * phi[4];
     let (t1, t2) = math::sin_cos(t0);
     let t3 = phi[5] * 0.5;
@@ -1741,14 +1752,14 @@ pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]
     let t313 = phi[26] - (phi[13] - phi[16]);
     out[26] = t313;
 }
-/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both (each sum of a single-use product then one fused multiply-add, so the results differ from the portable copy's by rounding). 2426 operations (1025 add, 1273 mul, 114 neg, 14 sin/cos). At the chart origin (the rotation coordinates ω = u[3..6] all 0, where the                  runtime evaluates Jacobians: it re-centres the chart first) the code is E and                  Φ* with ω replaced by 0 after the differentiation, R(ω) = I and its                  derivatives constants; any other φ is passed to `kernel_general`.
+/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `jd[c][r]`, the layout of nalgebra's `SMatrix` storage; the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both (each sum of a single-use product then one fused multiply-add, so the results differ from the portable copy's by rounding). 2426 operations (1025 add, 1273 mul, 114 neg, 14 sin/cos). At the chart origin (the rotation coordinates ω = u[3..6] all 0, where the                  runtime evaluates Jacobians: it re-centres the chart first) the code is E and                  Φ* with ω replaced by 0 after the differentiation, R(ω) = I and its                  derivatives constants; any other φ is passed to `kernel_general`.
 pub fn kernel(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
     if phi_d[3] != 0.0 || phi_d[4] != 0.0 || phi_d[5] != 0.0 {
         kernel_general(phi_d, phi_i, chart, e, jd, ji);
@@ -1767,10 +1778,10 @@ pub fn kernel(
 pub fn kernel_portable(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
     if phi_d[3] != 0.0 || phi_d[4] != 0.0 || phi_d[5] != 0.0 {
         kernel_general(phi_d, phi_i, chart, e, jd, ji);
@@ -1785,21 +1796,19 @@ pub fn kernel_portable(
 pub fn kernel_general(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
-    let mut phi = [0.0; N_PHI];
-    phi[..N_D].copy_from_slice(phi_d);
-    phi[N_D..].copy_from_slice(phi_i);
+    let phi = phi_of(phi_d, phi_i);
     residual(&phi, chart, e);
     if let Some(jd) = jd {
         let mut nz = [0.0; PHI_D_STAR_NNZ];
         phi_d_star(&phi, chart, &mut nz);
         for (k, v) in nz.iter().enumerate() {
             let (r, c) = (PHI_D_STAR_ROWS[k] as usize, PHI_D_STAR_COLS[k] as usize);
-            jd[c * N_D + r] = *v;
+            jd[c][r] = *v;
         }
     }
     if let Some(ji) = ji {
@@ -1807,7 +1816,7 @@ pub fn kernel_general(
         phi_i_star(&phi, chart, &mut nz);
         for (k, v) in nz.iter().enumerate() {
             let (r, c) = (PHI_I_STAR_ROWS[k] as usize, PHI_I_STAR_COLS[k] as usize);
-            ji[c * N_D + r] = *v;
+            ji[c][r] = *v;
         }
     }
 }
@@ -1822,10 +1831,10 @@ pub fn kernel_general(
 unsafe fn kernel_fma(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
     kernel_body::<math::Fused>(phi_d, phi_i, chart, e, jd, ji);
 }
@@ -1834,10 +1843,10 @@ unsafe fn kernel_fma(
 fn kernel_body<F: math::MulAdd>(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
     let t0 = 0.1 + phi_d[19];
     let t1 = 0.2 + phi_d[20];
@@ -2405,39 +2414,39 @@ fn kernel_body<F: math::MulAdd>(
         return;
     }
     if let Some(jd) = jd {
-        jd[81] = 0.0;
-        jd[108] = t43;
+        jd[3][0] = 0.0;
+        jd[4][0] = t43;
         let t324 = -t35;
-        jd[135] = t324;
-        jd[162] = t25;
-        jd[189] = t26;
-        jd[216] = t24;
-        jd[243] = t23;
-        jd[270] = t22;
-        jd[297] = t21;
+        jd[5][0] = t324;
+        jd[6][0] = t25;
+        jd[7][0] = t26;
+        jd[8][0] = t24;
+        jd[9][0] = t23;
+        jd[10][0] = t22;
+        jd[11][0] = t21;
         let t325 = -t43;
-        jd[82] = t325;
-        jd[109] = 0.0;
-        jd[136] = t27;
-        jd[163] = t33;
-        jd[190] = t34;
-        jd[217] = t32;
-        jd[244] = t31;
-        jd[271] = t30;
-        jd[298] = t29;
-        jd[83] = t35;
+        jd[3][1] = t325;
+        jd[4][1] = 0.0;
+        jd[5][1] = t27;
+        jd[6][1] = t33;
+        jd[7][1] = t34;
+        jd[8][1] = t32;
+        jd[9][1] = t31;
+        jd[10][1] = t30;
+        jd[11][1] = t29;
+        jd[3][2] = t35;
         let t326 = -t27;
-        jd[110] = t326;
-        jd[137] = 0.0;
-        jd[164] = t41;
-        jd[191] = t42;
-        jd[218] = t40;
-        jd[245] = t39;
-        jd[272] = t38;
-        jd[299] = t37;
-        jd[3] = 0.0;
-        jd[30] = t325;
-        jd[57] = t35;
+        jd[4][2] = t326;
+        jd[5][2] = 0.0;
+        jd[6][2] = t41;
+        jd[7][2] = t42;
+        jd[8][2] = t40;
+        jd[9][2] = t39;
+        jd[10][2] = t38;
+        jd[11][2] = t37;
+        jd[0][3] = 0.0;
+        jd[1][3] = t325;
+        jd[2][3] = t35;
         let t327 = t29 * t96;
         let t328 = t37 * t94;
         let t329 = t30 * t96;
@@ -2477,7 +2486,7 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[84] = t339;
+        jd[3][3] = t339;
         let t340 = F::mul_add(
             chart[5],
             0.08222140597997338,
@@ -2614,7 +2623,7 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[111] = t356;
+        jd[4][3] = t356;
         let t357 = F::mul_add(
             chart[8],
             0.08222140597997338,
@@ -2697,27 +2706,27 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[138] = t365;
+        jd[5][3] = t365;
         let t366 = -t123;
-        jd[165] = t366;
+        jd[6][3] = t366;
         let t367 = -t126;
-        jd[192] = t367;
+        jd[7][3] = t367;
         let t368 = -t120;
-        jd[219] = t368;
+        jd[8][3] = t368;
         let t369 = -t107;
-        jd[246] = t369;
+        jd[9][3] = t369;
         let t370 = -t104;
-        jd[273] = t370;
+        jd[10][3] = t370;
         let t371 = -t101;
-        jd[300] = t371;
+        jd[11][3] = t371;
         let t372 = -t92;
-        jd[327] = t372;
+        jd[12][3] = t372;
         let t373 = F::mul_add(
             phi_d[8],
             t188 * t40,
             F::mul_add(phi_d[6], t188 * t41, phi_d[7] * (t188 * t42)),
         );
-        jd[516] = t373;
+        jd[19][3] = t373;
         let t374 = F::mul_add(
             phi_d[8],
             F::mul_add(t198, t32, t196 * t40),
@@ -2727,7 +2736,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::mul_add(t198, t34, t196 * t42),
             ),
         );
-        jd[543] = t374;
+        jd[20][3] = t374;
         let t375 = F::mul_add(
             phi_d[8],
             F::mul_add(t197, t32, t195 * t40),
@@ -2737,7 +2746,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::mul_add(t197, t34, t195 * t42),
             ),
         );
-        jd[570] = t375;
+        jd[21][3] = t375;
         let t376 = -F::sub_mul(
             F::mul_add(
                 phi_d[11],
@@ -2751,7 +2760,7 @@ fn kernel_body<F: math::MulAdd>(
             phi_d[12],
             0.5 * (F::sub_mul(t211 * t30, t217, t38) + F::sub_mul(t222 * t31, t223, t39)),
         );
-        jd[597] = t376;
+        jd[22][3] = t376;
         let t377 = -F::mul_sub(
             phi_d[12],
             0.5
@@ -2767,7 +2776,7 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[624] = t377;
+        jd[23][3] = t377;
         let t378 = -F::mul_add(
             phi_d[12],
             0.5
@@ -2783,11 +2792,11 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[651] = t378;
-        jd[4] = t43;
-        jd[31] = 0.0;
-        jd[58] = t326;
-        jd[85] = t356;
+        jd[24][3] = t378;
+        jd[0][4] = t43;
+        jd[1][4] = 0.0;
+        jd[2][4] = t326;
+        jd[3][4] = t356;
         let t379 = t21 * t137;
         let t380 = t22 * t137;
         let t381 = t23 * t137;
@@ -2821,7 +2830,7 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[112] = t385;
+        jd[4][4] = t385;
         let t386 = -F::sub_mul(
             F::mul_add(
                 phi_d[11],
@@ -2854,27 +2863,27 @@ fn kernel_body<F: math::MulAdd>(
             phi_d[12],
             0.5 * (F::mul_add(t79, t340, t66 * t357) + F::mul_add(t86, t343, t90 * t358)),
         );
-        jd[139] = t386;
+        jd[5][4] = t386;
         let t387 = -t162;
-        jd[166] = t387;
+        jd[6][4] = t387;
         let t388 = -t165;
-        jd[193] = t388;
+        jd[7][4] = t388;
         let t389 = -t159;
-        jd[220] = t389;
+        jd[8][4] = t389;
         let t390 = -t150;
-        jd[247] = t390;
+        jd[9][4] = t390;
         let t391 = -t147;
-        jd[274] = t391;
+        jd[10][4] = t391;
         let t392 = -t144;
-        jd[301] = t392;
+        jd[11][4] = t392;
         let t393 = -t136;
-        jd[328] = t393;
+        jd[12][4] = t393;
         let t394 = F::mul_add(
             phi_d[8],
             t118 * t40,
             F::mul_add(phi_d[6], t118 * t41, phi_d[7] * (t118 * t42)),
         );
-        jd[517] = t394;
+        jd[19][4] = t394;
         let t395 = -F::mul_add(
             phi_d[8],
             F::mul_add(t198, t24, t194 * t40),
@@ -2884,7 +2893,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::mul_add(t198, t26, t194 * t42),
             ),
         );
-        jd[544] = t395;
+        jd[20][4] = t395;
         let t396 = -F::mul_add(
             phi_d[8],
             F::mul_add(t197, t24, t193 * t40),
@@ -2894,7 +2903,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::mul_add(t197, t26, t193 * t42),
             ),
         );
-        jd[571] = t396;
+        jd[21][4] = t396;
         let t397 = -F::mul_sub(
             phi_d[12],
             0.5 * F::mul_add(t211, t22, t222 * t23),
@@ -2904,7 +2913,7 @@ fn kernel_body<F: math::MulAdd>(
                 F::mul_add(phi_d[10], t212 * t22, phi_d[9] * (t212 * t23)),
             ),
         );
-        jd[598] = t397;
+        jd[22][4] = t397;
         let t398 = -F::mul_sub(
             phi_d[12],
             0.5
@@ -2920,7 +2929,7 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[625] = t398;
+        jd[23][4] = t398;
         let t399 = -F::mul_sub(
             phi_d[12],
             0.5
@@ -2936,12 +2945,12 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[652] = t399;
-        jd[5] = t324;
-        jd[32] = t27;
-        jd[59] = 0.0;
-        jd[86] = t365;
-        jd[113] = t386;
+        jd[24][4] = t399;
+        jd[0][5] = t324;
+        jd[1][5] = t27;
+        jd[2][5] = 0.0;
+        jd[3][5] = t365;
+        jd[4][5] = t386;
         let t400 = F::mul_add(
             phi_d[12],
             0.5 * (t304 + (t308 - t307)),
@@ -2969,20 +2978,20 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[140] = t400;
+        jd[5][5] = t400;
         let t401 = -t181;
-        jd[167] = t401;
+        jd[6][5] = t401;
         let t402 = -t184;
-        jd[194] = t402;
+        jd[7][5] = t402;
         let t403 = -t178;
-        jd[221] = t403;
+        jd[8][5] = t403;
         let t404 = -t175;
-        jd[248] = t404;
+        jd[9][5] = t404;
         let t405 = -t172;
-        jd[275] = t405;
+        jd[10][5] = t405;
         let t406 = -t169;
-        jd[302] = t406;
-        jd[329] = t186;
+        jd[11][5] = t406;
+        jd[12][5] = t186;
         let t407 = F::mul_add(t118, t32, t188 * t24);
         let t408 = F::mul_add(t118, t33, t188 * t25);
         let t409 = F::mul_add(t118, t34, t188 * t26);
@@ -2992,7 +3001,7 @@ fn kernel_body<F: math::MulAdd>(
             F::mul_add(phi_d[6], t408, phi_d[7] * t409),
         );
         let t411 = -t410;
-        jd[518] = t411;
+        jd[19][5] = t411;
         let t412 = t196 * t24;
         let t413 = t194 * t32;
         let t414 = t196 * t25;
@@ -3004,7 +3013,7 @@ fn kernel_body<F: math::MulAdd>(
             t412 - t413,
             F::mul_add(phi_d[6], t414 - t415, phi_d[7] * (t416 - t417)),
         );
-        jd[545] = t418;
+        jd[20][5] = t418;
         let t419 = t195 * t24;
         let t420 = t193 * t32;
         let t421 = t195 * t25;
@@ -3016,7 +3025,7 @@ fn kernel_body<F: math::MulAdd>(
             t419 - t420,
             F::mul_add(phi_d[6], t421 - t422, phi_d[7] * (t423 - t424)),
         );
-        jd[572] = t425;
+        jd[21][5] = t425;
         let t426 = -F::sub_mul(
             F::mul_add(
                 phi_d[11],
@@ -3026,7 +3035,7 @@ fn kernel_body<F: math::MulAdd>(
             phi_d[12],
             0.5 * F::mul_add(t217, t22, t223 * t23),
         );
-        jd[599] = t426;
+        jd[22][5] = t426;
         let t427 = -F::mul_sub(
             phi_d[12],
             0.5
@@ -3042,7 +3051,7 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[626] = t427;
+        jd[23][5] = t427;
         let t428 = -F::mul_add(
             phi_d[12],
             0.5
@@ -3058,41 +3067,41 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[653] = t428;
-        jd[87] = t373;
-        jd[114] = t394;
-        jd[141] = t411;
+        jd[24][5] = t428;
+        jd[3][6] = t373;
+        jd[4][6] = t394;
+        jd[5][6] = t411;
         let t429 = -t190;
-        jd[168] = t429;
+        jd[6][6] = t429;
         let t430 = -t191;
-        jd[195] = t430;
+        jd[7][6] = t430;
         let t431 = -t189;
-        jd[222] = t431;
-        jd[357] = 1.0;
-        jd[519] = t410;
+        jd[8][6] = t431;
+        jd[13][6] = 1.0;
+        jd[19][6] = t410;
         let t432 = -F::mul_add(
             phi_d[8],
             t413 - t412,
             F::mul_add(phi_d[6], t415 - t414, phi_d[7] * (t417 - t416)),
         );
-        jd[546] = t432;
+        jd[20][6] = t432;
         let t433 = -F::mul_add(
             phi_d[8],
             t420 - t419,
             F::mul_add(phi_d[6], t422 - t421, phi_d[7] * (t424 - t423)),
         );
-        jd[573] = t433;
-        jd[88] = t374;
-        jd[115] = t395;
-        jd[142] = t418;
+        jd[21][6] = t433;
+        jd[3][7] = t374;
+        jd[4][7] = t395;
+        jd[5][7] = t418;
         let t434 = -t200;
-        jd[169] = t434;
+        jd[6][7] = t434;
         let t435 = -t201;
-        jd[196] = t435;
+        jd[7][7] = t435;
         let t436 = -t199;
-        jd[223] = t436;
-        jd[385] = 1.0;
-        jd[520] = t432;
+        jd[8][7] = t436;
+        jd[14][7] = 1.0;
+        jd[19][7] = t432;
         let t437 = t108 + t109;
         let t438 = F::mul_add(
             phi_d[8],
@@ -3103,7 +3112,7 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::add_mul(t409, t437, t42),
             ),
         );
-        jd[547] = t438;
+        jd[20][7] = t438;
         let t439 = F::mul_add(
             phi_d[8],
             F::mul_add(t109, t40, F::mul_add(t156, t24, t117 * t32)),
@@ -3113,31 +3122,31 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7] * F::mul_add(t109, t42, F::mul_add(t156, t26, t117 * t34)),
             ),
         );
-        jd[574] = t439;
-        jd[89] = t375;
-        jd[116] = t396;
-        jd[143] = t425;
+        jd[21][7] = t439;
+        jd[3][8] = t375;
+        jd[4][8] = t396;
+        jd[5][8] = t425;
         let t440 = -t204;
-        jd[170] = t440;
+        jd[6][8] = t440;
         let t441 = -t205;
-        jd[197] = t441;
+        jd[7][8] = t441;
         let t442 = -t203;
-        jd[224] = t442;
-        jd[413] = 1.0;
-        jd[521] = t433;
-        jd[548] = t439;
-        jd[575] = t439;
-        jd[90] = t376;
-        jd[117] = t397;
-        jd[144] = t426;
+        jd[8][8] = t442;
+        jd[15][8] = 1.0;
+        jd[19][8] = t433;
+        jd[20][8] = t439;
+        jd[21][8] = t439;
+        jd[3][9] = t376;
+        jd[4][9] = t397;
+        jd[5][9] = t426;
         let t443 = -t220;
-        jd[252] = t443;
+        jd[9][9] = t443;
         let t444 = -t221;
-        jd[279] = t444;
+        jd[10][9] = t444;
         let t445 = -t219;
-        jd[306] = t445;
-        jd[333] = t225;
-        jd[441] = 1.0;
+        jd[11][9] = t445;
+        jd[12][9] = t225;
+        jd[16][9] = 1.0;
         let t446 = t77 - t76 - t75;
         let t447 = t19 * (t73 - t71 - t69);
         let t448 = F::add_mul(t447, t20, t446);
@@ -3161,7 +3170,7 @@ fn kernel_body<F: math::MulAdd>(
                 * (F::mul_add(t448, t38, t452 * t30)
                     + F::mul_add(t85 - t83 - t80, t39, (t89 - t88 - t87) * t31)),
         );
-        jd[603] = t454;
+        jd[22][9] = t454;
         let t455 = F::mul_add(t58, t207, t63 * t208);
         let t456 = F::mul_add(t19, F::mul_add(t48, t207, t18 * t208), t20 * t455);
         let t457 = F::add_mul(F::mul_add(45.0, t207, 20.0 * t455), 15.0, t456);
@@ -3187,7 +3196,7 @@ fn kernel_body<F: math::MulAdd>(
                         F::mul_add(t61, t213, t84 * t214) * t31,
                     )),
         );
-        jd[630] = t461;
+        jd[23][9] = t461;
         let t462 = F::mul_add(t208, t252, F::sub_mul(t207 * t251, t67, t258));
         let t463 = F::mul_add(
             t210,
@@ -3221,17 +3230,17 @@ fn kernel_body<F: math::MulAdd>(
                         F::mul_add(t214, t258, F::sub_mul(t213 * t264, t46, t265)) * t31,
                     )),
         );
-        jd[657] = t468;
-        jd[91] = t377;
-        jd[118] = t398;
-        jd[145] = t427;
-        jd[253] = t245;
-        jd[280] = t246;
-        jd[307] = t244;
+        jd[24][9] = t468;
+        jd[3][10] = t377;
+        jd[4][10] = t398;
+        jd[5][10] = t427;
+        jd[9][10] = t245;
+        jd[10][10] = t246;
+        jd[11][10] = t244;
         let t469 = -t240;
-        jd[334] = t469;
-        jd[469] = 1.0;
-        jd[604] = t461;
+        jd[12][10] = t469;
+        jd[17][10] = 1.0;
+        jd[22][10] = t461;
         let t470 = t75 - t77;
         let t471 = F::mul_add(t19, t69 - t73, t20 * t470);
         let t472 = t59 - t64;
@@ -3254,7 +3263,7 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[631] = t477;
+        jd[23][10] = t477;
         let t478 = F::sub_mul(t68 * t251, t72, t252);
         let t479 = F::mul_add(t227, t250, t19 * F::sub_mul(t72 * t248, t68, t17))
             + F::sub_mul(t20 * t478, t228, t254);
@@ -3290,21 +3299,21 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[658] = t487;
-        jd[92] = t378;
-        jd[119] = t399;
-        jd[146] = t428;
+        jd[24][10] = t487;
+        jd[3][11] = t378;
+        jd[4][11] = t399;
+        jd[5][11] = t428;
         let t488 = -t275;
-        jd[254] = t488;
+        jd[9][11] = t488;
         let t489 = -t276;
-        jd[281] = t489;
+        jd[10][11] = t489;
         let t490 = -t274;
-        jd[308] = t490;
+        jd[11][11] = t490;
         let t491 = -t270;
-        jd[335] = t491;
-        jd[497] = 1.0;
-        jd[605] = t468;
-        jd[632] = t487;
+        jd[12][11] = t491;
+        jd[18][11] = 1.0;
+        jd[22][11] = t468;
+        jd[23][11] = t487;
         let t492 = t250 * t249;
         let t493 = 0.25 * t19;
         let t494 = t254 * t253;
@@ -3348,195 +3357,195 @@ fn kernel_body<F: math::MulAdd>(
                 ),
             ),
         );
-        jd[659] = t509;
+        jd[24][11] = t509;
         let t510 = 5.0 * t25;
-        jd[12] = t510;
+        jd[0][12] = t510;
         let t511 = 5.0 * t33;
-        jd[39] = t511;
+        jd[1][12] = t511;
         let t512 = 5.0 * t41;
-        jd[66] = t512;
+        jd[2][12] = t512;
         let t513 = -(5.0 * t123);
-        jd[93] = t513;
+        jd[3][12] = t513;
         let t514 = -(5.0 * t162);
-        jd[120] = t514;
+        jd[4][12] = t514;
         let t515 = -(5.0 * t181);
-        jd[147] = t515;
-        jd[174] = 1.0;
+        jd[5][12] = t515;
+        jd[6][12] = 1.0;
         let t516 = -(5.0 * t190);
-        jd[525] = t516;
+        jd[19][12] = t516;
         let t517 = -(5.0 * t200);
-        jd[552] = t517;
+        jd[20][12] = t517;
         let t518 = -(5.0 * t204);
-        jd[579] = t518;
+        jd[21][12] = t518;
         let t519 = 5.0 * t26;
-        jd[13] = t519;
+        jd[0][13] = t519;
         let t520 = 5.0 * t34;
-        jd[40] = t520;
+        jd[1][13] = t520;
         let t521 = 5.0 * t42;
-        jd[67] = t521;
+        jd[2][13] = t521;
         let t522 = -(5.0 * t126);
-        jd[94] = t522;
+        jd[3][13] = t522;
         let t523 = -(5.0 * t165);
-        jd[121] = t523;
+        jd[4][13] = t523;
         let t524 = -(5.0 * t184);
-        jd[148] = t524;
-        jd[202] = 1.0;
+        jd[5][13] = t524;
+        jd[7][13] = 1.0;
         let t525 = -(5.0 * t191);
-        jd[526] = t525;
+        jd[19][13] = t525;
         let t526 = -(5.0 * t201);
-        jd[553] = t526;
+        jd[20][13] = t526;
         let t527 = -(5.0 * t205);
-        jd[580] = t527;
+        jd[21][13] = t527;
         let t528 = 8.0 * t24;
-        jd[14] = t528;
+        jd[0][14] = t528;
         let t529 = 8.0 * t32;
-        jd[41] = t529;
+        jd[1][14] = t529;
         let t530 = 8.0 * t40;
-        jd[68] = t530;
+        jd[2][14] = t530;
         let t531 = -(8.0 * t120);
-        jd[95] = t531;
+        jd[3][14] = t531;
         let t532 = -(8.0 * t159);
-        jd[122] = t532;
+        jd[4][14] = t532;
         let t533 = -(8.0 * t178);
-        jd[149] = t533;
-        jd[230] = 1.0;
+        jd[5][14] = t533;
+        jd[8][14] = 1.0;
         let t534 = -(8.0 * t189);
-        jd[527] = t534;
+        jd[19][14] = t534;
         let t535 = -(8.0 * t199);
-        jd[554] = t535;
+        jd[20][14] = t535;
         let t536 = -(8.0 * t203);
-        jd[581] = t536;
+        jd[21][14] = t536;
         let t537 = 6.0 * t23;
-        jd[15] = t537;
+        jd[0][15] = t537;
         let t538 = 6.0 * t31;
-        jd[42] = t538;
+        jd[1][15] = t538;
         let t539 = 6.0 * t39;
-        jd[69] = t539;
+        jd[2][15] = t539;
         let t540 = -(6.0 * t107);
-        jd[96] = t540;
+        jd[3][15] = t540;
         let t541 = -(6.0 * t150);
-        jd[123] = t541;
+        jd[4][15] = t541;
         let t542 = -(6.0 * t175);
-        jd[150] = t542;
-        jd[258] = 1.0;
+        jd[5][15] = t542;
+        jd[9][15] = 1.0;
         let t543 = -(6.0 * t220);
-        jd[609] = t543;
+        jd[22][15] = t543;
         let t544 = 6.0 * t245;
-        jd[636] = t544;
+        jd[23][15] = t544;
         let t545 = -(6.0 * t275);
-        jd[663] = t545;
+        jd[24][15] = t545;
         let t546 = 6.0 * t22;
-        jd[16] = t546;
+        jd[0][16] = t546;
         let t547 = 6.0 * t30;
-        jd[43] = t547;
+        jd[1][16] = t547;
         let t548 = 6.0 * t38;
-        jd[70] = t548;
+        jd[2][16] = t548;
         let t549 = -(6.0 * t104);
-        jd[97] = t549;
+        jd[3][16] = t549;
         let t550 = -(6.0 * t147);
-        jd[124] = t550;
+        jd[4][16] = t550;
         let t551 = -(6.0 * t172);
-        jd[151] = t551;
-        jd[286] = 1.0;
+        jd[5][16] = t551;
+        jd[10][16] = 1.0;
         let t552 = -(6.0 * t221);
-        jd[610] = t552;
+        jd[22][16] = t552;
         let t553 = 6.0 * t246;
-        jd[637] = t553;
+        jd[23][16] = t553;
         let t554 = -(6.0 * t276);
-        jd[664] = t554;
+        jd[24][16] = t554;
         let t555 = 6.0 * t21;
-        jd[17] = t555;
+        jd[0][17] = t555;
         let t556 = 6.0 * t29;
-        jd[44] = t556;
+        jd[1][17] = t556;
         let t557 = 6.0 * t37;
-        jd[71] = t557;
+        jd[2][17] = t557;
         let t558 = -(6.0 * t101);
-        jd[98] = t558;
+        jd[3][17] = t558;
         let t559 = -(6.0 * t144);
-        jd[125] = t559;
+        jd[4][17] = t559;
         let t560 = -(6.0 * t169);
-        jd[152] = t560;
-        jd[314] = 1.0;
+        jd[5][17] = t560;
+        jd[11][17] = 1.0;
         let t561 = -(6.0 * t219);
-        jd[611] = t561;
+        jd[22][17] = t561;
         let t562 = 6.0 * t244;
-        jd[638] = t562;
+        jd[23][17] = t562;
         let t563 = -(6.0 * t274);
-        jd[665] = t563;
+        jd[24][17] = t563;
         let t564 = -(100.0 * t91);
-        jd[99] = t564;
+        jd[3][18] = t564;
         let t565 = -(100.0 * t135);
-        jd[126] = t565;
+        jd[4][18] = t565;
         let t566 = 100.0 * t185;
-        jd[153] = t566;
-        jd[342] = 1.0;
+        jd[5][18] = t566;
+        jd[12][18] = 1.0;
         let t567 = 100.0 * t224;
-        jd[612] = t567;
+        jd[22][18] = t567;
         let t568 = -(100.0 * t239);
-        jd[639] = t568;
+        jd[23][18] = t568;
         let t569 = -(100.0 * t269);
-        jd[666] = t569;
-        jd[370] = 1.0;
-        jd[532] = phi_i[6];
-        jd[398] = 1.0;
-        jd[560] = phi_i[7];
-        jd[426] = 1.0;
-        jd[588] = phi_i[8];
-        jd[454] = 1.0;
-        jd[616] = phi_i[9];
-        jd[482] = 1.0;
-        jd[644] = phi_i[10];
-        jd[510] = 1.0;
-        jd[672] = phi_i[11];
-        jd[403] = (-1.0);
-        jd[430] = (-1.0);
-        jd[484] = (-1.0);
-        jd[511] = (-0.5);
-        jd[700] = 1.0;
-        jd[377] = (-1.0);
-        jd[458] = 1.0;
-        jd[728] = 1.0;
+        jd[24][18] = t569;
+        jd[13][19] = 1.0;
+        jd[19][19] = phi_i[6];
+        jd[14][20] = 1.0;
+        jd[20][20] = phi_i[7];
+        jd[15][21] = 1.0;
+        jd[21][21] = phi_i[8];
+        jd[16][22] = 1.0;
+        jd[22][22] = phi_i[9];
+        jd[17][23] = 1.0;
+        jd[23][23] = phi_i[10];
+        jd[18][24] = 1.0;
+        jd[24][24] = phi_i[11];
+        jd[14][25] = (-1.0);
+        jd[15][25] = (-1.0);
+        jd[17][25] = (-1.0);
+        jd[18][25] = (-0.5);
+        jd[25][25] = 1.0;
+        jd[13][26] = (-1.0);
+        jd[16][26] = 1.0;
+        jd[26][26] = 1.0;
     }
     if let Some(ji) = ji {
-        ji[0] = 1.0;
-        ji[28] = 1.0;
-        ji[56] = 1.0;
-        ji[84] = 1.0;
-        ji[112] = 1.0;
-        ji[140] = 1.0;
+        ji[0][0] = 1.0;
+        ji[1][1] = 1.0;
+        ji[2][2] = 1.0;
+        ji[3][3] = 1.0;
+        ji[4][4] = 1.0;
+        ji[5][5] = 1.0;
         let t570 = -t310;
-        ji[181] = t570;
+        ji[6][19] = t570;
         let t571 = -phi_i[6];
-        ji[370] = t571;
+        ji[13][19] = t571;
         let t572 = -t312;
-        ji[209] = t572;
+        ji[7][20] = t572;
         let t573 = -phi_i[7];
-        ji[344] = t573;
+        ji[12][20] = t573;
         let t574 = -t314;
-        ji[237] = t574;
+        ji[8][21] = t574;
         let t575 = -phi_i[8];
-        ji[345] = t575;
-        ji[265] = t316;
-        ji[373] = phi_i[9];
+        ji[12][21] = t575;
+        ji[9][22] = t316;
+        ji[13][22] = phi_i[9];
         let t576 = -t318;
-        ji[293] = t576;
+        ji[10][23] = t576;
         let t577 = -phi_i[10];
-        ji[347] = t577;
+        ji[12][23] = t577;
         let t578 = -t320;
-        ji[321] = t578;
+        ji[11][24] = t578;
         let t579 = -(0.5 * phi_i[11]);
-        ji[348] = t579;
+        ji[12][24] = t579;
     }
 }
-/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `c * N_D + r`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). 12540 operations (5444 add, 6958 mul, 118 neg, 20 sin/cos).
+/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `djd[c][r]`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). 12540 operations (5444 add, 6958 mul, 118 neg, 20 sin/cos).
 pub fn kernel_directional(
     phi_d: &[f64; N_D],
     _phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     v_d: &[f64; N_D],
     v_i: &[f64; N_I],
-    djd: &mut [f64; N_D * N_D],
-    dji: &mut [f64; N_D * N_I],
+    djd: &mut [[f64; N_D]; N_D],
+    dji: &mut [[f64; N_D]; N_I],
 ) {
     let t0 = phi_d[5] * 0.5;
     let t1 = 0.5 * phi_d[4];
@@ -3669,7 +3678,7 @@ pub fn kernel_directional(
                 + (math::mul_add(phi_d[8], t67, t68 * v_d[8])
                     + (math::mul_add(phi_d[6], t69, t70 * v_d[6])
                         + math::mul_add(phi_d[7], t71, t72 * v_d[7])))));
-    djd[81] = t73;
+    djd[3][0] = t73;
     let t74 = 0.5 * t12;
     let t75 = t10 * t74;
     let t76 = t13 * t75;
@@ -3778,7 +3787,7 @@ pub fn kernel_directional(
                 + (math::mul_add(phi_d[8], t108, t109 * v_d[8])
                     + (math::mul_add(phi_d[6], t110, t111 * v_d[6])
                         + math::mul_add(phi_d[7], t112, t113 * v_d[7])))));
-    djd[108] = t114;
+    djd[4][0] = t114;
     let t115 = 0.5 * t10;
     let t116 = 0.5 * t35;
     let t117 = 0.5 * t9;
@@ -3912,7 +3921,7 @@ pub fn kernel_directional(
                 + (math::mul_add(phi_d[8], t153, t154 * v_d[8])
                     + (math::mul_add(phi_d[6], t155, t156 * v_d[6])
                         + math::mul_add(phi_d[7], t157, t158 * v_d[7])))));
-    djd[135] = t159;
+    djd[5][0] = t159;
     let t160 = math::sub_mul(t12 * t47, t46, t44);
     let t161 = math::sub_mul(t80 * t34, t11, t83) + t160;
     let t162 = math::mul_add(t127, t30, t9 * t126)
@@ -3939,37 +3948,37 @@ pub fn kernel_directional(
         t164,
         math::mul_add((-0.6173968195084524), t165, (-0.016148732006341593) * t166),
     );
-    djd[162] = t167;
+    djd[6][0] = t167;
     let t168 = math::mul_add(
         (-0.09422093170256858),
         t164,
         math::mul_add(0.0941024334214313, t165, 0.9910939148502856 * t166),
     );
-    djd[189] = t168;
+    djd[7][0] = t168;
     let t169 = math::mul_add(
         (-0.6103785958842798),
         t164,
         math::mul_add(0.7810031365398049, t165, (-0.13218195943971464) * t166),
     );
-    djd[216] = t169;
+    djd[8][0] = t169;
     let t170 = math::mul_add(
         (-0.8410663680327563),
         t164,
         math::mul_add(0.5273579288430147, t165, (-0.1204200126664752) * t166),
     );
-    djd[243] = t170;
+    djd[9][0] = t170;
     let t171 = math::mul_add(
         0.16444281195994676,
         t164,
         math::mul_add(0.03718740572838938, t165, (-0.9856853749802206) * t166),
     );
-    djd[270] = t171;
+    djd[10][0] = t171;
     let t172 = math::mul_add(
         (-0.5153308899715733),
         t164,
         math::mul_add((-0.8488290238567471), t165, (-0.11799729700085579) * t166),
     );
-    djd[297] = t172;
+    djd[11][0] = t172;
     let t173 = t9 * t11;
     let t174 = math::mul_add(t10, t14, t173 * t13);
     let t175 = math::mul_add(t11, t30, t9 * t34);
@@ -4082,7 +4091,7 @@ pub fn kernel_directional(
                 + (math::mul_add(phi_d[8], t199, t200 * v_d[8])
                     + (math::mul_add(phi_d[6], t201, t202 * v_d[6])
                         + math::mul_add(phi_d[7], t203, t204 * v_d[7])))));
-    djd[82] = t205;
+    djd[3][1] = t205;
     let t206 = math::sub_mul(t12 * t30, t9, t44);
     let t207 = t9 * t12;
     let t208 = t9 * t82;
@@ -4205,7 +4214,7 @@ pub fn kernel_directional(
                 + (math::mul_add(phi_d[8], t236, t237 * v_d[8])
                     + (math::mul_add(phi_d[6], t238, t239 * v_d[6])
                         + math::mul_add(phi_d[7], t240, t241 * v_d[7])))));
-    djd[109] = t242;
+    djd[4][1] = t242;
     let t243 = t12 * t115;
     let t244 = math::mul_add(t115, t44, t12 * t116);
     let t245 = math::sub_mul(t115 * t34, t11, t116);
@@ -4333,7 +4342,7 @@ pub fn kernel_directional(
                 + (math::mul_add(phi_d[8], t275, t276 * v_d[8])
                     + (math::mul_add(phi_d[6], t277, t278 * v_d[6])
                         + math::mul_add(phi_d[7], t279, t280 * v_d[7])))));
-    djd[136] = t281;
+    djd[5][1] = t281;
     let t282 = math::sub_mul(t12 * t180, t179, t44);
     let t283 = math::mul_add(t207, t34, t11 * t206) + t282;
     let t284 = math::mul_add(t174, t30, t9 * t176);
@@ -4360,37 +4369,37 @@ pub fn kernel_directional(
         t288,
         math::mul_add((-0.6173968195084524), t289, (-0.016148732006341593) * t290),
     );
-    djd[163] = t291;
+    djd[6][1] = t291;
     let t292 = math::mul_add(
         (-0.09422093170256858),
         t288,
         math::mul_add(0.0941024334214313, t289, 0.9910939148502856 * t290),
     );
-    djd[190] = t292;
+    djd[7][1] = t292;
     let t293 = math::mul_add(
         (-0.6103785958842798),
         t288,
         math::mul_add(0.7810031365398049, t289, (-0.13218195943971464) * t290),
     );
-    djd[217] = t293;
+    djd[8][1] = t293;
     let t294 = math::mul_add(
         (-0.8410663680327563),
         t288,
         math::mul_add(0.5273579288430147, t289, (-0.1204200126664752) * t290),
     );
-    djd[244] = t294;
+    djd[9][1] = t294;
     let t295 = math::mul_add(
         0.16444281195994676,
         t288,
         math::mul_add(0.03718740572838938, t289, (-0.9856853749802206) * t290),
     );
-    djd[271] = t295;
+    djd[10][1] = t295;
     let t296 = math::mul_add(
         (-0.5153308899715733),
         t288,
         math::mul_add((-0.8488290238567471), t289, (-0.11799729700085579) * t290),
     );
-    djd[298] = t296;
+    djd[11][1] = t296;
     let t297 = t12 * t13;
     let t298 = math::sub_mul(t12 * t38, t13, t44);
     let t299 = math::mul_add(t297, t34, t11 * t298);
@@ -4501,7 +4510,7 @@ pub fn kernel_directional(
                 + (math::mul_add(phi_d[8], t321, t322 * v_d[8])
                     + (math::mul_add(phi_d[6], t323, t324 * v_d[6])
                         + math::mul_add(phi_d[7], t325, t326 * v_d[7])))));
-    djd[83] = t327;
+    djd[3][2] = t327;
     let t328 = t14 * t82;
     let t329 = math::sub_mul(t12 * t74, t11, t82) + math::sub_mul(t301 * t74, t11, t328);
     let t330 = math::sub_mul(t14 * t81, t82, t31);
@@ -4616,7 +4625,7 @@ pub fn kernel_directional(
                 + (math::mul_add(phi_d[8], t354, t355 * v_d[8])
                     + (math::mul_add(phi_d[6], t356, t357 * v_d[6])
                         + math::mul_add(phi_d[7], t358, t359 * v_d[7])))));
-    djd[110] = t360;
+    djd[4][2] = t360;
     let t361 = math::sub_mul(t301 * t34, t11, t302);
     let t362 = math::sub_mul(t12 * t34, t11, t44) + t361;
     let t363 = t11 * t301;
@@ -4699,7 +4708,7 @@ pub fn kernel_directional(
                 + (math::mul_add(phi_d[8], t381, t382 * v_d[8])
                     + (math::mul_add(phi_d[6], t383, t384 * v_d[6])
                         + math::mul_add(phi_d[7], t385, t386 * v_d[7])))));
-    djd[137] = t387;
+    djd[5][2] = t387;
     let t388 = math::mul_add(t297, t30, t9 * t298);
     let t389 = t388 - math::sub_mul(t10 * t362, t364, t35);
     let t390 = math::sub_mul(t10 * t298, t297, t35);
@@ -4727,40 +4736,40 @@ pub fn kernel_directional(
         t395,
         math::mul_add((-0.6173968195084524), t396, (-0.016148732006341593) * t397),
     );
-    djd[164] = t398;
+    djd[6][2] = t398;
     let t399 = math::mul_add(
         (-0.09422093170256858),
         t395,
         math::mul_add(0.0941024334214313, t396, 0.9910939148502856 * t397),
     );
-    djd[191] = t399;
+    djd[7][2] = t399;
     let t400 = math::mul_add(
         (-0.6103785958842798),
         t395,
         math::mul_add(0.7810031365398049, t396, (-0.13218195943971464) * t397),
     );
-    djd[218] = t400;
+    djd[8][2] = t400;
     let t401 = math::mul_add(
         (-0.8410663680327563),
         t395,
         math::mul_add(0.5273579288430147, t396, (-0.1204200126664752) * t397),
     );
-    djd[245] = t401;
+    djd[9][2] = t401;
     let t402 = math::mul_add(
         0.16444281195994676,
         t395,
         math::mul_add(0.03718740572838938, t396, (-0.9856853749802206) * t397),
     );
-    djd[272] = t402;
+    djd[10][2] = t402;
     let t403 = math::mul_add(
         (-0.5153308899715733),
         t395,
         math::mul_add((-0.8488290238567471), t396, (-0.11799729700085579) * t397),
     );
-    djd[299] = t403;
-    djd[3] = t73;
-    djd[30] = t205;
-    djd[57] = t327;
+    djd[11][2] = t403;
+    djd[0][3] = t73;
+    djd[1][3] = t205;
+    djd[2][3] = t327;
     let t404 = t25 * (-0.6);
     let t405 = math::mul_add(t24, t26, t23 * t404);
     let t406 = t405 * t27;
@@ -5789,7 +5798,7 @@ pub fn kernel_directional(
                                             ) - t728
                                                 - (t728 + math::mul_add(t676, t292, t725 * t704))))),
                             )))))));
-    djd[84] = t729;
+    djd[3][3] = t729;
     let t730 = math::sub_mul(t43 * t74, t11, t76);
     let t731 = math::sub_mul(t9 * t86, t10, t730);
     let t732 = math::mul_add(t9, t730, t10 * t86);
@@ -6442,7 +6451,7 @@ pub fn kernel_directional(
                                                 - (math::mul_add(t241, t702, t673 * t240)
                                                     + math::mul_add(t807, t292, t725 * t813))))),
                             )))))));
-    djd[111] = t820;
+    djd[4][3] = t820;
     let t821 = t12 * t128;
     let t822 = t11 * t128;
     let t823 = math::mul_add(t46, t115, t9 * t122)
@@ -7073,56 +7082,56 @@ pub fn kernel_directional(
                                             + (math::mul_add(t386, t684, t653 * t385)
                                                 + math::sub_mul(t888 * t399, t719, t900)))),
                             )))))));
-    djd[138] = t907;
+    djd[5][3] = t907;
     let t908 = math::sub_mul(t651 * t323, t324, t683)
         - math::mul_add(t653, t398, t707 * t684)
         + (math::mul_add(t70, t692, t661 * t69) - math::mul_add(t663, t167, t710 * t693)
             + (math::mul_add(t202, t701, t671 * t201)
                 - math::mul_add(t673, t291, t713 * t702)));
     let t909 = -t908;
-    djd[165] = t909;
+    djd[6][3] = t909;
     let t910 = math::sub_mul(t651 * t325, t326, t683)
         - math::mul_add(t653, t399, t719 * t684)
         + (math::mul_add(t72, t692, t661 * t71) - math::mul_add(t663, t168, t722 * t693)
             + (math::mul_add(t204, t701, t671 * t203)
                 - math::mul_add(t673, t292, t725 * t702)));
     let t911 = -t910;
-    djd[192] = t911;
+    djd[7][3] = t911;
     let t912 = math::sub_mul(t651 * t321, t322, t683)
         - math::mul_add(t653, t400, t655 * t684)
         + (math::mul_add(t68, t692, t661 * t67) - math::mul_add(t663, t169, t665 * t693)
             + (math::mul_add(t200, t701, t671 * t199)
                 - math::mul_add(t673, t293, t675 * t702)));
     let t913 = -t912;
-    djd[219] = t913;
+    djd[8][3] = t913;
     let t914 = math::mul_add(t320, t617, t582 * t319)
         - math::mul_add(t584, t401, t641 * t618)
         + (math::sub_mul(t597 * t65, t66, t622) - math::mul_add(t599, t170, t643 * t623)
             + (math::mul_add(t198, t627, t610 * t197)
                 - math::mul_add(t612, t294, t645 * t628)));
     let t915 = -t914;
-    djd[246] = t915;
+    djd[9][3] = t915;
     let t916 = math::mul_add(t318, t617, t582 * t317)
         - math::mul_add(t584, t402, t632 * t618)
         + (math::sub_mul(t597 * t63, t64, t622) - math::mul_add(t599, t171, t634 * t623)
             + (math::mul_add(t196, t627, t610 * t195)
                 - math::mul_add(t612, t295, t636 * t628)));
     let t917 = -t916;
-    djd[273] = t917;
+    djd[10][3] = t917;
     let t918 = math::mul_add(t316, t617, t582 * t309)
         - math::mul_add(t584, t403, t586 * t618)
         + (math::sub_mul(t597 * t55, t62, t622) - math::mul_add(t599, t172, t601 * t623)
             + (math::mul_add(t194, t627, t610 * t187)
                 - math::mul_add(t612, t296, t614 * t628)));
     let t919 = -t918;
-    djd[300] = t919;
+    djd[11][3] = t919;
     let t920 = math::mul_add(t64, t500, t412 * t63)
         - math::mul_add(t196, t527, t437 * t195) - math::mul_add(t318, t548, t459 * t317)
         - (math::mul_add(t320, t562, t475 * t319)
             + (math::mul_add(t198, t569, t480 * t197)
                 - math::mul_add(t66, t573, t483 * t65)));
     let t921 = -(0.5 * t920);
-    djd[327] = t921;
+    djd[12][3] = t921;
     let t922 = t658 + t660;
     let t923 = -(math::mul_add(
         math::sub_mul(t922 * t200, t670, t68),
@@ -7145,7 +7154,7 @@ pub fn kernel_directional(
                     * (math::mul_add(t204, t691, t922 * t203)
                         - math::mul_add(t72, t700, t670 * t71)),
             )));
-    djd[516] = t923;
+    djd[19][3] = t923;
     let t924 = math::sub_mul(t659 * t20, t657, t19) * 30.0;
     let t925 = math::mul_add(t659, 50.0, t924);
     let t926 = math::sub_mul(t668 * t20, t667, t19) * 30.0;
@@ -7187,7 +7196,7 @@ pub fn kernel_directional(
                         + math::mul_add(t204, t933, t927 * t203)
                         - math::mul_add(t326, t935, t929 * t325)),
             )));
-    djd[543] = t936;
+    djd[20][3] = t936;
     let t937 = -(math::mul_add(
         math::sub_mul(math::mul_add(t924, t68, t926 * t200), t928, t322),
         v_d[8],
@@ -7212,7 +7221,7 @@ pub fn kernel_directional(
                         + math::mul_add(t204, t932, t926 * t203)
                         - math::mul_add(t326, t934, t928 * t325)),
             )));
-    djd[570] = t937;
+    djd[21][3] = t937;
     let t938 = t450 * t23;
     let t939 = t450 * t24;
     let t940 = math::sub_mul(math::mul_add(t407, t938, t447 * t433), t410, t939);
@@ -7288,7 +7297,7 @@ pub fn kernel_directional(
                         + (math::mul_add(t962, t319, t320 * t964)
                             + math::mul_add(t963, t197, t198 * t965)))),
         ));
-    djd[597] = t966;
+    djd[22][3] = t966;
     let t967 = math::mul_add(t452, t404, t448 * t26);
     let t968 = math::mul_add(t452, t410, t448 * t407);
     let t969 = math::mul_add(t27, t967, t28 * t968);
@@ -7369,7 +7378,7 @@ pub fn kernel_directional(
                             + (math::mul_add(t66, t995, t992 * t65)
                                 + math::mul_add(t198, t996, t993 * t197))),
                 ))));
-    djd[624] = t997;
+    djd[23][3] = t997;
     let t998 = t26 * (-0.6);
     let t999 = math::sub_mul(t23 * t998, t24, t25);
     let t1000 = 0.5 * t28;
@@ -7483,11 +7492,11 @@ pub fn kernel_directional(
                             + (math::mul_add(t198, t1044, t1041 * t197)
                                 - math::mul_add(t66, t1045, t1042 * t65))),
                 ))));
-    djd[651] = t1046;
-    djd[4] = t114;
-    djd[31] = t242;
-    djd[58] = t360;
-    djd[85] = t820;
+    djd[24][3] = t1046;
+    djd[0][4] = t114;
+    djd[1][4] = t242;
+    djd[2][4] = t360;
+    djd[3][4] = t820;
     let t1047 = t11 * 0.25;
     let t1048 = math::sub_mul(t74 * t74, t11, t1047);
     let t1049 = t12 * 0.25;
@@ -8156,7 +8165,7 @@ pub fn kernel_directional(
                                                 t683,
                                             ) + (t1209 - math::mul_add(t1185, t399, t719 * t1191)))),
                             )))))));
-    djd[112] = t1210;
+    djd[4][4] = t1210;
     let t1211 = t82 * t117;
     let t1212 = t74 * t117;
     let t1213 = t14 * t1212;
@@ -8763,7 +8772,7 @@ pub fn kernel_directional(
                                                 - (math::mul_add(t280, t812, t806 * t279)
                                                     + math::mul_add(t1291, t292, t725 * t1294))))),
                             )))))));
-    djd[139] = t1301;
+    djd[5][4] = t1301;
     let t1302 = math::sub_mul(t651 * t356, t357, t683)
         - math::mul_add(t800, t398, t707 * t808)
         + (math::mul_add(t111, t692, t661 * t110)
@@ -8771,7 +8780,7 @@ pub fn kernel_directional(
             + (math::mul_add(t239, t701, t671 * t238)
                 - math::mul_add(t806, t291, t713 * t812)));
     let t1303 = -t1302;
-    djd[166] = t1303;
+    djd[6][4] = t1303;
     let t1304 = math::sub_mul(t651 * t358, t359, t683)
         - math::mul_add(t800, t399, t719 * t808)
         + (math::mul_add(t113, t692, t661 * t112)
@@ -8779,7 +8788,7 @@ pub fn kernel_directional(
             + (math::mul_add(t241, t701, t671 * t240)
                 - math::mul_add(t806, t292, t725 * t812)));
     let t1305 = -t1304;
-    djd[193] = t1305;
+    djd[7][4] = t1305;
     let t1306 = math::sub_mul(t651 * t354, t355, t683)
         - math::mul_add(t800, t400, t655 * t808)
         + (math::mul_add(t109, t692, t661 * t108)
@@ -8787,7 +8796,7 @@ pub fn kernel_directional(
             + (math::mul_add(t237, t701, t671 * t236)
                 - math::mul_add(t806, t293, t675 * t812)));
     let t1307 = -t1306;
-    djd[220] = t1307;
+    djd[8][4] = t1307;
     let t1308 = math::mul_add(t353, t617, t582 * t352)
         - math::mul_add(t785, t401, t641 * t793)
         + (math::sub_mul(t597 * t106, t107, t622)
@@ -8795,7 +8804,7 @@ pub fn kernel_directional(
             + (math::mul_add(t235, t627, t610 * t234)
                 - math::mul_add(t791, t294, t645 * t797)));
     let t1309 = -t1308;
-    djd[247] = t1309;
+    djd[9][4] = t1309;
     let t1310 = math::mul_add(t351, t617, t582 * t350)
         - math::mul_add(t785, t402, t632 * t793)
         + (math::sub_mul(t597 * t104, t105, t622)
@@ -8803,21 +8812,21 @@ pub fn kernel_directional(
             + (math::mul_add(t233, t627, t610 * t232)
                 - math::mul_add(t791, t295, t636 * t797)));
     let t1311 = -t1310;
-    djd[274] = t1311;
+    djd[10][4] = t1311;
     let t1312 = math::mul_add(t349, t617, t582 * t341)
         - math::mul_add(t785, t403, t586 * t793)
         + (math::sub_mul(t597 * t96, t103, t622) - math::mul_add(t788, t172, t601 * t795)
             + (math::mul_add(t231, t627, t610 * t224)
                 - math::mul_add(t791, t296, t614 * t797)));
     let t1313 = -t1312;
-    djd[301] = t1313;
+    djd[11][4] = t1313;
     let t1314 = math::mul_add(t105, t500, t412 * t104)
         - math::mul_add(t233, t527, t437 * t232) - math::mul_add(t351, t548, t459 * t350)
         - (math::mul_add(t353, t562, t475 * t352)
             + (math::mul_add(t235, t569, t480 * t234)
                 - math::mul_add(t107, t573, t483 * t106)));
     let t1315 = -(0.5 * t1314);
-    djd[328] = t1315;
+    djd[12][4] = t1315;
     let t1316 = -(math::mul_add(
         math::sub_mul(t922 * t237, t670, t109),
         v_d[8],
@@ -8839,7 +8848,7 @@ pub fn kernel_directional(
                     * (math::mul_add(t241, t691, t922 * t240)
                         - math::mul_add(t113, t700, t670 * t112)),
             )));
-    djd[517] = t1316;
+    djd[19][4] = t1316;
     let t1317 = -(math::mul_add(
         math::sub_mul(math::mul_add(t925, t109, t927 * t237), t929, t355),
         v_d[8],
@@ -8864,7 +8873,7 @@ pub fn kernel_directional(
                         + math::mul_add(t241, t933, t927 * t240)
                         - math::mul_add(t359, t935, t929 * t358)),
             )));
-    djd[544] = t1317;
+    djd[20][4] = t1317;
     let t1318 = -(math::mul_add(
         math::sub_mul(math::mul_add(t924, t109, t926 * t237), t928, t355),
         v_d[8],
@@ -8889,7 +8898,7 @@ pub fn kernel_directional(
                         + math::mul_add(t241, t932, t926 * t240)
                         - math::mul_add(t359, t934, t928 * t358)),
             )));
-    djd[571] = t1318;
+    djd[21][4] = t1318;
     let t1319 = -(math::mul_add(
         math::mul_add(t943, t349, t949 * t231),
         v_d[11],
@@ -8923,7 +8932,7 @@ pub fn kernel_directional(
                         + (math::mul_add(t962, t352, t353 * t964)
                             + math::mul_add(t963, t234, t235 * t965)))),
         ));
-    djd[598] = t1319;
+    djd[22][4] = t1319;
     let t1320 = -(math::mul_add(
         0.5
             * (math::mul_add(t969, t351, math::mul_add(t972, t105, t975 * t233))
@@ -8962,7 +8971,7 @@ pub fn kernel_directional(
                             + (math::mul_add(t107, t995, t992 * t106)
                                 + math::mul_add(t235, t996, t993 * t234))),
                 ))));
-    djd[625] = t1320;
+    djd[23][4] = t1320;
     let t1321 = -(math::mul_add(
         0.5
             * (math::sub_mul(math::sub_mul(t1005 * t105, t1010, t233), t1013, t351)
@@ -9001,12 +9010,12 @@ pub fn kernel_directional(
                             + (math::mul_add(t235, t1044, t1041 * t234)
                                 - math::mul_add(t107, t1045, t1042 * t106))),
                 ))));
-    djd[652] = t1321;
-    djd[5] = t159;
-    djd[32] = t281;
-    djd[59] = t387;
-    djd[86] = t907;
-    djd[113] = t1301;
+    djd[24][4] = t1321;
+    djd[0][5] = t159;
+    djd[1][5] = t281;
+    djd[2][5] = t387;
+    djd[3][5] = t907;
+    djd[4][5] = t1301;
     let t1322 = t10 * 0.25;
     let t1323 = t9 * 0.25;
     let t1324 = math::sub_mul(t364 * t1322, t297, t1323);
@@ -9632,7 +9641,7 @@ pub fn kernel_directional(
                             + (math::mul_add(t1428, t573, t483 * t1434)
                                 + math::mul_add(t1425, t569, t480 * t1431))))),
         ));
-    djd[140] = t1468;
+    djd[5][5] = t1468;
     let t1469 = math::sub_mul(t651 * t383, t384, t683)
         - math::mul_add(t887, t398, t707 * t899)
         + (math::mul_add(t156, t692, t661 * t155)
@@ -9640,7 +9649,7 @@ pub fn kernel_directional(
             + (math::mul_add(t278, t701, t671 * t277)
                 - math::mul_add(t893, t291, t713 * t897)));
     let t1470 = -t1469;
-    djd[167] = t1470;
+    djd[6][5] = t1470;
     let t1471 = math::sub_mul(t651 * t385, t386, t683)
         - math::mul_add(t887, t399, t719 * t899)
         + (math::mul_add(t158, t692, t661 * t157)
@@ -9648,7 +9657,7 @@ pub fn kernel_directional(
             + (math::mul_add(t280, t701, t671 * t279)
                 - math::mul_add(t893, t292, t725 * t897)));
     let t1472 = -t1471;
-    djd[194] = t1472;
+    djd[7][5] = t1472;
     let t1473 = math::sub_mul(t651 * t381, t382, t683)
         - math::mul_add(t887, t400, t655 * t899)
         + (math::mul_add(t154, t692, t661 * t153)
@@ -9656,7 +9665,7 @@ pub fn kernel_directional(
             + (math::mul_add(t276, t701, t671 * t275)
                 - math::mul_add(t893, t293, t675 * t897)));
     let t1474 = -t1473;
-    djd[221] = t1474;
+    djd[8][5] = t1474;
     let t1475 = math::mul_add(t380, t617, t582 * t379)
         - math::mul_add(t872, t401, t641 * t880)
         + (math::sub_mul(t597 * t151, t152, t622)
@@ -9664,7 +9673,7 @@ pub fn kernel_directional(
             + (math::mul_add(t274, t627, t610 * t273)
                 - math::mul_add(t878, t294, t645 * t884)));
     let t1476 = -t1475;
-    djd[248] = t1476;
+    djd[9][5] = t1476;
     let t1477 = math::mul_add(t378, t617, t582 * t377)
         - math::mul_add(t872, t402, t632 * t880)
         + (math::sub_mul(t597 * t149, t150, t622)
@@ -9672,7 +9681,7 @@ pub fn kernel_directional(
             + (math::mul_add(t272, t627, t610 * t271)
                 - math::mul_add(t878, t295, t636 * t884)));
     let t1478 = -t1477;
-    djd[275] = t1478;
+    djd[10][5] = t1478;
     let t1479 = math::mul_add(t376, t617, t582 * t370)
         - math::mul_add(t872, t403, t586 * t880)
         + (math::sub_mul(t597 * t141, t148, t622)
@@ -9680,14 +9689,14 @@ pub fn kernel_directional(
             + (math::mul_add(t270, t627, t610 * t263)
                 - math::mul_add(t878, t296, t614 * t884)));
     let t1480 = -t1479;
-    djd[302] = t1480;
+    djd[11][5] = t1480;
     let t1481 = math::mul_add(t150, t500, t412 * t149)
         - math::mul_add(t272, t527, t437 * t271) - math::mul_add(t378, t548, t459 * t377)
         - (math::mul_add(t380, t562, t475 * t379)
             + (math::mul_add(t274, t569, t480 * t273)
                 - math::mul_add(t152, t573, t483 * t151)));
     let t1482 = -(0.5 * t1481);
-    djd[329] = t1482;
+    djd[12][5] = t1482;
     let t1483 = -(math::mul_add(
         math::sub_mul(t922 * t276, t670, t154),
         v_d[8],
@@ -9709,7 +9718,7 @@ pub fn kernel_directional(
                     * (math::mul_add(t280, t691, t922 * t279)
                         - math::mul_add(t158, t700, t670 * t157)),
             )));
-    djd[518] = t1483;
+    djd[19][5] = t1483;
     let t1484 = -(math::mul_add(
         math::sub_mul(math::mul_add(t925, t154, t927 * t276), t929, t382),
         v_d[8],
@@ -9734,7 +9743,7 @@ pub fn kernel_directional(
                         + math::mul_add(t280, t933, t927 * t279)
                         - math::mul_add(t386, t935, t929 * t385)),
             )));
-    djd[545] = t1484;
+    djd[20][5] = t1484;
     let t1485 = -(math::mul_add(
         math::sub_mul(math::mul_add(t924, t154, t926 * t276), t928, t382),
         v_d[8],
@@ -9759,7 +9768,7 @@ pub fn kernel_directional(
                         + math::mul_add(t280, t932, t926 * t279)
                         - math::mul_add(t386, t934, t928 * t385)),
             )));
-    djd[572] = t1485;
+    djd[21][5] = t1485;
     let t1486 = -(math::mul_add(
         math::mul_add(t943, t376, t949 * t270),
         v_d[11],
@@ -9793,7 +9802,7 @@ pub fn kernel_directional(
                         + (math::mul_add(t962, t379, t380 * t964)
                             + math::mul_add(t963, t273, t274 * t965)))),
         ));
-    djd[599] = t1486;
+    djd[22][5] = t1486;
     let t1487 = -(math::mul_add(
         0.5
             * (math::mul_add(t969, t378, math::mul_add(t972, t150, t975 * t272))
@@ -9832,7 +9841,7 @@ pub fn kernel_directional(
                             + (math::mul_add(t152, t995, t992 * t151)
                                 + math::mul_add(t274, t996, t993 * t273))),
                 ))));
-    djd[626] = t1487;
+    djd[23][5] = t1487;
     let t1488 = -(math::mul_add(
         0.5
             * (math::sub_mul(math::sub_mul(t1005 * t150, t1010, t272), t1013, t378)
@@ -9871,23 +9880,23 @@ pub fn kernel_directional(
                             + (math::mul_add(t274, t1044, t1041 * t273)
                                 - math::mul_add(t152, t1045, t1042 * t151))),
                 ))));
-    djd[653] = t1488;
-    djd[87] = t923;
-    djd[114] = t1316;
-    djd[141] = t1483;
+    djd[24][5] = t1488;
+    djd[3][6] = t923;
+    djd[4][6] = t1316;
+    djd[5][6] = t1483;
     let t1489 = math::mul_add(t922, t291, t713 * t691)
         - math::mul_add(t710, t700, t670 * t167);
     let t1490 = -t1489;
-    djd[168] = t1490;
+    djd[6][6] = t1490;
     let t1491 = math::mul_add(t922, t292, t725 * t691)
         - math::mul_add(t722, t700, t670 * t168);
     let t1492 = -t1491;
-    djd[195] = t1492;
+    djd[7][6] = t1492;
     let t1493 = math::mul_add(t922, t293, t675 * t691)
         - math::mul_add(t665, t700, t670 * t169);
     let t1494 = -t1493;
-    djd[222] = t1494;
-    djd[357] = 0.0;
+    djd[8][6] = t1494;
+    djd[13][6] = 0.0;
     let t1495 = math::mul_add(t665, t922, t670 * t675);
     let t1496 = math::mul_add(t922, t169, t665 * t691)
         + math::mul_add(t675, t700, t670 * t293);
@@ -9900,7 +9909,7 @@ pub fn kernel_directional(
     let t1501 = math::mul_add(t1495, v_d[8], phi_d[8] * t1496)
         + (math::mul_add(t1497, v_d[6], phi_d[6] * t1498)
             + math::mul_add(t1499, v_d[7], phi_d[7] * t1500));
-    djd[519] = t1501;
+    djd[19][6] = t1501;
     let t1502 = -(math::mul_add(
         math::sub_mul(t675 * t925, t665, t927),
         v_d[8],
@@ -9922,7 +9931,7 @@ pub fn kernel_directional(
                     * (math::sub_mul(t925 * t292, t725, t931)
                         - math::mul_add(t927, t168, t722 * t933)),
             )));
-    djd[546] = t1502;
+    djd[20][6] = t1502;
     let t1503 = -(math::mul_add(
         math::sub_mul(t675 * t924, t665, t926),
         v_d[8],
@@ -9944,27 +9953,27 @@ pub fn kernel_directional(
                     * (math::sub_mul(t924 * t292, t725, t930)
                         - math::mul_add(t926, t168, t722 * t932)),
             )));
-    djd[573] = t1503;
-    djd[88] = t936;
-    djd[115] = t1317;
-    djd[142] = t1484;
+    djd[21][6] = t1503;
+    djd[3][7] = t936;
+    djd[4][7] = t1317;
+    djd[5][7] = t1484;
     let t1504 = math::sub_mul(t925 * t167, t710, t931)
         + math::mul_add(t927, t291, t713 * t933)
         - math::mul_add(t929, t398, t707 * t935);
     let t1505 = -t1504;
-    djd[169] = t1505;
+    djd[6][7] = t1505;
     let t1506 = math::sub_mul(t925 * t168, t722, t931)
         + math::mul_add(t927, t292, t725 * t933)
         - math::mul_add(t929, t399, t719 * t935);
     let t1507 = -t1506;
-    djd[196] = t1507;
+    djd[7][7] = t1507;
     let t1508 = math::sub_mul(t925 * t169, t665, t931)
         + math::mul_add(t927, t293, t675 * t933)
         - math::mul_add(t929, t400, t655 * t935);
     let t1509 = -t1508;
-    djd[223] = t1509;
-    djd[385] = 0.0;
-    djd[520] = t1502;
+    djd[8][7] = t1509;
+    djd[14][7] = 0.0;
+    djd[19][7] = t1502;
     let t1510 = t649 + t650;
     let t1511 = math::mul_add(
         math::add_mul(t1495, t655, t1510),
@@ -9981,7 +9990,7 @@ pub fn kernel_directional(
                 v_d[7],
                 phi_d[7] * (t1500 + math::sub_mul(t1510 * t399, t719, t682)),
             ));
-    djd[547] = t1511;
+    djd[20][7] = t1511;
     let t1512 = math::mul_add(
         math::mul_add(t650, t655, math::mul_add(t660, t665, t669 * t675)),
         v_d[8],
@@ -10006,51 +10015,51 @@ pub fn kernel_directional(
                         + (math::mul_add(t722, t690, t660 * t168)
                             + math::mul_add(t725, t699, t669 * t292))),
             ));
-    djd[574] = t1512;
-    djd[89] = t937;
-    djd[116] = t1318;
-    djd[143] = t1485;
+    djd[21][7] = t1512;
+    djd[3][8] = t937;
+    djd[4][8] = t1318;
+    djd[5][8] = t1485;
     let t1513 = math::sub_mul(t924 * t167, t710, t930)
         + math::mul_add(t926, t291, t713 * t932)
         - math::mul_add(t928, t398, t707 * t934);
     let t1514 = -t1513;
-    djd[170] = t1514;
+    djd[6][8] = t1514;
     let t1515 = math::sub_mul(t924 * t168, t722, t930)
         + math::mul_add(t926, t292, t725 * t932)
         - math::mul_add(t928, t399, t719 * t934);
     let t1516 = -t1515;
-    djd[197] = t1516;
+    djd[7][8] = t1516;
     let t1517 = math::sub_mul(t924 * t169, t665, t930)
         + math::mul_add(t926, t293, t675 * t932)
         - math::mul_add(t928, t400, t655 * t934);
     let t1518 = -t1517;
-    djd[224] = t1518;
-    djd[413] = 0.0;
-    djd[521] = t1503;
-    djd[548] = t1512;
-    djd[575] = t1512;
-    djd[90] = t966;
-    djd[117] = t1319;
-    djd[144] = t1486;
+    djd[8][8] = t1518;
+    djd[15][8] = 0.0;
+    djd[19][8] = t1503;
+    djd[20][8] = t1512;
+    djd[21][8] = t1512;
+    djd[3][9] = t966;
+    djd[4][9] = t1319;
+    djd[5][9] = t1486;
     let t1519 = math::mul_add(t943, t401, t641 * t955)
         + math::mul_add(t949, t294, t645 * t961);
     let t1520 = -t1519;
-    djd[252] = t1520;
+    djd[9][9] = t1520;
     let t1521 = math::mul_add(t943, t402, t632 * t955)
         + math::mul_add(t949, t295, t636 * t961);
     let t1522 = -t1521;
-    djd[279] = t1522;
+    djd[10][9] = t1522;
     let t1523 = math::mul_add(t943, t403, t586 * t955)
         + math::mul_add(t949, t296, t614 * t961);
     let t1524 = -t1523;
-    djd[306] = t1524;
+    djd[11][9] = t1524;
     let t1525 = math::mul_add(t942, t402, t632 * t954)
         + math::mul_add(t948, t295, t636 * t960)
         + (math::mul_add(t962, t401, t641 * t964)
             + math::mul_add(t963, t294, t645 * t965));
     let t1526 = 0.5 * t1525;
-    djd[333] = t1526;
-    djd[441] = 0.0;
+    djd[12][9] = t1526;
+    djd[16][9] = 0.0;
     let t1527 = t457 - t456 - t455;
     let t1528 = t453 - t451 - t449;
     let t1529 = t27 * t1528;
@@ -10108,7 +10117,7 @@ pub fn kernel_directional(
                                 t645 * (t568 + (t566 - t565)),
                             )))),
         ));
-    djd[603] = t1547;
+    djd[22][9] = t1547;
     let t1548 = math::mul_add(t410, t938, t407 * t939);
     let t1549 = math::mul_add(t404, t938, t26 * t939);
     let t1550 = math::mul_add(t27, t1549, t28 * t1548);
@@ -10184,7 +10193,7 @@ pub fn kernel_directional(
                                         + math::mul_add(t945, t558, t473 * t957)),
                             )))),
         ));
-    djd[630] = t1564;
+    djd[23][9] = t1564;
     let t1565 = math::mul_add(t939, t1002, math::sub_mul(t938 * t1001, t447, t1008));
     let t1566 = math::sub_mul(math::sub_mul(t447 * t1006, t25, t938), t939, t998);
     let t1567 = math::mul_add(t941, t1000, t27 * t1566)
@@ -10272,22 +10281,22 @@ pub fn kernel_directional(
                                             - math::sub_mul(t421 * t1036, t1015, t510))),
                             )))),
         ));
-    djd[657] = t1581;
-    djd[91] = t997;
-    djd[118] = t1320;
-    djd[145] = t1487;
+    djd[24][9] = t1581;
+    djd[3][10] = t997;
+    djd[4][10] = t1320;
+    djd[5][10] = t1487;
     let t1582 = math::mul_add(t991, t401, t641 * t994)
         + (math::mul_add(t992, t170, t643 * t995)
             + math::mul_add(t993, t294, t645 * t996));
-    djd[253] = t1582;
+    djd[9][10] = t1582;
     let t1583 = math::mul_add(t991, t402, t632 * t994)
         + (math::mul_add(t992, t171, t634 * t995)
             + math::mul_add(t993, t295, t636 * t996));
-    djd[280] = t1583;
+    djd[10][10] = t1583;
     let t1584 = math::mul_add(t991, t403, t586 * t994)
         + (math::mul_add(t992, t172, t601 * t995)
             + math::mul_add(t993, t296, t614 * t996));
-    djd[307] = t1584;
+    djd[11][10] = t1584;
     let t1585 = math::mul_add(t969, t402, t632 * t981)
         + (math::mul_add(t972, t171, t634 * t984)
             + math::mul_add(t975, t295, t636 * t987))
@@ -10295,9 +10304,9 @@ pub fn kernel_directional(
             + (math::sub_mul(t977 * t170, t643, t989)
                 + math::mul_add(t978, t294, t645 * t990)));
     let t1586 = -(0.5 * t1585);
-    djd[334] = t1586;
-    djd[469] = 0.0;
-    djd[604] = t1564;
+    djd[12][10] = t1586;
+    djd[17][10] = 0.0;
+    djd[22][10] = t1564;
     let t1587 = t449 - t453;
     let t1588 = t455 - t457;
     let t1589 = math::mul_add(t27, t1587, t28 * t1588);
@@ -10355,7 +10364,7 @@ pub fn kernel_directional(
                             + (math::mul_add(t1600, t295, t636 * t1603)
                                 - math::mul_add(t1601, t171, t634 * t621))),
                 ))));
-    djd[631] = t1604;
+    djd[23][10] = t1604;
     let t1605 = math::sub_mul(t452 * t998, t448, t25);
     let t1606 = math::sub_mul(t448 * t1001, t452, t1002);
     let t1607 = math::mul_add(t967, t1000, t27 * t1605)
@@ -10467,25 +10476,25 @@ pub fn kernel_directional(
                             + (math::mul_add(t1624, t171, t634 * t1627)
                                 + math::mul_add(t1625, t295, t636 * t1628))),
                 ))));
-    djd[658] = t1629;
-    djd[92] = t1046;
-    djd[119] = t1321;
-    djd[146] = t1488;
+    djd[24][10] = t1629;
+    djd[3][11] = t1046;
+    djd[4][11] = t1321;
+    djd[5][11] = t1488;
     let t1630 = math::mul_add(t1040, t401, t641 * t1043)
         + (math::mul_add(t1041, t294, t645 * t1044)
             - math::mul_add(t1042, t170, t643 * t1045));
     let t1631 = -t1630;
-    djd[254] = t1631;
+    djd[9][11] = t1631;
     let t1632 = math::mul_add(t1040, t402, t632 * t1043)
         + (math::mul_add(t1041, t295, t636 * t1044)
             - math::mul_add(t1042, t171, t634 * t1045));
     let t1633 = -t1632;
-    djd[281] = t1633;
+    djd[10][11] = t1633;
     let t1634 = math::mul_add(t1040, t403, t586 * t1043)
         + (math::mul_add(t1041, t296, t614 * t1044)
             - math::mul_add(t1042, t172, t601 * t1045));
     let t1635 = -t1634;
-    djd[308] = t1635;
+    djd[11][11] = t1635;
     let t1636 = math::mul_add(t1005, t171, t634 * t1026)
         - math::mul_add(t1010, t295, t636 * t1031)
         - math::mul_add(t1013, t402, t632 * t1034)
@@ -10493,10 +10502,10 @@ pub fn kernel_directional(
             + (math::sub_mul(t1017 * t170, t643, t1038)
                 + math::mul_add(t1018, t294, t645 * t1039)));
     let t1637 = -(0.5 * t1636);
-    djd[335] = t1637;
-    djd[497] = 0.0;
-    djd[605] = t1581;
-    djd[632] = t1629;
+    djd[12][11] = t1637;
+    djd[18][11] = 0.0;
+    djd[22][11] = t1581;
+    djd[23][11] = t1629;
     let t1638 = t1000 * t999;
     let t1639 = 0.25 * t27;
     let t1640 = t1004 * t1003;
@@ -10597,183 +10606,183 @@ pub fn kernel_directional(
                             + (math::mul_add(t1670, t295, t636 * t1673)
                                 - math::mul_add(t1671, t171, t634 * t1674))),
                 ))));
-    djd[659] = t1675;
+    djd[24][11] = t1675;
     let t1676 = 5.0 * t167;
-    djd[12] = t1676;
+    djd[0][12] = t1676;
     let t1677 = 5.0 * t291;
-    djd[39] = t1677;
+    djd[1][12] = t1677;
     let t1678 = 5.0 * t398;
-    djd[66] = t1678;
+    djd[2][12] = t1678;
     let t1679 = -(5.0 * t908);
-    djd[93] = t1679;
+    djd[3][12] = t1679;
     let t1680 = -(5.0 * t1302);
-    djd[120] = t1680;
+    djd[4][12] = t1680;
     let t1681 = -(5.0 * t1469);
-    djd[147] = t1681;
-    djd[174] = 0.0;
+    djd[5][12] = t1681;
+    djd[6][12] = 0.0;
     let t1682 = -(5.0 * t1489);
-    djd[525] = t1682;
+    djd[19][12] = t1682;
     let t1683 = -(5.0 * t1504);
-    djd[552] = t1683;
+    djd[20][12] = t1683;
     let t1684 = -(5.0 * t1513);
-    djd[579] = t1684;
+    djd[21][12] = t1684;
     let t1685 = 5.0 * t168;
-    djd[13] = t1685;
+    djd[0][13] = t1685;
     let t1686 = 5.0 * t292;
-    djd[40] = t1686;
+    djd[1][13] = t1686;
     let t1687 = 5.0 * t399;
-    djd[67] = t1687;
+    djd[2][13] = t1687;
     let t1688 = -(5.0 * t910);
-    djd[94] = t1688;
+    djd[3][13] = t1688;
     let t1689 = -(5.0 * t1304);
-    djd[121] = t1689;
+    djd[4][13] = t1689;
     let t1690 = -(5.0 * t1471);
-    djd[148] = t1690;
-    djd[202] = 0.0;
+    djd[5][13] = t1690;
+    djd[7][13] = 0.0;
     let t1691 = -(5.0 * t1491);
-    djd[526] = t1691;
+    djd[19][13] = t1691;
     let t1692 = -(5.0 * t1506);
-    djd[553] = t1692;
+    djd[20][13] = t1692;
     let t1693 = -(5.0 * t1515);
-    djd[580] = t1693;
+    djd[21][13] = t1693;
     let t1694 = 8.0 * t169;
-    djd[14] = t1694;
+    djd[0][14] = t1694;
     let t1695 = 8.0 * t293;
-    djd[41] = t1695;
+    djd[1][14] = t1695;
     let t1696 = 8.0 * t400;
-    djd[68] = t1696;
+    djd[2][14] = t1696;
     let t1697 = -(8.0 * t912);
-    djd[95] = t1697;
+    djd[3][14] = t1697;
     let t1698 = -(8.0 * t1306);
-    djd[122] = t1698;
+    djd[4][14] = t1698;
     let t1699 = -(8.0 * t1473);
-    djd[149] = t1699;
-    djd[230] = 0.0;
+    djd[5][14] = t1699;
+    djd[8][14] = 0.0;
     let t1700 = -(8.0 * t1493);
-    djd[527] = t1700;
+    djd[19][14] = t1700;
     let t1701 = -(8.0 * t1508);
-    djd[554] = t1701;
+    djd[20][14] = t1701;
     let t1702 = -(8.0 * t1517);
-    djd[581] = t1702;
+    djd[21][14] = t1702;
     let t1703 = 6.0 * t170;
-    djd[15] = t1703;
+    djd[0][15] = t1703;
     let t1704 = 6.0 * t294;
-    djd[42] = t1704;
+    djd[1][15] = t1704;
     let t1705 = 6.0 * t401;
-    djd[69] = t1705;
+    djd[2][15] = t1705;
     let t1706 = -(6.0 * t914);
-    djd[96] = t1706;
+    djd[3][15] = t1706;
     let t1707 = -(6.0 * t1308);
-    djd[123] = t1707;
+    djd[4][15] = t1707;
     let t1708 = -(6.0 * t1475);
-    djd[150] = t1708;
-    djd[258] = 0.0;
+    djd[5][15] = t1708;
+    djd[9][15] = 0.0;
     let t1709 = -(6.0 * t1519);
-    djd[609] = t1709;
+    djd[22][15] = t1709;
     let t1710 = 6.0 * t1582;
-    djd[636] = t1710;
+    djd[23][15] = t1710;
     let t1711 = -(6.0 * t1630);
-    djd[663] = t1711;
+    djd[24][15] = t1711;
     let t1712 = 6.0 * t171;
-    djd[16] = t1712;
+    djd[0][16] = t1712;
     let t1713 = 6.0 * t295;
-    djd[43] = t1713;
+    djd[1][16] = t1713;
     let t1714 = 6.0 * t402;
-    djd[70] = t1714;
+    djd[2][16] = t1714;
     let t1715 = -(6.0 * t916);
-    djd[97] = t1715;
+    djd[3][16] = t1715;
     let t1716 = -(6.0 * t1310);
-    djd[124] = t1716;
+    djd[4][16] = t1716;
     let t1717 = -(6.0 * t1477);
-    djd[151] = t1717;
-    djd[286] = 0.0;
+    djd[5][16] = t1717;
+    djd[10][16] = 0.0;
     let t1718 = -(6.0 * t1521);
-    djd[610] = t1718;
+    djd[22][16] = t1718;
     let t1719 = 6.0 * t1583;
-    djd[637] = t1719;
+    djd[23][16] = t1719;
     let t1720 = -(6.0 * t1632);
-    djd[664] = t1720;
+    djd[24][16] = t1720;
     let t1721 = 6.0 * t172;
-    djd[17] = t1721;
+    djd[0][17] = t1721;
     let t1722 = 6.0 * t296;
-    djd[44] = t1722;
+    djd[1][17] = t1722;
     let t1723 = 6.0 * t403;
-    djd[71] = t1723;
+    djd[2][17] = t1723;
     let t1724 = -(6.0 * t918);
-    djd[98] = t1724;
+    djd[3][17] = t1724;
     let t1725 = -(6.0 * t1312);
-    djd[125] = t1725;
+    djd[4][17] = t1725;
     let t1726 = -(6.0 * t1479);
-    djd[152] = t1726;
-    djd[314] = 0.0;
+    djd[5][17] = t1726;
+    djd[11][17] = 0.0;
     let t1727 = -(6.0 * t1523);
-    djd[611] = t1727;
+    djd[22][17] = t1727;
     let t1728 = 6.0 * t1584;
-    djd[638] = t1728;
+    djd[23][17] = t1728;
     let t1729 = -(6.0 * t1634);
-    djd[665] = t1729;
+    djd[24][17] = t1729;
     let t1730 = -(100.0 * t920);
-    djd[99] = t1730;
+    djd[3][18] = t1730;
     let t1731 = -(100.0 * t1314);
-    djd[126] = t1731;
+    djd[4][18] = t1731;
     let t1732 = -(100.0 * t1481);
-    djd[153] = t1732;
-    djd[342] = 0.0;
+    djd[5][18] = t1732;
+    djd[12][18] = 0.0;
     let t1733 = 100.0 * t1525;
-    djd[612] = t1733;
+    djd[22][18] = t1733;
     let t1734 = -(100.0 * t1585);
-    djd[639] = t1734;
+    djd[23][18] = t1734;
     let t1735 = -(100.0 * t1636);
-    djd[666] = t1735;
-    djd[370] = 0.0;
-    djd[532] = v_i[6];
-    djd[398] = 0.0;
-    djd[560] = v_i[7];
-    djd[426] = 0.0;
-    djd[588] = v_i[8];
-    djd[454] = 0.0;
-    djd[616] = v_i[9];
-    djd[482] = 0.0;
-    djd[644] = v_i[10];
-    djd[510] = 0.0;
-    djd[672] = v_i[11];
-    djd[403] = 0.0;
-    djd[430] = 0.0;
-    djd[484] = 0.0;
-    djd[511] = 0.0;
-    djd[700] = 0.0;
-    djd[377] = 0.0;
-    djd[458] = 0.0;
-    djd[728] = 0.0;
-    dji[0] = 0.0;
-    dji[28] = 0.0;
-    dji[56] = 0.0;
-    dji[84] = 0.0;
-    dji[112] = 0.0;
-    dji[140] = 0.0;
+    djd[24][18] = t1735;
+    djd[13][19] = 0.0;
+    djd[19][19] = v_i[6];
+    djd[14][20] = 0.0;
+    djd[20][20] = v_i[7];
+    djd[15][21] = 0.0;
+    djd[21][21] = v_i[8];
+    djd[16][22] = 0.0;
+    djd[22][22] = v_i[9];
+    djd[17][23] = 0.0;
+    djd[23][23] = v_i[10];
+    djd[18][24] = 0.0;
+    djd[24][24] = v_i[11];
+    djd[14][25] = 0.0;
+    djd[15][25] = 0.0;
+    djd[17][25] = 0.0;
+    djd[18][25] = 0.0;
+    djd[25][25] = 0.0;
+    djd[13][26] = 0.0;
+    djd[16][26] = 0.0;
+    djd[26][26] = 0.0;
+    dji[0][0] = 0.0;
+    dji[1][1] = 0.0;
+    dji[2][2] = 0.0;
+    dji[3][3] = 0.0;
+    dji[4][4] = 0.0;
+    dji[5][5] = 0.0;
     let t1736 = -(v_i[13] - v_d[19]);
-    dji[181] = t1736;
+    dji[6][19] = t1736;
     let t1737 = -v_i[6];
-    dji[370] = t1737;
+    dji[13][19] = t1737;
     let t1738 = -(v_i[12] - v_d[20]);
-    dji[209] = t1738;
+    dji[7][20] = t1738;
     let t1739 = -v_i[7];
-    dji[344] = t1739;
+    dji[12][20] = t1739;
     let t1740 = -(v_i[12] - v_d[21]);
-    dji[237] = t1740;
+    dji[8][21] = t1740;
     let t1741 = -v_i[8];
-    dji[345] = t1741;
+    dji[12][21] = t1741;
     let t1742 = v_d[22] + v_i[13];
-    dji[265] = t1742;
-    dji[373] = v_i[9];
+    dji[9][22] = t1742;
+    dji[13][22] = v_i[9];
     let t1743 = -(v_i[12] - v_d[23]);
-    dji[293] = t1743;
+    dji[10][23] = t1743;
     let t1744 = -v_i[10];
-    dji[347] = t1744;
+    dji[12][23] = t1744;
     let t1745 = -math::mul_sub(0.5, v_i[12], v_d[24]);
-    dji[321] = t1745;
+    dji[11][24] = t1745;
     let t1746 = -(0.5 * v_i[11]);
-    dji[348] = t1746;
+    dji[12][24] = t1746;
 }
 /// Number of structural non-zeros of Φ_d* = ∂E/∂φ_d (eqs. 29, 32).
 pub const PHI_D_STAR_NNZ: usize = 234;
@@ -10806,7 +10815,7 @@ pub const PHI_D_STAR_COLS: [u16; PHI_D_STAR_NNZ] = [
 /// Φ_d* = ∂E/∂φ_d (eqs. 29, 32): the structural non-zeros, row-major, at `(PHI_D_STAR_ROWS[k], PHI_D_STAR_COLS[k])`. 5022 operations (2036 add, 2858 mul, 108 neg, 20 sin/cos).
 pub fn phi_d_star(
     phi: &[f64; N_PHI],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     out: &mut [f64; PHI_D_STAR_NNZ],
 ) {
     let t0 = 0.5 * phi[4];
@@ -14579,7 +14588,7 @@ pub const PHI_I_STAR_COLS: [u16; PHI_I_STAR_NNZ] = [
 /// Φ_i* = ∂E/∂φ_i (eqs. 29, 32): the structural non-zeros, row-major, at `(PHI_I_STAR_ROWS[k], PHI_I_STAR_COLS[k])`. 18 operations (6 add, 2 mul, 10 neg, 0 sin/cos).
 pub fn phi_i_star(
     phi: &[f64; N_PHI],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     out: &mut [f64; PHI_I_STAR_NNZ],
 ) {
     out[0] = 1.0;
@@ -14615,7 +14624,7 @@ pub fn phi_i_star(
 /// ᵛG = −(∂p_oh/∂u)ᵀ, n_u × n_c (energy-consistent grasp matrix). 1278 operations (495 add, 742 mul, 21 neg, 20 sin/cos).
 pub fn block_grasp_matrix(
     phi: &[f64; N_PHI],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     out: &mut [[f64; 7]; 6],
 ) {
     let t0 = 0.5 * phi[4];
@@ -15696,7 +15705,7 @@ pub fn block_grasp_matrix(
 /// J = ∂p_oh/∂q, n_c × n_q (energy-consistent hand Jacobian). 596 operations (210 add, 362 mul, 4 neg, 20 sin/cos).
 pub fn block_hand_jacobian(
     phi: &[f64; N_PHI],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     out: &mut [[f64; 6]; 7],
 ) {
     let t0 = 0.5 * phi[4];
@@ -16031,7 +16040,7 @@ pub fn block_hand_jacobian(
     out[6][5] = t164;
 }
 /// U_g = ∂(ᵛG f)/∂u, n_u × n_u (eq. 29). 4112 operations (1826 add, 2257 mul, 9 neg, 20 sin/cos).
-pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
+pub fn block_u_g(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [[f64; 6]; 6]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;
     out[0][2] = 0.0;
@@ -19573,7 +19582,7 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     out[5][5] = t838;
 }
 /// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (docs/design.md; absent from eq. 29). 1335 operations (490 add, 807 mul, 18 neg, 20 sin/cos).
-pub fn block_q_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
+pub fn block_q_g(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [[f64; 6]; 6]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;
     out[0][2] = 0.0;
@@ -20396,7 +20405,7 @@ pub fn block_q_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     out[5][5] = t274;
 }
 /// U_j = ∂(Jᵀ f)/∂u, n_q × n_u (eq. 29). 1317 operations (490 add, 807 mul, 0 neg, 20 sin/cos).
-pub fn block_u_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
+pub fn block_u_j(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [[f64; 6]; 6]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;
     out[0][2] = 0.0;
@@ -21188,7 +21197,7 @@ pub fn block_u_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     out[5][5] = t274;
 }
 /// Q_j = ∂(Jᵀ f)/∂q, n_q × n_q (eq. 29). 1009 operations (401 add, 585 mul, 3 neg, 20 sin/cos).
-pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
+pub fn block_q_j(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [[f64; 6]; 6]) {
     let t0 = 0.5 * phi[4];
     let (t1, t2) = math::sin_cos(t0);
     let t3 = phi[5] * 0.5;
@@ -21773,7 +21782,7 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     out[5][5] = t271;
 }
 /// D_kq = diag(S σ − q), n_q × n_q (eq. 29; Φ_i*'s k_q block is −D_kq). 8 operations (6 add, 1 mul, 1 neg, 0 sin/cos).
-pub fn block_d_kq(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
+pub fn block_d_kq(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [[f64; 6]; 6]) {
     let t0 = phi[40] - phi[19];
     out[0][0] = t0;
     out[0][1] = 0.0;
@@ -21820,7 +21829,7 @@ pub fn block_d_kq(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6
 /// Contact frames in {A}: per contact, {H_i} then {O_i}, each position (mm, 3) then rotation (row-major, 9). 394 operations (142 add, 224 mul, 8 neg, 20 sin/cos).
 pub fn contact_frames(
     phi: &[f64; N_PHI],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     out: &mut [[f64; 24]; N_CONTACTS],
 ) {
     let t0 = 0.1 + phi[19];
@@ -22143,21 +22152,34 @@ impl graspc_runtime::GraspModel for Pinch3d {
     fn initial_chart(&self, out: &mut [f64]) {
         out.copy_from_slice(&CHART0);
     }
-    fn residual(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
+    fn residual(
+        &self,
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        out: &mut graspc_runtime::nalgebra::OVector<f64, Self::D>,
+    ) {
         self.evaluate(chart, phi_d, phi_i, out, None);
     }
     fn jacobians(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        jac_d: &mut [f64],
-        jac_i: &mut [f64],
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        jac_d: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::D>,
+        jac_i: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::I>,
     ) {
         jac_d.fill(0.0);
         jac_i.fill(0.0);
         let mut e = [0.0; N_D];
-        self.evaluate(chart, phi_d, phi_i, &mut e, Some((jac_d, jac_i)));
+        kernel(
+            &phi_d.data.0[0],
+            &phi_i.data.0[0],
+            chart.params(),
+            &mut e,
+            Some(&mut jac_d.data.0),
+            Some(&mut jac_i.data.0),
+        );
     }
     fn jacobian_pattern(&self) -> Option<graspc_runtime::JacobianPattern<'_>> {
         Some(graspc_runtime::JacobianPattern {
@@ -22169,69 +22191,44 @@ impl graspc_runtime::GraspModel for Pinch3d {
     }
     fn evaluate(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        e: &mut [f64],
-        jac: Option<(&mut [f64], &mut [f64])>,
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        e: &mut graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        jac: Option<graspc_runtime::JacobiansMut<'_, Self::D, Self::I>>,
     ) {
-        let (Ok(pd), Ok(pi), Ok(ch), Ok(eo)) = (
-            <&[f64; N_D]>::try_from(phi_d),
-            <&[f64; N_I]>::try_from(phi_i),
-            <&[f64; N_CHART]>::try_from(chart),
-            <&mut [f64; N_D]>::try_from(&mut *e),
-        ) else {
-            e.fill(f64::NAN);
-            if let Some((d, i)) = jac {
-                d.fill(f64::NAN);
-                i.fill(f64::NAN);
-            }
-            return;
+        let (jd, ji) = match jac {
+            Some((d, i)) => (Some(&mut d.data.0), Some(&mut i.data.0)),
+            None => (None, None),
         };
-        match jac {
-            None => kernel(pd, pi, ch, eo, None, None),
-            Some((d, i)) => {
-                match (
-                    <&mut [f64; N_D * N_D]>::try_from(&mut *d),
-                    <&mut [f64; N_D * N_I]>::try_from(&mut *i),
-                ) {
-                    (Ok(jd), Ok(ji)) => kernel(pd, pi, ch, eo, Some(jd), Some(ji)),
-                    _ => {
-                        eo.fill(f64::NAN);
-                        d.fill(f64::NAN);
-                        i.fill(f64::NAN);
-                    }
-                }
-            }
-        }
+        kernel(
+            &phi_d.data.0[0],
+            &phi_i.data.0[0],
+            chart.params(),
+            &mut e.data.0[0],
+            jd,
+            ji,
+        );
     }
     fn jacobians_directional(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        v_d: &[f64],
-        v_i: &[f64],
-        djac_d: &mut [f64],
-        djac_i: &mut [f64],
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        v_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        v_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        djac_d: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::D>,
+        djac_i: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::I>,
     ) -> bool {
-        match (
-            <&[f64; N_D]>::try_from(phi_d),
-            <&[f64; N_I]>::try_from(phi_i),
-            <&[f64; N_CHART]>::try_from(chart),
-            <&[f64; N_D]>::try_from(v_d),
-            <&[f64; N_I]>::try_from(v_i),
-            <&mut [f64; N_D * N_D]>::try_from(&mut *djac_d),
-            <&mut [f64; N_D * N_I]>::try_from(&mut *djac_i),
-        ) {
-            (Ok(pd), Ok(pi), Ok(ch), Ok(vd), Ok(vi), Ok(dd), Ok(di)) => {
-                kernel_directional(pd, pi, ch, vd, vi, dd, di)
-            }
-            _ => {
-                djac_d.fill(f64::NAN);
-                djac_i.fill(f64::NAN);
-            }
-        }
+        kernel_directional(
+            &phi_d.data.0[0],
+            &phi_i.data.0[0],
+            chart.params(),
+            &v_d.data.0[0],
+            &v_i.data.0[0],
+            &mut djac_d.data.0,
+            &mut djac_i.data.0,
+        );
         true
     }
     fn residual_scale(&self) -> &[f64] {
@@ -22240,8 +22237,9 @@ impl graspc_runtime::GraspModel for Pinch3d {
     fn variable_scale(&self) -> &[f64] {
         &VARIABLE_SCALE
     }
-    fn initial_phi_d(&self, out: &mut [f64]) {
-        out.fill(0.0);
+    fn initial_phi_d(&self, out: &mut graspc_runtime::nalgebra::OVector<f64, Self::D>) {
+        let out = &mut out.data.0[0];
+        *out = [0.0; N_D];
         out[..N_U].copy_from_slice(&U0);
     }
     fn kq0(&self) -> &[f64] {
@@ -22267,17 +22265,13 @@ impl graspc_runtime::GraspModel for Pinch3d {
     }
     fn grasp_centre(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
     ) -> Option<[f64; 3]> {
-        let mut phi = [0.0; N_PHI];
-        phi[..N_D].copy_from_slice(phi_d);
-        phi[N_D..].copy_from_slice(phi_i);
-        let mut params = [0.0; N_CHART];
-        params.copy_from_slice(chart);
+        let phi = phi_of(&phi_d.data.0[0], &phi_i.data.0[0]);
         let mut frames = [[0.0; 24]; N_CONTACTS];
-        contact_frames(&phi, &params, &mut frames);
+        contact_frames(&phi, chart.params(), &mut frames);
         graspc_runtime::model::contact_centre(frames.iter().map(|f| &f[..]))
     }
     fn n_contacts(&self) -> usize {

@@ -189,6 +189,10 @@ pub const U_IS_ANGLE: [bool; N_U] = [false, false, true];
 /// object's rotation is R = R(ω) R_ref with ω = u[3..6] (see `docs/model-format.md`).
 /// 9 for spatial models, 0 for planar ones.
 pub const N_CHART: usize = 0;
+/// What every function takes as `chart`: the fixed-size storage of a
+/// `graspc_runtime::Chart` (`Chart::params`), whose first N_CHART entries are the chart
+/// parameters, at the same offsets; the entries beyond are not read.
+pub type ChartParams = [f64; graspc_runtime::chart::CHART_CAPACITY];
 /// The start orientation R_ref (row-major; the model file's `u0` angles).
 pub const CHART0: [f64; N_CHART] = [];
 /// Initial object pose u0 (spatial: x, y, z and ω = 0, the orientation is CHART0).
@@ -241,8 +245,15 @@ pub const CONTACT_FRICTION: [Option<f64>; N_CONTACTS] = [Some(0.5), Some(0.5)];
 pub const CONTACT_TORSIONAL_FRICTION: [Option<f64>; N_CONTACTS] = [None, None];
 /// Smallest admissible normal force of each contact, N.
 pub const CONTACT_MIN_NORMAL_FORCE: [f64; N_CONTACTS] = [0.0, 0.0];
+/// φ = [φ_d, φ_i], the argument of the separate functions.
+pub fn phi_of(phi_d: &[f64; N_D], phi_i: &[f64; N_I]) -> [f64; N_PHI] {
+    let mut phi = [0.0; N_PHI];
+    phi[..N_D].copy_from_slice(phi_d);
+    phi[N_D..].copy_from_slice(phi_i);
+    phi
+}
 /// E(φ), paper eq. (17), rows [w + ᵛG f; τ − Jᵀ f; f − K_c p_oh; τ − K_q (S σ − q); η − Sᵀ τ]. 207 operations (99 add, 94 mul, 0 neg, 14 sin/cos).
-pub fn residual(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [f64; N_D]) {
+pub fn residual(phi: &[f64; N_PHI], _chart: &ChartParams, out: &mut [f64; N_D]) {
     let (t0, t1) = math::sin_cos(phi[2]);
     let t2 = math::sub_mul(
         math::mul_add(t1, phi[5], math::sub_mul(t1 * phi[3], t0, phi[4])),
@@ -372,14 +383,14 @@ pub fn residual(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [f64; N_D
     let t70 = phi[21] - (phi[9] - phi[12]);
     out[21] = t70;
 }
-/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both (each sum of a single-use product then one fused multiply-add, so the results differ from the portable copy's by rounding). 291 operations (108 add, 126 mul, 43 neg, 14 sin/cos).
+/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `jd[c][r]`, the layout of nalgebra's `SMatrix` storage; the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both (each sum of a single-use product then one fused multiply-add, so the results differ from the portable copy's by rounding). 291 operations (108 add, 126 mul, 43 neg, 14 sin/cos).
 pub fn kernel(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
     #[cfg(all(target_arch = "x86_64", not(target_feature = "fma")))]
     if math::fused_available() {
@@ -394,10 +405,10 @@ pub fn kernel(
 pub fn kernel_portable(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
     kernel_body::<math::Plain>(phi_d, phi_i, chart, e, jd, ji);
 }
@@ -412,10 +423,10 @@ pub fn kernel_portable(
 unsafe fn kernel_fma(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
     kernel_body::<math::Fused>(phi_d, phi_i, chart, e, jd, ji);
 }
@@ -424,10 +435,10 @@ unsafe fn kernel_fma(
 fn kernel_body<F: math::MulAdd>(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    _chart: &[f64; N_CHART],
+    _chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
     let t0 = 3.141592653589793 + phi_d[13];
     let t1 = (-1.5707963267948966) + phi_d[14];
@@ -556,205 +567,205 @@ fn kernel_body<F: math::MulAdd>(
     }
     if let Some(jd) = jd {
         let t93 = -t21;
-        jd[44] = t93;
-        jd[66] = t6;
+        jd[2][0] = t93;
+        jd[3][0] = t6;
         let t94 = -t5;
-        jd[88] = t94;
-        jd[110] = t6;
-        jd[132] = t94;
-        jd[45] = t19;
-        jd[67] = t5;
-        jd[89] = t6;
-        jd[111] = t5;
-        jd[133] = t6;
-        jd[2] = t93;
-        jd[24] = t19;
+        jd[4][0] = t94;
+        jd[5][0] = t6;
+        jd[6][0] = t94;
+        jd[2][1] = t19;
+        jd[3][1] = t5;
+        jd[4][1] = t6;
+        jd[5][1] = t5;
+        jd[6][1] = t6;
+        jd[0][2] = t93;
+        jd[1][2] = t19;
         let t95 = F::mul_add(
             t46,
             phi_d[6],
             F::mul_add(t33, phi_d[5], F::mul_add(t44, phi_d[3], t45 * phi_d[4])),
         );
-        jd[46] = t95;
+        jd[2][2] = t95;
         let t96 = -t45;
-        jd[68] = t96;
-        jd[90] = t44;
+        jd[3][2] = t96;
+        jd[4][2] = t44;
         let t97 = -t46;
-        jd[112] = t97;
-        jd[134] = t33;
+        jd[5][2] = t97;
+        jd[6][2] = t33;
         let t98 = F::sub_mul(t49 * phi_d[4], t50, phi_d[3]);
-        jd[288] = t98;
+        jd[13][2] = t98;
         let t99 = F::sub_mul(t54 * phi_d[4], t55, phi_d[3]);
-        jd[310] = t99;
+        jd[14][2] = t99;
         let t100 = F::sub_mul(t57 * phi_d[4], t58, phi_d[3]);
-        jd[332] = t100;
+        jd[15][2] = t100;
         let t101 = F::sub_mul(t61 * phi_d[6], t62, phi_d[5]);
-        jd[354] = t101;
+        jd[16][2] = t101;
         let t102 = F::sub_mul(t66 * phi_d[6], t67, phi_d[5]);
-        jd[376] = t102;
+        jd[17][2] = t102;
         let t103 = F::sub_mul(t69 * phi_d[6], t70, phi_d[5]);
-        jd[398] = t103;
-        jd[47] = t98;
+        jd[18][2] = t103;
+        jd[2][3] = t98;
         let t104 = -t49;
-        jd[69] = t104;
+        jd[3][3] = t104;
         let t105 = -t50;
-        jd[91] = t105;
-        jd[157] = 1.0;
+        jd[4][3] = t105;
+        jd[7][3] = 1.0;
         let t106 = -t98;
-        jd[289] = t106;
+        jd[13][3] = t106;
         let t107 = -t99;
-        jd[311] = t107;
+        jd[14][3] = t107;
         let t108 = -t100;
-        jd[333] = t108;
-        jd[48] = t99;
+        jd[15][3] = t108;
+        jd[2][4] = t99;
         let t109 = -t54;
-        jd[70] = t109;
+        jd[3][4] = t109;
         let t110 = -t55;
-        jd[92] = t110;
-        jd[180] = 1.0;
-        jd[290] = t107;
-        jd[312] = t107;
-        jd[334] = t108;
-        jd[49] = t100;
+        jd[4][4] = t110;
+        jd[8][4] = 1.0;
+        jd[13][4] = t107;
+        jd[14][4] = t107;
+        jd[15][4] = t108;
+        jd[2][5] = t100;
         let t111 = -t57;
-        jd[71] = t111;
+        jd[3][5] = t111;
         let t112 = -t58;
-        jd[93] = t112;
-        jd[203] = 1.0;
-        jd[291] = t108;
-        jd[313] = t108;
-        jd[335] = t108;
-        jd[50] = t101;
+        jd[4][5] = t112;
+        jd[9][5] = 1.0;
+        jd[13][5] = t108;
+        jd[14][5] = t108;
+        jd[15][5] = t108;
+        jd[2][6] = t101;
         let t113 = -t61;
-        jd[116] = t113;
+        jd[5][6] = t113;
         let t114 = -t62;
-        jd[138] = t114;
-        jd[226] = 1.0;
+        jd[6][6] = t114;
+        jd[10][6] = 1.0;
         let t115 = -t101;
-        jd[358] = t115;
+        jd[16][6] = t115;
         let t116 = -t102;
-        jd[380] = t116;
+        jd[17][6] = t116;
         let t117 = -t103;
-        jd[402] = t117;
-        jd[51] = t102;
+        jd[18][6] = t117;
+        jd[2][7] = t102;
         let t118 = -t66;
-        jd[117] = t118;
+        jd[5][7] = t118;
         let t119 = -t67;
-        jd[139] = t119;
-        jd[249] = 1.0;
-        jd[359] = t116;
-        jd[381] = t116;
-        jd[403] = t117;
-        jd[52] = t103;
+        jd[6][7] = t119;
+        jd[11][7] = 1.0;
+        jd[16][7] = t116;
+        jd[17][7] = t116;
+        jd[18][7] = t117;
+        jd[2][8] = t103;
         let t120 = -t69;
-        jd[118] = t120;
+        jd[5][8] = t120;
         let t121 = -t70;
-        jd[140] = t121;
-        jd[272] = 1.0;
-        jd[360] = t117;
-        jd[382] = t117;
-        jd[404] = t117;
+        jd[6][8] = t121;
+        jd[12][8] = 1.0;
+        jd[16][8] = t117;
+        jd[17][8] = t117;
+        jd[18][8] = t117;
         let t122 = t6 * 10.0;
-        jd[9] = t122;
+        jd[0][9] = t122;
         let t123 = t5 * 10.0;
-        jd[31] = t123;
+        jd[1][9] = t123;
         let t124 = -t73;
-        jd[53] = t124;
-        jd[75] = 1.0;
+        jd[2][9] = t124;
+        jd[3][9] = 1.0;
         let t125 = -(t49 * 10.0);
-        jd[295] = t125;
+        jd[13][9] = t125;
         let t126 = -(t54 * 10.0);
-        jd[317] = t126;
+        jd[14][9] = t126;
         let t127 = -(t57 * 10.0);
-        jd[339] = t127;
+        jd[15][9] = t127;
         let t128 = -t123;
-        jd[10] = t128;
-        jd[32] = t122;
+        jd[0][10] = t128;
+        jd[1][10] = t122;
         let t129 = t44 * 10.0;
-        jd[54] = t129;
-        jd[98] = 1.0;
+        jd[2][10] = t129;
+        jd[4][10] = 1.0;
         let t130 = -(t50 * 10.0);
-        jd[296] = t130;
+        jd[13][10] = t130;
         let t131 = -(t55 * 10.0);
-        jd[318] = t131;
+        jd[14][10] = t131;
         let t132 = -(t58 * 10.0);
-        jd[340] = t132;
-        jd[11] = t122;
-        jd[33] = t123;
+        jd[15][10] = t132;
+        jd[0][11] = t122;
+        jd[1][11] = t123;
         let t133 = -t76;
-        jd[55] = t133;
-        jd[121] = 1.0;
+        jd[2][11] = t133;
+        jd[5][11] = 1.0;
         let t134 = -(t61 * 10.0);
-        jd[363] = t134;
+        jd[16][11] = t134;
         let t135 = -(t66 * 10.0);
-        jd[385] = t135;
+        jd[17][11] = t135;
         let t136 = -(t69 * 10.0);
-        jd[407] = t136;
-        jd[12] = t128;
-        jd[34] = t122;
+        jd[18][11] = t136;
+        jd[0][12] = t128;
+        jd[1][12] = t122;
         let t137 = t33 * 10.0;
-        jd[56] = t137;
-        jd[144] = 1.0;
+        jd[2][12] = t137;
+        jd[6][12] = 1.0;
         let t138 = -(t62 * 10.0);
-        jd[364] = t138;
+        jd[16][12] = t138;
         let t139 = -(t67 * 10.0);
-        jd[386] = t139;
+        jd[17][12] = t139;
         let t140 = -(t70 * 10.0);
-        jd[408] = t140;
-        jd[167] = 1.0;
-        jd[299] = phi_i[3];
-        jd[190] = 1.0;
-        jd[322] = phi_i[4];
-        jd[213] = 1.0;
-        jd[345] = phi_i[5];
-        jd[236] = 1.0;
-        jd[368] = phi_i[6];
-        jd[259] = 1.0;
-        jd[391] = phi_i[7];
-        jd[282] = 1.0;
-        jd[414] = phi_i[8];
-        jd[173] = (-1.0);
-        jd[239] = 1.0;
-        jd[437] = 1.0;
-        jd[196] = (-1.0);
-        jd[262] = 1.0;
-        jd[460] = 1.0;
-        jd[219] = (-1.0);
-        jd[285] = 1.0;
-        jd[483] = 1.0;
+        jd[18][12] = t140;
+        jd[7][13] = 1.0;
+        jd[13][13] = phi_i[3];
+        jd[8][14] = 1.0;
+        jd[14][14] = phi_i[4];
+        jd[9][15] = 1.0;
+        jd[15][15] = phi_i[5];
+        jd[10][16] = 1.0;
+        jd[16][16] = phi_i[6];
+        jd[11][17] = 1.0;
+        jd[17][17] = phi_i[7];
+        jd[12][18] = 1.0;
+        jd[18][18] = phi_i[8];
+        jd[7][19] = (-1.0);
+        jd[10][19] = 1.0;
+        jd[19][19] = 1.0;
+        jd[8][20] = (-1.0);
+        jd[11][20] = 1.0;
+        jd[20][20] = 1.0;
+        jd[9][21] = (-1.0);
+        jd[12][21] = 1.0;
+        jd[21][21] = 1.0;
     }
     if let Some(ji) = ji {
-        ji[0] = 1.0;
-        ji[23] = 1.0;
-        ji[46] = 1.0;
+        ji[0][0] = 1.0;
+        ji[1][1] = 1.0;
+        ji[2][2] = 1.0;
         let t141 = -t78;
-        ji[79] = t141;
+        ji[3][13] = t141;
         let t142 = -phi_i[3];
-        ji[211] = t142;
+        ji[9][13] = t142;
         let t143 = -t80;
-        ji[102] = t143;
+        ji[4][14] = t143;
         let t144 = -phi_i[4];
-        ji[234] = t144;
+        ji[10][14] = t144;
         let t145 = -t82;
-        ji[125] = t145;
+        ji[5][15] = t145;
         let t146 = -phi_i[5];
-        ji[257] = t146;
-        ji[148] = t84;
-        ji[214] = phi_i[6];
-        ji[171] = t86;
-        ji[237] = phi_i[7];
-        ji[194] = t88;
-        ji[260] = phi_i[8];
+        ji[11][15] = t146;
+        ji[6][16] = t84;
+        ji[9][16] = phi_i[6];
+        ji[7][17] = t86;
+        ji[10][17] = phi_i[7];
+        ji[8][18] = t88;
+        ji[11][18] = phi_i[8];
     }
 }
-/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `c * N_D + r`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). 491 operations (184 add, 248 mul, 45 neg, 14 sin/cos).
+/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `djd[c][r]`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). 491 operations (184 add, 248 mul, 45 neg, 14 sin/cos).
 pub fn kernel_directional(
     phi_d: &[f64; N_D],
     _phi_i: &[f64; N_I],
-    _chart: &[f64; N_CHART],
+    _chart: &ChartParams,
     v_d: &[f64; N_D],
     v_i: &[f64; N_I],
-    djd: &mut [f64; N_D * N_D],
-    dji: &mut [f64; N_D * N_I],
+    djd: &mut [[f64; N_D]; N_D],
+    dji: &mut [[f64; N_D]; N_I],
 ) {
     let t0 = 3.141592653589793 + phi_d[13];
     let t1 = (-1.5707963267948966) + phi_d[14];
@@ -776,24 +787,24 @@ pub fn kernel_directional(
         + (math::mul_add(phi_d[5], t20, t5 * v_d[5])
             + (math::mul_add(phi_d[3], t20, t5 * v_d[3])
                 + math::sub_mul(t6 * v_d[4], phi_d[4], t19))));
-    djd[44] = t21;
+    djd[2][0] = t21;
     let t22 = -t19;
-    djd[66] = t22;
+    djd[3][0] = t22;
     let t23 = -t20;
-    djd[88] = t23;
-    djd[110] = t22;
-    djd[132] = t23;
+    djd[4][0] = t23;
+    djd[5][0] = t22;
+    djd[6][0] = t23;
     let t24 = math::sub_mul(t6 * v_d[5], phi_d[5], t19)
         + (math::sub_mul(t6 * v_d[3], phi_d[3], t19)
             - math::mul_add(phi_d[4], t20, t5 * v_d[4]))
         - math::mul_add(phi_d[6], t20, t5 * v_d[6]);
-    djd[45] = t24;
-    djd[67] = t20;
-    djd[89] = t22;
-    djd[111] = t20;
-    djd[133] = t22;
-    djd[2] = t21;
-    djd[24] = t24;
+    djd[2][1] = t24;
+    djd[3][1] = t20;
+    djd[4][1] = t22;
+    djd[5][1] = t20;
+    djd[6][1] = t22;
+    djd[0][2] = t21;
+    djd[1][2] = t24;
     let t25 = t14 * v_d[16];
     let t26 = t16 * v_d[17];
     let t27 = t13 * v_d[16];
@@ -862,19 +873,19 @@ pub fn kernel_directional(
                     t80,
                     math::sub_mul(t6 * t58, t5, t74) * v_d[4],
                 )));
-    djd[46] = t81;
+    djd[2][2] = t81;
     let t82 = -t80;
-    djd[68] = t82;
-    djd[90] = t79;
+    djd[3][2] = t82;
+    djd[4][2] = t79;
     let t83 = -t51;
-    djd[112] = t83;
-    djd[134] = t52;
+    djd[5][2] = t83;
+    djd[6][2] = t52;
     let t84 = t73 + (t71 + t72);
     let t85 = math::sub_mul(t84 * t20, t5, t77) - math::sub_mul(t6 * t69, t57, t19);
     let t86 = math::mul_add(t57, t20, t5 * t69) - math::mul_add(t84, t19, t6 * t77);
     let t87 = math::mul_add(phi_d[4], t85, math::sub_mul(t5 * t84, t6, t57) * v_d[4])
         - math::mul_add(phi_d[3], t86, math::mul_add(t5, t57, t6 * t84) * v_d[3]);
-    djd[288] = t87;
+    djd[13][2] = t87;
     let t88 = t72 + t73;
     let t89 = t75 + t76;
     let t90 = t64 + t68;
@@ -883,18 +894,18 @@ pub fn kernel_directional(
     let t93 = math::mul_add(t91, t20, t5 * t90) - math::mul_add(t88, t19, t6 * t89);
     let t94 = math::mul_add(phi_d[4], t92, math::sub_mul(t5 * t88, t6, t91) * v_d[4])
         - math::mul_add(phi_d[3], t93, math::mul_add(t5, t91, t6 * t88) * v_d[3]);
-    djd[310] = t94;
+    djd[14][2] = t94;
     let t95 = math::sub_mul(t73 * t20, t5, t76) - math::sub_mul(t6 * t68, t56, t19);
     let t96 = math::mul_add(t56, t20, t5 * t68) - math::mul_add(t73, t19, t6 * t76);
     let t97 = math::mul_add(phi_d[4], t95, math::sub_mul(t5 * t73, t6, t56) * v_d[4])
         - math::mul_add(phi_d[3], t96, math::mul_add(t5, t56, t6 * t73) * v_d[3]);
-    djd[332] = t97;
+    djd[15][2] = t97;
     let t98 = t45 + (t43 + t44);
     let t99 = math::sub_mul(t98 * t20, t5, t49) - math::sub_mul(t6 * t37, t41, t19);
     let t100 = math::mul_add(t41, t20, t5 * t37) - math::mul_add(t98, t19, t6 * t49);
     let t101 = math::mul_add(phi_d[6], t99, math::sub_mul(t5 * t98, t6, t41) * v_d[6])
         - math::mul_add(phi_d[5], t100, math::mul_add(t5, t41, t6 * t98) * v_d[5]);
-    djd[354] = t101;
+    djd[16][2] = t101;
     let t102 = t44 + t45;
     let t103 = t47 + t48;
     let t104 = t30 + t36;
@@ -903,164 +914,164 @@ pub fn kernel_directional(
     let t107 = math::mul_add(t105, t20, t5 * t104) - math::mul_add(t102, t19, t6 * t103);
     let t108 = math::mul_add(phi_d[6], t106, math::sub_mul(t5 * t102, t6, t105) * v_d[6])
         - math::mul_add(phi_d[5], t107, math::mul_add(t5, t105, t6 * t102) * v_d[5]);
-    djd[376] = t108;
+    djd[17][2] = t108;
     let t109 = math::sub_mul(t45 * t20, t5, t48) - math::sub_mul(t6 * t36, t40, t19);
     let t110 = math::mul_add(t40, t20, t5 * t36) - math::mul_add(t45, t19, t6 * t48);
     let t111 = math::mul_add(phi_d[6], t109, math::sub_mul(t5 * t45, t6, t40) * v_d[6])
         - math::mul_add(phi_d[5], t110, math::mul_add(t5, t40, t6 * t45) * v_d[5]);
-    djd[398] = t111;
-    djd[47] = t87;
+    djd[18][2] = t111;
+    djd[2][3] = t87;
     let t112 = -t85;
-    djd[69] = t112;
+    djd[3][3] = t112;
     let t113 = -t86;
-    djd[91] = t113;
-    djd[157] = 0.0;
+    djd[4][3] = t113;
+    djd[7][3] = 0.0;
     let t114 = -t87;
-    djd[289] = t114;
+    djd[13][3] = t114;
     let t115 = -t94;
-    djd[311] = t115;
+    djd[14][3] = t115;
     let t116 = -t97;
-    djd[333] = t116;
-    djd[48] = t94;
+    djd[15][3] = t116;
+    djd[2][4] = t94;
     let t117 = -t92;
-    djd[70] = t117;
+    djd[3][4] = t117;
     let t118 = -t93;
-    djd[92] = t118;
-    djd[180] = 0.0;
-    djd[290] = t115;
-    djd[312] = t115;
-    djd[334] = t116;
-    djd[49] = t97;
+    djd[4][4] = t118;
+    djd[8][4] = 0.0;
+    djd[13][4] = t115;
+    djd[14][4] = t115;
+    djd[15][4] = t116;
+    djd[2][5] = t97;
     let t119 = -t95;
-    djd[71] = t119;
+    djd[3][5] = t119;
     let t120 = -t96;
-    djd[93] = t120;
-    djd[203] = 0.0;
-    djd[291] = t116;
-    djd[313] = t116;
-    djd[335] = t116;
-    djd[50] = t101;
+    djd[4][5] = t120;
+    djd[9][5] = 0.0;
+    djd[13][5] = t116;
+    djd[14][5] = t116;
+    djd[15][5] = t116;
+    djd[2][6] = t101;
     let t121 = -t99;
-    djd[116] = t121;
+    djd[5][6] = t121;
     let t122 = -t100;
-    djd[138] = t122;
-    djd[226] = 0.0;
+    djd[6][6] = t122;
+    djd[10][6] = 0.0;
     let t123 = -t101;
-    djd[358] = t123;
+    djd[16][6] = t123;
     let t124 = -t108;
-    djd[380] = t124;
+    djd[17][6] = t124;
     let t125 = -t111;
-    djd[402] = t125;
-    djd[51] = t108;
+    djd[18][6] = t125;
+    djd[2][7] = t108;
     let t126 = -t106;
-    djd[117] = t126;
+    djd[5][7] = t126;
     let t127 = -t107;
-    djd[139] = t127;
-    djd[249] = 0.0;
-    djd[359] = t124;
-    djd[381] = t124;
-    djd[403] = t125;
-    djd[52] = t111;
+    djd[6][7] = t127;
+    djd[11][7] = 0.0;
+    djd[16][7] = t124;
+    djd[17][7] = t124;
+    djd[18][7] = t125;
+    djd[2][8] = t111;
     let t128 = -t109;
-    djd[118] = t128;
+    djd[5][8] = t128;
     let t129 = -t110;
-    djd[140] = t129;
-    djd[272] = 0.0;
-    djd[360] = t125;
-    djd[382] = t125;
-    djd[404] = t125;
+    djd[6][8] = t129;
+    djd[12][8] = 0.0;
+    djd[16][8] = t125;
+    djd[17][8] = t125;
+    djd[18][8] = t125;
     let t130 = -(10.0 * t19);
-    djd[9] = t130;
+    djd[0][9] = t130;
     let t131 = 10.0 * t20;
-    djd[31] = t131;
+    djd[1][9] = t131;
     let t132 = -(10.0 * t80);
-    djd[53] = t132;
-    djd[75] = 0.0;
+    djd[2][9] = t132;
+    djd[3][9] = 0.0;
     let t133 = -(10.0 * t85);
-    djd[295] = t133;
+    djd[13][9] = t133;
     let t134 = -(10.0 * t92);
-    djd[317] = t134;
+    djd[14][9] = t134;
     let t135 = -(10.0 * t95);
-    djd[339] = t135;
+    djd[15][9] = t135;
     let t136 = -t131;
-    djd[10] = t136;
-    djd[32] = t130;
+    djd[0][10] = t136;
+    djd[1][10] = t130;
     let t137 = 10.0 * t79;
-    djd[54] = t137;
-    djd[98] = 0.0;
+    djd[2][10] = t137;
+    djd[4][10] = 0.0;
     let t138 = -(10.0 * t86);
-    djd[296] = t138;
+    djd[13][10] = t138;
     let t139 = -(10.0 * t93);
-    djd[318] = t139;
+    djd[14][10] = t139;
     let t140 = -(10.0 * t96);
-    djd[340] = t140;
-    djd[11] = t130;
-    djd[33] = t131;
+    djd[15][10] = t140;
+    djd[0][11] = t130;
+    djd[1][11] = t131;
     let t141 = -(10.0 * t51);
-    djd[55] = t141;
-    djd[121] = 0.0;
+    djd[2][11] = t141;
+    djd[5][11] = 0.0;
     let t142 = -(10.0 * t99);
-    djd[363] = t142;
+    djd[16][11] = t142;
     let t143 = -(10.0 * t106);
-    djd[385] = t143;
+    djd[17][11] = t143;
     let t144 = -(10.0 * t109);
-    djd[407] = t144;
-    djd[12] = t136;
-    djd[34] = t130;
+    djd[18][11] = t144;
+    djd[0][12] = t136;
+    djd[1][12] = t130;
     let t145 = 10.0 * t52;
-    djd[56] = t145;
-    djd[144] = 0.0;
+    djd[2][12] = t145;
+    djd[6][12] = 0.0;
     let t146 = -(10.0 * t100);
-    djd[364] = t146;
+    djd[16][12] = t146;
     let t147 = -(10.0 * t107);
-    djd[386] = t147;
+    djd[17][12] = t147;
     let t148 = -(10.0 * t110);
-    djd[408] = t148;
-    djd[167] = 0.0;
-    djd[299] = v_i[3];
-    djd[190] = 0.0;
-    djd[322] = v_i[4];
-    djd[213] = 0.0;
-    djd[345] = v_i[5];
-    djd[236] = 0.0;
-    djd[368] = v_i[6];
-    djd[259] = 0.0;
-    djd[391] = v_i[7];
-    djd[282] = 0.0;
-    djd[414] = v_i[8];
-    djd[173] = 0.0;
-    djd[239] = 0.0;
-    djd[437] = 0.0;
-    djd[196] = 0.0;
-    djd[262] = 0.0;
-    djd[460] = 0.0;
-    djd[219] = 0.0;
-    djd[285] = 0.0;
-    djd[483] = 0.0;
-    dji[0] = 0.0;
-    dji[23] = 0.0;
-    dji[46] = 0.0;
+    djd[18][12] = t148;
+    djd[7][13] = 0.0;
+    djd[13][13] = v_i[3];
+    djd[8][14] = 0.0;
+    djd[14][14] = v_i[4];
+    djd[9][15] = 0.0;
+    djd[15][15] = v_i[5];
+    djd[10][16] = 0.0;
+    djd[16][16] = v_i[6];
+    djd[11][17] = 0.0;
+    djd[17][17] = v_i[7];
+    djd[12][18] = 0.0;
+    djd[18][18] = v_i[8];
+    djd[7][19] = 0.0;
+    djd[10][19] = 0.0;
+    djd[19][19] = 0.0;
+    djd[8][20] = 0.0;
+    djd[11][20] = 0.0;
+    djd[20][20] = 0.0;
+    djd[9][21] = 0.0;
+    djd[12][21] = 0.0;
+    djd[21][21] = 0.0;
+    dji[0][0] = 0.0;
+    dji[1][1] = 0.0;
+    dji[2][2] = 0.0;
     let t149 = -(v_i[9] - v_d[13]);
-    dji[79] = t149;
+    dji[3][13] = t149;
     let t150 = -v_i[3];
-    dji[211] = t150;
+    dji[9][13] = t150;
     let t151 = -(v_i[10] - v_d[14]);
-    dji[102] = t151;
+    dji[4][14] = t151;
     let t152 = -v_i[4];
-    dji[234] = t152;
+    dji[10][14] = t152;
     let t153 = -(v_i[11] - v_d[15]);
-    dji[125] = t153;
+    dji[5][15] = t153;
     let t154 = -v_i[5];
-    dji[257] = t154;
+    dji[11][15] = t154;
     let t155 = v_d[16] + v_i[9];
-    dji[148] = t155;
-    dji[214] = v_i[6];
+    dji[6][16] = t155;
+    dji[9][16] = v_i[6];
     let t156 = v_d[17] + v_i[10];
-    dji[171] = t156;
-    dji[237] = v_i[7];
+    dji[7][17] = t156;
+    dji[10][17] = v_i[7];
     let t157 = v_d[18] + v_i[11];
-    dji[194] = t157;
-    dji[260] = v_i[8];
+    dji[8][18] = t157;
+    dji[11][18] = v_i[8];
 }
 /// Number of structural non-zeros of Φ_d* = ∂E/∂φ_d (eqs. 29, 32).
 pub const PHI_D_STAR_NNZ: usize = 114;
@@ -1083,7 +1094,7 @@ pub const PHI_D_STAR_COLS: [u16; PHI_D_STAR_NNZ] = [
 /// Φ_d* = ∂E/∂φ_d (eqs. 29, 32): the structural non-zeros, row-major, at `(PHI_D_STAR_ROWS[k], PHI_D_STAR_COLS[k])`. 219 operations (66 add, 102 mul, 37 neg, 14 sin/cos).
 pub fn phi_d_star(
     phi: &[f64; N_PHI],
-    _chart: &[f64; N_CHART],
+    _chart: &ChartParams,
     out: &mut [f64; PHI_D_STAR_NNZ],
 ) {
     let (t0, t1) = math::sin_cos(phi[2]);
@@ -1329,7 +1340,7 @@ pub const PHI_I_STAR_COLS: [u16; PHI_I_STAR_NNZ] = [
 /// Φ_i* = ∂E/∂φ_i (eqs. 29, 32): the structural non-zeros, row-major, at `(PHI_I_STAR_ROWS[k], PHI_I_STAR_COLS[k])`. 12 operations (6 add, 0 mul, 6 neg, 0 sin/cos).
 pub fn phi_i_star(
     phi: &[f64; N_PHI],
-    _chart: &[f64; N_CHART],
+    _chart: &ChartParams,
     out: &mut [f64; PHI_I_STAR_NNZ],
 ) {
     out[0] = 1.0;
@@ -1360,7 +1371,7 @@ pub fn phi_i_star(
 /// ᵛG = −(∂p_oh/∂u)ᵀ, n_u × n_c (energy-consistent grasp matrix). 84 operations (31 add, 36 mul, 3 neg, 14 sin/cos).
 pub fn block_grasp_matrix(
     phi: &[f64; N_PHI],
-    _chart: &[f64; N_CHART],
+    _chart: &ChartParams,
     out: &mut [[f64; 4]; 3],
 ) {
     let (t0, t1) = math::sin_cos(phi[2]);
@@ -1420,7 +1431,7 @@ pub fn block_grasp_matrix(
 /// J = ∂p_oh/∂q, n_c × n_q (energy-consistent hand Jacobian). 103 operations (37 add, 52 mul, 0 neg, 14 sin/cos).
 pub fn block_hand_jacobian(
     phi: &[f64; N_PHI],
-    _chart: &[f64; N_CHART],
+    _chart: &ChartParams,
     out: &mut [[f64; 6]; 4],
 ) {
     let (t0, t1) = math::sin_cos(phi[2]);
@@ -1493,7 +1504,7 @@ pub fn block_hand_jacobian(
     out[3][5] = t50;
 }
 /// U_g = ∂(ᵛG f)/∂u, n_u × n_u (eq. 29). 103 operations (40 add, 48 mul, 1 neg, 14 sin/cos).
-pub fn block_u_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 3]; 3]) {
+pub fn block_u_g(phi: &[f64; N_PHI], _chart: &ChartParams, out: &mut [[f64; 3]; 3]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;
     let (t0, t1) = math::sin_cos(phi[2]);
@@ -1564,7 +1575,7 @@ pub fn block_u_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 3
     out[2][2] = t29;
 }
 /// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (docs/design.md; absent from eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
-pub fn block_q_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6]; 3]) {
+pub fn block_q_g(phi: &[f64; N_PHI], _chart: &ChartParams, out: &mut [[f64; 6]; 3]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;
     out[0][2] = 0.0;
@@ -1647,7 +1658,7 @@ pub fn block_q_g(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6
     out[2][5] = t44;
 }
 /// U_j = ∂(Jᵀ f)/∂u, n_q × n_u (eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
-pub fn block_u_j(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 3]; 6]) {
+pub fn block_u_j(phi: &[f64; N_PHI], _chart: &ChartParams, out: &mut [[f64; 3]; 6]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;
     let (t0, t1) = math::sin_cos(phi[2]);
@@ -1730,7 +1741,7 @@ pub fn block_u_j(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 3
     out[5][2] = t44;
 }
 /// Q_j = ∂(Jᵀ f)/∂q, n_q × n_q (eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
-pub fn block_q_j(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
+pub fn block_q_j(phi: &[f64; N_PHI], _chart: &ChartParams, out: &mut [[f64; 6]; 6]) {
     let (t0, t1) = math::sin_cos(phi[2]);
     let t2 = 3.141592653589793 + phi[13];
     let (t3, t4) = math::sin_cos(t2);
@@ -1831,7 +1842,7 @@ pub fn block_q_j(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6
     out[5][5] = t44;
 }
 /// D_kq = diag(S σ − q), n_q × n_q (eq. 29; Φ_i*'s k_q block is −D_kq). 9 operations (6 add, 0 mul, 3 neg, 0 sin/cos).
-pub fn block_d_kq(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
+pub fn block_d_kq(phi: &[f64; N_PHI], _chart: &ChartParams, out: &mut [[f64; 6]; 6]) {
     let t0 = phi[31] - phi[13];
     out[0][0] = t0;
     out[0][1] = 0.0;
@@ -1878,7 +1889,7 @@ pub fn block_d_kq(phi: &[f64; N_PHI], _chart: &[f64; N_CHART], out: &mut [[f64; 
 /// Contact frames in {A}: per contact, {H_i} then {O_i}, each position (mm, 3) then rotation (row-major, 9). 77 operations (27 add, 32 mul, 4 neg, 14 sin/cos).
 pub fn contact_frames(
     phi: &[f64; N_PHI],
-    _chart: &[f64; N_CHART],
+    _chart: &ChartParams,
     out: &mut [[f64; 24]; N_CONTACTS],
 ) {
     let t0 = 3.141592653589793 + phi[13];
@@ -2003,21 +2014,34 @@ impl graspc_runtime::GraspModel for Rrr2d {
     fn initial_chart(&self, out: &mut [f64]) {
         out.copy_from_slice(&CHART0);
     }
-    fn residual(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
+    fn residual(
+        &self,
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        out: &mut graspc_runtime::nalgebra::OVector<f64, Self::D>,
+    ) {
         self.evaluate(chart, phi_d, phi_i, out, None);
     }
     fn jacobians(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        jac_d: &mut [f64],
-        jac_i: &mut [f64],
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        jac_d: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::D>,
+        jac_i: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::I>,
     ) {
         jac_d.fill(0.0);
         jac_i.fill(0.0);
         let mut e = [0.0; N_D];
-        self.evaluate(chart, phi_d, phi_i, &mut e, Some((jac_d, jac_i)));
+        kernel(
+            &phi_d.data.0[0],
+            &phi_i.data.0[0],
+            chart.params(),
+            &mut e,
+            Some(&mut jac_d.data.0),
+            Some(&mut jac_i.data.0),
+        );
     }
     fn jacobian_pattern(&self) -> Option<graspc_runtime::JacobianPattern<'_>> {
         Some(graspc_runtime::JacobianPattern {
@@ -2029,69 +2053,44 @@ impl graspc_runtime::GraspModel for Rrr2d {
     }
     fn evaluate(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        e: &mut [f64],
-        jac: Option<(&mut [f64], &mut [f64])>,
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        e: &mut graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        jac: Option<graspc_runtime::JacobiansMut<'_, Self::D, Self::I>>,
     ) {
-        let (Ok(pd), Ok(pi), Ok(ch), Ok(eo)) = (
-            <&[f64; N_D]>::try_from(phi_d),
-            <&[f64; N_I]>::try_from(phi_i),
-            <&[f64; N_CHART]>::try_from(chart),
-            <&mut [f64; N_D]>::try_from(&mut *e),
-        ) else {
-            e.fill(f64::NAN);
-            if let Some((d, i)) = jac {
-                d.fill(f64::NAN);
-                i.fill(f64::NAN);
-            }
-            return;
+        let (jd, ji) = match jac {
+            Some((d, i)) => (Some(&mut d.data.0), Some(&mut i.data.0)),
+            None => (None, None),
         };
-        match jac {
-            None => kernel(pd, pi, ch, eo, None, None),
-            Some((d, i)) => {
-                match (
-                    <&mut [f64; N_D * N_D]>::try_from(&mut *d),
-                    <&mut [f64; N_D * N_I]>::try_from(&mut *i),
-                ) {
-                    (Ok(jd), Ok(ji)) => kernel(pd, pi, ch, eo, Some(jd), Some(ji)),
-                    _ => {
-                        eo.fill(f64::NAN);
-                        d.fill(f64::NAN);
-                        i.fill(f64::NAN);
-                    }
-                }
-            }
-        }
+        kernel(
+            &phi_d.data.0[0],
+            &phi_i.data.0[0],
+            chart.params(),
+            &mut e.data.0[0],
+            jd,
+            ji,
+        );
     }
     fn jacobians_directional(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        v_d: &[f64],
-        v_i: &[f64],
-        djac_d: &mut [f64],
-        djac_i: &mut [f64],
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        v_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        v_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        djac_d: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::D>,
+        djac_i: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::I>,
     ) -> bool {
-        match (
-            <&[f64; N_D]>::try_from(phi_d),
-            <&[f64; N_I]>::try_from(phi_i),
-            <&[f64; N_CHART]>::try_from(chart),
-            <&[f64; N_D]>::try_from(v_d),
-            <&[f64; N_I]>::try_from(v_i),
-            <&mut [f64; N_D * N_D]>::try_from(&mut *djac_d),
-            <&mut [f64; N_D * N_I]>::try_from(&mut *djac_i),
-        ) {
-            (Ok(pd), Ok(pi), Ok(ch), Ok(vd), Ok(vi), Ok(dd), Ok(di)) => {
-                kernel_directional(pd, pi, ch, vd, vi, dd, di)
-            }
-            _ => {
-                djac_d.fill(f64::NAN);
-                djac_i.fill(f64::NAN);
-            }
-        }
+        kernel_directional(
+            &phi_d.data.0[0],
+            &phi_i.data.0[0],
+            chart.params(),
+            &v_d.data.0[0],
+            &v_i.data.0[0],
+            &mut djac_d.data.0,
+            &mut djac_i.data.0,
+        );
         true
     }
     fn residual_scale(&self) -> &[f64] {
@@ -2100,8 +2099,9 @@ impl graspc_runtime::GraspModel for Rrr2d {
     fn variable_scale(&self) -> &[f64] {
         &VARIABLE_SCALE
     }
-    fn initial_phi_d(&self, out: &mut [f64]) {
-        out.fill(0.0);
+    fn initial_phi_d(&self, out: &mut graspc_runtime::nalgebra::OVector<f64, Self::D>) {
+        let out = &mut out.data.0[0];
+        *out = [0.0; N_D];
         out[..N_U].copy_from_slice(&U0);
     }
     fn kq0(&self) -> &[f64] {
@@ -2127,17 +2127,13 @@ impl graspc_runtime::GraspModel for Rrr2d {
     }
     fn grasp_centre(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
     ) -> Option<[f64; 3]> {
-        let mut phi = [0.0; N_PHI];
-        phi[..N_D].copy_from_slice(phi_d);
-        phi[N_D..].copy_from_slice(phi_i);
-        let mut params = [0.0; N_CHART];
-        params.copy_from_slice(chart);
+        let phi = phi_of(&phi_d.data.0[0], &phi_i.data.0[0]);
         let mut frames = [[0.0; 24]; N_CONTACTS];
-        contact_frames(&phi, &params, &mut frames);
+        contact_frames(&phi, chart.params(), &mut frames);
         graspc_runtime::model::contact_centre(frames.iter().map(|f| &f[..]))
     }
     fn n_contacts(&self) -> usize {

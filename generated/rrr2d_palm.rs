@@ -199,6 +199,10 @@ pub const U_IS_ANGLE: [bool; N_U] = [false, false, true];
 /// a_j ∈ {0, 1} of each unilateral contact (1 closed: row f − a K_c (p_oh − g n̂)
 /// of E; see `docs/model-format.md`).
 pub const N_CHART: usize = 1;
+/// What every function takes as `chart`: the fixed-size storage of a
+/// `graspc_runtime::Chart` (`Chart::params`), whose first N_CHART entries are the chart
+/// parameters, at the same offsets; the entries beyond are not read.
+pub type ChartParams = [f64; graspc_runtime::chart::CHART_CAPACITY];
 /// The start chart: R_ref (row-major; the model file's `u0` angles), then the
 /// unilateral states (1 closed where the contact touches at the start, 0 open across a gap).
 pub const CHART0: [f64; N_CHART] = [0.0];
@@ -270,15 +274,22 @@ pub const UNILATERAL_NORMAL_STIFFNESS: [f64; N_UNILATERAL] = [10.0];
 /// Per unilateral contact: its penetration δ = nᵀ p_oh,lin − g, mm (docs/design.md, "Unilateral contacts"; > 0 where the contact would overlap the object). 8 operations (4 add, 2 mul, 0 neg, 2 sin/cos).
 pub fn penetration(
     phi: &[f64; N_PHI],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     out: &mut [f64; N_UNILATERAL],
 ) {
     let (t0, t1) = math::sin_cos(phi[2]);
     let t2 = math::mul_add(phi[0], t0, t1 * (24.5 - phi[1])) + 25.5 + (-0.5);
     out[0] = t2;
 }
+/// φ = [φ_d, φ_i], the argument of the separate functions.
+pub fn phi_of(phi_d: &[f64; N_D], phi_i: &[f64; N_I]) -> [f64; N_PHI] {
+    let mut phi = [0.0; N_PHI];
+    phi[..N_D].copy_from_slice(phi_d);
+    phi[N_D..].copy_from_slice(phi_i);
+    phi
+}
 /// E(φ), paper eq. (17), rows [w + ᵛG f; τ − Jᵀ f; f − K_c p_oh; τ − K_q (S σ − q); η − Sᵀ τ]. 235 operations (113 add, 108 mul, 0 neg, 14 sin/cos).
-pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]) {
+pub fn residual(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [f64; N_D]) {
     let (t0, t1) = math::sin_cos(phi[2]);
     let t2 = math::sub_mul(
         math::mul_add(
@@ -440,14 +451,14 @@ pub fn residual(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_D]
     let t76 = phi[23] - (phi[11] - phi[14]);
     out[23] = t76;
 }
-/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both (each sum of a single-use product then one fused multiply-add, so the results differ from the portable copy's by rounding). 334 operations (124 add, 148 mul, 48 neg, 14 sin/cos).
+/// The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in dense column-major storage (entry (r, c) at `jd[c][r]`, the layout of nalgebra's `SMatrix` storage; the pattern of `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the other entries are not written, so storage zeroed once stays a valid dense Jacobian. Every subexpression is computed once for all three outputs. In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both (each sum of a single-use product then one fused multiply-add, so the results differ from the portable copy's by rounding). 334 operations (124 add, 148 mul, 48 neg, 14 sin/cos).
 pub fn kernel(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
     #[cfg(all(target_arch = "x86_64", not(target_feature = "fma")))]
     if math::fused_available() {
@@ -462,10 +473,10 @@ pub fn kernel(
 pub fn kernel_portable(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
     kernel_body::<math::Plain>(phi_d, phi_i, chart, e, jd, ji);
 }
@@ -480,10 +491,10 @@ pub fn kernel_portable(
 unsafe fn kernel_fma(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
     kernel_body::<math::Fused>(phi_d, phi_i, chart, e, jd, ji);
 }
@@ -492,10 +503,10 @@ unsafe fn kernel_fma(
 fn kernel_body<F: math::MulAdd>(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     e: &mut [f64; N_D],
-    jd: Option<&mut [f64; N_D * N_D]>,
-    ji: Option<&mut [f64; N_D * N_I]>,
+    jd: Option<&mut [[f64; N_D]; N_D]>,
+    ji: Option<&mut [[f64; N_D]; N_I]>,
 ) {
     let t0 = 3.141592653589793 + phi_d[15];
     let t1 = (-1.5707963267948966) + phi_d[16];
@@ -657,23 +668,23 @@ fn kernel_body<F: math::MulAdd>(
     }
     if let Some(jd) = jd {
         let t100 = -t21;
-        jd[48] = t100;
-        jd[72] = t6;
+        jd[2][0] = t100;
+        jd[3][0] = t6;
         let t101 = -t5;
-        jd[96] = t101;
-        jd[120] = t6;
-        jd[144] = t101;
-        jd[168] = t6;
-        jd[192] = t101;
-        jd[49] = t19;
-        jd[73] = t5;
-        jd[97] = t6;
-        jd[121] = t5;
-        jd[145] = t6;
-        jd[169] = t5;
-        jd[193] = t6;
-        jd[2] = t100;
-        jd[26] = t19;
+        jd[4][0] = t101;
+        jd[5][0] = t6;
+        jd[6][0] = t101;
+        jd[7][0] = t6;
+        jd[8][0] = t101;
+        jd[2][1] = t19;
+        jd[3][1] = t5;
+        jd[4][1] = t6;
+        jd[5][1] = t5;
+        jd[6][1] = t6;
+        jd[7][1] = t5;
+        jd[8][1] = t6;
+        jd[0][2] = t100;
+        jd[1][2] = t19;
         let t102 = F::mul_add(
             t48,
             phi_d[8],
@@ -687,204 +698,204 @@ fn kernel_body<F: math::MulAdd>(
                 phi_d[7],
             ),
         );
-        jd[50] = t102;
+        jd[2][2] = t102;
         let t103 = -t45;
-        jd[74] = t103;
-        jd[98] = t44;
+        jd[3][2] = t103;
+        jd[4][2] = t44;
         let t104 = -t46;
-        jd[122] = t104;
-        jd[146] = t33;
+        jd[5][2] = t104;
+        jd[6][2] = t33;
         let t105 = -t48;
-        jd[170] = t105;
+        jd[7][2] = t105;
         let t106 = -t51;
-        jd[194] = t106;
+        jd[8][2] = t106;
         let t107 = F::sub_mul(t54 * phi_d[4], t55, phi_d[3]);
-        jd[362] = t107;
+        jd[15][2] = t107;
         let t108 = F::sub_mul(t59 * phi_d[4], t60, phi_d[3]);
-        jd[386] = t108;
+        jd[16][2] = t108;
         let t109 = F::sub_mul(t62 * phi_d[4], t63, phi_d[3]);
-        jd[410] = t109;
+        jd[17][2] = t109;
         let t110 = F::sub_mul(t66 * phi_d[6], t67, phi_d[5]);
-        jd[434] = t110;
+        jd[18][2] = t110;
         let t111 = F::sub_mul(t71 * phi_d[6], t72, phi_d[5]);
-        jd[458] = t111;
+        jd[19][2] = t111;
         let t112 = F::sub_mul(t74 * phi_d[6], t75, phi_d[5]);
-        jd[482] = t112;
-        jd[51] = t107;
+        jd[20][2] = t112;
+        jd[2][3] = t107;
         let t113 = -t54;
-        jd[75] = t113;
+        jd[3][3] = t113;
         let t114 = -t55;
-        jd[99] = t114;
-        jd[219] = 1.0;
+        jd[4][3] = t114;
+        jd[9][3] = 1.0;
         let t115 = -t107;
-        jd[363] = t115;
+        jd[15][3] = t115;
         let t116 = -t108;
-        jd[387] = t116;
+        jd[16][3] = t116;
         let t117 = -t109;
-        jd[411] = t117;
-        jd[52] = t108;
+        jd[17][3] = t117;
+        jd[2][4] = t108;
         let t118 = -t59;
-        jd[76] = t118;
+        jd[3][4] = t118;
         let t119 = -t60;
-        jd[100] = t119;
-        jd[244] = 1.0;
-        jd[364] = t116;
-        jd[388] = t116;
-        jd[412] = t117;
-        jd[53] = t109;
+        jd[4][4] = t119;
+        jd[10][4] = 1.0;
+        jd[15][4] = t116;
+        jd[16][4] = t116;
+        jd[17][4] = t117;
+        jd[2][5] = t109;
         let t120 = -t62;
-        jd[77] = t120;
+        jd[3][5] = t120;
         let t121 = -t63;
-        jd[101] = t121;
-        jd[269] = 1.0;
-        jd[365] = t117;
-        jd[389] = t117;
-        jd[413] = t117;
-        jd[54] = t110;
+        jd[4][5] = t121;
+        jd[11][5] = 1.0;
+        jd[15][5] = t117;
+        jd[16][5] = t117;
+        jd[17][5] = t117;
+        jd[2][6] = t110;
         let t122 = -t66;
-        jd[126] = t122;
+        jd[5][6] = t122;
         let t123 = -t67;
-        jd[150] = t123;
-        jd[294] = 1.0;
+        jd[6][6] = t123;
+        jd[12][6] = 1.0;
         let t124 = -t110;
-        jd[438] = t124;
+        jd[18][6] = t124;
         let t125 = -t111;
-        jd[462] = t125;
+        jd[19][6] = t125;
         let t126 = -t112;
-        jd[486] = t126;
-        jd[55] = t111;
+        jd[20][6] = t126;
+        jd[2][7] = t111;
         let t127 = -t71;
-        jd[127] = t127;
+        jd[5][7] = t127;
         let t128 = -t72;
-        jd[151] = t128;
-        jd[319] = 1.0;
-        jd[439] = t125;
-        jd[463] = t125;
-        jd[487] = t126;
-        jd[56] = t112;
+        jd[6][7] = t128;
+        jd[13][7] = 1.0;
+        jd[18][7] = t125;
+        jd[19][7] = t125;
+        jd[20][7] = t126;
+        jd[2][8] = t112;
         let t129 = -t74;
-        jd[128] = t129;
+        jd[5][8] = t129;
         let t130 = -t75;
-        jd[152] = t130;
-        jd[344] = 1.0;
-        jd[440] = t126;
-        jd[464] = t126;
-        jd[488] = t126;
+        jd[6][8] = t130;
+        jd[14][8] = 1.0;
+        jd[18][8] = t126;
+        jd[19][8] = t126;
+        jd[20][8] = t126;
         let t131 = t6 * 10.0;
-        jd[9] = t131;
+        jd[0][9] = t131;
         let t132 = t5 * 10.0;
-        jd[33] = t132;
+        jd[1][9] = t132;
         let t133 = -t78;
-        jd[57] = t133;
-        jd[81] = 1.0;
+        jd[2][9] = t133;
+        jd[3][9] = 1.0;
         let t134 = -(t54 * 10.0);
-        jd[369] = t134;
+        jd[15][9] = t134;
         let t135 = -(t59 * 10.0);
-        jd[393] = t135;
+        jd[16][9] = t135;
         let t136 = -(t62 * 10.0);
-        jd[417] = t136;
+        jd[17][9] = t136;
         let t137 = -t132;
-        jd[10] = t137;
-        jd[34] = t131;
+        jd[0][10] = t137;
+        jd[1][10] = t131;
         let t138 = t44 * 10.0;
-        jd[58] = t138;
-        jd[106] = 1.0;
+        jd[2][10] = t138;
+        jd[4][10] = 1.0;
         let t139 = -(t55 * 10.0);
-        jd[370] = t139;
+        jd[15][10] = t139;
         let t140 = -(t60 * 10.0);
-        jd[394] = t140;
+        jd[16][10] = t140;
         let t141 = -(t63 * 10.0);
-        jd[418] = t141;
-        jd[11] = t131;
-        jd[35] = t132;
+        jd[17][10] = t141;
+        jd[0][11] = t131;
+        jd[1][11] = t132;
         let t142 = -t81;
-        jd[59] = t142;
-        jd[131] = 1.0;
+        jd[2][11] = t142;
+        jd[5][11] = 1.0;
         let t143 = -(t66 * 10.0);
-        jd[443] = t143;
+        jd[18][11] = t143;
         let t144 = -(t71 * 10.0);
-        jd[467] = t144;
+        jd[19][11] = t144;
         let t145 = -(t74 * 10.0);
-        jd[491] = t145;
-        jd[12] = t137;
-        jd[36] = t131;
+        jd[20][11] = t145;
+        jd[0][12] = t137;
+        jd[1][12] = t131;
         let t146 = t33 * 10.0;
-        jd[60] = t146;
-        jd[156] = 1.0;
+        jd[2][12] = t146;
+        jd[6][12] = 1.0;
         let t147 = -(t67 * 10.0);
-        jd[444] = t147;
+        jd[18][12] = t147;
         let t148 = -(t72 * 10.0);
-        jd[468] = t148;
+        jd[19][12] = t148;
         let t149 = -(t75 * 10.0);
-        jd[492] = t149;
+        jd[20][12] = t149;
         let t150 = chart[0] * t131;
-        jd[13] = t150;
+        jd[0][13] = t150;
         let t151 = chart[0] * t132;
-        jd[37] = t151;
+        jd[1][13] = t151;
         let t152 = -(chart[0] * (t48 * 10.0));
-        jd[61] = t152;
-        jd[181] = 1.0;
+        jd[2][13] = t152;
+        jd[7][13] = 1.0;
         let t153 = -t151;
-        jd[14] = t153;
-        jd[38] = t150;
+        jd[0][14] = t153;
+        jd[1][14] = t150;
         let t154 = -(chart[0] * (t51 * 10.0));
-        jd[62] = t154;
-        jd[206] = 1.0;
-        jd[231] = 1.0;
-        jd[375] = phi_i[3];
-        jd[256] = 1.0;
-        jd[400] = phi_i[4];
-        jd[281] = 1.0;
-        jd[425] = phi_i[5];
-        jd[306] = 1.0;
-        jd[450] = phi_i[6];
-        jd[331] = 1.0;
-        jd[475] = phi_i[7];
-        jd[356] = 1.0;
-        jd[500] = phi_i[8];
-        jd[237] = (-1.0);
-        jd[309] = 1.0;
-        jd[525] = 1.0;
-        jd[262] = (-1.0);
-        jd[334] = 1.0;
-        jd[550] = 1.0;
-        jd[287] = (-1.0);
-        jd[359] = 1.0;
-        jd[575] = 1.0;
+        jd[2][14] = t154;
+        jd[8][14] = 1.0;
+        jd[9][15] = 1.0;
+        jd[15][15] = phi_i[3];
+        jd[10][16] = 1.0;
+        jd[16][16] = phi_i[4];
+        jd[11][17] = 1.0;
+        jd[17][17] = phi_i[5];
+        jd[12][18] = 1.0;
+        jd[18][18] = phi_i[6];
+        jd[13][19] = 1.0;
+        jd[19][19] = phi_i[7];
+        jd[14][20] = 1.0;
+        jd[20][20] = phi_i[8];
+        jd[9][21] = (-1.0);
+        jd[12][21] = 1.0;
+        jd[21][21] = 1.0;
+        jd[10][22] = (-1.0);
+        jd[13][22] = 1.0;
+        jd[22][22] = 1.0;
+        jd[11][23] = (-1.0);
+        jd[14][23] = 1.0;
+        jd[23][23] = 1.0;
     }
     if let Some(ji) = ji {
-        ji[0] = 1.0;
-        ji[25] = 1.0;
-        ji[50] = 1.0;
+        ji[0][0] = 1.0;
+        ji[1][1] = 1.0;
+        ji[2][2] = 1.0;
         let t155 = -t85;
-        ji[87] = t155;
+        ji[3][15] = t155;
         let t156 = -phi_i[3];
-        ji[231] = t156;
+        ji[9][15] = t156;
         let t157 = -t87;
-        ji[112] = t157;
+        ji[4][16] = t157;
         let t158 = -phi_i[4];
-        ji[256] = t158;
+        ji[10][16] = t158;
         let t159 = -t89;
-        ji[137] = t159;
+        ji[5][17] = t159;
         let t160 = -phi_i[5];
-        ji[281] = t160;
-        ji[162] = t91;
-        ji[234] = phi_i[6];
-        ji[187] = t93;
-        ji[259] = phi_i[7];
-        ji[212] = t95;
-        ji[284] = phi_i[8];
+        ji[11][17] = t160;
+        ji[6][18] = t91;
+        ji[9][18] = phi_i[6];
+        ji[7][19] = t93;
+        ji[10][19] = phi_i[7];
+        ji[8][20] = t95;
+        ji[11][20] = phi_i[8];
     }
 }
-/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `c * N_D + r`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). 548 operations (205 add, 278 mul, 51 neg, 14 sin/cos).
+/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `djd[c][r]`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). 548 operations (205 add, 278 mul, 51 neg, 14 sin/cos).
 pub fn kernel_directional(
     phi_d: &[f64; N_D],
     _phi_i: &[f64; N_I],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     v_d: &[f64; N_D],
     v_i: &[f64; N_I],
-    djd: &mut [f64; N_D * N_D],
-    dji: &mut [f64; N_D * N_I],
+    djd: &mut [[f64; N_D]; N_D],
+    dji: &mut [[f64; N_D]; N_I],
 ) {
     let t0 = 3.141592653589793 + phi_d[15];
     let t1 = (-1.5707963267948966) + phi_d[16];
@@ -908,30 +919,30 @@ pub fn kernel_directional(
                 + (math::mul_add(phi_d[5], t20, t5 * v_d[5])
                     + (math::mul_add(phi_d[3], t20, t5 * v_d[3])
                         + math::sub_mul(t6 * v_d[4], phi_d[4], t19))))));
-    djd[48] = t21;
+    djd[2][0] = t21;
     let t22 = -t19;
-    djd[72] = t22;
+    djd[3][0] = t22;
     let t23 = -t20;
-    djd[96] = t23;
-    djd[120] = t22;
-    djd[144] = t23;
-    djd[168] = t22;
-    djd[192] = t23;
+    djd[4][0] = t23;
+    djd[5][0] = t22;
+    djd[6][0] = t23;
+    djd[7][0] = t22;
+    djd[8][0] = t23;
     let t24 = math::sub_mul(t6 * v_d[7], phi_d[7], t19)
         + (math::sub_mul(t6 * v_d[5], phi_d[5], t19)
             + (math::sub_mul(t6 * v_d[3], phi_d[3], t19)
                 - math::mul_add(phi_d[4], t20, t5 * v_d[4]))
             - math::mul_add(phi_d[6], t20, t5 * v_d[6]))
         - math::mul_add(phi_d[8], t20, t5 * v_d[8]);
-    djd[49] = t24;
-    djd[73] = t20;
-    djd[97] = t22;
-    djd[121] = t20;
-    djd[145] = t22;
-    djd[169] = t20;
-    djd[193] = t22;
-    djd[2] = t21;
-    djd[26] = t24;
+    djd[2][1] = t24;
+    djd[3][1] = t20;
+    djd[4][1] = t22;
+    djd[5][1] = t20;
+    djd[6][1] = t22;
+    djd[7][1] = t20;
+    djd[8][1] = t22;
+    djd[0][2] = t21;
+    djd[1][2] = t24;
     let t25 = 24.5 - phi_d[1];
     let t26 = math::mul_add(t5, v_d[0], phi_d[0] * t20)
         - math::mul_add(t25, t19, t6 * v_d[1]);
@@ -1019,23 +1030,23 @@ pub fn kernel_directional(
                 t83,
                 math::sub_mul(phi_d[0] * t6, t5, t25) * v_d[7],
             ));
-    djd[50] = t84;
+    djd[2][2] = t84;
     let t85 = -t82;
-    djd[74] = t85;
-    djd[98] = t81;
+    djd[3][2] = t85;
+    djd[4][2] = t81;
     let t86 = -t53;
-    djd[122] = t86;
-    djd[146] = t54;
+    djd[5][2] = t86;
+    djd[6][2] = t54;
     let t87 = -t26;
-    djd[170] = t87;
+    djd[7][2] = t87;
     let t88 = -t83;
-    djd[194] = t88;
+    djd[8][2] = t88;
     let t89 = t75 + (t73 + t74);
     let t90 = math::sub_mul(t89 * t20, t5, t79) - math::sub_mul(t6 * t71, t59, t19);
     let t91 = math::mul_add(t59, t20, t5 * t71) - math::mul_add(t89, t19, t6 * t79);
     let t92 = math::mul_add(phi_d[4], t90, math::sub_mul(t5 * t89, t6, t59) * v_d[4])
         - math::mul_add(phi_d[3], t91, math::mul_add(t5, t59, t6 * t89) * v_d[3]);
-    djd[362] = t92;
+    djd[15][2] = t92;
     let t93 = t74 + t75;
     let t94 = t77 + t78;
     let t95 = t66 + t70;
@@ -1044,18 +1055,18 @@ pub fn kernel_directional(
     let t98 = math::mul_add(t96, t20, t5 * t95) - math::mul_add(t93, t19, t6 * t94);
     let t99 = math::mul_add(phi_d[4], t97, math::sub_mul(t5 * t93, t6, t96) * v_d[4])
         - math::mul_add(phi_d[3], t98, math::mul_add(t5, t96, t6 * t93) * v_d[3]);
-    djd[386] = t99;
+    djd[16][2] = t99;
     let t100 = math::sub_mul(t75 * t20, t5, t78) - math::sub_mul(t6 * t70, t58, t19);
     let t101 = math::mul_add(t58, t20, t5 * t70) - math::mul_add(t75, t19, t6 * t78);
     let t102 = math::mul_add(phi_d[4], t100, math::sub_mul(t5 * t75, t6, t58) * v_d[4])
         - math::mul_add(phi_d[3], t101, math::mul_add(t5, t58, t6 * t75) * v_d[3]);
-    djd[410] = t102;
+    djd[17][2] = t102;
     let t103 = t47 + (t45 + t46);
     let t104 = math::sub_mul(t103 * t20, t5, t51) - math::sub_mul(t6 * t39, t43, t19);
     let t105 = math::mul_add(t43, t20, t5 * t39) - math::mul_add(t103, t19, t6 * t51);
     let t106 = math::mul_add(phi_d[6], t104, math::sub_mul(t5 * t103, t6, t43) * v_d[6])
         - math::mul_add(phi_d[5], t105, math::mul_add(t5, t43, t6 * t103) * v_d[5]);
-    djd[434] = t106;
+    djd[18][2] = t106;
     let t107 = t46 + t47;
     let t108 = t49 + t50;
     let t109 = t32 + t38;
@@ -1064,178 +1075,178 @@ pub fn kernel_directional(
     let t112 = math::mul_add(t110, t20, t5 * t109) - math::mul_add(t107, t19, t6 * t108);
     let t113 = math::mul_add(phi_d[6], t111, math::sub_mul(t5 * t107, t6, t110) * v_d[6])
         - math::mul_add(phi_d[5], t112, math::mul_add(t5, t110, t6 * t107) * v_d[5]);
-    djd[458] = t113;
+    djd[19][2] = t113;
     let t114 = math::sub_mul(t47 * t20, t5, t50) - math::sub_mul(t6 * t38, t42, t19);
     let t115 = math::mul_add(t42, t20, t5 * t38) - math::mul_add(t47, t19, t6 * t50);
     let t116 = math::mul_add(phi_d[6], t114, math::sub_mul(t5 * t47, t6, t42) * v_d[6])
         - math::mul_add(phi_d[5], t115, math::mul_add(t5, t42, t6 * t47) * v_d[5]);
-    djd[482] = t116;
-    djd[51] = t92;
+    djd[20][2] = t116;
+    djd[2][3] = t92;
     let t117 = -t90;
-    djd[75] = t117;
+    djd[3][3] = t117;
     let t118 = -t91;
-    djd[99] = t118;
-    djd[219] = 0.0;
+    djd[4][3] = t118;
+    djd[9][3] = 0.0;
     let t119 = -t92;
-    djd[363] = t119;
+    djd[15][3] = t119;
     let t120 = -t99;
-    djd[387] = t120;
+    djd[16][3] = t120;
     let t121 = -t102;
-    djd[411] = t121;
-    djd[52] = t99;
+    djd[17][3] = t121;
+    djd[2][4] = t99;
     let t122 = -t97;
-    djd[76] = t122;
+    djd[3][4] = t122;
     let t123 = -t98;
-    djd[100] = t123;
-    djd[244] = 0.0;
-    djd[364] = t120;
-    djd[388] = t120;
-    djd[412] = t121;
-    djd[53] = t102;
+    djd[4][4] = t123;
+    djd[10][4] = 0.0;
+    djd[15][4] = t120;
+    djd[16][4] = t120;
+    djd[17][4] = t121;
+    djd[2][5] = t102;
     let t124 = -t100;
-    djd[77] = t124;
+    djd[3][5] = t124;
     let t125 = -t101;
-    djd[101] = t125;
-    djd[269] = 0.0;
-    djd[365] = t121;
-    djd[389] = t121;
-    djd[413] = t121;
-    djd[54] = t106;
+    djd[4][5] = t125;
+    djd[11][5] = 0.0;
+    djd[15][5] = t121;
+    djd[16][5] = t121;
+    djd[17][5] = t121;
+    djd[2][6] = t106;
     let t126 = -t104;
-    djd[126] = t126;
+    djd[5][6] = t126;
     let t127 = -t105;
-    djd[150] = t127;
-    djd[294] = 0.0;
+    djd[6][6] = t127;
+    djd[12][6] = 0.0;
     let t128 = -t106;
-    djd[438] = t128;
+    djd[18][6] = t128;
     let t129 = -t113;
-    djd[462] = t129;
+    djd[19][6] = t129;
     let t130 = -t116;
-    djd[486] = t130;
-    djd[55] = t113;
+    djd[20][6] = t130;
+    djd[2][7] = t113;
     let t131 = -t111;
-    djd[127] = t131;
+    djd[5][7] = t131;
     let t132 = -t112;
-    djd[151] = t132;
-    djd[319] = 0.0;
-    djd[439] = t129;
-    djd[463] = t129;
-    djd[487] = t130;
-    djd[56] = t116;
+    djd[6][7] = t132;
+    djd[13][7] = 0.0;
+    djd[18][7] = t129;
+    djd[19][7] = t129;
+    djd[20][7] = t130;
+    djd[2][8] = t116;
     let t133 = -t114;
-    djd[128] = t133;
+    djd[5][8] = t133;
     let t134 = -t115;
-    djd[152] = t134;
-    djd[344] = 0.0;
-    djd[440] = t130;
-    djd[464] = t130;
-    djd[488] = t130;
+    djd[6][8] = t134;
+    djd[14][8] = 0.0;
+    djd[18][8] = t130;
+    djd[19][8] = t130;
+    djd[20][8] = t130;
     let t135 = 10.0 * t19;
     let t136 = -t135;
-    djd[9] = t136;
+    djd[0][9] = t136;
     let t137 = 10.0 * t20;
-    djd[33] = t137;
+    djd[1][9] = t137;
     let t138 = -(10.0 * t82);
-    djd[57] = t138;
-    djd[81] = 0.0;
+    djd[2][9] = t138;
+    djd[3][9] = 0.0;
     let t139 = -(10.0 * t90);
-    djd[369] = t139;
+    djd[15][9] = t139;
     let t140 = -(10.0 * t97);
-    djd[393] = t140;
+    djd[16][9] = t140;
     let t141 = -(10.0 * t100);
-    djd[417] = t141;
+    djd[17][9] = t141;
     let t142 = -t137;
-    djd[10] = t142;
-    djd[34] = t136;
+    djd[0][10] = t142;
+    djd[1][10] = t136;
     let t143 = 10.0 * t81;
-    djd[58] = t143;
-    djd[106] = 0.0;
+    djd[2][10] = t143;
+    djd[4][10] = 0.0;
     let t144 = -(10.0 * t91);
-    djd[370] = t144;
+    djd[15][10] = t144;
     let t145 = -(10.0 * t98);
-    djd[394] = t145;
+    djd[16][10] = t145;
     let t146 = -(10.0 * t101);
-    djd[418] = t146;
-    djd[11] = t136;
-    djd[35] = t137;
+    djd[17][10] = t146;
+    djd[0][11] = t136;
+    djd[1][11] = t137;
     let t147 = -(10.0 * t53);
-    djd[59] = t147;
-    djd[131] = 0.0;
+    djd[2][11] = t147;
+    djd[5][11] = 0.0;
     let t148 = -(10.0 * t104);
-    djd[443] = t148;
+    djd[18][11] = t148;
     let t149 = -(10.0 * t111);
-    djd[467] = t149;
+    djd[19][11] = t149;
     let t150 = -(10.0 * t114);
-    djd[491] = t150;
-    djd[12] = t142;
-    djd[36] = t136;
+    djd[20][11] = t150;
+    djd[0][12] = t142;
+    djd[1][12] = t136;
     let t151 = 10.0 * t54;
-    djd[60] = t151;
-    djd[156] = 0.0;
+    djd[2][12] = t151;
+    djd[6][12] = 0.0;
     let t152 = -(10.0 * t105);
-    djd[444] = t152;
+    djd[18][12] = t152;
     let t153 = -(10.0 * t112);
-    djd[468] = t153;
+    djd[19][12] = t153;
     let t154 = -(10.0 * t115);
-    djd[492] = t154;
+    djd[20][12] = t154;
     let t155 = -(chart[0] * t135);
-    djd[13] = t155;
+    djd[0][13] = t155;
     let t156 = chart[0] * t137;
-    djd[37] = t156;
+    djd[1][13] = t156;
     let t157 = -(chart[0] * (10.0 * t26));
-    djd[61] = t157;
-    djd[181] = 0.0;
+    djd[2][13] = t157;
+    djd[7][13] = 0.0;
     let t158 = -t156;
-    djd[14] = t158;
-    djd[38] = t155;
+    djd[0][14] = t158;
+    djd[1][14] = t155;
     let t159 = -(chart[0] * (10.0 * t83));
-    djd[62] = t159;
-    djd[206] = 0.0;
-    djd[231] = 0.0;
-    djd[375] = v_i[3];
-    djd[256] = 0.0;
-    djd[400] = v_i[4];
-    djd[281] = 0.0;
-    djd[425] = v_i[5];
-    djd[306] = 0.0;
-    djd[450] = v_i[6];
-    djd[331] = 0.0;
-    djd[475] = v_i[7];
-    djd[356] = 0.0;
-    djd[500] = v_i[8];
-    djd[237] = 0.0;
-    djd[309] = 0.0;
-    djd[525] = 0.0;
-    djd[262] = 0.0;
-    djd[334] = 0.0;
-    djd[550] = 0.0;
-    djd[287] = 0.0;
-    djd[359] = 0.0;
-    djd[575] = 0.0;
-    dji[0] = 0.0;
-    dji[25] = 0.0;
-    dji[50] = 0.0;
+    djd[2][14] = t159;
+    djd[8][14] = 0.0;
+    djd[9][15] = 0.0;
+    djd[15][15] = v_i[3];
+    djd[10][16] = 0.0;
+    djd[16][16] = v_i[4];
+    djd[11][17] = 0.0;
+    djd[17][17] = v_i[5];
+    djd[12][18] = 0.0;
+    djd[18][18] = v_i[6];
+    djd[13][19] = 0.0;
+    djd[19][19] = v_i[7];
+    djd[14][20] = 0.0;
+    djd[20][20] = v_i[8];
+    djd[9][21] = 0.0;
+    djd[12][21] = 0.0;
+    djd[21][21] = 0.0;
+    djd[10][22] = 0.0;
+    djd[13][22] = 0.0;
+    djd[22][22] = 0.0;
+    djd[11][23] = 0.0;
+    djd[14][23] = 0.0;
+    djd[23][23] = 0.0;
+    dji[0][0] = 0.0;
+    dji[1][1] = 0.0;
+    dji[2][2] = 0.0;
     let t160 = -(v_i[9] - v_d[15]);
-    dji[87] = t160;
+    dji[3][15] = t160;
     let t161 = -v_i[3];
-    dji[231] = t161;
+    dji[9][15] = t161;
     let t162 = -(v_i[10] - v_d[16]);
-    dji[112] = t162;
+    dji[4][16] = t162;
     let t163 = -v_i[4];
-    dji[256] = t163;
+    dji[10][16] = t163;
     let t164 = -(v_i[11] - v_d[17]);
-    dji[137] = t164;
+    dji[5][17] = t164;
     let t165 = -v_i[5];
-    dji[281] = t165;
+    dji[11][17] = t165;
     let t166 = v_d[18] + v_i[9];
-    dji[162] = t166;
-    dji[234] = v_i[6];
+    dji[6][18] = t166;
+    dji[9][18] = v_i[6];
     let t167 = v_d[19] + v_i[10];
-    dji[187] = t167;
-    dji[259] = v_i[7];
+    dji[7][19] = t167;
+    dji[10][19] = v_i[7];
     let t168 = v_d[20] + v_i[11];
-    dji[212] = t168;
-    dji[284] = v_i[8];
+    dji[8][20] = t168;
+    dji[11][20] = v_i[8];
 }
 /// Number of structural non-zeros of Φ_d* = ∂E/∂φ_d (eqs. 29, 32).
 pub const PHI_D_STAR_NNZ: usize = 128;
@@ -1260,7 +1271,7 @@ pub const PHI_D_STAR_COLS: [u16; PHI_D_STAR_NNZ] = [
 /// Φ_d* = ∂E/∂φ_d (eqs. 29, 32): the structural non-zeros, row-major, at `(PHI_D_STAR_ROWS[k], PHI_D_STAR_COLS[k])`. 249 operations (75 add, 118 mul, 42 neg, 14 sin/cos).
 pub fn phi_d_star(
     phi: &[f64; N_PHI],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     out: &mut [f64; PHI_D_STAR_NNZ],
 ) {
     let (t0, t1) = math::sin_cos(phi[2]);
@@ -1554,7 +1565,7 @@ pub const PHI_I_STAR_COLS: [u16; PHI_I_STAR_NNZ] = [
 /// Φ_i* = ∂E/∂φ_i (eqs. 29, 32): the structural non-zeros, row-major, at `(PHI_I_STAR_ROWS[k], PHI_I_STAR_COLS[k])`. 12 operations (6 add, 0 mul, 6 neg, 0 sin/cos).
 pub fn phi_i_star(
     phi: &[f64; N_PHI],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     out: &mut [f64; PHI_I_STAR_NNZ],
 ) {
     out[0] = 1.0;
@@ -1585,7 +1596,7 @@ pub fn phi_i_star(
 /// ᵛG = −(∂p_oh/∂u)ᵀ, n_u × n_c (energy-consistent grasp matrix). 93 operations (34 add, 40 mul, 5 neg, 14 sin/cos).
 pub fn block_grasp_matrix(
     phi: &[f64; N_PHI],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     out: &mut [[f64; 6]; 3],
 ) {
     let (t0, t1) = math::sin_cos(phi[2]);
@@ -1654,7 +1665,7 @@ pub fn block_grasp_matrix(
 /// J = ∂p_oh/∂q, n_c × n_q (energy-consistent hand Jacobian). 103 operations (37 add, 52 mul, 0 neg, 14 sin/cos).
 pub fn block_hand_jacobian(
     phi: &[f64; N_PHI],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     out: &mut [[f64; 6]; 6],
 ) {
     let (t0, t1) = math::sin_cos(phi[2]);
@@ -1739,7 +1750,7 @@ pub fn block_hand_jacobian(
     out[5][5] = 0.0;
 }
 /// U_g = ∂(ᵛG f)/∂u, n_u × n_u (eq. 29). 122 operations (49 add, 58 mul, 1 neg, 14 sin/cos).
-pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 3]; 3]) {
+pub fn block_u_g(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [[f64; 3]; 3]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;
     let (t0, t1) = math::sin_cos(phi[2]);
@@ -1835,7 +1846,7 @@ pub fn block_u_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 3]
     out[2][2] = t30;
 }
 /// Q_g = ∂(ᵛG f)/∂q, n_u × n_q (docs/design.md; absent from eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
-pub fn block_q_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 3]) {
+pub fn block_q_g(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [[f64; 6]; 3]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;
     out[0][2] = 0.0;
@@ -1918,7 +1929,7 @@ pub fn block_q_g(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     out[2][5] = t44;
 }
 /// U_j = ∂(Jᵀ f)/∂u, n_q × n_u (eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
-pub fn block_u_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 3]; 6]) {
+pub fn block_u_j(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [[f64; 3]; 6]) {
     out[0][0] = 0.0;
     out[0][1] = 0.0;
     let (t0, t1) = math::sin_cos(phi[2]);
@@ -2001,7 +2012,7 @@ pub fn block_u_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 3]
     out[5][2] = t44;
 }
 /// Q_j = ∂(Jᵀ f)/∂q, n_q × n_q (eq. 29). 121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
-pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
+pub fn block_q_j(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [[f64; 6]; 6]) {
     let (t0, t1) = math::sin_cos(phi[2]);
     let t2 = 3.141592653589793 + phi[15];
     let (t3, t4) = math::sin_cos(t2);
@@ -2102,7 +2113,7 @@ pub fn block_q_j(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]
     out[5][5] = t44;
 }
 /// D_kq = diag(S σ − q), n_q × n_q (eq. 29; Φ_i*'s k_q block is −D_kq). 9 operations (6 add, 0 mul, 3 neg, 0 sin/cos).
-pub fn block_d_kq(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6]; 6]) {
+pub fn block_d_kq(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [[f64; 6]; 6]) {
     let t0 = phi[33] - phi[15];
     out[0][0] = t0;
     out[0][1] = 0.0;
@@ -2149,7 +2160,7 @@ pub fn block_d_kq(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [[f64; 6
 /// Contact frames in {A}: per contact, {H_i} then {O_i}, each position (mm, 3) then rotation (row-major, 9). 81 operations (29 add, 34 mul, 4 neg, 14 sin/cos).
 pub fn contact_frames(
     phi: &[f64; N_PHI],
-    chart: &[f64; N_CHART],
+    chart: &ChartParams,
     out: &mut [[f64; 24]; N_CONTACTS],
 ) {
     let t0 = 3.141592653589793 + phi[15];
@@ -2300,21 +2311,34 @@ impl graspc_runtime::GraspModel for Rrr2dPalm {
     fn initial_chart(&self, out: &mut [f64]) {
         out.copy_from_slice(&CHART0);
     }
-    fn residual(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
+    fn residual(
+        &self,
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        out: &mut graspc_runtime::nalgebra::OVector<f64, Self::D>,
+    ) {
         self.evaluate(chart, phi_d, phi_i, out, None);
     }
     fn jacobians(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        jac_d: &mut [f64],
-        jac_i: &mut [f64],
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        jac_d: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::D>,
+        jac_i: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::I>,
     ) {
         jac_d.fill(0.0);
         jac_i.fill(0.0);
         let mut e = [0.0; N_D];
-        self.evaluate(chart, phi_d, phi_i, &mut e, Some((jac_d, jac_i)));
+        kernel(
+            &phi_d.data.0[0],
+            &phi_i.data.0[0],
+            chart.params(),
+            &mut e,
+            Some(&mut jac_d.data.0),
+            Some(&mut jac_i.data.0),
+        );
     }
     fn jacobian_pattern(&self) -> Option<graspc_runtime::JacobianPattern<'_>> {
         Some(graspc_runtime::JacobianPattern {
@@ -2326,69 +2350,44 @@ impl graspc_runtime::GraspModel for Rrr2dPalm {
     }
     fn evaluate(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        e: &mut [f64],
-        jac: Option<(&mut [f64], &mut [f64])>,
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        e: &mut graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        jac: Option<graspc_runtime::JacobiansMut<'_, Self::D, Self::I>>,
     ) {
-        let (Ok(pd), Ok(pi), Ok(ch), Ok(eo)) = (
-            <&[f64; N_D]>::try_from(phi_d),
-            <&[f64; N_I]>::try_from(phi_i),
-            <&[f64; N_CHART]>::try_from(chart),
-            <&mut [f64; N_D]>::try_from(&mut *e),
-        ) else {
-            e.fill(f64::NAN);
-            if let Some((d, i)) = jac {
-                d.fill(f64::NAN);
-                i.fill(f64::NAN);
-            }
-            return;
+        let (jd, ji) = match jac {
+            Some((d, i)) => (Some(&mut d.data.0), Some(&mut i.data.0)),
+            None => (None, None),
         };
-        match jac {
-            None => kernel(pd, pi, ch, eo, None, None),
-            Some((d, i)) => {
-                match (
-                    <&mut [f64; N_D * N_D]>::try_from(&mut *d),
-                    <&mut [f64; N_D * N_I]>::try_from(&mut *i),
-                ) {
-                    (Ok(jd), Ok(ji)) => kernel(pd, pi, ch, eo, Some(jd), Some(ji)),
-                    _ => {
-                        eo.fill(f64::NAN);
-                        d.fill(f64::NAN);
-                        i.fill(f64::NAN);
-                    }
-                }
-            }
-        }
+        kernel(
+            &phi_d.data.0[0],
+            &phi_i.data.0[0],
+            chart.params(),
+            &mut e.data.0[0],
+            jd,
+            ji,
+        );
     }
     fn jacobians_directional(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        v_d: &[f64],
-        v_i: &[f64],
-        djac_d: &mut [f64],
-        djac_i: &mut [f64],
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        v_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        v_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        djac_d: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::D>,
+        djac_i: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::I>,
     ) -> bool {
-        match (
-            <&[f64; N_D]>::try_from(phi_d),
-            <&[f64; N_I]>::try_from(phi_i),
-            <&[f64; N_CHART]>::try_from(chart),
-            <&[f64; N_D]>::try_from(v_d),
-            <&[f64; N_I]>::try_from(v_i),
-            <&mut [f64; N_D * N_D]>::try_from(&mut *djac_d),
-            <&mut [f64; N_D * N_I]>::try_from(&mut *djac_i),
-        ) {
-            (Ok(pd), Ok(pi), Ok(ch), Ok(vd), Ok(vi), Ok(dd), Ok(di)) => {
-                kernel_directional(pd, pi, ch, vd, vi, dd, di)
-            }
-            _ => {
-                djac_d.fill(f64::NAN);
-                djac_i.fill(f64::NAN);
-            }
-        }
+        kernel_directional(
+            &phi_d.data.0[0],
+            &phi_i.data.0[0],
+            chart.params(),
+            &v_d.data.0[0],
+            &v_i.data.0[0],
+            &mut djac_d.data.0,
+            &mut djac_i.data.0,
+        );
         true
     }
     fn residual_scale(&self) -> &[f64] {
@@ -2397,8 +2396,9 @@ impl graspc_runtime::GraspModel for Rrr2dPalm {
     fn variable_scale(&self) -> &[f64] {
         &VARIABLE_SCALE
     }
-    fn initial_phi_d(&self, out: &mut [f64]) {
-        out.fill(0.0);
+    fn initial_phi_d(&self, out: &mut graspc_runtime::nalgebra::OVector<f64, Self::D>) {
+        let out = &mut out.data.0[0];
+        *out = [0.0; N_D];
         out[..N_U].copy_from_slice(&U0);
     }
     fn kq0(&self) -> &[f64] {
@@ -2424,17 +2424,13 @@ impl graspc_runtime::GraspModel for Rrr2dPalm {
     }
     fn grasp_centre(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
     ) -> Option<[f64; 3]> {
-        let mut phi = [0.0; N_PHI];
-        phi[..N_D].copy_from_slice(phi_d);
-        phi[N_D..].copy_from_slice(phi_i);
-        let mut params = [0.0; N_CHART];
-        params.copy_from_slice(chart);
+        let phi = phi_of(&phi_d.data.0[0], &phi_i.data.0[0]);
         let mut frames = [[0.0; 24]; N_CONTACTS];
-        contact_frames(&phi, &params, &mut frames);
+        contact_frames(&phi, chart.params(), &mut frames);
         graspc_runtime::model::contact_centre(frames.iter().map(|f| &f[..]))
     }
     fn n_contacts(&self) -> usize {
@@ -2470,25 +2466,16 @@ impl graspc_runtime::GraspModel for Rrr2dPalm {
     }
     fn penetrations(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        out: &mut [f64],
+        chart: &graspc_runtime::Chart,
+        phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+        phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+        out: &mut [f64; graspc_runtime::chart::MAX_UNILATERAL],
     ) {
-        let (Ok(ch), Ok(o)) = (
-            <&[f64; N_CHART]>::try_from(chart),
-            <&mut [f64; N_UNILATERAL]>::try_from(&mut *out),
-        ) else {
-            out.fill(f64::NAN);
-            return;
-        };
-        if phi_d.len() != N_D || phi_i.len() != N_I {
-            o.fill(f64::NAN);
-            return;
+        let phi = phi_of(&phi_d.data.0[0], &phi_i.data.0[0]);
+        let mut o = [0.0; N_UNILATERAL];
+        penetration(&phi, chart.params(), &mut o);
+        for (d, s) in out.iter_mut().zip(o) {
+            *d = s;
         }
-        let mut phi = [0.0; N_PHI];
-        phi[..N_D].copy_from_slice(phi_d);
-        phi[N_D..].copy_from_slice(phi_i);
-        penetration(&phi, ch, o);
     }
 }

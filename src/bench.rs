@@ -6,7 +6,7 @@
 use std::time::Instant;
 
 use graspc_runtime::{Chart, GraspModel, InnerOptions, ModelAllocator, Point, solve_equilibrium};
-use nalgebra::{DefaultAllocator, OVector, U1};
+use nalgebra::{DefaultAllocator, OMatrix, OVector, U1};
 use serde::Serialize;
 
 use graspc::api::Evaluation;
@@ -64,10 +64,10 @@ where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let dims = m.dims();
-    let (nd, ni) = (dims.n_d(), dims.n_i());
+    let nd = dims.n_d();
     let (d, i) = (m.dim_d(), m.dim_i());
     let mut phi_d = OVector::<f64, M::D>::zeros_generic(d, U1);
-    m.initial_phi_d(phi_d.as_mut_slice());
+    m.initial_phi_d(&mut phi_d);
     let mut phi_i = OVector::<f64, M::I>::zeros_generic(i, U1);
     let [_, k0, s0] = dims.i_offsets();
     phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
@@ -85,19 +85,19 @@ where
     // the kernel at the chart origin ω = 0 of a spatial model, where the solvers ask
     // for Jacobians (they re-centre the chart first) and the generated kernel is
     // specialised; the solves start from the perturbed states themselves
-    let kernel_points: Vec<Vec<f64>> = points
+    let kernel_points: Vec<OVector<f64, M::D>> = points
         .iter()
         .map(|p| {
-            let mut p = p.clone();
+            let mut p = OVector::<f64, M::D>::from_column_slice_generic(d, U1, p);
             if m.chart_len() > 0 {
-                p[3..6].fill(0.0);
+                p.as_mut_slice()[3..6].fill(0.0);
             }
             p
         })
         .collect();
-    let mut e = vec![0.0; nd];
-    let mut jd = vec![0.0; nd * nd];
-    let mut ji = vec![0.0; nd * ni];
+    let mut e = OVector::<f64, M::D>::zeros_generic(d, U1);
+    let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
+    let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
     let mut per_call = Vec::with_capacity(KERNEL_BATCHES);
     let mut at = 0;
     for _ in 0..KERNEL_BATCHES {
@@ -105,16 +105,16 @@ where
         for _ in 0..KERNEL_CALLS_PER_BATCH {
             at = (at + 1) % N_POINTS;
             m.evaluate(
-                chart.as_slice(),
+                &chart,
                 std::hint::black_box(&kernel_points[at]),
-                phi_i.as_slice(),
+                &phi_i,
                 &mut e,
                 Some((&mut jd, &mut ji)),
             );
         }
         per_call.push(t.elapsed().as_nanos() as f64 / KERNEL_CALLS_PER_BATCH as f64);
     }
-    if let Some(index) = e.iter().chain(&jd).position(|x| !x.is_finite()) {
+    if let Some(index) = e.iter().chain(jd.iter()).position(|x| !x.is_finite()) {
         return Err(Error::Numerical(graspc_runtime::RuntimeError::NonFinite {
             what: "kernel output",
             index,

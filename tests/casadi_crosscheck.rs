@@ -30,7 +30,7 @@ use std::process::Command;
 use common::{Rng, model_dir, random_chart, random_phi, vars};
 use graspc::codegen::{GraspSystem, Interpreted};
 use graspc_runtime::{Chart, GraspModel, InnerOptions, Part, solve_equilibrium};
-use nalgebra::{DefaultAllocator, OVector, U1};
+use nalgebra::{DefaultAllocator, OMatrix, OVector, U1};
 use serde_json::Value;
 
 /// Relative tolerance of every comparison.
@@ -234,7 +234,7 @@ where
     DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
 {
     let sz = sys.sizes;
-    let (n_d, n_i) = (sz.n_d(), sz.n_i());
+    let n_i = sz.n_i();
     let l = sys.length_scale;
     let mut pts = Vec::new();
     let mut failed = Vec::new();
@@ -263,9 +263,8 @@ where
         for s in 0..sz.n_s {
             pi[sz.n_u + sz.n_q + s] = rng.sym(0.3);
         }
-        let mut pd0 = vec![0.0; n_d];
-        m.initial_phi_d(&mut pd0);
-        let mut phi_d = OVector::<f64, M::D>::from_column_slice_generic(m.dim_d(), U1, &pd0);
+        let mut phi_d = OVector::<f64, M::D>::zeros_generic(m.dim_d(), U1);
+        m.initial_phi_d(&mut phi_d);
         let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), U1, &pi);
         let mut chart = Chart::initial(m);
         let res = {
@@ -346,11 +345,6 @@ where
             let random: Vec<f64> = typical.iter().map(|s| rng.sym(1.0) * s).collect();
             let (pd, pi) = p.phi.split_at(n_d);
             assert_eq!(pi.len(), n_i);
-            let mut residual = vec![0.0; n_d];
-            m.residual(&p.chart, pd, pi, &mut residual);
-            let mut jd = vec![0.0; n_d * n_d];
-            let mut ji = vec![0.0; n_d * n_i];
-            m.jacobians(&p.chart, pd, pi, &mut jd, &mut ji);
             let phi_d = OVector::<f64, M::D>::from_column_slice_generic(m.dim_d(), U1, pd);
             let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), U1, pi);
             // R_ref (spatial), then the unilateral contacts' states
@@ -377,6 +371,14 @@ where
                 &p.chart[..],
                 "the chart is already orthonormal"
             );
+            let (dim_d, dim_i) = (m.dim_d(), m.dim_i());
+            let mut residual = OVector::<f64, M::D>::zeros_generic(dim_d, U1);
+            m.residual(&chart, &phi_d, &phi_i, &mut residual);
+            let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(dim_d, dim_d);
+            let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(dim_d, dim_i);
+            m.jacobians(&chart, &phi_d, &phi_i, &mut jd, &mut ji);
+            let residual = residual.as_slice().to_vec();
+            let (jd, ji) = (jd.as_slice().to_vec(), ji.as_slice().to_vec());
             let tangent = graspc_runtime::tangent(
                 m,
                 &graspc_runtime::Point::new(chart, phi_d.clone(), phi_i.clone()),
@@ -391,20 +393,15 @@ where
                 }
                 _ => random,
             };
-            let mut djd = vec![0.0; n_d * n_d];
-            let mut dji = vec![0.0; n_d * n_i];
+            let mut djd = OMatrix::<f64, M::D, M::D>::zeros_generic(dim_d, dim_d);
+            let mut dji = OMatrix::<f64, M::D, M::I>::zeros_generic(dim_d, dim_i);
+            let v_d = OVector::<f64, M::D>::from_column_slice_generic(dim_d, U1, &dir[..n_d]);
+            let v_i = OVector::<f64, M::I>::from_column_slice_generic(dim_i, U1, &dir[n_d..]);
             assert!(
-                m.jacobians_directional(
-                    &p.chart,
-                    pd,
-                    pi,
-                    &dir[..n_d],
-                    &dir[n_d..],
-                    &mut djd,
-                    &mut dji
-                ),
+                m.jacobians_directional(&chart, &phi_d, &phi_i, &v_d, &v_i, &mut djd, &mut dji),
                 "a compiled model computes DΦ*[v] itself"
             );
+            let (djd, dji) = (djd.as_slice().to_vec(), dji.as_slice().to_vec());
             let compliance = tangent
                 .map(|t| {
                     let c = graspc_runtime::compliance(m, &t);
@@ -420,8 +417,9 @@ where
                     (r.normal_force, r.tangential_force)
                 })
                 .collect();
-            let mut penetration = vec![0.0; m.n_unilateral()];
-            m.penetrations(&p.chart, pd, pi, &mut penetration);
+            let mut pen = [0.0; graspc_runtime::chart::MAX_UNILATERAL];
+            m.penetrations(&chart, &phi_d, &phi_i, &mut pen);
+            let penetration = pen[..m.n_unilateral()].to_vec();
             Ours {
                 residual,
                 jd,
@@ -444,9 +442,11 @@ fn run_block<const N: usize, const K: usize, const R: usize, const C: usize>(
     chart: &[f64],
 ) -> (usize, usize, Vec<f64>) {
     let phi: &[f64; N] = phi.try_into().expect("φ has N_PHI entries");
-    let chart: &[f64; K] = chart.try_into().expect("N_CHART chart parameters");
+    // the chart parameters at the start of a `Chart`'s fixed-size storage
+    let mut params = [0.0; K];
+    params[..chart.len()].copy_from_slice(chart);
     let mut out = [[f64::NAN; C]; R];
-    f(phi, chart, &mut out);
+    f(phi, &params, &mut out);
     (R, C, out.iter().flatten().copied().collect())
 }
 

@@ -70,7 +70,7 @@ fn check_against_fd<
 ) {
     let d = m.dims();
     let mut phi_d = OVector::<f64, M::D>::zeros();
-    m.initial_phi_d(phi_d.as_mut_slice());
+    m.initial_phi_d(&mut phi_d);
     let mut phi_i = OVector::<f64, M::I>::zeros();
     let [_, k0, s0] = d.i_offsets();
     phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
@@ -130,7 +130,7 @@ fn check_symmetry<
     let mut checked = 0;
     for _ in 0..30 {
         let mut phi_d = OVector::<f64, M::D>::zeros();
-        m.initial_phi_d(phi_d.as_mut_slice());
+        m.initial_phi_d(&mut phi_d);
         let mut phi_i = OVector::<f64, M::I>::zeros();
         for k in 0..d.n_q {
             phi_i[k0 + k] = rng.range(m.kq_min()[k], m.kq_max()[k]);
@@ -262,7 +262,7 @@ fn pinch3d_compliance_derivative_matches_resolved_compliances() {
     let m = graspc::compiled::Pinch3d;
     let d = m.dims();
     let mut phi_d = OVector::<f64, <graspc::compiled::Pinch3d as GraspModel>::D>::zeros();
-    m.initial_phi_d(phi_d.as_mut_slice());
+    m.initial_phi_d(&mut phi_d);
     let mut phi_i = OVector::<f64, <graspc::compiled::Pinch3d as GraspModel>::I>::zeros();
     let [_, k0, s0] = d.i_offsets();
     phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());

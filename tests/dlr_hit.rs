@@ -25,13 +25,13 @@ fn start_is_an_unloaded_equilibrium() {
         "9 actuated joints (index, middle, ring; distal joints are mimics), one synergy"
     );
     let mut pd = Pd::zeros();
-    m.initial_phi_d(pd.as_mut_slice());
+    m.initial_phi_d(&mut pd);
     let mut pi = Pi::zeros();
     let [_, k0, s0] = d.i_offsets();
     pi.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
-    let mut r = vec![0.0; d.n_d()];
+    let mut r = Pd::zeros();
     let chart = Chart::initial(&m);
-    m.residual(chart.as_slice(), pd.as_slice(), pi.as_slice(), &mut r);
+    m.residual(&chart, &pd, &pi, &mut r);
     for (i, (x, s)) in r.iter().zip(m.residual_scale()).enumerate() {
         assert!((x / s).abs() <= 1e-9, "row {i}: E = {x}");
     }
@@ -50,7 +50,7 @@ fn check_fd(sigma: f64, dkq: f64) {
     let m = DlrHitIi;
     let d = m.dims();
     let mut pd = Pd::zeros();
-    m.initial_phi_d(pd.as_mut_slice());
+    m.initial_phi_d(&mut pd);
     let mut pi = Pi::zeros();
     let [_, k0, s0] = d.i_offsets();
     for k in 0..d.n_q {

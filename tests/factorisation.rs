@@ -21,14 +21,14 @@ fn norm1(m: &DMatrix<f64>) -> f64 {
 /// A random state around the model's start: every φ_d entry moved by up to 0.1 of its
 /// scale (forces, torques and synergy forces by up to 5: a loaded grasp), k_q inside its
 /// bounds, σ within ±0.5, w of a few N (N·mm).
-fn random_state<const ND: usize, const NI: usize>(
-    m: &impl GraspModel,
+fn random_state<const ND: usize, const NI: usize, const NU: usize>(
+    m: &impl GraspModel<D = Const<ND>, I = Const<NI>, U = Const<NU>>,
     rng: &mut Rng,
 ) -> (SVector<f64, ND>, SVector<f64, NI>) {
     let d = m.dims();
     let [_, f, _, q, _] = d.d_offsets();
     let mut pd = SVector::<f64, ND>::zeros();
-    m.initial_phi_d(pd.as_mut_slice());
+    m.initial_phi_d(&mut pd);
     let vs = m.variable_scale();
     for k in 0..ND {
         let a = if (f..q).contains(&k) || k >= q + d.n_q {
@@ -67,16 +67,10 @@ where
     let n = ND as f64;
     let g3 = 3.0 * n * f64::EPSILON / (1.0 - 3.0 * n * f64::EPSILON);
     for case in 0..20 {
-        let (pd, pi) = random_state::<ND, NI>(m, &mut rng);
+        let (pd, pi) = random_state::<ND, NI, NU>(m, &mut rng);
         let mut a = SMatrix::<f64, ND, ND>::zeros();
         let mut b = SMatrix::<f64, ND, NI>::zeros();
-        m.jacobians(
-            chart.as_slice(),
-            pd.as_slice(),
-            pi.as_slice(),
-            a.as_mut_slice(),
-            b.as_mut_slice(),
-        );
+        m.jacobians(&chart, &pd, &pi, &mut a, &mut b);
         // the solvers' scaling, W_e^{1/2} Φ_d* S_v, and the right-hand sides W_e^{1/2} Φ_i*
         let (rs, vs) = (m.residual_scale(), m.variable_scale());
         for c in 0..ND {
@@ -134,8 +128,8 @@ where
         }
     }
     // at the solved equilibrium the tangent takes the block elimination by default
-    let (mut pd, pi) = random_state::<ND, NI>(m, &mut rng);
-    m.initial_phi_d(pd.as_mut_slice());
+    let (mut pd, pi) = random_state::<ND, NI, NU>(m, &mut rng);
+    m.initial_phi_d(&mut pd);
     let mut pi0 = pi;
     pi0.as_mut_slice()[..dims.n_u].fill(0.0);
     // a closing synergy: with σ < 0 the fingers open, and a grasp held by unilateral

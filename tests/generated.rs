@@ -89,8 +89,13 @@ macro_rules! model_tests {
                 v.try_into().expect("φ has N_PHI entries")
             }
 
-            fn chart(v: &[f64]) -> [f64; g::N_CHART] {
-                v.try_into().expect("N_CHART chart parameters")
+            /// The chart parameters `v` (N_CHART of them) as the generated functions take
+            /// them: at the start of a `Chart`'s fixed-size storage, zeros after.
+            fn chart(v: &[f64]) -> g::ChartParams {
+                assert_eq!(v.len(), g::N_CHART, "N_CHART chart parameters");
+                let mut c = [0.0; graspc::runtime::chart::CHART_CAPACITY];
+                c[..v.len()].copy_from_slice(v);
+                c
             }
 
             #[test]
@@ -135,7 +140,7 @@ macro_rules! model_tests {
                     let mut a = [0.0; g::N_D];
                     g::residual(&arr(&phi), &ch, &mut a);
                     let mut b = vec![0.0; g::N_D];
-                    it.residual(&vars(&phi, &ch), &mut work, &mut b);
+                    it.residual(&vars(&phi, &ch[..g::N_CHART]), &mut work, &mut b);
                     for i in 0..g::N_D {
                         assert!(
                             rel(a[i], b[i], 1.0) <= 1e-12,
@@ -147,7 +152,7 @@ macro_rules! model_tests {
                     let mut a = [0.0; g::PHI_D_STAR_NNZ];
                     g::phi_d_star(&arr(&phi), &ch, &mut a);
                     let mut b = vec![0.0; g::PHI_D_STAR_NNZ];
-                    it.phi_d_star_nz(&vars(&phi, &ch), &mut work, &mut b);
+                    it.phi_d_star_nz(&vars(&phi, &ch[..g::N_CHART]), &mut work, &mut b);
                     for k in 0..a.len() {
                         assert!(
                             rel(a[k], b[k], 1.0) <= 1e-12,
@@ -159,7 +164,7 @@ macro_rules! model_tests {
                     let mut a = [0.0; g::PHI_I_STAR_NNZ];
                     g::phi_i_star(&arr(&phi), &ch, &mut a);
                     let mut b = vec![0.0; g::PHI_I_STAR_NNZ];
-                    it.phi_i_star_nz(&vars(&phi, &ch), &mut work, &mut b);
+                    it.phi_i_star_nz(&vars(&phi, &ch[..g::N_CHART]), &mut work, &mut b);
                     for k in 0..a.len() {
                         assert!(
                             rel(a[k], b[k], 1.0) <= 1e-12,
@@ -188,16 +193,11 @@ macro_rules! model_tests {
                     let pi: [f64; g::N_I] = phi[g::N_D..].try_into().expect("φ_i");
                     let mut e = [0.0; g::N_D];
                     // sentinels: NaN where nothing may be written
-                    let mut jd = vec![f64::NAN; g::N_D * g::N_D];
-                    let mut ji = vec![f64::NAN; g::N_D * g::N_I];
-                    g::kernel_portable(
-                        &pd,
-                        &pi,
-                        &ch,
-                        &mut e,
-                        Some((&mut jd[..]).try_into().expect("n_d²")),
-                        Some((&mut ji[..]).try_into().expect("n_d n_i")),
-                    );
+                    let mut jd = [[f64::NAN; g::N_D]; g::N_D];
+                    let mut ji = [[f64::NAN; g::N_D]; g::N_I];
+                    g::kernel_portable(&pd, &pi, &ch, &mut e, Some(&mut jd), Some(&mut ji));
+                    // column-major, entry (r, c) at c · N_D + r
+                    let (jd, ji) = (jd.as_flattened(), ji.as_flattened());
                     let mut r = [0.0; g::N_D];
                     g::residual(&arr(&phi), &ch, &mut r);
                     assert_eq!(e.map(f64::to_bits), r.map(f64::to_bits), "E");
@@ -239,10 +239,10 @@ macro_rules! model_tests {
                 type Kernel = fn(
                     &[f64; g::N_D],
                     &[f64; g::N_I],
-                    &[f64; g::N_CHART],
+                    &g::ChartParams,
                     &mut [f64; g::N_D],
-                    Option<&mut [f64; g::N_D * g::N_D]>,
-                    Option<&mut [f64; g::N_D * g::N_I]>,
+                    Option<&mut [[f64; g::N_D]; g::N_D]>,
+                    Option<&mut [[f64; g::N_D]; g::N_I]>,
                 );
                 let s = system();
                 let it = graspc::codegen::Interpreted::new(s.clone());
@@ -261,11 +261,11 @@ macro_rules! model_tests {
                         let pd: [f64; g::N_D] = phi[..g::N_D].try_into().expect("φ_d");
                         let pi: [f64; g::N_I] = phi[g::N_D..].try_into().expect("φ_i");
                         let mut re = vec![0.0; g::N_D];
-                        it.residual(&vars(&phi, &ch), &mut work, &mut re);
+                        it.residual(&vars(&phi, &ch[..g::N_CHART]), &mut work, &mut re);
                         let mut rd = vec![0.0; g::PHI_D_STAR_NNZ];
-                        it.phi_d_star_nz(&vars(&phi, &ch), &mut work, &mut rd);
+                        it.phi_d_star_nz(&vars(&phi, &ch[..g::N_CHART]), &mut work, &mut rd);
                         let mut ri = vec![0.0; g::PHI_I_STAR_NNZ];
-                        it.phi_i_star_nz(&vars(&phi, &ch), &mut work, &mut ri);
+                        it.phi_i_star_nz(&vars(&phi, &ch[..g::N_CHART]), &mut work, &mut ri);
                         let kernels: [(&str, Kernel); 2] = [
                             ("kernel", g::kernel),
                             ("kernel_portable", g::kernel_portable),
@@ -273,16 +273,10 @@ macro_rules! model_tests {
                         for (name, kernel) in kernels {
                             let mut e = [0.0; g::N_D];
                             // sentinels: NaN where nothing may be written
-                            let mut jd = vec![f64::NAN; g::N_D * g::N_D];
-                            let mut ji = vec![f64::NAN; g::N_D * g::N_I];
-                            kernel(
-                                &pd,
-                                &pi,
-                                &ch,
-                                &mut e,
-                                Some((&mut jd[..]).try_into().expect("n_d²")),
-                                Some((&mut ji[..]).try_into().expect("n_d n_i")),
-                            );
+                            let mut jd = [[f64::NAN; g::N_D]; g::N_D];
+                            let mut ji = [[f64::NAN; g::N_D]; g::N_I];
+                            kernel(&pd, &pi, &ch, &mut e, Some(&mut jd), Some(&mut ji));
+                            let (jd, ji) = (jd.as_flattened(), ji.as_flattened());
                             for i in 0..g::N_D {
                                 assert!(
                                     rel(e[i], re[i], 1.0) <= 1e-12,
@@ -338,7 +332,7 @@ macro_rules! model_tests {
             }
 
             /// Dense Φ* (n_d × n_phi, row-major) from the generated non-zeros.
-            fn dense_phi_star(phi: &[f64], ch: &[f64; g::N_CHART]) -> Vec<Vec<f64>> {
+            fn dense_phi_star(phi: &[f64], ch: &g::ChartParams) -> Vec<Vec<f64>> {
                 let mut m = vec![vec![0.0; g::N_PHI]; g::N_D];
                 let mut nz = [0.0; g::PHI_D_STAR_NNZ];
                 g::phi_d_star(&arr(phi), &ch, &mut nz);

@@ -49,7 +49,7 @@ fn check<
     let mut phi_d = nalgebra::SVector::<f64, ND>::zeros();
     let mut phi_i = nalgebra::SVector::<f64, NI>::zeros();
     let [_, k0, s0] = d.i_offsets();
-    m.initial_phi_d(phi_d.as_mut_slice());
+    m.initial_phi_d(&mut phi_d);
     phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
     phi_i[s0] = sigma0;
     phi_i[1] = w_y;
@@ -138,12 +138,16 @@ where
     nalgebra::DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
 {
     let d = m.dims();
-    let mut phi_d = vec![0.0; d.n_d()];
+    let mut phi_d = nalgebra::OVector::<f64, M::D>::zeros_generic(m.dim_d(), nalgebra::U1);
     m.initial_phi_d(&mut phi_d);
     let mut phi_i = vec![0.0; d.n_i()];
     let [_, k0, s0] = d.i_offsets();
     phi_i[k0..s0].copy_from_slice(m.kq0());
-    (graspc::runtime::Chart::initial(m), phi_d, phi_i)
+    (
+        graspc::runtime::Chart::initial(m),
+        phi_d.as_slice().to_vec(),
+        phi_i,
+    )
 }
 
 /// Runs one regulation on a workspace built beforehand, counting the allocations of the

@@ -56,9 +56,8 @@ where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let d = m.dims();
-    let mut pd0 = vec![0.0; d.n_d()];
-    m.initial_phi_d(&mut pd0);
-    let mut phi_d = OVector::<f64, M::D>::from_column_slice_generic(m.dim_d(), U1, &pd0);
+    let mut phi_d = OVector::<f64, M::D>::zeros_generic(m.dim_d(), U1);
+    m.initial_phi_d(&mut phi_d);
     let mut phi_i = OVector::<f64, M::I>::zeros_generic(m.dim_i(), U1);
     let [_, k0, s0] = d.i_offsets();
     phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
@@ -149,13 +148,12 @@ fn generated_directional_derivative_equals_the_interpreter() {
         let checked = graspc::with_compiled_model!(*name, |m| {
             let d = m.dims();
             let (n_d, n_i) = (d.n_d(), d.n_i());
-            let mut pd = vec![0.0; n_d];
+            let mut pd = nalgebra::OVector::<f64, _>::zeros_generic(m.dim_d(), nalgebra::U1);
             m.initial_phi_d(&mut pd);
-            let mut pi = vec![0.0; n_i];
+            let mut pi = nalgebra::OVector::<f64, _>::zeros_generic(m.dim_i(), nalgebra::U1);
             let [_, k0, s0] = d.i_offsets();
-            pi[k0..s0].copy_from_slice(m.kq0());
-            let mut chart = vec![0.0; m.chart_len()];
-            m.initial_chart(&mut chart);
+            pi.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
+            let chart = graspc::runtime::Chart::initial(&m);
             // a state away from the start and a direction with every entry non-zero
             for (k, x) in pd.iter_mut().enumerate() {
                 *x += 0.01 * ((k as f64) * 0.7).sin();
@@ -163,12 +161,21 @@ fn generated_directional_derivative_equals_the_interpreter() {
             for (k, x) in pi.iter_mut().enumerate().skip(s0) {
                 *x += 0.1 * ((k as f64) * 1.3).cos();
             }
-            let vd: Vec<f64> = (0..n_d).map(|k| ((k as f64) * 0.37).cos()).collect();
-            let vi: Vec<f64> = (0..n_i).map(|k| ((k as f64) * 0.53).sin()).collect();
-            let (mut a_d, mut a_i) = (vec![0.0; n_d * n_d], vec![0.0; n_d * n_i]);
-            let (mut b_d, mut b_i) = (vec![0.0; n_d * n_d], vec![0.0; n_d * n_i]);
+            let vd = pd.map_with_location(|k, _, _| ((k as f64) * 0.37).cos());
+            let vi = pi.map_with_location(|k, _, _| ((k as f64) * 0.53).sin());
+            let mut a_d = nalgebra::OMatrix::<f64, _, _>::zeros_generic(m.dim_d(), m.dim_d());
+            let mut a_i = nalgebra::OMatrix::<f64, _, _>::zeros_generic(m.dim_d(), m.dim_i());
             assert!(m.jacobians_directional(&chart, &pd, &pi, &vd, &vi, &mut a_d, &mut a_i));
-            assert!(im.jacobians_directional(&chart, &pd, &pi, &vd, &vi, &mut b_d, &mut b_i));
+            let dynamic = |v: &[f64]| nalgebra::DVector::from_column_slice(v);
+            let (pd_x, pi_x) = (dynamic(pd.as_slice()), dynamic(pi.as_slice()));
+            let (vd_x, vi_x) = (dynamic(vd.as_slice()), dynamic(vi.as_slice()));
+            let mut b_d = nalgebra::DMatrix::zeros(n_d, n_d);
+            let mut b_i = nalgebra::DMatrix::zeros(n_d, n_i);
+            assert!(
+                im.jacobians_directional(&chart, &pd_x, &pi_x, &vd_x, &vi_x, &mut b_d, &mut b_i)
+            );
+            let (a_d, a_i) = (a_d.as_slice().to_vec(), a_i.as_slice().to_vec());
+            let (b_d, b_i) = (b_d.as_slice().to_vec(), b_i.as_slice().to_vec());
             for (a, b, cols) in [(&a_d, &b_d, n_d), (&a_i, &b_i, n_i)] {
                 for r in 0..n_d {
                     let row = (0..cols).fold(0.0_f64, |s, c| s.max(b[c * n_d + r].abs()));

@@ -396,7 +396,7 @@ where
     use graspc::runtime::{Chart, InnerOptions, Part, Point, solve_equilibrium};
     let d = m.dims();
     let mut phi_d = OVector::<f64, M::D>::zeros_generic(m.dim_d(), nalgebra::Const::<1>);
-    m.initial_phi_d(phi_d.as_mut_slice());
+    m.initial_phi_d(&mut phi_d);
     let mut phi_i = OVector::<f64, M::I>::zeros_generic(m.dim_i(), nalgebra::Const::<1>);
     phi_i.as_mut_slice()[Part::Kq.range(&d)].copy_from_slice(m.kq0());
     phi_i.as_mut_slice()[Part::W.range(&d)].copy_from_slice(w);
@@ -454,13 +454,8 @@ fn the_runtime_verdict_says_whether_a_state_is_a_grasp() {
     let mut moved = p.clone();
     let q = Part::Q.offset(&m.dims());
     moved.phi_d[q] += 1e-3;
-    let mut e = vec![0.0; m.dims().n_d()];
-    m.residual(
-        moved.chart.as_slice(),
-        moved.phi_d.as_slice(),
-        moved.phi_i.as_slice(),
-        &mut e,
-    );
+    let mut e = moved.phi_d;
+    m.residual(&moved.chart, &moved.phi_d, &moved.phi_i, &mut e);
     assert!(e.iter().any(|x| x.abs() > 1e-3), "the oracle: E ≠ 0 there");
     let v = validity(&m, &moved).expect("validity");
     assert!(!v.equilibrium.accepted && !v.valid);

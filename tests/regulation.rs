@@ -10,7 +10,7 @@ fn inner_solve_that_cannot_converge_says_so() {
     let m = Rrr2d;
     let d = m.dims();
     let mut phi_d = nalgebra::SVector::<f64, 22>::zeros();
-    m.initial_phi_d(phi_d.as_mut_slice());
+    m.initial_phi_d(&mut phi_d);
     let mut phi_i = nalgebra::SVector::<f64, 12>::zeros();
     let [_, k0, s0] = d.i_offsets();
     phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());

@@ -606,7 +606,7 @@ fn the_far_reference_point_copy_converges_and_its_compliance_is_the_moved_one() 
     let solve = |m: &graspc::InterpretedModel, sigma: [f64; 3]| {
         let dims = m.dims();
         let mut pd = DVector::zeros(dims.n_d());
-        m.initial_phi_d(pd.as_mut_slice());
+        m.initial_phi_d(&mut pd);
         let mut pi = DVector::zeros(dims.n_i());
         let [_, k0, s0] = dims.i_offsets();
         pi.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());

@@ -108,8 +108,9 @@ macro_rules! fk_matches_generated {
                     .copied()
                     .chain(sys.unilateral.iter().map(|_| 1.0))
                     .collect();
-                let mut carr = [0.0; g::N_CHART];
-                carr.copy_from_slice(&params);
+                assert_eq!(params.len(), g::N_CHART);
+                let mut carr: g::ChartParams = [0.0; graspc::runtime::chart::CHART_CAPACITY];
+                carr[..params.len()].copy_from_slice(&params);
                 let mut out = [[0.0; ContactFrame::LEN]; g::N_CONTACTS];
                 g::contact_frames(&arr, &carr, &mut out);
                 let generated: Vec<f64> = out.iter().flatten().copied().collect();

@@ -13,11 +13,16 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use common::{Rng, model_dir, random_phi, vars};
+use graspc::runtime::chart::MAX_UNILATERAL;
 use graspc::runtime::{
     Chart, GraspModel, InnerOptions, InnerStop, ModelAllocator, UnilateralState, compliance,
     solve_equilibrium, tangent, unilateral_states,
 };
-use nalgebra::{DefaultAllocator, OVector, U1};
+use nalgebra::{DefaultAllocator, OMatrix, OVector, U1};
+
+/// φ_d and φ_i of the compiled rrr2d_palm.
+type PdPalm = nalgebra::SVector<f64, { graspc::compiled::rrr2d_palm::N_D }>;
+type PiPalm = nalgebra::SVector<f64, { graspc::compiled::rrr2d_palm::N_I }>;
 
 /// A solved state: φ_d, φ_i, the chart (with the active set found), C_g row-major.
 struct Solved {
@@ -51,7 +56,7 @@ where
             pd.as_mut_slice().copy_from_slice(s);
             chart = c;
         }
-        None => m.initial_phi_d(pd.as_mut_slice()),
+        None => m.initial_phi_d(&mut pd),
     }
     let pi = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), U1, phi_i);
     let mut p = graspc::runtime::Point::new(chart, pd.clone(), pi.clone());
@@ -293,20 +298,29 @@ fn compiled_and_interpreted_agree_on_both_branches() {
     let n_d = sys.sizes.n_d();
     for trial in 0..40 {
         let phi = random_phi(&sys, &mut rng);
-        let chart = [(trial % 2) as f64];
-        let (mut a, mut b) = ([0.0], vec![0.0]);
-        mc.penetrations(&chart, &phi[..n_d], &phi[n_d..], &mut a);
-        mi.penetrations(&chart, &phi[..n_d], &phi[n_d..], &mut b);
+        let mut chart = Chart::initial(&mc);
+        chart.set_closed(0, trial % 2 == 1);
+        let (pd_c, pi_c) = (
+            PdPalm::from_column_slice(&phi[..n_d]),
+            PiPalm::from_column_slice(&phi[n_d..]),
+        );
+        let (pd_i, pi_i) = (
+            nalgebra::DVector::from_column_slice(&phi[..n_d]),
+            nalgebra::DVector::from_column_slice(&phi[n_d..]),
+        );
+        let (mut a, mut b) = ([0.0; MAX_UNILATERAL], [0.0; MAX_UNILATERAL]);
+        mc.penetrations(&chart, &pd_c, &pi_c, &mut a);
+        mi.penetrations(&chart, &pd_i, &pi_i, &mut b);
         let mut c = vec![0.0];
-        it.penetration(&vars(&phi, &chart), &mut work, &mut c);
+        it.penetration(&vars(&phi, chart.as_slice()), &mut work, &mut c);
         // the same graph evaluated in two orders: 1e-12 relative (floor 1 mm)
         assert!((a[0] - b[0]).abs() <= 1e-12 * a[0].abs().max(1.0));
         assert_eq!(b[0], c[0]);
         // and the residual's unilateral rows on both branches
-        let mut ra = vec![0.0; n_d];
-        let mut rb = vec![0.0; n_d];
-        mc.residual(&chart, &phi[..n_d], &phi[n_d..], &mut ra);
-        mi.residual(&chart, &phi[..n_d], &phi[n_d..], &mut rb);
+        let mut ra = PdPalm::zeros();
+        let mut rb = nalgebra::DVector::zeros(n_d);
+        mc.residual(&chart, &pd_c, &pi_c, &mut ra);
+        mi.residual(&chart, &pd_i, &pi_i, &mut rb);
         for r in 0..n_d {
             assert!(
                 (ra[r] - rb[r]).abs() <= 1e-12 * ra[r].abs().max(1.0),
@@ -333,14 +347,16 @@ fn compiled_and_interpreted_agree_on_both_branches() {
 fn the_active_set_switches_the_spring_in_e() {
     let m = compiled();
     let d = m.dims();
-    let mut pd = vec![0.0; d.n_d()];
+    let mut pd = PdPalm::zeros();
     m.initial_phi_d(&mut pd);
     pd[1] -= 1.0; // the ball 1 mm down: 0.5 mm into the pad
-    let pi = phi_i_at(&m, 0.0);
+    let pi = PiPalm::from_column_slice(&phi_i_at(&m, 0.0));
     let row = d.row_offsets()[2] + 4 + 1; // f − K p, the pad's y component
     for (a, want) in [(0.0, 0.0), (1.0, -10.0 * 0.5)] {
-        let mut r = vec![0.0; d.n_d()];
-        m.residual(&[a], &pd, &pi, &mut r);
+        let mut r = PdPalm::zeros();
+        let mut chart = Chart::initial(&m);
+        chart.set_closed(0, a == 1.0);
+        m.residual(&chart, &pd, &pi, &mut r);
         assert!((r[row] - want).abs() < 1e-12, "a = {a}: {}", r[row]);
     }
 }
@@ -591,10 +607,17 @@ impl GraspModel for Contradictory {
     fn initial_chart(&self, out: &mut [f64]) {
         self.0.initial_chart(out);
     }
-    fn residual(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
+    fn residual(&self, chart: &Chart, phi_d: &PdPalm, phi_i: &PiPalm, out: &mut PdPalm) {
         self.0.residual(chart, phi_d, phi_i, out);
     }
-    fn jacobians(&self, c: &[f64], d: &[f64], i: &[f64], jd: &mut [f64], ji: &mut [f64]) {
+    fn jacobians(
+        &self,
+        c: &Chart,
+        d: &PdPalm,
+        i: &PiPalm,
+        jd: &mut OMatrix<f64, Self::D, Self::D>,
+        ji: &mut OMatrix<f64, Self::D, Self::I>,
+    ) {
         self.0.jacobians(c, d, i, jd, ji);
     }
     fn residual_scale(&self) -> &[f64] {
@@ -603,7 +626,7 @@ impl GraspModel for Contradictory {
     fn variable_scale(&self) -> &[f64] {
         self.0.variable_scale()
     }
-    fn initial_phi_d(&self, out: &mut [f64]) {
+    fn initial_phi_d(&self, out: &mut PdPalm) {
         self.0.initial_phi_d(out);
     }
     fn kq0(&self) -> &[f64] {
@@ -633,7 +656,7 @@ impl GraspModel for Contradictory {
     fn unilateral(&self, i: usize) -> Option<graspc::runtime::UnilateralSpec> {
         self.0.unilateral(i)
     }
-    fn penetrations(&self, _: &[f64], _: &[f64], _: &[f64], out: &mut [f64]) {
+    fn penetrations(&self, _: &Chart, _: &PdPalm, _: &PiPalm, out: &mut [f64; MAX_UNILATERAL]) {
         out.fill(1.0);
     }
 }
@@ -644,7 +667,7 @@ fn an_inconsistent_active_set_ends_with_a_named_stop() {
     let mut chart = Chart::initial(&m);
     chart.set_closed(0, true);
     let mut pd = OVector::<f64, <Contradictory as GraspModel>::D>::zeros();
-    m.initial_phi_d(pd.as_mut_slice());
+    m.initial_phi_d(&mut pd);
     let pi =
         OVector::<f64, <Contradictory as GraspModel>::I>::from_column_slice(&phi_i_at(&m, 0.0));
     let mut p = graspc::runtime::Point::new(chart, pd, pi);
@@ -669,7 +692,7 @@ fn opening_every_unilateral_contact_is_a_named_release() {
     assert_eq!(m.n_unilateral(), m.n_contacts());
     let d = m.dims();
     let mut pd = OVector::<f64, <graspc::compiled::DlrHitIi as GraspModel>::D>::zeros();
-    m.initial_phi_d(pd.as_mut_slice());
+    m.initial_phi_d(&mut pd);
     let mut pi = OVector::<f64, <graspc::compiled::DlrHitIi as GraspModel>::I>::zeros();
     let [_, k, s] = d.i_offsets();
     pi.as_mut_slice()[k..s].copy_from_slice(m.kq0());

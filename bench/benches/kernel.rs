@@ -47,7 +47,7 @@ macro_rules! bench_model {
         let d = m.dims();
         let mut phi_d = nalgebra::SVector::<f64, { g::N_D }>::zeros();
         let mut phi_i = nalgebra::SVector::<f64, { g::N_I }>::zeros();
-        m.initial_phi_d(phi_d.as_mut_slice());
+        m.initial_phi_d(&mut phi_d);
         let [_, k0, s0] = d.i_offsets();
         phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
         phi_i[s0] = $sigma0;
@@ -55,7 +55,9 @@ macro_rules! bench_model {
         graspc::runtime::solve_equilibrium(&m, &mut point, &InnerOptions::default())
             .expect("solve");
         let (chart, phi_d) = (point.chart, point.phi_d);
-        let ch: [f64; g::N_CHART] = chart.as_slice().try_into().expect("chart");
+        let ch: &g::ChartParams = chart.params();
+        // the chart parameters alone, for the CasADi functions
+        let ch_c = chart.as_slice();
         let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
         let mut rnd = move || {
             seed ^= seed << 13;
@@ -87,8 +89,23 @@ macro_rules! bench_model {
             }
         }
         let mut e = [0.0; g::N_D];
-        let mut jd = vec![0.0; g::N_D * g::N_D];
-        let mut ji = vec![0.0; g::N_D * g::N_I];
+        let mut jd = [[0.0; g::N_D]; g::N_D];
+        let mut ji = [[0.0; g::N_D]; g::N_I];
+        // the same states as nalgebra vectors (`GraspModel`), and as dynamic ones (the
+        // interpreter)
+        let model_points: Vec<_> = points
+            .iter()
+            .map(|(pd, pi)| (nalgebra::SVector::from(*pd), nalgebra::SVector::from(*pi)))
+            .collect();
+        let dyn_points: Vec<_> = points
+            .iter()
+            .map(|(pd, pi)| {
+                (
+                    nalgebra::DVector::from_column_slice(pd),
+                    nalgebra::DVector::from_column_slice(pi),
+                )
+            })
+            .collect();
         let mut grp = $c.benchmark_group(format!("kernel/{name}"));
         let mut at = 0usize;
         let mut next = || {
@@ -96,37 +113,36 @@ macro_rules! bench_model {
             &points[at]
         };
         grp.bench_function("graspc fused kernel", |b| {
-            let jd: &mut [f64; g::N_D * g::N_D] = (&mut jd[..]).try_into().expect("n_d²");
-            let ji: &mut [f64; g::N_D * g::N_I] = (&mut ji[..]).try_into().expect("n_d n_i");
             b.iter(|| {
                 let (pd, pi) = next();
-                g::kernel(black_box(pd), pi, &ch, &mut e, Some(&mut *jd), Some(&mut *ji));
+                g::kernel(black_box(pd), pi, ch, &mut e, Some(&mut jd), Some(&mut ji));
             })
         });
         if !g::PLANAR {
             let mut at_g = 0usize;
             grp.bench_function("graspc fused kernel away from the chart origin (kernel_general)", |b| {
-                let jd: &mut [f64; g::N_D * g::N_D] = (&mut jd[..]).try_into().expect("n_d²");
-                let ji: &mut [f64; g::N_D * g::N_I] = (&mut ji[..]).try_into().expect("n_d n_i");
                 b.iter(|| {
                     at_g = (at_g + 1) % N_POINTS;
                     let (pd, pi) = &general[at_g];
-                    g::kernel(black_box(pd), pi, &ch, &mut e, Some(&mut *jd), Some(&mut *ji));
+                    g::kernel(black_box(pd), pi, ch, &mut e, Some(&mut jd), Some(&mut ji));
                 })
             });
         }
         grp.bench_function("graspc fused kernel, portable copy", |b| {
-            let jd: &mut [f64; g::N_D * g::N_D] = (&mut jd[..]).try_into().expect("n_d²");
-            let ji: &mut [f64; g::N_D * g::N_I] = (&mut ji[..]).try_into().expect("n_d n_i");
             b.iter(|| {
                 let (pd, pi) = next();
-                g::kernel_portable(black_box(pd), pi, &ch, &mut e, Some(&mut *jd), Some(&mut *ji));
+                g::kernel_portable(black_box(pd), pi, ch, &mut e, Some(&mut jd), Some(&mut ji));
             })
         });
+        let mut at_m = 0usize;
+        let mut e_m = nalgebra::SVector::<f64, { g::N_D }>::zeros();
+        let mut jd_m = nalgebra::SMatrix::<f64, { g::N_D }, { g::N_D }>::zeros();
+        let mut ji_m = nalgebra::SMatrix::<f64, { g::N_D }, { g::N_I }>::zeros();
         grp.bench_function("graspc fused, through GraspModel::evaluate", |b| {
             b.iter(|| {
-                let (pd, pi) = next();
-                m.evaluate(&ch, black_box(pd), pi, &mut e, Some((&mut jd, &mut ji)));
+                at_m = (at_m + 1) % N_POINTS;
+                let (pd, pi) = &model_points[at_m];
+                m.evaluate(&chart, black_box(pd), pi, &mut e_m, Some((&mut jd_m, &mut ji_m)));
             })
         });
         grp.bench_function("graspc previous path (3 functions, zero-fill, scatter)", |b| {
@@ -136,20 +152,20 @@ macro_rules! bench_model {
                 let mut phi = [0.0; g::N_PHI];
                 phi[..g::N_D].copy_from_slice(pd);
                 phi[g::N_D..].copy_from_slice(pi);
-                g::residual(&phi, &ch, &mut e);
+                g::residual(&phi, ch, &mut e);
                 let mut nz = [0.0; g::PHI_D_STAR_NNZ];
-                g::phi_d_star(&phi, &ch, &mut nz);
-                jd.fill(0.0);
+                g::phi_d_star(&phi, ch, &mut nz);
+                jd = [[0.0; g::N_D]; g::N_D];
                 for k in 0..g::PHI_D_STAR_NNZ {
                     let (r, c) = (g::PHI_D_STAR_ROWS[k] as usize, g::PHI_D_STAR_COLS[k] as usize);
-                    jd[c * g::N_D + r] = nz[k];
+                    jd[c][r] = nz[k];
                 }
                 let mut nz = [0.0; g::PHI_I_STAR_NNZ];
-                g::phi_i_star(&phi, &ch, &mut nz);
-                ji.fill(0.0);
+                g::phi_i_star(&phi, ch, &mut nz);
+                ji = [[0.0; g::N_D]; g::N_I];
                 for k in 0..g::PHI_I_STAR_NNZ {
                     let (r, c) = (g::PHI_I_STAR_ROWS[k] as usize, g::PHI_I_STAR_COLS[k] as usize);
-                    ji[c * g::N_D + r] = nz[k];
+                    ji[c][r] = nz[k];
                 }
             })
         });
@@ -161,16 +177,21 @@ macro_rules! bench_model {
                 let (pd, pi) = next();
                 phi[..g::N_D].copy_from_slice(black_box(pd));
                 phi[g::N_D..].copy_from_slice(pi);
-                g::residual(&phi, &ch, &mut e);
-                g::phi_d_star(&phi, &ch, &mut nd);
-                g::phi_i_star(&phi, &ch, &mut ni);
+                g::residual(&phi, ch, &mut e);
+                g::phi_d_star(&phi, ch, &mut nd);
+                g::phi_i_star(&phi, ch, &mut ni);
             })
         });
+        let mut at_i = 0usize;
+        let mut e_i = nalgebra::DVector::zeros(g::N_D);
+        let mut jd_i = nalgebra::DMatrix::zeros(g::N_D, g::N_D);
+        let mut ji_i = nalgebra::DMatrix::zeros(g::N_D, g::N_I);
         grp.bench_function("interpreter", |b| {
             b.iter(|| {
-                let (pd, pi) = next();
-                interp.residual(&ch, black_box(pd), pi, &mut e);
-                interp.jacobians(&ch, pd, pi, &mut jd, &mut ji);
+                at_i = (at_i + 1) % N_POINTS;
+                let (pd, pi) = &dyn_points[at_i];
+                interp.residual(&chart, black_box(pd), pi, &mut e_i);
+                interp.jacobians(&chart, pd, pi, &mut jd_i, &mut ji_i);
             })
         });
         match graspc_bench::model(name) {
@@ -179,21 +200,21 @@ macro_rules! bench_model {
                     b.iter(|| {
                         let (pd, pi) = next();
                         for f in three.iter_mut() {
-                            f.call(black_box(pd), pi, &ch);
+                            f.call(black_box(pd), pi, ch_c);
                         }
                     })
                 });
                 grp.bench_function("CasADi C, fused", |b| {
                     b.iter(|| {
                         let (pd, pi) = next();
-                        fused.call(black_box(pd), pi, &ch);
+                        fused.call(black_box(pd), pi, ch_c);
                     })
                 });
                 if let Some(mut origin) = graspc_bench::fused_at_origin(name) {
                     grp.bench_function("CasADi C, fused at the chart origin", |b| {
                         b.iter(|| {
                             let (pd, pi) = next();
-                            origin.call(black_box(pd), pi, &ch);
+                            origin.call(black_box(pd), pi, ch_c);
                         })
                     });
                 }

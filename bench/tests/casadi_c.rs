@@ -10,7 +10,10 @@
 
 use graspc::runtime::GraspModel;
 
-fn check<M: GraspModel>(m: &M, name: &str) {
+fn check<M: GraspModel>(m: &M, name: &str)
+where
+    nalgebra::DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
+{
     let Some((mut three, mut fused)) = graspc_bench::model(name) else {
         // scripts/test writes the C first and requires it; elsewhere say so loudly
         assert!(
@@ -20,9 +23,9 @@ fn check<M: GraspModel>(m: &M, name: &str) {
         eprintln!("!!! CasADi C for `{name}` not found at build time: not checked");
         return;
     };
-    let d = m.dims();
-    let mut pd = vec![0.0; d.n_d()];
-    m.initial_phi_d(&mut pd);
+    let mut pd0 = nalgebra::OVector::<f64, M::D>::zeros_generic(m.dim_d(), nalgebra::U1);
+    m.initial_phi_d(&mut pd0);
+    let mut pd = pd0.as_slice().to_vec();
     // a state off equilibrium, so that E ≠ 0
     for (k, x) in pd.iter_mut().enumerate() {
         *x += 0.01 * m.variable_scale()[k] * ((k % 7) as f64 - 3.0);
@@ -45,7 +48,9 @@ fn check_at<M: GraspModel>(
     three: &mut [graspc_bench::Function],
     fused: &mut graspc_bench::Function,
     pd: &[f64],
-) {
+) where
+    nalgebra::DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
+{
     let d = m.dims();
     let mut pi = vec![0.0; d.n_i()];
     let [_, k0, s0] = d.i_offsets();
@@ -53,15 +58,23 @@ fn check_at<M: GraspModel>(
         pi[k0 + k] = kq * (1.0 + 0.1 * k as f64);
     }
     pi[s0] = 0.1;
-    let mut ch = vec![0.0; m.chart_len()];
-    m.initial_chart(&mut ch);
-    let mut e = vec![0.0; d.n_d()];
-    let mut jd = vec![0.0; d.n_d() * d.n_d()];
-    let mut ji = vec![0.0; d.n_d() * d.n_i()];
-    m.evaluate(&ch, pd, &pi, &mut e, Some((&mut jd, &mut ji)));
-    fused.call(pd, &pi, &ch);
+    let chart = graspc::runtime::Chart::initial(m);
+    let ch = chart.as_slice();
+    let (dim_d, dim_i) = (m.dim_d(), m.dim_i());
+    let mut e = nalgebra::OVector::<f64, M::D>::zeros_generic(dim_d, nalgebra::U1);
+    let mut jd = nalgebra::OMatrix::<f64, M::D, M::D>::zeros_generic(dim_d, dim_d);
+    let mut ji = nalgebra::OMatrix::<f64, M::D, M::I>::zeros_generic(dim_d, dim_i);
+    let pd_v = nalgebra::OVector::<f64, M::D>::from_column_slice_generic(dim_d, nalgebra::U1, pd);
+    let pi_v = nalgebra::OVector::<f64, M::I>::from_column_slice_generic(dim_i, nalgebra::U1, &pi);
+    m.evaluate(&chart, &pd_v, &pi_v, &mut e, Some((&mut jd, &mut ji)));
+    let (e, jd, ji) = (
+        e.as_slice().to_vec(),
+        jd.as_slice().to_vec(),
+        ji.as_slice().to_vec(),
+    );
+    fused.call(pd, &pi, ch);
     for f in three.iter_mut() {
-        f.call(pd, &pi, &ch);
+        f.call(pd, &pi, ch);
     }
     let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1.0);
     let out = fused.outputs();

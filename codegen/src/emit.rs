@@ -466,7 +466,8 @@ fn body(
 /// The fused kernel: E (eq. 17) and, on request, the structural non-zeros of Φ_d* and
 /// Φ_i* (eqs. 29, 32) in one function, every subexpression shared across the three
 /// (the forward kinematics is computed once). The Jacobians are written in place into
-/// dense column-major storage (entry (r, c) at `c · N_D + r`); entries outside the
+/// dense column-major storage (entry (r, c) at `[c][r]`, nalgebra's `SMatrix` storage);
+/// entries outside the
 /// pattern are not touched. Statements only E needs come first, then those both
 /// Jacobians share, then each Jacobian's own, each group behind its request.
 fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
@@ -524,23 +525,24 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
     let mut d_stmts = Vec::new();
     for (&(r, c, _), &o) in sys.phi_d_star.iter().zip(&jd) {
         d_stmts.extend(em.stmts(&[o], &|id| group(id) == D, false));
-        let k = lit_usize(c * n_d + r);
+        let (r, c) = (lit_usize(r), lit_usize(c));
         let v = em.value(o);
-        d_stmts.push(quote!(jd[#k] = #v;));
+        d_stmts.push(quote!(jd[#c][#r] = #v;));
     }
     let mut i_stmts = Vec::new();
     for (&(r, c, _), &o) in sys.phi_i_star.iter().zip(&ji) {
         i_stmts.extend(em.stmts(&[o], &|id| group(id) == I, false));
-        let k = lit_usize(c * n_d + r);
+        let (r, c) = (lit_usize(r), lit_usize(c));
         let v = em.value(o);
-        i_stmts.push(quote!(ji[#k] = #v;));
+        i_stmts.push(quote!(ji[#c][#r] = #v;));
     }
     debug_assert_eq!(em.placed.len(), em.live.len(), "every live node is emitted");
     let count = em.count;
     let doc = format!(
         " The fused kernel: E(φ) (paper eq. 17) into `e` and, when `jd` / `ji` are given, the \
          structural non-zeros of Φ_d* = ∂E/∂φ_d and Φ_i* = ∂E/∂φ_i (eqs. 29, 32), in place in \
-         dense column-major storage (entry (r, c) at `c * N_D + r`, the pattern of \
+         dense column-major storage (entry (r, c) at `jd[c][r]`, the layout of nalgebra's \
+         `SMatrix` storage; the pattern of \
          `PHI_D_STAR_ROWS`/`PHI_D_STAR_COLS` and `PHI_I_STAR_ROWS`/`PHI_I_STAR_COLS`); the \
          other entries are not written, so storage zeroed once stays a valid dense Jacobian. \
          Every subexpression is computed once for all three outputs. In std builds for \
@@ -579,21 +581,19 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
                     pub fn kernel_general(
                         phi_d: &[f64; N_D],
                         phi_i: &[f64; N_I],
-                        chart: &[f64; N_CHART],
+                        chart: &ChartParams,
                         e: &mut [f64; N_D],
-                        jd: Option<&mut [f64; N_D * N_D]>,
-                        ji: Option<&mut [f64; N_D * N_I]>,
+                        jd: Option<&mut [[f64; N_D]; N_D]>,
+                        ji: Option<&mut [[f64; N_D]; N_I]>,
                     ) {
-                        let mut phi = [0.0; N_PHI];
-                        phi[..N_D].copy_from_slice(phi_d);
-                        phi[N_D..].copy_from_slice(phi_i);
+                        let phi = phi_of(phi_d, phi_i);
                         residual(&phi, chart, e);
                         if let Some(jd) = jd {
                             let mut nz = [0.0; PHI_D_STAR_NNZ];
                             phi_d_star(&phi, chart, &mut nz);
                             for (k, v) in nz.iter().enumerate() {
                                 let (r, c) = (PHI_D_STAR_ROWS[k] as usize, PHI_D_STAR_COLS[k] as usize);
-                                jd[c * N_D + r] = *v;
+                                jd[c][r] = *v;
                             }
                         }
                         if let Some(ji) = ji {
@@ -601,7 +601,7 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
                             phi_i_star(&phi, chart, &mut nz);
                             for (k, v) in nz.iter().enumerate() {
                                 let (r, c) = (PHI_I_STAR_ROWS[k] as usize, PHI_I_STAR_COLS[k] as usize);
-                                ji[c * N_D + r] = *v;
+                                ji[c][r] = *v;
                             }
                         }
                     }
@@ -621,10 +621,10 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
         pub fn kernel(
             phi_d: &[f64; N_D],
             phi_i: &[f64; N_I],
-            chart: &[f64; N_CHART],
+            chart: &ChartParams,
             e: &mut [f64; N_D],
-            jd: Option<&mut [f64; N_D * N_D]>,
-            ji: Option<&mut [f64; N_D * N_I]>,
+            jd: Option<&mut [[f64; N_D]; N_D]>,
+            ji: Option<&mut [[f64; N_D]; N_I]>,
         ) {
             #guard
             #[cfg(all(target_arch = "x86_64", not(target_feature = "fma")))]
@@ -641,10 +641,10 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
         pub fn kernel_portable(
             phi_d: &[f64; N_D],
             phi_i: &[f64; N_I],
-            chart: &[f64; N_CHART],
+            chart: &ChartParams,
             e: &mut [f64; N_D],
-            jd: Option<&mut [f64; N_D * N_D]>,
-            ji: Option<&mut [f64; N_D * N_I]>,
+            jd: Option<&mut [[f64; N_D]; N_D]>,
+            ji: Option<&mut [[f64; N_D]; N_I]>,
         ) {
             #guard
             kernel_body::<math::Plain>(phi_d, phi_i, chart, e, jd, ji);
@@ -661,10 +661,10 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
         unsafe fn kernel_fma(
             phi_d: &[f64; N_D],
             phi_i: &[f64; N_I],
-            chart: &[f64; N_CHART],
+            chart: &ChartParams,
             e: &mut [f64; N_D],
-            jd: Option<&mut [f64; N_D * N_D]>,
-            ji: Option<&mut [f64; N_D * N_I]>,
+            jd: Option<&mut [[f64; N_D]; N_D]>,
+            ji: Option<&mut [[f64; N_D]; N_I]>,
         ) {
             kernel_body::<math::Fused>(phi_d, phi_i, chart, e, jd, ji);
         }
@@ -673,10 +673,10 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
         fn kernel_body<F: math::MulAdd>(
             phi_d: &[f64; N_D],
             #phi_i_arg: &[f64; N_I],
-            #chart_arg: &[f64; N_CHART],
+            #chart_arg: &ChartParams,
             e: &mut [f64; N_D],
-            jd: Option<&mut [f64; N_D * N_D]>,
-            ji: Option<&mut [f64; N_D * N_I]>,
+            jd: Option<&mut [[f64; N_D]; N_D]>,
+            ji: Option<&mut [[f64; N_D]; N_I]>,
         ) {
             #(#e_stmts)*
             if jd.is_none() && ji.is_none() {
@@ -724,9 +724,9 @@ fn kernel_directional_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, 
         .chain(dir.phi_i_star.iter().map(|t| (t, quote!(dji))))
     {
         stmts.extend(em.stmts(&[o], &|_| true, true));
-        let k = lit_usize(c * n_d + r);
+        let (r, c) = (lit_usize(r), lit_usize(c));
         let v = em.value(o);
-        stmts.push(quote!(#dst[#k] = #v;));
+        stmts.push(quote!(#dst[#c][#r] = #v;));
     }
     let count = em.count;
     // an argument no output reads is named `_x` (no unused-variable warning)
@@ -752,7 +752,7 @@ fn kernel_directional_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, 
          DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) \
          along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s \
          structural non-zeros, in place in dense column-major storage like `kernel`'s \
-         Jacobians (entry (r, c) at `c * N_D + r`; the other entries are not written). The \
+         Jacobians (entry (r, c) at `djd[c][r]`; the other entries are not written). The \
          outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact \
          derivative of C_g (eqs. 33, 36). {}",
         count_doc(&count)
@@ -762,11 +762,11 @@ fn kernel_directional_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, 
         pub fn kernel_directional(
             #phi_d_arg: &[f64; N_D],
             #phi_i_arg: &[f64; N_I],
-            #chart_arg: &[f64; N_CHART],
+            #chart_arg: &ChartParams,
             #v_d_arg: &[f64; N_D],
             #v_i_arg: &[f64; N_I],
-            djd: &mut [f64; N_D * N_D],
-            dji: &mut [f64; N_D * N_I],
+            djd: &mut [[f64; N_D]; N_D],
+            dji: &mut [[f64; N_D]; N_I],
         ) {
             #(#stmts)*
         }
@@ -838,22 +838,35 @@ fn model_impl(model: &str, unilateral: &TokenStream) -> TokenStream {
             fn initial_chart(&self, out: &mut [f64]) {
                 out.copy_from_slice(&CHART0);
             }
-            fn residual(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
+            fn residual(
+                &self,
+                chart: &graspc_runtime::Chart,
+                phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+                phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+                out: &mut graspc_runtime::nalgebra::OVector<f64, Self::D>,
+            ) {
                 self.evaluate(chart, phi_d, phi_i, out, None);
             }
             fn jacobians(
                 &self,
-                chart: &[f64],
-                phi_d: &[f64],
-                phi_i: &[f64],
-                jac_d: &mut [f64],
-                jac_i: &mut [f64],
+                chart: &graspc_runtime::Chart,
+                phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+                phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+                jac_d: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::D>,
+                jac_i: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::I>,
             ) {
                 // the dense contract: every entry, structural zeros too
                 jac_d.fill(0.0);
                 jac_i.fill(0.0);
                 let mut e = [0.0; N_D];
-                self.evaluate(chart, phi_d, phi_i, &mut e, Some((jac_d, jac_i)));
+                kernel(
+                    &phi_d.data.0[0],
+                    &phi_i.data.0[0],
+                    chart.params(),
+                    &mut e,
+                    Some(&mut jac_d.data.0),
+                    Some(&mut jac_i.data.0),
+                );
             }
             fn jacobian_pattern(&self) -> Option<graspc_runtime::JacobianPattern<'_>> {
                 Some(graspc_runtime::JacobianPattern {
@@ -865,71 +878,39 @@ fn model_impl(model: &str, unilateral: &TokenStream) -> TokenStream {
             }
             fn evaluate(
                 &self,
-                chart: &[f64],
-                phi_d: &[f64],
-                phi_i: &[f64],
-                e: &mut [f64],
-                jac: Option<(&mut [f64], &mut [f64])>,
+                chart: &graspc_runtime::Chart,
+                phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+                phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+                e: &mut graspc_runtime::nalgebra::OVector<f64, Self::D>,
+                jac: Option<graspc_runtime::JacobiansMut<'_, Self::D, Self::I>>,
             ) {
-                // lengths other than the model's are a caller's bug: NaN, which the
-                // solvers report as a non-finite model output, rather than a panic
-                let (Ok(pd), Ok(pi), Ok(ch), Ok(eo)) = (
-                    <&[f64; N_D]>::try_from(phi_d),
-                    <&[f64; N_I]>::try_from(phi_i),
-                    <&[f64; N_CHART]>::try_from(chart),
-                    <&mut [f64; N_D]>::try_from(&mut *e),
-                ) else {
-                    e.fill(f64::NAN);
-                    if let Some((d, i)) = jac {
-                        d.fill(f64::NAN);
-                        i.fill(f64::NAN);
-                    }
-                    return;
+                // a vector's storage is `[[f64; N_D]; 1]`, a matrix's `[[f64; N_D]; C]`
+                // (column-major): the kernel's fixed-size arrays
+                let (jd, ji) = match jac {
+                    Some((d, i)) => (Some(&mut d.data.0), Some(&mut i.data.0)),
+                    None => (None, None),
                 };
-                match jac {
-                    None => kernel(pd, pi, ch, eo, None, None),
-                    Some((d, i)) => match (
-                        <&mut [f64; N_D * N_D]>::try_from(&mut *d),
-                        <&mut [f64; N_D * N_I]>::try_from(&mut *i),
-                    ) {
-                        (Ok(jd), Ok(ji)) => kernel(pd, pi, ch, eo, Some(jd), Some(ji)),
-                        _ => {
-                            eo.fill(f64::NAN);
-                            d.fill(f64::NAN);
-                            i.fill(f64::NAN);
-                        }
-                    },
-                }
+                kernel(&phi_d.data.0[0], &phi_i.data.0[0], chart.params(), &mut e.data.0[0], jd, ji);
             }
             fn jacobians_directional(
                 &self,
-                chart: &[f64],
-                phi_d: &[f64],
-                phi_i: &[f64],
-                v_d: &[f64],
-                v_i: &[f64],
-                djac_d: &mut [f64],
-                djac_i: &mut [f64],
+                chart: &graspc_runtime::Chart,
+                phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+                phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+                v_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+                v_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+                djac_d: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::D>,
+                djac_i: &mut graspc_runtime::nalgebra::OMatrix<f64, Self::D, Self::I>,
             ) -> bool {
-                // lengths other than the model's are a caller's bug: NaN (reported by the
-                // solvers as a non-finite model output) rather than a panic
-                match (
-                    <&[f64; N_D]>::try_from(phi_d),
-                    <&[f64; N_I]>::try_from(phi_i),
-                    <&[f64; N_CHART]>::try_from(chart),
-                    <&[f64; N_D]>::try_from(v_d),
-                    <&[f64; N_I]>::try_from(v_i),
-                    <&mut [f64; N_D * N_D]>::try_from(&mut *djac_d),
-                    <&mut [f64; N_D * N_I]>::try_from(&mut *djac_i),
-                ) {
-                    (Ok(pd), Ok(pi), Ok(ch), Ok(vd), Ok(vi), Ok(dd), Ok(di)) => {
-                        kernel_directional(pd, pi, ch, vd, vi, dd, di)
-                    }
-                    _ => {
-                        djac_d.fill(f64::NAN);
-                        djac_i.fill(f64::NAN);
-                    }
-                }
+                kernel_directional(
+                    &phi_d.data.0[0],
+                    &phi_i.data.0[0],
+                    chart.params(),
+                    &v_d.data.0[0],
+                    &v_i.data.0[0],
+                    &mut djac_d.data.0,
+                    &mut djac_i.data.0,
+                );
                 true
             }
             fn residual_scale(&self) -> &[f64] {
@@ -938,8 +919,9 @@ fn model_impl(model: &str, unilateral: &TokenStream) -> TokenStream {
             fn variable_scale(&self) -> &[f64] {
                 &VARIABLE_SCALE
             }
-            fn initial_phi_d(&self, out: &mut [f64]) {
-                out.fill(0.0);
+            fn initial_phi_d(&self, out: &mut graspc_runtime::nalgebra::OVector<f64, Self::D>) {
+                let out = &mut out.data.0[0];
+                *out = [0.0; N_D];
                 out[..N_U].copy_from_slice(&U0);
             }
             fn kq0(&self) -> &[f64] {
@@ -963,14 +945,15 @@ fn model_impl(model: &str, unilateral: &TokenStream) -> TokenStream {
             fn variable_name(&self, i: usize) -> &str {
                 PHI_NAMES.get(i).copied().unwrap_or("")
             }
-            fn grasp_centre(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64]) -> Option<[f64; 3]> {
-                let mut phi = [0.0; N_PHI];
-                phi[..N_D].copy_from_slice(phi_d);
-                phi[N_D..].copy_from_slice(phi_i);
-                let mut params = [0.0; N_CHART];
-                params.copy_from_slice(chart);
+            fn grasp_centre(
+                &self,
+                chart: &graspc_runtime::Chart,
+                phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+                phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+            ) -> Option<[f64; 3]> {
+                let phi = phi_of(&phi_d.data.0[0], &phi_i.data.0[0]);
                 let mut frames = [[0.0; #frame_len]; N_CONTACTS];
-                contact_frames(&phi, &params, &mut frames);
+                contact_frames(&phi, chart.params(), &mut frames);
                 graspc_runtime::model::contact_centre(frames.iter().map(|f| &f[..]))
             }
             fn n_contacts(&self) -> usize {
@@ -1018,22 +1001,19 @@ fn unilateral_impl(n_uni: usize) -> TokenStream {
                 normal_stiffness: UNILATERAL_NORMAL_STIFFNESS[j],
             })
         }
-        fn penetrations(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
-            let (Ok(ch), Ok(o)) = (
-                <&[f64; N_CHART]>::try_from(chart),
-                <&mut [f64; N_UNILATERAL]>::try_from(&mut *out),
-            ) else {
-                out.fill(f64::NAN);
-                return;
-            };
-            if phi_d.len() != N_D || phi_i.len() != N_I {
-                o.fill(f64::NAN);
-                return;
+        fn penetrations(
+            &self,
+            chart: &graspc_runtime::Chart,
+            phi_d: &graspc_runtime::nalgebra::OVector<f64, Self::D>,
+            phi_i: &graspc_runtime::nalgebra::OVector<f64, Self::I>,
+            out: &mut [f64; graspc_runtime::chart::MAX_UNILATERAL],
+        ) {
+            let phi = phi_of(&phi_d.data.0[0], &phi_i.data.0[0]);
+            let mut o = [0.0; N_UNILATERAL];
+            penetration(&phi, chart.params(), &mut o);
+            for (d, s) in out.iter_mut().zip(o) {
+                *d = s;
             }
-            let mut phi = [0.0; N_PHI];
-            phi[..N_D].copy_from_slice(phi_d);
-            phi[N_D..].copy_from_slice(phi_i);
-            penetration(&phi, ch, o);
         }
     }
 }
@@ -1067,6 +1047,16 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     let mut counts: Vec<(String, OpCount)> = Vec::new();
     let mut fns = Vec::new();
 
+    fns.push(quote! {
+        /// φ = [φ_d, φ_i], the argument of the separate functions.
+        pub fn phi_of(phi_d: &[f64; N_D], phi_i: &[f64; N_I]) -> [f64; N_PHI] {
+            let mut phi = [0.0; N_PHI];
+            phi[..N_D].copy_from_slice(phi_d);
+            phi[N_D..].copy_from_slice(phi_i);
+            phi
+        }
+    });
+
     // residual
     let (b, c) = body(g, np, &sys.residual, &|k, v| {
         let k = lit_usize(k);
@@ -1079,7 +1069,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     counts.push(("residual".into(), c));
     fns.push(quote! {
         #[doc = #doc]
-        pub fn residual(phi: &[f64; N_PHI], #chart_arg: &[f64; N_CHART], out: &mut [f64; N_D]) {
+        pub fn residual(phi: &[f64; N_PHI], #chart_arg: &ChartParams, out: &mut [f64; N_D]) {
             #b
         }
     });
@@ -1142,7 +1132,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
             #[doc = #cols_doc]
             pub const #cols_c: [u16; #nnz_c] = [#(#colsv),*];
             #[doc = #fdoc]
-            pub fn #f(phi: &[f64; N_PHI], #chart_arg: &[f64; N_CHART], out: &mut [f64; #nnz_c]) {
+            pub fn #f(phi: &[f64; N_PHI], #chart_arg: &ChartParams, out: &mut [f64; #nnz_c]) {
                 #b
             }
         });
@@ -1161,7 +1151,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         counts.push((format!("block_{}", blk.name), c));
         fns.push(quote! {
             #[doc = #doc]
-            pub fn #f(phi: &[f64; N_PHI], #chart_arg: &[f64; N_CHART], out: &mut [[f64; #cc]; #r]) {
+            pub fn #f(phi: &[f64; N_PHI], #chart_arg: &ChartParams, out: &mut [[f64; #cc]; #r]) {
                 #b
             }
         });
@@ -1182,7 +1172,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     counts.push(("contact_frames".into(), c));
     fns.push(quote! {
         #[doc = #doc]
-        pub fn contact_frames(phi: &[f64; N_PHI], #chart_arg: &[f64; N_CHART], out: &mut [[f64; #frame_len]; N_CONTACTS]) {
+        pub fn contact_frames(phi: &[f64; N_PHI], #chart_arg: &ChartParams, out: &mut [[f64; #frame_len]; N_CONTACTS]) {
             #b
         }
     });
@@ -1253,7 +1243,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
             /// Normal stiffness nᵀ K_c n of each unilateral contact, N/mm.
             pub const UNILATERAL_NORMAL_STIFFNESS: [f64; N_UNILATERAL] = #kn;
             #[doc = #doc]
-            pub fn penetration(phi: &[f64; N_PHI], chart: &[f64; N_CHART], out: &mut [f64; N_UNILATERAL]) {
+            pub fn penetration(phi: &[f64; N_PHI], chart: &ChartParams, out: &mut [f64; N_UNILATERAL]) {
                 #b
             }
         }
@@ -1355,6 +1345,10 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         pub const U_IS_ANGLE: [bool; N_U] = [#(#u_is_angle),*];
         #chart_doc
         pub const N_CHART: usize = #n_chart;
+        /// What every function takes as `chart`: the fixed-size storage of a
+        /// `graspc_runtime::Chart` (`Chart::params`), whose first N_CHART entries are the chart
+        /// parameters, at the same offsets; the entries beyond are not read.
+        pub type ChartParams = [f64; graspc_runtime::chart::CHART_CAPACITY];
         #chart0_doc
         pub const CHART0: [f64; N_CHART] = #chart0;
         /// Initial object pose u0 (spatial: x, y, z and ω = 0, the orientation is CHART0).

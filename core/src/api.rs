@@ -7,7 +7,7 @@ use graspc_runtime::{
     Chart, Dims, GraspModel, InnerOptions, InnerStop, Label, ModelAllocator, ModelPoint, Part,
     Point, RowGroup, RuntimeError, Side,
 };
-use nalgebra::{DMatrix, DefaultAllocator, OVector};
+use nalgebra::{DMatrix, DefaultAllocator, OMatrix, OVector};
 use serde::{Deserialize, Serialize};
 
 use crate::errors::Error;
@@ -661,17 +661,14 @@ where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let d = m.dims();
-    let mut r = vec![0.0; d.n_d()];
-    m.residual(
-        point.chart.as_slice(),
-        point.phi_d.as_slice(),
-        point.phi_i.as_slice(),
-        &mut r,
-    );
+    let mut r = OVector::<f64, M::D>::zeros_generic(m.dim_d(), nalgebra::U1);
+    m.residual(&point.chart, &point.phi_d, &point.phi_i, &mut r);
     RowGroup::ALL
         .into_iter()
         .map(|g| {
-            let v = r[g.range(&d)].iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+            let v = r.as_slice()[g.range(&d)]
+                .iter()
+                .fold(0.0_f64, |a, x| a.max(x.abs()));
             format!("{} {:.3e}", g.name(), v)
         })
         .collect::<Vec<_>>()
@@ -735,7 +732,7 @@ where
             phi_d.as_mut_slice().copy_from_slice(s);
             chart = c;
         }
-        _ => m.initial_phi_d(phi_d.as_mut_slice()),
+        _ => m.initial_phi_d(&mut phi_d),
     }
     let phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &phi_i_v);
     let mut point = Point::new(chart, phi_d, phi_i);
@@ -881,12 +878,19 @@ where
                 file: file.to_path_buf(),
                 message,
             })?;
-    let mut r = vec![0.0; d.n_d()];
-    m.residual(chart.as_slice(), &pd, &pi, &mut r);
-    let mut jd = vec![0.0; d.n_d() * d.n_d()];
-    let mut ji = vec![0.0; d.n_d() * d.n_i()];
-    m.jacobians(chart.as_slice(), &pd, &pi, &mut jd, &mut ji);
-    for (what, v) in [("residual", &r), ("phi_d", &jd), ("phi_i", &ji)] {
+    let point =
+        Point::from_slices(m, chart, &pd, &pi).map_err(|e| named(m, e, &chart, &pd, &pi))?;
+    let (dim_d, dim_i) = (m.dim_d(), m.dim_i());
+    let mut r = OVector::<f64, M::D>::zeros_generic(dim_d, nalgebra::U1);
+    m.residual(&point.chart, &point.phi_d, &point.phi_i, &mut r);
+    let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(dim_d, dim_d);
+    let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(dim_d, dim_i);
+    m.jacobians(&point.chart, &point.phi_d, &point.phi_i, &mut jd, &mut ji);
+    for (what, v) in [
+        ("residual", r.as_slice()),
+        ("phi_d", jd.as_slice()),
+        ("phi_i", ji.as_slice()),
+    ] {
         if let Some(index) = v.iter().position(|x| !x.is_finite()) {
             return Err(named(
                 m,
@@ -897,12 +901,11 @@ where
             ));
         }
     }
-    let point =
-        Point::from_slices(m, chart, &pd, &pi).map_err(|e| named(m, e, &chart, &pd, &pi))?;
     let (c, rcond) = compliance_at(m, &point).map_err(|e| named(m, e, &chart, &pd, &pi))?;
     let physics = physics(m, &point).map_err(|e| named(m, e, &chart, &pd, &pi))?;
-    let jd = DMatrix::from_column_slice(d.n_d(), d.n_d(), &jd);
-    let ji = DMatrix::from_column_slice(d.n_d(), d.n_i(), &ji);
+    let r = r.as_slice().to_vec();
+    let jd = DMatrix::from_column_slice(d.n_d(), d.n_d(), jd.as_slice());
+    let ji = DMatrix::from_column_slice(d.n_d(), d.n_i(), ji.as_slice());
     let blocks = named_blocks(&d, &jd, &ji);
     Ok(EvalOutput {
         physics,

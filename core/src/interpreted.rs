@@ -5,8 +5,9 @@ use std::cell::RefCell;
 use std::path::Path;
 
 use graspc_codegen::{Interpreted, ModelError};
-use graspc_runtime::{Dims, GraspModel};
-use nalgebra::Dyn;
+use graspc_runtime::chart::MAX_UNILATERAL;
+use graspc_runtime::{Chart, Dims, GraspModel};
+use nalgebra::{DMatrix, DVector, Dyn};
 
 /// A model evaluated by the interpreter.
 #[derive(Debug)]
@@ -57,17 +58,17 @@ impl InterpretedModel {
 
     fn with_phi<R>(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
+        chart: &Chart,
+        phi_d: &DVector<f64>,
+        phi_i: &DVector<f64>,
         f: impl FnOnce(&[f64], &mut Vec<f64>) -> R,
     ) -> R {
         let mut phi = self.phi.borrow_mut();
-        let n_d = phi_d.len();
-        let n_phi = n_d + phi_i.len();
-        phi[..n_d].copy_from_slice(phi_d);
-        phi[n_d..n_phi].copy_from_slice(phi_i);
-        phi[n_phi..].copy_from_slice(chart);
+        phi.clear();
+        phi.extend_from_slice(phi_d.as_slice());
+        phi.extend_from_slice(phi_i.as_slice());
+        // the model's chart parameters, at the offsets of the generated code's
+        phi.extend_from_slice(&chart.params()[..self.interp.system.chart_len()]);
         let mut work = self.work.borrow_mut();
         f(&phi, &mut work)
     }
@@ -99,43 +100,50 @@ impl GraspModel for InterpretedModel {
     fn initial_chart(&self, out: &mut [f64]) {
         out.copy_from_slice(&self.interp.system.chart0);
     }
-    fn residual(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
+    fn residual(
+        &self,
+        chart: &Chart,
+        phi_d: &DVector<f64>,
+        phi_i: &DVector<f64>,
+        out: &mut DVector<f64>,
+    ) {
         self.with_phi(chart, phi_d, phi_i, |phi, work| {
-            self.interp.residual(phi, work, out)
+            self.interp.residual(phi, work, out.as_mut_slice())
         });
     }
     fn jacobians(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        jac_d: &mut [f64],
-        jac_i: &mut [f64],
+        chart: &Chart,
+        phi_d: &DVector<f64>,
+        phi_i: &DVector<f64>,
+        jac_d: &mut DMatrix<f64>,
+        jac_i: &mut DMatrix<f64>,
     ) {
         self.with_phi(chart, phi_d, phi_i, |phi, work| {
-            self.interp.jacobians_dense(phi, work, jac_d, jac_i)
+            let (jd, ji) = (jac_d.as_mut_slice(), jac_i.as_mut_slice());
+            self.interp.jacobians_dense(phi, work, jd, ji)
         });
     }
     fn jacobians_directional(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        v_d: &[f64],
-        v_i: &[f64],
-        djac_d: &mut [f64],
-        djac_i: &mut [f64],
+        chart: &Chart,
+        phi_d: &DVector<f64>,
+        phi_i: &DVector<f64>,
+        v_d: &DVector<f64>,
+        v_i: &DVector<f64>,
+        djac_d: &mut DMatrix<f64>,
+        djac_i: &mut DMatrix<f64>,
     ) -> bool {
         let mut vars = self.dir_vars.borrow_mut();
         vars.clear();
-        vars.extend_from_slice(phi_d);
-        vars.extend_from_slice(phi_i);
-        vars.extend_from_slice(chart);
-        vars.extend_from_slice(v_d);
-        vars.extend_from_slice(v_i);
+        vars.extend_from_slice(phi_d.as_slice());
+        vars.extend_from_slice(phi_i.as_slice());
+        vars.extend_from_slice(&chart.params()[..self.interp.system.chart_len()]);
+        vars.extend_from_slice(v_d.as_slice());
+        vars.extend_from_slice(v_i.as_slice());
         let mut work = self.work.borrow_mut();
-        self.interp
-            .directional_dense(&vars, &mut work, djac_d, djac_i);
+        let (dd, di) = (djac_d.as_mut_slice(), djac_i.as_mut_slice());
+        self.interp.directional_dense(&vars, &mut work, dd, di);
         true
     }
     fn residual_scale(&self) -> &[f64] {
@@ -144,10 +152,10 @@ impl GraspModel for InterpretedModel {
     fn variable_scale(&self) -> &[f64] {
         &self.interp.system.variable_scale
     }
-    fn initial_phi_d(&self, out: &mut [f64]) {
+    fn initial_phi_d(&self, out: &mut DVector<f64>) {
         let u0 = &self.interp.system.u0;
         out.fill(0.0);
-        out[..u0.len()].copy_from_slice(u0);
+        out.as_mut_slice()[..u0.len()].copy_from_slice(u0);
     }
     fn kq0(&self) -> &[f64] {
         &self.interp.system.model.kq0
@@ -175,7 +183,12 @@ impl GraspModel for InterpretedModel {
     fn n_contacts(&self) -> usize {
         self.offsets.len()
     }
-    fn grasp_centre(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64]) -> Option<[f64; 3]> {
+    fn grasp_centre(
+        &self,
+        chart: &Chart,
+        phi_d: &DVector<f64>,
+        phi_i: &DVector<f64>,
+    ) -> Option<[f64; 3]> {
         let n = self.offsets.len();
         if n == 0 {
             return None;
@@ -200,14 +213,17 @@ impl GraspModel for InterpretedModel {
             normal_stiffness: u.normal_stiffness,
         })
     }
-    fn penetrations(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
-        let n = self.interp.system.unilateral.len();
-        if out.len() != n || chart.len() != self.interp.system.chart_len() {
-            out.fill(f64::NAN);
-            return;
-        }
+    fn penetrations(
+        &self,
+        chart: &Chart,
+        phi_d: &DVector<f64>,
+        phi_i: &DVector<f64>,
+        out: &mut [f64; MAX_UNILATERAL],
+    ) {
+        // the loader refuses more than MAX_UNILATERAL unilateral contacts
+        let n = self.interp.system.unilateral.len().min(MAX_UNILATERAL);
         self.with_phi(chart, phi_d, phi_i, |phi, work| {
-            self.interp.penetration(phi, work, out)
+            self.interp.penetration(phi, work, &mut out[..n])
         });
     }
     fn contact(&self, i: usize) -> Option<graspc_runtime::ContactSpec<'_>> {

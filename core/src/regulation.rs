@@ -6,7 +6,7 @@ use graspc_runtime::regulate::{
     ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, RegulateReport, Vary,
 };
 use graspc_runtime::{Chart, Dims, GraspModel, Label, ModelAllocator, Part, Side, Style};
-use nalgebra::{DMatrix, DefaultAllocator};
+use nalgebra::{DMatrix, DefaultAllocator, OVector, U1};
 use serde::Serialize;
 
 use crate::api::{self, Evaluation, Inputs, State};
@@ -409,11 +409,12 @@ where
 {
     let d = m.dims();
     let phi_i0 = api::initial_phi_i(m, start)?;
-    let mut phi_d0 = vec![0.0; d.n_d()];
+    let mut phi_d0 = OVector::<f64, M::D>::zeros_generic(m.dim_d(), U1);
     m.initial_phi_d(&mut phi_d0);
+    let phi_d0 = phi_d0.as_slice();
     let chart0 = Chart::initial(m);
-    let named = |e| api::named(m, e, &chart0, &phi_d0, &phi_i0);
-    let start = graspc_runtime::Point::from_slices(m, chart0, &phi_d0, &phi_i0).map_err(named)?;
+    let named = |e| api::named(m, e, &chart0, phi_d0, &phi_i0);
+    let start = graspc_runtime::Point::from_slices(m, chart0, phi_d0, &phi_i0).map_err(named)?;
     let rep =
         graspc_runtime::regulate::regulate(m, &start, target, vary, config, opts).map_err(named)?;
     let active = rep
@@ -422,13 +423,6 @@ where
         .map(|&i| input_index_name(&d, i))
         .collect();
     let history = history_output(&d, &rep, opts.contact_constraints);
-    let mut r = vec![0.0; d.n_d()];
-    m.residual(
-        rep.chart.as_slice(),
-        rep.phi_d.as_slice(),
-        rep.phi_i.as_slice(),
-        &mut r,
-    );
     let named = |e| api::named(m, e, &rep.chart, rep.phi_d.as_slice(), rep.phi_i.as_slice());
     let point = graspc_runtime::Point::from_slices(
         m,
@@ -437,6 +431,8 @@ where
         rep.phi_i.as_slice(),
     )
     .map_err(named)?;
+    let mut r = OVector::<f64, M::D>::zeros_generic(m.dim_d(), U1);
+    m.residual(&point.chart, &point.phi_d, &point.phi_i, &mut r);
     let physics = api::physics(m, &point).map_err(named)?;
     let out = RegulateOutput {
         contact_constraints: opts.contact_constraints,

@@ -28,6 +28,10 @@ pub const CHART_LEN: usize = 9;
 /// [`Chart`]); the model loader refuses more.
 pub const MAX_UNILATERAL: usize = 64;
 
+/// Size of a [`Chart`]'s storage, [`Chart::params`]: R_ref's [`CHART_LEN`] entries, then
+/// up to [`MAX_UNILATERAL`] unilateral states.
+pub const CHART_CAPACITY: usize = CHART_LEN + MAX_UNILATERAL;
+
 /// Deviation from orthonormality (max |RᵀR − I|) above which a reference orientation
 /// is rejected as not a rotation.
 pub const ORTHONORMAL_TOLERANCE: f64 = 1e-6;
@@ -37,7 +41,7 @@ pub const ORTHONORMAL_TOLERANCE: f64 = 1e-6;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Chart {
     /// R_ref (the first `len` entries), then the `n_active` unilateral states.
-    r_ref: [f64; CHART_LEN + MAX_UNILATERAL],
+    r_ref: [f64; CHART_CAPACITY],
     len: usize,
     n_active: usize,
 }
@@ -203,6 +207,13 @@ impl Chart {
     /// unilateral states (1.0 closed, 0.0 open).
     pub fn as_slice(&self) -> &[f64] {
         &self.r_ref[..self.len + self.n_active]
+    }
+
+    /// The chart's whole fixed-size storage, what a generated model reads: the
+    /// parameters of [`Chart::as_slice`] at the same offsets (R_ref row-major, 9 values
+    /// or none, then the unilateral states), then zeros up to [`CHART_CAPACITY`].
+    pub fn params(&self) -> &[f64; CHART_CAPACITY] {
+        &self.r_ref
     }
 
     /// Number of unilateral states the chart carries.

@@ -399,10 +399,10 @@ pub fn unilateral_states<M: GraspModel + ?Sized>(
     out: &mut [UnilateralState],
 ) -> Result<usize, RuntimeError>
 where
-    DefaultAllocator: Allocator<M::D> + Allocator<M::I>,
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let chart = &point.chart;
-    let (phi_d, phi_i) = (point.phi_d.as_slice(), point.phi_i.as_slice());
+    let (phi_d, phi_i) = (&point.phi_d, &point.phi_i);
     let n_a = m.n_unilateral();
     if n_a > out.len() || n_a > MAX_UNILATERAL {
         return Err(RuntimeError::DimensionMismatch {
@@ -415,7 +415,7 @@ where
         return Ok(0);
     }
     let mut pen = [0.0; MAX_UNILATERAL];
-    m.penetrations(chart.as_slice(), phi_d, phi_i, &mut pen[..n_a]);
+    m.penetrations(chart, phi_d, phi_i, &mut pen);
     if let Some(index) = pen[..n_a].iter().position(|x| !x.is_finite()) {
         return Err(RuntimeError::NonFinite {
             what: "penetration",
@@ -423,7 +423,7 @@ where
         });
     }
     let [_, fo, to, _, _] = m.dims().d_offsets();
-    let f = phi_d.get(fo..to).unwrap_or(&[]);
+    let f = phi_d.as_slice().get(fo..to).unwrap_or(&[]);
     for i in 0..m.n_contacts() {
         let (Some(u), Some(c)) = (m.unilateral(i), m.contact(i)) else {
             continue;
@@ -526,7 +526,7 @@ where
     m: &'a M,
     opts: &'a InnerOptions,
     dims: Dims,
-    pi: &'a [f64],
+    pi: &'a OVector<f64, M::I>,
     vs: &'a [f64],
     rs: &'a [f64],
     charted: bool,
@@ -549,7 +549,9 @@ where
         m: &'a M,
         opts: &'a InnerOptions,
         dims: Dims,
-        (chart, phi_d, pi): (&Chart, &OVector<f64, M::D>, &'a [f64]),
+        chart: &Chart,
+        phi_d: &OVector<f64, M::D>,
+        pi: &'a OVector<f64, M::I>,
         r: OVector<f64, M::D>,
     ) -> Result<Self, RuntimeError> {
         let (d, i) = (m.dim_d(), m.dim_i());
@@ -592,11 +594,25 @@ where
         if self.charted {
             undo_recentred_jacobian(&mut self.jd);
         }
-        let (pd, rt) = (phi_d.as_slice(), self.r_t.as_mut_slice());
-        evaluate_scaled(self.m, chart, pd, self.pi, rt, &mut self.jd, &mut self.ji)?;
+        let rt = &mut self.r_t;
+        evaluate_scaled(
+            self.m,
+            chart,
+            phi_d,
+            self.pi,
+            rt,
+            &mut self.jd,
+            &mut self.ji,
+        )?;
         scale_jd(self.m, &mut self.jd);
         if self.charted {
-            recentred_jacobian(&mut self.jd, self.r.as_slice(), self.rs, self.vs, self.pi);
+            recentred_jacobian(
+                &mut self.jd,
+                self.r.as_slice(),
+                self.rs,
+                self.vs,
+                self.pi.as_slice(),
+            );
         }
         self.lu = Lu::phi_d(self.jd.clone(), &self.dims, self.opts.factorisation);
         Ok(())
@@ -715,8 +731,7 @@ where
         for k in 0..self.dims.n_d() {
             self.trial[k] = phi_d[k] + self.vs[k] * self.s[k];
         }
-        let (tr, rt) = (self.trial.as_slice(), self.r_t.as_mut_slice());
-        if scaled_residual(self.m, chart, tr, self.pi, rt).is_err() {
+        if scaled_residual(self.m, chart, &self.trial, self.pi, &mut self.r_t).is_err() {
             return (f64::NEG_INFINITY, f64::INFINITY);
         }
         let r_t = self.r_t.as_slice();
@@ -736,8 +751,7 @@ where
         self.r.copy_from(&self.r_t);
         if self.charted && phi_d.as_slice()[3..6].iter().any(|&w| w != 0.0) {
             chart.recentre(&mut phi_d.as_mut_slice()[..6]);
-            let r = self.r.as_mut_slice();
-            scaled_residual(self.m, chart, phi_d.as_slice(), self.pi, r)?;
+            scaled_residual(self.m, chart, phi_d, self.pi, &mut self.r)?;
             t_inf = norm_inf(self.r.as_slice());
         }
         if t_inf <= self.opts.tolerance {
@@ -770,14 +784,14 @@ where
     if m.chart_len() > 0 && dims.n_u >= 6 {
         chart.recentre(&mut phi_d.as_mut_slice()[..6]);
     }
-    let pi = phi_i.as_slice();
+    let pi = &*phi_i;
     let mut r = OVector::<f64, M::D>::zeros_generic(m.dim_d(), U1);
-    scaled_residual(m, chart, phi_d.as_slice(), pi, r.as_mut_slice())?;
+    scaled_residual(m, chart, phi_d, pi, &mut r)?;
     if norm_inf(r.as_slice()) <= opts.tolerance {
         let rep = inner_report(InnerStop::Converged, 0, r.as_slice(), m.residual_scale());
         return Ok(rep);
     }
-    let mut b = Branch::new(m, opts, dims, (chart, phi_d, pi), r)?;
+    let mut b = Branch::new(m, opts, dims, chart, phi_d, pi, r)?;
     let mut radius = opts.initial_radius;
     let mut iterations = 0;
     loop {
@@ -880,15 +894,15 @@ mod tests {
         let m: Toy2 = Toy2::default();
         let opts = InnerOptions::default();
         let mut phi_d = OVector::<f64, nalgebra::Const<16>>::zeros();
-        m.initial_phi_d(phi_d.as_mut_slice());
+        m.initial_phi_d(&mut phi_d);
         let mut phi_i = OVector::<f64, nalgebra::Const<8>>::zeros();
         phi_i.as_mut_slice()[..6].copy_from_slice(&[1.0, -2.0, 300.0, 250.0, 350.0, 320.0]);
         let chart = Chart::NONE;
         let dims = m.dims();
         let mut r = OVector::<f64, nalgebra::Const<16>>::zeros();
-        let pi = phi_i.as_slice();
-        scaled_residual(&m, &chart, phi_d.as_slice(), pi, r.as_mut_slice()).unwrap();
-        let mut b = Branch::new(&m, &opts, dims, (&chart, &phi_d, pi), r).unwrap();
+        let pi = &phi_i;
+        scaled_residual(&m, &chart, &phi_d, pi, &mut r).unwrap();
+        let mut b = Branch::new(&m, &opts, dims, &chart, &phi_d, pi, r).unwrap();
         assert!(b.newton_step());
         let n_norm = norm2(b.s_n.as_slice());
         assert!(n_norm > 0.0);

@@ -105,11 +105,15 @@ where
 pub(crate) fn scaled_residual<M: GraspModel>(
     m: &M,
     chart: &Chart,
-    phi_d: &[f64],
-    phi_i: &[f64],
-    out: &mut [f64],
-) -> Result<(), RuntimeError> {
-    m.residual(chart.as_slice(), phi_d, phi_i, out);
+    phi_d: &OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+    out: &mut OVector<f64, M::D>,
+) -> Result<(), RuntimeError>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    m.residual(chart, phi_d, phi_i, out);
+    let out = out.as_mut_slice();
     if let Some(index) = first_non_finite(out) {
         return Err(RuntimeError::NonFinite {
             what: "residual",
@@ -129,8 +133,8 @@ pub(crate) fn scaled_residual<M: GraspModel>(
 pub(crate) fn jacobians<M: GraspModel>(
     m: &M,
     chart: &Chart,
-    phi_d: &[f64],
-    phi_i: &[f64],
+    phi_d: &OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
     jd: &mut OMatrix<f64, M::D, M::D>,
     ji: &mut OMatrix<f64, M::D, M::I>,
 ) -> Result<(), RuntimeError>
@@ -139,21 +143,9 @@ where
 {
     if m.jacobian_pattern().is_some() {
         let mut e = OVector::<f64, M::D>::zeros_generic(jd.shape_generic().0, U1);
-        m.evaluate(
-            chart.as_slice(),
-            phi_d,
-            phi_i,
-            e.as_mut_slice(),
-            Some((jd.as_mut_slice(), ji.as_mut_slice())),
-        );
+        m.evaluate(chart, phi_d, phi_i, &mut e, Some((jd, ji)));
     } else {
-        m.jacobians(
-            chart.as_slice(),
-            phi_d,
-            phi_i,
-            jd.as_mut_slice(),
-            ji.as_mut_slice(),
-        );
+        m.jacobians(chart, phi_d, phi_i, jd, ji);
     }
     check_jacobians(m, jd, ji)
 }
@@ -164,22 +156,17 @@ where
 pub(crate) fn evaluate_scaled<M: GraspModel>(
     m: &M,
     chart: &Chart,
-    phi_d: &[f64],
-    phi_i: &[f64],
-    r: &mut [f64],
+    phi_d: &OVector<f64, M::D>,
+    phi_i: &OVector<f64, M::I>,
+    r: &mut OVector<f64, M::D>,
     jd: &mut OMatrix<f64, M::D, M::D>,
     ji: &mut OMatrix<f64, M::D, M::I>,
 ) -> Result<(), RuntimeError>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
-    m.evaluate(
-        chart.as_slice(),
-        phi_d,
-        phi_i,
-        r,
-        Some((jd.as_mut_slice(), ji.as_mut_slice())),
-    );
+    m.evaluate(chart, phi_d, phi_i, r, Some((&mut *jd, &mut *ji)));
+    let r = r.as_mut_slice();
     if let Some(index) = first_non_finite(r) {
         return Err(RuntimeError::NonFinite {
             what: "residual",

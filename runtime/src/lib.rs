@@ -57,7 +57,8 @@ pub use errors::{DominantVariables, RuntimeError};
 pub use layout::{ContactFrame, Label, Part, Pose, RowGroup, Side, Style};
 pub use linalg::{Factorisation, Lu};
 pub use model::{
-    ContactKind, ContactSpec, Dims, GraspModel, JacobianPattern, ModelAllocator, UnilateralSpec,
+    ContactKind, ContactSpec, Dims, GraspModel, JacobianPattern, JacobiansMut, ModelAllocator,
+    UnilateralSpec,
 };
 /// The linear-algebra crate of the solvers (generated models name its `Const` sizes
 /// through this, so one dependency on `graspc-runtime` is enough to embed them).

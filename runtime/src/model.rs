@@ -1,8 +1,10 @@
 //! The interface between a grasp model (generated code or the codegen interpreter)
 //! and the solvers.
 
-use nalgebra::Dim;
 use nalgebra::allocator::Allocator;
+use nalgebra::{DefaultAllocator, Dim, OMatrix, OVector};
+
+use crate::chart::{Chart, MAX_UNILATERAL};
 
 pub use crate::layout::ContactKind;
 use crate::layout::{ContactFrame, Part, RowGroup};
@@ -116,12 +118,20 @@ pub struct JacobianPattern<'a> {
     pub i_cols: &'a [u16],
 }
 
+/// Φ_d* and Φ_i*, the outputs of [`GraspModel::evaluate`].
+pub type JacobiansMut<'a, D, I> = (&'a mut OMatrix<f64, D, D>, &'a mut OMatrix<f64, D, I>);
+
 /// A grasp model: E(φ) (paper eq. 17) and its exact derivative Φ* = [Φ_d* Φ_i*]
 /// (eqs. 29, 32), plus the data the solvers need to scale and bound the problem.
 ///
 /// `D`, `I` and `U` are nalgebra dimensions of size `n_d`, `n_i` and `n_u`:
 /// `Const<N>` for generated models (no heap allocation anywhere in the solvers),
-/// `Dyn` for models evaluated by the interpreter.
+/// `Dyn` for models evaluated by the interpreter. The evaluations take φ_d, φ_i and
+/// their outputs sized by these dimensions (`OVector<f64, Self::D>`, `OMatrix<f64,
+/// Self::D, Self::I>`, ...) and the typed [`Chart`], so a generated model reads
+/// fixed-size arrays (the vectors' storage) with no length check; each carries the
+/// bound `DefaultAllocator: ModelAllocator<Self::D, Self::I, Self::U>` that makes those
+/// types exist (always true for `Const` and `Dyn`).
 pub trait GraspModel {
     /// Dimension n_d of φ_d and of E.
     type D: Dim;
@@ -156,22 +166,29 @@ pub trait GraspModel {
         let _ = out;
     }
 
-    /// E(φ) in the row order of [`Dims::row_offsets`] for the chart parameters `chart`
-    /// (`chart_len()` values; see [`crate::Chart`]). `phi_d.len() == n_d`,
-    /// `phi_i.len() == n_i`, `out.len() == n_d`.
-    fn residual(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]);
+    /// E(φ) in the row order of [`Dims::row_offsets`] at the chart `chart` (R_ref and
+    /// the unilateral states, [`Chart::params`]).
+    fn residual(
+        &self,
+        chart: &Chart,
+        phi_d: &OVector<f64, Self::D>,
+        phi_i: &OVector<f64, Self::I>,
+        out: &mut OVector<f64, Self::D>,
+    ) where
+        DefaultAllocator: ModelAllocator<Self::D, Self::I, Self::U>;
 
-    /// Φ_d* (n_d × n_d) and Φ_i* (n_d × n_i) at φ and `chart`, dense and column-major
-    /// (nalgebra's storage order); every entry is written (structural zeros as 0.0).
-    /// Derivatives are with respect to φ only (the chart is a parameter).
+    /// Φ_d* (n_d × n_d) and Φ_i* (n_d × n_i) at φ and `chart`, dense; every entry is
+    /// written (structural zeros as 0.0). Derivatives are with respect to φ only (the
+    /// chart is a parameter).
     fn jacobians(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        jac_d: &mut [f64],
-        jac_i: &mut [f64],
-    );
+        chart: &Chart,
+        phi_d: &OVector<f64, Self::D>,
+        phi_i: &OVector<f64, Self::I>,
+        jac_d: &mut OMatrix<f64, Self::D, Self::D>,
+        jac_i: &mut OMatrix<f64, Self::D, Self::I>,
+    ) where
+        DefaultAllocator: ModelAllocator<Self::D, Self::I, Self::U>;
 
     /// The structural non-zeros of Φ_d* and Φ_i*: the entries [`GraspModel::evaluate`]
     /// writes. `None` (the default): unknown, every entry may be non-zero.
@@ -181,19 +198,21 @@ pub trait GraspModel {
 
     /// E (eq. 17) into `e` and, when `jac = Some((jac_d, jac_i))`, Φ_d* and Φ_i*
     /// (eqs. 29, 32) at the same point, in one evaluation: a generated model's fused
-    /// kernel, which computes every common subexpression once. The Jacobians are dense
-    /// column-major like those of [`GraspModel::jacobians`], but only the entries of
-    /// [`GraspModel::jacobian_pattern`] are written: the caller keeps the others at 0
-    /// (storage zeroed once stays valid). The default calls [`GraspModel::residual`] and
-    /// [`GraspModel::jacobians`] (which write every entry).
+    /// kernel, which computes every common subexpression once. Unlike
+    /// [`GraspModel::jacobians`], only the entries of [`GraspModel::jacobian_pattern`]
+    /// are written: the caller keeps the others at 0 (storage zeroed once stays valid).
+    /// The default calls [`GraspModel::residual`] and [`GraspModel::jacobians`] (which
+    /// write every entry).
     fn evaluate(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        e: &mut [f64],
-        jac: Option<(&mut [f64], &mut [f64])>,
-    ) {
+        chart: &Chart,
+        phi_d: &OVector<f64, Self::D>,
+        phi_i: &OVector<f64, Self::I>,
+        e: &mut OVector<f64, Self::D>,
+        jac: Option<JacobiansMut<'_, Self::D, Self::I>>,
+    ) where
+        DefaultAllocator: ModelAllocator<Self::D, Self::I, Self::U>,
+    {
         self.residual(chart, phi_d, phi_i, e);
         if let Some((jd, ji)) = jac {
             self.jacobians(chart, phi_d, phi_i, jd, ji);
@@ -203,11 +222,11 @@ pub trait GraspModel {
     /// The directional derivatives of Φ* along v = (v_d, v_i), a direction of
     /// φ = (φ_d, φ_i): DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at
     /// t = 0 (the chart held fixed), exact, into `djac_d` (n_d × n_d) and `djac_i`
-    /// (n_d × n_i), dense column-major with the storage rules of
-    /// [`GraspModel::evaluate`]: only the entries of [`GraspModel::jacobian_pattern`] are
-    /// written (every entry for a model without a pattern). The outer loop uses them along
-    /// the tangent t_k = (−Φ_i e_k, e_k) (eq. 34) to differentiate Φ_i = Φ_d*⁻¹ Φ_i*
-    /// (eq. 33) and C_g (eq. 36) ([`crate::compliance_derivative`]).
+    /// (n_d × n_i), with the storage rules of [`GraspModel::evaluate`]: only the entries
+    /// of [`GraspModel::jacobian_pattern`] are written (every entry for a model without a
+    /// pattern). The outer loop uses them along the tangent t_k = (−Φ_i e_k, e_k)
+    /// (eq. 34) to differentiate Φ_i = Φ_d*⁻¹ Φ_i* (eq. 33) and C_g (eq. 36)
+    /// ([`crate::compliance_derivative`]).
     ///
     /// Returns whether the model computed them. The default writes nothing and returns
     /// `false`: a model without generated (or interpreted) second derivatives, for which
@@ -215,14 +234,17 @@ pub trait GraspModel {
     #[allow(clippy::too_many_arguments)]
     fn jacobians_directional(
         &self,
-        chart: &[f64],
-        phi_d: &[f64],
-        phi_i: &[f64],
-        v_d: &[f64],
-        v_i: &[f64],
-        djac_d: &mut [f64],
-        djac_i: &mut [f64],
-    ) -> bool {
+        chart: &Chart,
+        phi_d: &OVector<f64, Self::D>,
+        phi_i: &OVector<f64, Self::I>,
+        v_d: &OVector<f64, Self::D>,
+        v_i: &OVector<f64, Self::I>,
+        djac_d: &mut OMatrix<f64, Self::D, Self::D>,
+        djac_i: &mut OMatrix<f64, Self::D, Self::I>,
+    ) -> bool
+    where
+        DefaultAllocator: ModelAllocator<Self::D, Self::I, Self::U>,
+    {
         let _ = (chart, phi_d, phi_i, v_d, v_i, djac_d, djac_i);
         false
     }
@@ -230,6 +252,12 @@ pub trait GraspModel {
     /// Characteristic magnitude of every row of E (n_d values, > 0): 1 N for force rows,
     /// the model's length scale (N·mm per N) for moment and torque rows. The inner loop
     /// weights row r by `1 / residual_scale[r]²` (W_e).
+    ///
+    /// This and [`GraspModel::variable_scale`] stay slices although they have n_d
+    /// entries: a model returns borrowed constants (no `OVector` to borrow from a
+    /// generated file's `[f64; N_D]`), and the solvers only zip and index them. The
+    /// per-q and per-σ data below (`kq0`, bounds) are slices because n_q and n_s are not
+    /// dimensions of the trait.
     fn residual_scale(&self) -> &[f64];
 
     /// Characteristic magnitude of every entry of φ_d (n_d values, > 0): the length
@@ -238,7 +266,9 @@ pub trait GraspModel {
 
     /// The initial state φ_d0 = [u0, 0, 0, 0, 0] (n_d values; with a chart, u0's
     /// rotation coordinates are 0 and the start orientation is `initial_chart`).
-    fn initial_phi_d(&self, out: &mut [f64]);
+    fn initial_phi_d(&self, out: &mut OVector<f64, Self::D>)
+    where
+        DefaultAllocator: ModelAllocator<Self::D, Self::I, Self::U>;
     /// Initial joint stiffness (n_q values).
     fn kq0(&self) -> &[f64];
     /// Lower joint stiffness bounds (n_q values).
@@ -281,10 +311,20 @@ pub trait GraspModel {
         None
     }
 
-    /// The penetration δ_j = nᵀ p_oh,lin − g of every unilateral contact at φ, mm
-    /// (`n_unilateral()` values; > 0 where the contact would overlap the object, so an
-    /// open contact with δ > 0 must close). The default writes nothing.
-    fn penetrations(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64], out: &mut [f64]) {
+    /// The penetration δ_j = nᵀ p_oh,lin − g of every unilateral contact at φ, mm, into
+    /// the first `n_unilateral()` entries of `out` (> 0 where the contact would overlap
+    /// the object, so an open contact with δ > 0 must close; the number of unilateral
+    /// contacts is not a dimension of the trait, so `out` has the chart's fixed capacity).
+    /// The default writes nothing.
+    fn penetrations(
+        &self,
+        chart: &Chart,
+        phi_d: &OVector<f64, Self::D>,
+        phi_i: &OVector<f64, Self::I>,
+        out: &mut [f64; MAX_UNILATERAL],
+    ) where
+        DefaultAllocator: ModelAllocator<Self::D, Self::I, Self::U>,
+    {
         let _ = (chart, phi_d, phi_i, out);
     }
 
@@ -293,7 +333,15 @@ pub trait GraspModel {
     /// uses it as the reference point of u (an exact change of coordinates), so that their
     /// conditioning does not depend on where the model puts the object's reference
     /// point. `None` (the default) keeps the model's own reference point.
-    fn grasp_centre(&self, chart: &[f64], phi_d: &[f64], phi_i: &[f64]) -> Option<[f64; 3]> {
+    fn grasp_centre(
+        &self,
+        chart: &Chart,
+        phi_d: &OVector<f64, Self::D>,
+        phi_i: &OVector<f64, Self::I>,
+    ) -> Option<[f64; 3]>
+    where
+        DefaultAllocator: ModelAllocator<Self::D, Self::I, Self::U>,
+    {
         let _ = (chart, phi_d, phi_i);
         None
     }

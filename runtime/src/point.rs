@@ -6,8 +6,9 @@
 //! The solvers take a [`Point`] where they read or move all three:
 //! [`crate::solve_equilibrium`] moves φ_d (and the chart) with φ_i fixed,
 //! [`crate::tangent()`], [`crate::compliance_derivative`], [`crate::stability`] and
-//! [`crate::equilibrium_check`] read one. The generated code's contract
-//! ([`crate::GraspModel`]) keeps its slices.
+//! [`crate::equilibrium_check`] read one. The model's evaluations
+//! ([`crate::GraspModel`]) take its three parts sized: the [`Chart`] and φ_d, φ_i as
+//! `OVector`s of the model's dimensions.
 
 use nalgebra::allocator::Allocator;
 use nalgebra::{DefaultAllocator, Dim, OVector, U1};

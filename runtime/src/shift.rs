@@ -19,9 +19,10 @@
 //! r: the shift changes the conditioning of what is factorised, never the answer.
 //! Rotations are about the axes of {A} (planar: z), the chart's convention at ω = 0.
 
-use nalgebra::{Dim, Matrix, StorageMut};
+use nalgebra::{DefaultAllocator, Dim, Matrix, StorageMut};
 
-use crate::model::GraspModel;
+use crate::model::{GraspModel, ModelAllocator};
+use crate::point::ModelPoint;
 
 /// The shift of u's reference point to the grasp centre (identity where the model
 /// gives no centre or its u is not translations followed by rotations).
@@ -50,7 +51,11 @@ impl Shift {
     };
 
     /// The shift at φ and `chart` for `m`.
-    pub(crate) fn new<M: GraspModel>(m: &M, chart: &[f64], phi_d: &[f64], phi_i: &[f64]) -> Shift {
+    pub(crate) fn new<M: GraspModel>(m: &M, point: &ModelPoint<M>) -> Shift
+    where
+        DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+    {
+        let (chart, phi_d, phi_i) = (&point.chart, &point.phi_d, &point.phi_i);
         let n_t = match m.u_is_angle() {
             [false, false, true] => 2,
             [false, false, false, true, true, true] => 3,

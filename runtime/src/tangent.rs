@@ -233,15 +233,8 @@ where
     let i = phi_i.shape_generic().0;
     let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
     let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
-    jacobians(
-        m,
-        chart,
-        phi_d.as_slice(),
-        phi_i.as_slice(),
-        &mut jd,
-        &mut ji,
-    )?;
-    let shift = Shift::new(m, chart.as_slice(), phi_d.as_slice(), phi_i.as_slice());
+    jacobians(m, chart, phi_d, phi_i, &mut jd, &mut ji)?;
+    let shift = Shift::new(m, point);
     if shift == Shift::IDENTITY {
         scale_jd(m, &mut jd);
     } else {
@@ -372,7 +365,7 @@ where
             pd[r] = phi_d[r] - off * h * t.phi_i[(r, k)];
         }
         pi[k] = phi_i[k] + off * h;
-        jacobians(m, chart, pd.as_slice(), pi.as_slice(), &mut jd, &mut ji)?;
+        jacobians(m, chart, &pd, &pi, &mut jd, &mut ji)?;
         let c = wt / h;
         for (a, b) in dd.as_mut_slice().iter_mut().zip(jd.as_slice()) {
             *a += c * b;
@@ -415,15 +408,7 @@ where
     }
     let mut vi = OVector::<f64, M::I>::zeros_generic(i, U1);
     vi[k] = 1.0;
-    let exact = m.jacobians_directional(
-        chart.as_slice(),
-        phi_d.as_slice(),
-        phi_i.as_slice(),
-        vd.as_slice(),
-        vi.as_slice(),
-        dd.as_mut_slice(),
-        di.as_mut_slice(),
-    );
+    let exact = m.jacobians_directional(chart, phi_d, phi_i, &vd, &vi, &mut dd, &mut di);
     if exact {
         if let Some(index) = crate::linalg::first_non_finite(dd.as_slice())
             .or_else(|| crate::linalg::first_non_finite(di.as_slice()))

@@ -621,19 +621,11 @@ mod stability_impl {
         let (d, i) = (m.dim_d(), m.dim_i());
         let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
         let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
-        jacobians(
-            m,
-            chart,
-            phi_d.as_slice(),
-            phi_i.as_slice(),
-            &mut jd,
-            &mut ji,
-        )?;
+        jacobians(m, chart, phi_d, phi_i, &mut jd, &mut ji)?;
         // In grasp-centred coordinates (the `shift` module): H becomes Tᵀ H T, a
         // congruence, so its inertia (the stability verdict) is unchanged, while a far
         // reference point no longer spreads its eigenvalues by the lever arm squared.
-        let shift =
-            crate::shift::Shift::new(m, chart.as_slice(), phi_d.as_slice(), phi_i.as_slice());
+        let shift = crate::shift::Shift::new(m, point);
         shift.rows(&mut jd);
         shift.columns(&mut jd);
         schur_hessian(&jd, w)?;

@@ -49,7 +49,7 @@ fn allocations() -> usize {
 fn hot_path_does_not_allocate() {
     let m: Toy2 = Toy2::default();
     let mut d = SVector::<f64, 16>::zeros();
-    m.initial_phi_d(d.as_mut_slice());
+    m.initial_phi_d(&mut d);
     let mut i = SVector::<f64, 8>::zeros();
     for k in 0..4 {
         i[2 + k] = m.kq0()[k];

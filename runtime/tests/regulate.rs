@@ -5,12 +5,12 @@ mod common;
 use std::cell::Cell;
 
 use common::{Toy1, Toy2, Toy2Dyn};
-use graspc_runtime::{Chart, ModelPoint};
+use graspc_runtime::{Chart, ModelAllocator, ModelPoint};
 use graspc_runtime::{
     ConfigEntry, ConfigTarget, Dims, GraspModel, InnerOptions, OuterStop, Point, RegulateOptions,
     RuntimeError, Vary, compliance, regulate, solve_equilibrium, tangent,
 };
-use nalgebra::{DMatrix, DVector, Dyn};
+use nalgebra::{DMatrix, DVector, DefaultAllocator, Dyn, OMatrix, OVector};
 
 type Toy1C = Toy1;
 
@@ -20,7 +20,7 @@ fn equilibrium<M: GraspModel<D = Dyn, I = Dyn, U = Dyn>>(
     phi_i: &[f64],
 ) -> (DVector<f64>, DMatrix<f64>) {
     let mut d = DVector::zeros(m.dims().n_d());
-    m.initial_phi_d(d.as_mut_slice());
+    m.initial_phi_d(&mut d);
     let mut p = Point::new(Chart::default(), d, DVector::from_column_slice(phi_i));
     let rep = solve_equilibrium(m, &mut p, &InnerOptions::default()).unwrap();
     assert!(rep.converged(), "{rep:?}");
@@ -35,10 +35,13 @@ fn toy2_phi_i(kq: [f64; 4], sigma: [f64; 2]) -> Vec<f64> {
     v
 }
 
-fn start_phi_d<M: GraspModel>(m: &M) -> Vec<f64> {
-    let mut d = vec![0.0; m.dims().n_d()];
+fn start_phi_d<M: GraspModel>(m: &M) -> Vec<f64>
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    let mut d = OVector::<f64, M::D>::zeros_generic(m.dim_d(), nalgebra::U1);
     m.initial_phi_d(&mut d);
-    d
+    d.as_slice().to_vec()
 }
 
 /// Records the range of every φ_i entry the solvers ever evaluate the model at.
@@ -83,12 +86,29 @@ impl<M: GraspModel> GraspModel for Spy<'_, M> {
     fn dim_u(&self) -> M::U {
         self.inner.dim_u()
     }
-    fn residual(&self, chart: &[f64], d: &[f64], i: &[f64], out: &mut [f64]) {
-        self.see(i);
+    fn residual(
+        &self,
+        chart: &Chart,
+        d: &OVector<f64, M::D>,
+        i: &OVector<f64, M::I>,
+        out: &mut OVector<f64, M::D>,
+    ) where
+        DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+    {
+        self.see(i.as_slice());
         self.inner.residual(chart, d, i, out)
     }
-    fn jacobians(&self, chart: &[f64], d: &[f64], i: &[f64], jd: &mut [f64], ji: &mut [f64]) {
-        self.see(i);
+    fn jacobians(
+        &self,
+        chart: &Chart,
+        d: &OVector<f64, M::D>,
+        i: &OVector<f64, M::I>,
+        jd: &mut OMatrix<f64, M::D, M::D>,
+        ji: &mut OMatrix<f64, M::D, M::I>,
+    ) where
+        DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+    {
+        self.see(i.as_slice());
         self.inner.jacobians(chart, d, i, jd, ji)
     }
     fn residual_scale(&self) -> &[f64] {
@@ -97,7 +117,10 @@ impl<M: GraspModel> GraspModel for Spy<'_, M> {
     fn variable_scale(&self) -> &[f64] {
         self.inner.variable_scale()
     }
-    fn initial_phi_d(&self, out: &mut [f64]) {
+    fn initial_phi_d(&self, out: &mut OVector<f64, M::D>)
+    where
+        DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+    {
         self.inner.initial_phi_d(out)
     }
     fn kq0(&self) -> &[f64] {

@@ -3,20 +3,21 @@
 mod common;
 
 use common::{Toy1, Toy1Dyn, Toy2, Toy2Dyn};
+use graspc_runtime::ModelAllocator;
 use graspc_runtime::tangent::{Dependent, Independent};
 use graspc_runtime::{Chart, Point};
 use graspc_runtime::{
     GraspModel, InnerOptions, InnerStop, RuntimeError, Stencil, compliance, compliance_derivative,
     solve_equilibrium, tangent,
 };
-use nalgebra::{DMatrix, DVector, SVector};
+use nalgebra::{DMatrix, DVector, DefaultAllocator, OMatrix, OVector, SVector, U1};
 
 type V16 = SVector<f64, 16>;
 type V8 = SVector<f64, 8>;
 
 fn toy2_start(m: &Toy2, sigma: [f64; 2]) -> Point<nalgebra::Const<16>, nalgebra::Const<8>> {
     let mut d = V16::zeros();
-    m.initial_phi_d(d.as_mut_slice());
+    m.initial_phi_d(&mut d);
     let mut i = V8::zeros();
     i.fixed_rows_mut::<4>(2).copy_from_slice(m.kq0());
     i[6] = sigma[0];
@@ -25,18 +26,24 @@ fn toy2_start(m: &Toy2, sigma: [f64; 2]) -> Point<nalgebra::Const<16>, nalgebra:
 }
 
 /// Central finite differences of the residual vs. the model's Jacobians.
-fn check_jacobians<M: GraspModel>(m: &M, d: &[f64], i: &[f64]) {
+fn check_jacobians<M: GraspModel>(m: &M, d: &[f64], i: &[f64])
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
     let nd = d.len();
     let ni = i.len();
-    let mut jd = vec![0.0; nd * nd];
-    let mut ji = vec![0.0; nd * ni];
-    m.jacobians(&[], d, i, &mut jd, &mut ji);
-    let mut rp = vec![0.0; nd];
-    let mut rm = vec![0.0; nd];
+    let (dim_d, dim_i) = (m.dim_d(), m.dim_i());
+    let d = OVector::<f64, M::D>::from_column_slice_generic(dim_d, U1, d);
+    let i = OVector::<f64, M::I>::from_column_slice_generic(dim_i, U1, i);
+    let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(dim_d, dim_d);
+    let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(dim_d, dim_i);
+    m.jacobians(&Chart::NONE, &d, &i, &mut jd, &mut ji);
+    let mut rp = OVector::<f64, M::D>::zeros_generic(dim_d, U1);
+    let mut rm = rp.clone();
     for (which, n) in [(0, nd), (1, ni)] {
         for c in 0..n {
-            let (mut dp, mut ip) = (d.to_vec(), i.to_vec());
-            let (mut dm, mut im) = (d.to_vec(), i.to_vec());
+            let (mut dp, mut ip) = (d.clone(), i.clone());
+            let (mut dm, mut im) = (d.clone(), i.clone());
             let h = 1e-6;
             if which == 0 {
                 dp[c] += h;
@@ -45,15 +52,11 @@ fn check_jacobians<M: GraspModel>(m: &M, d: &[f64], i: &[f64]) {
                 ip[c] += h;
                 im[c] -= h;
             }
-            m.residual(&[], &dp, &ip, &mut rp);
-            m.residual(&[], &dm, &im, &mut rm);
+            m.residual(&Chart::NONE, &dp, &ip, &mut rp);
+            m.residual(&Chart::NONE, &dm, &im, &mut rm);
             for r in 0..nd {
                 let fd = (rp[r] - rm[r]) / (2.0 * h);
-                let an = if which == 0 {
-                    jd[r + c * nd]
-                } else {
-                    ji[r + c * nd]
-                };
+                let an = if which == 0 { jd[(r, c)] } else { ji[(r, c)] };
                 assert!(
                     (fd - an).abs() <= 1e-5 * (1.0 + an.abs()),
                     "{} jac{} ({r},{c}): analytic {an} vs fd {fd}",
@@ -92,7 +95,7 @@ fn inner_converges_const_and_dyn_agree() {
 
     let md = Toy2Dyn::default();
     let mut dd = DVector::zeros(16);
-    md.initial_phi_d(dd.as_mut_slice());
+    md.initial_phi_d(&mut dd);
     let id = DVector::from_column_slice(p.phi_i.as_slice());
     let mut pd = Point::new(Chart::default(), dd, id);
     let rep2 = solve_equilibrium(&md, &mut pd, &InnerOptions::default()).unwrap();
@@ -143,8 +146,8 @@ fn inner_reports_non_convergence() {
     assert!(rep.raw_residual_inf > 0.0 && rep.residual_norm > 1e-11);
     // φ_d holds the best point found: the objective ½‖W_e^{1/2} E‖² did not increase.
     let l = |d: &V16| {
-        let mut r = [0.0; 16];
-        m.residual(&[], d.as_slice(), i.as_slice(), &mut r);
+        let mut r = V16::zeros();
+        m.residual(&Chart::NONE, d, &i, &mut r);
         r.iter()
             .zip(m.residual_scale())
             .map(|(x, s)| (x / s) * (x / s))
@@ -261,7 +264,7 @@ fn resolve<M: GraspModel<D = nalgebra::Dyn, I = nalgebra::Dyn, U = nalgebra::Dyn
 fn toy2_dyn_equilibrium(sigma: [f64; 2], kq: [f64; 4]) -> (Toy2Dyn, DVector<f64>, DVector<f64>) {
     let m = Toy2Dyn::default();
     let mut d = DVector::zeros(16);
-    m.initial_phi_d(d.as_mut_slice());
+    m.initial_phi_d(&mut d);
     let mut i = DVector::zeros(8);
     i.rows_mut(2, 4).copy_from_slice(&kq);
     i[6] = sigma[0];

@@ -150,7 +150,6 @@ where
     }
     // the start
     let start = api::compliance(m, evaluation, &Inputs::default())?;
-    let mut r = vec![0.0; d.n_d()];
     let (pd0, pi0, chart0) = start
         .state
         .to_phi(&d, &Chart::initial(m))
@@ -158,12 +157,13 @@ where
             option: "round trip".into(),
             message,
         })?;
-    m.residual(chart0.as_slice(), &pd0, &pi0, &mut r);
+    let mut phi_d = OVector::<f64, M::D>::from_column_slice_generic(m.dim_d(), nalgebra::U1, &pd0);
+    let mut phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &pi0);
+    let mut r = OVector::<f64, M::D>::zeros_generic(m.dim_d(), nalgebra::U1);
+    m.residual(&chart0, &phi_d, &phi_i, &mut r);
     let start_residual = inf_norm(r.iter().zip(m.residual_scale()).map(|(x, s)| x / s));
     // the loaded equilibrium, by continuation in σ
     let t = Instant::now();
-    let mut phi_d = OVector::<f64, M::D>::from_column_slice_generic(m.dim_d(), nalgebra::U1, &pd0);
-    let mut phi_i = OVector::<f64, M::I>::from_column_slice_generic(m.dim_i(), nalgebra::U1, &pi0);
     for k in 0..d.n_q {
         phi_i[k0 + k] += dkq;
     }

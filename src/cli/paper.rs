@@ -254,7 +254,7 @@ fn solve(phi_d: &mut VecD, phi_i: &VecI) -> Result<Eq, Error> {
 fn equilibrium(kq: &[f64], sigma: &[f64; 3]) -> Result<Eq, Error> {
     let m = Rrr2d;
     let mut phi_d = VecD::zeros();
-    m.initial_phi_d(phi_d.as_mut_slice());
+    m.initial_phi_d(&mut phi_d);
     let mut last = solve(&mut phi_d, &phi_i_with(kq, &[0.0; 3]))?;
     for step in 1..=4 {
         let s: Vec<f64> = sigma.iter().map(|x| x * f64::from(step) / 4.0).collect();
@@ -1526,8 +1526,10 @@ mod tests {
         );
         assert!(rep.compliance_residual > 1e-6);
         // the best state found is still reported, and it is an equilibrium
-        let mut r = vec![0.0; Rrr2d.dims().n_d()];
-        Rrr2d.residual(&[], rep.phi_d.as_slice(), rep.phi_i.as_slice(), &mut r);
+        let mut r = nalgebra::SVector::<f64, { graspc::compiled::rrr2d::N_D }>::zeros();
+        let pd = nalgebra::SVector::from_column_slice(rep.phi_d.as_slice());
+        let pi = nalgebra::SVector::from_column_slice(rep.phi_i.as_slice());
+        Rrr2d.residual(&Chart::NONE, &pd, &pi, &mut r);
         assert!(
             r.iter().all(|x| x.abs() < 1e-8),
             "best state is not an equilibrium: {r:?}"

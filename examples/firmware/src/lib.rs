@@ -213,7 +213,7 @@ where
         return Err(GRASPC_ERROR);
     }
     let mut phi_d = SVector::<f64, ND>::zeros();
-    m.initial_phi_d(phi_d.as_mut_slice());
+    m.initial_phi_d(&mut phi_d);
     let mut phi_i = SVector::<f64, NI>::zeros();
     phi_i.as_mut_slice()[k].copy_from_slice(kq);
     phi_i.as_mut_slice()[s].copy_from_slice(sigma);
@@ -309,7 +309,7 @@ where
         return Err(GRASPC_ERROR);
     }
     let mut phi_d = SVector::<f64, ND>::zeros();
-    m.initial_phi_d(phi_d.as_mut_slice());
+    m.initial_phi_d(&mut phi_d);
     let mut phi_i = SVector::<f64, NI>::zeros();
     phi_i.as_mut_slice()[Part::Kq.range(&d)].copy_from_slice(kq);
     phi_i.as_mut_slice()[Part::Sigma.range(&d)].copy_from_slice(sigma);
@@ -490,7 +490,7 @@ pub fn regulate_rrr2d(
     if kq0.len() != d.n_q || sigma.len() != d.n_s {
         return Err(GRASPC_ERROR);
     }
-    let mut phi_d = [0.0; rrr2d::N_D];
+    let mut phi_d = SVector::<f64, { rrr2d::N_D }>::zeros();
     m.initial_phi_d(&mut phi_d);
     let mut phi_i = [0.0; rrr2d::N_I];
     phi_i[k.clone()].copy_from_slice(kq0);
@@ -509,11 +509,7 @@ pub fn regulate_rrr2d(
         ..RegulateOptions::default()
     };
     let mut ws = RegulateWorkspace::new(&m, Vary::Kq, 0, &opts).map_err(|_| GRASPC_ERROR)?;
-    let start = graspc_runtime::Point::new(
-        Chart::initial(&m),
-        SVector::from(phi_d),
-        SVector::from(phi_i),
-    );
+    let start = graspc_runtime::Point::new(Chart::initial(&m), phi_d, SVector::from(phi_i));
     let before = allocations();
     let summary = ws.run(&m, &start, &target_cm, &[]);
     let run_allocations = since(before);

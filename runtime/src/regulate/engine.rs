@@ -975,10 +975,10 @@ mod tests {
     /// φ_d0 (the model's initial guess) and φ_i0 = (w = 0, k_q = `kq`, σ = (0.3, −0.2))
     /// of the two-finger toy (k_q bounds [200, 400]).
     fn start(m: &Toy2Dyn, kq: [f64; 4]) -> (Vec<f64>, Vec<f64>) {
-        let mut d0 = vec![0.0; 16];
+        let mut d0 = nalgebra::DVector::zeros(16);
         m.initial_phi_d(&mut d0);
         let pi0 = [0.0, 0.0].iter().chain(&kq).chain(&[0.3, -0.2]);
-        (d0, pi0.copied().collect())
+        (d0.as_slice().to_vec(), pi0.copied().collect())
     }
 
     /// Runs `f` on an engine of a workspace regulating k_q and σ of `m` towards

@@ -6,8 +6,8 @@
 
 use core::marker::PhantomData;
 
-use graspc_runtime::{Dims, GraspModel};
-use nalgebra::{Const, Dim, Dyn};
+use graspc_runtime::{Chart, Dims, GraspModel, ModelAllocator};
+use nalgebra::{Const, DefaultAllocator, Dim, Dyn, OMatrix, OVector};
 
 /// n_u = n_c = n_q = n_s = 1: p = L (sin(q0 + q) − sin q0) − u − a u².
 /// φ_d = [u, f, τ, q, η], φ_i = [w, k, σ].
@@ -79,7 +79,16 @@ impl<D: Dim, I: Dim, U: Dim> GraspModel for Toy1<D, I, U> {
     fn dim_u(&self) -> U {
         U::from_usize(1)
     }
-    fn residual(&self, _chart: &[f64], d: &[f64], i: &[f64], out: &mut [f64]) {
+    fn residual(
+        &self,
+        _chart: &Chart,
+        d: &OVector<f64, D>,
+        i: &OVector<f64, I>,
+        out: &mut OVector<f64, D>,
+    ) where
+        DefaultAllocator: ModelAllocator<D, I, U>,
+    {
+        let (d, i, out) = (d.as_slice(), i.as_slice(), out.as_mut_slice());
         let (u, f, t, q, e) = (d[0], d[1], d[2], d[3], d[4]);
         let (w, k, s) = (i[0], i[1], i[2]);
         let p = self.l * ((self.q0 + q).sin() - self.q0.sin()) - u - self.a * u * u;
@@ -91,7 +100,18 @@ impl<D: Dim, I: Dim, U: Dim> GraspModel for Toy1<D, I, U> {
         out[3] = t - k * (s - q);
         out[4] = e - t;
     }
-    fn jacobians(&self, _chart: &[f64], d: &[f64], i: &[f64], jd: &mut [f64], ji: &mut [f64]) {
+    fn jacobians(
+        &self,
+        _chart: &Chart,
+        d: &OVector<f64, D>,
+        i: &OVector<f64, I>,
+        jd: &mut OMatrix<f64, D, D>,
+        ji: &mut OMatrix<f64, D, I>,
+    ) where
+        DefaultAllocator: ModelAllocator<D, I, U>,
+    {
+        let (d, i) = (d.as_slice(), i.as_slice());
+        let (jd, ji) = (jd.as_mut_slice(), ji.as_mut_slice());
         let (u, f, _t, q, _e) = (d[0], d[1], d[2], d[3], d[4]);
         let (_w, k, s) = (i[0], i[1], i[2]);
         let g = 1.0 + 2.0 * self.a * u;
@@ -123,7 +143,10 @@ impl<D: Dim, I: Dim, U: Dim> GraspModel for Toy1<D, I, U> {
     fn variable_scale(&self) -> &[f64] {
         &self.vs
     }
-    fn initial_phi_d(&self, out: &mut [f64]) {
+    fn initial_phi_d(&self, out: &mut OVector<f64, D>)
+    where
+        DefaultAllocator: ModelAllocator<D, I, U>,
+    {
         out.iter_mut().for_each(|x| *x = 0.0);
     }
     fn kq0(&self) -> &[f64] {
@@ -285,7 +308,16 @@ impl<D: Dim, I: Dim, U: Dim> GraspModel for Toy2<D, I, U> {
     fn dim_u(&self) -> U {
         U::from_usize(2)
     }
-    fn residual(&self, _chart: &[f64], d: &[f64], i: &[f64], out: &mut [f64]) {
+    fn residual(
+        &self,
+        _chart: &Chart,
+        d: &OVector<f64, D>,
+        i: &OVector<f64, I>,
+        out: &mut OVector<f64, D>,
+    ) where
+        DefaultAllocator: ModelAllocator<D, I, U>,
+    {
+        let (d, i, out) = (d.as_slice(), i.as_slice(), out.as_mut_slice());
         let u = [d[0], d[1]];
         let f = &d[2..6];
         let t = &d[6..10];
@@ -321,7 +353,18 @@ impl<D: Dim, I: Dim, U: Dim> GraspModel for Toy2<D, I, U> {
             out[14 + c] = e[c] - st;
         }
     }
-    fn jacobians(&self, _chart: &[f64], d: &[f64], i: &[f64], jd: &mut [f64], ji: &mut [f64]) {
+    fn jacobians(
+        &self,
+        _chart: &Chart,
+        d: &OVector<f64, D>,
+        i: &OVector<f64, I>,
+        jd: &mut OMatrix<f64, D, D>,
+        ji: &mut OMatrix<f64, D, I>,
+    ) where
+        DefaultAllocator: ModelAllocator<D, I, U>,
+    {
+        let (d, i) = (d.as_slice(), i.as_slice());
+        let (jd, ji) = (jd.as_mut_slice(), ji.as_mut_slice());
         let n = 16;
         jd.iter_mut().for_each(|x| *x = 0.0);
         ji.iter_mut().for_each(|x| *x = 0.0);
@@ -403,7 +446,10 @@ impl<D: Dim, I: Dim, U: Dim> GraspModel for Toy2<D, I, U> {
     fn variable_scale(&self) -> &[f64] {
         &self.vs
     }
-    fn initial_phi_d(&self, out: &mut [f64]) {
+    fn initial_phi_d(&self, out: &mut OVector<f64, D>)
+    where
+        DefaultAllocator: ModelAllocator<D, I, U>,
+    {
         out.iter_mut().for_each(|x| *x = 0.0);
         out[0] = self.u0[0];
         out[1] = self.u0[1];
