@@ -11,6 +11,7 @@ use graspc::errors::Error;
 use graspc_runtime::regulate::OuterStop;
 
 mod example;
+mod export;
 mod figures;
 mod paper;
 mod report;
@@ -100,6 +101,9 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Export the grasp to another tool's format (`export mjcf`: a MuJoCo model).
+    #[command(subcommand)]
+    Export(export::ExportCommand),
     /// Draw the grasp as SVG: hand, object, contact frames, forces, compliance ellipse.
     Draw {
         /// A model directory (or the name of a model under models/).
@@ -315,7 +319,10 @@ impl Cli {
             | Command::Place { json, .. }
             | Command::Example { json, .. }
             | Command::Bench { json, .. } => *json,
-            Command::Codegen { .. } | Command::Draw { .. } | Command::Sweep(_) => false,
+            Command::Codegen { .. }
+            | Command::Draw { .. }
+            | Command::Export(_)
+            | Command::Sweep(_) => false,
         }
     }
 }
@@ -332,6 +339,7 @@ impl Cli {
             | Command::Draw { model, .. }
             | Command::Bench { model, .. } => Some(model),
             Command::Sweep(c) => Some(&c.model),
+            Command::Export(c) => Some(c.model()),
             Command::Example { model, .. } => Some(model.as_deref().unwrap_or("dlr_hit_ii")),
             Command::Paper { .. } | Command::Codegen { .. } => None,
         }
@@ -547,6 +555,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
         }
         Command::Regulate(c) => regulate(c.into_args(strict)),
         Command::Sweep(c) => sweep::run_cli(c.into_args(strict)),
+        Command::Export(c) => c.run(),
         Command::Paper { json, figures } => {
             if let Some(dir) = figures {
                 if graspc_cli::output::is_stdout(&dir) {

@@ -17,6 +17,7 @@ pub mod fk;
 pub mod input;
 pub mod interpreted;
 pub mod loaded;
+pub mod mjcf;
 pub mod place;
 pub mod regulation;
 pub mod schema;

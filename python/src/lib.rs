@@ -327,6 +327,45 @@ impl Model {
         });
         to_object(py, &out.map_err(|e| to_py(py, e))?)
     }
+
+    /// `export mjcf`: the MJCF text (MuJoCo) of the model at the start or at a state
+    /// given as a dict (the fields of a state file), with `contacts` `springs` or
+    /// `contacts` and `gravity` in {A}, m/s² (docs/mujoco.md). Reads the model's files.
+    #[pyo3(signature = (state=None, contacts="springs", gravity=None))]
+    fn export_mjcf(
+        &self,
+        py: Python<'_>,
+        state: Option<Bound<'_, PyAny>>,
+        contacts: &str,
+        gravity: Option<Vec<f64>>,
+    ) -> PyResult<String> {
+        let label = std::path::PathBuf::from("state");
+        let st: Option<graspc::api::State> = match state {
+            None => None,
+            Some(s) => {
+                let v = to_value(py, "state", &s)?;
+                Some(graspc::api::state_from_value(v, &label).map_err(|e| to_py(py, e))?)
+            }
+        };
+        let out = py.detach(|| {
+            let mut opts = graspc::mjcf::Options {
+                contacts: graspc::mjcf::ContactMode::parse(contacts)?,
+                ..Default::default()
+            };
+            if let Some(g) = gravity {
+                opts.gravity = g.as_slice().try_into().map_err(|_| {
+                    usage("gravity", format!("expected 3 values, found {}", g.len()))
+                })?;
+            }
+            let m = graspc::fk::load_model(&self.arg)?;
+            let es = match &st {
+                None => graspc::mjcf::ExportState::start(&m),
+                Some(st) => graspc::mjcf::ExportState::of_state(&m, st, &label)?,
+            };
+            graspc::mjcf::export(&m, &es, &opts)
+        });
+        out.map_err(|e| to_py(py, e))
+    }
 }
 
 /// A sweep's answers, with a look for Python signals between chunks.
