@@ -104,6 +104,10 @@ impl Default for Options {
     }
 }
 
+/// The arm ℓ (mm) of the hand points {H} + ℓ e_j by which the rotational strains of soft
+/// and complete contacts are measured (`springs`; docs/mujoco.md).
+pub const ROTATION_ARM: f64 = 10.0;
+
 /// Options' `solimp` of every equality constraint (the stiffest MuJoCo allows: impedance
 /// d = 0.9999 at every violation). With `solref` = (2 Δt, 1) its steady-state violation
 /// under a force f is about (1 − d)/d² (2 Δt)² · f / m_eff (docs/mujoco.md).
@@ -535,7 +539,9 @@ struct Writer<'a> {
     /// (joint name, qpos values) in MuJoCo's qpos order.
     qpos: Vec<(String, Vec<f64>)>,
     equality: Vec<String>,
-    actuators: Vec<String>,
+    tendons: Vec<String>,
+    /// (q index, actuator element): written in q order, the keyframe's ctrl order.
+    actuators: Vec<(usize, String)>,
     assets: Vec<String>,
     notes: Vec<String>,
     limits_omitted: Vec<String>,
@@ -568,6 +574,7 @@ impl<'a> Writer<'a> {
             depth: 0,
             qpos: Vec::new(),
             equality: Vec::new(),
+            tendons: Vec::new(),
             actuators: Vec::new(),
             assets: Vec::new(),
             notes: Vec::new(),
@@ -652,8 +659,17 @@ impl<'a> Writer<'a> {
             }
             self.line("</equality>");
         }
+        if !self.tendons.is_empty() {
+            self.line("<tendon>");
+            for t in self.tendons.clone() {
+                self.line(&format!("  {t}"));
+            }
+            self.line("</tendon>");
+        }
         self.line("<actuator>");
-        for a in self.actuators.clone() {
+        let mut acts = self.actuators.clone();
+        acts.sort_by_key(|a| a.0);
+        for (_, a) in acts {
             self.line(&format!("  {a}"));
         }
         self.line("</actuator>");
@@ -706,7 +722,18 @@ impl<'a> Writer<'a> {
             s.kq.len(),
             nums(&s.kq)
         ));
+        self.line(&format!(
+            "  <numeric name=\"graspc_q0\" size=\"{}\" data=\"{}\"/>",
+            model.q0.len(),
+            nums(&model.q0)
+        ));
         if !s.sigma.is_empty() {
+            let flat: Vec<f64> = model.s.iter().flatten().copied().collect();
+            self.line(&format!(
+                "  <numeric name=\"graspc_synergy\" size=\"{}\" data=\"{}\"/>",
+                flat.len(),
+                nums(&flat)
+            ));
             self.line(&format!(
                 "  <numeric name=\"graspc_sigma\" size=\"{}\" data=\"{}\"/>",
                 s.sigma.len(),
@@ -813,6 +840,23 @@ impl<'a> Writer<'a> {
                 pos_m(h.p),
                 nums(&quaternion(&h.r))
             ));
+            if self.opts.contacts == ContactMode::Springs && self.state.active[i] {
+                for (j, e) in hand_points(c).iter().zip(["x", "y", "z"]) {
+                    if *j {
+                        let k = ["x", "y", "z"].iter().position(|x| *x == e).unwrap_or(0);
+                        let mut off = [0.0; 3];
+                        off[k] = ROTATION_ARM;
+                        let pj = h.compose(&Pose {
+                            r: Rot3::identity(),
+                            p: off,
+                        });
+                        self.line(&format!(
+                            "<site name=\"contact_{nm}_p{e}_h\" pos=\"{}\" size=\"0.001\"/>",
+                            pos_m(pj.p)
+                        ));
+                    }
+                }
+            }
             // the inward normal in the link frame at the state (fixed on the link)
             let f = &self.fk.contacts[i];
             let r_al = Rot3(f.hand_rotation).mul(&Pose::from_xyz_rpy(c.xyz, c.rpy).r.transpose());
@@ -928,7 +972,7 @@ impl<'a> Writer<'a> {
                     "<position name=\"{jname}\" joint=\"{jname}\" kp=\"{}\"/>",
                     num(kq)
                 );
-                self.actuators.push(ctrl);
+                self.actuators.push((k, ctrl));
             }
             if let Role::Mimic(k, mult, _) = role {
                 let leader = escape(&self.model.joints[k]);
@@ -1214,7 +1258,7 @@ impl<'a> Writer<'a> {
                 self.depth += 1;
                 let imin = inertia.iter().copied().fold(f64::INFINITY, f64::min);
                 self.line(&format!(
-                    "<freejoint name=\"object\" damping=\"{}\"/>",
+                    "<joint name=\"object\" type=\"free\" damping=\"{}\"/>",
                     num(imin / beta)
                 ));
                 let mut v = t_ab.p.map(m).to_vec();
@@ -1249,7 +1293,18 @@ impl<'a> Writer<'a> {
         Ok(())
     }
 
-    /// A contact's spring chain on the object (see the module's doc).
+    /// A contact's springs on the object (see the module's doc and docs/mujoco.md).
+    ///
+    /// Translation: a body at {O} on slides along {O}'s axes (qpos = the strain
+    /// p = R_oᵀ (p_h − p_o), stiffness the contact's), `connect`ed to {H}. Rotation (soft:
+    /// ρ_z; complete: ρ_x, ρ_y, ρ_z, with ρ = ½ vee(R − Rᵀ), R = R_oᵀ R_h, graspc's own
+    /// strain): the hand points P_j = {H} + ℓ e_j (j = x, y, as needed z of {H}) are
+    /// followed by bodies on free slides along {O}'s axes (`connect`ed to them), so that
+    /// their slide coordinates are p + ℓ R e_j; then ρ_z = ((P_x)_y − p_y − (P_y)_x +
+    /// p_x) / (2ℓ) is a fixed tendon of those slides, and its spring (stiffness the
+    /// contact's rotational one, rest length 0) has the energy ½ k ρ_z² exactly.
+    /// `weld_only` (a complete contact in `contacts` mode): a body fixed on the object at
+    /// {H}'s pose at the state, welded to {H}.
     fn contact_chain(&mut self, i: usize, weld_only: bool) {
         let c = self.model.contacts[i].clone();
         let f = self.fk.contacts[i].clone();
@@ -1269,20 +1324,32 @@ impl<'a> Writer<'a> {
             num(mc),
             i = num(ic)
         );
-        // translational selection, rotational selection
-        let trans: Vec<(usize, f64)> = c
-            .selection
+        let eq_attrs = format!(
+            "solref=\"{} 1\" solimp=\"{}\"",
+            num(2.0 * self.opts.timestep),
+            nums(&EQUALITY_SOLIMP)
+        );
+        if weld_only {
+            let at = t_bo.compose(&Pose { r: rel, p });
+            self.line(&format!(
+                "<body name=\"contact_{nm}\" pos=\"{}\" quat=\"{}\">",
+                pos_m(at.p),
+                nums(&quaternion(&at.r))
+            ));
+            self.line(&format!("  <site name=\"contact_{nm}_o\" size=\"0.001\"/>"));
+            self.line("</body>");
+            self.equality.push(format!(
+                "<weld name=\"contact_{nm}\" site1=\"contact_{nm}_h\" site2=\"contact_{nm}_o\" {eq_attrs}/>"
+            ));
+            return;
+        }
+        let pairs: Vec<(usize, f64)> = c.selection.iter().copied().zip(c.stiffness.iter().copied()).collect();
+        let trans: Vec<(usize, f64)> = pairs.iter().copied().filter(|(s, _)| *s < 3).collect();
+        let rot: Vec<(usize, f64)> = pairs
             .iter()
-            .zip(&c.stiffness)
-            .filter(|(s, _)| **s < 3)
-            .map(|(s, k)| (*s, *k))
-            .collect();
-        let rot: Vec<(usize, f64)> = c
-            .selection
-            .iter()
-            .zip(&c.stiffness)
-            .filter(|(s, _)| **s >= 3)
-            .map(|(s, k)| (*s - 3, *k))
+            .copied()
+            .filter(|(s, _)| *s >= 3)
+            .map(|(s, k)| (s - 3, k))
             .collect();
         // a unilateral contact's spring rests at the gap: f = K (p − g n̂)
         let rest: [f64; 3] = if c.unilateral {
@@ -1291,15 +1358,19 @@ impl<'a> Writer<'a> {
         } else {
             [0.0; 3]
         };
-        let used: Vec<usize> = if weld_only { Vec::new() } else { trans.iter().map(|t| t.0).collect() };
-        // the body sits at {O} + the strain along the slid axes
-        let mut p_body = [0.0; 3];
-        for &a in &used {
-            p_body[a] = p[a];
-        }
+        // the slid axes: the selected ones; a planar contact's z is held by the connect
+        let kmean = trans.iter().map(|t| t.1).sum::<f64>() / trans.len().max(1) as f64;
+        let slid = |p: [f64; 3], axes: &[usize]| {
+            let mut q = [0.0; 3];
+            for &a in axes {
+                q[a] = p[a];
+            }
+            q
+        };
+        let t_axes: Vec<usize> = trans.iter().map(|t| t.0).collect();
         let body_p = t_bo.compose(&Pose {
             r: Rot3::identity(),
-            p: p_body,
+            p: slid(p, &t_axes),
         });
         self.line(&format!(
             "<body name=\"contact_{nm}\" pos=\"{}\" quat=\"{}\">",
@@ -1307,108 +1378,115 @@ impl<'a> Writer<'a> {
             nums(&quaternion(&t_bo.r))
         ));
         self.depth += 1;
-        let mut opened = 1;
-        if !weld_only {
-            for &(a, k) in &trans {
-                let ksi = k * 1e3;
-                let axis = ["x", "y", "z"][a];
-                self.line(&format!(
-                    "<joint name=\"contact_{nm}_{axis}\" type=\"slide\" axis=\"{}\" ref=\"{}\" springref=\"{}\" stiffness=\"{}\" damping=\"{}\"/>",
-                    nums(&AXES[a]),
-                    num(m(p[a])),
-                    num(m(rest[a])),
-                    num(ksi),
-                    num(beta * ksi)
-                ));
-                self.qpos.push((format!("contact_{}_{axis}", c.name), vec![m(p[a])]));
-            }
-        }
-        if !weld_only {
-            self.line(&inertial);
-        }
-        // rotations: soft Rz (spring) · Rx · Ry (free); complete Rx · Ry · Rz (springs);
-        // planar complete: Rz (spring)
-        let r = rel.0;
-        let hinges: Vec<(usize, f64, Option<f64>)> = if weld_only {
-            Vec::new()
-        } else {
-            match (self.model.kind, c.ctype) {
-                (Kind::Spatial, ContactType::Soft) => {
-                    let b = r[2][1].clamp(-1.0, 1.0).asin();
-                    let cc = (-r[2][0]).atan2(r[2][2]);
-                    let a = (-r[0][1]).atan2(r[1][1]);
-                    let kz = rot.first().map(|x| x.1);
-                    vec![(2, a, kz), (0, b, None), (1, cc, None)]
-                }
-                (Kind::Spatial, ContactType::Complete) => {
-                    let b = r[0][2].clamp(-1.0, 1.0).asin();
-                    let a = (-r[1][2]).atan2(r[2][2]);
-                    let cc = (-r[0][1]).atan2(r[0][0]);
-                    let k = |ax: usize| rot.iter().find(|x| x.0 == ax).map(|x| x.1);
-                    vec![(0, a, k(0)), (1, b, k(1)), (2, cc, k(2))]
-                }
-                (Kind::Planar, ContactType::Complete) => {
-                    let a = r[1][0].atan2(r[0][0]);
-                    vec![(2, a, rot.first().map(|x| x.1))]
-                }
-                _ => Vec::new(),
-            }
-        };
-        for (ax, angle, k) in hinges {
-            let axis = ["x", "y", "z"][ax];
+        for &(a, k) in &trans {
+            let ksi = k * 1e3;
+            let axis = ["x", "y", "z"][a];
             self.line(&format!(
-                "<body name=\"contact_{nm}_r{axis}\" quat=\"{}\">",
-                nums(&quaternion(&axis_angle(AXES[ax], angle)))
+                "<joint name=\"contact_{nm}_{axis}\" type=\"slide\" axis=\"{}\" ref=\"{}\" springref=\"{}\" stiffness=\"{}\" damping=\"{}\"/>",
+                nums(&AXES[a]),
+                num(m(p[a])),
+                num(m(rest[a])),
+                num(ksi),
+                num(beta * ksi)
+            ));
+            self.qpos.push((format!("contact_{}_{axis}", c.name), vec![m(p[a])]));
+        }
+        self.line(&inertial);
+        self.line(&format!("<site name=\"contact_{nm}_o\" size=\"0.001\"/>"));
+        self.depth -= 1;
+        self.line("</body>");
+        self.equality.push(format!(
+            "<connect name=\"contact_{nm}\" site1=\"contact_{nm}_h\" site2=\"contact_{nm}_o\" {eq_attrs}/>"
+        ));
+        if rot.is_empty() {
+            return;
+        }
+        // the hand points P_j = {H} + ℓ e_j needed by the rotational strains
+        let ell = ROTATION_ARM;
+        let planar = self.model.kind == Kind::Planar;
+        let p_axes: Vec<usize> = if planar { vec![0, 1] } else { vec![0, 1, 2] };
+        let needed = hand_points(&c);
+        for j in 0..3 {
+            if !needed[j] {
+                continue;
+            }
+            let e = ["x", "y", "z"][j];
+            let pj = [0, 1, 2].map(|k| p[k] + ell * rel.0[k][j]);
+            let bp = t_bo.compose(&Pose {
+                r: Rot3::identity(),
+                p: slid(pj, &p_axes),
+            });
+            self.line(&format!(
+                "<body name=\"contact_{nm}_p{e}\" pos=\"{}\" quat=\"{}\">",
+                pos_m(bp.p),
+                nums(&quaternion(&t_bo.r))
             ));
             self.depth += 1;
-            opened += 1;
-            let spring = match k {
-                Some(k) => {
-                    let ksi = k * 1e-3;
-                    format!(
-                        " stiffness=\"{}\" damping=\"{}\"",
-                        num(ksi),
-                        num(beta * ksi)
-                    )
-                }
-                None => format!(" damping=\"{}\"", num(ic / beta)),
-            };
-            self.line(&format!(
-                "<joint name=\"contact_{nm}_r{axis}\" type=\"hinge\" axis=\"{}\" ref=\"{}\"{spring}/>",
-                nums(&AXES[ax]),
-                num(angle)
-            ));
-            self.qpos.push((format!("contact_{}_r{axis}", c.name), vec![angle]));
+            for &a in &p_axes {
+                let axis = ["x", "y", "z"][a];
+                self.line(&format!(
+                    "<joint name=\"contact_{nm}_p{e}_{axis}\" type=\"slide\" axis=\"{}\" ref=\"{}\" damping=\"{}\"/>",
+                    nums(&AXES[a]),
+                    num(m(pj[a])),
+                    num(beta * kmean * 1e3)
+                ));
+                self.qpos.push((format!("contact_{}_p{e}_{axis}", c.name), vec![m(pj[a])]));
+            }
             self.line(&inertial);
-        }
-        // the object-side site: {O} + strain, turned by the rotational strain; for
-        // weld-only (a bonded contact in `contacts` mode) the hand's {H} at the state
-        let site_quat = if weld_only { quaternion(&rel) } else { [1.0, 0.0, 0.0, 0.0] };
-        let site_pos = if weld_only { p } else { [0.0; 3] };
-        self.line(&format!(
-            "<site name=\"contact_{nm}_o\" pos=\"{}\" quat=\"{}\" size=\"0.001\"/>",
-            pos_m(site_pos),
-            nums(&site_quat)
-        ));
-        for _ in 0..opened {
+            self.line(&format!("<site name=\"contact_{nm}_p{e}_o\" size=\"0.001\"/>"));
             self.depth -= 1;
             self.line("</body>");
+            self.equality.push(format!(
+                "<connect name=\"contact_{nm}_p{e}\" site1=\"contact_{nm}_p{e}_h\" site2=\"contact_{nm}_p{e}_o\" {eq_attrs}/>"
+            ));
         }
-        let kind = if c.ctype == ContactType::Hard && !weld_only {
-            "connect"
-        } else {
-            "weld"
-        };
-        self.equality.push(format!(
-            "<{kind} name=\"contact_{nm}\" site1=\"contact_{nm}_h\" site2=\"contact_{nm}_o\" solref=\"{} 1\" solimp=\"{}\"/>",
-            num(2.0 * self.opts.timestep),
-            nums(&EQUALITY_SOLIMP)
-        ));
+        for &(a, k) in &rot {
+            let (b, cc) = ((a + 1) % 3, (a + 2) % 3);
+            let axis = ["x", "y", "z"][a];
+            let (eb, ec) = (["x", "y", "z"][b], ["x", "y", "z"][cc]);
+            // ρ_a = ½ (R[cc][b] − R[b][cc]) ; R[i][j] = ((P_j)_i − p_i) / ℓ
+            let coef = 1.0 / (2.0 * m(ell));
+            let mut terms = vec![
+                (format!("contact_{nm}_p{eb}_{ec}"), coef),
+                (format!("contact_{nm}_p{ec}_{eb}"), -coef),
+            ];
+            // minus the translational strain (p_cc from P_b's cc, p_b from P_cc's b)
+            for (axis_i, sign) in [(cc, -coef), (b, coef)] {
+                if t_axes.contains(&axis_i) {
+                    terms.push((format!("contact_{nm}_{}", ["x", "y", "z"][axis_i]), sign));
+                }
+            }
+            let ksi = k * 1e-3;
+            let mut t = format!(
+                "<fixed name=\"contact_{nm}_r{axis}\" stiffness=\"{}\" damping=\"{}\" springlength=\"0 0\">",
+                num(ksi),
+                num(beta * ksi)
+            );
+            for (j, cf) in terms {
+                let _ = write!(t, "<joint joint=\"{j}\" coef=\"{}\"/>", num(cf));
+            }
+            t.push_str("</fixed>");
+            self.tendons.push(t);
+        }
     }
 
     fn finish(self) -> String {
         self.out
     }
+}
+
+/// Which hand points {H} + ℓ e_j (j = x, y, z) a contact's rotational strains need:
+/// ρ_a = ½ (R[c][b] − R[b][c]) with (a, b, c) cyclic reads P_b and P_c.
+fn hand_points(c: &graspc_codegen::model::Contact) -> [bool; 3] {
+    let mut needed = [false; 3];
+    for &s in &c.selection {
+        if s >= 3 {
+            let a = s - 3;
+            needed[(a + 1) % 3] = true;
+            needed[(a + 2) % 3] = true;
+        }
+    }
+    needed
 }
 
 trait IdentityPose {

@@ -1,0 +1,588 @@
+"""The paper's dynamic check in MuJoCo (docs/mujoco.md): run the grasp that
+``graspc export mjcf`` writes and compare it with graspc's quasi-static answers.
+
+>>> import graspc, graspc.mujoco as gm
+>>> m = graspc.load("rrr2d")
+>>> ans = m.compliance(kq=350, sigma=[-0.76, 0.21, 0.54])
+>>> sim = gm.settle(m, ans)              # MuJoCo from the start to rest, at ans's k_q, σ, w
+>>> round(float(sim["u"][1]), 3)         # graspc: 99.792 mm
+99.792
+
+* :func:`settle` runs the exported model to rest and returns the object pose, the joint
+  displacements and the contact forces in graspc's units and conventions;
+* :func:`compliance` measures C_g by small wrenches on the object (``xfrc_applied``);
+* :func:`transition` ramps k_q (the actuators' gains) and σ (their controls) from one
+  state to another and records the path;
+* ``python -m graspc.mujoco transition MODEL --start A.json --end B.json`` runs it from the
+  command line and plots the path.
+
+MuJoCo is an optional dependency: ``pip install "graspc[mujoco]"``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from typing import Any, Mapping, Optional, Sequence, Union
+
+import numpy as np
+
+try:
+    import mujoco
+except ImportError as e:  # pragma: no cover - the extra is not installed
+    raise ImportError(
+        "graspc.mujoco needs MuJoCo: pip install 'graspc[mujoco]' (docs/mujoco.md)"
+    ) from e
+
+import graspc
+
+__all__ = [
+    "SETTLE_VELOCITY",
+    "Simulation",
+    "compliance",
+    "export",
+    "load",
+    "settle",
+    "transition",
+]
+
+#: The settling criterion: the simulation is at rest when every joint velocity is below
+#: this (m/s for slides, rad/s for hinges and the object's rotation).
+SETTLE_VELOCITY = 1e-10
+
+#: Most simulated seconds a settle may take before it gives up (a grasp that does not
+#: come to rest: an unstable equilibrium, a dropped object).
+SETTLE_MAX_TIME = 20.0
+
+Model = Union["graspc.Model", str]
+
+
+def _model(model: Model) -> "graspc.Model":
+    return graspc.load(model) if isinstance(model, str) else model
+
+
+def _state(state: Optional[Mapping[str, Any]]) -> Optional[dict]:
+    if state is None:
+        return None
+    st = state.get("state", state)
+    return {k: graspc._plain(v) for k, v in st.items()}
+
+
+def export(
+    model: Model,
+    state: Optional[Mapping[str, Any]] = None,
+    contacts: str = "springs",
+    gravity: Optional[Sequence[float]] = None,
+) -> str:
+    """The MJCF text of ``graspc export mjcf`` (the native writer of the library)."""
+    m = _model(model)
+    g = None if gravity is None else [float(x) for x in gravity]
+    return m._m.export_mjcf(_state(state), contacts, g)
+
+
+def _rotvec(r: np.ndarray) -> np.ndarray:
+    """The rotation vector of a rotation matrix."""
+    c = max(-1.0, min(1.0, (np.trace(r) - 1.0) / 2.0))
+    a = math.acos(c)
+    v = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]])
+    if a < 1e-8:
+        return v / 2.0
+    if math.pi - a < 1e-6:
+        # near π: from the symmetric part
+        w, vecs = np.linalg.eigh((r + r.T) / 2.0)
+        axis = vecs[:, np.argmax(w)]
+        return axis * a * (1.0 if axis @ v >= 0 else -1.0)
+    return v * a / (2.0 * math.sin(a))
+
+
+class Simulation:
+    """A MuJoCo model of a grasp with its graspc meta data: joint addresses in q order,
+    the contacts' springs, the object body. Made by :func:`load`."""
+
+    def __init__(self, model: Model, state: Optional[Mapping[str, Any]], contacts: str, gravity):
+        self.graspc = _model(model)
+        self.state = _state(state)
+        self.contacts_mode = contacts
+        self.xml = export(self.graspc, self.state, contacts, gravity)
+        self.model = mujoco.MjModel.from_xml_string(self.xml)
+        self.data = mujoco.MjData(self.model)
+        mj = self.model
+        self.planar = self.graspc.dims["n_u"] == 3
+        self.object = mj.body("object").id
+        # actuators are in q order; each drives one joint
+        self.q_adr = np.array([mj.jnt_qposadr[mj.actuator_trnid[a, 0]] for a in range(mj.nu)])
+        self.v_adr = np.array([mj.jnt_dofadr[mj.actuator_trnid[a, 0]] for a in range(mj.nu)])
+        self.kq_si_per = np.array(
+            [1e3 if mj.jnt_type[mj.actuator_trnid[a, 0]] == mujoco.mjtJoint.mjJNT_SLIDE else 1e-3
+             for a in range(mj.nu)]
+        )
+        self.prismatic = self.kq_si_per > 1.0
+        nq = mj.nu
+        self.q_model0 = np.asarray(mj.numeric("graspc_q0").data, float)
+        try:
+            self._s = np.asarray(mj.numeric("graspc_synergy").data, float).reshape(nq, -1)
+        except KeyError:
+            self._s = np.zeros((nq, 0))
+        fk = self.graspc.fk(self.state) if self.state is not None else self.graspc.fk()
+        info = self.graspc.compliance()  # the contacts' names, kinds, μ
+        self.contact_info = info["contacts"]
+        self.contacts = []
+        r_ab = np.asarray(fk["object"]["rotation"], float)
+        for c, cf in zip(info["contacts"], fk["contacts"]):
+            name = c["name"]
+            r_ao = np.asarray(cf["object_rotation"], float)
+            n_o = r_ao.T @ np.asarray(cf["normal"], float)
+            entry = {"name": name, "type": c["type"], "mu": c["friction_coefficient"], "normal": n_o,
+                     "slides": [], "hinges": []}
+            for ax in "xyz":
+                jn = f"contact_{name}_{ax}"
+                try:
+                    j = mj.joint(jn)
+                except KeyError:
+                    continue
+                entry["slides"].append((ax, j.qposadr[0], float(j.stiffness[0]), float(mj.qpos_spring[j.qposadr[0]])))
+            for ax in "xyz":
+                try:
+                    t = mj.tendon(f"contact_{name}_r{ax}")
+                except KeyError:
+                    continue
+                entry["hinges"].append((ax, t.id, float(mj.tendon_stiffness[t.id])))
+            try:
+                entry["body"] = mj.body(f"contact_{name}").id
+            except KeyError:
+                entry["body"] = None
+            self.contacts.append(entry)
+        self.r_ab_state = r_ab
+        self.reset()
+
+    def reset(self) -> None:
+        """Back to the exported state (the keyframe `state`), its w applied."""
+        mujoco.mj_resetDataKeyframe(self.model, self.data, self.model.key("state").id)
+        self.data.xfrc_applied[self.object] = self.model.numeric("graspc_xfrc_applied").data
+        mujoco.mj_forward(self.model, self.data)
+
+    def set_wrench(self, w: Sequence[float]) -> None:
+        """Apply graspc's w (N, N·mm; planar (F_x, F_y, M_z)) to the object."""
+        w = np.asarray(w, float)
+        x = np.zeros(6)
+        if self.planar:
+            x[0], x[1], x[5] = w[0], w[1], w[2] * 1e-3
+        else:
+            x[:3], x[3:] = w[:3], w[3:] * 1e-3
+        self.data.xfrc_applied[self.object] = x
+
+    def set_inputs(self, kq: Sequence[float], sigma_ref: Sequence[float]) -> None:
+        """Set the actuators: kp = k_q (graspc units), ctrl = the absolute reference
+        q_r (graspc units: rad, mm); the joint damping follows k_q (c = β k_q)."""
+        mj = self.model
+        kp = np.asarray(kq, float) * self.kq_si_per
+        old = mj.actuator_gainprm[:, 0].copy()
+        mj.actuator_gainprm[:, 0] = kp
+        mj.actuator_biasprm[:, 1] = -kp
+        mj.dof_damping[self.v_adr] *= kp / old
+        qr = np.asarray(sigma_ref, float)
+        self.data.ctrl[:] = np.where(self.prismatic, qr * 1e-3, qr)
+
+    def reference(self, sigma: Sequence[float]) -> np.ndarray:
+        """q_r = q0 + S σ (graspc units) from the model's synergy matrix."""
+        s = self.synergy_matrix()
+        return self.q_model0 + s @ np.asarray(sigma, float)
+
+    def synergy_matrix(self) -> np.ndarray:
+        """S (#q × #σ), the model file's, as the export wrote it."""
+        return self._s
+
+    # --- reading the state in graspc's units -------------------------------------
+    def pose(self) -> tuple:
+        """(u, R): u in graspc's units (spatial: rotation coordinates 0, R the
+        orientation of {B} in {A})."""
+        d = self.data
+        p = d.xpos[self.object] * 1e3
+        r = d.xmat[self.object].reshape(3, 3).copy()
+        if self.planar:
+            return np.array([p[0], p[1], math.atan2(r[1, 0], r[0, 0])]), r
+        return np.array([p[0], p[1], p[2], 0.0, 0.0, 0.0]), r
+
+    def q(self) -> np.ndarray:
+        """Joint displacements relative to graspc's q0 (rad, mm)."""
+        v = self.data.qpos[self.q_adr]
+        return np.where(self.prismatic, v * 1e3, v) - self.q_model0
+
+    def forces(self) -> list:
+        """Per contact: its spring forces in {O} (N; rotational N·mm) as graspc's f
+        (translational then rotational components), the normal force f_n (pushing > 0),
+        |f_t| and the friction usage |f_t|/(μ f_n)."""
+        out = []
+        qp = self.data.qpos
+        for c in self.contacts:
+            lin = np.zeros(3)
+            comps = []
+            for ax, adr, k, ref in c["slides"]:
+                v = k * (qp[adr] - ref)  # N
+                lin["xyz".index(ax)] = v
+                comps.append(v)
+            order = {"soft": ["z"], "complete": ["x", "y", "z"]}.get(c["type"], [])
+            tendon = {ax: (tid, k) for ax, tid, k in c["hinges"]}
+            for ax in order:
+                if ax in tendon:
+                    tid, k = tendon[ax]
+                    # the tendon's length is graspc's rotational strain ρ (rad)
+                    comps.append(k * self.data.ten_length[tid] * 1e3)  # N·m -> N·mm
+            n = c["normal"]
+            fn = float(lin @ n)
+            ft = float(np.linalg.norm(lin - fn * n))
+            mu = c["mu"]
+            usage = ft / (mu * fn) if (mu and fn > 0) else None
+            out.append({"name": c["name"], "f": np.array(comps), "normal_force": fn,
+                        "tangential_force": ft, "friction_usage": usage})
+        return out
+
+    def equality_violation(self) -> float:
+        """The largest violation of an equality constraint (m or rad): the softness of
+        MuJoCo's constraints at the current state."""
+        d = self.data
+        rows = [i for i in range(d.nefc) if d.efc_type[i] == mujoco.mjtConstraint.mjCNSTR_EQUALITY]
+        return float(np.max(np.abs(d.efc_pos[rows]))) if rows else 0.0
+
+    def stiffness_ratio(self) -> float:
+        """ε = the largest k_c · (violation / force) over the loaded contacts: the
+        relative amount by which the constraints' softness, in series with each contact
+        spring, lowers its stiffness (docs/mujoco.md, "Tolerances")."""
+        d, mj = self.data, self.model
+        eps = 0.0
+        for c in self.contacts:
+            try:
+                eq = mj.equality(f"contact_{c['name']}").id
+            except KeyError:
+                continue
+            rows = [i for i in range(d.nefc)
+                    if d.efc_type[i] == mujoco.mjtConstraint.mjCNSTR_EQUALITY and d.efc_id[i] == eq][:3]
+            if not rows or not c["slides"]:
+                continue
+            viol = np.linalg.norm(d.efc_pos[rows])
+            force = np.linalg.norm(d.efc_force[rows])
+            k = max(s[2] for s in c["slides"])
+            if force > 1e-9:
+                eps = max(eps, k * viol / force)
+        return eps
+
+    def run_to_rest(self, max_time: float = SETTLE_MAX_TIME, velocity: float = SETTLE_VELOCITY) -> dict:
+        """Step until every joint velocity is below ``velocity`` (at least 0.05 s); the
+        slowest decay rate λ seen on the way (1/s) bounds the remaining distance from
+        rest by ``velocity / λ``."""
+        mj, d = self.model, self.data
+        chunk = max(1, int(round(0.01 / mj.opt.timestep)))
+        t0 = d.time
+        history = []
+        while True:
+            mujoco.mj_step(mj, d, nstep=chunk)
+            v = float(np.max(np.abs(d.qvel))) if mj.nv else 0.0
+            if not np.isfinite(v):
+                return {"settled": False, "time": d.time - t0, "velocity": v, "decay_rate": 0.0}
+            history.append((d.time, v))
+            if d.time - t0 >= 0.05 and v < velocity:
+                break
+            if d.time - t0 > max_time:
+                return {"settled": False, "time": d.time - t0, "velocity": v,
+                        "decay_rate": _decay(history)}
+        return {"settled": True, "time": d.time - t0, "velocity": v, "decay_rate": _decay(history)}
+
+    def snapshot(self) -> dict:
+        u, r = self.pose()
+        forces = self.forces()
+        return {
+            "u": u,
+            "rotation": r,
+            "q": self.q(),
+            "f": np.concatenate([c["f"] for c in forces]) if forces else np.zeros(0),
+            "contacts": forces,
+        }
+
+
+def _decay(history: list) -> float:
+    """The slowest decay rate of the velocity over the last half of the run, 1/s."""
+    if len(history) < 4:
+        return float("inf")
+    h = history[len(history) // 2:]
+    (t1, v1), (t2, v2) = h[0], h[-1]
+    if v2 <= 0 or v1 <= v2 or t2 <= t1:
+        return float("inf")
+    return math.log(v1 / v2) / (t2 - t1)
+
+
+def load(
+    model: Model,
+    state: Optional[Mapping[str, Any]] = None,
+    contacts: str = "springs",
+    gravity: Optional[Sequence[float]] = None,
+) -> Simulation:
+    """The exported grasp in MuJoCo, at ``state`` (default: the model's start), its w
+    applied."""
+    return Simulation(model, state, contacts, gravity)
+
+
+def _start_with_inputs(m: "graspc.Model", state: Mapping[str, Any]) -> dict:
+    """The model's start configuration (u0, q = 0) with ``state``'s inputs (k_q, σ, w)
+    and active set."""
+    st = _state(state)
+    s0 = _state(m.compliance()["state"])
+    out = dict(st)
+    out["u"], out["q"] = s0["u"], s0["q"]
+    for k in ("f", "tau", "eta"):
+        out[k] = [0.0] * len(st[k])
+    if "rotation" in s0:
+        out["rotation"] = s0["rotation"]
+    return out
+
+
+def settle(
+    model: Model,
+    state: Mapping[str, Any],
+    from_start: bool = True,
+    contacts: str = "springs",
+    gravity: Optional[Sequence[float]] = None,
+    max_time: float = SETTLE_MAX_TIME,
+) -> dict:
+    """Run the exported grasp to rest at ``state``'s inputs (k_q, σ, w) and return the
+    object pose ``u`` (mm, rad; spatial: ``rotation``, the orientation in {A}, and
+    ``u[3:]`` = the rotation vector from ``state``'s orientation to MuJoCo's, about {A}'s
+    axes), the joint displacements ``q`` (relative to q0), the contact forces ``f`` (in
+    graspc's order) and per contact f_n, |f_t| and the friction usage; ``settled``,
+    ``time`` (simulated s), ``velocity`` at rest, ``decay_rate`` (1/s), ``settle_error``
+    (velocity / decay rate: the distance from rest left, m or rad), the equality
+    constraints' ``violation`` and ``stiffness_ratio`` ε.
+
+    ``from_start`` (default): MuJoCo starts from the model's start configuration (u0,
+    q = 0) and must find the equilibrium itself; otherwise it starts at ``state``."""
+    m = _model(model)
+    st = _state(state)
+    init = _start_with_inputs(m, st) if from_start else st
+    sim = load(m, init, contacts, gravity)
+    rest = sim.run_to_rest(max_time)
+    out = sim.snapshot()
+    if not sim.planar:
+        r_ref = np.asarray(st.get("rotation", sim.r_ab_state), float)
+        out["u"][3:] = _rotvec(out["rotation"] @ r_ref.T)
+    out.update(rest)
+    out["settle_error"] = rest["velocity"] / rest["decay_rate"] if rest["decay_rate"] > 0 else float("inf")
+    out["violation"] = sim.equality_violation()
+    out["stiffness_ratio"] = sim.stiffness_ratio()
+    out["simulation"] = sim
+    return out
+
+
+def compliance(
+    model: Model,
+    state: Mapping[str, Any],
+    steps: Optional[Sequence[float]] = None,
+    contacts: str = "springs",
+    max_time: float = SETTLE_MAX_TIME,
+) -> dict:
+    """C_g measured in MuJoCo at ``state``: settle there, then for each wrench
+    component j settle under w ± h_j e_j and take the central difference of the settled
+    poses (rotations as rotation vectors about {A}'s axes). ``steps`` are the h_j
+    (default: 0.01 N for forces, 0.01 N × the model's length for moments, N·mm).
+    Returns ``compliance`` (graspc's units), ``steps``, the largest ``settle_error``
+    and ``stiffness_ratio`` of the settles, and ``truncation``: the entrywise
+    difference between steps h and 2h divided by 3 (Richardson), the central
+    difference's own error estimate."""
+    m = _model(model)
+    st = _state(state)
+    n_u = m.dims["n_u"]
+    if steps is None:
+        fk = m.fk(st)
+        length = max(1.0, float(np.mean([np.linalg.norm(np.asarray(c["object_position"]) - np.asarray(fk["object"]["position"])) for c in fk["contacts"]])))
+        ang = [2] if n_u == 3 else [3, 4, 5]
+        steps = [0.01 * (length if j in ang else 1.0) for j in range(n_u)]
+    steps = np.asarray(steps, float)
+    sim = load(m, st, contacts)
+    w0 = np.asarray(st["w"], float)
+    planar = sim.planar
+    errs, eps = [], []
+
+    def settled_pose(w):
+        sim.reset()
+        sim.set_wrench(w)
+        rest = sim.run_to_rest(max_time)
+        if not rest["settled"]:
+            raise RuntimeError(f"MuJoCo did not come to rest under w = {list(w)}")
+        errs.append(rest["velocity"] / rest["decay_rate"] if rest["decay_rate"] > 0 else float("inf"))
+        eps.append(sim.stiffness_ratio())
+        u, r = sim.pose()
+        return u, r
+
+    def column(j, h):
+        e = np.zeros(n_u)
+        e[j] = h
+        up, rp = settled_pose(w0 + e)
+        um, rm = settled_pose(w0 - e)
+        if planar:
+            return (up - um) / (2 * h)
+        d = np.zeros(6)
+        d[:3] = (up[:3] - um[:3]) / (2 * h)
+        d[3:] = _rotvec(rp @ rm.T) / (2 * h)
+        return d
+
+    c1 = np.column_stack([column(j, steps[j]) for j in range(n_u)])
+    c2 = np.column_stack([column(j, 2 * steps[j]) for j in range(n_u)])
+    return {
+        "compliance": c1,
+        "compliance_2h": c2,
+        "truncation": np.abs(c2 - c1) / 3.0,
+        "steps": steps,
+        "settle_error": max(errs),
+        "stiffness_ratio": max(eps),
+    }
+
+
+def _contact_path_entry(forces: list) -> tuple:
+    fn = [c["normal_force"] for c in forces]
+    usage = [c["friction_usage"] for c in forces]
+    return fn, usage
+
+
+def transition(
+    model: Model,
+    start: Mapping[str, Any],
+    end: Mapping[str, Any],
+    seconds: float = 1.0,
+    contacts: str = "springs",
+    gravity: Optional[Sequence[float]] = None,
+    samples: int = 200,
+    max_time: float = SETTLE_MAX_TIME,
+) -> dict:
+    """Ramp k_q (the actuators' gains) and σ (their controls) linearly from ``start``'s
+    to ``end``'s over ``seconds`` of simulated time, starting at rest at ``start``, then
+    settle; record the path. Returns ``time``, ``u`` (object pose along the path, graspc
+    units), ``normal_force`` and ``friction_usage`` per contact, ``lost_touch`` (any
+    contact whose normal force fell below 0 on the way: it pulled — a spring that a real
+    contact would not hold), ``slipped`` (any contact whose friction usage exceeded 1),
+    ``final`` (the settled state, as :func:`settle`) and ``end`` (graspc's, for
+    comparison)."""
+    m = _model(model)
+    st0, st1 = _state(start), _state(end)
+    sim = load(m, st0, contacts, gravity)
+    rest0 = sim.run_to_rest(max_time)
+    kq0, kq1 = np.asarray(st0["kq"], float), np.asarray(st1["kq"], float)
+    s0, s1 = np.asarray(st0["sigma"], float), np.asarray(st1["sigma"], float)
+    w0, w1 = np.asarray(st0["w"], float), np.asarray(st1["w"], float)
+    dt = sim.model.opt.timestep
+    total = max(1, int(round(seconds / dt)))
+    every = max(1, total // samples)
+    times, us, fns, usages = [], [], [], []
+    names = [c["name"] for c in sim.contacts]
+    for i in range(total + 1):
+        a = i / total
+        sim.set_inputs((1 - a) * kq0 + a * kq1, sim.reference((1 - a) * s0 + a * s1))
+        sim.set_wrench((1 - a) * w0 + a * w1)
+        if i % every == 0 or i == total:
+            u, _ = sim.pose()
+            fn, use = _contact_path_entry(sim.forces())
+            times.append(sim.data.time)
+            us.append(u)
+            fns.append(fn)
+            usages.append(use)
+        mujoco.mj_step(sim.model, sim.data)
+    rest = sim.run_to_rest(max_time)
+    final = sim.snapshot()
+    final.update(rest)
+    if not sim.planar:
+        r_ref = np.asarray(st1.get("rotation", sim.r_ab_state), float)
+        final["u"][3:] = _rotvec(final["rotation"] @ r_ref.T)
+    fns_a = np.array(fns, float)
+    use_a = np.array([[np.nan if x is None else x for x in row] for row in usages], float)
+    return {
+        "time": np.array(times),
+        "u": np.array(us),
+        "contacts": names,
+        "normal_force": fns_a,
+        "friction_usage": use_a,
+        "lost_touch": bool(np.any(fns_a < 0)),
+        "slipped": bool(np.nanmax(use_a, initial=0.0) > 1.0),
+        "start_rest": rest0,
+        "final": final,
+        "end": st1,
+    }
+
+
+def plot(path: dict, file: str, title: str = "") -> None:
+    """The path of :func:`transition` as a figure: object pose, normal forces and
+    friction usage against time (matplotlib, any format it writes)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t = path["time"]
+    u = path["u"]
+    n_u = u.shape[1]
+    fig, ax = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
+    labels = ["x", "y", "θ"] if n_u == 3 else ["x", "y", "z"]
+    for j, lab in enumerate(labels):
+        ax[0].plot(t, u[:, j] - u[0, j], label=f"{lab} − start ({'rad' if lab == 'θ' else 'mm'})")
+    ax[0].set_ylabel("object pose")
+    ax[0].legend(fontsize=8)
+    for k, name in enumerate(path["contacts"]):
+        ax[1].plot(t, path["normal_force"][:, k], label=name)
+        ax[2].plot(t, path["friction_usage"][:, k], label=name)
+    ax[1].axhline(0, color="k", lw=0.5)
+    ax[1].set_ylabel("normal force f_n (N)")
+    ax[1].legend(fontsize=8)
+    ax[2].axhline(1, color="r", lw=0.5, ls="--")
+    ax[2].set_ylabel("friction usage |f_t|/(μ f_n)")
+    ax[2].set_xlabel("simulated time (s)")
+    fig.suptitle(title or "graspc.mujoco transition")
+    fig.tight_layout()
+    fig.savefig(file)
+    plt.close(fig)
+
+
+def _read(file: str) -> dict:
+    with open(file) as f:
+        return json.load(f)
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    """``python -m graspc.mujoco transition MODEL --start A.json --end B.json``."""
+    p = argparse.ArgumentParser(prog="python -m graspc.mujoco", description=__doc__.split("\n\n")[0])
+    sub = p.add_subparsers(dest="command", required=True)
+    t = sub.add_parser("transition", help="ramp k_q and σ from one state to another in MuJoCo")
+    t.add_argument("model")
+    t.add_argument("--start", help="start state (JSON; default: the model's start)")
+    t.add_argument("--end", required=True, help="end state (JSON: a compliance/regulate answer)")
+    t.add_argument("--seconds", type=float, default=1.0)
+    t.add_argument("--contacts", default="springs", choices=["springs", "contacts"])
+    t.add_argument("--gravity", help="X,Y,Z in m/s² in {A}")
+    t.add_argument("--plot", help="write the path's figure here (PNG, SVG, PDF)")
+    t.add_argument("--json", action="store_true", help="print the summary as JSON")
+    a = p.parse_args(argv)
+    m = graspc.load(a.model)
+    start = _read(a.start) if a.start else m.compliance()
+    end = _read(a.end)
+    g = None if a.gravity is None else [float(x) for x in a.gravity.split(",")]
+    path = transition(m, start, end, a.seconds, a.contacts, g)
+    if a.plot:
+        plot(path, a.plot, f"{m.name}: transition over {a.seconds} s ({a.contacts})")
+    end_u = np.asarray(_state(end)["u"], float)
+    summary = {
+        "model": m.name,
+        "seconds": a.seconds,
+        "lost_touch": path["lost_touch"],
+        "slipped": path["slipped"],
+        "final_u": path["final"]["u"].tolist(),
+        "graspc_u": end_u.tolist(),
+        "max_u_error": float(np.max(np.abs(path["final"]["u"] - end_u))),
+        "settled": path["final"]["settled"],
+    }
+    if a.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        for k, v in summary.items():
+            print(f"{k}: {v}")
+    return 0 if path["final"]["settled"] else 1
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
