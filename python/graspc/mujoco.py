@@ -56,6 +56,9 @@ SETTLE_VELOCITY = 1e-10
 #: come to rest: an unstable equilibrium, a dropped object).
 SETTLE_MAX_TIME = 20.0
 
+#: The slack of the contact checks along a path, N: graspc's FORCE_TOLERANCE.
+FORCE_SLACK = 1e-9
+
 Model = Union["graspc.Model", str]
 
 
@@ -453,8 +456,9 @@ def transition(
     samples: int = 200,
     max_time: float = SETTLE_MAX_TIME,
 ) -> dict:
-    """Ramp k_q (the actuators' gains) and σ (their controls) linearly from ``start``'s
-    to ``end``'s over ``seconds`` of simulated time, starting at rest at ``start``, then
+    """Ramp k_q (the actuators' gains), σ (their controls) and w from ``start``'s to
+    ``end``'s over ``seconds`` of simulated time (a smooth ramp, 3s² − 2s³ of the time
+    fraction s), starting at rest at ``start``, then
     settle; record the path. Returns ``time``, ``u`` (object pose along the path, graspc
     units), ``normal_force`` and ``friction_usage`` per contact, ``lost_touch`` (any
     contact whose normal force fell below 0 on the way: it pulled — a spring that a real
@@ -474,7 +478,9 @@ def transition(
     times, us, fns, usages = [], [], [], []
     names = [c["name"] for c in sim.contacts]
     for i in range(total + 1):
-        a = i / total
+        # a smooth ramp (zero rate at both ends: no jerk at the start or the end)
+        x = i / total
+        a = x * x * (3.0 - 2.0 * x)
         sim.set_inputs((1 - a) * kq0 + a * kq1, sim.reference((1 - a) * s0 + a * s1))
         sim.set_wrench((1 - a) * w0 + a * w1)
         if i % every == 0 or i == total:
@@ -493,14 +499,19 @@ def transition(
         final["u"][3:] = _rotvec(final["rotation"] @ r_ref.T)
     fns_a = np.array(fns, float)
     use_a = np.array([[np.nan if x is None else x for x in row] for row in usages], float)
+    mus = np.array([np.nan if c["mu"] is None else c["mu"] for c in sim.contacts], float)
+    # graspc's slack (FORCE_TOLERANCE, 1e-9 N): pulling below −slack, or a tangential
+    # force above μ f_n + slack
+    ft = np.nan_to_num(use_a) * mus * np.maximum(fns_a, 0.0)
+    slip = np.nan_to_num(ft - mus * fns_a) > FORCE_SLACK
     return {
         "time": np.array(times),
         "u": np.array(us),
         "contacts": names,
         "normal_force": fns_a,
         "friction_usage": use_a,
-        "lost_touch": bool(np.any(fns_a < 0)),
-        "slipped": bool(np.nanmax(use_a, initial=0.0) > 1.0),
+        "lost_touch": bool(np.any(fns_a < -FORCE_SLACK)),
+        "slipped": bool(np.any(slip)),
         "start_rest": rest0,
         "final": final,
         "end": st1,

@@ -1,0 +1,181 @@
+"""The paper's dynamic check in MuJoCo (graspc.mujoco, docs/mujoco.md): MuJoCo runs
+for real here (the test venv installs the pinned ``mujoco``), nothing is skipped.
+
+Tolerances (docs/mujoco.md, "Tolerances"), from the two ways MuJoCo's rest can differ
+from graspc's equilibrium:
+
+* **settling**: a run stops when every joint velocity is below v = SETTLE_VELOCITY; the
+  velocity decays at the measured slowest rate λ, so the state is within
+  e_s = v / λ (m, rad) of rest — reported as ``settle_error``;
+* **constraint softness**: the `connect` equalities that join each contact spring to the
+  hand are soft (solref = 2 Δt, solimp d = 0.9999); at rest each is stretched in series
+  with its contact spring, which lowers that spring's stiffness by the relative amount
+  ε = k_c · violation / force (``stiffness_ratio``, measured at rest). A relative change
+  ε of the contact stiffnesses moves the equilibrium by at most ε times its distance
+  from the unloaded start (the contacts' share of the compliance is at most all of it).
+
+So |x_MuJoCo − x_graspc| ≤ S (ε |Δx| + e_s) per quantity, with S = 10 a safety factor
+for the linearisation; forces: S (ε |f| + k_max e_s). For C_g, measured by central
+differences of settled poses under w ± h e_j: the difference's own truncation error
+c h², estimated by Richardson from the steps h and 2h as |C(2h) − C(h)| / 3 (taken
+twice, for the next order and the estimate's noise), plus S (ε |C| + 2 e_s / h) per
+entry (the settling error of two settles divided by the step).
+"""
+
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import graspc
+import graspc.mujoco as gm
+
+SAFETY = 10.0
+
+# one loaded state per model, each a stable equilibrium that graspc solves from the start
+CASES = {
+    # the paper's Fig. 3 state (Sec. VI, (44))
+    "rrr2d": dict(kq=350, sigma=[-0.76, 0.21, 0.54]),
+    # the spatial test pinch, closed a little (hard + soft contact)
+    "pinch3d": dict(sigma=[0.05, 0.02]),
+    # the DLR/HIT Hand II ball grasp at the VI-D loaded inputs' scale
+    "dlr_hit_ii": dict(sigma=[0.6], kq=400),
+}
+
+
+@pytest.fixture(scope="module", params=sorted(CASES))
+def case(request):
+    m = graspc.load(request.param)
+    ans = m.compliance(**CASES[request.param])
+    # `springs` contacts are bilateral: the state must be a stable equilibrium (MuJoCo
+    # comes to rest only there), not a valid grasp (pinch3d's slips: usage 1.5)
+    assert ans["stable"], f"{request.param}: the test state must be stable"
+    return request.param, m, ans
+
+
+def _rotvec(r):
+    return gm._rotvec(np.asarray(r, float))
+
+
+def test_export_mjcf_loads_in_mujoco():
+    import mujoco
+
+    m = graspc.load("pinch3d")
+    xml = m._m.export_mjcf(None, "springs", None)
+    assert xml.lstrip().startswith("<!--") and "Units: MuJoCo's SI" in xml
+    mj = mujoco.MjModel.from_xml_string(xml)
+    assert mj.body("object").id > 0
+    # the exported state is qpos0 and the keyframe `state`
+    key = mj.key("state")
+    np.testing.assert_allclose(mj.key_qpos[key.id], mj.qpos0, atol=1e-12)
+    # ctrl = q_r = q0 + S σ at the start: q0
+    np.testing.assert_allclose(mj.key_ctrl[key.id], mj.numeric("graspc_q0").data, atol=1e-12)
+    # kp = k_q in SI
+    kq = np.asarray(m.compliance()["state"]["kq"]) * 1e-3
+    np.testing.assert_allclose(mj.actuator_gainprm[:, 0], kq)
+    # the object's centre of mass is {B}
+    np.testing.assert_allclose(mj.body_ipos[mj.body("object").id], 0.0, atol=0)
+    # bad arguments are named errors
+    with pytest.raises(graspc.GraspcError) as e:
+        m._m.export_mjcf(None, "bogus", None)
+    assert e.value.kind == "usage" and "bogus" in e.value.message
+    with pytest.raises(graspc.GraspcError) as e:
+        m._m.export_mjcf(None, "springs", [0.0, 1.0])
+    assert e.value.kind == "usage"
+
+
+def test_settle_equals_graspc(case):
+    """MuJoCo, started at the model's start (u0, q = 0) with the state's k_q, σ and w,
+    comes to rest at graspc's equilibrium: object pose, q, contact forces."""
+    name, m, ans = case
+    st = ans["state"]
+    sim = gm.settle(m, ans)
+    assert sim["settled"], f"{name}: MuJoCo did not come to rest"
+    eps, es = sim["stiffness_ratio"], sim["settle_error"]
+    assert eps < 1e-3 and es < 1e-9, (eps, es)
+    start = m.compliance()["state"]
+    u_gr, u0 = np.asarray(st["u"], float), np.asarray(start["u"], float)
+    du = np.abs(u_gr - u0)
+    if len(u_gr) == 6:
+        du[3:] = np.linalg.norm(_rotvec(np.asarray(st["rotation"]) @ np.asarray(start["rotation"]).T))
+    # u: lengths in mm (e_s in m: × 1e3), angles in rad
+    tol_u = SAFETY * (eps * du.max() + 1e3 * es)
+    err_u = np.abs(sim["u"] - u_gr).max()
+    q_gr = np.asarray(st["q"], float)
+    tol_q = SAFETY * (eps * np.abs(q_gr).max() + es)
+    err_q = np.abs(sim["q"] - q_gr).max()
+    f_gr = np.asarray(st["f"], float)
+    kmax = max(max(s[2] for s in c["slides"]) for c in sim["simulation"].contacts)
+    tol_f = SAFETY * (eps * np.abs(f_gr).max() + kmax * es)
+    err_f = np.abs(sim["f"] - f_gr).max()
+    print(f"{name}: |Δu| {err_u:.2e} (tol {tol_u:.2e}), |Δq| {err_q:.2e} (tol {tol_q:.2e}), "
+          f"|Δf| {err_f:.2e} N (tol {tol_f:.2e}); ε {eps:.2e}, e_s {es:.2e}")
+    assert err_u <= tol_u
+    assert err_q <= tol_q
+    assert err_f <= tol_f
+
+
+def test_compliance_equals_graspc(case):
+    """C_g measured in MuJoCo by small wrenches (xfrc_applied) equals graspc's."""
+    name, m, ans = case
+    C = np.asarray(ans["compliance"], float)
+    meas = gm.compliance(m, ans)
+    h = meas["steps"]
+    eps, es = meas["stiffness_ratio"], meas["settle_error"]
+    n_u = len(h)
+    angle = [False, False, True] if n_u == 3 else [False] * 3 + [True] * 3
+    # e_s in the row's unit: mm (× 1e3) or rad
+    row_scale = np.array([1.0 if a else 1e3 for a in angle])
+    tol = (2.0 * meas["truncation"]
+           + SAFETY * (eps * np.abs(C).max() + 2.0 * np.outer(row_scale, 1.0 / h) * es))
+    err = np.abs(meas["compliance"] - C)
+    print(f"{name}: max |ΔC| {err.max():.2e} (max |C| {np.abs(C).max():.2e}), "
+          f"max err/tol {np.max(err / tol):.2f}; ε {eps:.2e}, e_s {es:.2e}")
+    assert np.all(err <= tol), (err, tol)
+
+
+def _preloaded(m):
+    """rrr2d 30 % of the way to Fig. 3 (σ), squeezing the ball with 0.41 N: the
+    unloaded start has no squeeze, so any acceleration of the ball there needs friction
+    beyond the cone (a transition from it slips at once, and `transition` says so)."""
+    return m.compliance(sigma=list(0.3 * np.asarray(CASES["rrr2d"]["sigma"])))
+
+
+def test_transition_rrr2d_to_fig3(tmp_path):
+    """The Fig. 3 state reached dynamically from a preloaded grasp: σ and k_q ramped
+    over 0.5 s; the path keeps both contacts pushing inside their cones, and the final
+    rest is graspc's answer."""
+    m = graspc.load("rrr2d")
+    start = _preloaded(m)
+    end = m.compliance(**CASES["rrr2d"])
+    path = gm.transition(m, start, end, seconds=0.5)
+    assert path["final"]["settled"]
+    assert not path["lost_touch"] and not path["slipped"]
+    assert path["u"].shape[1] == 3 and len(path["time"]) > 10
+    err = np.abs(path["final"]["u"] - np.asarray(end["state"]["u"])).max()
+    assert err < 1e-4, err
+    gm.plot(path, str(tmp_path / "path.png"), "rrr2d")
+    assert (tmp_path / "path.png").stat().st_size > 1000
+    # from the unloaded start the same command slips at once (no squeeze to hold it)
+    assert gm.transition(m, m.compliance(), end, seconds=0.5)["slipped"]
+
+
+def test_command_line_transition(tmp_path):
+    m = graspc.load("rrr2d")
+    end = tmp_path / "end.json"
+    end.write_text(json.dumps(graspc._plain(m.compliance(**CASES["rrr2d"]))))
+    start = tmp_path / "start.json"
+    start.write_text(json.dumps(graspc._plain(_preloaded(m))))
+    out = subprocess.run(
+        [sys.executable, "-m", "graspc.mujoco", "transition", "rrr2d", "--start", str(start),
+         "--end", str(end),
+         "--seconds", "0.3", "--plot", str(tmp_path / "p.svg"), "--json"],
+        capture_output=True, text=True, check=True,
+    )
+    summary = json.loads(out.stdout)
+    assert summary["settled"] and not summary["lost_touch"] and not summary["slipped"]
+    assert summary["max_u_error"] < 1e-4
+    assert (tmp_path / "p.svg").exists()
