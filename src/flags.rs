@@ -17,6 +17,8 @@ const FLAGS: &[&str] = &[
     "max_iter",
     "grid",
     "jobs",
+    "contacts",
+    "gravity",
 ];
 
 /// The flag of a library argument name (`kq_start` → `--kq-start`); any other name as

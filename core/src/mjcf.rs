@@ -399,7 +399,10 @@ fn check_state(model: &Model, s: &ExportState) -> Result<(), Error> {
         ));
     }
     if let Some(i) = s.kq.iter().position(|&k| k <= 0.0) {
-        return Err(usage("kq", format!("kq[{i}] = {} must be positive", s.kq[i])));
+        return Err(usage(
+            "kq",
+            format!("kq[{i}] = {} must be positive", s.kq[i]),
+        ));
     }
     Ok(())
 }
@@ -869,7 +872,11 @@ impl<'a> Writer<'a> {
             let (condim, fr) = match (c.ctype, c.friction) {
                 (ContactType::Soft, Some(mu)) => (
                     4,
-                    format!("{} {} 0.0001", num(mu), num(m(c.torsional_friction.unwrap_or(0.0)))),
+                    format!(
+                        "{} {} 0.0001",
+                        num(mu),
+                        num(m(c.torsional_friction.unwrap_or(0.0)))
+                    ),
                 ),
                 (_, Some(mu)) => (3, format!("{} 0.005 0.0001", num(mu))),
                 (_, None) => (1, "0 0.005 0.0001".into()),
@@ -888,7 +895,8 @@ impl<'a> Writer<'a> {
                     num(m(r)),
                     pos_m(centre)
                 ));
-            } else if self.opts.contacts == ContactMode::Contacts && c.ctype != ContactType::Complete
+            } else if self.opts.contacts == ContactMode::Contacts
+                && c.ctype != ContactType::Complete
             {
                 // a contact on the root link (a palm pad): a thin box pad under {H}
                 let kn = self.normal_stiffness(c);
@@ -1042,7 +1050,10 @@ impl<'a> Writer<'a> {
             .map(|l| l.visual.clone())
             .unwrap_or_default();
         for v in visuals {
-            let o = t.compose(&Pose::from_xyz_rpy(v.origin.xyz.map(|x| x * unit), *v.origin.rpy));
+            let o = t.compose(&Pose::from_xyz_rpy(
+                v.origin.xyz.map(|x| x * unit),
+                *v.origin.rpy,
+            ));
             let at = format!(
                 "pos=\"{}\" quat=\"{}\" contype=\"0\" conaffinity=\"0\" group=\"2\" mass=\"0\"",
                 pos_m(o.p),
@@ -1061,9 +1072,10 @@ impl<'a> Writer<'a> {
                     s(*radius),
                     s(length / 2.0)
                 )),
-                urdf_rs::Geometry::Sphere { radius } => {
-                    self.line(&format!("<geom type=\"sphere\" size=\"{}\" {at}/>", s(*radius)))
-                }
+                urdf_rs::Geometry::Sphere { radius } => self.line(&format!(
+                    "<geom type=\"sphere\" size=\"{}\" {at}/>",
+                    s(*radius)
+                )),
                 urdf_rs::Geometry::Capsule { radius, length } => self.line(&format!(
                     "<geom type=\"capsule\" size=\"{} {}\" {at}/>",
                     s(*radius),
@@ -1127,7 +1139,11 @@ impl<'a> Writer<'a> {
             }
             Some(Shape::Box { size }) => {
                 let s = size.map(m);
-                let s = if planar { [s[0], s[1], s[0].min(s[1])] } else { s };
+                let s = if planar {
+                    [s[0], s[1], s[0].min(s[1])]
+                } else {
+                    s
+                };
                 let mass = rho * s[0] * s[1] * s[2];
                 (
                     mass,
@@ -1151,7 +1167,9 @@ impl<'a> Writer<'a> {
             }
             None => {
                 let frames_b = graspc_codegen::grasp::start_object_frames(self.model);
-                let r = m(graspc_codegen::grasp::default_length_scale(self.model, &frames_b));
+                let r = m(graspc_codegen::grasp::default_length_scale(
+                    self.model, &frames_b,
+                ));
                 let mass = rho * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
                 (mass, [0.4 * mass * r * r; 3])
             }
@@ -1174,7 +1192,11 @@ impl<'a> Writer<'a> {
             )),
             Some(Shape::Box { size }) => {
                 let s = size.map(m);
-                let s = if planar { [s[0], s[1], s[0].min(s[1])] } else { s };
+                let s = if planar {
+                    [s[0], s[1], s[0].min(s[1])]
+                } else {
+                    s
+                };
                 self.line(&format!(
                     "<geom name=\"object\" type=\"box\" size=\"{}\" {contact} {rgba} mass=\"0\"/>",
                     nums(&s.map(|x| x / 2.0))
@@ -1285,7 +1307,11 @@ impl<'a> Writer<'a> {
                 }
             }
         }
-        let n = if self.model.kind == Kind::Planar { 2 } else { 1 };
+        let n = if self.model.kind == Kind::Planar {
+            2
+        } else {
+            1
+        };
         for _ in 0..n {
             self.depth -= 1;
             self.line("</body>");
@@ -1343,7 +1369,12 @@ impl<'a> Writer<'a> {
             ));
             return;
         }
-        let pairs: Vec<(usize, f64)> = c.selection.iter().copied().zip(c.stiffness.iter().copied()).collect();
+        let pairs: Vec<(usize, f64)> = c
+            .selection
+            .iter()
+            .copied()
+            .zip(c.stiffness.iter().copied())
+            .collect();
         let trans: Vec<(usize, f64)> = pairs.iter().copied().filter(|(s, _)| *s < 3).collect();
         let rot: Vec<(usize, f64)> = pairs
             .iter()
@@ -1389,7 +1420,8 @@ impl<'a> Writer<'a> {
                 num(ksi),
                 num(beta * ksi)
             ));
-            self.qpos.push((format!("contact_{}_{axis}", c.name), vec![m(p[a])]));
+            self.qpos
+                .push((format!("contact_{}_{axis}", c.name), vec![m(p[a])]));
         }
         self.line(&inertial);
         self.line(&format!("<site name=\"contact_{nm}_o\" size=\"0.001\"/>"));
@@ -1430,10 +1462,13 @@ impl<'a> Writer<'a> {
                     num(m(pj[a])),
                     num(beta * kmean * 1e3)
                 ));
-                self.qpos.push((format!("contact_{}_p{e}_{axis}", c.name), vec![m(pj[a])]));
+                self.qpos
+                    .push((format!("contact_{}_p{e}_{axis}", c.name), vec![m(pj[a])]));
             }
             self.line(&inertial);
-            self.line(&format!("<site name=\"contact_{nm}_p{e}_o\" size=\"0.001\"/>"));
+            self.line(&format!(
+                "<site name=\"contact_{nm}_p{e}_o\" size=\"0.001\"/>"
+            ));
             self.depth -= 1;
             self.line("</body>");
             self.equality.push(format!(
