@@ -239,6 +239,24 @@ class Model:
         return _convert(self._m.fk(plain))
 
     @_wrap_errors
+    def export_mjcf(
+        self,
+        state: Optional[Mapping[str, Any]] = None,
+        contacts: str = "springs",
+        gravity: Optional[Sequence[float]] = None,
+    ) -> str:
+        """The MJCF text (MuJoCo) of ``graspc export mjcf`` at the start or at ``state``
+        (a ``compliance()`` result, or its ``"state"``, works): ``contacts`` ``springs``
+        (graspc's contact springs) or ``contacts`` (MuJoCo contacts), ``gravity`` in {A},
+        m/s² (docs/mujoco.md; ``graspc.mujoco`` runs it)."""
+        st = None
+        if state is not None:
+            st = state.get("state", state) if isinstance(state, Mapping) else state
+            st = _plain(dict(st))
+        g = None if gravity is None else [float(x) for x in gravity]
+        return self._m.export_mjcf(st, contacts, g)
+
+    @_wrap_errors
     def sweep(
         self,
         cases: Iterable[Mapping[str, Any]],

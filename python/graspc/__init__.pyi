@@ -65,6 +65,13 @@ class Model:
         """E, Φ*, the named blocks and C_g at a state, the keys of ``graspc eval --json``."""
     def fk(self, state: Optional[Mapping[str, Any]] = None) -> dict[str, Any]:
         """Link and contact frames in {A}, mm, the keys of ``graspc fk --json``."""
+    def export_mjcf(
+        self,
+        state: Optional[Mapping[str, Any]] = None,
+        contacts: str = "springs",
+        gravity: Optional[Sequence[float]] = None,
+    ) -> str:
+        """The MJCF text of ``graspc export mjcf`` (docs/mujoco.md)."""
     def sweep(
         self,
         cases: Iterable[Mapping[str, Any]],

@@ -82,7 +82,7 @@ def export(
     """The MJCF text of ``graspc export mjcf`` (the native writer of the library)."""
     m = _model(model)
     g = None if gravity is None else [float(x) for x in gravity]
-    return m._m.export_mjcf(_state(state), contacts, g)
+    return m.export_mjcf(_state(state), contacts, g)
 
 
 def _rotvec(r: np.ndarray) -> np.ndarray:
@@ -526,7 +526,7 @@ def plot(path: dict, file: str, title: str = "") -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    t = path["time"]
+    t = path["time"] - path["time"][0]
     u = path["u"]
     n_u = u.shape[1]
     fig, ax = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
@@ -543,7 +543,7 @@ def plot(path: dict, file: str, title: str = "") -> None:
     ax[1].legend(fontsize=8)
     ax[2].axhline(1, color="r", lw=0.5, ls="--")
     ax[2].set_ylabel("friction usage |f_t|/(μ f_n)")
-    ax[2].set_xlabel("simulated time (s)")
+    ax[2].set_xlabel("simulated time since the ramp began (s)")
     fig.suptitle(title or "graspc.mujoco transition")
     fig.tight_layout()
     fig.savefig(file)

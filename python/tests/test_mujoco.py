@@ -64,7 +64,7 @@ def test_export_mjcf_loads_in_mujoco():
     import mujoco
 
     m = graspc.load("pinch3d")
-    xml = m._m.export_mjcf(None, "springs", None)
+    xml = m.export_mjcf()
     assert xml.lstrip().startswith("<!--") and "Units: MuJoCo's SI" in xml
     mj = mujoco.MjModel.from_xml_string(xml)
     assert mj.body("object").id > 0
@@ -80,10 +80,10 @@ def test_export_mjcf_loads_in_mujoco():
     np.testing.assert_allclose(mj.body_ipos[mj.body("object").id], 0.0, atol=0)
     # bad arguments are named errors
     with pytest.raises(graspc.GraspcError) as e:
-        m._m.export_mjcf(None, "bogus", None)
+        m.export_mjcf(contacts="bogus")
     assert e.value.kind == "usage" and "bogus" in e.value.message
     with pytest.raises(graspc.GraspcError) as e:
-        m._m.export_mjcf(None, "springs", [0.0, 1.0])
+        m.export_mjcf(gravity=[0.0, 1.0])
     assert e.value.kind == "usage"
 
 
