@@ -43,6 +43,7 @@ __all__ = [
     "Simulation",
     "compliance",
     "export",
+    "hold",
     "load",
     "settle",
     "transition",
@@ -438,6 +439,65 @@ def compliance(
         "settle_error": max(errs),
         "stiffness_ratio": max(eps),
     }
+
+
+def hold(
+    model: Model,
+    state: Mapping[str, Any],
+    seconds: float = 1.0,
+    gravity: Sequence[float] = (0.0, 0.0, -9.81),
+    contacts: str = "contacts",
+) -> dict:
+    """Start at ``state`` with its k_q and σ held, under ``gravity`` (m/s² in {A}),
+    with MuJoCo's own contacts by default, and simulate ``seconds``: does the hand hold
+    the object? Returns ``u_start``, ``u_end`` (graspc units), ``drift`` (how far {B}
+    moved, mm), ``touching`` (the fingertips touching the object at the end, of
+    ``contacts``), ``min_touching`` (the fewest at any sample on the way) and the
+    object's ``mass`` (kg) — its weight is the load graspc should be asked about."""
+    sim = load(model, state, contacts, gravity)
+    mj, d = sim.model, sim.data
+    obj_geom = mj.geom("object").id
+    tips = {mj.geom(f"contact_{c['name']}_tip").id for c in sim.contacts
+            if _has_geom(mj, f"contact_{c['name']}_tip")}
+
+    def touching() -> int:
+        seen = set()
+        for i in range(d.ncon):
+            g1, g2 = d.contact[i].geom1, d.contact[i].geom2
+            if obj_geom in (g1, g2):
+                other = g2 if g1 == obj_geom else g1
+                if other in tips:
+                    seen.add(other)
+        return len(seen)
+
+    u0, _ = sim.pose()
+    steps = max(1, int(round(seconds / mj.opt.timestep)))
+    chunk = max(1, steps // 100)
+    fewest = len(tips)
+    done = 0
+    while done < steps:
+        n = min(chunk, steps - done)
+        mujoco.mj_step(mj, d, nstep=n)
+        done += n
+        fewest = min(fewest, touching())
+    u1, _ = sim.pose()
+    return {
+        "u_start": u0,
+        "u_end": u1,
+        "drift": float(np.linalg.norm(u1[:3 if not sim.planar else 2] - u0[:3 if not sim.planar else 2])),
+        "touching": touching(),
+        "min_touching": fewest,
+        "contacts": len(tips),
+        "mass": float(mj.body_subtreemass[sim.object]),
+    }
+
+
+def _has_geom(mj, name: str) -> bool:
+    try:
+        mj.geom(name)
+        return True
+    except KeyError:
+        return False
 
 
 def _contact_path_entry(forces: list) -> tuple:

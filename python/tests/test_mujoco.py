@@ -179,3 +179,30 @@ def test_command_line_transition(tmp_path):
     assert summary["settled"] and not summary["lost_touch"] and not summary["slipped"]
     assert summary["max_u_error"] < 1e-4
     assert (tmp_path / "p.svg").exists()
+
+
+def test_contacts_mode_holds_the_ball_and_an_opening_command_drops_it():
+    """`contacts` mode on rrr2d under gravity (−y of {A}, 9.81 m/s²): at the Fig. 3
+    command the fingertips squeeze the 33 g ball with 1.05 N each (graspc, asked about
+    the ball's weight as w: a valid grasp) and MuJoCo holds it: both fingertips touch it
+    for the whole second, and it sinks by less than 5 mm. The stated distance: graspc's
+    own answer under the weight is 1.19 mm lower (C_yy m g); MuJoCo's contacts add their
+    own tangential compliance (soft constraints, not k_c) and a friction creep of
+    ≈ 0.04 mm/s (measured: 2.5 mm in all). A command that opens the hand (σ_1 = +0.3)
+    is not a valid grasp for graspc (its contacts pull) and MuJoCo drops the ball."""
+    m = graspc.load("rrr2d")
+    g = [0.0, -9.81, 0.0]
+    good = m.compliance(**CASES["rrr2d"])
+    held = gm.hold(m, good, 1.0, gravity=g)
+    weight = [0.0, -held["mass"] * 9.81, 0.0]
+    assert m.compliance(w=weight, **CASES["rrr2d"])["valid"]
+    assert held["min_touching"] == held["contacts"] == 2
+    assert held["drift"] < 5.0, held
+    opened = dict(sigma=[0.3, 0.0, 0.0])
+    bad = m.compliance(**opened)
+    verdict = m.compliance(w=weight, **opened)
+    assert not verdict["valid"]
+    assert all(c["normal_force"] < 0 for c in verdict["contacts"])
+    dropped = gm.hold(m, bad, 1.0, gravity=g)
+    assert dropped["touching"] == 0
+    assert dropped["u_start"][1] - dropped["u_end"][1] > 50.0, dropped
