@@ -15,9 +15,10 @@
 //!   synergy reference q_r = q0 + S σ (absolute, as qpos is); mimic joints follow their
 //!   leader through a joint equality;
 //! - `springs`: each contact is a body on the object at {O}, on slide joints along {O}'s
-//!   axes (and hinges for the rotational strain of soft and complete contacts) whose
-//!   stiffnesses are the contact's, joined to the hand's {H} by a `connect` (hard: the
-//!   point) or a `weld` (soft, complete: the frame) equality between two sites;
+//!   axes whose stiffnesses are the contact's, joined to the hand's {H} by a `connect`
+//!   equality between two sites; the rotational strain ρ of soft and complete contacts
+//!   is measured by hand points {H} + ℓ e_j followed on free slides, and sprung by fixed
+//!   tendons (their energy is graspc's ½ k ρ² exactly; docs/mujoco.md);
 //! - `contacts`: MuJoCo contacts between a fingertip sphere at {H} and the object's shape,
 //!   with the contact's μ (complete contacts: a weld).
 
@@ -799,8 +800,9 @@ impl<'a> Writer<'a> {
         if springs {
             let _ = writeln!(
                 t,
-                "  Contacts `springs`: each contact is a chain of bodies ({} kg each) on the object at\n  {{O}}: slides along {{O}}'s axes with the contact's translational stiffness, hinges for the\n  rotational strain (soft: z spring then x, y free; complete: x, y, z springs), joined to\n  {{H}} on the hand by an equality between sites (hard: connect, soft/complete: weld) with\n  solref = ({}, 1) (2 timesteps) and solimp = ({}). Collisions are off. A unilateral\n  contact is a spring while closed (as exported) and absent while open.",
+                "  Contacts `springs`: each contact is a body ({} kg) on the object at {{O}} on slides along\n  {{O}}'s axes with the contact's translational stiffness, joined to {{H}} on the hand by a\n  connect equality between sites; soft and complete contacts add hand points {{H}} + l e_j\n  (l = {} mm) followed by bodies on free slides (connects), and their rotational strain\n  rho = vee(R - R^T)/2 (graspc's) as fixed tendons of those slides with the contact's\n  rotational stiffness. Equalities: solref = ({}, 1) (2 timesteps), solimp = ({}).\n  Collisions are off. A unilateral contact is a spring while closed (as exported) and\n  absent while open.",
                 num(o.contact_body_mass),
+                num(ROTATION_ARM),
                 num(2.0 * o.timestep),
                 nums(&EQUALITY_SOLIMP)
             );
