@@ -30,6 +30,8 @@ const FLAGS: &[&str] = &[
     "cone_edges",
     "rank_tol",
     "linf_max_points",
+    "contacts",
+    "gravity",
 ];
 
 /// The flag of a library argument name (`kq_start` → `--kq-start`); any other name as
