@@ -5,35 +5,17 @@
 //! out), never against graspc's own analysis code.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use nalgebra::{DMatrix, DVector};
 
-fn graspc(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_graspc"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("graspc runs")
-}
+#[path = "common/cli.rs"]
+mod cli;
 
-fn json(o: &Output) -> serde_json::Value {
-    serde_json::from_slice(&o.stdout).unwrap_or_else(|e| {
-        panic!(
-            "stdout is not JSON ({e}): {}\nstderr: {}",
-            String::from_utf8_lossy(&o.stdout),
-            String::from_utf8_lossy(&o.stderr)
-        )
-    })
-}
+use cli::{graspc, json};
 
+/// A fresh directory for this file's test `name`.
 fn tmp(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .join("analyze")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("tmp dir");
-    d
+    cli::tmp("analyze", name)
 }
 
 fn matrix(v: &serde_json::Value) -> DMatrix<f64> {

@@ -5,30 +5,18 @@
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use quick_xml::Reader;
 use quick_xml::events::Event;
 
-fn graspc(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_graspc"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("graspc runs")
-}
+#[path = "common/cli.rs"]
+mod cli;
 
+use cli::{graspc, stderr};
+
+/// A fresh directory for this file's test `name`.
 fn tmp(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .join("export")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("tmp dir");
-    d
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).to_string()
+    cli::tmp("export", name)
 }
 
 /// One element: its name, its attributes and its depth.

@@ -2,35 +2,17 @@
 //! translational block of a spatial grasp, per-entry weights, and their errors.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use serde_json::{Value, json};
 
-fn graspc(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_graspc"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("graspc runs")
-}
+#[path = "common/cli.rs"]
+mod cli;
 
-fn json_of(o: &Output) -> Value {
-    let s = String::from_utf8_lossy(&o.stdout);
-    serde_json::from_str(&s).unwrap_or_else(|e| {
-        panic!(
-            "not JSON ({e}): {s}\nstderr: {}",
-            String::from_utf8_lossy(&o.stderr)
-        )
-    })
-}
+use cli::{graspc, json as json_of};
 
+/// A fresh directory for this file's test `name`.
 fn tmp(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .join("targets")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("tmp dir");
-    d
+    cli::tmp("targets", name)
 }
 
 fn write(path: &Path, v: &Value) -> String {
