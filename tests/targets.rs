@@ -435,3 +435,67 @@ fn a_full_weight_matrix_over_the_unique_entries() {
         "{e}"
     );
 }
+
+/// A hand the project does not ship (tests/data/four_finger, placed on a 30 mm ball):
+/// the translational block of the compliance it has at other joint stiffnesses is
+/// reached from its own stiffness, through the interpreter, in a valid grasp; the
+/// rotational entries stay free.
+#[test]
+fn a_translational_block_on_a_hand_the_project_does_not_ship() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/four_finger");
+    let out = tmp("four").join("four");
+    let o = graspc(&[
+        "place",
+        src.to_str().expect("utf-8"),
+        "--object",
+        "sphere",
+        "--radius",
+        "30",
+        "--center",
+        "0,0,60",
+        "-o",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let dir = out.to_str().expect("utf-8");
+    let o = graspc(&["compliance", dir, "--json"]);
+    let v = json_of(&o);
+    assert_eq!(o.status.code(), Some(0), "{v}");
+    let kq0 = numbers(&v["state"]["kq"]);
+    // the model's own k_q, scaled: a compliance reachable by k_q alone
+    let kq: Vec<String> = kq0.iter().map(|k| format!("{}", 1.3 * k)).collect();
+    let o = graspc(&["compliance", dir, "--kq", &kq.join(","), "--json"]);
+    let c = matrix(&json_of(&o)["compliance"]);
+    let block: Vec<Vec<f64>> = (0..3).map(|r| c[r][..3].to_vec()).collect();
+    let t = write(&tmp("four-target").join("block.json"), &json!(block));
+    let o = graspc(&[
+        "regulate",
+        dir,
+        "--target",
+        &t,
+        "--target-block",
+        "translational",
+        "--vary",
+        "kq",
+        "--json",
+    ]);
+    let v = json_of(&o);
+    assert_eq!(v["stop_reason"], "converged", "{v}");
+    assert_eq!(v["evaluation"], "interpreted");
+    assert_eq!(v["valid"], true, "{v}");
+    let cg = matrix(&v["compliance"]);
+    let tol = v["tol"].as_f64().expect("tol");
+    let (mut num, mut den) = (0.0, 0.0);
+    for r in 0..3 {
+        for k in 0..3 {
+            num += (cg[r][k] - block[r][k]).powi(2);
+            den += block[r][k].powi(2);
+        }
+    }
+    assert!((num / den).sqrt() <= tol, "{} > {tol}", (num / den).sqrt());
+}
