@@ -44,11 +44,22 @@ pub fn flag(option: &str) -> String {
     }
 }
 
-/// `message` with every quoted library argument (`` `max_evaluations` ``) written as its
-/// flag (`--max-evaluations`); other quoted text as it is.
+/// The library's arguments its messages quote as advice (`` `force` ``); only these are
+/// rewritten inside a message, since a quoted `kq` or `sigma` there is a value (`--vary`
+/// takes `kq,sigma`), not an argument.
+const QUOTED: &[&str] = &[
+    "force",
+    "center",
+    "from_zero",
+    "max_evaluations",
+    "time_limit",
+];
+
+/// `message` with every quoted library argument of [`QUOTED`] (`` `max_evaluations` ``)
+/// written as its flag (`--max-evaluations`); other quoted text as it is.
 pub fn in_message(message: &str) -> String {
     let mut out = message.to_string();
-    for name in FLAGS {
+    for name in QUOTED {
         out = out.replace(&format!("`{name}`"), &flag(name));
     }
     out
@@ -99,6 +110,11 @@ mod tests {
             "stopped at its budget (5 evaluations; --max-evaluations); try --center"
         );
         assert_eq!(in_message("the `ball` shape"), "the `ball` shape");
+        // a quoted value stays a value
+        assert_eq!(
+            in_message("`kq` is given twice in `kq,kq`"),
+            "`kq` is given twice in `kq,kq`"
+        );
         let e = with_flags(Error::Usage {
             option: "target".into(),
             message: "too large (set `force` to regulate towards it anyway)".into(),
