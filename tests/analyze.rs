@@ -4,14 +4,14 @@
 //! computation in this file (nalgebra on the printed matrices, the definitions written
 //! out), never against graspc's own analysis code.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use nalgebra::{DMatrix, DVector};
 
 #[path = "common/cli.rs"]
 mod cli;
 
-use cli::{graspc, json};
+use cli::{graspc, json, placed_four_finger};
 
 /// A fresh directory for this file's test `name`.
 fn tmp(name: &str) -> PathBuf {
@@ -324,26 +324,7 @@ fn primitives(
 /// hull's nearest facet is within the sampled minimum.
 #[test]
 fn a_hand_the_project_does_not_ship() {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/four_finger");
-    let out = tmp("four").join("four");
-    let o = graspc(&[
-        "place",
-        src.to_str().unwrap(),
-        "--object",
-        "sphere",
-        "--radius",
-        "30",
-        "--center",
-        "0,0,60",
-        "-o",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    let out = placed_four_finger(&tmp("four"));
     let o = graspc(&[
         "analyze",
         out.to_str().unwrap(),

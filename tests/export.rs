@@ -12,7 +12,7 @@ use quick_xml::events::Event;
 #[path = "common/cli.rs"]
 mod cli;
 
-use cli::{graspc, stderr};
+use cli::{graspc, placed_four_finger, stderr};
 
 /// A fresh directory for this file's test `name`.
 fn tmp(name: &str) -> PathBuf {
@@ -235,22 +235,8 @@ fn pinch3d_merges_fixed_joints_and_couples_mimic_joints() {
 fn a_hand_the_project_does_not_ship_exports() {
     // the four-finger test hand (tests/data/four_finger, metre URDF), placed on a 30 mm
     // ball as tests/physics.rs places it
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/four_finger");
     let dir = tmp("four");
-    let out = dir.join("four");
-    let o = graspc(&[
-        "place",
-        src.to_str().unwrap(),
-        "--object",
-        "sphere",
-        "--radius",
-        "30",
-        "--center",
-        "0,0,60",
-        "-o",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = placed_four_finger(&dir);
     let (els, comment) = export(out.to_str().unwrap(), &[], &dir);
     assert!(comment.contains("`four`"), "{comment}");
     assert_eq!(els.iter().filter(|e| e.name == "position").count(), 8);

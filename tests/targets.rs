@@ -8,7 +8,7 @@ use serde_json::{Value, json};
 #[path = "common/cli.rs"]
 mod cli;
 
-use cli::{graspc, json as json_of};
+use cli::{graspc, json as json_of, placed_four_finger};
 
 /// A fresh directory for this file's test `name`.
 fn tmp(name: &str) -> PathBuf {
@@ -442,26 +442,7 @@ fn a_full_weight_matrix_over_the_unique_entries() {
 /// rotational entries stay free.
 #[test]
 fn a_translational_block_on_a_hand_the_project_does_not_ship() {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/four_finger");
-    let out = tmp("four").join("four");
-    let o = graspc(&[
-        "place",
-        src.to_str().expect("utf-8"),
-        "--object",
-        "sphere",
-        "--radius",
-        "30",
-        "--center",
-        "0,0,60",
-        "-o",
-        out.to_str().expect("utf-8"),
-    ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    let out = placed_four_finger(&tmp("four"));
     let dir = out.to_str().expect("utf-8");
     let o = graspc(&["compliance", dir, "--json"]);
     let v = json_of(&o);

@@ -40,3 +40,25 @@ pub fn tmp(group: &str, name: &str) -> PathBuf {
     std::fs::create_dir_all(&d).expect("tmp dir");
     d
 }
+
+/// The four-finger test hand (tests/data/four_finger: a metre URDF the project does not
+/// ship) placed on a 30 mm ball centred at (0, 0, 60) mm by `graspc place`, written to
+/// `dir/four`; the placed model's directory.
+pub fn placed_four_finger(dir: &Path) -> PathBuf {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/four_finger");
+    let out = dir.join("four");
+    let o = graspc(&[
+        "place",
+        src.to_str().expect("utf-8 path"),
+        "--object",
+        "sphere",
+        "--radius",
+        "30",
+        "--center",
+        "0,0,60",
+        "-o",
+        out.to_str().expect("utf-8 path"),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "place: {}", stderr(&o));
+    out
+}
