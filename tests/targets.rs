@@ -28,6 +28,25 @@ fn numbers(v: &Value) -> Vec<f64> {
     serde_json::from_value(v.clone()).expect("numbers")
 }
 
+/// ‖C − T‖_F / ‖T‖_F over the entries of `target`'s rows and columns (its size) where
+/// `stated(r, k)`: the relative residual of W_c = I over the stated entries.
+fn stated_distance(
+    c: &[Vec<f64>],
+    target: &[Vec<f64>],
+    stated: impl Fn(usize, usize) -> bool,
+) -> f64 {
+    let (mut num, mut den) = (0.0, 0.0);
+    for (r, row) in target.iter().enumerate() {
+        for (k, t) in row.iter().enumerate() {
+            if stated(r, k) {
+                num += (c[r][k] - t).powi(2);
+                den += t * t;
+            }
+        }
+    }
+    (num / den).sqrt()
+}
+
 /// C_g of rrr2d at a stiffness other than the model's (a reachable compliance).
 fn reachable_rrr2d() -> Vec<Vec<f64>> {
     let o = graspc(&[
@@ -100,16 +119,8 @@ fn a_null_entry_is_an_entry_of_weight_zero() {
     // stated entries' norm, W_c = I)
     let cg = matrix(&a["compliance"]);
     let tol = a["tol"].as_f64().expect("tol");
-    let (mut num, mut den) = (0.0, 0.0);
-    for r in 0..3 {
-        for k in 0..3 {
-            if !free.contains(&(r, k)) {
-                num += (cg[r][k] - c[r][k]).powi(2);
-                den += c[r][k].powi(2);
-            }
-        }
-    }
-    assert!((num / den).sqrt() <= tol, "{} > {tol}", (num / den).sqrt());
+    let rel = stated_distance(&cg, &c, |r, k| !free.contains(&(r, k)));
+    assert!(rel <= tol, "{rel} > {tol}");
     // and the full target, whose filled entries no grasp near here has, is not reached
     // with every weight 1
     let f = graspc(&[
@@ -160,16 +171,12 @@ fn the_dlr_round_trip_reaches_the_translational_block() {
     let tol = v["tol"].as_f64().expect("tol");
     // the default weighting on the translational block is plain mm/N: the relative
     // Frobenius distance of the 3×3 blocks
-    let (mut num, mut den) = (0.0, 0.0);
-    for r in 0..3 {
-        for k in 0..3 {
-            num += (cg[r][k] - block[r][k]).powi(2);
-            den += block[r][k].powi(2);
-        }
-        // the rotational rows are free and reported as null
-        assert!(v["target"][r + 3][r + 3].is_null());
+    let rel = stated_distance(&cg, &block, |_, _| true);
+    assert!(rel <= tol, "{rel} > {tol}");
+    // the rotational rows are free and reported as null
+    for r in 3..6 {
+        assert!(v["target"][r][r].is_null());
     }
-    assert!((num / den).sqrt() <= tol, "{} > {tol}", (num / den).sqrt());
     eprintln!(
         "translational block reached: kq = {}, sigma = {} (the loaded state: kq0 + {}, sigma = {})",
         v["state"]["kq"], v["state"]["sigma"], ex["dkq"], ex["dsigma"]
@@ -471,12 +478,6 @@ fn a_translational_block_on_a_hand_the_project_does_not_ship() {
     assert_eq!(v["valid"], true, "{v}");
     let cg = matrix(&v["compliance"]);
     let tol = v["tol"].as_f64().expect("tol");
-    let (mut num, mut den) = (0.0, 0.0);
-    for r in 0..3 {
-        for k in 0..3 {
-            num += (cg[r][k] - block[r][k]).powi(2);
-            den += block[r][k].powi(2);
-        }
-    }
-    assert!((num / den).sqrt() <= tol, "{} > {tol}", (num / den).sqrt());
+    let rel = stated_distance(&cg, &block, |_, _| true);
+    assert!(rel <= tol, "{rel} > {tol}");
 }

@@ -595,6 +595,15 @@ impl<'a> Writer<'a> {
         self.out.push('\n');
     }
 
+    /// One `<numeric>` of the `<custom>` section (inside it: two spaces of indent).
+    fn numeric(&mut self, name: &str, data: &[f64]) {
+        self.line(&format!(
+            "  <numeric name=\"{name}\" size=\"{}\" data=\"{}\"/>",
+            data.len(),
+            nums(data)
+        ));
+    }
+
     fn role(&self, j: &urdf_rs::Joint) -> Role {
         use urdf_rs::JointType as T;
         if !matches!(j.joint_type, T::Revolute | T::Continuous | T::Prismatic) {
@@ -712,37 +721,14 @@ impl<'a> Writer<'a> {
             Kind::Spatial => si_w,
         };
         self.line("<custom>");
-        self.line(&format!(
-            "  <numeric name=\"graspc_xfrc_applied\" size=\"6\" data=\"{}\"/>",
-            nums(&xfrc)
-        ));
-        self.line(&format!(
-            "  <numeric name=\"graspc_u\" size=\"{}\" data=\"{}\"/>",
-            s.u.len(),
-            nums(&s.u)
-        ));
-        self.line(&format!(
-            "  <numeric name=\"graspc_kq\" size=\"{}\" data=\"{}\"/>",
-            s.kq.len(),
-            nums(&s.kq)
-        ));
-        self.line(&format!(
-            "  <numeric name=\"graspc_q0\" size=\"{}\" data=\"{}\"/>",
-            model.q0.len(),
-            nums(&model.q0)
-        ));
+        self.numeric("graspc_xfrc_applied", &xfrc);
+        self.numeric("graspc_u", &s.u);
+        self.numeric("graspc_kq", &s.kq);
+        self.numeric("graspc_q0", &model.q0);
         if !s.sigma.is_empty() {
             let flat: Vec<f64> = model.s.iter().flatten().copied().collect();
-            self.line(&format!(
-                "  <numeric name=\"graspc_synergy\" size=\"{}\" data=\"{}\"/>",
-                flat.len(),
-                nums(&flat)
-            ));
-            self.line(&format!(
-                "  <numeric name=\"graspc_sigma\" size=\"{}\" data=\"{}\"/>",
-                s.sigma.len(),
-                nums(&s.sigma)
-            ));
+            self.numeric("graspc_synergy", &flat);
+            self.numeric("graspc_sigma", &s.sigma);
         }
         self.line(&format!(
             "  <text name=\"graspc_contact_mode\" data=\"{}\"/>",
