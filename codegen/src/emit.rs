@@ -985,6 +985,50 @@ fn model_impl(model: &str, unilateral: &TokenStream) -> TokenStream {
 /// without: its file stays as it was before unilateral contacts existed).
 ///
 /// [`GraspModel`]: https://docs.rs/graspc-runtime
+fn soft_and_locked_items(m: &crate::Model) -> TokenStream {
+    let mut t = TokenStream::new();
+    if !m.synergy_compliance.is_empty() {
+        let c = f64_array(&m.synergy_compliance);
+        t.extend(quote! {
+            /// Soft synergies: the compliance c_σ = 1/k_σ of every synergy, rad/(N·mm). The
+            /// input σ is the commanded reference; the actual synergy is z = σ − c_σ ⊙ η.
+            pub const SYNERGY_COMPLIANCE: [f64; N_S] = #c;
+        });
+    }
+    if m.any_locked() {
+        let l = m.locked.iter();
+        t.extend(quote! {
+            /// Locked joints (infinite stiffness, q equal to its reference S z; their k_q
+            /// has no effect), q order.
+            pub const LOCKED_JOINTS: [bool; N_Q] = [#(#l),*];
+        });
+    }
+    t
+}
+
+/// The [`GraspModel`] methods of a model with soft synergies or locked joints (none
+/// without: its file stays as it was before they existed).
+///
+/// [`GraspModel`]: https://docs.rs/graspc-runtime
+fn soft_and_locked_impl(m: &crate::Model) -> TokenStream {
+    let mut t = TokenStream::new();
+    if !m.synergy_compliance.is_empty() {
+        t.extend(quote! {
+            fn synergy_compliance(&self) -> &[f64] {
+                &SYNERGY_COMPLIANCE
+            }
+        });
+    }
+    if m.any_locked() {
+        t.extend(quote! {
+            fn locked(&self) -> &[bool] {
+                &LOCKED_JOINTS
+            }
+        });
+    }
+    t
+}
+
 fn unilateral_impl(n_uni: usize) -> TokenStream {
     if n_uni == 0 {
         return TokenStream::new();
@@ -1209,7 +1253,10 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     let length_scale = lit_f64(sys.length_scale);
     let description = &m.description;
     let n_uni = sys.unilateral.len();
-    let model_impl = model_impl(&m.name, &unilateral_impl(n_uni));
+    let mut extra_impl = unilateral_impl(n_uni);
+    extra_impl.extend(soft_and_locked_impl(m));
+    let model_impl = model_impl(&m.name, &extra_impl);
+    let soft_items = soft_and_locked_items(m);
     let unilateral_items = if n_uni == 0 {
         TokenStream::new()
     } else {
@@ -1382,6 +1429,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         /// Smallest admissible normal force of each contact, N.
         pub const CONTACT_MIN_NORMAL_FORCE: [f64; N_CONTACTS] = [#(#min_fn),*];
         #unilateral_items
+        #soft_items
 
         #(#fns)*
 

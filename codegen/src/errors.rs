@@ -171,6 +171,19 @@ pub enum ModelError {
         /// Where the name is.
         location: Option<Location>,
     },
+    /// A joint to lock (`[hand] locked`, `--lock`) is not one of the model's actuated
+    /// joints.
+    #[error("{}: `{field}`: unknown joint `{name}` to lock (the model's joints: {joints})", file.display())]
+    UnknownLockedJoint {
+        /// The joint name.
+        name: String,
+        /// The model file.
+        file: PathBuf,
+        /// The field or flag naming it.
+        field: String,
+        /// The model's actuated joints, comma-separated.
+        joints: String,
+    },
     /// A name appears twice where names must be unique.
     #[error("{}{}: `{field}`: duplicate {what} `{name}`", file.display(), at(location))]
     Duplicate {

@@ -586,18 +586,41 @@ impl GraspSystem {
             };
             residual.push(g.sub(fv[j], kp));
         }
+        // the synergies the joint references follow: σ (rigid synergies), or the actual
+        // synergies z = σ − c_σ ⊙ η of soft ones (docs/design.md, "Soft synergies"),
+        // where σ is the commanded reference and K_σ (σ − z) = η
+        let z: Vec<Id> = (0..sz.n_s)
+            .map(|s| {
+                let v = g.var(Part::Sigma.phi_index(&sz, s));
+                match model.synergy_compliance.get(s) {
+                    Some(&c) => {
+                        let c = g.constant(c);
+                        let e = g.var(Part::Eta.phi_index(&sz, s));
+                        let ce = g.mul(c, e);
+                        g.sub(v, ce)
+                    }
+                    None => v,
+                }
+            })
+            .collect();
         let mut ref_minus_q = Vec::with_capacity(sz.n_q);
         for k in 0..sz.n_q {
             let terms: Vec<Id> = (0..sz.n_s)
                 .map(|s| {
                     let c = g.constant(model.s[k][s]);
-                    let v = g.var(Part::Sigma.phi_index(&sz, s));
-                    g.mul(c, v)
+                    g.mul(c, z[s])
                 })
                 .collect();
             let ss = g.sum(terms);
             let q = g.var(Part::Q.phi_index(&sz, k));
             let d = g.sub(ss, q);
+            if model.locked[k] {
+                // a locked joint: infinite stiffness, q equal to its reference; τ_k
+                // follows from the torque balance, and k_q has no effect (D_kq's entry 0)
+                ref_minus_q.push(g.zero());
+                residual.push(d);
+                continue;
+            }
             ref_minus_q.push(d);
             let kq = g.var(Part::Kq.phi_index(&sz, k));
             let t = g.var(Part::Tau.phi_index(&sz, k));
@@ -746,7 +769,12 @@ impl GraspSystem {
             },
             Block {
                 name: "d_kq",
-                doc: "D_kq = diag(S σ − q), n_q × n_q (eq. 29; Φ_i*'s k_q block is −D_kq)",
+                // the rigid, unlocked model keeps its doc (the shipped files are unchanged)
+                doc: if model.synergy_compliance.is_empty() && !model.any_locked() {
+                    "D_kq = diag(S σ − q), n_q × n_q (eq. 29; Φ_i*'s k_q block is −D_kq)"
+                } else {
+                    "D_kq = diag(S z − q), n_q × n_q (eq. 29; z = σ − c_σ ⊙ η the actual synergies, 0 for a locked joint; Φ_i*'s k_q block is −D_kq)"
+                },
                 rows: sz.n_q,
                 cols: sz.n_q,
                 entries: (0..sz.n_q * sz.n_q)
@@ -809,7 +837,14 @@ impl GraspSystem {
         residual_scale.extend((0..sz.n_u).map(|i| if kind.u_is_angle(i) { l } else { 1.0 }));
         residual_scale.extend((0..sz.n_q).map(torque_scale));
         residual_scale.extend(f_is_moment.iter().map(|&m| if m { l } else { 1.0 }));
-        residual_scale.extend((0..sz.n_q).map(torque_scale));
+        // row 4: a torque, or for a locked joint a displacement in q's own unit
+        residual_scale.extend(
+            (0..sz.n_q).map(|k| match (model.locked[k], model.prismatic[k]) {
+                (false, _) => torque_scale(k),
+                (true, true) => l,
+                (true, false) => 1.0,
+            }),
+        );
         residual_scale.extend((0..sz.n_s).map(|_| l));
         let mut variable_scale = Vec::with_capacity(sz.n_d());
         variable_scale.extend((0..sz.n_u).map(|i| if kind.u_is_angle(i) { 1.0 } else { l }));

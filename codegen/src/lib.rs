@@ -25,7 +25,15 @@ pub use model::Model;
 
 /// Load a model directory and build its grasp system.
 pub fn build_system(dir: &Path) -> Result<GraspSystem, ModelError> {
-    let sys = GraspSystem::build(model::load(dir)?);
+    build_system_locked(dir, &[])
+}
+
+/// [`build_system`] with the joints `lock` locked in addition to those the model file
+/// locks ([`Model::lock`]; the CLI's `--lock`).
+pub fn build_system_locked(dir: &Path, lock: &[String]) -> Result<GraspSystem, ModelError> {
+    let mut m = model::load(dir)?;
+    m.lock(lock)?;
+    let sys = GraspSystem::build(m);
     if sys.graph.overflowed() {
         return Err(limits::exceeded(
             &dir.join("model.toml"),

@@ -277,6 +277,17 @@ pub trait GraspModel {
     fn kq_max(&self) -> &[f64];
     /// Optional σ bounds (n_s values each).
     fn sigma_bounds(&self) -> Option<(&[f64], &[f64])>;
+    /// The synergy compliance c_σ = 1/k_σ of every synergy (n_s values, rad/(N·mm)) of
+    /// a model with soft synergies, whose actual synergies are z = σ − c_σ ⊙ η; empty
+    /// (the default) for rigid synergies, z = σ.
+    fn synergy_compliance(&self) -> &[f64] {
+        &[]
+    }
+    /// Whether each joint is locked (n_q values): its row of E's joint group is
+    /// (S z)_k − q_k (no τ, no k_q); empty (the default) when no joint is.
+    fn locked(&self) -> &[bool] {
+        &[]
+    }
     /// Name of φ entry `i` (φ = [φ_d, φ_i]), for messages; empty when unknown.
     fn variable_name(&self, i: usize) -> &str {
         let _ = i;

@@ -178,6 +178,14 @@ pub struct Model {
     pub s: Vec<Vec<f64>>,
     /// Optional σ bounds.
     pub sigma_bounds: Option<(Vec<f64>, Vec<f64>)>,
+    /// The synergy compliance c_σ = 1/k_σ of every synergy, rad/(N·mm) (`[synergy]
+    /// stiffness`, the soft synergies of docs/design.md); empty for rigid synergies
+    /// (k_σ = ∞, the default).
+    pub synergy_compliance: Vec<f64>,
+    /// Whether each actuated joint is locked (`[hand] locked`, or `--lock`): infinite
+    /// joint stiffness, its q equal to its reference (docs/design.md, "Locked joints");
+    /// all `false` when none is.
+    pub locked: Vec<bool>,
     /// Contacts in file order.
     pub contacts: Vec<Contact>,
     /// Length scale given in the file, mm.
@@ -248,11 +256,11 @@ pub fn read_urdf(file: &Path) -> Result<urdf_rs::Robot, ModelError> {
 pub fn load(dir: &Path) -> Result<Model, ModelError> {
     let file = dir.join("model.toml");
     let src = crate::limits::read_bounded(&file, crate::limits::MAX_MODEL_TOML_BYTES)?;
-    let name = dir
-        .file_name()
-        .and_then(|n| n.to_str())
-        .unwrap_or_default()
-        .to_string();
+    // `.` or `..` names no folder: the folder it is (`graspc fk .` in a model directory)
+    let named = |d: &Path| d.file_name().and_then(|n| n.to_str()).map(str::to_string);
+    let name = named(dir)
+        .or_else(|| dir.canonicalize().ok().as_deref().and_then(named))
+        .unwrap_or_default();
     parse(&name, dir, &file, &src)
 }
 
@@ -286,10 +294,12 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         joints,
         prismatic,
         q0,
+        locked,
     } = validate::hand(&cx, &raw, &tree)?;
     let (u0, shape) = validate::object(&cx, &raw, kind)?;
     let (kq0, kq_min, kq_max) = validate::stiffness(&cx, &raw, &joints)?;
     let (names, s, sigma_bounds) = validate::synergy(&cx, &raw, joints.len())?;
+    let synergy_compliance = validate::synergy_stiffness(&cx, &raw, names.len())?;
     let root = validate::root_link(&cx, &raw, &tree, &urdf_path)?;
     let contacts = validate::contacts(
         &cx,
@@ -323,6 +333,8 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         synergies: names,
         s,
         sigma_bounds,
+        synergy_compliance,
+        locked,
         contacts,
         length_scale,
         shape,
@@ -339,6 +351,32 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         model.warnings.push(w);
     }
     Ok(model)
+}
+
+impl Model {
+    /// Lock the joints `names` in addition to those the file locks (the CLI's `--lock`):
+    /// an unknown name is [`ModelError::UnknownLockedJoint`], which lists the joints.
+    pub fn lock(&mut self, names: &[String]) -> Result<(), ModelError> {
+        for n in names {
+            match self.joints.iter().position(|j| j == n) {
+                Some(k) => self.locked[k] = true,
+                None => {
+                    return Err(ModelError::UnknownLockedJoint {
+                        name: n.clone(),
+                        file: self.dir.join("model.toml"),
+                        field: "--lock".into(),
+                        joints: self.joints.join(", "),
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether any joint is locked.
+    pub fn any_locked(&self) -> bool {
+        self.locked.iter().any(|&l| l)
+    }
 }
 
 /// Whether contacts off the declared surface are accepted (with a warning) instead of

@@ -38,6 +38,7 @@ pub(super) struct RawModel {
 pub(super) struct RawHand {
     pub(super) joints: Spanned<Vec<Spanned<String>>>,
     pub(super) q0: Spanned<Vec<f64>>,
+    pub(super) locked: Option<Spanned<Vec<Spanned<String>>>>,
 }
 
 /// `[object]`.
@@ -68,6 +69,7 @@ pub(super) struct RawSynergy {
     pub(super) matrix: Spanned<Vec<Vec<f64>>>,
     pub(super) sigma_min: Option<Spanned<Vec<f64>>>,
     pub(super) sigma_max: Option<Spanned<Vec<f64>>>,
+    pub(super) stiffness: Option<Spanned<OneOrMany>>,
 }
 
 /// One `[[contact]]`.

@@ -253,6 +253,7 @@ pub(super) struct Hand {
     pub(super) joints: Vec<String>,
     pub(super) prismatic: Vec<bool>,
     pub(super) q0: Vec<f64>,
+    pub(super) locked: Vec<bool>,
 }
 
 /// Validates `[hand]`.
@@ -318,10 +319,37 @@ pub(super) fn hand(cx: &Ctx<'_>, raw: &RawModel, tree: &UrdfTree) -> Result<Hand
         return Err(cx.dim("hand.q0", raw.hand.q0.span(), "values", n_q, q0.len()));
     }
     cx.finite("hand.q0", raw.hand.q0.span(), &q0)?;
+    let mut locked = vec![false; n_q];
+    if let Some(names) = &raw.hand.locked {
+        for (k, j) in names.get_ref().iter().enumerate() {
+            let Some(i) = joints.iter().position(|x| x == j.get_ref()) else {
+                return Err(cx.invalid(
+                    format!("hand.locked[{k}]"),
+                    j.span(),
+                    format!(
+                        "unknown joint `{}` to lock (the model's joints: {})",
+                        j.get_ref(),
+                        joints.join(", ")
+                    ),
+                ));
+            };
+            if locked[i] {
+                return Err(ModelError::Duplicate {
+                    file: file.to_path_buf(),
+                    field: format!("hand.locked[{k}]"),
+                    what: "joint",
+                    name: j.get_ref().clone(),
+                    location: cx.loc(j.span()),
+                });
+            }
+            locked[i] = true;
+        }
+    }
     Ok(Hand {
         joints,
         prismatic,
         q0,
+        locked,
     })
 }
 
@@ -504,6 +532,24 @@ pub(super) fn synergy(cx: &Ctx<'_>, raw: &RawModel, n_q: usize) -> Result<Synerg
         }
     };
     Ok((names, s, sigma_bounds))
+}
+
+/// `[synergy] stiffness`: k_σ per synergy (one value for all, or one each), positive and
+/// finite, N·mm/rad; returned as the compliance c_σ = 1/k_σ, empty when absent (rigid
+/// synergies).
+pub(super) fn synergy_stiffness(
+    cx: &Ctx<'_>,
+    raw: &RawModel,
+    n_s: usize,
+) -> Result<Vec<f64>, ModelError> {
+    let Some(st) = &raw.synergy.stiffness else {
+        return Ok(Vec::new());
+    };
+    let k = cx.expand("synergy.stiffness", st, n_s)?;
+    for (i, x) in k.iter().enumerate() {
+        cx.positive(format!("synergy.stiffness[{i}]"), st.span(), *x)?;
+    }
+    Ok(k.iter().map(|x| 1.0 / x).collect())
 }
 
 /// `root_link`, or the URDF's root.
