@@ -41,7 +41,8 @@ fn vi_c_printed_target_converges_within_30_outer_iterations_with_either_weightin
     for weights in ["scaled", "identity"] {
         let out = graspc_cli::commands::regulate_args(graspc_cli::commands::RegulateArgs {
             model: "rrr2d".into(),
-            target: "56.23,3.66,0.03,0,1.08,0".into(),
+            target: Some("56.23,3.66,0.03,0,1.08,0".into()),
+            task: None,
             vary: "kq,sigma".into(),
             kq_start: None,
             sigma_start: None,
@@ -58,6 +59,7 @@ fn vi_c_printed_target_converges_within_30_outer_iterations_with_either_weightin
             strict: false,
             json: false,
             plot: None,
+            metric: "frobenius".into(),
         })
         .expect("regulation runs");
         assert!(out.stop.converged(), "{weights}: stopped: {}", out.stop);

@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use graspc_runtime::regulate::{
-    ConfigEntry, ConfigTarget, OuterStop, RegulateOptions, RegulateReport, TargetForm, Vary,
+    ConfigEntry, ConfigTarget, Metric, OuterStop, RegulateOptions, RegulateReport, TargetForm, Vary,
 };
 use graspc_runtime::{Chart, Dims, GraspModel, Label, ModelAllocator, Part, Side, Style};
 use nalgebra::{DMatrix, DefaultAllocator, OVector, U1};
@@ -14,7 +14,8 @@ use crate::errors::Error;
 use crate::num::Num;
 use crate::stop::Stop;
 use crate::target::{
-    PrintedHalves, Target, TargetBlock, Weights, parse_typed_target, printed_tolerance,
+    PrintedHalves, Target, TargetBlock, TaskOutput, Weights, parse_typed_target, printed_tolerance,
+    read_task, task_from_value, task_output,
 };
 
 /// Result of `regulate`.
@@ -43,6 +44,15 @@ pub struct RegulateOutput {
     pub target_form: TargetForm,
     /// The target, `null` at its free entries.
     pub target: Target,
+    /// The distance minimised: `frobenius` (eq. 42, weighted by W_c), `log-euclidean` or
+    /// `affine-invariant`.
+    #[serde(serialize_with = "metric_name")]
+    pub metric: Metric,
+    /// The distance between C_g and the target at the answer in that metric: for
+    /// `frobenius` the relative weighted residual (`compliance_residual`), for the others
+    /// ‖log C_g − log C_des‖_F or ‖log(C_des^{-1/2} C_g C_des^{-1/2})‖_F (then equal to
+    /// `compliance_residual` too: those distances are already relative).
+    pub metric_distance: f64,
     /// The relative compliance residual ‖W_c^{1/2} vec(C_des − C_g)‖ /
     /// ‖W_c^{1/2} vec C_des‖ over the target's stated entries.
     pub compliance_residual: f64,
@@ -61,6 +71,9 @@ pub struct RegulateOutput {
     pub contact_constraints: bool,
     /// With contact constraints: the constraints that bind at the answer.
     pub binding_constraints: Vec<String>,
+    /// The task's terms at the answer (`--task`), in the task's order; empty without a
+    /// task.
+    pub task: Vec<TaskOutput>,
     /// The relative compliance residual accepted as reached (`--tol`).
     pub tol: f64,
     /// One entry per outer iteration (iteration 0 is the start), ending with the answer.
@@ -390,17 +403,21 @@ where
         model: m.name().to_string(),
         evaluation,
         stop: Stop(rep.stop),
-        state: State::from_phi(&d, &rep.chart, rep.phi_d.as_slice(), rep.phi_i.as_slice()),
+        state: State::from_phi(&d, &rep.chart, rep.phi_d.as_slice(), rep.phi_i.as_slice())
+            .with_actual_synergies(m.synergy_compliance()),
         compliance: rep.compliance.clone(),
         stiffness: rep.compliance.clone().try_inverse(),
         target_form: opts.target_form,
         target: target.clone(),
+        metric: opts.metric,
+        metric_distance: rep.compliance_residual,
         compliance_residual: rep.compliance_residual,
         config_residual: rep.config_residual,
         equilibrium_residual: r.iter().fold(0.0_f64, |a, x| a.max(x.abs())),
         outer_iterations: rep.outer_iterations,
         inner_iterations: rep.inner_iterations,
         active_bounds: active,
+        task: task_output(m, &opts.task, &rep.compliance),
         tol: opts.tol.max(opts.accept_tol),
         history,
         kq_names: input_names(m).0,
@@ -420,6 +437,13 @@ fn check_start<M: GraspModel>(m: &M, vary: Vary, start: &Inputs) -> Result<(), E
     } else {
         "model kq"
     };
+    let locked = m.locked();
+    if vary == Vary::Kq && !locked.is_empty() && locked.iter().all(|&l| l) {
+        return Err(Error::Usage {
+            option: "vary".into(),
+            message: "every joint is locked, so no k_q has an effect: vary sigma instead".into(),
+        });
+    }
     if matches!(vary, Vary::Kq | Vary::Both)
         && let Some(message) = api::kq_outside_bounds(m, "kq_start", kq)
     {
@@ -481,6 +505,18 @@ pub enum TargetSpec {
     Matrix(DMatrix<f64>),
     /// The n_u × n_u entries, `None` where free (full precision).
     Entries(DMatrix<Option<f64>>),
+    /// No compliance target: a task alone ([`RegulateRequest::task`]) states what C_g
+    /// must be.
+    Free,
+}
+
+/// The task of a [`RegulateRequest`] (directions and bounds, [`read_task`]).
+#[derive(Debug, Clone)]
+pub enum TaskSpec {
+    /// A JSON file as `--task` takes it.
+    File(PathBuf),
+    /// The same list, already parsed.
+    Value(serde_json::Value),
 }
 
 /// The configuration target of a [`RegulateRequest`] (eq. 52).
@@ -519,6 +555,12 @@ pub struct RegulateRequest {
     pub stiffness: bool,
     /// `--contact-constraints` / `--no-contact-constraints` / neither.
     pub constraints: Option<bool>,
+    /// `--metric`: the distance minimised (default the paper's Frobenius distance).
+    pub metric: Metric,
+    /// `--task`: directional compliances and bounds; its equalities join the target's
+    /// residual (or, with [`TargetSpec::Free`], are the residual), its bounds are
+    /// constraints.
+    pub task: Option<TaskSpec>,
 }
 
 impl RegulateRequest {
@@ -536,8 +578,66 @@ impl RegulateRequest {
             block: TargetBlock::Full,
             stiffness: false,
             constraints: None,
+            metric: Metric::Frobenius,
+            task: None,
         }
     }
+}
+
+/// Parse `--metric`: `frobenius`, `log-euclidean` or `affine-invariant`.
+pub fn parse_metric(s: &str) -> Result<Metric, Error> {
+    Metric::from_name(s).ok_or_else(|| Error::Usage {
+        option: "metric".into(),
+        message: format!("`{s}` is not one of frobenius, log-euclidean, affine-invariant"),
+    })
+}
+
+/// The checks of a non-Frobenius metric's request: a full target, stated as a
+/// compliance, with the default weighting (the metric takes none).
+fn check_metric(
+    metric: Metric,
+    target: &Target,
+    stiffness: bool,
+    weights: &Weights,
+) -> Result<(), Error> {
+    if metric == Metric::Frobenius {
+        return Ok(());
+    }
+    let refuse = |why: &str| {
+        Err(Error::Usage {
+            option: "metric".into(),
+            message: format!("{} {why}", metric.name()),
+        })
+    };
+    if !target.is_full() {
+        return refuse(
+            "needs a full target: a distance between SPD matrices is not defined on some of their entries (use frobenius for a block or free entries)",
+        );
+    }
+    if stiffness {
+        return refuse(
+            "takes the target as a compliance: its distance is the same between K_g and K_des as between C_g and C_des, so give C_des = K_des⁻¹",
+        );
+    }
+    if *weights != Weights::Scaled {
+        return refuse(
+            "takes no weights (they weigh the frobenius distance; this one does not depend on units)",
+        );
+    }
+    Ok(())
+}
+
+/// The default tolerance of a typed target in a non-Frobenius metric: the distance from
+/// C_des to C_des + H, H the half-units of the stated entries' printed digits (the
+/// rounding the digits leave, as a distance); `None` without halves or when C_des + H is
+/// not positive definite.
+fn printed_metric_tolerance(metric: Metric, target: &Target, h: &PrintedHalves) -> Option<f64> {
+    let n = target.dim();
+    let mut moved = target.values.clone();
+    for k in 0..n * n {
+        moved[k] += h[k]?;
+    }
+    graspc_runtime::regulate::spd_distance(metric, target.values.as_slice(), moved.as_slice(), n)
 }
 
 /// The contact-constraint choice of `--contact-constraints` / `--no-contact-constraints`:
@@ -590,14 +690,44 @@ impl RegulateRequest {
                 });
             }
         }
-        let (target, halves) = self.target(m)?;
-        if target.n_stated() == 0 {
+        let task = match &self.task {
+            Some(TaskSpec::File(f)) => read_task(m, f)?,
+            Some(TaskSpec::Value(v)) => task_from_value(m, v, Path::new("task"))?,
+            None => Vec::new(),
+        };
+        if !task.is_empty() && (self.stiffness || self.metric != Metric::Frobenius) {
+            return Err(Error::Usage {
+                option: "task".into(),
+                message: "a task takes the compliance form (no target_stiffness) and the frobenius metric".into(),
+            });
+        }
+        let alone = matches!(self.target, TargetSpec::Free);
+        if alone && task.is_empty() {
+            return Err(Error::Usage {
+                option: "target".into(),
+                message: "no target and no task: nothing to regulate towards".into(),
+            });
+        }
+        let (target, halves) = if alone {
+            let n = m.dims().n_u;
+            let free =
+                Target::from_entries(&DMatrix::from_element(n, n, None)).map_err(|message| {
+                    Error::Usage {
+                        option: "target".into(),
+                        message,
+                    }
+                })?;
+            (free, None)
+        } else {
+            self.target(m)?
+        };
+        if !alone && target.n_stated() == 0 {
             return Err(Error::Usage {
                 option: "target".into(),
                 message: "every entry of the target is free: nothing to regulate towards".into(),
             });
         }
-        if let Err(message) = check_target_magnitude(&target.values) {
+        if !alone && let Err(message) = check_target_magnitude(&target.values) {
             return Err(Error::Usage {
                 option: "target".into(),
                 message,
@@ -605,7 +735,7 @@ impl RegulateRequest {
         }
         check_start(m, self.vary, &self.start)?;
         let mut forced = None;
-        if let Err(msg) = target.check() {
+        if !alone && let Err(msg) = target.check() {
             if self.force {
                 forced = Some(format!("{msg}; regulated towards it anyway (forced)"));
             } else {
@@ -615,6 +745,7 @@ impl RegulateRequest {
                 });
             }
         }
+        check_metric(self.metric, &target, self.stiffness, &self.weights)?;
         let form = if self.stiffness {
             TargetForm::Stiffness
         } else {
@@ -625,13 +756,18 @@ impl RegulateRequest {
             message,
         };
         let (diagonal, factor, printed) = match &self.weights {
+            // a task alone: no compliance entry weighs anything
+            _ if alone => (Some(vec![0.0; target.dim() * target.dim()]), None, None),
             Weights::Full(w) => {
                 let (r, printed) = target.weight_factor(w, halves.as_ref()).map_err(usage)?;
                 (None, Some(r), printed)
             }
             other => {
                 let w = target.compliance_weights(m, other, form).map_err(usage)?;
-                let printed = halves.and_then(|h| printed_tolerance(&target, &h, &w));
+                let printed = match self.metric {
+                    Metric::Frobenius => halves.and_then(|h| printed_tolerance(&target, &h, &w)),
+                    metric => halves.and_then(|h| printed_metric_tolerance(metric, &target, &h)),
+                };
                 (Some(w), None, printed)
             }
         };
@@ -662,9 +798,11 @@ impl RegulateRequest {
             compliance_weight_factor: factor,
             contact_constraints,
             target_form: form,
+            metric: self.metric,
             tol: tol.min(defaults.tol),
             accept_tol: tol,
             max_iter: self.max_iter.unwrap_or(defaults.max_iter),
+            task,
             ..defaults
         };
         let (mut out, _) = regulate(
@@ -678,6 +816,18 @@ impl RegulateRequest {
         )?;
         // the forced target's defect is part of the answer (its warnings)
         out.physics.warnings.splice(0..0, forced);
+        if matches!(self.vary, Vary::Kq | Vary::Both) {
+            let locked: Vec<String> = (0..m.dims().n_q)
+                .filter(|&k| m.locked().get(k).copied().unwrap_or(false))
+                .map(|k| api::input_name(m, Part::Kq, k))
+                .collect();
+            if !locked.is_empty() {
+                out.physics.warnings.push(format!(
+                    "k_q of the locked joints {} has no effect and is not varied",
+                    locked.join(", ")
+                ));
+            }
+        }
         Ok(out)
     }
 }
@@ -734,8 +884,13 @@ impl RegulateRequest {
                 let t = Target::from_entries(&embed(e)?).map_err(usage)?;
                 Ok((t.restricted(&inside), None))
             }
+            TargetSpec::Free => Err(usage("no target".into())),
         }
     }
+}
+
+fn metric_name<S: serde::Serializer>(m: &Metric, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_str(m.name())
 }
 
 fn form_name<S: serde::Serializer>(f: &TargetForm, s: S) -> Result<S::Ok, S::Error> {

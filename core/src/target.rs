@@ -8,7 +8,7 @@
 use std::path::{Path, PathBuf};
 
 use graspc_runtime::GraspModel;
-use graspc_runtime::regulate::TargetForm;
+use graspc_runtime::regulate::{TargetForm, TaskAxis, TaskKind, TaskTerm};
 use nalgebra::DMatrix;
 use serde::Serialize;
 use serde::ser::{SerializeSeq, Serializer};
@@ -700,4 +700,233 @@ mod tests {
             "[[2.0,null],[null,null]]"
         );
     }
+}
+
+/// A task's directional terms (`--task FILE`, docs/cli.md "Directions and bounds"): a
+/// JSON list of objects, each with one of `direction` (`[x, y, z]`, any non-zero vector,
+/// normalised; or `"x"`, `"y"`, `"z"`) and `plane_normal` (the same forms), one of
+/// `compliance` (an equality), `max` and `min` (bounds; `plane_normal` takes `max` or
+/// `min` only), a value V > 0 in the block's compliance unit (mm/N, or rad/(N·mm) for the
+/// rotational block), and optionally `"rotational": true` (the rotational block instead
+/// of the translational one). Coordinates are those of {A} (u's own).
+pub fn read_task<M: GraspModel + ?Sized>(m: &M, file: &Path) -> Result<Vec<TaskTerm>, Error> {
+    let v = crate::input::read_json(file)?;
+    task_from_value(m, &v, file)
+}
+
+/// [`read_task`] on a parsed value; `file` names it in errors.
+pub fn task_from_value<M: GraspModel + ?Sized>(
+    m: &M,
+    v: &serde_json::Value,
+    file: &Path,
+) -> Result<Vec<TaskTerm>, Error> {
+    let bad = |message: String| Error::InputFile {
+        file: file.to_path_buf(),
+        message,
+    };
+    let terms = v
+        .as_array()
+        .ok_or_else(|| bad("expected the task as a JSON list of terms".into()))?;
+    if terms.is_empty() {
+        return Err(bad("the task has no terms".into()));
+    }
+    let mut out = Vec::with_capacity(terms.len());
+    for (k, t) in terms.iter().enumerate() {
+        out.push(task_term(m, t).map_err(|e| bad(format!("term {k}: {e}")))?);
+    }
+    Ok(out)
+}
+
+/// One term of a task ([`read_task`]).
+fn task_term<M: GraspModel + ?Sized>(m: &M, t: &serde_json::Value) -> Result<TaskTerm, String> {
+    let obj = t
+        .as_object()
+        .ok_or("expected an object such as {\"direction\": \"z\", \"compliance\": 2.0}")?;
+    const KEYS: [&str; 6] = [
+        "direction",
+        "plane_normal",
+        "compliance",
+        "max",
+        "min",
+        "rotational",
+    ];
+    if let Some(key) = obj.keys().find(|k| !KEYS.contains(&k.as_str())) {
+        return Err(format!(
+            "unknown key `{key}` (expected direction or plane_normal, compliance, max or min, rotational)"
+        ));
+    }
+    let rotational = match obj.get("rotational") {
+        None => false,
+        Some(serde_json::Value::Bool(b)) => *b,
+        Some(_) => return Err("`rotational` must be true or false".into()),
+    };
+    let block = if rotational {
+        TargetBlock::Rotational
+    } else {
+        TargetBlock::Translational
+    };
+    let idx: Vec<usize> = block
+        .coordinates(m)
+        .iter()
+        .enumerate()
+        .filter(|&(_, &b)| b)
+        .map(|(i, _)| i)
+        .collect();
+    let k = idx.len();
+    if !(1..=3).contains(&k) {
+        return Err(format!(
+            "the model's {} block has {k} coordinates (1 to 3 needed)",
+            if rotational {
+                "rotational"
+            } else {
+                "translational"
+            }
+        ));
+    }
+    let (name, axis) = match (obj.get("direction"), obj.get("plane_normal")) {
+        (Some(d), None) => ("direction", d),
+        (None, Some(n)) => ("plane_normal", n),
+        _ => return Err("needs exactly one of `direction` and `plane_normal`".into()),
+    };
+    let v = task_vector(axis, k).map_err(|e| format!("`{name}`: {e}"))?;
+    let bounds: Vec<(&str, &serde_json::Value)> = ["compliance", "max", "min"]
+        .iter()
+        .filter_map(|&key| obj.get(key).map(|x| (key, x)))
+        .collect();
+    let [(key, value)] = bounds[..] else {
+        return Err("needs exactly one of `compliance`, `max` and `min`".into());
+    };
+    let value = value
+        .as_f64()
+        .filter(|x| x.is_finite() && *x > 0.0)
+        .ok_or_else(|| format!("`{key}` must be a number > 0 (a compliance)"))?;
+    let kind = match key {
+        "compliance" => TaskKind::Equal(value),
+        "max" => TaskKind::Max(value),
+        _ => TaskKind::Min(value),
+    };
+    let axis = if name == "direction" {
+        TaskAxis::Direction(v)
+    } else {
+        if k != 3 {
+            return Err(format!(
+                "`plane_normal` needs a 3×3 block (this one is {k}×{k}): use a direction"
+            ));
+        }
+        if key == "compliance" {
+            return Err(
+                "`plane_normal` takes a bound (`max` or `min`): the largest compliance in a plane is no least-squares term"
+                    .into(),
+            );
+        }
+        TaskAxis::PlaneNormal(v)
+    };
+    let mut b = [0; 3];
+    b[..k].copy_from_slice(&idx);
+    Ok(TaskTerm {
+        block: b,
+        block_len: k,
+        axis,
+        kind,
+    })
+}
+
+/// A direction of a `k`-coordinate block: `"x"`, `"y"`, `"z"` (the block's first, second,
+/// third coordinate) or `k` finite numbers, not all zero; normalised.
+fn task_vector(v: &serde_json::Value, k: usize) -> Result<[f64; 3], String> {
+    let mut out = [0.0; 3];
+    if let Some(s) = v.as_str() {
+        let i = ["x", "y", "z"]
+            .iter()
+            .position(|&a| a == s)
+            .filter(|&i| i < k)
+            .ok_or_else(|| format!("`{s}` is not one of {}", ["x", "y", "z"][..k].join(", ")))?;
+        out[i] = 1.0;
+        return Ok(out);
+    }
+    let a = v
+        .as_array()
+        .ok_or("expected \"x\", \"y\", \"z\" or a list of numbers")?;
+    if a.len() != k {
+        return Err(format!(
+            "expected {k} numbers (the block's coordinates), found {}",
+            a.len()
+        ));
+    }
+    for (i, x) in a.iter().enumerate() {
+        out[i] = x
+            .as_f64()
+            .filter(|x| x.is_finite())
+            .ok_or("the entries must be finite numbers")?;
+    }
+    let l = out.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if !(l > 0.0 && l.is_finite()) {
+        return Err("the vector is zero".into());
+    }
+    Ok(out.map(|x| x / l))
+}
+
+/// One term of a task at the answer (the `task` list of `regulate --json`, in the task
+/// file's order).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TaskOutput {
+    /// `compliance` (an equality), `max` or `min` (bounds).
+    pub kind: &'static str,
+    /// Whether the term is on the rotational block (else the translational one).
+    pub rotational: bool,
+    /// The unit direction d (block coordinates), for a directional term.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub direction: Option<Vec<f64>>,
+    /// The unit plane normal n, for a plane term.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub plane_normal: Option<Vec<f64>>,
+    /// An equality's V.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub target: Option<f64>,
+    /// A bound's V.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bound: Option<f64>,
+    /// dᵀ C_g d, or the plane's largest compliance, at the answer.
+    pub achieved: f64,
+    /// For a bound: whether it is active (the answer on it, relative slack
+    /// (V − value)/V for `max` at most [`TASK_ACTIVE`], or violated).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub active: Option<bool>,
+}
+
+/// A bound counts as active when its relative slack is at most this: the relative size
+/// at which the regulation itself counts a constraint as active (1e-6 of the bound), far
+/// above the accuracy of C_g (≈ 1e-10 relative) and below any compliance a task states.
+pub const TASK_ACTIVE: f64 = 1e-6;
+
+/// The terms of `task` evaluated at C_g = `c` (n_u × n_u) of `m`.
+pub fn task_output<M: GraspModel + ?Sized>(
+    m: &M,
+    task: &[TaskTerm],
+    c: &DMatrix<f64>,
+) -> Vec<TaskOutput> {
+    let n = c.nrows();
+    task.iter()
+        .map(|t| {
+            let achieved = t.value(c.as_slice(), n);
+            let k = t.block_len;
+            let (direction, plane_normal) = match t.axis {
+                TaskAxis::Direction(d) => (Some(d[..k].to_vec()), None),
+                TaskAxis::PlaneNormal(p) => (None, Some(p[..k].to_vec())),
+            };
+            let v = t.kind.value();
+            // the block's coordinates are all angles or all lengths
+            let rotational = m.u_is_angle()[t.block[0]];
+            TaskOutput {
+                kind: t.kind.name(),
+                rotational,
+                direction,
+                plane_normal,
+                target: (!t.is_bound()).then_some(v),
+                bound: t.is_bound().then_some(v),
+                achieved,
+                active: t.is_bound().then(|| t.scaled(achieved) <= TASK_ACTIVE),
+            }
+        })
+        .collect()
 }

@@ -214,6 +214,9 @@ mod constraints_impl {
         Cone,
         /// f_n − |m_n| / μ_t ≥ 0 (soft contacts).
         Torsion,
+        /// A bound of a task's directional compliance (dimensionless, relative to the
+        /// bound; the row's `contact` is the term's index in the task).
+        Task,
     }
 
     /// Contact constraints g ≥ 0 (all in N) with their gradients over `n_p` parameters,
@@ -282,7 +285,12 @@ mod constraints_impl {
         }
 
         /// Appends one row; returns its gradient to fill (zeros).
-        fn push(&mut self, contact: usize, kind: ConstraintKind, value: f64) -> &mut [f64] {
+        pub(crate) fn push(
+            &mut self,
+            contact: usize,
+            kind: ConstraintKind,
+            value: f64,
+        ) -> &mut [f64] {
             self.contact.push(contact);
             self.kind.push(kind);
             self.value.push(value);
@@ -453,20 +461,25 @@ mod stability_impl {
         /// `min_eigenvalue > STABILITY_MARGIN · max_eigenvalue`: a strict local minimum
         /// of V in (u, q).
         pub stable: bool,
-        /// D H D in the model's own coordinates, (n_u + n_q)², rows and columns [u, q].
+        /// D H D in the model's own coordinates, (n_u + n_q)², rows and columns [u, q]
+        /// (q of the free joints only when the model locks some, [`GraspModel::locked`]).
         pub scaled_hessian: DMatrix<f64>,
     }
 
     /// The buffers of the stability test for a model of dimensions `dims`, allocated
     /// once ([`StabilityScratch::new`]), so that [`stability_in`] makes no heap
     /// allocation for a model with `Const` dimensions. With x = (u, q) (n_x = n_u + n_q)
-    /// and y = (f, τ, η) (n_y = n_d − n_x), all column-major.
+    /// and y = (f, τ, η) (n_y = n_d − n_x), all column-major; a locked joint's q moves
+    /// from x to y and its torque-balance row from a to b ([`StabilityScratch::partition`]),
+    /// so the buffers are sized for the largest n_y and n_x.
     #[derive(Debug, Clone)]
     pub(crate) struct StabilityScratch {
         dims: Dims,
-        /// The columns of x and y in φ_d.
+        /// The columns of x and y in φ_d, and the rows a and b of E.
         x: Vec<usize>,
         y: Vec<usize>,
+        ra: Vec<usize>,
+        rb: Vec<usize>,
         /// A_by (n_y × n_y), factorised in place, and its pivots.
         a_by: Vec<f64>,
         ipiv: Vec<usize>,
@@ -484,15 +497,15 @@ mod stability_impl {
     impl StabilityScratch {
         /// Buffers for a model of dimensions `dims`.
         pub(crate) fn new(dims: &Dims) -> Self {
-            let [u, _f, _t, q, _e] = dims.d_offsets();
             let (n_u, n_q, n_d) = (dims.n_u, dims.n_q, dims.n_d());
-            let x: Vec<usize> = (u..u + n_u).chain(q..q + n_q).collect();
-            let y: Vec<usize> = (0..n_d).filter(|c| !x.contains(c)).collect();
-            let (nx, ny) = (x.len(), y.len());
-            StabilityScratch {
+            // the largest sizes: n_x with no joint locked, n_y with every joint locked
+            let (nx, ny) = (n_u + n_q, n_d - n_u);
+            let mut w = StabilityScratch {
                 dims: *dims,
-                x,
-                y,
+                x: Vec::with_capacity(nx),
+                y: Vec::with_capacity(ny),
+                ra: Vec::with_capacity(nx),
+                rb: Vec::with_capacity(ny),
                 a_by: vec![0.0; ny * ny],
                 ipiv: vec![0; ny],
                 elim: vec![0.0; ny * nx],
@@ -500,6 +513,43 @@ mod stability_impl {
                 h: vec![0.0; nx * nx],
                 work: vec![0.0; nx * nx],
                 dhd: vec![0.0; nx * nx],
+            };
+            w.partition(&[]);
+            w
+        }
+
+        /// The variables x and y and the rows a and b for the joints `locked` (n_q
+        /// flags, or empty for none): x = (u, q of the free joints), a = (E₁, E₂ of the
+        /// free joints); y = (f, τ, η, q of the locked joints), b = (E₃, E₄, E₅, E₂ of
+        /// the locked joints). A locked joint's E₄ row is (S z)_k − q_k, without τ, so its
+        /// q is a dependent of the others, and its E₂ row τ_k − (Jᵀ f)_k gives τ_k (the
+        /// constraint's reaction): H is then the Hessian of V over the free coordinates
+        /// (docs/design.md, "Locked joints"). Within the reserved capacity: no allocation.
+        fn partition(&mut self, locked: &[bool]) {
+            let d = self.dims;
+            let [u, f, _t, q, _e] = d.d_offsets();
+            let is_locked = |k: usize| locked.get(k).copied().unwrap_or(false);
+            self.x.clear();
+            self.y.clear();
+            self.ra.clear();
+            self.rb.clear();
+            self.x.extend(u..u + d.n_u);
+            self.ra.extend(0..d.n_u);
+            for k in 0..d.n_q {
+                if !is_locked(k) {
+                    self.x.push(q + k);
+                    self.ra.push(d.n_u + k);
+                }
+            }
+            // f, τ (contiguous before q), η after q
+            self.y.extend(f..q);
+            self.y.extend(q + d.n_q..d.n_d());
+            self.rb.extend(d.n_u + d.n_q..d.n_d());
+            for k in 0..d.n_q {
+                if is_locked(k) {
+                    self.y.push(q + k);
+                    self.rb.push(d.n_u + k);
+                }
             }
         }
 
@@ -542,7 +592,7 @@ mod stability_impl {
             min_eigenvalue: v.min_eigenvalue,
             max_eigenvalue: v.max_eigenvalue,
             stable: v.stable,
-            scaled_hessian: DMatrix::from_column_slice(nx, nx, &w.dhd),
+            scaled_hessian: DMatrix::from_column_slice(nx, nx, &w.dhd[..nx * nx]),
         })
     }
 
@@ -558,6 +608,8 @@ mod stability_impl {
         let StabilityScratch {
             x,
             y,
+            ra,
+            rb,
             a_by,
             ipiv,
             elim,
@@ -565,15 +617,15 @@ mod stability_impl {
             ..
         } = w;
         let (nx, ny) = (x.len(), y.len());
-        // rows a = 0..n_x (E₁, E₂), b = n_x..n_d (E₃, E₄, E₅)
+        // rows a (E₁, E₂), b (E₃, E₄, E₅), a locked joint's E₂ in b ([`StabilityScratch::partition`])
         for (c, &yc) in y.iter().enumerate() {
-            for r in 0..ny {
-                a_by[r + c * ny] = jd[(nx + r, yc)];
+            for (r, &br) in rb.iter().enumerate() {
+                a_by[r + c * ny] = jd[(br, yc)];
             }
         }
         for (c, &xc) in x.iter().enumerate() {
-            for r in 0..ny {
-                elim[r + c * ny] = jd[(nx + r, xc)];
+            for (r, &br) in rb.iter().enumerate() {
+                elim[r + c * ny] = jd[(br, xc)];
             }
         }
         if lu_factor(a_by, ny, ny, |j| j, ipiv).is_some() {
@@ -585,10 +637,10 @@ mod stability_impl {
         lu_solve(a_by, ny, ipiv, elim, nx);
         // H_c = −(A_ax − A_ay A_by⁻¹ A_bx)
         for (c, &xc) in x.iter().enumerate() {
-            for r in 0..nx {
-                let mut s = jd[(r, xc)];
+            for (r, &ar) in ra.iter().enumerate() {
+                let mut s = jd[(ar, xc)];
                 for (k, &yk) in y.iter().enumerate() {
-                    s -= jd[(r, yk)] * elim[k + c * ny];
+                    s -= jd[(ar, yk)] * elim[k + c * ny];
                 }
                 h_c[r + c * nx] = -s;
             }
@@ -628,6 +680,7 @@ mod stability_impl {
         let shift = crate::shift::Shift::new(m, point);
         shift.rows(&mut jd);
         shift.columns(&mut jd);
+        w.partition(m.locked());
         schur_hessian(&jd, w)?;
         let StabilityScratch {
             x,
@@ -639,6 +692,12 @@ mod stability_impl {
         } = w;
         let nx = x.len();
         // back to the model's own u: H = T⁻ᵀ H_c T⁻¹
+        let (h, h_c, work, dhd) = (
+            &mut h[..nx * nx],
+            &h_c[..nx * nx],
+            &mut work[..nx * nx],
+            &mut dhd[..nx * nx],
+        );
         h.copy_from_slice(h_c);
         let back = shift.inverse();
         {

@@ -353,7 +353,7 @@ where
     );
     Standing {
         converged: eng.pb.converged(st),
-        violated: d.opts.contact_constraints && st.violation() > 0.0,
+        violated: d.constrained() && st.violation() > 0.0,
         stationarity: cos_max,
         blocked: !eng.b.act.is_empty(),
         on_bounds: eng.b.fixed[..np].iter().any(|&x| x),
@@ -368,7 +368,7 @@ where
 {
     let d = eng.pb.d;
     let (st, b) = (eng.current(), &*eng.b);
-    let cons_on = d.opts.contact_constraints;
+    let cons_on = d.constrained();
     let (rc, _, cfg) = eng.pb.measures(st);
     let [_, k_off, s_off] = d.dims.i_offsets();
     let (n_q, n_s) = (d.dims.n_q, d.dims.n_s);
@@ -438,7 +438,7 @@ where
 {
     let d = eng.pb.d;
     let (st, b) = (eng.current(), &*eng.b);
-    let cons_on = d.opts.contact_constraints;
+    let cons_on = d.constrained();
     let (rc, raw, cfg) = eng.pb.measures(st);
     let valid = !(cons_on && st.violation() > 0.0);
     let stop = accepted_stop(stop, rc, cfg, valid, &d.opts);
@@ -581,6 +581,9 @@ where
 
 /// The name of a contact constraint, e.g. `index_tip: pushing (f_n >= 0 N)`.
 pub fn constraint_name<M: GraspModel>(m: &M, id: &ConstraintId) -> String {
+    if id.kind == ContactConstraint::Task {
+        return format!("task term {}: bound", id.contact);
+    }
     let Some(c) = m.contact(id.contact) else {
         return format!("contact {}", id.contact);
     };
@@ -598,6 +601,7 @@ pub fn constraint_name<M: GraspModel>(m: &M, id: &ConstraintId) -> String {
             c.name,
             c.torsional_friction.unwrap_or(0.0)
         ),
+        ContactConstraint::Task => format!("task term {}: bound", id.contact),
     }
 }
 

@@ -14,9 +14,10 @@
 #![allow(clippy::needless_range_loop)]
 
 use alloc::vec::Vec;
-use nalgebra::{DefaultAllocator, OVector, U1};
+use nalgebra::{DefaultAllocator, OMatrix, OVector, U1};
 
 use super::TargetForm;
+use super::metric::MAX_N;
 use super::step::{
     box_lm_step, constrained_step, lm_step, mat_t_vec, mat_vec, norm_sq, null_space, predicted,
     qp_step, select_columns,
@@ -29,9 +30,9 @@ use crate::linalg::sqrt;
 use crate::model::{GraspModel, ModelAllocator};
 use crate::point::{ModelPoint, Point};
 use crate::tangent::{
-    Stencil, Tangent, compliance, compliance_derivative_factored, tangent_factored,
+    Factored, Stencil, Tangent, compliance, compliance_derivative_factored, tangent_factored,
 };
-use crate::validity::{FORCE_TOLERANCE, contact_constraints, stability_in};
+use crate::validity::{ConstraintKind, FORCE_TOLERANCE, contact_constraints, stability_in};
 
 /// A trial whose actual reduction is below this fraction of the predicted one gets a
 /// second-order correction ([`second_order_correction`]).
@@ -40,6 +41,16 @@ pub(crate) const SOC_RATIO: f64 = 0.25;
 /// Constraint values at which a contact constraint counts as active, N (a micronewton:
 /// far below what a fingertip sensor resolves, far above the equilibrium's accuracy).
 const ACTIVE_TOLERANCE: f64 = 1e-6;
+
+/// An n_u × n_u matrix of the model (C_g, dC_g/dp).
+type UMatrix<M> = OMatrix<f64, <M as GraspModel>::U, <M as GraspModel>::U>;
+
+/// What an equilibrium gives the constraints: its tangent, its factorisation and C_g.
+type AtPoint<'x, M> = (
+    &'x Tangent<<M as GraspModel>::D, <M as GraspModel>::I>,
+    &'x Factored<<M as GraspModel>::D>,
+    &'x UMatrix<M>,
+);
 
 /// One run's problem: the model, the problem data and the evaluation's buffers.
 pub(crate) struct Problem<'a, M: GraspModel> {
@@ -86,10 +97,18 @@ where
                 _ => return Ok(false),
             },
         };
-        if !self.constraints_at(&point, &t, strict, out)? {
+        if !self.constraints_at(&point, (&t, &f, &c), strict, out)? {
             return Ok(false);
         }
-        self.residual(&point.phi_d, &x, &mut out.r);
+        if !self.residual(&point.phi_d, &x, &mut out.r) {
+            // a metric on SPD compliances at a C_g that is not positive definite
+            if strict {
+                return Err(RuntimeError::InvalidOption {
+                    what: "the start's C_g is not symmetric positive definite (an unstable or singular grasp), which a metric on SPD compliances needs: start elsewhere or use the frobenius metric",
+                });
+            }
+            return Ok(false);
+        }
         out.obj = 0.5 * norm_sq(&out.r);
         out.point = point;
         out.t = t;
@@ -106,13 +125,16 @@ where
     fn constraints_at(
         &mut self,
         point: &ModelPoint<M>,
-        t: &Tangent<M::D, M::I>,
+        (t, f, c): AtPoint<'_, M>,
         strict: bool,
         out: &mut State<M>,
     ) -> Result<bool, RuntimeError> {
         let np = self.d.params.len();
         out.cons.clear(np);
         out.stable = true;
+        if self.d.n_bounds > 0 && !self.task_bounds(point, (t, f, c), strict, out)? {
+            return Ok(false);
+        }
         if !self.d.opts.contact_constraints {
             return Ok(true);
         }
@@ -146,25 +168,116 @@ where
         Ok(true)
     }
 
+    /// The task's bounds as constraint rows g ≥ 0 ([`super::TaskTerm::scaled`]) with
+    /// their gradients per scaled parameter from the exact dC_g/dp
+    /// ([`Problem::dc_column`]), appended to `out.cons`. `Ok(false)` when a derivative
+    /// fails (not `strict`).
+    fn task_bounds(
+        &mut self,
+        point: &ModelPoint<M>,
+        (t, f, c): AtPoint<'_, M>,
+        strict: bool,
+        out: &mut State<M>,
+    ) -> Result<bool, RuntimeError> {
+        let n_u = self.d.dims.n_u;
+        let n2 = n_u * n_u;
+        let np = self.d.params.len();
+        for col in 0..np {
+            let dc = match self.dc_column(point, t, f, col) {
+                Ok(dc) => dc,
+                Err(e) if strict => return Err(e),
+                Err(_) => return Ok(false),
+            };
+            let dst = &mut self.ev.dc[col * n2..(col + 1) * n2];
+            match dc {
+                Some(dc) => dst.copy_from_slice(dc.as_slice()),
+                None => dst.fill(0.0),
+            }
+        }
+        for (index, term) in self.d.opts.task.iter().enumerate() {
+            if !term.is_bound() {
+                continue;
+            }
+            let g = term.scaled(term.value(c.as_slice(), n_u));
+            let grad = out.cons.push(index, ConstraintKind::Task, g);
+            for col in 0..np {
+                let dc = &self.ev.dc[col * n2..(col + 1) * n2];
+                let dv = term.derivative(c.as_slice(), dc, n_u);
+                grad[col] = term.scaled_derivative(dv) * self.d.scale[col];
+            }
+        }
+        Ok(true)
+    }
+
+    /// dC_g/dp for the regulated parameter `col` at an equilibrium (exact along the
+    /// tangent, [`compliance_derivative_factored`]), with the stencil of a model without
+    /// directional derivatives kept inside the box; `None` for a degenerate box
+    /// (lo = hi, no direction to move).
+    fn dc_column(
+        &self,
+        point: &ModelPoint<M>,
+        t: &Tangent<M::D, M::I>,
+        f: &Factored<M::D>,
+        col: usize,
+    ) -> Result<Option<UMatrix<M>>, RuntimeError> {
+        let pk = self.d.params[col];
+        let (lo, hi, sc) = (self.d.lo[col], self.d.hi[col], self.d.scale[col]);
+        let p = point.phi_i[pk];
+        let mut h = 6e-6 * sc;
+        let stencil = if p - h >= lo && p + h <= hi {
+            Stencil::Central
+        } else if p + 2.0 * h <= hi {
+            Stencil::Forward
+        } else if p - 2.0 * h >= lo {
+            Stencil::Backward
+        } else if hi - p >= p - lo {
+            h = 0.5 * (hi - p);
+            Stencil::Forward
+        } else {
+            h = 0.5 * (p - lo);
+            Stencil::Backward
+        };
+        if h > 0.0 {
+            compliance_derivative_factored(self.m, point, t, f, pk, h, stencil).map(Some)
+        } else {
+            Ok(None)
+        }
+    }
+
     /// r = [W_c^{1/2} vec(X_des − X); W_φ^{1/2} r_φ] (eqs. 42, 52), X = C_g or K_g
-    /// ([`TargetForm`]), into `r` (within its capacity).
+    /// ([`TargetForm`]), into `r` (within its capacity); with a metric on SPD
+    /// compliances the first n_u² entries are vec(log(A C_g A) − L) instead. `false`
+    /// when that C_g is not positive definite.
     fn residual(
         &self,
         phi_d: &OVector<f64, M::D>,
         c: &nalgebra::OMatrix<f64, M::U, M::U>,
         r: &mut Vec<f64>,
-    ) {
+    ) -> bool {
         let n_u = self.d.dims.n_u;
         r.clear();
-        for k in 0..n_u * n_u {
-            r.push(
-                self.d
-                    .weighted(k, |l| self.d.target[l] - c[(l % n_u, l / n_u)]),
-            );
+        if let Some(md) = &self.d.metric {
+            let Some(e) = md.at(c.as_slice(), n_u) else {
+                return false;
+            };
+            let mut v = [0.0; MAX_N * MAX_N];
+            md.residual(&e, &mut v);
+            r.extend_from_slice(&v[..n_u * n_u]);
+        } else {
+            for k in 0..n_u * n_u {
+                r.push(
+                    self.d
+                        .weighted(k, |l| self.d.target[l] - c[(l % n_u, l / n_u)]),
+                );
+            }
+        }
+        for term in self.d.opts.task.iter().filter(|t| !t.is_bound()) {
+            r.push(term.scaled(term.value(c.as_slice(), n_u)));
         }
         for &(index, desired, sw) in &self.d.cfg {
             r.push(sw * (phi_d[index] - desired));
         }
+        true
     }
 
     /// ∂r/∂p̃ (scaled parameters), n_res × n_p column-major, into `jac`.
@@ -172,38 +285,45 @@ where
         let n_u = self.d.dims.n_u;
         let n_res = self.d.n_res();
         jac[..n_res * self.d.params.len()].fill(0.0);
+        // a metric on SPD compliances: M = A C_g A's decomposition, for D log(M)
+        let spd = match &self.d.metric {
+            Some(md) => Some((
+                md,
+                md.at(st.c.as_slice(), n_u)
+                    .ok_or(RuntimeError::InvalidOption {
+                        what: "C_g is not positive definite at an accepted state",
+                    })?,
+            )),
+            None => None,
+        };
+        let n2 = n_u * n_u;
         for (col, &pk) in self.d.params.iter().enumerate() {
-            let (lo, hi, sc) = (self.d.lo[col], self.d.hi[col], self.d.scale[col]);
-            let p = st.point.phi_i[pk];
-            let mut h = 6e-6 * sc;
-            let stencil = if p - h >= lo && p + h <= hi {
-                Stencil::Central
-            } else if p + 2.0 * h <= hi {
-                Stencil::Forward
-            } else if p - 2.0 * h >= lo {
-                Stencil::Backward
-            } else if hi - p >= p - lo {
-                h = 0.5 * (hi - p);
-                Stencil::Forward
-            } else {
-                h = 0.5 * (p - lo);
-                Stencil::Backward
-            };
+            let sc = self.d.scale[col];
             let column = &mut jac[col * n_res..(col + 1) * n_res];
-            if h > 0.0 {
-                let mut dc = compliance_derivative_factored(
-                    self.m, &st.point, &st.t, &st.f, pk, h, stencil,
-                )?;
+            if let Some(mut dc) = self.dc_column(&st.point, &st.t, &st.f, col)? {
+                let eqs = self.d.opts.task.iter().filter(|t| !t.is_bound());
+                for (e, term) in eqs.enumerate() {
+                    let dv = term.derivative(st.c.as_slice(), dc.as_slice(), n_u);
+                    column[n2 + e] = term.scaled_derivative(dv) * sc;
+                }
                 if self.d.opts.target_form == TargetForm::Stiffness {
                     // ∂K = −K ∂C K
                     dc = -(&st.x * &dc * &st.x);
                 }
-                for (k, out) in column[..n_u * n_u].iter_mut().enumerate() {
-                    *out = -self.d.weighted(k, |l| dc[(l % n_u, l / n_u)]) * sc;
+                if let Some((md, e)) = &spd {
+                    let mut v = [0.0; MAX_N * MAX_N];
+                    md.derivative(e, dc.as_slice(), &mut v);
+                    for (out, x) in column[..n_u * n_u].iter_mut().zip(&v) {
+                        *out = x * sc;
+                    }
+                } else {
+                    for (k, out) in column[..n_u * n_u].iter_mut().enumerate() {
+                        *out = -self.d.weighted(k, |l| dc[(l % n_u, l / n_u)]) * sc;
+                    }
                 }
             }
             for (e, &(index, _, sw)) in self.d.cfg.iter().enumerate() {
-                column[n_u * n_u + e] = -sw * st.t.phi_i[(index, pk)] * sc;
+                column[n2 + self.d.n_eq + e] = -sw * st.t.phi_i[(index, pk)] * sc;
             }
         }
         Ok(())
@@ -232,7 +352,23 @@ where
     pub(crate) fn measures(&self, st: &State<M>) -> (f64, f64, f64) {
         let n_u = self.d.dims.n_u;
         let n2 = n_u * n_u;
-        let rc = sqrt(norm_sq(&st.r[..n2])) / self.d.target_norm;
+        // the compliance entries relative to the target's norm (none for a task alone)
+        // and the task's equalities, already relative
+        let tn = self.d.target_norm;
+        let n_eq = self.d.n_eq;
+        let rc = if tn == 0.0 && n_eq == 0 {
+            // a task of bounds alone: nothing to match
+            0.0
+        } else if n_eq == 0 {
+            sqrt(norm_sq(&st.r[..n2])) / tn
+        } else {
+            let rel = if tn > 0.0 {
+                norm_sq(&st.r[..n2]) / (tn * tn)
+            } else {
+                0.0
+            };
+            sqrt(rel + norm_sq(&st.r[n2..n2 + n_eq]))
+        };
         let mut num = 0.0;
         for j in 0..n_u {
             for i in 0..n_u {
@@ -240,8 +376,18 @@ where
                 num += d * d;
             }
         }
-        let raw = sqrt(num) / self.d.target_norm_raw;
-        let cfg = st.r[n2..].iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+        let tr = self.d.target_norm_raw;
+        let raw = if tr == 0.0 && n_eq == 0 {
+            0.0
+        } else if n_eq == 0 {
+            sqrt(num) / tr
+        } else {
+            let raw_rel = if tr > 0.0 { num / (tr * tr) } else { 0.0 };
+            sqrt(raw_rel + norm_sq(&st.r[n2..n2 + n_eq]))
+        };
+        let cfg = st.r[n2 + n_eq..]
+            .iter()
+            .fold(0.0_f64, |a, x| a.max(x.abs()));
         (rc, raw, cfg)
     }
 
@@ -638,7 +784,7 @@ where
         }
         b.gp[..np].copy_from_slice(&b.g[..np]);
         b.act.clear();
-        if d.opts.contact_constraints {
+        if d.constrained() {
             blocking_constraints(st, b, np);
         }
         let mut cos_max = 0.0_f64;
@@ -787,7 +933,7 @@ where
         let rank = self.subproblem(radius);
         let mut pred = self.best_candidate();
         let st = &self.states[self.cur];
-        if self.pb.d.opts.contact_constraints && !st.cons.is_empty() {
+        if self.pb.d.constrained() && !st.cons.is_empty() {
             pred = self.constrained_candidate(radius, violated, pred);
         }
         (pred, rank)
@@ -901,7 +1047,7 @@ where
         it.outer += 1;
         let c = &self.states[self.soc];
         let r2 = (self.current().obj - c.obj) / pred;
-        if r2 > ratio && !(d.opts.contact_constraints && c.violation() > 0.0) {
+        if r2 > ratio && !(d.constrained() && c.violation() > 0.0) {
             core::mem::swap(&mut self.tri, &mut self.soc);
             return Ok((r2, sqrt(norm_sq(&self.b.s2[..d.params.len()]))));
         }
@@ -934,7 +1080,7 @@ where
     /// point, the contact constraints kept, the reduction ratio and the acceptance or
     /// the shrunk radius (docs/design.md, "Algorithm 1", steps 2–4).
     pub(crate) fn step(&mut self, it: &mut Progress) -> Result<(), RuntimeError> {
-        let cons_on = self.pb.d.opts.contact_constraints;
+        let cons_on = self.pb.d.constrained();
         let violated = cons_on && self.current().violation() > 0.0;
         let (pred, rank) = self.model_step(it.radius, violated);
         it.outer += 1;
@@ -1039,39 +1185,44 @@ mod tests {
     }
 
     /// The outer loop's Jacobian (scaled, weighted, with the configuration term) against
-    /// central / one-sided differences of re-solved residuals.
+    /// central / one-sided differences of re-solved residuals, in every metric (the
+    /// SPD ones through the Fréchet derivative of the matrix logarithm).
     #[test]
     fn jacobian_matches_resolved_finite_differences() {
         let m = Toy2Dyn::default();
-        let mut opts = RegulateOptions::default();
-        opts.inner.tolerance = 1e-13;
-        // Interior point, then a point with k_q[0] on its upper bound and k_q[1] on its
-        // lower one (one-sided stencils).
-        for kq in [[300.0, 250.0, 350.0, 320.0], [400.0, 200.0, 350.0, 320.0]] {
-            with_engine(&m, kq, &opts, |eng, _| {
-                let (st, pb) = (&eng.states[eng.cur], &mut eng.pb);
-                let (d, n_res) = (pb.d, pb.d.n_res());
-                let r0 = DVector::from_column_slice(&st.r);
-                for (col, &pk) in d.params.iter().enumerate() {
-                    let (sc, p) = (d.scale[col], st.point.phi_i[pk]);
-                    let dl = 1e-4 * sc;
-                    let fd = if p + dl > d.hi[col] {
-                        (&r0 * 3.0 - r_at(pb, st, pk, -dl) * 4.0 + r_at(pb, st, pk, -2.0 * dl))
-                            / (2.0 * dl)
-                    } else if p - dl < d.lo[col] {
-                        (&r0 * -3.0 + r_at(pb, st, pk, dl) * 4.0 - r_at(pb, st, pk, 2.0 * dl))
-                            / (2.0 * dl)
-                    } else {
-                        (r_at(pb, st, pk, dl) - r_at(pb, st, pk, -dl)) / (2.0 * dl)
-                    } * sc;
-                    let an = DVector::from_column_slice(&eng.b.jac[col * n_res..(col + 1) * n_res]);
-                    let err = (&an - &fd).norm();
-                    assert!(
-                        err <= 1e-6 * fd.norm() + 1e-12,
-                        "φ_i[{pk}] at {kq:?}: {an} vs {fd} ({err})"
-                    );
-                }
-            });
+        for metric in crate::regulate::Metric::ALL {
+            let mut opts = RegulateOptions::default();
+            opts.inner.tolerance = 1e-13;
+            opts.metric = metric;
+            // Interior point, then a point with k_q[0] on its upper bound and k_q[1] on its
+            // lower one (one-sided stencils).
+            for kq in [[300.0, 250.0, 350.0, 320.0], [400.0, 200.0, 350.0, 320.0]] {
+                with_engine(&m, kq, &opts, |eng, _| {
+                    let (st, pb) = (&eng.states[eng.cur], &mut eng.pb);
+                    let (d, n_res) = (pb.d, pb.d.n_res());
+                    let r0 = DVector::from_column_slice(&st.r);
+                    for (col, &pk) in d.params.iter().enumerate() {
+                        let (sc, p) = (d.scale[col], st.point.phi_i[pk]);
+                        let dl = 1e-4 * sc;
+                        let fd = if p + dl > d.hi[col] {
+                            (&r0 * 3.0 - r_at(pb, st, pk, -dl) * 4.0 + r_at(pb, st, pk, -2.0 * dl))
+                                / (2.0 * dl)
+                        } else if p - dl < d.lo[col] {
+                            (&r0 * -3.0 + r_at(pb, st, pk, dl) * 4.0 - r_at(pb, st, pk, 2.0 * dl))
+                                / (2.0 * dl)
+                        } else {
+                            (r_at(pb, st, pk, dl) - r_at(pb, st, pk, -dl)) / (2.0 * dl)
+                        } * sc;
+                        let an =
+                            DVector::from_column_slice(&eng.b.jac[col * n_res..(col + 1) * n_res]);
+                        let err = (&an - &fd).norm();
+                        assert!(
+                            err <= 1e-6 * fd.norm() + 1e-12,
+                            "{metric:?}, φ_i[{pk}] at {kq:?}: {an} vs {fd} ({err})"
+                        );
+                    }
+                });
+            }
         }
     }
 

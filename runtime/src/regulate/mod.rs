@@ -50,8 +50,13 @@
 
 mod driver;
 mod engine;
+mod metric;
 mod step;
+mod task;
 mod workspace;
+
+pub use metric::{Metric, spd_distance};
+pub use task::{REPEATED_GAP, TaskAxis, TaskKind, TaskTerm, eig2, plane_basis};
 
 pub use driver::{
     IterationRecord, IterationView, OuterStop, RegulateReport, RegulateSummary, constraint_name,
@@ -166,12 +171,27 @@ pub struct RegulateOptions {
     /// Whether the target (and the residual) is C_g or K_g; the default is the paper's
     /// C_g.
     pub target_form: TargetForm,
+    /// The distance minimised (docs/design.md, "Distances on SPD compliances"): the
+    /// paper's weighted Frobenius distance (the default; `compliance_weights` and
+    /// `compliance_weight_factor` weigh it), or a distance on SPD matrices, which takes
+    /// no weights, needs a full symmetric positive-definite target in the compliance
+    /// form, and treats a trial point whose C_g is not positive definite as a failed one
+    /// (the start's is an error). `tol` is then on the distance itself.
+    pub metric: Metric,
     /// Regulate among physically valid grasps only (docs/design.md, "Regulation among valid
     /// grasps"): every contact of [`crate::GraspModel::contact`] pushes with f_n ≥ f_min, stays
     /// inside its exact friction cone where μ is declared (and its torsional limit), and
     /// the equilibrium is stable. `false` (the default) is the paper's unconstrained
     /// Algorithm 1.
     pub contact_constraints: bool,
+    /// Directional terms of a task (docs/design.md, "Directions and bounds"), in C_g's
+    /// coordinates: each equality adds its relative residual (value − V)/V to r (after
+    /// the compliance entries, before the configuration terms; weight 1/V², so a 1 %
+    /// miss costs as much as a 1 % compliance error with the default W_c), each bound
+    /// is a constraint g ≥ 0 held by the same active-set machinery as the contact
+    /// constraints (the contact constraints themselves only with
+    /// `contact_constraints`). Compliance form only.
+    pub task: Vec<TaskTerm>,
 }
 
 impl Default for RegulateOptions {
@@ -190,7 +210,9 @@ impl Default for RegulateOptions {
             inner: InnerOptions::default(),
             tangent: TangentOptions::default(),
             target_form: TargetForm::Compliance,
+            metric: Metric::Frobenius,
             contact_constraints: false,
+            task: Vec::new(),
         }
     }
 }

@@ -33,6 +33,9 @@ pub enum ContactConstraint {
     Cone,
     /// Inside the torsional limit (soft contacts): |m_n| ≤ μ_t f_n.
     Torsion,
+    /// A bound of the task ([`RegulateOptions::task`]); [`ConstraintId::contact`] is then
+    /// the term's index in the task.
+    Task,
 }
 
 impl From<ConstraintKind> for ContactConstraint {
@@ -41,6 +44,7 @@ impl From<ConstraintKind> for ContactConstraint {
             ConstraintKind::Pushing => ContactConstraint::Pushing,
             ConstraintKind::Cone => ContactConstraint::Cone,
             ConstraintKind::Torsion => ContactConstraint::Torsion,
+            ConstraintKind::Task => ContactConstraint::Task,
         }
     }
 }
@@ -143,16 +147,67 @@ pub(crate) struct ProblemData {
     pub(crate) target_norm: f64,
     /// ‖vec(C_des)‖ (unweighted).
     pub(crate) target_norm_raw: f64,
+    /// A and L of a non-Frobenius metric (r = vec(log(A C A) − L)).
+    pub(crate) metric: Option<super::metric::MetricData>,
     /// (index, desired, √weight) of the configuration terms.
     pub(crate) cfg: Vec<(usize, f64, f64)>,
     /// Room for configuration terms.
     pub(crate) cfg_capacity: usize,
+    /// Equality terms of the task (residual entries after the compliance's).
+    pub(crate) n_eq: usize,
+    /// Bound terms of the task (constraint rows).
+    pub(crate) n_bounds: usize,
 }
 
 impl ProblemData {
-    /// Residual entries: n_u² compliance entries and the configuration terms.
+    /// Residual entries: n_u² compliance entries, the task's equalities and the
+    /// configuration terms.
     pub(crate) fn n_res(&self) -> usize {
-        self.dims.n_u * self.dims.n_u + self.cfg.len()
+        self.dims.n_u * self.dims.n_u + self.n_eq + self.cfg.len()
+    }
+
+    /// Whether the loop keeps constraints: the contact constraints, or a task's bounds.
+    pub(crate) fn constrained(&self) -> bool {
+        self.opts.contact_constraints || self.n_bounds > 0
+    }
+
+    /// The task's terms checked against n_u: coordinates in range, a direction or
+    /// normal finite and non-zero of the block's size (a plane in a 3×3 block), V finite
+    /// and > 0, and the compliance form with the Frobenius distance.
+    fn check_task(&self, n_u: usize) -> Result<(), RuntimeError> {
+        for (index, t) in self.opts.task.iter().enumerate() {
+            let bad = |what| Err(RuntimeError::InvalidTarget { what, index });
+            let k = t.block_len;
+            if !(1..=3).contains(&k) || t.coordinates().iter().any(|&i| i >= n_u) {
+                return bad("task term: block coordinates out of range");
+            }
+            let (v, plane) = match t.axis {
+                super::TaskAxis::Direction(d) => (d, false),
+                super::TaskAxis::PlaneNormal(n) => (n, true),
+            };
+            if plane && k != 3 {
+                return bad("task term: a plane bound needs a 3×3 block");
+            }
+            let len2: f64 = v.iter().map(|x| x * x).sum();
+            if !(len2.is_finite() && len2 > 0.0) || v[k..].iter().any(|&x| x != 0.0) {
+                return bad(
+                    "task term: the direction must be finite, non-zero and of the block's size",
+                );
+            }
+            let value = t.kind.value();
+            if !(value.is_finite() && value > 0.0) {
+                return bad("task term: the compliance value must be finite and > 0");
+            }
+        }
+        if !self.opts.task.is_empty()
+            && (self.opts.target_form != super::TargetForm::Compliance
+                || self.opts.metric != super::Metric::Frobenius)
+        {
+            return Err(RuntimeError::InvalidOption {
+                what: "a task takes the compliance form and the frobenius metric",
+            });
+        }
+        Ok(())
     }
 
     /// Validates the inputs of one run and fills the problem data (within the
@@ -169,6 +224,7 @@ impl ProblemData {
     ) -> Result<(), RuntimeError> {
         let dims = check_model(m)?;
         self.check_inputs(m, &dims, phi_i0, target)?;
+        self.check_task(dims.n_u)?;
         self.set_parameters(m, &dims, phi_i0)?;
         self.set_weights(m, target)?;
         self.set_config(m, &dims, config)?;
@@ -344,6 +400,36 @@ impl ProblemData {
                 .sum::<f64>(),
         );
         self.target_norm_raw = sqrt(target.iter().map(|x| x * x).sum::<f64>());
+        self.metric = None;
+        if opts.metric != super::Metric::Frobenius {
+            if n_u > super::metric::MAX_N {
+                return Err(RuntimeError::InvalidOption {
+                    what: "a metric on SPD compliances takes at most 6 coordinates of u",
+                });
+            }
+            if opts.target_form != super::TargetForm::Compliance {
+                return Err(RuntimeError::InvalidOption {
+                    what: "a metric on SPD compliances takes the target as a compliance (both are unchanged by inverting C_g and C_des)",
+                });
+            }
+            self.metric = Some(
+                super::metric::MetricData::new(opts.metric, target, n_u).ok_or(
+                    RuntimeError::InvalidTarget {
+                        what: "the target is not symmetric positive definite, which a metric on SPD compliances needs",
+                        index: 0,
+                    },
+                )?,
+            );
+            // the distance is already relative (dimensionless)
+            self.target_norm = 1.0;
+        }
+        if !opts.task.is_empty() && self.target_norm_raw == 0.0 && self.metric.is_none() {
+            // a task alone: no compliance term (its entries weigh nothing)
+            self.sqrt_wc.fill(0.0);
+            self.factor.clear();
+            self.target_norm = 0.0;
+            return Ok(());
+        }
         if !(self.target_norm > 0.0 && self.target_norm.is_finite()) {
             return Err(RuntimeError::InvalidTarget {
                 what: "the (weighted) target compliance is zero",
@@ -615,6 +701,8 @@ pub(crate) struct EvalScratch {
     pub(crate) df: Vec<f64>,
     /// The stability test's buffers.
     pub(crate) stab: StabilityScratch,
+    /// dC_g/dp per parameter (n_u² each, column-major) for a task's bounds.
+    pub(crate) dc: Vec<f64>,
 }
 
 /// The outer loop's vectors and matrices (column-major, n_res rows).
@@ -707,12 +795,14 @@ where
             Vary::Both => dims.n_q + dims.n_s,
         };
         let n2 = dims.n_u * dims.n_u;
-        let n_res = n2 + config_entries;
+        let n_eq = opts.task.iter().filter(|t| !t.is_bound()).count();
+        let n_bounds = opts.task.len() - n_eq;
+        let n_res = n2 + n_eq + config_entries;
         let n_cons = if opts.contact_constraints {
             ROWS_PER_CONTACT * m.n_contacts()
         } else {
             0
-        };
+        } + n_bounds;
         let hist = History::new(
             opts.max_iter.saturating_add(1),
             np,
@@ -733,8 +823,11 @@ where
             factor: Vec::with_capacity(n2 * n2),
             target_norm: f64::NAN,
             target_norm_raw: f64::NAN,
+            metric: None,
             cfg: Vec::with_capacity(config_entries),
             cfg_capacity: config_entries,
+            n_eq,
+            n_bounds,
         };
         let buf = Buffers::new(n_res, np, n_cons);
         Ok(RegulateWorkspace {
@@ -749,6 +842,7 @@ where
             eval: EvalScratch {
                 df: vec![0.0; np * dims.n_c],
                 stab: StabilityScratch::new(&dims),
+                dc: vec![0.0; if n_bounds > 0 { np * n2 } else { 0 }],
             },
             hist,
             active_bounds: Vec::with_capacity(np),
