@@ -8,6 +8,11 @@ answer; MuJoCo then ramps the hand's k_q (actuator gains) and σ (controls) from
 start to that answer over one second, lets it settle, and measures C_g there. Printed:
 every compared quantity with graspc's value, MuJoCo's, the mismatch, its tolerance and
 the tolerance's source; and whether the path kept every contact pushing inside its cone.
+Then the same ramp with MuJoCo's own contacts (`contacts` mode, calibrated to k_n; no
+gravity, as the paper's problem has no load): whether a contact lost touch, each
+contact's slip distance (bound 1e-3 of the ball's radius), and the final pose and
+forces against graspc's within the contact models' tolerances
+(graspc.mujoco.contacts_tolerances: rolling, tangential compliance, creep).
 Exit status 1 if a mismatch exceeds its tolerance or MuJoCo did not come to rest.
 
 Run by scripts/test in the Python package's test venv: python scripts/paper-dynamic.py
@@ -69,6 +74,26 @@ def main() -> int:
     ok &= bool(np.all(err_c <= tol_c))
     print(f"{'C_g (measured)':24} {err_c[worst]:13.2e} {tol_c[worst]:10.2e}  "
           f"2 |C(2h) − C(h)|/3 + S (ε |C| + 2 e_s/h), entry {worst}")
+    # MuJoCo's own contacts
+    real = gm.transition(m, start, answer, seconds=1.0, contacts="contacts")
+    fin = real["final"]
+    tol = gm.contacts_tolerances(m, start, answer, real)
+    slip_bound = 1e-3 * 44.0
+    ok_real = fin["settled"] and not real["lost_touch"] and bool(np.all(real["slip_distance"] < slip_bound))
+    print(f"MuJoCo contacts: settled {fin['settled']} (+{fin['time']:.2f} s); lost touch {real['lost_touch']}; "
+          f"slip distance (mm) {np.array2string(real['slip_distance'], precision=4)} (bound {slip_bound:.3f}: 1e-3 R)")
+    src = (f"S (‖C‖ T + strain_t) + slip, S = 2, T = Σ f_n φ = {tol['tilt']:.3g} N "
+           "(rolling on the fingertip spheres)")
+    rows = [
+        ("object position (mm)", u_gr[:3], fin["u"][:3], tol["position"], src),
+        ("object rotation (rad)", np.zeros(3), fin["u"][3:], tol["rotation"], "S (‖C_rf‖ T + max α r/R)"),
+        ("f (N)", np.asarray(st["f"]), fin["f"], tol["force"], "S T"),
+    ]
+    for name, gr, mj, t, why in rows:
+        err = float(np.abs(np.asarray(mj) - gr).max())
+        ok_real &= err <= t
+        print(f"{name:24} {err:13.2e} {t:10.2e}  {why}{'' if err <= t else '  FAIL'}")
+    ok &= ok_real
     print("dynamic check:", "pass" if ok else "FAIL")
     return 0 if ok else 1
 

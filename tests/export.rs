@@ -244,20 +244,34 @@ fn a_hand_the_project_does_not_ship_exports() {
     let geom = named(&els, "geom", "object").expect("the ball");
     assert_eq!(geom.attrs["type"], "sphere");
     assert_eq!(nums(&geom.attrs["size"]), vec![0.03]);
-    // `contacts` mode: fingertip spheres that collide with the ball, the model's μ
+    // `contacts` mode: one explicit pair per contact, fingertip sphere and ball, the
+    // model's μ, a direct-form solref (negative: stiffness, damping with the ratio β =
+    // 10 ms of every other spring) and the constant impedance d = 0.99; no geom
+    // collides by contype
     let (els, _) = export(
         out.to_str().unwrap(),
         &["--contacts", "contacts", "--gravity", "0,0,-9.81"],
         &tmp("four_contacts"),
     );
-    let tips: Vec<&El> = els
-        .iter()
-        .filter(|e| e.name == "geom" && e.attrs.get("contype").map(String::as_str) == Some("1"))
-        .collect();
-    assert_eq!(tips.len(), 4);
-    for t in tips {
-        assert_eq!(nums(&t.attrs["friction"])[0], 0.5);
+    let pairs: Vec<&El> = els.iter().filter(|e| e.name == "pair").collect();
+    assert_eq!(pairs.len(), 4);
+    for p in pairs {
+        let name = &p.attrs["name"];
+        assert_eq!(p.attrs["geom1"], format!("{name}_tip"));
+        assert_eq!(p.attrs["geom2"], "object");
+        assert_eq!(p.attrs["condim"], "3");
+        assert_eq!(nums(&p.attrs["friction"])[..2], [0.5, 0.5]);
+        let sr = nums(&p.attrs["solref"]);
+        assert!(sr[0] < 0.0 && sr[1] < 0.0, "{sr:?}");
+        assert!((sr[1] / sr[0] - 0.01).abs() < 1e-15, "{sr:?}");
+        assert_eq!(nums(&p.attrs["solimp"])[..2], [0.99, 0.99]);
     }
+    assert!(
+        els.iter()
+            .filter(|e| e.name == "geom")
+            .all(|e| e.attrs.get("contype").map(String::as_str) == Some("0")),
+        "collisions only through the pairs"
+    );
     assert_eq!(els.iter().filter(|e| e.name == "connect").count(), 0);
 }
 

@@ -114,6 +114,11 @@ pub const ROTATION_ARM: f64 = 10.0;
 /// under a force f is about (1 − d)/d² (2 Δt)² · f / m_eff (docs/mujoco.md).
 pub const EQUALITY_SOLIMP: [f64; 5] = [0.9999, 0.9999, 0.001, 0.5, 2.0];
 
+/// The impedance d of every contact (`contacts` mode; solimp = (d, d, …): constant).
+/// Any d gives the calibrated static stiffness (`solref` is set from it); 0.99 leaves the
+/// constraint 1 % of regularisation, MuJoCo's default range.
+pub const CONTACT_IMPEDANCE: f64 = 0.99;
+
 /// The state to export, in graspc's units (mm, rad, N·mm/rad).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExportState {
@@ -501,6 +506,53 @@ fn axis_angle(a: [f64; 3], th: f64) -> Rot3 {
     Rot3(r)
 }
 
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// x = M⁻¹ b for a symmetric positive semi-definite M (Cholesky; a zero pivot, a dof
+/// that carries no inertia, contributes nothing).
+fn solve_spd(mm: &[Vec<f64>], b: &[f64]) -> Vec<f64> {
+    let n = b.len();
+    let mut l = vec![vec![0.0; n]; n];
+    for i in 0..n {
+        for j in 0..=i {
+            let s = mm[i][j] - (0..j).map(|k| l[i][k] * l[j][k]).sum::<f64>();
+            if i == j {
+                l[i][i] = if s > 0.0 { s.sqrt() } else { 0.0 };
+            } else if l[j][j] > 0.0 {
+                l[i][j] = s / l[j][j];
+            }
+        }
+    }
+    let mut y = vec![0.0; n];
+    for i in 0..n {
+        let s = b[i] - (0..i).map(|k| l[i][k] * y[k]).sum::<f64>();
+        y[i] = if l[i][i] > 0.0 { s / l[i][i] } else { 0.0 };
+    }
+    let mut x = vec![0.0; n];
+    for i in (0..n).rev() {
+        let s = y[i] - (i + 1..n).map(|k| l[k][i] * x[k]).sum::<f64>();
+        x[i] = if l[i][i] > 0.0 { s / l[i][i] } else { 0.0 };
+    }
+    x
+}
+
+/// A contact's normal stiffness k_n = n̂ᵀ K_c n̂ (N/mm): the translational block of its
+/// (diagonal, in {O}) stiffness along the inward normal n̂ (in {O}).
+fn contact_normal_stiffness(c: &graspc_codegen::model::Contact, n: [f64; 3]) -> f64 {
+    c.selection
+        .iter()
+        .zip(&c.stiffness)
+        .filter(|(s, _)| **s < 3)
+        .map(|(&s, &k)| k * n[s] * n[s])
+        .sum()
+}
+
 const AXES: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
 /// mm → m.
@@ -550,6 +602,25 @@ struct Writer<'a> {
     notes: Vec<String>,
     limits_omitted: Vec<String>,
     meshes: usize,
+    /// The MuJoCo bodies written so far (0: the world), for the contacts' effective
+    /// inverse masses (`contacts` mode).
+    bodies: Vec<BodyRec>,
+    /// The body being written.
+    cur_body: usize,
+    /// (contact index, body of its fingertip geom) of the colliding contacts.
+    tips: Vec<(usize, usize)>,
+}
+
+/// A MuJoCo body of the hand as written: its parent, its pose in {A} (mm), its mass
+/// (kg) and isotropic inertia (kg·m², about its centre of mass at its frame origin), and
+/// its joint (prismatic, axis in {A}, anchor = its frame origin).
+#[derive(Debug, Clone)]
+struct BodyRec {
+    parent: usize,
+    world: Pose,
+    mass: f64,
+    inertia: f64,
+    joint: Option<(bool, [f64; 3])>,
 }
 
 impl<'a> Writer<'a> {
@@ -584,6 +655,15 @@ impl<'a> Writer<'a> {
             notes: Vec::new(),
             limits_omitted: Vec::new(),
             meshes: 0,
+            bodies: vec![BodyRec {
+                parent: 0,
+                world: Pose::identity_pose(),
+                mass: 0.0,
+                inertia: 0.0,
+                joint: None,
+            }],
+            cur_body: 0,
+            tips: Vec::new(),
         })
     }
 
@@ -671,6 +751,15 @@ impl<'a> Writer<'a> {
                 self.line(&format!("  {e}"));
             }
             self.line("</equality>");
+        }
+        // (a model without a shape has no object geom to touch: a note says so)
+        if !self.tips.is_empty() && self.model.shape.is_some() {
+            let pairs = self.contact_pairs();
+            self.line("<contact>");
+            for p in pairs {
+                self.line(&format!("  {p}"));
+            }
+            self.line("</contact>");
         }
         if !self.tendons.is_empty() {
             self.line("<tendon>");
@@ -795,7 +884,8 @@ impl<'a> Writer<'a> {
         } else {
             let _ = writeln!(
                 t,
-                "  Contacts `contacts`: MuJoCo contacts between the fingertip spheres and the object's\n  geom, friction = the contact's mu (condim 3 hard, 4 soft), elliptic cones; the normal\n  stiffness is the contact's k_n through solref = (-k_n/m_eff, -2 sqrt(k_n/m_eff)),\n  an approximation (docs/mujoco.md); complete contacts are welds as in `springs`."
+                "  Contacts `contacts`: one explicit <pair> per contact between its fingertip sphere and\n  the object's geom (no other collisions), friction = the contact's mu (condim 3 hard, 4\n  soft), elliptic cones. Normal stiffness = the contact's k_n exactly at rest:\n  solref = (-k_n (1-d) A, -beta k_n (1-d) A), solimp d = {d}, A = the two bodies'\n  body_invweight0 summed (a damper c = beta k_n); solreffriction damping 1/(2 timestep)\n  limits friction creep. Complete contacts are welds as in `springs`.",
+                d = num(CONTACT_IMPEDANCE)
             );
         }
         let _ = writeln!(
@@ -857,25 +947,13 @@ impl<'a> Writer<'a> {
             let collide = self.opts.contacts == ContactMode::Contacts
                 && c.ctype != ContactType::Complete
                 && !world;
-            let (condim, fr) = match (c.ctype, c.friction) {
-                (ContactType::Soft, Some(mu)) => (
-                    4,
-                    format!(
-                        "{} {} 0.0001",
-                        num(mu),
-                        num(m(c.torsional_friction.unwrap_or(0.0)))
-                    ),
-                ),
-                (_, Some(mu)) => (3, format!("{} 0.005 0.0001", num(mu))),
-                (_, None) => (1, "0 0.005 0.0001".into()),
-            };
             if collide {
-                let kn = self.normal_stiffness(c);
+                // it collides through its explicit `pair` with the object (contact_pairs)
+                self.tips.push((i, self.cur_body));
                 self.line(&format!(
-                    "<geom name=\"contact_{nm}_tip\" type=\"sphere\" size=\"{}\" pos=\"{}\" condim=\"{condim}\" friction=\"{fr}\" solref=\"{}\" solimp=\"0.99 0.99 0.001 0.5 2\" contype=\"1\" conaffinity=\"2\" rgba=\"0.2 0.6 0.2 1\" mass=\"0\"/>",
+                    "<geom name=\"contact_{nm}_tip\" type=\"sphere\" size=\"{}\" pos=\"{}\" contype=\"0\" conaffinity=\"0\" rgba=\"0.2 0.6 0.2 1\" mass=\"0\"/>",
                     num(m(r)),
                     pos_m(centre),
-                    nums(&kn),
                 ));
             } else if !world {
                 self.line(&format!(
@@ -886,18 +964,17 @@ impl<'a> Writer<'a> {
             } else if self.opts.contacts == ContactMode::Contacts
                 && c.ctype != ContactType::Complete
             {
-                // a contact on the root link (a palm pad): a thin box pad under {H}
-                let kn = self.normal_stiffness(c);
+                // a contact on the root link (a palm pad): a sphere under {H} in the world
+                self.tips.push((i, 0));
                 let pad = Pose {
                     r: h.r,
                     p: [0, 1, 2].map(|k| h.p[k] - r * n_body[k]),
                 };
                 self.line(&format!(
-                    "<geom name=\"contact_{nm}_tip\" type=\"sphere\" size=\"{}\" pos=\"{}\" quat=\"{}\" condim=\"{condim}\" friction=\"{fr}\" solref=\"{}\" solimp=\"0.99 0.99 0.001 0.5 2\" contype=\"1\" conaffinity=\"2\" rgba=\"0.2 0.6 0.2 1\"/>",
+                    "<geom name=\"contact_{nm}_tip\" type=\"sphere\" size=\"{}\" pos=\"{}\" quat=\"{}\" contype=\"0\" conaffinity=\"0\" rgba=\"0.2 0.6 0.2 1\"/>",
                     num(m(r)),
                     pos_m(pad.p),
                     nums(&quaternion(&pad.r)),
-                    nums(&kn),
                 ));
             }
         }
@@ -939,6 +1016,17 @@ impl<'a> Writer<'a> {
                 })
             };
             let child = escape(&j.child.link);
+            let parent_body = self.cur_body;
+            let world = self.bodies[parent_body].world.compose(&frame);
+            let axis_a = world.r.apply(axis);
+            self.bodies.push(BodyRec {
+                parent: parent_body,
+                world,
+                mass: self.opts.link_mass,
+                inertia: 0.4 * self.opts.link_mass * 1e-4,
+                joint: Some((prismatic, axis_a)),
+            });
+            self.cur_body = self.bodies.len() - 1;
             self.line(&format!(
                 "<body name=\"{child}\" pos=\"{}\" quat=\"{}\">",
                 pos_m(frame.p),
@@ -990,6 +1078,7 @@ impl<'a> Writer<'a> {
                 i = num(inertia)
             ));
             self.link_contents(&j.child.link, &Pose::identity_pose(), false)?;
+            self.cur_body = parent_body;
             self.depth -= 1;
             self.line("</body>");
         }
@@ -1104,14 +1193,136 @@ impl<'a> Writer<'a> {
         Ok(())
     }
 
-    /// `solref` in its direct form (−stiffness, −damping) per unit effective mass for a
-    /// contact's normal stiffness (`contacts` mode): k_n / m_eff with the fingertip's
-    /// effective mass taken as the object's (docs/mujoco.md states the approximation).
-    fn normal_stiffness(&self, c: &graspc_codegen::model::Contact) -> [f64; 2] {
-        let k = c.stiffness.first().copied().unwrap_or(1.0) * 1e3;
+    /// The `pair` of every colliding contact (`contacts` mode): the fingertip sphere and
+    /// the object's geom with the contact's μ (condim 3 hard, 4 soft with μ_t in m, 1
+    /// frictionless) and the calibrated normal stiffness (docs/mujoco.md, "`contacts`").
+    ///
+    /// MuJoCo's contact force at rest is f = K d p / R with the penetration p, the
+    /// impedance d (solimp's, constant here), K = −solref[0] / d² (direct form) and the
+    /// regulariser R = (1 − d)/d · A, A the row's approximate inverse mass: the sum of the
+    /// two bodies' `body_invweight0` (trace of J M⁻¹ Jᵀ / 3 at each body's centre of mass,
+    /// at qpos0). So f = −solref[0] p / ((1 − d) A): solref[0] = −k_n (1 − d) A gives the
+    /// normal stiffness k_n exactly, at every configuration (A is a constant of the
+    /// model). The same algebra makes solref[1] = −β k_n (1 − d) A a damper c = β k_n, as
+    /// every other spring has. Friction rows carry no position: their force is −B_f v_t / R_t,
+    /// so a tangential force needs a creep velocity v_t = R_t f_t / B_f; `solreffriction`
+    /// sets B_f = 1/(2 Δt) (a slip velocity halved every step, the most the step resolves),
+    /// 60 (fingertips) to 300 (palm) times the normal rows' on the DLR/HIT Hand II.
+    fn contact_pairs(&self) -> Vec<String> {
+        let d = CONTACT_IMPEDANCE;
+        let beta = self.opts.damping_time;
+        let a_obj = self.object_inverse_weight();
+        let a_tip = self.inverse_weights(&self.tips.iter().map(|t| t.1).collect::<Vec<_>>());
+        self.tips
+            .iter()
+            .zip(a_tip)
+            .map(|(&(i, _), a_b)| {
+                let c = &self.model.contacts[i];
+                let nm = escape(&c.name);
+                let (condim, fr) = match (c.ctype, c.friction) {
+                    (ContactType::Soft, Some(mu)) => (
+                        4,
+                        format!(
+                            "{} {} {} 0.0001 0.0001",
+                            num(mu),
+                            num(mu),
+                            num(m(c.torsional_friction.unwrap_or(0.0)))
+                        ),
+                    ),
+                    (_, Some(mu)) => (3, format!("{} {} 0.005 0.0001 0.0001", num(mu), num(mu))),
+                    (_, None) => (1, "0 0 0.005 0.0001 0.0001".into()),
+                };
+                let kn = contact_normal_stiffness(c, normal_in_o(&self.fk.contacts[i])) * 1e3;
+                let a = a_b + a_obj;
+                let s = kn * (1.0 - d) * a;
+                let b_f = 0.5 / self.opts.timestep;
+                format!(
+                    "<pair name=\"contact_{nm}\" geom1=\"contact_{nm}_tip\" geom2=\"object\" condim=\"{condim}\" friction=\"{fr}\" solref=\"{} {}\" solreffriction=\"{} {}\" solimp=\"{} {} 0.001 0.5 2\"/>",
+                    num(-s),
+                    num(-beta * s),
+                    num(-s),
+                    num(-b_f),
+                    num(d),
+                    num(d)
+                )
+            })
+            .collect()
+    }
+
+    /// MuJoCo's `body_invweight0` (translational) of the object: 1/m for the free body;
+    /// planar, the two slides carry m and `object_base`'s 1e-3 m and the hinge none of
+    /// the centre of mass, so trace(J M⁻¹ Jᵀ)/3 = 2 / (3 · 1.001 m).
+    fn object_inverse_weight(&self) -> f64 {
         let mass = self.object_mass_inertia().0;
-        let a = k / mass;
-        [-a, -2.0 * a.sqrt()]
+        match self.model.kind {
+            Kind::Spatial => 1.0 / mass,
+            Kind::Planar => 2.0 / (3.0 * (1.0 + 1e-3) * mass),
+        }
+    }
+
+    /// MuJoCo's `body_invweight0` (translational, 1/kg) of the hand's bodies `which`:
+    /// trace(J_b M⁻¹ J_bᵀ)/3 with J_b the translational Jacobian at body b's centre of
+    /// mass and M the hand's joint-space inertia at the exported state (qpos0), M = Σ_b
+    /// m_b J_bᵀ J_b + i_b J_ω,bᵀ J_ω,b (isotropic inertias; no armature). The world is 0.
+    fn inverse_weights(&self, which: &[usize]) -> Vec<f64> {
+        let bodies = &self.bodies;
+        // the dofs: the bodies with a joint, in body order
+        let dofs: Vec<usize> = (0..bodies.len())
+            .filter(|&b| bodies[b].joint.is_some())
+            .collect();
+        let n = dofs.len();
+        // the dofs that move body b (its own and its ancestors')
+        let chain = |mut b: usize| {
+            let mut v = Vec::new();
+            while b != 0 {
+                if let Some(k) = dofs.iter().position(|&d| d == b) {
+                    v.push(k);
+                }
+                b = bodies[b].parent;
+            }
+            v
+        };
+        // Jacobian columns (m/unit, rad/unit) of a point x (mm) of body b
+        let jac = |b: usize, x: [f64; 3]| -> Vec<([f64; 3], [f64; 3])> {
+            let mut cols = vec![([0.0; 3], [0.0; 3]); n];
+            for k in chain(b) {
+                let body = &bodies[dofs[k]];
+                let (prismatic, a) = body.joint.unwrap_or((false, [0.0; 3]));
+                cols[k] = if prismatic {
+                    (a, [0.0; 3])
+                } else {
+                    let r = [0, 1, 2].map(|i| m(x[i] - body.world.p[i]));
+                    (cross(a, r), a)
+                };
+            }
+            cols
+        };
+        let mut mm = vec![vec![0.0; n]; n];
+        for (b, body) in bodies.iter().enumerate().skip(1) {
+            let cols = jac(b, body.world.p);
+            for i in 0..n {
+                for j in 0..n {
+                    mm[i][j] += body.mass * dot(cols[i].0, cols[j].0)
+                        + body.inertia * dot(cols[i].1, cols[j].1);
+                }
+            }
+        }
+        which
+            .iter()
+            .map(|&b| {
+                if b == 0 || n == 0 {
+                    return 0.0;
+                }
+                let cols = jac(b, bodies[b].world.p);
+                let mut tr = 0.0;
+                for ax in 0..3 {
+                    let rhs: Vec<f64> = cols.iter().map(|c| c.0[ax]).collect();
+                    let x = solve_spd(&mm, &rhs);
+                    tr += rhs.iter().zip(&x).map(|(a, b)| a * b).sum::<f64>();
+                }
+                tr / 3.0
+            })
+            .collect()
     }
 
     /// The object's mass (kg) and principal inertia (kg·m², about {B}'s axes).
@@ -1166,12 +1377,8 @@ impl<'a> Writer<'a> {
 
     fn object_geom(&mut self) {
         let planar = self.model.kind == Kind::Planar;
-        let collide = self.opts.contacts == ContactMode::Contacts;
-        let contact = if collide {
-            "contype=\"2\" conaffinity=\"1\" condim=\"4\""
-        } else {
-            "contype=\"0\" conaffinity=\"0\""
-        };
+        // `contacts` mode collides through explicit `pair`s only (contact_pairs)
+        let contact = "contype=\"0\" conaffinity=\"0\"";
         let rgba = "rgba=\"0.8 0.5 0.2 0.6\"";
         match self.model.shape {
             Some(Shape::Sphere { radius }) => self.line(&format!(

@@ -39,9 +39,11 @@ except ImportError as e:  # pragma: no cover - the extra is not installed
 import graspc
 
 __all__ = [
+    "CONTACT_SETTLE_VELOCITY",
     "SETTLE_VELOCITY",
     "Simulation",
     "compliance",
+    "contacts_tolerances",
     "export",
     "hold",
     "load",
@@ -59,6 +61,22 @@ SETTLE_MAX_TIME = 20.0
 
 #: The slack of the contact checks along a path, N: graspc's FORCE_TOLERANCE.
 FORCE_SLACK = 1e-9
+
+#: The rest criterion of `contacts` mode (m/s, rad/s). MuJoCo's friction is soft: a
+#: tangential force f_t needs a creep velocity v_t = R_t f_t / B_f (the export's
+#: solreffriction damping B_f = 1/(2 Δt); R_t the friction rows' regulariser), so a
+#: loaded grasp creeps steadily and never comes to rest at 1e-10 (on the DLR/HIT VI-D
+#: answer the ring finger's abduction turns at 1.1e-4 rad/s for seconds). Rest is
+#: declared when every joint velocity is below this, 9 times that creep; the creep
+#: itself is measured as the contacts' slip distance (:func:`transition`).
+CONTACT_SETTLE_VELOCITY = 1e-3
+
+#: How long `contacts` mode runs at most after a ramp before it reports (s).
+CONTACT_SETTLE_MAX_TIME = 2.0
+
+#: A contact slides at its friction cone when its usage |f_t|/(μ f_n) is within this of
+#: 1 (MuJoCo's elliptic cone holds |f_t| ≤ μ f_n to its solver's tolerance).
+CONE_SLACK = 1e-3
 
 Model = Union["graspc.Model", str]
 
@@ -157,7 +175,16 @@ class Simulation:
                 entry["body"] = mj.body(f"contact_{name}").id
             except KeyError:
                 entry["body"] = None
+            # `contacts` mode: the explicit pair of the fingertip sphere and the object
+            entry["tip"] = mj.geom(f"contact_{name}_tip").id if _has_geom(mj, f"contact_{name}_tip") else None
+            try:
+                entry["pair"] = mj.pair(f"contact_{name}").id
+            except KeyError:
+                entry["pair"] = None
+            # {O} in {B} (constant): R_bo = R_abᵀ R_ao at the exported state
+            entry["r_bo"] = r_ab.T @ r_ao
             self.contacts.append(entry)
+        self.object_geom = mj.geom("object").id
         self.r_ab_state = r_ab
         self.reset()
 
@@ -214,10 +241,34 @@ class Simulation:
         v = self.data.qpos[self.q_adr]
         return np.where(self.prismatic, v * 1e3, v) - self.q_model0
 
+    def mujoco_contacts(self) -> list:
+        """`contacts` mode, per graspc contact: MuJoCo's contact of its pair now, or
+        None when it does not touch: ``(index in data.contact, force in the contact
+        frame (mj_contactForce: normal, two tangents, torsion), penetration m)``."""
+        d = self.data
+        found = {}
+        for i in range(d.ncon):
+            con = d.contact[i]
+            found[(con.geom1, con.geom2)] = i
+        out = []
+        for c in self.contacts:
+            i = found.get((c["tip"], self.object_geom))
+            if i is None:
+                out.append(None)
+                continue
+            f = np.zeros(6)
+            mujoco.mj_contactForce(self.model, d, i, f)
+            out.append((i, f, -float(d.contact[i].dist)))
+        return out
+
     def forces(self) -> list:
-        """Per contact: its spring forces in {O} (N; rotational N·mm) as graspc's f
+        """Per contact: its forces in {O} (N; rotational N·mm) as graspc's f
         (translational then rotational components), the normal force f_n (pushing > 0),
-        |f_t| and the friction usage |f_t|/(μ f_n)."""
+        |f_t| and the friction usage |f_t|/(μ f_n). `springs`: the springs' own;
+        `contacts`: MuJoCo's contact forces (mj_contactForce; a contact that does not
+        touch carries 0), ``touching`` and ``penetration`` (mm)."""
+        if self.contacts_mode == "contacts":
+            return self._contact_forces()
         out = []
         qp = self.data.qpos
         for c in self.contacts:
@@ -242,6 +293,51 @@ class Simulation:
             out.append({"name": c["name"], "f": np.array(comps), "normal_force": fn,
                         "tangential_force": ft, "friction_usage": usage})
         return out
+
+    def _contact_forces(self) -> list:
+        d = self.data
+        r_ab = d.xmat[self.object].reshape(3, 3)
+        out = []
+        for c, mc in zip(self.contacts, self.mujoco_contacts()):
+            mu = c["mu"]
+            n_comp = 2 if self.planar else 3
+            extra = 1 if c["type"] == "soft" else 0
+            if mc is None:
+                out.append({"name": c["name"], "f": np.zeros(n_comp + extra), "normal_force": 0.0,
+                            "tangential_force": 0.0, "friction_usage": None, "touching": False,
+                            "penetration": 0.0})
+                continue
+            i, f, pen = mc
+            frame = d.contact[i].frame.reshape(3, 3)  # rows: normal (tip -> object), tangents
+            # the force on the object in {A}, then in {O} (graspc's f: on the object)
+            f_a = frame.T @ f[:3]
+            f_o = (r_ab @ c["r_bo"]).T @ f_a
+            comps = list(f_o[:n_comp])
+            if extra:
+                comps.append(float(f[3]) * 1e3)  # torsion about the normal, N·m -> N·mm
+            fn, ft = float(f[0]), float(np.linalg.norm(f[1:3]))
+            usage = ft / (mu * fn) if (mu and fn > 0) else None
+            out.append({"name": c["name"], "f": np.array(comps), "normal_force": fn,
+                        "tangential_force": ft, "friction_usage": usage,
+                        "touching": fn > FORCE_SLACK, "penetration": pen * 1e3})
+        return out
+
+    def slip_velocities(self) -> np.ndarray:
+        """`contacts` mode, per contact: the speed (m/s) at which the object's point at
+        the contact slides relative to the fingertip's — the tangential rows of the
+        constraint velocity J v (MuJoCo's efc_vel) — and 0 where it does not touch."""
+        d = self.data
+        v = np.zeros(len(self.contacts))
+        if not hasattr(self, "_tip_index"):
+            self._tip_index = {c["tip"]: k for k, c in enumerate(self.contacts)}
+        for i in range(d.ncon):
+            con = d.contact[i]
+            k = self._tip_index.get(con.geom1)
+            if k is None or con.geom2 != self.object_geom or con.dim < 3 or con.efc_address < 0:
+                continue
+            a = con.efc_address
+            v[k] = math.hypot(d.efc_vel[a + 1], d.efc_vel[a + 2])
+        return v
 
     def equality_violation(self) -> float:
         """The largest violation of an equality constraint (m or rad): the softness of
@@ -364,7 +460,10 @@ def settle(
     st = _state(state)
     init = _start_with_inputs(m, st) if from_start else st
     sim = load(m, init, contacts, gravity)
-    rest = sim.run_to_rest(max_time)
+    if contacts == "contacts":
+        rest = sim.run_to_rest(min(max_time, CONTACT_SETTLE_MAX_TIME), CONTACT_SETTLE_VELOCITY)
+    else:
+        rest = sim.run_to_rest(max_time)
     out = sim.snapshot()
     if not sim.planar:
         r_ref = np.asarray(st.get("rotation", sim.r_ab_state), float)
@@ -514,29 +613,54 @@ def transition(
     contacts: str = "springs",
     gravity: Optional[Sequence[float]] = None,
     samples: int = 200,
-    max_time: float = SETTLE_MAX_TIME,
+    max_time: Optional[float] = None,
 ) -> dict:
     """Ramp k_q (the actuators' gains), σ (their controls) and w from ``start``'s to
     ``end``'s over ``seconds`` of simulated time (a smooth ramp, 3s² − 2s³ of the time
-    fraction s), starting at rest at ``start``, then
-    settle; record the path. Returns ``time``, ``u`` (object pose along the path, graspc
-    units), ``normal_force`` and ``friction_usage`` per contact, ``lost_touch`` (any
-    contact whose normal force fell below 0 on the way: it pulled — a spring that a real
-    contact would not hold), ``slipped`` (any contact whose friction usage exceeded 1),
-    ``final`` (the settled state, as :func:`settle`) and ``end`` (graspc's, for
-    comparison)."""
+    fraction s), starting at rest at ``start``, then settle; record the path.
+
+    Returns ``time``, ``u`` (object pose along the path, graspc units), per contact
+    (``contacts``, their names) ``normal_force``, ``tangential_force`` (N) and
+    ``friction_usage`` |f_t|/(μ f_n) at each sample, ``final`` (the settled state, as
+    :func:`settle`), ``end`` (graspc's, for comparison), and the verdicts:
+
+    * ``springs``: ``lost_touch`` — a contact spring pulled (f_n < −1e-9 N: a real
+      contact would have let go); ``slipped`` — |f_t| > μ f_n + 1e-9 N somewhere.
+    * ``contacts`` (MuJoCo's own contacts, mj_contactForce): ``touching`` per sample;
+      ``lost_touch`` — a contact that touched (f_n > 1e-9 N) stopped touching later;
+      ``slip_distance`` (mm) — per contact, the path length ∫ |v_t| dt of the object's
+      point at the contact sliding relative to the fingertip's (the tangential rows of
+      J v, every step, through the ramp and the settling); ``slipped`` — a contact
+      reached its friction cone (usage ≥ 1 − CONE_SLACK)."""
     m = _model(model)
     st0, st1 = _state(start), _state(end)
+    real = contacts == "contacts"
+    if max_time is None:
+        max_time = CONTACT_SETTLE_MAX_TIME if real else SETTLE_MAX_TIME
+    velocity = CONTACT_SETTLE_VELOCITY if real else SETTLE_VELOCITY
     sim = load(m, st0, contacts, gravity)
-    rest0 = sim.run_to_rest(max_time)
+    rest0 = sim.run_to_rest(max_time, velocity)
     kq0, kq1 = np.asarray(st0["kq"], float), np.asarray(st1["kq"], float)
     s0, s1 = np.asarray(st0["sigma"], float), np.asarray(st1["sigma"], float)
     w0, w1 = np.asarray(st0["w"], float), np.asarray(st1["w"], float)
     dt = sim.model.opt.timestep
     total = max(1, int(round(seconds / dt)))
     every = max(1, total // samples)
-    times, us, fns, usages = [], [], [], []
+    times, us, fns, fts, usages, touch, slips = [], [], [], [], [], [], []
     names = [c["name"] for c in sim.contacts]
+    slip = np.zeros(len(names))
+
+    def sample():
+        u, _ = sim.pose()
+        forces = sim.forces()
+        times.append(sim.data.time)
+        us.append(u)
+        fns.append([c["normal_force"] for c in forces])
+        fts.append([c["tangential_force"] for c in forces])
+        usages.append([c["friction_usage"] for c in forces])
+        touch.append([c.get("touching", True) for c in forces])
+        slips.append(slip * 1e3)
+
     for i in range(total + 1):
         # a smooth ramp (zero rate at both ends: no jerk at the start or the end)
         x = i / total
@@ -544,43 +668,128 @@ def transition(
         sim.set_inputs((1 - a) * kq0 + a * kq1, sim.reference((1 - a) * s0 + a * s1))
         sim.set_wrench((1 - a) * w0 + a * w1)
         if i % every == 0 or i == total:
-            u, _ = sim.pose()
-            fn, use = _contact_path_entry(sim.forces())
-            times.append(sim.data.time)
-            us.append(u)
-            fns.append(fn)
-            usages.append(use)
+            sample()
         mujoco.mj_step(sim.model, sim.data)
-    rest = sim.run_to_rest(max_time)
+        if real:
+            slip += sim.slip_velocities() * dt
+    if real:
+        # settle step by step (the slip integral goes on), sampled as the ramp was
+        t0, k = sim.data.time, 0
+        chunk = max(1, int(round(0.01 / dt)))
+        history = []
+        while True:
+            mujoco.mj_step(sim.model, sim.data)
+            slip += sim.slip_velocities() * dt
+            k += 1
+            if k % every == 0:
+                sample()
+            if k % chunk == 0:
+                v = float(np.max(np.abs(sim.data.qvel)))
+                history.append((sim.data.time, v))
+                if sim.data.time - t0 >= 0.05 and v < velocity:
+                    rest = {"settled": True}
+                    break
+                if sim.data.time - t0 > max_time or not np.isfinite(v):
+                    rest = {"settled": False}
+                    break
+        rest.update(time=sim.data.time - t0, velocity=v, decay_rate=_decay(history))
+    else:
+        rest = sim.run_to_rest(max_time)
     final = sim.snapshot()
     final.update(rest)
+    final["simulation"] = sim
     if not sim.planar:
         r_ref = np.asarray(st1.get("rotation", sim.r_ab_state), float)
         final["u"][3:] = _rotvec(final["rotation"] @ r_ref.T)
     fns_a = np.array(fns, float)
+    fts_a = np.array(fts, float)
     use_a = np.array([[np.nan if x is None else x for x in row] for row in usages], float)
     mus = np.array([np.nan if c["mu"] is None else c["mu"] for c in sim.contacts], float)
-    # graspc's slack (FORCE_TOLERANCE, 1e-9 N): pulling below −slack, or a tangential
-    # force above μ f_n + slack
-    ft = np.nan_to_num(use_a) * mus * np.maximum(fns_a, 0.0)
-    slip = np.nan_to_num(ft - mus * fns_a) > FORCE_SLACK
-    return {
+    out = {
         "time": np.array(times),
         "u": np.array(us),
         "contacts": names,
         "normal_force": fns_a,
+        "tangential_force": fts_a,
         "friction_usage": use_a,
-        "lost_touch": bool(np.any(fns_a < -FORCE_SLACK)),
-        "slipped": bool(np.any(slip)),
         "start_rest": rest0,
         "final": final,
         "end": st1,
+        "mode": contacts,
+    }
+    if real:
+        t_a = np.array(touch, bool)
+        # lost: touching at some sample, not touching at a later one
+        ever = np.maximum.accumulate(t_a, axis=0)
+        out["touching"] = t_a
+        out["lost_touch"] = bool(np.any(ever & ~t_a))
+        out["slip_distance"] = slip * 1e3
+        out["slip_path"] = np.array(slips)
+        out["slipped"] = bool(np.any(np.nan_to_num(use_a) >= 1.0 - CONE_SLACK))
+    else:
+        # graspc's slack (FORCE_TOLERANCE, 1e-9 N): pulling below −slack, or a tangential
+        # force above μ f_n + slack
+        slip_f = np.nan_to_num(fts_a - mus * fns_a) > FORCE_SLACK
+        out["lost_touch"] = bool(np.any(fns_a < -FORCE_SLACK))
+        out["slipped"] = bool(np.any(slip_f))
+    return out
+
+
+def contacts_tolerances(
+    model: Model, start: Mapping[str, Any], end: Mapping[str, Any], path: dict
+) -> dict:
+    """How far a `contacts`-mode :func:`transition`'s rest may lie from graspc's answer
+    ``end`` (reached from ``start``), from the two differences of the contact models
+    and the creep (docs/mujoco.md, "`contacts`"):
+
+    * rolling: graspc's contact point is fixed on the link ({H}) and on the object
+      ({O}), its normal fixed in {O}; MuJoCo's fingertip is a sphere of radius r rolling
+      on the ball (radius R), its normal the line of centres. When the hand's contact
+      frame turns by α_i relative to the object's (graspc, start → end), the two normals
+      part by φ_i = α_i r / (R + r), tilting each normal force by f_n,i φ_i: a wrench of
+      at most T = Σ f_n,i φ_i on the ball, which moves it by ‖C_ff‖₂ T (C_ff the force
+      block of graspc's C_g) and turns it by ‖C_rf‖₂ T, and redistributes the contact
+      forces by at most T; the ball also turns by up to max α_i r / R more than graspc's
+      (it rolls on the fingertip);
+    * tangential compliance: graspc's contact has tangential springs, MuJoCo's friction
+      sticks: the contacts sit up to graspc's largest tangential strain apart;
+    * MuJoCo's friction creep: the path's measured slip distances, once.
+
+    The model terms are first order: each taken S = 2 times. Returns ``position`` (mm),
+    ``rotation`` (rad), ``force`` (N, per component of f) and ``tilt`` T (N)."""
+    m = _model(model)
+    S = 2.0
+    sim = path["final"]["simulation"]
+    big_r = 1e3 * float(sim.model.geom_size[sim.object_geom][0])
+    r = 1e3 * float(sim.model.geom_size[sim.contacts[0]["tip"]][0])
+    f0, f1 = m.fk(_state(start)), m.fk(_state(end))
+    st1 = _state(end)
+    ans = m.compliance(kq=st1["kq"], sigma=st1["sigma"], w=st1["w"])
+    tilt, alpha, strain_t = 0.0, 0.0, 0.0
+    for c0, c1, info in zip(f0["contacts"], f1["contacts"], ans["contacts"]):
+        rel0 = np.asarray(c0["object_rotation"]).T @ np.asarray(c0["hand_rotation"])
+        rel1 = np.asarray(c1["object_rotation"]).T @ np.asarray(c1["hand_rotation"])
+        a = float(np.linalg.norm(_rotvec(rel1 @ rel0.T)))
+        alpha = max(alpha, a)
+        tilt += float(info["normal_force"]) * a * r / (big_r + r)
+        r_ao = np.asarray(c1["object_rotation"], float)
+        p = r_ao.T @ (np.asarray(c1["hand_position"]) - np.asarray(c1["object_position"]))
+        n = r_ao.T @ np.asarray(c1["normal"], float)
+        strain_t = max(strain_t, float(np.linalg.norm(p - (p @ n) * n)))
+    c = np.asarray(ans["compliance"], float)
+    slip = float(np.max(path["slip_distance"])) if "slip_distance" in path else 0.0
+    return {
+        "position": S * (np.linalg.norm(c[:3, :3], 2) * tilt + strain_t) + slip,
+        "rotation": S * (np.linalg.norm(c[3:, :3], 2) * tilt + alpha * r / big_r),
+        "force": S * tilt,
+        "tilt": tilt,
     }
 
 
 def plot(path: dict, file: str, title: str = "") -> None:
-    """The path of :func:`transition` as a figure: object pose, normal forces and
-    friction usage against time (matplotlib, any format it writes)."""
+    """The path of :func:`transition` as a figure: object pose, normal forces,
+    friction usage and (``contacts`` mode) each contact's slip distance so far against
+    time (matplotlib, any format it writes)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -589,7 +798,8 @@ def plot(path: dict, file: str, title: str = "") -> None:
     t = path["time"] - path["time"][0]
     u = path["u"]
     n_u = u.shape[1]
-    fig, ax = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
+    real = "slip_path" in path
+    fig, ax = plt.subplots(4 if real else 3, 1, figsize=(7, 10.5 if real else 8), sharex=True)
     labels = ["x", "y", "θ"] if n_u == 3 else ["x", "y", "z"]
     for j, lab in enumerate(labels):
         ax[0].plot(t, u[:, j] - u[0, j], label=f"{lab} − start ({'rad' if lab == 'θ' else 'mm'})")
@@ -603,7 +813,12 @@ def plot(path: dict, file: str, title: str = "") -> None:
     ax[1].legend(fontsize=8)
     ax[2].axhline(1, color="r", lw=0.5, ls="--")
     ax[2].set_ylabel("friction usage |f_t|/(μ f_n)")
-    ax[2].set_xlabel("simulated time since the ramp began (s)")
+    if real:
+        for k, name in enumerate(path["contacts"]):
+            ax[3].plot(t, path["slip_path"][:, k], label=name)
+        ax[3].set_ylabel("slip distance (mm)")
+        ax[3].legend(fontsize=8)
+    ax[-1].set_xlabel("simulated time since the ramp began (s)")
     fig.suptitle(title or "graspc.mujoco transition")
     fig.tight_layout()
     fig.savefig(file)
@@ -647,6 +862,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         "max_u_error": float(np.max(np.abs(path["final"]["u"] - end_u))),
         "settled": path["final"]["settled"],
     }
+    if "slip_distance" in path:
+        summary["slip_distance_mm"] = dict(zip(path["contacts"], path["slip_distance"].tolist()))
     if a.json:
         print(json.dumps(summary, indent=2))
     else:

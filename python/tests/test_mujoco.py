@@ -206,3 +206,162 @@ def test_contacts_mode_holds_the_ball_and_an_opening_command_drops_it():
     dropped = gm.hold(m, bad, 1.0, gravity=g)
     assert dropped["touching"] == 0
     assert dropped["u_start"][1] - dropped["u_end"][1] > 50.0, dropped
+
+
+# --- `contacts` mode: MuJoCo's own contacts ------------------------------------------
+
+ROOT = __import__("pathlib").Path(__file__).resolve().parents[2]
+
+
+def _geometric_penetration(sim, c):
+    """r_tip + R − |c_tip − c_ball| (m), from the geoms' positions and sizes only."""
+    mj, d = sim.model, sim.data
+    g, o = c["tip"], sim.object_geom
+    gap = np.linalg.norm(d.geom_xpos[g] - d.geom_xpos[o])
+    return float(mj.geom_size[g][0] + mj.geom_size[o][0] - gap)
+
+
+def test_contacts_normal_stiffness_is_k_n(tmp_path):
+    """The export sets solref so that MuJoCo's normal contact stiffness is n̂ᵀ K_c n̂.
+    The hand is rrr2d rewritten with anisotropic contact stiffnesses the export has
+    never seen: tip1 (4, 25) N/mm along {O}'s x, y, tip2 (7, 2); their inward normals
+    are ±x of {O}, so k_n = 4 and 7 N/mm. At the Fig. 3 command (no gravity) the ball
+    is squeezed; at rest each contact's force (mj_contactForce) over its penetration
+    (from the geoms' positions, not from MuJoCo's contact) must be k_n.
+
+    Tolerance: MuJoCo's normal force is (K d p − B v_n − (J a)_n) / R; the export makes
+    K d p / R = k_n p exactly, so the relative error is the damping's and the
+    acceleration's share: β |v_n| / p for the damper c = β k_n (β = 10 ms), v_n the
+    contact's normal velocity at the measurement (its constraint row's J v), and the
+    acceleration term of the same order at a decaying rest (|a| ≤ |v| / β); taken 10
+    times, plus 1e-6 for the solver's convergence (opt.tolerance 1e-8 on the cost)."""
+    d = tmp_path / "rrr2d_aniso"
+    d.mkdir()
+    src = ROOT / "models" / "rrr2d"
+    (d / "rrr2d.urdf").write_bytes((src / "rrr2d.urdf").read_bytes())
+    text = (src / "model.toml").read_text()
+    assert text.count("stiffness = 10.0") == 2
+    text = text.replace("stiffness = 10.0", "stiffness = [4.0, 25.0]", 1)
+    text = text.replace("stiffness = 10.0", "stiffness = [7.0, 2.0]", 1)
+    (d / "model.toml").write_text(text)
+    m = graspc.load(str(d))
+    ans = m.compliance(**CASES["rrr2d"])
+    sim = gm.settle(m, ans, from_start=False, contacts="contacts")
+    assert sim["settled"], sim["velocity"]
+    s = sim["simulation"]
+    beta = 0.01
+    for c, mc, expect in zip(s.contacts, s.mujoco_contacts(), [4.0, 7.0]):
+        i, f, pen_mj = mc
+        pen = _geometric_penetration(s, c)
+        k = f[0] / pen * 1e-3  # N/mm
+        v_n = abs(float(s.data.efc_vel[s.data.contact[i].efc_address]))
+        tol = 10 * beta * v_n / pen + 1e-6
+        print(f"{c['name']}: f_n {f[0]:.4f} N, penetration {pen * 1e3:.4f} mm, k {k:.6f} N/mm "
+              f"(k_n {expect}, rel. error {abs(k / expect - 1):.1e}, tol {tol:.1e})")
+        assert f[0] > 0.1, "the Fig. 3 command squeezes the ball"
+        assert abs(pen - pen_mj) < 1e-12
+        assert abs(k / expect - 1) <= tol
+
+
+def test_contacts_solref_uses_mujocos_inverse_weights():
+    """The writer computes each pair's A (the two bodies' body_invweight0) itself, from
+    the synthesised links; MuJoCo computes it at load. solref[0] = −k_n (1 − d) A with
+    d = 0.99 must give back the model files' k_n (rrr2d 10, dlr_hit_ii 30 N/mm: their
+    contact stiffnesses are isotropic, so k_n is that value) from MuJoCo's own A, to rounding
+    (1e-12 relative: a sum of a few dozen products of order-one numbers)."""
+    import mujoco
+
+    for name, k_n in [("rrr2d", 10.0), ("dlr_hit_ii", 30.0)]:
+        m = graspc.load(name)
+        mj = mujoco.MjModel.from_xml_string(m.export_mjcf(contacts="contacts"))
+        assert mj.npair == len(m.compliance()["contacts"])
+        for p in range(mj.npair):
+            b1 = mj.geom_bodyid[mj.pair_geom1[p]]
+            b2 = mj.geom_bodyid[mj.pair_geom2[p]]
+            a = mj.body_invweight0[b1][0] + mj.body_invweight0[b2][0]
+            k = -mj.pair_solref[p][0] / ((1 - 0.99) * a) * 1e-3
+            assert abs(k / k_n - 1) < 1e-12, (name, mj.pair(p).name, k)
+            # and the damper c = β k_n (β = 10 ms)
+            assert abs(mj.pair_solref[p][1] / mj.pair_solref[p][0] - 0.01) < 1e-12
+
+
+def _vid(m):
+    """graspc's VI-D round trip on the DLR/HIT Hand II: the loaded state (k_q + 100,
+    σ + 0.6), its C_g the target, Algorithm 1 from the start over k_q and σ."""
+    start = m.compliance()
+    kq0 = np.asarray(start["state"]["kq"], float)
+    loaded = m.compliance(kq=list(kq0 + 100.0), sigma=[0.6])
+    return start, m.regulate(loaded["compliance"], vary="kq,sigma")
+
+
+def test_vid_transition_in_contacts_mode_keeps_the_ball():
+    """The paper's VI-D check with MuJoCo's own contacts: from the start (every contact
+    touching at zero force) to graspc's regulated answer (k_q 250, σ 0.6) over 1 s, no
+    gravity (the paper's problem has no load: graspc's answer is for w = 0, and so is
+    this run). No contact loses touch once it has touched; each contact slides by less
+    than 1e-3 of the ball's radius (0.044 mm) over the path — the stated distance: a
+    grasp that holds by static friction, with only MuJoCo's friction creep, where one
+    that slid at its cone travels millimetres (the rrr2d ball from its unloaded start);
+    the final pose and contact forces are graspc's within
+    graspc.mujoco.contacts_tolerances (rolling, tangential compliance, creep; stated
+    there and in docs/mujoco.md)."""
+    import time
+
+    m = graspc.load("dlr_hit_ii")
+    start, answer = _vid(m)
+    assert answer["stop_reason"] == "converged"
+    t = time.time()
+    path = gm.transition(m, start, answer, seconds=1.0, contacts="contacts")
+    wall = time.time() - t
+    fin, st = path["final"], answer["state"]
+    tol = gm.contacts_tolerances(m, start, answer, path)
+    err_p = float(np.abs(fin["u"][:3] - np.asarray(st["u"][:3])).max())
+    err_r = float(np.linalg.norm(fin["u"][3:]))
+    err_f = float(np.abs(fin["f"] - np.asarray(st["f"])).max())
+    print(f"VI-D contacts: wall {wall:.1f} s; settled {fin['settled']} (+{fin['time']:.2f} s); "
+          f"lost {path['lost_touch']}; slip {np.round(path['slip_distance'], 4)} mm; "
+          f"position {err_p:.3e} mm (tol {tol['position']:.3e}), rotation {err_r:.2e} rad "
+          f"(tol {tol['rotation']:.2e}), f {err_f:.3e} N (tol {tol['force']:.3e})")
+    assert fin["settled"]
+    assert not path["lost_touch"]
+    assert path["touching"][-1].all(), "every contact touches at the end"
+    assert np.all(path["slip_distance"] < 1e-3 * 44.0), path["slip_distance"]
+    # after the first 0.1 s (the start has no squeeze: the first motion is at the cone
+    # with f_n < 1 mN) every contact stays strictly inside its cone
+    late = path["time"] - path["time"][0] > 0.1
+    assert np.nanmax(path["friction_usage"][late]) < 1.0 - gm.CONE_SLACK
+    assert err_p <= tol["position"]
+    assert err_r <= tol["rotation"]
+    assert err_f <= tol["force"]
+    # the contact stiffness at the answer is k_n = 30 N/mm (test_contacts_normal_stiffness_is_k_n)
+    for c in fin["contacts"]:
+        assert abs(c["normal_force"] / c["penetration"] / 30.0 - 1.0) < 1e-2
+
+
+def test_vid_opening_command_drops_the_ball_in_contacts_mode():
+    """Gravity 9.81 m/s² along +x of {A} (the palm faces down: its normal +x points at
+    the ball, which the fingertips press into it against its weight). graspc's VI-D
+    answer holds the ball under that weight (valid); MuJoCo, started there, keeps all
+    four contacts for 1 s. An opening command (σ = −0.12, the synergy's lower bound) is
+    not a grasp for graspc (object_released: every contact would open) and in MuJoCo
+    the ball falls away from the palm: no fingertip touches it after 1 s and it has
+    fallen by more than its radius (44 mm) along +x."""
+    m = graspc.load("dlr_hit_ii")
+    _, answer = _vid(m)
+    g = [9.81, 0.0, 0.0]
+    held = gm.hold(m, answer, 1.0, gravity=g)
+    weight = [held["mass"] * 9.81, 0.0, 0.0, 0.0, 0.0, 0.0]
+    st = answer["state"]
+    assert m.compliance(kq=st["kq"], sigma=st["sigma"], w=weight)["valid"]
+    assert held["min_touching"] == held["contacts"] == 4, held
+    opening = dict(kq=st["kq"], sigma=[-0.12])
+    with pytest.raises(graspc.GraspcError) as e:
+        m.compliance(w=weight, **opening)
+    assert "object_released" in e.value.message
+    bad = dict(answer["state"])
+    bad["sigma"] = [-0.12]
+    dropped = gm.hold(m, bad, 1.0, gravity=g)
+    print(f"held: drift {held['drift']:.3f} mm; opened: fell {dropped['u_end'][0] - dropped['u_start'][0]:.1f} mm, "
+          f"touching {dropped['touching']}")
+    assert dropped["touching"] == 0
+    assert dropped["u_end"][0] - dropped["u_start"][0] > 44.0
