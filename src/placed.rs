@@ -9,9 +9,10 @@ use graspc::codegen::Model;
 use graspc::codegen::model::Kind;
 use graspc::codegen::shape::Shape;
 use graspc::errors::Error;
+use graspc::place::search::{Search, SearchOptions, search};
 use graspc::place::{
-    Budget, MAX_EVALUATIONS, PLACED_HEADER, PlaceStop, Placement, default_evaluations, place,
-    placed_model, planar_dims,
+    Budget, EXTRA_STARTS, MAX_EVALUATIONS, PLACED_HEADER, PlaceStop, Placement,
+    default_evaluations, place, placed_model, planar_dims,
 };
 
 /// The command line of `place`.
@@ -41,7 +42,38 @@ pub struct PlaceArgs {
     pub max_evaluations: Option<usize>,
     /// `--time-limit`: a wall-clock cap on the search, seconds.
     pub time_limit: Option<f64>,
+    /// `--top K`: the grasp search, its K best solutions.
+    pub top: Option<usize>,
+    /// `--pick N`: the solution `-o` writes.
+    pub pick: Option<usize>,
+    /// `--package-path`: where `package://` mesh names resolve.
+    pub package_path: Vec<PathBuf>,
 }
+
+/// What `place` answers: the placement (the written one under `--top`), and with `--top`
+/// the search's list.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct Placed {
+    /// The placement.
+    #[serde(flatten)]
+    pub placement: Placement,
+    /// The search, with `--top`.
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub search: Option<Search>,
+}
+
+impl Placed {
+    /// Whether the answer is a placement: always without `--top` (a failed search is an
+    /// error), with it whether the picked solution meets every hard requirement.
+    pub fn accepted(&self) -> bool {
+        self.search
+            .as_ref()
+            .is_none_or(|f| f.solutions.first().is_some_and(|s| s.accepted))
+    }
+}
+
+/// Most solutions `--top` lists (the starts are fewer).
+pub const MAX_TOP: usize = 1 + EXTRA_STARTS;
 
 /// Build the shape from the command line.
 pub fn shape_from_args(kind: Kind, a: &PlaceArgs) -> Result<Shape, Error> {
@@ -196,7 +228,7 @@ pub fn budget_from_args(model: &Model, a: &PlaceArgs) -> Result<Budget, Error> {
 }
 
 /// Run `place` from the command line.
-pub fn run(a: &PlaceArgs) -> Result<Placement, Error> {
+pub fn run(a: &PlaceArgs) -> Result<Placed, Error> {
     let model = crate::models::load_model(&a.model)?;
     let shape = shape_from_args(model.kind, a)?;
     let nd = planar_dims(model.kind);
@@ -242,7 +274,66 @@ pub fn run(a: &PlaceArgs) -> Result<Placement, Error> {
         }
     }
     let budget = budget_from_args(&model, a)?;
-    let mut p = place(&model, shape, &center, &start, a.free_object, budget)?;
+    let (mut p, found) = match a.top {
+        None => (
+            place(&model, shape, &center, &start, a.free_object, budget)?,
+            None,
+        ),
+        Some(k) => {
+            let usage = |option: &str, message: String| Error::Usage {
+                option: option.into(),
+                message,
+            };
+            if !(1..=MAX_TOP).contains(&k) {
+                return Err(usage(
+                    "--top",
+                    format!("{k} is outside 1 to {MAX_TOP} (the search has {MAX_TOP} starts)"),
+                ));
+            }
+            let pick = a.pick.unwrap_or(1);
+            if !(1..=k).contains(&pick) {
+                return Err(usage("--pick", format!("{pick} is outside 1 to --top {k}")));
+            }
+            let roots = graspc::geometry::PackageRoots::new(&model.urdf_file, &a.package_path);
+            let geometry =
+                graspc::geometry::read(&model, &roots, graspc::geometry::Elements::Collision)?;
+            let opts = SearchOptions {
+                top: k,
+                geometry: (!geometry.shapes.is_empty()).then_some(geometry),
+            };
+            let found = search(&model, shape, &center, &start, a.free_object, budget, &opts)?;
+            for w in &found.warnings {
+                crate::note!("graspc: warning: {w}");
+            }
+            let Some(chosen) = found.solutions.get(pick - 1) else {
+                return Err(Error::Placement {
+                    contact: String::new(),
+                    stop_reason: found.stop.as_str(),
+                    message: format!(
+                        "no placement found from {} starts ({} distinct solutions, {} listed): ask for fewer with --pick",
+                        found.starts,
+                        found.distinct,
+                        found.solutions.len()
+                    ),
+                });
+            };
+            // without -o the list is the answer, accepted or not (the exit status says
+            // which); a model is written only from an accepted solution
+            if !chosen.accepted && a.out.is_some() {
+                return Err(Error::Placement {
+                    contact: String::new(),
+                    stop_reason: found.stop.as_str(),
+                    message: format!(
+                        "no accepted placement from {} starts ({} distinct solutions): solution {pick}: {}",
+                        found.starts,
+                        found.distinct,
+                        chosen.rejected_because.join("; ")
+                    ),
+                });
+            }
+            (chosen.placement.clone(), Some(found))
+        }
+    };
     if let Some(out) = &a.out {
         write_model(&model, shape, &p, out)?;
         p.out_dir = Some(out.display().to_string());
@@ -254,13 +345,47 @@ pub fn run(a: &PlaceArgs) -> Result<Placement, Error> {
         let solved = crate::models::with_model(&out.display().to_string(), job)?;
         p.solves = Some(solved.is_ok());
     }
-    Ok(p)
+    Ok(Placed {
+        placement: p,
+        search: found,
+    })
 }
 
 /// A text report.
-pub fn table(p: &Placement) -> String {
+pub fn table(placed: &Placed) -> String {
     use std::fmt::Write as _;
+    let p = &placed.placement;
     let mut s = String::new();
+    if let Some(f) = &placed.search {
+        let _ = writeln!(
+            s,
+            "search: {} distinct solutions from {} starts ({} link pairs checked); the best {}:",
+            f.distinct,
+            f.starts,
+            f.checked_link_pairs,
+            f.solutions.len()
+        );
+        let _ = writeln!(
+            s,
+            "  rank  accepted  score     ε        posture  margin  min clearance (mm)"
+        );
+        for x in &f.solutions {
+            let _ = writeln!(
+                s,
+                "  {:<4}  {:<8}  {:+.4}  {:.4}  {:.4}   {:.4}  {}",
+                x.rank,
+                if x.accepted { "yes" } else { "no" },
+                x.score,
+                x.score_terms.epsilon,
+                x.score_terms.posture,
+                x.score_terms.limit_margin,
+                x.min_clearance.map_or("-".into(), |c| format!("{c:.3}"))
+            );
+            for r in &x.rejected_because {
+                let _ = writeln!(s, "        {r}");
+            }
+        }
+    }
     let _ = writeln!(
         s,
         "placed: largest surface distance {:.3e} mm, largest normal error {:.3e} rad ({} evaluations, {})",

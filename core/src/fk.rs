@@ -4,7 +4,7 @@
 //! All numeric kinematics of the facade (fk, place, draw) go through [`object_pose`]
 //! and [`link_pose`], so a change of the object's orientation chart is made here once.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 
 use graspc_codegen::Model;
@@ -13,6 +13,7 @@ use graspc_codegen::grasp::{
     start_pose,
 };
 use graspc_codegen::kinematics::Pose;
+use graspc_codegen::model::{ChainJoint, JointMotion, JointValue};
 use serde::Serialize;
 
 use crate::errors::Error;
@@ -47,6 +48,101 @@ pub fn state_pose(model: &Model, st: &crate::api::State) -> (Vec<f64>, Vec<f64>)
 pub fn link_pose(model: &Model, chain: &[graspc_codegen::model::ChainJoint], q: &[f64]) -> Pose {
     let q_abs: Vec<f64> = model.q0.iter().zip(q).map(|(a, b)| a + b).collect();
     chain_pose_numeric(chain, &q_abs)
+}
+
+/// The joint chains of a URDF's links, from {A}'s link (`root_link`) down: what poses a
+/// link that carries no contact (visuals, collision geometry) by the same kinematics as
+/// the contacts' chains. Joint values: an actuated joint its entry of q0 + q, a mimic
+/// joint its leader's (multiplier, offset), any other movable joint 0.
+pub struct Chains<'a> {
+    model: &'a Model,
+    index: HashMap<&'a str, usize>,
+    parent: HashMap<&'a str, &'a urdf_rs::Joint>,
+    n_joints: usize,
+}
+
+impl<'a> Chains<'a> {
+    /// The chains of `robot`, the model's URDF.
+    pub fn new(model: &'a Model, robot: &'a urdf_rs::Robot) -> Self {
+        Chains {
+            model,
+            index: model
+                .joints
+                .iter()
+                .enumerate()
+                .map(|(k, n)| (n.as_str(), k))
+                .collect(),
+            parent: robot
+                .joints
+                .iter()
+                .map(|j| (j.child.link.as_str(), j))
+                .collect(),
+            n_joints: robot.joints.len(),
+        }
+    }
+
+    /// The URDF joint whose child is `link`, if any.
+    pub fn parent_joint(&self, link: &str) -> Option<&'a urdf_rs::Joint> {
+        self.parent.get(link).copied()
+    }
+
+    /// The joints from {A}'s link to `link`, root first; `None` when `link` is not below
+    /// {A}'s link.
+    pub fn to(&self, link: &str) -> Option<Vec<ChainJoint>> {
+        let unit = self.model.urdf_unit;
+        let mut out = Vec::new();
+        let mut cur = link;
+        while cur != self.model.root_link {
+            let j = self.parent.get(cur)?;
+            let axis = *j.axis.xyz;
+            let n = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
+            let unit_axis = if n > 1e-9 {
+                axis.map(|a| a / n)
+            } else {
+                [1.0, 0.0, 0.0]
+            };
+            use urdf_rs::JointType as T;
+            let motion = match j.joint_type {
+                T::Revolute | T::Continuous => JointMotion::Revolute(unit_axis),
+                T::Prismatic => JointMotion::Prismatic(unit_axis),
+                _ => JointMotion::Fixed,
+            };
+            let value = match (&j.mimic, motion) {
+                (_, JointMotion::Fixed) => JointValue::None,
+                (Some(m), _) => match self.index.get(m.joint.as_str()) {
+                    Some(&leader) => JointValue::Mimic {
+                        leader,
+                        multiplier: m.multiplier.unwrap_or(1.0),
+                        offset: m.offset.unwrap_or(0.0)
+                            * if matches!(motion, JointMotion::Prismatic(_)) {
+                                unit
+                            } else {
+                                1.0
+                            },
+                    },
+                    None => JointValue::None,
+                },
+                (None, _) => self
+                    .index
+                    .get(j.name.as_str())
+                    .map_or(JointValue::None, |&k| JointValue::Actuated(k)),
+            };
+            out.push(ChainJoint {
+                name: j.name.clone(),
+                xyz: j.origin.xyz.map(|x| x * unit),
+                rpy: *j.origin.rpy,
+                motion,
+                value,
+                child: j.child.link.clone(),
+            });
+            cur = j.parent.link.as_str();
+            if out.len() > self.n_joints {
+                return None;
+            }
+        }
+        out.reverse();
+        Some(out)
+    }
 }
 
 /// A frame in {A}: origin (mm) and rotation (rows), the runtime's one frame record
@@ -178,7 +274,8 @@ pub fn state_uq(
         let (u, chart) = start(model);
         return Ok((u, chart, vec![0.0; model.n_q()]));
     };
-    let st = crate::api::read_state(file)?;
+    // only the pose is used: a state of `u` and `q` (and `rotation`) is enough
+    let st = crate::api::pose_state_from_value(crate::input::read_json(file)?, file)?;
     for (name, v, n) in [("u", &st.u, model.n_u()), ("q", &st.q, model.n_q())] {
         if v.len() != n {
             return Err(Error::InputFile {

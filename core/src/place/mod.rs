@@ -40,7 +40,7 @@
 //! problem declines the next evaluation), the further starts are not tried, and the
 //! placement reports why it stopped ([`PlaceStop`]).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::{Duration, Instant};
 
 use graspc_codegen::Model;
@@ -55,6 +55,8 @@ use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
 use crate::errors::Error;
+
+pub mod search;
 
 /// Clearance every link origin (joint) keeps from the object, as a fraction of its
 /// extent L.
@@ -402,17 +404,16 @@ impl LeastSquaresProblem for Problem<'_> {
     }
 }
 
-/// Place `model`'s contacts on `shape` centred at `center` (object orientation: the
-/// model's), starting from `start` (absolute joint values); with `free_object` the
-/// centre is an unknown too, starting at `center`.
-pub fn place(
-    model: &Model,
+/// The placement problem of [`place`] and [`search::search`], and the model's u0 with
+/// the given centre.
+fn problem<'a>(
+    model: &'a Model,
     shape: Shape,
     center: &[f64],
     start: &[f64],
     free_object: bool,
     budget: Budget,
-) -> Result<Placement, Error> {
+) -> (Problem<'a>, Vec<f64>) {
     let kind = model.kind;
     let mut u0 = model.u0.clone();
     u0[..center.len()].copy_from_slice(center);
@@ -470,6 +471,23 @@ pub fn place(
         stopped: std::cell::Cell::new(None),
         stage: 0,
     };
+    (prob, u0)
+}
+
+/// Place `model`'s contacts on `shape` centred at `center` (object orientation: the
+/// model's), starting from `start` (absolute joint values); with `free_object` the
+/// centre is an unknown too, starting at `center`.
+pub fn place(
+    model: &Model,
+    shape: Shape,
+    center: &[f64],
+    start: &[f64],
+    free_object: bool,
+    budget: Budget,
+) -> Result<Placement, Error> {
+    let kind = model.kind;
+    let (prob, mut u0) = problem(model, shape, center, start, free_object, budget);
+    let scale = prob.scale;
     // the given start first: a placement near it is the answer
     let (p, first) = solve_from(prob, start);
     let mut prob = p;
@@ -797,55 +815,70 @@ pub fn placed_model(model: &Model, shape: Shape, p: &Placement) -> Result<Placed
         file: src_file.clone(),
         message: format!("cannot read: {e}"),
     })?;
-    let mut t: toml::Table = toml::from_str(&text).map_err(|e| Error::InputFile {
-        file: src_file.clone(),
-        message: e.to_string(),
-    })?;
-    let arr = |v: &[f64]| toml::Value::Array(v.iter().map(|x| toml::Value::Float(*x)).collect());
+    // edited in place (toml_edit): comments, key order and every value but the placed
+    // ones stay byte for byte
+    let mut doc: toml_edit::DocumentMut =
+        text.parse()
+            .map_err(|e: toml_edit::TomlError| Error::InputFile {
+                file: src_file.clone(),
+                message: e.to_string(),
+            })?;
+    let arr = |v: &[f64]| toml_edit::Value::Array(v.iter().copied().collect());
     let urdf_name = urdf_copy_name(&model.urdf_file);
-    t.insert("urdf".into(), toml::Value::String(urdf_name.clone()));
-    if let Some(toml::Value::Table(h)) = t.get_mut("hand") {
-        h.insert("q0".into(), arr(&p.q0));
+    set(
+        doc.as_table_mut(),
+        "urdf",
+        toml_edit::Value::from(urdf_name.as_str()),
+    );
+    if let Some(h) = doc.get_mut("hand").and_then(|h| h.as_table_like_mut()) {
+        set_like(h, "q0", arr(&p.q0));
     }
-    if let Some(toml::Value::Table(o)) = t.get_mut("object") {
-        o.insert("u0".into(), arr(&p.u0));
-        for k in ["shape", "radius", "size", "length"] {
-            o.remove(k);
-        }
-        o.insert(
-            "shape".into(),
-            toml::Value::String(shape.kind_name().into()),
-        );
+    if let Some(o) = doc.get_mut("object").and_then(|o| o.as_table_like_mut()) {
+        set_like(o, "u0", arr(&p.u0));
         let planar = model.kind == Kind::Planar;
-        match shape {
-            Shape::Sphere { radius } => {
-                o.insert("radius".into(), toml::Value::Float(radius));
-            }
+        let (radius, size, length) = match shape {
+            Shape::Sphere { radius } => (Some(radius), None, None),
             Shape::Cylinder { radius, length } => {
-                o.insert("radius".into(), toml::Value::Float(radius));
-                if length.is_finite() {
-                    o.insert("length".into(), toml::Value::Float(length));
+                (Some(radius), None, length.is_finite().then_some(length))
+            }
+            Shape::Box { size } => (
+                None,
+                Some(size[..if planar { 2 } else { 3 }].to_vec()),
+                None,
+            ),
+        };
+        set_like(o, "shape", toml_edit::Value::from(shape.kind_name()));
+        for (key, v) in [
+            ("radius", radius.map(toml_edit::Value::from)),
+            ("size", size.map(|s| arr(&s))),
+            ("length", length.map(toml_edit::Value::from)),
+        ] {
+            match v {
+                Some(v) => set_like(o, key, v),
+                None => {
+                    o.remove(key);
                 }
             }
-            Shape::Box { size } => {
-                o.insert("size".into(), arr(&size[..if planar { 2 } else { 3 }]));
-            }
         }
     }
-    if let Some(toml::Value::Array(cs)) = t.get_mut("contact") {
+    if let Some(cs) = doc
+        .get_mut("contact")
+        .and_then(|c| c.as_array_of_tables_mut())
+    {
         for c in cs.iter_mut() {
-            if let toml::Value::Table(c) = c {
-                // {O} = {H} at the placed start; a prescribed object point was matched
-                c.remove("object_xyz");
-                c.remove("object_rpy");
-                c.remove("gap");
+            // {O} = {H} at the placed start; a prescribed object point was matched
+            for k in ["object_xyz", "object_rpy", "gap"] {
+                c.remove(k);
             }
         }
     }
-    let body = toml::to_string(&t).map_err(|e| Error::InputFile {
-        file: PathBuf::from("model.toml"),
-        message: e.to_string(),
-    })?;
+    let mut body = doc.to_string();
+    // an earlier placement's header is replaced, not stacked
+    if body.starts_with(PLACED_HEADER) {
+        body = body
+            .split_once('\n')
+            .map_or(String::new(), |(_, rest)| rest.to_string());
+    }
     let header = format!(
         "{PLACED_HEADER} from {}: fingertips on a {} (largest surface distance {:.2e} mm, normal error {:.2e} rad).\n",
         model.name,
@@ -862,6 +895,25 @@ pub fn placed_model(model: &Model, shape: Shape, p: &Placement) -> Result<Placed
         urdf_name,
         urdf,
     })
+}
+
+/// Set `key` of `t` to `v`, keeping the old value's place and its surrounding whitespace
+/// and comment; a new key goes at the end.
+fn set(t: &mut toml_edit::Table, key: &str, v: toml_edit::Value) {
+    set_like(t, key, v);
+}
+
+/// [`set`] for any table-like (a table or an inline table).
+fn set_like(t: &mut dyn toml_edit::TableLike, key: &str, mut v: toml_edit::Value) {
+    match t.get_mut(key).and_then(|i| i.as_value_mut()) {
+        Some(old) => {
+            *v.decor_mut() = old.decor().clone();
+            *old = v;
+        }
+        None => {
+            t.insert(key, toml_edit::Item::Value(v));
+        }
+    }
 }
 
 /// The file name of the URDF copy in a placed model's directory: the source URDF's

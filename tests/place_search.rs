@@ -1,0 +1,347 @@
+//! `graspc place --top K` as a grasp search, on a four-finger test hand this file writes
+//! with STL meshes in a ROS package found only through `--package-path`: the best
+//! solution is collision-free, its pads face the ball and its fingers oppose; a ball too
+//! small for the hand's wide pads gives only solutions whose pads interpenetrate, each
+//! listed with its collisions and none accepted.
+
+use std::path::{Path, PathBuf};
+
+#[path = "common/cli.rs"]
+mod cli;
+#[path = "common/mesh.rs"]
+mod mesh;
+use mesh::{binary_stl, box_triangles};
+
+/// Write the hand: the package `ff_hand` (meshes only) under `root/pkgs/ff_hand`, the
+/// model directory `root/hand` (URDF and model.toml). Four fingers on a 50 mm circle
+/// (the layout of tests/data/four_finger), each a 40 mm and a 30 mm link; every link
+/// a box `pad_width` wide that lies behind the finger's pad plane (local x ∈ [0, 10] mm,
+/// the pad facing −x), so a pad touching the ball is tangent to it.
+fn write_hand(root: &Path, pad_width: f64) -> PathBuf {
+    let pkg = root.join("pkgs/ff_hand");
+    std::fs::create_dir_all(pkg.join("meshes")).unwrap();
+    std::fs::write(
+        pkg.join("package.xml"),
+        "<package format=\"3\"><name>ff_hand</name></package>\n",
+    )
+    .unwrap();
+    let w = 0.5e-3 * pad_width;
+    std::fs::write(
+        pkg.join("meshes/l1.stl"),
+        binary_stl(&box_triangles([0.0, -w, 0.0], [0.01, w, 0.04])),
+    )
+    .unwrap();
+    std::fs::write(
+        pkg.join("meshes/l2.stl"),
+        binary_stl(&box_triangles([0.0, -w, 0.0], [0.01, w, 0.03])),
+    )
+    .unwrap();
+    let hand = root.join("hand");
+    std::fs::create_dir_all(&hand).unwrap();
+    let mut urdf = String::from(
+        "<?xml version=\"1.0\"?>\n<robot name=\"ff\">\n  <link name=\"palm\"><collision><origin xyz=\"0 0 -0.005\"/><geometry><box size=\"0.12 0.12 0.01\"/></geometry></collision></link>\n",
+    );
+    for f in 0..4 {
+        let a = f as f64 * std::f64::consts::FRAC_PI_2;
+        let (s, c) = a.sin_cos();
+        let mesh = |m: &str| {
+            format!(
+                "<collision><geometry><mesh filename=\"package://ff_hand/meshes/{m}.stl\"/></geometry></collision>"
+            )
+        };
+        urdf.push_str(&format!(
+            r#"  <link name="f{f}_base"/>
+  <link name="f{f}_l1">{}</link>
+  <link name="f{f}_l2">{}</link>
+  <link name="f{f}_tip"/>
+  <joint name="f{f}_mount" type="fixed"><parent link="palm"/><child link="f{f}_base"/><origin xyz="{} {} 0" rpy="0 0 {a}"/></joint>
+  <joint name="f{f}_j1" type="revolute"><parent link="f{f}_base"/><child link="f{f}_l1"/><axis xyz="0 -1 0"/><limit lower="-0.3" upper="1.6" effort="1" velocity="1"/></joint>
+  <joint name="f{f}_j2" type="revolute"><parent link="f{f}_l1"/><child link="f{f}_l2"/><origin xyz="0 0 0.04"/><axis xyz="0 -1 0"/><limit lower="-0.3" upper="1.8" effort="1" velocity="1"/></joint>
+  <joint name="f{f}_tip_mount" type="fixed"><parent link="f{f}_l2"/><child link="f{f}_tip"/><origin xyz="0 0 0.03"/></joint>
+"#,
+            mesh("l1"),
+            mesh("l2"),
+            0.05 * c,
+            0.05 * s
+        ));
+    }
+    urdf.push_str("</robot>\n");
+    std::fs::write(hand.join("ff.urdf"), urdf).unwrap();
+    let joints: Vec<String> = (0..4)
+        .flat_map(|f| [format!("\"f{f}_j1\""), format!("\"f{f}_j2\"")])
+        .collect();
+    let mut toml = format!(
+        r#"kind = "spatial"
+urdf = "ff.urdf"
+urdf_length_unit = "m"
+
+[hand]
+joints = [{}]
+q0 = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+
+[object]
+u0 = [0.0, 0.0, 60.0, 0.0, 0.0, 0.0]
+
+[stiffness]
+kq = 300.0
+kq_min = 100.0
+kq_max = 1000.0
+
+[synergy]
+names = ["close"]
+matrix = [[1.0], [1.0], [1.0], [1.0], [1.0], [1.0], [1.0], [1.0]]
+"#,
+        joints.join(", ")
+    );
+    for f in 0..4 {
+        toml.push_str(&format!(
+            "\n[[contact]]\nname = \"f{f}_pad\"\nlink = \"f{f}_tip\"\ntype = \"hard\"\n# the pad faces the palm's axis (−x of the tip link)\nnormal = [-1.0, 0.0, 0.0]\nfriction = 0.5\nstiffness = 5.0\n"
+        ));
+    }
+    std::fs::write(hand.join("model.toml"), toml).unwrap();
+    hand
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().expect("utf-8 path")
+}
+
+#[test]
+fn the_best_solution_is_collision_free_with_pads_on_the_ball_and_opposing_fingers() {
+    let root = cli::tmp("place_search", "grasp");
+    let hand = write_hand(&root, 10.0);
+    let pkgs = root.join("pkgs");
+    let args = |extra: &[&str]| -> Vec<String> {
+        let mut v: Vec<String> = [
+            "place",
+            s(&hand),
+            "--object",
+            "sphere",
+            "--radius",
+            "30",
+            "--center",
+            "0,0,70",
+            "--free-object",
+            "--top",
+            "5",
+            "--json",
+        ]
+        .iter()
+        .map(|x| x.to_string())
+        .collect();
+        v.extend(extra.iter().map(|x| x.to_string()));
+        v
+    };
+    // without the package path the meshes' package is unknown: a named error
+    let a = args(&[]);
+    let o = cli::graspc(&a.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(o.status.code(), Some(2), "{}", cli::stderr(&o));
+    let e = cli::json(&o);
+    assert_eq!(e["error"]["kind"], "mesh", "{e}");
+    assert!(
+        e["error"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("no package `ff_hand`"),
+        "{e}"
+    );
+
+    let out = root.join("placed");
+    let a = args(&["--package-path", s(&pkgs), "-o", s(&out)]);
+    let o = cli::graspc(&a.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(o.status.code(), Some(0), "{}", cli::stderr(&o));
+    let v = cli::json(&o);
+    let sols = v["solutions"].as_array().expect("solutions");
+    assert!(!sols.is_empty() && sols.len() <= 5, "{v}");
+    assert!(v["checked_link_pairs"].as_u64().unwrap() > 0, "{v}");
+    let best = &sols[0];
+    assert_eq!(best["rank"], 1);
+    assert_eq!(best["accepted"], true, "{best}");
+    assert_eq!(best["collisions"].as_array().unwrap().len(), 0, "{best}");
+    // the hard checks' tolerances: on the surface within 1e-4 of L = 30 mm, pads along the
+    // inward normal within 1e-4 rad (what the written model's load check needs, a tenth)
+    assert!(
+        best["max_surface_distance"].as_f64().unwrap() <= 3e-3,
+        "{best}"
+    );
+    assert!(best["max_normal_error"].as_f64().unwrap() <= 1e-4, "{best}");
+    assert!(best["min_clearance"].as_f64().unwrap() >= 0.0, "{best}");
+    // ranked: accepted first, scores not increasing among the accepted
+    let scores: Vec<f64> = sols
+        .iter()
+        .filter(|x| x["accepted"] == true)
+        .map(|x| x["score"].as_f64().unwrap())
+        .collect();
+    assert!(scores.windows(2).all(|w| w[0] >= w[1]), "{scores:?}");
+    // the fingers oppose: ε > 0 is force closure (with μ = 0.5 four pads around a ball
+    // resist every wrench); checked apart from graspc's ε: each contact has another whose
+    // direction from the ball's centre makes more than 90° with its own (an opposing
+    // finger), from the written model's contact frames (`graspc fk`)
+    assert!(
+        best["score_terms"]["epsilon"].as_f64().unwrap() > 0.0,
+        "{best}"
+    );
+    let fk = cli::graspc(&["fk", s(&out), "--json"]);
+    assert_eq!(fk.status.code(), Some(0), "{}", cli::stderr(&fk));
+    let fk = cli::json(&fk);
+    let centre: Vec<f64> = best["object_center"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let dirs: Vec<[f64; 3]> = fk["contacts"]
+        .as_array()
+        .expect("contacts")
+        .iter()
+        .map(|c| {
+            let p: Vec<f64> = c["hand_position"]
+                .as_array()
+                .expect("position")
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect();
+            let d = [p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]];
+            let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            // on the surface: 30 mm from the centre
+            assert!((n - 30.0).abs() < 3e-3, "{n}");
+            d.map(|x| x / n)
+        })
+        .collect();
+    assert_eq!(dirs.len(), 4);
+    for (i, a) in dirs.iter().enumerate() {
+        let opposed = dirs
+            .iter()
+            .enumerate()
+            .any(|(j, b)| j != i && a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < 0.0);
+        assert!(opposed, "contact {i} has no opposing contact: {dirs:?}");
+    }
+    // the written model loads and solves
+    assert_eq!(v["solves"], true, "{v}");
+}
+
+#[test]
+fn pads_too_wide_for_the_ball_are_listed_with_their_collisions_and_not_accepted() {
+    let root = cli::tmp("place_search", "crowded");
+    // 40 mm wide pads on a 12 mm ball: two neighbouring pads, 90° apart around it, each
+    // reach 20 mm to the side of its finger's plane, past the other's pad plane at 12 mm
+    let hand = write_hand(&root, 40.0);
+    let pkgs = root.join("pkgs");
+    let o = cli::graspc(&[
+        "place",
+        s(&hand),
+        "--object",
+        "sphere",
+        "--radius",
+        "12",
+        "--center",
+        "0,0,70",
+        "--free-object",
+        "--top",
+        "32",
+        "--package-path",
+        s(&pkgs),
+        "--json",
+    ]);
+    // listed, none accepted: exit 3 (as a placement not found), the list printed
+    assert_eq!(o.status.code(), Some(3), "{}", cli::stderr(&o));
+    let v = cli::json(&o);
+    let sols = v["solutions"].as_array().expect("solutions");
+    assert!(!sols.is_empty(), "{v}");
+    let mut with_link_collisions = 0;
+    for x in sols {
+        assert_eq!(x["accepted"], false, "{x}");
+        let cols = x["collisions"].as_array().unwrap();
+        let reasons = x["rejected_because"].as_array().unwrap();
+        assert!(!reasons.is_empty(), "{x}");
+        if cols.iter().any(|c| c["b"] != "object") {
+            with_link_collisions += 1;
+            assert!(x["min_clearance"].as_f64().unwrap() < 0.0, "{x}");
+            for c in cols {
+                assert!(c["depth"].as_f64().unwrap() > 0.0, "{c}");
+            }
+        }
+    }
+    // the solutions that put the pads on the ball are the pad–pad collisions
+    let placed = sols
+        .iter()
+        .filter(|x| x["max_surface_distance"].as_f64().unwrap() <= 1.2e-3)
+        .count();
+    assert!(placed > 0 && with_link_collisions >= placed, "{v}");
+    // and -o refuses to write any of them
+    let out = root.join("placed");
+    let o = cli::graspc(&[
+        "place",
+        s(&hand),
+        "--object",
+        "sphere",
+        "--radius",
+        "12",
+        "--center",
+        "0,0,70",
+        "--free-object",
+        "--top",
+        "3",
+        "--package-path",
+        s(&pkgs),
+        "-o",
+        s(&out),
+    ]);
+    assert_eq!(o.status.code(), Some(3), "{}", cli::stderr(&o));
+    assert!(
+        cli::stderr(&o).contains("no accepted placement"),
+        "{}",
+        cli::stderr(&o)
+    );
+    assert!(!out.join("model.toml").exists());
+}
+
+/// The statement `key = …` of `text` (to its closing bracket for an array) removed.
+fn without_statement(text: &str, key: &str) -> String {
+    let start = text.find(&format!("\n{key} = ")).expect("the statement") + 1;
+    let rest = &text[start..];
+    let end = if rest[key.len() + 3..].starts_with('[') {
+        rest.find(']').expect("closing bracket") + 1
+    } else {
+        rest.find('\n').expect("end of line")
+    };
+    format!("{}{}", &text[..start], &rest[end..])
+}
+
+#[test]
+fn place_o_on_the_shipped_dlr_hit_ii_changes_only_the_placed_values() {
+    let root = cli::tmp("place_search", "keeps_the_file");
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/dlr_hit_ii");
+    let out = root.join("dlr_placed");
+    let o = cli::graspc(&[
+        "place",
+        s(&src),
+        "--object",
+        "sphere",
+        "--radius",
+        "44",
+        "-o",
+        s(&out),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", cli::stderr(&o));
+    let before = std::fs::read_to_string(src.join("model.toml")).unwrap();
+    let after = std::fs::read_to_string(out.join("model.toml")).unwrap();
+    // one header line added
+    let (header, body) = after.split_once('\n').unwrap();
+    assert!(header.starts_with("# Placed by `graspc place`"), "{header}");
+    // the placed values are q0 (the fingers moved to the ball's surface) and u0 (given
+    // the model's own centre, written back); every other byte is the source's, comments
+    // and the multi-line layout of untouched values included
+    let strip = |t: &str| without_statement(&without_statement(t, "q0"), "u0");
+    assert_eq!(strip(body), strip(&before));
+    // and the values read back: the same TOML but for q0 (and u0, equal here)
+    let a: toml::Table = toml::from_str(&before).unwrap();
+    let b: toml::Table = toml::from_str(body).unwrap();
+    for k in a.keys() {
+        if k != "hand" {
+            assert_eq!(a[k], b[k], "{k}");
+        }
+    }
+    assert_eq!(a["hand"]["joints"], b["hand"]["joints"]);
+    assert_eq!(a["object"]["u0"], b["object"]["u0"]);
+}
