@@ -40,7 +40,8 @@ fn the_dlr_hit_picture_has_three_views_with_the_ball_in_each() {
 fn regulate_rrr2d(target: &str, vary: &str) -> graspc::regulation::RegulateOutput {
     graspc_cli::commands::regulate_args(graspc_cli::commands::RegulateArgs {
         model: "rrr2d".into(),
-        target: target.into(),
+        target: Some(target.into()),
+        task: None,
         vary: vary.into(),
         kq_start: None,
         sigma_start: None,
@@ -57,6 +58,7 @@ fn regulate_rrr2d(target: &str, vary: &str) -> graspc::regulation::RegulateOutpu
         strict: false,
         json: false,
         plot: None,
+        metric: "frobenius".into(),
     })
     .expect("a regulation answer")
 }
@@ -137,7 +139,8 @@ fn the_convergence_plot_shows_every_iteration_and_the_residual_descending() {
 
 /// A copy of the four-finger metre test hand whose URDF has visuals: a 12 × 12 × 40 mm
 /// box along finger 0's first link (origin 20 mm up the link), a 6 mm sphere 10 mm beyond
-/// finger 2's fingertip (its origin), and a mesh on the palm (not drawn).
+/// finger 2's fingertip (its origin), and a mesh on the palm in a package that is nowhere
+/// (not drawn).
 fn hand_with_visuals() -> PathBuf {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/four_finger");
     let d = out_dir().join("four_finger_visuals");
@@ -163,7 +166,8 @@ fn hand_with_visuals() -> PathBuf {
 }
 
 /// `graspc draw` draws the URDF's box and sphere visuals where their link frames and
-/// origins put them (metre lengths converted), and says once that the mesh is not drawn.
+/// origins put them (metre lengths converted), and says once that the mesh (its package
+/// not found) is not drawn.
 #[test]
 fn draw_shows_the_urdf_visuals_where_the_kinematics_puts_them() {
     in_repo(|| {
@@ -208,7 +212,8 @@ fn draw_shows_the_urdf_visuals_where_the_kinematics_puts_them() {
             p[2] = 89.0;
             assert_eq!(rgb(&pix, v.px(p)), (255, 255, 255), "above the sphere");
         }
-        // the command warns once that a visual (the mesh) is not drawn
+        // the command warns once that a visual (the mesh, whose package is nowhere) is
+        // not drawn, naming it
         let out = out_dir().join("visuals.svg");
         let o = std::process::Command::new(env!("CARGO_BIN_EXE_graspc"))
             .args(["draw", arg, "-o", out.to_str().expect("utf-8")])
@@ -217,8 +222,11 @@ fn draw_shows_the_urdf_visuals_where_the_kinematics_puts_them() {
         assert_eq!(o.status.code(), Some(0));
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(err.matches("not drawn").count(), 1, "{err}");
-        assert!(err.contains("1 of the URDF's visuals"), "{err}");
+        assert!(err.contains("package://four_finger/palm.stl"), "{err}");
         let svg = std::fs::read_to_string(&out).expect("svg");
-        assert!(svg.contains("1 not drawn (meshes"), "legend");
+        assert!(
+            svg.contains("2 box/cylinder/sphere and 0 mesh drawn, 1 not drawn"),
+            "legend"
+        );
     });
 }

@@ -1,20 +1,23 @@
-//! The URDF's `<visual>` geometry for the pictures: boxes, cylinders and spheres (with
-//! their origins, in the link frame), posed in {A} by the same forward kinematics as the
-//! rest of the picture ([`graspc_codegen::grasp::chain_pose_numeric`], joint values
+//! The URDF's `<visual>` geometry for the pictures: boxes, cylinders, spheres and
+//! triangle meshes (with their origins, in the link frame, and their materials' colours),
+//! read by [`crate::geometry::read`] and posed in {A} by the same forward kinematics as
+//! the rest of the picture ([`graspc_codegen::grasp::chain_pose_numeric`], joint values
 //! q0 + q; mimic joints follow their leader; a movable joint that is not actuated stands
-//! at 0). Meshes (and capsules) are counted, not drawn.
+//! at 0). Capsules, missing meshes and links off the tree are not drawn; each is named in
+//! [`Visuals::warnings`].
 
-use std::collections::HashMap;
+use std::sync::Arc;
 
 use graspc_codegen::Model;
 use graspc_codegen::kinematics::Pose;
-use graspc_codegen::model::{ChainJoint, JointMotion, JointValue};
+use graspc_codegen::model::ChainJoint;
 
 use crate::errors::Error;
+use crate::geometry::{Elements, Geometry, PackageRoots, TriMesh};
 
-/// A primitive visual shape, mm, in its visual frame (URDF conventions: a box centred on
-/// the origin, a cylinder along z centred on the origin, a sphere about the origin).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// A visual shape, mm, in its visual frame (URDF conventions: a box centred on the
+/// origin, a cylinder along z centred on the origin, a sphere about the origin).
+#[derive(Debug, Clone, PartialEq)]
 pub enum VisualShape {
     /// Edge lengths along x, y, z.
     Box([f64; 3]),
@@ -27,6 +30,8 @@ pub enum VisualShape {
     },
     /// Radius, mm.
     Sphere(f64),
+    /// A triangle mesh (the URDF's scale and length unit applied).
+    Mesh(Arc<TriMesh>),
 }
 
 /// One drawable visual: its link, its shape and its frame in the link frame (mm).
@@ -40,6 +45,8 @@ pub struct Visual {
     pub origin: Pose,
     /// The joints from {A}'s link to the visual's link, root first.
     pub chain: Vec<ChainJoint>,
+    /// The URDF material's colour (RGBA, 0–1), when the visual has one.
+    pub rgba: Option<[f64; 4]>,
 }
 
 /// The visuals of a model's URDF.
@@ -47,127 +54,65 @@ pub struct Visual {
 pub struct Visuals {
     /// The drawable ones.
     pub items: Vec<Visual>,
-    /// Visuals not drawn: meshes and capsules (and shapes with a negative or non-finite
-    /// dimension), and visuals of links not connected to {A}'s link.
+    /// Visuals not drawn: capsules, meshes whose file (or package) is not found, shapes
+    /// with a dimension that is not positive and finite, and links not connected to {A}'s
+    /// link (one per warning).
     pub skipped: usize,
     /// Drawable visuals beyond the drawing budget [`MAX_DRAWN_VISUALS`], not drawn.
     pub over_budget: usize,
+    /// What is not drawn and why, one line each (naming the link and the mesh file).
+    pub warnings: Vec<String>,
 }
 
 /// Most visuals a picture draws (the first ones in URDF order; the rest are counted in
-/// [`Visuals::over_budget`] and named in a warning). Each drawn visual is one polygon per
-/// view of at most 144 points of ≈ 16 bytes (a cylinder's hull; a box's has at most 8),
-/// ≈ 2.5 kB: at most ≈ 7.5 MB over three views, and a picture's time stays about a second.
-/// The shipped models draw at most 40.
+/// [`Visuals::over_budget`] and named in a warning). Each drawn primitive is one polygon
+/// per view of at most 144 points of ≈ 16 bytes (a cylinder's hull; a box's has at most
+/// 8), ≈ 2.5 kB: at most ≈ 7.5 MB over three views, and a picture's time stays about a
+/// second. The triangles of the meshes have their own budget (the picture's). The shipped
+/// models draw at most 40.
 pub const MAX_DRAWN_VISUALS: usize = 1000;
 
 /// Read the `<visual>` elements of the model's URDF (lengths converted by the model's
-/// `urdf_length_unit`).
+/// `urdf_length_unit`), meshes resolved in the package roots of the URDF and the
+/// `GRASPC_PACKAGE_PATH` folders.
 pub fn read(model: &Model) -> Result<Visuals, Error> {
-    // the same bounded reader as the model's load (limits on the file and its markup)
-    let robot = graspc_codegen::model::read_urdf(&model.urdf_file)?;
-    let unit = model.urdf_unit;
-    let index: HashMap<&str, usize> = model
-        .joints
-        .iter()
-        .enumerate()
-        .map(|(k, n)| (n.as_str(), k))
-        .collect();
-    let parent: HashMap<&str, &urdf_rs::Joint> = robot
-        .joints
-        .iter()
-        .map(|j| (j.child.link.as_str(), j))
-        .collect();
-    let chain_to = |link: &str| -> Option<Vec<ChainJoint>> {
-        let mut out = Vec::new();
-        let mut cur = link;
-        while cur != model.root_link {
-            let j = parent.get(cur)?;
-            let axis = *j.axis.xyz;
-            let n = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
-            let unit_axis = if n > 1e-9 {
-                axis.map(|a| a / n)
-            } else {
-                [1.0, 0.0, 0.0]
-            };
-            use urdf_rs::JointType as T;
-            let motion = match j.joint_type {
-                T::Revolute | T::Continuous => JointMotion::Revolute(unit_axis),
-                T::Prismatic => JointMotion::Prismatic(unit_axis),
-                _ => JointMotion::Fixed,
-            };
-            let value = match (&j.mimic, motion) {
-                (_, JointMotion::Fixed) => JointValue::None,
-                (Some(m), _) => match index.get(m.joint.as_str()) {
-                    Some(&leader) => JointValue::Mimic {
-                        leader,
-                        multiplier: m.multiplier.unwrap_or(1.0),
-                        offset: m.offset.unwrap_or(0.0)
-                            * if matches!(motion, JointMotion::Prismatic(_)) {
-                                unit
-                            } else {
-                                1.0
-                            },
-                    },
-                    None => JointValue::None,
-                },
-                (None, _) => index
-                    .get(j.name.as_str())
-                    .map_or(JointValue::None, |&k| JointValue::Actuated(k)),
-            };
-            out.push(ChainJoint {
-                name: j.name.clone(),
-                xyz: j.origin.xyz.map(|x| x * unit),
-                rpy: *j.origin.rpy,
-                motion,
-                value,
-                child: j.child.link.clone(),
-            });
-            cur = j.parent.link.as_str();
-            if out.len() > robot.joints.len() {
-                return None;
-            }
-        }
-        out.reverse();
-        Some(out)
+    read_in(model, &PackageRoots::new(&model.urdf_file, &[]))
+}
+
+/// [`read`] with meshes resolved in `roots`.
+pub fn read_in(model: &Model, roots: &PackageRoots) -> Result<Visuals, Error> {
+    let hand = crate::geometry::read(model, roots, Elements::Visual)?;
+    let mut v = Visuals {
+        skipped: hand.warnings.len(),
+        warnings: hand.warnings,
+        ..Visuals::default()
     };
-    let mut v = Visuals::default();
-    for link in &robot.links {
-        for vis in &link.visual {
-            let shape = match &vis.geometry {
-                urdf_rs::Geometry::Box { size } => Some(VisualShape::Box(size.map(|s| s * unit))),
-                urdf_rs::Geometry::Cylinder { radius, length } => Some(VisualShape::Cylinder {
-                    radius: radius * unit,
-                    length: length * unit,
-                }),
-                urdf_rs::Geometry::Sphere { radius } => Some(VisualShape::Sphere(radius * unit)),
-                _ => None,
-            };
-            let finite = |s: &VisualShape| match *s {
-                VisualShape::Box(e) => e.iter().all(|x| x.is_finite() && *x >= 0.0),
-                VisualShape::Cylinder { radius, length } => {
-                    radius.is_finite() && length.is_finite() && radius >= 0.0 && length >= 0.0
-                }
-                VisualShape::Sphere(r) => r.is_finite() && r >= 0.0,
-            };
-            let Some(shape) = shape.filter(finite) else {
+    for s in hand.shapes {
+        let shape = match s.geometry {
+            Geometry::Box(e) => VisualShape::Box(e),
+            Geometry::Cylinder { radius, length } => VisualShape::Cylinder { radius, length },
+            Geometry::Sphere(r) => VisualShape::Sphere(r),
+            Geometry::Mesh { mesh, .. } => VisualShape::Mesh(mesh),
+            Geometry::Capsule { .. } => {
                 v.skipped += 1;
-                continue;
-            };
-            if v.items.len() >= MAX_DRAWN_VISUALS {
-                v.over_budget += 1;
+                v.warnings.push(format!(
+                    "link `{}`'s <visual>: a capsule is not drawn",
+                    s.link
+                ));
                 continue;
             }
-            match chain_to(&link.name) {
-                Some(chain) => v.items.push(Visual {
-                    link: link.name.clone(),
-                    shape,
-                    origin: Pose::from_xyz_rpy(vis.origin.xyz.map(|x| x * unit), *vis.origin.rpy),
-                    chain,
-                }),
-                None => v.skipped += 1,
-            }
+        };
+        if v.items.len() >= MAX_DRAWN_VISUALS {
+            v.over_budget += 1;
+            continue;
         }
+        v.items.push(Visual {
+            link: s.link,
+            shape,
+            origin: s.origin,
+            chain: s.chain,
+            rgba: s.rgba,
+        });
     }
     Ok(v)
 }
@@ -180,18 +125,22 @@ impl Visual {
 
     /// Points of the surface (in {A}) whose orthographic projections' convex hull is the
     /// projection of the shape: a box's 8 corners, a cylinder's two rims (72 points each);
-    /// a sphere's centre alone (its projection is the disc of its radius).
+    /// a sphere's centre alone (its projection is the disc of its radius); a mesh's
+    /// vertices.
     pub fn outline_points(&self, model: &Model, q: &[f64]) -> Vec<[f64; 3]> {
         let t = self.pose(model, q);
-        let at = |p: [f64; 3]| t.compose(&Pose::from_xyz_rpy(p, [0.0; 3])).p;
-        match self.shape {
+        let at = |p: [f64; 3]| {
+            let r = t.r.apply(p);
+            [0, 1, 2].map(|i| r[i] + t.p[i])
+        };
+        match &self.shape {
             VisualShape::Box(e) => (0..8)
                 .map(|i| {
                     let s = |b: usize| if (i >> b) & 1 == 1 { 0.5 } else { -0.5 };
                     at([s(0) * e[0], s(1) * e[1], s(2) * e[2]])
                 })
                 .collect(),
-            VisualShape::Cylinder { radius, length } => (0..144)
+            &VisualShape::Cylinder { radius, length } => (0..144)
                 .map(|i| {
                     let a = (i % 72) as f64 * std::f64::consts::TAU / 72.0;
                     let z = if i < 72 { -0.5 * length } else { 0.5 * length };
@@ -199,6 +148,7 @@ impl Visual {
                 })
                 .collect(),
             VisualShape::Sphere(_) => vec![t.p],
+            VisualShape::Mesh(m) => m.vertices.iter().map(|p| at(*p)).collect(),
         }
     }
 }
