@@ -34,6 +34,16 @@ pub struct Cli {
     /// warning naming the distance instead of an error).
     #[arg(long, global = true)]
     pub allow_gap: bool,
+    /// A folder of ROS packages the URDF's `package://NAME/...` mesh names resolve in
+    /// (repeatable; also the colon-separated GRASPC_PACKAGE_PATH). Meshes are read only
+    /// from inside these, the URDF's folder and its parent.
+    #[arg(long = "package-path", value_name = "DIR", global = true)]
+    pub package_path: Vec<PathBuf>,
+    /// Lock these joints (comma-separated names): infinite stiffness, q equal to its
+    /// reference (`compliance`, `eval`, `regulate`, `analyze`). A compiled-in model runs
+    /// in the interpreter on its files unless it already locks them.
+    #[arg(long, global = true, value_delimiter = ',', value_name = "JOINT,…")]
+    pub lock: Vec<String>,
     /// The command.
     #[command(subcommand)]
     pub command: Command,
@@ -109,7 +119,8 @@ pub enum Command {
     /// Export the grasp to another tool's format (`export mjcf`: a MuJoCo model).
     #[command(subcommand)]
     Export(export::ExportCommand),
-    /// Draw the grasp as SVG: hand, object, contact frames, forces, compliance ellipse.
+    /// Draw the grasp as SVG: hand, object, contact frames, forces, compliance ellipse,
+    /// and the URDF's visuals (meshes as shaded triangles; see --package-path).
     Draw {
         /// A model directory (or the name of a model under models/).
         model: String,
@@ -119,6 +130,14 @@ pub enum Command {
         /// Output SVG file (default: `MODEL.svg`, the model directory's name).
         #[arg(long, short)]
         out: Option<PathBuf>,
+        /// Overlay the friction cone of every closed frictional contact (half-angle
+        /// atan μ, axis 0.8 L along the inward normal).
+        #[arg(long)]
+        cones: bool,
+        /// Overlay the controllable internal-force directions of `graspc analyze`
+        /// (one colour per basis vector, 1 N drawn as 0.8 L).
+        #[arg(long)]
+        internal_forces: bool,
     },
     /// Print every link frame and contact frame in {A}, mm (forward kinematics).
     Fk {
@@ -172,6 +191,14 @@ pub enum Command {
         /// `stop: time_limit`).
         #[arg(long, allow_hyphen_values = true)]
         time_limit: Option<f64>,
+        /// Search: solve from every start of the sequence, check each distinct solution
+        /// (on the surface, normals, links against the object and each other, with the
+        /// URDF's collision geometry) and list the K best (`solutions` in --json).
+        #[arg(long, value_name = "K")]
+        top: Option<usize>,
+        /// With --top and -o: write the N-th solution of the list (default: 1, the best).
+        #[arg(long, value_name = "N", requires = "top")]
+        pick: Option<usize>,
         /// Print JSON.
         #[arg(long)]
         json: bool,
@@ -237,9 +264,16 @@ pub struct RegulateCommand {
     /// Target compliance: the flattening C11,C22,..,C12,C13,.. (diagonal, then the
     /// upper triangle row by row), or a JSON file with the full matrix as nested rows;
     /// `null` marks a free entry (not regulated). With --target-block, either the full
-    /// matrix or the block's own entries.
-    #[arg(long, allow_hyphen_values = true)]
-    target: String,
+    /// matrix or the block's own entries. Optional with --task (a task alone).
+    #[arg(long, allow_hyphen_values = true, required_unless_present = "task")]
+    target: Option<String>,
+    /// JSON file of directional compliance terms in {A}: a list of
+    /// {"direction": [x,y,z] | "x"|"y"|"z", "compliance" | "max" | "min": V} and
+    /// {"plane_normal": ..., "max" | "min": V} (the largest compliance across the
+    /// normal), optionally "rotational": true; equalities join the target's residual,
+    /// bounds are constraints (docs/cli.md, "Directions and bounds").
+    #[arg(long)]
+    task: Option<PathBuf>,
     /// The block of C_g the target states: full, translational (the object's
     /// translations, mm/N) or rotational (its rotations, rad/(N·mm)); entries outside
     /// it are free.
@@ -295,6 +329,11 @@ pub struct RegulateCommand {
     /// iteration, the k_q and σ paths) to this file, for any outcome of the run.
     #[arg(long)]
     plot: Option<PathBuf>,
+    /// The distance minimised: frobenius (eq. 42, weighted by --weights), log-euclidean
+    /// (‖log C_g − log C_des‖_F) or affine-invariant (‖log(C_des^-½ C_g C_des^-½)‖_F,
+    /// independent of units); the last two need a full target and take no weights.
+    #[arg(long, default_value = "frobenius")]
+    metric: String,
     /// Print JSON.
     #[arg(long)]
     json: bool,
@@ -307,6 +346,7 @@ impl RegulateCommand {
         graspc_cli::commands::RegulateArgs {
             model: self.model,
             target: self.target,
+            task: self.task,
             vary: self.vary,
             kq_start: self.kq_start,
             sigma_start: self.sigma_start,
@@ -326,6 +366,7 @@ impl RegulateCommand {
             strict,
             json: self.json,
             plot: self.plot,
+            metric: self.metric,
         }
     }
 }
@@ -455,6 +496,22 @@ fn print_json_checked<T: serde::Serialize>(
 pub fn run(cli: Cli) -> Result<i32, Error> {
     let strict = cli.strict;
     graspc_codegen::model::set_allow_gap(cli.allow_gap);
+    let package_path = cli.package_path.clone();
+    if !cli.lock.is_empty()
+        && !matches!(
+            cli.command,
+            Command::Compliance { .. }
+                | Command::Eval { .. }
+                | Command::Regulate(_)
+                | Command::Analyze(_)
+        )
+    {
+        return Err(Error::Usage {
+            option: "--lock".into(),
+            message: "only `compliance`, `eval`, `regulate` and `analyze` take --lock".into(),
+        });
+    }
+    graspc_cli::models::set_lock(cli.lock.clone());
     match cli.command {
         Command::Place {
             model,
@@ -469,6 +526,8 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             free_object,
             max_evaluations,
             time_limit,
+            top,
+            pick,
             json,
         } => {
             let p = graspc_cli::placed::run(&graspc_cli::placed::PlaceArgs {
@@ -484,20 +543,37 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                 free_object,
                 max_evaluations,
                 time_limit,
+                top,
+                pick,
+                package_path,
             })?;
             if json {
                 print_json(&p)?;
             } else {
                 say!("{}", graspc_cli::placed::table(&p));
             }
-            Ok(if p.solves == Some(false) {
+            Ok(if p.placement.solves == Some(false) || !p.accepted() {
                 graspc::schema::EXIT_NUMERICAL
             } else {
                 0
             })
         }
-        Command::Draw { model, state, out } => {
-            let (doc, physics) = graspc_cli::draw::draw_model_checked(&model, state.as_deref())?;
+        Command::Draw {
+            model,
+            state,
+            out,
+            cones,
+            internal_forces,
+        } => {
+            let (doc, physics) = graspc_cli::draw::draw_model_with(
+                &model,
+                state.as_deref(),
+                graspc_cli::draw::Extras {
+                    cones,
+                    internal_forces,
+                    package_path,
+                },
+            )?;
             let file = out.unwrap_or_else(|| {
                 PathBuf::from(format!(
                     "{}.svg",
@@ -795,11 +871,18 @@ fn regulate(a: graspc_cli::commands::RegulateArgs) -> Result<i32, Error> {
         }
     } else {
         sayln!(
-            "model {}: {} after {} outer / {} inner iterations; ‖C_des − C_g‖/‖C_des‖ = {:.3e} (tol {:.3e}){}",
+            "model {}: {} after {} outer / {} inner iterations; {} = {:.3e} (tol {:.3e}){}",
             out.model,
             out.stop,
             out.outer_iterations,
             out.inner_iterations,
+            match out.metric {
+                graspc::runtime::regulate::Metric::Frobenius => "‖C_des − C_g‖/‖C_des‖",
+                graspc::runtime::regulate::Metric::LogEuclidean => {
+                    "log-euclidean ‖log C_g − log C_des‖"
+                }
+                _ => "affine-invariant ‖log(C_des^-½ C_g C_des^-½)‖",
+            },
             out.compliance_residual,
             out.tol,
             if out.active_bounds.is_empty() {
@@ -823,6 +906,26 @@ fn regulate(a: graspc_cli::commands::RegulateArgs) -> Result<i32, Error> {
             graspc::runtime::regulate::TargetForm::Compliance => "target",
         };
         say!("{}", report::target_table(title, &out.target, &labels));
+        for (k, t) in out.task.iter().enumerate() {
+            let what = match (&t.direction, &t.plane_normal) {
+                (Some(d), _) => format!("dᵀCd along {d:?}"),
+                (_, Some(n)) => format!("largest compliance across {n:?}"),
+                _ => String::new(),
+            };
+            let value = t.target.or(t.bound).unwrap_or(f64::NAN);
+            sayln!(
+                "task term {k}: {}{what} = {:.6e} ({} {:.6e}{})",
+                if t.rotational { "rotational " } else { "" },
+                t.achieved,
+                t.kind,
+                value,
+                match t.active {
+                    Some(true) => ", active",
+                    Some(false) => ", inactive",
+                    None => "",
+                }
+            );
+        }
         say!("{}", report::physics_table(&out.physics));
     }
     if !json && !out.binding_constraints.is_empty() {

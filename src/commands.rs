@@ -6,7 +6,9 @@ use std::path::PathBuf;
 use graspc::api::Inputs;
 use graspc::api::{Evaluation, Job};
 use graspc::errors::Error;
-use graspc::regulation::{ConfigSpec, RegulateOutput, RegulateRequest, TargetSpec, parse_vary};
+use graspc::regulation::{
+    ConfigSpec, RegulateOutput, RegulateRequest, TargetSpec, TaskSpec, parse_metric, parse_vary,
+};
 use graspc::runtime::{GraspModel, ModelAllocator};
 use graspc::target::{TargetBlock, Weights};
 use nalgebra::DefaultAllocator;
@@ -16,8 +18,10 @@ use nalgebra::DefaultAllocator;
 pub struct RegulateArgs {
     /// Model directory or compiled-in name.
     pub model: String,
-    /// `--target`.
-    pub target: String,
+    /// `--target` (`None`: a task alone).
+    pub target: Option<String>,
+    /// `--task`: a JSON file of directional terms.
+    pub task: Option<PathBuf>,
     /// `--vary`.
     pub vary: String,
     /// `--kq-start`.
@@ -52,6 +56,8 @@ pub struct RegulateArgs {
     pub json: bool,
     /// `--plot FILE.svg`: write the convergence plot ([`crate::plots::convergence`]) there.
     pub plot: Option<PathBuf>,
+    /// `--metric`: frobenius, log-euclidean or affine-invariant.
+    pub metric: String,
 }
 
 /// Run `regulate` as the command does, without printing: the output, or the error.
@@ -59,7 +65,7 @@ pub fn regulate_args(a: RegulateArgs) -> Result<RegulateOutput, Error> {
     let job = RegulateRequest {
         tol: a.tol,
         max_iter: a.max_iter,
-        target: TargetSpec::Text(a.target),
+        target: a.target.map_or(TargetSpec::Free, TargetSpec::Text),
         vary: parse_vary(&a.vary)?,
         start: Inputs {
             kq: a.kq_start,
@@ -72,6 +78,8 @@ pub fn regulate_args(a: RegulateArgs) -> Result<RegulateOutput, Error> {
         block: TargetBlock::parse(&a.target_block)?,
         stiffness: a.target_stiffness,
         constraints: a.constraints,
+        metric: parse_metric(&a.metric)?,
+        task: a.task.map(TaskSpec::File),
     };
     match a.weights_file {
         None => crate::models::with_model(&a.model, job)?,

@@ -32,6 +32,8 @@ const FLAGS: &[&str] = &[
     "linf_max_points",
     "contacts",
     "gravity",
+    "metric",
+    "lock",
 ];
 
 /// The flag of a library argument name (`kq_start` → `--kq-start`); any other name as

@@ -5,10 +5,20 @@ use graspc::api::Job;
 use graspc::codegen::Model;
 use graspc::errors::Error;
 
-/// Run `job` on the model named by `arg` ([`graspc::api::with_model`]), printing the
-/// model's load warnings to stderr.
+/// The joints the command line's `--lock` names (process-wide; none by default).
+static LOCK: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());
+
+/// Set the joints [`with_model`] locks (the command line's `--lock`).
+pub fn set_lock(joints: Vec<String>) {
+    *LOCK.lock().unwrap_or_else(|e| e.into_inner()) = joints;
+}
+
+/// Run `job` on the model named by `arg` ([`graspc::api::with_model`]; with the joints
+/// of [`set_lock`] locked, [`graspc::api::with_model_locked`]), printing the model's load
+/// warnings to stderr.
 pub fn with_model<J: Job>(arg: &str, job: J) -> Result<J::Output, Error> {
-    graspc::api::with_model_warned(arg, job, &mut |w| note!("graspc: warning: {w}"))
+    let lock = LOCK.lock().unwrap_or_else(|e| e.into_inner()).clone();
+    graspc::api::with_model_locked(arg, &lock, job, &mut |w| note!("graspc: warning: {w}"))
 }
 
 /// Load the model directory `arg` names ([`graspc::fk::load_model`]), printing its load

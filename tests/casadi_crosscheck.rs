@@ -21,6 +21,8 @@
 //! Run: `cargo test --release --test casadi_crosscheck -- --nocapture`.
 
 mod common;
+#[path = "common/pinch.rs"]
+mod pinch;
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -666,8 +668,37 @@ fn compare_matrix(
 }
 
 /// Everything about one model.
+/// Which implementation a cross-check case runs on graspc's side.
+#[derive(Clone, Copy)]
+enum Target<'a> {
+    /// The compiled-in model of this name (its directory is `models/<name>`).
+    Compiled(&'a str),
+    /// The interpreter on the model directory (a hand the test writes).
+    Interpreted(&'a Path),
+}
+
+/// `$body` with `$m` bound to the model of `$t` ([`Target`]), as an `Option`.
+macro_rules! on_model {
+    ($t:expr, |$m:ident| $body:expr) => {
+        match $t {
+            Target::Compiled(name) => graspc::with_compiled_model!(name, |$m| $body),
+            Target::Interpreted(dir) => {
+                let $m = graspc::InterpretedModel::load(dir).expect("the test hand loads");
+                Some($body)
+            }
+        }
+    };
+}
+
 fn check_model(py: &Path, name: &str) -> Tally {
-    let dir = model_dir(name);
+    check_target(py, name, Target::Compiled(name))
+}
+
+fn check_target(py: &Path, name: &str, target: Target<'_>) -> Tally {
+    let dir = match target {
+        Target::Compiled(n) => model_dir(n),
+        Target::Interpreted(d) => d.to_path_buf(),
+    };
     let sys = graspc::codegen::build_system(&dir).unwrap_or_else(|e| panic!("model {name}: {e}"));
     let interp = Interpreted::new(graspc::codegen::build_system(&dir).expect("loads twice"));
     let sz = sys.sizes;
@@ -689,13 +720,11 @@ fn check_model(py: &Path, name: &str) -> Tally {
     let mut rng = Rng::new(seed);
     let mut points = random_points(&sys, &mut rng);
     let n_random = points.len();
-    let eq = graspc::with_compiled_model!(name, |m| equilibrium_points(&m, &sys, &mut rng))
-        .unwrap_or_else(|| {
-            panic!("model {name} is in compiled::MODELS but with_compiled_model! does not know it")
-        });
+    let eq = on_model!(target, |m| equilibrium_points(&m, &sys, &mut rng)).unwrap_or_else(|| {
+        panic!("model {name} is in compiled::MODELS but with_compiled_model! does not know it")
+    });
     points.extend(eq);
-    let ours =
-        graspc::with_compiled_model!(name, |m| evaluate(&m, &points, &mut rng)).expect("compiled");
+    let ours = on_model!(target, |m| evaluate(&m, &points, &mut rng)).expect("compiled");
 
     // the CasADi side
     let work = target_dir().join("casadi-check");
@@ -769,7 +798,7 @@ fn check_model(py: &Path, name: &str) -> Tally {
     // normal and tangential contact forces, computed by CasADi's side on its own: the
     // same arithmetic on independently derived normals, so 1e-12 of the force (relative)
     // bounds rounding and nothing else
-    let ours_normals = graspc::with_compiled_model!(name, |m| (0..m.n_contacts())
+    let ours_normals = on_model!(target, |m| (0..m.n_contacts())
         .filter_map(|i| m.contact(i).map(|c| c.normal))
         .collect::<Vec<_>>())
     .expect("compiled");
@@ -1161,6 +1190,72 @@ fn check_model(py: &Path, name: &str) -> Tally {
         (worst_eq, String::new()),
     );
     t
+}
+
+/// Soft synergies and locked joints, through the interpreter, on hands the test writes:
+/// the planar pinch (tests/common/pinch.rs: prismatic fingers) with a soft synergy, with
+/// a locked joint and with both, and the shipped 2-RRR gripper's files with soft
+/// synergies (one stiffness per synergy) and with two locked joints (revolute fingers
+/// under preload, where the rows' geometry is nonlinear). CasADi's side reads
+/// `[synergy] stiffness` and `[hand] locked` and builds the rows from the equations on
+/// its own; the comparison and its tolerances are the compiled models'.
+#[test]
+fn soft_synergies_and_locked_joints_agree_with_casadi() {
+    let py = casadi_python();
+    let root = target_dir().join("casadi-check").join("hands");
+    let mut dirs = Vec::new();
+    for (name, hand, syn) in [
+        ("pinch_soft", "", "stiffness = 5.0"),
+        ("pinch_locked", r#"locked = ["right"]"#, ""),
+        (
+            "pinch_soft_locked",
+            r#"locked = ["left"]"#,
+            "stiffness = 5.0",
+        ),
+    ] {
+        let d = root.join(name);
+        let _ = std::fs::remove_dir_all(&d);
+        dirs.push((name, pinch::pinch(&d, hand, syn)));
+    }
+    let rrr = model_dir("rrr2d");
+    let toml = std::fs::read_to_string(rrr.join("model.toml")).expect("rrr2d model.toml");
+    for (name, from, to) in [
+        (
+            "rrr2d_soft",
+            "names = [\"s1\", \"s2\", \"s3\"]",
+            "names = [\"s1\", \"s2\", \"s3\"]\nstiffness = [400.0, 800.0, 1500.0]",
+        ),
+        (
+            "rrr2d_locked",
+            "[hand]",
+            "[hand]\nlocked = [\"f1_j2\", \"f2_j3\"]",
+        ),
+    ] {
+        assert!(toml.contains(from), "rrr2d's model.toml has `{from}`");
+        let d = root.join(name);
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).expect("dir");
+        std::fs::copy(rrr.join("rrr2d.urdf"), d.join("rrr2d.urdf")).expect("urdf");
+        std::fs::write(d.join("model.toml"), toml.replacen(from, to, 1)).expect("write");
+        dirs.push((name, d));
+    }
+    let mut total = 0;
+    let mut msg = String::new();
+    for (name, d) in &dirs {
+        let t = check_target(&py, name, Target::Interpreted(d));
+        for (q, (rel, at)) in &t.max {
+            eprintln!("  {name:<18} {q:<40} {rel:>10.3e}   {at}");
+        }
+        total += t.n_failures();
+        for f in &t.failures {
+            let _ = writeln!(
+                msg,
+                "  model {name} point {} ({}): {} {}: graspc {:.17e}, CasADi {:.17e} (rel. diff {:.3e})",
+                f.point, f.kind, f.quantity, f.entry, f.ours, f.casadi, f.rel
+            );
+        }
+    }
+    assert_eq!(total, 0, "graspc disagrees with CasADi:\n{msg}");
 }
 
 #[test]

@@ -46,6 +46,22 @@ const ADDED: &[(&str, &str)] = &[
         "target_form",
         "regulate says whether its target is C_g or K_g",
     ),
+    (
+        "metric",
+        "regulate names the distance it minimised (--metric)",
+    ),
+    (
+        "metric_distance",
+        "regulate reports the distance reached in that metric",
+    ),
+    (
+        "sigma_actual",
+        "the actual synergies z = σ − c_σ ⊙ η of a model with soft synergies (absent for rigid ones)",
+    ),
+    (
+        "task",
+        "regulate reports each term of --task (directions and bounds) at the answer",
+    ),
 ];
 
 /// The commands whose JSON is frozen: (file name, arguments after `graspc`).

@@ -224,6 +224,67 @@ fn fk_reads_a_state_file() {
     assert!((d - (25.0_f64.hypot(50.0) - 25.0)).abs() < 1e-12);
 }
 
+/// `fk --state` needs only the pose (`u` and `q`; the forces are not used), `graspc fk .`
+/// names the model by its folder, and a folder name with `-` is a model name.
+#[test]
+fn fk_takes_a_pose_alone_the_current_folder_and_a_hyphenated_name() {
+    let d = tmp("fk_small_things");
+    let f = d.join("pose.json");
+    let q = [-std::f64::consts::FRAC_PI_2, 0.0, 0.0, 0.0, 0.0, 0.0];
+    std::fs::write(
+        &f,
+        serde_json::json!({"u": [0.0, 50.0, 0.0], "q": q}).to_string(),
+    )
+    .unwrap();
+    let o = graspc(&[
+        "fk",
+        "models/rrr2d",
+        "--state",
+        f.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    // the same tip as fk_reads_a_state_file's full state: (25, 0)
+    let h = &v["contacts"][0]["hand_position"];
+    assert!((h[0].as_f64().unwrap() - 25.0).abs() < 1e-12, "{h}");
+    // a misspelt field is still named
+    std::fs::write(
+        &f,
+        serde_json::json!({"u": [0.0, 50.0, 0.0], "q": q, "sigmaa": [0.0]}).to_string(),
+    )
+    .unwrap();
+    let o = graspc(&["fk", "models/rrr2d", "--state", f.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("unknown field `sigmaa`"));
+    // a copy of rrr2d named my-hand, run from inside it as `.`
+    let hand = d.join("my-hand");
+    std::fs::create_dir_all(&hand).unwrap();
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/rrr2d");
+    for e in std::fs::read_dir(&src).unwrap() {
+        let e = e.unwrap();
+        std::fs::copy(e.path(), hand.join(e.file_name())).unwrap();
+    }
+    let o = Command::new(env!("CARGO_BIN_EXE_graspc"))
+        .args(["fk", ".", "--json"])
+        .current_dir(&hand)
+        .output()
+        .expect("graspc runs");
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    assert_eq!(v["model"], "my-hand");
+}
+
 #[test]
 fn a_contact_that_misses_the_ball_by_2_mm_is_refused_with_the_distance() {
     // a 23 mm ball around the same centre: both tips are 2 mm outside it

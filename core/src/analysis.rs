@@ -642,6 +642,34 @@ struct Hull {
     notes: Vec<String>,
 }
 
+/// The edges of the friction cone of unit normal force along `n` with coefficient `mu`,
+/// linearised: planar, n ± μ t (t the in-plane perpendicular); spatial, n + μ (t₁ cos a
+/// + t₂ sin a) at `edges` angles a = 2πk/edges ({t₁, t₂} an orthonormal pair ⊥ n).
+pub(crate) fn cone_edges(n: [f64; 3], mu: f64, planar: bool, edges: usize) -> Vec<[f64; 3]> {
+    if planar {
+        let t = [-n[1], n[0], 0.0];
+        return [1.0, -1.0]
+            .iter()
+            .map(|s| [n[0] + s * mu * t[0], n[1] + s * mu * t[1], 0.0])
+            .collect();
+    }
+    let nn = nalgebra::Vector3::from(n).normalize();
+    let helper = if nn.x.abs() < 0.9 {
+        nalgebra::Vector3::x()
+    } else {
+        nalgebra::Vector3::y()
+    };
+    let t1 = nn.cross(&helper).normalize();
+    let t2 = nn.cross(&t1);
+    (0..edges)
+        .map(|k| {
+            let a = 2.0 * std::f64::consts::PI * k as f64 / edges as f64;
+            let v = nn + (t1 * a.cos() + t2 * a.sin()) * mu;
+            [v.x, v.y, v.z]
+        })
+        .collect()
+}
+
 /// The primitive contact forces of one contact with unit normal force, in the scaled
 /// components of its block of f (moments divided by L): the linearised cone's edges.
 fn primitive_forces(
@@ -652,31 +680,7 @@ fn primitive_forces(
     notes: &mut Vec<String>,
 ) -> Vec<Vec<f64>> {
     let n = c.normal;
-    let mu = c.friction.unwrap_or(0.0);
-    // tangents: planar, the in-plane perpendicular; spatial, an orthonormal pair
-    let lin: Vec<[f64; 3]> = if planar {
-        let t = [-n[1], n[0], 0.0];
-        [1.0, -1.0]
-            .iter()
-            .map(|s| [n[0] + s * mu * t[0], n[1] + s * mu * t[1], 0.0])
-            .collect()
-    } else {
-        let nn = nalgebra::Vector3::from(n).normalize();
-        let helper = if nn.x.abs() < 0.9 {
-            nalgebra::Vector3::x()
-        } else {
-            nalgebra::Vector3::y()
-        };
-        let t1 = nn.cross(&helper).normalize();
-        let t2 = nn.cross(&t1);
-        (0..edges)
-            .map(|k| {
-                let a = 2.0 * std::f64::consts::PI * k as f64 / edges as f64;
-                let v = nn + (t1 * a.cos() + t2 * a.sin()) * mu;
-                [v.x, v.y, v.z]
-            })
-            .collect()
-    };
+    let lin = cone_edges(n, c.friction.unwrap_or(0.0), planar, edges);
     let has_moment = c.directions.iter().any(|&d| d >= 3);
     let torsion: Vec<f64> = match (c.kind, has_moment, c.torsional_friction) {
         (ContactKind::Soft, true, Some(mt)) => vec![mt / l, -mt / l],
@@ -845,7 +849,7 @@ fn hull_vertices(points: Vec<DVector<f64>>, n: usize) -> Vec<DVector<f64>> {
 
 /// The radius of the largest origin-centred ball inside the points' hull (0 when the
 /// origin is outside or on it) and whether the origin is strictly inside.
-fn hull_radius(points: &[DVector<f64>], n: usize) -> Result<(f64, bool), String> {
+pub(crate) fn hull_radius(points: &[DVector<f64>], n: usize) -> Result<(f64, bool), String> {
     if points.is_empty() {
         return Ok((0.0, false));
     }

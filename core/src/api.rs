@@ -57,6 +57,12 @@ pub struct State {
     /// `eval`, optional (default: the model's start, closed where a contact touches).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub closed: Option<Vec<bool>>,
+    /// Models with soft synergies (`[synergy] stiffness`): the actual synergies
+    /// z = σ − c_σ ⊙ η, rad, which the joint references follow (σ is then the commanded
+    /// reference). Absent for rigid synergies (z = σ); ignored in a state file. (Boxed:
+    /// one pointer, so a `State` stays small beside the inputs in enums.)
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sigma_actual: Option<Box<Vec<f64>>>,
 }
 
 impl State {
@@ -92,7 +98,34 @@ impl State {
                     .map(|j| chart.is_closed(j))
                     .collect()
             }),
+            sigma_actual: None,
         }
+    }
+
+    /// The state with [`State::sigma_actual`] set for the synergy compliance `c`
+    /// ([`GraspModel::synergy_compliance`], n_s values; empty for rigid synergies, which
+    /// leave it absent).
+    pub fn with_actual_synergies(mut self, c: &[f64]) -> State {
+        self.sigma_actual = (!c.is_empty() && c.len() == self.sigma.len()).then(|| {
+            Box::new(
+                self.sigma
+                    .iter()
+                    .zip(&self.eta)
+                    .zip(c)
+                    .map(|((s, e), c)| s - c * e)
+                    .collect(),
+            )
+        });
+        self
+    }
+
+    /// [`State::of_point`] with the actual synergies of model `m`
+    /// ([`State::with_actual_synergies`]).
+    pub fn of_model_point<M: GraspModel>(m: &M, p: &ModelPoint<M>) -> State
+    where
+        DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+    {
+        State::of_point(&m.dims(), p).with_actual_synergies(m.synergy_compliance())
     }
 
     /// The values of part `p` (its field, whose key is [`Part::key`]).
@@ -752,7 +785,7 @@ where
             reason: rep.stop.name().to_string(),
             detail: crate::stop::inner_stop_detail(rep.stop),
             groups: residual_groups(m, &point),
-            best: Some(Box::new(State::of_point(&d, &point))),
+            best: Some(Box::new(State::of_model_point(m, &point))),
         });
     }
     let (c, rcond) = compliance_at(m, &point).map_err(at)?;
@@ -762,7 +795,7 @@ where
         model: m.name().to_string(),
         evaluation,
         stop: Stop(rep.stop),
-        state: State::of_point(&d, &point),
+        state: State::of_model_point(m, &point),
         asymmetry: asymmetry(&c),
         compliance: c,
         equilibrium_residual: rep.raw_residual_inf,
@@ -843,6 +876,23 @@ pub fn read_state(file: &Path) -> Result<State, Error> {
 /// (`compliance`, `regulate`), unknown fields named.
 pub fn parse_state(text: &str, label: &Path) -> Result<State, Error> {
     state_from_value(crate::input::parse_json(text, label)?, label)
+}
+
+/// A state for the commands that use only its pose (`fk`): [`state_from_value`], with the
+/// fields a pose does not need (`f`, `tau`, `eta`, `w`, `kq`, `sigma`) optional — a state
+/// of `u` and `q` alone (and `rotation`) is one. Unknown fields are still named.
+pub fn pose_state_from_value(v: serde_json::Value, file: &Path) -> Result<State, Error> {
+    let mut v = match v.get("state") {
+        Some(s) => s.clone(),
+        None => v,
+    };
+    if let Some(o) = v.as_object_mut() {
+        for k in ["f", "tau", "eta", "w", "kq", "sigma"] {
+            o.entry(k)
+                .or_insert_with(|| serde_json::Value::Array(Vec::new()));
+        }
+    }
+    state_from_value(v, file)
 }
 
 /// A state from a JSON value (`label` names it in messages) by the rules of
@@ -1043,6 +1093,45 @@ pub fn with_model_warned<J: Job>(
     for w in &m.interpreted().system.model.warnings {
         warn(w);
     }
+    Ok(job.run(&m, Evaluation::Interpreted))
+}
+
+/// [`with_model_warned`] with the joints `lock` locked (infinite stiffness, q equal to
+/// its reference; the CLI's `--lock`) in addition to those the model file locks. With no
+/// joint to add it is [`with_model_warned`]; otherwise the model's files
+/// ([`ModelSpec::files`]) are read and the job runs in the interpreter, unless the
+/// compiled-in code is current and already locks exactly these joints. An unknown joint
+/// name is an error listing the model's joints.
+pub fn with_model_locked<J: Job>(
+    arg: &str,
+    lock: &[String],
+    job: J,
+    warn: &mut dyn FnMut(&str),
+) -> Result<J::Output, Error> {
+    if lock.is_empty() {
+        return with_model_warned(arg, job, warn);
+    }
+    let spec = ModelSpec::resolve(arg)?;
+    let Some(dir) = spec.files() else {
+        return Err(Error::Usage {
+            option: "lock".into(),
+            message: format!(
+                "the files of the compiled-in model `{}` are not found (run from the repository, or give the model's directory)",
+                spec.name
+            ),
+        });
+    };
+    let mut model = graspc_codegen::model::load(&dir)?;
+    let before = model.locked.clone();
+    model.lock(lock)?;
+    if model.locked == before && spec.compiled_is_current()? {
+        return with_model_warned(arg, job, warn);
+    }
+    let sys = graspc_codegen::build_system_locked(&dir, lock)?;
+    for w in &sys.model.warnings {
+        warn(w);
+    }
+    let m = crate::InterpretedModel::from_interpreted(graspc_codegen::Interpreted::new(sys));
     Ok(job.run(&m, Evaluation::Interpreted))
 }
 

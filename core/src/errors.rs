@@ -82,6 +82,19 @@ pub enum Error {
     /// result is lost, so the command fails.
     #[error("cannot write the result to standard output: {0}")]
     Stdout(std::io::Error),
+    /// A mesh of the URDF cannot be used: its name leaves the package roots, names an
+    /// unknown package, or the file cannot be parsed.
+    #[error("{}: link `{link}`'s mesh `{mesh}`: {message}", file.display())]
+    Mesh {
+        /// The URDF.
+        file: PathBuf,
+        /// The link.
+        link: String,
+        /// The mesh name as the URDF gives it.
+        mesh: String,
+        /// What is wrong.
+        message: String,
+    },
     /// `graspc place` found no posture that puts every contact on the object.
     #[error("{message}")]
     Placement {
@@ -142,6 +155,7 @@ impl Error {
             Error::NoEquilibrium { .. } => "no_equilibrium",
             Error::Stdout(_) => "output",
             Error::Placement { .. } => "placement",
+            Error::Mesh { .. } => "mesh",
         }
     }
 }

@@ -174,6 +174,13 @@ impl GraspModel for InterpretedModel {
             .as_ref()
             .map(|(a, b)| (a.as_slice(), b.as_slice()))
     }
+    fn synergy_compliance(&self) -> &[f64] {
+        &self.interpreted().system.model.synergy_compliance
+    }
+    fn locked(&self) -> &[bool] {
+        let l = &self.interpreted().system.model.locked;
+        if l.iter().any(|&x| x) { l } else { &[] }
+    }
     fn u_is_angle(&self) -> &[bool] {
         &self.u_is_angle
     }

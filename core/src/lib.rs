@@ -15,6 +15,7 @@ pub mod analysis;
 pub mod api;
 pub mod errors;
 pub mod fk;
+pub mod geometry;
 pub mod input;
 pub mod interpreted;
 pub mod loaded;

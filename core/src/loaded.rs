@@ -20,7 +20,35 @@ impl LoadedModel {
     /// Resolve `arg` as the CLI does: a `models/<name>` directory (compiled code when it
     /// is current, else the interpreter) or the name of a compiled-in model.
     pub fn load(arg: &str) -> Result<Self, Error> {
+        Self::load_locked(arg, &[])
+    }
+
+    /// [`LoadedModel::load`] with the joints `lock` locked in addition to those the model
+    /// file locks (see [`crate::api::with_model_locked`]: with joints to add, the model's
+    /// files run in the interpreter).
+    pub fn load_locked(arg: &str, lock: &[String]) -> Result<Self, Error> {
         let spec = ModelSpec::resolve(arg)?;
+        if !lock.is_empty() {
+            let Some(dir) = spec.files() else {
+                return Err(Error::Usage {
+                    option: "lock".into(),
+                    message: format!(
+                        "the files of the compiled-in model `{}` are not found (give the model's directory)",
+                        spec.name
+                    ),
+                });
+            };
+            let mut model = graspc_codegen::model::load(&dir)?;
+            let before = model.locked.clone();
+            model.lock(lock)?;
+            if model.locked != before || !spec.compiled_is_current()? {
+                let sys = graspc_codegen::build_system_locked(&dir, lock)?;
+                return Ok(LoadedModel {
+                    name: spec.name,
+                    interpreted: Some(Interpreted::new(sys)),
+                });
+            }
+        }
         if spec.compiled_is_current()? {
             return Ok(LoadedModel {
                 name: spec.name,

@@ -167,7 +167,7 @@ class Model:
     @_wrap_errors
     def regulate(
         self,
-        target: ArrayLike,
+        target: Optional[ArrayLike],
         vary: str = "kq,sigma",
         tol: Optional[float] = None,
         max_iter: Optional[int] = None,
@@ -179,6 +179,8 @@ class Model:
         force: bool = False,
         target_block: str = "full",
         target_stiffness: bool = False,
+        metric: str = "frobenius",
+        task: Optional[Sequence[Mapping[str, Any]]] = None,
     ) -> dict:
         """Algorithm 1: change k_q and/or σ from the initial state until C_g matches
         ``target`` (eq. 42; eq. 52 with ``config_target``), as ``graspc regulate
@@ -196,9 +198,39 @@ class Model:
         matrix of per-entry weights (≥ 0, symmetric), or a full W_c over the unique
         entries (as ``--weights-file`` takes them). contact_constraints: regulate among valid grasps
         (default: when the model declares friction). config_target: e.g.
-        ``{"q": [...], "weight": 1.0}``. An unreachable target is not an error: the
+        ``{"q": [...], "weight": 1.0}``. metric: the distance minimised,
+        ``"frobenius"`` (eq. 42, weighted by ``weights``), ``"log-euclidean"`` or
+        ``"affine-invariant"`` (on SPD compliances; a full target, no weights; the
+        affine-invariant one does not depend on units). task: directional terms as
+        ``--task`` reads them (a list of dicts such as ``{"direction": "z",
+        "compliance": 0.25}`` or ``{"plane_normal": "z", "max": 4.2}``); with a task,
+        ``target`` may be ``None``. An unreachable target is not an error: the
         answer has ``converged = False`` and the closest state (the CLI exits 4).
         """
+        entries = None if target is None else self._target_entries(target)
+        if not isinstance(weights, str):
+            weights = np.asarray(weights, dtype=float).tolist()
+        r = self._m.regulate(
+            entries,
+            vary,
+            tol,
+            max_iter,
+            _vector("kq_start", kq_start),
+            _vector("sigma_start", sigma_start),
+            weights,
+            contact_constraints,
+            None if config_target is None else _plain(config_target),
+            force,
+            target_block,
+            target_stiffness,
+            metric,
+            None if task is None else _plain(task),
+        )
+        return _convert(r)
+
+    def _target_entries(self, target: ArrayLike) -> list:
+        """The target as rows of floats and ``None`` (free), from a matrix or a
+        flattening."""
         t = np.asarray(_none_as_nan(target), dtype=float)
         n = self.dims["n_u"]
         if t.ndim == 1:
@@ -220,24 +252,7 @@ class Model:
                 "usage",
                 f"target: expected an {n}×{n} matrix or its {n * (n + 1) // 2} values",
             )
-        entries = [[None if math.isnan(x) else float(x) for x in row] for row in t]
-        if not isinstance(weights, str):
-            weights = np.asarray(weights, dtype=float).tolist()
-        r = self._m.regulate(
-            entries,
-            vary,
-            tol,
-            max_iter,
-            _vector("kq_start", kq_start),
-            _vector("sigma_start", sigma_start),
-            weights,
-            contact_constraints,
-            None if config_target is None else _plain(config_target),
-            force,
-            target_block,
-            target_stiffness,
-        )
-        return _convert(r)
+        return [[None if math.isnan(x) else float(x) for x in row] for row in t]
 
     @_wrap_errors
     def eval(self, state: Mapping[str, Any]) -> dict:
@@ -429,7 +444,9 @@ def sweep(
 
 
 @_wrap_errors
-def load(path_or_name: str) -> Model:
+def load(path_or_name: str, lock: Optional[Sequence[str]] = None) -> Model:
     """Load a ``models/<name>`` directory or a compiled-in model (``rrr2d``,
-    ``pinch3d``, ``dlr_hit_ii``)."""
-    return Model(_graspc.Model.load(str(path_or_name)), str(path_or_name))
+    ``pinch3d``, ``dlr_hit_ii``); ``lock`` names joints to lock (infinite stiffness,
+    q equal to its reference), as the CLI's ``--lock``."""
+    lock = None if lock is None else [str(j) for j in lock]
+    return Model(_graspc.Model.load(str(path_or_name), lock), str(path_or_name))

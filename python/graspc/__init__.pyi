@@ -49,7 +49,7 @@ class Model:
         """Equilibrium and C_g (eq. 36), the keys of ``graspc compliance --json``."""
     def regulate(
         self,
-        target: ArrayLike,
+        target: Optional[ArrayLike],
         vary: str = "kq,sigma",
         tol: Optional[float] = None,
         max_iter: Optional[int] = None,
@@ -61,9 +61,13 @@ class Model:
         force: bool = False,
         target_block: str = "full",
         target_stiffness: bool = False,
+        metric: str = "frobenius",
+        task: Optional[Sequence[Mapping[str, Any]]] = None,
     ) -> dict[str, Any]:
         """Algorithm 1 (eqs. 42, 52), the keys of ``graspc regulate --json``; ``None``
-        entries of ``target`` are free."""
+        entries of ``target`` are free; ``metric`` is ``"frobenius"``,
+        ``"log-euclidean"`` or ``"affine-invariant"``; ``task`` the terms of
+        ``--task`` (then ``target`` may be ``None``)."""
     def eval(self, state: Mapping[str, Any]) -> dict[str, Any]:
         """E, Φ*, the named blocks and C_g at a state, the keys of ``graspc eval --json``."""
     def analyze(
@@ -107,8 +111,11 @@ class Model:
         """The answers one at a time, in order, reading ``cases`` ``batch`` at a time
         (bounded memory); Ctrl-C raises KeyboardInterrupt."""
 
-def load(path_or_name: str) -> Model:
-    """Load a ``models/<name>`` directory or a compiled-in model."""
+def load(path_or_name: str, lock: Optional[Sequence[str]] = None) -> Model:
+    """Load a ``models/<name>`` directory or a compiled-in model; ``lock`` names joints
+    to lock (infinite stiffness, q equal to its reference; the CLI's ``--lock``): a
+    compiled-in model then runs in the interpreter on its files unless it already
+    locks them."""
 
 def sweep(
     model: Union[str, Model],

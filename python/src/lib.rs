@@ -9,7 +9,9 @@ use graspc::api::{ComplianceJob, EvalJob};
 use graspc::api::{Inputs, Job};
 use graspc::errors::Error;
 use graspc::loaded::LoadedModel;
-use graspc::regulation::{ConfigSpec, RegulateRequest, TargetSpec, parse_vary};
+use graspc::regulation::{
+    ConfigSpec, RegulateRequest, TargetSpec, TaskSpec, parse_metric, parse_vary,
+};
 use graspc::target::{TargetBlock, Weights};
 use graspc::runtime::{Dims, GraspModel, ModelAllocator, Part, Side};
 use nalgebra::{DMatrix, DefaultAllocator};
@@ -117,11 +119,16 @@ struct Model {
 
 #[pymethods]
 impl Model {
-    /// Load a `models/<name>` directory or a compiled-in model by name.
+    /// Load a `models/<name>` directory or a compiled-in model by name, with the joints
+    /// `lock` locked (infinite stiffness, q equal to its reference; the CLI's `--lock`)
+    /// in addition to those the model file locks: a compiled-in model then runs in the
+    /// interpreter on its files unless it already locks them.
     #[staticmethod]
-    fn load(py: Python<'_>, arg: &str) -> PyResult<Self> {
+    #[pyo3(signature = (arg, lock=None))]
+    fn load(py: Python<'_>, arg: &str, lock: Option<Vec<String>>) -> PyResult<Self> {
         let arg = arg.to_string();
-        py.detach(|| LoadedModel::load(&arg))
+        let lock = lock.unwrap_or_default();
+        py.detach(|| LoadedModel::load_locked(&arg, &lock))
             .map(|inner| Model {
                 inner,
                 arg: arg.clone(),
@@ -177,13 +184,15 @@ impl Model {
     /// `regulate --json` as a dict; `target` is the n_u × n_u matrix, `None` at a free
     /// entry; `target_block` as `--target-block`, `target_stiffness` as
     /// `--target-stiffness`; `weights` is `"scaled"`, `"identity"`
-    /// or an n_u × n_u matrix of per-entry weights (as `--weights-file` holds them).
-    #[pyo3(signature = (target, vary, tol=None, max_iter=None, kq_start=None, sigma_start=None, weights=None, contact_constraints=None, config_target=None, force=false, target_block="full", target_stiffness=false))]
+    /// or an n_u × n_u matrix of per-entry weights (as `--weights-file` holds them);
+    /// `metric` as `--metric`; `task` (a list of terms) as `--task`, with `target` then
+    /// optional (`None`: the task alone).
+    #[pyo3(signature = (target, vary, tol=None, max_iter=None, kq_start=None, sigma_start=None, weights=None, contact_constraints=None, config_target=None, force=false, target_block="full", target_stiffness=false, metric="frobenius", task=None))]
     #[allow(clippy::too_many_arguments)]
     fn regulate(
         &self,
         py: Python<'_>,
-        target: Vec<Vec<Option<f64>>>,
+        target: Option<Vec<Vec<Option<f64>>>>,
         vary: &str,
         tol: Option<f64>,
         max_iter: Option<usize>,
@@ -195,8 +204,11 @@ impl Model {
         force: bool,
         target_block: &str,
         target_stiffness: bool,
+        metric: &str,
+        task: Option<Bound<'_, PyAny>>,
     ) -> PyResult<Py<PyAny>> {
         let vary = parse_vary(vary).map_err(|e| to_py(py, e))?;
+        let metric = parse_metric(metric).map_err(|e| to_py(py, e))?;
         let block = TargetBlock::parse(target_block).map_err(|e| to_py(py, e))?;
         let weights = match weights {
             None => Weights::Scaled,
@@ -235,25 +247,30 @@ impl Model {
                 }
             },
         };
-        let n = target.len();
-        if target.iter().any(|r| r.len() != n) {
-            return Err(to_py(
-                py,
-                Error::Usage {
-                    option: "target".into(),
-                    message: "the target must be a square matrix".into(),
-                },
-            ));
-        }
         let config = match config_target {
             None => None,
             Some(c) => Some(ConfigSpec::Value(to_value(py, "config_target", &c)?)),
         };
-        let entries = DMatrix::from_fn(n, n, |r, c| target[r][c]);
-        let spec = if entries.iter().all(Option::is_some) {
-            TargetSpec::Matrix(entries.map(|x| x.unwrap_or_default()))
-        } else {
-            TargetSpec::Entries(entries)
+        let spec = match target {
+            None => TargetSpec::Free,
+            Some(target) => {
+                let n = target.len();
+                if target.iter().any(|r| r.len() != n) {
+                    return Err(to_py(
+                        py,
+                        Error::Usage {
+                            option: "target".into(),
+                            message: "the target must be a square matrix".into(),
+                        },
+                    ));
+                }
+                let entries = DMatrix::from_fn(n, n, |r, c| target[r][c]);
+                if entries.iter().all(Option::is_some) {
+                    TargetSpec::Matrix(entries.map(|x| x.unwrap_or_default()))
+                } else {
+                    TargetSpec::Entries(entries)
+                }
+            }
         };
         let mut req = RegulateRequest::new(spec, vary);
         req.tol = tol;
@@ -269,6 +286,11 @@ impl Model {
         req.block = block;
         req.stiffness = target_stiffness;
         req.constraints = contact_constraints;
+        req.metric = metric;
+        req.task = match task {
+            None => None,
+            Some(t) => Some(TaskSpec::Value(to_value(py, "task", &t)?)),
+        };
         let out = py
             .detach(|| self.inner.run(req)?)
             .map_err(|e| to_py(py, e))?;

@@ -22,6 +22,14 @@ pub fn state_table(s: &State) -> String {
         };
         vec_line(&mut out, p.key(), unit, s.part(p));
     }
+    if let Some(z) = &s.sigma_actual {
+        vec_line(
+            &mut out,
+            "z",
+            "rad, the actual synergies σ − η/k_σ (`sigma_actual`)",
+            z,
+        );
+    }
     if let Some(r) = &s.rotation {
         for (i, row) in r.iter().enumerate() {
             let name = if i == 0 { "R" } else { "" };

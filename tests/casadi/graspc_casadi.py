@@ -292,6 +292,19 @@ def load_model(model_dir):
     S = np.array([_floats(r, n_s, f"{tpath}: [synergy].matrix row") for r in Sm])
     if np.linalg.matrix_rank(S) != n_s:
         raise ModelError(f"{tpath}: [synergy].matrix is not of full column rank")
+    # soft synergies (Gabiccini et al. 2011): the synergy z is compliant about the
+    # commanded sigma, K_sigma (sigma - z) = eta; absent = rigid (z = sigma)
+    ksig = None
+    if "stiffness" in syn:
+        ksig = _num_or_list(syn["stiffness"], n_s, f"{tpath}: [synergy].stiffness")
+        if not all(math.isfinite(k) and k > 0 for k in ksig):
+            raise ModelError(f"{tpath}: [synergy].stiffness must be positive and finite")
+    # locked joints: infinite joint stiffness, q_k = (S z)_k
+    locked = hand.get("locked", [])
+    if not isinstance(locked, list) or not all(isinstance(x, str) and x in qn for x in locked):
+        raise ModelError(f"{tpath}: [hand].locked must list joints of [hand].joints")
+    M.ksig = ksig
+    M.locked = [jn in locked for jn in qn]
 
     contacts = t.get("contact")
     if not isinstance(contacts, list) or not contacts:
@@ -599,7 +612,12 @@ class Equations:
         J = ca.jacobian(p, q)
         Gf = ca.mtimes(Gv, f)
         Jf = ca.mtimes(J.T, f)
-        ref = ca.mtimes(S, sigma) - q
+        # the actual synergies: z = sigma - K_sigma^-1 eta (soft), sigma (rigid)
+        z = sigma if M.ksig is None else sigma - eta / ca.DM(M.ksig)
+        ref = ca.mtimes(S, z) - q
+        # joint rows: tau_k - kq_k (S z - q)_k, or for a locked joint (S z - q)_k itself
+        joint_rows = [ref[k] if M.locked[k] else tau[k] - kq[k] * ref[k] for k in range(n_q)]
+        dkq = [0 if M.locked[k] else ref[k] for k in range(n_q)]
         # the contact springs: bilateral K_c p; unilateral a K_c (p - g n_sel), with the
         # penetration delta = n^T p_lin - g
         normals = contact_normals(M)
@@ -616,7 +634,7 @@ class Equations:
                 pen.append(ca.dot(ca.DM(n), lin) - c["gap"])
                 j += 1
             off += len(c["sel"])
-        E = ca.vertcat(w + Gf, tau - Jf, f - ca.vertcat(*spring), tau - kq * ref,
+        E = ca.vertcat(w + Gf, tau - Jf, f - ca.vertcat(*spring), ca.vertcat(*joint_rows),
                        eta - ca.mtimes(S.T, tau))
         self.pen = ca.vertcat(*pen) if pen else ca.SX.zeros(0, 1)
         Pd = ca.jacobian(E, phi_d)
@@ -625,7 +643,7 @@ class Equations:
         self.E, self.Pd, self.Pi = E, Pd, Pi
         self.blocks = dict(G=Gv, J=J, U_g=ca.jacobian(Gf, u), Q_g=ca.jacobian(Gf, q),
                            U_j=ca.jacobian(Jf, u), Q_j=ca.jacobian(Jf, q),
-                           D_kq=ca.diag(ref))
+                           D_kq=ca.diag(ca.vertcat(*dkq)))
         self.bnames = list(self.blocks)
         # the directional derivative of Phi* along v = (v_d, v_i), by CasADi's forward
         # mode (jtimes): what the outer loop differentiates C_g with
