@@ -44,6 +44,11 @@ pub struct Cli {
     /// in the interpreter on its files unless it already locks them.
     #[arg(long, global = true, value_delimiter = ',', value_name = "JOINT,…")]
     pub lock: Vec<String>,
+    /// Accept a model whose hand, contact offsets and object differ in size by more than a
+    /// factor of 100 (the signature of a wrong `urdf_length_unit`; a warning instead of
+    /// an error), and a `place` object of such a size.
+    #[arg(long = "allow-units", global = true)]
+    pub allow_units: bool,
     /// The command.
     #[command(subcommand)]
     pub command: Command,
@@ -511,7 +516,11 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             message: "only `compliance`, `eval`, `regulate` and `analyze` take --lock".into(),
         });
     }
-    graspc_cli::models::set_lock(cli.lock.clone());
+    graspc_cli::models::set_options(
+        graspc::codegen::LoadOptions::new()
+            .with_lock(&cli.lock)
+            .with_allow_units(cli.allow_units),
+    );
     match cli.command {
         Command::Place {
             model,

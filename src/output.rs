@@ -703,15 +703,19 @@ impl AtomicDir {
         })
     }
 
-    /// Write `name` (a plain file name) into the new directory: an `output` error names
-    /// the file under the target's name.
+    /// Write `name` (a file name, or a relative path whose folders are created) into the
+    /// new directory: an `output` error names the file under the target's name.
     pub fn write_file(&self, name: &str, contents: &[u8]) -> Result<(), WriteError> {
         let shown = self.target.join(name);
         let fail = |source: io::Error| f_err(&shown, source);
         let Some(tmp) = &self.tmp else {
             return Err(fail(refused("the directory is already committed".into())));
         };
-        let mut f = File::create(tmp.path().join(name)).map_err(fail)?;
+        let path = tmp.path().join(name);
+        if let Some(parent) = path.parent() {
+            std::fs::create_dir_all(parent).map_err(fail)?;
+        }
+        let mut f = File::create(&path).map_err(fail)?;
         f.write_all(contents).map_err(fail)?;
         if let Some(p) = default_permissions() {
             f.set_permissions(p).map_err(fail)?;

@@ -131,9 +131,34 @@ pub fn shape_from_args(kind: Kind, a: &PlaceArgs) -> Result<Shape, Error> {
 /// Write the placed model directory `out` ([`graspc::place::placed_model`]) whole:
 /// every file goes into a temporary directory beside `out`, which then takes `out`'s
 /// place, so a failure on the way leaves the old `out` (or none).
-pub fn write_model(model: &Model, shape: Shape, p: &Placement, out: &Path) -> Result<(), Error> {
+pub fn write_model(
+    model: &Model,
+    shape: Shape,
+    p: &Placement,
+    roots: &graspc::geometry::PackageRoots,
+    out: &Path,
+) -> Result<(), Error> {
     // read before anything is written: OUT_DIR may be the model's own directory
-    let files = placed_model(model, shape, p)?;
+    let files = placed_model(model, shape, p, roots)?;
+    let mut meshes = Vec::new();
+    for (name, from) in &files.copies {
+        use std::io::Read;
+        let limit = graspc::geometry::mesh::MAX_MESH_BYTES;
+        let mut bytes = Vec::new();
+        std::fs::File::open(from)
+            .and_then(|f| f.take(limit + 1).read_to_end(&mut bytes))
+            .map_err(|e| Error::InputFile {
+                file: from.clone(),
+                message: format!("cannot read the file to copy: {e}"),
+            })?;
+        if bytes.len() as u64 > limit {
+            return Err(Error::InputFile {
+                file: from.clone(),
+                message: format!("the file to copy is larger than {} MiB", limit >> 20),
+            });
+        }
+        meshes.push((name, bytes));
+    }
     check_out_dir(out)?;
     let w = crate::output::write_error;
     let dir = crate::output::AtomicDir::create(out).map_err(w)?;
@@ -141,6 +166,9 @@ pub fn write_model(model: &Model, shape: Shape, p: &Placement, out: &Path) -> Re
         .map_err(w)?;
     dir.write_file(&files.urdf_name, files.urdf.as_bytes())
         .map_err(w)?;
+    for (name, bytes) in &meshes {
+        dir.write_file(name, bytes).map_err(w)?;
+    }
     dir.commit().map_err(w)
 }
 
@@ -227,10 +255,39 @@ pub fn budget_from_args(model: &Model, a: &PlaceArgs) -> Result<Budget, Error> {
     })
 }
 
+/// Refuse, before any search, an object more than [`UNIT_RATIO`] times smaller or larger
+/// than the hand (`--allow-units` accepts it): the signature of a length in metres
+/// (`--radius 0.03` for a 30 mm ball), which no placement can fix.
+///
+/// [`UNIT_RATIO`]: graspc_codegen::model::UNIT_RATIO
+fn check_object_size(model: &Model, shape: &Shape, a: &PlaceArgs) -> Result<(), Error> {
+    use graspc_codegen::model::UNIT_RATIO;
+    let hand = model.hand_size();
+    let object = shape.extent(model.kind);
+    let off = object * UNIT_RATIO < hand || object > UNIT_RATIO * hand;
+    if hand <= 1e-9 || !off || crate::models::options().allow_units {
+        return Ok(());
+    }
+    Err(Error::Usage {
+        option: if a.radius.is_some() {
+            "--radius"
+        } else {
+            "--size"
+        }
+        .into(),
+        message: format!(
+            "the object measures {} mm from its centre and the hand {} mm from {{A}}: they differ by more than a factor of {UNIT_RATIO}, the signature of a unit mistake (place's lengths are mm: a 30 mm ball is `--radius 30`; --allow-units accepts it)",
+            graspc::num::Num(round_sig4(object)),
+            graspc::num::Num(round_sig4(hand)),
+        ),
+    })
+}
+
 /// Run `place` from the command line.
 pub fn run(a: &PlaceArgs) -> Result<Placed, Error> {
     let model = crate::models::load_model(&a.model)?;
     let shape = shape_from_args(model.kind, a)?;
+    check_object_size(&model, &shape, a)?;
     let nd = planar_dims(model.kind);
     let center = match &a.center {
         Some(c) if c.len() == nd && c.iter().all(|x| x.is_finite()) => c.clone(),
@@ -335,7 +392,8 @@ pub fn run(a: &PlaceArgs) -> Result<Placed, Error> {
         }
     };
     if let Some(out) = &a.out {
-        write_model(&model, shape, &p, out)?;
+        let roots = graspc::geometry::PackageRoots::new(&model.urdf_file, &a.package_path);
+        write_model(&model, shape, &p, &roots, out)?;
         p.out_dir = Some(out.display().to_string());
         let job = graspc::api::ComplianceJob(graspc::api::Inputs {
             kq: None,
@@ -428,4 +486,9 @@ pub fn table(placed: &Placed) -> String {
         );
     }
     s
+}
+
+/// A length for a message, rounded to 0.1 µm (as the model's messages show lengths).
+fn round_sig4(x: f64) -> f64 {
+    (x * 1e4).round() / 1e4
 }

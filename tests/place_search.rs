@@ -94,8 +94,11 @@ matrix = [[1.0], [1.0], [1.0], [1.0], [1.0], [1.0], [1.0], [1.0]]
         joints.join(", ")
     );
     for f in 0..4 {
+        // the pad faces the palm's axis (−x of the tip link): two fingers say so by their
+        // contact normal, two by `pad_axis` (their normal is then the ball's surface normal)
+        let facing = if f < 2 { "normal" } else { "pad_axis" };
         toml.push_str(&format!(
-            "\n[[contact]]\nname = \"f{f}_pad\"\nlink = \"f{f}_tip\"\ntype = \"hard\"\n# the pad faces the palm's axis (−x of the tip link)\nnormal = [-1.0, 0.0, 0.0]\nfriction = 0.5\nstiffness = 5.0\n"
+            "\n[[contact]]\nname = \"f{f}_pad\"\nlink = \"f{f}_tip\"\ntype = \"hard\"\n# the pad faces the palm's axis (−x of the tip link)\n{facing} = [-1.0, 0.0, 0.0]\nfriction = 0.5\nstiffness = 5.0\n"
         ));
     }
     std::fs::write(hand.join("model.toml"), toml).unwrap();
@@ -218,6 +221,76 @@ fn the_best_solution_is_collision_free_with_pads_on_the_ball_and_opposing_finger
     }
     // the written model loads and solves
     assert_eq!(v["solves"], true, "{v}");
+    // and carries its meshes: copies under meshes/, the URDF naming them, so that it reads
+    // every mesh without --package-path (no warning of a missing or unresolved mesh)
+    let urdf = std::fs::read_to_string(out.join("ff.urdf")).expect("urdf copy");
+    assert!(!urdf.contains("package://"), "{urdf}");
+    for m in ["l1", "l2"] {
+        let copies: Vec<_> = std::fs::read_dir(out.join("meshes"))
+            .expect("meshes/")
+            .filter_map(|e| e.ok())
+            .filter(|e| {
+                e.file_name()
+                    .to_string_lossy()
+                    .ends_with(&format!("_{m}.stl"))
+            })
+            .collect();
+        assert_eq!(copies.len(), 1, "{m}");
+        let name = format!("meshes/{}", copies[0].file_name().to_string_lossy());
+        assert!(
+            urdf.contains(&format!("filename=\"{name}\"")),
+            "{name}: {urdf}"
+        );
+        assert_eq!(
+            std::fs::read(copies[0].path()).unwrap(),
+            std::fs::read(pkgs.join(format!("ff_hand/meshes/{m}.stl"))).unwrap()
+        );
+    }
+    let svg = root.join("placed.svg");
+    let o = cli::graspc(&["draw", s(&out), "-o", s(&svg)]);
+    assert_eq!(o.status.code(), Some(0), "{}", cli::stderr(&o));
+    assert!(!cli::stderr(&o).contains("warning"), "{}", cli::stderr(&o));
+}
+
+/// `pad_axis` is for a hard or complete contact without a normal: beside `normal`, or on
+/// a soft contact, it is refused naming the field and its line.
+#[test]
+fn a_pad_axis_beside_a_normal_or_on_a_soft_contact_is_refused() {
+    let root = cli::tmp("place_search", "pad_axis");
+    let hand = write_hand(&root, 8.0);
+    let toml = std::fs::read_to_string(hand.join("model.toml")).unwrap();
+    for (name, edit, says) in [
+        (
+            "both",
+            toml.replacen(
+                "normal = [-1.0, 0.0, 0.0]",
+                "normal = [-1.0, 0.0, 0.0]\npad_axis = [-1.0, 0.0, 0.0]",
+                1,
+            ),
+            "is for a hard or complete contact without one",
+        ),
+        (
+            "soft",
+            toml.replacen(
+                "type = \"hard\"\n# the pad faces the palm's axis (−x of the tip link)\nnormal = [-1.0, 0.0, 0.0]",
+                "type = \"soft\"\nrotational_stiffness = 1.0\npad_axis = [-1.0, 0.0, 0.0]",
+                1,
+            ),
+            "a soft contact's pad faces the z axis",
+        ),
+        (
+            "zero",
+            toml.replacen("pad_axis = [-1.0, 0.0, 0.0]", "pad_axis = [0.0, 0.0, 0.0]", 1),
+            "must not be the zero vector",
+        ),
+    ] {
+        assert_ne!(edit, toml, "{name}: the edit applies");
+        std::fs::write(hand.join("model.toml"), &edit).unwrap();
+        let o = cli::graspc(&["fk", s(&hand)]);
+        let e = cli::stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{name}: {e}");
+        assert!(e.contains("pad_axis") && e.contains(says) && e.contains("line"), "{name}: {e}");
+    }
 }
 
 #[test]
@@ -344,4 +417,97 @@ fn place_o_on_the_shipped_dlr_hit_ii_changes_only_the_placed_values() {
     }
     assert_eq!(a["hand"]["joints"], b["hand"]["joints"]);
     assert_eq!(a["object"]["u0"], b["object"]["u0"]);
+}
+
+/// An SRDF's `<disable_collisions>` pairs (model.toml's `srdf`) are not checked: with
+/// every pair of links of different fingers disabled, the crowded pads of the test above
+/// report no link–link collision, fewer pairs are checked, a pair naming a link the URDF
+/// lacks is a warning, and a missing SRDF file is refused naming `srdf`.
+#[test]
+fn an_srdf_disables_the_link_pairs_it_lists() {
+    let root = cli::tmp("place_search", "srdf");
+    let hand = write_hand(&root, 40.0);
+    let pkgs = root.join("pkgs");
+    let run = |hand: &Path| {
+        cli::graspc(&[
+            "place",
+            s(hand),
+            "--object",
+            "sphere",
+            "--radius",
+            "12",
+            "--center",
+            "0,0,70",
+            "--free-object",
+            "--top",
+            "32",
+            "--package-path",
+            s(&pkgs),
+            "--json",
+        ])
+    };
+    let before = cli::json(&run(&hand));
+    let pairs_before = before["checked_link_pairs"].as_u64().unwrap();
+    let mut srdf = String::from("<?xml version=\"1.0\"?>\n<robot name=\"ff\">\n");
+    for f in 0..4 {
+        for g in f + 1..4 {
+            for a in ["l1", "l2"] {
+                for b in ["l1", "l2"] {
+                    srdf.push_str(&format!(
+                        "  <disable_collisions link1=\"f{f}_{a}\" link2=\"f{g}_{b}\" reason=\"Never\"/>\n"
+                    ));
+                }
+            }
+        }
+    }
+    srdf.push_str("  <disable_collisions link1=\"f0_l1\" link2=\"no_such_link\" reason=\"Never\"/>\n</robot>\n");
+    std::fs::write(hand.join("ff.srdf"), srdf).unwrap();
+    let toml = std::fs::read_to_string(hand.join("model.toml")).unwrap();
+    std::fs::write(
+        hand.join("model.toml"),
+        toml.replacen(
+            "urdf = \"ff.urdf\"\n",
+            "urdf = \"ff.urdf\"\nsrdf = \"ff.srdf\"\n",
+            1,
+        ),
+    )
+    .unwrap();
+    let o = run(&hand);
+    let e = cli::stderr(&o);
+    assert!(e.contains("no_such_link"), "{e}");
+    let v = cli::json(&o);
+    let pairs_after = v["checked_link_pairs"].as_u64().unwrap();
+    // 6 finger pairs × 4 link pairs disabled
+    assert!(
+        pairs_after + 24 <= pairs_before,
+        "{pairs_before} -> {pairs_after}"
+    );
+    let finger = |l: &serde_json::Value| {
+        l.as_str()
+            .and_then(|l| l.strip_prefix('f'))
+            .and_then(|l| l.split('_').next())
+            .and_then(|n| n.parse::<u32>().ok())
+    };
+    let mut without = 0;
+    for x in before["solutions"].as_array().expect("solutions") {
+        for c in x["collisions"].as_array().unwrap() {
+            if let (Some(a), Some(b)) = (finger(&c["a"]), finger(&c["b"])) {
+                without += usize::from(a != b);
+            }
+        }
+    }
+    // without the SRDF the crowded pads collide across fingers
+    assert!(without > 0, "{before}");
+    for x in v["solutions"].as_array().expect("solutions") {
+        for c in x["collisions"].as_array().unwrap() {
+            if let (Some(a), Some(b)) = (finger(&c["a"]), finger(&c["b"])) {
+                assert_eq!(a, b, "a disabled pair was checked: {c}");
+            }
+        }
+    }
+    // a missing SRDF is refused at load, naming the field
+    std::fs::remove_file(hand.join("ff.srdf")).unwrap();
+    let o = cli::graspc(&["fk", s(&hand)]);
+    assert_eq!(o.status.code(), Some(2), "{}", cli::stderr(&o));
+    assert!(cli::stderr(&o).contains("srdf"), "{}", cli::stderr(&o));
 }

@@ -346,13 +346,23 @@ fn a_normal_that_is_not_the_surface_normal_is_refused_and_a_missing_one_derived(
 }
 
 #[test]
-fn a_metre_urdf_read_as_millimetres_is_warned() {
+fn a_metre_urdf_read_as_millimetres_is_refused_unless_allowed() {
     let d = rrr2d_variant("mm", |t| {
         t.replace("urdf_length_unit = \"m\"", "urdf_length_unit = \"mm\"")
             .replace("shape = \"sphere\"\nradius = 25.0\n", "")
     });
-    let m = graspc::codegen::model::load(&d).expect("loads");
     // links of 0.05 mm against contact offsets of 50 mm: a factor of 1000
+    let e = graspc::codegen::model::load(&d).expect_err("refused");
+    assert!(
+        matches!(e, graspc::codegen::ModelError::UnitMismatch { .. }),
+        "{e}"
+    );
+    assert!(e.to_string().contains("urdf_length_unit"), "{e}");
+    let m = graspc::codegen::model::load_with(
+        &d,
+        &graspc::codegen::LoadOptions::new().with_allow_units(true),
+    )
+    .expect("loads with allow_units");
     assert_eq!(m.warnings.len(), 1, "{:?}", m.warnings);
     assert!(
         m.warnings[0].contains("urdf_length_unit"),
@@ -360,6 +370,7 @@ fn a_metre_urdf_read_as_millimetres_is_warned() {
         m.warnings[0]
     );
     let o = graspc(&["fk", d.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("urdf_length_unit"));
     // the shipped models are consistent
     for name in ["rrr2d", "pinch3d", "dlr_hit_ii", "rrr2d_palm"] {

@@ -198,7 +198,6 @@ pub enum ModelError {
         /// Where.
         location: Option<Location>,
     },
-    /// The URDF's joints do not connect the root link to a contact link, or connect it
     /// A contact point of the start state is not on the declared object shape.
     #[error("{}{}: {message}", file.display(), at(location))]
     OffSurface {
@@ -215,6 +214,23 @@ pub enum ModelError {
         /// The full message.
         message: String,
     },
+    /// The hand, the contact offsets and the object disagree in size by more than a
+    /// factor of 100: the signature of a wrong `urdf_length_unit` or of lengths given in
+    /// metres (refused unless the load allows it, [`crate::model::LoadOptions::allow_units`]).
+    #[error("{}: {message}", file.display())]
+    UnitMismatch {
+        /// The model file.
+        file: PathBuf,
+        /// The URDF's hand size, mm (the largest distance of a link origin from {A} at q0).
+        hand: f64,
+        /// The largest contact offset `xyz`, mm (0 when every contact is at its link's origin).
+        offsets: f64,
+        /// The object's size, mm (the declared shape's extent; 0 without a shape).
+        object: f64,
+        /// The full sentence, naming the three sizes and the likely mistake.
+        message: String,
+    },
+    /// The URDF's joints do not connect the root link to a contact link, or connect it
     /// through a joint graspc cannot treat.
     #[error("{}: {message}", file.display())]
     Chain {

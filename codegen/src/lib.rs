@@ -21,7 +21,7 @@ use std::path::{Path, PathBuf};
 pub use errors::{CodegenError, ModelError};
 pub use grasp::GraspSystem;
 pub use interp::Interpreted;
-pub use model::Model;
+pub use model::{LoadOptions, Model};
 
 /// Load a model directory and build its grasp system.
 pub fn build_system(dir: &Path) -> Result<GraspSystem, ModelError> {
@@ -31,8 +31,12 @@ pub fn build_system(dir: &Path) -> Result<GraspSystem, ModelError> {
 /// [`build_system`] with the joints `lock` locked in addition to those the model file
 /// locks ([`Model::lock`]; the CLI's `--lock`).
 pub fn build_system_locked(dir: &Path, lock: &[String]) -> Result<GraspSystem, ModelError> {
-    let mut m = model::load(dir)?;
-    m.lock(lock)?;
+    build_system_with(dir, &LoadOptions::new().with_lock(lock))
+}
+
+/// [`build_system`] of the model read with the options `opts` ([`model::load_with`]).
+pub fn build_system_with(dir: &Path, opts: &LoadOptions) -> Result<GraspSystem, ModelError> {
+    let m = model::load_with(dir, opts)?;
     let sys = GraspSystem::build(m);
     if sys.graph.overflowed() {
         return Err(limits::exceeded(

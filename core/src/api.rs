@@ -1097,42 +1097,87 @@ pub fn with_model_warned<J: Job>(
 }
 
 /// [`with_model_warned`] with the joints `lock` locked (infinite stiffness, q equal to
-/// its reference; the CLI's `--lock`) in addition to those the model file locks. With no
-/// joint to add it is [`with_model_warned`]; otherwise the model's files
-/// ([`ModelSpec::files`]) are read and the job runs in the interpreter, unless the
-/// compiled-in code is current and already locks exactly these joints. An unknown joint
-/// name is an error listing the model's joints.
+/// its reference; the CLI's `--lock`) in addition to those the model file locks: see
+/// [`with_model_options`]. An unknown joint name is an error listing the model's joints.
 pub fn with_model_locked<J: Job>(
     arg: &str,
     lock: &[String],
     job: J,
     warn: &mut dyn FnMut(&str),
 ) -> Result<J::Output, Error> {
-    if lock.is_empty() {
+    with_model_options(
+        arg,
+        &graspc_codegen::LoadOptions::new().with_lock(lock),
+        job,
+        warn,
+    )
+}
+
+/// [`with_model_warned`] with the load options `opts` (joints to lock, a unit mismatch
+/// accepted). With the default options it is [`with_model_warned`]; otherwise the
+/// model's files ([`ModelSpec::files`]) are read with them and the job runs in the
+/// interpreter, unless the compiled-in code is current and answers the same (it locks
+/// exactly these joints; a compiled-in model passed the unit check when it was built).
+pub fn with_model_options<J: Job>(
+    arg: &str,
+    opts: &graspc_codegen::LoadOptions,
+    job: J,
+    warn: &mut dyn FnMut(&str),
+) -> Result<J::Output, Error> {
+    if opts.is_default() {
         return with_model_warned(arg, job, warn);
     }
     let spec = ModelSpec::resolve(arg)?;
-    let Some(dir) = spec.files() else {
-        return Err(Error::Usage {
-            option: "lock".into(),
-            message: format!(
-                "the files of the compiled-in model `{}` are not found (run from the repository, or give the model's directory)",
-                spec.name
-            ),
-        });
-    };
-    let mut model = graspc_codegen::model::load(&dir)?;
-    let before = model.locked.clone();
-    model.lock(lock)?;
-    if model.locked == before && spec.compiled_is_current()? {
+    let dir = files_for_options(&spec, opts)?;
+    if compiled_answers(&spec, &dir, opts)? {
         return with_model_warned(arg, job, warn);
     }
-    let sys = graspc_codegen::build_system_locked(&dir, lock)?;
+    let sys = graspc_codegen::build_system_with(&dir, opts)?;
     for w in &sys.model.warnings {
         warn(w);
     }
     let m = crate::InterpretedModel::from_interpreted(graspc_codegen::Interpreted::new(sys));
     Ok(job.run(&m, Evaluation::Interpreted))
+}
+
+/// The directory of `spec`'s files, needed to load it with the options `opts` (a usage
+/// error naming the option when a compiled-in model's files are not found).
+pub(crate) fn files_for_options(
+    spec: &ModelSpec,
+    opts: &graspc_codegen::LoadOptions,
+) -> Result<PathBuf, Error> {
+    spec.files().ok_or_else(|| Error::Usage {
+        option: if opts.lock.is_empty() {
+            "allow-units".into()
+        } else {
+            "lock".into()
+        },
+        message: format!(
+            "the files of the compiled-in model `{}` are not found (run from the repository, or give the model's directory)",
+            spec.name
+        ),
+    })
+}
+
+/// Whether the compiled-in code of `spec` answers as its files in `dir` read with
+/// `opts` would: it is current, and the options lock no joint the file does not.
+pub(crate) fn compiled_answers(
+    spec: &ModelSpec,
+    dir: &Path,
+    opts: &graspc_codegen::LoadOptions,
+) -> Result<bool, Error> {
+    if !spec.compiled_is_current()? {
+        return Ok(false);
+    }
+    // current compiled code was built from these files with the default options, so
+    // they passed the unit check; only a lock can change the answer
+    if opts.lock.is_empty() {
+        return Ok(true);
+    }
+    let plain = graspc_codegen::model::load(dir)?;
+    let mut locked = plain.clone();
+    locked.lock(&opts.lock)?;
+    Ok(locked.locked == plain.locked)
 }
 
 /// `compliance` as a [`Job`].

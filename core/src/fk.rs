@@ -260,7 +260,13 @@ pub fn model_dir(arg: &str) -> Result<PathBuf, Error> {
 /// Load a model directory (or a shipped model's, [`model_dir`]); its load warnings are
 /// in [`Model::warnings`].
 pub fn load_model(arg: &str) -> Result<Model, Error> {
-    Ok(graspc_codegen::model::load(&model_dir(arg)?)?)
+    load_model_with(arg, &graspc_codegen::LoadOptions::default())
+}
+
+/// [`load_model`] with the load options `opts` (joints to lock, a unit mismatch
+/// accepted).
+pub fn load_model_with(arg: &str, opts: &graspc_codegen::LoadOptions) -> Result<Model, Error> {
+    Ok(graspc_codegen::model::load_with(&model_dir(arg)?, opts)?)
 }
 
 /// u, its chart and q of a state file (a bare state or a solve output), checked against

@@ -3,7 +3,7 @@
 //! (the Python bindings, sweeps) without resolving it — and, for a model directory,
 //! regenerating it to compare with the compiled code — every time.
 
-use graspc_codegen::Interpreted;
+use graspc_codegen::{Interpreted, LoadOptions};
 
 use crate::api::{Evaluation, Job, ModelSpec};
 use crate::errors::Error;
@@ -27,22 +27,19 @@ impl LoadedModel {
     /// file locks (see [`crate::api::with_model_locked`]: with joints to add, the model's
     /// files run in the interpreter).
     pub fn load_locked(arg: &str, lock: &[String]) -> Result<Self, Error> {
+        Self::load_with(arg, &LoadOptions::new().with_lock(lock))
+    }
+
+    /// [`LoadedModel::load`] with the load options `opts` (see
+    /// [`crate::api::with_model_options`]): with anything but the defaults the model's
+    /// files are read with them, and run in the interpreter unless the compiled-in code
+    /// answers the same.
+    pub fn load_with(arg: &str, opts: &LoadOptions) -> Result<Self, Error> {
         let spec = ModelSpec::resolve(arg)?;
-        if !lock.is_empty() {
-            let Some(dir) = spec.files() else {
-                return Err(Error::Usage {
-                    option: "lock".into(),
-                    message: format!(
-                        "the files of the compiled-in model `{}` are not found (give the model's directory)",
-                        spec.name
-                    ),
-                });
-            };
-            let mut model = graspc_codegen::model::load(&dir)?;
-            let before = model.locked.clone();
-            model.lock(lock)?;
-            if model.locked != before || !spec.compiled_is_current()? {
-                let sys = graspc_codegen::build_system_locked(&dir, lock)?;
+        if !opts.is_default() {
+            let dir = crate::api::files_for_options(&spec, opts)?;
+            if !crate::api::compiled_answers(&spec, &dir, opts)? {
+                let sys = graspc_codegen::build_system_with(&dir, opts)?;
                 return Ok(LoadedModel {
                     name: spec.name,
                     interpreted: Some(Interpreted::new(sys)),

@@ -444,9 +444,16 @@ def sweep(
 
 
 @_wrap_errors
-def load(path_or_name: str, lock: Optional[Sequence[str]] = None) -> Model:
+def load(
+    path_or_name: str,
+    lock: Optional[Sequence[str]] = None,
+    allow_units: bool = False,
+) -> Model:
     """Load a ``models/<name>`` directory or a compiled-in model (``rrr2d``,
     ``pinch3d``, ``dlr_hit_ii``); ``lock`` names joints to lock (infinite stiffness,
-    q equal to its reference), as the CLI's ``--lock``."""
+    q equal to its reference), as the CLI's ``--lock``; ``allow_units`` accepts a hand,
+    contact offsets and object that differ in size by more than a factor of 100 (the
+    CLI's ``--allow-units``; refused by default as the signature of a unit mistake)."""
     lock = None if lock is None else [str(j) for j in lock]
-    return Model(_graspc.Model.load(str(path_or_name), lock), str(path_or_name))
+    native = _graspc.Model.load(str(path_or_name), lock, bool(allow_units))
+    return Model(native, str(path_or_name))

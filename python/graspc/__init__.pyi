@@ -111,11 +111,16 @@ class Model:
         """The answers one at a time, in order, reading ``cases`` ``batch`` at a time
         (bounded memory); Ctrl-C raises KeyboardInterrupt."""
 
-def load(path_or_name: str, lock: Optional[Sequence[str]] = None) -> Model:
+def load(
+    path_or_name: str,
+    lock: Optional[Sequence[str]] = None,
+    allow_units: bool = False,
+) -> Model:
     """Load a ``models/<name>`` directory or a compiled-in model; ``lock`` names joints
     to lock (infinite stiffness, q equal to its reference; the CLI's ``--lock``): a
     compiled-in model then runs in the interpreter on its files unless it already
-    locks them."""
+    locks them. ``allow_units`` accepts a hand, contact offsets and object that differ
+    in size by more than a factor of 100 (the CLI's ``--allow-units``)."""
 
 def sweep(
     model: Union[str, Model],

@@ -115,6 +115,8 @@ struct Model {
     inner: LoadedModel,
     /// What `load` was given (the model directory or name), for `fk`.
     arg: String,
+    /// Whether `load` accepted a unit mismatch (`allow_units`), for the reads of `fk`.
+    allow_units: bool,
 }
 
 #[pymethods]
@@ -122,16 +124,26 @@ impl Model {
     /// Load a `models/<name>` directory or a compiled-in model by name, with the joints
     /// `lock` locked (infinite stiffness, q equal to its reference; the CLI's `--lock`)
     /// in addition to those the model file locks: a compiled-in model then runs in the
-    /// interpreter on its files unless it already locks them.
+    /// interpreter on its files unless it already locks them. `allow_units` accepts a
+    /// hand, contact offsets and object that differ in size by more than a factor of 100
+    /// (the CLI's `--allow-units`; refused by default as the signature of a unit mistake).
     #[staticmethod]
-    #[pyo3(signature = (arg, lock=None))]
-    fn load(py: Python<'_>, arg: &str, lock: Option<Vec<String>>) -> PyResult<Self> {
+    #[pyo3(signature = (arg, lock=None, allow_units=false))]
+    fn load(
+        py: Python<'_>,
+        arg: &str,
+        lock: Option<Vec<String>>,
+        allow_units: bool,
+    ) -> PyResult<Self> {
         let arg = arg.to_string();
-        let lock = lock.unwrap_or_default();
-        py.detach(|| LoadedModel::load_locked(&arg, &lock))
+        let opts = graspc::codegen::LoadOptions::new()
+            .with_lock(&lock.unwrap_or_default())
+            .with_allow_units(allow_units);
+        py.detach(|| LoadedModel::load_with(&arg, &opts))
             .map(|inner| Model {
                 inner,
                 arg: arg.clone(),
+                allow_units,
             })
             .map_err(|e| to_py(py, e))
     }
@@ -408,7 +420,10 @@ impl Model {
             }
         };
         let out = py.detach(|| {
-            let m = graspc::fk::load_model(&self.arg)?;
+            let m = graspc::fk::load_model_with(
+                &self.arg,
+                &graspc::codegen::LoadOptions::new().with_allow_units(self.allow_units),
+            )?;
             let (u, chart, q) = match &st {
                 None => {
                     let (u, chart) = graspc::fk::start(&m);
@@ -459,7 +474,10 @@ impl Model {
                     usage("gravity", format!("expected 3 values, found {}", g.len()))
                 })?;
             }
-            let m = graspc::fk::load_model(&self.arg)?;
+            let m = graspc::fk::load_model_with(
+                &self.arg,
+                &graspc::codegen::LoadOptions::new().with_allow_units(self.allow_units),
+            )?;
             let es = match &st {
                 None => graspc::mjcf::ExportState::start(&m),
                 Some(st) => graspc::mjcf::ExportState::of_state(&m, st, &label)?,

@@ -52,7 +52,12 @@ impl ExportCommand {
                     })?;
                     opts.gravity = g;
                 }
-                let xml = graspc::mjcf::export_model(&a.model, a.state.as_deref(), &opts)?;
+                let model = graspc_cli::models::load_model(&a.model)?;
+                let st = match a.state.as_deref() {
+                    Some(f) => graspc::mjcf::ExportState::read(&model, f)?,
+                    None => graspc::mjcf::ExportState::start(&model),
+                };
+                let xml = graspc::mjcf::export(&model, &st, &opts)?;
                 if graspc_cli::output::is_stdout(&a.out) {
                     say!("{xml}");
                 } else {

@@ -9,6 +9,7 @@ use crate::errors::{Location, ModelError};
 use crate::shape::Shape;
 
 mod raw;
+pub mod srdf;
 mod urdf;
 mod validate;
 
@@ -128,6 +129,11 @@ pub struct Contact {
     /// contacts: always ±z of {O}). Without it the normal is derived when the system is
     /// built (see [`crate::grasp::GraspSystem::normals`]).
     pub normal: Option<[f64; 3]>,
+    /// The direction the contact's pad faces (into the object), a unit vector in {O},
+    /// for a hard or complete contact without `normal`: what `place` turns along the
+    /// inward surface normal. Not used by the physics (the normal is derived from the
+    /// shape when the system is built).
+    pub pad_axis: Option<[f64; 3]>,
     /// Coulomb friction coefficient μ (|f_t| ≤ μ f_n), when given.
     pub friction: Option<f64>,
     /// Soft contacts: torsional friction coefficient μ_t, mm (|m_n| ≤ μ_t f_n), when given.
@@ -199,6 +205,9 @@ pub struct Model {
     pub joint_limits: Vec<Option<(f64, f64)>>,
     /// The URDF file.
     pub urdf_file: PathBuf,
+    /// The SRDF file whose `<disable_collisions>` pairs the collision checks skip
+    /// (`srdf` in model.toml, relative to the model's directory), when given.
+    pub srdf_file: Option<PathBuf>,
     /// mm per URDF length unit (1000 for metres, 1 for millimetres).
     pub urdf_unit: f64,
     /// Warnings found while loading (e.g. a likely wrong `urdf_length_unit`, a contact
@@ -252,8 +261,52 @@ pub fn read_urdf(file: &Path) -> Result<urdf_rs::Robot, ModelError> {
     })
 }
 
+/// How one load reads a model: the options a caller chooses per load (the CLI's
+/// `--lock` and `--allow-units`), never process-wide. The default reads the files as
+/// they are and refuses a unit mismatch.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+#[non_exhaustive]
+pub struct LoadOptions {
+    /// Joints to lock in addition to those the file locks ([`Model::lock`]).
+    pub lock: Vec<String>,
+    /// Accept a hand, contact offsets and object whose sizes disagree by more than a
+    /// factor of 100 ([`ModelError::UnitMismatch`]): the mismatch becomes a warning.
+    pub allow_units: bool,
+}
+
+impl LoadOptions {
+    /// The default options: nothing locked, a unit mismatch refused.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// These options with the joints `lock` locked in addition to the file's.
+    pub fn with_lock(mut self, lock: &[String]) -> Self {
+        self.lock = lock.to_vec();
+        self
+    }
+
+    /// These options with a unit mismatch accepted (`true`) or refused (`false`).
+    pub fn with_allow_units(mut self, allow: bool) -> Self {
+        self.allow_units = allow;
+        self
+    }
+
+    /// Whether these are the default options (a load that any compiled-in code of the
+    /// same files answers as well).
+    pub fn is_default(&self) -> bool {
+        *self == Self::default()
+    }
+}
+
 /// Load and validate the model in directory `dir` (its `model.toml` and URDF).
 pub fn load(dir: &Path) -> Result<Model, ModelError> {
+    load_with(dir, &LoadOptions::default())
+}
+
+/// [`load`] with the options `opts`: a unit mismatch accepted when they say so, the
+/// joints they name locked.
+pub fn load_with(dir: &Path, opts: &LoadOptions) -> Result<Model, ModelError> {
     let file = dir.join("model.toml");
     let src = crate::limits::read_bounded(&file, crate::limits::MAX_MODEL_TOML_BYTES)?;
     // `.` or `..` names no folder: the folder it is (`graspc fk .` in a model directory)
@@ -261,13 +314,26 @@ pub fn load(dir: &Path) -> Result<Model, ModelError> {
     let name = named(dir)
         .or_else(|| dir.canonicalize().ok().as_deref().and_then(named))
         .unwrap_or_default();
-    parse(&name, dir, &file, &src)
+    let mut model = parse_with(&name, dir, &file, &src, opts)?;
+    model.lock(&opts.lock)?;
+    Ok(model)
 }
 
 /// Validate a model given as text (`file` names it in messages; the URDF is read from
 /// `dir`): the raw file (`raw.rs`), then each section against the URDF (`validate.rs`,
 /// `urdf.rs`), in the order below.
 pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, ModelError> {
+    parse_with(name, dir, file, src, &LoadOptions::default())
+}
+
+/// [`parse`] with the options `opts` (their `allow_units`; locking is [`load_with`]'s).
+pub fn parse_with(
+    name: &str,
+    dir: &Path,
+    file: &Path,
+    src: &str,
+    opts: &LoadOptions,
+) -> Result<Model, ModelError> {
     let cx = Ctx { file, src };
     if !is_model_name(name) {
         return Err(ModelError::InvalidField {
@@ -313,6 +379,7 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
     )?;
     validate::every_joint_moves_a_contact(&cx, &raw, &joints, &contacts)?;
     let length_scale = validate::length_scale(&cx, &raw)?;
+    let srdf_file = validate::srdf(&cx, &raw, dir)?;
 
     let joint_limits = joints
         .iter()
@@ -341,13 +408,28 @@ pub fn parse(name: &str, dir: &Path, file: &Path, src: &str) -> Result<Model, Mo
         root_link: root,
         joint_limits,
         urdf_file: urdf_path,
+        srdf_file,
         urdf_unit: unit,
         warnings: Vec::new(),
     };
+    // the unit check first: a unit mistake also puts every contact off the surface, and
+    // the unit is the mistake to name
+    let mismatch = validate::unit_mismatch(file, &model);
+    if let Some(e) = &mismatch {
+        if !opts.allow_units {
+            return mismatch.map_or(Ok(model), Err);
+        }
+        let said = e.to_string();
+        model.warnings.push(format!(
+            "{} (accepted: --allow-units)",
+            said.trim_end_matches(" (--allow-units accepts it)")
+        ));
+    }
     validate::length_scale_range(&cx, raw.length_scale.as_ref(), &model)?;
     let contact_spans: Vec<_> = raw.contact.iter().map(|c| c.name.span()).collect();
     validate::check_surface(&cx, &mut model, &contact_spans)?;
-    if let Some(w) = validate::unit_warning(&model) {
+    // (an accepted mismatch already says what the object's distance would)
+    if let Some(w) = validate::object_distance_warning(&model).filter(|_| mismatch.is_none()) {
         model.warnings.push(w);
     }
     Ok(model)
@@ -373,6 +455,12 @@ impl Model {
         Ok(())
     }
 
+    /// The hand's size, mm: the largest distance of a link origin on a contact chain
+    /// from {A} at q0 (the size the unit check compares, [`ModelError::UnitMismatch`]).
+    pub fn hand_size(&self) -> f64 {
+        validate::hand_size(self)
+    }
+
     /// Whether any joint is locked.
     pub fn any_locked(&self) -> bool {
         self.locked.iter().any(|&l| l)
@@ -394,3 +482,5 @@ pub fn set_allow_gap(allow: bool) {
 /// geometry has three to four significant digits), and a given normal is the surface
 /// normal when the angle between them is at most `SURFACE_TOLERANCE` rad.
 pub const SURFACE_TOLERANCE: f64 = 1e-3;
+
+pub use validate::UNIT_RATIO;

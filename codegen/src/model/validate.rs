@@ -102,6 +102,51 @@ impl Ctx<'_> {
     }
 }
 
+/// A contact's `pad_axis` (normalised): only for a hard or complete contact without a
+/// `normal` (a given normal is the pad's direction; a soft contact's pad faces z of {O}).
+fn pad_axis(
+    cx: &Ctx<'_>,
+    kind: Kind,
+    ctype: ContactType,
+    rc: &RawContact,
+    field: &dyn Fn(&str) -> String,
+) -> Result<Option<[f64; 3]>, ModelError> {
+    let Some(n) = &rc.pad_axis else {
+        return Ok(None);
+    };
+    let f = field("pad_axis");
+    if rc.normal.is_some() {
+        return Err(cx.invalid(
+            f,
+            n.span(),
+            "a contact with a `normal` faces along it: `pad_axis` is for a hard or complete contact without one",
+        ));
+    }
+    if ctype == ContactType::Soft {
+        return Err(cx.invalid(
+            f,
+            n.span(),
+            "a soft contact's pad faces the z axis of {O}: turn {O} with `rpy` instead of giving `pad_axis`",
+        ));
+    }
+    let v = n.get_ref();
+    let want = match kind {
+        Kind::Planar => 2,
+        Kind::Spatial => 3,
+    };
+    if v.len() != want {
+        return Err(cx.dim(f, n.span(), "values", want, v.len()));
+    }
+    cx.finite(&f, n.span(), v)?;
+    let mut a = [0.0; 3];
+    a[..v.len()].copy_from_slice(v);
+    let len = a.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if len == 0.0 {
+        return Err(cx.invalid(f, n.span(), "the pad axis must not be the zero vector"));
+    }
+    Ok(Some(a.map(|x| x / len)))
+}
+
 /// The physical data of a contact (docs/design.md, "Physical validity"): its inward normal in
 /// {O} (normalised), μ, μ_t and the smallest admissible normal force, validated.
 type ContactPhysics = (Option<[f64; 3]>, Option<f64>, Option<f64>, f64);
@@ -222,6 +267,26 @@ pub(super) fn check_size_limits(file: &Path, raw: &RawModel, kind: Kind) -> Resu
 
 /// `urdf_length_unit` and the URDF it scales: (mm per URDF unit, the URDF's path, its
 /// joint tree).
+/// `srdf`: an existing file, relative to the model's directory.
+pub(super) fn srdf(
+    cx: &Ctx<'_>,
+    raw: &RawModel,
+    dir: &Path,
+) -> Result<Option<PathBuf>, ModelError> {
+    let Some(s) = &raw.srdf else {
+        return Ok(None);
+    };
+    let path = dir.join(s.get_ref());
+    if !path.is_file() {
+        return Err(cx.invalid(
+            "srdf",
+            s.span(),
+            format!("no SRDF file at {}", path.display()),
+        ));
+    }
+    Ok(Some(path))
+}
+
 pub(super) fn urdf(
     cx: &Ctx<'_>,
     raw: &RawModel,
@@ -710,6 +775,7 @@ pub(super) fn contacts(
         frames_seen.push((link.clone(), xyz, rpy, ci));
         let (normal, friction, torsional_friction, min_normal_force) =
             contact_physics(cx, kind, ctype, rc, &field)?;
+        let pad_axis = pad_axis(cx, kind, ctype, rc, &field)?;
         let unilateral = rc.unilateral.as_ref().is_some_and(|u| *u.get_ref());
         let gap = match &rc.gap {
             None => None,
@@ -777,6 +843,7 @@ pub(super) fn contacts(
             rpy,
             object_pose,
             normal,
+            pad_axis,
             friction,
             torsional_friction,
             min_normal_force,
@@ -993,6 +1060,30 @@ pub(super) fn check_surface(
                 Num(round4(scale)),
                 Num(round4(d)),
             );
+            // a point 100 times farther from the centre than the surface (or 100 times
+            // nearer) is not a placement error but a unit one
+            let extent = shape.extent(model.kind);
+            let from_centre = norm3(if model.kind == Kind::Planar {
+                [t_bo.p[0], t_bo.p[1], 0.0]
+            } else {
+                t_bo.p
+            });
+            let message = if from_centre > UNIT_RATIO * extent || from_centre * UNIT_RATIO < extent
+            {
+                format!(
+                    "{message}; the point is {} mm from the centre of a {} mm object, a factor of more than {} — the signature of a unit mistake (`urdf_length_unit`, now \"{}\", or model.toml lengths not in mm)",
+                    Num(round4(from_centre)),
+                    Num(round4(extent)),
+                    UNIT_RATIO,
+                    if (model.urdf_unit - 1000.0).abs() < 1e-9 {
+                        "m"
+                    } else {
+                        "mm"
+                    }
+                )
+            } else {
+                message
+            };
             if allow {
                 model.warnings.push(message);
             } else {
@@ -1031,24 +1122,104 @@ pub(super) fn check_surface(
     Ok(())
 }
 
-/// The signature of a wrong `urdf_length_unit`: the URDF's hand size (the largest
-/// distance of a link origin from {A} at q0), the largest contact offset `xyz` and the
-/// object's distance from {A} disagree by more than a factor of 100.
-pub(super) fn unit_warning(model: &Model) -> Option<String> {
-    let len = |p: [f64; 3]| (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+/// The URDF's hand size, mm: the largest distance of a link origin on a contact chain
+/// from {A} at q0.
+pub(super) fn hand_size(model: &Model) -> f64 {
     let mut hand: f64 = 0.0;
     for c in &model.contacts {
         for k in 1..=c.chain.len() {
             let t = crate::grasp::chain_pose_numeric(&c.chain[..k], &model.q0);
-            hand = hand.max(len(t.p));
+            hand = hand.max(norm3(t.p));
         }
     }
+    hand
+}
+
+fn norm3(p: [f64; 3]) -> f64 {
+    (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt()
+}
+
+/// The ratio beyond which two sizes of one grasp are taken for a unit mistake: a hand,
+/// its contact offsets and the object it holds are within two orders of magnitude of
+/// each other in every hand graspc was tried on (a 0.5 mm pad offset on a 50 mm hand
+/// is a ratio of 100), while a metre/millimetre mix-up is a ratio of 1000.
+pub const UNIT_RATIO: f64 = 100.0;
+
+/// The unit check ([`ModelError::UnitMismatch`]): the URDF's hand size (the largest
+/// distance of a link origin from {A} at q0), the largest contact offset `xyz` and the
+/// object's size (its declared shape's extent) disagree by more than [`UNIT_RATIO`].
+/// Sizes that are zero (every contact at its link's origin, no shape) take no part; with
+/// fewer than two sizes there is nothing to compare.
+pub(super) fn unit_mismatch(file: &Path, model: &Model) -> Option<ModelError> {
+    let hand = hand_size(model);
     let offsets = model
         .contacts
         .iter()
-        .map(|c| len(c.xyz))
+        .map(|c| norm3(c.xyz))
         .fold(0.0, f64::max);
-    let object = len([
+    let object = model.shape.map_or(0.0, |s| s.extent(model.kind));
+    let present: Vec<f64> = [hand, offsets, object]
+        .into_iter()
+        .filter(|&x| x > 1e-9)
+        .collect();
+    let hi = present.iter().copied().fold(0.0, f64::max);
+    let lo = present.iter().copied().fold(f64::INFINITY, f64::min);
+    if present.len() < 2 || hi <= UNIT_RATIO * lo {
+        return None;
+    }
+    let in_metres = (model.urdf_unit - 1000.0).abs() < 1e-9;
+    // the model file's own lengths, when they agree with each other and not with the hand
+    let file_sizes: Vec<f64> = [offsets, object]
+        .into_iter()
+        .filter(|&x| x > 1e-9)
+        .collect();
+    let file_hi = file_sizes.iter().copied().fold(0.0, f64::max);
+    let file_lo = file_sizes.iter().copied().fold(f64::INFINITY, f64::min);
+    let file_agrees = !file_sizes.is_empty() && file_hi <= UNIT_RATIO * file_lo;
+    let likely = if file_agrees && hand > 1e-9 && hand * UNIT_RATIO < file_lo && !in_metres {
+        "`urdf_length_unit = \"mm\"` on a URDF in metres? (set `urdf_length_unit = \"m\"`)"
+            .to_string()
+    } else if file_agrees && hand > UNIT_RATIO * file_hi && in_metres {
+        "`urdf_length_unit = \"m\"` on a URDF in millimetres? (set `urdf_length_unit = \"mm\"`)"
+            .to_string()
+    } else if object > 1e-9 && (object * UNIT_RATIO < hand.max(offsets)) {
+        "the object's size in metres? (model.toml's lengths are mm)".to_string()
+    } else if offsets > 1e-9 && offsets * UNIT_RATIO < hand.max(object) {
+        "the contact offsets `xyz` in metres? (model.toml's lengths are mm)".to_string()
+    } else {
+        format!(
+            "a wrong `urdf_length_unit` (now \"{}\") or model.toml lengths not in mm?",
+            if in_metres { "m" } else { "mm" }
+        )
+    };
+    let shown = |x: f64| {
+        if x > 1e-9 {
+            format!("{} mm", Num(round4(x)))
+        } else {
+            "none".to_string()
+        }
+    };
+    let message = format!(
+        "the URDF's hand measures {} from {{A}}, the contact offsets reach {} and the object's size is {}: they differ by more than a factor of {}, the signature of a unit mistake: {likely} (--allow-units accepts it)",
+        shown(hand),
+        shown(offsets),
+        shown(object),
+        UNIT_RATIO
+    );
+    Some(ModelError::UnitMismatch {
+        file: file.to_path_buf(),
+        hand,
+        offsets,
+        object,
+        message,
+    })
+}
+
+/// A warning when the object's distance from {A} disagrees with the hand's size by more
+/// than [`UNIT_RATIO`]: legitimate (an object far from the palm frame), so only a warning.
+pub(super) fn object_distance_warning(model: &Model) -> Option<String> {
+    let hand = hand_size(model);
+    let object = norm3([
         model.u0[0],
         model.u0[1],
         if model.kind == Kind::Planar {
@@ -1057,20 +1228,13 @@ pub(super) fn unit_warning(model: &Model) -> Option<String> {
             model.u0[2]
         },
     ]);
-    let named = [
-        ("hand", hand),
-        ("contact offsets", offsets),
-        ("object distance", object),
-    ];
-    let present: Vec<f64> = named.iter().map(|x| x.1).filter(|&x| x > 1e-9).collect();
-    let hi = present.iter().copied().fold(0.0, f64::max);
-    let lo = present.iter().copied().fold(f64::INFINITY, f64::min);
-    (present.len() >= 2 && hi > 100.0 * lo).then(|| {
+    let (hi, lo) = (hand.max(object), hand.min(object));
+    (lo > 1e-9 && hi > UNIT_RATIO * lo).then(|| {
         format!(
-            "the URDF's hand measures {} mm from {{A}}, the contact offsets reach {} mm and the object is {} mm from {{A}}: they differ by more than a factor of 100, the signature of a wrong `urdf_length_unit` (now \"{}\")",
+            "the URDF's hand measures {} mm from {{A}} and the object is {} mm from {{A}}: they differ by more than a factor of {}, which can be the signature of a wrong `urdf_length_unit` (now \"{}\")",
             Num(round4(hand)),
-            Num(round4(offsets)),
             Num(round4(object)),
+            UNIT_RATIO,
             if (model.urdf_unit - 1000.0).abs() < 1e-9 { "m" } else { "mm" }
         )
     })

@@ -10,7 +10,8 @@
 //! joints), not two bodies joined by a movable joint (adjacent in the chain), and not two
 //! bodies whose shapes already touch or overlap at the URDF's zero posture (every joint at
 //! 0: the pairs the URDF's author built to touch, as a knuckle's housing around its
-//! neighbour). Every other pair is checked.
+//! neighbour), nor a pair the model's SRDF lists in `<disable_collisions>` (`srdf` in
+//! model.toml). Every other pair is checked.
 
 use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
@@ -228,11 +229,20 @@ impl Colliders {
             b.dedup();
             b
         };
+        // the pairs the SRDF disables, as bodies
+        let disabled: HashSet<(usize, usize)> = geometry
+            .disabled
+            .iter()
+            .filter_map(|(a, b)| {
+                let (a, b) = (*c.bodies.get(a)?, *c.bodies.get(b)?);
+                Some((a.min(b), a.max(b)))
+            })
+            .collect();
         let zero: Vec<f64> = model.q0.iter().map(|q| -q).collect();
         let posed = c.posed(geometry, model, &zero);
         for (i, &a) in bodies.iter().enumerate() {
             for &b in &bodies[i + 1..] {
-                if adjacent.contains(&(a, b)) {
+                if adjacent.contains(&(a, b)) || disabled.contains(&(a, b)) {
                     continue;
                 }
                 let touching = c.pair_min(&posed, a, b).is_some_and(|h| h.distance <= 0.0);

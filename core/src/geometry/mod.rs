@@ -100,6 +100,9 @@ pub struct HandGeometry {
     /// The URDF's joints as (parent link, child link, fixed): what the collision checks
     /// need to tell adjacent links.
     pub joints: Vec<(String, String, bool)>,
+    /// The link pairs the model's SRDF (`srdf`) disables collision checks for, in its
+    /// order (empty without one).
+    pub disabled: Vec<(String, String)>,
 }
 
 /// Read the hand geometry of `model`'s URDF, resolving mesh names inside `roots`.
@@ -257,6 +260,19 @@ pub fn read(model: &Model, roots: &PackageRoots, which: Elements) -> Result<Hand
                 from_visual,
                 rgba,
             });
+        }
+    }
+    if let Some(srdf) = &model.srdf_file {
+        out.disabled = graspc_codegen::model::srdf::disabled_collisions(srdf)?;
+        for (a, b) in &out.disabled {
+            for l in [a, b] {
+                if !robot.links.iter().any(|k| &k.name == l) {
+                    out.warnings.push(format!(
+                        "{}: `<disable_collisions>` names link `{l}`, which the URDF does not have (the pair is ignored)",
+                        srdf.display()
+                    ));
+                }
+            }
         }
     }
     Ok(out)

@@ -40,7 +40,7 @@
 //! problem declines the next evaluation), the further starts are not tried, and the
 //! placement reports why it stopped ([`PlaceStop`]).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use graspc_codegen::Model;
@@ -431,7 +431,8 @@ fn problem<'a>(
             normal_h: match (c.normal, c.ctype) {
                 (Some(n), _) => Some(n),
                 (None, ContactType::Soft) => Some([0.0, 0.0, 1.0]),
-                _ => None,
+                // the pad's direction, turned along the inward normal like a given one
+                _ => c.pad_axis,
             },
         })
         .collect();
@@ -798,8 +799,14 @@ pub struct PlacedModel {
     pub model_toml: String,
     /// The URDF copy's file name ([`urdf_copy_name`]).
     pub urdf_name: String,
-    /// The URDF, copied.
+    /// The URDF, copied, its mesh file names rewritten to the copies in [`Self::meshes`].
     pub urdf: String,
+    /// The files to copy beside them, as (name in the placed directory, source): the
+    /// mesh files the URDF names that resolve ([`crate::geometry::PackageRoots`]), as
+    /// `meshes/K_NAME`, so the placed model loads with its meshes wherever it is written
+    /// (a name that does not resolve is left as it is: the placed model warns about it as
+    /// the source does), and the model's SRDF, as `srdf` names it there.
+    pub copies: Vec<(String, PathBuf)>,
 }
 
 /// The first line of a placed `model.toml`; a tool that replaces a directory may trust
@@ -809,7 +816,12 @@ pub const PLACED_HEADER: &str = "# Placed by `graspc place`";
 /// The placed model: `model.toml` with the new q0, u0 and shape (contacts' {O} defaults
 /// to {H} at the new start), and the URDF to copy beside it. Reads the model's files
 /// (the URDF bounded by [`graspc_codegen::limits::MAX_FILE_BYTES`]); writes nothing.
-pub fn placed_model(model: &Model, shape: Shape, p: &Placement) -> Result<PlacedModel, Error> {
+pub fn placed_model(
+    model: &Model,
+    shape: Shape,
+    p: &Placement,
+    roots: &crate::geometry::PackageRoots,
+) -> Result<PlacedModel, Error> {
     let src_file = model.dir.join("model.toml");
     let text = std::fs::read_to_string(&src_file).map_err(|e| Error::InputFile {
         file: src_file.clone(),
@@ -830,6 +842,18 @@ pub fn placed_model(model: &Model, shape: Shape, p: &Placement) -> Result<Placed
         "urdf",
         toml_edit::Value::from(urdf_name.as_str()),
     );
+    // the SRDF goes beside the URDF copy, under a name neither it nor model.toml has
+    let srdf_copy_name = model.srdf_file.as_ref().map(|_| {
+        let stem = urdf_name.trim_end_matches(".urdf");
+        format!("{stem}.srdf")
+    });
+    if let Some(n) = &srdf_copy_name {
+        set(
+            doc.as_table_mut(),
+            "srdf",
+            toml_edit::Value::from(n.as_str()),
+        );
+    }
     if let Some(h) = doc.get_mut("hand").and_then(|h| h.as_table_like_mut()) {
         set_like(h, "q0", arr(&p.q0));
     }
@@ -890,11 +914,69 @@ pub fn placed_model(model: &Model, shape: Shape, p: &Placement) -> Result<Placed
         &model.urdf_file,
         graspc_codegen::limits::MAX_FILE_BYTES,
     )?;
+    let (urdf, mut copies) = relocate_meshes(&urdf, roots);
+    if let Some(srdf) = &model.srdf_file {
+        copies.push((srdf_copy_name.clone().unwrap_or_default(), srdf.clone()));
+    }
     Ok(PlacedModel {
         model_toml: header + &body,
         urdf_name,
         urdf,
+        copies,
     })
+}
+
+/// The URDF text with every `filename="…"` that resolves inside `roots` to an existing
+/// file rewritten to `meshes/K_NAME` (K its order of first appearance, NAME the file's
+/// own name), and the copies to make. Names with XML entities are left alone.
+fn relocate_meshes(
+    urdf: &str,
+    roots: &crate::geometry::PackageRoots,
+) -> (String, Vec<(String, PathBuf)>) {
+    let mut out = String::with_capacity(urdf.len());
+    let mut meshes: Vec<(String, PathBuf)> = Vec::new();
+    let mut names: Vec<(String, String)> = Vec::new();
+    let mut rest = urdf;
+    while let Some(at) = rest.find("filename=") {
+        let (head, tail) = rest.split_at(at + "filename=".len());
+        out.push_str(head);
+        let Some(quote) = tail.chars().next().filter(|c| *c == '"' || *c == '\'') else {
+            rest = tail;
+            continue;
+        };
+        let Some(end) = tail[1..].find(quote) else {
+            rest = tail;
+            continue;
+        };
+        let uri = &tail[1..1 + end];
+        let new = match names.iter().find(|(u, _)| u == uri) {
+            Some((_, n)) => Some(n.clone()),
+            None => (!uri.contains('&'))
+                .then(|| roots.resolve(uri).ok())
+                .flatten()
+                .and_then(|r| match r {
+                    crate::geometry::Resolved::Found(p) if p.is_file() => Some(p),
+                    _ => None,
+                })
+                .map(|path| {
+                    let own = path
+                        .file_name()
+                        .and_then(|n| n.to_str())
+                        .unwrap_or("mesh")
+                        .to_string();
+                    let n = format!("meshes/{}_{own}", meshes.len() + 1);
+                    meshes.push((n.clone(), path.clone()));
+                    names.push((uri.to_string(), n.clone()));
+                    n
+                }),
+        };
+        out.push(quote);
+        out.push_str(new.as_deref().unwrap_or(uri));
+        out.push(quote);
+        rest = &tail[2 + end..];
+    }
+    out.push_str(rest);
+    (out, meshes)
 }
 
 /// Set `key` of `t` to `v`, keeping the old value's place and its surrounding whitespace
