@@ -204,6 +204,11 @@ pub enum Command {
         /// With --top and -o: write the N-th solution of the list (default: 1, the best).
         #[arg(long, value_name = "N", requires = "top")]
         pick: Option<usize>,
+        /// With --top: the largest angle, rad, between a contact's `pad_axis` and the
+        /// inward surface normal in an accepted solution (default 1e-4, as for a given
+        /// normal, which must always meet it for the written model to load).
+        #[arg(long, value_name = "RAD", requires = "top")]
+        normal_tolerance: Option<f64>,
         /// Print JSON.
         #[arg(long)]
         json: bool,
@@ -537,6 +542,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             time_limit,
             top,
             pick,
+            normal_tolerance,
             json,
         } => {
             let p = graspc_cli::placed::run(&graspc_cli::placed::PlaceArgs {
@@ -554,6 +560,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
                 time_limit,
                 top,
                 pick,
+                normal_tolerance,
                 package_path,
             })?;
             if json {

@@ -46,6 +46,8 @@ pub struct PlaceArgs {
     pub top: Option<usize>,
     /// `--pick N`: the solution `-o` writes.
     pub pick: Option<usize>,
+    /// `--normal-tolerance RAD`: a pad axis's largest angle from the surface normal.
+    pub normal_tolerance: Option<f64>,
     /// `--package-path`: where `package://` mesh names resolve.
     pub package_path: Vec<PathBuf>,
 }
@@ -354,9 +356,20 @@ pub fn run(a: &PlaceArgs) -> Result<Placed, Error> {
             let roots = graspc::geometry::PackageRoots::new(&model.urdf_file, &a.package_path);
             let geometry =
                 graspc::geometry::read(&model, &roots, graspc::geometry::Elements::Collision)?;
+            let normal_tolerance = match a.normal_tolerance {
+                None => graspc::place::search::DEFAULT_NORMAL_TOLERANCE,
+                Some(t) if t.is_finite() && t > 0.0 && t < std::f64::consts::FRAC_PI_2 => t,
+                Some(t) => {
+                    return Err(usage(
+                        "--normal-tolerance",
+                        format!("{t} is not an angle in (0, π/2) rad"),
+                    ));
+                }
+            };
             let opts = SearchOptions {
                 top: k,
                 geometry: (!geometry.shapes.is_empty()).then_some(geometry),
+                normal_tolerance,
             };
             let found = search(&model, shape, &center, &start, a.free_object, budget, &opts)?;
             for w in &found.warnings {

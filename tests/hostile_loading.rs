@@ -329,7 +329,10 @@ fn draw_draws_at_most_its_budget_of_visuals() {
         "{err}"
     );
     let svg = std::fs::read_to_string(&out).expect("svg");
-    assert!(svg.contains("URDF visuals: 1000 box/cylinder/sphere drawn, 4000 not drawn"));
+    assert!(
+        svg.contains("URDF visuals: 1000 box/cylinder/sphere and 0 mesh drawn, 4000 not drawn"),
+        "legend"
+    );
     // one polygon per drawn visual (a planar model: one view), none for the others
     let polygons = svg.matches("fill=\"").count();
     assert!((1000..1100).contains(&polygons), "{polygons} fills");

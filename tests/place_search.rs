@@ -511,3 +511,116 @@ fn an_srdf_disables_the_link_pairs_it_lists() {
     assert_eq!(o.status.code(), Some(2), "{}", cli::stderr(&o));
     assert!(cli::stderr(&o).contains("srdf"), "{}", cli::stderr(&o));
 }
+
+/// The README's worked example runs as printed: its command line (read from README.md)
+/// places the example hand on the ball with an accepted, collision-free, force-closure
+/// best solution, and the ranking lines it quotes are the ones `place` prints.
+#[test]
+fn the_readme_place_example_is_what_place_prints() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
+        .expect("README.md");
+    let line = readme
+        .lines()
+        .find(|l| l.starts_with("$ graspc place docs/examples/ff_hand"))
+        .expect("the README's place example");
+    let cmd = line
+        .trim_start_matches("$ graspc ")
+        .split(" | ")
+        .next()
+        .unwrap();
+    let out = cli::tmp("place_search", "readme").join("ff_placed");
+    let mut args: Vec<String> = cmd
+        .split_whitespace()
+        .map(str::to_string)
+        .take_while(|a| a != "-o")
+        .collect();
+    let printed = cli::graspc(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(printed.status.code(), Some(0), "{}", cli::stderr(&printed));
+    let text = String::from_utf8_lossy(&printed.stdout).to_string();
+    // the quoted lines (between the command and the draw command) are printed as quoted
+    let quoted: Vec<&str> = readme
+        .lines()
+        .skip_while(|l| *l != line)
+        .skip(1)
+        .take_while(|l| !l.starts_with('$'))
+        .collect();
+    assert!(quoted.len() >= 3, "{quoted:?}");
+    for q in &quoted {
+        assert!(
+            text.lines().any(|l| l == *q),
+            "README line not printed: {q:?}\n{text}"
+        );
+    }
+    args.extend(["--json".to_string(), "-o".to_string(), s(&out).to_string()]);
+    let o = cli::graspc(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(o.status.code(), Some(0), "{}", cli::stderr(&o));
+    let v = cli::json(&o);
+    let best = &v["solutions"][0];
+    assert_eq!(best["accepted"], true, "{best}");
+    assert!(best["collisions"].as_array().unwrap().is_empty(), "{best}");
+    assert!(
+        best["score_terms"]["epsilon"].as_f64().unwrap() > 0.0,
+        "{best}"
+    );
+    assert_eq!(v["solves"], true, "{v}");
+}
+
+/// `--normal-tolerance` bounds the angle of a `pad_axis` from the surface normal: a pad
+/// turned 0.4636 rad (atan 0.5) out of its finger's bending plane cannot face the ball,
+/// so no solution is accepted at the default 1e-4 rad, and every accepted one at 0.6 rad
+/// has its normal error within 0.6; values that are no angle in (0, π/2) are refused.
+#[test]
+fn normal_tolerance_bounds_the_pad_axis_error() {
+    let root = cli::tmp("place_search", "normal_tolerance");
+    let hand = write_hand(&root, 10.0);
+    let pkgs = root.join("pkgs");
+    let toml = std::fs::read_to_string(hand.join("model.toml")).unwrap();
+    let tilted = toml.replacen(
+        "pad_axis = [-1.0, 0.0, 0.0]",
+        "pad_axis = [-1.0, 0.5, 0.0]",
+        1,
+    );
+    assert_ne!(tilted, toml);
+    std::fs::write(hand.join("model.toml"), tilted).unwrap();
+    let run = |extra: &[&str]| {
+        let mut a = vec![
+            "place",
+            s(&hand),
+            "--object",
+            "sphere",
+            "--radius",
+            "30",
+            "--center",
+            "0,0,70",
+            "--free-object",
+            "--top",
+            "5",
+            "--package-path",
+            s(&pkgs),
+            "--json",
+        ];
+        a.extend_from_slice(extra);
+        cli::graspc(&a)
+    };
+    let o = run(&[]);
+    assert_eq!(o.status.code(), Some(3), "{}", cli::stderr(&o));
+    let v = cli::json(&o);
+    for x in v["solutions"].as_array().unwrap() {
+        assert_eq!(x["accepted"], false, "{x}");
+    }
+    let o = run(&["--normal-tolerance", "0.6"]);
+    assert_eq!(o.status.code(), Some(0), "{}", cli::stderr(&o));
+    let v = cli::json(&o);
+    let sols = v["solutions"].as_array().unwrap();
+    assert_eq!(sols[0]["accepted"], true, "{v}");
+    for x in sols.iter().filter(|x| x["accepted"] == true) {
+        let e = x["max_normal_error"].as_f64().unwrap();
+        assert!(e > 1e-4 && e <= 0.6, "{x}");
+    }
+    for bad in ["0", "-0.1", "2", "nan"] {
+        let o = run(&["--normal-tolerance", bad]);
+        assert_eq!(o.status.code(), Some(2), "{bad}: {}", cli::stderr(&o));
+        let said = format!("{}{}", String::from_utf8_lossy(&o.stdout), cli::stderr(&o));
+        assert!(said.contains("normal-tolerance"), "{bad}: {said}");
+    }
+}

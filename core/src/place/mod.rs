@@ -708,8 +708,12 @@ fn assess(prob: &Problem<'_>, q0: &[f64], t_ab: &Pose) -> Vec<PlacedContact> {
 /// written model loads), no link segment inside the object and every joint at its
 /// clearance (to the same tolerance).
 fn accepted(scale: f64, c: &PlacedContact) -> bool {
+    accepted_within(scale, 0.1 * SURFACE_TOLERANCE, c)
+}
+
+/// [`accepted`] with the normal's tolerance `tol_n`, rad.
+fn accepted_within(scale: f64, tol_n: f64, c: &PlacedContact) -> bool {
     let tol_d = 0.1 * SURFACE_TOLERANCE * scale;
-    let tol_n = 0.1 * SURFACE_TOLERANCE;
     c.surface_distance.abs() <= tol_d
         && c.normal_error.is_none_or(|e| e <= tol_n)
         && c.penetration <= tol_d

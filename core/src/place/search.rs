@@ -29,8 +29,8 @@ use nalgebra::DVector;
 use serde::Serialize;
 
 use super::{
-    Budget, EXTRA_STARTS, PlaceStop, Placement, accepted, assess, further_starts, planar_dims,
-    problem, solve_from,
+    Budget, EXTRA_STARTS, PlaceStop, Placement, accepted_within, assess, further_starts,
+    planar_dims, problem, solve_from,
 };
 use crate::errors::Error;
 use crate::geometry::HandGeometry;
@@ -66,7 +66,16 @@ pub struct SearchOptions {
     pub top: usize,
     /// The hand's collision geometry, when its URDF has any.
     pub geometry: Option<HandGeometry>,
+    /// The largest angle, rad, between a contact's `pad_axis` and the inward surface
+    /// normal in an accepted solution ([`DEFAULT_NORMAL_TOLERANCE`] by default). A given
+    /// normal (and a soft contact's z) always keeps the tolerance of `place`, which the
+    /// written model's load check needs.
+    pub normal_tolerance: f64,
 }
+
+/// The default of [`SearchOptions::normal_tolerance`]: `place`'s tolerance on a given
+/// normal, a tenth of the load check's 1e-3 rad.
+pub const DEFAULT_NORMAL_TOLERANCE: f64 = 0.1 * graspc_codegen::model::SURFACE_TOLERANCE;
 
 /// One penetration of a solution.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -192,8 +201,15 @@ pub fn search(
         };
         let contacts = assess(&prob, &r.q, &r.t_ab);
         let mut reasons = Vec::new();
-        for c in &contacts {
-            if !accepted(scale, c) {
+        for (i, c) in contacts.iter().enumerate() {
+            let mc = &model.contacts[i];
+            let pad = mc.normal.is_none() && mc.pad_axis.is_some();
+            let tol_n = if pad {
+                opts.normal_tolerance
+            } else {
+                DEFAULT_NORMAL_TOLERANCE
+            };
+            if !accepted_within(scale, tol_n, c) {
                 reasons.push(format!(
                     "contact `{}` is not placed (surface distance {:.3e} mm, normal error {}, link-segment penetration {:.3e} mm, joint clearance short by {:.3e} mm)",
                     c.name,
