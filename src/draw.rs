@@ -597,12 +597,10 @@ pub const MIN_TRIANGLE_AREA: f64 = 1e-3;
 /// The colours of a hand's meshes without a URDF material: per finger (the chain of a
 /// contact, in the model's contact order), the Okabe–Ito palette (colour-blind safe);
 /// the links of no finger (the palm) [`MESH_PALM`].
-pub const MESH_FINGERS: [&str; 7] = [
-    "#e69f00", "#56b4e9", "#009e73", "#f0e442", "#0072b2", "#d55e00", "#cc79a7",
-];
+pub const MESH_FINGERS: [&str; 7] = graspc::scene::FINGER_COLOURS;
 
 /// The colour of a mesh without a URDF material on a link of no finger (the palm).
-pub const MESH_PALM: &str = "#a0a0a0";
+pub const MESH_PALM: &str = graspc::scene::PALM_COLOUR;
 
 /// The unit vector of {A} pointing from a view's page toward its viewer: horizontal ×
 /// vertical (x-y is seen from +z, x-z from −y, y-z from +x).
@@ -626,90 +624,7 @@ fn parse_hex(h: &str) -> [f64; 4] {
     [ch(1), ch(3), ch(5), 1.0]
 }
 
-/// Decimate `mesh` to at most `target` triangles by vertex clustering: the vertices are
-/// binned in a cubic grid, each cell's vertices merged into their mean, and the triangles
-/// that collapse (two corners in one cell) or repeat dropped. The cell starts at
-/// √(2 A / target) (A the surface area: a closed surface of cells of side s has about
-/// 2 A / s² triangles) and grows by 25 % until the count is within the target. A mesh
-/// within the target is returned as it is.
-pub fn decimate(mesh: &graspc::geometry::TriMesh, target: usize) -> graspc::geometry::TriMesh {
-    let n = mesh.triangles.len();
-    if n <= target {
-        return mesh.clone();
-    }
-    let mut lo = [f64::INFINITY; 3];
-    let mut hi = [f64::NEG_INFINITY; 3];
-    for v in &mesh.vertices {
-        for k in 0..3 {
-            lo[k] = lo[k].min(v[k]);
-            hi[k] = hi[k].max(v[k]);
-        }
-    }
-    let diag = norm([0, 1, 2].map(|k| hi[k] - lo[k])).max(1e-9);
-    let corner = |t: &[u32; 3], j: usize| mesh.vertices[t[j] as usize];
-    let area: f64 = mesh
-        .triangles
-        .iter()
-        .map(|t| {
-            let (a, b, c) = (corner(t, 0), corner(t, 1), corner(t, 2));
-            0.5 * norm(cross(
-                [0, 1, 2].map(|k| b[k] - a[k]),
-                [0, 1, 2].map(|k| c[k] - a[k]),
-            ))
-        })
-        .sum();
-    let mut cell = (2.0 * area / target.max(1) as f64).sqrt().max(diag * 1e-6);
-    loop {
-        let out = cluster(mesh, lo, cell);
-        if out.triangles.len() <= target || cell > 2.0 * diag {
-            return out;
-        }
-        cell *= 1.25;
-    }
-}
-
-fn cluster(mesh: &graspc::geometry::TriMesh, lo: [f64; 3], cell: f64) -> graspc::geometry::TriMesh {
-    use std::collections::{HashMap, HashSet};
-    let mut cells: HashMap<[i64; 3], u32> = HashMap::new();
-    let mut sums: Vec<([f64; 3], f64)> = Vec::new();
-    let index: Vec<u32> = mesh
-        .vertices
-        .iter()
-        .map(|v| {
-            let key = [0, 1, 2].map(|k| ((v[k] - lo[k]) / cell).floor() as i64);
-            let id = *cells.entry(key).or_insert_with(|| {
-                sums.push(([0.0; 3], 0.0));
-                (sums.len() - 1) as u32
-            });
-            let s = &mut sums[id as usize];
-            for (a, x) in s.0.iter_mut().zip(v) {
-                *a += x;
-            }
-            s.1 += 1.0;
-            id
-        })
-        .collect();
-    let mut seen: HashSet<[u32; 3]> = HashSet::new();
-    let mut triangles = Vec::new();
-    for t in &mesh.triangles {
-        let m = t.map(|i| index[i as usize]);
-        if m[0] == m[1] || m[1] == m[2] || m[0] == m[2] {
-            continue;
-        }
-        let mut key = m;
-        key.sort_unstable();
-        if seen.insert(key) {
-            triangles.push(m);
-        }
-    }
-    graspc::geometry::TriMesh {
-        vertices: sums
-            .iter()
-            .map(|(s, c)| s.map(|x| x / c.max(1.0)))
-            .collect(),
-        triangles,
-    }
-}
+pub use graspc::visuals::decimate;
 
 /// One mesh triangle of a picture, in {A}.
 #[derive(Debug, Clone, Copy)]

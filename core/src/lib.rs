@@ -22,10 +22,12 @@ pub mod loaded;
 pub mod mjcf;
 pub mod place;
 pub mod regulation;
+pub mod scene;
 pub mod schema;
 pub mod stop;
 pub mod sweep;
 pub mod target;
+pub mod view;
 pub mod visuals;
 
 pub use analysis::{AnalyzeOptions, analyze};

@@ -183,3 +183,100 @@ pub fn convex_hull(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
     hull.extend(half(&mut p.iter().rev().copied()));
     hull
 }
+
+/// Decimate `mesh` to at most `target` triangles by vertex clustering: the vertices are
+/// binned in a cubic grid, each cell's vertices merged into their mean, and the triangles
+/// that collapse (two corners in one cell) or repeat dropped. The cell starts at
+/// √(2 A / target) (A the surface area: a closed surface of cells of side s has about
+/// 2 A / s² triangles) and grows by 25 % until the count is within the target. A mesh
+/// within the target is returned as it is.
+pub fn decimate(mesh: &TriMesh, target: usize) -> TriMesh {
+    let n = mesh.triangles.len();
+    if n <= target {
+        return mesh.clone();
+    }
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for v in &mesh.vertices {
+        for k in 0..3 {
+            lo[k] = lo[k].min(v[k]);
+            hi[k] = hi[k].max(v[k]);
+        }
+    }
+    let diag = norm([0, 1, 2].map(|k| hi[k] - lo[k])).max(1e-9);
+    let corner = |t: &[u32; 3], j: usize| mesh.vertices[t[j] as usize];
+    let area: f64 = mesh
+        .triangles
+        .iter()
+        .map(|t| {
+            let (a, b, c) = (corner(t, 0), corner(t, 1), corner(t, 2));
+            0.5 * norm(cross(
+                [0, 1, 2].map(|k| b[k] - a[k]),
+                [0, 1, 2].map(|k| c[k] - a[k]),
+            ))
+        })
+        .sum();
+    let mut cell = (2.0 * area / target.max(1) as f64).sqrt().max(diag * 1e-6);
+    loop {
+        let out = cluster(mesh, lo, cell);
+        if out.triangles.len() <= target || cell > 2.0 * diag {
+            return out;
+        }
+        cell *= 1.25;
+    }
+}
+
+fn cluster(mesh: &TriMesh, lo: [f64; 3], cell: f64) -> TriMesh {
+    use std::collections::{HashMap, HashSet};
+    let mut cells: HashMap<[i64; 3], u32> = HashMap::new();
+    let mut sums: Vec<([f64; 3], f64)> = Vec::new();
+    let index: Vec<u32> = mesh
+        .vertices
+        .iter()
+        .map(|v| {
+            let key = [0, 1, 2].map(|k| ((v[k] - lo[k]) / cell).floor() as i64);
+            let id = *cells.entry(key).or_insert_with(|| {
+                sums.push(([0.0; 3], 0.0));
+                (sums.len() - 1) as u32
+            });
+            let s = &mut sums[id as usize];
+            for (a, x) in s.0.iter_mut().zip(v) {
+                *a += x;
+            }
+            s.1 += 1.0;
+            id
+        })
+        .collect();
+    let mut seen: HashSet<[u32; 3]> = HashSet::new();
+    let mut triangles = Vec::new();
+    for t in &mesh.triangles {
+        let m = t.map(|i| index[i as usize]);
+        if m[0] == m[1] || m[1] == m[2] || m[0] == m[2] {
+            continue;
+        }
+        let mut key = m;
+        key.sort_unstable();
+        if seen.insert(key) {
+            triangles.push(m);
+        }
+    }
+    TriMesh {
+        vertices: sums
+            .iter()
+            .map(|(s, c)| s.map(|x| x / c.max(1.0)))
+            .collect(),
+        triangles,
+    }
+}
+
+fn norm(v: [f64; 3]) -> f64 {
+    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
