@@ -17,6 +17,7 @@ mod figures;
 mod paper;
 mod report;
 mod sweep;
+mod view;
 
 /// The `graspc` command line.
 #[derive(Parser, Debug)]
@@ -139,6 +140,10 @@ pub enum Command {
         #[arg(long)]
         internal_forces: bool,
     },
+    /// Write the grasp as one self-contained interactive 3D HTML page (three.js):
+    /// links with their meshes, object, contact frames, forces, friction cones,
+    /// compliance ellipsoid; a toggle per layer; a slider through a --history.
+    View(view::ViewCommand),
     /// Print every link frame and contact frame in {A}, mm (forward kinematics).
     Fk {
         /// A model directory (or the name of a model under models/).
@@ -386,6 +391,7 @@ impl Cli {
             | Command::Bench { json, .. } => *json,
             Command::Codegen { .. }
             | Command::Draw { .. }
+            | Command::View(_)
             | Command::Export(_)
             | Command::Sweep(_) => false,
         }
@@ -405,6 +411,7 @@ impl Cli {
             | Command::Draw { model, .. }
             | Command::Bench { model, .. } => Some(model),
             Command::Sweep(c) => Some(&c.model),
+            Command::View(c) => Some(&c.model),
             Command::Export(c) => Some(c.model()),
             Command::Example { model, .. } => Some(model.as_deref().unwrap_or("dlr_hit_ii")),
             Command::Paper { .. } | Command::Codegen { .. } => None,
@@ -589,6 +596,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             // state file that is no equilibrium) is status 5, as for compliance and eval
             Ok(physics_status(&physics, strict))
         }
+        Command::View(c) => view::run(c, &package_path, strict),
         Command::Fk { model, state, json } => {
             let m = graspc_cli::models::load_model(&model)?;
             let (u, chart, q) = graspc::fk::state_uq(&m, state.as_deref())?;

@@ -4,7 +4,8 @@
 //! configurations the regulation reaches towards the Fig. 3 compliance with σ alone
 //! (Sec. VI-B, Fig. 4) and with k_q and σ (Sec. VI-C, Fig. 5); and the convergence plot
 //! ([`graspc::convergence`]) of every regulation the paper runs from the start (VI-A
-//! towards (46) and (45), VI-B, VI-C, VI-C with eq. (52), and the VI-D round trip).
+//! towards (46) and (45), VI-B, VI-C, VI-C with eq. (52), and the VI-D round trip); and
+//! Figs. 6 and 7 again as interactive 3D views (`graspc view`, HTML).
 
 use std::path::{Path, PathBuf};
 
@@ -86,10 +87,25 @@ pub fn write(dir: &Path) -> Result<Vec<PathBuf>, Error> {
         "fig7_dlr_hit_ii_loaded.svg",
         graspc_cli::draw::draw_solved(
             "dlr_hit_ii",
-            loaded,
+            loaded.clone(),
             "Fig. 7, loaded: δk_q = +100, δσ = +0.6",
         )?,
     )?;
+    // the same two states as interactive 3D views (`graspc view`)
+    for (name, inputs, what) in [
+        ("fig6_dlr_hit_ii_start.html", none(), "Fig. 6, start"),
+        (
+            "fig7_dlr_hit_ii_loaded.html",
+            loaded,
+            "Fig. 7, loaded: δk_q = +100, δσ = +0.6",
+        ),
+    ] {
+        let source = super::view::Source::Solve(inputs, what.to_string());
+        let (html, _) = super::view::page("dlr_hit_ii", &source, &[], what)?;
+        let f = dir.join(name);
+        super::view::save(&html, &f)?;
+        files.push(f);
+    }
     for (stem, title, out) in &regulations {
         let f = dir.join(format!("{stem}.svg"));
         graspc_cli::plots::convergence::write(&out.convergence(title.clone()), &f)?;
@@ -123,8 +139,16 @@ mod tests {
     fn fig3_shows_the_ball_the_fingers_the_pushing_forces_and_the_ellipse() {
         in_repo(|| {
             let files = write(&out_dir()).expect("figures");
-            // Figs. 2–7 of the paper and the convergence plots of its six regulations
-            assert_eq!(files.len(), 12);
+            // Figs. 2–7 of the paper, the convergence plots of its six regulations and
+            // Figs. 6–7 as 3D views
+            assert_eq!(files.len(), 14);
+            for name in ["fig6_dlr_hit_ii_start.html", "fig7_dlr_hit_ii_loaded.html"] {
+                let f = out_dir().join(name);
+                assert!(files.contains(&f), "{name}");
+                let text = std::fs::read_to_string(&f).expect("read");
+                assert!(text.contains("id=\"graspc-scene\""), "{name}: no scene");
+                assert!(text.contains("\"model\":\"dlr_hit_ii\""), "{name}: model");
+            }
             for stem in [
                 "convergence_vi_a_kq_to_46",
                 "convergence_vi_a_kq_to_45",
