@@ -3,7 +3,8 @@
 //! The typed library: the models (compiled in by `build.rs` ([`compiled`]), loaded from
 //! a directory and interpreted ([`interpreted`]), resolved by name ([`api::with_model`])),
 //! the facade over the solvers of [`graspc_runtime`] ([`api`], [`regulation`]), the grasp
-//! search ([`place`]), forward kinematics ([`fk`]) and parallel sweeps ([`sweep`]). It
+//! search ([`place`]), forward kinematics ([`fk`]), parallel sweeps ([`sweep`]) and the
+//! interactive 3D view of a grasp ([`scene`], [`view`]: one self-contained HTML page). It
 //! prints nothing and owns no process state; the `graspc` command line (the
 //! `graspc-cli` crate) is built on it, and so is the Python package. docs/design.md,
 //! "Architecture", draws the house.

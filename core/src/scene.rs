@@ -150,6 +150,9 @@ pub struct SceneVisual {
 pub struct Finger {
     /// The label (the contact's name).
     pub name: String,
+    /// The finger as the visuals and segments name it: the first contact whose chain
+    /// starts with the same joint (this contact's own index, or an earlier one's).
+    pub finger: usize,
     /// The finger's colour (its meshes without a material, its segments, its label).
     pub colour: String,
 }
@@ -179,6 +182,8 @@ pub struct SceneContact {
     pub frame: ScenePose,
     /// The hand point {H}'s origin (the fingertip), mm.
     pub tip: [f64; 3],
+    /// The inward unit normal (into the object).
+    pub normal: [f64; 3],
     /// The force on the object, N, in {A} (moments are not drawn).
     pub force: [f64; 3],
     /// Pushing and inside its cone.
@@ -380,10 +385,13 @@ pub fn build(
         .contacts
         .iter()
         .enumerate()
-        .map(|(i, c)| Finger {
-            name: c.name.clone(),
-            colour: FINGER_COLOURS[finger_of(model, &c.chain).unwrap_or(i) % FINGER_COLOURS.len()]
-                .to_string(),
+        .map(|(i, c)| {
+            let finger = finger_of(model, &c.chain).unwrap_or(i);
+            Finger {
+                name: c.name.clone(),
+                finger,
+                colour: FINGER_COLOURS[finger % FINGER_COLOURS.len()].to_string(),
+            }
         })
         .collect();
     // meshes, decimated to their shares of the budget
@@ -493,6 +501,7 @@ pub fn build(
                         r: c.object_rotation,
                     },
                     tip: c.hand_position,
+                    normal: c.normal,
                     force: *f,
                     valid,
                 }

@@ -64,18 +64,21 @@ fn eval(
     })
 }
 
+/// A file as the page names it: its name, without the folders (a page is shared).
+fn shown(file: &Path) -> String {
+    file.file_name().map_or_else(
+        || file.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    )
+}
+
 /// The frames of `source`.
 fn frames(arg: &str, source: &Source) -> Result<Vec<FrameInput>, Error> {
     match source {
         Source::Solve(inputs, label) => Ok(vec![solve(arg, inputs.clone(), label.clone())?]),
         Source::State(file) => {
             let st = graspc::api::read_state(file)?;
-            Ok(vec![eval(
-                arg,
-                st,
-                format!("state {}", file.display()),
-                file,
-            )?])
+            Ok(vec![eval(arg, st, format!("state {}", shown(file)), file)?])
         }
         Source::History(file) => {
             let text = graspc_codegen::limits::read_bounded(file, graspc::input::MAX_INPUT_BYTES)
@@ -138,11 +141,8 @@ pub fn save(html: &str, file: &Path) -> Result<(), Error> {
 /// history's last, is not a valid grasp).
 pub fn run(c: ViewCommand, package_path: &[PathBuf], strict: bool) -> Result<i32, Error> {
     let (source, what) = match (&c.state, &c.history) {
-        (Some(f), _) => (Source::State(f.clone()), format!("state {}", f.display())),
-        (None, Some(h)) => (
-            Source::History(h.clone()),
-            format!("history {}", h.display()),
-        ),
+        (Some(f), _) => (Source::State(f.clone()), format!("state {}", shown(f))),
+        (None, Some(h)) => (Source::History(h.clone()), format!("history {}", shown(h))),
         (None, None) => (
             Source::Solve(
                 Inputs {

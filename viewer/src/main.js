@@ -2,7 +2,9 @@
 // (core/src/scene.rs) from <script id="graspc-scene">, draws it with three.js, and
 // offers orbit/zoom/pan (OrbitControls), a checkbox per layer, camera presets of
 // `graspc draw`'s views, a PNG export and, with several frames, a slider. The URL's
-// fragment sets the initial state: #hide=object,cones&frame=3&view=x-z.
+// fragment sets the initial state: #hide=object,cones&frame=3&view=x-z. A finger with
+// no drawable visual on its chain is drawn with primitives (its link segments as
+// cylinders, its fingertip as a sphere).
 //
 // Lighting: an ambient light of intensity 0.35 pi and a directional light of 0.65 pi
 // along the view direction (a headlight): a Lambert surface facing the eye shows its
@@ -177,6 +179,9 @@ function main() {
     groups.links.add(o);
     return o;
   });
+  // the fingers (contacts) with a drawable visual on their chain: those are drawn by
+  // their visuals alone, the others by their link segments and a fingertip sphere
+  const withVisuals = new Set(scene.visuals.map((v) => v.finger).filter((f) => f !== null));
   const skeleton = new THREE.Group();
   groups.links.add(skeleton);
   // the object: built once, posed per frame
@@ -224,15 +229,18 @@ function main() {
     }
     for (const g of Object.values(perFrame)) disposeGroup(g);
     disposeGroup(skeleton);
-    if (scene.visuals.length === 0) {
+    {
+      // the fingers without a drawable visual as primitives
       const r = 0.05 * L;
       for (const [a, b, f] of fr.segments) {
+        if (withVisuals.has(f)) continue;
         skeleton.add(cylinderBetween(vec(a), vec(b), r, fingerMats[f] || jointMat));
         const j = new THREE.Mesh(new THREE.SphereGeometry(1.3 * r, 16, 8), jointMat);
         j.position.copy(vec(a));
         skeleton.add(j);
       }
       fr.contacts.forEach((c, i) => {
+        if (withVisuals.has(scene.fingers[i] ? scene.fingers[i].finger : i)) return;
         const s = new THREE.Mesh(new THREE.SphereGeometry(0.09 * L, 24, 12), fingerMats[i] || jointMat);
         s.position.copy(vec(c.tip));
         skeleton.add(s);
@@ -267,13 +275,15 @@ function main() {
         perFrame.frames.add(cylinderBetween(o, o.clone().addScaledVector(d, 0.25 * L), 0.012 * L, axisMats[k2]));
       }
     }
-    // forces on the object: arrows ending at the contact point (they push into it)
+    // forces on the object, outside it: a force into the object (pushing) as an arrow
+    // ending at the contact point, one out of it (pulling) as an arrow starting there
     for (const c of fr.contacts) {
       const f = vec(c.force).multiplyScalar(scene.force_mm_per_n);
       if (!(f.length() > 0)) continue;
       const p = vec(c.frame.p);
-      const a = p.clone().sub(f);
-      perFrame.forces.add(arrow(a, p, c.valid ? "#0072b2" : "#d55e00", 0.025 * L));
+      const inward = f.dot(vec(c.normal)) >= 0;
+      const [a, b] = inward ? [p.clone().sub(f), p] : [p, p.clone().add(f)];
+      perFrame.forces.add(arrow(a, b, c.valid ? "#0072b2" : "#d55e00", 0.025 * L));
     }
     // friction cones: apex at the contact, opening outward, half-angle atan mu
     for (const cone of fr.cones) {
@@ -438,7 +448,7 @@ function main() {
     legend.appendChild(d);
   }
   const sc = document.createElement("div");
-  sc.textContent = "1 N drawn as " + k.toPrecision(3) + " mm; " + scene.triangles + " mesh triangles (budget " + scene.triangle_budget + "); mm, {A}";
+  sc.textContent = (k > 0 ? "1 N drawn as " + k.toPrecision(3) + " mm" : "no contact force") + "; " + scene.triangles + " mesh triangles (budget " + scene.triangle_budget + "); mm, {A}";
   legend.appendChild(sc);
   document.body.appendChild(legend);
   // the history slider
