@@ -711,7 +711,8 @@ pub const MAX_FRAMES: usize = 2_000;
 /// `graspc regulate --json` (its `history`, one frame per iteration), the JSON lines of
 /// `graspc sweep` (one frame per answer with a `state`; failed cases are left out and
 /// named in the returned warnings), a JSON array of states (or of answers with a
-/// `state`), or one state. An input error when it holds no state or more than
+/// `state`, such as the Python package's sweep; failed ones left out and named), or one
+/// state. An input error when it holds no state or more than
 /// [`MAX_FRAMES`].
 pub fn read_history(
     text: &str,
@@ -763,8 +764,16 @@ pub fn read_history(
         }
         Ok(Value::Array(a)) => {
             for (k, v) in a.iter().enumerate() {
+                let label = v
+                    .get("case")
+                    .and_then(Value::as_u64)
+                    .map_or(format!("state {k}"), |c| format!("case {c}"));
+                if v.get("state").is_none() && v.get("error").is_some() {
+                    warnings.push(format!("element {k}: {label} failed, not viewed"));
+                    continue;
+                }
                 out.push(HistoryEntry::State {
-                    label: format!("state {k}"),
+                    label,
                     state: state_of(v, &format!("element {k}"))?,
                 });
                 if out.len() > MAX_FRAMES {

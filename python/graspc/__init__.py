@@ -24,7 +24,7 @@ import numpy as np
 from . import _graspc
 from ._graspc import GraspcError
 
-__all__ = ["GraspcError", "Model", "STATE_KEYS", "load", "sweep"]
+__all__ = ["GraspcError", "Model", "STATE_KEYS", "View", "load", "sweep"]
 
 #: The keys of a state's parts in φ's order (u, f, tau, q, eta, w, kq, sigma), from the
 #: runtime's one definition of the layout (``graspc_runtime::layout::Part``).
@@ -340,6 +340,39 @@ class Model:
         return self._m.export_mjcf(st, contacts, g)
 
     @_wrap_errors
+    def view(
+        self,
+        state: Optional[Mapping[str, Any]] = None,
+        history: Optional[Any] = None,
+        kq: Optional[ArrayLike] = None,
+        sigma: Optional[ArrayLike] = None,
+        w: Optional[ArrayLike] = None,
+        package_path: Optional[Sequence[str]] = None,
+    ) -> "View":
+        """The interactive 3D view of ``graspc view``: one self-contained HTML page
+        (three.js inlined, no network) of the equilibrium solved at ``kq``, ``sigma``,
+        ``w`` (default: the model's start), of ``state`` (a ``compliance()`` result or
+        its ``"state"``, evaluated, not solved), or of ``history`` (a list of states or
+        answers, e.g. ``sweep()``'s, or a ``regulate()`` result: its iterations) with a
+        slider. Meshes resolve in ``package_path`` too. Returns a :class:`View`:
+        ``str()`` is the HTML, Jupyter displays it (``_repr_html_``), ``save(path)``
+        writes it, ``warnings`` names the visuals not drawn (missing meshes)."""
+        st = None
+        if state is not None:
+            st = state.get("state", state) if isinstance(state, Mapping) else state
+            st = _plain(dict(st))
+        hist = None if history is None else _plain(history)
+        html, warnings = self._m.view(
+            st,
+            hist,
+            _vector("kq", kq),
+            _vector("sigma", sigma),
+            _vector("w", w),
+            None if package_path is None else [str(p) for p in package_path],
+        )
+        return View(html, list(warnings))
+
+    @_wrap_errors
     def sweep(
         self,
         cases: Iterable[Mapping[str, Any]],
@@ -394,6 +427,37 @@ class Model:
                 r["case"] += first
                 yield r
             first += len(block)
+
+
+class View:
+    """A page of :meth:`Model.view`: ``str(view)`` and ``view.html`` are the HTML text;
+    in Jupyter it displays itself in an iframe (``srcdoc``); ``warnings`` names the
+    visuals not drawn (missing meshes, ...)."""
+
+    def __init__(self, html: str, warnings: list):
+        self.html = html
+        self.warnings = warnings
+
+    def __str__(self) -> str:
+        return self.html
+
+    def __repr__(self) -> str:
+        return f"graspc.View({len(self.html)} bytes, {len(self.warnings)} warnings)"
+
+    def _repr_html_(self) -> str:
+        import html as _html
+
+        return (
+            '<iframe style="width: 100%; height: 600px; border: 1px solid #ccc" '
+            'sandbox="allow-scripts allow-downloads" srcdoc="'
+            + _html.escape(self.html, quote=True)
+            + '"></iframe>'
+        )
+
+    def save(self, path: str) -> None:
+        """Write the page to ``path``."""
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(self.html)
 
 
 def _sweep_chunk(source: str, first: int, cases: list, continuation: bool) -> list:

@@ -93,6 +93,16 @@ class Model:
         gravity: Optional[Sequence[float]] = None,
     ) -> str:
         """The MJCF text of ``graspc export mjcf`` (docs/mujoco.md)."""
+    def view(
+        self,
+        state: Optional[Mapping[str, Any]] = None,
+        history: Optional[Any] = None,
+        kq: Optional[ArrayLike] = None,
+        sigma: Optional[ArrayLike] = None,
+        w: Optional[ArrayLike] = None,
+        package_path: Optional[Sequence[str]] = None,
+    ) -> View:
+        """The self-contained interactive 3D page of ``graspc view``."""
     def sweep(
         self,
         cases: Iterable[Mapping[str, Any]],
@@ -110,6 +120,13 @@ class Model:
     ) -> Iterator[dict[str, Any]]:
         """The answers one at a time, in order, reading ``cases`` ``batch`` at a time
         (bounded memory); Ctrl-C raises KeyboardInterrupt."""
+
+class View:
+    html: str
+    warnings: list[str]
+    def __init__(self, html: str, warnings: list[str]) -> None: ...
+    def _repr_html_(self) -> str: ...
+    def save(self, path: str) -> None: ...
 
 def load(path_or_name: str, lock: Optional[Sequence[str]] = None) -> Model:
     """Load a ``models/<name>`` directory or a compiled-in model; ``lock`` names joints

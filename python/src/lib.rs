@@ -468,6 +468,91 @@ impl Model {
         });
         out.map_err(|e| to_py(py, e))
     }
+
+    /// `graspc view`: the self-contained interactive 3D page (HTML text) of the solved
+    /// start at `kq`, `sigma`, `w`, of a `state` (a dict, evaluated, not solved) or of a
+    /// `history` (a list of states or answers, or a `regulate` answer: its iterations,
+    /// re-solved), the URDF's meshes resolved in `package_path` too; with the visuals
+    /// not drawn (missing meshes, …), one sentence each. Reads the model's files.
+    #[pyo3(signature = (state=None, history=None, kq=None, sigma=None, w=None, package_path=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn view(
+        &self,
+        py: Python<'_>,
+        state: Option<Bound<'_, PyAny>>,
+        history: Option<Bound<'_, PyAny>>,
+        kq: Option<Vec<f64>>,
+        sigma: Option<Vec<f64>>,
+        w: Option<Vec<f64>>,
+        package_path: Option<Vec<std::path::PathBuf>>,
+    ) -> PyResult<(String, Vec<String>)> {
+        use graspc::scene::{FrameInput, HistoryEntry};
+        let label = std::path::PathBuf::from("state");
+        let st = match state {
+            None => None,
+            Some(s) => {
+                let v = to_value(py, "state", &s)?;
+                Some(graspc::api::state_from_value(v, &label).map_err(|e| to_py(py, e))?)
+            }
+        };
+        let hist = match history {
+            None => None,
+            Some(h) => Some(to_value(py, "history", &h)?.to_string()),
+        };
+        let out = py.detach(|| -> Result<(String, Vec<String>), Error> {
+            let m = graspc::fk::load_model(&self.arg)?;
+            let roots = graspc::geometry::PackageRoots::new(
+                &m.urdf_file,
+                package_path.as_deref().unwrap_or(&[]),
+            );
+            let visuals = graspc::visuals::read_in(&m, &roots)?;
+            let solve = |inputs: Inputs, label: String| -> Result<FrameInput, Error> {
+                let (o, _) = self.inner.run(ComplianceJob(inputs))??;
+                Ok(FrameInput {
+                    label,
+                    state: o.state,
+                    physics: o.physics,
+                    compliance: o.compliance,
+                })
+            };
+            let eval = |st: graspc::api::State, label: String| -> Result<FrameInput, Error> {
+                let o = self
+                    .inner
+                    .run(EvalJob(st.clone(), std::path::PathBuf::from("state")))??;
+                Ok(FrameInput {
+                    label,
+                    state: st,
+                    physics: o.physics,
+                    compliance: o.compliance,
+                })
+            };
+            let mut warnings = visuals.warnings.clone();
+            let (frames, what) = match (st, hist) {
+                (Some(st), _) => (vec![eval(st, "state".into())?], "state".to_string()),
+                (None, Some(text)) => {
+                    let (entries, w) =
+                        graspc::scene::read_history(&text, std::path::Path::new("history"))?;
+                    warnings.extend(w);
+                    let frames = entries
+                        .into_iter()
+                        .map(|e| match e {
+                            HistoryEntry::State { label, state } => eval(state, label),
+                            HistoryEntry::Solve { label, inputs } => solve(inputs, label),
+                        })
+                        .collect::<Result<Vec<_>, Error>>()?;
+                    (frames, "history".to_string())
+                }
+                (None, None) => (
+                    vec![solve(Inputs { kq, sigma, w }, "equilibrium".into())?],
+                    "equilibrium".to_string(),
+                ),
+            };
+            let scene =
+                graspc::scene::build(&m, &visuals, &frames, &format!("{}: {what}", m.name))?;
+            Ok((graspc::view::html(&scene), warnings))
+        });
+        out.map_err(|e| to_py(py, e))
+    }
 }
 
 /// A sweep's answers, with a look for Python signals between chunks.
