@@ -49,8 +49,8 @@ def test_view_of_a_state_and_of_a_history():
     many = _scene(v.html)
     assert [f["label"] for f in many["frames"]] == ["case 0", "case 1", "case 2"]
     assert any("case 3 failed" in w for w in v.warnings), v.warnings
-    # the inputs of a solve move the equilibrium: the loaded state differs from the start
-    loaded = _scene(m.view(kq=600).html)
+    # the inputs of a solve move the equilibrium: σ moves the object from the start
+    loaded = _scene(m.view(sigma=[0.05, 0.02, 0.01]).html)
     assert loaded["frames"][0]["object"] != one["frames"][0]["object"]
 
 
