@@ -3,7 +3,8 @@
 //! The typed library: the models (compiled in by `build.rs` ([`compiled`]), loaded from
 //! a directory and interpreted ([`interpreted`]), resolved by name ([`api::with_model`])),
 //! the facade over the solvers of [`graspc_runtime`] ([`api`], [`regulation`]), the grasp
-//! search ([`place`]), forward kinematics ([`fk`]) and parallel sweeps ([`sweep`]). It
+//! search ([`place`]), forward kinematics ([`fk`]), parallel sweeps ([`sweep`]) and the
+//! interactive 3D view of a grasp ([`scene`], [`view`]: one self-contained HTML page). It
 //! prints nothing and owns no process state; the `graspc` command line (the
 //! `graspc-cli` crate) is built on it, and so is the Python package. docs/design.md,
 //! "Architecture", draws the house.
@@ -22,10 +23,12 @@ pub mod loaded;
 pub mod mjcf;
 pub mod place;
 pub mod regulation;
+pub mod scene;
 pub mod schema;
 pub mod stop;
 pub mod sweep;
 pub mod target;
+pub mod view;
 pub mod visuals;
 
 pub use analysis::{AnalyzeOptions, analyze};
