@@ -12,8 +12,8 @@ use graspc::loaded::LoadedModel;
 use graspc::regulation::{
     ConfigSpec, RegulateRequest, TargetSpec, TaskSpec, parse_metric, parse_vary,
 };
-use graspc::target::{TargetBlock, Weights};
 use graspc::runtime::{Dims, GraspModel, ModelAllocator, Part, Side};
+use graspc::target::{TargetBlock, Weights};
 use nalgebra::{DMatrix, DefaultAllocator};
 use pyo3::create_exception;
 use pyo3::exceptions::PyException;
@@ -246,16 +246,15 @@ impl Model {
                     } else {
                         Weights::Full(w)
                     };
-                    w.checked()
-                        .map_err(|message| {
-                            to_py(
-                                py,
-                                Error::Usage {
-                                    option: "weights".into(),
-                                    message,
-                                },
-                            )
-                        })?
+                    w.checked().map_err(|message| {
+                        to_py(
+                            py,
+                            Error::Usage {
+                                option: "weights".into(),
+                                message,
+                            },
+                        )
+                    })?
                 }
             },
         };
@@ -518,7 +517,10 @@ impl Model {
             Some(h) => Some(to_value(py, "history", &h)?.to_string()),
         };
         let out = py.detach(|| -> Result<(String, Vec<String>), Error> {
-            let m = graspc::fk::load_model(&self.arg)?;
+            let m = graspc::fk::load_model_with(
+                &self.arg,
+                &graspc::codegen::LoadOptions::new().with_allow_units(self.allow_units),
+            )?;
             let roots = graspc::geometry::PackageRoots::new(
                 &m.urdf_file,
                 package_path.as_deref().unwrap_or(&[]),
