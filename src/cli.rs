@@ -212,7 +212,7 @@ pub enum Command {
         /// With --top: the largest angle, rad, between a contact's `pad_axis` and the
         /// inward surface normal in an accepted solution (default 1e-4, as for a given
         /// normal, which must always meet it for the written model to load).
-        #[arg(long, value_name = "RAD", requires = "top")]
+        #[arg(long, value_name = "RAD", requires = "top", allow_hyphen_values = true)]
         normal_tolerance: Option<f64>,
         /// Print JSON.
         #[arg(long)]

@@ -1139,17 +1139,24 @@ fn norm3(p: [f64; 3]) -> f64 {
     (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt()
 }
 
-/// The ratio beyond which two sizes of one grasp are taken for a unit mistake: a hand,
-/// its contact offsets and the object it holds are within two orders of magnitude of
-/// each other in every hand graspc was tried on (a 0.5 mm pad offset on a 50 mm hand
-/// is a ratio of 100), while a metre/millimetre mix-up is a ratio of 1000.
+/// The ratio beyond which two sizes of one grasp are taken for a unit mistake: a hand and
+/// the object it holds are within two orders of magnitude of each other (a 1 mm bead in
+/// a 100 mm hand is a ratio of 100), and no contact sits farther from its link than that
+/// many hand sizes, while a metre/millimetre mix-up is a ratio of 1000.
 pub const UNIT_RATIO: f64 = 100.0;
 
-/// The unit check ([`ModelError::UnitMismatch`]): the URDF's hand size (the largest
-/// distance of a link origin from {A} at q0), the largest contact offset `xyz` and the
-/// object's size (its declared shape's extent) disagree by more than [`UNIT_RATIO`].
-/// Sizes that are zero (every contact at its link's origin, no shape) take no part; with
-/// fewer than two sizes there is nothing to compare.
+/// The largest hand graspc takes for one, mm: a hand (or an arm and hand, from its
+/// base) of 10 m is a millimetre URDF read as metres.
+pub const MAX_HAND_SIZE: f64 = 10_000.0;
+
+/// The unit check ([`ModelError::UnitMismatch`]) on three sizes: the URDF's hand size
+/// (the largest distance of a link origin from {A} at q0), the largest contact offset
+/// `xyz` and the object's size (its declared shape's extent). A mismatch is a hand and an
+/// object more than [`UNIT_RATIO`] apart (either way), contact offsets more than that
+/// larger than the hand or the object (a contact near its link's origin is legitimate,
+/// so small offsets are not one), or a hand larger than [`MAX_HAND_SIZE`] (what is left
+/// to see of a millimetre URDF read as metres without a shape). Sizes that are zero take
+/// no part.
 pub(super) fn unit_mismatch(file: &Path, model: &Model) -> Option<ModelError> {
     let hand = hand_size(model);
     let offsets = model
@@ -1158,13 +1165,13 @@ pub(super) fn unit_mismatch(file: &Path, model: &Model) -> Option<ModelError> {
         .map(|c| norm3(c.xyz))
         .fold(0.0, f64::max);
     let object = model.shape.map_or(0.0, |s| s.extent(model.kind));
-    let present: Vec<f64> = [hand, offsets, object]
-        .into_iter()
-        .filter(|&x| x > 1e-9)
-        .collect();
-    let hi = present.iter().copied().fold(0.0, f64::max);
-    let lo = present.iter().copied().fold(f64::INFINITY, f64::min);
-    if present.len() < 2 || hi <= UNIT_RATIO * lo {
+    let some = |x: f64| x > 1e-9;
+    let apart =
+        (some(hand) && some(object) && (hand > UNIT_RATIO * object || object > UNIT_RATIO * hand))
+            || (some(hand) && offsets > UNIT_RATIO * hand)
+            || (some(object) && offsets > UNIT_RATIO * object);
+    let huge = hand > MAX_HAND_SIZE;
+    if !apart && !huge {
         return None;
     }
     let in_metres = (model.urdf_unit - 1000.0).abs() < 1e-9;
@@ -1199,12 +1206,16 @@ pub(super) fn unit_mismatch(file: &Path, model: &Model) -> Option<ModelError> {
             "none".to_string()
         }
     };
+    let why = if apart {
+        format!("they differ by more than a factor of {UNIT_RATIO}")
+    } else {
+        format!("no hand is larger than {} m", MAX_HAND_SIZE / 1000.0)
+    };
     let message = format!(
-        "the URDF's hand measures {} from {{A}}, the contact offsets reach {} and the object's size is {}: they differ by more than a factor of {}, the signature of a unit mistake: {likely} (--allow-units accepts it)",
+        "the URDF's hand measures {} from {{A}}, the contact offsets reach {} and the object's size is {}: {why}, the signature of a unit mistake: {likely} (--allow-units accepts it)",
         shown(hand),
         shown(offsets),
         shown(object),
-        UNIT_RATIO
     );
     Some(ModelError::UnitMismatch {
         file: file.to_path_buf(),

@@ -204,6 +204,9 @@ struct Target {
     point: Option<[f64; 3]>,
     /// The contact normal in {H}, when known.
     normal_h: Option<[f64; 3]>,
+    /// Whether that normal is the contact's `pad_axis` (a pad that may be turned within
+    /// [`Problem::pad_dead_zone`]).
+    pad: bool,
 }
 
 struct Problem<'a> {
@@ -234,6 +237,9 @@ struct Problem<'a> {
     stopped: std::cell::Cell<Option<PlaceStop>>,
     /// Continuation stage: 1 positions and normals, 2 + penetration and clearance.
     stage: u8,
+    /// The angle, rad, within which a pad axis's residual is zero (0: the pad must face
+    /// along the surface normal, as a given normal does).
+    pad_dead_zone: f64,
 }
 
 /// The point `p` (mm, in {A}) in the frame whose inverse is `inv`: the same arithmetic as
@@ -359,7 +365,20 @@ impl Problem<'_> {
                 let (_, n_out) = self.shape.distance_and_normal(kind, at);
                 let want = t_ab.r.apply(n_out.map(|x| -x));
                 let have = h.r.apply(n_h);
-                r.extend((0..nd).map(|k| have[k] - want[k]));
+                // a pad within its dead zone is free; beyond it the residual is the part
+                // of the difference beyond the zone (continuous at its edge)
+                let scale = if t.pad && self.pad_dead_zone > 0.0 {
+                    let dot: f64 = (0..3).map(|k| want[k] * have[k]).sum();
+                    let angle = dot.clamp(-1.0, 1.0).acos();
+                    if angle <= self.pad_dead_zone {
+                        0.0
+                    } else {
+                        (angle - self.pad_dead_zone) / angle
+                    }
+                } else {
+                    1.0
+                };
+                r.extend((0..nd).map(|k| scale * (have[k] - want[k])));
             }
             for (p, clearance) in pts.iter().filter(|_| self.stage >= 2) {
                 let d = self.shape.distance_and_normal(kind, point_in(&inv, *p)).0;
@@ -434,6 +453,7 @@ fn problem<'a>(
                 // the pad's direction, turned along the inward normal like a given one
                 _ => c.pad_axis,
             },
+            pad: c.normal.is_none() && c.ctype != ContactType::Soft && c.pad_axis.is_some(),
         })
         .collect();
     let mut mid = Vec::new();
@@ -471,6 +491,7 @@ fn problem<'a>(
             .and_then(|t| Instant::now().checked_add(t)),
         stopped: std::cell::Cell::new(None),
         stage: 0,
+        pad_dead_zone: 0.0,
     };
     (prob, u0)
 }

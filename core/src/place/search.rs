@@ -163,6 +163,12 @@ pub fn search(
 ) -> Result<Search, Error> {
     let kind = model.kind;
     let (mut prob, u0) = problem(model, shape, center, start, free_object, budget);
+    // a pad may stay turned within the tolerance asked (a hundredth inside it, so that
+    // the solution the solver stops at passes the check); at the default it must face
+    // along the normal exactly, as a given normal does
+    if opts.normal_tolerance > DEFAULT_NORMAL_TOLERANCE {
+        prob.pad_dead_zone = 0.99 * opts.normal_tolerance;
+    }
     let scale = prob.scale;
     let colliders = opts
         .geometry
