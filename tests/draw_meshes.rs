@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 mod cli;
 #[path = "common/mesh.rs"]
 mod mesh;
-use mesh::{binary_stl, box_triangles, sphere_triangles};
+use mesh::{binary_stl, sphere_triangles};
 #[path = "common/pixels.rs"]
 mod pixels;
 
@@ -22,80 +22,17 @@ const RED: (u8, u8, u8) = (255, 0, 0);
 const GREEN: (u8, u8, u8) = (0, 255, 0);
 const BLUE: (u8, u8, u8) = (0, 0, 255);
 
-/// Write the hand under `root`: the package `md_hand` (meshes) in `root/pkgs`, the model
-/// in `root/hand`: the four-finger metre test hand (tests/data/four_finger: fingers at
-/// 50 mm on the x and y axes, links up z, q = 0 straight up, tips at z = 70 mm) with a
-/// ball of radius 50 mm at (0, 0, 70) (its surface through the four tips). Finger 0's
-/// (at x = 50) and finger 2's (at x = −50) first links carry the box mesh x, y ∈ [−8, 8],
-/// z ∈ [0, 40] mm of the link frame, red and green; the palm carries `back_mesh` in blue
-/// (`back.stl`: the box x ∈ [−10, 10], y ∈ [75, 85], z ∈ [60, 80] mm, behind the ball
-/// in the x-z view, which is seen from −y).
+/// The coloured four-finger hand ([`mesh::coloured_four_finger`], package `md_hand`), the
+/// box behind the ball at z ∈ [60, 80] mm, and `fine.stl`: a sphere of 4 · 224² = 200 704
+/// triangles.
 fn write_hand(root: &Path, back_mesh: &str) -> PathBuf {
-    let pkg = root.join("pkgs/md_hand");
-    std::fs::create_dir_all(pkg.join("meshes")).unwrap();
-    std::fs::write(
-        pkg.join("package.xml"),
-        "<package format=\"3\"><name>md_hand</name></package>\n",
-    )
-    .unwrap();
-    std::fs::write(
-        pkg.join("meshes/link.stl"),
-        binary_stl(&box_triangles([-0.008, -0.008, 0.0], [0.008, 0.008, 0.04])),
-    )
-    .unwrap();
-    std::fs::write(
-        pkg.join("meshes/back.stl"),
-        binary_stl(&box_triangles([-0.01, 0.075, 0.06], [0.01, 0.085, 0.08])),
-    )
-    .unwrap();
-    // 4 · 224² = 200 704 triangles
-    std::fs::write(
-        pkg.join("meshes/fine.stl"),
-        binary_stl(&sphere_triangles([0.0, 0.08, 0.07], 0.01, 224)),
-    )
-    .unwrap();
-    let hand = root.join("hand");
-    std::fs::create_dir_all(&hand).unwrap();
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/four_finger");
-    let mesh = |m: &str, mat: &str, rgba: &str| {
-        format!(
-            "<visual><geometry><mesh filename=\"package://md_hand/meshes/{m}\"/></geometry><material name=\"{mat}\"><color rgba=\"{rgba}\"/></material></visual>"
+    mesh::coloured_four_finger(root, "md_hand", back_mesh, [60.0, 80.0], &|meshes| {
+        std::fs::write(
+            meshes.join("fine.stl"),
+            binary_stl(&sphere_triangles([0.0, 0.08, 0.07], 0.01, 224)),
         )
-    };
-    let urdf = std::fs::read_to_string(src.join("four_finger.urdf"))
-        .expect("read")
-        .replace(
-            r#"<link name="f0_l1"/>"#,
-            &format!(
-                r#"<link name="f0_l1">{}</link>"#,
-                mesh("link.stl", "m0", "1 0 0 1")
-            ),
-        )
-        .replace(
-            r#"<link name="f2_l1"/>"#,
-            &format!(
-                r#"<link name="f2_l1">{}</link>"#,
-                mesh("link.stl", "m2", "0 1 0 1")
-            ),
-        )
-        .replace(
-            r#"<link name="palm"/>"#,
-            &format!(
-                r#"<link name="palm">{}</link>"#,
-                mesh(back_mesh, "back", "0 0 1 1")
-            ),
-        );
-    assert_eq!(urdf.matches("<visual>").count(), 3);
-    std::fs::write(hand.join("four_finger.urdf"), urdf).unwrap();
-    let toml = std::fs::read_to_string(src.join("model.toml"))
-        .expect("read")
-        .replace(
-            "u0 = [0.0, 0.0, 60.0, 0.0, 0.0, 0.0]",
-            "u0 = [0.0, 0.0, 70.0, 0.0, 0.0, 0.0]\nshape = \"sphere\"\nradius = 50.0",
-        );
-    assert!(toml.contains("shape = "));
-    std::fs::write(hand.join("model.toml"), toml).unwrap();
-    hand
+        .unwrap();
+    })
 }
 
 fn s(p: &Path) -> &str {

@@ -20,7 +20,6 @@ use resvg::tiny_skia::Pixmap;
 mod cli;
 #[path = "common/mesh.rs"]
 mod mesh;
-use mesh::{binary_stl, box_triangles};
 
 use cli::{graspc, stderr, tmp};
 
@@ -37,72 +36,10 @@ fn s(p: &Path) -> &str {
     p.to_str().expect("utf-8 path")
 }
 
-/// Write the hand under `root` (package `vw_hand` in `root/pkgs`, the model in
-/// `root/hand`): tests/data/four_finger (fingers at 50 mm on the x and y axes, links up
-/// z, tips at z = 70 mm at q = 0) with a ball of radius 50 mm at (0, 0, 70); finger 0's
-/// and finger 2's first links carry the box mesh x, y ∈ [−8, 8], z ∈ [0, 40] mm (red,
-/// green), the palm carries `palm_mesh` (blue; `back.stl` is the box x ∈ [−10, 10],
-/// y ∈ [75, 85], z ∈ [0, 20] mm, behind the ball; any other name is missing).
+/// The coloured four-finger hand ([`mesh::coloured_four_finger`], package `vw_hand`), the
+/// box behind the ball at z ∈ [0, 20] mm; a `palm_mesh` other than `back.stl` is missing.
 fn write_hand(root: &Path, palm_mesh: &str) -> PathBuf {
-    let pkg = root.join("pkgs/vw_hand");
-    std::fs::create_dir_all(pkg.join("meshes")).unwrap();
-    std::fs::write(
-        pkg.join("package.xml"),
-        "<package format=\"3\"><name>vw_hand</name></package>\n",
-    )
-    .unwrap();
-    std::fs::write(
-        pkg.join("meshes/link.stl"),
-        binary_stl(&box_triangles([-0.008, -0.008, 0.0], [0.008, 0.008, 0.04])),
-    )
-    .unwrap();
-    std::fs::write(
-        pkg.join("meshes/back.stl"),
-        binary_stl(&box_triangles([-0.01, 0.075, 0.0], [0.01, 0.085, 0.02])),
-    )
-    .unwrap();
-    let hand = root.join("hand");
-    std::fs::create_dir_all(&hand).unwrap();
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/four_finger");
-    let mesh = |m: &str, mat: &str, rgba: &str| {
-        format!(
-            "<visual><geometry><mesh filename=\"package://vw_hand/meshes/{m}\"/></geometry><material name=\"{mat}\"><color rgba=\"{rgba}\"/></material></visual>"
-        )
-    };
-    let urdf = std::fs::read_to_string(src.join("four_finger.urdf"))
-        .expect("read")
-        .replace(
-            r#"<link name="f0_l1"/>"#,
-            &format!(
-                r#"<link name="f0_l1">{}</link>"#,
-                mesh("link.stl", "m0", "1 0 0 1")
-            ),
-        )
-        .replace(
-            r#"<link name="f2_l1"/>"#,
-            &format!(
-                r#"<link name="f2_l1">{}</link>"#,
-                mesh("link.stl", "m2", "0 1 0 1")
-            ),
-        )
-        .replace(
-            r#"<link name="palm"/>"#,
-            &format!(
-                r#"<link name="palm">{}</link>"#,
-                mesh(palm_mesh, "back", "0 0 1 1")
-            ),
-        );
-    assert_eq!(urdf.matches("<visual>").count(), 3);
-    std::fs::write(hand.join("four_finger.urdf"), urdf).unwrap();
-    let toml = std::fs::read_to_string(src.join("model.toml"))
-        .expect("read")
-        .replace(
-            "u0 = [0.0, 0.0, 60.0, 0.0, 0.0, 0.0]",
-            "u0 = [0.0, 0.0, 70.0, 0.0, 0.0, 0.0]\nshape = \"sphere\"\nradius = 50.0",
-        );
-    assert!(toml.contains("shape = "));
-    std::fs::write(hand.join("model.toml"), toml).unwrap();
-    hand
+    mesh::coloured_four_finger(root, "vw_hand", palm_mesh, [0.0, 20.0], &|_| {})
 }
 
 /// `graspc view hand --package-path root/pkgs -o OUT [extra]`; the output and the page.

@@ -93,3 +93,85 @@ pub fn obj(tris: &[Triangle]) -> String {
     }
     s
 }
+
+/// Write the coloured four-finger hand of the picture tests under `root`: the package
+/// `package` (meshes) in `root/pkgs`, the model in `root/hand`. The hand is the metre
+/// test hand tests/data/four_finger (fingers at 50 mm on the x and y axes, links up z,
+/// q = 0 straight up, tips at z = 70 mm) with a ball of radius 50 mm at (0, 0, 70) (its
+/// surface through the four tips). Finger 0's (at x = 50) and finger 2's (at x = −50)
+/// first links carry the box mesh `link.stl`, x, y ∈ [−8, 8], z ∈ [0, 40] mm of the link
+/// frame, red and green; the palm carries `palm_mesh` in blue (`back.stl`: the box
+/// x ∈ [−10, 10], y ∈ [75, 85], z ∈ `back_z` mm, behind the ball in the x-z view; any
+/// other name is whatever `extra` writes, or missing). `extra` writes further meshes
+/// into the package's `meshes` folder.
+pub fn coloured_four_finger(
+    root: &std::path::Path,
+    package: &str,
+    palm_mesh: &str,
+    back_z: [f64; 2],
+    extra: &dyn Fn(&std::path::Path),
+) -> std::path::PathBuf {
+    let pkg = root.join("pkgs").join(package);
+    std::fs::create_dir_all(pkg.join("meshes")).unwrap();
+    std::fs::write(
+        pkg.join("package.xml"),
+        format!("<package format=\"3\"><name>{package}</name></package>\n"),
+    )
+    .unwrap();
+    std::fs::write(
+        pkg.join("meshes/link.stl"),
+        binary_stl(&box_triangles([-0.008, -0.008, 0.0], [0.008, 0.008, 0.04])),
+    )
+    .unwrap();
+    std::fs::write(
+        pkg.join("meshes/back.stl"),
+        binary_stl(&box_triangles(
+            [-0.01, 0.075, 1e-3 * back_z[0]],
+            [0.01, 0.085, 1e-3 * back_z[1]],
+        )),
+    )
+    .unwrap();
+    extra(&pkg.join("meshes"));
+    let hand = root.join("hand");
+    std::fs::create_dir_all(&hand).unwrap();
+    let src = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/four_finger");
+    let mesh = |m: &str, mat: &str, rgba: &str| {
+        format!(
+            "<visual><geometry><mesh filename=\"package://{package}/meshes/{m}\"/></geometry><material name=\"{mat}\"><color rgba=\"{rgba}\"/></material></visual>"
+        )
+    };
+    let urdf = std::fs::read_to_string(src.join("four_finger.urdf"))
+        .expect("read")
+        .replace(
+            r#"<link name="f0_l1"/>"#,
+            &format!(
+                r#"<link name="f0_l1">{}</link>"#,
+                mesh("link.stl", "m0", "1 0 0 1")
+            ),
+        )
+        .replace(
+            r#"<link name="f2_l1"/>"#,
+            &format!(
+                r#"<link name="f2_l1">{}</link>"#,
+                mesh("link.stl", "m2", "0 1 0 1")
+            ),
+        )
+        .replace(
+            r#"<link name="palm"/>"#,
+            &format!(
+                r#"<link name="palm">{}</link>"#,
+                mesh(palm_mesh, "back", "0 0 1 1")
+            ),
+        );
+    assert_eq!(urdf.matches("<visual>").count(), 3);
+    std::fs::write(hand.join("four_finger.urdf"), urdf).unwrap();
+    let toml = std::fs::read_to_string(src.join("model.toml"))
+        .expect("read")
+        .replace(
+            "u0 = [0.0, 0.0, 60.0, 0.0, 0.0, 0.0]",
+            "u0 = [0.0, 0.0, 70.0, 0.0, 0.0, 0.0]\nshape = \"sphere\"\nradius = 50.0",
+        );
+    assert!(toml.contains("shape = "));
+    std::fs::write(hand.join("model.toml"), toml).unwrap();
+    hand
+}
