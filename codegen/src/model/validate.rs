@@ -1154,9 +1154,9 @@ pub const MAX_HAND_SIZE: f64 = 10_000.0;
 /// `xyz` and the object's size (its declared shape's extent). A mismatch is a hand and an
 /// object more than [`UNIT_RATIO`] apart (either way), contact offsets more than that
 /// larger than the hand or the object (a contact near its link's origin is legitimate,
-/// so small offsets are not one), or a hand larger than [`MAX_HAND_SIZE`] (what is left
-/// to see of a millimetre URDF read as metres without a shape). Sizes that are zero take
-/// no part.
+/// so small offsets are not one), or, without a shape, a hand larger than
+/// [`MAX_HAND_SIZE`] (what is left to see of a millimetre URDF read as metres). Sizes
+/// that are zero take no part.
 pub(super) fn unit_mismatch(file: &Path, model: &Model) -> Option<ModelError> {
     let hand = hand_size(model);
     let offsets = model
@@ -1170,7 +1170,9 @@ pub(super) fn unit_mismatch(file: &Path, model: &Model) -> Option<ModelError> {
         (some(hand) && some(object) && (hand > UNIT_RATIO * object || object > UNIT_RATIO * hand))
             || (some(hand) && offsets > UNIT_RATIO * hand)
             || (some(object) && offsets > UNIT_RATIO * object);
-    let huge = hand > MAX_HAND_SIZE;
+    // with a shape, the hand is compared with the object instead (a grasp may be large:
+    // tests/metrics.rs scales one 1000 times)
+    let huge = model.shape.is_none() && hand > MAX_HAND_SIZE;
     if !apart && !huge {
         return None;
     }
