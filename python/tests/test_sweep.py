@@ -105,7 +105,11 @@ def test_sweep_iter_names_a_bad_line_counted_from_the_first_case():
 
 
 def _interrupt_after(seconds):
-    """SIGINT to this process from a timer thread, as Ctrl-C would send it."""
+    """SIGINT to this process from a timer thread, as Ctrl-C would send it. Python's own
+    SIGINT handler is installed first: a process started in the background by a
+    non-interactive shell (a CI script's `cmd &`) inherits SIGINT ignored, and Python then
+    leaves it ignored, so no KeyboardInterrupt could arise whatever graspc does."""
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     t = threading.Timer(seconds, lambda: signal.raise_signal(signal.SIGINT))
     t.start()
     return t
