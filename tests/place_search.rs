@@ -293,16 +293,13 @@ fn a_pad_axis_beside_a_normal_or_on_a_soft_contact_is_refused() {
     }
 }
 
-#[test]
-fn pads_too_wide_for_the_ball_are_listed_with_their_collisions_and_not_accepted() {
-    let root = cli::tmp("place_search", "crowded");
-    // 40 mm wide pads on a 12 mm ball: two neighbouring pads, 90° apart around it, each
-    // reach 20 mm to the side of its finger's plane, past the other's pad plane at 12 mm
-    let hand = write_hand(&root, 40.0);
-    let pkgs = root.join("pkgs");
-    let o = cli::graspc(&[
+/// `place HAND` on the crowded pads' 12 mm ball at (0, 0, 70), free, with `--top K`, the
+/// hand's package folder and `extra`.
+fn place_crowded(hand: &Path, pkgs: &Path, top: usize, extra: &[&str]) -> std::process::Output {
+    let top = top.to_string();
+    let mut a = vec![
         "place",
-        s(&hand),
+        s(hand),
         "--object",
         "sphere",
         "--radius",
@@ -311,11 +308,22 @@ fn pads_too_wide_for_the_ball_are_listed_with_their_collisions_and_not_accepted(
         "0,0,70",
         "--free-object",
         "--top",
-        "32",
+        &top,
         "--package-path",
-        s(&pkgs),
-        "--json",
-    ]);
+        s(pkgs),
+    ];
+    a.extend_from_slice(extra);
+    cli::graspc(&a)
+}
+
+#[test]
+fn pads_too_wide_for_the_ball_are_listed_with_their_collisions_and_not_accepted() {
+    let root = cli::tmp("place_search", "crowded");
+    // 40 mm wide pads on a 12 mm ball: two neighbouring pads, 90° apart around it, each
+    // reach 20 mm to the side of its finger's plane, past the other's pad plane at 12 mm
+    let hand = write_hand(&root, 40.0);
+    let pkgs = root.join("pkgs");
+    let o = place_crowded(&hand, &pkgs, 32, &["--json"]);
     // listed, none accepted: exit 3 (as a placement not found), the list printed
     assert_eq!(o.status.code(), Some(3), "{}", cli::stderr(&o));
     let v = cli::json(&o);
@@ -343,23 +351,7 @@ fn pads_too_wide_for_the_ball_are_listed_with_their_collisions_and_not_accepted(
     assert!(placed > 0 && with_link_collisions >= placed, "{v}");
     // and -o refuses to write any of them
     let out = root.join("placed");
-    let o = cli::graspc(&[
-        "place",
-        s(&hand),
-        "--object",
-        "sphere",
-        "--radius",
-        "12",
-        "--center",
-        "0,0,70",
-        "--free-object",
-        "--top",
-        "3",
-        "--package-path",
-        s(&pkgs),
-        "-o",
-        s(&out),
-    ]);
+    let o = place_crowded(&hand, &pkgs, 3, &["-o", s(&out)]);
     assert_eq!(o.status.code(), Some(3), "{}", cli::stderr(&o));
     assert!(
         cli::stderr(&o).contains("no accepted placement"),
@@ -428,24 +420,7 @@ fn an_srdf_disables_the_link_pairs_it_lists() {
     let root = cli::tmp("place_search", "srdf");
     let hand = write_hand(&root, 40.0);
     let pkgs = root.join("pkgs");
-    let run = |hand: &Path| {
-        cli::graspc(&[
-            "place",
-            s(hand),
-            "--object",
-            "sphere",
-            "--radius",
-            "12",
-            "--center",
-            "0,0,70",
-            "--free-object",
-            "--top",
-            "32",
-            "--package-path",
-            s(&pkgs),
-            "--json",
-        ])
-    };
+    let run = |hand: &Path| place_crowded(hand, &pkgs, 32, &["--json"]);
     let before = cli::json(&run(&hand));
     let pairs_before = before["checked_link_pairs"].as_u64().unwrap();
     let mut srdf = String::from("<?xml version=\"1.0\"?>\n<robot name=\"ff\">\n");
