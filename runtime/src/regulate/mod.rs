@@ -56,6 +56,7 @@ mod task;
 mod workspace;
 
 pub use metric::{Metric, spd_distance};
+pub use step::{InequalityScratch, inequality_step};
 pub use task::{REPEATED_GAP, TaskAxis, TaskKind, TaskTerm, eig2, plane_basis};
 
 pub use driver::{

@@ -669,6 +669,49 @@ fn null_space_step(
     w.z = z;
 }
 
+/// The buffers of [`inequality_step`], sized once (no allocation per step).
+#[derive(Debug, Clone)]
+pub struct InequalityScratch(Scratch);
+
+impl InequalityScratch {
+    /// Buffers for at most `rows` residual entries or constraint rows and `cols` step
+    /// variables.
+    pub fn new(rows: usize, cols: usize) -> InequalityScratch {
+        InequalityScratch(Scratch::new(rows.max(1), cols.max(1)))
+    }
+}
+
+/// The regulation's inequality-constrained trust-region step, for other optimisers over
+/// the equilibrium manifold (the facade's preload): min ½‖r + J s‖² + ½μ‖s‖² subject to
+/// the linearised constraints g + G s ≥ 0 (each row keeping a tenth of a satisfied
+/// constraint's slack, a violated one restored to [`crate::FORCE_TOLERANCE`]), μ ≥ 0
+/// raised until ‖s‖ ≤ `radius`. `j` is `r.len() × n` and `gm` `g.len() × n`, both
+/// column-major; the step is written into `out[..n]`. Sizes outside the scratch's are
+/// refused (`false`, `out` untouched).
+#[allow(clippy::too_many_arguments)]
+pub fn inequality_step(
+    j: &[f64],
+    n: usize,
+    r: &[f64],
+    g: &[f64],
+    gm: &[f64],
+    radius: f64,
+    w: &mut InequalityScratch,
+    out: &mut [f64],
+) -> bool {
+    let (m, nc) = (r.len(), g.len());
+    let fits = j.len() == m * n
+        && gm.len() == nc * n
+        && out.len() >= n
+        && w.0.svd_v.len() >= n * n
+        && w.0.r0.len() >= m.max(nc);
+    if !fits {
+        return false;
+    }
+    qp_step(j, n, r, g, gm, radius, &mut w.0, out);
+    true
+}
+
 /// The Levenberg-Marquardt step of [`lm_step`] (on the `r.len() × n` `j`) subject to the
 /// linearised contact constraints g + G s ≥ 0 (`g.len() × n` column-major `gm`; an
 /// active-set method: the most violated constraint joins the active set, held as an
