@@ -203,6 +203,9 @@ pub struct Model {
     /// URDF position limits of the actuated joints (q order; absolute, rad or mm), when
     /// the URDF gives them (revolute and prismatic joints; continuous joints have none).
     pub joint_limits: Vec<Option<(f64, f64)>>,
+    /// URDF `<limit effort>` of the actuated joints (q order; N·mm for revolute, N for
+    /// prismatic joints), when the URDF gives a positive one.
+    pub joint_efforts: Vec<Option<f64>>,
     /// The URDF file.
     pub urdf_file: PathBuf,
     /// The SRDF file whose `<disable_collisions>` pairs the collision checks skip
@@ -385,6 +388,10 @@ pub fn parse_with(
         .iter()
         .map(|j| tree.joint(j).and_then(|u| u.limit))
         .collect();
+    let joint_efforts = joints
+        .iter()
+        .map(|j| tree.joint(j).and_then(|u| u.effort))
+        .collect();
     let mut model = Model {
         name: name.to_string(),
         dir: dir.to_path_buf(),
@@ -407,6 +414,7 @@ pub fn parse_with(
         shape,
         root_link: root,
         joint_limits,
+        joint_efforts,
         urdf_file: urdf_path,
         srdf_file,
         urdf_unit: unit,

@@ -17,6 +17,8 @@ pub(super) struct UrdfJoint {
     pub(super) mimic: Option<(String, f64, f64)>,
     pub(super) child: String,
     pub(super) limit: Option<(f64, f64)>,
+    /// The `<limit effort>` (N·mm for revolute, N for prismatic joints), when positive.
+    pub(super) effort: Option<f64>,
 }
 
 pub(super) struct UrdfTree {
@@ -144,6 +146,20 @@ impl UrdfTree {
                 }
                 _ => None,
             };
+            // the actuator's effort limit: N·m (in the URDF's length unit) for revolute
+            // joints, N for prismatic ones; 0, what an absent attribute reads as, is none
+            let effort = match j.joint_type {
+                T::Revolute | T::Continuous | T::Prismatic
+                    if j.limit.effort.is_finite() && j.limit.effort > 0.0 =>
+                {
+                    Some(if j.joint_type == T::Prismatic {
+                        j.limit.effort
+                    } else {
+                        j.limit.effort * unit
+                    })
+                }
+                _ => None,
+            };
             joints.push(UrdfJoint {
                 name: j.name.clone(),
                 parent: j.parent.link.clone(),
@@ -153,6 +169,7 @@ impl UrdfTree {
                 mimic,
                 child: j.child.link.clone(),
                 limit,
+                effort,
             });
         }
         for j in &joints {
