@@ -142,6 +142,14 @@ pub fn write_model(
 ) -> Result<(), Error> {
     // read before anything is written: OUT_DIR may be the model's own directory
     let files = placed_model(model, shape, p, roots)?;
+    write_model_files(&files, out)
+}
+
+/// Write a model directory's files ([`graspc::place::PlacedModel`], from `place`,
+/// `design-synergy` or `preload`) into `out` whole: every file goes into a temporary
+/// directory beside `out`, which then takes `out`'s place, so a failure on the way
+/// leaves the old `out` (or none). `out` is checked by [`check_out_dir`].
+pub fn write_model_files(files: &graspc::place::PlacedModel, out: &Path) -> Result<(), Error> {
     let mut meshes = Vec::new();
     for (name, from) in &files.copies {
         use std::io::Read;
@@ -217,11 +225,13 @@ pub fn check_out_dir(out: &Path) -> Result<(), Error> {
                 .ok()?;
             Some(line)
         });
-    if first_line.is_some_and(|l| l.starts_with(PLACED_HEADER)) {
+    if first_line.is_some_and(|l| {
+        l.starts_with(PLACED_HEADER) || l.starts_with(graspc::place::WRITTEN_HEADER)
+    }) {
         Ok(())
     } else {
         Err(refuse(
-            "the directory exists and is not an earlier `graspc place` output (no model.toml beginning `# Placed by`); it would be replaced whole, so give a new or empty directory".into(),
+            "the directory exists and is not an earlier graspc output (no model.toml beginning `# Placed by` or `# Written by`); it would be replaced whole, so give a new or empty directory".into(),
         ))
     }
 }

@@ -838,6 +838,11 @@ pub struct PlacedModel {
 /// one that begins with it to be an earlier placement.
 pub const PLACED_HEADER: &str = "# Placed by `graspc place`";
 
+/// The first line of a model directory another command wrote from a model
+/// (`design-synergy -o`, `preload -o`): a tool may replace a directory that begins with
+/// it or with [`PLACED_HEADER`].
+pub const WRITTEN_HEADER: &str = "# Written by `graspc";
+
 /// The placed model: `model.toml` with the new q0, u0 and shape (contacts' {O} defaults
 /// to {H} at the new start), and the URDF to copy beside it. Reads the model's files
 /// (the URDF bounded by [`graspc_codegen::limits::MAX_FILE_BYTES`]); writes nothing.
@@ -847,20 +852,84 @@ pub fn placed_model(
     p: &Placement,
     roots: &crate::geometry::PackageRoots,
 ) -> Result<PlacedModel, Error> {
+    let header = format!(
+        "{PLACED_HEADER} from {}: fingertips on a {} (largest surface distance {:.2e} mm, normal error {:.2e} rad).\n",
+        model.name,
+        shape.kind_name(),
+        p.max_surface_distance,
+        p.max_normal_error
+    );
+    model_copy(model, roots, PLACED_HEADER, &header, &mut |doc| {
+        let arr = |v: &[f64]| toml_edit::Value::Array(v.iter().copied().collect());
+        if let Some(h) = doc.get_mut("hand").and_then(|h| h.as_table_like_mut()) {
+            set_like(h, "q0", arr(&p.q0));
+        }
+        if let Some(o) = doc.get_mut("object").and_then(|o| o.as_table_like_mut()) {
+            set_like(o, "u0", arr(&p.u0));
+            let planar = model.kind == Kind::Planar;
+            let (radius, size, length) = match shape {
+                Shape::Sphere { radius } => (Some(radius), None, None),
+                Shape::Cylinder { radius, length } => {
+                    (Some(radius), None, length.is_finite().then_some(length))
+                }
+                Shape::Box { size } => (
+                    None,
+                    Some(size[..if planar { 2 } else { 3 }].to_vec()),
+                    None,
+                ),
+            };
+            set_like(o, "shape", toml_edit::Value::from(shape.kind_name()));
+            for (key, v) in [
+                ("radius", radius.map(toml_edit::Value::from)),
+                ("size", size.map(|s| arr(&s))),
+                ("length", length.map(toml_edit::Value::from)),
+            ] {
+                match v {
+                    Some(v) => set_like(o, key, v),
+                    None => {
+                        o.remove(key);
+                    }
+                }
+            }
+        }
+        if let Some(cs) = doc
+            .get_mut("contact")
+            .and_then(|c| c.as_array_of_tables_mut())
+        {
+            for c in cs.iter_mut() {
+                // {O} = {H} at the placed start; a prescribed object point was matched
+                for k in ["object_xyz", "object_rpy", "gap"] {
+                    c.remove(k);
+                }
+            }
+        }
+        Ok(())
+    })
+}
+
+/// A copy of `model`'s directory with `model.toml` edited by `edit` (toml_edit, in
+/// place: comments, key order and every value it does not touch stay byte for byte),
+/// `header` as its first line (an earlier first line beginning with `replaces` is
+/// replaced, not stacked), the URDF copied beside it (its meshes relocated, see
+/// [`PlacedModel::copies`]) and the SRDF. Reads the model's files; writes nothing.
+pub fn model_copy(
+    model: &Model,
+    roots: &crate::geometry::PackageRoots,
+    replaces: &str,
+    header: &str,
+    edit: &mut dyn FnMut(&mut toml_edit::DocumentMut) -> Result<(), Error>,
+) -> Result<PlacedModel, Error> {
     let src_file = model.dir.join("model.toml");
     let text = std::fs::read_to_string(&src_file).map_err(|e| Error::InputFile {
         file: src_file.clone(),
         message: format!("cannot read: {e}"),
     })?;
-    // edited in place (toml_edit): comments, key order and every value but the placed
-    // ones stay byte for byte
     let mut doc: toml_edit::DocumentMut =
         text.parse()
             .map_err(|e: toml_edit::TomlError| Error::InputFile {
                 file: src_file.clone(),
                 message: e.to_string(),
             })?;
-    let arr = |v: &[f64]| toml_edit::Value::Array(v.iter().copied().collect());
     let urdf_name = urdf_copy_name(&model.urdf_file);
     set(
         doc.as_table_mut(),
@@ -879,62 +948,13 @@ pub fn placed_model(
             toml_edit::Value::from(n.as_str()),
         );
     }
-    if let Some(h) = doc.get_mut("hand").and_then(|h| h.as_table_like_mut()) {
-        set_like(h, "q0", arr(&p.q0));
-    }
-    if let Some(o) = doc.get_mut("object").and_then(|o| o.as_table_like_mut()) {
-        set_like(o, "u0", arr(&p.u0));
-        let planar = model.kind == Kind::Planar;
-        let (radius, size, length) = match shape {
-            Shape::Sphere { radius } => (Some(radius), None, None),
-            Shape::Cylinder { radius, length } => {
-                (Some(radius), None, length.is_finite().then_some(length))
-            }
-            Shape::Box { size } => (
-                None,
-                Some(size[..if planar { 2 } else { 3 }].to_vec()),
-                None,
-            ),
-        };
-        set_like(o, "shape", toml_edit::Value::from(shape.kind_name()));
-        for (key, v) in [
-            ("radius", radius.map(toml_edit::Value::from)),
-            ("size", size.map(|s| arr(&s))),
-            ("length", length.map(toml_edit::Value::from)),
-        ] {
-            match v {
-                Some(v) => set_like(o, key, v),
-                None => {
-                    o.remove(key);
-                }
-            }
-        }
-    }
-    if let Some(cs) = doc
-        .get_mut("contact")
-        .and_then(|c| c.as_array_of_tables_mut())
-    {
-        for c in cs.iter_mut() {
-            // {O} = {H} at the placed start; a prescribed object point was matched
-            for k in ["object_xyz", "object_rpy", "gap"] {
-                c.remove(k);
-            }
-        }
-    }
+    edit(&mut doc)?;
     let mut body = doc.to_string();
-    // an earlier placement's header is replaced, not stacked
-    if body.starts_with(PLACED_HEADER) {
+    if body.starts_with(replaces) {
         body = body
             .split_once('\n')
             .map_or(String::new(), |(_, rest)| rest.to_string());
     }
-    let header = format!(
-        "{PLACED_HEADER} from {}: fingertips on a {} (largest surface distance {:.2e} mm, normal error {:.2e} rad).\n",
-        model.name,
-        shape.kind_name(),
-        p.max_surface_distance,
-        p.max_normal_error
-    );
     let urdf = graspc_codegen::limits::read_bounded(
         &model.urdf_file,
         graspc_codegen::limits::MAX_FILE_BYTES,
@@ -944,7 +964,7 @@ pub fn placed_model(
         copies.push((srdf_copy_name.clone().unwrap_or_default(), srdf.clone()));
     }
     Ok(PlacedModel {
-        model_toml: header + &body,
+        model_toml: header.to_string() + &body,
         urdf_name,
         urdf,
         copies,
@@ -1010,8 +1030,9 @@ fn set(t: &mut toml_edit::Table, key: &str, v: toml_edit::Value) {
     set_like(t, key, v);
 }
 
-/// [`set`] for any table-like (a table or an inline table).
-fn set_like(t: &mut dyn toml_edit::TableLike, key: &str, mut v: toml_edit::Value) {
+/// Set `key` of the table-like `t` (a table or an inline table) to `v`, keeping the old
+/// value's place and its surrounding whitespace and comment; a new key goes at the end.
+pub fn set_like(t: &mut dyn toml_edit::TableLike, key: &str, mut v: toml_edit::Value) {
     match t.get_mut(key).and_then(|i| i.as_value_mut()) {
         Some(old) => {
             *v.decor_mut() = old.decor().clone();
