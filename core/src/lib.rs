@@ -14,6 +14,7 @@
 pub mod compiled;
 pub mod analysis;
 pub mod api;
+pub mod design;
 pub mod errors;
 pub mod fk;
 pub mod geometry;
@@ -22,6 +23,7 @@ pub mod interpreted;
 pub mod loaded;
 pub mod mjcf;
 pub mod place;
+pub mod preload;
 pub mod regulation;
 pub mod scene;
 pub mod schema;

@@ -98,6 +98,7 @@ impl RegulateOutput {
             tol: Some(self.tol),
             kq_names: self.kq_names.clone(),
             sigma_names: self.sigma_names.clone(),
+            residual_labels: None,
         }
     }
 }
@@ -915,4 +916,8 @@ pub struct Convergence {
     pub kq_names: Vec<String>,
     /// Names of the synergies (σ legend), one per entry of each record's `sigma`.
     pub sigma_names: Vec<String>,
+    /// What the first panel's `compliance_residual` series is when it is not the
+    /// compliance residual: (legend, panel title, axis) — the preload's largest friction
+    /// usage.
+    pub residual_labels: Option<[String; 3]>,
 }

@@ -253,6 +253,7 @@ where
         tol: Some(opts.tol.max(opts.accept_tol)),
         kq_names,
         sigma_names,
+        residual_labels: None,
     };
     Ok(RoundTrip {
         convergence,

@@ -259,8 +259,15 @@ pub fn plot(c: &Convergence) -> Result<String, Error> {
     let series = |f: &dyn Fn(&IterationOutput) -> f64| -> Vec<(f64, f64)> {
         xs.iter().copied().zip(h.iter().map(f)).collect()
     };
+    let labels = c.residual_labels.clone().unwrap_or_else(|| {
+        [
+            "compliance residual (42)".into(),
+            "compliance residual ‖C_des − C_g‖/‖C_des‖ (W_c metric), log scale".into(),
+            "residual (1)".into(),
+        ]
+    });
     let mut residual = vec![Curve {
-        label: "compliance residual (42)".into(),
+        label: labels[0].clone(),
         colour: RESIDUAL_LINE,
         points: series(&|r| r.compliance_residual),
         markers: Some(RESIDUAL_MARKER),
@@ -327,14 +334,7 @@ pub fn plot(c: &Convergence) -> Result<String, Error> {
             .map_err(plot_err)?;
         }
         let areas = body.split_evenly((PANELS as usize, 1));
-        panel(
-            &areas[0],
-            "compliance residual ‖C_des − C_g‖/‖C_des‖ (W_c metric), log scale",
-            "residual (1)",
-            &residual,
-            true,
-            n_iter,
-        )?;
+        panel(&areas[0], &labels[1], &labels[2], &residual, true, n_iter)?;
         panel(
             &areas[1],
             "trust radius of the next step, log scale",
