@@ -11,10 +11,12 @@ use graspc::errors::Error;
 use graspc_runtime::regulate::OuterStop;
 
 mod analyze;
+mod design;
 mod example;
 mod export;
 mod figures;
 mod paper;
+mod preload;
 mod report;
 mod sweep;
 mod view;
@@ -81,6 +83,14 @@ pub enum Command {
     /// controllable internal forces, quality measures (ε, isotropy, ellipsoids) and the
     /// compliance axes (docs/analysis.md).
     Analyze(analyze::AnalyzeCommand),
+    /// Find the synergy references (and joint stiffness) inside their bounds that hold
+    /// the object best at a total grip force: the smallest friction margin maximised
+    /// over the contacts and the wrenches held (docs/design.md, "Preload").
+    Preload(preload::PreloadCommand),
+    /// Design a synergy: the joint-reference direction whose first-order internal force
+    /// holds best without moving the object, added to a copy of the model (docs/design.md,
+    /// "Synergy design").
+    DesignSynergy(design::DesignCommand),
     /// Evaluate E, Φ_d*, Φ_i*, the named blocks and C_g at a given state (no solve).
     Eval {
         /// A models/NAME directory or the name of a compiled-in model.
@@ -393,6 +403,8 @@ impl Cli {
             Command::Compliance { json, .. }
             | Command::Regulate(RegulateCommand { json, .. })
             | Command::Analyze(analyze::AnalyzeCommand { json, .. })
+            | Command::Preload(preload::PreloadCommand { json, .. })
+            | Command::DesignSynergy(design::DesignCommand { json, .. })
             | Command::Eval { json, .. }
             | Command::Paper { json, .. }
             | Command::Fk { json, .. }
@@ -415,6 +427,8 @@ impl Cli {
             Command::Compliance { model, .. }
             | Command::Regulate(RegulateCommand { model, .. })
             | Command::Analyze(analyze::AnalyzeCommand { model, .. })
+            | Command::Preload(preload::PreloadCommand { model, .. })
+            | Command::DesignSynergy(design::DesignCommand { model, .. })
             | Command::Eval { model, .. }
             | Command::Fk { model, .. }
             | Command::Place { model, .. }
@@ -680,6 +694,8 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
         }
         Command::Regulate(c) => regulate(c.into_args(strict)),
         Command::Analyze(c) => analyze::run(c, strict),
+        Command::Preload(c) => preload::run(c),
+        Command::DesignSynergy(c) => design::run(c, &package_path),
         Command::Sweep(c) => sweep::run_cli(c.into_args(strict)),
         Command::Export(c) => c.run(),
         Command::Paper { json, figures } => {
