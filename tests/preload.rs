@@ -594,3 +594,31 @@ fn bad_preload_input_is_named() {
         stderr(&o)
     );
 }
+
+/// README's and docs/cli.md's preload example prints what graspc prints.
+#[test]
+fn the_documented_example_is_what_graspc_prints() {
+    let o = graspc(&[
+        "preload",
+        "dlr_hit_ii",
+        "--w",
+        "0,0,-0.1,0,0,0",
+        "--sigma",
+        "0.1",
+        "--grip",
+        "2",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    let head: Vec<&str> = out.lines().take(4).collect();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for doc in ["README.md", "docs/cli.md"] {
+        let text = std::fs::read_to_string(root.join(doc)).expect("doc");
+        let block = text
+            .split("$ graspc preload dlr_hit_ii --w 0,0,-0.1,0,0,0 --sigma 0.1 --grip 2 | head -4\n")
+            .nth(1)
+            .unwrap_or_else(|| panic!("{doc} shows the example"));
+        let shown: Vec<&str> = block.lines().take(4).collect();
+        assert_eq!(shown, head, "{doc}");
+    }
+}
