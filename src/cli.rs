@@ -52,6 +52,10 @@ pub struct Cli {
     /// an error), and a `place` object of such a size.
     #[arg(long = "allow-units", global = true)]
     pub allow_units: bool,
+    /// Start from the unloaded state (σ = 0) even where the model declares `[operating]
+    /// sigma`, which every command otherwise reaches by continuation first.
+    #[arg(long = "from-unloaded", global = true)]
+    pub from_unloaded: bool,
     /// The command.
     #[command(subcommand)]
     pub command: Command,
@@ -545,7 +549,8 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
     graspc_cli::models::set_options(
         graspc::codegen::LoadOptions::new()
             .with_lock(&cli.lock)
-            .with_allow_units(cli.allow_units),
+            .with_allow_units(cli.allow_units)
+            .with_from_unloaded(cli.from_unloaded),
     );
     match cli.command {
         Command::Place {
@@ -694,7 +699,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
         }
         Command::Regulate(c) => regulate(c.into_args(strict)),
         Command::Analyze(c) => analyze::run(c, strict),
-        Command::Preload(c) => preload::run(c),
+        Command::Preload(c) => preload::run(c, &package_path),
         Command::DesignSynergy(c) => design::run(c, &package_path),
         Command::Sweep(c) => sweep::run_cli(c.into_args(strict)),
         Command::Export(c) => c.run(),

@@ -615,10 +615,111 @@ fn the_documented_example_is_what_graspc_prints() {
     for doc in ["README.md", "docs/cli.md"] {
         let text = std::fs::read_to_string(root.join(doc)).expect("doc");
         let block = text
-            .split("$ graspc preload dlr_hit_ii --w 0,0,-0.1,0,0,0 --sigma 0.1 --grip 2 | head -4\n")
+            .split(
+                "$ graspc preload dlr_hit_ii --w 0,0,-0.1,0,0,0 --sigma 0.1 --grip 2 | head -4\n",
+            )
             .nth(1)
             .unwrap_or_else(|| panic!("{doc} shows the example"));
         let shown: Vec<&str> = block.lines().take(4).collect();
         assert_eq!(shown, head, "{doc}");
     }
+}
+
+/// `preload -o` writes `[operating] sigma`; every command then starts there, reached by
+/// continuation from the unloaded start: `compliance` answers the equilibrium a direct
+/// solve at that σ finds (to 1e-9), `analyze` and a regulation's first state start there,
+/// and `--from-unloaded` starts at σ = 0.
+#[test]
+fn the_operating_state_written_by_preload_is_where_commands_start() {
+    let dir = tmp("preload", "operating");
+    let placed = tri_hand(&dir);
+    let designed = designed(&dir, &placed);
+    let op = dir.join("operating");
+    let o = graspc(&[
+        "preload",
+        designed.to_str().expect("utf-8"),
+        "--w",
+        "0,0,-0.3,0,0,0",
+        "--sigma",
+        "0,0.05",
+        "-o",
+        op.to_str().expect("utf-8"),
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let answer = numbers(&json(&o)["state"]["sigma"]);
+    let text = std::fs::read_to_string(op.join("model.toml")).expect("model.toml");
+    assert!(text.contains("[operating]"), "{text}");
+    let p = op.to_str().expect("utf-8");
+    let c = json(&graspc(&["compliance", p, "--json"]));
+    let sigma = numbers(&c["state"]["sigma"]);
+    for (a, b) in sigma.iter().zip(&answer) {
+        assert!((a - b).abs() < 1e-15, "{sigma:?} vs {answer:?}");
+    }
+    let direct = json(&graspc(&[
+        "compliance",
+        p,
+        "--from-unloaded",
+        "--sigma",
+        &csv(&answer),
+        "--json",
+    ]));
+    for key in ["u", "q", "f"] {
+        let (a, b) = (numbers(&c["state"][key]), numbers(&direct["state"][key]));
+        for (x, y) in a.iter().zip(&b) {
+            assert!((x - y).abs() < 1e-9, "{key}: {a:?} vs {b:?}");
+        }
+    }
+    let unloaded = json(&graspc(&["compliance", p, "--from-unloaded", "--json"]));
+    assert!(
+        numbers(&unloaded["state"]["sigma"])
+            .iter()
+            .all(|&x| x == 0.0)
+    );
+    let a = json(&graspc(&["analyze", p, "--json"]));
+    assert_eq!(numbers(&a["state"]["sigma"]), sigma);
+    // a regulation towards the operating state's own C_g starts (and stays) there
+    let target = dir.join("target.json");
+    std::fs::write(&target, c["compliance"].to_string()).expect("target");
+    let r = graspc(&[
+        "regulate",
+        p,
+        "--vary",
+        "sigma",
+        "--target",
+        target.to_str().expect("utf-8"),
+        "--json",
+    ]);
+    let r = json(&r);
+    assert_eq!(
+        numbers(&r["history"][0]["sigma"]),
+        sigma,
+        "{}",
+        r["history"][0]
+    );
+    // an operating σ outside the bounds is named
+    let bad = dir.join("bad");
+    std::fs::create_dir_all(&bad).expect("dir");
+    for f in std::fs::read_dir(&op).expect("dir") {
+        let f = f.expect("entry").path();
+        if f.is_file() {
+            std::fs::copy(&f, bad.join(f.file_name().expect("name"))).expect("copy");
+        }
+    }
+    let t = text.replace(
+        &format!(
+            "sigma = [{}]",
+            answer
+                .iter()
+                .map(|x| format!("{x:?}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        "sigma = [0.0, 5.0]",
+    );
+    assert_ne!(t, text, "the test rewrites [operating] sigma");
+    std::fs::write(bad.join("model.toml"), t).expect("write");
+    let o = graspc(&["compliance", bad.to_str().expect("utf-8")]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("operating.sigma[1]"), "{}", stderr(&o));
 }

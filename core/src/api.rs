@@ -559,6 +559,9 @@ pub fn initial_phi_i_as<M: GraspModel>(
     let d = m.dims();
     let mut phi_i = vec![0.0; d.n_i()];
     phi_i[Part::Kq.range(&d)].copy_from_slice(m.kq0());
+    if m.sigma0().len() == d.n_s {
+        phi_i[Part::Sigma.range(&d)].copy_from_slice(m.sigma0());
+    }
     if let Some(kq) = &inputs.kq {
         let kq = check_values(kq_option, kq, d.n_q, true, &|k| input_name(m, Part::Kq, k))?;
         if let Some(i) = kq.iter().position(|&k| k <= 0.0) {
@@ -1076,13 +1079,30 @@ pub fn with_model_warned<J: Job>(
     job: J,
     warn: &mut dyn FnMut(&str),
 ) -> Result<J::Output, Error> {
+    with_model_started(arg, false, job, warn)
+}
+
+/// [`with_model_warned`], started at the model's operating state (`[operating] sigma`,
+/// reached by continuation: [`crate::operating`]) unless `from_unloaded`.
+fn with_model_started<J: Job>(
+    arg: &str,
+    from_unloaded: bool,
+    job: J,
+    warn: &mut dyn FnMut(&str),
+) -> Result<J::Output, Error> {
     let spec = ModelSpec::resolve(arg)?;
     if spec.compiled_is_current()? {
+        // the compiled code keeps the unloaded start; the operating state is the files'
+        let operating = match (from_unloaded, spec.files()) {
+            (false, Some(dir)) => graspc_codegen::model::load(&dir)?.operating_sigma,
+            _ => None,
+        };
         let name = spec.name.as_str();
-        let out: Option<J::Output> =
-            with_compiled_model!(name, |m| job.run(&m, Evaluation::Compiled));
+        let out: Option<Result<J::Output, Error>> = with_compiled_model!(name, |m| {
+            crate::operating::run_at(&m, operating.as_deref(), Evaluation::Compiled, job)
+        });
         if let Some(o) = out {
-            return Ok(o);
+            return o;
         }
         return Err(Error::unknown_model(spec.name.clone()));
     }
@@ -1093,7 +1113,10 @@ pub fn with_model_warned<J: Job>(
     for w in &m.interpreted().system.model.warnings {
         warn(w);
     }
-    Ok(job.run(&m, Evaluation::Interpreted))
+    let operating = (!from_unloaded)
+        .then(|| m.interpreted().system.model.operating_sigma.clone())
+        .flatten();
+    crate::operating::run_at(&m, operating.as_deref(), Evaluation::Interpreted, job)
 }
 
 /// [`with_model_warned`] with the joints `lock` locked (infinite stiffness, q equal to
@@ -1124,20 +1147,24 @@ pub fn with_model_options<J: Job>(
     job: J,
     warn: &mut dyn FnMut(&str),
 ) -> Result<J::Output, Error> {
-    if opts.is_default() {
-        return with_model_warned(arg, job, warn);
+    let plain = opts.clone().with_from_unloaded(false);
+    if plain.is_default() {
+        return with_model_started(arg, opts.from_unloaded, job, warn);
     }
     let spec = ModelSpec::resolve(arg)?;
     let dir = files_for_options(&spec, opts)?;
     if compiled_answers(&spec, &dir, opts)? {
-        return with_model_warned(arg, job, warn);
+        return with_model_started(arg, opts.from_unloaded, job, warn);
     }
     let sys = graspc_codegen::build_system_with(&dir, opts)?;
     for w in &sys.model.warnings {
         warn(w);
     }
+    let operating = (!opts.from_unloaded)
+        .then(|| sys.model.operating_sigma.clone())
+        .flatten();
     let m = crate::InterpretedModel::from_interpreted(graspc_codegen::Interpreted::new(sys));
-    Ok(job.run(&m, Evaluation::Interpreted))
+    crate::operating::run_at(&m, operating.as_deref(), Evaluation::Interpreted, job)
 }
 
 /// The directory of `spec`'s files, needed to load it with the options `opts` (a usage

@@ -22,6 +22,7 @@ pub mod input;
 pub mod interpreted;
 pub mod loaded;
 pub mod mjcf;
+pub mod operating;
 pub mod place;
 pub mod preload;
 pub mod regulation;

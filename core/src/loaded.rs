@@ -14,6 +14,9 @@ use crate::errors::Error;
 pub struct LoadedModel {
     name: String,
     interpreted: Option<Interpreted>,
+    /// `[operating] sigma` unless loaded `from_unloaded` (reached by continuation at
+    /// every [`LoadedModel::run`]).
+    operating: Option<Vec<f64>>,
 }
 
 impl LoadedModel {
@@ -36,20 +39,32 @@ impl LoadedModel {
     /// answers the same.
     pub fn load_with(arg: &str, opts: &LoadOptions) -> Result<Self, Error> {
         let spec = ModelSpec::resolve(arg)?;
-        if !opts.is_default() {
+        let started = |sys: &graspc_codegen::GraspSystem| {
+            (!opts.from_unloaded)
+                .then(|| sys.model.operating_sigma.clone())
+                .flatten()
+        };
+        if !opts.clone().with_from_unloaded(false).is_default() {
             let dir = crate::api::files_for_options(&spec, opts)?;
             if !crate::api::compiled_answers(&spec, &dir, opts)? {
                 let sys = graspc_codegen::build_system_with(&dir, opts)?;
                 return Ok(LoadedModel {
                     name: spec.name,
+                    operating: started(&sys),
                     interpreted: Some(Interpreted::new(sys)),
                 });
             }
         }
         if spec.compiled_is_current()? {
+            // the compiled code keeps the unloaded start; the operating state is the files'
+            let operating = match (opts.from_unloaded, spec.files()) {
+                (false, Some(dir)) => graspc_codegen::model::load(&dir)?.operating_sigma,
+                _ => None,
+            };
             return Ok(LoadedModel {
                 name: spec.name,
                 interpreted: None,
+                operating,
             });
         }
         let Some(dir) = spec.dir else {
@@ -58,6 +73,7 @@ impl LoadedModel {
         let sys = graspc_codegen::build_system(&dir)?;
         Ok(LoadedModel {
             name: spec.name,
+            operating: started(&sys),
             interpreted: Some(Interpreted::new(sys)),
         })
     }
@@ -91,13 +107,20 @@ impl LoadedModel {
         match &self.interpreted {
             Some(interp) => {
                 let m = crate::InterpretedModel::from_interpreted(interp.clone());
-                Ok(job.run(&m, Evaluation::Interpreted))
+                crate::operating::run_at(
+                    &m,
+                    self.operating.as_deref(),
+                    Evaluation::Interpreted,
+                    job,
+                )
             }
             None => {
                 let name = self.name.as_str();
-                let out: Option<J::Output> =
-                    with_compiled_model!(name, |m| job.run(&m, Evaluation::Compiled));
-                out.ok_or_else(|| Error::unknown_model(self.name.clone()))
+                let op = self.operating.as_deref();
+                let out: Option<Result<J::Output, Error>> = with_compiled_model!(name, |m| {
+                    crate::operating::run_at(&m, op, Evaluation::Compiled, job)
+                });
+                out.unwrap_or_else(|| Err(Error::unknown_model(self.name.clone())))
             }
         }
     }

@@ -1065,6 +1065,52 @@ impl api::Job for PreloadJob {
     }
 }
 
+/// The model `model` with the answer as its operating state: `[operating] sigma` set to
+/// the answer's σ and, when k_q was varied, `[stiffness] kq` to its k_q (the start
+/// stiffness), as the files of a model directory ([`crate::place::model_copy`]).
+pub fn operating_model(
+    model: &graspc_codegen::Model,
+    out: &PreloadOutput,
+    roots: &crate::geometry::PackageRoots,
+) -> Result<crate::place::PlacedModel, Error> {
+    let header = format!(
+        "{} preload` from {}: [operating] sigma holds with smallest friction margin {} at a grip of {} N.\n",
+        crate::place::WRITTEN_HEADER,
+        model.name,
+        out.min_friction_margin
+            .map_or("—".to_string(), |t| format!("{t:.4}")),
+        crate::num::Num(out.grip)
+    );
+    let arr = |v: &[f64]| toml_edit::Value::Array(v.iter().copied().collect());
+    let vary_kq = out.varied == "kq,sigma";
+    crate::place::model_copy(
+        model,
+        roots,
+        crate::place::WRITTEN_HEADER,
+        &header,
+        &mut |doc| {
+            let root = doc.as_table_mut();
+            if !root.contains_key("operating") {
+                root.insert("operating", toml_edit::Item::Table(toml_edit::Table::new()));
+            }
+            if let Some(op) = root
+                .get_mut("operating")
+                .and_then(|o| o.as_table_like_mut())
+            {
+                crate::place::set_like(op, "sigma", arr(&out.state.sigma));
+            }
+            if vary_kq
+                && let Some(st) = root
+                    .get_mut("stiffness")
+                    .and_then(|o| o.as_table_like_mut())
+            {
+                crate::place::set_like(st, "kq", arr(&out.state.kq));
+            }
+            Ok(())
+        },
+    )
+}
+
 /// The joint and effort limits of a loaded model file ([`PreloadOptions::limits`]).
 pub fn limits_of(model: &graspc_codegen::Model) -> JointLimits {
     JointLimits {

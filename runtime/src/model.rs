@@ -271,6 +271,12 @@ pub trait GraspModel {
         DefaultAllocator: ModelAllocator<Self::D, Self::I, Self::U>;
     /// Initial joint stiffness (n_q values).
     fn kq0(&self) -> &[f64];
+    /// The start's synergy references σ (#σ values): empty, the default, for the
+    /// unloaded start σ = 0, which generated code keeps; a facade that reaches a model's
+    /// operating state by continuation returns it here.
+    fn sigma0(&self) -> &[f64] {
+        &[]
+    }
     /// Lower joint stiffness bounds (n_q values).
     fn kq_min(&self) -> &[f64];
     /// Upper joint stiffness bounds (n_q values).

@@ -310,7 +310,13 @@ impl api::Job for RoundTripJob {
 
 /// Run the round trip on the model named by `arg`.
 pub fn run(arg: &str, dkq: f64, dsigma: f64) -> Result<RoundTrip, Error> {
-    graspc_cli::models::with_model(arg, RoundTripJob(dkq, dsigma))?
+    // the paper's experiment starts unloaded, whatever the model's [operating] state
+    graspc::api::with_model_options(
+        arg,
+        &graspc_cli::models::options().with_from_unloaded(true),
+        RoundTripJob(dkq, dsigma),
+        &mut |w| note!("graspc: warning: {w}"),
+    )?
 }
 
 /// The table for docs/paper.md and the CLI.

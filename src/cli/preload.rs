@@ -47,13 +47,21 @@ pub struct PreloadCommand {
     /// iteration, the σ path).
     #[arg(long)]
     pub plot: Option<PathBuf>,
+    /// Write the model with the answer as its operating state (`[operating] sigma`, and
+    /// `[stiffness] kq` with --vary kq,sigma) into this directory (new, empty, or an
+    /// earlier graspc output); only for a converged answer.
+    #[arg(short = 'o', long = "out")]
+    pub out: Option<PathBuf>,
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
 }
 
 /// Run the command; the result is the exit status.
-pub fn run(c: PreloadCommand) -> Result<i32, Error> {
+pub fn run(c: PreloadCommand, package_path: &[PathBuf]) -> Result<i32, Error> {
+    if let Some(out) = &c.out {
+        graspc_cli::placed::check_out_dir(out)?;
+    }
     let vary = graspc::regulation::parse_vary(&c.vary)?;
     let wrenches = match (&c.wrench_set, &c.w) {
         (Some(file), _) => graspc::preload::read_wrench_set(file)?,
@@ -71,8 +79,9 @@ pub fn run(c: PreloadCommand) -> Result<i32, Error> {
     }
     // the URDF's joint and effort limits, from the model's files (a compiled-in model
     // without its files runs without them, said so)
-    let limits = match graspc_cli::models::load_model(&c.model) {
-        Ok(m) => graspc::preload::limits_of(&m),
+    let files = graspc_cli::models::load_model(&c.model);
+    let limits = match &files {
+        Ok(m) => graspc::preload::limits_of(m),
         Err(_) => {
             note!(
                 "graspc: note: the files of `{}` are not found: joint and effort limits are not checked",
@@ -105,6 +114,21 @@ pub fn run(c: PreloadCommand) -> Result<i32, Error> {
         );
         graspc_cli::plots::convergence::write(&convergence(&out, title), file)?;
         note!("graspc: wrote {}", graspc_cli::output::shown(file));
+    }
+    if let Some(dir) = &c.out {
+        if out.stop_reason != "converged" {
+            note!(
+                "graspc: not writing {}: the preload did not converge ({})",
+                graspc_cli::output::shown(dir),
+                out.stop_reason
+            );
+        } else {
+            let model = files?;
+            let roots = graspc::geometry::PackageRoots::new(&model.urdf_file, package_path);
+            let written = graspc::preload::operating_model(&model, &out, &roots)?;
+            graspc_cli::placed::write_model_files(&written, dir)?;
+            note!("graspc: wrote {}", graspc_cli::output::shown(dir));
+        }
     }
     let failure = match out.stop_reason.as_str() {
         "converged" => None,

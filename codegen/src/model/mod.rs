@@ -206,6 +206,10 @@ pub struct Model {
     /// URDF `<limit effort>` of the actuated joints (q order; N·mm for revolute, N for
     /// prismatic joints), when the URDF gives a positive one.
     pub joint_efforts: Vec<Option<f64>>,
+    /// `[operating] sigma`: the synergy references the hand is operated at, which the
+    /// commands reach from the unloaded start by continuation (docs/design.md,
+    /// "Operating state"); the generated code keeps the unloaded start.
+    pub operating_sigma: Option<Vec<f64>>,
     /// The URDF file.
     pub urdf_file: PathBuf,
     /// The SRDF file whose `<disable_collisions>` pairs the collision checks skip
@@ -275,6 +279,9 @@ pub struct LoadOptions {
     /// Accept a hand, contact offsets and object whose sizes disagree by more than a
     /// factor of 100 ([`ModelError::UnitMismatch`]): the mismatch becomes a warning.
     pub allow_units: bool,
+    /// Start from the unloaded state even where the model declares `[operating] sigma`
+    /// (the CLI's `--from-unloaded`; read by the facade, not by the loader).
+    pub from_unloaded: bool,
 }
 
 impl LoadOptions {
@@ -286,6 +293,13 @@ impl LoadOptions {
     /// These options with the joints `lock` locked in addition to the file's.
     pub fn with_lock(mut self, lock: &[String]) -> Self {
         self.lock = lock.to_vec();
+        self
+    }
+
+    /// These options starting every command from the unloaded state (`true`) or from the
+    /// model's `[operating] sigma` (`false`, the default).
+    pub fn with_from_unloaded(mut self, from_unloaded: bool) -> Self {
+        self.from_unloaded = from_unloaded;
         self
     }
 
@@ -369,6 +383,7 @@ pub fn parse_with(
     let (kq0, kq_min, kq_max) = validate::stiffness(&cx, &raw, &joints)?;
     let (names, s, sigma_bounds) = validate::synergy(&cx, &raw, joints.len())?;
     let synergy_compliance = validate::synergy_stiffness(&cx, &raw, names.len())?;
+    let operating_sigma = validate::operating(&cx, &raw, names.len(), sigma_bounds.as_ref())?;
     let root = validate::root_link(&cx, &raw, &tree, &urdf_path)?;
     let contacts = validate::contacts(
         &cx,
@@ -415,6 +430,7 @@ pub fn parse_with(
         root_link: root,
         joint_limits,
         joint_efforts,
+        operating_sigma,
         urdf_file: urdf_path,
         srdf_file,
         urdf_unit: unit,

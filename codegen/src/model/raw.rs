@@ -29,8 +29,16 @@ pub(super) struct RawModel {
     pub(super) object: RawObject,
     pub(super) stiffness: RawStiffness,
     pub(super) synergy: RawSynergy,
+    pub(super) operating: Option<RawOperating>,
     #[serde(default)]
     pub(super) contact: Vec<RawContact>,
+}
+
+/// `[operating]`: the state the hand is operated at, reached from the unloaded start.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawOperating {
+    pub(super) sigma: Spanned<Vec<f64>>,
 }
 
 /// `[hand]`.

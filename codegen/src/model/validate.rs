@@ -599,6 +599,47 @@ pub(super) fn synergy(cx: &Ctx<'_>, raw: &RawModel, n_q: usize) -> Result<Synerg
     Ok((names, s, sigma_bounds))
 }
 
+/// `[operating] sigma`: one finite value per synergy, inside `[sigma_min, sigma_max]`
+/// where the model bounds σ.
+pub(super) fn operating(
+    cx: &Ctx<'_>,
+    raw: &RawModel,
+    n_s: usize,
+    bounds: Option<&(Vec<f64>, Vec<f64>)>,
+) -> Result<Option<Vec<f64>>, ModelError> {
+    let Some(op) = &raw.operating else {
+        return Ok(None);
+    };
+    let v = &op.sigma;
+    if v.get_ref().len() != n_s {
+        return Err(cx.dim(
+            "operating.sigma",
+            v.span(),
+            "values",
+            n_s,
+            v.get_ref().len(),
+        ));
+    }
+    cx.finite("operating.sigma", v.span(), v.get_ref())?;
+    if let Some((lo, hi)) = bounds {
+        for (i, &x) in v.get_ref().iter().enumerate() {
+            if x < lo[i] || x > hi[i] {
+                return Err(cx.invalid(
+                    format!("operating.sigma[{i}]"),
+                    v.span(),
+                    format!(
+                        "{} is outside [sigma_min, sigma_max] = [{}, {}]",
+                        Num(x),
+                        Num(lo[i]),
+                        Num(hi[i])
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(Some(v.get_ref().clone()))
+}
+
 /// `[synergy] stiffness`: k_σ per synergy (one value for all, or one each), positive and
 /// finite, N·mm/rad; returned as the compliance c_σ = 1/k_σ, empty when absent (rigid
 /// synergies).
