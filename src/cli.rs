@@ -15,6 +15,7 @@ mod design;
 mod example;
 mod export;
 mod figures;
+mod new_crate;
 mod paper;
 mod preload;
 mod report;
@@ -135,6 +136,9 @@ pub enum Command {
     /// Export the grasp to another tool's format (`export mjcf`: a MuJoCo model).
     #[command(subcommand)]
     Export(export::ExportCommand),
+    /// Write a crate for a model: a build.rs running graspc-codegen's Builder on a copy of
+    /// the model, a `#![no_std]` lib exporting the model type, a test solving its start.
+    NewCrate(new_crate::NewCrateCommand),
     /// Draw the grasp as SVG: hand, object, contact frames, forces, compliance ellipse,
     /// and the URDF's visuals (meshes as shaded triangles; see --package-path).
     Draw {
@@ -411,6 +415,7 @@ impl Cli {
             | Command::Place { json, .. }
             | Command::Example { json, .. }
             | Command::Bench { json, .. } => *json,
+            Command::NewCrate(c) => c.json,
             Command::Codegen { .. }
             | Command::Draw { .. }
             | Command::View(_)
@@ -438,7 +443,7 @@ impl Cli {
             Command::View(c) => Some(&c.model),
             Command::Export(c) => Some(c.model()),
             Command::Example { model, .. } => Some(model.as_deref().unwrap_or("dlr_hit_ii")),
-            Command::Paper { .. } | Command::Codegen { .. } => None,
+            Command::Paper { .. } | Command::Codegen { .. } | Command::NewCrate(_) => None,
         }
     }
 }
@@ -698,6 +703,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
         Command::DesignSynergy(c) => design::run(c, &package_path),
         Command::Sweep(c) => sweep::run_cli(c.into_args(strict)),
         Command::Export(c) => c.run(),
+        Command::NewCrate(c) => c.run(),
         Command::Paper { json, figures } => {
             if let Some(dir) = figures {
                 if graspc_cli::output::is_stdout(&dir) {

@@ -286,6 +286,23 @@ pub enum CodegenError {
         /// The operating-system error.
         source: std::io::Error,
     },
+    /// [`crate::Builder`] has no output directory: none was given and `OUT_DIR` is not
+    /// set (it is for a build script).
+    #[error(
+        "no output directory: OUT_DIR is not set (run from a build script, or give Builder::out_dir)"
+    )]
+    NoOutDir,
+    /// Two models given to [`crate::Builder`] have the same Rust identifier, so their
+    /// generated modules and files would collide.
+    #[error("models {first:?} and {second:?} both have the Rust identifier `{id}`: rename one")]
+    SameIdentifier {
+        /// The model added first.
+        first: String,
+        /// The model added later.
+        second: String,
+        /// Their identifier ([`crate::names::rust_identifier`]).
+        id: String,
+    },
 }
 
 #[cfg(test)]

@@ -4,6 +4,7 @@
 //! them with the interpreter.
 #![deny(missing_docs)]
 
+pub mod builder;
 pub mod emit;
 pub mod errors;
 pub mod expr;
@@ -18,6 +19,7 @@ pub mod shape;
 
 use std::path::{Path, PathBuf};
 
+pub use builder::Builder;
 pub use errors::{CodegenError, ModelError};
 pub use grasp::GraspSystem;
 pub use interp::Interpreted;
