@@ -37,6 +37,9 @@
 //! directory). Those are all the files the generator reads: it reads no meshes (they
 //! shape collisions and drawings, not E), so a changed mesh does not regenerate.
 
+// the example is a whole build.rs, whose `fn main` is the point
+#![allow(clippy::needless_doctest_main)]
+
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -192,7 +195,7 @@ fn index(models: &[GeneratedModel]) -> String {
         let _ = writeln!(
             s,
             "/// Generated code of model {name:?}.\n\
-             #[allow(clippy::all, clippy::pedantic, unused, missing_docs)]\n\
+             #[allow(clippy::all, clippy::pedantic, unused, missing_docs, rustdoc::broken_intra_doc_links)]\n\
              pub mod {id} {{ include!(\"{id}.rs\"); }}\n\
              pub use {id}::{ty};",
             name = g.name,
@@ -225,4 +228,84 @@ fn index(models: &[GeneratedModel]) -> String {
         hashes.join(", ")
     );
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn shipped(name: &str) -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../models")
+            .join(name)
+    }
+
+    /// A fresh directory under the system's temporary directory.
+    fn scratch(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("graspc-builder-{}-{name}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).expect("scratch dir");
+        d
+    }
+
+    #[test]
+    fn writes_each_model_as_generate_does_and_an_index_of_them() {
+        let out = scratch("two");
+        let done = Builder::new()
+            .model(shipped("rrr2d"))
+            .model(shipped("pinch3d"))
+            .out_dir(&out)
+            .emit_rerun_if_changed(false)
+            .generate_models()
+            .expect("the shipped models generate");
+        let names: Vec<_> = done
+            .iter()
+            .map(|g| (g.id.as_str(), g.type_name.as_str()))
+            .collect();
+        assert_eq!(names, [("rrr2d", "Rrr2d"), ("pinch3d", "Pinch3d")]);
+        for g in &done {
+            let written = std::fs::read_to_string(out.join(format!("{}.rs", g.id))).expect("file");
+            assert_eq!(written, crate::generate(&g.dir).expect("generates"));
+            assert_eq!(g.input_hash, crate::input_hash(&g.dir));
+        }
+        let index = std::fs::read_to_string(out.join(INDEX_FILE)).expect("index");
+        assert!(index.contains("pub mod rrr2d { include!(\"rrr2d.rs\"); }\npub use rrr2d::Rrr2d;"));
+        assert!(index.contains("pub const MODELS: &[&str] = &[\"rrr2d\", \"pinch3d\"];"));
+        assert!(index.contains("include_str!(\"pinch3d.rs\")"));
+        // the index parses as Rust items
+        syn::parse_file(&index).expect("the index is Rust");
+        let _ = std::fs::remove_dir_all(&out);
+    }
+
+    #[test]
+    fn refuses_two_models_of_one_identifier_and_reports_a_bad_model() {
+        let base = scratch("same");
+        for n in ["a-b", "a_b"] {
+            let d = base.join(n);
+            std::fs::create_dir_all(&d).expect("dir");
+            for f in ["model.toml", "rrr2d.urdf"] {
+                std::fs::copy(shipped("rrr2d").join(f), d.join(f)).expect("copy");
+            }
+        }
+        let e = Builder::new()
+            .model(base.join("a-b"))
+            .model(base.join("a_b"))
+            .out_dir(base.join("a-b"))
+            .emit_rerun_if_changed(false)
+            .generate()
+            .expect_err("one identifier");
+        assert!(
+            matches!(&e, CodegenError::SameIdentifier { id, .. } if id == "a_b"),
+            "{e}"
+        );
+        assert!(e.to_string().contains("rename one"));
+        let e = Builder::new()
+            .model(base.join("missing"))
+            .out_dir(&base)
+            .emit_rerun_if_changed(false)
+            .generate()
+            .expect_err("no model there");
+        assert!(matches!(e, CodegenError::Model(_)), "{e}");
+        let _ = std::fs::remove_dir_all(&base);
+    }
 }

@@ -395,8 +395,8 @@ fn the_start_state_solves() {{
         .expect("the disturbed start solves");
     assert!(rep2.converged(), "no equilibrium from the disturbed start: {{rep2:?}}");
     assert!(rep2.iterations > 0, "the disturbed start took no step");
-    for k in 0..model::N_D {{
-        let diff = (again.phi_d[k] - point.phi_d[k]).abs();
+    for (k, (a, b)) in again.phi_d.iter().zip(point.phi_d.iter()).enumerate() {{
+        let diff = (a - b).abs();
         assert!(diff <= 1e-6 * scale[k], "phi_d[{{k}}] moved by {{diff:e}}");
     }}
 
