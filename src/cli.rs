@@ -703,7 +703,7 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
         Command::DesignSynergy(c) => design::run(c, &package_path),
         Command::Sweep(c) => sweep::run_cli(c.into_args(strict)),
         Command::Export(c) => c.run(),
-        Command::NewCrate(c) => c.run(),
+        Command::NewCrate(c) => c.run(&package_path),
         Command::Paper { json, figures } => {
             if let Some(dir) = figures {
                 if graspc_cli::output::is_stdout(&dir) {

@@ -10,7 +10,8 @@ use graspc::errors::Error;
 /// `graspc new-crate`'s arguments.
 #[derive(Debug, clap::Args)]
 pub struct NewCrateCommand {
-    /// The model directory (its model.toml, the URDF it names and the meshes that names).
+    /// The model directory (its model.toml, the URDF it names and the meshes that names,
+    /// found as `--package-path` says; copied into the crate's models/NAME/).
     #[arg(long, value_name = "DIR")]
     model: PathBuf,
     /// The crate's directory: created, or an empty one filled; a non-empty one is refused.
@@ -37,8 +38,9 @@ pub struct NewCrateCommand {
 const VERSION: &str = env!("CARGO_PKG_VERSION");
 
 impl NewCrateCommand {
-    /// Run it; the exit status.
-    pub fn run(self) -> Result<i32, Error> {
+    /// Run it, with the meshes resolved in the `--package-path` folders `package_path`
+    /// (and GRASPC_PACKAGE_PATH's); the exit status.
+    pub fn run(self, package_path: &[PathBuf]) -> Result<i32, Error> {
         let usage = |option: &str, message: String| Error::Usage {
             option: option.into(),
             message,
@@ -77,7 +79,7 @@ impl NewCrateCommand {
             None => None,
         };
         check_empty(&self.out)?;
-        let roots = graspc::geometry::PackageRoots::new(&model.urdf_file, &[]);
+        let roots = graspc::geometry::PackageRoots::new(&model.urdf_file, package_path);
         // the model copied unchanged: no header, no edit, and no first line replaced (a
         // NUL cannot begin a TOML file that parsed)
         let files = graspc::place::model_copy(&model, &roots, "\u{0}", "", &mut |_| Ok(()))?;
