@@ -171,6 +171,29 @@ fn a_new_crate_outside_the_workspace_builds_no_std_and_solves_its_start_state() 
     let residual = printed(&out, "residual_inf");
     assert!(residual[0] <= 1e-9, "residual {residual:?}");
 
+    // build.rs told cargo to rerun on the model's files
+    let build = root().join("target/new-crate/debug/build");
+    let outputs: Vec<String> = std::fs::read_dir(&build)
+        .expect("target/new-crate/debug/build")
+        .filter_map(|e| e.ok())
+        .filter(|e| {
+            e.file_name()
+                .to_string_lossy()
+                .starts_with("two_finger_crate-")
+        })
+        .filter_map(|e| std::fs::read_to_string(e.path().join("output")).ok())
+        .collect();
+    for line in [
+        "cargo::rerun-if-changed=models/two-finger\n",
+        "cargo::rerun-if-changed=models/two-finger/model.toml\n",
+        "cargo::rerun-if-changed=models/two-finger/pinch.urdf\n",
+    ] {
+        assert!(
+            outputs.iter().any(|o| o.contains(line)),
+            "no {line:?} in the build script's output: {outputs:?}"
+        );
+    }
+
     // the same hand through graspc: the same equilibrium and C_g to 1e-9
     let c = graspc(&["compliance", model.to_str().expect("utf-8"), "--json"]);
     assert_eq!(c.status.code(), Some(0), "compliance: {}", stderr(&c));
