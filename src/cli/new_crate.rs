@@ -85,6 +85,14 @@ impl NewCrateCommand {
         let files = graspc::place::model_copy(&model, &roots, "\u{0}", "", &mut |_| Ok(()))?;
         let module = graspc::codegen::names::rust_identifier(&model.name);
         let ty = graspc::codegen::emit::type_name(&model.name);
+        if ["graspc_runtime", "graspc"].contains(&module.as_str()) {
+            return Err(usage(
+                "--model",
+                format!(
+                    "the model's module `{module}` would clash with the crate's re-export of that crate: rename the model's directory"
+                ),
+            ));
+        }
         let lib_ident = package.replace('-', "_");
         let model_dir = format!("models/{}", model.name);
         let mut out: Vec<(String, Vec<u8>)> = vec![
