@@ -615,9 +615,7 @@ fn the_documented_example_is_what_graspc_prints() {
     for doc in ["README.md", "docs/cli.md"] {
         let text = std::fs::read_to_string(root.join(doc)).expect("doc");
         let block = text
-            .split(
-                "$ graspc preload dlr_hit_ii --w 0,0,-0.1,0,0,0 --sigma 0.1 --grip 2 | head -4\n",
-            )
+            .split("$ graspc preload dlr_hit_ii --w 0,0,-0.1,0,0,0 --sigma 0.1 --grip 2 | head -4\n")
             .nth(1)
             .unwrap_or_else(|| panic!("{doc} shows the example"));
         let shown: Vec<&str> = block.lines().take(4).collect();
