@@ -307,8 +307,8 @@ where
             if let Some(e) = prev.and_then(|e| e.eqs.get(j).map(|q| (e, q))) {
                 let (ev, q) = e;
                 let mut guess = q.point.phi_d.as_slice().to_vec();
-                for k in 0..np {
-                    let dp = p[k] - ev.p[k];
+                for (k, (pk, ek)) in p.iter().zip(&ev.p).enumerate() {
+                    let dp = pk - ek;
                     for (r, g) in guess.iter_mut().enumerate() {
                         *g += q.dphi[r + k * nd] * dp;
                     }
@@ -919,7 +919,7 @@ where
                 name: c.name.clone(),
                 closed,
                 friction_margin: fm,
-                normal_force_margin: closed.then(|| c.normal_force - c.min_normal_force),
+                normal_force_margin: closed.then_some(c.normal_force - c.min_normal_force),
             });
         }
         if let Some(v) = worst
