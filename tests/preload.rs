@@ -678,6 +678,22 @@ fn the_operating_state_written_by_preload_is_where_commands_start() {
     );
     let a = json(&graspc(&["analyze", p, "--json"]));
     assert_eq!(numbers(&a["state"]["sigma"]), sigma);
+    // a sweep's base is the operating state too (a case that gives only w)
+    let cases = dir.join("cases.jsonl");
+    std::fs::write(&cases, "{\"w\": [0, 0, 0, 0, 0, 0]}\n").expect("cases");
+    for (flag, expected) in [
+        (None, sigma.clone()),
+        (Some("--from-unloaded"), vec![0.0; 2]),
+    ] {
+        let mut args = vec!["sweep", p, "--cases", cases.to_str().expect("utf-8")];
+        args.extend(flag);
+        let o = graspc(&args);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let line: serde_json::Value =
+            serde_json::from_slice(o.stdout.split(|&b| b == b'\n').next().expect("a line"))
+                .expect("JSON line");
+        assert_eq!(numbers(&line["state"]["sigma"]), expected, "{flag:?}");
+    }
     // a regulation towards the operating state's own C_g starts (and stays) there
     let target = dir.join("target.json");
     std::fs::write(&target, c["compliance"].to_string()).expect("target");

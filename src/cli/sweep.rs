@@ -247,7 +247,8 @@ pub fn run_cli(a: SweepArgs) -> Result<i32, Error> {
             ));
         }
     }
-    let model = LoadedModel::load(&a.model)?;
+    // the command line's load options: --allow-units, --from-unloaded
+    let model = LoadedModel::load_with(&a.model, &graspc_cli::models::options())?;
     let (dims, phi_i0) = (model.dims()?, model.initial_phi_i()?);
     let names = flat_names(dims.n_u);
     let plot_idx: Vec<usize> = match &a.plot_entries {
