@@ -17,8 +17,8 @@
 //! nor `alloc`, so the crate may be `#![no_std]`; the generated code's one dependency is
 //! `graspc-runtime`, which goes in `[dependencies]` with `default-features = false`):
 //!
-//! ```ignore
-//! // src/lib.rs of the user's crate
+//! ```text
+//! // src/lib.rs of the user's crate (tests/new_crate.rs builds one)
 //! #![no_std]
 //! include!(concat!(env!("OUT_DIR"), "/graspc_models.rs"));
 //! // now `leap` is the generated module and `Leap` its model type, which implements
