@@ -165,6 +165,39 @@ class Model:
         )
 
     @_wrap_errors
+    def preload(
+        self,
+        vary: str = "sigma",
+        grip: Optional[float] = None,
+        w: Optional[ArrayLike] = None,
+        wrenches: Optional[Sequence[ArrayLike]] = None,
+        kq: Optional[ArrayLike] = None,
+        sigma: Optional[ArrayLike] = None,
+        max_iter: int = 100,
+    ) -> dict:
+        """The synergy references (and with ``vary="kq,sigma"`` the joint stiffness)
+        inside their bounds that hold the object best, as ``graspc preload --json``: the
+        smallest friction margin 1 − usage over the closed frictional contacts, under
+        ``w`` (or the worst of ``wrenches``, each n_u numbers) and unloaded, maximised at
+        a total grip force Σ f_n (unloaded) of ``grip`` N (default 2 |F| / μ_min), with
+        the URDF's joint and effort limits and stability as constraints. ``kq`` and
+        ``sigma`` give the start. The answer's ``stop_reason`` is ``converged``,
+        ``small_radius``, ``iteration_limit`` or ``no_valid_grasp`` (then with the best
+        state); ``margins`` lists each wrench's per-contact margins."""
+        ws = None if wrenches is None else [_vector("wrenches", x) for x in wrenches]
+        return _convert(
+            self._m.preload(
+                str(vary),
+                None if grip is None else float(grip),
+                _vector("w", w),
+                ws,
+                _vector("kq", kq),
+                _vector("sigma", sigma),
+                int(max_iter),
+            )
+        )
+
+    @_wrap_errors
     def regulate(
         self,
         target: Optional[ArrayLike],

@@ -193,6 +193,68 @@ impl Model {
         to_object(py, &out)
     }
 
+    /// `preload --json` as a dict: the synergy references (and with `vary="kq,sigma"` the
+    /// joint stiffness) that hold the object best at the total grip force `grip` (N;
+    /// default as the CLI's), under the wrench `w` or every wrench of `wrenches` (lists
+    /// of n_u numbers), from the start `kq`, `sigma`. The URDF's joint and effort limits
+    /// are read from the model's files (none for a compiled-in model without them).
+    #[pyo3(signature = (vary="sigma", grip=None, w=None, wrenches=None, kq=None, sigma=None, max_iter=100))]
+    #[allow(clippy::too_many_arguments)]
+    fn preload(
+        &self,
+        py: Python<'_>,
+        vary: &str,
+        grip: Option<f64>,
+        w: Option<Vec<f64>>,
+        wrenches: Option<Vec<Vec<f64>>>,
+        kq: Option<Vec<f64>>,
+        sigma: Option<Vec<f64>>,
+        max_iter: usize,
+    ) -> PyResult<Py<PyAny>> {
+        use graspc::preload::{PreloadJob, PreloadOptions, Wrench};
+        let vary = parse_vary(vary).map_err(|e| to_py(py, e))?;
+        if w.is_some() && wrenches.is_some() {
+            return Err(to_py(
+                py,
+                usage("wrenches", "give w or wrenches, not both".into()),
+            ));
+        }
+        if max_iter == 0 || max_iter > 10_000 {
+            return Err(to_py(
+                py,
+                usage("max_iter", format!("{max_iter} is outside 1..=10000")),
+            ));
+        }
+        let wrenches: Vec<Wrench> = match (w, wrenches) {
+            (Some(w), _) => vec![Wrench { name: "w".into(), w }],
+            (None, Some(set)) => set
+                .into_iter()
+                .enumerate()
+                .map(|(k, w)| Wrench {
+                    name: format!("wrench_{}", k + 1),
+                    w,
+                })
+                .collect(),
+            (None, None) => Vec::new(),
+        };
+        let opts = graspc::codegen::LoadOptions::new().with_allow_units(self.allow_units);
+        let limits = graspc::fk::load_model_with(&self.arg, &opts)
+            .map(|m| graspc::preload::limits_of(&m))
+            .unwrap_or_default();
+        let job = PreloadJob(PreloadOptions {
+            vary,
+            grip,
+            wrenches,
+            start: Inputs { kq, sigma, w: None },
+            max_iter,
+            limits,
+        });
+        let out = py
+            .detach(|| self.inner.run(job)?)
+            .map_err(|e| to_py(py, e))?;
+        to_object(py, &out)
+    }
+
     /// `regulate --json` as a dict; `target` is the n_u × n_u matrix, `None` at a free
     /// entry; `target_block` as `--target-block`, `target_stiffness` as
     /// `--target-stiffness`; `weights` is `"scaled"`, `"identity"`
