@@ -226,7 +226,10 @@ impl Model {
             ));
         }
         let wrenches: Vec<Wrench> = match (w, wrenches) {
-            (Some(w), _) => vec![Wrench { name: "w".into(), w }],
+            (Some(w), _) => vec![Wrench {
+                name: "w".into(),
+                w,
+            }],
             (None, Some(set)) => set
                 .into_iter()
                 .enumerate()
