@@ -545,12 +545,17 @@ def load(
     path_or_name: str,
     lock: Optional[Sequence[str]] = None,
     allow_units: bool = False,
+    from_unloaded: bool = False,
 ) -> Model:
     """Load a ``models/<name>`` directory or a compiled-in model (``rrr2d``,
     ``pinch3d``, ``dlr_hit_ii``); ``lock`` names joints to lock (infinite stiffness,
     q equal to its reference), as the CLI's ``--lock``; ``allow_units`` accepts a hand,
     contact offsets and object that differ in size by more than a factor of 100 (the
-    CLI's ``--allow-units``; refused by default as the signature of a unit mistake)."""
+    CLI's ``--allow-units``; refused by default as the signature of a unit mistake);
+    ``from_unloaded`` starts at σ = 0 even where the model declares ``[operating]
+    sigma``, which every question otherwise starts from (the CLI's ``--from-unloaded``)."""
     lock = None if lock is None else [str(j) for j in lock]
-    native = _graspc.Model.load(str(path_or_name), lock, bool(allow_units))
+    native = _graspc.Model.load(
+        str(path_or_name), lock, bool(allow_units), bool(from_unloaded)
+    )
     return Model(native, str(path_or_name))

@@ -127,18 +127,22 @@ impl Model {
     /// interpreter on its files unless it already locks them. `allow_units` accepts a
     /// hand, contact offsets and object that differ in size by more than a factor of 100
     /// (the CLI's `--allow-units`; refused by default as the signature of a unit mistake).
+    /// `from_unloaded` starts every question at σ = 0 even where the model declares an
+    /// `[operating] sigma` (the CLI's `--from-unloaded`).
     #[staticmethod]
-    #[pyo3(signature = (arg, lock=None, allow_units=false))]
+    #[pyo3(signature = (arg, lock=None, allow_units=false, from_unloaded=false))]
     fn load(
         py: Python<'_>,
         arg: &str,
         lock: Option<Vec<String>>,
         allow_units: bool,
+        from_unloaded: bool,
     ) -> PyResult<Self> {
         let arg = arg.to_string();
         let opts = graspc::codegen::LoadOptions::new()
             .with_lock(&lock.unwrap_or_default())
-            .with_allow_units(allow_units);
+            .with_allow_units(allow_units)
+            .with_from_unloaded(from_unloaded);
         py.detach(|| LoadedModel::load_with(&arg, &opts))
             .map(|inner| Model {
                 inner,
