@@ -581,6 +581,17 @@ fn bad_preload_input_is_named() {
         "{}",
         stderr(&o)
     );
+    // more wrenches than the bound: refused before any solve
+    let many = vec![vec![0.0; 6]; graspc::preload::MAX_WRENCHES + 1];
+    std::fs::write(&file, serde_json::to_string(&many).expect("json")).expect("write");
+    let o = graspc(&[
+        "preload",
+        "dlr_hit_ii",
+        "--wrench-set",
+        file.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("more than the 1000"), "{}", stderr(&o));
     let o = graspc(&["preload", "dlr_hit_ii", "--vary", "kq"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("does not squeeze"), "{}", stderr(&o));

@@ -49,6 +49,9 @@ pub const GAIN_TOLERANCE: f64 = 1e-7;
 const MIN_RADIUS: f64 = 1e-10;
 /// Relative step of the central differences of the closed-form usage along δf.
 const USAGE_STEP: f64 = 1e-6;
+/// Most wrenches of a set: each is an equilibrium solved at every trial point (1000
+/// orientations of a weight is a dense sphere of them; more is a mistake, not a study).
+pub const MAX_WRENCHES: usize = 1000;
 /// Largest load factor searched along a wrench before the first slip.
 const MAX_LOAD_FACTOR: f64 = 1e3;
 
@@ -679,6 +682,12 @@ where
         name: "unloaded".into(),
         w: zero.clone(),
     }];
+    if opts.wrenches.len() > MAX_WRENCHES {
+        return Err(usage(format!(
+            "{} wrenches, more than the {MAX_WRENCHES} accepted",
+            opts.wrenches.len()
+        )));
+    }
     for w in &opts.wrenches {
         if w.w.len() != d.n_u {
             return Err(usage(format!(
@@ -1133,6 +1142,12 @@ pub fn read_wrench_set(file: &std::path::Path) -> Result<Vec<Wrench>, Error> {
     };
     if items.is_empty() {
         return Err(bad("the list of wrenches is empty".into()));
+    }
+    if items.len() > MAX_WRENCHES {
+        return Err(bad(format!(
+            "{} wrenches, more than the {MAX_WRENCHES} accepted (each is an equilibrium at every step)",
+            items.len()
+        )));
     }
     let numbers = |k: usize, v: &serde_json::Value| -> Result<Vec<f64>, Error> {
         let serde_json::Value::Array(xs) = v else {
