@@ -730,7 +730,9 @@ where
     };
     let first = prob
         .evaluate(&p0, None)
-        .map_err(|e| usage(format!("the start state cannot be solved: {e}")))?;
+        .map_err(|e| usage(format!(
+            "the start state cannot be solved: {e} (a start must hold every wrench: give one that squeezes with --sigma)"
+        )))?;
     let (g, grip_source) = match opts.grip {
         Some(g) if g.is_finite() && g > 0.0 => (g, "--grip".to_string()),
         Some(g) => {
