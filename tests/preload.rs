@@ -322,21 +322,22 @@ fn check_resolved(m: &LoadedModel, out: &serde_json::Value) {
     }
 }
 
-#[test]
-fn dlr_preload_beats_the_grid_at_its_grip_and_reproduces() {
-    let m = LoadedModel::load("dlr_hit_ii").expect("dlr_hit_ii");
-    let w = [0.0, 0.0, -0.1, 0.0, 0.0, 0.0];
-    // σ bounds [-0.12, 1.6]; the fingers' links stay inside their limits over it
-    let lim = limits(&Path::new(env!("CARGO_MANIFEST_DIR")).join("models/dlr_hit_ii"));
-    let (s, t, g) = grid_best(&m, &lim, &[linspace(-0.12, 1.6, 87)], &w);
-    assert!(t > 0.0, "the grid holds somewhere: {t}");
+/// `preload MODEL --w W --sigma START --grip G --json` at the grid's best point's grip
+/// G: it converges to a valid grasp whose smallest margin is at least the grid point's
+/// (feasible for the preload's problem) less [`OPTIMISER_TOL`]; the JSON answer.
+fn preload_at_grid_grip(
+    model: &str,
+    w: &[f64],
+    start: &str,
+    (s, t, g): (&[f64], f64, f64),
+) -> serde_json::Value {
     let o = graspc(&[
         "preload",
-        "dlr_hit_ii",
+        model,
         "--w",
-        &csv(&w),
+        &csv(w),
         "--sigma",
-        "0.1",
+        start,
         "--grip",
         &format!("{g:e}"),
         "--json",
@@ -350,6 +351,18 @@ fn dlr_preload_beats_the_grid_at_its_grip_and_reproduces() {
         got >= t - OPTIMISER_TOL,
         "preload {got} below the grid's best {t} at σ = {s:?}, grip {g} N"
     );
+    out
+}
+
+#[test]
+fn dlr_preload_beats_the_grid_at_its_grip_and_reproduces() {
+    let m = LoadedModel::load("dlr_hit_ii").expect("dlr_hit_ii");
+    let w = [0.0, 0.0, -0.1, 0.0, 0.0, 0.0];
+    // σ bounds [-0.12, 1.6]; grid points past a URDF joint or effort limit are left out
+    let lim = limits(&Path::new(env!("CARGO_MANIFEST_DIR")).join("models/dlr_hit_ii"));
+    let (s, t, g) = grid_best(&m, &lim, &[linspace(-0.12, 1.6, 87)], &w);
+    assert!(t > 0.0, "the grid holds somewhere: {t}");
+    let out = preload_at_grid_grip("dlr_hit_ii", &w, "0.1", (&s, t, g));
     assert!((out["grip"].as_f64().expect("grip") - g).abs() <= 1e-6 * g);
     assert!(!out["history"].as_array().expect("history").is_empty());
     check_resolved(&m, &out);
@@ -393,27 +406,8 @@ fn naive_close_slips_then_the_designed_synergy_holds() {
         &[linspace(-0.05, 0.3, 15), linspace(0.0, 0.2, 21)],
         &w,
     );
-    let o = graspc(&[
-        "preload",
-        designed.to_str().expect("utf-8"),
-        "--w",
-        &csv(&w),
-        "--sigma",
-        "0,0.05",
-        "--grip",
-        &format!("{g:e}"),
-        "--json",
-    ]);
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let out = json(&o);
-    assert_eq!(out["stop_reason"], "converged");
-    assert_eq!(out["valid"], true);
-    let got = out["min_friction_margin"].as_f64().expect("margin");
-    assert!(got > 0.0);
-    assert!(
-        got >= t - OPTIMISER_TOL,
-        "preload {got} below the grid's best {t} at σ = {s:?}, grip {g} N"
-    );
+    let out = preload_at_grid_grip(designed.to_str().expect("utf-8"), &w, "0,0.05", (&s, t, g));
+    assert!(out["min_friction_margin"].as_f64().expect("margin") > 0.0);
     check_resolved(&m, &out);
 }
 
