@@ -32,7 +32,9 @@ use crate::point::{ModelPoint, Point};
 use crate::tangent::{
     Factored, Stencil, Tangent, compliance, compliance_derivative_factored, tangent_factored,
 };
-use crate::validity::{ConstraintKind, FORCE_TOLERANCE, contact_constraints, stability_in};
+use crate::validity::{
+    ConstraintKind, Constraints, FORCE_TOLERANCE, contact_constraints, stability_in,
+};
 
 /// A trial whose actual reduction is below this fraction of the predicted one gets a
 /// second-order correction ([`second_order_correction`]).
@@ -421,6 +423,135 @@ where
     &base.point.phi_d - &base.t.phi_i * &dpi
 }
 
+/// Step of the second difference of [`step_curvature`], in scaled parameters along
+/// the step's unit direction. C_g comes out of an LU solve with a relative accuracy
+/// δ ≈ 1e-12 (the condition estimates of the shipped models times ε); a second
+/// difference loses δ/h² to rounding and gains O(h²) of truncation, balanced at
+/// h ≈ δ^{1/4} = 1e-3.
+const CURVATURE_STEP: f64 = 1e-3;
+
+/// The longest curvature correction c of a step s kept ([`Engine::curved_step`]),
+/// ‖c‖ ≤ 0.1875 ‖s‖: Transtrum & Sethna's acceptance rule for geodesic acceleration,
+/// 2‖a‖/‖v‖ ≤ α with α = 0.75, for the velocity v = s and the acceleration a = 2c
+/// (the step is v + ½ a). Beyond it the second-order term is no longer small against
+/// the step and the plain step is tried.
+const ACCELERATION_RATIO: f64 = 0.1875;
+
+/// The second-order term ½ r''[s, s] of the residual along the scaled step `s` from the
+/// state `st`, into `out` (n_res), without a re-solve: the equilibrium curve through
+/// `st` in the direction v = s/‖s‖ is φ(t) = (φ_d + t φ_d' + ½ t² φ_d'', φ_i + t v)
+/// to third order, with φ_d' = −Φ_i v (eq. 34) and φ_d'' = −Φ_d*⁻¹ E'' from the second
+/// difference E'' of E along the tangent line (E = 0 on the curve); the residual at
+/// three points φ(t) (C_g of eq. 36 at each, a spatial model's chart re-centred there)
+/// gives r'' by their second difference. The points are t = −h, 0, h where both ends
+/// stay inside the box (error O(h²): the curve's O(t³) miss is odd in t and cancels),
+/// else 0, h, 2h or −2h, −h, 0 (error O(h)), so that no point outside the box is
+/// evaluated; `false` when none fits, when a point has no tangent (Φ_d* singular) or
+/// the residual is not finite.
+fn step_curvature<M: GraspModel>(
+    pb: &Problem<'_, M>,
+    st: &State<M>,
+    s: &[f64],
+    (rp, rm): (&mut Vec<f64>, &mut Vec<f64>),
+    out: &mut [f64],
+) -> bool
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    let (m, d) = (pb.m, pb.d);
+    let np = d.params.len();
+    let sn = sqrt(norm_sq(&s[..np]));
+    if sn == 0.0 || !sn.is_finite() {
+        return false;
+    }
+    let h = CURVATURE_STEP;
+    let mut vi = st.point.phi_i.clone();
+    vi.fill(0.0);
+    for k in 0..np {
+        vi[d.params[k]] += d.scale[k] * s[k] / sn;
+    }
+    let inside = |t: f64| {
+        (0..np).all(|k| {
+            let p = st.point.phi_i[d.params[k]] + t * vi[d.params[k]];
+            d.lo[k] <= p && p <= d.hi[k]
+        })
+    };
+    let a = if inside(-h) && inside(h) {
+        -h
+    } else if inside(2.0 * h) {
+        0.0
+    } else if inside(-2.0 * h) {
+        -2.0 * h
+    } else {
+        return false;
+    };
+    let ts = [a, a + h, a + 2.0 * h];
+    let vd = -(&st.t.phi_i * &vi);
+    let chart = st.point.chart;
+    // E'' along the tangent line (E at the state itself, ≈ 0, included)
+    let mut e = vd.clone();
+    let mut acc = vd.clone();
+    acc.fill(0.0);
+    for (t, w) in ts.iter().zip([1.0, -2.0, 1.0]) {
+        let pd = &st.point.phi_d + &vd * *t;
+        let pi = &st.point.phi_i + &vi * *t;
+        m.residual(&chart, &pd, &pi, &mut e);
+        acc += &e * w;
+    }
+    // φ_d'' = −Φ_d*⁻¹ E''
+    let mut dd = acc * (-1.0 / (h * h));
+    st.f.solve_columns(m, dd.as_mut_slice());
+    let bufs = [rp, rm];
+    let mut at = [usize::MAX; 3];
+    let mut used = 0;
+    for (j, &t) in ts.iter().enumerate() {
+        if t == 0.0 {
+            continue;
+        }
+        let pd = &st.point.phi_d + &vd * t + &dd * (0.5 * t * t);
+        let mut point = Point::new(chart, pd, &st.point.phi_i + &vi * t);
+        if m.chart_len() > 0 {
+            point.chart.recentre(&mut point.phi_d.as_mut_slice()[..6]);
+        }
+        let Ok((tg, _)) = tangent_factored(m, &point, &d.opts.tangent) else {
+            return false;
+        };
+        let c = compliance(m, &tg);
+        let x = match d.opts.target_form {
+            TargetForm::Compliance => c,
+            TargetForm::Stiffness => match c.try_inverse() {
+                Some(k) => k,
+                None => return false,
+            },
+        };
+        if !pb.residual(&point.phi_d, &x, bufs[used]) {
+            return false;
+        }
+        at[j] = used;
+        used += 1;
+    }
+    let n_res = d.n_res();
+    let r = |j: usize, k: usize| match at[j] {
+        usize::MAX => st.r[k],
+        b => bufs[b][k],
+    };
+    let f = 0.5 * sn * sn / (h * h);
+    for k in 0..n_res {
+        out[k] = f * (r(0, k) - 2.0 * r(1, k) + r(2, k));
+    }
+    out[..n_res].iter().all(|x| x.is_finite())
+}
+
+/// Whether the scaled step `s` (n_p) keeps the linearised contact constraints
+/// g + G s ≥ 0 (to [`FORCE_TOLERANCE`]).
+fn keeps_linearised(cons: &Constraints, s: &[f64]) -> bool {
+    (0..cons.len()).all(|k| {
+        let gk = cons.grad(k);
+        let v = cons.values()[k] + s.iter().zip(gk).map(|(x, g)| x * g).sum::<f64>();
+        v >= -FORCE_TOLERANCE
+    })
+}
+
 /// Two distinct slots of the state array: `(&states[a], &mut states[b])`.
 fn pair<T>(states: &mut [T; 3], a: usize, b: usize) -> (&T, &mut T) {
     debug_assert_ne!(a, b);
@@ -460,8 +591,10 @@ where
     {
         let (st, trial) = (&states[cur], &states[tri]);
         mat_vec(&b.jac, n_res, np, &b.best, &mut b.miss);
+        // a step already corrected for its predicted curvature (`b.curv`, [`curved_step`])
+        // misses by what that prediction left out
         for k in 0..n_res {
-            b.miss[k] = trial.r[k] - st.r[k] - b.miss[k];
+            b.miss[k] = trial.r[k] - st.r[k] - b.miss[k] - b.curv[k];
         }
     }
     lm_step(
@@ -886,14 +1019,7 @@ where
         let (np, n_res) = (d.params.len(), d.n_res());
         let st = &self.states[self.cur];
         let b = &mut *self.b;
-        let lin_ok = |cand: &[f64]| {
-            (0..st.cons.len()).all(|k| {
-                let gk = st.cons.grad(k);
-                let v = st.cons.values()[k] + (0..np).map(|p| gk[p] * cand[p]).sum::<f64>();
-                v >= -FORCE_TOLERANCE
-            })
-        };
-        if !(violated || (best_pred.is_some() && !lin_ok(&b.best))) {
+        if !(violated || (best_pred.is_some() && !keeps_linearised(&st.cons, &b.best[..np]))) {
             return best_pred;
         }
         let (nc, nf) = (st.cons.len(), b.free.len());
@@ -930,6 +1056,7 @@ where
     /// constraints, the constrained step, into `b.best`. Returns its predicted
     /// reduction (`None`: no candidate predicts one) and the rank of the free Jacobian.
     pub(crate) fn model_step(&mut self, radius: f64, violated: bool) -> (Option<f64>, usize) {
+        self.b.curv.fill(0.0);
         let rank = self.subproblem(radius);
         let mut pred = self.best_candidate();
         let st = &self.states[self.cur];
@@ -937,6 +1064,63 @@ where
             pred = self.constrained_candidate(radius, violated, pred);
         }
         (pred, rank)
+    }
+
+    /// In the underdetermined case, the model step `b.best` corrected
+    /// for the residual's curvature before its trial (geodesic acceleration, Transtrum &
+    /// Sethna 2012; docs/design.md, "Algorithm 1"): with d = ½ r''[s, s]
+    /// ([`step_curvature`], no re-solve), the correction c is the trust-region
+    /// least-squares solution of J c ≈ −d on the free parameters, the same as the
+    /// second-order correction computes from a trial's miss, and the trial goes to
+    /// s + c (projected onto the box). A correction longer than [`ACCELERATION_RATIO`]
+    /// ‖s‖, or one that breaks the linearised contact constraints the step keeps, is
+    /// dropped (the plain step is tried, as before). d stays in `b.curv` for the
+    /// second-order correction of the corrected trial. From an invalid state (the step
+    /// restores the constraints) and in the determined case (the second-order
+    /// correction's reason, [`Engine::reduction_ratio`]) the step is not corrected.
+    /// Returns whether the step was corrected.
+    fn curved_step(&mut self, rank: usize, radius: f64, violated: bool) -> bool {
+        let d = self.pb.d;
+        let (np, n_res) = (d.params.len(), d.n_res());
+        let b = &mut *self.b;
+        let nf = b.free.len();
+        if violated || rank >= nf {
+            return false;
+        }
+        let st = &self.states[self.cur];
+        let ok = step_curvature(
+            &self.pb,
+            st,
+            &b.best[..np],
+            (&mut b.r_plus, &mut b.r_minus),
+            &mut b.curv[..n_res],
+        );
+        if ok {
+            lm_step(
+                &b.jf,
+                nf,
+                &b.curv[..n_res],
+                radius,
+                &mut b.scratch,
+                &mut b.cand,
+            );
+            let cn = sqrt(norm_sq(&b.cand[..nf]));
+            if cn > 0.0 && cn <= ACCELERATION_RATIO * sqrt(norm_sq(&b.best[..np])) {
+                b.s2[..np].copy_from_slice(&b.best[..np]);
+                for (a, &k) in b.free.iter().enumerate() {
+                    b.s2[k] += b.cand[a];
+                }
+                project(d, st.point.phi_i.as_slice(), &b.s2, &mut b.cand);
+                // with contact constraints, only a correction that keeps the linearised
+                // constraints the step kept
+                if keeps_linearised(&st.cons, &b.cand[..np]) {
+                    b.best[..np].copy_from_slice(&b.cand[..np]);
+                    return true;
+                }
+            }
+        }
+        b.curv.fill(0.0);
+        false
     }
 
     /// The trial point of the step `b.best` (step 3), with the bounds honoured exactly,
@@ -1089,6 +1273,7 @@ where
             return Ok(());
         };
         let mut snorm = sqrt(norm_sq(&self.b.best[..self.pb.d.params.len()]));
+        self.curved_step(rank, it.radius, violated);
         if !self.trial_point(&mut it.inner)? {
             it.failures += 1;
             it.radius = shrunk(it.radius, snorm);
@@ -1223,6 +1408,55 @@ mod tests {
                     }
                 });
             }
+        }
+    }
+
+    /// The predicted second-order term ½ r''[s, s] (no re-solve: the equilibrium curve
+    /// to second order through the tangent) against the second difference of residuals
+    /// re-solved at φ_i moved by ±δ s, in every metric. Both are central second
+    /// differences (steps ≈ 1e-3 in scaled parameters), whose truncation is O(step²)
+    /// ≈ 1e-6 relative; the inner loop's 1e-13 tolerance costs ≈ 1e-13/step² = 1e-7 of
+    /// the re-solved one, absolute: 1e-5 relative and 1e-6 absolute leave both ten times.
+    #[test]
+    fn curvature_matches_resolved_second_differences() {
+        let m = Toy2Dyn::default();
+        for metric in crate::regulate::Metric::ALL {
+            let mut opts = RegulateOptions::default();
+            opts.inner.tolerance = 1e-13;
+            opts.metric = metric;
+            with_engine(&m, [300.0, 250.0, 350.0, 320.0], &opts, |eng, _| {
+                let (st, pb) = (&eng.states[eng.cur], &mut eng.pb);
+                let (d, n_res) = (pb.d, pb.d.n_res());
+                let s = [0.05, -0.03, 0.02, 0.04, 0.1, -0.08];
+                assert_eq!(s.len(), d.params.len());
+                let (mut rp, mut rm) = (Vec::new(), Vec::new());
+                let mut out = vec![0.0; n_res];
+                assert!(step_curvature(pb, st, &s, (&mut rp, &mut rm), &mut out));
+                // re-solved residuals along the step
+                let delta = 1e-2;
+                let r_at = |pb: &mut Problem<'_, Toy2Dyn>, t: f64| {
+                    let mut pi = st.point.phi_i.clone();
+                    for (k, &pk) in d.params.iter().enumerate() {
+                        pi[pk] += t * d.scale[k] * s[k];
+                    }
+                    let mut o = State::<Toy2Dyn>::empty(pb.m, n_res, 0, d.params.len());
+                    let p = Point::new(st.point.chart, st.point.phi_d.clone(), pi);
+                    assert!(pb.evaluate(p, &mut 0, true, &mut o).unwrap());
+                    DVector::from_vec(o.r)
+                };
+                let r0 = DVector::from_column_slice(&st.r);
+                let fd = (r_at(pb, delta) - &r0 * 2.0 + r_at(pb, -delta)) * (0.5 / (delta * delta));
+                let an = DVector::from_vec(out);
+                let err = (&an - &fd).norm();
+                assert!(
+                    fd.norm() > 1e-3,
+                    "{metric:?}: no curvature to compare ({fd})"
+                );
+                assert!(
+                    err <= 1e-5 * fd.norm() + 1e-6,
+                    "{metric:?}: {an} vs {fd} ({err})"
+                );
+            });
         }
     }
 

@@ -734,6 +734,12 @@ pub(crate) struct Buffers {
     pub(crate) jg: Vec<f64>,
     pub(crate) lin: Vec<f64>,
     pub(crate) miss: Vec<f64>,
+    /// The predicted second-order term ½ r''[s, s] of the step (n_res; zeros when the
+    /// step is not corrected for it), and the residuals at the two points of its
+    /// second difference.
+    pub(crate) curv: Vec<f64>,
+    pub(crate) r_plus: Vec<f64>,
+    pub(crate) r_minus: Vec<f64>,
     /// The constraints' values and rows (n_cons × n_free).
     pub(crate) gv: Vec<f64>,
     pub(crate) gm: Vec<f64>,
@@ -766,6 +772,9 @@ impl Buffers {
             jg: v(n_res),
             lin: v(n_res),
             miss: v(n_res),
+            curv: v(n_res),
+            r_plus: Vec::with_capacity(n_res),
+            r_minus: Vec::with_capacity(n_res),
             gv: v(n_cons),
             gm: v(n_cons * np),
             scratch: Scratch::new(n_res.max(n_cons), np),
