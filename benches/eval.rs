@@ -148,6 +148,7 @@ fn bench_regulation<M: GraspModel>(
     target: &[f64],
     vary: graspc::runtime::Vary,
     sigma0: f64,
+    opts: &graspc::runtime::RegulateOptions,
 ) where
     nalgebra::DefaultAllocator: graspc::runtime::ModelAllocator<M::D, M::I, M::U>,
 {
@@ -165,8 +166,7 @@ fn bench_regulation<M: GraspModel>(
         &phi_i,
     )
     .expect("start");
-    let opts = graspc::runtime::RegulateOptions::default();
-    let mut ws = graspc::runtime::RegulateWorkspace::new(m, vary, 0, &opts).expect("workspace");
+    let mut ws = graspc::runtime::RegulateWorkspace::new(m, vary, 0, opts).expect("workspace");
     let s = ws.run(m, &start, target, &[]).expect("regulation");
     assert!(s.stop.converged(), "{label}: {:?}", s.stop);
     let mut g = c.benchmark_group("regulation");
@@ -216,7 +216,35 @@ fn benches(c: &mut Criterion) {
         &c45,
         Vary::Both,
         0.0,
+        &Default::default(),
     );
+    // the same with W_c = I (the paper's weights), with and without the step's curvature
+    // predicted before its trial (the previous step: the correction after a missed trial)
+    let identity = graspc::runtime::RegulateOptions {
+        compliance_weights: Some(vec![1.0; 9]),
+        ..Default::default()
+    };
+    for (label, curvature) in [
+        ("rrr2d, VI-C, W_c = I", true),
+        (
+            "rrr2d, VI-C, W_c = I, correction after the trial only",
+            false,
+        ),
+    ] {
+        let opts = graspc::runtime::RegulateOptions {
+            curvature,
+            ..identity.clone()
+        };
+        bench_regulation(
+            c,
+            &graspc::compiled::Rrr2d,
+            label,
+            &c45,
+            Vary::Both,
+            0.0,
+            &opts,
+        );
+    }
     // the spatial models: k_q towards the compliance of 1.2 k_q0 (reachable)
     let t = compliance_at(&graspc::compiled::Pinch3d, 1.2, 0.1);
     bench_regulation(
@@ -226,6 +254,7 @@ fn benches(c: &mut Criterion) {
         &t,
         Vary::Kq,
         0.1,
+        &Default::default(),
     );
     let t = compliance_at(&graspc::compiled::DlrHitIi, 1.2, 0.3);
     bench_regulation(
@@ -235,6 +264,7 @@ fn benches(c: &mut Criterion) {
         &t,
         Vary::Kq,
         0.3,
+        &Default::default(),
     );
     bench_model(c, &graspc::compiled::Rrr2d, "rrr2d", -0.3);
     bench_model(c, &graspc::compiled::Pinch3d, "pinch3d", 0.1);

@@ -1084,7 +1084,7 @@ where
         let (np, n_res) = (d.params.len(), d.n_res());
         let b = &mut *self.b;
         let nf = b.free.len();
-        if violated || rank >= nf {
+        if !d.opts.curvature || violated || rank >= nf {
             return false;
         }
         let st = &self.states[self.cur];

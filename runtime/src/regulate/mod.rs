@@ -165,6 +165,12 @@ pub struct RegulateOptions {
     /// the compliance residual is R vec(X_des − X). Takes the place of
     /// `compliance_weights` when given (a diagonal W_c is R = diag(√w)).
     pub compliance_weight_factor: Option<Vec<f64>>,
+    /// In the underdetermined case, correct each step for the residual's curvature
+    /// before its trial (geodesic acceleration; docs/design.md, "Algorithm 1"): the
+    /// default. `false`: the plain step is tried, and a trial the model misses gets its
+    /// second-order correction afterwards (one more trial point), as before the
+    /// prediction.
+    pub curvature: bool,
     /// Options of the inner loop at every trial point.
     pub inner: InnerOptions,
     /// Options of the canonical form (singularity threshold).
@@ -206,6 +212,7 @@ impl Default for RegulateOptions {
             gradient_tol: 1e-8,
             step_tol: 1e-13,
             initial_radius: 0.5,
+            curvature: true,
             compliance_weights: None,
             compliance_weight_factor: None,
             inner: InnerOptions::default(),
