@@ -60,6 +60,35 @@ pub struct RegulateArgs {
     pub metric: String,
 }
 
+impl RegulateArgs {
+    /// `graspc regulate MODEL --target TARGET --vary VARY` with every other option at the
+    /// command's default (weights `scaled`, the full block, the Frobenius metric).
+    pub fn new(model: &str, target: &str, vary: &str) -> Self {
+        RegulateArgs {
+            model: model.into(),
+            target: Some(target.into()),
+            task: None,
+            vary: vary.into(),
+            kq_start: None,
+            sigma_start: None,
+            tol: None,
+            max_iter: None,
+            verbose: false,
+            config: None,
+            force: false,
+            weights: "scaled".into(),
+            weights_file: None,
+            target_block: "full".into(),
+            target_stiffness: false,
+            constraints: None,
+            strict: false,
+            json: false,
+            plot: None,
+            metric: "frobenius".into(),
+        }
+    }
+}
+
 /// Run `regulate` as the command does, without printing: the output, or the error.
 pub fn regulate_args(a: RegulateArgs) -> Result<RegulateOutput, Error> {
     let job = RegulateRequest {

@@ -104,26 +104,10 @@ fn regulate(
     weights: &str,
 ) -> Result<graspc::regulation::RegulateOutput, graspc::errors::Error> {
     graspc_cli::commands::regulate_args(graspc_cli::commands::RegulateArgs {
-        model: arg(m).into(),
-        target: Some(target.into()),
-        task: None,
-        vary: vary.into(),
-        kq_start: None,
-        sigma_start: None,
         tol: Some(1e-10),
-        max_iter: None,
-        verbose: false,
-        config: None,
-        force: false,
         weights: weights.into(),
-        weights_file: None,
-        target_block: "full".into(),
-        target_stiffness: false,
-        constraints: None,
-        strict: false,
-        json: false,
-        plot: None,
         metric: metric.into(),
+        ..graspc_cli::commands::RegulateArgs::new(arg(m), target, vary)
     })
 }
 

@@ -38,28 +38,9 @@ fn the_dlr_hit_picture_has_three_views_with_the_ball_in_each() {
 }
 
 fn regulate_rrr2d(target: &str, vary: &str) -> graspc::regulation::RegulateOutput {
-    graspc_cli::commands::regulate_args(graspc_cli::commands::RegulateArgs {
-        model: "rrr2d".into(),
-        target: Some(target.into()),
-        task: None,
-        vary: vary.into(),
-        kq_start: None,
-        sigma_start: None,
-        tol: None,
-        max_iter: None,
-        verbose: false,
-        config: None,
-        force: false,
-        weights: "scaled".into(),
-        weights_file: None,
-        target_block: "full".into(),
-        target_stiffness: false,
-        constraints: None,
-        strict: false,
-        json: false,
-        plot: None,
-        metric: "frobenius".into(),
-    })
+    graspc_cli::commands::regulate_args(graspc_cli::commands::RegulateArgs::new(
+        "rrr2d", target, vary,
+    ))
     .expect("a regulation answer")
 }
 

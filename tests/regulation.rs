@@ -29,26 +29,8 @@ fn inner_solve_that_cannot_converge_says_so() {
 /// with the command's defaults.
 fn regulate_both(target: &str, weights: &str) -> graspc::regulation::RegulateOutput {
     graspc_cli::commands::regulate_args(graspc_cli::commands::RegulateArgs {
-        model: "rrr2d".into(),
-        target: Some(target.into()),
-        task: None,
-        vary: "kq,sigma".into(),
-        kq_start: None,
-        sigma_start: None,
-        tol: None,
-        max_iter: None,
-        verbose: false,
-        config: None,
-        force: false,
         weights: weights.into(),
-        weights_file: None,
-        target_block: "full".into(),
-        target_stiffness: false,
-        constraints: None,
-        strict: false,
-        json: false,
-        plot: None,
-        metric: "frobenius".into(),
+        ..graspc_cli::commands::RegulateArgs::new("rrr2d", target, "kq,sigma")
     })
     .expect("regulation runs")
 }
