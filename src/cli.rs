@@ -238,7 +238,10 @@ pub enum Command {
     },
     /// Time the model's kernel (E + Φ_d* + Φ_i* in one evaluation) and its equilibrium
     /// solve on this machine: min and median ns per kernel evaluation over repeated
-    /// batches (inputs varied), median µs per solve.
+    /// batches (inputs varied), median µs per solve. The kernel is timed exactly as the
+    /// criterion benchmark's "graspc fused kernel" row times it (`GraspModel::evaluate`
+    /// with both Jacobians, at the same 16 states near the start's equilibrium, in the
+    /// same chart: `graspc::kernel_inputs`).
     Bench {
         /// A models/NAME directory or the name of a compiled-in model.
         model: String,

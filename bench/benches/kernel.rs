@@ -1,11 +1,13 @@
 //! The kernel benchmark: per shipped model, in the same run, E + Φ_d* + Φ_i* per
 //! evaluation by
 //!
-//! - graspc's fused `kernel` (the generated function, called directly; in std builds
-//!   for x86-64 it runs its AVX2 + FMA copy when the CPU has both),
+//! - graspc's fused kernel through `GraspModel::evaluate` (what the solvers call), at
+//!   the states of `graspc::kernel_inputs` by `graspc::kernel_inputs::evaluate_at`: the
+//!   code path and inputs `graspc bench` times ("graspc fused kernel"),
+//! - the generated `kernel` function called directly (in std builds for x86-64 it runs
+//!   its AVX2 + FMA copy when the CPU has both),
 //! - the portable copy `kernel_portable` (no run-time choice, no FMA unless the build
 //!   enables it),
-//! - the same through `GraspModel::evaluate` (what the solvers call),
 //! - graspc's three separate functions (`residual`, `phi_d_star`, `phi_i_star`) as the
 //!   previous trait path used them: φ copied into one array, dense Jacobians zero-filled
 //!   and the non-zeros scattered,
@@ -16,23 +18,23 @@
 //!   compiled by this crate's build script with `-O3 -march=native`,
 //!
 //! and the tangent + C_g (kernel, dense LU, condition estimate, solves) for scale.
-//! Inputs cycle through 16 states near the model's equilibrium, so no call sees the
-//! previous one's arguments. For spatial models the states are at the chart origin
-//! ω = 0, where the runtime evaluates Jacobians (it re-centres the chart first) and
+//! Inputs cycle through the 16 states of `graspc::kernel_inputs` (near the start's
+//! equilibrium), so no call sees the previous one's arguments. For spatial models the
+//! states are at the chart origin ω = 0, where the runtime evaluates Jacobians (it re-centres the chart first) and
 //! where the generated kernel is specialised; one more row times the kernel away from
 //! it (`kernel_general`, the separate functions), at states with ω perturbed as well.
 //!
 //! `cargo bench -p graspc-bench --bench kernel -- kernel`
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use graspc::runtime::{Chart, GraspModel, InnerOptions};
+use graspc::runtime::GraspModel;
 use std::hint::black_box;
 
 /// Number of input states the benchmarks cycle through.
 const N_POINTS: usize = 16;
 
 macro_rules! bench_model {
-    ($c:expr, $m:ident, $ty:ident, $sigma0:expr) => {{
+    ($c:expr, $m:ident, $ty:ident) => {{
         use graspc::compiled::$m as g;
         let name = stringify!($m);
         let m = graspc::compiled::$ty;
@@ -43,21 +45,24 @@ macro_rules! bench_model {
                 .join(name),
         )
         .expect("shipped model");
-        // an equilibrium, then states around it
-        let d = m.dims();
-        let mut phi_d = nalgebra::SVector::<f64, { g::N_D }>::zeros();
-        let mut phi_i = nalgebra::SVector::<f64, { g::N_I }>::zeros();
-        m.initial_phi_d(&mut phi_d);
-        let [_, k0, s0] = d.i_offsets();
-        phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
-        phi_i[s0] = $sigma0;
-        let mut point = graspc::runtime::Point::new(Chart::initial(&m), phi_d, phi_i);
-        graspc::runtime::solve_equilibrium(&m, &mut point, &InnerOptions::default())
-            .expect("solve");
-        let (chart, phi_d) = (point.chart, point.phi_d);
+        // the states `graspc bench` times (graspc::kernel_inputs): around the start's
+        // equilibrium, at the chart origin ω = 0 of a spatial model
+        let inputs = graspc::kernel_inputs::kernel_inputs(&m).expect("start equilibrium");
+        let (chart, point) = (inputs.chart, inputs.equilibrium.clone());
         let ch: &g::ChartParams = chart.params();
         // the chart parameters alone, for the CasADi functions
         let ch_c = chart.as_slice();
+        let points: Vec<([f64; g::N_D], [f64; g::N_I])> = inputs
+            .states
+            .iter()
+            .map(|(pd, pi)| {
+                let mut a = ([0.0; g::N_D], [0.0; g::N_I]);
+                a.0.copy_from_slice(pd.as_slice());
+                a.1.copy_from_slice(pi.as_slice());
+                a
+            })
+            .collect();
+        // away from the chart origin (`kernel_general`): the same states with ω moved too
         let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
         let mut rnd = move || {
             seed ^= seed << 13;
@@ -65,38 +70,22 @@ macro_rules! bench_model {
             seed ^= seed << 17;
             (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         };
-        let points: Vec<([f64; g::N_D], [f64; g::N_I])> = (0..N_POINTS)
-            .map(|_| {
-                let mut pd = [0.0; g::N_D];
-                let mut pi = [0.0; g::N_I];
-                for (k, x) in pd.iter_mut().enumerate() {
-                    *x = phi_d[k] + 1e-3 * g::VARIABLE_SCALE[k] * rnd();
+        let general: Vec<([f64; g::N_D], [f64; g::N_I])> = points
+            .iter()
+            .map(|(pd, pi)| {
+                let mut pd = *pd;
+                if !g::PLANAR {
+                    for k in 3..6 {
+                        pd[k] = 1e-3 * g::VARIABLE_SCALE[k] * rnd();
+                    }
                 }
-                for (k, x) in pi.iter_mut().enumerate() {
-                    *x = phi_i[k] * (1.0 + 1e-3 * rnd());
-                }
-                (pd, pi)
+                (pd, *pi)
             })
             .collect();
-        // the runtime asks for Jacobians at the chart origin ω = 0 of a spatial model (it
-        // re-centres first), where the kernel is specialised: every row but the last
-        // evaluates there; the general path keeps the perturbed ω
-        let general = points.clone();
-        let mut points = points;
-        if !g::PLANAR {
-            for (pd, _) in points.iter_mut() {
-                pd[3..6].fill(0.0);
-            }
-        }
         let mut e = [0.0; g::N_D];
         let mut jd = [[0.0; g::N_D]; g::N_D];
         let mut ji = [[0.0; g::N_D]; g::N_I];
-        // the same states as nalgebra vectors (`GraspModel`), and as dynamic ones (the
-        // interpreter)
-        let model_points: Vec<_> = points
-            .iter()
-            .map(|(pd, pi)| (nalgebra::SVector::from(*pd), nalgebra::SVector::from(*pi)))
-            .collect();
+        // the same states as dynamic vectors (the interpreter)
         let dyn_points: Vec<_> = points
             .iter()
             .map(|(pd, pi)| {
@@ -112,7 +101,15 @@ macro_rules! bench_model {
             at = (at + 1) % N_POINTS;
             &points[at]
         };
+        let mut at_m = 0usize;
+        let mut out = graspc::kernel_inputs::kernel_outputs(&m);
         grp.bench_function("graspc fused kernel", |b| {
+            b.iter(|| {
+                at_m = (at_m + 1) % N_POINTS;
+                graspc::kernel_inputs::evaluate_at(&m, &inputs, at_m, &mut out);
+            })
+        });
+        grp.bench_function("generated kernel, called directly", |b| {
             b.iter(|| {
                 let (pd, pi) = next();
                 g::kernel(black_box(pd), pi, ch, &mut e, Some(&mut jd), Some(&mut ji));
@@ -132,17 +129,6 @@ macro_rules! bench_model {
             b.iter(|| {
                 let (pd, pi) = next();
                 g::kernel_portable(black_box(pd), pi, ch, &mut e, Some(&mut jd), Some(&mut ji));
-            })
-        });
-        let mut at_m = 0usize;
-        let mut e_m = nalgebra::SVector::<f64, { g::N_D }>::zeros();
-        let mut jd_m = nalgebra::SMatrix::<f64, { g::N_D }, { g::N_D }>::zeros();
-        let mut ji_m = nalgebra::SMatrix::<f64, { g::N_D }, { g::N_I }>::zeros();
-        grp.bench_function("graspc fused, through GraspModel::evaluate", |b| {
-            b.iter(|| {
-                at_m = (at_m + 1) % N_POINTS;
-                let (pd, pi) = &model_points[at_m];
-                m.evaluate(&chart, black_box(pd), pi, &mut e_m, Some((&mut jd_m, &mut ji_m)));
             })
         });
         grp.bench_function("graspc previous path (3 functions, zero-fill, scatter)", |b| {
@@ -240,10 +226,10 @@ macro_rules! bench_model {
 }
 
 fn benches(c: &mut Criterion) {
-    bench_model!(c, rrr2d, Rrr2d, -0.3);
-    bench_model!(c, rrr2d_palm, Rrr2dPalm, -0.3);
-    bench_model!(c, pinch3d, Pinch3d, 0.1);
-    bench_model!(c, dlr_hit_ii, DlrHitIi, 0.3);
+    bench_model!(c, rrr2d, Rrr2d);
+    bench_model!(c, rrr2d_palm, Rrr2dPalm);
+    bench_model!(c, pinch3d, Pinch3d);
+    bench_model!(c, dlr_hit_ii, DlrHitIi);
 }
 
 criterion_group!(kernel, benches);

@@ -20,6 +20,7 @@ pub mod fk;
 pub mod geometry;
 pub mod input;
 pub mod interpreted;
+pub mod kernel_inputs;
 pub mod loaded;
 pub mod mjcf;
 pub mod operating;
