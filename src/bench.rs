@@ -26,8 +26,11 @@ pub const SOLVES: usize = 21;
 pub struct BenchOutput {
     /// The model's name.
     pub model: String,
-    /// `compiled` or `interpreted`.
+    /// `compiled`, `jit` or `interpreted`.
     pub evaluation: &'static str,
+    /// With `jit`: how long compiling the model's tapes took, ms (`null` when they came
+    /// from this process's cache, and for the other evaluations).
+    pub jit_compile_ms: Option<f64>,
     /// Fastest batch, ns per kernel evaluation.
     pub kernel_ns_min: f64,
     /// Median batch, ns per kernel evaluation.
@@ -109,10 +112,8 @@ where
     let solve_us_median = median(&mut solve_us);
     Ok(BenchOutput {
         model: m.name().to_string(),
-        evaluation: match ev {
-            Evaluation::Compiled => "compiled",
-            Evaluation::Interpreted => "interpreted",
-        },
+        evaluation: ev.name(),
+        jit_compile_ms: None,
         kernel_ns_min,
         kernel_ns_median,
         solve_us_median,
@@ -131,5 +132,57 @@ impl graspc::api::Job for BenchJob {
         DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
     {
         bench(m, ev)
+    }
+}
+
+/// The implementation `graspc bench --evaluation` times.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Choice {
+    /// The code compiled into this binary.
+    Compiled,
+    /// The model's files compiled to machine code now.
+    Jit,
+    /// The model's files on the interpreter's tapes.
+    Interpreted,
+}
+
+/// The `bench` command: model `arg` through `choice` (`None`: what every command runs).
+pub fn bench_with(arg: &str, choice: Option<Choice>) -> Result<BenchOutput, Error> {
+    let usage = |message: String| Error::Usage {
+        option: "evaluation".into(),
+        message,
+    };
+    let spec = graspc::api::ModelSpec::resolve(arg)?;
+    match choice {
+        None => crate::models::with_model(arg, BenchJob)?,
+        Some(Choice::Compiled) => {
+            if !spec.compiled_is_current()? {
+                return Err(usage(format!(
+                    "`{arg}` is not compiled into this binary, or its files changed since it was"
+                )));
+            }
+            crate::models::with_model(arg, BenchJob)?
+        }
+        Some(c) => {
+            let Some(dir) = spec.files() else {
+                return Err(usage(format!("`{arg}`: no model files found to load")));
+            };
+            let m = graspc::InterpretedModel::load(&dir)?;
+            if c == Choice::Interpreted {
+                return bench(&m, m.evaluation());
+            }
+            #[cfg(feature = "jit")]
+            {
+                let (k, cached) = graspc::jit::GraspKernels::for_model(m.interpreted())
+                    .map_err(|e| usage(format!("`{arg}`: {e}")))?;
+                let ms = (!cached).then(|| k.compile_time().as_secs_f64() * 1e3);
+                let m = m.with_kernels(k);
+                let mut out = bench(&m, m.evaluation())?;
+                out.jit_compile_ms = ms;
+                Ok(out)
+            }
+            #[cfg(not(feature = "jit"))]
+            Err(usage("this build has no JIT (the `jit` feature)".into()))
+        }
     }
 }

@@ -245,6 +245,13 @@ pub enum Command {
     Bench {
         /// A models/NAME directory or the name of a compiled-in model.
         model: String,
+        /// Which implementation to time: `compiled` (the code compiled into this binary;
+        /// an error when the model is not, or its files changed), `jit` (the model's
+        /// files compiled to machine code now; the compile time is reported) or
+        /// `interpreted` (the files on the tapes). Default: what every other command
+        /// runs (compiled when current, else jit).
+        #[arg(long, value_name = "compiled|jit|interpreted")]
+        evaluation: Option<graspc_cli::bench::Choice>,
         /// Print JSON (keys kernel_ns_min, kernel_ns_median, solve_us_median, …).
         #[arg(long)]
         json: bool,
@@ -672,8 +679,12 @@ pub fn run(cli: Cli) -> Result<i32, Error> {
             }
             Ok(physics_status(&out.physics, strict))
         }
-        Command::Bench { model, json } => {
-            let out = graspc_cli::models::with_model(&model, graspc_cli::bench::BenchJob)??;
+        Command::Bench {
+            model,
+            json,
+            evaluation,
+        } => {
+            let out = graspc_cli::bench::bench_with(&model, evaluation)?;
             if json {
                 print_json(&out)?;
             } else {

@@ -339,7 +339,7 @@ fn a_hand_the_project_does_not_ship() {
         String::from_utf8_lossy(&o.stderr)
     );
     let v = json(&o);
-    assert_eq!(v["evaluation"], "interpreted");
+    assert_eq!(v["evaluation"], "jit");
     let l = num(&v["length_scale"]);
     let g = matrix(&v["grasp_matrix"]);
     let j = matrix(&v["hand_jacobian"]);

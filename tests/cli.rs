@@ -104,7 +104,8 @@ fn a_model_directory_that_was_not_compiled_in_runs_interpreted_with_the_same_ans
         "--sigma=-0.3,0.1,0.2",
         "--json",
     ]));
-    assert_eq!(a["evaluation"], "interpreted");
+    // the model directory runs compiled at load time (the JIT), not the binary's code
+    assert_eq!(a["evaluation"], "jit");
     assert_eq!(b["evaluation"], "compiled");
     let (ca, cb) = (matrix(&a["compliance"]), matrix(&b["compliance"]));
     for i in 0..3 {

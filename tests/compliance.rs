@@ -211,6 +211,7 @@ fn rrr2d_unloaded_compliance_equals_the_closed_form() {
         for ev in [
             graspc::api::Evaluation::Compiled,
             graspc::api::Evaluation::Interpreted,
+            graspc::api::Evaluation::Jit,
         ] {
             let out = match ev {
                 graspc::api::Evaluation::Compiled => graspc::api::compliance(
@@ -221,9 +222,12 @@ fn rrr2d_unloaded_compliance_equals_the_closed_form() {
                         ..Default::default()
                     },
                 ),
-                graspc::api::Evaluation::Interpreted => {
+                graspc::api::Evaluation::Interpreted | graspc::api::Evaluation::Jit => {
                     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/rrr2d");
-                    let sys = graspc::interpreted::InterpretedModel::load(&dir).expect("loads");
+                    let mut sys = graspc::interpreted::InterpretedModel::load(&dir).expect("loads");
+                    if ev == graspc::api::Evaluation::Jit {
+                        sys = sys.with_jit().expect("the JIT compiles rrr2d");
+                    }
                     graspc::api::compliance(
                         &sys,
                         ev,

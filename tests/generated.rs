@@ -506,5 +506,5 @@ fn a_directory_runs_compiled_exactly_when_its_inputs_are_unchanged() {
         graspc::codegen::input_hash(&dir),
         graspc::codegen::input_hash(&src)
     );
-    assert_eq!(evaluation(&dir), "interpreted");
+    assert_eq!(evaluation(&dir), "jit");
 }

@@ -177,7 +177,7 @@ fn lock_on_the_command_line() {
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let v = json(&o);
-    assert_eq!(v["evaluation"], "interpreted");
+    assert_eq!(v["evaluation"], "jit");
     let q: Vec<f64> = serde_json::from_value(v["state"]["q"].clone()).expect("q");
     assert!((q[0] - 0.05).abs() <= 1e-10, "q = {q:?}");
     // f1_j2 is not locked: it yields to the grasp force (q ≠ its reference 0.02)

@@ -4,6 +4,8 @@
 //! - graspc's fused kernel through `GraspModel::evaluate` (what the solvers call), at
 //!   the states of `graspc::kernel_inputs` by `graspc::kernel_inputs::evaluate_at`: the
 //!   code path and inputs `graspc bench` times ("graspc fused kernel"),
+//! - the same model loaded from its directory through the just-in-time compiler
+//!   (`InterpretedModel::with_jit`), the same call at the same states ("JIT kernel"),
 //! - the generated `kernel` function called directly (in std builds for x86-64 it runs
 //!   its AVX2 + FMA copy when the CPU has both),
 //! - the portable copy `kernel_portable` (no run-time choice, no FMA unless the build
@@ -107,6 +109,26 @@ macro_rules! bench_model {
             b.iter(|| {
                 at_m = (at_m + 1) % N_POINTS;
                 graspc::kernel_inputs::evaluate_at(&m, &inputs, at_m, &mut out);
+            })
+        });
+        // the same model loaded from its directory, compiled bypassed: the JIT's kernel
+        // through the same call at its own start's states (the same states: one graph)
+        let jit = graspc::InterpretedModel::load(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("..")
+                .join("models")
+                .join(name),
+        )
+        .expect("shipped model")
+        .with_jit()
+        .expect("the JIT compiles the shipped model");
+        let jit_inputs = graspc::kernel_inputs::kernel_inputs(&jit).expect("start equilibrium");
+        let mut jit_out = graspc::kernel_inputs::kernel_outputs(&jit);
+        let mut at_j = 0usize;
+        grp.bench_function("JIT kernel (loaded by directory)", |b| {
+            b.iter(|| {
+                at_j = (at_j + 1) % N_POINTS;
+                graspc::kernel_inputs::evaluate_at(&jit, &jit_inputs, at_j, &mut jit_out);
             })
         });
         grp.bench_function("generated kernel, called directly", |b| {

@@ -636,6 +636,16 @@ impl Tape {
         self.n_vars
     }
 
+    /// The operations, in evaluation order: operation k writes slot k.
+    pub fn ops(&self) -> &[TapeOp] {
+        &self.ops
+    }
+
+    /// The outputs, in order.
+    pub fn outputs(&self) -> &[Operand] {
+        &self.outputs
+    }
+
     /// Evaluate at `vars` into `out`, using `work` as scratch (resized as needed).
     /// Panics if `vars` or `out` have the wrong length (a caller bug, not user input).
     pub fn eval(&self, vars: &[f64], work: &mut Vec<f64>, out: &mut [f64]) {

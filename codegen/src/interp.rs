@@ -17,8 +17,8 @@ pub struct Interpreted {
     blocks: Vec<Tape>,
     frames: Tape,
     penetration: Tape,
-    dir_d: Tape,
-    dir_i: Tape,
+    /// DΦ_d*[v] then DΦ_i*[v] (non-zeros in the patterns' order), one tape.
+    directional: Tape,
 }
 
 impl Interpreted {
@@ -35,12 +35,12 @@ impl Interpreted {
         let frames = g.tape(&system.frames);
         let penetration = g.tape(&system.penetration);
         let dir = system.directional();
-        let dir_d = dir.graph.tape(&ids(&dir.phi_d_star));
-        let dir_i = dir.graph.tape(&ids(&dir.phi_i_star));
+        let mut dir_ids = ids(&dir.phi_d_star);
+        dir_ids.extend(ids(&dir.phi_i_star));
+        let directional = dir.graph.tape(&dir_ids);
         Interpreted {
             penetration,
-            dir_d,
-            dir_i,
+            directional,
             system,
             residual,
             phi_d_star,
@@ -100,18 +100,24 @@ impl Interpreted {
         dji: &mut [f64],
     ) {
         let n_d = self.system.sizes.n_d();
-        let mut nz = vec![0.0; self.system.phi_d_star.len()];
-        self.dir_d.eval(vars, work, &mut nz);
+        let mut nz = vec![0.0; self.directional.n_outputs()];
+        self.directional.eval(vars, work, &mut nz);
+        let (nz_d, nz_i) = nz.split_at(self.system.phi_d_star.len());
         djd.fill(0.0);
-        for (&(r, c, _), v) in self.system.phi_d_star.iter().zip(&nz) {
+        for (&(r, c, _), v) in self.system.phi_d_star.iter().zip(nz_d) {
             djd[c * n_d + r] = *v;
         }
-        let mut nz = vec![0.0; self.system.phi_i_star.len()];
-        self.dir_i.eval(vars, work, &mut nz);
         dji.fill(0.0);
-        for (&(r, c, _), v) in self.system.phi_i_star.iter().zip(&nz) {
+        for (&(r, c, _), v) in self.system.phi_i_star.iter().zip(nz_i) {
             dji[c * n_d + r] = *v;
         }
+    }
+
+    /// The tape of [`Interpreted::directional_dense`]: over φ, the chart parameters and
+    /// the direction v, the non-zeros of DΦ_d*[v] then those of DΦ_i*[v] (the orders of
+    /// `system.phi_d_star` and `system.phi_i_star`).
+    pub fn directional_tape(&self) -> &Tape {
+        &self.directional
     }
 
     /// Named block `k` (order of `system.blocks`), row-major.

@@ -23,6 +23,20 @@ pub enum Evaluation {
     /// The codegen interpreter (the model directory was not compiled in, or changed
     /// since it was).
     Interpreted,
+    /// The interpreter's tapes compiled to machine code at load time (`jit` feature:
+    /// [`crate::InterpretedModel::with_jit`]), for a model that was not compiled in.
+    Jit,
+}
+
+impl Evaluation {
+    /// `"compiled"`, `"interpreted"` or `"jit"` (the JSON value).
+    pub fn name(self) -> &'static str {
+        match self {
+            Evaluation::Compiled => "compiled",
+            Evaluation::Interpreted => "interpreted",
+            Evaluation::Jit => "jit",
+        }
+    }
 }
 
 /// A grasp state, in the units of `docs/model-format.md`.
@@ -1113,10 +1127,11 @@ fn with_model_started<J: Job>(
     for w in &m.interpreted().system.model.warnings {
         warn(w);
     }
+    let m = m.fastest(warn);
     let operating = (!from_unloaded)
         .then(|| m.interpreted().system.model.operating_sigma.clone())
         .flatten();
-    crate::operating::run_at(&m, operating.as_deref(), Evaluation::Interpreted, job)
+    crate::operating::run_at(&m, operating.as_deref(), m.evaluation(), job)
 }
 
 /// [`with_model_warned`] with the joints `lock` locked (infinite stiffness, q equal to
@@ -1163,8 +1178,9 @@ pub fn with_model_options<J: Job>(
     let operating = (!opts.from_unloaded)
         .then(|| sys.model.operating_sigma.clone())
         .flatten();
-    let m = crate::InterpretedModel::from_interpreted(graspc_codegen::Interpreted::new(sys));
-    crate::operating::run_at(&m, operating.as_deref(), Evaluation::Interpreted, job)
+    let m = crate::InterpretedModel::from_interpreted(graspc_codegen::Interpreted::new(sys))
+        .fastest(warn);
+    crate::operating::run_at(&m, operating.as_deref(), m.evaluation(), job)
 }
 
 /// The directory of `spec`'s files, needed to load it with the options `opts` (a usage

@@ -366,7 +366,9 @@ pub fn design_model(
     }
     let ident = identity_synergies(model);
     let sys = graspc_codegen::GraspSystem::build(ident);
-    let m = crate::InterpretedModel::from_interpreted(graspc_codegen::Interpreted::new(sys));
+    // a compiler failure leaves the interpreter, which answers the same
+    let m = crate::InterpretedModel::from_interpreted(graspc_codegen::Interpreted::new(sys))
+        .fastest(&mut |_| {});
     let opts = DesignOptions {
         name: name.to_string(),
         sigma_max,
@@ -379,7 +381,7 @@ pub fn design_model(
             w: None,
         },
     };
-    let mut out = api::Job::run(DesignJob(opts), &m, Evaluation::Interpreted)?;
+    let mut out = api::Job::run(DesignJob(opts), &m, m.evaluation())?;
     out.model = model.name.clone();
     Ok(out)
 }

@@ -1,5 +1,8 @@
 //! Models that were not compiled in: the codegen interpreter evaluates the same graph the
-//! generator would emit, behind the same [`GraspModel`] trait (dynamic sizes).
+//! generator would emit, behind the same [`GraspModel`] trait (dynamic sizes). With the
+//! `jit` feature, [`InterpretedModel::with_jit`] compiles the tapes to machine code
+//! (`graspc-jit`, docs/design.md "The just-in-time path"): E, the fused kernel and the
+//! directional derivative then run natively, everything else stays on the tapes.
 
 use std::cell::RefCell;
 use std::path::Path;
@@ -7,6 +10,8 @@ use std::path::Path;
 use graspc_codegen::{Interpreted, ModelError};
 use graspc_runtime::chart::MAX_UNILATERAL;
 use graspc_runtime::{Chart, Dims, GraspModel};
+
+use crate::api::Evaluation;
 use nalgebra::{DMatrix, DVector, Dyn};
 
 /// A model evaluated by the interpreter.
@@ -21,6 +26,9 @@ pub struct InterpretedModel {
     /// Per contact: offset in f, and the directions of all components (f order).
     offsets: Vec<usize>,
     directions: Vec<u8>,
+    /// The compiled kernels, when attached ([`InterpretedModel::with_jit`]).
+    #[cfg(feature = "jit")]
+    jit: Option<std::sync::Arc<graspc_jit::GraspKernels>>,
 }
 
 impl InterpretedModel {
@@ -48,7 +56,59 @@ impl InterpretedModel {
             dir_vars: RefCell::new(Vec::new()),
             u_is_angle: (0..sz.n_u).map(|i| kind.u_is_angle(i)).collect(),
             interp,
+            #[cfg(feature = "jit")]
+            jit: None,
         }
+    }
+
+    /// This model with its tapes compiled to machine code (from this process's cache
+    /// when the same tapes were compiled before: [`graspc_jit::GraspKernels::for_model`]).
+    /// An error leaves the caller the interpreter (`self` is consumed; reload or keep a
+    /// clone to fall back).
+    #[cfg(feature = "jit")]
+    pub fn with_jit(self) -> Result<Self, graspc_jit::JitError> {
+        let (k, _) = graspc_jit::GraspKernels::for_model(&self.interp)?;
+        Ok(self.with_kernels(k))
+    }
+
+    /// This model with the compiled kernels `k` attached (compiled from this model's
+    /// tapes: [`graspc_jit::GraspKernels::for_model`] of [`InterpretedModel::interpreted`]).
+    #[cfg(feature = "jit")]
+    pub fn with_kernels(mut self, k: std::sync::Arc<graspc_jit::GraspKernels>) -> Self {
+        self.jit = Some(k);
+        self
+    }
+
+    /// The compiled kernels, when attached.
+    #[cfg(feature = "jit")]
+    pub fn kernels(&self) -> Option<&graspc_jit::GraspKernels> {
+        self.jit.as_deref()
+    }
+
+    /// Which implementation runs the kernels: [`Evaluation::Jit`] with compiled kernels
+    /// attached, else [`Evaluation::Interpreted`].
+    pub fn evaluation(&self) -> Evaluation {
+        #[cfg(feature = "jit")]
+        if self.jit.is_some() {
+            return Evaluation::Jit;
+        }
+        Evaluation::Interpreted
+    }
+
+    /// The model for a directory loaded at run time: compiled to machine code with the
+    /// `jit` feature (a compiler failure is passed to `warn`, and the interpreter runs),
+    /// else the interpreter.
+    pub fn fastest(self, warn: &mut dyn FnMut(&str)) -> Self {
+        #[cfg(feature = "jit")]
+        {
+            match graspc_jit::GraspKernels::for_model(&self.interp) {
+                Ok((k, _)) => return self.with_kernels(k),
+                Err(e) => warn(&format!("{e}; the model runs in the interpreter")),
+            }
+        }
+        #[cfg(not(feature = "jit"))]
+        let _ = warn;
+        self
     }
 
     /// The interpreter (graph, model, tapes).
@@ -107,6 +167,11 @@ impl GraspModel for InterpretedModel {
         phi_i: &DVector<f64>,
         out: &mut DVector<f64>,
     ) {
+        #[cfg(feature = "jit")]
+        if let Some(k) = &self.jit {
+            let (d, i) = (phi_d.as_slice(), phi_i.as_slice());
+            return k.residual(d, i, chart.params(), out.as_mut_slice());
+        }
         self.with_phi(chart, phi_d, phi_i, |phi, work| {
             self.interp.residual(phi, work, out.as_mut_slice())
         });
@@ -119,6 +184,17 @@ impl GraspModel for InterpretedModel {
         jac_d: &mut DMatrix<f64>,
         jac_i: &mut DMatrix<f64>,
     ) {
+        #[cfg(feature = "jit")]
+        if let Some(k) = &self.jit {
+            // every entry: the structural zeros too
+            jac_d.fill(0.0);
+            jac_i.fill(0.0);
+            let mut e = self.work.borrow_mut();
+            e.resize(self.interp.system.sizes.n_d(), 0.0);
+            let (d, i) = (phi_d.as_slice(), phi_i.as_slice());
+            let (jd, ji) = (jac_d.as_mut_slice(), jac_i.as_mut_slice());
+            return k.kernel(d, i, chart.params(), &mut e, jd, ji);
+        }
         self.with_phi(chart, phi_d, phi_i, |phi, work| {
             let (jd, ji) = (jac_d.as_mut_slice(), jac_i.as_mut_slice());
             self.interp.jacobians_dense(phi, work, jd, ji)
@@ -134,6 +210,14 @@ impl GraspModel for InterpretedModel {
         djac_d: &mut DMatrix<f64>,
         djac_i: &mut DMatrix<f64>,
     ) -> bool {
+        #[cfg(feature = "jit")]
+        if let Some(k) = &self.jit {
+            let (d, i) = (phi_d.as_slice(), phi_i.as_slice());
+            let (vd, vi) = (v_d.as_slice(), v_i.as_slice());
+            let (jd, ji) = (djac_d.as_mut_slice(), djac_i.as_mut_slice());
+            k.directional(d, i, chart.params(), vd, vi, jd, ji);
+            return true;
+        }
         let mut vars = self.dir_vars.borrow_mut();
         vars.clear();
         vars.extend_from_slice(phi_d.as_slice());
@@ -145,6 +229,42 @@ impl GraspModel for InterpretedModel {
         let (dd, di) = (djac_d.as_mut_slice(), djac_i.as_mut_slice());
         self.interp.directional_dense(&vars, &mut work, dd, di);
         true
+    }
+    #[cfg(feature = "jit")]
+    fn jacobian_pattern(&self) -> Option<graspc_runtime::JacobianPattern<'_>> {
+        let [d_rows, d_cols, i_rows, i_cols] = self.jit.as_ref()?.pattern();
+        Some(graspc_runtime::JacobianPattern {
+            d_rows,
+            d_cols,
+            i_rows,
+            i_cols,
+        })
+    }
+    #[cfg(feature = "jit")]
+    fn evaluate(
+        &self,
+        chart: &Chart,
+        phi_d: &DVector<f64>,
+        phi_i: &DVector<f64>,
+        e: &mut DVector<f64>,
+        jac: Option<graspc_runtime::JacobiansMut<'_, Dyn, Dyn>>,
+    ) {
+        let Some(k) = &self.jit else {
+            self.residual(chart, phi_d, phi_i, e);
+            if let Some((jd, ji)) = jac {
+                self.jacobians(chart, phi_d, phi_i, jd, ji);
+            }
+            return;
+        };
+        let (d, i) = (phi_d.as_slice(), phi_i.as_slice());
+        match jac {
+            // only the pattern's entries (the trait's storage rule)
+            Some((jd, ji)) => {
+                let (jd, ji) = (jd.as_mut_slice(), ji.as_mut_slice());
+                k.kernel(d, i, chart.params(), e.as_mut_slice(), jd, ji)
+            }
+            None => k.residual(d, i, chart.params(), e.as_mut_slice()),
+        }
     }
     fn residual_scale(&self) -> &[f64] {
         &self.interp.system.residual_scale

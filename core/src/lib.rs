@@ -40,4 +40,7 @@ pub use graspc_codegen::num;
 pub use interpreted::InterpretedModel;
 
 pub use graspc_codegen as codegen;
+/// The just-in-time compiler (`jit` feature): models loaded at run time as machine code.
+#[cfg(feature = "jit")]
+pub use graspc_jit as jit;
 pub use graspc_runtime as runtime;

@@ -14,6 +14,9 @@ use crate::errors::Error;
 pub struct LoadedModel {
     name: String,
     interpreted: Option<Interpreted>,
+    /// The interpreted model's tapes compiled to machine code (`jit` feature).
+    #[cfg(feature = "jit")]
+    kernels: Option<std::sync::Arc<graspc_jit::GraspKernels>>,
     /// `[operating] sigma` unless loaded `from_unloaded` (reached by continuation at
     /// every [`LoadedModel::run`]).
     operating: Option<Vec<f64>>,
@@ -48,11 +51,7 @@ impl LoadedModel {
             let dir = crate::api::files_for_options(&spec, opts)?;
             if !crate::api::compiled_answers(&spec, &dir, opts)? {
                 let sys = graspc_codegen::build_system_with(&dir, opts)?;
-                return Ok(LoadedModel {
-                    name: spec.name,
-                    operating: started(&sys),
-                    interpreted: Some(Interpreted::new(sys)),
-                });
+                return Ok(Self::interpreted(spec.name, started(&sys), sys));
             }
         }
         if spec.compiled_is_current()? {
@@ -64,6 +63,8 @@ impl LoadedModel {
             return Ok(LoadedModel {
                 name: spec.name,
                 interpreted: None,
+                #[cfg(feature = "jit")]
+                kernels: None,
                 operating,
             });
         }
@@ -71,11 +72,35 @@ impl LoadedModel {
             return Err(Error::unknown_model(spec.name));
         };
         let sys = graspc_codegen::build_system(&dir)?;
-        Ok(LoadedModel {
-            name: spec.name,
-            operating: started(&sys),
-            interpreted: Some(Interpreted::new(sys)),
-        })
+        Ok(Self::interpreted(spec.name, started(&sys), sys))
+    }
+
+    /// A model that runs from its tapes: compiled to machine code with the `jit` feature
+    /// (the interpreter where the compiler fails).
+    fn interpreted(
+        name: String,
+        operating: Option<Vec<f64>>,
+        sys: graspc_codegen::GraspSystem,
+    ) -> Self {
+        let interp = Interpreted::new(sys);
+        LoadedModel {
+            name,
+            operating,
+            #[cfg(feature = "jit")]
+            kernels: graspc_jit::GraspKernels::for_model(&interp)
+                .ok()
+                .map(|(k, _)| k),
+            interpreted: Some(interp),
+        }
+    }
+
+    fn model(&self, interp: &Interpreted) -> crate::InterpretedModel {
+        let m = crate::InterpretedModel::from_interpreted(interp.clone());
+        #[cfg(feature = "jit")]
+        if let Some(k) = &self.kernels {
+            return m.with_kernels(std::sync::Arc::clone(k));
+        }
+        m
     }
 
     /// The model's name.
@@ -86,6 +111,10 @@ impl LoadedModel {
     /// Which implementation runs.
     pub fn evaluation(&self) -> Evaluation {
         if self.interpreted.is_some() {
+            #[cfg(feature = "jit")]
+            if self.kernels.is_some() {
+                return Evaluation::Jit;
+            }
             Evaluation::Interpreted
         } else {
             Evaluation::Compiled
@@ -106,13 +135,8 @@ impl LoadedModel {
     pub fn run<J: Job>(&self, job: J) -> Result<J::Output, Error> {
         match &self.interpreted {
             Some(interp) => {
-                let m = crate::InterpretedModel::from_interpreted(interp.clone());
-                crate::operating::run_at(
-                    &m,
-                    self.operating.as_deref(),
-                    Evaluation::Interpreted,
-                    job,
-                )
+                let m = self.model(interp);
+                crate::operating::run_at(&m, self.operating.as_deref(), m.evaluation(), job)
             }
             None => {
                 let name = self.name.as_str();

@@ -121,7 +121,7 @@ class Model:
 
     @property
     def evaluation(self) -> str:
-        """``"compiled"`` or ``"interpreted"``."""
+        """``"compiled"``, ``"jit"`` (the model's files compiled to machine code at load time) or ``"interpreted"``."""
         return self._m.evaluation
 
     @property

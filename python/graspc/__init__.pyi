@@ -33,7 +33,7 @@ class Model:
     def name(self) -> str: ...
     @property
     def evaluation(self) -> str:
-        """``"compiled"`` or ``"interpreted"``."""
+        """``"compiled"``, ``"jit"`` (the model's files compiled to machine code at load time) or ``"interpreted"``."""
     @property
     def dims(self) -> dict[str, int]:
         """``n_u``, ``n_c``, ``n_q``, ``n_s``."""

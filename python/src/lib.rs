@@ -158,13 +158,11 @@ impl Model {
         self.inner.name().to_string()
     }
 
-    /// `compiled` or `interpreted`.
+    /// `compiled`, `jit` (the model's files compiled to machine code at load time) or
+    /// `interpreted`.
     #[getter]
     fn evaluation(&self) -> &'static str {
-        match self.inner.evaluation() {
-            graspc::api::Evaluation::Compiled => "compiled",
-            _ => "interpreted",
-        }
+        self.inner.evaluation().name()
     }
 
     /// (n_u, n_c, n_q, n_s): object coordinates, contact force components, joints,

@@ -109,7 +109,7 @@ def setup(request, tmp_path_factory):
         (d / "model.toml").write_text(text.replace("friction = 0.5", "friction = 1.5"))
     s = Setup(name, kwargs, d)
     if name == "pinch3d_mu":
-        assert s.m.evaluation == "interpreted"
+        assert s.m.evaluation == "jit"
         assert s.a["quality"]["force_closure"] is True
     return s
 

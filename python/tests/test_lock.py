@@ -14,7 +14,7 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def test_lock_runs_the_files_in_the_interpreter_and_holds_the_joint():
     m = graspc.load(str(ROOT / "models" / "rrr2d"), lock=["f1_j1"])
-    assert m.evaluation == "interpreted"
+    assert m.evaluation == "jit"
     out = m.compliance(sigma=[0.05, 0.02, 0.01])
     assert out["converged"] is True
     q = np.asarray(out["state"]["q"])

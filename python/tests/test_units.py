@@ -77,7 +77,7 @@ def test_a_metre_urdf_read_as_millimetres_is_refused_unless_allowed(tmp_path):
         graspc.load(str(d))
     assert 'urdf_length_unit = "mm"` on a URDF in metres' in str(e.value)
     m = graspc.load(str(d), allow_units=True)
-    assert m.evaluation == "interpreted"
+    assert m.evaluation == "jit"
     # the same URDF read as metres loads as it is
     ok = graspc.load(str(hand(tmp_path, "m")))
-    assert ok.evaluation == "interpreted"
+    assert ok.evaluation == "jit"

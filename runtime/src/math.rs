@@ -8,6 +8,8 @@
 //!   std's by default, libm's with the `libm` feature or without `std` (as on a `no_std`
 //!   target). [`sin_cos_n`] takes every sine and cosine a kernel needs in one call, its
 //!   lanes run as vectors by the compiler.
+//!   Its constants are public for graspc's just-in-time compiler, which emits the
+//!   same operations inline.
 //! - Multiply-add: [`mul_add`] is fused only where the build enables the instruction;
 //!   [`Fused`] always is, for the kernel copy compiled with AVX2 + FMA that a generated
 //!   `kernel` chooses at run time when [`fused_available`] says the CPU has both.
@@ -58,24 +60,42 @@ fn far(x: f64) -> (f64, f64) {
 fn far(x: f64) -> (f64, f64) {
     (libm::sin(x), libm::cos(x))
 }
-const S1: f64 = -1.66666666666666324348e-01;
-const S2: f64 = 8.33333333332248946124e-03;
-const S3: f64 = -1.98412698298579493134e-04;
-const S4: f64 = 2.75573137070700676789e-06;
-const S5: f64 = -2.50507602534068634195e-08;
-const S6: f64 = 1.58969099521155010221e-10;
-const C1: f64 = 4.16666666666666019037e-02;
-const C2: f64 = -1.38888888888741095749e-03;
-const C3: f64 = 2.48015872894767294178e-05;
-const C4: f64 = -2.75573143513906633035e-07;
-const C5: f64 = 2.08757232129817482790e-09;
-const C6: f64 = -1.13596475577881948265e-11;
-const TO_INT: f64 = 1.5 / f64::EPSILON;
-const INV_PIO2: f64 = 6.36619772367581382433e-01;
-const PIO2_1: f64 = 1.57079632673412561417e+00;
-const PIO2_2: f64 = 6.07710050630396597660e-11;
-const PIO2_3: f64 = 2.02226624871116645580e-21;
-const PIO2_3T: f64 = 8.47842766036889956997e-32;
+/// fdlibm's sine kernel: coefficient of x³.
+pub const S1: f64 = -1.66666666666666324348e-01;
+/// fdlibm's sine kernel: coefficient of x⁵.
+pub const S2: f64 = 8.33333333332248946124e-03;
+/// fdlibm's sine kernel: coefficient of x⁷.
+pub const S3: f64 = -1.98412698298579493134e-04;
+/// fdlibm's sine kernel: coefficient of x⁹.
+pub const S4: f64 = 2.75573137070700676789e-06;
+/// fdlibm's sine kernel: coefficient of x¹¹.
+pub const S5: f64 = -2.50507602534068634195e-08;
+/// fdlibm's sine kernel: coefficient of x¹³.
+pub const S6: f64 = 1.58969099521155010221e-10;
+/// fdlibm's cosine kernel: coefficient of x⁴.
+pub const C1: f64 = 4.16666666666666019037e-02;
+/// fdlibm's cosine kernel: coefficient of x⁶.
+pub const C2: f64 = -1.38888888888741095749e-03;
+/// fdlibm's cosine kernel: coefficient of x⁸.
+pub const C3: f64 = 2.48015872894767294178e-05;
+/// fdlibm's cosine kernel: coefficient of x¹⁰.
+pub const C4: f64 = -2.75573143513906633035e-07;
+/// fdlibm's cosine kernel: coefficient of x¹².
+pub const C5: f64 = 2.08757232129817482790e-09;
+/// fdlibm's cosine kernel: coefficient of x¹⁴.
+pub const C6: f64 = -1.13596475577881948265e-11;
+/// 1.5·2⁵²: x + TO_INT − TO_INT rounds x to an integer (the reduction's quadrant).
+pub const TO_INT: f64 = 1.5 / f64::EPSILON;
+/// 2/π.
+pub const INV_PIO2: f64 = 6.36619772367581382433e-01;
+/// π/2, first 33 bits.
+pub const PIO2_1: f64 = 1.57079632673412561417e+00;
+/// π/2 − PIO2_1, first 33 bits.
+pub const PIO2_2: f64 = 6.07710050630396597660e-11;
+/// π/2 − PIO2_1 − PIO2_2, first 33 bits.
+pub const PIO2_3: f64 = 2.02226624871116645580e-21;
+/// π/2 − PIO2_1 − PIO2_2 − PIO2_3.
+pub const PIO2_3T: f64 = 8.47842766036889956997e-32;
 /// sin(x + y) on |x + y| ≤ π/4, y the tail of x.
 #[inline(always)]
 fn k_sin(x: f64, y: f64) -> f64 {

@@ -99,10 +99,7 @@ pub fn table(a: &Analysis) -> String {
         s,
         "model {} ({} code): grasp analysis (docs/analysis.md); length scale L = {} mm, rank tolerance {:.0e} (relative)",
         a.model,
-        match a.evaluation {
-            api::Evaluation::Compiled => "compiled",
-            api::Evaluation::Interpreted => "interpreted",
-        },
+        a.evaluation.name(),
         graspc::num::Num(a.length_scale),
         a.rank_tolerance
     );

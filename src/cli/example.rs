@@ -325,10 +325,7 @@ pub fn table(r: &RoundTrip) -> String {
     s.push_str(&format!(
         "Sec. VI-D round trip on `{}` ({} code): δk_q = {:+} N·mm/rad on every joint, δσ = {:+} rad\n\n",
         r.model,
-        match r.evaluation {
-            Evaluation::Compiled => "compiled",
-            Evaluation::Interpreted => "interpreted",
-        },
+        r.evaluation.name(),
         r.dkq,
         r.dsigma
     ));

@@ -92,10 +92,7 @@ pub fn solve_table(o: &SolveOutput, labels: &[String]) -> String {
         out,
         "model {} ({} code): equilibrium {} after {} iterations, ‖E‖∞ = {:.3e}, rcond(Φ_d*) = {:.2e}",
         o.model,
-        match o.evaluation {
-            graspc::api::Evaluation::Compiled => "compiled",
-            graspc::api::Evaluation::Interpreted => "interpreted",
-        },
+        o.evaluation.name(),
         o.stop,
         o.inner_iterations,
         o.equilibrium_residual,
