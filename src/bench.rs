@@ -28,8 +28,9 @@ pub struct BenchOutput {
     pub model: String,
     /// `compiled`, `jit` or `interpreted`.
     pub evaluation: &'static str,
-    /// With `jit`: how long compiling the model's tapes took, ms (`null` when they came
-    /// from this process's cache, and for the other evaluations).
+    /// With `--evaluation jit`: how long compiling the model's tapes took, ms (absent
+    /// when they came from this process's cache, and for the other evaluations).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub jit_compile_ms: Option<f64>,
     /// Fastest batch, ns per kernel evaluation.
     pub kernel_ns_min: f64,

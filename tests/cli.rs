@@ -75,7 +75,7 @@ fn compliance_json_has_the_documented_fields() {
 }
 
 #[test]
-fn a_model_directory_that_was_not_compiled_in_runs_interpreted_with_the_same_answer() {
+fn a_model_directory_that_was_not_compiled_in_runs_through_the_jit_with_the_same_answer() {
     let dir = tmp("myhand").join("myhand");
     std::fs::create_dir_all(&dir).expect("dir");
     for f in ["model.toml", "rrr2d.urdf"] {
@@ -501,4 +501,37 @@ fn bench_json_has_positive_finite_timings() {
     }
     let o = graspc(&["bench", "no_such_model", "--json"]);
     assert!(!o.status.success());
+    // the shipped model with the compiled code bypassed: its files, compiled now or
+    // interpreted
+    for (ev, compile) in [("jit", true), ("interpreted", false)] {
+        let o = graspc(&["bench", "rrr2d", "--evaluation", ev, "--json"]);
+        assert!(
+            o.status.success(),
+            "bench --evaluation {ev}: {}",
+            stderr(&o)
+        );
+        let v = json(&o);
+        assert_eq!(v["evaluation"], ev);
+        let ms = v["jit_compile_ms"].as_f64();
+        assert_eq!(ms.is_some(), compile, "jit_compile_ms with {ev}: {v}");
+        assert!(ms.is_none_or(|x| x.is_finite() && x > 0.0));
+    }
+    // a directory that is not compiled in has no compiled code to time
+    let dir = tmp("bench_compiled");
+    let copy = dir.join("mine");
+    std::fs::create_dir_all(&copy).expect("dir");
+    for f in ["model.toml", "rrr2d.urdf"] {
+        let src = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("models/rrr2d")
+            .join(f);
+        std::fs::copy(src, copy.join(f)).expect("copy");
+    }
+    let d = copy.to_str().expect("utf-8 path");
+    let o = graspc(&["bench", d, "--evaluation", "compiled", "--json"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("not compiled into this binary"),
+        "{}",
+        stderr(&o)
+    );
 }

@@ -1168,3 +1168,165 @@ fn distinct_arguments(ops: &[TapeOp], trig: &[usize]) -> Vec<Operand> {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use graspc_codegen::expr::Graph;
+
+    /// The tape evaluated operation by operation in Rust, sines and cosines by the
+    /// runtime's `sin_cos` (one lane of `sin_cos_n`): what the unfused compiled code
+    /// must reproduce bit for bit.
+    fn reference(tape: &Tape, vars: &[f64]) -> Vec<f64> {
+        let mut slots: Vec<f64> = Vec::new();
+        let get = |o: Operand, slots: &Vec<f64>| match o {
+            Operand::Const(c) => c,
+            Operand::Var(i) => vars[i],
+            Operand::Slot(s) => slots[s],
+        };
+        for op in tape.ops() {
+            let v = match *op {
+                TapeOp::Add(a, b) => get(a, &slots) + get(b, &slots),
+                TapeOp::Mul(a, b) => get(a, &slots) * get(b, &slots),
+                TapeOp::Neg(a) => -get(a, &slots),
+                TapeOp::Sin(a) => graspc_runtime::math::sin_cos(get(a, &slots)).0,
+                TapeOp::Cos(a) => graspc_runtime::math::sin_cos(get(a, &slots)).1,
+            };
+            slots.push(v);
+        }
+        tape.outputs().iter().map(|&o| get(o, &slots)).collect()
+    }
+
+    /// Sines and cosines of first-level arguments (vector pairs, one left alone), of a
+    /// second level (scalar), products, sums, negations folded or not, constant and
+    /// variable outputs, over two input and two output segments.
+    fn program() -> (Tape, Vec<(usize, usize)>) {
+        let mut g = Graph::new(3);
+        let (x0, x1, x2) = (g.var(0), g.var(1), g.var(2));
+        let three = g.constant(3.0);
+        let a = g.mul(x1, three);
+        let a = g.add(a, x2);
+        let (s0, c0, sa, ca) = (g.sin(x0), g.cos(x0), g.sin(a), g.cos(a));
+        let s2 = g.sin(x2);
+        let p = g.mul(s0, c0);
+        let p = g.add(p, x2);
+        let deep = g.sin(p);
+        let n = g.neg(x0);
+        let q = g.mul(n, x1);
+        let q = g.add(q, x2);
+        let m = g.neg(x1);
+        let r = g.add(x0, m);
+        let k = g.constant(2.5);
+        let outs = [s0, c0, sa, ca, s2, deep, q, r, k, x2];
+        let tape = g.tape(&outs);
+        let dest = vec![
+            (1, 0),
+            (0, 3),
+            (1, 4),
+            (0, 0),
+            (1, 2),
+            (0, 1),
+            (1, 1),
+            (0, 2),
+            (1, 3),
+            (1, 5),
+        ];
+        (tape, dest)
+    }
+
+    fn run(p: &Program, x: [f64; 3]) -> Vec<f64> {
+        let (mut o0, mut o1) = ([f64::NAN; 4], [f64::NAN; 6]);
+        p.call(0, [&x[..2], &x[2..]], [&mut o0, &mut o1]);
+        let (_, dest) = program();
+        dest.iter()
+            .map(|&(s, i)| if s == 0 { o0[i] } else { o1[i] })
+            .collect()
+    }
+
+    #[test]
+    fn unfused_code_is_the_reference_bit_for_bit() {
+        let (tape, dest) = program();
+        let (ins, outs) = (Segments(vec![2, 1]), Segments(vec![4, 6]));
+        let f = Function {
+            name: "test",
+            tape: &tape,
+            inputs: &ins,
+            outputs: &outs,
+            dest: &dest,
+        };
+        let p = Program::compile_with(&[f], false).expect("compiles");
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut cases: Vec<[f64; 3]> = (0..2000)
+            .map(|_| {
+                [
+                    100.0 * next() - 50.0,
+                    8.0 * next() - 4.0,
+                    2.0 * next() - 1.0,
+                ]
+            })
+            .collect();
+        // outside the inline range: the copy that calls the runtime's sine
+        cases.push([3.0e5, 0.5, 0.25]);
+        cases.push([0.5, 4.0e5, -0.25]);
+        cases.push([-0.0, 0.0, 1.0e6]);
+        for x in cases {
+            let got = run(&p, x);
+            let want = reference(&tape, &x);
+            for (k, (g, w)) in got.iter().zip(&want).enumerate() {
+                assert_eq!(
+                    g.to_bits(),
+                    w.to_bits(),
+                    "output {k} at {x:?}: {g:e} vs {w:e}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn fused_code_differs_by_roundings_only() {
+        let (tape, dest) = program();
+        let (ins, outs) = (Segments(vec![2, 1]), Segments(vec![4, 6]));
+        let f = Function {
+            name: "test",
+            tape: &tape,
+            inputs: &ins,
+            outputs: &outs,
+            dest: &dest,
+        };
+        let p = Program::compile_with(&[f], true).expect("compiles");
+        for x in [[0.3, -1.2, 0.7], [12.0, 3.5, -0.9], [-40.0, 0.1, 0.2]] {
+            let got = run(&p, x);
+            let want = reference(&tape, &x);
+            for (k, (g, w)) in got.iter().zip(&want).enumerate() {
+                // one fused product per output here, each within a few ulps
+                assert!(
+                    (g - w).abs() <= 8.0 * f64::EPSILON * w.abs().max(1.0),
+                    "output {k}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_layout_that_does_not_fit_is_an_error() {
+        let (tape, dest) = program();
+        let (ins, outs) = (Segments(vec![2]), Segments(vec![4, 6]));
+        let f = Function {
+            name: "short",
+            tape: &tape,
+            inputs: &ins,
+            outputs: &outs,
+            dest: &dest,
+        };
+        assert!(matches!(
+            Program::compile(&[f]),
+            Err(JitError::Layout { .. })
+        ));
+    }
+}
