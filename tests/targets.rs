@@ -474,7 +474,7 @@ fn a_translational_block_on_a_hand_the_project_does_not_ship() {
     ]);
     let v = json_of(&o);
     assert_eq!(v["stop_reason"], "converged", "{v}");
-    assert_eq!(v["evaluation"], "interpreted");
+    assert_eq!(v["evaluation"], "jit");
     assert_eq!(v["valid"], true, "{v}");
     let cg = matrix(&v["compliance"]);
     let tol = v["tol"].as_f64().expect("tol");
