@@ -1,7 +1,8 @@
 //! How cost grows with the hand: synthetic spatial hands of F fingers (3 to 20) with J
 //! revolute joints each (3 or 5), hard frictional contacts at the fingertips, one
 //! synergy that closes every joint, loaded from a directory (the interpreter: a hand
-//! that is not compiled in). Per hand, in one process: the kernel (E + Φ_d* + Φ_i*, one
+//! that is not compiled in; the kernel through the just-in-time path too, with its
+//! compile time). Per hand, in one process: the kernel (E + Φ_d* + Φ_i*, one
 //! evaluation), one inner solve (from the unstrained start to σ = 0.05 rad), the tangent
 //! and C_g with the block elimination and with the dense LU, and one regulation of k_q
 //! towards the C_g at 1.2 k_q0 (at most 50 outer iterations; its cost per outer iteration
@@ -120,6 +121,40 @@ struct Row {
     regulation_outer_iterations: usize,
     regulation_stop: String,
     regulation_per_outer_s: f64,
+    /// The same hand through the just-in-time path: compiling its tapes, and its kernel.
+    jit_compile_s: f64,
+    jit_kernel_s: f64,
+}
+
+/// The kernel alone (E + Φ_d* + Φ_i*, one evaluation) at the equilibrium of the inner
+/// solve `measure` times (the same start and solve).
+fn kernel_secs<M: GraspModel>(m: &M) -> f64
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    let dims = m.dims();
+    let (d, i) = (m.dim_d(), m.dim_i());
+    let mut phi_d = OVector::<f64, M::D>::zeros_generic(d, U1);
+    m.initial_phi_d(&mut phi_d);
+    let mut phi_i = OVector::<f64, M::I>::zeros_generic(i, U1);
+    let [_, k0, s0] = dims.i_offsets();
+    phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
+    phi_i[s0] = 0.05;
+    let mut solved = Point::new(Chart::initial(m), phi_d, phi_i);
+    let rep = solve_equilibrium(m, &mut solved, &InnerOptions::default()).expect("inner solve");
+    assert!(rep.converged(), "{:?}", rep.stop);
+    let mut e = OVector::<f64, M::D>::zeros_generic(d, U1);
+    let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
+    let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
+    median_secs(5, || {
+        m.evaluate(
+            &solved.chart,
+            std::hint::black_box(&solved.phi_d),
+            &solved.phi_i,
+            &mut e,
+            Some((&mut jd, &mut ji)),
+        )
+    })
 }
 
 fn measure<M: GraspModel>(m: &M, fingers: usize, joints: usize) -> Row
@@ -206,6 +241,8 @@ where
         regulation_outer_iterations: rep.outer_iterations,
         regulation_stop: rep.stop.name().to_string(),
         regulation_per_outer_s: regulation_s / rep.outer_iterations.max(1) as f64,
+        jit_compile_s: 0.0,
+        jit_kernel_s: 0.0,
     }
 }
 
@@ -222,8 +259,13 @@ fn exponent(x: &[f64], y: &[f64]) -> f64 {
 
 fn plot(rows: &[Row], path: &Path) -> Vec<(String, f64)> {
     type Pick = fn(&Row) -> f64;
-    let series: [(&str, Pick, RGBColor); 5] = [
+    let series: [(&str, Pick, RGBColor); 6] = [
         ("kernel", |r| r.kernel_s, RGBColor(0x00, 0x72, 0xb2)),
+        (
+            "kernel (JIT)",
+            |r| r.jit_kernel_s,
+            RGBColor(0x56, 0xb4, 0xe9),
+        ),
         (
             "inner solve",
             |r| r.inner_solve_s,
@@ -262,7 +304,7 @@ fn plot(rows: &[Row], path: &Path) -> Vec<(String, f64)> {
     root.fill(&WHITE).expect("plot");
     let mut chart = ChartBuilder::on(&root)
         .caption(
-            "graspc: cost against n_d (synthetic hands, 3–20 fingers; thick: 3 joints a finger, thin: 5; interpreted)",
+            "graspc: cost against n_d (synthetic hands, 3–20 fingers; thick: 3 joints a finger, thin: 5; interpreted, the kernel also JIT-compiled)",
             ("sans-serif", 17),
         )
         .margin(12)
@@ -325,7 +367,19 @@ fn main() {
             let dir = out.join(format!("hand_{f}x{j}"));
             write_hand(&dir, f, j);
             let m = graspc::InterpretedModel::load(&dir).expect("synthetic hand loads");
-            let r = measure(&m, f, j);
+            let mut r = measure(&m, f, j);
+            // the JIT: its compile (uncached) and its kernel at the same state
+            let started = Instant::now();
+            let k = graspc::jit::GraspKernels::new(m.interpreted()).expect("the JIT compiles it");
+            r.jit_compile_s = started.elapsed().as_secs_f64();
+            let jm = m.with_kernels(std::sync::Arc::new(k));
+            r.jit_kernel_s = kernel_secs(&jm);
+            println!(
+                "{f:2} fingers × {j} joints: JIT compile {:.3e} s, kernel {:.3e} s ({:.1}× the interpreter's)",
+                r.jit_compile_s,
+                r.jit_kernel_s,
+                r.kernel_s / r.jit_kernel_s
+            );
             println!(
                 "{f:2} fingers × {j} joints: n_d {:4}, kernel {:.3e} s, inner solve {:.3e} s ({} it.), tangent + C_g block {:.3e} s / dense {:.3e} s, regulation {:.3e} s ({} outer, {}; {:.3e} s each)",
                 r.n_d,

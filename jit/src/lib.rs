@@ -10,8 +10,9 @@
 //!   by the hash of the tapes they were compiled from ([`GraspKernels::for_model`]).
 //!
 //! The code generated here follows the emitter's (docs/design.md, "The just-in-time
-//! path"): sines and cosines are taken four at a time by the runtime's
-//! [`graspc_runtime::math::sin_cos_n`] (bit for bit the generated code's), and where the
+//! path"): sines and cosines are the runtime's [`graspc_runtime::math::sin_cos_n`],
+//! emitted inline (bit for bit the generated code's values, two lanes per vector); a
+//! call with an argument outside |x| < 10⁵ is evaluated by the tape instead. Where the
 //! CPU has FMA every sum of a single-use product is one fused multiply-add, as in the
 //! generated code's `kernel_fma`.
 

@@ -6,8 +6,7 @@ use std::time::{Duration, Instant};
 
 use cranelift_codegen::ir::condcodes::FloatCC;
 use cranelift_codegen::ir::{
-    AbiParam, FuncRef, InstBuilder, MemFlags, StackSlot, StackSlotData, StackSlotKind, Type, Value,
-    types,
+    AbiParam, InstBuilder, MemFlags, StackSlot, StackSlotData, StackSlotKind, Type, Value, types,
 };
 use cranelift_codegen::settings::{self, Configurable};
 use cranelift_frontend::{FunctionBuilder, FunctionBuilderContext};
@@ -57,12 +56,19 @@ pub struct Function<'a> {
     pub dest: &'a [(usize, usize)],
 }
 
-type Entry = unsafe extern "C" fn(*const *const f64, *const *mut f64);
+/// A compiled function: 1 when every sine's argument was inside the inline range, 0
+/// when one was not (the outputs are then written by [`Program::call`]'s tape).
+type Entry = unsafe extern "C" fn(*const *const f64, *const *mut f64) -> i8;
 
 struct Compiled {
     entry: Entry,
     inputs: Segments,
     outputs: Segments,
+    /// The tape and destinations, for the calls whose sine arguments are outside the
+    /// inline range (|x| ≥ 10⁵ or NaN; never at a grasp's angles): evaluated as the
+    /// interpreter does.
+    tape: Tape,
+    dest: Vec<(usize, usize)>,
 }
 
 /// Native functions compiled from tapes, in one executable mapping that lives as long
@@ -78,7 +84,7 @@ pub struct Program {
 
 // SAFETY: after `finalize_definitions` the module is never touched again except to free
 // its memory on drop (which needs `&mut self`, so no call can be running); the compiled
-// functions read only their arguments and call `sin_cos_many`, which is thread-safe.
+// functions read only their arguments and their constant tables, which are immutable.
 unsafe impl Send for Program {}
 // SAFETY: as above; `call` shares only immutable, finalized code.
 unsafe impl Sync for Program {}
@@ -100,26 +106,6 @@ impl Drop for Program {
         }
     }
 }
-
-/// (sin, cos) of `n` arguments for the compiled code: `buf` holds the arguments, then
-/// room for the sines, then for the cosines; four lanes at a time by the runtime's
-/// [`graspc_runtime::math::sin_cos_n`], bit for bit the generated code's values.
-extern "C" fn sin_cos_many(buf: *mut f64, n: usize) {
-    // SAFETY: the compiled code passes its stack buffer of 3n values
-    let buf = unsafe { std::slice::from_raw_parts_mut(buf, 3 * n) };
-    let (x, rest) = buf.split_at_mut(n);
-    let (s, c) = rest.split_at_mut(n);
-    for k in (0..n).step_by(4) {
-        let m = (n - k).min(4);
-        let mut v = [0.0; 4];
-        v[..m].copy_from_slice(&x[k..k + m]);
-        let (sv, cv) = graspc_runtime::math::sin_cos_n(v);
-        s[k..k + m].copy_from_slice(&sv[..m]);
-        c[k..k + m].copy_from_slice(&cv[..m]);
-    }
-}
-
-const SIN_COS: &str = "graspc_sin_cos_many";
 
 impl Program {
     /// Compile `functions` for this host (FMA where the CPU has it, as the generated
@@ -144,66 +130,36 @@ impl Program {
             .map_err(|e| host(e.to_string()))?
             .finish(settings::Flags::new(flags))
             .map_err(|e| host(e.to_string()))?;
-        let mut jb = JITBuilder::with_isa(isa, default_libcall_names());
-        jb.symbol(SIN_COS, sin_cos_many as *const u8);
+        let jb = JITBuilder::with_isa(isa, default_libcall_names());
         let mut module = JITModule::new(jb);
         let ptr = module.target_config().pointer_type();
-
-        let mut trig_sig = module.make_signature();
-        trig_sig.params.push(AbiParam::new(ptr));
-        trig_sig.params.push(AbiParam::new(ptr));
         let compile_err = |name: &str, e: String| JitError::Compile {
             function: name.to_string(),
             reason: e,
         };
-        let trig = module
-            .declare_function(SIN_COS, Linkage::Import, &trig_sig)
-            .map_err(|e| compile_err(SIN_COS, format!("{e:?}")))?;
 
         let mut ctx = module.make_context();
         let mut fbc = FunctionBuilderContext::new();
         let mut ids: Vec<FuncId> = Vec::new();
         let mut tables = Vec::new();
         for (k, f) in functions.iter().enumerate() {
-            let has_trig = f
-                .tape
-                .ops()
-                .iter()
-                .any(|op| matches!(op, TapeOp::Sin(_) | TapeOp::Cos(_)));
-            // with sines and cosines: a copy calling the runtime's for every argument
-            // (`exact`), and the entry with them inline for |x| < 10⁵, which hands the
-            // whole call to `exact` when an argument is outside
-            let mut exact = None;
-            for inline in [false, true] {
-                if inline && !has_trig {
-                    break;
-                }
-                ctx.func.signature.params.push(AbiParam::new(ptr));
-                ctx.func.signature.params.push(AbiParam::new(ptr));
-                let trig_ref = module.declare_func_in_func(trig, &mut ctx.func);
-                let mode = match exact {
-                    Some(id) if inline => Trig::Inline {
-                        exact: module.declare_func_in_func(id, &mut ctx.func),
-                    },
-                    _ => Trig::Call(trig_ref),
-                };
-                let table = constants(f.tape, inline);
-                {
-                    let b = FunctionBuilder::new(&mut ctx.func, &mut fbc);
-                    Emitter::new(b, f, ptr, mode, fused, &table).emit();
-                }
-                tables.push(table);
-                let name = format!("{}{k}", if inline { "f" } else { "e" });
-                let id = module
-                    .declare_function(&name, Linkage::Local, &ctx.func.signature)
-                    .map_err(|e| compile_err(f.name, format!("{e:?}")))?;
-                module
-                    .define_function(id, &mut ctx)
-                    .map_err(|e| compile_err(f.name, format!("{e:?}")))?;
-                module.clear_context(&mut ctx);
-                exact = Some(id);
+            ctx.func.signature.params.push(AbiParam::new(ptr));
+            ctx.func.signature.params.push(AbiParam::new(ptr));
+            ctx.func.signature.returns.push(AbiParam::new(types::I8));
+            let table = constants(f.tape);
+            {
+                let b = FunctionBuilder::new(&mut ctx.func, &mut fbc);
+                Emitter::new(b, f, ptr, fused, &table).emit();
             }
-            ids.push(exact.expect("one copy at least"));
+            tables.push(table);
+            let id = module
+                .declare_function(&format!("f{k}"), Linkage::Local, &ctx.func.signature)
+                .map_err(|e| compile_err(f.name, format!("{e:?}")))?;
+            module
+                .define_function(id, &mut ctx)
+                .map_err(|e| compile_err(f.name, format!("{e:?}")))?;
+            module.clear_context(&mut ctx);
+            ids.push(id);
         }
         module
             .finalize_definitions()
@@ -214,12 +170,14 @@ impl Program {
             .map(|(f, &id)| {
                 let code = module.get_finalized_function(id);
                 // SAFETY: the function was declared with this signature (two pointers,
-                // no result) in the host's default calling convention
+                // an i8 result) in the host's default calling convention
                 let entry = unsafe { std::mem::transmute::<*const u8, Entry>(code) };
                 Compiled {
                     entry,
                     inputs: f.inputs.clone(),
                     outputs: f.outputs.clone(),
+                    tape: f.tape.clone(),
+                    dest: f.dest.to_vec(),
                 }
             })
             .collect();
@@ -254,14 +212,28 @@ impl Program {
             assert!(s.len() >= len, "input segment length");
             *p = s.as_ptr();
         }
+        let mut outputs = outputs;
         let mut outs = [std::ptr::null_mut::<f64>(); O];
-        for ((p, s), &len) in outs.iter_mut().zip(outputs).zip(&f.outputs.0) {
+        for ((p, s), &len) in outs.iter_mut().zip(outputs.iter_mut()).zip(&f.outputs.0) {
             assert!(s.len() >= len, "output segment length");
             *p = s.as_mut_ptr();
         }
         // SAFETY: every segment is at least as long as the function reads or writes
         // (checked above), and the code is alive while `self` is
-        unsafe { (f.entry)(ins.as_ptr(), outs.as_ptr()) }
+        let inline = unsafe { (f.entry)(ins.as_ptr(), outs.as_ptr()) };
+        if inline == 0 {
+            // a sine's argument outside the inline range: the tape, as the interpreter
+            let vars: Vec<f64> = inputs
+                .iter()
+                .zip(&f.inputs.0)
+                .flat_map(|(s, &len)| s[..len].iter().copied())
+                .collect();
+            let mut values = vec![0.0; f.tape.n_outputs()];
+            f.tape.eval(&vars, &mut Vec::new(), &mut values);
+            for (&(seg, i), v) in f.dest.iter().zip(values) {
+                outputs[seg][i] = v;
+            }
+        }
     }
 }
 
@@ -301,23 +273,11 @@ fn check_layout(f: &Function<'_>) -> Result<(), JitError> {
     Ok(())
 }
 
-/// How a function takes its sines and cosines.
-#[derive(Clone, Copy)]
-enum Trig {
-    /// By calls to the runtime's, one per trigonometric depth.
-    Call(FuncRef),
-    /// Inline, [`graspc_runtime::math::sin_cos_n`]'s operations lane by lane; when an
-    /// argument is outside |x| < 10⁵ (or NaN), the function calls `exact` (its
-    /// [`Trig::Call`] copy) with its own arguments instead of returning.
-    Inline { exact: FuncRef },
-}
-
 /// One tape into one function body.
 struct Emitter<'a, 'b> {
     b: FunctionBuilder<'b>,
     f: &'a Function<'a>,
     ptr: Type,
-    trig: Trig,
     fused: bool,
     in_base: Vec<Option<Value>>,
     out_base: Vec<Option<Value>>,
@@ -342,7 +302,6 @@ impl<'a, 'b> Emitter<'a, 'b> {
         b: FunctionBuilder<'b>,
         f: &'a Function<'a>,
         ptr: Type,
-        trig: Trig,
         fused: bool,
         table: &'a [f64],
     ) -> Self {
@@ -357,7 +316,6 @@ impl<'a, 'b> Emitter<'a, 'b> {
             b,
             f,
             ptr,
-            trig,
             fused,
             in_base: vec![None; f.inputs.0.len()],
             out_base: vec![None; f.outputs.0.len()],
@@ -614,86 +572,13 @@ impl<'a, 'b> Emitter<'a, 'b> {
             }
         }
 
-        match self.trig {
-            Trig::Call(call) => self.staged(ops, &deferred, &fma, call),
-            Trig::Inline { exact } => self.in_order(ops, &deferred, &fma, exact),
-        }
+        self.in_order(ops, &deferred, &fma);
         self.b.finalize();
     }
 
-    /// The tape in stages of trigonometric depth, each stage's sines and cosines in one
-    /// call to the runtime's (depth 0 first; a sine's depth is its argument's plus one).
-    fn staged(
-        &mut self,
-        ops: &[TapeOp],
-        deferred: &[bool],
-        fma: &[Option<(usize, Operand)>],
-        call: FuncRef,
-    ) {
-        let operands = |op: &TapeOp| -> [Option<Operand>; 2] {
-            match *op {
-                TapeOp::Add(a, b) | TapeOp::Mul(a, b) => [Some(a), Some(b)],
-                TapeOp::Neg(a) | TapeOp::Sin(a) | TapeOp::Cos(a) => [Some(a), None],
-            }
-        };
-        let mut depth = vec![0usize; ops.len()];
-        for (k, op) in ops.iter().enumerate() {
-            let d = operands(op)
-                .into_iter()
-                .flatten()
-                .filter_map(|o| match o {
-                    Operand::Slot(s) => Some(depth[s]),
-                    _ => None,
-                })
-                .max()
-                .unwrap_or(0);
-            depth[k] = d + usize::from(matches!(op, TapeOp::Sin(_) | TapeOp::Cos(_)));
-        }
-        let max_depth = depth.iter().copied().max().unwrap_or(0);
-        let mut stages: Vec<(Vec<usize>, Vec<usize>)> =
-            vec![(Vec::new(), Vec::new()); max_depth + 1];
-        for (k, op) in ops.iter().enumerate() {
-            match op {
-                TapeOp::Sin(_) | TapeOp::Cos(_) => stages[depth[k]].0.push(k),
-                _ => stages[depth[k]].1.push(k),
-            }
-        }
-        let widest = stages
-            .iter()
-            .map(|(t, _)| distinct_arguments(ops, t).len())
-            .max()
-            .unwrap_or(0);
-        let buffer = (widest > 0).then(|| {
-            self.b.create_sized_stack_slot(StackSlotData::new(
-                StackSlotKind::ExplicitSlot,
-                (3 * widest * 8) as u32,
-                3,
-            ))
-        });
-        for (trig, arith) in &stages {
-            if !trig.is_empty() {
-                let buffer = buffer.expect("sized for the widest stage");
-                self.trig_stage(ops, trig, buffer, call);
-            }
-            for &k in arith {
-                if !deferred[k] {
-                    let v = self.arith(ops, k, fma[k]);
-                    self.set(k, v);
-                }
-            }
-        }
-        self.b.ins().return_(&[]);
-    }
-
-    /// The tape in its order, sines and cosines inline (each argument once); then
-    /// `exact` when an argument was outside the inline range.
-    fn in_order(
-        &mut self,
-        ops: &[TapeOp],
-        deferred: &[bool],
-        fma: &[Option<(usize, Operand)>],
-        exact: FuncRef,
-    ) {
+    /// The tape in the generator's order, sines and cosines inline (each argument once);
+    /// returns 1, or 0 when an argument was outside the inline range.
+    fn in_order(&mut self, ops: &[TapeOp], deferred: &[bool], fma: &[Option<(usize, Operand)>]) {
         let mut pairs: HashMap<OperandKey, (Value, Value)> = HashMap::new();
         let mut in_range: Option<Value> = None;
         let mut placed = vec![false; ops.len()];
@@ -763,19 +648,11 @@ impl<'a, 'b> Emitter<'a, 'b> {
             };
             self.set(k, v);
         }
-        let ok = in_range.expect("an inline copy has sines or cosines");
-        let done = self.b.create_block();
-        let far = self.b.create_block();
-        self.b.ins().brif(ok, done, &[], far, &[]);
-        self.b.switch_to_block(far);
-        self.b.seal_block(far);
-        let entry = self.b.func.layout.entry_block().expect("the entry block");
-        let args = self.b.block_params(entry).to_vec();
-        self.b.ins().call(exact, &args);
-        self.b.ins().return_(&[]);
-        self.b.switch_to_block(done);
-        self.b.seal_block(done);
-        self.b.ins().return_(&[]);
+        let ok = match in_range {
+            Some(ok) => ok,
+            None => self.b.ins().iconst(types::I8, 1),
+        };
+        self.b.ins().return_(&[ok]);
     }
 
     /// Operation `k`, not a sine or cosine (with `fma` = the product or negation it
@@ -967,36 +844,6 @@ impl<'a, 'b> Emitter<'a, 'b> {
         let k = self.splat(ty, k);
         self.b.ins().fadd(k, a)
     }
-
-    /// The stage's sines and cosines: their distinct arguments into the buffer, one call,
-    /// the results read back.
-    fn trig_stage(&mut self, ops: &[TapeOp], trig: &[usize], buffer: StackSlot, call: FuncRef) {
-        let args = distinct_arguments(ops, trig);
-        let n = args.len();
-        for (lane, &a) in args.iter().enumerate() {
-            let v = self.operand(a);
-            self.b.ins().stack_store(v, buffer, (lane * 8) as i32);
-        }
-        let addr = self.b.ins().stack_addr(self.ptr, buffer, 0);
-        let count = self.b.ins().iconst(self.ptr, n as i64);
-        self.b.ins().call(call, &[addr, count]);
-        let lane_of: HashMap<OperandKey, usize> = args
-            .iter()
-            .enumerate()
-            .map(|(lane, &a)| (key(a), lane))
-            .collect();
-        for &k in trig {
-            let (arg, part) = match ops[k] {
-                TapeOp::Sin(a) => (a, 1),
-                TapeOp::Cos(a) => (a, 2),
-                _ => unreachable!("a trig stage holds sines and cosines"),
-            };
-            let lane = lane_of[&key(arg)];
-            let offset = ((part * n + lane) * 8) as i32;
-            let v = self.b.ins().stack_load(types::F64, buffer, offset);
-            self.set(k, v);
-        }
-    }
 }
 
 /// How far (in operations of the emission order) a value may be used from where it is
@@ -1033,7 +880,7 @@ const SIN_COS_CONSTANTS: [f64; 21] = {
 
 /// The distinct constants of `tape` (and of the inline sine and cosine): a function's
 /// table.
-fn constants(tape: &Tape, inline: bool) -> Box<[f64]> {
+fn constants(tape: &Tape) -> Box<[f64]> {
     let mut seen = std::collections::HashSet::new();
     let mut out = Vec::new();
     let mut add = |c: f64| {
@@ -1062,9 +909,7 @@ fn constants(tape: &Tape, inline: bool) -> Box<[f64]> {
             add(c);
         }
     }
-    if inline {
-        SIN_COS_CONSTANTS.iter().for_each(|&c| add(c));
-    }
+    SIN_COS_CONSTANTS.iter().for_each(|&c| add(c));
     // negation (`Emitter::arith`)
     add(-1.0);
     out.into_boxed_slice()
@@ -1147,20 +992,6 @@ fn first_level_arguments(ops: &[TapeOp], outputs: &[Operand]) -> Vec<Operand> {
     for k in post_order(ops, outputs, &mut placed) {
         if let TapeOp::Sin(a) | TapeOp::Cos(a) = ops[k]
             && !below[k]
-            && seen.insert(key(a))
-        {
-            out.push(a);
-        }
-    }
-    out
-}
-
-/// The distinct arguments of the sines and cosines `trig`, first-seen order.
-fn distinct_arguments(ops: &[TapeOp], trig: &[usize]) -> Vec<Operand> {
-    let mut seen = std::collections::HashSet::new();
-    let mut out = Vec::new();
-    for &k in trig {
-        if let TapeOp::Sin(a) | TapeOp::Cos(a) = ops[k]
             && seen.insert(key(a))
         {
             out.push(a);
@@ -1262,7 +1093,7 @@ mod tests {
             seed ^= seed << 17;
             (seed >> 11) as f64 / (1u64 << 53) as f64
         };
-        let mut cases: Vec<[f64; 3]> = (0..2000)
+        let cases: Vec<[f64; 3]> = (0..2000)
             .map(|_| {
                 [
                     100.0 * next() - 50.0,
@@ -1271,10 +1102,6 @@ mod tests {
                 ]
             })
             .collect();
-        // outside the inline range: the copy that calls the runtime's sine
-        cases.push([3.0e5, 0.5, 0.25]);
-        cases.push([0.5, 4.0e5, -0.25]);
-        cases.push([-0.0, 0.0, 1.0e6]);
         for x in cases {
             let got = run(&p, x);
             let want = reference(&tape, &x);
@@ -1284,6 +1111,16 @@ mod tests {
                     w.to_bits(),
                     "output {k} at {x:?}: {g:e} vs {w:e}"
                 );
+            }
+        }
+        // outside the inline range (a first-level argument, a second-level one, the
+        // third variable through both): the call is the tape's, as the interpreter's
+        for x in [[3.0e5, 0.5, 0.25], [0.5, 4.0e5, -0.25], [-0.0, 0.0, 1.0e6]] {
+            let got = run(&p, x);
+            let mut want = vec![0.0; tape.n_outputs()];
+            tape.eval(&x, &mut Vec::new(), &mut want);
+            for (k, (g, w)) in got.iter().zip(&want).enumerate() {
+                assert_eq!(g.to_bits(), w.to_bits(), "output {k} at {x:?}");
             }
         }
     }
