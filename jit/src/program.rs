@@ -728,16 +728,16 @@ impl<'a, 'b> Emitter<'a, 'b> {
         // k_sin(y0, y1) = y0 − ((z (½ y1 − v r) − y1) − v S1), v = z y0,
         // r = S2 + z (S3 + z S4) + z w (S5 + z S6)
         let a = self.mul_k(ty, z, m::S4);
-        let a = self.k_add(ty, m::S3, a);
+        let a = self.add_k(ty, a, m::S3);
         let a = self.b.ins().fmul(z, a);
-        let a = self.k_add(ty, m::S2, a);
+        let a = self.add_k(ty, a, m::S2);
         let zw = self.b.ins().fmul(z, w);
         let c = self.mul_k(ty, z, m::S6);
-        let c = self.k_add(ty, m::S5, c);
+        let c = self.add_k(ty, c, m::S5);
         let c = self.b.ins().fmul(zw, c);
         let rs = self.b.ins().fadd(a, c);
         let v = self.b.ins().fmul(z, y0);
-        let hy = self.k_mul(ty, 0.5, y1);
+        let hy = self.mul_k(ty, y1, 0.5);
         let vr = self.b.ins().fmul(v, rs);
         let q = self.b.ins().fsub(hy, vr);
         let q = self.b.ins().fmul(z, q);
@@ -748,18 +748,18 @@ impl<'a, 'b> Emitter<'a, 'b> {
         // k_cos(y0, y1) = wc + (((1 − wc) − hz) + (z r − y0 y1)), hz = ½ z, wc = 1 − hz,
         // r = z (C1 + z (C2 + z C3)) + w² (C4 + z (C5 + z C6))
         let a = self.mul_k(ty, z, m::C3);
-        let a = self.k_add(ty, m::C2, a);
+        let a = self.add_k(ty, a, m::C2);
         let a = self.b.ins().fmul(z, a);
-        let a = self.k_add(ty, m::C1, a);
+        let a = self.add_k(ty, a, m::C1);
         let a = self.b.ins().fmul(z, a);
         let ww = self.b.ins().fmul(w, w);
         let c = self.mul_k(ty, z, m::C6);
-        let c = self.k_add(ty, m::C5, c);
+        let c = self.add_k(ty, c, m::C5);
         let c = self.b.ins().fmul(z, c);
-        let c = self.k_add(ty, m::C4, c);
+        let c = self.add_k(ty, c, m::C4);
         let c = self.b.ins().fmul(ww, c);
         let rc = self.b.ins().fadd(a, c);
-        let hz = self.k_mul(ty, 0.5, z);
+        let hz = self.mul_k(ty, z, 0.5);
         let one = self.splat(ty, 1.0);
         let wc = self.b.ins().fsub(one, hz);
         let one = self.splat(ty, 1.0);
@@ -821,28 +821,16 @@ impl<'a, 'b> Emitter<'a, 'b> {
         }
     }
 
-    /// a · k, k a constant.
+    /// a · k, k a constant (IEEE products and sums are commutative: k · a is the same).
     fn mul_k(&mut self, ty: Type, a: Value, k: f64) -> Value {
         let k = self.splat(ty, k);
         self.b.ins().fmul(a, k)
     }
 
-    /// k · a, k a constant.
-    fn k_mul(&mut self, ty: Type, k: f64, a: Value) -> Value {
-        let k = self.splat(ty, k);
-        self.b.ins().fmul(k, a)
-    }
-
-    /// a + k, k a constant.
+    /// a + k, k a constant (k + a alike).
     fn add_k(&mut self, ty: Type, a: Value, k: f64) -> Value {
         let k = self.splat(ty, k);
         self.b.ins().fadd(a, k)
-    }
-
-    /// k + a, k a constant.
-    fn k_add(&mut self, ty: Type, k: f64, a: Value) -> Value {
-        let k = self.splat(ty, k);
-        self.b.ins().fadd(k, a)
     }
 }
 
