@@ -66,7 +66,12 @@ fn the_core_library_has_none_of_the_command_lines_crates() {
 #[test]
 fn the_python_package_builds_against_the_core_only() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let py = closure(&root.join("python/Cargo.lock"), "graspc-python");
+    // one lock file: the package is a workspace member (built by maturin in its target/)
+    assert!(
+        !root.join("python/Cargo.lock").exists(),
+        "python/ has its own lock file again: its dependencies would not be the workspace's"
+    );
+    let py = closure(&root.join("Cargo.lock"), "graspc-python");
     assert!(py.contains("graspc"), "the Python package binds the core");
     assert!(
         !py.contains("graspc-cli"),

@@ -375,6 +375,7 @@ pub fn analyze<M: GraspModel>(
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
+    require_hull("`analyze` (its ε quality measure)")?;
     let d = m.dims();
     let e = api::eval(m, evaluation, state, file)?;
     let (pd, pi, chart) = state
@@ -808,6 +809,7 @@ fn epsilon<M: GraspModel>(
 }
 
 /// Whether the points span n dimensions affinely (their scatter matrix has full rank).
+#[cfg(feature = "hull")]
 fn full_dimensional(points: &[DVector<f64>], n: usize) -> bool {
     if points.len() < n + 1 {
         return false;
@@ -824,7 +826,32 @@ fn full_dimensional(points: &[DVector<f64>], n: usize) -> bool {
     max > 0.0 && min > 1e-20 * max
 }
 
+/// Ok in a build with Qhull (the `hull` feature), else the error naming `what` needs it.
+pub(crate) fn require_hull(what: &'static str) -> Result<(), Error> {
+    if cfg!(feature = "hull") {
+        Ok(())
+    } else {
+        Err(Error::FeatureDisabled {
+            feature: "hull",
+            what,
+        })
+    }
+}
+
+/// Without Qhull no hull is taken: [`require_hull`] refused the caller first.
+#[cfg(not(feature = "hull"))]
+fn hull_vertices(points: Vec<DVector<f64>>, _n: usize) -> Vec<DVector<f64>> {
+    points
+}
+
+/// Without Qhull no hull is taken: [`require_hull`] refused the caller first.
+#[cfg(not(feature = "hull"))]
+pub(crate) fn hull_radius(_points: &[DVector<f64>], _n: usize) -> Result<(f64, bool), String> {
+    Err("the convex hull needs graspc's `hull` feature".into())
+}
+
 /// The vertices of the points' hull (all the points when the hull is degenerate).
+#[cfg(feature = "hull")]
 fn hull_vertices(points: Vec<DVector<f64>>, n: usize) -> Vec<DVector<f64>> {
     if !full_dimensional(&points, n) {
         return points;
@@ -849,6 +876,7 @@ fn hull_vertices(points: Vec<DVector<f64>>, n: usize) -> Vec<DVector<f64>> {
 
 /// The radius of the largest origin-centred ball inside the points' hull (0 when the
 /// origin is outside or on it) and whether the origin is strictly inside.
+#[cfg(feature = "hull")]
 pub(crate) fn hull_radius(points: &[DVector<f64>], n: usize) -> Result<(f64, bool), String> {
     if points.is_empty() {
         return Ok((0.0, false));
@@ -917,6 +945,27 @@ impl Job for AnalyzeJob {
 mod tests {
     use super::*;
 
+    /// A build without Qhull answers `analyze` with the feature's error, not with ε = 0
+    /// and "no force closure" (which would be a claim about the grasp).
+    #[cfg(not(feature = "hull"))]
+    #[test]
+    fn without_the_hull_feature_analyze_is_the_named_error() {
+        let job = AnalyzeJob(
+            Source::Solve(api::Inputs::default()),
+            AnalyzeOptions::default(),
+        );
+        let e = job
+            .run(&crate::compiled::Rrr2d, Evaluation::Compiled)
+            .expect_err("analyze without Qhull");
+        assert_eq!(e.kind(), "feature_disabled", "{e}");
+        let msg = e.to_string();
+        assert!(
+            msg.contains("`hull` feature") && msg.contains("analyze"),
+            "{msg}"
+        );
+    }
+
+    #[cfg(feature = "hull")]
     fn v(x: &[f64]) -> DVector<f64> {
         DVector::from_column_slice(x)
     }
@@ -937,6 +986,7 @@ mod tests {
     /// The cube [−1, 1]³ about the origin holds the unit ball (ε = 1); shifted by 0.25
     /// along x, a ball of 0.75; shifted by 2, none; a flat set none either.
     #[test]
+    #[cfg(feature = "hull")]
     fn hull_radius_of_a_cube_and_of_degenerate_sets() {
         let cube = |dx: f64| -> Vec<DVector<f64>> {
             let mut p = Vec::new();

@@ -105,6 +105,17 @@ pub enum Error {
         /// What was reached (distance, normal error, penetration).
         message: String,
     },
+    /// The operation needs a part of graspc this build was compiled without (a cargo
+    /// feature of the `graspc` crate; the command line and the Python package have all).
+    #[error(
+        "{what} needs graspc built with its `{feature}` feature (the command line and the Python package have it; a library user adds `features = [\"{feature}\"]` to the graspc dependency)"
+    )]
+    FeatureDisabled {
+        /// The cargo feature (`hull`, `collision`).
+        feature: &'static str,
+        /// What needs it.
+        what: &'static str,
+    },
 }
 
 impl From<ModelError> for Error {
@@ -156,6 +167,7 @@ impl Error {
             Error::Stdout(_) => "output",
             Error::Placement { .. } => "placement",
             Error::Mesh { .. } => "mesh",
+            Error::FeatureDisabled { .. } => "feature_disabled",
         }
     }
 }

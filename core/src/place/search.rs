@@ -34,7 +34,7 @@ use super::{
 };
 use crate::errors::Error;
 use crate::geometry::HandGeometry;
-use crate::geometry::collide::Colliders;
+use crate::geometry::collide;
 
 /// Two solutions are one when every joint differs by less than this (rad, about 3°; for
 /// a prismatic joint, this fraction of L) and the centres by less than this fraction of
@@ -161,6 +161,7 @@ pub fn search(
     budget: Budget,
     opts: &SearchOptions,
 ) -> Result<Search, Error> {
+    crate::analysis::require_hull("the placement search (it ranks grasps by ε)")?;
     let kind = model.kind;
     let (mut prob, u0) = problem(model, shape, center, start, free_object, budget);
     // a pad may stay turned within the tolerance asked (a hundredth inside it, so that
@@ -170,17 +171,17 @@ pub fn search(
         prob.pad_dead_zone = 0.99 * opts.normal_tolerance;
     }
     let scale = prob.scale;
-    let colliders = opts
-        .geometry
-        .as_ref()
-        .map(|g| (g, Colliders::new(model, g)));
+    let colliders = match &opts.geometry {
+        Some(g) => Some((g, collide::colliders(model, g)?)),
+        None => None,
+    };
     let mut warnings: Vec<String> = opts
         .geometry
         .iter()
         .flat_map(|g| g.warnings.iter().cloned())
         .collect();
     if let Some((_, c)) = &colliders {
-        warnings.extend(c.warnings.iter().cloned());
+        warnings.extend(c.warnings().iter().cloned());
     }
     let mut starts = vec![start.to_vec()];
     starts.extend(further_starts(&prob, start, EXTRA_STARTS));
