@@ -1062,8 +1062,8 @@ mod tests {
             .collect()
     }
 
-    #[test]
-    fn unfused_code_is_the_reference_bit_for_bit() {
+    /// The test program compiled, unfused or with FMA contraction, and its tape.
+    fn compiled(fused: bool) -> (Program, Tape) {
         let (tape, dest) = program();
         let (ins, outs) = (Segments(vec![2, 1]), Segments(vec![4, 6]));
         let f = Function {
@@ -1073,7 +1073,13 @@ mod tests {
             outputs: &outs,
             dest: &dest,
         };
-        let p = Program::compile_with(&[f], false).expect("compiles");
+        let p = Program::compile_with(&[f], fused).expect("compiles");
+        (p, tape)
+    }
+
+    #[test]
+    fn unfused_code_is_the_reference_bit_for_bit() {
+        let (p, tape) = compiled(false);
         let mut seed = 0x2545_f491_4f6c_dd1d_u64;
         let mut next = move || {
             seed ^= seed << 13;
@@ -1115,16 +1121,7 @@ mod tests {
 
     #[test]
     fn fused_code_differs_by_roundings_only() {
-        let (tape, dest) = program();
-        let (ins, outs) = (Segments(vec![2, 1]), Segments(vec![4, 6]));
-        let f = Function {
-            name: "test",
-            tape: &tape,
-            inputs: &ins,
-            outputs: &outs,
-            dest: &dest,
-        };
-        let p = Program::compile_with(&[f], true).expect("compiles");
+        let (p, tape) = compiled(true);
         for x in [[0.3, -1.2, 0.7], [12.0, 3.5, -0.9], [-40.0, 0.1, 0.2]] {
             let got = run(&p, x);
             let want = reference(&tape, &x);
