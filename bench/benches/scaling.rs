@@ -126,9 +126,9 @@ struct Row {
     jit_kernel_s: f64,
 }
 
-/// The kernel alone (E + Φ_d* + Φ_i*, one evaluation) at the equilibrium of the inner
-/// solve `measure` times (the same start and solve).
-fn kernel_secs<M: GraspModel>(m: &M) -> f64
+/// The unstrained start `measure` solves from: φ_d at the model's initial values,
+/// k_q = k_q0, σ_1 = 0.05 rad (the other σ 0).
+fn unstrained_start<M: GraspModel>(m: &M) -> Point<M::D, M::I>
 where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
@@ -140,21 +140,39 @@ where
     let [_, k0, s0] = dims.i_offsets();
     phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
     phi_i[s0] = 0.05;
-    let mut solved = Point::new(Chart::initial(m), phi_d, phi_i);
-    let rep = solve_equilibrium(m, &mut solved, &InnerOptions::default()).expect("inner solve");
-    assert!(rep.converged(), "{:?}", rep.stop);
+    Point::new(Chart::initial(m), phi_d, phi_i)
+}
+
+/// The kernel alone (E + Φ_d* + Φ_i*, one evaluation) at `at`, median seconds.
+fn kernel_at<M: GraspModel>(m: &M, at: &Point<M::D, M::I>) -> f64
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    let (d, i) = (m.dim_d(), m.dim_i());
     let mut e = OVector::<f64, M::D>::zeros_generic(d, U1);
     let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
     let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
     median_secs(5, || {
         m.evaluate(
-            &solved.chart,
-            std::hint::black_box(&solved.phi_d),
-            &solved.phi_i,
+            &at.chart,
+            std::hint::black_box(&at.phi_d),
+            &at.phi_i,
             &mut e,
             Some((&mut jd, &mut ji)),
         )
     })
+}
+
+/// The kernel alone at the equilibrium of the inner solve `measure` times (the same
+/// start and solve).
+fn kernel_secs<M: GraspModel>(m: &M) -> f64
+where
+    DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
+{
+    let mut solved = unstrained_start(m);
+    let rep = solve_equilibrium(m, &mut solved, &InnerOptions::default()).expect("inner solve");
+    assert!(rep.converged(), "{:?}", rep.stop);
+    kernel_at(m, &solved)
 }
 
 fn measure<M: GraspModel>(m: &M, fingers: usize, joints: usize) -> Row
@@ -162,15 +180,7 @@ where
     DefaultAllocator: ModelAllocator<M::D, M::I, M::U>,
 {
     let dims = m.dims();
-    let (d, i) = (m.dim_d(), m.dim_i());
-    let mut phi_d = OVector::<f64, M::D>::zeros_generic(d, U1);
-    m.initial_phi_d(&mut phi_d);
-    let mut phi_i = OVector::<f64, M::I>::zeros_generic(i, U1);
-    let [_, k0, s0] = dims.i_offsets();
-    phi_i.as_mut_slice()[k0..s0].copy_from_slice(m.kq0());
-    phi_i[s0] = 0.05;
-    let chart = Chart::initial(m);
-    let start = Point::new(chart, phi_d.clone(), phi_i.clone());
+    let start = unstrained_start(m);
     // one inner solve from the unstrained start
     let mut solved = start.clone();
     let rep = solve_equilibrium(m, &mut solved, &InnerOptions::default()).expect("inner solve");
@@ -181,18 +191,7 @@ where
         let _ = solve_equilibrium(m, &mut p, &InnerOptions::default());
     });
     // the kernel at the equilibrium
-    let mut e = OVector::<f64, M::D>::zeros_generic(d, U1);
-    let mut jd = OMatrix::<f64, M::D, M::D>::zeros_generic(d, d);
-    let mut ji = OMatrix::<f64, M::D, M::I>::zeros_generic(d, i);
-    let kernel_s = median_secs(5, || {
-        m.evaluate(
-            &solved.chart,
-            std::hint::black_box(&solved.phi_d),
-            &solved.phi_i,
-            &mut e,
-            Some((&mut jd, &mut ji)),
-        )
-    });
+    let kernel_s = kernel_at(m, &solved);
     // the tangent and C_g, block elimination and dense LU
     let tc = |factorisation| {
         let opts = TangentOptions {
@@ -208,6 +207,7 @@ where
     let tangent_cg_dense_s = tc(Factorisation::Dense);
     // k_q towards the C_g at 1.2 k_q0 (reachable), from the solved state
     let mut at = solved.clone();
+    let [_, k0, s0] = dims.i_offsets();
     for k in k0..s0 {
         at.phi_i[k] *= 1.2;
     }
