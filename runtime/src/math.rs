@@ -156,14 +156,19 @@ fn lanes<const L: usize>(x: [f64; L]) -> ([f64; L], [f64; L]) {
 pub fn sin_cos_n<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut s = [0.0; N];
     let mut c = [0.0; N];
+    // four lanes at a time, element by element: no copy of a length known only at run
+    // time (such a copy, the last vector's, was a `memcpy` and a `memset` call per
+    // vector where the loop was not unrolled)
     let mut k = 0;
     while k < N {
-        let mut v = [0.0; 4];
-        let m = if N - k < 4 { N - k } else { 4 };
-        v[..m].copy_from_slice(&x[k..k + m]);
+        let v: [f64; 4] = core::array::from_fn(|i| if k + i < N { x[k + i] } else { 0.0 });
         let (sv, cv) = lanes(v);
-        s[k..k + m].copy_from_slice(&sv[..m]);
-        c[k..k + m].copy_from_slice(&cv[..m]);
+        for i in 0..4 {
+            if k + i < N {
+                s[k + i] = sv[i];
+                c[k + i] = cv[i];
+            }
+        }
         k += 4;
     }
     if !x.iter().all(|v| v.abs() < 1.0e5) {
@@ -364,23 +369,34 @@ mod tests {
                 "{x:e}"
             );
         }
-        // batches of 1..=9 (whole and partial vectors), far arguments mixed in
-        let mut at = 0;
-        for n in 1..=9 {
-            let mut v = [0.0; 9];
-            for (k, x) in v.iter_mut().enumerate().take(n) {
-                *x = if k == 2 { 2.5e6 } else { xs[at % xs.len()] };
-                at += 7919;
-            }
+        // batches of 1 to 9 arguments (whole vectors and a partial last one), far
+        // arguments mixed in
+        fn batch<const N: usize>(xs: &[f64], at: &mut usize) {
+            let v: [f64; N] = core::array::from_fn(|k| {
+                *at += 7919;
+                if k == 2 { 2.5e6 } else { xs[*at % xs.len()] }
+            });
             let (s, c) = sin_cos_n(v);
-            for k in 0..n {
+            for k in 0..N {
                 let (s1, c1) = sin_cos(v[k]);
                 assert_eq!(
                     (s[k].to_bits(), c[k].to_bits()),
-                    (s1.to_bits(), c1.to_bits())
+                    (s1.to_bits(), c1.to_bits()),
+                    "N = {N}, lane {k}"
                 );
             }
         }
+        let mut at = 0;
+        batch::<1>(&xs, &mut at);
+        batch::<2>(&xs, &mut at);
+        batch::<3>(&xs, &mut at);
+        batch::<4>(&xs, &mut at);
+        batch::<5>(&xs, &mut at);
+        batch::<6>(&xs, &mut at);
+        batch::<7>(&xs, &mut at);
+        batch::<8>(&xs, &mut at);
+        batch::<9>(&xs, &mut at);
+        batch::<13>(&xs, &mut at);
     }
 
     /// The plain multiply-add is `a * b + c` where the build does not enable FMA, and
