@@ -6,19 +6,19 @@
 // crate (no_std, no heap): its `math` module and, for the model type at the end, `GraspModel`.
 // Operation count: 291 for E + Φ_d* + Φ_i* in the fused `kernel` (438 in the three
 // separate functions); Φ_d* has 114 and Φ_i* 15 structural non-zeros.
-//   residual               207 operations (99 add, 94 mul, 0 neg, 14 sin/cos).
-//   kernel                 291 operations (108 add, 126 mul, 43 neg, 14 sin/cos).
-//   kernel_directional     491 operations (184 add, 248 mul, 45 neg, 14 sin/cos).
-//   phi_d_star             219 operations (66 add, 102 mul, 37 neg, 14 sin/cos).
-//   phi_i_star             12 operations (6 add, 0 mul, 6 neg, 0 sin/cos).
-//   block_grasp_matrix     84 operations (31 add, 36 mul, 3 neg, 14 sin/cos).
-//   block_hand_jacobian    103 operations (37 add, 52 mul, 0 neg, 14 sin/cos).
-//   block_u_g              103 operations (40 add, 48 mul, 1 neg, 14 sin/cos).
-//   block_q_g              121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
-//   block_u_j              121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
-//   block_q_j              121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
-//   block_d_kq             9 operations (6 add, 0 mul, 3 neg, 0 sin/cos).
-//   contact_frames         77 operations (27 add, 32 mul, 4 neg, 14 sin/cos).
+//   residual                   207 operations (99 add, 94 mul, 0 neg, 14 sin/cos).
+//   kernel                     291 operations (108 add, 126 mul, 43 neg, 14 sin/cos).
+//   kernel_directional         491 operations (184 add, 248 mul, 45 neg, 14 sin/cos).
+//   phi_d_star                 219 operations (66 add, 102 mul, 37 neg, 14 sin/cos).
+//   phi_i_star                 12 operations (6 add, 0 mul, 6 neg, 0 sin/cos).
+//   block_grasp_matrix         84 operations (31 add, 36 mul, 3 neg, 14 sin/cos).
+//   block_hand_jacobian        103 operations (37 add, 52 mul, 0 neg, 14 sin/cos).
+//   block_u_g                  103 operations (40 add, 48 mul, 1 neg, 14 sin/cos).
+//   block_q_g                  121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
+//   block_u_j                  121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
+//   block_q_j                  121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
+//   block_d_kq                 9 operations (6 add, 0 mul, 3 neg, 0 sin/cos).
+//   contact_frames             77 operations (27 add, 32 mul, 4 neg, 14 sin/cos).
 
 use graspc_runtime::math;
 /// Model name.

@@ -6,20 +6,20 @@
 // crate (no_std, no heap): its `math` module and, for the model type at the end, `GraspModel`.
 // Operation count: 334 for E + Φ_d* + Φ_i* in the fused `kernel` (496 in the three
 // separate functions); Φ_d* has 128 and Φ_i* 15 structural non-zeros.
-//   residual               235 operations (113 add, 108 mul, 0 neg, 14 sin/cos).
-//   kernel                 334 operations (124 add, 148 mul, 48 neg, 14 sin/cos).
-//   kernel_directional     548 operations (205 add, 278 mul, 51 neg, 14 sin/cos).
-//   phi_d_star             249 operations (75 add, 118 mul, 42 neg, 14 sin/cos).
-//   phi_i_star             12 operations (6 add, 0 mul, 6 neg, 0 sin/cos).
-//   block_grasp_matrix     93 operations (34 add, 40 mul, 5 neg, 14 sin/cos).
-//   block_hand_jacobian    103 operations (37 add, 52 mul, 0 neg, 14 sin/cos).
-//   block_u_g              122 operations (49 add, 58 mul, 1 neg, 14 sin/cos).
-//   block_q_g              121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
-//   block_u_j              121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
-//   block_q_j              121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
-//   block_d_kq             9 operations (6 add, 0 mul, 3 neg, 0 sin/cos).
-//   contact_frames         81 operations (29 add, 34 mul, 4 neg, 14 sin/cos).
-//   penetration            8 operations (4 add, 2 mul, 0 neg, 2 sin/cos).
+//   residual                   235 operations (113 add, 108 mul, 0 neg, 14 sin/cos).
+//   kernel                     334 operations (124 add, 148 mul, 48 neg, 14 sin/cos).
+//   kernel_directional         548 operations (205 add, 278 mul, 51 neg, 14 sin/cos).
+//   phi_d_star                 249 operations (75 add, 118 mul, 42 neg, 14 sin/cos).
+//   phi_i_star                 12 operations (6 add, 0 mul, 6 neg, 0 sin/cos).
+//   block_grasp_matrix         93 operations (34 add, 40 mul, 5 neg, 14 sin/cos).
+//   block_hand_jacobian        103 operations (37 add, 52 mul, 0 neg, 14 sin/cos).
+//   block_u_g                  122 operations (49 add, 58 mul, 1 neg, 14 sin/cos).
+//   block_q_g                  121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
+//   block_u_j                  121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
+//   block_q_j                  121 operations (43 add, 64 mul, 0 neg, 14 sin/cos).
+//   block_d_kq                 9 operations (6 add, 0 mul, 3 neg, 0 sin/cos).
+//   contact_frames             81 operations (29 add, 34 mul, 4 neg, 14 sin/cos).
+//   penetration                8 operations (4 add, 2 mul, 0 neg, 2 sin/cos).
 
 use graspc_runtime::math;
 /// Model name.

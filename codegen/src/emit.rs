@@ -698,80 +698,162 @@ fn kernel_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
 /// Φ_i* (eqs. 29, 32) along a direction v = (v_d, v_i) of φ, on their structural
 /// non-zeros ([`GraspSystem::directional`]), written in place like the fused kernel's
 /// Jacobians. One straight-line body, every subexpression shared by both outputs.
-fn kernel_directional_fn(sys: &GraspSystem, chart_arg: &Ident) -> (TokenStream, OpCount) {
+/// Returns the code, the count of `kernel_directional` (at the chart origin for spatial
+/// models) and, for spatial models, that of `kernel_directional_general`.
+fn kernel_directional_fn(
+    sys: &GraspSystem,
+    chart_arg: &Ident,
+) -> (TokenStream, OpCount, Option<OpCount>) {
     let dir = sys.directional();
     let g = &dir.graph;
     let sz = sys.sizes;
     let (n_d, n_phi, n_chart) = (sz.n_d(), sz.n_phi(), sys.chart_len());
-    let jd: Vec<Id> = dir.phi_d_star.iter().map(|&(_, _, e)| e).collect();
-    let ji: Vec<Id> = dir.phi_i_star.iter().map(|&(_, _, e)| e).collect();
-    let mut outputs = jd.clone();
-    outputs.extend(&ji);
-    let mut em = Emitter::new(
-        g,
-        Args::Dir {
-            n_d,
-            n_phi,
-            n_chart,
-        },
-        &outputs,
+    let general: (Vec<Id>, Vec<Id>) = (
+        dir.phi_d_star.iter().map(|&(_, _, e)| e).collect(),
+        dir.phi_i_star.iter().map(|&(_, _, e)| e).collect(),
     );
-    let mut stmts = em.trig_batch();
-    for (&(r, c, o), dst) in dir
-        .phi_d_star
-        .iter()
-        .map(|t| (t, quote!(djd)))
-        .chain(dir.phi_i_star.iter().map(|t| (t, quote!(dji))))
-    {
-        stmts.extend(em.stmts(&[o], &|_| true, true));
-        let (r, c) = (lit_usize(r), lit_usize(c));
-        let v = em.value(o);
-        stmts.push(quote!(#dst[#c][#r] = #v;));
-    }
-    let count = em.count;
-    // an argument no output reads is named `_x` (no unused-variable warning)
-    let uses = |range: std::ops::Range<usize>| {
-        outputs
+    // the statements of one body (its outputs on Φ*'s pattern), its count, and the
+    // arguments' names (`_x`: an argument no output reads, no unused-variable warning)
+    let body = |(jd, ji): &(Vec<Id>, Vec<Id>), chart_arg: &Ident| {
+        let mut outputs = jd.clone();
+        outputs.extend(ji);
+        let mut em = Emitter::new(
+            g,
+            Args::Dir {
+                n_d,
+                n_phi,
+                n_chart,
+            },
+            &outputs,
+        );
+        let mut stmts = em.trig_batch();
+        let stores = (dir
+            .phi_d_star
             .iter()
-            .any(|&o| range.clone().any(|v| g.depends_on(o, v as u32)))
-    };
-    let arg = |name: &str, range: std::ops::Range<usize>| {
-        if uses(range) {
-            ident(name)
+            .zip(jd)
+            .map(|(&(r, c, _), &o)| (r, c, o, quote!(djd))))
+        .chain(
+            dir.phi_i_star
+                .iter()
+                .zip(ji)
+                .map(|(&(r, c, _), &o)| (r, c, o, quote!(dji))),
+        );
+        for (r, c, o, dst) in stores {
+            stmts.extend(em.stmts(&[o], &|_| true, true));
+            let (r, c) = (lit_usize(r), lit_usize(c));
+            let v = em.value(o);
+            stmts.push(quote!(#dst[#c][#r] = #v;));
+        }
+        let uses = |range: std::ops::Range<usize>| {
+            outputs
+                .iter()
+                .any(|&o| range.clone().any(|v| g.depends_on(o, v as u32)))
+        };
+        let arg = |name: &str, range: std::ops::Range<usize>| {
+            if uses(range) {
+                ident(name)
+            } else {
+                ident(&format!("_{name}"))
+            }
+        };
+        let base = n_phi + n_chart;
+        let chart_arg = if uses(n_phi..base) {
+            chart_arg.clone()
         } else {
-            ident(&format!("_{name}"))
+            ident("_chart")
+        };
+        let args = [
+            arg("phi_d", 0..n_d),
+            arg("phi_i", n_d..n_phi),
+            chart_arg,
+            arg("v_d", base..base + n_d),
+            arg("v_i", base + n_d..base + n_phi),
+        ];
+        (quote!(#(#stmts)*), em.count, args)
+    };
+    let signature = |vis: TokenStream, name: &Ident, [pd, pi, ch, vd, vi]: &[Ident; 5]| {
+        quote! {
+            #vis fn #name(
+                #pd: &[f64; N_D],
+                #pi: &[f64; N_I],
+                #ch: &ChartParams,
+                #vd: &[f64; N_D],
+                #vi: &[f64; N_I],
+                djd: &mut [[f64; N_D]; N_D],
+                dji: &mut [[f64; N_D]; N_I],
+            )
         }
     };
-    let base = n_phi + n_chart;
-    let phi_d_arg = arg("phi_d", 0..n_d);
-    let phi_i_arg = arg("phi_i", n_d..n_phi);
-    let v_d_arg = arg("v_d", base..base + n_d);
-    let v_i_arg = arg("v_i", base + n_d..base + n_phi);
-    let doc = format!(
-        " The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and \
+    let what = "The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and \
          DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) \
          along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s \
          structural non-zeros, in place in dense column-major storage like `kernel`'s \
          Jacobians (entry (r, c) at `djd[c][r]`; the other entries are not written). The \
          outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact \
-         derivative of C_g (eqs. 33, 36). {}",
-        count_doc(&count)
-    );
-    let f = quote! {
-        #[doc = #doc]
-        pub fn kernel_directional(
-            #phi_d_arg: &[f64; N_D],
-            #phi_i_arg: &[f64; N_I],
-            #chart_arg: &ChartParams,
-            #v_d_arg: &[f64; N_D],
-            #v_i_arg: &[f64; N_I],
-            djd: &mut [[f64; N_D]; N_D],
-            dji: &mut [[f64; N_D]; N_I],
-        ) {
-            #(#stmts)*
+         derivative of C_g (eqs. 33, 36).";
+    let (stmts, count, args) = body(dir.at_origin.as_ref().unwrap_or(&general), chart_arg);
+    let name = ident("kernel_directional");
+    let mut general_count = None;
+    let f = match &sys.at_origin {
+        // spatial: the body at the chart origin, any other φ by the general body
+        Some(o) => {
+            let [a, b, c] = o.omega.map(lit_usize);
+            let (g_stmts, g_count, g_args) = body(&general, chart_arg);
+            general_count = Some(g_count);
+            // the wrapper reads φ_d's ω and passes every argument on
+            let [pd, pi, ch, vd, vi] = ["phi_d", "phi_i", "chart", "v_d", "v_i"].map(ident);
+            let sig = signature(
+                quote!(pub),
+                &name,
+                &[pd.clone(), pi.clone(), ch.clone(), vd.clone(), vi.clone()],
+            );
+            let gname = ident("kernel_directional_general");
+            let gsig = signature(quote!(pub), &gname, &g_args);
+            let doc = format!(
+                " {what} At the chart origin (the rotation coordinates ω = u[3..6] all 0, \
+                 where the outer loop evaluates it: its equilibria are re-centred) the code is \
+                 DΦ* with ω replaced by 0 after the differentiation; any other φ is passed \
+                 to `kernel_directional_general`. At the origin: {}",
+                count_doc(&count)
+            );
+            let gdoc = format!(
+                " `kernel_directional` at any φ (the rotation coordinates ω ≠ 0 included). {}",
+                count_doc(&g_count)
+            );
+            let inner = ident("kernel_directional_origin");
+            let isig = signature(quote!(), &inner, &args);
+            quote! {
+                #[doc = #doc]
+                #sig {
+                    if #pd[#a] != 0.0 || #pd[#b] != 0.0 || #pd[#c] != 0.0 {
+                        #gname(#pd, #pi, #ch, #vd, #vi, djd, dji);
+                        return;
+                    }
+                    #inner(#pd, #pi, #ch, #vd, #vi, djd, dji);
+                }
+                /// The body of `kernel_directional` at the chart origin ω = 0.
+                #[inline(always)]
+                #isig {
+                    #stmts
+                }
+                #[doc = #gdoc]
+                #gsig {
+                    #g_stmts
+                }
+            }
+        }
+        None => {
+            let doc = format!(" {what} {}", count_doc(&count));
+            let sig = signature(quote!(pub), &name, &args);
+            quote! {
+                #[doc = #doc]
+                #sig {
+                    #stmts
+                }
+            }
         }
     };
-    (f, count)
+    (f, count, general_count)
 }
 
 fn count_doc(c: &OpCount) -> String {
@@ -1124,8 +1206,11 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
     fns.push(kf);
 
     // the directional kernel
-    let (kf, kc) = kernel_directional_fn(sys, &chart_arg);
+    let (kf, kc, gc) = kernel_directional_fn(sys, &chart_arg);
     counts.push(("kernel_directional".into(), kc));
+    if let Some(gc) = gc {
+        counts.push(("kernel_directional_general".into(), gc));
+    }
     fns.push(kf);
 
     // Φ_d*, Φ_i*
@@ -1479,7 +1564,7 @@ pub fn emit(sys: &GraspSystem) -> Result<String, CodegenError> {
         sys.phi_i_star.len()
     ));
     for (n, c) in &counts {
-        header.push_str(&format!("//   {n:<22} {}\n", count_doc(c)));
+        header.push_str(&format!("//   {n:<26} {}\n", count_doc(c)));
     }
     header.push('\n');
     Ok(header + &code)

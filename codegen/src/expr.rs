@@ -497,6 +497,156 @@ impl Graph {
         outputs.iter().map(|&o| get(&map, o)).collect()
     }
 
+    /// The outputs with like terms of their sums collected: each sum, read through the
+    /// sums and negations that only it uses (and through products by a constant), is a
+    /// list of terms with coefficients; terms that are the same node are merged, and a
+    /// sum in which a merge happened is rebuilt from the merged terms, those whose
+    /// coefficients cancel left out. Differentiation leaves such sums behind (at the chart
+    /// origin ω = 0 the derivatives of R(ω) give x + y − x and the like), and no
+    /// constructor sees them: each sees two operands. The result is algebraically the
+    /// same; the rebuilt sums round differently from the old ones. Sums without a merge,
+    /// and every other node, keep their structure (rebuilt only where an operand was).
+    pub fn collect_like_terms(&mut self, outputs: &[Id]) -> Vec<Id> {
+        let order = self.reachable(outputs);
+        let operands = |n: Node| -> [Option<Id>; 2] {
+            match n {
+                Node::Add(a, b) | Node::Mul(a, b) => [Some(a), Some(b)],
+                Node::Neg(a) | Node::Sin(a) | Node::Cos(a) => [Some(a), None],
+                Node::Const(_) | Node::Var(_) => [None, None],
+            }
+        };
+        // uses within these outputs (an output counts as one more)
+        let mut uses: HashMap<Id, u32> = HashMap::with_capacity(order.len());
+        for &id in &order {
+            for op in operands(self.node(id)).into_iter().flatten() {
+                *uses.entry(op).or_default() += 1;
+            }
+        }
+        for &o in outputs {
+            *uses.entry(o).or_default() += 1;
+        }
+        let single = |uses: &HashMap<Id, u32>, id: Id| uses.get(&id) == Some(&1);
+        // a sum used once by a sum (directly or through a negation used once) is read as
+        // part of that sum: it is not rebuilt on its own
+        let mut absorbed: std::collections::HashSet<Id> = std::collections::HashSet::new();
+        for &id in order.iter().rev() {
+            let n = self.node(id);
+            let reads_through = match n {
+                Node::Add(..) => true,
+                Node::Neg(_) => absorbed.contains(&id),
+                _ => false,
+            };
+            if !reads_through {
+                continue;
+            }
+            for op in operands(n).into_iter().flatten() {
+                if single(&uses, op) && matches!(self.node(op), Node::Add(..) | Node::Neg(_)) {
+                    absorbed.insert(op);
+                }
+            }
+        }
+        let mut map: HashMap<Id, Id> = HashMap::with_capacity(order.len());
+        let get = |map: &HashMap<Id, Id>, id: Id| map.get(&id).copied().unwrap_or(id);
+        for id in order {
+            let n = self.node(id);
+            let rebuilt = match n {
+                Node::Add(a, b) if !absorbed.contains(&id) => {
+                    // the terms (mapped) with their coefficients, in first-seen order
+                    let mut terms: Vec<(Id, f64)> = Vec::new();
+                    let mut at: HashMap<Id, usize> = HashMap::new();
+                    let mut n_read = 0usize;
+                    let mut stack = vec![(b, 1.0), (a, 1.0)];
+                    while let Some((t, c)) = stack.pop() {
+                        match self.node(t) {
+                            Node::Add(x, y) if absorbed.contains(&t) => {
+                                stack.push((y, c));
+                                stack.push((x, c));
+                                continue;
+                            }
+                            Node::Neg(x) if absorbed.contains(&t) || !single(&uses, x) => {
+                                stack.push((x, -c));
+                                continue;
+                            }
+                            _ => {}
+                        }
+                        let (t, c) = match self.node(t) {
+                            Node::Mul(x, y) => match (self.const_value(x), self.const_value(y)) {
+                                (Some(k), None) => (y, c * k),
+                                (None, Some(k)) => (x, c * k),
+                                _ => (t, c),
+                            },
+                            _ => (t, c),
+                        };
+                        n_read += 1;
+                        let t = get(&map, t);
+                        match at.get(&t) {
+                            Some(&k) => terms[k].1 += c,
+                            None => {
+                                at.insert(t, terms.len());
+                                terms.push((t, c));
+                            }
+                        }
+                    }
+                    if terms.len() < n_read {
+                        let mut acc = self.zero();
+                        for (t, c) in terms {
+                            let term = if c == 1.0 {
+                                t
+                            } else if c == -1.0 {
+                                self.neg(t)
+                            } else {
+                                let k = self.constant(c);
+                                self.mul(k, t)
+                            };
+                            acc = self.add(acc, term);
+                        }
+                        acc
+                    } else {
+                        let (a2, b2) = (get(&map, a), get(&map, b));
+                        if (a2, b2) == (a, b) {
+                            id
+                        } else {
+                            self.add(a2, b2)
+                        }
+                    }
+                }
+                Node::Add(a, b) => {
+                    let (a2, b2) = (get(&map, a), get(&map, b));
+                    if (a2, b2) == (a, b) {
+                        id
+                    } else {
+                        self.add(a2, b2)
+                    }
+                }
+                Node::Mul(a, b) => {
+                    let (a2, b2) = (get(&map, a), get(&map, b));
+                    if (a2, b2) == (a, b) {
+                        id
+                    } else {
+                        self.mul(a2, b2)
+                    }
+                }
+                Node::Neg(a) => {
+                    let a2 = get(&map, a);
+                    if a2 == a { id } else { self.neg(a2) }
+                }
+                Node::Sin(a) => {
+                    let a2 = get(&map, a);
+                    if a2 == a { id } else { self.sin(a2) }
+                }
+                Node::Cos(a) => {
+                    let a2 = get(&map, a);
+                    if a2 == a { id } else { self.cos(a2) }
+                }
+                Node::Const(_) | Node::Var(_) => continue,
+            };
+            if rebuilt != id {
+                map.insert(id, rebuilt);
+            }
+        }
+        outputs.iter().map(|&o| get(&map, o)).collect()
+    }
+
     /// The nodes the given outputs need, in topological (handle) order, without
     /// constants and variables.
     pub fn reachable(&self, outputs: &[Id]) -> Vec<Id> {
@@ -720,6 +870,57 @@ mod tests {
         let u = g.mul(three, t);
         let six = g.constant(6.0);
         assert_eq!(u, g.mul(six, x));
+    }
+
+    #[test]
+    fn like_terms_are_collected_and_shared_sums_kept() {
+        // the at-origin pattern: (p + s + (s − t)) + (q + t + (t − s)) = p + q + s + t
+        let mut g = Graph::new(5);
+        let [p, q, s, t, w] = [0, 1, 2, 3, 4].map(|i| g.var(i));
+        let st = g.sub(s, t);
+        let ts = g.sub(t, s);
+        let l = g.add(p, s);
+        let l = g.add(l, st);
+        let r = g.add(q, t);
+        let r = g.add(r, ts);
+        let f = g.add(l, r);
+        // 2w + 3w = 5w; and a sum used twice (h) is a term, not read through
+        let two = g.constant(2.0);
+        let three = g.constant(3.0);
+        let a = g.mul(two, w);
+        let b = g.mul(three, w);
+        let k = g.add(a, b);
+        let h = g.add(p, q);
+        let sq = g.mul(h, h);
+        let u = g.add(h, sq);
+        let hn = g.neg(h);
+        let v = g.add(u, hn);
+        let out = g.collect_like_terms(&[f, k, v]);
+        let c = g.op_count(&out[..1]);
+        assert_eq!(
+            (c.add, c.mul, c.neg),
+            (3, 0, 0),
+            "p + q + s + t: three additions"
+        );
+        let five = g.constant(5.0);
+        assert_eq!(out[1], g.mul(five, w));
+        // h + h² − h = h², and h itself is still the shared node
+        assert_eq!(out[2], sq);
+        // values agree with the original expressions at a point
+        let x = [0.3, -1.7, 2.9, 0.45, -0.8];
+        let eval = |g: &Graph, ids: &[Id]| {
+            let tape = g.tape(ids);
+            let mut out = vec![0.0; ids.len()];
+            tape.eval(&x, &mut Vec::new(), &mut out);
+            out
+        };
+        let (before, after) = (eval(&g, &[f, k, v]), eval(&g, &out));
+        for (b, a) in before.iter().zip(&after) {
+            assert!((b - a).abs() <= 1e-15 * b.abs().max(1.0), "{b} vs {a}");
+        }
+        // a sum without a like term keeps its node
+        let plain = g.add(p, w);
+        assert_eq!(g.collect_like_terms(&[plain]), vec![plain]);
     }
 
     #[test]

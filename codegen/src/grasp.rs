@@ -108,6 +108,9 @@ pub struct Directional {
     pub phi_d_star: SparseExprs,
     /// DΦ_i*[v], on Φ_i*'s pattern (column index relative to φ_i).
     pub phi_i_star: SparseExprs,
+    /// Spatial models: DΦ_d*[v] and DΦ_i*[v] at the chart origin ω = 0 (ω replaced by 0
+    /// after the differentiation, like [`AtOrigin`]), in the same order: (DΦ_d*, DΦ_i*).
+    pub at_origin: Option<(Vec<Id>, Vec<Id>)>,
 }
 
 /// E(φ), Φ* and everything emitted for one model.
@@ -702,7 +705,8 @@ impl GraspSystem {
                     .chain(phi_d_star.iter().map(|e| e.2))
                     .chain(phi_i_star.iter().map(|e| e.2))
                     .collect();
-                let mut at = g.substitute(&ids, &vals).into_iter();
+                let at = g.substitute(&ids, &vals);
+                let mut at = g.collect_like_terms(&at).into_iter();
                 Some(AtOrigin {
                     omega,
                     residual: at.by_ref().take(residual.len()).collect(),
@@ -929,10 +933,20 @@ impl GraspSystem {
         let zip = |s: &SparseExprs, v: Vec<Id>| -> SparseExprs {
             s.iter().zip(v).map(|(&(r, c, _), e)| (r, c, e)).collect()
         };
+        // at ω = 0, where the outer loop evaluates it (its equilibria are re-centred)
+        let at_origin = self.at_origin.as_ref().map(|o| {
+            let vals: Vec<(usize, f64)> = o.omega.iter().map(|&v| (v, 0.0)).collect();
+            let ids: Vec<Id> = dd.iter().chain(&di).copied().collect();
+            let at = graph.substitute(&ids, &vals);
+            let mut at = graph.collect_like_terms(&at);
+            let ai = at.split_off(dd.len());
+            (at, ai)
+        });
         Directional {
             phi_d_star: zip(&self.phi_d_star, dd),
             phi_i_star: zip(&self.phi_i_star, di),
             graph,
+            at_origin,
         }
     }
 
