@@ -6,6 +6,9 @@
 //!   code path and inputs `graspc bench` times ("graspc fused kernel"),
 //! - the same model loaded from its directory through the just-in-time compiler
 //!   (`InterpretedModel::with_jit`), the same call at the same states ("JIT kernel"),
+//! - the directional kernel `kernel_directional` along one direction (the outer loop's
+//!   DΦ*[t_k]) and, for spatial models, its general body `kernel_directional_general`
+//!   at the same states (what ran there before the specialisation at ω = 0),
 //! - the generated `kernel` function called directly (in std builds for x86-64 it runs
 //!   its AVX2 + FMA copy when the CPU has both),
 //! - the portable copy `kernel_portable` (no run-time choice, no FMA unless the build
@@ -35,8 +38,33 @@ use std::hint::black_box;
 /// Number of input states the benchmarks cycle through.
 const N_POINTS: usize = 16;
 
+/// The row "directional kernel, general body at ω = 0" of a spatial model (a planar one
+/// has no `kernel_directional_general`).
+macro_rules! directional_general {
+    (planar, $($t:tt)*) => {};
+    (spatial, $g:ident, $grp:ident, $next:ident, $ch:ident, $v_d:ident, $v_i:ident, $djd:ident, $dji:ident) => {
+        $grp.bench_function(
+            "directional kernel, general body (kernel_directional_general)",
+            |b| {
+                b.iter(|| {
+                    let (pd, pi) = $next();
+                    $g::kernel_directional_general(
+                        black_box(pd),
+                        pi,
+                        $ch,
+                        &$v_d,
+                        &$v_i,
+                        &mut $djd,
+                        &mut $dji,
+                    );
+                })
+            },
+        );
+    };
+}
+
 macro_rules! bench_model {
-    ($c:expr, $m:ident, $ty:ident) => {{
+    ($c:expr, $m:ident, $ty:ident, $kind:ident) => {{
         use graspc::compiled::$m as g;
         let name = stringify!($m);
         let m = graspc::compiled::$ty;
@@ -147,6 +175,20 @@ macro_rules! bench_model {
                 })
             });
         }
+        // the directional kernel along one direction v (the outer loop's DΦ*[t_k]), at the
+        // same states; for spatial models also its general body at them (what every
+        // call ran before the specialisation at ω = 0)
+        let v_d: [f64; g::N_D] = core::array::from_fn(|_| rnd());
+        let v_i: [f64; g::N_I] = core::array::from_fn(|_| rnd());
+        let mut djd = [[0.0; g::N_D]; g::N_D];
+        let mut dji = [[0.0; g::N_D]; g::N_I];
+        grp.bench_function("directional kernel (kernel_directional)", |b| {
+            b.iter(|| {
+                let (pd, pi) = next();
+                g::kernel_directional(black_box(pd), pi, ch, &v_d, &v_i, &mut djd, &mut dji);
+            })
+        });
+        directional_general!($kind, g, grp, next, ch, v_d, v_i, djd, dji);
         grp.bench_function("graspc fused kernel, portable copy", |b| {
             b.iter(|| {
                 let (pd, pi) = next();
@@ -248,10 +290,10 @@ macro_rules! bench_model {
 }
 
 fn benches(c: &mut Criterion) {
-    bench_model!(c, rrr2d, Rrr2d);
-    bench_model!(c, rrr2d_palm, Rrr2dPalm);
-    bench_model!(c, pinch3d, Pinch3d);
-    bench_model!(c, dlr_hit_ii, DlrHitIi);
+    bench_model!(c, rrr2d, Rrr2d, planar);
+    bench_model!(c, rrr2d_palm, Rrr2dPalm, planar);
+    bench_model!(c, pinch3d, Pinch3d, spatial);
+    bench_model!(c, dlr_hit_ii, DlrHitIi, spatial);
 }
 
 criterion_group!(kernel, benches);
