@@ -5769,7 +5769,7 @@ fn kernel_body<F: math::MulAdd>(
         ji[15][35] = t854;
     }
 }
-/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `djd[c][r]`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). At the chart origin (the rotation coordinates ω = u[3..6] all 0, where the outer loop evaluates it: its equilibria are re-centred) the code is DΦ* with ω replaced by 0 after the differentiation; any other φ is passed to `kernel_directional_general`. At the origin: 10620 operations (4599 add, 5820 mul, 183 neg, 18 sin/cos).
+/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `djd[c][r]`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both, as `kernel`'s. At the chart origin (the rotation coordinates ω = u[3..6] all 0, where the outer loop evaluates it: its equilibria are re-centred) the code is DΦ* with ω replaced by 0 after the differentiation; any other φ is passed to `kernel_directional_general`. At the origin: 10620 operations (4599 add, 5820 mul, 183 neg, 18 sin/cos).
 pub fn kernel_directional(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
@@ -5783,11 +5783,35 @@ pub fn kernel_directional(
         kernel_directional_general(phi_d, phi_i, chart, v_d, v_i, djd, dji);
         return;
     }
-    kernel_directional_origin(phi_d, phi_i, chart, v_d, v_i, djd, dji);
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "fma")))]
+    if math::fused_available() {
+        unsafe { kernel_directional_fma(phi_d, phi_i, chart, v_d, v_i, djd, dji) };
+        return;
+    }
+    kernel_directional_body::<math::Plain>(phi_d, phi_i, chart, v_d, v_i, djd, dji);
 }
-/// The body of `kernel_directional` at the chart origin ω = 0.
+/// `kernel_directional` compiled for AVX2 + FMA, every sum of a single-use product
+/// one fused multiply-add.
+///
+/// # Safety
+///
+/// The CPU must have AVX2 and FMA.
+#[cfg(all(target_arch = "x86_64", not(target_feature = "fma")))]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn kernel_directional_fma(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &ChartParams,
+    v_d: &[f64; N_D],
+    v_i: &[f64; N_I],
+    djd: &mut [[f64; N_D]; N_D],
+    dji: &mut [[f64; N_D]; N_I],
+) {
+    kernel_directional_body::<math::Fused>(phi_d, phi_i, chart, v_d, v_i, djd, dji);
+}
+/// The body of `kernel_directional`, its multiply-adds by `F`.
 #[inline(always)]
-fn kernel_directional_origin(
+fn kernel_directional_body<F: math::MulAdd>(
     phi_d: &[f64; N_D],
     _phi_i: &[f64; N_I],
     chart: &ChartParams,
@@ -5838,78 +5862,78 @@ fn kernel_directional_origin(
     let t35 = chart[6] * t27;
     let t36 = chart[3] * t29;
     let t37 = t35 + t36;
-    let t38 = math::mul_add(
+    let t38 = F::mul_add(
         (-0.0893300734018831),
         t31,
-        math::mul_add((-0.08680752899466702), t37, (-0.9922119687324148) * t34),
+        F::mul_add((-0.08680752899466702), t37, (-0.9922119687324148) * t34),
     );
-    let t39 = math::mul_add(
+    let t39 = F::mul_add(
         0.425870570179891,
         t31,
-        math::mul_add((-0.9038665743394196), t37, 0.04073663273488348 * t34),
+        F::mul_add((-0.9038665743394196), t37, 0.04073663273488348 * t34),
     );
-    let t40 = math::mul_add(
+    let t40 = F::mul_add(
         0.9003634796240176,
         t31,
-        math::mul_add(0.41891487047103276, t37, (-0.11771123930011526) * t34),
+        F::mul_add(0.41891487047103276, t37, (-0.11771123930011526) * t34),
     );
-    let t41 = math::mul_add((-0.986234434630257), t34, (-0.16535307662555715) * t31);
-    let t42 = math::mul_add(
+    let t41 = F::mul_add((-0.986234434630257), t34, (-0.16535307662555715) * t31);
+    let t42 = F::mul_add(
         0.4015947244177938,
         t31,
-        math::mul_add((-0.9133389886985845), t37, (-0.06733178330360207) * t34),
+        F::mul_add((-0.9133389886985845), t37, (-0.06733178330360207) * t34),
     );
-    let t43 = math::mul_add(
+    let t43 = F::mul_add(
         0.900766361144919,
         t31,
-        math::mul_add(0.4072000635106128, t37, (-0.1510234117833859) * t34),
+        F::mul_add(0.4072000635106128, t37, (-0.1510234117833859) * t34),
     );
-    let t44 = math::mul_add(
+    let t44 = F::mul_add(
         0.18681771842270464,
         t31,
-        math::mul_add(0.08562155564165215, t37, (-0.9786562671810969) * t34),
+        F::mul_add(0.08562155564165215, t37, (-0.9786562671810969) * t34),
     );
-    let t45 = math::mul_add(
+    let t45 = F::mul_add(
         0.9055432292255644,
         t31,
-        math::mul_add(0.37124981964090104, t37, 0.20534125601139 * t34),
+        F::mul_add(0.37124981964090104, t37, 0.20534125601139 * t34),
     );
-    let t46 = math::mul_add(
+    let t46 = F::mul_add(
         0.3809076004585256,
         t31,
-        math::mul_add((-0.9245769414311076), t37, (-0.008177975716904276) * t34),
+        F::mul_add((-0.9245769414311076), t37, (-0.008177975716904276) * t34),
     );
-    let t47 = math::mul_add(
+    let t47 = F::mul_add(
         phi_d[17],
         t31,
-        math::mul_add(
+        F::mul_add(
             phi_d[16],
             t34,
-            math::mul_add(
+            F::mul_add(
                 phi_d[15],
                 t37,
-                math::mul_add(
+                F::mul_add(
                     phi_d[14],
                     t38,
-                    math::mul_add(
+                    F::mul_add(
                         phi_d[13],
                         t39,
-                        math::mul_add(
+                        F::mul_add(
                             phi_d[12],
                             t40,
-                            math::mul_add(
+                            F::mul_add(
                                 phi_d[11],
                                 t41,
-                                math::mul_add(
+                                F::mul_add(
                                     phi_d[10],
                                     t42,
-                                    math::mul_add(
+                                    F::mul_add(
                                         phi_d[9],
                                         t43,
-                                        math::mul_add(
+                                        F::mul_add(
                                             phi_d[8],
                                             t44,
-                                            math::mul_add(phi_d[6], t45, phi_d[7] * t46),
+                                            F::mul_add(phi_d[6], t45, phi_d[7] * t46),
                                         ),
                                     ),
                                 ),
@@ -5934,117 +5958,113 @@ fn kernel_directional_origin(
     let t58 = chart[3] * t49;
     let t59 = chart[0] * v_d[4];
     let t60 = t58 - t59;
-    let t61 = math::mul_add(
+    let t61 = F::mul_add(
         chart[8],
         (-0.0893300734018831),
-        math::mul_add(chart[6], (-0.08680752899466702), chart[7] * (-0.9922119687324148)),
+        F::mul_add(chart[6], (-0.08680752899466702), chart[7] * (-0.9922119687324148)),
     );
     let t62 = t61 * v_d[14];
-    let t63 = math::mul_add(
+    let t63 = F::mul_add(
         (-0.0893300734018831),
         t52,
-        math::mul_add((-0.08680752899466702), t60, (-0.9922119687324148) * t56),
+        F::mul_add((-0.08680752899466702), t60, (-0.9922119687324148) * t56),
     );
-    let t64 = math::mul_add(
+    let t64 = F::mul_add(
         chart[8],
         0.425870570179891,
-        math::mul_add(chart[6], (-0.9038665743394196), chart[7] * 0.04073663273488348),
+        F::mul_add(chart[6], (-0.9038665743394196), chart[7] * 0.04073663273488348),
     );
     let t65 = t64 * v_d[13];
-    let t66 = math::mul_add(
+    let t66 = F::mul_add(
         0.425870570179891,
         t52,
-        math::mul_add((-0.9038665743394196), t60, 0.04073663273488348 * t56),
+        F::mul_add((-0.9038665743394196), t60, 0.04073663273488348 * t56),
     );
-    let t67 = math::mul_add(
+    let t67 = F::mul_add(
         chart[8],
         0.9003634796240176,
-        math::mul_add(chart[6], 0.41891487047103276, chart[7] * (-0.11771123930011526)),
+        F::mul_add(chart[6], 0.41891487047103276, chart[7] * (-0.11771123930011526)),
     );
     let t68 = t67 * v_d[12];
-    let t69 = math::mul_add(
+    let t69 = F::mul_add(
         0.9003634796240176,
         t52,
-        math::mul_add(0.41891487047103276, t60, (-0.11771123930011526) * t56),
+        F::mul_add(0.41891487047103276, t60, (-0.11771123930011526) * t56),
     );
-    let t70 = math::mul_add(
+    let t70 = F::mul_add(
         chart[7],
         (-0.986234434630257),
         chart[8] * (-0.16535307662555715),
     );
     let t71 = t70 * v_d[11];
-    let t72 = math::mul_add((-0.986234434630257), t56, (-0.16535307662555715) * t52);
-    let t73 = math::mul_add(
+    let t72 = F::mul_add((-0.986234434630257), t56, (-0.16535307662555715) * t52);
+    let t73 = F::mul_add(
         chart[8],
         0.4015947244177938,
-        math::mul_add(chart[6], (-0.9133389886985845), chart[7] * (-0.06733178330360207)),
+        F::mul_add(chart[6], (-0.9133389886985845), chart[7] * (-0.06733178330360207)),
     );
     let t74 = t73 * v_d[10];
-    let t75 = math::mul_add(
+    let t75 = F::mul_add(
         0.4015947244177938,
         t52,
-        math::mul_add((-0.9133389886985845), t60, (-0.06733178330360207) * t56),
+        F::mul_add((-0.9133389886985845), t60, (-0.06733178330360207) * t56),
     );
-    let t76 = math::mul_add(
+    let t76 = F::mul_add(
         chart[8],
         0.900766361144919,
-        math::mul_add(chart[6], 0.4072000635106128, chart[7] * (-0.1510234117833859)),
+        F::mul_add(chart[6], 0.4072000635106128, chart[7] * (-0.1510234117833859)),
     );
     let t77 = t76 * v_d[9];
-    let t78 = math::mul_add(
+    let t78 = F::mul_add(
         0.900766361144919,
         t52,
-        math::mul_add(0.4072000635106128, t60, (-0.1510234117833859) * t56),
+        F::mul_add(0.4072000635106128, t60, (-0.1510234117833859) * t56),
     );
-    let t79 = math::mul_add(
+    let t79 = F::mul_add(
         chart[8],
         0.18681771842270464,
-        math::mul_add(chart[6], 0.08562155564165215, chart[7] * (-0.9786562671810969)),
+        F::mul_add(chart[6], 0.08562155564165215, chart[7] * (-0.9786562671810969)),
     );
     let t80 = t79 * v_d[8];
-    let t81 = math::mul_add(
+    let t81 = F::mul_add(
         0.18681771842270464,
         t52,
-        math::mul_add(0.08562155564165215, t60, (-0.9786562671810969) * t56),
+        F::mul_add(0.08562155564165215, t60, (-0.9786562671810969) * t56),
     );
-    let t82 = math::mul_add(
+    let t82 = F::mul_add(
         chart[8],
         0.9055432292255644,
-        math::mul_add(chart[6], 0.37124981964090104, chart[7] * 0.20534125601139),
+        F::mul_add(chart[6], 0.37124981964090104, chart[7] * 0.20534125601139),
     );
     let t83 = t82 * v_d[6];
-    let t84 = math::mul_add(
+    let t84 = F::mul_add(
         0.9055432292255644,
         t52,
-        math::mul_add(0.37124981964090104, t60, 0.20534125601139 * t56),
+        F::mul_add(0.37124981964090104, t60, 0.20534125601139 * t56),
     );
-    let t85 = math::mul_add(
+    let t85 = F::mul_add(
         chart[8],
         0.3809076004585256,
-        math::mul_add(
-            chart[6],
-            (-0.9245769414311076),
-            chart[7] * (-0.008177975716904276),
-        ),
+        F::mul_add(chart[6], (-0.9245769414311076), chart[7] * (-0.008177975716904276)),
     );
     let t86 = t85 * v_d[7];
-    let t87 = math::mul_add(
+    let t87 = F::mul_add(
         0.3809076004585256,
         t52,
-        math::mul_add((-0.9245769414311076), t60, (-0.008177975716904276) * t56),
+        F::mul_add((-0.9245769414311076), t60, (-0.008177975716904276) * t56),
     );
-    let t88 = math::add_mul(t48, phi_d[17], t52)
-        + (math::add_mul(t53, phi_d[16], t56)
-            + (math::add_mul(t57, phi_d[15], t60)
-                + (math::add_mul(t62, phi_d[14], t63)
-                    + (math::add_mul(t65, phi_d[13], t66)
-                        + (math::add_mul(t68, phi_d[12], t69)
-                            + (math::add_mul(t71, phi_d[11], t72)
-                                + (math::add_mul(t74, phi_d[10], t75)
-                                    + (math::add_mul(t77, phi_d[9], t78)
-                                        + (math::add_mul(t80, phi_d[8], t81)
-                                            + (math::add_mul(t83, phi_d[6], t84)
-                                                + math::add_mul(t86, phi_d[7], t87)))))))))));
+    let t88 = F::add_mul(t48, phi_d[17], t52)
+        + (F::add_mul(t53, phi_d[16], t56)
+            + (F::add_mul(t57, phi_d[15], t60)
+                + (F::add_mul(t62, phi_d[14], t63)
+                    + (F::add_mul(t65, phi_d[13], t66)
+                        + (F::add_mul(t68, phi_d[12], t69)
+                            + (F::add_mul(t71, phi_d[11], t72)
+                                + (F::add_mul(t74, phi_d[10], t75)
+                                    + (F::add_mul(t77, phi_d[9], t78)
+                                        + (F::add_mul(t80, phi_d[8], t81)
+                                            + (F::add_mul(t83, phi_d[6], t84)
+                                                + F::add_mul(t86, phi_d[7], t87)))))))))));
     djd[4][0] = t88;
     let t89 = chart[8] * t49;
     let t90 = chart[2] * v_d[5];
@@ -6058,117 +6078,113 @@ fn kernel_directional_origin(
     let t98 = chart[0] * v_d[5];
     let t99 = t97 - t98;
     let t100 = chart[3] * v_d[15];
-    let t101 = math::mul_add(
+    let t101 = F::mul_add(
         (-0.0893300734018831),
         t91,
-        math::mul_add((-0.08680752899466702), t99, (-0.9922119687324148) * t95),
+        F::mul_add((-0.08680752899466702), t99, (-0.9922119687324148) * t95),
     );
-    let t102 = math::mul_add(
+    let t102 = F::mul_add(
         chart[5],
         (-0.0893300734018831),
-        math::mul_add(chart[3], (-0.08680752899466702), chart[4] * (-0.9922119687324148)),
+        F::mul_add(chart[3], (-0.08680752899466702), chart[4] * (-0.9922119687324148)),
     );
     let t103 = t102 * v_d[14];
-    let t104 = math::mul_add(
+    let t104 = F::mul_add(
         0.425870570179891,
         t91,
-        math::mul_add((-0.9038665743394196), t99, 0.04073663273488348 * t95),
+        F::mul_add((-0.9038665743394196), t99, 0.04073663273488348 * t95),
     );
-    let t105 = math::mul_add(
+    let t105 = F::mul_add(
         chart[5],
         0.425870570179891,
-        math::mul_add(chart[3], (-0.9038665743394196), chart[4] * 0.04073663273488348),
+        F::mul_add(chart[3], (-0.9038665743394196), chart[4] * 0.04073663273488348),
     );
     let t106 = t105 * v_d[13];
-    let t107 = math::mul_add(
+    let t107 = F::mul_add(
         0.9003634796240176,
         t91,
-        math::mul_add(0.41891487047103276, t99, (-0.11771123930011526) * t95),
+        F::mul_add(0.41891487047103276, t99, (-0.11771123930011526) * t95),
     );
-    let t108 = math::mul_add(
+    let t108 = F::mul_add(
         chart[5],
         0.9003634796240176,
-        math::mul_add(chart[3], 0.41891487047103276, chart[4] * (-0.11771123930011526)),
+        F::mul_add(chart[3], 0.41891487047103276, chart[4] * (-0.11771123930011526)),
     );
     let t109 = t108 * v_d[12];
-    let t110 = math::mul_add((-0.986234434630257), t95, (-0.16535307662555715) * t91);
-    let t111 = math::mul_add(
+    let t110 = F::mul_add((-0.986234434630257), t95, (-0.16535307662555715) * t91);
+    let t111 = F::mul_add(
         chart[4],
         (-0.986234434630257),
         chart[5] * (-0.16535307662555715),
     );
     let t112 = t111 * v_d[11];
-    let t113 = math::mul_add(
+    let t113 = F::mul_add(
         0.4015947244177938,
         t91,
-        math::mul_add((-0.9133389886985845), t99, (-0.06733178330360207) * t95),
+        F::mul_add((-0.9133389886985845), t99, (-0.06733178330360207) * t95),
     );
-    let t114 = math::mul_add(
+    let t114 = F::mul_add(
         chart[5],
         0.4015947244177938,
-        math::mul_add(chart[3], (-0.9133389886985845), chart[4] * (-0.06733178330360207)),
+        F::mul_add(chart[3], (-0.9133389886985845), chart[4] * (-0.06733178330360207)),
     );
     let t115 = t114 * v_d[10];
-    let t116 = math::mul_add(
+    let t116 = F::mul_add(
         0.900766361144919,
         t91,
-        math::mul_add(0.4072000635106128, t99, (-0.1510234117833859) * t95),
+        F::mul_add(0.4072000635106128, t99, (-0.1510234117833859) * t95),
     );
-    let t117 = math::mul_add(
+    let t117 = F::mul_add(
         chart[5],
         0.900766361144919,
-        math::mul_add(chart[3], 0.4072000635106128, chart[4] * (-0.1510234117833859)),
+        F::mul_add(chart[3], 0.4072000635106128, chart[4] * (-0.1510234117833859)),
     );
     let t118 = t117 * v_d[9];
-    let t119 = math::mul_add(
+    let t119 = F::mul_add(
         0.18681771842270464,
         t91,
-        math::mul_add(0.08562155564165215, t99, (-0.9786562671810969) * t95),
+        F::mul_add(0.08562155564165215, t99, (-0.9786562671810969) * t95),
     );
-    let t120 = math::mul_add(
+    let t120 = F::mul_add(
         chart[5],
         0.18681771842270464,
-        math::mul_add(chart[3], 0.08562155564165215, chart[4] * (-0.9786562671810969)),
+        F::mul_add(chart[3], 0.08562155564165215, chart[4] * (-0.9786562671810969)),
     );
     let t121 = t120 * v_d[8];
-    let t122 = math::mul_add(
+    let t122 = F::mul_add(
         0.9055432292255644,
         t91,
-        math::mul_add(0.37124981964090104, t99, 0.20534125601139 * t95),
+        F::mul_add(0.37124981964090104, t99, 0.20534125601139 * t95),
     );
-    let t123 = math::mul_add(
+    let t123 = F::mul_add(
         chart[5],
         0.9055432292255644,
-        math::mul_add(chart[3], 0.37124981964090104, chart[4] * 0.20534125601139),
+        F::mul_add(chart[3], 0.37124981964090104, chart[4] * 0.20534125601139),
     );
     let t124 = t123 * v_d[6];
-    let t125 = math::mul_add(
+    let t125 = F::mul_add(
         0.3809076004585256,
         t91,
-        math::mul_add((-0.9245769414311076), t99, (-0.008177975716904276) * t95),
+        F::mul_add((-0.9245769414311076), t99, (-0.008177975716904276) * t95),
     );
-    let t126 = math::mul_add(
+    let t126 = F::mul_add(
         chart[5],
         0.3809076004585256,
-        math::mul_add(
-            chart[3],
-            (-0.9245769414311076),
-            chart[4] * (-0.008177975716904276),
-        ),
+        F::mul_add(chart[3], (-0.9245769414311076), chart[4] * (-0.008177975716904276)),
     );
     let t127 = t126 * v_d[7];
-    let t128 = math::mul_sub(phi_d[17], t91, t92)
-        + (math::mul_sub(phi_d[16], t95, t96)
-            + (math::mul_sub(phi_d[15], t99, t100)
-                + (math::mul_sub(phi_d[14], t101, t103)
-                    + (math::mul_sub(phi_d[13], t104, t106)
-                        + (math::mul_sub(phi_d[12], t107, t109)
-                            + (math::mul_sub(phi_d[11], t110, t112)
-                                + (math::mul_sub(phi_d[10], t113, t115)
-                                    + (math::mul_sub(phi_d[9], t116, t118)
-                                        + (math::mul_sub(phi_d[8], t119, t121)
-                                            + (math::mul_sub(phi_d[6], t122, t124)
-                                                + math::mul_sub(phi_d[7], t125, t127)))))))))));
+    let t128 = F::mul_sub(phi_d[17], t91, t92)
+        + (F::mul_sub(phi_d[16], t95, t96)
+            + (F::mul_sub(phi_d[15], t99, t100)
+                + (F::mul_sub(phi_d[14], t101, t103)
+                    + (F::mul_sub(phi_d[13], t104, t106)
+                        + (F::mul_sub(phi_d[12], t107, t109)
+                            + (F::mul_sub(phi_d[11], t110, t112)
+                                + (F::mul_sub(phi_d[10], t113, t115)
+                                    + (F::mul_sub(phi_d[9], t116, t118)
+                                        + (F::mul_sub(phi_d[8], t119, t121)
+                                            + (F::mul_sub(phi_d[6], t122, t124)
+                                                + F::mul_sub(phi_d[7], t125, t127)))))))))));
     djd[5][0] = t128;
     let t129 = chart[8] * v_d[4];
     let t130 = chart[5] * v_d[5];
@@ -6179,54 +6195,54 @@ fn kernel_directional_origin(
     let t135 = chart[7] * v_d[4];
     let t136 = chart[4] * v_d[5];
     let t137 = t135 - t136;
-    let t138 = math::mul_add(
+    let t138 = F::mul_add(
         0.9055432292255644,
         t131,
-        math::mul_add(0.37124981964090104, t134, 0.20534125601139 * t137),
+        F::mul_add(0.37124981964090104, t134, 0.20534125601139 * t137),
     );
     djd[6][0] = t138;
-    let t139 = math::mul_add(
+    let t139 = F::mul_add(
         0.3809076004585256,
         t131,
-        math::mul_add((-0.9245769414311076), t134, (-0.008177975716904276) * t137),
+        F::mul_add((-0.9245769414311076), t134, (-0.008177975716904276) * t137),
     );
     djd[7][0] = t139;
-    let t140 = math::mul_add(
+    let t140 = F::mul_add(
         0.18681771842270464,
         t131,
-        math::mul_add(0.08562155564165215, t134, (-0.9786562671810969) * t137),
+        F::mul_add(0.08562155564165215, t134, (-0.9786562671810969) * t137),
     );
     djd[8][0] = t140;
-    let t141 = math::mul_add(
+    let t141 = F::mul_add(
         0.900766361144919,
         t131,
-        math::mul_add(0.4072000635106128, t134, (-0.1510234117833859) * t137),
+        F::mul_add(0.4072000635106128, t134, (-0.1510234117833859) * t137),
     );
     djd[9][0] = t141;
-    let t142 = math::mul_add(
+    let t142 = F::mul_add(
         0.4015947244177938,
         t131,
-        math::mul_add((-0.9133389886985845), t134, (-0.06733178330360207) * t137),
+        F::mul_add((-0.9133389886985845), t134, (-0.06733178330360207) * t137),
     );
     djd[10][0] = t142;
-    let t143 = math::mul_add((-0.986234434630257), t137, (-0.16535307662555715) * t131);
+    let t143 = F::mul_add((-0.986234434630257), t137, (-0.16535307662555715) * t131);
     djd[11][0] = t143;
-    let t144 = math::mul_add(
+    let t144 = F::mul_add(
         0.9003634796240176,
         t131,
-        math::mul_add(0.41891487047103276, t134, (-0.11771123930011526) * t137),
+        F::mul_add(0.41891487047103276, t134, (-0.11771123930011526) * t137),
     );
     djd[12][0] = t144;
-    let t145 = math::mul_add(
+    let t145 = F::mul_add(
         0.425870570179891,
         t131,
-        math::mul_add((-0.9038665743394196), t134, 0.04073663273488348 * t137),
+        F::mul_add((-0.9038665743394196), t134, 0.04073663273488348 * t137),
     );
     djd[13][0] = t145;
-    let t146 = math::mul_add(
+    let t146 = F::mul_add(
         (-0.0893300734018831),
         t131,
-        math::mul_add((-0.08680752899466702), t134, (-0.9922119687324148) * t137),
+        F::mul_add((-0.08680752899466702), t134, (-0.9922119687324148) * t137),
     );
     djd[14][0] = t146;
     djd[15][0] = t134;
@@ -6241,59 +6257,59 @@ fn kernel_directional_origin(
     let t153 = chart[0] * t29;
     let t154 = chart[3] * v_d[3];
     let t155 = t153 - t154;
-    let t156 = math::mul_add(
+    let t156 = F::mul_add(
         (-0.0893300734018831),
         t149,
-        math::mul_add((-0.08680752899466702), t155, (-0.9922119687324148) * t152),
+        F::mul_add((-0.08680752899466702), t155, (-0.9922119687324148) * t152),
     );
-    let t157 = math::mul_add(
+    let t157 = F::mul_add(
         0.425870570179891,
         t149,
-        math::mul_add((-0.9038665743394196), t155, 0.04073663273488348 * t152),
+        F::mul_add((-0.9038665743394196), t155, 0.04073663273488348 * t152),
     );
-    let t158 = math::mul_add(
+    let t158 = F::mul_add(
         0.9003634796240176,
         t149,
-        math::mul_add(0.41891487047103276, t155, (-0.11771123930011526) * t152),
+        F::mul_add(0.41891487047103276, t155, (-0.11771123930011526) * t152),
     );
-    let t159 = math::mul_add((-0.986234434630257), t152, (-0.16535307662555715) * t149);
-    let t160 = math::mul_add(
+    let t159 = F::mul_add((-0.986234434630257), t152, (-0.16535307662555715) * t149);
+    let t160 = F::mul_add(
         0.4015947244177938,
         t149,
-        math::mul_add((-0.9133389886985845), t155, (-0.06733178330360207) * t152),
+        F::mul_add((-0.9133389886985845), t155, (-0.06733178330360207) * t152),
     );
-    let t161 = math::mul_add(
+    let t161 = F::mul_add(
         0.900766361144919,
         t149,
-        math::mul_add(0.4072000635106128, t155, (-0.1510234117833859) * t152),
+        F::mul_add(0.4072000635106128, t155, (-0.1510234117833859) * t152),
     );
-    let t162 = math::mul_add(
+    let t162 = F::mul_add(
         0.18681771842270464,
         t149,
-        math::mul_add(0.08562155564165215, t155, (-0.9786562671810969) * t152),
+        F::mul_add(0.08562155564165215, t155, (-0.9786562671810969) * t152),
     );
-    let t163 = math::mul_add(
+    let t163 = F::mul_add(
         0.9055432292255644,
         t149,
-        math::mul_add(0.37124981964090104, t155, 0.20534125601139 * t152),
+        F::mul_add(0.37124981964090104, t155, 0.20534125601139 * t152),
     );
-    let t164 = math::mul_add(
+    let t164 = F::mul_add(
         0.3809076004585256,
         t149,
-        math::mul_add((-0.9245769414311076), t155, (-0.008177975716904276) * t152),
+        F::mul_add((-0.9245769414311076), t155, (-0.008177975716904276) * t152),
     );
-    let t165 = math::mul_sub(phi_d[17], t149, t48)
-        + (math::mul_sub(phi_d[16], t152, t53)
-            + (math::mul_sub(phi_d[15], t155, t57)
-                + (math::mul_sub(phi_d[14], t156, t62)
-                    + (math::mul_sub(phi_d[13], t157, t65)
-                        + (math::mul_sub(phi_d[12], t158, t68)
-                            + (math::mul_sub(phi_d[11], t159, t71)
-                                + (math::mul_sub(phi_d[10], t160, t74)
-                                    + (math::mul_sub(phi_d[9], t161, t77)
-                                        + (math::mul_sub(phi_d[8], t162, t80)
-                                            + (math::mul_sub(phi_d[6], t163, t83)
-                                                + math::mul_sub(phi_d[7], t164, t86)))))))))));
+    let t165 = F::mul_sub(phi_d[17], t149, t48)
+        + (F::mul_sub(phi_d[16], t152, t53)
+            + (F::mul_sub(phi_d[15], t155, t57)
+                + (F::mul_sub(phi_d[14], t156, t62)
+                    + (F::mul_sub(phi_d[13], t157, t65)
+                        + (F::mul_sub(phi_d[12], t158, t68)
+                            + (F::mul_sub(phi_d[11], t159, t71)
+                                + (F::mul_sub(phi_d[10], t160, t74)
+                                    + (F::mul_sub(phi_d[9], t161, t77)
+                                        + (F::mul_sub(phi_d[8], t162, t80)
+                                            + (F::mul_sub(phi_d[6], t163, t83)
+                                                + F::mul_sub(phi_d[7], t164, t86)))))))))));
     djd[3][1] = t165;
     let t166 = chart[2] * t49;
     let t167 = t28 + t166;
@@ -6301,78 +6317,78 @@ fn kernel_directional_origin(
     let t169 = t32 + t168;
     let t170 = chart[0] * t49;
     let t171 = t35 + t170;
-    let t172 = math::mul_add(
+    let t172 = F::mul_add(
         (-0.0893300734018831),
         t167,
-        math::mul_add((-0.08680752899466702), t171, (-0.9922119687324148) * t169),
+        F::mul_add((-0.08680752899466702), t171, (-0.9922119687324148) * t169),
     );
-    let t173 = math::mul_add(
+    let t173 = F::mul_add(
         0.425870570179891,
         t167,
-        math::mul_add((-0.9038665743394196), t171, 0.04073663273488348 * t169),
+        F::mul_add((-0.9038665743394196), t171, 0.04073663273488348 * t169),
     );
-    let t174 = math::mul_add(
+    let t174 = F::mul_add(
         0.9003634796240176,
         t167,
-        math::mul_add(0.41891487047103276, t171, (-0.11771123930011526) * t169),
+        F::mul_add(0.41891487047103276, t171, (-0.11771123930011526) * t169),
     );
-    let t175 = math::mul_add((-0.986234434630257), t169, (-0.16535307662555715) * t167);
-    let t176 = math::mul_add(
+    let t175 = F::mul_add((-0.986234434630257), t169, (-0.16535307662555715) * t167);
+    let t176 = F::mul_add(
         0.4015947244177938,
         t167,
-        math::mul_add((-0.9133389886985845), t171, (-0.06733178330360207) * t169),
+        F::mul_add((-0.9133389886985845), t171, (-0.06733178330360207) * t169),
     );
-    let t177 = math::mul_add(
+    let t177 = F::mul_add(
         0.900766361144919,
         t167,
-        math::mul_add(0.4072000635106128, t171, (-0.1510234117833859) * t169),
+        F::mul_add(0.4072000635106128, t171, (-0.1510234117833859) * t169),
     );
-    let t178 = math::mul_add(
+    let t178 = F::mul_add(
         0.18681771842270464,
         t167,
-        math::mul_add(0.08562155564165215, t171, (-0.9786562671810969) * t169),
+        F::mul_add(0.08562155564165215, t171, (-0.9786562671810969) * t169),
     );
-    let t179 = math::mul_add(
+    let t179 = F::mul_add(
         0.9055432292255644,
         t167,
-        math::mul_add(0.37124981964090104, t171, 0.20534125601139 * t169),
+        F::mul_add(0.37124981964090104, t171, 0.20534125601139 * t169),
     );
-    let t180 = math::mul_add(
+    let t180 = F::mul_add(
         0.3809076004585256,
         t167,
-        math::mul_add((-0.9245769414311076), t171, (-0.008177975716904276) * t169),
+        F::mul_add((-0.9245769414311076), t171, (-0.008177975716904276) * t169),
     );
-    let t181 = math::mul_add(
+    let t181 = F::mul_add(
         phi_d[17],
         t167,
-        math::mul_add(
+        F::mul_add(
             phi_d[16],
             t169,
-            math::mul_add(
+            F::mul_add(
                 phi_d[15],
                 t171,
-                math::mul_add(
+                F::mul_add(
                     phi_d[14],
                     t172,
-                    math::mul_add(
+                    F::mul_add(
                         phi_d[13],
                         t173,
-                        math::mul_add(
+                        F::mul_add(
                             phi_d[12],
                             t174,
-                            math::mul_add(
+                            F::mul_add(
                                 phi_d[11],
                                 t175,
-                                math::mul_add(
+                                F::mul_add(
                                     phi_d[10],
                                     t176,
-                                    math::mul_add(
+                                    F::mul_add(
                                         phi_d[9],
                                         t177,
-                                        math::mul_add(
+                                        F::mul_add(
                                             phi_d[8],
                                             t178,
-                                            math::mul_add(phi_d[6], t179, phi_d[7] * t180),
+                                            F::mul_add(phi_d[6], t179, phi_d[7] * t180),
                                         ),
                                     ),
                                 ),
@@ -6393,117 +6409,113 @@ fn kernel_directional_origin(
     let t188 = chart[0] * v_d[15];
     let t189 = chart[6] * t29;
     let t190 = t189 - t133;
-    let t191 = math::mul_add(
+    let t191 = F::mul_add(
         chart[2],
         (-0.0893300734018831),
-        math::mul_add(chart[0], (-0.08680752899466702), chart[1] * (-0.9922119687324148)),
+        F::mul_add(chart[0], (-0.08680752899466702), chart[1] * (-0.9922119687324148)),
     );
     let t192 = t191 * v_d[14];
-    let t193 = math::mul_add(
+    let t193 = F::mul_add(
         (-0.0893300734018831),
         t184,
-        math::mul_add((-0.08680752899466702), t190, (-0.9922119687324148) * t187),
+        F::mul_add((-0.08680752899466702), t190, (-0.9922119687324148) * t187),
     );
-    let t194 = math::mul_add(
+    let t194 = F::mul_add(
         chart[2],
         0.425870570179891,
-        math::mul_add(chart[0], (-0.9038665743394196), chart[1] * 0.04073663273488348),
+        F::mul_add(chart[0], (-0.9038665743394196), chart[1] * 0.04073663273488348),
     );
     let t195 = t194 * v_d[13];
-    let t196 = math::mul_add(
+    let t196 = F::mul_add(
         0.425870570179891,
         t184,
-        math::mul_add((-0.9038665743394196), t190, 0.04073663273488348 * t187),
+        F::mul_add((-0.9038665743394196), t190, 0.04073663273488348 * t187),
     );
-    let t197 = math::mul_add(
+    let t197 = F::mul_add(
         chart[2],
         0.9003634796240176,
-        math::mul_add(chart[0], 0.41891487047103276, chart[1] * (-0.11771123930011526)),
+        F::mul_add(chart[0], 0.41891487047103276, chart[1] * (-0.11771123930011526)),
     );
     let t198 = t197 * v_d[12];
-    let t199 = math::mul_add(
+    let t199 = F::mul_add(
         0.9003634796240176,
         t184,
-        math::mul_add(0.41891487047103276, t190, (-0.11771123930011526) * t187),
+        F::mul_add(0.41891487047103276, t190, (-0.11771123930011526) * t187),
     );
-    let t200 = math::mul_add(
+    let t200 = F::mul_add(
         chart[1],
         (-0.986234434630257),
         chart[2] * (-0.16535307662555715),
     );
     let t201 = t200 * v_d[11];
-    let t202 = math::mul_add((-0.986234434630257), t187, (-0.16535307662555715) * t184);
-    let t203 = math::mul_add(
+    let t202 = F::mul_add((-0.986234434630257), t187, (-0.16535307662555715) * t184);
+    let t203 = F::mul_add(
         chart[2],
         0.4015947244177938,
-        math::mul_add(chart[0], (-0.9133389886985845), chart[1] * (-0.06733178330360207)),
+        F::mul_add(chart[0], (-0.9133389886985845), chart[1] * (-0.06733178330360207)),
     );
     let t204 = t203 * v_d[10];
-    let t205 = math::mul_add(
+    let t205 = F::mul_add(
         0.4015947244177938,
         t184,
-        math::mul_add((-0.9133389886985845), t190, (-0.06733178330360207) * t187),
+        F::mul_add((-0.9133389886985845), t190, (-0.06733178330360207) * t187),
     );
-    let t206 = math::mul_add(
+    let t206 = F::mul_add(
         chart[2],
         0.900766361144919,
-        math::mul_add(chart[0], 0.4072000635106128, chart[1] * (-0.1510234117833859)),
+        F::mul_add(chart[0], 0.4072000635106128, chart[1] * (-0.1510234117833859)),
     );
     let t207 = t206 * v_d[9];
-    let t208 = math::mul_add(
+    let t208 = F::mul_add(
         0.900766361144919,
         t184,
-        math::mul_add(0.4072000635106128, t190, (-0.1510234117833859) * t187),
+        F::mul_add(0.4072000635106128, t190, (-0.1510234117833859) * t187),
     );
-    let t209 = math::mul_add(
+    let t209 = F::mul_add(
         chart[2],
         0.18681771842270464,
-        math::mul_add(chart[0], 0.08562155564165215, chart[1] * (-0.9786562671810969)),
+        F::mul_add(chart[0], 0.08562155564165215, chart[1] * (-0.9786562671810969)),
     );
     let t210 = t209 * v_d[8];
-    let t211 = math::mul_add(
+    let t211 = F::mul_add(
         0.18681771842270464,
         t184,
-        math::mul_add(0.08562155564165215, t190, (-0.9786562671810969) * t187),
+        F::mul_add(0.08562155564165215, t190, (-0.9786562671810969) * t187),
     );
-    let t212 = math::mul_add(
+    let t212 = F::mul_add(
         chart[2],
         0.9055432292255644,
-        math::mul_add(chart[0], 0.37124981964090104, chart[1] * 0.20534125601139),
+        F::mul_add(chart[0], 0.37124981964090104, chart[1] * 0.20534125601139),
     );
     let t213 = t212 * v_d[6];
-    let t214 = math::mul_add(
+    let t214 = F::mul_add(
         0.9055432292255644,
         t184,
-        math::mul_add(0.37124981964090104, t190, 0.20534125601139 * t187),
+        F::mul_add(0.37124981964090104, t190, 0.20534125601139 * t187),
     );
-    let t215 = math::mul_add(
+    let t215 = F::mul_add(
         chart[2],
         0.3809076004585256,
-        math::mul_add(
-            chart[0],
-            (-0.9245769414311076),
-            chart[1] * (-0.008177975716904276),
-        ),
+        F::mul_add(chart[0], (-0.9245769414311076), chart[1] * (-0.008177975716904276)),
     );
     let t216 = t215 * v_d[7];
-    let t217 = math::mul_add(
+    let t217 = F::mul_add(
         0.3809076004585256,
         t184,
-        math::mul_add((-0.9245769414311076), t190, (-0.008177975716904276) * t187),
+        F::mul_add((-0.9245769414311076), t190, (-0.008177975716904276) * t187),
     );
-    let t218 = math::add_mul(t182, phi_d[17], t184)
-        + (math::add_mul(t185, phi_d[16], t187)
-            + (math::add_mul(t188, phi_d[15], t190)
-                + (math::add_mul(t192, phi_d[14], t193)
-                    + (math::add_mul(t195, phi_d[13], t196)
-                        + (math::add_mul(t198, phi_d[12], t199)
-                            + (math::add_mul(t201, phi_d[11], t202)
-                                + (math::add_mul(t204, phi_d[10], t205)
-                                    + (math::add_mul(t207, phi_d[9], t208)
-                                        + (math::add_mul(t210, phi_d[8], t211)
-                                            + (math::add_mul(t213, phi_d[6], t214)
-                                                + math::add_mul(t216, phi_d[7], t217)))))))))));
+    let t218 = F::add_mul(t182, phi_d[17], t184)
+        + (F::add_mul(t185, phi_d[16], t187)
+            + (F::add_mul(t188, phi_d[15], t190)
+                + (F::add_mul(t192, phi_d[14], t193)
+                    + (F::add_mul(t195, phi_d[13], t196)
+                        + (F::add_mul(t198, phi_d[12], t199)
+                            + (F::add_mul(t201, phi_d[11], t202)
+                                + (F::add_mul(t204, phi_d[10], t205)
+                                    + (F::add_mul(t207, phi_d[9], t208)
+                                        + (F::add_mul(t210, phi_d[8], t211)
+                                            + (F::add_mul(t213, phi_d[6], t214)
+                                                + F::add_mul(t216, phi_d[7], t217)))))))))));
     djd[5][1] = t218;
     let t219 = chart[8] * v_d[3];
     let t220 = t90 - t219;
@@ -6511,54 +6523,54 @@ fn kernel_directional_origin(
     let t222 = t98 - t221;
     let t223 = chart[7] * v_d[3];
     let t224 = t94 - t223;
-    let t225 = math::mul_add(
+    let t225 = F::mul_add(
         0.9055432292255644,
         t220,
-        math::mul_add(0.37124981964090104, t222, 0.20534125601139 * t224),
+        F::mul_add(0.37124981964090104, t222, 0.20534125601139 * t224),
     );
     djd[6][1] = t225;
-    let t226 = math::mul_add(
+    let t226 = F::mul_add(
         0.3809076004585256,
         t220,
-        math::mul_add((-0.9245769414311076), t222, (-0.008177975716904276) * t224),
+        F::mul_add((-0.9245769414311076), t222, (-0.008177975716904276) * t224),
     );
     djd[7][1] = t226;
-    let t227 = math::mul_add(
+    let t227 = F::mul_add(
         0.18681771842270464,
         t220,
-        math::mul_add(0.08562155564165215, t222, (-0.9786562671810969) * t224),
+        F::mul_add(0.08562155564165215, t222, (-0.9786562671810969) * t224),
     );
     djd[8][1] = t227;
-    let t228 = math::mul_add(
+    let t228 = F::mul_add(
         0.900766361144919,
         t220,
-        math::mul_add(0.4072000635106128, t222, (-0.1510234117833859) * t224),
+        F::mul_add(0.4072000635106128, t222, (-0.1510234117833859) * t224),
     );
     djd[9][1] = t228;
-    let t229 = math::mul_add(
+    let t229 = F::mul_add(
         0.4015947244177938,
         t220,
-        math::mul_add((-0.9133389886985845), t222, (-0.06733178330360207) * t224),
+        F::mul_add((-0.9133389886985845), t222, (-0.06733178330360207) * t224),
     );
     djd[10][1] = t229;
-    let t230 = math::mul_add((-0.986234434630257), t224, (-0.16535307662555715) * t220);
+    let t230 = F::mul_add((-0.986234434630257), t224, (-0.16535307662555715) * t220);
     djd[11][1] = t230;
-    let t231 = math::mul_add(
+    let t231 = F::mul_add(
         0.9003634796240176,
         t220,
-        math::mul_add(0.41891487047103276, t222, (-0.11771123930011526) * t224),
+        F::mul_add(0.41891487047103276, t222, (-0.11771123930011526) * t224),
     );
     djd[12][1] = t231;
-    let t232 = math::mul_add(
+    let t232 = F::mul_add(
         0.425870570179891,
         t220,
-        math::mul_add((-0.9038665743394196), t222, 0.04073663273488348 * t224),
+        F::mul_add((-0.9038665743394196), t222, 0.04073663273488348 * t224),
     );
     djd[13][1] = t232;
-    let t233 = math::mul_add(
+    let t233 = F::mul_add(
         (-0.0893300734018831),
         t220,
-        math::mul_add((-0.08680752899466702), t222, (-0.9922119687324148) * t224),
+        F::mul_add((-0.08680752899466702), t222, (-0.9922119687324148) * t224),
     );
     djd[14][1] = t233;
     djd[15][1] = t222;
@@ -6570,59 +6582,59 @@ fn kernel_directional_origin(
     let t237 = t236 - t223;
     let t238 = chart[0] * t27;
     let t239 = t238 - t221;
-    let t240 = math::mul_add(
+    let t240 = F::mul_add(
         (-0.0893300734018831),
         t235,
-        math::mul_add((-0.08680752899466702), t239, (-0.9922119687324148) * t237),
+        F::mul_add((-0.08680752899466702), t239, (-0.9922119687324148) * t237),
     );
-    let t241 = math::mul_add(
+    let t241 = F::mul_add(
         0.425870570179891,
         t235,
-        math::mul_add((-0.9038665743394196), t239, 0.04073663273488348 * t237),
+        F::mul_add((-0.9038665743394196), t239, 0.04073663273488348 * t237),
     );
-    let t242 = math::mul_add(
+    let t242 = F::mul_add(
         0.9003634796240176,
         t235,
-        math::mul_add(0.41891487047103276, t239, (-0.11771123930011526) * t237),
+        F::mul_add(0.41891487047103276, t239, (-0.11771123930011526) * t237),
     );
-    let t243 = math::mul_add((-0.986234434630257), t237, (-0.16535307662555715) * t235);
-    let t244 = math::mul_add(
+    let t243 = F::mul_add((-0.986234434630257), t237, (-0.16535307662555715) * t235);
+    let t244 = F::mul_add(
         0.4015947244177938,
         t235,
-        math::mul_add((-0.9133389886985845), t239, (-0.06733178330360207) * t237),
+        F::mul_add((-0.9133389886985845), t239, (-0.06733178330360207) * t237),
     );
-    let t245 = math::mul_add(
+    let t245 = F::mul_add(
         0.900766361144919,
         t235,
-        math::mul_add(0.4072000635106128, t239, (-0.1510234117833859) * t237),
+        F::mul_add(0.4072000635106128, t239, (-0.1510234117833859) * t237),
     );
-    let t246 = math::mul_add(
+    let t246 = F::mul_add(
         0.18681771842270464,
         t235,
-        math::mul_add(0.08562155564165215, t239, (-0.9786562671810969) * t237),
+        F::mul_add(0.08562155564165215, t239, (-0.9786562671810969) * t237),
     );
-    let t247 = math::mul_add(
+    let t247 = F::mul_add(
         0.9055432292255644,
         t235,
-        math::mul_add(0.37124981964090104, t239, 0.20534125601139 * t237),
+        F::mul_add(0.37124981964090104, t239, 0.20534125601139 * t237),
     );
-    let t248 = math::mul_add(
+    let t248 = F::mul_add(
         0.3809076004585256,
         t235,
-        math::mul_add((-0.9245769414311076), t239, (-0.008177975716904276) * t237),
+        F::mul_add((-0.9245769414311076), t239, (-0.008177975716904276) * t237),
     );
-    let t249 = math::add_mul(t92, phi_d[17], t235)
-        + (math::add_mul(t96, phi_d[16], t237)
-            + (math::add_mul(t100, phi_d[15], t239)
-                + (math::add_mul(t103, phi_d[14], t240)
-                    + (math::add_mul(t106, phi_d[13], t241)
-                        + (math::add_mul(t109, phi_d[12], t242)
-                            + (math::add_mul(t112, phi_d[11], t243)
-                                + (math::add_mul(t115, phi_d[10], t244)
-                                    + (math::add_mul(t118, phi_d[9], t245)
-                                        + (math::add_mul(t121, phi_d[8], t246)
-                                            + (math::add_mul(t124, phi_d[6], t247)
-                                                + math::add_mul(t127, phi_d[7], t248)))))))))));
+    let t249 = F::add_mul(t92, phi_d[17], t235)
+        + (F::add_mul(t96, phi_d[16], t237)
+            + (F::add_mul(t100, phi_d[15], t239)
+                + (F::add_mul(t103, phi_d[14], t240)
+                    + (F::add_mul(t106, phi_d[13], t241)
+                        + (F::add_mul(t109, phi_d[12], t242)
+                            + (F::add_mul(t112, phi_d[11], t243)
+                                + (F::add_mul(t115, phi_d[10], t244)
+                                    + (F::add_mul(t118, phi_d[9], t245)
+                                        + (F::add_mul(t121, phi_d[8], t246)
+                                            + (F::add_mul(t124, phi_d[6], t247)
+                                                + F::add_mul(t127, phi_d[7], t248)))))))))));
     djd[3][2] = t249;
     let t250 = chart[5] * t27;
     let t251 = t250 - t129;
@@ -6630,135 +6642,135 @@ fn kernel_directional_origin(
     let t253 = t252 - t135;
     let t254 = chart[3] * t27;
     let t255 = t254 - t132;
-    let t256 = math::mul_add(
+    let t256 = F::mul_add(
         (-0.0893300734018831),
         t251,
-        math::mul_add((-0.08680752899466702), t255, (-0.9922119687324148) * t253),
+        F::mul_add((-0.08680752899466702), t255, (-0.9922119687324148) * t253),
     );
-    let t257 = math::mul_add(
+    let t257 = F::mul_add(
         0.425870570179891,
         t251,
-        math::mul_add((-0.9038665743394196), t255, 0.04073663273488348 * t253),
+        F::mul_add((-0.9038665743394196), t255, 0.04073663273488348 * t253),
     );
-    let t258 = math::mul_add(
+    let t258 = F::mul_add(
         0.9003634796240176,
         t251,
-        math::mul_add(0.41891487047103276, t255, (-0.11771123930011526) * t253),
+        F::mul_add(0.41891487047103276, t255, (-0.11771123930011526) * t253),
     );
-    let t259 = math::mul_add((-0.986234434630257), t253, (-0.16535307662555715) * t251);
-    let t260 = math::mul_add(
+    let t259 = F::mul_add((-0.986234434630257), t253, (-0.16535307662555715) * t251);
+    let t260 = F::mul_add(
         0.4015947244177938,
         t251,
-        math::mul_add((-0.9133389886985845), t255, (-0.06733178330360207) * t253),
+        F::mul_add((-0.9133389886985845), t255, (-0.06733178330360207) * t253),
     );
-    let t261 = math::mul_add(
+    let t261 = F::mul_add(
         0.900766361144919,
         t251,
-        math::mul_add(0.4072000635106128, t255, (-0.1510234117833859) * t253),
+        F::mul_add(0.4072000635106128, t255, (-0.1510234117833859) * t253),
     );
-    let t262 = math::mul_add(
+    let t262 = F::mul_add(
         0.18681771842270464,
         t251,
-        math::mul_add(0.08562155564165215, t255, (-0.9786562671810969) * t253),
+        F::mul_add(0.08562155564165215, t255, (-0.9786562671810969) * t253),
     );
-    let t263 = math::mul_add(
+    let t263 = F::mul_add(
         0.9055432292255644,
         t251,
-        math::mul_add(0.37124981964090104, t255, 0.20534125601139 * t253),
+        F::mul_add(0.37124981964090104, t255, 0.20534125601139 * t253),
     );
-    let t264 = math::mul_add(
+    let t264 = F::mul_add(
         0.3809076004585256,
         t251,
-        math::mul_add((-0.9245769414311076), t255, (-0.008177975716904276) * t253),
+        F::mul_add((-0.9245769414311076), t255, (-0.008177975716904276) * t253),
     );
-    let t265 = math::mul_sub(phi_d[17], t251, t182)
-        + (math::mul_sub(phi_d[16], t253, t185)
-            + (math::mul_sub(phi_d[15], t255, t188)
-                + (math::mul_sub(phi_d[14], t256, t192)
-                    + (math::mul_sub(phi_d[13], t257, t195)
-                        + (math::mul_sub(phi_d[12], t258, t198)
-                            + (math::mul_sub(phi_d[11], t259, t201)
-                                + (math::mul_sub(phi_d[10], t260, t204)
-                                    + (math::mul_sub(phi_d[9], t261, t207)
-                                        + (math::mul_sub(phi_d[8], t262, t210)
-                                            + (math::mul_sub(phi_d[6], t263, t213)
-                                                + math::mul_sub(phi_d[7], t264, t216)))))))))));
+    let t265 = F::mul_sub(phi_d[17], t251, t182)
+        + (F::mul_sub(phi_d[16], t253, t185)
+            + (F::mul_sub(phi_d[15], t255, t188)
+                + (F::mul_sub(phi_d[14], t256, t192)
+                    + (F::mul_sub(phi_d[13], t257, t195)
+                        + (F::mul_sub(phi_d[12], t258, t198)
+                            + (F::mul_sub(phi_d[11], t259, t201)
+                                + (F::mul_sub(phi_d[10], t260, t204)
+                                    + (F::mul_sub(phi_d[9], t261, t207)
+                                        + (F::mul_sub(phi_d[8], t262, t210)
+                                            + (F::mul_sub(phi_d[6], t263, t213)
+                                                + F::mul_sub(phi_d[7], t264, t216)))))))))));
     djd[4][2] = t265;
     let t266 = t30 + t166;
     let t267 = t33 + t168;
     let t268 = t36 + t170;
-    let t269 = math::mul_add(
+    let t269 = F::mul_add(
         (-0.0893300734018831),
         t266,
-        math::mul_add((-0.08680752899466702), t268, (-0.9922119687324148) * t267),
+        F::mul_add((-0.08680752899466702), t268, (-0.9922119687324148) * t267),
     );
-    let t270 = math::mul_add(
+    let t270 = F::mul_add(
         0.425870570179891,
         t266,
-        math::mul_add((-0.9038665743394196), t268, 0.04073663273488348 * t267),
+        F::mul_add((-0.9038665743394196), t268, 0.04073663273488348 * t267),
     );
-    let t271 = math::mul_add(
+    let t271 = F::mul_add(
         0.9003634796240176,
         t266,
-        math::mul_add(0.41891487047103276, t268, (-0.11771123930011526) * t267),
+        F::mul_add(0.41891487047103276, t268, (-0.11771123930011526) * t267),
     );
-    let t272 = math::mul_add((-0.986234434630257), t267, (-0.16535307662555715) * t266);
-    let t273 = math::mul_add(
+    let t272 = F::mul_add((-0.986234434630257), t267, (-0.16535307662555715) * t266);
+    let t273 = F::mul_add(
         0.4015947244177938,
         t266,
-        math::mul_add((-0.9133389886985845), t268, (-0.06733178330360207) * t267),
+        F::mul_add((-0.9133389886985845), t268, (-0.06733178330360207) * t267),
     );
-    let t274 = math::mul_add(
+    let t274 = F::mul_add(
         0.900766361144919,
         t266,
-        math::mul_add(0.4072000635106128, t268, (-0.1510234117833859) * t267),
+        F::mul_add(0.4072000635106128, t268, (-0.1510234117833859) * t267),
     );
-    let t275 = math::mul_add(
+    let t275 = F::mul_add(
         0.18681771842270464,
         t266,
-        math::mul_add(0.08562155564165215, t268, (-0.9786562671810969) * t267),
+        F::mul_add(0.08562155564165215, t268, (-0.9786562671810969) * t267),
     );
-    let t276 = math::mul_add(
+    let t276 = F::mul_add(
         0.9055432292255644,
         t266,
-        math::mul_add(0.37124981964090104, t268, 0.20534125601139 * t267),
+        F::mul_add(0.37124981964090104, t268, 0.20534125601139 * t267),
     );
-    let t277 = math::mul_add(
+    let t277 = F::mul_add(
         0.3809076004585256,
         t266,
-        math::mul_add((-0.9245769414311076), t268, (-0.008177975716904276) * t267),
+        F::mul_add((-0.9245769414311076), t268, (-0.008177975716904276) * t267),
     );
-    let t278 = math::mul_add(
+    let t278 = F::mul_add(
         phi_d[17],
         t266,
-        math::mul_add(
+        F::mul_add(
             phi_d[16],
             t267,
-            math::mul_add(
+            F::mul_add(
                 phi_d[15],
                 t268,
-                math::mul_add(
+                F::mul_add(
                     phi_d[14],
                     t269,
-                    math::mul_add(
+                    F::mul_add(
                         phi_d[13],
                         t270,
-                        math::mul_add(
+                        F::mul_add(
                             phi_d[12],
                             t271,
-                            math::mul_add(
+                            F::mul_add(
                                 phi_d[11],
                                 t272,
-                                math::mul_add(
+                                F::mul_add(
                                     phi_d[10],
                                     t273,
-                                    math::mul_add(
+                                    F::mul_add(
                                         phi_d[9],
                                         t274,
-                                        math::mul_add(
+                                        F::mul_add(
                                             phi_d[8],
                                             t275,
-                                            math::mul_add(phi_d[6], t276, phi_d[7] * t277),
+                                            F::mul_add(phi_d[6], t276, phi_d[7] * t277),
                                         ),
                                     ),
                                 ),
@@ -6773,54 +6785,54 @@ fn kernel_directional_origin(
     let t279 = t148 - t51;
     let t280 = t154 - t59;
     let t281 = t151 - t55;
-    let t282 = math::mul_add(
+    let t282 = F::mul_add(
         0.9055432292255644,
         t279,
-        math::mul_add(0.37124981964090104, t280, 0.20534125601139 * t281),
+        F::mul_add(0.37124981964090104, t280, 0.20534125601139 * t281),
     );
     djd[6][2] = t282;
-    let t283 = math::mul_add(
+    let t283 = F::mul_add(
         0.3809076004585256,
         t279,
-        math::mul_add((-0.9245769414311076), t280, (-0.008177975716904276) * t281),
+        F::mul_add((-0.9245769414311076), t280, (-0.008177975716904276) * t281),
     );
     djd[7][2] = t283;
-    let t284 = math::mul_add(
+    let t284 = F::mul_add(
         0.18681771842270464,
         t279,
-        math::mul_add(0.08562155564165215, t280, (-0.9786562671810969) * t281),
+        F::mul_add(0.08562155564165215, t280, (-0.9786562671810969) * t281),
     );
     djd[8][2] = t284;
-    let t285 = math::mul_add(
+    let t285 = F::mul_add(
         0.900766361144919,
         t279,
-        math::mul_add(0.4072000635106128, t280, (-0.1510234117833859) * t281),
+        F::mul_add(0.4072000635106128, t280, (-0.1510234117833859) * t281),
     );
     djd[9][2] = t285;
-    let t286 = math::mul_add(
+    let t286 = F::mul_add(
         0.4015947244177938,
         t279,
-        math::mul_add((-0.9133389886985845), t280, (-0.06733178330360207) * t281),
+        F::mul_add((-0.9133389886985845), t280, (-0.06733178330360207) * t281),
     );
     djd[10][2] = t286;
-    let t287 = math::mul_add((-0.986234434630257), t281, (-0.16535307662555715) * t279);
+    let t287 = F::mul_add((-0.986234434630257), t281, (-0.16535307662555715) * t279);
     djd[11][2] = t287;
-    let t288 = math::mul_add(
+    let t288 = F::mul_add(
         0.9003634796240176,
         t279,
-        math::mul_add(0.41891487047103276, t280, (-0.11771123930011526) * t281),
+        F::mul_add(0.41891487047103276, t280, (-0.11771123930011526) * t281),
     );
     djd[12][2] = t288;
-    let t289 = math::mul_add(
+    let t289 = F::mul_add(
         0.425870570179891,
         t279,
-        math::mul_add((-0.9038665743394196), t280, 0.04073663273488348 * t281),
+        F::mul_add((-0.9038665743394196), t280, 0.04073663273488348 * t281),
     );
     djd[13][2] = t289;
-    let t290 = math::mul_add(
+    let t290 = F::mul_add(
         (-0.0893300734018831),
         t279,
-        math::mul_add((-0.08680752899466702), t280, (-0.9922119687324148) * t281),
+        F::mul_add((-0.08680752899466702), t280, (-0.9922119687324148) * t281),
     );
     djd[14][2] = t290;
     djd[15][2] = t280;
@@ -6833,12 +6845,12 @@ fn kernel_directional_origin(
     let t292 = t291 * t220;
     let t293 = (-4.395150855019) - (phi_d[1] + t291);
     let t294 = t219 - t234;
-    let t295 = math::add_mul(v_d[1], (-44.0), t222);
+    let t295 = F::add_mul(v_d[1], (-44.0), t222);
     let t296 = chart[5] * t295;
     let t297 = chart[6] * (-44.0);
     let t298 = t297 * t279;
     let t299 = (-75.237138562397) - (phi_d[2] + t297);
-    let t300 = math::add_mul(v_d[2], (-44.0), t280);
+    let t300 = F::add_mul(v_d[2], (-44.0), t280);
     let t301 = chart[8] * t300;
     let t302 = (-44.0) * t239;
     let t303 = (-44.0) * t155;
@@ -6874,45 +6886,45 @@ fn kernel_directional_origin(
     let t333 = chart[6] * t299;
     let t334 = chart[3] * t291;
     let t335 = chart[6] * t297;
-    let t336 = math::mul_add(
+    let t336 = F::mul_add(
         chart[5],
         (-16.6230049197588),
-        math::mul_add(chart[3], 39.01881117952567, chart[4] * 11.713526151251845),
+        F::mul_add(chart[3], 39.01881117952567, chart[4] * 11.713526151251845),
     );
     let t337 = t336 * t233;
     let t338 = 0.9961946780493579 * t21;
     let t339 = t338 * t24;
-    let t340 = math::add_mul(t339, (-0.08715597183289397), t23);
+    let t340 = F::add_mul(t339, (-0.08715597183289397), t23);
     let t341 = 55.0 * t340;
     let t342 = t338 * t23;
-    let t343 = math::mul_sub((-0.08715597183289397), t24, t342);
-    let t344 = math::mul_add(t340, t26, t343 * t25);
+    let t343 = F::mul_sub((-0.08715597183289397), t24, t342);
+    let t344 = F::mul_add(t340, t26, t343 * t25);
     let t345 = 25.0 * t344;
-    let t346 = math::sub_mul(t343 * t26, t340, t25);
-    let t347 = math::mul_add(t26, t344, t25 * t346);
+    let t346 = F::sub_mul(t343 * t26, t340, t25);
+    let t347 = F::mul_add(t26, t344, t25 * t346);
     let t348 = t347 * 22.654299644451;
     let t349 = 16.800135 + t341 + t345 + t348 - (phi_d[1] + t336);
     let t350 = 0.08715597183289397 * t21;
     let t351 = t350 * t24;
-    let t352 = math::add_mul(t351, 0.9961946780493579, t23);
+    let t352 = F::add_mul(t351, 0.9961946780493579, t23);
     let t353 = 55.0 * t352;
     let t354 = t350 * t23;
-    let t355 = math::mul_sub(0.9961946780493579, t24, t354);
-    let t356 = math::mul_add(t352, t26, t355 * t25);
+    let t355 = F::mul_sub(0.9961946780493579, t24, t354);
+    let t356 = F::mul_add(t352, t26, t355 * t25);
     let t357 = 25.0 * t356;
-    let t358 = math::sub_mul(t355 * t26, t352, t25);
-    let t359 = math::mul_add(t26, t356, t25 * t358);
+    let t358 = F::sub_mul(t355 * t26, t352, t25);
+    let t359 = F::mul_add(t26, t356, t25 * t358);
     let t360 = t359 * 22.654299644451;
-    let t361 = math::mul_add(
+    let t361 = F::mul_add(
         chart[2],
         (-16.6230049197588),
-        math::mul_add(chart[0], 39.01881117952567, chart[1] * 11.713526151251845),
+        F::mul_add(chart[0], 39.01881117952567, chart[1] * 11.713526151251845),
     );
     let t362 = (-2.529881) + t353 + t357 + t360 - (phi_d[0] + t361);
-    let t363 = math::mul_add(
+    let t363 = F::mul_add(
         chart[8],
         (-16.6230049197588),
-        math::mul_add(chart[6], 39.01881117952567, chart[7] * 11.713526151251845),
+        F::mul_add(chart[6], 39.01881117952567, chart[7] * 11.713526151251845),
     );
     let t364 = t363 * t290;
     let t365 = t22 * t24;
@@ -6921,80 +6933,75 @@ fn kernel_directional_origin(
     let t368 = t367 * t25;
     let t369 = t365 * t26;
     let t370 = t368 - t369;
-    let t371 = math::mul_add(t365, t25, t367 * t26);
+    let t371 = F::mul_add(t365, t25, t367 * t26);
     let t372 = t25 * t371;
-    let t373 = math::mul_add(t26, t370, t372);
-    let t374 = math::add_mul(
-        math::add_mul((-114.043545) - t366, 25.0, t370),
+    let t373 = F::mul_add(t26, t370, t372);
+    let t374 = F::add_mul(
+        F::add_mul((-114.043545) - t366, 25.0, t370),
         t373,
         22.654299644451,
     ) - (phi_d[2] + t363);
-    let t375 = math::mul_add(
+    let t375 = F::mul_add(
         (-16.6230049197588),
         t235,
-        math::mul_add(39.01881117952567, t239, 11.713526151251845 * t237),
+        F::mul_add(39.01881117952567, t239, 11.713526151251845 * t237),
     );
     let t376 = t21 * v_d[33];
     let t377 = t23 * v_d[34];
-    let t378 = math::mul_add(t24, t376, t22 * t377);
+    let t378 = F::mul_add(t24, t376, t22 * t377);
     let t379 = t25 * v_d[35];
     let t380 = t24 * v_d[34];
-    let t381 = math::sub_mul(t22 * t380, t23, t376);
+    let t381 = F::sub_mul(t22 * t380, t23, t376);
     let t382 = t26 * v_d[35];
-    let t383 = math::mul_add(t26, t378, t365 * t379)
-        + math::mul_add(t25, t381, t367 * t382);
+    let t383 = F::mul_add(t26, t378, t365 * t379) + F::mul_add(t25, t381, t367 * t382);
     let t384 = 25.0 * t383;
-    let t385 = math::mul_add(55.0, t378, t384);
+    let t385 = F::mul_add(55.0, t378, t384);
     let t386 = t26 * t383;
-    let t387 = math::sub_mul(t365 * t382, t25, t378)
-        + math::sub_mul(t26 * t381, t367, t379);
-    let t388 = math::mul_add(t371, t382, t25 * t387);
-    let t389 = math::sub_mul(t386, t370, t379) + t388;
-    let t390 = math::add_mul(t385, 22.654299644451, t389)
+    let t387 = F::sub_mul(t365 * t382, t25, t378) + F::sub_mul(t26 * t381, t367, t379);
+    let t388 = F::mul_add(t371, t382, t25 * t387);
+    let t389 = F::sub_mul(t386, t370, t379) + t388;
+    let t390 = F::add_mul(t385, 22.654299644451, t389)
         - (v_d[2]
-            + math::mul_add(
+            + F::mul_add(
                 (-16.6230049197588),
                 t279,
-                math::mul_add(39.01881117952567, t280, 11.713526151251845 * t281),
+                F::mul_add(39.01881117952567, t280, 11.713526151251845 * t281),
             ));
     let t391 = t61 * t390;
-    let t392 = math::mul_add(
+    let t392 = F::mul_add(
         (-16.6230049197588),
         t149,
-        math::mul_add(39.01881117952567, t155, 11.713526151251845 * t152),
+        F::mul_add(39.01881117952567, t155, 11.713526151251845 * t152),
     );
     let t393 = t61 * t392;
-    let t394 = math::mul_add(
+    let t394 = F::mul_add(
         (-16.6230049197588),
         t307,
-        math::mul_add(39.01881117952567, t308, 11.713526151251845 * t322),
+        F::mul_add(39.01881117952567, t308, 11.713526151251845 * t322),
     );
     let t395 = t22 * v_d[33];
     let t396 = 0.9961946780493579 * t395;
-    let t397 = math::sub_mul(t24 * t396, t338, t377);
-    let t398 = math::add_mul(t397, (-0.08715597183289397), t380);
-    let t399 = math::mul_add(t23, t396, t338 * t380);
-    let t400 = math::add_mul(t399, (-0.08715597183289397), t377);
-    let t401 = math::sub_mul(t26 * t398, t340, t379)
-        + math::sub_mul(t343 * t382, t25, t400);
+    let t397 = F::sub_mul(t24 * t396, t338, t377);
+    let t398 = F::add_mul(t397, (-0.08715597183289397), t380);
+    let t399 = F::mul_add(t23, t396, t338 * t380);
+    let t400 = F::add_mul(t399, (-0.08715597183289397), t377);
+    let t401 = F::sub_mul(t26 * t398, t340, t379) + F::sub_mul(t343 * t382, t25, t400);
     let t402 = 25.0 * t401;
-    let t403 = math::mul_add(t25, t398, t340 * t382)
-        + math::mul_add(t26, t400, t343 * t379);
-    let t404 = math::sub_mul(t26 * t401, t344, t379)
-        + math::sub_mul(t346 * t382, t25, t403);
-    let t405 = math::add_mul(math::mul_add(55.0, t398, t402), 22.654299644451, t404);
+    let t403 = F::mul_add(t25, t398, t340 * t382) + F::mul_add(t26, t400, t343 * t379);
+    let t404 = F::sub_mul(t26 * t401, t344, t379) + F::sub_mul(t346 * t382, t25, t403);
+    let t405 = F::add_mul(F::mul_add(55.0, t398, t402), 22.654299644451, t404);
     let t406 = t405
         - (v_d[1]
-            + math::mul_add(
+            + F::mul_add(
                 (-16.6230049197588),
                 t220,
-                math::mul_add(39.01881117952567, t222, 11.713526151251845 * t224),
+                F::mul_add(39.01881117952567, t222, 11.713526151251845 * t224),
             ));
     let t407 = t102 * t406;
-    let t408 = math::mul_add(
+    let t408 = F::mul_add(
         (-16.6230049197588),
         t294,
-        math::mul_add(39.01881117952567, t310, 11.713526151251845 * t317),
+        F::mul_add(39.01881117952567, t310, 11.713526151251845 * t317),
     );
     let t409 = t102 * t349;
     let t410 = t61 * t374;
@@ -7018,10 +7025,10 @@ fn kernel_directional_origin(
     let t428 = t67 * t374;
     let t429 = t108 * t336;
     let t430 = t67 * t363;
-    let t431 = math::mul_add(
+    let t431 = F::mul_add(
         chart[5],
         (-19.021210156183656),
-        math::mul_add(chart[3], 38.456829226812346, chart[4] * (-9.760360569034525)),
+        F::mul_add(chart[3], 38.456829226812346, chart[4] * (-9.760360569034525)),
     );
     let t432 = t431 * t230;
     let t433 = t15 * t18;
@@ -7031,27 +7038,27 @@ fn kernel_directional_origin(
     let t437 = t436 * t19;
     let t438 = t435 - t437;
     let t439 = 25.0 * t438;
-    let t440 = math::mul_add(t433, t19, t436 * t20);
+    let t440 = F::mul_add(t433, t19, t436 * t20);
     let t441 = t19 * t440;
-    let t442 = math::mul_sub(t20, t438, t441);
+    let t442 = F::mul_sub(t20, t438, t441);
     let t443 = t442 * 24.250933602064;
     let t444 = (-10.0) + t434 + t439 + t443 - (phi_d[1] + t431);
     let t445 = 55.0 * t17;
-    let t446 = math::mul_add(t17, t20, t18 * t19);
+    let t446 = F::mul_add(t17, t20, t18 * t19);
     let t447 = 25.0 * t446;
-    let t448 = math::sub_mul(t18 * t20, t17, t19);
-    let t449 = math::mul_add(t20, t446, t19 * t448);
+    let t448 = F::sub_mul(t18 * t20, t17, t19);
+    let t449 = F::mul_add(t20, t446, t19 * t448);
     let t450 = t449 * 24.250933602064;
-    let t451 = math::mul_add(
+    let t451 = F::mul_add(
         chart[2],
         (-19.021210156183656),
-        math::mul_add(chart[0], 38.456829226812346, chart[1] * (-9.760360569034525)),
+        F::mul_add(chart[0], 38.456829226812346, chart[1] * (-9.760360569034525)),
     );
     let t452 = (-3.7) + t445 + t447 + t450 - (phi_d[0] + t451);
-    let t453 = math::mul_add(
+    let t453 = F::mul_add(
         chart[8],
         (-19.021210156183656),
-        math::mul_add(chart[6], 38.456829226812346, chart[7] * (-9.760360569034525)),
+        F::mul_add(chart[6], 38.456829226812346, chart[7] * (-9.760360569034525)),
     );
     let t454 = t453 * t287;
     let t455 = t16 * t18;
@@ -7060,79 +7067,76 @@ fn kernel_directional_origin(
     let t458 = t457 * t19;
     let t459 = t455 * t20;
     let t460 = t458 - t459;
-    let t461 = math::mul_add(t455, t19, t457 * t20);
+    let t461 = F::mul_add(t455, t19, t457 * t20);
     let t462 = t19 * t461;
-    let t463 = math::mul_add(t20, t460, t462);
-    let t464 = math::add_mul(
-        math::add_mul((-119.043545) - t456, 25.0, t460),
+    let t463 = F::mul_add(t20, t460, t462);
+    let t464 = F::add_mul(
+        F::add_mul((-119.043545) - t456, 25.0, t460),
         t463,
         24.250933602064,
     ) - (phi_d[2] + t453);
-    let t465 = math::mul_add(
+    let t465 = F::mul_add(
         (-19.021210156183656),
         t235,
-        math::mul_add(38.456829226812346, t239, (-9.760360569034525) * t237),
+        F::mul_add(38.456829226812346, t239, (-9.760360569034525) * t237),
     );
     let t466 = t15 * v_d[30];
     let t467 = t17 * v_d[31];
-    let t468 = math::mul_add(t18, t466, t16 * t467);
+    let t468 = F::mul_add(t18, t466, t16 * t467);
     let t469 = t19 * v_d[32];
     let t470 = t18 * v_d[31];
-    let t471 = math::sub_mul(t16 * t470, t17, t466);
+    let t471 = F::sub_mul(t16 * t470, t17, t466);
     let t472 = t20 * v_d[32];
-    let t473 = math::mul_add(t20, t468, t455 * t469)
-        + math::mul_add(t19, t471, t457 * t472);
+    let t473 = F::mul_add(t20, t468, t455 * t469) + F::mul_add(t19, t471, t457 * t472);
     let t474 = 25.0 * t473;
-    let t475 = math::mul_add(55.0, t468, t474);
+    let t475 = F::mul_add(55.0, t468, t474);
     let t476 = t20 * t473;
-    let t477 = math::sub_mul(t455 * t472, t19, t468)
-        + math::sub_mul(t20 * t471, t457, t469);
-    let t478 = math::mul_add(t461, t472, t19 * t477);
-    let t479 = math::sub_mul(t476, t460, t469) + t478;
-    let t480 = math::add_mul(t475, 24.250933602064, t479)
+    let t477 = F::sub_mul(t455 * t472, t19, t468) + F::sub_mul(t20 * t471, t457, t469);
+    let t478 = F::mul_add(t461, t472, t19 * t477);
+    let t479 = F::sub_mul(t476, t460, t469) + t478;
+    let t480 = F::add_mul(t475, 24.250933602064, t479)
         - (v_d[2]
-            + math::mul_add(
+            + F::mul_add(
                 (-19.021210156183656),
                 t279,
-                math::mul_add(38.456829226812346, t280, (-9.760360569034525) * t281),
+                F::mul_add(38.456829226812346, t280, (-9.760360569034525) * t281),
             ));
     let t481 = t70 * t480;
-    let t482 = math::mul_add(
+    let t482 = F::mul_add(
         (-19.021210156183656),
         t149,
-        math::mul_add(38.456829226812346, t155, (-9.760360569034525) * t152),
+        F::mul_add(38.456829226812346, t155, (-9.760360569034525) * t152),
     );
     let t483 = t70 * t482;
-    let t484 = math::mul_add(
+    let t484 = F::mul_add(
         (-19.021210156183656),
         t307,
-        math::mul_add(38.456829226812346, t308, (-9.760360569034525) * t322),
+        F::mul_add(38.456829226812346, t308, (-9.760360569034525) * t322),
     );
     let t485 = t16 * v_d[30];
-    let t486 = math::sub_mul(t18 * t485, t15, t467);
+    let t486 = F::sub_mul(t18 * t485, t15, t467);
     let t487 = 55.0 * t486;
-    let t488 = math::sub_mul(t20 * t486, t433, t469);
-    let t489 = math::mul_add(t17, t485, t15 * t470);
-    let t490 = math::mul_add(t19, t489, t436 * t472);
+    let t488 = F::sub_mul(t20 * t486, t433, t469);
+    let t489 = F::mul_add(t17, t485, t15 * t470);
+    let t490 = F::mul_add(t19, t489, t436 * t472);
     let t491 = t488 - t490;
     let t492 = 25.0 * t491;
-    let t493 = math::mul_add(t19, t486, t433 * t472)
-        + math::sub_mul(t20 * t489, t436, t469);
-    let t494 = math::mul_add(t440, t472, t19 * t493);
-    let t495 = math::sub_mul(t20 * t491, t438, t469) - t494;
-    let t496 = math::add_mul(t487 + t492, 24.250933602064, t495);
+    let t493 = F::mul_add(t19, t486, t433 * t472) + F::sub_mul(t20 * t489, t436, t469);
+    let t494 = F::mul_add(t440, t472, t19 * t493);
+    let t495 = F::sub_mul(t20 * t491, t438, t469) - t494;
+    let t496 = F::add_mul(t487 + t492, 24.250933602064, t495);
     let t497 = t496
         - (v_d[1]
-            + math::mul_add(
+            + F::mul_add(
                 (-19.021210156183656),
                 t220,
-                math::mul_add(38.456829226812346, t222, (-9.760360569034525) * t224),
+                F::mul_add(38.456829226812346, t222, (-9.760360569034525) * t224),
             ));
     let t498 = t111 * t497;
-    let t499 = math::mul_add(
+    let t499 = F::mul_add(
         (-19.021210156183656),
         t294,
-        math::mul_add(38.456829226812346, t310, (-9.760360569034525) * t317),
+        F::mul_add(38.456829226812346, t310, (-9.760360569034525) * t317),
     );
     let t500 = t111 * t444;
     let t501 = t70 * t464;
@@ -7156,45 +7160,45 @@ fn kernel_directional_origin(
     let t519 = t76 * t464;
     let t520 = t117 * t431;
     let t521 = t76 * t453;
-    let t522 = math::mul_add(
+    let t522 = F::mul_add(
         chart[5],
         (-10.6184472312207),
-        math::mul_add(chart[3], 37.34817844052871, chart[4] * (-20.697455530473984)),
+        F::mul_add(chart[3], 37.34817844052871, chart[4] * (-20.697455530473984)),
     );
     let t523 = t522 * t227;
     let t524 = 0.9961946780493579 * t9;
     let t525 = t524 * t12;
-    let t526 = math::add_mul(t525, 0.08715597183289397, t11);
+    let t526 = F::add_mul(t525, 0.08715597183289397, t11);
     let t527 = t526 * 55.0;
     let t528 = t524 * t11;
-    let t529 = math::mul_sub(0.08715597183289397, t12, t528);
-    let t530 = math::mul_add(t526, t14, t529 * t13);
+    let t529 = F::mul_sub(0.08715597183289397, t12, t528);
+    let t530 = F::mul_add(t526, t14, t529 * t13);
     let t531 = t530 * 25.0;
-    let t532 = math::sub_mul(t529 * t14, t526, t13);
-    let t533 = math::mul_add(t14, t530, t13 * t532);
+    let t532 = F::sub_mul(t529 * t14, t526, t13);
+    let t533 = F::mul_add(t14, t530, t13 * t532);
     let t534 = t533 * 21.720689879586;
     let t535 = (-36.800135) + t527 + t531 + t534 - (phi_d[1] + t522);
     let t536 = (-0.08715597183289397) * t9;
     let t537 = t536 * t12;
-    let t538 = math::add_mul(t537, 0.9961946780493579, t11);
+    let t538 = F::add_mul(t537, 0.9961946780493579, t11);
     let t539 = t538 * 55.0;
     let t540 = t536 * t11;
-    let t541 = math::mul_sub(0.9961946780493579, t12, t540);
-    let t542 = math::mul_add(t538, t14, t541 * t13);
+    let t541 = F::mul_sub(0.9961946780493579, t12, t540);
+    let t542 = F::mul_add(t538, t14, t541 * t13);
     let t543 = t542 * 25.0;
-    let t544 = math::sub_mul(t541 * t14, t538, t13);
-    let t545 = math::mul_add(t14, t542, t13 * t544);
+    let t544 = F::sub_mul(t541 * t14, t538, t13);
+    let t545 = F::mul_add(t14, t542, t13 * t544);
     let t546 = t545 * 21.720689879586;
-    let t547 = math::mul_add(
+    let t547 = F::mul_add(
         chart[2],
         (-10.6184472312207),
-        math::mul_add(chart[0], 37.34817844052871, chart[1] * (-20.697455530473984)),
+        F::mul_add(chart[0], 37.34817844052871, chart[1] * (-20.697455530473984)),
     );
     let t548 = (-2.529881) + t539 + t543 + t546 - (phi_d[0] + t547);
-    let t549 = math::mul_add(
+    let t549 = F::mul_add(
         chart[8],
         (-10.6184472312207),
-        math::mul_add(chart[6], 37.34817844052871, chart[7] * (-20.697455530473984)),
+        F::mul_add(chart[6], 37.34817844052871, chart[7] * (-20.697455530473984)),
     );
     let t550 = t549 * t284;
     let t551 = t10 * t12;
@@ -7203,80 +7207,75 @@ fn kernel_directional_origin(
     let t554 = t553 * t13;
     let t555 = t551 * t14;
     let t556 = t554 - t555;
-    let t557 = math::mul_add(t551, t13, t553 * t14);
+    let t557 = F::mul_add(t551, t13, t553 * t14);
     let t558 = t13 * t557;
-    let t559 = math::mul_add(t14, t556, t558);
-    let t560 = math::add_mul(
-        math::add_mul((-108.743545) - t552, t556, 25.0),
+    let t559 = F::mul_add(t14, t556, t558);
+    let t560 = F::add_mul(
+        F::add_mul((-108.743545) - t552, t556, 25.0),
         t559,
         21.720689879586,
     ) - (phi_d[2] + t549);
-    let t561 = math::mul_add(
+    let t561 = F::mul_add(
         (-10.6184472312207),
         t235,
-        math::mul_add(37.34817844052871, t239, (-20.697455530473984) * t237),
+        F::mul_add(37.34817844052871, t239, (-20.697455530473984) * t237),
     );
     let t562 = t9 * v_d[27];
     let t563 = t11 * v_d[28];
-    let t564 = math::mul_add(t12, t562, t10 * t563);
+    let t564 = F::mul_add(t12, t562, t10 * t563);
     let t565 = t13 * v_d[29];
     let t566 = t12 * v_d[28];
-    let t567 = math::sub_mul(t10 * t566, t11, t562);
+    let t567 = F::sub_mul(t10 * t566, t11, t562);
     let t568 = t14 * v_d[29];
-    let t569 = math::mul_add(t14, t564, t551 * t565)
-        + math::mul_add(t13, t567, t553 * t568);
+    let t569 = F::mul_add(t14, t564, t551 * t565) + F::mul_add(t13, t567, t553 * t568);
     let t570 = 25.0 * t569;
-    let t571 = math::mul_add(55.0, t564, t570);
+    let t571 = F::mul_add(55.0, t564, t570);
     let t572 = t14 * t569;
-    let t573 = math::sub_mul(t551 * t568, t13, t564)
-        + math::sub_mul(t14 * t567, t553, t565);
-    let t574 = math::mul_add(t557, t568, t13 * t573);
-    let t575 = math::sub_mul(t572, t556, t565) + t574;
-    let t576 = math::add_mul(t571, 21.720689879586, t575)
+    let t573 = F::sub_mul(t551 * t568, t13, t564) + F::sub_mul(t14 * t567, t553, t565);
+    let t574 = F::mul_add(t557, t568, t13 * t573);
+    let t575 = F::sub_mul(t572, t556, t565) + t574;
+    let t576 = F::add_mul(t571, 21.720689879586, t575)
         - (v_d[2]
-            + math::mul_add(
+            + F::mul_add(
                 (-10.6184472312207),
                 t279,
-                math::mul_add(37.34817844052871, t280, (-20.697455530473984) * t281),
+                F::mul_add(37.34817844052871, t280, (-20.697455530473984) * t281),
             ));
     let t577 = t79 * t576;
-    let t578 = math::mul_add(
+    let t578 = F::mul_add(
         (-10.6184472312207),
         t149,
-        math::mul_add(37.34817844052871, t155, (-20.697455530473984) * t152),
+        F::mul_add(37.34817844052871, t155, (-20.697455530473984) * t152),
     );
     let t579 = t79 * t578;
-    let t580 = math::mul_add(
+    let t580 = F::mul_add(
         (-10.6184472312207),
         t307,
-        math::mul_add(37.34817844052871, t308, (-20.697455530473984) * t322),
+        F::mul_add(37.34817844052871, t308, (-20.697455530473984) * t322),
     );
     let t581 = t10 * v_d[27];
     let t582 = 0.9961946780493579 * t581;
-    let t583 = math::sub_mul(t12 * t582, t524, t563);
-    let t584 = math::add_mul(t583, 0.08715597183289397, t566);
-    let t585 = math::mul_add(t11, t582, t524 * t566);
-    let t586 = math::add_mul(t585, 0.08715597183289397, t563);
-    let t587 = math::sub_mul(t14 * t584, t526, t565)
-        + math::sub_mul(t529 * t568, t13, t586);
+    let t583 = F::sub_mul(t12 * t582, t524, t563);
+    let t584 = F::add_mul(t583, 0.08715597183289397, t566);
+    let t585 = F::mul_add(t11, t582, t524 * t566);
+    let t586 = F::add_mul(t585, 0.08715597183289397, t563);
+    let t587 = F::sub_mul(t14 * t584, t526, t565) + F::sub_mul(t529 * t568, t13, t586);
     let t588 = 25.0 * t587;
-    let t589 = math::mul_add(t13, t584, t526 * t568)
-        + math::mul_add(t14, t586, t529 * t565);
-    let t590 = math::sub_mul(t14 * t587, t530, t565)
-        + math::sub_mul(t532 * t568, t13, t589);
-    let t591 = math::add_mul(math::mul_add(55.0, t584, t588), 21.720689879586, t590);
+    let t589 = F::mul_add(t13, t584, t526 * t568) + F::mul_add(t14, t586, t529 * t565);
+    let t590 = F::sub_mul(t14 * t587, t530, t565) + F::sub_mul(t532 * t568, t13, t589);
+    let t591 = F::add_mul(F::mul_add(55.0, t584, t588), 21.720689879586, t590);
     let t592 = t591
         - (v_d[1]
-            + math::mul_add(
+            + F::mul_add(
                 (-10.6184472312207),
                 t220,
-                math::mul_add(37.34817844052871, t222, (-20.697455530473984) * t224),
+                F::mul_add(37.34817844052871, t222, (-20.697455530473984) * t224),
             ));
     let t593 = t120 * t592;
-    let t594 = math::mul_add(
+    let t594 = F::mul_add(
         (-10.6184472312207),
         t294,
-        math::mul_add(37.34817844052871, t310, (-20.697455530473984) * t317),
+        F::mul_add(37.34817844052871, t310, (-20.697455530473984) * t317),
     );
     let t595 = t120 * t535;
     let t596 = t79 * t560;
@@ -7300,24 +7299,24 @@ fn kernel_directional_origin(
     let t614 = t85 * t560;
     let t615 = t126 * t522;
     let t616 = t85 * t549;
-    let t617 = math::sub_mul(
+    let t617 = F::sub_mul(
         phi_d[15]
-            * math::sub_mul(
+            * F::sub_mul(
                 t327
-                    + math::mul_add(
+                    + F::mul_add(
                         t293,
                         t310,
                         t328
-                            + math::add_mul(
-                                math::sub_mul(
-                                    math::sub_mul(
+                            + F::add_mul(
+                                F::sub_mul(
+                                    F::sub_mul(
                                         t329
-                                            + math::mul_add(
+                                            + F::mul_add(
                                                 t299,
                                                 t155,
-                                                math::add_mul(
+                                                F::add_mul(
                                                     t330,
-                                                    math::mul_add(t291, t239, chart[3] * t302),
+                                                    F::mul_add(t291, t239, chart[3] * t302),
                                                     (-2.0),
                                                 ),
                                             ) - t331,
@@ -7328,7 +7327,7 @@ fn kernel_directional_origin(
                                     t309,
                                 ),
                                 2.0,
-                                math::add_mul(t331, t297, t155),
+                                F::add_mul(t331, t297, t155),
                             ),
                     ),
                 chart[3],
@@ -7337,40 +7336,40 @@ fn kernel_directional_origin(
         t332 + (t333 + t334 + t335),
         v_d[15],
     )
-        + (math::sub_mul(
+        + (F::sub_mul(
             phi_d[14]
-                * math::sub_mul(
+                * F::sub_mul(
                     t337
-                        + math::mul_add(
+                        + F::mul_add(
                             t349,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.0893300734018831),
                                 t294,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.08680752899466702),
                                     t310,
                                     (-0.9922119687324148) * t317,
                                 ),
                             ),
-                            math::add_mul(
-                                math::sub_mul(
-                                    math::mul_add(
+                            F::add_mul(
+                                F::sub_mul(
+                                    F::mul_add(
                                         t362,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.0893300734018831),
                                             t307,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.08680752899466702),
                                                 t308,
                                                 (-0.9922119687324148) * t322,
                                             ),
                                         ),
                                         t364
-                                            + math::mul_add(
+                                            + F::mul_add(
                                                 t374,
                                                 t156,
-                                                math::mul_sub(
-                                                    math::mul_add(t102, t375, t336 * t240),
+                                                F::mul_sub(
+                                                    F::mul_add(t102, t375, t336 * t240),
                                                     (-2.0),
                                                     t391,
                                                 ),
@@ -7380,7 +7379,7 @@ fn kernel_directional_origin(
                                     t394,
                                 ),
                                 2.0,
-                                math::add_mul(t393, t363, t156),
+                                F::add_mul(t393, t363, t156),
                             ) - t407,
                         ),
                     t102,
@@ -7389,40 +7388,40 @@ fn kernel_directional_origin(
             t409 + (t410 + t411 + t412),
             v_d[14],
         )
-            + (math::sub_mul(
+            + (F::sub_mul(
                 phi_d[13]
-                    * math::sub_mul(
+                    * F::sub_mul(
                         t413
-                            + math::mul_add(
+                            + F::mul_add(
                                 t349,
-                                math::mul_add(
+                                F::mul_add(
                                     0.425870570179891,
                                     t294,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.9038665743394196),
                                         t310,
                                         0.04073663273488348 * t317,
                                     ),
                                 ),
-                                math::add_mul(
-                                    math::sub_mul(
-                                        math::mul_add(
+                                F::add_mul(
+                                    F::sub_mul(
+                                        F::mul_add(
                                             t362,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.425870570179891,
                                                 t307,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.9038665743394196),
                                                     t308,
                                                     0.04073663273488348 * t322,
                                                 ),
                                             ),
                                             t414
-                                                + math::mul_add(
+                                                + F::mul_add(
                                                     t374,
                                                     t157,
-                                                    math::mul_sub(
-                                                        math::mul_add(t105, t375, t336 * t241),
+                                                    F::mul_sub(
+                                                        F::mul_add(t105, t375, t336 * t241),
                                                         (-2.0),
                                                         t415,
                                                     ),
@@ -7432,7 +7431,7 @@ fn kernel_directional_origin(
                                         t394,
                                     ),
                                     2.0,
-                                    math::add_mul(t416, t363, t157),
+                                    F::add_mul(t416, t363, t157),
                                 ) - t417,
                             ),
                         t105,
@@ -7441,40 +7440,40 @@ fn kernel_directional_origin(
                 t418 + (t419 + t420 + t421),
                 v_d[13],
             )
-                + (math::sub_mul(
+                + (F::sub_mul(
                     phi_d[12]
-                        * math::sub_mul(
+                        * F::sub_mul(
                             t422
-                                + math::mul_add(
+                                + F::mul_add(
                                     t349,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.9003634796240176,
                                         t294,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.41891487047103276,
                                             t310,
                                             (-0.11771123930011526) * t317,
                                         ),
                                     ),
-                                    math::add_mul(
-                                        math::sub_mul(
-                                            math::mul_add(
+                                    F::add_mul(
+                                        F::sub_mul(
+                                            F::mul_add(
                                                 t362,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.9003634796240176,
                                                     t307,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.41891487047103276,
                                                         t308,
                                                         (-0.11771123930011526) * t322,
                                                     ),
                                                 ),
                                                 t423
-                                                    + math::mul_add(
+                                                    + F::mul_add(
                                                         t374,
                                                         t158,
-                                                        math::mul_sub(
-                                                            math::mul_add(t336, t242, t108 * t375),
+                                                        F::mul_sub(
+                                                            F::mul_add(t336, t242, t108 * t375),
                                                             (-2.0),
                                                             t424,
                                                         ),
@@ -7484,7 +7483,7 @@ fn kernel_directional_origin(
                                             t394,
                                         ),
                                         2.0,
-                                        math::add_mul(t425, t363, t158),
+                                        F::add_mul(t425, t363, t158),
                                     ) - t426,
                                 ),
                             t108,
@@ -7493,32 +7492,32 @@ fn kernel_directional_origin(
                     t427 + (t428 + t429 + t430),
                     v_d[12],
                 )
-                    + (math::sub_mul(
+                    + (F::sub_mul(
                         phi_d[11]
-                            * math::sub_mul(
+                            * F::sub_mul(
                                 t432
-                                    + math::mul_add(
+                                    + F::mul_add(
                                         t444,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.986234434630257),
                                             t317,
                                             (-0.16535307662555715) * t294,
                                         ),
-                                        math::add_mul(
-                                            math::sub_mul(
-                                                math::mul_add(
+                                        F::add_mul(
+                                            F::sub_mul(
+                                                F::mul_add(
                                                     t452,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.986234434630257),
                                                         t322,
                                                         (-0.16535307662555715) * t307,
                                                     ),
                                                     t454
-                                                        + math::mul_add(
+                                                        + F::mul_add(
                                                             t464,
                                                             t159,
-                                                            math::mul_sub(
-                                                                math::mul_add(t111, t465, t431 * t243),
+                                                            F::mul_sub(
+                                                                F::mul_add(t111, t465, t431 * t243),
                                                                 (-2.0),
                                                                 t481,
                                                             ),
@@ -7528,7 +7527,7 @@ fn kernel_directional_origin(
                                                 t484,
                                             ),
                                             2.0,
-                                            math::add_mul(t483, t453, t159),
+                                            F::add_mul(t483, t453, t159),
                                         ) - t498,
                                     ),
                                 t111,
@@ -7537,40 +7536,40 @@ fn kernel_directional_origin(
                         t500 + (t501 + t502 + t503),
                         v_d[11],
                     )
-                        + (math::sub_mul(
+                        + (F::sub_mul(
                             phi_d[10]
-                                * math::sub_mul(
+                                * F::sub_mul(
                                     t504
-                                        + math::mul_add(
+                                        + F::mul_add(
                                             t444,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.4015947244177938,
                                                 t294,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.9133389886985845),
                                                     t310,
                                                     (-0.06733178330360207) * t317,
                                                 ),
                                             ),
-                                            math::add_mul(
-                                                math::sub_mul(
-                                                    math::mul_add(
+                                            F::add_mul(
+                                                F::sub_mul(
+                                                    F::mul_add(
                                                         t452,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.4015947244177938,
                                                             t307,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.9133389886985845),
                                                                 t308,
                                                                 (-0.06733178330360207) * t322,
                                                             ),
                                                         ),
                                                         t505
-                                                            + math::mul_add(
+                                                            + F::mul_add(
                                                                 t464,
                                                                 t160,
-                                                                math::mul_sub(
-                                                                    math::mul_add(t114, t465, t431 * t244),
+                                                                F::mul_sub(
+                                                                    F::mul_add(t114, t465, t431 * t244),
                                                                     (-2.0),
                                                                     t506,
                                                                 ),
@@ -7580,7 +7579,7 @@ fn kernel_directional_origin(
                                                     t484,
                                                 ),
                                                 2.0,
-                                                math::add_mul(t507, t453, t160),
+                                                F::add_mul(t507, t453, t160),
                                             ) - t508,
                                         ),
                                     t114,
@@ -7589,40 +7588,40 @@ fn kernel_directional_origin(
                             t509 + (t510 + t511 + t512),
                             v_d[10],
                         )
-                            + (math::sub_mul(
+                            + (F::sub_mul(
                                 phi_d[9]
-                                    * math::sub_mul(
+                                    * F::sub_mul(
                                         t513
-                                            + math::mul_add(
+                                            + F::mul_add(
                                                 t444,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.900766361144919,
                                                     t294,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.4072000635106128,
                                                         t310,
                                                         (-0.1510234117833859) * t317,
                                                     ),
                                                 ),
-                                                math::add_mul(
-                                                    math::sub_mul(
-                                                        math::mul_add(
+                                                F::add_mul(
+                                                    F::sub_mul(
+                                                        F::mul_add(
                                                             t452,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.900766361144919,
                                                                 t307,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.4072000635106128,
                                                                     t308,
                                                                     (-0.1510234117833859) * t322,
                                                                 ),
                                                             ),
                                                             t514
-                                                                + math::mul_add(
+                                                                + F::mul_add(
                                                                     t464,
                                                                     t161,
-                                                                    math::mul_sub(
-                                                                        math::mul_add(t431, t245, t117 * t465),
+                                                                    F::mul_sub(
+                                                                        F::mul_add(t431, t245, t117 * t465),
                                                                         (-2.0),
                                                                         t515,
                                                                     ),
@@ -7632,7 +7631,7 @@ fn kernel_directional_origin(
                                                         t484,
                                                     ),
                                                     2.0,
-                                                    math::add_mul(t516, t453, t161),
+                                                    F::add_mul(t516, t453, t161),
                                                 ) - t517,
                                             ),
                                         t117,
@@ -7641,40 +7640,40 @@ fn kernel_directional_origin(
                                 t518 + (t519 + t520 + t521),
                                 v_d[9],
                             )
-                                + (math::sub_mul(
+                                + (F::sub_mul(
                                     phi_d[8]
-                                        * math::sub_mul(
+                                        * F::sub_mul(
                                             t523
-                                                + math::mul_add(
+                                                + F::mul_add(
                                                     t535,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.18681771842270464,
                                                         t294,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.08562155564165215,
                                                             t310,
                                                             (-0.9786562671810969) * t317,
                                                         ),
                                                     ),
-                                                    math::add_mul(
-                                                        math::sub_mul(
-                                                            math::mul_add(
+                                                    F::add_mul(
+                                                        F::sub_mul(
+                                                            F::mul_add(
                                                                 t548,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.18681771842270464,
                                                                     t307,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.08562155564165215,
                                                                         t308,
                                                                         (-0.9786562671810969) * t322,
                                                                     ),
                                                                 ),
                                                                 t550
-                                                                    + math::mul_add(
+                                                                    + F::mul_add(
                                                                         t560,
                                                                         t162,
-                                                                        math::mul_sub(
-                                                                            math::mul_add(t120, t561, t522 * t246),
+                                                                        F::mul_sub(
+                                                                            F::mul_add(t120, t561, t522 * t246),
                                                                             (-2.0),
                                                                             t577,
                                                                         ),
@@ -7684,7 +7683,7 @@ fn kernel_directional_origin(
                                                             t580,
                                                         ),
                                                         2.0,
-                                                        math::add_mul(t579, t549, t162),
+                                                        F::add_mul(t579, t549, t162),
                                                     ) - t593,
                                                 ),
                                             t120,
@@ -7693,40 +7692,40 @@ fn kernel_directional_origin(
                                     t595 + (t596 + t597 + t598),
                                     v_d[8],
                                 )
-                                    + (math::sub_mul(
+                                    + (F::sub_mul(
                                         phi_d[6]
-                                            * math::sub_mul(
+                                            * F::sub_mul(
                                                 t599
-                                                    + math::mul_add(
+                                                    + F::mul_add(
                                                         t535,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.9055432292255644,
                                                             t294,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.37124981964090104,
                                                                 t310,
                                                                 0.20534125601139 * t317,
                                                             ),
                                                         ),
-                                                        math::add_mul(
-                                                            math::sub_mul(
-                                                                math::mul_add(
+                                                        F::add_mul(
+                                                            F::sub_mul(
+                                                                F::mul_add(
                                                                     t548,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.9055432292255644,
                                                                         t307,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.37124981964090104,
                                                                             t308,
                                                                             0.20534125601139 * t322,
                                                                         ),
                                                                     ),
                                                                     t600
-                                                                        + math::mul_add(
+                                                                        + F::mul_add(
                                                                             t560,
                                                                             t163,
-                                                                            math::mul_sub(
-                                                                                math::mul_add(t522, t247, t123 * t561),
+                                                                            F::mul_sub(
+                                                                                F::mul_add(t522, t247, t123 * t561),
                                                                                 (-2.0),
                                                                                 t601,
                                                                             ),
@@ -7736,7 +7735,7 @@ fn kernel_directional_origin(
                                                                 t580,
                                                             ),
                                                             2.0,
-                                                            math::add_mul(t602, t549, t163),
+                                                            F::add_mul(t602, t549, t163),
                                                         ) - t603,
                                                     ),
                                                 t123,
@@ -7745,40 +7744,40 @@ fn kernel_directional_origin(
                                         t604 + (t605 + t606 + t607),
                                         v_d[6],
                                     )
-                                        + math::sub_mul(
+                                        + F::sub_mul(
                                             phi_d[7]
-                                                * math::sub_mul(
+                                                * F::sub_mul(
                                                     t608
-                                                        + math::mul_add(
+                                                        + F::mul_add(
                                                             t535,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.3809076004585256,
                                                                 t294,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.9245769414311076),
                                                                     t310,
                                                                     (-0.008177975716904276) * t317,
                                                                 ),
                                                             ),
-                                                            math::add_mul(
-                                                                math::sub_mul(
-                                                                    math::mul_add(
+                                                            F::add_mul(
+                                                                F::sub_mul(
+                                                                    F::mul_add(
                                                                         t548,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.3809076004585256,
                                                                             t307,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.9245769414311076),
                                                                                 t308,
                                                                                 (-0.008177975716904276) * t322,
                                                                             ),
                                                                         ),
                                                                         t609
-                                                                            + math::mul_add(
+                                                                            + F::mul_add(
                                                                                 t560,
                                                                                 t164,
-                                                                                math::mul_sub(
-                                                                                    math::mul_add(t126, t561, t522 * t248),
+                                                                                F::mul_sub(
+                                                                                    F::mul_add(t126, t561, t522 * t248),
                                                                                     (-2.0),
                                                                                     t610,
                                                                                 ),
@@ -7788,7 +7787,7 @@ fn kernel_directional_origin(
                                                                     t580,
                                                                 ),
                                                                 2.0,
-                                                                math::add_mul(t611, t549, t164),
+                                                                F::add_mul(t611, t549, t164),
                                                             ) - t612,
                                                         ),
                                                     t126,
@@ -7797,24 +7796,24 @@ fn kernel_directional_origin(
                                             t613 + (t614 + t615 + t616),
                                             v_d[7],
                                         )))))))));
-    let t618 = -(math::sub_mul(
+    let t618 = -(F::sub_mul(
         phi_d[17]
-            * math::sub_mul(
+            * F::sub_mul(
                 t292
-                    + math::mul_add(
+                    + F::mul_add(
                         t293,
                         t294,
                         t296
-                            + math::add_mul(
-                                math::sub_mul(
-                                    math::sub_mul(
+                            + F::add_mul(
+                                F::sub_mul(
+                                    F::sub_mul(
                                         t298
-                                            + math::mul_add(
+                                            + F::mul_add(
                                                 t299,
                                                 t149,
-                                                math::add_mul(
+                                                F::add_mul(
                                                     t301,
-                                                    math::mul_add(t291, t235, chart[5] * t302),
+                                                    F::mul_add(t291, t235, chart[5] * t302),
                                                     (-2.0),
                                                 ),
                                             ) - t304,
@@ -7825,7 +7824,7 @@ fn kernel_directional_origin(
                                     t309,
                                 ),
                                 2.0,
-                                math::add_mul(t304, t297, t149),
+                                F::add_mul(t304, t297, t149),
                             ),
                     ),
                 chart[5],
@@ -7834,24 +7833,24 @@ fn kernel_directional_origin(
         t312 + (t313 + t314 + t315),
         v_d[17],
     )
-        + (math::sub_mul(
+        + (F::sub_mul(
             phi_d[16]
-                * math::sub_mul(
+                * F::sub_mul(
                     t316
-                        + math::mul_add(
+                        + F::mul_add(
                             t293,
                             t317,
                             t318
-                                + math::add_mul(
-                                    math::sub_mul(
-                                        math::sub_mul(
+                                + F::add_mul(
+                                    F::sub_mul(
+                                        F::sub_mul(
                                             t319
-                                                + math::mul_add(
+                                                + F::mul_add(
                                                     t299,
                                                     t152,
-                                                    math::add_mul(
+                                                    F::add_mul(
                                                         t320,
-                                                        math::mul_add(t291, t237, chart[4] * t302),
+                                                        F::mul_add(t291, t237, chart[4] * t302),
                                                         (-2.0),
                                                     ),
                                                 ) - t321,
@@ -7862,7 +7861,7 @@ fn kernel_directional_origin(
                                         t309,
                                     ),
                                     2.0,
-                                    math::add_mul(t321, t297, t152),
+                                    F::add_mul(t321, t297, t152),
                                 ),
                         ),
                     chart[4],
@@ -7877,431 +7876,369 @@ fn kernel_directional_origin(
     let t621 = 0.5 * chart[5];
     let t622 = chart[3] * (-22.0);
     let t623 = 0.25 * v_d[4];
-    let t624 = math::sub_mul(t166, chart[5], t623);
+    let t624 = F::sub_mul(t166, chart[5], t623);
     let t625 = (-44.0) * t255;
-    let t626 = math::sub_mul(t170, chart[3], t623);
+    let t626 = F::sub_mul(t170, chart[3], t623);
     let t627 = (-44.0) * t626;
     let t628 = (-44.0) * t171;
     let t629 = chart[8] * t623;
     let t630 = chart[6] * t623;
     let t631 = (-44.0) * t630;
-    let t632 = math::add_mul(v_d[0], (-44.0), t134);
+    let t632 = F::add_mul(v_d[0], (-44.0), t134);
     let t633 = (-44.0) * t37;
     let t634 = (-44.0) * t97;
     let t635 = 0.5 * chart[1];
     let t636 = 0.5 * chart[4];
-    let t637 = math::sub_mul(t168, chart[4], t623);
+    let t637 = F::sub_mul(t168, chart[4], t623);
     let t638 = chart[7] * t623;
     let t639 = 0.5 * chart[0];
     let t640 = 0.5 * chart[3];
-    let t641 = math::mul_add(
+    let t641 = F::mul_add(
         chart[5],
         (-0.04466503670094155),
-        math::mul_add(chart[3], (-0.04340376449733351), chart[4] * (-0.4961059843662074)),
+        F::mul_add(chart[3], (-0.04340376449733351), chart[4] * (-0.4961059843662074)),
     );
-    let t642 = math::mul_add(
+    let t642 = F::mul_add(
         chart[5],
         (-8.3115024598794),
-        math::mul_add(chart[3], 19.509405589762835, chart[4] * 5.856763075625922),
+        F::mul_add(chart[3], 19.509405589762835, chart[4] * 5.856763075625922),
     );
-    let t643 = math::mul_add(
+    let t643 = F::mul_add(
         chart[2],
         (-0.04466503670094155),
-        math::mul_add(chart[0], (-0.04340376449733351), chart[1] * (-0.4961059843662074)),
+        F::mul_add(chart[0], (-0.04340376449733351), chart[1] * (-0.4961059843662074)),
     );
-    let t644 = math::mul_add(
+    let t644 = F::mul_add(
         chart[2],
         (-8.3115024598794),
-        math::mul_add(chart[0], 19.509405589762835, chart[1] * 5.856763075625922),
+        F::mul_add(chart[0], 19.509405589762835, chart[1] * 5.856763075625922),
     );
-    let t645 = math::mul_add(
+    let t645 = F::mul_add(
         (-16.6230049197588),
         t251,
-        math::mul_add(39.01881117952567, t255, 11.713526151251845 * t253),
+        F::mul_add(39.01881117952567, t255, 11.713526151251845 * t253),
     );
-    let t646 = math::mul_add(
+    let t646 = F::mul_add(
         (-16.6230049197588),
         t624,
-        math::mul_add(39.01881117952567, t626, 11.713526151251845 * t637),
+        F::mul_add(39.01881117952567, t626, 11.713526151251845 * t637),
     );
     let t647 = 0.08715597183289397 * t395;
-    let t648 = math::sub_mul(t24 * t647, t350, t377);
-    let t649 = math::add_mul(t648, 0.9961946780493579, t380);
-    let t650 = math::mul_add(t23, t647, t350 * t380);
-    let t651 = math::add_mul(t650, 0.9961946780493579, t377);
-    let t652 = math::sub_mul(t26 * t649, t352, t379)
-        + math::sub_mul(t355 * t382, t25, t651);
+    let t648 = F::sub_mul(t24 * t647, t350, t377);
+    let t649 = F::add_mul(t648, 0.9961946780493579, t380);
+    let t650 = F::mul_add(t23, t647, t350 * t380);
+    let t651 = F::add_mul(t650, 0.9961946780493579, t377);
+    let t652 = F::sub_mul(t26 * t649, t352, t379) + F::sub_mul(t355 * t382, t25, t651);
     let t653 = 25.0 * t652;
-    let t654 = math::mul_add(t25, t649, t352 * t382)
-        + math::mul_add(t26, t651, t355 * t379);
-    let t655 = math::sub_mul(t26 * t652, t356, t379)
-        + math::sub_mul(t358 * t382, t25, t654);
-    let t656 = math::add_mul(math::mul_add(55.0, t649, t653), 22.654299644451, t655);
+    let t654 = F::mul_add(t25, t649, t352 * t382) + F::mul_add(t26, t651, t355 * t379);
+    let t655 = F::sub_mul(t26 * t652, t356, t379) + F::sub_mul(t358 * t382, t25, t654);
+    let t656 = F::add_mul(F::mul_add(55.0, t649, t653), 22.654299644451, t655);
     let t657 = t656
         - (v_d[0]
-            + math::mul_add(
+            + F::mul_add(
                 (-16.6230049197588),
                 t131,
-                math::mul_add(39.01881117952567, t134, 11.713526151251845 * t137),
+                F::mul_add(39.01881117952567, t134, 11.713526151251845 * t137),
             ));
-    let t658 = math::mul_add(
+    let t658 = F::mul_add(
         (-16.6230049197588),
         t31,
-        math::mul_add(39.01881117952567, t37, 11.713526151251845 * t34),
+        F::mul_add(39.01881117952567, t37, 11.713526151251845 * t34),
     );
-    let t659 = math::mul_add(
+    let t659 = F::mul_add(
         (-16.6230049197588),
         t89,
-        math::mul_add(39.01881117952567, t97, 11.713526151251845 * t93),
+        F::mul_add(39.01881117952567, t97, 11.713526151251845 * t93),
     );
-    let t660 = math::mul_add(
+    let t660 = F::mul_add(
         (-16.6230049197588),
         t167,
-        math::mul_add(39.01881117952567, t171, 11.713526151251845 * t169),
+        F::mul_add(39.01881117952567, t171, 11.713526151251845 * t169),
     );
-    let t661 = math::mul_add(
+    let t661 = F::mul_add(
         (-16.6230049197588),
         t629,
-        math::mul_add(39.01881117952567, t630, 11.713526151251845 * t638),
+        F::mul_add(39.01881117952567, t630, 11.713526151251845 * t638),
     );
-    let t662 = math::mul_add(
+    let t662 = F::mul_add(
         chart[5],
         0.2129352850899455,
-        math::mul_add(chart[3], (-0.4519332871697098), chart[4] * 0.02036831636744174),
+        F::mul_add(chart[3], (-0.4519332871697098), chart[4] * 0.02036831636744174),
     );
-    let t663 = math::mul_add(
+    let t663 = F::mul_add(
         chart[2],
         0.2129352850899455,
-        math::mul_add(chart[0], (-0.4519332871697098), chart[1] * 0.02036831636744174),
+        F::mul_add(chart[0], (-0.4519332871697098), chart[1] * 0.02036831636744174),
     );
-    let t664 = math::mul_add(
+    let t664 = F::mul_add(
         chart[5],
         0.4501817398120088,
-        math::mul_add(chart[3], 0.20945743523551638, chart[4] * (-0.05885561965005763)),
+        F::mul_add(chart[3], 0.20945743523551638, chart[4] * (-0.05885561965005763)),
     );
-    let t665 = math::mul_add(
+    let t665 = F::mul_add(
         chart[2],
         0.4501817398120088,
-        math::mul_add(chart[0], 0.20945743523551638, chart[1] * (-0.05885561965005763)),
+        F::mul_add(chart[0], 0.20945743523551638, chart[1] * (-0.05885561965005763)),
     );
-    let t666 = math::mul_add(
+    let t666 = F::mul_add(
         chart[4],
         (-0.4931172173151285),
         chart[5] * (-0.08267653831277857),
     );
-    let t667 = math::mul_add(
+    let t667 = F::mul_add(
         chart[5],
         (-9.510605078091828),
-        math::mul_add(chart[3], 19.228414613406173, chart[4] * (-4.880180284517262)),
+        F::mul_add(chart[3], 19.228414613406173, chart[4] * (-4.880180284517262)),
     );
-    let t668 = math::mul_add(
+    let t668 = F::mul_add(
         chart[1],
         (-0.4931172173151285),
         chart[2] * (-0.08267653831277857),
     );
-    let t669 = math::mul_add(
+    let t669 = F::mul_add(
         chart[2],
         (-9.510605078091828),
-        math::mul_add(chart[0], 19.228414613406173, chart[1] * (-4.880180284517262)),
+        F::mul_add(chart[0], 19.228414613406173, chart[1] * (-4.880180284517262)),
     );
-    let t670 = math::mul_add(
+    let t670 = F::mul_add(
         (-19.021210156183656),
         t251,
-        math::mul_add(38.456829226812346, t255, (-9.760360569034525) * t253),
+        F::mul_add(38.456829226812346, t255, (-9.760360569034525) * t253),
     );
-    let t671 = math::mul_add(
+    let t671 = F::mul_add(
         (-19.021210156183656),
         t624,
-        math::mul_add(38.456829226812346, t626, (-9.760360569034525) * t637),
+        F::mul_add(38.456829226812346, t626, (-9.760360569034525) * t637),
     );
-    let t672 = math::sub_mul(t20 * t470, t17, t469)
-        + math::sub_mul(t18 * t472, t19, t467);
+    let t672 = F::sub_mul(t20 * t470, t17, t469) + F::sub_mul(t18 * t472, t19, t467);
     let t673 = 25.0 * t672;
-    let t674 = math::mul_add(t19, t470, t17 * t472)
-        + math::mul_add(t20, t467, t18 * t469);
-    let t675 = math::sub_mul(t20 * t672, t446, t469)
-        + math::sub_mul(t448 * t472, t19, t674);
-    let t676 = math::add_mul(math::mul_add(55.0, t470, t673), 24.250933602064, t675);
+    let t674 = F::mul_add(t19, t470, t17 * t472) + F::mul_add(t20, t467, t18 * t469);
+    let t675 = F::sub_mul(t20 * t672, t446, t469) + F::sub_mul(t448 * t472, t19, t674);
+    let t676 = F::add_mul(F::mul_add(55.0, t470, t673), 24.250933602064, t675);
     let t677 = t676
         - (v_d[0]
-            + math::mul_add(
+            + F::mul_add(
                 (-19.021210156183656),
                 t131,
-                math::mul_add(38.456829226812346, t134, (-9.760360569034525) * t137),
+                F::mul_add(38.456829226812346, t134, (-9.760360569034525) * t137),
             ));
-    let t678 = math::mul_add(
+    let t678 = F::mul_add(
         (-19.021210156183656),
         t31,
-        math::mul_add(38.456829226812346, t37, (-9.760360569034525) * t34),
+        F::mul_add(38.456829226812346, t37, (-9.760360569034525) * t34),
     );
-    let t679 = math::mul_add(
+    let t679 = F::mul_add(
         (-19.021210156183656),
         t89,
-        math::mul_add(38.456829226812346, t97, (-9.760360569034525) * t93),
+        F::mul_add(38.456829226812346, t97, (-9.760360569034525) * t93),
     );
-    let t680 = math::mul_add(
+    let t680 = F::mul_add(
         (-19.021210156183656),
         t167,
-        math::mul_add(38.456829226812346, t171, (-9.760360569034525) * t169),
+        F::mul_add(38.456829226812346, t171, (-9.760360569034525) * t169),
     );
-    let t681 = math::mul_add(
+    let t681 = F::mul_add(
         (-19.021210156183656),
         t629,
-        math::mul_add(38.456829226812346, t630, (-9.760360569034525) * t638),
+        F::mul_add(38.456829226812346, t630, (-9.760360569034525) * t638),
     );
-    let t682 = math::mul_add(
+    let t682 = F::mul_add(
         chart[5],
         0.2007973622088969,
-        math::mul_add(
-            chart[3],
-            (-0.45666949434929227),
-            chart[4] * (-0.03366589165180103),
-        ),
+        F::mul_add(chart[3], (-0.45666949434929227), chart[4] * (-0.03366589165180103)),
     );
-    let t683 = math::mul_add(
+    let t683 = F::mul_add(
         chart[2],
         0.2007973622088969,
-        math::mul_add(
-            chart[0],
-            (-0.45666949434929227),
-            chart[1] * (-0.03366589165180103),
-        ),
+        F::mul_add(chart[0], (-0.45666949434929227), chart[1] * (-0.03366589165180103)),
     );
-    let t684 = math::mul_add(
+    let t684 = F::mul_add(
         chart[5],
         0.4503831805724595,
-        math::mul_add(chart[3], 0.2036000317553064, chart[4] * (-0.07551170589169295)),
+        F::mul_add(chart[3], 0.2036000317553064, chart[4] * (-0.07551170589169295)),
     );
-    let t685 = math::mul_add(
+    let t685 = F::mul_add(
         chart[2],
         0.4503831805724595,
-        math::mul_add(chart[0], 0.2036000317553064, chart[1] * (-0.07551170589169295)),
+        F::mul_add(chart[0], 0.2036000317553064, chart[1] * (-0.07551170589169295)),
     );
-    let t686 = math::mul_add(
+    let t686 = F::mul_add(
         chart[5],
         0.09340885921135232,
-        math::mul_add(chart[3], 0.042810777820826075, chart[4] * (-0.48932813359054844)),
+        F::mul_add(chart[3], 0.042810777820826075, chart[4] * (-0.48932813359054844)),
     );
-    let t687 = math::mul_add(
+    let t687 = F::mul_add(
         chart[5],
         (-5.30922361561035),
-        math::mul_add(chart[3], 18.674089220264356, chart[4] * (-10.348727765236992)),
+        F::mul_add(chart[3], 18.674089220264356, chart[4] * (-10.348727765236992)),
     );
-    let t688 = math::mul_add(
+    let t688 = F::mul_add(
         chart[2],
         0.09340885921135232,
-        math::mul_add(chart[0], 0.042810777820826075, chart[1] * (-0.48932813359054844)),
+        F::mul_add(chart[0], 0.042810777820826075, chart[1] * (-0.48932813359054844)),
     );
-    let t689 = math::mul_add(
+    let t689 = F::mul_add(
         chart[2],
         (-5.30922361561035),
-        math::mul_add(chart[0], 18.674089220264356, chart[1] * (-10.348727765236992)),
+        F::mul_add(chart[0], 18.674089220264356, chart[1] * (-10.348727765236992)),
     );
-    let t690 = math::mul_add(
+    let t690 = F::mul_add(
         (-10.6184472312207),
         t251,
-        math::mul_add(37.34817844052871, t255, (-20.697455530473984) * t253),
+        F::mul_add(37.34817844052871, t255, (-20.697455530473984) * t253),
     );
-    let t691 = math::mul_add(
+    let t691 = F::mul_add(
         (-10.6184472312207),
         t624,
-        math::mul_add(37.34817844052871, t626, (-20.697455530473984) * t637),
+        F::mul_add(37.34817844052871, t626, (-20.697455530473984) * t637),
     );
     let t692 = (-0.08715597183289397) * t581;
-    let t693 = math::sub_mul(t12 * t692, t536, t563);
-    let t694 = math::add_mul(t693, 0.9961946780493579, t566);
-    let t695 = math::mul_add(t11, t692, t536 * t566);
-    let t696 = math::add_mul(t695, 0.9961946780493579, t563);
-    let t697 = math::sub_mul(t14 * t694, t538, t565)
-        + math::sub_mul(t541 * t568, t13, t696);
+    let t693 = F::sub_mul(t12 * t692, t536, t563);
+    let t694 = F::add_mul(t693, 0.9961946780493579, t566);
+    let t695 = F::mul_add(t11, t692, t536 * t566);
+    let t696 = F::add_mul(t695, 0.9961946780493579, t563);
+    let t697 = F::sub_mul(t14 * t694, t538, t565) + F::sub_mul(t541 * t568, t13, t696);
     let t698 = 25.0 * t697;
-    let t699 = math::mul_add(t13, t694, t538 * t568)
-        + math::mul_add(t14, t696, t541 * t565);
-    let t700 = math::sub_mul(t14 * t697, t542, t565)
-        + math::sub_mul(t544 * t568, t13, t699);
-    let t701 = math::add_mul(math::mul_add(55.0, t694, t698), 21.720689879586, t700);
+    let t699 = F::mul_add(t13, t694, t538 * t568) + F::mul_add(t14, t696, t541 * t565);
+    let t700 = F::sub_mul(t14 * t697, t542, t565) + F::sub_mul(t544 * t568, t13, t699);
+    let t701 = F::add_mul(F::mul_add(55.0, t694, t698), 21.720689879586, t700);
     let t702 = t701
         - (v_d[0]
-            + math::mul_add(
+            + F::mul_add(
                 (-10.6184472312207),
                 t131,
-                math::mul_add(37.34817844052871, t134, (-20.697455530473984) * t137),
+                F::mul_add(37.34817844052871, t134, (-20.697455530473984) * t137),
             ));
-    let t703 = math::mul_add(
+    let t703 = F::mul_add(
         (-10.6184472312207),
         t31,
-        math::mul_add(37.34817844052871, t37, (-20.697455530473984) * t34),
+        F::mul_add(37.34817844052871, t37, (-20.697455530473984) * t34),
     );
-    let t704 = math::mul_add(
+    let t704 = F::mul_add(
         (-10.6184472312207),
         t89,
-        math::mul_add(37.34817844052871, t97, (-20.697455530473984) * t93),
+        F::mul_add(37.34817844052871, t97, (-20.697455530473984) * t93),
     );
-    let t705 = math::mul_add(
+    let t705 = F::mul_add(
         (-10.6184472312207),
         t167,
-        math::mul_add(37.34817844052871, t171, (-20.697455530473984) * t169),
+        F::mul_add(37.34817844052871, t171, (-20.697455530473984) * t169),
     );
-    let t706 = math::mul_add(
+    let t706 = F::mul_add(
         (-10.6184472312207),
         t629,
-        math::mul_add(37.34817844052871, t630, (-20.697455530473984) * t638),
+        F::mul_add(37.34817844052871, t630, (-20.697455530473984) * t638),
     );
-    let t707 = math::mul_add(
+    let t707 = F::mul_add(
         chart[5],
         0.4527716146127822,
-        math::mul_add(chart[3], 0.18562490982045052, chart[4] * 0.102670628005695),
+        F::mul_add(chart[3], 0.18562490982045052, chart[4] * 0.102670628005695),
     );
-    let t708 = math::mul_add(
+    let t708 = F::mul_add(
         chart[2],
         0.4527716146127822,
-        math::mul_add(chart[0], 0.18562490982045052, chart[1] * 0.102670628005695),
+        F::mul_add(chart[0], 0.18562490982045052, chart[1] * 0.102670628005695),
     );
-    let t709 = math::mul_add(
+    let t709 = F::mul_add(
         chart[5],
         0.1904538002292628,
-        math::mul_add(
-            chart[3],
-            (-0.4622884707155538),
-            chart[4] * (-0.004088987858452138),
-        ),
+        F::mul_add(chart[3], (-0.4622884707155538), chart[4] * (-0.004088987858452138)),
     );
-    let t710 = math::mul_add(
+    let t710 = F::mul_add(
         chart[2],
         0.1904538002292628,
-        math::mul_add(
-            chart[0],
-            (-0.4622884707155538),
-            chart[1] * (-0.004088987858452138),
-        ),
+        F::mul_add(chart[0], (-0.4622884707155538), chart[1] * (-0.004088987858452138)),
     );
-    let t711 = -(math::mul_add(
-        math::mul_add(chart[2], t291, chart[5] * t305)
-            + (math::sub_mul(t293 * t619, chart[5], t620)
-                - math::mul_add(t306, t621, chart[2] * t622)),
+    let t711 = -(F::mul_add(
+        F::mul_add(chart[2], t291, chart[5] * t305)
+            + (F::sub_mul(t293 * t619, chart[5], t620)
+                - F::mul_add(t306, t621, chart[2] * t622)),
         v_d[17],
         phi_d[17]
-            * (math::mul_sub(t299, t624, math::sub_mul(chart[5] * t625, t305, t235))
-                - math::mul_add(
-                    chart[8],
-                    t627,
-                    math::sub_mul(t291 * t251, chart[2], t302),
-                )
-                + (math::mul_add(chart[8], t628, math::sub_mul(t293 * t629, t619, t295))
-                    - math::sub_mul(
-                        math::mul_add(chart[5], t631, t620 * t220),
-                        t297,
-                        t167,
-                    )
-                    - (math::mul_add(t297, t31, math::sub_mul(t621 * t632, t306, t89))
-                        + math::mul_add(
+            * (F::mul_sub(t299, t624, F::sub_mul(chart[5] * t625, t305, t235))
+                - F::mul_add(chart[8], t627, F::sub_mul(t291 * t251, chart[2], t302))
+                + (F::mul_add(chart[8], t628, F::sub_mul(t293 * t629, t619, t295))
+                    - F::sub_mul(F::mul_add(chart[5], t631, t620 * t220), t297, t167)
+                    - (F::mul_add(t297, t31, F::sub_mul(t621 * t632, t306, t89))
+                        + F::mul_add(
                             chart[8],
                             t633,
-                            math::sub_mul(t622 * t131, chart[2], t634),
+                            F::sub_mul(t622 * t131, chart[2], t634),
                         )))),
     )
-        + (math::mul_add(
-            math::mul_add(chart[1], t291, chart[4] * t305)
-                + (math::sub_mul(t293 * t635, chart[4], t620)
-                    - math::mul_add(t306, t636, chart[1] * t622)),
+        + (F::mul_add(
+            F::mul_add(chart[1], t291, chart[4] * t305)
+                + (F::sub_mul(t293 * t635, chart[4], t620)
+                    - F::mul_add(t306, t636, chart[1] * t622)),
             v_d[16],
             phi_d[16]
-                * (math::mul_sub(t299, t637, math::sub_mul(chart[4] * t625, t305, t237))
-                    - math::mul_add(
-                        chart[7],
-                        t627,
-                        math::sub_mul(t291 * t253, chart[1], t302),
-                    )
-                    + (math::mul_add(
-                        chart[7],
-                        t628,
-                        math::sub_mul(t293 * t638, t635, t295),
-                    )
-                        - math::sub_mul(
-                            math::mul_add(chart[4], t631, t620 * t224),
-                            t297,
-                            t169,
-                        )
-                        - (math::mul_add(
-                            t297,
-                            t34,
-                            math::sub_mul(t636 * t632, t306, t93),
-                        )
-                            + math::mul_add(
+                * (F::mul_sub(t299, t637, F::sub_mul(chart[4] * t625, t305, t237))
+                    - F::mul_add(chart[7], t627, F::sub_mul(t291 * t253, chart[1], t302))
+                    + (F::mul_add(chart[7], t628, F::sub_mul(t293 * t638, t635, t295))
+                        - F::sub_mul(F::mul_add(chart[4], t631, t620 * t224), t297, t169)
+                        - (F::mul_add(t297, t34, F::sub_mul(t636 * t632, t306, t93))
+                            + F::mul_add(
                                 chart[7],
                                 t633,
-                                math::sub_mul(t622 * t137, chart[1], t634),
+                                F::sub_mul(t622 * t137, chart[1], t634),
                             )))),
         )
-            + (math::mul_add(
-                math::mul_add(chart[0], t291, chart[3] * t305)
-                    + (math::sub_mul(t293 * t639, chart[3], t620)
-                        - math::mul_add(t306, t640, chart[0] * t622)),
+            + (F::mul_add(
+                F::mul_add(chart[0], t291, chart[3] * t305)
+                    + (F::sub_mul(t293 * t639, chart[3], t620)
+                        - F::mul_add(t306, t640, chart[0] * t622)),
                 v_d[15],
                 phi_d[15]
-                    * (math::mul_sub(
-                        t299,
-                        t626,
-                        math::sub_mul(chart[3] * t625, t305, t239),
-                    )
-                        - math::mul_add(
+                    * (F::mul_sub(t299, t626, F::sub_mul(chart[3] * t625, t305, t239))
+                        - F::mul_add(
                             chart[6],
                             t627,
-                            math::sub_mul(t291 * t255, chart[0], t302),
+                            F::sub_mul(t291 * t255, chart[0], t302),
                         )
-                        + (math::mul_add(
+                        + (F::mul_add(
                             chart[6],
                             t628,
-                            math::sub_mul(t293 * t630, t639, t295),
+                            F::sub_mul(t293 * t630, t639, t295),
                         )
-                            - math::sub_mul(
-                                math::mul_add(chart[3], t631, t620 * t222),
+                            - F::sub_mul(
+                                F::mul_add(chart[3], t631, t620 * t222),
                                 t297,
                                 t171,
                             )
-                            - (math::mul_add(
-                                t297,
-                                t37,
-                                math::sub_mul(t640 * t632, t306, t97),
-                            )
-                                + math::mul_add(
+                            - (F::mul_add(t297, t37, F::sub_mul(t640 * t632, t306, t97))
+                                + F::mul_add(
                                     chart[6],
                                     t633,
-                                    math::sub_mul(t622 * t134, chart[0], t634),
+                                    F::sub_mul(t622 * t134, chart[0], t634),
                                 )))),
             )
-                + (math::mul_add(
-                    math::mul_add(t191, t336, t102 * t361)
-                        + (math::sub_mul(t362 * t641, t191, t642)
-                            + math::sub_mul(t349 * t643, t102, t644)),
+                + (F::mul_add(
+                    F::mul_add(t191, t336, t102 * t361)
+                        + (F::sub_mul(t362 * t641, t191, t642)
+                            + F::sub_mul(t349 * t643, t102, t644)),
                     v_d[14],
                     phi_d[14]
-                        * (math::mul_sub(
+                        * (F::mul_sub(
                             t374,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.0893300734018831),
                                 t624,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.08680752899466702),
                                     t626,
                                     (-0.9922119687324148) * t637,
                                 ),
                             ),
-                            math::sub_mul(t102 * t645, t361, t240),
-                        )
-                            - math::mul_add(
-                                t61,
-                                t646,
-                                math::sub_mul(t336 * t256, t191, t375),
-                            )
-                            + (math::sub_mul(
-                                math::sub_mul(
+                            F::sub_mul(t102 * t645, t361, t240),
+                        ) - F::mul_add(t61, t646, F::sub_mul(t336 * t256, t191, t375))
+                            + (F::sub_mul(
+                                F::sub_mul(
                                     t641 * t657,
                                     t362,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.0893300734018831),
                                         t89,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.08680752899466702),
                                             t97,
                                             (-0.9922119687324148) * t93,
@@ -8311,20 +8248,16 @@ fn kernel_directional_origin(
                                 t363,
                                 t38,
                             )
-                                - math::mul_add(
-                                    t61,
-                                    t658,
-                                    math::sub_mul(t642 * t146, t191, t659),
-                                )
-                                + (math::mul_add(
+                                - F::mul_add(t61, t658, F::sub_mul(t642 * t146, t191, t659))
+                                + (F::mul_add(
                                     t61,
                                     t660,
-                                    math::mul_add(
+                                    F::mul_add(
                                         t349,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.0893300734018831),
                                             t629,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.08680752899466702),
                                                 t630,
                                                 (-0.9922119687324148) * t638,
@@ -8333,44 +8266,40 @@ fn kernel_directional_origin(
                                         t643 * t406,
                                     ),
                                 )
-                                    - math::sub_mul(
-                                        math::mul_add(t102, t661, t644 * t233),
+                                    - F::sub_mul(
+                                        F::mul_add(t102, t661, t644 * t233),
                                         t363,
                                         t172,
                                     )))),
                 )
-                    + (math::mul_add(
-                        math::mul_add(t194, t336, t105 * t361)
-                            + (math::sub_mul(t362 * t662, t194, t642)
-                                + math::sub_mul(t349 * t663, t105, t644)),
+                    + (F::mul_add(
+                        F::mul_add(t194, t336, t105 * t361)
+                            + (F::sub_mul(t362 * t662, t194, t642)
+                                + F::sub_mul(t349 * t663, t105, t644)),
                         v_d[13],
                         phi_d[13]
-                            * (math::mul_sub(
+                            * (F::mul_sub(
                                 t374,
-                                math::mul_add(
+                                F::mul_add(
                                     0.425870570179891,
                                     t624,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.9038665743394196),
                                         t626,
                                         0.04073663273488348 * t637,
                                     ),
                                 ),
-                                math::sub_mul(t105 * t645, t361, t241),
+                                F::sub_mul(t105 * t645, t361, t241),
                             )
-                                - math::mul_add(
-                                    t64,
-                                    t646,
-                                    math::sub_mul(t336 * t257, t194, t375),
-                                )
-                                + (math::sub_mul(
-                                    math::sub_mul(
+                                - F::mul_add(t64, t646, F::sub_mul(t336 * t257, t194, t375))
+                                + (F::sub_mul(
+                                    F::sub_mul(
                                         t662 * t657,
                                         t362,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.425870570179891,
                                             t89,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.9038665743394196),
                                                 t97,
                                                 0.04073663273488348 * t93,
@@ -8380,20 +8309,16 @@ fn kernel_directional_origin(
                                     t363,
                                     t39,
                                 )
-                                    - math::mul_add(
-                                        t64,
-                                        t658,
-                                        math::sub_mul(t642 * t145, t194, t659),
-                                    )
-                                    + (math::mul_add(
+                                    - F::mul_add(t64, t658, F::sub_mul(t642 * t145, t194, t659))
+                                    + (F::mul_add(
                                         t64,
                                         t660,
-                                        math::mul_add(
+                                        F::mul_add(
                                             t349,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.425870570179891,
                                                 t629,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.9038665743394196),
                                                     t630,
                                                     0.04073663273488348 * t638,
@@ -8402,44 +8327,40 @@ fn kernel_directional_origin(
                                             t663 * t406,
                                         ),
                                     )
-                                        - math::sub_mul(
-                                            math::mul_add(t105, t661, t644 * t232),
+                                        - F::sub_mul(
+                                            F::mul_add(t105, t661, t644 * t232),
                                             t363,
                                             t173,
                                         )))),
                     )
-                        + (math::mul_add(
-                            math::mul_add(t197, t336, t108 * t361)
-                                + (math::sub_mul(t362 * t664, t197, t642)
-                                    + math::sub_mul(t349 * t665, t108, t644)),
+                        + (F::mul_add(
+                            F::mul_add(t197, t336, t108 * t361)
+                                + (F::sub_mul(t362 * t664, t197, t642)
+                                    + F::sub_mul(t349 * t665, t108, t644)),
                             v_d[12],
                             phi_d[12]
-                                * (math::mul_sub(
+                                * (F::mul_sub(
                                     t374,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.9003634796240176,
                                         t624,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.41891487047103276,
                                             t626,
                                             (-0.11771123930011526) * t637,
                                         ),
                                     ),
-                                    math::sub_mul(t108 * t645, t361, t242),
+                                    F::sub_mul(t108 * t645, t361, t242),
                                 )
-                                    - math::mul_add(
-                                        t67,
-                                        t646,
-                                        math::sub_mul(t336 * t258, t197, t375),
-                                    )
-                                    + (math::sub_mul(
-                                        math::sub_mul(
+                                    - F::mul_add(t67, t646, F::sub_mul(t336 * t258, t197, t375))
+                                    + (F::sub_mul(
+                                        F::sub_mul(
                                             t664 * t657,
                                             t362,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.9003634796240176,
                                                 t89,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.41891487047103276,
                                                     t97,
                                                     (-0.11771123930011526) * t93,
@@ -8449,20 +8370,16 @@ fn kernel_directional_origin(
                                         t363,
                                         t40,
                                     )
-                                        - math::mul_add(
-                                            t67,
-                                            t658,
-                                            math::sub_mul(t642 * t144, t197, t659),
-                                        )
-                                        + (math::mul_add(
+                                        - F::mul_add(t67, t658, F::sub_mul(t642 * t144, t197, t659))
+                                        + (F::mul_add(
                                             t67,
                                             t660,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t349,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.9003634796240176,
                                                     t629,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.41891487047103276,
                                                         t630,
                                                         (-0.11771123930011526) * t638,
@@ -8471,37 +8388,33 @@ fn kernel_directional_origin(
                                                 t665 * t406,
                                             ),
                                         )
-                                            - math::sub_mul(
-                                                math::mul_add(t108, t661, t644 * t231),
+                                            - F::sub_mul(
+                                                F::mul_add(t108, t661, t644 * t231),
                                                 t363,
                                                 t174,
                                             )))),
                         )
-                            + (math::mul_add(
-                                math::mul_add(t200, t431, t111 * t451)
-                                    + (math::sub_mul(t452 * t666, t200, t667)
-                                        + math::sub_mul(t444 * t668, t111, t669)),
+                            + (F::mul_add(
+                                F::mul_add(t200, t431, t111 * t451)
+                                    + (F::sub_mul(t452 * t666, t200, t667)
+                                        + F::sub_mul(t444 * t668, t111, t669)),
                                 v_d[11],
                                 phi_d[11]
-                                    * (math::mul_sub(
+                                    * (F::mul_sub(
                                         t464,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.986234434630257),
                                             t637,
                                             (-0.16535307662555715) * t624,
                                         ),
-                                        math::sub_mul(t111 * t670, t451, t243),
+                                        F::sub_mul(t111 * t670, t451, t243),
                                     )
-                                        - math::mul_add(
-                                            t70,
-                                            t671,
-                                            math::sub_mul(t431 * t259, t200, t465),
-                                        )
-                                        + (math::sub_mul(
-                                            math::sub_mul(
+                                        - F::mul_add(t70, t671, F::sub_mul(t431 * t259, t200, t465))
+                                        + (F::sub_mul(
+                                            F::sub_mul(
                                                 t666 * t677,
                                                 t452,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.986234434630257),
                                                     t93,
                                                     (-0.16535307662555715) * t89,
@@ -8510,17 +8423,13 @@ fn kernel_directional_origin(
                                             t453,
                                             t41,
                                         )
-                                            - math::mul_add(
-                                                t70,
-                                                t678,
-                                                math::sub_mul(t667 * t143, t200, t679),
-                                            )
-                                            + (math::mul_add(
+                                            - F::mul_add(t70, t678, F::sub_mul(t667 * t143, t200, t679))
+                                            + (F::mul_add(
                                                 t70,
                                                 t680,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t444,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.986234434630257),
                                                         t638,
                                                         (-0.16535307662555715) * t629,
@@ -8528,44 +8437,40 @@ fn kernel_directional_origin(
                                                     t668 * t497,
                                                 ),
                                             )
-                                                - math::sub_mul(
-                                                    math::mul_add(t111, t681, t669 * t230),
+                                                - F::sub_mul(
+                                                    F::mul_add(t111, t681, t669 * t230),
                                                     t453,
                                                     t175,
                                                 )))),
                             )
-                                + (math::mul_add(
-                                    math::mul_add(t203, t431, t114 * t451)
-                                        + (math::sub_mul(t452 * t682, t203, t667)
-                                            + math::sub_mul(t444 * t683, t114, t669)),
+                                + (F::mul_add(
+                                    F::mul_add(t203, t431, t114 * t451)
+                                        + (F::sub_mul(t452 * t682, t203, t667)
+                                            + F::sub_mul(t444 * t683, t114, t669)),
                                     v_d[10],
                                     phi_d[10]
-                                        * (math::mul_sub(
+                                        * (F::mul_sub(
                                             t464,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.4015947244177938,
                                                 t624,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.9133389886985845),
                                                     t626,
                                                     (-0.06733178330360207) * t637,
                                                 ),
                                             ),
-                                            math::sub_mul(t114 * t670, t451, t244),
+                                            F::sub_mul(t114 * t670, t451, t244),
                                         )
-                                            - math::mul_add(
-                                                t73,
-                                                t671,
-                                                math::sub_mul(t431 * t260, t203, t465),
-                                            )
-                                            + (math::sub_mul(
-                                                math::sub_mul(
+                                            - F::mul_add(t73, t671, F::sub_mul(t431 * t260, t203, t465))
+                                            + (F::sub_mul(
+                                                F::sub_mul(
                                                     t682 * t677,
                                                     t452,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.4015947244177938,
                                                         t89,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.9133389886985845),
                                                             t97,
                                                             (-0.06733178330360207) * t93,
@@ -8575,20 +8480,16 @@ fn kernel_directional_origin(
                                                 t453,
                                                 t42,
                                             )
-                                                - math::mul_add(
-                                                    t73,
-                                                    t678,
-                                                    math::sub_mul(t667 * t142, t203, t679),
-                                                )
-                                                + (math::mul_add(
+                                                - F::mul_add(t73, t678, F::sub_mul(t667 * t142, t203, t679))
+                                                + (F::mul_add(
                                                     t73,
                                                     t680,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t444,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.4015947244177938,
                                                             t629,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.9133389886985845),
                                                                 t630,
                                                                 (-0.06733178330360207) * t638,
@@ -8597,44 +8498,40 @@ fn kernel_directional_origin(
                                                         t683 * t497,
                                                     ),
                                                 )
-                                                    - math::sub_mul(
-                                                        math::mul_add(t114, t681, t669 * t229),
+                                                    - F::sub_mul(
+                                                        F::mul_add(t114, t681, t669 * t229),
                                                         t453,
                                                         t176,
                                                     )))),
                                 )
-                                    + (math::mul_add(
-                                        math::mul_add(t206, t431, t117 * t451)
-                                            + (math::sub_mul(t452 * t684, t206, t667)
-                                                + math::sub_mul(t444 * t685, t117, t669)),
+                                    + (F::mul_add(
+                                        F::mul_add(t206, t431, t117 * t451)
+                                            + (F::sub_mul(t452 * t684, t206, t667)
+                                                + F::sub_mul(t444 * t685, t117, t669)),
                                         v_d[9],
                                         phi_d[9]
-                                            * (math::mul_sub(
+                                            * (F::mul_sub(
                                                 t464,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.900766361144919,
                                                     t624,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.4072000635106128,
                                                         t626,
                                                         (-0.1510234117833859) * t637,
                                                     ),
                                                 ),
-                                                math::sub_mul(t117 * t670, t451, t245),
+                                                F::sub_mul(t117 * t670, t451, t245),
                                             )
-                                                - math::mul_add(
-                                                    t76,
-                                                    t671,
-                                                    math::sub_mul(t431 * t261, t206, t465),
-                                                )
-                                                + (math::sub_mul(
-                                                    math::sub_mul(
+                                                - F::mul_add(t76, t671, F::sub_mul(t431 * t261, t206, t465))
+                                                + (F::sub_mul(
+                                                    F::sub_mul(
                                                         t684 * t677,
                                                         t452,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.900766361144919,
                                                             t89,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.4072000635106128,
                                                                 t97,
                                                                 (-0.1510234117833859) * t93,
@@ -8644,20 +8541,16 @@ fn kernel_directional_origin(
                                                     t453,
                                                     t43,
                                                 )
-                                                    - math::mul_add(
-                                                        t76,
-                                                        t678,
-                                                        math::sub_mul(t667 * t141, t206, t679),
-                                                    )
-                                                    + (math::mul_add(
+                                                    - F::mul_add(t76, t678, F::sub_mul(t667 * t141, t206, t679))
+                                                    + (F::mul_add(
                                                         t76,
                                                         t680,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             t444,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.900766361144919,
                                                                 t629,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.4072000635106128,
                                                                     t630,
                                                                     (-0.1510234117833859) * t638,
@@ -8666,44 +8559,40 @@ fn kernel_directional_origin(
                                                             t685 * t497,
                                                         ),
                                                     )
-                                                        - math::sub_mul(
-                                                            math::mul_add(t117, t681, t669 * t228),
+                                                        - F::sub_mul(
+                                                            F::mul_add(t117, t681, t669 * t228),
                                                             t453,
                                                             t177,
                                                         )))),
                                     )
-                                        + (math::mul_add(
-                                            math::mul_add(t209, t522, t120 * t547)
-                                                + (math::sub_mul(t548 * t686, t209, t687)
-                                                    + math::sub_mul(t535 * t688, t120, t689)),
+                                        + (F::mul_add(
+                                            F::mul_add(t209, t522, t120 * t547)
+                                                + (F::sub_mul(t548 * t686, t209, t687)
+                                                    + F::sub_mul(t535 * t688, t120, t689)),
                                             v_d[8],
                                             phi_d[8]
-                                                * (math::mul_sub(
+                                                * (F::mul_sub(
                                                     t560,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.18681771842270464,
                                                         t624,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.08562155564165215,
                                                             t626,
                                                             (-0.9786562671810969) * t637,
                                                         ),
                                                     ),
-                                                    math::sub_mul(t120 * t690, t547, t246),
+                                                    F::sub_mul(t120 * t690, t547, t246),
                                                 )
-                                                    - math::mul_add(
-                                                        t79,
-                                                        t691,
-                                                        math::sub_mul(t522 * t262, t209, t561),
-                                                    )
-                                                    + (math::sub_mul(
-                                                        math::sub_mul(
+                                                    - F::mul_add(t79, t691, F::sub_mul(t522 * t262, t209, t561))
+                                                    + (F::sub_mul(
+                                                        F::sub_mul(
                                                             t686 * t702,
                                                             t548,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.18681771842270464,
                                                                 t89,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.08562155564165215,
                                                                     t97,
                                                                     (-0.9786562671810969) * t93,
@@ -8713,20 +8602,16 @@ fn kernel_directional_origin(
                                                         t549,
                                                         t44,
                                                     )
-                                                        - math::mul_add(
-                                                            t79,
-                                                            t703,
-                                                            math::sub_mul(t687 * t140, t209, t704),
-                                                        )
-                                                        + (math::mul_add(
+                                                        - F::mul_add(t79, t703, F::sub_mul(t687 * t140, t209, t704))
+                                                        + (F::mul_add(
                                                             t79,
                                                             t705,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 t535,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.18681771842270464,
                                                                     t629,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.08562155564165215,
                                                                         t630,
                                                                         (-0.9786562671810969) * t638,
@@ -8735,67 +8620,55 @@ fn kernel_directional_origin(
                                                                 t688 * t592,
                                                             ),
                                                         )
-                                                            - math::sub_mul(
-                                                                math::mul_add(t120, t706, t689 * t227),
+                                                            - F::sub_mul(
+                                                                F::mul_add(t120, t706, t689 * t227),
                                                                 t549,
                                                                 t178,
                                                             )))),
                                         )
-                                            + (math::mul_add(
-                                                math::mul_add(t212, t522, t123 * t547)
-                                                    + (math::sub_mul(t548 * t707, t212, t687)
-                                                        + math::sub_mul(t535 * t708, t123, t689)),
+                                            + (F::mul_add(
+                                                F::mul_add(t212, t522, t123 * t547)
+                                                    + (F::sub_mul(t548 * t707, t212, t687)
+                                                        + F::sub_mul(t535 * t708, t123, t689)),
                                                 v_d[6],
                                                 phi_d[6]
-                                                    * (math::mul_sub(
+                                                    * (F::mul_sub(
                                                         t560,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.9055432292255644,
                                                             t624,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.37124981964090104,
                                                                 t626,
                                                                 0.20534125601139 * t637,
                                                             ),
                                                         ),
-                                                        math::sub_mul(t123 * t690, t547, t247),
+                                                        F::sub_mul(t123 * t690, t547, t247),
                                                     )
-                                                        - math::mul_add(
-                                                            t82,
-                                                            t691,
-                                                            math::sub_mul(t522 * t263, t212, t561),
-                                                        )
-                                                        + (math::sub_mul(
-                                                            math::sub_mul(
+                                                        - F::mul_add(t82, t691, F::sub_mul(t522 * t263, t212, t561))
+                                                        + (F::sub_mul(
+                                                            F::sub_mul(
                                                                 t707 * t702,
                                                                 t548,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.9055432292255644,
                                                                     t89,
-                                                                    math::mul_add(
-                                                                        0.37124981964090104,
-                                                                        t97,
-                                                                        0.20534125601139 * t93,
-                                                                    ),
+                                                                    F::mul_add(0.37124981964090104, t97, 0.20534125601139 * t93),
                                                                 ),
                                                             ),
                                                             t549,
                                                             t45,
                                                         )
-                                                            - math::mul_add(
-                                                                t82,
-                                                                t703,
-                                                                math::sub_mul(t687 * t138, t212, t704),
-                                                            )
-                                                            + (math::mul_add(
+                                                            - F::mul_add(t82, t703, F::sub_mul(t687 * t138, t212, t704))
+                                                            + (F::mul_add(
                                                                 t82,
                                                                 t705,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     t535,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.9055432292255644,
                                                                         t629,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.37124981964090104,
                                                                             t630,
                                                                             0.20534125601139 * t638,
@@ -8804,44 +8677,40 @@ fn kernel_directional_origin(
                                                                     t708 * t592,
                                                                 ),
                                                             )
-                                                                - math::sub_mul(
-                                                                    math::mul_add(t123, t706, t689 * t225),
+                                                                - F::sub_mul(
+                                                                    F::mul_add(t123, t706, t689 * t225),
                                                                     t549,
                                                                     t179,
                                                                 )))),
                                             )
-                                                + math::mul_add(
-                                                    math::mul_add(t215, t522, t126 * t547)
-                                                        + (math::sub_mul(t548 * t709, t215, t687)
-                                                            + math::sub_mul(t535 * t710, t126, t689)),
+                                                + F::mul_add(
+                                                    F::mul_add(t215, t522, t126 * t547)
+                                                        + (F::sub_mul(t548 * t709, t215, t687)
+                                                            + F::sub_mul(t535 * t710, t126, t689)),
                                                     v_d[7],
                                                     phi_d[7]
-                                                        * (math::mul_sub(
+                                                        * (F::mul_sub(
                                                             t560,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.3809076004585256,
                                                                 t624,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.9245769414311076),
                                                                     t626,
                                                                     (-0.008177975716904276) * t637,
                                                                 ),
                                                             ),
-                                                            math::sub_mul(t126 * t690, t547, t248),
+                                                            F::sub_mul(t126 * t690, t547, t248),
                                                         )
-                                                            - math::mul_add(
-                                                                t85,
-                                                                t691,
-                                                                math::sub_mul(t522 * t264, t215, t561),
-                                                            )
-                                                            + (math::sub_mul(
-                                                                math::sub_mul(
+                                                            - F::mul_add(t85, t691, F::sub_mul(t522 * t264, t215, t561))
+                                                            + (F::sub_mul(
+                                                                F::sub_mul(
                                                                     t709 * t702,
                                                                     t548,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.3809076004585256,
                                                                         t89,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.9245769414311076),
                                                                             t97,
                                                                             (-0.008177975716904276) * t93,
@@ -8851,20 +8720,16 @@ fn kernel_directional_origin(
                                                                 t549,
                                                                 t46,
                                                             )
-                                                                - math::mul_add(
-                                                                    t85,
-                                                                    t703,
-                                                                    math::sub_mul(t687 * t139, t215, t704),
-                                                                )
-                                                                + (math::mul_add(
+                                                                - F::mul_add(t85, t703, F::sub_mul(t687 * t139, t215, t704))
+                                                                + (F::mul_add(
                                                                     t85,
                                                                     t705,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         t535,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.3809076004585256,
                                                                             t629,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.9245769414311076),
                                                                                 t630,
                                                                                 (-0.008177975716904276) * t638,
@@ -8873,8 +8738,8 @@ fn kernel_directional_origin(
                                                                         t710 * t592,
                                                                     ),
                                                                 )
-                                                                    - math::sub_mul(
-                                                                        math::mul_add(t126, t706, t689 * t226),
+                                                                    - F::sub_mul(
+                                                                        F::mul_add(t126, t706, t689 * t226),
                                                                         t549,
                                                                         t180,
                                                                     )))),
@@ -8899,254 +8764,222 @@ fn kernel_directional_origin(
     let t728 = t727 - t168;
     let t729 = chart[4] * t714;
     let t730 = 0.5 * chart[6];
-    let t731 = math::mul_add(
+    let t731 = F::mul_add(
         chart[8],
         (-0.04466503670094155),
-        math::mul_add(chart[6], (-0.04340376449733351), chart[7] * (-0.4961059843662074)),
+        F::mul_add(chart[6], (-0.04340376449733351), chart[7] * (-0.4961059843662074)),
     );
-    let t732 = math::mul_add(
+    let t732 = F::mul_add(
         chart[8],
         (-8.3115024598794),
-        math::mul_add(chart[6], 19.509405589762835, chart[7] * 5.856763075625922),
+        F::mul_add(chart[6], 19.509405589762835, chart[7] * 5.856763075625922),
     );
-    let t733 = math::mul_add(
+    let t733 = F::mul_add(
         (-16.6230049197588),
         t266,
-        math::mul_add(39.01881117952567, t268, 11.713526151251845 * t267),
+        F::mul_add(39.01881117952567, t268, 11.713526151251845 * t267),
     );
-    let t734 = math::mul_add(
+    let t734 = F::mul_add(
         (-16.6230049197588),
         t723,
-        math::mul_add(39.01881117952567, t724, 11.713526151251845 * t729),
+        F::mul_add(39.01881117952567, t724, 11.713526151251845 * t729),
     );
-    let t735 = math::mul_add(
+    let t735 = F::mul_add(
         (-16.6230049197588),
         t50,
-        math::mul_add(39.01881117952567, t58, 11.713526151251845 * t54),
+        F::mul_add(39.01881117952567, t58, 11.713526151251845 * t54),
     );
-    let t736 = math::mul_add(
+    let t736 = F::mul_add(
         (-16.6230049197588),
         t184,
-        math::mul_add(39.01881117952567, t190, 11.713526151251845 * t187),
+        F::mul_add(39.01881117952567, t190, 11.713526151251845 * t187),
     );
-    let t737 = math::mul_add(
+    let t737 = F::mul_add(
         (-16.6230049197588),
         t716,
-        math::mul_add(39.01881117952567, t719, 11.713526151251845 * t728),
+        F::mul_add(39.01881117952567, t719, 11.713526151251845 * t728),
     );
-    let t738 = math::mul_add(
+    let t738 = F::mul_add(
         chart[8],
         0.2129352850899455,
-        math::mul_add(chart[6], (-0.4519332871697098), chart[7] * 0.02036831636744174),
+        F::mul_add(chart[6], (-0.4519332871697098), chart[7] * 0.02036831636744174),
     );
-    let t739 = math::mul_add(
+    let t739 = F::mul_add(
         chart[8],
         0.4501817398120088,
-        math::mul_add(chart[6], 0.20945743523551638, chart[7] * (-0.05885561965005763)),
+        F::mul_add(chart[6], 0.20945743523551638, chart[7] * (-0.05885561965005763)),
     );
-    let t740 = math::mul_add(
+    let t740 = F::mul_add(
         chart[7],
         (-0.4931172173151285),
         chart[8] * (-0.08267653831277857),
     );
-    let t741 = math::mul_add(
+    let t741 = F::mul_add(
         chart[8],
         (-9.510605078091828),
-        math::mul_add(chart[6], 19.228414613406173, chart[7] * (-4.880180284517262)),
+        F::mul_add(chart[6], 19.228414613406173, chart[7] * (-4.880180284517262)),
     );
-    let t742 = math::mul_add(
+    let t742 = F::mul_add(
         (-19.021210156183656),
         t266,
-        math::mul_add(38.456829226812346, t268, (-9.760360569034525) * t267),
+        F::mul_add(38.456829226812346, t268, (-9.760360569034525) * t267),
     );
-    let t743 = math::mul_add(
+    let t743 = F::mul_add(
         (-19.021210156183656),
         t723,
-        math::mul_add(38.456829226812346, t724, (-9.760360569034525) * t729),
+        F::mul_add(38.456829226812346, t724, (-9.760360569034525) * t729),
     );
-    let t744 = math::mul_add(
+    let t744 = F::mul_add(
         (-19.021210156183656),
         t50,
-        math::mul_add(38.456829226812346, t58, (-9.760360569034525) * t54),
+        F::mul_add(38.456829226812346, t58, (-9.760360569034525) * t54),
     );
-    let t745 = math::mul_add(
+    let t745 = F::mul_add(
         (-19.021210156183656),
         t184,
-        math::mul_add(38.456829226812346, t190, (-9.760360569034525) * t187),
+        F::mul_add(38.456829226812346, t190, (-9.760360569034525) * t187),
     );
-    let t746 = math::mul_add(
+    let t746 = F::mul_add(
         (-19.021210156183656),
         t716,
-        math::mul_add(38.456829226812346, t719, (-9.760360569034525) * t728),
+        F::mul_add(38.456829226812346, t719, (-9.760360569034525) * t728),
     );
-    let t747 = math::mul_add(
+    let t747 = F::mul_add(
         chart[8],
         0.2007973622088969,
-        math::mul_add(
-            chart[6],
-            (-0.45666949434929227),
-            chart[7] * (-0.03366589165180103),
-        ),
+        F::mul_add(chart[6], (-0.45666949434929227), chart[7] * (-0.03366589165180103)),
     );
-    let t748 = math::mul_add(
+    let t748 = F::mul_add(
         chart[8],
         0.4503831805724595,
-        math::mul_add(chart[6], 0.2036000317553064, chart[7] * (-0.07551170589169295)),
+        F::mul_add(chart[6], 0.2036000317553064, chart[7] * (-0.07551170589169295)),
     );
-    let t749 = math::mul_add(
+    let t749 = F::mul_add(
         chart[8],
         0.09340885921135232,
-        math::mul_add(chart[6], 0.042810777820826075, chart[7] * (-0.48932813359054844)),
+        F::mul_add(chart[6], 0.042810777820826075, chart[7] * (-0.48932813359054844)),
     );
-    let t750 = math::mul_add(
+    let t750 = F::mul_add(
         chart[8],
         (-5.30922361561035),
-        math::mul_add(chart[6], 18.674089220264356, chart[7] * (-10.348727765236992)),
+        F::mul_add(chart[6], 18.674089220264356, chart[7] * (-10.348727765236992)),
     );
-    let t751 = math::mul_add(
+    let t751 = F::mul_add(
         (-10.6184472312207),
         t266,
-        math::mul_add(37.34817844052871, t268, (-20.697455530473984) * t267),
+        F::mul_add(37.34817844052871, t268, (-20.697455530473984) * t267),
     );
-    let t752 = math::mul_add(
+    let t752 = F::mul_add(
         (-10.6184472312207),
         t723,
-        math::mul_add(37.34817844052871, t724, (-20.697455530473984) * t729),
+        F::mul_add(37.34817844052871, t724, (-20.697455530473984) * t729),
     );
-    let t753 = math::mul_add(
+    let t753 = F::mul_add(
         (-10.6184472312207),
         t50,
-        math::mul_add(37.34817844052871, t58, (-20.697455530473984) * t54),
+        F::mul_add(37.34817844052871, t58, (-20.697455530473984) * t54),
     );
-    let t754 = math::mul_add(
+    let t754 = F::mul_add(
         (-10.6184472312207),
         t184,
-        math::mul_add(37.34817844052871, t190, (-20.697455530473984) * t187),
+        F::mul_add(37.34817844052871, t190, (-20.697455530473984) * t187),
     );
-    let t755 = math::mul_add(
+    let t755 = F::mul_add(
         (-10.6184472312207),
         t716,
-        math::mul_add(37.34817844052871, t719, (-20.697455530473984) * t728),
+        F::mul_add(37.34817844052871, t719, (-20.697455530473984) * t728),
     );
-    let t756 = math::mul_add(
+    let t756 = F::mul_add(
         chart[8],
         0.4527716146127822,
-        math::mul_add(chart[6], 0.18562490982045052, chart[7] * 0.102670628005695),
+        F::mul_add(chart[6], 0.18562490982045052, chart[7] * 0.102670628005695),
     );
-    let t757 = math::mul_add(
+    let t757 = F::mul_add(
         chart[8],
         0.1904538002292628,
-        math::mul_add(
-            chart[6],
-            (-0.4622884707155538),
-            chart[7] * (-0.004088987858452138),
-        ),
+        F::mul_add(chart[6], (-0.4622884707155538), chart[7] * (-0.004088987858452138)),
     );
-    let t758 = -(math::mul_add(
-        math::sub_mul(t299 * t619, chart[8], t620)
-            + (math::mul_add(chart[8], t305, chart[2] * t297)
-                - math::mul_add(t306, t712, chart[2] * t713)),
+    let t758 = -(F::mul_add(
+        F::sub_mul(t299 * t619, chart[8], t620)
+            + (F::mul_add(chart[8], t305, chart[2] * t297)
+                - F::mul_add(t306, t712, chart[2] * t713)),
         v_d[17],
         phi_d[17]
-            * (math::mul_sub(t293, t716, math::sub_mul(t305 * t149, chart[8], t717))
-                - math::mul_add(
-                    chart[5],
-                    t720,
-                    math::sub_mul(chart[2] * t303, t297, t184),
-                )
-                - (math::sub_mul(math::mul_add(t306, t50, t712 * t632), t291, t31)
-                    + math::sub_mul(
-                        math::mul_add(chart[2], t721, t713 * t131),
+            * (F::mul_sub(t293, t716, F::sub_mul(t305 * t149, chart[8], t717))
+                - F::mul_add(chart[5], t720, F::sub_mul(chart[2] * t303, t297, t184))
+                - (F::sub_mul(F::mul_add(t306, t50, t712 * t632), t291, t31)
+                    + F::sub_mul(
+                        F::mul_add(chart[2], t721, t713 * t131),
                         chart[5],
                         t633,
                     ))
-                - (math::mul_add(chart[5], t722, math::mul_add(t299, t723, t619 * t300))
-                    + math::mul_add(
-                        t291,
-                        t266,
-                        math::sub_mul(t620 * t279, chart[8], t725),
-                    ))),
+                - (F::mul_add(chart[5], t722, F::mul_add(t299, t723, t619 * t300))
+                    + F::mul_add(t291, t266, F::sub_mul(t620 * t279, chart[8], t725)))),
     )
-        + (math::mul_add(
-            math::sub_mul(t299 * t635, chart[7], t620)
-                + (math::mul_add(chart[7], t305, chart[1] * t297)
-                    - math::mul_add(t306, t726, chart[1] * t713)),
+        + (F::mul_add(
+            F::sub_mul(t299 * t635, chart[7], t620)
+                + (F::mul_add(chart[7], t305, chart[1] * t297)
+                    - F::mul_add(t306, t726, chart[1] * t713)),
             v_d[16],
             phi_d[16]
-                * (math::mul_sub(t293, t728, math::sub_mul(t305 * t152, chart[7], t717))
-                    - math::mul_add(
-                        chart[4],
-                        t720,
-                        math::sub_mul(chart[1] * t303, t297, t187),
-                    )
-                    - (math::sub_mul(math::mul_add(t306, t54, t726 * t632), t291, t34)
-                        + math::sub_mul(
-                            math::mul_add(chart[1], t721, t713 * t137),
+                * (F::mul_sub(t293, t728, F::sub_mul(t305 * t152, chart[7], t717))
+                    - F::mul_add(chart[4], t720, F::sub_mul(chart[1] * t303, t297, t187))
+                    - (F::sub_mul(F::mul_add(t306, t54, t726 * t632), t291, t34)
+                        + F::sub_mul(
+                            F::mul_add(chart[1], t721, t713 * t137),
                             chart[4],
                             t633,
                         ))
-                    - (math::mul_add(
-                        chart[4],
-                        t722,
-                        math::mul_add(t299, t729, t635 * t300),
-                    )
-                        + math::mul_add(
+                    - (F::mul_add(chart[4], t722, F::mul_add(t299, t729, t635 * t300))
+                        + F::mul_add(
                             t291,
                             t267,
-                            math::sub_mul(t620 * t281, chart[7], t725),
+                            F::sub_mul(t620 * t281, chart[7], t725),
                         ))),
         )
-            + (math::mul_add(
-                math::sub_mul(t299 * t639, chart[6], t620)
-                    + (math::mul_add(chart[6], t305, chart[0] * t297)
-                        - math::mul_add(t306, t730, chart[0] * t713)),
+            + (F::mul_add(
+                F::sub_mul(t299 * t639, chart[6], t620)
+                    + (F::mul_add(chart[6], t305, chart[0] * t297)
+                        - F::mul_add(t306, t730, chart[0] * t713)),
                 v_d[15],
                 phi_d[15]
-                    * (math::mul_sub(
-                        t293,
-                        t719,
-                        math::sub_mul(t305 * t155, chart[6], t717),
-                    )
-                        - math::mul_add(
+                    * (F::mul_sub(t293, t719, F::sub_mul(t305 * t155, chart[6], t717))
+                        - F::mul_add(
                             chart[3],
                             t720,
-                            math::sub_mul(chart[0] * t303, t297, t190),
+                            F::sub_mul(chart[0] * t303, t297, t190),
                         )
-                        - (math::sub_mul(
-                            math::mul_add(t306, t58, t730 * t632),
-                            t291,
-                            t37,
-                        )
-                            + math::sub_mul(
-                                math::mul_add(chart[0], t721, t713 * t134),
+                        - (F::sub_mul(F::mul_add(t306, t58, t730 * t632), t291, t37)
+                            + F::sub_mul(
+                                F::mul_add(chart[0], t721, t713 * t134),
                                 chart[3],
                                 t633,
                             ))
-                        - (math::mul_add(
+                        - (F::mul_add(
                             chart[3],
                             t722,
-                            math::mul_add(t299, t724, t639 * t300),
+                            F::mul_add(t299, t724, t639 * t300),
                         )
-                            + math::mul_add(
+                            + F::mul_add(
                                 t291,
                                 t268,
-                                math::sub_mul(t620 * t280, chart[6], t725),
+                                F::sub_mul(t620 * t280, chart[6], t725),
                             ))),
             )
-                + (math::mul_add(
-                    math::sub_mul(t374 * t643, t61, t644)
-                        + (math::sub_mul(t362 * t731, t191, t732)
-                            + math::mul_add(t61, t361, t191 * t363)),
+                + (F::mul_add(
+                    F::sub_mul(t374 * t643, t61, t644)
+                        + (F::sub_mul(t362 * t731, t191, t732)
+                            + F::mul_add(t61, t361, t191 * t363)),
                     v_d[14],
                     phi_d[14]
-                        * (math::sub_mul(
-                            math::sub_mul(
+                        * (F::sub_mul(
+                            F::sub_mul(
                                 t643 * t390,
                                 t374,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.0893300734018831),
                                     t723,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.08680752899466702),
                                         t724,
                                         (-0.9922119687324148) * t729,
@@ -9155,21 +8988,16 @@ fn kernel_directional_origin(
                             ),
                             t102,
                             t733,
-                        )
-                            - math::mul_add(
-                                t336,
-                                t269,
-                                math::sub_mul(t644 * t290, t61, t734),
-                            )
-                            + (math::mul_add(
+                        ) - F::mul_add(t336, t269, F::sub_mul(t644 * t290, t61, t734))
+                            + (F::mul_add(
                                 t336,
                                 t38,
-                                math::mul_add(
+                                F::mul_add(
                                     t362,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.0893300734018831),
                                         t50,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.08680752899466702),
                                             t58,
                                             (-0.9922119687324148) * t54,
@@ -9178,44 +9006,44 @@ fn kernel_directional_origin(
                                     t731 * t657,
                                 ),
                             )
-                                - math::sub_mul(
-                                    math::mul_add(t191, t735, t732 * t146),
+                                - F::sub_mul(
+                                    F::mul_add(t191, t735, t732 * t146),
                                     t102,
                                     t658,
                                 )
-                                + (math::mul_sub(
+                                + (F::mul_sub(
                                     t349,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.0893300734018831),
                                         t716,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.08680752899466702),
                                             t719,
                                             (-0.9922119687324148) * t728,
                                         ),
                                     ),
-                                    math::sub_mul(t361 * t156, t61, t736),
+                                    F::sub_mul(t361 * t156, t61, t736),
                                 )
-                                    - math::mul_add(
+                                    - F::mul_add(
                                         t102,
                                         t737,
-                                        math::sub_mul(t191 * t392, t363, t193),
+                                        F::sub_mul(t191 * t392, t363, t193),
                                     )))),
                 )
-                    + (math::mul_add(
-                        math::sub_mul(t374 * t663, t64, t644)
-                            + (math::sub_mul(t362 * t738, t194, t732)
-                                + math::mul_add(t64, t361, t194 * t363)),
+                    + (F::mul_add(
+                        F::sub_mul(t374 * t663, t64, t644)
+                            + (F::sub_mul(t362 * t738, t194, t732)
+                                + F::mul_add(t64, t361, t194 * t363)),
                         v_d[13],
                         phi_d[13]
-                            * (math::sub_mul(
-                                math::sub_mul(
+                            * (F::sub_mul(
+                                F::sub_mul(
                                     t663 * t390,
                                     t374,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.425870570179891,
                                         t723,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.9038665743394196),
                                             t724,
                                             0.04073663273488348 * t729,
@@ -9225,20 +9053,16 @@ fn kernel_directional_origin(
                                 t105,
                                 t733,
                             )
-                                - math::mul_add(
-                                    t336,
-                                    t270,
-                                    math::sub_mul(t644 * t289, t64, t734),
-                                )
-                                + (math::mul_add(
+                                - F::mul_add(t336, t270, F::sub_mul(t644 * t289, t64, t734))
+                                + (F::mul_add(
                                     t336,
                                     t39,
-                                    math::mul_add(
+                                    F::mul_add(
                                         t362,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.425870570179891,
                                             t50,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.9038665743394196),
                                                 t58,
                                                 0.04073663273488348 * t54,
@@ -9247,44 +9071,44 @@ fn kernel_directional_origin(
                                         t738 * t657,
                                     ),
                                 )
-                                    - math::sub_mul(
-                                        math::mul_add(t194, t735, t732 * t145),
+                                    - F::sub_mul(
+                                        F::mul_add(t194, t735, t732 * t145),
                                         t105,
                                         t658,
                                     )
-                                    + (math::mul_sub(
+                                    + (F::mul_sub(
                                         t349,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.425870570179891,
                                             t716,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.9038665743394196),
                                                 t719,
                                                 0.04073663273488348 * t728,
                                             ),
                                         ),
-                                        math::sub_mul(t361 * t157, t64, t736),
+                                        F::sub_mul(t361 * t157, t64, t736),
                                     )
-                                        - math::mul_add(
+                                        - F::mul_add(
                                             t105,
                                             t737,
-                                            math::sub_mul(t194 * t392, t363, t196),
+                                            F::sub_mul(t194 * t392, t363, t196),
                                         )))),
                     )
-                        + (math::mul_add(
-                            math::sub_mul(t374 * t665, t67, t644)
-                                + (math::sub_mul(t362 * t739, t197, t732)
-                                    + math::mul_add(t67, t361, t197 * t363)),
+                        + (F::mul_add(
+                            F::sub_mul(t374 * t665, t67, t644)
+                                + (F::sub_mul(t362 * t739, t197, t732)
+                                    + F::mul_add(t67, t361, t197 * t363)),
                             v_d[12],
                             phi_d[12]
-                                * (math::sub_mul(
-                                    math::sub_mul(
+                                * (F::sub_mul(
+                                    F::sub_mul(
                                         t665 * t390,
                                         t374,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.9003634796240176,
                                             t723,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.41891487047103276,
                                                 t724,
                                                 (-0.11771123930011526) * t729,
@@ -9294,20 +9118,16 @@ fn kernel_directional_origin(
                                     t108,
                                     t733,
                                 )
-                                    - math::mul_add(
-                                        t336,
-                                        t271,
-                                        math::sub_mul(t644 * t288, t67, t734),
-                                    )
-                                    + (math::mul_add(
+                                    - F::mul_add(t336, t271, F::sub_mul(t644 * t288, t67, t734))
+                                    + (F::mul_add(
                                         t336,
                                         t40,
-                                        math::mul_add(
+                                        F::mul_add(
                                             t362,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.9003634796240176,
                                                 t50,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.41891487047103276,
                                                     t58,
                                                     (-0.11771123930011526) * t54,
@@ -9316,41 +9136,41 @@ fn kernel_directional_origin(
                                             t739 * t657,
                                         ),
                                     )
-                                        - math::sub_mul(
-                                            math::mul_add(t197, t735, t732 * t144),
+                                        - F::sub_mul(
+                                            F::mul_add(t197, t735, t732 * t144),
                                             t108,
                                             t658,
                                         )
-                                        + (math::mul_sub(
+                                        + (F::mul_sub(
                                             t349,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.9003634796240176,
                                                 t716,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.41891487047103276,
                                                     t719,
                                                     (-0.11771123930011526) * t728,
                                                 ),
                                             ),
-                                            math::sub_mul(t361 * t158, t67, t736),
+                                            F::sub_mul(t361 * t158, t67, t736),
                                         )
-                                            - math::mul_add(
+                                            - F::mul_add(
                                                 t108,
                                                 t737,
-                                                math::sub_mul(t197 * t392, t363, t199),
+                                                F::sub_mul(t197 * t392, t363, t199),
                                             )))),
                         )
-                            + (math::mul_add(
-                                math::sub_mul(t464 * t668, t70, t669)
-                                    + (math::sub_mul(t452 * t740, t200, t741)
-                                        + math::mul_add(t70, t451, t200 * t453)),
+                            + (F::mul_add(
+                                F::sub_mul(t464 * t668, t70, t669)
+                                    + (F::sub_mul(t452 * t740, t200, t741)
+                                        + F::mul_add(t70, t451, t200 * t453)),
                                 v_d[11],
                                 phi_d[11]
-                                    * (math::sub_mul(
-                                        math::sub_mul(
+                                    * (F::sub_mul(
+                                        F::sub_mul(
                                             t668 * t480,
                                             t464,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.986234434630257),
                                                 t729,
                                                 (-0.16535307662555715) * t723,
@@ -9359,17 +9179,13 @@ fn kernel_directional_origin(
                                         t111,
                                         t742,
                                     )
-                                        - math::mul_add(
-                                            t431,
-                                            t272,
-                                            math::sub_mul(t669 * t287, t70, t743),
-                                        )
-                                        + (math::mul_add(
+                                        - F::mul_add(t431, t272, F::sub_mul(t669 * t287, t70, t743))
+                                        + (F::mul_add(
                                             t431,
                                             t41,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t452,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.986234434630257),
                                                     t54,
                                                     (-0.16535307662555715) * t50,
@@ -9377,40 +9193,40 @@ fn kernel_directional_origin(
                                                 t740 * t677,
                                             ),
                                         )
-                                            - math::sub_mul(
-                                                math::mul_add(t200, t744, t741 * t143),
+                                            - F::sub_mul(
+                                                F::mul_add(t200, t744, t741 * t143),
                                                 t111,
                                                 t678,
                                             )
-                                            + (math::mul_sub(
+                                            + (F::mul_sub(
                                                 t444,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.986234434630257),
                                                     t728,
                                                     (-0.16535307662555715) * t716,
                                                 ),
-                                                math::sub_mul(t451 * t159, t70, t745),
+                                                F::sub_mul(t451 * t159, t70, t745),
                                             )
-                                                - math::mul_add(
+                                                - F::mul_add(
                                                     t111,
                                                     t746,
-                                                    math::sub_mul(t200 * t482, t453, t202),
+                                                    F::sub_mul(t200 * t482, t453, t202),
                                                 )))),
                             )
-                                + (math::mul_add(
-                                    math::sub_mul(t464 * t683, t73, t669)
-                                        + (math::sub_mul(t452 * t747, t203, t741)
-                                            + math::mul_add(t73, t451, t203 * t453)),
+                                + (F::mul_add(
+                                    F::sub_mul(t464 * t683, t73, t669)
+                                        + (F::sub_mul(t452 * t747, t203, t741)
+                                            + F::mul_add(t73, t451, t203 * t453)),
                                     v_d[10],
                                     phi_d[10]
-                                        * (math::sub_mul(
-                                            math::sub_mul(
+                                        * (F::sub_mul(
+                                            F::sub_mul(
                                                 t683 * t480,
                                                 t464,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.4015947244177938,
                                                     t723,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.9133389886985845),
                                                         t724,
                                                         (-0.06733178330360207) * t729,
@@ -9420,20 +9236,16 @@ fn kernel_directional_origin(
                                             t114,
                                             t742,
                                         )
-                                            - math::mul_add(
-                                                t431,
-                                                t273,
-                                                math::sub_mul(t669 * t286, t73, t743),
-                                            )
-                                            + (math::mul_add(
+                                            - F::mul_add(t431, t273, F::sub_mul(t669 * t286, t73, t743))
+                                            + (F::mul_add(
                                                 t431,
                                                 t42,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t452,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.4015947244177938,
                                                         t50,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.9133389886985845),
                                                             t58,
                                                             (-0.06733178330360207) * t54,
@@ -9442,44 +9254,44 @@ fn kernel_directional_origin(
                                                     t747 * t677,
                                                 ),
                                             )
-                                                - math::sub_mul(
-                                                    math::mul_add(t203, t744, t741 * t142),
+                                                - F::sub_mul(
+                                                    F::mul_add(t203, t744, t741 * t142),
                                                     t114,
                                                     t678,
                                                 )
-                                                + (math::mul_sub(
+                                                + (F::mul_sub(
                                                     t444,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.4015947244177938,
                                                         t716,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.9133389886985845),
                                                             t719,
                                                             (-0.06733178330360207) * t728,
                                                         ),
                                                     ),
-                                                    math::sub_mul(t451 * t160, t73, t745),
+                                                    F::sub_mul(t451 * t160, t73, t745),
                                                 )
-                                                    - math::mul_add(
+                                                    - F::mul_add(
                                                         t114,
                                                         t746,
-                                                        math::sub_mul(t203 * t482, t453, t205),
+                                                        F::sub_mul(t203 * t482, t453, t205),
                                                     )))),
                                 )
-                                    + (math::mul_add(
-                                        math::sub_mul(t464 * t685, t76, t669)
-                                            + (math::sub_mul(t452 * t748, t206, t741)
-                                                + math::mul_add(t76, t451, t206 * t453)),
+                                    + (F::mul_add(
+                                        F::sub_mul(t464 * t685, t76, t669)
+                                            + (F::sub_mul(t452 * t748, t206, t741)
+                                                + F::mul_add(t76, t451, t206 * t453)),
                                         v_d[9],
                                         phi_d[9]
-                                            * (math::sub_mul(
-                                                math::sub_mul(
+                                            * (F::sub_mul(
+                                                F::sub_mul(
                                                     t685 * t480,
                                                     t464,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.900766361144919,
                                                         t723,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.4072000635106128,
                                                             t724,
                                                             (-0.1510234117833859) * t729,
@@ -9489,20 +9301,16 @@ fn kernel_directional_origin(
                                                 t117,
                                                 t742,
                                             )
-                                                - math::mul_add(
-                                                    t431,
-                                                    t274,
-                                                    math::sub_mul(t669 * t285, t76, t743),
-                                                )
-                                                + (math::mul_add(
+                                                - F::mul_add(t431, t274, F::sub_mul(t669 * t285, t76, t743))
+                                                + (F::mul_add(
                                                     t431,
                                                     t43,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t452,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.900766361144919,
                                                             t50,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.4072000635106128,
                                                                 t58,
                                                                 (-0.1510234117833859) * t54,
@@ -9511,44 +9319,44 @@ fn kernel_directional_origin(
                                                         t748 * t677,
                                                     ),
                                                 )
-                                                    - math::sub_mul(
-                                                        math::mul_add(t206, t744, t741 * t141),
+                                                    - F::sub_mul(
+                                                        F::mul_add(t206, t744, t741 * t141),
                                                         t117,
                                                         t678,
                                                     )
-                                                    + (math::mul_sub(
+                                                    + (F::mul_sub(
                                                         t444,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.900766361144919,
                                                             t716,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.4072000635106128,
                                                                 t719,
                                                                 (-0.1510234117833859) * t728,
                                                             ),
                                                         ),
-                                                        math::sub_mul(t451 * t161, t76, t745),
+                                                        F::sub_mul(t451 * t161, t76, t745),
                                                     )
-                                                        - math::mul_add(
+                                                        - F::mul_add(
                                                             t117,
                                                             t746,
-                                                            math::sub_mul(t206 * t482, t453, t208),
+                                                            F::sub_mul(t206 * t482, t453, t208),
                                                         )))),
                                     )
-                                        + (math::mul_add(
-                                            math::sub_mul(t560 * t688, t79, t689)
-                                                + (math::sub_mul(t548 * t749, t209, t750)
-                                                    + math::mul_add(t79, t547, t209 * t549)),
+                                        + (F::mul_add(
+                                            F::sub_mul(t560 * t688, t79, t689)
+                                                + (F::sub_mul(t548 * t749, t209, t750)
+                                                    + F::mul_add(t79, t547, t209 * t549)),
                                             v_d[8],
                                             phi_d[8]
-                                                * (math::sub_mul(
-                                                    math::sub_mul(
+                                                * (F::sub_mul(
+                                                    F::sub_mul(
                                                         t688 * t576,
                                                         t560,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.18681771842270464,
                                                             t723,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.08562155564165215,
                                                                 t724,
                                                                 (-0.9786562671810969) * t729,
@@ -9558,20 +9366,16 @@ fn kernel_directional_origin(
                                                     t120,
                                                     t751,
                                                 )
-                                                    - math::mul_add(
-                                                        t522,
-                                                        t275,
-                                                        math::sub_mul(t689 * t284, t79, t752),
-                                                    )
-                                                    + (math::mul_add(
+                                                    - F::mul_add(t522, t275, F::sub_mul(t689 * t284, t79, t752))
+                                                    + (F::mul_add(
                                                         t522,
                                                         t44,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             t548,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.18681771842270464,
                                                                 t50,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.08562155564165215,
                                                                     t58,
                                                                     (-0.9786562671810969) * t54,
@@ -9580,44 +9384,44 @@ fn kernel_directional_origin(
                                                             t749 * t702,
                                                         ),
                                                     )
-                                                        - math::sub_mul(
-                                                            math::mul_add(t209, t753, t750 * t140),
+                                                        - F::sub_mul(
+                                                            F::mul_add(t209, t753, t750 * t140),
                                                             t120,
                                                             t703,
                                                         )
-                                                        + (math::mul_sub(
+                                                        + (F::mul_sub(
                                                             t535,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.18681771842270464,
                                                                 t716,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.08562155564165215,
                                                                     t719,
                                                                     (-0.9786562671810969) * t728,
                                                                 ),
                                                             ),
-                                                            math::sub_mul(t547 * t162, t79, t754),
+                                                            F::sub_mul(t547 * t162, t79, t754),
                                                         )
-                                                            - math::mul_add(
+                                                            - F::mul_add(
                                                                 t120,
                                                                 t755,
-                                                                math::sub_mul(t209 * t578, t549, t211),
+                                                                F::sub_mul(t209 * t578, t549, t211),
                                                             )))),
                                         )
-                                            + (math::mul_add(
-                                                math::sub_mul(t560 * t708, t82, t689)
-                                                    + (math::sub_mul(t548 * t756, t212, t750)
-                                                        + math::mul_add(t82, t547, t212 * t549)),
+                                            + (F::mul_add(
+                                                F::sub_mul(t560 * t708, t82, t689)
+                                                    + (F::sub_mul(t548 * t756, t212, t750)
+                                                        + F::mul_add(t82, t547, t212 * t549)),
                                                 v_d[6],
                                                 phi_d[6]
-                                                    * (math::sub_mul(
-                                                        math::sub_mul(
+                                                    * (F::sub_mul(
+                                                        F::sub_mul(
                                                             t708 * t576,
                                                             t560,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.9055432292255644,
                                                                 t723,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.37124981964090104,
                                                                     t724,
                                                                     0.20534125601139 * t729,
@@ -9627,66 +9431,58 @@ fn kernel_directional_origin(
                                                         t123,
                                                         t751,
                                                     )
-                                                        - math::mul_add(
-                                                            t522,
-                                                            t276,
-                                                            math::sub_mul(t689 * t282, t82, t752),
-                                                        )
-                                                        + (math::mul_add(
+                                                        - F::mul_add(t522, t276, F::sub_mul(t689 * t282, t82, t752))
+                                                        + (F::mul_add(
                                                             t522,
                                                             t45,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 t548,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.9055432292255644,
                                                                     t50,
-                                                                    math::mul_add(
-                                                                        0.37124981964090104,
-                                                                        t58,
-                                                                        0.20534125601139 * t54,
-                                                                    ),
+                                                                    F::mul_add(0.37124981964090104, t58, 0.20534125601139 * t54),
                                                                 ),
                                                                 t756 * t702,
                                                             ),
                                                         )
-                                                            - math::sub_mul(
-                                                                math::mul_add(t212, t753, t750 * t138),
+                                                            - F::sub_mul(
+                                                                F::mul_add(t212, t753, t750 * t138),
                                                                 t123,
                                                                 t703,
                                                             )
-                                                            + (math::mul_sub(
+                                                            + (F::mul_sub(
                                                                 t535,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.9055432292255644,
                                                                     t716,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.37124981964090104,
                                                                         t719,
                                                                         0.20534125601139 * t728,
                                                                     ),
                                                                 ),
-                                                                math::sub_mul(t547 * t163, t82, t754),
+                                                                F::sub_mul(t547 * t163, t82, t754),
                                                             )
-                                                                - math::mul_add(
+                                                                - F::mul_add(
                                                                     t123,
                                                                     t755,
-                                                                    math::sub_mul(t212 * t578, t549, t214),
+                                                                    F::sub_mul(t212 * t578, t549, t214),
                                                                 )))),
                                             )
-                                                + math::mul_add(
-                                                    math::sub_mul(t560 * t710, t85, t689)
-                                                        + (math::sub_mul(t548 * t757, t215, t750)
-                                                            + math::mul_add(t85, t547, t215 * t549)),
+                                                + F::mul_add(
+                                                    F::sub_mul(t560 * t710, t85, t689)
+                                                        + (F::sub_mul(t548 * t757, t215, t750)
+                                                            + F::mul_add(t85, t547, t215 * t549)),
                                                     v_d[7],
                                                     phi_d[7]
-                                                        * (math::sub_mul(
-                                                            math::sub_mul(
+                                                        * (F::sub_mul(
+                                                            F::sub_mul(
                                                                 t710 * t576,
                                                                 t560,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.3809076004585256,
                                                                     t723,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.9245769414311076),
                                                                         t724,
                                                                         (-0.008177975716904276) * t729,
@@ -9696,20 +9492,16 @@ fn kernel_directional_origin(
                                                             t126,
                                                             t751,
                                                         )
-                                                            - math::mul_add(
-                                                                t522,
-                                                                t277,
-                                                                math::sub_mul(t689 * t283, t85, t752),
-                                                            )
-                                                            + (math::mul_add(
+                                                            - F::mul_add(t522, t277, F::sub_mul(t689 * t283, t85, t752))
+                                                            + (F::mul_add(
                                                                 t522,
                                                                 t46,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     t548,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.3809076004585256,
                                                                         t50,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.9245769414311076),
                                                                             t58,
                                                                             (-0.008177975716904276) * t54,
@@ -9718,288 +9510,258 @@ fn kernel_directional_origin(
                                                                     t757 * t702,
                                                                 ),
                                                             )
-                                                                - math::sub_mul(
-                                                                    math::mul_add(t215, t753, t750 * t139),
+                                                                - F::sub_mul(
+                                                                    F::mul_add(t215, t753, t750 * t139),
                                                                     t126,
                                                                     t703,
                                                                 )
-                                                                + (math::mul_sub(
+                                                                + (F::mul_sub(
                                                                     t535,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.3809076004585256,
                                                                         t716,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.9245769414311076),
                                                                             t719,
                                                                             (-0.008177975716904276) * t728,
                                                                         ),
                                                                     ),
-                                                                    math::sub_mul(t547 * t164, t85, t754),
+                                                                    F::sub_mul(t547 * t164, t85, t754),
                                                                 )
-                                                                    - math::mul_add(
+                                                                    - F::mul_add(
                                                                         t126,
                                                                         t755,
-                                                                        math::sub_mul(t215 * t578, t549, t217),
+                                                                        F::sub_mul(t215 * t578, t549, t217),
                                                                     )))),
                                                 ))))))))))));
     djd[5][3] = t758;
-    let t759 = math::mul_add(t560, t247, t123 * t576)
-        - math::mul_add(t82, t561, t522 * t282)
-        + (math::sub_mul(t548 * t45, t212, t703)
-            + (math::sub_mul(t535 * t163, t82, t592)
-                - math::sub_mul(t123 * t578, t549, t225)));
+    let t759 = F::mul_add(t560, t247, t123 * t576) - F::mul_add(t82, t561, t522 * t282)
+        + (F::sub_mul(t548 * t45, t212, t703)
+            + (F::sub_mul(t535 * t163, t82, t592)
+                - F::sub_mul(t123 * t578, t549, t225)));
     let t760 = -t759;
     djd[6][3] = t760;
-    let t761 = math::mul_add(t560, t248, t126 * t576)
-        - math::mul_add(t85, t561, t522 * t283)
-        + (math::sub_mul(t548 * t46, t215, t703)
-            + (math::sub_mul(t535 * t164, t85, t592)
-                - math::sub_mul(t126 * t578, t549, t226)));
+    let t761 = F::mul_add(t560, t248, t126 * t576) - F::mul_add(t85, t561, t522 * t283)
+        + (F::sub_mul(t548 * t46, t215, t703)
+            + (F::sub_mul(t535 * t164, t85, t592)
+                - F::sub_mul(t126 * t578, t549, t226)));
     let t762 = -t761;
     djd[7][3] = t762;
-    let t763 = math::mul_add(t560, t246, t120 * t576)
-        - math::mul_add(t79, t561, t522 * t284)
-        + (math::sub_mul(t548 * t44, t209, t703)
-            + (math::sub_mul(t535 * t162, t79, t592)
-                - math::sub_mul(t120 * t578, t549, t227)));
+    let t763 = F::mul_add(t560, t246, t120 * t576) - F::mul_add(t79, t561, t522 * t284)
+        + (F::sub_mul(t548 * t44, t209, t703)
+            + (F::sub_mul(t535 * t162, t79, t592)
+                - F::sub_mul(t120 * t578, t549, t227)));
     let t764 = -t763;
     djd[8][3] = t764;
-    let t765 = math::mul_add(t464, t245, t117 * t480)
-        - math::mul_add(t76, t465, t431 * t285)
-        + (math::sub_mul(t452 * t43, t206, t678)
-            + (math::sub_mul(t444 * t161, t76, t497)
-                - math::sub_mul(t117 * t482, t453, t228)));
+    let t765 = F::mul_add(t464, t245, t117 * t480) - F::mul_add(t76, t465, t431 * t285)
+        + (F::sub_mul(t452 * t43, t206, t678)
+            + (F::sub_mul(t444 * t161, t76, t497)
+                - F::sub_mul(t117 * t482, t453, t228)));
     let t766 = -t765;
     djd[9][3] = t766;
-    let t767 = math::mul_add(t464, t244, t114 * t480)
-        - math::mul_add(t73, t465, t431 * t286)
-        + (math::sub_mul(t452 * t42, t203, t678)
-            + (math::sub_mul(t444 * t160, t73, t497)
-                - math::sub_mul(t114 * t482, t453, t229)));
+    let t767 = F::mul_add(t464, t244, t114 * t480) - F::mul_add(t73, t465, t431 * t286)
+        + (F::sub_mul(t452 * t42, t203, t678)
+            + (F::sub_mul(t444 * t160, t73, t497)
+                - F::sub_mul(t114 * t482, t453, t229)));
     let t768 = -t767;
     djd[10][3] = t768;
-    let t769 = math::mul_add(t464, t243, t111 * t480)
-        - math::mul_add(t70, t465, t431 * t287)
-        + (math::sub_mul(t452 * t41, t200, t678)
-            + (math::sub_mul(t444 * t159, t70, t497)
-                - math::sub_mul(t111 * t482, t453, t230)));
+    let t769 = F::mul_add(t464, t243, t111 * t480) - F::mul_add(t70, t465, t431 * t287)
+        + (F::sub_mul(t452 * t41, t200, t678)
+            + (F::sub_mul(t444 * t159, t70, t497)
+                - F::sub_mul(t111 * t482, t453, t230)));
     let t770 = -t769;
     djd[11][3] = t770;
-    let t771 = math::mul_add(t374, t242, t108 * t390)
-        - math::mul_add(t67, t375, t336 * t288)
-        + (math::sub_mul(t362 * t40, t197, t658)
-            + (math::sub_mul(t349 * t158, t67, t406)
-                - math::sub_mul(t108 * t392, t363, t231)));
+    let t771 = F::mul_add(t374, t242, t108 * t390) - F::mul_add(t67, t375, t336 * t288)
+        + (F::sub_mul(t362 * t40, t197, t658)
+            + (F::sub_mul(t349 * t158, t67, t406)
+                - F::sub_mul(t108 * t392, t363, t231)));
     let t772 = -t771;
     djd[12][3] = t772;
-    let t773 = math::mul_add(t374, t241, t105 * t390)
-        - math::mul_add(t64, t375, t336 * t289)
-        + (math::sub_mul(t362 * t39, t194, t658)
-            + (math::sub_mul(t349 * t157, t64, t406)
-                - math::sub_mul(t105 * t392, t363, t232)));
+    let t773 = F::mul_add(t374, t241, t105 * t390) - F::mul_add(t64, t375, t336 * t289)
+        + (F::sub_mul(t362 * t39, t194, t658)
+            + (F::sub_mul(t349 * t157, t64, t406)
+                - F::sub_mul(t105 * t392, t363, t232)));
     let t774 = -t773;
     djd[13][3] = t774;
-    let t775 = math::mul_add(t374, t240, t102 * t390)
-        - math::mul_add(t61, t375, t336 * t290)
-        + (math::sub_mul(t362 * t38, t191, t658)
-            + (math::sub_mul(t349 * t156, t61, t406)
-                - math::sub_mul(t102 * t392, t363, t233)));
+    let t775 = F::mul_add(t374, t240, t102 * t390) - F::mul_add(t61, t375, t336 * t290)
+        + (F::sub_mul(t362 * t38, t191, t658)
+            + (F::sub_mul(t349 * t156, t61, t406)
+                - F::sub_mul(t102 * t392, t363, t233)));
     let t776 = -t775;
     djd[14][3] = t776;
-    let t777 = math::sub_mul(t299 * t239, chart[3], t300)
-        - math::mul_add(chart[6], t302, t291 * t280)
-        + (math::mul_add(t293, t155, chart[6] * t295)
-            - math::sub_mul(chart[3] * t303, t297, t222)
-            - math::mul_add(t306, t37, chart[0] * t633));
+    let t777 = F::sub_mul(t299 * t239, chart[3], t300)
+        - F::mul_add(chart[6], t302, t291 * t280)
+        + (F::mul_add(t293, t155, chart[6] * t295)
+            - F::sub_mul(chart[3] * t303, t297, t222)
+            - F::mul_add(t306, t37, chart[0] * t633));
     let t778 = -t777;
     djd[15][3] = t778;
-    let t779 = math::sub_mul(t299 * t237, chart[4], t300)
-        - math::mul_add(chart[7], t302, t291 * t281)
-        + (math::mul_add(t293, t152, chart[7] * t295)
-            - math::sub_mul(chart[4] * t303, t297, t224)
-            - math::mul_add(t306, t34, chart[1] * t633));
+    let t779 = F::sub_mul(t299 * t237, chart[4], t300)
+        - F::mul_add(chart[7], t302, t291 * t281)
+        + (F::mul_add(t293, t152, chart[7] * t295)
+            - F::sub_mul(chart[4] * t303, t297, t224)
+            - F::mul_add(t306, t34, chart[1] * t633));
     let t780 = -t779;
     djd[16][3] = t780;
-    let t781 = math::sub_mul(t299 * t235, chart[5], t300)
-        - math::mul_add(chart[8], t302, t291 * t279)
-        + (math::mul_add(t293, t149, chart[8] * t295)
-            - math::sub_mul(chart[5] * t303, t297, t220)
-            - math::mul_add(t306, t31, chart[2] * t633));
+    let t781 = F::sub_mul(t299 * t235, chart[5], t300)
+        - F::mul_add(chart[8], t302, t291 * t279)
+        + (F::mul_add(t293, t149, chart[8] * t295)
+            - F::sub_mul(chart[5] * t303, t297, t220)
+            - F::mul_add(t306, t31, chart[2] * t633));
     let t782 = -t781;
     djd[17][3] = t782;
     let t783 = t9 * t12;
     let t784 = t9 * t11;
-    let t785 = math::sub_mul(t14 * t783, t13, t784);
-    let t786 = math::mul_add(t13, t783, t14 * t784);
-    let t787 = math::add_mul(
-        math::mul_add(55.0, t783, 25.0 * t785),
+    let t785 = F::sub_mul(t14 * t783, t13, t784);
+    let t786 = F::mul_add(t13, t783, t14 * t784);
+    let t787 = F::add_mul(
+        F::mul_add(55.0, t783, 25.0 * t785),
         21.720689879586,
-        math::sub_mul(t14 * t785, t13, t786),
+        F::sub_mul(t14 * t785, t13, t786),
     );
     let t788 = 0.9961946780493579 * t10;
     let t789 = t788 * t12;
     let t790 = t788 * t11;
-    let t791 = math::sub_mul(t14 * t789, t13, t790);
-    let t792 = math::mul_add(t13, t789, t14 * t790);
-    let t793 = math::add_mul(
-        math::mul_add(55.0, t789, 25.0 * t791),
+    let t791 = F::sub_mul(t14 * t789, t13, t790);
+    let t792 = F::mul_add(t13, t789, t14 * t790);
+    let t793 = F::add_mul(
+        F::mul_add(55.0, t789, 25.0 * t791),
         21.720689879586,
-        math::sub_mul(t14 * t791, t13, t792),
+        F::sub_mul(t14 * t791, t13, t792),
     );
-    let t794 = math::sub_mul(t12 * t581, t9, t563);
-    let t795 = math::mul_add(t11, t581, t9 * t566);
-    let t796 = math::sub_mul(t14 * t794, t783, t565)
-        - math::mul_add(t784, t568, t13 * t795);
-    let t797 = math::mul_add(t783, t568, t13 * t794)
-        + math::sub_mul(t14 * t795, t784, t565);
-    let t798 = math::add_mul(
-        math::mul_add(55.0, t794, 25.0 * t796),
+    let t794 = F::sub_mul(t12 * t581, t9, t563);
+    let t795 = F::mul_add(t11, t581, t9 * t566);
+    let t796 = F::sub_mul(t14 * t794, t783, t565) - F::mul_add(t784, t568, t13 * t795);
+    let t797 = F::mul_add(t783, t568, t13 * t794) + F::sub_mul(t14 * t795, t784, t565);
+    let t798 = F::add_mul(
+        F::mul_add(55.0, t794, 25.0 * t796),
         21.720689879586,
-        math::sub_mul(t14 * t796, t785, t565) - math::mul_add(t786, t568, t13 * t797),
+        F::sub_mul(t14 * t796, t785, t565) - F::mul_add(t786, t568, t13 * t797),
     );
     let t799 = (-0.08715597183289397) * t10;
     let t800 = t799 * t12;
     let t801 = t799 * t11;
-    let t802 = math::sub_mul(t14 * t800, t13, t801);
-    let t803 = math::mul_add(t13, t800, t14 * t801);
-    let t804 = math::add_mul(
-        math::mul_add(55.0, t800, 25.0 * t802),
+    let t802 = F::sub_mul(t14 * t800, t13, t801);
+    let t803 = F::mul_add(t13, t800, t14 * t801);
+    let t804 = F::add_mul(
+        F::mul_add(55.0, t800, 25.0 * t802),
         21.720689879586,
-        math::sub_mul(t14 * t802, t13, t803),
+        F::sub_mul(t14 * t802, t13, t803),
     );
     let t805 = 0.9961946780493579 * t562;
-    let t806 = math::mul_add(t12, t805, t788 * t563);
-    let t807 = math::sub_mul(t788 * t566, t11, t805);
-    let t808 = math::mul_add(t789, t565, t14 * t806)
-        + math::mul_add(t790, t568, t13 * t807);
-    let t809 = math::sub_mul(t789 * t568, t13, t806)
-        + math::sub_mul(t14 * t807, t790, t565);
-    let t810 = math::add_mul(
-        math::mul_add(55.0, t806, 25.0 * t808),
+    let t806 = F::mul_add(t12, t805, t788 * t563);
+    let t807 = F::sub_mul(t788 * t566, t11, t805);
+    let t808 = F::mul_add(t789, t565, t14 * t806) + F::mul_add(t790, t568, t13 * t807);
+    let t809 = F::sub_mul(t789 * t568, t13, t806) + F::sub_mul(t14 * t807, t790, t565);
+    let t810 = F::add_mul(
+        F::mul_add(55.0, t806, 25.0 * t808),
         21.720689879586,
-        math::mul_add(t791, t565, t14 * t808) + math::mul_add(t792, t568, t13 * t809),
+        F::mul_add(t791, t565, t14 * t808) + F::mul_add(t792, t568, t13 * t809),
     );
-    let t811 = -(math::mul_add(
-        math::sub_mul(t787 * t120, t793, t79),
+    let t811 = -(F::mul_add(
+        F::sub_mul(t787 * t120, t793, t79),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t120, t798, t787 * t246)
-                + math::mul_add(t804, t44, math::mul_add(t79, t810, t793 * t162))),
+            * (F::mul_add(t120, t798, t787 * t246)
+                + F::mul_add(t804, t44, F::mul_add(t79, t810, t793 * t162))),
     )
-        + (math::mul_add(
-            math::sub_mul(t787 * t123, t793, t82),
+        + (F::mul_add(
+            F::sub_mul(t787 * t123, t793, t82),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t123, t798, t787 * t247)
-                    + math::mul_add(t804, t45, math::mul_add(t82, t810, t793 * t163))),
+                * (F::mul_add(t123, t798, t787 * t247)
+                    + F::mul_add(t804, t45, F::mul_add(t82, t810, t793 * t163))),
         )
-            + math::mul_add(
-                math::sub_mul(t787 * t126, t793, t85),
+            + F::mul_add(
+                F::sub_mul(t787 * t126, t793, t85),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t126, t798, t787 * t248)
-                        + math::mul_add(
-                            t804,
-                            t46,
-                            math::mul_add(t85, t810, t793 * t164),
-                        )),
+                    * (F::mul_add(t126, t798, t787 * t248)
+                        + F::mul_add(t804, t46, F::mul_add(t85, t810, t793 * t164))),
             )));
     djd[27][3] = t811;
     let t812 = t557 * 25.0;
     let t813 = t14 * t557;
     let t814 = t555 - t554;
-    let t815 = math::add_mul(t813, t13, t814);
-    let t816 = math::add_mul(math::mul_add(t553, 55.0, t812), 21.720689879586, t815);
+    let t815 = F::add_mul(t813, t13, t814);
+    let t816 = F::add_mul(F::mul_add(t553, 55.0, t812), 21.720689879586, t815);
     let t817 = t532 * 25.0;
-    let t818 = math::sub_mul(t14 * t532, t13, t530);
-    let t819 = math::add_mul(math::mul_add(t529, 55.0, t817), t818, 21.720689879586);
+    let t818 = F::sub_mul(t14 * t532, t13, t530);
+    let t819 = F::add_mul(F::mul_add(t529, 55.0, t817), t818, 21.720689879586);
     let t820 = 25.0 * t573;
-    let t821 = math::sub_mul(t14 * t573, t557, t565);
+    let t821 = F::sub_mul(t14 * t573, t557, t565);
     let t822 = t13 * t569;
-    let t823 = t821 + math::mul_sub(t814, t568, t822);
-    let t824 = math::add_mul(math::mul_add(55.0, t567, t820), 21.720689879586, t823);
+    let t823 = t821 + F::mul_sub(t814, t568, t822);
+    let t824 = F::add_mul(F::mul_add(55.0, t567, t820), 21.720689879586, t823);
     let t825 = t544 * 25.0;
-    let t826 = math::sub_mul(t14 * t544, t13, t542);
-    let t827 = math::add_mul(math::mul_add(t541, 55.0, t825), t826, 21.720689879586);
+    let t826 = F::sub_mul(t14 * t544, t13, t542);
+    let t827 = F::add_mul(F::mul_add(t541, 55.0, t825), t826, 21.720689879586);
     let t828 = 25.0 * t589;
-    let t829 = math::mul_add(t530, t568, t13 * t587)
-        + math::mul_add(t532, t565, t14 * t589);
-    let t830 = math::add_mul(math::mul_add(55.0, t586, t828), 21.720689879586, t829);
-    let t831 = -(math::mul_add(
-        math::sub_mul(t816 * t120, t819, t79),
+    let t829 = F::mul_add(t530, t568, t13 * t587) + F::mul_add(t532, t565, t14 * t589);
+    let t830 = F::add_mul(F::mul_add(55.0, t586, t828), 21.720689879586, t829);
+    let t831 = -(F::mul_add(
+        F::sub_mul(t816 * t120, t819, t79),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t120, t824, t816 * t246)
-                + math::mul_add(t827, t44, math::mul_add(t79, t830, t819 * t162))),
+            * (F::mul_add(t120, t824, t816 * t246)
+                + F::mul_add(t827, t44, F::mul_add(t79, t830, t819 * t162))),
     )
-        + (math::mul_add(
-            math::sub_mul(t816 * t123, t819, t82),
+        + (F::mul_add(
+            F::sub_mul(t816 * t123, t819, t82),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t123, t824, t816 * t247)
-                    + math::mul_add(t827, t45, math::mul_add(t82, t830, t819 * t163))),
+                * (F::mul_add(t123, t824, t816 * t247)
+                    + F::mul_add(t827, t45, F::mul_add(t82, t830, t819 * t163))),
         )
-            + math::mul_add(
-                math::sub_mul(t816 * t126, t819, t85),
+            + F::mul_add(
+                F::sub_mul(t816 * t126, t819, t85),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t126, t824, t816 * t248)
-                        + math::mul_add(
-                            t827,
-                            t46,
-                            math::mul_add(t85, t830, t819 * t164),
-                        )),
+                    * (F::mul_add(t126, t824, t816 * t248)
+                        + F::mul_add(t827, t46, F::mul_add(t85, t830, t819 * t164))),
             )));
     djd[28][3] = t831;
-    let t832 = math::add_mul(
-        t812,
-        21.720689879586,
-        math::sub_mul(t813, t13, t556) + t815,
-    );
-    let t833 = math::add_mul(t817, t818, 43.441379759172);
-    let t834 = math::add_mul(
+    let t832 = F::add_mul(t812, 21.720689879586, F::sub_mul(t813, t13, t556) + t815);
+    let t833 = F::add_mul(t817, t818, 43.441379759172);
+    let t834 = F::add_mul(
         t820,
         21.720689879586,
-        t821 - math::mul_add(t556, t568, t822) + t823,
+        t821 - F::mul_add(t556, t568, t822) + t823,
     );
-    let t835 = math::add_mul(t825, t826, 43.441379759172);
-    let t836 = math::add_mul(t828, 43.441379759172, t829);
-    let t837 = -(math::mul_add(
-        math::sub_mul(t832 * t120, t79, t833),
+    let t835 = F::add_mul(t825, t826, 43.441379759172);
+    let t836 = F::add_mul(t828, 43.441379759172, t829);
+    let t837 = -(F::mul_add(
+        F::sub_mul(t832 * t120, t79, t833),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t120, t834, t832 * t246)
-                + math::mul_add(t835, t44, math::mul_add(t79, t836, t833 * t162))),
+            * (F::mul_add(t120, t834, t832 * t246)
+                + F::mul_add(t835, t44, F::mul_add(t79, t836, t833 * t162))),
     )
-        + (math::mul_add(
-            math::sub_mul(t832 * t123, t82, t833),
+        + (F::mul_add(
+            F::sub_mul(t832 * t123, t82, t833),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t123, t834, t832 * t247)
-                    + math::mul_add(t835, t45, math::mul_add(t82, t836, t833 * t163))),
+                * (F::mul_add(t123, t834, t832 * t247)
+                    + F::mul_add(t835, t45, F::mul_add(t82, t836, t833 * t163))),
         )
-            + math::mul_add(
-                math::sub_mul(t832 * t126, t85, t833),
+            + F::mul_add(
+                F::sub_mul(t832 * t126, t85, t833),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t126, t834, t832 * t248)
-                        + math::mul_add(
-                            t835,
-                            t46,
-                            math::mul_add(t85, t836, t833 * t164),
-                        )),
+                    * (F::mul_add(t126, t834, t832 * t248)
+                        + F::mul_add(t835, t46, F::mul_add(t85, t836, t833 * t164))),
             )));
     djd[29][3] = t837;
     let t838 = t443 + (t434 + t439);
     let t839 = t838 * t111;
     let t840 = t459 - t458;
     let t841 = 25.0 * t840;
-    let t842 = math::mul_sub(t20, t840, t462);
-    let t843 = math::add_mul(t456 + t841, 24.250933602064, t842);
+    let t842 = F::mul_sub(t20, t840, t462);
+    let t843 = F::add_mul(t456 + t841, 24.250933602064, t842);
     let t844 = t843 * t70;
     let t845 = t111 * t496;
-    let t846 = t478 + math::add_mul(t476, t840, t469);
-    let t847 = math::add_mul(t475, 24.250933602064, t846);
+    let t846 = t478 + F::add_mul(t476, t840, t469);
+    let t847 = F::add_mul(t475, 24.250933602064, t846);
     let t848 = t70 * t847;
     let t849 = t838 * t114;
     let t850 = t843 * t73;
@@ -10009,273 +9771,245 @@ fn kernel_directional_origin(
     let t854 = t843 * t76;
     let t855 = t117 * t496;
     let t856 = t76 * t847;
-    let t857 = -(math::mul_add(
+    let t857 = -(F::mul_add(
         t839 - t844,
         v_d[11],
-        phi_d[11] * (math::add_mul(t845, t838, t243) + math::add_mul(t848, t843, t159)),
+        phi_d[11] * (F::add_mul(t845, t838, t243) + F::add_mul(t848, t843, t159)),
     )
-        + (math::mul_add(
+        + (F::mul_add(
             t849 - t850,
             v_d[10],
-            phi_d[10]
-                * (math::add_mul(t851, t838, t244) + math::add_mul(t852, t843, t160)),
+            phi_d[10] * (F::add_mul(t851, t838, t244) + F::add_mul(t852, t843, t160)),
         )
-            + math::mul_add(
+            + F::mul_add(
                 t853 - t854,
                 v_d[9],
-                phi_d[9]
-                    * (math::add_mul(t855, t838, t245) + math::add_mul(t856, t843, t161)),
+                phi_d[9] * (F::add_mul(t855, t838, t245) + F::add_mul(t856, t843, t161)),
             )));
     djd[30][3] = t857;
     let t858 = 25.0 * t461;
     let t859 = t20 * t461;
-    let t860 = math::add_mul(t859, t19, t840);
-    let t861 = math::add_mul(math::mul_add(55.0, t457, t858), 24.250933602064, t860);
+    let t860 = F::add_mul(t859, t19, t840);
+    let t861 = F::add_mul(F::mul_add(55.0, t457, t858), 24.250933602064, t860);
     let t862 = 25.0 * t440;
-    let t863 = math::mul_add(t19, t438, t20 * t440);
-    let t864 = math::add_mul(math::mul_add(55.0, t436, t862), t863, 24.250933602064);
-    let t865 = math::mul_add(t861, t111, t864 * t70) * v_d[11];
+    let t863 = F::mul_add(t19, t438, t20 * t440);
+    let t864 = F::add_mul(F::mul_add(55.0, t436, t862), t863, 24.250933602064);
+    let t865 = F::mul_add(t861, t111, t864 * t70) * v_d[11];
     let t866 = 25.0 * t477;
-    let t867 = math::sub_mul(t20 * t477, t461, t469);
+    let t867 = F::sub_mul(t20 * t477, t461, t469);
     let t868 = t19 * t473;
-    let t869 = t867 + math::mul_sub(t840, t472, t868);
-    let t870 = math::add_mul(math::mul_add(55.0, t471, t866), 24.250933602064, t869);
+    let t869 = t867 + F::mul_sub(t840, t472, t868);
+    let t870 = F::add_mul(F::mul_add(55.0, t471, t866), 24.250933602064, t869);
     let t871 = t111 * t870;
     let t872 = 25.0 * t448;
-    let t873 = math::sub_mul(t20 * t448, t19, t446);
-    let t874 = math::add_mul(math::mul_add(55.0, t18, t872), t873, 24.250933602064);
+    let t873 = F::sub_mul(t20 * t448, t19, t446);
+    let t874 = F::add_mul(F::mul_add(55.0, t18, t872), t873, 24.250933602064);
     let t875 = 25.0 * t493;
-    let t876 = math::mul_add(t438, t472, t19 * t491)
-        + math::sub_mul(t20 * t493, t440, t469);
-    let t877 = math::add_mul(math::mul_add(55.0, t489, t875), 24.250933602064, t876);
+    let t876 = F::mul_add(t438, t472, t19 * t491) + F::sub_mul(t20 * t493, t440, t469);
+    let t877 = F::add_mul(F::mul_add(55.0, t489, t875), 24.250933602064, t876);
     let t878 = t70 * t877;
-    let t879 = math::mul_add(t861, t114, t864 * t73) * v_d[10];
+    let t879 = F::mul_add(t861, t114, t864 * t73) * v_d[10];
     let t880 = t114 * t870;
     let t881 = t73 * t877;
-    let t882 = math::mul_add(t861, t117, t864 * t76) * v_d[9];
+    let t882 = F::mul_add(t861, t117, t864 * t76) * v_d[9];
     let t883 = t117 * t870;
     let t884 = t76 * t877;
-    let t885 = -(math::add_mul(
+    let t885 = -(F::add_mul(
         t865,
         phi_d[11],
-        math::add_mul(t871, t861, t243)
-            + math::mul_sub(t874, t41, math::mul_sub(t864, t159, t878)),
+        F::add_mul(t871, t861, t243)
+            + F::mul_sub(t874, t41, F::mul_sub(t864, t159, t878)),
     )
-        + (math::add_mul(
+        + (F::add_mul(
             t879,
             phi_d[10],
-            math::add_mul(t880, t861, t244)
-                + math::mul_sub(t874, t42, math::mul_sub(t864, t160, t881)),
+            F::add_mul(t880, t861, t244)
+                + F::mul_sub(t874, t42, F::mul_sub(t864, t160, t881)),
         )
-            + math::add_mul(
+            + F::add_mul(
                 t882,
                 phi_d[9],
-                math::add_mul(t883, t861, t245)
-                    + math::mul_sub(t874, t43, math::mul_sub(t864, t161, t884)),
+                F::add_mul(t883, t861, t245)
+                    + F::mul_sub(t874, t43, F::mul_sub(t864, t161, t884)),
             )));
     djd[31][3] = t885;
-    let t886 = math::add_mul(
-        t858,
-        24.250933602064,
-        math::sub_mul(t859, t19, t460) + t860,
-    );
-    let t887 = math::add_mul(t862, t863, 48.501867204128);
+    let t886 = F::add_mul(t858, 24.250933602064, F::sub_mul(t859, t19, t460) + t860);
+    let t887 = F::add_mul(t862, t863, 48.501867204128);
     let t888 = t70 * t887;
-    let t889 = math::add_mul(
+    let t889 = F::add_mul(
         t866,
         24.250933602064,
-        t867 - math::mul_add(t460, t472, t868) + t869,
+        t867 - F::mul_add(t460, t472, t868) + t869,
     );
-    let t890 = math::add_mul(t872, t873, 48.501867204128);
-    let t891 = math::add_mul(t875, 48.501867204128, t876);
+    let t890 = F::add_mul(t872, t873, 48.501867204128);
+    let t891 = F::add_mul(t875, 48.501867204128, t876);
     let t892 = t70 * t891;
     let t893 = t73 * t887;
     let t894 = t73 * t891;
     let t895 = t76 * t887;
     let t896 = t76 * t891;
-    let t897 = -(math::mul_add(
-        math::mul_add(t886, t111, t888),
+    let t897 = -(F::mul_add(
+        F::mul_add(t886, t111, t888),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t111, t889, t886 * t243)
-                + math::mul_sub(t890, t41, math::mul_sub(t887, t159, t892))),
+            * (F::mul_add(t111, t889, t886 * t243)
+                + F::mul_sub(t890, t41, F::mul_sub(t887, t159, t892))),
     )
-        + (math::mul_add(
-            math::mul_add(t886, t114, t893),
+        + (F::mul_add(
+            F::mul_add(t886, t114, t893),
             v_d[10],
             phi_d[10]
-                * (math::mul_add(t114, t889, t886 * t244)
-                    + math::mul_sub(t890, t42, math::mul_sub(t887, t160, t894))),
+                * (F::mul_add(t114, t889, t886 * t244)
+                    + F::mul_sub(t890, t42, F::mul_sub(t887, t160, t894))),
         )
-            + math::mul_add(
-                math::mul_add(t886, t117, t895),
+            + F::mul_add(
+                F::mul_add(t886, t117, t895),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t117, t889, t886 * t245)
-                        + math::mul_sub(t890, t43, math::mul_sub(t887, t161, t896))),
+                    * (F::mul_add(t117, t889, t886 * t245)
+                        + F::mul_sub(t890, t43, F::mul_sub(t887, t161, t896))),
             )));
     djd[32][3] = t897;
     let t898 = t21 * t24;
     let t899 = t21 * t23;
-    let t900 = math::sub_mul(t26 * t898, t25, t899);
-    let t901 = math::mul_add(t25, t898, t26 * t899);
-    let t902 = math::add_mul(
-        math::mul_add(55.0, t898, 25.0 * t900),
+    let t900 = F::sub_mul(t26 * t898, t25, t899);
+    let t901 = F::mul_add(t25, t898, t26 * t899);
+    let t902 = F::add_mul(
+        F::mul_add(55.0, t898, 25.0 * t900),
         22.654299644451,
-        math::sub_mul(t26 * t900, t25, t901),
+        F::sub_mul(t26 * t900, t25, t901),
     );
     let t903 = 0.9961946780493579 * t22;
     let t904 = t903 * t24;
     let t905 = t903 * t23;
-    let t906 = math::sub_mul(t26 * t904, t25, t905);
-    let t907 = math::mul_add(t25, t904, t26 * t905);
-    let t908 = math::add_mul(
-        math::mul_add(55.0, t904, 25.0 * t906),
+    let t906 = F::sub_mul(t26 * t904, t25, t905);
+    let t907 = F::mul_add(t25, t904, t26 * t905);
+    let t908 = F::add_mul(
+        F::mul_add(55.0, t904, 25.0 * t906),
         22.654299644451,
-        math::sub_mul(t26 * t906, t25, t907),
+        F::sub_mul(t26 * t906, t25, t907),
     );
-    let t909 = math::sub_mul(t24 * t395, t21, t377);
-    let t910 = math::mul_add(t23, t395, t21 * t380);
-    let t911 = math::sub_mul(t26 * t909, t898, t379)
-        - math::mul_add(t899, t382, t25 * t910);
-    let t912 = math::mul_add(t898, t382, t25 * t909)
-        + math::sub_mul(t26 * t910, t899, t379);
-    let t913 = math::add_mul(
-        math::mul_add(55.0, t909, 25.0 * t911),
+    let t909 = F::sub_mul(t24 * t395, t21, t377);
+    let t910 = F::mul_add(t23, t395, t21 * t380);
+    let t911 = F::sub_mul(t26 * t909, t898, t379) - F::mul_add(t899, t382, t25 * t910);
+    let t912 = F::mul_add(t898, t382, t25 * t909) + F::sub_mul(t26 * t910, t899, t379);
+    let t913 = F::add_mul(
+        F::mul_add(55.0, t909, 25.0 * t911),
         22.654299644451,
-        math::sub_mul(t26 * t911, t900, t379) - math::mul_add(t901, t382, t25 * t912),
+        F::sub_mul(t26 * t911, t900, t379) - F::mul_add(t901, t382, t25 * t912),
     );
     let t914 = 0.08715597183289397 * t22;
     let t915 = t914 * t24;
     let t916 = t914 * t23;
-    let t917 = math::sub_mul(t26 * t915, t25, t916);
-    let t918 = math::mul_add(t25, t915, t26 * t916);
-    let t919 = math::add_mul(
-        math::mul_add(55.0, t915, 25.0 * t917),
+    let t917 = F::sub_mul(t26 * t915, t25, t916);
+    let t918 = F::mul_add(t25, t915, t26 * t916);
+    let t919 = F::add_mul(
+        F::mul_add(55.0, t915, 25.0 * t917),
         22.654299644451,
-        math::sub_mul(t26 * t917, t25, t918),
+        F::sub_mul(t26 * t917, t25, t918),
     );
     let t920 = 0.9961946780493579 * t376;
-    let t921 = math::mul_add(t24, t920, t903 * t377);
-    let t922 = math::sub_mul(t903 * t380, t23, t920);
-    let t923 = math::mul_add(t904, t379, t26 * t921)
-        + math::mul_add(t905, t382, t25 * t922);
-    let t924 = math::sub_mul(t904 * t382, t25, t921)
-        + math::sub_mul(t26 * t922, t905, t379);
-    let t925 = math::add_mul(
-        math::mul_add(55.0, t921, 25.0 * t923),
+    let t921 = F::mul_add(t24, t920, t903 * t377);
+    let t922 = F::sub_mul(t903 * t380, t23, t920);
+    let t923 = F::mul_add(t904, t379, t26 * t921) + F::mul_add(t905, t382, t25 * t922);
+    let t924 = F::sub_mul(t904 * t382, t25, t921) + F::sub_mul(t26 * t922, t905, t379);
+    let t925 = F::add_mul(
+        F::mul_add(55.0, t921, 25.0 * t923),
         22.654299644451,
-        math::mul_add(t906, t379, t26 * t923) + math::mul_add(t907, t382, t25 * t924),
+        F::mul_add(t906, t379, t26 * t923) + F::mul_add(t907, t382, t25 * t924),
     );
-    let t926 = -(math::mul_add(
-        math::sub_mul(t902 * t102, t908, t61),
+    let t926 = -(F::mul_add(
+        F::sub_mul(t902 * t102, t908, t61),
         v_d[14],
         phi_d[14]
-            * (math::mul_add(t102, t913, t902 * t240)
-                + math::mul_add(t919, t38, math::mul_add(t61, t925, t908 * t156))),
+            * (F::mul_add(t102, t913, t902 * t240)
+                + F::mul_add(t919, t38, F::mul_add(t61, t925, t908 * t156))),
     )
-        + (math::mul_add(
-            math::sub_mul(t902 * t105, t908, t64),
+        + (F::mul_add(
+            F::sub_mul(t902 * t105, t908, t64),
             v_d[13],
             phi_d[13]
-                * (math::mul_add(t105, t913, t902 * t241)
-                    + math::mul_add(t919, t39, math::mul_add(t64, t925, t908 * t157))),
+                * (F::mul_add(t105, t913, t902 * t241)
+                    + F::mul_add(t919, t39, F::mul_add(t64, t925, t908 * t157))),
         )
-            + math::mul_add(
-                math::sub_mul(t902 * t108, t908, t67),
+            + F::mul_add(
+                F::sub_mul(t902 * t108, t908, t67),
                 v_d[12],
                 phi_d[12]
-                    * (math::mul_add(t108, t913, t902 * t242)
-                        + math::mul_add(
-                            t919,
-                            t40,
-                            math::mul_add(t67, t925, t908 * t158),
-                        )),
+                    * (F::mul_add(t108, t913, t902 * t242)
+                        + F::mul_add(t919, t40, F::mul_add(t67, t925, t908 * t158))),
             )));
     djd[33][3] = t926;
     let t927 = 25.0 * t371;
     let t928 = t26 * t371;
     let t929 = t369 - t368;
-    let t930 = math::add_mul(t928, t25, t929);
-    let t931 = math::add_mul(math::mul_add(55.0, t367, t927), 22.654299644451, t930);
+    let t930 = F::add_mul(t928, t25, t929);
+    let t931 = F::add_mul(F::mul_add(55.0, t367, t927), 22.654299644451, t930);
     let t932 = 25.0 * t346;
-    let t933 = math::sub_mul(t26 * t346, t25, t344);
-    let t934 = math::add_mul(math::mul_add(55.0, t343, t932), t933, 22.654299644451);
+    let t933 = F::sub_mul(t26 * t346, t25, t344);
+    let t934 = F::add_mul(F::mul_add(55.0, t343, t932), t933, 22.654299644451);
     let t935 = 25.0 * t387;
-    let t936 = math::sub_mul(t26 * t387, t371, t379);
+    let t936 = F::sub_mul(t26 * t387, t371, t379);
     let t937 = t25 * t383;
-    let t938 = t936 + math::mul_sub(t929, t382, t937);
-    let t939 = math::add_mul(math::mul_add(55.0, t381, t935), 22.654299644451, t938);
+    let t938 = t936 + F::mul_sub(t929, t382, t937);
+    let t939 = F::add_mul(F::mul_add(55.0, t381, t935), 22.654299644451, t938);
     let t940 = 25.0 * t358;
-    let t941 = math::sub_mul(t26 * t358, t25, t356);
-    let t942 = math::add_mul(math::mul_add(55.0, t355, t940), t941, 22.654299644451);
+    let t941 = F::sub_mul(t26 * t358, t25, t356);
+    let t942 = F::add_mul(F::mul_add(55.0, t355, t940), t941, 22.654299644451);
     let t943 = 25.0 * t403;
-    let t944 = math::mul_add(t344, t382, t25 * t401)
-        + math::mul_add(t346, t379, t26 * t403);
-    let t945 = math::add_mul(math::mul_add(55.0, t400, t943), 22.654299644451, t944);
-    let t946 = -(math::mul_add(
-        math::sub_mul(t931 * t102, t934, t61),
+    let t944 = F::mul_add(t344, t382, t25 * t401) + F::mul_add(t346, t379, t26 * t403);
+    let t945 = F::add_mul(F::mul_add(55.0, t400, t943), 22.654299644451, t944);
+    let t946 = -(F::mul_add(
+        F::sub_mul(t931 * t102, t934, t61),
         v_d[14],
         phi_d[14]
-            * (math::mul_add(t102, t939, t931 * t240)
-                + math::mul_add(t942, t38, math::mul_add(t61, t945, t934 * t156))),
+            * (F::mul_add(t102, t939, t931 * t240)
+                + F::mul_add(t942, t38, F::mul_add(t61, t945, t934 * t156))),
     )
-        + (math::mul_add(
-            math::sub_mul(t931 * t105, t934, t64),
+        + (F::mul_add(
+            F::sub_mul(t931 * t105, t934, t64),
             v_d[13],
             phi_d[13]
-                * (math::mul_add(t105, t939, t931 * t241)
-                    + math::mul_add(t942, t39, math::mul_add(t64, t945, t934 * t157))),
+                * (F::mul_add(t105, t939, t931 * t241)
+                    + F::mul_add(t942, t39, F::mul_add(t64, t945, t934 * t157))),
         )
-            + math::mul_add(
-                math::sub_mul(t931 * t108, t934, t67),
+            + F::mul_add(
+                F::sub_mul(t931 * t108, t934, t67),
                 v_d[12],
                 phi_d[12]
-                    * (math::mul_add(t108, t939, t931 * t242)
-                        + math::mul_add(
-                            t942,
-                            t40,
-                            math::mul_add(t67, t945, t934 * t158),
-                        )),
+                    * (F::mul_add(t108, t939, t931 * t242)
+                        + F::mul_add(t942, t40, F::mul_add(t67, t945, t934 * t158))),
             )));
     djd[34][3] = t946;
-    let t947 = math::add_mul(
-        t927,
-        22.654299644451,
-        math::sub_mul(t928, t25, t370) + t930,
-    );
-    let t948 = math::add_mul(t932, t933, 45.308599288902);
-    let t949 = math::add_mul(
+    let t947 = F::add_mul(t927, 22.654299644451, F::sub_mul(t928, t25, t370) + t930);
+    let t948 = F::add_mul(t932, t933, 45.308599288902);
+    let t949 = F::add_mul(
         t935,
         22.654299644451,
-        t936 - math::mul_add(t370, t382, t937) + t938,
+        t936 - F::mul_add(t370, t382, t937) + t938,
     );
-    let t950 = math::add_mul(t940, t941, 45.308599288902);
-    let t951 = math::add_mul(t943, 45.308599288902, t944);
-    let t952 = -(math::mul_add(
-        math::sub_mul(t947 * t102, t61, t948),
+    let t950 = F::add_mul(t940, t941, 45.308599288902);
+    let t951 = F::add_mul(t943, 45.308599288902, t944);
+    let t952 = -(F::mul_add(
+        F::sub_mul(t947 * t102, t61, t948),
         v_d[14],
         phi_d[14]
-            * (math::mul_add(t102, t949, t947 * t240)
-                + math::mul_add(t950, t38, math::mul_add(t61, t951, t948 * t156))),
+            * (F::mul_add(t102, t949, t947 * t240)
+                + F::mul_add(t950, t38, F::mul_add(t61, t951, t948 * t156))),
     )
-        + (math::mul_add(
-            math::sub_mul(t947 * t105, t64, t948),
+        + (F::mul_add(
+            F::sub_mul(t947 * t105, t64, t948),
             v_d[13],
             phi_d[13]
-                * (math::mul_add(t105, t949, t947 * t241)
-                    + math::mul_add(t950, t39, math::mul_add(t64, t951, t948 * t157))),
+                * (F::mul_add(t105, t949, t947 * t241)
+                    + F::mul_add(t950, t39, F::mul_add(t64, t951, t948 * t157))),
         )
-            + math::mul_add(
-                math::sub_mul(t947 * t108, t67, t948),
+            + F::mul_add(
+                F::sub_mul(t947 * t108, t67, t948),
                 v_d[12],
                 phi_d[12]
-                    * (math::mul_add(t108, t949, t947 * t242)
-                        + math::mul_add(
-                            t950,
-                            t40,
-                            math::mul_add(t67, t951, t948 * t158),
-                        )),
+                    * (F::mul_add(t108, t949, t947 * t242)
+                        + F::mul_add(t950, t40, F::mul_add(t67, t951, t948 * t158))),
             )));
     djd[35][3] = t952;
     djd[0][4] = t88;
@@ -10314,22 +10048,22 @@ fn kernel_directional_origin(
     let t982 = chart[0] * t305;
     let t983 = chart[0] * t306;
     let t984 = t361 * t146;
-    let t985 = math::mul_add(
+    let t985 = F::mul_add(
         (-16.6230049197588),
         t963,
-        math::mul_add(39.01881117952567, t959, 11.713526151251845 * t976),
+        F::mul_add(39.01881117952567, t959, 11.713526151251845 * t976),
     );
     let t986 = t191 * t645;
-    let t987 = math::mul_add(
+    let t987 = F::mul_add(
         (-16.6230049197588),
         t52,
-        math::mul_add(39.01881117952567, t60, 11.713526151251845 * t56),
+        F::mul_add(39.01881117952567, t60, 11.713526151251845 * t56),
     );
     let t988 = t191 * t657;
-    let t989 = math::mul_add(
+    let t989 = F::mul_add(
         (-16.6230049197588),
         t955,
-        math::mul_add(39.01881117952567, t966, 11.713526151251845 * t971),
+        F::mul_add(39.01881117952567, t966, 11.713526151251845 * t971),
     );
     let t990 = t191 * t362;
     let t991 = t191 * t361;
@@ -10344,22 +10078,22 @@ fn kernel_directional_origin(
     let t1000 = t197 * t362;
     let t1001 = t197 * t361;
     let t1002 = t451 * t143;
-    let t1003 = math::mul_add(
+    let t1003 = F::mul_add(
         (-19.021210156183656),
         t963,
-        math::mul_add(38.456829226812346, t959, (-9.760360569034525) * t976),
+        F::mul_add(38.456829226812346, t959, (-9.760360569034525) * t976),
     );
     let t1004 = t200 * t670;
-    let t1005 = math::mul_add(
+    let t1005 = F::mul_add(
         (-19.021210156183656),
         t52,
-        math::mul_add(38.456829226812346, t60, (-9.760360569034525) * t56),
+        F::mul_add(38.456829226812346, t60, (-9.760360569034525) * t56),
     );
     let t1006 = t200 * t677;
-    let t1007 = math::mul_add(
+    let t1007 = F::mul_add(
         (-19.021210156183656),
         t955,
-        math::mul_add(38.456829226812346, t966, (-9.760360569034525) * t971),
+        F::mul_add(38.456829226812346, t966, (-9.760360569034525) * t971),
     );
     let t1008 = t200 * t452;
     let t1009 = t200 * t451;
@@ -10374,22 +10108,22 @@ fn kernel_directional_origin(
     let t1018 = t206 * t452;
     let t1019 = t206 * t451;
     let t1020 = t547 * t140;
-    let t1021 = math::mul_add(
+    let t1021 = F::mul_add(
         (-10.6184472312207),
         t963,
-        math::mul_add(37.34817844052871, t959, (-20.697455530473984) * t976),
+        F::mul_add(37.34817844052871, t959, (-20.697455530473984) * t976),
     );
     let t1022 = t209 * t690;
-    let t1023 = math::mul_add(
+    let t1023 = F::mul_add(
         (-10.6184472312207),
         t52,
-        math::mul_add(37.34817844052871, t60, (-20.697455530473984) * t56),
+        F::mul_add(37.34817844052871, t60, (-20.697455530473984) * t56),
     );
     let t1024 = t209 * t702;
-    let t1025 = math::mul_add(
+    let t1025 = F::mul_add(
         (-10.6184472312207),
         t955,
-        math::mul_add(37.34817844052871, t966, (-20.697455530473984) * t971),
+        F::mul_add(37.34817844052871, t966, (-20.697455530473984) * t971),
     );
     let t1026 = t209 * t548;
     let t1027 = t209 * t547;
@@ -10403,28 +10137,28 @@ fn kernel_directional_origin(
     let t1035 = t215 * t702;
     let t1036 = t215 * t548;
     let t1037 = t215 * t547;
-    let t1038 = math::sub_mul(
+    let t1038 = F::sub_mul(
         phi_d[15]
-            * math::sub_mul(
-                math::mul_add(
+            * F::sub_mul(
+                F::mul_add(
                     t293,
                     t966,
                     t979
-                        + math::sub_mul(
+                        + F::sub_mul(
                             t980
-                                + math::add_mul(
-                                    math::mul_add(
+                                + F::add_mul(
+                                    F::mul_add(
                                         chart[6],
                                         t960,
                                         t329
-                                            + math::sub_mul(
-                                                math::add_mul(t330, 2.0, math::mul_add(t305, t255, t981)),
+                                            + F::sub_mul(
+                                                F::add_mul(t330, 2.0, F::mul_add(t305, t255, t981)),
                                                 t299,
                                                 t959,
                                             ),
                                     ),
                                     (-2.0),
-                                    math::mul_add(t297, t60, chart[6] * t964),
+                                    F::mul_add(t297, t60, chart[6] * t964),
                                 ),
                             t306,
                             t255,
@@ -10436,36 +10170,36 @@ fn kernel_directional_origin(
         t335 + (t333 + t982) - t983,
         v_d[15],
     )
-        + (math::sub_mul(
+        + (F::sub_mul(
             phi_d[14]
-                * math::sub_mul(
-                    math::mul_add(
+                * F::sub_mul(
+                    F::mul_add(
                         t349,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.0893300734018831),
                             t955,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.08680752899466702),
                                 t966,
                                 (-0.9922119687324148) * t971,
                             ),
                         ),
                         t984
-                            + math::mul_add(
+                            + F::mul_add(
                                 t362,
                                 t256,
-                                math::add_mul(
-                                    math::mul_add(
+                                F::add_mul(
+                                    F::mul_add(
                                         t61,
                                         t985,
                                         t364
-                                            + math::sub_mul(
-                                                math::mul_sub(2.0, math::add_mul(t986, t361, t256), t391),
+                                            + F::sub_mul(
+                                                F::mul_sub(2.0, F::add_mul(t986, t361, t256), t391),
                                                 t374,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.0893300734018831),
                                                     t963,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.08680752899466702),
                                                         t959,
                                                         (-0.9922119687324148) * t976,
@@ -10474,7 +10208,7 @@ fn kernel_directional_origin(
                                             ),
                                     ),
                                     (-2.0),
-                                    math::mul_add(t61, t987, t363 * t63),
+                                    F::mul_add(t61, t987, t363 * t63),
                                 ) - t988,
                             ) - t986,
                     ),
@@ -10484,36 +10218,36 @@ fn kernel_directional_origin(
             t990 + (t412 + (t410 + t991)),
             v_d[14],
         )
-            + (math::sub_mul(
+            + (F::sub_mul(
                 phi_d[13]
-                    * math::sub_mul(
-                        math::mul_add(
+                    * F::sub_mul(
+                        F::mul_add(
                             t349,
-                            math::mul_add(
+                            F::mul_add(
                                 0.425870570179891,
                                 t955,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.9038665743394196),
                                     t966,
                                     0.04073663273488348 * t971,
                                 ),
                             ),
                             t992
-                                + math::mul_add(
+                                + F::mul_add(
                                     t362,
                                     t257,
-                                    math::add_mul(
-                                        math::mul_add(
+                                    F::add_mul(
+                                        F::mul_add(
                                             t64,
                                             t985,
                                             t414
-                                                + math::sub_mul(
-                                                    math::mul_sub(2.0, math::add_mul(t993, t361, t257), t415),
+                                                + F::sub_mul(
+                                                    F::mul_sub(2.0, F::add_mul(t993, t361, t257), t415),
                                                     t374,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.425870570179891,
                                                         t963,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.9038665743394196),
                                                             t959,
                                                             0.04073663273488348 * t976,
@@ -10522,7 +10256,7 @@ fn kernel_directional_origin(
                                                 ),
                                         ),
                                         (-2.0),
-                                        math::mul_add(t64, t987, t363 * t66),
+                                        F::mul_add(t64, t987, t363 * t66),
                                     ) - t994,
                                 ) - t993,
                         ),
@@ -10532,36 +10266,36 @@ fn kernel_directional_origin(
                 t995 + (t421 + (t419 + t996)),
                 v_d[13],
             )
-                + (math::sub_mul(
+                + (F::sub_mul(
                     phi_d[12]
-                        * math::sub_mul(
-                            math::mul_add(
+                        * F::sub_mul(
+                            F::mul_add(
                                 t349,
-                                math::mul_add(
+                                F::mul_add(
                                     0.9003634796240176,
                                     t955,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.41891487047103276,
                                         t966,
                                         (-0.11771123930011526) * t971,
                                     ),
                                 ),
                                 t997
-                                    + math::mul_add(
+                                    + F::mul_add(
                                         t362,
                                         t258,
-                                        math::add_mul(
-                                            math::mul_add(
+                                        F::add_mul(
+                                            F::mul_add(
                                                 t67,
                                                 t985,
                                                 t423
-                                                    + math::sub_mul(
-                                                        math::mul_sub(2.0, math::mul_add(t361, t258, t998), t424),
+                                                    + F::sub_mul(
+                                                        F::mul_sub(2.0, F::mul_add(t361, t258, t998), t424),
                                                         t374,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.9003634796240176,
                                                             t963,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.41891487047103276,
                                                                 t959,
                                                                 (-0.11771123930011526) * t976,
@@ -10570,7 +10304,7 @@ fn kernel_directional_origin(
                                                     ),
                                             ),
                                             (-2.0),
-                                            math::mul_add(t363, t69, t67 * t987),
+                                            F::mul_add(t363, t69, t67 * t987),
                                         ) - t999,
                                     ) - t998,
                             ),
@@ -10580,29 +10314,29 @@ fn kernel_directional_origin(
                     t1000 + (t430 + (t428 + t1001)),
                     v_d[12],
                 )
-                    + (math::sub_mul(
+                    + (F::sub_mul(
                         phi_d[11]
-                            * math::sub_mul(
-                                math::mul_add(
+                            * F::sub_mul(
+                                F::mul_add(
                                     t444,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.986234434630257),
                                         t971,
                                         (-0.16535307662555715) * t955,
                                     ),
                                     t1002
-                                        + math::mul_add(
+                                        + F::mul_add(
                                             t452,
                                             t259,
-                                            math::add_mul(
-                                                math::mul_add(
+                                            F::add_mul(
+                                                F::mul_add(
                                                     t70,
                                                     t1003,
                                                     t454
-                                                        + math::sub_mul(
-                                                            math::mul_sub(2.0, math::add_mul(t1004, t451, t259), t481),
+                                                        + F::sub_mul(
+                                                            F::mul_sub(2.0, F::add_mul(t1004, t451, t259), t481),
                                                             t464,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.986234434630257),
                                                                 t976,
                                                                 (-0.16535307662555715) * t963,
@@ -10610,7 +10344,7 @@ fn kernel_directional_origin(
                                                         ),
                                                 ),
                                                 (-2.0),
-                                                math::mul_add(t70, t1005, t453 * t72),
+                                                F::mul_add(t70, t1005, t453 * t72),
                                             ) - t1006,
                                         ) - t1004,
                                 ),
@@ -10620,36 +10354,36 @@ fn kernel_directional_origin(
                         t1008 + (t503 + (t501 + t1009)),
                         v_d[11],
                     )
-                        + (math::sub_mul(
+                        + (F::sub_mul(
                             phi_d[10]
-                                * math::sub_mul(
-                                    math::mul_add(
+                                * F::sub_mul(
+                                    F::mul_add(
                                         t444,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.4015947244177938,
                                             t955,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.9133389886985845),
                                                 t966,
                                                 (-0.06733178330360207) * t971,
                                             ),
                                         ),
                                         t1010
-                                            + math::mul_add(
+                                            + F::mul_add(
                                                 t452,
                                                 t260,
-                                                math::add_mul(
-                                                    math::mul_add(
+                                                F::add_mul(
+                                                    F::mul_add(
                                                         t73,
                                                         t1003,
                                                         t505
-                                                            + math::sub_mul(
-                                                                math::mul_sub(2.0, math::add_mul(t1011, t451, t260), t506),
+                                                            + F::sub_mul(
+                                                                F::mul_sub(2.0, F::add_mul(t1011, t451, t260), t506),
                                                                 t464,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.4015947244177938,
                                                                     t963,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.9133389886985845),
                                                                         t959,
                                                                         (-0.06733178330360207) * t976,
@@ -10658,7 +10392,7 @@ fn kernel_directional_origin(
                                                             ),
                                                     ),
                                                     (-2.0),
-                                                    math::mul_add(t73, t1005, t453 * t75),
+                                                    F::mul_add(t73, t1005, t453 * t75),
                                                 ) - t1012,
                                             ) - t1011,
                                     ),
@@ -10668,36 +10402,36 @@ fn kernel_directional_origin(
                             t1013 + (t512 + (t510 + t1014)),
                             v_d[10],
                         )
-                            + (math::sub_mul(
+                            + (F::sub_mul(
                                 phi_d[9]
-                                    * math::sub_mul(
-                                        math::mul_add(
+                                    * F::sub_mul(
+                                        F::mul_add(
                                             t444,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.900766361144919,
                                                 t955,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.4072000635106128,
                                                     t966,
                                                     (-0.1510234117833859) * t971,
                                                 ),
                                             ),
                                             t1015
-                                                + math::mul_add(
+                                                + F::mul_add(
                                                     t452,
                                                     t261,
-                                                    math::add_mul(
-                                                        math::mul_add(
+                                                    F::add_mul(
+                                                        F::mul_add(
                                                             t76,
                                                             t1003,
                                                             t514
-                                                                + math::sub_mul(
-                                                                    math::mul_sub(2.0, math::mul_add(t451, t261, t1016), t515),
+                                                                + F::sub_mul(
+                                                                    F::mul_sub(2.0, F::mul_add(t451, t261, t1016), t515),
                                                                     t464,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.900766361144919,
                                                                         t963,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.4072000635106128,
                                                                             t959,
                                                                             (-0.1510234117833859) * t976,
@@ -10706,7 +10440,7 @@ fn kernel_directional_origin(
                                                                 ),
                                                         ),
                                                         (-2.0),
-                                                        math::mul_add(t453, t78, t76 * t1005),
+                                                        F::mul_add(t453, t78, t76 * t1005),
                                                     ) - t1017,
                                                 ) - t1016,
                                         ),
@@ -10716,36 +10450,36 @@ fn kernel_directional_origin(
                                 t1018 + (t521 + (t519 + t1019)),
                                 v_d[9],
                             )
-                                + (math::sub_mul(
+                                + (F::sub_mul(
                                     phi_d[8]
-                                        * math::sub_mul(
-                                            math::mul_add(
+                                        * F::sub_mul(
+                                            F::mul_add(
                                                 t535,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.18681771842270464,
                                                     t955,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.08562155564165215,
                                                         t966,
                                                         (-0.9786562671810969) * t971,
                                                     ),
                                                 ),
                                                 t1020
-                                                    + math::mul_add(
+                                                    + F::mul_add(
                                                         t548,
                                                         t262,
-                                                        math::add_mul(
-                                                            math::mul_add(
+                                                        F::add_mul(
+                                                            F::mul_add(
                                                                 t79,
                                                                 t1021,
                                                                 t550
-                                                                    + math::sub_mul(
-                                                                        math::mul_sub(2.0, math::add_mul(t1022, t547, t262), t577),
+                                                                    + F::sub_mul(
+                                                                        F::mul_sub(2.0, F::add_mul(t1022, t547, t262), t577),
                                                                         t560,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.18681771842270464,
                                                                             t963,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 0.08562155564165215,
                                                                                 t959,
                                                                                 (-0.9786562671810969) * t976,
@@ -10754,7 +10488,7 @@ fn kernel_directional_origin(
                                                                     ),
                                                             ),
                                                             (-2.0),
-                                                            math::mul_add(t79, t1023, t549 * t81),
+                                                            F::mul_add(t79, t1023, t549 * t81),
                                                         ) - t1024,
                                                     ) - t1022,
                                             ),
@@ -10764,36 +10498,36 @@ fn kernel_directional_origin(
                                     t1026 + (t598 + (t596 + t1027)),
                                     v_d[8],
                                 )
-                                    + (math::sub_mul(
+                                    + (F::sub_mul(
                                         phi_d[6]
-                                            * math::sub_mul(
-                                                math::mul_add(
+                                            * F::sub_mul(
+                                                F::mul_add(
                                                     t535,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.9055432292255644,
                                                         t955,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.37124981964090104,
                                                             t966,
                                                             0.20534125601139 * t971,
                                                         ),
                                                     ),
                                                     t1028
-                                                        + math::mul_add(
+                                                        + F::mul_add(
                                                             t548,
                                                             t263,
-                                                            math::add_mul(
-                                                                math::mul_add(
+                                                            F::add_mul(
+                                                                F::mul_add(
                                                                     t82,
                                                                     t1021,
                                                                     t600
-                                                                        + math::sub_mul(
-                                                                            math::mul_sub(2.0, math::mul_add(t547, t263, t1029), t601),
+                                                                        + F::sub_mul(
+                                                                            F::mul_sub(2.0, F::mul_add(t547, t263, t1029), t601),
                                                                             t560,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 0.9055432292255644,
                                                                                 t963,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     0.37124981964090104,
                                                                                     t959,
                                                                                     0.20534125601139 * t976,
@@ -10802,7 +10536,7 @@ fn kernel_directional_origin(
                                                                         ),
                                                                 ),
                                                                 (-2.0),
-                                                                math::mul_add(t549, t84, t82 * t1023),
+                                                                F::mul_add(t549, t84, t82 * t1023),
                                                             ) - t1030,
                                                         ) - t1029,
                                                 ),
@@ -10812,36 +10546,36 @@ fn kernel_directional_origin(
                                         t1031 + (t607 + (t605 + t1032)),
                                         v_d[6],
                                     )
-                                        + math::sub_mul(
+                                        + F::sub_mul(
                                             phi_d[7]
-                                                * math::sub_mul(
-                                                    math::mul_add(
+                                                * F::sub_mul(
+                                                    F::mul_add(
                                                         t535,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.3809076004585256,
                                                             t955,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.9245769414311076),
                                                                 t966,
                                                                 (-0.008177975716904276) * t971,
                                                             ),
                                                         ),
                                                         t1033
-                                                            + math::mul_add(
+                                                            + F::mul_add(
                                                                 t548,
                                                                 t264,
-                                                                math::add_mul(
-                                                                    math::mul_add(
+                                                                F::add_mul(
+                                                                    F::mul_add(
                                                                         t85,
                                                                         t1021,
                                                                         t609
-                                                                            + math::sub_mul(
-                                                                                math::mul_sub(2.0, math::add_mul(t1034, t547, t264), t610),
+                                                                            + F::sub_mul(
+                                                                                F::mul_sub(2.0, F::add_mul(t1034, t547, t264), t610),
                                                                                 t560,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     0.3809076004585256,
                                                                                     t963,
-                                                                                    math::mul_add(
+                                                                                    F::mul_add(
                                                                                         (-0.9245769414311076),
                                                                                         t959,
                                                                                         (-0.008177975716904276) * t976,
@@ -10850,7 +10584,7 @@ fn kernel_directional_origin(
                                                                             ),
                                                                     ),
                                                                     (-2.0),
-                                                                    math::mul_add(t85, t1023, t549 * t87),
+                                                                    F::mul_add(t85, t1023, t549 * t87),
                                                                 ) - t1035,
                                                             ) - t1034,
                                                     ),
@@ -10860,28 +10594,28 @@ fn kernel_directional_origin(
                                             t1036 + (t616 + (t614 + t1037)),
                                             v_d[7],
                                         )))))))));
-    let t1039 = -(math::sub_mul(
+    let t1039 = -(F::sub_mul(
         phi_d[17]
-            * math::sub_mul(
-                math::mul_add(
+            * F::sub_mul(
+                F::mul_add(
                     t293,
                     t955,
                     t956
-                        + math::sub_mul(
+                        + F::sub_mul(
                             t957
-                                + math::add_mul(
-                                    math::mul_add(
+                                + F::add_mul(
+                                    F::mul_add(
                                         chart[8],
                                         t960,
                                         t298
-                                            + math::sub_mul(
-                                                math::add_mul(t301, 2.0, math::mul_add(t305, t251, t961)),
+                                            + F::sub_mul(
+                                                F::add_mul(t301, 2.0, F::mul_add(t305, t251, t961)),
                                                 t299,
                                                 t963,
                                             ),
                                     ),
                                     (-2.0),
-                                    math::mul_add(t297, t52, chart[8] * t964),
+                                    F::mul_add(t297, t52, chart[8] * t964),
                                 ),
                             t306,
                             t251,
@@ -10893,28 +10627,28 @@ fn kernel_directional_origin(
         t315 + (t313 + t968) - t969,
         v_d[17],
     )
-        + (math::sub_mul(
+        + (F::sub_mul(
             phi_d[16]
-                * math::sub_mul(
-                    math::mul_add(
+                * F::sub_mul(
+                    F::mul_add(
                         t293,
                         t971,
                         t972
-                            + math::sub_mul(
+                            + F::sub_mul(
                                 t973
-                                    + math::add_mul(
-                                        math::mul_add(
+                                    + F::add_mul(
+                                        F::mul_add(
                                             chart[7],
                                             t960,
                                             t319
-                                                + math::sub_mul(
-                                                    math::add_mul(t320, 2.0, math::mul_add(t305, t253, t974)),
+                                                + F::sub_mul(
+                                                    F::add_mul(t320, 2.0, F::mul_add(t305, t253, t974)),
                                                     t299,
                                                     t976,
                                                 ),
                                         ),
                                         (-2.0),
-                                        math::mul_add(t297, t56, chart[7] * t964),
+                                        F::mul_add(t297, t56, chart[7] * t964),
                                     ),
                                 t306,
                                 t253,
@@ -10937,172 +10671,152 @@ fn kernel_directional_origin(
     let t1047 = (-44.0) * t153;
     let t1048 = chart[1] * t714;
     let t1049 = t33 - t727;
-    let t1050 = math::mul_add(
+    let t1050 = F::mul_add(
         (-16.6230049197588),
         t1040,
-        math::mul_add(39.01881117952567, t1041, 11.713526151251845 * t1048),
+        F::mul_add(39.01881117952567, t1041, 11.713526151251845 * t1048),
     );
-    let t1051 = math::mul_add(
+    let t1051 = F::mul_add(
         (-16.6230049197588),
         t91,
-        math::mul_add(39.01881117952567, t99, 11.713526151251845 * t95),
+        F::mul_add(39.01881117952567, t99, 11.713526151251845 * t95),
     );
-    let t1052 = math::mul_add(
+    let t1052 = F::mul_add(
         (-16.6230049197588),
         t1044,
-        math::mul_add(39.01881117952567, t1045, 11.713526151251845 * t1049),
+        F::mul_add(39.01881117952567, t1045, 11.713526151251845 * t1049),
     );
-    let t1053 = math::mul_add(
+    let t1053 = F::mul_add(
         (-16.6230049197588),
         t147,
-        math::mul_add(39.01881117952567, t153, 11.713526151251845 * t150),
+        F::mul_add(39.01881117952567, t153, 11.713526151251845 * t150),
     );
-    let t1054 = math::mul_add(
+    let t1054 = F::mul_add(
         (-19.021210156183656),
         t1040,
-        math::mul_add(38.456829226812346, t1041, (-9.760360569034525) * t1048),
+        F::mul_add(38.456829226812346, t1041, (-9.760360569034525) * t1048),
     );
-    let t1055 = math::mul_add(
+    let t1055 = F::mul_add(
         (-19.021210156183656),
         t91,
-        math::mul_add(38.456829226812346, t99, (-9.760360569034525) * t95),
+        F::mul_add(38.456829226812346, t99, (-9.760360569034525) * t95),
     );
-    let t1056 = math::mul_add(
+    let t1056 = F::mul_add(
         (-19.021210156183656),
         t1044,
-        math::mul_add(38.456829226812346, t1045, (-9.760360569034525) * t1049),
+        F::mul_add(38.456829226812346, t1045, (-9.760360569034525) * t1049),
     );
-    let t1057 = math::mul_add(
+    let t1057 = F::mul_add(
         (-19.021210156183656),
         t147,
-        math::mul_add(38.456829226812346, t153, (-9.760360569034525) * t150),
+        F::mul_add(38.456829226812346, t153, (-9.760360569034525) * t150),
     );
-    let t1058 = math::mul_add(
+    let t1058 = F::mul_add(
         (-10.6184472312207),
         t1040,
-        math::mul_add(37.34817844052871, t1041, (-20.697455530473984) * t1048),
+        F::mul_add(37.34817844052871, t1041, (-20.697455530473984) * t1048),
     );
-    let t1059 = math::mul_add(
+    let t1059 = F::mul_add(
         (-10.6184472312207),
         t91,
-        math::mul_add(37.34817844052871, t99, (-20.697455530473984) * t95),
+        F::mul_add(37.34817844052871, t99, (-20.697455530473984) * t95),
     );
-    let t1060 = math::mul_add(
+    let t1060 = F::mul_add(
         (-10.6184472312207),
         t1044,
-        math::mul_add(37.34817844052871, t1045, (-20.697455530473984) * t1049),
+        F::mul_add(37.34817844052871, t1045, (-20.697455530473984) * t1049),
     );
-    let t1061 = math::mul_add(
+    let t1061 = F::mul_add(
         (-10.6184472312207),
         t147,
-        math::mul_add(37.34817844052871, t153, (-20.697455530473984) * t150),
+        F::mul_add(37.34817844052871, t153, (-20.697455530473984) * t150),
     );
-    let t1062 = -(math::mul_add(
-        math::sub_mul(t299 * t621, chart[8], t622)
-            + (math::mul_add(chart[8], t291, chart[5] * t297)
-                + math::sub_mul(t293 * t712, chart[5], t713)),
+    let t1062 = -(F::mul_add(
+        F::sub_mul(t299 * t621, chart[8], t622)
+            + (F::mul_add(chart[8], t291, chart[5] * t297)
+                + F::sub_mul(t293 * t712, chart[5], t713)),
         v_d[17],
         phi_d[17]
-            * (math::mul_add(chart[2], t722, math::sub_mul(t299 * t1040, t621, t300))
-                - math::sub_mul(math::mul_add(chart[8], t1042, t622 * t279), t305, t266)
-                - (math::add_mul(math::sub_mul(chart[8] * t1043, t291, t52), t306, t1044)
-                    + math::add_mul(
-                        math::sub_mul(t297 * t91, chart[5], t964),
-                        chart[2],
-                        t1046,
-                    )
-                    + (math::mul_add(t305, t167, math::mul_add(t712, t295, t293 * t147))
-                        + math::mul_add(
+            * (F::mul_add(chart[2], t722, F::sub_mul(t299 * t1040, t621, t300))
+                - F::sub_mul(F::mul_add(chart[8], t1042, t622 * t279), t305, t266)
+                - (F::add_mul(F::sub_mul(chart[8] * t1043, t291, t52), t306, t1044)
+                    + F::add_mul(F::sub_mul(t297 * t91, chart[5], t964), chart[2], t1046)
+                    + (F::mul_add(t305, t167, F::mul_add(t712, t295, t293 * t147))
+                        + F::mul_add(
                             chart[2],
                             t628,
-                            math::sub_mul(t713 * t220, chart[5], t1047),
+                            F::sub_mul(t713 * t220, chart[5], t1047),
                         )))),
     )
-        + (math::mul_add(
-            math::sub_mul(t299 * t636, chart[7], t622)
-                + (math::mul_add(chart[7], t291, chart[4] * t297)
-                    + math::sub_mul(t293 * t726, chart[4], t713)),
+        + (F::mul_add(
+            F::sub_mul(t299 * t636, chart[7], t622)
+                + (F::mul_add(chart[7], t291, chart[4] * t297)
+                    + F::sub_mul(t293 * t726, chart[4], t713)),
             v_d[16],
             phi_d[16]
-                * (math::mul_add(chart[1], t722, math::sub_mul(t299 * t1048, t636, t300))
-                    - math::sub_mul(
-                        math::mul_add(chart[7], t1042, t622 * t281),
-                        t305,
-                        t267,
-                    )
-                    - (math::add_mul(
-                        math::sub_mul(chart[7] * t1043, t291, t56),
-                        t306,
-                        t1049,
-                    )
-                        + math::add_mul(
-                            math::sub_mul(t297 * t95, chart[4], t964),
+                * (F::mul_add(chart[1], t722, F::sub_mul(t299 * t1048, t636, t300))
+                    - F::sub_mul(F::mul_add(chart[7], t1042, t622 * t281), t305, t267)
+                    - (F::add_mul(F::sub_mul(chart[7] * t1043, t291, t56), t306, t1049)
+                        + F::add_mul(
+                            F::sub_mul(t297 * t95, chart[4], t964),
                             chart[1],
                             t1046,
                         )
-                        + (math::mul_add(
-                            t305,
-                            t169,
-                            math::mul_add(t726, t295, t293 * t150),
-                        )
-                            + math::mul_add(
+                        + (F::mul_add(t305, t169, F::mul_add(t726, t295, t293 * t150))
+                            + F::mul_add(
                                 chart[1],
                                 t628,
-                                math::sub_mul(t713 * t224, chart[4], t1047),
+                                F::sub_mul(t713 * t224, chart[4], t1047),
                             )))),
         )
-            + (math::mul_add(
-                math::sub_mul(t299 * t640, chart[6], t622)
-                    + (math::mul_add(chart[6], t291, chart[3] * t297)
-                        + math::sub_mul(t293 * t730, chart[3], t713)),
+            + (F::mul_add(
+                F::sub_mul(t299 * t640, chart[6], t622)
+                    + (F::mul_add(chart[6], t291, chart[3] * t297)
+                        + F::sub_mul(t293 * t730, chart[3], t713)),
                 v_d[15],
                 phi_d[15]
-                    * (math::mul_add(
-                        chart[0],
-                        t722,
-                        math::sub_mul(t299 * t1041, t640, t300),
-                    )
-                        - math::sub_mul(
-                            math::mul_add(chart[6], t1042, t622 * t280),
+                    * (F::mul_add(chart[0], t722, F::sub_mul(t299 * t1041, t640, t300))
+                        - F::sub_mul(
+                            F::mul_add(chart[6], t1042, t622 * t280),
                             t305,
                             t268,
                         )
-                        - (math::add_mul(
-                            math::sub_mul(chart[6] * t1043, t291, t60),
+                        - (F::add_mul(
+                            F::sub_mul(chart[6] * t1043, t291, t60),
                             t306,
                             t1045,
                         )
-                            + math::add_mul(
-                                math::sub_mul(t297 * t99, chart[3], t964),
+                            + F::add_mul(
+                                F::sub_mul(t297 * t99, chart[3], t964),
                                 chart[0],
                                 t1046,
                             )
-                            + (math::mul_add(
+                            + (F::mul_add(
                                 t305,
                                 t171,
-                                math::mul_add(t730, t295, t293 * t153),
+                                F::mul_add(t730, t295, t293 * t153),
                             )
-                                + math::mul_add(
+                                + F::mul_add(
                                     chart[0],
                                     t628,
-                                    math::sub_mul(t713 * t222, chart[3], t1047),
+                                    F::sub_mul(t713 * t222, chart[3], t1047),
                                 )))),
             )
-                + (math::mul_add(
-                    math::sub_mul(t374 * t641, t61, t642)
-                        + (math::mul_add(t61, t336, t102 * t363)
-                            + math::sub_mul(t349 * t731, t102, t732)),
+                + (F::mul_add(
+                    F::sub_mul(t374 * t641, t61, t642)
+                        + (F::mul_add(t61, t336, t102 * t363)
+                            + F::sub_mul(t349 * t731, t102, t732)),
                     v_d[14],
                     phi_d[14]
-                        * (math::mul_add(
+                        * (F::mul_add(
                             t191,
                             t733,
-                            math::mul_add(
+                            F::mul_add(
                                 t374,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.0893300734018831),
                                     t1040,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.08680752899466702),
                                         t1041,
                                         (-0.9922119687324148) * t1048,
@@ -11110,38 +10824,33 @@ fn kernel_directional_origin(
                                 ),
                                 t641 * t390,
                             ),
-                        )
-                            - math::sub_mul(
-                                math::mul_add(t61, t1050, t642 * t290),
-                                t361,
-                                t269,
-                            )
-                            + (math::mul_sub(
+                        ) - F::sub_mul(F::mul_add(t61, t1050, t642 * t290), t361, t269)
+                            + (F::mul_sub(
                                 t362,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.0893300734018831),
                                     t1044,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.08680752899466702),
                                         t1045,
                                         (-0.9922119687324148) * t1049,
                                     ),
                                 ),
-                                math::sub_mul(t61 * t1051, t336, t63),
+                                F::sub_mul(t61 * t1051, t336, t63),
                             )
-                                - math::add_mul(
-                                    math::sub_mul(t363 * t101, t102, t987),
+                                - F::add_mul(
+                                    F::sub_mul(t363 * t101, t102, t987),
                                     t191,
                                     t1052,
                                 )
-                                + (math::sub_mul(
-                                    math::sub_mul(
+                                + (F::sub_mul(
+                                    F::sub_mul(
                                         t731 * t406,
                                         t349,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.0893300734018831),
                                             t147,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.08680752899466702),
                                                 t153,
                                                 (-0.9922119687324148) * t150,
@@ -11151,27 +10860,27 @@ fn kernel_directional_origin(
                                     t361,
                                     t172,
                                 )
-                                    - math::mul_add(
+                                    - F::mul_add(
                                         t191,
                                         t660,
-                                        math::sub_mul(t732 * t233, t102, t1053),
+                                        F::sub_mul(t732 * t233, t102, t1053),
                                     )))),
                 )
-                    + (math::mul_add(
-                        math::sub_mul(t374 * t662, t64, t642)
-                            + (math::mul_add(t64, t336, t105 * t363)
-                                + math::sub_mul(t349 * t738, t105, t732)),
+                    + (F::mul_add(
+                        F::sub_mul(t374 * t662, t64, t642)
+                            + (F::mul_add(t64, t336, t105 * t363)
+                                + F::sub_mul(t349 * t738, t105, t732)),
                         v_d[13],
                         phi_d[13]
-                            * (math::mul_add(
+                            * (F::mul_add(
                                 t194,
                                 t733,
-                                math::mul_add(
+                                F::mul_add(
                                     t374,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.425870570179891,
                                         t1040,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.9038665743394196),
                                             t1041,
                                             0.04073663273488348 * t1048,
@@ -11180,37 +10889,37 @@ fn kernel_directional_origin(
                                     t662 * t390,
                                 ),
                             )
-                                - math::sub_mul(
-                                    math::mul_add(t64, t1050, t642 * t289),
+                                - F::sub_mul(
+                                    F::mul_add(t64, t1050, t642 * t289),
                                     t361,
                                     t270,
                                 )
-                                + (math::mul_sub(
+                                + (F::mul_sub(
                                     t362,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.425870570179891,
                                         t1044,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.9038665743394196),
                                             t1045,
                                             0.04073663273488348 * t1049,
                                         ),
                                     ),
-                                    math::sub_mul(t64 * t1051, t336, t66),
+                                    F::sub_mul(t64 * t1051, t336, t66),
                                 )
-                                    - math::add_mul(
-                                        math::sub_mul(t363 * t104, t105, t987),
+                                    - F::add_mul(
+                                        F::sub_mul(t363 * t104, t105, t987),
                                         t194,
                                         t1052,
                                     )
-                                    + (math::sub_mul(
-                                        math::sub_mul(
+                                    + (F::sub_mul(
+                                        F::sub_mul(
                                             t738 * t406,
                                             t349,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.425870570179891,
                                                 t147,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.9038665743394196),
                                                     t153,
                                                     0.04073663273488348 * t150,
@@ -11220,27 +10929,27 @@ fn kernel_directional_origin(
                                         t361,
                                         t173,
                                     )
-                                        - math::mul_add(
+                                        - F::mul_add(
                                             t194,
                                             t660,
-                                            math::sub_mul(t732 * t232, t105, t1053),
+                                            F::sub_mul(t732 * t232, t105, t1053),
                                         )))),
                     )
-                        + (math::mul_add(
-                            math::sub_mul(t374 * t664, t67, t642)
-                                + (math::mul_add(t67, t336, t108 * t363)
-                                    + math::sub_mul(t349 * t739, t108, t732)),
+                        + (F::mul_add(
+                            F::sub_mul(t374 * t664, t67, t642)
+                                + (F::mul_add(t67, t336, t108 * t363)
+                                    + F::sub_mul(t349 * t739, t108, t732)),
                             v_d[12],
                             phi_d[12]
-                                * (math::mul_add(
+                                * (F::mul_add(
                                     t197,
                                     t733,
-                                    math::mul_add(
+                                    F::mul_add(
                                         t374,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.9003634796240176,
                                             t1040,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.41891487047103276,
                                                 t1041,
                                                 (-0.11771123930011526) * t1048,
@@ -11249,37 +10958,37 @@ fn kernel_directional_origin(
                                         t664 * t390,
                                     ),
                                 )
-                                    - math::sub_mul(
-                                        math::mul_add(t67, t1050, t642 * t288),
+                                    - F::sub_mul(
+                                        F::mul_add(t67, t1050, t642 * t288),
                                         t361,
                                         t271,
                                     )
-                                    + (math::mul_sub(
+                                    + (F::mul_sub(
                                         t362,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.9003634796240176,
                                             t1044,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.41891487047103276,
                                                 t1045,
                                                 (-0.11771123930011526) * t1049,
                                             ),
                                         ),
-                                        math::sub_mul(t67 * t1051, t336, t69),
+                                        F::sub_mul(t67 * t1051, t336, t69),
                                     )
-                                        - math::add_mul(
-                                            math::sub_mul(t363 * t107, t108, t987),
+                                        - F::add_mul(
+                                            F::sub_mul(t363 * t107, t108, t987),
                                             t197,
                                             t1052,
                                         )
-                                        + (math::sub_mul(
-                                            math::sub_mul(
+                                        + (F::sub_mul(
+                                            F::sub_mul(
                                                 t739 * t406,
                                                 t349,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.9003634796240176,
                                                     t147,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.41891487047103276,
                                                         t153,
                                                         (-0.11771123930011526) * t150,
@@ -11289,24 +10998,24 @@ fn kernel_directional_origin(
                                             t361,
                                             t174,
                                         )
-                                            - math::mul_add(
+                                            - F::mul_add(
                                                 t197,
                                                 t660,
-                                                math::sub_mul(t732 * t231, t108, t1053),
+                                                F::sub_mul(t732 * t231, t108, t1053),
                                             )))),
                         )
-                            + (math::mul_add(
-                                math::sub_mul(t464 * t666, t70, t667)
-                                    + (math::mul_add(t70, t431, t111 * t453)
-                                        + math::sub_mul(t444 * t740, t111, t741)),
+                            + (F::mul_add(
+                                F::sub_mul(t464 * t666, t70, t667)
+                                    + (F::mul_add(t70, t431, t111 * t453)
+                                        + F::sub_mul(t444 * t740, t111, t741)),
                                 v_d[11],
                                 phi_d[11]
-                                    * (math::mul_add(
+                                    * (F::mul_add(
                                         t200,
                                         t742,
-                                        math::mul_add(
+                                        F::mul_add(
                                             t464,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.986234434630257),
                                                 t1048,
                                                 (-0.16535307662555715) * t1040,
@@ -11314,30 +11023,30 @@ fn kernel_directional_origin(
                                             t666 * t480,
                                         ),
                                     )
-                                        - math::sub_mul(
-                                            math::mul_add(t70, t1054, t667 * t287),
+                                        - F::sub_mul(
+                                            F::mul_add(t70, t1054, t667 * t287),
                                             t451,
                                             t272,
                                         )
-                                        + (math::mul_sub(
+                                        + (F::mul_sub(
                                             t452,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.986234434630257),
                                                 t1049,
                                                 (-0.16535307662555715) * t1044,
                                             ),
-                                            math::sub_mul(t70 * t1055, t431, t72),
+                                            F::sub_mul(t70 * t1055, t431, t72),
                                         )
-                                            - math::add_mul(
-                                                math::sub_mul(t453 * t110, t111, t1005),
+                                            - F::add_mul(
+                                                F::sub_mul(t453 * t110, t111, t1005),
                                                 t200,
                                                 t1056,
                                             )
-                                            + (math::sub_mul(
-                                                math::sub_mul(
+                                            + (F::sub_mul(
+                                                F::sub_mul(
                                                     t740 * t497,
                                                     t444,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.986234434630257),
                                                         t150,
                                                         (-0.16535307662555715) * t147,
@@ -11346,27 +11055,27 @@ fn kernel_directional_origin(
                                                 t451,
                                                 t175,
                                             )
-                                                - math::mul_add(
+                                                - F::mul_add(
                                                     t200,
                                                     t680,
-                                                    math::sub_mul(t741 * t230, t111, t1057),
+                                                    F::sub_mul(t741 * t230, t111, t1057),
                                                 )))),
                             )
-                                + (math::mul_add(
-                                    math::sub_mul(t464 * t682, t73, t667)
-                                        + (math::mul_add(t73, t431, t114 * t453)
-                                            + math::sub_mul(t444 * t747, t114, t741)),
+                                + (F::mul_add(
+                                    F::sub_mul(t464 * t682, t73, t667)
+                                        + (F::mul_add(t73, t431, t114 * t453)
+                                            + F::sub_mul(t444 * t747, t114, t741)),
                                     v_d[10],
                                     phi_d[10]
-                                        * (math::mul_add(
+                                        * (F::mul_add(
                                             t203,
                                             t742,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t464,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.4015947244177938,
                                                     t1040,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.9133389886985845),
                                                         t1041,
                                                         (-0.06733178330360207) * t1048,
@@ -11375,37 +11084,37 @@ fn kernel_directional_origin(
                                                 t682 * t480,
                                             ),
                                         )
-                                            - math::sub_mul(
-                                                math::mul_add(t73, t1054, t667 * t286),
+                                            - F::sub_mul(
+                                                F::mul_add(t73, t1054, t667 * t286),
                                                 t451,
                                                 t273,
                                             )
-                                            + (math::mul_sub(
+                                            + (F::mul_sub(
                                                 t452,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.4015947244177938,
                                                     t1044,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.9133389886985845),
                                                         t1045,
                                                         (-0.06733178330360207) * t1049,
                                                     ),
                                                 ),
-                                                math::sub_mul(t73 * t1055, t431, t75),
+                                                F::sub_mul(t73 * t1055, t431, t75),
                                             )
-                                                - math::add_mul(
-                                                    math::sub_mul(t453 * t113, t114, t1005),
+                                                - F::add_mul(
+                                                    F::sub_mul(t453 * t113, t114, t1005),
                                                     t203,
                                                     t1056,
                                                 )
-                                                + (math::sub_mul(
-                                                    math::sub_mul(
+                                                + (F::sub_mul(
+                                                    F::sub_mul(
                                                         t747 * t497,
                                                         t444,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.4015947244177938,
                                                             t147,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.9133389886985845),
                                                                 t153,
                                                                 (-0.06733178330360207) * t150,
@@ -11415,27 +11124,27 @@ fn kernel_directional_origin(
                                                     t451,
                                                     t176,
                                                 )
-                                                    - math::mul_add(
+                                                    - F::mul_add(
                                                         t203,
                                                         t680,
-                                                        math::sub_mul(t741 * t229, t114, t1057),
+                                                        F::sub_mul(t741 * t229, t114, t1057),
                                                     )))),
                                 )
-                                    + (math::mul_add(
-                                        math::sub_mul(t464 * t684, t76, t667)
-                                            + (math::mul_add(t76, t431, t117 * t453)
-                                                + math::sub_mul(t444 * t748, t117, t741)),
+                                    + (F::mul_add(
+                                        F::sub_mul(t464 * t684, t76, t667)
+                                            + (F::mul_add(t76, t431, t117 * t453)
+                                                + F::sub_mul(t444 * t748, t117, t741)),
                                         v_d[9],
                                         phi_d[9]
-                                            * (math::mul_add(
+                                            * (F::mul_add(
                                                 t206,
                                                 t742,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t464,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.900766361144919,
                                                         t1040,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.4072000635106128,
                                                             t1041,
                                                             (-0.1510234117833859) * t1048,
@@ -11444,37 +11153,37 @@ fn kernel_directional_origin(
                                                     t684 * t480,
                                                 ),
                                             )
-                                                - math::sub_mul(
-                                                    math::mul_add(t76, t1054, t667 * t285),
+                                                - F::sub_mul(
+                                                    F::mul_add(t76, t1054, t667 * t285),
                                                     t451,
                                                     t274,
                                                 )
-                                                + (math::mul_sub(
+                                                + (F::mul_sub(
                                                     t452,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.900766361144919,
                                                         t1044,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.4072000635106128,
                                                             t1045,
                                                             (-0.1510234117833859) * t1049,
                                                         ),
                                                     ),
-                                                    math::sub_mul(t76 * t1055, t431, t78),
+                                                    F::sub_mul(t76 * t1055, t431, t78),
                                                 )
-                                                    - math::add_mul(
-                                                        math::sub_mul(t453 * t116, t117, t1005),
+                                                    - F::add_mul(
+                                                        F::sub_mul(t453 * t116, t117, t1005),
                                                         t206,
                                                         t1056,
                                                     )
-                                                    + (math::sub_mul(
-                                                        math::sub_mul(
+                                                    + (F::sub_mul(
+                                                        F::sub_mul(
                                                             t748 * t497,
                                                             t444,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.900766361144919,
                                                                 t147,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.4072000635106128,
                                                                     t153,
                                                                     (-0.1510234117833859) * t150,
@@ -11484,27 +11193,27 @@ fn kernel_directional_origin(
                                                         t451,
                                                         t177,
                                                     )
-                                                        - math::mul_add(
+                                                        - F::mul_add(
                                                             t206,
                                                             t680,
-                                                            math::sub_mul(t741 * t228, t117, t1057),
+                                                            F::sub_mul(t741 * t228, t117, t1057),
                                                         )))),
                                     )
-                                        + (math::mul_add(
-                                            math::sub_mul(t560 * t686, t79, t687)
-                                                + (math::mul_add(t79, t522, t120 * t549)
-                                                    + math::sub_mul(t535 * t749, t120, t750)),
+                                        + (F::mul_add(
+                                            F::sub_mul(t560 * t686, t79, t687)
+                                                + (F::mul_add(t79, t522, t120 * t549)
+                                                    + F::sub_mul(t535 * t749, t120, t750)),
                                             v_d[8],
                                             phi_d[8]
-                                                * (math::mul_add(
+                                                * (F::mul_add(
                                                     t209,
                                                     t751,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         t560,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.18681771842270464,
                                                             t1040,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.08562155564165215,
                                                                 t1041,
                                                                 (-0.9786562671810969) * t1048,
@@ -11513,37 +11222,37 @@ fn kernel_directional_origin(
                                                         t686 * t576,
                                                     ),
                                                 )
-                                                    - math::sub_mul(
-                                                        math::mul_add(t79, t1058, t687 * t284),
+                                                    - F::sub_mul(
+                                                        F::mul_add(t79, t1058, t687 * t284),
                                                         t547,
                                                         t275,
                                                     )
-                                                    + (math::mul_sub(
+                                                    + (F::mul_sub(
                                                         t548,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.18681771842270464,
                                                             t1044,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.08562155564165215,
                                                                 t1045,
                                                                 (-0.9786562671810969) * t1049,
                                                             ),
                                                         ),
-                                                        math::sub_mul(t79 * t1059, t522, t81),
+                                                        F::sub_mul(t79 * t1059, t522, t81),
                                                     )
-                                                        - math::add_mul(
-                                                            math::sub_mul(t549 * t119, t120, t1023),
+                                                        - F::add_mul(
+                                                            F::sub_mul(t549 * t119, t120, t1023),
                                                             t209,
                                                             t1060,
                                                         )
-                                                        + (math::sub_mul(
-                                                            math::sub_mul(
+                                                        + (F::sub_mul(
+                                                            F::sub_mul(
                                                                 t749 * t592,
                                                                 t535,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.18681771842270464,
                                                                     t147,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.08562155564165215,
                                                                         t153,
                                                                         (-0.9786562671810969) * t150,
@@ -11553,27 +11262,27 @@ fn kernel_directional_origin(
                                                             t547,
                                                             t178,
                                                         )
-                                                            - math::mul_add(
+                                                            - F::mul_add(
                                                                 t209,
                                                                 t705,
-                                                                math::sub_mul(t750 * t227, t120, t1061),
+                                                                F::sub_mul(t750 * t227, t120, t1061),
                                                             )))),
                                         )
-                                            + (math::mul_add(
-                                                math::sub_mul(t560 * t707, t82, t687)
-                                                    + (math::mul_add(t82, t522, t123 * t549)
-                                                        + math::sub_mul(t535 * t756, t123, t750)),
+                                            + (F::mul_add(
+                                                F::sub_mul(t560 * t707, t82, t687)
+                                                    + (F::mul_add(t82, t522, t123 * t549)
+                                                        + F::sub_mul(t535 * t756, t123, t750)),
                                                 v_d[6],
                                                 phi_d[6]
-                                                    * (math::mul_add(
+                                                    * (F::mul_add(
                                                         t212,
                                                         t751,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             t560,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.9055432292255644,
                                                                 t1040,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.37124981964090104,
                                                                     t1041,
                                                                     0.20534125601139 * t1048,
@@ -11582,37 +11291,37 @@ fn kernel_directional_origin(
                                                             t707 * t576,
                                                         ),
                                                     )
-                                                        - math::sub_mul(
-                                                            math::mul_add(t82, t1058, t687 * t282),
+                                                        - F::sub_mul(
+                                                            F::mul_add(t82, t1058, t687 * t282),
                                                             t547,
                                                             t276,
                                                         )
-                                                        + (math::mul_sub(
+                                                        + (F::mul_sub(
                                                             t548,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.9055432292255644,
                                                                 t1044,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.37124981964090104,
                                                                     t1045,
                                                                     0.20534125601139 * t1049,
                                                                 ),
                                                             ),
-                                                            math::sub_mul(t82 * t1059, t522, t84),
+                                                            F::sub_mul(t82 * t1059, t522, t84),
                                                         )
-                                                            - math::add_mul(
-                                                                math::sub_mul(t549 * t122, t123, t1023),
+                                                            - F::add_mul(
+                                                                F::sub_mul(t549 * t122, t123, t1023),
                                                                 t212,
                                                                 t1060,
                                                             )
-                                                            + (math::sub_mul(
-                                                                math::sub_mul(
+                                                            + (F::sub_mul(
+                                                                F::sub_mul(
                                                                     t756 * t592,
                                                                     t535,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.9055432292255644,
                                                                         t147,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.37124981964090104,
                                                                             t153,
                                                                             0.20534125601139 * t150,
@@ -11622,27 +11331,27 @@ fn kernel_directional_origin(
                                                                 t547,
                                                                 t179,
                                                             )
-                                                                - math::mul_add(
+                                                                - F::mul_add(
                                                                     t212,
                                                                     t705,
-                                                                    math::sub_mul(t750 * t225, t123, t1061),
+                                                                    F::sub_mul(t750 * t225, t123, t1061),
                                                                 )))),
                                             )
-                                                + math::mul_add(
-                                                    math::sub_mul(t560 * t709, t85, t687)
-                                                        + (math::mul_add(t85, t522, t126 * t549)
-                                                            + math::sub_mul(t535 * t757, t126, t750)),
+                                                + F::mul_add(
+                                                    F::sub_mul(t560 * t709, t85, t687)
+                                                        + (F::mul_add(t85, t522, t126 * t549)
+                                                            + F::sub_mul(t535 * t757, t126, t750)),
                                                     v_d[7],
                                                     phi_d[7]
-                                                        * (math::mul_add(
+                                                        * (F::mul_add(
                                                             t215,
                                                             t751,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 t560,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.3809076004585256,
                                                                     t1040,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.9245769414311076),
                                                                         t1041,
                                                                         (-0.008177975716904276) * t1048,
@@ -11651,37 +11360,37 @@ fn kernel_directional_origin(
                                                                 t709 * t576,
                                                             ),
                                                         )
-                                                            - math::sub_mul(
-                                                                math::mul_add(t85, t1058, t687 * t283),
+                                                            - F::sub_mul(
+                                                                F::mul_add(t85, t1058, t687 * t283),
                                                                 t547,
                                                                 t277,
                                                             )
-                                                            + (math::mul_sub(
+                                                            + (F::mul_sub(
                                                                 t548,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.3809076004585256,
                                                                     t1044,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.9245769414311076),
                                                                         t1045,
                                                                         (-0.008177975716904276) * t1049,
                                                                     ),
                                                                 ),
-                                                                math::sub_mul(t85 * t1059, t522, t87),
+                                                                F::sub_mul(t85 * t1059, t522, t87),
                                                             )
-                                                                - math::add_mul(
-                                                                    math::sub_mul(t549 * t125, t126, t1023),
+                                                                - F::add_mul(
+                                                                    F::sub_mul(t549 * t125, t126, t1023),
                                                                     t215,
                                                                     t1060,
                                                                 )
-                                                                + (math::sub_mul(
-                                                                    math::sub_mul(
+                                                                + (F::sub_mul(
+                                                                    F::sub_mul(
                                                                         t757 * t592,
                                                                         t535,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.3809076004585256,
                                                                             t147,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.9245769414311076),
                                                                                 t153,
                                                                                 (-0.008177975716904276) * t150,
@@ -11691,351 +11400,305 @@ fn kernel_directional_origin(
                                                                     t547,
                                                                     t180,
                                                                 )
-                                                                    - math::mul_add(
+                                                                    - F::mul_add(
                                                                         t215,
                                                                         t705,
-                                                                        math::sub_mul(t750 * t226, t126, t1061),
+                                                                        F::sub_mul(t750 * t226, t126, t1061),
                                                                     )))),
                                                 ))))))))))));
     djd[5][4] = t1062;
-    let t1063 = math::sub_mul(t560 * t263, t212, t576)
-        - math::sub_mul(t82 * t690, t547, t282)
-        + (math::mul_add(t82, t702, t548 * t84) - math::mul_add(t549, t138, t212 * t1023)
-            + math::sub_mul(t535 * t179, t123, t705));
+    let t1063 = F::sub_mul(t560 * t263, t212, t576) - F::sub_mul(t82 * t690, t547, t282)
+        + (F::mul_add(t82, t702, t548 * t84) - F::mul_add(t549, t138, t212 * t1023)
+            + F::sub_mul(t535 * t179, t123, t705));
     let t1064 = -t1063;
     djd[6][4] = t1064;
-    let t1065 = math::sub_mul(t560 * t264, t215, t576)
-        - math::sub_mul(t85 * t690, t547, t283)
-        + (math::mul_add(t85, t702, t548 * t87) - math::mul_add(t549, t139, t215 * t1023)
-            + math::sub_mul(t535 * t180, t126, t705));
+    let t1065 = F::sub_mul(t560 * t264, t215, t576) - F::sub_mul(t85 * t690, t547, t283)
+        + (F::mul_add(t85, t702, t548 * t87) - F::mul_add(t549, t139, t215 * t1023)
+            + F::sub_mul(t535 * t180, t126, t705));
     let t1066 = -t1065;
     djd[7][4] = t1066;
-    let t1067 = math::sub_mul(t560 * t262, t209, t576)
-        - math::sub_mul(t79 * t690, t547, t284)
-        + (math::mul_add(t79, t702, t548 * t81) - math::mul_add(t549, t140, t209 * t1023)
-            + math::sub_mul(t535 * t178, t120, t705));
+    let t1067 = F::sub_mul(t560 * t262, t209, t576) - F::sub_mul(t79 * t690, t547, t284)
+        + (F::mul_add(t79, t702, t548 * t81) - F::mul_add(t549, t140, t209 * t1023)
+            + F::sub_mul(t535 * t178, t120, t705));
     let t1068 = -t1067;
     djd[8][4] = t1068;
-    let t1069 = math::sub_mul(t464 * t261, t206, t480)
-        - math::sub_mul(t76 * t670, t451, t285)
-        + (math::mul_add(t76, t677, t452 * t78) - math::mul_add(t453, t141, t206 * t1005)
-            + math::sub_mul(t444 * t177, t117, t680));
+    let t1069 = F::sub_mul(t464 * t261, t206, t480) - F::sub_mul(t76 * t670, t451, t285)
+        + (F::mul_add(t76, t677, t452 * t78) - F::mul_add(t453, t141, t206 * t1005)
+            + F::sub_mul(t444 * t177, t117, t680));
     let t1070 = -t1069;
     djd[9][4] = t1070;
-    let t1071 = math::sub_mul(t464 * t260, t203, t480)
-        - math::sub_mul(t73 * t670, t451, t286)
-        + (math::mul_add(t73, t677, t452 * t75) - math::mul_add(t453, t142, t203 * t1005)
-            + math::sub_mul(t444 * t176, t114, t680));
+    let t1071 = F::sub_mul(t464 * t260, t203, t480) - F::sub_mul(t73 * t670, t451, t286)
+        + (F::mul_add(t73, t677, t452 * t75) - F::mul_add(t453, t142, t203 * t1005)
+            + F::sub_mul(t444 * t176, t114, t680));
     let t1072 = -t1071;
     djd[10][4] = t1072;
-    let t1073 = math::sub_mul(t464 * t259, t200, t480)
-        - math::sub_mul(t70 * t670, t451, t287)
-        + (math::mul_add(t70, t677, t452 * t72) - math::mul_add(t453, t143, t200 * t1005)
-            + math::sub_mul(t444 * t175, t111, t680));
+    let t1073 = F::sub_mul(t464 * t259, t200, t480) - F::sub_mul(t70 * t670, t451, t287)
+        + (F::mul_add(t70, t677, t452 * t72) - F::mul_add(t453, t143, t200 * t1005)
+            + F::sub_mul(t444 * t175, t111, t680));
     let t1074 = -t1073;
     djd[11][4] = t1074;
-    let t1075 = math::sub_mul(t374 * t258, t197, t390)
-        - math::sub_mul(t67 * t645, t361, t288)
-        + (math::mul_add(t67, t657, t362 * t69) - math::mul_add(t363, t144, t197 * t987)
-            + math::sub_mul(t349 * t174, t108, t660));
+    let t1075 = F::sub_mul(t374 * t258, t197, t390) - F::sub_mul(t67 * t645, t361, t288)
+        + (F::mul_add(t67, t657, t362 * t69) - F::mul_add(t363, t144, t197 * t987)
+            + F::sub_mul(t349 * t174, t108, t660));
     let t1076 = -t1075;
     djd[12][4] = t1076;
-    let t1077 = math::sub_mul(t374 * t257, t194, t390)
-        - math::sub_mul(t64 * t645, t361, t289)
-        + (math::mul_add(t64, t657, t362 * t66) - math::mul_add(t363, t145, t194 * t987)
-            + math::sub_mul(t349 * t173, t105, t660));
+    let t1077 = F::sub_mul(t374 * t257, t194, t390) - F::sub_mul(t64 * t645, t361, t289)
+        + (F::mul_add(t64, t657, t362 * t66) - F::mul_add(t363, t145, t194 * t987)
+            + F::sub_mul(t349 * t173, t105, t660));
     let t1078 = -t1077;
     djd[13][4] = t1078;
-    let t1079 = math::sub_mul(t374 * t256, t191, t390)
-        - math::sub_mul(t61 * t645, t361, t290)
-        + (math::mul_add(t61, t657, t362 * t63) - math::mul_add(t363, t146, t191 * t987)
-            + math::sub_mul(t349 * t172, t102, t660));
+    let t1079 = F::sub_mul(t374 * t256, t191, t390) - F::sub_mul(t61 * t645, t361, t290)
+        + (F::mul_add(t61, t657, t362 * t63) - F::mul_add(t363, t146, t191 * t987)
+            + F::sub_mul(t349 * t172, t102, t660));
     let t1080 = -t1079;
     djd[14][4] = t1080;
-    let t1081 = math::mul_add(chart[0], t300, t299 * t255)
-        - math::sub_mul(chart[6] * t625, t305, t280)
-        + (math::sub_mul(t293 * t171, chart[3], t628)
-            - (math::mul_add(chart[6], t632, t306 * t60)
-                + math::mul_add(t297, t134, chart[0] * t964)));
+    let t1081 = F::mul_add(chart[0], t300, t299 * t255)
+        - F::sub_mul(chart[6] * t625, t305, t280)
+        + (F::sub_mul(t293 * t171, chart[3], t628)
+            - (F::mul_add(chart[6], t632, t306 * t60)
+                + F::mul_add(t297, t134, chart[0] * t964)));
     let t1082 = -t1081;
     djd[15][4] = t1082;
-    let t1083 = math::mul_add(chart[1], t300, t299 * t253)
-        - math::sub_mul(chart[7] * t625, t305, t281)
-        + (math::sub_mul(t293 * t169, chart[4], t628)
-            - (math::mul_add(chart[7], t632, t306 * t56)
-                + math::mul_add(t297, t137, chart[1] * t964)));
+    let t1083 = F::mul_add(chart[1], t300, t299 * t253)
+        - F::sub_mul(chart[7] * t625, t305, t281)
+        + (F::sub_mul(t293 * t169, chart[4], t628)
+            - (F::mul_add(chart[7], t632, t306 * t56)
+                + F::mul_add(t297, t137, chart[1] * t964)));
     let t1084 = -t1083;
     djd[16][4] = t1084;
-    let t1085 = math::mul_add(chart[2], t300, t299 * t251)
-        - math::sub_mul(chart[8] * t625, t305, t279)
-        + (math::sub_mul(t293 * t167, chart[5], t628)
-            - (math::mul_add(chart[8], t632, t306 * t52)
-                + math::mul_add(t297, t131, chart[2] * t964)));
+    let t1085 = F::mul_add(chart[2], t300, t299 * t251)
+        - F::sub_mul(chart[8] * t625, t305, t279)
+        + (F::sub_mul(t293 * t167, chart[5], t628)
+            - (F::mul_add(chart[8], t632, t306 * t52)
+                + F::mul_add(t297, t131, chart[2] * t964)));
     let t1086 = -t1085;
     djd[17][4] = t1086;
     let t1087 = (-0.08715597183289397) * t562;
-    let t1088 = math::mul_add(t12, t1087, t799 * t563);
-    let t1089 = math::sub_mul(t799 * t566, t11, t1087);
-    let t1090 = math::mul_add(t800, t565, t14 * t1088)
-        + math::mul_add(t801, t568, t13 * t1089);
-    let t1091 = math::sub_mul(t800 * t568, t13, t1088)
-        + math::sub_mul(t14 * t1089, t801, t565);
-    let t1092 = math::add_mul(
-        math::mul_add(55.0, t1088, 25.0 * t1090),
+    let t1088 = F::mul_add(t12, t1087, t799 * t563);
+    let t1089 = F::sub_mul(t799 * t566, t11, t1087);
+    let t1090 = F::mul_add(t800, t565, t14 * t1088)
+        + F::mul_add(t801, t568, t13 * t1089);
+    let t1091 = F::sub_mul(t800 * t568, t13, t1088)
+        + F::sub_mul(t14 * t1089, t801, t565);
+    let t1092 = F::add_mul(
+        F::mul_add(55.0, t1088, 25.0 * t1090),
         21.720689879586,
-        math::mul_add(t802, t565, t14 * t1090) + math::mul_add(t803, t568, t13 * t1091),
+        F::mul_add(t802, t565, t14 * t1090) + F::mul_add(t803, t568, t13 * t1091),
     );
-    let t1093 = -(math::mul_add(
-        math::sub_mul(t804 * t79, t787, t209),
+    let t1093 = -(F::mul_add(
+        F::sub_mul(t804 * t79, t787, t209),
         v_d[8],
         phi_d[8]
-            * (math::sub_mul(t787 * t262, t209, t798)
-                + math::add_mul(math::sub_mul(t804 * t81, t79, t1092), t793, t178)),
+            * (F::sub_mul(t787 * t262, t209, t798)
+                + F::add_mul(F::sub_mul(t804 * t81, t79, t1092), t793, t178)),
     )
-        + (math::mul_add(
-            math::sub_mul(t804 * t82, t787, t212),
+        + (F::mul_add(
+            F::sub_mul(t804 * t82, t787, t212),
             v_d[6],
             phi_d[6]
-                * (math::sub_mul(t787 * t263, t212, t798)
-                    + math::add_mul(math::sub_mul(t804 * t84, t82, t1092), t793, t179)),
+                * (F::sub_mul(t787 * t263, t212, t798)
+                    + F::add_mul(F::sub_mul(t804 * t84, t82, t1092), t793, t179)),
         )
-            + math::mul_add(
-                math::sub_mul(t804 * t85, t787, t215),
+            + F::mul_add(
+                F::sub_mul(t804 * t85, t787, t215),
                 v_d[7],
                 phi_d[7]
-                    * (math::sub_mul(t787 * t264, t215, t798)
-                        + math::add_mul(
-                            math::sub_mul(t804 * t87, t85, t1092),
-                            t793,
-                            t180,
-                        )),
+                    * (F::sub_mul(t787 * t264, t215, t798)
+                        + F::add_mul(F::sub_mul(t804 * t87, t85, t1092), t793, t180)),
             )));
     djd[27][4] = t1093;
     let t1094 = 25.0 * t699;
-    let t1095 = math::mul_add(t542, t568, t13 * t697)
-        + math::mul_add(t544, t565, t14 * t699);
-    let t1096 = math::add_mul(math::mul_add(55.0, t696, t1094), 21.720689879586, t1095);
-    let t1097 = -(math::mul_add(
-        math::sub_mul(t827 * t79, t816, t209),
+    let t1095 = F::mul_add(t542, t568, t13 * t697) + F::mul_add(t544, t565, t14 * t699);
+    let t1096 = F::add_mul(F::mul_add(55.0, t696, t1094), 21.720689879586, t1095);
+    let t1097 = -(F::mul_add(
+        F::sub_mul(t827 * t79, t816, t209),
         v_d[8],
         phi_d[8]
-            * (math::sub_mul(t816 * t262, t209, t824)
-                + math::add_mul(math::sub_mul(t827 * t81, t79, t1096), t819, t178)),
+            * (F::sub_mul(t816 * t262, t209, t824)
+                + F::add_mul(F::sub_mul(t827 * t81, t79, t1096), t819, t178)),
     )
-        + (math::mul_add(
-            math::sub_mul(t827 * t82, t816, t212),
+        + (F::mul_add(
+            F::sub_mul(t827 * t82, t816, t212),
             v_d[6],
             phi_d[6]
-                * (math::sub_mul(t816 * t263, t212, t824)
-                    + math::add_mul(math::sub_mul(t827 * t84, t82, t1096), t819, t179)),
+                * (F::sub_mul(t816 * t263, t212, t824)
+                    + F::add_mul(F::sub_mul(t827 * t84, t82, t1096), t819, t179)),
         )
-            + math::mul_add(
-                math::sub_mul(t827 * t85, t816, t215),
+            + F::mul_add(
+                F::sub_mul(t827 * t85, t816, t215),
                 v_d[7],
                 phi_d[7]
-                    * (math::sub_mul(t816 * t264, t215, t824)
-                        + math::add_mul(
-                            math::sub_mul(t827 * t87, t85, t1096),
-                            t819,
-                            t180,
-                        )),
+                    * (F::sub_mul(t816 * t264, t215, t824)
+                        + F::add_mul(F::sub_mul(t827 * t87, t85, t1096), t819, t180)),
             )));
     djd[28][4] = t1097;
-    let t1098 = math::add_mul(t1094, 43.441379759172, t1095);
-    let t1099 = -(math::mul_add(
-        math::sub_mul(t79 * t835, t832, t209),
+    let t1098 = F::add_mul(t1094, 43.441379759172, t1095);
+    let t1099 = -(F::mul_add(
+        F::sub_mul(t79 * t835, t832, t209),
         v_d[8],
         phi_d[8]
-            * (math::sub_mul(t832 * t262, t209, t834)
-                + math::add_mul(math::sub_mul(t835 * t81, t79, t1098), t833, t178)),
+            * (F::sub_mul(t832 * t262, t209, t834)
+                + F::add_mul(F::sub_mul(t835 * t81, t79, t1098), t833, t178)),
     )
-        + (math::mul_add(
-            math::sub_mul(t82 * t835, t832, t212),
+        + (F::mul_add(
+            F::sub_mul(t82 * t835, t832, t212),
             v_d[6],
             phi_d[6]
-                * (math::sub_mul(t832 * t263, t212, t834)
-                    + math::add_mul(math::sub_mul(t835 * t84, t82, t1098), t833, t179)),
+                * (F::sub_mul(t832 * t263, t212, t834)
+                    + F::add_mul(F::sub_mul(t835 * t84, t82, t1098), t833, t179)),
         )
-            + math::mul_add(
-                math::sub_mul(t85 * t835, t832, t215),
+            + F::mul_add(
+                F::sub_mul(t85 * t835, t832, t215),
                 v_d[7],
                 phi_d[7]
-                    * (math::sub_mul(t832 * t264, t215, t834)
-                        + math::add_mul(
-                            math::sub_mul(t835 * t87, t85, t1098),
-                            t833,
-                            t180,
-                        )),
+                    * (F::sub_mul(t832 * t264, t215, t834)
+                        + F::add_mul(F::sub_mul(t835 * t87, t85, t1098), t833, t180)),
             )));
     djd[29][4] = t1099;
-    let t1100 = -(math::sub_mul(
-        phi_d[11] * math::add_mul(math::sub_mul(t838 * t259, t200, t496), t843, t175),
+    let t1100 = -(F::sub_mul(
+        phi_d[11] * F::add_mul(F::sub_mul(t838 * t259, t200, t496), t843, t175),
         t838 * t200,
         v_d[11],
     )
-        + (math::sub_mul(
-            phi_d[10]
-                * math::add_mul(math::sub_mul(t838 * t260, t203, t496), t843, t176),
+        + (F::sub_mul(
+            phi_d[10] * F::add_mul(F::sub_mul(t838 * t260, t203, t496), t843, t176),
             t838 * t203,
             v_d[10],
         )
-            + math::sub_mul(
-                phi_d[9]
-                    * math::add_mul(math::sub_mul(t838 * t261, t206, t496), t843, t177),
+            + F::sub_mul(
+                phi_d[9] * F::add_mul(F::sub_mul(t838 * t261, t206, t496), t843, t177),
                 t838 * t206,
                 v_d[9],
             )));
     djd[30][4] = t1100;
     let t1101 = 25.0 * t674;
-    let t1102 = math::mul_add(t446, t472, t19 * t672)
-        + math::mul_add(t448, t469, t20 * t674);
-    let t1103 = math::add_mul(math::mul_add(55.0, t467, t1101), 24.250933602064, t1102);
-    let t1104 = -(math::mul_add(
-        math::sub_mul(t874 * t70, t861, t200),
+    let t1102 = F::mul_add(t446, t472, t19 * t672) + F::mul_add(t448, t469, t20 * t674);
+    let t1103 = F::add_mul(F::mul_add(55.0, t467, t1101), 24.250933602064, t1102);
+    let t1104 = -(F::mul_add(
+        F::sub_mul(t874 * t70, t861, t200),
         v_d[11],
         phi_d[11]
-            * (math::sub_mul(t861 * t259, t200, t870)
-                + math::sub_mul(math::sub_mul(t874 * t72, t70, t1103), t864, t175)),
+            * (F::sub_mul(t861 * t259, t200, t870)
+                + F::sub_mul(F::sub_mul(t874 * t72, t70, t1103), t864, t175)),
     )
-        + (math::mul_add(
-            math::sub_mul(t874 * t73, t861, t203),
+        + (F::mul_add(
+            F::sub_mul(t874 * t73, t861, t203),
             v_d[10],
             phi_d[10]
-                * (math::sub_mul(t861 * t260, t203, t870)
-                    + math::sub_mul(math::sub_mul(t874 * t75, t73, t1103), t864, t176)),
+                * (F::sub_mul(t861 * t260, t203, t870)
+                    + F::sub_mul(F::sub_mul(t874 * t75, t73, t1103), t864, t176)),
         )
-            + math::mul_add(
-                math::sub_mul(t874 * t76, t861, t206),
+            + F::mul_add(
+                F::sub_mul(t874 * t76, t861, t206),
                 v_d[9],
                 phi_d[9]
-                    * (math::sub_mul(t861 * t261, t206, t870)
-                        + math::sub_mul(
-                            math::sub_mul(t874 * t78, t76, t1103),
-                            t864,
-                            t177,
-                        )),
+                    * (F::sub_mul(t861 * t261, t206, t870)
+                        + F::sub_mul(F::sub_mul(t874 * t78, t76, t1103), t864, t177)),
             )));
     djd[31][4] = t1104;
-    let t1105 = math::add_mul(t1101, 48.501867204128, t1102);
-    let t1106 = -(math::mul_add(
-        math::sub_mul(t70 * t890, t886, t200),
+    let t1105 = F::add_mul(t1101, 48.501867204128, t1102);
+    let t1106 = -(F::mul_add(
+        F::sub_mul(t70 * t890, t886, t200),
         v_d[11],
         phi_d[11]
-            * (math::sub_mul(t886 * t259, t200, t889)
-                + math::sub_mul(math::sub_mul(t890 * t72, t70, t1105), t887, t175)),
+            * (F::sub_mul(t886 * t259, t200, t889)
+                + F::sub_mul(F::sub_mul(t890 * t72, t70, t1105), t887, t175)),
     )
-        + (math::mul_add(
-            math::sub_mul(t73 * t890, t886, t203),
+        + (F::mul_add(
+            F::sub_mul(t73 * t890, t886, t203),
             v_d[10],
             phi_d[10]
-                * (math::sub_mul(t886 * t260, t203, t889)
-                    + math::sub_mul(math::sub_mul(t890 * t75, t73, t1105), t887, t176)),
+                * (F::sub_mul(t886 * t260, t203, t889)
+                    + F::sub_mul(F::sub_mul(t890 * t75, t73, t1105), t887, t176)),
         )
-            + math::mul_add(
-                math::sub_mul(t76 * t890, t886, t206),
+            + F::mul_add(
+                F::sub_mul(t76 * t890, t886, t206),
                 v_d[9],
                 phi_d[9]
-                    * (math::sub_mul(t886 * t261, t206, t889)
-                        + math::sub_mul(
-                            math::sub_mul(t890 * t78, t76, t1105),
-                            t887,
-                            t177,
-                        )),
+                    * (F::sub_mul(t886 * t261, t206, t889)
+                        + F::sub_mul(F::sub_mul(t890 * t78, t76, t1105), t887, t177)),
             )));
     djd[32][4] = t1106;
     let t1107 = 0.08715597183289397 * t376;
-    let t1108 = math::mul_add(t24, t1107, t914 * t377);
-    let t1109 = math::sub_mul(t914 * t380, t23, t1107);
-    let t1110 = math::mul_add(t915, t379, t26 * t1108)
-        + math::mul_add(t916, t382, t25 * t1109);
-    let t1111 = math::sub_mul(t915 * t382, t25, t1108)
-        + math::sub_mul(t26 * t1109, t916, t379);
-    let t1112 = math::add_mul(
-        math::mul_add(55.0, t1108, 25.0 * t1110),
+    let t1108 = F::mul_add(t24, t1107, t914 * t377);
+    let t1109 = F::sub_mul(t914 * t380, t23, t1107);
+    let t1110 = F::mul_add(t915, t379, t26 * t1108)
+        + F::mul_add(t916, t382, t25 * t1109);
+    let t1111 = F::sub_mul(t915 * t382, t25, t1108)
+        + F::sub_mul(t26 * t1109, t916, t379);
+    let t1112 = F::add_mul(
+        F::mul_add(55.0, t1108, 25.0 * t1110),
         22.654299644451,
-        math::mul_add(t917, t379, t26 * t1110) + math::mul_add(t918, t382, t25 * t1111),
+        F::mul_add(t917, t379, t26 * t1110) + F::mul_add(t918, t382, t25 * t1111),
     );
-    let t1113 = -(math::mul_add(
-        math::sub_mul(t919 * t61, t902, t191),
+    let t1113 = -(F::mul_add(
+        F::sub_mul(t919 * t61, t902, t191),
         v_d[14],
         phi_d[14]
-            * (math::sub_mul(t902 * t256, t191, t913)
-                + math::add_mul(math::sub_mul(t919 * t63, t61, t1112), t908, t172)),
+            * (F::sub_mul(t902 * t256, t191, t913)
+                + F::add_mul(F::sub_mul(t919 * t63, t61, t1112), t908, t172)),
     )
-        + (math::mul_add(
-            math::sub_mul(t919 * t64, t902, t194),
+        + (F::mul_add(
+            F::sub_mul(t919 * t64, t902, t194),
             v_d[13],
             phi_d[13]
-                * (math::sub_mul(t902 * t257, t194, t913)
-                    + math::add_mul(math::sub_mul(t919 * t66, t64, t1112), t908, t173)),
+                * (F::sub_mul(t902 * t257, t194, t913)
+                    + F::add_mul(F::sub_mul(t919 * t66, t64, t1112), t908, t173)),
         )
-            + math::mul_add(
-                math::sub_mul(t919 * t67, t902, t197),
+            + F::mul_add(
+                F::sub_mul(t919 * t67, t902, t197),
                 v_d[12],
                 phi_d[12]
-                    * (math::sub_mul(t902 * t258, t197, t913)
-                        + math::add_mul(
-                            math::sub_mul(t919 * t69, t67, t1112),
-                            t908,
-                            t174,
-                        )),
+                    * (F::sub_mul(t902 * t258, t197, t913)
+                        + F::add_mul(F::sub_mul(t919 * t69, t67, t1112), t908, t174)),
             )));
     djd[33][4] = t1113;
     let t1114 = 25.0 * t654;
-    let t1115 = math::mul_add(t356, t382, t25 * t652)
-        + math::mul_add(t358, t379, t26 * t654);
-    let t1116 = math::add_mul(math::mul_add(55.0, t651, t1114), 22.654299644451, t1115);
-    let t1117 = -(math::mul_add(
-        math::sub_mul(t942 * t61, t931, t191),
+    let t1115 = F::mul_add(t356, t382, t25 * t652) + F::mul_add(t358, t379, t26 * t654);
+    let t1116 = F::add_mul(F::mul_add(55.0, t651, t1114), 22.654299644451, t1115);
+    let t1117 = -(F::mul_add(
+        F::sub_mul(t942 * t61, t931, t191),
         v_d[14],
         phi_d[14]
-            * (math::sub_mul(t931 * t256, t191, t939)
-                + math::add_mul(math::sub_mul(t942 * t63, t61, t1116), t934, t172)),
+            * (F::sub_mul(t931 * t256, t191, t939)
+                + F::add_mul(F::sub_mul(t942 * t63, t61, t1116), t934, t172)),
     )
-        + (math::mul_add(
-            math::sub_mul(t942 * t64, t931, t194),
+        + (F::mul_add(
+            F::sub_mul(t942 * t64, t931, t194),
             v_d[13],
             phi_d[13]
-                * (math::sub_mul(t931 * t257, t194, t939)
-                    + math::add_mul(math::sub_mul(t942 * t66, t64, t1116), t934, t173)),
+                * (F::sub_mul(t931 * t257, t194, t939)
+                    + F::add_mul(F::sub_mul(t942 * t66, t64, t1116), t934, t173)),
         )
-            + math::mul_add(
-                math::sub_mul(t942 * t67, t931, t197),
+            + F::mul_add(
+                F::sub_mul(t942 * t67, t931, t197),
                 v_d[12],
                 phi_d[12]
-                    * (math::sub_mul(t931 * t258, t197, t939)
-                        + math::add_mul(
-                            math::sub_mul(t942 * t69, t67, t1116),
-                            t934,
-                            t174,
-                        )),
+                    * (F::sub_mul(t931 * t258, t197, t939)
+                        + F::add_mul(F::sub_mul(t942 * t69, t67, t1116), t934, t174)),
             )));
     djd[34][4] = t1117;
-    let t1118 = math::add_mul(t1114, 45.308599288902, t1115);
-    let t1119 = -(math::mul_add(
-        math::sub_mul(t61 * t950, t947, t191),
+    let t1118 = F::add_mul(t1114, 45.308599288902, t1115);
+    let t1119 = -(F::mul_add(
+        F::sub_mul(t61 * t950, t947, t191),
         v_d[14],
         phi_d[14]
-            * (math::sub_mul(t947 * t256, t191, t949)
-                + math::add_mul(math::sub_mul(t950 * t63, t61, t1118), t948, t172)),
+            * (F::sub_mul(t947 * t256, t191, t949)
+                + F::add_mul(F::sub_mul(t950 * t63, t61, t1118), t948, t172)),
     )
-        + (math::mul_add(
-            math::sub_mul(t64 * t950, t947, t194),
+        + (F::mul_add(
+            F::sub_mul(t64 * t950, t947, t194),
             v_d[13],
             phi_d[13]
-                * (math::sub_mul(t947 * t257, t194, t949)
-                    + math::add_mul(math::sub_mul(t950 * t66, t64, t1118), t948, t173)),
+                * (F::sub_mul(t947 * t257, t194, t949)
+                    + F::add_mul(F::sub_mul(t950 * t66, t64, t1118), t948, t173)),
         )
-            + math::mul_add(
-                math::sub_mul(t67 * t950, t947, t197),
+            + F::mul_add(
+                F::sub_mul(t67 * t950, t947, t197),
                 v_d[12],
                 phi_d[12]
-                    * (math::sub_mul(t947 * t258, t197, t949)
-                        + math::add_mul(
-                            math::sub_mul(t950 * t69, t67, t1118),
-                            t948,
-                            t174,
-                        )),
+                    * (F::sub_mul(t947 * t258, t197, t949)
+                        + F::add_mul(F::sub_mul(t950 * t69, t67, t1118), t948, t174)),
             )));
     djd[35][4] = t1119;
     djd[0][5] = t128;
@@ -12047,87 +11710,87 @@ fn kernel_directional_origin(
     let t1121 = t630 - t133;
     let t1122 = (-44.0) * t1121;
     let t1123 = t629 - t130;
-    let t1124 = math::mul_sub(chart[2], t623, t962);
-    let t1125 = math::mul_sub(chart[0], t623, t958);
+    let t1124 = F::mul_sub(chart[2], t623, t962);
+    let t1125 = F::mul_sub(chart[0], t623, t958);
     let t1126 = (-44.0) * t1125;
     let t1127 = t965 - t98;
     let t1128 = (-44.0) * t1127;
     let t1129 = t970 - t94;
     let t1130 = t638 - t136;
-    let t1131 = math::mul_sub(chart[1], t623, t975);
-    let t1132 = math::mul_add(
+    let t1131 = F::mul_sub(chart[1], t623, t975);
+    let t1132 = F::mul_add(
         (-16.6230049197588),
         t1123,
-        math::mul_add(39.01881117952567, t1121, 11.713526151251845 * t1130),
+        F::mul_add(39.01881117952567, t1121, 11.713526151251845 * t1130),
     );
-    let t1133 = math::mul_add(
+    let t1133 = F::mul_add(
         (-16.6230049197588),
         t1124,
-        math::mul_add(39.01881117952567, t1125, 11.713526151251845 * t1131),
+        F::mul_add(39.01881117952567, t1125, 11.713526151251845 * t1131),
     );
-    let t1134 = math::mul_add(
+    let t1134 = F::mul_add(
         (-16.6230049197588),
         t1120,
-        math::mul_add(39.01881117952567, t1127, 11.713526151251845 * t1129),
+        F::mul_add(39.01881117952567, t1127, 11.713526151251845 * t1129),
     );
-    let t1135 = math::mul_add(
+    let t1135 = F::mul_add(
         (-19.021210156183656),
         t1123,
-        math::mul_add(38.456829226812346, t1121, (-9.760360569034525) * t1130),
+        F::mul_add(38.456829226812346, t1121, (-9.760360569034525) * t1130),
     );
-    let t1136 = math::mul_add(
+    let t1136 = F::mul_add(
         (-19.021210156183656),
         t1124,
-        math::mul_add(38.456829226812346, t1125, (-9.760360569034525) * t1131),
+        F::mul_add(38.456829226812346, t1125, (-9.760360569034525) * t1131),
     );
-    let t1137 = math::mul_add(
+    let t1137 = F::mul_add(
         (-19.021210156183656),
         t1120,
-        math::mul_add(38.456829226812346, t1127, (-9.760360569034525) * t1129),
+        F::mul_add(38.456829226812346, t1127, (-9.760360569034525) * t1129),
     );
-    let t1138 = math::mul_add(
+    let t1138 = F::mul_add(
         (-10.6184472312207),
         t1123,
-        math::mul_add(37.34817844052871, t1121, (-20.697455530473984) * t1130),
+        F::mul_add(37.34817844052871, t1121, (-20.697455530473984) * t1130),
     );
-    let t1139 = math::mul_add(
+    let t1139 = F::mul_add(
         (-10.6184472312207),
         t1124,
-        math::mul_add(37.34817844052871, t1125, (-20.697455530473984) * t1131),
+        F::mul_add(37.34817844052871, t1125, (-20.697455530473984) * t1131),
     );
-    let t1140 = math::mul_add(
+    let t1140 = F::mul_add(
         (-10.6184472312207),
         t1120,
-        math::mul_add(37.34817844052871, t1127, (-20.697455530473984) * t1129),
+        F::mul_add(37.34817844052871, t1127, (-20.697455530473984) * t1129),
     );
-    let t1141 = math::sub_mul(
+    let t1141 = F::sub_mul(
         phi_d[14]
-            * math::sub_mul(
+            * F::sub_mul(
                 t337
-                    + math::mul_add(
+                    + F::mul_add(
                         t349,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.0893300734018831),
                             t1120,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.08680752899466702),
                                 t1127,
                                 (-0.9922119687324148) * t1129,
                             ),
                         ),
-                        math::add_mul(
-                            math::mul_add(
+                        F::add_mul(
+                            F::mul_add(
                                 t191,
                                 t1132,
                                 t984
-                                    + math::sub_mul(
-                                        math::add_mul(
-                                            math::sub_mul(
+                                    + F::sub_mul(
+                                        F::add_mul(
+                                            F::sub_mul(
                                                 t374
-                                                    * math::mul_add(
+                                                    * F::mul_add(
                                                         (-0.0893300734018831),
                                                         t1124,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.08680752899466702),
                                                             t1125,
                                                             (-0.9922119687324148) * t1131,
@@ -12137,13 +11800,13 @@ fn kernel_directional_origin(
                                                 t1133,
                                             ),
                                             2.0,
-                                            math::mul_add(t102, t1051, t336 * t101),
+                                            F::mul_add(t102, t1051, t336 * t101),
                                         ) - t988,
                                         t362,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.0893300734018831),
                                             t1123,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.08680752899466702),
                                                 t1121,
                                                 (-0.9922119687324148) * t1130,
@@ -12152,7 +11815,7 @@ fn kernel_directional_origin(
                                     ),
                             ),
                             (-2.0),
-                            math::mul_add(t191, t736, t361 * t193),
+                            F::mul_add(t191, t736, t361 * t193),
                         ) - t407,
                     ),
                 t102,
@@ -12161,34 +11824,34 @@ fn kernel_directional_origin(
         t409 + (t991 + (t990 + t411)),
         v_d[14],
     )
-        + (math::sub_mul(
+        + (F::sub_mul(
             phi_d[13]
-                * math::sub_mul(
+                * F::sub_mul(
                     t413
-                        + math::mul_add(
+                        + F::mul_add(
                             t349,
-                            math::mul_add(
+                            F::mul_add(
                                 0.425870570179891,
                                 t1120,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.9038665743394196),
                                     t1127,
                                     0.04073663273488348 * t1129,
                                 ),
                             ),
-                            math::add_mul(
-                                math::mul_add(
+                            F::add_mul(
+                                F::mul_add(
                                     t194,
                                     t1132,
                                     t992
-                                        + math::sub_mul(
-                                            math::add_mul(
-                                                math::sub_mul(
+                                        + F::sub_mul(
+                                            F::add_mul(
+                                                F::sub_mul(
                                                     t374
-                                                        * math::mul_add(
+                                                        * F::mul_add(
                                                             0.425870570179891,
                                                             t1124,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.9038665743394196),
                                                                 t1125,
                                                                 0.04073663273488348 * t1131,
@@ -12198,13 +11861,13 @@ fn kernel_directional_origin(
                                                     t1133,
                                                 ),
                                                 2.0,
-                                                math::mul_add(t105, t1051, t336 * t104),
+                                                F::mul_add(t105, t1051, t336 * t104),
                                             ) - t994,
                                             t362,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.425870570179891,
                                                 t1123,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.9038665743394196),
                                                     t1121,
                                                     0.04073663273488348 * t1130,
@@ -12213,7 +11876,7 @@ fn kernel_directional_origin(
                                         ),
                                 ),
                                 (-2.0),
-                                math::mul_add(t194, t736, t361 * t196),
+                                F::mul_add(t194, t736, t361 * t196),
                             ) - t417,
                         ),
                     t105,
@@ -12222,34 +11885,34 @@ fn kernel_directional_origin(
             t418 + (t996 + (t995 + t420)),
             v_d[13],
         )
-            + (math::sub_mul(
+            + (F::sub_mul(
                 phi_d[12]
-                    * math::sub_mul(
+                    * F::sub_mul(
                         t422
-                            + math::mul_add(
+                            + F::mul_add(
                                 t349,
-                                math::mul_add(
+                                F::mul_add(
                                     0.9003634796240176,
                                     t1120,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.41891487047103276,
                                         t1127,
                                         (-0.11771123930011526) * t1129,
                                     ),
                                 ),
-                                math::add_mul(
-                                    math::mul_add(
+                                F::add_mul(
+                                    F::mul_add(
                                         t197,
                                         t1132,
                                         t997
-                                            + math::sub_mul(
-                                                math::add_mul(
-                                                    math::sub_mul(
+                                            + F::sub_mul(
+                                                F::add_mul(
+                                                    F::sub_mul(
                                                         t374
-                                                            * math::mul_add(
+                                                            * F::mul_add(
                                                                 0.9003634796240176,
                                                                 t1124,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.41891487047103276,
                                                                     t1125,
                                                                     (-0.11771123930011526) * t1131,
@@ -12259,13 +11922,13 @@ fn kernel_directional_origin(
                                                         t1133,
                                                     ),
                                                     2.0,
-                                                    math::mul_add(t336, t107, t108 * t1051),
+                                                    F::mul_add(t336, t107, t108 * t1051),
                                                 ) - t999,
                                                 t362,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.9003634796240176,
                                                     t1123,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.41891487047103276,
                                                         t1121,
                                                         (-0.11771123930011526) * t1130,
@@ -12274,7 +11937,7 @@ fn kernel_directional_origin(
                                             ),
                                     ),
                                     (-2.0),
-                                    math::mul_add(t361, t199, t197 * t736),
+                                    F::mul_add(t361, t199, t197 * t736),
                                 ) - t426,
                             ),
                         t108,
@@ -12283,27 +11946,27 @@ fn kernel_directional_origin(
                 t427 + (t1001 + (t1000 + t429)),
                 v_d[12],
             )
-                + (math::sub_mul(
+                + (F::sub_mul(
                     phi_d[11]
-                        * math::sub_mul(
+                        * F::sub_mul(
                             t432
-                                + math::mul_add(
+                                + F::mul_add(
                                     t444,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.986234434630257),
                                         t1129,
                                         (-0.16535307662555715) * t1120,
                                     ),
-                                    math::add_mul(
-                                        math::mul_add(
+                                    F::add_mul(
+                                        F::mul_add(
                                             t200,
                                             t1135,
                                             t1002
-                                                + math::sub_mul(
-                                                    math::add_mul(
-                                                        math::sub_mul(
+                                                + F::sub_mul(
+                                                    F::add_mul(
+                                                        F::sub_mul(
                                                             t464
-                                                                * math::mul_add(
+                                                                * F::mul_add(
                                                                     (-0.986234434630257),
                                                                     t1131,
                                                                     (-0.16535307662555715) * t1124,
@@ -12312,10 +11975,10 @@ fn kernel_directional_origin(
                                                             t1136,
                                                         ),
                                                         2.0,
-                                                        math::mul_add(t111, t1055, t431 * t110),
+                                                        F::mul_add(t111, t1055, t431 * t110),
                                                     ) - t1006,
                                                     t452,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.986234434630257),
                                                         t1130,
                                                         (-0.16535307662555715) * t1123,
@@ -12323,7 +11986,7 @@ fn kernel_directional_origin(
                                                 ),
                                         ),
                                         (-2.0),
-                                        math::mul_add(t200, t745, t451 * t202),
+                                        F::mul_add(t200, t745, t451 * t202),
                                     ) - t498,
                                 ),
                             t111,
@@ -12332,34 +11995,34 @@ fn kernel_directional_origin(
                     t500 + (t1009 + (t1008 + t502)),
                     v_d[11],
                 )
-                    + (math::sub_mul(
+                    + (F::sub_mul(
                         phi_d[10]
-                            * math::sub_mul(
+                            * F::sub_mul(
                                 t504
-                                    + math::mul_add(
+                                    + F::mul_add(
                                         t444,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.4015947244177938,
                                             t1120,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.9133389886985845),
                                                 t1127,
                                                 (-0.06733178330360207) * t1129,
                                             ),
                                         ),
-                                        math::add_mul(
-                                            math::mul_add(
+                                        F::add_mul(
+                                            F::mul_add(
                                                 t203,
                                                 t1135,
                                                 t1010
-                                                    + math::sub_mul(
-                                                        math::add_mul(
-                                                            math::sub_mul(
+                                                    + F::sub_mul(
+                                                        F::add_mul(
+                                                            F::sub_mul(
                                                                 t464
-                                                                    * math::mul_add(
+                                                                    * F::mul_add(
                                                                         0.4015947244177938,
                                                                         t1124,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.9133389886985845),
                                                                             t1125,
                                                                             (-0.06733178330360207) * t1131,
@@ -12369,13 +12032,13 @@ fn kernel_directional_origin(
                                                                 t1136,
                                                             ),
                                                             2.0,
-                                                            math::mul_add(t114, t1055, t431 * t113),
+                                                            F::mul_add(t114, t1055, t431 * t113),
                                                         ) - t1012,
                                                         t452,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.4015947244177938,
                                                             t1123,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.9133389886985845),
                                                                 t1121,
                                                                 (-0.06733178330360207) * t1130,
@@ -12384,7 +12047,7 @@ fn kernel_directional_origin(
                                                     ),
                                             ),
                                             (-2.0),
-                                            math::mul_add(t203, t745, t451 * t205),
+                                            F::mul_add(t203, t745, t451 * t205),
                                         ) - t508,
                                     ),
                                 t114,
@@ -12393,34 +12056,34 @@ fn kernel_directional_origin(
                         t509 + (t1014 + (t1013 + t511)),
                         v_d[10],
                     )
-                        + (math::sub_mul(
+                        + (F::sub_mul(
                             phi_d[9]
-                                * math::sub_mul(
+                                * F::sub_mul(
                                     t513
-                                        + math::mul_add(
+                                        + F::mul_add(
                                             t444,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.900766361144919,
                                                 t1120,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.4072000635106128,
                                                     t1127,
                                                     (-0.1510234117833859) * t1129,
                                                 ),
                                             ),
-                                            math::add_mul(
-                                                math::mul_add(
+                                            F::add_mul(
+                                                F::mul_add(
                                                     t206,
                                                     t1135,
                                                     t1015
-                                                        + math::sub_mul(
-                                                            math::add_mul(
-                                                                math::sub_mul(
+                                                        + F::sub_mul(
+                                                            F::add_mul(
+                                                                F::sub_mul(
                                                                     t464
-                                                                        * math::mul_add(
+                                                                        * F::mul_add(
                                                                             0.900766361144919,
                                                                             t1124,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 0.4072000635106128,
                                                                                 t1125,
                                                                                 (-0.1510234117833859) * t1131,
@@ -12430,13 +12093,13 @@ fn kernel_directional_origin(
                                                                     t1136,
                                                                 ),
                                                                 2.0,
-                                                                math::mul_add(t431, t116, t117 * t1055),
+                                                                F::mul_add(t431, t116, t117 * t1055),
                                                             ) - t1017,
                                                             t452,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 0.900766361144919,
                                                                 t1123,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.4072000635106128,
                                                                     t1121,
                                                                     (-0.1510234117833859) * t1130,
@@ -12445,7 +12108,7 @@ fn kernel_directional_origin(
                                                         ),
                                                 ),
                                                 (-2.0),
-                                                math::mul_add(t451, t208, t206 * t745),
+                                                F::mul_add(t451, t208, t206 * t745),
                                             ) - t517,
                                         ),
                                     t117,
@@ -12454,34 +12117,34 @@ fn kernel_directional_origin(
                             t518 + (t1019 + (t1018 + t520)),
                             v_d[9],
                         )
-                            + (math::sub_mul(
+                            + (F::sub_mul(
                                 phi_d[8]
-                                    * math::sub_mul(
+                                    * F::sub_mul(
                                         t523
-                                            + math::mul_add(
+                                            + F::mul_add(
                                                 t535,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.18681771842270464,
                                                     t1120,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.08562155564165215,
                                                         t1127,
                                                         (-0.9786562671810969) * t1129,
                                                     ),
                                                 ),
-                                                math::add_mul(
-                                                    math::mul_add(
+                                                F::add_mul(
+                                                    F::mul_add(
                                                         t209,
                                                         t1138,
                                                         t1020
-                                                            + math::sub_mul(
-                                                                math::add_mul(
-                                                                    math::sub_mul(
+                                                            + F::sub_mul(
+                                                                F::add_mul(
+                                                                    F::sub_mul(
                                                                         t560
-                                                                            * math::mul_add(
+                                                                            * F::mul_add(
                                                                                 0.18681771842270464,
                                                                                 t1124,
-                                                                                math::mul_add(
+                                                                                F::mul_add(
                                                                                     0.08562155564165215,
                                                                                     t1125,
                                                                                     (-0.9786562671810969) * t1131,
@@ -12491,13 +12154,13 @@ fn kernel_directional_origin(
                                                                         t1139,
                                                                     ),
                                                                     2.0,
-                                                                    math::mul_add(t120, t1059, t522 * t119),
+                                                                    F::mul_add(t120, t1059, t522 * t119),
                                                                 ) - t1024,
                                                                 t548,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.18681771842270464,
                                                                     t1123,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.08562155564165215,
                                                                         t1121,
                                                                         (-0.9786562671810969) * t1130,
@@ -12506,7 +12169,7 @@ fn kernel_directional_origin(
                                                             ),
                                                     ),
                                                     (-2.0),
-                                                    math::mul_add(t209, t754, t547 * t211),
+                                                    F::mul_add(t209, t754, t547 * t211),
                                                 ) - t593,
                                             ),
                                         t120,
@@ -12515,34 +12178,34 @@ fn kernel_directional_origin(
                                 t595 + (t1027 + (t1026 + t597)),
                                 v_d[8],
                             )
-                                + (math::sub_mul(
+                                + (F::sub_mul(
                                     phi_d[6]
-                                        * math::sub_mul(
+                                        * F::sub_mul(
                                             t599
-                                                + math::mul_add(
+                                                + F::mul_add(
                                                     t535,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.9055432292255644,
                                                         t1120,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.37124981964090104,
                                                             t1127,
                                                             0.20534125601139 * t1129,
                                                         ),
                                                     ),
-                                                    math::add_mul(
-                                                        math::mul_add(
+                                                    F::add_mul(
+                                                        F::mul_add(
                                                             t212,
                                                             t1138,
                                                             t1028
-                                                                + math::sub_mul(
-                                                                    math::add_mul(
-                                                                        math::sub_mul(
+                                                                + F::sub_mul(
+                                                                    F::add_mul(
+                                                                        F::sub_mul(
                                                                             t560
-                                                                                * math::mul_add(
+                                                                                * F::mul_add(
                                                                                     0.9055432292255644,
                                                                                     t1124,
-                                                                                    math::mul_add(
+                                                                                    F::mul_add(
                                                                                         0.37124981964090104,
                                                                                         t1125,
                                                                                         0.20534125601139 * t1131,
@@ -12552,13 +12215,13 @@ fn kernel_directional_origin(
                                                                             t1139,
                                                                         ),
                                                                         2.0,
-                                                                        math::mul_add(t522, t122, t123 * t1059),
+                                                                        F::mul_add(t522, t122, t123 * t1059),
                                                                     ) - t1030,
                                                                     t548,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.9055432292255644,
                                                                         t1123,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.37124981964090104,
                                                                             t1121,
                                                                             0.20534125601139 * t1130,
@@ -12567,7 +12230,7 @@ fn kernel_directional_origin(
                                                                 ),
                                                         ),
                                                         (-2.0),
-                                                        math::mul_add(t547, t214, t212 * t754),
+                                                        F::mul_add(t547, t214, t212 * t754),
                                                     ) - t603,
                                                 ),
                                             t123,
@@ -12576,34 +12239,34 @@ fn kernel_directional_origin(
                                     t604 + (t1032 + (t1031 + t606)),
                                     v_d[6],
                                 )
-                                    + math::sub_mul(
+                                    + F::sub_mul(
                                         phi_d[7]
-                                            * math::sub_mul(
+                                            * F::sub_mul(
                                                 t608
-                                                    + math::mul_add(
+                                                    + F::mul_add(
                                                         t535,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.3809076004585256,
                                                             t1120,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.9245769414311076),
                                                                 t1127,
                                                                 (-0.008177975716904276) * t1129,
                                                             ),
                                                         ),
-                                                        math::add_mul(
-                                                            math::mul_add(
+                                                        F::add_mul(
+                                                            F::mul_add(
                                                                 t215,
                                                                 t1138,
                                                                 t1033
-                                                                    + math::sub_mul(
-                                                                        math::add_mul(
-                                                                            math::sub_mul(
+                                                                    + F::sub_mul(
+                                                                        F::add_mul(
+                                                                            F::sub_mul(
                                                                                 t560
-                                                                                    * math::mul_add(
+                                                                                    * F::mul_add(
                                                                                         0.3809076004585256,
                                                                                         t1124,
-                                                                                        math::mul_add(
+                                                                                        F::mul_add(
                                                                                             (-0.9245769414311076),
                                                                                             t1125,
                                                                                             (-0.008177975716904276) * t1131,
@@ -12613,13 +12276,13 @@ fn kernel_directional_origin(
                                                                                 t1139,
                                                                             ),
                                                                             2.0,
-                                                                            math::mul_add(t126, t1059, t522 * t125),
+                                                                            F::mul_add(t126, t1059, t522 * t125),
                                                                         ) - t1035,
                                                                         t548,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.3809076004585256,
                                                                             t1123,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 (-0.9245769414311076),
                                                                                 t1121,
                                                                                 (-0.008177975716904276) * t1130,
@@ -12628,7 +12291,7 @@ fn kernel_directional_origin(
                                                                     ),
                                                             ),
                                                             (-2.0),
-                                                            math::mul_add(t215, t754, t547 * t217),
+                                                            F::mul_add(t215, t754, t547 * t217),
                                                         ) - t612,
                                                     ),
                                                 t126,
@@ -12637,32 +12300,32 @@ fn kernel_directional_origin(
                                         t613 + (t1037 + (t1036 + t615)),
                                         v_d[7],
                                     ))))))));
-    let t1142 = -(math::sub_mul(
+    let t1142 = -(F::sub_mul(
         phi_d[17]
-            * math::sub_mul(
+            * F::sub_mul(
                 t292
-                    + math::mul_add(
+                    + F::mul_add(
                         t293,
                         t1120,
                         t296
-                            + math::add_mul(
-                                math::mul_add(
+                            + F::add_mul(
+                                F::mul_add(
                                     chart[2],
                                     t1122,
                                     t956
-                                        + math::mul_add(
+                                        + F::mul_add(
                                             t306,
                                             t1123,
                                             t957
-                                                + math::add_mul(
-                                                    math::sub_mul(t299 * t1124, chart[8], t1126),
+                                                + F::add_mul(
+                                                    F::sub_mul(t299 * t1124, chart[8], t1126),
                                                     2.0,
-                                                    math::mul_add(t291, t91, chart[5] * t1043),
+                                                    F::mul_add(t291, t91, chart[5] * t1043),
                                                 ),
                                         ),
                                 ),
                                 (-2.0),
-                                math::mul_add(t305, t184, chart[2] * t717),
+                                F::mul_add(t305, t184, chart[2] * t717),
                             ),
                     ),
                 chart[5],
@@ -12671,32 +12334,32 @@ fn kernel_directional_origin(
         t312 + (t968 + (t314 - t969)),
         v_d[17],
     )
-        + (math::sub_mul(
+        + (F::sub_mul(
             phi_d[16]
-                * math::sub_mul(
+                * F::sub_mul(
                     t316
-                        + math::mul_add(
+                        + F::mul_add(
                             t293,
                             t1129,
                             t318
-                                + math::add_mul(
-                                    math::mul_add(
+                                + F::add_mul(
+                                    F::mul_add(
                                         chart[1],
                                         t1122,
                                         t972
-                                            + math::mul_add(
+                                            + F::mul_add(
                                                 t306,
                                                 t1130,
                                                 t973
-                                                    + math::add_mul(
-                                                        math::sub_mul(t299 * t1131, chart[7], t1126),
+                                                    + F::add_mul(
+                                                        F::sub_mul(t299 * t1131, chart[7], t1126),
                                                         2.0,
-                                                        math::mul_add(t291, t95, chart[4] * t1043),
+                                                        F::mul_add(t291, t95, chart[4] * t1043),
                                                     ),
                                             ),
                                     ),
                                     (-2.0),
-                                    math::mul_add(t305, t187, chart[1] * t717),
+                                    F::mul_add(t305, t187, chart[1] * t717),
                                 ),
                         ),
                     chart[4],
@@ -12705,32 +12368,32 @@ fn kernel_directional_origin(
             t323 + (t977 + (t325 - t978)),
             v_d[16],
         )
-            + (math::sub_mul(
+            + (F::sub_mul(
                 phi_d[15]
-                    * math::sub_mul(
+                    * F::sub_mul(
                         t327
-                            + math::mul_add(
+                            + F::mul_add(
                                 t293,
                                 t1127,
                                 t328
-                                    + math::add_mul(
-                                        math::mul_add(
+                                    + F::add_mul(
+                                        F::mul_add(
                                             chart[0],
                                             t1122,
                                             t979
-                                                + math::mul_add(
+                                                + F::mul_add(
                                                     t306,
                                                     t1121,
                                                     t980
-                                                        + math::add_mul(
-                                                            math::sub_mul(t299 * t1125, chart[6], t1126),
+                                                        + F::add_mul(
+                                                            F::sub_mul(t299 * t1125, chart[6], t1126),
                                                             2.0,
-                                                            math::mul_add(t291, t99, chart[3] * t1043),
+                                                            F::mul_add(t291, t99, chart[3] * t1043),
                                                         ),
                                                 ),
                                         ),
                                         (-2.0),
-                                        math::mul_add(t305, t190, chart[0] * t717),
+                                        F::mul_add(t305, t190, chart[0] * t717),
                                     ),
                             ),
                         chart[3],
@@ -12740,1225 +12403,1153 @@ fn kernel_directional_origin(
                 v_d[15],
             ) + t1141)));
     djd[5][5] = t1142;
-    let t1143 = math::sub_mul(t560 * t276, t82, t751)
-        + (math::sub_mul(t548 * t122, t123, t702)
-            - math::sub_mul(t212 * t1059, t522, t138)
-            + (math::mul_add(t212, t592, t535 * t214)
-                - math::mul_add(t547, t225, t123 * t754)));
+    let t1143 = F::sub_mul(t560 * t276, t82, t751)
+        + (F::sub_mul(t548 * t122, t123, t702) - F::sub_mul(t212 * t1059, t522, t138)
+            + (F::mul_add(t212, t592, t535 * t214)
+                - F::mul_add(t547, t225, t123 * t754)));
     let t1144 = -t1143;
     djd[6][5] = t1144;
-    let t1145 = math::sub_mul(t560 * t277, t85, t751)
-        + (math::sub_mul(t548 * t125, t126, t702)
-            - math::sub_mul(t215 * t1059, t522, t139)
-            + (math::mul_add(t215, t592, t535 * t217)
-                - math::mul_add(t547, t226, t126 * t754)));
+    let t1145 = F::sub_mul(t560 * t277, t85, t751)
+        + (F::sub_mul(t548 * t125, t126, t702) - F::sub_mul(t215 * t1059, t522, t139)
+            + (F::mul_add(t215, t592, t535 * t217)
+                - F::mul_add(t547, t226, t126 * t754)));
     let t1146 = -t1145;
     djd[7][5] = t1146;
-    let t1147 = math::sub_mul(t560 * t275, t79, t751)
-        + (math::sub_mul(t548 * t119, t120, t702)
-            - math::sub_mul(t209 * t1059, t522, t140)
-            + (math::mul_add(t209, t592, t535 * t211)
-                - math::mul_add(t547, t227, t120 * t754)));
+    let t1147 = F::sub_mul(t560 * t275, t79, t751)
+        + (F::sub_mul(t548 * t119, t120, t702) - F::sub_mul(t209 * t1059, t522, t140)
+            + (F::mul_add(t209, t592, t535 * t211)
+                - F::mul_add(t547, t227, t120 * t754)));
     let t1148 = -t1147;
     djd[8][5] = t1148;
-    let t1149 = math::sub_mul(t464 * t274, t76, t742)
-        + (math::sub_mul(t452 * t116, t117, t677)
-            - math::sub_mul(t206 * t1055, t431, t141)
-            + (math::mul_add(t206, t497, t444 * t208)
-                - math::mul_add(t451, t228, t117 * t745)));
+    let t1149 = F::sub_mul(t464 * t274, t76, t742)
+        + (F::sub_mul(t452 * t116, t117, t677) - F::sub_mul(t206 * t1055, t431, t141)
+            + (F::mul_add(t206, t497, t444 * t208)
+                - F::mul_add(t451, t228, t117 * t745)));
     let t1150 = -t1149;
     djd[9][5] = t1150;
-    let t1151 = math::sub_mul(t464 * t273, t73, t742)
-        + (math::sub_mul(t452 * t113, t114, t677)
-            - math::sub_mul(t203 * t1055, t431, t142)
-            + (math::mul_add(t203, t497, t444 * t205)
-                - math::mul_add(t451, t229, t114 * t745)));
+    let t1151 = F::sub_mul(t464 * t273, t73, t742)
+        + (F::sub_mul(t452 * t113, t114, t677) - F::sub_mul(t203 * t1055, t431, t142)
+            + (F::mul_add(t203, t497, t444 * t205)
+                - F::mul_add(t451, t229, t114 * t745)));
     let t1152 = -t1151;
     djd[10][5] = t1152;
-    let t1153 = math::sub_mul(t464 * t272, t70, t742)
-        + (math::sub_mul(t452 * t110, t111, t677)
-            - math::sub_mul(t200 * t1055, t431, t143)
-            + (math::mul_add(t200, t497, t444 * t202)
-                - math::mul_add(t451, t230, t111 * t745)));
+    let t1153 = F::sub_mul(t464 * t272, t70, t742)
+        + (F::sub_mul(t452 * t110, t111, t677) - F::sub_mul(t200 * t1055, t431, t143)
+            + (F::mul_add(t200, t497, t444 * t202)
+                - F::mul_add(t451, t230, t111 * t745)));
     let t1154 = -t1153;
     djd[11][5] = t1154;
-    let t1155 = math::sub_mul(t374 * t271, t67, t733)
-        + (math::sub_mul(t362 * t107, t108, t657)
-            - math::sub_mul(t197 * t1051, t336, t144)
-            + (math::mul_add(t197, t406, t349 * t199)
-                - math::mul_add(t361, t231, t108 * t736)));
+    let t1155 = F::sub_mul(t374 * t271, t67, t733)
+        + (F::sub_mul(t362 * t107, t108, t657) - F::sub_mul(t197 * t1051, t336, t144)
+            + (F::mul_add(t197, t406, t349 * t199)
+                - F::mul_add(t361, t231, t108 * t736)));
     let t1156 = -t1155;
     djd[12][5] = t1156;
-    let t1157 = math::sub_mul(t374 * t270, t64, t733)
-        + (math::sub_mul(t362 * t104, t105, t657)
-            - math::sub_mul(t194 * t1051, t336, t145)
-            + (math::mul_add(t194, t406, t349 * t196)
-                - math::mul_add(t361, t232, t105 * t736)));
+    let t1157 = F::sub_mul(t374 * t270, t64, t733)
+        + (F::sub_mul(t362 * t104, t105, t657) - F::sub_mul(t194 * t1051, t336, t145)
+            + (F::mul_add(t194, t406, t349 * t196)
+                - F::mul_add(t361, t232, t105 * t736)));
     let t1158 = -t1157;
     djd[13][5] = t1158;
-    let t1159 = math::sub_mul(t374 * t269, t61, t733)
-        + (math::sub_mul(t362 * t101, t102, t657)
-            - math::sub_mul(t191 * t1051, t336, t146)
-            + (math::mul_add(t191, t406, t349 * t193)
-                - math::mul_add(t361, t233, t102 * t736)));
+    let t1159 = F::sub_mul(t374 * t269, t61, t733)
+        + (F::sub_mul(t362 * t101, t102, t657) - F::sub_mul(t191 * t1051, t336, t146)
+            + (F::mul_add(t191, t406, t349 * t193)
+                - F::mul_add(t361, t233, t102 * t736)));
     let t1160 = -t1159;
     djd[14][5] = t1160;
-    let t1161 = math::sub_mul(t299 * t268, chart[6], t722)
-        + (math::sub_mul(t293 * t190, chart[0], t295)
-            - math::mul_add(t305, t222, chart[3] * t717)
-            - (math::sub_mul(t306 * t99, chart[3], t632)
-                + math::sub_mul(chart[0] * t1043, t291, t134)));
+    let t1161 = F::sub_mul(t299 * t268, chart[6], t722)
+        + (F::sub_mul(t293 * t190, chart[0], t295)
+            - F::mul_add(t305, t222, chart[3] * t717)
+            - (F::sub_mul(t306 * t99, chart[3], t632)
+                + F::sub_mul(chart[0] * t1043, t291, t134)));
     let t1162 = -t1161;
     djd[15][5] = t1162;
-    let t1163 = math::sub_mul(t299 * t267, chart[7], t722)
-        + (math::sub_mul(t293 * t187, chart[1], t295)
-            - math::mul_add(t305, t224, chart[4] * t717)
-            - (math::sub_mul(t306 * t95, chart[4], t632)
-                + math::sub_mul(chart[1] * t1043, t291, t137)));
+    let t1163 = F::sub_mul(t299 * t267, chart[7], t722)
+        + (F::sub_mul(t293 * t187, chart[1], t295)
+            - F::mul_add(t305, t224, chart[4] * t717)
+            - (F::sub_mul(t306 * t95, chart[4], t632)
+                + F::sub_mul(chart[1] * t1043, t291, t137)));
     let t1164 = -t1163;
     djd[16][5] = t1164;
-    let t1165 = math::sub_mul(t299 * t266, chart[8], t722)
-        + (math::sub_mul(t293 * t184, chart[2], t295)
-            - math::mul_add(t305, t220, chart[5] * t717)
-            - (math::sub_mul(t306 * t91, chart[5], t632)
-                + math::sub_mul(chart[2] * t1043, t291, t131)));
+    let t1165 = F::sub_mul(t299 * t266, chart[8], t722)
+        + (F::sub_mul(t293 * t184, chart[2], t295)
+            - F::mul_add(t305, t220, chart[5] * t717)
+            - (F::sub_mul(t306 * t91, chart[5], t632)
+                + F::sub_mul(chart[2] * t1043, t291, t131)));
     let t1166 = -t1165;
     djd[17][5] = t1166;
-    let t1167 = -(math::mul_add(
-        math::sub_mul(t793 * t209, t804, t120),
+    let t1167 = -(F::mul_add(
+        F::sub_mul(t793 * t209, t804, t120),
         v_d[8],
         phi_d[8]
-            * math::mul_add(
+            * F::mul_add(
                 t787,
                 t275,
-                math::mul_add(t120, t1092, t804 * t119)
-                    + math::sub_mul(t793 * t211, t209, t810),
+                F::mul_add(t120, t1092, t804 * t119)
+                    + F::sub_mul(t793 * t211, t209, t810),
             ),
     )
-        + (math::mul_add(
-            math::sub_mul(t793 * t212, t804, t123),
+        + (F::mul_add(
+            F::sub_mul(t793 * t212, t804, t123),
             v_d[6],
             phi_d[6]
-                * math::mul_add(
+                * F::mul_add(
                     t787,
                     t276,
-                    math::mul_add(t123, t1092, t804 * t122)
-                        + math::sub_mul(t793 * t214, t212, t810),
+                    F::mul_add(t123, t1092, t804 * t122)
+                        + F::sub_mul(t793 * t214, t212, t810),
                 ),
         )
-            + math::mul_add(
-                math::sub_mul(t793 * t215, t804, t126),
+            + F::mul_add(
+                F::sub_mul(t793 * t215, t804, t126),
                 v_d[7],
                 phi_d[7]
-                    * math::mul_add(
+                    * F::mul_add(
                         t787,
                         t277,
-                        math::mul_add(t126, t1092, t804 * t125)
-                            + math::sub_mul(t793 * t217, t215, t810),
+                        F::mul_add(t126, t1092, t804 * t125)
+                            + F::sub_mul(t793 * t217, t215, t810),
                     ),
             )));
     djd[27][5] = t1167;
-    let t1168 = -(math::mul_add(
-        math::sub_mul(t819 * t209, t827, t120),
+    let t1168 = -(F::mul_add(
+        F::sub_mul(t819 * t209, t827, t120),
         v_d[8],
         phi_d[8]
-            * math::mul_add(
+            * F::mul_add(
                 t816,
                 t275,
-                math::mul_add(t120, t1096, t827 * t119)
-                    + math::sub_mul(t819 * t211, t209, t830),
+                F::mul_add(t120, t1096, t827 * t119)
+                    + F::sub_mul(t819 * t211, t209, t830),
             ),
     )
-        + (math::mul_add(
-            math::sub_mul(t819 * t212, t827, t123),
+        + (F::mul_add(
+            F::sub_mul(t819 * t212, t827, t123),
             v_d[6],
             phi_d[6]
-                * math::mul_add(
+                * F::mul_add(
                     t816,
                     t276,
-                    math::mul_add(t123, t1096, t827 * t122)
-                        + math::sub_mul(t819 * t214, t212, t830),
+                    F::mul_add(t123, t1096, t827 * t122)
+                        + F::sub_mul(t819 * t214, t212, t830),
                 ),
         )
-            + math::mul_add(
-                math::sub_mul(t819 * t215, t827, t126),
+            + F::mul_add(
+                F::sub_mul(t819 * t215, t827, t126),
                 v_d[7],
                 phi_d[7]
-                    * math::mul_add(
+                    * F::mul_add(
                         t816,
                         t277,
-                        math::mul_add(t126, t1096, t827 * t125)
-                            + math::sub_mul(t819 * t217, t215, t830),
+                        F::mul_add(t126, t1096, t827 * t125)
+                            + F::sub_mul(t819 * t217, t215, t830),
                     ),
             )));
     djd[28][5] = t1168;
-    let t1169 = -(math::mul_add(
-        math::sub_mul(t209 * t833, t120, t835),
+    let t1169 = -(F::mul_add(
+        F::sub_mul(t209 * t833, t120, t835),
         v_d[8],
         phi_d[8]
-            * math::mul_add(
+            * F::mul_add(
                 t832,
                 t275,
-                math::mul_add(t120, t1098, t835 * t119)
-                    + math::sub_mul(t833 * t211, t209, t836),
+                F::mul_add(t120, t1098, t835 * t119)
+                    + F::sub_mul(t833 * t211, t209, t836),
             ),
     )
-        + (math::mul_add(
-            math::sub_mul(t212 * t833, t123, t835),
+        + (F::mul_add(
+            F::sub_mul(t212 * t833, t123, t835),
             v_d[6],
             phi_d[6]
-                * math::mul_add(
+                * F::mul_add(
                     t832,
                     t276,
-                    math::mul_add(t123, t1098, t835 * t122)
-                        + math::sub_mul(t833 * t214, t212, t836),
+                    F::mul_add(t123, t1098, t835 * t122)
+                        + F::sub_mul(t833 * t214, t212, t836),
                 ),
         )
-            + math::mul_add(
-                math::sub_mul(t215 * t833, t126, t835),
+            + F::mul_add(
+                F::sub_mul(t215 * t833, t126, t835),
                 v_d[7],
                 phi_d[7]
-                    * math::mul_add(
+                    * F::mul_add(
                         t832,
                         t277,
-                        math::mul_add(t126, t1098, t835 * t125)
-                            + math::sub_mul(t833 * t217, t215, t836),
+                        F::mul_add(t126, t1098, t835 * t125)
+                            + F::sub_mul(t833 * t217, t215, t836),
                     ),
             )));
     djd[29][5] = t1169;
-    let t1170 = -(math::mul_add(
+    let t1170 = -(F::mul_add(
         t843 * t200,
         v_d[11],
-        phi_d[11] * math::mul_add(t838, t272, math::sub_mul(t843 * t202, t200, t847)),
+        phi_d[11] * F::mul_add(t838, t272, F::sub_mul(t843 * t202, t200, t847)),
     )
-        + (math::mul_add(
+        + (F::mul_add(
             t843 * t203,
             v_d[10],
-            phi_d[10] * math::mul_add(t838, t273, math::sub_mul(t843 * t205, t203, t847)),
+            phi_d[10] * F::mul_add(t838, t273, F::sub_mul(t843 * t205, t203, t847)),
         )
-            + math::mul_add(
+            + F::mul_add(
                 t843 * t206,
                 v_d[9],
-                phi_d[9]
-                    * math::mul_add(t838, t274, math::sub_mul(t843 * t208, t206, t847)),
+                phi_d[9] * F::mul_add(t838, t274, F::sub_mul(t843 * t208, t206, t847)),
             )));
     djd[30][5] = t1170;
-    let t1171 = -(math::sub_mul(
+    let t1171 = -(F::sub_mul(
         phi_d[11]
-            * math::mul_add(
+            * F::mul_add(
                 t861,
                 t272,
-                math::mul_add(t111, t1103, t874 * t110)
-                    - math::mul_add(t200, t877, t864 * t202),
+                F::mul_add(t111, t1103, t874 * t110)
+                    - F::mul_add(t200, t877, t864 * t202),
             ),
-        math::mul_add(t874, t111, t864 * t200),
+        F::mul_add(t874, t111, t864 * t200),
         v_d[11],
     )
-        + (math::sub_mul(
+        + (F::sub_mul(
             phi_d[10]
-                * math::mul_add(
+                * F::mul_add(
                     t861,
                     t273,
-                    math::mul_add(t114, t1103, t874 * t113)
-                        - math::mul_add(t203, t877, t864 * t205),
+                    F::mul_add(t114, t1103, t874 * t113)
+                        - F::mul_add(t203, t877, t864 * t205),
                 ),
-            math::mul_add(t874, t114, t864 * t203),
+            F::mul_add(t874, t114, t864 * t203),
             v_d[10],
         )
-            + math::sub_mul(
+            + F::sub_mul(
                 phi_d[9]
-                    * math::mul_add(
+                    * F::mul_add(
                         t861,
                         t274,
-                        math::mul_add(t117, t1103, t874 * t116)
-                            - math::mul_add(t206, t877, t864 * t208),
+                        F::mul_add(t117, t1103, t874 * t116)
+                            - F::mul_add(t206, t877, t864 * t208),
                     ),
-                math::mul_add(t874, t117, t864 * t206),
+                F::mul_add(t874, t117, t864 * t206),
                 v_d[9],
             )));
     djd[31][5] = t1171;
-    let t1172 = -(math::sub_mul(
+    let t1172 = -(F::sub_mul(
         phi_d[11]
-            * math::mul_add(
+            * F::mul_add(
                 t886,
                 t272,
-                math::mul_add(t111, t1105, t890 * t110)
-                    - math::mul_add(t200, t891, t887 * t202),
+                F::mul_add(t111, t1105, t890 * t110)
+                    - F::mul_add(t200, t891, t887 * t202),
             ),
-        math::mul_add(t111, t890, t200 * t887),
+        F::mul_add(t111, t890, t200 * t887),
         v_d[11],
     )
-        + (math::sub_mul(
+        + (F::sub_mul(
             phi_d[10]
-                * math::mul_add(
+                * F::mul_add(
                     t886,
                     t273,
-                    math::mul_add(t114, t1105, t890 * t113)
-                        - math::mul_add(t203, t891, t887 * t205),
+                    F::mul_add(t114, t1105, t890 * t113)
+                        - F::mul_add(t203, t891, t887 * t205),
                 ),
-            math::mul_add(t114, t890, t203 * t887),
+            F::mul_add(t114, t890, t203 * t887),
             v_d[10],
         )
-            + math::sub_mul(
+            + F::sub_mul(
                 phi_d[9]
-                    * math::mul_add(
+                    * F::mul_add(
                         t886,
                         t274,
-                        math::mul_add(t117, t1105, t890 * t116)
-                            - math::mul_add(t206, t891, t887 * t208),
+                        F::mul_add(t117, t1105, t890 * t116)
+                            - F::mul_add(t206, t891, t887 * t208),
                     ),
-                math::mul_add(t117, t890, t206 * t887),
+                F::mul_add(t117, t890, t206 * t887),
                 v_d[9],
             )));
     djd[32][5] = t1172;
-    let t1173 = -(math::mul_add(
-        math::sub_mul(t908 * t191, t919, t102),
+    let t1173 = -(F::mul_add(
+        F::sub_mul(t908 * t191, t919, t102),
         v_d[14],
         phi_d[14]
-            * math::mul_add(
+            * F::mul_add(
                 t902,
                 t269,
-                math::mul_add(t102, t1112, t919 * t101)
-                    + math::sub_mul(t908 * t193, t191, t925),
+                F::mul_add(t102, t1112, t919 * t101)
+                    + F::sub_mul(t908 * t193, t191, t925),
             ),
     )
-        + (math::mul_add(
-            math::sub_mul(t908 * t194, t919, t105),
+        + (F::mul_add(
+            F::sub_mul(t908 * t194, t919, t105),
             v_d[13],
             phi_d[13]
-                * math::mul_add(
+                * F::mul_add(
                     t902,
                     t270,
-                    math::mul_add(t105, t1112, t919 * t104)
-                        + math::sub_mul(t908 * t196, t194, t925),
+                    F::mul_add(t105, t1112, t919 * t104)
+                        + F::sub_mul(t908 * t196, t194, t925),
                 ),
         )
-            + math::mul_add(
-                math::sub_mul(t908 * t197, t919, t108),
+            + F::mul_add(
+                F::sub_mul(t908 * t197, t919, t108),
                 v_d[12],
                 phi_d[12]
-                    * math::mul_add(
+                    * F::mul_add(
                         t902,
                         t271,
-                        math::mul_add(t108, t1112, t919 * t107)
-                            + math::sub_mul(t908 * t199, t197, t925),
+                        F::mul_add(t108, t1112, t919 * t107)
+                            + F::sub_mul(t908 * t199, t197, t925),
                     ),
             )));
     djd[33][5] = t1173;
-    let t1174 = -(math::mul_add(
-        math::sub_mul(t934 * t191, t942, t102),
+    let t1174 = -(F::mul_add(
+        F::sub_mul(t934 * t191, t942, t102),
         v_d[14],
         phi_d[14]
-            * math::mul_add(
+            * F::mul_add(
                 t931,
                 t269,
-                math::mul_add(t102, t1116, t942 * t101)
-                    + math::sub_mul(t934 * t193, t191, t945),
+                F::mul_add(t102, t1116, t942 * t101)
+                    + F::sub_mul(t934 * t193, t191, t945),
             ),
     )
-        + (math::mul_add(
-            math::sub_mul(t934 * t194, t942, t105),
+        + (F::mul_add(
+            F::sub_mul(t934 * t194, t942, t105),
             v_d[13],
             phi_d[13]
-                * math::mul_add(
+                * F::mul_add(
                     t931,
                     t270,
-                    math::mul_add(t105, t1116, t942 * t104)
-                        + math::sub_mul(t934 * t196, t194, t945),
+                    F::mul_add(t105, t1116, t942 * t104)
+                        + F::sub_mul(t934 * t196, t194, t945),
                 ),
         )
-            + math::mul_add(
-                math::sub_mul(t934 * t197, t942, t108),
+            + F::mul_add(
+                F::sub_mul(t934 * t197, t942, t108),
                 v_d[12],
                 phi_d[12]
-                    * math::mul_add(
+                    * F::mul_add(
                         t931,
                         t271,
-                        math::mul_add(t108, t1116, t942 * t107)
-                            + math::sub_mul(t934 * t199, t197, t945),
+                        F::mul_add(t108, t1116, t942 * t107)
+                            + F::sub_mul(t934 * t199, t197, t945),
                     ),
             )));
     djd[34][5] = t1174;
-    let t1175 = -(math::mul_add(
-        math::sub_mul(t191 * t948, t102, t950),
+    let t1175 = -(F::mul_add(
+        F::sub_mul(t191 * t948, t102, t950),
         v_d[14],
         phi_d[14]
-            * math::mul_add(
+            * F::mul_add(
                 t947,
                 t269,
-                math::mul_add(t102, t1118, t950 * t101)
-                    + math::sub_mul(t948 * t193, t191, t951),
+                F::mul_add(t102, t1118, t950 * t101)
+                    + F::sub_mul(t948 * t193, t191, t951),
             ),
     )
-        + (math::mul_add(
-            math::sub_mul(t194 * t948, t105, t950),
+        + (F::mul_add(
+            F::sub_mul(t194 * t948, t105, t950),
             v_d[13],
             phi_d[13]
-                * math::mul_add(
+                * F::mul_add(
                     t947,
                     t270,
-                    math::mul_add(t105, t1118, t950 * t104)
-                        + math::sub_mul(t948 * t196, t194, t951),
+                    F::mul_add(t105, t1118, t950 * t104)
+                        + F::sub_mul(t948 * t196, t194, t951),
                 ),
         )
-            + math::mul_add(
-                math::sub_mul(t197 * t948, t108, t950),
+            + F::mul_add(
+                F::sub_mul(t197 * t948, t108, t950),
                 v_d[12],
                 phi_d[12]
-                    * math::mul_add(
+                    * F::mul_add(
                         t947,
                         t271,
-                        math::mul_add(t108, t1118, t950 * t107)
-                            + math::sub_mul(t948 * t199, t197, t951),
+                        F::mul_add(t108, t1118, t950 * t107)
+                            + F::sub_mul(t948 * t199, t197, t951),
                     ),
             )));
     djd[35][5] = t1175;
     djd[3][6] = t811;
     djd[4][6] = t1093;
     djd[5][6] = t1167;
-    let t1176 = math::mul_add(t82, t798, t787 * t282)
-        + (math::sub_mul(t804 * t138, t212, t1092)
-            + math::sub_mul(t793 * t225, t123, t810));
+    let t1176 = F::mul_add(t82, t798, t787 * t282)
+        + (F::sub_mul(t804 * t138, t212, t1092) + F::sub_mul(t793 * t225, t123, t810));
     let t1177 = -t1176;
     djd[6][6] = t1177;
-    let t1178 = math::mul_add(t85, t798, t787 * t283)
-        + (math::sub_mul(t804 * t139, t215, t1092)
-            + math::sub_mul(t793 * t226, t126, t810));
+    let t1178 = F::mul_add(t85, t798, t787 * t283)
+        + (F::sub_mul(t804 * t139, t215, t1092) + F::sub_mul(t793 * t226, t126, t810));
     let t1179 = -t1178;
     djd[7][6] = t1179;
-    let t1180 = math::mul_add(t79, t798, t787 * t284)
-        + (math::sub_mul(t804 * t140, t209, t1092)
-            + math::sub_mul(t793 * t227, t120, t810));
+    let t1180 = F::mul_add(t79, t798, t787 * t284)
+        + (F::sub_mul(t804 * t140, t209, t1092) + F::sub_mul(t793 * t227, t120, t810));
     let t1181 = -t1180;
     djd[8][6] = t1181;
     djd[18][6] = 0.0;
     let t1182 = 25.0 * t814;
-    let t1183 = math::mul_sub(t14, t814, t558);
-    let t1184 = math::add_mul(t552 + t1182, 21.720689879586, t1183);
+    let t1183 = F::mul_sub(t14, t814, t558);
+    let t1184 = F::add_mul(t552 + t1182, 21.720689879586, t1183);
     let t1185 = t1184 * t79;
-    let t1186 = math::sub_mul(t540 * t13, t537, t14);
-    let t1187 = math::mul_add(t537, t13, t540 * t14);
-    let t1188 = math::add_mul(
-        math::sub_mul(25.0 * t1186, t537, 55.0),
+    let t1186 = F::sub_mul(t540 * t13, t537, t14);
+    let t1187 = F::mul_add(t537, t13, t540 * t14);
+    let t1188 = F::add_mul(
+        F::sub_mul(25.0 * t1186, t537, 55.0),
         21.720689879586,
-        math::mul_add(t14, t1186, t13 * t1187),
+        F::mul_add(t14, t1186, t13 * t1187),
     );
-    let t1189 = math::sub_mul(t528 * t13, t525, t14);
-    let t1190 = math::mul_add(t525, t13, t528 * t14);
-    let t1191 = math::add_mul(
-        math::sub_mul(25.0 * t1189, t525, 55.0),
+    let t1189 = F::sub_mul(t528 * t13, t525, t14);
+    let t1190 = F::mul_add(t525, t13, t528 * t14);
+    let t1191 = F::add_mul(
+        F::sub_mul(25.0 * t1189, t525, 55.0),
         21.720689879586,
-        math::mul_add(t14, t1189, t13 * t1190),
+        F::mul_add(t14, t1189, t13 * t1190),
     );
-    let t1192 = t574 + math::add_mul(t572, t814, t565);
-    let t1193 = math::add_mul(t571, 21.720689879586, t1192);
-    let t1194 = math::sub_mul(t1184 * t284, t79, t1193);
-    let t1195 = math::mul_add(t13, t695, t540 * t568)
-        - math::sub_mul(t14 * t693, t537, t565);
-    let t1196 = math::add_mul(
-        math::sub_mul(25.0 * t1195, 55.0, t693),
+    let t1192 = t574 + F::add_mul(t572, t814, t565);
+    let t1193 = F::add_mul(t571, 21.720689879586, t1192);
+    let t1194 = F::sub_mul(t1184 * t284, t79, t1193);
+    let t1195 = F::mul_add(t13, t695, t540 * t568) - F::sub_mul(t14 * t693, t537, t565);
+    let t1196 = F::add_mul(
+        F::sub_mul(25.0 * t1195, 55.0, t693),
         21.720689879586,
-        math::sub_mul(t14 * t1195, t1186, t565)
-            + math::mul_add(
+        F::sub_mul(t14 * t1195, t1186, t565)
+            + F::mul_add(
                 t1187,
                 t568,
                 t13
-                    * (math::mul_add(t13, t693, t537 * t568)
-                        + math::sub_mul(t14 * t695, t540, t565)),
+                    * (F::mul_add(t13, t693, t537 * t568)
+                        + F::sub_mul(t14 * t695, t540, t565)),
             ),
     );
-    let t1197 = math::mul_add(t13, t585, t528 * t568)
-        - math::sub_mul(t14 * t583, t525, t565);
-    let t1198 = math::add_mul(
-        math::sub_mul(25.0 * t1197, 55.0, t583),
+    let t1197 = F::mul_add(t13, t585, t528 * t568) - F::sub_mul(t14 * t583, t525, t565);
+    let t1198 = F::add_mul(
+        F::sub_mul(25.0 * t1197, 55.0, t583),
         21.720689879586,
-        math::sub_mul(t14 * t1197, t1189, t565)
-            + math::mul_add(
+        F::sub_mul(t14 * t1197, t1189, t565)
+            + F::mul_add(
                 t1190,
                 t568,
                 t13
-                    * (math::mul_add(t13, t583, t525 * t568)
-                        + math::sub_mul(t14 * t585, t528, t565)),
+                    * (F::mul_add(t13, t583, t525 * t568)
+                        + F::sub_mul(t14 * t585, t528, t565)),
             ),
     );
     let t1199 = t1184 * t82;
-    let t1200 = math::sub_mul(t1184 * t282, t82, t1193);
+    let t1200 = F::sub_mul(t1184 * t282, t82, t1193);
     let t1201 = t1184 * t85;
-    let t1202 = math::sub_mul(t1184 * t283, t85, t1193);
-    let t1203 = -(math::mul_add(
-        t1185 + math::mul_add(t1188, t209, t1191 * t120),
+    let t1202 = F::sub_mul(t1184 * t283, t85, t1193);
+    let t1203 = -(F::mul_add(
+        t1185 + F::mul_add(t1188, t209, t1191 * t120),
         v_d[8],
         phi_d[8]
             * (t1194
-                + (math::mul_add(t209, t1196, t1188 * t140)
-                    + math::mul_add(t120, t1198, t1191 * t227))),
+                + (F::mul_add(t209, t1196, t1188 * t140)
+                    + F::mul_add(t120, t1198, t1191 * t227))),
     )
-        + (math::mul_add(
-            t1199 + math::mul_add(t1188, t212, t1191 * t123),
+        + (F::mul_add(
+            t1199 + F::mul_add(t1188, t212, t1191 * t123),
             v_d[6],
             phi_d[6]
                 * (t1200
-                    + (math::mul_add(t212, t1196, t1188 * t138)
-                        + math::mul_add(t123, t1198, t1191 * t225))),
+                    + (F::mul_add(t212, t1196, t1188 * t138)
+                        + F::mul_add(t123, t1198, t1191 * t225))),
         )
-            + math::mul_add(
-                t1201 + math::mul_add(t1188, t215, t1191 * t126),
+            + F::mul_add(
+                t1201 + F::mul_add(t1188, t215, t1191 * t126),
                 v_d[7],
                 phi_d[7]
                     * (t1202
-                        + (math::mul_add(t215, t1196, t1188 * t139)
-                            + math::mul_add(t126, t1198, t1191 * t226))),
+                        + (F::mul_add(t215, t1196, t1188 * t139)
+                            + F::mul_add(t126, t1198, t1191 * t226))),
             )));
     djd[27][6] = t1203;
     let t1204 = 25.0 * t786;
-    let t1205 = math::mul_add(t14, t786, t13 * t785);
-    let t1206 = math::add_mul(math::mul_add(55.0, t784, t1204), 21.720689879586, t1205);
+    let t1205 = F::mul_add(t14, t786, t13 * t785);
+    let t1206 = F::add_mul(F::mul_add(55.0, t784, t1204), 21.720689879586, t1205);
     let t1207 = 25.0 * t803;
-    let t1208 = math::mul_add(t14, t803, t13 * t802);
-    let t1209 = math::add_mul(math::mul_add(55.0, t801, t1207), 21.720689879586, t1208);
+    let t1208 = F::mul_add(t14, t803, t13 * t802);
+    let t1209 = F::add_mul(F::mul_add(55.0, t801, t1207), 21.720689879586, t1208);
     let t1210 = 25.0 * t792;
-    let t1211 = math::mul_add(t14, t792, t13 * t791);
-    let t1212 = math::add_mul(math::mul_add(55.0, t790, t1210), 21.720689879586, t1211);
+    let t1211 = F::mul_add(t14, t792, t13 * t791);
+    let t1212 = F::add_mul(F::mul_add(55.0, t790, t1210), 21.720689879586, t1211);
     let t1213 = 25.0 * t797;
-    let t1214 = math::sub_mul(t14 * t797, t786, t565)
-        + math::mul_add(t785, t568, t13 * t796);
-    let t1215 = math::add_mul(math::mul_add(55.0, t795, t1213), 21.720689879586, t1214);
+    let t1214 = F::sub_mul(t14 * t797, t786, t565) + F::mul_add(t785, t568, t13 * t796);
+    let t1215 = F::add_mul(F::mul_add(55.0, t795, t1213), 21.720689879586, t1214);
     let t1216 = 25.0 * t1091;
-    let t1217 = math::sub_mul(t14 * t1091, t803, t565)
-        + math::sub_mul(t802 * t568, t13, t1090);
-    let t1218 = math::add_mul(math::mul_add(55.0, t1089, t1216), 21.720689879586, t1217);
+    let t1217 = F::sub_mul(t14 * t1091, t803, t565)
+        + F::sub_mul(t802 * t568, t13, t1090);
+    let t1218 = F::add_mul(F::mul_add(55.0, t1089, t1216), 21.720689879586, t1217);
     let t1219 = 25.0 * t809;
-    let t1220 = math::sub_mul(t14 * t809, t792, t565)
-        + math::sub_mul(t791 * t568, t13, t808);
-    let t1221 = math::add_mul(math::mul_add(55.0, t807, t1219), 21.720689879586, t1220);
-    let t1222 = math::mul_add(
-        math::mul_add(t1206, t79, math::mul_add(t1209, t209, t1212 * t120)),
+    let t1220 = F::sub_mul(t14 * t809, t792, t565) + F::sub_mul(t791 * t568, t13, t808);
+    let t1221 = F::add_mul(F::mul_add(55.0, t807, t1219), 21.720689879586, t1220);
+    let t1222 = F::mul_add(
+        F::mul_add(t1206, t79, F::mul_add(t1209, t209, t1212 * t120)),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t79, t1215, t1206 * t284)
-                + (math::mul_add(t209, t1218, t1209 * t140)
-                    + math::mul_add(t120, t1221, t1212 * t227))),
+            * (F::mul_add(t79, t1215, t1206 * t284)
+                + (F::mul_add(t209, t1218, t1209 * t140)
+                    + F::mul_add(t120, t1221, t1212 * t227))),
     )
-        + (math::mul_add(
-            math::mul_add(t1206, t82, math::mul_add(t1209, t212, t1212 * t123)),
+        + (F::mul_add(
+            F::mul_add(t1206, t82, F::mul_add(t1209, t212, t1212 * t123)),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t82, t1215, t1206 * t282)
-                    + (math::mul_add(t212, t1218, t1209 * t138)
-                        + math::mul_add(t123, t1221, t1212 * t225))),
+                * (F::mul_add(t82, t1215, t1206 * t282)
+                    + (F::mul_add(t212, t1218, t1209 * t138)
+                        + F::mul_add(t123, t1221, t1212 * t225))),
         )
-            + math::mul_add(
-                math::mul_add(t1206, t85, math::mul_add(t1209, t215, t1212 * t126)),
+            + F::mul_add(
+                F::mul_add(t1206, t85, F::mul_add(t1209, t215, t1212 * t126)),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t85, t1215, t1206 * t283)
-                        + (math::mul_add(t215, t1218, t1209 * t139)
-                            + math::mul_add(t126, t1221, t1212 * t226))),
+                    * (F::mul_add(t85, t1215, t1206 * t283)
+                        + (F::mul_add(t215, t1218, t1209 * t139)
+                            + F::mul_add(t126, t1221, t1212 * t226))),
             ));
     djd[28][6] = t1222;
-    let t1223 = math::add_mul(t1204, t1205, 43.441379759172);
-    let t1224 = math::add_mul(t1207, t1208, 43.441379759172);
-    let t1225 = math::add_mul(t1210, t1211, 43.441379759172);
-    let t1226 = math::add_mul(t1213, 43.441379759172, t1214);
-    let t1227 = math::add_mul(t1216, 43.441379759172, t1217);
-    let t1228 = math::add_mul(t1219, 43.441379759172, t1220);
-    let t1229 = math::mul_add(
-        math::mul_add(t79, t1223, math::mul_add(t209, t1224, t120 * t1225)),
+    let t1223 = F::add_mul(t1204, t1205, 43.441379759172);
+    let t1224 = F::add_mul(t1207, t1208, 43.441379759172);
+    let t1225 = F::add_mul(t1210, t1211, 43.441379759172);
+    let t1226 = F::add_mul(t1213, 43.441379759172, t1214);
+    let t1227 = F::add_mul(t1216, 43.441379759172, t1217);
+    let t1228 = F::add_mul(t1219, 43.441379759172, t1220);
+    let t1229 = F::mul_add(
+        F::mul_add(t79, t1223, F::mul_add(t209, t1224, t120 * t1225)),
         v_d[8],
         phi_d[8]
-            * (math::mul_add(t1223, t284, t79 * t1226)
-                + (math::mul_add(t1224, t140, t209 * t1227)
-                    + math::mul_add(t1225, t227, t120 * t1228))),
+            * (F::mul_add(t1223, t284, t79 * t1226)
+                + (F::mul_add(t1224, t140, t209 * t1227)
+                    + F::mul_add(t1225, t227, t120 * t1228))),
     )
-        + (math::mul_add(
-            math::mul_add(t82, t1223, math::mul_add(t212, t1224, t123 * t1225)),
+        + (F::mul_add(
+            F::mul_add(t82, t1223, F::mul_add(t212, t1224, t123 * t1225)),
             v_d[6],
             phi_d[6]
-                * (math::mul_add(t1223, t282, t82 * t1226)
-                    + (math::mul_add(t1224, t138, t212 * t1227)
-                        + math::mul_add(t1225, t225, t123 * t1228))),
+                * (F::mul_add(t1223, t282, t82 * t1226)
+                    + (F::mul_add(t1224, t138, t212 * t1227)
+                        + F::mul_add(t1225, t225, t123 * t1228))),
         )
-            + math::mul_add(
-                math::mul_add(t85, t1223, math::mul_add(t215, t1224, t126 * t1225)),
+            + F::mul_add(
+                F::mul_add(t85, t1223, F::mul_add(t215, t1224, t126 * t1225)),
                 v_d[7],
                 phi_d[7]
-                    * (math::mul_add(t1223, t283, t85 * t1226)
-                        + (math::mul_add(t1224, t139, t215 * t1227)
-                            + math::mul_add(t1225, t226, t126 * t1228))),
+                    * (F::mul_add(t1223, t283, t85 * t1226)
+                        + (F::mul_add(t1224, t139, t215 * t1227)
+                            + F::mul_add(t1225, t226, t126 * t1228))),
             ));
     djd[29][6] = t1229;
     djd[3][7] = t831;
     djd[4][7] = t1097;
     djd[5][7] = t1168;
-    let t1230 = math::mul_add(t82, t824, t816 * t282)
-        + (math::sub_mul(t827 * t138, t212, t1096)
-            + math::sub_mul(t819 * t225, t123, t830));
+    let t1230 = F::mul_add(t82, t824, t816 * t282)
+        + (F::sub_mul(t827 * t138, t212, t1096) + F::sub_mul(t819 * t225, t123, t830));
     let t1231 = -t1230;
     djd[6][7] = t1231;
-    let t1232 = math::mul_add(t85, t824, t816 * t283)
-        + (math::sub_mul(t827 * t139, t215, t1096)
-            + math::sub_mul(t819 * t226, t126, t830));
+    let t1232 = F::mul_add(t85, t824, t816 * t283)
+        + (F::sub_mul(t827 * t139, t215, t1096) + F::sub_mul(t819 * t226, t126, t830));
     let t1233 = -t1232;
     djd[7][7] = t1233;
-    let t1234 = math::mul_add(t79, t824, t816 * t284)
-        + (math::sub_mul(t827 * t140, t209, t1096)
-            + math::sub_mul(t819 * t227, t120, t830));
+    let t1234 = F::mul_add(t79, t824, t816 * t284)
+        + (F::sub_mul(t827 * t140, t209, t1096) + F::sub_mul(t819 * t227, t120, t830));
     let t1235 = -t1234;
     djd[8][7] = t1235;
     djd[19][7] = 0.0;
     djd[27][7] = t1222;
     let t1236 = t546 + (t539 + t543);
     let t1237 = t534 + (t527 + t531);
-    let t1238 = -(math::mul_add(
-        t1185 - math::mul_add(t1236, t209, t1237 * t120),
+    let t1238 = -(F::mul_add(
+        t1185 - F::mul_add(t1236, t209, t1237 * t120),
         v_d[8],
         phi_d[8]
             * (t1194
-                - (math::mul_add(t209, t701, t1236 * t140)
-                    + math::mul_add(t120, t591, t1237 * t227))),
+                - (F::mul_add(t209, t701, t1236 * t140)
+                    + F::mul_add(t120, t591, t1237 * t227))),
     )
-        + (math::mul_add(
-            t1199 - math::mul_add(t1236, t212, t1237 * t123),
+        + (F::mul_add(
+            t1199 - F::mul_add(t1236, t212, t1237 * t123),
             v_d[6],
             phi_d[6]
                 * (t1200
-                    - (math::mul_add(t212, t701, t1236 * t138)
-                        + math::mul_add(t123, t591, t1237 * t225))),
+                    - (F::mul_add(t212, t701, t1236 * t138)
+                        + F::mul_add(t123, t591, t1237 * t225))),
         )
-            + math::mul_add(
-                t1201 - math::mul_add(t1236, t215, t1237 * t126),
+            + F::mul_add(
+                t1201 - F::mul_add(t1236, t215, t1237 * t126),
                 v_d[7],
                 phi_d[7]
                     * (t1202
-                        - (math::mul_add(t215, t701, t1236 * t139)
-                            + math::mul_add(t126, t591, t1237 * t226))),
+                        - (F::mul_add(t215, t701, t1236 * t139)
+                            + F::mul_add(t126, t591, t1237 * t226))),
             )));
     djd[28][7] = t1238;
-    let t1239 = math::add_mul(t1182, t1183, 43.441379759172);
-    let t1240 = math::add_mul(t543, t545, 43.441379759172);
-    let t1241 = math::add_mul(t531, t533, 43.441379759172);
-    let t1242 = math::add_mul(t570, 43.441379759172, t1192);
-    let t1243 = math::add_mul(t698, 43.441379759172, t700);
-    let t1244 = math::add_mul(t588, 43.441379759172, t590);
-    let t1245 = -(math::mul_add(
-        math::mul_sub(t79, t1239, math::mul_add(t209, t1240, t120 * t1241)),
+    let t1239 = F::add_mul(t1182, t1183, 43.441379759172);
+    let t1240 = F::add_mul(t543, t545, 43.441379759172);
+    let t1241 = F::add_mul(t531, t533, 43.441379759172);
+    let t1242 = F::add_mul(t570, 43.441379759172, t1192);
+    let t1243 = F::add_mul(t698, 43.441379759172, t700);
+    let t1244 = F::add_mul(t588, 43.441379759172, t590);
+    let t1245 = -(F::mul_add(
+        F::mul_sub(t79, t1239, F::mul_add(t209, t1240, t120 * t1241)),
         v_d[8],
         phi_d[8]
-            * (math::sub_mul(t1239 * t284, t79, t1242)
-                - (math::mul_add(t1240, t140, t209 * t1243)
-                    + math::mul_add(t1241, t227, t120 * t1244))),
+            * (F::sub_mul(t1239 * t284, t79, t1242)
+                - (F::mul_add(t1240, t140, t209 * t1243)
+                    + F::mul_add(t1241, t227, t120 * t1244))),
     )
-        + (math::mul_add(
-            math::mul_sub(t82, t1239, math::mul_add(t212, t1240, t123 * t1241)),
+        + (F::mul_add(
+            F::mul_sub(t82, t1239, F::mul_add(t212, t1240, t123 * t1241)),
             v_d[6],
             phi_d[6]
-                * (math::sub_mul(t1239 * t282, t82, t1242)
-                    - (math::mul_add(t1240, t138, t212 * t1243)
-                        + math::mul_add(t1241, t225, t123 * t1244))),
+                * (F::sub_mul(t1239 * t282, t82, t1242)
+                    - (F::mul_add(t1240, t138, t212 * t1243)
+                        + F::mul_add(t1241, t225, t123 * t1244))),
         )
-            + math::mul_add(
-                math::mul_sub(t85, t1239, math::mul_add(t215, t1240, t126 * t1241)),
+            + F::mul_add(
+                F::mul_sub(t85, t1239, F::mul_add(t215, t1240, t126 * t1241)),
                 v_d[7],
                 phi_d[7]
-                    * (math::sub_mul(t1239 * t283, t85, t1242)
-                        - (math::mul_add(t1240, t139, t215 * t1243)
-                            + math::mul_add(t1241, t226, t126 * t1244))),
+                    * (F::sub_mul(t1239 * t283, t85, t1242)
+                        - (F::mul_add(t1240, t139, t215 * t1243)
+                            + F::mul_add(t1241, t226, t126 * t1244))),
             )));
     djd[29][7] = t1245;
     djd[3][8] = t837;
     djd[4][8] = t1099;
     djd[5][8] = t1169;
-    let t1246 = math::mul_add(t82, t834, t832 * t282)
-        + (math::sub_mul(t835 * t138, t212, t1098)
-            + math::sub_mul(t833 * t225, t123, t836));
+    let t1246 = F::mul_add(t82, t834, t832 * t282)
+        + (F::sub_mul(t835 * t138, t212, t1098) + F::sub_mul(t833 * t225, t123, t836));
     let t1247 = -t1246;
     djd[6][8] = t1247;
-    let t1248 = math::mul_add(t85, t834, t832 * t283)
-        + (math::sub_mul(t835 * t139, t215, t1098)
-            + math::sub_mul(t833 * t226, t126, t836));
+    let t1248 = F::mul_add(t85, t834, t832 * t283)
+        + (F::sub_mul(t835 * t139, t215, t1098) + F::sub_mul(t833 * t226, t126, t836));
     let t1249 = -t1248;
     djd[7][8] = t1249;
-    let t1250 = math::mul_add(t79, t834, t832 * t284)
-        + (math::sub_mul(t835 * t140, t209, t1098)
-            + math::sub_mul(t833 * t227, t120, t836));
+    let t1250 = F::mul_add(t79, t834, t832 * t284)
+        + (F::sub_mul(t835 * t140, t209, t1098) + F::sub_mul(t833 * t227, t120, t836));
     let t1251 = -t1250;
     djd[8][8] = t1251;
     djd[20][8] = 0.0;
     djd[27][8] = t1229;
     djd[28][8] = t1245;
-    let t1252 = math::add_mul(
-        t1182,
-        21.720689879586,
-        math::add_mul(t1183 - t559, t1183, 2.0),
-    );
-    let t1253 = math::add_mul(t543, t545, 86.882759518344);
-    let t1254 = math::add_mul(t531, t533, 86.882759518344);
-    let t1255 = math::add_mul(
-        t570,
-        21.720689879586,
-        math::add_mul(t575 + t1192, 2.0, t1192),
-    );
-    let t1256 = math::add_mul(t698, 86.882759518344, t700);
-    let t1257 = math::add_mul(t588, 86.882759518344, t590);
-    let t1258 = -(math::mul_add(
-        math::mul_sub(t79, t1252, math::mul_add(t209, t1253, t120 * t1254)),
+    let t1252 = F::add_mul(t1182, 21.720689879586, F::add_mul(t1183 - t559, t1183, 2.0));
+    let t1253 = F::add_mul(t543, t545, 86.882759518344);
+    let t1254 = F::add_mul(t531, t533, 86.882759518344);
+    let t1255 = F::add_mul(t570, 21.720689879586, F::add_mul(t575 + t1192, 2.0, t1192));
+    let t1256 = F::add_mul(t698, 86.882759518344, t700);
+    let t1257 = F::add_mul(t588, 86.882759518344, t590);
+    let t1258 = -(F::mul_add(
+        F::mul_sub(t79, t1252, F::mul_add(t209, t1253, t120 * t1254)),
         v_d[8],
         phi_d[8]
-            * (math::sub_mul(t1252 * t284, t79, t1255)
-                - (math::mul_add(t1253, t140, t209 * t1256)
-                    + math::mul_add(t1254, t227, t120 * t1257))),
+            * (F::sub_mul(t1252 * t284, t79, t1255)
+                - (F::mul_add(t1253, t140, t209 * t1256)
+                    + F::mul_add(t1254, t227, t120 * t1257))),
     )
-        + (math::mul_add(
-            math::mul_sub(t82, t1252, math::mul_add(t212, t1253, t123 * t1254)),
+        + (F::mul_add(
+            F::mul_sub(t82, t1252, F::mul_add(t212, t1253, t123 * t1254)),
             v_d[6],
             phi_d[6]
-                * (math::sub_mul(t1252 * t282, t82, t1255)
-                    - (math::mul_add(t1253, t138, t212 * t1256)
-                        + math::mul_add(t1254, t225, t123 * t1257))),
+                * (F::sub_mul(t1252 * t282, t82, t1255)
+                    - (F::mul_add(t1253, t138, t212 * t1256)
+                        + F::mul_add(t1254, t225, t123 * t1257))),
         )
-            + math::mul_add(
-                math::mul_sub(t85, t1252, math::mul_add(t215, t1253, t126 * t1254)),
+            + F::mul_add(
+                F::mul_sub(t85, t1252, F::mul_add(t215, t1253, t126 * t1254)),
                 v_d[7],
                 phi_d[7]
-                    * (math::sub_mul(t1252 * t283, t85, t1255)
-                        - (math::mul_add(t1253, t139, t215 * t1256)
-                            + math::mul_add(t1254, t226, t126 * t1257))),
+                    * (F::sub_mul(t1252 * t283, t85, t1255)
+                        - (F::mul_add(t1253, t139, t215 * t1256)
+                            + F::mul_add(t1254, t226, t126 * t1257))),
             )));
     djd[29][8] = t1258;
     djd[3][9] = t857;
     djd[4][9] = t1100;
     djd[5][9] = t1170;
-    let t1259 = math::mul_add(t76, t496, t838 * t285)
-        + math::sub_mul(t843 * t228, t117, t847);
+    let t1259 = F::mul_add(t76, t496, t838 * t285) + F::sub_mul(t843 * t228, t117, t847);
     let t1260 = -t1259;
     djd[9][9] = t1260;
-    let t1261 = math::mul_add(t73, t496, t838 * t286)
-        + math::sub_mul(t843 * t229, t114, t847);
+    let t1261 = F::mul_add(t73, t496, t838 * t286) + F::sub_mul(t843 * t229, t114, t847);
     let t1262 = -t1261;
     djd[10][9] = t1262;
-    let t1263 = math::mul_add(t70, t496, t838 * t287)
-        + math::sub_mul(t843 * t230, t111, t847);
+    let t1263 = F::mul_add(t70, t496, t838 * t287) + F::sub_mul(t843 * t230, t111, t847);
     let t1264 = -t1263;
     djd[11][9] = t1264;
     djd[21][9] = 0.0;
     let t1265 = t437 - t435;
-    let t1266 = math::add_mul(
-        math::mul_sub(25.0, t1265, t434),
+    let t1266 = F::add_mul(
+        F::mul_sub(25.0, t1265, t434),
         24.250933602064,
-        math::add_mul(t441, t20, t1265),
+        F::add_mul(t441, t20, t1265),
     );
-    let t1267 = math::mul_sub(t843, t287, t848);
+    let t1267 = F::mul_sub(t843, t287, t848);
     let t1268 = t490 - t488;
-    let t1269 = math::add_mul(
-        math::mul_sub(25.0, t1268, t487),
+    let t1269 = F::add_mul(
+        F::mul_sub(25.0, t1268, t487),
         24.250933602064,
-        t494 + math::sub_mul(t20 * t1268, t1265, t469),
+        t494 + F::sub_mul(t20 * t1268, t1265, t469),
     );
-    let t1270 = math::mul_sub(t843, t285, t856);
-    let t1271 = math::mul_sub(t843, t286, t852);
-    let t1272 = -(math::mul_add(
-        math::add_mul(t844, t1266, t111),
+    let t1270 = F::mul_sub(t843, t285, t856);
+    let t1271 = F::mul_sub(t843, t286, t852);
+    let t1272 = -(F::mul_add(
+        F::add_mul(t844, t1266, t111),
         v_d[11],
-        phi_d[11] * (t1267 + math::mul_add(t111, t1269, t1266 * t230)),
+        phi_d[11] * (t1267 + F::mul_add(t111, t1269, t1266 * t230)),
     )
-        + (math::mul_add(
-            math::add_mul(t854, t1266, t117),
+        + (F::mul_add(
+            F::add_mul(t854, t1266, t117),
             v_d[9],
-            phi_d[9] * (t1270 + math::mul_add(t117, t1269, t1266 * t228)),
+            phi_d[9] * (t1270 + F::mul_add(t117, t1269, t1266 * t228)),
         )
-            + math::mul_add(
-                math::add_mul(t850, t1266, t114),
+            + F::mul_add(
+                F::add_mul(t850, t1266, t114),
                 v_d[10],
-                phi_d[10] * (t1271 + math::mul_add(t114, t1269, t1266 * t229)),
+                phi_d[10] * (t1271 + F::mul_add(t114, t1269, t1266 * t229)),
             )));
     djd[30][9] = t1272;
-    let t1273 = math::add_mul(
+    let t1273 = F::add_mul(
         t865,
         phi_d[11],
-        math::add_mul(t878, t864, t287) + math::add_mul(t871, t861, t230),
+        F::add_mul(t878, t864, t287) + F::add_mul(t871, t861, t230),
     )
-        + (math::add_mul(
+        + (F::add_mul(
             t882,
             phi_d[9],
-            math::add_mul(t884, t864, t285) + math::add_mul(t883, t861, t228),
+            F::add_mul(t884, t864, t285) + F::add_mul(t883, t861, t228),
         )
-            + math::add_mul(
+            + F::add_mul(
                 t879,
                 phi_d[10],
-                math::add_mul(t881, t864, t286) + math::add_mul(t880, t861, t229),
+                F::add_mul(t881, t864, t286) + F::add_mul(t880, t861, t229),
             ));
     djd[31][9] = t1273;
-    let t1274 = math::add_mul(t858, t860, 48.501867204128);
-    let t1275 = math::add_mul(t866, 48.501867204128, t869);
-    let t1276 = math::mul_add(
-        math::add_mul(t888, t111, t1274),
+    let t1274 = F::add_mul(t858, t860, 48.501867204128);
+    let t1275 = F::add_mul(t866, 48.501867204128, t869);
+    let t1276 = F::mul_add(
+        F::add_mul(t888, t111, t1274),
         v_d[11],
         phi_d[11]
-            * (math::add_mul(t892, t887, t287)
-                + math::mul_add(t1274, t230, t111 * t1275)),
+            * (F::add_mul(t892, t887, t287) + F::mul_add(t1274, t230, t111 * t1275)),
     )
-        + (math::mul_add(
-            math::add_mul(t895, t117, t1274),
+        + (F::mul_add(
+            F::add_mul(t895, t117, t1274),
             v_d[9],
             phi_d[9]
-                * (math::add_mul(t896, t887, t285)
-                    + math::mul_add(t1274, t228, t117 * t1275)),
+                * (F::add_mul(t896, t887, t285) + F::mul_add(t1274, t228, t117 * t1275)),
         )
-            + math::mul_add(
-                math::add_mul(t893, t114, t1274),
+            + F::mul_add(
+                F::add_mul(t893, t114, t1274),
                 v_d[10],
                 phi_d[10]
-                    * (math::add_mul(t894, t887, t286)
-                        + math::mul_add(t1274, t229, t114 * t1275)),
+                    * (F::add_mul(t894, t887, t286)
+                        + F::mul_add(t1274, t229, t114 * t1275)),
             ));
     djd[32][9] = t1276;
     djd[3][10] = t885;
     djd[4][10] = t1104;
     djd[5][10] = t1171;
-    let t1277 = math::mul_add(t76, t870, t861 * t285)
-        + (math::sub_mul(t874 * t141, t206, t1103)
-            - math::mul_add(t117, t877, t864 * t228));
+    let t1277 = F::mul_add(t76, t870, t861 * t285)
+        + (F::sub_mul(t874 * t141, t206, t1103) - F::mul_add(t117, t877, t864 * t228));
     let t1278 = -t1277;
     djd[9][10] = t1278;
-    let t1279 = math::mul_add(t73, t870, t861 * t286)
-        + (math::sub_mul(t874 * t142, t203, t1103)
-            - math::mul_add(t114, t877, t864 * t229));
+    let t1279 = F::mul_add(t73, t870, t861 * t286)
+        + (F::sub_mul(t874 * t142, t203, t1103) - F::mul_add(t114, t877, t864 * t229));
     let t1280 = -t1279;
     djd[10][10] = t1280;
-    let t1281 = math::mul_add(t70, t870, t861 * t287)
-        + (math::sub_mul(t874 * t143, t200, t1103)
-            - math::mul_add(t111, t877, t864 * t230));
+    let t1281 = F::mul_add(t70, t870, t861 * t287)
+        + (F::sub_mul(t874 * t143, t200, t1103) - F::mul_add(t111, t877, t864 * t230));
     let t1282 = -t1281;
     djd[11][10] = t1282;
     djd[22][10] = 0.0;
     djd[30][10] = t1273;
     let t1283 = t450 + (t445 + t447);
-    let t1284 = -(math::mul_add(
-        t844 - math::add_mul(t839, t1283, t200),
+    let t1284 = -(F::mul_add(
+        t844 - F::add_mul(t839, t1283, t200),
         v_d[11],
         phi_d[11]
             * (t1267
-                - (math::mul_add(t200, t676, t1283 * t143)
-                    + math::add_mul(t845, t838, t230))),
+                - (F::mul_add(t200, t676, t1283 * t143) + F::add_mul(t845, t838, t230))),
     )
-        + (math::mul_add(
-            t854 - math::add_mul(t853, t1283, t206),
+        + (F::mul_add(
+            t854 - F::add_mul(t853, t1283, t206),
             v_d[9],
             phi_d[9]
                 * (t1270
-                    - (math::mul_add(t206, t676, t1283 * t141)
-                        + math::add_mul(t855, t838, t228))),
+                    - (F::mul_add(t206, t676, t1283 * t141)
+                        + F::add_mul(t855, t838, t228))),
         )
-            + math::mul_add(
-                t850 - math::add_mul(t849, t1283, t203),
+            + F::mul_add(
+                t850 - F::add_mul(t849, t1283, t203),
                 v_d[10],
                 phi_d[10]
                     * (t1271
-                        - (math::mul_add(t203, t676, t1283 * t142)
-                            + math::add_mul(t851, t838, t229))),
+                        - (F::mul_add(t203, t676, t1283 * t142)
+                            + F::add_mul(t851, t838, t229))),
             )));
     djd[31][10] = t1284;
-    let t1285 = math::add_mul(t841, t842, 48.501867204128);
-    let t1286 = math::add_mul(t447, t449, 48.501867204128);
-    let t1287 = math::add_mul(t439, t442, 48.501867204128);
-    let t1288 = math::add_mul(t474, 48.501867204128, t846);
-    let t1289 = math::add_mul(t673, 48.501867204128, t675);
-    let t1290 = math::add_mul(t492, 48.501867204128, t495);
-    let t1291 = -(math::mul_add(
-        math::mul_sub(t70, t1285, math::mul_add(t200, t1286, t111 * t1287)),
+    let t1285 = F::add_mul(t841, t842, 48.501867204128);
+    let t1286 = F::add_mul(t447, t449, 48.501867204128);
+    let t1287 = F::add_mul(t439, t442, 48.501867204128);
+    let t1288 = F::add_mul(t474, 48.501867204128, t846);
+    let t1289 = F::add_mul(t673, 48.501867204128, t675);
+    let t1290 = F::add_mul(t492, 48.501867204128, t495);
+    let t1291 = -(F::mul_add(
+        F::mul_sub(t70, t1285, F::mul_add(t200, t1286, t111 * t1287)),
         v_d[11],
         phi_d[11]
-            * (math::sub_mul(t1285 * t287, t70, t1288)
-                - (math::mul_add(t1286, t143, t200 * t1289)
-                    + math::mul_add(t1287, t230, t111 * t1290))),
+            * (F::sub_mul(t1285 * t287, t70, t1288)
+                - (F::mul_add(t1286, t143, t200 * t1289)
+                    + F::mul_add(t1287, t230, t111 * t1290))),
     )
-        + (math::mul_add(
-            math::mul_sub(t76, t1285, math::mul_add(t206, t1286, t117 * t1287)),
+        + (F::mul_add(
+            F::mul_sub(t76, t1285, F::mul_add(t206, t1286, t117 * t1287)),
             v_d[9],
             phi_d[9]
-                * (math::sub_mul(t1285 * t285, t76, t1288)
-                    - (math::mul_add(t1286, t141, t206 * t1289)
-                        + math::mul_add(t1287, t228, t117 * t1290))),
+                * (F::sub_mul(t1285 * t285, t76, t1288)
+                    - (F::mul_add(t1286, t141, t206 * t1289)
+                        + F::mul_add(t1287, t228, t117 * t1290))),
         )
-            + math::mul_add(
-                math::mul_sub(t73, t1285, math::mul_add(t203, t1286, t114 * t1287)),
+            + F::mul_add(
+                F::mul_sub(t73, t1285, F::mul_add(t203, t1286, t114 * t1287)),
                 v_d[10],
                 phi_d[10]
-                    * (math::sub_mul(t1285 * t286, t73, t1288)
-                        - (math::mul_add(t1286, t142, t203 * t1289)
-                            + math::mul_add(t1287, t229, t114 * t1290))),
+                    * (F::sub_mul(t1285 * t286, t73, t1288)
+                        - (F::mul_add(t1286, t142, t203 * t1289)
+                            + F::mul_add(t1287, t229, t114 * t1290))),
             )));
     djd[32][10] = t1291;
     djd[3][11] = t897;
     djd[4][11] = t1106;
     djd[5][11] = t1172;
-    let t1292 = math::mul_add(t76, t889, t886 * t285)
-        + (math::sub_mul(t890 * t141, t206, t1105)
-            - math::mul_add(t887, t228, t117 * t891));
+    let t1292 = F::mul_add(t76, t889, t886 * t285)
+        + (F::sub_mul(t890 * t141, t206, t1105) - F::mul_add(t887, t228, t117 * t891));
     let t1293 = -t1292;
     djd[9][11] = t1293;
-    let t1294 = math::mul_add(t73, t889, t886 * t286)
-        + (math::sub_mul(t890 * t142, t203, t1105)
-            - math::mul_add(t887, t229, t114 * t891));
+    let t1294 = F::mul_add(t73, t889, t886 * t286)
+        + (F::sub_mul(t890 * t142, t203, t1105) - F::mul_add(t887, t229, t114 * t891));
     let t1295 = -t1294;
     djd[10][11] = t1295;
-    let t1296 = math::mul_add(t70, t889, t886 * t287)
-        + (math::sub_mul(t890 * t143, t200, t1105)
-            - math::mul_add(t887, t230, t111 * t891));
+    let t1296 = F::mul_add(t70, t889, t886 * t287)
+        + (F::sub_mul(t890 * t143, t200, t1105) - F::mul_add(t887, t230, t111 * t891));
     let t1297 = -t1296;
     djd[11][11] = t1297;
     djd[23][11] = 0.0;
     djd[30][11] = t1276;
     djd[31][11] = t1291;
-    let t1298 = math::add_mul(
-        t841,
-        24.250933602064,
-        math::add_mul(t842 - t463, t842, 2.0),
-    );
-    let t1299 = math::add_mul(t447, t449, 97.003734408256);
-    let t1300 = math::add_mul(t439, t442, 97.003734408256);
-    let t1301 = math::add_mul(
-        t474,
-        24.250933602064,
-        math::add_mul(t479 + t846, 2.0, t846),
-    );
-    let t1302 = math::add_mul(t673, 97.003734408256, t675);
-    let t1303 = math::add_mul(t492, 97.003734408256, t495);
-    let t1304 = -(math::mul_add(
-        math::mul_sub(t70, t1298, math::mul_add(t200, t1299, t111 * t1300)),
+    let t1298 = F::add_mul(t841, 24.250933602064, F::add_mul(t842 - t463, t842, 2.0));
+    let t1299 = F::add_mul(t447, t449, 97.003734408256);
+    let t1300 = F::add_mul(t439, t442, 97.003734408256);
+    let t1301 = F::add_mul(t474, 24.250933602064, F::add_mul(t479 + t846, 2.0, t846));
+    let t1302 = F::add_mul(t673, 97.003734408256, t675);
+    let t1303 = F::add_mul(t492, 97.003734408256, t495);
+    let t1304 = -(F::mul_add(
+        F::mul_sub(t70, t1298, F::mul_add(t200, t1299, t111 * t1300)),
         v_d[11],
         phi_d[11]
-            * (math::sub_mul(t1298 * t287, t70, t1301)
-                - (math::mul_add(t1299, t143, t200 * t1302)
-                    + math::mul_add(t1300, t230, t111 * t1303))),
+            * (F::sub_mul(t1298 * t287, t70, t1301)
+                - (F::mul_add(t1299, t143, t200 * t1302)
+                    + F::mul_add(t1300, t230, t111 * t1303))),
     )
-        + (math::mul_add(
-            math::mul_sub(t76, t1298, math::mul_add(t206, t1299, t117 * t1300)),
+        + (F::mul_add(
+            F::mul_sub(t76, t1298, F::mul_add(t206, t1299, t117 * t1300)),
             v_d[9],
             phi_d[9]
-                * (math::sub_mul(t1298 * t285, t76, t1301)
-                    - (math::mul_add(t1299, t141, t206 * t1302)
-                        + math::mul_add(t1300, t228, t117 * t1303))),
+                * (F::sub_mul(t1298 * t285, t76, t1301)
+                    - (F::mul_add(t1299, t141, t206 * t1302)
+                        + F::mul_add(t1300, t228, t117 * t1303))),
         )
-            + math::mul_add(
-                math::mul_sub(t73, t1298, math::mul_add(t203, t1299, t114 * t1300)),
+            + F::mul_add(
+                F::mul_sub(t73, t1298, F::mul_add(t203, t1299, t114 * t1300)),
                 v_d[10],
                 phi_d[10]
-                    * (math::sub_mul(t1298 * t286, t73, t1301)
-                        - (math::mul_add(t1299, t142, t203 * t1302)
-                            + math::mul_add(t1300, t229, t114 * t1303))),
+                    * (F::sub_mul(t1298 * t286, t73, t1301)
+                        - (F::mul_add(t1299, t142, t203 * t1302)
+                            + F::mul_add(t1300, t229, t114 * t1303))),
             )));
     djd[32][11] = t1304;
     djd[3][12] = t926;
     djd[4][12] = t1113;
     djd[5][12] = t1173;
-    let t1305 = math::mul_add(t67, t913, t902 * t288)
-        + (math::sub_mul(t919 * t144, t197, t1112)
-            + math::sub_mul(t908 * t231, t108, t925));
+    let t1305 = F::mul_add(t67, t913, t902 * t288)
+        + (F::sub_mul(t919 * t144, t197, t1112) + F::sub_mul(t908 * t231, t108, t925));
     let t1306 = -t1305;
     djd[12][12] = t1306;
-    let t1307 = math::mul_add(t64, t913, t902 * t289)
-        + (math::sub_mul(t919 * t145, t194, t1112)
-            + math::sub_mul(t908 * t232, t105, t925));
+    let t1307 = F::mul_add(t64, t913, t902 * t289)
+        + (F::sub_mul(t919 * t145, t194, t1112) + F::sub_mul(t908 * t232, t105, t925));
     let t1308 = -t1307;
     djd[13][12] = t1308;
-    let t1309 = math::mul_add(t61, t913, t902 * t290)
-        + (math::sub_mul(t919 * t146, t191, t1112)
-            + math::sub_mul(t908 * t233, t102, t925));
+    let t1309 = F::mul_add(t61, t913, t902 * t290)
+        + (F::sub_mul(t919 * t146, t191, t1112) + F::sub_mul(t908 * t233, t102, t925));
     let t1310 = -t1309;
     djd[14][12] = t1310;
     djd[24][12] = 0.0;
     let t1311 = 25.0 * t929;
-    let t1312 = math::mul_sub(t26, t929, t372);
-    let t1313 = math::add_mul(t366 + t1311, 22.654299644451, t1312);
+    let t1312 = F::mul_sub(t26, t929, t372);
+    let t1313 = F::add_mul(t366 + t1311, 22.654299644451, t1312);
     let t1314 = t1313 * t61;
-    let t1315 = math::sub_mul(t354 * t25, t351, t26);
-    let t1316 = math::mul_add(t351, t25, t354 * t26);
-    let t1317 = math::add_mul(
-        math::sub_mul(25.0 * t1315, 55.0, t351),
+    let t1315 = F::sub_mul(t354 * t25, t351, t26);
+    let t1316 = F::mul_add(t351, t25, t354 * t26);
+    let t1317 = F::add_mul(
+        F::sub_mul(25.0 * t1315, 55.0, t351),
         22.654299644451,
-        math::mul_add(t26, t1315, t25 * t1316),
+        F::mul_add(t26, t1315, t25 * t1316),
     );
-    let t1318 = math::sub_mul(t342 * t25, t339, t26);
-    let t1319 = math::mul_add(t339, t25, t342 * t26);
-    let t1320 = math::add_mul(
-        math::sub_mul(25.0 * t1318, 55.0, t339),
+    let t1318 = F::sub_mul(t342 * t25, t339, t26);
+    let t1319 = F::mul_add(t339, t25, t342 * t26);
+    let t1320 = F::add_mul(
+        F::sub_mul(25.0 * t1318, 55.0, t339),
         22.654299644451,
-        math::mul_add(t26, t1318, t25 * t1319),
+        F::mul_add(t26, t1318, t25 * t1319),
     );
-    let t1321 = t388 + math::add_mul(t386, t929, t379);
-    let t1322 = math::add_mul(t385, 22.654299644451, t1321);
-    let t1323 = math::sub_mul(t1313 * t290, t61, t1322);
-    let t1324 = math::mul_add(t25, t650, t354 * t382)
-        - math::sub_mul(t26 * t648, t351, t379);
-    let t1325 = math::add_mul(
-        math::sub_mul(25.0 * t1324, 55.0, t648),
+    let t1321 = t388 + F::add_mul(t386, t929, t379);
+    let t1322 = F::add_mul(t385, 22.654299644451, t1321);
+    let t1323 = F::sub_mul(t1313 * t290, t61, t1322);
+    let t1324 = F::mul_add(t25, t650, t354 * t382) - F::sub_mul(t26 * t648, t351, t379);
+    let t1325 = F::add_mul(
+        F::sub_mul(25.0 * t1324, 55.0, t648),
         22.654299644451,
-        math::sub_mul(t26 * t1324, t1315, t379)
-            + math::mul_add(
+        F::sub_mul(t26 * t1324, t1315, t379)
+            + F::mul_add(
                 t1316,
                 t382,
                 t25
-                    * (math::mul_add(t25, t648, t351 * t382)
-                        + math::sub_mul(t26 * t650, t354, t379)),
+                    * (F::mul_add(t25, t648, t351 * t382)
+                        + F::sub_mul(t26 * t650, t354, t379)),
             ),
     );
-    let t1326 = math::mul_add(t25, t399, t342 * t382)
-        - math::sub_mul(t26 * t397, t339, t379);
-    let t1327 = math::add_mul(
-        math::sub_mul(25.0 * t1326, 55.0, t397),
+    let t1326 = F::mul_add(t25, t399, t342 * t382) - F::sub_mul(t26 * t397, t339, t379);
+    let t1327 = F::add_mul(
+        F::sub_mul(25.0 * t1326, 55.0, t397),
         22.654299644451,
-        math::sub_mul(t26 * t1326, t1318, t379)
-            + math::mul_add(
+        F::sub_mul(t26 * t1326, t1318, t379)
+            + F::mul_add(
                 t1319,
                 t382,
                 t25
-                    * (math::mul_add(t25, t397, t339 * t382)
-                        + math::sub_mul(t26 * t399, t342, t379)),
+                    * (F::mul_add(t25, t397, t339 * t382)
+                        + F::sub_mul(t26 * t399, t342, t379)),
             ),
     );
     let t1328 = t1313 * t67;
-    let t1329 = math::sub_mul(t1313 * t288, t67, t1322);
+    let t1329 = F::sub_mul(t1313 * t288, t67, t1322);
     let t1330 = t1313 * t64;
-    let t1331 = math::sub_mul(t1313 * t289, t64, t1322);
-    let t1332 = -(math::mul_add(
-        t1314 + math::mul_add(t1317, t191, t1320 * t102),
+    let t1331 = F::sub_mul(t1313 * t289, t64, t1322);
+    let t1332 = -(F::mul_add(
+        t1314 + F::mul_add(t1317, t191, t1320 * t102),
         v_d[14],
         phi_d[14]
             * (t1323
-                + (math::mul_add(t191, t1325, t1317 * t146)
-                    + math::mul_add(t102, t1327, t1320 * t233))),
+                + (F::mul_add(t191, t1325, t1317 * t146)
+                    + F::mul_add(t102, t1327, t1320 * t233))),
     )
-        + (math::mul_add(
-            t1328 + math::mul_add(t1317, t197, t1320 * t108),
+        + (F::mul_add(
+            t1328 + F::mul_add(t1317, t197, t1320 * t108),
             v_d[12],
             phi_d[12]
                 * (t1329
-                    + (math::mul_add(t197, t1325, t1317 * t144)
-                        + math::mul_add(t108, t1327, t1320 * t231))),
+                    + (F::mul_add(t197, t1325, t1317 * t144)
+                        + F::mul_add(t108, t1327, t1320 * t231))),
         )
-            + math::mul_add(
-                t1330 + math::mul_add(t1317, t194, t1320 * t105),
+            + F::mul_add(
+                t1330 + F::mul_add(t1317, t194, t1320 * t105),
                 v_d[13],
                 phi_d[13]
                     * (t1331
-                        + (math::mul_add(t194, t1325, t1317 * t145)
-                            + math::mul_add(t105, t1327, t1320 * t232))),
+                        + (F::mul_add(t194, t1325, t1317 * t145)
+                            + F::mul_add(t105, t1327, t1320 * t232))),
             )));
     djd[33][12] = t1332;
     let t1333 = 25.0 * t901;
-    let t1334 = math::mul_add(t26, t901, t25 * t900);
-    let t1335 = math::add_mul(math::mul_add(55.0, t899, t1333), 22.654299644451, t1334);
+    let t1334 = F::mul_add(t26, t901, t25 * t900);
+    let t1335 = F::add_mul(F::mul_add(55.0, t899, t1333), 22.654299644451, t1334);
     let t1336 = 25.0 * t918;
-    let t1337 = math::mul_add(t26, t918, t25 * t917);
-    let t1338 = math::add_mul(math::mul_add(55.0, t916, t1336), 22.654299644451, t1337);
+    let t1337 = F::mul_add(t26, t918, t25 * t917);
+    let t1338 = F::add_mul(F::mul_add(55.0, t916, t1336), 22.654299644451, t1337);
     let t1339 = 25.0 * t907;
-    let t1340 = math::mul_add(t26, t907, t25 * t906);
-    let t1341 = math::add_mul(math::mul_add(55.0, t905, t1339), 22.654299644451, t1340);
+    let t1340 = F::mul_add(t26, t907, t25 * t906);
+    let t1341 = F::add_mul(F::mul_add(55.0, t905, t1339), 22.654299644451, t1340);
     let t1342 = 25.0 * t912;
-    let t1343 = math::sub_mul(t26 * t912, t901, t379)
-        + math::mul_add(t900, t382, t25 * t911);
-    let t1344 = math::add_mul(math::mul_add(55.0, t910, t1342), 22.654299644451, t1343);
+    let t1343 = F::sub_mul(t26 * t912, t901, t379) + F::mul_add(t900, t382, t25 * t911);
+    let t1344 = F::add_mul(F::mul_add(55.0, t910, t1342), 22.654299644451, t1343);
     let t1345 = 25.0 * t1111;
-    let t1346 = math::sub_mul(t26 * t1111, t918, t379)
-        + math::sub_mul(t917 * t382, t25, t1110);
-    let t1347 = math::add_mul(math::mul_add(55.0, t1109, t1345), 22.654299644451, t1346);
+    let t1346 = F::sub_mul(t26 * t1111, t918, t379)
+        + F::sub_mul(t917 * t382, t25, t1110);
+    let t1347 = F::add_mul(F::mul_add(55.0, t1109, t1345), 22.654299644451, t1346);
     let t1348 = 25.0 * t924;
-    let t1349 = math::sub_mul(t26 * t924, t907, t379)
-        + math::sub_mul(t906 * t382, t25, t923);
-    let t1350 = math::add_mul(math::mul_add(55.0, t922, t1348), 22.654299644451, t1349);
-    let t1351 = math::mul_add(
-        math::mul_add(t1335, t61, math::mul_add(t1338, t191, t1341 * t102)),
+    let t1349 = F::sub_mul(t26 * t924, t907, t379) + F::sub_mul(t906 * t382, t25, t923);
+    let t1350 = F::add_mul(F::mul_add(55.0, t922, t1348), 22.654299644451, t1349);
+    let t1351 = F::mul_add(
+        F::mul_add(t1335, t61, F::mul_add(t1338, t191, t1341 * t102)),
         v_d[14],
         phi_d[14]
-            * (math::mul_add(t61, t1344, t1335 * t290)
-                + (math::mul_add(t191, t1347, t1338 * t146)
-                    + math::mul_add(t102, t1350, t1341 * t233))),
+            * (F::mul_add(t61, t1344, t1335 * t290)
+                + (F::mul_add(t191, t1347, t1338 * t146)
+                    + F::mul_add(t102, t1350, t1341 * t233))),
     )
-        + (math::mul_add(
-            math::mul_add(t1335, t67, math::mul_add(t1338, t197, t1341 * t108)),
+        + (F::mul_add(
+            F::mul_add(t1335, t67, F::mul_add(t1338, t197, t1341 * t108)),
             v_d[12],
             phi_d[12]
-                * (math::mul_add(t67, t1344, t1335 * t288)
-                    + (math::mul_add(t197, t1347, t1338 * t144)
-                        + math::mul_add(t108, t1350, t1341 * t231))),
+                * (F::mul_add(t67, t1344, t1335 * t288)
+                    + (F::mul_add(t197, t1347, t1338 * t144)
+                        + F::mul_add(t108, t1350, t1341 * t231))),
         )
-            + math::mul_add(
-                math::mul_add(t1335, t64, math::mul_add(t1338, t194, t1341 * t105)),
+            + F::mul_add(
+                F::mul_add(t1335, t64, F::mul_add(t1338, t194, t1341 * t105)),
                 v_d[13],
                 phi_d[13]
-                    * (math::mul_add(t64, t1344, t1335 * t289)
-                        + (math::mul_add(t194, t1347, t1338 * t145)
-                            + math::mul_add(t105, t1350, t1341 * t232))),
+                    * (F::mul_add(t64, t1344, t1335 * t289)
+                        + (F::mul_add(t194, t1347, t1338 * t145)
+                            + F::mul_add(t105, t1350, t1341 * t232))),
             ));
     djd[34][12] = t1351;
-    let t1352 = math::add_mul(t1333, t1334, 45.308599288902);
-    let t1353 = math::add_mul(t1336, t1337, 45.308599288902);
-    let t1354 = math::add_mul(t1339, t1340, 45.308599288902);
-    let t1355 = math::add_mul(t1342, 45.308599288902, t1343);
-    let t1356 = math::add_mul(t1345, 45.308599288902, t1346);
-    let t1357 = math::add_mul(t1348, 45.308599288902, t1349);
-    let t1358 = math::mul_add(
-        math::mul_add(t61, t1352, math::mul_add(t191, t1353, t102 * t1354)),
+    let t1352 = F::add_mul(t1333, t1334, 45.308599288902);
+    let t1353 = F::add_mul(t1336, t1337, 45.308599288902);
+    let t1354 = F::add_mul(t1339, t1340, 45.308599288902);
+    let t1355 = F::add_mul(t1342, 45.308599288902, t1343);
+    let t1356 = F::add_mul(t1345, 45.308599288902, t1346);
+    let t1357 = F::add_mul(t1348, 45.308599288902, t1349);
+    let t1358 = F::mul_add(
+        F::mul_add(t61, t1352, F::mul_add(t191, t1353, t102 * t1354)),
         v_d[14],
         phi_d[14]
-            * (math::mul_add(t1352, t290, t61 * t1355)
-                + (math::mul_add(t1353, t146, t191 * t1356)
-                    + math::mul_add(t1354, t233, t102 * t1357))),
+            * (F::mul_add(t1352, t290, t61 * t1355)
+                + (F::mul_add(t1353, t146, t191 * t1356)
+                    + F::mul_add(t1354, t233, t102 * t1357))),
     )
-        + (math::mul_add(
-            math::mul_add(t67, t1352, math::mul_add(t197, t1353, t108 * t1354)),
+        + (F::mul_add(
+            F::mul_add(t67, t1352, F::mul_add(t197, t1353, t108 * t1354)),
             v_d[12],
             phi_d[12]
-                * (math::mul_add(t1352, t288, t67 * t1355)
-                    + (math::mul_add(t1353, t144, t197 * t1356)
-                        + math::mul_add(t1354, t231, t108 * t1357))),
+                * (F::mul_add(t1352, t288, t67 * t1355)
+                    + (F::mul_add(t1353, t144, t197 * t1356)
+                        + F::mul_add(t1354, t231, t108 * t1357))),
         )
-            + math::mul_add(
-                math::mul_add(t64, t1352, math::mul_add(t194, t1353, t105 * t1354)),
+            + F::mul_add(
+                F::mul_add(t64, t1352, F::mul_add(t194, t1353, t105 * t1354)),
                 v_d[13],
                 phi_d[13]
-                    * (math::mul_add(t1352, t289, t64 * t1355)
-                        + (math::mul_add(t1353, t145, t194 * t1356)
-                            + math::mul_add(t1354, t232, t105 * t1357))),
+                    * (F::mul_add(t1352, t289, t64 * t1355)
+                        + (F::mul_add(t1353, t145, t194 * t1356)
+                            + F::mul_add(t1354, t232, t105 * t1357))),
             ));
     djd[35][12] = t1358;
     djd[3][13] = t946;
     djd[4][13] = t1117;
     djd[5][13] = t1174;
-    let t1359 = math::mul_add(t67, t939, t931 * t288)
-        + (math::sub_mul(t942 * t144, t197, t1116)
-            + math::sub_mul(t934 * t231, t108, t945));
+    let t1359 = F::mul_add(t67, t939, t931 * t288)
+        + (F::sub_mul(t942 * t144, t197, t1116) + F::sub_mul(t934 * t231, t108, t945));
     let t1360 = -t1359;
     djd[12][13] = t1360;
-    let t1361 = math::mul_add(t64, t939, t931 * t289)
-        + (math::sub_mul(t942 * t145, t194, t1116)
-            + math::sub_mul(t934 * t232, t105, t945));
+    let t1361 = F::mul_add(t64, t939, t931 * t289)
+        + (F::sub_mul(t942 * t145, t194, t1116) + F::sub_mul(t934 * t232, t105, t945));
     let t1362 = -t1361;
     djd[13][13] = t1362;
-    let t1363 = math::mul_add(t61, t939, t931 * t290)
-        + (math::sub_mul(t942 * t146, t191, t1116)
-            + math::sub_mul(t934 * t233, t102, t945));
+    let t1363 = F::mul_add(t61, t939, t931 * t290)
+        + (F::sub_mul(t942 * t146, t191, t1116) + F::sub_mul(t934 * t233, t102, t945));
     let t1364 = -t1363;
     djd[14][13] = t1364;
     djd[25][13] = 0.0;
     djd[33][13] = t1351;
     let t1365 = t360 + (t353 + t357);
     let t1366 = t348 + (t341 + t345);
-    let t1367 = -(math::mul_add(
-        t1314 - math::mul_add(t1365, t191, t1366 * t102),
+    let t1367 = -(F::mul_add(
+        t1314 - F::mul_add(t1365, t191, t1366 * t102),
         v_d[14],
         phi_d[14]
             * (t1323
-                - (math::mul_add(t191, t656, t1365 * t146)
-                    + math::mul_add(t102, t405, t1366 * t233))),
+                - (F::mul_add(t191, t656, t1365 * t146)
+                    + F::mul_add(t102, t405, t1366 * t233))),
     )
-        + (math::mul_add(
-            t1328 - math::mul_add(t1365, t197, t1366 * t108),
+        + (F::mul_add(
+            t1328 - F::mul_add(t1365, t197, t1366 * t108),
             v_d[12],
             phi_d[12]
                 * (t1329
-                    - (math::mul_add(t197, t656, t1365 * t144)
-                        + math::mul_add(t108, t405, t1366 * t231))),
+                    - (F::mul_add(t197, t656, t1365 * t144)
+                        + F::mul_add(t108, t405, t1366 * t231))),
         )
-            + math::mul_add(
-                t1330 - math::mul_add(t1365, t194, t1366 * t105),
+            + F::mul_add(
+                t1330 - F::mul_add(t1365, t194, t1366 * t105),
                 v_d[13],
                 phi_d[13]
                     * (t1331
-                        - (math::mul_add(t194, t656, t1365 * t145)
-                            + math::mul_add(t105, t405, t1366 * t232))),
+                        - (F::mul_add(t194, t656, t1365 * t145)
+                            + F::mul_add(t105, t405, t1366 * t232))),
             )));
     djd[34][13] = t1367;
-    let t1368 = math::add_mul(t1311, t1312, 45.308599288902);
-    let t1369 = math::add_mul(t357, t359, 45.308599288902);
-    let t1370 = math::add_mul(t345, t347, 45.308599288902);
-    let t1371 = math::add_mul(t384, 45.308599288902, t1321);
-    let t1372 = math::add_mul(t653, 45.308599288902, t655);
-    let t1373 = math::add_mul(t402, 45.308599288902, t404);
-    let t1374 = -(math::mul_add(
-        math::mul_sub(t61, t1368, math::mul_add(t191, t1369, t102 * t1370)),
+    let t1368 = F::add_mul(t1311, t1312, 45.308599288902);
+    let t1369 = F::add_mul(t357, t359, 45.308599288902);
+    let t1370 = F::add_mul(t345, t347, 45.308599288902);
+    let t1371 = F::add_mul(t384, 45.308599288902, t1321);
+    let t1372 = F::add_mul(t653, 45.308599288902, t655);
+    let t1373 = F::add_mul(t402, 45.308599288902, t404);
+    let t1374 = -(F::mul_add(
+        F::mul_sub(t61, t1368, F::mul_add(t191, t1369, t102 * t1370)),
         v_d[14],
         phi_d[14]
-            * (math::sub_mul(t1368 * t290, t61, t1371)
-                - (math::mul_add(t1369, t146, t191 * t1372)
-                    + math::mul_add(t1370, t233, t102 * t1373))),
+            * (F::sub_mul(t1368 * t290, t61, t1371)
+                - (F::mul_add(t1369, t146, t191 * t1372)
+                    + F::mul_add(t1370, t233, t102 * t1373))),
     )
-        + (math::mul_add(
-            math::mul_sub(t67, t1368, math::mul_add(t197, t1369, t108 * t1370)),
+        + (F::mul_add(
+            F::mul_sub(t67, t1368, F::mul_add(t197, t1369, t108 * t1370)),
             v_d[12],
             phi_d[12]
-                * (math::sub_mul(t1368 * t288, t67, t1371)
-                    - (math::mul_add(t1369, t144, t197 * t1372)
-                        + math::mul_add(t1370, t231, t108 * t1373))),
+                * (F::sub_mul(t1368 * t288, t67, t1371)
+                    - (F::mul_add(t1369, t144, t197 * t1372)
+                        + F::mul_add(t1370, t231, t108 * t1373))),
         )
-            + math::mul_add(
-                math::mul_sub(t64, t1368, math::mul_add(t194, t1369, t105 * t1370)),
+            + F::mul_add(
+                F::mul_sub(t64, t1368, F::mul_add(t194, t1369, t105 * t1370)),
                 v_d[13],
                 phi_d[13]
-                    * (math::sub_mul(t1368 * t289, t64, t1371)
-                        - (math::mul_add(t1369, t145, t194 * t1372)
-                            + math::mul_add(t1370, t232, t105 * t1373))),
+                    * (F::sub_mul(t1368 * t289, t64, t1371)
+                        - (F::mul_add(t1369, t145, t194 * t1372)
+                            + F::mul_add(t1370, t232, t105 * t1373))),
             )));
     djd[35][13] = t1374;
     djd[3][14] = t952;
     djd[4][14] = t1119;
     djd[5][14] = t1175;
-    let t1375 = math::mul_add(t67, t949, t947 * t288)
-        + (math::sub_mul(t950 * t144, t197, t1118)
-            + math::sub_mul(t948 * t231, t108, t951));
+    let t1375 = F::mul_add(t67, t949, t947 * t288)
+        + (F::sub_mul(t950 * t144, t197, t1118) + F::sub_mul(t948 * t231, t108, t951));
     let t1376 = -t1375;
     djd[12][14] = t1376;
-    let t1377 = math::mul_add(t64, t949, t947 * t289)
-        + (math::sub_mul(t950 * t145, t194, t1118)
-            + math::sub_mul(t948 * t232, t105, t951));
+    let t1377 = F::mul_add(t64, t949, t947 * t289)
+        + (F::sub_mul(t950 * t145, t194, t1118) + F::sub_mul(t948 * t232, t105, t951));
     let t1378 = -t1377;
     djd[13][14] = t1378;
-    let t1379 = math::mul_add(t61, t949, t947 * t290)
-        + (math::sub_mul(t950 * t146, t191, t1118)
-            + math::sub_mul(t948 * t233, t102, t951));
+    let t1379 = F::mul_add(t61, t949, t947 * t290)
+        + (F::sub_mul(t950 * t146, t191, t1118) + F::sub_mul(t948 * t233, t102, t951));
     let t1380 = -t1379;
     djd[14][14] = t1380;
     djd[26][14] = 0.0;
     djd[33][14] = t1358;
     djd[34][14] = t1374;
-    let t1381 = math::add_mul(
-        t1311,
-        22.654299644451,
-        math::add_mul(t1312 - t373, t1312, 2.0),
-    );
-    let t1382 = math::add_mul(t357, t359, 90.617198577804);
-    let t1383 = math::add_mul(t345, t347, 90.617198577804);
-    let t1384 = math::add_mul(
-        t384,
-        22.654299644451,
-        math::add_mul(t389 + t1321, 2.0, t1321),
-    );
-    let t1385 = math::add_mul(t653, 90.617198577804, t655);
-    let t1386 = math::add_mul(t402, 90.617198577804, t404);
-    let t1387 = -(math::mul_add(
-        math::mul_sub(t61, t1381, math::mul_add(t191, t1382, t102 * t1383)),
+    let t1381 = F::add_mul(t1311, 22.654299644451, F::add_mul(t1312 - t373, t1312, 2.0));
+    let t1382 = F::add_mul(t357, t359, 90.617198577804);
+    let t1383 = F::add_mul(t345, t347, 90.617198577804);
+    let t1384 = F::add_mul(t384, 22.654299644451, F::add_mul(t389 + t1321, 2.0, t1321));
+    let t1385 = F::add_mul(t653, 90.617198577804, t655);
+    let t1386 = F::add_mul(t402, 90.617198577804, t404);
+    let t1387 = -(F::mul_add(
+        F::mul_sub(t61, t1381, F::mul_add(t191, t1382, t102 * t1383)),
         v_d[14],
         phi_d[14]
-            * (math::sub_mul(t1381 * t290, t61, t1384)
-                - (math::mul_add(t1382, t146, t191 * t1385)
-                    + math::mul_add(t1383, t233, t102 * t1386))),
+            * (F::sub_mul(t1381 * t290, t61, t1384)
+                - (F::mul_add(t1382, t146, t191 * t1385)
+                    + F::mul_add(t1383, t233, t102 * t1386))),
     )
-        + (math::mul_add(
-            math::mul_sub(t67, t1381, math::mul_add(t197, t1382, t108 * t1383)),
+        + (F::mul_add(
+            F::mul_sub(t67, t1381, F::mul_add(t197, t1382, t108 * t1383)),
             v_d[12],
             phi_d[12]
-                * (math::sub_mul(t1381 * t288, t67, t1384)
-                    - (math::mul_add(t1382, t144, t197 * t1385)
-                        + math::mul_add(t1383, t231, t108 * t1386))),
+                * (F::sub_mul(t1381 * t288, t67, t1384)
+                    - (F::mul_add(t1382, t144, t197 * t1385)
+                        + F::mul_add(t1383, t231, t108 * t1386))),
         )
-            + math::mul_add(
-                math::mul_sub(t64, t1381, math::mul_add(t194, t1382, t105 * t1383)),
+            + F::mul_add(
+                F::mul_sub(t64, t1381, F::mul_add(t194, t1382, t105 * t1383)),
                 v_d[13],
                 phi_d[13]
-                    * (math::sub_mul(t1381 * t289, t64, t1384)
-                        - (math::mul_add(t1382, t145, t194 * t1385)
-                            + math::mul_add(t1383, t232, t105 * t1386))),
+                    * (F::sub_mul(t1381 * t289, t64, t1384)
+                        - (F::mul_add(t1382, t145, t194 * t1385)
+                            + F::mul_add(t1383, t232, t105 * t1386))),
             )));
     djd[35][14] = t1387;
     let t1388 = chart[9] * (30.0 * t138);

@@ -3558,7 +3558,7 @@ fn kernel_body<F: math::MulAdd>(
         ji[12][24] = t573;
     }
 }
-/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `djd[c][r]`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). At the chart origin (the rotation coordinates ω = u[3..6] all 0, where the outer loop evaluates it: its equilibria are re-centred) the code is DΦ* with ω replaced by 0 after the differentiation; any other φ is passed to `kernel_directional_general`. At the origin: 7539 operations (3275 add, 4132 mul, 118 neg, 14 sin/cos).
+/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `djd[c][r]`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both, as `kernel`'s. At the chart origin (the rotation coordinates ω = u[3..6] all 0, where the outer loop evaluates it: its equilibria are re-centred) the code is DΦ* with ω replaced by 0 after the differentiation; any other φ is passed to `kernel_directional_general`. At the origin: 7539 operations (3275 add, 4132 mul, 118 neg, 14 sin/cos).
 pub fn kernel_directional(
     phi_d: &[f64; N_D],
     phi_i: &[f64; N_I],
@@ -3572,11 +3572,35 @@ pub fn kernel_directional(
         kernel_directional_general(phi_d, phi_i, chart, v_d, v_i, djd, dji);
         return;
     }
-    kernel_directional_origin(phi_d, phi_i, chart, v_d, v_i, djd, dji);
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "fma")))]
+    if math::fused_available() {
+        unsafe { kernel_directional_fma(phi_d, phi_i, chart, v_d, v_i, djd, dji) };
+        return;
+    }
+    kernel_directional_body::<math::Plain>(phi_d, phi_i, chart, v_d, v_i, djd, dji);
 }
-/// The body of `kernel_directional` at the chart origin ω = 0.
+/// `kernel_directional` compiled for AVX2 + FMA, every sum of a single-use product
+/// one fused multiply-add.
+///
+/// # Safety
+///
+/// The CPU must have AVX2 and FMA.
+#[cfg(all(target_arch = "x86_64", not(target_feature = "fma")))]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn kernel_directional_fma(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &ChartParams,
+    v_d: &[f64; N_D],
+    v_i: &[f64; N_I],
+    djd: &mut [[f64; N_D]; N_D],
+    dji: &mut [[f64; N_D]; N_I],
+) {
+    kernel_directional_body::<math::Fused>(phi_d, phi_i, chart, v_d, v_i, djd, dji);
+}
+/// The body of `kernel_directional`, its multiply-adds by `F`.
 #[inline(always)]
-fn kernel_directional_origin(
+fn kernel_directional_body<F: math::MulAdd>(
     phi_d: &[f64; N_D],
     _phi_i: &[f64; N_I],
     chart: &ChartParams,
@@ -3591,7 +3615,7 @@ fn kernel_directional_origin(
     let t3 = (-0.1) + phi_d[22];
     let t4 = 0.25 + phi_d[23];
     let t5 = 0.3 + phi_d[24];
-    let t6 = math::mul_add(0.5, t5, 0.05);
+    let t6 = F::mul_add(0.5, t5, 0.05);
     let ([t7, t9, t11, t13, t15, t17, t19], [t8, t10, t12, t14, t16, t18, t20]) = math::sin_cos_n([
         t0,
         t1,
@@ -3612,58 +3636,54 @@ fn kernel_directional_origin(
     let t29 = chart[7] * t21;
     let t30 = chart[4] * t23;
     let t31 = t29 + t30;
-    let t32 = math::mul_add(
+    let t32 = F::mul_add(
         (-0.5153308899715733),
         t25,
-        math::mul_add((-0.8488290238567471), t28, (-0.11799729700085579) * t31),
+        F::mul_add((-0.8488290238567471), t28, (-0.11799729700085579) * t31),
     );
-    let t33 = math::mul_add(
+    let t33 = F::mul_add(
         0.16444281195994676,
         t25,
-        math::mul_add(0.03718740572838938, t28, (-0.9856853749802206) * t31),
+        F::mul_add(0.03718740572838938, t28, (-0.9856853749802206) * t31),
     );
-    let t34 = math::mul_add(
+    let t34 = F::mul_add(
         (-0.8410663680327563),
         t25,
-        math::mul_add(0.5273579288430147, t28, (-0.1204200126664752) * t31),
+        F::mul_add(0.5273579288430147, t28, (-0.1204200126664752) * t31),
     );
-    let t35 = math::mul_add(
+    let t35 = F::mul_add(
         (-0.6103785958842798),
         t25,
-        math::mul_add(0.7810031365398049, t28, (-0.13218195943971464) * t31),
+        F::mul_add(0.7810031365398049, t28, (-0.13218195943971464) * t31),
     );
-    let t36 = math::mul_add(
+    let t36 = F::mul_add(
         (-0.7864861001412772),
         t25,
-        math::mul_add((-0.6173968195084524), t28, (-0.016148732006341593) * t31),
+        F::mul_add((-0.6173968195084524), t28, (-0.016148732006341593) * t31),
     );
-    let t37 = math::mul_add(
+    let t37 = F::mul_add(
         (-0.09422093170256858),
         t25,
-        math::mul_add(0.0941024334214313, t28, 0.9910939148502856 * t31),
+        F::mul_add(0.0941024334214313, t28, 0.9910939148502856 * t31),
     );
-    let t38 = math::mul_add(
+    let t38 = F::mul_add(
         phi_d[11],
         t32,
-        math::mul_add(
+        F::mul_add(
             phi_d[10],
             t33,
-            math::mul_add(
+            F::mul_add(
                 phi_d[9],
                 t34,
-                math::mul_add(
-                    phi_d[8],
-                    t35,
-                    math::mul_add(phi_d[6], t36, phi_d[7] * t37),
-                ),
+                F::mul_add(phi_d[8], t35, F::mul_add(phi_d[6], t36, phi_d[7] * t37)),
             ),
         ),
     );
     djd[3][0] = t38;
-    let t39 = math::mul_add(
+    let t39 = F::mul_add(
         chart[8],
         (-0.5153308899715733),
-        math::mul_add(chart[6], (-0.8488290238567471), chart[7] * (-0.11799729700085579)),
+        F::mul_add(chart[6], (-0.8488290238567471), chart[7] * (-0.11799729700085579)),
     );
     let t40 = t39 * v_d[11];
     let t41 = 0.5 * v_d[3];
@@ -3676,76 +3696,72 @@ fn kernel_directional_origin(
     let t48 = chart[4] * t41;
     let t49 = chart[1] * v_d[4];
     let t50 = t48 - t49;
-    let t51 = math::mul_add(
+    let t51 = F::mul_add(
         (-0.5153308899715733),
         t44,
-        math::mul_add((-0.8488290238567471), t47, (-0.11799729700085579) * t50),
+        F::mul_add((-0.8488290238567471), t47, (-0.11799729700085579) * t50),
     );
-    let t52 = math::mul_add(
+    let t52 = F::mul_add(
         chart[8],
         0.16444281195994676,
-        math::mul_add(chart[6], 0.03718740572838938, chart[7] * (-0.9856853749802206)),
+        F::mul_add(chart[6], 0.03718740572838938, chart[7] * (-0.9856853749802206)),
     );
     let t53 = t52 * v_d[10];
-    let t54 = math::mul_add(
+    let t54 = F::mul_add(
         0.16444281195994676,
         t44,
-        math::mul_add(0.03718740572838938, t47, (-0.9856853749802206) * t50),
+        F::mul_add(0.03718740572838938, t47, (-0.9856853749802206) * t50),
     );
-    let t55 = math::mul_add(
+    let t55 = F::mul_add(
         chart[8],
         (-0.8410663680327563),
-        math::mul_add(chart[6], 0.5273579288430147, chart[7] * (-0.1204200126664752)),
+        F::mul_add(chart[6], 0.5273579288430147, chart[7] * (-0.1204200126664752)),
     );
     let t56 = t55 * v_d[9];
-    let t57 = math::mul_add(
+    let t57 = F::mul_add(
         (-0.8410663680327563),
         t44,
-        math::mul_add(0.5273579288430147, t47, (-0.1204200126664752) * t50),
+        F::mul_add(0.5273579288430147, t47, (-0.1204200126664752) * t50),
     );
-    let t58 = math::mul_add(
+    let t58 = F::mul_add(
         chart[8],
         (-0.6103785958842798),
-        math::mul_add(chart[6], 0.7810031365398049, chart[7] * (-0.13218195943971464)),
+        F::mul_add(chart[6], 0.7810031365398049, chart[7] * (-0.13218195943971464)),
     );
     let t59 = t58 * v_d[8];
-    let t60 = math::mul_add(
+    let t60 = F::mul_add(
         (-0.6103785958842798),
         t44,
-        math::mul_add(0.7810031365398049, t47, (-0.13218195943971464) * t50),
+        F::mul_add(0.7810031365398049, t47, (-0.13218195943971464) * t50),
     );
-    let t61 = math::mul_add(
+    let t61 = F::mul_add(
         chart[8],
         (-0.7864861001412772),
-        math::mul_add(
-            chart[6],
-            (-0.6173968195084524),
-            chart[7] * (-0.016148732006341593),
-        ),
+        F::mul_add(chart[6], (-0.6173968195084524), chart[7] * (-0.016148732006341593)),
     );
     let t62 = t61 * v_d[6];
-    let t63 = math::mul_add(
+    let t63 = F::mul_add(
         (-0.7864861001412772),
         t44,
-        math::mul_add((-0.6173968195084524), t47, (-0.016148732006341593) * t50),
+        F::mul_add((-0.6173968195084524), t47, (-0.016148732006341593) * t50),
     );
-    let t64 = math::mul_add(
+    let t64 = F::mul_add(
         chart[8],
         (-0.09422093170256858),
-        math::mul_add(chart[6], 0.0941024334214313, chart[7] * 0.9910939148502856),
+        F::mul_add(chart[6], 0.0941024334214313, chart[7] * 0.9910939148502856),
     );
     let t65 = t64 * v_d[7];
-    let t66 = math::mul_add(
+    let t66 = F::mul_add(
         (-0.09422093170256858),
         t44,
-        math::mul_add(0.0941024334214313, t47, 0.9910939148502856 * t50),
+        F::mul_add(0.0941024334214313, t47, 0.9910939148502856 * t50),
     );
-    let t67 = math::add_mul(t40, phi_d[11], t51)
-        + (math::add_mul(t53, phi_d[10], t54)
-            + (math::add_mul(t56, phi_d[9], t57)
-                + (math::add_mul(t59, phi_d[8], t60)
-                    + (math::add_mul(t62, phi_d[6], t63)
-                        + math::add_mul(t65, phi_d[7], t66)))));
+    let t67 = F::add_mul(t40, phi_d[11], t51)
+        + (F::add_mul(t53, phi_d[10], t54)
+            + (F::add_mul(t56, phi_d[9], t57)
+                + (F::add_mul(t59, phi_d[8], t60)
+                    + (F::add_mul(t62, phi_d[6], t63)
+                        + F::add_mul(t65, phi_d[7], t66)))));
     djd[4][0] = t67;
     let t68 = chart[8] * t41;
     let t69 = chart[2] * v_d[5];
@@ -3756,82 +3772,78 @@ fn kernel_directional_origin(
     let t74 = chart[7] * t41;
     let t75 = chart[1] * v_d[5];
     let t76 = t74 - t75;
-    let t77 = math::mul_add(
+    let t77 = F::mul_add(
         (-0.5153308899715733),
         t70,
-        math::mul_add((-0.8488290238567471), t73, (-0.11799729700085579) * t76),
+        F::mul_add((-0.8488290238567471), t73, (-0.11799729700085579) * t76),
     );
-    let t78 = math::mul_add(
+    let t78 = F::mul_add(
         chart[5],
         (-0.5153308899715733),
-        math::mul_add(chart[3], (-0.8488290238567471), chart[4] * (-0.11799729700085579)),
+        F::mul_add(chart[3], (-0.8488290238567471), chart[4] * (-0.11799729700085579)),
     );
     let t79 = t78 * v_d[11];
-    let t80 = math::mul_add(
+    let t80 = F::mul_add(
         0.16444281195994676,
         t70,
-        math::mul_add(0.03718740572838938, t73, (-0.9856853749802206) * t76),
+        F::mul_add(0.03718740572838938, t73, (-0.9856853749802206) * t76),
     );
-    let t81 = math::mul_add(
+    let t81 = F::mul_add(
         chart[5],
         0.16444281195994676,
-        math::mul_add(chart[3], 0.03718740572838938, chart[4] * (-0.9856853749802206)),
+        F::mul_add(chart[3], 0.03718740572838938, chart[4] * (-0.9856853749802206)),
     );
     let t82 = t81 * v_d[10];
-    let t83 = math::mul_add(
+    let t83 = F::mul_add(
         (-0.8410663680327563),
         t70,
-        math::mul_add(0.5273579288430147, t73, (-0.1204200126664752) * t76),
+        F::mul_add(0.5273579288430147, t73, (-0.1204200126664752) * t76),
     );
-    let t84 = math::mul_add(
+    let t84 = F::mul_add(
         chart[5],
         (-0.8410663680327563),
-        math::mul_add(chart[3], 0.5273579288430147, chart[4] * (-0.1204200126664752)),
+        F::mul_add(chart[3], 0.5273579288430147, chart[4] * (-0.1204200126664752)),
     );
     let t85 = t84 * v_d[9];
-    let t86 = math::mul_add(
+    let t86 = F::mul_add(
         (-0.6103785958842798),
         t70,
-        math::mul_add(0.7810031365398049, t73, (-0.13218195943971464) * t76),
+        F::mul_add(0.7810031365398049, t73, (-0.13218195943971464) * t76),
     );
-    let t87 = math::mul_add(
+    let t87 = F::mul_add(
         chart[5],
         (-0.6103785958842798),
-        math::mul_add(chart[3], 0.7810031365398049, chart[4] * (-0.13218195943971464)),
+        F::mul_add(chart[3], 0.7810031365398049, chart[4] * (-0.13218195943971464)),
     );
     let t88 = t87 * v_d[8];
-    let t89 = math::mul_add(
+    let t89 = F::mul_add(
         (-0.7864861001412772),
         t70,
-        math::mul_add((-0.6173968195084524), t73, (-0.016148732006341593) * t76),
+        F::mul_add((-0.6173968195084524), t73, (-0.016148732006341593) * t76),
     );
-    let t90 = math::mul_add(
+    let t90 = F::mul_add(
         chart[5],
         (-0.7864861001412772),
-        math::mul_add(
-            chart[3],
-            (-0.6173968195084524),
-            chart[4] * (-0.016148732006341593),
-        ),
+        F::mul_add(chart[3], (-0.6173968195084524), chart[4] * (-0.016148732006341593)),
     );
     let t91 = t90 * v_d[6];
-    let t92 = math::mul_add(
+    let t92 = F::mul_add(
         (-0.09422093170256858),
         t70,
-        math::mul_add(0.0941024334214313, t73, 0.9910939148502856 * t76),
+        F::mul_add(0.0941024334214313, t73, 0.9910939148502856 * t76),
     );
-    let t93 = math::mul_add(
+    let t93 = F::mul_add(
         chart[5],
         (-0.09422093170256858),
-        math::mul_add(chart[3], 0.0941024334214313, chart[4] * 0.9910939148502856),
+        F::mul_add(chart[3], 0.0941024334214313, chart[4] * 0.9910939148502856),
     );
     let t94 = t93 * v_d[7];
-    let t95 = math::mul_sub(phi_d[11], t77, t79)
-        + (math::mul_sub(phi_d[10], t80, t82)
-            + (math::mul_sub(phi_d[9], t83, t85)
-                + (math::mul_sub(phi_d[8], t86, t88)
-                    + (math::mul_sub(phi_d[6], t89, t91)
-                        + math::mul_sub(phi_d[7], t92, t94)))));
+    let t95 = F::mul_sub(phi_d[11], t77, t79)
+        + (F::mul_sub(phi_d[10], t80, t82)
+            + (F::mul_sub(phi_d[9], t83, t85)
+                + (F::mul_sub(phi_d[8], t86, t88)
+                    + (F::mul_sub(phi_d[6], t89, t91)
+                        + F::mul_sub(phi_d[7], t92, t94)))));
     djd[5][0] = t95;
     let t96 = chart[8] * v_d[4];
     let t97 = chart[5] * v_d[5];
@@ -3842,40 +3854,40 @@ fn kernel_directional_origin(
     let t102 = chart[7] * v_d[4];
     let t103 = chart[4] * v_d[5];
     let t104 = t102 - t103;
-    let t105 = math::mul_add(
+    let t105 = F::mul_add(
         (-0.7864861001412772),
         t98,
-        math::mul_add((-0.6173968195084524), t101, (-0.016148732006341593) * t104),
+        F::mul_add((-0.6173968195084524), t101, (-0.016148732006341593) * t104),
     );
     djd[6][0] = t105;
-    let t106 = math::mul_add(
+    let t106 = F::mul_add(
         (-0.09422093170256858),
         t98,
-        math::mul_add(0.0941024334214313, t101, 0.9910939148502856 * t104),
+        F::mul_add(0.0941024334214313, t101, 0.9910939148502856 * t104),
     );
     djd[7][0] = t106;
-    let t107 = math::mul_add(
+    let t107 = F::mul_add(
         (-0.6103785958842798),
         t98,
-        math::mul_add(0.7810031365398049, t101, (-0.13218195943971464) * t104),
+        F::mul_add(0.7810031365398049, t101, (-0.13218195943971464) * t104),
     );
     djd[8][0] = t107;
-    let t108 = math::mul_add(
+    let t108 = F::mul_add(
         (-0.8410663680327563),
         t98,
-        math::mul_add(0.5273579288430147, t101, (-0.1204200126664752) * t104),
+        F::mul_add(0.5273579288430147, t101, (-0.1204200126664752) * t104),
     );
     djd[9][0] = t108;
-    let t109 = math::mul_add(
+    let t109 = F::mul_add(
         0.16444281195994676,
         t98,
-        math::mul_add(0.03718740572838938, t101, (-0.9856853749802206) * t104),
+        F::mul_add(0.03718740572838938, t101, (-0.9856853749802206) * t104),
     );
     djd[10][0] = t109;
-    let t110 = math::mul_add(
+    let t110 = F::mul_add(
         (-0.5153308899715733),
         t98,
-        math::mul_add((-0.8488290238567471), t101, (-0.11799729700085579) * t104),
+        F::mul_add((-0.8488290238567471), t101, (-0.11799729700085579) * t104),
     );
     djd[11][0] = t110;
     let t111 = chart[2] * t23;
@@ -3887,42 +3899,42 @@ fn kernel_directional_origin(
     let t117 = chart[1] * t23;
     let t118 = chart[4] * v_d[3];
     let t119 = t117 - t118;
-    let t120 = math::mul_add(
+    let t120 = F::mul_add(
         (-0.5153308899715733),
         t113,
-        math::mul_add((-0.8488290238567471), t116, (-0.11799729700085579) * t119),
+        F::mul_add((-0.8488290238567471), t116, (-0.11799729700085579) * t119),
     );
-    let t121 = math::mul_add(
+    let t121 = F::mul_add(
         0.16444281195994676,
         t113,
-        math::mul_add(0.03718740572838938, t116, (-0.9856853749802206) * t119),
+        F::mul_add(0.03718740572838938, t116, (-0.9856853749802206) * t119),
     );
-    let t122 = math::mul_add(
+    let t122 = F::mul_add(
         (-0.8410663680327563),
         t113,
-        math::mul_add(0.5273579288430147, t116, (-0.1204200126664752) * t119),
+        F::mul_add(0.5273579288430147, t116, (-0.1204200126664752) * t119),
     );
-    let t123 = math::mul_add(
+    let t123 = F::mul_add(
         (-0.6103785958842798),
         t113,
-        math::mul_add(0.7810031365398049, t116, (-0.13218195943971464) * t119),
+        F::mul_add(0.7810031365398049, t116, (-0.13218195943971464) * t119),
     );
-    let t124 = math::mul_add(
+    let t124 = F::mul_add(
         (-0.7864861001412772),
         t113,
-        math::mul_add((-0.6173968195084524), t116, (-0.016148732006341593) * t119),
+        F::mul_add((-0.6173968195084524), t116, (-0.016148732006341593) * t119),
     );
-    let t125 = math::mul_add(
+    let t125 = F::mul_add(
         (-0.09422093170256858),
         t113,
-        math::mul_add(0.0941024334214313, t116, 0.9910939148502856 * t119),
+        F::mul_add(0.0941024334214313, t116, 0.9910939148502856 * t119),
     );
-    let t126 = math::mul_sub(phi_d[11], t120, t40)
-        + (math::mul_sub(phi_d[10], t121, t53)
-            + (math::mul_sub(phi_d[9], t122, t56)
-                + (math::mul_sub(phi_d[8], t123, t59)
-                    + (math::mul_sub(phi_d[6], t124, t62)
-                        + math::mul_sub(phi_d[7], t125, t65)))));
+    let t126 = F::mul_sub(phi_d[11], t120, t40)
+        + (F::mul_sub(phi_d[10], t121, t53)
+            + (F::mul_sub(phi_d[9], t122, t56)
+                + (F::mul_sub(phi_d[8], t123, t59)
+                    + (F::mul_sub(phi_d[6], t124, t62)
+                        + F::mul_sub(phi_d[7], t125, t65)))));
     djd[3][1] = t126;
     let t127 = chart[2] * t41;
     let t128 = t22 + t127;
@@ -3930,58 +3942,54 @@ fn kernel_directional_origin(
     let t130 = t26 + t129;
     let t131 = chart[1] * t41;
     let t132 = t29 + t131;
-    let t133 = math::mul_add(
+    let t133 = F::mul_add(
         (-0.5153308899715733),
         t128,
-        math::mul_add((-0.8488290238567471), t130, (-0.11799729700085579) * t132),
+        F::mul_add((-0.8488290238567471), t130, (-0.11799729700085579) * t132),
     );
-    let t134 = math::mul_add(
+    let t134 = F::mul_add(
         0.16444281195994676,
         t128,
-        math::mul_add(0.03718740572838938, t130, (-0.9856853749802206) * t132),
+        F::mul_add(0.03718740572838938, t130, (-0.9856853749802206) * t132),
     );
-    let t135 = math::mul_add(
+    let t135 = F::mul_add(
         (-0.8410663680327563),
         t128,
-        math::mul_add(0.5273579288430147, t130, (-0.1204200126664752) * t132),
+        F::mul_add(0.5273579288430147, t130, (-0.1204200126664752) * t132),
     );
-    let t136 = math::mul_add(
+    let t136 = F::mul_add(
         (-0.6103785958842798),
         t128,
-        math::mul_add(0.7810031365398049, t130, (-0.13218195943971464) * t132),
+        F::mul_add(0.7810031365398049, t130, (-0.13218195943971464) * t132),
     );
-    let t137 = math::mul_add(
+    let t137 = F::mul_add(
         (-0.7864861001412772),
         t128,
-        math::mul_add((-0.6173968195084524), t130, (-0.016148732006341593) * t132),
+        F::mul_add((-0.6173968195084524), t130, (-0.016148732006341593) * t132),
     );
-    let t138 = math::mul_add(
+    let t138 = F::mul_add(
         (-0.09422093170256858),
         t128,
-        math::mul_add(0.0941024334214313, t130, 0.9910939148502856 * t132),
+        F::mul_add(0.0941024334214313, t130, 0.9910939148502856 * t132),
     );
-    let t139 = math::mul_add(
+    let t139 = F::mul_add(
         phi_d[11],
         t133,
-        math::mul_add(
+        F::mul_add(
             phi_d[10],
             t134,
-            math::mul_add(
+            F::mul_add(
                 phi_d[9],
                 t135,
-                math::mul_add(
-                    phi_d[8],
-                    t136,
-                    math::mul_add(phi_d[6], t137, phi_d[7] * t138),
-                ),
+                F::mul_add(phi_d[8], t136, F::mul_add(phi_d[6], t137, phi_d[7] * t138)),
             ),
         ),
     );
     djd[4][1] = t139;
-    let t140 = math::mul_add(
+    let t140 = F::mul_add(
         chart[2],
         (-0.5153308899715733),
-        math::mul_add(chart[0], (-0.8488290238567471), chart[1] * (-0.11799729700085579)),
+        F::mul_add(chart[0], (-0.8488290238567471), chart[1] * (-0.11799729700085579)),
     );
     let t141 = t140 * v_d[11];
     let t142 = chart[8] * t23;
@@ -3990,76 +3998,72 @@ fn kernel_directional_origin(
     let t145 = t144 - t100;
     let t146 = chart[7] * t23;
     let t147 = t146 - t103;
-    let t148 = math::mul_add(
+    let t148 = F::mul_add(
         (-0.5153308899715733),
         t143,
-        math::mul_add((-0.8488290238567471), t145, (-0.11799729700085579) * t147),
+        F::mul_add((-0.8488290238567471), t145, (-0.11799729700085579) * t147),
     );
-    let t149 = math::mul_add(
+    let t149 = F::mul_add(
         chart[2],
         0.16444281195994676,
-        math::mul_add(chart[0], 0.03718740572838938, chart[1] * (-0.9856853749802206)),
+        F::mul_add(chart[0], 0.03718740572838938, chart[1] * (-0.9856853749802206)),
     );
     let t150 = t149 * v_d[10];
-    let t151 = math::mul_add(
+    let t151 = F::mul_add(
         0.16444281195994676,
         t143,
-        math::mul_add(0.03718740572838938, t145, (-0.9856853749802206) * t147),
+        F::mul_add(0.03718740572838938, t145, (-0.9856853749802206) * t147),
     );
-    let t152 = math::mul_add(
+    let t152 = F::mul_add(
         chart[2],
         (-0.8410663680327563),
-        math::mul_add(chart[0], 0.5273579288430147, chart[1] * (-0.1204200126664752)),
+        F::mul_add(chart[0], 0.5273579288430147, chart[1] * (-0.1204200126664752)),
     );
     let t153 = t152 * v_d[9];
-    let t154 = math::mul_add(
+    let t154 = F::mul_add(
         (-0.8410663680327563),
         t143,
-        math::mul_add(0.5273579288430147, t145, (-0.1204200126664752) * t147),
+        F::mul_add(0.5273579288430147, t145, (-0.1204200126664752) * t147),
     );
-    let t155 = math::mul_add(
+    let t155 = F::mul_add(
         chart[2],
         (-0.6103785958842798),
-        math::mul_add(chart[0], 0.7810031365398049, chart[1] * (-0.13218195943971464)),
+        F::mul_add(chart[0], 0.7810031365398049, chart[1] * (-0.13218195943971464)),
     );
     let t156 = t155 * v_d[8];
-    let t157 = math::mul_add(
+    let t157 = F::mul_add(
         (-0.6103785958842798),
         t143,
-        math::mul_add(0.7810031365398049, t145, (-0.13218195943971464) * t147),
+        F::mul_add(0.7810031365398049, t145, (-0.13218195943971464) * t147),
     );
-    let t158 = math::mul_add(
+    let t158 = F::mul_add(
         chart[2],
         (-0.7864861001412772),
-        math::mul_add(
-            chart[0],
-            (-0.6173968195084524),
-            chart[1] * (-0.016148732006341593),
-        ),
+        F::mul_add(chart[0], (-0.6173968195084524), chart[1] * (-0.016148732006341593)),
     );
     let t159 = t158 * v_d[6];
-    let t160 = math::mul_add(
+    let t160 = F::mul_add(
         (-0.7864861001412772),
         t143,
-        math::mul_add((-0.6173968195084524), t145, (-0.016148732006341593) * t147),
+        F::mul_add((-0.6173968195084524), t145, (-0.016148732006341593) * t147),
     );
-    let t161 = math::mul_add(
+    let t161 = F::mul_add(
         chart[2],
         (-0.09422093170256858),
-        math::mul_add(chart[0], 0.0941024334214313, chart[1] * 0.9910939148502856),
+        F::mul_add(chart[0], 0.0941024334214313, chart[1] * 0.9910939148502856),
     );
     let t162 = t161 * v_d[7];
-    let t163 = math::mul_add(
+    let t163 = F::mul_add(
         (-0.09422093170256858),
         t143,
-        math::mul_add(0.0941024334214313, t145, 0.9910939148502856 * t147),
+        F::mul_add(0.0941024334214313, t145, 0.9910939148502856 * t147),
     );
-    let t164 = math::add_mul(t141, phi_d[11], t148)
-        + (math::add_mul(t150, phi_d[10], t151)
-            + (math::add_mul(t153, phi_d[9], t154)
-                + (math::add_mul(t156, phi_d[8], t157)
-                    + (math::add_mul(t159, phi_d[6], t160)
-                        + math::add_mul(t162, phi_d[7], t163)))));
+    let t164 = F::add_mul(t141, phi_d[11], t148)
+        + (F::add_mul(t150, phi_d[10], t151)
+            + (F::add_mul(t153, phi_d[9], t154)
+                + (F::add_mul(t156, phi_d[8], t157)
+                    + (F::add_mul(t159, phi_d[6], t160)
+                        + F::add_mul(t162, phi_d[7], t163)))));
     djd[5][1] = t164;
     let t165 = chart[8] * v_d[3];
     let t166 = t69 - t165;
@@ -4067,40 +4071,40 @@ fn kernel_directional_origin(
     let t168 = t72 - t167;
     let t169 = chart[7] * v_d[3];
     let t170 = t75 - t169;
-    let t171 = math::mul_add(
+    let t171 = F::mul_add(
         (-0.7864861001412772),
         t166,
-        math::mul_add((-0.6173968195084524), t168, (-0.016148732006341593) * t170),
+        F::mul_add((-0.6173968195084524), t168, (-0.016148732006341593) * t170),
     );
     djd[6][1] = t171;
-    let t172 = math::mul_add(
+    let t172 = F::mul_add(
         (-0.09422093170256858),
         t166,
-        math::mul_add(0.0941024334214313, t168, 0.9910939148502856 * t170),
+        F::mul_add(0.0941024334214313, t168, 0.9910939148502856 * t170),
     );
     djd[7][1] = t172;
-    let t173 = math::mul_add(
+    let t173 = F::mul_add(
         (-0.6103785958842798),
         t166,
-        math::mul_add(0.7810031365398049, t168, (-0.13218195943971464) * t170),
+        F::mul_add(0.7810031365398049, t168, (-0.13218195943971464) * t170),
     );
     djd[8][1] = t173;
-    let t174 = math::mul_add(
+    let t174 = F::mul_add(
         (-0.8410663680327563),
         t166,
-        math::mul_add(0.5273579288430147, t168, (-0.1204200126664752) * t170),
+        F::mul_add(0.5273579288430147, t168, (-0.1204200126664752) * t170),
     );
     djd[9][1] = t174;
-    let t175 = math::mul_add(
+    let t175 = F::mul_add(
         0.16444281195994676,
         t166,
-        math::mul_add(0.03718740572838938, t168, (-0.9856853749802206) * t170),
+        F::mul_add(0.03718740572838938, t168, (-0.9856853749802206) * t170),
     );
     djd[10][1] = t175;
-    let t176 = math::mul_add(
+    let t176 = F::mul_add(
         (-0.5153308899715733),
         t166,
-        math::mul_add((-0.8488290238567471), t168, (-0.11799729700085579) * t170),
+        F::mul_add((-0.8488290238567471), t168, (-0.11799729700085579) * t170),
     );
     djd[11][1] = t176;
     let t177 = chart[2] * t21;
@@ -4109,42 +4113,42 @@ fn kernel_directional_origin(
     let t180 = t179 - t167;
     let t181 = chart[1] * t21;
     let t182 = t181 - t169;
-    let t183 = math::mul_add(
+    let t183 = F::mul_add(
         (-0.5153308899715733),
         t178,
-        math::mul_add((-0.8488290238567471), t180, (-0.11799729700085579) * t182),
+        F::mul_add((-0.8488290238567471), t180, (-0.11799729700085579) * t182),
     );
-    let t184 = math::mul_add(
+    let t184 = F::mul_add(
         0.16444281195994676,
         t178,
-        math::mul_add(0.03718740572838938, t180, (-0.9856853749802206) * t182),
+        F::mul_add(0.03718740572838938, t180, (-0.9856853749802206) * t182),
     );
-    let t185 = math::mul_add(
+    let t185 = F::mul_add(
         (-0.8410663680327563),
         t178,
-        math::mul_add(0.5273579288430147, t180, (-0.1204200126664752) * t182),
+        F::mul_add(0.5273579288430147, t180, (-0.1204200126664752) * t182),
     );
-    let t186 = math::mul_add(
+    let t186 = F::mul_add(
         (-0.6103785958842798),
         t178,
-        math::mul_add(0.7810031365398049, t180, (-0.13218195943971464) * t182),
+        F::mul_add(0.7810031365398049, t180, (-0.13218195943971464) * t182),
     );
-    let t187 = math::mul_add(
+    let t187 = F::mul_add(
         (-0.7864861001412772),
         t178,
-        math::mul_add((-0.6173968195084524), t180, (-0.016148732006341593) * t182),
+        F::mul_add((-0.6173968195084524), t180, (-0.016148732006341593) * t182),
     );
-    let t188 = math::mul_add(
+    let t188 = F::mul_add(
         (-0.09422093170256858),
         t178,
-        math::mul_add(0.0941024334214313, t180, 0.9910939148502856 * t182),
+        F::mul_add(0.0941024334214313, t180, 0.9910939148502856 * t182),
     );
-    let t189 = math::add_mul(t79, phi_d[11], t183)
-        + (math::add_mul(t82, phi_d[10], t184)
-            + (math::add_mul(t85, phi_d[9], t185)
-                + (math::add_mul(t88, phi_d[8], t186)
-                    + (math::add_mul(t91, phi_d[6], t187)
-                        + math::add_mul(t94, phi_d[7], t188)))));
+    let t189 = F::add_mul(t79, phi_d[11], t183)
+        + (F::add_mul(t82, phi_d[10], t184)
+            + (F::add_mul(t85, phi_d[9], t185)
+                + (F::add_mul(t88, phi_d[8], t186)
+                    + (F::add_mul(t91, phi_d[6], t187)
+                        + F::add_mul(t94, phi_d[7], t188)))));
     djd[3][2] = t189;
     let t190 = chart[5] * t21;
     let t191 = t190 - t96;
@@ -4152,90 +4156,86 @@ fn kernel_directional_origin(
     let t193 = t192 - t99;
     let t194 = chart[4] * t21;
     let t195 = t194 - t102;
-    let t196 = math::mul_add(
+    let t196 = F::mul_add(
         (-0.5153308899715733),
         t191,
-        math::mul_add((-0.8488290238567471), t193, (-0.11799729700085579) * t195),
+        F::mul_add((-0.8488290238567471), t193, (-0.11799729700085579) * t195),
     );
-    let t197 = math::mul_add(
+    let t197 = F::mul_add(
         0.16444281195994676,
         t191,
-        math::mul_add(0.03718740572838938, t193, (-0.9856853749802206) * t195),
+        F::mul_add(0.03718740572838938, t193, (-0.9856853749802206) * t195),
     );
-    let t198 = math::mul_add(
+    let t198 = F::mul_add(
         (-0.8410663680327563),
         t191,
-        math::mul_add(0.5273579288430147, t193, (-0.1204200126664752) * t195),
+        F::mul_add(0.5273579288430147, t193, (-0.1204200126664752) * t195),
     );
-    let t199 = math::mul_add(
+    let t199 = F::mul_add(
         (-0.6103785958842798),
         t191,
-        math::mul_add(0.7810031365398049, t193, (-0.13218195943971464) * t195),
+        F::mul_add(0.7810031365398049, t193, (-0.13218195943971464) * t195),
     );
-    let t200 = math::mul_add(
+    let t200 = F::mul_add(
         (-0.7864861001412772),
         t191,
-        math::mul_add((-0.6173968195084524), t193, (-0.016148732006341593) * t195),
+        F::mul_add((-0.6173968195084524), t193, (-0.016148732006341593) * t195),
     );
-    let t201 = math::mul_add(
+    let t201 = F::mul_add(
         (-0.09422093170256858),
         t191,
-        math::mul_add(0.0941024334214313, t193, 0.9910939148502856 * t195),
+        F::mul_add(0.0941024334214313, t193, 0.9910939148502856 * t195),
     );
-    let t202 = math::mul_sub(phi_d[11], t196, t141)
-        + (math::mul_sub(phi_d[10], t197, t150)
-            + (math::mul_sub(phi_d[9], t198, t153)
-                + (math::mul_sub(phi_d[8], t199, t156)
-                    + (math::mul_sub(phi_d[6], t200, t159)
-                        + math::mul_sub(phi_d[7], t201, t162)))));
+    let t202 = F::mul_sub(phi_d[11], t196, t141)
+        + (F::mul_sub(phi_d[10], t197, t150)
+            + (F::mul_sub(phi_d[9], t198, t153)
+                + (F::mul_sub(phi_d[8], t199, t156)
+                    + (F::mul_sub(phi_d[6], t200, t159)
+                        + F::mul_sub(phi_d[7], t201, t162)))));
     djd[4][2] = t202;
     let t203 = t24 + t127;
     let t204 = t27 + t129;
     let t205 = t30 + t131;
-    let t206 = math::mul_add(
+    let t206 = F::mul_add(
         (-0.5153308899715733),
         t203,
-        math::mul_add((-0.8488290238567471), t204, (-0.11799729700085579) * t205),
+        F::mul_add((-0.8488290238567471), t204, (-0.11799729700085579) * t205),
     );
-    let t207 = math::mul_add(
+    let t207 = F::mul_add(
         0.16444281195994676,
         t203,
-        math::mul_add(0.03718740572838938, t204, (-0.9856853749802206) * t205),
+        F::mul_add(0.03718740572838938, t204, (-0.9856853749802206) * t205),
     );
-    let t208 = math::mul_add(
+    let t208 = F::mul_add(
         (-0.8410663680327563),
         t203,
-        math::mul_add(0.5273579288430147, t204, (-0.1204200126664752) * t205),
+        F::mul_add(0.5273579288430147, t204, (-0.1204200126664752) * t205),
     );
-    let t209 = math::mul_add(
+    let t209 = F::mul_add(
         (-0.6103785958842798),
         t203,
-        math::mul_add(0.7810031365398049, t204, (-0.13218195943971464) * t205),
+        F::mul_add(0.7810031365398049, t204, (-0.13218195943971464) * t205),
     );
-    let t210 = math::mul_add(
+    let t210 = F::mul_add(
         (-0.7864861001412772),
         t203,
-        math::mul_add((-0.6173968195084524), t204, (-0.016148732006341593) * t205),
+        F::mul_add((-0.6173968195084524), t204, (-0.016148732006341593) * t205),
     );
-    let t211 = math::mul_add(
+    let t211 = F::mul_add(
         (-0.09422093170256858),
         t203,
-        math::mul_add(0.0941024334214313, t204, 0.9910939148502856 * t205),
+        F::mul_add(0.0941024334214313, t204, 0.9910939148502856 * t205),
     );
-    let t212 = math::mul_add(
+    let t212 = F::mul_add(
         phi_d[11],
         t206,
-        math::mul_add(
+        F::mul_add(
             phi_d[10],
             t207,
-            math::mul_add(
+            F::mul_add(
                 phi_d[9],
                 t208,
-                math::mul_add(
-                    phi_d[8],
-                    t209,
-                    math::mul_add(phi_d[6], t210, phi_d[7] * t211),
-                ),
+                F::mul_add(phi_d[8], t209, F::mul_add(phi_d[6], t210, phi_d[7] * t211)),
             ),
         ),
     );
@@ -4243,52 +4243,52 @@ fn kernel_directional_origin(
     let t213 = t112 - t43;
     let t214 = t115 - t46;
     let t215 = t118 - t49;
-    let t216 = math::mul_add(
+    let t216 = F::mul_add(
         (-0.7864861001412772),
         t213,
-        math::mul_add((-0.6173968195084524), t214, (-0.016148732006341593) * t215),
+        F::mul_add((-0.6173968195084524), t214, (-0.016148732006341593) * t215),
     );
     djd[6][2] = t216;
-    let t217 = math::mul_add(
+    let t217 = F::mul_add(
         (-0.09422093170256858),
         t213,
-        math::mul_add(0.0941024334214313, t214, 0.9910939148502856 * t215),
+        F::mul_add(0.0941024334214313, t214, 0.9910939148502856 * t215),
     );
     djd[7][2] = t217;
-    let t218 = math::mul_add(
+    let t218 = F::mul_add(
         (-0.6103785958842798),
         t213,
-        math::mul_add(0.7810031365398049, t214, (-0.13218195943971464) * t215),
+        F::mul_add(0.7810031365398049, t214, (-0.13218195943971464) * t215),
     );
     djd[8][2] = t218;
-    let t219 = math::mul_add(
+    let t219 = F::mul_add(
         (-0.8410663680327563),
         t213,
-        math::mul_add(0.5273579288430147, t214, (-0.1204200126664752) * t215),
+        F::mul_add(0.5273579288430147, t214, (-0.1204200126664752) * t215),
     );
     djd[9][2] = t219;
-    let t220 = math::mul_add(
+    let t220 = F::mul_add(
         0.16444281195994676,
         t213,
-        math::mul_add(0.03718740572838938, t214, (-0.9856853749802206) * t215),
+        F::mul_add(0.03718740572838938, t214, (-0.9856853749802206) * t215),
     );
     djd[10][2] = t220;
-    let t221 = math::mul_add(
+    let t221 = F::mul_add(
         (-0.5153308899715733),
         t213,
-        math::mul_add((-0.8488290238567471), t214, (-0.11799729700085579) * t215),
+        F::mul_add((-0.8488290238567471), t214, (-0.11799729700085579) * t215),
     );
     djd[11][2] = t221;
     djd[0][3] = t38;
     djd[1][3] = t126;
     djd[2][3] = t189;
     let t222 = 0.09983341664682815 * t14;
-    let t223 = math::sub_mul(t222, (-0.9950041652780258), t13);
+    let t223 = F::sub_mul(t222, (-0.9950041652780258), t13);
     let t224 = t223 * t16;
     let t225 = t17 * (-0.6);
     let t226 = t224 * t225;
     let t227 = 0.09983341664682815 * t13;
-    let t228 = math::mul_add((-0.9950041652780258), t14, t227);
+    let t228 = F::mul_add((-0.9950041652780258), t14, t227);
     let t229 = t17 * 0.8;
     let t230 = t228 * t229;
     let t231 = t223 * t15;
@@ -4303,12 +4303,12 @@ fn kernel_directional_origin(
     let t240 = t17 * 0.6;
     let t241 = t231 * t240;
     let t242 = t236 + (t239 - t241);
-    let t243 = math::mul_add(t233, t19, t242 * t20);
+    let t243 = F::mul_add(t233, t19, t242 * t20);
     let t244 = t243 * t81;
-    let t245 = math::mul_sub(0.9950041652780258, t14, t227);
+    let t245 = F::mul_sub(0.9950041652780258, t14, t227);
     let t246 = t245 * t16;
     let t247 = t246 * t225;
-    let t248 = math::add_mul(t222, 0.9950041652780258, t13);
+    let t248 = F::add_mul(t222, 0.9950041652780258, t13);
     let t249 = t248 * t229;
     let t250 = t245 * t15;
     let t251 = t250 * t18;
@@ -4317,7 +4317,7 @@ fn kernel_directional_origin(
     let t254 = t248 * t238;
     let t255 = t250 * t240;
     let t256 = t253 + (t254 - t255);
-    let t257 = math::mul_add(t252, t19, t256 * t20);
+    let t257 = F::mul_add(t252, t19, t256 * t20);
     let t258 = t257 * t52;
     let t259 = t224 * t238;
     let t260 = t18 * 0.64;
@@ -4332,170 +4332,167 @@ fn kernel_directional_origin(
     let t269 = t250 * t263;
     let t270 = t267 + (t268 - t269);
     let t271 = t270 * t55;
-    let t272 = math::mul_add(t16, t18, t15 * t225);
+    let t272 = F::mul_add(t16, t18, t15 * t225);
     let t273 = t272 * t19;
     let t274 = t16 * t240;
-    let t275 = math::add_mul(t274, t15, t235);
-    let t276 = math::add_mul(t273, t275, t20);
+    let t275 = F::add_mul(t274, t15, t235);
+    let t276 = F::add_mul(t273, t275, t20);
     let t277 = t190 - t142;
     let t278 = t192 - t144;
     let t279 = t194 - t146;
-    let t280 = math::mul_add(
+    let t280 = F::mul_add(
         0.16444281195994676,
         t277,
-        math::mul_add(0.03718740572838938, t278, (-0.9856853749802206) * t279),
+        F::mul_add(0.03718740572838938, t278, (-0.9856853749802206) * t279),
     );
     let t281 = t165 - t177;
     let t282 = t167 - t179;
     let t283 = t169 - t181;
-    let t284 = math::mul_add(
+    let t284 = F::mul_add(
         0.16444281195994676,
         t281,
-        math::mul_add(0.03718740572838938, t282, (-0.9856853749802206) * t283),
+        F::mul_add(0.03718740572838938, t282, (-0.9856853749802206) * t283),
     );
     let t285 = t18 * v_d[24];
     let t286 = (-0.6) * t285;
     let t287 = t14 * v_d[22];
     let t288 = t13 * v_d[22];
     let t289 = 0.09983341664682815 * t288;
-    let t290 = math::mul_add((-0.9950041652780258), t287, t289);
+    let t290 = F::mul_add((-0.9950041652780258), t287, t289);
     let t291 = t15 * v_d[23];
-    let t292 = math::mul_add(t16, t290, t223 * t291);
-    let t293 = math::sub_mul(t224 * t286, t225, t292);
+    let t292 = F::mul_add(t16, t290, t223 * t291);
+    let t293 = F::sub_mul(t224 * t286, t225, t292);
     let t294 = 0.09983341664682815 * t287;
-    let t295 = math::sub_mul(t294, (-0.9950041652780258), t288);
+    let t295 = F::sub_mul(t294, (-0.9950041652780258), t288);
     let t296 = 0.8 * t285;
-    let t297 = math::mul_add(t229, t295, t228 * t296);
+    let t297 = F::mul_add(t229, t295, t228 * t296);
     let t298 = t16 * v_d[23];
-    let t299 = math::sub_mul(t223 * t298, t15, t290);
+    let t299 = F::sub_mul(t223 * t298, t15, t290);
     let t300 = t17 * v_d[24];
-    let t301 = math::sub_mul(t18 * t299, t231, t300);
+    let t301 = F::sub_mul(t18 * t299, t231, t300);
     let t302 = t293 + (t297 - t301);
     let t303 = 0.5 * v_d[24];
     let t304 = t20 * t303;
     let t305 = (-0.48) * t300;
     let t306 = t228 * t305;
-    let t307 = math::mul_sub(t238, t295, t306);
+    let t307 = F::mul_sub(t238, t295, t306);
     let t308 = 0.6 * t285;
-    let t309 = math::mul_add(t240, t299, t231 * t308);
+    let t309 = F::mul_add(t240, t299, t231 * t308);
     let t310 = 0.3599999999999999 * t300;
     let t311 = t224 * t310;
-    let t312 = math::mul_add(t235, t292, t311);
+    let t312 = F::mul_add(t235, t292, t311);
     let t313 = t307 - t309 - t312;
     let t314 = t19 * t303;
-    let t315 = math::mul_add(t19, t302, t233 * t304)
-        + math::sub_mul(t20 * t313, t242, t314);
+    let t315 = F::mul_add(t19, t302, t233 * t304) + F::sub_mul(t20 * t313, t242, t314);
     let t316 = t81 * t315;
-    let t317 = math::add_mul(t294, 0.9950041652780258, t288);
-    let t318 = math::mul_add(t16, t317, t245 * t291);
-    let t319 = math::sub_mul(t246 * t286, t225, t318);
-    let t320 = math::mul_sub(0.9950041652780258, t287, t289);
-    let t321 = math::mul_add(t229, t320, t248 * t296);
-    let t322 = math::sub_mul(t245 * t298, t15, t317);
-    let t323 = math::sub_mul(t18 * t322, t250, t300);
+    let t317 = F::add_mul(t294, 0.9950041652780258, t288);
+    let t318 = F::mul_add(t16, t317, t245 * t291);
+    let t319 = F::sub_mul(t246 * t286, t225, t318);
+    let t320 = F::mul_sub(0.9950041652780258, t287, t289);
+    let t321 = F::mul_add(t229, t320, t248 * t296);
+    let t322 = F::sub_mul(t245 * t298, t15, t317);
+    let t323 = F::sub_mul(t18 * t322, t250, t300);
     let t324 = t319 + (t321 - t323);
     let t325 = t248 * t305;
-    let t326 = math::mul_sub(t238, t320, t325);
-    let t327 = math::mul_add(t240, t322, t250 * t308);
+    let t326 = F::mul_sub(t238, t320, t325);
+    let t327 = F::mul_add(t240, t322, t250 * t308);
     let t328 = t246 * t310;
-    let t329 = math::mul_add(t235, t318, t328);
+    let t329 = F::mul_add(t235, t318, t328);
     let t330 = t326 - t327 - t329;
-    let t331 = math::mul_add(t19, t324, t252 * t304)
-        + math::sub_mul(t20 * t330, t256, t314);
+    let t331 = F::mul_add(t19, t324, t252 * t304) + F::sub_mul(t20 * t330, t256, t314);
     let t332 = t52 * t331;
     let t333 = 0.64 * t300;
     let t334 = t248 * t333;
-    let t335 = math::mul_sub(t261, t320, t334);
+    let t335 = F::mul_sub(t261, t320, t334);
     let t336 = (-0.8) * t285;
-    let t337 = math::mul_add(t263, t322, t250 * t336);
+    let t337 = F::mul_add(t263, t322, t250 * t336);
     let t338 = t246 * t305;
-    let t339 = math::mul_add(t238, t318, t338);
+    let t339 = F::mul_add(t238, t318, t338);
     let t340 = t335 - t337 - t339;
     let t341 = t55 * t340;
-    let t342 = math::mul_add(
+    let t342 = F::mul_add(
         (-0.8410663680327563),
         t281,
-        math::mul_add(0.5273579288430147, t282, (-0.1204200126664752) * t283),
+        F::mul_add(0.5273579288430147, t282, (-0.1204200126664752) * t283),
     );
     let t343 = t228 * t333;
-    let t344 = math::mul_sub(t261, t295, t343);
-    let t345 = math::mul_add(t263, t299, t231 * t336);
+    let t344 = F::mul_sub(t261, t295, t343);
+    let t345 = F::mul_add(t263, t299, t231 * t336);
     let t346 = t224 * t305;
-    let t347 = math::mul_add(t238, t292, t346);
+    let t347 = F::mul_add(t238, t292, t346);
     let t348 = t344 - t345 - t347;
     let t349 = t84 * t348;
     let t350 = t16 * t263;
-    let t351 = math::add_mul(t350, t15, t238);
-    let t352 = math::mul_add(
+    let t351 = F::add_mul(t350, t15, t238);
+    let t352 = F::mul_add(
         (-0.8410663680327563),
         t277,
-        math::mul_add(0.5273579288430147, t278, (-0.1204200126664752) * t279),
+        F::mul_add(0.5273579288430147, t278, (-0.1204200126664752) * t279),
     );
-    let t353 = math::mul_add(
+    let t353 = F::mul_add(
         chart[5],
         (-1.496147294281485),
-        math::mul_add(chart[3], 11.228400264050178, chart[4] * (-3.854209468863141)),
+        F::mul_add(chart[3], 11.228400264050178, chart[4] * (-3.854209468863141)),
     );
     let t354 = t353 * t176;
     let t355 = t224 * 45.0;
-    let t356 = math::add_mul(math::add_mul(t355, t242, 20.0), t243, 15.0)
-        - (phi_d[1] + t353);
+    let t356 = F::add_mul(F::add_mul(t355, t242, 20.0), t243, 15.0) - (phi_d[1] + t353);
     let t357 = t15 * 45.0;
     let t358 = t275 * 20.0;
     let t359 = t276 * 15.0;
-    let t360 = math::mul_add(
+    let t360 = F::mul_add(
         chart[2],
         (-1.496147294281485),
-        math::mul_add(chart[0], 11.228400264050178, chart[1] * (-3.854209468863141)),
+        F::mul_add(chart[0], 11.228400264050178, chart[1] * (-3.854209468863141)),
     );
     let t361 = 40.0 - t357 - t358 - t359 - (phi_d[0] + t360);
-    let t362 = math::mul_add(
+    let t362 = F::mul_add(
         chart[8],
         (-1.496147294281485),
-        math::mul_add(chart[6], 11.228400264050178, chart[7] * (-3.854209468863141)),
+        F::mul_add(chart[6], 11.228400264050178, chart[7] * (-3.854209468863141)),
     );
     let t363 = t362 * t221;
     let t364 = t246 * 45.0;
-    let t365 = math::add_mul(math::add_mul(5.0 + t364, t256, 20.0), t257, 15.0)
+    let t365 = F::add_mul(F::add_mul(5.0 + t364, t256, 20.0), t257, 15.0)
         - (phi_d[2] + t362);
-    let t366 = math::mul_add(
+    let t366 = F::mul_add(
         (-1.496147294281485),
         t178,
-        math::mul_add(11.228400264050178, t180, (-3.854209468863141) * t182),
+        F::mul_add(11.228400264050178, t180, (-3.854209468863141) * t182),
     );
     let t367 = 45.0 * t318;
-    let t368 = math::add_mul(math::mul_sub(20.0, t330, t367), 15.0, t331)
+    let t368 = F::add_mul(F::mul_sub(20.0, t330, t367), 15.0, t331)
         - (v_d[2]
-            + math::mul_add(
+            + F::mul_add(
                 (-1.496147294281485),
                 t213,
-                math::mul_add(11.228400264050178, t214, (-3.854209468863141) * t215),
+                F::mul_add(11.228400264050178, t214, (-3.854209468863141) * t215),
             ));
     let t369 = t39 * t368;
-    let t370 = math::mul_add(
+    let t370 = F::mul_add(
         (-1.496147294281485),
         t113,
-        math::mul_add(11.228400264050178, t116, (-3.854209468863141) * t119),
+        F::mul_add(11.228400264050178, t116, (-3.854209468863141) * t119),
     );
     let t371 = t39 * t370;
-    let t372 = math::mul_add(
+    let t372 = F::mul_add(
         (-1.496147294281485),
         t277,
-        math::mul_add(11.228400264050178, t278, (-3.854209468863141) * t279),
+        F::mul_add(11.228400264050178, t278, (-3.854209468863141) * t279),
     );
     let t373 = 45.0 * t292;
-    let t374 = math::add_mul(math::mul_sub(20.0, t313, t373), 15.0, t315)
+    let t374 = F::add_mul(F::mul_sub(20.0, t313, t373), 15.0, t315)
         - (v_d[1]
-            + math::mul_add(
+            + F::mul_add(
                 (-1.496147294281485),
                 t166,
-                math::mul_add(11.228400264050178, t168, (-3.854209468863141) * t170),
+                F::mul_add(11.228400264050178, t168, (-3.854209468863141) * t170),
             ));
     let t375 = t78 * t374;
-    let t376 = math::mul_add(
+    let t376 = F::mul_add(
         (-1.496147294281485),
         t281,
-        math::mul_add(11.228400264050178, t282, (-3.854209468863141) * t283),
+        F::mul_add(11.228400264050178, t282, (-3.854209468863141) * t283),
     );
     let t377 = t78 * t356;
     let t378 = t39 * t365;
@@ -4519,86 +4516,85 @@ fn kernel_directional_origin(
     let t396 = t55 * t365;
     let t397 = t84 * t353;
     let t398 = t55 * t362;
-    let t399 = math::mul_add(
+    let t399 = F::mul_add(
         chart[5],
         (-0.8335859045716063),
-        math::mul_add(chart[3], (-12.548509402143718), chart[4] * 5.14143071558808),
+        F::mul_add(chart[3], (-12.548509402143718), chart[4] * 5.14143071558808),
     );
     let t400 = t399 * t173;
     let t401 = t7 * t9;
     let t402 = t7 * t10;
-    let t403 = math::mul_add(t402, t11, t401 * t12) * 30.0;
-    let t404 = math::mul_add(t401, 50.0, t403);
+    let t403 = F::mul_add(t402, t11, t401 * t12) * 30.0;
+    let t404 = F::mul_add(t401, 50.0, t403);
     let t405 = t404 - (phi_d[1] + t399);
     let t406 = t8 * t9;
     let t407 = t406 * 50.0;
     let t408 = t8 * t10;
-    let t409 = math::mul_add(t408, t11, t406 * t12) * 30.0;
-    let t410 = math::mul_add(
+    let t409 = F::mul_add(t408, t11, t406 * t12) * 30.0;
+    let t410 = F::mul_add(
         chart[2],
         (-0.8335859045716063),
-        math::mul_add(chart[0], (-12.548509402143718), chart[1] * 5.14143071558808),
+        F::mul_add(chart[0], (-12.548509402143718), chart[1] * 5.14143071558808),
     );
     let t411 = (-40.0) + t407 + t409 - (phi_d[0] + t410);
-    let t412 = math::mul_add(
+    let t412 = F::mul_add(
         chart[8],
         (-0.8335859045716063),
-        math::mul_add(chart[6], (-12.548509402143718), chart[7] * 5.14143071558808),
+        F::mul_add(chart[6], (-12.548509402143718), chart[7] * 5.14143071558808),
     );
     let t413 = t412 * t218;
     let t414 = t10 * 50.0;
-    let t415 = math::sub_mul(t10 * t12, t9, t11) * 30.0;
+    let t415 = F::sub_mul(t10 * t12, t9, t11) * 30.0;
     let t416 = 5.0 + t414 + t415 - (phi_d[2] + t412);
     let t417 = t9 * v_d[20];
     let t418 = t10 * v_d[20];
     let t419 = t12 * v_d[21];
     let t420 = t11 * v_d[21];
     let t421 = 30.0
-        * (math::mul_add(t11, t418, t9 * t419) + math::mul_add(t12, t417, t10 * t420));
-    let t422 = math::mul_add(50.0, t417, t421);
+        * (F::mul_add(t11, t418, t9 * t419) + F::mul_add(t12, t417, t10 * t420));
+    let t422 = F::mul_add(50.0, t417, t421);
     let t423 = t422
         + (v_d[2]
-            + math::mul_add(
+            + F::mul_add(
                 (-0.8335859045716063),
                 t213,
-                math::mul_add((-12.548509402143718), t214, 5.14143071558808 * t215),
+                F::mul_add((-12.548509402143718), t214, 5.14143071558808 * t215),
             ));
     let t424 = t58 * t423;
-    let t425 = math::mul_add(
+    let t425 = F::mul_add(
         (-0.8335859045716063),
         t178,
-        math::mul_add((-12.548509402143718), t180, 5.14143071558808 * t182),
+        F::mul_add((-12.548509402143718), t180, 5.14143071558808 * t182),
     );
-    let t426 = math::mul_add(
+    let t426 = F::mul_add(
         (-0.8335859045716063),
         t113,
-        math::mul_add((-12.548509402143718), t116, 5.14143071558808 * t119),
+        F::mul_add((-12.548509402143718), t116, 5.14143071558808 * t119),
     );
     let t427 = t58 * t426;
-    let t428 = math::mul_add(
+    let t428 = F::mul_add(
         (-0.8335859045716063),
         t277,
-        math::mul_add((-12.548509402143718), t278, 5.14143071558808 * t279),
+        F::mul_add((-12.548509402143718), t278, 5.14143071558808 * t279),
     );
     let t429 = t8 * v_d[19];
-    let t430 = math::mul_add(t9, t429, t7 * t418);
-    let t431 = math::sub_mul(t10 * t429, t7, t417);
+    let t430 = F::mul_add(t9, t429, t7 * t418);
+    let t431 = F::sub_mul(t10 * t429, t7, t417);
     let t432 = 30.0
-        * (math::mul_add(t11, t431, t402 * t419)
-            + math::sub_mul(t12 * t430, t401, t420));
-    let t433 = math::mul_add(50.0, t430, t432);
+        * (F::mul_add(t11, t431, t402 * t419) + F::sub_mul(t12 * t430, t401, t420));
+    let t433 = F::mul_add(50.0, t430, t432);
     let t434 = t433
         - (v_d[1]
-            + math::mul_add(
+            + F::mul_add(
                 (-0.8335859045716063),
                 t166,
-                math::mul_add((-12.548509402143718), t168, 5.14143071558808 * t170),
+                F::mul_add((-12.548509402143718), t168, 5.14143071558808 * t170),
             ));
     let t435 = t87 * t434;
-    let t436 = math::mul_add(
+    let t436 = F::mul_add(
         (-0.8335859045716063),
         t281,
-        math::mul_add((-12.548509402143718), t282, 5.14143071558808 * t283),
+        F::mul_add((-12.548509402143718), t282, 5.14143071558808 * t283),
     );
     let t437 = t87 * t405;
     let t438 = t58 * t416;
@@ -4622,60 +4618,56 @@ fn kernel_directional_origin(
     let t456 = t64 * t416;
     let t457 = t93 * t399;
     let t458 = t64 * t412;
-    let t459 = -(math::mul_add(
+    let t459 = -(F::mul_add(
         0.5 * (t244 + t258 + (t266 + t271)),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_sub(t276, t280, math::mul_sub(t243, t284, t316))
-                    - math::mul_sub(t257, t121, t332)
-                    - (math::mul_sub(t270, t122, t341)
-                        + math::sub_mul(math::mul_sub(t265, t342, t349), t351, t352)))),
+                * (F::mul_sub(t276, t280, F::mul_sub(t243, t284, t316))
+                    - F::mul_sub(t257, t121, t332)
+                    - (F::mul_sub(t270, t122, t341)
+                        + F::sub_mul(F::mul_sub(t265, t342, t349), t351, t352)))),
     )
-        + (math::sub_mul(
+        + (F::sub_mul(
             phi_d[11]
-                * math::sub_mul(
+                * F::sub_mul(
                     t354
-                        + math::mul_add(
+                        + F::mul_add(
                             t356,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.5153308899715733),
                                 t281,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8488290238567471),
                                     t282,
                                     (-0.11799729700085579) * t283,
                                 ),
                             ),
-                            math::add_mul(
-                                math::sub_mul(
-                                    math::mul_add(
+                            F::add_mul(
+                                F::sub_mul(
+                                    F::mul_add(
                                         t361,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.5153308899715733),
                                             t277,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.8488290238567471),
                                                 t278,
                                                 (-0.11799729700085579) * t279,
                                             ),
                                         ),
                                         t363
-                                            + math::mul_add(
+                                            + F::mul_add(
                                                 t365,
                                                 t120,
-                                                math::mul_sub(
-                                                    (-2.0),
-                                                    math::mul_add(t78, t366, t353 * t183),
-                                                    t369,
-                                                ),
+                                                F::mul_sub((-2.0), F::mul_add(t78, t366, t353 * t183), t369),
                                             ) - t371,
                                     ),
                                     t140,
                                     t372,
                                 ),
                                 2.0,
-                                math::add_mul(t371, t362, t120),
+                                F::add_mul(t371, t362, t120),
                             ) - t375,
                         ),
                     t78,
@@ -4684,34 +4676,30 @@ fn kernel_directional_origin(
             t377 + (t378 + t379 + t380),
             v_d[11],
         )
-            + (math::sub_mul(
+            + (F::sub_mul(
                 phi_d[10]
-                    * math::sub_mul(
+                    * F::sub_mul(
                         t381
-                            + math::mul_add(
+                            + F::mul_add(
                                 t356,
                                 t284,
-                                math::add_mul(
-                                    math::sub_mul(
-                                        math::mul_add(
+                                F::add_mul(
+                                    F::sub_mul(
+                                        F::mul_add(
                                             t361,
                                             t280,
                                             t382
-                                                + math::mul_add(
+                                                + F::mul_add(
                                                     t365,
                                                     t121,
-                                                    math::mul_sub(
-                                                        (-2.0),
-                                                        math::mul_add(t81, t366, t353 * t184),
-                                                        t383,
-                                                    ),
+                                                    F::mul_sub((-2.0), F::mul_add(t81, t366, t353 * t184), t383),
                                                 ) - t384,
                                         ),
                                         t149,
                                         t372,
                                     ),
                                     2.0,
-                                    math::add_mul(t384, t362, t121),
+                                    F::add_mul(t384, t362, t121),
                                 ) - t385,
                             ),
                         t81,
@@ -4720,34 +4708,30 @@ fn kernel_directional_origin(
                 t386 + (t387 + t388 + t389),
                 v_d[10],
             )
-                + (math::sub_mul(
+                + (F::sub_mul(
                     phi_d[9]
-                        * math::sub_mul(
+                        * F::sub_mul(
                             t390
-                                + math::mul_add(
+                                + F::mul_add(
                                     t356,
                                     t342,
-                                    math::add_mul(
-                                        math::sub_mul(
-                                            math::mul_add(
+                                    F::add_mul(
+                                        F::sub_mul(
+                                            F::mul_add(
                                                 t361,
                                                 t352,
                                                 t391
-                                                    + math::mul_add(
+                                                    + F::mul_add(
                                                         t365,
                                                         t122,
-                                                        math::mul_sub(
-                                                            (-2.0),
-                                                            math::mul_add(t353, t185, t84 * t366),
-                                                            t392,
-                                                        ),
+                                                        F::mul_sub((-2.0), F::mul_add(t353, t185, t84 * t366), t392),
                                                     ) - t393,
                                             ),
                                             t152,
                                             t372,
                                         ),
                                         2.0,
-                                        math::add_mul(t393, t362, t122),
+                                        F::add_mul(t393, t362, t122),
                                     ) - t394,
                                 ),
                             t84,
@@ -4756,50 +4740,46 @@ fn kernel_directional_origin(
                     t395 + (t396 + t397 + t398),
                     v_d[9],
                 )
-                    + (math::sub_mul(
+                    + (F::sub_mul(
                         phi_d[8]
-                            * math::sub_mul(
+                            * F::sub_mul(
                                 t400
-                                    + math::mul_add(
+                                    + F::mul_add(
                                         t405,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6103785958842798),
                                             t281,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7810031365398049,
                                                 t282,
                                                 (-0.13218195943971464) * t283,
                                             ),
                                         ),
-                                        math::add_mul(
-                                            math::sub_mul(
-                                                math::mul_add(
+                                        F::add_mul(
+                                            F::sub_mul(
+                                                F::mul_add(
                                                     t411,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.6103785958842798),
                                                         t277,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.7810031365398049,
                                                             t278,
                                                             (-0.13218195943971464) * t279,
                                                         ),
                                                     ),
                                                     t413
-                                                        + math::mul_add(
+                                                        + F::mul_add(
                                                             t416,
                                                             t123,
-                                                            math::add_mul(
-                                                                t424,
-                                                                (-2.0),
-                                                                math::mul_add(t87, t425, t399 * t186),
-                                                            ),
+                                                            F::add_mul(t424, (-2.0), F::mul_add(t87, t425, t399 * t186)),
                                                         ) - t427,
                                                 ),
                                                 t155,
                                                 t428,
                                             ),
                                             2.0,
-                                            math::add_mul(t427, t412, t123),
+                                            F::add_mul(t427, t412, t123),
                                         ) - t435,
                                     ),
                                 t87,
@@ -4808,50 +4788,46 @@ fn kernel_directional_origin(
                         t437 + (t438 + t439 + t440),
                         v_d[8],
                     )
-                        + (math::sub_mul(
+                        + (F::sub_mul(
                             phi_d[6]
-                                * math::sub_mul(
+                                * F::sub_mul(
                                     t441
-                                        + math::mul_add(
+                                        + F::mul_add(
                                             t405,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7864861001412772),
                                                 t281,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.6173968195084524),
                                                     t282,
                                                     (-0.016148732006341593) * t283,
                                                 ),
                                             ),
-                                            math::add_mul(
-                                                math::sub_mul(
-                                                    math::mul_add(
+                                            F::add_mul(
+                                                F::sub_mul(
+                                                    F::mul_add(
                                                         t411,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.7864861001412772),
                                                             t277,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.6173968195084524),
                                                                 t278,
                                                                 (-0.016148732006341593) * t279,
                                                             ),
                                                         ),
                                                         t442
-                                                            + math::mul_add(
+                                                            + F::mul_add(
                                                                 t416,
                                                                 t124,
-                                                                math::add_mul(
-                                                                    t443,
-                                                                    (-2.0),
-                                                                    math::mul_add(t399, t187, t90 * t425),
-                                                                ),
+                                                                F::add_mul(t443, (-2.0), F::mul_add(t399, t187, t90 * t425)),
                                                             ) - t444,
                                                     ),
                                                     t158,
                                                     t428,
                                                 ),
                                                 2.0,
-                                                math::add_mul(t444, t412, t124),
+                                                F::add_mul(t444, t412, t124),
                                             ) - t445,
                                         ),
                                     t90,
@@ -4860,50 +4836,46 @@ fn kernel_directional_origin(
                             t446 + (t447 + t448 + t449),
                             v_d[6],
                         )
-                            + math::sub_mul(
+                            + F::sub_mul(
                                 phi_d[7]
-                                    * math::sub_mul(
+                                    * F::sub_mul(
                                         t450
-                                            + math::mul_add(
+                                            + F::mul_add(
                                                 t405,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.09422093170256858),
                                                     t281,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.0941024334214313,
                                                         t282,
                                                         0.9910939148502856 * t283,
                                                     ),
                                                 ),
-                                                math::add_mul(
-                                                    math::sub_mul(
-                                                        math::mul_add(
+                                                F::add_mul(
+                                                    F::sub_mul(
+                                                        F::mul_add(
                                                             t411,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.09422093170256858),
                                                                 t277,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.0941024334214313,
                                                                     t278,
                                                                     0.9910939148502856 * t279,
                                                                 ),
                                                             ),
                                                             t451
-                                                                + math::mul_add(
+                                                                + F::mul_add(
                                                                     t416,
                                                                     t125,
-                                                                    math::add_mul(
-                                                                        t452,
-                                                                        (-2.0),
-                                                                        math::mul_add(t93, t425, t399 * t188),
-                                                                    ),
+                                                                    F::add_mul(t452, (-2.0), F::mul_add(t93, t425, t399 * t188)),
                                                                 ) - t453,
                                                         ),
                                                         t161,
                                                         t428,
                                                     ),
                                                     2.0,
-                                                    math::add_mul(t453, t412, t125),
+                                                    F::add_mul(t453, t412, t125),
                                                 ) - t454,
                                             ),
                                         t93,
@@ -4913,279 +4885,261 @@ fn kernel_directional_origin(
                                 v_d[7],
                             )))))));
     djd[3][3] = t459;
-    let t460 = math::mul_add(
+    let t460 = F::mul_add(
         chart[5],
         0.08222140597997338,
-        math::mul_add(chart[3], 0.01859370286419469, chart[4] * (-0.4928426874901103)),
+        F::mul_add(chart[3], 0.01859370286419469, chart[4] * (-0.4928426874901103)),
     );
-    let t461 = math::mul_add(
+    let t461 = F::mul_add(
         chart[2],
         0.08222140597997338,
-        math::mul_add(chart[0], 0.01859370286419469, chart[1] * (-0.4928426874901103)),
+        F::mul_add(chart[0], 0.01859370286419469, chart[1] * (-0.4928426874901103)),
     );
-    let t462 = math::mul_add(
+    let t462 = F::mul_add(
         chart[2],
         (-0.4205331840163781),
-        math::mul_add(chart[0], 0.26367896442150734, chart[1] * (-0.0602100063332376)),
+        F::mul_add(chart[0], 0.26367896442150734, chart[1] * (-0.0602100063332376)),
     );
-    let t463 = math::mul_add(
+    let t463 = F::mul_add(
         chart[5],
         (-0.4205331840163781),
-        math::mul_add(chart[3], 0.26367896442150734, chart[4] * (-0.0602100063332376)),
+        F::mul_add(chart[3], 0.26367896442150734, chart[4] * (-0.0602100063332376)),
     );
-    let t464 = math::mul_add(t225, t298, t15 * t286)
-        - math::mul_add(t18, t291, t16 * t300);
-    let t465 = math::mul_add(t19, t464, t272 * t304);
-    let t466 = math::sub_mul(t16 * t308, t240, t291);
+    let t464 = F::mul_add(t225, t298, t15 * t286) - F::mul_add(t18, t291, t16 * t300);
+    let t465 = F::mul_add(t19, t464, t272 * t304);
+    let t466 = F::sub_mul(t16 * t308, t240, t291);
     let t467 = t15 * t310;
-    let t468 = t466 + math::mul_sub(t235, t298, t467);
-    let t469 = t465 + math::sub_mul(t20 * t468, t275, t314);
-    let t470 = math::mul_add(
+    let t468 = t466 + F::mul_sub(t235, t298, t467);
+    let t469 = t465 + F::sub_mul(t20 * t468, t275, t314);
+    let t470 = F::mul_add(
         0.16444281195994676,
         t68,
-        math::mul_add(0.03718740572838938, t71, (-0.9856853749802206) * t74),
+        F::mul_add(0.03718740572838938, t71, (-0.9856853749802206) * t74),
     );
     let t471 = 0.25 * v_d[4];
     let t472 = chart[8] * t471;
     let t473 = chart[6] * t471;
     let t474 = chart[7] * t471;
-    let t475 = math::mul_add(
+    let t475 = F::mul_add(
         0.16444281195994676,
         t472,
-        math::mul_add(0.03718740572838938, t473, (-0.9856853749802206) * t474),
+        F::mul_add(0.03718740572838938, t473, (-0.9856853749802206) * t474),
     );
-    let t476 = math::sub_mul(t127, chart[5], t471);
-    let t477 = math::sub_mul(t129, chart[3], t471);
-    let t478 = math::sub_mul(t131, chart[4], t471);
-    let t479 = math::mul_add(
+    let t476 = F::sub_mul(t127, chart[5], t471);
+    let t477 = F::sub_mul(t129, chart[3], t471);
+    let t478 = F::sub_mul(t131, chart[4], t471);
+    let t479 = F::mul_add(
         0.16444281195994676,
         t476,
-        math::mul_add(0.03718740572838938, t477, (-0.9856853749802206) * t478),
+        F::mul_add(0.03718740572838938, t477, (-0.9856853749802206) * t478),
     );
-    let t480 = math::mul_add(
+    let t480 = F::mul_add(
         (-0.8410663680327563),
         t476,
-        math::mul_add(0.5273579288430147, t477, (-0.1204200126664752) * t478),
+        F::mul_add(0.5273579288430147, t477, (-0.1204200126664752) * t478),
     );
-    let t481 = math::mul_add(
+    let t481 = F::mul_add(
         (-0.8410663680327563),
         t472,
-        math::mul_add(0.5273579288430147, t473, (-0.1204200126664752) * t474),
+        F::mul_add(0.5273579288430147, t473, (-0.1204200126664752) * t474),
     );
-    let t482 = math::sub_mul(t16 * t336, t263, t291);
+    let t482 = F::sub_mul(t16 * t336, t263, t291);
     let t483 = t15 * t305;
-    let t484 = t482 + math::mul_sub(t238, t298, t483);
-    let t485 = math::mul_add(
+    let t484 = t482 + F::mul_sub(t238, t298, t483);
+    let t485 = F::mul_add(
         (-0.8410663680327563),
         t68,
-        math::mul_add(0.5273579288430147, t71, (-0.1204200126664752) * t74),
+        F::mul_add(0.5273579288430147, t71, (-0.1204200126664752) * t74),
     );
-    let t486 = math::mul_add(
+    let t486 = F::mul_add(
         chart[5],
         (-0.25766544498578664),
-        math::mul_add(
-            chart[3],
-            (-0.42441451192837354),
-            chart[4] * (-0.058998648500427894),
-        ),
+        F::mul_add(chart[3], (-0.42441451192837354), chart[4] * (-0.058998648500427894)),
     );
-    let t487 = math::mul_add(
+    let t487 = F::mul_add(
         chart[5],
         (-0.7480736471407425),
-        math::mul_add(chart[3], 5.614200132025089, chart[4] * (-1.9271047344315706)),
+        F::mul_add(chart[3], 5.614200132025089, chart[4] * (-1.9271047344315706)),
     );
-    let t488 = math::mul_add(
+    let t488 = F::mul_add(
         chart[2],
         (-0.25766544498578664),
-        math::mul_add(
-            chart[0],
-            (-0.42441451192837354),
-            chart[1] * (-0.058998648500427894),
-        ),
+        F::mul_add(chart[0], (-0.42441451192837354), chart[1] * (-0.058998648500427894)),
     );
-    let t489 = math::mul_add(
+    let t489 = F::mul_add(
         chart[2],
         (-0.7480736471407425),
-        math::mul_add(chart[0], 5.614200132025089, chart[1] * (-1.9271047344315706)),
+        F::mul_add(chart[0], 5.614200132025089, chart[1] * (-1.9271047344315706)),
     );
-    let t490 = math::mul_add(
+    let t490 = F::mul_add(
         (-1.496147294281485),
         t191,
-        math::mul_add(11.228400264050178, t193, (-3.854209468863141) * t195),
+        F::mul_add(11.228400264050178, t193, (-3.854209468863141) * t195),
     );
-    let t491 = math::mul_add(
+    let t491 = F::mul_add(
         (-1.496147294281485),
         t476,
-        math::mul_add(11.228400264050178, t477, (-3.854209468863141) * t478),
+        F::mul_add(11.228400264050178, t477, (-3.854209468863141) * t478),
     );
-    let t492 = math::mul_add(
+    let t492 = F::mul_add(
         (-1.496147294281485),
         t128,
-        math::mul_add(11.228400264050178, t130, (-3.854209468863141) * t132),
+        F::mul_add(11.228400264050178, t130, (-3.854209468863141) * t132),
     );
-    let t493 = math::mul_add(
+    let t493 = F::mul_add(
         (-1.496147294281485),
         t472,
-        math::mul_add(11.228400264050178, t473, (-3.854209468863141) * t474),
+        F::mul_add(11.228400264050178, t473, (-3.854209468863141) * t474),
     );
-    let t494 = math::add_mul(math::mul_add(45.0, t298, 20.0 * t468), 15.0, t469);
+    let t494 = F::add_mul(F::mul_add(45.0, t298, 20.0 * t468), 15.0, t469);
     let t495 = t494
         + (v_d[0]
-            + math::mul_add(
+            + F::mul_add(
                 (-1.496147294281485),
                 t98,
-                math::mul_add(11.228400264050178, t101, (-3.854209468863141) * t104),
+                F::mul_add(11.228400264050178, t101, (-3.854209468863141) * t104),
             ));
-    let t496 = math::mul_add(
+    let t496 = F::mul_add(
         (-1.496147294281485),
         t25,
-        math::mul_add(11.228400264050178, t28, (-3.854209468863141) * t31),
+        F::mul_add(11.228400264050178, t28, (-3.854209468863141) * t31),
     );
-    let t497 = math::mul_add(
+    let t497 = F::mul_add(
         (-1.496147294281485),
         t68,
-        math::mul_add(11.228400264050178, t71, (-3.854209468863141) * t74),
+        F::mul_add(11.228400264050178, t71, (-3.854209468863141) * t74),
     );
-    let t498 = math::mul_add(
+    let t498 = F::mul_add(
         chart[5],
         (-0.3051892979421399),
-        math::mul_add(chart[3], 0.39050156826990245, chart[4] * (-0.06609097971985732)),
+        F::mul_add(chart[3], 0.39050156826990245, chart[4] * (-0.06609097971985732)),
     );
-    let t499 = math::mul_add(
+    let t499 = F::mul_add(
         chart[5],
         (-0.41679295228580315),
-        math::mul_add(chart[3], (-6.274254701071859), chart[4] * 2.57071535779404),
+        F::mul_add(chart[3], (-6.274254701071859), chart[4] * 2.57071535779404),
     );
-    let t500 = math::mul_add(
+    let t500 = F::mul_add(
         chart[2],
         (-0.3051892979421399),
-        math::mul_add(chart[0], 0.39050156826990245, chart[1] * (-0.06609097971985732)),
+        F::mul_add(chart[0], 0.39050156826990245, chart[1] * (-0.06609097971985732)),
     );
-    let t501 = math::mul_add(
+    let t501 = F::mul_add(
         chart[2],
         (-0.41679295228580315),
-        math::mul_add(chart[0], (-6.274254701071859), chart[1] * 2.57071535779404),
+        F::mul_add(chart[0], (-6.274254701071859), chart[1] * 2.57071535779404),
     );
-    let t502 = math::mul_add(
+    let t502 = F::mul_add(
         (-0.8335859045716063),
         t191,
-        math::mul_add((-12.548509402143718), t193, 5.14143071558808 * t195),
+        F::mul_add((-12.548509402143718), t193, 5.14143071558808 * t195),
     );
-    let t503 = math::mul_add(
+    let t503 = F::mul_add(
         (-0.8335859045716063),
         t476,
-        math::mul_add((-12.548509402143718), t477, 5.14143071558808 * t478),
+        F::mul_add((-12.548509402143718), t477, 5.14143071558808 * t478),
     );
     let t504 = t7 * v_d[19];
-    let t505 = math::sub_mul(t8 * t418, t9, t504);
-    let t506 = math::mul_add(t10, t504, t8 * t417);
+    let t505 = F::sub_mul(t8 * t418, t9, t504);
+    let t506 = F::mul_add(t10, t504, t8 * t417);
     let t507 = 30.0
-        * (math::sub_mul(t408 * t419, t11, t506)
-            + math::sub_mul(t12 * t505, t406, t420));
-    let t508 = math::mul_add(50.0, t505, t507);
+        * (F::sub_mul(t408 * t419, t11, t506) + F::sub_mul(t12 * t505, t406, t420));
+    let t508 = F::mul_add(50.0, t505, t507);
     let t509 = t508
         - (v_d[0]
-            + math::mul_add(
+            + F::mul_add(
                 (-0.8335859045716063),
                 t98,
-                math::mul_add((-12.548509402143718), t101, 5.14143071558808 * t104),
+                F::mul_add((-12.548509402143718), t101, 5.14143071558808 * t104),
             ));
-    let t510 = math::mul_add(
+    let t510 = F::mul_add(
         (-0.8335859045716063),
         t25,
-        math::mul_add((-12.548509402143718), t28, 5.14143071558808 * t31),
+        F::mul_add((-12.548509402143718), t28, 5.14143071558808 * t31),
     );
-    let t511 = math::mul_add(
+    let t511 = F::mul_add(
         (-0.8335859045716063),
         t68,
-        math::mul_add((-12.548509402143718), t71, 5.14143071558808 * t74),
+        F::mul_add((-12.548509402143718), t71, 5.14143071558808 * t74),
     );
-    let t512 = math::mul_add(
+    let t512 = F::mul_add(
         (-0.8335859045716063),
         t128,
-        math::mul_add((-12.548509402143718), t130, 5.14143071558808 * t132),
+        F::mul_add((-12.548509402143718), t130, 5.14143071558808 * t132),
     );
-    let t513 = math::mul_add(
+    let t513 = F::mul_add(
         (-0.8335859045716063),
         t472,
-        math::mul_add((-12.548509402143718), t473, 5.14143071558808 * t474),
+        F::mul_add((-12.548509402143718), t473, 5.14143071558808 * t474),
     );
-    let t514 = math::mul_add(
+    let t514 = F::mul_add(
         chart[5],
         (-0.3932430500706386),
-        math::mul_add(
-            chart[3],
-            (-0.3086984097542262),
-            chart[4] * (-0.008074366003170796),
-        ),
+        F::mul_add(chart[3], (-0.3086984097542262), chart[4] * (-0.008074366003170796)),
     );
-    let t515 = math::mul_add(
+    let t515 = F::mul_add(
         chart[2],
         (-0.3932430500706386),
-        math::mul_add(
-            chart[0],
-            (-0.3086984097542262),
-            chart[1] * (-0.008074366003170796),
-        ),
+        F::mul_add(chart[0], (-0.3086984097542262), chart[1] * (-0.008074366003170796)),
     );
-    let t516 = math::mul_add(
+    let t516 = F::mul_add(
         chart[5],
         (-0.04711046585128429),
-        math::mul_add(chart[3], 0.04705121671071565, chart[4] * 0.4955469574251428),
+        F::mul_add(chart[3], 0.04705121671071565, chart[4] * 0.4955469574251428),
     );
-    let t517 = math::mul_add(
+    let t517 = F::mul_add(
         chart[2],
         (-0.04711046585128429),
-        math::mul_add(chart[0], 0.04705121671071565, chart[1] * 0.4955469574251428),
+        F::mul_add(chart[0], 0.04705121671071565, chart[1] * 0.4955469574251428),
     );
-    let t518 = -(math::mul_add(
+    let t518 = -(F::mul_add(
         0.5
-            * (math::sub_mul(t276 * t460, t243, t461)
-                - math::sub_mul(t265 * t462, t351, t463)),
+            * (F::sub_mul(t276 * t460, t243, t461)
+                - F::sub_mul(t265 * t462, t351, t463)),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::sub_mul(
-                    math::sub_mul(t460 * t469, t276, t470)
-                        - math::mul_add(t461, t315, t243 * t475),
+                * (F::sub_mul(
+                    F::sub_mul(t460 * t469, t276, t470)
+                        - F::mul_add(t461, t315, t243 * t475),
                     t257,
                     t479,
                 )
-                    - math::mul_add(
+                    - F::mul_add(
                         t270,
                         t480,
-                        math::mul_add(t462, t348, t265 * t481)
-                            - math::sub_mul(t463 * t484, t351, t485),
+                        F::mul_add(t462, t348, t265 * t481)
+                            - F::sub_mul(t463 * t484, t351, t485),
                     ))),
     )
-        + (math::mul_add(
-            math::mul_add(t140, t353, t78 * t360)
-                + (math::sub_mul(t361 * t486, t140, t487)
-                    + math::sub_mul(t356 * t488, t78, t489)),
+        + (F::mul_add(
+            F::mul_add(t140, t353, t78 * t360)
+                + (F::sub_mul(t361 * t486, t140, t487)
+                    + F::sub_mul(t356 * t488, t78, t489)),
             v_d[11],
             phi_d[11]
-                * (math::mul_sub(
+                * (F::mul_sub(
                     t365,
-                    math::mul_add(
+                    F::mul_add(
                         (-0.5153308899715733),
                         t476,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.8488290238567471),
                             t477,
                             (-0.11799729700085579) * t478,
                         ),
                     ),
-                    math::sub_mul(t78 * t490, t360, t183),
-                ) - math::mul_add(t39, t491, math::sub_mul(t353 * t196, t140, t366))
-                    + (math::mul_add(
+                    F::sub_mul(t78 * t490, t360, t183),
+                ) - F::mul_add(t39, t491, F::sub_mul(t353 * t196, t140, t366))
+                    + (F::mul_add(
                         t39,
                         t492,
-                        math::mul_add(
+                        F::mul_add(
                             t356,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.5153308899715733),
                                 t472,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8488290238567471),
                                     t473,
                                     (-0.11799729700085579) * t474,
@@ -5193,16 +5147,16 @@ fn kernel_directional_origin(
                             ),
                             t488 * t374,
                         ),
-                    ) - math::sub_mul(math::mul_add(t78, t493, t489 * t176), t362, t133)
-                        - (math::mul_add(
+                    ) - F::sub_mul(F::mul_add(t78, t493, t489 * t176), t362, t133)
+                        - (F::mul_add(
                             t362,
                             t32,
-                            math::mul_add(
+                            F::mul_add(
                                 t361,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.5153308899715733),
                                     t68,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.8488290238567471),
                                         t71,
                                         (-0.11799729700085579) * t74,
@@ -5210,115 +5164,74 @@ fn kernel_directional_origin(
                                 ),
                                 t486 * t495,
                             ),
-                        )
-                            + math::mul_add(
-                                t39,
-                                t496,
-                                math::sub_mul(t487 * t110, t140, t497),
-                            )))),
+                        ) + F::mul_add(t39, t496, F::sub_mul(t487 * t110, t140, t497))))),
         )
-            + (math::mul_add(
-                math::mul_add(t149, t353, t81 * t360)
-                    + (math::sub_mul(t361 * t460, t149, t487)
-                        + math::sub_mul(t356 * t461, t81, t489)),
+            + (F::mul_add(
+                F::mul_add(t149, t353, t81 * t360)
+                    + (F::sub_mul(t361 * t460, t149, t487)
+                        + F::sub_mul(t356 * t461, t81, t489)),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_sub(t365, t479, math::sub_mul(t81 * t490, t360, t184))
-                        - math::mul_add(
-                            t52,
-                            t491,
-                            math::sub_mul(t353 * t197, t149, t366),
-                        )
-                        + (math::mul_add(
-                            t52,
-                            t492,
-                            math::mul_add(t356, t475, t461 * t374),
-                        )
-                            - math::sub_mul(
-                                math::mul_add(t81, t493, t489 * t175),
-                                t362,
-                                t134,
-                            )
-                            - (math::mul_add(
-                                t362,
-                                t33,
-                                math::mul_add(t361, t470, t460 * t495),
-                            )
-                                + math::mul_add(
+                    * (F::mul_sub(t365, t479, F::sub_mul(t81 * t490, t360, t184))
+                        - F::mul_add(t52, t491, F::sub_mul(t353 * t197, t149, t366))
+                        + (F::mul_add(t52, t492, F::mul_add(t356, t475, t461 * t374))
+                            - F::sub_mul(F::mul_add(t81, t493, t489 * t175), t362, t134)
+                            - (F::mul_add(t362, t33, F::mul_add(t361, t470, t460 * t495))
+                                + F::mul_add(
                                     t52,
                                     t496,
-                                    math::sub_mul(t487 * t109, t149, t497),
+                                    F::sub_mul(t487 * t109, t149, t497),
                                 )))),
             )
-                + (math::mul_add(
-                    math::mul_add(t152, t353, t84 * t360)
-                        + (math::sub_mul(t361 * t463, t152, t487)
-                            + math::sub_mul(t356 * t462, t84, t489)),
+                + (F::mul_add(
+                    F::mul_add(t152, t353, t84 * t360)
+                        + (F::sub_mul(t361 * t463, t152, t487)
+                            + F::sub_mul(t356 * t462, t84, t489)),
                     v_d[9],
                     phi_d[9]
-                        * (math::mul_sub(
-                            t365,
-                            t480,
-                            math::sub_mul(t84 * t490, t360, t185),
-                        )
-                            - math::mul_add(
-                                t55,
-                                t491,
-                                math::sub_mul(t353 * t198, t152, t366),
-                            )
-                            + (math::mul_add(
-                                t55,
-                                t492,
-                                math::mul_add(t356, t481, t462 * t374),
-                            )
-                                - math::sub_mul(
-                                    math::mul_add(t84, t493, t489 * t174),
-                                    t362,
-                                    t135,
-                                )
-                                - (math::mul_add(
+                        * (F::mul_sub(t365, t480, F::sub_mul(t84 * t490, t360, t185))
+                            - F::mul_add(t55, t491, F::sub_mul(t353 * t198, t152, t366))
+                            + (F::mul_add(t55, t492, F::mul_add(t356, t481, t462 * t374))
+                                - F::sub_mul(F::mul_add(t84, t493, t489 * t174), t362, t135)
+                                - (F::mul_add(
                                     t362,
                                     t34,
-                                    math::mul_add(t361, t485, t463 * t495),
+                                    F::mul_add(t361, t485, t463 * t495),
                                 )
-                                    + math::mul_add(
+                                    + F::mul_add(
                                         t55,
                                         t496,
-                                        math::sub_mul(t487 * t108, t152, t497),
+                                        F::sub_mul(t487 * t108, t152, t497),
                                     )))),
                 )
-                    + (math::mul_add(
-                        math::mul_add(t155, t399, t87 * t410)
-                            + (math::sub_mul(t411 * t498, t155, t499)
-                                + math::sub_mul(t405 * t500, t87, t501)),
+                    + (F::mul_add(
+                        F::mul_add(t155, t399, t87 * t410)
+                            + (F::sub_mul(t411 * t498, t155, t499)
+                                + F::sub_mul(t405 * t500, t87, t501)),
                         v_d[8],
                         phi_d[8]
-                            * (math::mul_sub(
+                            * (F::mul_sub(
                                 t416,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.6103785958842798),
                                     t476,
-                                    math::mul_add(
+                                    F::mul_add(
                                         0.7810031365398049,
                                         t477,
                                         (-0.13218195943971464) * t478,
                                     ),
                                 ),
-                                math::sub_mul(t87 * t502, t410, t186),
+                                F::sub_mul(t87 * t502, t410, t186),
                             )
-                                - math::mul_add(
-                                    t58,
-                                    t503,
-                                    math::sub_mul(t399 * t199, t155, t425),
-                                )
-                                + (math::sub_mul(
-                                    math::sub_mul(
+                                - F::mul_add(t58, t503, F::sub_mul(t399 * t199, t155, t425))
+                                + (F::sub_mul(
+                                    F::sub_mul(
                                         t498 * t509,
                                         t411,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6103785958842798),
                                             t68,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7810031365398049,
                                                 t71,
                                                 (-0.13218195943971464) * t74,
@@ -5328,20 +5241,16 @@ fn kernel_directional_origin(
                                     t412,
                                     t35,
                                 )
-                                    - math::mul_add(
-                                        t58,
-                                        t510,
-                                        math::sub_mul(t499 * t107, t155, t511),
-                                    )
-                                    + (math::mul_add(
+                                    - F::mul_add(t58, t510, F::sub_mul(t499 * t107, t155, t511))
+                                    + (F::mul_add(
                                         t58,
                                         t512,
-                                        math::mul_add(
+                                        F::mul_add(
                                             t405,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.6103785958842798),
                                                 t472,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.7810031365398049,
                                                     t473,
                                                     (-0.13218195943971464) * t474,
@@ -5350,44 +5259,40 @@ fn kernel_directional_origin(
                                             t500 * t434,
                                         ),
                                     )
-                                        - math::sub_mul(
-                                            math::mul_add(t87, t513, t501 * t173),
+                                        - F::sub_mul(
+                                            F::mul_add(t87, t513, t501 * t173),
                                             t412,
                                             t136,
                                         )))),
                     )
-                        + (math::mul_add(
-                            math::mul_add(t158, t399, t90 * t410)
-                                + (math::sub_mul(t411 * t514, t158, t499)
-                                    + math::sub_mul(t405 * t515, t90, t501)),
+                        + (F::mul_add(
+                            F::mul_add(t158, t399, t90 * t410)
+                                + (F::sub_mul(t411 * t514, t158, t499)
+                                    + F::sub_mul(t405 * t515, t90, t501)),
                             v_d[6],
                             phi_d[6]
-                                * (math::mul_sub(
+                                * (F::mul_sub(
                                     t416,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.7864861001412772),
                                         t476,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6173968195084524),
                                             t477,
                                             (-0.016148732006341593) * t478,
                                         ),
                                     ),
-                                    math::sub_mul(t90 * t502, t410, t187),
+                                    F::sub_mul(t90 * t502, t410, t187),
                                 )
-                                    - math::mul_add(
-                                        t61,
-                                        t503,
-                                        math::sub_mul(t399 * t200, t158, t425),
-                                    )
-                                    + (math::sub_mul(
-                                        math::sub_mul(
+                                    - F::mul_add(t61, t503, F::sub_mul(t399 * t200, t158, t425))
+                                    + (F::sub_mul(
+                                        F::sub_mul(
                                             t514 * t509,
                                             t411,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7864861001412772),
                                                 t68,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.6173968195084524),
                                                     t71,
                                                     (-0.016148732006341593) * t74,
@@ -5397,20 +5302,16 @@ fn kernel_directional_origin(
                                         t412,
                                         t36,
                                     )
-                                        - math::mul_add(
-                                            t61,
-                                            t510,
-                                            math::sub_mul(t499 * t105, t158, t511),
-                                        )
-                                        + (math::mul_add(
+                                        - F::mul_add(t61, t510, F::sub_mul(t499 * t105, t158, t511))
+                                        + (F::mul_add(
                                             t61,
                                             t512,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t405,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.7864861001412772),
                                                     t472,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.6173968195084524),
                                                         t473,
                                                         (-0.016148732006341593) * t474,
@@ -5419,44 +5320,40 @@ fn kernel_directional_origin(
                                                 t515 * t434,
                                             ),
                                         )
-                                            - math::sub_mul(
-                                                math::mul_add(t90, t513, t501 * t171),
+                                            - F::sub_mul(
+                                                F::mul_add(t90, t513, t501 * t171),
                                                 t412,
                                                 t137,
                                             )))),
                         )
-                            + math::mul_add(
-                                math::mul_add(t161, t399, t93 * t410)
-                                    + (math::sub_mul(t411 * t516, t161, t499)
-                                        + math::sub_mul(t405 * t517, t93, t501)),
+                            + F::mul_add(
+                                F::mul_add(t161, t399, t93 * t410)
+                                    + (F::sub_mul(t411 * t516, t161, t499)
+                                        + F::sub_mul(t405 * t517, t93, t501)),
                                 v_d[7],
                                 phi_d[7]
-                                    * (math::mul_sub(
+                                    * (F::mul_sub(
                                         t416,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.09422093170256858),
                                             t476,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.0941024334214313,
                                                 t477,
                                                 0.9910939148502856 * t478,
                                             ),
                                         ),
-                                        math::sub_mul(t93 * t502, t410, t188),
+                                        F::sub_mul(t93 * t502, t410, t188),
                                     )
-                                        - math::mul_add(
-                                            t64,
-                                            t503,
-                                            math::sub_mul(t399 * t201, t161, t425),
-                                        )
-                                        + (math::sub_mul(
-                                            math::sub_mul(
+                                        - F::mul_add(t64, t503, F::sub_mul(t399 * t201, t161, t425))
+                                        + (F::sub_mul(
+                                            F::sub_mul(
                                                 t516 * t509,
                                                 t411,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.09422093170256858),
                                                     t68,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.0941024334214313,
                                                         t71,
                                                         0.9910939148502856 * t74,
@@ -5466,20 +5363,16 @@ fn kernel_directional_origin(
                                             t412,
                                             t37,
                                         )
-                                            - math::mul_add(
-                                                t64,
-                                                t510,
-                                                math::sub_mul(t499 * t106, t161, t511),
-                                            )
-                                            + (math::mul_add(
+                                            - F::mul_add(t64, t510, F::sub_mul(t499 * t106, t161, t511))
+                                            + (F::mul_add(
                                                 t64,
                                                 t512,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     t405,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.09422093170256858),
                                                         t472,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.0941024334214313,
                                                             t473,
                                                             0.9910939148502856 * t474,
@@ -5488,27 +5381,27 @@ fn kernel_directional_origin(
                                                     t517 * t434,
                                                 ),
                                             )
-                                                - math::sub_mul(
-                                                    math::mul_add(t93, t513, t501 * t172),
+                                                - F::sub_mul(
+                                                    F::mul_add(t93, t513, t501 * t172),
                                                     t412,
                                                     t138,
                                                 )))),
                             )))))));
     djd[4][3] = t518;
-    let t519 = math::mul_add(
+    let t519 = F::mul_add(
         chart[8],
         0.08222140597997338,
-        math::mul_add(chart[6], 0.01859370286419469, chart[7] * (-0.4928426874901103)),
+        F::mul_add(chart[6], 0.01859370286419469, chart[7] * (-0.4928426874901103)),
     );
-    let t520 = math::mul_add(
+    let t520 = F::mul_add(
         chart[8],
         (-0.4205331840163781),
-        math::mul_add(chart[6], 0.26367896442150734, chart[7] * (-0.0602100063332376)),
+        F::mul_add(chart[6], 0.26367896442150734, chart[7] * (-0.0602100063332376)),
     );
-    let t521 = math::mul_add(
+    let t521 = F::mul_add(
         0.16444281195994676,
         t42,
-        math::mul_add(0.03718740572838938, t45, (-0.9856853749802206) * t48),
+        F::mul_add(0.03718740572838938, t45, (-0.9856853749802206) * t48),
     );
     let t522 = 0.25 * v_d[5];
     let t523 = chart[8] * t522;
@@ -5517,152 +5410,140 @@ fn kernel_directional_origin(
     let t526 = t525 - t129;
     let t527 = chart[7] * t522;
     let t528 = t527 - t131;
-    let t529 = math::mul_add(
+    let t529 = F::mul_add(
         0.16444281195994676,
         t524,
-        math::mul_add(0.03718740572838938, t526, (-0.9856853749802206) * t528),
+        F::mul_add(0.03718740572838938, t526, (-0.9856853749802206) * t528),
     );
     let t530 = chart[5] * t522;
     let t531 = chart[3] * t522;
     let t532 = chart[4] * t522;
-    let t533 = math::mul_add(
+    let t533 = F::mul_add(
         0.16444281195994676,
         t530,
-        math::mul_add(0.03718740572838938, t531, (-0.9856853749802206) * t532),
+        F::mul_add(0.03718740572838938, t531, (-0.9856853749802206) * t532),
     );
-    let t534 = math::mul_add(
+    let t534 = F::mul_add(
         (-0.8410663680327563),
         t530,
-        math::mul_add(0.5273579288430147, t531, (-0.1204200126664752) * t532),
+        F::mul_add(0.5273579288430147, t531, (-0.1204200126664752) * t532),
     );
-    let t535 = math::mul_add(
+    let t535 = F::mul_add(
         (-0.8410663680327563),
         t524,
-        math::mul_add(0.5273579288430147, t526, (-0.1204200126664752) * t528),
+        F::mul_add(0.5273579288430147, t526, (-0.1204200126664752) * t528),
     );
-    let t536 = math::mul_add(
+    let t536 = F::mul_add(
         (-0.8410663680327563),
         t42,
-        math::mul_add(0.5273579288430147, t45, (-0.1204200126664752) * t48),
+        F::mul_add(0.5273579288430147, t45, (-0.1204200126664752) * t48),
     );
-    let t537 = math::mul_add(
+    let t537 = F::mul_add(
         chart[8],
         (-0.25766544498578664),
-        math::mul_add(
-            chart[6],
-            (-0.42441451192837354),
-            chart[7] * (-0.058998648500427894),
-        ),
+        F::mul_add(chart[6], (-0.42441451192837354), chart[7] * (-0.058998648500427894)),
     );
-    let t538 = math::mul_add(
+    let t538 = F::mul_add(
         chart[8],
         (-0.7480736471407425),
-        math::mul_add(chart[6], 5.614200132025089, chart[7] * (-1.9271047344315706)),
+        F::mul_add(chart[6], 5.614200132025089, chart[7] * (-1.9271047344315706)),
     );
-    let t539 = math::mul_add(
+    let t539 = F::mul_add(
         (-1.496147294281485),
         t203,
-        math::mul_add(11.228400264050178, t204, (-3.854209468863141) * t205),
+        F::mul_add(11.228400264050178, t204, (-3.854209468863141) * t205),
     );
-    let t540 = math::mul_add(
+    let t540 = F::mul_add(
         (-1.496147294281485),
         t530,
-        math::mul_add(11.228400264050178, t531, (-3.854209468863141) * t532),
+        F::mul_add(11.228400264050178, t531, (-3.854209468863141) * t532),
     );
-    let t541 = math::mul_add(
+    let t541 = F::mul_add(
         (-1.496147294281485),
         t42,
-        math::mul_add(11.228400264050178, t45, (-3.854209468863141) * t48),
+        F::mul_add(11.228400264050178, t45, (-3.854209468863141) * t48),
     );
-    let t542 = math::mul_add(
+    let t542 = F::mul_add(
         (-1.496147294281485),
         t143,
-        math::mul_add(11.228400264050178, t145, (-3.854209468863141) * t147),
+        F::mul_add(11.228400264050178, t145, (-3.854209468863141) * t147),
     );
-    let t543 = math::mul_add(
+    let t543 = F::mul_add(
         (-1.496147294281485),
         t524,
-        math::mul_add(11.228400264050178, t526, (-3.854209468863141) * t528),
+        F::mul_add(11.228400264050178, t526, (-3.854209468863141) * t528),
     );
-    let t544 = math::mul_add(
+    let t544 = F::mul_add(
         chart[8],
         (-0.3051892979421399),
-        math::mul_add(chart[6], 0.39050156826990245, chart[7] * (-0.06609097971985732)),
+        F::mul_add(chart[6], 0.39050156826990245, chart[7] * (-0.06609097971985732)),
     );
-    let t545 = math::mul_add(
+    let t545 = F::mul_add(
         chart[8],
         (-0.41679295228580315),
-        math::mul_add(chart[6], (-6.274254701071859), chart[7] * 2.57071535779404),
+        F::mul_add(chart[6], (-6.274254701071859), chart[7] * 2.57071535779404),
     );
-    let t546 = math::mul_add(
+    let t546 = F::mul_add(
         (-0.8335859045716063),
         t42,
-        math::mul_add((-12.548509402143718), t45, 5.14143071558808 * t48),
+        F::mul_add((-12.548509402143718), t45, 5.14143071558808 * t48),
     );
-    let t547 = math::mul_add(
+    let t547 = F::mul_add(
         (-0.8335859045716063),
         t143,
-        math::mul_add((-12.548509402143718), t145, 5.14143071558808 * t147),
+        F::mul_add((-12.548509402143718), t145, 5.14143071558808 * t147),
     );
-    let t548 = math::mul_add(
+    let t548 = F::mul_add(
         (-0.8335859045716063),
         t524,
-        math::mul_add((-12.548509402143718), t526, 5.14143071558808 * t528),
+        F::mul_add((-12.548509402143718), t526, 5.14143071558808 * t528),
     );
-    let t549 = math::mul_add(
+    let t549 = F::mul_add(
         (-0.8335859045716063),
         t203,
-        math::mul_add((-12.548509402143718), t204, 5.14143071558808 * t205),
+        F::mul_add((-12.548509402143718), t204, 5.14143071558808 * t205),
     );
-    let t550 = math::mul_add(
+    let t550 = F::mul_add(
         (-0.8335859045716063),
         t530,
-        math::mul_add((-12.548509402143718), t531, 5.14143071558808 * t532),
+        F::mul_add((-12.548509402143718), t531, 5.14143071558808 * t532),
     );
-    let t551 = math::mul_add(
+    let t551 = F::mul_add(
         chart[8],
         (-0.3932430500706386),
-        math::mul_add(
-            chart[6],
-            (-0.3086984097542262),
-            chart[7] * (-0.008074366003170796),
-        ),
+        F::mul_add(chart[6], (-0.3086984097542262), chart[7] * (-0.008074366003170796)),
     );
-    let t552 = math::mul_add(
+    let t552 = F::mul_add(
         chart[8],
         (-0.04711046585128429),
-        math::mul_add(chart[6], 0.04705121671071565, chart[7] * 0.4955469574251428),
+        F::mul_add(chart[6], 0.04705121671071565, chart[7] * 0.4955469574251428),
     );
-    let t553 = -(math::mul_add(
+    let t553 = -(F::mul_add(
         0.5
-            * (math::sub_mul(t276 * t519, t257, t461)
-                - math::sub_mul(t270 * t462, t351, t520)),
+            * (F::sub_mul(t276 * t519, t257, t461)
+                - F::sub_mul(t270 * t462, t351, t520)),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::sub_mul(math::mul_add(t519, t469, t276 * t521), t243, t529)
-                    - math::sub_mul(t461 * t331, t257, t533)
-                    - (math::sub_mul(t462 * t340, t270, t534)
-                        + math::mul_sub(
-                            t265,
-                            t535,
-                            math::mul_add(t520, t484, t351 * t536),
-                        )))),
+                * (F::sub_mul(F::mul_add(t519, t469, t276 * t521), t243, t529)
+                    - F::sub_mul(t461 * t331, t257, t533)
+                    - (F::sub_mul(t462 * t340, t270, t534)
+                        + F::mul_sub(t265, t535, F::mul_add(t520, t484, t351 * t536))))),
     )
-        + (math::mul_add(
-            math::sub_mul(t365 * t488, t39, t489)
-                + (math::sub_mul(t361 * t537, t140, t538)
-                    + math::mul_add(t39, t360, t140 * t362)),
+        + (F::mul_add(
+            F::sub_mul(t365 * t488, t39, t489)
+                + (F::sub_mul(t361 * t537, t140, t538)
+                    + F::mul_add(t39, t360, t140 * t362)),
             v_d[11],
             phi_d[11]
-                * (math::sub_mul(
-                    math::sub_mul(
+                * (F::sub_mul(
+                    F::sub_mul(
                         t488 * t368,
                         t365,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.5153308899715733),
                             t530,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8488290238567471),
                                 t531,
                                 (-0.11799729700085579) * t532,
@@ -5671,16 +5552,16 @@ fn kernel_directional_origin(
                     ),
                     t78,
                     t539,
-                ) - math::mul_add(t353, t206, math::sub_mul(t489 * t221, t39, t540))
-                    + (math::mul_add(
+                ) - F::mul_add(t353, t206, F::sub_mul(t489 * t221, t39, t540))
+                    + (F::mul_add(
                         t353,
                         t32,
-                        math::sub_mul(
+                        F::sub_mul(
                             t361
-                                * math::mul_add(
+                                * F::mul_add(
                                     (-0.5153308899715733),
                                     t42,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.8488290238567471),
                                         t45,
                                         (-0.11799729700085579) * t48,
@@ -5689,111 +5570,74 @@ fn kernel_directional_origin(
                             t537,
                             t495,
                         ),
-                    ) - math::sub_mul(math::mul_add(t140, t541, t538 * t110), t78, t496)
-                        + (math::mul_sub(
+                    ) - F::sub_mul(F::mul_add(t140, t541, t538 * t110), t78, t496)
+                        + (F::mul_sub(
                             t356,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.5153308899715733),
                                 t524,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.8488290238567471),
                                     t526,
                                     (-0.11799729700085579) * t528,
                                 ),
                             ),
-                            math::sub_mul(t360 * t120, t39, t542),
-                        )
-                            - math::mul_add(
-                                t78,
-                                t543,
-                                math::sub_mul(t140 * t370, t362, t148),
-                            )))),
+                            F::sub_mul(t360 * t120, t39, t542),
+                        ) - F::mul_add(t78, t543, F::sub_mul(t140 * t370, t362, t148))))),
         )
-            + (math::mul_add(
-                math::sub_mul(t365 * t461, t52, t489)
-                    + (math::sub_mul(t361 * t519, t149, t538)
-                        + math::mul_add(t52, t360, t149 * t362)),
+            + (F::mul_add(
+                F::sub_mul(t365 * t461, t52, t489)
+                    + (F::sub_mul(t361 * t519, t149, t538)
+                        + F::mul_add(t52, t360, t149 * t362)),
                 v_d[10],
                 phi_d[10]
-                    * (math::sub_mul(math::sub_mul(t461 * t368, t365, t533), t81, t539)
-                        - math::mul_add(
-                            t353,
-                            t207,
-                            math::sub_mul(t489 * t220, t52, t540),
-                        )
-                        + (math::mul_add(
-                            t353,
-                            t33,
-                            math::sub_mul(t361 * t521, t519, t495),
-                        )
-                            - math::sub_mul(
-                                math::mul_add(t149, t541, t538 * t109),
-                                t81,
-                                t496,
-                            )
-                            + (math::mul_sub(
-                                t356,
-                                t529,
-                                math::sub_mul(t360 * t121, t52, t542),
-                            )
-                                - math::mul_add(
+                    * (F::sub_mul(F::sub_mul(t461 * t368, t365, t533), t81, t539)
+                        - F::mul_add(t353, t207, F::sub_mul(t489 * t220, t52, t540))
+                        + (F::mul_add(t353, t33, F::sub_mul(t361 * t521, t519, t495))
+                            - F::sub_mul(F::mul_add(t149, t541, t538 * t109), t81, t496)
+                            + (F::mul_sub(t356, t529, F::sub_mul(t360 * t121, t52, t542))
+                                - F::mul_add(
                                     t81,
                                     t543,
-                                    math::sub_mul(t149 * t370, t362, t151),
+                                    F::sub_mul(t149 * t370, t362, t151),
                                 )))),
             )
-                + (math::mul_add(
-                    math::sub_mul(t365 * t462, t55, t489)
-                        + (math::sub_mul(t361 * t520, t152, t538)
-                            + math::mul_add(t55, t360, t152 * t362)),
+                + (F::mul_add(
+                    F::sub_mul(t365 * t462, t55, t489)
+                        + (F::sub_mul(t361 * t520, t152, t538)
+                            + F::mul_add(t55, t360, t152 * t362)),
                     v_d[9],
                     phi_d[9]
-                        * (math::sub_mul(
-                            math::sub_mul(t462 * t368, t365, t534),
-                            t84,
-                            t539,
-                        )
-                            - math::mul_add(
-                                t353,
-                                t208,
-                                math::sub_mul(t489 * t219, t55, t540),
-                            )
-                            + (math::mul_add(
-                                t353,
-                                t34,
-                                math::sub_mul(t361 * t536, t520, t495),
-                            )
-                                - math::sub_mul(
-                                    math::mul_add(t152, t541, t538 * t108),
-                                    t84,
-                                    t496,
-                                )
-                                + (math::mul_sub(
+                        * (F::sub_mul(F::sub_mul(t462 * t368, t365, t534), t84, t539)
+                            - F::mul_add(t353, t208, F::sub_mul(t489 * t219, t55, t540))
+                            + (F::mul_add(t353, t34, F::sub_mul(t361 * t536, t520, t495))
+                                - F::sub_mul(F::mul_add(t152, t541, t538 * t108), t84, t496)
+                                + (F::mul_sub(
                                     t356,
                                     t535,
-                                    math::sub_mul(t360 * t122, t55, t542),
+                                    F::sub_mul(t360 * t122, t55, t542),
                                 )
-                                    - math::mul_add(
+                                    - F::mul_add(
                                         t84,
                                         t543,
-                                        math::sub_mul(t152 * t370, t362, t154),
+                                        F::sub_mul(t152 * t370, t362, t154),
                                     )))),
                 )
-                    + (math::mul_add(
-                        math::sub_mul(t416 * t500, t58, t501)
-                            + (math::sub_mul(t411 * t544, t155, t545)
-                                + math::mul_add(t58, t410, t155 * t412)),
+                    + (F::mul_add(
+                        F::sub_mul(t416 * t500, t58, t501)
+                            + (F::sub_mul(t411 * t544, t155, t545)
+                                + F::mul_add(t58, t410, t155 * t412)),
                         v_d[8],
                         phi_d[8]
-                            * (math::mul_add(
+                            * (F::mul_add(
                                 t399,
                                 t35,
-                                math::mul_add(
+                                F::mul_add(
                                     t411,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.6103785958842798),
                                         t42,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.7810031365398049,
                                             t45,
                                             (-0.13218195943971464) * t48,
@@ -5802,38 +5646,34 @@ fn kernel_directional_origin(
                                     t544 * t509,
                                 ),
                             )
-                                - math::sub_mul(
-                                    math::mul_add(t155, t546, t545 * t107),
-                                    t87,
-                                    t510,
-                                )
-                                + (math::mul_sub(
+                                - F::sub_mul(F::mul_add(t155, t546, t545 * t107), t87, t510)
+                                + (F::mul_sub(
                                     t405,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.6103785958842798),
                                         t524,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.7810031365398049,
                                             t526,
                                             (-0.13218195943971464) * t528,
                                         ),
                                     ),
-                                    math::sub_mul(t410 * t123, t58, t547),
+                                    F::sub_mul(t410 * t123, t58, t547),
                                 )
-                                    - math::mul_add(
+                                    - F::mul_add(
                                         t87,
                                         t548,
-                                        math::sub_mul(t155 * t426, t412, t157),
+                                        F::sub_mul(t155 * t426, t412, t157),
                                     ))
-                                - (math::mul_add(
+                                - (F::mul_add(
                                     t87,
                                     t549,
-                                    math::mul_add(
+                                    F::mul_add(
                                         t416,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.6103785958842798),
                                             t530,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7810031365398049,
                                                 t531,
                                                 (-0.13218195943971464) * t532,
@@ -5842,27 +5682,27 @@ fn kernel_directional_origin(
                                         t500 * t423,
                                     ),
                                 )
-                                    + math::mul_add(
+                                    + F::mul_add(
                                         t399,
                                         t209,
-                                        math::sub_mul(t501 * t218, t58, t550),
+                                        F::sub_mul(t501 * t218, t58, t550),
                                     ))),
                     )
-                        + (math::mul_add(
-                            math::sub_mul(t416 * t515, t61, t501)
-                                + (math::sub_mul(t411 * t551, t158, t545)
-                                    + math::mul_add(t61, t410, t158 * t412)),
+                        + (F::mul_add(
+                            F::sub_mul(t416 * t515, t61, t501)
+                                + (F::sub_mul(t411 * t551, t158, t545)
+                                    + F::mul_add(t61, t410, t158 * t412)),
                             v_d[6],
                             phi_d[6]
-                                * (math::mul_add(
+                                * (F::mul_add(
                                     t399,
                                     t36,
-                                    math::mul_add(
+                                    F::mul_add(
                                         t411,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7864861001412772),
                                             t42,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.6173968195084524),
                                                 t45,
                                                 (-0.016148732006341593) * t48,
@@ -5871,38 +5711,34 @@ fn kernel_directional_origin(
                                         t551 * t509,
                                     ),
                                 )
-                                    - math::sub_mul(
-                                        math::mul_add(t158, t546, t545 * t105),
-                                        t90,
-                                        t510,
-                                    )
-                                    + (math::mul_sub(
+                                    - F::sub_mul(F::mul_add(t158, t546, t545 * t105), t90, t510)
+                                    + (F::mul_sub(
                                         t405,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7864861001412772),
                                             t524,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.6173968195084524),
                                                 t526,
                                                 (-0.016148732006341593) * t528,
                                             ),
                                         ),
-                                        math::sub_mul(t410 * t124, t61, t547),
+                                        F::sub_mul(t410 * t124, t61, t547),
                                     )
-                                        - math::mul_add(
+                                        - F::mul_add(
                                             t90,
                                             t548,
-                                            math::sub_mul(t158 * t426, t412, t160),
+                                            F::sub_mul(t158 * t426, t412, t160),
                                         ))
-                                    - (math::mul_add(
+                                    - (F::mul_add(
                                         t90,
                                         t549,
-                                        math::mul_add(
+                                        F::mul_add(
                                             t416,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.7864861001412772),
                                                 t530,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.6173968195084524),
                                                     t531,
                                                     (-0.016148732006341593) * t532,
@@ -5911,27 +5747,27 @@ fn kernel_directional_origin(
                                             t515 * t423,
                                         ),
                                     )
-                                        + math::mul_add(
+                                        + F::mul_add(
                                             t399,
                                             t210,
-                                            math::sub_mul(t501 * t216, t61, t550),
+                                            F::sub_mul(t501 * t216, t61, t550),
                                         ))),
                         )
-                            + math::mul_add(
-                                math::sub_mul(t416 * t517, t64, t501)
-                                    + (math::sub_mul(t411 * t552, t161, t545)
-                                        + math::mul_add(t64, t410, t161 * t412)),
+                            + F::mul_add(
+                                F::sub_mul(t416 * t517, t64, t501)
+                                    + (F::sub_mul(t411 * t552, t161, t545)
+                                        + F::mul_add(t64, t410, t161 * t412)),
                                 v_d[7],
                                 phi_d[7]
-                                    * (math::mul_add(
+                                    * (F::mul_add(
                                         t399,
                                         t37,
-                                        math::mul_add(
+                                        F::mul_add(
                                             t411,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.09422093170256858),
                                                 t42,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.0941024334214313,
                                                     t45,
                                                     0.9910939148502856 * t48,
@@ -5940,38 +5776,34 @@ fn kernel_directional_origin(
                                             t552 * t509,
                                         ),
                                     )
-                                        - math::sub_mul(
-                                            math::mul_add(t161, t546, t545 * t106),
-                                            t93,
-                                            t510,
-                                        )
-                                        + (math::mul_sub(
+                                        - F::sub_mul(F::mul_add(t161, t546, t545 * t106), t93, t510)
+                                        + (F::mul_sub(
                                             t405,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.09422093170256858),
                                                 t524,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.0941024334214313,
                                                     t526,
                                                     0.9910939148502856 * t528,
                                                 ),
                                             ),
-                                            math::sub_mul(t410 * t125, t64, t547),
+                                            F::sub_mul(t410 * t125, t64, t547),
                                         )
-                                            - math::mul_add(
+                                            - F::mul_add(
                                                 t93,
                                                 t548,
-                                                math::sub_mul(t161 * t426, t412, t163),
+                                                F::sub_mul(t161 * t426, t412, t163),
                                             ))
-                                        - (math::mul_add(
+                                        - (F::mul_add(
                                             t93,
                                             t549,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 t416,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.09422093170256858),
                                                     t530,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.0941024334214313,
                                                         t531,
                                                         0.9910939148502856 * t532,
@@ -5980,399 +5812,327 @@ fn kernel_directional_origin(
                                                 t517 * t423,
                                             ),
                                         )
-                                            + math::mul_add(
+                                            + F::mul_add(
                                                 t399,
                                                 t211,
-                                                math::sub_mul(t501 * t217, t64, t550),
+                                                F::sub_mul(t501 * t217, t64, t550),
                                             ))),
                             )))))));
     djd[5][3] = t553;
-    let t554 = math::sub_mul(t416 * t187, t90, t423)
-        - math::mul_add(t61, t425, t399 * t216)
-        + (math::sub_mul(t411 * t36, t158, t510)
-            + (math::sub_mul(t405 * t124, t61, t434)
-                - math::sub_mul(t90 * t426, t412, t171)));
+    let t554 = F::sub_mul(t416 * t187, t90, t423) - F::mul_add(t61, t425, t399 * t216)
+        + (F::sub_mul(t411 * t36, t158, t510)
+            + (F::sub_mul(t405 * t124, t61, t434) - F::sub_mul(t90 * t426, t412, t171)));
     let t555 = -t554;
     djd[6][3] = t555;
-    let t556 = math::sub_mul(t416 * t188, t93, t423)
-        - math::mul_add(t64, t425, t399 * t217)
-        + (math::sub_mul(t411 * t37, t161, t510)
-            + (math::sub_mul(t405 * t125, t64, t434)
-                - math::sub_mul(t93 * t426, t412, t172)));
+    let t556 = F::sub_mul(t416 * t188, t93, t423) - F::mul_add(t64, t425, t399 * t217)
+        + (F::sub_mul(t411 * t37, t161, t510)
+            + (F::sub_mul(t405 * t125, t64, t434) - F::sub_mul(t93 * t426, t412, t172)));
     let t557 = -t556;
     djd[7][3] = t557;
-    let t558 = math::sub_mul(t416 * t186, t87, t423)
-        - math::mul_add(t58, t425, t399 * t218)
-        + (math::sub_mul(t411 * t35, t155, t510)
-            + (math::sub_mul(t405 * t123, t58, t434)
-                - math::sub_mul(t87 * t426, t412, t173)));
+    let t558 = F::sub_mul(t416 * t186, t87, t423) - F::mul_add(t58, t425, t399 * t218)
+        + (F::sub_mul(t411 * t35, t155, t510)
+            + (F::sub_mul(t405 * t123, t58, t434) - F::sub_mul(t87 * t426, t412, t173)));
     let t559 = -t558;
     djd[8][3] = t559;
-    let t560 = math::mul_add(t365, t185, t84 * t368)
-        - math::mul_add(t55, t366, t353 * t219)
-        + (math::sub_mul(t361 * t34, t152, t496)
-            + (math::sub_mul(t356 * t122, t55, t374)
-                - math::sub_mul(t84 * t370, t362, t174)));
+    let t560 = F::mul_add(t365, t185, t84 * t368) - F::mul_add(t55, t366, t353 * t219)
+        + (F::sub_mul(t361 * t34, t152, t496)
+            + (F::sub_mul(t356 * t122, t55, t374) - F::sub_mul(t84 * t370, t362, t174)));
     let t561 = -t560;
     djd[9][3] = t561;
-    let t562 = math::mul_add(t365, t184, t81 * t368)
-        - math::mul_add(t52, t366, t353 * t220)
-        + (math::sub_mul(t361 * t33, t149, t496)
-            + (math::sub_mul(t356 * t121, t52, t374)
-                - math::sub_mul(t81 * t370, t362, t175)));
+    let t562 = F::mul_add(t365, t184, t81 * t368) - F::mul_add(t52, t366, t353 * t220)
+        + (F::sub_mul(t361 * t33, t149, t496)
+            + (F::sub_mul(t356 * t121, t52, t374) - F::sub_mul(t81 * t370, t362, t175)));
     let t563 = -t562;
     djd[10][3] = t563;
-    let t564 = math::mul_add(t365, t183, t78 * t368)
-        - math::mul_add(t39, t366, t353 * t221)
-        + (math::sub_mul(t361 * t32, t140, t496)
-            + (math::sub_mul(t356 * t120, t39, t374)
-                - math::sub_mul(t78 * t370, t362, t176)));
+    let t564 = F::mul_add(t365, t183, t78 * t368) - F::mul_add(t39, t366, t353 * t221)
+        + (F::sub_mul(t361 * t32, t140, t496)
+            + (F::sub_mul(t356 * t120, t39, t374) - F::sub_mul(t78 * t370, t362, t176)));
     let t565 = -t564;
     djd[11][3] = t565;
-    let t566 = math::mul_sub(t276, t33, math::sub_mul(t243 * t121, t52, t315))
-        - math::mul_add(t81, t331, t257 * t184)
-        - (math::mul_add(t84, t340, t270 * t185)
-            + math::sub_mul(math::sub_mul(t265 * t122, t55, t348), t351, t34));
+    let t566 = F::mul_sub(t276, t33, F::sub_mul(t243 * t121, t52, t315))
+        - F::mul_add(t81, t331, t257 * t184)
+        - (F::mul_add(t84, t340, t270 * t185)
+            + F::sub_mul(F::sub_mul(t265 * t122, t55, t348), t351, t34));
     let t567 = -(0.5 * t566);
     djd[12][3] = t567;
     let t568 = t407 + t409;
-    let t569 = -(math::sub_mul(
-        phi_d[8] * math::sub_mul(math::sub_mul(t568 * t123, t58, t508), t404, t35),
+    let t569 = -(F::sub_mul(
+        phi_d[8] * F::sub_mul(F::sub_mul(t568 * t123, t58, t508), t404, t35),
         t568 * t58,
         v_d[8],
     )
-        + (math::sub_mul(
-            phi_d[6] * math::sub_mul(math::sub_mul(t568 * t124, t61, t508), t404, t36),
+        + (F::sub_mul(
+            phi_d[6] * F::sub_mul(F::sub_mul(t568 * t124, t61, t508), t404, t36),
             t568 * t61,
             v_d[6],
         )
-            + math::sub_mul(
-                phi_d[7]
-                    * math::sub_mul(math::sub_mul(t568 * t125, t64, t508), t404, t37),
+            + F::sub_mul(
+                phi_d[7] * F::sub_mul(F::sub_mul(t568 * t125, t64, t508), t404, t37),
                 t568 * t64,
                 v_d[7],
             )));
     djd[19][3] = t569;
-    let t570 = math::sub_mul(t408 * t12, t406, t11) * 30.0;
-    let t571 = math::mul_add(t408, 50.0, t570);
-    let t572 = math::sub_mul(t402 * t12, t401, t11) * 30.0;
-    let t573 = math::mul_add(t402, 50.0, t572);
+    let t570 = F::sub_mul(t408 * t12, t406, t11) * 30.0;
+    let t571 = F::mul_add(t408, 50.0, t570);
+    let t572 = F::sub_mul(t402 * t12, t401, t11) * 30.0;
+    let t573 = F::mul_add(t402, 50.0, t572);
     let t574 = 30.0
-        * (math::sub_mul(t12 * t431, t402, t420)
-            - math::mul_add(t11, t430, t401 * t419));
-    let t575 = math::mul_add(50.0, t431, t574);
+        * (F::sub_mul(t12 * t431, t402, t420) - F::mul_add(t11, t430, t401 * t419));
+    let t575 = F::mul_add(50.0, t431, t574);
     let t576 = 30.0
-        * (math::sub_mul(t12 * t418, t9, t420) + math::sub_mul(t10 * t419, t11, t417));
-    let t577 = math::mul_add(50.0, t418, t576);
-    let t578 = math::mul_add(t9, t12, t10 * t11) * 30.0;
-    let t579 = math::mul_add(t9, 50.0, t578);
-    let t580 = -(math::sub_mul(
+        * (F::sub_mul(t12 * t418, t9, t420) + F::sub_mul(t10 * t419, t11, t417));
+    let t577 = F::mul_add(50.0, t418, t576);
+    let t578 = F::mul_add(t9, t12, t10 * t11) * 30.0;
+    let t579 = F::mul_add(t9, 50.0, t578);
+    let t580 = -(F::sub_mul(
         phi_d[8]
-            * (math::mul_add(t571, t35, math::sub_mul(t573 * t123, t58, t575))
-                - math::mul_add(t87, t577, t579 * t186)),
-        math::mul_add(t579, t87, t573 * t58),
+            * (F::mul_add(t571, t35, F::sub_mul(t573 * t123, t58, t575))
+                - F::mul_add(t87, t577, t579 * t186)),
+        F::mul_add(t579, t87, t573 * t58),
         v_d[8],
     )
-        + (math::sub_mul(
+        + (F::sub_mul(
             phi_d[6]
-                * (math::mul_add(t571, t36, math::sub_mul(t573 * t124, t61, t575))
-                    - math::mul_add(t90, t577, t579 * t187)),
-            math::mul_add(t579, t90, t573 * t61),
+                * (F::mul_add(t571, t36, F::sub_mul(t573 * t124, t61, t575))
+                    - F::mul_add(t90, t577, t579 * t187)),
+            F::mul_add(t579, t90, t573 * t61),
             v_d[6],
         )
-            + math::sub_mul(
+            + F::sub_mul(
                 phi_d[7]
-                    * (math::mul_add(t571, t37, math::sub_mul(t573 * t125, t64, t575))
-                        - math::mul_add(t93, t577, t579 * t188)),
-                math::mul_add(t579, t93, t573 * t64),
+                    * (F::mul_add(t571, t37, F::sub_mul(t573 * t125, t64, t575))
+                        - F::mul_add(t93, t577, t579 * t188)),
+                F::mul_add(t579, t93, t573 * t64),
                 v_d[7],
             )));
     djd[20][3] = t580;
-    let t581 = -(math::sub_mul(
+    let t581 = -(F::sub_mul(
         phi_d[8]
-            * (math::mul_add(t570, t35, math::sub_mul(t572 * t123, t58, t574))
-                - math::mul_add(t87, t576, t578 * t186)),
-        math::mul_add(t578, t87, t572 * t58),
+            * (F::mul_add(t570, t35, F::sub_mul(t572 * t123, t58, t574))
+                - F::mul_add(t87, t576, t578 * t186)),
+        F::mul_add(t578, t87, t572 * t58),
         v_d[8],
     )
-        + (math::sub_mul(
+        + (F::sub_mul(
             phi_d[6]
-                * (math::mul_add(t570, t36, math::sub_mul(t572 * t124, t61, t574))
-                    - math::mul_add(t90, t576, t578 * t187)),
-            math::mul_add(t578, t90, t572 * t61),
+                * (F::mul_add(t570, t36, F::sub_mul(t572 * t124, t61, t574))
+                    - F::mul_add(t90, t576, t578 * t187)),
+            F::mul_add(t578, t90, t572 * t61),
             v_d[6],
         )
-            + math::sub_mul(
+            + F::sub_mul(
                 phi_d[7]
-                    * (math::mul_add(t570, t37, math::sub_mul(t572 * t125, t64, t574))
-                        - math::mul_add(t93, t576, t578 * t188)),
-                math::mul_add(t578, t93, t572 * t64),
+                    * (F::mul_add(t570, t37, F::sub_mul(t572 * t125, t64, t574))
+                        - F::mul_add(t93, t576, t578 * t188)),
+                F::mul_add(t578, t93, t572 * t64),
                 v_d[7],
             )));
     djd[21][3] = t581;
     let t582 = t248 * t15;
     let t583 = t248 * t16;
-    let t584 = math::sub_mul(math::mul_add(t240, t582, t245 * t238), t235, t583);
-    let t585 = math::sub_mul(math::mul_add(t18, t582, t245 * t229), t225, t583);
-    let t586 = math::mul_add(t19, t585, t20 * t584);
-    let t587 = math::add_mul(math::sub_mul(20.0 * t584, 45.0, t583), 15.0, t586);
+    let t584 = F::sub_mul(F::mul_add(t240, t582, t245 * t238), t235, t583);
+    let t585 = F::sub_mul(F::mul_add(t18, t582, t245 * t229), t225, t583);
+    let t586 = F::mul_add(t19, t585, t20 * t584);
+    let t587 = F::add_mul(F::sub_mul(20.0 * t584, 45.0, t583), 15.0, t586);
     let t588 = t228 * t15;
     let t589 = t228 * t16;
-    let t590 = math::sub_mul(math::mul_add(t240, t588, t223 * t238), t235, t589);
-    let t591 = math::sub_mul(math::mul_add(t18, t588, t223 * t229), t225, t589);
-    let t592 = math::mul_add(t19, t591, t20 * t590);
-    let t593 = math::add_mul(math::sub_mul(20.0 * t590, 45.0, t589), 15.0, t592);
-    let t594 = math::mul_add(t15, t320, t248 * t298);
-    let t595 = math::sub_mul(t16 * t320, t248, t291);
-    let t596 = math::mul_add(t582, t308, t240 * t594)
-        - math::mul_add(t238, t317, t245 * t305)
-        - math::sub_mul(t235 * t595, t583, t310);
-    let t597 = math::sub_mul(t18 * t594, t582, t300)
-        + math::sub_mul(t245 * t296, t229, t317)
-        - math::mul_add(t583, t286, t225 * t595);
-    let t598 = math::mul_add(t585, t304, t19 * t597)
-        + math::sub_mul(t20 * t596, t584, t314);
-    let t599 = math::add_mul(math::sub_mul(20.0 * t596, 45.0, t595), 15.0, t598);
-    let t600 = math::mul_add(t15, t295, t228 * t298);
-    let t601 = math::sub_mul(t16 * t295, t228, t291);
-    let t602 = math::mul_add(t588, t308, t240 * t600)
-        - math::mul_add(t238, t290, t223 * t305)
-        - math::sub_mul(t235 * t601, t589, t310);
-    let t603 = math::sub_mul(t18 * t600, t588, t300)
-        + math::sub_mul(t223 * t296, t229, t290)
-        - math::mul_add(t589, t286, t225 * t601);
-    let t604 = math::mul_add(t591, t304, t19 * t603)
-        + math::sub_mul(t20 * t602, t590, t314);
-    let t605 = math::add_mul(math::sub_mul(20.0 * t602, 45.0, t601), 15.0, t604);
-    let t606 = math::sub_mul(math::mul_add(t263, t582, t245 * t261), t238, t583);
-    let t607 = math::sub_mul(math::mul_add(t263, t588, t223 * t261), t238, t589);
-    let t608 = math::mul_add(t582, t336, t263 * t594)
-        - math::mul_add(t261, t317, t245 * t333)
-        - math::sub_mul(t238 * t595, t583, t305);
-    let t609 = math::mul_add(t588, t336, t263 * t600)
-        - math::mul_add(t261, t290, t223 * t333)
-        - math::sub_mul(t238 * t601, t589, t305);
-    let t610 = -(math::mul_add(
-        math::sub_mul(t587 * t78, t593, t39),
+    let t590 = F::sub_mul(F::mul_add(t240, t588, t223 * t238), t235, t589);
+    let t591 = F::sub_mul(F::mul_add(t18, t588, t223 * t229), t225, t589);
+    let t592 = F::mul_add(t19, t591, t20 * t590);
+    let t593 = F::add_mul(F::sub_mul(20.0 * t590, 45.0, t589), 15.0, t592);
+    let t594 = F::mul_add(t15, t320, t248 * t298);
+    let t595 = F::sub_mul(t16 * t320, t248, t291);
+    let t596 = F::mul_add(t582, t308, t240 * t594) - F::mul_add(t238, t317, t245 * t305)
+        - F::sub_mul(t235 * t595, t583, t310);
+    let t597 = F::sub_mul(t18 * t594, t582, t300) + F::sub_mul(t245 * t296, t229, t317)
+        - F::mul_add(t583, t286, t225 * t595);
+    let t598 = F::mul_add(t585, t304, t19 * t597) + F::sub_mul(t20 * t596, t584, t314);
+    let t599 = F::add_mul(F::sub_mul(20.0 * t596, 45.0, t595), 15.0, t598);
+    let t600 = F::mul_add(t15, t295, t228 * t298);
+    let t601 = F::sub_mul(t16 * t295, t228, t291);
+    let t602 = F::mul_add(t588, t308, t240 * t600) - F::mul_add(t238, t290, t223 * t305)
+        - F::sub_mul(t235 * t601, t589, t310);
+    let t603 = F::sub_mul(t18 * t600, t588, t300) + F::sub_mul(t223 * t296, t229, t290)
+        - F::mul_add(t589, t286, t225 * t601);
+    let t604 = F::mul_add(t591, t304, t19 * t603) + F::sub_mul(t20 * t602, t590, t314);
+    let t605 = F::add_mul(F::sub_mul(20.0 * t602, 45.0, t601), 15.0, t604);
+    let t606 = F::sub_mul(F::mul_add(t263, t582, t245 * t261), t238, t583);
+    let t607 = F::sub_mul(F::mul_add(t263, t588, t223 * t261), t238, t589);
+    let t608 = F::mul_add(t582, t336, t263 * t594) - F::mul_add(t261, t317, t245 * t333)
+        - F::sub_mul(t238 * t595, t583, t305);
+    let t609 = F::mul_add(t588, t336, t263 * t600) - F::mul_add(t261, t290, t223 * t333)
+        - F::sub_mul(t238 * t601, t589, t305);
+    let t610 = -(F::mul_add(
+        F::sub_mul(t587 * t78, t593, t39),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t78, t599, t587 * t183)
-                + math::sub_mul(t593 * t120, t39, t605)),
+            * (F::mul_add(t78, t599, t587 * t183) + F::sub_mul(t593 * t120, t39, t605)),
     )
-        + (math::mul_add(
-            math::sub_mul(t587 * t81, t593, t52),
+        + (F::mul_add(
+            F::sub_mul(t587 * t81, t593, t52),
             v_d[10],
             phi_d[10]
-                * (math::mul_add(t81, t599, t587 * t184)
-                    + math::sub_mul(t593 * t121, t52, t605)),
+                * (F::mul_add(t81, t599, t587 * t184)
+                    + F::sub_mul(t593 * t121, t52, t605)),
         )
-            + math::mul_add(
-                math::sub_mul(t587 * t84, t593, t55),
+            + F::mul_add(
+                F::sub_mul(t587 * t84, t593, t55),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t84, t599, t587 * t185)
-                        + math::sub_mul(t593 * t122, t55, t605)),
+                    * (F::mul_add(t84, t599, t587 * t185)
+                        + F::sub_mul(t593 * t122, t55, t605)),
             ))
-        - math::mul_add(
+        - F::mul_add(
             0.5
-                * (math::sub_mul(t586 * t81, t592, t52)
-                    + math::sub_mul(t606 * t84, t607, t55)),
+                * (F::sub_mul(t586 * t81, t592, t52)
+                    + F::sub_mul(t606 * t84, t607, t55)),
             v_d[12],
             phi_d[12]
                 * (0.5
-                    * (math::mul_add(t81, t598, t586 * t184)
-                        + math::sub_mul(t592 * t121, t52, t604)
-                        + (math::mul_add(t606, t185, t84 * t608)
-                            + math::sub_mul(t607 * t122, t55, t609)))),
+                    * (F::mul_add(t81, t598, t586 * t184)
+                        + F::sub_mul(t592 * t121, t52, t604)
+                        + (F::mul_add(t606, t185, t84 * t608)
+                            + F::sub_mul(t607 * t122, t55, t609)))),
         ));
     djd[22][3] = t610;
-    let t611 = math::mul_add(t250, t225, t246 * t18);
-    let t612 = math::mul_add(t250, t235, t246 * t240);
-    let t613 = math::mul_add(t19, t611, t20 * t612);
-    let t614 = math::mul_add(t231, t225, t224 * t18);
-    let t615 = math::mul_add(t231, t235, t224 * t240);
-    let t616 = math::mul_add(t19, t614, t20 * t615);
-    let t617 = math::mul_add(t250, t238, t246 * t263);
-    let t618 = math::mul_add(t231, t238, t224 * t263);
-    let t619 = math::mul_add(t225, t322, t250 * t286)
-        - math::mul_add(t18, t318, t246 * t300);
-    let t620 = math::sub_mul(t235 * t322, t250, t310)
-        + math::sub_mul(t246 * t308, t240, t318);
-    let t621 = math::mul_add(t611, t304, t19 * t619)
-        + math::sub_mul(t20 * t620, t612, t314);
-    let t622 = math::sub_mul(t16 * t225, t15, t18);
-    let t623 = math::sub_mul(t16 * t235, t15, t240);
-    let t624 = math::mul_add(t19, t622, t20 * t623);
-    let t625 = math::mul_add(t225, t299, t231 * t286)
-        - math::mul_add(t18, t292, t224 * t300);
-    let t626 = math::sub_mul(t235 * t299, t231, t310)
-        + math::sub_mul(t224 * t308, t240, t292);
-    let t627 = math::mul_add(t614, t304, t19 * t625)
-        + math::sub_mul(t20 * t626, t615, t314);
-    let t628 = math::sub_mul(t238 * t322, t250, t305)
-        + math::sub_mul(t246 * t336, t263, t318);
-    let t629 = math::sub_mul(t16 * t238, t15, t263);
-    let t630 = math::sub_mul(t238 * t299, t231, t305)
-        + math::sub_mul(t224 * t336, t263, t292);
-    let t631 = math::add_mul(math::mul_add(t250, 45.0, 20.0 * t612), 15.0, t613);
-    let t632 = math::add_mul(math::mul_add(t231, 45.0, 20.0 * t615), 15.0, t616);
-    let t633 = math::add_mul(math::mul_add(45.0, t322, 20.0 * t620), 15.0, t621);
-    let t634 = math::add_mul(math::mul_add(t16, 45.0, 20.0 * t623), 15.0, t624);
-    let t635 = math::add_mul(math::mul_add(45.0, t299, 20.0 * t626), 15.0, t627);
-    let t636 = -(math::mul_add(
-        0.5
-            * (math::sub_mul(t613 * t81, t616, t52)
-                + math::sub_mul(t617 * t84, t618, t55)),
+    let t611 = F::mul_add(t250, t225, t246 * t18);
+    let t612 = F::mul_add(t250, t235, t246 * t240);
+    let t613 = F::mul_add(t19, t611, t20 * t612);
+    let t614 = F::mul_add(t231, t225, t224 * t18);
+    let t615 = F::mul_add(t231, t235, t224 * t240);
+    let t616 = F::mul_add(t19, t614, t20 * t615);
+    let t617 = F::mul_add(t250, t238, t246 * t263);
+    let t618 = F::mul_add(t231, t238, t224 * t263);
+    let t619 = F::mul_add(t225, t322, t250 * t286) - F::mul_add(t18, t318, t246 * t300);
+    let t620 = F::sub_mul(t235 * t322, t250, t310) + F::sub_mul(t246 * t308, t240, t318);
+    let t621 = F::mul_add(t611, t304, t19 * t619) + F::sub_mul(t20 * t620, t612, t314);
+    let t622 = F::sub_mul(t16 * t225, t15, t18);
+    let t623 = F::sub_mul(t16 * t235, t15, t240);
+    let t624 = F::mul_add(t19, t622, t20 * t623);
+    let t625 = F::mul_add(t225, t299, t231 * t286) - F::mul_add(t18, t292, t224 * t300);
+    let t626 = F::sub_mul(t235 * t299, t231, t310) + F::sub_mul(t224 * t308, t240, t292);
+    let t627 = F::mul_add(t614, t304, t19 * t625) + F::sub_mul(t20 * t626, t615, t314);
+    let t628 = F::sub_mul(t238 * t322, t250, t305) + F::sub_mul(t246 * t336, t263, t318);
+    let t629 = F::sub_mul(t16 * t238, t15, t263);
+    let t630 = F::sub_mul(t238 * t299, t231, t305) + F::sub_mul(t224 * t336, t263, t292);
+    let t631 = F::add_mul(F::mul_add(t250, 45.0, 20.0 * t612), 15.0, t613);
+    let t632 = F::add_mul(F::mul_add(t231, 45.0, 20.0 * t615), 15.0, t616);
+    let t633 = F::add_mul(F::mul_add(45.0, t322, 20.0 * t620), 15.0, t621);
+    let t634 = F::add_mul(F::mul_add(t16, 45.0, 20.0 * t623), 15.0, t624);
+    let t635 = F::add_mul(F::mul_add(45.0, t299, 20.0 * t626), 15.0, t627);
+    let t636 = -(F::mul_add(
+        0.5 * (F::sub_mul(t613 * t81, t616, t52) + F::sub_mul(t617 * t84, t618, t55)),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t81, t621, t613 * t184)
-                    + math::mul_add(t624, t33, math::sub_mul(t616 * t121, t52, t627))
-                    + (math::mul_add(t617, t185, t84 * t628)
-                        + math::mul_add(
-                            t629,
-                            t34,
-                            math::sub_mul(t618 * t122, t55, t630),
-                        )))),
+                * (F::mul_add(t81, t621, t613 * t184)
+                    + F::mul_add(t624, t33, F::sub_mul(t616 * t121, t52, t627))
+                    + (F::mul_add(t617, t185, t84 * t628)
+                        + F::mul_add(t629, t34, F::sub_mul(t618 * t122, t55, t630))))),
     )
-        - (math::mul_add(
-            math::sub_mul(t631 * t78, t632, t39),
+        - (F::mul_add(
+            F::sub_mul(t631 * t78, t632, t39),
             v_d[11],
             phi_d[11]
-                * (math::mul_add(t78, t633, t631 * t183)
-                    + math::mul_add(t634, t32, math::sub_mul(t632 * t120, t39, t635))),
+                * (F::mul_add(t78, t633, t631 * t183)
+                    + F::mul_add(t634, t32, F::sub_mul(t632 * t120, t39, t635))),
         )
-            + (math::mul_add(
-                math::sub_mul(t631 * t81, t632, t52),
+            + (F::mul_add(
+                F::sub_mul(t631 * t81, t632, t52),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t81, t633, t631 * t184)
-                        + math::mul_add(
-                            t634,
-                            t33,
-                            math::sub_mul(t632 * t121, t52, t635),
-                        )),
+                    * (F::mul_add(t81, t633, t631 * t184)
+                        + F::mul_add(t634, t33, F::sub_mul(t632 * t121, t52, t635))),
             )
-                + math::mul_add(
-                    math::sub_mul(t631 * t84, t632, t55),
+                + F::mul_add(
+                    F::sub_mul(t631 * t84, t632, t55),
                     v_d[9],
                     phi_d[9]
-                        * (math::mul_add(t84, t633, t631 * t185)
-                            + math::mul_add(
-                                t634,
-                                t34,
-                                math::sub_mul(t632 * t122, t55, t635),
-                            )),
+                        * (F::mul_add(t84, t633, t631 * t185)
+                            + F::mul_add(t634, t34, F::sub_mul(t632 * t122, t55, t635))),
                 ))));
     djd[23][3] = t636;
     let t637 = t18 * (-0.6);
     let t638 = t18 * 0.8;
-    let t639 = math::mul_add(t224, t637, math::mul_add(t231, t17, t228 * t638));
+    let t639 = F::mul_add(t224, t637, F::mul_add(t231, t17, t228 * t638));
     let t640 = 0.5 * t20;
     let t641 = t17 * 0.3599999999999999;
     let t642 = t18 * 0.6;
     let t643 = t17 * (-0.48);
-    let t644 = math::mul_add(t224, t641, math::mul_add(t231, t642, t228 * t643));
+    let t644 = F::mul_add(t224, t641, F::mul_add(t231, t642, t228 * t643));
     let t645 = 0.5 * t19;
-    let t646 = math::mul_add(t19, t639, t233 * t640)
-        - math::mul_add(t20, t644, t242 * t645);
-    let t647 = math::mul_add(t246, t637, math::mul_add(t250, t17, t248 * t638));
-    let t648 = math::mul_add(t246, t641, math::mul_add(t250, t642, t248 * t643));
-    let t649 = math::mul_add(t19, t647, t252 * t640)
-        - math::mul_add(t20, t648, t256 * t645);
+    let t646 = F::mul_add(t19, t639, t233 * t640) - F::mul_add(t20, t644, t242 * t645);
+    let t647 = F::mul_add(t246, t637, F::mul_add(t250, t17, t248 * t638));
+    let t648 = F::mul_add(t246, t641, F::mul_add(t250, t642, t248 * t643));
+    let t649 = F::mul_add(t19, t647, t252 * t640) - F::mul_add(t20, t648, t256 * t645);
     let t650 = t18 * (-0.8);
     let t651 = t17 * 0.64;
-    let t652 = math::mul_add(t246, t643, math::mul_add(t250, t650, t248 * t651));
-    let t653 = math::mul_add(t224, t643, math::mul_add(t231, t650, t228 * t651));
-    let t654 = math::sub_mul(t15 * t637, t16, t17);
-    let t655 = math::sub_mul(t16 * t642, t15, t641);
-    let t656 = math::mul_add(t19, t654, t272 * t640)
-        + math::sub_mul(t20 * t655, t275, t645);
+    let t652 = F::mul_add(t246, t643, F::mul_add(t250, t650, t248 * t651));
+    let t653 = F::mul_add(t224, t643, F::mul_add(t231, t650, t228 * t651));
+    let t654 = F::sub_mul(t15 * t637, t16, t17);
+    let t655 = F::sub_mul(t16 * t642, t15, t641);
+    let t656 = F::mul_add(t19, t654, t272 * t640) + F::sub_mul(t20 * t655, t275, t645);
     let t657 = 0.8 * t300;
     let t658 = (-0.6) * t300;
-    let t659 = math::mul_add(t17, t299, t231 * t285)
-        + math::sub_mul(t638 * t295, t228, t657)
-        - math::mul_add(t637, t292, t224 * t658);
+    let t659 = F::mul_add(t17, t299, t231 * t285) + F::sub_mul(t638 * t295, t228, t657)
+        - F::mul_add(t637, t292, t224 * t658);
     let t660 = 0.5 * t314;
     let t661 = 0.3599999999999999 * t285;
     let t662 = 0.6 * t300;
     let t663 = (-0.48) * t285;
-    let t664 = math::sub_mul(t224 * t661, t641, t292)
-        + (math::sub_mul(t642 * t299, t231, t662)
-            + math::mul_add(t643, t295, t228 * t663));
+    let t664 = F::sub_mul(t224 * t661, t641, t292)
+        + (F::sub_mul(t642 * t299, t231, t662) + F::mul_add(t643, t295, t228 * t663));
     let t665 = 0.5 * t304;
-    let t666 = math::mul_add(t639, t304, t19 * t659)
-        + math::sub_mul(t640 * t302, t233, t660)
-        - (math::sub_mul(t20 * t664, t644, t314)
-            + math::mul_add(t645, t313, t242 * t665));
-    let t667 = math::mul_add(t17, t322, t250 * t285)
-        + math::sub_mul(t638 * t320, t248, t657)
-        - math::mul_add(t637, t318, t246 * t658);
-    let t668 = math::sub_mul(t246 * t661, t641, t318)
-        + (math::sub_mul(t642 * t322, t250, t662)
-            + math::mul_add(t643, t320, t248 * t663));
-    let t669 = math::mul_add(t647, t304, t19 * t667)
-        + math::sub_mul(t640 * t324, t252, t660)
-        - (math::sub_mul(t20 * t668, t648, t314)
-            + math::mul_add(t645, t330, t256 * t665));
+    let t666 = F::mul_add(t639, t304, t19 * t659) + F::sub_mul(t640 * t302, t233, t660)
+        - (F::sub_mul(t20 * t664, t644, t314) + F::mul_add(t645, t313, t242 * t665));
+    let t667 = F::mul_add(t17, t322, t250 * t285) + F::sub_mul(t638 * t320, t248, t657)
+        - F::mul_add(t637, t318, t246 * t658);
+    let t668 = F::sub_mul(t246 * t661, t641, t318)
+        + (F::sub_mul(t642 * t322, t250, t662) + F::mul_add(t643, t320, t248 * t663));
+    let t669 = F::mul_add(t647, t304, t19 * t667) + F::sub_mul(t640 * t324, t252, t660)
+        - (F::sub_mul(t20 * t668, t648, t314) + F::mul_add(t645, t330, t256 * t665));
     let t670 = (-0.8) * t300;
     let t671 = 0.64 * t285;
-    let t672 = math::sub_mul(t246 * t663, t643, t318)
-        + (math::sub_mul(t650 * t322, t250, t670)
-            + math::mul_add(t651, t320, t248 * t671));
-    let t673 = math::sub_mul(t16 * t650, t15, t643);
-    let t674 = math::sub_mul(t224 * t663, t643, t292)
-        + (math::sub_mul(t650 * t299, t231, t670)
-            + math::mul_add(t651, t295, t228 * t671));
-    let t675 = math::sub_mul(15.0 * t649, 20.0, t648);
-    let t676 = math::sub_mul(15.0 * t646, 20.0, t644);
-    let t677 = math::sub_mul(15.0 * t669, 20.0, t668);
-    let t678 = math::sub_mul(15.0 * t666, 20.0, t664);
-    let t679 = math::mul_add(20.0, t655, 15.0 * t656);
-    let t680 = -(math::mul_add(
-        0.5
-            * (math::sub_mul(t646 * t52, t649, t81)
-                + math::sub_mul(t652 * t84, t653, t55)),
+    let t672 = F::sub_mul(t246 * t663, t643, t318)
+        + (F::sub_mul(t650 * t322, t250, t670) + F::mul_add(t651, t320, t248 * t671));
+    let t673 = F::sub_mul(t16 * t650, t15, t643);
+    let t674 = F::sub_mul(t224 * t663, t643, t292)
+        + (F::sub_mul(t650 * t299, t231, t670) + F::mul_add(t651, t295, t228 * t671));
+    let t675 = F::sub_mul(15.0 * t649, 20.0, t648);
+    let t676 = F::sub_mul(15.0 * t646, 20.0, t644);
+    let t677 = F::sub_mul(15.0 * t669, 20.0, t668);
+    let t678 = F::sub_mul(15.0 * t666, 20.0, t664);
+    let t679 = F::mul_add(20.0, t655, 15.0 * t656);
+    let t680 = -(F::mul_add(
+        0.5 * (F::sub_mul(t646 * t52, t649, t81) + F::sub_mul(t652 * t84, t653, t55)),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_sub(t656, t33, math::sub_mul(t646 * t121, t52, t666))
-                    - math::mul_add(t81, t669, t649 * t184)
-                    + (math::mul_add(t652, t185, t84 * t672)
-                        + math::mul_add(
-                            t673,
-                            t34,
-                            math::sub_mul(t653 * t122, t55, t674),
-                        )))),
+                * (F::mul_sub(t656, t33, F::sub_mul(t646 * t121, t52, t666))
+                    - F::mul_add(t81, t669, t649 * t184)
+                    + (F::mul_add(t652, t185, t84 * t672)
+                        + F::mul_add(t673, t34, F::sub_mul(t653 * t122, t55, t674))))),
     )
-        + (math::mul_add(
-            math::sub_mul(t675 * t78, t676, t39),
+        + (F::mul_add(
+            F::sub_mul(t675 * t78, t676, t39),
             v_d[11],
             phi_d[11]
-                * (math::mul_add(t78, t677, t675 * t183)
-                    + math::sub_mul(math::sub_mul(t676 * t120, t39, t678), t679, t32)),
+                * (F::mul_add(t78, t677, t675 * t183)
+                    + F::sub_mul(F::sub_mul(t676 * t120, t39, t678), t679, t32)),
         )
-            + (math::mul_add(
-                math::sub_mul(t675 * t81, t676, t52),
+            + (F::mul_add(
+                F::sub_mul(t675 * t81, t676, t52),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t81, t677, t675 * t184)
-                        + math::sub_mul(
-                            math::sub_mul(t676 * t121, t52, t678),
-                            t679,
-                            t33,
-                        )),
+                    * (F::mul_add(t81, t677, t675 * t184)
+                        + F::sub_mul(F::sub_mul(t676 * t121, t52, t678), t679, t33)),
             )
-                + math::mul_add(
-                    math::sub_mul(t675 * t84, t676, t55),
+                + F::mul_add(
+                    F::sub_mul(t675 * t84, t676, t55),
                     v_d[9],
                     phi_d[9]
-                        * (math::mul_add(t84, t677, t675 * t185)
-                            + math::sub_mul(
-                                math::sub_mul(t676 * t122, t55, t678),
-                                t679,
-                                t34,
-                            )),
+                        * (F::mul_add(t84, t677, t675 * t185)
+                            + F::sub_mul(F::sub_mul(t676 * t122, t55, t678), t679, t34)),
                 ))));
     djd[24][3] = t680;
     djd[0][4] = t67;
@@ -6388,10 +6148,10 @@ fn kernel_directional_origin(
     let t687 = t686 - t46;
     let t688 = chart[4] * t683;
     let t689 = t688 - t49;
-    let t690 = math::mul_add(
+    let t690 = F::mul_add(
         0.16444281195994676,
         t685,
-        math::mul_add(0.03718740572838938, t687, (-0.9856853749802206) * t689),
+        F::mul_add(0.03718740572838938, t687, (-0.9856853749802206) * t689),
     );
     let t691 = t149 * t469;
     let t692 = chart[8] * t683;
@@ -6400,39 +6160,39 @@ fn kernel_directional_origin(
     let t695 = t694 - t179;
     let t696 = chart[7] * t683;
     let t697 = t696 - t181;
-    let t698 = math::mul_add(
+    let t698 = F::mul_add(
         0.16444281195994676,
         t693,
-        math::mul_add(0.03718740572838938, t695, (-0.9856853749802206) * t697),
+        F::mul_add(0.03718740572838938, t695, (-0.9856853749802206) * t697),
     );
-    let t699 = math::mul_add(
+    let t699 = F::mul_add(
         (-0.8410663680327563),
         t693,
-        math::mul_add(0.5273579288430147, t695, (-0.1204200126664752) * t697),
+        F::mul_add(0.5273579288430147, t695, (-0.1204200126664752) * t697),
     );
     let t700 = t152 * t484;
-    let t701 = math::mul_add(
+    let t701 = F::mul_add(
         (-0.8410663680327563),
         t685,
-        math::mul_add(0.5273579288430147, t687, (-0.1204200126664752) * t689),
+        F::mul_add(0.5273579288430147, t687, (-0.1204200126664752) * t689),
     );
     let t702 = t360 * t110;
     let t703 = t140 * t495;
-    let t704 = math::mul_add(
+    let t704 = F::mul_add(
         (-1.496147294281485),
         t685,
-        math::mul_add(11.228400264050178, t687, (-3.854209468863141) * t689),
+        F::mul_add(11.228400264050178, t687, (-3.854209468863141) * t689),
     );
     let t705 = t140 * t490;
-    let t706 = math::mul_add(
+    let t706 = F::mul_add(
         (-1.496147294281485),
         t44,
-        math::mul_add(11.228400264050178, t47, (-3.854209468863141) * t50),
+        F::mul_add(11.228400264050178, t47, (-3.854209468863141) * t50),
     );
-    let t707 = math::mul_add(
+    let t707 = F::mul_add(
         (-1.496147294281485),
         t693,
-        math::mul_add(11.228400264050178, t695, (-3.854209468863141) * t697),
+        F::mul_add(11.228400264050178, t695, (-3.854209468863141) * t697),
     );
     let t708 = t140 * t361;
     let t709 = t140 * t360;
@@ -6447,22 +6207,22 @@ fn kernel_directional_origin(
     let t718 = t152 * t361;
     let t719 = t152 * t360;
     let t720 = t410 * t107;
-    let t721 = math::mul_add(
+    let t721 = F::mul_add(
         (-0.8335859045716063),
         t685,
-        math::mul_add((-12.548509402143718), t687, 5.14143071558808 * t689),
+        F::mul_add((-12.548509402143718), t687, 5.14143071558808 * t689),
     );
     let t722 = t155 * t502;
-    let t723 = math::mul_add(
+    let t723 = F::mul_add(
         (-0.8335859045716063),
         t44,
-        math::mul_add((-12.548509402143718), t47, 5.14143071558808 * t50),
+        F::mul_add((-12.548509402143718), t47, 5.14143071558808 * t50),
     );
     let t724 = t155 * t509;
-    let t725 = math::mul_add(
+    let t725 = F::mul_add(
         (-0.8335859045716063),
         t693,
-        math::mul_add((-12.548509402143718), t695, 5.14143071558808 * t697),
+        F::mul_add((-12.548509402143718), t695, 5.14143071558808 * t697),
     );
     let t726 = t155 * t411;
     let t727 = t155 * t410;
@@ -6476,47 +6236,47 @@ fn kernel_directional_origin(
     let t735 = t161 * t509;
     let t736 = t161 * t411;
     let t737 = t161 * t410;
-    let t738 = -(math::mul_add(
+    let t738 = -(F::mul_add(
         0.5 * (t258 - t681 - (t682 - t271)),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::add_mul(t332, t257, t690)
-                    + math::sub_mul(math::mul_sub(t276, t197, t691), t243, t698)
-                    - (math::mul_sub(t265, t699, math::mul_sub(t351, t198, t700))
-                        - math::add_mul(t341, t270, t701)))),
+                * (F::add_mul(t332, t257, t690)
+                    + F::sub_mul(F::mul_sub(t276, t197, t691), t243, t698)
+                    - (F::mul_sub(t265, t699, F::mul_sub(t351, t198, t700))
+                        - F::add_mul(t341, t270, t701)))),
     )
-        + (math::sub_mul(
+        + (F::sub_mul(
             phi_d[11]
-                * math::sub_mul(
-                    math::mul_add(
+                * F::sub_mul(
+                    F::mul_add(
                         t356,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.5153308899715733),
                             t693,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8488290238567471),
                                 t695,
                                 (-0.11799729700085579) * t697,
                             ),
                         ),
                         t702
-                            + math::mul_add(
+                            + F::mul_add(
                                 t361,
                                 t196,
                                 t703
-                                    + math::add_mul(
-                                        math::mul_add(
+                                    + F::add_mul(
+                                        F::mul_add(
                                             t39,
                                             t704,
                                             t363
-                                                + math::sub_mul(
-                                                    math::mul_sub(2.0, math::add_mul(t705, t360, t196), t369),
+                                                + F::sub_mul(
+                                                    F::mul_sub(2.0, F::add_mul(t705, t360, t196), t369),
                                                     t365,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.5153308899715733),
                                                         t685,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.8488290238567471),
                                                             t687,
                                                             (-0.11799729700085579) * t689,
@@ -6525,7 +6285,7 @@ fn kernel_directional_origin(
                                                 ),
                                         ),
                                         (-2.0),
-                                        math::mul_add(t39, t706, t362 * t51),
+                                        F::mul_add(t39, t706, t362 * t51),
                                     ),
                             ) - t705,
                     ),
@@ -6535,30 +6295,30 @@ fn kernel_directional_origin(
             t708 + (t380 + (t378 + t709)),
             v_d[11],
         )
-            + (math::sub_mul(
+            + (F::sub_mul(
                 phi_d[10]
-                    * math::sub_mul(
-                        math::mul_add(
+                    * F::sub_mul(
+                        F::mul_add(
                             t356,
                             t698,
                             t710
-                                + math::mul_add(
+                                + F::mul_add(
                                     t361,
                                     t197,
                                     t711
-                                        + math::add_mul(
-                                            math::mul_add(
+                                        + F::add_mul(
+                                            F::mul_add(
                                                 t52,
                                                 t704,
                                                 t382
-                                                    + math::sub_mul(
-                                                        math::mul_sub(2.0, math::add_mul(t712, t360, t197), t383),
+                                                    + F::sub_mul(
+                                                        F::mul_sub(2.0, F::add_mul(t712, t360, t197), t383),
                                                         t365,
                                                         t690,
                                                     ),
                                             ),
                                             (-2.0),
-                                            math::mul_add(t52, t706, t362 * t54),
+                                            F::mul_add(t52, t706, t362 * t54),
                                         ),
                                 ) - t712,
                         ),
@@ -6568,30 +6328,30 @@ fn kernel_directional_origin(
                 t713 + (t389 + (t387 + t714)),
                 v_d[10],
             )
-                + (math::sub_mul(
+                + (F::sub_mul(
                     phi_d[9]
-                        * math::sub_mul(
-                            math::mul_add(
+                        * F::sub_mul(
+                            F::mul_add(
                                 t356,
                                 t699,
                                 t715
-                                    + math::mul_add(
+                                    + F::mul_add(
                                         t361,
                                         t198,
                                         t716
-                                            + math::add_mul(
-                                                math::mul_add(
+                                            + F::add_mul(
+                                                F::mul_add(
                                                     t55,
                                                     t704,
                                                     t391
-                                                        + math::sub_mul(
-                                                            math::mul_sub(2.0, math::mul_add(t360, t198, t717), t392),
+                                                        + F::sub_mul(
+                                                            F::mul_sub(2.0, F::mul_add(t360, t198, t717), t392),
                                                             t365,
                                                             t701,
                                                         ),
                                                 ),
                                                 (-2.0),
-                                                math::mul_add(t362, t57, t55 * t706),
+                                                F::mul_add(t362, t57, t55 * t706),
                                             ),
                                     ) - t717,
                             ),
@@ -6601,36 +6361,36 @@ fn kernel_directional_origin(
                     t718 + (t398 + (t396 + t719)),
                     v_d[9],
                 )
-                    + (math::sub_mul(
+                    + (F::sub_mul(
                         phi_d[8]
-                            * math::sub_mul(
-                                math::mul_add(
+                            * F::sub_mul(
+                                F::mul_add(
                                     t405,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.6103785958842798),
                                         t693,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.7810031365398049,
                                             t695,
                                             (-0.13218195943971464) * t697,
                                         ),
                                     ),
                                     t720
-                                        + math::mul_add(
+                                        + F::mul_add(
                                             t411,
                                             t199,
-                                            math::add_mul(
-                                                math::mul_add(
+                                            F::add_mul(
+                                                F::mul_add(
                                                     t58,
                                                     t721,
                                                     t413
-                                                        + math::sub_mul(
-                                                            math::add_mul(t424, 2.0, math::add_mul(t722, t410, t199)),
+                                                        + F::sub_mul(
+                                                            F::add_mul(t424, 2.0, F::add_mul(t722, t410, t199)),
                                                             t416,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.6103785958842798),
                                                                 t685,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.7810031365398049,
                                                                     t687,
                                                                     (-0.13218195943971464) * t689,
@@ -6639,7 +6399,7 @@ fn kernel_directional_origin(
                                                         ),
                                                 ),
                                                 (-2.0),
-                                                math::mul_add(t58, t723, t412 * t60),
+                                                F::mul_add(t58, t723, t412 * t60),
                                             ) - t724,
                                         ) - t722,
                                 ),
@@ -6649,36 +6409,36 @@ fn kernel_directional_origin(
                         t726 + (t440 + (t438 + t727)),
                         v_d[8],
                     )
-                        + (math::sub_mul(
+                        + (F::sub_mul(
                             phi_d[6]
-                                * math::sub_mul(
-                                    math::mul_add(
+                                * F::sub_mul(
+                                    F::mul_add(
                                         t405,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7864861001412772),
                                             t693,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.6173968195084524),
                                                 t695,
                                                 (-0.016148732006341593) * t697,
                                             ),
                                         ),
                                         t728
-                                            + math::mul_add(
+                                            + F::mul_add(
                                                 t411,
                                                 t200,
-                                                math::add_mul(
-                                                    math::mul_add(
+                                                F::add_mul(
+                                                    F::mul_add(
                                                         t61,
                                                         t721,
                                                         t442
-                                                            + math::sub_mul(
-                                                                math::add_mul(t443, 2.0, math::mul_add(t410, t200, t729)),
+                                                            + F::sub_mul(
+                                                                F::add_mul(t443, 2.0, F::mul_add(t410, t200, t729)),
                                                                 t416,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     (-0.7864861001412772),
                                                                     t685,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.6173968195084524),
                                                                         t687,
                                                                         (-0.016148732006341593) * t689,
@@ -6687,7 +6447,7 @@ fn kernel_directional_origin(
                                                             ),
                                                     ),
                                                     (-2.0),
-                                                    math::mul_add(t412, t63, t61 * t723),
+                                                    F::mul_add(t412, t63, t61 * t723),
                                                 ) - t730,
                                             ) - t729,
                                     ),
@@ -6697,36 +6457,36 @@ fn kernel_directional_origin(
                             t731 + (t449 + (t447 + t732)),
                             v_d[6],
                         )
-                            + math::sub_mul(
+                            + F::sub_mul(
                                 phi_d[7]
-                                    * math::sub_mul(
-                                        math::mul_add(
+                                    * F::sub_mul(
+                                        F::mul_add(
                                             t405,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.09422093170256858),
                                                 t693,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.0941024334214313,
                                                     t695,
                                                     0.9910939148502856 * t697,
                                                 ),
                                             ),
                                             t733
-                                                + math::mul_add(
+                                                + F::mul_add(
                                                     t411,
                                                     t201,
-                                                    math::add_mul(
-                                                        math::mul_add(
+                                                    F::add_mul(
+                                                        F::mul_add(
                                                             t64,
                                                             t721,
                                                             t451
-                                                                + math::sub_mul(
-                                                                    math::add_mul(t452, 2.0, math::add_mul(t734, t410, t201)),
+                                                                + F::sub_mul(
+                                                                    F::add_mul(t452, 2.0, F::add_mul(t734, t410, t201)),
                                                                     t416,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         (-0.09422093170256858),
                                                                         t685,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             0.0941024334214313,
                                                                             t687,
                                                                             0.9910939148502856 * t689,
@@ -6735,7 +6495,7 @@ fn kernel_directional_origin(
                                                                 ),
                                                         ),
                                                         (-2.0),
-                                                        math::mul_add(t64, t723, t412 * t66),
+                                                        F::mul_add(t64, t723, t412 * t66),
                                                     ) - t735,
                                                 ) - t734,
                                         ),
@@ -6749,110 +6509,106 @@ fn kernel_directional_origin(
     let t739 = t24 - t523;
     let t740 = t27 - t525;
     let t741 = t30 - t527;
-    let t742 = math::mul_add(
+    let t742 = F::mul_add(
         0.16444281195994676,
         t739,
-        math::mul_add(0.03718740572838938, t740, (-0.9856853749802206) * t741),
+        F::mul_add(0.03718740572838938, t740, (-0.9856853749802206) * t741),
     );
-    let t743 = math::mul_add(
+    let t743 = F::mul_add(
         0.16444281195994676,
         t111,
-        math::mul_add(0.03718740572838938, t114, (-0.9856853749802206) * t117),
+        F::mul_add(0.03718740572838938, t114, (-0.9856853749802206) * t117),
     );
     let t744 = chart[2] * t522;
     let t745 = chart[0] * t522;
     let t746 = chart[1] * t522;
-    let t747 = math::mul_add(
+    let t747 = F::mul_add(
         0.16444281195994676,
         t744,
-        math::mul_add(0.03718740572838938, t745, (-0.9856853749802206) * t746),
+        F::mul_add(0.03718740572838938, t745, (-0.9856853749802206) * t746),
     );
-    let t748 = math::mul_add(
+    let t748 = F::mul_add(
         (-0.8410663680327563),
         t744,
-        math::mul_add(0.5273579288430147, t745, (-0.1204200126664752) * t746),
+        F::mul_add(0.5273579288430147, t745, (-0.1204200126664752) * t746),
     );
-    let t749 = math::mul_add(
+    let t749 = F::mul_add(
         (-0.8410663680327563),
         t111,
-        math::mul_add(0.5273579288430147, t114, (-0.1204200126664752) * t117),
+        F::mul_add(0.5273579288430147, t114, (-0.1204200126664752) * t117),
     );
-    let t750 = math::mul_add(
+    let t750 = F::mul_add(
         (-0.8410663680327563),
         t739,
-        math::mul_add(0.5273579288430147, t740, (-0.1204200126664752) * t741),
+        F::mul_add(0.5273579288430147, t740, (-0.1204200126664752) * t741),
     );
-    let t751 = math::mul_add(
+    let t751 = F::mul_add(
         (-1.496147294281485),
         t744,
-        math::mul_add(11.228400264050178, t745, (-3.854209468863141) * t746),
+        F::mul_add(11.228400264050178, t745, (-3.854209468863141) * t746),
     );
-    let t752 = math::mul_add(
+    let t752 = F::mul_add(
         (-1.496147294281485),
         t70,
-        math::mul_add(11.228400264050178, t73, (-3.854209468863141) * t76),
+        F::mul_add(11.228400264050178, t73, (-3.854209468863141) * t76),
     );
-    let t753 = math::mul_add(
+    let t753 = F::mul_add(
         (-1.496147294281485),
         t739,
-        math::mul_add(11.228400264050178, t740, (-3.854209468863141) * t741),
+        F::mul_add(11.228400264050178, t740, (-3.854209468863141) * t741),
     );
-    let t754 = math::mul_add(
+    let t754 = F::mul_add(
         (-1.496147294281485),
         t111,
-        math::mul_add(11.228400264050178, t114, (-3.854209468863141) * t117),
+        F::mul_add(11.228400264050178, t114, (-3.854209468863141) * t117),
     );
-    let t755 = math::mul_add(
+    let t755 = F::mul_add(
         (-0.8335859045716063),
         t744,
-        math::mul_add((-12.548509402143718), t745, 5.14143071558808 * t746),
+        F::mul_add((-12.548509402143718), t745, 5.14143071558808 * t746),
     );
-    let t756 = math::mul_add(
+    let t756 = F::mul_add(
         (-0.8335859045716063),
         t70,
-        math::mul_add((-12.548509402143718), t73, 5.14143071558808 * t76),
+        F::mul_add((-12.548509402143718), t73, 5.14143071558808 * t76),
     );
-    let t757 = math::mul_add(
+    let t757 = F::mul_add(
         (-0.8335859045716063),
         t739,
-        math::mul_add((-12.548509402143718), t740, 5.14143071558808 * t741),
+        F::mul_add((-12.548509402143718), t740, 5.14143071558808 * t741),
     );
-    let t758 = math::mul_add(
+    let t758 = F::mul_add(
         (-0.8335859045716063),
         t111,
-        math::mul_add((-12.548509402143718), t114, 5.14143071558808 * t117),
+        F::mul_add((-12.548509402143718), t114, 5.14143071558808 * t117),
     );
-    let t759 = -(math::sub_mul(
+    let t759 = -(F::sub_mul(
         phi_d[12]
             * (0.5
-                * (math::mul_sub(t276, t742, math::sub_mul(t519 * t315, t243, t743))
-                    - math::mul_add(t460, t331, t257 * t747)
-                    - (math::mul_add(t463, t340, t270 * t748)
-                        + math::sub_mul(
-                            math::sub_mul(t520 * t348, t265, t749),
-                            t351,
-                            t750,
-                        )))),
+                * (F::mul_sub(t276, t742, F::sub_mul(t519 * t315, t243, t743))
+                    - F::mul_add(t460, t331, t257 * t747)
+                    - (F::mul_add(t463, t340, t270 * t748)
+                        + F::sub_mul(F::sub_mul(t520 * t348, t265, t749), t351, t750)))),
         0.5
-            * (math::mul_add(t257, t460, t243 * t519)
-                + math::mul_add(t270, t463, t265 * t520)),
+            * (F::mul_add(t257, t460, t243 * t519)
+                + F::mul_add(t270, t463, t265 * t520)),
         v_d[12],
     )
-        + (math::mul_add(
-            math::sub_mul(t365 * t486, t39, t487)
-                + (math::mul_add(t39, t353, t78 * t362)
-                    + math::sub_mul(t356 * t537, t78, t538)),
+        + (F::mul_add(
+            F::sub_mul(t365 * t486, t39, t487)
+                + (F::mul_add(t39, t353, t78 * t362)
+                    + F::sub_mul(t356 * t537, t78, t538)),
             v_d[11],
             phi_d[11]
-                * (math::mul_add(
+                * (F::mul_add(
                     t140,
                     t539,
-                    math::mul_add(
+                    F::mul_add(
                         t365,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.5153308899715733),
                             t744,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8488290238567471),
                                 t745,
                                 (-0.11799729700085579) * t746,
@@ -6860,28 +6616,28 @@ fn kernel_directional_origin(
                         ),
                         t486 * t368,
                     ),
-                ) - math::sub_mul(math::mul_add(t39, t751, t487 * t221), t360, t206)
-                    + (math::mul_sub(
+                ) - F::sub_mul(F::mul_add(t39, t751, t487 * t221), t360, t206)
+                    + (F::mul_sub(
                         t361,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.5153308899715733),
                             t739,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8488290238567471),
                                 t740,
                                 (-0.11799729700085579) * t741,
                             ),
                         ),
-                        math::sub_mul(t39 * t752, t353, t51),
-                    ) - math::add_mul(math::sub_mul(t362 * t77, t78, t706), t140, t753)
-                        + (math::sub_mul(
-                            math::sub_mul(
+                        F::sub_mul(t39 * t752, t353, t51),
+                    ) - F::add_mul(F::sub_mul(t362 * t77, t78, t706), t140, t753)
+                        + (F::sub_mul(
+                            F::sub_mul(
                                 t537 * t374,
                                 t356,
-                                math::mul_add(
+                                F::mul_add(
                                     (-0.5153308899715733),
                                     t111,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.8488290238567471),
                                         t114,
                                         (-0.11799729700085579) * t117,
@@ -6890,98 +6646,65 @@ fn kernel_directional_origin(
                             ),
                             t360,
                             t133,
-                        )
-                            - math::mul_add(
-                                t140,
-                                t492,
-                                math::sub_mul(t538 * t176, t78, t754),
-                            )))),
+                        ) - F::mul_add(t140, t492, F::sub_mul(t538 * t176, t78, t754))))),
         )
-            + (math::mul_add(
-                math::sub_mul(t365 * t460, t52, t487)
-                    + (math::mul_add(t52, t353, t81 * t362)
-                        + math::sub_mul(t356 * t519, t81, t538)),
+            + (F::mul_add(
+                F::sub_mul(t365 * t460, t52, t487)
+                    + (F::mul_add(t52, t353, t81 * t362)
+                        + F::sub_mul(t356 * t519, t81, t538)),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t149, t539, math::mul_add(t365, t747, t460 * t368))
-                        - math::sub_mul(
-                            math::mul_add(t52, t751, t487 * t220),
-                            t360,
-                            t207,
-                        )
-                        + (math::mul_sub(
-                            t361,
-                            t742,
-                            math::sub_mul(t52 * t752, t353, t54),
-                        )
-                            - math::add_mul(
-                                math::sub_mul(t362 * t80, t81, t706),
-                                t149,
-                                t753,
-                            )
-                            + (math::sub_mul(
-                                math::sub_mul(t519 * t374, t356, t743),
+                    * (F::mul_add(t149, t539, F::mul_add(t365, t747, t460 * t368))
+                        - F::sub_mul(F::mul_add(t52, t751, t487 * t220), t360, t207)
+                        + (F::mul_sub(t361, t742, F::sub_mul(t52 * t752, t353, t54))
+                            - F::add_mul(F::sub_mul(t362 * t80, t81, t706), t149, t753)
+                            + (F::sub_mul(
+                                F::sub_mul(t519 * t374, t356, t743),
                                 t360,
                                 t134,
                             )
-                                - math::mul_add(
+                                - F::mul_add(
                                     t149,
                                     t492,
-                                    math::sub_mul(t538 * t175, t81, t754),
+                                    F::sub_mul(t538 * t175, t81, t754),
                                 )))),
             )
-                + (math::mul_add(
-                    math::sub_mul(t365 * t463, t55, t487)
-                        + (math::mul_add(t55, t353, t84 * t362)
-                            + math::sub_mul(t356 * t520, t84, t538)),
+                + (F::mul_add(
+                    F::sub_mul(t365 * t463, t55, t487)
+                        + (F::mul_add(t55, t353, t84 * t362)
+                            + F::sub_mul(t356 * t520, t84, t538)),
                     v_d[9],
                     phi_d[9]
-                        * (math::mul_add(
-                            t152,
-                            t539,
-                            math::mul_add(t365, t748, t463 * t368),
-                        )
-                            - math::sub_mul(
-                                math::mul_add(t55, t751, t487 * t219),
-                                t360,
-                                t208,
-                            )
-                            + (math::mul_sub(
-                                t361,
-                                t750,
-                                math::sub_mul(t55 * t752, t353, t57),
-                            )
-                                - math::add_mul(
-                                    math::sub_mul(t362 * t83, t84, t706),
-                                    t152,
-                                    t753,
-                                )
-                                + (math::sub_mul(
-                                    math::sub_mul(t520 * t374, t356, t749),
+                        * (F::mul_add(t152, t539, F::mul_add(t365, t748, t463 * t368))
+                            - F::sub_mul(F::mul_add(t55, t751, t487 * t219), t360, t208)
+                            + (F::mul_sub(t361, t750, F::sub_mul(t55 * t752, t353, t57))
+                                - F::add_mul(F::sub_mul(t362 * t83, t84, t706), t152, t753)
+                                + (F::sub_mul(
+                                    F::sub_mul(t520 * t374, t356, t749),
                                     t360,
                                     t135,
                                 )
-                                    - math::mul_add(
+                                    - F::mul_add(
                                         t152,
                                         t492,
-                                        math::sub_mul(t538 * t174, t84, t754),
+                                        F::sub_mul(t538 * t174, t84, t754),
                                     )))),
                 )
-                    + (math::mul_add(
-                        math::sub_mul(t416 * t498, t58, t499)
-                            + (math::mul_add(t58, t399, t87 * t412)
-                                + math::sub_mul(t405 * t544, t87, t545)),
+                    + (F::mul_add(
+                        F::sub_mul(t416 * t498, t58, t499)
+                            + (F::mul_add(t58, t399, t87 * t412)
+                                + F::sub_mul(t405 * t544, t87, t545)),
                         v_d[8],
                         phi_d[8]
-                            * (math::mul_add(
+                            * (F::mul_add(
                                 t155,
                                 t549,
-                                math::sub_mul(
+                                F::sub_mul(
                                     t416
-                                        * math::mul_add(
+                                        * F::mul_add(
                                             (-0.6103785958842798),
                                             t744,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 0.7810031365398049,
                                                 t745,
                                                 (-0.13218195943971464) * t746,
@@ -6991,37 +6714,29 @@ fn kernel_directional_origin(
                                     t423,
                                 ),
                             )
-                                - math::sub_mul(
-                                    math::mul_add(t58, t755, t499 * t218),
-                                    t410,
-                                    t209,
-                                )
-                                + (math::mul_sub(
+                                - F::sub_mul(F::mul_add(t58, t755, t499 * t218), t410, t209)
+                                + (F::mul_sub(
                                     t411,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.6103785958842798),
                                         t739,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.7810031365398049,
                                             t740,
                                             (-0.13218195943971464) * t741,
                                         ),
                                     ),
-                                    math::sub_mul(t58 * t756, t399, t60),
+                                    F::sub_mul(t58 * t756, t399, t60),
                                 )
-                                    - math::add_mul(
-                                        math::sub_mul(t412 * t86, t87, t723),
-                                        t155,
-                                        t757,
-                                    )
-                                    + (math::sub_mul(
-                                        math::sub_mul(
+                                    - F::add_mul(F::sub_mul(t412 * t86, t87, t723), t155, t757)
+                                    + (F::sub_mul(
+                                        F::sub_mul(
                                             t544 * t434,
                                             t405,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.6103785958842798),
                                                 t111,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.7810031365398049,
                                                     t114,
                                                     (-0.13218195943971464) * t117,
@@ -7031,27 +6746,27 @@ fn kernel_directional_origin(
                                         t410,
                                         t136,
                                     )
-                                        - math::mul_add(
+                                        - F::mul_add(
                                             t155,
                                             t512,
-                                            math::sub_mul(t545 * t173, t87, t758),
+                                            F::sub_mul(t545 * t173, t87, t758),
                                         )))),
                     )
-                        + (math::mul_add(
-                            math::sub_mul(t416 * t514, t61, t499)
-                                + (math::mul_add(t61, t399, t90 * t412)
-                                    + math::sub_mul(t405 * t551, t90, t545)),
+                        + (F::mul_add(
+                            F::sub_mul(t416 * t514, t61, t499)
+                                + (F::mul_add(t61, t399, t90 * t412)
+                                    + F::sub_mul(t405 * t551, t90, t545)),
                             v_d[6],
                             phi_d[6]
-                                * (math::mul_add(
+                                * (F::mul_add(
                                     t158,
                                     t549,
-                                    math::sub_mul(
+                                    F::sub_mul(
                                         t416
-                                            * math::mul_add(
+                                            * F::mul_add(
                                                 (-0.7864861001412772),
                                                 t744,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.6173968195084524),
                                                     t745,
                                                     (-0.016148732006341593) * t746,
@@ -7061,37 +6776,29 @@ fn kernel_directional_origin(
                                         t423,
                                     ),
                                 )
-                                    - math::sub_mul(
-                                        math::mul_add(t61, t755, t499 * t216),
-                                        t410,
-                                        t210,
-                                    )
-                                    + (math::mul_sub(
+                                    - F::sub_mul(F::mul_add(t61, t755, t499 * t216), t410, t210)
+                                    + (F::mul_sub(
                                         t411,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7864861001412772),
                                             t739,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.6173968195084524),
                                                 t740,
                                                 (-0.016148732006341593) * t741,
                                             ),
                                         ),
-                                        math::sub_mul(t61 * t756, t399, t63),
+                                        F::sub_mul(t61 * t756, t399, t63),
                                     )
-                                        - math::add_mul(
-                                            math::sub_mul(t412 * t89, t90, t723),
-                                            t158,
-                                            t757,
-                                        )
-                                        + (math::sub_mul(
-                                            math::sub_mul(
+                                        - F::add_mul(F::sub_mul(t412 * t89, t90, t723), t158, t757)
+                                        + (F::sub_mul(
+                                            F::sub_mul(
                                                 t551 * t434,
                                                 t405,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     (-0.7864861001412772),
                                                     t111,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.6173968195084524),
                                                         t114,
                                                         (-0.016148732006341593) * t117,
@@ -7101,27 +6808,27 @@ fn kernel_directional_origin(
                                             t410,
                                             t137,
                                         )
-                                            - math::mul_add(
+                                            - F::mul_add(
                                                 t158,
                                                 t512,
-                                                math::sub_mul(t545 * t171, t90, t758),
+                                                F::sub_mul(t545 * t171, t90, t758),
                                             )))),
                         )
-                            + math::mul_add(
-                                math::sub_mul(t416 * t516, t64, t499)
-                                    + (math::mul_add(t64, t399, t93 * t412)
-                                        + math::sub_mul(t405 * t552, t93, t545)),
+                            + F::mul_add(
+                                F::sub_mul(t416 * t516, t64, t499)
+                                    + (F::mul_add(t64, t399, t93 * t412)
+                                        + F::sub_mul(t405 * t552, t93, t545)),
                                 v_d[7],
                                 phi_d[7]
-                                    * (math::mul_add(
+                                    * (F::mul_add(
                                         t161,
                                         t549,
-                                        math::sub_mul(
+                                        F::sub_mul(
                                             t416
-                                                * math::mul_add(
+                                                * F::mul_add(
                                                     (-0.09422093170256858),
                                                     t744,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         0.0941024334214313,
                                                         t745,
                                                         0.9910939148502856 * t746,
@@ -7131,37 +6838,29 @@ fn kernel_directional_origin(
                                             t423,
                                         ),
                                     )
-                                        - math::sub_mul(
-                                            math::mul_add(t64, t755, t499 * t217),
-                                            t410,
-                                            t211,
-                                        )
-                                        + (math::mul_sub(
+                                        - F::sub_mul(F::mul_add(t64, t755, t499 * t217), t410, t211)
+                                        + (F::mul_sub(
                                             t411,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.09422093170256858),
                                                 t739,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.0941024334214313,
                                                     t740,
                                                     0.9910939148502856 * t741,
                                                 ),
                                             ),
-                                            math::sub_mul(t64 * t756, t399, t66),
+                                            F::sub_mul(t64 * t756, t399, t66),
                                         )
-                                            - math::add_mul(
-                                                math::sub_mul(t412 * t92, t93, t723),
-                                                t161,
-                                                t757,
-                                            )
-                                            + (math::sub_mul(
-                                                math::sub_mul(
+                                            - F::add_mul(F::sub_mul(t412 * t92, t93, t723), t161, t757)
+                                            + (F::sub_mul(
+                                                F::sub_mul(
                                                     t552 * t434,
                                                     t405,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.09422093170256858),
                                                         t111,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.0941024334214313,
                                                             t114,
                                                             0.9910939148502856 * t117,
@@ -7171,259 +6870,208 @@ fn kernel_directional_origin(
                                                 t410,
                                                 t138,
                                             )
-                                                - math::mul_add(
+                                                - F::mul_add(
                                                     t161,
                                                     t512,
-                                                    math::sub_mul(t545 * t172, t93, t758),
+                                                    F::sub_mul(t545 * t172, t93, t758),
                                                 )))),
                             )))))));
     djd[5][4] = t759;
-    let t760 = math::mul_add(t158, t423, t416 * t200)
-        - math::sub_mul(t61 * t502, t410, t216)
-        + (math::mul_add(t61, t509, t411 * t63) - math::mul_add(t412, t105, t158 * t723)
-            + math::sub_mul(t405 * t137, t90, t512));
+    let t760 = F::mul_add(t158, t423, t416 * t200) - F::sub_mul(t61 * t502, t410, t216)
+        + (F::mul_add(t61, t509, t411 * t63) - F::mul_add(t412, t105, t158 * t723)
+            + F::sub_mul(t405 * t137, t90, t512));
     let t761 = -t760;
     djd[6][4] = t761;
-    let t762 = math::mul_add(t161, t423, t416 * t201)
-        - math::sub_mul(t64 * t502, t410, t217)
-        + (math::mul_add(t64, t509, t411 * t66) - math::mul_add(t412, t106, t161 * t723)
-            + math::sub_mul(t405 * t138, t93, t512));
+    let t762 = F::mul_add(t161, t423, t416 * t201) - F::sub_mul(t64 * t502, t410, t217)
+        + (F::mul_add(t64, t509, t411 * t66) - F::mul_add(t412, t106, t161 * t723)
+            + F::sub_mul(t405 * t138, t93, t512));
     let t763 = -t762;
     djd[7][4] = t763;
-    let t764 = math::mul_add(t155, t423, t416 * t199)
-        - math::sub_mul(t58 * t502, t410, t218)
-        + (math::mul_add(t58, t509, t411 * t60) - math::mul_add(t412, t107, t155 * t723)
-            + math::sub_mul(t405 * t136, t87, t512));
+    let t764 = F::mul_add(t155, t423, t416 * t199) - F::sub_mul(t58 * t502, t410, t218)
+        + (F::mul_add(t58, t509, t411 * t60) - F::mul_add(t412, t107, t155 * t723)
+            + F::sub_mul(t405 * t136, t87, t512));
     let t765 = -t764;
     djd[8][4] = t765;
-    let t766 = math::sub_mul(t365 * t198, t152, t368)
-        - math::sub_mul(t55 * t490, t360, t219)
-        + (math::sub_mul(t361 * t57, t55, t495) - math::mul_add(t362, t108, t152 * t706)
-            + math::sub_mul(t356 * t135, t84, t492));
+    let t766 = F::sub_mul(t365 * t198, t152, t368) - F::sub_mul(t55 * t490, t360, t219)
+        + (F::sub_mul(t361 * t57, t55, t495) - F::mul_add(t362, t108, t152 * t706)
+            + F::sub_mul(t356 * t135, t84, t492));
     let t767 = -t766;
     djd[9][4] = t767;
-    let t768 = math::sub_mul(t365 * t197, t149, t368)
-        - math::sub_mul(t52 * t490, t360, t220)
-        + (math::sub_mul(t361 * t54, t52, t495) - math::mul_add(t362, t109, t149 * t706)
-            + math::sub_mul(t356 * t134, t81, t492));
+    let t768 = F::sub_mul(t365 * t197, t149, t368) - F::sub_mul(t52 * t490, t360, t220)
+        + (F::sub_mul(t361 * t54, t52, t495) - F::mul_add(t362, t109, t149 * t706)
+            + F::sub_mul(t356 * t134, t81, t492));
     let t769 = -t768;
     djd[10][4] = t769;
-    let t770 = math::sub_mul(t365 * t196, t140, t368)
-        - math::sub_mul(t39 * t490, t360, t221)
-        + (math::sub_mul(t361 * t51, t39, t495) - math::mul_add(t362, t110, t140 * t706)
-            + math::sub_mul(t356 * t133, t78, t492));
+    let t770 = F::sub_mul(t365 * t196, t140, t368) - F::sub_mul(t39 * t490, t360, t221)
+        + (F::sub_mul(t361 * t51, t39, t495) - F::mul_add(t362, t110, t140 * t706)
+            + F::sub_mul(t356 * t133, t78, t492));
     let t771 = -t770;
     djd[11][4] = t771;
-    let t772 = math::sub_mul(math::mul_add(t52, t469, t276 * t54), t243, t134)
-        - math::sub_mul(t257 * t197, t149, t331)
-        - (math::sub_mul(t270 * t198, t152, t340)
-            + math::mul_sub(t265, t135, math::mul_add(t55, t484, t351 * t57)));
+    let t772 = F::sub_mul(F::mul_add(t52, t469, t276 * t54), t243, t134)
+        - F::sub_mul(t257 * t197, t149, t331)
+        - (F::sub_mul(t270 * t198, t152, t340)
+            + F::mul_sub(t265, t135, F::mul_add(t55, t484, t351 * t57)));
     let t773 = -(0.5 * t772);
     djd[12][4] = t773;
-    let t774 = -(math::sub_mul(
-        phi_d[8] * math::mul_sub(t568, t136, math::mul_add(t58, t433, t404 * t60)),
+    let t774 = -(F::sub_mul(
+        phi_d[8] * F::mul_sub(t568, t136, F::mul_add(t58, t433, t404 * t60)),
         t404 * t58,
         v_d[8],
     )
-        + (math::sub_mul(
-            phi_d[6] * math::mul_sub(t568, t137, math::mul_add(t61, t433, t404 * t63)),
+        + (F::sub_mul(
+            phi_d[6] * F::mul_sub(t568, t137, F::mul_add(t61, t433, t404 * t63)),
             t404 * t61,
             v_d[6],
         )
-            + math::sub_mul(
-                phi_d[7]
-                    * math::mul_sub(t568, t138, math::mul_add(t64, t433, t404 * t66)),
+            + F::sub_mul(
+                phi_d[7] * F::mul_sub(t568, t138, F::mul_add(t64, t433, t404 * t66)),
                 t404 * t64,
                 v_d[7],
             )));
     djd[19][4] = t774;
     let t775 = 30.0
-        * (math::mul_add(t12, t506, t408 * t420)
-            + math::mul_add(t11, t505, t406 * t419));
-    let t776 = math::mul_add(50.0, t506, t775);
-    let t777 = -(math::mul_add(
-        math::mul_add(t579, t155, t571 * t58),
+        * (F::mul_add(t12, t506, t408 * t420) + F::mul_add(t11, t505, t406 * t419));
+    let t776 = F::mul_add(50.0, t506, t775);
+    let t777 = -(F::mul_add(
+        F::mul_add(t579, t155, t571 * t58),
         v_d[8],
         phi_d[8]
-            * (math::add_mul(math::sub_mul(t571 * t60, t58, t776), t573, t136)
-                - math::sub_mul(t579 * t199, t155, t577)),
+            * (F::add_mul(F::sub_mul(t571 * t60, t58, t776), t573, t136)
+                - F::sub_mul(t579 * t199, t155, t577)),
     )
-        + (math::mul_add(
-            math::mul_add(t579, t158, t571 * t61),
+        + (F::mul_add(
+            F::mul_add(t579, t158, t571 * t61),
             v_d[6],
             phi_d[6]
-                * (math::add_mul(math::sub_mul(t571 * t63, t61, t776), t573, t137)
-                    - math::sub_mul(t579 * t200, t158, t577)),
+                * (F::add_mul(F::sub_mul(t571 * t63, t61, t776), t573, t137)
+                    - F::sub_mul(t579 * t200, t158, t577)),
         )
-            + math::mul_add(
-                math::mul_add(t579, t161, t571 * t64),
+            + F::mul_add(
+                F::mul_add(t579, t161, t571 * t64),
                 v_d[7],
                 phi_d[7]
-                    * (math::add_mul(math::sub_mul(t571 * t66, t64, t776), t573, t138)
-                        - math::sub_mul(t579 * t201, t161, t577)),
+                    * (F::add_mul(F::sub_mul(t571 * t66, t64, t776), t573, t138)
+                        - F::sub_mul(t579 * t201, t161, t577)),
             )));
     djd[20][4] = t777;
-    let t778 = -(math::mul_add(
-        math::mul_add(t578, t155, t570 * t58),
+    let t778 = -(F::mul_add(
+        F::mul_add(t578, t155, t570 * t58),
         v_d[8],
         phi_d[8]
-            * (math::add_mul(math::sub_mul(t570 * t60, t58, t775), t572, t136)
-                - math::sub_mul(t578 * t199, t155, t576)),
+            * (F::add_mul(F::sub_mul(t570 * t60, t58, t775), t572, t136)
+                - F::sub_mul(t578 * t199, t155, t576)),
     )
-        + (math::mul_add(
-            math::mul_add(t578, t158, t570 * t61),
+        + (F::mul_add(
+            F::mul_add(t578, t158, t570 * t61),
             v_d[6],
             phi_d[6]
-                * (math::add_mul(math::sub_mul(t570 * t63, t61, t775), t572, t137)
-                    - math::sub_mul(t578 * t200, t158, t576)),
+                * (F::add_mul(F::sub_mul(t570 * t63, t61, t775), t572, t137)
+                    - F::sub_mul(t578 * t200, t158, t576)),
         )
-            + math::mul_add(
-                math::mul_add(t578, t161, t570 * t64),
+            + F::mul_add(
+                F::mul_add(t578, t161, t570 * t64),
                 v_d[7],
                 phi_d[7]
-                    * (math::add_mul(math::sub_mul(t570 * t66, t64, t775), t572, t138)
-                        - math::sub_mul(t578 * t201, t161, t576)),
+                    * (F::add_mul(F::sub_mul(t570 * t66, t64, t775), t572, t138)
+                        - F::sub_mul(t578 * t201, t161, t576)),
             )));
     djd[21][4] = t778;
-    let t779 = -(math::sub_mul(
-        phi_d[11] * math::add_mul(math::sub_mul(t587 * t196, t140, t599), t593, t133),
+    let t779 = -(F::sub_mul(
+        phi_d[11] * F::add_mul(F::sub_mul(t587 * t196, t140, t599), t593, t133),
         t587 * t140,
         v_d[11],
     )
-        + (math::sub_mul(
-            phi_d[10]
-                * math::add_mul(math::sub_mul(t587 * t197, t149, t599), t593, t134),
+        + (F::sub_mul(
+            phi_d[10] * F::add_mul(F::sub_mul(t587 * t197, t149, t599), t593, t134),
             t587 * t149,
             v_d[10],
         )
-            + math::sub_mul(
-                phi_d[9]
-                    * math::add_mul(math::sub_mul(t587 * t198, t152, t599), t593, t135),
+            + F::sub_mul(
+                phi_d[9] * F::add_mul(F::sub_mul(t587 * t198, t152, t599), t593, t135),
                 t587 * t152,
                 v_d[9],
             ))
-        - math::sub_mul(
+        - F::sub_mul(
             phi_d[12]
                 * (0.5
-                    * (math::add_mul(math::sub_mul(t586 * t197, t149, t598), t592, t134)
-                        + math::add_mul(
-                            math::sub_mul(t606 * t198, t152, t608),
-                            t607,
-                            t135,
-                        ))),
-            0.5 * math::mul_add(t586, t149, t606 * t152),
+                    * (F::add_mul(F::sub_mul(t586 * t197, t149, t598), t592, t134)
+                        + F::add_mul(F::sub_mul(t606 * t198, t152, t608), t607, t135))),
+            0.5 * F::mul_add(t586, t149, t606 * t152),
             v_d[12],
         ));
     djd[22][4] = t779;
-    let t780 = math::sub_mul(t16 * t286, t225, t291)
-        - math::sub_mul(t18 * t298, t15, t300);
-    let t781 = math::mul_add(t240, t298, t15 * t308)
-        + math::mul_add(t235, t291, t16 * t310);
-    let t782 = math::mul_add(t622, t304, t19 * t780)
-        - math::mul_add(t623, t314, t20 * t781);
-    let t783 = math::mul_add(t263, t298, t15 * t336)
-        + math::mul_add(t238, t291, t16 * t305);
-    let t784 = math::mul_sub(15.0, t782, math::mul_add(45.0, t291, 20.0 * t781));
-    let t785 = -(math::mul_add(
-        0.5
-            * (math::sub_mul(t624 * t52, t613, t149)
-                + math::sub_mul(t629 * t55, t617, t152)),
+    let t780 = F::sub_mul(t16 * t286, t225, t291) - F::sub_mul(t18 * t298, t15, t300);
+    let t781 = F::mul_add(t240, t298, t15 * t308) + F::mul_add(t235, t291, t16 * t310);
+    let t782 = F::mul_add(t622, t304, t19 * t780) - F::mul_add(t623, t314, t20 * t781);
+    let t783 = F::mul_add(t263, t298, t15 * t336) + F::mul_add(t238, t291, t16 * t305);
+    let t784 = F::mul_sub(15.0, t782, F::mul_add(45.0, t291, 20.0 * t781));
+    let t785 = -(F::mul_add(
+        0.5 * (F::sub_mul(t624 * t52, t613, t149) + F::sub_mul(t629 * t55, t617, t152)),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::sub_mul(t613 * t197, t149, t621)
-                    + math::add_mul(math::mul_add(t52, t782, t624 * t54), t616, t134)
-                    + (math::sub_mul(t617 * t198, t152, t628)
-                        + math::add_mul(
-                            math::sub_mul(t629 * t57, t55, t783),
-                            t618,
-                            t135,
-                        )))),
+                * (F::sub_mul(t613 * t197, t149, t621)
+                    + F::add_mul(F::mul_add(t52, t782, t624 * t54), t616, t134)
+                    + (F::sub_mul(t617 * t198, t152, t628)
+                        + F::add_mul(F::sub_mul(t629 * t57, t55, t783), t618, t135)))),
     )
-        - (math::mul_add(
-            math::sub_mul(t634 * t39, t631, t140),
+        - (F::mul_add(
+            F::sub_mul(t634 * t39, t631, t140),
             v_d[11],
             phi_d[11]
-                * (math::sub_mul(t631 * t196, t140, t633)
-                    + math::add_mul(math::mul_add(t39, t784, t634 * t51), t632, t133)),
+                * (F::sub_mul(t631 * t196, t140, t633)
+                    + F::add_mul(F::mul_add(t39, t784, t634 * t51), t632, t133)),
         )
-            + (math::mul_add(
-                math::sub_mul(t634 * t52, t631, t149),
+            + (F::mul_add(
+                F::sub_mul(t634 * t52, t631, t149),
                 v_d[10],
                 phi_d[10]
-                    * (math::sub_mul(t631 * t197, t149, t633)
-                        + math::add_mul(
-                            math::mul_add(t52, t784, t634 * t54),
-                            t632,
-                            t134,
-                        )),
+                    * (F::sub_mul(t631 * t197, t149, t633)
+                        + F::add_mul(F::mul_add(t52, t784, t634 * t54), t632, t134)),
             )
-                + math::mul_add(
-                    math::sub_mul(t634 * t55, t631, t152),
+                + F::mul_add(
+                    F::sub_mul(t634 * t55, t631, t152),
                     v_d[9],
                     phi_d[9]
-                        * (math::sub_mul(t631 * t198, t152, t633)
-                            + math::add_mul(
-                                math::mul_add(t55, t784, t634 * t57),
-                                t632,
-                                t135,
-                            )),
+                        * (F::sub_mul(t631 * t198, t152, t633)
+                            + F::add_mul(F::mul_add(t55, t784, t634 * t57), t632, t135)),
                 ))));
     djd[23][4] = t785;
-    let t786 = math::sub_mul(t637 * t298, t15, t658)
-        - math::sub_mul(t16 * t285, t17, t291);
-    let t787 = math::mul_add(t642, t291, t16 * t662)
-        + math::mul_add(t641, t298, t15 * t661);
-    let t788 = math::mul_add(t654, t304, t19 * t786)
-        + math::sub_mul(t640 * t464, t272, t660)
-        - (math::mul_add(t655, t314, t20 * t787)
-            + math::mul_add(t645, t468, t275 * t665));
-    let t789 = math::mul_add(t650, t291, t16 * t670)
-        + math::mul_add(t643, t298, t15 * t663);
-    let t790 = math::sub_mul(15.0 * t788, 20.0, t787);
-    let t791 = -(math::mul_add(
-        0.5
-            * (math::mul_add(t649, t149, t656 * t52)
-                + math::sub_mul(t673 * t55, t652, t152)),
+    let t786 = F::sub_mul(t637 * t298, t15, t658) - F::sub_mul(t16 * t285, t17, t291);
+    let t787 = F::mul_add(t642, t291, t16 * t662) + F::mul_add(t641, t298, t15 * t661);
+    let t788 = F::mul_add(t654, t304, t19 * t786) + F::sub_mul(t640 * t464, t272, t660)
+        - (F::mul_add(t655, t314, t20 * t787) + F::mul_add(t645, t468, t275 * t665));
+    let t789 = F::mul_add(t650, t291, t16 * t670) + F::mul_add(t643, t298, t15 * t663);
+    let t790 = F::sub_mul(15.0 * t788, 20.0, t787);
+    let t791 = -(F::mul_add(
+        0.5 * (F::mul_add(t649, t149, t656 * t52) + F::sub_mul(t673 * t55, t652, t152)),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::sub_mul(math::mul_add(t52, t788, t656 * t54), t646, t134)
-                    - math::sub_mul(t649 * t197, t149, t669)
-                    + (math::sub_mul(t652 * t198, t152, t672)
-                        + math::add_mul(
-                            math::sub_mul(t673 * t57, t55, t789),
-                            t653,
-                            t135,
-                        )))),
+                * (F::sub_mul(F::mul_add(t52, t788, t656 * t54), t646, t134)
+                    - F::sub_mul(t649 * t197, t149, t669)
+                    + (F::sub_mul(t652 * t198, t152, t672)
+                        + F::add_mul(F::sub_mul(t673 * t57, t55, t789), t653, t135)))),
     )
-        + (math::sub_mul(
+        + (F::sub_mul(
             phi_d[11]
-                * (math::sub_mul(t675 * t196, t140, t677)
-                    + math::mul_sub(t676, t133, math::mul_add(t39, t790, t679 * t51))),
-            math::mul_add(t675, t140, t679 * t39),
+                * (F::sub_mul(t675 * t196, t140, t677)
+                    + F::mul_sub(t676, t133, F::mul_add(t39, t790, t679 * t51))),
+            F::mul_add(t675, t140, t679 * t39),
             v_d[11],
         )
-            + (math::sub_mul(
+            + (F::sub_mul(
                 phi_d[10]
-                    * (math::sub_mul(t675 * t197, t149, t677)
-                        + math::mul_sub(
-                            t676,
-                            t134,
-                            math::mul_add(t52, t790, t679 * t54),
-                        )),
-                math::mul_add(t675, t149, t679 * t52),
+                    * (F::sub_mul(t675 * t197, t149, t677)
+                        + F::mul_sub(t676, t134, F::mul_add(t52, t790, t679 * t54))),
+                F::mul_add(t675, t149, t679 * t52),
                 v_d[10],
             )
-                + math::sub_mul(
+                + F::sub_mul(
                     phi_d[9]
-                        * (math::sub_mul(t675 * t198, t152, t677)
-                            + math::mul_sub(
-                                t676,
-                                t135,
-                                math::mul_add(t55, t790, t679 * t57),
-                            )),
-                    math::mul_add(t675, t152, t679 * t55),
+                        * (F::sub_mul(t675 * t198, t152, t677)
+                            + F::mul_sub(t676, t135, F::mul_add(t55, t790, t679 * t57))),
+                    F::mul_add(t675, t152, t679 * t55),
                     v_d[9],
                 ))));
     djd[24][4] = t791;
@@ -7438,98 +7086,98 @@ fn kernel_directional_origin(
     let t795 = t472 - t97;
     let t796 = t473 - t100;
     let t797 = t474 - t103;
-    let t798 = math::mul_add(
+    let t798 = F::mul_add(
         (-1.496147294281485),
         t795,
-        math::mul_add(11.228400264050178, t796, (-3.854209468863141) * t797),
+        F::mul_add(11.228400264050178, t796, (-3.854209468863141) * t797),
     );
-    let t799 = math::mul_sub(chart[2], t471, t684);
-    let t800 = math::mul_sub(chart[0], t471, t686);
-    let t801 = math::mul_sub(chart[1], t471, t688);
-    let t802 = math::mul_add(
+    let t799 = F::mul_sub(chart[2], t471, t684);
+    let t800 = F::mul_sub(chart[0], t471, t686);
+    let t801 = F::mul_sub(chart[1], t471, t688);
+    let t802 = F::mul_add(
         (-1.496147294281485),
         t799,
-        math::mul_add(11.228400264050178, t800, (-3.854209468863141) * t801),
+        F::mul_add(11.228400264050178, t800, (-3.854209468863141) * t801),
     );
-    let t803 = math::mul_add(
+    let t803 = F::mul_add(
         (-1.496147294281485),
         t792,
-        math::mul_add(11.228400264050178, t793, (-3.854209468863141) * t794),
+        F::mul_add(11.228400264050178, t793, (-3.854209468863141) * t794),
     );
-    let t804 = math::mul_add(
+    let t804 = F::mul_add(
         0.16444281195994676,
         t792,
-        math::mul_add(0.03718740572838938, t793, (-0.9856853749802206) * t794),
+        F::mul_add(0.03718740572838938, t793, (-0.9856853749802206) * t794),
     );
-    let t805 = math::mul_add(
+    let t805 = F::mul_add(
         0.16444281195994676,
         t799,
-        math::mul_add(0.03718740572838938, t800, (-0.9856853749802206) * t801),
+        F::mul_add(0.03718740572838938, t800, (-0.9856853749802206) * t801),
     );
-    let t806 = math::mul_add(
+    let t806 = F::mul_add(
         0.16444281195994676,
         t795,
-        math::mul_add(0.03718740572838938, t796, (-0.9856853749802206) * t797),
+        F::mul_add(0.03718740572838938, t796, (-0.9856853749802206) * t797),
     );
-    let t807 = math::mul_add(
+    let t807 = F::mul_add(
         (-0.8410663680327563),
         t792,
-        math::mul_add(0.5273579288430147, t793, (-0.1204200126664752) * t794),
+        F::mul_add(0.5273579288430147, t793, (-0.1204200126664752) * t794),
     );
-    let t808 = math::mul_add(
+    let t808 = F::mul_add(
         (-0.8410663680327563),
         t799,
-        math::mul_add(0.5273579288430147, t800, (-0.1204200126664752) * t801),
+        F::mul_add(0.5273579288430147, t800, (-0.1204200126664752) * t801),
     );
-    let t809 = math::mul_add(
+    let t809 = F::mul_add(
         (-0.8410663680327563),
         t795,
-        math::mul_add(0.5273579288430147, t796, (-0.1204200126664752) * t797),
+        F::mul_add(0.5273579288430147, t796, (-0.1204200126664752) * t797),
     );
-    let t810 = math::mul_add(
+    let t810 = F::mul_add(
         (-0.8335859045716063),
         t795,
-        math::mul_add((-12.548509402143718), t796, 5.14143071558808 * t797),
+        F::mul_add((-12.548509402143718), t796, 5.14143071558808 * t797),
     );
-    let t811 = math::mul_add(
+    let t811 = F::mul_add(
         (-0.8335859045716063),
         t799,
-        math::mul_add((-12.548509402143718), t800, 5.14143071558808 * t801),
+        F::mul_add((-12.548509402143718), t800, 5.14143071558808 * t801),
     );
-    let t812 = math::mul_add(
+    let t812 = F::mul_add(
         (-0.8335859045716063),
         t792,
-        math::mul_add((-12.548509402143718), t793, 5.14143071558808 * t794),
+        F::mul_add((-12.548509402143718), t793, 5.14143071558808 * t794),
     );
-    let t813 = -(math::sub_mul(
+    let t813 = -(F::sub_mul(
         phi_d[11]
-            * math::sub_mul(
+            * F::sub_mul(
                 t354
-                    + math::mul_add(
+                    + F::mul_add(
                         t356,
-                        math::mul_add(
+                        F::mul_add(
                             (-0.5153308899715733),
                             t792,
-                            math::mul_add(
+                            F::mul_add(
                                 (-0.8488290238567471),
                                 t793,
                                 (-0.11799729700085579) * t794,
                             ),
                         ),
-                        math::add_mul(
-                            math::mul_add(
+                        F::add_mul(
+                            F::mul_add(
                                 t140,
                                 t798,
                                 t702
-                                    + math::sub_mul(
+                                    + F::sub_mul(
                                         t703
-                                            + math::add_mul(
-                                                math::sub_mul(
+                                            + F::add_mul(
+                                                F::sub_mul(
                                                     t365
-                                                        * math::mul_add(
+                                                        * F::mul_add(
                                                             (-0.5153308899715733),
                                                             t799,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.8488290238567471),
                                                                 t800,
                                                                 (-0.11799729700085579) * t801,
@@ -7539,13 +7187,13 @@ fn kernel_directional_origin(
                                                     t802,
                                                 ),
                                                 2.0,
-                                                math::mul_add(t78, t752, t353 * t77),
+                                                F::mul_add(t78, t752, t353 * t77),
                                             ),
                                         t361,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.5153308899715733),
                                             t795,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.8488290238567471),
                                                 t796,
                                                 (-0.11799729700085579) * t797,
@@ -7554,7 +7202,7 @@ fn kernel_directional_origin(
                                     ),
                             ),
                             (-2.0),
-                            math::mul_add(t140, t542, t360 * t148),
+                            F::mul_add(t140, t542, t360 * t148),
                         ) - t375,
                     ),
                 t78,
@@ -7563,31 +7211,31 @@ fn kernel_directional_origin(
         t377 + (t709 + (t708 + t379)),
         v_d[11],
     )
-        + (math::sub_mul(
+        + (F::sub_mul(
             phi_d[10]
-                * math::sub_mul(
+                * F::sub_mul(
                     t381
-                        + math::mul_add(
+                        + F::mul_add(
                             t356,
                             t804,
-                            math::add_mul(
-                                math::mul_add(
+                            F::add_mul(
+                                F::mul_add(
                                     t149,
                                     t798,
                                     t710
-                                        + math::sub_mul(
+                                        + F::sub_mul(
                                             t711
-                                                + math::add_mul(
-                                                    math::sub_mul(t365 * t805, t52, t802),
+                                                + F::add_mul(
+                                                    F::sub_mul(t365 * t805, t52, t802),
                                                     2.0,
-                                                    math::mul_add(t81, t752, t353 * t80),
+                                                    F::mul_add(t81, t752, t353 * t80),
                                                 ),
                                             t361,
                                             t806,
                                         ),
                                 ),
                                 (-2.0),
-                                math::mul_add(t149, t542, t360 * t151),
+                                F::mul_add(t149, t542, t360 * t151),
                             ) - t385,
                         ),
                     t81,
@@ -7596,31 +7244,31 @@ fn kernel_directional_origin(
             t386 + (t714 + (t713 + t388)),
             v_d[10],
         )
-            + (math::sub_mul(
+            + (F::sub_mul(
                 phi_d[9]
-                    * math::sub_mul(
+                    * F::sub_mul(
                         t390
-                            + math::mul_add(
+                            + F::mul_add(
                                 t356,
                                 t807,
-                                math::add_mul(
-                                    math::mul_add(
+                                F::add_mul(
+                                    F::mul_add(
                                         t152,
                                         t798,
                                         t715
-                                            + math::sub_mul(
+                                            + F::sub_mul(
                                                 t716
-                                                    + math::add_mul(
-                                                        math::sub_mul(t365 * t808, t55, t802),
+                                                    + F::add_mul(
+                                                        F::sub_mul(t365 * t808, t55, t802),
                                                         2.0,
-                                                        math::mul_add(t353, t83, t84 * t752),
+                                                        F::mul_add(t353, t83, t84 * t752),
                                                     ),
                                                 t361,
                                                 t809,
                                             ),
                                     ),
                                     (-2.0),
-                                    math::mul_add(t360, t154, t152 * t542),
+                                    F::mul_add(t360, t154, t152 * t542),
                                 ) - t394,
                             ),
                         t84,
@@ -7629,34 +7277,34 @@ fn kernel_directional_origin(
                 t395 + (t719 + (t718 + t397)),
                 v_d[9],
             )
-                + (math::sub_mul(
+                + (F::sub_mul(
                     phi_d[8]
-                        * math::sub_mul(
+                        * F::sub_mul(
                             t400
-                                + math::mul_add(
+                                + F::mul_add(
                                     t405,
-                                    math::mul_add(
+                                    F::mul_add(
                                         (-0.6103785958842798),
                                         t792,
-                                        math::mul_add(
+                                        F::mul_add(
                                             0.7810031365398049,
                                             t793,
                                             (-0.13218195943971464) * t794,
                                         ),
                                     ),
-                                    math::add_mul(
-                                        math::mul_add(
+                                    F::add_mul(
+                                        F::mul_add(
                                             t155,
                                             t810,
                                             t720
-                                                + math::sub_mul(
-                                                    math::add_mul(
-                                                        math::sub_mul(
+                                                + F::sub_mul(
+                                                    F::add_mul(
+                                                        F::sub_mul(
                                                             t416
-                                                                * math::mul_add(
+                                                                * F::mul_add(
                                                                     (-0.6103785958842798),
                                                                     t799,
-                                                                    math::mul_add(
+                                                                    F::mul_add(
                                                                         0.7810031365398049,
                                                                         t800,
                                                                         (-0.13218195943971464) * t801,
@@ -7666,13 +7314,13 @@ fn kernel_directional_origin(
                                                             t811,
                                                         ),
                                                         2.0,
-                                                        math::mul_add(t87, t756, t399 * t86),
+                                                        F::mul_add(t87, t756, t399 * t86),
                                                     ) - t724,
                                                     t411,
-                                                    math::mul_add(
+                                                    F::mul_add(
                                                         (-0.6103785958842798),
                                                         t795,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             0.7810031365398049,
                                                             t796,
                                                             (-0.13218195943971464) * t797,
@@ -7681,7 +7329,7 @@ fn kernel_directional_origin(
                                                 ),
                                         ),
                                         (-2.0),
-                                        math::mul_add(t155, t547, t410 * t157),
+                                        F::mul_add(t155, t547, t410 * t157),
                                     ) - t435,
                                 ),
                             t87,
@@ -7690,34 +7338,34 @@ fn kernel_directional_origin(
                     t437 + (t727 + (t726 + t439)),
                     v_d[8],
                 )
-                    + (math::sub_mul(
+                    + (F::sub_mul(
                         phi_d[6]
-                            * math::sub_mul(
+                            * F::sub_mul(
                                 t441
-                                    + math::mul_add(
+                                    + F::mul_add(
                                         t405,
-                                        math::mul_add(
+                                        F::mul_add(
                                             (-0.7864861001412772),
                                             t792,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.6173968195084524),
                                                 t793,
                                                 (-0.016148732006341593) * t794,
                                             ),
                                         ),
-                                        math::add_mul(
-                                            math::mul_add(
+                                        F::add_mul(
+                                            F::mul_add(
                                                 t158,
                                                 t810,
                                                 t728
-                                                    + math::sub_mul(
-                                                        math::add_mul(
-                                                            math::sub_mul(
+                                                    + F::sub_mul(
+                                                        F::add_mul(
+                                                            F::sub_mul(
                                                                 t416
-                                                                    * math::mul_add(
+                                                                    * F::mul_add(
                                                                         (-0.7864861001412772),
                                                                         t799,
-                                                                        math::mul_add(
+                                                                        F::mul_add(
                                                                             (-0.6173968195084524),
                                                                             t800,
                                                                             (-0.016148732006341593) * t801,
@@ -7727,13 +7375,13 @@ fn kernel_directional_origin(
                                                                 t811,
                                                             ),
                                                             2.0,
-                                                            math::mul_add(t399, t89, t90 * t756),
+                                                            F::mul_add(t399, t89, t90 * t756),
                                                         ) - t730,
                                                         t411,
-                                                        math::mul_add(
+                                                        F::mul_add(
                                                             (-0.7864861001412772),
                                                             t795,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.6173968195084524),
                                                                 t796,
                                                                 (-0.016148732006341593) * t797,
@@ -7742,7 +7390,7 @@ fn kernel_directional_origin(
                                                     ),
                                             ),
                                             (-2.0),
-                                            math::mul_add(t410, t160, t158 * t547),
+                                            F::mul_add(t410, t160, t158 * t547),
                                         ) - t445,
                                     ),
                                 t90,
@@ -7751,34 +7399,34 @@ fn kernel_directional_origin(
                         t446 + (t732 + (t731 + t448)),
                         v_d[6],
                     )
-                        + math::sub_mul(
+                        + F::sub_mul(
                             phi_d[7]
-                                * math::sub_mul(
+                                * F::sub_mul(
                                     t450
-                                        + math::mul_add(
+                                        + F::mul_add(
                                             t405,
-                                            math::mul_add(
+                                            F::mul_add(
                                                 (-0.09422093170256858),
                                                 t792,
-                                                math::mul_add(
+                                                F::mul_add(
                                                     0.0941024334214313,
                                                     t793,
                                                     0.9910939148502856 * t794,
                                                 ),
                                             ),
-                                            math::add_mul(
-                                                math::mul_add(
+                                            F::add_mul(
+                                                F::mul_add(
                                                     t161,
                                                     t810,
                                                     t733
-                                                        + math::sub_mul(
-                                                            math::add_mul(
-                                                                math::sub_mul(
+                                                        + F::sub_mul(
+                                                            F::add_mul(
+                                                                F::sub_mul(
                                                                     t416
-                                                                        * math::mul_add(
+                                                                        * F::mul_add(
                                                                             (-0.09422093170256858),
                                                                             t799,
-                                                                            math::mul_add(
+                                                                            F::mul_add(
                                                                                 0.0941024334214313,
                                                                                 t800,
                                                                                 0.9910939148502856 * t801,
@@ -7788,13 +7436,13 @@ fn kernel_directional_origin(
                                                                     t811,
                                                                 ),
                                                                 2.0,
-                                                                math::mul_add(t93, t756, t399 * t92),
+                                                                F::mul_add(t93, t756, t399 * t92),
                                                             ) - t735,
                                                             t411,
-                                                            math::mul_add(
+                                                            F::mul_add(
                                                                 (-0.09422093170256858),
                                                                 t795,
-                                                                math::mul_add(
+                                                                F::mul_add(
                                                                     0.0941024334214313,
                                                                     t796,
                                                                     0.9910939148502856 * t797,
@@ -7803,7 +7451,7 @@ fn kernel_directional_origin(
                                                         ),
                                                 ),
                                                 (-2.0),
-                                                math::mul_add(t161, t547, t410 * t163),
+                                                F::mul_add(t161, t547, t410 * t163),
                                             ) - t454,
                                         ),
                                     t93,
@@ -7812,98 +7460,97 @@ fn kernel_directional_origin(
                             t455 + (t737 + (t736 + t457)),
                             v_d[7],
                         )))))
-        - math::mul_add(
+        - F::mul_add(
             0.5 * (t681 - t244 + (t682 - t266)),
             v_d[12],
             phi_d[12]
                 * (0.5
-                    * (math::mul_add(
+                    * (F::mul_add(
                         t257,
                         t805,
-                        math::add_mul(t691, t276, t806) + math::mul_sub(t243, t804, t316),
+                        F::add_mul(t691, t276, t806) + F::mul_sub(t243, t804, t316),
                     )
-                        + math::mul_add(
+                        + F::mul_add(
                             t270,
                             t808,
-                            math::add_mul(t700, t351, t809)
-                                + math::mul_sub(t265, t807, t349),
+                            F::add_mul(t700, t351, t809) + F::mul_sub(t265, t807, t349),
                         ))),
         ));
     djd[5][5] = t813;
-    let t814 = math::sub_mul(t416 * t210, t61, t549)
-        + (math::sub_mul(t411 * t89, t90, t509) - math::sub_mul(t158 * t756, t399, t105)
-            + (math::mul_add(t158, t434, t405 * t160)
-                - math::mul_add(t410, t171, t90 * t547)));
+    let t814 = F::sub_mul(t416 * t210, t61, t549)
+        + (F::sub_mul(t411 * t89, t90, t509) - F::sub_mul(t158 * t756, t399, t105)
+            + (F::mul_add(t158, t434, t405 * t160)
+                - F::mul_add(t410, t171, t90 * t547)));
     let t815 = -t814;
     djd[6][5] = t815;
-    let t816 = math::sub_mul(t416 * t211, t64, t549)
-        + (math::sub_mul(t411 * t92, t93, t509) - math::sub_mul(t161 * t756, t399, t106)
-            + (math::mul_add(t161, t434, t405 * t163)
-                - math::mul_add(t410, t172, t93 * t547)));
+    let t816 = F::sub_mul(t416 * t211, t64, t549)
+        + (F::sub_mul(t411 * t92, t93, t509) - F::sub_mul(t161 * t756, t399, t106)
+            + (F::mul_add(t161, t434, t405 * t163)
+                - F::mul_add(t410, t172, t93 * t547)));
     let t817 = -t816;
     djd[7][5] = t817;
-    let t818 = math::sub_mul(t416 * t209, t58, t549)
-        + (math::sub_mul(t411 * t86, t87, t509) - math::sub_mul(t155 * t756, t399, t107)
-            + (math::mul_add(t155, t434, t405 * t157)
-                - math::mul_add(t410, t173, t87 * t547)));
+    let t818 = F::sub_mul(t416 * t209, t58, t549)
+        + (F::sub_mul(t411 * t86, t87, t509) - F::sub_mul(t155 * t756, t399, t107)
+            + (F::mul_add(t155, t434, t405 * t157)
+                - F::mul_add(t410, t173, t87 * t547)));
     let t819 = -t818;
     djd[8][5] = t819;
-    let t820 = math::sub_mul(t365 * t208, t55, t539)
-        + (math::mul_add(t84, t495, t361 * t83) - math::sub_mul(t152 * t752, t353, t108)
-            + (math::mul_add(t152, t374, t356 * t154)
-                - math::mul_add(t360, t174, t84 * t542)));
+    let t820 = F::sub_mul(t365 * t208, t55, t539)
+        + (F::mul_add(t84, t495, t361 * t83) - F::sub_mul(t152 * t752, t353, t108)
+            + (F::mul_add(t152, t374, t356 * t154)
+                - F::mul_add(t360, t174, t84 * t542)));
     let t821 = -t820;
     djd[9][5] = t821;
-    let t822 = math::sub_mul(t365 * t207, t52, t539)
-        + (math::mul_add(t81, t495, t361 * t80) - math::sub_mul(t149 * t752, t353, t109)
-            + (math::mul_add(t149, t374, t356 * t151)
-                - math::mul_add(t360, t175, t81 * t542)));
+    let t822 = F::sub_mul(t365 * t207, t52, t539)
+        + (F::mul_add(t81, t495, t361 * t80) - F::sub_mul(t149 * t752, t353, t109)
+            + (F::mul_add(t149, t374, t356 * t151)
+                - F::mul_add(t360, t175, t81 * t542)));
     let t823 = -t822;
     djd[10][5] = t823;
-    let t824 = math::sub_mul(t365 * t206, t39, t539)
-        + (math::mul_add(t78, t495, t361 * t77) - math::sub_mul(t140 * t752, t353, t110)
-            + (math::mul_add(t140, t374, t356 * t148)
-                - math::mul_add(t360, t176, t78 * t542)));
+    let t824 = F::sub_mul(t365 * t206, t39, t539)
+        + (F::mul_add(t78, t495, t361 * t77) - F::sub_mul(t140 * t752, t353, t110)
+            + (F::mul_add(t140, t374, t356 * t148)
+                - F::mul_add(t360, t176, t78 * t542)));
     let t825 = -t824;
     djd[11][5] = t825;
-    let t826 = math::sub_mul(
-        math::sub_mul(t276 * t80, t81, t469) - math::mul_add(t149, t315, t243 * t151),
+    let t826 = F::sub_mul(
+        F::sub_mul(t276 * t80, t81, t469) - F::mul_add(t149, t315, t243 * t151),
         t257,
         t207,
     )
-        - math::mul_add(
+        - F::mul_add(
             t270,
             t208,
-            math::mul_add(t152, t348, t265 * t154) - math::sub_mul(t351 * t83, t84, t484),
+            F::mul_add(t152, t348, t265 * t154) - F::sub_mul(t351 * t83, t84, t484),
         );
     let t827 = -(0.5 * t826);
     djd[12][5] = t827;
-    let t828 = math::mul_add(t404, t87, t568 * t155);
+    let t828 = F::mul_add(t404, t87, t568 * t155);
     let t829 = t828 * v_d[8];
     let t830 = t155 * t508;
     let t831 = t87 * t433;
-    let t832 = math::mul_add(t404, t90, t568 * t158);
+    let t832 = F::mul_add(t404, t90, t568 * t158);
     let t833 = t832 * v_d[6];
     let t834 = t158 * t508;
     let t835 = t90 * t433;
-    let t836 = math::mul_add(t404, t93, t568 * t161);
+    let t836 = F::mul_add(t404, t93, t568 * t161);
     let t837 = t836 * v_d[7];
     let t838 = t161 * t508;
     let t839 = t93 * t433;
-    let t840 = -(math::add_mul(
+    let t840 = -(F::add_mul(
         t829,
         phi_d[8],
-        math::add_mul(t830, t568, t157) - math::mul_sub(t404, t86, t831),
+        F::add_mul(t830, t568, t157) - F::mul_sub(t404, t86, t831),
     )
-        + (math::add_mul(
+        + (F::add_mul(
             t833,
             phi_d[6],
-            math::add_mul(t834, t568, t160) - math::mul_sub(t404, t89, t835),
+            F::add_mul(t834, t568, t160) - F::mul_sub(t404, t89, t835),
         )
-            + math::add_mul(
+            + F::add_mul(
                 t837,
                 phi_d[7],
-                math::add_mul(t838, t568, t163) - math::mul_sub(t404, t92, t839),
+                F::add_mul(t838, t568, t163) - F::mul_sub(t404, t92, t839),
             )));
     djd[19][5] = t840;
     let t841 = t573 * t155;
@@ -7918,32 +7565,32 @@ fn kernel_directional_origin(
     let t850 = t571 * t93;
     let t851 = t93 * t776;
     let t852 = t161 * t575;
-    let t853 = -(math::mul_add(
+    let t853 = -(F::mul_add(
         t841 - t842,
         v_d[8],
         phi_d[8]
-            * math::sub_mul(
-                math::add_mul(t843, t571, t86) + math::add_mul(t844, t573, t157),
+            * F::sub_mul(
+                F::add_mul(t843, t571, t86) + F::add_mul(t844, t573, t157),
                 t579,
                 t209,
             ),
     )
-        + (math::mul_add(
+        + (F::mul_add(
             t845 - t846,
             v_d[6],
             phi_d[6]
-                * math::sub_mul(
-                    math::add_mul(t847, t571, t89) + math::add_mul(t848, t573, t160),
+                * F::sub_mul(
+                    F::add_mul(t847, t571, t89) + F::add_mul(t848, t573, t160),
                     t579,
                     t210,
                 ),
         )
-            + math::mul_add(
+            + F::mul_add(
                 t849 - t850,
                 v_d[7],
                 phi_d[7]
-                    * math::sub_mul(
-                        math::add_mul(t851, t571, t92) + math::add_mul(t852, t573, t163),
+                    * F::sub_mul(
+                        F::add_mul(t851, t571, t92) + F::add_mul(t852, t573, t163),
                         t579,
                         t211,
                     ),
@@ -7961,304 +7608,288 @@ fn kernel_directional_origin(
     let t863 = t570 * t93;
     let t864 = t93 * t775;
     let t865 = t161 * t574;
-    let t866 = -(math::mul_add(
+    let t866 = -(F::mul_add(
         t854 - t855,
         v_d[8],
         phi_d[8]
-            * math::sub_mul(
-                math::add_mul(t856, t570, t86) + math::add_mul(t857, t572, t157),
+            * F::sub_mul(
+                F::add_mul(t856, t570, t86) + F::add_mul(t857, t572, t157),
                 t578,
                 t209,
             ),
     )
-        + (math::mul_add(
+        + (F::mul_add(
             t858 - t859,
             v_d[6],
             phi_d[6]
-                * math::sub_mul(
-                    math::add_mul(t860, t570, t89) + math::add_mul(t861, t572, t160),
+                * F::sub_mul(
+                    F::add_mul(t860, t570, t89) + F::add_mul(t861, t572, t160),
                     t578,
                     t210,
                 ),
         )
-            + math::mul_add(
+            + F::mul_add(
                 t862 - t863,
                 v_d[7],
                 phi_d[7]
-                    * math::sub_mul(
-                        math::add_mul(t864, t570, t92) + math::add_mul(t865, t572, t163),
+                    * F::sub_mul(
+                        F::add_mul(t864, t570, t92) + F::add_mul(t865, t572, t163),
                         t578,
                         t211,
                     ),
             )));
     djd[21][5] = t866;
-    let t867 = -(math::mul_add(
+    let t867 = -(F::mul_add(
         t593 * t140,
         v_d[11],
-        phi_d[11] * math::mul_add(t587, t206, math::mul_add(t140, t605, t593 * t148)),
+        phi_d[11] * F::mul_add(t587, t206, F::mul_add(t140, t605, t593 * t148)),
     )
-        + (math::mul_add(
+        + (F::mul_add(
             t593 * t149,
             v_d[10],
-            phi_d[10] * math::mul_add(t587, t207, math::mul_add(t149, t605, t593 * t151)),
+            phi_d[10] * F::mul_add(t587, t207, F::mul_add(t149, t605, t593 * t151)),
         )
-            + math::mul_add(
+            + F::mul_add(
                 t593 * t152,
                 v_d[9],
-                phi_d[9]
-                    * math::mul_add(t587, t208, math::mul_add(t152, t605, t593 * t154)),
+                phi_d[9] * F::mul_add(t587, t208, F::mul_add(t152, t605, t593 * t154)),
             ))
-        - math::mul_add(
-            0.5 * math::mul_add(t592, t149, t607 * t152),
+        - F::mul_add(
+            0.5 * F::mul_add(t592, t149, t607 * t152),
             v_d[12],
             phi_d[12]
                 * (0.5
-                    * (math::mul_add(t586, t207, math::mul_add(t149, t604, t592 * t151))
-                        + math::mul_add(
-                            t606,
-                            t208,
-                            math::mul_add(t152, t609, t607 * t154),
-                        ))),
+                    * (F::mul_add(t586, t207, F::mul_add(t149, t604, t592 * t151))
+                        + F::mul_add(t606, t208, F::mul_add(t152, t609, t607 * t154)))),
         ));
     djd[22][5] = t867;
-    let t868 = -(math::mul_add(
-        0.5
-            * (math::sub_mul(t616 * t149, t624, t81)
-                + math::sub_mul(t618 * t152, t629, t84)),
+    let t868 = -(F::mul_add(
+        0.5 * (F::sub_mul(t616 * t149, t624, t81) + F::sub_mul(t618 * t152, t629, t84)),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(
+                * (F::mul_add(
                     t613,
                     t207,
-                    math::sub_mul(t624 * t80, t81, t782)
-                        + math::mul_add(t149, t627, t616 * t151),
+                    F::sub_mul(t624 * t80, t81, t782)
+                        + F::mul_add(t149, t627, t616 * t151),
                 )
-                    + math::mul_add(
+                    + F::mul_add(
                         t617,
                         t208,
-                        math::mul_add(t84, t783, t629 * t83)
-                            + math::mul_add(t152, t630, t618 * t154),
+                        F::mul_add(t84, t783, t629 * t83)
+                            + F::mul_add(t152, t630, t618 * t154),
                     ))),
     )
-        - (math::mul_add(
-            math::sub_mul(t632 * t140, t634, t78),
+        - (F::mul_add(
+            F::sub_mul(t632 * t140, t634, t78),
             v_d[11],
             phi_d[11]
-                * math::mul_add(
+                * F::mul_add(
                     t631,
                     t206,
-                    math::sub_mul(t634 * t77, t78, t784)
-                        + math::mul_add(t140, t635, t632 * t148),
+                    F::sub_mul(t634 * t77, t78, t784)
+                        + F::mul_add(t140, t635, t632 * t148),
                 ),
         )
-            + (math::mul_add(
-                math::sub_mul(t632 * t149, t634, t81),
+            + (F::mul_add(
+                F::sub_mul(t632 * t149, t634, t81),
                 v_d[10],
                 phi_d[10]
-                    * math::mul_add(
+                    * F::mul_add(
                         t631,
                         t207,
-                        math::sub_mul(t634 * t80, t81, t784)
-                            + math::mul_add(t149, t635, t632 * t151),
+                        F::sub_mul(t634 * t80, t81, t784)
+                            + F::mul_add(t149, t635, t632 * t151),
                     ),
             )
-                + math::mul_add(
-                    math::sub_mul(t632 * t152, t634, t84),
+                + F::mul_add(
+                    F::sub_mul(t632 * t152, t634, t84),
                     v_d[9],
                     phi_d[9]
-                        * math::mul_add(
+                        * F::mul_add(
                             t631,
                             t208,
-                            math::sub_mul(t634 * t83, t84, t784)
-                                + math::mul_add(t152, t635, t632 * t154),
+                            F::sub_mul(t634 * t83, t84, t784)
+                                + F::mul_add(t152, t635, t632 * t154),
                         ),
                 ))));
     djd[23][5] = t868;
-    let t869 = -(math::mul_add(
-        0.5
-            * (math::sub_mul(t653 * t152, t673, t84)
-                - math::mul_add(t656, t81, t646 * t149)),
+    let t869 = -(F::mul_add(
+        0.5 * (F::sub_mul(t653 * t152, t673, t84) - F::mul_add(t656, t81, t646 * t149)),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::sub_mul(
-                    math::sub_mul(t656 * t80, t81, t788)
-                        - math::mul_add(t149, t666, t646 * t151),
+                * (F::sub_mul(
+                    F::sub_mul(t656 * t80, t81, t788)
+                        - F::mul_add(t149, t666, t646 * t151),
                     t649,
                     t207,
                 )
-                    + math::mul_add(
+                    + F::mul_add(
                         t652,
                         t208,
-                        math::mul_add(t84, t789, t673 * t83)
-                            + math::mul_add(t152, t674, t653 * t154),
+                        F::mul_add(t84, t789, t673 * t83)
+                            + F::mul_add(t152, t674, t653 * t154),
                     ))),
     )
-        + (math::mul_add(
-            math::mul_add(t679, t78, t676 * t140),
+        + (F::mul_add(
+            F::mul_add(t679, t78, t676 * t140),
             v_d[11],
             phi_d[11]
-                * math::mul_add(
+                * F::mul_add(
                     t675,
                     t206,
-                    math::mul_add(t140, t678, t676 * t148)
-                        - math::sub_mul(t679 * t77, t78, t790),
+                    F::mul_add(t140, t678, t676 * t148)
+                        - F::sub_mul(t679 * t77, t78, t790),
                 ),
         )
-            + (math::mul_add(
-                math::mul_add(t679, t81, t676 * t149),
+            + (F::mul_add(
+                F::mul_add(t679, t81, t676 * t149),
                 v_d[10],
                 phi_d[10]
-                    * math::mul_add(
+                    * F::mul_add(
                         t675,
                         t207,
-                        math::mul_add(t149, t678, t676 * t151)
-                            - math::sub_mul(t679 * t80, t81, t790),
+                        F::mul_add(t149, t678, t676 * t151)
+                            - F::sub_mul(t679 * t80, t81, t790),
                     ),
             )
-                + math::mul_add(
-                    math::mul_add(t679, t84, t676 * t152),
+                + F::mul_add(
+                    F::mul_add(t679, t84, t676 * t152),
                     v_d[9],
                     phi_d[9]
-                        * math::mul_add(
+                        * F::mul_add(
                             t675,
                             t208,
-                            math::mul_add(t152, t678, t676 * t154)
-                                - math::sub_mul(t679 * t83, t84, t790),
+                            F::mul_add(t152, t678, t676 * t154)
+                                - F::sub_mul(t679 * t83, t84, t790),
                         ),
                 ))));
     djd[24][5] = t869;
     djd[3][6] = t569;
     djd[4][6] = t774;
     djd[5][6] = t840;
-    let t870 = math::mul_add(t90, t508, t568 * t171)
-        - math::mul_add(t158, t433, t404 * t105);
+    let t870 = F::mul_add(t90, t508, t568 * t171) - F::mul_add(t158, t433, t404 * t105);
     let t871 = -t870;
     djd[6][6] = t871;
-    let t872 = math::mul_add(t93, t508, t568 * t172)
-        - math::mul_add(t161, t433, t404 * t106);
+    let t872 = F::mul_add(t93, t508, t568 * t172) - F::mul_add(t161, t433, t404 * t106);
     let t873 = -t872;
     djd[7][6] = t873;
-    let t874 = math::mul_add(t87, t508, t568 * t173)
-        - math::mul_add(t155, t433, t404 * t107);
+    let t874 = F::mul_add(t87, t508, t568 * t173) - F::mul_add(t155, t433, t404 * t107);
     let t875 = -t874;
     djd[8][6] = t875;
     djd[13][6] = 0.0;
-    let t876 = math::add_mul(t830, t568, t107) + math::add_mul(t831, t404, t173);
-    let t877 = math::add_mul(t834, t568, t105) + math::add_mul(t835, t404, t171);
-    let t878 = math::add_mul(t838, t568, t106) + math::add_mul(t839, t404, t172);
-    let t879 = math::add_mul(t829, phi_d[8], t876)
-        + (math::add_mul(t833, phi_d[6], t877) + math::add_mul(t837, phi_d[7], t878));
+    let t876 = F::add_mul(t830, t568, t107) + F::add_mul(t831, t404, t173);
+    let t877 = F::add_mul(t834, t568, t105) + F::add_mul(t835, t404, t171);
+    let t878 = F::add_mul(t838, t568, t106) + F::add_mul(t839, t404, t172);
+    let t879 = F::add_mul(t829, phi_d[8], t876)
+        + (F::add_mul(t833, phi_d[6], t877) + F::add_mul(t837, phi_d[7], t878));
     djd[19][6] = t879;
-    let t880 = -(math::mul_add(
+    let t880 = -(F::mul_add(
         t842 - t841,
         v_d[8],
-        phi_d[8] * (math::mul_sub(t571, t173, t843) - math::add_mul(t844, t573, t107)),
+        phi_d[8] * (F::mul_sub(t571, t173, t843) - F::add_mul(t844, t573, t107)),
     )
-        + (math::mul_add(
+        + (F::mul_add(
             t846 - t845,
             v_d[6],
-            phi_d[6]
-                * (math::mul_sub(t571, t171, t847) - math::add_mul(t848, t573, t105)),
+            phi_d[6] * (F::mul_sub(t571, t171, t847) - F::add_mul(t848, t573, t105)),
         )
-            + math::mul_add(
+            + F::mul_add(
                 t850 - t849,
                 v_d[7],
-                phi_d[7]
-                    * (math::mul_sub(t571, t172, t851) - math::add_mul(t852, t573, t106)),
+                phi_d[7] * (F::mul_sub(t571, t172, t851) - F::add_mul(t852, t573, t106)),
             )));
     djd[20][6] = t880;
-    let t881 = -(math::mul_add(
+    let t881 = -(F::mul_add(
         t855 - t854,
         v_d[8],
-        phi_d[8] * (math::mul_sub(t570, t173, t856) - math::add_mul(t857, t572, t107)),
+        phi_d[8] * (F::mul_sub(t570, t173, t856) - F::add_mul(t857, t572, t107)),
     )
-        + (math::mul_add(
+        + (F::mul_add(
             t859 - t858,
             v_d[6],
-            phi_d[6]
-                * (math::mul_sub(t570, t171, t860) - math::add_mul(t861, t572, t105)),
+            phi_d[6] * (F::mul_sub(t570, t171, t860) - F::add_mul(t861, t572, t105)),
         )
-            + math::mul_add(
+            + F::mul_add(
                 t863 - t862,
                 v_d[7],
-                phi_d[7]
-                    * (math::mul_sub(t570, t172, t864) - math::add_mul(t865, t572, t106)),
+                phi_d[7] * (F::mul_sub(t570, t172, t864) - F::add_mul(t865, t572, t106)),
             )));
     djd[21][6] = t881;
     djd[3][7] = t580;
     djd[4][7] = t777;
     djd[5][7] = t853;
-    let t882 = math::sub_mul(t571 * t105, t158, t776)
-        + math::mul_add(t90, t575, t573 * t171) - math::mul_add(t61, t577, t579 * t216);
+    let t882 = F::sub_mul(t571 * t105, t158, t776) + F::mul_add(t90, t575, t573 * t171)
+        - F::mul_add(t61, t577, t579 * t216);
     let t883 = -t882;
     djd[6][7] = t883;
-    let t884 = math::sub_mul(t571 * t106, t161, t776)
-        + math::mul_add(t93, t575, t573 * t172) - math::mul_add(t64, t577, t579 * t217);
+    let t884 = F::sub_mul(t571 * t106, t161, t776) + F::mul_add(t93, t575, t573 * t172)
+        - F::mul_add(t64, t577, t579 * t217);
     let t885 = -t884;
     djd[7][7] = t885;
-    let t886 = math::sub_mul(t571 * t107, t155, t776)
-        + math::mul_add(t87, t575, t573 * t173) - math::mul_add(t58, t577, t579 * t218);
+    let t886 = F::sub_mul(t571 * t107, t155, t776) + F::mul_add(t87, t575, t573 * t173)
+        - F::mul_add(t58, t577, t579 * t218);
     let t887 = -t886;
     djd[8][7] = t887;
     djd[14][7] = 0.0;
     djd[19][7] = t880;
     let t888 = t414 + t415;
-    let t889 = math::mul_add(
-        math::add_mul(t828, t888, t58),
+    let t889 = F::mul_add(
+        F::add_mul(t828, t888, t58),
         v_d[8],
-        phi_d[8] * (t876 + math::sub_mul(t888 * t218, t58, t422)),
+        phi_d[8] * (t876 + F::sub_mul(t888 * t218, t58, t422)),
     )
-        + (math::mul_add(
-            math::add_mul(t832, t888, t61),
+        + (F::mul_add(
+            F::add_mul(t832, t888, t61),
             v_d[6],
-            phi_d[6] * (t877 + math::sub_mul(t888 * t216, t61, t422)),
+            phi_d[6] * (t877 + F::sub_mul(t888 * t216, t61, t422)),
         )
-            + math::mul_add(
-                math::add_mul(t836, t888, t64),
+            + F::mul_add(
+                F::add_mul(t836, t888, t64),
                 v_d[7],
-                phi_d[7] * (t878 + math::sub_mul(t888 * t217, t64, t422)),
+                phi_d[7] * (t878 + F::sub_mul(t888 * t217, t64, t422)),
             ));
     djd[20][7] = t889;
-    let t890 = math::mul_add(
-        math::mul_add(t415, t58, math::mul_add(t409, t155, t403 * t87)),
+    let t890 = F::mul_add(
+        F::mul_add(t415, t58, F::mul_add(t409, t155, t403 * t87)),
         v_d[8],
         phi_d[8]
-            * (math::sub_mul(t415 * t218, t58, t421)
-                + (math::mul_add(t155, t507, t409 * t107)
-                    + math::mul_add(t87, t432, t403 * t173))),
+            * (F::sub_mul(t415 * t218, t58, t421)
+                + (F::mul_add(t155, t507, t409 * t107)
+                    + F::mul_add(t87, t432, t403 * t173))),
     )
-        + (math::mul_add(
-            math::mul_add(t415, t61, math::mul_add(t409, t158, t403 * t90)),
+        + (F::mul_add(
+            F::mul_add(t415, t61, F::mul_add(t409, t158, t403 * t90)),
             v_d[6],
             phi_d[6]
-                * (math::sub_mul(t415 * t216, t61, t421)
-                    + (math::mul_add(t158, t507, t409 * t105)
-                        + math::mul_add(t90, t432, t403 * t171))),
+                * (F::sub_mul(t415 * t216, t61, t421)
+                    + (F::mul_add(t158, t507, t409 * t105)
+                        + F::mul_add(t90, t432, t403 * t171))),
         )
-            + math::mul_add(
-                math::mul_add(t415, t64, math::mul_add(t409, t161, t403 * t93)),
+            + F::mul_add(
+                F::mul_add(t415, t64, F::mul_add(t409, t161, t403 * t93)),
                 v_d[7],
                 phi_d[7]
-                    * (math::sub_mul(t415 * t217, t64, t421)
-                        + (math::mul_add(t161, t507, t409 * t106)
-                            + math::mul_add(t93, t432, t403 * t172))),
+                    * (F::sub_mul(t415 * t217, t64, t421)
+                        + (F::mul_add(t161, t507, t409 * t106)
+                            + F::mul_add(t93, t432, t403 * t172))),
             ));
     djd[21][7] = t890;
     djd[3][8] = t581;
     djd[4][8] = t778;
     djd[5][8] = t866;
-    let t891 = math::sub_mul(t570 * t105, t158, t775)
-        + math::mul_add(t90, t574, t572 * t171) - math::mul_add(t61, t576, t578 * t216);
+    let t891 = F::sub_mul(t570 * t105, t158, t775) + F::mul_add(t90, t574, t572 * t171)
+        - F::mul_add(t61, t576, t578 * t216);
     let t892 = -t891;
     djd[6][8] = t892;
-    let t893 = math::sub_mul(t570 * t106, t161, t775)
-        + math::mul_add(t93, t574, t572 * t172) - math::mul_add(t64, t576, t578 * t217);
+    let t893 = F::sub_mul(t570 * t106, t161, t775) + F::mul_add(t93, t574, t572 * t172)
+        - F::mul_add(t64, t576, t578 * t217);
     let t894 = -t893;
     djd[7][8] = t894;
-    let t895 = math::sub_mul(t570 * t107, t155, t775)
-        + math::mul_add(t87, t574, t572 * t173) - math::mul_add(t58, t576, t578 * t218);
+    let t895 = F::sub_mul(t570 * t107, t155, t775) + F::mul_add(t87, t574, t572 * t173)
+        - F::mul_add(t58, t576, t578 * t218);
     let t896 = -t895;
     djd[8][8] = t896;
     djd[15][8] = 0.0;
@@ -8268,235 +7899,213 @@ fn kernel_directional_origin(
     djd[3][9] = t610;
     djd[4][9] = t779;
     djd[5][9] = t867;
-    let t897 = math::mul_add(t55, t599, t587 * t219)
-        + math::mul_add(t84, t605, t593 * t174);
+    let t897 = F::mul_add(t55, t599, t587 * t219) + F::mul_add(t84, t605, t593 * t174);
     let t898 = -t897;
     djd[9][9] = t898;
-    let t899 = math::mul_add(t52, t599, t587 * t220)
-        + math::mul_add(t81, t605, t593 * t175);
+    let t899 = F::mul_add(t52, t599, t587 * t220) + F::mul_add(t81, t605, t593 * t175);
     let t900 = -t899;
     djd[10][9] = t900;
-    let t901 = math::mul_add(t39, t599, t587 * t221)
-        + math::mul_add(t78, t605, t593 * t176);
+    let t901 = F::mul_add(t39, t599, t587 * t221) + F::mul_add(t78, t605, t593 * t176);
     let t902 = -t901;
     djd[11][9] = t902;
-    let t903 = math::mul_add(t52, t598, t586 * t220)
-        + math::mul_add(t81, t604, t592 * t175)
-        + (math::mul_add(t55, t608, t606 * t219)
-            + math::mul_add(t84, t609, t607 * t174));
+    let t903 = F::mul_add(t52, t598, t586 * t220) + F::mul_add(t81, t604, t592 * t175)
+        + (F::mul_add(t55, t608, t606 * t219) + F::mul_add(t84, t609, t607 * t174));
     let t904 = 0.5 * t903;
     djd[12][9] = t904;
     djd[16][9] = 0.0;
     let t905 = t255 - t254 - t253;
     let t906 = t251 - t249 - t247;
     let t907 = t19 * t906;
-    let t908 = math::add_mul(t907, t20, t905);
-    let t909 = math::add_mul(math::mul_sub(20.0, t905, t364), 15.0, t908);
+    let t908 = F::add_mul(t907, t20, t905);
+    let t909 = F::add_mul(F::mul_sub(20.0, t905, t364), 15.0, t908);
     let t910 = t241 - t239 - t236;
     let t911 = t232 - t230 - t226;
     let t912 = t19 * t911;
-    let t913 = math::add_mul(t912, t20, t910);
-    let t914 = math::add_mul(math::mul_sub(20.0, t910, t355), 15.0, t913);
+    let t913 = F::add_mul(t912, t20, t910);
+    let t914 = F::add_mul(F::mul_sub(20.0, t910, t355), 15.0, t913);
     let t915 = t329 + (t327 - t326);
-    let t916 = math::mul_add(t906, t304, t19 * (t323 - t321 - t319));
-    let t917 = t916 + math::sub_mul(t20 * t915, t905, t314);
-    let t918 = math::add_mul(math::add_mul(t367, 20.0, t915), 15.0, t917);
+    let t916 = F::mul_add(t906, t304, t19 * (t323 - t321 - t319));
+    let t917 = t916 + F::sub_mul(t20 * t915, t905, t314);
+    let t918 = F::add_mul(F::add_mul(t367, 20.0, t915), 15.0, t917);
     let t919 = t312 + (t309 - t307);
-    let t920 = math::mul_add(t911, t304, t19 * (t301 - t297 - t293));
-    let t921 = t920 + math::sub_mul(t20 * t919, t910, t314);
-    let t922 = math::add_mul(math::add_mul(t373, 20.0, t919), 15.0, t921);
+    let t920 = F::mul_add(t911, t304, t19 * (t301 - t297 - t293));
+    let t921 = t920 + F::sub_mul(t20 * t919, t910, t314);
+    let t922 = F::add_mul(F::add_mul(t373, 20.0, t919), 15.0, t921);
     let t923 = t269 - t268 - t267;
     let t924 = t264 - t262 - t259;
-    let t925 = -(math::mul_add(
-        math::mul_add(t909, t39, t914 * t78),
+    let t925 = -(F::mul_add(
+        F::mul_add(t909, t39, t914 * t78),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t39, t918, t909 * t221)
-                + math::mul_add(t78, t922, t914 * t176)),
+            * (F::mul_add(t39, t918, t909 * t221) + F::mul_add(t78, t922, t914 * t176)),
     )
-        + (math::mul_add(
-            math::mul_add(t909, t55, t914 * t84),
+        + (F::mul_add(
+            F::mul_add(t909, t55, t914 * t84),
             v_d[9],
             phi_d[9]
-                * (math::mul_add(t55, t918, t909 * t219)
-                    + math::mul_add(t84, t922, t914 * t174)),
+                * (F::mul_add(t55, t918, t909 * t219)
+                    + F::mul_add(t84, t922, t914 * t174)),
         )
-            + math::mul_add(
-                math::mul_add(t909, t52, t914 * t81),
+            + F::mul_add(
+                F::mul_add(t909, t52, t914 * t81),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t52, t918, t909 * t220)
-                        + math::mul_add(t81, t922, t914 * t175)),
+                    * (F::mul_add(t52, t918, t909 * t220)
+                        + F::mul_add(t81, t922, t914 * t175)),
             ))
-        - math::mul_add(
+        - F::mul_add(
             0.5
-                * (math::mul_add(t908, t52, t913 * t81)
-                    + math::mul_add(t923, t55, t924 * t84)),
+                * (F::mul_add(t908, t52, t913 * t81)
+                    + F::mul_add(t923, t55, t924 * t84)),
             v_d[12],
             phi_d[12]
                 * (0.5
-                    * (math::mul_add(t52, t917, t908 * t220)
-                        + math::mul_add(t81, t921, t913 * t175)
-                        + (math::mul_add(t55, t339 + (t337 - t335), t923 * t219)
-                            + math::mul_add(t84, t347 + (t345 - t344), t924 * t174)))),
+                    * (F::mul_add(t52, t917, t908 * t220)
+                        + F::mul_add(t81, t921, t913 * t175)
+                        + (F::mul_add(t55, t339 + (t337 - t335), t923 * t219)
+                            + F::mul_add(t84, t347 + (t345 - t344), t924 * t174)))),
         ));
     djd[22][9] = t925;
-    let t926 = math::mul_add(t235, t582, t240 * t583);
-    let t927 = math::mul_add(t225, t582, t18 * t583);
-    let t928 = math::mul_add(t19, t927, t20 * t926);
-    let t929 = math::add_mul(math::mul_add(45.0, t582, 20.0 * t926), 15.0, t928);
-    let t930 = math::mul_add(t235, t588, t240 * t589);
-    let t931 = math::mul_add(t225, t588, t18 * t589);
-    let t932 = math::mul_add(t19, t931, t20 * t930);
-    let t933 = math::add_mul(math::mul_add(45.0, t588, 20.0 * t930), 15.0, t932);
-    let t934 = math::sub_mul(t235 * t594, t582, t310)
-        + math::mul_add(t583, t308, t240 * t595);
-    let t935 = math::mul_add(
+    let t926 = F::mul_add(t235, t582, t240 * t583);
+    let t927 = F::mul_add(t225, t582, t18 * t583);
+    let t928 = F::mul_add(t19, t927, t20 * t926);
+    let t929 = F::add_mul(F::mul_add(45.0, t582, 20.0 * t926), 15.0, t928);
+    let t930 = F::mul_add(t235, t588, t240 * t589);
+    let t931 = F::mul_add(t225, t588, t18 * t589);
+    let t932 = F::mul_add(t19, t931, t20 * t930);
+    let t933 = F::add_mul(F::mul_add(45.0, t588, 20.0 * t930), 15.0, t932);
+    let t934 = F::sub_mul(t235 * t594, t582, t310) + F::mul_add(t583, t308, t240 * t595);
+    let t935 = F::mul_add(
         t927,
         t304,
-        t19
-            * (math::mul_add(t582, t286, t225 * t594)
-                + math::sub_mul(t18 * t595, t583, t300)),
-    ) + math::sub_mul(t20 * t934, t926, t314);
-    let t936 = math::add_mul(math::mul_add(45.0, t594, 20.0 * t934), 15.0, t935);
-    let t937 = math::sub_mul(t235 * t600, t588, t310)
-        + math::mul_add(t589, t308, t240 * t601);
-    let t938 = math::mul_add(
+        t19 * (F::mul_add(t582, t286, t225 * t594) + F::sub_mul(t18 * t595, t583, t300)),
+    ) + F::sub_mul(t20 * t934, t926, t314);
+    let t936 = F::add_mul(F::mul_add(45.0, t594, 20.0 * t934), 15.0, t935);
+    let t937 = F::sub_mul(t235 * t600, t588, t310) + F::mul_add(t589, t308, t240 * t601);
+    let t938 = F::mul_add(
         t931,
         t304,
-        t19
-            * (math::mul_add(t588, t286, t225 * t600)
-                + math::sub_mul(t18 * t601, t589, t300)),
-    ) + math::sub_mul(t20 * t937, t930, t314);
-    let t939 = math::add_mul(math::mul_add(45.0, t600, 20.0 * t937), 15.0, t938);
-    let t940 = math::mul_add(t238, t582, t263 * t583);
-    let t941 = math::mul_add(t238, t588, t263 * t589);
-    let t942 = -(math::mul_add(
-        math::mul_add(t929, t39, t933 * t78),
+        t19 * (F::mul_add(t588, t286, t225 * t600) + F::sub_mul(t18 * t601, t589, t300)),
+    ) + F::sub_mul(t20 * t937, t930, t314);
+    let t939 = F::add_mul(F::mul_add(45.0, t600, 20.0 * t937), 15.0, t938);
+    let t940 = F::mul_add(t238, t582, t263 * t583);
+    let t941 = F::mul_add(t238, t588, t263 * t589);
+    let t942 = -(F::mul_add(
+        F::mul_add(t929, t39, t933 * t78),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t39, t936, t929 * t221)
-                + math::mul_add(t78, t939, t933 * t176)),
+            * (F::mul_add(t39, t936, t929 * t221) + F::mul_add(t78, t939, t933 * t176)),
     )
-        + (math::mul_add(
-            math::mul_add(t929, t55, t933 * t84),
+        + (F::mul_add(
+            F::mul_add(t929, t55, t933 * t84),
             v_d[9],
             phi_d[9]
-                * (math::mul_add(t55, t936, t929 * t219)
-                    + math::mul_add(t84, t939, t933 * t174)),
+                * (F::mul_add(t55, t936, t929 * t219)
+                    + F::mul_add(t84, t939, t933 * t174)),
         )
-            + math::mul_add(
-                math::mul_add(t929, t52, t933 * t81),
+            + F::mul_add(
+                F::mul_add(t929, t52, t933 * t81),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t52, t936, t929 * t220)
-                        + math::mul_add(t81, t939, t933 * t175)),
+                    * (F::mul_add(t52, t936, t929 * t220)
+                        + F::mul_add(t81, t939, t933 * t175)),
             ))
-        - math::mul_add(
+        - F::mul_add(
             0.5
-                * (math::mul_add(t928, t52, t932 * t81)
-                    + math::mul_add(t940, t55, t941 * t84)),
+                * (F::mul_add(t928, t52, t932 * t81)
+                    + F::mul_add(t940, t55, t941 * t84)),
             v_d[12],
             phi_d[12]
                 * (0.5
-                    * (math::mul_add(t52, t935, t928 * t220)
-                        + math::mul_add(t81, t938, t932 * t175)
-                        + (math::mul_add(
+                    * (F::mul_add(t52, t935, t928 * t220)
+                        + F::mul_add(t81, t938, t932 * t175)
+                        + (F::mul_add(
                             t55,
-                            math::sub_mul(t238 * t594, t582, t305)
-                                + math::mul_add(t583, t336, t263 * t595),
+                            F::sub_mul(t238 * t594, t582, t305)
+                                + F::mul_add(t583, t336, t263 * t595),
                             t940 * t219,
                         )
-                            + math::mul_add(
+                            + F::mul_add(
                                 t84,
-                                math::sub_mul(t238 * t600, t588, t305)
-                                    + math::mul_add(t589, t336, t263 * t601),
+                                F::sub_mul(t238 * t600, t588, t305)
+                                    + F::mul_add(t589, t336, t263 * t601),
                                 t941 * t174,
                             )))),
         ));
     djd[23][9] = t942;
-    let t943 = math::mul_add(t583, t641, math::sub_mul(t582 * t642, t245, t643));
-    let t944 = math::sub_mul(math::sub_mul(t245 * t638, t17, t582), t583, t637);
-    let t945 = math::mul_add(t585, t640, t19 * t944)
-        + math::sub_mul(t20 * t943, t584, t645);
-    let t946 = math::mul_add(20.0, t943, 15.0 * t945);
-    let t947 = math::mul_add(t589, t641, math::sub_mul(t588 * t642, t223, t643));
-    let t948 = math::sub_mul(math::sub_mul(t223 * t638, t17, t588), t589, t637);
-    let t949 = math::mul_add(t591, t640, t19 * t948)
-        + math::sub_mul(t20 * t947, t590, t645);
-    let t950 = math::mul_add(20.0, t947, 15.0 * t949);
-    let t951 = math::mul_add(t641, t595, t583 * t661)
-        + (math::sub_mul(t642 * t594, t582, t662)
-            - math::sub_mul(t245 * t663, t643, t317));
-    let t952 = math::sub_mul(t640 * t597, t585, t660)
-        + math::sub_mul(
+    let t943 = F::mul_add(t583, t641, F::sub_mul(t582 * t642, t245, t643));
+    let t944 = F::sub_mul(F::sub_mul(t245 * t638, t17, t582), t583, t637);
+    let t945 = F::mul_add(t585, t640, t19 * t944) + F::sub_mul(t20 * t943, t584, t645);
+    let t946 = F::mul_add(20.0, t943, 15.0 * t945);
+    let t947 = F::mul_add(t589, t641, F::sub_mul(t588 * t642, t223, t643));
+    let t948 = F::sub_mul(F::sub_mul(t223 * t638, t17, t588), t589, t637);
+    let t949 = F::mul_add(t591, t640, t19 * t948) + F::sub_mul(t20 * t947, t590, t645);
+    let t950 = F::mul_add(20.0, t947, 15.0 * t949);
+    let t951 = F::mul_add(t641, t595, t583 * t661)
+        + (F::sub_mul(t642 * t594, t582, t662) - F::sub_mul(t245 * t663, t643, t317));
+    let t952 = F::sub_mul(t640 * t597, t585, t660)
+        + F::sub_mul(
             t944 * t304,
             t19,
-            math::sub_mul(t637 * t595, t583, t658)
-                + (math::mul_add(t582, t285, t17 * t594)
-                    + math::mul_add(t638, t317, t245 * t657)),
-        )
-        + (math::sub_mul(t20 * t951, t943, t314)
-            - math::mul_add(t645, t596, t584 * t665));
-    let t953 = math::mul_add(20.0, t951, 15.0 * t952);
-    let t954 = math::mul_add(t641, t601, t589 * t661)
-        + (math::sub_mul(t642 * t600, t588, t662)
-            - math::sub_mul(t223 * t663, t643, t290));
-    let t955 = math::sub_mul(t640 * t603, t591, t660)
-        + math::sub_mul(
+            F::sub_mul(t637 * t595, t583, t658)
+                + (F::mul_add(t582, t285, t17 * t594)
+                    + F::mul_add(t638, t317, t245 * t657)),
+        ) + (F::sub_mul(t20 * t951, t943, t314) - F::mul_add(t645, t596, t584 * t665));
+    let t953 = F::mul_add(20.0, t951, 15.0 * t952);
+    let t954 = F::mul_add(t641, t601, t589 * t661)
+        + (F::sub_mul(t642 * t600, t588, t662) - F::sub_mul(t223 * t663, t643, t290));
+    let t955 = F::sub_mul(t640 * t603, t591, t660)
+        + F::sub_mul(
             t948 * t304,
             t19,
-            math::sub_mul(t637 * t601, t589, t658)
-                + (math::mul_add(t588, t285, t17 * t600)
-                    + math::mul_add(t638, t290, t223 * t657)),
-        )
-        + (math::sub_mul(t20 * t954, t947, t314)
-            - math::mul_add(t645, t602, t590 * t665));
-    let t956 = math::mul_add(20.0, t954, 15.0 * t955);
-    let t957 = math::mul_add(t583, t643, math::sub_mul(t582 * t650, t245, t651));
-    let t958 = math::mul_add(t589, t643, math::sub_mul(t588 * t650, t223, t651));
-    let t959 = -(math::mul_add(
-        math::mul_add(t946, t39, t950 * t78),
+            F::sub_mul(t637 * t601, t589, t658)
+                + (F::mul_add(t588, t285, t17 * t600)
+                    + F::mul_add(t638, t290, t223 * t657)),
+        ) + (F::sub_mul(t20 * t954, t947, t314) - F::mul_add(t645, t602, t590 * t665));
+    let t956 = F::mul_add(20.0, t954, 15.0 * t955);
+    let t957 = F::mul_add(t583, t643, F::sub_mul(t582 * t650, t245, t651));
+    let t958 = F::mul_add(t589, t643, F::sub_mul(t588 * t650, t223, t651));
+    let t959 = -(F::mul_add(
+        F::mul_add(t946, t39, t950 * t78),
         v_d[11],
         phi_d[11]
-            * (math::mul_add(t39, t953, t946 * t221)
-                + math::mul_add(t78, t956, t950 * t176)),
+            * (F::mul_add(t39, t953, t946 * t221) + F::mul_add(t78, t956, t950 * t176)),
     )
-        + (math::mul_add(
-            math::mul_add(t946, t55, t950 * t84),
+        + (F::mul_add(
+            F::mul_add(t946, t55, t950 * t84),
             v_d[9],
             phi_d[9]
-                * (math::mul_add(t55, t953, t946 * t219)
-                    + math::mul_add(t84, t956, t950 * t174)),
+                * (F::mul_add(t55, t953, t946 * t219)
+                    + F::mul_add(t84, t956, t950 * t174)),
         )
-            + math::mul_add(
-                math::mul_add(t946, t52, t950 * t81),
+            + F::mul_add(
+                F::mul_add(t946, t52, t950 * t81),
                 v_d[10],
                 phi_d[10]
-                    * (math::mul_add(t52, t953, t946 * t220)
-                        + math::mul_add(t81, t956, t950 * t175)),
+                    * (F::mul_add(t52, t953, t946 * t220)
+                        + F::mul_add(t81, t956, t950 * t175)),
             ))
-        - math::mul_add(
+        - F::mul_add(
             0.5
-                * (math::mul_add(t945, t52, t949 * t81)
-                    + math::mul_add(t957, t55, t958 * t84)),
+                * (F::mul_add(t945, t52, t949 * t81)
+                    + F::mul_add(t957, t55, t958 * t84)),
             v_d[12],
             phi_d[12]
                 * (0.5
-                    * (math::mul_add(t52, t952, t945 * t220)
-                        + math::mul_add(t81, t955, t949 * t175)
-                        + (math::mul_add(
+                    * (F::mul_add(t52, t952, t945 * t220)
+                        + F::mul_add(t81, t955, t949 * t175)
+                        + (F::mul_add(
                             t55,
-                            math::mul_add(t643, t595, t583 * t663)
-                                + (math::sub_mul(t650 * t594, t582, t670)
-                                    - math::sub_mul(t245 * t671, t651, t317)),
+                            F::mul_add(t643, t595, t583 * t663)
+                                + (F::sub_mul(t650 * t594, t582, t670)
+                                    - F::sub_mul(t245 * t671, t651, t317)),
                             t957 * t219,
                         )
-                            + math::mul_add(
+                            + F::mul_add(
                                 t84,
-                                math::mul_add(t643, t601, t589 * t663)
-                                    + (math::sub_mul(t650 * t600, t588, t670)
-                                        - math::sub_mul(t223 * t671, t651, t290)),
+                                F::mul_add(t643, t601, t589 * t663)
+                                    + (F::sub_mul(t650 * t600, t588, t670)
+                                        - F::sub_mul(t223 * t671, t651, t290)),
                                 t958 * t174,
                             )))),
         ));
@@ -8504,235 +8113,215 @@ fn kernel_directional_origin(
     djd[3][10] = t636;
     djd[4][10] = t785;
     djd[5][10] = t868;
-    let t960 = math::mul_add(t55, t633, t631 * t219)
-        + (math::mul_add(t152, t784, t634 * t108)
-            + math::mul_add(t84, t635, t632 * t174));
+    let t960 = F::mul_add(t55, t633, t631 * t219)
+        + (F::mul_add(t152, t784, t634 * t108) + F::mul_add(t84, t635, t632 * t174));
     djd[9][10] = t960;
-    let t961 = math::mul_add(t52, t633, t631 * t220)
-        + (math::mul_add(t149, t784, t634 * t109)
-            + math::mul_add(t81, t635, t632 * t175));
+    let t961 = F::mul_add(t52, t633, t631 * t220)
+        + (F::mul_add(t149, t784, t634 * t109) + F::mul_add(t81, t635, t632 * t175));
     djd[10][10] = t961;
-    let t962 = math::mul_add(t39, t633, t631 * t221)
-        + (math::mul_add(t140, t784, t634 * t110)
-            + math::mul_add(t78, t635, t632 * t176));
+    let t962 = F::mul_add(t39, t633, t631 * t221)
+        + (F::mul_add(t140, t784, t634 * t110) + F::mul_add(t78, t635, t632 * t176));
     djd[11][10] = t962;
-    let t963 = math::mul_add(t52, t621, t613 * t220)
-        + (math::mul_add(t149, t782, t624 * t109)
-            + math::mul_add(t81, t627, t616 * t175))
-        + (math::mul_add(t55, t628, t617 * t219)
-            + (math::sub_mul(t629 * t108, t152, t783)
-                + math::mul_add(t84, t630, t618 * t174)));
+    let t963 = F::mul_add(t52, t621, t613 * t220)
+        + (F::mul_add(t149, t782, t624 * t109) + F::mul_add(t81, t627, t616 * t175))
+        + (F::mul_add(t55, t628, t617 * t219)
+            + (F::sub_mul(t629 * t108, t152, t783)
+                + F::mul_add(t84, t630, t618 * t174)));
     let t964 = -(0.5 * t963);
     djd[12][10] = t964;
     djd[17][10] = 0.0;
     djd[22][10] = t942;
     let t965 = t247 - t251;
     let t966 = t253 - t255;
-    let t967 = math::mul_add(t19, t965, t20 * t966);
+    let t967 = F::mul_add(t19, t965, t20 * t966);
     let t968 = t226 - t232;
     let t969 = t236 - t241;
-    let t970 = math::mul_add(t19, t968, t20 * t969);
+    let t970 = F::mul_add(t19, t968, t20 * t969);
     let t971 = t267 - t269;
     let t972 = t259 - t264;
     let t973 = t327 + t329;
-    let t974 = math::mul_add(t965, t304, t19 * (t319 - t323))
-        - math::mul_add(t966, t314, t20 * t973);
+    let t974 = F::mul_add(t965, t304, t19 * (t319 - t323))
+        - F::mul_add(t966, t314, t20 * t973);
     let t975 = t309 + t312;
-    let t976 = math::mul_add(t968, t304, t19 * (t293 - t301))
-        - math::mul_add(t969, t314, t20 * t975);
-    let t977 = math::add_mul(math::add_mul(t364, 20.0, t966), 15.0, t967);
-    let t978 = math::add_mul(math::add_mul(t355, 20.0, t969), 15.0, t970);
+    let t976 = F::mul_add(t968, t304, t19 * (t293 - t301))
+        - F::mul_add(t969, t314, t20 * t975);
+    let t977 = F::add_mul(F::add_mul(t364, 20.0, t966), 15.0, t967);
+    let t978 = F::add_mul(F::add_mul(t355, 20.0, t969), 15.0, t970);
     let t979 = t359 + (t357 + t358);
-    let t980 = math::mul_sub(15.0, t974, math::add_mul(t367, 20.0, t973));
-    let t981 = math::mul_sub(15.0, t976, math::add_mul(t373, 20.0, t975));
-    let t982 = -(math::mul_add(
+    let t980 = F::mul_sub(15.0, t974, F::add_mul(t367, 20.0, t973));
+    let t981 = F::mul_sub(15.0, t976, F::add_mul(t373, 20.0, t975));
+    let t982 = -(F::mul_add(
         0.5
-            * (math::mul_add(t967, t52, math::mul_sub(t970, t81, t681))
-                + math::mul_add(t971, t55, math::mul_sub(t972, t84, t682))),
+            * (F::mul_add(t967, t52, F::mul_sub(t970, t81, t681))
+                + F::mul_add(t971, t55, F::mul_sub(t972, t84, t682))),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t52, t974, t967 * t220)
-                    + (math::mul_add(t81, t976, t970 * t175)
-                        - math::add_mul(t691, t276, t109))
-                    + (math::sub_mul(t971 * t219, t55, t337 + t339)
-                        + (math::sub_mul(t972 * t174, t84, t345 + t347)
-                            - math::add_mul(t700, t351, t108))))),
+                * (F::mul_add(t52, t974, t967 * t220)
+                    + (F::mul_add(t81, t976, t970 * t175) - F::add_mul(t691, t276, t109))
+                    + (F::sub_mul(t971 * t219, t55, t337 + t339)
+                        + (F::sub_mul(t972 * t174, t84, t345 + t347)
+                            - F::add_mul(t700, t351, t108))))),
     )
-        - (math::mul_add(
-            math::mul_add(t977, t39, math::sub_mul(t978 * t78, t979, t140)),
+        - (F::mul_add(
+            F::mul_add(t977, t39, F::sub_mul(t978 * t78, t979, t140)),
             v_d[11],
             phi_d[11]
-                * (math::mul_add(t39, t980, t977 * t221)
-                    + (math::mul_add(t78, t981, t978 * t176)
-                        - math::mul_add(t140, t494, t979 * t110))),
+                * (F::mul_add(t39, t980, t977 * t221)
+                    + (F::mul_add(t78, t981, t978 * t176)
+                        - F::mul_add(t140, t494, t979 * t110))),
         )
-            + (math::mul_add(
-                math::mul_add(t977, t55, math::sub_mul(t978 * t84, t979, t152)),
+            + (F::mul_add(
+                F::mul_add(t977, t55, F::sub_mul(t978 * t84, t979, t152)),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t55, t980, t977 * t219)
-                        + (math::mul_add(t84, t981, t978 * t174)
-                            - math::mul_add(t152, t494, t979 * t108))),
+                    * (F::mul_add(t55, t980, t977 * t219)
+                        + (F::mul_add(t84, t981, t978 * t174)
+                            - F::mul_add(t152, t494, t979 * t108))),
             )
-                + math::mul_add(
-                    math::mul_add(t977, t52, math::sub_mul(t978 * t81, t979, t149)),
+                + F::mul_add(
+                    F::mul_add(t977, t52, F::sub_mul(t978 * t81, t979, t149)),
                     v_d[10],
                     phi_d[10]
-                        * (math::mul_add(t52, t980, t977 * t220)
-                            + (math::mul_add(t81, t981, t978 * t175)
-                                - math::mul_add(t149, t494, t979 * t109))),
+                        * (F::mul_add(t52, t980, t977 * t220)
+                            + (F::mul_add(t81, t981, t978 * t175)
+                                - F::mul_add(t149, t494, t979 * t109))),
                 ))));
     djd[23][10] = t982;
-    let t983 = math::sub_mul(t250 * t637, t246, t17);
-    let t984 = math::sub_mul(t246 * t642, t250, t641);
-    let t985 = math::mul_add(t611, t640, t19 * t983)
-        + math::sub_mul(t20 * t984, t612, t645);
-    let t986 = math::mul_add(t15, t17, t16 * t637);
-    let t987 = math::mul_add(t15, t642, t16 * t641);
-    let t988 = math::mul_add(t622, t640, t19 * t986)
-        - math::mul_add(t623, t645, t20 * t987);
-    let t989 = math::sub_mul(t231 * t637, t224, t17);
-    let t990 = math::sub_mul(t224 * t642, t231, t641);
-    let t991 = math::mul_add(t614, t640, t19 * t989)
-        + math::sub_mul(t20 * t990, t615, t645);
-    let t992 = math::sub_mul(t246 * t650, t250, t643);
-    let t993 = math::sub_mul(t224 * t650, t231, t643);
-    let t994 = math::mul_add(t15, t650, t16 * t643);
-    let t995 = math::mul_add(t641, t322, t250 * t661)
-        + math::mul_add(t642, t318, t246 * t662);
-    let t996 = math::sub_mul(t640 * t619, t611, t660)
-        + math::mul_add(
+    let t983 = F::sub_mul(t250 * t637, t246, t17);
+    let t984 = F::sub_mul(t246 * t642, t250, t641);
+    let t985 = F::mul_add(t611, t640, t19 * t983) + F::sub_mul(t20 * t984, t612, t645);
+    let t986 = F::mul_add(t15, t17, t16 * t637);
+    let t987 = F::mul_add(t15, t642, t16 * t641);
+    let t988 = F::mul_add(t622, t640, t19 * t986) - F::mul_add(t623, t645, t20 * t987);
+    let t989 = F::sub_mul(t231 * t637, t224, t17);
+    let t990 = F::sub_mul(t224 * t642, t231, t641);
+    let t991 = F::mul_add(t614, t640, t19 * t989) + F::sub_mul(t20 * t990, t615, t645);
+    let t992 = F::sub_mul(t246 * t650, t250, t643);
+    let t993 = F::sub_mul(t224 * t650, t231, t643);
+    let t994 = F::mul_add(t15, t650, t16 * t643);
+    let t995 = F::mul_add(t641, t322, t250 * t661) + F::mul_add(t642, t318, t246 * t662);
+    let t996 = F::sub_mul(t640 * t619, t611, t660)
+        + F::mul_add(
             t983,
             t304,
             t19
-                * (math::sub_mul(t637 * t322, t250, t658)
-                    - math::sub_mul(t246 * t285, t17, t318)),
-        )
-        - (math::mul_add(t645, t620, t612 * t665)
-            + math::mul_add(t984, t314, t20 * t995));
-    let t997 = math::sub_mul(t642 * t298, t15, t662)
-        + math::sub_mul(t16 * t661, t641, t291);
-    let t998 = math::sub_mul(t640 * t780, t622, t660)
-        + math::mul_add(
+                * (F::sub_mul(t637 * t322, t250, t658)
+                    - F::sub_mul(t246 * t285, t17, t318)),
+        ) - (F::mul_add(t645, t620, t612 * t665) + F::mul_add(t984, t314, t20 * t995));
+    let t997 = F::sub_mul(t642 * t298, t15, t662) + F::sub_mul(t16 * t661, t641, t291);
+    let t998 = F::sub_mul(t640 * t780, t622, t660)
+        + F::mul_add(
             t986,
             t304,
             t19
-                * (math::mul_add(t17, t298, t15 * t285)
-                    - math::mul_add(t637, t291, t16 * t658)),
-        )
-        - (math::sub_mul(t623 * t665, t645, t781)
-            + math::sub_mul(t20 * t997, t987, t314));
-    let t999 = math::mul_add(t641, t299, t231 * t661)
-        + math::mul_add(t642, t292, t224 * t662);
-    let t1000 = math::sub_mul(t640 * t625, t614, t660)
-        + math::mul_add(
+                * (F::mul_add(t17, t298, t15 * t285)
+                    - F::mul_add(t637, t291, t16 * t658)),
+        ) - (F::sub_mul(t623 * t665, t645, t781) + F::sub_mul(t20 * t997, t987, t314));
+    let t999 = F::mul_add(t641, t299, t231 * t661) + F::mul_add(t642, t292, t224 * t662);
+    let t1000 = F::sub_mul(t640 * t625, t614, t660)
+        + F::mul_add(
             t989,
             t304,
             t19
-                * (math::sub_mul(t637 * t299, t231, t658)
-                    - math::sub_mul(t224 * t285, t17, t292)),
-        )
-        - (math::mul_add(t645, t626, t615 * t665)
-            + math::mul_add(t990, t314, t20 * t999));
-    let t1001 = math::mul_add(20.0, t984, 15.0 * t985);
-    let t1002 = math::sub_mul(15.0 * t988, 20.0, t987);
-    let t1003 = math::mul_add(20.0, t990, 15.0 * t991);
-    let t1004 = math::sub_mul(15.0 * t996, 20.0, t995);
-    let t1005 = math::sub_mul(15.0 * t998, 20.0, t997);
-    let t1006 = math::sub_mul(15.0 * t1000, 20.0, t999);
-    let t1007 = -(math::mul_add(
+                * (F::sub_mul(t637 * t299, t231, t658)
+                    - F::sub_mul(t224 * t285, t17, t292)),
+        ) - (F::mul_add(t645, t626, t615 * t665) + F::mul_add(t990, t314, t20 * t999));
+    let t1001 = F::mul_add(20.0, t984, 15.0 * t985);
+    let t1002 = F::sub_mul(15.0 * t988, 20.0, t987);
+    let t1003 = F::mul_add(20.0, t990, 15.0 * t991);
+    let t1004 = F::sub_mul(15.0 * t996, 20.0, t995);
+    let t1005 = F::sub_mul(15.0 * t998, 20.0, t997);
+    let t1006 = F::sub_mul(15.0 * t1000, 20.0, t999);
+    let t1007 = -(F::mul_add(
         0.5
-            * (math::mul_add(t985, t52, math::mul_add(t988, t149, t991 * t81))
-                + math::mul_add(t992, t55, math::sub_mul(t993 * t84, t994, t152))),
+            * (F::mul_add(t985, t52, F::mul_add(t988, t149, t991 * t81))
+                + F::mul_add(t992, t55, F::sub_mul(t993 * t84, t994, t152))),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t52, t996, t985 * t220)
-                    + (math::mul_add(t149, t998, t988 * t109)
-                        + math::mul_add(t81, t1000, t991 * t175))
-                    + (math::sub_mul(
+                * (F::mul_add(t52, t996, t985 * t220)
+                    + (F::mul_add(t149, t998, t988 * t109)
+                        + F::mul_add(t81, t1000, t991 * t175))
+                    + (F::sub_mul(
                         t992 * t219,
                         t55,
-                        math::mul_add(t643, t322, t250 * t663)
-                            + math::mul_add(t650, t318, t246 * t670),
+                        F::mul_add(t643, t322, t250 * t663)
+                            + F::mul_add(t650, t318, t246 * t670),
                     )
-                        + (math::sub_mul(
+                        + (F::sub_mul(
                             t993 * t174,
                             t84,
-                            math::mul_add(t643, t299, t231 * t663)
-                                + math::mul_add(t650, t292, t224 * t670),
+                            F::mul_add(t643, t299, t231 * t663)
+                                + F::mul_add(t650, t292, t224 * t670),
                         )
-                            - math::mul_add(
+                            - F::mul_add(
                                 t152,
-                                math::sub_mul(t650 * t298, t15, t670)
-                                    + math::sub_mul(t16 * t663, t643, t291),
+                                F::sub_mul(t650 * t298, t15, t670)
+                                    + F::sub_mul(t16 * t663, t643, t291),
                                 t994 * t108,
                             ))))),
     )
-        - (math::mul_add(
-            math::mul_add(t1001, t39, math::mul_add(t1002, t140, t1003 * t78)),
+        - (F::mul_add(
+            F::mul_add(t1001, t39, F::mul_add(t1002, t140, t1003 * t78)),
             v_d[11],
             phi_d[11]
-                * (math::mul_add(t39, t1004, t1001 * t221)
-                    + (math::mul_add(t140, t1005, t1002 * t110)
-                        + math::mul_add(t78, t1006, t1003 * t176))),
+                * (F::mul_add(t39, t1004, t1001 * t221)
+                    + (F::mul_add(t140, t1005, t1002 * t110)
+                        + F::mul_add(t78, t1006, t1003 * t176))),
         )
-            + (math::mul_add(
-                math::mul_add(t1001, t55, math::mul_add(t1002, t152, t1003 * t84)),
+            + (F::mul_add(
+                F::mul_add(t1001, t55, F::mul_add(t1002, t152, t1003 * t84)),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t55, t1004, t1001 * t219)
-                        + (math::mul_add(t152, t1005, t1002 * t108)
-                            + math::mul_add(t84, t1006, t1003 * t174))),
+                    * (F::mul_add(t55, t1004, t1001 * t219)
+                        + (F::mul_add(t152, t1005, t1002 * t108)
+                            + F::mul_add(t84, t1006, t1003 * t174))),
             )
-                + math::mul_add(
-                    math::mul_add(t1001, t52, math::mul_add(t1002, t149, t1003 * t81)),
+                + F::mul_add(
+                    F::mul_add(t1001, t52, F::mul_add(t1002, t149, t1003 * t81)),
                     v_d[10],
                     phi_d[10]
-                        * (math::mul_add(t52, t1004, t1001 * t220)
-                            + (math::mul_add(t149, t1005, t1002 * t109)
-                                + math::mul_add(t81, t1006, t1003 * t175))),
+                        * (F::mul_add(t52, t1004, t1001 * t220)
+                            + (F::mul_add(t149, t1005, t1002 * t109)
+                                + F::mul_add(t81, t1006, t1003 * t175))),
                 ))));
     djd[24][10] = t1007;
     djd[3][11] = t680;
     djd[4][11] = t791;
     djd[5][11] = t869;
-    let t1008 = math::mul_add(t55, t677, t675 * t219)
-        + (math::mul_add(t84, t678, t676 * t174)
-            - math::mul_add(t152, t790, t679 * t108));
+    let t1008 = F::mul_add(t55, t677, t675 * t219)
+        + (F::mul_add(t84, t678, t676 * t174) - F::mul_add(t152, t790, t679 * t108));
     let t1009 = -t1008;
     djd[9][11] = t1009;
-    let t1010 = math::mul_add(t52, t677, t675 * t220)
-        + (math::mul_add(t81, t678, t676 * t175)
-            - math::mul_add(t149, t790, t679 * t109));
+    let t1010 = F::mul_add(t52, t677, t675 * t220)
+        + (F::mul_add(t81, t678, t676 * t175) - F::mul_add(t149, t790, t679 * t109));
     let t1011 = -t1010;
     djd[10][11] = t1011;
-    let t1012 = math::mul_add(t39, t677, t675 * t221)
-        + (math::mul_add(t78, t678, t676 * t176)
-            - math::mul_add(t140, t790, t679 * t110));
+    let t1012 = F::mul_add(t39, t677, t675 * t221)
+        + (F::mul_add(t78, t678, t676 * t176) - F::mul_add(t140, t790, t679 * t110));
     let t1013 = -t1012;
     djd[11][11] = t1013;
-    let t1014 = math::mul_add(t149, t788, t656 * t109)
-        - math::mul_add(t81, t666, t646 * t175) - math::mul_add(t52, t669, t649 * t220)
-        + (math::mul_add(t55, t672, t652 * t219)
-            + (math::sub_mul(t673 * t108, t152, t789)
-                + math::mul_add(t84, t674, t653 * t174)));
+    let t1014 = F::mul_add(t149, t788, t656 * t109) - F::mul_add(t81, t666, t646 * t175)
+        - F::mul_add(t52, t669, t649 * t220)
+        + (F::mul_add(t55, t672, t652 * t219)
+            + (F::sub_mul(t673 * t108, t152, t789)
+                + F::mul_add(t84, t674, t653 * t174)));
     let t1015 = -(0.5 * t1014);
     djd[12][11] = t1015;
     djd[18][11] = 0.0;
     djd[22][11] = t959;
     djd[23][11] = t1007;
-    let t1016 = math::mul_add(t246, t237, math::mul_sub(t248, t260, t269));
-    let t1017 = math::mul_add(t224, t237, math::mul_sub(t228, t260, t264));
-    let t1018 = math::add_mul(t350, t15, t237);
+    let t1016 = F::mul_add(t246, t237, F::mul_sub(t248, t260, t269));
+    let t1017 = F::mul_add(t224, t237, F::mul_sub(t228, t260, t264));
+    let t1018 = F::add_mul(t350, t15, t237);
     let t1019 = 0.25 * t19;
-    let t1020 = math::add_mul(t274, t15, t234);
+    let t1020 = F::add_mul(t274, t15, t234);
     let t1021 = 0.25 * t20;
-    let t1022 = math::sub_mul(
-        math::sub_mul(
-            math::add_mul(
-                math::sub_mul(math::mul_sub(t640 * t654, 2.0, t273), t272, t1019),
+    let t1022 = F::sub_mul(
+        F::sub_mul(
+            F::add_mul(
+                F::sub_mul(F::mul_sub(t640 * t654, 2.0, t273), t272, t1019),
                 t645 * t655,
                 (-2.0),
             ),
@@ -8742,11 +8331,11 @@ fn kernel_directional_origin(
         t275,
         t1021,
     );
-    let t1023 = math::mul_add(t224, t234, math::mul_sub(t228, t237, t241));
-    let t1024 = math::sub_mul(
-        math::sub_mul(
-            math::sub_mul(
-                math::sub_mul(math::add_mul(t912, t640 * t639, 2.0), t233, t1019),
+    let t1023 = F::mul_add(t224, t234, F::mul_sub(t228, t237, t241));
+    let t1024 = F::sub_mul(
+        F::sub_mul(
+            F::sub_mul(
+                F::sub_mul(F::add_mul(t912, t640 * t639, 2.0), t233, t1019),
                 t645 * t644,
                 (-2.0),
             ),
@@ -8756,11 +8345,11 @@ fn kernel_directional_origin(
         t242,
         t1021,
     );
-    let t1025 = math::mul_add(t246, t234, math::mul_sub(t248, t237, t255));
-    let t1026 = math::sub_mul(
-        math::sub_mul(
-            math::sub_mul(
-                math::sub_mul(math::add_mul(t907, t647 * t640, 2.0), t252, t1019),
+    let t1025 = F::mul_add(t246, t234, F::mul_sub(t248, t237, t255));
+    let t1026 = F::sub_mul(
+        F::sub_mul(
+            F::sub_mul(
+                F::sub_mul(F::add_mul(t907, t647 * t640, 2.0), t252, t1019),
                 t648 * t645,
                 (-2.0),
             ),
@@ -8772,23 +8361,19 @@ fn kernel_directional_origin(
     );
     let t1027 = 0.25 * t314;
     let t1028 = 0.25 * t304;
-    let t1029 = t466 + math::mul_sub(t234, t298, t467);
-    let t1030 = math::mul_add(
+    let t1029 = t466 + F::mul_sub(t234, t298, t467);
+    let t1030 = F::mul_add(
         t275,
         t1027,
-        math::sub_mul(
-            math::sub_mul(
-                math::mul_add(
+        F::sub_mul(
+            F::sub_mul(
+                F::mul_add(
                     t1020,
                     t314,
-                    math::add_mul(
-                        math::sub_mul(
-                            math::sub_mul(
-                                math::mul_sub(
-                                    2.0,
-                                    math::sub_mul(t640 * t786, t654, t660),
-                                    t465,
-                                ),
+                    F::add_mul(
+                        F::sub_mul(
+                            F::sub_mul(
+                                F::mul_sub(2.0, F::sub_mul(t640 * t786, t654, t660), t465),
                                 t1019,
                                 t464,
                             ),
@@ -8796,7 +8381,7 @@ fn kernel_directional_origin(
                             t1028,
                         ),
                         (-2.0),
-                        math::sub_mul(t655 * t665, t645, t787),
+                        F::sub_mul(t655 * t665, t645, t787),
                     ),
                 ),
                 t20,
@@ -8806,23 +8391,19 @@ fn kernel_directional_origin(
             t468,
         ),
     );
-    let t1031 = math::mul_sub(t237, t295, t306) - t309 - math::add_mul(t311, t234, t292);
-    let t1032 = math::mul_add(
+    let t1031 = F::mul_sub(t237, t295, t306) - t309 - F::add_mul(t311, t234, t292);
+    let t1032 = F::mul_add(
         t242,
         t1027,
-        math::sub_mul(
-            math::sub_mul(
-                math::mul_add(
+        F::sub_mul(
+            F::sub_mul(
+                F::mul_add(
                     t1023,
                     t314,
-                    math::sub_mul(
-                        math::sub_mul(
-                            math::sub_mul(
-                                math::add_mul(
-                                    t920,
-                                    2.0,
-                                    math::sub_mul(t640 * t659, t639, t660),
-                                ),
+                    F::sub_mul(
+                        F::sub_mul(
+                            F::sub_mul(
+                                F::add_mul(t920, 2.0, F::sub_mul(t640 * t659, t639, t660)),
                                 t1019,
                                 t302,
                             ),
@@ -8830,7 +8411,7 @@ fn kernel_directional_origin(
                             t1028,
                         ),
                         (-2.0),
-                        math::mul_add(t644, t665, t645 * t664),
+                        F::mul_add(t644, t665, t645 * t664),
                     ),
                 ),
                 t20,
@@ -8840,23 +8421,19 @@ fn kernel_directional_origin(
             t313,
         ),
     );
-    let t1033 = math::mul_sub(t237, t320, t325) - t327 - math::add_mul(t328, t234, t318);
-    let t1034 = math::mul_add(
+    let t1033 = F::mul_sub(t237, t320, t325) - t327 - F::add_mul(t328, t234, t318);
+    let t1034 = F::mul_add(
         t256,
         t1027,
-        math::sub_mul(
-            math::sub_mul(
-                math::mul_add(
+        F::sub_mul(
+            F::sub_mul(
+                F::mul_add(
                     t1025,
                     t314,
-                    math::sub_mul(
-                        math::sub_mul(
-                            math::sub_mul(
-                                math::add_mul(
-                                    t916,
-                                    2.0,
-                                    math::sub_mul(t640 * t667, t647, t660),
-                                ),
+                    F::sub_mul(
+                        F::sub_mul(
+                            F::sub_mul(
+                                F::add_mul(t916, 2.0, F::sub_mul(t640 * t667, t647, t660)),
                                 t1019,
                                 t324,
                             ),
@@ -8864,7 +8441,7 @@ fn kernel_directional_origin(
                             t1028,
                         ),
                         (-2.0),
-                        math::mul_add(t645, t668, t648 * t665),
+                        F::mul_add(t645, t668, t648 * t665),
                     ),
                 ),
                 t20,
@@ -8874,63 +8451,63 @@ fn kernel_directional_origin(
             t330,
         ),
     );
-    let t1035 = math::sub_mul(15.0 * t1026, 20.0, t1025);
-    let t1036 = math::sub_mul(15.0 * t1024, 20.0, t1023);
-    let t1037 = math::sub_mul(15.0 * t1022, 20.0, t1020);
-    let t1038 = math::sub_mul(15.0 * t1034, 20.0, t1033);
-    let t1039 = math::sub_mul(15.0 * t1032, 20.0, t1031);
-    let t1040 = math::sub_mul(15.0 * t1030, 20.0, t1029);
-    let t1041 = -(math::mul_add(
+    let t1035 = F::sub_mul(15.0 * t1026, 20.0, t1025);
+    let t1036 = F::sub_mul(15.0 * t1024, 20.0, t1023);
+    let t1037 = F::sub_mul(15.0 * t1022, 20.0, t1020);
+    let t1038 = F::sub_mul(15.0 * t1034, 20.0, t1033);
+    let t1039 = F::sub_mul(15.0 * t1032, 20.0, t1031);
+    let t1040 = F::sub_mul(15.0 * t1030, 20.0, t1029);
+    let t1041 = -(F::mul_add(
         0.5
-            * (math::mul_add(t1016, t55, math::sub_mul(t1017 * t84, t1018, t152))
-                + math::sub_mul(math::sub_mul(t149 * t1022, t81, t1024), t52, t1026)),
+            * (F::mul_add(t1016, t55, F::sub_mul(t1017 * t84, t1018, t152))
+                + F::sub_mul(F::sub_mul(t149 * t1022, t81, t1024), t52, t1026)),
         v_d[12],
         phi_d[12]
             * (0.5
-                * (math::mul_add(t1022, t109, t149 * t1030)
-                    - math::mul_add(t1024, t175, t81 * t1032)
-                    - math::mul_add(t1026, t220, t52 * t1034)
-                    + (math::mul_add(
+                * (F::mul_add(t1022, t109, t149 * t1030)
+                    - F::mul_add(t1024, t175, t81 * t1032)
+                    - F::mul_add(t1026, t220, t52 * t1034)
+                    + (F::mul_add(
                         t55,
-                        math::mul_sub(t260, t320, t334) - t337
-                            - math::add_mul(t338, t237, t318),
+                        F::mul_sub(t260, t320, t334) - t337
+                            - F::add_mul(t338, t237, t318),
                         t1016 * t219,
                     )
-                        + (math::mul_add(
+                        + (F::mul_add(
                             t84,
-                            math::mul_sub(t260, t295, t343) - t345
-                                - math::add_mul(t346, t237, t292),
+                            F::mul_sub(t260, t295, t343) - t345
+                                - F::add_mul(t346, t237, t292),
                             t1017 * t174,
                         )
-                            - math::mul_add(
+                            - F::mul_add(
                                 t152,
-                                t482 + math::mul_sub(t237, t298, t483),
+                                t482 + F::mul_sub(t237, t298, t483),
                                 t1018 * t108,
                             ))))),
     )
-        + (math::mul_add(
-            math::mul_add(t39, t1035, math::sub_mul(t78 * t1036, t140, t1037)),
+        + (F::mul_add(
+            F::mul_add(t39, t1035, F::sub_mul(t78 * t1036, t140, t1037)),
             v_d[11],
             phi_d[11]
-                * (math::mul_add(t1035, t221, t39 * t1038)
-                    + (math::mul_add(t1036, t176, t78 * t1039)
-                        - math::mul_add(t1037, t110, t140 * t1040))),
+                * (F::mul_add(t1035, t221, t39 * t1038)
+                    + (F::mul_add(t1036, t176, t78 * t1039)
+                        - F::mul_add(t1037, t110, t140 * t1040))),
         )
-            + (math::mul_add(
-                math::mul_add(t55, t1035, math::sub_mul(t84 * t1036, t152, t1037)),
+            + (F::mul_add(
+                F::mul_add(t55, t1035, F::sub_mul(t84 * t1036, t152, t1037)),
                 v_d[9],
                 phi_d[9]
-                    * (math::mul_add(t1035, t219, t55 * t1038)
-                        + (math::mul_add(t1036, t174, t84 * t1039)
-                            - math::mul_add(t1037, t108, t152 * t1040))),
+                    * (F::mul_add(t1035, t219, t55 * t1038)
+                        + (F::mul_add(t1036, t174, t84 * t1039)
+                            - F::mul_add(t1037, t108, t152 * t1040))),
             )
-                + math::mul_add(
-                    math::mul_add(t52, t1035, math::sub_mul(t81 * t1036, t149, t1037)),
+                + F::mul_add(
+                    F::mul_add(t52, t1035, F::sub_mul(t81 * t1036, t149, t1037)),
                     v_d[10],
                     phi_d[10]
-                        * (math::mul_add(t1035, t220, t52 * t1038)
-                            + (math::mul_add(t1036, t175, t81 * t1039)
-                                - math::mul_add(t1037, t109, t149 * t1040))),
+                        * (F::mul_add(t1035, t220, t52 * t1038)
+                            + (F::mul_add(t1036, t175, t81 * t1039)
+                                - F::mul_add(t1037, t109, t149 * t1040))),
                 ))));
     djd[24][11] = t1041;
     let t1042 = 5.0 * t105;
@@ -9105,7 +8682,7 @@ fn kernel_directional_origin(
     dji[10][23] = t1109;
     let t1110 = -v_i[10];
     dji[12][23] = t1110;
-    let t1111 = -math::mul_sub(0.5, v_i[12], v_d[24]);
+    let t1111 = -F::mul_sub(0.5, v_i[12], v_d[24]);
     dji[11][24] = t1111;
     let t1112 = -(0.5 * v_i[11]);
     dji[12][24] = t1112;

@@ -757,8 +757,45 @@ fn kernel_body<F: math::MulAdd>(
         ji[11][18] = phi_i[8];
     }
 }
-/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `djd[c][r]`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). 491 operations (184 add, 248 mul, 45 neg, 14 sin/cos).
+/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `djd[c][r]`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both, as `kernel`'s. 491 operations (184 add, 248 mul, 45 neg, 14 sin/cos).
 pub fn kernel_directional(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &ChartParams,
+    v_d: &[f64; N_D],
+    v_i: &[f64; N_I],
+    djd: &mut [[f64; N_D]; N_D],
+    dji: &mut [[f64; N_D]; N_I],
+) {
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "fma")))]
+    if math::fused_available() {
+        unsafe { kernel_directional_fma(phi_d, phi_i, chart, v_d, v_i, djd, dji) };
+        return;
+    }
+    kernel_directional_body::<math::Plain>(phi_d, phi_i, chart, v_d, v_i, djd, dji);
+}
+/// `kernel_directional` compiled for AVX2 + FMA, every sum of a single-use product
+/// one fused multiply-add.
+///
+/// # Safety
+///
+/// The CPU must have AVX2 and FMA.
+#[cfg(all(target_arch = "x86_64", not(target_feature = "fma")))]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn kernel_directional_fma(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &ChartParams,
+    v_d: &[f64; N_D],
+    v_i: &[f64; N_I],
+    djd: &mut [[f64; N_D]; N_D],
+    dji: &mut [[f64; N_D]; N_I],
+) {
+    kernel_directional_body::<math::Fused>(phi_d, phi_i, chart, v_d, v_i, djd, dji);
+}
+/// The body of `kernel_directional`, its multiply-adds by `F`.
+#[inline(always)]
+fn kernel_directional_body<F: math::MulAdd>(
     phi_d: &[f64; N_D],
     _phi_i: &[f64; N_I],
     _chart: &ChartParams,
@@ -783,10 +820,10 @@ pub fn kernel_directional(
     ]);
     let t19 = t5 * v_d[2];
     let t20 = t6 * v_d[2];
-    let t21 = -(math::sub_mul(t6 * v_d[6], phi_d[6], t19)
-        + (math::mul_add(phi_d[5], t20, t5 * v_d[5])
-            + (math::mul_add(phi_d[3], t20, t5 * v_d[3])
-                + math::sub_mul(t6 * v_d[4], phi_d[4], t19))));
+    let t21 = -(F::sub_mul(t6 * v_d[6], phi_d[6], t19)
+        + (F::mul_add(phi_d[5], t20, t5 * v_d[5])
+            + (F::mul_add(phi_d[3], t20, t5 * v_d[3])
+                + F::sub_mul(t6 * v_d[4], phi_d[4], t19))));
     djd[2][0] = t21;
     let t22 = -t19;
     djd[3][0] = t22;
@@ -794,10 +831,10 @@ pub fn kernel_directional(
     djd[4][0] = t23;
     djd[5][0] = t22;
     djd[6][0] = t23;
-    let t24 = math::sub_mul(t6 * v_d[5], phi_d[5], t19)
-        + (math::sub_mul(t6 * v_d[3], phi_d[3], t19)
-            - math::mul_add(phi_d[4], t20, t5 * v_d[4]))
-        - math::mul_add(phi_d[6], t20, t5 * v_d[6]);
+    let t24 = F::sub_mul(t6 * v_d[5], phi_d[5], t19)
+        + (F::sub_mul(t6 * v_d[3], phi_d[3], t19)
+            - F::mul_add(phi_d[4], t20, t5 * v_d[4]))
+        - F::mul_add(phi_d[6], t20, t5 * v_d[6]);
     djd[2][1] = t24;
     djd[3][1] = t20;
     djd[4][1] = t22;
@@ -809,70 +846,62 @@ pub fn kernel_directional(
     let t26 = t16 * v_d[17];
     let t27 = t13 * v_d[16];
     let t28 = t15 * v_d[17];
-    let t29 = math::sub_mul(t14 * t26, t15, t27) + math::sub_mul(t16 * t25, t13, t28);
+    let t29 = F::sub_mul(t14 * t26, t15, t27) + F::sub_mul(t16 * t25, t13, t28);
     let t30 = 50.0 * t29;
-    let t31 = math::sub_mul(t14 * t16, t13, t15);
+    let t31 = F::sub_mul(t14 * t16, t13, t15);
     let t32 = t18 * v_d[18];
-    let t33 = math::mul_add(t16, t27, t14 * t28) + math::mul_add(t15, t25, t13 * t26);
-    let t34 = math::mul_add(t14, t15, t13 * t16);
+    let t33 = F::mul_add(t16, t27, t14 * t28) + F::mul_add(t15, t25, t13 * t26);
+    let t34 = F::mul_add(t14, t15, t13 * t16);
     let t35 = t17 * v_d[18];
-    let t36 = 50.0
-        * (math::sub_mul(t31 * t32, t17, t33) + math::sub_mul(t18 * t29, t34, t35));
-    let t37 = math::mul_add(50.0, t25, t30) + t36;
+    let t36 = 50.0 * (F::sub_mul(t31 * t32, t17, t33) + F::sub_mul(t18 * t29, t34, t35));
+    let t37 = F::mul_add(50.0, t25, t30) + t36;
     let t38 = t37 - v_d[1];
     let t39 = 50.0 * t34;
-    let t40 = 50.0 * math::mul_add(t31, t17, t34 * t18);
-    let t41 = math::mul_add(50.0, t13, t39) + t40;
+    let t40 = 50.0 * F::mul_add(t31, t17, t34 * t18);
+    let t41 = F::mul_add(50.0, t13, t39) + t40;
     let t42 = t41 - phi_d[1];
     let t43 = 50.0 * t14;
     let t44 = 50.0 * t31;
-    let t45 = 50.0 * math::sub_mul(t31 * t18, t34, t17);
+    let t45 = 50.0 * F::sub_mul(t31 * t18, t34, t17);
     let t46 = 25.0 + t43 + t44 + t45 - phi_d[0];
     let t47 = 50.0 * t33;
-    let t48 = 50.0
-        * (math::mul_add(t18, t33, t31 * t35) + math::mul_add(t17, t29, t34 * t32));
-    let t49 = math::mul_add(50.0, t27, t47) + t48;
+    let t48 = 50.0 * (F::mul_add(t18, t33, t31 * t35) + F::mul_add(t17, t29, t34 * t32));
+    let t49 = F::mul_add(50.0, t27, t47) + t48;
     let t50 = v_d[0] + t49;
-    let t51 = math::sub_mul(t6 * t38, t42, t19) - math::sub_mul(t46 * t20, t5, t50);
-    let t52 = math::mul_add(t42, t20, t5 * t38) - math::mul_add(t46, t19, t6 * t50);
-    let t53 = math::mul_add(t8, t9, t7 * t10);
+    let t51 = F::sub_mul(t6 * t38, t42, t19) - F::sub_mul(t46 * t20, t5, t50);
+    let t52 = F::mul_add(t42, t20, t5 * t38) - F::mul_add(t46, t19, t6 * t50);
+    let t53 = F::mul_add(t8, t9, t7 * t10);
     let t54 = 50.0 * t53;
-    let t55 = math::sub_mul(t8 * t10, t7, t9);
-    let t56 = 50.0 * math::mul_add(t55, t11, t53 * t12);
-    let t57 = math::mul_add(t7, 50.0, t54) + t56;
+    let t55 = F::sub_mul(t8 * t10, t7, t9);
+    let t56 = 50.0 * F::mul_add(t55, t11, t53 * t12);
+    let t57 = F::mul_add(t7, 50.0, t54) + t56;
     let t58 = t57 - phi_d[1];
     let t59 = t8 * v_d[13];
     let t60 = t10 * v_d[14];
     let t61 = t7 * v_d[13];
     let t62 = t9 * v_d[14];
-    let t63 = math::sub_mul(t8 * t60, t9, t61) + math::sub_mul(t10 * t59, t7, t62);
+    let t63 = F::sub_mul(t8 * t60, t9, t61) + F::sub_mul(t10 * t59, t7, t62);
     let t64 = 50.0 * t63;
     let t65 = t12 * v_d[15];
-    let t66 = math::mul_add(t10, t61, t8 * t62) + math::mul_add(t9, t59, t7 * t60);
+    let t66 = F::mul_add(t10, t61, t8 * t62) + F::mul_add(t9, t59, t7 * t60);
     let t67 = t11 * v_d[15];
-    let t68 = 50.0
-        * (math::sub_mul(t55 * t65, t11, t66) + math::sub_mul(t12 * t63, t53, t67));
-    let t69 = math::mul_add(50.0, t59, t64) + t68;
+    let t68 = 50.0 * (F::sub_mul(t55 * t65, t11, t66) + F::sub_mul(t12 * t63, t53, t67));
+    let t69 = F::mul_add(50.0, t59, t64) + t68;
     let t70 = t69 - v_d[1];
     let t71 = t8 * 50.0;
     let t72 = 50.0 * t55;
-    let t73 = 50.0 * math::sub_mul(t55 * t12, t53, t11);
+    let t73 = 50.0 * F::sub_mul(t55 * t12, t53, t11);
     let t74 = (-25.0) + t71 + t72 + t73 - phi_d[0];
     let t75 = 50.0 * t66;
-    let t76 = 50.0
-        * (math::mul_add(t12, t66, t55 * t67) + math::mul_add(t11, t63, t53 * t65));
-    let t77 = math::mul_add(50.0, t61, t75) + t76;
+    let t76 = 50.0 * (F::mul_add(t12, t66, t55 * t67) + F::mul_add(t11, t63, t53 * t65));
+    let t77 = F::mul_add(50.0, t61, t75) + t76;
     let t78 = v_d[0] + t77;
-    let t79 = math::mul_add(t58, t20, t5 * t70) - math::mul_add(t74, t19, t6 * t78);
-    let t80 = math::sub_mul(t6 * t70, t58, t19) - math::sub_mul(t74 * t20, t5, t78);
-    let t81 = math::mul_add(phi_d[6], t51, math::sub_mul(t6 * t42, t5, t46) * v_d[6])
-        + (math::mul_add(phi_d[5], t52, math::mul_add(t6, t46, t5 * t42) * v_d[5])
-            + (math::mul_add(phi_d[3], t79, math::mul_add(t6, t74, t5 * t58) * v_d[3])
-                + math::mul_add(
-                    phi_d[4],
-                    t80,
-                    math::sub_mul(t6 * t58, t5, t74) * v_d[4],
-                )));
+    let t79 = F::mul_add(t58, t20, t5 * t70) - F::mul_add(t74, t19, t6 * t78);
+    let t80 = F::sub_mul(t6 * t70, t58, t19) - F::sub_mul(t74 * t20, t5, t78);
+    let t81 = F::mul_add(phi_d[6], t51, F::sub_mul(t6 * t42, t5, t46) * v_d[6])
+        + (F::mul_add(phi_d[5], t52, F::mul_add(t6, t46, t5 * t42) * v_d[5])
+            + (F::mul_add(phi_d[3], t79, F::mul_add(t6, t74, t5 * t58) * v_d[3])
+                + F::mul_add(phi_d[4], t80, F::sub_mul(t6 * t58, t5, t74) * v_d[4])));
     djd[2][2] = t81;
     let t82 = -t80;
     djd[3][2] = t82;
@@ -881,44 +910,44 @@ pub fn kernel_directional(
     djd[5][2] = t83;
     djd[6][2] = t52;
     let t84 = t73 + (t71 + t72);
-    let t85 = math::sub_mul(t84 * t20, t5, t77) - math::sub_mul(t6 * t69, t57, t19);
-    let t86 = math::mul_add(t57, t20, t5 * t69) - math::mul_add(t84, t19, t6 * t77);
-    let t87 = math::mul_add(phi_d[4], t85, math::sub_mul(t5 * t84, t6, t57) * v_d[4])
-        - math::mul_add(phi_d[3], t86, math::mul_add(t5, t57, t6 * t84) * v_d[3]);
+    let t85 = F::sub_mul(t84 * t20, t5, t77) - F::sub_mul(t6 * t69, t57, t19);
+    let t86 = F::mul_add(t57, t20, t5 * t69) - F::mul_add(t84, t19, t6 * t77);
+    let t87 = F::mul_add(phi_d[4], t85, F::sub_mul(t5 * t84, t6, t57) * v_d[4])
+        - F::mul_add(phi_d[3], t86, F::mul_add(t5, t57, t6 * t84) * v_d[3]);
     djd[13][2] = t87;
     let t88 = t72 + t73;
     let t89 = t75 + t76;
     let t90 = t64 + t68;
     let t91 = t54 + t56;
-    let t92 = math::sub_mul(t88 * t20, t5, t89) - math::sub_mul(t6 * t90, t91, t19);
-    let t93 = math::mul_add(t91, t20, t5 * t90) - math::mul_add(t88, t19, t6 * t89);
-    let t94 = math::mul_add(phi_d[4], t92, math::sub_mul(t5 * t88, t6, t91) * v_d[4])
-        - math::mul_add(phi_d[3], t93, math::mul_add(t5, t91, t6 * t88) * v_d[3]);
+    let t92 = F::sub_mul(t88 * t20, t5, t89) - F::sub_mul(t6 * t90, t91, t19);
+    let t93 = F::mul_add(t91, t20, t5 * t90) - F::mul_add(t88, t19, t6 * t89);
+    let t94 = F::mul_add(phi_d[4], t92, F::sub_mul(t5 * t88, t6, t91) * v_d[4])
+        - F::mul_add(phi_d[3], t93, F::mul_add(t5, t91, t6 * t88) * v_d[3]);
     djd[14][2] = t94;
-    let t95 = math::sub_mul(t73 * t20, t5, t76) - math::sub_mul(t6 * t68, t56, t19);
-    let t96 = math::mul_add(t56, t20, t5 * t68) - math::mul_add(t73, t19, t6 * t76);
-    let t97 = math::mul_add(phi_d[4], t95, math::sub_mul(t5 * t73, t6, t56) * v_d[4])
-        - math::mul_add(phi_d[3], t96, math::mul_add(t5, t56, t6 * t73) * v_d[3]);
+    let t95 = F::sub_mul(t73 * t20, t5, t76) - F::sub_mul(t6 * t68, t56, t19);
+    let t96 = F::mul_add(t56, t20, t5 * t68) - F::mul_add(t73, t19, t6 * t76);
+    let t97 = F::mul_add(phi_d[4], t95, F::sub_mul(t5 * t73, t6, t56) * v_d[4])
+        - F::mul_add(phi_d[3], t96, F::mul_add(t5, t56, t6 * t73) * v_d[3]);
     djd[15][2] = t97;
     let t98 = t45 + (t43 + t44);
-    let t99 = math::sub_mul(t98 * t20, t5, t49) - math::sub_mul(t6 * t37, t41, t19);
-    let t100 = math::mul_add(t41, t20, t5 * t37) - math::mul_add(t98, t19, t6 * t49);
-    let t101 = math::mul_add(phi_d[6], t99, math::sub_mul(t5 * t98, t6, t41) * v_d[6])
-        - math::mul_add(phi_d[5], t100, math::mul_add(t5, t41, t6 * t98) * v_d[5]);
+    let t99 = F::sub_mul(t98 * t20, t5, t49) - F::sub_mul(t6 * t37, t41, t19);
+    let t100 = F::mul_add(t41, t20, t5 * t37) - F::mul_add(t98, t19, t6 * t49);
+    let t101 = F::mul_add(phi_d[6], t99, F::sub_mul(t5 * t98, t6, t41) * v_d[6])
+        - F::mul_add(phi_d[5], t100, F::mul_add(t5, t41, t6 * t98) * v_d[5]);
     djd[16][2] = t101;
     let t102 = t44 + t45;
     let t103 = t47 + t48;
     let t104 = t30 + t36;
     let t105 = t39 + t40;
-    let t106 = math::sub_mul(t102 * t20, t5, t103) - math::sub_mul(t6 * t104, t105, t19);
-    let t107 = math::mul_add(t105, t20, t5 * t104) - math::mul_add(t102, t19, t6 * t103);
-    let t108 = math::mul_add(phi_d[6], t106, math::sub_mul(t5 * t102, t6, t105) * v_d[6])
-        - math::mul_add(phi_d[5], t107, math::mul_add(t5, t105, t6 * t102) * v_d[5]);
+    let t106 = F::sub_mul(t102 * t20, t5, t103) - F::sub_mul(t6 * t104, t105, t19);
+    let t107 = F::mul_add(t105, t20, t5 * t104) - F::mul_add(t102, t19, t6 * t103);
+    let t108 = F::mul_add(phi_d[6], t106, F::sub_mul(t5 * t102, t6, t105) * v_d[6])
+        - F::mul_add(phi_d[5], t107, F::mul_add(t5, t105, t6 * t102) * v_d[5]);
     djd[17][2] = t108;
-    let t109 = math::sub_mul(t45 * t20, t5, t48) - math::sub_mul(t6 * t36, t40, t19);
-    let t110 = math::mul_add(t40, t20, t5 * t36) - math::mul_add(t45, t19, t6 * t48);
-    let t111 = math::mul_add(phi_d[6], t109, math::sub_mul(t5 * t45, t6, t40) * v_d[6])
-        - math::mul_add(phi_d[5], t110, math::mul_add(t5, t40, t6 * t45) * v_d[5]);
+    let t109 = F::sub_mul(t45 * t20, t5, t48) - F::sub_mul(t6 * t36, t40, t19);
+    let t110 = F::mul_add(t40, t20, t5 * t36) - F::mul_add(t45, t19, t6 * t48);
+    let t111 = F::mul_add(phi_d[6], t109, F::sub_mul(t5 * t45, t6, t40) * v_d[6])
+        - F::mul_add(phi_d[5], t110, F::mul_add(t5, t40, t6 * t45) * v_d[5]);
     djd[18][2] = t111;
     djd[2][3] = t87;
     let t112 = -t85;

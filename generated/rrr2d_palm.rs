@@ -887,8 +887,45 @@ fn kernel_body<F: math::MulAdd>(
         ji[11][20] = phi_i[8];
     }
 }
-/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `djd[c][r]`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). 548 operations (205 add, 278 mul, 51 neg, 14 sin/cos).
+/// The directional kernel: the exact derivatives DΦ_d*[v] = d/dt Φ_d*(φ + t v) and DΦ_i*[v] = d/dt Φ_i*(φ + t v) at t = 0 (Φ* of eqs. 29, 32; the chart held fixed) along the direction v = (`v_d`, `v_i`) of φ = (`phi_d`, `phi_i`), on Φ*'s structural non-zeros, in place in dense column-major storage like `kernel`'s Jacobians (entry (r, c) at `djd[c][r]`; the other entries are not written). The outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact derivative of C_g (eqs. 33, 36). In std builds for x86-64 without `fma` enabled at compile time, a copy compiled for AVX2 + FMA runs when the CPU has both, as `kernel`'s. 548 operations (205 add, 278 mul, 51 neg, 14 sin/cos).
 pub fn kernel_directional(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &ChartParams,
+    v_d: &[f64; N_D],
+    v_i: &[f64; N_I],
+    djd: &mut [[f64; N_D]; N_D],
+    dji: &mut [[f64; N_D]; N_I],
+) {
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "fma")))]
+    if math::fused_available() {
+        unsafe { kernel_directional_fma(phi_d, phi_i, chart, v_d, v_i, djd, dji) };
+        return;
+    }
+    kernel_directional_body::<math::Plain>(phi_d, phi_i, chart, v_d, v_i, djd, dji);
+}
+/// `kernel_directional` compiled for AVX2 + FMA, every sum of a single-use product
+/// one fused multiply-add.
+///
+/// # Safety
+///
+/// The CPU must have AVX2 and FMA.
+#[cfg(all(target_arch = "x86_64", not(target_feature = "fma")))]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn kernel_directional_fma(
+    phi_d: &[f64; N_D],
+    phi_i: &[f64; N_I],
+    chart: &ChartParams,
+    v_d: &[f64; N_D],
+    v_i: &[f64; N_I],
+    djd: &mut [[f64; N_D]; N_D],
+    dji: &mut [[f64; N_D]; N_I],
+) {
+    kernel_directional_body::<math::Fused>(phi_d, phi_i, chart, v_d, v_i, djd, dji);
+}
+/// The body of `kernel_directional`, its multiply-adds by `F`.
+#[inline(always)]
+fn kernel_directional_body<F: math::MulAdd>(
     phi_d: &[f64; N_D],
     _phi_i: &[f64; N_I],
     chart: &ChartParams,
@@ -913,12 +950,12 @@ pub fn kernel_directional(
     ]);
     let t19 = t5 * v_d[2];
     let t20 = t6 * v_d[2];
-    let t21 = -(math::sub_mul(t6 * v_d[8], phi_d[8], t19)
-        + (math::mul_add(phi_d[7], t20, t5 * v_d[7])
-            + (math::sub_mul(t6 * v_d[6], phi_d[6], t19)
-                + (math::mul_add(phi_d[5], t20, t5 * v_d[5])
-                    + (math::mul_add(phi_d[3], t20, t5 * v_d[3])
-                        + math::sub_mul(t6 * v_d[4], phi_d[4], t19))))));
+    let t21 = -(F::sub_mul(t6 * v_d[8], phi_d[8], t19)
+        + (F::mul_add(phi_d[7], t20, t5 * v_d[7])
+            + (F::sub_mul(t6 * v_d[6], phi_d[6], t19)
+                + (F::mul_add(phi_d[5], t20, t5 * v_d[5])
+                    + (F::mul_add(phi_d[3], t20, t5 * v_d[3])
+                        + F::sub_mul(t6 * v_d[4], phi_d[4], t19))))));
     djd[2][0] = t21;
     let t22 = -t19;
     djd[3][0] = t22;
@@ -928,12 +965,12 @@ pub fn kernel_directional(
     djd[6][0] = t23;
     djd[7][0] = t22;
     djd[8][0] = t23;
-    let t24 = math::sub_mul(t6 * v_d[7], phi_d[7], t19)
-        + (math::sub_mul(t6 * v_d[5], phi_d[5], t19)
-            + (math::sub_mul(t6 * v_d[3], phi_d[3], t19)
-                - math::mul_add(phi_d[4], t20, t5 * v_d[4]))
-            - math::mul_add(phi_d[6], t20, t5 * v_d[6]))
-        - math::mul_add(phi_d[8], t20, t5 * v_d[8]);
+    let t24 = F::sub_mul(t6 * v_d[7], phi_d[7], t19)
+        + (F::sub_mul(t6 * v_d[5], phi_d[5], t19)
+            + (F::sub_mul(t6 * v_d[3], phi_d[3], t19)
+                - F::mul_add(phi_d[4], t20, t5 * v_d[4]))
+            - F::mul_add(phi_d[6], t20, t5 * v_d[6]))
+        - F::mul_add(phi_d[8], t20, t5 * v_d[8]);
     djd[2][1] = t24;
     djd[3][1] = t20;
     djd[4][1] = t22;
@@ -944,92 +981,70 @@ pub fn kernel_directional(
     djd[0][2] = t21;
     djd[1][2] = t24;
     let t25 = 24.5 - phi_d[1];
-    let t26 = math::mul_add(t5, v_d[0], phi_d[0] * t20)
-        - math::mul_add(t25, t19, t6 * v_d[1]);
+    let t26 = F::mul_add(t5, v_d[0], phi_d[0] * t20) - F::mul_add(t25, t19, t6 * v_d[1]);
     let t27 = t14 * v_d[18];
     let t28 = t16 * v_d[19];
     let t29 = t13 * v_d[18];
     let t30 = t15 * v_d[19];
-    let t31 = math::sub_mul(t14 * t28, t15, t29) + math::sub_mul(t16 * t27, t13, t30);
+    let t31 = F::sub_mul(t14 * t28, t15, t29) + F::sub_mul(t16 * t27, t13, t30);
     let t32 = 50.0 * t31;
-    let t33 = math::sub_mul(t14 * t16, t13, t15);
+    let t33 = F::sub_mul(t14 * t16, t13, t15);
     let t34 = t18 * v_d[20];
-    let t35 = math::mul_add(t16, t29, t14 * t30) + math::mul_add(t15, t27, t13 * t28);
-    let t36 = math::mul_add(t14, t15, t13 * t16);
+    let t35 = F::mul_add(t16, t29, t14 * t30) + F::mul_add(t15, t27, t13 * t28);
+    let t36 = F::mul_add(t14, t15, t13 * t16);
     let t37 = t17 * v_d[20];
-    let t38 = 50.0
-        * (math::sub_mul(t33 * t34, t17, t35) + math::sub_mul(t18 * t31, t36, t37));
-    let t39 = math::mul_add(50.0, t27, t32) + t38;
+    let t38 = 50.0 * (F::sub_mul(t33 * t34, t17, t35) + F::sub_mul(t18 * t31, t36, t37));
+    let t39 = F::mul_add(50.0, t27, t32) + t38;
     let t40 = t39 - v_d[1];
     let t41 = 50.0 * t36;
-    let t42 = 50.0 * math::mul_add(t33, t17, t36 * t18);
-    let t43 = math::mul_add(50.0, t13, t41) + t42;
+    let t42 = 50.0 * F::mul_add(t33, t17, t36 * t18);
+    let t43 = F::mul_add(50.0, t13, t41) + t42;
     let t44 = t43 - phi_d[1];
     let t45 = 50.0 * t14;
     let t46 = 50.0 * t33;
-    let t47 = 50.0 * math::sub_mul(t33 * t18, t36, t17);
+    let t47 = 50.0 * F::sub_mul(t33 * t18, t36, t17);
     let t48 = 25.0 + t45 + t46 + t47 - phi_d[0];
     let t49 = 50.0 * t35;
-    let t50 = 50.0
-        * (math::mul_add(t18, t35, t33 * t37) + math::mul_add(t17, t31, t36 * t34));
-    let t51 = math::mul_add(50.0, t29, t49) + t50;
+    let t50 = 50.0 * (F::mul_add(t18, t35, t33 * t37) + F::mul_add(t17, t31, t36 * t34));
+    let t51 = F::mul_add(50.0, t29, t49) + t50;
     let t52 = v_d[0] + t51;
-    let t53 = math::sub_mul(t6 * t40, t44, t19) - math::sub_mul(t48 * t20, t5, t52);
-    let t54 = math::mul_add(t44, t20, t5 * t40) - math::mul_add(t48, t19, t6 * t52);
-    let t55 = math::mul_add(t8, t9, t7 * t10);
+    let t53 = F::sub_mul(t6 * t40, t44, t19) - F::sub_mul(t48 * t20, t5, t52);
+    let t54 = F::mul_add(t44, t20, t5 * t40) - F::mul_add(t48, t19, t6 * t52);
+    let t55 = F::mul_add(t8, t9, t7 * t10);
     let t56 = 50.0 * t55;
-    let t57 = math::sub_mul(t8 * t10, t7, t9);
-    let t58 = 50.0 * math::mul_add(t57, t11, t55 * t12);
-    let t59 = math::mul_add(t7, 50.0, t56) + t58;
+    let t57 = F::sub_mul(t8 * t10, t7, t9);
+    let t58 = 50.0 * F::mul_add(t57, t11, t55 * t12);
+    let t59 = F::mul_add(t7, 50.0, t56) + t58;
     let t60 = t59 - phi_d[1];
     let t61 = t8 * v_d[15];
     let t62 = t10 * v_d[16];
     let t63 = t7 * v_d[15];
     let t64 = t9 * v_d[16];
-    let t65 = math::sub_mul(t8 * t62, t9, t63) + math::sub_mul(t10 * t61, t7, t64);
+    let t65 = F::sub_mul(t8 * t62, t9, t63) + F::sub_mul(t10 * t61, t7, t64);
     let t66 = 50.0 * t65;
     let t67 = t12 * v_d[17];
-    let t68 = math::mul_add(t10, t63, t8 * t64) + math::mul_add(t9, t61, t7 * t62);
+    let t68 = F::mul_add(t10, t63, t8 * t64) + F::mul_add(t9, t61, t7 * t62);
     let t69 = t11 * v_d[17];
-    let t70 = 50.0
-        * (math::sub_mul(t57 * t67, t11, t68) + math::sub_mul(t12 * t65, t55, t69));
-    let t71 = math::mul_add(50.0, t61, t66) + t70;
+    let t70 = 50.0 * (F::sub_mul(t57 * t67, t11, t68) + F::sub_mul(t12 * t65, t55, t69));
+    let t71 = F::mul_add(50.0, t61, t66) + t70;
     let t72 = t71 - v_d[1];
     let t73 = t8 * 50.0;
     let t74 = 50.0 * t57;
-    let t75 = 50.0 * math::sub_mul(t57 * t12, t55, t11);
+    let t75 = 50.0 * F::sub_mul(t57 * t12, t55, t11);
     let t76 = (-25.0) + t73 + t74 + t75 - phi_d[0];
     let t77 = 50.0 * t68;
-    let t78 = 50.0
-        * (math::mul_add(t12, t68, t57 * t69) + math::mul_add(t11, t65, t55 * t67));
-    let t79 = math::mul_add(50.0, t63, t77) + t78;
+    let t78 = 50.0 * (F::mul_add(t12, t68, t57 * t69) + F::mul_add(t11, t65, t55 * t67));
+    let t79 = F::mul_add(50.0, t63, t77) + t78;
     let t80 = v_d[0] + t79;
-    let t81 = math::mul_add(t60, t20, t5 * t72) - math::mul_add(t76, t19, t6 * t80);
-    let t82 = math::sub_mul(t6 * t72, t60, t19) - math::sub_mul(t76 * t20, t5, t80);
-    let t83 = math::sub_mul(t6 * v_d[0], phi_d[0], t19)
-        - math::sub_mul(t25 * t20, t5, v_d[1]);
-    let t84 = math::mul_add(
-        phi_d[8],
-        t26,
-        math::mul_add(phi_d[0], t5, t6 * t25) * v_d[8],
-    )
-        + (math::mul_add(phi_d[6], t53, math::sub_mul(t6 * t44, t5, t48) * v_d[6])
-            + (math::mul_add(phi_d[5], t54, math::mul_add(t6, t48, t5 * t44) * v_d[5])
-                + (math::mul_add(
-                    phi_d[3],
-                    t81,
-                    math::mul_add(t6, t76, t5 * t60) * v_d[3],
-                )
-                    + math::mul_add(
-                        phi_d[4],
-                        t82,
-                        math::sub_mul(t6 * t60, t5, t76) * v_d[4],
-                    )))
-            - math::mul_add(
-                phi_d[7],
-                t83,
-                math::sub_mul(phi_d[0] * t6, t5, t25) * v_d[7],
-            ));
+    let t81 = F::mul_add(t60, t20, t5 * t72) - F::mul_add(t76, t19, t6 * t80);
+    let t82 = F::sub_mul(t6 * t72, t60, t19) - F::sub_mul(t76 * t20, t5, t80);
+    let t83 = F::sub_mul(t6 * v_d[0], phi_d[0], t19) - F::sub_mul(t25 * t20, t5, v_d[1]);
+    let t84 = F::mul_add(phi_d[8], t26, F::mul_add(phi_d[0], t5, t6 * t25) * v_d[8])
+        + (F::mul_add(phi_d[6], t53, F::sub_mul(t6 * t44, t5, t48) * v_d[6])
+            + (F::mul_add(phi_d[5], t54, F::mul_add(t6, t48, t5 * t44) * v_d[5])
+                + (F::mul_add(phi_d[3], t81, F::mul_add(t6, t76, t5 * t60) * v_d[3])
+                    + F::mul_add(phi_d[4], t82, F::sub_mul(t6 * t60, t5, t76) * v_d[4])))
+            - F::mul_add(phi_d[7], t83, F::sub_mul(phi_d[0] * t6, t5, t25) * v_d[7]));
     djd[2][2] = t84;
     let t85 = -t82;
     djd[3][2] = t85;
@@ -1042,44 +1057,44 @@ pub fn kernel_directional(
     let t88 = -t83;
     djd[8][2] = t88;
     let t89 = t75 + (t73 + t74);
-    let t90 = math::sub_mul(t89 * t20, t5, t79) - math::sub_mul(t6 * t71, t59, t19);
-    let t91 = math::mul_add(t59, t20, t5 * t71) - math::mul_add(t89, t19, t6 * t79);
-    let t92 = math::mul_add(phi_d[4], t90, math::sub_mul(t5 * t89, t6, t59) * v_d[4])
-        - math::mul_add(phi_d[3], t91, math::mul_add(t5, t59, t6 * t89) * v_d[3]);
+    let t90 = F::sub_mul(t89 * t20, t5, t79) - F::sub_mul(t6 * t71, t59, t19);
+    let t91 = F::mul_add(t59, t20, t5 * t71) - F::mul_add(t89, t19, t6 * t79);
+    let t92 = F::mul_add(phi_d[4], t90, F::sub_mul(t5 * t89, t6, t59) * v_d[4])
+        - F::mul_add(phi_d[3], t91, F::mul_add(t5, t59, t6 * t89) * v_d[3]);
     djd[15][2] = t92;
     let t93 = t74 + t75;
     let t94 = t77 + t78;
     let t95 = t66 + t70;
     let t96 = t56 + t58;
-    let t97 = math::sub_mul(t93 * t20, t5, t94) - math::sub_mul(t6 * t95, t96, t19);
-    let t98 = math::mul_add(t96, t20, t5 * t95) - math::mul_add(t93, t19, t6 * t94);
-    let t99 = math::mul_add(phi_d[4], t97, math::sub_mul(t5 * t93, t6, t96) * v_d[4])
-        - math::mul_add(phi_d[3], t98, math::mul_add(t5, t96, t6 * t93) * v_d[3]);
+    let t97 = F::sub_mul(t93 * t20, t5, t94) - F::sub_mul(t6 * t95, t96, t19);
+    let t98 = F::mul_add(t96, t20, t5 * t95) - F::mul_add(t93, t19, t6 * t94);
+    let t99 = F::mul_add(phi_d[4], t97, F::sub_mul(t5 * t93, t6, t96) * v_d[4])
+        - F::mul_add(phi_d[3], t98, F::mul_add(t5, t96, t6 * t93) * v_d[3]);
     djd[16][2] = t99;
-    let t100 = math::sub_mul(t75 * t20, t5, t78) - math::sub_mul(t6 * t70, t58, t19);
-    let t101 = math::mul_add(t58, t20, t5 * t70) - math::mul_add(t75, t19, t6 * t78);
-    let t102 = math::mul_add(phi_d[4], t100, math::sub_mul(t5 * t75, t6, t58) * v_d[4])
-        - math::mul_add(phi_d[3], t101, math::mul_add(t5, t58, t6 * t75) * v_d[3]);
+    let t100 = F::sub_mul(t75 * t20, t5, t78) - F::sub_mul(t6 * t70, t58, t19);
+    let t101 = F::mul_add(t58, t20, t5 * t70) - F::mul_add(t75, t19, t6 * t78);
+    let t102 = F::mul_add(phi_d[4], t100, F::sub_mul(t5 * t75, t6, t58) * v_d[4])
+        - F::mul_add(phi_d[3], t101, F::mul_add(t5, t58, t6 * t75) * v_d[3]);
     djd[17][2] = t102;
     let t103 = t47 + (t45 + t46);
-    let t104 = math::sub_mul(t103 * t20, t5, t51) - math::sub_mul(t6 * t39, t43, t19);
-    let t105 = math::mul_add(t43, t20, t5 * t39) - math::mul_add(t103, t19, t6 * t51);
-    let t106 = math::mul_add(phi_d[6], t104, math::sub_mul(t5 * t103, t6, t43) * v_d[6])
-        - math::mul_add(phi_d[5], t105, math::mul_add(t5, t43, t6 * t103) * v_d[5]);
+    let t104 = F::sub_mul(t103 * t20, t5, t51) - F::sub_mul(t6 * t39, t43, t19);
+    let t105 = F::mul_add(t43, t20, t5 * t39) - F::mul_add(t103, t19, t6 * t51);
+    let t106 = F::mul_add(phi_d[6], t104, F::sub_mul(t5 * t103, t6, t43) * v_d[6])
+        - F::mul_add(phi_d[5], t105, F::mul_add(t5, t43, t6 * t103) * v_d[5]);
     djd[18][2] = t106;
     let t107 = t46 + t47;
     let t108 = t49 + t50;
     let t109 = t32 + t38;
     let t110 = t41 + t42;
-    let t111 = math::sub_mul(t107 * t20, t5, t108) - math::sub_mul(t6 * t109, t110, t19);
-    let t112 = math::mul_add(t110, t20, t5 * t109) - math::mul_add(t107, t19, t6 * t108);
-    let t113 = math::mul_add(phi_d[6], t111, math::sub_mul(t5 * t107, t6, t110) * v_d[6])
-        - math::mul_add(phi_d[5], t112, math::mul_add(t5, t110, t6 * t107) * v_d[5]);
+    let t111 = F::sub_mul(t107 * t20, t5, t108) - F::sub_mul(t6 * t109, t110, t19);
+    let t112 = F::mul_add(t110, t20, t5 * t109) - F::mul_add(t107, t19, t6 * t108);
+    let t113 = F::mul_add(phi_d[6], t111, F::sub_mul(t5 * t107, t6, t110) * v_d[6])
+        - F::mul_add(phi_d[5], t112, F::mul_add(t5, t110, t6 * t107) * v_d[5]);
     djd[19][2] = t113;
-    let t114 = math::sub_mul(t47 * t20, t5, t50) - math::sub_mul(t6 * t38, t42, t19);
-    let t115 = math::mul_add(t42, t20, t5 * t38) - math::mul_add(t47, t19, t6 * t50);
-    let t116 = math::mul_add(phi_d[6], t114, math::sub_mul(t5 * t47, t6, t42) * v_d[6])
-        - math::mul_add(phi_d[5], t115, math::mul_add(t5, t42, t6 * t47) * v_d[5]);
+    let t114 = F::sub_mul(t47 * t20, t5, t50) - F::sub_mul(t6 * t38, t42, t19);
+    let t115 = F::mul_add(t42, t20, t5 * t38) - F::mul_add(t47, t19, t6 * t50);
+    let t116 = F::mul_add(phi_d[6], t114, F::sub_mul(t5 * t47, t6, t42) * v_d[6])
+        - F::mul_add(phi_d[5], t115, F::mul_add(t5, t42, t6 * t47) * v_d[5]);
     djd[20][2] = t116;
     djd[2][3] = t92;
     let t117 = -t90;

@@ -714,7 +714,7 @@ fn kernel_directional_fn(
     );
     // the statements of one body (its outputs on Φ*'s pattern), its count, and the
     // arguments' names (`_x`: an argument no output reads, no unused-variable warning)
-    let body = |(jd, ji): &(Vec<Id>, Vec<Id>), chart_arg: &Ident| {
+    let body = |(jd, ji): &(Vec<Id>, Vec<Id>), chart_arg: &Ident, madd: TokenStream| {
         let mut outputs = jd.clone();
         outputs.extend(ji);
         let mut em = Emitter::new(
@@ -726,6 +726,7 @@ fn kernel_directional_fn(
             },
             &outputs,
         );
+        em.madd = madd;
         let mut stmts = em.trig_batch();
         let stores = (dir
             .phi_d_star
@@ -791,67 +792,98 @@ fn kernel_directional_fn(
          Jacobians (entry (r, c) at `djd[c][r]`; the other entries are not written). The \
          outer loop evaluates it along the tangent (−Φ_i e_k, e_k) (eq. 34) for the exact \
          derivative of C_g (eqs. 33, 36).";
-    let (stmts, count, args) = body(dir.at_origin.as_ref().unwrap_or(&general), chart_arg);
-    let name = ident("kernel_directional");
+    // the body (at the chart origin for spatial models) is generic over the multiply-add,
+    // compiled twice like `kernel`'s: portable, and for AVX2 + FMA chosen at run time
+    let (stmts, count, args) = body(
+        dir.at_origin.as_ref().unwrap_or(&general),
+        chart_arg,
+        quote!(F),
+    );
+    // the wrapper passes every argument on
+    let [pd, pi, ch, vd, vi] = ["phi_d", "phi_i", "chart", "v_d", "v_i"].map(ident);
+    let all = [pd.clone(), pi.clone(), ch.clone(), vd.clone(), vi.clone()];
+    let sig = signature(quote!(pub), &ident("kernel_directional"), &all);
+    let fma_sig = signature(quote!(unsafe), &ident("kernel_directional_fma"), &all);
+    let [bpd, bpi, bch, bvd, bvi] = &args;
+    let body_fn = quote! {
+        /// The body of `kernel_directional`, its multiply-adds by `F`.
+        #[inline(always)]
+        fn kernel_directional_body<F: math::MulAdd>(
+            #bpd: &[f64; N_D],
+            #bpi: &[f64; N_I],
+            #bch: &ChartParams,
+            #bvd: &[f64; N_D],
+            #bvi: &[f64; N_I],
+            djd: &mut [[f64; N_D]; N_D],
+            dji: &mut [[f64; N_D]; N_I],
+        ) {
+            #stmts
+        }
+    };
     let mut general_count = None;
-    let f = match &sys.at_origin {
-        // spatial: the body at the chart origin, any other φ by the general body
+    let (guard, general_fn, origin_doc) = match &sys.at_origin {
+        // spatial: any φ away from the chart origin by the general body
         Some(o) => {
             let [a, b, c] = o.omega.map(lit_usize);
-            let (g_stmts, g_count, g_args) = body(&general, chart_arg);
+            let (g_stmts, g_count, g_args) = body(&general, chart_arg, quote!(math));
             general_count = Some(g_count);
-            // the wrapper reads φ_d's ω and passes every argument on
-            let [pd, pi, ch, vd, vi] = ["phi_d", "phi_i", "chart", "v_d", "v_i"].map(ident);
-            let sig = signature(
-                quote!(pub),
-                &name,
-                &[pd.clone(), pi.clone(), ch.clone(), vd.clone(), vi.clone()],
-            );
             let gname = ident("kernel_directional_general");
             let gsig = signature(quote!(pub), &gname, &g_args);
-            let doc = format!(
-                " {what} At the chart origin (the rotation coordinates ω = u[3..6] all 0, \
-                 where the outer loop evaluates it: its equilibria are re-centred) the code is \
-                 DΦ* with ω replaced by 0 after the differentiation; any other φ is passed \
-                 to `kernel_directional_general`. At the origin: {}",
-                count_doc(&count)
-            );
             let gdoc = format!(
                 " `kernel_directional` at any φ (the rotation coordinates ω ≠ 0 included). {}",
                 count_doc(&g_count)
             );
-            let inner = ident("kernel_directional_origin");
-            let isig = signature(quote!(), &inner, &args);
-            quote! {
-                #[doc = #doc]
-                #sig {
+            (
+                quote! {
                     if #pd[#a] != 0.0 || #pd[#b] != 0.0 || #pd[#c] != 0.0 {
                         #gname(#pd, #pi, #ch, #vd, #vi, djd, dji);
                         return;
                     }
-                    #inner(#pd, #pi, #ch, #vd, #vi, djd, dji);
-                }
-                /// The body of `kernel_directional` at the chart origin ω = 0.
-                #[inline(always)]
-                #isig {
-                    #stmts
-                }
-                #[doc = #gdoc]
-                #gsig {
-                    #g_stmts
-                }
-            }
+                },
+                quote! {
+                    #[doc = #gdoc]
+                    #gsig {
+                        #g_stmts
+                    }
+                },
+                " At the chart origin (the rotation coordinates ω = u[3..6] all 0, where the \
+                 outer loop evaluates it: its equilibria are re-centred) the code is DΦ* with \
+                 ω replaced by 0 after the differentiation; any other φ is passed to \
+                 `kernel_directional_general`. At the origin:",
+            )
         }
-        None => {
-            let doc = format!(" {what} {}", count_doc(&count));
-            let sig = signature(quote!(pub), &name, &args);
-            quote! {
-                #[doc = #doc]
-                #sig {
-                    #stmts
-                }
+        None => (quote!(), quote!(), ""),
+    };
+    let doc = format!(
+        " {what} In std builds for x86-64 without `fma` enabled at compile time, a copy \
+         compiled for AVX2 + FMA runs when the CPU has both, as `kernel`'s.{origin_doc} {}",
+        count_doc(&count)
+    );
+    let f = quote! {
+        #[doc = #doc]
+        #sig {
+            #guard
+            #[cfg(all(target_arch = "x86_64", not(target_feature = "fma")))]
+            if math::fused_available() {
+                // SAFETY: the CPU has the two features `kernel_directional_fma` is compiled for
+                unsafe { kernel_directional_fma(#pd, #pi, #ch, #vd, #vi, djd, dji) };
+                return;
             }
+            kernel_directional_body::<math::Plain>(#pd, #pi, #ch, #vd, #vi, djd, dji);
         }
+        /// `kernel_directional` compiled for AVX2 + FMA, every sum of a single-use product
+        /// one fused multiply-add.
+        ///
+        /// # Safety
+        ///
+        /// The CPU must have AVX2 and FMA.
+        #[cfg(all(target_arch = "x86_64", not(target_feature = "fma")))]
+        #[target_feature(enable = "avx2,fma")]
+        #fma_sig {
+            kernel_directional_body::<math::Fused>(#pd, #pi, #ch, #vd, #vi, djd, dji);
+        }
+        #body_fn
+        #general_fn
     };
     (f, count, general_count)
 }
