@@ -137,7 +137,11 @@ fn exact_compliance_derivative_matches_resolved_central_differences() {
 /// The generated directional derivative equals the interpreter's (the same graph,
 /// evaluated by tapes): a few ulps of the entries' magnitudes, 1e-12 relative to each
 /// row's largest entry leaves room for the different operation order of the emitted
-/// code.
+/// code (and, at the chart origin, for the generated body's like terms collected
+/// after ω is replaced by 0, and its fused multiply-adds). Each model at a state with
+/// the rotation coordinates ω ≠ 0 (`kernel_directional_general` for a spatial model)
+/// and at the same state with ω = 0 (the body at the chart origin, where the outer loop
+/// evaluates it).
 #[test]
 fn generated_directional_derivative_equals_the_interpreter() {
     for name in graspc::compiled::MODELS {
@@ -163,28 +167,38 @@ fn generated_directional_derivative_equals_the_interpreter() {
             }
             let vd = pd.map_with_location(|k, _, _| ((k as f64) * 0.37).cos());
             let vi = pi.map_with_location(|k, _, _| ((k as f64) * 0.53).sin());
-            let mut a_d = nalgebra::OMatrix::<f64, _, _>::zeros_generic(m.dim_d(), m.dim_d());
-            let mut a_i = nalgebra::OMatrix::<f64, _, _>::zeros_generic(m.dim_d(), m.dim_i());
-            assert!(m.jacobians_directional(&chart, &pd, &pi, &vd, &vi, &mut a_d, &mut a_i));
-            let dynamic = |v: &[f64]| nalgebra::DVector::from_column_slice(v);
-            let (pd_x, pi_x) = (dynamic(pd.as_slice()), dynamic(pi.as_slice()));
-            let (vd_x, vi_x) = (dynamic(vd.as_slice()), dynamic(vi.as_slice()));
-            let mut b_d = nalgebra::DMatrix::zeros(n_d, n_d);
-            let mut b_i = nalgebra::DMatrix::zeros(n_d, n_i);
-            assert!(
-                im.jacobians_directional(&chart, &pd_x, &pi_x, &vd_x, &vi_x, &mut b_d, &mut b_i)
-            );
-            let (a_d, a_i) = (a_d.as_slice().to_vec(), a_i.as_slice().to_vec());
-            let (b_d, b_i) = (b_d.as_slice().to_vec(), b_i.as_slice().to_vec());
-            for (a, b, cols) in [(&a_d, &b_d, n_d), (&a_i, &b_i, n_i)] {
-                for r in 0..n_d {
-                    let row = (0..cols).fold(0.0_f64, |s, c| s.max(b[c * n_d + r].abs()));
-                    for c in 0..cols {
-                        let (x, y) = (a[c * n_d + r], b[c * n_d + r]);
-                        assert!(
-                            (x - y).abs() <= 1e-12 * row,
-                            "{name}: ({r}, {c}): generated {x}, interpreter {y}"
-                        );
+            let mut at_origin = pd;
+            if d.n_u == 6 {
+                assert!(pd.as_slice()[3..6].iter().all(|&w| w != 0.0), "ω ≠ 0 first");
+                at_origin.as_mut_slice()[3..6].fill(0.0);
+            }
+            for pd in [pd, at_origin] {
+                let mut a_d = nalgebra::OMatrix::<f64, _, _>::zeros_generic(m.dim_d(), m.dim_d());
+                let mut a_i = nalgebra::OMatrix::<f64, _, _>::zeros_generic(m.dim_d(), m.dim_i());
+                assert!(m.jacobians_directional(&chart, &pd, &pi, &vd, &vi, &mut a_d, &mut a_i));
+                let dynamic = |v: &[f64]| nalgebra::DVector::from_column_slice(v);
+                let (pd_x, pi_x) = (dynamic(pd.as_slice()), dynamic(pi.as_slice()));
+                let (vd_x, vi_x) = (dynamic(vd.as_slice()), dynamic(vi.as_slice()));
+                let mut b_d = nalgebra::DMatrix::zeros(n_d, n_d);
+                let mut b_i = nalgebra::DMatrix::zeros(n_d, n_i);
+                assert!(
+                    im.jacobians_directional(
+                        &chart, &pd_x, &pi_x, &vd_x, &vi_x, &mut b_d, &mut b_i
+                    )
+                );
+                let (a_d, a_i) = (a_d.as_slice().to_vec(), a_i.as_slice().to_vec());
+                let (b_d, b_i) = (b_d.as_slice().to_vec(), b_i.as_slice().to_vec());
+                for (a, b, cols) in [(&a_d, &b_d, n_d), (&a_i, &b_i, n_i)] {
+                    for r in 0..n_d {
+                        let row = (0..cols).fold(0.0_f64, |s, c| s.max(b[c * n_d + r].abs()));
+                        for c in 0..cols {
+                            let (x, y) = (a[c * n_d + r], b[c * n_d + r]);
+                            assert!(
+                                (x - y).abs() <= 1e-12 * row,
+                                "{name}: ({r}, {c}) at ω = {:?}: generated {x}, interpreter {y}",
+                                &pd.as_slice()[3.min(n_d)..6.min(n_d)]
+                            );
+                        }
                     }
                 }
             }
