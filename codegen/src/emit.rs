@@ -772,7 +772,8 @@ fn kernel_directional_fn(
         ];
         (quote!(#(#stmts)*), em.count, args)
     };
-    let signature = |vis: TokenStream, name: &Ident, [pd, pi, ch, vd, vi]: &[Ident; 5]| {
+    // `name` with its generics, if any
+    let signature = |vis: TokenStream, name: TokenStream, [pd, pi, ch, vd, vi]: &[Ident; 5]| {
         quote! {
             #vis fn #name(
                 #pd: &[f64; N_D],
@@ -802,21 +803,17 @@ fn kernel_directional_fn(
     // the wrapper passes every argument on
     let [pd, pi, ch, vd, vi] = ["phi_d", "phi_i", "chart", "v_d", "v_i"].map(ident);
     let all = [pd.clone(), pi.clone(), ch.clone(), vd.clone(), vi.clone()];
-    let sig = signature(quote!(pub), &ident("kernel_directional"), &all);
-    let fma_sig = signature(quote!(unsafe), &ident("kernel_directional_fma"), &all);
-    let [bpd, bpi, bch, bvd, bvi] = &args;
+    let sig = signature(quote!(pub), quote!(kernel_directional), &all);
+    let fma_sig = signature(quote!(unsafe), quote!(kernel_directional_fma), &all);
+    let body_sig = signature(
+        quote!(),
+        quote!(kernel_directional_body<F: math::MulAdd>),
+        &args,
+    );
     let body_fn = quote! {
         /// The body of `kernel_directional`, its multiply-adds by `F`.
         #[inline(always)]
-        fn kernel_directional_body<F: math::MulAdd>(
-            #bpd: &[f64; N_D],
-            #bpi: &[f64; N_I],
-            #bch: &ChartParams,
-            #bvd: &[f64; N_D],
-            #bvi: &[f64; N_I],
-            djd: &mut [[f64; N_D]; N_D],
-            dji: &mut [[f64; N_D]; N_I],
-        ) {
+        #body_sig {
             #stmts
         }
     };
@@ -828,7 +825,7 @@ fn kernel_directional_fn(
             let (g_stmts, g_count, g_args) = body(&general, chart_arg, quote!(math));
             general_count = Some(g_count);
             let gname = ident("kernel_directional_general");
-            let gsig = signature(quote!(pub), &gname, &g_args);
+            let gsig = signature(quote!(pub), quote!(#gname), &g_args);
             let gdoc = format!(
                 " `kernel_directional` at any φ (the rotation coordinates ω ≠ 0 included). {}",
                 count_doc(&g_count)
