@@ -704,7 +704,7 @@ fn kernel_directional_fn(
     sys: &GraspSystem,
     chart_arg: &Ident,
 ) -> (TokenStream, OpCount, Option<OpCount>) {
-    let dir = sys.directional();
+    let dir = sys.directional_at_origin();
     let g = &dir.graph;
     let sz = sys.sizes;
     let (n_d, n_phi, n_chart) = (sz.n_d(), sz.n_phi(), sys.chart_len());

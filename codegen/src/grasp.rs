@@ -108,8 +108,9 @@ pub struct Directional {
     pub phi_d_star: SparseExprs,
     /// DΦ_i*[v], on Φ_i*'s pattern (column index relative to φ_i).
     pub phi_i_star: SparseExprs,
-    /// Spatial models: DΦ_d*[v] and DΦ_i*[v] at the chart origin ω = 0 (ω replaced by 0
-    /// after the differentiation, like [`AtOrigin`]), in the same order: (DΦ_d*, DΦ_i*).
+    /// Spatial models, when asked for ([`GraspSystem::directional_at_origin`]): DΦ_d*[v]
+    /// and DΦ_i*[v] at the chart origin ω = 0 (ω replaced by 0 after the
+    /// differentiation, like [`AtOrigin`]), in the same order: (DΦ_d*, DΦ_i*).
     pub at_origin: Option<(Vec<Id>, Vec<Id>)>,
 }
 
@@ -933,21 +934,34 @@ impl GraspSystem {
         let zip = |s: &SparseExprs, v: Vec<Id>| -> SparseExprs {
             s.iter().zip(v).map(|(&(r, c, _), e)| (r, c, e)).collect()
         };
-        // at ω = 0, where the outer loop evaluates it (its equilibria are re-centred)
-        let at_origin = self.at_origin.as_ref().map(|o| {
-            let vals: Vec<(usize, f64)> = o.omega.iter().map(|&v| (v, 0.0)).collect();
-            let ids: Vec<Id> = dd.iter().chain(&di).copied().collect();
-            let at = graph.substitute(&ids, &vals);
-            let mut at = graph.collect_like_terms(&at);
-            let ai = at.split_off(dd.len());
-            (at, ai)
-        });
         Directional {
             phi_d_star: zip(&self.phi_d_star, dd),
             phi_i_star: zip(&self.phi_i_star, di),
             graph,
-            at_origin,
+            at_origin: None,
         }
+    }
+
+    /// [`GraspSystem::directional`] with, for a spatial model, its copy at the chart
+    /// origin ω = 0 ([`Directional::at_origin`]: ω replaced by 0 after the
+    /// differentiation, like terms collected), where the outer loop evaluates it (its
+    /// equilibria are re-centred). The generated `kernel_directional` is that copy.
+    pub fn directional_at_origin(&self) -> Directional {
+        let mut dir = self.directional();
+        if let Some(o) = &self.at_origin {
+            let vals: Vec<(usize, f64)> = o.omega.iter().map(|&v| (v, 0.0)).collect();
+            let ids: Vec<Id> = dir
+                .phi_d_star
+                .iter()
+                .chain(&dir.phi_i_star)
+                .map(|&(_, _, e)| e)
+                .collect();
+            let at = dir.graph.substitute(&ids, &vals);
+            let mut at = dir.graph.collect_like_terms(&at);
+            let ai = at.split_off(dir.phi_d_star.len());
+            dir.at_origin = Some((at, ai));
+        }
+        dir
     }
 
     /// Number of chart parameters, the graph's inputs after φ: the rotation chart R_ref
